@@ -1,0 +1,106 @@
+"""python -m derive: derive every model and write generated/<model>/ (skips unchanged models).
+
+    python -m derive                 derive all models whose inputs changed
+    python -m derive --model wmr     only one model (repeatable)
+    python -m derive --force         ignore the inputs hash
+    python -m derive --check         regenerate into a scratch folder, fail on any difference
+"""
+
+from __future__ import annotations
+
+import argparse
+import filecmp
+import json
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from derive.derivation import derive
+from derive.emit.render import ROOT, environment, header, inputs_hash, render_model
+from derive.errors import ModelError
+from derive.models import NAMES, load
+
+
+def write_model(name: str, out: Path, force: bool) -> str:
+    """Write out/<name>/ atomically; return what was done ('skipped' or the timing)."""
+    digest = inputs_hash(name)
+    target = out / name
+    man = target / "manifest.json"
+    if not force and man.exists() and json.loads(man.read_text()).get("inputs_hash") == digest:
+        return "unchanged, skipped"
+    t0 = time.perf_counter()
+    files = render_model(derive(load(name)), digest)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{name}-", dir=out))
+    for fname, text in sorted(files.items()):
+        (tmp / fname).write_text(text)
+    if target.exists():
+        shutil.rmtree(target)
+    tmp.rename(target)
+    return f"derived and emitted {len(files)} files in {time.perf_counter() - t0:.1f} s"
+
+
+def write_package_init(out: Path) -> None:
+    body = environment().get_template("package_init.py.jinja").render(models=NAMES)
+    text = header("#", "(all)", "package_init.py.jinja", "-", body) + body
+    path = out / "__init__.py"
+    if not path.exists() or path.read_text() != text:
+        path.write_text(text)
+
+
+def available(names) -> list[str]:
+    return [n for n in names if (ROOT / "derive" / "models" / f"{n}.py").exists()]
+
+
+def compare(a: Path, b: Path) -> list[str]:
+    """Relative paths that differ between two trees (missing on either side or other bytes)."""
+    diffs = []
+    files_a = {p.relative_to(a) for p in a.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
+    files_b = {p.relative_to(b) for p in b.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
+    for rel in sorted(files_a ^ files_b):
+        diffs.append(f"{rel}: only in {'generated' if rel in files_a else 'fresh derivation'}")
+    for rel in sorted(files_a & files_b):
+        if not filecmp.cmp(a / rel, b / rel, shallow=False):
+            diffs.append(f"{rel}: content differs")
+    return diffs
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--model", action="append", choices=NAMES, help="model to derive")
+    ap.add_argument("--out", type=Path, default=ROOT / "generated", help="output folder")
+    ap.add_argument("--force", action="store_true", help="derive even if inputs are unchanged")
+    ap.add_argument("--check", action="store_true",
+                    help="regenerate into a scratch folder and compare with --out")
+    args = ap.parse_args(argv)
+    names = available(args.model or NAMES)
+    if args.check:
+        with tempfile.TemporaryDirectory() as scratch:
+            fresh = Path(scratch)
+            for name in names:
+                print(f"{name}: {write_model(name, fresh, force=True)}", flush=True)
+            write_package_init(fresh)
+            diffs = compare(args.out, fresh)
+        if diffs:
+            print("generated/ differs from a fresh derivation:\n  " + "\n  ".join(diffs)
+                  + "\nRun `make derive` and commit the result.", file=sys.stderr)
+            return 1
+        print("generated/ is up to date")
+        return 0
+    args.out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    for name in names:
+        try:
+            print(f"{name}: {write_model(name, args.out, args.force)}", flush=True)
+        except ModelError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+    write_package_init(args.out)
+    print(f"done in {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Emission, SymPy -> text, no physics: kernel descriptions, printers, Jinja2 rendering."""

@@ -1,0 +1,149 @@
+"""Kernel descriptions: which quantities become kernels, with what arguments (language-neutral).
+
+A kernel is a set of symbolic *blocks* (matrices of expressions in the arguments), CSE'd
+together, followed by a few *steps* of small dense linear algebra on named blocks or arguments
+(solve, transpose, matvec, add, sub, concat) that keep the small linear solves inside the
+generated code. Templates turn a KernelSpec into Python or C; no decisions are made there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from derive.derivation import Derivation
+from derive.mechanics.outputs import FamilyAnalysis
+from derive.spec import symbols
+
+OPS = ("solve", "transpose", "matvec", "add", "sub", "concat")
+
+
+@dataclass(frozen=True)
+class Arg:
+    """A kernel argument: its name and the symbols of its last axis, in order."""
+
+    name: str
+    symbols: tuple[sp.Symbol, ...]
+    meaning: str
+
+
+@dataclass(frozen=True)
+class Step:
+    """out = op(*args) on named blocks or arguments; op is one of OPS."""
+
+    op: str
+    out: str
+    args: tuple[str, ...]
+
+
+@dataclass
+class KernelSpec:
+    """One kernel: arguments, symbolic blocks, linear-algebra steps, the returned name."""
+
+    name: str
+    meaning: str
+    args: tuple[Arg, ...]
+    blocks: dict[str, sp.Matrix]
+    steps: tuple[Step, ...] = ()
+    result: str = "out"
+    entries: tuple[str, ...] = ()  # names of the result's entries, for vectors that have them
+    scalar: bool = False  # a 1x1 result returned with the batch shape alone
+    shape: tuple[int, ...] = field(init=False)
+
+    def __post_init__(self) -> None:
+        r, c = dims(self)[self.result]
+        self.shape = () if self.scalar else ((r,) if c == 1 else (r, c))
+
+
+def dims(spec: KernelSpec) -> dict[str, tuple[int, int]]:
+    """(rows, cols) of every argument, block and step result of a kernel."""
+    shapes: dict[str, tuple[int, int]] = {a.name: (len(a.symbols), 1) for a in spec.args}
+    shapes.update({k: v.shape for k, v in spec.blocks.items()})
+    for st in spec.steps:
+        a = shapes[st.args[0]]
+        if st.op == "solve":
+            shapes[st.out] = shapes[st.args[1]]
+        elif st.op == "transpose":
+            shapes[st.out] = (a[1], a[0])
+        elif st.op == "matvec":
+            shapes[st.out] = (a[0], shapes[st.args[1]][1])
+        elif st.op == "concat":
+            shapes[st.out] = (a[0] + shapes[st.args[1]][0], 1)
+        else:
+            shapes[st.out] = a
+    return shapes
+
+
+def kernel_specs(dv: Derivation) -> list[KernelSpec]:
+    """Every kernel of a model, in a stable order (core kernels, then per output family)."""
+    mdl = dv.model
+    q = Arg("q", symbols(mdl.coordinates), "generalized coordinates")
+    qd = Arg("qd", tuple(mdl.qd), "generalized velocities")
+    eta = Arg("eta", symbols(mdl.speeds), "independent speeds, q' = S(q) eta")
+    tau = Arg("tau", symbols(mdl.inputs), "input torques / forces")
+    u = Arg("u", tuple(sp.Symbol(f"u{i + 1}", real=True) for i in range(len(mdl.speeds))),
+            "commanded speed accelerations eta'")
+    p = Arg("p", symbols(mdl.params), "model parameters")
+    qdot = dv.S * mdl.eta
+    specs = [
+        KernelSpec("mass_matrix", "mass matrix M(q)", (q, p), {"out": dv.M}),
+        KernelSpec("bias", "velocity terms V(q, q') (Christoffel form)", (q, qd, p),
+                   {"out": dv.V}),
+        KernelSpec("input_matrix", "input matrix E(q)", (q, p), {"out": dv.E}),
+        KernelSpec("constraint_matrix", "constraint matrix A(q)", (q, p), {"out": dv.A}),
+        KernelSpec("constraint_residual", "constraint residual A(q) q'", (q, qd, p),
+                   {"out": dv.A * mdl.qd}),
+        KernelSpec("null_space", "null-space basis S(q), q' = S eta", (q, p), {"out": dv.S}),
+        KernelSpec("reduced_mass_matrix", "reduced mass matrix S^T M S", (q, p),
+                   {"out": dv.M_red}),
+        KernelSpec("reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", (q, eta, p),
+                   {"out": dv.V_red}),
+        KernelSpec("kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", (q, eta, p),
+                   {"out": sp.Matrix([dv.kinetic_energy])}, scalar=True),
+        KernelSpec("forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]",
+                   (q, eta, tau, p), {"qdot": qdot, "Mr": dv.M_red, "Vr": dv.V_red},
+                   (Step("sub", "rhs", ("tau", "Vr")), Step("solve", "etad", ("Mr", "rhs")),
+                    Step("concat", "out", ("qdot", "etad")))),
+        KernelSpec("linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)",
+                   (q, eta, u, p), {"Mr": dv.M_red, "Vr": dv.V_red},
+                   (Step("matvec", "Mu", ("Mr", "u")), Step("add", "out", ("Mu", "Vr")))),
+    ]
+    for fam in dv.families:
+        specs.extend(_family_specs(dv, fam, q, eta, p))
+    return specs
+
+
+def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
+    name = fa.family.name
+    k = len(fa.family.outputs)
+    c = (Arg("c", fa.constants, f"constants of the {name} outputs"),) if fa.constants else ()
+    v = Arg("v", tuple(sp.Symbol(f"v{i + 1}", real=True) for i in range(k)),
+            "commanded highest output derivatives y^(r)")
+    lower = sp.Matrix([e for _, e in fa.lower_derivatives])
+    names = tuple(n for n, _ in fa.lower_derivatives)
+    yield KernelSpec(f"{name}_output", f"{fa.family.meaning}: outputs and derivatives below r",
+                     (q, eta, *c, p), {"out": lower}, entries=names)
+    yield KernelSpec(f"{name}_decoupling", f"decoupling matrix Phi ({name})", (q, eta, *c, p),
+                     {"out": fa.decoupling})
+    yield KernelSpec(f"{name}_drift", f"drift of y^(r) = drift + Phi u ({name})",
+                     (q, eta, *c, p), {"out": fa.drift})
+    yield KernelSpec(f"{name}_det_decoupling", f"det Phi ({name})", (q, eta, *c, p),
+                     {"out": sp.Matrix([fa.det])}, scalar=True)
+    yield KernelSpec(f"{name}_linearizing_torque",
+                     f"tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' ({name})",
+                     (q, eta, v, *c, p),
+                     {"Phi": fa.decoupling, "drift": fa.drift, "Mr": dv.M_red, "Vr": dv.V_red},
+                     (Step("sub", "e", ("v", "drift")), Step("solve", "uu", ("Phi", "e")),
+                      Step("matvec", "Mu", ("Mr", "uu")), Step("add", "out", ("Mu", "Vr"))))
+    if fa.family.operational_space:
+        jt = fa.decoupling.T
+        mbar = (Step("solve", "Z", ("JT", "Mr")), Step("transpose", "ZT", ("Z",)),
+                Step("solve", "Mbar", ("JT", "ZT")))
+        yield KernelSpec(f"{name}_operational_mass", f"Mbar = J^-T M' J^-1 ({name}, eq. 24)",
+                         (q, *c, p), {"JT": jt, "Mr": dv.M_red}, mbar, result="Mbar")
+        yield KernelSpec(f"{name}_operational_bias",
+                         f"Vbar = J^-T V' - Mbar J' eta ({name}, eq. 24)", (q, eta, *c, p),
+                         {"JT": jt, "Mr": dv.M_red, "Vr": dv.V_red, "Jdv": fa.drift},
+                         (*mbar, Step("solve", "a", ("JT", "Vr")),
+                          Step("matvec", "b", ("Mbar", "Jdv")), Step("sub", "out", ("a", "b"))))

@@ -1,0 +1,162 @@
+"""Rendering: KernelSpecs and the derivation -> files, through one Jinja2 environment.
+
+Deterministic by construction: argument order from the spec, CSE temporaries ``_tmp0..``
+from a named generator, no timestamps or paths; each file gets a header with the model file,
+template, tool versions, the inputs hash and the hash of its own content.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import jinja2
+import sympy as sp
+
+import derive
+from derive.derivation import Derivation
+from derive.emit import latex
+from derive.emit.kernels import OPS, KernelSpec, dims, kernel_specs
+from derive.emit.printers import c_code, numpy_code
+
+ROOT = Path(__file__).resolve().parents[2]
+TEMPLATES = Path(__file__).resolve().parent / "templates"
+COMMENT = {".py": "#", ".c": "//", ".h": "//", ".tex": "%", ".json": None}
+
+
+def environment() -> jinja2.Environment:
+    return jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES),
+                              undefined=jinja2.StrictUndefined, trim_blocks=True,
+                              lstrip_blocks=True, keep_trailing_newline=True)
+
+
+def tool_versions() -> str:
+    return f"sympy {sp.__version__}, jinja2 {jinja2.__version__}, derive {derive.__version__}"
+
+
+def inputs_hash(model_name: str) -> str:
+    """sha256 of the model file, every engine source and template, and the tool versions."""
+    h = hashlib.sha256(tool_versions().encode())
+    engine = sorted(p for p in (ROOT / "derive").rglob("*")
+                    if p.is_file() and p.suffix in (".py", ".jinja")
+                    and "models" not in p.relative_to(ROOT / "derive").parts)
+    for path in [ROOT / "derive" / "models" / f"{model_name}.py", *engine]:
+        h.update(path.relative_to(ROOT).as_posix().encode())
+        h.update(path.read_bytes())
+    return h.hexdigest()
+
+
+def header(prefix: str, model_name: str, template: str, digest: str, body: str) -> str:
+    content = hashlib.sha256(body.encode()).hexdigest()
+    lines = ["GENERATED FILE - DO NOT EDIT. Regenerate with `make derive`.",
+             f"model:    derive/models/{model_name}.py",
+             f"template: {template}",
+             f"tools:    {tool_versions()}",
+             f"inputs:   sha256:{digest}",
+             f"content:  sha256:{content}"]
+    return "".join(f"{prefix} {line}\n" for line in lines)
+
+
+@dataclass
+class KernelCode:
+    """Flat, printed data for one kernel in one language; templates only lay it out."""
+
+    spec: KernelSpec
+    unpack: list[tuple[str, str, int]]  # (symbol, argument, index)
+    abbreviations: list[tuple[str, str]]
+    temporaries: list[tuple[str, str]]
+    blocks: list[dict]
+    steps: list[dict]
+    ops: int
+
+
+def kernel_code(spec: KernelSpec, dv: Derivation, printer) -> KernelCode:
+    """CSE the blocks of one kernel and print everything with ``printer``."""
+    mdl = dv.model
+    exprs = [e for blk in spec.blocks.values() for e in blk]
+    used = set().union(*(sp.sympify(e).free_symbols for e in exprs)) if exprs else set()
+    abbrevs = []
+    for sym, value in reversed(mdl.abbreviations):  # pull in abbreviations used transitively
+        if sym in used:
+            abbrevs.insert(0, (sym, value))
+            used |= value.free_symbols
+    unpack = [(s.name, a.name, i) for a in spec.args for i, s in enumerate(a.symbols)
+              if s in used]
+    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_tmp"), order="canonical")
+    it = iter(reduced)
+    blocks = []
+    for name, blk in spec.blocks.items():
+        entries = [(i, j, printer(next(it))) for i in range(blk.rows) for j in range(blk.cols)]
+        blocks.append({"name": name, "rows": blk.rows, "cols": blk.cols,
+                       "vector": blk.cols == 1,
+                       "entries": [(i, j, code) for i, j, code in entries if code != "0"]})
+    shape = dims(spec)
+    steps = []
+    for st in spec.steps:
+        assert st.op in OPS, st.op
+        steps.append({"op": st.op, "out": st.out, "args": st.args,
+                      "dims": [shape[a] for a in st.args], "out_dims": shape[st.out],
+                      "vector": shape[st.args[-1]][1] == 1})
+    ops = sp.count_ops([v for _, v in replacements] + list(reduced))
+    return KernelCode(spec, unpack, [(s.name, printer(v)) for s, v in abbrevs],
+                      [(s.name, printer(v)) for s, v in replacements], blocks, steps, ops)
+
+
+def manifest(dv: Derivation, specs: list[KernelSpec], digest: str) -> dict:
+    mdl = dv.model
+    return {
+        "model": mdl.name,
+        "title": mdl.title,
+        "source": mdl.source,
+        "conventions": mdl.conventions,
+        "params": [{"name": p.name, "default": p.default, "unit": p.unit, "meaning": p.meaning,
+                    "bound": p.bound} for p in mdl.params],
+        "coordinates": [{"name": v.name, "unit": v.unit, "meaning": v.meaning}
+                        for v in mdl.coordinates],
+        "speeds": [{"name": v.name, "unit": v.unit, "meaning": v.meaning} for v in mdl.speeds],
+        "inputs": [{"name": v.name, "unit": v.unit, "meaning": v.meaning} for v in mdl.inputs],
+        "configurations": {k: list(v) for k, v in sorted(mdl.configurations.items())},
+        "families": {fa.family.name: {
+            "meaning": fa.family.meaning,
+            "outputs": [o.name for o in fa.family.outputs],
+            "constants": [{"name": v.name, "unit": v.unit, "meaning": v.meaning}
+                          for v in fa.family.constants],
+            "relative_degrees": list(fa.relative_degrees),
+            "output_entries": [n for n, _ in fa.lower_derivatives],
+            "det_decoupling": sp.sstr(fa.det),
+            "singular_set": [{"factor": sp.sstr(f.factor), "kind": f.kind,
+                              "condition": f.condition} for f in fa.factors],
+            "zero_dynamics_dimension": fa.zero_dynamics["dimension"],
+        } for fa in dv.families},
+        "kernels": [{"name": s.name, "args": [a.name for a in s.args], "shape": list(s.shape),
+                     "meaning": s.meaning, **({"entries": list(s.entries)} if s.entries else {})}
+                    for s in specs],
+        "inputs_hash": digest,
+        "sympy": sp.__version__,
+    }
+
+
+def render_model(dv: Derivation, digest: str) -> dict[str, str]:
+    """All files of ``generated/<model>/`` as {file name: text}."""
+    env = environment()
+    specs = kernel_specs(dv)
+    name = dv.model.name
+    man = manifest(dv, specs, digest)
+    py = [kernel_code(s, dv, numpy_code) for s in specs]
+    c = [kernel_code(s, dv, c_code) for s in specs]
+    context = {"model": dv.model, "manifest": man, "kernels": py, "c_kernels": c,
+               "manifest_json": json.dumps(man, indent=2, sort_keys=True),
+               "report": latex.report(dv)}
+    files = {}
+    for template, out in (("kernels.py.jinja", "kernels.py"), ("__init__.py.jinja", "__init__.py"),
+                          ("kernels.c.jinja", "kernels.c"), ("kernels.h.jinja", "kernels.h"),
+                          ("equations.tex.jinja", "equations.tex"),
+                          ("manifest.json.jinja", "manifest.json")):
+        if not (TEMPLATES / template).exists():
+            continue
+        body = env.get_template(template).render(**context)
+        prefix = COMMENT[Path(out).suffix]
+        files[out] = body if prefix is None else header(prefix, name, template, digest, body) + body
+    return files

@@ -1,0 +1,10 @@
+"""The one error a bad model raises: it names the model and the quantity at fault."""
+
+
+class ModelError(ValueError):
+    """A model file declares something the engine cannot derive from."""
+
+    def __init__(self, model: str, quantity: str, problem: str):
+        super().__init__(f"model '{model}': {quantity}: {problem}")
+        self.model = model
+        self.quantity = quantity

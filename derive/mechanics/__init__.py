@@ -1,0 +1,1 @@
+"""Derivation, spec -> SymPy, no file I/O."""

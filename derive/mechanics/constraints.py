@@ -1,0 +1,64 @@
+"""Velocity constraints A(q) q' = 0 and the null-space basis S(q) with q' = S(q) eta.
+
+Paper 000 eq. (4)-(7), paper 001 eq. (16), (20)-(21).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from derive.errors import ModelError
+from derive.spec import Model
+
+
+def constraint_matrix(model: Model) -> sp.Matrix:
+    """A(q), shape (k, n): the coefficients of q' in the constraints, which must be linear.
+
+    A constraint is linear in the velocities when its second derivatives in q' vanish and it has
+    no part free of q' (a_i(q) q' = 0, not a_i(q) q' + b_i(q) = 0).
+    """
+    qd = list(model.qd)
+    rows = []
+    for i, expr in enumerate(model.constraints):
+        expr = sp.sympify(expr)
+        grad = [sp.diff(expr, v) for v in qd]
+        if any(sp.simplify(sp.diff(g, v)) != 0 for g in grad for v in qd):
+            raise ModelError(model.name, f"constraint {i}",
+                             f"not linear in the velocities: {expr}")
+        rest = sp.simplify(expr - sum(g * v for g, v in zip(grad, qd, strict=True)))
+        if rest != 0:
+            raise ModelError(model.name, f"constraint {i}",
+                             f"has a velocity-free term {rest}; constraints must read A(q) q' = 0")
+        rows.append(grad)
+    return sp.Matrix(rows)
+
+
+def null_space(model: Model, A: sp.Matrix) -> sp.Matrix:
+    """S(q), shape (n, m): the model's choice if it gives one, else a computed basis of ker A."""
+    if model.null_space is not None:
+        return sp.Matrix(model.null_space)
+    basis = A.nullspace(simplify=True)
+    if len(basis) != len(model.speeds):
+        raise ModelError(model.name, "null space S",
+                         f"ker A has dimension {len(basis)} but {len(model.speeds)} speeds are "
+                         "declared")
+    return sp.Matrix.hstack(*basis).applyfunc(sp.simplify)
+
+
+def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix) -> sp.Expr:
+    """Prove A S = 0 and rank S = m symbolically; return det(S^T S) (nonzero: full rank).
+
+    Raises ModelError naming S when A S does not simplify to zero or det(S^T S) is identically
+    zero.
+    """
+    n, m = len(model.coordinates), len(model.speeds)
+    if S.shape != (n, m):
+        raise ModelError(model.name, "null space S", f"shape {S.shape}, expected {(n, m)}")
+    residual = (A * S).applyfunc(lambda e: sp.simplify(sp.trigsimp(e)))
+    if residual != sp.zeros(*residual.shape):
+        raise ModelError(model.name, "null space S",
+                         f"not in the null space of A: A S = {residual.tolist()}")
+    gram_det = sp.factor(sp.trigsimp(sp.simplify((S.T * S).det())))
+    if gram_det == 0:
+        raise ModelError(model.name, "null space S", "rank deficient: det(S^T S) = 0")
+    return gram_det

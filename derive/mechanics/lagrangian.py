@@ -1,0 +1,79 @@
+"""Unconstrained Lagrangian mechanics: M(q), V(q, q') in Christoffel form, E(q).
+
+    L = T = 1/2 q'^T M(q) q',   M(q) q'' + V(q, q') = E(q) tau - A^T(q) lambda
+(paper 000 eq. 5, paper 001 eq. 17-19). The bodies move in a horizontal plane: no potential.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from derive.errors import ModelError
+from derive.spec import Model
+
+
+def body_rows(model: Model) -> list[tuple[sp.Expr, sp.Matrix, sp.Matrix | None]]:
+    """Kinetic-energy rows: T = 1/2 sum weight ((row_x q')^2 + (row_y q')^2).
+
+    Per body (mass, vx, vy): the centre-of-mass velocity Jacobian rows expressed in the platform
+    frame at ``model.frame_angle`` (same norm as the inertial rows, smaller terms); per rotation
+    (inertia, j, None) with j the gradient of the angle.
+    """
+    tidy = lambda e: sp.trigsimp(sp.expand(e))  # noqa: E731
+    rows = []
+    for body in model.bodies:
+        px, py = (model.jacobian(sp.Matrix([c])) for c in body.position)
+        if model.frame_angle is not None:
+            c, s = sp.cos(model.frame_angle), sp.sin(model.frame_angle)
+            px, py = (c * px + s * py).applyfunc(tidy), (-s * px + c * py).applyfunc(tidy)
+        rows.append((sp.sympify(body.mass), px, py))
+        rows.extend((sp.sympify(inertia), model.jacobian(sp.Matrix([angle])), None)
+                    for inertia, angle in body.rotations)
+    return rows
+
+
+def mass_matrix(model: Model) -> sp.Matrix:
+    """M(q), shape (n, n): sum_b m_b J_b^T J_b + sum_k I_bk j_bk^T j_bk.
+
+    J_b is the Jacobian of the body's centre of mass and j_bk the gradient of a rotation angle.
+    Raises ModelError when M is singular (det M identically zero).
+    """
+    n = len(model.q)
+    M = sp.zeros(n, n)
+    for weight, row_x, row_y in body_rows(model):
+        M += weight * (row_x.T * row_x)
+        if row_y is not None:
+            M += weight * (row_y.T * row_y)
+    M = M.applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
+    if sp.simplify(M.det()) == 0:
+        raise ModelError(model.name, "mass matrix M", "singular for every state (det M = 0); "
+                         "does every coordinate carry mass or inertia?")
+    return M
+
+
+def christoffel_bias(model: Model, M: sp.Matrix) -> sp.Matrix:
+    """V(q, q'), shape (n,): V_i = sum_jk Gamma_ijk q'_j q'_k, with
+
+    Gamma_ijk = 1/2 (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i).
+    """
+    q, qd = model.q, model.qd
+    n = len(q)
+    dMdq = model.jacobian(M.reshape(n * n, 1))
+    dM = [dMdq[:, k].reshape(n, n) for k in range(n)]
+    V = sp.zeros(n, 1)
+    for i in range(n):
+        V[i] = sp.Rational(1, 2) * sum(
+            (dM[k][i, j] + dM[j][i, k] - dM[i][j, k]) * qd[j] * qd[k]
+            for j in range(n) for k in range(n))
+    return V.applyfunc(sp.expand)
+
+
+def input_matrix(model: Model) -> sp.Matrix:
+    """E(q), shape (n, m): power tau^T w(q, q') with w linear in q' gives E = (dw/dq')^T."""
+    W = sp.Matrix([sp.sympify(w) for w in model.actuated_rates]).jacobian(model.qd)
+    if W.has(*model.qd):
+        raise ModelError(model.name, "actuated rates", "not linear in the velocities")
+    if W.shape[0] != len(model.inputs):
+        raise ModelError(model.name, "actuated rates",
+                         f"{W.shape[0]} rates for {len(model.inputs)} inputs")
+    return W.T

@@ -1,0 +1,161 @@
+"""Output analysis on the linearized system x' = [S(q) eta; u] (paper 000 eq. 13, 18-24, 37-38).
+
+For an output y(q, eta; c) the Lie derivatives along f = [S eta; 0] and g = [0; I] are
+    L_f h = (dh/dq) S eta,   L_g h = dh/deta.
+The relative degree r is the first k with L_g L_f^(k-1) y != 0; then
+    y^(r) = L_f^r y + (L_g L_f^(r-1) y) u,
+and stacking the outputs gives y^(r) = drift + Phi u with the decoupling matrix Phi. For a task
+output h(q) of relative degree 2, Phi is the task Jacobian J = (dh/dq) S and drift = J' eta
+(paper 001 eq. 7, 13).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from derive.errors import ModelError
+from derive.spec import Model, OutputFamily, symbols
+
+MAX_RELATIVE_DEGREE = 3
+
+
+@dataclass(frozen=True)
+class SingularFactor:
+    """One factor of det Phi and what makes it vanish.
+
+    kind: "state" (vanishes on a set of states), "parameter" (vanishes for parameter values
+    given by ``condition``), "never" (cannot vanish for admissible parameters) or "pole"
+    (a denominator: Phi is undefined where it vanishes).
+    """
+
+    factor: sp.Expr
+    kind: str
+    condition: str
+
+
+@dataclass(frozen=True)
+class FamilyAnalysis:
+    """Everything derived for one output family."""
+
+    family: OutputFamily
+    constants: tuple[sp.Symbol, ...]
+    relative_degrees: tuple[int, ...]
+    lower_derivatives: tuple[tuple[str, sp.Expr], ...]  # (name, expr) ordered by derivative order
+    decoupling: sp.Matrix
+    drift: sp.Matrix
+    det: sp.Expr
+    factors: tuple[SingularFactor, ...]
+    special_cases: tuple[tuple[str, sp.Expr], ...]  # (label, det Phi under the substitution)
+    zero_dynamics: dict
+
+    @property
+    def q_only(self) -> bool:
+        return all(r == 2 for r in self.relative_degrees)
+
+
+def _lie_f(h: sp.Expr, model: Model, S: sp.Matrix) -> sp.Expr:
+    return (model.jacobian(sp.Matrix([h])) * S * model.eta)[0]
+
+
+def _lie_g(h: sp.Expr, model: Model) -> sp.Matrix:
+    return sp.Matrix([h]).jacobian(model.eta)
+
+
+def _simplify(e: sp.Expr) -> sp.Expr:
+    return sp.factor_terms(sp.trigsimp(sp.expand(e)))
+
+
+def check_symbols(model: Model, family: OutputFamily) -> tuple[sp.Symbol, ...]:
+    """The family's constant symbols; an output using an undeclared symbol is a ModelError."""
+    consts = symbols(family.constants)
+    allowed = (set(model.q) | set(model.eta) | set(model.p) | set(consts)
+               | {sym for sym, _ in model.abbreviations})
+    for out in family.outputs:
+        stray = sp.sympify(out.expr).free_symbols - allowed
+        if stray:
+            names = ", ".join(sorted(s.name for s in stray))
+            raise ModelError(model.name, f"output {family.name}.{out.name}",
+                             f"uses undeclared symbol(s) {names}")
+    return consts
+
+
+def classify_factors(model: Model, det: sp.Expr) -> tuple[SingularFactor, ...]:
+    """Factor det Phi and say, for each factor, what makes it vanish."""
+    positive = {prm.symbol: sp.Symbol(prm.name, positive=True)
+                for prm in model.params if prm.bound == "positive"}
+    params = set(model.p)
+    num, den = sp.fraction(sp.together(det))
+    out = []
+    for part, kind_if_state in ((num, "state"), (den, "pole")):
+        _, factors = sp.factor_list(part)
+        for f, _mult in factors:
+            if f.xreplace(positive).is_zero is False and f.xreplace(positive).is_positive:
+                out.append(SingularFactor(f, "never", "cannot vanish for positive parameters"))
+            elif f.free_symbols <= params:
+                sols = [f"{s} = {sp.sstr(v)}" for s in sorted(f.free_symbols, key=sp.default_sort_key)
+                        for v in sp.solve(f, s)]
+                kind = "parameter" if kind_if_state == "state" else "pole"
+                out.append(SingularFactor(f, kind, " or ".join(sols) or f"{f} = 0"))
+            else:
+                out.append(SingularFactor(f, kind_if_state, f"{sp.sstr(f)} = 0"))
+    return tuple(out)
+
+
+def zero_dynamics(model: Model, lower: list[tuple[str, sp.Expr]], S: sp.Matrix) -> dict:
+    """Zero dynamics (paper 000 eq. 37-38): hold every output derivative below r at zero.
+
+    The conditions linear in eta fix eta* on the zero-output manifold; the internal dynamics
+    are q' = S eta*. Returns dimension, eta* and q' on the manifold.
+    """
+    n, m = len(model.q), len(model.speeds)
+    eqs = [e for _, e in lower if e.has(*model.eta)]
+    dim = n + m - len(lower)
+    sol = sp.solve(eqs, list(model.eta), dict=True) if eqs else []
+    if len(sol) != 1 or len(sol[0]) != m:
+        return {"dimension": dim, "eta": None, "qdot": None,
+                "form": "eta not fixed by the outputs on the zero-output manifold"}
+    eta_star = sp.Matrix([sp.simplify(sol[0][e]) for e in model.eta])
+    qdot = (S * eta_star).applyfunc(sp.simplify)
+    static = qdot == sp.zeros(n, 1)
+    form = ("q' = 0: every point of the zero-output manifold is an equilibrium; the zero "
+            "dynamics are Lagrange stable but not asymptotically stable" if static
+            else "q' = S(q) eta* on the zero-output manifold")
+    return {"dimension": dim, "eta": eta_star, "qdot": qdot, "form": form}
+
+
+def analyse_family(model: Model, family: OutputFamily, S: sp.Matrix) -> FamilyAnalysis:
+    """Relative degrees, Phi, drift, det Phi factored, special cases and zero dynamics."""
+    consts = check_symbols(model, family)
+    rows, drift, degrees = [], [], []
+    derivs: list[list[tuple[str, sp.Expr]]] = []
+    for out in family.outputs:
+        h, chain = sp.sympify(out.expr), []
+        for k in range(MAX_RELATIVE_DEGREE):
+            chain.append((out.name + "_dot" * k, h))
+            gain = _lie_g(h, model).applyfunc(_simplify)
+            if gain != sp.zeros(*gain.shape):
+                rows.append(gain)
+                # Left unsimplified: trigsimp of this term costs minutes and CSE does better.
+                drift.append(_lie_f(h, model, S))
+                degrees.append(k + 1)
+                break
+            h = _simplify(_lie_f(h, model, S))
+        else:
+            raise ModelError(model.name, f"output {family.name}.{out.name}",
+                             f"relative degree above {MAX_RELATIVE_DEGREE}: u never reaches it")
+        derivs.append(chain)
+    lower = [entry for k in range(MAX_RELATIVE_DEGREE) for chain in derivs
+             if k < len(chain) for entry in [chain[k]]]
+    Phi = sp.Matrix.vstack(*rows)
+    if Phi.shape[0] != Phi.shape[1]:
+        raise ModelError(model.name, f"output family {family.name}",
+                         f"{Phi.shape[0]} outputs for {Phi.shape[1]} inputs: Phi is not square")
+    det = sp.factor(_simplify(Phi.det()))
+    special = tuple((label, sp.simplify(det.subs({sp.Symbol(k, real=True): v
+                                                  for k, v in subs.items()})))
+                    for label, subs in family.special_cases)
+    return FamilyAnalysis(family, consts, tuple(degrees), tuple(lower), Phi,
+                          sp.Matrix(drift), det, classify_factors(model, det), special,
+                          zero_dynamics(model, lower, S))

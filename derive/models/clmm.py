@@ -1,0 +1,122 @@
+"""Car-like (tricycle) mobile manipulator (CLMM) of paper 001, section 2.2.
+
+Coordinates, as for the DDMM (paper 001 eq. 16):
+    q[0] x_F   arm mount point F = front (drive and steering) wheel, x [m]
+    q[1] y_F   arm mount point F, y [m]
+    q[2] phi   platform heading [rad]
+    q[3] th1   joint 1, upper arm relative to the platform axis [rad]
+    q[4] th2   joint 2, forearm relative to the upper arm [rad]
+The rear axle centre G lies a distance l behind F on the symmetry axis.
+
+Front wheel (eq. 9): F' = omega r (cos(phi + gamma), sin(phi + gamma)), phi' = (omega r / l)
+sin(gamma), with gamma the steering angle and omega the wheel rate. In (omega, gamma') the map
+of eq. (10) has a zero gamma' column: the platform cannot turn while standing. Eq. (11) changes
+the inputs to the platform-frame velocity of F,
+    u1 = omega r cos(gamma),  u2 = omega r sin(gamma),  [x_F', y_F'] = R(phi) [u1, u2],
+so that phi' = u2 / l and the Jacobian J_c of eq. (13) is invertible away from the arm's
+singularities. The runtime recovers omega r = hypot(u1, u2) and gamma = atan2(u2, u1) (the
+steering angle is undefined at omega = 0: the zero column of eq. 10).
+Speeds w = [u1, u2, th1_dot, th2_dot]; the actuated rates are u1, u2 written in q' (so the
+first two inputs are the forces at F along and across the platform axis) and the joint rates.
+
+Constraint (eq. 8): x_F' sin phi - y_F' cos phi + l phi' = 0 (no side slip of the rear axle).
+
+Bodies (eq. 17 as for the DDMM, wheels massless): platform (m0, J0) with its centre of mass d0
+ahead of G, upper arm (m1, J1) and forearm (m2, J2) with centres lc1, lc2 along the links.
+
+Outputs: the task x = [x_F, y_F, x_E, y_E] (eq. 13), whose decoupling matrix is J_c and
+det J_c (eq. 15) vanishes when the arm is stretched or folded.
+
+Geometry reading: the arm and platform are those of the DDMM (derive/models/ddmm.py): l1 =
+0.30 m, l2 = 0.35 m, lc1 = 0.15 m, lc2 = 0.175 m from the uniform-rod inertias of Table 1;
+Fig. 2 shows no legible distance from F to the rear axle, so l = 0.30 m as on the DDMM (the
+same 0.5 m x 0.3 m plate, centre d0 = 0.12 m ahead of G); front wheel radius r = 0.10 m.
+"""
+
+import sympy as sp
+
+from derive.spec import Body, Model, Output, OutputFamily, Param, Var, rate
+
+x_F, y_F, phi, th1, th2 = sp.symbols("x_F y_F phi th1 th2", real=True)
+m0, J0, m1, J1, m2, J2 = sp.symbols("m0 J0 m1 J1 m2 J2", real=True)
+l1, l2, lc1, lc2, l, r, d0 = sp.symbols("l1 l2 lc1 lc2 l r d0", real=True)  # noqa: E741
+xFd, yFd, phid, th1d, th2d = (rate(s) for s in (x_F, y_F, phi, th1, th2))
+
+a1 = phi + th1
+a12 = phi + th1 + th2
+c, s = sp.cos(phi), sp.sin(phi)
+
+x_E = x_F + l1 * sp.cos(a1) + l2 * sp.cos(a12)
+y_E = y_F + l1 * sp.sin(a1) + l2 * sp.sin(a12)
+
+MODEL = Model(
+    name="clmm",
+    title="Car-like (tricycle) mobile manipulator (CLMM), paper 001",
+    source="paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15)",
+    coordinates=(
+        Var("x_F", "m", "arm mount point F (front wheel), x"),
+        Var("y_F", "m", "arm mount point F (front wheel), y"),
+        Var("phi", "rad", "platform heading"),
+        Var("th1", "rad", "joint 1 (upper arm relative to the platform axis)"),
+        Var("th2", "rad", "joint 2 (forearm relative to the upper arm)"),
+    ),
+    speeds=(
+        Var("u1", "m/s", "velocity of F along the platform axis, omega r cos(gamma) (eq. 11)"),
+        Var("u2", "m/s", "velocity of F across the platform axis, omega r sin(gamma) (eq. 11)"),
+        Var("th1_dot", "rad/s", "joint 1 rate"),
+        Var("th2_dot", "rad/s", "joint 2 rate"),
+    ),
+    inputs=(
+        Var("f_1", "N", "force at F along the platform axis"),
+        Var("f_2", "N", "force at F across the platform axis"),
+        Var("tau_1", "N m", "joint 1 torque"),
+        Var("tau_2", "N m", "joint 2 torque"),
+    ),
+    params=(
+        Param("m0", 50.0, "kg", "platform mass (Table 1)"),
+        Param("J0", 1.417, "kg m^2", "platform yaw inertia about its centre of mass (Table 1)"),
+        Param("m1", 4.0, "kg", "upper arm mass (Table 1)"),
+        Param("J1", 0.030, "kg m^2", "upper arm inertia about its centre of mass (Table 1)"),
+        Param("m2", 3.5, "kg", "forearm mass (Table 1)"),
+        Param("J2", 0.036, "kg m^2", "forearm inertia about its centre of mass (Table 1)"),
+        Param("l1", 0.30, "m", "upper arm length (J1 = m1 l1^2 / 12)"),
+        Param("l2", 0.35, "m", "forearm length (J2 = m2 l2^2 / 12)"),
+        Param("lc1", 0.15, "m", "joint 1 to the upper arm's centre of mass (midpoint)"),
+        Param("lc2", 0.175, "m", "joint 2 to the forearm's centre of mass (midpoint)"),
+        Param("l", 0.30, "m", "front wheel F to the rear axle centre G (read as on the DDMM)"),
+        Param("r", 0.10, "m", "front wheel radius: omega = hypot(u1, u2) / r (runtime)"),
+        Param("d0", 0.12, "m", "platform centre of mass ahead of the rear axle", bound="any"),
+    ),
+    bodies=(
+        Body("platform", m0, (x_F - (l - d0) * c, y_F - (l - d0) * s), ((J0, phi),)),
+        Body("upper arm", m1, (x_F + lc1 * sp.cos(a1), y_F + lc1 * sp.sin(a1)), ((J1, a1),)),
+        Body("forearm", m2,
+             (x_F + l1 * sp.cos(a1) + lc2 * sp.cos(a12), y_F + l1 * sp.sin(a1) + lc2 * sp.sin(a12)),
+             ((J2, a12),)),
+    ),
+    constraints=(xFd * s - yFd * c + l * phid,),  # eq. (8)
+    # Platform-frame velocity of F (eq. 11) and the joint rates.
+    actuated_rates=(xFd * c + yFd * s, -xFd * s + yFd * c, th1d, th2d),
+    null_space=sp.Matrix([  # q' = S w: eq. (11) with phi' = u2 / l (eq. 9c)
+        [c, -s, 0, 0],
+        [s, c, 0, 0],
+        [0, 1 / l, 0, 0],
+        [0, 0, 1, 0],
+        [0, 0, 0, 1],
+    ]),
+    frame_angle=phi,
+    outputs=(
+        OutputFamily("task", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]",
+                     (Output("x_F", x_F, "mount point F, x", "eq. (13)"),
+                      Output("y_F", y_F, "mount point F, y", "eq. (13)"),
+                      Output("x_E", x_E, "end effector E, x", "eq. (12)-(13)"),
+                      Output("y_E", y_E, "end effector E, y", "eq. (12)-(13)")),
+                     paper="eq. (13), (15)"),
+    ),
+    conventions="Speeds w = [u1, u2, th1', th2'] are eq. (11)'s platform-frame velocity of F; "
+                "omega r = hypot(u1, u2), gamma = atan2(u2, u1).",
+    configurations={
+        "initial": (0.5, 0.5, 2.0943951023931953, -0.5235987755982988, -0.3490658503988659),
+        "stretched": (0.0, 0.0, 0.0, 0.0, 0.0),
+    },
+)

@@ -1,0 +1,138 @@
+"""Differential-drive mobile manipulator (DDMM) of paper 001, section 2.1 and 4.
+
+Coordinates (paper 001 eq. 16), wheels ordered [left, right], b is the FULL wheel track:
+    q[0] x_F   arm mount point F, x [m]
+    q[1] y_F   arm mount point F, y [m]
+    q[2] phi   platform heading [rad]
+    q[3] th1   joint 1, upper arm relative to the platform axis [rad]
+    q[4] th2   joint 2, forearm relative to the upper arm [rad]
+Speeds v = [theta_l_dot, theta_r_dot, th1_dot, th2_dot] (eq. 21), inputs tau = [tau_l, tau_r,
+tau_1, tau_2] (eq. 19). F lies a distance l ahead of the axle centre G on the symmetry axis.
+
+Platform kinematics (eq. 3): phi' = (r/b)(theta_r' - theta_l'), G moves along the axis with
+speed (r/2)(theta_l' + theta_r'), so F' = (r/2)(theta_l' + theta_r') u + l phi' n (u, n the
+axis and its normal). The wheel rates are the actuated rates: written in q' they are
+theta_{r,l}' = (x_F' cos phi + y_F' sin phi)/r +- b phi' / (2 r), which gives E = S^T E = I.
+
+Constraint (eq. 2, 16): x_F' sin phi - y_F' cos phi + l phi' = 0 (no side slip at G).
+
+Bodies (eq. 17; wheels and casters massless as in the paper): the platform (m0, J0) with its
+centre of mass d0 ahead of G; link 1 (m1, J1) and link 2 (m2, J2), their centres of mass lc1,
+lc2 along the links from their joints. Body velocities are taken in the platform frame.
+
+Outputs: the task x = [x_F, y_F, x_E, y_E] (eq. 7), with the operational-space terms of
+eq. (24); the engine's Phi is J = dh/dq S, eq. (7), and det J (eq. 14) with its singular set
+(arm stretched or folded, and l = 0, the special case of eq. 4).
+
+Geometry reading (the figure labels of Fig. 1 are illegible; paper notes in
+shared/papers/README.md): J1 = 0.030 = m1 l1^2/12 and J2 = 0.036 = m2 l2^2/12 pin the links
+as uniform rods l1 = 0.30 m, l2 = 0.35 m (0.3513), centres at the midpoints lc1 = 0.15 m (also
+a legible label), lc2 = 0.175 m. The platform column of Fig. 1 reads 0.30 m next to b = 0.30 m
+and r = 0.10 m: that is l (axle to F). J0 = 1.417 = m0 (0.5^2 + 0.3^2)/12 is a uniform
+0.5 m x 0.3 m plate; the remaining legible 0.12 m is read as its centre d0 ahead of the axle
+(so the plate spans -0.13 m .. 0.37 m along the axis and F at 0.30 m lies on it). Reach:
+|l1 - l2| = 0.05 m <= |E - F| <= l1 + l2 = 0.65 m; the paper's initial posture puts E at
+0.640 m from F and its final E - F = (-0.1, 0.1) m at 0.141 m (tests/manipulators).
+"""
+
+import sympy as sp
+
+from derive.spec import Body, Model, Output, OutputFamily, Param, Var, rate
+
+x_F, y_F, phi, th1, th2 = sp.symbols("x_F y_F phi th1 th2", real=True)
+m0, J0, m1, J1, m2, J2 = sp.symbols("m0 J0 m1 J1 m2 J2", real=True)
+l1, l2, lc1, lc2, l, b, r, d0 = sp.symbols("l1 l2 lc1 lc2 l b r d0", real=True)  # noqa: E741
+xFd, yFd, phid, th1d, th2d = (rate(s) for s in (x_F, y_F, phi, th1, th2))
+
+a1 = phi + th1  # absolute angle of the upper arm
+a12 = phi + th1 + th2  # absolute angle of the forearm
+u = (sp.cos(phi), sp.sin(phi))  # platform axis
+
+# End effector E (eq. 5-6 integrated): F plus the planar 2R arm rotated by phi.
+x_E = x_F + l1 * sp.cos(a1) + l2 * sp.cos(a12)
+y_E = y_F + l1 * sp.sin(a1) + l2 * sp.sin(a12)
+
+# Wheel rates written in q' (inverse of eq. 3): forward speed of G and the turning rate.
+forward = (xFd * sp.cos(phi) + yFd * sp.sin(phi)) / r
+theta_l_rate = forward - b * phid / (2 * r)
+theta_r_rate = forward + b * phid / (2 * r)
+
+TASK = (
+    Output("x_F", x_F, "mount point F, x", "eq. (7)"),
+    Output("y_F", y_F, "mount point F, y", "eq. (7)"),
+    Output("x_E", x_E, "end effector E, x", "eq. (5)-(7)"),
+    Output("y_E", y_E, "end effector E, y", "eq. (5)-(7)"),
+)
+
+MODEL = Model(
+    name="ddmm",
+    title="Differential-drive mobile manipulator (DDMM), paper 001",
+    source="paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27)",
+    coordinates=(
+        Var("x_F", "m", "arm mount point F, x"),
+        Var("y_F", "m", "arm mount point F, y"),
+        Var("phi", "rad", "platform heading"),
+        Var("th1", "rad", "joint 1 (upper arm relative to the platform axis)"),
+        Var("th2", "rad", "joint 2 (forearm relative to the upper arm)"),
+    ),
+    speeds=(
+        Var("theta_l_dot", "rad/s", "left wheel rate"),
+        Var("theta_r_dot", "rad/s", "right wheel rate"),
+        Var("th1_dot", "rad/s", "joint 1 rate"),
+        Var("th2_dot", "rad/s", "joint 2 rate"),
+    ),
+    inputs=(
+        Var("tau_l", "N m", "left wheel torque"),
+        Var("tau_r", "N m", "right wheel torque"),
+        Var("tau_1", "N m", "joint 1 torque"),
+        Var("tau_2", "N m", "joint 2 torque"),
+    ),
+    params=(
+        Param("m0", 50.0, "kg", "platform mass (Table 1)"),
+        Param("J0", 1.417, "kg m^2", "platform yaw inertia about its centre of mass (Table 1)"),
+        Param("m1", 4.0, "kg", "upper arm mass (Table 1)"),
+        Param("J1", 0.030, "kg m^2", "upper arm inertia about its centre of mass (Table 1)"),
+        Param("m2", 3.5, "kg", "forearm mass (Table 1)"),
+        Param("J2", 0.036, "kg m^2", "forearm inertia about its centre of mass (Table 1)"),
+        Param("l1", 0.30, "m", "upper arm length (J1 = m1 l1^2 / 12)"),
+        Param("l2", 0.35, "m", "forearm length (J2 = m2 l2^2 / 12)"),
+        Param("lc1", 0.15, "m", "joint 1 to the upper arm's centre of mass (midpoint)"),
+        Param("lc2", 0.175, "m", "joint 2 to the forearm's centre of mass (midpoint)"),
+        Param("l", 0.30, "m", "wheel axle centre G to the mount point F (Fig. 1)", bound="any"),
+        Param("b", 0.30, "m", "FULL wheel track (Fig. 1; paper 001 convention)"),
+        Param("r", 0.10, "m", "wheel radius (Fig. 1)"),
+        Param("d0", 0.12, "m", "platform centre of mass ahead of the axle (read, Fig. 1)",
+              bound="any"),
+    ),
+    bodies=(
+        Body("platform", m0, (x_F - (l - d0) * u[0], y_F - (l - d0) * u[1]), ((J0, phi),)),
+        Body("upper arm", m1, (x_F + lc1 * sp.cos(a1), y_F + lc1 * sp.sin(a1)), ((J1, a1),)),
+        Body("forearm", m2,
+             (x_F + l1 * sp.cos(a1) + lc2 * sp.cos(a12), y_F + l1 * sp.sin(a1) + lc2 * sp.sin(a12)),
+             ((J2, a12),)),
+    ),
+    constraints=(xFd * sp.sin(phi) - yFd * sp.cos(phi) + l * phid,),  # eq. (2), (16)
+    actuated_rates=(theta_l_rate, theta_r_rate, th1d, th2d),
+    null_space=sp.Matrix([  # eq. (21)
+        [r / 2 * sp.cos(phi) + l * r / b * sp.sin(phi),
+         r / 2 * sp.cos(phi) - l * r / b * sp.sin(phi), 0, 0],
+        [r / 2 * sp.sin(phi) - l * r / b * sp.cos(phi),
+         r / 2 * sp.sin(phi) + l * r / b * sp.cos(phi), 0, 0],
+        [-r / b, r / b, 0, 0],
+        [0, 0, 1, 0],
+        [0, 0, 0, 1],
+    ]),
+    frame_angle=phi,
+    outputs=(
+        OutputFamily("task", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]",
+                     TASK, paper="eq. (7), (14), (24)-(27)", operational_space=True,
+                     special_cases=(("l = 0 (eq. 4)", {"l": 0.0}),)),
+    ),
+    conventions="Wheels ordered [left, right]; b is the FULL wheel track, "
+                "phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3).",
+    configurations={
+        # Section 6.1 initial posture (x_F, y_F, phi, th1, th2) = (0.5 m, 0.5 m, 120, -30, -20 deg).
+        "initial": (0.5, 0.5, 2.0943951023931953, -0.5235987755982988, -0.3490658503988659),
+        "stretched": (0.0, 0.0, 0.0, 0.0, 0.0),
+    },
+)

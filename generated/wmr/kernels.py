@@ -1,0 +1,1821 @@
+# GENERATED FILE - DO NOT EDIT. Regenerate with `make derive`.
+# model:    derive/models/wmr.py
+# template: kernels.py.jinja
+# tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
+# inputs:   sha256:a9e7907f0062c685f4c21c313b1e17d634453ee62487c0b3f2c43213daaccfb2
+# content:  sha256:0ed9b81155bc77c28574c9ff1427c974d1e6adbc84c541eb3d1d222408f24511
+"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
+
+Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
+Wheels ordered [right, left]; b is half the wheel track, c = r/(2b).
+Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
+The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
+"""
+# ruff: noqa: E501, F841
+
+import numpy as np
+
+MODEL = "wmr"
+PARAMS = ("m_c", "m_w", "I_c", "I_w", "I_m", "d", "b", "r", "L", )
+DEFAULTS = np.array([9.6, 0.5, 0.08, 0.0016, 0.0008, 0.05, 0.3, 0.08, 0.2, ])
+COORDINATES = ("x0", "y0", "theta_r", "theta_l", )
+SPEEDS = ("theta_r_dot", "theta_l_dot", )
+INPUTS = ("tau_r", "tau_l", )
+FAMILIES = {
+    "lookahead": {"outputs": ["xL", "yL"], "constants": [], "output_entries": ["xL", "yL", "xL_dot", "yL_dot"]},
+    "circle": {"outputs": ["y1", "y2"], "constants": ["xf", "yf", "R"], "output_entries": ["y1", "y2", "y1_dot"]},
+    "line": {"outputs": ["y1", "y2"], "constants": ["A", "B", "C"], "output_entries": ["y1", "y2", "y1_dot"]},
+    "circle_modified": {"outputs": ["y1", "y2"], "constants": ["xf", "yf", "R", "a1", "a2"], "output_entries": ["y1", "y2", "y1_dot"]},
+    "line_modified": {"outputs": ["y1", "y2"], "constants": ["A", "B", "C", "a1", "a2"], "output_entries": ["y1", "y2", "y1_dot"]},
+}
+KERNELS = {
+    "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)"},
+    "bias": {"args": ["q", "qd", "p"], "shape": [4], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)"},
+    "input_matrix": {"args": ["q", "p"], "shape": [4, 2], "meaning": "input matrix E(q)"},
+    "constraint_matrix": {"args": ["q", "p"], "shape": [2, 4], "meaning": "constraint matrix A(q)"},
+    "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027"},
+    "null_space": {"args": ["q", "p"], "shape": [4, 2], "meaning": "null-space basis S(q), q\u0027 = S eta"},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S"},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V"},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta"},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]"},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)"},
+    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "look-ahead point (xL, yL): outputs and derivatives below r"},
+    "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)"},
+    "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)"},
+    "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)"},
+    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)"},
+    "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r"},
+    "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)"},
+    "circle_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle)"},
+    "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)"},
+    "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)"},
+    "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r"},
+    "line_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line)"},
+    "line_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line)"},
+    "line_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line)"},
+    "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)"},
+    "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r"},
+    "circle_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle_modified)"},
+    "circle_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle_modified)"},
+    "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)"},
+    "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)"},
+    "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r"},
+    "line_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line_modified)"},
+    "line_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line_modified)"},
+    "line_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line_modified)"},
+    "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)"},
+}
+
+
+def mass_matrix(q, p):
+    """Mass matrix M(q).
+
+    Returns shape (..., 4, 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    m_c = p[..., 0]
+    m_w = p[..., 1]
+    I_c = p[..., 2]
+    I_w = p[..., 3]
+    I_m = p[..., 4]
+    d = p[..., 5]
+    b = p[..., 6]
+    r = p[..., 7]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (13)
+    _tmp0 = m_c + 2*m_w
+    _tmp1 = (1/2)*d*m_c*r/b
+    _tmp2 = _tmp1*np.sin(phi)
+    _tmp3 = -_tmp2
+    _tmp4 = _tmp1*np.cos(phi)
+    _tmp5 = -_tmp4
+    _tmp6 = r**2
+    _tmp7 = (1/2)*_tmp6
+    _tmp8 = 1/b**2
+    _tmp9 = (1/4)*_tmp6*_tmp8
+    _tmp10 = I_c*_tmp9 + I_m*_tmp7*_tmp8 + _tmp7*m_w + _tmp9*d**2*m_c
+    _tmp11 = I_w + _tmp10
+    _tmp12 = -_tmp10
+    # Outputs
+    out = np.zeros(_b + (4, 4))
+    out[..., 0, 0] = _tmp0
+    out[..., 0, 2] = _tmp3
+    out[..., 0, 3] = _tmp2
+    out[..., 1, 1] = _tmp0
+    out[..., 1, 2] = _tmp4
+    out[..., 1, 3] = _tmp5
+    out[..., 2, 0] = _tmp3
+    out[..., 2, 1] = _tmp4
+    out[..., 2, 2] = _tmp11
+    out[..., 2, 3] = _tmp12
+    out[..., 3, 0] = _tmp2
+    out[..., 3, 1] = _tmp5
+    out[..., 3, 2] = _tmp12
+    out[..., 3, 3] = _tmp11
+    # Total ops: 30
+    return out
+
+
+def bias(q, qd, p):
+    """Velocity terms V(q, q') (Christoffel form).
+
+    Returns shape (..., 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    qd = np.asarray(qd, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], qd.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = qd[..., 2]
+    theta_l_dot = qd[..., 3]
+    m_c = p[..., 0]
+    d = p[..., 5]
+    b = p[..., 6]
+    r = p[..., 7]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (9)
+    _tmp0 = np.cos(phi)
+    _tmp1 = 1/b**2
+    _tmp2 = r**2
+    _tmp3 = theta_l_dot**2
+    _tmp4 = (1/4)*_tmp1*_tmp2*d*m_c
+    _tmp5 = _tmp0*_tmp4
+    _tmp6 = theta_r_dot**2
+    _tmp7 = np.sin(phi)
+    _tmp8 = _tmp4*_tmp7
+    # Outputs
+    out = np.zeros(_b + (4,))
+    out[..., 0] = (1/2)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6
+    out[..., 1] = (1/2)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8
+    # Total ops: 35
+    return out
+
+
+def input_matrix(q, p):
+    """Input matrix E(q).
+
+    Returns shape (..., 4, 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], p.shape[:-1], )
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_b + (4, 2))
+    out[..., 2, 0] = 1
+    out[..., 3, 1] = 1
+    # Total ops: 0
+    return out
+
+
+def constraint_matrix(q, p):
+    """Constraint matrix A(q).
+
+    Returns shape (..., 2, 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    b = p[..., 6]
+    r = p[..., 7]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (3)
+    _tmp0 = -np.sin(phi)
+    _tmp1 = np.cos(phi)
+    _tmp2 = (1/2)*r
+    # Outputs
+    out = np.zeros(_b + (2, 4))
+    out[..., 0, 0] = _tmp0
+    out[..., 0, 1] = _tmp1
+    out[..., 1, 0] = -_tmp1
+    out[..., 1, 1] = _tmp0
+    out[..., 1, 2] = _tmp2
+    out[..., 1, 3] = _tmp2
+    # Total ops: 5
+    return out
+
+
+def constraint_residual(q, qd, p):
+    """Constraint residual A(q) q'.
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    qd = np.asarray(qd, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], qd.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    x0_dot = qd[..., 0]
+    y0_dot = qd[..., 1]
+    theta_r_dot = qd[..., 2]
+    theta_l_dot = qd[..., 3]
+    b = p[..., 6]
+    r = p[..., 7]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (3)
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
+    _tmp2 = (1/2)*r
+    # Outputs
+    out = np.zeros(_b + (2,))
+    out[..., 0] = -_tmp0*x0_dot + _tmp1*y0_dot
+    out[..., 1] = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot
+    # Total ops: 13
+    return out
+
+
+def null_space(q, p):
+    """Null-space basis S(q), q' = S eta.
+
+    Returns shape (..., 4, 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    b = p[..., 6]
+    r = p[..., 7]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (3)
+    _tmp0 = (1/2)*r
+    _tmp1 = _tmp0*np.cos(phi)
+    _tmp2 = _tmp0*np.sin(phi)
+    # Outputs
+    out = np.zeros(_b + (4, 2))
+    out[..., 0, 0] = _tmp1
+    out[..., 0, 1] = _tmp1
+    out[..., 1, 0] = _tmp2
+    out[..., 1, 1] = _tmp2
+    out[..., 2, 0] = 1
+    out[..., 3, 1] = 1
+    # Total ops: 5
+    return out
+
+
+def reduced_mass_matrix(q, p):
+    """Reduced mass matrix S^T M S.
+
+    Returns shape (..., 2, 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], p.shape[:-1], )
+    m_c = p[..., 0]
+    m_w = p[..., 1]
+    I_c = p[..., 2]
+    I_w = p[..., 3]
+    I_m = p[..., 4]
+    d = p[..., 5]
+    b = p[..., 6]
+    r = p[..., 7]
+    # Intermediate terms (7)
+    _tmp0 = r**2
+    _tmp1 = (1/4)*_tmp0
+    _tmp2 = _tmp1*m_c
+    _tmp3 = 1/b**2
+    _tmp4 = I_c*_tmp1*_tmp3 + (1/2)*I_m*_tmp0*_tmp3 + _tmp2*_tmp3*d**2
+    _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4
+    _tmp6 = (1/4)*_tmp0*m_c - _tmp4
+    # Outputs
+    out = np.zeros(_b + (2, 2))
+    out[..., 0, 0] = _tmp5
+    out[..., 0, 1] = _tmp6
+    out[..., 1, 0] = _tmp6
+    out[..., 1, 1] = _tmp5
+    # Total ops: 22
+    return out
+
+
+def reduced_bias(q, eta, p):
+    """Reduced velocity terms S^T M S' eta + S^T V.
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], p.shape[:-1], )
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    m_c = p[..., 0]
+    d = p[..., 5]
+    b = p[..., 6]
+    r = p[..., 7]
+    # Intermediate terms (3)
+    _tmp0 = 1/b**2
+    _tmp1 = r**3
+    _tmp2 = (1/4)*_tmp0*_tmp1*d*m_c
+    # Outputs
+    out = np.zeros(_b + (2,))
+    out[..., 0] = (1/4)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*theta_l_dot**2
+    out[..., 1] = _tmp2*theta_l_dot*theta_r_dot - _tmp2*theta_r_dot**2
+    # Total ops: 21
+    return out
+
+
+def kinetic_energy(q, eta, p):
+    """Kinetic energy 1/2 eta^T S^T M S eta.
+
+    Returns shape (...).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], p.shape[:-1], )
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    m_c = p[..., 0]
+    m_w = p[..., 1]
+    I_c = p[..., 2]
+    I_w = p[..., 3]
+    I_m = p[..., 4]
+    d = p[..., 5]
+    b = p[..., 6]
+    r = p[..., 7]
+    # Intermediate terms (19)
+    _tmp0 = theta_l_dot**2
+    _tmp1 = (1/2)*I_w
+    _tmp2 = theta_r_dot**2
+    _tmp3 = r**2
+    _tmp4 = _tmp3*theta_l_dot*theta_r_dot
+    _tmp5 = (1/4)*_tmp4
+    _tmp6 = _tmp5*m_c
+    _tmp7 = _tmp0*_tmp3
+    _tmp8 = (1/8)*m_c
+    _tmp9 = _tmp7*_tmp8
+    _tmp10 = _tmp2*_tmp3
+    _tmp11 = _tmp10*_tmp8
+    _tmp12 = (1/2)*m_w
+    _tmp13 = 1/b**2
+    _tmp14 = _tmp13*_tmp7
+    _tmp15 = (1/8)*I_c
+    _tmp16 = _tmp10*_tmp13
+    _tmp17 = (1/4)*I_m
+    _tmp18 = _tmp13*d**2
+    # Outputs
+    out = np.zeros(_b + (1,))
+    out[..., 0] = -I_c*_tmp13*_tmp5 - 1/2*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9
+    # Total ops: 53
+    return out[..., 0]
+
+
+def forward_dynamics(q, eta, tau, p):
+    """[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
+
+    Returns shape (..., 6).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    tau = np.asarray(tau, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], tau.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    m_c = p[..., 0]
+    m_w = p[..., 1]
+    I_c = p[..., 2]
+    I_w = p[..., 3]
+    I_m = p[..., 4]
+    d = p[..., 5]
+    b = p[..., 6]
+    r = p[..., 7]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (12)
+    _tmp0 = (1/2)*r
+    _tmp1 = _tmp0*np.cos(phi)
+    _tmp2 = _tmp0*np.sin(phi)
+    _tmp3 = r**2
+    _tmp4 = (1/4)*_tmp3
+    _tmp5 = _tmp4*m_c
+    _tmp6 = 1/b**2
+    _tmp7 = I_c*_tmp4*_tmp6 + (1/2)*I_m*_tmp3*_tmp6 + _tmp5*_tmp6*d**2
+    _tmp8 = I_w + _tmp3*m_w + _tmp5 + _tmp7
+    _tmp9 = (1/4)*_tmp3*m_c - _tmp7
+    _tmp10 = r**3
+    _tmp11 = (1/4)*_tmp10*_tmp6*d*m_c
+    # Outputs
+    qdot = np.zeros(_b + (4,))
+    qdot[..., 0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot
+    qdot[..., 1] = _tmp2*theta_l_dot + _tmp2*theta_r_dot
+    qdot[..., 2] = theta_r_dot
+    qdot[..., 3] = theta_l_dot
+    Mr = np.zeros(_b + (2, 2))
+    Mr[..., 0, 0] = _tmp8
+    Mr[..., 0, 1] = _tmp9
+    Mr[..., 1, 0] = _tmp9
+    Mr[..., 1, 1] = _tmp8
+    Vr = np.zeros(_b + (2,))
+    Vr[..., 0] = (1/4)*_tmp10*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp11*theta_l_dot**2
+    Vr[..., 1] = _tmp11*theta_l_dot*theta_r_dot - _tmp11*theta_r_dot**2
+    rhs = tau - Vr
+    etad = np.linalg.solve(Mr, np.broadcast_to(rhs, Mr.shape[:-1])[..., None])[..., 0]
+    out = np.concatenate([qdot, etad], axis=-1)
+    # Total ops: 52
+    return out
+
+
+def linearizing_torque(q, eta, u, p):
+    """Tau = S^T M S u + V' (paper 000 eq. 12).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    u = np.asarray(u, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], u.shape[:-1], p.shape[:-1], )
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    m_c = p[..., 0]
+    m_w = p[..., 1]
+    I_c = p[..., 2]
+    I_w = p[..., 3]
+    I_m = p[..., 4]
+    d = p[..., 5]
+    b = p[..., 6]
+    r = p[..., 7]
+    # Intermediate terms (9)
+    _tmp0 = r**2
+    _tmp1 = (1/4)*_tmp0
+    _tmp2 = _tmp1*m_c
+    _tmp3 = 1/b**2
+    _tmp4 = I_c*_tmp1*_tmp3 + (1/2)*I_m*_tmp0*_tmp3 + _tmp2*_tmp3*d**2
+    _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4
+    _tmp6 = (1/4)*_tmp0*m_c - _tmp4
+    _tmp7 = r**3
+    _tmp8 = (1/4)*_tmp3*_tmp7*d*m_c
+    # Outputs
+    Mr = np.zeros(_b + (2, 2))
+    Mr[..., 0, 0] = _tmp5
+    Mr[..., 0, 1] = _tmp6
+    Mr[..., 1, 0] = _tmp6
+    Mr[..., 1, 1] = _tmp5
+    Vr = np.zeros(_b + (2,))
+    Vr[..., 0] = (1/4)*_tmp3*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp8*theta_l_dot**2
+    Vr[..., 1] = _tmp8*theta_l_dot*theta_r_dot - _tmp8*theta_r_dot**2
+    Mu = np.matmul(Mr, u[..., None])[..., 0]
+    out = Mu + Vr
+    # Total ops: 41
+    return out
+
+
+def lookahead_output(q, eta, p):
+    """Look-ahead point (xL, yL): outputs and derivatives below r.
+
+    Returns shape (..., 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (8)
+    _tmp0 = np.cos(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = np.sin(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = 1/b
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = (1/2)*r
+    _tmp7 = _tmp1*_tmp4
+    # Outputs
+    out = np.zeros(_b + (4,))
+    out[..., 0] = _tmp1 + x0
+    out[..., 1] = _tmp3 + y0
+    out[..., 2] = _tmp6*(_tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot)
+    out[..., 3] = _tmp6*(_tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp7*theta_l_dot + _tmp7*theta_r_dot)
+    # Total ops: 26
+    return out
+
+
+def lookahead_decoupling(q, eta, p):
+    """Decoupling matrix Phi (lookahead).
+
+    Returns shape (..., 2, 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (6)
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    _tmp2 = L/b
+    _tmp3 = _tmp1*_tmp2
+    _tmp4 = (1/2)*r
+    _tmp5 = _tmp0*_tmp2
+    # Outputs
+    out = np.zeros(_b + (2, 2))
+    out[..., 0, 0] = _tmp4*(_tmp0 - _tmp3)
+    out[..., 0, 1] = _tmp4*(_tmp0 + _tmp3)
+    out[..., 1, 0] = _tmp4*(_tmp1 + _tmp5)
+    out[..., 1, 1] = _tmp4*(_tmp1 - _tmp5)
+    # Total ops: 14
+    return out
+
+
+def lookahead_drift(q, eta, p):
+    """Drift of y^(r) = drift + Phi u (lookahead).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (11)
+    _tmp0 = np.sin(phi)
+    _tmp1 = _tmp0*theta_l_dot
+    _tmp2 = _tmp0*theta_r_dot
+    _tmp3 = np.cos(phi)
+    _tmp4 = _tmp3*theta_r_dot
+    _tmp5 = 1/b
+    _tmp6 = L*_tmp5
+    _tmp7 = L*_tmp3*_tmp5*theta_l_dot - _tmp1 - _tmp2 - _tmp4*_tmp6
+    _tmp8 = r**2
+    _tmp9 = (1/4)*_tmp5*_tmp8
+    _tmp10 = _tmp1*_tmp6 - _tmp2*_tmp6 + _tmp3*theta_l_dot + _tmp4
+    # Outputs
+    out = np.zeros(_b + (2,))
+    out[..., 0] = (1/4)*_tmp5*_tmp7*_tmp8*theta_r_dot - _tmp7*_tmp9*theta_l_dot
+    out[..., 1] = (1/4)*_tmp10*_tmp5*_tmp8*theta_r_dot - _tmp10*_tmp9*theta_l_dot
+    # Total ops: 37
+    return out
+
+
+def lookahead_det_decoupling(q, eta, p):
+    """Det Phi (lookahead).
+
+    Returns shape (...).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], p.shape[:-1], )
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_b + (1,))
+    out[..., 0] = -1/2*L*r**2/b
+    # Total ops: 5
+    return out[..., 0]
+
+
+def lookahead_linearizing_torque(q, eta, v, p):
+    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    v = np.asarray(v, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], v.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    m_c = p[..., 0]
+    m_w = p[..., 1]
+    I_c = p[..., 2]
+    I_w = p[..., 3]
+    I_m = p[..., 4]
+    d = p[..., 5]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (22)
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    _tmp2 = 1/b
+    _tmp3 = L*_tmp2
+    _tmp4 = _tmp1*_tmp3
+    _tmp5 = (1/2)*r
+    _tmp6 = _tmp0*_tmp3
+    _tmp7 = _tmp1*theta_l_dot
+    _tmp8 = _tmp1*theta_r_dot
+    _tmp9 = _tmp0*theta_r_dot
+    _tmp10 = L*_tmp0*_tmp2*theta_l_dot - _tmp3*_tmp9 - _tmp7 - _tmp8
+    _tmp11 = r**2
+    _tmp12 = (1/4)*_tmp11
+    _tmp13 = _tmp12*_tmp2
+    _tmp14 = _tmp0*theta_l_dot + _tmp3*_tmp7 - _tmp3*_tmp8 + _tmp9
+    _tmp15 = _tmp12*m_c
+    _tmp16 = 1/b**2
+    _tmp17 = I_c*_tmp12*_tmp16 + (1/2)*I_m*_tmp11*_tmp16 + _tmp15*_tmp16*d**2
+    _tmp18 = I_w + _tmp11*m_w + _tmp15 + _tmp17
+    _tmp19 = (1/4)*_tmp11*m_c - _tmp17
+    _tmp20 = r**3
+    _tmp21 = (1/4)*_tmp16*_tmp20*d*m_c
+    # Outputs
+    Phi = np.zeros(_b + (2, 2))
+    Phi[..., 0, 0] = _tmp5*(_tmp0 - _tmp4)
+    Phi[..., 0, 1] = _tmp5*(_tmp0 + _tmp4)
+    Phi[..., 1, 0] = _tmp5*(_tmp1 + _tmp6)
+    Phi[..., 1, 1] = _tmp5*(_tmp1 - _tmp6)
+    drift = np.zeros(_b + (2,))
+    drift[..., 0] = (1/4)*_tmp10*_tmp11*_tmp2*theta_r_dot - _tmp10*_tmp13*theta_l_dot
+    drift[..., 1] = (1/4)*_tmp11*_tmp14*_tmp2*theta_r_dot - _tmp13*_tmp14*theta_l_dot
+    Mr = np.zeros(_b + (2, 2))
+    Mr[..., 0, 0] = _tmp18
+    Mr[..., 0, 1] = _tmp19
+    Mr[..., 1, 0] = _tmp19
+    Mr[..., 1, 1] = _tmp18
+    Vr = np.zeros(_b + (2,))
+    Vr[..., 0] = (1/4)*_tmp16*_tmp20*d*m_c*theta_l_dot*theta_r_dot - _tmp21*theta_l_dot**2
+    Vr[..., 1] = _tmp21*theta_l_dot*theta_r_dot - _tmp21*theta_r_dot**2
+    e = v - drift
+    uu = np.linalg.solve(Phi, np.broadcast_to(e, Phi.shape[:-1])[..., None])[..., 0]
+    Mu = np.matmul(Mr, uu[..., None])[..., 0]
+    out = Mu + Vr
+    # Total ops: 87
+    return out
+
+
+def circle_output(q, eta, c, p):
+    """Distance to a circle and forward speed: outputs and derivatives below r.
+
+    Returns shape (..., 3).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    xf = c[..., 0]
+    yf = c[..., 1]
+    R = c[..., 2]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (18)
+    _tmp0 = np.sin(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = np.cos(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = (1/2)*r
+    _tmp5 = 2*xf
+    _tmp6 = 2*yf
+    _tmp7 = _tmp2*x0
+    _tmp8 = _tmp0*y0
+    _tmp9 = _tmp2*xf
+    _tmp10 = _tmp0*yf
+    _tmp11 = 1/b
+    _tmp12 = _tmp11*theta_l_dot
+    _tmp13 = _tmp1*_tmp12
+    _tmp14 = _tmp12*_tmp3
+    _tmp15 = _tmp11*theta_r_dot
+    _tmp16 = _tmp1*_tmp15
+    _tmp17 = _tmp15*_tmp3
+    # Outputs
+    out = np.zeros(_b + (3,))
+    out[..., 0] = -R + np.sqrt(_tmp1 + y0 - yf**2 + _tmp3 + x0 - xf**2)
+    out[..., 1] = _tmp4*(theta_l_dot + theta_r_dot)
+    out[..., 2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/np.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2)
+    # Total ops: 92
+    return out
+
+
+def circle_decoupling(q, eta, c, p):
+    """Decoupling matrix Phi (circle).
+
+    Returns shape (..., 2, 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    xf = c[..., 0]
+    yf = c[..., 1]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (17)
+    _tmp0 = np.sin(phi)
+    _tmp1 = L/b
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = _tmp2*xf
+    _tmp4 = np.cos(phi)
+    _tmp5 = _tmp1*_tmp4
+    _tmp6 = _tmp5*y0
+    _tmp7 = _tmp2*x0
+    _tmp8 = _tmp5*yf
+    _tmp9 = _tmp4*x0
+    _tmp10 = _tmp0*y0
+    _tmp11 = _tmp4*xf
+    _tmp12 = _tmp0*yf
+    _tmp13 = L + _tmp10 - _tmp11 - _tmp12 + _tmp9
+    _tmp14 = 2*L
+    _tmp15 = (1/2)*r
+    _tmp16 = _tmp15/np.sqrt(L**2 + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    # Outputs
+    out = np.zeros(_b + (2, 2))
+    out[..., 0, 0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8)
+    out[..., 0, 1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8)
+    out[..., 1, 0] = _tmp15
+    out[..., 1, 1] = _tmp15
+    # Total ops: 55
+    return out
+
+
+def circle_drift(q, eta, c, p):
+    """Drift of y^(r) = drift + Phi u (circle).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    xf = c[..., 0]
+    yf = c[..., 1]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (31)
+    _tmp0 = 1/b
+    _tmp1 = np.sin(phi)
+    _tmp2 = _tmp1*theta_l_dot
+    _tmp3 = np.cos(phi)
+    _tmp4 = _tmp3*theta_l_dot
+    _tmp5 = _tmp4*y0
+    _tmp6 = _tmp1*theta_r_dot
+    _tmp7 = _tmp3*theta_r_dot
+    _tmp8 = _tmp7*y0
+    _tmp9 = _tmp4*yf
+    _tmp10 = _tmp7*yf
+    _tmp11 = _tmp4*x0
+    _tmp12 = L*_tmp0
+    _tmp13 = L*theta_l_dot
+    _tmp14 = _tmp0*_tmp1
+    _tmp15 = _tmp13*_tmp14
+    _tmp16 = _tmp7*xf
+    _tmp17 = L*theta_r_dot
+    _tmp18 = _tmp14*_tmp17
+    _tmp19 = _tmp4*xf
+    _tmp20 = _tmp7*x0
+    _tmp21 = 2*xf
+    _tmp22 = 2*yf
+    _tmp23 = L*_tmp3
+    _tmp24 = L*_tmp1
+    _tmp25 = L**2 - _tmp21*_tmp23 - _tmp21*x0 - _tmp22*_tmp24 - _tmp22*y0 + 2*_tmp23*x0 + 2*_tmp24*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    _tmp26 = (1/2)*r
+    _tmp27 = _tmp26/np.sqrt(_tmp25)
+    _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/_tmp25**(3/2)
+    _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf))
+    _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf))
+    # Outputs
+    out = np.zeros(_b + (2,))
+    out[..., 0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30)
+    # Total ops: 152
+    return out
+
+
+def circle_det_decoupling(q, eta, c, p):
+    """Det Phi (circle).
+
+    Returns shape (...).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    xf = c[..., 0]
+    yf = c[..., 1]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (6)
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
+    _tmp2 = 2*xf
+    _tmp3 = 2*yf
+    _tmp4 = L*_tmp1
+    _tmp5 = L*_tmp0
+    # Outputs
+    out = np.zeros(_b + (1,))
+    out[..., 0] = -1/2*L*r**2*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*np.sqrt(L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
+    # Total ops: 45
+    return out[..., 0]
+
+
+def circle_linearizing_torque(q, eta, v, c, p):
+    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    v = np.asarray(v, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], v.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    xf = c[..., 0]
+    yf = c[..., 1]
+    m_c = p[..., 0]
+    m_w = p[..., 1]
+    I_c = p[..., 2]
+    I_w = p[..., 3]
+    I_m = p[..., 4]
+    d = p[..., 5]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (50)
+    _tmp0 = 1/b
+    _tmp1 = np.sin(phi)
+    _tmp2 = L*_tmp1
+    _tmp3 = _tmp2*xf
+    _tmp4 = _tmp0*_tmp3
+    _tmp5 = np.cos(phi)
+    _tmp6 = L*_tmp5
+    _tmp7 = _tmp6*y0
+    _tmp8 = _tmp0*_tmp7
+    _tmp9 = _tmp2*x0
+    _tmp10 = _tmp0*_tmp9
+    _tmp11 = _tmp6*yf
+    _tmp12 = _tmp0*_tmp11
+    _tmp13 = _tmp5*x0
+    _tmp14 = _tmp1*y0
+    _tmp15 = _tmp5*xf
+    _tmp16 = _tmp1*yf
+    _tmp17 = L + _tmp13 + _tmp14 - _tmp15 - _tmp16
+    _tmp18 = 2*L
+    _tmp19 = L**2 + _tmp13*_tmp18 + _tmp14*_tmp18 - _tmp15*_tmp18 - _tmp16*_tmp18 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp20 = (1/2)*r
+    _tmp21 = _tmp20/np.sqrt(_tmp19)
+    _tmp22 = _tmp1*theta_l_dot
+    _tmp23 = _tmp5*theta_l_dot
+    _tmp24 = _tmp23*y0
+    _tmp25 = _tmp1*theta_r_dot
+    _tmp26 = _tmp5*theta_r_dot
+    _tmp27 = _tmp26*y0
+    _tmp28 = _tmp23*yf
+    _tmp29 = _tmp26*yf
+    _tmp30 = L*theta_l_dot
+    _tmp31 = _tmp0*_tmp30
+    _tmp32 = L*theta_r_dot
+    _tmp33 = _tmp0*_tmp32
+    _tmp34 = _tmp0*_tmp1
+    _tmp35 = _tmp30*_tmp34
+    _tmp36 = L*_tmp0
+    _tmp37 = _tmp32*_tmp34
+    _tmp38 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp24*_tmp36 + _tmp27*_tmp36 + _tmp28*_tmp36 - _tmp29*_tmp36 + _tmp30 + _tmp32 + _tmp35*x0 - _tmp35*xf - _tmp37*x0 + _tmp37*xf)/_tmp19**(3/2)
+    _tmp39 = _tmp0*_tmp20*(_tmp21*(_tmp13*_tmp31 - _tmp13*_tmp33 + _tmp14*_tmp31 - _tmp14*_tmp33 - _tmp15*_tmp31 + _tmp15*_tmp33 - _tmp16*_tmp31 + _tmp16*_tmp33 - _tmp22*x0 + _tmp22*xf + _tmp24 - _tmp25*x0 + _tmp25*xf + _tmp27 - _tmp28 - _tmp29) + _tmp38*(_tmp11 - _tmp3 - _tmp7 + _tmp9))
+    _tmp40 = _tmp1*_tmp20*(_tmp21*(_tmp22 - _tmp23*_tmp36 + _tmp25 + _tmp26*_tmp36) + _tmp38*(-_tmp2 - y0 + yf)) + _tmp20*_tmp5*(_tmp21*(_tmp23 + _tmp26 + _tmp35 - _tmp37) + _tmp38*(-_tmp6 - x0 + xf))
+    _tmp41 = r**2
+    _tmp42 = (1/4)*_tmp41
+    _tmp43 = _tmp42*m_c
+    _tmp44 = 1/b**2
+    _tmp45 = I_c*_tmp42*_tmp44 + (1/2)*I_m*_tmp41*_tmp44 + _tmp43*_tmp44*d**2
+    _tmp46 = I_w + _tmp41*m_w + _tmp43 + _tmp45
+    _tmp47 = (1/4)*_tmp41*m_c - _tmp45
+    _tmp48 = r**3
+    _tmp49 = (1/4)*_tmp44*_tmp48*d*m_c
+    # Outputs
+    Phi = np.zeros(_b + (2, 2))
+    Phi[..., 0, 0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8)
+    Phi[..., 0, 1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8)
+    Phi[..., 1, 0] = _tmp20
+    Phi[..., 1, 1] = _tmp20
+    drift = np.zeros(_b + (2,))
+    drift[..., 0] = theta_l_dot*(-_tmp39 + _tmp40) + theta_r_dot*(_tmp39 + _tmp40)
+    Mr = np.zeros(_b + (2, 2))
+    Mr[..., 0, 0] = _tmp46
+    Mr[..., 0, 1] = _tmp47
+    Mr[..., 1, 0] = _tmp47
+    Mr[..., 1, 1] = _tmp46
+    Vr = np.zeros(_b + (2,))
+    Vr[..., 0] = (1/4)*_tmp44*_tmp48*d*m_c*theta_l_dot*theta_r_dot - _tmp49*theta_l_dot**2
+    Vr[..., 1] = _tmp49*theta_l_dot*theta_r_dot - _tmp49*theta_r_dot**2
+    e = v - drift
+    uu = np.linalg.solve(Phi, np.broadcast_to(e, Phi.shape[:-1])[..., None])[..., 0]
+    Mu = np.matmul(Mr, uu[..., None])[..., 0]
+    out = Mu + Vr
+    # Total ops: 216
+    return out
+
+
+def line_output(q, eta, c, p):
+    """Distance to a straight line and forward speed: outputs and derivatives below r.
+
+    Returns shape (..., 3).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    A = c[..., 0]
+    B = c[..., 1]
+    C = c[..., 2]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (13)
+    _tmp0 = 1/np.sqrt(A**2 + B**2)
+    _tmp1 = np.cos(phi)
+    _tmp2 = L*_tmp1
+    _tmp3 = np.sin(phi)
+    _tmp4 = L*_tmp3
+    _tmp5 = (1/2)*r
+    _tmp6 = A*_tmp1
+    _tmp7 = B*_tmp3
+    _tmp8 = 1/b
+    _tmp9 = _tmp8*theta_l_dot
+    _tmp10 = A*_tmp4
+    _tmp11 = _tmp8*theta_r_dot
+    _tmp12 = B*_tmp2
+    # Outputs
+    out = np.zeros(_b + (3,))
+    out[..., 0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
+    out[..., 1] = _tmp5*(theta_l_dot + theta_r_dot)
+    out[..., 2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot)
+    # Total ops: 44
+    return out
+
+
+def line_decoupling(q, eta, c, p):
+    """Decoupling matrix Phi (line).
+
+    Returns shape (..., 2, 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    A = c[..., 0]
+    B = c[..., 1]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (8)
+    _tmp0 = np.cos(phi)
+    _tmp1 = L/b
+    _tmp2 = B*_tmp0*_tmp1
+    _tmp3 = np.sin(phi)
+    _tmp4 = A*_tmp1*_tmp3
+    _tmp5 = A*_tmp0 + B*_tmp3
+    _tmp6 = (1/2)*r
+    _tmp7 = _tmp6/np.sqrt(A**2 + B**2)
+    # Outputs
+    out = np.zeros(_b + (2, 2))
+    out[..., 0, 0] = _tmp7*(_tmp2 - _tmp4 + _tmp5)
+    out[..., 0, 1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5)
+    out[..., 1, 0] = _tmp6
+    out[..., 1, 1] = _tmp6
+    # Total ops: 23
+    return out
+
+
+def line_drift(q, eta, c, p):
+    """Drift of y^(r) = drift + Phi u (line).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    A = c[..., 0]
+    B = c[..., 1]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (13)
+    _tmp0 = 1/b
+    _tmp1 = r**2
+    _tmp2 = 1/np.sqrt(A**2 + B**2)
+    _tmp3 = np.cos(phi)
+    _tmp4 = B*_tmp3
+    _tmp5 = np.sin(phi)
+    _tmp6 = A*_tmp5
+    _tmp7 = L*_tmp0
+    _tmp8 = _tmp7*theta_l_dot
+    _tmp9 = A*_tmp3
+    _tmp10 = B*_tmp5
+    _tmp11 = _tmp7*theta_r_dot
+    _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9
+    # Outputs
+    out = np.zeros(_b + (2,))
+    out[..., 0] = -1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot
+    # Total ops: 43
+    return out
+
+
+def line_det_decoupling(q, eta, c, p):
+    """Det Phi (line).
+
+    Returns shape (...).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    A = c[..., 0]
+    B = c[..., 1]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_b + (1,))
+    out[..., 0] = -1/2*L*r**2*(A*np.sin(phi) - B*np.cos(phi))/(b*np.sqrt(A**2 + B**2))
+    # Total ops: 17
+    return out[..., 0]
+
+
+def line_linearizing_torque(q, eta, v, c, p):
+    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    v = np.asarray(v, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], v.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    A = c[..., 0]
+    B = c[..., 1]
+    m_c = p[..., 0]
+    m_w = p[..., 1]
+    I_c = p[..., 2]
+    I_w = p[..., 3]
+    I_m = p[..., 4]
+    d = p[..., 5]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (26)
+    _tmp0 = np.cos(phi)
+    _tmp1 = B*_tmp0
+    _tmp2 = 1/b
+    _tmp3 = L*_tmp2
+    _tmp4 = _tmp1*_tmp3
+    _tmp5 = np.sin(phi)
+    _tmp6 = A*_tmp5
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = A*_tmp0
+    _tmp9 = B*_tmp5
+    _tmp10 = _tmp8 + _tmp9
+    _tmp11 = 1/np.sqrt(A**2 + B**2)
+    _tmp12 = (1/2)*r
+    _tmp13 = _tmp11*_tmp12
+    _tmp14 = _tmp3*theta_l_dot
+    _tmp15 = _tmp3*theta_r_dot
+    _tmp16 = _tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp14*_tmp8 + _tmp14*_tmp9 - _tmp15*_tmp8 - _tmp15*_tmp9 - _tmp6*theta_l_dot - _tmp6*theta_r_dot
+    _tmp17 = r**2
+    _tmp18 = (1/4)*_tmp17
+    _tmp19 = _tmp18*m_c
+    _tmp20 = 1/b**2
+    _tmp21 = I_c*_tmp18*_tmp20 + (1/2)*I_m*_tmp17*_tmp20 + _tmp19*_tmp20*d**2
+    _tmp22 = I_w + _tmp17*m_w + _tmp19 + _tmp21
+    _tmp23 = (1/4)*_tmp17*m_c - _tmp21
+    _tmp24 = r**3
+    _tmp25 = (1/4)*_tmp20*_tmp24*d*m_c
+    # Outputs
+    Phi = np.zeros(_b + (2, 2))
+    Phi[..., 0, 0] = _tmp13*(_tmp10 + _tmp4 - _tmp7)
+    Phi[..., 0, 1] = _tmp13*(_tmp10 - _tmp4 + _tmp7)
+    Phi[..., 1, 0] = _tmp12
+    Phi[..., 1, 1] = _tmp12
+    drift = np.zeros(_b + (2,))
+    drift[..., 0] = (1/4)*_tmp11*_tmp16*_tmp17*_tmp2*theta_r_dot - _tmp11*_tmp16*_tmp18*_tmp2*theta_l_dot
+    Mr = np.zeros(_b + (2, 2))
+    Mr[..., 0, 0] = _tmp22
+    Mr[..., 0, 1] = _tmp23
+    Mr[..., 1, 0] = _tmp23
+    Mr[..., 1, 1] = _tmp22
+    Vr = np.zeros(_b + (2,))
+    Vr[..., 0] = (1/4)*_tmp20*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*theta_l_dot**2
+    Vr[..., 1] = _tmp25*theta_l_dot*theta_r_dot - _tmp25*theta_r_dot**2
+    e = v - drift
+    uu = np.linalg.solve(Phi, np.broadcast_to(e, Phi.shape[:-1])[..., None])[..., 0]
+    Mu = np.matmul(Mr, uu[..., None])[..., 0]
+    out = Mu + Vr
+    # Total ops: 93
+    return out
+
+
+def circle_modified_output(q, eta, c, p):
+    """Distance to a circle and modified speed: outputs and derivatives below r.
+
+    Returns shape (..., 3).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    xf = c[..., 0]
+    yf = c[..., 1]
+    R = c[..., 2]
+    a1 = c[..., 3]
+    a2 = c[..., 4]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (18)
+    _tmp0 = np.sin(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = np.cos(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = (1/2)*r
+    _tmp5 = 2*xf
+    _tmp6 = 2*yf
+    _tmp7 = _tmp2*x0
+    _tmp8 = _tmp0*y0
+    _tmp9 = _tmp2*xf
+    _tmp10 = _tmp0*yf
+    _tmp11 = 1/b
+    _tmp12 = _tmp11*theta_l_dot
+    _tmp13 = _tmp1*_tmp12
+    _tmp14 = _tmp12*_tmp3
+    _tmp15 = _tmp11*theta_r_dot
+    _tmp16 = _tmp1*_tmp15
+    _tmp17 = _tmp15*_tmp3
+    # Outputs
+    out = np.zeros(_b + (3,))
+    out[..., 0] = -R + np.sqrt(_tmp1 + y0 - yf**2 + _tmp3 + x0 - xf**2)
+    out[..., 1] = _tmp4*a1*(theta_l_dot + theta_r_dot) + _tmp4*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
+    out[..., 2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/np.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2)
+    # Total ops: 99
+    return out
+
+
+def circle_modified_decoupling(q, eta, c, p):
+    """Decoupling matrix Phi (circle_modified).
+
+    Returns shape (..., 2, 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    xf = c[..., 0]
+    yf = c[..., 1]
+    a1 = c[..., 3]
+    a2 = c[..., 4]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (18)
+    _tmp0 = np.sin(phi)
+    _tmp1 = L/b
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = _tmp2*xf
+    _tmp4 = np.cos(phi)
+    _tmp5 = _tmp1*_tmp4
+    _tmp6 = _tmp5*y0
+    _tmp7 = _tmp2*x0
+    _tmp8 = _tmp5*yf
+    _tmp9 = _tmp4*x0
+    _tmp10 = _tmp0*y0
+    _tmp11 = _tmp4*xf
+    _tmp12 = _tmp0*yf
+    _tmp13 = L + _tmp10 - _tmp11 - _tmp12 + _tmp9
+    _tmp14 = 2*L
+    _tmp15 = (1/2)*r
+    _tmp16 = _tmp15/np.sqrt(L**2 + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    _tmp17 = a1*a2
+    # Outputs
+    out = np.zeros(_b + (2, 2))
+    out[..., 0, 0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8)
+    out[..., 0, 1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8)
+    out[..., 1, 0] = _tmp15*(-_tmp17 + a1 + a2)
+    out[..., 1, 1] = _tmp15*(_tmp17 + a1 - a2)
+    # Total ops: 62
+    return out
+
+
+def circle_modified_drift(q, eta, c, p):
+    """Drift of y^(r) = drift + Phi u (circle_modified).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    xf = c[..., 0]
+    yf = c[..., 1]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (31)
+    _tmp0 = 1/b
+    _tmp1 = np.sin(phi)
+    _tmp2 = _tmp1*theta_l_dot
+    _tmp3 = np.cos(phi)
+    _tmp4 = _tmp3*theta_l_dot
+    _tmp5 = _tmp4*y0
+    _tmp6 = _tmp1*theta_r_dot
+    _tmp7 = _tmp3*theta_r_dot
+    _tmp8 = _tmp7*y0
+    _tmp9 = _tmp4*yf
+    _tmp10 = _tmp7*yf
+    _tmp11 = _tmp4*x0
+    _tmp12 = L*_tmp0
+    _tmp13 = L*theta_l_dot
+    _tmp14 = _tmp0*_tmp1
+    _tmp15 = _tmp13*_tmp14
+    _tmp16 = _tmp7*xf
+    _tmp17 = L*theta_r_dot
+    _tmp18 = _tmp14*_tmp17
+    _tmp19 = _tmp4*xf
+    _tmp20 = _tmp7*x0
+    _tmp21 = 2*xf
+    _tmp22 = 2*yf
+    _tmp23 = L*_tmp3
+    _tmp24 = L*_tmp1
+    _tmp25 = L**2 - _tmp21*_tmp23 - _tmp21*x0 - _tmp22*_tmp24 - _tmp22*y0 + 2*_tmp23*x0 + 2*_tmp24*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    _tmp26 = (1/2)*r
+    _tmp27 = _tmp26/np.sqrt(_tmp25)
+    _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/_tmp25**(3/2)
+    _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf))
+    _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf))
+    # Outputs
+    out = np.zeros(_b + (2,))
+    out[..., 0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30)
+    # Total ops: 152
+    return out
+
+
+def circle_modified_det_decoupling(q, eta, c, p):
+    """Det Phi (circle_modified).
+
+    Returns shape (...).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    xf = c[..., 0]
+    yf = c[..., 1]
+    a1 = c[..., 3]
+    a2 = c[..., 4]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (16)
+    _tmp0 = 2*xf
+    _tmp1 = 2*yf
+    _tmp2 = np.cos(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = np.sin(phi)
+    _tmp5 = L*_tmp4
+    _tmp6 = a2*b
+    _tmp7 = L*_tmp6
+    _tmp8 = _tmp5*a1
+    _tmp9 = _tmp3*a1
+    _tmp10 = _tmp2*_tmp6
+    _tmp11 = _tmp10*xf
+    _tmp12 = _tmp4*_tmp6
+    _tmp13 = _tmp12*yf
+    _tmp14 = _tmp10*x0
+    _tmp15 = _tmp12*y0
+    # Outputs
+    out = np.zeros(_b + (1,))
+    out[..., 0] = (1/2)*r**2*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*np.sqrt(L**2 - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
+    # Total ops: 68
+    return out[..., 0]
+
+
+def circle_modified_linearizing_torque(q, eta, v, c, p):
+    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    v = np.asarray(v, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], v.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    xf = c[..., 0]
+    yf = c[..., 1]
+    a1 = c[..., 3]
+    a2 = c[..., 4]
+    m_c = p[..., 0]
+    m_w = p[..., 1]
+    I_c = p[..., 2]
+    I_w = p[..., 3]
+    I_m = p[..., 4]
+    d = p[..., 5]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (51)
+    _tmp0 = 1/b
+    _tmp1 = np.sin(phi)
+    _tmp2 = L*_tmp1
+    _tmp3 = _tmp2*xf
+    _tmp4 = _tmp0*_tmp3
+    _tmp5 = np.cos(phi)
+    _tmp6 = L*_tmp5
+    _tmp7 = _tmp6*y0
+    _tmp8 = _tmp0*_tmp7
+    _tmp9 = _tmp2*x0
+    _tmp10 = _tmp0*_tmp9
+    _tmp11 = _tmp6*yf
+    _tmp12 = _tmp0*_tmp11
+    _tmp13 = _tmp5*x0
+    _tmp14 = _tmp1*y0
+    _tmp15 = _tmp5*xf
+    _tmp16 = _tmp1*yf
+    _tmp17 = L + _tmp13 + _tmp14 - _tmp15 - _tmp16
+    _tmp18 = 2*L
+    _tmp19 = L**2 + _tmp13*_tmp18 + _tmp14*_tmp18 - _tmp15*_tmp18 - _tmp16*_tmp18 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp20 = (1/2)*r
+    _tmp21 = _tmp20/np.sqrt(_tmp19)
+    _tmp22 = a1*a2
+    _tmp23 = _tmp1*theta_l_dot
+    _tmp24 = _tmp5*theta_l_dot
+    _tmp25 = _tmp24*y0
+    _tmp26 = _tmp1*theta_r_dot
+    _tmp27 = _tmp5*theta_r_dot
+    _tmp28 = _tmp27*y0
+    _tmp29 = _tmp24*yf
+    _tmp30 = _tmp27*yf
+    _tmp31 = L*theta_l_dot
+    _tmp32 = _tmp0*_tmp31
+    _tmp33 = L*theta_r_dot
+    _tmp34 = _tmp0*_tmp33
+    _tmp35 = _tmp0*_tmp1
+    _tmp36 = _tmp31*_tmp35
+    _tmp37 = L*_tmp0
+    _tmp38 = _tmp33*_tmp35
+    _tmp39 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp25*_tmp37 + _tmp28*_tmp37 + _tmp29*_tmp37 - _tmp30*_tmp37 + _tmp31 + _tmp33 + _tmp36*x0 - _tmp36*xf - _tmp38*x0 + _tmp38*xf)/_tmp19**(3/2)
+    _tmp40 = _tmp0*_tmp20*(_tmp21*(_tmp13*_tmp32 - _tmp13*_tmp34 + _tmp14*_tmp32 - _tmp14*_tmp34 - _tmp15*_tmp32 + _tmp15*_tmp34 - _tmp16*_tmp32 + _tmp16*_tmp34 - _tmp23*x0 + _tmp23*xf + _tmp25 - _tmp26*x0 + _tmp26*xf + _tmp28 - _tmp29 - _tmp30) + _tmp39*(_tmp11 - _tmp3 - _tmp7 + _tmp9))
+    _tmp41 = _tmp1*_tmp20*(_tmp21*(_tmp23 - _tmp24*_tmp37 + _tmp26 + _tmp27*_tmp37) + _tmp39*(-_tmp2 - y0 + yf)) + _tmp20*_tmp5*(_tmp21*(_tmp24 + _tmp27 + _tmp36 - _tmp38) + _tmp39*(-_tmp6 - x0 + xf))
+    _tmp42 = r**2
+    _tmp43 = (1/4)*_tmp42
+    _tmp44 = _tmp43*m_c
+    _tmp45 = 1/b**2
+    _tmp46 = I_c*_tmp43*_tmp45 + (1/2)*I_m*_tmp42*_tmp45 + _tmp44*_tmp45*d**2
+    _tmp47 = I_w + _tmp42*m_w + _tmp44 + _tmp46
+    _tmp48 = (1/4)*_tmp42*m_c - _tmp46
+    _tmp49 = r**3
+    _tmp50 = (1/4)*_tmp45*_tmp49*d*m_c
+    # Outputs
+    Phi = np.zeros(_b + (2, 2))
+    Phi[..., 0, 0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8)
+    Phi[..., 0, 1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8)
+    Phi[..., 1, 0] = _tmp20*(-_tmp22 + a1 + a2)
+    Phi[..., 1, 1] = _tmp20*(_tmp22 + a1 - a2)
+    drift = np.zeros(_b + (2,))
+    drift[..., 0] = theta_l_dot*(-_tmp40 + _tmp41) + theta_r_dot*(_tmp40 + _tmp41)
+    Mr = np.zeros(_b + (2, 2))
+    Mr[..., 0, 0] = _tmp47
+    Mr[..., 0, 1] = _tmp48
+    Mr[..., 1, 0] = _tmp48
+    Mr[..., 1, 1] = _tmp47
+    Vr = np.zeros(_b + (2,))
+    Vr[..., 0] = (1/4)*_tmp45*_tmp49*d*m_c*theta_l_dot*theta_r_dot - _tmp50*theta_l_dot**2
+    Vr[..., 1] = _tmp50*theta_l_dot*theta_r_dot - _tmp50*theta_r_dot**2
+    e = v - drift
+    uu = np.linalg.solve(Phi, np.broadcast_to(e, Phi.shape[:-1])[..., None])[..., 0]
+    Mu = np.matmul(Mr, uu[..., None])[..., 0]
+    out = Mu + Vr
+    # Total ops: 223
+    return out
+
+
+def line_modified_output(q, eta, c, p):
+    """Distance to a line and modified speed: outputs and derivatives below r.
+
+    Returns shape (..., 3).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    x0 = q[..., 0]
+    y0 = q[..., 1]
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    A = c[..., 0]
+    B = c[..., 1]
+    C = c[..., 2]
+    a1 = c[..., 3]
+    a2 = c[..., 4]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (13)
+    _tmp0 = 1/np.sqrt(A**2 + B**2)
+    _tmp1 = np.cos(phi)
+    _tmp2 = L*_tmp1
+    _tmp3 = np.sin(phi)
+    _tmp4 = L*_tmp3
+    _tmp5 = (1/2)*r
+    _tmp6 = A*_tmp1
+    _tmp7 = B*_tmp3
+    _tmp8 = 1/b
+    _tmp9 = _tmp8*theta_l_dot
+    _tmp10 = A*_tmp4
+    _tmp11 = _tmp8*theta_r_dot
+    _tmp12 = B*_tmp2
+    # Outputs
+    out = np.zeros(_b + (3,))
+    out[..., 0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
+    out[..., 1] = _tmp5*a1*(theta_l_dot + theta_r_dot) + _tmp5*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
+    out[..., 2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot)
+    # Total ops: 51
+    return out
+
+
+def line_modified_decoupling(q, eta, c, p):
+    """Decoupling matrix Phi (line_modified).
+
+    Returns shape (..., 2, 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    A = c[..., 0]
+    B = c[..., 1]
+    a1 = c[..., 3]
+    a2 = c[..., 4]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (9)
+    _tmp0 = np.cos(phi)
+    _tmp1 = L/b
+    _tmp2 = B*_tmp0*_tmp1
+    _tmp3 = np.sin(phi)
+    _tmp4 = A*_tmp1*_tmp3
+    _tmp5 = A*_tmp0 + B*_tmp3
+    _tmp6 = (1/2)*r
+    _tmp7 = _tmp6/np.sqrt(A**2 + B**2)
+    _tmp8 = a1*a2
+    # Outputs
+    out = np.zeros(_b + (2, 2))
+    out[..., 0, 0] = _tmp7*(_tmp2 - _tmp4 + _tmp5)
+    out[..., 0, 1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5)
+    out[..., 1, 0] = _tmp6*(-_tmp8 + a1 + a2)
+    out[..., 1, 1] = _tmp6*(_tmp8 + a1 - a2)
+    # Total ops: 30
+    return out
+
+
+def line_modified_drift(q, eta, c, p):
+    """Drift of y^(r) = drift + Phi u (line_modified).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    A = c[..., 0]
+    B = c[..., 1]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (13)
+    _tmp0 = 1/b
+    _tmp1 = r**2
+    _tmp2 = 1/np.sqrt(A**2 + B**2)
+    _tmp3 = np.cos(phi)
+    _tmp4 = B*_tmp3
+    _tmp5 = np.sin(phi)
+    _tmp6 = A*_tmp5
+    _tmp7 = L*_tmp0
+    _tmp8 = _tmp7*theta_l_dot
+    _tmp9 = A*_tmp3
+    _tmp10 = B*_tmp5
+    _tmp11 = _tmp7*theta_r_dot
+    _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9
+    # Outputs
+    out = np.zeros(_b + (2,))
+    out[..., 0] = -1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot
+    # Total ops: 43
+    return out
+
+
+def line_modified_det_decoupling(q, eta, c, p):
+    """Det Phi (line_modified).
+
+    Returns shape (...).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    A = c[..., 0]
+    B = c[..., 1]
+    a1 = c[..., 3]
+    a2 = c[..., 4]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (3)
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
+    _tmp2 = a2*b
+    # Outputs
+    out = np.zeros(_b + (1,))
+    out[..., 0] = (1/2)*r**2*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*np.sqrt(A**2 + B**2))
+    # Total ops: 36
+    return out[..., 0]
+
+
+def line_modified_linearizing_torque(q, eta, v, c, p):
+    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    v = np.asarray(v, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], v.shape[:-1], c.shape[:-1], p.shape[:-1], )
+    theta_r = q[..., 2]
+    theta_l = q[..., 3]
+    theta_r_dot = eta[..., 0]
+    theta_l_dot = eta[..., 1]
+    A = c[..., 0]
+    B = c[..., 1]
+    a1 = c[..., 3]
+    a2 = c[..., 4]
+    m_c = p[..., 0]
+    m_w = p[..., 1]
+    I_c = p[..., 2]
+    I_w = p[..., 3]
+    I_m = p[..., 4]
+    d = p[..., 5]
+    b = p[..., 6]
+    r = p[..., 7]
+    L = p[..., 8]
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (27)
+    _tmp0 = np.cos(phi)
+    _tmp1 = B*_tmp0
+    _tmp2 = 1/b
+    _tmp3 = L*_tmp2
+    _tmp4 = _tmp1*_tmp3
+    _tmp5 = np.sin(phi)
+    _tmp6 = A*_tmp5
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = A*_tmp0
+    _tmp9 = B*_tmp5
+    _tmp10 = _tmp8 + _tmp9
+    _tmp11 = 1/np.sqrt(A**2 + B**2)
+    _tmp12 = (1/2)*r
+    _tmp13 = _tmp11*_tmp12
+    _tmp14 = a1*a2
+    _tmp15 = _tmp3*theta_l_dot
+    _tmp16 = _tmp3*theta_r_dot
+    _tmp17 = _tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp15*_tmp8 + _tmp15*_tmp9 - _tmp16*_tmp8 - _tmp16*_tmp9 - _tmp6*theta_l_dot - _tmp6*theta_r_dot
+    _tmp18 = r**2
+    _tmp19 = (1/4)*_tmp18
+    _tmp20 = _tmp19*m_c
+    _tmp21 = 1/b**2
+    _tmp22 = I_c*_tmp19*_tmp21 + (1/2)*I_m*_tmp18*_tmp21 + _tmp20*_tmp21*d**2
+    _tmp23 = I_w + _tmp18*m_w + _tmp20 + _tmp22
+    _tmp24 = (1/4)*_tmp18*m_c - _tmp22
+    _tmp25 = r**3
+    _tmp26 = (1/4)*_tmp21*_tmp25*d*m_c
+    # Outputs
+    Phi = np.zeros(_b + (2, 2))
+    Phi[..., 0, 0] = _tmp13*(_tmp10 + _tmp4 - _tmp7)
+    Phi[..., 0, 1] = _tmp13*(_tmp10 - _tmp4 + _tmp7)
+    Phi[..., 1, 0] = _tmp12*(-_tmp14 + a1 + a2)
+    Phi[..., 1, 1] = _tmp12*(_tmp14 + a1 - a2)
+    drift = np.zeros(_b + (2,))
+    drift[..., 0] = (1/4)*_tmp11*_tmp17*_tmp18*_tmp2*theta_r_dot - _tmp11*_tmp17*_tmp19*_tmp2*theta_l_dot
+    Mr = np.zeros(_b + (2, 2))
+    Mr[..., 0, 0] = _tmp23
+    Mr[..., 0, 1] = _tmp24
+    Mr[..., 1, 0] = _tmp24
+    Mr[..., 1, 1] = _tmp23
+    Vr = np.zeros(_b + (2,))
+    Vr[..., 0] = (1/4)*_tmp21*_tmp25*d*m_c*theta_l_dot*theta_r_dot - _tmp26*theta_l_dot**2
+    Vr[..., 1] = _tmp26*theta_l_dot*theta_r_dot - _tmp26*theta_r_dot**2
+    e = v - drift
+    uu = np.linalg.solve(Phi, np.broadcast_to(e, Phi.shape[:-1])[..., None])[..., 0]
+    Mu = np.matmul(Mr, uu[..., None])[..., 0]
+    out = Mu + Vr
+    # Total ops: 100
+    return out

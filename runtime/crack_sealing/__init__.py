@@ -1,0 +1,1 @@
+"""Crack sealing with mobile manipulators (paper 001): task curves, planning, control."""

@@ -1,0 +1,343 @@
+"""Time integration of a plant under sampled-data (or continuous) feedback.
+
+Two integrators, chosen in the scenario's ``[integrator]`` table:
+
+* ``method = "rk4"``: classical fixed-step Runge-Kutta; the control is computed at the
+  control rate and held over the control period (zero-order hold), which is split into
+  ``substeps`` RK4 steps. Fast and deterministic: the reference for batched runs.
+* ``method = "RK45" | "DOP853" | "Radau" | "BDF" | "LSODA" | "RK23"``: SciPy ``solve_ivp``
+  over each control period, with tolerances ``rtol``/``atol``, optional ``max_step`` and
+  terminal events (e.g. the decoupling matrix becoming singular inside a period).
+
+``feedback = "continuous"`` re-evaluates the control law at every right-hand-side call (the
+controller's discrete memory is still updated only at the control instants); it is what the
+"input-output linearization really linearizes" test uses.
+
+The loop (:func:`simulate`) is generic: a plant ``f(t, x, u) -> xdot`` and a controller with
+``step(t, x, mem) -> (u, mem, diag)`` (a pure function of state and controller memory) and,
+for continuous feedback, ``torque(t, x, mem) -> u``. A controller or event stops the run
+cleanly by raising :class:`StopRun` with an event dict.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+from runtime.config import Field, check_table
+
+__all__ = [
+    "INTEGRATOR_SCHEMA",
+    "IntegratorConfig",
+    "Result",
+    "StopRun",
+    "Progress",
+    "parse_integrator",
+    "rk4_step",
+    "simulate",
+]
+
+SOLVE_IVP_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
+
+#: Schema of the ``[integrator]`` table (shared by all experiments).
+INTEGRATOR_SCHEMA = {
+    "method": Field(str, required=False, default="rk4", choices=("rk4",) + SOLVE_IVP_METHODS,
+                    doc="integrator"),
+    "duration": Field(float, bound="positive", doc="simulated time [s]"),
+    "control_rate": Field(float, required=False, default=1000.0, bound="positive",
+                          doc="control rate [Hz]"),
+    "substeps": Field(int, required=False, default=1, bound="positive",
+                      doc="RK4 steps per control period"),
+    "rtol": Field(float, required=False, default=1e-8, bound="positive"),
+    "atol": Field(float, required=False, default=1e-10, bound="positive"),
+    "max_step": Field(float, required=False, default=math.inf, bound="positive",
+                      doc="solve_ivp maximum step [s]"),
+    "feedback": Field(str, required=False, default="sampled", choices=("sampled", "continuous"),
+                      doc="control held over a period, or re-evaluated continuously"),
+}
+
+
+@dataclass(frozen=True)
+class IntegratorConfig:
+    """Integrator settings (see :data:`INTEGRATOR_SCHEMA`)."""
+
+    duration: float
+    method: str = "rk4"
+    control_rate: float = 1000.0
+    substeps: int = 1
+    rtol: float = 1e-8
+    atol: float = 1e-10
+    max_step: float = math.inf
+    feedback: str = "sampled"
+
+    @property
+    def control_dt(self) -> float:
+        """Control period [s]."""
+        return 1.0 / self.control_rate
+
+    @property
+    def n_steps(self) -> int:
+        """Number of control periods in the horizon."""
+        return int(round(self.duration * self.control_rate))
+
+
+def parse_integrator(table: dict[str, Any], where: str = "integrator") -> IntegratorConfig:
+    """Validate an ``[integrator]`` table and return an :class:`IntegratorConfig`."""
+    return IntegratorConfig(**check_table(table, INTEGRATOR_SCHEMA, where))
+
+
+class StopRun(Exception):
+    """Raised by a controller or event check to end a run cleanly.
+
+    Parameters
+    ----------
+    event : dict
+        What happened (``type``, ``time``, ``state``, ...); goes into ``summary.json``.
+    """
+
+    def __init__(self, event: dict[str, Any]):
+        super().__init__(event.get("message", event.get("type", "stop")))
+        self.event = event
+
+
+class Controller(Protocol):
+    """What :func:`simulate` needs from a controller."""
+
+    def step(self, t: float, x: np.ndarray, mem: Any) -> tuple[np.ndarray, Any, np.ndarray]:
+        """Control at a sample instant: (input u, new memory, diagnostics vector)."""
+        ...
+
+
+Plant = Callable[[float, np.ndarray, np.ndarray], np.ndarray]
+
+
+def rk4_step(f: Callable[[float, np.ndarray], np.ndarray], t: float, x: np.ndarray,
+             h: float) -> np.ndarray:
+    """One classical RK4 step of ``x' = f(t, x)``.
+
+    Parameters
+    ----------
+    f : callable
+        Right-hand side ``f(t, x)``; ``x`` may carry leading batch axes.
+    t : float
+    x : numpy.ndarray, shape (..., n)
+    h : float
+        Step [s].
+    """
+    k1 = f(t, x)
+    k2 = f(t + 0.5 * h, x + 0.5 * h * k1)
+    k3 = f(t + 0.5 * h, x + 0.5 * h * k2)
+    k4 = f(t + h, x + h * k3)
+    return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+
+class Progress:
+    """A one-line percentage on stderr for long runs (silent when ``enabled`` is False)."""
+
+    def __init__(self, label: str, enabled: bool = True, every: float = 0.05):
+        self.label = label
+        self.enabled = enabled and sys.stderr is not None
+        self.every = every
+        self._next = 0.0
+        self._t0 = time.perf_counter()
+
+    def __call__(self, fraction: float) -> None:
+        """Report progress ``fraction`` in [0, 1]."""
+        if not self.enabled or fraction < self._next:
+            return
+        self._next = fraction + self.every
+        elapsed = time.perf_counter() - self._t0
+        sys.stderr.write(f"\r{self.label}: {100 * fraction:5.1f}%  ({elapsed:.1f} s wall)")
+        if fraction >= 1.0:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+    def close(self) -> None:
+        """End the line."""
+        if self.enabled and self._next <= 1.0:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+            self._next = 2.0
+
+
+@dataclass
+class Result:
+    """What :func:`simulate` returns.
+
+    Attributes
+    ----------
+    t : ndarray, shape (N,)
+        Control instants at which a sample was recorded.
+    x : ndarray, shape (N, n)
+        State at those instants.
+    u : ndarray, shape (N, m)
+        Input applied from each instant on.
+    diag : ndarray, shape (N, k)
+        Controller diagnostics at each instant.
+    mem : list
+        Controller memory after each instant's decision (``keep_memory=True`` only).
+    x_final, t_final
+        State and time where the run ended.
+    completed : bool
+        False if a :class:`StopRun`, an integration failure or Ctrl-C ended it early.
+    events : list of dict
+    wall_time : float
+        Wall-clock seconds spent in the loop.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    u: np.ndarray
+    diag: np.ndarray
+    x_final: np.ndarray
+    t_final: float
+    completed: bool
+    events: list[dict[str, Any]] = field(default_factory=list)
+    mem: list[Any] = field(default_factory=list)
+    wall_time: float = 0.0
+
+
+def _advance_ivp(rhs: Callable[[float, np.ndarray], np.ndarray], t0: float, x0: np.ndarray,
+                 h: float, cfg: IntegratorConfig,
+                 events: Sequence[Callable[[float, np.ndarray], float]]) -> tuple[Any, np.ndarray]:
+    from scipy.integrate import solve_ivp
+
+    for ev in events:
+        ev.terminal = True  # type: ignore[attr-defined]
+    sol = solve_ivp(rhs, (t0, t0 + h), x0, method=cfg.method, rtol=cfg.rtol, atol=cfg.atol,
+                    max_step=cfg.max_step, events=list(events) or None)
+    return sol, sol.y[:, -1]
+
+
+def simulate(
+    plant: Plant,
+    controller: Controller,
+    x0: np.ndarray,
+    mem0: Any,
+    cfg: IntegratorConfig,
+    *,
+    t0: float = 0.0,
+    check: Callable[[float, np.ndarray], None] | None = None,
+    ivp_events: Callable[[Any], Sequence[Callable[[float, np.ndarray], float]]] | None = None,
+    on_ivp_event: Callable[[float, np.ndarray, Any], dict[str, Any]] | None = None,
+    progress: Callable[[float], None] | None = None,
+    keep_memory: bool = False,
+) -> Result:
+    """Integrate ``plant`` under ``controller`` over ``cfg.duration``.
+
+    Parameters
+    ----------
+    plant : callable
+        ``plant(t, x, u) -> xdot``.
+    controller : object
+        ``controller.step(t, x, mem) -> (u, mem, diag)`` at each control instant; for
+        ``cfg.feedback == "continuous"`` also ``controller.torque(t, x, mem) -> u``.
+        Either may raise :class:`StopRun`.
+    x0 : ndarray, shape (n,)
+    mem0 : object
+        Initial controller memory.
+    cfg : IntegratorConfig
+    t0 : float
+        Start time [s].
+    check : callable, optional
+        ``check(t, x)`` after every control period; raises :class:`StopRun` to stop.
+    ivp_events : callable, optional
+        ``ivp_events(mem) -> [g(t, x), ...]`` terminal event functions for ``solve_ivp``.
+    on_ivp_event : callable, optional
+        ``on_ivp_event(t, x, mem) -> event dict`` when one of them fires.
+    progress : callable, optional
+        Called with the completed fraction.
+    keep_memory : bool
+        Keep the controller memory of every instant in ``Result.mem``.
+
+    Returns
+    -------
+    Result
+        Samples at the control instants (the last state is ``x_final``); ``completed`` is
+        False when the run was stopped.
+    """
+    h = cfg.control_dt
+    n = cfg.n_steps
+    x = np.array(x0, dtype=float)
+    mem = mem0
+    ts: list[float] = []
+    xs: list[np.ndarray] = []
+    us: list[np.ndarray] = []
+    ds: list[np.ndarray] = []
+    mems: list[Any] = []
+    events: list[dict[str, Any]] = []
+    completed = True
+    t = t0
+    wall0 = time.perf_counter()
+    hsub = h / cfg.substeps
+    try:
+        for k in range(n):
+            t = t0 + k * h
+            u, mem, diag = controller.step(t, x, mem)
+            ts.append(t)
+            xs.append(x)
+            us.append(u)
+            ds.append(diag)
+            if keep_memory:
+                mems.append(mem)
+            if cfg.feedback == "continuous":
+                m_k = mem
+
+                def rhs(tt: float, xx: np.ndarray, m_k: Any = m_k) -> np.ndarray:
+                    return plant(tt, xx, controller.torque(tt, xx, m_k))  # type: ignore
+            else:
+                def rhs(tt: float, xx: np.ndarray, u: np.ndarray = u) -> np.ndarray:
+                    return plant(tt, xx, u)
+            if cfg.method == "rk4":
+                xn = x
+                for j in range(cfg.substeps):
+                    xn = rk4_step(rhs, t + j * hsub, xn, hsub)
+            else:
+                evs = list(ivp_events(mem)) if ivp_events is not None else []
+                sol, xn = _advance_ivp(rhs, t, x, h, cfg, evs)
+                if sol.status == -1:
+                    raise StopRun({"type": "integration_failure", "time": t,
+                                   "state": x, "message": sol.message})
+                if sol.status == 1:
+                    te = next(float(e[0]) for e in sol.t_events if len(e))
+                    xe = next(np.asarray(e[0]) for e in sol.y_events if len(e))
+                    ev = (on_ivp_event(te, xe, mem) if on_ivp_event is not None
+                          else {"type": "event", "time": te, "state": xe})
+                    x, t = xe, te
+                    raise StopRun(ev)
+            if not np.all(np.isfinite(xn)):
+                raise StopRun({"type": "integration_failure", "time": t + h, "state": x,
+                               "message": "state became non-finite"})
+            x = xn
+            t = t0 + (k + 1) * h
+            if check is not None:
+                check(t, x)
+            if progress is not None:
+                progress((k + 1) / n)
+    except StopRun as stop:
+        completed = False
+        events.append(stop.event)
+    except KeyboardInterrupt:
+        completed = False
+        events.append({"type": "interrupted", "time": t, "state": x,
+                       "message": "interrupted by the user (Ctrl-C)"})
+    wall = time.perf_counter() - wall0
+    m = len(us[0]) if us else 0
+    return Result(
+        t=np.array(ts),
+        x=np.array(xs).reshape(len(xs), len(x0)),
+        u=np.array(us).reshape(len(us), m),
+        diag=np.array(ds).reshape(len(ds), -1) if ds else np.zeros((0, 0)),
+        x_final=x,
+        t_final=t,
+        completed=completed,
+        events=events,
+        mem=mems,
+        wall_time=wall,
+    )

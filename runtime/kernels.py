@@ -1,0 +1,114 @@
+"""Access to the generated kernel packages ``generated/<model>/``.
+
+The runtime never derives anything: it imports the checked-in kernels (DESIGN.md, "Generated
+model package contract"). ``load("wmr")`` returns the module whose functions are the kernels
+listed in ``docs/kernels.md``; ``manifest("wmr")`` returns ``manifest.json`` as a dict.
+"""
+
+from __future__ import annotations
+
+import functools
+import importlib
+import json
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+from runtime.config import ScenarioError
+
+__all__ = ["BACKENDS", "known_models", "load", "manifest"]
+
+#: Backends the runtime knows about. Only "numpy" is implemented here; "c" (the compiled
+#: kernels.c extension) is added by the C-backend issue.
+BACKENDS = ("numpy", "c")
+
+_GENERATED = Path(__file__).resolve().parent.parent / "generated"
+
+
+def _generated_dirs() -> list[Path]:
+    """Folders of the ``generated`` package (its ``__path__``; the repo's folder first)."""
+    dirs = [_GENERATED]
+    try:
+        pkg = importlib.import_module("generated")
+        dirs += [Path(d) for d in getattr(pkg, "__path__", [])]
+    except ImportError:
+        pass
+    out: list[Path] = []
+    for d in dirs:
+        if d.is_dir() and d.resolve() not in [o.resolve() for o in out]:
+            out.append(d)
+    return out
+
+
+def _model_dir(model: str) -> Path | None:
+    for d in _generated_dirs():
+        if (d / model / "kernels.py").is_file():
+            return d / model
+    return None
+
+
+def known_models() -> list[str]:
+    """Names of the generated model packages present (folders with a ``kernels.py``)."""
+    names = {p.name for d in _generated_dirs() for p in d.iterdir() if (p / "kernels.py").is_file()}
+    return sorted(names)
+
+
+def _check_model(model: str) -> None:
+    if model not in known_models():
+        known = ", ".join(known_models()) or "none (run `make derive`)"
+        raise ScenarioError(f"model = {model!r}: unknown model (known: {known})")
+
+
+@functools.lru_cache(maxsize=None)
+def load(model: str, backend: str = "numpy") -> ModuleType:
+    """Import the generated kernels of ``model``.
+
+    Parameters
+    ----------
+    model : str
+        Model name, e.g. ``"wmr"`` (a folder ``generated/<model>/``).
+    backend : {"numpy", "c"}
+        Kernel implementation. Only ``"numpy"`` is available for now.
+
+    Returns
+    -------
+    module
+        The kernel module: ``PARAMS``, ``DEFAULTS``, ``FAMILIES``, ``KERNELS`` and one
+        function per kernel.
+
+    Raises
+    ------
+    ScenarioError
+        For an unknown model (the message lists the known ones) or an unavailable backend.
+    """
+    if backend not in BACKENDS:
+        raise ScenarioError(f"backend = {backend!r}: unknown backend (known: numpy, c)")
+    _check_model(model)
+    if backend == "c":
+        raise ScenarioError(
+            "backend = 'c': the C kernel backend is not available yet; use --backend numpy")
+    pkg = importlib.import_module(f"generated.{model}")
+    if hasattr(pkg, "forward_dynamics"):
+        return pkg
+    return importlib.import_module(f"generated.{model}.kernels")
+
+
+@functools.lru_cache(maxsize=None)
+def _manifest(model: str) -> str:
+    d = _model_dir(model)
+    path = d / "manifest.json" if d is not None else _GENERATED / model / "manifest.json"
+    if not path.is_file():
+        return "{}"
+    return path.read_text()
+
+
+def manifest(model: str) -> dict[str, Any]:
+    """The model's ``manifest.json`` as a dict (``{}`` if the package ships none).
+
+    Parameters
+    ----------
+    model : str
+        Model name.
+    """
+    _check_model(model)
+    return dict(json.loads(_manifest(model)))

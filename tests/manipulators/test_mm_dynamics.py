@@ -1,0 +1,71 @@
+"""Dynamics of the mobile manipulators (paper 001 eq. 16-24).
+
+Acceptance: M' symmetric positive definite; with tau = 0, energy conserved to 1e-8 relative
+over 5 s and |A(q) q'| below 1e-9.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import MODELS, kernels, random_states
+from scipy.integrate import solve_ivp
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_reduced_mass_matrix_is_symmetric_positive_definite(model, rng):
+    k = kernels(model)
+    p = k.DEFAULTS
+    for q in random_states(rng, 40):
+        Mr = k.reduced_mass_matrix(q, p)
+        assert np.abs(Mr - Mr.T).max() < 1e-12
+        assert np.linalg.eigvalsh(Mr).min() > 1e-6
+        S, M, E = k.null_space(q, p), k.mass_matrix(q, p), k.input_matrix(q, p)
+        assert np.allclose(Mr, S.T @ M @ S, atol=1e-12)  # eq. (23)
+        assert np.allclose(S.T @ E, np.eye(4), atol=1e-13)  # E' = S^T E = I
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_unforced_motion_conserves_energy_and_the_constraint(model, rng):
+    k = kernels(model)
+    p = k.DEFAULTS
+    n = len(k.COORDINATES)
+    tau = np.zeros(4)
+    q0 = random_states(rng, 1)[0]
+    v0 = rng.uniform(-1.0, 1.0, 4) * ([5.0, 5.0, 1.0, 1.0] if model == "ddmm" else 1.0)
+    sol = solve_ivp(lambda t, x: k.forward_dynamics(x[:n], x[n:], tau, p), (0.0, 5.0),
+                    np.concatenate([q0, v0]), method="DOP853", rtol=1e-12, atol=1e-12,
+                    dense_output=True)
+    assert sol.success
+    ts = np.linspace(0.0, 5.0, 501)
+    xs = sol.sol(ts).T
+    T0 = k.kinetic_energy(q0, v0, p)
+    T = np.array([k.kinetic_energy(x[:n], x[n:], p) for x in xs])
+    assert T0 > 1.0
+    assert np.abs(T - T0).max() / T0 < 1e-8
+    residual = [np.abs(k.constraint_residual(x[:n], k.forward_dynamics(x[:n], x[n:], tau, p)[:n],
+                                             p)).max() for x in xs]
+    assert max(residual) < 1e-9
+    # q' from the integrated trajectory itself (central differences), not from S v
+    h = 1e-4
+    qdot = (sol.sol(ts[1:-1] + h)[:n] - sol.sol(ts[1:-1] - h)[:n]).T / (2 * h)
+    fd_res = [np.abs(k.constraint_residual(x[:n], qd, p)).max()
+              for x, qd in zip(xs[1:-1], qdot, strict=True)]
+    assert max(fd_res) < 1e-6  # limited by the difference quotient, not by the dynamics
+
+
+def test_operational_space_terms_give_the_linearizing_torque(rng):
+    """eq. (24)-(25): J^T (Mbar a + Vbar) = M' J^-1 (a - J' v) + V'."""
+    k = kernels("ddmm")
+    p = k.DEFAULTS
+    for q in random_states(rng, 10):
+        v, a = rng.normal(size=4), rng.normal(size=4)
+        J = k.task_decoupling(q, v, p)
+        Mbar = k.task_operational_mass(q, p)
+        Ji = np.linalg.inv(J)
+        assert np.allclose(Mbar, Ji.T @ k.reduced_mass_matrix(q, p) @ Ji, rtol=1e-9, atol=1e-9)
+        tau = J.T @ (Mbar @ a + k.task_operational_bias(q, v, p))
+        ref = (k.reduced_mass_matrix(q, p) @ np.linalg.solve(J, a - k.task_drift(q, v, p))
+               + k.reduced_bias(q, v, p))
+        assert np.allclose(tau, ref, rtol=1e-8, atol=1e-8)
+        assert np.allclose(k.task_linearizing_torque(q, v, a, p), ref, rtol=1e-8, atol=1e-8)
