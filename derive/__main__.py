@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import filecmp
+import fnmatch
 import json
 import shutil
 import sys
@@ -53,11 +54,22 @@ def available(names) -> list[str]:
     return [n for n in names if (ROOT / "derive" / "models" / f"{n}.py").exists()]
 
 
+#: Build artefacts next to the generated sources (the C extensions of runtime/cbuild.py):
+#: git-ignored and never compared.
+ARTEFACTS = ("_ckernels*", ".*.tmp")
+
+
+def _emitted(root: Path) -> set[Path]:
+    return {p.relative_to(root) for p in root.rglob("*")
+            if p.is_file() and "__pycache__" not in p.parts
+            and not any(fnmatch.fnmatch(p.name, pat) for pat in ARTEFACTS)}
+
+
 def compare(a: Path, b: Path) -> list[str]:
     """Relative paths that differ between two trees (missing on either side or other bytes)."""
     diffs = []
-    files_a = {p.relative_to(a) for p in a.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
-    files_b = {p.relative_to(b) for p in b.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
+    files_a = _emitted(a)
+    files_b = _emitted(b)
     for rel in sorted(files_a ^ files_b):
         diffs.append(f"{rel}: only in {'generated' if rel in files_a else 'fresh derivation'}")
     for rel in sorted(files_a & files_b):

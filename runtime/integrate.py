@@ -203,6 +203,25 @@ class Result:
     wall_time: float = 0.0
 
 
+def _held(plant: Plant, u: np.ndarray) -> Callable[[float, np.ndarray], np.ndarray]:
+    """Right-hand side with the input held (zero-order hold)."""
+
+    def rhs(t: float, x: np.ndarray) -> np.ndarray:
+        return plant(t, x, u)
+
+    return rhs
+
+
+def _continuous(plant: Plant, controller: Any, mem: Any) -> Callable[[float, np.ndarray],
+                                                                     np.ndarray]:
+    """Right-hand side with the control law re-evaluated (memory held)."""
+
+    def rhs(t: float, x: np.ndarray) -> np.ndarray:
+        return plant(t, x, controller.torque(t, x, mem))
+
+    return rhs
+
+
 def _advance_ivp(rhs: Callable[[float, np.ndarray], np.ndarray], t0: float, x0: np.ndarray,
                  h: float, cfg: IntegratorConfig,
                  events: Sequence[Callable[[float, np.ndarray], float]]) -> tuple[Any, np.ndarray]:
@@ -228,6 +247,7 @@ def simulate(
     on_ivp_event: Callable[[float, np.ndarray, Any], dict[str, Any]] | None = None,
     progress: Callable[[float], None] | None = None,
     keep_memory: bool = False,
+    advance: Callable[[np.ndarray, np.ndarray, float, int], np.ndarray] | None = None,
 ) -> Result:
     """Integrate ``plant`` under ``controller`` over ``cfg.duration``.
 
@@ -255,6 +275,10 @@ def simulate(
         Called with the completed fraction.
     keep_memory : bool
         Keep the controller memory of every instant in ``Result.mem``.
+    advance : callable, optional
+        ``advance(x, u, h, substeps) -> x_next``: the ``substeps`` RK4 steps of ``h`` with
+        ``u`` held done in one call (the compiled stepper of the C backend); used for
+        ``method = "rk4"`` with sampled feedback instead of calling ``plant`` 4x a step.
 
     Returns
     -------
@@ -286,15 +310,11 @@ def simulate(
             ds.append(diag)
             if keep_memory:
                 mems.append(mem)
-            if cfg.feedback == "continuous":
-                m_k = mem
-
-                def rhs(tt: float, xx: np.ndarray, m_k: Any = m_k) -> np.ndarray:
-                    return plant(tt, xx, controller.torque(tt, xx, m_k))  # type: ignore
-            else:
-                def rhs(tt: float, xx: np.ndarray, u: np.ndarray = u) -> np.ndarray:
-                    return plant(tt, xx, u)
-            if cfg.method == "rk4":
+            rhs = (_continuous(plant, controller, mem) if cfg.feedback == "continuous"
+                   else _held(plant, u))
+            if cfg.method == "rk4" and advance is not None and cfg.feedback == "sampled":
+                xn = advance(x, u, hsub, cfg.substeps)
+            elif cfg.method == "rk4":
                 xn = x
                 for j in range(cfg.substeps):
                     xn = rk4_step(rhs, t + j * hsub, xn, hsub)

@@ -18,9 +18,9 @@ from runtime.config import ScenarioError
 
 __all__ = ["BACKENDS", "known_models", "load", "manifest"]
 
-#: Backends the runtime knows about. Only "numpy" is implemented here; "c" (the compiled
-#: kernels.c extension) is added by the C-backend issue.
-BACKENDS = ("numpy", "c")
+#: Backends the runtime knows about: "numpy" (kernels.py), "c" (the kernels.c extension,
+#: runtime/cbackend.py) and "auto" (c where built, else numpy with one notice).
+BACKENDS = ("auto", "numpy", "c")
 
 _GENERATED = Path(__file__).resolve().parent.parent / "generated"
 
@@ -59,7 +59,7 @@ def _check_model(model: str) -> None:
         raise ScenarioError(f"model = {model!r}: unknown model (known: {known})")
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def load(model: str, backend: str = "numpy") -> ModuleType:
     """Import the generated kernels of ``model``.
 
@@ -67,8 +67,9 @@ def load(model: str, backend: str = "numpy") -> ModuleType:
     ----------
     model : str
         Model name, e.g. ``"wmr"`` (a folder ``generated/<model>/``).
-    backend : {"numpy", "c"}
-        Kernel implementation. Only ``"numpy"`` is available for now.
+    backend : {"numpy", "c", "auto"}
+        Kernel implementation: ``"c"`` and ``"auto"`` give the compiled kernels where they
+        are built (runtime/cbackend.py), else the NumPy ones after one notice on stderr.
 
     Returns
     -------
@@ -82,18 +83,22 @@ def load(model: str, backend: str = "numpy") -> ModuleType:
         For an unknown model (the message lists the known ones) or an unavailable backend.
     """
     if backend not in BACKENDS:
-        raise ScenarioError(f"backend = {backend!r}: unknown backend (known: numpy, c)")
+        raise ScenarioError(f"backend = {backend!r}: unknown backend (known: auto, numpy, c)")
     _check_model(model)
-    if backend == "c":
-        raise ScenarioError(
-            "backend = 'c': the C kernel backend is not available yet; use --backend numpy")
+    if backend in ("c", "auto"):
+        from runtime import cbackend
+
+        ok, reason = cbackend.available(model)
+        if ok:
+            return cbackend.load(model)
+        cbackend.notice(model, reason)  # once per process, then the NumPy kernels
     pkg = importlib.import_module(f"generated.{model}")
     if hasattr(pkg, "forward_dynamics"):
         return pkg
     return importlib.import_module(f"generated.{model}.kernels")
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _manifest(model: str) -> str:
     d = _model_dir(model)
     path = d / "manifest.json" if d is not None else _GENERATED / model / "manifest.json"

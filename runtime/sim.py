@@ -134,8 +134,8 @@ def _parser() -> argparse.ArgumentParser:
     )
     ap.add_argument("scenario", nargs="?", help="scenario file, e.g. scenarios/paper000/fig5.toml")
     ap.add_argument("--out", metavar="DIR", help="output folder (default out/<scenario>)")
-    ap.add_argument("--backend", default="numpy", choices=("numpy", "c"),
-                    help="kernel backend (default numpy)")
+    ap.add_argument("--backend", default="auto", choices=("auto", "numpy", "c"),
+                    help="kernel backend (default auto: c where built, else numpy)")
     ap.add_argument("--animate", action="store_true", help="also write animation.gif")
     ap.add_argument("--list", action="store_true", help="list the scenarios and exit")
     ap.add_argument("--quiet", action="store_true", help="no progress line")

@@ -1,32 +1,29 @@
-"""The runtime never imports SymPy or the derivation engine (DESIGN.md, "Rules")."""
+"""Imports go one way: generated/ (and runtime/) never pull in SymPy."""
 
-import json
 import subprocess
 import sys
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-
-
-def _modules_after_import(module: str) -> set[str]:
-    code = (
-        "import importlib, json, sys\n"
-        f"importlib.import_module({module!r})\n"
-        "print(json.dumps(sorted(sys.modules)))\n"
-    )
-    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
-                         text=True, check=True)
-    return set(json.loads(out.stdout.strip().splitlines()[-1]))
+import pytest
 
 
-def test_runtime_sim_does_not_import_sympy_or_derive():
-    mods = _modules_after_import("runtime.sim")
-    assert "runtime.sim" in mods
-    assert not any(m == "sympy" or m.startswith("sympy.") for m in mods)
-    assert not any(m == "derive" or m.startswith("derive.") for m in mods)
+@pytest.mark.parametrize("module", ["generated.wmr", "runtime.sim",
+                                    "runtime.experiments.path_following"])
+def test_import_does_not_load_sympy(module):
+    """A fresh interpreter importing ``module`` has neither sympy nor derive loaded."""
+    code = (f"import sys, {module}; sys.exit(any(m.split('.')[0] in ('sympy', 'derive') "
+            "for m in sys.modules))")
+    assert subprocess.run([sys.executable, "-c", code]).returncode == 0
 
 
-def test_path_following_runtime_does_not_import_sympy_or_derive():
-    mods = _modules_after_import("runtime.experiments.path_following")
-    assert not any(m == "sympy" or m.startswith("sympy.") for m in mods)
-    assert not any(m == "derive" or m.startswith("derive.") for m in mods)
+def test_generated_is_derived_from_this_tree():
+    """The inputs hash in each manifest matches the current model and engine sources."""
+    import json
+    from pathlib import Path
+
+    from derive.emit.render import inputs_hash
+
+    root = Path(__file__).resolve().parents[1] / "generated"
+    for man in sorted(root.glob("*/manifest.json")):
+        name = man.parent.name
+        assert json.loads(man.read_text())["inputs_hash"] == inputs_hash(name), (
+            f"generated/{name} is stale: run `make derive`")

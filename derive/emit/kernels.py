@@ -75,6 +75,19 @@ def dims(spec: KernelSpec) -> dict[str, tuple[int, int]]:
     return shapes
 
 
+def _fresh(base: str, k: int, mdl) -> tuple[sp.Symbol, ...]:
+    """Entry symbols base1..basek of a command argument, renamed base_cmd1.. if any of them
+    is already a model symbol (clmm's speeds are u1, u2: the same SymPy symbols as u1, u2)."""
+    taken = {s.name for s in (*symbols(mdl.coordinates), *symbols(mdl.speeds),
+                              *symbols(mdl.inputs), *symbols(mdl.params), *mdl.qd)}
+    taken |= {s.name for s, _ in mdl.abbreviations}
+    taken |= {c.name for fam in mdl.outputs for c in fam.constants}
+    names = [f"{base}{i + 1}" for i in range(k)]
+    if taken & set(names):
+        names = [f"{base}_cmd{i + 1}" for i in range(k)]
+    return tuple(sp.Symbol(n, real=True) for n in names)
+
+
 def kernel_specs(dv: Derivation) -> list[KernelSpec]:
     """Every kernel of a model, in a stable order (core kernels, then per output family)."""
     mdl = dv.model
@@ -82,8 +95,7 @@ def kernel_specs(dv: Derivation) -> list[KernelSpec]:
     qd = Arg("qd", tuple(mdl.qd), "generalized velocities")
     eta = Arg("eta", symbols(mdl.speeds), "independent speeds, q' = S(q) eta")
     tau = Arg("tau", symbols(mdl.inputs), "input torques / forces")
-    u = Arg("u", tuple(sp.Symbol(f"u{i + 1}", real=True) for i in range(len(mdl.speeds))),
-            "commanded speed accelerations eta'")
+    u = Arg("u", _fresh("u", len(mdl.speeds), mdl), "commanded speed accelerations eta'")
     p = Arg("p", symbols(mdl.params), "model parameters")
     qdot = dv.S * mdl.eta
     specs = [
@@ -118,8 +130,7 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
     name = fa.family.name
     k = len(fa.family.outputs)
     c = (Arg("c", fa.constants, f"constants of the {name} outputs"),) if fa.constants else ()
-    v = Arg("v", tuple(sp.Symbol(f"v{i + 1}", real=True) for i in range(k)),
-            "commanded highest output derivatives y^(r)")
+    v = Arg("v", _fresh("v", k, dv.model), "commanded highest output derivatives y^(r)")
     lower = sp.Matrix([e for _, e in fa.lower_derivatives])
     names = tuple(n for n, _ in fa.lower_derivatives)
     yield KernelSpec(f"{name}_output", f"{fa.family.meaning}: outputs and derivatives below r",

@@ -5,6 +5,8 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.precedence import PRECEDENCE
+from sympy.printing.precedence import PRECEDENCE
 
 
 class NumpyKernelPrinter(NumPyPrinter):
@@ -21,9 +23,10 @@ class NumpyKernelPrinter(NumPyPrinter):
         if exp == -sp.Rational(1, 2):
             return f"1/np.sqrt({self._print(base)})"
         if exp.is_Integer and exp < 0:
-            return f"1/{self.parenthesize(base ** -exp, 3)}"
+            # 1/x**2, 1/(x + y)**2, 1/(x + y): the denominator binds tighter than '/'.
+            return f"1/{self.parenthesize(base ** -exp, PRECEDENCE['Mul'], strict=False)}"
         if exp.is_Integer:
-            return f"{self.parenthesize(base, 4)}**{int(exp)}"
+            return f"{self.parenthesize(base, PRECEDENCE['Pow'], strict=False)}**{int(exp)}"
         return super()._print_Pow(expr, rational)
 
     def _print_Float(self, expr):
@@ -34,16 +37,32 @@ class NumpyKernelPrinter(NumPyPrinter):
 
 
 class CKernelPrinter(C99CodePrinter):
-    """C99 code: small integer powers as products, floats with 17 significant digits."""
+    """C99 code for the generated kernels.
+
+    Small integer powers become products (no ``pow`` call, so loops over states vectorize);
+    floats are printed round-trippably (``repr``, always with a '.' or an exponent so they
+    are double literals); ``sin``/``cos`` go through ``nhgen_sin``/``nhgen_cos``, the
+    branch-free, vectorizable implementations defined at the top of every ``kernels.c``
+    (``c_macros.jinja``), so a single call and a batched call give the same bits.
+    """
+
+    MAX_PRODUCT_POWER = 8
+
+    def __init__(self, settings=None):
+        super().__init__(settings or {})
+        self.known_functions = dict(self.known_functions, sin="nhgen_sin", cos="nhgen_cos")
+
+    def _product(self, base, n: int) -> str:
+        b = self.parenthesize(base, PRECEDENCE["Atom"], strict=True)
+        return "*".join([b] * n)
 
     def _print_Pow(self, expr):
         base, exp = expr.as_base_exp()
-        if exp.is_Integer and 1 < abs(int(exp)) <= 4:
-            b = self.parenthesize(base, 100)
-            prod = "*".join([b] * abs(int(exp)))
+        if exp.is_Integer and 1 < abs(int(exp)) <= self.MAX_PRODUCT_POWER:
+            prod = self._product(base, abs(int(exp)))
             return f"({prod})" if exp > 0 else f"(1.0/({prod}))"
         if exp == -1:
-            return f"(1.0/{self.parenthesize(base, 100)})"
+            return f"(1.0/{self.parenthesize(base, PRECEDENCE['Atom'], strict=True)})"
         if exp == sp.Rational(1, 2):
             return f"sqrt({self._print(base)})"
         if exp == -sp.Rational(1, 2):
@@ -51,7 +70,7 @@ class CKernelPrinter(C99CodePrinter):
         return super()._print_Pow(expr)
 
     def _print_Float(self, expr):
-        return f"{float(expr):.17g}"
+        return repr(float(expr))
 
 
 def numpy_code(expr: sp.Expr) -> str:

@@ -64,7 +64,7 @@ class KernelCode:
     """Flat, printed data for one kernel in one language; templates only lay it out."""
 
     spec: KernelSpec
-    unpack: list[tuple[str, str, int]]  # (symbol, argument, index)
+    unpack: list[tuple[list[str], str]]  # (symbol names or '_', argument)
     abbreviations: list[tuple[str, str]]
     temporaries: list[tuple[str, str]]
     blocks: list[dict]
@@ -82,8 +82,9 @@ def kernel_code(spec: KernelSpec, dv: Derivation, printer) -> KernelCode:
         if sym in used:
             abbrevs.insert(0, (sym, value))
             used |= value.free_symbols
-    unpack = [(s.name, a.name, i) for a in spec.args for i, s in enumerate(a.symbols)
-              if s in used]
+    # Unpack every argument that is used, as a whole (one moveaxis per argument).
+    unpack = [([s.name if s in used else "_" for s in a.symbols], a.name) for a in spec.args
+              if used & set(a.symbols)]
     replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_tmp"), order="canonical")
     it = iter(reduced)
     blocks = []
@@ -96,12 +97,34 @@ def kernel_code(spec: KernelSpec, dv: Derivation, printer) -> KernelCode:
     steps = []
     for st in spec.steps:
         assert st.op in OPS, st.op
-        steps.append({"op": st.op, "out": st.out, "args": st.args,
-                      "dims": [shape[a] for a in st.args], "out_dims": shape[st.out],
-                      "vector": shape[st.args[-1]][1] == 1})
+        step = {"op": st.op, "out": st.out, "args": st.args,
+                "dims": [shape[a] for a in st.args], "out_dims": shape[st.out],
+                "vector": shape[st.args[-1]][1] == 1}
+        if st.op == "solve":
+            step.update(_solve_code(shape[st.args[0]][0], shape[st.args[1]][1], printer))
+        steps.append(step)
     ops = sp.count_ops([v for _, v in replacements] + list(reduced))
     return KernelCode(spec, unpack, [(s.name, printer(v)) for s, v in abbrevs],
                       [(s.name, printer(v)) for s, v in replacements], blocks, steps, ops)
+
+
+def _solve_code(n: int, cols: int, printer) -> dict:
+    """X = A^-1 B in closed form (adjugate over determinant), CSE'd over entry symbols.
+
+    The template binds ``_a{i}_{j}`` and ``_b{i}_{j}`` to the entries of A and B; no pivoting is
+    needed and the only failure is det A = 0, which the runtime monitors before solving.
+    """
+    A = sp.Matrix(n, n, lambda i, j: sp.Symbol(f"_a{i}_{j}"))
+    B = sp.Matrix(n, cols, lambda i, j: sp.Symbol(f"_b{i}_{j}"))
+    adj = A.adjugate()
+    det_expr = sum(A[0, j] * adj[j, 0] for j in range(n))  # shares the cofactors of adj
+    repl, (det_expr, *entries) = sp.cse([det_expr, *(adj * B)],
+                                        symbols=sp.numbered_symbols("_s"), order="canonical")
+    # the template binds _det = det, _inv = 1/_det after the temporaries; X = (adj B) _inv
+    return {"n": n, "cols": cols, "det": printer(det_expr),
+            "solve_temps": [(s.name, printer(v)) for s, v in repl],
+            "solve_entries": [(i, j, printer(entries[i * cols + j] * sp.Symbol("_inv")))
+                              for i in range(n) for j in range(cols)]}
 
 
 def manifest(dv: Derivation, specs: list[KernelSpec], digest: str) -> dict:

@@ -6,6 +6,8 @@
 
 from __future__ import annotations
 
+import random
+
 import sympy as sp
 
 from derive.errors import ModelError
@@ -45,10 +47,21 @@ def mass_matrix(model: Model) -> sp.Matrix:
         if row_y is not None:
             M += weight * (row_y.T * row_y)
     M = M.applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
-    if sp.simplify(M.det()) == 0:
+    if _singular_everywhere(model, M):
         raise ModelError(model.name, "mass matrix M", "singular for every state (det M = 0); "
                          "does every coordinate carry mass or inertia?")
     return M
+
+
+def _singular_everywhere(model: Model, M: sp.Matrix, probes: int = 3) -> bool:
+    """det M = 0 at every probe point (exact rationals; symbolic det of a 5x5 M takes minutes)."""
+    rng = random.Random(0)
+    free = sorted(M.free_symbols, key=sp.default_sort_key)
+    for _ in range(probes):
+        point = {s: sp.Rational(rng.randint(1, 97), rng.randint(1, 13)) for s in free}
+        if M.subs(point).evalf(30).det() != 0:
+            return False
+    return True
 
 
 def christoffel_bias(model: Model, M: sp.Matrix) -> sp.Matrix:

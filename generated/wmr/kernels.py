@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a9e7907f0062c685f4c21c313b1e17d634453ee62487c0b3f2c43213daaccfb2
-# content:  sha256:0ed9b81155bc77c28574c9ff1427c974d1e6adbc84c541eb3d1d222408f24511
+# inputs:   sha256:c7e6fbb625cc5f50e5db4d83b2ad22309fde7597bd23348568b9ee149fdcf348
+# content:  sha256:2a2c0263980ef277d069d46990c8aefa8e49ded925c670b51d94ce326550a647
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -28,6 +28,21 @@ FAMILIES = {
     "circle_modified": {"outputs": ["y1", "y2"], "constants": ["xf", "yf", "R", "a1", "a2"], "output_entries": ["y1", "y2", "y1_dot"]},
     "line_modified": {"outputs": ["y1", "y2"], "constants": ["A", "B", "C", "a1", "a2"], "output_entries": ["y1", "y2", "y1_dot"]},
 }
+
+
+def _batch_shape(*arrays):
+    """Broadcast shape of the leading (batch) axes; the common case of equal shapes is quick."""
+    shapes = [a.shape[:-1] for a in arrays]
+    if all(s == shapes[0] for s in shapes):
+        return shapes[0]
+    return np.broadcast_shapes(*shapes)
+
+
+def _split(a):
+    """The entries of the last axis, each with the batch shape (a 1-D array iterates directly)."""
+    return a if a.ndim == 1 else np.moveaxis(a, -1, 0)
+
+
 KERNELS = {
     "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)"},
     "bias": {"args": ["q", "qd", "p"], "shape": [4], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)"},
@@ -76,17 +91,9 @@ def mass_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    m_c = p[..., 0]
-    m_w = p[..., 1]
-    I_c = p[..., 2]
-    I_w = p[..., 3]
-    I_m = p[..., 4]
-    d = p[..., 5]
-    b = p[..., 6]
-    r = p[..., 7]
+    _batch = _batch_shape(q, p)
+    _, _, theta_r, theta_l, = _split(q)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (13)
@@ -104,7 +111,7 @@ def mass_matrix(q, p):
     _tmp11 = I_w + _tmp10
     _tmp12 = -_tmp10
     # Outputs
-    out = np.zeros(_b + (4, 4))
+    out = np.zeros(_batch + (4, 4))
     out[..., 0, 0] = _tmp0
     out[..., 0, 2] = _tmp3
     out[..., 0, 3] = _tmp2
@@ -132,15 +139,10 @@ def bias(q, qd, p):
     q = np.asarray(q, dtype=float)
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], qd.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = qd[..., 2]
-    theta_l_dot = qd[..., 3]
-    m_c = p[..., 0]
-    d = p[..., 5]
-    b = p[..., 6]
-    r = p[..., 7]
+    _batch = _batch_shape(q, qd, p)
+    _, _, theta_r, theta_l, = _split(q)
+    _, _, theta_r_dot, theta_l_dot, = _split(qd)
+    m_c, _, _, _, _, d, b, r, _, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (9)
@@ -154,7 +156,7 @@ def bias(q, qd, p):
     _tmp7 = np.sin(phi)
     _tmp8 = _tmp4*_tmp7
     # Outputs
-    out = np.zeros(_b + (4,))
+    out = np.zeros(_batch + (4,))
     out[..., 0] = (1/2)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6
     out[..., 1] = (1/2)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8
     # Total ops: 35
@@ -169,10 +171,10 @@ def input_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], p.shape[:-1], )
+    _batch = _batch_shape(q, p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_b + (4, 2))
+    out = np.zeros(_batch + (4, 2))
     out[..., 2, 0] = 1
     out[..., 3, 1] = 1
     # Total ops: 0
@@ -187,11 +189,9 @@ def constraint_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    b = p[..., 6]
-    r = p[..., 7]
+    _batch = _batch_shape(q, p)
+    _, _, theta_r, theta_l, = _split(q)
+    _, _, _, _, _, _, b, r, _, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (3)
@@ -199,7 +199,7 @@ def constraint_matrix(q, p):
     _tmp1 = np.cos(phi)
     _tmp2 = (1/2)*r
     # Outputs
-    out = np.zeros(_b + (2, 4))
+    out = np.zeros(_batch + (2, 4))
     out[..., 0, 0] = _tmp0
     out[..., 0, 1] = _tmp1
     out[..., 1, 0] = -_tmp1
@@ -219,15 +219,10 @@ def constraint_residual(q, qd, p):
     q = np.asarray(q, dtype=float)
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], qd.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    x0_dot = qd[..., 0]
-    y0_dot = qd[..., 1]
-    theta_r_dot = qd[..., 2]
-    theta_l_dot = qd[..., 3]
-    b = p[..., 6]
-    r = p[..., 7]
+    _batch = _batch_shape(q, qd, p)
+    _, _, theta_r, theta_l, = _split(q)
+    x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _split(qd)
+    _, _, _, _, _, _, b, r, _, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (3)
@@ -235,7 +230,7 @@ def constraint_residual(q, qd, p):
     _tmp1 = np.cos(phi)
     _tmp2 = (1/2)*r
     # Outputs
-    out = np.zeros(_b + (2,))
+    out = np.zeros(_batch + (2,))
     out[..., 0] = -_tmp0*x0_dot + _tmp1*y0_dot
     out[..., 1] = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot
     # Total ops: 13
@@ -250,11 +245,9 @@ def null_space(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    b = p[..., 6]
-    r = p[..., 7]
+    _batch = _batch_shape(q, p)
+    _, _, theta_r, theta_l, = _split(q)
+    _, _, _, _, _, _, b, r, _, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (3)
@@ -262,7 +255,7 @@ def null_space(q, p):
     _tmp1 = _tmp0*np.cos(phi)
     _tmp2 = _tmp0*np.sin(phi)
     # Outputs
-    out = np.zeros(_b + (4, 2))
+    out = np.zeros(_batch + (4, 2))
     out[..., 0, 0] = _tmp1
     out[..., 0, 1] = _tmp1
     out[..., 1, 0] = _tmp2
@@ -281,15 +274,8 @@ def reduced_mass_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], p.shape[:-1], )
-    m_c = p[..., 0]
-    m_w = p[..., 1]
-    I_c = p[..., 2]
-    I_w = p[..., 3]
-    I_m = p[..., 4]
-    d = p[..., 5]
-    b = p[..., 6]
-    r = p[..., 7]
+    _batch = _batch_shape(q, p)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Intermediate terms (7)
     _tmp0 = r**2
     _tmp1 = (1/4)*_tmp0
@@ -299,7 +285,7 @@ def reduced_mass_matrix(q, p):
     _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4
     _tmp6 = (1/4)*_tmp0*m_c - _tmp4
     # Outputs
-    out = np.zeros(_b + (2, 2))
+    out = np.zeros(_batch + (2, 2))
     out[..., 0, 0] = _tmp5
     out[..., 0, 1] = _tmp6
     out[..., 1, 0] = _tmp6
@@ -317,19 +303,15 @@ def reduced_bias(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], p.shape[:-1], )
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    m_c = p[..., 0]
-    d = p[..., 5]
-    b = p[..., 6]
-    r = p[..., 7]
+    _batch = _batch_shape(q, eta, p)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    m_c, _, _, _, _, d, b, r, _, = _split(p)
     # Intermediate terms (3)
     _tmp0 = 1/b**2
     _tmp1 = r**3
     _tmp2 = (1/4)*_tmp0*_tmp1*d*m_c
     # Outputs
-    out = np.zeros(_b + (2,))
+    out = np.zeros(_batch + (2,))
     out[..., 0] = (1/4)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*theta_l_dot**2
     out[..., 1] = _tmp2*theta_l_dot*theta_r_dot - _tmp2*theta_r_dot**2
     # Total ops: 21
@@ -345,17 +327,9 @@ def kinetic_energy(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], p.shape[:-1], )
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    m_c = p[..., 0]
-    m_w = p[..., 1]
-    I_c = p[..., 2]
-    I_w = p[..., 3]
-    I_m = p[..., 4]
-    d = p[..., 5]
-    b = p[..., 6]
-    r = p[..., 7]
+    _batch = _batch_shape(q, eta, p)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Intermediate terms (19)
     _tmp0 = theta_l_dot**2
     _tmp1 = (1/2)*I_w
@@ -377,7 +351,7 @@ def kinetic_energy(q, eta, p):
     _tmp17 = (1/4)*I_m
     _tmp18 = _tmp13*d**2
     # Outputs
-    out = np.zeros(_b + (1,))
+    out = np.zeros(_batch + (1,))
     out[..., 0] = -I_c*_tmp13*_tmp5 - 1/2*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9
     # Total ops: 53
     return out[..., 0]
@@ -393,19 +367,10 @@ def forward_dynamics(q, eta, tau, p):
     eta = np.asarray(eta, dtype=float)
     tau = np.asarray(tau, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], tau.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    m_c = p[..., 0]
-    m_w = p[..., 1]
-    I_c = p[..., 2]
-    I_w = p[..., 3]
-    I_m = p[..., 4]
-    d = p[..., 5]
-    b = p[..., 6]
-    r = p[..., 7]
+    _batch = _batch_shape(q, eta, tau, p)
+    _, _, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (12)
@@ -422,21 +387,32 @@ def forward_dynamics(q, eta, tau, p):
     _tmp10 = r**3
     _tmp11 = (1/4)*_tmp10*_tmp6*d*m_c
     # Outputs
-    qdot = np.zeros(_b + (4,))
+    qdot = np.zeros(_batch + (4,))
     qdot[..., 0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot
     qdot[..., 1] = _tmp2*theta_l_dot + _tmp2*theta_r_dot
     qdot[..., 2] = theta_r_dot
     qdot[..., 3] = theta_l_dot
-    Mr = np.zeros(_b + (2, 2))
+    Mr = np.zeros(_batch + (2, 2))
     Mr[..., 0, 0] = _tmp8
     Mr[..., 0, 1] = _tmp9
     Mr[..., 1, 0] = _tmp9
     Mr[..., 1, 1] = _tmp8
-    Vr = np.zeros(_b + (2,))
+    Vr = np.zeros(_batch + (2,))
     Vr[..., 0] = (1/4)*_tmp10*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp11*theta_l_dot**2
     Vr[..., 1] = _tmp11*theta_l_dot*theta_r_dot - _tmp11*theta_r_dot**2
     rhs = tau - Vr
-    etad = np.linalg.solve(Mr, np.broadcast_to(rhs, Mr.shape[:-1])[..., None])[..., 0]
+    # etad = Mr^-1 rhs (adjugate over determinant)
+    _a0_0 = Mr[..., 0, 0]
+    _a0_1 = Mr[..., 0, 1]
+    _a1_0 = Mr[..., 1, 0]
+    _a1_1 = Mr[..., 1, 1]
+    _b0_0 = rhs[..., 0]
+    _b1_0 = rhs[..., 1]
+    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _inv = 1/_det
+    etad = np.zeros(_batch + (2,))
+    etad[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
+    etad[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     out = np.concatenate([qdot, etad], axis=-1)
     # Total ops: 52
     return out
@@ -452,17 +428,9 @@ def linearizing_torque(q, eta, u, p):
     eta = np.asarray(eta, dtype=float)
     u = np.asarray(u, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], u.shape[:-1], p.shape[:-1], )
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    m_c = p[..., 0]
-    m_w = p[..., 1]
-    I_c = p[..., 2]
-    I_w = p[..., 3]
-    I_m = p[..., 4]
-    d = p[..., 5]
-    b = p[..., 6]
-    r = p[..., 7]
+    _batch = _batch_shape(q, eta, u, p)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Intermediate terms (9)
     _tmp0 = r**2
     _tmp1 = (1/4)*_tmp0
@@ -474,12 +442,12 @@ def linearizing_torque(q, eta, u, p):
     _tmp7 = r**3
     _tmp8 = (1/4)*_tmp3*_tmp7*d*m_c
     # Outputs
-    Mr = np.zeros(_b + (2, 2))
+    Mr = np.zeros(_batch + (2, 2))
     Mr[..., 0, 0] = _tmp5
     Mr[..., 0, 1] = _tmp6
     Mr[..., 1, 0] = _tmp6
     Mr[..., 1, 1] = _tmp5
-    Vr = np.zeros(_b + (2,))
+    Vr = np.zeros(_batch + (2,))
     Vr[..., 0] = (1/4)*_tmp3*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp8*theta_l_dot**2
     Vr[..., 1] = _tmp8*theta_l_dot*theta_r_dot - _tmp8*theta_r_dot**2
     Mu = np.matmul(Mr, u[..., None])[..., 0]
@@ -497,16 +465,10 @@ def lookahead_output(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (8)
@@ -519,7 +481,7 @@ def lookahead_output(q, eta, p):
     _tmp6 = (1/2)*r
     _tmp7 = _tmp1*_tmp4
     # Outputs
-    out = np.zeros(_b + (4,))
+    out = np.zeros(_batch + (4,))
     out[..., 0] = _tmp1 + x0
     out[..., 1] = _tmp3 + y0
     out[..., 2] = _tmp6*(_tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot)
@@ -537,12 +499,9 @@ def lookahead_decoupling(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, p)
+    _, _, theta_r, theta_l, = _split(q)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (6)
@@ -553,7 +512,7 @@ def lookahead_decoupling(q, eta, p):
     _tmp4 = (1/2)*r
     _tmp5 = _tmp0*_tmp2
     # Outputs
-    out = np.zeros(_b + (2, 2))
+    out = np.zeros(_batch + (2, 2))
     out[..., 0, 0] = _tmp4*(_tmp0 - _tmp3)
     out[..., 0, 1] = _tmp4*(_tmp0 + _tmp3)
     out[..., 1, 0] = _tmp4*(_tmp1 + _tmp5)
@@ -571,14 +530,10 @@ def lookahead_drift(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, p)
+    _, _, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (11)
@@ -594,7 +549,7 @@ def lookahead_drift(q, eta, p):
     _tmp9 = (1/4)*_tmp5*_tmp8
     _tmp10 = _tmp1*_tmp6 - _tmp2*_tmp6 + _tmp3*theta_l_dot + _tmp4
     # Outputs
-    out = np.zeros(_b + (2,))
+    out = np.zeros(_batch + (2,))
     out[..., 0] = (1/4)*_tmp5*_tmp7*_tmp8*theta_r_dot - _tmp7*_tmp9*theta_l_dot
     out[..., 1] = (1/4)*_tmp10*_tmp5*_tmp8*theta_r_dot - _tmp10*_tmp9*theta_l_dot
     # Total ops: 37
@@ -610,13 +565,11 @@ def lookahead_det_decoupling(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], p.shape[:-1], )
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, p)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_b + (1,))
+    out = np.zeros(_batch + (1,))
     out[..., 0] = -1/2*L*r**2/b
     # Total ops: 5
     return out[..., 0]
@@ -632,20 +585,10 @@ def lookahead_linearizing_torque(q, eta, v, p):
     eta = np.asarray(eta, dtype=float)
     v = np.asarray(v, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], v.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    m_c = p[..., 0]
-    m_w = p[..., 1]
-    I_c = p[..., 2]
-    I_w = p[..., 3]
-    I_m = p[..., 4]
-    d = p[..., 5]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, v, p)
+    _, _, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (22)
@@ -672,24 +615,35 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _tmp20 = r**3
     _tmp21 = (1/4)*_tmp16*_tmp20*d*m_c
     # Outputs
-    Phi = np.zeros(_b + (2, 2))
+    Phi = np.zeros(_batch + (2, 2))
     Phi[..., 0, 0] = _tmp5*(_tmp0 - _tmp4)
     Phi[..., 0, 1] = _tmp5*(_tmp0 + _tmp4)
     Phi[..., 1, 0] = _tmp5*(_tmp1 + _tmp6)
     Phi[..., 1, 1] = _tmp5*(_tmp1 - _tmp6)
-    drift = np.zeros(_b + (2,))
+    drift = np.zeros(_batch + (2,))
     drift[..., 0] = (1/4)*_tmp10*_tmp11*_tmp2*theta_r_dot - _tmp10*_tmp13*theta_l_dot
     drift[..., 1] = (1/4)*_tmp11*_tmp14*_tmp2*theta_r_dot - _tmp13*_tmp14*theta_l_dot
-    Mr = np.zeros(_b + (2, 2))
+    Mr = np.zeros(_batch + (2, 2))
     Mr[..., 0, 0] = _tmp18
     Mr[..., 0, 1] = _tmp19
     Mr[..., 1, 0] = _tmp19
     Mr[..., 1, 1] = _tmp18
-    Vr = np.zeros(_b + (2,))
+    Vr = np.zeros(_batch + (2,))
     Vr[..., 0] = (1/4)*_tmp16*_tmp20*d*m_c*theta_l_dot*theta_r_dot - _tmp21*theta_l_dot**2
     Vr[..., 1] = _tmp21*theta_l_dot*theta_r_dot - _tmp21*theta_r_dot**2
     e = v - drift
-    uu = np.linalg.solve(Phi, np.broadcast_to(e, Phi.shape[:-1])[..., None])[..., 0]
+    # uu = Phi^-1 e (adjugate over determinant)
+    _a0_0 = Phi[..., 0, 0]
+    _a0_1 = Phi[..., 0, 1]
+    _a1_0 = Phi[..., 1, 0]
+    _a1_1 = Phi[..., 1, 1]
+    _b0_0 = e[..., 0]
+    _b1_0 = e[..., 1]
+    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _inv = 1/_det
+    uu = np.zeros(_batch + (2,))
+    uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
+    uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     Mu = np.matmul(Mr, uu[..., None])[..., 0]
     out = Mu + Vr
     # Total ops: 87
@@ -706,19 +660,11 @@ def circle_output(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    xf = c[..., 0]
-    yf = c[..., 1]
-    R = c[..., 2]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    xf, yf, R, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (18)
@@ -741,8 +687,8 @@ def circle_output(q, eta, c, p):
     _tmp16 = _tmp1*_tmp15
     _tmp17 = _tmp15*_tmp3
     # Outputs
-    out = np.zeros(_b + (3,))
-    out[..., 0] = -R + np.sqrt(_tmp1 + y0 - yf**2 + _tmp3 + x0 - xf**2)
+    out = np.zeros(_batch + (3,))
+    out[..., 0] = -R + np.sqrt((_tmp1 + y0 - yf)**2 + (_tmp3 + x0 - xf)**2)
     out[..., 1] = _tmp4*(theta_l_dot + theta_r_dot)
     out[..., 2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/np.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2)
     # Total ops: 92
@@ -759,16 +705,10 @@ def circle_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    xf = c[..., 0]
-    yf = c[..., 1]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    xf, yf, _, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (17)
@@ -790,7 +730,7 @@ def circle_decoupling(q, eta, c, p):
     _tmp15 = (1/2)*r
     _tmp16 = _tmp15/np.sqrt(L**2 + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
     # Outputs
-    out = np.zeros(_b + (2, 2))
+    out = np.zeros(_batch + (2, 2))
     out[..., 0, 0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8)
     out[..., 0, 1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8)
     out[..., 1, 0] = _tmp15
@@ -809,18 +749,11 @@ def circle_drift(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    xf = c[..., 0]
-    yf = c[..., 1]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    xf, yf, _, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (31)
@@ -856,7 +789,7 @@ def circle_drift(q, eta, c, p):
     _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf))
     _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf))
     # Outputs
-    out = np.zeros(_b + (2,))
+    out = np.zeros(_batch + (2,))
     out[..., 0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30)
     # Total ops: 152
     return out
@@ -872,16 +805,10 @@ def circle_det_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    xf = c[..., 0]
-    yf = c[..., 1]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    xf, yf, _, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (6)
@@ -892,7 +819,7 @@ def circle_det_decoupling(q, eta, c, p):
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
     # Outputs
-    out = np.zeros(_b + (1,))
+    out = np.zeros(_batch + (1,))
     out[..., 0] = -1/2*L*r**2*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*np.sqrt(L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
     # Total ops: 45
     return out[..., 0]
@@ -909,24 +836,11 @@ def circle_linearizing_torque(q, eta, v, c, p):
     v = np.asarray(v, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], v.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    xf = c[..., 0]
-    yf = c[..., 1]
-    m_c = p[..., 0]
-    m_w = p[..., 1]
-    I_c = p[..., 2]
-    I_w = p[..., 3]
-    I_m = p[..., 4]
-    d = p[..., 5]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, v, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    xf, yf, _, = _split(c)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (50)
@@ -981,23 +895,34 @@ def circle_linearizing_torque(q, eta, v, c, p):
     _tmp48 = r**3
     _tmp49 = (1/4)*_tmp44*_tmp48*d*m_c
     # Outputs
-    Phi = np.zeros(_b + (2, 2))
+    Phi = np.zeros(_batch + (2, 2))
     Phi[..., 0, 0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8)
     Phi[..., 0, 1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8)
     Phi[..., 1, 0] = _tmp20
     Phi[..., 1, 1] = _tmp20
-    drift = np.zeros(_b + (2,))
+    drift = np.zeros(_batch + (2,))
     drift[..., 0] = theta_l_dot*(-_tmp39 + _tmp40) + theta_r_dot*(_tmp39 + _tmp40)
-    Mr = np.zeros(_b + (2, 2))
+    Mr = np.zeros(_batch + (2, 2))
     Mr[..., 0, 0] = _tmp46
     Mr[..., 0, 1] = _tmp47
     Mr[..., 1, 0] = _tmp47
     Mr[..., 1, 1] = _tmp46
-    Vr = np.zeros(_b + (2,))
+    Vr = np.zeros(_batch + (2,))
     Vr[..., 0] = (1/4)*_tmp44*_tmp48*d*m_c*theta_l_dot*theta_r_dot - _tmp49*theta_l_dot**2
     Vr[..., 1] = _tmp49*theta_l_dot*theta_r_dot - _tmp49*theta_r_dot**2
     e = v - drift
-    uu = np.linalg.solve(Phi, np.broadcast_to(e, Phi.shape[:-1])[..., None])[..., 0]
+    # uu = Phi^-1 e (adjugate over determinant)
+    _a0_0 = Phi[..., 0, 0]
+    _a0_1 = Phi[..., 0, 1]
+    _a1_0 = Phi[..., 1, 0]
+    _a1_1 = Phi[..., 1, 1]
+    _b0_0 = e[..., 0]
+    _b1_0 = e[..., 1]
+    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _inv = 1/_det
+    uu = np.zeros(_batch + (2,))
+    uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
+    uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     Mu = np.matmul(Mr, uu[..., None])[..., 0]
     out = Mu + Vr
     # Total ops: 216
@@ -1014,19 +939,11 @@ def line_output(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    A = c[..., 0]
-    B = c[..., 1]
-    C = c[..., 2]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    A, B, C, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (13)
@@ -1044,7 +961,7 @@ def line_output(q, eta, c, p):
     _tmp11 = _tmp8*theta_r_dot
     _tmp12 = B*_tmp2
     # Outputs
-    out = np.zeros(_b + (3,))
+    out = np.zeros(_batch + (3,))
     out[..., 0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
     out[..., 1] = _tmp5*(theta_l_dot + theta_r_dot)
     out[..., 2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot)
@@ -1062,14 +979,10 @@ def line_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    A = c[..., 0]
-    B = c[..., 1]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    _, _, theta_r, theta_l, = _split(q)
+    A, B, _, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (8)
@@ -1082,7 +995,7 @@ def line_decoupling(q, eta, c, p):
     _tmp6 = (1/2)*r
     _tmp7 = _tmp6/np.sqrt(A**2 + B**2)
     # Outputs
-    out = np.zeros(_b + (2, 2))
+    out = np.zeros(_batch + (2, 2))
     out[..., 0, 0] = _tmp7*(_tmp2 - _tmp4 + _tmp5)
     out[..., 0, 1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5)
     out[..., 1, 0] = _tmp6
@@ -1101,16 +1014,11 @@ def line_drift(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    A = c[..., 0]
-    B = c[..., 1]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    _, _, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    A, B, _, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (13)
@@ -1128,7 +1036,7 @@ def line_drift(q, eta, c, p):
     _tmp11 = _tmp7*theta_r_dot
     _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9
     # Outputs
-    out = np.zeros(_b + (2,))
+    out = np.zeros(_batch + (2,))
     out[..., 0] = -1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot
     # Total ops: 43
     return out
@@ -1144,19 +1052,15 @@ def line_det_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    A = c[..., 0]
-    B = c[..., 1]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    _, _, theta_r, theta_l, = _split(q)
+    A, B, _, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_b + (1,))
+    out = np.zeros(_batch + (1,))
     out[..., 0] = -1/2*L*r**2*(A*np.sin(phi) - B*np.cos(phi))/(b*np.sqrt(A**2 + B**2))
     # Total ops: 17
     return out[..., 0]
@@ -1173,22 +1077,11 @@ def line_linearizing_torque(q, eta, v, c, p):
     v = np.asarray(v, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], v.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    A = c[..., 0]
-    B = c[..., 1]
-    m_c = p[..., 0]
-    m_w = p[..., 1]
-    I_c = p[..., 2]
-    I_w = p[..., 3]
-    I_m = p[..., 4]
-    d = p[..., 5]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, v, c, p)
+    _, _, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    A, B, _, = _split(c)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (26)
@@ -1219,23 +1112,34 @@ def line_linearizing_torque(q, eta, v, c, p):
     _tmp24 = r**3
     _tmp25 = (1/4)*_tmp20*_tmp24*d*m_c
     # Outputs
-    Phi = np.zeros(_b + (2, 2))
+    Phi = np.zeros(_batch + (2, 2))
     Phi[..., 0, 0] = _tmp13*(_tmp10 + _tmp4 - _tmp7)
     Phi[..., 0, 1] = _tmp13*(_tmp10 - _tmp4 + _tmp7)
     Phi[..., 1, 0] = _tmp12
     Phi[..., 1, 1] = _tmp12
-    drift = np.zeros(_b + (2,))
+    drift = np.zeros(_batch + (2,))
     drift[..., 0] = (1/4)*_tmp11*_tmp16*_tmp17*_tmp2*theta_r_dot - _tmp11*_tmp16*_tmp18*_tmp2*theta_l_dot
-    Mr = np.zeros(_b + (2, 2))
+    Mr = np.zeros(_batch + (2, 2))
     Mr[..., 0, 0] = _tmp22
     Mr[..., 0, 1] = _tmp23
     Mr[..., 1, 0] = _tmp23
     Mr[..., 1, 1] = _tmp22
-    Vr = np.zeros(_b + (2,))
+    Vr = np.zeros(_batch + (2,))
     Vr[..., 0] = (1/4)*_tmp20*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*theta_l_dot**2
     Vr[..., 1] = _tmp25*theta_l_dot*theta_r_dot - _tmp25*theta_r_dot**2
     e = v - drift
-    uu = np.linalg.solve(Phi, np.broadcast_to(e, Phi.shape[:-1])[..., None])[..., 0]
+    # uu = Phi^-1 e (adjugate over determinant)
+    _a0_0 = Phi[..., 0, 0]
+    _a0_1 = Phi[..., 0, 1]
+    _a1_0 = Phi[..., 1, 0]
+    _a1_1 = Phi[..., 1, 1]
+    _b0_0 = e[..., 0]
+    _b1_0 = e[..., 1]
+    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _inv = 1/_det
+    uu = np.zeros(_batch + (2,))
+    uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
+    uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     Mu = np.matmul(Mr, uu[..., None])[..., 0]
     out = Mu + Vr
     # Total ops: 93
@@ -1252,21 +1156,11 @@ def circle_modified_output(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    xf = c[..., 0]
-    yf = c[..., 1]
-    R = c[..., 2]
-    a1 = c[..., 3]
-    a2 = c[..., 4]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    xf, yf, R, a1, a2, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (18)
@@ -1289,8 +1183,8 @@ def circle_modified_output(q, eta, c, p):
     _tmp16 = _tmp1*_tmp15
     _tmp17 = _tmp15*_tmp3
     # Outputs
-    out = np.zeros(_b + (3,))
-    out[..., 0] = -R + np.sqrt(_tmp1 + y0 - yf**2 + _tmp3 + x0 - xf**2)
+    out = np.zeros(_batch + (3,))
+    out[..., 0] = -R + np.sqrt((_tmp1 + y0 - yf)**2 + (_tmp3 + x0 - xf)**2)
     out[..., 1] = _tmp4*a1*(theta_l_dot + theta_r_dot) + _tmp4*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
     out[..., 2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/np.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2)
     # Total ops: 99
@@ -1307,18 +1201,10 @@ def circle_modified_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    xf = c[..., 0]
-    yf = c[..., 1]
-    a1 = c[..., 3]
-    a2 = c[..., 4]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    xf, yf, _, a1, a2, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (18)
@@ -1341,7 +1227,7 @@ def circle_modified_decoupling(q, eta, c, p):
     _tmp16 = _tmp15/np.sqrt(L**2 + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
     _tmp17 = a1*a2
     # Outputs
-    out = np.zeros(_b + (2, 2))
+    out = np.zeros(_batch + (2, 2))
     out[..., 0, 0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8)
     out[..., 0, 1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8)
     out[..., 1, 0] = _tmp15*(-_tmp17 + a1 + a2)
@@ -1360,18 +1246,11 @@ def circle_modified_drift(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    xf = c[..., 0]
-    yf = c[..., 1]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    xf, yf, _, _, _, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (31)
@@ -1407,7 +1286,7 @@ def circle_modified_drift(q, eta, c, p):
     _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf))
     _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf))
     # Outputs
-    out = np.zeros(_b + (2,))
+    out = np.zeros(_batch + (2,))
     out[..., 0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30)
     # Total ops: 152
     return out
@@ -1423,18 +1302,10 @@ def circle_modified_det_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    xf = c[..., 0]
-    yf = c[..., 1]
-    a1 = c[..., 3]
-    a2 = c[..., 4]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    xf, yf, _, a1, a2, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (16)
@@ -1455,7 +1326,7 @@ def circle_modified_det_decoupling(q, eta, c, p):
     _tmp14 = _tmp10*x0
     _tmp15 = _tmp12*y0
     # Outputs
-    out = np.zeros(_b + (1,))
+    out = np.zeros(_batch + (1,))
     out[..., 0] = (1/2)*r**2*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*np.sqrt(L**2 - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
     # Total ops: 68
     return out[..., 0]
@@ -1472,26 +1343,11 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     v = np.asarray(v, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], v.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    xf = c[..., 0]
-    yf = c[..., 1]
-    a1 = c[..., 3]
-    a2 = c[..., 4]
-    m_c = p[..., 0]
-    m_w = p[..., 1]
-    I_c = p[..., 2]
-    I_w = p[..., 3]
-    I_m = p[..., 4]
-    d = p[..., 5]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, v, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    xf, yf, _, a1, a2, = _split(c)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (51)
@@ -1547,23 +1403,34 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     _tmp49 = r**3
     _tmp50 = (1/4)*_tmp45*_tmp49*d*m_c
     # Outputs
-    Phi = np.zeros(_b + (2, 2))
+    Phi = np.zeros(_batch + (2, 2))
     Phi[..., 0, 0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8)
     Phi[..., 0, 1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8)
     Phi[..., 1, 0] = _tmp20*(-_tmp22 + a1 + a2)
     Phi[..., 1, 1] = _tmp20*(_tmp22 + a1 - a2)
-    drift = np.zeros(_b + (2,))
+    drift = np.zeros(_batch + (2,))
     drift[..., 0] = theta_l_dot*(-_tmp40 + _tmp41) + theta_r_dot*(_tmp40 + _tmp41)
-    Mr = np.zeros(_b + (2, 2))
+    Mr = np.zeros(_batch + (2, 2))
     Mr[..., 0, 0] = _tmp47
     Mr[..., 0, 1] = _tmp48
     Mr[..., 1, 0] = _tmp48
     Mr[..., 1, 1] = _tmp47
-    Vr = np.zeros(_b + (2,))
+    Vr = np.zeros(_batch + (2,))
     Vr[..., 0] = (1/4)*_tmp45*_tmp49*d*m_c*theta_l_dot*theta_r_dot - _tmp50*theta_l_dot**2
     Vr[..., 1] = _tmp50*theta_l_dot*theta_r_dot - _tmp50*theta_r_dot**2
     e = v - drift
-    uu = np.linalg.solve(Phi, np.broadcast_to(e, Phi.shape[:-1])[..., None])[..., 0]
+    # uu = Phi^-1 e (adjugate over determinant)
+    _a0_0 = Phi[..., 0, 0]
+    _a0_1 = Phi[..., 0, 1]
+    _a1_0 = Phi[..., 1, 0]
+    _a1_1 = Phi[..., 1, 1]
+    _b0_0 = e[..., 0]
+    _b1_0 = e[..., 1]
+    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _inv = 1/_det
+    uu = np.zeros(_batch + (2,))
+    uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
+    uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     Mu = np.matmul(Mr, uu[..., None])[..., 0]
     out = Mu + Vr
     # Total ops: 223
@@ -1580,21 +1447,11 @@ def line_modified_output(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    x0 = q[..., 0]
-    y0 = q[..., 1]
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    A = c[..., 0]
-    B = c[..., 1]
-    C = c[..., 2]
-    a1 = c[..., 3]
-    a2 = c[..., 4]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    A, B, C, a1, a2, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (13)
@@ -1612,7 +1469,7 @@ def line_modified_output(q, eta, c, p):
     _tmp11 = _tmp8*theta_r_dot
     _tmp12 = B*_tmp2
     # Outputs
-    out = np.zeros(_b + (3,))
+    out = np.zeros(_batch + (3,))
     out[..., 0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
     out[..., 1] = _tmp5*a1*(theta_l_dot + theta_r_dot) + _tmp5*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
     out[..., 2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot)
@@ -1630,16 +1487,10 @@ def line_modified_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    A = c[..., 0]
-    B = c[..., 1]
-    a1 = c[..., 3]
-    a2 = c[..., 4]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    _, _, theta_r, theta_l, = _split(q)
+    A, B, _, a1, a2, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (9)
@@ -1653,7 +1504,7 @@ def line_modified_decoupling(q, eta, c, p):
     _tmp7 = _tmp6/np.sqrt(A**2 + B**2)
     _tmp8 = a1*a2
     # Outputs
-    out = np.zeros(_b + (2, 2))
+    out = np.zeros(_batch + (2, 2))
     out[..., 0, 0] = _tmp7*(_tmp2 - _tmp4 + _tmp5)
     out[..., 0, 1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5)
     out[..., 1, 0] = _tmp6*(-_tmp8 + a1 + a2)
@@ -1672,16 +1523,11 @@ def line_modified_drift(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    A = c[..., 0]
-    B = c[..., 1]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    _, _, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    A, B, _, _, _, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (13)
@@ -1699,7 +1545,7 @@ def line_modified_drift(q, eta, c, p):
     _tmp11 = _tmp7*theta_r_dot
     _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9
     # Outputs
-    out = np.zeros(_b + (2,))
+    out = np.zeros(_batch + (2,))
     out[..., 0] = -1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot
     # Total ops: 43
     return out
@@ -1715,16 +1561,10 @@ def line_modified_det_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    A = c[..., 0]
-    B = c[..., 1]
-    a1 = c[..., 3]
-    a2 = c[..., 4]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, c, p)
+    _, _, theta_r, theta_l, = _split(q)
+    A, B, _, a1, a2, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (3)
@@ -1732,7 +1572,7 @@ def line_modified_det_decoupling(q, eta, c, p):
     _tmp1 = np.cos(phi)
     _tmp2 = a2*b
     # Outputs
-    out = np.zeros(_b + (1,))
+    out = np.zeros(_batch + (1,))
     out[..., 0] = (1/2)*r**2*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*np.sqrt(A**2 + B**2))
     # Total ops: 36
     return out[..., 0]
@@ -1749,24 +1589,11 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     v = np.asarray(v, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _b = np.broadcast_shapes(q.shape[:-1], eta.shape[:-1], v.shape[:-1], c.shape[:-1], p.shape[:-1], )
-    theta_r = q[..., 2]
-    theta_l = q[..., 3]
-    theta_r_dot = eta[..., 0]
-    theta_l_dot = eta[..., 1]
-    A = c[..., 0]
-    B = c[..., 1]
-    a1 = c[..., 3]
-    a2 = c[..., 4]
-    m_c = p[..., 0]
-    m_w = p[..., 1]
-    I_c = p[..., 2]
-    I_w = p[..., 3]
-    I_m = p[..., 4]
-    d = p[..., 5]
-    b = p[..., 6]
-    r = p[..., 7]
-    L = p[..., 8]
+    _batch = _batch_shape(q, eta, v, c, p)
+    _, _, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    A, B, _, a1, a2, = _split(c)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (27)
@@ -1798,23 +1625,34 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     _tmp25 = r**3
     _tmp26 = (1/4)*_tmp21*_tmp25*d*m_c
     # Outputs
-    Phi = np.zeros(_b + (2, 2))
+    Phi = np.zeros(_batch + (2, 2))
     Phi[..., 0, 0] = _tmp13*(_tmp10 + _tmp4 - _tmp7)
     Phi[..., 0, 1] = _tmp13*(_tmp10 - _tmp4 + _tmp7)
     Phi[..., 1, 0] = _tmp12*(-_tmp14 + a1 + a2)
     Phi[..., 1, 1] = _tmp12*(_tmp14 + a1 - a2)
-    drift = np.zeros(_b + (2,))
+    drift = np.zeros(_batch + (2,))
     drift[..., 0] = (1/4)*_tmp11*_tmp17*_tmp18*_tmp2*theta_r_dot - _tmp11*_tmp17*_tmp19*_tmp2*theta_l_dot
-    Mr = np.zeros(_b + (2, 2))
+    Mr = np.zeros(_batch + (2, 2))
     Mr[..., 0, 0] = _tmp23
     Mr[..., 0, 1] = _tmp24
     Mr[..., 1, 0] = _tmp24
     Mr[..., 1, 1] = _tmp23
-    Vr = np.zeros(_b + (2,))
+    Vr = np.zeros(_batch + (2,))
     Vr[..., 0] = (1/4)*_tmp21*_tmp25*d*m_c*theta_l_dot*theta_r_dot - _tmp26*theta_l_dot**2
     Vr[..., 1] = _tmp26*theta_l_dot*theta_r_dot - _tmp26*theta_r_dot**2
     e = v - drift
-    uu = np.linalg.solve(Phi, np.broadcast_to(e, Phi.shape[:-1])[..., None])[..., 0]
+    # uu = Phi^-1 e (adjugate over determinant)
+    _a0_0 = Phi[..., 0, 0]
+    _a0_1 = Phi[..., 0, 1]
+    _a1_0 = Phi[..., 1, 0]
+    _a1_1 = Phi[..., 1, 1]
+    _b0_0 = e[..., 0]
+    _b1_0 = e[..., 1]
+    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _inv = 1/_det
+    uu = np.zeros(_batch + (2,))
+    uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
+    uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     Mu = np.matmul(Mr, uu[..., None])[..., 0]
     out = Mu + Vr
     # Total ops: 100

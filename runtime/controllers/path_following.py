@@ -45,7 +45,7 @@ so a batched caller can map it over members.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from types import ModuleType
 from typing import Any
 
@@ -322,7 +322,8 @@ class PathFollowingController:
         """
         m1 = self.decide(t, x, mem)
         tau, diag = self.law(t, x, m1)
-        return tau, replace(m1, det_prev=float(diag[4])), diag
+        return tau, Memory(m1.segment, m1.temp, m1.sigma, m1.a1, m1.a2, float(diag[4]),
+                           m1.n_temporary, m1.n_hand_back), diag
 
     def torque(self, t: float, x: np.ndarray, mem: Memory) -> np.ndarray:
         """Torque for continuous feedback (decisions of ``mem`` held, no monitor checks)."""

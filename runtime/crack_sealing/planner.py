@@ -198,9 +198,10 @@ def drive_and_steering(u: np.ndarray, r: float, reverse: bool = True,
         back = np.abs(gamma) > np.pi / 2
         gamma = np.where(back, gamma - np.sign(gamma) * np.pi, gamma)
         omega = np.where(back, -omega, omega)
-    moving = speed > eps
-    if moving.any():
-        idx = np.nonzero(moving)[0]
-        nearest = idx[np.abs(np.arange(len(u))[:, None] - idx[None, :]).argmin(axis=1)]
-        gamma = gamma[nearest]
+    idx = np.nonzero(speed > eps)[0]
+    if idx.size:
+        i = np.arange(len(u))
+        pos = np.clip(np.searchsorted(idx, i), 1, max(1, idx.size - 1))
+        lo, hi = idx[pos - 1], idx[np.minimum(pos, idx.size - 1)]
+        gamma = gamma[np.where(np.abs(i - lo) <= np.abs(hi - i), lo, hi)]
     return omega, gamma

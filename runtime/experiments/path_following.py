@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import dataclass
 from pathlib import Path as FsPath
 from typing import Any
 
@@ -56,7 +57,7 @@ from runtime.paths import Circle, Path, parse_path
 from runtime.singularity import SingularityMonitor
 from runtime.temporary_path import GeneratorOptions
 
-__all__ = ["SCHEMA", "Setup", "build", "run", "simulate_setup", "summarise"]
+__all__ = ["SCHEMA", "Run", "Setup", "build", "execute", "run", "simulate_setup", "summarise"]
 
 _GEN = GeneratorOptions()
 
@@ -157,6 +158,11 @@ class Setup:
         """Plant right-hand side [q', eta'] = forward_dynamics(q, eta, tau, p_plant)."""
         return self.K.forward_dynamics(x[:4], x[4:], tau, self.p_plant)
 
+    def advance(self, x: np.ndarray, tau: np.ndarray, h: float, substeps: int) -> np.ndarray:
+        """``substeps`` RK4 steps of ``h`` with ``tau`` held, in one compiled call (C only)."""
+        out = self.K.rk4_forward_dynamics(x[:4], x[4:], tau, self.p_plant, h, substeps)
+        return out[-1] if len(out) == substeps else np.full_like(x, np.nan)
+
 
 def build(scenario: dict[str, Any], backend: str = "numpy") -> Setup:
     """Validate a path-following scenario and build its objects.
@@ -219,6 +225,7 @@ def simulate_setup(setup: Setup, progress: Any = None, keep_memory: bool = True)
             "det Phi crossed zero (solve_ivp event)"),
         progress=progress,
         keep_memory=keep_memory,
+        advance=setup.advance if hasattr(setup.K, "rk4_forward_dynamics") else None,
     )
 
 
@@ -305,8 +312,8 @@ def summarise(setup: Setup, res: Result, cols: dict[str, np.ndarray]) -> dict[st
         "peak_torque": float(np.max(tau)) if len(t) else None,
         "peak_torque_r": float(np.max(tau[:, 0])) if len(t) else None,
         "peak_torque_l": float(np.max(tau[:, 1])) if len(t) else None,
-        "peak_torque_after_1s": float(np.max(tau[t >= t[0] + 1.0])) if np.any(
-            t >= t[0] + 1.0) else None,
+        "peak_torque_after_1s": (float(np.max(tau[t >= t[0] + 1.0]))
+                                 if len(t) and np.any(t >= t[0] + 1.0) else None),
         "final_heading_projection": float(proj[-1]) if len(proj) else None,
         "mean_heading_projection_last_20pct": float(np.mean(tail)) if len(tail) else None,
         "direction": (None if not len(tail) else
@@ -464,6 +471,43 @@ def _animation(setup: Setup, res: Result, cols: dict[str, np.ndarray], out: RunO
     plots.write_gif(out.file("animation.gif"), fig, draw, len(idx))
 
 
+@dataclass
+class Run:
+    """Everything about one simulated scenario (before anything is written).
+
+    Attributes
+    ----------
+    setup : Setup
+    result : Result
+    columns : list of str
+        Trajectory column names.
+    data : ndarray, shape (steps, len(columns))
+        Full-rate trajectory (every control instant).
+    cols : dict
+        ``{name: column}`` views of ``data``.
+    summary : dict
+        The ``summary.json`` contents.
+    """
+
+    setup: Setup
+    result: Result
+    columns: list[str]
+    data: np.ndarray
+    cols: dict[str, np.ndarray]
+    summary: dict[str, Any]
+
+
+def execute(scenario: dict[str, Any], backend: str = "numpy", progress: Any = None) -> Run:
+    """Validate and simulate a scenario; nothing is written (see :func:`run`)."""
+    t0 = time.perf_counter()
+    setup = build(scenario, backend)
+    res = simulate_setup(setup, progress=progress)
+    names, data, cols = _columns(setup, res)
+    summary = summarise(setup, res, cols)
+    summary["metrics"]["total_wall_time"] = time.perf_counter() - t0
+    return Run(setup, res, names, data, cols, summary)
+
+
 def run(scenario: dict[str, Any], out_dir: FsPath, backend: str = "numpy", animate: bool = False,
         progress: bool = False, name: str = "path_following",
         write: bool = True) -> dict[str, Any]:
@@ -490,14 +534,11 @@ def run(scenario: dict[str, Any], out_dir: FsPath, backend: str = "numpy", anima
     dict
         The summary; ``summary["out_dir"]`` is the folder written.
     """
-    setup = build(scenario, backend)
     prog = Progress(name, enabled=progress)
-    t0 = time.perf_counter()
-    res = simulate_setup(setup, progress=prog)
+    r = execute(scenario, backend, progress=prog)
     prog.close()
-    names, data, cols = _columns(setup, res)
-    summary = summarise(setup, res, cols)
-    summary["metrics"]["total_wall_time"] = time.perf_counter() - t0
+    setup, res, names, data, cols, summary = (r.setup, r.result, r.columns, r.data, r.cols,
+                                              r.summary)
     if not write:
         summary["out_dir"] = None
         return summary

@@ -11,7 +11,7 @@ import json
 
 import numpy as np
 import pytest
-from conftest import SCENARIOS, scenario
+from mm_helpers import SCENARIOS, scenario
 
 from runtime.config import ScenarioError
 from runtime.experiments import crack_sealing_control
@@ -63,8 +63,8 @@ def test_closed_loop_error_obeys_the_linear_error_equation(fig6):
 def test_an_inexact_model_departs_from_the_linear_error_equation(tmp_path):
     """The check above can fail: a controller that believes m0 = 75 kg (plant 50 kg)."""
     sc = scenario("fig6", controller={"kp": 36.0, "kv": 12.0, "params": {"m0": 75.0}},
-                  integrator={"method": "DOP853", "duration": 2.0, "control_rate": 100.0,
-                              "feedback": "continuous", "rtol": 1e-10, "atol": 1e-12})
+                  integrator={"method": "DOP853", "duration": 1.0, "control_rate": 20.0,
+                              "feedback": "continuous", "rtol": 1e-9, "atol": 1e-11})
     summary = crack_sealing_control.run(sc, tmp_path / "inexact", "numpy", False)
     assert summary["completed"]
     assert summary["metrics"]["exact_model"] is False

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import MODELS, kernels, random_states
+from mm_helpers import MODELS, kernels, random_states
 from scipy.integrate import solve_ivp
 
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import MODELS, forward_kinematics, kernels, paper_null_space, params, random_states
+from mm_helpers import MODELS, forward_kinematics, kernels, paper_null_space, params, random_states
 
 from runtime import kernels as kernel_packages
 
@@ -78,14 +78,21 @@ def test_det_J_vanishes_exactly_on_the_singular_set(model, rng):
 
 
 @pytest.mark.parametrize("model", MODELS)
-def test_manifest_reports_the_singular_set(model):
-    """The engine's factored det names sin(th2) (and l for the DDMM) as singular factors."""
-    text = str(kernel_packages.manifest(model)).replace(" ", "")
-    if not text or text == "{}":
-        pytest.fail(f"generated/{model}/manifest.json missing or empty")
-    assert "sin(th2)" in text
-    if model == "ddmm":
-        assert "l=0" in text
+def test_manifest_reports_the_singular_set(model, rng):
+    """The engine's factored det J: sin(th2) is the state factor, l = 0 a parameter one (DDMM),
+    and det J vanishes on each reported state factor's zero set."""
+    family = kernel_packages.manifest(model)["families"]["task"]
+    factors = {(f["kind"], f["factor"].replace(" ", "")) for f in family["singular_set"]}
+    states = {f for kind, f in factors if kind == "state"}
+    assert states == {"sin(th2)"}
+    params_ = {f for kind, f in factors if kind == "parameter"}
+    assert params_ == ({"l"} if model == "ddmm" else set())
+    # zero set of sin(th2): th2 = 0, pi (stretched, folded); det J vanishes there
+    k = kernels(model)
+    for q in random_states(rng, 5):
+        for th2 in (0.0, np.pi):
+            q[4] = th2
+            assert abs(k.task_det_decoupling(q, np.zeros(4), k.DEFAULTS)) < 1e-15
 
 
 def test_det_StS_of_the_ddmm(rng):

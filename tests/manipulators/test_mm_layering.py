@@ -5,7 +5,7 @@ import subprocess
 import sys
 
 import pytest
-from conftest import ROOT
+from mm_helpers import ROOT
 
 
 @pytest.mark.parametrize("module", ["runtime.experiments.crack_sealing_plan",

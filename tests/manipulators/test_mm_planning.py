@@ -11,7 +11,7 @@ import json
 
 import numpy as np
 import pytest
-from conftest import SCENARIOS, kernels, params, scenario
+from mm_helpers import SCENARIOS, kernels, params, scenario
 
 from runtime.config import ScenarioError
 from runtime.crack_sealing.curves import QuadraticPath, TimeLaw, WavyCrack

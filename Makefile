@@ -1,0 +1,76 @@
+# nhgen: model spec -> derive -> emit -> generated/ -> runtime -> scenarios.
+# Every target creates .venv and installs what it needs on first use.
+PY ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed-stamp
+SCENARIO ?= scenarios/paper000/fig5.toml
+export PYTHONHASHSEED := 0
+export MPLBACKEND := Agg
+
+.PHONY: all derive check-generated test test-all sim report bench lint fmt clean
+
+all: sim
+
+$(STAMP): pyproject.toml
+	$(PY) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q -e '.[dev]'
+	touch $@
+
+## derive: regenerate generated/ for models whose inputs changed, then build their C kernels
+## (runtime/cbuild.py; skipped when up to date, NumPy fallback when there is no compiler)
+derive: $(STAMP)
+	$(BIN)/python -m derive
+	$(BIN)/python -m runtime.cbuild
+
+## check-generated: regenerate into a scratch folder, fail on any difference
+check-generated: $(STAMP)
+	$(BIN)/python -m derive --check
+
+## test: the test suite without slow tests
+test: $(STAMP)
+	$(BIN)/python -m pytest -m "not slow"
+
+test-all: $(STAMP)
+	$(BIN)/python -m pytest
+
+## sim: the main job: derive if needed, then run SCENARIO with its figures (out/<scenario>/)
+sim: derive
+	$(BIN)/python -m runtime.sim $(SCENARIO)
+
+## report: PDF of every generated/*/equations.tex (needs pdflatex)
+report: derive
+	@command -v pdflatex >/dev/null || { echo "pdflatex not found: install it with" \
+	  "'apt-get install texlive-latex-base texlive-latex-recommended' (Debian/Ubuntu)"; exit 1; }
+	@mkdir -p out/report
+	@for tex in generated/*/equations.tex; do \
+	  m=$$(basename $$(dirname $$tex)); \
+	  pdflatex -interaction=nonstopmode -halt-on-error -output-directory out/report \
+	    -jobname $$m $$tex >out/report/$$m.log 2>&1 || { tail -30 out/report/$$m.log; exit 1; }; \
+	  echo "out/report/$$m.pdf"; \
+	done
+
+## bench: speed of kernels, derivation and scenarios against the peers (out/bench/)
+BENCH_STAMP := $(VENV)/.bench-stamp
+$(BENCH_STAMP): $(STAMP) pyproject.toml
+	@mkdir -p out/bench
+	@$(BIN)/python -m pip install -q -e '.[bench]' >out/bench/install.log 2>&1 || \
+	  for p in $$($(BIN)/python -c "import tomllib; print(' '.join(tomllib.load(open( \
+	      'pyproject.toml', 'rb'))['project']['optional-dependencies']['bench']))"); do \
+	    $(BIN)/python -m pip install -q "$$p" >>out/bench/install.log 2>&1 || \
+	      echo "bench: $$p did not install (out/bench/install.log); reported as unavailable"; \
+	  done
+	touch $@
+
+bench: derive $(BENCH_STAMP)
+	$(BIN)/python -m bench
+
+lint: $(STAMP)
+	$(BIN)/python -m ruff check derive runtime tests
+
+fmt: $(STAMP)
+	$(BIN)/python -m ruff format derive runtime tests
+
+clean:
+	rm -rf out build *.egg-info

@@ -1,0 +1,2430 @@
+// GENERATED FILE - DO NOT EDIT. Regenerate with `make derive`.
+// model:    derive/models/clmm.py
+// template: kernels.c.jinja
+// tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
+// inputs:   sha256:8a4953719d8490ae8c26ec1c90d056f8532f04f633b04d35f93f7d515124f11f
+// content:  sha256:36c6cd3827acabdf92a581f355c5e062a8b6ffbe35243c94bad1eed2c24b96c7
+/* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
+ *
+ * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
+ * The same kernels as kernels.py (see kernels.h for the calling convention): double
+ * precision, no allocation, caller-provided outputs, matrices row-major.
+ */
+#include "kernels.h"
+
+#include <float.h>
+#include <math.h>
+#include <stddef.h>
+
+/* Block of states processed together by the batched entry points: inputs are transposed
+   into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel
+   body across states (8 doubles fill one AVX-512 register; SSE2 and AVX2 take 4 and 2
+   vector operations a block). */
+#ifndef NHGEN_LANES
+#define NHGEN_LANES 8
+#endif
+
+#if defined(__GNUC__) || defined(__clang__)
+#define NHGEN_INLINE static inline __attribute__((always_inline))
+#else
+#define NHGEN_INLINE static inline
+#endif
+
+/* Function multiversioning of the batched entry points: one clone per instruction set,
+   chosen once at load time (GNU ifunc). The shipped build uses portable flags only; define
+   NHGEN_NO_CLONES to turn this off. The clones give the same bits as the default code: no
+   FMA contraction (-ffp-contract=off) and no libm calls in the kernel bodies. */
+#if !defined(NHGEN_NO_CLONES) && defined(__x86_64__) && defined(__linux__) \
+    && defined(__GLIBC__) && defined(__has_attribute)
+#if __has_attribute(target_clones) && (!defined(__clang__) || __clang_major__ >= 14)
+#define NHGEN_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+#endif
+#ifndef NHGEN_CLONES
+#define NHGEN_CLONES
+#endif
+
+/* sin and cos without libm, branch-free so that loops over states vectorize, and the same
+   bits on every platform: x = k pi/2 + r with k = nearest integer to 2x/pi (the 1.5 * 2^52
+   shifter), r by Cody-Waite reduction with pi/2 in three parts (fdlibm's pio2_1, pio2_2 and
+   pio2_2t; k * pio2_1 and k * pio2_2 are exact for |k| < 2^20), fdlibm's minimax polynomials
+   (k_sin.c, k_cos.c) on [-pi/4, pi/4], and the quadrant n = k mod 4 in {-2..2} applied as
+   sin x = sin r cos(n pi/2) + cos r sin(n pi/2) with cos(n pi/2) = 1 - |n| and
+   sin(n pi/2) = n (2 - |n|), both exact. Error <= 2 ulp for |x| < 1e6 (sin(-0) gives +0).
+   Needs double evaluation (FLT_EVAL_METHOD 0, i.e. SSE2 or any 64-bit target) and no
+   -ffast-math; otherwise, or with NHGEN_LIBM_TRIG defined, libm is used. */
+#if defined(NHGEN_LIBM_TRIG) || !defined(FLT_EVAL_METHOD) || FLT_EVAL_METHOD != 0 \
+    || defined(__FAST_MATH__)
+#define nhgen_sin sin
+#define nhgen_cos cos
+#else
+NHGEN_INLINE double nhgen_round_(double x)
+{
+    return (x + 6755399441055744.0) - 6755399441055744.0;
+}
+
+NHGEN_INLINE double nhgen_reduce_(double x, double k)
+{
+    return ((x - k * 1.57079632673412561417e+00) - k * 6.07710050630396597660e-11)
+           - k * 2.02226624879595063154e-21;
+}
+
+NHGEN_INLINE double nhgen_ksin_(double r)
+{
+    const double z = r * r, w = z * z;
+    const double p = 8.33333333332248946124e-03
+                     + z * (-1.98412698298579493134e-04 + z * 2.75573137070700676789e-06)
+                     + z * w * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10);
+    return r + (z * r) * (-1.66666666666666324348e-01 + z * p);
+}
+
+NHGEN_INLINE double nhgen_kcos_(double r)
+{
+    const double z = r * r, w = z * z;
+    const double p = z * (4.16666666666666019037e-02
+                          + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05))
+                     + w * w * (-2.75573143513906633035e-07
+                                + z * (2.08757232129817482790e-09
+                                       + z * -1.13596475577881948265e-11));
+    const double hz = 0.5 * z, t = 1.0 - hz;
+    return t + (((1.0 - t) - hz) + z * p);
+}
+
+NHGEN_INLINE double nhgen_sin(double x)
+{
+    const double k = nhgen_round_(x * 0.63661977236758134308);
+    const double r = nhgen_reduce_(x, k);
+    const double n = k - 4.0 * nhgen_round_(0.25 * k);
+    return nhgen_ksin_(r) * (1.0 - fabs(n)) + nhgen_kcos_(r) * (n * (2.0 - fabs(n)));
+}
+
+NHGEN_INLINE double nhgen_cos(double x)
+{
+    const double k = nhgen_round_(x * 0.63661977236758134308);
+    const double r = nhgen_reduce_(x, k);
+    const double n = k - 4.0 * nhgen_round_(0.25 * k);
+    return nhgen_kcos_(r) * (1.0 - fabs(n)) - nhgen_ksin_(r) * (n * (2.0 - fabs(n)));
+}
+#endif
+
+/* ---------------------------------------------------------------------------------------
+ * mass_matrix: mass matrix M(q)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_mass_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double phi = q[2 * _ld];
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double m0 = p[0 * _ld];
+    const double J0 = p[1 * _ld];
+    const double m1 = p[2 * _ld];
+    const double J1 = p[3 * _ld];
+    const double m2 = p[4 * _ld];
+    const double J2 = p[5 * _ld];
+    const double l1 = p[6 * _ld];
+    const double lc1 = p[8 * _ld];
+    const double lc2 = p[9 * _ld];
+    const double l = p[10 * _ld];
+    const double d0 = p[12 * _ld];
+    /* Intermediate terms (22) */
+    const double _tmp0 = m0 + m1 + m2;
+    const double _tmp1 = nhgen_sin(phi);
+    const double _tmp2 = phi + th1;
+    const double _tmp3 = nhgen_sin(_tmp2);
+    const double _tmp4 = l1*m2;
+    const double _tmp5 = lc1*m1;
+    const double _tmp6 = _tmp2 + th2;
+    const double _tmp7 = lc2*m2;
+    const double _tmp8 = _tmp7*nhgen_sin(_tmp6);
+    const double _tmp9 = _tmp3*_tmp4 + _tmp3*_tmp5 + _tmp8;
+    const double _tmp10 = -_tmp1*d0*m0 + _tmp1*l*m0 - _tmp9;
+    const double _tmp11 = -_tmp9;
+    const double _tmp12 = -_tmp8;
+    const double _tmp13 = m0*nhgen_cos(phi);
+    const double _tmp14 = nhgen_cos(_tmp2);
+    const double _tmp15 = _tmp7*nhgen_cos(_tmp6);
+    const double _tmp16 = _tmp14*_tmp4 + _tmp14*_tmp5 + _tmp15;
+    const double _tmp17 = _tmp13*d0 - _tmp13*l + _tmp16;
+    const double _tmp18 = _tmp4*lc2*nhgen_cos(th2);
+    const double _tmp19 = J2 + (lc2*lc2)*m2;
+    const double _tmp20 = J1 + 2*_tmp18 + _tmp19 + (l1*l1)*m2 + (lc1*lc1)*m1;
+    const double _tmp21 = _tmp18 + _tmp19;
+    /* Outputs */
+    double blk_out[25] = {0.0};
+    blk_out[0] = _tmp0;
+    blk_out[2] = _tmp10;
+    blk_out[3] = _tmp11;
+    blk_out[4] = _tmp12;
+    blk_out[6] = _tmp0;
+    blk_out[7] = _tmp17;
+    blk_out[8] = _tmp16;
+    blk_out[9] = _tmp15;
+    blk_out[10] = _tmp10;
+    blk_out[11] = _tmp17;
+    blk_out[12] = J0 + _tmp20 + (d0*d0)*m0 - 2*d0*l*m0 + (l*l)*m0;
+    blk_out[13] = _tmp20;
+    blk_out[14] = _tmp21;
+    blk_out[15] = _tmp11;
+    blk_out[16] = _tmp16;
+    blk_out[17] = _tmp20;
+    blk_out[18] = _tmp20;
+    blk_out[19] = _tmp21;
+    blk_out[20] = _tmp12;
+    blk_out[21] = _tmp15;
+    blk_out[22] = _tmp21;
+    blk_out[23] = _tmp21;
+    blk_out[24] = _tmp19;
+    /* Total ops: 63 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+    _out[20 * _ld] = blk_out[20];
+    _out[21 * _ld] = blk_out[21];
+    _out[22 * _ld] = blk_out[22];
+    _out[23 * _ld] = blk_out[23];
+    _out[24 * _ld] = blk_out[24];
+}
+
+void clmm_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_mass_matrix(q, p, out, 1);
+}
+
+void clmm_mass_matrix_packed(const double *restrict in, double *restrict out)
+{
+    eval_mass_matrix(in + 0, in + 5, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[25 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_mass_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 25; ++j)
+                out[(i0 + l) * 25 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta mass_matrix_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta mass_matrix_meta_ = {
+    "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
+    2, {5, 5}, 25, 63,
+};
+
+const nhgen_kernel_meta *clmm_mass_matrix_meta(void)
+{
+    return &mass_matrix_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * bias: velocity terms V(q, q') (Christoffel form)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_bias(const double *q, const double *qd, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double phi = q[2 * _ld];
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double phi_dot = qd[2 * _ld];
+    const double th1_dot = qd[3 * _ld];
+    const double th2_dot = qd[4 * _ld];
+    const double m0 = p[0 * _ld];
+    const double m1 = p[2 * _ld];
+    const double m2 = p[4 * _ld];
+    const double l1 = p[6 * _ld];
+    const double lc1 = p[8 * _ld];
+    const double lc2 = p[9 * _ld];
+    const double l = p[10 * _ld];
+    const double d0 = p[12 * _ld];
+    /* Intermediate terms (28) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = (phi_dot*phi_dot);
+    const double _tmp2 = _tmp1*m0;
+    const double _tmp3 = phi + th1;
+    const double _tmp4 = nhgen_cos(_tmp3);
+    const double _tmp5 = _tmp1*_tmp4;
+    const double _tmp6 = l1*m2;
+    const double _tmp7 = (th1_dot*th1_dot);
+    const double _tmp8 = _tmp4*_tmp7;
+    const double _tmp9 = lc1*m1;
+    const double _tmp10 = 2*phi_dot;
+    const double _tmp11 = _tmp10*th1_dot;
+    const double _tmp12 = _tmp11*_tmp4;
+    const double _tmp13 = _tmp3 + th2;
+    const double _tmp14 = lc2*m2;
+    const double _tmp15 = _tmp14*nhgen_cos(_tmp13);
+    const double _tmp16 = (th2_dot*th2_dot);
+    const double _tmp17 = _tmp15*th2_dot;
+    const double _tmp18 = 2*th1_dot;
+    const double _tmp19 = nhgen_sin(phi);
+    const double _tmp20 = nhgen_sin(_tmp3);
+    const double _tmp21 = _tmp20*_tmp6;
+    const double _tmp22 = _tmp20*_tmp9;
+    const double _tmp23 = _tmp14*nhgen_sin(_tmp13);
+    const double _tmp24 = _tmp23*th2_dot;
+    const double _tmp25 = _tmp6*lc2*nhgen_sin(th2);
+    const double _tmp26 = _tmp25*th2_dot;
+    const double _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26;
+    /* Outputs */
+    double blk_out[5] = {0.0};
+    blk_out[0] = _tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9;
+    blk_out[1] = _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7;
+    blk_out[2] = _tmp27;
+    blk_out[3] = _tmp27;
+    blk_out[4] = _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7;
+    /* Total ops: 102 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+}
+
+void clmm_bias(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
+{
+    eval_bias(q, qd, p, out, 1);
+}
+
+void clmm_bias_packed(const double *restrict in, double *restrict out)
+{
+    eval_bias(in + 0, in + 5, in + 10, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict qd, ptrdiff_t qd_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_qd[5 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[5 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_qd[j * NHGEN_LANES + (ptrdiff_t)l] = qd[i * qd_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_bias(b_q + l, b_qd + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 5; ++j)
+                out[(i0 + l) * 5 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta bias_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"qd", 5, "x_F_dot,y_F_dot,phi_dot,th1_dot,th2_dot", "generalized velocities"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta bias_meta_ = {
+    "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
+    1, {5, 1}, 5, 102,
+};
+
+const nhgen_kernel_meta *clmm_bias_meta(void)
+{
+    return &bias_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * input_matrix: input matrix E(q)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_input_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)p;
+    const double phi = q[2 * _ld];
+    /* Intermediate terms (2) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = nhgen_sin(phi);
+    /* Outputs */
+    double blk_out[20] = {0.0};
+    blk_out[0] = _tmp0;
+    blk_out[1] = -_tmp1;
+    blk_out[4] = _tmp1;
+    blk_out[5] = _tmp0;
+    blk_out[14] = 1;
+    blk_out[19] = 1;
+    /* Total ops: 3 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+}
+
+void clmm_input_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_input_matrix(q, p, out, 1);
+}
+
+void clmm_input_matrix_packed(const double *restrict in, double *restrict out)
+{
+    eval_input_matrix(in + 0, in + 5, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_input_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[20 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_input_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 20; ++j)
+                out[(i0 + l) * 20 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta input_matrix_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta input_matrix_meta_ = {
+    "input_matrix", "input matrix E(q)", 2, input_matrix_args_,
+    2, {5, 4}, 20, 3,
+};
+
+const nhgen_kernel_meta *clmm_input_matrix_meta(void)
+{
+    return &input_matrix_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * constraint_matrix: constraint matrix A(q)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_constraint_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double phi = q[2 * _ld];
+    const double l = p[10 * _ld];
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[5] = {0.0};
+    blk_out[0] = nhgen_sin(phi);
+    blk_out[1] = -nhgen_cos(phi);
+    blk_out[2] = l;
+    /* Total ops: 3 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+}
+
+void clmm_constraint_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_constraint_matrix(q, p, out, 1);
+}
+
+void clmm_constraint_matrix_packed(const double *restrict in, double *restrict out)
+{
+    eval_constraint_matrix(in + 0, in + 5, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_constraint_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[5 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_constraint_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 5; ++j)
+                out[(i0 + l) * 5 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta constraint_matrix_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta constraint_matrix_meta_ = {
+    "constraint_matrix", "constraint matrix A(q)", 2, constraint_matrix_args_,
+    2, {1, 5}, 5, 3,
+};
+
+const nhgen_kernel_meta *clmm_constraint_matrix_meta(void)
+{
+    return &constraint_matrix_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * constraint_residual: constraint residual A(q) q'
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_constraint_residual(const double *q, const double *qd, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double phi = q[2 * _ld];
+    const double x_F_dot = qd[0 * _ld];
+    const double y_F_dot = qd[1 * _ld];
+    const double phi_dot = qd[2 * _ld];
+    const double l = p[10 * _ld];
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[1] = {0.0};
+    blk_out[0] = l*phi_dot + x_F_dot*nhgen_sin(phi) - y_F_dot*nhgen_cos(phi);
+    /* Total ops: 7 */
+    _out[0 * _ld] = blk_out[0];
+}
+
+void clmm_constraint_residual(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
+{
+    eval_constraint_residual(q, qd, p, out, 1);
+}
+
+void clmm_constraint_residual_packed(const double *restrict in, double *restrict out)
+{
+    eval_constraint_residual(in + 0, in + 5, in + 10, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_constraint_residual_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict qd, ptrdiff_t qd_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_qd[5 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[1 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_qd[j * NHGEN_LANES + (ptrdiff_t)l] = qd[i * qd_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_constraint_residual(b_q + l, b_qd + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 1; ++j)
+                out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta constraint_residual_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"qd", 5, "x_F_dot,y_F_dot,phi_dot,th1_dot,th2_dot", "generalized velocities"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta constraint_residual_meta_ = {
+    "constraint_residual", "constraint residual A(q) q'", 3, constraint_residual_args_,
+    1, {1, 1}, 1, 7,
+};
+
+const nhgen_kernel_meta *clmm_constraint_residual_meta(void)
+{
+    return &constraint_residual_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * null_space: null-space basis S(q), q' = S eta
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_null_space(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double phi = q[2 * _ld];
+    const double l = p[10 * _ld];
+    /* Intermediate terms (2) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = nhgen_sin(phi);
+    /* Outputs */
+    double blk_out[20] = {0.0};
+    blk_out[0] = _tmp0;
+    blk_out[1] = -_tmp1;
+    blk_out[4] = _tmp1;
+    blk_out[5] = _tmp0;
+    blk_out[9] = (1.0/l);
+    blk_out[14] = 1;
+    blk_out[19] = 1;
+    /* Total ops: 4 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+}
+
+void clmm_null_space(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_null_space(q, p, out, 1);
+}
+
+void clmm_null_space_packed(const double *restrict in, double *restrict out)
+{
+    eval_null_space(in + 0, in + 5, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_null_space_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[20 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_null_space(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 20; ++j)
+                out[(i0 + l) * 20 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta null_space_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta null_space_meta_ = {
+    "null_space", "null-space basis S(q), q' = S eta", 2, null_space_args_,
+    2, {5, 4}, 20, 4,
+};
+
+const nhgen_kernel_meta *clmm_null_space_meta(void)
+{
+    return &null_space_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * reduced_mass_matrix: reduced mass matrix S^T M S
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_reduced_mass_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double m0 = p[0 * _ld];
+    const double J0 = p[1 * _ld];
+    const double m1 = p[2 * _ld];
+    const double J1 = p[3 * _ld];
+    const double m2 = p[4 * _ld];
+    const double J2 = p[5 * _ld];
+    const double l1 = p[6 * _ld];
+    const double lc1 = p[8 * _ld];
+    const double lc2 = p[9 * _ld];
+    const double l = p[10 * _ld];
+    const double d0 = p[12 * _ld];
+    /* Intermediate terms (28) */
+    const double _tmp0 = m1 + m2;
+    const double _tmp1 = (1.0/l);
+    const double _tmp2 = nhgen_sin(th1);
+    const double _tmp3 = l1*m2;
+    const double _tmp4 = lc1*m1;
+    const double _tmp5 = th1 + th2;
+    const double _tmp6 = lc2*m2;
+    const double _tmp7 = _tmp6*nhgen_sin(_tmp5);
+    const double _tmp8 = _tmp2*_tmp3 + _tmp2*_tmp4 + _tmp7;
+    const double _tmp9 = -_tmp1*_tmp8;
+    const double _tmp10 = -_tmp8;
+    const double _tmp11 = -_tmp7;
+    const double _tmp12 = (1.0/(l*l));
+    const double _tmp13 = (lc1*lc1)*m1;
+    const double _tmp14 = (l1*l1)*m2;
+    const double _tmp15 = (lc2*lc2)*m2;
+    const double _tmp16 = nhgen_cos(th1);
+    const double _tmp17 = _tmp16*_tmp3;
+    const double _tmp18 = 2*_tmp1;
+    const double _tmp19 = _tmp16*_tmp4;
+    const double _tmp20 = _tmp6*nhgen_cos(_tmp5);
+    const double _tmp21 = _tmp3*lc2*nhgen_cos(th2);
+    const double _tmp22 = 2*_tmp21;
+    const double _tmp23 = J2*_tmp1 + _tmp1*_tmp15 + _tmp20;
+    const double _tmp24 = J1*_tmp1 + _tmp1*_tmp13 + _tmp1*_tmp14 + _tmp17 + _tmp18*_tmp21 + _tmp19 + _tmp23;
+    const double _tmp25 = _tmp1*_tmp21 + _tmp23;
+    const double _tmp26 = J2 + _tmp15;
+    const double _tmp27 = _tmp21 + _tmp26;
+    /* Outputs */
+    double blk_out[16] = {0.0};
+    blk_out[0] = _tmp0 + m0;
+    blk_out[1] = _tmp9;
+    blk_out[2] = _tmp10;
+    blk_out[3] = _tmp11;
+    blk_out[4] = _tmp9;
+    blk_out[5] = J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp0 + _tmp12*_tmp13 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp22 + _tmp12*(d0*d0)*m0 + _tmp17*_tmp18 + _tmp18*_tmp19 + _tmp18*_tmp20;
+    blk_out[6] = _tmp24;
+    blk_out[7] = _tmp25;
+    blk_out[8] = _tmp10;
+    blk_out[9] = _tmp24;
+    blk_out[10] = J1 + _tmp13 + _tmp14 + _tmp22 + _tmp26;
+    blk_out[11] = _tmp27;
+    blk_out[12] = _tmp11;
+    blk_out[13] = _tmp25;
+    blk_out[14] = _tmp27;
+    blk_out[15] = _tmp26;
+    /* Total ops: 82 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+}
+
+void clmm_reduced_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_reduced_mass_matrix(q, p, out, 1);
+}
+
+void clmm_reduced_mass_matrix_packed(const double *restrict in, double *restrict out)
+{
+    eval_reduced_mass_matrix(in + 0, in + 5, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_reduced_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[16 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_reduced_mass_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 16; ++j)
+                out[(i0 + l) * 16 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
+    "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
+    2, {4, 4}, 16, 82,
+};
+
+const nhgen_kernel_meta *clmm_reduced_mass_matrix_meta(void)
+{
+    return &reduced_mass_matrix_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * reduced_bias: reduced velocity terms S^T M S' eta + S^T V
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_reduced_bias(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double u1 = eta[0 * _ld];
+    const double u2 = eta[1 * _ld];
+    const double th1_dot = eta[2 * _ld];
+    const double th2_dot = eta[3 * _ld];
+    const double m0 = p[0 * _ld];
+    const double m1 = p[2 * _ld];
+    const double m2 = p[4 * _ld];
+    const double l1 = p[6 * _ld];
+    const double lc1 = p[8 * _ld];
+    const double lc2 = p[9 * _ld];
+    const double l = p[10 * _ld];
+    const double d0 = p[12 * _ld];
+    /* Intermediate terms (42) */
+    const double _tmp0 = th1 + th2;
+    const double _tmp1 = nhgen_cos(_tmp0);
+    const double _tmp2 = lc2*m2;
+    const double _tmp3 = _tmp1*_tmp2;
+    const double _tmp4 = 2*th2_dot;
+    const double _tmp5 = _tmp4*th1_dot;
+    const double _tmp6 = (th2_dot*th2_dot);
+    const double _tmp7 = (th1_dot*th1_dot);
+    const double _tmp8 = nhgen_cos(th1);
+    const double _tmp9 = l1*m2;
+    const double _tmp10 = _tmp8*_tmp9;
+    const double _tmp11 = lc1*m1;
+    const double _tmp12 = _tmp11*_tmp8;
+    const double _tmp13 = (1.0/l);
+    const double _tmp14 = _tmp13*m2;
+    const double _tmp15 = _tmp14*l1;
+    const double _tmp16 = 2*th1_dot;
+    const double _tmp17 = _tmp16*_tmp8;
+    const double _tmp18 = _tmp13*m1;
+    const double _tmp19 = _tmp18*lc1;
+    const double _tmp20 = _tmp14*lc2;
+    const double _tmp21 = _tmp1*_tmp20;
+    const double _tmp22 = (u2*u2);
+    const double _tmp23 = (1.0/(l*l));
+    const double _tmp24 = _tmp23*d0*m0;
+    const double _tmp25 = _tmp10*_tmp23;
+    const double _tmp26 = _tmp12*_tmp23;
+    const double _tmp27 = _tmp23*_tmp3;
+    const double _tmp28 = nhgen_sin(_tmp0);
+    const double _tmp29 = _tmp2*_tmp28;
+    const double _tmp30 = nhgen_sin(th2);
+    const double _tmp31 = _tmp30*l1;
+    const double _tmp32 = _tmp20*_tmp31;
+    const double _tmp33 = nhgen_sin(th1);
+    const double _tmp34 = _tmp18*u2;
+    const double _tmp35 = _tmp14*u2;
+    const double _tmp36 = _tmp15*_tmp33;
+    const double _tmp37 = _tmp19*_tmp33;
+    const double _tmp38 = _tmp30*_tmp9*lc2;
+    const double _tmp39 = _tmp20*_tmp28;
+    const double _tmp40 = _tmp35*lc2;
+    const double _tmp41 = _tmp13*u2;
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = _tmp22*(-_tmp14 - _tmp18 - _tmp24 - _tmp25 - _tmp26 - _tmp27) - _tmp3*_tmp5 - _tmp3*_tmp6 + _tmp7*(-_tmp10 - _tmp12 - _tmp3) + u2*(-_tmp15*_tmp17 - _tmp16*_tmp21 - _tmp17*_tmp19 - _tmp21*_tmp4);
+    blk_out[1] = _tmp6*(-_tmp29 - _tmp32) + _tmp7*(-_tmp11*_tmp33 - _tmp29 - _tmp33*_tmp9) + th1_dot*(-_tmp29*_tmp4 - _tmp32*_tmp4) + u1*(_tmp24*u2 + _tmp25*u2 + _tmp26*u2 + _tmp27*u2 + _tmp34 + _tmp35) + u2*(-_tmp16*_tmp36 - _tmp16*_tmp37 - _tmp16*_tmp39 - _tmp23*_tmp38*_tmp4 - _tmp39*_tmp4);
+    blk_out[2] = _tmp22*(_tmp36 + _tmp37 + _tmp39) - _tmp31*_tmp4*_tmp40 - _tmp38*_tmp5 - _tmp38*_tmp6 + u1*(_tmp1*_tmp40 + _tmp34*_tmp8*lc1 + _tmp35*_tmp8*l1);
+    blk_out[3] = _tmp2*(_tmp1*_tmp41*u1 + _tmp16*_tmp31*_tmp41 + _tmp22*(_tmp13*_tmp28 + _tmp23*_tmp31) + _tmp31*_tmp7);
+    /* Total ops: 143 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+void clmm_reduced_bias(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_reduced_bias(q, eta, p, out, 1);
+}
+
+void clmm_reduced_bias_packed(const double *restrict in, double *restrict out)
+{
+    eval_reduced_bias(in + 0, in + 5, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_reduced_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_reduced_bias(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta reduced_bias_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta reduced_bias_meta_ = {
+    "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
+    1, {4, 1}, 4, 143,
+};
+
+const nhgen_kernel_meta *clmm_reduced_bias_meta(void)
+{
+    return &reduced_bias_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * kinetic_energy: kinetic energy 1/2 eta^T S^T M S eta
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_kinetic_energy(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double u1 = eta[0 * _ld];
+    const double u2 = eta[1 * _ld];
+    const double th1_dot = eta[2 * _ld];
+    const double th2_dot = eta[3 * _ld];
+    const double m0 = p[0 * _ld];
+    const double J0 = p[1 * _ld];
+    const double m1 = p[2 * _ld];
+    const double J1 = p[3 * _ld];
+    const double m2 = p[4 * _ld];
+    const double J2 = p[5 * _ld];
+    const double l1 = p[6 * _ld];
+    const double lc1 = p[8 * _ld];
+    const double lc2 = p[9 * _ld];
+    const double l = p[10 * _ld];
+    const double d0 = p[12 * _ld];
+    /* Intermediate terms (42) */
+    const double _tmp0 = J2*th1_dot;
+    const double _tmp1 = (th1_dot*th1_dot);
+    const double _tmp2 = (1.0/2.0)*_tmp1;
+    const double _tmp3 = (th2_dot*th2_dot);
+    const double _tmp4 = (1.0/2.0)*J2;
+    const double _tmp5 = (1.0/2.0)*(u1*u1);
+    const double _tmp6 = (u2*u2);
+    const double _tmp7 = (1.0/2.0)*_tmp6;
+    const double _tmp8 = _tmp7*m1;
+    const double _tmp9 = _tmp7*m2;
+    const double _tmp10 = (1.0/l);
+    const double _tmp11 = _tmp10*u2;
+    const double _tmp12 = _tmp11*th1_dot;
+    const double _tmp13 = _tmp11*th2_dot;
+    const double _tmp14 = (lc2*lc2);
+    const double _tmp15 = _tmp14*m2;
+    const double _tmp16 = th1_dot*th2_dot;
+    const double _tmp17 = nhgen_cos(th1);
+    const double _tmp18 = l1*m2;
+    const double _tmp19 = _tmp17*_tmp18;
+    const double _tmp20 = th1_dot*u2;
+    const double _tmp21 = lc1*m1;
+    const double _tmp22 = _tmp17*_tmp21;
+    const double _tmp23 = nhgen_sin(th1);
+    const double _tmp24 = th1_dot*u1;
+    const double _tmp25 = _tmp23*_tmp24;
+    const double _tmp26 = _tmp18*lc2*nhgen_cos(th2);
+    const double _tmp27 = (1.0/(l*l));
+    const double _tmp28 = _tmp27*_tmp7;
+    const double _tmp29 = _tmp27*_tmp6;
+    const double _tmp30 = (l1*l1);
+    const double _tmp31 = _tmp2*m2;
+    const double _tmp32 = (lc1*lc1);
+    const double _tmp33 = _tmp32*m1;
+    const double _tmp34 = th1 + th2;
+    const double _tmp35 = lc2*m2;
+    const double _tmp36 = _tmp35*nhgen_cos(_tmp34);
+    const double _tmp37 = _tmp35*nhgen_sin(_tmp34);
+    const double _tmp38 = _tmp37*u1;
+    const double _tmp39 = _tmp10*_tmp6;
+    const double _tmp40 = _tmp11*_tmp23*u1;
+    const double _tmp41 = _tmp27*_tmp9;
+    /* Outputs */
+    double blk_out[1] = {0.0};
+    blk_out[0] = J0*_tmp28 + J1*_tmp12 + J1*_tmp2 + J1*_tmp28 + J2*_tmp13 + J2*_tmp2 + _tmp0*_tmp11 + _tmp0*th2_dot + _tmp1*_tmp26 - _tmp11*_tmp38 + _tmp12*_tmp15 + 2*_tmp12*_tmp26 + _tmp12*_tmp30*m2 + _tmp12*_tmp33 + _tmp13*_tmp15 + _tmp13*_tmp26 + _tmp14*_tmp31 + _tmp14*_tmp41 + _tmp15*_tmp16 + (1.0/2.0)*_tmp15*_tmp3 + _tmp16*_tmp26 - _tmp18*_tmp25 - _tmp18*_tmp40 + _tmp19*_tmp20 + _tmp19*_tmp39 + _tmp2*_tmp33 + _tmp20*_tmp22 + _tmp20*_tmp36 - _tmp21*_tmp25 - _tmp21*_tmp40 + _tmp22*_tmp39 - _tmp24*_tmp37 + _tmp26*_tmp29 + _tmp27*_tmp32*_tmp8 + _tmp28*(d0*d0)*m0 + _tmp29*_tmp4 + _tmp3*_tmp4 + _tmp30*_tmp31 + _tmp30*_tmp41 + _tmp36*_tmp39 + _tmp36*th2_dot*u2 - _tmp38*th2_dot + _tmp5*m0 + _tmp5*m1 + _tmp5*m2 + _tmp8 + _tmp9;
+    /* Total ops: 147 */
+    _out[0 * _ld] = blk_out[0];
+}
+
+void clmm_kinetic_energy(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_kinetic_energy(q, eta, p, out, 1);
+}
+
+void clmm_kinetic_energy_packed(const double *restrict in, double *restrict out)
+{
+    eval_kinetic_energy(in + 0, in + 5, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_kinetic_energy_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[1 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_kinetic_energy(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 1; ++j)
+                out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta kinetic_energy_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta kinetic_energy_meta_ = {
+    "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
+    0, {1, 1}, 1, 147,
+};
+
+const nhgen_kernel_meta *clmm_kinetic_energy_meta(void)
+{
+    return &kinetic_energy_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * forward_dynamics: [q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, const double *tau, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double phi = q[2 * _ld];
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double u1 = eta[0 * _ld];
+    const double u2 = eta[1 * _ld];
+    const double th1_dot = eta[2 * _ld];
+    const double th2_dot = eta[3 * _ld];
+    const double m0 = p[0 * _ld];
+    const double J0 = p[1 * _ld];
+    const double m1 = p[2 * _ld];
+    const double J1 = p[3 * _ld];
+    const double m2 = p[4 * _ld];
+    const double J2 = p[5 * _ld];
+    const double l1 = p[6 * _ld];
+    const double lc1 = p[8 * _ld];
+    const double lc2 = p[9 * _ld];
+    const double l = p[10 * _ld];
+    const double d0 = p[12 * _ld];
+    /* Intermediate terms (63) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = nhgen_sin(phi);
+    const double _tmp2 = (1.0/l);
+    const double _tmp3 = _tmp2*u2;
+    const double _tmp4 = m1 + m2;
+    const double _tmp5 = nhgen_sin(th1);
+    const double _tmp6 = l1*m2;
+    const double _tmp7 = lc1*m1;
+    const double _tmp8 = th1 + th2;
+    const double _tmp9 = nhgen_sin(_tmp8);
+    const double _tmp10 = lc2*m2;
+    const double _tmp11 = _tmp10*_tmp9;
+    const double _tmp12 = _tmp11 + _tmp5*_tmp6 + _tmp5*_tmp7;
+    const double _tmp13 = -_tmp12*_tmp2;
+    const double _tmp14 = -_tmp12;
+    const double _tmp15 = -_tmp11;
+    const double _tmp16 = (1.0/(l*l));
+    const double _tmp17 = _tmp16*m0;
+    const double _tmp18 = (lc1*lc1)*m1;
+    const double _tmp19 = (l1*l1)*m2;
+    const double _tmp20 = (lc2*lc2)*m2;
+    const double _tmp21 = _tmp2*m2;
+    const double _tmp22 = _tmp21*l1;
+    const double _tmp23 = nhgen_cos(th1);
+    const double _tmp24 = 2*_tmp23;
+    const double _tmp25 = _tmp22*_tmp24;
+    const double _tmp26 = _tmp2*m1;
+    const double _tmp27 = _tmp26*lc1;
+    const double _tmp28 = _tmp24*_tmp27;
+    const double _tmp29 = nhgen_cos(_tmp8);
+    const double _tmp30 = _tmp21*lc2;
+    const double _tmp31 = 2*_tmp30;
+    const double _tmp32 = _tmp29*_tmp31;
+    const double _tmp33 = lc2*nhgen_cos(th2);
+    const double _tmp34 = _tmp33*_tmp6;
+    const double _tmp35 = 2*_tmp34;
+    const double _tmp36 = _tmp22*_tmp33;
+    const double _tmp37 = _tmp23*_tmp6;
+    const double _tmp38 = _tmp23*_tmp7;
+    const double _tmp39 = _tmp10*_tmp29;
+    const double _tmp40 = _tmp37 + _tmp38 + _tmp39;
+    const double _tmp41 = J2*_tmp2 + _tmp2*_tmp20;
+    const double _tmp42 = J1*_tmp2 + _tmp18*_tmp2 + _tmp19*_tmp2 + 2*_tmp36 + _tmp40 + _tmp41;
+    const double _tmp43 = _tmp36 + _tmp39 + _tmp41;
+    const double _tmp44 = J2 + _tmp20;
+    const double _tmp45 = _tmp34 + _tmp44;
+    const double _tmp46 = 2*th2_dot;
+    const double _tmp47 = _tmp46*th1_dot;
+    const double _tmp48 = (th2_dot*th2_dot);
+    const double _tmp49 = (th1_dot*th1_dot);
+    const double _tmp50 = (u2*u2);
+    const double _tmp51 = _tmp17*d0;
+    const double _tmp52 = _tmp16*_tmp37;
+    const double _tmp53 = _tmp16*_tmp38;
+    const double _tmp54 = _tmp16*_tmp39;
+    const double _tmp55 = nhgen_sin(th2);
+    const double _tmp56 = _tmp55*l1;
+    const double _tmp57 = _tmp22*_tmp5;
+    const double _tmp58 = 2*th1_dot;
+    const double _tmp59 = _tmp27*_tmp5;
+    const double _tmp60 = _tmp55*_tmp6*lc2;
+    const double _tmp61 = _tmp46*_tmp60;
+    const double _tmp62 = _tmp30*_tmp9;
+    /* Outputs */
+    double blk_qdot[5] = {0.0};
+    blk_qdot[0] = _tmp0*u1 - _tmp1*u2;
+    blk_qdot[1] = _tmp0*u2 + _tmp1*u1;
+    blk_qdot[2] = _tmp3;
+    blk_qdot[3] = th1_dot;
+    blk_qdot[4] = th2_dot;
+    double blk_Mr[16] = {0.0};
+    blk_Mr[0] = _tmp4 + m0;
+    blk_Mr[1] = _tmp13;
+    blk_Mr[2] = _tmp14;
+    blk_Mr[3] = _tmp15;
+    blk_Mr[4] = _tmp13;
+    blk_Mr[5] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp35 + _tmp17*(d0*d0) + _tmp25 + _tmp28 + _tmp32 + _tmp4;
+    blk_Mr[6] = _tmp42;
+    blk_Mr[7] = _tmp43;
+    blk_Mr[8] = _tmp14;
+    blk_Mr[9] = _tmp42;
+    blk_Mr[10] = J1 + _tmp18 + _tmp19 + _tmp35 + _tmp44;
+    blk_Mr[11] = _tmp45;
+    blk_Mr[12] = _tmp15;
+    blk_Mr[13] = _tmp43;
+    blk_Mr[14] = _tmp45;
+    blk_Mr[15] = _tmp44;
+    double blk_Vr[4] = {0.0};
+    blk_Vr[0] = -_tmp39*_tmp47 - _tmp39*_tmp48 - _tmp40*_tmp49 + _tmp50*(-_tmp21 - _tmp26 - _tmp51 - _tmp52 - _tmp53 - _tmp54) + u2*(-_tmp25*th1_dot - _tmp28*th1_dot - _tmp32*th1_dot - _tmp32*th2_dot);
+    blk_Vr[1] = _tmp14*_tmp49 + _tmp48*(-_tmp11 - _tmp30*_tmp56) + th1_dot*(-_tmp11*_tmp46 - _tmp31*_tmp56*th2_dot) + u1*(_tmp3*m1 + _tmp3*m2 + _tmp51*u2 + _tmp52*u2 + _tmp53*u2 + _tmp54*u2) + u2*(-_tmp16*_tmp61 - _tmp46*_tmp62 - _tmp57*_tmp58 - _tmp58*_tmp59 - _tmp58*_tmp62);
+    blk_Vr[2] = -_tmp3*_tmp61 - _tmp47*_tmp60 - _tmp48*_tmp60 + _tmp50*(_tmp57 + _tmp59 + _tmp62) + u1*(_tmp3*_tmp37 + _tmp3*_tmp38 + _tmp3*_tmp39);
+    blk_Vr[3] = _tmp10*(_tmp29*_tmp3*u1 + _tmp3*_tmp56*_tmp58 + _tmp49*_tmp56 + _tmp50*(_tmp16*_tmp56 + _tmp2*_tmp9));
+    double blk_rhs[4];
+    blk_rhs[0] = tau[0 * _ld] - blk_Vr[0];
+    blk_rhs[1] = tau[1 * _ld] - blk_Vr[1];
+    blk_rhs[2] = tau[2 * _ld] - blk_Vr[2];
+    blk_rhs[3] = tau[3 * _ld] - blk_Vr[3];
+    double blk_etad[4];
+    /* etad = Mr^-1 rhs (adjugate over determinant) */
+    {
+        const double _a0_0 = blk_Mr[0];
+        const double _a0_1 = blk_Mr[1];
+        const double _a0_2 = blk_Mr[2];
+        const double _a0_3 = blk_Mr[3];
+        const double _a1_0 = blk_Mr[4];
+        const double _a1_1 = blk_Mr[5];
+        const double _a1_2 = blk_Mr[6];
+        const double _a1_3 = blk_Mr[7];
+        const double _a2_0 = blk_Mr[8];
+        const double _a2_1 = blk_Mr[9];
+        const double _a2_2 = blk_Mr[10];
+        const double _a2_3 = blk_Mr[11];
+        const double _a3_0 = blk_Mr[12];
+        const double _a3_1 = blk_Mr[13];
+        const double _a3_2 = blk_Mr[14];
+        const double _a3_3 = blk_Mr[15];
+        const double _b0_0 = blk_rhs[0];
+        const double _b1_0 = blk_rhs[1];
+        const double _b2_0 = blk_rhs[2];
+        const double _b3_0 = blk_rhs[3];
+        const double _s0 = _a2_2*_a3_3;
+        const double _s1 = _a1_2*_a2_3;
+        const double _s2 = _a1_3*_a3_2;
+        const double _s3 = _a2_3*_a3_2;
+        const double _s4 = _a1_2*_a3_3;
+        const double _s5 = _a1_3*_a2_2;
+        const double _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5;
+        const double _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1;
+        const double _s8 = _a1_0*_a2_1;
+        const double _s9 = _a1_1*_a3_0;
+        const double _s10 = _a2_0*_a3_1;
+        const double _s11 = _a1_0*_a3_1;
+        const double _s12 = _a1_1*_a2_0;
+        const double _s13 = _a2_1*_a3_0;
+        const double _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8;
+        const double _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8;
+        const double _s16 = _a0_2*_a3_1;
+        const double _s17 = _a0_3*_a3_2;
+        const double _s18 = _a0_2*_a3_3;
+        const double _s19 = _a0_2*_a1_3;
+        const double _s20 = _a0_3*_a2_2;
+        const double _s21 = _a0_2*_a2_3;
+        const double _s22 = _a0_0*_a3_3;
+        const double _s23 = _a0_1*_a3_0;
+        const double _s24 = _a0_0*_a3_1;
+        const double _s25 = _a0_0*_a1_1;
+        const double _s26 = _a0_1*_a2_0;
+        const double _s27 = _a0_0*_a2_1;
+        const double _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15;
+        const double _inv = 1.0/_det;
+        blk_etad[0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19));
+        blk_etad[1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19));
+        blk_etad[2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25));
+        blk_etad[3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25));
+        /* every binding counts as used, whichever entries the closed form needs */
+        (void)_a0_0; (void)_a0_1; (void)_a0_2; (void)_a0_3; (void)_b0_0;
+        (void)_a1_0; (void)_a1_1; (void)_a1_2; (void)_a1_3; (void)_b1_0;
+        (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0;
+        (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0;
+    }
+    double blk_out[9];
+    blk_out[0] = blk_qdot[0];
+    blk_out[1] = blk_qdot[1];
+    blk_out[2] = blk_qdot[2];
+    blk_out[3] = blk_qdot[3];
+    blk_out[4] = blk_qdot[4];
+    blk_out[5] = blk_etad[0];
+    blk_out[6] = blk_etad[1];
+    blk_out[7] = blk_etad[2];
+    blk_out[8] = blk_etad[3];
+    /* Total ops: 206 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+}
+
+void clmm_forward_dynamics(const double *restrict q, const double *restrict eta, const double *restrict tau, const double *restrict p, double *restrict out)
+{
+    eval_forward_dynamics(q, eta, tau, p, out, 1);
+}
+
+void clmm_forward_dynamics_packed(const double *restrict in, double *restrict out)
+{
+    eval_forward_dynamics(in + 0, in + 5, in + 9, in + 13, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_forward_dynamics_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict tau, ptrdiff_t tau_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_tau[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[9 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_tau[j * NHGEN_LANES + (ptrdiff_t)l] = tau[i * tau_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_forward_dynamics(b_q + l, b_eta + l, b_tau + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 9; ++j)
+                out[(i0 + l) * 9 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta forward_dynamics_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"tau", 4, "f_1,f_2,tau_1,tau_2", "input torques / forces"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta forward_dynamics_meta_ = {
+    "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
+    1, {9, 1}, 9, 206,
+};
+
+const nhgen_kernel_meta *clmm_forward_dynamics_meta(void)
+{
+    return &forward_dynamics_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * linearizing_torque: tau = S^T M S u + V' (paper 000 eq. 12)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_linearizing_torque(const double *q, const double *eta, const double *u, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double u1 = eta[0 * _ld];
+    const double u2 = eta[1 * _ld];
+    const double th1_dot = eta[2 * _ld];
+    const double th2_dot = eta[3 * _ld];
+    const double m0 = p[0 * _ld];
+    const double J0 = p[1 * _ld];
+    const double m1 = p[2 * _ld];
+    const double J1 = p[3 * _ld];
+    const double m2 = p[4 * _ld];
+    const double J2 = p[5 * _ld];
+    const double l1 = p[6 * _ld];
+    const double lc1 = p[8 * _ld];
+    const double lc2 = p[9 * _ld];
+    const double l = p[10 * _ld];
+    const double d0 = p[12 * _ld];
+    /* Intermediate terms (63) */
+    const double _tmp0 = m1 + m2;
+    const double _tmp1 = (1.0/l);
+    const double _tmp2 = nhgen_sin(th1);
+    const double _tmp3 = l1*m2;
+    const double _tmp4 = lc1*m1;
+    const double _tmp5 = th1 + th2;
+    const double _tmp6 = nhgen_sin(_tmp5);
+    const double _tmp7 = lc2*m2;
+    const double _tmp8 = _tmp6*_tmp7;
+    const double _tmp9 = _tmp2*_tmp3 + _tmp2*_tmp4 + _tmp8;
+    const double _tmp10 = -_tmp1*_tmp9;
+    const double _tmp11 = -_tmp9;
+    const double _tmp12 = -_tmp8;
+    const double _tmp13 = (1.0/(l*l));
+    const double _tmp14 = _tmp13*m0;
+    const double _tmp15 = (lc1*lc1)*m1;
+    const double _tmp16 = (l1*l1)*m2;
+    const double _tmp17 = (lc2*lc2)*m2;
+    const double _tmp18 = _tmp1*m2;
+    const double _tmp19 = _tmp18*l1;
+    const double _tmp20 = nhgen_cos(th1);
+    const double _tmp21 = 2*_tmp20;
+    const double _tmp22 = _tmp19*_tmp21;
+    const double _tmp23 = _tmp1*m1;
+    const double _tmp24 = _tmp23*lc1;
+    const double _tmp25 = _tmp21*_tmp24;
+    const double _tmp26 = nhgen_cos(_tmp5);
+    const double _tmp27 = _tmp18*lc2;
+    const double _tmp28 = 2*_tmp27;
+    const double _tmp29 = _tmp26*_tmp28;
+    const double _tmp30 = lc2*nhgen_cos(th2);
+    const double _tmp31 = _tmp3*_tmp30;
+    const double _tmp32 = 2*_tmp31;
+    const double _tmp33 = _tmp19*_tmp30;
+    const double _tmp34 = _tmp20*_tmp3;
+    const double _tmp35 = _tmp20*_tmp4;
+    const double _tmp36 = _tmp26*_tmp7;
+    const double _tmp37 = _tmp34 + _tmp35 + _tmp36;
+    const double _tmp38 = J2*_tmp1 + _tmp1*_tmp17;
+    const double _tmp39 = J1*_tmp1 + _tmp1*_tmp15 + _tmp1*_tmp16 + 2*_tmp33 + _tmp37 + _tmp38;
+    const double _tmp40 = _tmp33 + _tmp36 + _tmp38;
+    const double _tmp41 = J2 + _tmp17;
+    const double _tmp42 = _tmp31 + _tmp41;
+    const double _tmp43 = 2*th2_dot;
+    const double _tmp44 = _tmp43*th1_dot;
+    const double _tmp45 = (th2_dot*th2_dot);
+    const double _tmp46 = (th1_dot*th1_dot);
+    const double _tmp47 = (u2*u2);
+    const double _tmp48 = _tmp14*d0;
+    const double _tmp49 = _tmp13*_tmp34;
+    const double _tmp50 = _tmp13*_tmp35;
+    const double _tmp51 = _tmp13*_tmp36;
+    const double _tmp52 = nhgen_sin(th2);
+    const double _tmp53 = _tmp52*l1;
+    const double _tmp54 = _tmp23*u2;
+    const double _tmp55 = _tmp18*u2;
+    const double _tmp56 = _tmp19*_tmp2;
+    const double _tmp57 = 2*th1_dot;
+    const double _tmp58 = _tmp2*_tmp24;
+    const double _tmp59 = _tmp3*_tmp52*lc2;
+    const double _tmp60 = _tmp27*_tmp6;
+    const double _tmp61 = _tmp55*lc2;
+    const double _tmp62 = _tmp1*u2;
+    /* Outputs */
+    double blk_Mr[16] = {0.0};
+    blk_Mr[0] = _tmp0 + m0;
+    blk_Mr[1] = _tmp10;
+    blk_Mr[2] = _tmp11;
+    blk_Mr[3] = _tmp12;
+    blk_Mr[4] = _tmp10;
+    blk_Mr[5] = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp32 + _tmp14*(d0*d0) + _tmp22 + _tmp25 + _tmp29;
+    blk_Mr[6] = _tmp39;
+    blk_Mr[7] = _tmp40;
+    blk_Mr[8] = _tmp11;
+    blk_Mr[9] = _tmp39;
+    blk_Mr[10] = J1 + _tmp15 + _tmp16 + _tmp32 + _tmp41;
+    blk_Mr[11] = _tmp42;
+    blk_Mr[12] = _tmp12;
+    blk_Mr[13] = _tmp40;
+    blk_Mr[14] = _tmp42;
+    blk_Mr[15] = _tmp41;
+    double blk_Vr[4] = {0.0};
+    blk_Vr[0] = -_tmp36*_tmp44 - _tmp36*_tmp45 - _tmp37*_tmp46 + _tmp47*(-_tmp18 - _tmp23 - _tmp48 - _tmp49 - _tmp50 - _tmp51) + u2*(-_tmp22*th1_dot - _tmp25*th1_dot - _tmp29*th1_dot - _tmp29*th2_dot);
+    blk_Vr[1] = _tmp11*_tmp46 + _tmp45*(-_tmp27*_tmp53 - _tmp8) + th1_dot*(-_tmp28*_tmp53*th2_dot - _tmp43*_tmp8) + u1*(_tmp48*u2 + _tmp49*u2 + _tmp50*u2 + _tmp51*u2 + _tmp54 + _tmp55) + u2*(-_tmp13*_tmp43*_tmp59 - _tmp43*_tmp60 - _tmp56*_tmp57 - _tmp57*_tmp58 - _tmp57*_tmp60);
+    blk_Vr[2] = -_tmp43*_tmp53*_tmp61 - _tmp44*_tmp59 - _tmp45*_tmp59 + _tmp47*(_tmp56 + _tmp58 + _tmp60) + u1*(_tmp20*_tmp54*lc1 + _tmp20*_tmp55*l1 + _tmp26*_tmp61);
+    blk_Vr[3] = _tmp7*(_tmp26*_tmp62*u1 + _tmp46*_tmp53 + _tmp47*(_tmp1*_tmp6 + _tmp13*_tmp53) + _tmp53*_tmp57*_tmp62);
+    double blk_Mu[4];
+    blk_Mu[0] = blk_Mr[0]*u[0 * _ld] + blk_Mr[1]*u[1 * _ld] + blk_Mr[2]*u[2 * _ld] + blk_Mr[3]*u[3 * _ld];
+    blk_Mu[1] = blk_Mr[4]*u[0 * _ld] + blk_Mr[5]*u[1 * _ld] + blk_Mr[6]*u[2 * _ld] + blk_Mr[7]*u[3 * _ld];
+    blk_Mu[2] = blk_Mr[8]*u[0 * _ld] + blk_Mr[9]*u[1 * _ld] + blk_Mr[10]*u[2 * _ld] + blk_Mr[11]*u[3 * _ld];
+    blk_Mu[3] = blk_Mr[12]*u[0 * _ld] + blk_Mr[13]*u[1 * _ld] + blk_Mr[14]*u[2 * _ld] + blk_Mr[15]*u[3 * _ld];
+    double blk_out[4];
+    blk_out[0] = blk_Mu[0] + blk_Vr[0];
+    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    blk_out[2] = blk_Mu[2] + blk_Vr[2];
+    blk_out[3] = blk_Mu[3] + blk_Vr[3];
+    /* Total ops: 202 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+void clmm_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict u, const double *restrict p, double *restrict out)
+{
+    eval_linearizing_torque(q, eta, u, p, out, 1);
+}
+
+void clmm_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    eval_linearizing_torque(in + 0, in + 5, in + 9, in + 13, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict u, ptrdiff_t u_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_u[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_u[j * NHGEN_LANES + (ptrdiff_t)l] = u[i * u_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_linearizing_torque(b_q + l, b_eta + l, b_u + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta linearizing_torque_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"u", 4, "u_cmd1,u_cmd2,u_cmd3,u_cmd4", "commanded speed accelerations eta'"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta linearizing_torque_meta_ = {
+    "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
+    1, {4, 1}, 4, 202,
+};
+
+const nhgen_kernel_meta *clmm_linearizing_torque_meta(void)
+{
+    return &linearizing_torque_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * task_output: mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x_F = q[0 * _ld];
+    const double y_F = q[1 * _ld];
+    const double phi = q[2 * _ld];
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double u1 = eta[0 * _ld];
+    const double u2 = eta[1 * _ld];
+    const double th1_dot = eta[2 * _ld];
+    const double th2_dot = eta[3 * _ld];
+    const double l1 = p[6 * _ld];
+    const double l2 = p[7 * _ld];
+    const double l = p[10 * _ld];
+    /* Intermediate terms (11) */
+    const double _tmp0 = phi + th1;
+    const double _tmp1 = l1*nhgen_cos(_tmp0);
+    const double _tmp2 = _tmp0 + th2;
+    const double _tmp3 = l2*nhgen_cos(_tmp2);
+    const double _tmp4 = l1*nhgen_sin(_tmp0);
+    const double _tmp5 = l2*nhgen_sin(_tmp2);
+    const double _tmp6 = nhgen_cos(phi);
+    const double _tmp7 = nhgen_sin(phi);
+    const double _tmp8 = _tmp7*u2;
+    const double _tmp9 = _tmp6*u2 + _tmp7*u1;
+    const double _tmp10 = u2/l;
+    /* Outputs */
+    double blk_out[8] = {0.0};
+    blk_out[0] = x_F;
+    blk_out[1] = y_F;
+    blk_out[2] = _tmp1 + _tmp3 + x_F;
+    blk_out[3] = _tmp4 + _tmp5 + y_F;
+    blk_out[4] = _tmp6*u1 - _tmp8;
+    blk_out[5] = _tmp9;
+    blk_out[6] = -_tmp10*_tmp4 - _tmp10*_tmp5 - _tmp4*th1_dot - _tmp5*th1_dot - _tmp5*th2_dot + _tmp6*u1 - _tmp8;
+    blk_out[7] = _tmp1*_tmp10 + _tmp1*th1_dot + _tmp10*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot + _tmp9;
+    /* Total ops: 45 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+}
+
+void clmm_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_task_output(q, eta, p, out, 1);
+}
+
+void clmm_task_output_packed(const double *restrict in, double *restrict out)
+{
+    eval_task_output(in + 0, in + 5, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_task_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[8 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_task_output(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 8; ++j)
+                out[(i0 + l) * 8 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_output_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_output_meta_ = {
+    "task_output", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", 3, task_output_args_,
+    1, {8, 1}, 8, 45,
+};
+
+const nhgen_kernel_meta *clmm_task_output_meta(void)
+{
+    return &task_output_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * task_decoupling: decoupling matrix Phi (task)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double phi = q[2 * _ld];
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double l1 = p[6 * _ld];
+    const double l2 = p[7 * _ld];
+    const double l = p[10 * _ld];
+    /* Intermediate terms (9) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = nhgen_sin(phi);
+    const double _tmp2 = (1.0/l);
+    const double _tmp3 = phi + th1;
+    const double _tmp4 = l1*nhgen_sin(_tmp3);
+    const double _tmp5 = _tmp3 + th2;
+    const double _tmp6 = l2*nhgen_sin(_tmp5);
+    const double _tmp7 = l1*nhgen_cos(_tmp3);
+    const double _tmp8 = l2*nhgen_cos(_tmp5);
+    /* Outputs */
+    double blk_out[16] = {0.0};
+    blk_out[0] = _tmp0;
+    blk_out[1] = -_tmp1;
+    blk_out[4] = _tmp1;
+    blk_out[5] = _tmp0;
+    blk_out[8] = _tmp0;
+    blk_out[9] = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6;
+    blk_out[10] = -_tmp4 - _tmp6;
+    blk_out[11] = -_tmp6;
+    blk_out[12] = _tmp1;
+    blk_out[13] = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8;
+    blk_out[14] = _tmp7 + _tmp8;
+    blk_out[15] = _tmp8;
+    /* Total ops: 27 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+}
+
+void clmm_task_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_task_decoupling(q, eta, p, out, 1);
+}
+
+void clmm_task_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    eval_task_decoupling(in + 0, in + 5, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_task_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[16 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_task_decoupling(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 16; ++j)
+                out[(i0 + l) * 16 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_decoupling_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_decoupling_meta_ = {
+    "task_decoupling", "decoupling matrix Phi (task)", 3, task_decoupling_args_,
+    2, {4, 4}, 16, 27,
+};
+
+const nhgen_kernel_meta *clmm_task_decoupling_meta(void)
+{
+    return &task_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * task_drift: drift of y^(r) = drift + Phi u (task)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_drift(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double phi = q[2 * _ld];
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double u1 = eta[0 * _ld];
+    const double u2 = eta[1 * _ld];
+    const double th1_dot = eta[2 * _ld];
+    const double th2_dot = eta[3 * _ld];
+    const double l1 = p[6 * _ld];
+    const double l2 = p[7 * _ld];
+    const double l = p[10 * _ld];
+    /* Intermediate terms (17) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = _tmp0*u1 + _tmp1*u2;
+    const double _tmp3 = u2/l;
+    const double _tmp4 = _tmp0*u2;
+    const double _tmp5 = phi + th1;
+    const double _tmp6 = _tmp5 + th2;
+    const double _tmp7 = l2*nhgen_cos(_tmp6);
+    const double _tmp8 = _tmp3*_tmp7 + _tmp7*th1_dot + _tmp7*th2_dot;
+    const double _tmp9 = nhgen_cos(_tmp5);
+    const double _tmp10 = l1*th1_dot;
+    const double _tmp11 = _tmp3*l1;
+    const double _tmp12 = _tmp10*_tmp9 + _tmp11*_tmp9 + _tmp8;
+    const double _tmp13 = l2*nhgen_sin(_tmp6);
+    const double _tmp14 = _tmp13*_tmp3 + _tmp13*th1_dot + _tmp13*th2_dot;
+    const double _tmp15 = nhgen_sin(_tmp5);
+    const double _tmp16 = _tmp10*_tmp15 + _tmp11*_tmp15 + _tmp14;
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = -_tmp2*_tmp3;
+    blk_out[1] = _tmp3*(_tmp1*u1 - _tmp4);
+    blk_out[2] = -_tmp12*th1_dot + _tmp3*(-_tmp12 - _tmp2) - _tmp8*th2_dot;
+    blk_out[3] = -_tmp14*th2_dot - _tmp16*th1_dot + _tmp3*(_tmp1*u1 - _tmp16 - _tmp4);
+    /* Total ops: 55 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+void clmm_task_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_task_drift(q, eta, p, out, 1);
+}
+
+void clmm_task_drift_packed(const double *restrict in, double *restrict out)
+{
+    eval_task_drift(in + 0, in + 5, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_task_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_task_drift(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_drift_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_drift_meta_ = {
+    "task_drift", "drift of y^(r) = drift + Phi u (task)", 3, task_drift_args_,
+    1, {4, 1}, 4, 55,
+};
+
+const nhgen_kernel_meta *clmm_task_drift_meta(void)
+{
+    return &task_drift_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * task_det_decoupling: det Phi (task)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_det_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double th2 = q[4 * _ld];
+    const double l1 = p[6 * _ld];
+    const double l2 = p[7 * _ld];
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[1] = {0.0};
+    blk_out[0] = l1*l2*nhgen_sin(th2);
+    /* Total ops: 3 */
+    _out[0 * _ld] = blk_out[0];
+}
+
+void clmm_task_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_task_det_decoupling(q, eta, p, out, 1);
+}
+
+void clmm_task_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    eval_task_det_decoupling(in + 0, in + 5, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_task_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[1 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_task_det_decoupling(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 1; ++j)
+                out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_det_decoupling_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_det_decoupling_meta_ = {
+    "task_det_decoupling", "det Phi (task)", 3, task_det_decoupling_args_,
+    0, {1, 1}, 1, 3,
+};
+
+const nhgen_kernel_meta *clmm_task_det_decoupling_meta(void)
+{
+    return &task_det_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * task_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_linearizing_torque(const double *q, const double *eta, const double *v, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double phi = q[2 * _ld];
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double u1 = eta[0 * _ld];
+    const double u2 = eta[1 * _ld];
+    const double th1_dot = eta[2 * _ld];
+    const double th2_dot = eta[3 * _ld];
+    const double m0 = p[0 * _ld];
+    const double J0 = p[1 * _ld];
+    const double m1 = p[2 * _ld];
+    const double J1 = p[3 * _ld];
+    const double m2 = p[4 * _ld];
+    const double J2 = p[5 * _ld];
+    const double l1 = p[6 * _ld];
+    const double l2 = p[7 * _ld];
+    const double lc1 = p[8 * _ld];
+    const double lc2 = p[9 * _ld];
+    const double l = p[10 * _ld];
+    const double d0 = p[12 * _ld];
+    /* Intermediate terms (81) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = nhgen_sin(phi);
+    const double _tmp2 = (1.0/l);
+    const double _tmp3 = phi + th1;
+    const double _tmp4 = l1*nhgen_sin(_tmp3);
+    const double _tmp5 = _tmp2*_tmp4;
+    const double _tmp6 = _tmp3 + th2;
+    const double _tmp7 = l2*nhgen_sin(_tmp6);
+    const double _tmp8 = _tmp2*_tmp7;
+    const double _tmp9 = l1*nhgen_cos(_tmp3);
+    const double _tmp10 = _tmp2*_tmp9;
+    const double _tmp11 = l2*nhgen_cos(_tmp6);
+    const double _tmp12 = _tmp11*_tmp2;
+    const double _tmp13 = _tmp0*u2 + _tmp1*u1;
+    const double _tmp14 = _tmp2*u2;
+    const double _tmp15 = _tmp1*u2;
+    const double _tmp16 = _tmp11*th1_dot + _tmp11*th2_dot + _tmp12*u2;
+    const double _tmp17 = _tmp10*u2 + _tmp16 + _tmp9*th1_dot;
+    const double _tmp18 = _tmp7*th1_dot + _tmp7*th2_dot + _tmp8*u2;
+    const double _tmp19 = _tmp18 + _tmp4*th1_dot + _tmp5*u2;
+    const double _tmp20 = m1 + m2;
+    const double _tmp21 = nhgen_sin(th1);
+    const double _tmp22 = l1*m2;
+    const double _tmp23 = lc1*m1;
+    const double _tmp24 = th1 + th2;
+    const double _tmp25 = nhgen_sin(_tmp24);
+    const double _tmp26 = lc2*m2;
+    const double _tmp27 = _tmp25*_tmp26;
+    const double _tmp28 = _tmp21*_tmp22 + _tmp21*_tmp23 + _tmp27;
+    const double _tmp29 = -_tmp2*_tmp28;
+    const double _tmp30 = -_tmp28;
+    const double _tmp31 = -_tmp27;
+    const double _tmp32 = (1.0/(l*l));
+    const double _tmp33 = _tmp32*m0;
+    const double _tmp34 = (lc1*lc1)*m1;
+    const double _tmp35 = (l1*l1)*m2;
+    const double _tmp36 = (lc2*lc2)*m2;
+    const double _tmp37 = _tmp2*m2;
+    const double _tmp38 = _tmp37*l1;
+    const double _tmp39 = nhgen_cos(th1);
+    const double _tmp40 = 2*_tmp39;
+    const double _tmp41 = _tmp38*_tmp40;
+    const double _tmp42 = _tmp2*m1;
+    const double _tmp43 = _tmp42*lc1;
+    const double _tmp44 = _tmp40*_tmp43;
+    const double _tmp45 = nhgen_cos(_tmp24);
+    const double _tmp46 = _tmp37*lc2;
+    const double _tmp47 = 2*_tmp46;
+    const double _tmp48 = _tmp45*_tmp47;
+    const double _tmp49 = lc2*nhgen_cos(th2);
+    const double _tmp50 = _tmp22*_tmp49;
+    const double _tmp51 = 2*_tmp50;
+    const double _tmp52 = _tmp38*_tmp49;
+    const double _tmp53 = _tmp22*_tmp39;
+    const double _tmp54 = _tmp23*_tmp39;
+    const double _tmp55 = _tmp26*_tmp45;
+    const double _tmp56 = _tmp53 + _tmp54 + _tmp55;
+    const double _tmp57 = J2*_tmp2 + _tmp2*_tmp36;
+    const double _tmp58 = J1*_tmp2 + _tmp2*_tmp34 + _tmp2*_tmp35 + 2*_tmp52 + _tmp56 + _tmp57;
+    const double _tmp59 = _tmp52 + _tmp55 + _tmp57;
+    const double _tmp60 = J2 + _tmp36;
+    const double _tmp61 = _tmp50 + _tmp60;
+    const double _tmp62 = 2*th2_dot;
+    const double _tmp63 = _tmp62*th1_dot;
+    const double _tmp64 = (th2_dot*th2_dot);
+    const double _tmp65 = (th1_dot*th1_dot);
+    const double _tmp66 = (u2*u2);
+    const double _tmp67 = _tmp33*d0;
+    const double _tmp68 = _tmp32*_tmp53;
+    const double _tmp69 = _tmp32*_tmp54;
+    const double _tmp70 = _tmp32*_tmp55;
+    const double _tmp71 = nhgen_sin(th2);
+    const double _tmp72 = _tmp71*l1;
+    const double _tmp73 = _tmp42*u2;
+    const double _tmp74 = _tmp37*u2;
+    const double _tmp75 = _tmp21*_tmp38;
+    const double _tmp76 = 2*th1_dot;
+    const double _tmp77 = _tmp21*_tmp43;
+    const double _tmp78 = _tmp22*_tmp71*lc2;
+    const double _tmp79 = _tmp25*_tmp46;
+    const double _tmp80 = _tmp74*lc2;
+    /* Outputs */
+    double blk_Phi[16] = {0.0};
+    blk_Phi[0] = _tmp0;
+    blk_Phi[1] = -_tmp1;
+    blk_Phi[4] = _tmp1;
+    blk_Phi[5] = _tmp0;
+    blk_Phi[8] = _tmp0;
+    blk_Phi[9] = -_tmp1 - _tmp5 - _tmp8;
+    blk_Phi[10] = -_tmp4 - _tmp7;
+    blk_Phi[11] = -_tmp7;
+    blk_Phi[12] = _tmp1;
+    blk_Phi[13] = _tmp0 + _tmp10 + _tmp12;
+    blk_Phi[14] = _tmp11 + _tmp9;
+    blk_Phi[15] = _tmp11;
+    double blk_drift[4] = {0.0};
+    blk_drift[0] = -_tmp13*_tmp14;
+    blk_drift[1] = _tmp14*(_tmp0*u1 - _tmp15);
+    blk_drift[2] = _tmp14*(-_tmp13 - _tmp17) - _tmp16*th2_dot - _tmp17*th1_dot;
+    blk_drift[3] = _tmp14*(_tmp0*u1 - _tmp15 - _tmp19) - _tmp18*th2_dot - _tmp19*th1_dot;
+    double blk_Mr[16] = {0.0};
+    blk_Mr[0] = _tmp20 + m0;
+    blk_Mr[1] = _tmp29;
+    blk_Mr[2] = _tmp30;
+    blk_Mr[3] = _tmp31;
+    blk_Mr[4] = _tmp29;
+    blk_Mr[5] = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp20 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*_tmp51 + _tmp33*(d0*d0) + _tmp41 + _tmp44 + _tmp48;
+    blk_Mr[6] = _tmp58;
+    blk_Mr[7] = _tmp59;
+    blk_Mr[8] = _tmp30;
+    blk_Mr[9] = _tmp58;
+    blk_Mr[10] = J1 + _tmp34 + _tmp35 + _tmp51 + _tmp60;
+    blk_Mr[11] = _tmp61;
+    blk_Mr[12] = _tmp31;
+    blk_Mr[13] = _tmp59;
+    blk_Mr[14] = _tmp61;
+    blk_Mr[15] = _tmp60;
+    double blk_Vr[4] = {0.0};
+    blk_Vr[0] = -_tmp55*_tmp63 - _tmp55*_tmp64 - _tmp56*_tmp65 + _tmp66*(-_tmp37 - _tmp42 - _tmp67 - _tmp68 - _tmp69 - _tmp70) + u2*(-_tmp41*th1_dot - _tmp44*th1_dot - _tmp48*th1_dot - _tmp48*th2_dot);
+    blk_Vr[1] = _tmp30*_tmp65 + _tmp64*(-_tmp27 - _tmp46*_tmp72) + th1_dot*(-_tmp27*_tmp62 - _tmp47*_tmp72*th2_dot) + u1*(_tmp67*u2 + _tmp68*u2 + _tmp69*u2 + _tmp70*u2 + _tmp73 + _tmp74) + u2*(-_tmp32*_tmp62*_tmp78 - _tmp62*_tmp79 - _tmp75*_tmp76 - _tmp76*_tmp77 - _tmp76*_tmp79);
+    blk_Vr[2] = -_tmp62*_tmp72*_tmp80 - _tmp63*_tmp78 - _tmp64*_tmp78 + _tmp66*(_tmp75 + _tmp77 + _tmp79) + u1*(_tmp39*_tmp73*lc1 + _tmp39*_tmp74*l1 + _tmp45*_tmp80);
+    blk_Vr[3] = _tmp26*(_tmp14*_tmp45*u1 + _tmp14*_tmp72*_tmp76 + _tmp65*_tmp72 + _tmp66*(_tmp2*_tmp25 + _tmp32*_tmp72));
+    double blk_e[4];
+    blk_e[0] = v[0 * _ld] - blk_drift[0];
+    blk_e[1] = v[1 * _ld] - blk_drift[1];
+    blk_e[2] = v[2 * _ld] - blk_drift[2];
+    blk_e[3] = v[3 * _ld] - blk_drift[3];
+    double blk_uu[4];
+    /* uu = Phi^-1 e (adjugate over determinant) */
+    {
+        const double _a0_0 = blk_Phi[0];
+        const double _a0_1 = blk_Phi[1];
+        const double _a0_2 = blk_Phi[2];
+        const double _a0_3 = blk_Phi[3];
+        const double _a1_0 = blk_Phi[4];
+        const double _a1_1 = blk_Phi[5];
+        const double _a1_2 = blk_Phi[6];
+        const double _a1_3 = blk_Phi[7];
+        const double _a2_0 = blk_Phi[8];
+        const double _a2_1 = blk_Phi[9];
+        const double _a2_2 = blk_Phi[10];
+        const double _a2_3 = blk_Phi[11];
+        const double _a3_0 = blk_Phi[12];
+        const double _a3_1 = blk_Phi[13];
+        const double _a3_2 = blk_Phi[14];
+        const double _a3_3 = blk_Phi[15];
+        const double _b0_0 = blk_e[0];
+        const double _b1_0 = blk_e[1];
+        const double _b2_0 = blk_e[2];
+        const double _b3_0 = blk_e[3];
+        const double _s0 = _a2_2*_a3_3;
+        const double _s1 = _a1_2*_a2_3;
+        const double _s2 = _a1_3*_a3_2;
+        const double _s3 = _a2_3*_a3_2;
+        const double _s4 = _a1_2*_a3_3;
+        const double _s5 = _a1_3*_a2_2;
+        const double _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5;
+        const double _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1;
+        const double _s8 = _a1_0*_a2_1;
+        const double _s9 = _a1_1*_a3_0;
+        const double _s10 = _a2_0*_a3_1;
+        const double _s11 = _a1_0*_a3_1;
+        const double _s12 = _a1_1*_a2_0;
+        const double _s13 = _a2_1*_a3_0;
+        const double _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8;
+        const double _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8;
+        const double _s16 = _a0_2*_a3_1;
+        const double _s17 = _a0_3*_a3_2;
+        const double _s18 = _a0_2*_a3_3;
+        const double _s19 = _a0_2*_a1_3;
+        const double _s20 = _a0_3*_a2_2;
+        const double _s21 = _a0_2*_a2_3;
+        const double _s22 = _a0_0*_a3_3;
+        const double _s23 = _a0_1*_a3_0;
+        const double _s24 = _a0_0*_a3_1;
+        const double _s25 = _a0_0*_a1_1;
+        const double _s26 = _a0_1*_a2_0;
+        const double _s27 = _a0_0*_a2_1;
+        const double _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15;
+        const double _inv = 1.0/_det;
+        blk_uu[0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19));
+        blk_uu[1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19));
+        blk_uu[2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25));
+        blk_uu[3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25));
+        /* every binding counts as used, whichever entries the closed form needs */
+        (void)_a0_0; (void)_a0_1; (void)_a0_2; (void)_a0_3; (void)_b0_0;
+        (void)_a1_0; (void)_a1_1; (void)_a1_2; (void)_a1_3; (void)_b1_0;
+        (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0;
+        (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0;
+    }
+    double blk_Mu[4];
+    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1] + blk_Mr[2]*blk_uu[2] + blk_Mr[3]*blk_uu[3];
+    blk_Mu[1] = blk_Mr[4]*blk_uu[0] + blk_Mr[5]*blk_uu[1] + blk_Mr[6]*blk_uu[2] + blk_Mr[7]*blk_uu[3];
+    blk_Mu[2] = blk_Mr[8]*blk_uu[0] + blk_Mr[9]*blk_uu[1] + blk_Mr[10]*blk_uu[2] + blk_Mr[11]*blk_uu[3];
+    blk_Mu[3] = blk_Mr[12]*blk_uu[0] + blk_Mr[13]*blk_uu[1] + blk_Mr[14]*blk_uu[2] + blk_Mr[15]*blk_uu[3];
+    double blk_out[4];
+    blk_out[0] = blk_Mu[0] + blk_Vr[0];
+    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    blk_out[2] = blk_Mu[2] + blk_Vr[2];
+    blk_out[3] = blk_Mu[3] + blk_Vr[3];
+    /* Total ops: 270 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+void clmm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out)
+{
+    eval_task_linearizing_torque(q, eta, v, p, out, 1);
+}
+
+void clmm_task_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    eval_task_linearizing_torque(in + 0, in + 5, in + 9, in + 13, out, 1);
+}
+
+NHGEN_CLONES
+void clmm_task_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_v[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_v[j * NHGEN_LANES + (ptrdiff_t)l] = v[i * v_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_task_linearizing_torque(b_q + l, b_eta + l, b_v + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_linearizing_torque_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"v", 4, "v1,v2,v3,v4", "commanded highest output derivatives y^(r)"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_linearizing_torque_meta_ = {
+    "task_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)", 4, task_linearizing_torque_args_,
+    1, {4, 1}, 4, 270,
+};
+
+const nhgen_kernel_meta *clmm_task_linearizing_torque_meta(void)
+{
+    return &task_linearizing_torque_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Kernel table and model metadata
+ * ------------------------------------------------------------------------------------- */
+static const nhgen_kernel_meta *const kernel_table_[CLMM_N_KERNELS] = {
+    &mass_matrix_meta_,
+    &bias_meta_,
+    &input_matrix_meta_,
+    &constraint_matrix_meta_,
+    &constraint_residual_meta_,
+    &null_space_meta_,
+    &reduced_mass_matrix_meta_,
+    &reduced_bias_meta_,
+    &kinetic_energy_meta_,
+    &forward_dynamics_meta_,
+    &linearizing_torque_meta_,
+    &task_output_meta_,
+    &task_decoupling_meta_,
+    &task_drift_meta_,
+    &task_det_decoupling_meta_,
+    &task_linearizing_torque_meta_,
+};
+
+const nhgen_kernel_meta *clmm_kernel_meta(size_t i)
+{
+    return i < CLMM_N_KERNELS ? kernel_table_[i] : NULL;
+}
+
+static const double defaults_[CLMM_NP] = {
+    50.0, /* m0 [kg] */
+    1.417, /* J0 [kg m^2] */
+    4.0, /* m1 [kg] */
+    0.03, /* J1 [kg m^2] */
+    3.5, /* m2 [kg] */
+    0.036, /* J2 [kg m^2] */
+    0.3, /* l1 [m] */
+    0.35, /* l2 [m] */
+    0.15, /* lc1 [m] */
+    0.175, /* lc2 [m] */
+    0.3, /* l [m] */
+    0.1, /* r [m] */
+    0.12, /* d0 [m] */
+};
+
+static const nhgen_model_meta model_meta_ = {
+    "clmm", CLMM_NQ, CLMM_NETA, CLMM_NTAU, CLMM_NP, CLMM_N_KERNELS,
+    "x_F,y_F,phi,th1,th2",
+    "u1,u2,th1_dot,th2_dot",
+    "f_1,f_2,tau_1,tau_2",
+    "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0",
+    defaults_,
+};
+
+const nhgen_model_meta *clmm_model_meta(void)
+{
+    return &model_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Fixed-step RK4 of the plant x = [q, eta], x' = forward_dynamics(q, eta, tau, p), with
+ * tau held over each step; same operation order as runtime/integrate.py:rk4_step. Works on
+ * an entry-major block of L states (L = 1 or NHGEN_LANES).
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void rk4_block(double *x, const double *tau, const double *p, const double h,
+                            const ptrdiff_t L)
+{
+    double k1[CLMM_NX * NHGEN_LANES], k2[CLMM_NX * NHGEN_LANES];
+    double k3[CLMM_NX * NHGEN_LANES], k4[CLMM_NX * NHGEN_LANES];
+    double xt[CLMM_NX * NHGEN_LANES];
+    for (ptrdiff_t l = 0; l < L; ++l)
+        eval_forward_dynamics(x + l, x + CLMM_NQ * L + l, tau + l, p + l, k1 + l, L);
+    for (ptrdiff_t i = 0; i < CLMM_NX * L; ++i)
+        xt[i] = x[i] + (0.5 * h) * k1[i];
+    for (ptrdiff_t l = 0; l < L; ++l)
+        eval_forward_dynamics(xt + l, xt + CLMM_NQ * L + l, tau + l, p + l, k2 + l, L);
+    for (ptrdiff_t i = 0; i < CLMM_NX * L; ++i)
+        xt[i] = x[i] + (0.5 * h) * k2[i];
+    for (ptrdiff_t l = 0; l < L; ++l)
+        eval_forward_dynamics(xt + l, xt + CLMM_NQ * L + l, tau + l, p + l, k3 + l, L);
+    for (ptrdiff_t i = 0; i < CLMM_NX * L; ++i)
+        xt[i] = x[i] + h * k3[i];
+    for (ptrdiff_t l = 0; l < L; ++l)
+        eval_forward_dynamics(xt + l, xt + CLMM_NQ * L + l, tau + l, p + l, k4 + l, L);
+    for (ptrdiff_t i = 0; i < CLMM_NX * L; ++i)
+        x[i] = x[i] + (h / 6.0) * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
+}
+
+NHGEN_INLINE int all_finite(const double *x, const ptrdiff_t n)
+{
+    int ok = 1;
+    for (ptrdiff_t i = 0; i < n; ++i)
+        ok &= (x[i] - x[i] == 0.0);
+    return ok;
+}
+
+size_t clmm_rk4_forward_dynamics(const double *restrict q, const double *restrict eta,
+                                   const double *restrict tau, ptrdiff_t tau_step_stride,
+                                   const double *restrict p, double dt, size_t nsteps,
+                                   double *restrict out)
+{
+    double x[CLMM_NX];
+    for (ptrdiff_t j = 0; j < CLMM_NQ; ++j)
+        x[j] = q[j];
+    for (ptrdiff_t j = 0; j < CLMM_NETA; ++j)
+        x[CLMM_NQ + j] = eta[j];
+    for (size_t k = 0; k < nsteps; ++k) {
+        rk4_block(x, tau + (ptrdiff_t)k * tau_step_stride, p, dt, 1);
+        if (!all_finite(x, CLMM_NX))
+            return k;
+        for (ptrdiff_t j = 0; j < CLMM_NX; ++j)
+            out[(ptrdiff_t)k * CLMM_NX + j] = x[j];
+    }
+    return nsteps;
+}
+
+NHGEN_CLONES
+void clmm_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff_t x0_stride,
+                                       const double *restrict tau, ptrdiff_t tau_stride,
+                                       ptrdiff_t tau_step_stride, const double *restrict p,
+                                       ptrdiff_t p_stride, double dt, size_t nsteps,
+                                       double *restrict x_final, double *restrict traj)
+{
+    double b_x[CLMM_NX * NHGEN_LANES], b_tau[CLMM_NTAU * NHGEN_LANES];
+    double b_p[CLMM_NP * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < CLMM_NX; ++j)
+                b_x[j * NHGEN_LANES + (ptrdiff_t)l] = x0[i * x0_stride + j];
+            for (ptrdiff_t j = 0; j < CLMM_NP; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (size_t k = 0; k < nsteps; ++k) {
+            for (size_t l = 0; l < NHGEN_LANES; ++l) {
+                const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+                const double *ti = tau + i * tau_stride + (ptrdiff_t)k * tau_step_stride;
+                for (ptrdiff_t j = 0; j < CLMM_NTAU; ++j)
+                    b_tau[j * NHGEN_LANES + (ptrdiff_t)l] = ti[j];
+            }
+            rk4_block(b_x, b_tau, b_p, dt, NHGEN_LANES);
+            if (traj != NULL)
+                for (size_t l = 0; l < nb; ++l)
+                    for (size_t j = 0; j < CLMM_NX; ++j)
+                        traj[((i0 + l) * nsteps + k) * CLMM_NX + j] = b_x[j * NHGEN_LANES + l];
+        }
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < CLMM_NX; ++j)
+                x_final[(i0 + l) * CLMM_NX + j] = b_x[j * NHGEN_LANES + l];
+    }
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Closed-loop tracking of the task outputs over nsteps control periods of length dt.
+ * At each control instant: y = task_output(q, eta, c, pc); v = -G (y - yref);
+ * tau = task_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
+ * forward_dynamics(q, eta, tau, pp). Row k of rec (width CLMM_TASK_TRACK_WIDTH) is
+ * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
+ * ------------------------------------------------------------------------------------- */
+size_t clmm_task_rk4_track(const double *restrict x0, const double *restrict c,
+                              const double *restrict gain, const double *restrict yref,
+                              const double *restrict pc, const double *restrict pp, double dt,
+                              size_t substeps, size_t nsteps, double tau_max,
+                              double *restrict rec, double *restrict x_final,
+                              int *restrict status)
+{
+    enum { NY = CLMM_TASK_NY, NK = CLMM_TASK_NK };
+    double x[CLMM_NX], y[NY], v[NK], tau[CLMM_NTAU], phi[NK * NK], det = 0.0;
+    double det_prev = 0.0;
+    const double h = dt / (double)substeps;
+    (void)c;
+    for (ptrdiff_t j = 0; j < CLMM_NX; ++j)
+        x[j] = x0[j];
+    int st = CLMM_TRACK_OK;
+    size_t rows = nsteps;
+    for (size_t k = 0; k < nsteps; ++k) {
+        double *row = rec + (ptrdiff_t)k * CLMM_TASK_TRACK_WIDTH;
+        eval_task_output(x, x + CLMM_NQ, pc, y, 1);
+        for (ptrdiff_t i = 0; i < NK; ++i) {
+            double acc = 0.0;
+            for (ptrdiff_t j = 0; j < NY; ++j)
+                acc += gain[i * NY + j] * (y[j] - yref[j]);
+            v[i] = -acc;
+        }
+        eval_task_linearizing_torque(x, x + CLMM_NQ, v, pc, tau, 1);
+        eval_task_decoupling(x, x + CLMM_NQ, pc, phi, 1);
+        eval_task_det_decoupling(x, x + CLMM_NQ, pc, &det, 1);
+        for (ptrdiff_t j = 0; j < CLMM_NX; ++j)
+            row[j] = x[j];
+        for (ptrdiff_t j = 0; j < CLMM_NTAU; ++j)
+            row[CLMM_NX + j] = tau[j];
+        for (ptrdiff_t j = 0; j < NY; ++j)
+            row[CLMM_NX + CLMM_NTAU + j] = y[j];
+        for (ptrdiff_t j = 0; j < NK; ++j)
+            row[CLMM_NX + CLMM_NTAU + NY + j] = v[j];
+        row[CLMM_NX + CLMM_NTAU + NY + NK] = det;
+        for (ptrdiff_t j = 0; j < NK * NK; ++j)
+            row[CLMM_NX + CLMM_NTAU + NY + NK + 1 + j] = phi[j];
+        if (!(det - det == 0.0) || det == 0.0)
+            st = CLMM_TRACK_SINGULAR;
+        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
+            st = CLMM_TRACK_SIGN_CHANGE;
+        for (ptrdiff_t j = 0; j < CLMM_NTAU; ++j)
+            if (st == CLMM_TRACK_OK && !(fabs(tau[j]) <= tau_max))
+                st = CLMM_TRACK_TORQUE;
+        if (st != CLMM_TRACK_OK) {
+            rows = k + 1;
+            break;
+        }
+        det_prev = det;
+        for (size_t s = 0; s < substeps; ++s)
+            rk4_block(x, tau, pp, h, 1);
+        if (!all_finite(x, CLMM_NX)) {
+            st = CLMM_TRACK_NONFINITE;
+            rows = k + 1;
+            break;
+        }
+    }
+    for (ptrdiff_t j = 0; j < CLMM_NX; ++j)
+        x_final[j] = x[j];
+    *status = st;
+    return rows;
+}

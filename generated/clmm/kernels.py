@@ -1,0 +1,1076 @@
+# GENERATED FILE - DO NOT EDIT. Regenerate with `make derive`.
+# model:    derive/models/clmm.py
+# template: kernels.py.jinja
+# tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
+# inputs:   sha256:8a4953719d8490ae8c26ec1c90d056f8532f04f633b04d35f93f7d515124f11f
+# content:  sha256:158417b874c474abdb22f4de39393312a6e4780a12b5bebc89f0c32337764b5d
+"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
+
+Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
+Speeds w = [u1, u2, th1', th2'] are eq. (11)'s platform-frame velocity of F; omega r = hypot(u1, u2), gamma = atan2(u2, u1).
+Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
+The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
+"""
+# ruff: noqa: E501, F841
+
+import numpy as np
+
+MODEL = "clmm"
+PARAMS = ("m0", "J0", "m1", "J1", "m2", "J2", "l1", "l2", "lc1", "lc2", "l", "r", "d0", )
+DEFAULTS = np.array([50.0, 1.417, 4.0, 0.03, 3.5, 0.036, 0.3, 0.35, 0.15, 0.175, 0.3, 0.1, 0.12, ])
+COORDINATES = ("x_F", "y_F", "phi", "th1", "th2", )
+SPEEDS = ("u1", "u2", "th1_dot", "th2_dot", )
+INPUTS = ("f_1", "f_2", "tau_1", "tau_2", )
+FAMILIES = {
+    "task": {"outputs": ["x_F", "y_F", "x_E", "y_E"], "constants": [], "output_entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"]},
+}
+
+
+def _batch_shape(*arrays):
+    """Broadcast shape of the leading (batch) axes; the common case of equal shapes is quick."""
+    shapes = [a.shape[:-1] for a in arrays]
+    if all(s == shapes[0] for s in shapes):
+        return shapes[0]
+    return np.broadcast_shapes(*shapes)
+
+
+def _split(a):
+    """The entries of the last axis, each with the batch shape (a 1-D array iterates directly)."""
+    return a if a.ndim == 1 else np.moveaxis(a, -1, 0)
+
+
+KERNELS = {
+    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)"},
+    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)"},
+    "input_matrix": {"args": ["q", "p"], "shape": [5, 4], "meaning": "input matrix E(q)"},
+    "constraint_matrix": {"args": ["q", "p"], "shape": [1, 5], "meaning": "constraint matrix A(q)"},
+    "constraint_residual": {"args": ["q", "qd", "p"], "shape": [1], "meaning": "constraint residual A(q) q\u0027"},
+    "null_space": {"args": ["q", "p"], "shape": [5, 4], "meaning": "null-space basis S(q), q\u0027 = S eta"},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "reduced mass matrix S^T M S"},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V"},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta"},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]"},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)"},
+    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r"},
+    "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)"},
+    "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)"},
+    "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)"},
+    "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)"},
+}
+
+
+def mass_matrix(q, p):
+    """Mass matrix M(q).
+
+    Returns shape (..., 5, 5).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, p)
+    _, _, phi, th1, th2, = _split(q)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    # Intermediate terms (22)
+    _tmp0 = m0 + m1 + m2
+    _tmp1 = np.sin(phi)
+    _tmp2 = phi + th1
+    _tmp3 = np.sin(_tmp2)
+    _tmp4 = l1*m2
+    _tmp5 = lc1*m1
+    _tmp6 = _tmp2 + th2
+    _tmp7 = lc2*m2
+    _tmp8 = _tmp7*np.sin(_tmp6)
+    _tmp9 = _tmp3*_tmp4 + _tmp3*_tmp5 + _tmp8
+    _tmp10 = -_tmp1*d0*m0 + _tmp1*l*m0 - _tmp9
+    _tmp11 = -_tmp9
+    _tmp12 = -_tmp8
+    _tmp13 = m0*np.cos(phi)
+    _tmp14 = np.cos(_tmp2)
+    _tmp15 = _tmp7*np.cos(_tmp6)
+    _tmp16 = _tmp14*_tmp4 + _tmp14*_tmp5 + _tmp15
+    _tmp17 = _tmp13*d0 - _tmp13*l + _tmp16
+    _tmp18 = _tmp4*lc2*np.cos(th2)
+    _tmp19 = J2 + lc2**2*m2
+    _tmp20 = J1 + 2*_tmp18 + _tmp19 + l1**2*m2 + lc1**2*m1
+    _tmp21 = _tmp18 + _tmp19
+    # Outputs
+    out = np.zeros(_batch + (5, 5))
+    out[..., 0, 0] = _tmp0
+    out[..., 0, 2] = _tmp10
+    out[..., 0, 3] = _tmp11
+    out[..., 0, 4] = _tmp12
+    out[..., 1, 1] = _tmp0
+    out[..., 1, 2] = _tmp17
+    out[..., 1, 3] = _tmp16
+    out[..., 1, 4] = _tmp15
+    out[..., 2, 0] = _tmp10
+    out[..., 2, 1] = _tmp17
+    out[..., 2, 2] = J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
+    out[..., 2, 3] = _tmp20
+    out[..., 2, 4] = _tmp21
+    out[..., 3, 0] = _tmp11
+    out[..., 3, 1] = _tmp16
+    out[..., 3, 2] = _tmp20
+    out[..., 3, 3] = _tmp20
+    out[..., 3, 4] = _tmp21
+    out[..., 4, 0] = _tmp12
+    out[..., 4, 1] = _tmp15
+    out[..., 4, 2] = _tmp21
+    out[..., 4, 3] = _tmp21
+    out[..., 4, 4] = _tmp19
+    # Total ops: 63
+    return out
+
+
+def bias(q, qd, p):
+    """Velocity terms V(q, q') (Christoffel form).
+
+    Returns shape (..., 5).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    qd = np.asarray(qd, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, qd, p)
+    _, _, phi, th1, th2, = _split(q)
+    _, _, phi_dot, th1_dot, th2_dot, = _split(qd)
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    # Intermediate terms (28)
+    _tmp0 = np.cos(phi)
+    _tmp1 = phi_dot**2
+    _tmp2 = _tmp1*m0
+    _tmp3 = phi + th1
+    _tmp4 = np.cos(_tmp3)
+    _tmp5 = _tmp1*_tmp4
+    _tmp6 = l1*m2
+    _tmp7 = th1_dot**2
+    _tmp8 = _tmp4*_tmp7
+    _tmp9 = lc1*m1
+    _tmp10 = 2*phi_dot
+    _tmp11 = _tmp10*th1_dot
+    _tmp12 = _tmp11*_tmp4
+    _tmp13 = _tmp3 + th2
+    _tmp14 = lc2*m2
+    _tmp15 = _tmp14*np.cos(_tmp13)
+    _tmp16 = th2_dot**2
+    _tmp17 = _tmp15*th2_dot
+    _tmp18 = 2*th1_dot
+    _tmp19 = np.sin(phi)
+    _tmp20 = np.sin(_tmp3)
+    _tmp21 = _tmp20*_tmp6
+    _tmp22 = _tmp20*_tmp9
+    _tmp23 = _tmp14*np.sin(_tmp13)
+    _tmp24 = _tmp23*th2_dot
+    _tmp25 = _tmp6*lc2*np.sin(th2)
+    _tmp26 = _tmp25*th2_dot
+    _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26
+    # Outputs
+    out = np.zeros(_batch + (5,))
+    out[..., 0] = _tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9
+    out[..., 1] = _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7
+    out[..., 2] = _tmp27
+    out[..., 3] = _tmp27
+    out[..., 4] = _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7
+    # Total ops: 102
+    return out
+
+
+def input_matrix(q, p):
+    """Input matrix E(q).
+
+    Returns shape (..., 5, 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, p)
+    _, _, phi, _, _, = _split(q)
+    # Intermediate terms (2)
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    # Outputs
+    out = np.zeros(_batch + (5, 4))
+    out[..., 0, 0] = _tmp0
+    out[..., 0, 1] = -_tmp1
+    out[..., 1, 0] = _tmp1
+    out[..., 1, 1] = _tmp0
+    out[..., 3, 2] = 1
+    out[..., 4, 3] = 1
+    # Total ops: 3
+    return out
+
+
+def constraint_matrix(q, p):
+    """Constraint matrix A(q).
+
+    Returns shape (..., 1, 5).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, p)
+    _, _, phi, _, _, = _split(q)
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (1, 5))
+    out[..., 0, 0] = np.sin(phi)
+    out[..., 0, 1] = -np.cos(phi)
+    out[..., 0, 2] = l
+    # Total ops: 3
+    return out
+
+
+def constraint_residual(q, qd, p):
+    """Constraint residual A(q) q'.
+
+    Returns shape (..., 1).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    qd = np.asarray(qd, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, qd, p)
+    _, _, phi, _, _, = _split(q)
+    x_F_dot, y_F_dot, phi_dot, _, _, = _split(qd)
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (1,))
+    out[..., 0] = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
+    # Total ops: 7
+    return out
+
+
+def null_space(q, p):
+    """Null-space basis S(q), q' = S eta.
+
+    Returns shape (..., 5, 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, p)
+    _, _, phi, _, _, = _split(q)
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
+    # Intermediate terms (2)
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    # Outputs
+    out = np.zeros(_batch + (5, 4))
+    out[..., 0, 0] = _tmp0
+    out[..., 0, 1] = -_tmp1
+    out[..., 1, 0] = _tmp1
+    out[..., 1, 1] = _tmp0
+    out[..., 2, 1] = 1/l
+    out[..., 3, 2] = 1
+    out[..., 4, 3] = 1
+    # Total ops: 4
+    return out
+
+
+def reduced_mass_matrix(q, p):
+    """Reduced mass matrix S^T M S.
+
+    Returns shape (..., 4, 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, p)
+    _, _, _, th1, th2, = _split(q)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    # Intermediate terms (28)
+    _tmp0 = m1 + m2
+    _tmp1 = 1/l
+    _tmp2 = np.sin(th1)
+    _tmp3 = l1*m2
+    _tmp4 = lc1*m1
+    _tmp5 = th1 + th2
+    _tmp6 = lc2*m2
+    _tmp7 = _tmp6*np.sin(_tmp5)
+    _tmp8 = _tmp2*_tmp3 + _tmp2*_tmp4 + _tmp7
+    _tmp9 = -_tmp1*_tmp8
+    _tmp10 = -_tmp8
+    _tmp11 = -_tmp7
+    _tmp12 = 1/l**2
+    _tmp13 = lc1**2*m1
+    _tmp14 = l1**2*m2
+    _tmp15 = lc2**2*m2
+    _tmp16 = np.cos(th1)
+    _tmp17 = _tmp16*_tmp3
+    _tmp18 = 2*_tmp1
+    _tmp19 = _tmp16*_tmp4
+    _tmp20 = _tmp6*np.cos(_tmp5)
+    _tmp21 = _tmp3*lc2*np.cos(th2)
+    _tmp22 = 2*_tmp21
+    _tmp23 = J2*_tmp1 + _tmp1*_tmp15 + _tmp20
+    _tmp24 = J1*_tmp1 + _tmp1*_tmp13 + _tmp1*_tmp14 + _tmp17 + _tmp18*_tmp21 + _tmp19 + _tmp23
+    _tmp25 = _tmp1*_tmp21 + _tmp23
+    _tmp26 = J2 + _tmp15
+    _tmp27 = _tmp21 + _tmp26
+    # Outputs
+    out = np.zeros(_batch + (4, 4))
+    out[..., 0, 0] = _tmp0 + m0
+    out[..., 0, 1] = _tmp9
+    out[..., 0, 2] = _tmp10
+    out[..., 0, 3] = _tmp11
+    out[..., 1, 0] = _tmp9
+    out[..., 1, 1] = J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp0 + _tmp12*_tmp13 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp22 + _tmp12*d0**2*m0 + _tmp17*_tmp18 + _tmp18*_tmp19 + _tmp18*_tmp20
+    out[..., 1, 2] = _tmp24
+    out[..., 1, 3] = _tmp25
+    out[..., 2, 0] = _tmp10
+    out[..., 2, 1] = _tmp24
+    out[..., 2, 2] = J1 + _tmp13 + _tmp14 + _tmp22 + _tmp26
+    out[..., 2, 3] = _tmp27
+    out[..., 3, 0] = _tmp11
+    out[..., 3, 1] = _tmp25
+    out[..., 3, 2] = _tmp27
+    out[..., 3, 3] = _tmp26
+    # Total ops: 82
+    return out
+
+
+def reduced_bias(q, eta, p):
+    """Reduced velocity terms S^T M S' eta + S^T V.
+
+    Returns shape (..., 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, _, th1, th2, = _split(q)
+    u1, u2, th1_dot, th2_dot, = _split(eta)
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    # Intermediate terms (42)
+    _tmp0 = th1 + th2
+    _tmp1 = np.cos(_tmp0)
+    _tmp2 = lc2*m2
+    _tmp3 = _tmp1*_tmp2
+    _tmp4 = 2*th2_dot
+    _tmp5 = _tmp4*th1_dot
+    _tmp6 = th2_dot**2
+    _tmp7 = th1_dot**2
+    _tmp8 = np.cos(th1)
+    _tmp9 = l1*m2
+    _tmp10 = _tmp8*_tmp9
+    _tmp11 = lc1*m1
+    _tmp12 = _tmp11*_tmp8
+    _tmp13 = 1/l
+    _tmp14 = _tmp13*m2
+    _tmp15 = _tmp14*l1
+    _tmp16 = 2*th1_dot
+    _tmp17 = _tmp16*_tmp8
+    _tmp18 = _tmp13*m1
+    _tmp19 = _tmp18*lc1
+    _tmp20 = _tmp14*lc2
+    _tmp21 = _tmp1*_tmp20
+    _tmp22 = u2**2
+    _tmp23 = 1/l**2
+    _tmp24 = _tmp23*d0*m0
+    _tmp25 = _tmp10*_tmp23
+    _tmp26 = _tmp12*_tmp23
+    _tmp27 = _tmp23*_tmp3
+    _tmp28 = np.sin(_tmp0)
+    _tmp29 = _tmp2*_tmp28
+    _tmp30 = np.sin(th2)
+    _tmp31 = _tmp30*l1
+    _tmp32 = _tmp20*_tmp31
+    _tmp33 = np.sin(th1)
+    _tmp34 = _tmp18*u2
+    _tmp35 = _tmp14*u2
+    _tmp36 = _tmp15*_tmp33
+    _tmp37 = _tmp19*_tmp33
+    _tmp38 = _tmp30*_tmp9*lc2
+    _tmp39 = _tmp20*_tmp28
+    _tmp40 = _tmp35*lc2
+    _tmp41 = _tmp13*u2
+    # Outputs
+    out = np.zeros(_batch + (4,))
+    out[..., 0] = _tmp22*(-_tmp14 - _tmp18 - _tmp24 - _tmp25 - _tmp26 - _tmp27) - _tmp3*_tmp5 - _tmp3*_tmp6 + _tmp7*(-_tmp10 - _tmp12 - _tmp3) + u2*(-_tmp15*_tmp17 - _tmp16*_tmp21 - _tmp17*_tmp19 - _tmp21*_tmp4)
+    out[..., 1] = _tmp6*(-_tmp29 - _tmp32) + _tmp7*(-_tmp11*_tmp33 - _tmp29 - _tmp33*_tmp9) + th1_dot*(-_tmp29*_tmp4 - _tmp32*_tmp4) + u1*(_tmp24*u2 + _tmp25*u2 + _tmp26*u2 + _tmp27*u2 + _tmp34 + _tmp35) + u2*(-_tmp16*_tmp36 - _tmp16*_tmp37 - _tmp16*_tmp39 - _tmp23*_tmp38*_tmp4 - _tmp39*_tmp4)
+    out[..., 2] = _tmp22*(_tmp36 + _tmp37 + _tmp39) - _tmp31*_tmp4*_tmp40 - _tmp38*_tmp5 - _tmp38*_tmp6 + u1*(_tmp1*_tmp40 + _tmp34*_tmp8*lc1 + _tmp35*_tmp8*l1)
+    out[..., 3] = _tmp2*(_tmp1*_tmp41*u1 + _tmp16*_tmp31*_tmp41 + _tmp22*(_tmp13*_tmp28 + _tmp23*_tmp31) + _tmp31*_tmp7)
+    # Total ops: 143
+    return out
+
+
+def kinetic_energy(q, eta, p):
+    """Kinetic energy 1/2 eta^T S^T M S eta.
+
+    Returns shape (...).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, _, th1, th2, = _split(q)
+    u1, u2, th1_dot, th2_dot, = _split(eta)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    # Intermediate terms (42)
+    _tmp0 = J2*th1_dot
+    _tmp1 = th1_dot**2
+    _tmp2 = (1/2)*_tmp1
+    _tmp3 = th2_dot**2
+    _tmp4 = (1/2)*J2
+    _tmp5 = (1/2)*u1**2
+    _tmp6 = u2**2
+    _tmp7 = (1/2)*_tmp6
+    _tmp8 = _tmp7*m1
+    _tmp9 = _tmp7*m2
+    _tmp10 = 1/l
+    _tmp11 = _tmp10*u2
+    _tmp12 = _tmp11*th1_dot
+    _tmp13 = _tmp11*th2_dot
+    _tmp14 = lc2**2
+    _tmp15 = _tmp14*m2
+    _tmp16 = th1_dot*th2_dot
+    _tmp17 = np.cos(th1)
+    _tmp18 = l1*m2
+    _tmp19 = _tmp17*_tmp18
+    _tmp20 = th1_dot*u2
+    _tmp21 = lc1*m1
+    _tmp22 = _tmp17*_tmp21
+    _tmp23 = np.sin(th1)
+    _tmp24 = th1_dot*u1
+    _tmp25 = _tmp23*_tmp24
+    _tmp26 = _tmp18*lc2*np.cos(th2)
+    _tmp27 = 1/l**2
+    _tmp28 = _tmp27*_tmp7
+    _tmp29 = _tmp27*_tmp6
+    _tmp30 = l1**2
+    _tmp31 = _tmp2*m2
+    _tmp32 = lc1**2
+    _tmp33 = _tmp32*m1
+    _tmp34 = th1 + th2
+    _tmp35 = lc2*m2
+    _tmp36 = _tmp35*np.cos(_tmp34)
+    _tmp37 = _tmp35*np.sin(_tmp34)
+    _tmp38 = _tmp37*u1
+    _tmp39 = _tmp10*_tmp6
+    _tmp40 = _tmp11*_tmp23*u1
+    _tmp41 = _tmp27*_tmp9
+    # Outputs
+    out = np.zeros(_batch + (1,))
+    out[..., 0] = J0*_tmp28 + J1*_tmp12 + J1*_tmp2 + J1*_tmp28 + J2*_tmp13 + J2*_tmp2 + _tmp0*_tmp11 + _tmp0*th2_dot + _tmp1*_tmp26 - _tmp11*_tmp38 + _tmp12*_tmp15 + 2*_tmp12*_tmp26 + _tmp12*_tmp30*m2 + _tmp12*_tmp33 + _tmp13*_tmp15 + _tmp13*_tmp26 + _tmp14*_tmp31 + _tmp14*_tmp41 + _tmp15*_tmp16 + (1/2)*_tmp15*_tmp3 + _tmp16*_tmp26 - _tmp18*_tmp25 - _tmp18*_tmp40 + _tmp19*_tmp20 + _tmp19*_tmp39 + _tmp2*_tmp33 + _tmp20*_tmp22 + _tmp20*_tmp36 - _tmp21*_tmp25 - _tmp21*_tmp40 + _tmp22*_tmp39 - _tmp24*_tmp37 + _tmp26*_tmp29 + _tmp27*_tmp32*_tmp8 + _tmp28*d0**2*m0 + _tmp29*_tmp4 + _tmp3*_tmp4 + _tmp30*_tmp31 + _tmp30*_tmp41 + _tmp36*_tmp39 + _tmp36*th2_dot*u2 - _tmp38*th2_dot + _tmp5*m0 + _tmp5*m1 + _tmp5*m2 + _tmp8 + _tmp9
+    # Total ops: 147
+    return out[..., 0]
+
+
+def forward_dynamics(q, eta, tau, p):
+    """[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
+
+    Returns shape (..., 9).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    tau = np.asarray(tau, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, tau, p)
+    _, _, phi, th1, th2, = _split(q)
+    u1, u2, th1_dot, th2_dot, = _split(eta)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    # Intermediate terms (63)
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    _tmp2 = 1/l
+    _tmp3 = _tmp2*u2
+    _tmp4 = m1 + m2
+    _tmp5 = np.sin(th1)
+    _tmp6 = l1*m2
+    _tmp7 = lc1*m1
+    _tmp8 = th1 + th2
+    _tmp9 = np.sin(_tmp8)
+    _tmp10 = lc2*m2
+    _tmp11 = _tmp10*_tmp9
+    _tmp12 = _tmp11 + _tmp5*_tmp6 + _tmp5*_tmp7
+    _tmp13 = -_tmp12*_tmp2
+    _tmp14 = -_tmp12
+    _tmp15 = -_tmp11
+    _tmp16 = 1/l**2
+    _tmp17 = _tmp16*m0
+    _tmp18 = lc1**2*m1
+    _tmp19 = l1**2*m2
+    _tmp20 = lc2**2*m2
+    _tmp21 = _tmp2*m2
+    _tmp22 = _tmp21*l1
+    _tmp23 = np.cos(th1)
+    _tmp24 = 2*_tmp23
+    _tmp25 = _tmp22*_tmp24
+    _tmp26 = _tmp2*m1
+    _tmp27 = _tmp26*lc1
+    _tmp28 = _tmp24*_tmp27
+    _tmp29 = np.cos(_tmp8)
+    _tmp30 = _tmp21*lc2
+    _tmp31 = 2*_tmp30
+    _tmp32 = _tmp29*_tmp31
+    _tmp33 = lc2*np.cos(th2)
+    _tmp34 = _tmp33*_tmp6
+    _tmp35 = 2*_tmp34
+    _tmp36 = _tmp22*_tmp33
+    _tmp37 = _tmp23*_tmp6
+    _tmp38 = _tmp23*_tmp7
+    _tmp39 = _tmp10*_tmp29
+    _tmp40 = _tmp37 + _tmp38 + _tmp39
+    _tmp41 = J2*_tmp2 + _tmp2*_tmp20
+    _tmp42 = J1*_tmp2 + _tmp18*_tmp2 + _tmp19*_tmp2 + 2*_tmp36 + _tmp40 + _tmp41
+    _tmp43 = _tmp36 + _tmp39 + _tmp41
+    _tmp44 = J2 + _tmp20
+    _tmp45 = _tmp34 + _tmp44
+    _tmp46 = 2*th2_dot
+    _tmp47 = _tmp46*th1_dot
+    _tmp48 = th2_dot**2
+    _tmp49 = th1_dot**2
+    _tmp50 = u2**2
+    _tmp51 = _tmp17*d0
+    _tmp52 = _tmp16*_tmp37
+    _tmp53 = _tmp16*_tmp38
+    _tmp54 = _tmp16*_tmp39
+    _tmp55 = np.sin(th2)
+    _tmp56 = _tmp55*l1
+    _tmp57 = _tmp22*_tmp5
+    _tmp58 = 2*th1_dot
+    _tmp59 = _tmp27*_tmp5
+    _tmp60 = _tmp55*_tmp6*lc2
+    _tmp61 = _tmp46*_tmp60
+    _tmp62 = _tmp30*_tmp9
+    # Outputs
+    qdot = np.zeros(_batch + (5,))
+    qdot[..., 0] = _tmp0*u1 - _tmp1*u2
+    qdot[..., 1] = _tmp0*u2 + _tmp1*u1
+    qdot[..., 2] = _tmp3
+    qdot[..., 3] = th1_dot
+    qdot[..., 4] = th2_dot
+    Mr = np.zeros(_batch + (4, 4))
+    Mr[..., 0, 0] = _tmp4 + m0
+    Mr[..., 0, 1] = _tmp13
+    Mr[..., 0, 2] = _tmp14
+    Mr[..., 0, 3] = _tmp15
+    Mr[..., 1, 0] = _tmp13
+    Mr[..., 1, 1] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp35 + _tmp17*d0**2 + _tmp25 + _tmp28 + _tmp32 + _tmp4
+    Mr[..., 1, 2] = _tmp42
+    Mr[..., 1, 3] = _tmp43
+    Mr[..., 2, 0] = _tmp14
+    Mr[..., 2, 1] = _tmp42
+    Mr[..., 2, 2] = J1 + _tmp18 + _tmp19 + _tmp35 + _tmp44
+    Mr[..., 2, 3] = _tmp45
+    Mr[..., 3, 0] = _tmp15
+    Mr[..., 3, 1] = _tmp43
+    Mr[..., 3, 2] = _tmp45
+    Mr[..., 3, 3] = _tmp44
+    Vr = np.zeros(_batch + (4,))
+    Vr[..., 0] = -_tmp39*_tmp47 - _tmp39*_tmp48 - _tmp40*_tmp49 + _tmp50*(-_tmp21 - _tmp26 - _tmp51 - _tmp52 - _tmp53 - _tmp54) + u2*(-_tmp25*th1_dot - _tmp28*th1_dot - _tmp32*th1_dot - _tmp32*th2_dot)
+    Vr[..., 1] = _tmp14*_tmp49 + _tmp48*(-_tmp11 - _tmp30*_tmp56) + th1_dot*(-_tmp11*_tmp46 - _tmp31*_tmp56*th2_dot) + u1*(_tmp3*m1 + _tmp3*m2 + _tmp51*u2 + _tmp52*u2 + _tmp53*u2 + _tmp54*u2) + u2*(-_tmp16*_tmp61 - _tmp46*_tmp62 - _tmp57*_tmp58 - _tmp58*_tmp59 - _tmp58*_tmp62)
+    Vr[..., 2] = -_tmp3*_tmp61 - _tmp47*_tmp60 - _tmp48*_tmp60 + _tmp50*(_tmp57 + _tmp59 + _tmp62) + u1*(_tmp3*_tmp37 + _tmp3*_tmp38 + _tmp3*_tmp39)
+    Vr[..., 3] = _tmp10*(_tmp29*_tmp3*u1 + _tmp3*_tmp56*_tmp58 + _tmp49*_tmp56 + _tmp50*(_tmp16*_tmp56 + _tmp2*_tmp9))
+    rhs = tau - Vr
+    # etad = Mr^-1 rhs (adjugate over determinant)
+    _a0_0 = Mr[..., 0, 0]
+    _a0_1 = Mr[..., 0, 1]
+    _a0_2 = Mr[..., 0, 2]
+    _a0_3 = Mr[..., 0, 3]
+    _a1_0 = Mr[..., 1, 0]
+    _a1_1 = Mr[..., 1, 1]
+    _a1_2 = Mr[..., 1, 2]
+    _a1_3 = Mr[..., 1, 3]
+    _a2_0 = Mr[..., 2, 0]
+    _a2_1 = Mr[..., 2, 1]
+    _a2_2 = Mr[..., 2, 2]
+    _a2_3 = Mr[..., 2, 3]
+    _a3_0 = Mr[..., 3, 0]
+    _a3_1 = Mr[..., 3, 1]
+    _a3_2 = Mr[..., 3, 2]
+    _a3_3 = Mr[..., 3, 3]
+    _b0_0 = rhs[..., 0]
+    _b1_0 = rhs[..., 1]
+    _b2_0 = rhs[..., 2]
+    _b3_0 = rhs[..., 3]
+    _s0 = _a2_2*_a3_3
+    _s1 = _a1_2*_a2_3
+    _s2 = _a1_3*_a3_2
+    _s3 = _a2_3*_a3_2
+    _s4 = _a1_2*_a3_3
+    _s5 = _a1_3*_a2_2
+    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
+    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
+    _s8 = _a1_0*_a2_1
+    _s9 = _a1_1*_a3_0
+    _s10 = _a2_0*_a3_1
+    _s11 = _a1_0*_a3_1
+    _s12 = _a1_1*_a2_0
+    _s13 = _a2_1*_a3_0
+    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
+    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
+    _s16 = _a0_2*_a3_1
+    _s17 = _a0_3*_a3_2
+    _s18 = _a0_2*_a3_3
+    _s19 = _a0_2*_a1_3
+    _s20 = _a0_3*_a2_2
+    _s21 = _a0_2*_a2_3
+    _s22 = _a0_0*_a3_3
+    _s23 = _a0_1*_a3_0
+    _s24 = _a0_0*_a3_1
+    _s25 = _a0_0*_a1_1
+    _s26 = _a0_1*_a2_0
+    _s27 = _a0_0*_a2_1
+    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _inv = 1/_det
+    etad = np.zeros(_batch + (4,))
+    etad[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
+    etad[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
+    etad[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
+    etad[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
+    out = np.concatenate([qdot, etad], axis=-1)
+    # Total ops: 206
+    return out
+
+
+def linearizing_torque(q, eta, u, p):
+    """Tau = S^T M S u + V' (paper 000 eq. 12).
+
+    Returns shape (..., 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    u = np.asarray(u, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, u, p)
+    _, _, _, th1, th2, = _split(q)
+    u1, u2, th1_dot, th2_dot, = _split(eta)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    # Intermediate terms (63)
+    _tmp0 = m1 + m2
+    _tmp1 = 1/l
+    _tmp2 = np.sin(th1)
+    _tmp3 = l1*m2
+    _tmp4 = lc1*m1
+    _tmp5 = th1 + th2
+    _tmp6 = np.sin(_tmp5)
+    _tmp7 = lc2*m2
+    _tmp8 = _tmp6*_tmp7
+    _tmp9 = _tmp2*_tmp3 + _tmp2*_tmp4 + _tmp8
+    _tmp10 = -_tmp1*_tmp9
+    _tmp11 = -_tmp9
+    _tmp12 = -_tmp8
+    _tmp13 = 1/l**2
+    _tmp14 = _tmp13*m0
+    _tmp15 = lc1**2*m1
+    _tmp16 = l1**2*m2
+    _tmp17 = lc2**2*m2
+    _tmp18 = _tmp1*m2
+    _tmp19 = _tmp18*l1
+    _tmp20 = np.cos(th1)
+    _tmp21 = 2*_tmp20
+    _tmp22 = _tmp19*_tmp21
+    _tmp23 = _tmp1*m1
+    _tmp24 = _tmp23*lc1
+    _tmp25 = _tmp21*_tmp24
+    _tmp26 = np.cos(_tmp5)
+    _tmp27 = _tmp18*lc2
+    _tmp28 = 2*_tmp27
+    _tmp29 = _tmp26*_tmp28
+    _tmp30 = lc2*np.cos(th2)
+    _tmp31 = _tmp3*_tmp30
+    _tmp32 = 2*_tmp31
+    _tmp33 = _tmp19*_tmp30
+    _tmp34 = _tmp20*_tmp3
+    _tmp35 = _tmp20*_tmp4
+    _tmp36 = _tmp26*_tmp7
+    _tmp37 = _tmp34 + _tmp35 + _tmp36
+    _tmp38 = J2*_tmp1 + _tmp1*_tmp17
+    _tmp39 = J1*_tmp1 + _tmp1*_tmp15 + _tmp1*_tmp16 + 2*_tmp33 + _tmp37 + _tmp38
+    _tmp40 = _tmp33 + _tmp36 + _tmp38
+    _tmp41 = J2 + _tmp17
+    _tmp42 = _tmp31 + _tmp41
+    _tmp43 = 2*th2_dot
+    _tmp44 = _tmp43*th1_dot
+    _tmp45 = th2_dot**2
+    _tmp46 = th1_dot**2
+    _tmp47 = u2**2
+    _tmp48 = _tmp14*d0
+    _tmp49 = _tmp13*_tmp34
+    _tmp50 = _tmp13*_tmp35
+    _tmp51 = _tmp13*_tmp36
+    _tmp52 = np.sin(th2)
+    _tmp53 = _tmp52*l1
+    _tmp54 = _tmp23*u2
+    _tmp55 = _tmp18*u2
+    _tmp56 = _tmp19*_tmp2
+    _tmp57 = 2*th1_dot
+    _tmp58 = _tmp2*_tmp24
+    _tmp59 = _tmp3*_tmp52*lc2
+    _tmp60 = _tmp27*_tmp6
+    _tmp61 = _tmp55*lc2
+    _tmp62 = _tmp1*u2
+    # Outputs
+    Mr = np.zeros(_batch + (4, 4))
+    Mr[..., 0, 0] = _tmp0 + m0
+    Mr[..., 0, 1] = _tmp10
+    Mr[..., 0, 2] = _tmp11
+    Mr[..., 0, 3] = _tmp12
+    Mr[..., 1, 0] = _tmp10
+    Mr[..., 1, 1] = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp32 + _tmp14*d0**2 + _tmp22 + _tmp25 + _tmp29
+    Mr[..., 1, 2] = _tmp39
+    Mr[..., 1, 3] = _tmp40
+    Mr[..., 2, 0] = _tmp11
+    Mr[..., 2, 1] = _tmp39
+    Mr[..., 2, 2] = J1 + _tmp15 + _tmp16 + _tmp32 + _tmp41
+    Mr[..., 2, 3] = _tmp42
+    Mr[..., 3, 0] = _tmp12
+    Mr[..., 3, 1] = _tmp40
+    Mr[..., 3, 2] = _tmp42
+    Mr[..., 3, 3] = _tmp41
+    Vr = np.zeros(_batch + (4,))
+    Vr[..., 0] = -_tmp36*_tmp44 - _tmp36*_tmp45 - _tmp37*_tmp46 + _tmp47*(-_tmp18 - _tmp23 - _tmp48 - _tmp49 - _tmp50 - _tmp51) + u2*(-_tmp22*th1_dot - _tmp25*th1_dot - _tmp29*th1_dot - _tmp29*th2_dot)
+    Vr[..., 1] = _tmp11*_tmp46 + _tmp45*(-_tmp27*_tmp53 - _tmp8) + th1_dot*(-_tmp28*_tmp53*th2_dot - _tmp43*_tmp8) + u1*(_tmp48*u2 + _tmp49*u2 + _tmp50*u2 + _tmp51*u2 + _tmp54 + _tmp55) + u2*(-_tmp13*_tmp43*_tmp59 - _tmp43*_tmp60 - _tmp56*_tmp57 - _tmp57*_tmp58 - _tmp57*_tmp60)
+    Vr[..., 2] = -_tmp43*_tmp53*_tmp61 - _tmp44*_tmp59 - _tmp45*_tmp59 + _tmp47*(_tmp56 + _tmp58 + _tmp60) + u1*(_tmp20*_tmp54*lc1 + _tmp20*_tmp55*l1 + _tmp26*_tmp61)
+    Vr[..., 3] = _tmp7*(_tmp26*_tmp62*u1 + _tmp46*_tmp53 + _tmp47*(_tmp1*_tmp6 + _tmp13*_tmp53) + _tmp53*_tmp57*_tmp62)
+    Mu = np.matmul(Mr, u[..., None])[..., 0]
+    out = Mu + Vr
+    # Total ops: 202
+    return out
+
+
+def task_output(q, eta, p):
+    """Mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r.
+
+    Returns shape (..., 8).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    x_F, y_F, phi, th1, th2, = _split(q)
+    u1, u2, th1_dot, th2_dot, = _split(eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
+    # Intermediate terms (11)
+    _tmp0 = phi + th1
+    _tmp1 = l1*np.cos(_tmp0)
+    _tmp2 = _tmp0 + th2
+    _tmp3 = l2*np.cos(_tmp2)
+    _tmp4 = l1*np.sin(_tmp0)
+    _tmp5 = l2*np.sin(_tmp2)
+    _tmp6 = np.cos(phi)
+    _tmp7 = np.sin(phi)
+    _tmp8 = _tmp7*u2
+    _tmp9 = _tmp6*u2 + _tmp7*u1
+    _tmp10 = u2/l
+    # Outputs
+    out = np.zeros(_batch + (8,))
+    out[..., 0] = x_F
+    out[..., 1] = y_F
+    out[..., 2] = _tmp1 + _tmp3 + x_F
+    out[..., 3] = _tmp4 + _tmp5 + y_F
+    out[..., 4] = _tmp6*u1 - _tmp8
+    out[..., 5] = _tmp9
+    out[..., 6] = -_tmp10*_tmp4 - _tmp10*_tmp5 - _tmp4*th1_dot - _tmp5*th1_dot - _tmp5*th2_dot + _tmp6*u1 - _tmp8
+    out[..., 7] = _tmp1*_tmp10 + _tmp1*th1_dot + _tmp10*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot + _tmp9
+    # Total ops: 45
+    return out
+
+
+def task_decoupling(q, eta, p):
+    """Decoupling matrix Phi (task).
+
+    Returns shape (..., 4, 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, phi, th1, th2, = _split(q)
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
+    # Intermediate terms (9)
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    _tmp2 = 1/l
+    _tmp3 = phi + th1
+    _tmp4 = l1*np.sin(_tmp3)
+    _tmp5 = _tmp3 + th2
+    _tmp6 = l2*np.sin(_tmp5)
+    _tmp7 = l1*np.cos(_tmp3)
+    _tmp8 = l2*np.cos(_tmp5)
+    # Outputs
+    out = np.zeros(_batch + (4, 4))
+    out[..., 0, 0] = _tmp0
+    out[..., 0, 1] = -_tmp1
+    out[..., 1, 0] = _tmp1
+    out[..., 1, 1] = _tmp0
+    out[..., 2, 0] = _tmp0
+    out[..., 2, 1] = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
+    out[..., 2, 2] = -_tmp4 - _tmp6
+    out[..., 2, 3] = -_tmp6
+    out[..., 3, 0] = _tmp1
+    out[..., 3, 1] = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
+    out[..., 3, 2] = _tmp7 + _tmp8
+    out[..., 3, 3] = _tmp8
+    # Total ops: 27
+    return out
+
+
+def task_drift(q, eta, p):
+    """Drift of y^(r) = drift + Phi u (task).
+
+    Returns shape (..., 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, phi, th1, th2, = _split(q)
+    u1, u2, th1_dot, th2_dot, = _split(eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
+    # Intermediate terms (17)
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
+    _tmp2 = _tmp0*u1 + _tmp1*u2
+    _tmp3 = u2/l
+    _tmp4 = _tmp0*u2
+    _tmp5 = phi + th1
+    _tmp6 = _tmp5 + th2
+    _tmp7 = l2*np.cos(_tmp6)
+    _tmp8 = _tmp3*_tmp7 + _tmp7*th1_dot + _tmp7*th2_dot
+    _tmp9 = np.cos(_tmp5)
+    _tmp10 = l1*th1_dot
+    _tmp11 = _tmp3*l1
+    _tmp12 = _tmp10*_tmp9 + _tmp11*_tmp9 + _tmp8
+    _tmp13 = l2*np.sin(_tmp6)
+    _tmp14 = _tmp13*_tmp3 + _tmp13*th1_dot + _tmp13*th2_dot
+    _tmp15 = np.sin(_tmp5)
+    _tmp16 = _tmp10*_tmp15 + _tmp11*_tmp15 + _tmp14
+    # Outputs
+    out = np.zeros(_batch + (4,))
+    out[..., 0] = -_tmp2*_tmp3
+    out[..., 1] = _tmp3*(_tmp1*u1 - _tmp4)
+    out[..., 2] = -_tmp12*th1_dot + _tmp3*(-_tmp12 - _tmp2) - _tmp8*th2_dot
+    out[..., 3] = -_tmp14*th2_dot - _tmp16*th1_dot + _tmp3*(_tmp1*u1 - _tmp16 - _tmp4)
+    # Total ops: 55
+    return out
+
+
+def task_det_decoupling(q, eta, p):
+    """Det Phi (task).
+
+    Returns shape (...).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, _, _, th2, = _split(q)
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _split(p)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (1,))
+    out[..., 0] = l1*l2*np.sin(th2)
+    # Total ops: 3
+    return out[..., 0]
+
+
+def task_linearizing_torque(q, eta, v, p):
+    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
+
+    Returns shape (..., 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    v = np.asarray(v, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, v, p)
+    _, _, phi, th1, th2, = _split(q)
+    u1, u2, th1_dot, th2_dot, = _split(eta)
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _split(p)
+    # Intermediate terms (81)
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    _tmp2 = 1/l
+    _tmp3 = phi + th1
+    _tmp4 = l1*np.sin(_tmp3)
+    _tmp5 = _tmp2*_tmp4
+    _tmp6 = _tmp3 + th2
+    _tmp7 = l2*np.sin(_tmp6)
+    _tmp8 = _tmp2*_tmp7
+    _tmp9 = l1*np.cos(_tmp3)
+    _tmp10 = _tmp2*_tmp9
+    _tmp11 = l2*np.cos(_tmp6)
+    _tmp12 = _tmp11*_tmp2
+    _tmp13 = _tmp0*u2 + _tmp1*u1
+    _tmp14 = _tmp2*u2
+    _tmp15 = _tmp1*u2
+    _tmp16 = _tmp11*th1_dot + _tmp11*th2_dot + _tmp12*u2
+    _tmp17 = _tmp10*u2 + _tmp16 + _tmp9*th1_dot
+    _tmp18 = _tmp7*th1_dot + _tmp7*th2_dot + _tmp8*u2
+    _tmp19 = _tmp18 + _tmp4*th1_dot + _tmp5*u2
+    _tmp20 = m1 + m2
+    _tmp21 = np.sin(th1)
+    _tmp22 = l1*m2
+    _tmp23 = lc1*m1
+    _tmp24 = th1 + th2
+    _tmp25 = np.sin(_tmp24)
+    _tmp26 = lc2*m2
+    _tmp27 = _tmp25*_tmp26
+    _tmp28 = _tmp21*_tmp22 + _tmp21*_tmp23 + _tmp27
+    _tmp29 = -_tmp2*_tmp28
+    _tmp30 = -_tmp28
+    _tmp31 = -_tmp27
+    _tmp32 = 1/l**2
+    _tmp33 = _tmp32*m0
+    _tmp34 = lc1**2*m1
+    _tmp35 = l1**2*m2
+    _tmp36 = lc2**2*m2
+    _tmp37 = _tmp2*m2
+    _tmp38 = _tmp37*l1
+    _tmp39 = np.cos(th1)
+    _tmp40 = 2*_tmp39
+    _tmp41 = _tmp38*_tmp40
+    _tmp42 = _tmp2*m1
+    _tmp43 = _tmp42*lc1
+    _tmp44 = _tmp40*_tmp43
+    _tmp45 = np.cos(_tmp24)
+    _tmp46 = _tmp37*lc2
+    _tmp47 = 2*_tmp46
+    _tmp48 = _tmp45*_tmp47
+    _tmp49 = lc2*np.cos(th2)
+    _tmp50 = _tmp22*_tmp49
+    _tmp51 = 2*_tmp50
+    _tmp52 = _tmp38*_tmp49
+    _tmp53 = _tmp22*_tmp39
+    _tmp54 = _tmp23*_tmp39
+    _tmp55 = _tmp26*_tmp45
+    _tmp56 = _tmp53 + _tmp54 + _tmp55
+    _tmp57 = J2*_tmp2 + _tmp2*_tmp36
+    _tmp58 = J1*_tmp2 + _tmp2*_tmp34 + _tmp2*_tmp35 + 2*_tmp52 + _tmp56 + _tmp57
+    _tmp59 = _tmp52 + _tmp55 + _tmp57
+    _tmp60 = J2 + _tmp36
+    _tmp61 = _tmp50 + _tmp60
+    _tmp62 = 2*th2_dot
+    _tmp63 = _tmp62*th1_dot
+    _tmp64 = th2_dot**2
+    _tmp65 = th1_dot**2
+    _tmp66 = u2**2
+    _tmp67 = _tmp33*d0
+    _tmp68 = _tmp32*_tmp53
+    _tmp69 = _tmp32*_tmp54
+    _tmp70 = _tmp32*_tmp55
+    _tmp71 = np.sin(th2)
+    _tmp72 = _tmp71*l1
+    _tmp73 = _tmp42*u2
+    _tmp74 = _tmp37*u2
+    _tmp75 = _tmp21*_tmp38
+    _tmp76 = 2*th1_dot
+    _tmp77 = _tmp21*_tmp43
+    _tmp78 = _tmp22*_tmp71*lc2
+    _tmp79 = _tmp25*_tmp46
+    _tmp80 = _tmp74*lc2
+    # Outputs
+    Phi = np.zeros(_batch + (4, 4))
+    Phi[..., 0, 0] = _tmp0
+    Phi[..., 0, 1] = -_tmp1
+    Phi[..., 1, 0] = _tmp1
+    Phi[..., 1, 1] = _tmp0
+    Phi[..., 2, 0] = _tmp0
+    Phi[..., 2, 1] = -_tmp1 - _tmp5 - _tmp8
+    Phi[..., 2, 2] = -_tmp4 - _tmp7
+    Phi[..., 2, 3] = -_tmp7
+    Phi[..., 3, 0] = _tmp1
+    Phi[..., 3, 1] = _tmp0 + _tmp10 + _tmp12
+    Phi[..., 3, 2] = _tmp11 + _tmp9
+    Phi[..., 3, 3] = _tmp11
+    drift = np.zeros(_batch + (4,))
+    drift[..., 0] = -_tmp13*_tmp14
+    drift[..., 1] = _tmp14*(_tmp0*u1 - _tmp15)
+    drift[..., 2] = _tmp14*(-_tmp13 - _tmp17) - _tmp16*th2_dot - _tmp17*th1_dot
+    drift[..., 3] = _tmp14*(_tmp0*u1 - _tmp15 - _tmp19) - _tmp18*th2_dot - _tmp19*th1_dot
+    Mr = np.zeros(_batch + (4, 4))
+    Mr[..., 0, 0] = _tmp20 + m0
+    Mr[..., 0, 1] = _tmp29
+    Mr[..., 0, 2] = _tmp30
+    Mr[..., 0, 3] = _tmp31
+    Mr[..., 1, 0] = _tmp29
+    Mr[..., 1, 1] = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp20 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*_tmp51 + _tmp33*d0**2 + _tmp41 + _tmp44 + _tmp48
+    Mr[..., 1, 2] = _tmp58
+    Mr[..., 1, 3] = _tmp59
+    Mr[..., 2, 0] = _tmp30
+    Mr[..., 2, 1] = _tmp58
+    Mr[..., 2, 2] = J1 + _tmp34 + _tmp35 + _tmp51 + _tmp60
+    Mr[..., 2, 3] = _tmp61
+    Mr[..., 3, 0] = _tmp31
+    Mr[..., 3, 1] = _tmp59
+    Mr[..., 3, 2] = _tmp61
+    Mr[..., 3, 3] = _tmp60
+    Vr = np.zeros(_batch + (4,))
+    Vr[..., 0] = -_tmp55*_tmp63 - _tmp55*_tmp64 - _tmp56*_tmp65 + _tmp66*(-_tmp37 - _tmp42 - _tmp67 - _tmp68 - _tmp69 - _tmp70) + u2*(-_tmp41*th1_dot - _tmp44*th1_dot - _tmp48*th1_dot - _tmp48*th2_dot)
+    Vr[..., 1] = _tmp30*_tmp65 + _tmp64*(-_tmp27 - _tmp46*_tmp72) + th1_dot*(-_tmp27*_tmp62 - _tmp47*_tmp72*th2_dot) + u1*(_tmp67*u2 + _tmp68*u2 + _tmp69*u2 + _tmp70*u2 + _tmp73 + _tmp74) + u2*(-_tmp32*_tmp62*_tmp78 - _tmp62*_tmp79 - _tmp75*_tmp76 - _tmp76*_tmp77 - _tmp76*_tmp79)
+    Vr[..., 2] = -_tmp62*_tmp72*_tmp80 - _tmp63*_tmp78 - _tmp64*_tmp78 + _tmp66*(_tmp75 + _tmp77 + _tmp79) + u1*(_tmp39*_tmp73*lc1 + _tmp39*_tmp74*l1 + _tmp45*_tmp80)
+    Vr[..., 3] = _tmp26*(_tmp14*_tmp45*u1 + _tmp14*_tmp72*_tmp76 + _tmp65*_tmp72 + _tmp66*(_tmp2*_tmp25 + _tmp32*_tmp72))
+    e = v - drift
+    # uu = Phi^-1 e (adjugate over determinant)
+    _a0_0 = Phi[..., 0, 0]
+    _a0_1 = Phi[..., 0, 1]
+    _a0_2 = Phi[..., 0, 2]
+    _a0_3 = Phi[..., 0, 3]
+    _a1_0 = Phi[..., 1, 0]
+    _a1_1 = Phi[..., 1, 1]
+    _a1_2 = Phi[..., 1, 2]
+    _a1_3 = Phi[..., 1, 3]
+    _a2_0 = Phi[..., 2, 0]
+    _a2_1 = Phi[..., 2, 1]
+    _a2_2 = Phi[..., 2, 2]
+    _a2_3 = Phi[..., 2, 3]
+    _a3_0 = Phi[..., 3, 0]
+    _a3_1 = Phi[..., 3, 1]
+    _a3_2 = Phi[..., 3, 2]
+    _a3_3 = Phi[..., 3, 3]
+    _b0_0 = e[..., 0]
+    _b1_0 = e[..., 1]
+    _b2_0 = e[..., 2]
+    _b3_0 = e[..., 3]
+    _s0 = _a2_2*_a3_3
+    _s1 = _a1_2*_a2_3
+    _s2 = _a1_3*_a3_2
+    _s3 = _a2_3*_a3_2
+    _s4 = _a1_2*_a3_3
+    _s5 = _a1_3*_a2_2
+    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
+    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
+    _s8 = _a1_0*_a2_1
+    _s9 = _a1_1*_a3_0
+    _s10 = _a2_0*_a3_1
+    _s11 = _a1_0*_a3_1
+    _s12 = _a1_1*_a2_0
+    _s13 = _a2_1*_a3_0
+    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
+    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
+    _s16 = _a0_2*_a3_1
+    _s17 = _a0_3*_a3_2
+    _s18 = _a0_2*_a3_3
+    _s19 = _a0_2*_a1_3
+    _s20 = _a0_3*_a2_2
+    _s21 = _a0_2*_a2_3
+    _s22 = _a0_0*_a3_3
+    _s23 = _a0_1*_a3_0
+    _s24 = _a0_0*_a3_1
+    _s25 = _a0_0*_a1_1
+    _s26 = _a0_1*_a2_0
+    _s27 = _a0_0*_a2_1
+    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _inv = 1/_det
+    uu = np.zeros(_batch + (4,))
+    uu[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
+    uu[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
+    uu[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
+    uu[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
+    Mu = np.matmul(Mr, uu[..., None])[..., 0]
+    out = Mu + Vr
+    # Total ops: 270
+    return out

@@ -1,0 +1,4459 @@
+// GENERATED FILE - DO NOT EDIT. Regenerate with `make derive`.
+// model:    derive/models/wmr.py
+// template: kernels.c.jinja
+// tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
+// inputs:   sha256:c7e6fbb625cc5f50e5db4d83b2ad22309fde7597bd23348568b9ee149fdcf348
+// content:  sha256:71b553e357d5798324689e7c277b00e7885aabe0fee202b806b924d5096f55c2
+/* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
+ *
+ * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
+ * The same kernels as kernels.py (see kernels.h for the calling convention): double
+ * precision, no allocation, caller-provided outputs, matrices row-major.
+ */
+#include "kernels.h"
+
+#include <float.h>
+#include <math.h>
+#include <stddef.h>
+
+/* Block of states processed together by the batched entry points: inputs are transposed
+   into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel
+   body across states (8 doubles fill one AVX-512 register; SSE2 and AVX2 take 4 and 2
+   vector operations a block). */
+#ifndef NHGEN_LANES
+#define NHGEN_LANES 8
+#endif
+
+#if defined(__GNUC__) || defined(__clang__)
+#define NHGEN_INLINE static inline __attribute__((always_inline))
+#else
+#define NHGEN_INLINE static inline
+#endif
+
+/* Function multiversioning of the batched entry points: one clone per instruction set,
+   chosen once at load time (GNU ifunc). The shipped build uses portable flags only; define
+   NHGEN_NO_CLONES to turn this off. The clones give the same bits as the default code: no
+   FMA contraction (-ffp-contract=off) and no libm calls in the kernel bodies. */
+#if !defined(NHGEN_NO_CLONES) && defined(__x86_64__) && defined(__linux__) \
+    && defined(__GLIBC__) && defined(__has_attribute)
+#if __has_attribute(target_clones) && (!defined(__clang__) || __clang_major__ >= 14)
+#define NHGEN_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+#endif
+#ifndef NHGEN_CLONES
+#define NHGEN_CLONES
+#endif
+
+/* sin and cos without libm, branch-free so that loops over states vectorize, and the same
+   bits on every platform: x = k pi/2 + r with k = nearest integer to 2x/pi (the 1.5 * 2^52
+   shifter), r by Cody-Waite reduction with pi/2 in three parts (fdlibm's pio2_1, pio2_2 and
+   pio2_2t; k * pio2_1 and k * pio2_2 are exact for |k| < 2^20), fdlibm's minimax polynomials
+   (k_sin.c, k_cos.c) on [-pi/4, pi/4], and the quadrant n = k mod 4 in {-2..2} applied as
+   sin x = sin r cos(n pi/2) + cos r sin(n pi/2) with cos(n pi/2) = 1 - |n| and
+   sin(n pi/2) = n (2 - |n|), both exact. Error <= 2 ulp for |x| < 1e6 (sin(-0) gives +0).
+   Needs double evaluation (FLT_EVAL_METHOD 0, i.e. SSE2 or any 64-bit target) and no
+   -ffast-math; otherwise, or with NHGEN_LIBM_TRIG defined, libm is used. */
+#if defined(NHGEN_LIBM_TRIG) || !defined(FLT_EVAL_METHOD) || FLT_EVAL_METHOD != 0 \
+    || defined(__FAST_MATH__)
+#define nhgen_sin sin
+#define nhgen_cos cos
+#else
+NHGEN_INLINE double nhgen_round_(double x)
+{
+    return (x + 6755399441055744.0) - 6755399441055744.0;
+}
+
+NHGEN_INLINE double nhgen_reduce_(double x, double k)
+{
+    return ((x - k * 1.57079632673412561417e+00) - k * 6.07710050630396597660e-11)
+           - k * 2.02226624879595063154e-21;
+}
+
+NHGEN_INLINE double nhgen_ksin_(double r)
+{
+    const double z = r * r, w = z * z;
+    const double p = 8.33333333332248946124e-03
+                     + z * (-1.98412698298579493134e-04 + z * 2.75573137070700676789e-06)
+                     + z * w * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10);
+    return r + (z * r) * (-1.66666666666666324348e-01 + z * p);
+}
+
+NHGEN_INLINE double nhgen_kcos_(double r)
+{
+    const double z = r * r, w = z * z;
+    const double p = z * (4.16666666666666019037e-02
+                          + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05))
+                     + w * w * (-2.75573143513906633035e-07
+                                + z * (2.08757232129817482790e-09
+                                       + z * -1.13596475577881948265e-11));
+    const double hz = 0.5 * z, t = 1.0 - hz;
+    return t + (((1.0 - t) - hz) + z * p);
+}
+
+NHGEN_INLINE double nhgen_sin(double x)
+{
+    const double k = nhgen_round_(x * 0.63661977236758134308);
+    const double r = nhgen_reduce_(x, k);
+    const double n = k - 4.0 * nhgen_round_(0.25 * k);
+    return nhgen_ksin_(r) * (1.0 - fabs(n)) + nhgen_kcos_(r) * (n * (2.0 - fabs(n)));
+}
+
+NHGEN_INLINE double nhgen_cos(double x)
+{
+    const double k = nhgen_round_(x * 0.63661977236758134308);
+    const double r = nhgen_reduce_(x, k);
+    const double n = k - 4.0 * nhgen_round_(0.25 * k);
+    return nhgen_kcos_(r) * (1.0 - fabs(n)) - nhgen_ksin_(r) * (n * (2.0 - fabs(n)));
+}
+#endif
+
+/* ---------------------------------------------------------------------------------------
+ * mass_matrix: mass matrix M(q)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_mass_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double m_c = p[0 * _ld];
+    const double m_w = p[1 * _ld];
+    const double I_c = p[2 * _ld];
+    const double I_w = p[3 * _ld];
+    const double I_m = p[4 * _ld];
+    const double d = p[5 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (13) */
+    const double _tmp0 = m_c + 2*m_w;
+    const double _tmp1 = (1.0/2.0)*d*m_c*r/b;
+    const double _tmp2 = _tmp1*nhgen_sin(phi);
+    const double _tmp3 = -_tmp2;
+    const double _tmp4 = _tmp1*nhgen_cos(phi);
+    const double _tmp5 = -_tmp4;
+    const double _tmp6 = (r*r);
+    const double _tmp7 = (1.0/2.0)*_tmp6;
+    const double _tmp8 = (1.0/(b*b));
+    const double _tmp9 = (1.0/4.0)*_tmp6*_tmp8;
+    const double _tmp10 = I_c*_tmp9 + I_m*_tmp7*_tmp8 + _tmp7*m_w + _tmp9*(d*d)*m_c;
+    const double _tmp11 = I_w + _tmp10;
+    const double _tmp12 = -_tmp10;
+    /* Outputs */
+    double blk_out[16] = {0.0};
+    blk_out[0] = _tmp0;
+    blk_out[2] = _tmp3;
+    blk_out[3] = _tmp2;
+    blk_out[5] = _tmp0;
+    blk_out[6] = _tmp4;
+    blk_out[7] = _tmp5;
+    blk_out[8] = _tmp3;
+    blk_out[9] = _tmp4;
+    blk_out[10] = _tmp11;
+    blk_out[11] = _tmp12;
+    blk_out[12] = _tmp2;
+    blk_out[13] = _tmp5;
+    blk_out[14] = _tmp12;
+    blk_out[15] = _tmp11;
+    /* Total ops: 30 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+}
+
+void wmr_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_mass_matrix(q, p, out, 1);
+}
+
+void wmr_mass_matrix_packed(const double *restrict in, double *restrict out)
+{
+    eval_mass_matrix(in + 0, in + 4, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[16 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_mass_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 16; ++j)
+                out[(i0 + l) * 16 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta mass_matrix_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta mass_matrix_meta_ = {
+    "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
+    2, {4, 4}, 16, 30,
+};
+
+const nhgen_kernel_meta *wmr_mass_matrix_meta(void)
+{
+    return &mass_matrix_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * bias: velocity terms V(q, q') (Christoffel form)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_bias(const double *q, const double *qd, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = qd[2 * _ld];
+    const double theta_l_dot = qd[3 * _ld];
+    const double m_c = p[0 * _ld];
+    const double d = p[5 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (9) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = (1.0/(b*b));
+    const double _tmp2 = (r*r);
+    const double _tmp3 = (theta_l_dot*theta_l_dot);
+    const double _tmp4 = (1.0/4.0)*_tmp1*_tmp2*d*m_c;
+    const double _tmp5 = _tmp0*_tmp4;
+    const double _tmp6 = (theta_r_dot*theta_r_dot);
+    const double _tmp7 = nhgen_sin(phi);
+    const double _tmp8 = _tmp4*_tmp7;
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = (1.0/2.0)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6;
+    blk_out[1] = (1.0/2.0)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8;
+    /* Total ops: 35 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+void wmr_bias(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
+{
+    eval_bias(q, qd, p, out, 1);
+}
+
+void wmr_bias_packed(const double *restrict in, double *restrict out)
+{
+    eval_bias(in + 0, in + 4, in + 8, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict qd, ptrdiff_t qd_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_qd[4 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_qd[j * NHGEN_LANES + (ptrdiff_t)l] = qd[i * qd_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_bias(b_q + l, b_qd + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta bias_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"qd", 4, "x0_dot,y0_dot,theta_r_dot,theta_l_dot", "generalized velocities"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta bias_meta_ = {
+    "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
+    1, {4, 1}, 4, 35,
+};
+
+const nhgen_kernel_meta *wmr_bias_meta(void)
+{
+    return &bias_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * input_matrix: input matrix E(q)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_input_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)q;
+    (void)p;
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[8] = {0.0};
+    blk_out[4] = 1;
+    blk_out[7] = 1;
+    /* Total ops: 0 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+}
+
+void wmr_input_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_input_matrix(q, p, out, 1);
+}
+
+void wmr_input_matrix_packed(const double *restrict in, double *restrict out)
+{
+    eval_input_matrix(in + 0, in + 4, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_input_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[8 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_input_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 8; ++j)
+                out[(i0 + l) * 8 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta input_matrix_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta input_matrix_meta_ = {
+    "input_matrix", "input matrix E(q)", 2, input_matrix_args_,
+    2, {4, 2}, 8, 0,
+};
+
+const nhgen_kernel_meta *wmr_input_matrix_meta(void)
+{
+    return &input_matrix_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * constraint_matrix: constraint matrix A(q)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_constraint_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (3) */
+    const double _tmp0 = -nhgen_sin(phi);
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = (1.0/2.0)*r;
+    /* Outputs */
+    double blk_out[8] = {0.0};
+    blk_out[0] = _tmp0;
+    blk_out[1] = _tmp1;
+    blk_out[4] = -_tmp1;
+    blk_out[5] = _tmp0;
+    blk_out[6] = _tmp2;
+    blk_out[7] = _tmp2;
+    /* Total ops: 5 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+}
+
+void wmr_constraint_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_constraint_matrix(q, p, out, 1);
+}
+
+void wmr_constraint_matrix_packed(const double *restrict in, double *restrict out)
+{
+    eval_constraint_matrix(in + 0, in + 4, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_constraint_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[8 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_constraint_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 8; ++j)
+                out[(i0 + l) * 8 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta constraint_matrix_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta constraint_matrix_meta_ = {
+    "constraint_matrix", "constraint matrix A(q)", 2, constraint_matrix_args_,
+    2, {2, 4}, 8, 5,
+};
+
+const nhgen_kernel_meta *wmr_constraint_matrix_meta(void)
+{
+    return &constraint_matrix_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * constraint_residual: constraint residual A(q) q'
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_constraint_residual(const double *q, const double *qd, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double x0_dot = qd[0 * _ld];
+    const double y0_dot = qd[1 * _ld];
+    const double theta_r_dot = qd[2 * _ld];
+    const double theta_l_dot = qd[3 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (3) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = (1.0/2.0)*r;
+    /* Outputs */
+    double blk_out[2] = {0.0};
+    blk_out[0] = -_tmp0*x0_dot + _tmp1*y0_dot;
+    blk_out[1] = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot;
+    /* Total ops: 13 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_constraint_residual(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
+{
+    eval_constraint_residual(q, qd, p, out, 1);
+}
+
+void wmr_constraint_residual_packed(const double *restrict in, double *restrict out)
+{
+    eval_constraint_residual(in + 0, in + 4, in + 8, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_constraint_residual_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict qd, ptrdiff_t qd_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_qd[4 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_qd[j * NHGEN_LANES + (ptrdiff_t)l] = qd[i * qd_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_constraint_residual(b_q + l, b_qd + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta constraint_residual_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"qd", 4, "x0_dot,y0_dot,theta_r_dot,theta_l_dot", "generalized velocities"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta constraint_residual_meta_ = {
+    "constraint_residual", "constraint residual A(q) q'", 3, constraint_residual_args_,
+    1, {2, 1}, 2, 13,
+};
+
+const nhgen_kernel_meta *wmr_constraint_residual_meta(void)
+{
+    return &constraint_residual_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * null_space: null-space basis S(q), q' = S eta
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_null_space(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (3) */
+    const double _tmp0 = (1.0/2.0)*r;
+    const double _tmp1 = _tmp0*nhgen_cos(phi);
+    const double _tmp2 = _tmp0*nhgen_sin(phi);
+    /* Outputs */
+    double blk_out[8] = {0.0};
+    blk_out[0] = _tmp1;
+    blk_out[1] = _tmp1;
+    blk_out[2] = _tmp2;
+    blk_out[3] = _tmp2;
+    blk_out[4] = 1;
+    blk_out[7] = 1;
+    /* Total ops: 5 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+}
+
+void wmr_null_space(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_null_space(q, p, out, 1);
+}
+
+void wmr_null_space_packed(const double *restrict in, double *restrict out)
+{
+    eval_null_space(in + 0, in + 4, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_null_space_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[8 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_null_space(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 8; ++j)
+                out[(i0 + l) * 8 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta null_space_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta null_space_meta_ = {
+    "null_space", "null-space basis S(q), q' = S eta", 2, null_space_args_,
+    2, {4, 2}, 8, 5,
+};
+
+const nhgen_kernel_meta *wmr_null_space_meta(void)
+{
+    return &null_space_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * reduced_mass_matrix: reduced mass matrix S^T M S
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_reduced_mass_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)q;
+    const double m_c = p[0 * _ld];
+    const double m_w = p[1 * _ld];
+    const double I_c = p[2 * _ld];
+    const double I_w = p[3 * _ld];
+    const double I_m = p[4 * _ld];
+    const double d = p[5 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    /* Intermediate terms (7) */
+    const double _tmp0 = (r*r);
+    const double _tmp1 = (1.0/4.0)*_tmp0;
+    const double _tmp2 = _tmp1*m_c;
+    const double _tmp3 = (1.0/(b*b));
+    const double _tmp4 = I_c*_tmp1*_tmp3 + (1.0/2.0)*I_m*_tmp0*_tmp3 + _tmp2*_tmp3*(d*d);
+    const double _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4;
+    const double _tmp6 = (1.0/4.0)*_tmp0*m_c - _tmp4;
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = _tmp5;
+    blk_out[1] = _tmp6;
+    blk_out[2] = _tmp6;
+    blk_out[3] = _tmp5;
+    /* Total ops: 22 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+void wmr_reduced_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_reduced_mass_matrix(q, p, out, 1);
+}
+
+void wmr_reduced_mass_matrix_packed(const double *restrict in, double *restrict out)
+{
+    eval_reduced_mass_matrix(in + 0, in + 4, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_reduced_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_reduced_mass_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
+    "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
+    2, {2, 2}, 4, 22,
+};
+
+const nhgen_kernel_meta *wmr_reduced_mass_matrix_meta(void)
+{
+    return &reduced_mass_matrix_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * reduced_bias: reduced velocity terms S^T M S' eta + S^T V
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_reduced_bias(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)q;
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double m_c = p[0 * _ld];
+    const double d = p[5 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    /* Intermediate terms (3) */
+    const double _tmp0 = (1.0/(b*b));
+    const double _tmp1 = (r*r*r);
+    const double _tmp2 = (1.0/4.0)*_tmp0*_tmp1*d*m_c;
+    /* Outputs */
+    double blk_out[2] = {0.0};
+    blk_out[0] = (1.0/4.0)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*(theta_l_dot*theta_l_dot);
+    blk_out[1] = _tmp2*theta_l_dot*theta_r_dot - _tmp2*(theta_r_dot*theta_r_dot);
+    /* Total ops: 21 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_reduced_bias(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_reduced_bias(q, eta, p, out, 1);
+}
+
+void wmr_reduced_bias_packed(const double *restrict in, double *restrict out)
+{
+    eval_reduced_bias(in + 0, in + 4, in + 6, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_reduced_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_reduced_bias(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta reduced_bias_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta reduced_bias_meta_ = {
+    "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
+    1, {2, 1}, 2, 21,
+};
+
+const nhgen_kernel_meta *wmr_reduced_bias_meta(void)
+{
+    return &reduced_bias_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * kinetic_energy: kinetic energy 1/2 eta^T S^T M S eta
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_kinetic_energy(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)q;
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double m_c = p[0 * _ld];
+    const double m_w = p[1 * _ld];
+    const double I_c = p[2 * _ld];
+    const double I_w = p[3 * _ld];
+    const double I_m = p[4 * _ld];
+    const double d = p[5 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    /* Intermediate terms (19) */
+    const double _tmp0 = (theta_l_dot*theta_l_dot);
+    const double _tmp1 = (1.0/2.0)*I_w;
+    const double _tmp2 = (theta_r_dot*theta_r_dot);
+    const double _tmp3 = (r*r);
+    const double _tmp4 = _tmp3*theta_l_dot*theta_r_dot;
+    const double _tmp5 = (1.0/4.0)*_tmp4;
+    const double _tmp6 = _tmp5*m_c;
+    const double _tmp7 = _tmp0*_tmp3;
+    const double _tmp8 = (1.0/8.0)*m_c;
+    const double _tmp9 = _tmp7*_tmp8;
+    const double _tmp10 = _tmp2*_tmp3;
+    const double _tmp11 = _tmp10*_tmp8;
+    const double _tmp12 = (1.0/2.0)*m_w;
+    const double _tmp13 = (1.0/(b*b));
+    const double _tmp14 = _tmp13*_tmp7;
+    const double _tmp15 = (1.0/8.0)*I_c;
+    const double _tmp16 = _tmp10*_tmp13;
+    const double _tmp17 = (1.0/4.0)*I_m;
+    const double _tmp18 = _tmp13*(d*d);
+    /* Outputs */
+    double blk_out[1] = {0.0};
+    blk_out[0] = -I_c*_tmp13*_tmp5 - 1.0/2.0*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9;
+    /* Total ops: 53 */
+    _out[0 * _ld] = blk_out[0];
+}
+
+void wmr_kinetic_energy(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_kinetic_energy(q, eta, p, out, 1);
+}
+
+void wmr_kinetic_energy_packed(const double *restrict in, double *restrict out)
+{
+    eval_kinetic_energy(in + 0, in + 4, in + 6, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_kinetic_energy_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[1 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_kinetic_energy(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 1; ++j)
+                out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta kinetic_energy_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta kinetic_energy_meta_ = {
+    "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
+    0, {1, 1}, 1, 53,
+};
+
+const nhgen_kernel_meta *wmr_kinetic_energy_meta(void)
+{
+    return &kinetic_energy_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * forward_dynamics: [q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, const double *tau, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double m_c = p[0 * _ld];
+    const double m_w = p[1 * _ld];
+    const double I_c = p[2 * _ld];
+    const double I_w = p[3 * _ld];
+    const double I_m = p[4 * _ld];
+    const double d = p[5 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (12) */
+    const double _tmp0 = (1.0/2.0)*r;
+    const double _tmp1 = _tmp0*nhgen_cos(phi);
+    const double _tmp2 = _tmp0*nhgen_sin(phi);
+    const double _tmp3 = (r*r);
+    const double _tmp4 = (1.0/4.0)*_tmp3;
+    const double _tmp5 = _tmp4*m_c;
+    const double _tmp6 = (1.0/(b*b));
+    const double _tmp7 = I_c*_tmp4*_tmp6 + (1.0/2.0)*I_m*_tmp3*_tmp6 + _tmp5*_tmp6*(d*d);
+    const double _tmp8 = I_w + _tmp3*m_w + _tmp5 + _tmp7;
+    const double _tmp9 = (1.0/4.0)*_tmp3*m_c - _tmp7;
+    const double _tmp10 = (r*r*r);
+    const double _tmp11 = (1.0/4.0)*_tmp10*_tmp6*d*m_c;
+    /* Outputs */
+    double blk_qdot[4] = {0.0};
+    blk_qdot[0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot;
+    blk_qdot[1] = _tmp2*theta_l_dot + _tmp2*theta_r_dot;
+    blk_qdot[2] = theta_r_dot;
+    blk_qdot[3] = theta_l_dot;
+    double blk_Mr[4] = {0.0};
+    blk_Mr[0] = _tmp8;
+    blk_Mr[1] = _tmp9;
+    blk_Mr[2] = _tmp9;
+    blk_Mr[3] = _tmp8;
+    double blk_Vr[2] = {0.0};
+    blk_Vr[0] = (1.0/4.0)*_tmp10*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp11*(theta_l_dot*theta_l_dot);
+    blk_Vr[1] = _tmp11*theta_l_dot*theta_r_dot - _tmp11*(theta_r_dot*theta_r_dot);
+    double blk_rhs[2];
+    blk_rhs[0] = tau[0 * _ld] - blk_Vr[0];
+    blk_rhs[1] = tau[1 * _ld] - blk_Vr[1];
+    double blk_etad[2];
+    /* etad = Mr^-1 rhs (adjugate over determinant) */
+    {
+        const double _a0_0 = blk_Mr[0];
+        const double _a0_1 = blk_Mr[1];
+        const double _a1_0 = blk_Mr[2];
+        const double _a1_1 = blk_Mr[3];
+        const double _b0_0 = blk_rhs[0];
+        const double _b1_0 = blk_rhs[1];
+        const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
+        const double _inv = 1.0/_det;
+        blk_etad[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        blk_etad[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        /* every binding counts as used, whichever entries the closed form needs */
+        (void)_a0_0; (void)_a0_1; (void)_b0_0;
+        (void)_a1_0; (void)_a1_1; (void)_b1_0;
+    }
+    double blk_out[6];
+    blk_out[0] = blk_qdot[0];
+    blk_out[1] = blk_qdot[1];
+    blk_out[2] = blk_qdot[2];
+    blk_out[3] = blk_qdot[3];
+    blk_out[4] = blk_etad[0];
+    blk_out[5] = blk_etad[1];
+    /* Total ops: 52 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+}
+
+void wmr_forward_dynamics(const double *restrict q, const double *restrict eta, const double *restrict tau, const double *restrict p, double *restrict out)
+{
+    eval_forward_dynamics(q, eta, tau, p, out, 1);
+}
+
+void wmr_forward_dynamics_packed(const double *restrict in, double *restrict out)
+{
+    eval_forward_dynamics(in + 0, in + 4, in + 6, in + 8, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_forward_dynamics_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict tau, ptrdiff_t tau_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_tau[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[6 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_tau[j * NHGEN_LANES + (ptrdiff_t)l] = tau[i * tau_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_forward_dynamics(b_q + l, b_eta + l, b_tau + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 6; ++j)
+                out[(i0 + l) * 6 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta forward_dynamics_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"tau", 2, "tau_r,tau_l", "input torques / forces"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta forward_dynamics_meta_ = {
+    "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
+    1, {6, 1}, 6, 52,
+};
+
+const nhgen_kernel_meta *wmr_forward_dynamics_meta(void)
+{
+    return &forward_dynamics_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * linearizing_torque: tau = S^T M S u + V' (paper 000 eq. 12)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_linearizing_torque(const double *q, const double *eta, const double *u, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)q;
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double m_c = p[0 * _ld];
+    const double m_w = p[1 * _ld];
+    const double I_c = p[2 * _ld];
+    const double I_w = p[3 * _ld];
+    const double I_m = p[4 * _ld];
+    const double d = p[5 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    /* Intermediate terms (9) */
+    const double _tmp0 = (r*r);
+    const double _tmp1 = (1.0/4.0)*_tmp0;
+    const double _tmp2 = _tmp1*m_c;
+    const double _tmp3 = (1.0/(b*b));
+    const double _tmp4 = I_c*_tmp1*_tmp3 + (1.0/2.0)*I_m*_tmp0*_tmp3 + _tmp2*_tmp3*(d*d);
+    const double _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4;
+    const double _tmp6 = (1.0/4.0)*_tmp0*m_c - _tmp4;
+    const double _tmp7 = (r*r*r);
+    const double _tmp8 = (1.0/4.0)*_tmp3*_tmp7*d*m_c;
+    /* Outputs */
+    double blk_Mr[4] = {0.0};
+    blk_Mr[0] = _tmp5;
+    blk_Mr[1] = _tmp6;
+    blk_Mr[2] = _tmp6;
+    blk_Mr[3] = _tmp5;
+    double blk_Vr[2] = {0.0};
+    blk_Vr[0] = (1.0/4.0)*_tmp3*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp8*(theta_l_dot*theta_l_dot);
+    blk_Vr[1] = _tmp8*theta_l_dot*theta_r_dot - _tmp8*(theta_r_dot*theta_r_dot);
+    double blk_Mu[2];
+    blk_Mu[0] = blk_Mr[0]*u[0 * _ld] + blk_Mr[1]*u[1 * _ld];
+    blk_Mu[1] = blk_Mr[2]*u[0 * _ld] + blk_Mr[3]*u[1 * _ld];
+    double blk_out[2];
+    blk_out[0] = blk_Mu[0] + blk_Vr[0];
+    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    /* Total ops: 41 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict u, const double *restrict p, double *restrict out)
+{
+    eval_linearizing_torque(q, eta, u, p, out, 1);
+}
+
+void wmr_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    eval_linearizing_torque(in + 0, in + 4, in + 6, in + 8, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict u, ptrdiff_t u_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_u[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_u[j * NHGEN_LANES + (ptrdiff_t)l] = u[i * u_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_linearizing_torque(b_q + l, b_eta + l, b_u + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta linearizing_torque_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"u", 2, "u1,u2", "commanded speed accelerations eta'"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta linearizing_torque_meta_ = {
+    "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
+    1, {2, 1}, 2, 41,
+};
+
+const nhgen_kernel_meta *wmr_linearizing_torque_meta(void)
+{
+    return &linearizing_torque_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * lookahead_output: look-ahead point (xL, yL): outputs and derivatives below r
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_lookahead_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (8) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = L*_tmp2;
+    const double _tmp4 = (1.0/b);
+    const double _tmp5 = _tmp3*_tmp4;
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = _tmp1*_tmp4;
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = _tmp1 + x0;
+    blk_out[1] = _tmp3 + y0;
+    blk_out[2] = _tmp6*(_tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot);
+    blk_out[3] = _tmp6*(_tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp7*theta_l_dot + _tmp7*theta_r_dot);
+    /* Total ops: 26 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+void wmr_lookahead_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_lookahead_output(q, eta, p, out, 1);
+}
+
+void wmr_lookahead_output_packed(const double *restrict in, double *restrict out)
+{
+    eval_lookahead_output(in + 0, in + 4, in + 6, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_lookahead_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_lookahead_output(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta lookahead_output_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta lookahead_output_meta_ = {
+    "lookahead_output", "look-ahead point (xL, yL): outputs and derivatives below r", 3, lookahead_output_args_,
+    1, {4, 1}, 4, 26,
+};
+
+const nhgen_kernel_meta *wmr_lookahead_output_meta(void)
+{
+    return &lookahead_output_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * lookahead_decoupling: decoupling matrix Phi (lookahead)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_lookahead_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (6) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = nhgen_sin(phi);
+    const double _tmp2 = L/b;
+    const double _tmp3 = _tmp1*_tmp2;
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = _tmp0*_tmp2;
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = _tmp4*(_tmp0 - _tmp3);
+    blk_out[1] = _tmp4*(_tmp0 + _tmp3);
+    blk_out[2] = _tmp4*(_tmp1 + _tmp5);
+    blk_out[3] = _tmp4*(_tmp1 - _tmp5);
+    /* Total ops: 14 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+void wmr_lookahead_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_lookahead_decoupling(q, eta, p, out, 1);
+}
+
+void wmr_lookahead_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    eval_lookahead_decoupling(in + 0, in + 4, in + 6, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_lookahead_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_lookahead_decoupling(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta lookahead_decoupling_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta lookahead_decoupling_meta_ = {
+    "lookahead_decoupling", "decoupling matrix Phi (lookahead)", 3, lookahead_decoupling_args_,
+    2, {2, 2}, 4, 14,
+};
+
+const nhgen_kernel_meta *wmr_lookahead_decoupling_meta(void)
+{
+    return &lookahead_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * lookahead_drift: drift of y^(r) = drift + Phi u (lookahead)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_lookahead_drift(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (11) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = _tmp0*theta_l_dot;
+    const double _tmp2 = _tmp0*theta_r_dot;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = _tmp3*theta_r_dot;
+    const double _tmp5 = (1.0/b);
+    const double _tmp6 = L*_tmp5;
+    const double _tmp7 = L*_tmp3*_tmp5*theta_l_dot - _tmp1 - _tmp2 - _tmp4*_tmp6;
+    const double _tmp8 = (r*r);
+    const double _tmp9 = (1.0/4.0)*_tmp5*_tmp8;
+    const double _tmp10 = _tmp1*_tmp6 - _tmp2*_tmp6 + _tmp3*theta_l_dot + _tmp4;
+    /* Outputs */
+    double blk_out[2] = {0.0};
+    blk_out[0] = (1.0/4.0)*_tmp5*_tmp7*_tmp8*theta_r_dot - _tmp7*_tmp9*theta_l_dot;
+    blk_out[1] = (1.0/4.0)*_tmp10*_tmp5*_tmp8*theta_r_dot - _tmp10*_tmp9*theta_l_dot;
+    /* Total ops: 37 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_lookahead_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_lookahead_drift(q, eta, p, out, 1);
+}
+
+void wmr_lookahead_drift_packed(const double *restrict in, double *restrict out)
+{
+    eval_lookahead_drift(in + 0, in + 4, in + 6, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_lookahead_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_lookahead_drift(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta lookahead_drift_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta lookahead_drift_meta_ = {
+    "lookahead_drift", "drift of y^(r) = drift + Phi u (lookahead)", 3, lookahead_drift_args_,
+    1, {2, 1}, 2, 37,
+};
+
+const nhgen_kernel_meta *wmr_lookahead_drift_meta(void)
+{
+    return &lookahead_drift_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * lookahead_det_decoupling: det Phi (lookahead)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_lookahead_det_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)q;
+    (void)eta;
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[1] = {0.0};
+    blk_out[0] = -1.0/2.0*L*(r*r)/b;
+    /* Total ops: 5 */
+    _out[0 * _ld] = blk_out[0];
+}
+
+void wmr_lookahead_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_lookahead_det_decoupling(q, eta, p, out, 1);
+}
+
+void wmr_lookahead_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    eval_lookahead_det_decoupling(in + 0, in + 4, in + 6, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_lookahead_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[1 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_lookahead_det_decoupling(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 1; ++j)
+                out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta lookahead_det_decoupling_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta lookahead_det_decoupling_meta_ = {
+    "lookahead_det_decoupling", "det Phi (lookahead)", 3, lookahead_det_decoupling_args_,
+    0, {1, 1}, 1, 5,
+};
+
+const nhgen_kernel_meta *wmr_lookahead_det_decoupling_meta(void)
+{
+    return &lookahead_det_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * lookahead_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *q, const double *eta, const double *v, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double m_c = p[0 * _ld];
+    const double m_w = p[1 * _ld];
+    const double I_c = p[2 * _ld];
+    const double I_w = p[3 * _ld];
+    const double I_m = p[4 * _ld];
+    const double d = p[5 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (22) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = nhgen_sin(phi);
+    const double _tmp2 = (1.0/b);
+    const double _tmp3 = L*_tmp2;
+    const double _tmp4 = _tmp1*_tmp3;
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp0*_tmp3;
+    const double _tmp7 = _tmp1*theta_l_dot;
+    const double _tmp8 = _tmp1*theta_r_dot;
+    const double _tmp9 = _tmp0*theta_r_dot;
+    const double _tmp10 = L*_tmp0*_tmp2*theta_l_dot - _tmp3*_tmp9 - _tmp7 - _tmp8;
+    const double _tmp11 = (r*r);
+    const double _tmp12 = (1.0/4.0)*_tmp11;
+    const double _tmp13 = _tmp12*_tmp2;
+    const double _tmp14 = _tmp0*theta_l_dot + _tmp3*_tmp7 - _tmp3*_tmp8 + _tmp9;
+    const double _tmp15 = _tmp12*m_c;
+    const double _tmp16 = (1.0/(b*b));
+    const double _tmp17 = I_c*_tmp12*_tmp16 + (1.0/2.0)*I_m*_tmp11*_tmp16 + _tmp15*_tmp16*(d*d);
+    const double _tmp18 = I_w + _tmp11*m_w + _tmp15 + _tmp17;
+    const double _tmp19 = (1.0/4.0)*_tmp11*m_c - _tmp17;
+    const double _tmp20 = (r*r*r);
+    const double _tmp21 = (1.0/4.0)*_tmp16*_tmp20*d*m_c;
+    /* Outputs */
+    double blk_Phi[4] = {0.0};
+    blk_Phi[0] = _tmp5*(_tmp0 - _tmp4);
+    blk_Phi[1] = _tmp5*(_tmp0 + _tmp4);
+    blk_Phi[2] = _tmp5*(_tmp1 + _tmp6);
+    blk_Phi[3] = _tmp5*(_tmp1 - _tmp6);
+    double blk_drift[2] = {0.0};
+    blk_drift[0] = (1.0/4.0)*_tmp10*_tmp11*_tmp2*theta_r_dot - _tmp10*_tmp13*theta_l_dot;
+    blk_drift[1] = (1.0/4.0)*_tmp11*_tmp14*_tmp2*theta_r_dot - _tmp13*_tmp14*theta_l_dot;
+    double blk_Mr[4] = {0.0};
+    blk_Mr[0] = _tmp18;
+    blk_Mr[1] = _tmp19;
+    blk_Mr[2] = _tmp19;
+    blk_Mr[3] = _tmp18;
+    double blk_Vr[2] = {0.0};
+    blk_Vr[0] = (1.0/4.0)*_tmp16*_tmp20*d*m_c*theta_l_dot*theta_r_dot - _tmp21*(theta_l_dot*theta_l_dot);
+    blk_Vr[1] = _tmp21*theta_l_dot*theta_r_dot - _tmp21*(theta_r_dot*theta_r_dot);
+    double blk_e[2];
+    blk_e[0] = v[0 * _ld] - blk_drift[0];
+    blk_e[1] = v[1 * _ld] - blk_drift[1];
+    double blk_uu[2];
+    /* uu = Phi^-1 e (adjugate over determinant) */
+    {
+        const double _a0_0 = blk_Phi[0];
+        const double _a0_1 = blk_Phi[1];
+        const double _a1_0 = blk_Phi[2];
+        const double _a1_1 = blk_Phi[3];
+        const double _b0_0 = blk_e[0];
+        const double _b1_0 = blk_e[1];
+        const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
+        const double _inv = 1.0/_det;
+        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        /* every binding counts as used, whichever entries the closed form needs */
+        (void)_a0_0; (void)_a0_1; (void)_b0_0;
+        (void)_a1_0; (void)_a1_1; (void)_b1_0;
+    }
+    double blk_Mu[2];
+    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
+    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
+    double blk_out[2];
+    blk_out[0] = blk_Mu[0] + blk_Vr[0];
+    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    /* Total ops: 87 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_lookahead_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out)
+{
+    eval_lookahead_linearizing_torque(q, eta, v, p, out, 1);
+}
+
+void wmr_lookahead_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    eval_lookahead_linearizing_torque(in + 0, in + 4, in + 6, in + 8, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_lookahead_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_v[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_v[j * NHGEN_LANES + (ptrdiff_t)l] = v[i * v_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_lookahead_linearizing_torque(b_q + l, b_eta + l, b_v + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta lookahead_linearizing_torque_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"v", 2, "v1,v2", "commanded highest output derivatives y^(r)"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta lookahead_linearizing_torque_meta_ = {
+    "lookahead_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)", 4, lookahead_linearizing_torque_args_,
+    1, {2, 1}, 2, 87,
+};
+
+const nhgen_kernel_meta *wmr_lookahead_linearizing_torque_meta(void)
+{
+    return &lookahead_linearizing_torque_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * circle_output: distance to a circle and forward speed: outputs and derivatives below r
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_output(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double R = c[2 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (18) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = nhgen_cos(phi);
+    const double _tmp3 = L*_tmp2;
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = 2*xf;
+    const double _tmp6 = 2*yf;
+    const double _tmp7 = _tmp2*x0;
+    const double _tmp8 = _tmp0*y0;
+    const double _tmp9 = _tmp2*xf;
+    const double _tmp10 = _tmp0*yf;
+    const double _tmp11 = (1.0/b);
+    const double _tmp12 = _tmp11*theta_l_dot;
+    const double _tmp13 = _tmp1*_tmp12;
+    const double _tmp14 = _tmp12*_tmp3;
+    const double _tmp15 = _tmp11*theta_r_dot;
+    const double _tmp16 = _tmp1*_tmp15;
+    const double _tmp17 = _tmp15*_tmp3;
+    /* Outputs */
+    double blk_out[3] = {0.0};
+    blk_out[0] = -R + sqrt(((_tmp1 + y0 - yf)*(_tmp1 + y0 - yf)) + ((_tmp3 + x0 - xf)*(_tmp3 + x0 - xf)));
+    blk_out[1] = _tmp4*(theta_l_dot + theta_r_dot);
+    blk_out[2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/sqrt((L*L) - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf));
+    /* Total ops: 92 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+}
+
+void wmr_circle_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_output(q, eta, c, p, out, 1);
+}
+
+void wmr_circle_output_packed(const double *restrict in, double *restrict out)
+{
+    eval_circle_output(in + 0, in + 4, in + 6, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_circle_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[3 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_circle_output(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 3; ++j)
+                out[(i0 + l) * 3 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_output_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "xf,yf,R", "constants of the circle outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_output_meta_ = {
+    "circle_output", "distance to a circle and forward speed: outputs and derivatives below r", 4, circle_output_args_,
+    1, {3, 1}, 3, 92,
+};
+
+const nhgen_kernel_meta *wmr_circle_output_meta(void)
+{
+    return &circle_output_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * circle_decoupling: decoupling matrix Phi (circle)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (17) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = L/b;
+    const double _tmp2 = _tmp0*_tmp1;
+    const double _tmp3 = _tmp2*xf;
+    const double _tmp4 = nhgen_cos(phi);
+    const double _tmp5 = _tmp1*_tmp4;
+    const double _tmp6 = _tmp5*y0;
+    const double _tmp7 = _tmp2*x0;
+    const double _tmp8 = _tmp5*yf;
+    const double _tmp9 = _tmp4*x0;
+    const double _tmp10 = _tmp0*y0;
+    const double _tmp11 = _tmp4*xf;
+    const double _tmp12 = _tmp0*yf;
+    const double _tmp13 = L + _tmp10 - _tmp11 - _tmp12 + _tmp9;
+    const double _tmp14 = 2*L;
+    const double _tmp15 = (1.0/2.0)*r;
+    const double _tmp16 = _tmp15/sqrt((L*L) + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8);
+    blk_out[1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8);
+    blk_out[2] = _tmp15;
+    blk_out[3] = _tmp15;
+    /* Total ops: 55 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+void wmr_circle_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_decoupling(q, eta, c, p, out, 1);
+}
+
+void wmr_circle_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    eval_circle_decoupling(in + 0, in + 4, in + 6, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_circle_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_circle_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_decoupling_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "xf,yf,R", "constants of the circle outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_decoupling_meta_ = {
+    "circle_decoupling", "decoupling matrix Phi (circle)", 4, circle_decoupling_args_,
+    2, {2, 2}, 4, 55,
+};
+
+const nhgen_kernel_meta *wmr_circle_decoupling_meta(void)
+{
+    return &circle_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * circle_drift: drift of y^(r) = drift + Phi u (circle)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_drift(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (31) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = nhgen_sin(phi);
+    const double _tmp2 = _tmp1*theta_l_dot;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = _tmp3*theta_l_dot;
+    const double _tmp5 = _tmp4*y0;
+    const double _tmp6 = _tmp1*theta_r_dot;
+    const double _tmp7 = _tmp3*theta_r_dot;
+    const double _tmp8 = _tmp7*y0;
+    const double _tmp9 = _tmp4*yf;
+    const double _tmp10 = _tmp7*yf;
+    const double _tmp11 = _tmp4*x0;
+    const double _tmp12 = L*_tmp0;
+    const double _tmp13 = L*theta_l_dot;
+    const double _tmp14 = _tmp0*_tmp1;
+    const double _tmp15 = _tmp13*_tmp14;
+    const double _tmp16 = _tmp7*xf;
+    const double _tmp17 = L*theta_r_dot;
+    const double _tmp18 = _tmp14*_tmp17;
+    const double _tmp19 = _tmp4*xf;
+    const double _tmp20 = _tmp7*x0;
+    const double _tmp21 = 2*xf;
+    const double _tmp22 = 2*yf;
+    const double _tmp23 = L*_tmp3;
+    const double _tmp24 = L*_tmp1;
+    const double _tmp25 = (L*L) - _tmp21*_tmp23 - _tmp21*x0 - _tmp22*_tmp24 - _tmp22*y0 + 2*_tmp23*x0 + 2*_tmp24*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    const double _tmp26 = (1.0/2.0)*r;
+    const double _tmp27 = _tmp26/sqrt(_tmp25);
+    const double _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/pow(_tmp25, 3.0/2.0);
+    const double _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf));
+    const double _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf));
+    /* Outputs */
+    double blk_out[2] = {0.0};
+    blk_out[0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30);
+    /* Total ops: 152 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_circle_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_drift(q, eta, c, p, out, 1);
+}
+
+void wmr_circle_drift_packed(const double *restrict in, double *restrict out)
+{
+    eval_circle_drift(in + 0, in + 4, in + 6, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_circle_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_circle_drift(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_drift_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "xf,yf,R", "constants of the circle outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_drift_meta_ = {
+    "circle_drift", "drift of y^(r) = drift + Phi u (circle)", 4, circle_drift_args_,
+    1, {2, 1}, 2, 152,
+};
+
+const nhgen_kernel_meta *wmr_circle_drift_meta(void)
+{
+    return &circle_drift_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * circle_det_decoupling: det Phi (circle)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_det_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (6) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = 2*xf;
+    const double _tmp3 = 2*yf;
+    const double _tmp4 = L*_tmp1;
+    const double _tmp5 = L*_tmp0;
+    /* Outputs */
+    double blk_out[1] = {0.0};
+    blk_out[0] = -1.0/2.0*L*(r*r)*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*sqrt((L*L) - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf)));
+    /* Total ops: 45 */
+    _out[0 * _ld] = blk_out[0];
+}
+
+void wmr_circle_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_det_decoupling(q, eta, c, p, out, 1);
+}
+
+void wmr_circle_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    eval_circle_det_decoupling(in + 0, in + 4, in + 6, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_circle_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[1 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_circle_det_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 1; ++j)
+                out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_det_decoupling_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "xf,yf,R", "constants of the circle outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_det_decoupling_meta_ = {
+    "circle_det_decoupling", "det Phi (circle)", 4, circle_det_decoupling_args_,
+    0, {1, 1}, 1, 45,
+};
+
+const nhgen_kernel_meta *wmr_circle_det_decoupling_meta(void)
+{
+    return &circle_det_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * circle_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double m_c = p[0 * _ld];
+    const double m_w = p[1 * _ld];
+    const double I_c = p[2 * _ld];
+    const double I_w = p[3 * _ld];
+    const double I_m = p[4 * _ld];
+    const double d = p[5 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (50) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = nhgen_sin(phi);
+    const double _tmp2 = L*_tmp1;
+    const double _tmp3 = _tmp2*xf;
+    const double _tmp4 = _tmp0*_tmp3;
+    const double _tmp5 = nhgen_cos(phi);
+    const double _tmp6 = L*_tmp5;
+    const double _tmp7 = _tmp6*y0;
+    const double _tmp8 = _tmp0*_tmp7;
+    const double _tmp9 = _tmp2*x0;
+    const double _tmp10 = _tmp0*_tmp9;
+    const double _tmp11 = _tmp6*yf;
+    const double _tmp12 = _tmp0*_tmp11;
+    const double _tmp13 = _tmp5*x0;
+    const double _tmp14 = _tmp1*y0;
+    const double _tmp15 = _tmp5*xf;
+    const double _tmp16 = _tmp1*yf;
+    const double _tmp17 = L + _tmp13 + _tmp14 - _tmp15 - _tmp16;
+    const double _tmp18 = 2*L;
+    const double _tmp19 = (L*L) + _tmp13*_tmp18 + _tmp14*_tmp18 - _tmp15*_tmp18 - _tmp16*_tmp18 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp20 = (1.0/2.0)*r;
+    const double _tmp21 = _tmp20/sqrt(_tmp19);
+    const double _tmp22 = _tmp1*theta_l_dot;
+    const double _tmp23 = _tmp5*theta_l_dot;
+    const double _tmp24 = _tmp23*y0;
+    const double _tmp25 = _tmp1*theta_r_dot;
+    const double _tmp26 = _tmp5*theta_r_dot;
+    const double _tmp27 = _tmp26*y0;
+    const double _tmp28 = _tmp23*yf;
+    const double _tmp29 = _tmp26*yf;
+    const double _tmp30 = L*theta_l_dot;
+    const double _tmp31 = _tmp0*_tmp30;
+    const double _tmp32 = L*theta_r_dot;
+    const double _tmp33 = _tmp0*_tmp32;
+    const double _tmp34 = _tmp0*_tmp1;
+    const double _tmp35 = _tmp30*_tmp34;
+    const double _tmp36 = L*_tmp0;
+    const double _tmp37 = _tmp32*_tmp34;
+    const double _tmp38 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp24*_tmp36 + _tmp27*_tmp36 + _tmp28*_tmp36 - _tmp29*_tmp36 + _tmp30 + _tmp32 + _tmp35*x0 - _tmp35*xf - _tmp37*x0 + _tmp37*xf)/pow(_tmp19, 3.0/2.0);
+    const double _tmp39 = _tmp0*_tmp20*(_tmp21*(_tmp13*_tmp31 - _tmp13*_tmp33 + _tmp14*_tmp31 - _tmp14*_tmp33 - _tmp15*_tmp31 + _tmp15*_tmp33 - _tmp16*_tmp31 + _tmp16*_tmp33 - _tmp22*x0 + _tmp22*xf + _tmp24 - _tmp25*x0 + _tmp25*xf + _tmp27 - _tmp28 - _tmp29) + _tmp38*(_tmp11 - _tmp3 - _tmp7 + _tmp9));
+    const double _tmp40 = _tmp1*_tmp20*(_tmp21*(_tmp22 - _tmp23*_tmp36 + _tmp25 + _tmp26*_tmp36) + _tmp38*(-_tmp2 - y0 + yf)) + _tmp20*_tmp5*(_tmp21*(_tmp23 + _tmp26 + _tmp35 - _tmp37) + _tmp38*(-_tmp6 - x0 + xf));
+    const double _tmp41 = (r*r);
+    const double _tmp42 = (1.0/4.0)*_tmp41;
+    const double _tmp43 = _tmp42*m_c;
+    const double _tmp44 = (1.0/(b*b));
+    const double _tmp45 = I_c*_tmp42*_tmp44 + (1.0/2.0)*I_m*_tmp41*_tmp44 + _tmp43*_tmp44*(d*d);
+    const double _tmp46 = I_w + _tmp41*m_w + _tmp43 + _tmp45;
+    const double _tmp47 = (1.0/4.0)*_tmp41*m_c - _tmp45;
+    const double _tmp48 = (r*r*r);
+    const double _tmp49 = (1.0/4.0)*_tmp44*_tmp48*d*m_c;
+    /* Outputs */
+    double blk_Phi[4] = {0.0};
+    blk_Phi[0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8);
+    blk_Phi[1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8);
+    blk_Phi[2] = _tmp20;
+    blk_Phi[3] = _tmp20;
+    double blk_drift[2] = {0.0};
+    blk_drift[0] = theta_l_dot*(-_tmp39 + _tmp40) + theta_r_dot*(_tmp39 + _tmp40);
+    double blk_Mr[4] = {0.0};
+    blk_Mr[0] = _tmp46;
+    blk_Mr[1] = _tmp47;
+    blk_Mr[2] = _tmp47;
+    blk_Mr[3] = _tmp46;
+    double blk_Vr[2] = {0.0};
+    blk_Vr[0] = (1.0/4.0)*_tmp44*_tmp48*d*m_c*theta_l_dot*theta_r_dot - _tmp49*(theta_l_dot*theta_l_dot);
+    blk_Vr[1] = _tmp49*theta_l_dot*theta_r_dot - _tmp49*(theta_r_dot*theta_r_dot);
+    double blk_e[2];
+    blk_e[0] = v[0 * _ld] - blk_drift[0];
+    blk_e[1] = v[1 * _ld] - blk_drift[1];
+    double blk_uu[2];
+    /* uu = Phi^-1 e (adjugate over determinant) */
+    {
+        const double _a0_0 = blk_Phi[0];
+        const double _a0_1 = blk_Phi[1];
+        const double _a1_0 = blk_Phi[2];
+        const double _a1_1 = blk_Phi[3];
+        const double _b0_0 = blk_e[0];
+        const double _b1_0 = blk_e[1];
+        const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
+        const double _inv = 1.0/_det;
+        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        /* every binding counts as used, whichever entries the closed form needs */
+        (void)_a0_0; (void)_a0_1; (void)_b0_0;
+        (void)_a1_0; (void)_a1_1; (void)_b1_0;
+    }
+    double blk_Mu[2];
+    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
+    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
+    double blk_out[2];
+    blk_out[0] = blk_Mu[0] + blk_Vr[0];
+    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    /* Total ops: 216 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_circle_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_linearizing_torque(q, eta, v, c, p, out, 1);
+}
+
+void wmr_circle_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    eval_circle_linearizing_torque(in + 0, in + 4, in + 6, in + 8, in + 11, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_circle_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_v[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_v[j * NHGEN_LANES + (ptrdiff_t)l] = v[i * v_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_circle_linearizing_torque(b_q + l, b_eta + l, b_v + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_linearizing_torque_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"v", 2, "v1,v2", "commanded highest output derivatives y^(r)"},
+    {"c", 3, "xf,yf,R", "constants of the circle outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_linearizing_torque_meta_ = {
+    "circle_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)", 5, circle_linearizing_torque_args_,
+    1, {2, 1}, 2, 216,
+};
+
+const nhgen_kernel_meta *wmr_circle_linearizing_torque_meta(void)
+{
+    return &circle_linearizing_torque_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_output: distance to a straight line and forward speed: outputs and derivatives below r
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_output(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double C = c[2 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (13) */
+    const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = L*_tmp1;
+    const double _tmp3 = nhgen_sin(phi);
+    const double _tmp4 = L*_tmp3;
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = A*_tmp1;
+    const double _tmp7 = B*_tmp3;
+    const double _tmp8 = (1.0/b);
+    const double _tmp9 = _tmp8*theta_l_dot;
+    const double _tmp10 = A*_tmp4;
+    const double _tmp11 = _tmp8*theta_r_dot;
+    const double _tmp12 = B*_tmp2;
+    /* Outputs */
+    double blk_out[3] = {0.0};
+    blk_out[0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C);
+    blk_out[1] = _tmp5*(theta_l_dot + theta_r_dot);
+    blk_out[2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot);
+    /* Total ops: 44 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+}
+
+void wmr_line_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_output(q, eta, c, p, out, 1);
+}
+
+void wmr_line_output_packed(const double *restrict in, double *restrict out)
+{
+    eval_line_output(in + 0, in + 4, in + 6, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_line_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[3 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_line_output(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 3; ++j)
+                out[(i0 + l) * 3 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_output_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "A,B,C", "constants of the line outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_output_meta_ = {
+    "line_output", "distance to a straight line and forward speed: outputs and derivatives below r", 4, line_output_args_,
+    1, {3, 1}, 3, 44,
+};
+
+const nhgen_kernel_meta *wmr_line_output_meta(void)
+{
+    return &line_output_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_decoupling: decoupling matrix Phi (line)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (8) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = L/b;
+    const double _tmp2 = B*_tmp0*_tmp1;
+    const double _tmp3 = nhgen_sin(phi);
+    const double _tmp4 = A*_tmp1*_tmp3;
+    const double _tmp5 = A*_tmp0 + B*_tmp3;
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = _tmp6/sqrt((A*A) + (B*B));
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = _tmp7*(_tmp2 - _tmp4 + _tmp5);
+    blk_out[1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5);
+    blk_out[2] = _tmp6;
+    blk_out[3] = _tmp6;
+    /* Total ops: 23 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+void wmr_line_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_decoupling(q, eta, c, p, out, 1);
+}
+
+void wmr_line_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    eval_line_decoupling(in + 0, in + 4, in + 6, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_line_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_line_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_decoupling_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "A,B,C", "constants of the line outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_decoupling_meta_ = {
+    "line_decoupling", "decoupling matrix Phi (line)", 4, line_decoupling_args_,
+    2, {2, 2}, 4, 23,
+};
+
+const nhgen_kernel_meta *wmr_line_decoupling_meta(void)
+{
+    return &line_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_drift: drift of y^(r) = drift + Phi u (line)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_drift(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (13) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = (r*r);
+    const double _tmp2 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = B*_tmp3;
+    const double _tmp5 = nhgen_sin(phi);
+    const double _tmp6 = A*_tmp5;
+    const double _tmp7 = L*_tmp0;
+    const double _tmp8 = _tmp7*theta_l_dot;
+    const double _tmp9 = A*_tmp3;
+    const double _tmp10 = B*_tmp5;
+    const double _tmp11 = _tmp7*theta_r_dot;
+    const double _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9;
+    /* Outputs */
+    double blk_out[2] = {0.0};
+    blk_out[0] = -1.0/4.0*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1.0/4.0)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot;
+    /* Total ops: 43 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_line_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_drift(q, eta, c, p, out, 1);
+}
+
+void wmr_line_drift_packed(const double *restrict in, double *restrict out)
+{
+    eval_line_drift(in + 0, in + 4, in + 6, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_line_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_line_drift(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_drift_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "A,B,C", "constants of the line outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_drift_meta_ = {
+    "line_drift", "drift of y^(r) = drift + Phi u (line)", 4, line_drift_args_,
+    1, {2, 1}, 2, 43,
+};
+
+const nhgen_kernel_meta *wmr_line_drift_meta(void)
+{
+    return &line_drift_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_det_decoupling: det Phi (line)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_det_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[1] = {0.0};
+    blk_out[0] = -1.0/2.0*L*(r*r)*(A*nhgen_sin(phi) - B*nhgen_cos(phi))/(b*sqrt((A*A) + (B*B)));
+    /* Total ops: 17 */
+    _out[0 * _ld] = blk_out[0];
+}
+
+void wmr_line_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_det_decoupling(q, eta, c, p, out, 1);
+}
+
+void wmr_line_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    eval_line_det_decoupling(in + 0, in + 4, in + 6, in + 9, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_line_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[1 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_line_det_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 1; ++j)
+                out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_det_decoupling_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "A,B,C", "constants of the line outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_det_decoupling_meta_ = {
+    "line_det_decoupling", "det Phi (line)", 4, line_det_decoupling_args_,
+    0, {1, 1}, 1, 17,
+};
+
+const nhgen_kernel_meta *wmr_line_det_decoupling_meta(void)
+{
+    return &line_det_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double m_c = p[0 * _ld];
+    const double m_w = p[1 * _ld];
+    const double I_c = p[2 * _ld];
+    const double I_w = p[3 * _ld];
+    const double I_m = p[4 * _ld];
+    const double d = p[5 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (26) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = B*_tmp0;
+    const double _tmp2 = (1.0/b);
+    const double _tmp3 = L*_tmp2;
+    const double _tmp4 = _tmp1*_tmp3;
+    const double _tmp5 = nhgen_sin(phi);
+    const double _tmp6 = A*_tmp5;
+    const double _tmp7 = _tmp3*_tmp6;
+    const double _tmp8 = A*_tmp0;
+    const double _tmp9 = B*_tmp5;
+    const double _tmp10 = _tmp8 + _tmp9;
+    const double _tmp11 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp12 = (1.0/2.0)*r;
+    const double _tmp13 = _tmp11*_tmp12;
+    const double _tmp14 = _tmp3*theta_l_dot;
+    const double _tmp15 = _tmp3*theta_r_dot;
+    const double _tmp16 = _tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp14*_tmp8 + _tmp14*_tmp9 - _tmp15*_tmp8 - _tmp15*_tmp9 - _tmp6*theta_l_dot - _tmp6*theta_r_dot;
+    const double _tmp17 = (r*r);
+    const double _tmp18 = (1.0/4.0)*_tmp17;
+    const double _tmp19 = _tmp18*m_c;
+    const double _tmp20 = (1.0/(b*b));
+    const double _tmp21 = I_c*_tmp18*_tmp20 + (1.0/2.0)*I_m*_tmp17*_tmp20 + _tmp19*_tmp20*(d*d);
+    const double _tmp22 = I_w + _tmp17*m_w + _tmp19 + _tmp21;
+    const double _tmp23 = (1.0/4.0)*_tmp17*m_c - _tmp21;
+    const double _tmp24 = (r*r*r);
+    const double _tmp25 = (1.0/4.0)*_tmp20*_tmp24*d*m_c;
+    /* Outputs */
+    double blk_Phi[4] = {0.0};
+    blk_Phi[0] = _tmp13*(_tmp10 + _tmp4 - _tmp7);
+    blk_Phi[1] = _tmp13*(_tmp10 - _tmp4 + _tmp7);
+    blk_Phi[2] = _tmp12;
+    blk_Phi[3] = _tmp12;
+    double blk_drift[2] = {0.0};
+    blk_drift[0] = (1.0/4.0)*_tmp11*_tmp16*_tmp17*_tmp2*theta_r_dot - _tmp11*_tmp16*_tmp18*_tmp2*theta_l_dot;
+    double blk_Mr[4] = {0.0};
+    blk_Mr[0] = _tmp22;
+    blk_Mr[1] = _tmp23;
+    blk_Mr[2] = _tmp23;
+    blk_Mr[3] = _tmp22;
+    double blk_Vr[2] = {0.0};
+    blk_Vr[0] = (1.0/4.0)*_tmp20*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*(theta_l_dot*theta_l_dot);
+    blk_Vr[1] = _tmp25*theta_l_dot*theta_r_dot - _tmp25*(theta_r_dot*theta_r_dot);
+    double blk_e[2];
+    blk_e[0] = v[0 * _ld] - blk_drift[0];
+    blk_e[1] = v[1 * _ld] - blk_drift[1];
+    double blk_uu[2];
+    /* uu = Phi^-1 e (adjugate over determinant) */
+    {
+        const double _a0_0 = blk_Phi[0];
+        const double _a0_1 = blk_Phi[1];
+        const double _a1_0 = blk_Phi[2];
+        const double _a1_1 = blk_Phi[3];
+        const double _b0_0 = blk_e[0];
+        const double _b1_0 = blk_e[1];
+        const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
+        const double _inv = 1.0/_det;
+        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        /* every binding counts as used, whichever entries the closed form needs */
+        (void)_a0_0; (void)_a0_1; (void)_b0_0;
+        (void)_a1_0; (void)_a1_1; (void)_b1_0;
+    }
+    double blk_Mu[2];
+    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
+    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
+    double blk_out[2];
+    blk_out[0] = blk_Mu[0] + blk_Vr[0];
+    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    /* Total ops: 93 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_line_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_linearizing_torque(q, eta, v, c, p, out, 1);
+}
+
+void wmr_line_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    eval_line_linearizing_torque(in + 0, in + 4, in + 6, in + 8, in + 11, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_line_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_v[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_v[j * NHGEN_LANES + (ptrdiff_t)l] = v[i * v_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_line_linearizing_torque(b_q + l, b_eta + l, b_v + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_linearizing_torque_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"v", 2, "v1,v2", "commanded highest output derivatives y^(r)"},
+    {"c", 3, "A,B,C", "constants of the line outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_linearizing_torque_meta_ = {
+    "line_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line)", 5, line_linearizing_torque_args_,
+    1, {2, 1}, 2, 93,
+};
+
+const nhgen_kernel_meta *wmr_line_linearizing_torque_meta(void)
+{
+    return &line_linearizing_torque_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * circle_modified_output: distance to a circle and modified speed: outputs and derivatives below r
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_modified_output(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double R = c[2 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (18) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = nhgen_cos(phi);
+    const double _tmp3 = L*_tmp2;
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = 2*xf;
+    const double _tmp6 = 2*yf;
+    const double _tmp7 = _tmp2*x0;
+    const double _tmp8 = _tmp0*y0;
+    const double _tmp9 = _tmp2*xf;
+    const double _tmp10 = _tmp0*yf;
+    const double _tmp11 = (1.0/b);
+    const double _tmp12 = _tmp11*theta_l_dot;
+    const double _tmp13 = _tmp1*_tmp12;
+    const double _tmp14 = _tmp12*_tmp3;
+    const double _tmp15 = _tmp11*theta_r_dot;
+    const double _tmp16 = _tmp1*_tmp15;
+    const double _tmp17 = _tmp15*_tmp3;
+    /* Outputs */
+    double blk_out[3] = {0.0};
+    blk_out[0] = -R + sqrt(((_tmp1 + y0 - yf)*(_tmp1 + y0 - yf)) + ((_tmp3 + x0 - xf)*(_tmp3 + x0 - xf)));
+    blk_out[1] = _tmp4*a1*(theta_l_dot + theta_r_dot) + _tmp4*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
+    blk_out[2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/sqrt((L*L) - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf));
+    /* Total ops: 99 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+}
+
+void wmr_circle_modified_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_modified_output(q, eta, c, p, out, 1);
+}
+
+void wmr_circle_modified_output_packed(const double *restrict in, double *restrict out)
+{
+    eval_circle_modified_output(in + 0, in + 4, in + 6, in + 11, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_circle_modified_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[3 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_circle_modified_output(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 3; ++j)
+                out[(i0 + l) * 3 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_modified_output_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "xf,yf,R,a1,a2", "constants of the circle_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_modified_output_meta_ = {
+    "circle_modified_output", "distance to a circle and modified speed: outputs and derivatives below r", 4, circle_modified_output_args_,
+    1, {3, 1}, 3, 99,
+};
+
+const nhgen_kernel_meta *wmr_circle_modified_output_meta(void)
+{
+    return &circle_modified_output_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * circle_modified_decoupling: decoupling matrix Phi (circle_modified)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_modified_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (18) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = L/b;
+    const double _tmp2 = _tmp0*_tmp1;
+    const double _tmp3 = _tmp2*xf;
+    const double _tmp4 = nhgen_cos(phi);
+    const double _tmp5 = _tmp1*_tmp4;
+    const double _tmp6 = _tmp5*y0;
+    const double _tmp7 = _tmp2*x0;
+    const double _tmp8 = _tmp5*yf;
+    const double _tmp9 = _tmp4*x0;
+    const double _tmp10 = _tmp0*y0;
+    const double _tmp11 = _tmp4*xf;
+    const double _tmp12 = _tmp0*yf;
+    const double _tmp13 = L + _tmp10 - _tmp11 - _tmp12 + _tmp9;
+    const double _tmp14 = 2*L;
+    const double _tmp15 = (1.0/2.0)*r;
+    const double _tmp16 = _tmp15/sqrt((L*L) + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
+    const double _tmp17 = a1*a2;
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8);
+    blk_out[1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8);
+    blk_out[2] = _tmp15*(-_tmp17 + a1 + a2);
+    blk_out[3] = _tmp15*(_tmp17 + a1 - a2);
+    /* Total ops: 62 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+void wmr_circle_modified_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_modified_decoupling(q, eta, c, p, out, 1);
+}
+
+void wmr_circle_modified_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    eval_circle_modified_decoupling(in + 0, in + 4, in + 6, in + 11, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_circle_modified_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_circle_modified_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_modified_decoupling_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "xf,yf,R,a1,a2", "constants of the circle_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_modified_decoupling_meta_ = {
+    "circle_modified_decoupling", "decoupling matrix Phi (circle_modified)", 4, circle_modified_decoupling_args_,
+    2, {2, 2}, 4, 62,
+};
+
+const nhgen_kernel_meta *wmr_circle_modified_decoupling_meta(void)
+{
+    return &circle_modified_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * circle_modified_drift: drift of y^(r) = drift + Phi u (circle_modified)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_modified_drift(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (31) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = nhgen_sin(phi);
+    const double _tmp2 = _tmp1*theta_l_dot;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = _tmp3*theta_l_dot;
+    const double _tmp5 = _tmp4*y0;
+    const double _tmp6 = _tmp1*theta_r_dot;
+    const double _tmp7 = _tmp3*theta_r_dot;
+    const double _tmp8 = _tmp7*y0;
+    const double _tmp9 = _tmp4*yf;
+    const double _tmp10 = _tmp7*yf;
+    const double _tmp11 = _tmp4*x0;
+    const double _tmp12 = L*_tmp0;
+    const double _tmp13 = L*theta_l_dot;
+    const double _tmp14 = _tmp0*_tmp1;
+    const double _tmp15 = _tmp13*_tmp14;
+    const double _tmp16 = _tmp7*xf;
+    const double _tmp17 = L*theta_r_dot;
+    const double _tmp18 = _tmp14*_tmp17;
+    const double _tmp19 = _tmp4*xf;
+    const double _tmp20 = _tmp7*x0;
+    const double _tmp21 = 2*xf;
+    const double _tmp22 = 2*yf;
+    const double _tmp23 = L*_tmp3;
+    const double _tmp24 = L*_tmp1;
+    const double _tmp25 = (L*L) - _tmp21*_tmp23 - _tmp21*x0 - _tmp22*_tmp24 - _tmp22*y0 + 2*_tmp23*x0 + 2*_tmp24*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    const double _tmp26 = (1.0/2.0)*r;
+    const double _tmp27 = _tmp26/sqrt(_tmp25);
+    const double _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/pow(_tmp25, 3.0/2.0);
+    const double _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf));
+    const double _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf));
+    /* Outputs */
+    double blk_out[2] = {0.0};
+    blk_out[0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30);
+    /* Total ops: 152 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_circle_modified_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_modified_drift(q, eta, c, p, out, 1);
+}
+
+void wmr_circle_modified_drift_packed(const double *restrict in, double *restrict out)
+{
+    eval_circle_modified_drift(in + 0, in + 4, in + 6, in + 11, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_circle_modified_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_circle_modified_drift(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_modified_drift_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "xf,yf,R,a1,a2", "constants of the circle_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_modified_drift_meta_ = {
+    "circle_modified_drift", "drift of y^(r) = drift + Phi u (circle_modified)", 4, circle_modified_drift_args_,
+    1, {2, 1}, 2, 152,
+};
+
+const nhgen_kernel_meta *wmr_circle_modified_drift_meta(void)
+{
+    return &circle_modified_drift_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * circle_modified_det_decoupling: det Phi (circle_modified)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_modified_det_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (16) */
+    const double _tmp0 = 2*xf;
+    const double _tmp1 = 2*yf;
+    const double _tmp2 = nhgen_cos(phi);
+    const double _tmp3 = L*_tmp2;
+    const double _tmp4 = nhgen_sin(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = a2*b;
+    const double _tmp7 = L*_tmp6;
+    const double _tmp8 = _tmp5*a1;
+    const double _tmp9 = _tmp3*a1;
+    const double _tmp10 = _tmp2*_tmp6;
+    const double _tmp11 = _tmp10*xf;
+    const double _tmp12 = _tmp4*_tmp6;
+    const double _tmp13 = _tmp12*yf;
+    const double _tmp14 = _tmp10*x0;
+    const double _tmp15 = _tmp12*y0;
+    /* Outputs */
+    double blk_out[1] = {0.0};
+    blk_out[0] = (1.0/2.0)*(r*r)*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*sqrt((L*L) - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf)));
+    /* Total ops: 68 */
+    _out[0 * _ld] = blk_out[0];
+}
+
+void wmr_circle_modified_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_modified_det_decoupling(q, eta, c, p, out, 1);
+}
+
+void wmr_circle_modified_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    eval_circle_modified_det_decoupling(in + 0, in + 4, in + 6, in + 11, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_circle_modified_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[1 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_circle_modified_det_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 1; ++j)
+                out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_modified_det_decoupling_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "xf,yf,R,a1,a2", "constants of the circle_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_modified_det_decoupling_meta_ = {
+    "circle_modified_det_decoupling", "det Phi (circle_modified)", 4, circle_modified_det_decoupling_args_,
+    0, {1, 1}, 1, 68,
+};
+
+const nhgen_kernel_meta *wmr_circle_modified_det_decoupling_meta(void)
+{
+    return &circle_modified_det_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * circle_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double m_c = p[0 * _ld];
+    const double m_w = p[1 * _ld];
+    const double I_c = p[2 * _ld];
+    const double I_w = p[3 * _ld];
+    const double I_m = p[4 * _ld];
+    const double d = p[5 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (51) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = nhgen_sin(phi);
+    const double _tmp2 = L*_tmp1;
+    const double _tmp3 = _tmp2*xf;
+    const double _tmp4 = _tmp0*_tmp3;
+    const double _tmp5 = nhgen_cos(phi);
+    const double _tmp6 = L*_tmp5;
+    const double _tmp7 = _tmp6*y0;
+    const double _tmp8 = _tmp0*_tmp7;
+    const double _tmp9 = _tmp2*x0;
+    const double _tmp10 = _tmp0*_tmp9;
+    const double _tmp11 = _tmp6*yf;
+    const double _tmp12 = _tmp0*_tmp11;
+    const double _tmp13 = _tmp5*x0;
+    const double _tmp14 = _tmp1*y0;
+    const double _tmp15 = _tmp5*xf;
+    const double _tmp16 = _tmp1*yf;
+    const double _tmp17 = L + _tmp13 + _tmp14 - _tmp15 - _tmp16;
+    const double _tmp18 = 2*L;
+    const double _tmp19 = (L*L) + _tmp13*_tmp18 + _tmp14*_tmp18 - _tmp15*_tmp18 - _tmp16*_tmp18 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp20 = (1.0/2.0)*r;
+    const double _tmp21 = _tmp20/sqrt(_tmp19);
+    const double _tmp22 = a1*a2;
+    const double _tmp23 = _tmp1*theta_l_dot;
+    const double _tmp24 = _tmp5*theta_l_dot;
+    const double _tmp25 = _tmp24*y0;
+    const double _tmp26 = _tmp1*theta_r_dot;
+    const double _tmp27 = _tmp5*theta_r_dot;
+    const double _tmp28 = _tmp27*y0;
+    const double _tmp29 = _tmp24*yf;
+    const double _tmp30 = _tmp27*yf;
+    const double _tmp31 = L*theta_l_dot;
+    const double _tmp32 = _tmp0*_tmp31;
+    const double _tmp33 = L*theta_r_dot;
+    const double _tmp34 = _tmp0*_tmp33;
+    const double _tmp35 = _tmp0*_tmp1;
+    const double _tmp36 = _tmp31*_tmp35;
+    const double _tmp37 = L*_tmp0;
+    const double _tmp38 = _tmp33*_tmp35;
+    const double _tmp39 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp25*_tmp37 + _tmp28*_tmp37 + _tmp29*_tmp37 - _tmp30*_tmp37 + _tmp31 + _tmp33 + _tmp36*x0 - _tmp36*xf - _tmp38*x0 + _tmp38*xf)/pow(_tmp19, 3.0/2.0);
+    const double _tmp40 = _tmp0*_tmp20*(_tmp21*(_tmp13*_tmp32 - _tmp13*_tmp34 + _tmp14*_tmp32 - _tmp14*_tmp34 - _tmp15*_tmp32 + _tmp15*_tmp34 - _tmp16*_tmp32 + _tmp16*_tmp34 - _tmp23*x0 + _tmp23*xf + _tmp25 - _tmp26*x0 + _tmp26*xf + _tmp28 - _tmp29 - _tmp30) + _tmp39*(_tmp11 - _tmp3 - _tmp7 + _tmp9));
+    const double _tmp41 = _tmp1*_tmp20*(_tmp21*(_tmp23 - _tmp24*_tmp37 + _tmp26 + _tmp27*_tmp37) + _tmp39*(-_tmp2 - y0 + yf)) + _tmp20*_tmp5*(_tmp21*(_tmp24 + _tmp27 + _tmp36 - _tmp38) + _tmp39*(-_tmp6 - x0 + xf));
+    const double _tmp42 = (r*r);
+    const double _tmp43 = (1.0/4.0)*_tmp42;
+    const double _tmp44 = _tmp43*m_c;
+    const double _tmp45 = (1.0/(b*b));
+    const double _tmp46 = I_c*_tmp43*_tmp45 + (1.0/2.0)*I_m*_tmp42*_tmp45 + _tmp44*_tmp45*(d*d);
+    const double _tmp47 = I_w + _tmp42*m_w + _tmp44 + _tmp46;
+    const double _tmp48 = (1.0/4.0)*_tmp42*m_c - _tmp46;
+    const double _tmp49 = (r*r*r);
+    const double _tmp50 = (1.0/4.0)*_tmp45*_tmp49*d*m_c;
+    /* Outputs */
+    double blk_Phi[4] = {0.0};
+    blk_Phi[0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8);
+    blk_Phi[1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8);
+    blk_Phi[2] = _tmp20*(-_tmp22 + a1 + a2);
+    blk_Phi[3] = _tmp20*(_tmp22 + a1 - a2);
+    double blk_drift[2] = {0.0};
+    blk_drift[0] = theta_l_dot*(-_tmp40 + _tmp41) + theta_r_dot*(_tmp40 + _tmp41);
+    double blk_Mr[4] = {0.0};
+    blk_Mr[0] = _tmp47;
+    blk_Mr[1] = _tmp48;
+    blk_Mr[2] = _tmp48;
+    blk_Mr[3] = _tmp47;
+    double blk_Vr[2] = {0.0};
+    blk_Vr[0] = (1.0/4.0)*_tmp45*_tmp49*d*m_c*theta_l_dot*theta_r_dot - _tmp50*(theta_l_dot*theta_l_dot);
+    blk_Vr[1] = _tmp50*theta_l_dot*theta_r_dot - _tmp50*(theta_r_dot*theta_r_dot);
+    double blk_e[2];
+    blk_e[0] = v[0 * _ld] - blk_drift[0];
+    blk_e[1] = v[1 * _ld] - blk_drift[1];
+    double blk_uu[2];
+    /* uu = Phi^-1 e (adjugate over determinant) */
+    {
+        const double _a0_0 = blk_Phi[0];
+        const double _a0_1 = blk_Phi[1];
+        const double _a1_0 = blk_Phi[2];
+        const double _a1_1 = blk_Phi[3];
+        const double _b0_0 = blk_e[0];
+        const double _b1_0 = blk_e[1];
+        const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
+        const double _inv = 1.0/_det;
+        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        /* every binding counts as used, whichever entries the closed form needs */
+        (void)_a0_0; (void)_a0_1; (void)_b0_0;
+        (void)_a1_0; (void)_a1_1; (void)_b1_0;
+    }
+    double blk_Mu[2];
+    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
+    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
+    double blk_out[2];
+    blk_out[0] = blk_Mu[0] + blk_Vr[0];
+    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    /* Total ops: 223 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_circle_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_modified_linearizing_torque(q, eta, v, c, p, out, 1);
+}
+
+void wmr_circle_modified_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    eval_circle_modified_linearizing_torque(in + 0, in + 4, in + 6, in + 8, in + 13, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_circle_modified_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_v[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_v[j * NHGEN_LANES + (ptrdiff_t)l] = v[i * v_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_circle_modified_linearizing_torque(b_q + l, b_eta + l, b_v + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_modified_linearizing_torque_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"v", 2, "v1,v2", "commanded highest output derivatives y^(r)"},
+    {"c", 5, "xf,yf,R,a1,a2", "constants of the circle_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_modified_linearizing_torque_meta_ = {
+    "circle_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)", 5, circle_modified_linearizing_torque_args_,
+    1, {2, 1}, 2, 223,
+};
+
+const nhgen_kernel_meta *wmr_circle_modified_linearizing_torque_meta(void)
+{
+    return &circle_modified_linearizing_torque_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_modified_output: distance to a line and modified speed: outputs and derivatives below r
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_modified_output(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double C = c[2 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (13) */
+    const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = L*_tmp1;
+    const double _tmp3 = nhgen_sin(phi);
+    const double _tmp4 = L*_tmp3;
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = A*_tmp1;
+    const double _tmp7 = B*_tmp3;
+    const double _tmp8 = (1.0/b);
+    const double _tmp9 = _tmp8*theta_l_dot;
+    const double _tmp10 = A*_tmp4;
+    const double _tmp11 = _tmp8*theta_r_dot;
+    const double _tmp12 = B*_tmp2;
+    /* Outputs */
+    double blk_out[3] = {0.0};
+    blk_out[0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C);
+    blk_out[1] = _tmp5*a1*(theta_l_dot + theta_r_dot) + _tmp5*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
+    blk_out[2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot);
+    /* Total ops: 51 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+}
+
+void wmr_line_modified_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_modified_output(q, eta, c, p, out, 1);
+}
+
+void wmr_line_modified_output_packed(const double *restrict in, double *restrict out)
+{
+    eval_line_modified_output(in + 0, in + 4, in + 6, in + 11, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_line_modified_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[3 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_line_modified_output(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 3; ++j)
+                out[(i0 + l) * 3 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_modified_output_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "A,B,C,a1,a2", "constants of the line_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_modified_output_meta_ = {
+    "line_modified_output", "distance to a line and modified speed: outputs and derivatives below r", 4, line_modified_output_args_,
+    1, {3, 1}, 3, 51,
+};
+
+const nhgen_kernel_meta *wmr_line_modified_output_meta(void)
+{
+    return &line_modified_output_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_modified_decoupling: decoupling matrix Phi (line_modified)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_modified_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (9) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = L/b;
+    const double _tmp2 = B*_tmp0*_tmp1;
+    const double _tmp3 = nhgen_sin(phi);
+    const double _tmp4 = A*_tmp1*_tmp3;
+    const double _tmp5 = A*_tmp0 + B*_tmp3;
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = _tmp6/sqrt((A*A) + (B*B));
+    const double _tmp8 = a1*a2;
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = _tmp7*(_tmp2 - _tmp4 + _tmp5);
+    blk_out[1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5);
+    blk_out[2] = _tmp6*(-_tmp8 + a1 + a2);
+    blk_out[3] = _tmp6*(_tmp8 + a1 - a2);
+    /* Total ops: 30 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+void wmr_line_modified_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_modified_decoupling(q, eta, c, p, out, 1);
+}
+
+void wmr_line_modified_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    eval_line_modified_decoupling(in + 0, in + 4, in + 6, in + 11, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_line_modified_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_line_modified_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_modified_decoupling_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "A,B,C,a1,a2", "constants of the line_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_modified_decoupling_meta_ = {
+    "line_modified_decoupling", "decoupling matrix Phi (line_modified)", 4, line_modified_decoupling_args_,
+    2, {2, 2}, 4, 30,
+};
+
+const nhgen_kernel_meta *wmr_line_modified_decoupling_meta(void)
+{
+    return &line_modified_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_modified_drift: drift of y^(r) = drift + Phi u (line_modified)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_modified_drift(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (13) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = (r*r);
+    const double _tmp2 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = B*_tmp3;
+    const double _tmp5 = nhgen_sin(phi);
+    const double _tmp6 = A*_tmp5;
+    const double _tmp7 = L*_tmp0;
+    const double _tmp8 = _tmp7*theta_l_dot;
+    const double _tmp9 = A*_tmp3;
+    const double _tmp10 = B*_tmp5;
+    const double _tmp11 = _tmp7*theta_r_dot;
+    const double _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9;
+    /* Outputs */
+    double blk_out[2] = {0.0};
+    blk_out[0] = -1.0/4.0*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1.0/4.0)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot;
+    /* Total ops: 43 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_line_modified_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_modified_drift(q, eta, c, p, out, 1);
+}
+
+void wmr_line_modified_drift_packed(const double *restrict in, double *restrict out)
+{
+    eval_line_modified_drift(in + 0, in + 4, in + 6, in + 11, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_line_modified_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_line_modified_drift(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_modified_drift_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "A,B,C,a1,a2", "constants of the line_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_modified_drift_meta_ = {
+    "line_modified_drift", "drift of y^(r) = drift + Phi u (line_modified)", 4, line_modified_drift_args_,
+    1, {2, 1}, 2, 43,
+};
+
+const nhgen_kernel_meta *wmr_line_modified_drift_meta(void)
+{
+    return &line_modified_drift_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_modified_det_decoupling: det Phi (line_modified)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_modified_det_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (3) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = a2*b;
+    /* Outputs */
+    double blk_out[1] = {0.0};
+    blk_out[0] = (1.0/2.0)*(r*r)*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*sqrt((A*A) + (B*B)));
+    /* Total ops: 36 */
+    _out[0 * _ld] = blk_out[0];
+}
+
+void wmr_line_modified_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_modified_det_decoupling(q, eta, c, p, out, 1);
+}
+
+void wmr_line_modified_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    eval_line_modified_det_decoupling(in + 0, in + 4, in + 6, in + 11, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_line_modified_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[1 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_line_modified_det_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 1; ++j)
+                out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_modified_det_decoupling_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "A,B,C,a1,a2", "constants of the line_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_modified_det_decoupling_meta_ = {
+    "line_modified_det_decoupling", "det Phi (line_modified)", 4, line_modified_det_decoupling_args_,
+    0, {1, 1}, 1, 36,
+};
+
+const nhgen_kernel_meta *wmr_line_modified_det_decoupling_meta(void)
+{
+    return &line_modified_det_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double m_c = p[0 * _ld];
+    const double m_w = p[1 * _ld];
+    const double I_c = p[2 * _ld];
+    const double I_w = p[3 * _ld];
+    const double I_m = p[4 * _ld];
+    const double d = p[5 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (27) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = B*_tmp0;
+    const double _tmp2 = (1.0/b);
+    const double _tmp3 = L*_tmp2;
+    const double _tmp4 = _tmp1*_tmp3;
+    const double _tmp5 = nhgen_sin(phi);
+    const double _tmp6 = A*_tmp5;
+    const double _tmp7 = _tmp3*_tmp6;
+    const double _tmp8 = A*_tmp0;
+    const double _tmp9 = B*_tmp5;
+    const double _tmp10 = _tmp8 + _tmp9;
+    const double _tmp11 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp12 = (1.0/2.0)*r;
+    const double _tmp13 = _tmp11*_tmp12;
+    const double _tmp14 = a1*a2;
+    const double _tmp15 = _tmp3*theta_l_dot;
+    const double _tmp16 = _tmp3*theta_r_dot;
+    const double _tmp17 = _tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp15*_tmp8 + _tmp15*_tmp9 - _tmp16*_tmp8 - _tmp16*_tmp9 - _tmp6*theta_l_dot - _tmp6*theta_r_dot;
+    const double _tmp18 = (r*r);
+    const double _tmp19 = (1.0/4.0)*_tmp18;
+    const double _tmp20 = _tmp19*m_c;
+    const double _tmp21 = (1.0/(b*b));
+    const double _tmp22 = I_c*_tmp19*_tmp21 + (1.0/2.0)*I_m*_tmp18*_tmp21 + _tmp20*_tmp21*(d*d);
+    const double _tmp23 = I_w + _tmp18*m_w + _tmp20 + _tmp22;
+    const double _tmp24 = (1.0/4.0)*_tmp18*m_c - _tmp22;
+    const double _tmp25 = (r*r*r);
+    const double _tmp26 = (1.0/4.0)*_tmp21*_tmp25*d*m_c;
+    /* Outputs */
+    double blk_Phi[4] = {0.0};
+    blk_Phi[0] = _tmp13*(_tmp10 + _tmp4 - _tmp7);
+    blk_Phi[1] = _tmp13*(_tmp10 - _tmp4 + _tmp7);
+    blk_Phi[2] = _tmp12*(-_tmp14 + a1 + a2);
+    blk_Phi[3] = _tmp12*(_tmp14 + a1 - a2);
+    double blk_drift[2] = {0.0};
+    blk_drift[0] = (1.0/4.0)*_tmp11*_tmp17*_tmp18*_tmp2*theta_r_dot - _tmp11*_tmp17*_tmp19*_tmp2*theta_l_dot;
+    double blk_Mr[4] = {0.0};
+    blk_Mr[0] = _tmp23;
+    blk_Mr[1] = _tmp24;
+    blk_Mr[2] = _tmp24;
+    blk_Mr[3] = _tmp23;
+    double blk_Vr[2] = {0.0};
+    blk_Vr[0] = (1.0/4.0)*_tmp21*_tmp25*d*m_c*theta_l_dot*theta_r_dot - _tmp26*(theta_l_dot*theta_l_dot);
+    blk_Vr[1] = _tmp26*theta_l_dot*theta_r_dot - _tmp26*(theta_r_dot*theta_r_dot);
+    double blk_e[2];
+    blk_e[0] = v[0 * _ld] - blk_drift[0];
+    blk_e[1] = v[1 * _ld] - blk_drift[1];
+    double blk_uu[2];
+    /* uu = Phi^-1 e (adjugate over determinant) */
+    {
+        const double _a0_0 = blk_Phi[0];
+        const double _a0_1 = blk_Phi[1];
+        const double _a1_0 = blk_Phi[2];
+        const double _a1_1 = blk_Phi[3];
+        const double _b0_0 = blk_e[0];
+        const double _b1_0 = blk_e[1];
+        const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
+        const double _inv = 1.0/_det;
+        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        /* every binding counts as used, whichever entries the closed form needs */
+        (void)_a0_0; (void)_a0_1; (void)_b0_0;
+        (void)_a1_0; (void)_a1_1; (void)_b1_0;
+    }
+    double blk_Mu[2];
+    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
+    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
+    double blk_out[2];
+    blk_out[0] = blk_Mu[0] + blk_Vr[0];
+    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    /* Total ops: 100 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+void wmr_line_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_modified_linearizing_torque(q, eta, v, c, p, out, 1);
+}
+
+void wmr_line_modified_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    eval_line_modified_linearizing_torque(in + 0, in + 4, in + 6, in + 8, in + 13, out, 1);
+}
+
+NHGEN_CLONES
+void wmr_line_modified_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_v[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_v[j * NHGEN_LANES + (ptrdiff_t)l] = v[i * v_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+            eval_line_modified_linearizing_torque(b_q + l, b_eta + l, b_v + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_modified_linearizing_torque_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"v", 2, "v1,v2", "commanded highest output derivatives y^(r)"},
+    {"c", 5, "A,B,C,a1,a2", "constants of the line_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_modified_linearizing_torque_meta_ = {
+    "line_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)", 5, line_modified_linearizing_torque_args_,
+    1, {2, 1}, 2, 100,
+};
+
+const nhgen_kernel_meta *wmr_line_modified_linearizing_torque_meta(void)
+{
+    return &line_modified_linearizing_torque_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Kernel table and model metadata
+ * ------------------------------------------------------------------------------------- */
+static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
+    &mass_matrix_meta_,
+    &bias_meta_,
+    &input_matrix_meta_,
+    &constraint_matrix_meta_,
+    &constraint_residual_meta_,
+    &null_space_meta_,
+    &reduced_mass_matrix_meta_,
+    &reduced_bias_meta_,
+    &kinetic_energy_meta_,
+    &forward_dynamics_meta_,
+    &linearizing_torque_meta_,
+    &lookahead_output_meta_,
+    &lookahead_decoupling_meta_,
+    &lookahead_drift_meta_,
+    &lookahead_det_decoupling_meta_,
+    &lookahead_linearizing_torque_meta_,
+    &circle_output_meta_,
+    &circle_decoupling_meta_,
+    &circle_drift_meta_,
+    &circle_det_decoupling_meta_,
+    &circle_linearizing_torque_meta_,
+    &line_output_meta_,
+    &line_decoupling_meta_,
+    &line_drift_meta_,
+    &line_det_decoupling_meta_,
+    &line_linearizing_torque_meta_,
+    &circle_modified_output_meta_,
+    &circle_modified_decoupling_meta_,
+    &circle_modified_drift_meta_,
+    &circle_modified_det_decoupling_meta_,
+    &circle_modified_linearizing_torque_meta_,
+    &line_modified_output_meta_,
+    &line_modified_decoupling_meta_,
+    &line_modified_drift_meta_,
+    &line_modified_det_decoupling_meta_,
+    &line_modified_linearizing_torque_meta_,
+};
+
+const nhgen_kernel_meta *wmr_kernel_meta(size_t i)
+{
+    return i < WMR_N_KERNELS ? kernel_table_[i] : NULL;
+}
+
+static const double defaults_[WMR_NP] = {
+    9.6, /* m_c [kg] */
+    0.5, /* m_w [kg] */
+    0.08, /* I_c [kg m^2] */
+    0.0016, /* I_w [kg m^2] */
+    0.0008, /* I_m [kg m^2] */
+    0.05, /* d [m] */
+    0.3, /* b [m] */
+    0.08, /* r [m] */
+    0.2, /* L [m] */
+};
+
+static const nhgen_model_meta model_meta_ = {
+    "wmr", WMR_NQ, WMR_NETA, WMR_NTAU, WMR_NP, WMR_N_KERNELS,
+    "x0,y0,theta_r,theta_l",
+    "theta_r_dot,theta_l_dot",
+    "tau_r,tau_l",
+    "m_c,m_w,I_c,I_w,I_m,d,b,r,L",
+    defaults_,
+};
+
+const nhgen_model_meta *wmr_model_meta(void)
+{
+    return &model_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Fixed-step RK4 of the plant x = [q, eta], x' = forward_dynamics(q, eta, tau, p), with
+ * tau held over each step; same operation order as runtime/integrate.py:rk4_step. Works on
+ * an entry-major block of L states (L = 1 or NHGEN_LANES).
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void rk4_block(double *x, const double *tau, const double *p, const double h,
+                            const ptrdiff_t L)
+{
+    double k1[WMR_NX * NHGEN_LANES], k2[WMR_NX * NHGEN_LANES];
+    double k3[WMR_NX * NHGEN_LANES], k4[WMR_NX * NHGEN_LANES];
+    double xt[WMR_NX * NHGEN_LANES];
+    for (ptrdiff_t l = 0; l < L; ++l)
+        eval_forward_dynamics(x + l, x + WMR_NQ * L + l, tau + l, p + l, k1 + l, L);
+    for (ptrdiff_t i = 0; i < WMR_NX * L; ++i)
+        xt[i] = x[i] + (0.5 * h) * k1[i];
+    for (ptrdiff_t l = 0; l < L; ++l)
+        eval_forward_dynamics(xt + l, xt + WMR_NQ * L + l, tau + l, p + l, k2 + l, L);
+    for (ptrdiff_t i = 0; i < WMR_NX * L; ++i)
+        xt[i] = x[i] + (0.5 * h) * k2[i];
+    for (ptrdiff_t l = 0; l < L; ++l)
+        eval_forward_dynamics(xt + l, xt + WMR_NQ * L + l, tau + l, p + l, k3 + l, L);
+    for (ptrdiff_t i = 0; i < WMR_NX * L; ++i)
+        xt[i] = x[i] + h * k3[i];
+    for (ptrdiff_t l = 0; l < L; ++l)
+        eval_forward_dynamics(xt + l, xt + WMR_NQ * L + l, tau + l, p + l, k4 + l, L);
+    for (ptrdiff_t i = 0; i < WMR_NX * L; ++i)
+        x[i] = x[i] + (h / 6.0) * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
+}
+
+NHGEN_INLINE int all_finite(const double *x, const ptrdiff_t n)
+{
+    int ok = 1;
+    for (ptrdiff_t i = 0; i < n; ++i)
+        ok &= (x[i] - x[i] == 0.0);
+    return ok;
+}
+
+size_t wmr_rk4_forward_dynamics(const double *restrict q, const double *restrict eta,
+                                   const double *restrict tau, ptrdiff_t tau_step_stride,
+                                   const double *restrict p, double dt, size_t nsteps,
+                                   double *restrict out)
+{
+    double x[WMR_NX];
+    for (ptrdiff_t j = 0; j < WMR_NQ; ++j)
+        x[j] = q[j];
+    for (ptrdiff_t j = 0; j < WMR_NETA; ++j)
+        x[WMR_NQ + j] = eta[j];
+    for (size_t k = 0; k < nsteps; ++k) {
+        rk4_block(x, tau + (ptrdiff_t)k * tau_step_stride, p, dt, 1);
+        if (!all_finite(x, WMR_NX))
+            return k;
+        for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+            out[(ptrdiff_t)k * WMR_NX + j] = x[j];
+    }
+    return nsteps;
+}
+
+NHGEN_CLONES
+void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff_t x0_stride,
+                                       const double *restrict tau, ptrdiff_t tau_stride,
+                                       ptrdiff_t tau_step_stride, const double *restrict p,
+                                       ptrdiff_t p_stride, double dt, size_t nsteps,
+                                       double *restrict x_final, double *restrict traj)
+{
+    double b_x[WMR_NX * NHGEN_LANES], b_tau[WMR_NTAU * NHGEN_LANES];
+    double b_p[WMR_NP * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+                b_x[j * NHGEN_LANES + (ptrdiff_t)l] = x0[i * x0_stride + j];
+            for (ptrdiff_t j = 0; j < WMR_NP; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        for (size_t k = 0; k < nsteps; ++k) {
+            for (size_t l = 0; l < NHGEN_LANES; ++l) {
+                const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+                const double *ti = tau + i * tau_stride + (ptrdiff_t)k * tau_step_stride;
+                for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
+                    b_tau[j * NHGEN_LANES + (ptrdiff_t)l] = ti[j];
+            }
+            rk4_block(b_x, b_tau, b_p, dt, NHGEN_LANES);
+            if (traj != NULL)
+                for (size_t l = 0; l < nb; ++l)
+                    for (size_t j = 0; j < WMR_NX; ++j)
+                        traj[((i0 + l) * nsteps + k) * WMR_NX + j] = b_x[j * NHGEN_LANES + l];
+        }
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < WMR_NX; ++j)
+                x_final[(i0 + l) * WMR_NX + j] = b_x[j * NHGEN_LANES + l];
+    }
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Closed-loop tracking of the lookahead outputs over nsteps control periods of length dt.
+ * At each control instant: y = lookahead_output(q, eta, c, pc); v = -G (y - yref);
+ * tau = lookahead_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
+ * forward_dynamics(q, eta, tau, pp). Row k of rec (width WMR_LOOKAHEAD_TRACK_WIDTH) is
+ * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
+ * ------------------------------------------------------------------------------------- */
+size_t wmr_lookahead_rk4_track(const double *restrict x0, const double *restrict c,
+                              const double *restrict gain, const double *restrict yref,
+                              const double *restrict pc, const double *restrict pp, double dt,
+                              size_t substeps, size_t nsteps, double tau_max,
+                              double *restrict rec, double *restrict x_final,
+                              int *restrict status)
+{
+    enum { NY = WMR_LOOKAHEAD_NY, NK = WMR_LOOKAHEAD_NK };
+    double x[WMR_NX], y[NY], v[NK], tau[WMR_NTAU], phi[NK * NK], det = 0.0;
+    double det_prev = 0.0;
+    const double h = dt / (double)substeps;
+    (void)c;
+    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+        x[j] = x0[j];
+    int st = WMR_TRACK_OK;
+    size_t rows = nsteps;
+    for (size_t k = 0; k < nsteps; ++k) {
+        double *row = rec + (ptrdiff_t)k * WMR_LOOKAHEAD_TRACK_WIDTH;
+        eval_lookahead_output(x, x + WMR_NQ, pc, y, 1);
+        for (ptrdiff_t i = 0; i < NK; ++i) {
+            double acc = 0.0;
+            for (ptrdiff_t j = 0; j < NY; ++j)
+                acc += gain[i * NY + j] * (y[j] - yref[j]);
+            v[i] = -acc;
+        }
+        eval_lookahead_linearizing_torque(x, x + WMR_NQ, v, pc, tau, 1);
+        eval_lookahead_decoupling(x, x + WMR_NQ, pc, phi, 1);
+        eval_lookahead_det_decoupling(x, x + WMR_NQ, pc, &det, 1);
+        for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+            row[j] = x[j];
+        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
+            row[WMR_NX + j] = tau[j];
+        for (ptrdiff_t j = 0; j < NY; ++j)
+            row[WMR_NX + WMR_NTAU + j] = y[j];
+        for (ptrdiff_t j = 0; j < NK; ++j)
+            row[WMR_NX + WMR_NTAU + NY + j] = v[j];
+        row[WMR_NX + WMR_NTAU + NY + NK] = det;
+        for (ptrdiff_t j = 0; j < NK * NK; ++j)
+            row[WMR_NX + WMR_NTAU + NY + NK + 1 + j] = phi[j];
+        if (!(det - det == 0.0) || det == 0.0)
+            st = WMR_TRACK_SINGULAR;
+        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
+            st = WMR_TRACK_SIGN_CHANGE;
+        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
+            if (st == WMR_TRACK_OK && !(fabs(tau[j]) <= tau_max))
+                st = WMR_TRACK_TORQUE;
+        if (st != WMR_TRACK_OK) {
+            rows = k + 1;
+            break;
+        }
+        det_prev = det;
+        for (size_t s = 0; s < substeps; ++s)
+            rk4_block(x, tau, pp, h, 1);
+        if (!all_finite(x, WMR_NX)) {
+            st = WMR_TRACK_NONFINITE;
+            rows = k + 1;
+            break;
+        }
+    }
+    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+        x_final[j] = x[j];
+    *status = st;
+    return rows;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Closed-loop tracking of the circle outputs over nsteps control periods of length dt.
+ * At each control instant: y = circle_output(q, eta, c, pc); v = -G (y - yref);
+ * tau = circle_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
+ * forward_dynamics(q, eta, tau, pp). Row k of rec (width WMR_CIRCLE_TRACK_WIDTH) is
+ * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
+ * ------------------------------------------------------------------------------------- */
+size_t wmr_circle_rk4_track(const double *restrict x0, const double *restrict c,
+                              const double *restrict gain, const double *restrict yref,
+                              const double *restrict pc, const double *restrict pp, double dt,
+                              size_t substeps, size_t nsteps, double tau_max,
+                              double *restrict rec, double *restrict x_final,
+                              int *restrict status)
+{
+    enum { NY = WMR_CIRCLE_NY, NK = WMR_CIRCLE_NK };
+    double x[WMR_NX], y[NY], v[NK], tau[WMR_NTAU], phi[NK * NK], det = 0.0;
+    double det_prev = 0.0;
+    const double h = dt / (double)substeps;
+    (void)c;
+    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+        x[j] = x0[j];
+    int st = WMR_TRACK_OK;
+    size_t rows = nsteps;
+    for (size_t k = 0; k < nsteps; ++k) {
+        double *row = rec + (ptrdiff_t)k * WMR_CIRCLE_TRACK_WIDTH;
+        eval_circle_output(x, x + WMR_NQ, c, pc, y, 1);
+        for (ptrdiff_t i = 0; i < NK; ++i) {
+            double acc = 0.0;
+            for (ptrdiff_t j = 0; j < NY; ++j)
+                acc += gain[i * NY + j] * (y[j] - yref[j]);
+            v[i] = -acc;
+        }
+        eval_circle_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau, 1);
+        eval_circle_decoupling(x, x + WMR_NQ, c, pc, phi, 1);
+        eval_circle_det_decoupling(x, x + WMR_NQ, c, pc, &det, 1);
+        for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+            row[j] = x[j];
+        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
+            row[WMR_NX + j] = tau[j];
+        for (ptrdiff_t j = 0; j < NY; ++j)
+            row[WMR_NX + WMR_NTAU + j] = y[j];
+        for (ptrdiff_t j = 0; j < NK; ++j)
+            row[WMR_NX + WMR_NTAU + NY + j] = v[j];
+        row[WMR_NX + WMR_NTAU + NY + NK] = det;
+        for (ptrdiff_t j = 0; j < NK * NK; ++j)
+            row[WMR_NX + WMR_NTAU + NY + NK + 1 + j] = phi[j];
+        if (!(det - det == 0.0) || det == 0.0)
+            st = WMR_TRACK_SINGULAR;
+        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
+            st = WMR_TRACK_SIGN_CHANGE;
+        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
+            if (st == WMR_TRACK_OK && !(fabs(tau[j]) <= tau_max))
+                st = WMR_TRACK_TORQUE;
+        if (st != WMR_TRACK_OK) {
+            rows = k + 1;
+            break;
+        }
+        det_prev = det;
+        for (size_t s = 0; s < substeps; ++s)
+            rk4_block(x, tau, pp, h, 1);
+        if (!all_finite(x, WMR_NX)) {
+            st = WMR_TRACK_NONFINITE;
+            rows = k + 1;
+            break;
+        }
+    }
+    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+        x_final[j] = x[j];
+    *status = st;
+    return rows;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Closed-loop tracking of the line outputs over nsteps control periods of length dt.
+ * At each control instant: y = line_output(q, eta, c, pc); v = -G (y - yref);
+ * tau = line_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
+ * forward_dynamics(q, eta, tau, pp). Row k of rec (width WMR_LINE_TRACK_WIDTH) is
+ * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
+ * ------------------------------------------------------------------------------------- */
+size_t wmr_line_rk4_track(const double *restrict x0, const double *restrict c,
+                              const double *restrict gain, const double *restrict yref,
+                              const double *restrict pc, const double *restrict pp, double dt,
+                              size_t substeps, size_t nsteps, double tau_max,
+                              double *restrict rec, double *restrict x_final,
+                              int *restrict status)
+{
+    enum { NY = WMR_LINE_NY, NK = WMR_LINE_NK };
+    double x[WMR_NX], y[NY], v[NK], tau[WMR_NTAU], phi[NK * NK], det = 0.0;
+    double det_prev = 0.0;
+    const double h = dt / (double)substeps;
+    (void)c;
+    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+        x[j] = x0[j];
+    int st = WMR_TRACK_OK;
+    size_t rows = nsteps;
+    for (size_t k = 0; k < nsteps; ++k) {
+        double *row = rec + (ptrdiff_t)k * WMR_LINE_TRACK_WIDTH;
+        eval_line_output(x, x + WMR_NQ, c, pc, y, 1);
+        for (ptrdiff_t i = 0; i < NK; ++i) {
+            double acc = 0.0;
+            for (ptrdiff_t j = 0; j < NY; ++j)
+                acc += gain[i * NY + j] * (y[j] - yref[j]);
+            v[i] = -acc;
+        }
+        eval_line_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau, 1);
+        eval_line_decoupling(x, x + WMR_NQ, c, pc, phi, 1);
+        eval_line_det_decoupling(x, x + WMR_NQ, c, pc, &det, 1);
+        for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+            row[j] = x[j];
+        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
+            row[WMR_NX + j] = tau[j];
+        for (ptrdiff_t j = 0; j < NY; ++j)
+            row[WMR_NX + WMR_NTAU + j] = y[j];
+        for (ptrdiff_t j = 0; j < NK; ++j)
+            row[WMR_NX + WMR_NTAU + NY + j] = v[j];
+        row[WMR_NX + WMR_NTAU + NY + NK] = det;
+        for (ptrdiff_t j = 0; j < NK * NK; ++j)
+            row[WMR_NX + WMR_NTAU + NY + NK + 1 + j] = phi[j];
+        if (!(det - det == 0.0) || det == 0.0)
+            st = WMR_TRACK_SINGULAR;
+        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
+            st = WMR_TRACK_SIGN_CHANGE;
+        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
+            if (st == WMR_TRACK_OK && !(fabs(tau[j]) <= tau_max))
+                st = WMR_TRACK_TORQUE;
+        if (st != WMR_TRACK_OK) {
+            rows = k + 1;
+            break;
+        }
+        det_prev = det;
+        for (size_t s = 0; s < substeps; ++s)
+            rk4_block(x, tau, pp, h, 1);
+        if (!all_finite(x, WMR_NX)) {
+            st = WMR_TRACK_NONFINITE;
+            rows = k + 1;
+            break;
+        }
+    }
+    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+        x_final[j] = x[j];
+    *status = st;
+    return rows;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Closed-loop tracking of the circle_modified outputs over nsteps control periods of length dt.
+ * At each control instant: y = circle_modified_output(q, eta, c, pc); v = -G (y - yref);
+ * tau = circle_modified_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
+ * forward_dynamics(q, eta, tau, pp). Row k of rec (width WMR_CIRCLE_MODIFIED_TRACK_WIDTH) is
+ * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
+ * ------------------------------------------------------------------------------------- */
+size_t wmr_circle_modified_rk4_track(const double *restrict x0, const double *restrict c,
+                              const double *restrict gain, const double *restrict yref,
+                              const double *restrict pc, const double *restrict pp, double dt,
+                              size_t substeps, size_t nsteps, double tau_max,
+                              double *restrict rec, double *restrict x_final,
+                              int *restrict status)
+{
+    enum { NY = WMR_CIRCLE_MODIFIED_NY, NK = WMR_CIRCLE_MODIFIED_NK };
+    double x[WMR_NX], y[NY], v[NK], tau[WMR_NTAU], phi[NK * NK], det = 0.0;
+    double det_prev = 0.0;
+    const double h = dt / (double)substeps;
+    (void)c;
+    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+        x[j] = x0[j];
+    int st = WMR_TRACK_OK;
+    size_t rows = nsteps;
+    for (size_t k = 0; k < nsteps; ++k) {
+        double *row = rec + (ptrdiff_t)k * WMR_CIRCLE_MODIFIED_TRACK_WIDTH;
+        eval_circle_modified_output(x, x + WMR_NQ, c, pc, y, 1);
+        for (ptrdiff_t i = 0; i < NK; ++i) {
+            double acc = 0.0;
+            for (ptrdiff_t j = 0; j < NY; ++j)
+                acc += gain[i * NY + j] * (y[j] - yref[j]);
+            v[i] = -acc;
+        }
+        eval_circle_modified_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau, 1);
+        eval_circle_modified_decoupling(x, x + WMR_NQ, c, pc, phi, 1);
+        eval_circle_modified_det_decoupling(x, x + WMR_NQ, c, pc, &det, 1);
+        for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+            row[j] = x[j];
+        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
+            row[WMR_NX + j] = tau[j];
+        for (ptrdiff_t j = 0; j < NY; ++j)
+            row[WMR_NX + WMR_NTAU + j] = y[j];
+        for (ptrdiff_t j = 0; j < NK; ++j)
+            row[WMR_NX + WMR_NTAU + NY + j] = v[j];
+        row[WMR_NX + WMR_NTAU + NY + NK] = det;
+        for (ptrdiff_t j = 0; j < NK * NK; ++j)
+            row[WMR_NX + WMR_NTAU + NY + NK + 1 + j] = phi[j];
+        if (!(det - det == 0.0) || det == 0.0)
+            st = WMR_TRACK_SINGULAR;
+        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
+            st = WMR_TRACK_SIGN_CHANGE;
+        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
+            if (st == WMR_TRACK_OK && !(fabs(tau[j]) <= tau_max))
+                st = WMR_TRACK_TORQUE;
+        if (st != WMR_TRACK_OK) {
+            rows = k + 1;
+            break;
+        }
+        det_prev = det;
+        for (size_t s = 0; s < substeps; ++s)
+            rk4_block(x, tau, pp, h, 1);
+        if (!all_finite(x, WMR_NX)) {
+            st = WMR_TRACK_NONFINITE;
+            rows = k + 1;
+            break;
+        }
+    }
+    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+        x_final[j] = x[j];
+    *status = st;
+    return rows;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Closed-loop tracking of the line_modified outputs over nsteps control periods of length dt.
+ * At each control instant: y = line_modified_output(q, eta, c, pc); v = -G (y - yref);
+ * tau = line_modified_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
+ * forward_dynamics(q, eta, tau, pp). Row k of rec (width WMR_LINE_MODIFIED_TRACK_WIDTH) is
+ * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
+ * ------------------------------------------------------------------------------------- */
+size_t wmr_line_modified_rk4_track(const double *restrict x0, const double *restrict c,
+                              const double *restrict gain, const double *restrict yref,
+                              const double *restrict pc, const double *restrict pp, double dt,
+                              size_t substeps, size_t nsteps, double tau_max,
+                              double *restrict rec, double *restrict x_final,
+                              int *restrict status)
+{
+    enum { NY = WMR_LINE_MODIFIED_NY, NK = WMR_LINE_MODIFIED_NK };
+    double x[WMR_NX], y[NY], v[NK], tau[WMR_NTAU], phi[NK * NK], det = 0.0;
+    double det_prev = 0.0;
+    const double h = dt / (double)substeps;
+    (void)c;
+    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+        x[j] = x0[j];
+    int st = WMR_TRACK_OK;
+    size_t rows = nsteps;
+    for (size_t k = 0; k < nsteps; ++k) {
+        double *row = rec + (ptrdiff_t)k * WMR_LINE_MODIFIED_TRACK_WIDTH;
+        eval_line_modified_output(x, x + WMR_NQ, c, pc, y, 1);
+        for (ptrdiff_t i = 0; i < NK; ++i) {
+            double acc = 0.0;
+            for (ptrdiff_t j = 0; j < NY; ++j)
+                acc += gain[i * NY + j] * (y[j] - yref[j]);
+            v[i] = -acc;
+        }
+        eval_line_modified_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau, 1);
+        eval_line_modified_decoupling(x, x + WMR_NQ, c, pc, phi, 1);
+        eval_line_modified_det_decoupling(x, x + WMR_NQ, c, pc, &det, 1);
+        for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+            row[j] = x[j];
+        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
+            row[WMR_NX + j] = tau[j];
+        for (ptrdiff_t j = 0; j < NY; ++j)
+            row[WMR_NX + WMR_NTAU + j] = y[j];
+        for (ptrdiff_t j = 0; j < NK; ++j)
+            row[WMR_NX + WMR_NTAU + NY + j] = v[j];
+        row[WMR_NX + WMR_NTAU + NY + NK] = det;
+        for (ptrdiff_t j = 0; j < NK * NK; ++j)
+            row[WMR_NX + WMR_NTAU + NY + NK + 1 + j] = phi[j];
+        if (!(det - det == 0.0) || det == 0.0)
+            st = WMR_TRACK_SINGULAR;
+        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
+            st = WMR_TRACK_SIGN_CHANGE;
+        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
+            if (st == WMR_TRACK_OK && !(fabs(tau[j]) <= tau_max))
+                st = WMR_TRACK_TORQUE;
+        if (st != WMR_TRACK_OK) {
+            rows = k + 1;
+            break;
+        }
+        det_prev = det;
+        for (size_t s = 0; s < substeps; ++s)
+            rk4_block(x, tau, pp, h, 1);
+        if (!all_finite(x, WMR_NX)) {
+            st = WMR_TRACK_NONFINITE;
+            rows = k + 1;
+            break;
+        }
+    }
+    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+        x_final[j] = x[j];
+    *status = st;
+    return rows;
+}

@@ -1,0 +1,179 @@
+"""Build the generated C kernels into Python extensions with cffi (API mode).
+
+``python -m runtime.cbuild [--model NAME] [--force] [--quiet]`` compiles
+``generated/<model>/kernels.c`` into ``generated/<model>/_ckernels.<EXT_SUFFIX>`` (a build
+artefact: git-ignored, skipped by ``python -m derive --check``). It runs on ``make derive``
+and on ``pip install`` (``setup.py``), never at import time: :mod:`runtime.cbackend` only
+loads what was built and falls back to the NumPy kernels when there is nothing (or only a
+stale build) to load.
+
+A build is up to date when the extension's embedded ``nhgen_source_hash()`` equals the
+sha256 of the current ``kernels.c`` and ``kernels.h``; only then is it skipped.
+
+Flags are portable (no ``-march=native``): ``-O3 -std=c99 -fno-math-errno
+-fno-trapping-math -ffp-contract=off``; the batched entry points carry their own
+AVX-512/AVX2/baseline clones (GNU ``target_clones``) where the platform has ifunc.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import importlib.machinery
+import io
+import os
+import re
+import shutil
+import sys
+import sysconfig
+import tempfile
+from contextlib import redirect_stderr, redirect_stdout
+from pathlib import Path
+
+__all__ = ["CFLAGS", "artefact", "build", "build_all", "built_hash", "cdef", "source_hash"]
+
+ROOT = Path(__file__).resolve().parent.parent
+GENERATED = ROOT / "generated"
+MODULE = "_ckernels"
+#: Compiler flags of the shipped build (GCC/Clang syntax; MSVC gets /O2).
+CFLAGS = ["-O3", "-std=c99", "-fno-math-errno", "-fno-trapping-math", "-ffp-contract=off", "-g0"]
+_MARK = re.compile(rb"nhgen-source-sha256:([0-9a-f]{64})")
+_CDEF = re.compile(r"/\* nhgen-cdef-begin.*?\*/(.*?)/\* nhgen-cdef-end \*/", re.S)
+
+
+def artefact(model_dir: Path) -> Path:
+    """Path of the built extension of a model folder (whether or not it exists)."""
+    suffix = sysconfig.get_config_var("EXT_SUFFIX") or importlib.machinery.EXTENSION_SUFFIXES[0]
+    return Path(model_dir) / f"{MODULE}{suffix}"
+
+
+def source_hash(model_dir: Path) -> str:
+    """sha256 of ``kernels.c`` followed by ``kernels.h`` (what a build must match)."""
+    h = hashlib.sha256()
+    for name in ("kernels.c", "kernels.h"):
+        h.update((Path(model_dir) / name).read_bytes())
+    return h.hexdigest()
+
+
+def cdef(header: str) -> str:
+    """The cffi declarations: the text between the cdef markers of ``kernels.h``."""
+    m = _CDEF.search(header)
+    if m is None:
+        raise ValueError("kernels.h has no nhgen-cdef-begin/end block")
+    body = m.group(1)
+    # Drop preprocessor lines (the include guard of the shared metadata types).
+    body = "\n".join(line for line in body.splitlines() if not line.lstrip().startswith("#"))
+    return body + "\nconst char *nhgen_source_hash(void);\n"
+
+
+def built_hash(model_dir: Path) -> str | None:
+    """Source hash embedded in the built extension (None if there is none).
+
+    Read from the file's bytes rather than by loading it: a process that loaded one build
+    keeps it mapped, and loading is what the runtime does, not the builder.
+    """
+    path = artefact(model_dir)
+    if not path.is_file():
+        return None
+    m = _MARK.search(path.read_bytes())
+    return m.group(1).decode() if m else None
+
+
+def _compile_args() -> list[str]:
+    return ["/O2"] if os.name == "nt" else list(CFLAGS)
+
+
+def build(model_dir: Path, force: bool = False, target: Path | None = None,
+          verbose: bool = False) -> tuple[Path | None, str]:
+    """Compile one model's kernels; returns ``(path or None, what happened)``.
+
+    Parameters
+    ----------
+    model_dir : Path
+        ``generated/<model>/`` (with ``kernels.c`` and ``kernels.h``).
+    force : bool
+        Rebuild even when the existing extension matches the sources.
+    target : Path, optional
+        Where to put the extension (default: ``artefact(model_dir)``).
+    verbose : bool
+        Show the compiler's output.
+
+    Returns
+    -------
+    (Path or None, str)
+        The extension and "built" / "up to date", or None and the reason it failed (no
+        compiler, cffi missing, compile error); a failure never raises.
+    """
+    model_dir = Path(model_dir)
+    name = model_dir.name
+    dest = Path(target) if target is not None else artefact(model_dir)
+    if not (model_dir / "kernels.c").is_file():
+        return None, f"{model_dir}/kernels.c not found (run `make derive`)"
+    digest = source_hash(model_dir)
+    if not force and target is None and built_hash(model_dir) == digest:
+        return dest, "up to date"
+    try:
+        import cffi
+    except ImportError:
+        return None, "cffi is not installed"
+    ffi = cffi.FFI()
+    ffi.cdef(cdef((model_dir / "kernels.h").read_text()))
+    ffi.set_source(
+        f"generated.{name}.{MODULE}",
+        f'#include "kernels.h"\n'
+        f'static const char nhgen_mark[] = "nhgen-source-sha256:{digest}";\n'
+        f"const char *nhgen_source_hash(void) {{ return nhgen_mark + 20; }}\n",
+        sources=[str(model_dir / "kernels.c")],
+        include_dirs=[str(model_dir)],
+        extra_compile_args=_compile_args(),
+    )
+    out = io.StringIO()
+    with tempfile.TemporaryDirectory(prefix=f"nhgen-cbuild-{name}-") as tmp:
+        try:
+            if verbose:
+                built = ffi.compile(tmpdir=tmp, verbose=True)
+            else:
+                with redirect_stdout(out), redirect_stderr(out):
+                    built = ffi.compile(tmpdir=tmp, verbose=False)
+        except Exception as exc:  # noqa: BLE001 - report, do not fail the install
+            detail = " ".join(str(exc).split())[:300]
+            return None, f"C build failed ({type(exc).__name__}: {detail})"
+        dest.parent.mkdir(parents=True, exist_ok=True)
+        part = dest.with_name(f".{dest.name}.{os.getpid()}.tmp")
+        shutil.copyfile(built, part)
+        os.replace(part, dest)  # atomic: a running process keeps the old inode
+    return dest, "built"
+
+
+def model_dirs(root: Path = GENERATED, names: list[str] | None = None) -> list[Path]:
+    """Folders of ``root`` holding a ``kernels.c`` (all, or those in ``names``)."""
+    dirs = sorted(p.parent for p in Path(root).glob("*/kernels.c"))
+    return [d for d in dirs if names is None or d.name in names]
+
+
+def build_all(root: Path = GENERATED, names: list[str] | None = None, force: bool = False,
+              target_root: Path | None = None, log=print) -> dict[str, Path | None]:
+    """Build every model under ``root``; a failure is logged, never raised."""
+    built: dict[str, Path | None] = {}
+    for d in model_dirs(root, names):
+        target = None if target_root is None else artefact(Path(target_root) / d.name)
+        path, what = build(d, force=force, target=target)
+        built[d.name] = path
+        log(f"{d.name}: C kernels {what}" + ("" if path else "; the NumPy kernels will be used"))
+    return built
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m runtime.cbuild``; exit status 0 even when no compiler is found."""
+    ap = argparse.ArgumentParser(prog="python -m runtime.cbuild", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--model", action="append", help="model to build (repeatable)")
+    ap.add_argument("--force", action="store_true", help="rebuild even if up to date")
+    ap.add_argument("--strict", action="store_true", help="exit 1 if a build fails")
+    args = ap.parse_args(argv)
+    built = build_all(names=args.model, force=args.force)
+    return 1 if args.strict and not all(built.values()) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,140 @@
+"""Generated NumPy kernels against a direct SymPy (mpmath) evaluation, and physics checks."""
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
+
+from derive.emit.kernels import kernel_specs
+from generated import wmr
+
+mpmath.mp.dps = 30
+finite = st.floats(-3, 3, allow_nan=False)
+
+
+class Reference:
+    """A KernelSpec evaluated with mpmath at 30 digits: blocks through ``lambdify(modules=
+    "mpmath")`` of the symbolic results, steps by mpmath linear algebra (not the template)."""
+
+    def __init__(self, spec, mdl):
+        self.spec = spec
+        self.symbols = [s for a in spec.args for s in a.symbols]
+        self.blocks = {name: sp.lambdify(self.symbols, blk.applyfunc(mdl.expand_abbreviations),
+                                         modules="mpmath", cse=True)
+                       for name, blk in spec.blocks.items()}
+
+    def __call__(self, values: dict):
+        x = [mpmath.mpf(values[s]) for s in self.symbols]
+        env = {a.name: mpmath.matrix([[values[s]] for s in a.symbols]) for a in self.spec.args}
+        env.update({name: mpmath.matrix(f(*x).tolist()) for name, f in self.blocks.items()})
+        for stp in self.spec.steps:
+            a = [env[name] for name in stp.args]
+            env[stp.out] = {
+                "solve": lambda: mpmath.inverse(a[0]) * a[1],
+                "transpose": lambda: a[0].T, "matvec": lambda: a[0] * a[1],
+                "add": lambda: a[0] + a[1], "sub": lambda: a[0] - a[1],
+                "concat": lambda: mpmath.matrix(list(a[0]) + list(a[1])),
+            }[stp.op]()
+        return np.array(env[self.spec.result].tolist(), dtype=float)
+
+
+@pytest.fixture(scope="module")
+def specs(wmr_derivation):
+    return [(spec, Reference(spec, wmr_derivation.model)) for spec in kernel_specs(wmr_derivation)]
+
+
+def draw_value(arg: str, name: str, data):
+    if arg == "p":
+        return wmr.DEFAULTS[wmr.PARAMS.index(name)] * data.draw(st.floats(0.5, 2.0))
+    if name == "R":
+        return data.draw(st.floats(0.5, 3.0))
+    if name == "a2":
+        return data.draw(st.sampled_from([-1.0, 1.0]))
+    if name == "a1":
+        return data.draw(st.floats(0.1, 1.0))
+    if name in ("A", "B"):  # a line needs (A, B) != 0
+        return data.draw(st.sampled_from([-1.0, 1.0])) * data.draw(st.floats(0.2, 3))
+    return data.draw(finite)
+
+
+def draw_values(specs, data):
+    """One value for every symbol that any kernel takes."""
+    vals = {}
+    for spec, _ in specs:
+        for a in spec.args:
+            for s in a.symbols:
+                if s not in vals:
+                    vals[s] = draw_value(a.name, s.name, data)
+    return vals
+
+
+@settings(max_examples=10)
+@given(data=st.data())
+def test_every_kernel_matches_sympy(specs, data):
+    vals = draw_values(specs, data)
+    compared = 0
+    for spec, reference in specs:
+        args = [np.array([vals[s] for s in a.symbols]) for a in spec.args]
+        try:
+            want = reference(vals)
+        except ZeroDivisionError:  # a singular Phi or M' at this draw: nothing to compare
+            continue
+        got = np.asarray(getattr(wmr, spec.name)(*args))
+        want = want.reshape(got.shape)
+        scale = max(1.0, float(np.max(np.abs(want))))
+        np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12 * scale,
+                                   err_msg=spec.name)
+        compared += 1
+    assert compared >= len(specs) - 8  # only kernels with a solve may be singular at a draw
+
+
+def random_states(n, seed=1):
+    rng = np.random.default_rng(seed)
+    return rng.uniform(-3, 3, (n, 4)), rng.uniform(-5, 5, (n, 2))
+
+
+def test_mass_matrices_symmetric_positive_definite():
+    q, _ = random_states(200)
+    for M in (wmr.mass_matrix(q, wmr.DEFAULTS), wmr.reduced_mass_matrix(q, wmr.DEFAULTS)):
+        np.testing.assert_allclose(M, np.swapaxes(M, -1, -2), atol=1e-14)
+        assert np.all(np.linalg.eigvalsh(M) > 0)
+
+
+def test_kernels_broadcast_over_batches():
+    q, eta = random_states(12)
+    batched = wmr.forward_dynamics(q.reshape(3, 4, 4), eta.reshape(3, 4, 2), np.zeros(2),
+                                   wmr.DEFAULTS)
+    single = np.array([wmr.forward_dynamics(qi, ei, np.zeros(2), wmr.DEFAULTS)
+                       for qi, ei in zip(q, eta, strict=True)])
+    np.testing.assert_allclose(batched.reshape(12, 6), single, rtol=1e-15)
+
+
+def test_free_motion_conserves_energy_and_constraints():
+    """tau = 0: ideal rolling constraints do no work, so T is constant; A q' stays 0."""
+    p = wmr.DEFAULTS
+    x0 = np.array([0.1, -0.2, 0.3, -0.5, 2.0, -1.0])
+
+    def rhs(_t, x):
+        return wmr.forward_dynamics(x[:4], x[4:], np.zeros(2), p)
+
+    sol = solve_ivp(rhs, (0, 5), x0, method="DOP853", rtol=1e-12, atol=1e-12, dense_output=True)
+    assert sol.success
+    xs = sol.sol(np.linspace(0, 5, 400)).T
+    T = wmr.kinetic_energy(xs[:, :4], xs[:, 4:], p)
+    assert np.max(np.abs(T / T[0] - 1)) < 1e-8
+    qd = np.einsum("tij,tj->ti", wmr.null_space(xs[:, :4], p), xs[:, 4:])
+    assert np.max(np.abs(wmr.constraint_residual(xs[:, :4], qd, p))) < 1e-9
+    # the robot really moved and turned (the check is not vacuous)
+    assert np.ptp(xs[:, 0]) > 0.1 and np.ptp(xs[:, 2] - xs[:, 3]) > 0.1
+
+
+def test_lookahead_singular_for_all_states_at_zero_lookahead():
+    q, eta = random_states(100)
+    p = wmr.DEFAULTS.copy()
+    p[wmr.PARAMS.index("L")] = 0.0
+    c = np.array([0.3, -0.2, 1.5])
+    assert np.all(wmr.circle_det_decoupling(q, eta, c, p) == 0)
+    assert np.all(np.abs(wmr.circle_det_decoupling(q, eta, c, wmr.DEFAULTS)) > 0)
