@@ -12,10 +12,12 @@ import argparse
 import filecmp
 import fnmatch
 import json
+import os
 import shutil
 import sys
 import tempfile
 import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from derive.derivation import derive
@@ -78,6 +80,19 @@ def compare(a: Path, b: Path) -> list[str]:
     return diffs
 
 
+def derive_all(names: list[str], out: Path, force: bool) -> int:
+    """Derive models in parallel processes (one per core); print each as it finishes."""
+    with ProcessPoolExecutor(max_workers=min(len(names), os.cpu_count() or 1)) as pool:
+        futures = {pool.submit(write_model, name, out, force): name for name in names}
+        for fut in as_completed(futures):
+            try:
+                print(f"{futures[fut]}: {fut.result()}", flush=True)
+            except ModelError as exc:
+                print(f"error: {exc}", file=sys.stderr)
+                return 2
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -91,8 +106,8 @@ def main(argv=None) -> int:
     if args.check:
         with tempfile.TemporaryDirectory() as scratch:
             fresh = Path(scratch)
-            for name in names:
-                print(f"{name}: {write_model(name, fresh, force=True)}", flush=True)
+            if derive_all(names, fresh, force=True):
+                return 2
             write_package_init(fresh)
             diffs = compare(args.out, fresh)
         if diffs:
@@ -103,12 +118,9 @@ def main(argv=None) -> int:
         return 0
     args.out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    for name in names:
-        try:
-            print(f"{name}: {write_model(name, args.out, args.force)}", flush=True)
-        except ModelError as exc:
-            print(f"error: {exc}", file=sys.stderr)
-            return 2
+    status = derive_all(names, args.out, args.force)
+    if status:
+        return status
     write_package_init(args.out)
     print(f"done in {time.perf_counter() - t0:.1f} s")
     return 0

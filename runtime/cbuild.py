@@ -170,8 +170,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--model", action="append", help="model to build (repeatable)")
     ap.add_argument("--force", action="store_true", help="rebuild even if up to date")
     ap.add_argument("--strict", action="store_true", help="exit 1 if a build fails")
+    ap.add_argument("--root", type=Path, default=GENERATED,
+                    help="folder of the model packages (default generated/)")
     args = ap.parse_args(argv)
-    built = build_all(names=args.model, force=args.force)
+    built = build_all(args.root, names=args.model, force=args.force)
     return 1 if args.strict and not all(built.values()) else 0
 
 

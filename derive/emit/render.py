@@ -26,10 +26,21 @@ TEMPLATES = Path(__file__).resolve().parent / "templates"
 COMMENT = {".py": "#", ".c": "//", ".h": "//", ".tex": "%", ".json": None}
 
 
+TEX_SPECIAL = {"\\": r"\textbackslash{}", "_": r"\_", "^": r"\^{}", "&": r"\&", "%": r"\%",
+               "#": r"\#", "{": r"\{", "}": r"\}", "$": r"\$", "~": r"\~{}"}
+
+
+def tex_text(value) -> str:
+    """Plain text made safe for LaTeX (units, meanings, conditions)."""
+    return "".join(TEX_SPECIAL.get(ch, ch) for ch in str(value))
+
+
 def environment() -> jinja2.Environment:
-    return jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES),
-                              undefined=jinja2.StrictUndefined, trim_blocks=True,
-                              lstrip_blocks=True, keep_trailing_newline=True)
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES),
+                             undefined=jinja2.StrictUndefined, trim_blocks=True,
+                             lstrip_blocks=True, keep_trailing_newline=True)
+    env.filters["tex"] = tex_text
+    return env
 
 
 def tool_versions() -> str:

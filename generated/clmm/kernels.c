@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:8a4953719d8490ae8c26ec1c90d056f8532f04f633b04d35f93f7d515124f11f
-// content:  sha256:36c6cd3827acabdf92a581f355c5e062a8b6ffbe35243c94bad1eed2c24b96c7
+// inputs:   sha256:a3e21c67b3241ee34a47dc530ce83ddaaeb5043ea0d886f19bb19ee360843fd1
+// content:  sha256:0ecb9c2b4af7b6d7d6d644f92c8ec8692ec46f2888f49e5ce4c438a075341aae
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -203,17 +203,30 @@ NHGEN_INLINE void eval_mass_matrix(const double *q, const double *p, double *_ou
     _out[24 * _ld] = blk_out[24];
 }
 
-void clmm_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
     eval_mass_matrix(q, p, out, 1);
 }
 
-void clmm_mass_matrix_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
-    eval_mass_matrix(in + 0, in + 5, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_mass_matrix(q + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_mass_matrix(q, p, out);
+}
+
+void clmm_mass_matrix_packed(const double *restrict in, double *restrict out)
+{
+    one_mass_matrix(in + 0, in + 5, out);
+}
+
 void clmm_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -229,8 +242,7 @@ void clmm_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stri
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_mass_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_mass_matrix(b_q, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 25; ++j)
                 out[(i0 + l) * 25 + j] = b_out[j * NHGEN_LANES + l];
@@ -316,17 +328,30 @@ NHGEN_INLINE void eval_bias(const double *q, const double *qd, const double *p, 
     _out[4 * _ld] = blk_out[4];
 }
 
-void clmm_bias(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_bias(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
 {
     eval_bias(q, qd, p, out, 1);
 }
 
-void clmm_bias_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_bias(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
 {
-    eval_bias(in + 0, in + 5, in + 10, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_bias(q + l, qd + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_bias(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
+{
+    one_bias(q, qd, p, out);
+}
+
+void clmm_bias_packed(const double *restrict in, double *restrict out)
+{
+    one_bias(in + 0, in + 5, in + 10, out);
+}
+
 void clmm_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict qd, ptrdiff_t qd_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -345,8 +370,7 @@ void clmm_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, con
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_bias(b_q + l, b_qd + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_bias(b_q, b_qd, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 5; ++j)
                 out[(i0 + l) * 5 + j] = b_out[j * NHGEN_LANES + l];
@@ -411,17 +435,30 @@ NHGEN_INLINE void eval_input_matrix(const double *q, const double *p, double *_o
     _out[19 * _ld] = blk_out[19];
 }
 
-void clmm_input_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_input_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
     eval_input_matrix(q, p, out, 1);
 }
 
-void clmm_input_matrix_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_input_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
-    eval_input_matrix(in + 0, in + 5, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_input_matrix(q + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_input_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_input_matrix(q, p, out);
+}
+
+void clmm_input_matrix_packed(const double *restrict in, double *restrict out)
+{
+    one_input_matrix(in + 0, in + 5, out);
+}
+
 void clmm_input_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -437,8 +474,7 @@ void clmm_input_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_str
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_input_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_input_matrix(b_q, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 20; ++j)
                 out[(i0 + l) * 20 + j] = b_out[j * NHGEN_LANES + l];
@@ -482,17 +518,30 @@ NHGEN_INLINE void eval_constraint_matrix(const double *q, const double *p, doubl
     _out[4 * _ld] = blk_out[4];
 }
 
-void clmm_constraint_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_constraint_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
     eval_constraint_matrix(q, p, out, 1);
 }
 
-void clmm_constraint_matrix_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_constraint_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
-    eval_constraint_matrix(in + 0, in + 5, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_constraint_matrix(q + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_constraint_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_constraint_matrix(q, p, out);
+}
+
+void clmm_constraint_matrix_packed(const double *restrict in, double *restrict out)
+{
+    one_constraint_matrix(in + 0, in + 5, out);
+}
+
 void clmm_constraint_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -508,8 +557,7 @@ void clmm_constraint_matrix_batch(size_t n, const double *restrict q, ptrdiff_t 
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_constraint_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_constraint_matrix(b_q, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 5; ++j)
                 out[(i0 + l) * 5 + j] = b_out[j * NHGEN_LANES + l];
@@ -550,17 +598,30 @@ NHGEN_INLINE void eval_constraint_residual(const double *q, const double *qd, co
     _out[0 * _ld] = blk_out[0];
 }
 
-void clmm_constraint_residual(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_constraint_residual(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
 {
     eval_constraint_residual(q, qd, p, out, 1);
 }
 
-void clmm_constraint_residual_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_constraint_residual(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
 {
-    eval_constraint_residual(in + 0, in + 5, in + 10, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_constraint_residual(q + l, qd + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_constraint_residual(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
+{
+    one_constraint_residual(q, qd, p, out);
+}
+
+void clmm_constraint_residual_packed(const double *restrict in, double *restrict out)
+{
+    one_constraint_residual(in + 0, in + 5, in + 10, out);
+}
+
 void clmm_constraint_residual_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict qd, ptrdiff_t qd_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -579,8 +640,7 @@ void clmm_constraint_residual_batch(size_t n, const double *restrict q, ptrdiff_
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_constraint_residual(b_q + l, b_qd + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_constraint_residual(b_q, b_qd, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 1; ++j)
                 out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
@@ -646,17 +706,30 @@ NHGEN_INLINE void eval_null_space(const double *q, const double *p, double *_out
     _out[19 * _ld] = blk_out[19];
 }
 
-void clmm_null_space(const double *restrict q, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_null_space(const double *restrict q, const double *restrict p, double *restrict out)
 {
     eval_null_space(q, p, out, 1);
 }
 
-void clmm_null_space_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_null_space(const double *restrict q, const double *restrict p, double *restrict out)
 {
-    eval_null_space(in + 0, in + 5, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_null_space(q + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_null_space(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_null_space(q, p, out);
+}
+
+void clmm_null_space_packed(const double *restrict in, double *restrict out)
+{
+    one_null_space(in + 0, in + 5, out);
+}
+
 void clmm_null_space_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -672,8 +745,7 @@ void clmm_null_space_batch(size_t n, const double *restrict q, ptrdiff_t q_strid
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_null_space(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_null_space(b_q, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 20; ++j)
                 out[(i0 + l) * 20 + j] = b_out[j * NHGEN_LANES + l];
@@ -780,17 +852,30 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *q, const double *p, dou
     _out[15 * _ld] = blk_out[15];
 }
 
-void clmm_reduced_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_reduced_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
     eval_reduced_mass_matrix(q, p, out, 1);
 }
 
-void clmm_reduced_mass_matrix_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_reduced_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
-    eval_reduced_mass_matrix(in + 0, in + 5, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_reduced_mass_matrix(q + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_reduced_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_reduced_mass_matrix(q, p, out);
+}
+
+void clmm_reduced_mass_matrix_packed(const double *restrict in, double *restrict out)
+{
+    one_reduced_mass_matrix(in + 0, in + 5, out);
+}
+
 void clmm_reduced_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -806,8 +891,7 @@ void clmm_reduced_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_reduced_mass_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_reduced_mass_matrix(b_q, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 16; ++j)
                 out[(i0 + l) * 16 + j] = b_out[j * NHGEN_LANES + l];
@@ -905,17 +989,30 @@ NHGEN_INLINE void eval_reduced_bias(const double *q, const double *eta, const do
     _out[3 * _ld] = blk_out[3];
 }
 
-void clmm_reduced_bias(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_reduced_bias(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     eval_reduced_bias(q, eta, p, out, 1);
 }
 
-void clmm_reduced_bias_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_reduced_bias(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_reduced_bias(in + 0, in + 5, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_reduced_bias(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_reduced_bias(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_reduced_bias(q, eta, p, out);
+}
+
+void clmm_reduced_bias_packed(const double *restrict in, double *restrict out)
+{
+    one_reduced_bias(in + 0, in + 5, in + 9, out);
+}
+
 void clmm_reduced_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -934,8 +1031,7 @@ void clmm_reduced_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_str
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_reduced_bias(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_reduced_bias(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 4; ++j)
                 out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
@@ -1031,17 +1127,30 @@ NHGEN_INLINE void eval_kinetic_energy(const double *q, const double *eta, const 
     _out[0 * _ld] = blk_out[0];
 }
 
-void clmm_kinetic_energy(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_kinetic_energy(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     eval_kinetic_energy(q, eta, p, out, 1);
 }
 
-void clmm_kinetic_energy_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_kinetic_energy(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_kinetic_energy(in + 0, in + 5, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_kinetic_energy(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_kinetic_energy(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_kinetic_energy(q, eta, p, out);
+}
+
+void clmm_kinetic_energy_packed(const double *restrict in, double *restrict out)
+{
+    one_kinetic_energy(in + 0, in + 5, in + 9, out);
+}
+
 void clmm_kinetic_energy_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -1060,8 +1169,7 @@ void clmm_kinetic_energy_batch(size_t n, const double *restrict q, ptrdiff_t q_s
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_kinetic_energy(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_kinetic_energy(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 1; ++j)
                 out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
@@ -1291,17 +1399,30 @@ NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, cons
     _out[8 * _ld] = blk_out[8];
 }
 
-void clmm_forward_dynamics(const double *restrict q, const double *restrict eta, const double *restrict tau, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_forward_dynamics(const double *restrict q, const double *restrict eta, const double *restrict tau, const double *restrict p, double *restrict out)
 {
     eval_forward_dynamics(q, eta, tau, p, out, 1);
 }
 
-void clmm_forward_dynamics_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_forward_dynamics(const double *restrict q, const double *restrict eta, const double *restrict tau, const double *restrict p, double *restrict out)
 {
-    eval_forward_dynamics(in + 0, in + 5, in + 9, in + 13, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_forward_dynamics(q + l, eta + l, tau + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_forward_dynamics(const double *restrict q, const double *restrict eta, const double *restrict tau, const double *restrict p, double *restrict out)
+{
+    one_forward_dynamics(q, eta, tau, p, out);
+}
+
+void clmm_forward_dynamics_packed(const double *restrict in, double *restrict out)
+{
+    one_forward_dynamics(in + 0, in + 5, in + 9, in + 13, out);
+}
+
 void clmm_forward_dynamics_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict tau, ptrdiff_t tau_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -1323,8 +1444,7 @@ void clmm_forward_dynamics_batch(size_t n, const double *restrict q, ptrdiff_t q
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_forward_dynamics(b_q + l, b_eta + l, b_tau + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_forward_dynamics(b_q, b_eta, b_tau, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 9; ++j)
                 out[(i0 + l) * 9 + j] = b_out[j * NHGEN_LANES + l];
@@ -1475,17 +1595,30 @@ NHGEN_INLINE void eval_linearizing_torque(const double *q, const double *eta, co
     _out[3 * _ld] = blk_out[3];
 }
 
-void clmm_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict u, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict u, const double *restrict p, double *restrict out)
 {
     eval_linearizing_torque(q, eta, u, p, out, 1);
 }
 
-void clmm_linearizing_torque_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict u, const double *restrict p, double *restrict out)
 {
-    eval_linearizing_torque(in + 0, in + 5, in + 9, in + 13, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_linearizing_torque(q + l, eta + l, u + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict u, const double *restrict p, double *restrict out)
+{
+    one_linearizing_torque(q, eta, u, p, out);
+}
+
+void clmm_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    one_linearizing_torque(in + 0, in + 5, in + 9, in + 13, out);
+}
+
 void clmm_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict u, ptrdiff_t u_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -1507,8 +1640,7 @@ void clmm_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_linearizing_torque(b_q + l, b_eta + l, b_u + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_linearizing_torque(b_q, b_eta, b_u, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 4; ++j)
                 out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
@@ -1583,17 +1715,30 @@ NHGEN_INLINE void eval_task_output(const double *q, const double *eta, const dou
     _out[7 * _ld] = blk_out[7];
 }
 
-void clmm_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     eval_task_output(q, eta, p, out, 1);
 }
 
-void clmm_task_output_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_task_output(in + 0, in + 5, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_output(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_task_output(q, eta, p, out);
+}
+
+void clmm_task_output_packed(const double *restrict in, double *restrict out)
+{
+    one_task_output(in + 0, in + 5, in + 9, out);
+}
+
 void clmm_task_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -1612,8 +1757,7 @@ void clmm_task_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stri
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_task_output(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_task_output(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 8; ++j)
                 out[(i0 + l) * 8 + j] = b_out[j * NHGEN_LANES + l];
@@ -1692,17 +1836,30 @@ NHGEN_INLINE void eval_task_decoupling(const double *q, const double *eta, const
     _out[15 * _ld] = blk_out[15];
 }
 
-void clmm_task_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     eval_task_decoupling(q, eta, p, out, 1);
 }
 
-void clmm_task_decoupling_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_task_decoupling(in + 0, in + 5, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_decoupling(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_task_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_task_decoupling(q, eta, p, out);
+}
+
+void clmm_task_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_task_decoupling(in + 0, in + 5, in + 9, out);
+}
+
 void clmm_task_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -1721,8 +1878,7 @@ void clmm_task_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_task_decoupling(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_task_decoupling(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 16; ++j)
                 out[(i0 + l) * 16 + j] = b_out[j * NHGEN_LANES + l];
@@ -1792,17 +1948,30 @@ NHGEN_INLINE void eval_task_drift(const double *q, const double *eta, const doub
     _out[3 * _ld] = blk_out[3];
 }
 
-void clmm_task_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     eval_task_drift(q, eta, p, out, 1);
 }
 
-void clmm_task_drift_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_task_drift(in + 0, in + 5, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_drift(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_task_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_task_drift(q, eta, p, out);
+}
+
+void clmm_task_drift_packed(const double *restrict in, double *restrict out)
+{
+    one_task_drift(in + 0, in + 5, in + 9, out);
+}
+
 void clmm_task_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -1821,8 +1990,7 @@ void clmm_task_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_strid
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_task_drift(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_task_drift(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 4; ++j)
                 out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
@@ -1863,17 +2031,30 @@ NHGEN_INLINE void eval_task_det_decoupling(const double *q, const double *eta, c
     _out[0 * _ld] = blk_out[0];
 }
 
-void clmm_task_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     eval_task_det_decoupling(q, eta, p, out, 1);
 }
 
-void clmm_task_det_decoupling_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_task_det_decoupling(in + 0, in + 5, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_det_decoupling(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_task_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_task_det_decoupling(q, eta, p, out);
+}
+
+void clmm_task_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_task_det_decoupling(in + 0, in + 5, in + 9, out);
+}
+
 void clmm_task_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -1892,8 +2073,7 @@ void clmm_task_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_task_det_decoupling(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_task_det_decoupling(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 1; ++j)
                 out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
@@ -2149,17 +2329,30 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *q, const double *et
     _out[3 * _ld] = blk_out[3];
 }
 
-void clmm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out)
 {
     eval_task_linearizing_torque(q, eta, v, p, out, 1);
 }
 
-void clmm_task_linearizing_torque_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out)
 {
-    eval_task_linearizing_torque(in + 0, in + 5, in + 9, in + 13, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_linearizing_torque(q + l, eta + l, v + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void clmm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out)
+{
+    one_task_linearizing_torque(q, eta, v, p, out);
+}
+
+void clmm_task_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    one_task_linearizing_torque(in + 0, in + 5, in + 9, in + 13, out);
+}
+
 void clmm_task_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[5 * NHGEN_LANES];
@@ -2181,8 +2374,7 @@ void clmm_task_linearizing_torque_batch(size_t n, const double *restrict q, ptrd
             for (ptrdiff_t j = 0; j < 13; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_task_linearizing_torque(b_q + l, b_eta + l, b_v + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_task_linearizing_torque(b_q, b_eta, b_v, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 4; ++j)
                 out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
@@ -2265,30 +2457,44 @@ const nhgen_model_meta *clmm_model_meta(void)
 
 /* ---------------------------------------------------------------------------------------
  * Fixed-step RK4 of the plant x = [q, eta], x' = forward_dynamics(q, eta, tau, p), with
- * tau held over each step; same operation order as runtime/integrate.py:rk4_step. Works on
- * an entry-major block of L states (L = 1 or NHGEN_LANES).
+ * tau held over each step; same operation order as runtime/integrate.py:rk4_step. rk4_one
+ * advances one state, rk4_block an entry-major block of NHGEN_LANES states.
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void rk4_block(double *x, const double *tau, const double *p, const double h,
-                            const ptrdiff_t L)
+static void rk4_one(double *restrict x, const double *restrict tau,
+                    const double *restrict p, const double h)
 {
-    double k1[CLMM_NX * NHGEN_LANES], k2[CLMM_NX * NHGEN_LANES];
-    double k3[CLMM_NX * NHGEN_LANES], k4[CLMM_NX * NHGEN_LANES];
-    double xt[CLMM_NX * NHGEN_LANES];
-    for (ptrdiff_t l = 0; l < L; ++l)
-        eval_forward_dynamics(x + l, x + CLMM_NQ * L + l, tau + l, p + l, k1 + l, L);
-    for (ptrdiff_t i = 0; i < CLMM_NX * L; ++i)
+    double k1[CLMM_NX], k2[CLMM_NX], k3[CLMM_NX], k4[CLMM_NX], xt[CLMM_NX];
+    one_forward_dynamics(x, x + CLMM_NQ, tau, p, k1);
+    for (ptrdiff_t i = 0; i < CLMM_NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k1[i];
-    for (ptrdiff_t l = 0; l < L; ++l)
-        eval_forward_dynamics(xt + l, xt + CLMM_NQ * L + l, tau + l, p + l, k2 + l, L);
-    for (ptrdiff_t i = 0; i < CLMM_NX * L; ++i)
+    one_forward_dynamics(xt, xt + CLMM_NQ, tau, p, k2);
+    for (ptrdiff_t i = 0; i < CLMM_NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k2[i];
-    for (ptrdiff_t l = 0; l < L; ++l)
-        eval_forward_dynamics(xt + l, xt + CLMM_NQ * L + l, tau + l, p + l, k3 + l, L);
-    for (ptrdiff_t i = 0; i < CLMM_NX * L; ++i)
+    one_forward_dynamics(xt, xt + CLMM_NQ, tau, p, k3);
+    for (ptrdiff_t i = 0; i < CLMM_NX; ++i)
         xt[i] = x[i] + h * k3[i];
-    for (ptrdiff_t l = 0; l < L; ++l)
-        eval_forward_dynamics(xt + l, xt + CLMM_NQ * L + l, tau + l, p + l, k4 + l, L);
-    for (ptrdiff_t i = 0; i < CLMM_NX * L; ++i)
+    one_forward_dynamics(xt, xt + CLMM_NQ, tau, p, k4);
+    for (ptrdiff_t i = 0; i < CLMM_NX; ++i)
+        x[i] = x[i] + (h / 6.0) * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
+}
+
+/* the same on an entry-major block of NHGEN_LANES states */
+static void rk4_block(double *restrict x, const double *restrict tau,
+                      const double *restrict p, const double h)
+{
+    enum { L = NHGEN_LANES, NX = CLMM_NX * NHGEN_LANES };
+    double k1[NX], k2[NX], k3[NX], k4[NX], xt[NX];
+    block_forward_dynamics(x, x + CLMM_NQ * L, tau, p, k1);
+    for (ptrdiff_t i = 0; i < NX; ++i)
+        xt[i] = x[i] + (0.5 * h) * k1[i];
+    block_forward_dynamics(xt, xt + CLMM_NQ * L, tau, p, k2);
+    for (ptrdiff_t i = 0; i < NX; ++i)
+        xt[i] = x[i] + (0.5 * h) * k2[i];
+    block_forward_dynamics(xt, xt + CLMM_NQ * L, tau, p, k3);
+    for (ptrdiff_t i = 0; i < NX; ++i)
+        xt[i] = x[i] + h * k3[i];
+    block_forward_dynamics(xt, xt + CLMM_NQ * L, tau, p, k4);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         x[i] = x[i] + (h / 6.0) * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
 }
 
@@ -2311,7 +2517,7 @@ size_t clmm_rk4_forward_dynamics(const double *restrict q, const double *restric
     for (ptrdiff_t j = 0; j < CLMM_NETA; ++j)
         x[CLMM_NQ + j] = eta[j];
     for (size_t k = 0; k < nsteps; ++k) {
-        rk4_block(x, tau + (ptrdiff_t)k * tau_step_stride, p, dt, 1);
+        rk4_one(x, tau + (ptrdiff_t)k * tau_step_stride, p, dt);
         if (!all_finite(x, CLMM_NX))
             return k;
         for (ptrdiff_t j = 0; j < CLMM_NX; ++j)
@@ -2320,7 +2526,6 @@ size_t clmm_rk4_forward_dynamics(const double *restrict q, const double *restric
     return nsteps;
 }
 
-NHGEN_CLONES
 void clmm_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff_t x0_stride,
                                        const double *restrict tau, ptrdiff_t tau_stride,
                                        ptrdiff_t tau_step_stride, const double *restrict p,
@@ -2345,7 +2550,7 @@ void clmm_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdif
                 for (ptrdiff_t j = 0; j < CLMM_NTAU; ++j)
                     b_tau[j * NHGEN_LANES + (ptrdiff_t)l] = ti[j];
             }
-            rk4_block(b_x, b_tau, b_p, dt, NHGEN_LANES);
+            rk4_block(b_x, b_tau, b_p, dt);
             if (traj != NULL)
                 for (size_t l = 0; l < nb; ++l)
                     for (size_t j = 0; j < CLMM_NX; ++j)
@@ -2382,16 +2587,16 @@ size_t clmm_task_rk4_track(const double *restrict x0, const double *restrict c,
     size_t rows = nsteps;
     for (size_t k = 0; k < nsteps; ++k) {
         double *row = rec + (ptrdiff_t)k * CLMM_TASK_TRACK_WIDTH;
-        eval_task_output(x, x + CLMM_NQ, pc, y, 1);
+        one_task_output(x, x + CLMM_NQ, pc, y);
         for (ptrdiff_t i = 0; i < NK; ++i) {
             double acc = 0.0;
             for (ptrdiff_t j = 0; j < NY; ++j)
                 acc += gain[i * NY + j] * (y[j] - yref[j]);
             v[i] = -acc;
         }
-        eval_task_linearizing_torque(x, x + CLMM_NQ, v, pc, tau, 1);
-        eval_task_decoupling(x, x + CLMM_NQ, pc, phi, 1);
-        eval_task_det_decoupling(x, x + CLMM_NQ, pc, &det, 1);
+        one_task_linearizing_torque(x, x + CLMM_NQ, v, pc, tau);
+        one_task_decoupling(x, x + CLMM_NQ, pc, phi);
+        one_task_det_decoupling(x, x + CLMM_NQ, pc, &det);
         for (ptrdiff_t j = 0; j < CLMM_NX; ++j)
             row[j] = x[j];
         for (ptrdiff_t j = 0; j < CLMM_NTAU; ++j)
@@ -2416,7 +2621,7 @@ size_t clmm_task_rk4_track(const double *restrict x0, const double *restrict c,
         }
         det_prev = det;
         for (size_t s = 0; s < substeps; ++s)
-            rk4_block(x, tau, pp, h, 1);
+            rk4_one(x, tau, pp, h);
         if (!all_finite(x, CLMM_NX)) {
             st = CLMM_TRACK_NONFINITE;
             rows = k + 1;

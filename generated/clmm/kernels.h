@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:8a4953719d8490ae8c26ec1c90d056f8532f04f633b04d35f93f7d515124f11f
+// inputs:   sha256:a3e21c67b3241ee34a47dc530ce83ddaaeb5043ea0d886f19bb19ee360843fd1
 // content:  sha256:e06751979692648f30e662bfe8bbb4708a5624c01b0646c97afd374dd74a4884
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

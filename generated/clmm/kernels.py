@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:8a4953719d8490ae8c26ec1c90d056f8532f04f633b04d35f93f7d515124f11f
+# inputs:   sha256:a3e21c67b3241ee34a47dc530ce83ddaaeb5043ea0d886f19bb19ee360843fd1
 # content:  sha256:158417b874c474abdb22f4de39393312a6e4780a12b5bebc89f0c32337764b5d
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

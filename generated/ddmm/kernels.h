@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:9e0a8668de1a08734159d319cca4fd24e3faf52f7b773436e6f066620d6258fd
+// inputs:   sha256:145c7aa42e76575bb027e77f42bb68019f68b4ba845ed8c9d45fd108e0d579f8
 // content:  sha256:777cbbbab94ec49a46ea5224dab76e69a6e09d7816cbd42a66a3144a54bb8331
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

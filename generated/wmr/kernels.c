@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c7e6fbb625cc5f50e5db4d83b2ad22309fde7597bd23348568b9ee149fdcf348
-// content:  sha256:71b553e357d5798324689e7c277b00e7885aabe0fee202b806b924d5096f55c2
+// inputs:   sha256:dce2b614e3f09a32cd77ad57c980da19104184dec6cbaa4813a4d0eb85a1ad88
+// content:  sha256:8a6f842c96e5dc77498665458f07765edbd480810d9d4de93c7808a4ddb5399c
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -174,17 +174,30 @@ NHGEN_INLINE void eval_mass_matrix(const double *q, const double *p, double *_ou
     _out[15 * _ld] = blk_out[15];
 }
 
-void wmr_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
     eval_mass_matrix(q, p, out, 1);
 }
 
-void wmr_mass_matrix_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
-    eval_mass_matrix(in + 0, in + 4, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_mass_matrix(q + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_mass_matrix(q, p, out);
+}
+
+void wmr_mass_matrix_packed(const double *restrict in, double *restrict out)
+{
+    one_mass_matrix(in + 0, in + 4, out);
+}
+
 void wmr_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -200,8 +213,7 @@ void wmr_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_strid
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_mass_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_mass_matrix(b_q, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 16; ++j)
                 out[(i0 + l) * 16 + j] = b_out[j * NHGEN_LANES + l];
@@ -260,17 +272,30 @@ NHGEN_INLINE void eval_bias(const double *q, const double *qd, const double *p, 
     _out[3 * _ld] = blk_out[3];
 }
 
-void wmr_bias(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_bias(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
 {
     eval_bias(q, qd, p, out, 1);
 }
 
-void wmr_bias_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_bias(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
 {
-    eval_bias(in + 0, in + 4, in + 8, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_bias(q + l, qd + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_bias(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
+{
+    one_bias(q, qd, p, out);
+}
+
+void wmr_bias_packed(const double *restrict in, double *restrict out)
+{
+    one_bias(in + 0, in + 4, in + 8, out);
+}
+
 void wmr_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict qd, ptrdiff_t qd_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -289,8 +314,7 @@ void wmr_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, cons
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_bias(b_q + l, b_qd + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_bias(b_q, b_qd, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 4; ++j)
                 out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
@@ -337,17 +361,30 @@ NHGEN_INLINE void eval_input_matrix(const double *q, const double *p, double *_o
     _out[7 * _ld] = blk_out[7];
 }
 
-void wmr_input_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_input_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
     eval_input_matrix(q, p, out, 1);
 }
 
-void wmr_input_matrix_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_input_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
-    eval_input_matrix(in + 0, in + 4, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_input_matrix(q + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_input_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_input_matrix(q, p, out);
+}
+
+void wmr_input_matrix_packed(const double *restrict in, double *restrict out)
+{
+    one_input_matrix(in + 0, in + 4, out);
+}
+
 void wmr_input_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -363,8 +400,7 @@ void wmr_input_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stri
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_input_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_input_matrix(b_q, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 8; ++j)
                 out[(i0 + l) * 8 + j] = b_out[j * NHGEN_LANES + l];
@@ -421,17 +457,30 @@ NHGEN_INLINE void eval_constraint_matrix(const double *q, const double *p, doubl
     _out[7 * _ld] = blk_out[7];
 }
 
-void wmr_constraint_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_constraint_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
     eval_constraint_matrix(q, p, out, 1);
 }
 
-void wmr_constraint_matrix_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_constraint_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
-    eval_constraint_matrix(in + 0, in + 4, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_constraint_matrix(q + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_constraint_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_constraint_matrix(q, p, out);
+}
+
+void wmr_constraint_matrix_packed(const double *restrict in, double *restrict out)
+{
+    one_constraint_matrix(in + 0, in + 4, out);
+}
+
 void wmr_constraint_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -447,8 +496,7 @@ void wmr_constraint_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_constraint_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_constraint_matrix(b_q, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 8; ++j)
                 out[(i0 + l) * 8 + j] = b_out[j * NHGEN_LANES + l];
@@ -499,17 +547,30 @@ NHGEN_INLINE void eval_constraint_residual(const double *q, const double *qd, co
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_constraint_residual(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_constraint_residual(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
 {
     eval_constraint_residual(q, qd, p, out, 1);
 }
 
-void wmr_constraint_residual_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_constraint_residual(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
 {
-    eval_constraint_residual(in + 0, in + 4, in + 8, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_constraint_residual(q + l, qd + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_constraint_residual(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out)
+{
+    one_constraint_residual(q, qd, p, out);
+}
+
+void wmr_constraint_residual_packed(const double *restrict in, double *restrict out)
+{
+    one_constraint_residual(in + 0, in + 4, in + 8, out);
+}
+
 void wmr_constraint_residual_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict qd, ptrdiff_t qd_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -528,8 +589,7 @@ void wmr_constraint_residual_batch(size_t n, const double *restrict q, ptrdiff_t
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_constraint_residual(b_q + l, b_qd + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_constraint_residual(b_q, b_qd, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -587,17 +647,30 @@ NHGEN_INLINE void eval_null_space(const double *q, const double *p, double *_out
     _out[7 * _ld] = blk_out[7];
 }
 
-void wmr_null_space(const double *restrict q, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_null_space(const double *restrict q, const double *restrict p, double *restrict out)
 {
     eval_null_space(q, p, out, 1);
 }
 
-void wmr_null_space_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_null_space(const double *restrict q, const double *restrict p, double *restrict out)
 {
-    eval_null_space(in + 0, in + 4, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_null_space(q + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_null_space(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_null_space(q, p, out);
+}
+
+void wmr_null_space_packed(const double *restrict in, double *restrict out)
+{
+    one_null_space(in + 0, in + 4, out);
+}
+
 void wmr_null_space_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -613,8 +686,7 @@ void wmr_null_space_batch(size_t n, const double *restrict q, ptrdiff_t q_stride
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_null_space(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_null_space(b_q, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 8; ++j)
                 out[(i0 + l) * 8 + j] = b_out[j * NHGEN_LANES + l];
@@ -672,17 +744,30 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *q, const double *p, dou
     _out[3 * _ld] = blk_out[3];
 }
 
-void wmr_reduced_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_reduced_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
     eval_reduced_mass_matrix(q, p, out, 1);
 }
 
-void wmr_reduced_mass_matrix_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_reduced_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
 {
-    eval_reduced_mass_matrix(in + 0, in + 4, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_reduced_mass_matrix(q + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_reduced_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_reduced_mass_matrix(q, p, out);
+}
+
+void wmr_reduced_mass_matrix_packed(const double *restrict in, double *restrict out)
+{
+    one_reduced_mass_matrix(in + 0, in + 4, out);
+}
+
 void wmr_reduced_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -698,8 +783,7 @@ void wmr_reduced_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_reduced_mass_matrix(b_q + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_reduced_mass_matrix(b_q, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 4; ++j)
                 out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
@@ -747,17 +831,30 @@ NHGEN_INLINE void eval_reduced_bias(const double *q, const double *eta, const do
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_reduced_bias(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_reduced_bias(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     eval_reduced_bias(q, eta, p, out, 1);
 }
 
-void wmr_reduced_bias_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_reduced_bias(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_reduced_bias(in + 0, in + 4, in + 6, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_reduced_bias(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_reduced_bias(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_reduced_bias(q, eta, p, out);
+}
+
+void wmr_reduced_bias_packed(const double *restrict in, double *restrict out)
+{
+    one_reduced_bias(in + 0, in + 4, in + 6, out);
+}
+
 void wmr_reduced_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -776,8 +873,7 @@ void wmr_reduced_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stri
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_reduced_bias(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_reduced_bias(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -844,17 +940,30 @@ NHGEN_INLINE void eval_kinetic_energy(const double *q, const double *eta, const 
     _out[0 * _ld] = blk_out[0];
 }
 
-void wmr_kinetic_energy(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_kinetic_energy(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     eval_kinetic_energy(q, eta, p, out, 1);
 }
 
-void wmr_kinetic_energy_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_kinetic_energy(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_kinetic_energy(in + 0, in + 4, in + 6, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_kinetic_energy(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_kinetic_energy(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_kinetic_energy(q, eta, p, out);
+}
+
+void wmr_kinetic_energy_packed(const double *restrict in, double *restrict out)
+{
+    one_kinetic_energy(in + 0, in + 4, in + 6, out);
+}
+
 void wmr_kinetic_energy_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -873,8 +982,7 @@ void wmr_kinetic_energy_batch(size_t n, const double *restrict q, ptrdiff_t q_st
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_kinetic_energy(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_kinetic_energy(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 1; ++j)
                 out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
@@ -980,17 +1088,30 @@ NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, cons
     _out[5 * _ld] = blk_out[5];
 }
 
-void wmr_forward_dynamics(const double *restrict q, const double *restrict eta, const double *restrict tau, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_forward_dynamics(const double *restrict q, const double *restrict eta, const double *restrict tau, const double *restrict p, double *restrict out)
 {
     eval_forward_dynamics(q, eta, tau, p, out, 1);
 }
 
-void wmr_forward_dynamics_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_forward_dynamics(const double *restrict q, const double *restrict eta, const double *restrict tau, const double *restrict p, double *restrict out)
 {
-    eval_forward_dynamics(in + 0, in + 4, in + 6, in + 8, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_forward_dynamics(q + l, eta + l, tau + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_forward_dynamics(const double *restrict q, const double *restrict eta, const double *restrict tau, const double *restrict p, double *restrict out)
+{
+    one_forward_dynamics(q, eta, tau, p, out);
+}
+
+void wmr_forward_dynamics_packed(const double *restrict in, double *restrict out)
+{
+    one_forward_dynamics(in + 0, in + 4, in + 6, in + 8, out);
+}
+
 void wmr_forward_dynamics_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict tau, ptrdiff_t tau_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -1012,8 +1133,7 @@ void wmr_forward_dynamics_batch(size_t n, const double *restrict q, ptrdiff_t q_
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_forward_dynamics(b_q + l, b_eta + l, b_tau + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_forward_dynamics(b_q, b_eta, b_tau, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 6; ++j)
                 out[(i0 + l) * 6 + j] = b_out[j * NHGEN_LANES + l];
@@ -1084,17 +1204,30 @@ NHGEN_INLINE void eval_linearizing_torque(const double *q, const double *eta, co
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict u, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict u, const double *restrict p, double *restrict out)
 {
     eval_linearizing_torque(q, eta, u, p, out, 1);
 }
 
-void wmr_linearizing_torque_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict u, const double *restrict p, double *restrict out)
 {
-    eval_linearizing_torque(in + 0, in + 4, in + 6, in + 8, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_linearizing_torque(q + l, eta + l, u + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict u, const double *restrict p, double *restrict out)
+{
+    one_linearizing_torque(q, eta, u, p, out);
+}
+
+void wmr_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    one_linearizing_torque(in + 0, in + 4, in + 6, in + 8, out);
+}
+
 void wmr_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict u, ptrdiff_t u_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -1116,8 +1249,7 @@ void wmr_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t 
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_linearizing_torque(b_q + l, b_eta + l, b_u + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_linearizing_torque(b_q, b_eta, b_u, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -1180,17 +1312,30 @@ NHGEN_INLINE void eval_lookahead_output(const double *q, const double *eta, cons
     _out[3 * _ld] = blk_out[3];
 }
 
-void wmr_lookahead_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_lookahead_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     eval_lookahead_output(q, eta, p, out, 1);
 }
 
-void wmr_lookahead_output_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_lookahead_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_lookahead_output(in + 0, in + 4, in + 6, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_lookahead_output(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_lookahead_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_lookahead_output(q, eta, p, out);
+}
+
+void wmr_lookahead_output_packed(const double *restrict in, double *restrict out)
+{
+    one_lookahead_output(in + 0, in + 4, in + 6, out);
+}
+
 void wmr_lookahead_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -1209,8 +1354,7 @@ void wmr_lookahead_output_batch(size_t n, const double *restrict q, ptrdiff_t q_
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_lookahead_output(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_lookahead_output(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 4; ++j)
                 out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
@@ -1267,17 +1411,30 @@ NHGEN_INLINE void eval_lookahead_decoupling(const double *q, const double *eta, 
     _out[3 * _ld] = blk_out[3];
 }
 
-void wmr_lookahead_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_lookahead_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     eval_lookahead_decoupling(q, eta, p, out, 1);
 }
 
-void wmr_lookahead_decoupling_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_lookahead_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_lookahead_decoupling(in + 0, in + 4, in + 6, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_lookahead_decoupling(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_lookahead_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_lookahead_decoupling(q, eta, p, out);
+}
+
+void wmr_lookahead_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_lookahead_decoupling(in + 0, in + 4, in + 6, out);
+}
+
 void wmr_lookahead_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -1296,8 +1453,7 @@ void wmr_lookahead_decoupling_batch(size_t n, const double *restrict q, ptrdiff_
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_lookahead_decoupling(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_lookahead_decoupling(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 4; ++j)
                 out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
@@ -1356,17 +1512,30 @@ NHGEN_INLINE void eval_lookahead_drift(const double *q, const double *eta, const
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_lookahead_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_lookahead_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     eval_lookahead_drift(q, eta, p, out, 1);
 }
 
-void wmr_lookahead_drift_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_lookahead_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_lookahead_drift(in + 0, in + 4, in + 6, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_lookahead_drift(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_lookahead_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_lookahead_drift(q, eta, p, out);
+}
+
+void wmr_lookahead_drift_packed(const double *restrict in, double *restrict out)
+{
+    one_lookahead_drift(in + 0, in + 4, in + 6, out);
+}
+
 void wmr_lookahead_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -1385,8 +1554,7 @@ void wmr_lookahead_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_s
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_lookahead_drift(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_lookahead_drift(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -1428,17 +1596,30 @@ NHGEN_INLINE void eval_lookahead_det_decoupling(const double *q, const double *e
     _out[0 * _ld] = blk_out[0];
 }
 
-void wmr_lookahead_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_lookahead_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     eval_lookahead_det_decoupling(q, eta, p, out, 1);
 }
 
-void wmr_lookahead_det_decoupling_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_lookahead_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_lookahead_det_decoupling(in + 0, in + 4, in + 6, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_lookahead_det_decoupling(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_lookahead_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_lookahead_det_decoupling(q, eta, p, out);
+}
+
+void wmr_lookahead_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_lookahead_det_decoupling(in + 0, in + 4, in + 6, out);
+}
+
 void wmr_lookahead_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -1457,8 +1638,7 @@ void wmr_lookahead_det_decoupling_batch(size_t n, const double *restrict q, ptrd
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_lookahead_det_decoupling(b_q + l, b_eta + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_lookahead_det_decoupling(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 1; ++j)
                 out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
@@ -1573,17 +1753,30 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *q, const doubl
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_lookahead_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_lookahead_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out)
 {
     eval_lookahead_linearizing_torque(q, eta, v, p, out, 1);
 }
 
-void wmr_lookahead_linearizing_torque_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_lookahead_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out)
 {
-    eval_lookahead_linearizing_torque(in + 0, in + 4, in + 6, in + 8, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_lookahead_linearizing_torque(q + l, eta + l, v + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_lookahead_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out)
+{
+    one_lookahead_linearizing_torque(q, eta, v, p, out);
+}
+
+void wmr_lookahead_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    one_lookahead_linearizing_torque(in + 0, in + 4, in + 6, in + 8, out);
+}
+
 void wmr_lookahead_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -1605,8 +1798,7 @@ void wmr_lookahead_linearizing_torque_batch(size_t n, const double *restrict q, 
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_lookahead_linearizing_torque(b_q + l, b_eta + l, b_v + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_lookahead_linearizing_torque(b_q, b_eta, b_v, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -1680,17 +1872,30 @@ NHGEN_INLINE void eval_circle_output(const double *q, const double *eta, const d
     _out[2 * _ld] = blk_out[2];
 }
 
-void wmr_circle_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_circle_output(q, eta, c, p, out, 1);
 }
 
-void wmr_circle_output_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_circle_output(in + 0, in + 4, in + 6, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_output(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_circle_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_output(q, eta, c, p, out);
+}
+
+void wmr_circle_output_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_output(in + 0, in + 4, in + 6, in + 9, out);
+}
+
 void wmr_circle_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -1712,8 +1917,7 @@ void wmr_circle_output_batch(size_t n, const double *restrict q, ptrdiff_t q_str
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_circle_output(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_circle_output(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 3; ++j)
                 out[(i0 + l) * 3 + j] = b_out[j * NHGEN_LANES + l];
@@ -1786,17 +1990,30 @@ NHGEN_INLINE void eval_circle_decoupling(const double *q, const double *eta, con
     _out[3 * _ld] = blk_out[3];
 }
 
-void wmr_circle_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_circle_decoupling(q, eta, c, p, out, 1);
 }
 
-void wmr_circle_decoupling_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_circle_decoupling(in + 0, in + 4, in + 6, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_decoupling(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_circle_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_decoupling(q, eta, c, p, out);
+}
+
+void wmr_circle_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_decoupling(in + 0, in + 4, in + 6, in + 9, out);
+}
+
 void wmr_circle_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -1818,8 +2035,7 @@ void wmr_circle_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_circle_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_circle_decoupling(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 4; ++j)
                 out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
@@ -1902,17 +2118,30 @@ NHGEN_INLINE void eval_circle_drift(const double *q, const double *eta, const do
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_circle_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_circle_drift(q, eta, c, p, out, 1);
 }
 
-void wmr_circle_drift_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_circle_drift(in + 0, in + 4, in + 6, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_drift(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_circle_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_drift(q, eta, c, p, out);
+}
+
+void wmr_circle_drift_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_drift(in + 0, in + 4, in + 6, in + 9, out);
+}
+
 void wmr_circle_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -1934,8 +2163,7 @@ void wmr_circle_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stri
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_circle_drift(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_circle_drift(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -1991,17 +2219,30 @@ NHGEN_INLINE void eval_circle_det_decoupling(const double *q, const double *eta,
     _out[0 * _ld] = blk_out[0];
 }
 
-void wmr_circle_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_circle_det_decoupling(q, eta, c, p, out, 1);
 }
 
-void wmr_circle_det_decoupling_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_circle_det_decoupling(in + 0, in + 4, in + 6, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_det_decoupling(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_circle_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_det_decoupling(q, eta, c, p, out);
+}
+
+void wmr_circle_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_det_decoupling(in + 0, in + 4, in + 6, in + 9, out);
+}
+
 void wmr_circle_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -2023,8 +2264,7 @@ void wmr_circle_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_circle_det_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_circle_det_decoupling(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 1; ++j)
                 out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
@@ -2171,17 +2411,30 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *q, const double *
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_circle_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_circle_linearizing_torque(q, eta, v, c, p, out, 1);
 }
 
-void wmr_circle_linearizing_torque_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_circle_linearizing_torque(in + 0, in + 4, in + 6, in + 8, in + 11, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_linearizing_torque(q + l, eta + l, v + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_circle_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_linearizing_torque(q, eta, v, c, p, out);
+}
+
+void wmr_circle_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_linearizing_torque(in + 0, in + 4, in + 6, in + 8, in + 11, out);
+}
+
 void wmr_circle_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -2206,8 +2459,7 @@ void wmr_circle_linearizing_torque_batch(size_t n, const double *restrict q, ptr
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_circle_linearizing_torque(b_q + l, b_eta + l, b_v + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_circle_linearizing_torque(b_q, b_eta, b_v, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -2277,17 +2529,30 @@ NHGEN_INLINE void eval_line_output(const double *q, const double *eta, const dou
     _out[2 * _ld] = blk_out[2];
 }
 
-void wmr_line_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_line_output(q, eta, c, p, out, 1);
 }
 
-void wmr_line_output_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_line_output(in + 0, in + 4, in + 6, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_output(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_line_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_output(q, eta, c, p, out);
+}
+
+void wmr_line_output_packed(const double *restrict in, double *restrict out)
+{
+    one_line_output(in + 0, in + 4, in + 6, in + 9, out);
+}
+
 void wmr_line_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -2309,8 +2574,7 @@ void wmr_line_output_batch(size_t n, const double *restrict q, ptrdiff_t q_strid
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_line_output(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_line_output(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 3; ++j)
                 out[(i0 + l) * 3 + j] = b_out[j * NHGEN_LANES + l];
@@ -2372,17 +2636,30 @@ NHGEN_INLINE void eval_line_decoupling(const double *q, const double *eta, const
     _out[3 * _ld] = blk_out[3];
 }
 
-void wmr_line_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_line_decoupling(q, eta, c, p, out, 1);
 }
 
-void wmr_line_decoupling_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_line_decoupling(in + 0, in + 4, in + 6, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_decoupling(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_line_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_decoupling(q, eta, c, p, out);
+}
+
+void wmr_line_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_line_decoupling(in + 0, in + 4, in + 6, in + 9, out);
+}
+
 void wmr_line_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -2404,8 +2681,7 @@ void wmr_line_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_s
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_line_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_line_decoupling(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 4; ++j)
                 out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
@@ -2468,17 +2744,30 @@ NHGEN_INLINE void eval_line_drift(const double *q, const double *eta, const doub
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_line_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_line_drift(q, eta, c, p, out, 1);
 }
 
-void wmr_line_drift_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_line_drift(in + 0, in + 4, in + 6, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_drift(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_line_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_drift(q, eta, c, p, out);
+}
+
+void wmr_line_drift_packed(const double *restrict in, double *restrict out)
+{
+    one_line_drift(in + 0, in + 4, in + 6, in + 9, out);
+}
+
 void wmr_line_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -2500,8 +2789,7 @@ void wmr_line_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_line_drift(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_line_drift(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -2549,17 +2837,30 @@ NHGEN_INLINE void eval_line_det_decoupling(const double *q, const double *eta, c
     _out[0 * _ld] = blk_out[0];
 }
 
-void wmr_line_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_line_det_decoupling(q, eta, c, p, out, 1);
 }
 
-void wmr_line_det_decoupling_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_line_det_decoupling(in + 0, in + 4, in + 6, in + 9, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_det_decoupling(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_line_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_det_decoupling(q, eta, c, p, out);
+}
+
+void wmr_line_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_line_det_decoupling(in + 0, in + 4, in + 6, in + 9, out);
+}
+
 void wmr_line_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -2581,8 +2882,7 @@ void wmr_line_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_line_det_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_line_det_decoupling(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 1; ++j)
                 out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
@@ -2703,17 +3003,30 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *q, const double *et
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_line_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_line_linearizing_torque(q, eta, v, c, p, out, 1);
 }
 
-void wmr_line_linearizing_torque_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_line_linearizing_torque(in + 0, in + 4, in + 6, in + 8, in + 11, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_linearizing_torque(q + l, eta + l, v + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_line_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_linearizing_torque(q, eta, v, c, p, out);
+}
+
+void wmr_line_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    one_line_linearizing_torque(in + 0, in + 4, in + 6, in + 8, in + 11, out);
+}
+
 void wmr_line_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -2738,8 +3051,7 @@ void wmr_line_linearizing_torque_batch(size_t n, const double *restrict q, ptrdi
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_line_linearizing_torque(b_q + l, b_eta + l, b_v + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_line_linearizing_torque(b_q, b_eta, b_v, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -2816,17 +3128,30 @@ NHGEN_INLINE void eval_circle_modified_output(const double *q, const double *eta
     _out[2 * _ld] = blk_out[2];
 }
 
-void wmr_circle_modified_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_modified_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_circle_modified_output(q, eta, c, p, out, 1);
 }
 
-void wmr_circle_modified_output_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_modified_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_circle_modified_output(in + 0, in + 4, in + 6, in + 11, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_modified_output(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_circle_modified_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_modified_output(q, eta, c, p, out);
+}
+
+void wmr_circle_modified_output_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_modified_output(in + 0, in + 4, in + 6, in + 11, out);
+}
+
 void wmr_circle_modified_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -2848,8 +3173,7 @@ void wmr_circle_modified_output_batch(size_t n, const double *restrict q, ptrdif
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_circle_modified_output(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_circle_modified_output(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 3; ++j)
                 out[(i0 + l) * 3 + j] = b_out[j * NHGEN_LANES + l];
@@ -2925,17 +3249,30 @@ NHGEN_INLINE void eval_circle_modified_decoupling(const double *q, const double 
     _out[3 * _ld] = blk_out[3];
 }
 
-void wmr_circle_modified_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_modified_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_circle_modified_decoupling(q, eta, c, p, out, 1);
 }
 
-void wmr_circle_modified_decoupling_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_modified_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_circle_modified_decoupling(in + 0, in + 4, in + 6, in + 11, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_modified_decoupling(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_circle_modified_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_modified_decoupling(q, eta, c, p, out);
+}
+
+void wmr_circle_modified_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_modified_decoupling(in + 0, in + 4, in + 6, in + 11, out);
+}
+
 void wmr_circle_modified_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -2957,8 +3294,7 @@ void wmr_circle_modified_decoupling_batch(size_t n, const double *restrict q, pt
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_circle_modified_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_circle_modified_decoupling(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 4; ++j)
                 out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
@@ -3041,17 +3377,30 @@ NHGEN_INLINE void eval_circle_modified_drift(const double *q, const double *eta,
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_circle_modified_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_modified_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_circle_modified_drift(q, eta, c, p, out, 1);
 }
 
-void wmr_circle_modified_drift_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_modified_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_circle_modified_drift(in + 0, in + 4, in + 6, in + 11, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_modified_drift(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_circle_modified_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_modified_drift(q, eta, c, p, out);
+}
+
+void wmr_circle_modified_drift_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_modified_drift(in + 0, in + 4, in + 6, in + 11, out);
+}
+
 void wmr_circle_modified_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -3073,8 +3422,7 @@ void wmr_circle_modified_drift_batch(size_t n, const double *restrict q, ptrdiff
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_circle_modified_drift(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_circle_modified_drift(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -3142,17 +3490,30 @@ NHGEN_INLINE void eval_circle_modified_det_decoupling(const double *q, const dou
     _out[0 * _ld] = blk_out[0];
 }
 
-void wmr_circle_modified_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_modified_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_circle_modified_det_decoupling(q, eta, c, p, out, 1);
 }
 
-void wmr_circle_modified_det_decoupling_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_modified_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_circle_modified_det_decoupling(in + 0, in + 4, in + 6, in + 11, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_modified_det_decoupling(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_circle_modified_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_modified_det_decoupling(q, eta, c, p, out);
+}
+
+void wmr_circle_modified_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_modified_det_decoupling(in + 0, in + 4, in + 6, in + 11, out);
+}
+
 void wmr_circle_modified_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -3174,8 +3535,7 @@ void wmr_circle_modified_det_decoupling_batch(size_t n, const double *restrict q
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_circle_modified_det_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_circle_modified_det_decoupling(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 1; ++j)
                 out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
@@ -3325,17 +3685,30 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *q, const
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_circle_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_circle_modified_linearizing_torque(q, eta, v, c, p, out, 1);
 }
 
-void wmr_circle_modified_linearizing_torque_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_circle_modified_linearizing_torque(in + 0, in + 4, in + 6, in + 8, in + 13, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_modified_linearizing_torque(q + l, eta + l, v + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_circle_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_modified_linearizing_torque(q, eta, v, c, p, out);
+}
+
+void wmr_circle_modified_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_modified_linearizing_torque(in + 0, in + 4, in + 6, in + 8, in + 13, out);
+}
+
 void wmr_circle_modified_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -3360,8 +3733,7 @@ void wmr_circle_modified_linearizing_torque_batch(size_t n, const double *restri
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_circle_modified_linearizing_torque(b_q + l, b_eta + l, b_v + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_circle_modified_linearizing_torque(b_q, b_eta, b_v, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -3433,17 +3805,30 @@ NHGEN_INLINE void eval_line_modified_output(const double *q, const double *eta, 
     _out[2 * _ld] = blk_out[2];
 }
 
-void wmr_line_modified_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_modified_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_line_modified_output(q, eta, c, p, out, 1);
 }
 
-void wmr_line_modified_output_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_modified_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_line_modified_output(in + 0, in + 4, in + 6, in + 11, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_modified_output(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_line_modified_output(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_modified_output(q, eta, c, p, out);
+}
+
+void wmr_line_modified_output_packed(const double *restrict in, double *restrict out)
+{
+    one_line_modified_output(in + 0, in + 4, in + 6, in + 11, out);
+}
+
 void wmr_line_modified_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -3465,8 +3850,7 @@ void wmr_line_modified_output_batch(size_t n, const double *restrict q, ptrdiff_
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_line_modified_output(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_line_modified_output(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 3; ++j)
                 out[(i0 + l) * 3 + j] = b_out[j * NHGEN_LANES + l];
@@ -3531,17 +3915,30 @@ NHGEN_INLINE void eval_line_modified_decoupling(const double *q, const double *e
     _out[3 * _ld] = blk_out[3];
 }
 
-void wmr_line_modified_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_modified_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_line_modified_decoupling(q, eta, c, p, out, 1);
 }
 
-void wmr_line_modified_decoupling_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_modified_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_line_modified_decoupling(in + 0, in + 4, in + 6, in + 11, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_modified_decoupling(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_line_modified_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_modified_decoupling(q, eta, c, p, out);
+}
+
+void wmr_line_modified_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_line_modified_decoupling(in + 0, in + 4, in + 6, in + 11, out);
+}
+
 void wmr_line_modified_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -3563,8 +3960,7 @@ void wmr_line_modified_decoupling_batch(size_t n, const double *restrict q, ptrd
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_line_modified_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_line_modified_decoupling(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 4; ++j)
                 out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
@@ -3627,17 +4023,30 @@ NHGEN_INLINE void eval_line_modified_drift(const double *q, const double *eta, c
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_line_modified_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_modified_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_line_modified_drift(q, eta, c, p, out, 1);
 }
 
-void wmr_line_modified_drift_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_modified_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_line_modified_drift(in + 0, in + 4, in + 6, in + 11, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_modified_drift(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_line_modified_drift(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_modified_drift(q, eta, c, p, out);
+}
+
+void wmr_line_modified_drift_packed(const double *restrict in, double *restrict out)
+{
+    one_line_modified_drift(in + 0, in + 4, in + 6, in + 11, out);
+}
+
 void wmr_line_modified_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -3659,8 +4068,7 @@ void wmr_line_modified_drift_batch(size_t n, const double *restrict q, ptrdiff_t
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_line_modified_drift(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_line_modified_drift(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -3713,17 +4121,30 @@ NHGEN_INLINE void eval_line_modified_det_decoupling(const double *q, const doubl
     _out[0 * _ld] = blk_out[0];
 }
 
-void wmr_line_modified_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_modified_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_line_modified_det_decoupling(q, eta, c, p, out, 1);
 }
 
-void wmr_line_modified_det_decoupling_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_modified_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_line_modified_det_decoupling(in + 0, in + 4, in + 6, in + 11, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_modified_det_decoupling(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_line_modified_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_modified_det_decoupling(q, eta, c, p, out);
+}
+
+void wmr_line_modified_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_line_modified_det_decoupling(in + 0, in + 4, in + 6, in + 11, out);
+}
+
 void wmr_line_modified_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -3745,8 +4166,7 @@ void wmr_line_modified_det_decoupling_batch(size_t n, const double *restrict q, 
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_line_modified_det_decoupling(b_q + l, b_eta + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_line_modified_det_decoupling(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 1; ++j)
                 out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
@@ -3870,17 +4290,30 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *q, const d
     _out[1 * _ld] = blk_out[1];
 }
 
-void wmr_line_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
 {
     eval_line_modified_linearizing_torque(q, eta, v, c, p, out, 1);
 }
 
-void wmr_line_modified_linearizing_torque_packed(const double *restrict in, double *restrict out)
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_line_modified_linearizing_torque(in + 0, in + 4, in + 6, in + 8, in + 13, out, 1);
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_modified_linearizing_torque(q + l, eta + l, v + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-NHGEN_CLONES
+void wmr_line_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_modified_linearizing_torque(q, eta, v, c, p, out);
+}
+
+void wmr_line_modified_linearizing_torque_packed(const double *restrict in, double *restrict out)
+{
+    one_line_modified_linearizing_torque(in + 0, in + 4, in + 6, in + 8, in + 13, out);
+}
+
 void wmr_line_modified_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
@@ -3905,8 +4338,7 @@ void wmr_line_modified_linearizing_torque_batch(size_t n, const double *restrict
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-            eval_line_modified_linearizing_torque(b_q + l, b_eta + l, b_v + l, b_c + l, b_p + l, b_out + l, NHGEN_LANES);
+        block_line_modified_linearizing_torque(b_q, b_eta, b_v, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 2; ++j)
                 out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
@@ -4006,30 +4438,44 @@ const nhgen_model_meta *wmr_model_meta(void)
 
 /* ---------------------------------------------------------------------------------------
  * Fixed-step RK4 of the plant x = [q, eta], x' = forward_dynamics(q, eta, tau, p), with
- * tau held over each step; same operation order as runtime/integrate.py:rk4_step. Works on
- * an entry-major block of L states (L = 1 or NHGEN_LANES).
+ * tau held over each step; same operation order as runtime/integrate.py:rk4_step. rk4_one
+ * advances one state, rk4_block an entry-major block of NHGEN_LANES states.
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void rk4_block(double *x, const double *tau, const double *p, const double h,
-                            const ptrdiff_t L)
+static void rk4_one(double *restrict x, const double *restrict tau,
+                    const double *restrict p, const double h)
 {
-    double k1[WMR_NX * NHGEN_LANES], k2[WMR_NX * NHGEN_LANES];
-    double k3[WMR_NX * NHGEN_LANES], k4[WMR_NX * NHGEN_LANES];
-    double xt[WMR_NX * NHGEN_LANES];
-    for (ptrdiff_t l = 0; l < L; ++l)
-        eval_forward_dynamics(x + l, x + WMR_NQ * L + l, tau + l, p + l, k1 + l, L);
-    for (ptrdiff_t i = 0; i < WMR_NX * L; ++i)
+    double k1[WMR_NX], k2[WMR_NX], k3[WMR_NX], k4[WMR_NX], xt[WMR_NX];
+    one_forward_dynamics(x, x + WMR_NQ, tau, p, k1);
+    for (ptrdiff_t i = 0; i < WMR_NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k1[i];
-    for (ptrdiff_t l = 0; l < L; ++l)
-        eval_forward_dynamics(xt + l, xt + WMR_NQ * L + l, tau + l, p + l, k2 + l, L);
-    for (ptrdiff_t i = 0; i < WMR_NX * L; ++i)
+    one_forward_dynamics(xt, xt + WMR_NQ, tau, p, k2);
+    for (ptrdiff_t i = 0; i < WMR_NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k2[i];
-    for (ptrdiff_t l = 0; l < L; ++l)
-        eval_forward_dynamics(xt + l, xt + WMR_NQ * L + l, tau + l, p + l, k3 + l, L);
-    for (ptrdiff_t i = 0; i < WMR_NX * L; ++i)
+    one_forward_dynamics(xt, xt + WMR_NQ, tau, p, k3);
+    for (ptrdiff_t i = 0; i < WMR_NX; ++i)
         xt[i] = x[i] + h * k3[i];
-    for (ptrdiff_t l = 0; l < L; ++l)
-        eval_forward_dynamics(xt + l, xt + WMR_NQ * L + l, tau + l, p + l, k4 + l, L);
-    for (ptrdiff_t i = 0; i < WMR_NX * L; ++i)
+    one_forward_dynamics(xt, xt + WMR_NQ, tau, p, k4);
+    for (ptrdiff_t i = 0; i < WMR_NX; ++i)
+        x[i] = x[i] + (h / 6.0) * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
+}
+
+/* the same on an entry-major block of NHGEN_LANES states */
+static void rk4_block(double *restrict x, const double *restrict tau,
+                      const double *restrict p, const double h)
+{
+    enum { L = NHGEN_LANES, NX = WMR_NX * NHGEN_LANES };
+    double k1[NX], k2[NX], k3[NX], k4[NX], xt[NX];
+    block_forward_dynamics(x, x + WMR_NQ * L, tau, p, k1);
+    for (ptrdiff_t i = 0; i < NX; ++i)
+        xt[i] = x[i] + (0.5 * h) * k1[i];
+    block_forward_dynamics(xt, xt + WMR_NQ * L, tau, p, k2);
+    for (ptrdiff_t i = 0; i < NX; ++i)
+        xt[i] = x[i] + (0.5 * h) * k2[i];
+    block_forward_dynamics(xt, xt + WMR_NQ * L, tau, p, k3);
+    for (ptrdiff_t i = 0; i < NX; ++i)
+        xt[i] = x[i] + h * k3[i];
+    block_forward_dynamics(xt, xt + WMR_NQ * L, tau, p, k4);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         x[i] = x[i] + (h / 6.0) * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
 }
 
@@ -4052,7 +4498,7 @@ size_t wmr_rk4_forward_dynamics(const double *restrict q, const double *restrict
     for (ptrdiff_t j = 0; j < WMR_NETA; ++j)
         x[WMR_NQ + j] = eta[j];
     for (size_t k = 0; k < nsteps; ++k) {
-        rk4_block(x, tau + (ptrdiff_t)k * tau_step_stride, p, dt, 1);
+        rk4_one(x, tau + (ptrdiff_t)k * tau_step_stride, p, dt);
         if (!all_finite(x, WMR_NX))
             return k;
         for (ptrdiff_t j = 0; j < WMR_NX; ++j)
@@ -4061,7 +4507,6 @@ size_t wmr_rk4_forward_dynamics(const double *restrict q, const double *restrict
     return nsteps;
 }
 
-NHGEN_CLONES
 void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff_t x0_stride,
                                        const double *restrict tau, ptrdiff_t tau_stride,
                                        ptrdiff_t tau_step_stride, const double *restrict p,
@@ -4086,7 +4531,7 @@ void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff
                 for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
                     b_tau[j * NHGEN_LANES + (ptrdiff_t)l] = ti[j];
             }
-            rk4_block(b_x, b_tau, b_p, dt, NHGEN_LANES);
+            rk4_block(b_x, b_tau, b_p, dt);
             if (traj != NULL)
                 for (size_t l = 0; l < nb; ++l)
                     for (size_t j = 0; j < WMR_NX; ++j)
@@ -4123,16 +4568,16 @@ size_t wmr_lookahead_rk4_track(const double *restrict x0, const double *restrict
     size_t rows = nsteps;
     for (size_t k = 0; k < nsteps; ++k) {
         double *row = rec + (ptrdiff_t)k * WMR_LOOKAHEAD_TRACK_WIDTH;
-        eval_lookahead_output(x, x + WMR_NQ, pc, y, 1);
+        one_lookahead_output(x, x + WMR_NQ, pc, y);
         for (ptrdiff_t i = 0; i < NK; ++i) {
             double acc = 0.0;
             for (ptrdiff_t j = 0; j < NY; ++j)
                 acc += gain[i * NY + j] * (y[j] - yref[j]);
             v[i] = -acc;
         }
-        eval_lookahead_linearizing_torque(x, x + WMR_NQ, v, pc, tau, 1);
-        eval_lookahead_decoupling(x, x + WMR_NQ, pc, phi, 1);
-        eval_lookahead_det_decoupling(x, x + WMR_NQ, pc, &det, 1);
+        one_lookahead_linearizing_torque(x, x + WMR_NQ, v, pc, tau);
+        one_lookahead_decoupling(x, x + WMR_NQ, pc, phi);
+        one_lookahead_det_decoupling(x, x + WMR_NQ, pc, &det);
         for (ptrdiff_t j = 0; j < WMR_NX; ++j)
             row[j] = x[j];
         for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
@@ -4157,7 +4602,7 @@ size_t wmr_lookahead_rk4_track(const double *restrict x0, const double *restrict
         }
         det_prev = det;
         for (size_t s = 0; s < substeps; ++s)
-            rk4_block(x, tau, pp, h, 1);
+            rk4_one(x, tau, pp, h);
         if (!all_finite(x, WMR_NX)) {
             st = WMR_TRACK_NONFINITE;
             rows = k + 1;
@@ -4195,16 +4640,16 @@ size_t wmr_circle_rk4_track(const double *restrict x0, const double *restrict c,
     size_t rows = nsteps;
     for (size_t k = 0; k < nsteps; ++k) {
         double *row = rec + (ptrdiff_t)k * WMR_CIRCLE_TRACK_WIDTH;
-        eval_circle_output(x, x + WMR_NQ, c, pc, y, 1);
+        one_circle_output(x, x + WMR_NQ, c, pc, y);
         for (ptrdiff_t i = 0; i < NK; ++i) {
             double acc = 0.0;
             for (ptrdiff_t j = 0; j < NY; ++j)
                 acc += gain[i * NY + j] * (y[j] - yref[j]);
             v[i] = -acc;
         }
-        eval_circle_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau, 1);
-        eval_circle_decoupling(x, x + WMR_NQ, c, pc, phi, 1);
-        eval_circle_det_decoupling(x, x + WMR_NQ, c, pc, &det, 1);
+        one_circle_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau);
+        one_circle_decoupling(x, x + WMR_NQ, c, pc, phi);
+        one_circle_det_decoupling(x, x + WMR_NQ, c, pc, &det);
         for (ptrdiff_t j = 0; j < WMR_NX; ++j)
             row[j] = x[j];
         for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
@@ -4229,7 +4674,7 @@ size_t wmr_circle_rk4_track(const double *restrict x0, const double *restrict c,
         }
         det_prev = det;
         for (size_t s = 0; s < substeps; ++s)
-            rk4_block(x, tau, pp, h, 1);
+            rk4_one(x, tau, pp, h);
         if (!all_finite(x, WMR_NX)) {
             st = WMR_TRACK_NONFINITE;
             rows = k + 1;
@@ -4267,16 +4712,16 @@ size_t wmr_line_rk4_track(const double *restrict x0, const double *restrict c,
     size_t rows = nsteps;
     for (size_t k = 0; k < nsteps; ++k) {
         double *row = rec + (ptrdiff_t)k * WMR_LINE_TRACK_WIDTH;
-        eval_line_output(x, x + WMR_NQ, c, pc, y, 1);
+        one_line_output(x, x + WMR_NQ, c, pc, y);
         for (ptrdiff_t i = 0; i < NK; ++i) {
             double acc = 0.0;
             for (ptrdiff_t j = 0; j < NY; ++j)
                 acc += gain[i * NY + j] * (y[j] - yref[j]);
             v[i] = -acc;
         }
-        eval_line_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau, 1);
-        eval_line_decoupling(x, x + WMR_NQ, c, pc, phi, 1);
-        eval_line_det_decoupling(x, x + WMR_NQ, c, pc, &det, 1);
+        one_line_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau);
+        one_line_decoupling(x, x + WMR_NQ, c, pc, phi);
+        one_line_det_decoupling(x, x + WMR_NQ, c, pc, &det);
         for (ptrdiff_t j = 0; j < WMR_NX; ++j)
             row[j] = x[j];
         for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
@@ -4301,7 +4746,7 @@ size_t wmr_line_rk4_track(const double *restrict x0, const double *restrict c,
         }
         det_prev = det;
         for (size_t s = 0; s < substeps; ++s)
-            rk4_block(x, tau, pp, h, 1);
+            rk4_one(x, tau, pp, h);
         if (!all_finite(x, WMR_NX)) {
             st = WMR_TRACK_NONFINITE;
             rows = k + 1;
@@ -4339,16 +4784,16 @@ size_t wmr_circle_modified_rk4_track(const double *restrict x0, const double *re
     size_t rows = nsteps;
     for (size_t k = 0; k < nsteps; ++k) {
         double *row = rec + (ptrdiff_t)k * WMR_CIRCLE_MODIFIED_TRACK_WIDTH;
-        eval_circle_modified_output(x, x + WMR_NQ, c, pc, y, 1);
+        one_circle_modified_output(x, x + WMR_NQ, c, pc, y);
         for (ptrdiff_t i = 0; i < NK; ++i) {
             double acc = 0.0;
             for (ptrdiff_t j = 0; j < NY; ++j)
                 acc += gain[i * NY + j] * (y[j] - yref[j]);
             v[i] = -acc;
         }
-        eval_circle_modified_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau, 1);
-        eval_circle_modified_decoupling(x, x + WMR_NQ, c, pc, phi, 1);
-        eval_circle_modified_det_decoupling(x, x + WMR_NQ, c, pc, &det, 1);
+        one_circle_modified_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau);
+        one_circle_modified_decoupling(x, x + WMR_NQ, c, pc, phi);
+        one_circle_modified_det_decoupling(x, x + WMR_NQ, c, pc, &det);
         for (ptrdiff_t j = 0; j < WMR_NX; ++j)
             row[j] = x[j];
         for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
@@ -4373,7 +4818,7 @@ size_t wmr_circle_modified_rk4_track(const double *restrict x0, const double *re
         }
         det_prev = det;
         for (size_t s = 0; s < substeps; ++s)
-            rk4_block(x, tau, pp, h, 1);
+            rk4_one(x, tau, pp, h);
         if (!all_finite(x, WMR_NX)) {
             st = WMR_TRACK_NONFINITE;
             rows = k + 1;
@@ -4411,16 +4856,16 @@ size_t wmr_line_modified_rk4_track(const double *restrict x0, const double *rest
     size_t rows = nsteps;
     for (size_t k = 0; k < nsteps; ++k) {
         double *row = rec + (ptrdiff_t)k * WMR_LINE_MODIFIED_TRACK_WIDTH;
-        eval_line_modified_output(x, x + WMR_NQ, c, pc, y, 1);
+        one_line_modified_output(x, x + WMR_NQ, c, pc, y);
         for (ptrdiff_t i = 0; i < NK; ++i) {
             double acc = 0.0;
             for (ptrdiff_t j = 0; j < NY; ++j)
                 acc += gain[i * NY + j] * (y[j] - yref[j]);
             v[i] = -acc;
         }
-        eval_line_modified_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau, 1);
-        eval_line_modified_decoupling(x, x + WMR_NQ, c, pc, phi, 1);
-        eval_line_modified_det_decoupling(x, x + WMR_NQ, c, pc, &det, 1);
+        one_line_modified_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau);
+        one_line_modified_decoupling(x, x + WMR_NQ, c, pc, phi);
+        one_line_modified_det_decoupling(x, x + WMR_NQ, c, pc, &det);
         for (ptrdiff_t j = 0; j < WMR_NX; ++j)
             row[j] = x[j];
         for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
@@ -4445,7 +4890,7 @@ size_t wmr_line_modified_rk4_track(const double *restrict x0, const double *rest
         }
         det_prev = det;
         for (size_t s = 0; s < substeps; ++s)
-            rk4_block(x, tau, pp, h, 1);
+            rk4_one(x, tau, pp, h);
         if (!all_finite(x, WMR_NX)) {
             st = WMR_TRACK_NONFINITE;
             rows = k + 1;

@@ -1,0 +1,477 @@
+"""``python -m bench`` (``make bench``): nhgen beside the tools a user would otherwise pick,
+measured in one run on this machine; writes ``out/bench/bench.md`` and ``bench.json``.
+
+1. Forward dynamics per call, for every model with a generated package: plain
+   ``sympy.lambdify``, ``lambdify(cse=True)``, PyDy's generated ODE function (cython where it
+   builds), SymEngine ``Lambdify`` (LLVM where available), SymForce's generated Python, nhgen
+   NumPy, nhgen C (the raw cffi call on one packed buffer, and the NumPy-signature wrapper);
+   batched per state over N states (default 100,000) where the tool takes arrays, nhgen C on
+   one and on every core.
+2. Derivation: ``python -m derive`` for all models cold (``--force``) and cached (nothing
+   changed), per model; the C build cold and cached (what ``make derive`` adds).
+3. Scenarios: wall time of every scenario under ``scenarios/`` per backend (numpy, c; the
+   paper-000 path-following ones also on plain-lambdify kernels), through ``runtime.sim``.
+
+A peer that is not installed or does not build is listed as "unavailable (reason)".
+
+    python -m bench [--models wmr ddmm] [--n 100000] [--quick] [--out out/bench]
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import os
+import platform
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import timeit
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+SEED = 12345
+
+
+# ----------------------------------------------------------------------------------- timing
+def per_call(fn: Any, *args: Any, budget: float = 0.3, repeat: int = 7) -> float:
+    """Best seconds per call over ``repeat`` rounds (each about budget / repeat long)."""
+    number, elapsed = 1, 0.0
+    while True:
+        t0 = time.perf_counter()
+        for _ in range(number):
+            fn(*args)
+        elapsed = time.perf_counter() - t0
+        if elapsed > budget / repeat / 4 or number > 1 << 22:
+            break
+        number *= 2
+    number = max(1, int(number * (budget / repeat) / max(elapsed, 1e-9)))
+    return min(timeit.repeat(lambda: fn(*args), number=number, repeat=repeat)) / number
+
+
+def best_of(fn: Any, repeat: int = 5) -> float:
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def environment() -> dict[str, Any]:
+    cpu = platform.processor()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    load = os.getloadavg() if hasattr(os, "getloadavg") else None
+    return {"python": sys.version.split()[0], "numpy": np.__version__, "cpu": cpu,
+            "cores": os.cpu_count(), "platform": platform.platform(),
+            "load_average_at_start": load}
+
+
+# ------------------------------------------------------------------------------ derivation
+def derivation_times(models: list[str], tmp: Path) -> dict[str, Any]:
+    """Cold and cached ``python -m derive`` (subprocesses) and the C build on that output."""
+    env = dict(os.environ, PYTHONHASHSEED="0")
+    out = tmp / "generated"
+    args = [sys.executable, "-m", "derive", "--out", str(out)]
+    for m in models:
+        args += ["--model", m]
+    res: dict[str, Any] = {"models": {}}
+    t0 = time.perf_counter()
+    r = subprocess.run([*args, "--force"], cwd=ROOT, env=env, capture_output=True, text=True)
+    res["cold_total_s"] = time.perf_counter() - t0
+    if r.returncode != 0:
+        res["error"] = r.stderr[-500:]
+        return res
+    for line in r.stdout.splitlines():
+        m = re.match(r"(\w+): derived and emitted \d+ files in ([\d.]+) s", line)
+        if m:
+            res["models"].setdefault(m.group(1), {})["cold_s"] = float(m.group(2))
+    shutil.copy(ROOT / "generated" / "__init__.py", out / "__init__.py")
+    res["cached_total_s"] = best_of(
+        lambda: subprocess.run(args, cwd=ROOT, env=env, capture_output=True), repeat=3)
+    for m in models:
+        res["models"].setdefault(m, {})["cached_s"] = best_of(
+            lambda m=m: subprocess.run([sys.executable, "-m", "derive", "--out", str(out),
+                                        "--model", m], cwd=ROOT, env=env,
+                                       capture_output=True), repeat=3)
+    from runtime import cbuild
+
+    for m in models:
+        t0 = time.perf_counter()
+        path, what = cbuild.build(out / m, force=True)
+        res["models"][m]["c_build_cold_s"] = time.perf_counter() - t0
+        res["models"][m]["c_build"] = what
+    res["c_build_cold_total_s"] = sum(res["models"][m]["c_build_cold_s"] for m in models)
+    res["c_build_cached_total_s"] = best_of(lambda: subprocess.run(
+        [sys.executable, "-m", "runtime.cbuild", "--root", str(out)], cwd=ROOT, env=env,
+        capture_output=True), repeat=3)
+    res["make_derive_cold_s"] = res["cold_total_s"] + res["c_build_cold_total_s"]
+    res["make_derive_cached_s"] = res["cached_total_s"] + res["c_build_cached_total_s"]
+    return res
+
+
+# --------------------------------------------------------------------------------- kernels
+def kernel_times(model: str, dv: Any, n_batch: int) -> dict[str, Any]:
+    """Every implementation of the forward dynamics of one model: per call, per state."""
+    from bench import peers
+    from runtime import cbackend
+
+    N = importlib.import_module(f"generated.{model}.kernels")
+    pr = peers.problem(dv)
+    rng = np.random.default_rng(SEED)
+    nq, neta, ntau = len(pr.q), len(pr.eta), len(pr.tau)
+    q = rng.uniform(-1, 1, nq)
+    eta = rng.uniform(-1, 1, neta)
+    tau = rng.uniform(-1, 1, ntau)
+    p = np.array(N.DEFAULTS, dtype=float)
+    Q = rng.uniform(-1, 1, (n_batch, nq))
+    E = rng.uniform(-1, 1, (n_batch, neta))
+    T = rng.uniform(-1, 1, (n_batch, ntau))
+    ref = N.forward_dynamics(q, eta, tau, p)
+    ref_b = N.forward_dynamics(Q[:1000], E[:1000], T[:1000], p)
+    rows: dict[str, Any] = {}
+
+    def record(name: str, build: Any) -> None:
+        row: dict[str, Any] = {}
+        t0 = time.perf_counter()
+        try:
+            impl = build()
+        except peers.Unavailable as exc:
+            rows[name] = {"available": False, "reason": str(exc)}
+            print(f"  {model} {name}: unavailable ({exc})", flush=True)
+            return
+        except Exception as exc:  # noqa: BLE001 - a broken peer must not stop the bench
+            rows[name] = {"available": False, "reason": f"{type(exc).__name__}: {exc}"[:300]}
+            print(f"  {model} {name}: unavailable ({rows[name]['reason']})", flush=True)
+            return
+        row["available"] = True
+        row["setup_s"] = time.perf_counter() - t0
+        row["label"] = impl.name
+        row["note"] = impl.note
+        row.update(impl.extra)
+        got = np.asarray(impl.single(q, eta, tau, p))
+        row["max_rel_err"] = float(np.max(np.abs(got - ref)) / np.max(np.abs(ref)))
+        row["single_us"] = per_call(impl.single, q, eta, tau, p) * 1e6
+        if impl.batch is not None:
+            gb = impl.batch(Q[:1000], E[:1000], T[:1000], p)
+            row["max_rel_err_batch"] = float(np.max(np.abs(gb - ref_b)) / np.max(np.abs(ref_b)))
+            row["batch_ns_per_state"] = best_of(lambda: impl.batch(Q, E, T, p), 3) / n_batch * 1e9
+        rows[name] = row
+        print(f"  {model} {name}: {row['single_us']:.3f} us/call"
+              + (f", {row['batch_ns_per_state']:.1f} ns/state" if "batch_ns_per_state" in row
+                 else ""), flush=True)
+
+    record("lambdify", lambda: peers.lambdify(pr, cse=False))
+    record("lambdify_cse", lambda: peers.lambdify(pr, cse=True))
+    record("pydy", lambda: peers.pydy(pr, "cython"))
+    record("symengine", lambda: peers.symengine(pr))
+    record("symforce", lambda: peers.symforce(pr))
+    record("nhgen_numpy", lambda: peers.Impl(
+        "nhgen NumPy (kernels.py)", N.forward_dynamics, N.forward_dynamics))
+
+    ok, reason = cbackend.available(model)
+    if not ok:
+        for k in ("nhgen_c_raw", "nhgen_c", "nhgen_c_batch_1core", "nhgen_c_batch_all"):
+            rows[k] = {"available": False, "reason": reason}
+        return rows
+    C = cbackend.load(model)
+    buf = np.concatenate([q, eta, tau, p])
+    out = np.empty(nq + neta)
+    pin, pout = C.ffi.from_buffer("double[]", buf), C.ffi.from_buffer("double[]", out)
+    packed = getattr(C.lib, f"{model}_forward_dynamics_packed")
+    packed(pin, pout)
+    rows["nhgen_c_raw"] = {"available": True, "label": "nhgen C, cffi call on one packed buffer",
+                           "max_rel_err": float(np.max(np.abs(out - ref)) / np.max(np.abs(ref))),
+                           "single_us": per_call(packed, pin, pout) * 1e6}
+    rows["nhgen_c"] = {"available": True, "label": "nhgen C, NumPy-signature wrapper",
+                       "max_rel_err": float(np.max(np.abs(C.forward_dynamics(q, eta, tau, p)
+                                                          - ref)) / np.max(np.abs(ref))),
+                       "single_us": per_call(C.forward_dynamics, q, eta, tau, p) * 1e6}
+    o = np.empty((n_batch, nq + neta))
+    for key, th in (("nhgen_c_batch_1core", 1), ("nhgen_c_batch_all", os.cpu_count() or 1)):
+        C.forward_dynamics_batch(Q, E, T, p, out=o, threads=th)
+        err = float(np.max(np.abs(o[:1000] - ref_b)) / np.max(np.abs(ref_b)))
+        rows[key] = {"available": True, "threads": th,
+                     "label": f"nhgen C batched, {th} thread{'s' if th > 1 else ''}",
+                     "max_rel_err_batch": err,
+                     "batch_ns_per_state": best_of(
+                         lambda th=th: C.forward_dynamics_batch(Q, E, T, p, out=o, threads=th),
+                         7) / n_batch * 1e9}
+    print(f"  {model} nhgen C: raw {rows['nhgen_c_raw']['single_us']:.3f} us, wrapper "
+          f"{rows['nhgen_c']['single_us']:.3f} us, batch "
+          f"{rows['nhgen_c_batch_1core']['batch_ns_per_state']:.1f} / "
+          f"{rows['nhgen_c_batch_all']['batch_ns_per_state']:.1f} ns/state", flush=True)
+    rows["_meta"] = {"ops": getattr(C.lib, f"{model}_forward_dynamics_meta")().ops,
+                     "n_batch": n_batch, "n": nq, "m": neta}
+    return rows
+
+
+# ------------------------------------------------------------------------------- scenarios
+def scenario_times(dvs: dict[str, Any], tmp: Path, lambdify_all: bool) -> dict[str, Any]:
+    """Wall time of every scenario per backend, through runtime.sim.run_scenario."""
+    from bench import lambdify_kernels
+    from runtime import kernels as kernel_loader
+    from runtime import sim
+    from runtime.config import load_scenario
+
+    original = kernel_loader.load
+    lam: dict[str, Any] = {}
+
+    def load(model: str, backend: str = "numpy") -> Any:
+        if backend == "lambdify":
+            if model not in lam:
+                lam[model] = lambdify_kernels.module(dvs[model])
+            return lam[model]
+        return original(model, backend)
+
+    res: dict[str, Any] = {}
+    kernel_loader.load = load  # the experiments look it up through the module
+    try:
+        for path in sorted((ROOT / "scenarios").rglob("*.toml")):
+            name = sim.scenario_name(path)
+            doc = load_scenario(path)
+            model = doc.get("plant", {}).get("model", "wmr") if isinstance(
+                doc.get("plant"), dict) else doc.get("model", "?")
+            backends = ["numpy", "c"]
+            if doc.get("kind") == "path_following" and model in dvs and (
+                    lambdify_all or name.endswith("fig5")):
+                backends.append("lambdify")
+            row: dict[str, Any] = {"kind": doc.get("kind"), "model": model}
+            for b in backends:
+                t0 = time.perf_counter()
+                try:
+                    summ = sim.run_scenario(path, out_dir=tmp / "scen" / name / b, backend=b)
+                except Exception as exc:  # noqa: BLE001
+                    row[b] = {"error": f"{type(exc).__name__}: {exc}"[:300]}
+                    print(f"  {name} [{b}]: error {row[b]['error']}", flush=True)
+                    continue
+                wall = time.perf_counter() - t0
+                metrics = summ.get("metrics", {}) if isinstance(summ, dict) else {}
+                row[b] = {"run_scenario_s": wall, "loop_s": metrics.get("wall_time"),
+                          "completed": summ.get("completed") if isinstance(summ, dict) else None,
+                          "steps": metrics.get("steps")}
+                loop = row[b]["loop_s"]
+                print(f"  {name} [{b}]: {wall:.3f} s"
+                      + (f" (simulation loop {loop:.3f} s)" if loop is not None else ""),
+                      flush=True)
+            res[name] = row
+    finally:
+        kernel_loader.load = original
+    return res
+
+
+def compiled_loop(n_steps: int = 20000) -> dict[str, Any]:
+    """The compiled closed loop (wmr circle family, fixed constants, 1 kHz) over 20 s."""
+    from runtime import cbackend
+
+    if not cbackend.available("wmr")[0]:
+        return {"available": False, "reason": cbackend.available("wmr")[1]}
+    C = cbackend.load("wmr")
+    p = C.DEFAULTS.copy()
+    e = C.FAMILIES["circle"]["output_entries"]
+    G = np.zeros((2, len(e)))
+    G[0, e.index("y1_dot")], G[0, e.index("y1")], G[1, e.index("y2")] = 40.0, 400.0, 4.0
+    yref = np.zeros(len(e))
+    yref[e.index("y2")] = 1.0
+    x0 = np.array([0.0, -1.2, 0.0, 0.0, 2.0, 2.0])
+    c = np.array([0.0, 0.0, 1.0])
+    rec, _, status = C.circle_rk4_track(x0, c, G, yref, p, p, 1e-3, n_steps)
+    t = best_of(lambda: C.circle_rk4_track(x0, c, G, yref, p, p, 1e-3, n_steps), 5)
+    return {"available": True, "steps": n_steps, "status": status, "wall_s": t,
+            "final_y": rec["y"][-1].tolist()}
+
+
+# ---------------------------------------------------------------------------------- report
+LABELS = [("lambdify", "SymPy lambdify (NumPy, no CSE)"),
+          ("lambdify_cse", "SymPy lambdify(cse=True)"),
+          ("pydy", "PyDy generated ODE function"),
+          ("symengine", "SymEngine Lambdify"),
+          ("symforce", "SymForce generated code"),
+          ("nhgen_numpy", "nhgen NumPy (kernels.py)"),
+          ("nhgen_c_raw", "nhgen C single call (cffi, one packed buffer)"),
+          ("nhgen_c", "nhgen C single call (NumPy-array wrapper)"),
+          ("nhgen_c_batch_1core", "nhgen C batched, 1 core"),
+          ("nhgen_c_batch_all", "nhgen C batched, all cores")]
+
+
+def _cell(row: dict[str, Any] | None, key: str, fmt: str) -> str:
+    if row is None:
+        return "-"
+    if not row.get("available", True):
+        return f"unavailable ({row.get('reason', '?')})"
+    v = row.get(key)
+    return "-" if v is None else fmt.format(v)
+
+
+def markdown(res: dict[str, Any]) -> str:
+    models = list(res["kernels"])
+    env = res["environment"]
+    lines = ["# nhgen benchmark", "",
+             f"{env['cpu']}, {env['cores']} cores, Python {env['python']}, NumPy "
+             f"{env['numpy']}; load average at start {env['load_average_at_start']} (other "
+             "processes share the machine: figures are the best of several rounds).", "",
+             f"## Forward dynamics [q', eta'] per call (single state, µs) and batched "
+             f"(N = {res['n_batch']:,}, ns per state)", ""]
+    head = "| implementation | " + " | ".join(
+        f"{m} µs/call | {m} ns/state (batch)" for m in models) + " |"
+    lines += [head, "|" + "---|" * (1 + 2 * len(models))]
+    for key, label in LABELS:
+        cells = []
+        for m in models:
+            row = res["kernels"][m].get(key)
+            cells.append(_cell(row, "single_us", "{:.3f}") if "batch" not in key else "-")
+            cells.append(_cell(row, "batch_ns_per_state", "{:.1f}"))
+        notes = sorted({res["kernels"][m][key].get("note", "") for m in models
+                        if key in res["kernels"][m] and res["kernels"][m][key].get("note")})
+        lines.append(f"| {label}{' — ' + '; '.join(notes) if notes else ''} | "
+                     + " | ".join(cells) + " |")
+    lines += ["", "Every implementation is checked against nhgen NumPy at the timed state "
+              "(max relative error in bench.json).", ""]
+    d = res.get("derive")
+    if d:
+        lines += ["## Derivation (`python -m derive`, subprocess) and C build", "",
+                  "| model | derive cold [s] | derive cached [s] | C build cold [s] |",
+                  "|---|---|---|---|"]
+        for m, r in d.get("models", {}).items():
+            lines.append(f"| {m} | {r.get('cold_s', '-')} | {r.get('cached_s', 0):.2f} | "
+                         f"{r.get('c_build_cold_s', 0):.1f} |")
+        lines += [f"| all (one run) | {d.get('cold_total_s', 0):.1f} | "
+                  f"{d.get('cached_total_s', 0):.2f} | {d.get('c_build_cold_total_s', 0):.1f} |",
+                  "", f"`make derive` equivalent: cold {d.get('make_derive_cold_s', 0):.1f} s "
+                  f"(derive + C build), cached {d.get('make_derive_cached_s', 0):.2f} s.", ""]
+    s = res.get("scenarios")
+    if s:
+        lines += ["## Scenarios (wall time of `runtime.sim.run_scenario`, figures included; "
+                  "simulation loop in brackets)", "",
+                  "| scenario | numpy [s] | c [s] | plain lambdify [s] |", "|---|---|---|---|"]
+        for name, row in s.items():
+            cells = []
+            for b in ("numpy", "c", "lambdify"):
+                r = row.get(b)
+                if r is None:
+                    cells.append("-")
+                elif "error" in r:
+                    cells.append(f"error ({r['error'][:80]})")
+                else:
+                    loop = f" ({r['loop_s']:.3f})" if r.get("loop_s") is not None else ""
+                    cells.append(f"{r['run_scenario_s']:.3f}{loop}")
+            lines.append(f"| {name} | " + " | ".join(cells) + " |")
+        lines.append("")
+    cl = res.get("compiled_loop")
+    if cl and cl.get("available"):
+        lines += [f"Compiled closed loop (`wmr_circle_rk4_track`: output, linearizing torque, "
+                  f"det Phi and RK4 in C; fixed family constants) over {cl['steps']} control "
+                  f"periods (20 s at 1 kHz): {cl['wall_s'] * 1e3:.2f} ms.", ""]
+    t = res.get("targets")
+    if t:
+        lines += ["## Targets", "", "| target | measured | met |", "|---|---|---|"]
+        for row in t:
+            lines.append(f"| {row['target']} | {row['measured']} | "
+                         f"{'yes' if row['met'] else 'no' if row['met'] is not None else '-'} |")
+        lines.append("")
+    return "\n".join(lines) + "\n"
+
+
+def targets(res: dict[str, Any]) -> list[dict[str, Any]]:
+    out: list[dict[str, Any]] = []
+    k = res["kernels"]
+
+    def get(m: str, key: str, field: str) -> float | None:
+        r = k.get(m, {}).get(key, {})
+        return r.get(field) if r.get("available") else None
+
+    m = "ddmm" if "ddmm" in k else next(iter(k))
+    v = get(m, "nhgen_c_raw", "single_us")
+    out.append({"target": f"C single call <= 0.5 us ({m} forward dynamics, packed buffer)",
+                "measured": f"{v:.3f} us" if v else "-", "met": v is not None and v <= 0.5})
+    v = get(m, "nhgen_c_batch_1core", "batch_ns_per_state")
+    out.append({"target": f"C batched <= 150 ns/state, one core ({m})",
+                "measured": f"{v:.1f} ns" if v else "-", "met": v is not None and v <= 150})
+    v = get(m, "nhgen_c_batch_all", "batch_ns_per_state")
+    out.append({"target": f"C batched <= 80 ns/state, all cores ({m})",
+                "measured": f"{v:.1f} ns" if v else "-", "met": v is not None and v <= 80})
+    for mm in k:
+        a, b = get(mm, "lambdify_cse", "single_us"), get(mm, "nhgen_numpy", "single_us")
+        if a and b:
+            out.append({"target": f"NumPy backend >= 5x faster than lambdify(cse=True) ({mm})",
+                        "measured": f"{a / b:.1f}x", "met": a / b >= 5})
+    s = res.get("scenarios", {}).get("paper000/fig5")
+    if s:
+        c, lam = s.get("c", {}).get("loop_s"), s.get("lambdify", {}).get("loop_s")
+        out.append({"target": "paper000/fig5 (20 s, 1 kHz) <= 0.1 s wall with C (loop)",
+                    "measured": f"{c:.3f} s" if c else "-", "met": c is not None and c <= 0.1})
+        if c and lam:
+            out.append({"target": "... and >= 50x faster than plain-lambdify kernels",
+                        "measured": f"{lam / c:.0f}x", "met": lam / c >= 50})
+    d = res.get("derive")
+    if d and "make_derive_cold_s" in d:
+        out.append({"target": "make derive, all models, cold <= 30 s",
+                    "measured": f"{d['make_derive_cold_s']:.1f} s",
+                    "met": d["make_derive_cold_s"] <= 30})
+        out.append({"target": "make derive, all models, cached <= 1 s",
+                    "measured": f"{d['make_derive_cached_s']:.2f} s",
+                    "met": d["make_derive_cached_s"] <= 1})
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m bench", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--models", nargs="*", help="models (default: every generated package)")
+    ap.add_argument("--n", type=int, default=100_000, help="batch size (default 100000)")
+    ap.add_argument("--out", type=Path, default=ROOT / "out" / "bench")
+    ap.add_argument("--quick", action="store_true",
+                    help="skip the cold derivation subprocess and the scenario runs")
+    ap.add_argument("--lambdify-all", action="store_true",
+                    help="run every path-following scenario on lambdify kernels (not only fig5)")
+    args = ap.parse_args(argv)
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    from derive.derivation import derive
+    from derive.models import NAMES, load
+
+    models = args.models or [m for m in NAMES if (ROOT / "generated" / m / "kernels.py").is_file()]
+    res: dict[str, Any] = {"environment": environment(), "n_batch": args.n, "models": models}
+    print(f"bench: models {', '.join(models)}; {res['environment']['cpu']}", flush=True)
+    with tempfile.TemporaryDirectory(prefix="nhgen-bench-") as tmpdir:
+        tmp = Path(tmpdir)
+        if not args.quick:
+            print("derivation (subprocess, cold then cached) ...", flush=True)
+            res["derive"] = derivation_times(models, tmp)
+            print(f"  cold {res['derive'].get('cold_total_s', 0):.1f} s, cached "
+                  f"{res['derive'].get('cached_total_s', 0):.2f} s", flush=True)
+        dvs = {}
+        res["kernels"] = {}
+        for m in models:
+            t0 = time.perf_counter()
+            dvs[m] = derive(load(m))
+            print(f"{m}: derived in-process in {time.perf_counter() - t0:.1f} s", flush=True)
+            res["kernels"][m] = kernel_times(m, dvs[m], args.n)
+        res["compiled_loop"] = compiled_loop()
+        if not args.quick:
+            print("scenarios ...", flush=True)
+            res["scenarios"] = scenario_times(dvs, tmp, args.lambdify_all)
+    res["targets"] = targets(res)
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / "bench.json").write_text(json.dumps(res, indent=2, sort_keys=True, default=str))
+    md = markdown(res)
+    (args.out / "bench.md").write_text(md)
+    print(md)
+    print(f"wrote {args.out / 'bench.md'} and {args.out / 'bench.json'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
