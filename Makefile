@@ -73,4 +73,4 @@ fmt: $(STAMP)
 	$(BIN)/python -m ruff format derive runtime tests
 
 clean:
-	rm -rf out build *.egg-info
+	rm -rf out build *.egg-info generated/*/_ckernels*

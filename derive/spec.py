@@ -84,6 +84,9 @@ class OutputFamily:
     constants: tuple[Var, ...] = ()
     paper: str = ""
     operational_space: bool = False
+    #: A subset of the model's speeds (names): Phi is then the square block dh/dq S[:, speeds],
+    #: a velocity map such as paper 001 eq. (4); no torque kernels are emitted for it.
+    speeds: tuple[str, ...] = ()
     #: Substitutions under which the family is also analysed (e.g. L = 0, paper 000 eq. 23).
     special_cases: tuple[tuple[str, dict[str, float]], ...] = ()
 

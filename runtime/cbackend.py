@@ -71,7 +71,7 @@ def _model_dir(model: str) -> Path | None:
     return None
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def available(model: str) -> tuple[bool, str]:
     """``(True, "")`` if the model's C extension is built from its current sources.
 
@@ -212,7 +212,7 @@ def _kernel(model: str, name: str, meta: dict[str, Any], sizes: tuple[int, ...],
     return kernel, kernel_batch
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def load(model: str) -> types.ModuleType:
     """The C kernels of ``model`` as a module (see the module docstring).
 
@@ -331,7 +331,8 @@ def _steppers(mod: types.ModuleType, model: str, ffi: Any, lib: Any,
     mod.rk4_forward_dynamics_batch = rk4_forward_dynamics_batch
     mod.TRACK_STATUS = {0: "ok", 1: "singular", 2: "sign_change", 3: "torque", 4: "nonfinite"}
     for fam in mod.FAMILIES:
-        setattr(mod, f"{fam}_rk4_track", _track(mod, model, fam, ffi, lib, nx, ntau))
+        if f"{fam}_linearizing_torque" in mod.KERNELS:  # families with torque kernels
+            setattr(mod, f"{fam}_rk4_track", _track(mod, model, fam, ffi, lib, nx, ntau))
 
 
 def _track(mod: types.ModuleType, model: str, fam: str, ffi: Any, lib: Any, nx: int,

@@ -151,13 +151,27 @@ def model_dirs(root: Path = GENERATED, names: list[str] | None = None) -> list[P
     return [d for d in dirs if names is None or d.name in names]
 
 
+def _build_one(args: tuple[Path, bool, Path | None]) -> tuple[Path | None, str]:
+    return build(*args)
+
+
 def build_all(root: Path = GENERATED, names: list[str] | None = None, force: bool = False,
               target_root: Path | None = None, log=print) -> dict[str, Path | None]:
-    """Build every model under ``root``; a failure is logged, never raised."""
+    """Build every model under ``root`` (one process per core); failures are logged."""
+    dirs = model_dirs(root, names)
+    jobs = [(d, force, None if target_root is None else artefact(Path(target_root) / d.name))
+            for d in dirs]
+    workers = min(len(jobs), os.cpu_count() or 1)
+    stale = force or target_root is not None or any(built_hash(d) != source_hash(d) for d in dirs)
+    if workers > 1 and stale:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            results = list(pool.map(_build_one, jobs))
+    else:
+        results = [_build_one(j) for j in jobs]
     built: dict[str, Path | None] = {}
-    for d in model_dirs(root, names):
-        target = None if target_root is None else artefact(Path(target_root) / d.name)
-        path, what = build(d, force=force, target=target)
+    for d, (path, what) in zip(dirs, results, strict=True):
         built[d.name] = path
         log(f"{d.name}: C kernels {what}" + ("" if path else "; the NumPy kernels will be used"))
     return built

@@ -141,6 +141,8 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
                      (q, eta, *c, p), {"out": fa.drift})
     yield KernelSpec(f"{name}_det_decoupling", f"det Phi ({name})", (q, eta, *c, p),
                      {"out": sp.Matrix([fa.det])}, scalar=True)
+    if fa.family.speeds:  # a velocity map over some speeds: no torque kernels
+        return
     yield KernelSpec(f"{name}_linearizing_torque",
                      f"tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' ({name})",
                      (q, eta, v, *c, p),

@@ -6,7 +6,6 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.precedence import PRECEDENCE
-from sympy.printing.precedence import PRECEDENCE
 
 
 class NumpyKernelPrinter(NumPyPrinter):

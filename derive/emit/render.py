@@ -158,6 +158,7 @@ def manifest(dv: Derivation, specs: list[KernelSpec], digest: str) -> dict:
             "constants": [{"name": v.name, "unit": v.unit, "meaning": v.meaning}
                           for v in fa.family.constants],
             "relative_degrees": list(fa.relative_degrees),
+            "speeds": list(fa.family.speeds) or [v.name for v in mdl.speeds],
             "output_entries": [n for n, _ in fa.lower_derivatives],
             "det_decoupling": sp.sstr(fa.det),
             "singular_set": [{"factor": sp.sstr(f.factor), "kind": f.kind,

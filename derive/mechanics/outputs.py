@@ -59,8 +59,9 @@ def _lie_f(h: sp.Expr, model: Model, S: sp.Matrix) -> sp.Expr:
     return (model.jacobian(sp.Matrix([h])) * S * model.eta)[0]
 
 
-def _lie_g(h: sp.Expr, model: Model) -> sp.Matrix:
-    return sp.Matrix([h]).jacobian(model.eta)
+def _lie_g(h: sp.Expr, model: Model, speeds: tuple[str, ...] = ()) -> sp.Matrix:
+    eta = [e for e in model.eta if not speeds or e.name in speeds]
+    return sp.Matrix([h]).jacobian(eta)
 
 
 def _simplify(e: sp.Expr) -> sp.Expr:
@@ -128,13 +129,17 @@ def zero_dynamics(model: Model, lower: list[tuple[str, sp.Expr]], S: sp.Matrix) 
 def analyse_family(model: Model, family: OutputFamily, S: sp.Matrix) -> FamilyAnalysis:
     """Relative degrees, Phi, drift, det Phi factored, special cases and zero dynamics."""
     consts = check_symbols(model, family)
+    unknown = set(family.speeds) - {v.name for v in model.speeds}
+    if unknown:
+        raise ModelError(model.name, f"output family {family.name}",
+                         f"unknown speed(s) {', '.join(sorted(unknown))}")
     rows, drift, degrees = [], [], []
     derivs: list[list[tuple[str, sp.Expr]]] = []
     for out in family.outputs:
         h, chain = sp.sympify(out.expr), []
         for k in range(MAX_RELATIVE_DEGREE):
             chain.append((out.name + "_dot" * k, h))
-            gain = _lie_g(h, model).applyfunc(_simplify)
+            gain = _lie_g(h, model, family.speeds).applyfunc(_simplify)
             if gain != sp.zeros(*gain.shape):
                 rows.append(gain)
                 # Left unsimplified: trigsimp of this term costs minutes and CSE does better.

@@ -106,6 +106,10 @@ MODEL = Model(
     ]),
     frame_angle=phi,
     outputs=(
+        OutputFamily("platform", "platform map [x_F', y_F'] = R(phi) [u1, u2]",
+                     (Output("x_F", x_F, "mount point F, x", "eq. (11)"),
+                      Output("y_F", y_F, "mount point F, y", "eq. (11)")),
+                     paper="eq. (11)", speeds=("u1", "u2")),
         OutputFamily("task", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]",
                      (Output("x_F", x_F, "mount point F, x", "eq. (13)"),
                       Output("y_F", y_F, "mount point F, y", "eq. (13)"),

@@ -124,6 +124,9 @@ MODEL = Model(
     ]),
     frame_angle=phi,
     outputs=(
+        OutputFamily("platform", "platform map [x_F', y_F'] from the wheel rates", TASK[:2],
+                     paper="eq. (3)-(4)", speeds=("theta_l_dot", "theta_r_dot"),
+                     special_cases=(("l = 0 (eq. 4)", {"l": 0.0}),)),
         OutputFamily("task", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]",
                      TASK, paper="eq. (7), (14), (24)-(27)", operational_space=True,
                      special_cases=(("l = 0 (eq. 4)", {"l": 0.0}),)),

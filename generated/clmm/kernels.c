@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:a3e21c67b3241ee34a47dc530ce83ddaaeb5043ea0d886f19bb19ee360843fd1
-// content:  sha256:0ecb9c2b4af7b6d7d6d644f92c8ec8692ec46f2888f49e5ce4c438a075341aae
+// inputs:   sha256:9f7d57057b6bfea6d0619ada1823619c1916d094a5fd977eba3cf800dab22a1d
+// content:  sha256:e64001361dc65aa7bfdbe74dd0f93235fd0556c709fe9528d82482227655d978
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -1665,6 +1665,359 @@ const nhgen_kernel_meta *clmm_linearizing_torque_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * platform_output: platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_platform_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)p;
+    const double x_F = q[0 * _ld];
+    const double y_F = q[1 * _ld];
+    const double phi = q[2 * _ld];
+    const double u1 = eta[0 * _ld];
+    const double u2 = eta[1 * _ld];
+    /* Intermediate terms (2) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = nhgen_sin(phi);
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = x_F;
+    blk_out[1] = y_F;
+    blk_out[2] = _tmp0*u1 - _tmp1*u2;
+    blk_out[3] = _tmp0*u2 + _tmp1*u1;
+    /* Total ops: 8 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_platform_output(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_platform_output(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void clmm_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_platform_output(q, eta, p, out);
+}
+
+void clmm_platform_output_packed(const double *restrict in, double *restrict out)
+{
+    one_platform_output(in + 0, in + 5, in + 9, out);
+}
+
+void clmm_platform_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_platform_output(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta platform_output_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta platform_output_meta_ = {
+    "platform_output", "platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r", 3, platform_output_args_,
+    1, {4, 1}, 4, 8,
+};
+
+const nhgen_kernel_meta *clmm_platform_output_meta(void)
+{
+    return &platform_output_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * platform_decoupling: decoupling matrix Phi (platform)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_platform_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    (void)p;
+    const double phi = q[2 * _ld];
+    /* Intermediate terms (2) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = nhgen_sin(phi);
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = _tmp0;
+    blk_out[1] = -_tmp1;
+    blk_out[2] = _tmp1;
+    blk_out[3] = _tmp0;
+    /* Total ops: 3 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_platform_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_platform_decoupling(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_platform_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_platform_decoupling(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void clmm_platform_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_platform_decoupling(q, eta, p, out);
+}
+
+void clmm_platform_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_platform_decoupling(in + 0, in + 5, in + 9, out);
+}
+
+void clmm_platform_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_platform_decoupling(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta platform_decoupling_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta platform_decoupling_meta_ = {
+    "platform_decoupling", "decoupling matrix Phi (platform)", 3, platform_decoupling_args_,
+    2, {2, 2}, 4, 3,
+};
+
+const nhgen_kernel_meta *clmm_platform_decoupling_meta(void)
+{
+    return &platform_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * platform_drift: drift of y^(r) = drift + Phi u (platform)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_platform_drift(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double phi = q[2 * _ld];
+    const double u1 = eta[0 * _ld];
+    const double u2 = eta[1 * _ld];
+    const double l = p[10 * _ld];
+    /* Intermediate terms (3) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = u2/l;
+    /* Outputs */
+    double blk_out[2] = {0.0};
+    blk_out[0] = _tmp2*(-_tmp0*u1 - _tmp1*u2);
+    blk_out[1] = _tmp2*(-_tmp0*u2 + _tmp1*u1);
+    /* Total ops: 12 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_platform_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_platform_drift(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_platform_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_platform_drift(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void clmm_platform_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_platform_drift(q, eta, p, out);
+}
+
+void clmm_platform_drift_packed(const double *restrict in, double *restrict out)
+{
+    one_platform_drift(in + 0, in + 5, in + 9, out);
+}
+
+void clmm_platform_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_platform_drift(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta platform_drift_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta platform_drift_meta_ = {
+    "platform_drift", "drift of y^(r) = drift + Phi u (platform)", 3, platform_drift_args_,
+    1, {2, 1}, 2, 12,
+};
+
+const nhgen_kernel_meta *clmm_platform_drift_meta(void)
+{
+    return &platform_drift_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * platform_det_decoupling: det Phi (platform)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_platform_det_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)q;
+    (void)eta;
+    (void)p;
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[1] = {0.0};
+    blk_out[0] = 1;
+    /* Total ops: 0 */
+    _out[0 * _ld] = blk_out[0];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_platform_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_platform_det_decoupling(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_platform_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_platform_det_decoupling(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void clmm_platform_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_platform_det_decoupling(q, eta, p, out);
+}
+
+void clmm_platform_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_platform_det_decoupling(in + 0, in + 5, in + 9, out);
+}
+
+void clmm_platform_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[1 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_platform_det_decoupling(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 1; ++j)
+                out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta platform_det_decoupling_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta platform_det_decoupling_meta_ = {
+    "platform_det_decoupling", "det Phi (platform)", 3, platform_det_decoupling_args_,
+    0, {1, 1}, 1, 0,
+};
+
+const nhgen_kernel_meta *clmm_platform_det_decoupling_meta(void)
+{
+    return &platform_det_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * task_output: mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_task_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
@@ -2413,6 +2766,10 @@ static const nhgen_kernel_meta *const kernel_table_[CLMM_N_KERNELS] = {
     &kinetic_energy_meta_,
     &forward_dynamics_meta_,
     &linearizing_torque_meta_,
+    &platform_output_meta_,
+    &platform_decoupling_meta_,
+    &platform_drift_meta_,
+    &platform_det_decoupling_meta_,
     &task_output_meta_,
     &task_decoupling_meta_,
     &task_drift_meta_,

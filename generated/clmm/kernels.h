@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:a3e21c67b3241ee34a47dc530ce83ddaaeb5043ea0d886f19bb19ee360843fd1
-// content:  sha256:e06751979692648f30e662bfe8bbb4708a5624c01b0646c97afd374dd74a4884
+// inputs:   sha256:9f7d57057b6bfea6d0619ada1823619c1916d094a5fd977eba3cf800dab22a1d
+// content:  sha256:0547118f34bbf822e89636a30b1918772206e95ded746cf02808c75a095d5aa6
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -38,7 +38,7 @@ extern "C" {
 #define CLMM_NTAU 4
 #define CLMM_NP 13
 #define CLMM_NX (CLMM_NQ + CLMM_NETA)
-#define CLMM_N_KERNELS 16
+#define CLMM_N_KERNELS 20
 #define CLMM_TASK_NY 8
 #define CLMM_TASK_NK 4
 #define CLMM_TASK_TRACK_WIDTH (CLMM_NX + CLMM_NTAU + CLMM_TASK_NY + CLMM_TASK_NK + 1 + CLMM_TASK_NK * CLMM_TASK_NK)
@@ -155,6 +155,30 @@ void clmm_linearizing_torque(const double *restrict q, const double *restrict et
 void clmm_linearizing_torque_packed(const double *restrict in, double *restrict out);
 void clmm_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict u, ptrdiff_t u_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *clmm_linearizing_torque_meta(void);
+
+/* platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r. Args: q[5], eta[4], p[13]; out[4]. */
+void clmm_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void clmm_platform_output_packed(const double *restrict in, double *restrict out);
+void clmm_platform_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *clmm_platform_output_meta(void);
+
+/* decoupling matrix Phi (platform). Args: q[5], eta[4], p[13]; out[4] (2 x 2, row-major). */
+void clmm_platform_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void clmm_platform_decoupling_packed(const double *restrict in, double *restrict out);
+void clmm_platform_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *clmm_platform_decoupling_meta(void);
+
+/* drift of y^(r) = drift + Phi u (platform). Args: q[5], eta[4], p[13]; out[2]. */
+void clmm_platform_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void clmm_platform_drift_packed(const double *restrict in, double *restrict out);
+void clmm_platform_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *clmm_platform_drift_meta(void);
+
+/* det Phi (platform). Args: q[5], eta[4], p[13]; out[1]. */
+void clmm_platform_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void clmm_platform_det_decoupling_packed(const double *restrict in, double *restrict out);
+void clmm_platform_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *clmm_platform_det_decoupling_meta(void);
 
 /* mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r. Args: q[5], eta[4], p[13]; out[8]. */
 void clmm_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);

@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a3e21c67b3241ee34a47dc530ce83ddaaeb5043ea0d886f19bb19ee360843fd1
-# content:  sha256:158417b874c474abdb22f4de39393312a6e4780a12b5bebc89f0c32337764b5d
+# inputs:   sha256:9f7d57057b6bfea6d0619ada1823619c1916d094a5fd977eba3cf800dab22a1d
+# content:  sha256:f45103037e4fdc3bc8aa6bbaac49ebd8339b4b2783460be277d846d3e7f4af54
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -22,6 +22,7 @@ COORDINATES = ("x_F", "y_F", "phi", "th1", "th2", )
 SPEEDS = ("u1", "u2", "th1_dot", "th2_dot", )
 INPUTS = ("f_1", "f_2", "tau_1", "tau_2", )
 FAMILIES = {
+    "platform": {"outputs": ["x_F", "y_F"], "constants": [], "output_entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"]},
     "task": {"outputs": ["x_F", "y_F", "x_E", "y_E"], "constants": [], "output_entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"]},
 }
 
@@ -51,6 +52,10 @@ KERNELS = {
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta"},
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]"},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)"},
+    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] = R(phi) [u1, u2]: outputs and derivatives below r"},
+    "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)"},
+    "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)"},
+    "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)"},
     "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r"},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)"},
     "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)"},
@@ -734,6 +739,98 @@ def linearizing_torque(q, eta, u, p):
     out = Mu + Vr
     # Total ops: 202
     return out
+
+
+def platform_output(q, eta, p):
+    """Platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r.
+
+    Returns shape (..., 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    x_F, y_F, phi, _, _, = _split(q)
+    u1, u2, _, _, = _split(eta)
+    # Intermediate terms (2)
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    # Outputs
+    out = np.zeros(_batch + (4,))
+    out[..., 0] = x_F
+    out[..., 1] = y_F
+    out[..., 2] = _tmp0*u1 - _tmp1*u2
+    out[..., 3] = _tmp0*u2 + _tmp1*u1
+    # Total ops: 8
+    return out
+
+
+def platform_decoupling(q, eta, p):
+    """Decoupling matrix Phi (platform).
+
+    Returns shape (..., 2, 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, phi, _, _, = _split(q)
+    # Intermediate terms (2)
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    # Outputs
+    out = np.zeros(_batch + (2, 2))
+    out[..., 0, 0] = _tmp0
+    out[..., 0, 1] = -_tmp1
+    out[..., 1, 0] = _tmp1
+    out[..., 1, 1] = _tmp0
+    # Total ops: 3
+    return out
+
+
+def platform_drift(q, eta, p):
+    """Drift of y^(r) = drift + Phi u (platform).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, phi, _, _, = _split(q)
+    u1, u2, _, _, = _split(eta)
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
+    # Intermediate terms (3)
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
+    _tmp2 = u2/l
+    # Outputs
+    out = np.zeros(_batch + (2,))
+    out[..., 0] = _tmp2*(-_tmp0*u1 - _tmp1*u2)
+    out[..., 1] = _tmp2*(-_tmp0*u2 + _tmp1*u1)
+    # Total ops: 12
+    return out
+
+
+def platform_det_decoupling(q, eta, p):
+    """Det Phi (platform).
+
+    Returns shape (...).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (1,))
+    out[..., 0] = 1
+    # Total ops: 0
+    return out[..., 0]
 
 
 def task_output(q, eta, p):

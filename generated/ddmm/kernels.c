@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:145c7aa42e76575bb027e77f42bb68019f68b4ba845ed8c9d45fd108e0d579f8
-// content:  sha256:7f400eaefd90715b95139c2000f095bcbb6c90ff66895e03d481fd6c0c97d4a9
+// inputs:   sha256:51ac6abc568b1147e0e5d7f4144a014e7a6c70dfa59aebb0512f7872202f0018
+// content:  sha256:33c5579f3510a1d54dea88dcecac3ad0e02a3c6162b1936462529916b51b25c3
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -1877,6 +1877,385 @@ const nhgen_kernel_meta *ddmm_linearizing_torque_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * platform_output: platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_platform_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x_F = q[0 * _ld];
+    const double y_F = q[1 * _ld];
+    const double phi = q[2 * _ld];
+    const double theta_l_dot = eta[0 * _ld];
+    const double theta_r_dot = eta[1 * _ld];
+    const double l = p[10 * _ld];
+    const double b = p[11 * _ld];
+    const double r = p[12 * _ld];
+    /* Intermediate terms (7) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = (1.0/2.0)*_tmp0;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = l/b;
+    const double _tmp4 = _tmp2*_tmp3;
+    const double _tmp5 = (1.0/2.0)*_tmp2;
+    const double _tmp6 = _tmp0*_tmp3;
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = x_F;
+    blk_out[1] = y_F;
+    blk_out[2] = r*(_tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp4*theta_l_dot - _tmp4*theta_r_dot);
+    blk_out[3] = r*(_tmp5*theta_l_dot + _tmp5*theta_r_dot - _tmp6*theta_l_dot + _tmp6*theta_r_dot);
+    /* Total ops: 23 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_platform_output(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_platform_output(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void ddmm_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_platform_output(q, eta, p, out);
+}
+
+void ddmm_platform_output_packed(const double *restrict in, double *restrict out)
+{
+    one_platform_output(in + 0, in + 5, in + 9, out);
+}
+
+void ddmm_platform_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[14 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 14; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_platform_output(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta platform_output_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "theta_l_dot,theta_r_dot,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 14, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,b,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta platform_output_meta_ = {
+    "platform_output", "platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r", 3, platform_output_args_,
+    1, {4, 1}, 4, 23,
+};
+
+const nhgen_kernel_meta *ddmm_platform_output_meta(void)
+{
+    return &platform_output_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * platform_decoupling: decoupling matrix Phi (platform)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_platform_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double phi = q[2 * _ld];
+    const double l = p[10 * _ld];
+    const double b = p[11 * _ld];
+    const double r = p[12 * _ld];
+    /* Intermediate terms (7) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = (1.0/2.0)*_tmp0;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = l/b;
+    const double _tmp4 = _tmp2*_tmp3;
+    const double _tmp5 = (1.0/2.0)*_tmp2;
+    const double _tmp6 = _tmp0*_tmp3;
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = r*(_tmp1 + _tmp4);
+    blk_out[1] = r*(_tmp1 - _tmp4);
+    blk_out[2] = r*(_tmp5 - _tmp6);
+    blk_out[3] = r*(_tmp5 + _tmp6);
+    /* Total ops: 15 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_platform_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_platform_decoupling(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_platform_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_platform_decoupling(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void ddmm_platform_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_platform_decoupling(q, eta, p, out);
+}
+
+void ddmm_platform_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_platform_decoupling(in + 0, in + 5, in + 9, out);
+}
+
+void ddmm_platform_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[14 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 14; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_platform_decoupling(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta platform_decoupling_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "theta_l_dot,theta_r_dot,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 14, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,b,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta platform_decoupling_meta_ = {
+    "platform_decoupling", "decoupling matrix Phi (platform)", 3, platform_decoupling_args_,
+    2, {2, 2}, 4, 15,
+};
+
+const nhgen_kernel_meta *ddmm_platform_decoupling_meta(void)
+{
+    return &platform_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * platform_drift: drift of y^(r) = drift + Phi u (platform)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_platform_drift(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double phi = q[2 * _ld];
+    const double theta_l_dot = eta[0 * _ld];
+    const double theta_r_dot = eta[1 * _ld];
+    const double l = p[10 * _ld];
+    const double b = p[11 * _ld];
+    const double r = p[12 * _ld];
+    /* Intermediate terms (11) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = _tmp0*theta_l_dot;
+    const double _tmp2 = (r*r);
+    const double _tmp3 = nhgen_sin(phi);
+    const double _tmp4 = (1.0/2.0)*_tmp3;
+    const double _tmp5 = nhgen_cos(phi);
+    const double _tmp6 = _tmp0*theta_r_dot;
+    const double _tmp7 = _tmp0*_tmp5*l*theta_l_dot - _tmp4*theta_l_dot - _tmp4*theta_r_dot - _tmp5*_tmp6*l;
+    const double _tmp8 = (1.0/2.0)*_tmp5;
+    const double _tmp9 = _tmp3*l;
+    const double _tmp10 = _tmp1*_tmp9 - _tmp6*_tmp9 + _tmp8*theta_l_dot + _tmp8*theta_r_dot;
+    /* Outputs */
+    double blk_out[2] = {0.0};
+    blk_out[0] = _tmp0*_tmp2*_tmp7*theta_r_dot - _tmp1*_tmp2*_tmp7;
+    blk_out[1] = _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2;
+    /* Total ops: 38 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_platform_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_platform_drift(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_platform_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_platform_drift(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void ddmm_platform_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_platform_drift(q, eta, p, out);
+}
+
+void ddmm_platform_drift_packed(const double *restrict in, double *restrict out)
+{
+    one_platform_drift(in + 0, in + 5, in + 9, out);
+}
+
+void ddmm_platform_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[14 * NHGEN_LANES];
+    double b_out[2 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 14; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_platform_drift(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 2; ++j)
+                out[(i0 + l) * 2 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta platform_drift_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "theta_l_dot,theta_r_dot,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 14, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,b,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta platform_drift_meta_ = {
+    "platform_drift", "drift of y^(r) = drift + Phi u (platform)", 3, platform_drift_args_,
+    1, {2, 1}, 2, 38,
+};
+
+const nhgen_kernel_meta *ddmm_platform_drift_meta(void)
+{
+    return &platform_drift_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * platform_det_decoupling: det Phi (platform)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_platform_det_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)q;
+    (void)eta;
+    const double l = p[10 * _ld];
+    const double b = p[11 * _ld];
+    const double r = p[12 * _ld];
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[1] = {0.0};
+    blk_out[0] = l*(r*r)/b;
+    /* Total ops: 3 */
+    _out[0 * _ld] = blk_out[0];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_platform_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_platform_det_decoupling(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_platform_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_platform_det_decoupling(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void ddmm_platform_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_platform_det_decoupling(q, eta, p, out);
+}
+
+void ddmm_platform_det_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_platform_det_decoupling(in + 0, in + 5, in + 9, out);
+}
+
+void ddmm_platform_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[14 * NHGEN_LANES];
+    double b_out[1 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 14; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_platform_det_decoupling(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 1; ++j)
+                out[(i0 + l) * 1 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta platform_det_decoupling_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "theta_l_dot,theta_r_dot,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 14, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,b,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta platform_det_decoupling_meta_ = {
+    "platform_det_decoupling", "det Phi (platform)", 3, platform_det_decoupling_args_,
+    0, {1, 1}, 1, 3,
+};
+
+const nhgen_kernel_meta *ddmm_platform_det_decoupling_meta(void)
+{
+    return &platform_det_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * task_output: mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_task_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
@@ -3723,6 +4102,10 @@ static const nhgen_kernel_meta *const kernel_table_[DDMM_N_KERNELS] = {
     &kinetic_energy_meta_,
     &forward_dynamics_meta_,
     &linearizing_torque_meta_,
+    &platform_output_meta_,
+    &platform_decoupling_meta_,
+    &platform_drift_meta_,
+    &platform_det_decoupling_meta_,
     &task_output_meta_,
     &task_decoupling_meta_,
     &task_drift_meta_,

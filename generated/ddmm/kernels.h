@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:145c7aa42e76575bb027e77f42bb68019f68b4ba845ed8c9d45fd108e0d579f8
-// content:  sha256:777cbbbab94ec49a46ea5224dab76e69a6e09d7816cbd42a66a3144a54bb8331
+// inputs:   sha256:51ac6abc568b1147e0e5d7f4144a014e7a6c70dfa59aebb0512f7872202f0018
+// content:  sha256:d0bf64dc55ac06c068584a558fc5f0dfadda0e592191377077f183fe4ddbd1de
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -38,7 +38,7 @@ extern "C" {
 #define DDMM_NTAU 4
 #define DDMM_NP 14
 #define DDMM_NX (DDMM_NQ + DDMM_NETA)
-#define DDMM_N_KERNELS 18
+#define DDMM_N_KERNELS 22
 #define DDMM_TASK_NY 8
 #define DDMM_TASK_NK 4
 #define DDMM_TASK_TRACK_WIDTH (DDMM_NX + DDMM_NTAU + DDMM_TASK_NY + DDMM_TASK_NK + 1 + DDMM_TASK_NK * DDMM_TASK_NK)
@@ -155,6 +155,30 @@ void ddmm_linearizing_torque(const double *restrict q, const double *restrict et
 void ddmm_linearizing_torque_packed(const double *restrict in, double *restrict out);
 void ddmm_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict u, ptrdiff_t u_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *ddmm_linearizing_torque_meta(void);
+
+/* platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r. Args: q[5], eta[4], p[14]; out[4]. */
+void ddmm_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void ddmm_platform_output_packed(const double *restrict in, double *restrict out);
+void ddmm_platform_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *ddmm_platform_output_meta(void);
+
+/* decoupling matrix Phi (platform). Args: q[5], eta[4], p[14]; out[4] (2 x 2, row-major). */
+void ddmm_platform_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void ddmm_platform_decoupling_packed(const double *restrict in, double *restrict out);
+void ddmm_platform_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *ddmm_platform_decoupling_meta(void);
+
+/* drift of y^(r) = drift + Phi u (platform). Args: q[5], eta[4], p[14]; out[2]. */
+void ddmm_platform_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void ddmm_platform_drift_packed(const double *restrict in, double *restrict out);
+void ddmm_platform_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *ddmm_platform_drift_meta(void);
+
+/* det Phi (platform). Args: q[5], eta[4], p[14]; out[1]. */
+void ddmm_platform_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void ddmm_platform_det_decoupling_packed(const double *restrict in, double *restrict out);
+void ddmm_platform_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *ddmm_platform_det_decoupling_meta(void);
 
 /* mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r. Args: q[5], eta[4], p[14]; out[8]. */
 void ddmm_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:145c7aa42e76575bb027e77f42bb68019f68b4ba845ed8c9d45fd108e0d579f8
-# content:  sha256:17606828445aee1ee2ec3d0727be4eb6da7e46f3d63c143c6d93546306c755eb
+# inputs:   sha256:51ac6abc568b1147e0e5d7f4144a014e7a6c70dfa59aebb0512f7872202f0018
+# content:  sha256:35007ca885f9a9193fa02b82b0fa0ca85d3b853039e6246d53c1433a110336a1
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -22,6 +22,7 @@ COORDINATES = ("x_F", "y_F", "phi", "th1", "th2", )
 SPEEDS = ("theta_l_dot", "theta_r_dot", "th1_dot", "th2_dot", )
 INPUTS = ("tau_l", "tau_r", "tau_1", "tau_2", )
 FAMILIES = {
+    "platform": {"outputs": ["x_F", "y_F"], "constants": [], "output_entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"]},
     "task": {"outputs": ["x_F", "y_F", "x_E", "y_E"], "constants": [], "output_entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"]},
 }
 
@@ -51,6 +52,10 @@ KERNELS = {
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta"},
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]"},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)"},
+    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] from the wheel rates: outputs and derivatives below r"},
+    "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)"},
+    "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)"},
+    "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)"},
     "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r"},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)"},
     "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)"},
@@ -936,6 +941,119 @@ def linearizing_torque(q, eta, u, p):
     out = Mu + Vr
     # Total ops: 331
     return out
+
+
+def platform_output(q, eta, p):
+    """Platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r.
+
+    Returns shape (..., 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    x_F, y_F, phi, _, _, = _split(q)
+    theta_l_dot, theta_r_dot, _, _, = _split(eta)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    # Intermediate terms (7)
+    _tmp0 = np.cos(phi)
+    _tmp1 = (1/2)*_tmp0
+    _tmp2 = np.sin(phi)
+    _tmp3 = l/b
+    _tmp4 = _tmp2*_tmp3
+    _tmp5 = (1/2)*_tmp2
+    _tmp6 = _tmp0*_tmp3
+    # Outputs
+    out = np.zeros(_batch + (4,))
+    out[..., 0] = x_F
+    out[..., 1] = y_F
+    out[..., 2] = r*(_tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp4*theta_l_dot - _tmp4*theta_r_dot)
+    out[..., 3] = r*(_tmp5*theta_l_dot + _tmp5*theta_r_dot - _tmp6*theta_l_dot + _tmp6*theta_r_dot)
+    # Total ops: 23
+    return out
+
+
+def platform_decoupling(q, eta, p):
+    """Decoupling matrix Phi (platform).
+
+    Returns shape (..., 2, 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, phi, _, _, = _split(q)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    # Intermediate terms (7)
+    _tmp0 = np.cos(phi)
+    _tmp1 = (1/2)*_tmp0
+    _tmp2 = np.sin(phi)
+    _tmp3 = l/b
+    _tmp4 = _tmp2*_tmp3
+    _tmp5 = (1/2)*_tmp2
+    _tmp6 = _tmp0*_tmp3
+    # Outputs
+    out = np.zeros(_batch + (2, 2))
+    out[..., 0, 0] = r*(_tmp1 + _tmp4)
+    out[..., 0, 1] = r*(_tmp1 - _tmp4)
+    out[..., 1, 0] = r*(_tmp5 - _tmp6)
+    out[..., 1, 1] = r*(_tmp5 + _tmp6)
+    # Total ops: 15
+    return out
+
+
+def platform_drift(q, eta, p):
+    """Drift of y^(r) = drift + Phi u (platform).
+
+    Returns shape (..., 2).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, phi, _, _, = _split(q)
+    theta_l_dot, theta_r_dot, _, _, = _split(eta)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    # Intermediate terms (11)
+    _tmp0 = 1/b
+    _tmp1 = _tmp0*theta_l_dot
+    _tmp2 = r**2
+    _tmp3 = np.sin(phi)
+    _tmp4 = (1/2)*_tmp3
+    _tmp5 = np.cos(phi)
+    _tmp6 = _tmp0*theta_r_dot
+    _tmp7 = _tmp0*_tmp5*l*theta_l_dot - _tmp4*theta_l_dot - _tmp4*theta_r_dot - _tmp5*_tmp6*l
+    _tmp8 = (1/2)*_tmp5
+    _tmp9 = _tmp3*l
+    _tmp10 = _tmp1*_tmp9 - _tmp6*_tmp9 + _tmp8*theta_l_dot + _tmp8*theta_r_dot
+    # Outputs
+    out = np.zeros(_batch + (2,))
+    out[..., 0] = _tmp0*_tmp2*_tmp7*theta_r_dot - _tmp1*_tmp2*_tmp7
+    out[..., 1] = _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2
+    # Total ops: 38
+    return out
+
+
+def platform_det_decoupling(q, eta, p):
+    """Det Phi (platform).
+
+    Returns shape (...).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (1,))
+    out[..., 0] = l*r**2/b
+    # Total ops: 3
+    return out[..., 0]
 
 
 def task_output(q, eta, p):

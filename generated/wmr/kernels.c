@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:dce2b614e3f09a32cd77ad57c980da19104184dec6cbaa4813a4d0eb85a1ad88
+// inputs:   sha256:84c066740c5b3e6a06c8a21f03c7ac823015e027f34f3aaaa03751060806690d
 // content:  sha256:8a6f842c96e5dc77498665458f07765edbd480810d9d4de93c7808a4ddb5399c
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

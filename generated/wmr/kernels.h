@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:dce2b614e3f09a32cd77ad57c980da19104184dec6cbaa4813a4d0eb85a1ad88
+// inputs:   sha256:84c066740c5b3e6a06c8a21f03c7ac823015e027f34f3aaaa03751060806690d
 // content:  sha256:d4e1dbed6eee748b1b7bc7bf89f8c5ea9a001ac96e7b8c439a306bf5c5c369df
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

@@ -7,7 +7,6 @@ import zlib
 
 import numpy as np
 import pytest
-
 from ck_helpers import SEED, c_models, kernel_cases, manifest, random_args
 
 

@@ -1,0 +1,530 @@
+"""Robustness sweeps of a path-following scenario on Dask (issue 6).
+
+    python -m runtime.sweep SCENARIO --vary NAME=START:STOP:COUNT ... \
+        [--controller baseline,generator,generator+modified] [--chunk N] [--out DIR] \
+        [--scheduler tcp://HOST:PORT] [--duration S] [--control-rate HZ] [--name NAME]
+
+The runs are the Cartesian product of the controller axis and the ``--vary`` axes (in that
+order, the last axis varying fastest); each is the scenario with the run's values set,
+simulated by :func:`runtime.batch.simulate_batch` and classified (``converged``,
+``singular_phi``, ``wrong_direction``, ``not_converged``, ``diverged``).
+
+Axis names (``--vary``): ``x0``, ``y0`` (initial wheel-axis centre [m]), ``heading`` (initial
+heading [deg]), ``speed`` (desired speed y2d [m/s]; the initial speed follows it unless
+``initial_speed`` is varied too), ``initial_speed`` [m/s], ``mass_scale`` (the plant's
+masses and inertias times this factor, the controller keeps the nominal model: the model
+error of Fig. 11), ``plant.<param>`` (one plant parameter, controller nominal), or any dotted
+scenario key (``controller.k1``, ``controller.a1_min``, ...). ``NAME=v1,v2,...`` gives
+explicit values. Controller options (one axis): ``baseline`` (no generator, standard
+output), ``generator`` (temporary path generator only), ``generator+modified`` (generator
+and modified output), ``modified`` (modified output only); default: the scenario's own.
+
+Execution: the runs are split into chunks of ``--chunk`` runs, one Dask task per chunk (a
+batched simulation). Default: an in-process ``LocalCluster`` with 2 workers;
+``--scheduler`` connects to an existing cluster. Each finished chunk is written (by the
+client, atomically: temp file + rename) to ``OUT/sweep/<name>/chunks/chunk-<index>-<hash>
+.parquet`` as it completes, where ``<hash>`` identifies the sweep specification; rerunning
+the same command skips the chunks on disk (resume). Tasks are submitted with ``retries`` so
+a chunk whose worker died is recomputed; as files are keyed by chunk index a recomputed
+chunk replaces, never duplicates. At the end: ``results.parquet`` (all runs, ordered by
+``run``), ``summary.json`` (fraction converged per controller), ``basin.png`` (outcome over
+x0, y0, one row per heading and one panel per controller).
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import hashlib
+import json
+import math
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from runtime.batch import OUTCOMES, simulate_batch
+from runtime.config import ScenarioError, load_scenario
+
+__all__ = ["CONTROLLERS", "SweepSpec", "main", "parse_vary", "run_chunk", "run_sweep",
+           "sweep_throughput"]
+
+#: Controller option presets of the controller axis: (temporary_path, modified_output).
+CONTROLLERS = {
+    "baseline": (False, False),
+    "generator": (True, False),
+    "generator+modified": (True, True),
+    "modified": (False, True),
+}
+
+_ALIASES = {
+    "x0": ("initial", "x"),
+    "y0": ("initial", "y"),
+    "heading": ("initial", "heading_deg"),
+    "heading_deg": ("initial", "heading_deg"),
+    "initial_speed": ("initial", "speed"),
+}
+
+#: Mass and inertia parameters scaled by ``mass_scale``.
+_MASS_PARAMS = ("m_c", "m_w", "I_c", "I_w", "I_m")
+
+SCHEMA_VERSION = 1
+
+
+def parse_vary(text: str) -> tuple[str, list[float]]:
+    """``NAME=START:STOP:COUNT`` (linspace) or ``NAME=v1,v2,...`` -> (name, values)."""
+    if "=" not in text:
+        raise ScenarioError(f"--vary {text!r}: expected NAME=START:STOP:COUNT")
+    name, rhs = text.split("=", 1)
+    name = name.strip()
+    try:
+        if ":" in rhs:
+            parts = rhs.split(":")
+            if len(parts) != 3:
+                raise ValueError
+            a, b, n = float(parts[0]), float(parts[1]), int(parts[2])
+            if n < 1:
+                raise ValueError
+            vals = [float(v) for v in np.linspace(a, b, n)]
+        else:
+            vals = [float(v) for v in rhs.split(",") if v.strip()]
+            if not vals:
+                raise ValueError
+    except ValueError:
+        raise ScenarioError(f"--vary {text!r}: expected NAME=START:STOP:COUNT with COUNT >= 1 "
+                            "or NAME=v1,v2,...") from None
+    return name, vals
+
+
+class SweepSpec:
+    """A sweep: base scenario, controller axis, varied axes, chunking.
+
+    Parameters
+    ----------
+    scenario : dict
+        Parsed scenario TOML (kind path_following).
+    vary : list of (name, values)
+    controllers : list of str or None
+        Names from :data:`CONTROLLERS` (None: the scenario's own options only).
+    chunk : int
+        Runs per chunk.
+    duration, control_rate : float, optional
+        Override ``[integrator]``.
+    backend : str
+    """
+
+    def __init__(self, scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
+                 controllers: list[str] | None = None, chunk: int = 50,
+                 duration: float | None = None, control_rate: float | None = None,
+                 backend: str = "numpy"):
+        if scenario.get("kind") != "path_following":
+            raise ScenarioError(f"kind = {scenario.get('kind')!r}: sweeps need path_following")
+        for c in controllers or []:
+            if c not in CONTROLLERS:
+                raise ScenarioError(f"--controller {c!r}: unknown (known: "
+                                    + ", ".join(CONTROLLERS) + ")")
+        names = [n for n, _ in vary]
+        if len(set(names)) != len(names):
+            raise ScenarioError("--vary: an axis is given twice")
+        if chunk < 1:
+            raise ScenarioError("--chunk must be at least 1")
+        sc = copy.deepcopy(scenario)
+        sc.pop("expect", None)
+        integ = sc.setdefault("integrator", {})
+        if duration is not None:
+            integ["duration"] = float(duration)
+        if control_rate is not None:
+            integ["control_rate"] = float(control_rate)
+        integ["method"] = "rk4"
+        integ["feedback"] = "sampled"
+        sc.setdefault("output", {})["figures"] = False
+        self.scenario = sc
+        self.vary = [(n, list(map(float, v))) for n, v in vary]
+        self.controllers = list(controllers) if controllers else None
+        self.chunk = int(chunk)
+        self.backend = backend
+        sizes = [len(v) for _, v in self.vary]
+        self.n_runs = (len(self.controllers) if self.controllers else 1) * int(
+            np.prod(sizes) if sizes else 1)
+        # Validate the first run now (bad keys fail before any cluster starts).
+        from runtime.experiments.path_following import build
+
+        build(self.member_scenario(0), backend)
+
+    @property
+    def n_chunks(self) -> int:
+        """Number of chunks."""
+        return math.ceil(self.n_runs / self.chunk)
+
+    def digest(self) -> str:
+        """Hash of everything that determines the table (12 hex digits)."""
+        doc = {"v": SCHEMA_VERSION, "scenario": self.scenario, "vary": self.vary,
+               "controllers": self.controllers, "chunk": self.chunk}
+        blob = json.dumps(doc, sort_keys=True, default=str).encode()
+        return hashlib.sha256(blob).hexdigest()[:12]
+
+    def axes(self) -> list[tuple[str, list[Any]]]:
+        """All axes, controller first."""
+        ax: list[tuple[str, list[Any]]] = []
+        if self.controllers:
+            ax.append(("controller", self.controllers))
+        return ax + [(n, v) for n, v in self.vary]  # type: ignore[misc]
+
+    def values(self, run: int) -> dict[str, Any]:
+        """The axis values of run ``run``."""
+        ax = self.axes()
+        out: dict[str, Any] = {}
+        rem = run
+        for name, vals in reversed(ax):
+            out[name] = vals[rem % len(vals)]
+            rem //= len(vals)
+        return {n: out[n] for n, _ in ax}
+
+    def member_scenario(self, run: int) -> dict[str, Any]:
+        """The scenario of run ``run``."""
+        return apply_values(self.scenario, self.values(run))
+
+    def chunk_runs(self, index: int) -> list[int]:
+        """Run indices of chunk ``index``."""
+        return list(range(index * self.chunk, min(self.n_runs, (index + 1) * self.chunk)))
+
+
+def apply_values(scenario: dict[str, Any], values: dict[str, Any]) -> dict[str, Any]:
+    """A copy of ``scenario`` with a run's axis values set."""
+    sc = copy.deepcopy(scenario)
+    ctl = sc.setdefault("controller", {})
+    for name, v in values.items():
+        if name == "controller":
+            ctl["temporary_path"], ctl["modified_output"] = CONTROLLERS[v]
+        elif name in _ALIASES:
+            a, b = _ALIASES[name]
+            sc.setdefault(a, {})[b] = float(v)
+        elif name == "speed":
+            ctl["speed"] = float(v)
+            if "initial_speed" not in values:
+                sc.setdefault("initial", {})["speed"] = float(v)
+        elif name == "mass_scale":
+            _nominal_controller(sc)
+            pp = sc["plant"].setdefault("params", {})
+            for pn, dv in _defaults(sc).items():
+                if pn in _MASS_PARAMS:
+                    pp[pn] = float(pp.get(pn, dv)) * float(v)
+        elif name.startswith("plant.") and name.count(".") == 1:
+            _nominal_controller(sc)
+            sc["plant"].setdefault("params", {})[name.split(".", 1)[1]] = float(v)
+        elif "." in name:
+            keys = name.split(".")
+            d = sc
+            for k in keys[:-1]:
+                d = d.setdefault(k, {})
+            d[keys[-1]] = float(v)
+        else:
+            raise ScenarioError(f"--vary {name}: unknown axis (x0, y0, heading, speed, "
+                                "initial_speed, mass_scale, plant.<param>, or a dotted key)")
+    return sc
+
+
+def _defaults(sc: dict[str, Any]) -> dict[str, float]:
+    from runtime import kernels
+
+    K = kernels.load(sc.get("plant", {}).get("model", "wmr"), "numpy")
+    return dict(zip(K.PARAMS, map(float, K.DEFAULTS), strict=True))
+
+
+def _nominal_controller(sc: dict[str, Any]) -> None:
+    """Freeze the controller's model at the plant's current parameters before a change."""
+    ctl = sc.setdefault("controller", {})
+    if ctl.get("params") is None:
+        ctl["params"] = dict(sc.setdefault("plant", {}).get("params") or {})
+    sc["plant"].setdefault("params", {})
+
+
+# ------------------------------------------------------------------------------ chunk task
+
+COLUMNS = ("run", "chunk", "controller", "outcome", "completed", "convergence_time",
+           "peak_torque", "final_distance_error", "final_speed_error", "direction",
+           "event_type", "event_time", "t_final", "temporary_paths")
+
+
+def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
+              controllers: list[str] | None, chunk: int, index: int,
+              backend: str = "numpy") -> dict[str, list[Any]]:
+    """Simulate chunk ``index`` of a sweep (a Dask task): columns as lists."""
+    from runtime.experiments.path_following import build
+
+    spec = SweepSpec.__new__(SweepSpec)
+    spec.scenario, spec.vary, spec.controllers, spec.chunk = scenario, vary, controllers, chunk
+    spec.backend = backend
+    sizes = [len(v) for _, v in vary]
+    spec.n_runs = (len(controllers) if controllers else 1) * int(np.prod(sizes) if sizes else 1)
+    runs = spec.chunk_runs(index)
+    vals = [spec.values(r) for r in runs]
+    setups = [build(apply_values(scenario, v), backend) for v in vals]
+    res = simulate_batch(setups)
+    cols: dict[str, list[Any]] = {c: [] for c in COLUMNS}
+    axis_names = [n for n, _ in vary]
+    for n in axis_names:
+        cols[n] = []
+    for r, v, m in zip(runs, vals, res.members, strict=True):
+        cols["run"].append(r)
+        cols["chunk"].append(index)
+        cols["controller"].append(v.get("controller", "scenario"))
+        for c in COLUMNS[3:]:
+            cols[c].append(getattr(m, c))
+        for n in axis_names:
+            cols[n].append(float(v[n]))
+    return cols
+
+
+def _write_atomic(table: Any, path: Path) -> None:
+    import pyarrow.parquet as pq
+
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    pq.write_table(table, tmp)
+    os.replace(tmp, path)
+
+
+def _to_table(cols: dict[str, list[Any]]) -> Any:
+    import pyarrow as pa
+
+    types = {"run": pa.int64(), "chunk": pa.int64(), "controller": pa.string(),
+             "outcome": pa.string(), "completed": pa.bool_(), "direction": pa.string(),
+             "event_type": pa.string(), "temporary_paths": pa.int64()}
+    arrays = {k: pa.array(v, type=types.get(k, pa.float64())) for k, v in cols.items()}
+    return pa.table(arrays)
+
+
+# ------------------------------------------------------------------------------ the sweep
+
+def chunk_path(chunks_dir: Path, index: int, digest: str) -> Path:
+    """File of chunk ``index`` of the sweep ``digest``."""
+    return chunks_dir / f"chunk-{index:06d}-{digest}.parquet"
+
+
+def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None = None,
+              progress: bool = True, workers: int = 2, processes: bool = False,
+              retries: int = 3, figures: bool = True) -> dict[str, Any]:
+    """Run (or resume) a sweep and write its table, summary and maps.
+
+    Returns
+    -------
+    dict
+        The summary (also ``summary.json``); ``summary["table"]`` is the Parquet file.
+    """
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    root = Path(out_dir) / "sweep" / name
+    chunks_dir = root / "chunks"
+    chunks_dir.mkdir(parents=True, exist_ok=True)
+    dg = spec.digest()
+    todo = [i for i in range(spec.n_chunks) if not chunk_path(chunks_dir, i, dg).is_file()]
+    done_chunks = spec.n_chunks - len(todo)
+    done_runs = sum(len(spec.chunk_runs(i)) for i in range(spec.n_chunks) if i not in set(todo))
+    t0 = time.perf_counter()
+
+    def show(final: bool = False) -> None:
+        if progress:
+            sys.stderr.write(f"\rsweep {name}: chunks {done_chunks}/{spec.n_chunks}, runs "
+                             f"{done_runs}/{spec.n_runs} ({time.perf_counter() - t0:.1f} s)")
+            if final:
+                sys.stderr.write("\n")
+            sys.stderr.flush()
+
+    show()
+    if todo:
+        cluster = None
+        if scheduler:
+            client = Client(scheduler)
+        else:
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
+                                   processes=processes, dashboard_address=None)
+            client = Client(cluster)
+        try:
+            futs = [client.submit(run_chunk, spec.scenario, spec.vary, spec.controllers,
+                                  spec.chunk, i, spec.backend, key=f"sweep-{dg}-chunk-{i}",
+                                  retries=retries, pure=False)
+                    for i in todo]
+            for fut in as_completed(futs):
+                cols = fut.result()
+                idx = int(cols["chunk"][0])
+                _write_atomic(_to_table(cols), chunk_path(chunks_dir, idx, dg))
+                done_chunks += 1
+                done_runs += len(cols["run"])
+                show()
+                fut.release()
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    show(final=True)
+    tables = [pq.read_table(chunk_path(chunks_dir, i, dg)) for i in range(spec.n_chunks)]
+    table = pa.concat_tables(tables).sort_by("run")
+    table_path = root / "results.parquet"
+    _write_atomic(table, table_path)
+    summary = summarise_table(table, spec)
+    summary.update({"table": str(table_path), "digest": dg, "wall_time":
+                    time.perf_counter() - t0})
+    tmp = root / ".summary.json.tmp"
+    tmp.write_text(json.dumps(summary, indent=2, default=float) + "\n")
+    os.replace(tmp, root / "summary.json")
+    if figures:
+        basin_maps(table, spec, root / "basin.png", name)
+    return summary
+
+
+def summarise_table(table: Any, spec: SweepSpec) -> dict[str, Any]:
+    """Fraction converged and outcome counts per controller."""
+    d = table.to_pydict()
+    per: dict[str, Any] = {}
+    names = spec.controllers or ["scenario"]
+    for c in names:
+        sel = [i for i, v in enumerate(d["controller"]) if v == c]
+        n = len(sel)
+        counts = {o: sum(1 for i in sel if d["outcome"][i] == o) for o in OUTCOMES}
+        ct = [d["convergence_time"][i] for i in sel if d["outcome"][i] == "converged"]
+        per[c] = {"runs": n, "fraction_converged": counts["converged"] / n if n else None,
+                  "outcomes": counts,
+                  "median_convergence_time": float(np.median(ct)) if ct else None}
+    return {"runs": table.num_rows, "chunks": spec.n_chunks,
+            "axes": {n: v for n, v in spec.axes()}, "controllers": per,
+            "duration": spec.scenario["integrator"]["duration"]}
+
+
+_COLORS = {"converged": "#2ca02c", "singular_phi": "#d62728", "wrong_direction": "#ff7f0e",
+           "not_converged": "#7f7f7f", "diverged": "#000000"}
+
+
+def basin_maps(table: Any, spec: SweepSpec, path: Path, name: str) -> bool:
+    """Outcome over (x0, y0): one row per heading, one panel per controller. False if the
+    sweep varies neither x0 nor y0."""
+    d = table.to_pydict()
+    if "x0" not in d and "y0" not in d:
+        return False
+    from matplotlib.patches import Patch, Rectangle
+
+    from runtime import plots  # noqa: F401 - selects the Agg backend
+    from runtime.paths import parse_path
+
+    xs = d.get("x0") or [float(spec.scenario["initial"]["x"])] * table.num_rows
+    ys = d.get("y0") or [float(spec.scenario["initial"]["y"])] * table.num_rows
+    hs = d.get("heading") or [float(spec.scenario["initial"]["heading_deg"])] * table.num_rows
+    ctrls = spec.controllers or ["scenario"]
+    heads = sorted(set(hs))
+    if len(heads) > 8:
+        heads = [heads[i] for i in np.linspace(0, len(heads) - 1, 8).astype(int)]
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(3.2 * len(ctrls), 3.0 * len(heads) + 0.6), layout="constrained")
+    axs = fig.subplots(len(heads), len(ctrls), squeeze=False)
+    dx = np.diff(sorted(set(xs))).min() if len(set(xs)) > 1 else 0.1
+    dy = np.diff(sorted(set(ys))).min() if len(set(ys)) > 1 else 0.1
+    try:
+        pts = parse_path(copy.deepcopy(spec.scenario["path"]), "path").sample(extend=3.0)
+    except Exception:  # noqa: BLE001 - the path only decorates the map
+        pts = None
+    for r, hd in enumerate(heads):
+        for c, cn in enumerate(ctrls):
+            ax = axs[r][c]
+            sel = [i for i in range(table.num_rows) if d["controller"][i] == cn and hs[i] == hd]
+            for i in sel:
+                ax.add_patch(Rectangle(
+                    (xs[i] - dx / 2, ys[i] - dy / 2), dx, dy, color=_COLORS[d["outcome"][i]],
+                    lw=0))
+            if pts is not None:
+                ax.plot(pts[:, 0], pts[:, 1], color="k", lw=0.8)
+            conv = sum(1 for i in sel if d["outcome"][i] == "converged")
+            ax.set_title(f"{cn}, heading {hd:g} deg\nconverged {conv}/{len(sel)}", fontsize=8)
+            if sel:
+                ax.set_xlim(min(xs) - dx, max(xs) + dx)
+                ax.set_ylim(min(ys) - dy, max(ys) + dy)
+            ax.set_aspect("equal")
+            ax.tick_params(labelsize=7)
+    fig.legend(handles=[Patch(color=v, label=k) for k, v in _COLORS.items()],
+               loc="outside lower center", ncol=len(_COLORS), fontsize=8)
+    fig.suptitle(f"basin of attraction: {name}", fontsize=10)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp.png")
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, path)
+    plt.close(fig)
+    return True
+
+
+def sweep_throughput(n_runs: int = 200, duration: float = 20.0, control_rate: float = 1000.0,
+                     chunk: int = 50, workers: int = 2, processes: bool = True,
+                     out_dir: str | Path | None = None) -> dict[str, Any]:
+    """Throughput of a basin sweep for the bench (fig9 scenario, grid of starts).
+
+    Returns ``runs``, ``wall_time`` [s], ``runs_per_second`` and the extrapolated wall time
+    of 10,000 runs at that rate.
+    """
+    import tempfile
+
+    root = Path(__file__).resolve().parent.parent
+    sc = load_scenario(root / "scenarios" / "paper000" / "fig9.toml")
+    side = max(1, int(round(math.sqrt(n_runs))))
+    spec = SweepSpec(sc, [("x0", list(np.linspace(-2.0, 2.0, side))),
+                          ("y0", list(np.linspace(-2.0, 2.0, max(1, n_runs // side))))],
+                     None, chunk, duration=duration, control_rate=control_rate)
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        run_sweep(spec, Path(out_dir or tmp), "throughput", progress=False, workers=workers,
+                  processes=processes, figures=False)
+        wall = time.perf_counter() - t0
+    rate = spec.n_runs / wall
+    return {"runs": spec.n_runs, "duration": duration, "control_rate": control_rate,
+            "wall_time": wall, "runs_per_second": rate,
+            "extrapolated_10000_runs_s": 10000 / rate, "target_s": 60.0}
+
+
+# ------------------------------------------------------------------------------ CLI
+
+def main(argv: list[str] | None = None) -> int:
+    """Command line entry point (see the module docstring)."""
+    ap = argparse.ArgumentParser(prog="python -m runtime.sweep", description=__doc__.split(
+        "\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scenario")
+    ap.add_argument("--vary", action="append", default=[], metavar="NAME=START:STOP:COUNT")
+    ap.add_argument("--controller", default=None,
+                    help="comma-separated: " + ", ".join(CONTROLLERS))
+    ap.add_argument("--chunk", type=int, default=50, help="runs per chunk (default 50)")
+    ap.add_argument("--out", default="out", help="output root (default out/)")
+    ap.add_argument("--name", default=None, help="sweep name (default: the scenario's stem)")
+    ap.add_argument("--scheduler", default=None, help="tcp://HOST:PORT of a Dask scheduler")
+    ap.add_argument("--workers", type=int, default=2, help="local cluster workers (default 2)")
+    ap.add_argument("--processes", action="store_true",
+                    help="local cluster of worker processes (default: threads in-process)")
+    ap.add_argument("--duration", type=float, default=None, help="override the horizon [s]")
+    ap.add_argument("--control-rate", type=float, default=None, help="override [Hz]")
+    ap.add_argument("--backend", default="numpy", choices=("numpy", "c", "auto"))
+    ap.add_argument("--no-figures", action="store_true")
+    ap.add_argument("--quiet", action="store_true", help="no progress line")
+    a = ap.parse_args(argv)
+    try:
+        sc = load_scenario(a.scenario)
+        vary = [parse_vary(v) for v in a.vary]
+        ctrls = [c.strip() for c in a.controller.split(",")] if a.controller else None
+        spec = SweepSpec(sc, vary, ctrls, a.chunk, a.duration, a.control_rate, a.backend)
+    except ScenarioError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    name = a.name or Path(a.scenario).stem
+    summary = run_sweep(spec, Path(a.out), name, a.scheduler, progress=not a.quiet,
+                        workers=a.workers, processes=a.processes, figures=not a.no_figures)
+    print(f"sweep {name}: {summary['runs']} runs in {summary['chunks']} chunks -> "
+          f"{summary['table']}")
+    for c, s in summary["controllers"].items():
+        fr = s["fraction_converged"]
+        oc = ", ".join(f"{k} {v}" for k, v in s["outcomes"].items() if v)
+        print(f"  {c:20s} converged {s['outcomes']['converged']}/{s['runs']} "
+              f"({100 * fr:.1f} %)  [{oc}]" if fr is not None else f"  {c}: no runs")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,85 @@
+"""A batched run of N members equals N single runs (same fixed-step RK4, same step)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from runtime.batch import OUTCOMES, classify, simulate_batch
+from runtime.config import load_scenario
+from runtime.experiments.path_following import _columns, build, simulate_setup, summarise
+from runtime.sweep import apply_values
+
+SCEN = Path(__file__).resolve().parents[2] / "scenarios" / "paper000"
+
+
+def _members() -> list:
+    """Members that differ in start, controller options, plant parameters; one goes
+    singular (fig4) so the others must go on without it."""
+    out = []
+    for name in ("fig4", "fig5", "fig8", "fig9", "fig11"):
+        sc = load_scenario(SCEN / f"{name}.toml")
+        sc["integrator"]["duration"] = 0.4
+        out.append(sc)
+    base = load_scenario(SCEN / "fig9.toml")
+    base["integrator"]["duration"] = 0.4
+    out.append(apply_values(base, {"x0": 0.3, "y0": -1.6, "heading": 120.0,
+                                   "controller": "baseline", "mass_scale": 2.0}))
+    out.append(apply_values(base, {"x0": -0.5, "heading": 200.0, "controller": "generator"}))
+    return out
+
+
+@pytest.fixture(scope="module")
+def batch_and_single():
+    setups = [build(sc, "numpy") for sc in _members()]
+    batch = simulate_batch(setups, record=True)
+    single = []
+    for s in setups:
+        r = simulate_setup(s, keep_memory=True)
+        _, _, cols = _columns(s, r)
+        single.append((r, summarise(s, r, cols)))
+    return setups, batch, single
+
+
+def test_batched_trajectories_equal_single_runs_to_1e_9(batch_and_single):
+    setups, batch, single = batch_and_single
+    assert len(batch.members) == len(setups)
+    for i, (m, (r, _)) in enumerate(zip(batch.members, single, strict=True)):
+        assert m.steps == len(r.t), f"member {i}: {m.steps} steps vs {len(r.t)}"
+        assert m.completed == r.completed, f"member {i}"
+        np.testing.assert_allclose(m.t, r.t, atol=1e-12, rtol=0)
+        np.testing.assert_allclose(m.x, r.x, atol=1e-9, rtol=0, err_msg=f"member {i} x")
+        np.testing.assert_allclose(m.u, r.u, atol=1e-9, rtol=1e-12, err_msg=f"member {i} u")
+        np.testing.assert_allclose(m.x_final, r.x_final, atol=1e-9, rtol=0)
+        assert abs(m.t_final - r.t_final) < 1e-12
+
+
+def test_stopped_member_does_not_stop_the_others(batch_and_single):
+    _, batch, single = batch_and_single
+    assert batch.members[0].outcome == "singular_phi"          # fig4 stops at ~0.03 s
+    assert batch.members[0].event_type == single[0][0].events[0]["type"]
+    assert any(m.completed for m in batch.members[1:])
+    assert all(m.steps == batch.control_steps for m in batch.members[1:] if m.completed)
+
+
+def test_metrics_match_the_single_run_summary(batch_and_single):
+    _, batch, single = batch_and_single
+    for i, (m, (r, s)) in enumerate(zip(batch.members, single, strict=True)):
+        met = s["metrics"]
+        assert m.convergence_time == met["convergence_time"], f"member {i}"
+        assert m.peak_torque == pytest.approx(met["peak_torque"], rel=1e-9, abs=1e-9)
+        if r.completed:
+            assert m.direction == met["direction"], f"member {i}"
+        assert m.final_distance_error == pytest.approx(met["final_distance_error"], abs=1e-9)
+        want = classify(r.completed, r.events[0]["type"] if r.events else None,
+                        met["converged"], met["direction"])
+        assert m.outcome == want in OUTCOMES
+
+
+def test_member_with_model_error_uses_its_own_plant_parameters(batch_and_single):
+    setups, _, _ = batch_and_single
+    s = setups[5]
+    assert not np.allclose(s.p_plant, s.p_ctrl)          # plant heavier than the model
+    assert not np.allclose(s.p_plant, setups[3].p_plant)

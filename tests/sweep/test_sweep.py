@@ -1,0 +1,161 @@
+"""Sweeps on Dask: same table on any cluster, resume after a kill, the paper's claim."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pyarrow.parquet as pq
+import pytest
+
+from runtime.config import ScenarioError, load_scenario
+from runtime.sweep import SweepSpec, chunk_path, main, parse_vary, run_sweep
+
+ROOT = Path(__file__).resolve().parents[2]
+BASIN = ROOT / "scenarios" / "paper000" / "sweep_basin.toml"
+
+SMALL = ["--vary", "x0=-2:2:3", "--vary", "y0=-2:1:2", "--controller",
+         "baseline,generator+modified", "--duration", "0.3", "--chunk", "3", "--quiet",
+         "--no-figures"]
+
+
+def small_spec() -> SweepSpec:
+    return SweepSpec(load_scenario(BASIN), [("x0", [-2.0, 0.0, 2.0]), ("y0", [-2.0, 1.0])],
+                     ["baseline", "generator+modified"], chunk=3, duration=0.3)
+
+
+def rows(path: Path) -> dict:
+    return pq.read_table(path).to_pydict()
+
+
+def test_parse_vary():
+    assert parse_vary("x0=-1:1:3") == ("x0", [-1.0, 0.0, 1.0])
+    assert parse_vary("heading=0,90") == ("heading", [0.0, 90.0])
+    for bad in ("x0", "x0=1:2", "x0=1:2:0", "x0=a:b:c"):
+        with pytest.raises(ScenarioError):
+            parse_vary(bad)
+    with pytest.raises(ScenarioError, match="unknown axis"):
+        SweepSpec(load_scenario(BASIN), [("nope", [1.0])])
+
+
+def test_same_table_on_default_and_on_a_tcp_local_cluster(tmp_path):
+    from dask.distributed import LocalCluster
+
+    spec = small_spec()
+    a = run_sweep(spec, tmp_path / "a", "s", progress=False, figures=False)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, protocol="tcp",
+                      host="127.0.0.1", dashboard_address=None) as cluster:
+        assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
+        b = run_sweep(spec, tmp_path / "b", "s", scheduler=cluster.scheduler_address,
+                      progress=False, figures=False)
+    ta, tb = rows(Path(a["table"])), rows(Path(b["table"]))
+    assert ta == tb
+    assert ta["run"] == list(range(spec.n_runs)) == list(range(12))
+    assert a["controllers"] == b["controllers"]
+
+
+def test_killed_sweep_resumes_with_no_row_missing_or_duplicated(tmp_path):
+    out = tmp_path / "out"
+    args = [str(BASIN), "--vary", "x0=-2:2:4", "--vary", "y0=-2:2:4", "--controller",
+            "generator+modified", "--duration", "1.0", "--chunk", "2", "--out", str(out),
+            "--name", "k", "--quiet", "--no-figures"]
+    chunks = out / "sweep" / "k" / "chunks"
+    proc = subprocess.Popen([sys.executable, "-m", "runtime.sweep", *args], cwd=ROOT,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.time() + 40
+        while time.time() < deadline and not list(chunks.glob("chunk-*.parquet")):
+            if proc.poll() is not None:
+                break
+            time.sleep(0.05)
+    finally:
+        proc.kill()
+        proc.wait()
+    first = {p.name: p.stat().st_mtime_ns for p in chunks.glob("chunk-*.parquet")}
+    assert 0 < len(first) < 8, "the kill must land after some chunks and before the end"
+    assert not (out / "sweep" / "k" / "results.parquet").exists()
+    assert main(args) == 0
+    t = rows(out / "sweep" / "k" / "results.parquet")
+    assert sorted(t["run"]) == t["run"] == list(range(16))
+    assert len(list(chunks.glob("chunk-*.parquet"))) == 8
+    assert not list(chunks.glob(".*tmp"))
+    for name, mt in first.items():           # finished chunks were kept, not recomputed
+        assert (chunks / name).stat().st_mtime_ns == mt
+
+
+def test_deleted_chunk_is_recomputed_identically(tmp_path):
+    spec = small_spec()
+    s = run_sweep(spec, tmp_path, "d", progress=False, figures=False)
+    full = rows(Path(s["table"]))
+    chunks = tmp_path / "sweep" / "d" / "chunks"
+    victim = chunk_path(chunks, 2, spec.digest())
+    keep = chunk_path(chunks, 0, spec.digest())
+    mt = keep.stat().st_mtime_ns
+    victim.unlink()
+    s2 = run_sweep(spec, tmp_path, "d", progress=False, figures=False)
+    assert rows(Path(s2["table"])) == full
+    assert keep.stat().st_mtime_ns == mt
+    # a different spec gets its own chunk files (hash), never mixes with these
+    other = SweepSpec(spec.scenario, spec.vary, spec.controllers, chunk=4)
+    assert other.digest() != spec.digest()
+
+
+@pytest.mark.slow
+def test_killing_a_worker_mid_sweep_still_gives_the_full_table(tmp_path):
+    from dask.distributed import Client, LocalCluster
+
+    spec = SweepSpec(load_scenario(BASIN), [("x0", [-2.0, -1.0, 1.0, 2.0]),
+                                            ("y0", [-2.0, -1.5, 1.5, 2.0])],
+                     ["generator+modified"], chunk=2, duration=6.0)
+    seen: dict = {}
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, protocol="tcp",
+                      host="127.0.0.1", dashboard_address=None) as cluster:
+        import threading
+
+        def killer() -> None:
+            chunks = tmp_path / "sweep" / "w" / "chunks"
+            deadline = time.time() + 60
+            while time.time() < deadline and not list(chunks.glob("chunk-*.parquet")):
+                time.sleep(0.05)
+            with Client(cluster.scheduler_address) as c:
+                pids = c.run(os.getpid)
+            seen["done_at_kill"] = len(list(chunks.glob("chunk-*.parquet")))
+            os.kill(next(iter(pids.values())), 9)   # one worker process dies mid-sweep
+
+        th = threading.Thread(target=killer)
+        th.start()
+        s = run_sweep(spec, tmp_path, "w", scheduler=cluster.scheduler_address,
+                      progress=False, figures=False)
+        th.join()
+    assert 0 < seen["done_at_kill"] < spec.n_chunks, seen
+    t = rows(Path(s["table"]))
+    assert t["run"] == list(range(16))
+
+
+def test_paper_claim_generator_and_modified_output_converge_from_more_starts(tmp_path, capsys):
+    out = tmp_path / "o"
+    code = main([str(BASIN), "--vary", "x0=-2:2:3", "--vary", "y0=-2:2:3", "--vary",
+                 "heading=0,180", "--controller", "baseline,generator+modified",
+                 "--chunk", "6", "--out", str(out), "--name", "claim", "--quiet"])
+    assert code == 0
+    root = out / "sweep" / "claim"
+    summary = json.loads((root / "summary.json").read_text())
+    base = summary["controllers"]["baseline"]["fraction_converged"]
+    gm = summary["controllers"]["generator+modified"]["fraction_converged"]
+    assert gm > base, (gm, base)
+    assert gm >= 0.8 and base <= 0.3
+    text = capsys.readouterr().out
+    assert "baseline" in text and "generator+modified" in text
+    assert f"{100 * base:.1f} %" in text and f"{100 * gm:.1f} %" in text
+    assert (root / "basin.png").stat().st_size > 10_000
+    t = rows(root / "results.parquet")
+    assert set(t["outcome"]) <= {"converged", "singular_phi", "wrong_direction",
+                                 "not_converged", "diverged"}
+    conv = [c for c, o in zip(t["convergence_time"], t["outcome"], strict=True)
+            if o == "converged"]
+    assert conv and all(0 <= c <= 6.0 for c in conv)
+    assert all(p is None or p > 0 for p in t["peak_torque"])
