@@ -138,12 +138,16 @@ def rk4_step(f: Callable[[float, np.ndarray], np.ndarray], t: float, x: np.ndarr
 
 
 class Progress:
-    """A one-line percentage on stderr for long runs (silent when ``enabled`` is False)."""
+    """A percentage on stderr for long runs (silent when ``enabled`` is False).
+
+    On a terminal one line is rewritten in place every 5 %; into a log, a line every 25 %.
+    """
 
     def __init__(self, label: str, enabled: bool = True, every: float = 0.05):
         self.label = label
         self.enabled = enabled and sys.stderr is not None
-        self.every = every
+        self.tty = self.enabled and sys.stderr.isatty()
+        self.every = every if self.tty else max(every, 0.25)
         self._next = 0.0
         self._t0 = time.perf_counter()
 
@@ -153,14 +157,15 @@ class Progress:
             return
         self._next = fraction + self.every
         elapsed = time.perf_counter() - self._t0
-        sys.stderr.write(f"\r{self.label}: {100 * fraction:5.1f}%  ({elapsed:.1f} s wall)")
-        if fraction >= 1.0:
+        line = f"{self.label}: {100 * fraction:5.1f}%  ({elapsed:.1f} s wall)"
+        sys.stderr.write(f"\r{line}" if self.tty else f"{line}\n")
+        if fraction >= 1.0 and self.tty:
             sys.stderr.write("\n")
         sys.stderr.flush()
 
     def close(self) -> None:
         """End the line."""
-        if self.enabled and self._next <= 1.0:
+        if self.tty and self._next <= 1.0:
             sys.stderr.write("\n")
             sys.stderr.flush()
             self._next = 2.0

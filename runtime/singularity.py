@@ -1,45 +1,54 @@
-"""Singularity monitor for the decoupling matrix Phi of the wmr output families.
+"""Singularity monitor for the decoupling matrix Phi of a generated output family.
 
-det Phi factors (paper 000 eq. 22, 27, 28; the modified families derived from eq. 29 with
-a1, a2 held constant, checked against the generated ``<fam>_det_decoupling`` kernels in
-``tests/numeric``). With c = r / (2b), heading phi, look-ahead point P_L and
+What can make Phi singular is derived, not typed in here: the derivation factors det Phi and
+emits, per family, the kernel ``<fam>_det_factors`` (one value per factor) and the manifest's
+``families[fam]["singular_set"]`` (each factor's SymPy string, ``kind`` and ``condition``,
+in the kernel's order; factors without multiplicity or constant coefficient, so their
+product is not det Phi). :class:`DetFactors` binds the two for one family. Kinds:
 
-    alpha = (P_L - P_f) . u,     beta = (y0 - yf) cos phi - (x0 - xf) sin phi   (circle)
-    alpha = A cos phi + B sin phi, beta = B cos phi - A sin phi                  (line)
+* ``state``: vanishes on a set of configurations (for wmr: the heading normal to the path,
+  paper 000 eq. 27-28, or the modified output's heading term from eq. 29);
+* ``parameter``: vanishes for some parameter values only (wmr: L = 0, eq. 23-24);
+* ``never``: cannot vanish for admissible (positive) parameters;
+* ``pole``: a denominator factor (det Phi blows up where it vanishes).
 
-(u the unit heading, d_k = |P_L - P_f|, n = sqrt(A^2 + B^2)) the determinants are
+Normalisation (dimensionless, 0 = vanished, about 1 when regular), the same rule for every
+family and model:
 
-    circle           det = L r^2 / (2 b d_k) * beta
-    line             det = L r^2 / (2 b n)   * beta
-    *_modified       det = r^2 / (2 b d_k or n) * (L a1 beta - b a2 (1 - a1) alpha)
-
-so Phi is singular when L = 0 (eq. 23-24: the wheel-axis centre as output point), when the
-heading is normal to the path (beta = 0, eq. 27-28), or, for the modified output, when
-L a1 beta = b a2 (1 - a1) alpha. The modified determinant is continuous in the heading and
-has opposite signs when aligned with and opposite to the path direction, so it has a zero
-on every circle of headings; with a2 chosen to turn the robot towards the path direction
-the zero lies in a thin wedge next to the exactly-opposite heading whose width grows with
-the lower bound on a1 (about L a1_min / b). See docs/path-following.md.
+* a ``state`` or ``pole`` factor f is measured against its rate along a direction ``dq`` in
+  the coordinates that the caller passes (for the path follower: a unit turn of the heading
+  at fixed position), ``|f| / sqrt(f^2 + (df/ds)^2)`` with ``df/ds`` the central difference
+  of the generated kernel along ``dq``. For a factor sinusoidal in that angle,
+  ``f = F sin(s - s0)``, it is ``|sin(s - s0)|``: the angular distance to the zero set to
+  first order, independent of the factor's units and of the path's size (for the standard
+  wmr families it equals the former beta / |P_0 - P_f| and beta / |(A, B)|). Without
+  ``dq`` the rate is the gradient norm over all coordinates (mixed units). A factor constant
+  along ``dq`` (df/ds = 0) is 1 unless it is exactly 0;
+* a ``parameter`` factor is ``|f(p)| / |f(p_default)|`` with the model's default
+  parameters (1 at the defaults; 0 when it vanishes);
+* ``never`` factors are not monitored.
 
 :class:`SingularityMonitor` decides when a sample counts as singular: ``|det Phi|``
-non-finite or zero, the normalised state-dependent factor below ``factor_min``, ``cond Phi``
-above ``cond_max``, or det Phi changing sign between two consecutive samples on the same
-path (the zero was crossed inside a control period). A linearizing torque above
-``torque_max`` stops the run as ``diverged`` (same diagnostics), so nothing overflows.
+non-finite or zero, the smallest normalised ``state`` factor below ``factor_min``,
+``cond Phi`` above ``cond_max``, or det Phi changing sign between two consecutive samples
+on the same path (the zero was crossed inside a control period). A linearizing torque
+above ``torque_max`` stops the run as ``diverged`` (same diagnostics), so nothing
+overflows. The event names the vanished factor by its manifest string, kind and condition.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from types import ModuleType
 from typing import Any
 
 import numpy as np
 
-__all__ = ["MODIFIED_TERM", "SingularityMonitor", "cond2", "det_factors", "normalised_factor",
-           "solve2"]
+__all__ = ["DetFactors", "Factor", "SingularityMonitor", "cond2", "solve2"]
 
-MODIFIED_TERM = "heading term L a1 beta - b a2 (1 - a1) alpha"
+#: Kinds of factor the manifest's singular_set uses.
+KINDS = ("state", "parameter", "never", "pole")
 
 
 def cond2(Phi: np.ndarray) -> float:
@@ -66,77 +75,125 @@ def solve2(Phi: np.ndarray, rhs: np.ndarray) -> tuple[np.ndarray, float]:
     return np.array([(d * r0 - b * r1) / det, (a * r1 - c * r0) / det]), det
 
 
-def det_factors(family: str, q: np.ndarray, c: np.ndarray, p: dict[str, float]) -> dict[str, float]:
-    """Factors of det Phi for a wmr output family; their product is det Phi.
+@dataclass(frozen=True)
+class Factor:
+    """One factor of det Phi as the manifest's ``singular_set`` lists it."""
+
+    expr: str       #: SymPy string of the factor
+    kind: str       #: state, parameter, never or pole
+    condition: str  #: when it vanishes (or why it cannot)
+
+
+class DetFactors:
+    """The factors of det Phi of one output family: generated kernel + manifest entries.
 
     Parameters
     ----------
-    family : {"circle", "line", "circle_modified", "line_modified"}
-    q : ndarray, shape (4,)
-        [x0, y0, theta_r, theta_l].
-    c : ndarray
-        Family constants ([xf, yf, R] or [A, B, C], then a1, a2 for modified families).
-    p : dict
-        Controller parameters by name (needs L, r, b).
+    kernels : module
+        Generated kernel module (``runtime.kernels.load``), with ``MANIFEST``, ``KERNELS``,
+        ``DEFAULTS`` and the ``<family>_det_factors`` kernel.
+    family : str
+        Output family name (a key of ``MANIFEST["families"]``).
+    p : ndarray
+        Model parameters the factors are evaluated with.
 
-    Returns
-    -------
-    dict
-        Standard families: ``L``, ``r^2/(2b)``, ``1/d_k`` (circle) or ``1/n`` (line), and
-        ``beta (heading normal to path)``; modified families: ``r^2/(2b)``, ``1/d_k`` or
-        ``1/n`` and :data:`MODIFIED_TERM`. The last entry is the state-dependent factor.
+    Raises
+    ------
+    ValueError
+        If the package has no factor kernel or singular_set for ``family``, or they
+        disagree in length.
     """
-    L, r, b = p["L"], p["r"], p["b"]
-    x0, y0 = float(q[0]), float(q[1])
-    phi = r / (2.0 * b) * (float(q[2]) - float(q[3]))
-    cp, sp = math.cos(phi), math.sin(phi)
-    out: dict[str, float] = {"L": L, "r^2/(2b)": r * r / (2.0 * b)}
-    if family.startswith("circle"):
-        xf, yf = float(c[0]), float(c[1])
-        xl, yl = x0 + L * cp - xf, y0 + L * sp - yf
-        dk = math.hypot(xl, yl)
-        alpha = xl * cp + yl * sp
-        beta = (y0 - yf) * cp - (x0 - xf) * sp
-        out["1/d_k"] = 1.0 / dk if dk > 0 else math.inf
-    else:
-        A, B = float(c[0]), float(c[1])
-        alpha = A * cp + B * sp
-        beta = B * cp - A * sp
-        out["1/n"] = 1.0 / math.hypot(A, B)
-    if family.endswith("modified"):
-        a1, a2 = float(c[3]), float(c[4])
-        del out["L"]  # L sits inside the heading term; with L = 0 Phi can still be regular
-        out[MODIFIED_TERM] = L * a1 * beta - b * a2 * (1.0 - a1) * alpha
-    else:
-        out["beta (heading normal to path)"] = beta
-    return out
 
+    def __init__(self, kernels: ModuleType, family: str, p: np.ndarray):
+        name = f"{family}_det_factors"
+        fams = (getattr(kernels, "MANIFEST", None) or {}).get("families", {})
+        entries = fams.get(family, {}).get("singular_set")
+        if entries is None or not hasattr(kernels, name):
+            raise ValueError(f"family {family!r}: the generated package has no {name} kernel "
+                             "or singular_set (run `make derive`)")
+        self.family = family
+        self.factors = tuple(Factor(str(e["factor"]), str(e["kind"]), str(e.get("condition", "")))
+                             for e in entries)
+        unknown = {f.kind for f in self.factors} - set(KINDS)
+        if unknown:
+            raise ValueError(f"family {family!r}: unknown factor kinds {sorted(unknown)}")
+        shape = kernels.KERNELS[name].get("shape", [len(self.factors)])
+        if list(shape) != [len(self.factors)]:
+            raise ValueError(f"{name} returns shape {shape}, singular_set has "
+                             f"{len(self.factors)} entries")
+        self._fn = getattr(kernels, name)
+        self._args = tuple(kernels.KERNELS[name]["args"])
+        self.p = np.asarray(p, dtype=float)
+        self._p_default = np.asarray(kernels.DEFAULTS, dtype=float)
+        self._kind = np.array([f.kind for f in self.factors])
+        self._default_scale: np.ndarray | None = None
 
-def normalised_factor(family: str, factors: dict[str, float], p: dict[str, float],
-                      q: np.ndarray, c: np.ndarray) -> float:
-    """Normalised size of the state-dependent factor of det Phi (about 1 when regular)."""
-    return _normalised(family, factors, p, q, c)[list(factors)[-1]]
+    def values(self, q: np.ndarray, eta: np.ndarray, c: np.ndarray | None = None,
+               p: np.ndarray | None = None) -> np.ndarray:
+        """Factor values at (q, eta) for constants ``c``, in the manifest's order."""
+        env = {"q": np.asarray(q, dtype=float), "eta": np.asarray(eta, dtype=float),
+               "c": c, "p": self.p if p is None else p}
+        return np.asarray(self._fn(*(env[a] for a in self._args)), dtype=float)
 
+    def normalised(self, q: np.ndarray, eta: np.ndarray, c: np.ndarray | None = None,
+                   dq: np.ndarray | None = None, values: np.ndarray | None = None,
+                   h: float = 1e-6) -> np.ndarray:
+        """Dimensionless size of each factor (0 = vanished; inf for ``never`` factors).
 
-def _normalised(family: str, factors: dict[str, float], p: dict[str, float],
-                q: np.ndarray, c: np.ndarray) -> dict[str, float]:
-    """Dimensionless size of the factors that can vanish (0 = vanished)."""
-    L, b = p["L"], p["b"]
-    scale = 1.0
-    if family.startswith("circle"):
-        x0, y0 = float(q[0]), float(q[1])
-        scale = math.hypot(x0 - float(c[0]), y0 - float(c[1])) or 1.0
-    else:
-        scale = math.hypot(float(c[0]), float(c[1]))
-    last = list(factors)[-1]
-    res = {}
-    if "L" in factors:
-        res["L"] = abs(L) / b
-    if family.endswith("modified"):
-        res[last] = abs(factors[last]) / (scale * (abs(L) + b))
-    else:
-        res[last] = abs(factors[last]) / scale
-    return res
+        Parameters
+        ----------
+        q, eta, c
+            State and family constants.
+        dq : ndarray, optional
+            Direction in ``q`` along which state and pole factors are measured (per unit of
+            the angle s it turns); default: the gradient over all coordinates.
+        values : ndarray, optional
+            :meth:`values` at (q, eta, c), if already computed.
+        h : float
+            Central-difference step along ``dq`` (or each coordinate).
+        """
+        q = np.asarray(q, dtype=float)
+        f = self.values(q, eta, c) if values is None else np.asarray(values, dtype=float)
+        out = np.full(f.shape, math.inf)
+        geo = (self._kind == "state") | (self._kind == "pole")
+        if geo.any():
+            dirs = [np.asarray(dq, dtype=float)] if dq is not None else list(np.eye(q.size))
+            rate2 = np.zeros(f.shape)
+            for d in dirs:
+                rate2 += ((self.values(q + h * d, eta, c) - self.values(q - h * d, eta, c))
+                          / (2.0 * h)) ** 2
+            size = np.sqrt(f * f + rate2)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                ratio = np.where(size > 0.0, np.abs(f) / size, 0.0)
+            ratio = np.where(np.isfinite(f), ratio, 0.0)
+            out[geo] = ratio[geo]
+        par = self._kind == "parameter"
+        if par.any():
+            if self._default_scale is None:  # parameter factors do not depend on the state
+                self._default_scale = np.abs(self.values(q, eta, c, self._p_default))
+            ref = self._default_scale
+            with np.errstate(divide="ignore", invalid="ignore"):
+                rel = np.where(ref > 0.0, np.abs(f) / ref, np.where(f == 0.0, 0.0, 1.0))
+            out[par] = rel[par]
+        return out
+
+    def state_min(self, norm: np.ndarray) -> float:
+        """Smallest normalised ``state`` factor (inf if the family has none)."""
+        sel = norm[self._kind == "state"]
+        return float(sel.min()) if sel.size else math.inf
+
+    def vanished(self, norm: np.ndarray, sign_change: bool = False) -> int:
+        """Index of the factor that vanished: the smallest normalised one.
+
+        For a sign change of det Phi only ``state`` and ``pole`` factors are candidates
+        (``never`` and ``parameter`` factors are constant along a run).
+        """
+        cand = [i for i, f in enumerate(self.factors)
+                if f.kind in (("state", "pole") if sign_change else ("state", "pole", "parameter"))]
+        if not cand:
+            cand = list(range(len(self.factors)))
+        return min(cand, key=lambda i: float(norm[i]))
+
 
 
 @dataclass(frozen=True)
@@ -148,9 +205,9 @@ class SingularityMonitor:
     cond_max : float
         Largest acceptable 2-norm condition number of Phi.
     factor_min : float
-        Smallest acceptable normalised size of the state-dependent factor of det Phi
-        (beta / |P_0 - P_f| for the standard outputs, the modified heading term over
-        d (L + b)); both are about 1 in regular configurations.
+        Smallest acceptable normalised size of a ``state`` factor of det Phi (see the
+        module docstring: about 1 in regular configurations, the angular distance to the
+        factor's zero set to first order).
     torque_max : float
         A torque above this [N m] stops the run as ``diverged`` (the linearizing torque
         grows without bound next to a singular Phi; this keeps it finite).
@@ -173,7 +230,7 @@ class SingularityMonitor:
         cond : float
             cond Phi now.
         factor : float
-            Normalised size of the state-dependent factor (see :func:`normalised_factor`).
+            Smallest normalised ``state`` factor (:meth:`DetFactors.state_min`).
         """
         if not math.isfinite(det) or det == 0.0:
             return "det Phi is zero or not finite"
@@ -185,32 +242,54 @@ class SingularityMonitor:
             return "det Phi changed sign within a control period"
         return None
 
-    def event(self, t: float, x: np.ndarray, family: str, c: np.ndarray,
-              p: dict[str, float], det: float, cond: float, reason: str,
-              factor_values: dict[str, float] | None = None) -> dict[str, Any]:
-        """The ``singular_phi`` event dict: time, state, det, cond and the vanished factor."""
-        q = x[:4]
-        factors = factor_values if factor_values is not None else det_factors(family, q, c, p)
-        norm = _normalised(family, factors, p, q, c)
-        if "changed sign" in reason:
-            # L, r, b and 1/d_k cannot change sign: the heading factor crossed zero.
-            vanished = list(factors)[-1]
-        else:
-            vanished = min(norm, key=lambda k: norm[k])
-        phi = p["r"] / (2.0 * p["b"]) * (float(q[2]) - float(q[3]))
+    def event(self, t: float, x: np.ndarray, factors: DetFactors, c: np.ndarray | None,
+              det: float, cond: float, reason: str, state: dict[str, float],
+              values: np.ndarray | None = None, norm: np.ndarray | None = None,
+              dq: np.ndarray | None = None) -> dict[str, Any]:
+        """The ``singular_phi`` event dict: time, state, det, cond and the vanished factor.
+
+        Parameters
+        ----------
+        t : float
+        x : ndarray
+            Full state; ``x[:n]`` the coordinates q and the rest the speeds eta, with
+            n = ``len(dq)`` if given, else half the state.
+        factors : DetFactors
+            Factors of the family in use.
+        c : ndarray or None
+            Family constants.
+        det, cond : float
+        reason : str
+            From :meth:`check` (or the caller's, e.g. a torque bound).
+        state : dict
+            Named state values to report (coordinates, speeds and any derived ones).
+        values, norm : ndarray, optional
+            :meth:`DetFactors.values` and :meth:`DetFactors.normalised`, if computed.
+        dq : ndarray, optional
+            Direction for :meth:`DetFactors.normalised`.
+        """
+        n = len(dq) if dq is not None else len(x) // 2
+        q, eta = np.asarray(x[:n], dtype=float), np.asarray(x[n:], dtype=float)
+        vals = factors.values(q, eta, c) if values is None else values
+        nrm = factors.normalised(q, eta, c, dq, vals) if norm is None else norm
+        i = factors.vanished(nrm, sign_change="changed sign" in reason)
+        f = factors.factors[i]
+        where = ", ".join(f"{k} = {v:.4g}" for k, v in state.items())
         return {
             "type": "singular_phi",
             "time": t,
-            "state": {"x0": float(x[0]), "y0": float(x[1]), "theta_r": float(x[2]),
-                      "theta_l": float(x[3]), "theta_r_dot": float(x[4]),
-                      "theta_l_dot": float(x[5]), "phi_deg": math.degrees(phi)},
-            "family": family,
+            "state": dict(state),
+            "family": factors.family,
             "det_phi": det,
             "cond_phi": cond,
-            "factor": vanished,
-            "factors": factors,
+            "factor": f.expr,
+            "factor_kind": f.kind,
+            "factor_condition": f.condition,
+            "factors": {g.expr: float(v) for g, v in zip(factors.factors, vals, strict=True)},
+            "normalised_factors": {g.expr: float(v)
+                                   for g, v in zip(factors.factors, nrm, strict=True)
+                                   if g.kind != "never"},
             "reason": reason,
             "message": (f"singular decoupling matrix at t = {t:.4f} s ({reason}); vanishing "
-                        f"factor: {vanished}; state x0 = {x[0]:.4f} m, y0 = {x[1]:.4f} m, "
-                        f"phi = {math.degrees(phi):.2f} deg"),
+                        f"{f.kind} factor: {f.condition or f.expr}; state {where}"),
         }

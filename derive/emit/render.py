@@ -35,11 +35,21 @@ def tex_text(value) -> str:
     return "".join(TEX_SPECIAL.get(ch, ch) for ch in str(value))
 
 
+def tex_math(formula: str) -> str:
+    """Inline math; a formula with an unbreakable fraction at its top level is fitted to the
+    line (\\fitline), the rest may break at + and -."""
+    rhs = formula.split(" = ", 1)[-1].lstrip("- ")
+    if rhs.startswith(r"\frac"):
+        return rf"\fitline{{${formula}$}}"
+    return f"${formula}$"
+
+
 def environment() -> jinja2.Environment:
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES),
                              undefined=jinja2.StrictUndefined, trim_blocks=True,
                              lstrip_blocks=True, keep_trailing_newline=True)
     env.filters["tex"] = tex_text
+    env.filters["math"] = tex_math
     return env
 
 

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:84c066740c5b3e6a06c8a21f03c7ac823015e027f34f3aaaa03751060806690d
+# inputs:   sha256:37bba617bdeaccd8629296acde95dcc7c8c970e49675bb5084d1b031467a06e4
 # content:  sha256:6bb707d0a5ed91d9d85ae1c1a229992347ff5dda6012b2820a7f30c84c44d04b
 """Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:84c066740c5b3e6a06c8a21f03c7ac823015e027f34f3aaaa03751060806690d
-// content:  sha256:8a6f842c96e5dc77498665458f07765edbd480810d9d4de93c7808a4ddb5399c
+// inputs:   sha256:37bba617bdeaccd8629296acde95dcc7c8c970e49675bb5084d1b031467a06e4
+// content:  sha256:793b90c1b0ae9dbea68dfb7da60a795e38d1eeb023fb51609f589fc11a693834
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -1662,6 +1662,94 @@ const nhgen_kernel_meta *wmr_lookahead_det_decoupling_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * lookahead_det_factors: factors of det Phi (lookahead), ordered as the manifest's singular_set
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_lookahead_det_factors(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)q;
+    (void)eta;
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[3] = {0.0};
+    blk_out[0] = L;
+    blk_out[1] = r;
+    blk_out[2] = b;
+    /* Total ops: 0 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_lookahead_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_lookahead_det_factors(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_lookahead_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_lookahead_det_factors(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_lookahead_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_lookahead_det_factors(q, eta, p, out);
+}
+
+void wmr_lookahead_det_factors_packed(const double *restrict in, double *restrict out)
+{
+    one_lookahead_det_factors(in + 0, in + 4, in + 6, out);
+}
+
+void wmr_lookahead_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[3 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_lookahead_det_factors(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 3; ++j)
+                out[(i0 + l) * 3 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta lookahead_det_factors_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta lookahead_det_factors_meta_ = {
+    "lookahead_det_factors", "factors of det Phi (lookahead), ordered as the manifest's singular_set", 3, lookahead_det_factors_args_,
+    1, {3, 1}, 3, 0,
+};
+
+const nhgen_kernel_meta *wmr_lookahead_det_factors_meta(void)
+{
+    return &lookahead_det_factors_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * lookahead_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *q, const double *eta, const double *v, const double *p, double *_out, const ptrdiff_t _ld)
@@ -2289,6 +2377,115 @@ const nhgen_kernel_meta *wmr_circle_det_decoupling_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * circle_det_factors: factors of det Phi (circle), ordered as the manifest's singular_set
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_det_factors(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (6) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = 2*xf;
+    const double _tmp3 = 2*yf;
+    const double _tmp4 = L*_tmp1;
+    const double _tmp5 = L*_tmp0;
+    /* Outputs */
+    double blk_out[5] = {0.0};
+    blk_out[0] = L;
+    blk_out[1] = r;
+    blk_out[2] = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf;
+    blk_out[3] = b;
+    blk_out[4] = (L*L) - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    /* Total ops: 36 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_det_factors(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_det_factors(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_circle_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_det_factors(q, eta, c, p, out);
+}
+
+void wmr_circle_det_factors_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_det_factors(in + 0, in + 4, in + 6, in + 9, out);
+}
+
+void wmr_circle_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[5 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_circle_det_factors(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 5; ++j)
+                out[(i0 + l) * 5 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_det_factors_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "xf,yf,R", "constants of the circle outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_det_factors_meta_ = {
+    "circle_det_factors", "factors of det Phi (circle), ordered as the manifest's singular_set", 4, circle_det_factors_args_,
+    1, {5, 1}, 5, 36,
+};
+
+const nhgen_kernel_meta *wmr_circle_det_factors_meta(void)
+{
+    return &circle_det_factors_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * circle_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_circle_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
@@ -2904,6 +3101,107 @@ static const nhgen_kernel_meta line_det_decoupling_meta_ = {
 const nhgen_kernel_meta *wmr_line_det_decoupling_meta(void)
 {
     return &line_det_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_det_factors: factors of det Phi (line), ordered as the manifest's singular_set
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_det_factors(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[5] = {0.0};
+    blk_out[0] = L;
+    blk_out[1] = r;
+    blk_out[2] = A*nhgen_sin(phi) - B*nhgen_cos(phi);
+    blk_out[3] = b;
+    blk_out[4] = (A*A) + (B*B);
+    /* Total ops: 8 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_det_factors(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_det_factors(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_line_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_det_factors(q, eta, c, p, out);
+}
+
+void wmr_line_det_factors_packed(const double *restrict in, double *restrict out)
+{
+    one_line_det_factors(in + 0, in + 4, in + 6, in + 9, out);
+}
+
+void wmr_line_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[5 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_line_det_factors(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 5; ++j)
+                out[(i0 + l) * 5 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_det_factors_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "A,B,C", "constants of the line outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_det_factors_meta_ = {
+    "line_det_factors", "factors of det Phi (line), ordered as the manifest's singular_set", 4, line_det_factors_args_,
+    1, {5, 1}, 5, 8,
+};
+
+const nhgen_kernel_meta *wmr_line_det_factors_meta(void)
+{
+    return &line_det_factors_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -3560,6 +3858,126 @@ const nhgen_kernel_meta *wmr_circle_modified_det_decoupling_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * circle_modified_det_factors: factors of det Phi (circle_modified), ordered as the manifest's singular_set
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_modified_det_factors(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (17) */
+    const double _tmp0 = a2*b;
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = L*a1;
+    const double _tmp4 = _tmp2*_tmp3;
+    const double _tmp5 = nhgen_cos(phi);
+    const double _tmp6 = _tmp3*_tmp5;
+    const double _tmp7 = _tmp0*_tmp5;
+    const double _tmp8 = _tmp7*xf;
+    const double _tmp9 = _tmp0*_tmp2;
+    const double _tmp10 = _tmp9*yf;
+    const double _tmp11 = _tmp7*x0;
+    const double _tmp12 = _tmp9*y0;
+    const double _tmp13 = 2*xf;
+    const double _tmp14 = 2*yf;
+    const double _tmp15 = L*_tmp5;
+    const double _tmp16 = L*_tmp2;
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = r;
+    blk_out[1] = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8;
+    blk_out[2] = b;
+    blk_out[3] = (L*L) - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    /* Total ops: 62 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_modified_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_modified_det_factors(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_modified_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_modified_det_factors(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_circle_modified_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_modified_det_factors(q, eta, c, p, out);
+}
+
+void wmr_circle_modified_det_factors_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_modified_det_factors(in + 0, in + 4, in + 6, in + 11, out);
+}
+
+void wmr_circle_modified_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_circle_modified_det_factors(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_modified_det_factors_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "xf,yf,R,a1,a2", "constants of the circle_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_modified_det_factors_meta_ = {
+    "circle_modified_det_factors", "factors of det Phi (circle_modified), ordered as the manifest's singular_set", 4, circle_modified_det_factors_args_,
+    1, {4, 1}, 4, 62,
+};
+
+const nhgen_kernel_meta *wmr_circle_modified_det_factors_meta(void)
+{
+    return &circle_modified_det_factors_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * circle_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
@@ -4191,6 +4609,110 @@ const nhgen_kernel_meta *wmr_line_modified_det_decoupling_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * line_modified_det_factors: factors of det Phi (line_modified), ordered as the manifest's singular_set
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_modified_det_factors(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (3) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = a2*b;
+    /* Outputs */
+    double blk_out[4] = {0.0};
+    blk_out[0] = r;
+    blk_out[1] = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b;
+    blk_out[2] = b;
+    blk_out[3] = (A*A) + (B*B);
+    /* Total ops: 29 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_modified_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_modified_det_factors(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_modified_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_modified_det_factors(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_line_modified_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_modified_det_factors(q, eta, c, p, out);
+}
+
+void wmr_line_modified_det_factors_packed(const double *restrict in, double *restrict out)
+{
+    one_line_modified_det_factors(in + 0, in + 4, in + 6, in + 11, out);
+}
+
+void wmr_line_modified_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_line_modified_det_factors(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_modified_det_factors_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "A,B,C,a1,a2", "constants of the line_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_modified_det_factors_meta_ = {
+    "line_modified_det_factors", "factors of det Phi (line_modified), ordered as the manifest's singular_set", 4, line_modified_det_factors_args_,
+    1, {4, 1}, 4, 29,
+};
+
+const nhgen_kernel_meta *wmr_line_modified_det_factors_meta(void)
+{
+    return &line_modified_det_factors_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * line_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
@@ -4382,26 +4904,31 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &lookahead_decoupling_meta_,
     &lookahead_drift_meta_,
     &lookahead_det_decoupling_meta_,
+    &lookahead_det_factors_meta_,
     &lookahead_linearizing_torque_meta_,
     &circle_output_meta_,
     &circle_decoupling_meta_,
     &circle_drift_meta_,
     &circle_det_decoupling_meta_,
+    &circle_det_factors_meta_,
     &circle_linearizing_torque_meta_,
     &line_output_meta_,
     &line_decoupling_meta_,
     &line_drift_meta_,
     &line_det_decoupling_meta_,
+    &line_det_factors_meta_,
     &line_linearizing_torque_meta_,
     &circle_modified_output_meta_,
     &circle_modified_decoupling_meta_,
     &circle_modified_drift_meta_,
     &circle_modified_det_decoupling_meta_,
+    &circle_modified_det_factors_meta_,
     &circle_modified_linearizing_torque_meta_,
     &line_modified_output_meta_,
     &line_modified_decoupling_meta_,
     &line_modified_drift_meta_,
     &line_modified_det_decoupling_meta_,
+    &line_modified_det_factors_meta_,
     &line_modified_linearizing_torque_meta_,
 };
 

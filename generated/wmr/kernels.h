@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:84c066740c5b3e6a06c8a21f03c7ac823015e027f34f3aaaa03751060806690d
-// content:  sha256:d4e1dbed6eee748b1b7bc7bf89f8c5ea9a001ac96e7b8c439a306bf5c5c369df
+// inputs:   sha256:37bba617bdeaccd8629296acde95dcc7c8c970e49675bb5084d1b031467a06e4
+// content:  sha256:3b610633fdd5e863030006e670fb5706d060fb8800e03d4ec46e430d89904068
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -38,7 +38,7 @@ extern "C" {
 #define WMR_NTAU 2
 #define WMR_NP 9
 #define WMR_NX (WMR_NQ + WMR_NETA)
-#define WMR_N_KERNELS 36
+#define WMR_N_KERNELS 41
 #define WMR_LOOKAHEAD_NY 4
 #define WMR_LOOKAHEAD_NK 2
 #define WMR_LOOKAHEAD_TRACK_WIDTH (WMR_NX + WMR_NTAU + WMR_LOOKAHEAD_NY + WMR_LOOKAHEAD_NK + 1 + WMR_LOOKAHEAD_NK * WMR_LOOKAHEAD_NK)
@@ -192,6 +192,12 @@ void wmr_lookahead_det_decoupling_packed(const double *restrict in, double *rest
 void wmr_lookahead_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_lookahead_det_decoupling_meta(void);
 
+/* factors of det Phi (lookahead), ordered as the manifest's singular_set. Args: q[4], eta[2], p[9]; out[3]. */
+void wmr_lookahead_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void wmr_lookahead_det_factors_packed(const double *restrict in, double *restrict out);
+void wmr_lookahead_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_lookahead_det_factors_meta(void);
+
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead). Args: q[4], eta[2], v[2], p[9]; out[2]. */
 void wmr_lookahead_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
 void wmr_lookahead_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -221,6 +227,12 @@ void wmr_circle_det_decoupling(const double *restrict q, const double *restrict 
 void wmr_circle_det_decoupling_packed(const double *restrict in, double *restrict out);
 void wmr_circle_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_circle_det_decoupling_meta(void);
+
+/* factors of det Phi (circle), ordered as the manifest's singular_set. Args: q[4], eta[2], c[3], p[9]; out[5]. */
+void wmr_circle_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_circle_det_factors_packed(const double *restrict in, double *restrict out);
+void wmr_circle_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_circle_det_factors_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle). Args: q[4], eta[2], v[2], c[3], p[9]; out[2]. */
 void wmr_circle_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
@@ -252,6 +264,12 @@ void wmr_line_det_decoupling_packed(const double *restrict in, double *restrict 
 void wmr_line_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_line_det_decoupling_meta(void);
 
+/* factors of det Phi (line), ordered as the manifest's singular_set. Args: q[4], eta[2], c[3], p[9]; out[5]. */
+void wmr_line_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_line_det_factors_packed(const double *restrict in, double *restrict out);
+void wmr_line_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_line_det_factors_meta(void);
+
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line). Args: q[4], eta[2], v[2], c[3], p[9]; out[2]. */
 void wmr_line_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
 void wmr_line_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -282,6 +300,12 @@ void wmr_circle_modified_det_decoupling_packed(const double *restrict in, double
 void wmr_circle_modified_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_circle_modified_det_decoupling_meta(void);
 
+/* factors of det Phi (circle_modified), ordered as the manifest's singular_set. Args: q[4], eta[2], c[5], p[9]; out[4]. */
+void wmr_circle_modified_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_circle_modified_det_factors_packed(const double *restrict in, double *restrict out);
+void wmr_circle_modified_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_circle_modified_det_factors_meta(void);
+
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified). Args: q[4], eta[2], v[2], c[5], p[9]; out[2]. */
 void wmr_circle_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
 void wmr_circle_modified_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -311,6 +335,12 @@ void wmr_line_modified_det_decoupling(const double *restrict q, const double *re
 void wmr_line_modified_det_decoupling_packed(const double *restrict in, double *restrict out);
 void wmr_line_modified_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_line_modified_det_decoupling_meta(void);
+
+/* factors of det Phi (line_modified), ordered as the manifest's singular_set. Args: q[4], eta[2], c[5], p[9]; out[4]. */
+void wmr_line_modified_det_factors(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_line_modified_det_factors_packed(const double *restrict in, double *restrict out);
+void wmr_line_modified_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_line_modified_det_factors_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified). Args: q[4], eta[2], v[2], c[5], p[9]; out[2]. */
 void wmr_line_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);

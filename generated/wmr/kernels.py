@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:84c066740c5b3e6a06c8a21f03c7ac823015e027f34f3aaaa03751060806690d
-# content:  sha256:2a2c0263980ef277d069d46990c8aefa8e49ded925c670b51d94ce326550a647
+# inputs:   sha256:37bba617bdeaccd8629296acde95dcc7c8c970e49675bb5084d1b031467a06e4
+# content:  sha256:50960ad66b82e9f7f86927780cb40df3c231f75acef167d63473a9bd4f5fe52a
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -59,26 +59,31 @@ KERNELS = {
     "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)"},
     "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)"},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)"},
+    "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set"},
     "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)"},
     "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r"},
     "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)"},
     "circle_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle)"},
     "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)"},
+    "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set"},
     "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)"},
     "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r"},
     "line_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line)"},
     "line_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line)"},
     "line_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line)"},
+    "line_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (line), ordered as the manifest\u0027s singular_set"},
     "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)"},
     "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r"},
     "circle_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle_modified)"},
     "circle_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle_modified)"},
     "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)"},
+    "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set"},
     "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)"},
     "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r"},
     "line_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line_modified)"},
     "line_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line_modified)"},
     "line_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line_modified)"},
+    "line_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (line_modified), ordered as the manifest\u0027s singular_set"},
     "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)"},
 }
 
@@ -402,12 +407,8 @@ def forward_dynamics(q, eta, tau, p):
     Vr[..., 1] = _tmp11*theta_l_dot*theta_r_dot - _tmp11*theta_r_dot**2
     rhs = tau - Vr
     # etad = Mr^-1 rhs (adjugate over determinant)
-    _a0_0 = Mr[..., 0, 0]
-    _a0_1 = Mr[..., 0, 1]
-    _a1_0 = Mr[..., 1, 0]
-    _a1_1 = Mr[..., 1, 1]
-    _b0_0 = rhs[..., 0]
-    _b1_0 = rhs[..., 1]
+_a0_0, _a0_1, _a1_0, _a1_1, = _split(Mr.reshape(_batch + (4,)))
+_b0_0, _b1_0, = _split(rhs.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
     etad = np.zeros(_batch + (2,))
@@ -575,6 +576,27 @@ def lookahead_det_decoupling(q, eta, p):
     return out[..., 0]
 
 
+def lookahead_det_factors(q, eta, p):
+    """Factors of det Phi (lookahead), ordered as the manifest's singular_set.
+
+    Returns shape (..., 3).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (3,))
+    out[..., 0] = L
+    out[..., 1] = r
+    out[..., 2] = b
+    # Total ops: 0
+    return out
+
+
 def lookahead_linearizing_torque(q, eta, v, p):
     """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
 
@@ -633,12 +655,8 @@ def lookahead_linearizing_torque(q, eta, v, p):
     Vr[..., 1] = _tmp21*theta_l_dot*theta_r_dot - _tmp21*theta_r_dot**2
     e = v - drift
     # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0 = Phi[..., 0, 0]
-    _a0_1 = Phi[..., 0, 1]
-    _a1_0 = Phi[..., 1, 0]
-    _a1_1 = Phi[..., 1, 1]
-    _b0_0 = e[..., 0]
-    _b1_0 = e[..., 1]
+_a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
+_b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
     uu = np.zeros(_batch + (2,))
@@ -825,6 +843,40 @@ def circle_det_decoupling(q, eta, c, p):
     return out[..., 0]
 
 
+def circle_det_factors(q, eta, c, p):
+    """Factors of det Phi (circle), ordered as the manifest's singular_set.
+
+    Returns shape (..., 5).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    xf, yf, _, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (6)
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
+    _tmp2 = 2*xf
+    _tmp3 = 2*yf
+    _tmp4 = L*_tmp1
+    _tmp5 = L*_tmp0
+    # Outputs
+    out = np.zeros(_batch + (5,))
+    out[..., 0] = L
+    out[..., 1] = r
+    out[..., 2] = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf
+    out[..., 3] = b
+    out[..., 4] = L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    # Total ops: 36
+    return out
+
+
 def circle_linearizing_torque(q, eta, v, c, p):
     """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle).
 
@@ -912,12 +964,8 @@ def circle_linearizing_torque(q, eta, v, c, p):
     Vr[..., 1] = _tmp49*theta_l_dot*theta_r_dot - _tmp49*theta_r_dot**2
     e = v - drift
     # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0 = Phi[..., 0, 0]
-    _a0_1 = Phi[..., 0, 1]
-    _a1_0 = Phi[..., 1, 0]
-    _a1_1 = Phi[..., 1, 1]
-    _b0_0 = e[..., 0]
-    _b1_0 = e[..., 1]
+_a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
+_b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
     uu = np.zeros(_batch + (2,))
@@ -1066,6 +1114,34 @@ def line_det_decoupling(q, eta, c, p):
     return out[..., 0]
 
 
+def line_det_factors(q, eta, c, p):
+    """Factors of det Phi (line), ordered as the manifest's singular_set.
+
+    Returns shape (..., 5).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, c, p)
+    _, _, theta_r, theta_l, = _split(q)
+    A, B, _, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (5,))
+    out[..., 0] = L
+    out[..., 1] = r
+    out[..., 2] = A*np.sin(phi) - B*np.cos(phi)
+    out[..., 3] = b
+    out[..., 4] = A**2 + B**2
+    # Total ops: 8
+    return out
+
+
 def line_linearizing_torque(q, eta, v, c, p):
     """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line).
 
@@ -1129,12 +1205,8 @@ def line_linearizing_torque(q, eta, v, c, p):
     Vr[..., 1] = _tmp25*theta_l_dot*theta_r_dot - _tmp25*theta_r_dot**2
     e = v - drift
     # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0 = Phi[..., 0, 0]
-    _a0_1 = Phi[..., 0, 1]
-    _a1_0 = Phi[..., 1, 0]
-    _a1_1 = Phi[..., 1, 1]
-    _b0_0 = e[..., 0]
-    _b1_0 = e[..., 1]
+_a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
+_b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
     uu = np.zeros(_batch + (2,))
@@ -1332,6 +1404,50 @@ def circle_modified_det_decoupling(q, eta, c, p):
     return out[..., 0]
 
 
+def circle_modified_det_factors(q, eta, c, p):
+    """Factors of det Phi (circle_modified), ordered as the manifest's singular_set.
+
+    Returns shape (..., 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    xf, yf, _, a1, a2, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (17)
+    _tmp0 = a2*b
+    _tmp1 = L*_tmp0
+    _tmp2 = np.sin(phi)
+    _tmp3 = L*a1
+    _tmp4 = _tmp2*_tmp3
+    _tmp5 = np.cos(phi)
+    _tmp6 = _tmp3*_tmp5
+    _tmp7 = _tmp0*_tmp5
+    _tmp8 = _tmp7*xf
+    _tmp9 = _tmp0*_tmp2
+    _tmp10 = _tmp9*yf
+    _tmp11 = _tmp7*x0
+    _tmp12 = _tmp9*y0
+    _tmp13 = 2*xf
+    _tmp14 = 2*yf
+    _tmp15 = L*_tmp5
+    _tmp16 = L*_tmp2
+    # Outputs
+    out = np.zeros(_batch + (4,))
+    out[..., 0] = r
+    out[..., 1] = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8
+    out[..., 2] = b
+    out[..., 3] = L**2 - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    # Total ops: 62
+    return out
+
+
 def circle_modified_linearizing_torque(q, eta, v, c, p):
     """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified).
 
@@ -1420,12 +1536,8 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     Vr[..., 1] = _tmp50*theta_l_dot*theta_r_dot - _tmp50*theta_r_dot**2
     e = v - drift
     # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0 = Phi[..., 0, 0]
-    _a0_1 = Phi[..., 0, 1]
-    _a1_0 = Phi[..., 1, 0]
-    _a1_1 = Phi[..., 1, 1]
-    _b0_0 = e[..., 0]
-    _b1_0 = e[..., 1]
+_a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
+_b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
     uu = np.zeros(_batch + (2,))
@@ -1578,6 +1690,36 @@ def line_modified_det_decoupling(q, eta, c, p):
     return out[..., 0]
 
 
+def line_modified_det_factors(q, eta, c, p):
+    """Factors of det Phi (line_modified), ordered as the manifest's singular_set.
+
+    Returns shape (..., 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, c, p)
+    _, _, theta_r, theta_l, = _split(q)
+    A, B, _, a1, a2, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (3)
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
+    _tmp2 = a2*b
+    # Outputs
+    out = np.zeros(_batch + (4,))
+    out[..., 0] = r
+    out[..., 1] = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b
+    out[..., 2] = b
+    out[..., 3] = A**2 + B**2
+    # Total ops: 29
+    return out
+
+
 def line_modified_linearizing_torque(q, eta, v, c, p):
     """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified).
 
@@ -1642,12 +1784,8 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     Vr[..., 1] = _tmp26*theta_l_dot*theta_r_dot - _tmp26*theta_r_dot**2
     e = v - drift
     # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0 = Phi[..., 0, 0]
-    _a0_1 = Phi[..., 0, 1]
-    _a1_0 = Phi[..., 1, 0]
-    _a1_1 = Phi[..., 1, 1]
-    _b0_0 = e[..., 0]
-    _b1_0 = e[..., 1]
+_a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
+_b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
     uu = np.zeros(_batch + (2,))

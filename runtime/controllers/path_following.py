@@ -53,13 +53,7 @@ import numpy as np
 
 from runtime.integrate import StopRun
 from runtime.paths import Circle, Path, Primitive
-from runtime.singularity import (
-    SingularityMonitor,
-    cond2,
-    det_factors,
-    normalised_factor,
-    solve2,
-)
+from runtime.singularity import DetFactors, SingularityMonitor, cond2, solve2
 from runtime.temporary_path import GeneratorOptions, TemporaryPath, generate, remaining_arc
 
 __all__ = ["DIAG", "Gains", "Memory", "Options", "PathFollowingController"]
@@ -184,6 +178,12 @@ class PathFollowingController:
                                getattr(kernels, f"{fam}_decoupling"),
                                getattr(kernels, f"{fam}_drift"), idx)  # type: ignore[assignment]
         self._lin = kernels.linearizing_torque
+        # Factors of det Phi (generated kernel + manifest singular_set) per family in use,
+        # measured against a unit turn of the heading phi = c (theta_r - theta_l) at fixed
+        # position (runtime.singularity, "Normalisation").
+        self._factors = {fam: DetFactors(kernels, fam, self.p)
+                         for fam in {self.family_name(b) for b in ("circle", "line")}}
+        self._turn = np.array([0.0, 0.0, 0.5 / self.cgain, -0.5 / self.cgain])
 
     # ------------------------------------------------------------------ geometry
     def heading(self, x: np.ndarray) -> float:
@@ -199,10 +199,19 @@ class PathFollowingController:
         """The primitive being tracked: the temporary circle or the desired segment's."""
         return mem.temp.circle if mem.temp is not None else self.path.primitive(mem.segment)
 
+    def family_name(self, base: str) -> str:
+        """Generated output family for a path primitive's family ``base``."""
+        return base + ("_modified" if self.opts.modified_output else "")
+
     def family(self, mem: Memory) -> str:
         """Generated output family in use for ``mem``."""
-        base = self.active(mem).family
-        return base + ("_modified" if self.opts.modified_output else "")
+        return self.family_name(self.active(mem).family)
+
+    def _event_state(self, x: np.ndarray) -> dict[str, float]:
+        names = ("x0", "y0", "theta_r", "theta_l", "theta_r_dot", "theta_l_dot")
+        st = {n: float(v) for n, v in zip(names, x, strict=True)}
+        st["phi_deg"] = math.degrees(self.heading(x))
+        return st
 
     def constants(self, mem: Memory) -> np.ndarray:
         """Kernel constants of the active family (with a1, a2 for the modified output)."""
@@ -277,19 +286,20 @@ class PathFollowingController:
         cond = cond2(Phi)
         mon = self.opts.monitor
         if check:
-            fam = self.family(mem)
-            factors = det_factors(fam, q, c, self.pn)
-            reason = mon.check(det, mem.det_prev, cond,
-                               normalised_factor(fam, factors, self.pn, q, c))
+            fac = self._factors[self.family(mem)]
+            vals = fac.values(q, eta, c)
+            norm = fac.normalised(q, eta, c, self._turn, vals)
+            reason = mon.check(det, mem.det_prev, cond, fac.state_min(norm))
             if reason is not None:
-                raise StopRun(mon.event(t, x, fam, c, self.pn, det, cond, reason, factors))
+                raise StopRun(mon.event(t, x, fac, c, det, cond, reason, self._event_state(x),
+                                        vals, norm, self._turn))
         tau = self._lin(q, eta, u, self.p)
         if check and not (abs(float(tau[0])) <= mon.torque_max
                           and abs(float(tau[1])) <= mon.torque_max):
-            fam = self.family(mem)
-            ev = mon.event(t, x, fam, c, self.pn, det, cond,
+            ev = mon.event(t, x, self._factors[self.family(mem)], c, det, cond,
                            f"linearizing torque {np.max(np.abs(tau)):.3g} N m exceeds "
-                           f"torque_max = {mon.torque_max:.3g} N m")
+                           f"torque_max = {mon.torque_max:.3g} N m", self._event_state(x),
+                           dq=self._turn)
             ev["type"] = "diverged"
             ev["message"] = "diverged: " + ev["message"].replace("singular decoupling matrix", "")
             raise StopRun(ev)

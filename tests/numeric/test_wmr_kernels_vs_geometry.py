@@ -1,8 +1,9 @@
 """The wmr output kernels the path-following runtime uses, against plain geometry.
 
 Independent of the derivation: y1 is a distance computed with ``math.hypot``, y2 the forward
-speed c b (eta1 + eta2), det Phi the product of the factors in ``runtime.singularity``
-(paper 000 eq. 22, 27, 28 and the modified output, eq. 29).
+speed c b (eta1 + eta2), det Phi from the closed forms of paper 000 eq. 22, 27, 28 and the
+modified output (eq. 29), typed in here (and only here) as the independent reference for the
+generated ``<fam>_det_factors`` kernels the singularity monitor uses.
 """
 
 import math
@@ -11,7 +12,7 @@ import numpy as np
 import pytest
 
 from runtime import kernels as kernel_loader
-from runtime.singularity import cond2, det_factors, solve2
+from runtime.singularity import DetFactors, cond2, solve2
 
 K = kernel_loader.load("wmr")
 P = np.array(K.DEFAULTS, dtype=float)
@@ -67,20 +68,88 @@ def test_speed_outputs():
         assert K.circle_modified_output(q, eta, cm, P)[1] == pytest.approx(expected)
 
 
+def _geometric_det(fam, q, c):
+    """det Phi and the heading term (beta, or L a1 beta - b a2 (1 - a1) alpha) by hand."""
+    L, r, b = PN["L"], PN["r"], PN["b"]
+    x0, y0 = float(q[0]), float(q[1])
+    phi = C_GAIN * (float(q[2]) - float(q[3]))
+    cp, sp = math.cos(phi), math.sin(phi)
+    if fam.startswith("circle"):
+        xf, yf = float(c[0]), float(c[1])
+        xl, yl = x0 + L * cp - xf, y0 + L * sp - yf
+        scale = math.hypot(xl, yl)  # d_k
+        alpha = xl * cp + yl * sp
+        beta = (y0 - yf) * cp - (x0 - xf) * sp
+        size = math.hypot(x0 - xf, y0 - yf)
+    else:
+        A, B = float(c[0]), float(c[1])
+        scale = size = math.hypot(A, B)
+        alpha = A * cp + B * sp
+        beta = B * cp - A * sp
+    if fam.endswith("modified"):
+        a1, a2 = float(c[3]), float(c[4])
+        term = L * a1 * beta - b * a2 * (1.0 - a1) * alpha
+        return r * r / (2 * b * scale) * term, term, None
+    return L * r * r / (2 * b * scale) * beta, beta, abs(beta) / size
+
+
+def _constants(fam, rng):
+    c = np.r_[rng.uniform(-1, 1, 2), rng.uniform(0.5, 2.0)] if fam.startswith("circle") \
+        else rng.uniform(-1, 1, 3)
+    if fam.endswith("modified"):
+        c = np.r_[c, rng.uniform(0.1, 1.0), rng.choice([-1.0, 1.0])]
+    return c
+
+
 @pytest.mark.parametrize("fam", ["circle", "line", "circle_modified", "line_modified"])
-def test_det_factors_multiply_to_the_det_kernel(fam):
+def test_det_kernel_matches_the_closed_form(fam):
     for q, eta, rng in _states(40, 4):
-        if fam.startswith("circle"):
-            c = np.r_[rng.uniform(-1, 1, 2), rng.uniform(0.5, 2.0)]
-        else:
-            c = rng.uniform(-1, 1, 3)
-        if fam.endswith("modified"):
-            c = np.r_[c, rng.uniform(0.1, 1.0), rng.choice([-1.0, 1.0])]
-        factors = det_factors(fam, q, c, PN)
+        c = _constants(fam, rng)
         det = float(K.__dict__[f"{fam}_det_decoupling"](q, eta, c, P))
-        assert math.prod(factors.values()) == pytest.approx(det, rel=1e-9, abs=1e-15)
+        assert _geometric_det(fam, q, c)[0] == pytest.approx(det, rel=1e-9, abs=1e-15)
         Phi = K.__dict__[f"{fam}_decoupling"](q, eta, c, P)
         assert np.linalg.det(Phi) == pytest.approx(det, rel=1e-9, abs=1e-15)
+
+
+@pytest.mark.parametrize("fam", ["circle", "line", "circle_modified", "line_modified"])
+def test_det_factor_kernel_has_the_heading_term_as_its_state_factor(fam):
+    fac = DetFactors(K, fam, P)
+    kinds = [f.kind for f in fac.factors]
+    assert kinds.count("state") == 1
+    i = kinds.index("state")
+    assert ("parameter" in kinds) == (not fam.endswith("modified"))  # L = 0, eq. (23)-(24)
+    turn = np.array([0.0, 0.0, 0.5 / C_GAIN, -0.5 / C_GAIN])
+    for q, eta, rng in _states(40, 6):
+        c = _constants(fam, rng)
+        vals = fac.values(q, eta, c)
+        assert vals.shape == (len(fac.factors),)
+        _, term, old_norm = _geometric_det(fam, q, c)
+        # the state factor is the heading term up to sign
+        assert abs(vals[i]) == pytest.approx(abs(term), rel=1e-9, abs=1e-12)
+        norm = fac.normalised(q, eta, c, turn, vals)
+        assert 0.0 <= norm[i] <= 1.0
+        if old_norm is not None:  # standard outputs: beta over |P_0 - P_f| or |(A, B)|
+            assert norm[i] == pytest.approx(old_norm, rel=1e-6, abs=1e-9)
+        for f, v, n in zip(fac.factors, vals, norm, strict=True):
+            if f.kind == "never":
+                assert v > 0 and n == math.inf
+            elif f.kind == "parameter":
+                assert n == pytest.approx(1.0)  # default parameters
+
+
+def test_normalised_state_factor_is_zero_on_the_singular_set():
+    fac = DetFactors(K, "circle", P)
+    turn = np.array([0.0, 0.0, 0.5 / C_GAIN, -0.5 / C_GAIN])
+    phi = math.pi / 2  # at (0, -2) heading +y points at the centre: beta = 0
+    q = np.array([0.0, -2.0, phi / (2 * C_GAIN), -phi / (2 * C_GAIN)])
+    norm = fac.normalised(q, np.ones(2), np.array([0.0, 0.0, 1.0]), turn)
+    assert fac.state_min(norm) < 1e-12
+    assert fac.factors[fac.vanished(norm)].kind == "state"
+    p0 = P.copy()
+    p0[list(K.PARAMS).index("L")] = 0.0
+    fac0 = DetFactors(K, "circle", p0)
+    q[2] += 0.3  # heading no longer normal: only L vanishes
+    assert fac0.factors[fac0.vanished(fac0.normalised(q, np.ones(2), np.zeros(3), turn))].expr == "L"
 
 
 def test_det_vanishes_when_heading_is_normal_to_the_circle():

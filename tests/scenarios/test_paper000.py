@@ -84,7 +84,12 @@ def test_fig4_stops_with_a_reported_singular_phi_event():
     assert not r.result.completed and not r.summary["completed"]
     (ev,) = r.summary["events"]
     assert ev["type"] == "singular_phi"
-    assert ev["factor"].startswith("beta")  # heading normal to the circle, eq. (27)
+    # the vanished factor is the manifest's state factor of the circle family: the heading
+    # normal to the circle, eq. (27): (x0 - xf) sin(phi) - (y0 - yf) cos(phi) = 0
+    (heading,) = [f for f in r.setup.controller.K.MANIFEST["families"]["circle"]["singular_set"]
+                  if f["kind"] == "state"]
+    assert ev["factor"] == heading["factor"] and ev["factor_kind"] == "state"
+    assert ev["factor_condition"] == heading["condition"]
     assert 0.0 < ev["time"] < 1.0
     for key in ("x0", "y0", "theta_r", "theta_l", "theta_r_dot", "theta_l_dot", "phi_deg"):
         assert math.isfinite(ev["state"][key])
