@@ -251,14 +251,21 @@ def scenario_times(dvs: dict[str, Any], tmp: Path, lambdify_all: bool) -> dict[s
                 backends.append("lambdify")
             row: dict[str, Any] = {"kind": doc.get("kind"), "model": model}
             for b in backends:
-                t0 = time.perf_counter()
+                best: tuple[float, Any] | None = None
                 try:
-                    summ = sim.run_scenario(path, out_dir=tmp / "scen" / name / b, backend=b)
+                    for _ in range(1 if b == "lambdify" else 2):  # best of 2 (shared machine)
+                        t0 = time.perf_counter()
+                        summ = sim.run_scenario(path, out_dir=tmp / "scen" / name / b,
+                                                backend=b)
+                        wall = time.perf_counter() - t0
+                        if best is None or wall < best[0]:
+                            best = (wall, summ)
                 except Exception as exc:  # noqa: BLE001
                     row[b] = {"error": f"{type(exc).__name__}: {exc}"[:300]}
                     print(f"  {name} [{b}]: error {row[b]['error']}", flush=True)
                     continue
-                wall = time.perf_counter() - t0
+                assert best is not None
+                wall, summ = best
                 metrics = summ.get("metrics", {}) if isinstance(summ, dict) else {}
                 row[b] = {"run_scenario_s": wall, "loop_s": metrics.get("wall_time"),
                           "completed": summ.get("completed") if isinstance(summ, dict) else None,
@@ -313,7 +320,11 @@ def _cell(row: dict[str, Any] | None, key: str, fmt: str) -> str:
     if not row.get("available", True):
         return f"unavailable ({row.get('reason', '?')})"
     v = row.get(key)
-    return "-" if v is None else fmt.format(v)
+    if v is None:
+        return "-"
+    err = row.get("max_rel_err_batch" if "batch" in key else "max_rel_err")
+    wrong = f" (WRONG: rel. err. {err:.1e})" if err is not None and err > 1e-9 else ""
+    return fmt.format(v) + wrong
 
 
 def markdown(res: dict[str, Any]) -> str:
@@ -334,9 +345,13 @@ def markdown(res: dict[str, Any]) -> str:
             row = res["kernels"][m].get(key)
             cells.append(_cell(row, "single_us", "{:.3f}") if "batch" not in key else "-")
             cells.append(_cell(row, "batch_ns_per_state", "{:.1f}"))
-        notes = sorted({res["kernels"][m][key].get("note", "") for m in models
-                        if key in res["kernels"][m] and res["kernels"][m][key].get("note")})
-        lines.append(f"| {label}{' — ' + '; '.join(notes) if notes else ''} | "
+        notes = {m: res["kernels"][m][key].get("note", "") for m in models
+                 if res["kernels"][m].get(key, {}).get("note")}
+        if len(set(notes.values())) == 1:
+            text = next(iter(notes.values()))
+        else:
+            text = "; ".join(f"{m}: {n}" for m, n in notes.items())
+        lines.append(f"| {label}{' — ' + text if text else ''} | "
                      + " | ".join(cells) + " |")
     lines += ["", "Every implementation is checked against nhgen NumPy at the timed state "
               "(max relative error in bench.json).", ""]
@@ -444,6 +459,9 @@ def main(argv: list[str] | None = None) -> int:
 
     models = args.models or [m for m in NAMES if (ROOT / "generated" / m / "kernels.py").is_file()]
     res: dict[str, Any] = {"environment": environment(), "n_batch": args.n, "models": models}
+    from runtime import cbuild
+
+    cbuild.build_all(names=models)  # what `make derive` does; skipped when up to date
     print(f"bench: models {', '.join(models)}; {res['environment']['cpu']}", flush=True)
     with tempfile.TemporaryDirectory(prefix="nhgen-bench-") as tmpdir:
         tmp = Path(tmpdir)

@@ -51,10 +51,12 @@ def _kernel(spec: Any, mdl: Any, cse: bool) -> Callable[..., np.ndarray]:
             elif st.op == "sub":
                 env[st.out] = a[0] - a[1]
             elif st.op == "concat":
-                env[st.out] = np.concatenate(np.broadcast_arrays(a[0], a[1]), axis=-2)
+                env[st.out] = np.concatenate([np.broadcast_to(x, batch + x.shape[-2:])
+                                              for x in a], axis=-2)
         res = env[spec.result]
-        return np.ascontiguousarray(res.reshape(res.shape[:-2] + shape) if shape
-                                    else res[..., 0, 0])
+        if not shape:
+            return res[..., 0, 0].copy()
+        return np.ascontiguousarray(res.reshape(res.shape[:-2] + shape))
 
     kernel.__name__ = spec.name
     return kernel

@@ -122,9 +122,17 @@ def symengine(pr: Problem) -> Impl:
     note = "LLVM backend"
     try:
         f = se.Lambdify(args, exprs, backend="llvm", cse=True, opt_level=3)
-    except (ValueError, RuntimeError, TypeError) as exc:
+    except (ValueError, RuntimeError, TypeError):
         f = se.Lambdify(args, exprs, backend="lambda", cse=True)
-        note = f"lambda backend (LLVM unavailable: {' '.join(str(exc).split())})"
+        note = "lambda backend (this SymEngine build has no LLVM)"
+    # SymEngine's own CSE is checked against the plain lambda at a random point: some
+    # versions (0.11) return wrong values with cse=True for some expressions.
+    x = np.random.default_rng(0).uniform(0.5, 1.5, len(args))
+    plain = se.Lambdify(args, exprs, backend="lambda", cse=False)(x)
+    if not np.allclose(f(x), plain, rtol=1e-9, atol=1e-12):
+        backend = "llvm" if note.startswith("LLVM") else "lambda"
+        f = se.Lambdify(args, exprs, backend=backend, cse=False)
+        note += "; cse=False (cse=True gives wrong values in this SymEngine)"
     n, m = len(pr.q), len(pr.eta)
 
     def single(q: np.ndarray, eta: np.ndarray, tau: np.ndarray, p: np.ndarray) -> np.ndarray:

@@ -27,6 +27,7 @@ import importlib
 import os
 import sys
 import types
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -41,6 +42,8 @@ PARALLEL_MIN = 16384
 _THREADS = max(1, int(os.environ.get("NHGEN_THREADS", os.cpu_count() or 1)))
 _POOL: concurrent.futures.ThreadPoolExecutor | None = None
 _NOTICED: set[str] = set()
+#: ``status`` codes of the tracking steppers (``<MODEL>_TRACK_*`` in kernels.h).
+TRACK_STATUS = {0: "ok", 1: "singular", 2: "sign_change", 3: "torque", 4: "nonfinite"}
 
 
 def set_threads(n: int) -> None:
@@ -101,7 +104,7 @@ def notice(model: str, reason: str) -> None:
           "(run `make derive` with a C compiler installed to build them)", file=sys.stderr)
 
 
-def _as_vectors(args: tuple[Any, ...], sizes: tuple[int, ...], names: tuple[str, ...],
+def _as_vectors(args: Sequence[Any], sizes: tuple[int, ...], names: tuple[str, ...],
                 kernel: str) -> list[np.ndarray]:
     arrs = []
     for a, n, name in zip(args, sizes, names, strict=True):
@@ -132,11 +135,15 @@ def _run_batch(batch: Any, ffi: Any, n: int, flat: list[np.ndarray], strides: li
             args += [fb("double[]", a[i0:i1] if s else a), s]
         batch(*args, fb("double[]", out2[i0:i1]))
 
-    pool = _pool() if nthreads == _THREADS else concurrent.futures.ThreadPoolExecutor(nthreads)
-    futures = [pool.submit(part, int(i0), int(i1))
-               for i0, i1 in zip(bounds[:-1], bounds[1:], strict=True) if i1 > i0]
-    for f in futures:
-        f.result()
+    chunks = [(int(i0), int(i1)) for i0, i1 in zip(bounds[:-1], bounds[1:], strict=True)
+              if i1 > i0]
+    if nthreads == _THREADS:
+        for f in [_pool().submit(part, *c) for c in chunks]:
+            f.result()
+    else:
+        with concurrent.futures.ThreadPoolExecutor(nthreads) as pool:
+            for f in [pool.submit(part, *c) for c in chunks]:
+                f.result()
 
 
 def _kernel(model: str, name: str, meta: dict[str, Any], sizes: tuple[int, ...],
@@ -154,7 +161,12 @@ def _kernel(model: str, name: str, meta: dict[str, Any], sizes: tuple[int, ...],
     asc, f64, empty = np.ascontiguousarray, np.float64, np.empty
     rshape = shape if len(shape) == 2 else None
 
+    nargs = len(sizes)
+
     def kernel(*args: Any) -> np.ndarray:
+        if len(args) != nargs:
+            raise TypeError(f"{name}() takes {nargs} arguments ({', '.join(names)}), "
+                            f"{len(args)} given")
         arrs = [asc(a, f64) for a in args]
         if [a.shape for a in arrs] == one:  # one state: the single call
             out = empty(size)
@@ -165,7 +177,8 @@ def _kernel(model: str, name: str, meta: dict[str, Any], sizes: tuple[int, ...],
         arrs = _as_vectors(arrs, sizes, names, name)
         bshape = np.broadcast_shapes(*[a.shape[:-1] for a in arrs])
         n = int(np.prod(bshape))
-        flat, strides = [], []
+        flat: list[np.ndarray] = []
+        strides: list[int] = []
         for a, k in zip(arrs, sizes, strict=True):
             if a.shape[:-1] == bshape:
                 flat.append(a.reshape(n, k))
@@ -183,6 +196,9 @@ def _kernel(model: str, name: str, meta: dict[str, Any], sizes: tuple[int, ...],
 
     def kernel_batch(*args: Any, out: np.ndarray | None = None,
                      threads: int | None = None) -> np.ndarray:
+        if len(args) != nargs:
+            raise TypeError(f"{name}_batch() takes {nargs} arguments ({', '.join(names)}), "
+                            f"{len(args)} given")
         arrs = _as_vectors(args, sizes, names, name)
         n = max((a.shape[0] for a in arrs if a.ndim == 2), default=1)
         strides = []
@@ -232,9 +248,10 @@ def load(model: str) -> types.ModuleType:
     for const in ("MODEL", "PARAMS", "DEFAULTS", "COORDINATES", "SPEEDS", "INPUTS", "FAMILIES",
                   "KERNELS"):
         setattr(mod, const, getattr(py, const))
-    mod.MANIFEST = getattr(pkg, "MANIFEST", {})
-    mod.BACKEND = "c"
-    mod.ffi, mod.lib = ffi, lib
+    setattr(mod, "MANIFEST", getattr(pkg, "MANIFEST", {}))  # noqa: B010 - a module built here
+    setattr(mod, "BACKEND", "c")  # noqa: B010
+    setattr(mod, "ffi", ffi)  # noqa: B010
+    setattr(mod, "lib", lib)  # noqa: B010
     kernel_sizes: dict[str, tuple[int, ...]] = {}
     for i in range(len(py.KERNELS)):
         m = getattr(lib, f"{model}_kernel_meta")(i)
@@ -327,9 +344,9 @@ def _steppers(mod: types.ModuleType, model: str, ffi: Any, lib: Any,
                 f.result()
         return traj if traj is not None else xf
 
-    mod.rk4_forward_dynamics = rk4_forward_dynamics
-    mod.rk4_forward_dynamics_batch = rk4_forward_dynamics_batch
-    mod.TRACK_STATUS = {0: "ok", 1: "singular", 2: "sign_change", 3: "torque", 4: "nonfinite"}
+    setattr(mod, "rk4_forward_dynamics", rk4_forward_dynamics)  # noqa: B010
+    setattr(mod, "rk4_forward_dynamics_batch", rk4_forward_dynamics_batch)  # noqa: B010
+    setattr(mod, "TRACK_STATUS", TRACK_STATUS)  # noqa: B010
     for fam in mod.FAMILIES:
         if f"{fam}_linearizing_torque" in mod.KERNELS:  # families with torque kernels
             setattr(mod, f"{fam}_rk4_track", _track(mod, model, fam, ffi, lib, nx, ntau))
@@ -373,7 +390,7 @@ def _track(mod: types.ModuleType, model: str, fam: str, ffi: Any, lib: Any, nx: 
         record = {"x": r[:, :nx], "tau": r[:, nx:o], "y": r[:, o:o + ny],
                   "v": r[:, o + ny:o + ny + nk], "det": r[:, o + ny + nk],
                   "Phi": r[:, o + ny + nk + 1:].reshape(k, nk, nk)}
-        return record, xf, mod.TRACK_STATUS[status[0]]
+        return record, xf, TRACK_STATUS[status[0]]
 
     track.__name__ = f"{fam}_rk4_track"
     return track

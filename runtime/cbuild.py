@@ -27,6 +27,7 @@ import shutil
 import sys
 import sysconfig
 import tempfile
+from collections.abc import Callable
 from contextlib import redirect_stderr, redirect_stdout
 from pathlib import Path
 
@@ -156,7 +157,8 @@ def _build_one(args: tuple[Path, bool, Path | None]) -> tuple[Path | None, str]:
 
 
 def build_all(root: Path = GENERATED, names: list[str] | None = None, force: bool = False,
-              target_root: Path | None = None, log=print) -> dict[str, Path | None]:
+              target_root: Path | None = None,
+              log: Callable[[str], object] = print) -> dict[str, Path | None]:
     """Build every model under ``root`` (one process per core); failures are logged."""
     dirs = model_dirs(root, names)
     jobs = [(d, force, None if target_root is None else artefact(Path(target_root) / d.name))

@@ -61,10 +61,10 @@ def report(dv: Derivation) -> dict:
             "det": tex(fa.det),
             "factors": [(tex(f.factor), f.kind, f.condition) for f in fa.factors],
             "special": [(label, tex(d)) for label, d in fa.special_cases],
-            "zero_dim": fa.zero_dynamics["dimension"],
-            "zero_form": fa.zero_dynamics["form"],
-            "zero_eta": (tex(fa.zero_dynamics["eta"].T) if fa.zero_dynamics["eta"] is not None
-                         else None),
+            "zero": None if fa.zero_dynamics is None else {
+                "dim": fa.zero_dynamics["dimension"], "form": fa.zero_dynamics["form"],
+                "eta": (tex(fa.zero_dynamics["eta"].T) if fa.zero_dynamics["eta"] is not None
+                        else None)},
         })
     return {
         "coordinates": [(_name(v.name), v.unit, v.meaning) for v in mdl.coordinates],

@@ -173,7 +173,8 @@ def manifest(dv: Derivation, specs: list[KernelSpec], digest: str) -> dict:
             "det_decoupling": sp.sstr(fa.det),
             "singular_set": [{"factor": sp.sstr(f.factor), "kind": f.kind,
                               "condition": f.condition} for f in fa.factors],
-            "zero_dynamics_dimension": fa.zero_dynamics["dimension"],
+            "zero_dynamics_dimension": (None if fa.zero_dynamics is None
+                                        else fa.zero_dynamics["dimension"]),
         } for fa in dv.families},
         "kernels": [{"name": s.name, "args": [a.name for a in s.args], "shape": list(s.shape),
                      "meaning": s.meaning, **({"entries": list(s.entries)} if s.entries else {})}

@@ -48,7 +48,7 @@ class FamilyAnalysis:
     det: sp.Expr
     factors: tuple[SingularFactor, ...]
     special_cases: tuple[tuple[str, sp.Expr], ...]  # (label, det Phi under the substitution)
-    zero_dynamics: dict
+    zero_dynamics: dict | None  # None for a velocity map over a subset of the speeds
 
     @property
     def q_only(self) -> bool:
@@ -163,4 +163,4 @@ def analyse_family(model: Model, family: OutputFamily, S: sp.Matrix) -> FamilyAn
                     for label, subs in family.special_cases)
     return FamilyAnalysis(family, consts, tuple(degrees), tuple(lower), Phi,
                           sp.Matrix(drift), det, classify_factors(model, det), special,
-                          zero_dynamics(model, lower, S))
+                          None if family.speeds else zero_dynamics(model, lower, S))

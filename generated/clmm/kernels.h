@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:9f7d57057b6bfea6d0619ada1823619c1916d094a5fd977eba3cf800dab22a1d
-// content:  sha256:0547118f34bbf822e89636a30b1918772206e95ded746cf02808c75a095d5aa6
+// inputs:   sha256:4e3a5b1225a12f76de9e74844040d0880c5513cb9a3c99767a820d84ad28104e
+// content:  sha256:b0045e830caae7ddb1c5d2c6c0603929913ba62ef126453cf50be39b0e94d536
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -38,7 +38,7 @@ extern "C" {
 #define CLMM_NTAU 4
 #define CLMM_NP 13
 #define CLMM_NX (CLMM_NQ + CLMM_NETA)
-#define CLMM_N_KERNELS 20
+#define CLMM_N_KERNELS 21
 #define CLMM_TASK_NY 8
 #define CLMM_TASK_NK 4
 #define CLMM_TASK_TRACK_WIDTH (CLMM_NX + CLMM_NTAU + CLMM_TASK_NY + CLMM_TASK_NK + 1 + CLMM_TASK_NK * CLMM_TASK_NK)
@@ -203,6 +203,12 @@ void clmm_task_det_decoupling(const double *restrict q, const double *restrict e
 void clmm_task_det_decoupling_packed(const double *restrict in, double *restrict out);
 void clmm_task_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *clmm_task_det_decoupling_meta(void);
+
+/* factors of det Phi (task), ordered as the manifest's singular_set. Args: q[5], eta[4], p[13]; out[3]. */
+void clmm_task_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void clmm_task_det_factors_packed(const double *restrict in, double *restrict out);
+void clmm_task_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *clmm_task_det_factors_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task). Args: q[5], eta[4], v[4], p[13]; out[4]. */
 void clmm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);

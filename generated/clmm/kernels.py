@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:9f7d57057b6bfea6d0619ada1823619c1916d094a5fd977eba3cf800dab22a1d
-# content:  sha256:f45103037e4fdc3bc8aa6bbaac49ebd8339b4b2783460be277d846d3e7f4af54
+# inputs:   sha256:4e3a5b1225a12f76de9e74844040d0880c5513cb9a3c99767a820d84ad28104e
+# content:  sha256:d42811e9d8f3b2e492ab846b01b0c85f5bdffa66da25aa7c45a64117b9c5b4d6
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -60,6 +60,7 @@ KERNELS = {
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)"},
     "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)"},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)"},
+    "task_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set"},
     "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)"},
 }
 
@@ -574,26 +575,8 @@ def forward_dynamics(q, eta, tau, p):
     Vr[..., 3] = _tmp10*(_tmp29*_tmp3*u1 + _tmp3*_tmp56*_tmp58 + _tmp49*_tmp56 + _tmp50*(_tmp16*_tmp56 + _tmp2*_tmp9))
     rhs = tau - Vr
     # etad = Mr^-1 rhs (adjugate over determinant)
-    _a0_0 = Mr[..., 0, 0]
-    _a0_1 = Mr[..., 0, 1]
-    _a0_2 = Mr[..., 0, 2]
-    _a0_3 = Mr[..., 0, 3]
-    _a1_0 = Mr[..., 1, 0]
-    _a1_1 = Mr[..., 1, 1]
-    _a1_2 = Mr[..., 1, 2]
-    _a1_3 = Mr[..., 1, 3]
-    _a2_0 = Mr[..., 2, 0]
-    _a2_1 = Mr[..., 2, 1]
-    _a2_2 = Mr[..., 2, 2]
-    _a2_3 = Mr[..., 2, 3]
-    _a3_0 = Mr[..., 3, 0]
-    _a3_1 = Mr[..., 3, 1]
-    _a3_2 = Mr[..., 3, 2]
-    _a3_3 = Mr[..., 3, 3]
-    _b0_0 = rhs[..., 0]
-    _b1_0 = rhs[..., 1]
-    _b2_0 = rhs[..., 2]
-    _b3_0 = rhs[..., 3]
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(Mr.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(rhs.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -973,6 +956,28 @@ def task_det_decoupling(q, eta, p):
     return out[..., 0]
 
 
+def task_det_factors(q, eta, p):
+    """Factors of det Phi (task), ordered as the manifest's singular_set.
+
+    Returns shape (..., 3).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, _, _, th2, = _split(q)
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _split(p)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (3,))
+    out[..., 0] = l1
+    out[..., 1] = l2
+    out[..., 2] = np.sin(th2)
+    # Total ops: 1
+    return out
+
+
 def task_linearizing_torque(q, eta, v, p):
     """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
 
@@ -1112,26 +1117,8 @@ def task_linearizing_torque(q, eta, v, p):
     Vr[..., 3] = _tmp26*(_tmp14*_tmp45*u1 + _tmp14*_tmp72*_tmp76 + _tmp65*_tmp72 + _tmp66*(_tmp2*_tmp25 + _tmp32*_tmp72))
     e = v - drift
     # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0 = Phi[..., 0, 0]
-    _a0_1 = Phi[..., 0, 1]
-    _a0_2 = Phi[..., 0, 2]
-    _a0_3 = Phi[..., 0, 3]
-    _a1_0 = Phi[..., 1, 0]
-    _a1_1 = Phi[..., 1, 1]
-    _a1_2 = Phi[..., 1, 2]
-    _a1_3 = Phi[..., 1, 3]
-    _a2_0 = Phi[..., 2, 0]
-    _a2_1 = Phi[..., 2, 1]
-    _a2_2 = Phi[..., 2, 2]
-    _a2_3 = Phi[..., 2, 3]
-    _a3_0 = Phi[..., 3, 0]
-    _a3_1 = Phi[..., 3, 1]
-    _a3_2 = Phi[..., 3, 2]
-    _a3_3 = Phi[..., 3, 3]
-    _b0_0 = e[..., 0]
-    _b1_0 = e[..., 1]
-    _b2_0 = e[..., 2]
-    _b3_0 = e[..., 3]
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(Phi.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(e.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2

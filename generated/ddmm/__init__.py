@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:51ac6abc568b1147e0e5d7f4144a014e7a6c70dfa59aebb0512f7872202f0018
+# inputs:   sha256:18493b5725dadcf4192face85ab8b002fba61e0bc2dc4212567279d6319c60bc
 # content:  sha256:3b570e6ce132227099388cabd70beb21322ab34cd66d2b790ff65a1311fb619e
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 

@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:51ac6abc568b1147e0e5d7f4144a014e7a6c70dfa59aebb0512f7872202f0018
-// content:  sha256:33c5579f3510a1d54dea88dcecac3ad0e02a3c6162b1936462529916b51b25c3
+// inputs:   sha256:18493b5725dadcf4192face85ab8b002fba61e0bc2dc4212567279d6319c60bc
+// content:  sha256:d9fef15a7bd6d240dfd52f52baee81e24cd4dc067f98658fcadca4caf6002c24
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -30,12 +30,13 @@
 #define NHGEN_INLINE static inline
 #endif
 
-/* Function multiversioning of the batched entry points: one clone per instruction set,
-   chosen once at load time (GNU ifunc). The shipped build uses portable flags only; define
-   NHGEN_NO_CLONES to turn this off. The clones give the same bits as the default code: no
-   FMA contraction (-ffp-contract=off) and no libm calls in the kernel bodies. */
-#if !defined(NHGEN_NO_CLONES) && defined(__x86_64__) && defined(__linux__) \
-    && defined(__GLIBC__) && defined(__has_attribute)
+/* Function multiversioning of the block loops: one clone per instruction set, chosen once at
+   load time (GNU ifunc). The shipped build uses portable flags only; define NHGEN_NO_CLONES
+   to turn this off, or NHGEN_CLONES to an attribute of your own. The clones give the same
+   bits as the default code: no FMA contraction (-ffp-contract=off) and no libm calls in the
+   kernel bodies. */
+#if !defined(NHGEN_CLONES) && !defined(NHGEN_NO_CLONES) && defined(__x86_64__) \
+    && defined(__linux__) && defined(__GLIBC__) && defined(__has_attribute)
 #if __has_attribute(target_clones) && (!defined(__clang__) || __clang_major__ >= 14)
 #define NHGEN_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
@@ -2256,6 +2257,94 @@ const nhgen_kernel_meta *ddmm_platform_det_decoupling_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * platform_det_factors: factors of det Phi (platform), ordered as the manifest's singular_set
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_platform_det_factors(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)q;
+    (void)eta;
+    const double l = p[10 * _ld];
+    const double b = p[11 * _ld];
+    const double r = p[12 * _ld];
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[3] = {0.0};
+    blk_out[0] = l;
+    blk_out[1] = r;
+    blk_out[2] = b;
+    /* Total ops: 0 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_platform_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_platform_det_factors(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_platform_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_platform_det_factors(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void ddmm_platform_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_platform_det_factors(q, eta, p, out);
+}
+
+void ddmm_platform_det_factors_packed(const double *restrict in, double *restrict out)
+{
+    one_platform_det_factors(in + 0, in + 5, in + 9, out);
+}
+
+void ddmm_platform_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[14 * NHGEN_LANES];
+    double b_out[3 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 14; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_platform_det_factors(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 3; ++j)
+                out[(i0 + l) * 3 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta platform_det_factors_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "theta_l_dot,theta_r_dot,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 14, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,b,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta platform_det_factors_meta_ = {
+    "platform_det_factors", "factors of det Phi (platform), ordered as the manifest's singular_set", 3, platform_det_factors_args_,
+    1, {3, 1}, 3, 0,
+};
+
+const nhgen_kernel_meta *ddmm_platform_det_factors_meta(void)
+{
+    return &platform_det_factors_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * task_output: mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_task_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
@@ -2730,6 +2819,102 @@ static const nhgen_kernel_meta task_det_decoupling_meta_ = {
 const nhgen_kernel_meta *ddmm_task_det_decoupling_meta(void)
 {
     return &task_det_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * task_det_factors: factors of det Phi (task), ordered as the manifest's singular_set
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_det_factors(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double th2 = q[4 * _ld];
+    const double l1 = p[6 * _ld];
+    const double l2 = p[7 * _ld];
+    const double l = p[10 * _ld];
+    const double b = p[11 * _ld];
+    const double r = p[12 * _ld];
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[6] = {0.0};
+    blk_out[0] = l;
+    blk_out[1] = l1;
+    blk_out[2] = l2;
+    blk_out[3] = nhgen_sin(th2);
+    blk_out[4] = r;
+    blk_out[5] = b;
+    /* Total ops: 1 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_task_det_factors(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_det_factors(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void ddmm_task_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_task_det_factors(q, eta, p, out);
+}
+
+void ddmm_task_det_factors_packed(const double *restrict in, double *restrict out)
+{
+    one_task_det_factors(in + 0, in + 5, in + 9, out);
+}
+
+void ddmm_task_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[14 * NHGEN_LANES];
+    double b_out[6 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 14; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_task_det_factors(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 6; ++j)
+                out[(i0 + l) * 6 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_det_factors_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "theta_l_dot,theta_r_dot,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 14, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,b,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_det_factors_meta_ = {
+    "task_det_factors", "factors of det Phi (task), ordered as the manifest's singular_set", 3, task_det_factors_args_,
+    1, {6, 1}, 6, 1,
+};
+
+const nhgen_kernel_meta *ddmm_task_det_factors_meta(void)
+{
+    return &task_det_factors_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -4106,10 +4291,12 @@ static const nhgen_kernel_meta *const kernel_table_[DDMM_N_KERNELS] = {
     &platform_decoupling_meta_,
     &platform_drift_meta_,
     &platform_det_decoupling_meta_,
+    &platform_det_factors_meta_,
     &task_output_meta_,
     &task_decoupling_meta_,
     &task_drift_meta_,
     &task_det_decoupling_meta_,
+    &task_det_factors_meta_,
     &task_linearizing_torque_meta_,
     &task_operational_mass_meta_,
     &task_operational_bias_meta_,

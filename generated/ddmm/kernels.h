@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:51ac6abc568b1147e0e5d7f4144a014e7a6c70dfa59aebb0512f7872202f0018
-// content:  sha256:d0bf64dc55ac06c068584a558fc5f0dfadda0e592191377077f183fe4ddbd1de
+// inputs:   sha256:18493b5725dadcf4192face85ab8b002fba61e0bc2dc4212567279d6319c60bc
+// content:  sha256:e1aa23c4a3505e970f4fec8b8b7ba648cec433bd28bf8aaa06a4bb1ed02929cf
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -38,7 +38,7 @@ extern "C" {
 #define DDMM_NTAU 4
 #define DDMM_NP 14
 #define DDMM_NX (DDMM_NQ + DDMM_NETA)
-#define DDMM_N_KERNELS 22
+#define DDMM_N_KERNELS 24
 #define DDMM_TASK_NY 8
 #define DDMM_TASK_NK 4
 #define DDMM_TASK_TRACK_WIDTH (DDMM_NX + DDMM_NTAU + DDMM_TASK_NY + DDMM_TASK_NK + 1 + DDMM_TASK_NK * DDMM_TASK_NK)
@@ -180,6 +180,12 @@ void ddmm_platform_det_decoupling_packed(const double *restrict in, double *rest
 void ddmm_platform_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *ddmm_platform_det_decoupling_meta(void);
 
+/* factors of det Phi (platform), ordered as the manifest's singular_set. Args: q[5], eta[4], p[14]; out[3]. */
+void ddmm_platform_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void ddmm_platform_det_factors_packed(const double *restrict in, double *restrict out);
+void ddmm_platform_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *ddmm_platform_det_factors_meta(void);
+
 /* mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r. Args: q[5], eta[4], p[14]; out[8]. */
 void ddmm_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void ddmm_task_output_packed(const double *restrict in, double *restrict out);
@@ -203,6 +209,12 @@ void ddmm_task_det_decoupling(const double *restrict q, const double *restrict e
 void ddmm_task_det_decoupling_packed(const double *restrict in, double *restrict out);
 void ddmm_task_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *ddmm_task_det_decoupling_meta(void);
+
+/* factors of det Phi (task), ordered as the manifest's singular_set. Args: q[5], eta[4], p[14]; out[6]. */
+void ddmm_task_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void ddmm_task_det_factors_packed(const double *restrict in, double *restrict out);
+void ddmm_task_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *ddmm_task_det_factors_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task). Args: q[5], eta[4], v[4], p[14]; out[4]. */
 void ddmm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:51ac6abc568b1147e0e5d7f4144a014e7a6c70dfa59aebb0512f7872202f0018
-# content:  sha256:35007ca885f9a9193fa02b82b0fa0ca85d3b853039e6246d53c1433a110336a1
+# inputs:   sha256:18493b5725dadcf4192face85ab8b002fba61e0bc2dc4212567279d6319c60bc
+# content:  sha256:c60bd5119b9912f559193de17cf5931599db52db6939b3999d91bf054952bec1
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -56,10 +56,12 @@ KERNELS = {
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)"},
     "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)"},
     "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)"},
+    "platform_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (platform), ordered as the manifest\u0027s singular_set"},
     "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r"},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)"},
     "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)"},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)"},
+    "task_det_factors": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set"},
     "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)"},
     "task_operational_mass": {"args": ["q", "p"], "shape": [4, 4], "meaning": "Mbar = J^-T M\u0027 J^-1 (task, eq. 24)"},
     "task_operational_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "Vbar = J^-T V\u0027 - Mbar J\u0027 eta (task, eq. 24)"},
@@ -732,26 +734,8 @@ def forward_dynamics(q, eta, tau, p):
     Vr[..., 3] = _tmp19*(_tmp100*(-_tmp114 + _tmp115) + _tmp103*_tmp111*th1_dot + _tmp60*_tmp67 + _tmp74*(_tmp114 + _tmp115) + theta_l_dot*(-_tmp106*_tmp112 - _tmp106*_tmp113 - _tmp111*_tmp84))
     rhs = tau - Vr
     # etad = Mr^-1 rhs (adjugate over determinant)
-    _a0_0 = Mr[..., 0, 0]
-    _a0_1 = Mr[..., 0, 1]
-    _a0_2 = Mr[..., 0, 2]
-    _a0_3 = Mr[..., 0, 3]
-    _a1_0 = Mr[..., 1, 0]
-    _a1_1 = Mr[..., 1, 1]
-    _a1_2 = Mr[..., 1, 2]
-    _a1_3 = Mr[..., 1, 3]
-    _a2_0 = Mr[..., 2, 0]
-    _a2_1 = Mr[..., 2, 1]
-    _a2_2 = Mr[..., 2, 2]
-    _a2_3 = Mr[..., 2, 3]
-    _a3_0 = Mr[..., 3, 0]
-    _a3_1 = Mr[..., 3, 1]
-    _a3_2 = Mr[..., 3, 2]
-    _a3_3 = Mr[..., 3, 3]
-    _b0_0 = rhs[..., 0]
-    _b1_0 = rhs[..., 1]
-    _b2_0 = rhs[..., 2]
-    _b3_0 = rhs[..., 3]
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(Mr.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(rhs.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -1056,6 +1040,27 @@ def platform_det_decoupling(q, eta, p):
     return out[..., 0]
 
 
+def platform_det_factors(q, eta, p):
+    """Factors of det Phi (platform), ordered as the manifest's singular_set.
+
+    Returns shape (..., 3).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (3,))
+    out[..., 0] = l
+    out[..., 1] = r
+    out[..., 2] = b
+    # Total ops: 0
+    return out
+
+
 def task_output(q, eta, p):
     """Mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r.
 
@@ -1230,6 +1235,31 @@ def task_det_decoupling(q, eta, p):
     out[..., 0] = l*l1*l2*r**2*np.sin(th2)/b
     # Total ops: 7
     return out[..., 0]
+
+
+def task_det_factors(q, eta, p):
+    """Factors of det Phi (task), ordered as the manifest's singular_set.
+
+    Returns shape (..., 6).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    _batch = _batch_shape(q, eta, p)
+    _, _, _, _, th2, = _split(q)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (6,))
+    out[..., 0] = l
+    out[..., 1] = l1
+    out[..., 2] = l2
+    out[..., 3] = np.sin(th2)
+    out[..., 4] = r
+    out[..., 5] = b
+    # Total ops: 1
+    return out
 
 
 def task_linearizing_torque(q, eta, v, p):
@@ -1437,26 +1467,8 @@ def task_linearizing_torque(q, eta, v, p):
     Vr[..., 3] = _tmp50*(_tmp106*(_tmp145 + _tmp146) + _tmp134*(-_tmp145 + _tmp146) + _tmp136*_tmp142 + _tmp91*_tmp98 + theta_l_dot*(-_tmp136*_tmp143 - _tmp136*_tmp144 - 2*_tmp142))
     e = v - drift
     # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0 = Phi[..., 0, 0]
-    _a0_1 = Phi[..., 0, 1]
-    _a0_2 = Phi[..., 0, 2]
-    _a0_3 = Phi[..., 0, 3]
-    _a1_0 = Phi[..., 1, 0]
-    _a1_1 = Phi[..., 1, 1]
-    _a1_2 = Phi[..., 1, 2]
-    _a1_3 = Phi[..., 1, 3]
-    _a2_0 = Phi[..., 2, 0]
-    _a2_1 = Phi[..., 2, 1]
-    _a2_2 = Phi[..., 2, 2]
-    _a2_3 = Phi[..., 2, 3]
-    _a3_0 = Phi[..., 3, 0]
-    _a3_1 = Phi[..., 3, 1]
-    _a3_2 = Phi[..., 3, 2]
-    _a3_3 = Phi[..., 3, 3]
-    _b0_0 = e[..., 0]
-    _b1_0 = e[..., 1]
-    _b2_0 = e[..., 2]
-    _b3_0 = e[..., 3]
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(Phi.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(e.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -1601,38 +1613,8 @@ def task_operational_mass(q, p):
     Mr[..., 3, 2] = _tmp58
     Mr[..., 3, 3] = _tmp57
     # Z = JT^-1 Mr (adjugate over determinant)
-    _a0_0 = JT[..., 0, 0]
-    _a0_1 = JT[..., 0, 1]
-    _a0_2 = JT[..., 0, 2]
-    _a0_3 = JT[..., 0, 3]
-    _a1_0 = JT[..., 1, 0]
-    _a1_1 = JT[..., 1, 1]
-    _a1_2 = JT[..., 1, 2]
-    _a1_3 = JT[..., 1, 3]
-    _a2_0 = JT[..., 2, 0]
-    _a2_1 = JT[..., 2, 1]
-    _a2_2 = JT[..., 2, 2]
-    _a2_3 = JT[..., 2, 3]
-    _a3_0 = JT[..., 3, 0]
-    _a3_1 = JT[..., 3, 1]
-    _a3_2 = JT[..., 3, 2]
-    _a3_3 = JT[..., 3, 3]
-    _b0_0 = Mr[..., 0, 0]
-    _b0_1 = Mr[..., 0, 1]
-    _b0_2 = Mr[..., 0, 2]
-    _b0_3 = Mr[..., 0, 3]
-    _b1_0 = Mr[..., 1, 0]
-    _b1_1 = Mr[..., 1, 1]
-    _b1_2 = Mr[..., 1, 2]
-    _b1_3 = Mr[..., 1, 3]
-    _b2_0 = Mr[..., 2, 0]
-    _b2_1 = Mr[..., 2, 1]
-    _b2_2 = Mr[..., 2, 2]
-    _b2_3 = Mr[..., 2, 3]
-    _b3_0 = Mr[..., 3, 0]
-    _b3_1 = Mr[..., 3, 1]
-    _b3_2 = Mr[..., 3, 2]
-    _b3_3 = Mr[..., 3, 3]
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
+    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(Mr.reshape(_batch + (16,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -1694,38 +1676,8 @@ def task_operational_mass(q, p):
     Z[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
     ZT = np.swapaxes(Z, -1, -2)
     # Mbar = JT^-1 ZT (adjugate over determinant)
-    _a0_0 = JT[..., 0, 0]
-    _a0_1 = JT[..., 0, 1]
-    _a0_2 = JT[..., 0, 2]
-    _a0_3 = JT[..., 0, 3]
-    _a1_0 = JT[..., 1, 0]
-    _a1_1 = JT[..., 1, 1]
-    _a1_2 = JT[..., 1, 2]
-    _a1_3 = JT[..., 1, 3]
-    _a2_0 = JT[..., 2, 0]
-    _a2_1 = JT[..., 2, 1]
-    _a2_2 = JT[..., 2, 2]
-    _a2_3 = JT[..., 2, 3]
-    _a3_0 = JT[..., 3, 0]
-    _a3_1 = JT[..., 3, 1]
-    _a3_2 = JT[..., 3, 2]
-    _a3_3 = JT[..., 3, 3]
-    _b0_0 = ZT[..., 0, 0]
-    _b0_1 = ZT[..., 0, 1]
-    _b0_2 = ZT[..., 0, 2]
-    _b0_3 = ZT[..., 0, 3]
-    _b1_0 = ZT[..., 1, 0]
-    _b1_1 = ZT[..., 1, 1]
-    _b1_2 = ZT[..., 1, 2]
-    _b1_3 = ZT[..., 1, 3]
-    _b2_0 = ZT[..., 2, 0]
-    _b2_1 = ZT[..., 2, 1]
-    _b2_2 = ZT[..., 2, 2]
-    _b2_3 = ZT[..., 2, 3]
-    _b3_0 = ZT[..., 3, 0]
-    _b3_1 = ZT[..., 3, 1]
-    _b3_2 = ZT[..., 3, 2]
-    _b3_3 = ZT[..., 3, 3]
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
+    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(ZT.reshape(_batch + (16,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -1992,38 +1944,8 @@ def task_operational_bias(q, eta, p):
     Jdv[..., 2] = -_tmp141*th2_dot - _tmp142*th1_dot - _tmp143*theta_l_dot + _tmp143*theta_r_dot
     Jdv[..., 3] = -_tmp144*th2_dot - _tmp145*th1_dot - _tmp146*theta_l_dot + _tmp146*theta_r_dot
     # Z = JT^-1 Mr (adjugate over determinant)
-    _a0_0 = JT[..., 0, 0]
-    _a0_1 = JT[..., 0, 1]
-    _a0_2 = JT[..., 0, 2]
-    _a0_3 = JT[..., 0, 3]
-    _a1_0 = JT[..., 1, 0]
-    _a1_1 = JT[..., 1, 1]
-    _a1_2 = JT[..., 1, 2]
-    _a1_3 = JT[..., 1, 3]
-    _a2_0 = JT[..., 2, 0]
-    _a2_1 = JT[..., 2, 1]
-    _a2_2 = JT[..., 2, 2]
-    _a2_3 = JT[..., 2, 3]
-    _a3_0 = JT[..., 3, 0]
-    _a3_1 = JT[..., 3, 1]
-    _a3_2 = JT[..., 3, 2]
-    _a3_3 = JT[..., 3, 3]
-    _b0_0 = Mr[..., 0, 0]
-    _b0_1 = Mr[..., 0, 1]
-    _b0_2 = Mr[..., 0, 2]
-    _b0_3 = Mr[..., 0, 3]
-    _b1_0 = Mr[..., 1, 0]
-    _b1_1 = Mr[..., 1, 1]
-    _b1_2 = Mr[..., 1, 2]
-    _b1_3 = Mr[..., 1, 3]
-    _b2_0 = Mr[..., 2, 0]
-    _b2_1 = Mr[..., 2, 1]
-    _b2_2 = Mr[..., 2, 2]
-    _b2_3 = Mr[..., 2, 3]
-    _b3_0 = Mr[..., 3, 0]
-    _b3_1 = Mr[..., 3, 1]
-    _b3_2 = Mr[..., 3, 2]
-    _b3_3 = Mr[..., 3, 3]
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
+    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(Mr.reshape(_batch + (16,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -2085,38 +2007,8 @@ def task_operational_bias(q, eta, p):
     Z[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
     ZT = np.swapaxes(Z, -1, -2)
     # Mbar = JT^-1 ZT (adjugate over determinant)
-    _a0_0 = JT[..., 0, 0]
-    _a0_1 = JT[..., 0, 1]
-    _a0_2 = JT[..., 0, 2]
-    _a0_3 = JT[..., 0, 3]
-    _a1_0 = JT[..., 1, 0]
-    _a1_1 = JT[..., 1, 1]
-    _a1_2 = JT[..., 1, 2]
-    _a1_3 = JT[..., 1, 3]
-    _a2_0 = JT[..., 2, 0]
-    _a2_1 = JT[..., 2, 1]
-    _a2_2 = JT[..., 2, 2]
-    _a2_3 = JT[..., 2, 3]
-    _a3_0 = JT[..., 3, 0]
-    _a3_1 = JT[..., 3, 1]
-    _a3_2 = JT[..., 3, 2]
-    _a3_3 = JT[..., 3, 3]
-    _b0_0 = ZT[..., 0, 0]
-    _b0_1 = ZT[..., 0, 1]
-    _b0_2 = ZT[..., 0, 2]
-    _b0_3 = ZT[..., 0, 3]
-    _b1_0 = ZT[..., 1, 0]
-    _b1_1 = ZT[..., 1, 1]
-    _b1_2 = ZT[..., 1, 2]
-    _b1_3 = ZT[..., 1, 3]
-    _b2_0 = ZT[..., 2, 0]
-    _b2_1 = ZT[..., 2, 1]
-    _b2_2 = ZT[..., 2, 2]
-    _b2_3 = ZT[..., 2, 3]
-    _b3_0 = ZT[..., 3, 0]
-    _b3_1 = ZT[..., 3, 1]
-    _b3_2 = ZT[..., 3, 2]
-    _b3_3 = ZT[..., 3, 3]
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
+    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(ZT.reshape(_batch + (16,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -2177,26 +2069,8 @@ def task_operational_bias(q, eta, p):
     Mbar[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
     Mbar[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
     # a = JT^-1 Vr (adjugate over determinant)
-    _a0_0 = JT[..., 0, 0]
-    _a0_1 = JT[..., 0, 1]
-    _a0_2 = JT[..., 0, 2]
-    _a0_3 = JT[..., 0, 3]
-    _a1_0 = JT[..., 1, 0]
-    _a1_1 = JT[..., 1, 1]
-    _a1_2 = JT[..., 1, 2]
-    _a1_3 = JT[..., 1, 3]
-    _a2_0 = JT[..., 2, 0]
-    _a2_1 = JT[..., 2, 1]
-    _a2_2 = JT[..., 2, 2]
-    _a2_3 = JT[..., 2, 3]
-    _a3_0 = JT[..., 3, 0]
-    _a3_1 = JT[..., 3, 1]
-    _a3_2 = JT[..., 3, 2]
-    _a3_3 = JT[..., 3, 3]
-    _b0_0 = Vr[..., 0]
-    _b1_0 = Vr[..., 1]
-    _b2_0 = Vr[..., 2]
-    _b3_0 = Vr[..., 3]
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(Vr.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2

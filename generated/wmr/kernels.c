@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:37bba617bdeaccd8629296acde95dcc7c8c970e49675bb5084d1b031467a06e4
-// content:  sha256:793b90c1b0ae9dbea68dfb7da60a795e38d1eeb023fb51609f589fc11a693834
+// inputs:   sha256:bdfd4df50c4bf1c032a64bf67f8d07cd7cea3fb2b63269046f685ae147630a00
+// content:  sha256:db0828edf0c1f722219c51f0a73914ff72304eee7f8207f7a46e058c073a1051
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -30,12 +30,13 @@
 #define NHGEN_INLINE static inline
 #endif
 
-/* Function multiversioning of the batched entry points: one clone per instruction set,
-   chosen once at load time (GNU ifunc). The shipped build uses portable flags only; define
-   NHGEN_NO_CLONES to turn this off. The clones give the same bits as the default code: no
-   FMA contraction (-ffp-contract=off) and no libm calls in the kernel bodies. */
-#if !defined(NHGEN_NO_CLONES) && defined(__x86_64__) && defined(__linux__) \
-    && defined(__GLIBC__) && defined(__has_attribute)
+/* Function multiversioning of the block loops: one clone per instruction set, chosen once at
+   load time (GNU ifunc). The shipped build uses portable flags only; define NHGEN_NO_CLONES
+   to turn this off, or NHGEN_CLONES to an attribute of your own. The clones give the same
+   bits as the default code: no FMA contraction (-ffp-contract=off) and no libm calls in the
+   kernel bodies. */
+#if !defined(NHGEN_CLONES) && !defined(NHGEN_NO_CLONES) && defined(__x86_64__) \
+    && defined(__linux__) && defined(__GLIBC__) && defined(__has_attribute)
 #if __has_attribute(target_clones) && (!defined(__clang__) || __clang_major__ >= 14)
 #define NHGEN_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif

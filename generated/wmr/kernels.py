@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:37bba617bdeaccd8629296acde95dcc7c8c970e49675bb5084d1b031467a06e4
-# content:  sha256:50960ad66b82e9f7f86927780cb40df3c231f75acef167d63473a9bd4f5fe52a
+# inputs:   sha256:bdfd4df50c4bf1c032a64bf67f8d07cd7cea3fb2b63269046f685ae147630a00
+# content:  sha256:f39f55920d042375d669bb89465c98780fbe2156823e12b5062242095b679134
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -407,8 +407,8 @@ def forward_dynamics(q, eta, tau, p):
     Vr[..., 1] = _tmp11*theta_l_dot*theta_r_dot - _tmp11*theta_r_dot**2
     rhs = tau - Vr
     # etad = Mr^-1 rhs (adjugate over determinant)
-_a0_0, _a0_1, _a1_0, _a1_1, = _split(Mr.reshape(_batch + (4,)))
-_b0_0, _b1_0, = _split(rhs.reshape(_batch + (2,)))
+    _a0_0, _a0_1, _a1_0, _a1_1, = _split(Mr.reshape(_batch + (4,)))
+    _b0_0, _b1_0, = _split(rhs.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
     etad = np.zeros(_batch + (2,))
@@ -655,8 +655,8 @@ def lookahead_linearizing_torque(q, eta, v, p):
     Vr[..., 1] = _tmp21*theta_l_dot*theta_r_dot - _tmp21*theta_r_dot**2
     e = v - drift
     # uu = Phi^-1 e (adjugate over determinant)
-_a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
-_b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
+    _a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
+    _b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
     uu = np.zeros(_batch + (2,))
@@ -964,8 +964,8 @@ def circle_linearizing_torque(q, eta, v, c, p):
     Vr[..., 1] = _tmp49*theta_l_dot*theta_r_dot - _tmp49*theta_r_dot**2
     e = v - drift
     # uu = Phi^-1 e (adjugate over determinant)
-_a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
-_b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
+    _a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
+    _b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
     uu = np.zeros(_batch + (2,))
@@ -1205,8 +1205,8 @@ def line_linearizing_torque(q, eta, v, c, p):
     Vr[..., 1] = _tmp25*theta_l_dot*theta_r_dot - _tmp25*theta_r_dot**2
     e = v - drift
     # uu = Phi^-1 e (adjugate over determinant)
-_a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
-_b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
+    _a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
+    _b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
     uu = np.zeros(_batch + (2,))
@@ -1536,8 +1536,8 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     Vr[..., 1] = _tmp50*theta_l_dot*theta_r_dot - _tmp50*theta_r_dot**2
     e = v - drift
     # uu = Phi^-1 e (adjugate over determinant)
-_a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
-_b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
+    _a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
+    _b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
     uu = np.zeros(_batch + (2,))
@@ -1784,8 +1784,8 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     Vr[..., 1] = _tmp26*theta_l_dot*theta_r_dot - _tmp26*theta_r_dot**2
     e = v - drift
     # uu = Phi^-1 e (adjugate over determinant)
-_a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
-_b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
+    _a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
+    _b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
     uu = np.zeros(_batch + (2,))

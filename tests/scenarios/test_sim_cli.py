@@ -84,7 +84,10 @@ def test_bad_input_is_one_clear_error_and_writes_nothing(tmp_path, case):
     out = tmp_path / "explicit_out"
     proc = sim([str(scen), "--out", str(out), "--quiet"], cwd=tmp_path)
     assert proc.returncode == 2, proc.stderr
-    lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
+    # one error line (the C-backend notice, printed once where the extension is not built,
+    # is not part of the error)
+    lines = [ln for ln in proc.stderr.splitlines()
+             if ln.strip() and not ln.startswith("nhgen: C kernels")]
     assert len(lines) == 1, proc.stderr
     for needle in needles:
         assert needle in lines[0], lines[0]
