@@ -58,12 +58,17 @@ def tool_versions() -> str:
 
 
 def inputs_hash(model_name: str) -> str:
-    """sha256 of the model file, every engine source and template, and the tool versions."""
+    """sha256 of the model file, the shared model parts it may import (every file under
+    derive/models/ that is not another model), every engine source and template, and the
+    tool versions."""
+    from derive.models import NAMES
+
     h = hashlib.sha256(tool_versions().encode())
-    engine = sorted(p for p in (ROOT / "derive").rglob("*")
-                    if p.is_file() and p.suffix in (".py", ".jinja")
-                    and "models" not in p.relative_to(ROOT / "derive").parts)
-    for path in [ROOT / "derive" / "models" / f"{model_name}.py", *engine]:
+    others = {f"{n}.py" for n in NAMES if n != model_name}
+    sources = sorted(p for p in (ROOT / "derive").rglob("*")
+                     if p.is_file() and p.suffix in (".py", ".jinja") and p.name not in others
+                     and "__pycache__" not in p.parts)
+    for path in sources:
         h.update(path.relative_to(ROOT).as_posix().encode())
         h.update(path.read_bytes())
     return h.hexdigest()

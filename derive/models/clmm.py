@@ -35,68 +35,53 @@ same 0.5 m x 0.3 m plate, centre d0 = 0.12 m ahead of G); front wheel radius r =
 
 import sympy as sp
 
-from derive.spec import Body, Model, Output, OutputFamily, Param, Var, rate
-
-x_F, y_F, phi, th1, th2 = sp.symbols("x_F y_F phi th1 th2", real=True)
-m0, J0, m1, J1, m2, J2 = sp.symbols("m0 J0 m1 J1 m2 J2", real=True)
-l1, l2, lc1, lc2, l, r, d0 = sp.symbols("l1 l2 lc1 lc2 l r d0", real=True)  # noqa: E741
-xFd, yFd, phid, th1d, th2d = (rate(s) for s in (x_F, y_F, phi, th1, th2))
-
-a1 = phi + th1
-a12 = phi + th1 + th2
-c, s = sp.cos(phi), sp.sin(phi)
-
-x_E = x_F + l1 * sp.cos(a1) + l2 * sp.cos(a12)
-y_E = y_F + l1 * sp.sin(a1) + l2 * sp.sin(a12)
+from derive.models.planar_arm import (
+    ARM_PARAMS,
+    BODIES,
+    CONFIGURATIONS,
+    COORDINATES,
+    JOINT_RATES,
+    JOINT_SPEEDS,
+    JOINT_TORQUES,
+    NO_SIDE_SLIP,
+    PLATFORM_COM,
+    c,
+    l,
+    phi,
+    s,
+    task,
+    x_F,
+    xFd,
+    y_F,
+    yFd,
+)
+from derive.spec import Model, Output, OutputFamily, Param, Var
 
 MODEL = Model(
     name="clmm",
     title="Car-like (tricycle) mobile manipulator (CLMM), paper 001",
     source="paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15)",
-    coordinates=(
-        Var("x_F", "m", "arm mount point F (front wheel), x"),
-        Var("y_F", "m", "arm mount point F (front wheel), y"),
-        Var("phi", "rad", "platform heading"),
-        Var("th1", "rad", "joint 1 (upper arm relative to the platform axis)"),
-        Var("th2", "rad", "joint 2 (forearm relative to the upper arm)"),
-    ),
+    coordinates=COORDINATES,
     speeds=(
         Var("u1", "m/s", "velocity of F along the platform axis, omega r cos(gamma) (eq. 11)"),
         Var("u2", "m/s", "velocity of F across the platform axis, omega r sin(gamma) (eq. 11)"),
-        Var("th1_dot", "rad/s", "joint 1 rate"),
-        Var("th2_dot", "rad/s", "joint 2 rate"),
+        *JOINT_SPEEDS,
     ),
     inputs=(
         Var("f_1", "N", "force at F along the platform axis"),
         Var("f_2", "N", "force at F across the platform axis"),
-        Var("tau_1", "N m", "joint 1 torque"),
-        Var("tau_2", "N m", "joint 2 torque"),
+        *JOINT_TORQUES,
     ),
     params=(
-        Param("m0", 50.0, "kg", "platform mass (Table 1)"),
-        Param("J0", 1.417, "kg m^2", "platform yaw inertia about its centre of mass (Table 1)"),
-        Param("m1", 4.0, "kg", "upper arm mass (Table 1)"),
-        Param("J1", 0.030, "kg m^2", "upper arm inertia about its centre of mass (Table 1)"),
-        Param("m2", 3.5, "kg", "forearm mass (Table 1)"),
-        Param("J2", 0.036, "kg m^2", "forearm inertia about its centre of mass (Table 1)"),
-        Param("l1", 0.30, "m", "upper arm length (J1 = m1 l1^2 / 12)"),
-        Param("l2", 0.35, "m", "forearm length (J2 = m2 l2^2 / 12)"),
-        Param("lc1", 0.15, "m", "joint 1 to the upper arm's centre of mass (midpoint)"),
-        Param("lc2", 0.175, "m", "joint 2 to the forearm's centre of mass (midpoint)"),
+        *ARM_PARAMS,
         Param("l", 0.30, "m", "front wheel F to the rear axle centre G (read as on the DDMM)"),
         Param("r", 0.10, "m", "front wheel radius: omega = hypot(u1, u2) / r (runtime)"),
-        Param("d0", 0.12, "m", "platform centre of mass ahead of the rear axle", bound="any"),
+        PLATFORM_COM,
     ),
-    bodies=(
-        Body("platform", m0, (x_F - (l - d0) * c, y_F - (l - d0) * s), ((J0, phi),)),
-        Body("upper arm", m1, (x_F + lc1 * sp.cos(a1), y_F + lc1 * sp.sin(a1)), ((J1, a1),)),
-        Body("forearm", m2,
-             (x_F + l1 * sp.cos(a1) + lc2 * sp.cos(a12), y_F + l1 * sp.sin(a1) + lc2 * sp.sin(a12)),
-             ((J2, a12),)),
-    ),
-    constraints=(xFd * s - yFd * c + l * phid,),  # eq. (8)
+    bodies=BODIES,
+    constraints=(NO_SIDE_SLIP,),  # eq. (8)
     # Platform-frame velocity of F (eq. 11) and the joint rates.
-    actuated_rates=(xFd * c + yFd * s, -xFd * s + yFd * c, th1d, th2d),
+    actuated_rates=(xFd * c + yFd * s, -xFd * s + yFd * c, *JOINT_RATES),
     null_space=sp.Matrix([  # q' = S w: eq. (11) with phi' = u2 / l (eq. 9c)
         [c, -s, 0, 0],
         [s, c, 0, 0],
@@ -111,16 +96,9 @@ MODEL = Model(
                       Output("y_F", y_F, "mount point F, y", "eq. (11)")),
                      paper="eq. (11)", speeds=("u1", "u2")),
         OutputFamily("task", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]",
-                     (Output("x_F", x_F, "mount point F, x", "eq. (13)"),
-                      Output("y_F", y_F, "mount point F, y", "eq. (13)"),
-                      Output("x_E", x_E, "end effector E, x", "eq. (12)-(13)"),
-                      Output("y_E", y_E, "end effector E, y", "eq. (12)-(13)")),
-                     paper="eq. (13), (15)"),
+                     task("eq. (12)-(13)"), paper="eq. (13), (15)"),
     ),
     conventions="Speeds w = [u1, u2, th1', th2'] are eq. (11)'s platform-frame velocity of F; "
                 "omega r = hypot(u1, u2), gamma = atan2(u2, u1).",
-    configurations={
-        "initial": (0.5, 0.5, 2.0943951023931953, -0.5235987755982988, -0.3490658503988659),
-        "stretched": (0.0, 0.0, 0.0, 0.0, 0.0),
-    },
+    configurations=CONFIGURATIONS,
 )

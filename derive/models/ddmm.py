@@ -37,82 +37,58 @@ and r = 0.10 m: that is l (axle to F). J0 = 1.417 = m0 (0.5^2 + 0.3^2)/12 is a u
 
 import sympy as sp
 
-from derive.spec import Body, Model, Output, OutputFamily, Param, Var, rate
+from derive.models.planar_arm import (
+    ARM_PARAMS,
+    BODIES,
+    CONFIGURATIONS,
+    COORDINATES,
+    JOINT_RATES,
+    JOINT_SPEEDS,
+    JOINT_TORQUES,
+    NO_SIDE_SLIP,
+    PLATFORM_COM,
+    l,
+    phi,
+    phid,
+    task,
+    xFd,
+    yFd,
+)
+from derive.spec import Model, OutputFamily, Param, Var
 
-x_F, y_F, phi, th1, th2 = sp.symbols("x_F y_F phi th1 th2", real=True)
-m0, J0, m1, J1, m2, J2 = sp.symbols("m0 J0 m1 J1 m2 J2", real=True)
-l1, l2, lc1, lc2, l, b, r, d0 = sp.symbols("l1 l2 lc1 lc2 l b r d0", real=True)  # noqa: E741
-xFd, yFd, phid, th1d, th2d = (rate(s) for s in (x_F, y_F, phi, th1, th2))
-
-a1 = phi + th1  # absolute angle of the upper arm
-a12 = phi + th1 + th2  # absolute angle of the forearm
-u = (sp.cos(phi), sp.sin(phi))  # platform axis
-
-# End effector E (eq. 5-6 integrated): F plus the planar 2R arm rotated by phi.
-x_E = x_F + l1 * sp.cos(a1) + l2 * sp.cos(a12)
-y_E = y_F + l1 * sp.sin(a1) + l2 * sp.sin(a12)
+b, r = sp.symbols("b r", real=True)
 
 # Wheel rates written in q' (inverse of eq. 3): forward speed of G and the turning rate.
 forward = (xFd * sp.cos(phi) + yFd * sp.sin(phi)) / r
 theta_l_rate = forward - b * phid / (2 * r)
 theta_r_rate = forward + b * phid / (2 * r)
-
-TASK = (
-    Output("x_F", x_F, "mount point F, x", "eq. (7)"),
-    Output("y_F", y_F, "mount point F, y", "eq. (7)"),
-    Output("x_E", x_E, "end effector E, x", "eq. (5)-(7)"),
-    Output("y_E", y_E, "end effector E, y", "eq. (5)-(7)"),
-)
+TASK = task("eq. (5)-(7)")
 
 MODEL = Model(
     name="ddmm",
     title="Differential-drive mobile manipulator (DDMM), paper 001",
     source="paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27)",
-    coordinates=(
-        Var("x_F", "m", "arm mount point F, x"),
-        Var("y_F", "m", "arm mount point F, y"),
-        Var("phi", "rad", "platform heading"),
-        Var("th1", "rad", "joint 1 (upper arm relative to the platform axis)"),
-        Var("th2", "rad", "joint 2 (forearm relative to the upper arm)"),
-    ),
+    coordinates=COORDINATES,
     speeds=(
         Var("theta_l_dot", "rad/s", "left wheel rate"),
         Var("theta_r_dot", "rad/s", "right wheel rate"),
-        Var("th1_dot", "rad/s", "joint 1 rate"),
-        Var("th2_dot", "rad/s", "joint 2 rate"),
+        *JOINT_SPEEDS,
     ),
     inputs=(
         Var("tau_l", "N m", "left wheel torque"),
         Var("tau_r", "N m", "right wheel torque"),
-        Var("tau_1", "N m", "joint 1 torque"),
-        Var("tau_2", "N m", "joint 2 torque"),
+        *JOINT_TORQUES,
     ),
     params=(
-        Param("m0", 50.0, "kg", "platform mass (Table 1)"),
-        Param("J0", 1.417, "kg m^2", "platform yaw inertia about its centre of mass (Table 1)"),
-        Param("m1", 4.0, "kg", "upper arm mass (Table 1)"),
-        Param("J1", 0.030, "kg m^2", "upper arm inertia about its centre of mass (Table 1)"),
-        Param("m2", 3.5, "kg", "forearm mass (Table 1)"),
-        Param("J2", 0.036, "kg m^2", "forearm inertia about its centre of mass (Table 1)"),
-        Param("l1", 0.30, "m", "upper arm length (J1 = m1 l1^2 / 12)"),
-        Param("l2", 0.35, "m", "forearm length (J2 = m2 l2^2 / 12)"),
-        Param("lc1", 0.15, "m", "joint 1 to the upper arm's centre of mass (midpoint)"),
-        Param("lc2", 0.175, "m", "joint 2 to the forearm's centre of mass (midpoint)"),
+        *ARM_PARAMS,
         Param("l", 0.30, "m", "wheel axle centre G to the mount point F (Fig. 1)", bound="any"),
         Param("b", 0.30, "m", "FULL wheel track (Fig. 1; paper 001 convention)"),
         Param("r", 0.10, "m", "wheel radius (Fig. 1)"),
-        Param("d0", 0.12, "m", "platform centre of mass ahead of the axle (read, Fig. 1)",
-              bound="any"),
+        PLATFORM_COM,
     ),
-    bodies=(
-        Body("platform", m0, (x_F - (l - d0) * u[0], y_F - (l - d0) * u[1]), ((J0, phi),)),
-        Body("upper arm", m1, (x_F + lc1 * sp.cos(a1), y_F + lc1 * sp.sin(a1)), ((J1, a1),)),
-        Body("forearm", m2,
-             (x_F + l1 * sp.cos(a1) + lc2 * sp.cos(a12), y_F + l1 * sp.sin(a1) + lc2 * sp.sin(a12)),
-             ((J2, a12),)),
-    ),
-    constraints=(xFd * sp.sin(phi) - yFd * sp.cos(phi) + l * phid,),  # eq. (2), (16)
-    actuated_rates=(theta_l_rate, theta_r_rate, th1d, th2d),
+    bodies=BODIES,
+    constraints=(NO_SIDE_SLIP,),  # eq. (2), (16)
+    actuated_rates=(theta_l_rate, theta_r_rate, *JOINT_RATES),
     null_space=sp.Matrix([  # eq. (21)
         [r / 2 * sp.cos(phi) + l * r / b * sp.sin(phi),
          r / 2 * sp.cos(phi) - l * r / b * sp.sin(phi), 0, 0],
@@ -133,9 +109,5 @@ MODEL = Model(
     ),
     conventions="Wheels ordered [left, right]; b is the FULL wheel track, "
                 "phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3).",
-    configurations={
-        # Section 6.1 initial posture (x_F, y_F, phi, th1, th2) = (0.5 m, 0.5 m, 120, -30, -20 deg).
-        "initial": (0.5, 0.5, 2.0943951023931953, -0.5235987755982988, -0.3490658503988659),
-        "stretched": (0.0, 0.0, 0.0, 0.0, 0.0),
-    },
+    configurations=CONFIGURATIONS,
 )

@@ -14,7 +14,7 @@ of the axle on the symmetry axis) and two wheels (mass m_w each, spin inertia I_
 axle, I_m about a diameter, centred b to either side of the axle centre).
 
 Constraints (eq. 2-4): no side slip and rolling of the axle centre,
-    -x0' sin(phi) + y0' cos(phi) = 0,   -x0' cos(phi) - y0' sin(phi) + c b (theta_r' + theta_l') = 0.
+    -x0' sin phi + y0' cos phi = 0,   -x0' cos phi - y0' sin phi + c b (theta_r' + theta_l') = 0.
 
 Outputs (eq. 14-17, 25-26, 29): look-ahead point (xL, yL) = (x0 + L cos phi, y0 + L sin phi);
 distance to a circle (xf, yf, R) or a line A x + B y + C = 0; forward speed c b (eta1 + eta2);

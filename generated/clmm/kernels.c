@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:4e3a5b1225a12f76de9e74844040d0880c5513cb9a3c99767a820d84ad28104e
+// inputs:   sha256:3af2747a815e634cde8789cda320525352aad5d14266918a78a817c217a93644
 // content:  sha256:e58580973324083559cd87b19fbcd375cd8cb8caa127e0005ba5157f8776cd77
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:bdfd4df50c4bf1c032a64bf67f8d07cd7cea3fb2b63269046f685ae147630a00
+# inputs:   sha256:22b7235817e6184ecf681cc051817063ba179ae87c81c487131634d6c0b48aaa
 # content:  sha256:6bb707d0a5ed91d9d85ae1c1a229992347ff5dda6012b2820a7f30c84c44d04b
 """Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 

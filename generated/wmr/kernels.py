@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:bdfd4df50c4bf1c032a64bf67f8d07cd7cea3fb2b63269046f685ae147630a00
+# inputs:   sha256:22b7235817e6184ecf681cc051817063ba179ae87c81c487131634d6c0b48aaa
 # content:  sha256:f39f55920d042375d669bb89465c98780fbe2156823e12b5062242095b679134
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
