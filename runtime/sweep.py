@@ -321,6 +321,8 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
     root = Path(out_dir) / "sweep" / name
     chunks_dir = root / "chunks"
     chunks_dir.mkdir(parents=True, exist_ok=True)
+    for stale in chunks_dir.glob(".chunk-*.tmp"):  # left by a sweep killed mid-write
+        stale.unlink()
     dg = spec.digest()
     todo = [i for i in range(spec.n_chunks) if not chunk_path(chunks_dir, i, dg).is_file()]
     done_chunks = spec.n_chunks - len(todo)
