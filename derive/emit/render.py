@@ -205,8 +205,6 @@ def render_model(dv: Derivation, digest: str) -> dict[str, str]:
                           ("kernels.c.jinja", "kernels.c"), ("kernels.h.jinja", "kernels.h"),
                           ("equations.tex.jinja", "equations.tex"),
                           ("manifest.json.jinja", "manifest.json")):
-        if not (TEMPLATES / template).exists():
-            continue
         body = env.get_template(template).render(**context)
         prefix = COMMENT[Path(out).suffix]
         files[out] = body if prefix is None else header(prefix, name, template, digest, body) + body

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2ddd05e3bcf0743388e95bd65528eff9d785fb67baae11dd2b16695cb3bc97e0
+// inputs:   sha256:54b515fe2ddf3d07a53d1b511fafe42f58d19d941622e0f310ef11eaed80c1cc
 // content:  sha256:e1aa23c4a3505e970f4fec8b8b7ba648cec433bd28bf8aaa06a4bb1ed02929cf
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *
