@@ -35,6 +35,22 @@ class NumpyKernelPrinter(NumPyPrinter):
         return f"{expr.p}/{expr.q}"
 
 
+class MathKernelPrinter(NumpyKernelPrinter):
+    """Plain Python floats and the math module: the single-state fast path of kernels.py."""
+
+    NAMES = {"np.arctan2": "math.atan2", "np.arcsin": "math.asin", "np.arccos": "math.acos",
+             "np.arctan": "math.atan"}
+
+    def doprint(self, expr, assign_to=None):
+        code = super().doprint(expr, assign_to)
+        for old, new in self.NAMES.items():
+            code = code.replace(old + "(", new + "(")
+        return code.replace("np.", "math.")
+
+    def _print_sign(self, expr):
+        return f"_sign({self._print(expr.args[0])})"
+
+
 class CKernelPrinter(C99CodePrinter):
     """C99 code for the generated kernels.
 
@@ -74,6 +90,10 @@ class CKernelPrinter(C99CodePrinter):
 
 def numpy_code(expr: sp.Expr) -> str:
     return NumpyKernelPrinter({"fully_qualified_modules": True}).doprint(expr)
+
+
+def math_code(expr: sp.Expr) -> str:
+    return MathKernelPrinter({"fully_qualified_modules": True}).doprint(expr)
 
 
 def c_code(expr: sp.Expr) -> str:

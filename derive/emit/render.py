@@ -19,7 +19,7 @@ import derive
 from derive.derivation import Derivation
 from derive.emit import latex
 from derive.emit.kernels import OPS, KernelSpec, dims, kernel_specs
-from derive.emit.printers import c_code, numpy_code
+from derive.emit.printers import c_code, math_code, numpy_code
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATES = Path(__file__).resolve().parent / "templates"
@@ -98,8 +98,9 @@ class KernelCode:
     ops: int
 
 
-def kernel_code(spec: KernelSpec, dv: Derivation, printer) -> KernelCode:
-    """CSE the blocks of one kernel and print everything with ``printer``."""
+def cse_kernel(spec: KernelSpec, dv: Derivation):
+    """Abbreviations used, unpacking, CSE replacements and reduced block entries (per kernel,
+    shared by every language's printer)."""
     mdl = dv.model
     exprs = [e for blk in spec.blocks.values() for e in blk]
     used = set().union(*(sp.sympify(e).free_symbols for e in exprs)) if exprs else set()
@@ -112,12 +113,19 @@ def kernel_code(spec: KernelSpec, dv: Derivation, printer) -> KernelCode:
     unpack = [([s.name if s in used else "_" for s in a.symbols], a.name) for a in spec.args
               if used & set(a.symbols)]
     replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_tmp"), order="canonical")
+    ops = sp.count_ops([v for _, v in replacements] + list(reduced))
+    return abbrevs, unpack, replacements, reduced, ops
+
+
+def kernel_code(spec: KernelSpec, cse, printer) -> KernelCode:
+    """The kernel, CSE'd once by :func:`cse_kernel`, printed with ``printer``."""
+    abbrevs, unpack, replacements, reduced, ops = cse
     it = iter(reduced)
     blocks = []
     for name, blk in spec.blocks.items():
         entries = [(i, j, printer(next(it))) for i in range(blk.rows) for j in range(blk.cols)]
         blocks.append({"name": name, "rows": blk.rows, "cols": blk.cols,
-                       "vector": blk.cols == 1,
+                       "vector": blk.cols == 1, "all_entries": entries,
                        "entries": [(i, j, code) for i, j, code in entries if code != "0"]})
     shape = dims(spec)
     steps = []
@@ -129,7 +137,6 @@ def kernel_code(spec: KernelSpec, dv: Derivation, printer) -> KernelCode:
         if st.op == "solve":
             step.update(_solve_code(shape[st.args[0]][0], shape[st.args[1]][1], printer))
         steps.append(step)
-    ops = sp.count_ops([v for _, v in replacements] + list(reduced))
     return KernelCode(spec, unpack, [(s.name, printer(v)) for s, v in abbrevs],
                       [(s.name, printer(v)) for s, v in replacements], blocks, steps, ops)
 
@@ -195,9 +202,11 @@ def render_model(dv: Derivation, digest: str) -> dict[str, str]:
     specs = kernel_specs(dv)
     name = dv.model.name
     man = manifest(dv, specs, digest)
-    py = [kernel_code(s, dv, numpy_code) for s in specs]
-    c = [kernel_code(s, dv, c_code) for s in specs]
+    cses = [cse_kernel(s, dv) for s in specs]
+    py, single, c = ([kernel_code(s, cse, printer) for s, cse in zip(specs, cses, strict=True)]
+                     for printer in (numpy_code, math_code, c_code))
     context = {"model": dv.model, "manifest": man, "kernels": py, "c_kernels": c,
+               "single_kernels": single,
                "manifest_json": json.dumps(man, indent=2, sort_keys=True),
                "report": latex.report(dv)}
     files = {}

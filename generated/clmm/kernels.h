@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:12e7ac16fb508c98d6c78850624e032c0cbc78c23ae99f3af7be7d6d27e15a43
+// inputs:   sha256:ef84e10da05465a1615c7a28ac18a4e512c52ce6c400460c65dcb819d45a4e6c
 // content:  sha256:b0045e830caae7ddb1c5d2c6c0603929913ba62ef126453cf50be39b0e94d536
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

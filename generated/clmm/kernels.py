@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:12e7ac16fb508c98d6c78850624e032c0cbc78c23ae99f3af7be7d6d27e15a43
-# content:  sha256:d42811e9d8f3b2e492ab846b01b0c85f5bdffa66da25aa7c45a64117b9c5b4d6
+# inputs:   sha256:ef84e10da05465a1615c7a28ac18a4e512c52ce6c400460c65dcb819d45a4e6c
+# content:  sha256:3277b6e55d26e583c938d37ecca4ac4f10f6e974bcc43c81d8f6f12b0540fbf6
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -12,6 +12,8 @@ Arguments are arrays whose last axis is the vector; leading axes are a batch and
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
 # ruff: noqa: E501, F841
+
+import math
 
 import numpy as np
 
@@ -40,6 +42,29 @@ def _split(a):
     return a if a.ndim == 1 else np.moveaxis(a, -1, 0)
 
 
+def _sign(x):
+    return float((x > 0) - (x < 0))
+
+
+def _add(a, b):
+    return [x + y for x, y in zip(a, b)]
+
+
+def _sub(a, b):
+    return [x - y for x, y in zip(a, b)]
+
+
+def _transpose(a):
+    return [list(row) for row in zip(*a)]
+
+
+def _matvec(a, x):
+    """a x for a list-of-rows matrix and a vector, or a matrix (a list of rows)."""
+    if x and isinstance(x[0], list):
+        return [[sum(r * c for r, c in zip(row, col)) for col in zip(*x)] for row in a]
+    return [sum(r * c for r, c in zip(row, x)) for row in a]
+
+
 KERNELS = {
     "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)"},
     "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)"},
@@ -65,6 +90,36 @@ KERNELS = {
 }
 
 
+def _mass_matrix_single(q, p):
+    """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = p
+    _tmp0 = m0 + m1 + m2
+    _tmp1 = math.sin(phi)
+    _tmp2 = phi + th1
+    _tmp3 = math.sin(_tmp2)
+    _tmp4 = l1*m2
+    _tmp5 = lc1*m1
+    _tmp6 = _tmp2 + th2
+    _tmp7 = lc2*m2
+    _tmp8 = _tmp7*math.sin(_tmp6)
+    _tmp9 = _tmp3*_tmp4 + _tmp3*_tmp5 + _tmp8
+    _tmp10 = -_tmp1*d0*m0 + _tmp1*l*m0 - _tmp9
+    _tmp11 = -_tmp9
+    _tmp12 = -_tmp8
+    _tmp13 = m0*math.cos(phi)
+    _tmp14 = math.cos(_tmp2)
+    _tmp15 = _tmp7*math.cos(_tmp6)
+    _tmp16 = _tmp14*_tmp4 + _tmp14*_tmp5 + _tmp15
+    _tmp17 = _tmp13*d0 - _tmp13*l + _tmp16
+    _tmp18 = _tmp4*lc2*math.cos(th2)
+    _tmp19 = J2 + lc2**2*m2
+    _tmp20 = J1 + 2*_tmp18 + _tmp19 + l1**2*m2 + lc1**2*m1
+    _tmp21 = _tmp18 + _tmp19
+    out = [[_tmp0, 0, _tmp10, _tmp11, _tmp12, ], [0, _tmp0, _tmp17, _tmp16, _tmp15, ], [_tmp10, _tmp17, J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0, _tmp20, _tmp21, ], [_tmp11, _tmp16, _tmp20, _tmp20, _tmp21, ], [_tmp12, _tmp15, _tmp21, _tmp21, _tmp19, ], ]
+    return out
+
+
 def mass_matrix(q, p):
     """Mass matrix M(q).
 
@@ -74,6 +129,12 @@ def mass_matrix(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _mass_matrix_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
     # Intermediate terms (22)
@@ -128,6 +189,43 @@ def mass_matrix(q, p):
     return out
 
 
+def _bias_single(q, qd, p):
+    """bias for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    _, _, phi_dot, th1_dot, th2_dot, = qd
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = phi_dot**2
+    _tmp2 = _tmp1*m0
+    _tmp3 = phi + th1
+    _tmp4 = math.cos(_tmp3)
+    _tmp5 = _tmp1*_tmp4
+    _tmp6 = l1*m2
+    _tmp7 = th1_dot**2
+    _tmp8 = _tmp4*_tmp7
+    _tmp9 = lc1*m1
+    _tmp10 = 2*phi_dot
+    _tmp11 = _tmp10*th1_dot
+    _tmp12 = _tmp11*_tmp4
+    _tmp13 = _tmp3 + th2
+    _tmp14 = lc2*m2
+    _tmp15 = _tmp14*math.cos(_tmp13)
+    _tmp16 = th2_dot**2
+    _tmp17 = _tmp15*th2_dot
+    _tmp18 = 2*th1_dot
+    _tmp19 = math.sin(phi)
+    _tmp20 = math.sin(_tmp3)
+    _tmp21 = _tmp20*_tmp6
+    _tmp22 = _tmp20*_tmp9
+    _tmp23 = _tmp14*math.sin(_tmp13)
+    _tmp24 = _tmp23*th2_dot
+    _tmp25 = _tmp6*lc2*math.sin(th2)
+    _tmp26 = _tmp25*th2_dot
+    _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26
+    out = [_tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9, _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7, _tmp27, _tmp27, _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7, ]
+    return out
+
+
 def bias(q, qd, p):
     """Velocity terms V(q, q') (Christoffel form).
 
@@ -138,6 +236,12 @@ def bias(q, qd, p):
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, qd, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _bias_single(q.tolist(), qd.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     _, _, phi_dot, th1_dot, th2_dot, = _split(qd)
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _split(p)
@@ -181,6 +285,15 @@ def bias(q, qd, p):
     return out
 
 
+def _input_matrix_single(q, p):
+    """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, _, _, = q
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    out = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [0, 0, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
+    return out
+
+
 def input_matrix(q, p):
     """Input matrix E(q).
 
@@ -190,6 +303,12 @@ def input_matrix(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _input_matrix_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, _, _, = _split(q)
     # Intermediate terms (2)
     _tmp0 = np.cos(phi)
@@ -206,6 +325,14 @@ def input_matrix(q, p):
     return out
 
 
+def _constraint_matrix_single(q, p):
+    """constraint_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, _, _, = q
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = p
+    out = [[math.sin(phi), -math.cos(phi), l, 0, 0, ], ]
+    return out
+
+
 def constraint_matrix(q, p):
     """Constraint matrix A(q).
 
@@ -215,6 +342,12 @@ def constraint_matrix(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _constraint_matrix_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, _, _, = _split(q)
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
     # Intermediate terms (0)
@@ -224,6 +357,15 @@ def constraint_matrix(q, p):
     out[..., 0, 1] = -np.cos(phi)
     out[..., 0, 2] = l
     # Total ops: 3
+    return out
+
+
+def _constraint_residual_single(q, qd, p):
+    """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, _, _, = q
+    x_F_dot, y_F_dot, phi_dot, _, _, = qd
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = p
+    out = [l*phi_dot + x_F_dot*math.sin(phi) - y_F_dot*math.cos(phi), ]
     return out
 
 
@@ -237,6 +379,12 @@ def constraint_residual(q, qd, p):
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, qd, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _constraint_residual_single(q.tolist(), qd.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, _, _, = _split(q)
     x_F_dot, y_F_dot, phi_dot, _, _, = _split(qd)
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
@@ -245,6 +393,16 @@ def constraint_residual(q, qd, p):
     out = np.zeros(_batch + (1,))
     out[..., 0] = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
     # Total ops: 7
+    return out
+
+
+def _null_space_single(q, p):
+    """null_space for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, _, _, = q
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    out = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [0, 1/l, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
     return out
 
 
@@ -257,6 +415,12 @@ def null_space(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _null_space_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, _, _, = _split(q)
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
     # Intermediate terms (2)
@@ -275,6 +439,42 @@ def null_space(q, p):
     return out
 
 
+def _reduced_mass_matrix_single(q, p):
+    """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, th1, th2, = q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = p
+    _tmp0 = m1 + m2
+    _tmp1 = 1/l
+    _tmp2 = math.sin(th1)
+    _tmp3 = l1*m2
+    _tmp4 = lc1*m1
+    _tmp5 = th1 + th2
+    _tmp6 = lc2*m2
+    _tmp7 = _tmp6*math.sin(_tmp5)
+    _tmp8 = _tmp2*_tmp3 + _tmp2*_tmp4 + _tmp7
+    _tmp9 = -_tmp1*_tmp8
+    _tmp10 = -_tmp8
+    _tmp11 = -_tmp7
+    _tmp12 = 1/l**2
+    _tmp13 = lc1**2*m1
+    _tmp14 = l1**2*m2
+    _tmp15 = lc2**2*m2
+    _tmp16 = math.cos(th1)
+    _tmp17 = _tmp16*_tmp3
+    _tmp18 = 2*_tmp1
+    _tmp19 = _tmp16*_tmp4
+    _tmp20 = _tmp6*math.cos(_tmp5)
+    _tmp21 = _tmp3*lc2*math.cos(th2)
+    _tmp22 = 2*_tmp21
+    _tmp23 = J2*_tmp1 + _tmp1*_tmp15 + _tmp20
+    _tmp24 = J1*_tmp1 + _tmp1*_tmp13 + _tmp1*_tmp14 + _tmp17 + _tmp18*_tmp21 + _tmp19 + _tmp23
+    _tmp25 = _tmp1*_tmp21 + _tmp23
+    _tmp26 = J2 + _tmp15
+    _tmp27 = _tmp21 + _tmp26
+    out = [[_tmp0 + m0, _tmp9, _tmp10, _tmp11, ], [_tmp9, J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp0 + _tmp12*_tmp13 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp22 + _tmp12*d0**2*m0 + _tmp17*_tmp18 + _tmp18*_tmp19 + _tmp18*_tmp20, _tmp24, _tmp25, ], [_tmp10, _tmp24, J1 + _tmp13 + _tmp14 + _tmp22 + _tmp26, _tmp27, ], [_tmp11, _tmp25, _tmp27, _tmp26, ], ]
+    return out
+
+
 def reduced_mass_matrix(q, p):
     """Reduced mass matrix S^T M S.
 
@@ -284,6 +484,12 @@ def reduced_mass_matrix(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _reduced_mass_matrix_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, th1, th2, = _split(q)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
     # Intermediate terms (28)
@@ -337,6 +543,57 @@ def reduced_mass_matrix(q, p):
     return out
 
 
+def _reduced_bias_single(q, eta, p):
+    """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, th1, th2, = q
+    u1, u2, th1_dot, th2_dot, = eta
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = p
+    _tmp0 = th1 + th2
+    _tmp1 = math.cos(_tmp0)
+    _tmp2 = lc2*m2
+    _tmp3 = _tmp1*_tmp2
+    _tmp4 = 2*th2_dot
+    _tmp5 = _tmp4*th1_dot
+    _tmp6 = th2_dot**2
+    _tmp7 = th1_dot**2
+    _tmp8 = math.cos(th1)
+    _tmp9 = l1*m2
+    _tmp10 = _tmp8*_tmp9
+    _tmp11 = lc1*m1
+    _tmp12 = _tmp11*_tmp8
+    _tmp13 = 1/l
+    _tmp14 = _tmp13*m2
+    _tmp15 = _tmp14*l1
+    _tmp16 = 2*th1_dot
+    _tmp17 = _tmp16*_tmp8
+    _tmp18 = _tmp13*m1
+    _tmp19 = _tmp18*lc1
+    _tmp20 = _tmp14*lc2
+    _tmp21 = _tmp1*_tmp20
+    _tmp22 = u2**2
+    _tmp23 = 1/l**2
+    _tmp24 = _tmp23*d0*m0
+    _tmp25 = _tmp10*_tmp23
+    _tmp26 = _tmp12*_tmp23
+    _tmp27 = _tmp23*_tmp3
+    _tmp28 = math.sin(_tmp0)
+    _tmp29 = _tmp2*_tmp28
+    _tmp30 = math.sin(th2)
+    _tmp31 = _tmp30*l1
+    _tmp32 = _tmp20*_tmp31
+    _tmp33 = math.sin(th1)
+    _tmp34 = _tmp18*u2
+    _tmp35 = _tmp14*u2
+    _tmp36 = _tmp15*_tmp33
+    _tmp37 = _tmp19*_tmp33
+    _tmp38 = _tmp30*_tmp9*lc2
+    _tmp39 = _tmp20*_tmp28
+    _tmp40 = _tmp35*lc2
+    _tmp41 = _tmp13*u2
+    out = [_tmp22*(-_tmp14 - _tmp18 - _tmp24 - _tmp25 - _tmp26 - _tmp27) - _tmp3*_tmp5 - _tmp3*_tmp6 + _tmp7*(-_tmp10 - _tmp12 - _tmp3) + u2*(-_tmp15*_tmp17 - _tmp16*_tmp21 - _tmp17*_tmp19 - _tmp21*_tmp4), _tmp6*(-_tmp29 - _tmp32) + _tmp7*(-_tmp11*_tmp33 - _tmp29 - _tmp33*_tmp9) + th1_dot*(-_tmp29*_tmp4 - _tmp32*_tmp4) + u1*(_tmp24*u2 + _tmp25*u2 + _tmp26*u2 + _tmp27*u2 + _tmp34 + _tmp35) + u2*(-_tmp16*_tmp36 - _tmp16*_tmp37 - _tmp16*_tmp39 - _tmp23*_tmp38*_tmp4 - _tmp39*_tmp4), _tmp22*(_tmp36 + _tmp37 + _tmp39) - _tmp31*_tmp4*_tmp40 - _tmp38*_tmp5 - _tmp38*_tmp6 + u1*(_tmp1*_tmp40 + _tmp34*_tmp8*lc1 + _tmp35*_tmp8*l1), _tmp2*(_tmp1*_tmp41*u1 + _tmp16*_tmp31*_tmp41 + _tmp22*(_tmp13*_tmp28 + _tmp23*_tmp31) + _tmp31*_tmp7), ]
+    return out
+
+
 def reduced_bias(q, eta, p):
     """Reduced velocity terms S^T M S' eta + S^T V.
 
@@ -347,6 +604,12 @@ def reduced_bias(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _reduced_bias_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _split(p)
@@ -403,6 +666,57 @@ def reduced_bias(q, eta, p):
     return out
 
 
+def _kinetic_energy_single(q, eta, p):
+    """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, th1, th2, = q
+    u1, u2, th1_dot, th2_dot, = eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = p
+    _tmp0 = J2*th1_dot
+    _tmp1 = th1_dot**2
+    _tmp2 = (1/2)*_tmp1
+    _tmp3 = th2_dot**2
+    _tmp4 = (1/2)*J2
+    _tmp5 = (1/2)*u1**2
+    _tmp6 = u2**2
+    _tmp7 = (1/2)*_tmp6
+    _tmp8 = _tmp7*m1
+    _tmp9 = _tmp7*m2
+    _tmp10 = 1/l
+    _tmp11 = _tmp10*u2
+    _tmp12 = _tmp11*th1_dot
+    _tmp13 = _tmp11*th2_dot
+    _tmp14 = lc2**2
+    _tmp15 = _tmp14*m2
+    _tmp16 = th1_dot*th2_dot
+    _tmp17 = math.cos(th1)
+    _tmp18 = l1*m2
+    _tmp19 = _tmp17*_tmp18
+    _tmp20 = th1_dot*u2
+    _tmp21 = lc1*m1
+    _tmp22 = _tmp17*_tmp21
+    _tmp23 = math.sin(th1)
+    _tmp24 = th1_dot*u1
+    _tmp25 = _tmp23*_tmp24
+    _tmp26 = _tmp18*lc2*math.cos(th2)
+    _tmp27 = 1/l**2
+    _tmp28 = _tmp27*_tmp7
+    _tmp29 = _tmp27*_tmp6
+    _tmp30 = l1**2
+    _tmp31 = _tmp2*m2
+    _tmp32 = lc1**2
+    _tmp33 = _tmp32*m1
+    _tmp34 = th1 + th2
+    _tmp35 = lc2*m2
+    _tmp36 = _tmp35*math.cos(_tmp34)
+    _tmp37 = _tmp35*math.sin(_tmp34)
+    _tmp38 = _tmp37*u1
+    _tmp39 = _tmp10*_tmp6
+    _tmp40 = _tmp11*_tmp23*u1
+    _tmp41 = _tmp27*_tmp9
+    out = [J0*_tmp28 + J1*_tmp12 + J1*_tmp2 + J1*_tmp28 + J2*_tmp13 + J2*_tmp2 + _tmp0*_tmp11 + _tmp0*th2_dot + _tmp1*_tmp26 - _tmp11*_tmp38 + _tmp12*_tmp15 + 2*_tmp12*_tmp26 + _tmp12*_tmp30*m2 + _tmp12*_tmp33 + _tmp13*_tmp15 + _tmp13*_tmp26 + _tmp14*_tmp31 + _tmp14*_tmp41 + _tmp15*_tmp16 + (1/2)*_tmp15*_tmp3 + _tmp16*_tmp26 - _tmp18*_tmp25 - _tmp18*_tmp40 + _tmp19*_tmp20 + _tmp19*_tmp39 + _tmp2*_tmp33 + _tmp20*_tmp22 + _tmp20*_tmp36 - _tmp21*_tmp25 - _tmp21*_tmp40 + _tmp22*_tmp39 - _tmp24*_tmp37 + _tmp26*_tmp29 + _tmp27*_tmp32*_tmp8 + _tmp28*d0**2*m0 + _tmp29*_tmp4 + _tmp3*_tmp4 + _tmp30*_tmp31 + _tmp30*_tmp41 + _tmp36*_tmp39 + _tmp36*th2_dot*u2 - _tmp38*th2_dot + _tmp5*m0 + _tmp5*m1 + _tmp5*m2 + _tmp8 + _tmp9, ]
+    return out
+
+
 def kinetic_energy(q, eta, p):
     """Kinetic energy 1/2 eta^T S^T M S eta.
 
@@ -413,6 +727,12 @@ def kinetic_energy(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _kinetic_energy_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res[0], dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
@@ -466,6 +786,133 @@ def kinetic_energy(q, eta, p):
     return out[..., 0]
 
 
+def _forward_dynamics_single(q, eta, tau, p):
+    """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    u1, u2, th1_dot, th2_dot, = eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    _tmp2 = 1/l
+    _tmp3 = _tmp2*u2
+    _tmp4 = m1 + m2
+    _tmp5 = math.sin(th1)
+    _tmp6 = l1*m2
+    _tmp7 = lc1*m1
+    _tmp8 = th1 + th2
+    _tmp9 = math.sin(_tmp8)
+    _tmp10 = lc2*m2
+    _tmp11 = _tmp10*_tmp9
+    _tmp12 = _tmp11 + _tmp5*_tmp6 + _tmp5*_tmp7
+    _tmp13 = -_tmp12*_tmp2
+    _tmp14 = -_tmp12
+    _tmp15 = -_tmp11
+    _tmp16 = 1/l**2
+    _tmp17 = _tmp16*m0
+    _tmp18 = lc1**2*m1
+    _tmp19 = l1**2*m2
+    _tmp20 = lc2**2*m2
+    _tmp21 = _tmp2*m2
+    _tmp22 = _tmp21*l1
+    _tmp23 = math.cos(th1)
+    _tmp24 = 2*_tmp23
+    _tmp25 = _tmp22*_tmp24
+    _tmp26 = _tmp2*m1
+    _tmp27 = _tmp26*lc1
+    _tmp28 = _tmp24*_tmp27
+    _tmp29 = math.cos(_tmp8)
+    _tmp30 = _tmp21*lc2
+    _tmp31 = 2*_tmp30
+    _tmp32 = _tmp29*_tmp31
+    _tmp33 = lc2*math.cos(th2)
+    _tmp34 = _tmp33*_tmp6
+    _tmp35 = 2*_tmp34
+    _tmp36 = _tmp22*_tmp33
+    _tmp37 = _tmp23*_tmp6
+    _tmp38 = _tmp23*_tmp7
+    _tmp39 = _tmp10*_tmp29
+    _tmp40 = _tmp37 + _tmp38 + _tmp39
+    _tmp41 = J2*_tmp2 + _tmp2*_tmp20
+    _tmp42 = J1*_tmp2 + _tmp18*_tmp2 + _tmp19*_tmp2 + 2*_tmp36 + _tmp40 + _tmp41
+    _tmp43 = _tmp36 + _tmp39 + _tmp41
+    _tmp44 = J2 + _tmp20
+    _tmp45 = _tmp34 + _tmp44
+    _tmp46 = 2*th2_dot
+    _tmp47 = _tmp46*th1_dot
+    _tmp48 = th2_dot**2
+    _tmp49 = th1_dot**2
+    _tmp50 = u2**2
+    _tmp51 = _tmp17*d0
+    _tmp52 = _tmp16*_tmp37
+    _tmp53 = _tmp16*_tmp38
+    _tmp54 = _tmp16*_tmp39
+    _tmp55 = math.sin(th2)
+    _tmp56 = _tmp55*l1
+    _tmp57 = _tmp22*_tmp5
+    _tmp58 = 2*th1_dot
+    _tmp59 = _tmp27*_tmp5
+    _tmp60 = _tmp55*_tmp6*lc2
+    _tmp61 = _tmp46*_tmp60
+    _tmp62 = _tmp30*_tmp9
+    qdot = [_tmp0*u1 - _tmp1*u2, _tmp0*u2 + _tmp1*u1, _tmp3, th1_dot, th2_dot, ]
+    Mr = [[_tmp4 + m0, _tmp13, _tmp14, _tmp15, ], [_tmp13, J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp35 + _tmp17*d0**2 + _tmp25 + _tmp28 + _tmp32 + _tmp4, _tmp42, _tmp43, ], [_tmp14, _tmp42, J1 + _tmp18 + _tmp19 + _tmp35 + _tmp44, _tmp45, ], [_tmp15, _tmp43, _tmp45, _tmp44, ], ]
+    Vr = [-_tmp39*_tmp47 - _tmp39*_tmp48 - _tmp40*_tmp49 + _tmp50*(-_tmp21 - _tmp26 - _tmp51 - _tmp52 - _tmp53 - _tmp54) + u2*(-_tmp25*th1_dot - _tmp28*th1_dot - _tmp32*th1_dot - _tmp32*th2_dot), _tmp14*_tmp49 + _tmp48*(-_tmp11 - _tmp30*_tmp56) + th1_dot*(-_tmp11*_tmp46 - _tmp31*_tmp56*th2_dot) + u1*(_tmp3*m1 + _tmp3*m2 + _tmp51*u2 + _tmp52*u2 + _tmp53*u2 + _tmp54*u2) + u2*(-_tmp16*_tmp61 - _tmp46*_tmp62 - _tmp57*_tmp58 - _tmp58*_tmp59 - _tmp58*_tmp62), -_tmp3*_tmp61 - _tmp47*_tmp60 - _tmp48*_tmp60 + _tmp50*(_tmp57 + _tmp59 + _tmp62) + u1*(_tmp3*_tmp37 + _tmp3*_tmp38 + _tmp3*_tmp39), _tmp10*(_tmp29*_tmp3*u1 + _tmp3*_tmp56*_tmp58 + _tmp49*_tmp56 + _tmp50*(_tmp16*_tmp56 + _tmp2*_tmp9)), ]
+    rhs = _sub(tau, Vr)
+    _a0_0 = Mr[0][0]
+    _a0_1 = Mr[0][1]
+    _a0_2 = Mr[0][2]
+    _a0_3 = Mr[0][3]
+    _b0_0 = rhs[0]
+    _a1_0 = Mr[1][0]
+    _a1_1 = Mr[1][1]
+    _a1_2 = Mr[1][2]
+    _a1_3 = Mr[1][3]
+    _b1_0 = rhs[1]
+    _a2_0 = Mr[2][0]
+    _a2_1 = Mr[2][1]
+    _a2_2 = Mr[2][2]
+    _a2_3 = Mr[2][3]
+    _b2_0 = rhs[2]
+    _a3_0 = Mr[3][0]
+    _a3_1 = Mr[3][1]
+    _a3_2 = Mr[3][2]
+    _a3_3 = Mr[3][3]
+    _b3_0 = rhs[3]
+    _s0 = _a2_2*_a3_3
+    _s1 = _a1_2*_a2_3
+    _s2 = _a1_3*_a3_2
+    _s3 = _a2_3*_a3_2
+    _s4 = _a1_2*_a3_3
+    _s5 = _a1_3*_a2_2
+    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
+    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
+    _s8 = _a1_0*_a2_1
+    _s9 = _a1_1*_a3_0
+    _s10 = _a2_0*_a3_1
+    _s11 = _a1_0*_a3_1
+    _s12 = _a1_1*_a2_0
+    _s13 = _a2_1*_a3_0
+    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
+    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
+    _s16 = _a0_2*_a3_1
+    _s17 = _a0_3*_a3_2
+    _s18 = _a0_2*_a3_3
+    _s19 = _a0_2*_a1_3
+    _s20 = _a0_3*_a2_2
+    _s21 = _a0_2*_a2_3
+    _s22 = _a0_0*_a3_3
+    _s23 = _a0_1*_a3_0
+    _s24 = _a0_0*_a3_1
+    _s25 = _a0_0*_a1_1
+    _s26 = _a0_1*_a2_0
+    _s27 = _a0_0*_a2_1
+    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _inv = 1/_det
+    etad = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    out = qdot + etad
+    return out
+
+
 def forward_dynamics(q, eta, tau, p):
     """[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
@@ -477,6 +924,12 @@ def forward_dynamics(q, eta, tau, p):
     tau = np.asarray(tau, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, tau, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _forward_dynamics_single(q.tolist(), eta.tolist(), tau.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
@@ -617,6 +1070,81 @@ def forward_dynamics(q, eta, tau, p):
     return out
 
 
+def _linearizing_torque_single(q, eta, u, p):
+    """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, th1, th2, = q
+    u1, u2, th1_dot, th2_dot, = eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = p
+    _tmp0 = m1 + m2
+    _tmp1 = 1/l
+    _tmp2 = math.sin(th1)
+    _tmp3 = l1*m2
+    _tmp4 = lc1*m1
+    _tmp5 = th1 + th2
+    _tmp6 = math.sin(_tmp5)
+    _tmp7 = lc2*m2
+    _tmp8 = _tmp6*_tmp7
+    _tmp9 = _tmp2*_tmp3 + _tmp2*_tmp4 + _tmp8
+    _tmp10 = -_tmp1*_tmp9
+    _tmp11 = -_tmp9
+    _tmp12 = -_tmp8
+    _tmp13 = 1/l**2
+    _tmp14 = _tmp13*m0
+    _tmp15 = lc1**2*m1
+    _tmp16 = l1**2*m2
+    _tmp17 = lc2**2*m2
+    _tmp18 = _tmp1*m2
+    _tmp19 = _tmp18*l1
+    _tmp20 = math.cos(th1)
+    _tmp21 = 2*_tmp20
+    _tmp22 = _tmp19*_tmp21
+    _tmp23 = _tmp1*m1
+    _tmp24 = _tmp23*lc1
+    _tmp25 = _tmp21*_tmp24
+    _tmp26 = math.cos(_tmp5)
+    _tmp27 = _tmp18*lc2
+    _tmp28 = 2*_tmp27
+    _tmp29 = _tmp26*_tmp28
+    _tmp30 = lc2*math.cos(th2)
+    _tmp31 = _tmp3*_tmp30
+    _tmp32 = 2*_tmp31
+    _tmp33 = _tmp19*_tmp30
+    _tmp34 = _tmp20*_tmp3
+    _tmp35 = _tmp20*_tmp4
+    _tmp36 = _tmp26*_tmp7
+    _tmp37 = _tmp34 + _tmp35 + _tmp36
+    _tmp38 = J2*_tmp1 + _tmp1*_tmp17
+    _tmp39 = J1*_tmp1 + _tmp1*_tmp15 + _tmp1*_tmp16 + 2*_tmp33 + _tmp37 + _tmp38
+    _tmp40 = _tmp33 + _tmp36 + _tmp38
+    _tmp41 = J2 + _tmp17
+    _tmp42 = _tmp31 + _tmp41
+    _tmp43 = 2*th2_dot
+    _tmp44 = _tmp43*th1_dot
+    _tmp45 = th2_dot**2
+    _tmp46 = th1_dot**2
+    _tmp47 = u2**2
+    _tmp48 = _tmp14*d0
+    _tmp49 = _tmp13*_tmp34
+    _tmp50 = _tmp13*_tmp35
+    _tmp51 = _tmp13*_tmp36
+    _tmp52 = math.sin(th2)
+    _tmp53 = _tmp52*l1
+    _tmp54 = _tmp23*u2
+    _tmp55 = _tmp18*u2
+    _tmp56 = _tmp19*_tmp2
+    _tmp57 = 2*th1_dot
+    _tmp58 = _tmp2*_tmp24
+    _tmp59 = _tmp3*_tmp52*lc2
+    _tmp60 = _tmp27*_tmp6
+    _tmp61 = _tmp55*lc2
+    _tmp62 = _tmp1*u2
+    Mr = [[_tmp0 + m0, _tmp10, _tmp11, _tmp12, ], [_tmp10, J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp32 + _tmp14*d0**2 + _tmp22 + _tmp25 + _tmp29, _tmp39, _tmp40, ], [_tmp11, _tmp39, J1 + _tmp15 + _tmp16 + _tmp32 + _tmp41, _tmp42, ], [_tmp12, _tmp40, _tmp42, _tmp41, ], ]
+    Vr = [-_tmp36*_tmp44 - _tmp36*_tmp45 - _tmp37*_tmp46 + _tmp47*(-_tmp18 - _tmp23 - _tmp48 - _tmp49 - _tmp50 - _tmp51) + u2*(-_tmp22*th1_dot - _tmp25*th1_dot - _tmp29*th1_dot - _tmp29*th2_dot), _tmp11*_tmp46 + _tmp45*(-_tmp27*_tmp53 - _tmp8) + th1_dot*(-_tmp28*_tmp53*th2_dot - _tmp43*_tmp8) + u1*(_tmp48*u2 + _tmp49*u2 + _tmp50*u2 + _tmp51*u2 + _tmp54 + _tmp55) + u2*(-_tmp13*_tmp43*_tmp59 - _tmp43*_tmp60 - _tmp56*_tmp57 - _tmp57*_tmp58 - _tmp57*_tmp60), -_tmp43*_tmp53*_tmp61 - _tmp44*_tmp59 - _tmp45*_tmp59 + _tmp47*(_tmp56 + _tmp58 + _tmp60) + u1*(_tmp20*_tmp54*lc1 + _tmp20*_tmp55*l1 + _tmp26*_tmp61), _tmp7*(_tmp26*_tmp62*u1 + _tmp46*_tmp53 + _tmp47*(_tmp1*_tmp6 + _tmp13*_tmp53) + _tmp53*_tmp57*_tmp62), ]
+    Mu = _matvec(Mr, u)
+    out = _add(Mu, Vr)
+    return out
+
+
 def linearizing_torque(q, eta, u, p):
     """Tau = S^T M S u + V' (paper 000 eq. 12).
 
@@ -628,6 +1156,12 @@ def linearizing_torque(q, eta, u, p):
     u = np.asarray(u, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, u, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _linearizing_torque_single(q.tolist(), eta.tolist(), u.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
@@ -724,6 +1258,16 @@ def linearizing_torque(q, eta, u, p):
     return out
 
 
+def _platform_output_single(q, eta, p):
+    """platform_output for one state, arguments as lists of floats (same CSE as below)."""
+    x_F, y_F, phi, _, _, = q
+    u1, u2, _, _, = eta
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    out = [x_F, y_F, _tmp0*u1 - _tmp1*u2, _tmp0*u2 + _tmp1*u1, ]
+    return out
+
+
 def platform_output(q, eta, p):
     """Platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r.
 
@@ -734,6 +1278,12 @@ def platform_output(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _platform_output_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x_F, y_F, phi, _, _, = _split(q)
     u1, u2, _, _, = _split(eta)
     # Intermediate terms (2)
@@ -749,6 +1299,15 @@ def platform_output(q, eta, p):
     return out
 
 
+def _platform_decoupling_single(q, eta, p):
+    """platform_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, _, _, = q
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    out = [[_tmp0, -_tmp1, ], [_tmp1, _tmp0, ], ]
+    return out
+
+
 def platform_decoupling(q, eta, p):
     """Decoupling matrix Phi (platform).
 
@@ -759,6 +1318,12 @@ def platform_decoupling(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _platform_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, _, _, = _split(q)
     # Intermediate terms (2)
     _tmp0 = np.cos(phi)
@@ -773,6 +1338,18 @@ def platform_decoupling(q, eta, p):
     return out
 
 
+def _platform_drift_single(q, eta, p):
+    """platform_drift for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, _, _, = q
+    u1, u2, _, _, = eta
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = p
+    _tmp0 = math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _tmp2 = u2/l
+    out = [_tmp2*(-_tmp0*u1 - _tmp1*u2), _tmp2*(-_tmp0*u2 + _tmp1*u1), ]
+    return out
+
+
 def platform_drift(q, eta, p):
     """Drift of y^(r) = drift + Phi u (platform).
 
@@ -783,6 +1360,12 @@ def platform_drift(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _platform_drift_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, _, _, = _split(q)
     u1, u2, _, _, = _split(eta)
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
@@ -798,6 +1381,12 @@ def platform_drift(q, eta, p):
     return out
 
 
+def _platform_det_decoupling_single(q, eta, p):
+    """platform_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    out = [1, ]
+    return out
+
+
 def platform_det_decoupling(q, eta, p):
     """Det Phi (platform).
 
@@ -808,12 +1397,38 @@ def platform_det_decoupling(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _platform_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res[0], dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     # Intermediate terms (0)
     # Outputs
     out = np.zeros(_batch + (1,))
     out[..., 0] = 1
     # Total ops: 0
     return out[..., 0]
+
+
+def _task_output_single(q, eta, p):
+    """task_output for one state, arguments as lists of floats (same CSE as below)."""
+    x_F, y_F, phi, th1, th2, = q
+    u1, u2, th1_dot, th2_dot, = eta
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = p
+    _tmp0 = phi + th1
+    _tmp1 = l1*math.cos(_tmp0)
+    _tmp2 = _tmp0 + th2
+    _tmp3 = l2*math.cos(_tmp2)
+    _tmp4 = l1*math.sin(_tmp0)
+    _tmp5 = l2*math.sin(_tmp2)
+    _tmp6 = math.cos(phi)
+    _tmp7 = math.sin(phi)
+    _tmp8 = _tmp7*u2
+    _tmp9 = _tmp6*u2 + _tmp7*u1
+    _tmp10 = u2/l
+    out = [x_F, y_F, _tmp1 + _tmp3 + x_F, _tmp4 + _tmp5 + y_F, _tmp6*u1 - _tmp8, _tmp9, -_tmp10*_tmp4 - _tmp10*_tmp5 - _tmp4*th1_dot - _tmp5*th1_dot - _tmp5*th2_dot + _tmp6*u1 - _tmp8, _tmp1*_tmp10 + _tmp1*th1_dot + _tmp10*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot + _tmp9, ]
+    return out
 
 
 def task_output(q, eta, p):
@@ -826,6 +1441,12 @@ def task_output(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_output_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x_F, y_F, phi, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
@@ -855,6 +1476,23 @@ def task_output(q, eta, p):
     return out
 
 
+def _task_decoupling_single(q, eta, p):
+    """task_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    _tmp2 = 1/l
+    _tmp3 = phi + th1
+    _tmp4 = l1*math.sin(_tmp3)
+    _tmp5 = _tmp3 + th2
+    _tmp6 = l2*math.sin(_tmp5)
+    _tmp7 = l1*math.cos(_tmp3)
+    _tmp8 = l2*math.cos(_tmp5)
+    out = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [_tmp0, -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6, -_tmp4 - _tmp6, -_tmp6, ], [_tmp1, _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8, _tmp7 + _tmp8, _tmp8, ], ]
+    return out
+
+
 def task_decoupling(q, eta, p):
     """Decoupling matrix Phi (task).
 
@@ -865,6 +1503,12 @@ def task_decoupling(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
     # Intermediate terms (9)
@@ -895,6 +1539,32 @@ def task_decoupling(q, eta, p):
     return out
 
 
+def _task_drift_single(q, eta, p):
+    """task_drift for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    u1, u2, th1_dot, th2_dot, = eta
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = p
+    _tmp0 = math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _tmp2 = _tmp0*u1 + _tmp1*u2
+    _tmp3 = u2/l
+    _tmp4 = _tmp0*u2
+    _tmp5 = phi + th1
+    _tmp6 = _tmp5 + th2
+    _tmp7 = l2*math.cos(_tmp6)
+    _tmp8 = _tmp3*_tmp7 + _tmp7*th1_dot + _tmp7*th2_dot
+    _tmp9 = math.cos(_tmp5)
+    _tmp10 = l1*th1_dot
+    _tmp11 = _tmp3*l1
+    _tmp12 = _tmp10*_tmp9 + _tmp11*_tmp9 + _tmp8
+    _tmp13 = l2*math.sin(_tmp6)
+    _tmp14 = _tmp13*_tmp3 + _tmp13*th1_dot + _tmp13*th2_dot
+    _tmp15 = math.sin(_tmp5)
+    _tmp16 = _tmp10*_tmp15 + _tmp11*_tmp15 + _tmp14
+    out = [-_tmp2*_tmp3, _tmp3*(_tmp1*u1 - _tmp4), -_tmp12*th1_dot + _tmp3*(-_tmp12 - _tmp2) - _tmp8*th2_dot, -_tmp14*th2_dot - _tmp16*th1_dot + _tmp3*(_tmp1*u1 - _tmp16 - _tmp4), ]
+    return out
+
+
 def task_drift(q, eta, p):
     """Drift of y^(r) = drift + Phi u (task).
 
@@ -905,6 +1575,12 @@ def task_drift(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_drift_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
@@ -936,6 +1612,14 @@ def task_drift(q, eta, p):
     return out
 
 
+def _task_det_decoupling_single(q, eta, p):
+    """task_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, _, th2, = q
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = p
+    out = [l1*l2*math.sin(th2), ]
+    return out
+
+
 def task_det_decoupling(q, eta, p):
     """Det Phi (task).
 
@@ -946,6 +1630,12 @@ def task_det_decoupling(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res[0], dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, _, th2, = _split(q)
     _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _split(p)
     # Intermediate terms (0)
@@ -954,6 +1644,14 @@ def task_det_decoupling(q, eta, p):
     out[..., 0] = l1*l2*np.sin(th2)
     # Total ops: 3
     return out[..., 0]
+
+
+def _task_det_factors_single(q, eta, p):
+    """task_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, _, th2, = q
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = p
+    out = [l1, l2, math.sin(th2), ]
+    return out
 
 
 def task_det_factors(q, eta, p):
@@ -966,6 +1664,12 @@ def task_det_factors(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, _, th2, = _split(q)
     _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _split(p)
     # Intermediate terms (0)
@@ -975,6 +1679,153 @@ def task_det_factors(q, eta, p):
     out[..., 1] = l2
     out[..., 2] = np.sin(th2)
     # Total ops: 1
+    return out
+
+
+def _task_linearizing_torque_single(q, eta, v, p):
+    """task_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    u1, u2, th1_dot, th2_dot, = eta
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    _tmp2 = 1/l
+    _tmp3 = phi + th1
+    _tmp4 = l1*math.sin(_tmp3)
+    _tmp5 = _tmp2*_tmp4
+    _tmp6 = _tmp3 + th2
+    _tmp7 = l2*math.sin(_tmp6)
+    _tmp8 = _tmp2*_tmp7
+    _tmp9 = l1*math.cos(_tmp3)
+    _tmp10 = _tmp2*_tmp9
+    _tmp11 = l2*math.cos(_tmp6)
+    _tmp12 = _tmp11*_tmp2
+    _tmp13 = _tmp0*u2 + _tmp1*u1
+    _tmp14 = _tmp2*u2
+    _tmp15 = _tmp1*u2
+    _tmp16 = _tmp11*th1_dot + _tmp11*th2_dot + _tmp12*u2
+    _tmp17 = _tmp10*u2 + _tmp16 + _tmp9*th1_dot
+    _tmp18 = _tmp7*th1_dot + _tmp7*th2_dot + _tmp8*u2
+    _tmp19 = _tmp18 + _tmp4*th1_dot + _tmp5*u2
+    _tmp20 = m1 + m2
+    _tmp21 = math.sin(th1)
+    _tmp22 = l1*m2
+    _tmp23 = lc1*m1
+    _tmp24 = th1 + th2
+    _tmp25 = math.sin(_tmp24)
+    _tmp26 = lc2*m2
+    _tmp27 = _tmp25*_tmp26
+    _tmp28 = _tmp21*_tmp22 + _tmp21*_tmp23 + _tmp27
+    _tmp29 = -_tmp2*_tmp28
+    _tmp30 = -_tmp28
+    _tmp31 = -_tmp27
+    _tmp32 = 1/l**2
+    _tmp33 = _tmp32*m0
+    _tmp34 = lc1**2*m1
+    _tmp35 = l1**2*m2
+    _tmp36 = lc2**2*m2
+    _tmp37 = _tmp2*m2
+    _tmp38 = _tmp37*l1
+    _tmp39 = math.cos(th1)
+    _tmp40 = 2*_tmp39
+    _tmp41 = _tmp38*_tmp40
+    _tmp42 = _tmp2*m1
+    _tmp43 = _tmp42*lc1
+    _tmp44 = _tmp40*_tmp43
+    _tmp45 = math.cos(_tmp24)
+    _tmp46 = _tmp37*lc2
+    _tmp47 = 2*_tmp46
+    _tmp48 = _tmp45*_tmp47
+    _tmp49 = lc2*math.cos(th2)
+    _tmp50 = _tmp22*_tmp49
+    _tmp51 = 2*_tmp50
+    _tmp52 = _tmp38*_tmp49
+    _tmp53 = _tmp22*_tmp39
+    _tmp54 = _tmp23*_tmp39
+    _tmp55 = _tmp26*_tmp45
+    _tmp56 = _tmp53 + _tmp54 + _tmp55
+    _tmp57 = J2*_tmp2 + _tmp2*_tmp36
+    _tmp58 = J1*_tmp2 + _tmp2*_tmp34 + _tmp2*_tmp35 + 2*_tmp52 + _tmp56 + _tmp57
+    _tmp59 = _tmp52 + _tmp55 + _tmp57
+    _tmp60 = J2 + _tmp36
+    _tmp61 = _tmp50 + _tmp60
+    _tmp62 = 2*th2_dot
+    _tmp63 = _tmp62*th1_dot
+    _tmp64 = th2_dot**2
+    _tmp65 = th1_dot**2
+    _tmp66 = u2**2
+    _tmp67 = _tmp33*d0
+    _tmp68 = _tmp32*_tmp53
+    _tmp69 = _tmp32*_tmp54
+    _tmp70 = _tmp32*_tmp55
+    _tmp71 = math.sin(th2)
+    _tmp72 = _tmp71*l1
+    _tmp73 = _tmp42*u2
+    _tmp74 = _tmp37*u2
+    _tmp75 = _tmp21*_tmp38
+    _tmp76 = 2*th1_dot
+    _tmp77 = _tmp21*_tmp43
+    _tmp78 = _tmp22*_tmp71*lc2
+    _tmp79 = _tmp25*_tmp46
+    _tmp80 = _tmp74*lc2
+    Phi = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [_tmp0, -_tmp1 - _tmp5 - _tmp8, -_tmp4 - _tmp7, -_tmp7, ], [_tmp1, _tmp0 + _tmp10 + _tmp12, _tmp11 + _tmp9, _tmp11, ], ]
+    drift = [-_tmp13*_tmp14, _tmp14*(_tmp0*u1 - _tmp15), _tmp14*(-_tmp13 - _tmp17) - _tmp16*th2_dot - _tmp17*th1_dot, _tmp14*(_tmp0*u1 - _tmp15 - _tmp19) - _tmp18*th2_dot - _tmp19*th1_dot, ]
+    Mr = [[_tmp20 + m0, _tmp29, _tmp30, _tmp31, ], [_tmp29, J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp20 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*_tmp51 + _tmp33*d0**2 + _tmp41 + _tmp44 + _tmp48, _tmp58, _tmp59, ], [_tmp30, _tmp58, J1 + _tmp34 + _tmp35 + _tmp51 + _tmp60, _tmp61, ], [_tmp31, _tmp59, _tmp61, _tmp60, ], ]
+    Vr = [-_tmp55*_tmp63 - _tmp55*_tmp64 - _tmp56*_tmp65 + _tmp66*(-_tmp37 - _tmp42 - _tmp67 - _tmp68 - _tmp69 - _tmp70) + u2*(-_tmp41*th1_dot - _tmp44*th1_dot - _tmp48*th1_dot - _tmp48*th2_dot), _tmp30*_tmp65 + _tmp64*(-_tmp27 - _tmp46*_tmp72) + th1_dot*(-_tmp27*_tmp62 - _tmp47*_tmp72*th2_dot) + u1*(_tmp67*u2 + _tmp68*u2 + _tmp69*u2 + _tmp70*u2 + _tmp73 + _tmp74) + u2*(-_tmp32*_tmp62*_tmp78 - _tmp62*_tmp79 - _tmp75*_tmp76 - _tmp76*_tmp77 - _tmp76*_tmp79), -_tmp62*_tmp72*_tmp80 - _tmp63*_tmp78 - _tmp64*_tmp78 + _tmp66*(_tmp75 + _tmp77 + _tmp79) + u1*(_tmp39*_tmp73*lc1 + _tmp39*_tmp74*l1 + _tmp45*_tmp80), _tmp26*(_tmp14*_tmp45*u1 + _tmp14*_tmp72*_tmp76 + _tmp65*_tmp72 + _tmp66*(_tmp2*_tmp25 + _tmp32*_tmp72)), ]
+    e = _sub(v, drift)
+    _a0_0 = Phi[0][0]
+    _a0_1 = Phi[0][1]
+    _a0_2 = Phi[0][2]
+    _a0_3 = Phi[0][3]
+    _b0_0 = e[0]
+    _a1_0 = Phi[1][0]
+    _a1_1 = Phi[1][1]
+    _a1_2 = Phi[1][2]
+    _a1_3 = Phi[1][3]
+    _b1_0 = e[1]
+    _a2_0 = Phi[2][0]
+    _a2_1 = Phi[2][1]
+    _a2_2 = Phi[2][2]
+    _a2_3 = Phi[2][3]
+    _b2_0 = e[2]
+    _a3_0 = Phi[3][0]
+    _a3_1 = Phi[3][1]
+    _a3_2 = Phi[3][2]
+    _a3_3 = Phi[3][3]
+    _b3_0 = e[3]
+    _s0 = _a2_2*_a3_3
+    _s1 = _a1_2*_a2_3
+    _s2 = _a1_3*_a3_2
+    _s3 = _a2_3*_a3_2
+    _s4 = _a1_2*_a3_3
+    _s5 = _a1_3*_a2_2
+    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
+    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
+    _s8 = _a1_0*_a2_1
+    _s9 = _a1_1*_a3_0
+    _s10 = _a2_0*_a3_1
+    _s11 = _a1_0*_a3_1
+    _s12 = _a1_1*_a2_0
+    _s13 = _a2_1*_a3_0
+    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
+    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
+    _s16 = _a0_2*_a3_1
+    _s17 = _a0_3*_a3_2
+    _s18 = _a0_2*_a3_3
+    _s19 = _a0_2*_a1_3
+    _s20 = _a0_3*_a2_2
+    _s21 = _a0_2*_a2_3
+    _s22 = _a0_0*_a3_3
+    _s23 = _a0_1*_a3_0
+    _s24 = _a0_0*_a3_1
+    _s25 = _a0_0*_a1_1
+    _s26 = _a0_1*_a2_0
+    _s27 = _a0_0*_a2_1
+    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _inv = 1/_det
+    uu = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    Mu = _matvec(Mr, uu)
+    out = _add(Mu, Vr)
     return out
 
 
@@ -989,6 +1840,12 @@ def task_linearizing_torque(q, eta, v, p):
     v = np.asarray(v, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, v, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _split(p)

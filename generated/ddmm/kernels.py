@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:54b515fe2ddf3d07a53d1b511fafe42f58d19d941622e0f310ef11eaed80c1cc
-# content:  sha256:c60bd5119b9912f559193de17cf5931599db52db6939b3999d91bf054952bec1
+# inputs:   sha256:c0e5be2242ead9d6986b7ee7f59a29470d58a98eee3c643777b5ee433c294659
+# content:  sha256:609467ab1a283f21981d6e296ebaa03e36a391bac001575838e20fe54bfee54e
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -12,6 +12,8 @@ Arguments are arrays whose last axis is the vector; leading axes are a batch and
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
 # ruff: noqa: E501, F841
+
+import math
 
 import numpy as np
 
@@ -38,6 +40,29 @@ def _batch_shape(*arrays):
 def _split(a):
     """The entries of the last axis, each with the batch shape (a 1-D array iterates directly)."""
     return a if a.ndim == 1 else np.moveaxis(a, -1, 0)
+
+
+def _sign(x):
+    return float((x > 0) - (x < 0))
+
+
+def _add(a, b):
+    return [x + y for x, y in zip(a, b)]
+
+
+def _sub(a, b):
+    return [x - y for x, y in zip(a, b)]
+
+
+def _transpose(a):
+    return [list(row) for row in zip(*a)]
+
+
+def _matvec(a, x):
+    """a x for a list-of-rows matrix and a vector, or a matrix (a list of rows)."""
+    if x and isinstance(x[0], list):
+        return [[sum(r * c for r, c in zip(row, col)) for col in zip(*x)] for row in a]
+    return [sum(r * c for r, c in zip(row, x)) for row in a]
 
 
 KERNELS = {
@@ -68,6 +93,36 @@ KERNELS = {
 }
 
 
+def _mass_matrix_single(q, p):
+    """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = p
+    _tmp0 = m0 + m1 + m2
+    _tmp1 = math.sin(phi)
+    _tmp2 = phi + th1
+    _tmp3 = math.sin(_tmp2)
+    _tmp4 = l1*m2
+    _tmp5 = lc1*m1
+    _tmp6 = _tmp2 + th2
+    _tmp7 = lc2*m2
+    _tmp8 = _tmp7*math.sin(_tmp6)
+    _tmp9 = _tmp3*_tmp4 + _tmp3*_tmp5 + _tmp8
+    _tmp10 = -_tmp1*d0*m0 + _tmp1*l*m0 - _tmp9
+    _tmp11 = -_tmp9
+    _tmp12 = -_tmp8
+    _tmp13 = m0*math.cos(phi)
+    _tmp14 = math.cos(_tmp2)
+    _tmp15 = _tmp7*math.cos(_tmp6)
+    _tmp16 = _tmp14*_tmp4 + _tmp14*_tmp5 + _tmp15
+    _tmp17 = _tmp13*d0 - _tmp13*l + _tmp16
+    _tmp18 = _tmp4*lc2*math.cos(th2)
+    _tmp19 = J2 + lc2**2*m2
+    _tmp20 = J1 + 2*_tmp18 + _tmp19 + l1**2*m2 + lc1**2*m1
+    _tmp21 = _tmp18 + _tmp19
+    out = [[_tmp0, 0, _tmp10, _tmp11, _tmp12, ], [0, _tmp0, _tmp17, _tmp16, _tmp15, ], [_tmp10, _tmp17, J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0, _tmp20, _tmp21, ], [_tmp11, _tmp16, _tmp20, _tmp20, _tmp21, ], [_tmp12, _tmp15, _tmp21, _tmp21, _tmp19, ], ]
+    return out
+
+
 def mass_matrix(q, p):
     """Mass matrix M(q).
 
@@ -77,6 +132,12 @@ def mass_matrix(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _mass_matrix_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = _split(p)
     # Intermediate terms (22)
@@ -131,6 +192,43 @@ def mass_matrix(q, p):
     return out
 
 
+def _bias_single(q, qd, p):
+    """bias for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    _, _, phi_dot, th1_dot, th2_dot, = qd
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = phi_dot**2
+    _tmp2 = _tmp1*m0
+    _tmp3 = phi + th1
+    _tmp4 = math.cos(_tmp3)
+    _tmp5 = _tmp1*_tmp4
+    _tmp6 = l1*m2
+    _tmp7 = th1_dot**2
+    _tmp8 = _tmp4*_tmp7
+    _tmp9 = lc1*m1
+    _tmp10 = 2*phi_dot
+    _tmp11 = _tmp10*th1_dot
+    _tmp12 = _tmp11*_tmp4
+    _tmp13 = _tmp3 + th2
+    _tmp14 = lc2*m2
+    _tmp15 = _tmp14*math.cos(_tmp13)
+    _tmp16 = th2_dot**2
+    _tmp17 = _tmp15*th2_dot
+    _tmp18 = 2*th1_dot
+    _tmp19 = math.sin(phi)
+    _tmp20 = math.sin(_tmp3)
+    _tmp21 = _tmp20*_tmp6
+    _tmp22 = _tmp20*_tmp9
+    _tmp23 = _tmp14*math.sin(_tmp13)
+    _tmp24 = _tmp23*th2_dot
+    _tmp25 = _tmp6*lc2*math.sin(th2)
+    _tmp26 = _tmp25*th2_dot
+    _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26
+    out = [_tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9, _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7, _tmp27, _tmp27, _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7, ]
+    return out
+
+
 def bias(q, qd, p):
     """Velocity terms V(q, q') (Christoffel form).
 
@@ -141,6 +239,12 @@ def bias(q, qd, p):
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, qd, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _bias_single(q.tolist(), qd.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     _, _, phi_dot, th1_dot, th2_dot, = _split(qd)
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = _split(p)
@@ -184,6 +288,18 @@ def bias(q, qd, p):
     return out
 
 
+def _input_matrix_single(q, p):
+    """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, _, _, = q
+    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = p
+    _tmp0 = 1/r
+    _tmp1 = _tmp0*math.cos(phi)
+    _tmp2 = _tmp0*math.sin(phi)
+    _tmp3 = (1/2)*_tmp0*b
+    out = [[_tmp1, _tmp1, 0, 0, ], [_tmp2, _tmp2, 0, 0, ], [-_tmp3, _tmp3, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
+    return out
+
+
 def input_matrix(q, p):
     """Input matrix E(q).
 
@@ -193,6 +309,12 @@ def input_matrix(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _input_matrix_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, _, _, = _split(q)
     _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _split(p)
     # Intermediate terms (4)
@@ -214,6 +336,14 @@ def input_matrix(q, p):
     return out
 
 
+def _constraint_matrix_single(q, p):
+    """constraint_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, _, _, = q
+    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = p
+    out = [[math.sin(phi), -math.cos(phi), l, 0, 0, ], ]
+    return out
+
+
 def constraint_matrix(q, p):
     """Constraint matrix A(q).
 
@@ -223,6 +353,12 @@ def constraint_matrix(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _constraint_matrix_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, _, _, = _split(q)
     _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(p)
     # Intermediate terms (0)
@@ -232,6 +368,15 @@ def constraint_matrix(q, p):
     out[..., 0, 1] = -np.cos(phi)
     out[..., 0, 2] = l
     # Total ops: 3
+    return out
+
+
+def _constraint_residual_single(q, qd, p):
+    """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, _, _, = q
+    x_F_dot, y_F_dot, phi_dot, _, _, = qd
+    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = p
+    out = [l*phi_dot + x_F_dot*math.sin(phi) - y_F_dot*math.cos(phi), ]
     return out
 
 
@@ -245,6 +390,12 @@ def constraint_residual(q, qd, p):
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, qd, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _constraint_residual_single(q.tolist(), qd.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, _, _, = _split(q)
     x_F_dot, y_F_dot, phi_dot, _, _, = _split(qd)
     _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(p)
@@ -253,6 +404,23 @@ def constraint_residual(q, qd, p):
     out = np.zeros(_batch + (1,))
     out[..., 0] = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
     # Total ops: 7
+    return out
+
+
+def _null_space_single(q, p):
+    """null_space for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, _, _, = q
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp4 = r/b
+    _tmp5 = _tmp4*l
+    _tmp6 = _tmp3*_tmp5
+    _tmp7 = _tmp1*_tmp3
+    _tmp8 = _tmp0*_tmp5
+    out = [[_tmp2 + _tmp6, _tmp2 - _tmp6, 0, 0, ], [_tmp7 - _tmp8, _tmp7 + _tmp8, 0, 0, ], [-_tmp4, _tmp4, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
     return out
 
 
@@ -265,6 +433,12 @@ def null_space(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _null_space_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, _, _, = _split(q)
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (9)
@@ -291,6 +465,57 @@ def null_space(q, p):
     return out
 
 
+def _reduced_mass_matrix_single(q, p):
+    """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, th1, th2, = q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = p
+    _tmp0 = r**2
+    _tmp1 = 1/b
+    _tmp2 = math.sin(th1)
+    _tmp3 = _tmp1*_tmp2
+    _tmp4 = l1*m2
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = lc1*m1
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = _tmp1*lc2
+    _tmp9 = th1 + th2
+    _tmp10 = m2*math.sin(_tmp9)
+    _tmp11 = _tmp10*_tmp8
+    _tmp12 = 1/b**2
+    _tmp13 = _tmp12*l**2
+    _tmp14 = lc1**2*m1
+    _tmp15 = l1**2*m2
+    _tmp16 = lc2**2*m2
+    _tmp17 = l*math.cos(th1)
+    _tmp18 = 2*_tmp12
+    _tmp19 = _tmp17*_tmp18
+    _tmp20 = l*m2*math.cos(_tmp9)
+    _tmp21 = _tmp4*math.cos(th2)
+    _tmp22 = _tmp21*lc2
+    _tmp23 = 2*_tmp22
+    _tmp24 = J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp16 + _tmp12*_tmp23 + _tmp12*d0**2*m0 + _tmp13*m1 + _tmp13*m2 + _tmp18*_tmp20*lc2 + _tmp19*_tmp4 + _tmp19*_tmp6
+    _tmp25 = _tmp24 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp26 = _tmp0*(-_tmp24 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp27 = (1/2)*_tmp10*lc2
+    _tmp28 = (1/2)*_tmp2
+    _tmp29 = _tmp28*_tmp4
+    _tmp30 = _tmp28*_tmp6
+    _tmp31 = _tmp1*_tmp17
+    _tmp32 = _tmp21*_tmp8
+    _tmp33 = J2*_tmp1 + _tmp1*_tmp16 + _tmp20*_tmp8
+    _tmp34 = J1*_tmp1 + _tmp1*_tmp14 + _tmp1*_tmp15 + _tmp31*_tmp4 + _tmp31*_tmp6 + 2*_tmp32 + _tmp33
+    _tmp35 = -r*(_tmp27 + _tmp29 + _tmp30 + _tmp34)
+    _tmp36 = _tmp32 + _tmp33
+    _tmp37 = -r*(_tmp27 + _tmp36)
+    _tmp38 = -_tmp27
+    _tmp39 = r*(-_tmp29 - _tmp30 + _tmp34 + _tmp38)
+    _tmp40 = r*(_tmp36 + _tmp38)
+    _tmp41 = J2 + _tmp16
+    _tmp42 = _tmp22 + _tmp41
+    out = [[_tmp0*(_tmp11 + _tmp25 + _tmp5 + _tmp7), _tmp26, _tmp35, _tmp37, ], [_tmp26, _tmp0*(-_tmp11 + _tmp25 - _tmp5 - _tmp7), _tmp39, _tmp40, ], [_tmp35, _tmp39, J1 + _tmp14 + _tmp15 + _tmp23 + _tmp41, _tmp42, ], [_tmp37, _tmp40, _tmp42, _tmp41, ], ]
+    return out
+
+
 def reduced_mass_matrix(q, p):
     """Reduced mass matrix S^T M S.
 
@@ -300,6 +525,12 @@ def reduced_mass_matrix(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _reduced_mass_matrix_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, th1, th2, = _split(q)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
     # Intermediate terms (43)
@@ -368,6 +599,92 @@ def reduced_mass_matrix(q, p):
     return out
 
 
+def _reduced_bias_single(q, eta, p):
+    """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, th1, th2, = q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = p
+    _tmp0 = th2_dot**2
+    _tmp1 = th1 + th2
+    _tmp2 = math.cos(_tmp1)
+    _tmp3 = lc2*m2
+    _tmp4 = _tmp2*_tmp3
+    _tmp5 = (1/2)*_tmp4
+    _tmp6 = 1/b
+    _tmp7 = _tmp6*l
+    _tmp8 = math.sin(_tmp1)
+    _tmp9 = _tmp3*_tmp8
+    _tmp10 = _tmp7*_tmp9
+    _tmp11 = math.sin(th2)
+    _tmp12 = _tmp11*l1
+    _tmp13 = _tmp12*_tmp3
+    _tmp14 = _tmp13*_tmp6
+    _tmp15 = _tmp10 + _tmp14
+    _tmp16 = _tmp4*th2_dot
+    _tmp17 = 2*th2_dot
+    _tmp18 = _tmp10*_tmp17 + _tmp14*_tmp17
+    _tmp19 = th1_dot**2
+    _tmp20 = math.sin(th1)
+    _tmp21 = l1*m2
+    _tmp22 = _tmp20*_tmp21
+    _tmp23 = _tmp22*_tmp7
+    _tmp24 = lc1*m1
+    _tmp25 = _tmp20*_tmp24
+    _tmp26 = _tmp25*_tmp7
+    _tmp27 = math.cos(th1)
+    _tmp28 = (1/2)*_tmp27
+    _tmp29 = _tmp21*_tmp28
+    _tmp30 = _tmp24*_tmp28
+    _tmp31 = _tmp29 + _tmp30 + _tmp5
+    _tmp32 = theta_r_dot**2
+    _tmp33 = 1/b**2
+    _tmp34 = r**2
+    _tmp35 = _tmp33*_tmp34
+    _tmp36 = _tmp35*d0*m0
+    _tmp37 = _tmp35*l
+    _tmp38 = _tmp37*m1
+    _tmp39 = _tmp37*m2
+    _tmp40 = _tmp27*_tmp35
+    _tmp41 = _tmp21*_tmp40
+    _tmp42 = _tmp24*_tmp40
+    _tmp43 = _tmp35*_tmp4
+    _tmp44 = -_tmp36 - _tmp38 - _tmp39 - _tmp41 - _tmp42 - _tmp43
+    _tmp45 = _tmp6*r
+    _tmp46 = _tmp45*th1_dot
+    _tmp47 = _tmp27*_tmp46
+    _tmp48 = _tmp21*_tmp47
+    _tmp49 = _tmp24*_tmp47
+    _tmp50 = _tmp4*_tmp46
+    _tmp51 = _tmp16*_tmp45
+    _tmp52 = _tmp33*r
+    _tmp53 = _tmp52*l
+    _tmp54 = 2*_tmp53*th1_dot
+    _tmp55 = _tmp22*_tmp54
+    _tmp56 = _tmp25*_tmp54
+    _tmp57 = _tmp54*_tmp9
+    _tmp58 = _tmp17*_tmp53*_tmp9
+    _tmp59 = _tmp13*_tmp17
+    _tmp60 = _tmp52*_tmp59
+    _tmp61 = _tmp55 + _tmp56 + _tmp57 + _tmp58 + _tmp60
+    _tmp62 = _tmp48 + _tmp49 + _tmp50 + _tmp51
+    _tmp63 = _tmp36*theta_r_dot + _tmp38*theta_r_dot + _tmp39*theta_r_dot + _tmp41*theta_r_dot + _tmp42*theta_r_dot + _tmp43*theta_r_dot
+    _tmp64 = theta_l_dot**2
+    _tmp65 = _tmp61 + _tmp62
+    _tmp66 = 2*theta_r_dot
+    _tmp67 = _tmp22*_tmp37
+    _tmp68 = _tmp25*_tmp37
+    _tmp69 = _tmp37*_tmp8
+    _tmp70 = _tmp3*_tmp69
+    _tmp71 = _tmp34*_tmp6
+    _tmp72 = _tmp29*_tmp71 + _tmp30*_tmp71 + _tmp5*_tmp71
+    _tmp73 = _tmp12*_tmp46
+    _tmp74 = _tmp12*_tmp35
+    _tmp75 = (1/2)*_tmp2*_tmp71
+    _tmp76 = _tmp69 + _tmp74
+    out = [r*(_tmp0*(_tmp15 - _tmp5) + _tmp19*(_tmp10 + _tmp23 + _tmp26 - _tmp31) + _tmp32*_tmp44 + th1_dot*(-_tmp16 + _tmp18) + theta_l_dot*(-_tmp55 - _tmp56 - _tmp57 - _tmp58 - _tmp60 + _tmp62 + _tmp63) + theta_r_dot*(-_tmp48 - _tmp49 - _tmp50 - _tmp51 + _tmp61)), r*(_tmp0*(-_tmp15 - _tmp5) + _tmp19*(-_tmp10 - _tmp23 - _tmp26 - _tmp31) + _tmp44*_tmp64 - _tmp65*theta_r_dot + th1_dot*(-_tmp16 - _tmp18) + theta_l_dot*(_tmp63 + _tmp65)), -_tmp0*_tmp13 - _tmp14*_tmp66*r*th2_dot + _tmp32*(_tmp67 + _tmp68 + _tmp70 + _tmp72) - _tmp59*th1_dot + _tmp64*(_tmp20*_tmp33*_tmp34*l*l1*m2 + _tmp20*_tmp33*_tmp34*l*lc1*m1 + _tmp33*_tmp34*_tmp8*l*lc2*m2 - _tmp72) + theta_l_dot*(2*_tmp11*_tmp6*l1*lc2*m2*r*th2_dot - _tmp66*_tmp67 - _tmp66*_tmp68 - _tmp66*_tmp70), _tmp3*(_tmp12*_tmp19 + _tmp32*(_tmp75 + _tmp76) + _tmp64*(-_tmp75 + _tmp76) + _tmp66*_tmp73 + theta_l_dot*(-_tmp66*_tmp69 - _tmp66*_tmp74 - 2*_tmp73)), ]
+    return out
+
+
 def reduced_bias(q, eta, p):
     """Reduced velocity terms S^T M S' eta + S^T V.
 
@@ -378,6 +695,12 @@ def reduced_bias(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _reduced_bias_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
@@ -469,6 +792,97 @@ def reduced_bias(q, eta, p):
     return out
 
 
+def _kinetic_energy_single(q, eta, p):
+    """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, th1, th2, = q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = p
+    _tmp0 = th1_dot*th2_dot
+    _tmp1 = th1_dot**2
+    _tmp2 = (1/2)*_tmp1
+    _tmp3 = (1/2)*th2_dot**2
+    _tmp4 = lc2**2
+    _tmp5 = _tmp4*m2
+    _tmp6 = theta_l_dot*theta_r_dot
+    _tmp7 = _tmp6*m0
+    _tmp8 = r**2
+    _tmp9 = (1/4)*_tmp8
+    _tmp10 = _tmp6*_tmp9
+    _tmp11 = 1/b
+    _tmp12 = _tmp11*r
+    _tmp13 = _tmp12*theta_r_dot
+    _tmp14 = _tmp13*th1_dot
+    _tmp15 = J2*th2_dot
+    _tmp16 = l1*m2
+    _tmp17 = _tmp16*lc2*math.cos(th2)
+    _tmp18 = l1**2
+    _tmp19 = _tmp2*m2
+    _tmp20 = lc1**2*m1
+    _tmp21 = theta_l_dot**2
+    _tmp22 = (1/8)*_tmp8
+    _tmp23 = _tmp22*m0
+    _tmp24 = theta_r_dot**2
+    _tmp25 = _tmp22*m1
+    _tmp26 = _tmp22*m2
+    _tmp27 = _tmp12*theta_l_dot
+    _tmp28 = _tmp27*th1_dot
+    _tmp29 = (1/2)*math.sin(th1)
+    _tmp30 = r*th1_dot
+    _tmp31 = _tmp29*_tmp30
+    _tmp32 = _tmp16*_tmp31
+    _tmp33 = lc1*m1
+    _tmp34 = _tmp31*_tmp33
+    _tmp35 = _tmp8/b**2
+    _tmp36 = _tmp35*_tmp6
+    _tmp37 = _tmp18*m2
+    _tmp38 = _tmp5*th2_dot
+    _tmp39 = lc2*m2
+    _tmp40 = th1 + th2
+    _tmp41 = (1/2)*math.sin(_tmp40)
+    _tmp42 = _tmp39*_tmp41
+    _tmp43 = _tmp30*_tmp42
+    _tmp44 = _tmp42*r*th2_dot
+    _tmp45 = (1/2)*_tmp35
+    _tmp46 = J0*_tmp45
+    _tmp47 = J1*_tmp45
+    _tmp48 = J2*_tmp45
+    _tmp49 = math.cos(th1)
+    _tmp50 = _tmp14*l
+    _tmp51 = _tmp49*_tmp50
+    _tmp52 = _tmp13*th2_dot
+    _tmp53 = _tmp49*l
+    _tmp54 = _tmp28*_tmp53
+    _tmp55 = 2*_tmp17
+    _tmp56 = _tmp27*th2_dot
+    _tmp57 = d0**2
+    _tmp58 = l**2
+    _tmp59 = _tmp58*m1
+    _tmp60 = _tmp58*m2
+    _tmp61 = math.cos(_tmp40)
+    _tmp62 = _tmp39*_tmp61
+    _tmp63 = _tmp62*l
+    _tmp64 = _tmp21*_tmp45
+    _tmp65 = _tmp57*m0
+    _tmp66 = _tmp24*_tmp45
+    _tmp67 = _tmp16*_tmp21
+    _tmp68 = _tmp11*_tmp8
+    _tmp69 = _tmp29*_tmp68
+    _tmp70 = _tmp16*_tmp24
+    _tmp71 = _tmp33*_tmp69
+    _tmp72 = _tmp35*l
+    _tmp73 = _tmp49*_tmp72
+    _tmp74 = _tmp33*_tmp73
+    _tmp75 = _tmp17*_tmp35
+    _tmp76 = 2*_tmp36
+    _tmp77 = _tmp53*_tmp76
+    _tmp78 = _tmp21*_tmp39
+    _tmp79 = _tmp41*_tmp68
+    _tmp80 = _tmp24*_tmp39
+    _tmp81 = _tmp61*_tmp72
+    out = [-J0*_tmp36 + J1*_tmp14 + J1*_tmp2 - J1*_tmp28 - J1*_tmp36 + J2*_tmp0 + J2*_tmp14 + J2*_tmp2 - J2*_tmp28 + J2*_tmp3 - J2*_tmp36 + _tmp0*_tmp17 + _tmp0*_tmp5 + _tmp1*_tmp17 + _tmp10*m1 + _tmp10*m2 + _tmp13*_tmp15 + _tmp13*_tmp38 + _tmp14*_tmp20 + _tmp14*_tmp37 + _tmp14*_tmp5 + _tmp14*_tmp55 - _tmp15*_tmp27 + _tmp16*_tmp51 - _tmp16*_tmp54 - _tmp16*_tmp77 + _tmp17*_tmp52 - _tmp17*_tmp56 - _tmp17*_tmp76 + _tmp18*_tmp19 + _tmp19*_tmp4 + _tmp2*_tmp20 - _tmp20*_tmp28 - _tmp20*_tmp36 + _tmp20*_tmp64 + _tmp20*_tmp66 + _tmp21*_tmp23 + _tmp21*_tmp25 + _tmp21*_tmp26 + _tmp21*_tmp46 + _tmp21*_tmp47 + _tmp21*_tmp48 + _tmp21*_tmp71 + _tmp21*_tmp74 + _tmp21*_tmp75 + _tmp23*_tmp24 + _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp46 + _tmp24*_tmp47 + _tmp24*_tmp48 - _tmp24*_tmp71 + _tmp24*_tmp74 + _tmp24*_tmp75 - _tmp27*_tmp38 - _tmp28*_tmp37 - _tmp28*_tmp5 - _tmp28*_tmp55 - _tmp28*_tmp63 + _tmp3*_tmp5 - _tmp32*theta_l_dot - _tmp32*theta_r_dot + _tmp33*_tmp51 - _tmp33*_tmp54 - _tmp33*_tmp77 - _tmp34*theta_l_dot - _tmp34*theta_r_dot - _tmp35*_tmp57*_tmp7 - _tmp36*_tmp37 - _tmp36*_tmp5 - _tmp36*_tmp59 - _tmp36*_tmp60 + _tmp37*_tmp64 + _tmp37*_tmp66 - _tmp43*theta_l_dot - _tmp43*theta_r_dot - _tmp44*theta_l_dot - _tmp44*theta_r_dot + _tmp5*_tmp64 + _tmp5*_tmp66 + _tmp50*_tmp62 + _tmp52*_tmp63 - _tmp56*_tmp63 + _tmp59*_tmp64 + _tmp59*_tmp66 + _tmp60*_tmp64 + _tmp60*_tmp66 - _tmp63*_tmp76 + _tmp64*_tmp65 + _tmp65*_tmp66 + _tmp67*_tmp69 + _tmp67*_tmp73 - _tmp69*_tmp70 + _tmp7*_tmp9 + _tmp70*_tmp73 + _tmp78*_tmp79 + _tmp78*_tmp81 - _tmp79*_tmp80 + _tmp80*_tmp81, ]
+    return out
+
+
 def kinetic_energy(q, eta, p):
     """Kinetic energy 1/2 eta^T S^T M S eta.
 
@@ -479,6 +893,12 @@ def kinetic_energy(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _kinetic_energy_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res[0], dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
@@ -572,6 +992,186 @@ def kinetic_energy(q, eta, p):
     return out[..., 0]
 
 
+def _forward_dynamics_single(q, eta, tau, p):
+    """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp4 = 1/b
+    _tmp5 = _tmp4*r
+    _tmp6 = _tmp5*l
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = _tmp1*_tmp3
+    _tmp9 = _tmp0*_tmp6
+    _tmp10 = r**2
+    _tmp11 = math.sin(th1)
+    _tmp12 = _tmp11*_tmp4
+    _tmp13 = l1*m2
+    _tmp14 = _tmp12*_tmp13
+    _tmp15 = lc1*m1
+    _tmp16 = _tmp12*_tmp15
+    _tmp17 = th1 + th2
+    _tmp18 = math.sin(_tmp17)
+    _tmp19 = lc2*m2
+    _tmp20 = _tmp18*_tmp19
+    _tmp21 = _tmp20*_tmp4
+    _tmp22 = 1/b**2
+    _tmp23 = _tmp22*m0
+    _tmp24 = _tmp22*l**2
+    _tmp25 = lc1**2*m1
+    _tmp26 = l1**2*m2
+    _tmp27 = lc2**2*m2
+    _tmp28 = math.cos(th1)
+    _tmp29 = _tmp13*_tmp28
+    _tmp30 = 2*_tmp22
+    _tmp31 = _tmp30*l
+    _tmp32 = _tmp15*_tmp28
+    _tmp33 = math.cos(_tmp17)
+    _tmp34 = _tmp19*_tmp33
+    _tmp35 = _tmp19*l1*math.cos(th2)
+    _tmp36 = 2*_tmp35
+    _tmp37 = J0*_tmp22 + J1*_tmp22 + J2*_tmp22 + _tmp22*_tmp25 + _tmp22*_tmp26 + _tmp22*_tmp27 + _tmp22*_tmp36 + _tmp23*d0**2 + _tmp24*m1 + _tmp24*m2 + _tmp29*_tmp31 + _tmp31*_tmp32 + _tmp31*_tmp34
+    _tmp38 = _tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp39 = _tmp10*(-_tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp40 = (1/2)*_tmp20
+    _tmp41 = (1/2)*_tmp11
+    _tmp42 = _tmp13*_tmp41
+    _tmp43 = _tmp15*_tmp41
+    _tmp44 = _tmp4*l
+    _tmp45 = _tmp35*_tmp4
+    _tmp46 = J2*_tmp4 + _tmp27*_tmp4 + _tmp34*_tmp44
+    _tmp47 = J1*_tmp4 + _tmp25*_tmp4 + _tmp26*_tmp4 + _tmp29*_tmp44 + _tmp32*_tmp44 + 2*_tmp45 + _tmp46
+    _tmp48 = -r*(_tmp40 + _tmp42 + _tmp43 + _tmp47)
+    _tmp49 = _tmp45 + _tmp46
+    _tmp50 = -r*(_tmp40 + _tmp49)
+    _tmp51 = -_tmp40
+    _tmp52 = r*(-_tmp42 - _tmp43 + _tmp47 + _tmp51)
+    _tmp53 = r*(_tmp49 + _tmp51)
+    _tmp54 = J2 + _tmp27
+    _tmp55 = _tmp35 + _tmp54
+    _tmp56 = th2_dot**2
+    _tmp57 = (1/2)*_tmp34
+    _tmp58 = _tmp21*l
+    _tmp59 = math.sin(th2)
+    _tmp60 = _tmp59*l1
+    _tmp61 = _tmp19*_tmp60
+    _tmp62 = _tmp4*_tmp61
+    _tmp63 = _tmp58 + _tmp62
+    _tmp64 = _tmp34*th2_dot
+    _tmp65 = 2*th2_dot
+    _tmp66 = _tmp58*_tmp65 + _tmp62*_tmp65
+    _tmp67 = th1_dot**2
+    _tmp68 = _tmp14*l
+    _tmp69 = _tmp16*l
+    _tmp70 = (1/2)*_tmp28
+    _tmp71 = _tmp13*_tmp70
+    _tmp72 = _tmp15*_tmp70
+    _tmp73 = _tmp57 + _tmp71 + _tmp72
+    _tmp74 = theta_r_dot**2
+    _tmp75 = _tmp10*_tmp23*d0
+    _tmp76 = _tmp10*_tmp22
+    _tmp77 = _tmp76*l
+    _tmp78 = _tmp77*m1
+    _tmp79 = _tmp77*m2
+    _tmp80 = _tmp29*_tmp76
+    _tmp81 = _tmp32*_tmp76
+    _tmp82 = _tmp34*_tmp76
+    _tmp83 = -_tmp75 - _tmp78 - _tmp79 - _tmp80 - _tmp81 - _tmp82
+    _tmp84 = _tmp5*th1_dot
+    _tmp85 = _tmp29*_tmp84
+    _tmp86 = _tmp32*_tmp84
+    _tmp87 = _tmp34*_tmp84
+    _tmp88 = _tmp5*_tmp64
+    _tmp89 = _tmp31*r
+    _tmp90 = _tmp89*th1_dot
+    _tmp91 = _tmp11*_tmp90
+    _tmp92 = _tmp13*_tmp91
+    _tmp93 = _tmp15*_tmp91
+    _tmp94 = _tmp20*_tmp90
+    _tmp95 = _tmp20*_tmp89*th2_dot
+    _tmp96 = _tmp30*_tmp61*r*th2_dot
+    _tmp97 = _tmp92 + _tmp93 + _tmp94 + _tmp95 + _tmp96
+    _tmp98 = _tmp85 + _tmp86 + _tmp87 + _tmp88
+    _tmp99 = _tmp75*theta_r_dot + _tmp78*theta_r_dot + _tmp79*theta_r_dot + _tmp80*theta_r_dot + _tmp81*theta_r_dot + _tmp82*theta_r_dot
+    _tmp100 = theta_l_dot**2
+    _tmp101 = _tmp97 + _tmp98
+    _tmp102 = _tmp61*_tmp65
+    _tmp103 = _tmp5*theta_r_dot
+    _tmp104 = _tmp11*_tmp77
+    _tmp105 = _tmp104*_tmp13
+    _tmp106 = 2*theta_r_dot
+    _tmp107 = _tmp104*_tmp15
+    _tmp108 = _tmp20*_tmp77
+    _tmp109 = _tmp10*_tmp4
+    _tmp110 = _tmp109*_tmp57 + _tmp109*_tmp71 + _tmp109*_tmp72
+    _tmp111 = 2*_tmp60
+    _tmp112 = _tmp60*_tmp76
+    _tmp113 = _tmp18*_tmp77
+    _tmp114 = (1/2)*_tmp109*_tmp33
+    _tmp115 = _tmp112 + _tmp113
+    qdot = [theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7), theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9), _tmp4*r*theta_r_dot - _tmp5*theta_l_dot, th1_dot, th2_dot, ]
+    Mr = [[_tmp10*(_tmp14 + _tmp16 + _tmp21 + _tmp38), _tmp39, _tmp48, _tmp50, ], [_tmp39, _tmp10*(-_tmp14 - _tmp16 - _tmp21 + _tmp38), _tmp52, _tmp53, ], [_tmp48, _tmp52, J1 + _tmp25 + _tmp26 + _tmp36 + _tmp54, _tmp55, ], [_tmp50, _tmp53, _tmp55, _tmp54, ], ]
+    Vr = [r*(_tmp56*(-_tmp57 + _tmp63) + _tmp67*(_tmp58 + _tmp68 + _tmp69 - _tmp73) + _tmp74*_tmp83 + th1_dot*(-_tmp64 + _tmp66) + theta_l_dot*(-_tmp92 - _tmp93 - _tmp94 - _tmp95 - _tmp96 + _tmp98 + _tmp99) + theta_r_dot*(-_tmp85 - _tmp86 - _tmp87 - _tmp88 + _tmp97)), r*(_tmp100*_tmp83 - _tmp101*theta_r_dot + _tmp56*(-_tmp57 - _tmp63) + _tmp67*(-_tmp58 - _tmp68 - _tmp69 - _tmp73) + th1_dot*(-_tmp64 - _tmp66) + theta_l_dot*(_tmp101 + _tmp99)), _tmp100*(_tmp10*_tmp11*_tmp22*l*l1*m2 + _tmp10*_tmp11*_tmp22*l*lc1*m1 + _tmp10*_tmp18*_tmp22*l*lc2*m2 - _tmp110) - _tmp102*_tmp103 - _tmp102*th1_dot - _tmp56*_tmp61 + _tmp74*(_tmp105 + _tmp107 + _tmp108 + _tmp110) + theta_l_dot*(-_tmp105*_tmp106 - _tmp106*_tmp107 - _tmp106*_tmp108 + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot), _tmp19*(_tmp100*(-_tmp114 + _tmp115) + _tmp103*_tmp111*th1_dot + _tmp60*_tmp67 + _tmp74*(_tmp114 + _tmp115) + theta_l_dot*(-_tmp106*_tmp112 - _tmp106*_tmp113 - _tmp111*_tmp84)), ]
+    rhs = _sub(tau, Vr)
+    _a0_0 = Mr[0][0]
+    _a0_1 = Mr[0][1]
+    _a0_2 = Mr[0][2]
+    _a0_3 = Mr[0][3]
+    _b0_0 = rhs[0]
+    _a1_0 = Mr[1][0]
+    _a1_1 = Mr[1][1]
+    _a1_2 = Mr[1][2]
+    _a1_3 = Mr[1][3]
+    _b1_0 = rhs[1]
+    _a2_0 = Mr[2][0]
+    _a2_1 = Mr[2][1]
+    _a2_2 = Mr[2][2]
+    _a2_3 = Mr[2][3]
+    _b2_0 = rhs[2]
+    _a3_0 = Mr[3][0]
+    _a3_1 = Mr[3][1]
+    _a3_2 = Mr[3][2]
+    _a3_3 = Mr[3][3]
+    _b3_0 = rhs[3]
+    _s0 = _a2_2*_a3_3
+    _s1 = _a1_2*_a2_3
+    _s2 = _a1_3*_a3_2
+    _s3 = _a2_3*_a3_2
+    _s4 = _a1_2*_a3_3
+    _s5 = _a1_3*_a2_2
+    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
+    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
+    _s8 = _a1_0*_a2_1
+    _s9 = _a1_1*_a3_0
+    _s10 = _a2_0*_a3_1
+    _s11 = _a1_0*_a3_1
+    _s12 = _a1_1*_a2_0
+    _s13 = _a2_1*_a3_0
+    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
+    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
+    _s16 = _a0_2*_a3_1
+    _s17 = _a0_3*_a3_2
+    _s18 = _a0_2*_a3_3
+    _s19 = _a0_2*_a1_3
+    _s20 = _a0_3*_a2_2
+    _s21 = _a0_2*_a2_3
+    _s22 = _a0_0*_a3_3
+    _s23 = _a0_1*_a3_0
+    _s24 = _a0_0*_a3_1
+    _s25 = _a0_0*_a1_1
+    _s26 = _a0_1*_a2_0
+    _s27 = _a0_0*_a2_1
+    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _inv = 1/_det
+    etad = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    out = qdot + etad
+    return out
+
+
 def forward_dynamics(q, eta, tau, p):
     """[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
@@ -583,6 +1183,12 @@ def forward_dynamics(q, eta, tau, p):
     tau = np.asarray(tau, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, tau, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _forward_dynamics_single(q.tolist(), eta.tolist(), tau.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
@@ -776,6 +1382,125 @@ def forward_dynamics(q, eta, tau, p):
     return out
 
 
+def _linearizing_torque_single(q, eta, u, p):
+    """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, th1, th2, = q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = p
+    _tmp0 = r**2
+    _tmp1 = 1/b
+    _tmp2 = math.sin(th1)
+    _tmp3 = _tmp1*_tmp2
+    _tmp4 = l1*m2
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = lc1*m1
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = th1 + th2
+    _tmp9 = math.sin(_tmp8)
+    _tmp10 = lc2*m2
+    _tmp11 = _tmp10*_tmp9
+    _tmp12 = _tmp1*_tmp11
+    _tmp13 = 1/b**2
+    _tmp14 = _tmp13*m0
+    _tmp15 = _tmp13*l**2
+    _tmp16 = lc1**2*m1
+    _tmp17 = l1**2*m2
+    _tmp18 = lc2**2*m2
+    _tmp19 = math.cos(th1)
+    _tmp20 = _tmp19*_tmp4
+    _tmp21 = 2*_tmp13
+    _tmp22 = _tmp21*l
+    _tmp23 = _tmp19*_tmp6
+    _tmp24 = math.cos(_tmp8)
+    _tmp25 = _tmp10*_tmp24
+    _tmp26 = _tmp10*l1*math.cos(th2)
+    _tmp27 = 2*_tmp26
+    _tmp28 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp18 + _tmp13*_tmp27 + _tmp14*d0**2 + _tmp15*m1 + _tmp15*m2 + _tmp20*_tmp22 + _tmp22*_tmp23 + _tmp22*_tmp25
+    _tmp29 = _tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp30 = _tmp0*(-_tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp31 = (1/2)*_tmp11
+    _tmp32 = (1/2)*_tmp2
+    _tmp33 = _tmp32*_tmp4
+    _tmp34 = _tmp32*_tmp6
+    _tmp35 = _tmp1*l
+    _tmp36 = _tmp1*_tmp26
+    _tmp37 = J2*_tmp1 + _tmp1*_tmp18 + _tmp25*_tmp35
+    _tmp38 = J1*_tmp1 + _tmp1*_tmp16 + _tmp1*_tmp17 + _tmp20*_tmp35 + _tmp23*_tmp35 + 2*_tmp36 + _tmp37
+    _tmp39 = -r*(_tmp31 + _tmp33 + _tmp34 + _tmp38)
+    _tmp40 = _tmp36 + _tmp37
+    _tmp41 = -r*(_tmp31 + _tmp40)
+    _tmp42 = -_tmp31
+    _tmp43 = r*(-_tmp33 - _tmp34 + _tmp38 + _tmp42)
+    _tmp44 = r*(_tmp40 + _tmp42)
+    _tmp45 = J2 + _tmp18
+    _tmp46 = _tmp26 + _tmp45
+    _tmp47 = th2_dot**2
+    _tmp48 = (1/2)*_tmp25
+    _tmp49 = _tmp12*l
+    _tmp50 = math.sin(th2)
+    _tmp51 = _tmp50*l1
+    _tmp52 = _tmp10*_tmp51
+    _tmp53 = _tmp1*_tmp52
+    _tmp54 = _tmp49 + _tmp53
+    _tmp55 = _tmp25*th2_dot
+    _tmp56 = 2*th2_dot
+    _tmp57 = _tmp49*_tmp56 + _tmp53*_tmp56
+    _tmp58 = th1_dot**2
+    _tmp59 = _tmp5*l
+    _tmp60 = _tmp7*l
+    _tmp61 = (1/2)*_tmp19
+    _tmp62 = _tmp4*_tmp61
+    _tmp63 = _tmp6*_tmp61
+    _tmp64 = _tmp48 + _tmp62 + _tmp63
+    _tmp65 = theta_r_dot**2
+    _tmp66 = _tmp0*_tmp14*d0
+    _tmp67 = _tmp0*_tmp13
+    _tmp68 = _tmp67*l
+    _tmp69 = _tmp68*m1
+    _tmp70 = _tmp68*m2
+    _tmp71 = _tmp20*_tmp67
+    _tmp72 = _tmp23*_tmp67
+    _tmp73 = _tmp25*_tmp67
+    _tmp74 = -_tmp66 - _tmp69 - _tmp70 - _tmp71 - _tmp72 - _tmp73
+    _tmp75 = _tmp1*r
+    _tmp76 = _tmp75*th1_dot
+    _tmp77 = _tmp20*_tmp76
+    _tmp78 = _tmp23*_tmp76
+    _tmp79 = _tmp25*_tmp76
+    _tmp80 = _tmp55*_tmp75
+    _tmp81 = _tmp22*r
+    _tmp82 = _tmp81*th1_dot
+    _tmp83 = _tmp2*_tmp82
+    _tmp84 = _tmp4*_tmp83
+    _tmp85 = _tmp6*_tmp83
+    _tmp86 = _tmp11*_tmp82
+    _tmp87 = _tmp11*_tmp81*th2_dot
+    _tmp88 = r*th2_dot
+    _tmp89 = _tmp21*_tmp52*_tmp88
+    _tmp90 = _tmp84 + _tmp85 + _tmp86 + _tmp87 + _tmp89
+    _tmp91 = _tmp77 + _tmp78 + _tmp79 + _tmp80
+    _tmp92 = _tmp66*theta_r_dot + _tmp69*theta_r_dot + _tmp70*theta_r_dot + _tmp71*theta_r_dot + _tmp72*theta_r_dot + _tmp73*theta_r_dot
+    _tmp93 = theta_l_dot**2
+    _tmp94 = _tmp90 + _tmp91
+    _tmp95 = 2*theta_r_dot
+    _tmp96 = _tmp2*_tmp68
+    _tmp97 = _tmp4*_tmp96
+    _tmp98 = _tmp6*_tmp96
+    _tmp99 = _tmp11*_tmp68
+    _tmp100 = _tmp0*_tmp1
+    _tmp101 = _tmp100*_tmp48 + _tmp100*_tmp62 + _tmp100*_tmp63
+    _tmp102 = _tmp51*_tmp76
+    _tmp103 = _tmp51*_tmp67
+    _tmp104 = _tmp68*_tmp9
+    _tmp105 = (1/2)*_tmp100*_tmp24
+    _tmp106 = _tmp103 + _tmp104
+    Mr = [[_tmp0*(_tmp12 + _tmp29 + _tmp5 + _tmp7), _tmp30, _tmp39, _tmp41, ], [_tmp30, _tmp0*(-_tmp12 + _tmp29 - _tmp5 - _tmp7), _tmp43, _tmp44, ], [_tmp39, _tmp43, J1 + _tmp16 + _tmp17 + _tmp27 + _tmp45, _tmp46, ], [_tmp41, _tmp44, _tmp46, _tmp45, ], ]
+    Vr = [r*(_tmp47*(-_tmp48 + _tmp54) + _tmp58*(_tmp49 + _tmp59 + _tmp60 - _tmp64) + _tmp65*_tmp74 + th1_dot*(-_tmp55 + _tmp57) + theta_l_dot*(-_tmp84 - _tmp85 - _tmp86 - _tmp87 - _tmp89 + _tmp91 + _tmp92) + theta_r_dot*(-_tmp77 - _tmp78 - _tmp79 - _tmp80 + _tmp90)), r*(_tmp47*(-_tmp48 - _tmp54) + _tmp58*(-_tmp49 - _tmp59 - _tmp60 - _tmp64) + _tmp74*_tmp93 - _tmp94*theta_r_dot + th1_dot*(-_tmp55 - _tmp57) + theta_l_dot*(_tmp92 + _tmp94)), -_tmp47*_tmp52 - _tmp52*_tmp56*th1_dot - _tmp53*_tmp88*_tmp95 + _tmp65*(_tmp101 + _tmp97 + _tmp98 + _tmp99) + _tmp93*(_tmp0*_tmp13*_tmp2*l*l1*m2 + _tmp0*_tmp13*_tmp2*l*lc1*m1 + _tmp0*_tmp13*_tmp9*l*lc2*m2 - _tmp101) + theta_l_dot*(2*_tmp1*_tmp50*l1*lc2*m2*r*th2_dot - _tmp95*_tmp97 - _tmp95*_tmp98 - _tmp95*_tmp99), _tmp10*(_tmp102*_tmp95 + _tmp51*_tmp58 + _tmp65*(_tmp105 + _tmp106) + _tmp93*(-_tmp105 + _tmp106) + theta_l_dot*(-2*_tmp102 - _tmp103*_tmp95 - _tmp104*_tmp95)), ]
+    Mu = _matvec(Mr, u)
+    out = _add(Mu, Vr)
+    return out
+
+
 def linearizing_torque(q, eta, u, p):
     """Tau = S^T M S u + V' (paper 000 eq. 12).
 
@@ -787,6 +1512,12 @@ def linearizing_torque(q, eta, u, p):
     u = np.asarray(u, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, u, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _linearizing_torque_single(q.tolist(), eta.tolist(), u.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
@@ -927,6 +1658,22 @@ def linearizing_torque(q, eta, u, p):
     return out
 
 
+def _platform_output_single(q, eta, p):
+    """platform_output for one state, arguments as lists of floats (same CSE as below)."""
+    x_F, y_F, phi, _, _, = q
+    theta_l_dot, theta_r_dot, _, _, = eta
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = (1/2)*_tmp0
+    _tmp2 = math.sin(phi)
+    _tmp3 = l/b
+    _tmp4 = _tmp2*_tmp3
+    _tmp5 = (1/2)*_tmp2
+    _tmp6 = _tmp0*_tmp3
+    out = [x_F, y_F, r*(_tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp4*theta_l_dot - _tmp4*theta_r_dot), r*(_tmp5*theta_l_dot + _tmp5*theta_r_dot - _tmp6*theta_l_dot + _tmp6*theta_r_dot), ]
+    return out
+
+
 def platform_output(q, eta, p):
     """Platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r.
 
@@ -937,6 +1684,12 @@ def platform_output(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _platform_output_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x_F, y_F, phi, _, _, = _split(q)
     theta_l_dot, theta_r_dot, _, _, = _split(eta)
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
@@ -958,6 +1711,21 @@ def platform_output(q, eta, p):
     return out
 
 
+def _platform_decoupling_single(q, eta, p):
+    """platform_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, _, _, = q
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = (1/2)*_tmp0
+    _tmp2 = math.sin(phi)
+    _tmp3 = l/b
+    _tmp4 = _tmp2*_tmp3
+    _tmp5 = (1/2)*_tmp2
+    _tmp6 = _tmp0*_tmp3
+    out = [[r*(_tmp1 + _tmp4), r*(_tmp1 - _tmp4), ], [r*(_tmp5 - _tmp6), r*(_tmp5 + _tmp6), ], ]
+    return out
+
+
 def platform_decoupling(q, eta, p):
     """Decoupling matrix Phi (platform).
 
@@ -968,6 +1736,12 @@ def platform_decoupling(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _platform_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, _, _, = _split(q)
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (7)
@@ -988,6 +1762,26 @@ def platform_decoupling(q, eta, p):
     return out
 
 
+def _platform_drift_single(q, eta, p):
+    """platform_drift for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, _, _, = q
+    theta_l_dot, theta_r_dot, _, _, = eta
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
+    _tmp0 = 1/b
+    _tmp1 = _tmp0*theta_l_dot
+    _tmp2 = r**2
+    _tmp3 = math.sin(phi)
+    _tmp4 = (1/2)*_tmp3
+    _tmp5 = math.cos(phi)
+    _tmp6 = _tmp0*theta_r_dot
+    _tmp7 = _tmp0*_tmp5*l*theta_l_dot - _tmp4*theta_l_dot - _tmp4*theta_r_dot - _tmp5*_tmp6*l
+    _tmp8 = (1/2)*_tmp5
+    _tmp9 = _tmp3*l
+    _tmp10 = _tmp1*_tmp9 - _tmp6*_tmp9 + _tmp8*theta_l_dot + _tmp8*theta_r_dot
+    out = [_tmp0*_tmp2*_tmp7*theta_r_dot - _tmp1*_tmp2*_tmp7, _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2, ]
+    return out
+
+
 def platform_drift(q, eta, p):
     """Drift of y^(r) = drift + Phi u (platform).
 
@@ -998,6 +1792,12 @@ def platform_drift(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _platform_drift_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, _, _, = _split(q)
     theta_l_dot, theta_r_dot, _, _, = _split(eta)
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
@@ -1021,6 +1821,13 @@ def platform_drift(q, eta, p):
     return out
 
 
+def _platform_det_decoupling_single(q, eta, p):
+    """platform_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
+    out = [l*r**2/b, ]
+    return out
+
+
 def platform_det_decoupling(q, eta, p):
     """Det Phi (platform).
 
@@ -1031,6 +1838,12 @@ def platform_det_decoupling(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _platform_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res[0], dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (0)
     # Outputs
@@ -1038,6 +1851,13 @@ def platform_det_decoupling(q, eta, p):
     out[..., 0] = l*r**2/b
     # Total ops: 3
     return out[..., 0]
+
+
+def _platform_det_factors_single(q, eta, p):
+    """platform_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
+    out = [l, r, b, ]
+    return out
 
 
 def platform_det_factors(q, eta, p):
@@ -1050,6 +1870,12 @@ def platform_det_factors(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _platform_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (0)
     # Outputs
@@ -1058,6 +1884,39 @@ def platform_det_factors(q, eta, p):
     out[..., 1] = r
     out[..., 2] = b
     # Total ops: 0
+    return out
+
+
+def _task_output_single(q, eta, p):
+    """task_output for one state, arguments as lists of floats (same CSE as below)."""
+    x_F, y_F, phi, th1, th2, = q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    _tmp0 = phi + th1
+    _tmp1 = l1*math.cos(_tmp0)
+    _tmp2 = _tmp0 + th2
+    _tmp3 = l2*math.cos(_tmp2)
+    _tmp4 = math.sin(_tmp0)
+    _tmp5 = _tmp4*l1
+    _tmp6 = math.sin(_tmp2)
+    _tmp7 = _tmp6*l2
+    _tmp8 = math.cos(phi)
+    _tmp9 = (1/2)*_tmp8
+    _tmp10 = math.sin(phi)
+    _tmp11 = 1/b
+    _tmp12 = _tmp11*l
+    _tmp13 = _tmp10*_tmp12
+    _tmp14 = _tmp13*theta_r_dot
+    _tmp15 = (1/2)*_tmp10
+    _tmp16 = _tmp15*theta_l_dot
+    _tmp17 = _tmp15*theta_r_dot
+    _tmp18 = _tmp12*_tmp8
+    _tmp19 = _tmp18*theta_r_dot
+    _tmp20 = _tmp18*theta_l_dot
+    _tmp21 = _tmp11*r
+    _tmp22 = _tmp21*theta_r_dot
+    _tmp23 = _tmp21*theta_l_dot
+    out = [x_F, y_F, _tmp1 + _tmp3 + x_F, _tmp5 + _tmp7 + y_F, r*(_tmp13*theta_l_dot - _tmp14 + _tmp9*theta_l_dot + _tmp9*theta_r_dot), r*(_tmp16 + _tmp17 + _tmp19 - _tmp20), _tmp10*_tmp11*l*r*theta_l_dot + _tmp11*_tmp4*l1*r*theta_l_dot + _tmp11*_tmp6*l2*r*theta_l_dot - _tmp14*r - _tmp22*_tmp5 - _tmp22*_tmp7 - _tmp5*th1_dot - _tmp7*th1_dot - _tmp7*th2_dot + (1/2)*_tmp8*r*theta_l_dot + (1/2)*_tmp8*r*theta_r_dot, _tmp1*_tmp22 - _tmp1*_tmp23 + _tmp1*th1_dot + _tmp16*r + _tmp17*r + _tmp19*r - _tmp20*r + _tmp22*_tmp3 - _tmp23*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot, ]
     return out
 
 
@@ -1071,6 +1930,12 @@ def task_output(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_output_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x_F, y_F, phi, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
@@ -1113,6 +1978,32 @@ def task_output(q, eta, p):
     return out
 
 
+def _task_decoupling_single(q, eta, p):
+    """task_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = (1/2)*_tmp0
+    _tmp2 = math.sin(phi)
+    _tmp3 = 1/b
+    _tmp4 = _tmp3*l
+    _tmp5 = _tmp2*_tmp4
+    _tmp6 = _tmp1 + _tmp5
+    _tmp7 = (1/2)*_tmp2
+    _tmp8 = _tmp0*_tmp4
+    _tmp9 = _tmp7 + _tmp8
+    _tmp10 = phi + th1
+    _tmp11 = l1*math.sin(_tmp10)
+    _tmp12 = _tmp10 + th2
+    _tmp13 = l2*math.sin(_tmp12)
+    _tmp14 = _tmp11*_tmp3 + _tmp13*_tmp3
+    _tmp15 = l1*math.cos(_tmp10)
+    _tmp16 = l2*math.cos(_tmp12)
+    _tmp17 = _tmp15*_tmp3 + _tmp16*_tmp3
+    out = [[_tmp6*r, r*(_tmp1 - _tmp5), 0, 0, ], [r*(_tmp7 - _tmp8), _tmp9*r, 0, 0, ], [r*(_tmp14 + _tmp6), r*((1/2)*_tmp0 - _tmp14 - _tmp5), -_tmp11 - _tmp13, -_tmp13, ], [r*(-_tmp17 + (1/2)*_tmp2 - _tmp8), r*(_tmp17 + _tmp9), _tmp15 + _tmp16, _tmp16, ], ]
+    return out
+
+
 def task_decoupling(q, eta, p):
     """Decoupling matrix Phi (task).
 
@@ -1123,6 +2014,12 @@ def task_decoupling(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (18)
@@ -1162,6 +2059,46 @@ def task_decoupling(q, eta, p):
     return out
 
 
+def _task_drift_single(q, eta, p):
+    """task_drift for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    _tmp0 = 1/b
+    _tmp1 = _tmp0*theta_l_dot
+    _tmp2 = r**2
+    _tmp3 = math.sin(phi)
+    _tmp4 = (1/2)*_tmp3
+    _tmp5 = _tmp4*theta_l_dot
+    _tmp6 = _tmp4*theta_r_dot
+    _tmp7 = math.cos(phi)
+    _tmp8 = _tmp0*theta_r_dot
+    _tmp9 = _tmp7*_tmp8*l
+    _tmp10 = _tmp0*_tmp7*l*theta_l_dot - _tmp5 - _tmp6 - _tmp9
+    _tmp11 = (1/2)*_tmp7
+    _tmp12 = _tmp3*l
+    _tmp13 = _tmp12*_tmp8
+    _tmp14 = _tmp1*_tmp12 + _tmp11*theta_l_dot + _tmp11*theta_r_dot - _tmp13
+    _tmp15 = phi + th1
+    _tmp16 = _tmp15 + th2
+    _tmp17 = math.cos(_tmp16)
+    _tmp18 = _tmp17*l2
+    _tmp19 = _tmp8*r
+    _tmp20 = -_tmp0*_tmp17*l2*r*theta_l_dot + _tmp18*_tmp19 + _tmp18*th1_dot + _tmp18*th2_dot
+    _tmp21 = math.cos(_tmp15)
+    _tmp22 = l1*th1_dot
+    _tmp23 = -_tmp0*_tmp21*l1*r*theta_l_dot + _tmp19*_tmp21*l1 + _tmp20 + _tmp21*_tmp22
+    _tmp24 = r*(_tmp0*_tmp7*l*r*theta_l_dot - _tmp23 - _tmp5*r - _tmp6*r - _tmp9*r)
+    _tmp25 = math.sin(_tmp16)
+    _tmp26 = _tmp25*l2
+    _tmp27 = -_tmp0*_tmp25*l2*r*theta_l_dot + _tmp19*_tmp26 + _tmp26*th1_dot + _tmp26*th2_dot
+    _tmp28 = math.sin(_tmp15)
+    _tmp29 = -_tmp0*_tmp28*l1*r*theta_l_dot + _tmp19*_tmp28*l1 + _tmp22*_tmp28 + _tmp27
+    _tmp30 = r*(_tmp0*_tmp3*l*r*theta_l_dot - _tmp13*r - _tmp29 + (1/2)*_tmp7*r*theta_l_dot + (1/2)*_tmp7*r*theta_r_dot)
+    out = [_tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2, _tmp0*_tmp14*_tmp2*theta_r_dot - _tmp1*_tmp14*_tmp2, -_tmp1*_tmp24 - _tmp20*th2_dot - _tmp23*th1_dot + _tmp24*_tmp8, -_tmp1*_tmp30 - _tmp27*th2_dot - _tmp29*th1_dot + _tmp30*_tmp8, ]
+    return out
+
+
 def task_drift(q, eta, p):
     """Drift of y^(r) = drift + Phi u (task).
 
@@ -1172,6 +2109,12 @@ def task_drift(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_drift_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
@@ -1217,6 +2160,14 @@ def task_drift(q, eta, p):
     return out
 
 
+def _task_det_decoupling_single(q, eta, p):
+    """task_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, _, th2, = q
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    out = [l*l1*l2*r**2*math.sin(th2)/b, ]
+    return out
+
+
 def task_det_decoupling(q, eta, p):
     """Det Phi (task).
 
@@ -1227,6 +2178,12 @@ def task_det_decoupling(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res[0], dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, _, th2, = _split(q)
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (0)
@@ -1235,6 +2192,14 @@ def task_det_decoupling(q, eta, p):
     out[..., 0] = l*l1*l2*r**2*np.sin(th2)/b
     # Total ops: 7
     return out[..., 0]
+
+
+def _task_det_factors_single(q, eta, p):
+    """task_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, _, th2, = q
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    out = [l, l1, l2, math.sin(th2), r, b, ]
+    return out
 
 
 def task_det_factors(q, eta, p):
@@ -1247,6 +2212,12 @@ def task_det_factors(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, _, th2, = _split(q)
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (0)
@@ -1262,6 +2233,219 @@ def task_det_factors(q, eta, p):
     return out
 
 
+def _task_linearizing_torque_single(q, eta, v, p):
+    """task_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = (1/2)*_tmp0
+    _tmp2 = math.sin(phi)
+    _tmp3 = 1/b
+    _tmp4 = _tmp3*l
+    _tmp5 = _tmp2*_tmp4
+    _tmp6 = _tmp1 + _tmp5
+    _tmp7 = (1/2)*_tmp2
+    _tmp8 = _tmp0*_tmp4
+    _tmp9 = _tmp7 + _tmp8
+    _tmp10 = phi + th1
+    _tmp11 = math.sin(_tmp10)
+    _tmp12 = _tmp11*l1
+    _tmp13 = _tmp12*_tmp3
+    _tmp14 = _tmp10 + th2
+    _tmp15 = math.sin(_tmp14)
+    _tmp16 = _tmp15*l2
+    _tmp17 = _tmp16*_tmp3
+    _tmp18 = _tmp13 + _tmp17
+    _tmp19 = math.cos(_tmp10)
+    _tmp20 = _tmp19*l1
+    _tmp21 = _tmp20*_tmp3
+    _tmp22 = math.cos(_tmp14)
+    _tmp23 = _tmp22*l2
+    _tmp24 = _tmp23*_tmp3
+    _tmp25 = _tmp21 + _tmp24
+    _tmp26 = _tmp7*theta_l_dot
+    _tmp27 = _tmp7*theta_r_dot
+    _tmp28 = _tmp8*theta_r_dot
+    _tmp29 = _tmp0*_tmp3*l*theta_l_dot - _tmp26 - _tmp27 - _tmp28
+    _tmp30 = r**2
+    _tmp31 = _tmp3*_tmp30
+    _tmp32 = _tmp5*theta_r_dot
+    _tmp33 = _tmp1*theta_l_dot + _tmp1*theta_r_dot - _tmp32 + _tmp5*theta_l_dot
+    _tmp34 = r*theta_r_dot
+    _tmp35 = -_tmp22*_tmp3*l2*r*theta_l_dot + _tmp23*th1_dot + _tmp23*th2_dot + _tmp24*_tmp34
+    _tmp36 = -_tmp19*_tmp3*l1*r*theta_l_dot + _tmp20*th1_dot + _tmp21*_tmp34 + _tmp35
+    _tmp37 = _tmp3*r
+    _tmp38 = _tmp37*(_tmp0*_tmp3*l*r*theta_l_dot - _tmp26*r - _tmp27*r - _tmp28*r - _tmp36)
+    _tmp39 = -_tmp15*_tmp3*l2*r*theta_l_dot + _tmp16*th1_dot + _tmp16*th2_dot + _tmp17*_tmp34
+    _tmp40 = -_tmp11*_tmp3*l1*r*theta_l_dot + _tmp12*th1_dot + _tmp13*_tmp34 + _tmp39
+    _tmp41 = _tmp37*((1/2)*_tmp0*r*theta_l_dot + (1/2)*_tmp0*r*theta_r_dot + _tmp2*_tmp3*l*r*theta_l_dot - _tmp32*r - _tmp40)
+    _tmp42 = math.sin(th1)
+    _tmp43 = _tmp3*_tmp42
+    _tmp44 = l1*m2
+    _tmp45 = _tmp43*_tmp44
+    _tmp46 = lc1*m1
+    _tmp47 = _tmp43*_tmp46
+    _tmp48 = th1 + th2
+    _tmp49 = math.sin(_tmp48)
+    _tmp50 = lc2*m2
+    _tmp51 = _tmp49*_tmp50
+    _tmp52 = _tmp3*_tmp51
+    _tmp53 = 1/b**2
+    _tmp54 = _tmp53*m0
+    _tmp55 = _tmp53*l**2
+    _tmp56 = lc1**2*m1
+    _tmp57 = l1**2*m2
+    _tmp58 = lc2**2*m2
+    _tmp59 = math.cos(th1)
+    _tmp60 = _tmp44*_tmp59
+    _tmp61 = 2*_tmp53
+    _tmp62 = _tmp61*l
+    _tmp63 = _tmp46*_tmp59
+    _tmp64 = math.cos(_tmp48)
+    _tmp65 = _tmp50*_tmp64
+    _tmp66 = _tmp50*l1*math.cos(th2)
+    _tmp67 = 2*_tmp66
+    _tmp68 = J0*_tmp53 + J1*_tmp53 + J2*_tmp53 + _tmp53*_tmp56 + _tmp53*_tmp57 + _tmp53*_tmp58 + _tmp53*_tmp67 + _tmp54*d0**2 + _tmp55*m1 + _tmp55*m2 + _tmp60*_tmp62 + _tmp62*_tmp63 + _tmp62*_tmp65
+    _tmp69 = _tmp68 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp70 = _tmp30*(-_tmp68 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp71 = (1/2)*_tmp51
+    _tmp72 = (1/2)*_tmp42
+    _tmp73 = _tmp44*_tmp72
+    _tmp74 = _tmp46*_tmp72
+    _tmp75 = _tmp4*_tmp59
+    _tmp76 = _tmp3*_tmp66
+    _tmp77 = J2*_tmp3 + _tmp3*_tmp58 + _tmp4*_tmp65
+    _tmp78 = J1*_tmp3 + _tmp3*_tmp56 + _tmp3*_tmp57 + _tmp44*_tmp75 + _tmp46*_tmp75 + 2*_tmp76 + _tmp77
+    _tmp79 = -r*(_tmp71 + _tmp73 + _tmp74 + _tmp78)
+    _tmp80 = _tmp76 + _tmp77
+    _tmp81 = -r*(_tmp71 + _tmp80)
+    _tmp82 = -_tmp71
+    _tmp83 = r*(-_tmp73 - _tmp74 + _tmp78 + _tmp82)
+    _tmp84 = r*(_tmp80 + _tmp82)
+    _tmp85 = J2 + _tmp58
+    _tmp86 = _tmp66 + _tmp85
+    _tmp87 = th2_dot**2
+    _tmp88 = (1/2)*_tmp65
+    _tmp89 = _tmp4*_tmp51
+    _tmp90 = math.sin(th2)
+    _tmp91 = _tmp90*l1
+    _tmp92 = _tmp50*_tmp91
+    _tmp93 = _tmp3*_tmp92
+    _tmp94 = _tmp89 + _tmp93
+    _tmp95 = _tmp65*th2_dot
+    _tmp96 = 2*th2_dot
+    _tmp97 = _tmp89*_tmp96 + _tmp93*_tmp96
+    _tmp98 = th1_dot**2
+    _tmp99 = _tmp4*_tmp42
+    _tmp100 = _tmp44*_tmp99
+    _tmp101 = _tmp46*_tmp99
+    _tmp102 = (1/2)*_tmp59
+    _tmp103 = _tmp102*_tmp44
+    _tmp104 = _tmp102*_tmp46
+    _tmp105 = _tmp103 + _tmp104 + _tmp88
+    _tmp106 = theta_r_dot**2
+    _tmp107 = _tmp30*_tmp54*d0
+    _tmp108 = _tmp30*_tmp53
+    _tmp109 = _tmp108*l
+    _tmp110 = _tmp109*m1
+    _tmp111 = _tmp109*m2
+    _tmp112 = _tmp108*_tmp59
+    _tmp113 = _tmp112*_tmp44
+    _tmp114 = _tmp112*_tmp46
+    _tmp115 = _tmp108*_tmp65
+    _tmp116 = -_tmp107 - _tmp110 - _tmp111 - _tmp113 - _tmp114 - _tmp115
+    _tmp117 = _tmp37*th1_dot
+    _tmp118 = _tmp117*_tmp60
+    _tmp119 = _tmp117*_tmp63
+    _tmp120 = _tmp117*_tmp65
+    _tmp121 = _tmp37*_tmp95
+    _tmp122 = _tmp62*r
+    _tmp123 = _tmp122*th1_dot
+    _tmp124 = _tmp123*_tmp42
+    _tmp125 = _tmp124*_tmp44
+    _tmp126 = _tmp124*_tmp46
+    _tmp127 = _tmp123*_tmp51
+    _tmp128 = _tmp122*_tmp51*th2_dot
+    _tmp129 = _tmp92*th2_dot
+    _tmp130 = _tmp129*_tmp61*r
+    _tmp131 = _tmp125 + _tmp126 + _tmp127 + _tmp128 + _tmp130
+    _tmp132 = _tmp118 + _tmp119 + _tmp120 + _tmp121
+    _tmp133 = _tmp107*theta_r_dot + _tmp110*theta_r_dot + _tmp111*theta_r_dot + _tmp113*theta_r_dot + _tmp114*theta_r_dot + _tmp115*theta_r_dot
+    _tmp134 = theta_l_dot**2
+    _tmp135 = _tmp131 + _tmp132
+    _tmp136 = 2*theta_r_dot
+    _tmp137 = _tmp109*_tmp42
+    _tmp138 = _tmp137*_tmp44
+    _tmp139 = _tmp137*_tmp46
+    _tmp140 = _tmp109*_tmp51
+    _tmp141 = _tmp103*_tmp31 + _tmp104*_tmp31 + _tmp31*_tmp88
+    _tmp142 = _tmp117*_tmp91
+    _tmp143 = _tmp108*_tmp91
+    _tmp144 = _tmp109*_tmp49
+    _tmp145 = (1/2)*_tmp31*_tmp64
+    _tmp146 = _tmp143 + _tmp144
+    Phi = [[_tmp6*r, r*(_tmp1 - _tmp5), 0, 0, ], [r*(_tmp7 - _tmp8), _tmp9*r, 0, 0, ], [r*(_tmp18 + _tmp6), r*((1/2)*_tmp0 - _tmp18 - _tmp5), -_tmp12 - _tmp16, -_tmp16, ], [r*((1/2)*_tmp2 - _tmp25 - _tmp8), r*(_tmp25 + _tmp9), _tmp20 + _tmp23, _tmp23, ], ]
+    drift = [_tmp29*_tmp3*_tmp30*theta_r_dot - _tmp29*_tmp31*theta_l_dot, _tmp3*_tmp30*_tmp33*theta_r_dot - _tmp31*_tmp33*theta_l_dot, -_tmp35*th2_dot - _tmp36*th1_dot - _tmp38*theta_l_dot + _tmp38*theta_r_dot, -_tmp39*th2_dot - _tmp40*th1_dot - _tmp41*theta_l_dot + _tmp41*theta_r_dot, ]
+    Mr = [[_tmp30*(_tmp45 + _tmp47 + _tmp52 + _tmp69), _tmp70, _tmp79, _tmp81, ], [_tmp70, _tmp30*(-_tmp45 - _tmp47 - _tmp52 + _tmp69), _tmp83, _tmp84, ], [_tmp79, _tmp83, J1 + _tmp56 + _tmp57 + _tmp67 + _tmp85, _tmp86, ], [_tmp81, _tmp84, _tmp86, _tmp85, ], ]
+    Vr = [r*(_tmp106*_tmp116 + _tmp87*(-_tmp88 + _tmp94) + _tmp98*(_tmp100 + _tmp101 - _tmp105 + _tmp89) + th1_dot*(-_tmp95 + _tmp97) + theta_l_dot*(-_tmp125 - _tmp126 - _tmp127 - _tmp128 - _tmp130 + _tmp132 + _tmp133) + theta_r_dot*(-_tmp118 - _tmp119 - _tmp120 - _tmp121 + _tmp131)), r*(_tmp116*_tmp134 - _tmp135*theta_r_dot + _tmp87*(-_tmp88 - _tmp94) + _tmp98*(-_tmp100 - _tmp101 - _tmp105 - _tmp89) + th1_dot*(-_tmp95 - _tmp97) + theta_l_dot*(_tmp133 + _tmp135)), _tmp106*(_tmp138 + _tmp139 + _tmp140 + _tmp141) - _tmp129*_tmp136*_tmp37 + _tmp134*(-_tmp141 + _tmp30*_tmp42*_tmp53*l*l1*m2 + _tmp30*_tmp42*_tmp53*l*lc1*m1 + _tmp30*_tmp49*_tmp53*l*lc2*m2) - _tmp87*_tmp92 - _tmp92*_tmp96*th1_dot + theta_l_dot*(-_tmp136*_tmp138 - _tmp136*_tmp139 - _tmp136*_tmp140 + 2*_tmp3*_tmp90*l1*lc2*m2*r*th2_dot), _tmp50*(_tmp106*(_tmp145 + _tmp146) + _tmp134*(-_tmp145 + _tmp146) + _tmp136*_tmp142 + _tmp91*_tmp98 + theta_l_dot*(-_tmp136*_tmp143 - _tmp136*_tmp144 - 2*_tmp142)), ]
+    e = _sub(v, drift)
+    _a0_0 = Phi[0][0]
+    _a0_1 = Phi[0][1]
+    _a0_2 = Phi[0][2]
+    _a0_3 = Phi[0][3]
+    _b0_0 = e[0]
+    _a1_0 = Phi[1][0]
+    _a1_1 = Phi[1][1]
+    _a1_2 = Phi[1][2]
+    _a1_3 = Phi[1][3]
+    _b1_0 = e[1]
+    _a2_0 = Phi[2][0]
+    _a2_1 = Phi[2][1]
+    _a2_2 = Phi[2][2]
+    _a2_3 = Phi[2][3]
+    _b2_0 = e[2]
+    _a3_0 = Phi[3][0]
+    _a3_1 = Phi[3][1]
+    _a3_2 = Phi[3][2]
+    _a3_3 = Phi[3][3]
+    _b3_0 = e[3]
+    _s0 = _a2_2*_a3_3
+    _s1 = _a1_2*_a2_3
+    _s2 = _a1_3*_a3_2
+    _s3 = _a2_3*_a3_2
+    _s4 = _a1_2*_a3_3
+    _s5 = _a1_3*_a2_2
+    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
+    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
+    _s8 = _a1_0*_a2_1
+    _s9 = _a1_1*_a3_0
+    _s10 = _a2_0*_a3_1
+    _s11 = _a1_0*_a3_1
+    _s12 = _a1_1*_a2_0
+    _s13 = _a2_1*_a3_0
+    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
+    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
+    _s16 = _a0_2*_a3_1
+    _s17 = _a0_3*_a3_2
+    _s18 = _a0_2*_a3_3
+    _s19 = _a0_2*_a1_3
+    _s20 = _a0_3*_a2_2
+    _s21 = _a0_2*_a2_3
+    _s22 = _a0_0*_a3_3
+    _s23 = _a0_1*_a3_0
+    _s24 = _a0_0*_a3_1
+    _s25 = _a0_0*_a1_1
+    _s26 = _a0_1*_a2_0
+    _s27 = _a0_0*_a2_1
+    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _inv = 1/_det
+    uu = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    Mu = _matvec(Mr, uu)
+    out = _add(Mu, Vr)
+    return out
+
+
 def task_linearizing_torque(q, eta, v, p):
     """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
 
@@ -1273,6 +2457,12 @@ def task_linearizing_torque(q, eta, v, p):
     v = np.asarray(v, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, v, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(p)
@@ -1510,6 +2700,225 @@ def task_linearizing_torque(q, eta, v, p):
     return out
 
 
+def _task_operational_mass_single(q, p):
+    """task_operational_mass for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = (1/2)*_tmp0
+    _tmp2 = math.sin(phi)
+    _tmp3 = 1/b
+    _tmp4 = _tmp3*l
+    _tmp5 = _tmp2*_tmp4
+    _tmp6 = _tmp1 + _tmp5
+    _tmp7 = (1/2)*_tmp2
+    _tmp8 = _tmp0*_tmp4
+    _tmp9 = phi + th1
+    _tmp10 = l1*math.sin(_tmp9)
+    _tmp11 = _tmp9 + th2
+    _tmp12 = l2*math.sin(_tmp11)
+    _tmp13 = _tmp10*_tmp3 + _tmp12*_tmp3
+    _tmp14 = l1*math.cos(_tmp9)
+    _tmp15 = l2*math.cos(_tmp11)
+    _tmp16 = _tmp14*_tmp3 + _tmp15*_tmp3
+    _tmp17 = _tmp7 + _tmp8
+    _tmp18 = r**2
+    _tmp19 = math.sin(th1)
+    _tmp20 = _tmp19*_tmp3
+    _tmp21 = l1*m2
+    _tmp22 = _tmp20*_tmp21
+    _tmp23 = lc1*m1
+    _tmp24 = _tmp20*_tmp23
+    _tmp25 = th1 + th2
+    _tmp26 = lc2*m2
+    _tmp27 = _tmp26*math.sin(_tmp25)
+    _tmp28 = _tmp27*_tmp3
+    _tmp29 = 1/b**2
+    _tmp30 = _tmp29*l**2
+    _tmp31 = lc1**2*m1
+    _tmp32 = l1**2*m2
+    _tmp33 = lc2**2*m2
+    _tmp34 = math.cos(th1)
+    _tmp35 = 2*_tmp29*l
+    _tmp36 = _tmp34*_tmp35
+    _tmp37 = _tmp26*math.cos(_tmp25)
+    _tmp38 = _tmp21*lc2*math.cos(th2)
+    _tmp39 = 2*_tmp38
+    _tmp40 = J0*_tmp29 + J1*_tmp29 + J2*_tmp29 + _tmp21*_tmp36 + _tmp23*_tmp36 + _tmp29*_tmp31 + _tmp29*_tmp32 + _tmp29*_tmp33 + _tmp29*_tmp39 + _tmp29*d0**2*m0 + _tmp30*m1 + _tmp30*m2 + _tmp35*_tmp37
+    _tmp41 = _tmp40 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp42 = _tmp18*(-_tmp40 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp43 = (1/2)*_tmp27
+    _tmp44 = (1/2)*_tmp19
+    _tmp45 = _tmp21*_tmp44
+    _tmp46 = _tmp23*_tmp44
+    _tmp47 = _tmp34*_tmp4
+    _tmp48 = _tmp3*_tmp38
+    _tmp49 = J2*_tmp3 + _tmp3*_tmp33 + _tmp37*_tmp4
+    _tmp50 = J1*_tmp3 + _tmp21*_tmp47 + _tmp23*_tmp47 + _tmp3*_tmp31 + _tmp3*_tmp32 + 2*_tmp48 + _tmp49
+    _tmp51 = -r*(_tmp43 + _tmp45 + _tmp46 + _tmp50)
+    _tmp52 = _tmp48 + _tmp49
+    _tmp53 = -r*(_tmp43 + _tmp52)
+    _tmp54 = -_tmp43
+    _tmp55 = r*(-_tmp45 - _tmp46 + _tmp50 + _tmp54)
+    _tmp56 = r*(_tmp52 + _tmp54)
+    _tmp57 = J2 + _tmp33
+    _tmp58 = _tmp38 + _tmp57
+    JT = [[_tmp6*r, r*(_tmp7 - _tmp8), r*(_tmp13 + _tmp6), r*(-_tmp16 + (1/2)*_tmp2 - _tmp8), ], [r*(_tmp1 - _tmp5), _tmp17*r, r*((1/2)*_tmp0 - _tmp13 - _tmp5), r*(_tmp16 + _tmp17), ], [0, 0, -_tmp10 - _tmp12, _tmp14 + _tmp15, ], [0, 0, -_tmp12, _tmp15, ], ]
+    Mr = [[_tmp18*(_tmp22 + _tmp24 + _tmp28 + _tmp41), _tmp42, _tmp51, _tmp53, ], [_tmp42, _tmp18*(-_tmp22 - _tmp24 - _tmp28 + _tmp41), _tmp55, _tmp56, ], [_tmp51, _tmp55, J1 + _tmp31 + _tmp32 + _tmp39 + _tmp57, _tmp58, ], [_tmp53, _tmp56, _tmp58, _tmp57, ], ]
+    _a0_0 = JT[0][0]
+    _a0_1 = JT[0][1]
+    _a0_2 = JT[0][2]
+    _a0_3 = JT[0][3]
+    _b0_0 = Mr[0][0]
+    _b0_1 = Mr[0][1]
+    _b0_2 = Mr[0][2]
+    _b0_3 = Mr[0][3]
+    _a1_0 = JT[1][0]
+    _a1_1 = JT[1][1]
+    _a1_2 = JT[1][2]
+    _a1_3 = JT[1][3]
+    _b1_0 = Mr[1][0]
+    _b1_1 = Mr[1][1]
+    _b1_2 = Mr[1][2]
+    _b1_3 = Mr[1][3]
+    _a2_0 = JT[2][0]
+    _a2_1 = JT[2][1]
+    _a2_2 = JT[2][2]
+    _a2_3 = JT[2][3]
+    _b2_0 = Mr[2][0]
+    _b2_1 = Mr[2][1]
+    _b2_2 = Mr[2][2]
+    _b2_3 = Mr[2][3]
+    _a3_0 = JT[3][0]
+    _a3_1 = JT[3][1]
+    _a3_2 = JT[3][2]
+    _a3_3 = JT[3][3]
+    _b3_0 = Mr[3][0]
+    _b3_1 = Mr[3][1]
+    _b3_2 = Mr[3][2]
+    _b3_3 = Mr[3][3]
+    _s0 = _a2_2*_a3_3
+    _s1 = _a1_2*_a2_3
+    _s2 = _a1_3*_a3_2
+    _s3 = _a2_3*_a3_2
+    _s4 = _a1_2*_a3_3
+    _s5 = _a1_3*_a2_2
+    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
+    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
+    _s8 = _a1_0*_a2_1
+    _s9 = _a1_1*_a3_0
+    _s10 = _a2_0*_a3_1
+    _s11 = _a1_0*_a3_1
+    _s12 = _a1_1*_a2_0
+    _s13 = _a2_1*_a3_0
+    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
+    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
+    _s16 = _a0_2*_a3_1
+    _s17 = _a0_3*_a3_2
+    _s18 = _a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16
+    _s19 = _a0_2*_a3_3
+    _s20 = -_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s19 + _a1_3*_s16
+    _s21 = _a0_2*_a1_3
+    _s22 = _a0_3*_a2_2
+    _s23 = _a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s22 - _a2_1*_s21
+    _s24 = _a0_2*_a2_3
+    _s25 = _a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s19 - _a3_0*_s22 + _a3_0*_s24
+    _s26 = _a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s21
+    _s27 = _a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s22 - _a1_0*_s24 + _a2_0*_s21
+    _s28 = _a0_0*_a3_3
+    _s29 = _a0_1*_a3_0
+    _s30 = _a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s28 - _a2_3*_s29
+    _s31 = _a0_0*_a3_1
+    _s32 = -_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s28 + _a1_3*_s29 - _a1_3*_s31
+    _s33 = _a0_0*_a1_1
+    _s34 = _a0_1*_a2_0
+    _s35 = _a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s34 - _a2_3*_s33
+    _s36 = _a0_0*_a2_1
+    _s37 = _a0_2*_s10 - _a0_2*_s13 + _a2_2*_s29 - _a2_2*_s31 - _a3_2*_s34 + _a3_2*_s36
+    _s38 = _a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s29 - _a3_2*_s33
+    _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
+    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _inv = 1/_det
+    Z = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
+    ZT = _transpose(Z)
+    _a0_0 = JT[0][0]
+    _a0_1 = JT[0][1]
+    _a0_2 = JT[0][2]
+    _a0_3 = JT[0][3]
+    _b0_0 = ZT[0][0]
+    _b0_1 = ZT[0][1]
+    _b0_2 = ZT[0][2]
+    _b0_3 = ZT[0][3]
+    _a1_0 = JT[1][0]
+    _a1_1 = JT[1][1]
+    _a1_2 = JT[1][2]
+    _a1_3 = JT[1][3]
+    _b1_0 = ZT[1][0]
+    _b1_1 = ZT[1][1]
+    _b1_2 = ZT[1][2]
+    _b1_3 = ZT[1][3]
+    _a2_0 = JT[2][0]
+    _a2_1 = JT[2][1]
+    _a2_2 = JT[2][2]
+    _a2_3 = JT[2][3]
+    _b2_0 = ZT[2][0]
+    _b2_1 = ZT[2][1]
+    _b2_2 = ZT[2][2]
+    _b2_3 = ZT[2][3]
+    _a3_0 = JT[3][0]
+    _a3_1 = JT[3][1]
+    _a3_2 = JT[3][2]
+    _a3_3 = JT[3][3]
+    _b3_0 = ZT[3][0]
+    _b3_1 = ZT[3][1]
+    _b3_2 = ZT[3][2]
+    _b3_3 = ZT[3][3]
+    _s0 = _a2_2*_a3_3
+    _s1 = _a1_2*_a2_3
+    _s2 = _a1_3*_a3_2
+    _s3 = _a2_3*_a3_2
+    _s4 = _a1_2*_a3_3
+    _s5 = _a1_3*_a2_2
+    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
+    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
+    _s8 = _a1_0*_a2_1
+    _s9 = _a1_1*_a3_0
+    _s10 = _a2_0*_a3_1
+    _s11 = _a1_0*_a3_1
+    _s12 = _a1_1*_a2_0
+    _s13 = _a2_1*_a3_0
+    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
+    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
+    _s16 = _a0_2*_a3_1
+    _s17 = _a0_3*_a3_2
+    _s18 = _a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16
+    _s19 = _a0_2*_a3_3
+    _s20 = -_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s19 + _a1_3*_s16
+    _s21 = _a0_2*_a1_3
+    _s22 = _a0_3*_a2_2
+    _s23 = _a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s22 - _a2_1*_s21
+    _s24 = _a0_2*_a2_3
+    _s25 = _a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s19 - _a3_0*_s22 + _a3_0*_s24
+    _s26 = _a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s21
+    _s27 = _a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s22 - _a1_0*_s24 + _a2_0*_s21
+    _s28 = _a0_0*_a3_3
+    _s29 = _a0_1*_a3_0
+    _s30 = _a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s28 - _a2_3*_s29
+    _s31 = _a0_0*_a3_1
+    _s32 = -_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s28 + _a1_3*_s29 - _a1_3*_s31
+    _s33 = _a0_0*_a1_1
+    _s34 = _a0_1*_a2_0
+    _s35 = _a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s34 - _a2_3*_s33
+    _s36 = _a0_0*_a2_1
+    _s37 = _a0_2*_s10 - _a0_2*_s13 + _a2_2*_s29 - _a2_2*_s31 - _a3_2*_s34 + _a3_2*_s36
+    _s38 = _a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s29 - _a3_2*_s33
+    _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
+    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _inv = 1/_det
+    Mbar = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
+    return Mbar
+
+
 def task_operational_mass(q, p):
     """Mbar = J^-T M' J^-1 (task, eq. 24).
 
@@ -1519,6 +2928,12 @@ def task_operational_mass(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_operational_mass_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(p)
     # Intermediate terms (59)
@@ -1741,6 +3156,369 @@ def task_operational_mass(q, p):
     return Mbar
 
 
+def _task_operational_bias_single(q, eta, p):
+    """task_operational_bias for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = p
+    _tmp0 = math.cos(phi)
+    _tmp1 = (1/2)*_tmp0
+    _tmp2 = math.sin(phi)
+    _tmp3 = 1/b
+    _tmp4 = _tmp3*l
+    _tmp5 = _tmp2*_tmp4
+    _tmp6 = _tmp1 + _tmp5
+    _tmp7 = (1/2)*_tmp2
+    _tmp8 = _tmp0*_tmp4
+    _tmp9 = phi + th1
+    _tmp10 = math.sin(_tmp9)
+    _tmp11 = _tmp10*l1
+    _tmp12 = _tmp11*_tmp3
+    _tmp13 = _tmp9 + th2
+    _tmp14 = math.sin(_tmp13)
+    _tmp15 = _tmp14*l2
+    _tmp16 = _tmp15*_tmp3
+    _tmp17 = _tmp12 + _tmp16
+    _tmp18 = math.cos(_tmp9)
+    _tmp19 = _tmp18*l1
+    _tmp20 = _tmp19*_tmp3
+    _tmp21 = math.cos(_tmp13)
+    _tmp22 = _tmp21*l2
+    _tmp23 = _tmp22*_tmp3
+    _tmp24 = _tmp20 + _tmp23
+    _tmp25 = _tmp7 + _tmp8
+    _tmp26 = r**2
+    _tmp27 = math.sin(th1)
+    _tmp28 = _tmp27*_tmp3
+    _tmp29 = l1*m2
+    _tmp30 = _tmp28*_tmp29
+    _tmp31 = lc1*m1
+    _tmp32 = _tmp28*_tmp31
+    _tmp33 = th1 + th2
+    _tmp34 = math.sin(_tmp33)
+    _tmp35 = lc2*m2
+    _tmp36 = _tmp34*_tmp35
+    _tmp37 = _tmp3*_tmp36
+    _tmp38 = 1/b**2
+    _tmp39 = _tmp38*m0
+    _tmp40 = _tmp38*l**2
+    _tmp41 = lc1**2*m1
+    _tmp42 = l1**2*m2
+    _tmp43 = lc2**2*m2
+    _tmp44 = math.cos(th1)
+    _tmp45 = _tmp29*_tmp44
+    _tmp46 = 2*_tmp38
+    _tmp47 = _tmp46*l
+    _tmp48 = _tmp31*_tmp44
+    _tmp49 = math.cos(_tmp33)
+    _tmp50 = _tmp35*_tmp49
+    _tmp51 = _tmp35*l1*math.cos(th2)
+    _tmp52 = 2*_tmp51
+    _tmp53 = J0*_tmp38 + J1*_tmp38 + J2*_tmp38 + _tmp38*_tmp41 + _tmp38*_tmp42 + _tmp38*_tmp43 + _tmp38*_tmp52 + _tmp39*d0**2 + _tmp40*m1 + _tmp40*m2 + _tmp45*_tmp47 + _tmp47*_tmp48 + _tmp47*_tmp50
+    _tmp54 = _tmp53 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp55 = _tmp26*(-_tmp53 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp56 = (1/2)*_tmp36
+    _tmp57 = (1/2)*_tmp27
+    _tmp58 = _tmp29*_tmp57
+    _tmp59 = _tmp31*_tmp57
+    _tmp60 = _tmp4*_tmp44
+    _tmp61 = _tmp3*_tmp51
+    _tmp62 = J2*_tmp3 + _tmp3*_tmp43 + _tmp4*_tmp50
+    _tmp63 = J1*_tmp3 + _tmp29*_tmp60 + _tmp3*_tmp41 + _tmp3*_tmp42 + _tmp31*_tmp60 + 2*_tmp61 + _tmp62
+    _tmp64 = -r*(_tmp56 + _tmp58 + _tmp59 + _tmp63)
+    _tmp65 = _tmp61 + _tmp62
+    _tmp66 = -r*(_tmp56 + _tmp65)
+    _tmp67 = -_tmp56
+    _tmp68 = r*(-_tmp58 - _tmp59 + _tmp63 + _tmp67)
+    _tmp69 = r*(_tmp65 + _tmp67)
+    _tmp70 = J2 + _tmp43
+    _tmp71 = _tmp51 + _tmp70
+    _tmp72 = th2_dot**2
+    _tmp73 = (1/2)*_tmp50
+    _tmp74 = _tmp36*_tmp4
+    _tmp75 = math.sin(th2)
+    _tmp76 = _tmp75*l1
+    _tmp77 = _tmp35*_tmp76
+    _tmp78 = _tmp3*_tmp77
+    _tmp79 = _tmp74 + _tmp78
+    _tmp80 = _tmp50*th2_dot
+    _tmp81 = 2*th2_dot
+    _tmp82 = _tmp74*_tmp81 + _tmp78*_tmp81
+    _tmp83 = th1_dot**2
+    _tmp84 = _tmp27*_tmp4
+    _tmp85 = _tmp29*_tmp84
+    _tmp86 = _tmp31*_tmp84
+    _tmp87 = (1/2)*_tmp44
+    _tmp88 = _tmp29*_tmp87
+    _tmp89 = _tmp31*_tmp87
+    _tmp90 = _tmp73 + _tmp88 + _tmp89
+    _tmp91 = theta_r_dot**2
+    _tmp92 = _tmp26*_tmp39*d0
+    _tmp93 = _tmp26*_tmp38
+    _tmp94 = _tmp93*l
+    _tmp95 = _tmp94*m1
+    _tmp96 = _tmp94*m2
+    _tmp97 = _tmp44*_tmp93
+    _tmp98 = _tmp29*_tmp97
+    _tmp99 = _tmp31*_tmp97
+    _tmp100 = _tmp50*_tmp93
+    _tmp101 = -_tmp100 - _tmp92 - _tmp95 - _tmp96 - _tmp98 - _tmp99
+    _tmp102 = _tmp3*r
+    _tmp103 = _tmp102*th1_dot
+    _tmp104 = _tmp103*_tmp45
+    _tmp105 = _tmp103*_tmp48
+    _tmp106 = _tmp103*_tmp50
+    _tmp107 = _tmp102*_tmp80
+    _tmp108 = _tmp47*r
+    _tmp109 = _tmp108*th1_dot
+    _tmp110 = _tmp109*_tmp27
+    _tmp111 = _tmp110*_tmp29
+    _tmp112 = _tmp110*_tmp31
+    _tmp113 = _tmp109*_tmp36
+    _tmp114 = _tmp108*_tmp36*th2_dot
+    _tmp115 = _tmp77*th2_dot
+    _tmp116 = _tmp115*_tmp46*r
+    _tmp117 = _tmp111 + _tmp112 + _tmp113 + _tmp114 + _tmp116
+    _tmp118 = _tmp104 + _tmp105 + _tmp106 + _tmp107
+    _tmp119 = _tmp100*theta_r_dot + _tmp92*theta_r_dot + _tmp95*theta_r_dot + _tmp96*theta_r_dot + _tmp98*theta_r_dot + _tmp99*theta_r_dot
+    _tmp120 = theta_l_dot**2
+    _tmp121 = _tmp117 + _tmp118
+    _tmp122 = 2*theta_r_dot
+    _tmp123 = _tmp27*_tmp94
+    _tmp124 = _tmp123*_tmp29
+    _tmp125 = _tmp123*_tmp31
+    _tmp126 = _tmp36*_tmp94
+    _tmp127 = _tmp26*_tmp3
+    _tmp128 = _tmp127*_tmp73 + _tmp127*_tmp88 + _tmp127*_tmp89
+    _tmp129 = _tmp103*_tmp76
+    _tmp130 = _tmp76*_tmp93
+    _tmp131 = _tmp34*_tmp94
+    _tmp132 = (1/2)*_tmp127*_tmp49
+    _tmp133 = _tmp130 + _tmp131
+    _tmp134 = _tmp7*theta_l_dot
+    _tmp135 = _tmp7*theta_r_dot
+    _tmp136 = _tmp8*theta_r_dot
+    _tmp137 = _tmp0*_tmp3*l*theta_l_dot - _tmp134 - _tmp135 - _tmp136
+    _tmp138 = _tmp5*theta_r_dot
+    _tmp139 = _tmp1*theta_l_dot + _tmp1*theta_r_dot - _tmp138 + _tmp5*theta_l_dot
+    _tmp140 = r*theta_r_dot
+    _tmp141 = _tmp140*_tmp23 - _tmp21*_tmp3*l2*r*theta_l_dot + _tmp22*th1_dot + _tmp22*th2_dot
+    _tmp142 = _tmp140*_tmp20 + _tmp141 - _tmp18*_tmp3*l1*r*theta_l_dot + _tmp19*th1_dot
+    _tmp143 = _tmp102*(_tmp0*_tmp3*l*r*theta_l_dot - _tmp134*r - _tmp135*r - _tmp136*r - _tmp142)
+    _tmp144 = -_tmp14*_tmp3*l2*r*theta_l_dot + _tmp140*_tmp16 + _tmp15*th1_dot + _tmp15*th2_dot
+    _tmp145 = -_tmp10*_tmp3*l1*r*theta_l_dot + _tmp11*th1_dot + _tmp12*_tmp140 + _tmp144
+    _tmp146 = _tmp102*((1/2)*_tmp0*r*theta_l_dot + (1/2)*_tmp0*r*theta_r_dot - _tmp138*r - _tmp145 + _tmp2*_tmp3*l*r*theta_l_dot)
+    JT = [[_tmp6*r, r*(_tmp7 - _tmp8), r*(_tmp17 + _tmp6), r*((1/2)*_tmp2 - _tmp24 - _tmp8), ], [r*(_tmp1 - _tmp5), _tmp25*r, r*((1/2)*_tmp0 - _tmp17 - _tmp5), r*(_tmp24 + _tmp25), ], [0, 0, -_tmp11 - _tmp15, _tmp19 + _tmp22, ], [0, 0, -_tmp15, _tmp22, ], ]
+    Mr = [[_tmp26*(_tmp30 + _tmp32 + _tmp37 + _tmp54), _tmp55, _tmp64, _tmp66, ], [_tmp55, _tmp26*(-_tmp30 - _tmp32 - _tmp37 + _tmp54), _tmp68, _tmp69, ], [_tmp64, _tmp68, J1 + _tmp41 + _tmp42 + _tmp52 + _tmp70, _tmp71, ], [_tmp66, _tmp69, _tmp71, _tmp70, ], ]
+    Vr = [r*(_tmp101*_tmp91 + _tmp72*(-_tmp73 + _tmp79) + _tmp83*(_tmp74 + _tmp85 + _tmp86 - _tmp90) + th1_dot*(-_tmp80 + _tmp82) + theta_l_dot*(-_tmp111 - _tmp112 - _tmp113 - _tmp114 - _tmp116 + _tmp118 + _tmp119) + theta_r_dot*(-_tmp104 - _tmp105 - _tmp106 - _tmp107 + _tmp117)), r*(_tmp101*_tmp120 - _tmp121*theta_r_dot + _tmp72*(-_tmp73 - _tmp79) + _tmp83*(-_tmp74 - _tmp85 - _tmp86 - _tmp90) + th1_dot*(-_tmp80 - _tmp82) + theta_l_dot*(_tmp119 + _tmp121)), -_tmp102*_tmp115*_tmp122 + _tmp120*(-_tmp128 + _tmp26*_tmp27*_tmp38*l*l1*m2 + _tmp26*_tmp27*_tmp38*l*lc1*m1 + _tmp26*_tmp34*_tmp38*l*lc2*m2) - _tmp72*_tmp77 - _tmp77*_tmp81*th1_dot + _tmp91*(_tmp124 + _tmp125 + _tmp126 + _tmp128) + theta_l_dot*(-_tmp122*_tmp124 - _tmp122*_tmp125 - _tmp122*_tmp126 + 2*_tmp3*_tmp75*l1*lc2*m2*r*th2_dot), _tmp35*(_tmp120*(-_tmp132 + _tmp133) + _tmp122*_tmp129 + _tmp76*_tmp83 + _tmp91*(_tmp132 + _tmp133) + theta_l_dot*(-_tmp122*_tmp130 - _tmp122*_tmp131 - 2*_tmp129)), ]
+    Jdv = [-_tmp127*_tmp137*theta_l_dot + _tmp137*_tmp26*_tmp3*theta_r_dot, -_tmp127*_tmp139*theta_l_dot + _tmp139*_tmp26*_tmp3*theta_r_dot, -_tmp141*th2_dot - _tmp142*th1_dot - _tmp143*theta_l_dot + _tmp143*theta_r_dot, -_tmp144*th2_dot - _tmp145*th1_dot - _tmp146*theta_l_dot + _tmp146*theta_r_dot, ]
+    _a0_0 = JT[0][0]
+    _a0_1 = JT[0][1]
+    _a0_2 = JT[0][2]
+    _a0_3 = JT[0][3]
+    _b0_0 = Mr[0][0]
+    _b0_1 = Mr[0][1]
+    _b0_2 = Mr[0][2]
+    _b0_3 = Mr[0][3]
+    _a1_0 = JT[1][0]
+    _a1_1 = JT[1][1]
+    _a1_2 = JT[1][2]
+    _a1_3 = JT[1][3]
+    _b1_0 = Mr[1][0]
+    _b1_1 = Mr[1][1]
+    _b1_2 = Mr[1][2]
+    _b1_3 = Mr[1][3]
+    _a2_0 = JT[2][0]
+    _a2_1 = JT[2][1]
+    _a2_2 = JT[2][2]
+    _a2_3 = JT[2][3]
+    _b2_0 = Mr[2][0]
+    _b2_1 = Mr[2][1]
+    _b2_2 = Mr[2][2]
+    _b2_3 = Mr[2][3]
+    _a3_0 = JT[3][0]
+    _a3_1 = JT[3][1]
+    _a3_2 = JT[3][2]
+    _a3_3 = JT[3][3]
+    _b3_0 = Mr[3][0]
+    _b3_1 = Mr[3][1]
+    _b3_2 = Mr[3][2]
+    _b3_3 = Mr[3][3]
+    _s0 = _a2_2*_a3_3
+    _s1 = _a1_2*_a2_3
+    _s2 = _a1_3*_a3_2
+    _s3 = _a2_3*_a3_2
+    _s4 = _a1_2*_a3_3
+    _s5 = _a1_3*_a2_2
+    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
+    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
+    _s8 = _a1_0*_a2_1
+    _s9 = _a1_1*_a3_0
+    _s10 = _a2_0*_a3_1
+    _s11 = _a1_0*_a3_1
+    _s12 = _a1_1*_a2_0
+    _s13 = _a2_1*_a3_0
+    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
+    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
+    _s16 = _a0_2*_a3_1
+    _s17 = _a0_3*_a3_2
+    _s18 = _a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16
+    _s19 = _a0_2*_a3_3
+    _s20 = -_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s19 + _a1_3*_s16
+    _s21 = _a0_2*_a1_3
+    _s22 = _a0_3*_a2_2
+    _s23 = _a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s22 - _a2_1*_s21
+    _s24 = _a0_2*_a2_3
+    _s25 = _a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s19 - _a3_0*_s22 + _a3_0*_s24
+    _s26 = _a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s21
+    _s27 = _a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s22 - _a1_0*_s24 + _a2_0*_s21
+    _s28 = _a0_0*_a3_3
+    _s29 = _a0_1*_a3_0
+    _s30 = _a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s28 - _a2_3*_s29
+    _s31 = _a0_0*_a3_1
+    _s32 = -_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s28 + _a1_3*_s29 - _a1_3*_s31
+    _s33 = _a0_0*_a1_1
+    _s34 = _a0_1*_a2_0
+    _s35 = _a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s34 - _a2_3*_s33
+    _s36 = _a0_0*_a2_1
+    _s37 = _a0_2*_s10 - _a0_2*_s13 + _a2_2*_s29 - _a2_2*_s31 - _a3_2*_s34 + _a3_2*_s36
+    _s38 = _a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s29 - _a3_2*_s33
+    _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
+    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _inv = 1/_det
+    Z = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
+    ZT = _transpose(Z)
+    _a0_0 = JT[0][0]
+    _a0_1 = JT[0][1]
+    _a0_2 = JT[0][2]
+    _a0_3 = JT[0][3]
+    _b0_0 = ZT[0][0]
+    _b0_1 = ZT[0][1]
+    _b0_2 = ZT[0][2]
+    _b0_3 = ZT[0][3]
+    _a1_0 = JT[1][0]
+    _a1_1 = JT[1][1]
+    _a1_2 = JT[1][2]
+    _a1_3 = JT[1][3]
+    _b1_0 = ZT[1][0]
+    _b1_1 = ZT[1][1]
+    _b1_2 = ZT[1][2]
+    _b1_3 = ZT[1][3]
+    _a2_0 = JT[2][0]
+    _a2_1 = JT[2][1]
+    _a2_2 = JT[2][2]
+    _a2_3 = JT[2][3]
+    _b2_0 = ZT[2][0]
+    _b2_1 = ZT[2][1]
+    _b2_2 = ZT[2][2]
+    _b2_3 = ZT[2][3]
+    _a3_0 = JT[3][0]
+    _a3_1 = JT[3][1]
+    _a3_2 = JT[3][2]
+    _a3_3 = JT[3][3]
+    _b3_0 = ZT[3][0]
+    _b3_1 = ZT[3][1]
+    _b3_2 = ZT[3][2]
+    _b3_3 = ZT[3][3]
+    _s0 = _a2_2*_a3_3
+    _s1 = _a1_2*_a2_3
+    _s2 = _a1_3*_a3_2
+    _s3 = _a2_3*_a3_2
+    _s4 = _a1_2*_a3_3
+    _s5 = _a1_3*_a2_2
+    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
+    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
+    _s8 = _a1_0*_a2_1
+    _s9 = _a1_1*_a3_0
+    _s10 = _a2_0*_a3_1
+    _s11 = _a1_0*_a3_1
+    _s12 = _a1_1*_a2_0
+    _s13 = _a2_1*_a3_0
+    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
+    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
+    _s16 = _a0_2*_a3_1
+    _s17 = _a0_3*_a3_2
+    _s18 = _a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16
+    _s19 = _a0_2*_a3_3
+    _s20 = -_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s19 + _a1_3*_s16
+    _s21 = _a0_2*_a1_3
+    _s22 = _a0_3*_a2_2
+    _s23 = _a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s22 - _a2_1*_s21
+    _s24 = _a0_2*_a2_3
+    _s25 = _a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s19 - _a3_0*_s22 + _a3_0*_s24
+    _s26 = _a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s21
+    _s27 = _a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s22 - _a1_0*_s24 + _a2_0*_s21
+    _s28 = _a0_0*_a3_3
+    _s29 = _a0_1*_a3_0
+    _s30 = _a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s28 - _a2_3*_s29
+    _s31 = _a0_0*_a3_1
+    _s32 = -_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s28 + _a1_3*_s29 - _a1_3*_s31
+    _s33 = _a0_0*_a1_1
+    _s34 = _a0_1*_a2_0
+    _s35 = _a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s34 - _a2_3*_s33
+    _s36 = _a0_0*_a2_1
+    _s37 = _a0_2*_s10 - _a0_2*_s13 + _a2_2*_s29 - _a2_2*_s31 - _a3_2*_s34 + _a3_2*_s36
+    _s38 = _a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s29 - _a3_2*_s33
+    _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
+    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _inv = 1/_det
+    Mbar = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
+    _a0_0 = JT[0][0]
+    _a0_1 = JT[0][1]
+    _a0_2 = JT[0][2]
+    _a0_3 = JT[0][3]
+    _b0_0 = Vr[0]
+    _a1_0 = JT[1][0]
+    _a1_1 = JT[1][1]
+    _a1_2 = JT[1][2]
+    _a1_3 = JT[1][3]
+    _b1_0 = Vr[1]
+    _a2_0 = JT[2][0]
+    _a2_1 = JT[2][1]
+    _a2_2 = JT[2][2]
+    _a2_3 = JT[2][3]
+    _b2_0 = Vr[2]
+    _a3_0 = JT[3][0]
+    _a3_1 = JT[3][1]
+    _a3_2 = JT[3][2]
+    _a3_3 = JT[3][3]
+    _b3_0 = Vr[3]
+    _s0 = _a2_2*_a3_3
+    _s1 = _a1_2*_a2_3
+    _s2 = _a1_3*_a3_2
+    _s3 = _a2_3*_a3_2
+    _s4 = _a1_2*_a3_3
+    _s5 = _a1_3*_a2_2
+    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
+    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
+    _s8 = _a1_0*_a2_1
+    _s9 = _a1_1*_a3_0
+    _s10 = _a2_0*_a3_1
+    _s11 = _a1_0*_a3_1
+    _s12 = _a1_1*_a2_0
+    _s13 = _a2_1*_a3_0
+    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
+    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
+    _s16 = _a0_2*_a3_1
+    _s17 = _a0_3*_a3_2
+    _s18 = _a0_2*_a3_3
+    _s19 = _a0_2*_a1_3
+    _s20 = _a0_3*_a2_2
+    _s21 = _a0_2*_a2_3
+    _s22 = _a0_0*_a3_3
+    _s23 = _a0_1*_a3_0
+    _s24 = _a0_0*_a3_1
+    _s25 = _a0_0*_a1_1
+    _s26 = _a0_1*_a2_0
+    _s27 = _a0_0*_a2_1
+    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _inv = 1/_det
+    a = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    b = _matvec(Mbar, Jdv)
+    out = _sub(a, b)
+    return out
+
+
 def task_operational_bias(q, eta, p):
     """Vbar = J^-T V' - Mbar J' eta (task, eq. 24).
 
@@ -1751,6 +3529,12 @@ def task_operational_bias(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_operational_bias_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, phi, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(p)

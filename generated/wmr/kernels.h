@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:fdd1f72ba14f5b219ee540cffc010c710f76bd8e0b0285bcceee93c610800fd6
+// inputs:   sha256:76a6b3c1fcea9d54243967102a12a77f7ee26892aa9df5f7cef4f2865e48f27f
 // content:  sha256:3b610633fdd5e863030006e670fb5706d060fb8800e03d4ec46e430d89904068
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

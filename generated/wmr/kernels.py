@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:fdd1f72ba14f5b219ee540cffc010c710f76bd8e0b0285bcceee93c610800fd6
-# content:  sha256:f39f55920d042375d669bb89465c98780fbe2156823e12b5062242095b679134
+# inputs:   sha256:76a6b3c1fcea9d54243967102a12a77f7ee26892aa9df5f7cef4f2865e48f27f
+# content:  sha256:3e9b96707bfe31ae826eb9ce4b770cda9c628459e47c94b7441ffa4e0db22bf4
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -12,6 +12,8 @@ Arguments are arrays whose last axis is the vector; leading axes are a batch and
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
 # ruff: noqa: E501, F841
+
+import math
 
 import numpy as np
 
@@ -41,6 +43,29 @@ def _batch_shape(*arrays):
 def _split(a):
     """The entries of the last axis, each with the batch shape (a 1-D array iterates directly)."""
     return a if a.ndim == 1 else np.moveaxis(a, -1, 0)
+
+
+def _sign(x):
+    return float((x > 0) - (x < 0))
+
+
+def _add(a, b):
+    return [x + y for x, y in zip(a, b)]
+
+
+def _sub(a, b):
+    return [x - y for x, y in zip(a, b)]
+
+
+def _transpose(a):
+    return [list(row) for row in zip(*a)]
+
+
+def _matvec(a, x):
+    """a x for a list-of-rows matrix and a vector, or a matrix (a list of rows)."""
+    if x and isinstance(x[0], list):
+        return [[sum(r * c for r, c in zip(row, col)) for col in zip(*x)] for row in a]
+    return [sum(r * c for r, c in zip(row, x)) for row in a]
 
 
 KERNELS = {
@@ -88,6 +113,28 @@ KERNELS = {
 }
 
 
+def _mass_matrix_single(q, p):
+    """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = m_c + 2*m_w
+    _tmp1 = (1/2)*d*m_c*r/b
+    _tmp2 = _tmp1*math.sin(phi)
+    _tmp3 = -_tmp2
+    _tmp4 = _tmp1*math.cos(phi)
+    _tmp5 = -_tmp4
+    _tmp6 = r**2
+    _tmp7 = (1/2)*_tmp6
+    _tmp8 = 1/b**2
+    _tmp9 = (1/4)*_tmp6*_tmp8
+    _tmp10 = I_c*_tmp9 + I_m*_tmp7*_tmp8 + _tmp7*m_w + _tmp9*d**2*m_c
+    _tmp11 = I_w + _tmp10
+    _tmp12 = -_tmp10
+    out = [[_tmp0, 0, _tmp3, _tmp2, ], [0, _tmp0, _tmp4, _tmp5, ], [_tmp3, _tmp4, _tmp11, _tmp12, ], [_tmp2, _tmp5, _tmp12, _tmp11, ], ]
+    return out
+
+
 def mass_matrix(q, p):
     """Mass matrix M(q).
 
@@ -97,6 +144,12 @@ def mass_matrix(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _mass_matrix_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Abbreviations
@@ -135,6 +188,25 @@ def mass_matrix(q, p):
     return out
 
 
+def _bias_single(q, qd, p):
+    """bias for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    _, _, theta_r_dot, theta_l_dot, = qd
+    m_c, _, _, _, _, d, b, r, _, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.cos(phi)
+    _tmp1 = 1/b**2
+    _tmp2 = r**2
+    _tmp3 = theta_l_dot**2
+    _tmp4 = (1/4)*_tmp1*_tmp2*d*m_c
+    _tmp5 = _tmp0*_tmp4
+    _tmp6 = theta_r_dot**2
+    _tmp7 = math.sin(phi)
+    _tmp8 = _tmp4*_tmp7
+    out = [(1/2)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6, (1/2)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8, 0, 0, ]
+    return out
+
+
 def bias(q, qd, p):
     """Velocity terms V(q, q') (Christoffel form).
 
@@ -145,6 +217,12 @@ def bias(q, qd, p):
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, qd, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _bias_single(q.tolist(), qd.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     _, _, theta_r_dot, theta_l_dot, = _split(qd)
     m_c, _, _, _, _, d, b, r, _, = _split(p)
@@ -168,6 +246,12 @@ def bias(q, qd, p):
     return out
 
 
+def _input_matrix_single(q, p):
+    """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    out = [[0, 0, ], [0, 0, ], [1, 0, ], [0, 1, ], ]
+    return out
+
+
 def input_matrix(q, p):
     """Input matrix E(q).
 
@@ -177,12 +261,30 @@ def input_matrix(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _input_matrix_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     # Intermediate terms (0)
     # Outputs
     out = np.zeros(_batch + (4, 2))
     out[..., 2, 0] = 1
     out[..., 3, 1] = 1
     # Total ops: 0
+    return out
+
+
+def _constraint_matrix_single(q, p):
+    """constraint_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    _, _, _, _, _, _, b, r, _, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = -math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _tmp2 = (1/2)*r
+    out = [[_tmp0, _tmp1, 0, 0, ], [-_tmp1, _tmp0, _tmp2, _tmp2, ], ]
     return out
 
 
@@ -195,6 +297,12 @@ def constraint_matrix(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _constraint_matrix_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     _, _, _, _, _, _, b, r, _, = _split(p)
     # Abbreviations
@@ -215,6 +323,19 @@ def constraint_matrix(q, p):
     return out
 
 
+def _constraint_residual_single(q, qd, p):
+    """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    x0_dot, y0_dot, theta_r_dot, theta_l_dot, = qd
+    _, _, _, _, _, _, b, r, _, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _tmp2 = (1/2)*r
+    out = [-_tmp0*x0_dot + _tmp1*y0_dot, -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot, ]
+    return out
+
+
 def constraint_residual(q, qd, p):
     """Constraint residual A(q) q'.
 
@@ -225,6 +346,12 @@ def constraint_residual(q, qd, p):
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, qd, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _constraint_residual_single(q.tolist(), qd.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _split(qd)
     _, _, _, _, _, _, b, r, _, = _split(p)
@@ -242,6 +369,18 @@ def constraint_residual(q, qd, p):
     return out
 
 
+def _null_space_single(q, p):
+    """null_space for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    _, _, _, _, _, _, b, r, _, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = (1/2)*r
+    _tmp1 = _tmp0*math.cos(phi)
+    _tmp2 = _tmp0*math.sin(phi)
+    out = [[_tmp1, _tmp1, ], [_tmp2, _tmp2, ], [1, 0, ], [0, 1, ], ]
+    return out
+
+
 def null_space(q, p):
     """Null-space basis S(q), q' = S eta.
 
@@ -251,6 +390,12 @@ def null_space(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _null_space_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     _, _, _, _, _, _, b, r, _, = _split(p)
     # Abbreviations
@@ -271,6 +416,20 @@ def null_space(q, p):
     return out
 
 
+def _reduced_mass_matrix_single(q, p):
+    """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = p
+    _tmp0 = r**2
+    _tmp1 = (1/4)*_tmp0
+    _tmp2 = _tmp1*m_c
+    _tmp3 = 1/b**2
+    _tmp4 = I_c*_tmp1*_tmp3 + (1/2)*I_m*_tmp0*_tmp3 + _tmp2*_tmp3*d**2
+    _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4
+    _tmp6 = (1/4)*_tmp0*m_c - _tmp4
+    out = [[_tmp5, _tmp6, ], [_tmp6, _tmp5, ], ]
+    return out
+
+
 def reduced_mass_matrix(q, p):
     """Reduced mass matrix S^T M S.
 
@@ -280,6 +439,12 @@ def reduced_mass_matrix(q, p):
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _reduced_mass_matrix_single(q.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Intermediate terms (7)
     _tmp0 = r**2
@@ -299,6 +464,17 @@ def reduced_mass_matrix(q, p):
     return out
 
 
+def _reduced_bias_single(q, eta, p):
+    """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
+    theta_r_dot, theta_l_dot, = eta
+    m_c, _, _, _, _, d, b, r, _, = p
+    _tmp0 = 1/b**2
+    _tmp1 = r**3
+    _tmp2 = (1/4)*_tmp0*_tmp1*d*m_c
+    out = [(1/4)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*theta_l_dot**2, _tmp2*theta_l_dot*theta_r_dot - _tmp2*theta_r_dot**2, ]
+    return out
+
+
 def reduced_bias(q, eta, p):
     """Reduced velocity terms S^T M S' eta + S^T V.
 
@@ -309,6 +485,12 @@ def reduced_bias(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _reduced_bias_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     theta_r_dot, theta_l_dot, = _split(eta)
     m_c, _, _, _, _, d, b, r, _, = _split(p)
     # Intermediate terms (3)
@@ -323,6 +505,33 @@ def reduced_bias(q, eta, p):
     return out
 
 
+def _kinetic_energy_single(q, eta, p):
+    """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
+    theta_r_dot, theta_l_dot, = eta
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = p
+    _tmp0 = theta_l_dot**2
+    _tmp1 = (1/2)*I_w
+    _tmp2 = theta_r_dot**2
+    _tmp3 = r**2
+    _tmp4 = _tmp3*theta_l_dot*theta_r_dot
+    _tmp5 = (1/4)*_tmp4
+    _tmp6 = _tmp5*m_c
+    _tmp7 = _tmp0*_tmp3
+    _tmp8 = (1/8)*m_c
+    _tmp9 = _tmp7*_tmp8
+    _tmp10 = _tmp2*_tmp3
+    _tmp11 = _tmp10*_tmp8
+    _tmp12 = (1/2)*m_w
+    _tmp13 = 1/b**2
+    _tmp14 = _tmp13*_tmp7
+    _tmp15 = (1/8)*I_c
+    _tmp16 = _tmp10*_tmp13
+    _tmp17 = (1/4)*I_m
+    _tmp18 = _tmp13*d**2
+    out = [-I_c*_tmp13*_tmp5 - 1/2*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9, ]
+    return out
+
+
 def kinetic_energy(q, eta, p):
     """Kinetic energy 1/2 eta^T S^T M S eta.
 
@@ -333,6 +542,12 @@ def kinetic_energy(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _kinetic_energy_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res[0], dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     theta_r_dot, theta_l_dot, = _split(eta)
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Intermediate terms (19)
@@ -362,6 +577,41 @@ def kinetic_energy(q, eta, p):
     return out[..., 0]
 
 
+def _forward_dynamics_single(q, eta, tau, p):
+    """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = (1/2)*r
+    _tmp1 = _tmp0*math.cos(phi)
+    _tmp2 = _tmp0*math.sin(phi)
+    _tmp3 = r**2
+    _tmp4 = (1/4)*_tmp3
+    _tmp5 = _tmp4*m_c
+    _tmp6 = 1/b**2
+    _tmp7 = I_c*_tmp4*_tmp6 + (1/2)*I_m*_tmp3*_tmp6 + _tmp5*_tmp6*d**2
+    _tmp8 = I_w + _tmp3*m_w + _tmp5 + _tmp7
+    _tmp9 = (1/4)*_tmp3*m_c - _tmp7
+    _tmp10 = r**3
+    _tmp11 = (1/4)*_tmp10*_tmp6*d*m_c
+    qdot = [_tmp1*theta_l_dot + _tmp1*theta_r_dot, _tmp2*theta_l_dot + _tmp2*theta_r_dot, theta_r_dot, theta_l_dot, ]
+    Mr = [[_tmp8, _tmp9, ], [_tmp9, _tmp8, ], ]
+    Vr = [(1/4)*_tmp10*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp11*theta_l_dot**2, _tmp11*theta_l_dot*theta_r_dot - _tmp11*theta_r_dot**2, ]
+    rhs = _sub(tau, Vr)
+    _a0_0 = Mr[0][0]
+    _a0_1 = Mr[0][1]
+    _b0_0 = rhs[0]
+    _a1_0 = Mr[1][0]
+    _a1_1 = Mr[1][1]
+    _b1_0 = rhs[1]
+    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _inv = 1/_det
+    etad = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
+    out = qdot + etad
+    return out
+
+
 def forward_dynamics(q, eta, tau, p):
     """[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
@@ -373,6 +623,12 @@ def forward_dynamics(q, eta, tau, p):
     tau = np.asarray(tau, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, tau, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _forward_dynamics_single(q.tolist(), eta.tolist(), tau.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
@@ -419,6 +675,26 @@ def forward_dynamics(q, eta, tau, p):
     return out
 
 
+def _linearizing_torque_single(q, eta, u, p):
+    """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    theta_r_dot, theta_l_dot, = eta
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = p
+    _tmp0 = r**2
+    _tmp1 = (1/4)*_tmp0
+    _tmp2 = _tmp1*m_c
+    _tmp3 = 1/b**2
+    _tmp4 = I_c*_tmp1*_tmp3 + (1/2)*I_m*_tmp0*_tmp3 + _tmp2*_tmp3*d**2
+    _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4
+    _tmp6 = (1/4)*_tmp0*m_c - _tmp4
+    _tmp7 = r**3
+    _tmp8 = (1/4)*_tmp3*_tmp7*d*m_c
+    Mr = [[_tmp5, _tmp6, ], [_tmp6, _tmp5, ], ]
+    Vr = [(1/4)*_tmp3*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp8*theta_l_dot**2, _tmp8*theta_l_dot*theta_r_dot - _tmp8*theta_r_dot**2, ]
+    Mu = _matvec(Mr, u)
+    out = _add(Mu, Vr)
+    return out
+
+
 def linearizing_torque(q, eta, u, p):
     """Tau = S^T M S u + V' (paper 000 eq. 12).
 
@@ -430,6 +706,12 @@ def linearizing_torque(q, eta, u, p):
     u = np.asarray(u, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, u, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _linearizing_torque_single(q.tolist(), eta.tolist(), u.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     theta_r_dot, theta_l_dot, = _split(eta)
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Intermediate terms (9)
@@ -457,6 +739,24 @@ def linearizing_torque(q, eta, u, p):
     return out
 
 
+def _lookahead_output_single(q, eta, p):
+    """lookahead_output for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.cos(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = math.sin(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = 1/b
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = (1/2)*r
+    _tmp7 = _tmp1*_tmp4
+    out = [_tmp1 + x0, _tmp3 + y0, _tmp6*(_tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot), _tmp6*(_tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp7*theta_l_dot + _tmp7*theta_r_dot), ]
+    return out
+
+
 def lookahead_output(q, eta, p):
     """Look-ahead point (xL, yL): outputs and derivatives below r.
 
@@ -467,6 +767,12 @@ def lookahead_output(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _lookahead_output_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -491,6 +797,21 @@ def lookahead_output(q, eta, p):
     return out
 
 
+def _lookahead_decoupling_single(q, eta, p):
+    """lookahead_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    _tmp2 = L/b
+    _tmp3 = _tmp1*_tmp2
+    _tmp4 = (1/2)*r
+    _tmp5 = _tmp0*_tmp2
+    out = [[_tmp4*(_tmp0 - _tmp3), _tmp4*(_tmp0 + _tmp3), ], [_tmp4*(_tmp1 + _tmp5), _tmp4*(_tmp1 - _tmp5), ], ]
+    return out
+
+
 def lookahead_decoupling(q, eta, p):
     """Decoupling matrix Phi (lookahead).
 
@@ -501,6 +822,12 @@ def lookahead_decoupling(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _lookahead_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
@@ -522,6 +849,27 @@ def lookahead_decoupling(q, eta, p):
     return out
 
 
+def _lookahead_drift_single(q, eta, p):
+    """lookahead_drift for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = _tmp0*theta_l_dot
+    _tmp2 = _tmp0*theta_r_dot
+    _tmp3 = math.cos(phi)
+    _tmp4 = _tmp3*theta_r_dot
+    _tmp5 = 1/b
+    _tmp6 = L*_tmp5
+    _tmp7 = L*_tmp3*_tmp5*theta_l_dot - _tmp1 - _tmp2 - _tmp4*_tmp6
+    _tmp8 = r**2
+    _tmp9 = (1/4)*_tmp5*_tmp8
+    _tmp10 = _tmp1*_tmp6 - _tmp2*_tmp6 + _tmp3*theta_l_dot + _tmp4
+    out = [(1/4)*_tmp5*_tmp7*_tmp8*theta_r_dot - _tmp7*_tmp9*theta_l_dot, (1/4)*_tmp10*_tmp5*_tmp8*theta_r_dot - _tmp10*_tmp9*theta_l_dot, ]
+    return out
+
+
 def lookahead_drift(q, eta, p):
     """Drift of y^(r) = drift + Phi u (lookahead).
 
@@ -532,6 +880,12 @@ def lookahead_drift(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _lookahead_drift_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -557,6 +911,13 @@ def lookahead_drift(q, eta, p):
     return out
 
 
+def _lookahead_det_decoupling_single(q, eta, p):
+    """lookahead_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, _, _, _, b, r, L, = p
+    out = [-1/2*L*r**2/b, ]
+    return out
+
+
 def lookahead_det_decoupling(q, eta, p):
     """Det Phi (lookahead).
 
@@ -567,6 +928,12 @@ def lookahead_det_decoupling(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _lookahead_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res[0], dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, _, _, _, b, r, L, = _split(p)
     # Intermediate terms (0)
     # Outputs
@@ -574,6 +941,13 @@ def lookahead_det_decoupling(q, eta, p):
     out[..., 0] = -1/2*L*r**2/b
     # Total ops: 5
     return out[..., 0]
+
+
+def _lookahead_det_factors_single(q, eta, p):
+    """lookahead_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, _, _, _, b, r, L, = p
+    out = [L, r, b, ]
+    return out
 
 
 def lookahead_det_factors(q, eta, p):
@@ -586,6 +960,12 @@ def lookahead_det_factors(q, eta, p):
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _lookahead_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, _, _, _, _, b, r, L, = _split(p)
     # Intermediate terms (0)
     # Outputs
@@ -594,6 +974,53 @@ def lookahead_det_factors(q, eta, p):
     out[..., 1] = r
     out[..., 2] = b
     # Total ops: 0
+    return out
+
+
+def _lookahead_linearizing_torque_single(q, eta, v, p):
+    """lookahead_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    _tmp2 = 1/b
+    _tmp3 = L*_tmp2
+    _tmp4 = _tmp1*_tmp3
+    _tmp5 = (1/2)*r
+    _tmp6 = _tmp0*_tmp3
+    _tmp7 = _tmp1*theta_l_dot
+    _tmp8 = _tmp1*theta_r_dot
+    _tmp9 = _tmp0*theta_r_dot
+    _tmp10 = L*_tmp0*_tmp2*theta_l_dot - _tmp3*_tmp9 - _tmp7 - _tmp8
+    _tmp11 = r**2
+    _tmp12 = (1/4)*_tmp11
+    _tmp13 = _tmp12*_tmp2
+    _tmp14 = _tmp0*theta_l_dot + _tmp3*_tmp7 - _tmp3*_tmp8 + _tmp9
+    _tmp15 = _tmp12*m_c
+    _tmp16 = 1/b**2
+    _tmp17 = I_c*_tmp12*_tmp16 + (1/2)*I_m*_tmp11*_tmp16 + _tmp15*_tmp16*d**2
+    _tmp18 = I_w + _tmp11*m_w + _tmp15 + _tmp17
+    _tmp19 = (1/4)*_tmp11*m_c - _tmp17
+    _tmp20 = r**3
+    _tmp21 = (1/4)*_tmp16*_tmp20*d*m_c
+    Phi = [[_tmp5*(_tmp0 - _tmp4), _tmp5*(_tmp0 + _tmp4), ], [_tmp5*(_tmp1 + _tmp6), _tmp5*(_tmp1 - _tmp6), ], ]
+    drift = [(1/4)*_tmp10*_tmp11*_tmp2*theta_r_dot - _tmp10*_tmp13*theta_l_dot, (1/4)*_tmp11*_tmp14*_tmp2*theta_r_dot - _tmp13*_tmp14*theta_l_dot, ]
+    Mr = [[_tmp18, _tmp19, ], [_tmp19, _tmp18, ], ]
+    Vr = [(1/4)*_tmp16*_tmp20*d*m_c*theta_l_dot*theta_r_dot - _tmp21*theta_l_dot**2, _tmp21*theta_l_dot*theta_r_dot - _tmp21*theta_r_dot**2, ]
+    e = _sub(v, drift)
+    _a0_0 = Phi[0][0]
+    _a0_1 = Phi[0][1]
+    _b0_0 = e[0]
+    _a1_0 = Phi[1][0]
+    _a1_1 = Phi[1][1]
+    _b1_0 = e[1]
+    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _inv = 1/_det
+    uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
+    Mu = _matvec(Mr, uu)
+    out = _add(Mu, Vr)
     return out
 
 
@@ -608,6 +1035,12 @@ def lookahead_linearizing_torque(q, eta, v, p):
     v = np.asarray(v, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, v, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _lookahead_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(p)
@@ -668,6 +1101,35 @@ def lookahead_linearizing_torque(q, eta, v, p):
     return out
 
 
+def _circle_output_single(q, eta, c, p):
+    """circle_output for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    xf, yf, R, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = math.cos(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = (1/2)*r
+    _tmp5 = 2*xf
+    _tmp6 = 2*yf
+    _tmp7 = _tmp2*x0
+    _tmp8 = _tmp0*y0
+    _tmp9 = _tmp2*xf
+    _tmp10 = _tmp0*yf
+    _tmp11 = 1/b
+    _tmp12 = _tmp11*theta_l_dot
+    _tmp13 = _tmp1*_tmp12
+    _tmp14 = _tmp12*_tmp3
+    _tmp15 = _tmp11*theta_r_dot
+    _tmp16 = _tmp1*_tmp15
+    _tmp17 = _tmp15*_tmp3
+    out = [-R + math.sqrt((_tmp1 + y0 - yf)**2 + (_tmp3 + x0 - xf)**2), _tmp4*(theta_l_dot + theta_r_dot), _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/math.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2), ]
+    return out
+
+
 def circle_output(q, eta, c, p):
     """Distance to a circle and forward speed: outputs and derivatives below r.
 
@@ -679,6 +1141,12 @@ def circle_output(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_output_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     xf, yf, R, = _split(c)
@@ -713,6 +1181,33 @@ def circle_output(q, eta, c, p):
     return out
 
 
+def _circle_decoupling_single(q, eta, c, p):
+    """circle_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    xf, yf, _, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = L/b
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = _tmp2*xf
+    _tmp4 = math.cos(phi)
+    _tmp5 = _tmp1*_tmp4
+    _tmp6 = _tmp5*y0
+    _tmp7 = _tmp2*x0
+    _tmp8 = _tmp5*yf
+    _tmp9 = _tmp4*x0
+    _tmp10 = _tmp0*y0
+    _tmp11 = _tmp4*xf
+    _tmp12 = _tmp0*yf
+    _tmp13 = L + _tmp10 - _tmp11 - _tmp12 + _tmp9
+    _tmp14 = 2*L
+    _tmp15 = (1/2)*r
+    _tmp16 = _tmp15/math.sqrt(L**2 + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    out = [[_tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8), _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8), ], [_tmp15, _tmp15, ], ]
+    return out
+
+
 def circle_decoupling(q, eta, c, p):
     """Decoupling matrix Phi (circle).
 
@@ -724,6 +1219,12 @@ def circle_decoupling(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     xf, yf, _, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -757,6 +1258,48 @@ def circle_decoupling(q, eta, c, p):
     return out
 
 
+def _circle_drift_single(q, eta, c, p):
+    """circle_drift for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    xf, yf, _, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = 1/b
+    _tmp1 = math.sin(phi)
+    _tmp2 = _tmp1*theta_l_dot
+    _tmp3 = math.cos(phi)
+    _tmp4 = _tmp3*theta_l_dot
+    _tmp5 = _tmp4*y0
+    _tmp6 = _tmp1*theta_r_dot
+    _tmp7 = _tmp3*theta_r_dot
+    _tmp8 = _tmp7*y0
+    _tmp9 = _tmp4*yf
+    _tmp10 = _tmp7*yf
+    _tmp11 = _tmp4*x0
+    _tmp12 = L*_tmp0
+    _tmp13 = L*theta_l_dot
+    _tmp14 = _tmp0*_tmp1
+    _tmp15 = _tmp13*_tmp14
+    _tmp16 = _tmp7*xf
+    _tmp17 = L*theta_r_dot
+    _tmp18 = _tmp14*_tmp17
+    _tmp19 = _tmp4*xf
+    _tmp20 = _tmp7*x0
+    _tmp21 = 2*xf
+    _tmp22 = 2*yf
+    _tmp23 = L*_tmp3
+    _tmp24 = L*_tmp1
+    _tmp25 = L**2 - _tmp21*_tmp23 - _tmp21*x0 - _tmp22*_tmp24 - _tmp22*y0 + 2*_tmp23*x0 + 2*_tmp24*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    _tmp26 = (1/2)*r
+    _tmp27 = _tmp26/math.sqrt(_tmp25)
+    _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/_tmp25**(3/2)
+    _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf))
+    _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf))
+    out = [theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30), 0, ]
+    return out
+
+
 def circle_drift(q, eta, c, p):
     """Drift of y^(r) = drift + Phi u (circle).
 
@@ -768,6 +1311,12 @@ def circle_drift(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_drift_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     xf, yf, _, = _split(c)
@@ -813,6 +1362,22 @@ def circle_drift(q, eta, c, p):
     return out
 
 
+def _circle_det_decoupling_single(q, eta, c, p):
+    """circle_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    xf, yf, _, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _tmp2 = 2*xf
+    _tmp3 = 2*yf
+    _tmp4 = L*_tmp1
+    _tmp5 = L*_tmp0
+    out = [-1/2*L*r**2*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*math.sqrt(L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2)), ]
+    return out
+
+
 def circle_det_decoupling(q, eta, c, p):
     """Det Phi (circle).
 
@@ -824,6 +1389,12 @@ def circle_det_decoupling(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_det_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res[0], dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     xf, yf, _, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -843,6 +1414,22 @@ def circle_det_decoupling(q, eta, c, p):
     return out[..., 0]
 
 
+def _circle_det_factors_single(q, eta, c, p):
+    """circle_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    xf, yf, _, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _tmp2 = 2*xf
+    _tmp3 = 2*yf
+    _tmp4 = L*_tmp1
+    _tmp5 = L*_tmp0
+    out = [L, r, _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf, b, L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2, ]
+    return out
+
+
 def circle_det_factors(q, eta, c, p):
     """Factors of det Phi (circle), ordered as the manifest's singular_set.
 
@@ -854,6 +1441,12 @@ def circle_det_factors(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_det_factors_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     xf, yf, _, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -877,6 +1470,82 @@ def circle_det_factors(q, eta, c, p):
     return out
 
 
+def _circle_linearizing_torque_single(q, eta, v, c, p):
+    """circle_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    xf, yf, _, = c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = 1/b
+    _tmp1 = math.sin(phi)
+    _tmp2 = L*_tmp1
+    _tmp3 = _tmp2*xf
+    _tmp4 = _tmp0*_tmp3
+    _tmp5 = math.cos(phi)
+    _tmp6 = L*_tmp5
+    _tmp7 = _tmp6*y0
+    _tmp8 = _tmp0*_tmp7
+    _tmp9 = _tmp2*x0
+    _tmp10 = _tmp0*_tmp9
+    _tmp11 = _tmp6*yf
+    _tmp12 = _tmp0*_tmp11
+    _tmp13 = _tmp5*x0
+    _tmp14 = _tmp1*y0
+    _tmp15 = _tmp5*xf
+    _tmp16 = _tmp1*yf
+    _tmp17 = L + _tmp13 + _tmp14 - _tmp15 - _tmp16
+    _tmp18 = 2*L
+    _tmp19 = L**2 + _tmp13*_tmp18 + _tmp14*_tmp18 - _tmp15*_tmp18 - _tmp16*_tmp18 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp20 = (1/2)*r
+    _tmp21 = _tmp20/math.sqrt(_tmp19)
+    _tmp22 = _tmp1*theta_l_dot
+    _tmp23 = _tmp5*theta_l_dot
+    _tmp24 = _tmp23*y0
+    _tmp25 = _tmp1*theta_r_dot
+    _tmp26 = _tmp5*theta_r_dot
+    _tmp27 = _tmp26*y0
+    _tmp28 = _tmp23*yf
+    _tmp29 = _tmp26*yf
+    _tmp30 = L*theta_l_dot
+    _tmp31 = _tmp0*_tmp30
+    _tmp32 = L*theta_r_dot
+    _tmp33 = _tmp0*_tmp32
+    _tmp34 = _tmp0*_tmp1
+    _tmp35 = _tmp30*_tmp34
+    _tmp36 = L*_tmp0
+    _tmp37 = _tmp32*_tmp34
+    _tmp38 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp24*_tmp36 + _tmp27*_tmp36 + _tmp28*_tmp36 - _tmp29*_tmp36 + _tmp30 + _tmp32 + _tmp35*x0 - _tmp35*xf - _tmp37*x0 + _tmp37*xf)/_tmp19**(3/2)
+    _tmp39 = _tmp0*_tmp20*(_tmp21*(_tmp13*_tmp31 - _tmp13*_tmp33 + _tmp14*_tmp31 - _tmp14*_tmp33 - _tmp15*_tmp31 + _tmp15*_tmp33 - _tmp16*_tmp31 + _tmp16*_tmp33 - _tmp22*x0 + _tmp22*xf + _tmp24 - _tmp25*x0 + _tmp25*xf + _tmp27 - _tmp28 - _tmp29) + _tmp38*(_tmp11 - _tmp3 - _tmp7 + _tmp9))
+    _tmp40 = _tmp1*_tmp20*(_tmp21*(_tmp22 - _tmp23*_tmp36 + _tmp25 + _tmp26*_tmp36) + _tmp38*(-_tmp2 - y0 + yf)) + _tmp20*_tmp5*(_tmp21*(_tmp23 + _tmp26 + _tmp35 - _tmp37) + _tmp38*(-_tmp6 - x0 + xf))
+    _tmp41 = r**2
+    _tmp42 = (1/4)*_tmp41
+    _tmp43 = _tmp42*m_c
+    _tmp44 = 1/b**2
+    _tmp45 = I_c*_tmp42*_tmp44 + (1/2)*I_m*_tmp41*_tmp44 + _tmp43*_tmp44*d**2
+    _tmp46 = I_w + _tmp41*m_w + _tmp43 + _tmp45
+    _tmp47 = (1/4)*_tmp41*m_c - _tmp45
+    _tmp48 = r**3
+    _tmp49 = (1/4)*_tmp44*_tmp48*d*m_c
+    Phi = [[_tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8), _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8), ], [_tmp20, _tmp20, ], ]
+    drift = [theta_l_dot*(-_tmp39 + _tmp40) + theta_r_dot*(_tmp39 + _tmp40), 0, ]
+    Mr = [[_tmp46, _tmp47, ], [_tmp47, _tmp46, ], ]
+    Vr = [(1/4)*_tmp44*_tmp48*d*m_c*theta_l_dot*theta_r_dot - _tmp49*theta_l_dot**2, _tmp49*theta_l_dot*theta_r_dot - _tmp49*theta_r_dot**2, ]
+    e = _sub(v, drift)
+    _a0_0 = Phi[0][0]
+    _a0_1 = Phi[0][1]
+    _b0_0 = e[0]
+    _a1_0 = Phi[1][0]
+    _a1_1 = Phi[1][1]
+    _b1_0 = e[1]
+    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _inv = 1/_det
+    uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
+    Mu = _matvec(Mr, uu)
+    out = _add(Mu, Vr)
+    return out
+
+
 def circle_linearizing_torque(q, eta, v, c, p):
     """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle).
 
@@ -889,6 +1558,12 @@ def circle_linearizing_torque(q, eta, v, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, v, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     xf, yf, _, = _split(c)
@@ -977,6 +1652,30 @@ def circle_linearizing_torque(q, eta, v, c, p):
     return out
 
 
+def _line_output_single(q, eta, c, p):
+    """line_output for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    A, B, C, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp1 = math.cos(phi)
+    _tmp2 = L*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp4 = L*_tmp3
+    _tmp5 = (1/2)*r
+    _tmp6 = A*_tmp1
+    _tmp7 = B*_tmp3
+    _tmp8 = 1/b
+    _tmp9 = _tmp8*theta_l_dot
+    _tmp10 = A*_tmp4
+    _tmp11 = _tmp8*theta_r_dot
+    _tmp12 = B*_tmp2
+    out = [_tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C), _tmp5*(theta_l_dot + theta_r_dot), _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot), ]
+    return out
+
+
 def line_output(q, eta, c, p):
     """Distance to a straight line and forward speed: outputs and derivatives below r.
 
@@ -988,6 +1687,12 @@ def line_output(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_output_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     A, B, C, = _split(c)
@@ -1017,6 +1722,24 @@ def line_output(q, eta, c, p):
     return out
 
 
+def _line_decoupling_single(q, eta, c, p):
+    """line_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    A, B, _, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.cos(phi)
+    _tmp1 = L/b
+    _tmp2 = B*_tmp0*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp4 = A*_tmp1*_tmp3
+    _tmp5 = A*_tmp0 + B*_tmp3
+    _tmp6 = (1/2)*r
+    _tmp7 = _tmp6/math.sqrt(A**2 + B**2)
+    out = [[_tmp7*(_tmp2 - _tmp4 + _tmp5), _tmp7*(-_tmp2 + _tmp4 + _tmp5), ], [_tmp6, _tmp6, ], ]
+    return out
+
+
 def line_decoupling(q, eta, c, p):
     """Decoupling matrix Phi (line).
 
@@ -1028,6 +1751,12 @@ def line_decoupling(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     A, B, _, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1052,6 +1781,30 @@ def line_decoupling(q, eta, c, p):
     return out
 
 
+def _line_drift_single(q, eta, c, p):
+    """line_drift for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    A, B, _, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = 1/b
+    _tmp1 = r**2
+    _tmp2 = 1/math.sqrt(A**2 + B**2)
+    _tmp3 = math.cos(phi)
+    _tmp4 = B*_tmp3
+    _tmp5 = math.sin(phi)
+    _tmp6 = A*_tmp5
+    _tmp7 = L*_tmp0
+    _tmp8 = _tmp7*theta_l_dot
+    _tmp9 = A*_tmp3
+    _tmp10 = B*_tmp5
+    _tmp11 = _tmp7*theta_r_dot
+    _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9
+    out = [-1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot, 0, ]
+    return out
+
+
 def line_drift(q, eta, c, p):
     """Drift of y^(r) = drift + Phi u (line).
 
@@ -1063,6 +1816,12 @@ def line_drift(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_drift_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     A, B, _, = _split(c)
@@ -1090,6 +1849,16 @@ def line_drift(q, eta, c, p):
     return out
 
 
+def _line_det_decoupling_single(q, eta, c, p):
+    """line_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    A, B, _, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    out = [-1/2*L*r**2*(A*math.sin(phi) - B*math.cos(phi))/(b*math.sqrt(A**2 + B**2)), ]
+    return out
+
+
 def line_det_decoupling(q, eta, c, p):
     """Det Phi (line).
 
@@ -1101,6 +1870,12 @@ def line_det_decoupling(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_det_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res[0], dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     A, B, _, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1114,6 +1889,16 @@ def line_det_decoupling(q, eta, c, p):
     return out[..., 0]
 
 
+def _line_det_factors_single(q, eta, c, p):
+    """line_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    A, B, _, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    out = [L, r, A*math.sin(phi) - B*math.cos(phi), b, A**2 + B**2, ]
+    return out
+
+
 def line_det_factors(q, eta, c, p):
     """Factors of det Phi (line), ordered as the manifest's singular_set.
 
@@ -1125,6 +1910,12 @@ def line_det_factors(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_det_factors_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     A, B, _, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1142,6 +1933,58 @@ def line_det_factors(q, eta, c, p):
     return out
 
 
+def _line_linearizing_torque_single(q, eta, v, c, p):
+    """line_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    A, B, _, = c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.cos(phi)
+    _tmp1 = B*_tmp0
+    _tmp2 = 1/b
+    _tmp3 = L*_tmp2
+    _tmp4 = _tmp1*_tmp3
+    _tmp5 = math.sin(phi)
+    _tmp6 = A*_tmp5
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = A*_tmp0
+    _tmp9 = B*_tmp5
+    _tmp10 = _tmp8 + _tmp9
+    _tmp11 = 1/math.sqrt(A**2 + B**2)
+    _tmp12 = (1/2)*r
+    _tmp13 = _tmp11*_tmp12
+    _tmp14 = _tmp3*theta_l_dot
+    _tmp15 = _tmp3*theta_r_dot
+    _tmp16 = _tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp14*_tmp8 + _tmp14*_tmp9 - _tmp15*_tmp8 - _tmp15*_tmp9 - _tmp6*theta_l_dot - _tmp6*theta_r_dot
+    _tmp17 = r**2
+    _tmp18 = (1/4)*_tmp17
+    _tmp19 = _tmp18*m_c
+    _tmp20 = 1/b**2
+    _tmp21 = I_c*_tmp18*_tmp20 + (1/2)*I_m*_tmp17*_tmp20 + _tmp19*_tmp20*d**2
+    _tmp22 = I_w + _tmp17*m_w + _tmp19 + _tmp21
+    _tmp23 = (1/4)*_tmp17*m_c - _tmp21
+    _tmp24 = r**3
+    _tmp25 = (1/4)*_tmp20*_tmp24*d*m_c
+    Phi = [[_tmp13*(_tmp10 + _tmp4 - _tmp7), _tmp13*(_tmp10 - _tmp4 + _tmp7), ], [_tmp12, _tmp12, ], ]
+    drift = [(1/4)*_tmp11*_tmp16*_tmp17*_tmp2*theta_r_dot - _tmp11*_tmp16*_tmp18*_tmp2*theta_l_dot, 0, ]
+    Mr = [[_tmp22, _tmp23, ], [_tmp23, _tmp22, ], ]
+    Vr = [(1/4)*_tmp20*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*theta_l_dot**2, _tmp25*theta_l_dot*theta_r_dot - _tmp25*theta_r_dot**2, ]
+    e = _sub(v, drift)
+    _a0_0 = Phi[0][0]
+    _a0_1 = Phi[0][1]
+    _b0_0 = e[0]
+    _a1_0 = Phi[1][0]
+    _a1_1 = Phi[1][1]
+    _b1_0 = e[1]
+    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _inv = 1/_det
+    uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
+    Mu = _matvec(Mr, uu)
+    out = _add(Mu, Vr)
+    return out
+
+
 def line_linearizing_torque(q, eta, v, c, p):
     """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line).
 
@@ -1154,6 +1997,12 @@ def line_linearizing_torque(q, eta, v, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, v, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     A, B, _, = _split(c)
@@ -1218,6 +2067,35 @@ def line_linearizing_torque(q, eta, v, c, p):
     return out
 
 
+def _circle_modified_output_single(q, eta, c, p):
+    """circle_modified_output for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    xf, yf, R, a1, a2, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = math.cos(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = (1/2)*r
+    _tmp5 = 2*xf
+    _tmp6 = 2*yf
+    _tmp7 = _tmp2*x0
+    _tmp8 = _tmp0*y0
+    _tmp9 = _tmp2*xf
+    _tmp10 = _tmp0*yf
+    _tmp11 = 1/b
+    _tmp12 = _tmp11*theta_l_dot
+    _tmp13 = _tmp1*_tmp12
+    _tmp14 = _tmp12*_tmp3
+    _tmp15 = _tmp11*theta_r_dot
+    _tmp16 = _tmp1*_tmp15
+    _tmp17 = _tmp15*_tmp3
+    out = [-R + math.sqrt((_tmp1 + y0 - yf)**2 + (_tmp3 + x0 - xf)**2), _tmp4*a1*(theta_l_dot + theta_r_dot) + _tmp4*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/math.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2), ]
+    return out
+
+
 def circle_modified_output(q, eta, c, p):
     """Distance to a circle and modified speed: outputs and derivatives below r.
 
@@ -1229,6 +2107,12 @@ def circle_modified_output(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_output_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     xf, yf, R, a1, a2, = _split(c)
@@ -1263,6 +2147,34 @@ def circle_modified_output(q, eta, c, p):
     return out
 
 
+def _circle_modified_decoupling_single(q, eta, c, p):
+    """circle_modified_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    xf, yf, _, a1, a2, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = L/b
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = _tmp2*xf
+    _tmp4 = math.cos(phi)
+    _tmp5 = _tmp1*_tmp4
+    _tmp6 = _tmp5*y0
+    _tmp7 = _tmp2*x0
+    _tmp8 = _tmp5*yf
+    _tmp9 = _tmp4*x0
+    _tmp10 = _tmp0*y0
+    _tmp11 = _tmp4*xf
+    _tmp12 = _tmp0*yf
+    _tmp13 = L + _tmp10 - _tmp11 - _tmp12 + _tmp9
+    _tmp14 = 2*L
+    _tmp15 = (1/2)*r
+    _tmp16 = _tmp15/math.sqrt(L**2 + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    _tmp17 = a1*a2
+    out = [[_tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8), _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8), ], [_tmp15*(-_tmp17 + a1 + a2), _tmp15*(_tmp17 + a1 - a2), ], ]
+    return out
+
+
 def circle_modified_decoupling(q, eta, c, p):
     """Decoupling matrix Phi (circle_modified).
 
@@ -1274,6 +2186,12 @@ def circle_modified_decoupling(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     xf, yf, _, a1, a2, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1308,6 +2226,48 @@ def circle_modified_decoupling(q, eta, c, p):
     return out
 
 
+def _circle_modified_drift_single(q, eta, c, p):
+    """circle_modified_drift for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    xf, yf, _, _, _, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = 1/b
+    _tmp1 = math.sin(phi)
+    _tmp2 = _tmp1*theta_l_dot
+    _tmp3 = math.cos(phi)
+    _tmp4 = _tmp3*theta_l_dot
+    _tmp5 = _tmp4*y0
+    _tmp6 = _tmp1*theta_r_dot
+    _tmp7 = _tmp3*theta_r_dot
+    _tmp8 = _tmp7*y0
+    _tmp9 = _tmp4*yf
+    _tmp10 = _tmp7*yf
+    _tmp11 = _tmp4*x0
+    _tmp12 = L*_tmp0
+    _tmp13 = L*theta_l_dot
+    _tmp14 = _tmp0*_tmp1
+    _tmp15 = _tmp13*_tmp14
+    _tmp16 = _tmp7*xf
+    _tmp17 = L*theta_r_dot
+    _tmp18 = _tmp14*_tmp17
+    _tmp19 = _tmp4*xf
+    _tmp20 = _tmp7*x0
+    _tmp21 = 2*xf
+    _tmp22 = 2*yf
+    _tmp23 = L*_tmp3
+    _tmp24 = L*_tmp1
+    _tmp25 = L**2 - _tmp21*_tmp23 - _tmp21*x0 - _tmp22*_tmp24 - _tmp22*y0 + 2*_tmp23*x0 + 2*_tmp24*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    _tmp26 = (1/2)*r
+    _tmp27 = _tmp26/math.sqrt(_tmp25)
+    _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/_tmp25**(3/2)
+    _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf))
+    _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf))
+    out = [theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30), 0, ]
+    return out
+
+
 def circle_modified_drift(q, eta, c, p):
     """Drift of y^(r) = drift + Phi u (circle_modified).
 
@@ -1319,6 +2279,12 @@ def circle_modified_drift(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_drift_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     xf, yf, _, _, _, = _split(c)
@@ -1364,6 +2330,32 @@ def circle_modified_drift(q, eta, c, p):
     return out
 
 
+def _circle_modified_det_decoupling_single(q, eta, c, p):
+    """circle_modified_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    xf, yf, _, a1, a2, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = 2*xf
+    _tmp1 = 2*yf
+    _tmp2 = math.cos(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = math.sin(phi)
+    _tmp5 = L*_tmp4
+    _tmp6 = a2*b
+    _tmp7 = L*_tmp6
+    _tmp8 = _tmp5*a1
+    _tmp9 = _tmp3*a1
+    _tmp10 = _tmp2*_tmp6
+    _tmp11 = _tmp10*xf
+    _tmp12 = _tmp4*_tmp6
+    _tmp13 = _tmp12*yf
+    _tmp14 = _tmp10*x0
+    _tmp15 = _tmp12*y0
+    out = [(1/2)*r**2*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*math.sqrt(L**2 - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2)), ]
+    return out
+
+
 def circle_modified_det_decoupling(q, eta, c, p):
     """Det Phi (circle_modified).
 
@@ -1375,6 +2367,12 @@ def circle_modified_det_decoupling(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_det_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res[0], dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     xf, yf, _, a1, a2, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1404,6 +2402,33 @@ def circle_modified_det_decoupling(q, eta, c, p):
     return out[..., 0]
 
 
+def _circle_modified_det_factors_single(q, eta, c, p):
+    """circle_modified_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    xf, yf, _, a1, a2, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = a2*b
+    _tmp1 = L*_tmp0
+    _tmp2 = math.sin(phi)
+    _tmp3 = L*a1
+    _tmp4 = _tmp2*_tmp3
+    _tmp5 = math.cos(phi)
+    _tmp6 = _tmp3*_tmp5
+    _tmp7 = _tmp0*_tmp5
+    _tmp8 = _tmp7*xf
+    _tmp9 = _tmp0*_tmp2
+    _tmp10 = _tmp9*yf
+    _tmp11 = _tmp7*x0
+    _tmp12 = _tmp9*y0
+    _tmp13 = 2*xf
+    _tmp14 = 2*yf
+    _tmp15 = L*_tmp5
+    _tmp16 = L*_tmp2
+    out = [r, _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8, b, L**2 - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + x0**2 + xf**2 + y0**2 + yf**2, ]
+    return out
+
+
 def circle_modified_det_factors(q, eta, c, p):
     """Factors of det Phi (circle_modified), ordered as the manifest's singular_set.
 
@@ -1415,6 +2440,12 @@ def circle_modified_det_factors(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_det_factors_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     xf, yf, _, a1, a2, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1448,6 +2479,83 @@ def circle_modified_det_factors(q, eta, c, p):
     return out
 
 
+def _circle_modified_linearizing_torque_single(q, eta, v, c, p):
+    """circle_modified_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    xf, yf, _, a1, a2, = c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = 1/b
+    _tmp1 = math.sin(phi)
+    _tmp2 = L*_tmp1
+    _tmp3 = _tmp2*xf
+    _tmp4 = _tmp0*_tmp3
+    _tmp5 = math.cos(phi)
+    _tmp6 = L*_tmp5
+    _tmp7 = _tmp6*y0
+    _tmp8 = _tmp0*_tmp7
+    _tmp9 = _tmp2*x0
+    _tmp10 = _tmp0*_tmp9
+    _tmp11 = _tmp6*yf
+    _tmp12 = _tmp0*_tmp11
+    _tmp13 = _tmp5*x0
+    _tmp14 = _tmp1*y0
+    _tmp15 = _tmp5*xf
+    _tmp16 = _tmp1*yf
+    _tmp17 = L + _tmp13 + _tmp14 - _tmp15 - _tmp16
+    _tmp18 = 2*L
+    _tmp19 = L**2 + _tmp13*_tmp18 + _tmp14*_tmp18 - _tmp15*_tmp18 - _tmp16*_tmp18 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp20 = (1/2)*r
+    _tmp21 = _tmp20/math.sqrt(_tmp19)
+    _tmp22 = a1*a2
+    _tmp23 = _tmp1*theta_l_dot
+    _tmp24 = _tmp5*theta_l_dot
+    _tmp25 = _tmp24*y0
+    _tmp26 = _tmp1*theta_r_dot
+    _tmp27 = _tmp5*theta_r_dot
+    _tmp28 = _tmp27*y0
+    _tmp29 = _tmp24*yf
+    _tmp30 = _tmp27*yf
+    _tmp31 = L*theta_l_dot
+    _tmp32 = _tmp0*_tmp31
+    _tmp33 = L*theta_r_dot
+    _tmp34 = _tmp0*_tmp33
+    _tmp35 = _tmp0*_tmp1
+    _tmp36 = _tmp31*_tmp35
+    _tmp37 = L*_tmp0
+    _tmp38 = _tmp33*_tmp35
+    _tmp39 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp25*_tmp37 + _tmp28*_tmp37 + _tmp29*_tmp37 - _tmp30*_tmp37 + _tmp31 + _tmp33 + _tmp36*x0 - _tmp36*xf - _tmp38*x0 + _tmp38*xf)/_tmp19**(3/2)
+    _tmp40 = _tmp0*_tmp20*(_tmp21*(_tmp13*_tmp32 - _tmp13*_tmp34 + _tmp14*_tmp32 - _tmp14*_tmp34 - _tmp15*_tmp32 + _tmp15*_tmp34 - _tmp16*_tmp32 + _tmp16*_tmp34 - _tmp23*x0 + _tmp23*xf + _tmp25 - _tmp26*x0 + _tmp26*xf + _tmp28 - _tmp29 - _tmp30) + _tmp39*(_tmp11 - _tmp3 - _tmp7 + _tmp9))
+    _tmp41 = _tmp1*_tmp20*(_tmp21*(_tmp23 - _tmp24*_tmp37 + _tmp26 + _tmp27*_tmp37) + _tmp39*(-_tmp2 - y0 + yf)) + _tmp20*_tmp5*(_tmp21*(_tmp24 + _tmp27 + _tmp36 - _tmp38) + _tmp39*(-_tmp6 - x0 + xf))
+    _tmp42 = r**2
+    _tmp43 = (1/4)*_tmp42
+    _tmp44 = _tmp43*m_c
+    _tmp45 = 1/b**2
+    _tmp46 = I_c*_tmp43*_tmp45 + (1/2)*I_m*_tmp42*_tmp45 + _tmp44*_tmp45*d**2
+    _tmp47 = I_w + _tmp42*m_w + _tmp44 + _tmp46
+    _tmp48 = (1/4)*_tmp42*m_c - _tmp46
+    _tmp49 = r**3
+    _tmp50 = (1/4)*_tmp45*_tmp49*d*m_c
+    Phi = [[_tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8), _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8), ], [_tmp20*(-_tmp22 + a1 + a2), _tmp20*(_tmp22 + a1 - a2), ], ]
+    drift = [theta_l_dot*(-_tmp40 + _tmp41) + theta_r_dot*(_tmp40 + _tmp41), 0, ]
+    Mr = [[_tmp47, _tmp48, ], [_tmp48, _tmp47, ], ]
+    Vr = [(1/4)*_tmp45*_tmp49*d*m_c*theta_l_dot*theta_r_dot - _tmp50*theta_l_dot**2, _tmp50*theta_l_dot*theta_r_dot - _tmp50*theta_r_dot**2, ]
+    e = _sub(v, drift)
+    _a0_0 = Phi[0][0]
+    _a0_1 = Phi[0][1]
+    _b0_0 = e[0]
+    _a1_0 = Phi[1][0]
+    _a1_1 = Phi[1][1]
+    _b1_0 = e[1]
+    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _inv = 1/_det
+    uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
+    Mu = _matvec(Mr, uu)
+    out = _add(Mu, Vr)
+    return out
+
+
 def circle_modified_linearizing_torque(q, eta, v, c, p):
     """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified).
 
@@ -1460,6 +2568,12 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, v, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     xf, yf, _, a1, a2, = _split(c)
@@ -1549,6 +2663,30 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     return out
 
 
+def _line_modified_output_single(q, eta, c, p):
+    """line_modified_output for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    A, B, C, a1, a2, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp1 = math.cos(phi)
+    _tmp2 = L*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp4 = L*_tmp3
+    _tmp5 = (1/2)*r
+    _tmp6 = A*_tmp1
+    _tmp7 = B*_tmp3
+    _tmp8 = 1/b
+    _tmp9 = _tmp8*theta_l_dot
+    _tmp10 = A*_tmp4
+    _tmp11 = _tmp8*theta_r_dot
+    _tmp12 = B*_tmp2
+    out = [_tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C), _tmp5*a1*(theta_l_dot + theta_r_dot) + _tmp5*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot), ]
+    return out
+
+
 def line_modified_output(q, eta, c, p):
     """Distance to a line and modified speed: outputs and derivatives below r.
 
@@ -1560,6 +2698,12 @@ def line_modified_output(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_modified_output_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     A, B, C, a1, a2, = _split(c)
@@ -1589,6 +2733,25 @@ def line_modified_output(q, eta, c, p):
     return out
 
 
+def _line_modified_decoupling_single(q, eta, c, p):
+    """line_modified_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    A, B, _, a1, a2, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.cos(phi)
+    _tmp1 = L/b
+    _tmp2 = B*_tmp0*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp4 = A*_tmp1*_tmp3
+    _tmp5 = A*_tmp0 + B*_tmp3
+    _tmp6 = (1/2)*r
+    _tmp7 = _tmp6/math.sqrt(A**2 + B**2)
+    _tmp8 = a1*a2
+    out = [[_tmp7*(_tmp2 - _tmp4 + _tmp5), _tmp7*(-_tmp2 + _tmp4 + _tmp5), ], [_tmp6*(-_tmp8 + a1 + a2), _tmp6*(_tmp8 + a1 - a2), ], ]
+    return out
+
+
 def line_modified_decoupling(q, eta, c, p):
     """Decoupling matrix Phi (line_modified).
 
@@ -1600,6 +2763,12 @@ def line_modified_decoupling(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_modified_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     A, B, _, a1, a2, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1625,6 +2794,30 @@ def line_modified_decoupling(q, eta, c, p):
     return out
 
 
+def _line_modified_drift_single(q, eta, c, p):
+    """line_modified_drift for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    A, B, _, _, _, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = 1/b
+    _tmp1 = r**2
+    _tmp2 = 1/math.sqrt(A**2 + B**2)
+    _tmp3 = math.cos(phi)
+    _tmp4 = B*_tmp3
+    _tmp5 = math.sin(phi)
+    _tmp6 = A*_tmp5
+    _tmp7 = L*_tmp0
+    _tmp8 = _tmp7*theta_l_dot
+    _tmp9 = A*_tmp3
+    _tmp10 = B*_tmp5
+    _tmp11 = _tmp7*theta_r_dot
+    _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9
+    out = [-1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot, 0, ]
+    return out
+
+
 def line_modified_drift(q, eta, c, p):
     """Drift of y^(r) = drift + Phi u (line_modified).
 
@@ -1636,6 +2829,12 @@ def line_modified_drift(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_modified_drift_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     A, B, _, _, _, = _split(c)
@@ -1663,6 +2862,19 @@ def line_modified_drift(q, eta, c, p):
     return out
 
 
+def _line_modified_det_decoupling_single(q, eta, c, p):
+    """line_modified_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    A, B, _, a1, a2, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _tmp2 = a2*b
+    out = [(1/2)*r**2*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*math.sqrt(A**2 + B**2)), ]
+    return out
+
+
 def line_modified_det_decoupling(q, eta, c, p):
     """Det Phi (line_modified).
 
@@ -1674,6 +2886,12 @@ def line_modified_det_decoupling(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_modified_det_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res[0], dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     A, B, _, a1, a2, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1690,6 +2908,19 @@ def line_modified_det_decoupling(q, eta, c, p):
     return out[..., 0]
 
 
+def _line_modified_det_factors_single(q, eta, c, p):
+    """line_modified_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    A, B, _, a1, a2, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _tmp2 = a2*b
+    out = [r, -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b, b, A**2 + B**2, ]
+    return out
+
+
 def line_modified_det_factors(q, eta, c, p):
     """Factors of det Phi (line_modified), ordered as the manifest's singular_set.
 
@@ -1701,6 +2932,12 @@ def line_modified_det_factors(q, eta, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_modified_det_factors_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     A, B, _, a1, a2, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1720,6 +2957,59 @@ def line_modified_det_factors(q, eta, c, p):
     return out
 
 
+def _line_modified_linearizing_torque_single(q, eta, v, c, p):
+    """line_modified_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    A, B, _, a1, a2, = c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.cos(phi)
+    _tmp1 = B*_tmp0
+    _tmp2 = 1/b
+    _tmp3 = L*_tmp2
+    _tmp4 = _tmp1*_tmp3
+    _tmp5 = math.sin(phi)
+    _tmp6 = A*_tmp5
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = A*_tmp0
+    _tmp9 = B*_tmp5
+    _tmp10 = _tmp8 + _tmp9
+    _tmp11 = 1/math.sqrt(A**2 + B**2)
+    _tmp12 = (1/2)*r
+    _tmp13 = _tmp11*_tmp12
+    _tmp14 = a1*a2
+    _tmp15 = _tmp3*theta_l_dot
+    _tmp16 = _tmp3*theta_r_dot
+    _tmp17 = _tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp15*_tmp8 + _tmp15*_tmp9 - _tmp16*_tmp8 - _tmp16*_tmp9 - _tmp6*theta_l_dot - _tmp6*theta_r_dot
+    _tmp18 = r**2
+    _tmp19 = (1/4)*_tmp18
+    _tmp20 = _tmp19*m_c
+    _tmp21 = 1/b**2
+    _tmp22 = I_c*_tmp19*_tmp21 + (1/2)*I_m*_tmp18*_tmp21 + _tmp20*_tmp21*d**2
+    _tmp23 = I_w + _tmp18*m_w + _tmp20 + _tmp22
+    _tmp24 = (1/4)*_tmp18*m_c - _tmp22
+    _tmp25 = r**3
+    _tmp26 = (1/4)*_tmp21*_tmp25*d*m_c
+    Phi = [[_tmp13*(_tmp10 + _tmp4 - _tmp7), _tmp13*(_tmp10 - _tmp4 + _tmp7), ], [_tmp12*(-_tmp14 + a1 + a2), _tmp12*(_tmp14 + a1 - a2), ], ]
+    drift = [(1/4)*_tmp11*_tmp17*_tmp18*_tmp2*theta_r_dot - _tmp11*_tmp17*_tmp19*_tmp2*theta_l_dot, 0, ]
+    Mr = [[_tmp23, _tmp24, ], [_tmp24, _tmp23, ], ]
+    Vr = [(1/4)*_tmp21*_tmp25*d*m_c*theta_l_dot*theta_r_dot - _tmp26*theta_l_dot**2, _tmp26*theta_l_dot*theta_r_dot - _tmp26*theta_r_dot**2, ]
+    e = _sub(v, drift)
+    _a0_0 = Phi[0][0]
+    _a0_1 = Phi[0][1]
+    _b0_0 = e[0]
+    _a1_0 = Phi[1][0]
+    _a1_1 = Phi[1][1]
+    _b1_0 = e[1]
+    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _inv = 1/_det
+    uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
+    Mu = _matvec(Mr, uu)
+    out = _add(Mu, Vr)
+    return out
+
+
 def line_modified_linearizing_torque(q, eta, v, c, p):
     """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified).
 
@@ -1732,6 +3022,12 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
     _batch = _batch_shape(q, eta, v, c, p)
+    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_modified_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     A, B, _, a1, a2, = _split(c)
