@@ -17,8 +17,8 @@ family and model:
 
 * a ``state`` or ``pole`` factor f is measured against its rate along a direction ``dq`` in
   the coordinates that the caller passes (for the path follower: a unit turn of the heading
-  at fixed position), ``|f| / sqrt(f^2 + (df/ds)^2)`` with ``df/ds`` the central difference
-  of the generated kernel along ``dq``. For a factor sinusoidal in that angle,
+  at fixed position), ``|f| / sqrt(f^2 + (df/ds)^2)`` with ``df/ds = (df/dq) dq`` from the
+  derived Jacobian kernel ``<fam>_det_factors_D_q``. For a factor sinusoidal in that angle,
   ``f = F sin(s - s0)``, it is ``|sin(s - s0)|``: the angular distance to the zero set to
   first order, independent of the factor's units and of the path's size (for the standard
   wmr families it equals the former beta / |P_0 - P_f| and beta / |(A, B)|). Without
@@ -122,6 +122,10 @@ class DetFactors:
             raise ValueError(f"{name} returns shape {shape}, singular_set has "
                              f"{len(self.factors)} entries")
         self._fn = getattr(kernels, name)
+        if not hasattr(kernels, name + "_D_q"):
+            raise ValueError(f"family {family!r}: the generated package has no {name}_D_q "
+                             "kernel (run `make derive`)")
+        self._grad = getattr(kernels, name + "_D_q")
         self._args = tuple(kernels.KERNELS[name]["args"])
         self.p = np.asarray(p, dtype=float)
         self._p_default = np.asarray(kernels.DEFAULTS, dtype=float)
@@ -135,9 +139,15 @@ class DetFactors:
                "c": c, "p": self.p if p is None else p}
         return np.asarray(self._fn(*(env[a] for a in self._args)), dtype=float)
 
+    def gradient(self, q: np.ndarray, eta: np.ndarray, c: np.ndarray | None = None) -> np.ndarray:
+        """d(factors)/dq at (q, eta) from the generated ``<fam>_det_factors_D_q`` kernel."""
+        env = {"q": np.asarray(q, dtype=float), "eta": np.asarray(eta, dtype=float),
+               "c": c, "p": self.p}
+        return np.asarray(self._grad(*(env[a] for a in self._args)), dtype=float)
+
     def normalised(self, q: np.ndarray, eta: np.ndarray, c: np.ndarray | None = None,
                    dq: np.ndarray | None = None, values: np.ndarray | None = None,
-                   h: float = 1e-6) -> np.ndarray:
+                   ) -> np.ndarray:
         """Dimensionless size of each factor (0 = vanished; inf for ``never`` factors).
 
         Parameters
@@ -149,19 +159,15 @@ class DetFactors:
             the angle s it turns); default: the gradient over all coordinates.
         values : ndarray, optional
             :meth:`values` at (q, eta, c), if already computed.
-        h : float
-            Central-difference step along ``dq`` (or each coordinate).
         """
         q = np.asarray(q, dtype=float)
         f = self.values(q, eta, c) if values is None else np.asarray(values, dtype=float)
         out = np.full(f.shape, math.inf)
         geo = (self._kind == "state") | (self._kind == "pole")
         if geo.any():
-            dirs = [np.asarray(dq, dtype=float)] if dq is not None else list(np.eye(q.size))
-            rate2 = np.zeros(f.shape)
-            for d in dirs:
-                rate2 += ((self.values(q + h * d, eta, c) - self.values(q - h * d, eta, c))
-                          / (2.0 * h)) ** 2
+            grad = self.gradient(q, eta, c)  # (k_f, n), derived by the engine
+            rate2 = (np.square(grad @ np.asarray(dq, dtype=float)) if dq is not None
+                     else np.sum(np.square(grad), axis=1))
             size = np.sqrt(f * f + rate2)
             with np.errstate(divide="ignore", invalid="ignore"):
                 ratio = np.where(size > 0.0, np.abs(f) / size, 0.0)

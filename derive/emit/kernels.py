@@ -142,9 +142,13 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
     yield KernelSpec(f"{name}_det_decoupling", f"det Phi ({name})", (q, eta, *c, p),
                      {"out": sp.Matrix([fa.det])}, scalar=True)
     if fa.factors:
+        factors = sp.Matrix([f.factor for f in fa.factors])
         yield KernelSpec(f"{name}_det_factors",
                          f"factors of det Phi ({name}), ordered as the manifest's singular_set",
-                         (q, eta, *c, p), {"out": sp.Matrix([f.factor for f in fa.factors])})
+                         (q, eta, *c, p), {"out": factors})
+        yield KernelSpec(f"{name}_det_factors_D_q",
+                         f"Jacobian of the det Phi factors ({name}) with respect to q",
+                         (q, eta, *c, p), {"out": dv.model.jacobian(factors)})
     if fa.family.speeds:  # a velocity map over some speeds: no torque kernels
         return
     yield KernelSpec(f"{name}_linearizing_torque",

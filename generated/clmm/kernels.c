@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ef84e10da05465a1615c7a28ac18a4e512c52ce6c400460c65dcb819d45a4e6c
-// content:  sha256:e58580973324083559cd87b19fbcd375cd8cb8caa127e0005ba5157f8776cd77
+// inputs:   sha256:d1501edf781ebed37fd9856e6777d0671bb2c2155c43b281a68ff99e4904606b
+// content:  sha256:f8ddb9f3f3ab959cb57992837535a6179916bc45996b206661ad9b2537d60d07
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -2538,6 +2538,102 @@ const nhgen_kernel_meta *clmm_task_det_factors_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * task_det_factors_D_q: Jacobian of the det Phi factors (task) with respect to q
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_det_factors_D_q(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    (void)p;
+    const double th2 = q[4 * _ld];
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[15] = {0.0};
+    blk_out[14] = nhgen_cos(th2);
+    /* Total ops: 1 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_task_det_factors_D_q(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_det_factors_D_q(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void clmm_task_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_task_det_factors_D_q(q, eta, p, out);
+}
+
+void clmm_task_det_factors_D_q_packed(const double *restrict in, double *restrict out)
+{
+    one_task_det_factors_D_q(in + 0, in + 5, in + 9, out);
+}
+
+void clmm_task_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[15 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_task_det_factors_D_q(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 15; ++j)
+                out[(i0 + l) * 15 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_det_factors_D_q_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_det_factors_D_q_meta_ = {
+    "task_det_factors_D_q", "Jacobian of the det Phi factors (task) with respect to q", 3, task_det_factors_D_q_args_,
+    2, {3, 5}, 15, 1,
+};
+
+const nhgen_kernel_meta *clmm_task_det_factors_D_q_meta(void)
+{
+    return &task_det_factors_D_q_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * task_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_task_linearizing_torque(const double *q, const double *eta, const double *v, const double *p, double *_out, const ptrdiff_t _ld)
@@ -2863,6 +2959,7 @@ static const nhgen_kernel_meta *const kernel_table_[CLMM_N_KERNELS] = {
     &task_drift_meta_,
     &task_det_decoupling_meta_,
     &task_det_factors_meta_,
+    &task_det_factors_D_q_meta_,
     &task_linearizing_torque_meta_,
 };
 

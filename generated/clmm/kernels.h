@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ef84e10da05465a1615c7a28ac18a4e512c52ce6c400460c65dcb819d45a4e6c
-// content:  sha256:b0045e830caae7ddb1c5d2c6c0603929913ba62ef126453cf50be39b0e94d536
+// inputs:   sha256:d1501edf781ebed37fd9856e6777d0671bb2c2155c43b281a68ff99e4904606b
+// content:  sha256:0ad925a8f064d9c97af343917fc6f5db770b06b6db0ed867d9c51e78df78c3ee
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -38,7 +38,7 @@ extern "C" {
 #define CLMM_NTAU 4
 #define CLMM_NP 13
 #define CLMM_NX (CLMM_NQ + CLMM_NETA)
-#define CLMM_N_KERNELS 21
+#define CLMM_N_KERNELS 22
 #define CLMM_TASK_NY 8
 #define CLMM_TASK_NK 4
 #define CLMM_TASK_TRACK_WIDTH (CLMM_NX + CLMM_NTAU + CLMM_TASK_NY + CLMM_TASK_NK + 1 + CLMM_TASK_NK * CLMM_TASK_NK)
@@ -209,6 +209,12 @@ void clmm_task_det_factors(const double *restrict q, const double *restrict eta,
 void clmm_task_det_factors_packed(const double *restrict in, double *restrict out);
 void clmm_task_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *clmm_task_det_factors_meta(void);
+
+/* Jacobian of the det Phi factors (task) with respect to q. Args: q[5], eta[4], p[13]; out[15] (3 x 5, row-major). */
+void clmm_task_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void clmm_task_det_factors_D_q_packed(const double *restrict in, double *restrict out);
+void clmm_task_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *clmm_task_det_factors_D_q_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task). Args: q[5], eta[4], v[4], p[13]; out[4]. */
 void clmm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);

@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ef84e10da05465a1615c7a28ac18a4e512c52ce6c400460c65dcb819d45a4e6c
-# content:  sha256:3277b6e55d26e583c938d37ecca4ac4f10f6e974bcc43c81d8f6f12b0540fbf6
+# inputs:   sha256:d1501edf781ebed37fd9856e6777d0671bb2c2155c43b281a68ff99e4904606b
+# content:  sha256:5996f5e46b0bdefabd5be8be8272b2039e767cc5cf3a0d0fe061fdf0067ad804
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -86,6 +86,7 @@ KERNELS = {
     "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)"},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)"},
     "task_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set"},
+    "task_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 5], "meaning": "Jacobian of the det Phi factors (task) with respect to q"},
     "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)"},
 }
 
@@ -128,13 +129,14 @@ def mass_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, phi, th1, th2, = _split(q)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
     # Intermediate terms (22)
@@ -235,13 +237,14 @@ def bias(q, qd, p):
     q = np.asarray(q, dtype=float)
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, qd, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(q.tolist(), qd.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, qd, p)
     _, _, phi, th1, th2, = _split(q)
     _, _, phi_dot, th1_dot, th2_dot, = _split(qd)
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _split(p)
@@ -302,13 +305,14 @@ def input_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, phi, _, _, = _split(q)
     # Intermediate terms (2)
     _tmp0 = np.cos(phi)
@@ -341,13 +345,14 @@ def constraint_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, phi, _, _, = _split(q)
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
     # Intermediate terms (0)
@@ -378,13 +383,14 @@ def constraint_residual(q, qd, p):
     q = np.asarray(q, dtype=float)
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, qd, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(q.tolist(), qd.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, qd, p)
     _, _, phi, _, _, = _split(q)
     x_F_dot, y_F_dot, phi_dot, _, _, = _split(qd)
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
@@ -414,13 +420,14 @@ def null_space(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, phi, _, _, = _split(q)
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
     # Intermediate terms (2)
@@ -483,13 +490,14 @@ def reduced_mass_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, _, th1, th2, = _split(q)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
     # Intermediate terms (28)
@@ -603,13 +611,14 @@ def reduced_bias(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, _, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _split(p)
@@ -726,13 +735,14 @@ def kinetic_energy(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, _, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
@@ -923,13 +933,14 @@ def forward_dynamics(q, eta, tau, p):
     eta = np.asarray(eta, dtype=float)
     tau = np.asarray(tau, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, tau, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and tau.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(q.tolist(), eta.tolist(), tau.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, tau, p)
     _, _, phi, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
@@ -1155,13 +1166,14 @@ def linearizing_torque(q, eta, u, p):
     eta = np.asarray(eta, dtype=float)
     u = np.asarray(u, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, u, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and u.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(q.tolist(), eta.tolist(), u.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, u, p)
     _, _, _, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
@@ -1277,13 +1289,14 @@ def platform_output(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_output_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     x_F, y_F, phi, _, _, = _split(q)
     u1, u2, _, _, = _split(eta)
     # Intermediate terms (2)
@@ -1317,13 +1330,14 @@ def platform_decoupling(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, phi, _, _, = _split(q)
     # Intermediate terms (2)
     _tmp0 = np.cos(phi)
@@ -1359,13 +1373,14 @@ def platform_drift(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_drift_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, phi, _, _, = _split(q)
     u1, u2, _, _, = _split(eta)
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
@@ -1396,13 +1411,14 @@ def platform_det_decoupling(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     # Intermediate terms (0)
     # Outputs
     out = np.zeros(_batch + (1,))
@@ -1440,13 +1456,14 @@ def task_output(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_output_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     x_F, y_F, phi, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
@@ -1502,13 +1519,14 @@ def task_decoupling(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, phi, th1, th2, = _split(q)
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
     # Intermediate terms (9)
@@ -1574,13 +1592,14 @@ def task_drift(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_drift_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, phi, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
@@ -1629,13 +1648,14 @@ def task_det_decoupling(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, _, _, th2, = _split(q)
     _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _split(p)
     # Intermediate terms (0)
@@ -1663,13 +1683,14 @@ def task_det_factors(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, _, _, th2, = _split(q)
     _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _split(p)
     # Intermediate terms (0)
@@ -1678,6 +1699,39 @@ def task_det_factors(q, eta, p):
     out[..., 0] = l1
     out[..., 1] = l2
     out[..., 2] = np.sin(th2)
+    # Total ops: 1
+    return out
+
+
+def _task_det_factors_D_q_single(q, eta, p):
+    """task_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, _, th2, = q
+    out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, math.cos(th2), ], ]
+    return out
+
+
+def task_det_factors_D_q(q, eta, p):
+    """Jacobian of the det Phi factors (task) with respect to q.
+
+    Returns shape (..., 3, 5).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_det_factors_D_q_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
+    _, _, _, _, th2, = _split(q)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (3, 5))
+    out[..., 2, 4] = np.cos(th2)
     # Total ops: 1
     return out
 
@@ -1839,13 +1893,14 @@ def task_linearizing_torque(q, eta, v, p):
     eta = np.asarray(eta, dtype=float)
     v = np.asarray(v, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, v, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, v, p)
     _, _, phi, th1, th2, = _split(q)
     u1, u2, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _split(p)

@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c0e5be2242ead9d6986b7ee7f59a29470d58a98eee3c643777b5ee433c294659
-// content:  sha256:d9fef15a7bd6d240dfd52f52baee81e24cd4dc067f98658fcadca4caf6002c24
+// inputs:   sha256:2eeeccc9cf61e47ad3589c944fefd5b00d042bc614b3f6b85cf06ffc685ae0db
+// content:  sha256:c6e2275031e710ca7bd72e63eb5e2bfcedafbc07bdfa66cd07b291c53c9d3a6f
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -2345,6 +2345,101 @@ const nhgen_kernel_meta *ddmm_platform_det_factors_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * platform_det_factors_D_q: Jacobian of the det Phi factors (platform) with respect to q
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_platform_det_factors_D_q(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)q;
+    (void)eta;
+    (void)p;
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[15] = {0.0};
+    /* Total ops: 0 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_platform_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_platform_det_factors_D_q(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_platform_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_platform_det_factors_D_q(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void ddmm_platform_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_platform_det_factors_D_q(q, eta, p, out);
+}
+
+void ddmm_platform_det_factors_D_q_packed(const double *restrict in, double *restrict out)
+{
+    one_platform_det_factors_D_q(in + 0, in + 5, in + 9, out);
+}
+
+void ddmm_platform_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[14 * NHGEN_LANES];
+    double b_out[15 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 14; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_platform_det_factors_D_q(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 15; ++j)
+                out[(i0 + l) * 15 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta platform_det_factors_D_q_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "theta_l_dot,theta_r_dot,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 14, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,b,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta platform_det_factors_D_q_meta_ = {
+    "platform_det_factors_D_q", "Jacobian of the det Phi factors (platform) with respect to q", 3, platform_det_factors_D_q_args_,
+    2, {3, 5}, 15, 0,
+};
+
+const nhgen_kernel_meta *ddmm_platform_det_factors_D_q_meta(void)
+{
+    return &platform_det_factors_D_q_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * task_output: mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_task_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
@@ -2915,6 +3010,117 @@ static const nhgen_kernel_meta task_det_factors_meta_ = {
 const nhgen_kernel_meta *ddmm_task_det_factors_meta(void)
 {
     return &task_det_factors_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * task_det_factors_D_q: Jacobian of the det Phi factors (task) with respect to q
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_det_factors_D_q(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    (void)p;
+    const double th2 = q[4 * _ld];
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[30] = {0.0};
+    blk_out[19] = nhgen_cos(th2);
+    /* Total ops: 1 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+    _out[20 * _ld] = blk_out[20];
+    _out[21 * _ld] = blk_out[21];
+    _out[22 * _ld] = blk_out[22];
+    _out[23 * _ld] = blk_out[23];
+    _out[24 * _ld] = blk_out[24];
+    _out[25 * _ld] = blk_out[25];
+    _out[26 * _ld] = blk_out[26];
+    _out[27 * _ld] = blk_out[27];
+    _out[28 * _ld] = blk_out[28];
+    _out[29 * _ld] = blk_out[29];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_task_det_factors_D_q(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_det_factors_D_q(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void ddmm_task_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_task_det_factors_D_q(q, eta, p, out);
+}
+
+void ddmm_task_det_factors_D_q_packed(const double *restrict in, double *restrict out)
+{
+    one_task_det_factors_D_q(in + 0, in + 5, in + 9, out);
+}
+
+void ddmm_task_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[14 * NHGEN_LANES];
+    double b_out[30 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 14; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_task_det_factors_D_q(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 30; ++j)
+                out[(i0 + l) * 30 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_det_factors_D_q_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "theta_l_dot,theta_r_dot,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 14, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,b,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_det_factors_D_q_meta_ = {
+    "task_det_factors_D_q", "Jacobian of the det Phi factors (task) with respect to q", 3, task_det_factors_D_q_args_,
+    2, {6, 5}, 30, 1,
+};
+
+const nhgen_kernel_meta *ddmm_task_det_factors_D_q_meta(void)
+{
+    return &task_det_factors_D_q_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -4292,11 +4498,13 @@ static const nhgen_kernel_meta *const kernel_table_[DDMM_N_KERNELS] = {
     &platform_drift_meta_,
     &platform_det_decoupling_meta_,
     &platform_det_factors_meta_,
+    &platform_det_factors_D_q_meta_,
     &task_output_meta_,
     &task_decoupling_meta_,
     &task_drift_meta_,
     &task_det_decoupling_meta_,
     &task_det_factors_meta_,
+    &task_det_factors_D_q_meta_,
     &task_linearizing_torque_meta_,
     &task_operational_mass_meta_,
     &task_operational_bias_meta_,

@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c0e5be2242ead9d6986b7ee7f59a29470d58a98eee3c643777b5ee433c294659
-// content:  sha256:e1aa23c4a3505e970f4fec8b8b7ba648cec433bd28bf8aaa06a4bb1ed02929cf
+// inputs:   sha256:2eeeccc9cf61e47ad3589c944fefd5b00d042bc614b3f6b85cf06ffc685ae0db
+// content:  sha256:cbb2915d92377ebcf23e70f40ad6f4d5c658bba7fb11b97b296632ed5c41938f
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -38,7 +38,7 @@ extern "C" {
 #define DDMM_NTAU 4
 #define DDMM_NP 14
 #define DDMM_NX (DDMM_NQ + DDMM_NETA)
-#define DDMM_N_KERNELS 24
+#define DDMM_N_KERNELS 26
 #define DDMM_TASK_NY 8
 #define DDMM_TASK_NK 4
 #define DDMM_TASK_TRACK_WIDTH (DDMM_NX + DDMM_NTAU + DDMM_TASK_NY + DDMM_TASK_NK + 1 + DDMM_TASK_NK * DDMM_TASK_NK)
@@ -186,6 +186,12 @@ void ddmm_platform_det_factors_packed(const double *restrict in, double *restric
 void ddmm_platform_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *ddmm_platform_det_factors_meta(void);
 
+/* Jacobian of the det Phi factors (platform) with respect to q. Args: q[5], eta[4], p[14]; out[15] (3 x 5, row-major). */
+void ddmm_platform_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void ddmm_platform_det_factors_D_q_packed(const double *restrict in, double *restrict out);
+void ddmm_platform_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *ddmm_platform_det_factors_D_q_meta(void);
+
 /* mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r. Args: q[5], eta[4], p[14]; out[8]. */
 void ddmm_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void ddmm_task_output_packed(const double *restrict in, double *restrict out);
@@ -215,6 +221,12 @@ void ddmm_task_det_factors(const double *restrict q, const double *restrict eta,
 void ddmm_task_det_factors_packed(const double *restrict in, double *restrict out);
 void ddmm_task_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *ddmm_task_det_factors_meta(void);
+
+/* Jacobian of the det Phi factors (task) with respect to q. Args: q[5], eta[4], p[14]; out[30] (6 x 5, row-major). */
+void ddmm_task_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void ddmm_task_det_factors_D_q_packed(const double *restrict in, double *restrict out);
+void ddmm_task_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *ddmm_task_det_factors_D_q_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task). Args: q[5], eta[4], v[4], p[14]; out[4]. */
 void ddmm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);

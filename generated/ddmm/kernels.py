@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:c0e5be2242ead9d6986b7ee7f59a29470d58a98eee3c643777b5ee433c294659
-# content:  sha256:609467ab1a283f21981d6e296ebaa03e36a391bac001575838e20fe54bfee54e
+# inputs:   sha256:2eeeccc9cf61e47ad3589c944fefd5b00d042bc614b3f6b85cf06ffc685ae0db
+# content:  sha256:0e69872262dd0140b4b198951f2a4dfd4202201677b5cfa721c06ea1ba0b5219
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -82,11 +82,13 @@ KERNELS = {
     "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)"},
     "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)"},
     "platform_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (platform), ordered as the manifest\u0027s singular_set"},
+    "platform_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 5], "meaning": "Jacobian of the det Phi factors (platform) with respect to q"},
     "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r"},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)"},
     "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)"},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)"},
     "task_det_factors": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set"},
+    "task_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [6, 5], "meaning": "Jacobian of the det Phi factors (task) with respect to q"},
     "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)"},
     "task_operational_mass": {"args": ["q", "p"], "shape": [4, 4], "meaning": "Mbar = J^-T M\u0027 J^-1 (task, eq. 24)"},
     "task_operational_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "Vbar = J^-T V\u0027 - Mbar J\u0027 eta (task, eq. 24)"},
@@ -131,13 +133,14 @@ def mass_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, phi, th1, th2, = _split(q)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = _split(p)
     # Intermediate terms (22)
@@ -238,13 +241,14 @@ def bias(q, qd, p):
     q = np.asarray(q, dtype=float)
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, qd, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(q.tolist(), qd.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, qd, p)
     _, _, phi, th1, th2, = _split(q)
     _, _, phi_dot, th1_dot, th2_dot, = _split(qd)
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = _split(p)
@@ -308,13 +312,14 @@ def input_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, phi, _, _, = _split(q)
     _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _split(p)
     # Intermediate terms (4)
@@ -352,13 +357,14 @@ def constraint_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, phi, _, _, = _split(q)
     _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(p)
     # Intermediate terms (0)
@@ -389,13 +395,14 @@ def constraint_residual(q, qd, p):
     q = np.asarray(q, dtype=float)
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, qd, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(q.tolist(), qd.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, qd, p)
     _, _, phi, _, _, = _split(q)
     x_F_dot, y_F_dot, phi_dot, _, _, = _split(qd)
     _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(p)
@@ -432,13 +439,14 @@ def null_space(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, phi, _, _, = _split(q)
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (9)
@@ -524,13 +532,14 @@ def reduced_mass_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, _, th1, th2, = _split(q)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
     # Intermediate terms (43)
@@ -694,13 +703,14 @@ def reduced_bias(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, _, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
@@ -892,13 +902,14 @@ def kinetic_energy(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, _, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
@@ -1182,13 +1193,14 @@ def forward_dynamics(q, eta, tau, p):
     eta = np.asarray(eta, dtype=float)
     tau = np.asarray(tau, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, tau, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and tau.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(q.tolist(), eta.tolist(), tau.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, tau, p)
     _, _, phi, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
@@ -1511,13 +1523,14 @@ def linearizing_torque(q, eta, u, p):
     eta = np.asarray(eta, dtype=float)
     u = np.asarray(u, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, u, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and u.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(q.tolist(), eta.tolist(), u.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, u, p)
     _, _, _, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
@@ -1683,13 +1696,14 @@ def platform_output(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_output_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     x_F, y_F, phi, _, _, = _split(q)
     theta_l_dot, theta_r_dot, _, _, = _split(eta)
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
@@ -1735,13 +1749,14 @@ def platform_decoupling(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, phi, _, _, = _split(q)
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (7)
@@ -1791,13 +1806,14 @@ def platform_drift(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_drift_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, phi, _, _, = _split(q)
     theta_l_dot, theta_r_dot, _, _, = _split(eta)
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
@@ -1837,13 +1853,14 @@ def platform_det_decoupling(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (0)
     # Outputs
@@ -1869,13 +1886,14 @@ def platform_det_factors(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (0)
     # Outputs
@@ -1883,6 +1901,36 @@ def platform_det_factors(q, eta, p):
     out[..., 0] = l
     out[..., 1] = r
     out[..., 2] = b
+    # Total ops: 0
+    return out
+
+
+def _platform_det_factors_D_q_single(q, eta, p):
+    """platform_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], ]
+    return out
+
+
+def platform_det_factors_D_q(q, eta, p):
+    """Jacobian of the det Phi factors (platform) with respect to q.
+
+    Returns shape (..., 3, 5).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _platform_det_factors_D_q_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (3, 5))
     # Total ops: 0
     return out
 
@@ -1929,13 +1977,14 @@ def task_output(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_output_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     x_F, y_F, phi, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
@@ -2013,13 +2062,14 @@ def task_decoupling(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, phi, th1, th2, = _split(q)
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (18)
@@ -2108,13 +2158,14 @@ def task_drift(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_drift_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, phi, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
@@ -2177,13 +2228,14 @@ def task_det_decoupling(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, _, _, th2, = _split(q)
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (0)
@@ -2211,13 +2263,14 @@ def task_det_factors(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, _, _, th2, = _split(q)
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
     # Intermediate terms (0)
@@ -2229,6 +2282,39 @@ def task_det_factors(q, eta, p):
     out[..., 3] = np.sin(th2)
     out[..., 4] = r
     out[..., 5] = b
+    # Total ops: 1
+    return out
+
+
+def _task_det_factors_D_q_single(q, eta, p):
+    """task_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, _, th2, = q
+    out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, math.cos(th2), ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], ]
+    return out
+
+
+def task_det_factors_D_q(q, eta, p):
+    """Jacobian of the det Phi factors (task) with respect to q.
+
+    Returns shape (..., 6, 5).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_det_factors_D_q_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
+    _, _, _, _, th2, = _split(q)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (6, 5))
+    out[..., 3, 4] = np.cos(th2)
     # Total ops: 1
     return out
 
@@ -2456,13 +2542,14 @@ def task_linearizing_torque(q, eta, v, p):
     eta = np.asarray(eta, dtype=float)
     v = np.asarray(v, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, v, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, v, p)
     _, _, phi, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(p)
@@ -2927,13 +3014,14 @@ def task_operational_mass(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_operational_mass_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, phi, th1, th2, = _split(q)
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(p)
     # Intermediate terms (59)
@@ -3528,13 +3616,14 @@ def task_operational_bias(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_operational_bias_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, phi, th1, th2, = _split(q)
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(p)

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:76a6b3c1fcea9d54243967102a12a77f7ee26892aa9df5f7cef4f2865e48f27f
-// content:  sha256:db0828edf0c1f722219c51f0a73914ff72304eee7f8207f7a46e058c073a1051
+// inputs:   sha256:59117a7bcc48334cd699e35dba2ca5f900157e327f04b57e5f5e0e8ee883ae34
+// content:  sha256:7aa293f3c11bcfaeefecb34f04bdec9bdcf1706fb9f3b3d0b1d8bcb66c46fc2f
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -1751,6 +1751,98 @@ const nhgen_kernel_meta *wmr_lookahead_det_factors_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * lookahead_det_factors_D_q: Jacobian of the det Phi factors (lookahead) with respect to q
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_lookahead_det_factors_D_q(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)q;
+    (void)eta;
+    (void)p;
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double blk_out[12] = {0.0};
+    /* Total ops: 0 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_lookahead_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_lookahead_det_factors_D_q(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_lookahead_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_lookahead_det_factors_D_q(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_lookahead_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_lookahead_det_factors_D_q(q, eta, p, out);
+}
+
+void wmr_lookahead_det_factors_D_q_packed(const double *restrict in, double *restrict out)
+{
+    one_lookahead_det_factors_D_q(in + 0, in + 4, in + 6, out);
+}
+
+void wmr_lookahead_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[12 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_lookahead_det_factors_D_q(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 12; ++j)
+                out[(i0 + l) * 12 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta lookahead_det_factors_D_q_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta lookahead_det_factors_D_q_meta_ = {
+    "lookahead_det_factors_D_q", "Jacobian of the det Phi factors (lookahead) with respect to q", 3, lookahead_det_factors_D_q_args_,
+    2, {3, 4}, 12, 0,
+};
+
+const nhgen_kernel_meta *wmr_lookahead_det_factors_D_q_meta(void)
+{
+    return &lookahead_det_factors_D_q_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * lookahead_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *q, const double *eta, const double *v, const double *p, double *_out, const ptrdiff_t _ld)
@@ -2487,6 +2579,135 @@ const nhgen_kernel_meta *wmr_circle_det_factors_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * circle_det_factors_D_q: Jacobian of the det Phi factors (circle) with respect to q
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_det_factors_D_q(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (8) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = (1.0/2.0)*r/b;
+    const double _tmp3 = _tmp2*(_tmp0*y0 - _tmp0*yf + _tmp1*x0 - _tmp1*xf);
+    const double _tmp4 = 2*x0;
+    const double _tmp5 = 2*L;
+    const double _tmp6 = 2*yf;
+    const double _tmp7 = _tmp2*(-L*_tmp0*_tmp4 + 2*L*_tmp0*xf - L*_tmp1*_tmp6 + 2*L*_tmp1*y0);
+    /* Outputs */
+    double blk_out[20] = {0.0};
+    blk_out[8] = _tmp0;
+    blk_out[9] = -_tmp1;
+    blk_out[10] = _tmp3;
+    blk_out[11] = -_tmp3;
+    blk_out[16] = _tmp1*_tmp5 + _tmp4 - 2*xf;
+    blk_out[17] = _tmp0*_tmp5 - _tmp6 + 2*y0;
+    blk_out[18] = _tmp7;
+    blk_out[19] = -_tmp7;
+    /* Total ops: 40 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_det_factors_D_q(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_det_factors_D_q(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_circle_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_det_factors_D_q(q, eta, c, p, out);
+}
+
+void wmr_circle_det_factors_D_q_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_det_factors_D_q(in + 0, in + 4, in + 6, in + 9, out);
+}
+
+void wmr_circle_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[20 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_circle_det_factors_D_q(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 20; ++j)
+                out[(i0 + l) * 20 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_det_factors_D_q_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "xf,yf,R", "constants of the circle outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_det_factors_D_q_meta_ = {
+    "circle_det_factors_D_q", "Jacobian of the det Phi factors (circle) with respect to q", 4, circle_det_factors_D_q_args_,
+    2, {5, 4}, 20, 40,
+};
+
+const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void)
+{
+    return &circle_det_factors_D_q_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * circle_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_circle_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
@@ -3203,6 +3424,119 @@ static const nhgen_kernel_meta line_det_factors_meta_ = {
 const nhgen_kernel_meta *wmr_line_det_factors_meta(void)
 {
     return &line_det_factors_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_det_factors_D_q: Jacobian of the det Phi factors (line) with respect to q
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_det_factors_D_q(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (1) */
+    const double _tmp0 = (1.0/2.0)*r*(A*nhgen_cos(phi) + B*nhgen_sin(phi))/b;
+    /* Outputs */
+    double blk_out[20] = {0.0};
+    blk_out[10] = _tmp0;
+    blk_out[11] = -_tmp0;
+    /* Total ops: 9 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_det_factors_D_q(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_det_factors_D_q(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_line_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_det_factors_D_q(q, eta, c, p, out);
+}
+
+void wmr_line_det_factors_D_q_packed(const double *restrict in, double *restrict out)
+{
+    one_line_det_factors_D_q(in + 0, in + 4, in + 6, in + 9, out);
+}
+
+void wmr_line_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[20 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_line_det_factors_D_q(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 20; ++j)
+                out[(i0 + l) * 20 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_det_factors_D_q_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "A,B,C", "constants of the line outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_det_factors_D_q_meta_ = {
+    "line_det_factors_D_q", "Jacobian of the det Phi factors (line) with respect to q", 4, line_det_factors_D_q_args_,
+    2, {5, 4}, 20, 9,
+};
+
+const nhgen_kernel_meta *wmr_line_det_factors_D_q_meta(void)
+{
+    return &line_det_factors_D_q_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -3979,6 +4313,140 @@ const nhgen_kernel_meta *wmr_circle_modified_det_factors_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * circle_modified_det_factors_D_q: Jacobian of the det Phi factors (circle_modified) with respect to q
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_modified_det_factors_D_q(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (15) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = L*a1;
+    const double _tmp2 = _tmp0*_tmp1;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = a2*b;
+    const double _tmp5 = _tmp3*_tmp4;
+    const double _tmp6 = _tmp1*_tmp3;
+    const double _tmp7 = _tmp0*_tmp4;
+    const double _tmp8 = _tmp7*a1;
+    const double _tmp9 = (1.0/2.0)*r/b;
+    const double _tmp10 = _tmp9*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp2*y0 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp5*a1*yf - _tmp5*y0 - _tmp6*x0 - _tmp7*xf - _tmp8*x0);
+    const double _tmp11 = 2*x0;
+    const double _tmp12 = 2*L;
+    const double _tmp13 = 2*yf;
+    const double _tmp14 = _tmp9*(-L*_tmp0*_tmp11 + 2*L*_tmp0*xf - L*_tmp13*_tmp3 + 2*L*_tmp3*y0);
+    /* Outputs */
+    double blk_out[16] = {0.0};
+    blk_out[4] = -_tmp2 + _tmp3*a1*a2*b - _tmp5;
+    blk_out[5] = _tmp6 - _tmp7 + _tmp8;
+    blk_out[6] = _tmp10;
+    blk_out[7] = -_tmp10;
+    blk_out[12] = _tmp11 + _tmp12*_tmp3 - 2*xf;
+    blk_out[13] = _tmp0*_tmp12 - _tmp13 + 2*y0;
+    blk_out[14] = _tmp14;
+    blk_out[15] = -_tmp14;
+    /* Total ops: 84 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_modified_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_modified_det_factors_D_q(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_modified_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_modified_det_factors_D_q(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_circle_modified_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_modified_det_factors_D_q(q, eta, c, p, out);
+}
+
+void wmr_circle_modified_det_factors_D_q_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_modified_det_factors_D_q(in + 0, in + 4, in + 6, in + 11, out);
+}
+
+void wmr_circle_modified_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[16 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_circle_modified_det_factors_D_q(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 16; ++j)
+                out[(i0 + l) * 16 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_modified_det_factors_D_q_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "xf,yf,R,a1,a2", "constants of the circle_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_modified_det_factors_D_q_meta_ = {
+    "circle_modified_det_factors_D_q", "Jacobian of the det Phi factors (circle_modified) with respect to q", 4, circle_modified_det_factors_D_q_args_,
+    2, {4, 4}, 16, 84,
+};
+
+const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void)
+{
+    return &circle_modified_det_factors_D_q_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * circle_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
@@ -4714,6 +5182,122 @@ const nhgen_kernel_meta *wmr_line_modified_det_factors_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * line_modified_det_factors_D_q: Jacobian of the det Phi factors (line_modified) with respect to q
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_modified_det_factors_D_q(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)eta;
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (5) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = L*a1;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = a2*b;
+    const double _tmp4 = (1.0/2.0)*r*(-A*_tmp0*_tmp1 - A*_tmp2*_tmp3*a1 + A*_tmp2*a2*b - B*_tmp0*_tmp3 + B*_tmp0*a1*a2*b - B*_tmp1*_tmp2)/b;
+    /* Outputs */
+    double blk_out[16] = {0.0};
+    blk_out[6] = _tmp4;
+    blk_out[7] = -_tmp4;
+    /* Total ops: 29 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_modified_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_modified_det_factors_D_q(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_modified_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_modified_det_factors_D_q(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_line_modified_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_modified_det_factors_D_q(q, eta, c, p, out);
+}
+
+void wmr_line_modified_det_factors_D_q_packed(const double *restrict in, double *restrict out)
+{
+    one_line_modified_det_factors_D_q(in + 0, in + 4, in + 6, in + 11, out);
+}
+
+void wmr_line_modified_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[16 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_line_modified_det_factors_D_q(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 16; ++j)
+                out[(i0 + l) * 16 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_modified_det_factors_D_q_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "A,B,C,a1,a2", "constants of the line_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_modified_det_factors_D_q_meta_ = {
+    "line_modified_det_factors_D_q", "Jacobian of the det Phi factors (line_modified) with respect to q", 4, line_modified_det_factors_D_q_args_,
+    2, {4, 4}, 16, 29,
+};
+
+const nhgen_kernel_meta *wmr_line_modified_det_factors_D_q_meta(void)
+{
+    return &line_modified_det_factors_D_q_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * line_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
@@ -4906,30 +5490,35 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &lookahead_drift_meta_,
     &lookahead_det_decoupling_meta_,
     &lookahead_det_factors_meta_,
+    &lookahead_det_factors_D_q_meta_,
     &lookahead_linearizing_torque_meta_,
     &circle_output_meta_,
     &circle_decoupling_meta_,
     &circle_drift_meta_,
     &circle_det_decoupling_meta_,
     &circle_det_factors_meta_,
+    &circle_det_factors_D_q_meta_,
     &circle_linearizing_torque_meta_,
     &line_output_meta_,
     &line_decoupling_meta_,
     &line_drift_meta_,
     &line_det_decoupling_meta_,
     &line_det_factors_meta_,
+    &line_det_factors_D_q_meta_,
     &line_linearizing_torque_meta_,
     &circle_modified_output_meta_,
     &circle_modified_decoupling_meta_,
     &circle_modified_drift_meta_,
     &circle_modified_det_decoupling_meta_,
     &circle_modified_det_factors_meta_,
+    &circle_modified_det_factors_D_q_meta_,
     &circle_modified_linearizing_torque_meta_,
     &line_modified_output_meta_,
     &line_modified_decoupling_meta_,
     &line_modified_drift_meta_,
     &line_modified_det_decoupling_meta_,
     &line_modified_det_factors_meta_,
+    &line_modified_det_factors_D_q_meta_,
     &line_modified_linearizing_torque_meta_,
 };
 

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:76a6b3c1fcea9d54243967102a12a77f7ee26892aa9df5f7cef4f2865e48f27f
-// content:  sha256:3b610633fdd5e863030006e670fb5706d060fb8800e03d4ec46e430d89904068
+// inputs:   sha256:59117a7bcc48334cd699e35dba2ca5f900157e327f04b57e5f5e0e8ee883ae34
+// content:  sha256:1f605ff1e56420f3d904d5480386c61ca71521be855f7d0e7d99cad93a0dfc1b
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -38,7 +38,7 @@ extern "C" {
 #define WMR_NTAU 2
 #define WMR_NP 9
 #define WMR_NX (WMR_NQ + WMR_NETA)
-#define WMR_N_KERNELS 41
+#define WMR_N_KERNELS 46
 #define WMR_LOOKAHEAD_NY 4
 #define WMR_LOOKAHEAD_NK 2
 #define WMR_LOOKAHEAD_TRACK_WIDTH (WMR_NX + WMR_NTAU + WMR_LOOKAHEAD_NY + WMR_LOOKAHEAD_NK + 1 + WMR_LOOKAHEAD_NK * WMR_LOOKAHEAD_NK)
@@ -198,6 +198,12 @@ void wmr_lookahead_det_factors_packed(const double *restrict in, double *restric
 void wmr_lookahead_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_lookahead_det_factors_meta(void);
 
+/* Jacobian of the det Phi factors (lookahead) with respect to q. Args: q[4], eta[2], p[9]; out[12] (3 x 4, row-major). */
+void wmr_lookahead_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void wmr_lookahead_det_factors_D_q_packed(const double *restrict in, double *restrict out);
+void wmr_lookahead_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_lookahead_det_factors_D_q_meta(void);
+
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead). Args: q[4], eta[2], v[2], p[9]; out[2]. */
 void wmr_lookahead_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
 void wmr_lookahead_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -233,6 +239,12 @@ void wmr_circle_det_factors(const double *restrict q, const double *restrict eta
 void wmr_circle_det_factors_packed(const double *restrict in, double *restrict out);
 void wmr_circle_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_circle_det_factors_meta(void);
+
+/* Jacobian of the det Phi factors (circle) with respect to q. Args: q[4], eta[2], c[3], p[9]; out[20] (5 x 4, row-major). */
+void wmr_circle_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_circle_det_factors_D_q_packed(const double *restrict in, double *restrict out);
+void wmr_circle_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle). Args: q[4], eta[2], v[2], c[3], p[9]; out[2]. */
 void wmr_circle_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
@@ -270,6 +282,12 @@ void wmr_line_det_factors_packed(const double *restrict in, double *restrict out
 void wmr_line_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_line_det_factors_meta(void);
 
+/* Jacobian of the det Phi factors (line) with respect to q. Args: q[4], eta[2], c[3], p[9]; out[20] (5 x 4, row-major). */
+void wmr_line_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_line_det_factors_D_q_packed(const double *restrict in, double *restrict out);
+void wmr_line_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_line_det_factors_D_q_meta(void);
+
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line). Args: q[4], eta[2], v[2], c[3], p[9]; out[2]. */
 void wmr_line_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
 void wmr_line_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -306,6 +324,12 @@ void wmr_circle_modified_det_factors_packed(const double *restrict in, double *r
 void wmr_circle_modified_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_circle_modified_det_factors_meta(void);
 
+/* Jacobian of the det Phi factors (circle_modified) with respect to q. Args: q[4], eta[2], c[5], p[9]; out[16] (4 x 4, row-major). */
+void wmr_circle_modified_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_circle_modified_det_factors_D_q_packed(const double *restrict in, double *restrict out);
+void wmr_circle_modified_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void);
+
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified). Args: q[4], eta[2], v[2], c[5], p[9]; out[2]. */
 void wmr_circle_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
 void wmr_circle_modified_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -341,6 +365,12 @@ void wmr_line_modified_det_factors(const double *restrict q, const double *restr
 void wmr_line_modified_det_factors_packed(const double *restrict in, double *restrict out);
 void wmr_line_modified_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_line_modified_det_factors_meta(void);
+
+/* Jacobian of the det Phi factors (line_modified) with respect to q. Args: q[4], eta[2], c[5], p[9]; out[16] (4 x 4, row-major). */
+void wmr_line_modified_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_line_modified_det_factors_D_q_packed(const double *restrict in, double *restrict out);
+void wmr_line_modified_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_line_modified_det_factors_D_q_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified). Args: q[4], eta[2], v[2], c[5], p[9]; out[2]. */
 void wmr_line_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);

@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:76a6b3c1fcea9d54243967102a12a77f7ee26892aa9df5f7cef4f2865e48f27f
-# content:  sha256:3e9b96707bfe31ae826eb9ce4b770cda9c628459e47c94b7441ffa4e0db22bf4
+# inputs:   sha256:59117a7bcc48334cd699e35dba2ca5f900157e327f04b57e5f5e0e8ee883ae34
+# content:  sha256:035e3469ff383bcdc96a525eb74e81ff27d575d925cd637f520626e903a5003b
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -85,30 +85,35 @@ KERNELS = {
     "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)"},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)"},
     "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set"},
+    "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q"},
     "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)"},
     "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r"},
     "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)"},
     "circle_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle)"},
     "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)"},
     "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set"},
+    "circle_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (circle) with respect to q"},
     "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)"},
     "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r"},
     "line_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line)"},
     "line_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line)"},
     "line_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line)"},
     "line_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (line), ordered as the manifest\u0027s singular_set"},
+    "line_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (line) with respect to q"},
     "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)"},
     "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r"},
     "circle_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle_modified)"},
     "circle_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle_modified)"},
     "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)"},
     "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set"},
+    "circle_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (circle_modified) with respect to q"},
     "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)"},
     "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r"},
     "line_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line_modified)"},
     "line_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line_modified)"},
     "line_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line_modified)"},
     "line_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (line_modified), ordered as the manifest\u0027s singular_set"},
+    "line_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (line_modified) with respect to q"},
     "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)"},
 }
 
@@ -143,13 +148,14 @@ def mass_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, theta_r, theta_l, = _split(q)
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Abbreviations
@@ -216,13 +222,14 @@ def bias(q, qd, p):
     q = np.asarray(q, dtype=float)
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, qd, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(q.tolist(), qd.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, qd, p)
     _, _, theta_r, theta_l, = _split(q)
     _, _, theta_r_dot, theta_l_dot, = _split(qd)
     m_c, _, _, _, _, d, b, r, _, = _split(p)
@@ -260,13 +267,14 @@ def input_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     # Intermediate terms (0)
     # Outputs
     out = np.zeros(_batch + (4, 2))
@@ -296,13 +304,14 @@ def constraint_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, theta_r, theta_l, = _split(q)
     _, _, _, _, _, _, b, r, _, = _split(p)
     # Abbreviations
@@ -345,13 +354,14 @@ def constraint_residual(q, qd, p):
     q = np.asarray(q, dtype=float)
     qd = np.asarray(qd, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, qd, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(q.tolist(), qd.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, qd, p)
     _, _, theta_r, theta_l, = _split(q)
     x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _split(qd)
     _, _, _, _, _, _, b, r, _, = _split(p)
@@ -389,13 +399,14 @@ def null_space(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     _, _, theta_r, theta_l, = _split(q)
     _, _, _, _, _, _, b, r, _, = _split(p)
     # Abbreviations
@@ -438,13 +449,14 @@ def reduced_mass_matrix(q, p):
     # Inputs
     q = np.asarray(q, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(q.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, p)
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Intermediate terms (7)
     _tmp0 = r**2
@@ -484,13 +496,14 @@ def reduced_bias(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     theta_r_dot, theta_l_dot, = _split(eta)
     m_c, _, _, _, _, d, b, r, _, = _split(p)
     # Intermediate terms (3)
@@ -541,13 +554,14 @@ def kinetic_energy(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     theta_r_dot, theta_l_dot, = _split(eta)
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Intermediate terms (19)
@@ -622,13 +636,14 @@ def forward_dynamics(q, eta, tau, p):
     eta = np.asarray(eta, dtype=float)
     tau = np.asarray(tau, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, tau, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and tau.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(q.tolist(), eta.tolist(), tau.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, tau, p)
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
@@ -705,13 +720,14 @@ def linearizing_torque(q, eta, u, p):
     eta = np.asarray(eta, dtype=float)
     u = np.asarray(u, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, u, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and u.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(q.tolist(), eta.tolist(), u.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, u, p)
     theta_r_dot, theta_l_dot, = _split(eta)
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
     # Intermediate terms (9)
@@ -766,13 +782,14 @@ def lookahead_output(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_output_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -821,13 +838,14 @@ def lookahead_decoupling(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, theta_r, theta_l, = _split(q)
     _, _, _, _, _, _, b, r, L, = _split(p)
     # Abbreviations
@@ -879,13 +897,14 @@ def lookahead_drift(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_drift_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -927,13 +946,14 @@ def lookahead_det_decoupling(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, _, _, _, _, b, r, L, = _split(p)
     # Intermediate terms (0)
     # Outputs
@@ -959,13 +979,14 @@ def lookahead_det_factors(q, eta, p):
     q = np.asarray(q, dtype=float)
     eta = np.asarray(eta, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
     _, _, _, _, _, _, b, r, L, = _split(p)
     # Intermediate terms (0)
     # Outputs
@@ -973,6 +994,36 @@ def lookahead_det_factors(q, eta, p):
     out[..., 0] = L
     out[..., 1] = r
     out[..., 2] = b
+    # Total ops: 0
+    return out
+
+
+def _lookahead_det_factors_D_q_single(q, eta, p):
+    """lookahead_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    out = [[0, 0, 0, 0, ], [0, 0, 0, 0, ], [0, 0, 0, 0, ], ]
+    return out
+
+
+def lookahead_det_factors_D_q(q, eta, p):
+    """Jacobian of the det Phi factors (lookahead) with respect to q.
+
+    Returns shape (..., 3, 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _lookahead_det_factors_D_q_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
+    # Intermediate terms (0)
+    # Outputs
+    out = np.zeros(_batch + (3, 4))
     # Total ops: 0
     return out
 
@@ -1034,13 +1085,14 @@ def lookahead_linearizing_torque(q, eta, v, p):
     eta = np.asarray(eta, dtype=float)
     v = np.asarray(v, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, v, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, v, p)
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(p)
@@ -1140,13 +1192,14 @@ def circle_output(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_output_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     xf, yf, R, = _split(c)
@@ -1218,13 +1271,14 @@ def circle_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     xf, yf, _, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1310,13 +1364,14 @@ def circle_drift(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_drift_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     xf, yf, _, = _split(c)
@@ -1388,13 +1443,14 @@ def circle_det_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_det_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     xf, yf, _, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1440,13 +1496,14 @@ def circle_det_factors(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_det_factors_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     xf, yf, _, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1467,6 +1524,70 @@ def circle_det_factors(q, eta, c, p):
     out[..., 3] = b
     out[..., 4] = L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2
     # Total ops: 36
+    return out
+
+
+def _circle_det_factors_D_q_single(q, eta, c, p):
+    """circle_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    xf, yf, _, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _tmp2 = (1/2)*r/b
+    _tmp3 = _tmp2*(_tmp0*y0 - _tmp0*yf + _tmp1*x0 - _tmp1*xf)
+    _tmp4 = 2*x0
+    _tmp5 = 2*L
+    _tmp6 = 2*yf
+    _tmp7 = _tmp2*(-L*_tmp0*_tmp4 + 2*L*_tmp0*xf - L*_tmp1*_tmp6 + 2*L*_tmp1*y0)
+    out = [[0, 0, 0, 0, ], [0, 0, 0, 0, ], [_tmp0, -_tmp1, _tmp3, -_tmp3, ], [0, 0, 0, 0, ], [_tmp1*_tmp5 + _tmp4 - 2*xf, _tmp0*_tmp5 - _tmp6 + 2*y0, _tmp7, -_tmp7, ], ]
+    return out
+
+
+def circle_det_factors_D_q(q, eta, c, p):
+    """Jacobian of the det Phi factors (circle) with respect to q.
+
+    Returns shape (..., 5, 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_det_factors_D_q_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    xf, yf, _, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (8)
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
+    _tmp2 = (1/2)*r/b
+    _tmp3 = _tmp2*(_tmp0*y0 - _tmp0*yf + _tmp1*x0 - _tmp1*xf)
+    _tmp4 = 2*x0
+    _tmp5 = 2*L
+    _tmp6 = 2*yf
+    _tmp7 = _tmp2*(-L*_tmp0*_tmp4 + 2*L*_tmp0*xf - L*_tmp1*_tmp6 + 2*L*_tmp1*y0)
+    # Outputs
+    out = np.zeros(_batch + (5, 4))
+    out[..., 2, 0] = _tmp0
+    out[..., 2, 1] = -_tmp1
+    out[..., 2, 2] = _tmp3
+    out[..., 2, 3] = -_tmp3
+    out[..., 4, 0] = _tmp1*_tmp5 + _tmp4 - 2*xf
+    out[..., 4, 1] = _tmp0*_tmp5 - _tmp6 + 2*y0
+    out[..., 4, 2] = _tmp7
+    out[..., 4, 3] = -_tmp7
+    # Total ops: 40
     return out
 
 
@@ -1557,13 +1678,14 @@ def circle_linearizing_torque(q, eta, v, c, p):
     v = np.asarray(v, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, v, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, v, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     xf, yf, _, = _split(c)
@@ -1686,13 +1808,14 @@ def line_output(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_output_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     A, B, C, = _split(c)
@@ -1750,13 +1873,14 @@ def line_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     _, _, theta_r, theta_l, = _split(q)
     A, B, _, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1815,13 +1939,14 @@ def line_drift(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_drift_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     A, B, _, = _split(c)
@@ -1869,13 +1994,14 @@ def line_det_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_det_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     _, _, theta_r, theta_l, = _split(q)
     A, B, _, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1909,13 +2035,14 @@ def line_det_factors(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_det_factors_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     _, _, theta_r, theta_l, = _split(q)
     A, B, _, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -1930,6 +2057,50 @@ def line_det_factors(q, eta, c, p):
     out[..., 3] = b
     out[..., 4] = A**2 + B**2
     # Total ops: 8
+    return out
+
+
+def _line_det_factors_D_q_single(q, eta, c, p):
+    """line_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    A, B, _, = c
+    _, _, _, _, _, _, b, r, _, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = (1/2)*r*(A*math.cos(phi) + B*math.sin(phi))/b
+    out = [[0, 0, 0, 0, ], [0, 0, 0, 0, ], [0, 0, _tmp0, -_tmp0, ], [0, 0, 0, 0, ], [0, 0, 0, 0, ], ]
+    return out
+
+
+def line_det_factors_D_q(q, eta, c, p):
+    """Jacobian of the det Phi factors (line) with respect to q.
+
+    Returns shape (..., 5, 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_det_factors_D_q_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
+    _, _, theta_r, theta_l, = _split(q)
+    A, B, _, = _split(c)
+    _, _, _, _, _, _, b, r, _, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (1)
+    _tmp0 = (1/2)*r*(A*np.cos(phi) + B*np.sin(phi))/b
+    # Outputs
+    out = np.zeros(_batch + (5, 4))
+    out[..., 2, 2] = _tmp0
+    out[..., 2, 3] = -_tmp0
+    # Total ops: 9
     return out
 
 
@@ -1996,13 +2167,14 @@ def line_linearizing_torque(q, eta, v, c, p):
     v = np.asarray(v, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, v, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, v, c, p)
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     A, B, _, = _split(c)
@@ -2106,13 +2278,14 @@ def circle_modified_output(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_output_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     xf, yf, R, a1, a2, = _split(c)
@@ -2185,13 +2358,14 @@ def circle_modified_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     xf, yf, _, a1, a2, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -2278,13 +2452,14 @@ def circle_modified_drift(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_drift_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     xf, yf, _, _, _, = _split(c)
@@ -2366,13 +2541,14 @@ def circle_modified_det_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_det_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     xf, yf, _, a1, a2, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -2439,13 +2615,14 @@ def circle_modified_det_factors(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_det_factors_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     xf, yf, _, a1, a2, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -2476,6 +2653,84 @@ def circle_modified_det_factors(q, eta, c, p):
     out[..., 2] = b
     out[..., 3] = L**2 - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + x0**2 + xf**2 + y0**2 + yf**2
     # Total ops: 62
+    return out
+
+
+def _circle_modified_det_factors_D_q_single(q, eta, c, p):
+    """circle_modified_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    xf, yf, _, a1, a2, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = L*a1
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.cos(phi)
+    _tmp4 = a2*b
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = _tmp1*_tmp3
+    _tmp7 = _tmp0*_tmp4
+    _tmp8 = _tmp7*a1
+    _tmp9 = (1/2)*r/b
+    _tmp10 = _tmp9*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp2*y0 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp5*a1*yf - _tmp5*y0 - _tmp6*x0 - _tmp7*xf - _tmp8*x0)
+    _tmp11 = 2*x0
+    _tmp12 = 2*L
+    _tmp13 = 2*yf
+    _tmp14 = _tmp9*(-L*_tmp0*_tmp11 + 2*L*_tmp0*xf - L*_tmp13*_tmp3 + 2*L*_tmp3*y0)
+    out = [[0, 0, 0, 0, ], [-_tmp2 + _tmp3*a1*a2*b - _tmp5, _tmp6 - _tmp7 + _tmp8, _tmp10, -_tmp10, ], [0, 0, 0, 0, ], [_tmp11 + _tmp12*_tmp3 - 2*xf, _tmp0*_tmp12 - _tmp13 + 2*y0, _tmp14, -_tmp14, ], ]
+    return out
+
+
+def circle_modified_det_factors_D_q(q, eta, c, p):
+    """Jacobian of the det Phi factors (circle_modified) with respect to q.
+
+    Returns shape (..., 4, 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_det_factors_D_q_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    xf, yf, _, a1, a2, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (15)
+    _tmp0 = np.sin(phi)
+    _tmp1 = L*a1
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = np.cos(phi)
+    _tmp4 = a2*b
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = _tmp1*_tmp3
+    _tmp7 = _tmp0*_tmp4
+    _tmp8 = _tmp7*a1
+    _tmp9 = (1/2)*r/b
+    _tmp10 = _tmp9*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp2*y0 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp5*a1*yf - _tmp5*y0 - _tmp6*x0 - _tmp7*xf - _tmp8*x0)
+    _tmp11 = 2*x0
+    _tmp12 = 2*L
+    _tmp13 = 2*yf
+    _tmp14 = _tmp9*(-L*_tmp0*_tmp11 + 2*L*_tmp0*xf - L*_tmp13*_tmp3 + 2*L*_tmp3*y0)
+    # Outputs
+    out = np.zeros(_batch + (4, 4))
+    out[..., 1, 0] = -_tmp2 + _tmp3*a1*a2*b - _tmp5
+    out[..., 1, 1] = _tmp6 - _tmp7 + _tmp8
+    out[..., 1, 2] = _tmp10
+    out[..., 1, 3] = -_tmp10
+    out[..., 3, 0] = _tmp11 + _tmp12*_tmp3 - 2*xf
+    out[..., 3, 1] = _tmp0*_tmp12 - _tmp13 + 2*y0
+    out[..., 3, 2] = _tmp14
+    out[..., 3, 3] = -_tmp14
+    # Total ops: 84
     return out
 
 
@@ -2567,13 +2822,14 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     v = np.asarray(v, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, v, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, v, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     xf, yf, _, a1, a2, = _split(c)
@@ -2697,13 +2953,14 @@ def line_modified_output(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_output_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     x0, y0, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     A, B, C, a1, a2, = _split(c)
@@ -2762,13 +3019,14 @@ def line_modified_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     _, _, theta_r, theta_l, = _split(q)
     A, B, _, a1, a2, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -2828,13 +3086,14 @@ def line_modified_drift(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_drift_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     A, B, _, _, _, = _split(c)
@@ -2885,13 +3144,14 @@ def line_modified_det_decoupling(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_det_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     _, _, theta_r, theta_l, = _split(q)
     A, B, _, a1, a2, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -2931,13 +3191,14 @@ def line_modified_det_factors(q, eta, c, p):
     eta = np.asarray(eta, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_det_factors_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
     _, _, theta_r, theta_l, = _split(q)
     A, B, _, a1, a2, = _split(c)
     _, _, _, _, _, _, b, r, L, = _split(p)
@@ -2953,6 +3214,58 @@ def line_modified_det_factors(q, eta, c, p):
     out[..., 1] = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b
     out[..., 2] = b
     out[..., 3] = A**2 + B**2
+    # Total ops: 29
+    return out
+
+
+def _line_modified_det_factors_D_q_single(q, eta, c, p):
+    """line_modified_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, theta_r, theta_l, = q
+    A, B, _, a1, a2, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.cos(phi)
+    _tmp1 = L*a1
+    _tmp2 = math.sin(phi)
+    _tmp3 = a2*b
+    _tmp4 = (1/2)*r*(-A*_tmp0*_tmp1 - A*_tmp2*_tmp3*a1 + A*_tmp2*a2*b - B*_tmp0*_tmp3 + B*_tmp0*a1*a2*b - B*_tmp1*_tmp2)/b
+    out = [[0, 0, 0, 0, ], [0, 0, _tmp4, -_tmp4, ], [0, 0, 0, 0, ], [0, 0, 0, 0, ], ]
+    return out
+
+
+def line_modified_det_factors_D_q(q, eta, c, p):
+    """Jacobian of the det Phi factors (line_modified) with respect to q.
+
+    Returns shape (..., 4, 4).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_modified_det_factors_D_q_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
+    _, _, theta_r, theta_l, = _split(q)
+    A, B, _, a1, a2, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (5)
+    _tmp0 = np.cos(phi)
+    _tmp1 = L*a1
+    _tmp2 = np.sin(phi)
+    _tmp3 = a2*b
+    _tmp4 = (1/2)*r*(-A*_tmp0*_tmp1 - A*_tmp2*_tmp3*a1 + A*_tmp2*a2*b - B*_tmp0*_tmp3 + B*_tmp0*a1*a2*b - B*_tmp1*_tmp2)/b
+    # Outputs
+    out = np.zeros(_batch + (4, 4))
+    out[..., 1, 2] = _tmp4
+    out[..., 1, 3] = -_tmp4
     # Total ops: 29
     return out
 
@@ -3021,13 +3334,14 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     v = np.asarray(v, dtype=float)
     c = np.asarray(c, dtype=float)
     p = np.asarray(p, dtype=float)
-    _batch = _batch_shape(q, eta, v, c, p)
-    if not _batch:  # one state: plain floats are several times faster than NumPy scalars
+    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), c.tolist(), p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, v, c, p)
     _, _, theta_r, theta_l, = _split(q)
     theta_r_dot, theta_l_dot, = _split(eta)
     A, B, _, a1, a2, = _split(c)
