@@ -32,6 +32,10 @@ class Param:
     meaning: str
     bound: str = "positive"
 
+    def __post_init__(self) -> None:
+        if self.bound not in BOUNDS:
+            raise ValueError(f"parameter {self.name}: bound {self.bound!r} is not one of {BOUNDS}")
+
     @property
     def symbol(self) -> sp.Symbol:
         return sp.Symbol(self.name, real=True)

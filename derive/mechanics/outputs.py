@@ -50,10 +50,6 @@ class FamilyAnalysis:
     special_cases: tuple[tuple[str, sp.Expr], ...]  # (label, det Phi under the substitution)
     zero_dynamics: dict | None  # None for a velocity map over a subset of the speeds
 
-    @property
-    def q_only(self) -> bool:
-        return all(r == 2 for r in self.relative_degrees)
-
 
 def _lie_f(h: sp.Expr, model: Model, S: sp.Matrix) -> sp.Expr:
     return (model.jacobian(sp.Matrix([h])) * S * model.eta)[0]

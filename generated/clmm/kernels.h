@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d1501edf781ebed37fd9856e6777d0671bb2c2155c43b281a68ff99e4904606b
+// inputs:   sha256:b7f40d4d08f54f784481e62b7858e888ce8ba971d95adc0d3e80b090995f8156
 // content:  sha256:0ad925a8f064d9c97af343917fc6f5db770b06b6db0ed867d9c51e78df78c3ee
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2eeeccc9cf61e47ad3589c944fefd5b00d042bc614b3f6b85cf06ffc685ae0db
+// inputs:   sha256:ab9e0d0fb9c7bc02a82d934c14f316001f66084ea160eb4656b422ed5add863f
 // content:  sha256:c6e2275031e710ca7bd72e63eb5e2bfcedafbc07bdfa66cd07b291c53c9d3a6f
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

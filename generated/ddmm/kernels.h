@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2eeeccc9cf61e47ad3589c944fefd5b00d042bc614b3f6b85cf06ffc685ae0db
+// inputs:   sha256:ab9e0d0fb9c7bc02a82d934c14f316001f66084ea160eb4656b422ed5add863f
 // content:  sha256:cbb2915d92377ebcf23e70f40ad6f4d5c658bba7fb11b97b296632ed5c41938f
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

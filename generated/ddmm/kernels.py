@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2eeeccc9cf61e47ad3589c944fefd5b00d042bc614b3f6b85cf06ffc685ae0db
+# inputs:   sha256:ab9e0d0fb9c7bc02a82d934c14f316001f66084ea160eb4656b422ed5add863f
 # content:  sha256:0e69872262dd0140b4b198951f2a4dfd4202201677b5cfa721c06ea1ba0b5219
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:59117a7bcc48334cd699e35dba2ca5f900157e327f04b57e5f5e0e8ee883ae34
+# inputs:   sha256:bc706da20c921cfb8fe1416fe397f0f8ae6eec7b33aea8df5ffde40258fbb2c7
 # content:  sha256:035e3469ff383bcdc96a525eb74e81ff27d575d925cd637f520626e903a5003b
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
