@@ -37,7 +37,7 @@ from typing import Any
 
 import numpy as np
 
-from runtime.integrate import StopRun
+from runtime.controllers.path_following_batch import BatchPathFollowing, Rows, project
 
 __all__ = ["OUTCOMES", "BatchResult", "MemberResult", "classify", "simulate_batch"]
 
@@ -132,101 +132,129 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
     tail_from = int(0.8 * n)
 
     X = np.array([s.x0 for s in setups], dtype=float)            # (N, 6)
-    P = np.array([s.p_plant for s in setups], dtype=float)        # (N, np)
-    ctrls = [s.controller for s in setups]
-    mems = [c.initial_memory(X[i]) for i, c in enumerate(ctrls)]
+    ctrl = BatchPathFollowing([s.controller for s in setups], X)
     ip = {name: j for j, name in enumerate(K.PARAMS)}
-    cb = P[:, ip["r"]] / 2.0                                      # c b = r / 2 (plant)
-    cgain = P[:, ip["r"]] / (2.0 * P[:, ip["b"]])
-    y2d = np.array([c.opts.speed for c in ctrls])
-    sd = np.array([s.table["output"]["settle_distance"] for s in setups])
-    ss = np.array([s.table["output"]["settle_speed"] for s in setups])
-
-    running = np.ones(N, bool)
+    # Per-row plant parameters and run metrics, dropped with the rows that stop; a row's
+    # metrics are written to the member arrays (``res``) when it stops or at the end.
+    a = Rows()
+    a.member = np.arange(N)
+    a.x = X
+    a.p = np.array([s.p_plant for s in setups], dtype=float)     # (N, np)
+    a.cb = a.p[:, ip["r"]] / 2.0                                   # c b = r / 2 (plant)
+    a.cgain = a.p[:, ip["r"]] / (2.0 * a.p[:, ip["b"]])
+    a.y2d = np.array([s.controller.opts.speed for s in setups])
+    a.sd = np.array([s.table["output"]["settle_distance"] for s in setups])
+    a.ss = np.array([s.table["output"]["settle_speed"] for s in setups])
+    a.last_bad = np.full(N, -1)          # last instant where the settle test failed
+    a.last_ok = np.zeros(N, bool)
+    a.peak_tau = np.zeros(N)
+    a.last_y1 = np.full(N, np.nan)
+    a.last_ev = np.full(N, np.nan)
+    a.proj_sum = np.zeros(N)
+    a.proj_cnt = np.zeros(N, int)
+    res = {k: getattr(a, k).copy() for k in ("x", "last_bad", "last_ok", "peak_tau",
+                                             "last_y1", "last_ev", "proj_sum", "proj_cnt")}
     completed = np.ones(N, bool)
     steps = np.zeros(N, int)
     t_final = np.zeros(N)
-    last_bad = np.full(N, -1)                 # last instant where the settle test failed
-    last_ok = np.zeros(N, bool)
-    peak_tau = np.zeros(N)
-    last_y1 = np.full(N, np.nan)
-    last_ev = np.full(N, np.nan)
-    proj_sum = np.zeros(N)
-    proj_cnt = np.zeros(N, int)
     events: list[dict[str, Any] | None] = [None] * N
-    rec_t: list[list[float]] = [[] for _ in range(N)] if record else []
-    rec_x: list[list[np.ndarray]] = [[] for _ in range(N)] if record else []
-    rec_u: list[list[np.ndarray]] = [[] for _ in range(N)] if record else []
-    U = np.zeros((N, len(K.INPUTS)))
+    rec: list[tuple[int, np.ndarray, np.ndarray, np.ndarray]] = []
+    rk4_batch = getattr(K, "rk4_forward_dynamics_batch", None)
 
-    def stop(i: int, ev: dict[str, Any], t: float) -> None:
-        running[i] = False
-        completed[i] = False
-        events[i] = ev
-        t_final[i] = t
+    def flush(rows: np.ndarray, n_steps: int, t: float,
+              evs: list[dict[str, Any]] | None = None) -> None:
+        """Write the metrics of ``rows`` to the member arrays (they stop here)."""
+        m = a.member[rows]
+        for k, v in res.items():
+            v[m] = getattr(a, k)[rows]
+        steps[m] = n_steps
+        t_final[m] = t
+        if evs is not None:
+            completed[m] = False
+            for i, ev in zip(m, evs, strict=True):
+                events[i] = ev
 
+    def drop(keep: np.ndarray) -> None:
+        ctrl.keep(keep)
+        a.keep(keep)
+
+    k = -1
     for k in range(n):
         t = k * h
-        idx = np.flatnonzero(running)
-        if not len(idx):
-            break
-        for i in idx:
-            x = X[i]
-            try:
-                u, mem, diag = ctrls[i].step(t, x, mems[i])
-            except StopRun as e:
-                stop(i, e.event, t)
-                continue
-            mems[i] = mem
-            U[i] = u
-            steps[i] = k + 1
-            if record:
-                rec_t[i].append(t)
-                rec_x[i].append(x.copy())
-                rec_u[i].append(np.array(u, dtype=float))
-            y1 = diag[0]
-            ev = cb[i] * (x[4] + x[5]) - y2d[i]
-            last_y1[i], last_ev[i] = y1, ev
-            ok = abs(y1) < sd[i] and abs(ev) < ss[i]
-            last_ok[i] = ok
-            if not ok:
-                last_bad[i] = k
-            a = max(abs(float(u[0])), abs(float(u[1])))
-            if a > peak_tau[i]:
-                peak_tau[i] = a
-            if k >= tail_from:
-                seg = int(diag[7])
-                tg = setups[i].path.project(seg, float(x[0]), float(x[1])).tangent
-                phi = cgain[i] * (x[2] - x[3])
-                proj_sum[i] += tg[0] * math.cos(phi) + tg[1] * math.sin(phi)
-                proj_cnt[i] += 1
-            if not abs(y1) <= distance_max:
-                stop(i, {"type": "diverged", "time": t,
-                         "message": f"diverged: |y1| = {abs(y1):.3g} m > {distance_max} m"}, t)
-        idx = np.flatnonzero(running)
-        if not len(idx):
+        U, y1, stops = ctrl.step(t, a.x)
+        if stops:  # the controller stopped these rows before this instant's sample
+            rows = np.fromiter(stops, int, len(stops))
+            flush(rows, k, t, [stops[i] for i in rows])
+        if record:
+            ok = np.ones(len(a.member), bool)
+            ok[list(stops)] = False
+            rec.append((k, a.member[ok], a.x[ok].copy(), U[ok].copy()))
+        ev = a.cb * (a.x[:, 4] + a.x[:, 5]) - a.y2d
+        a.last_y1, a.last_ev = y1, ev
+        a.last_ok = (np.abs(y1) < a.sd) & (np.abs(ev) < a.ss)
+        a.last_bad = np.where(a.last_ok, a.last_bad, k)
+        a.peak_tau = np.maximum(a.peak_tau, np.maximum(np.abs(U[:, 0]), np.abs(U[:, 1])))
+        if k >= tail_from:
+            r = ctrl.r
+            _, tgx, tgy = project(r.dk, r.da, r.db, r.dc, r.dd, a.x[:, 0], a.x[:, 1],
+                                  *ctrl.desired_kinds())
+            phi = a.cgain * (a.x[:, 2] - a.x[:, 3])
+            a.proj_sum = a.proj_sum + (tgx * np.cos(phi) + tgy * np.sin(phi))
+            a.proj_cnt = a.proj_cnt + 1
+        far = ~(np.abs(y1) <= distance_max)
+        if stops:
+            far[list(stops)] = False
+        if far.any():
+            rows = np.flatnonzero(far)
+            flush(rows, k + 1, t, [{"type": "diverged", "time": t, "message":
+                                    f"diverged: |y1| = {abs(y1[i]):.3g} m > {distance_max} m"}
+                                   for i in rows])
+        if stops or far.any():
+            keep = ~far
+            keep[list(stops)] = False
+            U = U[keep]
+            drop(keep)
+        if not len(a.member):
             break
         # Batched plant: RK4 with the torque held, all running members at once.
-        Xa, Ua, Pa = X[idx], U[idx], P[idx]
-
-        def f(_t: float, xx: np.ndarray, Ua: np.ndarray = Ua, Pa: np.ndarray = Pa) -> np.ndarray:
-            return K.forward_dynamics(xx[:, :4], xx[:, 4:], Ua, Pa)
-
-        xn = Xa
-        for j in range(cfg.substeps):
-            tj = t + j * hsub
-            k1 = f(tj, xn)
-            k2 = f(tj + 0.5 * hsub, xn + 0.5 * hsub * k1)
-            k3 = f(tj + 0.5 * hsub, xn + 0.5 * hsub * k2)
-            k4 = f(tj + hsub, xn + hsub * k3)
-            xn = xn + (hsub / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
-        fin = np.all(np.isfinite(xn), axis=1)
-        for jj in np.flatnonzero(~fin):
-            stop(int(idx[jj]), {"type": "integration_failure", "time": t + h,
-                                "message": "state became non-finite"}, t + h)
-        X[idx[fin]] = xn[fin]
-        t_final[idx[fin]] = t + h
-
+        if rk4_batch is not None:
+            xn = rk4_batch(a.x, U, a.p, hsub, cfg.substeps)
+        else:
+            xn = a.x
+            for _ in range(cfg.substeps):
+                k1 = K.forward_dynamics(xn[:, :4], xn[:, 4:], U, a.p)
+                x2 = xn + 0.5 * hsub * k1
+                k2 = K.forward_dynamics(x2[:, :4], x2[:, 4:], U, a.p)
+                x3 = xn + 0.5 * hsub * k2
+                k3 = K.forward_dynamics(x3[:, :4], x3[:, 4:], U, a.p)
+                x4 = xn + hsub * k3
+                k4 = K.forward_dynamics(x4[:, :4], x4[:, 4:], U, a.p)
+                xn = xn + (hsub / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+        fin = np.isfinite(xn).all(axis=1) if not np.isfinite(xn).all() else None
+        if fin is not None:
+            rows = np.flatnonzero(~fin)
+            flush(rows, k + 1, t + h, [{"type": "integration_failure", "time": t + h,
+                                        "message": "state became non-finite"} for _ in rows])
+            drop(fin)
+            xn = xn[fin]
+        a.x = xn
+    if len(a.member):
+        flush(np.arange(len(a.member)), k + 1, (k + 1) * h)
+    X = res["x"]
+    last_bad, last_ok, peak_tau = res["last_bad"], res["last_ok"], res["peak_tau"]
+    last_y1, last_ev = res["last_y1"], res["last_ev"]
+    proj_sum, proj_cnt = res["proj_sum"], res["proj_cnt"]
+    n_tmp = ctrl.temporary_paths()
+    if record:
+        nx, nu = X.shape[1], len(K.INPUTS)
+        rec_t: list[list[float]] = [[] for _ in range(N)]
+        rec_x: list[list[np.ndarray]] = [[] for _ in range(N)]
+        rec_u: list[list[np.ndarray]] = [[] for _ in range(N)]
+        for kk, mk, xk, uk in rec:
+            for j, i in enumerate(mk):
+                rec_t[i].append(kk * h)
+                rec_x[i].append(xk[j])
+                rec_u[i].append(uk[j])
     out: list[MemberResult] = []
     for i in range(N):
         ev = events[i]
@@ -249,12 +277,12 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
             event_type=etype,
             event_time=float(ev["time"]) if ev and "time" in ev else None,
             event_message=str(ev.get("message", "")) if ev else None,
-            temporary_paths=int(getattr(mems[i], "n_temporary", 0)),
+            temporary_paths=int(n_tmp[i]),
             x_final=X[i].copy(),
         )
         if record:
             r.t = np.array(rec_t[i])
-            r.x = np.array(rec_x[i]).reshape(len(rec_x[i]), X.shape[1])
-            r.u = np.array(rec_u[i]).reshape(len(rec_u[i]), U.shape[1])
+            r.x = np.array(rec_x[i]).reshape(len(rec_x[i]), nx)
+            r.u = np.array(rec_u[i]).reshape(len(rec_u[i]), nu)
         out.append(r)
     return BatchResult(out, time.perf_counter() - wall0, control_steps=n)

@@ -99,16 +99,18 @@ def load(model: str, backend: str = "numpy") -> ModuleType:
 
 
 @functools.cache
-def _manifest(model: str) -> str:
+def _manifest(model: str) -> dict[str, Any]:
     d = _model_dir(model)
     path = d / "manifest.json" if d is not None else _GENERATED / model / "manifest.json"
     if not path.is_file():
-        return "{}"
-    return path.read_text()
+        return {}
+    return dict(json.loads(path.read_text()))
 
 
 def manifest(model: str) -> dict[str, Any]:
     """The model's ``manifest.json`` as a dict (``{}`` if the package ships none).
+
+    Parsed once per process and shared: read it, do not modify it.
 
     Parameters
     ----------
@@ -116,4 +118,4 @@ def manifest(model: str) -> dict[str, Any]:
         Model name.
     """
     _check_model(model)
-    return dict(json.loads(_manifest(model)))
+    return _manifest(model)

@@ -119,7 +119,7 @@ class SweepSpec:
     def __init__(self, scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
                  controllers: list[str] | None = None, chunk: int = 50,
                  duration: float | None = None, control_rate: float | None = None,
-                 backend: str = "numpy"):
+                 backend: str = "auto"):
         if scenario.get("kind") != "path_following":
             raise ScenarioError(f"kind = {scenario.get('kind')!r}: sweeps need path_following")
         for c in controllers or []:
@@ -251,7 +251,7 @@ COLUMNS = ("run", "chunk", "controller", "outcome", "completed", "convergence_ti
 
 def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
               controllers: list[str] | None, chunk: int, index: int,
-              backend: str = "numpy") -> dict[str, list[Any]]:
+              backend: str = "auto") -> dict[str, list[Any]]:
     """Simulate chunk ``index`` of a sweep (a Dask task): columns as lists."""
     from runtime.experiments.path_following import build
 
@@ -503,7 +503,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="local cluster of worker processes (default: threads in-process)")
     ap.add_argument("--duration", type=float, default=None, help="override the horizon [s]")
     ap.add_argument("--control-rate", type=float, default=None, help="override [Hz]")
-    ap.add_argument("--backend", default="numpy", choices=("numpy", "c", "auto"))
+    ap.add_argument("--backend", default="auto", choices=("numpy", "c", "auto"),
+                    help="kernels: auto (C where built, default), c or numpy")
     ap.add_argument("--no-figures", action="store_true")
     ap.add_argument("--quiet", action="store_true", help="no progress line")
     a = ap.parse_args(argv)
