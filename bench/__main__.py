@@ -433,10 +433,11 @@ def targets(res: dict[str, Any]) -> list[dict[str, Any]]:
                         "measured": f"{lam / c:.0f}x", "met": lam / c >= 50})
     sw = res.get("sweep")
     if sw:
-        out.append({"target": "10,000-run sweep (20 s horizon) < 60 s wall",
-                    "measured": f"{sw['extrapolated_10000_runs_s']:.0f} s "
-                                f"({sw['runs_per_second']:.2f} runs/s over {sw['runs']} runs)",
-                    "met": sw["extrapolated_10000_runs_s"] < 60})
+        out.append({"target": "10,000-run sweep (20 s horizon at 1 kHz) < 60 s wall",
+                    "measured": f"{sw['wall_time']:.1f} s for {sw['runs']} runs "
+                                f"({sw['runs_per_second']:.0f} runs/s, {sw['backend']} kernels, "
+                                f"{sw['workers']} worker processes)",
+                    "met": sw["runs"] >= 10000 and sw["wall_time"] < 60})
     d = res.get("derive")
     if d and "make_derive_cold_s" in d:
         out.append({"target": "make derive, all models, cold <= 30 s",
@@ -487,11 +488,10 @@ def main(argv: list[str] | None = None) -> int:
         if not args.quick:
             print("scenarios ...", flush=True)
             res["scenarios"] = scenario_times(dvs, tmp, args.lambdify_all)
-            print("sweep throughput (16 runs, 20 s at 1 kHz, extrapolated to 10,000) ...",
-                  flush=True)
+            print("sweep throughput (10,000 runs, 20 s at 1 kHz, fig9 grid) ...", flush=True)
             from runtime.sweep import sweep_throughput
 
-            res["sweep"] = sweep_throughput(n_runs=16, chunk=4, out_dir=tmp / "sweep")
+            res["sweep"] = sweep_throughput(out_dir=tmp / "sweep")
     res["targets"] = targets(res)
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "bench.json").write_text(json.dumps(res, indent=2, sort_keys=True, default=str))

@@ -29,7 +29,6 @@ horizon ended first), ``singular_phi`` (the singularity monitor stopped it), ``d
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field

@@ -117,7 +117,7 @@ class SweepSpec:
     """
 
     def __init__(self, scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
-                 controllers: list[str] | None = None, chunk: int = 50,
+                 controllers: list[str] | None = None, chunk: int = 500,
                  duration: float | None = None, control_rate: float | None = None,
                  backend: str = "auto"):
         if scenario.get("kind") != "path_following":
@@ -305,7 +305,7 @@ def chunk_path(chunks_dir: Path, index: int, digest: str) -> Path:
 
 
 def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None = None,
-              progress: bool = True, workers: int = 2, processes: bool = False,
+              progress: bool = True, workers: int = 2, processes: bool = True,
               retries: int = 3, figures: bool = True) -> dict[str, Any]:
     """Run (or resume) a sweep and write its table, summary and maps.
 
@@ -457,31 +457,39 @@ def basin_maps(table: Any, spec: SweepSpec, path: Path, name: str) -> bool:
     return True
 
 
-def sweep_throughput(n_runs: int = 200, duration: float = 20.0, control_rate: float = 1000.0,
-                     chunk: int = 50, workers: int = 2, processes: bool = True,
+def sweep_throughput(n_runs: int = 10_000, duration: float = 20.0,
+                     control_rate: float = 1000.0, chunk: int = 2500, workers: int = 2,
+                     processes: bool = True, backend: str = "auto",
                      out_dir: str | Path | None = None) -> dict[str, Any]:
-    """Throughput of a basin sweep for the bench (fig9 scenario, grid of starts).
+    """Wall time of a basin sweep, for the bench (issue 6: 10,000 runs of 20 s at 1 kHz).
 
-    Returns ``runs``, ``wall_time`` [s], ``runs_per_second`` and the extrapolated wall time
-    of 10,000 runs at that rate.
+    The fig9 scenario (generator + modified output, CW circle, 0.1 m/s) over a square grid
+    of starts x0, y0 in [-2, 2] m. Returns ``runs``, ``wall_time`` [s], ``runs_per_second``,
+    the wall time of 10,000 runs at that rate, the kernels used and the outcome counts.
     """
     import tempfile
+
+    from runtime import kernels
 
     root = Path(__file__).resolve().parent.parent
     sc = load_scenario(root / "scenarios" / "paper000" / "fig9.toml")
     side = max(1, int(round(math.sqrt(n_runs))))
     spec = SweepSpec(sc, [("x0", list(np.linspace(-2.0, 2.0, side))),
                           ("y0", list(np.linspace(-2.0, 2.0, max(1, n_runs // side))))],
-                     None, chunk, duration=duration, control_rate=control_rate)
+                     None, chunk, duration=duration, control_rate=control_rate,
+                     backend=backend)
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        run_sweep(spec, Path(out_dir or tmp), "throughput", progress=False, workers=workers,
-                  processes=processes, figures=False)
+        summary = run_sweep(spec, Path(out_dir or tmp), "throughput", progress=False,
+                            workers=workers, processes=processes, figures=False)
         wall = time.perf_counter() - t0
     rate = spec.n_runs / wall
     return {"runs": spec.n_runs, "duration": duration, "control_rate": control_rate,
+            "chunk": chunk, "workers": workers, "processes": processes,
+            "backend": getattr(kernels.load("wmr", backend), "BACKEND", "numpy"),
             "wall_time": wall, "runs_per_second": rate,
-            "extrapolated_10000_runs_s": 10000 / rate, "target_s": 60.0}
+            "extrapolated_10000_runs_s": 10000 / rate, "target_s": 60.0,
+            "outcomes": summary["controllers"]["scenario"]["outcomes"]}
 
 
 # ------------------------------------------------------------------------------ CLI
@@ -494,13 +502,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--vary", action="append", default=[], metavar="NAME=START:STOP:COUNT")
     ap.add_argument("--controller", default=None,
                     help="comma-separated: " + ", ".join(CONTROLLERS))
-    ap.add_argument("--chunk", type=int, default=50, help="runs per chunk (default 50)")
+    ap.add_argument("--chunk", type=int, default=500,
+                    help="runs per chunk, each one batched simulation (default 500)")
     ap.add_argument("--out", default="out", help="output root (default out/)")
     ap.add_argument("--name", default=None, help="sweep name (default: the scenario's stem)")
     ap.add_argument("--scheduler", default=None, help="tcp://HOST:PORT of a Dask scheduler")
     ap.add_argument("--workers", type=int, default=2, help="local cluster workers (default 2)")
-    ap.add_argument("--processes", action="store_true",
-                    help="local cluster of worker processes (default: threads in-process)")
+    ap.add_argument("--threads", action="store_true",
+                    help="local cluster workers as threads of this process (default: worker "
+                         "processes; threads share the GIL and run ~2.5x slower)")
     ap.add_argument("--duration", type=float, default=None, help="override the horizon [s]")
     ap.add_argument("--control-rate", type=float, default=None, help="override [Hz]")
     ap.add_argument("--backend", default="auto", choices=("numpy", "c", "auto"),
@@ -518,7 +528,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     name = a.name or Path(a.scenario).stem
     summary = run_sweep(spec, Path(a.out), name, a.scheduler, progress=not a.quiet,
-                        workers=a.workers, processes=a.processes, figures=not a.no_figures)
+                        workers=a.workers, processes=not a.threads, figures=not a.no_figures)
     print(f"sweep {name}: {summary['runs']} runs in {summary['chunks']} chunks -> "
           f"{summary['table']}")
     for c, s in summary["controllers"].items():

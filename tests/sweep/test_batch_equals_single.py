@@ -15,25 +15,47 @@ from runtime.sweep import apply_values
 SCEN = Path(__file__).resolve().parents[2] / "scenarios" / "paper000"
 
 
+_COMPOSITE = {"type": "composite", "start": [0.0, 0.0], "heading_deg": 0.0,
+              "segments": [{"kind": "line", "length": 0.3},
+                           {"kind": "arc", "radius": 0.5, "angle_deg": 90.0},
+                           {"kind": "line", "length": 3.0}]}
+
+
 def _members() -> list:
-    """Members that differ in start, controller options, plant parameters; one goes
-    singular (fig4) so the others must go on without it."""
+    """Members that differ in start, controller options, plant parameters and path (circles
+    both ways, a line, a composite path); one goes singular (fig4) so the others must go on
+    without it; others generate temporary paths (cases 1 and 3) and hand back."""
     out = []
     for name in ("fig4", "fig5", "fig8", "fig9", "fig11"):
         sc = load_scenario(SCEN / f"{name}.toml")
-        sc["integrator"]["duration"] = 0.4
+        sc["integrator"]["duration"] = 1.5
         out.append(sc)
     base = load_scenario(SCEN / "fig9.toml")
-    base["integrator"]["duration"] = 0.4
+    base["integrator"]["duration"] = 1.5
     out.append(apply_values(base, {"x0": 0.3, "y0": -1.6, "heading": 120.0,
                                    "controller": "baseline", "mass_scale": 2.0}))
     out.append(apply_values(base, {"x0": -0.5, "heading": 200.0, "controller": "generator"}))
+    line = load_scenario(SCEN / "fig5.toml")
+    line["integrator"]["duration"] = 1.5
+    line["path"] = {"type": "line", "point": [0.0, 0.0], "heading_deg": 30.0}
+    for ctl, y in (("generator+modified", -1.2), ("generator", 0.9), ("modified", -0.2)):
+        out.append(apply_values(line, {"y0": y, "heading": 100.0, "controller": ctl}))
+    comp = apply_values(line, {"x0": -0.5, "y0": 0.1, "heading": 0.0, "speed": 0.5,
+                               "controller": "generator+modified"})
+    comp["path"] = _COMPOSITE
+    out.append(comp)
     return out
 
 
-@pytest.fixture(scope="module")
-def batch_and_single():
-    setups = [build(sc, "numpy") for sc in _members()]
+@pytest.fixture(scope="module", params=["numpy", "c"])
+def batch_and_single(request):
+    if request.param == "c":
+        from runtime import cbackend
+
+        ok, why = cbackend.available("wmr")
+        if not ok:
+            pytest.skip(f"C kernels: {why}")
+    setups = [build(sc, request.param) for sc in _members()]
     batch = simulate_batch(setups, record=True)
     single = []
     for s in setups:
@@ -76,6 +98,20 @@ def test_metrics_match_the_single_run_summary(batch_and_single):
         want = classify(r.completed, r.events[0]["type"] if r.events else None,
                         met["converged"], met["direction"])
         assert m.outcome == want in OUTCOMES
+
+
+def test_members_exercise_paths_generator_and_hand_back(batch_and_single):
+    """The batch covers what the vectorised controller decides: temporary paths on circles
+    and lines, hand-back, segment advance on a composite path."""
+    setups, batch, single = batch_and_single
+    tmp = [m.temporary_paths for m in batch.members]
+    assert tmp == [r.mem[-1].n_temporary if r.mem else 0 for r, _ in single]
+    kinds = [s.path.primitive(0).family for s in setups]
+    assert any(t > 0 and k == "line" for t, k in zip(tmp, kinds, strict=True))
+    assert any(t > 0 and k == "circle" for t, k in zip(tmp, kinds, strict=True))
+    assert any(r.mem and r.mem[-1].n_hand_back > 0 for r, _ in single)
+    assert len(setups[-1].path) == 3
+    assert max(m.segment for m in single[-1][0].mem) >= 1
 
 
 def test_member_with_model_error_uses_its_own_plant_parameters(batch_and_single):
