@@ -159,6 +159,7 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
     events: list[dict[str, Any] | None] = [None] * N
     rec: list[tuple[int, np.ndarray, np.ndarray, np.ndarray]] = []
     rk4_batch = getattr(K, "rk4_forward_dynamics_batch", None)
+    xbufs = (np.empty_like(X), np.empty_like(X))
 
     def flush(rows: np.ndarray, n_steps: int, t: float,
               evs: list[dict[str, Any]] | None = None) -> None:
@@ -216,8 +217,9 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
         if not len(a.member):
             break
         # Batched plant: RK4 with the torque held, all running members at once.
-        if rk4_batch is not None:
-            xn = rk4_batch(a.x, U, a.p, hsub, cfg.substeps)
+        if rk4_batch is not None:  # into the other of two buffers (a.x is one of them)
+            xbuf = xbufs[1] if a.x.base is xbufs[0] else xbufs[0]
+            xn = rk4_batch(a.x, U, a.p, hsub, cfg.substeps, out=xbuf[:len(a.x)])
         else:
             xn = a.x
             for _ in range(cfg.substeps):

@@ -300,12 +300,13 @@ def _steppers(mod: types.ModuleType, model: str, ffi: Any, lib: Any,
         return out[:k]
 
     def rk4_forward_dynamics_batch(x0: Any, tau: Any, p: Any, dt: float, nsteps: int,
-                                   trajectory: bool = False,
-                                   threads: int | None = None) -> np.ndarray:
+                                   trajectory: bool = False, threads: int | None = None,
+                                   out: np.ndarray | None = None) -> np.ndarray:
         """RK4 of N states at once: x0 (N, n + m); tau (m,), (N, m) or (N, nsteps, m).
 
-        Returns the final states (N, n + m), or with ``trajectory`` every state after each
-        step (N, nsteps, n + m).
+        Returns the final states (N, n + m) -- into ``out`` if given, a C-contiguous float64
+        array of that shape --, or with ``trajectory`` every state after each step
+        (N, nsteps, n + m).
         """
         x0 = np.ascontiguousarray(x0, dtype=np.float64)
         tau = np.ascontiguousarray(tau, dtype=np.float64)
@@ -323,7 +324,13 @@ def _steppers(mod: types.ModuleType, model: str, ffi: Any, lib: Any,
             raise ValueError("rk4_forward_dynamics_batch: tau must be (m,), (N, m) or "
                              "(N, nsteps, m)")
         ps = 0 if p.ndim == 1 else p.shape[-1]
-        xf = np.empty((n, nx))
+        if out is None:
+            xf = np.empty((n, nx))
+        elif out.shape != (n, nx) or out.dtype != np.float64 or not out.flags.c_contiguous:
+            raise ValueError(f"rk4_forward_dynamics_batch: out must be a C-contiguous float64 "
+                             f"array of shape {(n, nx)}")
+        else:
+            xf = out
         traj = np.empty((n, nsteps, nx)) if trajectory else None
         nthreads = _THREADS if threads is None else max(1, int(threads))
 

@@ -117,7 +117,7 @@ class SweepSpec:
     """
 
     def __init__(self, scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
-                 controllers: list[str] | None = None, chunk: int = 500,
+                 controllers: list[str] | None = None, chunk: int = 1000,
                  duration: float | None = None, control_rate: float | None = None,
                  backend: str = "auto"):
         if scenario.get("kind") != "path_following":
@@ -502,8 +502,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--vary", action="append", default=[], metavar="NAME=START:STOP:COUNT")
     ap.add_argument("--controller", default=None,
                     help="comma-separated: " + ", ".join(CONTROLLERS))
-    ap.add_argument("--chunk", type=int, default=500,
-                    help="runs per chunk, each one batched simulation (default 500)")
+    ap.add_argument("--chunk", type=int, default=1000,
+                    help="runs per chunk, each one batched simulation (default 1000)")
     ap.add_argument("--out", default="out", help="output root (default out/)")
     ap.add_argument("--name", default=None, help="sweep name (default: the scenario's stem)")
     ap.add_argument("--scheduler", default=None, help="tcp://HOST:PORT of a Dask scheduler")

@@ -141,16 +141,31 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
                      (q, eta, *c, p), {"out": fa.drift})
     yield KernelSpec(f"{name}_det_decoupling", f"det Phi ({name})", (q, eta, *c, p),
                      {"out": sp.Matrix([fa.det])}, scalar=True)
+    factors = sp.Matrix([f.factor for f in fa.factors])
+    d_factors = dv.model.jacobian(factors) if fa.factors else None
     if fa.factors:
-        factors = sp.Matrix([f.factor for f in fa.factors])
         yield KernelSpec(f"{name}_det_factors",
                          f"factors of det Phi ({name}), ordered as the manifest's singular_set",
                          (q, eta, *c, p), {"out": factors})
         yield KernelSpec(f"{name}_det_factors_D_q",
                          f"Jacobian of the det Phi factors ({name}) with respect to q",
-                         (q, eta, *c, p), {"out": dv.model.jacobian(factors)})
+                         (q, eta, *c, p), {"out": d_factors})
     if fa.family.speeds:  # a velocity map over some speeds: no torque kernels
         return
+    if fa.factors:
+        # What a tracking controller needs at a control instant, in one call and one CSE
+        # (the five kernels above share the look-ahead geometry): the batched sweep's path.
+        qn = [s.name for s in q.symbols]
+        rows = range(fa.decoupling.rows)
+        terms = (list(names) + [f"Phi{i + 1}{j + 1}" for i in rows for j in rows]
+                 + [f"drift{i + 1}" for i in rows]
+                 + [f"factor{i + 1}" for i in range(len(fa.factors))]
+                 + [f"dfactor{i + 1}_d{v}" for i in range(len(fa.factors)) for v in qn])
+        yield KernelSpec(f"{name}_tracking_terms",
+                         f"[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian "
+                         f"(row-major)] ({name})", (q, eta, *c, p),
+                         {"out": sp.Matrix([*lower, *fa.decoupling, *fa.drift, *factors,
+                                            *d_factors])}, entries=tuple(terms))
     yield KernelSpec(f"{name}_linearizing_torque",
                      f"tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' ({name})",
                      (q, eta, v, *c, p),

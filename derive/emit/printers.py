@@ -54,7 +54,8 @@ class MathKernelPrinter(NumpyKernelPrinter):
 class CKernelPrinter(C99CodePrinter):
     """C99 code for the generated kernels.
 
-    Small integer powers become products (no ``pow`` call, so loops over states vectorize);
+    Small integer and half-integer powers become products and ``sqrt`` (no ``pow`` call,
+    so loops over states vectorize);
     floats are printed round-trippably (``repr``, always with a '.' or an exponent so they
     are double literals); ``sin``/``cos`` go through ``nhgen_sin``/``nhgen_cos``, the
     branch-free, vectorizable implementations defined at the top of every ``kernels.c``
@@ -82,6 +83,12 @@ class CKernelPrinter(C99CodePrinter):
             return f"sqrt({self._print(base)})"
         if exp == -sp.Rational(1, 2):
             return f"(1.0/sqrt({self._print(base)}))"
+        if exp.is_Rational and exp.q == 2 and abs(exp.p) <= 2 * self.MAX_PRODUCT_POWER + 1:
+            # x^(k/2) = x^((k-1)/2) sqrt(x): no pow call (pow does not vectorize)
+            b = self.parenthesize(base, PRECEDENCE["Atom"], strict=True)
+            n = (abs(int(exp.p)) - 1) // 2
+            prod = "*".join([b] * n + [f"sqrt({self._print(base)})"])
+            return f"({prod})" if exp > 0 else f"(1.0/({prod}))"
         return super()._print_Pow(expr)
 
     def _print_Float(self, expr):

@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b7f40d4d08f54f784481e62b7858e888ce8ba971d95adc0d3e80b090995f8156
-// content:  sha256:f8ddb9f3f3ab959cb57992837535a6179916bc45996b206661ad9b2537d60d07
+// inputs:   sha256:f1c3919540753e23a44c39457072988e67c27978da3b48197fd976716deeea18
+// content:  sha256:dfd3bf3aa56d3a9129978d8234a52992a4d6d85832b8d605e5b749427fdbbce3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -2634,6 +2634,194 @@ const nhgen_kernel_meta *clmm_task_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * task_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_tracking_terms(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x_F = q[0 * _ld];
+    const double y_F = q[1 * _ld];
+    const double phi = q[2 * _ld];
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double u1 = eta[0 * _ld];
+    const double u2 = eta[1 * _ld];
+    const double th1_dot = eta[2 * _ld];
+    const double th2_dot = eta[3 * _ld];
+    const double l1 = p[6 * _ld];
+    const double l2 = p[7 * _ld];
+    const double l = p[10 * _ld];
+    /* Intermediate terms (25) */
+    const double _tmp0 = phi + th1;
+    const double _tmp1 = l1*nhgen_cos(_tmp0);
+    const double _tmp2 = _tmp0 + th2;
+    const double _tmp3 = l2*nhgen_cos(_tmp2);
+    const double _tmp4 = _tmp1 + _tmp3;
+    const double _tmp5 = l1*nhgen_sin(_tmp0);
+    const double _tmp6 = l2*nhgen_sin(_tmp2);
+    const double _tmp7 = _tmp5 + _tmp6;
+    const double _tmp8 = nhgen_cos(phi);
+    const double _tmp9 = nhgen_sin(phi);
+    const double _tmp10 = _tmp9*u2;
+    const double _tmp11 = -_tmp10 + _tmp8*u1;
+    const double _tmp12 = _tmp8*u2 + _tmp9*u1;
+    const double _tmp13 = (1.0/l);
+    const double _tmp14 = _tmp13*_tmp5;
+    const double _tmp15 = _tmp13*_tmp6;
+    const double _tmp16 = _tmp15*u2 + _tmp6*th1_dot + _tmp6*th2_dot;
+    const double _tmp17 = _tmp14*u2 + _tmp16 + _tmp5*th1_dot;
+    const double _tmp18 = -_tmp10 - _tmp17 + _tmp8*u1;
+    const double _tmp19 = _tmp1*_tmp13;
+    const double _tmp20 = _tmp13*_tmp3;
+    const double _tmp21 = _tmp20*u2 + _tmp3*th1_dot + _tmp3*th2_dot;
+    const double _tmp22 = _tmp1*th1_dot + _tmp19*u2 + _tmp21;
+    const double _tmp23 = _tmp12 + _tmp22;
+    const double _tmp24 = _tmp13*u2;
+    /* Outputs */
+    double blk_out[46] = {0.0};
+    blk_out[0] = x_F;
+    blk_out[1] = y_F;
+    blk_out[2] = _tmp4 + x_F;
+    blk_out[3] = _tmp7 + y_F;
+    blk_out[4] = _tmp11;
+    blk_out[5] = _tmp12;
+    blk_out[6] = _tmp18;
+    blk_out[7] = _tmp23;
+    blk_out[8] = _tmp8;
+    blk_out[9] = -_tmp9;
+    blk_out[12] = _tmp9;
+    blk_out[13] = _tmp8;
+    blk_out[16] = _tmp8;
+    blk_out[17] = -_tmp14 - _tmp15 - _tmp9;
+    blk_out[18] = -_tmp7;
+    blk_out[19] = -_tmp6;
+    blk_out[20] = _tmp9;
+    blk_out[21] = _tmp19 + _tmp20 + _tmp8;
+    blk_out[22] = _tmp4;
+    blk_out[23] = _tmp3;
+    blk_out[24] = -_tmp12*_tmp24;
+    blk_out[25] = _tmp11*_tmp24;
+    blk_out[26] = -_tmp21*th2_dot - _tmp22*th1_dot - _tmp23*_tmp24;
+    blk_out[27] = -_tmp16*th2_dot - _tmp17*th1_dot + _tmp18*_tmp24;
+    blk_out[28] = l1;
+    blk_out[29] = l2;
+    blk_out[30] = nhgen_sin(th2);
+    blk_out[45] = nhgen_cos(th2);
+    /* Total ops: 74 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+    _out[20 * _ld] = blk_out[20];
+    _out[21 * _ld] = blk_out[21];
+    _out[22 * _ld] = blk_out[22];
+    _out[23 * _ld] = blk_out[23];
+    _out[24 * _ld] = blk_out[24];
+    _out[25 * _ld] = blk_out[25];
+    _out[26 * _ld] = blk_out[26];
+    _out[27 * _ld] = blk_out[27];
+    _out[28 * _ld] = blk_out[28];
+    _out[29 * _ld] = blk_out[29];
+    _out[30 * _ld] = blk_out[30];
+    _out[31 * _ld] = blk_out[31];
+    _out[32 * _ld] = blk_out[32];
+    _out[33 * _ld] = blk_out[33];
+    _out[34 * _ld] = blk_out[34];
+    _out[35 * _ld] = blk_out[35];
+    _out[36 * _ld] = blk_out[36];
+    _out[37 * _ld] = blk_out[37];
+    _out[38 * _ld] = blk_out[38];
+    _out[39 * _ld] = blk_out[39];
+    _out[40 * _ld] = blk_out[40];
+    _out[41 * _ld] = blk_out[41];
+    _out[42 * _ld] = blk_out[42];
+    _out[43 * _ld] = blk_out[43];
+    _out[44 * _ld] = blk_out[44];
+    _out[45 * _ld] = blk_out[45];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_task_tracking_terms(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_tracking_terms(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void clmm_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_task_tracking_terms(q, eta, p, out);
+}
+
+void clmm_task_tracking_terms_packed(const double *restrict in, double *restrict out)
+{
+    one_task_tracking_terms(in + 0, in + 5, in + 9, out);
+}
+
+void clmm_task_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[46 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_task_tracking_terms(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 46; ++j)
+                out[(i0 + l) * 46 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_tracking_terms_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_tracking_terms_meta_ = {
+    "task_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)", 3, task_tracking_terms_args_,
+    1, {46, 1}, 46, 74,
+};
+
+const nhgen_kernel_meta *clmm_task_tracking_terms_meta(void)
+{
+    return &task_tracking_terms_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * task_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_task_linearizing_torque(const double *q, const double *eta, const double *v, const double *p, double *_out, const ptrdiff_t _ld)
@@ -2960,6 +3148,7 @@ static const nhgen_kernel_meta *const kernel_table_[CLMM_N_KERNELS] = {
     &task_det_decoupling_meta_,
     &task_det_factors_meta_,
     &task_det_factors_D_q_meta_,
+    &task_tracking_terms_meta_,
     &task_linearizing_torque_meta_,
 };
 

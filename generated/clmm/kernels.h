@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b7f40d4d08f54f784481e62b7858e888ce8ba971d95adc0d3e80b090995f8156
-// content:  sha256:0ad925a8f064d9c97af343917fc6f5db770b06b6db0ed867d9c51e78df78c3ee
+// inputs:   sha256:f1c3919540753e23a44c39457072988e67c27978da3b48197fd976716deeea18
+// content:  sha256:880ee8fd467f1143da67df138aef41af0c7d75a3c8a1d1990f3968930af24bc9
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -38,7 +38,7 @@ extern "C" {
 #define CLMM_NTAU 4
 #define CLMM_NP 13
 #define CLMM_NX (CLMM_NQ + CLMM_NETA)
-#define CLMM_N_KERNELS 22
+#define CLMM_N_KERNELS 23
 #define CLMM_TASK_NY 8
 #define CLMM_TASK_NK 4
 #define CLMM_TASK_TRACK_WIDTH (CLMM_NX + CLMM_NTAU + CLMM_TASK_NY + CLMM_TASK_NK + 1 + CLMM_TASK_NK * CLMM_TASK_NK)
@@ -215,6 +215,12 @@ void clmm_task_det_factors_D_q(const double *restrict q, const double *restrict 
 void clmm_task_det_factors_D_q_packed(const double *restrict in, double *restrict out);
 void clmm_task_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *clmm_task_det_factors_D_q_meta(void);
+
+/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task). Args: q[5], eta[4], p[13]; out[46]. */
+void clmm_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void clmm_task_tracking_terms_packed(const double *restrict in, double *restrict out);
+void clmm_task_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *clmm_task_tracking_terms_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task). Args: q[5], eta[4], v[4], p[13]; out[4]. */
 void clmm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);

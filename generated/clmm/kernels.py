@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b7f40d4d08f54f784481e62b7858e888ce8ba971d95adc0d3e80b090995f8156
-# content:  sha256:5996f5e46b0bdefabd5be8be8272b2039e767cc5cf3a0d0fe061fdf0067ad804
+# inputs:   sha256:f1c3919540753e23a44c39457072988e67c27978da3b48197fd976716deeea18
+# content:  sha256:41f187f2731c6a96dff52bba00d359a189090ee760715d5cfc9ed63542a470e1
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -77,16 +77,17 @@ KERNELS = {
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta"},
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]"},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)"},
-    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] = R(phi) [u1, u2]: outputs and derivatives below r"},
+    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] = R(phi) [u1, u2]: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"]},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)"},
     "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)"},
     "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)"},
-    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r"},
+    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"]},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)"},
     "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)"},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)"},
     "task_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set"},
     "task_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 5], "meaning": "Jacobian of the det Phi factors (task) with respect to q"},
+    "task_tracking_terms": {"args": ["q", "eta", "p"], "shape": [46], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot", "Phi11", "Phi12", "Phi13", "Phi14", "Phi21", "Phi22", "Phi23", "Phi24", "Phi31", "Phi32", "Phi33", "Phi34", "Phi41", "Phi42", "Phi43", "Phi44", "drift1", "drift2", "drift3", "drift4", "factor1", "factor2", "factor3", "dfactor1_dx_F", "dfactor1_dy_F", "dfactor1_dphi", "dfactor1_dth1", "dfactor1_dth2", "dfactor2_dx_F", "dfactor2_dy_F", "dfactor2_dphi", "dfactor2_dth1", "dfactor2_dth2", "dfactor3_dx_F", "dfactor3_dy_F", "dfactor3_dphi", "dfactor3_dth1", "dfactor3_dth2"]},
     "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)"},
 }
 
@@ -1733,6 +1734,120 @@ def task_det_factors_D_q(q, eta, p):
     out = np.zeros(_batch + (3, 5))
     out[..., 2, 4] = np.cos(th2)
     # Total ops: 1
+    return out
+
+
+def _task_tracking_terms_single(q, eta, p):
+    """task_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
+    x_F, y_F, phi, th1, th2, = q
+    u1, u2, th1_dot, th2_dot, = eta
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = p
+    _tmp0 = phi + th1
+    _tmp1 = l1*math.cos(_tmp0)
+    _tmp2 = _tmp0 + th2
+    _tmp3 = l2*math.cos(_tmp2)
+    _tmp4 = _tmp1 + _tmp3
+    _tmp5 = l1*math.sin(_tmp0)
+    _tmp6 = l2*math.sin(_tmp2)
+    _tmp7 = _tmp5 + _tmp6
+    _tmp8 = math.cos(phi)
+    _tmp9 = math.sin(phi)
+    _tmp10 = _tmp9*u2
+    _tmp11 = -_tmp10 + _tmp8*u1
+    _tmp12 = _tmp8*u2 + _tmp9*u1
+    _tmp13 = 1/l
+    _tmp14 = _tmp13*_tmp5
+    _tmp15 = _tmp13*_tmp6
+    _tmp16 = _tmp15*u2 + _tmp6*th1_dot + _tmp6*th2_dot
+    _tmp17 = _tmp14*u2 + _tmp16 + _tmp5*th1_dot
+    _tmp18 = -_tmp10 - _tmp17 + _tmp8*u1
+    _tmp19 = _tmp1*_tmp13
+    _tmp20 = _tmp13*_tmp3
+    _tmp21 = _tmp20*u2 + _tmp3*th1_dot + _tmp3*th2_dot
+    _tmp22 = _tmp1*th1_dot + _tmp19*u2 + _tmp21
+    _tmp23 = _tmp12 + _tmp22
+    _tmp24 = _tmp13*u2
+    out = [x_F, y_F, _tmp4 + x_F, _tmp7 + y_F, _tmp11, _tmp12, _tmp18, _tmp23, _tmp8, -_tmp9, 0, 0, _tmp9, _tmp8, 0, 0, _tmp8, -_tmp14 - _tmp15 - _tmp9, -_tmp7, -_tmp6, _tmp9, _tmp19 + _tmp20 + _tmp8, _tmp4, _tmp3, -_tmp12*_tmp24, _tmp11*_tmp24, -_tmp21*th2_dot - _tmp22*th1_dot - _tmp23*_tmp24, -_tmp16*th2_dot - _tmp17*th1_dot + _tmp18*_tmp24, l1, l2, math.sin(th2), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, math.cos(th2), ]
+    return out
+
+
+def task_tracking_terms(q, eta, p):
+    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task).
+
+    Returns shape (..., 46).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_tracking_terms_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
+    x_F, y_F, phi, th1, th2, = _split(q)
+    u1, u2, th1_dot, th2_dot, = _split(eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
+    # Intermediate terms (25)
+    _tmp0 = phi + th1
+    _tmp1 = l1*np.cos(_tmp0)
+    _tmp2 = _tmp0 + th2
+    _tmp3 = l2*np.cos(_tmp2)
+    _tmp4 = _tmp1 + _tmp3
+    _tmp5 = l1*np.sin(_tmp0)
+    _tmp6 = l2*np.sin(_tmp2)
+    _tmp7 = _tmp5 + _tmp6
+    _tmp8 = np.cos(phi)
+    _tmp9 = np.sin(phi)
+    _tmp10 = _tmp9*u2
+    _tmp11 = -_tmp10 + _tmp8*u1
+    _tmp12 = _tmp8*u2 + _tmp9*u1
+    _tmp13 = 1/l
+    _tmp14 = _tmp13*_tmp5
+    _tmp15 = _tmp13*_tmp6
+    _tmp16 = _tmp15*u2 + _tmp6*th1_dot + _tmp6*th2_dot
+    _tmp17 = _tmp14*u2 + _tmp16 + _tmp5*th1_dot
+    _tmp18 = -_tmp10 - _tmp17 + _tmp8*u1
+    _tmp19 = _tmp1*_tmp13
+    _tmp20 = _tmp13*_tmp3
+    _tmp21 = _tmp20*u2 + _tmp3*th1_dot + _tmp3*th2_dot
+    _tmp22 = _tmp1*th1_dot + _tmp19*u2 + _tmp21
+    _tmp23 = _tmp12 + _tmp22
+    _tmp24 = _tmp13*u2
+    # Outputs
+    out = np.zeros(_batch + (46,))
+    out[..., 0] = x_F
+    out[..., 1] = y_F
+    out[..., 2] = _tmp4 + x_F
+    out[..., 3] = _tmp7 + y_F
+    out[..., 4] = _tmp11
+    out[..., 5] = _tmp12
+    out[..., 6] = _tmp18
+    out[..., 7] = _tmp23
+    out[..., 8] = _tmp8
+    out[..., 9] = -_tmp9
+    out[..., 12] = _tmp9
+    out[..., 13] = _tmp8
+    out[..., 16] = _tmp8
+    out[..., 17] = -_tmp14 - _tmp15 - _tmp9
+    out[..., 18] = -_tmp7
+    out[..., 19] = -_tmp6
+    out[..., 20] = _tmp9
+    out[..., 21] = _tmp19 + _tmp20 + _tmp8
+    out[..., 22] = _tmp4
+    out[..., 23] = _tmp3
+    out[..., 24] = -_tmp12*_tmp24
+    out[..., 25] = _tmp11*_tmp24
+    out[..., 26] = -_tmp21*th2_dot - _tmp22*th1_dot - _tmp23*_tmp24
+    out[..., 27] = -_tmp16*th2_dot - _tmp17*th1_dot + _tmp18*_tmp24
+    out[..., 28] = l1
+    out[..., 29] = l2
+    out[..., 30] = np.sin(th2)
+    out[..., 45] = np.cos(th2)
+    # Total ops: 74
     return out
 
 

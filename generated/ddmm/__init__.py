@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ab9e0d0fb9c7bc02a82d934c14f316001f66084ea160eb4656b422ed5add863f
+# inputs:   sha256:76706c0f9ea85b42d35d3e98fbdceeafa0622ef3ab4ae309160bd784eeeb2d9a
 # content:  sha256:3b570e6ce132227099388cabd70beb21322ab34cd66d2b790ff65a1311fb619e
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 

@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ab9e0d0fb9c7bc02a82d934c14f316001f66084ea160eb4656b422ed5add863f
-// content:  sha256:c6e2275031e710ca7bd72e63eb5e2bfcedafbc07bdfa66cd07b291c53c9d3a6f
+// inputs:   sha256:76706c0f9ea85b42d35d3e98fbdceeafa0622ef3ab4ae309160bd784eeeb2d9a
+// content:  sha256:1035fde9dec1519b7983b51f64ec1b20de7f97533a1087516f01748e3e82e641
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -3124,6 +3124,239 @@ const nhgen_kernel_meta *ddmm_task_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * task_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_tracking_terms(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x_F = q[0 * _ld];
+    const double y_F = q[1 * _ld];
+    const double phi = q[2 * _ld];
+    const double th1 = q[3 * _ld];
+    const double th2 = q[4 * _ld];
+    const double theta_l_dot = eta[0 * _ld];
+    const double theta_r_dot = eta[1 * _ld];
+    const double th1_dot = eta[2 * _ld];
+    const double th2_dot = eta[3 * _ld];
+    const double l1 = p[6 * _ld];
+    const double l2 = p[7 * _ld];
+    const double l = p[10 * _ld];
+    const double b = p[11 * _ld];
+    const double r = p[12 * _ld];
+    /* Intermediate terms (47) */
+    const double _tmp0 = phi + th1;
+    const double _tmp1 = l1*nhgen_cos(_tmp0);
+    const double _tmp2 = _tmp0 + th2;
+    const double _tmp3 = l2*nhgen_cos(_tmp2);
+    const double _tmp4 = _tmp1 + _tmp3;
+    const double _tmp5 = nhgen_sin(_tmp0);
+    const double _tmp6 = _tmp5*l1;
+    const double _tmp7 = nhgen_sin(_tmp2);
+    const double _tmp8 = _tmp7*l2;
+    const double _tmp9 = _tmp6 + _tmp8;
+    const double _tmp10 = nhgen_cos(phi);
+    const double _tmp11 = (1.0/2.0)*_tmp10;
+    const double _tmp12 = nhgen_sin(phi);
+    const double _tmp13 = (1.0/b);
+    const double _tmp14 = _tmp13*l;
+    const double _tmp15 = _tmp12*_tmp14;
+    const double _tmp16 = _tmp15*theta_r_dot;
+    const double _tmp17 = _tmp11*theta_l_dot + _tmp11*theta_r_dot + _tmp15*theta_l_dot - _tmp16;
+    const double _tmp18 = (1.0/2.0)*_tmp12;
+    const double _tmp19 = _tmp18*theta_l_dot;
+    const double _tmp20 = _tmp18*theta_r_dot;
+    const double _tmp21 = _tmp10*_tmp14;
+    const double _tmp22 = _tmp21*theta_r_dot;
+    const double _tmp23 = _tmp21*theta_l_dot;
+    const double _tmp24 = _tmp19 + _tmp20 + _tmp22 - _tmp23;
+    const double _tmp25 = _tmp13*_tmp6;
+    const double _tmp26 = r*theta_r_dot;
+    const double _tmp27 = _tmp13*_tmp8;
+    const double _tmp28 = -_tmp13*_tmp7*l2*r*theta_l_dot + _tmp26*_tmp27 + _tmp8*th1_dot + _tmp8*th2_dot;
+    const double _tmp29 = -_tmp13*_tmp5*l1*r*theta_l_dot + _tmp25*_tmp26 + _tmp28 + _tmp6*th1_dot;
+    const double _tmp30 = (1.0/2.0)*_tmp10*r*theta_l_dot + (1.0/2.0)*_tmp10*r*theta_r_dot + _tmp12*_tmp13*l*r*theta_l_dot - _tmp16*r - _tmp29;
+    const double _tmp31 = _tmp1*_tmp13;
+    const double _tmp32 = r*theta_l_dot;
+    const double _tmp33 = _tmp13*_tmp3;
+    const double _tmp34 = _tmp26*_tmp33 + _tmp3*th1_dot + _tmp3*th2_dot - _tmp32*_tmp33;
+    const double _tmp35 = _tmp1*th1_dot + _tmp26*_tmp31 - _tmp31*_tmp32 + _tmp34;
+    const double _tmp36 = _tmp19*r + _tmp20*r + _tmp22*r - _tmp23*r + _tmp35;
+    const double _tmp37 = _tmp11 + _tmp15;
+    const double _tmp38 = _tmp18 + _tmp21;
+    const double _tmp39 = _tmp25 + _tmp27;
+    const double _tmp40 = _tmp31 + _tmp33;
+    const double _tmp41 = -_tmp24;
+    const double _tmp42 = (r*r);
+    const double _tmp43 = _tmp13*_tmp42;
+    const double _tmp44 = _tmp13*r;
+    const double _tmp45 = -_tmp36*_tmp44;
+    const double _tmp46 = _tmp30*_tmp44;
+    /* Outputs */
+    double blk_out[64] = {0.0};
+    blk_out[0] = x_F;
+    blk_out[1] = y_F;
+    blk_out[2] = _tmp4 + x_F;
+    blk_out[3] = _tmp9 + y_F;
+    blk_out[4] = _tmp17*r;
+    blk_out[5] = _tmp24*r;
+    blk_out[6] = _tmp30;
+    blk_out[7] = _tmp36;
+    blk_out[8] = _tmp37*r;
+    blk_out[9] = r*(_tmp11 - _tmp15);
+    blk_out[12] = r*(_tmp18 - _tmp21);
+    blk_out[13] = _tmp38*r;
+    blk_out[16] = r*(_tmp37 + _tmp39);
+    blk_out[17] = r*((1.0/2.0)*_tmp10 - _tmp15 - _tmp39);
+    blk_out[18] = -_tmp9;
+    blk_out[19] = -_tmp8;
+    blk_out[20] = r*((1.0/2.0)*_tmp12 - _tmp21 - _tmp40);
+    blk_out[21] = r*(_tmp38 + _tmp40);
+    blk_out[22] = _tmp4;
+    blk_out[23] = _tmp3;
+    blk_out[24] = _tmp13*_tmp41*_tmp42*theta_r_dot - _tmp41*_tmp43*theta_l_dot;
+    blk_out[25] = _tmp13*_tmp17*_tmp42*theta_r_dot - _tmp17*_tmp43*theta_l_dot;
+    blk_out[26] = -_tmp34*th2_dot - _tmp35*th1_dot - _tmp45*theta_l_dot + _tmp45*theta_r_dot;
+    blk_out[27] = -_tmp28*th2_dot - _tmp29*th1_dot - _tmp46*theta_l_dot + _tmp46*theta_r_dot;
+    blk_out[28] = l;
+    blk_out[29] = l1;
+    blk_out[30] = l2;
+    blk_out[31] = nhgen_sin(th2);
+    blk_out[32] = r;
+    blk_out[33] = b;
+    blk_out[53] = nhgen_cos(th2);
+    /* Total ops: 158 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+    _out[20 * _ld] = blk_out[20];
+    _out[21 * _ld] = blk_out[21];
+    _out[22 * _ld] = blk_out[22];
+    _out[23 * _ld] = blk_out[23];
+    _out[24 * _ld] = blk_out[24];
+    _out[25 * _ld] = blk_out[25];
+    _out[26 * _ld] = blk_out[26];
+    _out[27 * _ld] = blk_out[27];
+    _out[28 * _ld] = blk_out[28];
+    _out[29 * _ld] = blk_out[29];
+    _out[30 * _ld] = blk_out[30];
+    _out[31 * _ld] = blk_out[31];
+    _out[32 * _ld] = blk_out[32];
+    _out[33 * _ld] = blk_out[33];
+    _out[34 * _ld] = blk_out[34];
+    _out[35 * _ld] = blk_out[35];
+    _out[36 * _ld] = blk_out[36];
+    _out[37 * _ld] = blk_out[37];
+    _out[38 * _ld] = blk_out[38];
+    _out[39 * _ld] = blk_out[39];
+    _out[40 * _ld] = blk_out[40];
+    _out[41 * _ld] = blk_out[41];
+    _out[42 * _ld] = blk_out[42];
+    _out[43 * _ld] = blk_out[43];
+    _out[44 * _ld] = blk_out[44];
+    _out[45 * _ld] = blk_out[45];
+    _out[46 * _ld] = blk_out[46];
+    _out[47 * _ld] = blk_out[47];
+    _out[48 * _ld] = blk_out[48];
+    _out[49 * _ld] = blk_out[49];
+    _out[50 * _ld] = blk_out[50];
+    _out[51 * _ld] = blk_out[51];
+    _out[52 * _ld] = blk_out[52];
+    _out[53 * _ld] = blk_out[53];
+    _out[54 * _ld] = blk_out[54];
+    _out[55 * _ld] = blk_out[55];
+    _out[56 * _ld] = blk_out[56];
+    _out[57 * _ld] = blk_out[57];
+    _out[58 * _ld] = blk_out[58];
+    _out[59 * _ld] = blk_out[59];
+    _out[60 * _ld] = blk_out[60];
+    _out[61 * _ld] = blk_out[61];
+    _out[62 * _ld] = blk_out[62];
+    _out[63 * _ld] = blk_out[63];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_task_tracking_terms(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_tracking_terms(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void ddmm_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_task_tracking_terms(q, eta, p, out);
+}
+
+void ddmm_task_tracking_terms_packed(const double *restrict in, double *restrict out)
+{
+    one_task_tracking_terms(in + 0, in + 5, in + 9, out);
+}
+
+void ddmm_task_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[14 * NHGEN_LANES];
+    double b_out[64 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 14; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_task_tracking_terms(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 64; ++j)
+                out[(i0 + l) * 64 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_tracking_terms_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "theta_l_dot,theta_r_dot,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 14, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,b,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_tracking_terms_meta_ = {
+    "task_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)", 3, task_tracking_terms_args_,
+    1, {64, 1}, 64, 158,
+};
+
+const nhgen_kernel_meta *ddmm_task_tracking_terms_meta(void)
+{
+    return &task_tracking_terms_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * task_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_task_linearizing_torque(const double *q, const double *eta, const double *v, const double *p, double *_out, const ptrdiff_t _ld)
@@ -4505,6 +4738,7 @@ static const nhgen_kernel_meta *const kernel_table_[DDMM_N_KERNELS] = {
     &task_det_decoupling_meta_,
     &task_det_factors_meta_,
     &task_det_factors_D_q_meta_,
+    &task_tracking_terms_meta_,
     &task_linearizing_torque_meta_,
     &task_operational_mass_meta_,
     &task_operational_bias_meta_,

@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ab9e0d0fb9c7bc02a82d934c14f316001f66084ea160eb4656b422ed5add863f
-// content:  sha256:cbb2915d92377ebcf23e70f40ad6f4d5c658bba7fb11b97b296632ed5c41938f
+// inputs:   sha256:76706c0f9ea85b42d35d3e98fbdceeafa0622ef3ab4ae309160bd784eeeb2d9a
+// content:  sha256:d7fb065978e720275528bc316526467297070e47cd14ece9b8d281c6ac74ff61
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -38,7 +38,7 @@ extern "C" {
 #define DDMM_NTAU 4
 #define DDMM_NP 14
 #define DDMM_NX (DDMM_NQ + DDMM_NETA)
-#define DDMM_N_KERNELS 26
+#define DDMM_N_KERNELS 27
 #define DDMM_TASK_NY 8
 #define DDMM_TASK_NK 4
 #define DDMM_TASK_TRACK_WIDTH (DDMM_NX + DDMM_NTAU + DDMM_TASK_NY + DDMM_TASK_NK + 1 + DDMM_TASK_NK * DDMM_TASK_NK)
@@ -227,6 +227,12 @@ void ddmm_task_det_factors_D_q(const double *restrict q, const double *restrict 
 void ddmm_task_det_factors_D_q_packed(const double *restrict in, double *restrict out);
 void ddmm_task_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *ddmm_task_det_factors_D_q_meta(void);
+
+/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task). Args: q[5], eta[4], p[14]; out[64]. */
+void ddmm_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void ddmm_task_tracking_terms_packed(const double *restrict in, double *restrict out);
+void ddmm_task_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *ddmm_task_tracking_terms_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task). Args: q[5], eta[4], v[4], p[14]; out[4]. */
 void ddmm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ab9e0d0fb9c7bc02a82d934c14f316001f66084ea160eb4656b422ed5add863f
-# content:  sha256:0e69872262dd0140b4b198951f2a4dfd4202201677b5cfa721c06ea1ba0b5219
+# inputs:   sha256:76706c0f9ea85b42d35d3e98fbdceeafa0622ef3ab4ae309160bd784eeeb2d9a
+# content:  sha256:0b6f55f01208d90448c23f2acaae1a4b1bc7867efc3847e0381fa375ebd57c6f
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -77,18 +77,19 @@ KERNELS = {
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta"},
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]"},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)"},
-    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] from the wheel rates: outputs and derivatives below r"},
+    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] from the wheel rates: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"]},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)"},
     "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)"},
     "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)"},
     "platform_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (platform), ordered as the manifest\u0027s singular_set"},
     "platform_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 5], "meaning": "Jacobian of the det Phi factors (platform) with respect to q"},
-    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r"},
+    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"]},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)"},
     "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)"},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)"},
     "task_det_factors": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set"},
     "task_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [6, 5], "meaning": "Jacobian of the det Phi factors (task) with respect to q"},
+    "task_tracking_terms": {"args": ["q", "eta", "p"], "shape": [64], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot", "Phi11", "Phi12", "Phi13", "Phi14", "Phi21", "Phi22", "Phi23", "Phi24", "Phi31", "Phi32", "Phi33", "Phi34", "Phi41", "Phi42", "Phi43", "Phi44", "drift1", "drift2", "drift3", "drift4", "factor1", "factor2", "factor3", "factor4", "factor5", "factor6", "dfactor1_dx_F", "dfactor1_dy_F", "dfactor1_dphi", "dfactor1_dth1", "dfactor1_dth2", "dfactor2_dx_F", "dfactor2_dy_F", "dfactor2_dphi", "dfactor2_dth1", "dfactor2_dth2", "dfactor3_dx_F", "dfactor3_dy_F", "dfactor3_dphi", "dfactor3_dth1", "dfactor3_dth2", "dfactor4_dx_F", "dfactor4_dy_F", "dfactor4_dphi", "dfactor4_dth1", "dfactor4_dth2", "dfactor5_dx_F", "dfactor5_dy_F", "dfactor5_dphi", "dfactor5_dth1", "dfactor5_dth2", "dfactor6_dx_F", "dfactor6_dy_F", "dfactor6_dphi", "dfactor6_dth1", "dfactor6_dth2"]},
     "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)"},
     "task_operational_mass": {"args": ["q", "p"], "shape": [4, 4], "meaning": "Mbar = J^-T M\u0027 J^-1 (task, eq. 24)"},
     "task_operational_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "Vbar = J^-T V\u0027 - Mbar J\u0027 eta (task, eq. 24)"},
@@ -2316,6 +2317,167 @@ def task_det_factors_D_q(q, eta, p):
     out = np.zeros(_batch + (6, 5))
     out[..., 3, 4] = np.cos(th2)
     # Total ops: 1
+    return out
+
+
+def _task_tracking_terms_single(q, eta, p):
+    """task_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
+    x_F, y_F, phi, th1, th2, = q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    _tmp0 = phi + th1
+    _tmp1 = l1*math.cos(_tmp0)
+    _tmp2 = _tmp0 + th2
+    _tmp3 = l2*math.cos(_tmp2)
+    _tmp4 = _tmp1 + _tmp3
+    _tmp5 = math.sin(_tmp0)
+    _tmp6 = _tmp5*l1
+    _tmp7 = math.sin(_tmp2)
+    _tmp8 = _tmp7*l2
+    _tmp9 = _tmp6 + _tmp8
+    _tmp10 = math.cos(phi)
+    _tmp11 = (1/2)*_tmp10
+    _tmp12 = math.sin(phi)
+    _tmp13 = 1/b
+    _tmp14 = _tmp13*l
+    _tmp15 = _tmp12*_tmp14
+    _tmp16 = _tmp15*theta_r_dot
+    _tmp17 = _tmp11*theta_l_dot + _tmp11*theta_r_dot + _tmp15*theta_l_dot - _tmp16
+    _tmp18 = (1/2)*_tmp12
+    _tmp19 = _tmp18*theta_l_dot
+    _tmp20 = _tmp18*theta_r_dot
+    _tmp21 = _tmp10*_tmp14
+    _tmp22 = _tmp21*theta_r_dot
+    _tmp23 = _tmp21*theta_l_dot
+    _tmp24 = _tmp19 + _tmp20 + _tmp22 - _tmp23
+    _tmp25 = _tmp13*_tmp6
+    _tmp26 = r*theta_r_dot
+    _tmp27 = _tmp13*_tmp8
+    _tmp28 = -_tmp13*_tmp7*l2*r*theta_l_dot + _tmp26*_tmp27 + _tmp8*th1_dot + _tmp8*th2_dot
+    _tmp29 = -_tmp13*_tmp5*l1*r*theta_l_dot + _tmp25*_tmp26 + _tmp28 + _tmp6*th1_dot
+    _tmp30 = (1/2)*_tmp10*r*theta_l_dot + (1/2)*_tmp10*r*theta_r_dot + _tmp12*_tmp13*l*r*theta_l_dot - _tmp16*r - _tmp29
+    _tmp31 = _tmp1*_tmp13
+    _tmp32 = r*theta_l_dot
+    _tmp33 = _tmp13*_tmp3
+    _tmp34 = _tmp26*_tmp33 + _tmp3*th1_dot + _tmp3*th2_dot - _tmp32*_tmp33
+    _tmp35 = _tmp1*th1_dot + _tmp26*_tmp31 - _tmp31*_tmp32 + _tmp34
+    _tmp36 = _tmp19*r + _tmp20*r + _tmp22*r - _tmp23*r + _tmp35
+    _tmp37 = _tmp11 + _tmp15
+    _tmp38 = _tmp18 + _tmp21
+    _tmp39 = _tmp25 + _tmp27
+    _tmp40 = _tmp31 + _tmp33
+    _tmp41 = -_tmp24
+    _tmp42 = r**2
+    _tmp43 = _tmp13*_tmp42
+    _tmp44 = _tmp13*r
+    _tmp45 = -_tmp36*_tmp44
+    _tmp46 = _tmp30*_tmp44
+    out = [x_F, y_F, _tmp4 + x_F, _tmp9 + y_F, _tmp17*r, _tmp24*r, _tmp30, _tmp36, _tmp37*r, r*(_tmp11 - _tmp15), 0, 0, r*(_tmp18 - _tmp21), _tmp38*r, 0, 0, r*(_tmp37 + _tmp39), r*((1/2)*_tmp10 - _tmp15 - _tmp39), -_tmp9, -_tmp8, r*((1/2)*_tmp12 - _tmp21 - _tmp40), r*(_tmp38 + _tmp40), _tmp4, _tmp3, _tmp13*_tmp41*_tmp42*theta_r_dot - _tmp41*_tmp43*theta_l_dot, _tmp13*_tmp17*_tmp42*theta_r_dot - _tmp17*_tmp43*theta_l_dot, -_tmp34*th2_dot - _tmp35*th1_dot - _tmp45*theta_l_dot + _tmp45*theta_r_dot, -_tmp28*th2_dot - _tmp29*th1_dot - _tmp46*theta_l_dot + _tmp46*theta_r_dot, l, l1, l2, math.sin(th2), r, b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, math.cos(th2), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, ]
+    return out
+
+
+def task_tracking_terms(q, eta, p):
+    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task).
+
+    Returns shape (..., 64).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_tracking_terms_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
+    x_F, y_F, phi, th1, th2, = _split(q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
+    # Intermediate terms (47)
+    _tmp0 = phi + th1
+    _tmp1 = l1*np.cos(_tmp0)
+    _tmp2 = _tmp0 + th2
+    _tmp3 = l2*np.cos(_tmp2)
+    _tmp4 = _tmp1 + _tmp3
+    _tmp5 = np.sin(_tmp0)
+    _tmp6 = _tmp5*l1
+    _tmp7 = np.sin(_tmp2)
+    _tmp8 = _tmp7*l2
+    _tmp9 = _tmp6 + _tmp8
+    _tmp10 = np.cos(phi)
+    _tmp11 = (1/2)*_tmp10
+    _tmp12 = np.sin(phi)
+    _tmp13 = 1/b
+    _tmp14 = _tmp13*l
+    _tmp15 = _tmp12*_tmp14
+    _tmp16 = _tmp15*theta_r_dot
+    _tmp17 = _tmp11*theta_l_dot + _tmp11*theta_r_dot + _tmp15*theta_l_dot - _tmp16
+    _tmp18 = (1/2)*_tmp12
+    _tmp19 = _tmp18*theta_l_dot
+    _tmp20 = _tmp18*theta_r_dot
+    _tmp21 = _tmp10*_tmp14
+    _tmp22 = _tmp21*theta_r_dot
+    _tmp23 = _tmp21*theta_l_dot
+    _tmp24 = _tmp19 + _tmp20 + _tmp22 - _tmp23
+    _tmp25 = _tmp13*_tmp6
+    _tmp26 = r*theta_r_dot
+    _tmp27 = _tmp13*_tmp8
+    _tmp28 = -_tmp13*_tmp7*l2*r*theta_l_dot + _tmp26*_tmp27 + _tmp8*th1_dot + _tmp8*th2_dot
+    _tmp29 = -_tmp13*_tmp5*l1*r*theta_l_dot + _tmp25*_tmp26 + _tmp28 + _tmp6*th1_dot
+    _tmp30 = (1/2)*_tmp10*r*theta_l_dot + (1/2)*_tmp10*r*theta_r_dot + _tmp12*_tmp13*l*r*theta_l_dot - _tmp16*r - _tmp29
+    _tmp31 = _tmp1*_tmp13
+    _tmp32 = r*theta_l_dot
+    _tmp33 = _tmp13*_tmp3
+    _tmp34 = _tmp26*_tmp33 + _tmp3*th1_dot + _tmp3*th2_dot - _tmp32*_tmp33
+    _tmp35 = _tmp1*th1_dot + _tmp26*_tmp31 - _tmp31*_tmp32 + _tmp34
+    _tmp36 = _tmp19*r + _tmp20*r + _tmp22*r - _tmp23*r + _tmp35
+    _tmp37 = _tmp11 + _tmp15
+    _tmp38 = _tmp18 + _tmp21
+    _tmp39 = _tmp25 + _tmp27
+    _tmp40 = _tmp31 + _tmp33
+    _tmp41 = -_tmp24
+    _tmp42 = r**2
+    _tmp43 = _tmp13*_tmp42
+    _tmp44 = _tmp13*r
+    _tmp45 = -_tmp36*_tmp44
+    _tmp46 = _tmp30*_tmp44
+    # Outputs
+    out = np.zeros(_batch + (64,))
+    out[..., 0] = x_F
+    out[..., 1] = y_F
+    out[..., 2] = _tmp4 + x_F
+    out[..., 3] = _tmp9 + y_F
+    out[..., 4] = _tmp17*r
+    out[..., 5] = _tmp24*r
+    out[..., 6] = _tmp30
+    out[..., 7] = _tmp36
+    out[..., 8] = _tmp37*r
+    out[..., 9] = r*(_tmp11 - _tmp15)
+    out[..., 12] = r*(_tmp18 - _tmp21)
+    out[..., 13] = _tmp38*r
+    out[..., 16] = r*(_tmp37 + _tmp39)
+    out[..., 17] = r*((1/2)*_tmp10 - _tmp15 - _tmp39)
+    out[..., 18] = -_tmp9
+    out[..., 19] = -_tmp8
+    out[..., 20] = r*((1/2)*_tmp12 - _tmp21 - _tmp40)
+    out[..., 21] = r*(_tmp38 + _tmp40)
+    out[..., 22] = _tmp4
+    out[..., 23] = _tmp3
+    out[..., 24] = _tmp13*_tmp41*_tmp42*theta_r_dot - _tmp41*_tmp43*theta_l_dot
+    out[..., 25] = _tmp13*_tmp17*_tmp42*theta_r_dot - _tmp17*_tmp43*theta_l_dot
+    out[..., 26] = -_tmp34*th2_dot - _tmp35*th1_dot - _tmp45*theta_l_dot + _tmp45*theta_r_dot
+    out[..., 27] = -_tmp28*th2_dot - _tmp29*th1_dot - _tmp46*theta_l_dot + _tmp46*theta_r_dot
+    out[..., 28] = l
+    out[..., 29] = l1
+    out[..., 30] = l2
+    out[..., 31] = np.sin(th2)
+    out[..., 32] = r
+    out[..., 33] = b
+    out[..., 53] = np.cos(th2)
+    # Total ops: 158
     return out
 
 

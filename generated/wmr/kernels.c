@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bc706da20c921cfb8fe1416fe397f0f8ae6eec7b33aea8df5ffde40258fbb2c7
-// content:  sha256:7aa293f3c11bcfaeefecb34f04bdec9bdcf1706fb9f3b3d0b1d8bcb66c46fc2f
+// inputs:   sha256:c3d922b88462b0c6582c7f4defc72e1f15b97d7c1ba27cdbe14f912865879e16
+// content:  sha256:c88297f52715a550c4f85c384cc100c0af08562a2326bc1088aebe65fdb4d62c
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -1843,6 +1843,145 @@ const nhgen_kernel_meta *wmr_lookahead_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * lookahead_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_lookahead_tracking_terms(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (13) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = L*_tmp2;
+    const double _tmp4 = (1.0/b);
+    const double _tmp5 = _tmp3*_tmp4;
+    const double _tmp6 = _tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot;
+    const double _tmp7 = (1.0/2.0)*r;
+    const double _tmp8 = _tmp1*_tmp4;
+    const double _tmp9 = _tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp8*theta_l_dot + _tmp8*theta_r_dot;
+    const double _tmp10 = -_tmp9;
+    const double _tmp11 = (r*r);
+    const double _tmp12 = (1.0/4.0)*_tmp11*_tmp4;
+    /* Outputs */
+    double blk_out[25] = {0.0};
+    blk_out[0] = _tmp1 + x0;
+    blk_out[1] = _tmp3 + y0;
+    blk_out[2] = _tmp6*_tmp7;
+    blk_out[3] = _tmp7*_tmp9;
+    blk_out[4] = _tmp7*(_tmp0 - _tmp5);
+    blk_out[5] = _tmp7*(_tmp0 + _tmp5);
+    blk_out[6] = _tmp7*(_tmp2 + _tmp8);
+    blk_out[7] = _tmp7*(_tmp2 - _tmp8);
+    blk_out[8] = (1.0/4.0)*_tmp10*_tmp11*_tmp4*theta_r_dot - _tmp10*_tmp12*theta_l_dot;
+    blk_out[9] = (1.0/4.0)*_tmp11*_tmp4*_tmp6*theta_r_dot - _tmp12*_tmp6*theta_l_dot;
+    blk_out[10] = L;
+    blk_out[11] = r;
+    blk_out[12] = b;
+    /* Total ops: 52 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+    _out[20 * _ld] = blk_out[20];
+    _out[21 * _ld] = blk_out[21];
+    _out[22 * _ld] = blk_out[22];
+    _out[23 * _ld] = blk_out[23];
+    _out[24 * _ld] = blk_out[24];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_lookahead_tracking_terms(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_lookahead_tracking_terms(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_lookahead_tracking_terms(q, eta, p, out);
+}
+
+void wmr_lookahead_tracking_terms_packed(const double *restrict in, double *restrict out)
+{
+    one_lookahead_tracking_terms(in + 0, in + 4, in + 6, out);
+}
+
+void wmr_lookahead_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[25 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_lookahead_tracking_terms(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 25; ++j)
+                out[(i0 + l) * 25 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta lookahead_tracking_terms_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta lookahead_tracking_terms_meta_ = {
+    "lookahead_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)", 3, lookahead_tracking_terms_args_,
+    1, {25, 1}, 25, 52,
+};
+
+const nhgen_kernel_meta *wmr_lookahead_tracking_terms_meta(void)
+{
+    return &lookahead_tracking_terms_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * lookahead_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *q, const double *eta, const double *v, const double *p, double *_out, const ptrdiff_t _ld)
@@ -2288,7 +2427,7 @@ NHGEN_INLINE void eval_circle_drift(const double *q, const double *eta, const do
     const double _tmp25 = (L*L) - _tmp21*_tmp23 - _tmp21*x0 - _tmp22*_tmp24 - _tmp22*y0 + 2*_tmp23*x0 + 2*_tmp24*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
     const double _tmp26 = (1.0/2.0)*r;
     const double _tmp27 = _tmp26/sqrt(_tmp25);
-    const double _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/pow(_tmp25, 3.0/2.0);
+    const double _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/(_tmp25*sqrt(_tmp25));
     const double _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf));
     const double _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf));
     /* Outputs */
@@ -2708,6 +2847,201 @@ const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * circle_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_tracking_terms(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double R = c[2 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (45) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = _tmp1 + y0 - yf;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = L*_tmp3;
+    const double _tmp5 = _tmp4 + x0 - xf;
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = _tmp3*x0;
+    const double _tmp8 = _tmp0*y0;
+    const double _tmp9 = _tmp3*xf;
+    const double _tmp10 = _tmp0*yf;
+    const double _tmp11 = (1.0/b);
+    const double _tmp12 = _tmp1*x0;
+    const double _tmp13 = _tmp11*_tmp12;
+    const double _tmp14 = _tmp4*yf;
+    const double _tmp15 = _tmp11*_tmp14;
+    const double _tmp16 = _tmp1*xf;
+    const double _tmp17 = _tmp11*_tmp16;
+    const double _tmp18 = _tmp4*y0;
+    const double _tmp19 = _tmp11*_tmp18;
+    const double _tmp20 = L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*theta_l_dot - _tmp13*theta_r_dot + _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp19*theta_l_dot + _tmp19*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot;
+    const double _tmp21 = 2*xf;
+    const double _tmp22 = 2*yf;
+    const double _tmp23 = 2*x0;
+    const double _tmp24 = 2*y0;
+    const double _tmp25 = (L*L) - _tmp1*_tmp22 + _tmp1*_tmp24 - _tmp21*_tmp4 - _tmp21*x0 - _tmp22*y0 + _tmp23*_tmp4 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    const double _tmp26 = _tmp6/sqrt(_tmp25);
+    const double _tmp27 = -_tmp10 + _tmp7 + _tmp8 - _tmp9;
+    const double _tmp28 = L + _tmp27;
+    const double _tmp29 = _tmp0*theta_l_dot;
+    const double _tmp30 = _tmp3*theta_l_dot;
+    const double _tmp31 = _tmp0*theta_r_dot;
+    const double _tmp32 = _tmp3*theta_r_dot;
+    const double _tmp33 = _tmp11*_tmp4;
+    const double _tmp34 = _tmp33*theta_l_dot;
+    const double _tmp35 = _tmp1*_tmp11;
+    const double _tmp36 = _tmp35*theta_l_dot;
+    const double _tmp37 = _tmp33*theta_r_dot;
+    const double _tmp38 = _tmp35*theta_r_dot;
+    const double _tmp39 = _tmp20*_tmp6/(_tmp25*sqrt(_tmp25));
+    const double _tmp40 = _tmp11*_tmp6;
+    const double _tmp41 = _tmp40*(_tmp26*(-_tmp29*x0 + _tmp29*xf + _tmp30*y0 - _tmp30*yf - _tmp31*x0 + _tmp31*xf + _tmp32*y0 - _tmp32*yf + _tmp34*x0 - _tmp34*xf + _tmp36*y0 - _tmp36*yf - _tmp37*x0 + _tmp37*xf - _tmp38*y0 + _tmp38*yf) + _tmp39*(_tmp12 + _tmp14 - _tmp16 - _tmp18));
+    const double _tmp42 = _tmp0*_tmp6*(-_tmp2*_tmp39 + _tmp26*(_tmp29 + _tmp31 - _tmp34 + _tmp37)) + _tmp3*_tmp6*(_tmp26*(_tmp30 + _tmp32 + _tmp36 - _tmp38) - _tmp39*_tmp5);
+    const double _tmp43 = _tmp27*_tmp40;
+    const double _tmp44 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4);
+    /* Outputs */
+    double blk_out[34] = {0.0};
+    blk_out[0] = -R + sqrt((_tmp2*_tmp2) + (_tmp5*_tmp5));
+    blk_out[1] = _tmp6*(theta_l_dot + theta_r_dot);
+    blk_out[2] = _tmp20*_tmp26;
+    blk_out[3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp28);
+    blk_out[4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp28);
+    blk_out[5] = _tmp6;
+    blk_out[6] = _tmp6;
+    blk_out[7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42);
+    blk_out[9] = L;
+    blk_out[10] = r;
+    blk_out[11] = _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf;
+    blk_out[12] = b;
+    blk_out[13] = _tmp25;
+    blk_out[22] = _tmp0;
+    blk_out[23] = -_tmp3;
+    blk_out[24] = _tmp43;
+    blk_out[25] = -_tmp43;
+    blk_out[30] = -_tmp21 + _tmp23 + 2*_tmp4;
+    blk_out[31] = 2*_tmp1 - _tmp22 + _tmp24;
+    blk_out[32] = _tmp44;
+    blk_out[33] = -_tmp44;
+    /* Total ops: 212 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+    _out[20 * _ld] = blk_out[20];
+    _out[21 * _ld] = blk_out[21];
+    _out[22 * _ld] = blk_out[22];
+    _out[23 * _ld] = blk_out[23];
+    _out[24 * _ld] = blk_out[24];
+    _out[25 * _ld] = blk_out[25];
+    _out[26 * _ld] = blk_out[26];
+    _out[27 * _ld] = blk_out[27];
+    _out[28 * _ld] = blk_out[28];
+    _out[29 * _ld] = blk_out[29];
+    _out[30 * _ld] = blk_out[30];
+    _out[31 * _ld] = blk_out[31];
+    _out[32 * _ld] = blk_out[32];
+    _out[33 * _ld] = blk_out[33];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_tracking_terms(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_tracking_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_circle_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_tracking_terms(q, eta, c, p, out);
+}
+
+void wmr_circle_tracking_terms_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_tracking_terms(in + 0, in + 4, in + 6, in + 9, out);
+}
+
+void wmr_circle_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[34 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_circle_tracking_terms(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 34; ++j)
+                out[(i0 + l) * 34 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_tracking_terms_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "xf,yf,R", "constants of the circle outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_tracking_terms_meta_ = {
+    "circle_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)", 4, circle_tracking_terms_args_,
+    1, {34, 1}, 34, 212,
+};
+
+const nhgen_kernel_meta *wmr_circle_tracking_terms_meta(void)
+{
+    return &circle_tracking_terms_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * circle_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_circle_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
@@ -2771,7 +3105,7 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *q, const double *
     const double _tmp35 = _tmp30*_tmp34;
     const double _tmp36 = L*_tmp0;
     const double _tmp37 = _tmp32*_tmp34;
-    const double _tmp38 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp24*_tmp36 + _tmp27*_tmp36 + _tmp28*_tmp36 - _tmp29*_tmp36 + _tmp30 + _tmp32 + _tmp35*x0 - _tmp35*xf - _tmp37*x0 + _tmp37*xf)/pow(_tmp19, 3.0/2.0);
+    const double _tmp38 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp24*_tmp36 + _tmp27*_tmp36 + _tmp28*_tmp36 - _tmp29*_tmp36 + _tmp30 + _tmp32 + _tmp35*x0 - _tmp35*xf - _tmp37*x0 + _tmp37*xf)/(_tmp19*sqrt(_tmp19));
     const double _tmp39 = _tmp0*_tmp20*(_tmp21*(_tmp13*_tmp31 - _tmp13*_tmp33 + _tmp14*_tmp31 - _tmp14*_tmp33 - _tmp15*_tmp31 + _tmp15*_tmp33 - _tmp16*_tmp31 + _tmp16*_tmp33 - _tmp22*x0 + _tmp22*xf + _tmp24 - _tmp25*x0 + _tmp25*xf + _tmp27 - _tmp28 - _tmp29) + _tmp38*(_tmp11 - _tmp3 - _tmp7 + _tmp9));
     const double _tmp40 = _tmp1*_tmp20*(_tmp21*(_tmp22 - _tmp23*_tmp36 + _tmp25 + _tmp26*_tmp36) + _tmp38*(-_tmp2 - y0 + yf)) + _tmp20*_tmp5*(_tmp21*(_tmp23 + _tmp26 + _tmp35 - _tmp37) + _tmp38*(-_tmp6 - x0 + xf));
     const double _tmp41 = (r*r);
@@ -3540,6 +3874,173 @@ const nhgen_kernel_meta *wmr_line_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * line_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_tracking_terms(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double C = c[2 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (23) */
+    const double _tmp0 = (A*A) + (B*B);
+    const double _tmp1 = (1.0/sqrt(_tmp0));
+    const double _tmp2 = nhgen_cos(phi);
+    const double _tmp3 = L*_tmp2;
+    const double _tmp4 = nhgen_sin(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = A*_tmp2;
+    const double _tmp8 = B*_tmp4;
+    const double _tmp9 = (1.0/b);
+    const double _tmp10 = _tmp5*_tmp9;
+    const double _tmp11 = A*_tmp10;
+    const double _tmp12 = _tmp3*_tmp9;
+    const double _tmp13 = B*_tmp12;
+    const double _tmp14 = _tmp1*_tmp6;
+    const double _tmp15 = _tmp7 + _tmp8;
+    const double _tmp16 = (r*r);
+    const double _tmp17 = B*_tmp2;
+    const double _tmp18 = A*_tmp4;
+    const double _tmp19 = A*_tmp12;
+    const double _tmp20 = B*_tmp10;
+    const double _tmp21 = _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp18*theta_l_dot - _tmp18*theta_r_dot + _tmp19*theta_l_dot - _tmp19*theta_r_dot + _tmp20*theta_l_dot - _tmp20*theta_r_dot;
+    const double _tmp22 = _tmp15*_tmp6*_tmp9;
+    /* Outputs */
+    double blk_out[34] = {0.0};
+    blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
+    blk_out[1] = _tmp6*(theta_l_dot + theta_r_dot);
+    blk_out[2] = _tmp14*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot);
+    blk_out[3] = _tmp14*(-_tmp11 + _tmp13 + _tmp15);
+    blk_out[4] = _tmp14*(_tmp11 - _tmp13 + _tmp15);
+    blk_out[5] = _tmp6;
+    blk_out[6] = _tmp6;
+    blk_out[7] = -1.0/4.0*_tmp1*_tmp16*_tmp21*_tmp9*theta_l_dot + (1.0/4.0)*_tmp1*_tmp16*_tmp21*_tmp9*theta_r_dot;
+    blk_out[9] = L;
+    blk_out[10] = r;
+    blk_out[11] = -_tmp17 + _tmp18;
+    blk_out[12] = b;
+    blk_out[13] = _tmp0;
+    blk_out[24] = _tmp22;
+    blk_out[25] = -_tmp22;
+    /* Total ops: 86 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+    _out[20 * _ld] = blk_out[20];
+    _out[21 * _ld] = blk_out[21];
+    _out[22 * _ld] = blk_out[22];
+    _out[23 * _ld] = blk_out[23];
+    _out[24 * _ld] = blk_out[24];
+    _out[25 * _ld] = blk_out[25];
+    _out[26 * _ld] = blk_out[26];
+    _out[27 * _ld] = blk_out[27];
+    _out[28 * _ld] = blk_out[28];
+    _out[29 * _ld] = blk_out[29];
+    _out[30 * _ld] = blk_out[30];
+    _out[31 * _ld] = blk_out[31];
+    _out[32 * _ld] = blk_out[32];
+    _out[33 * _ld] = blk_out[33];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_tracking_terms(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_tracking_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_line_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_tracking_terms(q, eta, c, p, out);
+}
+
+void wmr_line_tracking_terms_packed(const double *restrict in, double *restrict out)
+{
+    one_line_tracking_terms(in + 0, in + 4, in + 6, in + 9, out);
+}
+
+void wmr_line_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[34 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_line_tracking_terms(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 34; ++j)
+                out[(i0 + l) * 34 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_tracking_terms_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "A,B,C", "constants of the line outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_tracking_terms_meta_ = {
+    "line_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)", 4, line_tracking_terms_args_,
+    1, {34, 1}, 34, 86,
+};
+
+const nhgen_kernel_meta *wmr_line_tracking_terms_meta(void)
+{
+    return &line_tracking_terms_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * line_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_line_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
@@ -3999,7 +4500,7 @@ NHGEN_INLINE void eval_circle_modified_drift(const double *q, const double *eta,
     const double _tmp25 = (L*L) - _tmp21*_tmp23 - _tmp21*x0 - _tmp22*_tmp24 - _tmp22*y0 + 2*_tmp23*x0 + 2*_tmp24*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
     const double _tmp26 = (1.0/2.0)*r;
     const double _tmp27 = _tmp26/sqrt(_tmp25);
-    const double _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/pow(_tmp25, 3.0/2.0);
+    const double _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/(_tmp25*sqrt(_tmp25));
     const double _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf));
     const double _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf));
     /* Outputs */
@@ -4447,6 +4948,204 @@ const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * circle_modified_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_modified_tracking_terms(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double xf = c[0 * _ld];
+    const double yf = c[1 * _ld];
+    const double R = c[2 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (52) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = _tmp1 + y0 - yf;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = L*_tmp3;
+    const double _tmp5 = _tmp4 + x0 - xf;
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = _tmp3*x0;
+    const double _tmp8 = _tmp0*y0;
+    const double _tmp9 = _tmp3*xf;
+    const double _tmp10 = _tmp0*yf;
+    const double _tmp11 = (1.0/b);
+    const double _tmp12 = _tmp1*x0;
+    const double _tmp13 = _tmp11*_tmp12;
+    const double _tmp14 = _tmp4*yf;
+    const double _tmp15 = _tmp11*_tmp14;
+    const double _tmp16 = _tmp1*xf;
+    const double _tmp17 = _tmp11*_tmp16;
+    const double _tmp18 = _tmp4*y0;
+    const double _tmp19 = _tmp11*_tmp18;
+    const double _tmp20 = L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*theta_l_dot - _tmp13*theta_r_dot + _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp19*theta_l_dot + _tmp19*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot;
+    const double _tmp21 = 2*xf;
+    const double _tmp22 = 2*yf;
+    const double _tmp23 = 2*x0;
+    const double _tmp24 = 2*y0;
+    const double _tmp25 = (L*L) - _tmp1*_tmp22 + _tmp1*_tmp24 - _tmp21*_tmp4 - _tmp21*x0 - _tmp22*y0 + _tmp23*_tmp4 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    const double _tmp26 = _tmp6/sqrt(_tmp25);
+    const double _tmp27 = L - _tmp10 + _tmp7 + _tmp8 - _tmp9;
+    const double _tmp28 = a1*a2;
+    const double _tmp29 = _tmp0*theta_l_dot;
+    const double _tmp30 = _tmp3*theta_l_dot;
+    const double _tmp31 = _tmp0*theta_r_dot;
+    const double _tmp32 = _tmp3*theta_r_dot;
+    const double _tmp33 = _tmp11*_tmp4;
+    const double _tmp34 = _tmp33*theta_l_dot;
+    const double _tmp35 = _tmp1*_tmp11;
+    const double _tmp36 = _tmp35*theta_l_dot;
+    const double _tmp37 = _tmp33*theta_r_dot;
+    const double _tmp38 = _tmp35*theta_r_dot;
+    const double _tmp39 = _tmp20*_tmp6/(_tmp25*sqrt(_tmp25));
+    const double _tmp40 = _tmp11*_tmp6;
+    const double _tmp41 = _tmp40*(_tmp26*(-_tmp29*x0 + _tmp29*xf + _tmp30*y0 - _tmp30*yf - _tmp31*x0 + _tmp31*xf + _tmp32*y0 - _tmp32*yf + _tmp34*x0 - _tmp34*xf + _tmp36*y0 - _tmp36*yf - _tmp37*x0 + _tmp37*xf - _tmp38*y0 + _tmp38*yf) + _tmp39*(_tmp12 + _tmp14 - _tmp16 - _tmp18));
+    const double _tmp42 = _tmp0*_tmp6*(-_tmp2*_tmp39 + _tmp26*(_tmp29 + _tmp31 - _tmp34 + _tmp37)) + _tmp3*_tmp6*(_tmp26*(_tmp30 + _tmp32 + _tmp36 - _tmp38) - _tmp39*_tmp5);
+    const double _tmp43 = a2*b;
+    const double _tmp44 = _tmp28*b;
+    const double _tmp45 = _tmp1*a1;
+    const double _tmp46 = _tmp3*_tmp43;
+    const double _tmp47 = _tmp4*a1;
+    const double _tmp48 = _tmp0*_tmp43;
+    const double _tmp49 = _tmp0*_tmp44;
+    const double _tmp50 = _tmp40*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp3*_tmp44*yf + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp45*y0 - _tmp46*y0 - _tmp47*x0 - _tmp48*xf - _tmp49*x0);
+    const double _tmp51 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4);
+    /* Outputs */
+    double blk_out[29] = {0.0};
+    blk_out[0] = -R + sqrt((_tmp2*_tmp2) + (_tmp5*_tmp5));
+    blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
+    blk_out[2] = _tmp20*_tmp26;
+    blk_out[3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp27);
+    blk_out[4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp27);
+    blk_out[5] = _tmp6*(-_tmp28 + a1 + a2);
+    blk_out[6] = _tmp6*(_tmp28 + a1 - a2);
+    blk_out[7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42);
+    blk_out[9] = r;
+    blk_out[10] = -L*_tmp43 + L*_tmp44 + _tmp10*_tmp43 - _tmp10*_tmp44 - _tmp12*a1 - _tmp14*a1 + _tmp16*a1 + _tmp18*a1 - _tmp43*_tmp7 - _tmp43*_tmp8 + _tmp43*_tmp9 + _tmp44*_tmp7 + _tmp44*_tmp8 - _tmp44*_tmp9;
+    blk_out[11] = b;
+    blk_out[12] = _tmp25;
+    blk_out[17] = _tmp3*a1*a2*b - _tmp45 - _tmp46;
+    blk_out[18] = _tmp47 - _tmp48 + _tmp49;
+    blk_out[19] = _tmp50;
+    blk_out[20] = -_tmp50;
+    blk_out[25] = -_tmp21 + _tmp23 + 2*_tmp4;
+    blk_out[26] = 2*_tmp1 - _tmp22 + _tmp24;
+    blk_out[27] = _tmp51;
+    blk_out[28] = -_tmp51;
+    /* Total ops: 297 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+    _out[20 * _ld] = blk_out[20];
+    _out[21 * _ld] = blk_out[21];
+    _out[22 * _ld] = blk_out[22];
+    _out[23 * _ld] = blk_out[23];
+    _out[24 * _ld] = blk_out[24];
+    _out[25 * _ld] = blk_out[25];
+    _out[26 * _ld] = blk_out[26];
+    _out[27 * _ld] = blk_out[27];
+    _out[28 * _ld] = blk_out[28];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_modified_tracking_terms(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_modified_tracking_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_circle_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_modified_tracking_terms(q, eta, c, p, out);
+}
+
+void wmr_circle_modified_tracking_terms_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_modified_tracking_terms(in + 0, in + 4, in + 6, in + 11, out);
+}
+
+void wmr_circle_modified_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[29 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_circle_modified_tracking_terms(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 29; ++j)
+                out[(i0 + l) * 29 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_modified_tracking_terms_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "xf,yf,R,a1,a2", "constants of the circle_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_modified_tracking_terms_meta_ = {
+    "circle_modified_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)", 4, circle_modified_tracking_terms_args_,
+    1, {29, 1}, 29, 297,
+};
+
+const nhgen_kernel_meta *wmr_circle_modified_tracking_terms_meta(void)
+{
+    return &circle_modified_tracking_terms_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * circle_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
@@ -4513,7 +5212,7 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *q, const
     const double _tmp36 = _tmp31*_tmp35;
     const double _tmp37 = L*_tmp0;
     const double _tmp38 = _tmp33*_tmp35;
-    const double _tmp39 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp25*_tmp37 + _tmp28*_tmp37 + _tmp29*_tmp37 - _tmp30*_tmp37 + _tmp31 + _tmp33 + _tmp36*x0 - _tmp36*xf - _tmp38*x0 + _tmp38*xf)/pow(_tmp19, 3.0/2.0);
+    const double _tmp39 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp25*_tmp37 + _tmp28*_tmp37 + _tmp29*_tmp37 - _tmp30*_tmp37 + _tmp31 + _tmp33 + _tmp36*x0 - _tmp36*xf - _tmp38*x0 + _tmp38*xf)/(_tmp19*sqrt(_tmp19));
     const double _tmp40 = _tmp0*_tmp20*(_tmp21*(_tmp13*_tmp32 - _tmp13*_tmp34 + _tmp14*_tmp32 - _tmp14*_tmp34 - _tmp15*_tmp32 + _tmp15*_tmp34 - _tmp16*_tmp32 + _tmp16*_tmp34 - _tmp23*x0 + _tmp23*xf + _tmp25 - _tmp26*x0 + _tmp26*xf + _tmp28 - _tmp29 - _tmp30) + _tmp39*(_tmp11 - _tmp3 - _tmp7 + _tmp9));
     const double _tmp41 = _tmp1*_tmp20*(_tmp21*(_tmp23 - _tmp24*_tmp37 + _tmp26 + _tmp27*_tmp37) + _tmp39*(-_tmp2 - y0 + yf)) + _tmp20*_tmp5*(_tmp21*(_tmp24 + _tmp27 + _tmp36 - _tmp38) + _tmp39*(-_tmp6 - x0 + xf));
     const double _tmp42 = (r*r);
@@ -5298,6 +5997,172 @@ const nhgen_kernel_meta *wmr_line_modified_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * line_modified_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_modified_tracking_terms(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = q[0 * _ld];
+    const double y0 = q[1 * _ld];
+    const double theta_r = q[2 * _ld];
+    const double theta_l = q[3 * _ld];
+    const double theta_r_dot = eta[0 * _ld];
+    const double theta_l_dot = eta[1 * _ld];
+    const double A = c[0 * _ld];
+    const double B = c[1 * _ld];
+    const double C = c[2 * _ld];
+    const double a1 = c[3 * _ld];
+    const double a2 = c[4 * _ld];
+    const double b = p[6 * _ld];
+    const double r = p[7 * _ld];
+    const double L = p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (26) */
+    const double _tmp0 = (A*A) + (B*B);
+    const double _tmp1 = (1.0/sqrt(_tmp0));
+    const double _tmp2 = nhgen_cos(phi);
+    const double _tmp3 = L*_tmp2;
+    const double _tmp4 = nhgen_sin(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = A*_tmp2;
+    const double _tmp8 = B*_tmp4;
+    const double _tmp9 = (1.0/b);
+    const double _tmp10 = A*_tmp5;
+    const double _tmp11 = _tmp10*_tmp9;
+    const double _tmp12 = B*_tmp3*_tmp9;
+    const double _tmp13 = _tmp1*_tmp6;
+    const double _tmp14 = _tmp7 + _tmp8;
+    const double _tmp15 = a1*a2;
+    const double _tmp16 = _tmp9*theta_l_dot;
+    const double _tmp17 = (r*r);
+    const double _tmp18 = B*_tmp2;
+    const double _tmp19 = A*_tmp4;
+    const double _tmp20 = A*_tmp3;
+    const double _tmp21 = B*_tmp5;
+    const double _tmp22 = _tmp9*theta_r_dot;
+    const double _tmp23 = _tmp16*_tmp20 + _tmp16*_tmp21 + _tmp18*theta_l_dot + _tmp18*theta_r_dot - _tmp19*theta_l_dot - _tmp19*theta_r_dot - _tmp20*_tmp22 - _tmp21*_tmp22;
+    const double _tmp24 = a2*b;
+    const double _tmp25 = _tmp6*_tmp9*(A*_tmp4*a2*b + B*_tmp2*a1*a2*b - _tmp15*_tmp19*b - _tmp18*_tmp24 - _tmp20*a1 - _tmp21*a1);
+    /* Outputs */
+    double blk_out[29] = {0.0};
+    blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
+    blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
+    blk_out[2] = _tmp13*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp12*theta_l_dot + _tmp12*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot);
+    blk_out[3] = _tmp13*(-_tmp11 + _tmp12 + _tmp14);
+    blk_out[4] = _tmp13*(_tmp11 - _tmp12 + _tmp14);
+    blk_out[5] = _tmp6*(-_tmp15 + a1 + a2);
+    blk_out[6] = _tmp6*(_tmp15 + a1 - a2);
+    blk_out[7] = -1.0/4.0*_tmp1*_tmp16*_tmp17*_tmp23 + (1.0/4.0)*_tmp1*_tmp17*_tmp23*_tmp9*theta_r_dot;
+    blk_out[9] = r;
+    blk_out[10] = A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp10*a1 - _tmp24*_tmp7 - _tmp24*_tmp8;
+    blk_out[11] = b;
+    blk_out[12] = _tmp0;
+    blk_out[19] = _tmp25;
+    blk_out[20] = -_tmp25;
+    /* Total ops: 137 */
+    _out[0 * _ld] = blk_out[0];
+    _out[1 * _ld] = blk_out[1];
+    _out[2 * _ld] = blk_out[2];
+    _out[3 * _ld] = blk_out[3];
+    _out[4 * _ld] = blk_out[4];
+    _out[5 * _ld] = blk_out[5];
+    _out[6 * _ld] = blk_out[6];
+    _out[7 * _ld] = blk_out[7];
+    _out[8 * _ld] = blk_out[8];
+    _out[9 * _ld] = blk_out[9];
+    _out[10 * _ld] = blk_out[10];
+    _out[11 * _ld] = blk_out[11];
+    _out[12 * _ld] = blk_out[12];
+    _out[13 * _ld] = blk_out[13];
+    _out[14 * _ld] = blk_out[14];
+    _out[15 * _ld] = blk_out[15];
+    _out[16 * _ld] = blk_out[16];
+    _out[17 * _ld] = blk_out[17];
+    _out[18 * _ld] = blk_out[18];
+    _out[19 * _ld] = blk_out[19];
+    _out[20 * _ld] = blk_out[20];
+    _out[21 * _ld] = blk_out[21];
+    _out[22 * _ld] = blk_out[22];
+    _out[23 * _ld] = blk_out[23];
+    _out[24 * _ld] = blk_out[24];
+    _out[25 * _ld] = blk_out[25];
+    _out[26 * _ld] = blk_out[26];
+    _out[27 * _ld] = blk_out[27];
+    _out[28 * _ld] = blk_out[28];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_modified_tracking_terms(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_modified_tracking_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_line_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_modified_tracking_terms(q, eta, c, p, out);
+}
+
+void wmr_line_modified_tracking_terms_packed(const double *restrict in, double *restrict out)
+{
+    one_line_modified_tracking_terms(in + 0, in + 4, in + 6, in + 11, out);
+}
+
+void wmr_line_modified_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[29 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_line_modified_tracking_terms(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 29; ++j)
+                out[(i0 + l) * 29 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_modified_tracking_terms_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "A,B,C,a1,a2", "constants of the line_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_modified_tracking_terms_meta_ = {
+    "line_modified_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)", 4, line_modified_tracking_terms_args_,
+    1, {29, 1}, 29, 137,
+};
+
+const nhgen_kernel_meta *wmr_line_modified_tracking_terms_meta(void)
+{
+    return &line_modified_tracking_terms_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * line_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
@@ -5491,6 +6356,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &lookahead_det_decoupling_meta_,
     &lookahead_det_factors_meta_,
     &lookahead_det_factors_D_q_meta_,
+    &lookahead_tracking_terms_meta_,
     &lookahead_linearizing_torque_meta_,
     &circle_output_meta_,
     &circle_decoupling_meta_,
@@ -5498,6 +6364,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &circle_det_decoupling_meta_,
     &circle_det_factors_meta_,
     &circle_det_factors_D_q_meta_,
+    &circle_tracking_terms_meta_,
     &circle_linearizing_torque_meta_,
     &line_output_meta_,
     &line_decoupling_meta_,
@@ -5505,6 +6372,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &line_det_decoupling_meta_,
     &line_det_factors_meta_,
     &line_det_factors_D_q_meta_,
+    &line_tracking_terms_meta_,
     &line_linearizing_torque_meta_,
     &circle_modified_output_meta_,
     &circle_modified_decoupling_meta_,
@@ -5512,6 +6380,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &circle_modified_det_decoupling_meta_,
     &circle_modified_det_factors_meta_,
     &circle_modified_det_factors_D_q_meta_,
+    &circle_modified_tracking_terms_meta_,
     &circle_modified_linearizing_torque_meta_,
     &line_modified_output_meta_,
     &line_modified_decoupling_meta_,
@@ -5519,6 +6388,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &line_modified_det_decoupling_meta_,
     &line_modified_det_factors_meta_,
     &line_modified_det_factors_D_q_meta_,
+    &line_modified_tracking_terms_meta_,
     &line_modified_linearizing_torque_meta_,
 };
 

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bc706da20c921cfb8fe1416fe397f0f8ae6eec7b33aea8df5ffde40258fbb2c7
-// content:  sha256:1f605ff1e56420f3d904d5480386c61ca71521be855f7d0e7d99cad93a0dfc1b
+// inputs:   sha256:c3d922b88462b0c6582c7f4defc72e1f15b97d7c1ba27cdbe14f912865879e16
+// content:  sha256:21b4f463f079a7e82714335a3a36a89df9b21e5f1510a3f5f950fe832a06a9a4
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -38,7 +38,7 @@ extern "C" {
 #define WMR_NTAU 2
 #define WMR_NP 9
 #define WMR_NX (WMR_NQ + WMR_NETA)
-#define WMR_N_KERNELS 46
+#define WMR_N_KERNELS 51
 #define WMR_LOOKAHEAD_NY 4
 #define WMR_LOOKAHEAD_NK 2
 #define WMR_LOOKAHEAD_TRACK_WIDTH (WMR_NX + WMR_NTAU + WMR_LOOKAHEAD_NY + WMR_LOOKAHEAD_NK + 1 + WMR_LOOKAHEAD_NK * WMR_LOOKAHEAD_NK)
@@ -204,6 +204,12 @@ void wmr_lookahead_det_factors_D_q_packed(const double *restrict in, double *res
 void wmr_lookahead_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_lookahead_det_factors_D_q_meta(void);
 
+/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead). Args: q[4], eta[2], p[9]; out[25]. */
+void wmr_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void wmr_lookahead_tracking_terms_packed(const double *restrict in, double *restrict out);
+void wmr_lookahead_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_lookahead_tracking_terms_meta(void);
+
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead). Args: q[4], eta[2], v[2], p[9]; out[2]. */
 void wmr_lookahead_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
 void wmr_lookahead_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -245,6 +251,12 @@ void wmr_circle_det_factors_D_q(const double *restrict q, const double *restrict
 void wmr_circle_det_factors_D_q_packed(const double *restrict in, double *restrict out);
 void wmr_circle_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void);
+
+/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle). Args: q[4], eta[2], c[3], p[9]; out[34]. */
+void wmr_circle_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_circle_tracking_terms_packed(const double *restrict in, double *restrict out);
+void wmr_circle_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_circle_tracking_terms_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle). Args: q[4], eta[2], v[2], c[3], p[9]; out[2]. */
 void wmr_circle_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
@@ -288,6 +300,12 @@ void wmr_line_det_factors_D_q_packed(const double *restrict in, double *restrict
 void wmr_line_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_line_det_factors_D_q_meta(void);
 
+/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line). Args: q[4], eta[2], c[3], p[9]; out[34]. */
+void wmr_line_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_line_tracking_terms_packed(const double *restrict in, double *restrict out);
+void wmr_line_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_line_tracking_terms_meta(void);
+
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line). Args: q[4], eta[2], v[2], c[3], p[9]; out[2]. */
 void wmr_line_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
 void wmr_line_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -330,6 +348,12 @@ void wmr_circle_modified_det_factors_D_q_packed(const double *restrict in, doubl
 void wmr_circle_modified_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void);
 
+/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified). Args: q[4], eta[2], c[5], p[9]; out[29]. */
+void wmr_circle_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_circle_modified_tracking_terms_packed(const double *restrict in, double *restrict out);
+void wmr_circle_modified_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_circle_modified_tracking_terms_meta(void);
+
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified). Args: q[4], eta[2], v[2], c[5], p[9]; out[2]. */
 void wmr_circle_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
 void wmr_circle_modified_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -371,6 +395,12 @@ void wmr_line_modified_det_factors_D_q(const double *restrict q, const double *r
 void wmr_line_modified_det_factors_D_q_packed(const double *restrict in, double *restrict out);
 void wmr_line_modified_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_line_modified_det_factors_D_q_meta(void);
+
+/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified). Args: q[4], eta[2], c[5], p[9]; out[29]. */
+void wmr_line_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_line_modified_tracking_terms_packed(const double *restrict in, double *restrict out);
+void wmr_line_modified_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_line_modified_tracking_terms_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified). Args: q[4], eta[2], v[2], c[5], p[9]; out[2]. */
 void wmr_line_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);

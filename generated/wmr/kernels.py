@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:bc706da20c921cfb8fe1416fe397f0f8ae6eec7b33aea8df5ffde40258fbb2c7
-# content:  sha256:035e3469ff383bcdc96a525eb74e81ff27d575d925cd637f520626e903a5003b
+# inputs:   sha256:c3d922b88462b0c6582c7f4defc72e1f15b97d7c1ba27cdbe14f912865879e16
+# content:  sha256:3569f184ba266242958219cb9841a21c73d2d4b956eae6dfd6d305beb02b22f7
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -80,40 +80,45 @@ KERNELS = {
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta"},
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]"},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)"},
-    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "look-ahead point (xL, yL): outputs and derivatives below r"},
+    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "look-ahead point (xL, yL): outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"]},
     "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)"},
     "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)"},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)"},
     "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set"},
     "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q"},
+    "lookahead_tracking_terms": {"args": ["q", "eta", "p"], "shape": [25], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)", "entries": ["xL", "yL", "xL_dot", "yL_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l"]},
     "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)"},
-    "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r"},
+    "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"]},
     "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)"},
     "circle_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle)"},
     "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)"},
     "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set"},
     "circle_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (circle) with respect to q"},
+    "circle_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"]},
     "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)"},
-    "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r"},
+    "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"]},
     "line_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line)"},
     "line_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line)"},
     "line_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line)"},
     "line_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (line), ordered as the manifest\u0027s singular_set"},
     "line_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (line) with respect to q"},
+    "line_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"]},
     "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)"},
-    "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r"},
+    "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"]},
     "circle_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle_modified)"},
     "circle_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle_modified)"},
     "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)"},
     "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set"},
     "circle_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (circle_modified) with respect to q"},
+    "circle_modified_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"]},
     "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)"},
-    "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r"},
+    "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"]},
     "line_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line_modified)"},
     "line_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line_modified)"},
     "line_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line_modified)"},
     "line_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (line_modified), ordered as the manifest\u0027s singular_set"},
     "line_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (line_modified) with respect to q"},
+    "line_modified_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"]},
     "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)"},
 }
 
@@ -1028,6 +1033,84 @@ def lookahead_det_factors_D_q(q, eta, p):
     return out
 
 
+def _lookahead_tracking_terms_single(q, eta, p):
+    """lookahead_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.cos(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = math.sin(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = 1/b
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = _tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot
+    _tmp7 = (1/2)*r
+    _tmp8 = _tmp1*_tmp4
+    _tmp9 = _tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp8*theta_l_dot + _tmp8*theta_r_dot
+    _tmp10 = -_tmp9
+    _tmp11 = r**2
+    _tmp12 = (1/4)*_tmp11*_tmp4
+    out = [_tmp1 + x0, _tmp3 + y0, _tmp6*_tmp7, _tmp7*_tmp9, _tmp7*(_tmp0 - _tmp5), _tmp7*(_tmp0 + _tmp5), _tmp7*(_tmp2 + _tmp8), _tmp7*(_tmp2 - _tmp8), (1/4)*_tmp10*_tmp11*_tmp4*theta_r_dot - _tmp10*_tmp12*theta_l_dot, (1/4)*_tmp11*_tmp4*_tmp6*theta_r_dot - _tmp12*_tmp6*theta_l_dot, L, r, b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, ]
+    return out
+
+
+def lookahead_tracking_terms(q, eta, p):
+    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead).
+
+    Returns shape (..., 25).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _lookahead_tracking_terms_single(q.tolist(), eta.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (13)
+    _tmp0 = np.cos(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = np.sin(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = 1/b
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = _tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot
+    _tmp7 = (1/2)*r
+    _tmp8 = _tmp1*_tmp4
+    _tmp9 = _tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp8*theta_l_dot + _tmp8*theta_r_dot
+    _tmp10 = -_tmp9
+    _tmp11 = r**2
+    _tmp12 = (1/4)*_tmp11*_tmp4
+    # Outputs
+    out = np.zeros(_batch + (25,))
+    out[..., 0] = _tmp1 + x0
+    out[..., 1] = _tmp3 + y0
+    out[..., 2] = _tmp6*_tmp7
+    out[..., 3] = _tmp7*_tmp9
+    out[..., 4] = _tmp7*(_tmp0 - _tmp5)
+    out[..., 5] = _tmp7*(_tmp0 + _tmp5)
+    out[..., 6] = _tmp7*(_tmp2 + _tmp8)
+    out[..., 7] = _tmp7*(_tmp2 - _tmp8)
+    out[..., 8] = (1/4)*_tmp10*_tmp11*_tmp4*theta_r_dot - _tmp10*_tmp12*theta_l_dot
+    out[..., 9] = (1/4)*_tmp11*_tmp4*_tmp6*theta_r_dot - _tmp12*_tmp6*theta_l_dot
+    out[..., 10] = L
+    out[..., 11] = r
+    out[..., 12] = b
+    # Total ops: 52
+    return out
+
+
 def _lookahead_linearizing_torque_single(q, eta, v, p):
     """lookahead_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
     _, _, theta_r, theta_l, = q
@@ -1591,6 +1674,159 @@ def circle_det_factors_D_q(q, eta, c, p):
     return out
 
 
+def _circle_tracking_terms_single(q, eta, c, p):
+    """circle_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    xf, yf, R, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = _tmp1 + y0 - yf
+    _tmp3 = math.cos(phi)
+    _tmp4 = L*_tmp3
+    _tmp5 = _tmp4 + x0 - xf
+    _tmp6 = (1/2)*r
+    _tmp7 = _tmp3*x0
+    _tmp8 = _tmp0*y0
+    _tmp9 = _tmp3*xf
+    _tmp10 = _tmp0*yf
+    _tmp11 = 1/b
+    _tmp12 = _tmp1*x0
+    _tmp13 = _tmp11*_tmp12
+    _tmp14 = _tmp4*yf
+    _tmp15 = _tmp11*_tmp14
+    _tmp16 = _tmp1*xf
+    _tmp17 = _tmp11*_tmp16
+    _tmp18 = _tmp4*y0
+    _tmp19 = _tmp11*_tmp18
+    _tmp20 = L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*theta_l_dot - _tmp13*theta_r_dot + _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp19*theta_l_dot + _tmp19*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot
+    _tmp21 = 2*xf
+    _tmp22 = 2*yf
+    _tmp23 = 2*x0
+    _tmp24 = 2*y0
+    _tmp25 = L**2 - _tmp1*_tmp22 + _tmp1*_tmp24 - _tmp21*_tmp4 - _tmp21*x0 - _tmp22*y0 + _tmp23*_tmp4 + x0**2 + xf**2 + y0**2 + yf**2
+    _tmp26 = _tmp6/math.sqrt(_tmp25)
+    _tmp27 = -_tmp10 + _tmp7 + _tmp8 - _tmp9
+    _tmp28 = L + _tmp27
+    _tmp29 = _tmp0*theta_l_dot
+    _tmp30 = _tmp3*theta_l_dot
+    _tmp31 = _tmp0*theta_r_dot
+    _tmp32 = _tmp3*theta_r_dot
+    _tmp33 = _tmp11*_tmp4
+    _tmp34 = _tmp33*theta_l_dot
+    _tmp35 = _tmp1*_tmp11
+    _tmp36 = _tmp35*theta_l_dot
+    _tmp37 = _tmp33*theta_r_dot
+    _tmp38 = _tmp35*theta_r_dot
+    _tmp39 = _tmp20*_tmp6/_tmp25**(3/2)
+    _tmp40 = _tmp11*_tmp6
+    _tmp41 = _tmp40*(_tmp26*(-_tmp29*x0 + _tmp29*xf + _tmp30*y0 - _tmp30*yf - _tmp31*x0 + _tmp31*xf + _tmp32*y0 - _tmp32*yf + _tmp34*x0 - _tmp34*xf + _tmp36*y0 - _tmp36*yf - _tmp37*x0 + _tmp37*xf - _tmp38*y0 + _tmp38*yf) + _tmp39*(_tmp12 + _tmp14 - _tmp16 - _tmp18))
+    _tmp42 = _tmp0*_tmp6*(-_tmp2*_tmp39 + _tmp26*(_tmp29 + _tmp31 - _tmp34 + _tmp37)) + _tmp3*_tmp6*(_tmp26*(_tmp30 + _tmp32 + _tmp36 - _tmp38) - _tmp39*_tmp5)
+    _tmp43 = _tmp27*_tmp40
+    _tmp44 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4)
+    out = [-R + math.sqrt(_tmp2**2 + _tmp5**2), _tmp6*(theta_l_dot + theta_r_dot), _tmp20*_tmp26, _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp28), _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp28), _tmp6, _tmp6, theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42), 0, L, r, _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf, b, _tmp25, 0, 0, 0, 0, 0, 0, 0, 0, _tmp0, -_tmp3, _tmp43, -_tmp43, 0, 0, 0, 0, -_tmp21 + _tmp23 + 2*_tmp4, 2*_tmp1 - _tmp22 + _tmp24, _tmp44, -_tmp44, ]
+    return out
+
+
+def circle_tracking_terms(q, eta, c, p):
+    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle).
+
+    Returns shape (..., 34).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_tracking_terms_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    xf, yf, R, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (45)
+    _tmp0 = np.sin(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = _tmp1 + y0 - yf
+    _tmp3 = np.cos(phi)
+    _tmp4 = L*_tmp3
+    _tmp5 = _tmp4 + x0 - xf
+    _tmp6 = (1/2)*r
+    _tmp7 = _tmp3*x0
+    _tmp8 = _tmp0*y0
+    _tmp9 = _tmp3*xf
+    _tmp10 = _tmp0*yf
+    _tmp11 = 1/b
+    _tmp12 = _tmp1*x0
+    _tmp13 = _tmp11*_tmp12
+    _tmp14 = _tmp4*yf
+    _tmp15 = _tmp11*_tmp14
+    _tmp16 = _tmp1*xf
+    _tmp17 = _tmp11*_tmp16
+    _tmp18 = _tmp4*y0
+    _tmp19 = _tmp11*_tmp18
+    _tmp20 = L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*theta_l_dot - _tmp13*theta_r_dot + _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp19*theta_l_dot + _tmp19*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot
+    _tmp21 = 2*xf
+    _tmp22 = 2*yf
+    _tmp23 = 2*x0
+    _tmp24 = 2*y0
+    _tmp25 = L**2 - _tmp1*_tmp22 + _tmp1*_tmp24 - _tmp21*_tmp4 - _tmp21*x0 - _tmp22*y0 + _tmp23*_tmp4 + x0**2 + xf**2 + y0**2 + yf**2
+    _tmp26 = _tmp6/np.sqrt(_tmp25)
+    _tmp27 = -_tmp10 + _tmp7 + _tmp8 - _tmp9
+    _tmp28 = L + _tmp27
+    _tmp29 = _tmp0*theta_l_dot
+    _tmp30 = _tmp3*theta_l_dot
+    _tmp31 = _tmp0*theta_r_dot
+    _tmp32 = _tmp3*theta_r_dot
+    _tmp33 = _tmp11*_tmp4
+    _tmp34 = _tmp33*theta_l_dot
+    _tmp35 = _tmp1*_tmp11
+    _tmp36 = _tmp35*theta_l_dot
+    _tmp37 = _tmp33*theta_r_dot
+    _tmp38 = _tmp35*theta_r_dot
+    _tmp39 = _tmp20*_tmp6/_tmp25**(3/2)
+    _tmp40 = _tmp11*_tmp6
+    _tmp41 = _tmp40*(_tmp26*(-_tmp29*x0 + _tmp29*xf + _tmp30*y0 - _tmp30*yf - _tmp31*x0 + _tmp31*xf + _tmp32*y0 - _tmp32*yf + _tmp34*x0 - _tmp34*xf + _tmp36*y0 - _tmp36*yf - _tmp37*x0 + _tmp37*xf - _tmp38*y0 + _tmp38*yf) + _tmp39*(_tmp12 + _tmp14 - _tmp16 - _tmp18))
+    _tmp42 = _tmp0*_tmp6*(-_tmp2*_tmp39 + _tmp26*(_tmp29 + _tmp31 - _tmp34 + _tmp37)) + _tmp3*_tmp6*(_tmp26*(_tmp30 + _tmp32 + _tmp36 - _tmp38) - _tmp39*_tmp5)
+    _tmp43 = _tmp27*_tmp40
+    _tmp44 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4)
+    # Outputs
+    out = np.zeros(_batch + (34,))
+    out[..., 0] = -R + np.sqrt(_tmp2**2 + _tmp5**2)
+    out[..., 1] = _tmp6*(theta_l_dot + theta_r_dot)
+    out[..., 2] = _tmp20*_tmp26
+    out[..., 3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp28)
+    out[..., 4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp28)
+    out[..., 5] = _tmp6
+    out[..., 6] = _tmp6
+    out[..., 7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42)
+    out[..., 9] = L
+    out[..., 10] = r
+    out[..., 11] = _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf
+    out[..., 12] = b
+    out[..., 13] = _tmp25
+    out[..., 22] = _tmp0
+    out[..., 23] = -_tmp3
+    out[..., 24] = _tmp43
+    out[..., 25] = -_tmp43
+    out[..., 30] = -_tmp21 + _tmp23 + 2*_tmp4
+    out[..., 31] = 2*_tmp1 - _tmp22 + _tmp24
+    out[..., 32] = _tmp44
+    out[..., 33] = -_tmp44
+    # Total ops: 212
+    return out
+
+
 def _circle_linearizing_torque_single(q, eta, v, c, p):
     """circle_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
     x0, y0, theta_r, theta_l, = q
@@ -2101,6 +2337,109 @@ def line_det_factors_D_q(q, eta, c, p):
     out[..., 2, 2] = _tmp0
     out[..., 2, 3] = -_tmp0
     # Total ops: 9
+    return out
+
+
+def _line_tracking_terms_single(q, eta, c, p):
+    """line_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    A, B, C, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = A**2 + B**2
+    _tmp1 = 1/math.sqrt(_tmp0)
+    _tmp2 = math.cos(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = math.sin(phi)
+    _tmp5 = L*_tmp4
+    _tmp6 = (1/2)*r
+    _tmp7 = A*_tmp2
+    _tmp8 = B*_tmp4
+    _tmp9 = 1/b
+    _tmp10 = _tmp5*_tmp9
+    _tmp11 = A*_tmp10
+    _tmp12 = _tmp3*_tmp9
+    _tmp13 = B*_tmp12
+    _tmp14 = _tmp1*_tmp6
+    _tmp15 = _tmp7 + _tmp8
+    _tmp16 = r**2
+    _tmp17 = B*_tmp2
+    _tmp18 = A*_tmp4
+    _tmp19 = A*_tmp12
+    _tmp20 = B*_tmp10
+    _tmp21 = _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp18*theta_l_dot - _tmp18*theta_r_dot + _tmp19*theta_l_dot - _tmp19*theta_r_dot + _tmp20*theta_l_dot - _tmp20*theta_r_dot
+    _tmp22 = _tmp15*_tmp6*_tmp9
+    out = [_tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C), _tmp6*(theta_l_dot + theta_r_dot), _tmp14*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot), _tmp14*(-_tmp11 + _tmp13 + _tmp15), _tmp14*(_tmp11 - _tmp13 + _tmp15), _tmp6, _tmp6, -1/4*_tmp1*_tmp16*_tmp21*_tmp9*theta_l_dot + (1/4)*_tmp1*_tmp16*_tmp21*_tmp9*theta_r_dot, 0, L, r, -_tmp17 + _tmp18, b, _tmp0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _tmp22, -_tmp22, 0, 0, 0, 0, 0, 0, 0, 0, ]
+    return out
+
+
+def line_tracking_terms(q, eta, c, p):
+    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line).
+
+    Returns shape (..., 34).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_tracking_terms_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    A, B, C, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (23)
+    _tmp0 = A**2 + B**2
+    _tmp1 = 1/np.sqrt(_tmp0)
+    _tmp2 = np.cos(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = np.sin(phi)
+    _tmp5 = L*_tmp4
+    _tmp6 = (1/2)*r
+    _tmp7 = A*_tmp2
+    _tmp8 = B*_tmp4
+    _tmp9 = 1/b
+    _tmp10 = _tmp5*_tmp9
+    _tmp11 = A*_tmp10
+    _tmp12 = _tmp3*_tmp9
+    _tmp13 = B*_tmp12
+    _tmp14 = _tmp1*_tmp6
+    _tmp15 = _tmp7 + _tmp8
+    _tmp16 = r**2
+    _tmp17 = B*_tmp2
+    _tmp18 = A*_tmp4
+    _tmp19 = A*_tmp12
+    _tmp20 = B*_tmp10
+    _tmp21 = _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp18*theta_l_dot - _tmp18*theta_r_dot + _tmp19*theta_l_dot - _tmp19*theta_r_dot + _tmp20*theta_l_dot - _tmp20*theta_r_dot
+    _tmp22 = _tmp15*_tmp6*_tmp9
+    # Outputs
+    out = np.zeros(_batch + (34,))
+    out[..., 0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C)
+    out[..., 1] = _tmp6*(theta_l_dot + theta_r_dot)
+    out[..., 2] = _tmp14*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot)
+    out[..., 3] = _tmp14*(-_tmp11 + _tmp13 + _tmp15)
+    out[..., 4] = _tmp14*(_tmp11 - _tmp13 + _tmp15)
+    out[..., 5] = _tmp6
+    out[..., 6] = _tmp6
+    out[..., 7] = -1/4*_tmp1*_tmp16*_tmp21*_tmp9*theta_l_dot + (1/4)*_tmp1*_tmp16*_tmp21*_tmp9*theta_r_dot
+    out[..., 9] = L
+    out[..., 10] = r
+    out[..., 11] = -_tmp17 + _tmp18
+    out[..., 12] = b
+    out[..., 13] = _tmp0
+    out[..., 24] = _tmp22
+    out[..., 25] = -_tmp22
+    # Total ops: 86
     return out
 
 
@@ -2734,6 +3073,172 @@ def circle_modified_det_factors_D_q(q, eta, c, p):
     return out
 
 
+def _circle_modified_tracking_terms_single(q, eta, c, p):
+    """circle_modified_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    xf, yf, R, a1, a2, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = _tmp1 + y0 - yf
+    _tmp3 = math.cos(phi)
+    _tmp4 = L*_tmp3
+    _tmp5 = _tmp4 + x0 - xf
+    _tmp6 = (1/2)*r
+    _tmp7 = _tmp3*x0
+    _tmp8 = _tmp0*y0
+    _tmp9 = _tmp3*xf
+    _tmp10 = _tmp0*yf
+    _tmp11 = 1/b
+    _tmp12 = _tmp1*x0
+    _tmp13 = _tmp11*_tmp12
+    _tmp14 = _tmp4*yf
+    _tmp15 = _tmp11*_tmp14
+    _tmp16 = _tmp1*xf
+    _tmp17 = _tmp11*_tmp16
+    _tmp18 = _tmp4*y0
+    _tmp19 = _tmp11*_tmp18
+    _tmp20 = L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*theta_l_dot - _tmp13*theta_r_dot + _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp19*theta_l_dot + _tmp19*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot
+    _tmp21 = 2*xf
+    _tmp22 = 2*yf
+    _tmp23 = 2*x0
+    _tmp24 = 2*y0
+    _tmp25 = L**2 - _tmp1*_tmp22 + _tmp1*_tmp24 - _tmp21*_tmp4 - _tmp21*x0 - _tmp22*y0 + _tmp23*_tmp4 + x0**2 + xf**2 + y0**2 + yf**2
+    _tmp26 = _tmp6/math.sqrt(_tmp25)
+    _tmp27 = L - _tmp10 + _tmp7 + _tmp8 - _tmp9
+    _tmp28 = a1*a2
+    _tmp29 = _tmp0*theta_l_dot
+    _tmp30 = _tmp3*theta_l_dot
+    _tmp31 = _tmp0*theta_r_dot
+    _tmp32 = _tmp3*theta_r_dot
+    _tmp33 = _tmp11*_tmp4
+    _tmp34 = _tmp33*theta_l_dot
+    _tmp35 = _tmp1*_tmp11
+    _tmp36 = _tmp35*theta_l_dot
+    _tmp37 = _tmp33*theta_r_dot
+    _tmp38 = _tmp35*theta_r_dot
+    _tmp39 = _tmp20*_tmp6/_tmp25**(3/2)
+    _tmp40 = _tmp11*_tmp6
+    _tmp41 = _tmp40*(_tmp26*(-_tmp29*x0 + _tmp29*xf + _tmp30*y0 - _tmp30*yf - _tmp31*x0 + _tmp31*xf + _tmp32*y0 - _tmp32*yf + _tmp34*x0 - _tmp34*xf + _tmp36*y0 - _tmp36*yf - _tmp37*x0 + _tmp37*xf - _tmp38*y0 + _tmp38*yf) + _tmp39*(_tmp12 + _tmp14 - _tmp16 - _tmp18))
+    _tmp42 = _tmp0*_tmp6*(-_tmp2*_tmp39 + _tmp26*(_tmp29 + _tmp31 - _tmp34 + _tmp37)) + _tmp3*_tmp6*(_tmp26*(_tmp30 + _tmp32 + _tmp36 - _tmp38) - _tmp39*_tmp5)
+    _tmp43 = a2*b
+    _tmp44 = _tmp28*b
+    _tmp45 = _tmp1*a1
+    _tmp46 = _tmp3*_tmp43
+    _tmp47 = _tmp4*a1
+    _tmp48 = _tmp0*_tmp43
+    _tmp49 = _tmp0*_tmp44
+    _tmp50 = _tmp40*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp3*_tmp44*yf + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp45*y0 - _tmp46*y0 - _tmp47*x0 - _tmp48*xf - _tmp49*x0)
+    _tmp51 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4)
+    out = [-R + math.sqrt(_tmp2**2 + _tmp5**2), _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp20*_tmp26, _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp27), _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp27), _tmp6*(-_tmp28 + a1 + a2), _tmp6*(_tmp28 + a1 - a2), theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42), 0, r, -L*_tmp43 + L*_tmp44 + _tmp10*_tmp43 - _tmp10*_tmp44 - _tmp12*a1 - _tmp14*a1 + _tmp16*a1 + _tmp18*a1 - _tmp43*_tmp7 - _tmp43*_tmp8 + _tmp43*_tmp9 + _tmp44*_tmp7 + _tmp44*_tmp8 - _tmp44*_tmp9, b, _tmp25, 0, 0, 0, 0, _tmp3*a1*a2*b - _tmp45 - _tmp46, _tmp47 - _tmp48 + _tmp49, _tmp50, -_tmp50, 0, 0, 0, 0, -_tmp21 + _tmp23 + 2*_tmp4, 2*_tmp1 - _tmp22 + _tmp24, _tmp51, -_tmp51, ]
+    return out
+
+
+def circle_modified_tracking_terms(q, eta, c, p):
+    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified).
+
+    Returns shape (..., 29).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_tracking_terms_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    xf, yf, R, a1, a2, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (52)
+    _tmp0 = np.sin(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = _tmp1 + y0 - yf
+    _tmp3 = np.cos(phi)
+    _tmp4 = L*_tmp3
+    _tmp5 = _tmp4 + x0 - xf
+    _tmp6 = (1/2)*r
+    _tmp7 = _tmp3*x0
+    _tmp8 = _tmp0*y0
+    _tmp9 = _tmp3*xf
+    _tmp10 = _tmp0*yf
+    _tmp11 = 1/b
+    _tmp12 = _tmp1*x0
+    _tmp13 = _tmp11*_tmp12
+    _tmp14 = _tmp4*yf
+    _tmp15 = _tmp11*_tmp14
+    _tmp16 = _tmp1*xf
+    _tmp17 = _tmp11*_tmp16
+    _tmp18 = _tmp4*y0
+    _tmp19 = _tmp11*_tmp18
+    _tmp20 = L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*theta_l_dot - _tmp13*theta_r_dot + _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp19*theta_l_dot + _tmp19*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot
+    _tmp21 = 2*xf
+    _tmp22 = 2*yf
+    _tmp23 = 2*x0
+    _tmp24 = 2*y0
+    _tmp25 = L**2 - _tmp1*_tmp22 + _tmp1*_tmp24 - _tmp21*_tmp4 - _tmp21*x0 - _tmp22*y0 + _tmp23*_tmp4 + x0**2 + xf**2 + y0**2 + yf**2
+    _tmp26 = _tmp6/np.sqrt(_tmp25)
+    _tmp27 = L - _tmp10 + _tmp7 + _tmp8 - _tmp9
+    _tmp28 = a1*a2
+    _tmp29 = _tmp0*theta_l_dot
+    _tmp30 = _tmp3*theta_l_dot
+    _tmp31 = _tmp0*theta_r_dot
+    _tmp32 = _tmp3*theta_r_dot
+    _tmp33 = _tmp11*_tmp4
+    _tmp34 = _tmp33*theta_l_dot
+    _tmp35 = _tmp1*_tmp11
+    _tmp36 = _tmp35*theta_l_dot
+    _tmp37 = _tmp33*theta_r_dot
+    _tmp38 = _tmp35*theta_r_dot
+    _tmp39 = _tmp20*_tmp6/_tmp25**(3/2)
+    _tmp40 = _tmp11*_tmp6
+    _tmp41 = _tmp40*(_tmp26*(-_tmp29*x0 + _tmp29*xf + _tmp30*y0 - _tmp30*yf - _tmp31*x0 + _tmp31*xf + _tmp32*y0 - _tmp32*yf + _tmp34*x0 - _tmp34*xf + _tmp36*y0 - _tmp36*yf - _tmp37*x0 + _tmp37*xf - _tmp38*y0 + _tmp38*yf) + _tmp39*(_tmp12 + _tmp14 - _tmp16 - _tmp18))
+    _tmp42 = _tmp0*_tmp6*(-_tmp2*_tmp39 + _tmp26*(_tmp29 + _tmp31 - _tmp34 + _tmp37)) + _tmp3*_tmp6*(_tmp26*(_tmp30 + _tmp32 + _tmp36 - _tmp38) - _tmp39*_tmp5)
+    _tmp43 = a2*b
+    _tmp44 = _tmp28*b
+    _tmp45 = _tmp1*a1
+    _tmp46 = _tmp3*_tmp43
+    _tmp47 = _tmp4*a1
+    _tmp48 = _tmp0*_tmp43
+    _tmp49 = _tmp0*_tmp44
+    _tmp50 = _tmp40*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp3*_tmp44*yf + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp45*y0 - _tmp46*y0 - _tmp47*x0 - _tmp48*xf - _tmp49*x0)
+    _tmp51 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4)
+    # Outputs
+    out = np.zeros(_batch + (29,))
+    out[..., 0] = -R + np.sqrt(_tmp2**2 + _tmp5**2)
+    out[..., 1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
+    out[..., 2] = _tmp20*_tmp26
+    out[..., 3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp27)
+    out[..., 4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp27)
+    out[..., 5] = _tmp6*(-_tmp28 + a1 + a2)
+    out[..., 6] = _tmp6*(_tmp28 + a1 - a2)
+    out[..., 7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42)
+    out[..., 9] = r
+    out[..., 10] = -L*_tmp43 + L*_tmp44 + _tmp10*_tmp43 - _tmp10*_tmp44 - _tmp12*a1 - _tmp14*a1 + _tmp16*a1 + _tmp18*a1 - _tmp43*_tmp7 - _tmp43*_tmp8 + _tmp43*_tmp9 + _tmp44*_tmp7 + _tmp44*_tmp8 - _tmp44*_tmp9
+    out[..., 11] = b
+    out[..., 12] = _tmp25
+    out[..., 17] = _tmp3*a1*a2*b - _tmp45 - _tmp46
+    out[..., 18] = _tmp47 - _tmp48 + _tmp49
+    out[..., 19] = _tmp50
+    out[..., 20] = -_tmp50
+    out[..., 25] = -_tmp21 + _tmp23 + 2*_tmp4
+    out[..., 26] = 2*_tmp1 - _tmp22 + _tmp24
+    out[..., 27] = _tmp51
+    out[..., 28] = -_tmp51
+    # Total ops: 297
+    return out
+
+
 def _circle_modified_linearizing_torque_single(q, eta, v, c, p):
     """circle_modified_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
     x0, y0, theta_r, theta_l, = q
@@ -3267,6 +3772,114 @@ def line_modified_det_factors_D_q(q, eta, c, p):
     out[..., 1, 2] = _tmp4
     out[..., 1, 3] = -_tmp4
     # Total ops: 29
+    return out
+
+
+def _line_modified_tracking_terms_single(q, eta, c, p):
+    """line_modified_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = q
+    theta_r_dot, theta_l_dot, = eta
+    A, B, C, a1, a2, = c
+    _, _, _, _, _, _, b, r, L, = p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = A**2 + B**2
+    _tmp1 = 1/math.sqrt(_tmp0)
+    _tmp2 = math.cos(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = math.sin(phi)
+    _tmp5 = L*_tmp4
+    _tmp6 = (1/2)*r
+    _tmp7 = A*_tmp2
+    _tmp8 = B*_tmp4
+    _tmp9 = 1/b
+    _tmp10 = A*_tmp5
+    _tmp11 = _tmp10*_tmp9
+    _tmp12 = B*_tmp3*_tmp9
+    _tmp13 = _tmp1*_tmp6
+    _tmp14 = _tmp7 + _tmp8
+    _tmp15 = a1*a2
+    _tmp16 = _tmp9*theta_l_dot
+    _tmp17 = r**2
+    _tmp18 = B*_tmp2
+    _tmp19 = A*_tmp4
+    _tmp20 = A*_tmp3
+    _tmp21 = B*_tmp5
+    _tmp22 = _tmp9*theta_r_dot
+    _tmp23 = _tmp16*_tmp20 + _tmp16*_tmp21 + _tmp18*theta_l_dot + _tmp18*theta_r_dot - _tmp19*theta_l_dot - _tmp19*theta_r_dot - _tmp20*_tmp22 - _tmp21*_tmp22
+    _tmp24 = a2*b
+    _tmp25 = _tmp6*_tmp9*(A*_tmp4*a2*b + B*_tmp2*a1*a2*b - _tmp15*_tmp19*b - _tmp18*_tmp24 - _tmp20*a1 - _tmp21*a1)
+    out = [_tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C), _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp13*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp12*theta_l_dot + _tmp12*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot), _tmp13*(-_tmp11 + _tmp12 + _tmp14), _tmp13*(_tmp11 - _tmp12 + _tmp14), _tmp6*(-_tmp15 + a1 + a2), _tmp6*(_tmp15 + a1 - a2), -1/4*_tmp1*_tmp16*_tmp17*_tmp23 + (1/4)*_tmp1*_tmp17*_tmp23*_tmp9*theta_r_dot, 0, r, A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp10*a1 - _tmp24*_tmp7 - _tmp24*_tmp8, b, _tmp0, 0, 0, 0, 0, 0, 0, _tmp25, -_tmp25, 0, 0, 0, 0, 0, 0, 0, 0, ]
+    return out
+
+
+def line_modified_tracking_terms(q, eta, c, p):
+    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified).
+
+    Returns shape (..., 29).
+    """
+    # Inputs
+    q = np.asarray(q, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    c = np.asarray(c, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_modified_tracking_terms_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(q, eta, c, p)
+    x0, y0, theta_r, theta_l, = _split(q)
+    theta_r_dot, theta_l_dot, = _split(eta)
+    A, B, C, a1, a2, = _split(c)
+    _, _, _, _, _, _, b, r, L, = _split(p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (26)
+    _tmp0 = A**2 + B**2
+    _tmp1 = 1/np.sqrt(_tmp0)
+    _tmp2 = np.cos(phi)
+    _tmp3 = L*_tmp2
+    _tmp4 = np.sin(phi)
+    _tmp5 = L*_tmp4
+    _tmp6 = (1/2)*r
+    _tmp7 = A*_tmp2
+    _tmp8 = B*_tmp4
+    _tmp9 = 1/b
+    _tmp10 = A*_tmp5
+    _tmp11 = _tmp10*_tmp9
+    _tmp12 = B*_tmp3*_tmp9
+    _tmp13 = _tmp1*_tmp6
+    _tmp14 = _tmp7 + _tmp8
+    _tmp15 = a1*a2
+    _tmp16 = _tmp9*theta_l_dot
+    _tmp17 = r**2
+    _tmp18 = B*_tmp2
+    _tmp19 = A*_tmp4
+    _tmp20 = A*_tmp3
+    _tmp21 = B*_tmp5
+    _tmp22 = _tmp9*theta_r_dot
+    _tmp23 = _tmp16*_tmp20 + _tmp16*_tmp21 + _tmp18*theta_l_dot + _tmp18*theta_r_dot - _tmp19*theta_l_dot - _tmp19*theta_r_dot - _tmp20*_tmp22 - _tmp21*_tmp22
+    _tmp24 = a2*b
+    _tmp25 = _tmp6*_tmp9*(A*_tmp4*a2*b + B*_tmp2*a1*a2*b - _tmp15*_tmp19*b - _tmp18*_tmp24 - _tmp20*a1 - _tmp21*a1)
+    # Outputs
+    out = np.zeros(_batch + (29,))
+    out[..., 0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C)
+    out[..., 1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
+    out[..., 2] = _tmp13*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp12*theta_l_dot + _tmp12*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot)
+    out[..., 3] = _tmp13*(-_tmp11 + _tmp12 + _tmp14)
+    out[..., 4] = _tmp13*(_tmp11 - _tmp12 + _tmp14)
+    out[..., 5] = _tmp6*(-_tmp15 + a1 + a2)
+    out[..., 6] = _tmp6*(_tmp15 + a1 - a2)
+    out[..., 7] = -1/4*_tmp1*_tmp16*_tmp17*_tmp23 + (1/4)*_tmp1*_tmp17*_tmp23*_tmp9*theta_r_dot
+    out[..., 9] = r
+    out[..., 10] = A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp10*a1 - _tmp24*_tmp7 - _tmp24*_tmp8
+    out[..., 11] = b
+    out[..., 12] = _tmp0
+    out[..., 19] = _tmp25
+    out[..., 20] = -_tmp25
+    # Total ops: 137
     return out
 
 

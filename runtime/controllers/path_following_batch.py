@@ -143,16 +143,37 @@ class BatchPathFollowing:
         self._families: dict[tuple[str, bool], tuple[Any, ...]] = {}
         for base in ("circle", "line"):
             for mod in (False, True):
-                fam = base + ("_modified" if mod else "")
-                entries = list(K.FAMILIES[fam].get("output_entries", ["y1", "y2", "y1_dot"]))
-                idx = tuple(entries.index(n) if n in entries else i
-                            for i, n in enumerate(("y1", "y2", "y1_dot")))
-                kinds = np.array([e["kind"] for e in K.MANIFEST["families"][fam]
-                                  ["singular_set"]])
-                self._families[(base, mod)] = (
-                    getattr(K, f"{fam}_output"), getattr(K, f"{fam}_decoupling"),
-                    getattr(K, f"{fam}_drift"), getattr(K, f"{fam}_det_factors"),
-                    getattr(K, f"{fam}_det_factors_D_q"), idx, np.flatnonzero(kinds == "state"))
+                self._families[(base, mod)] = self._family(base + ("_modified" if mod else ""))
+        # Output buffers of the batched C entry points (a fresh large array per call costs
+        # page faults); sliced to the running rows.
+        self._bufs: dict[str, np.ndarray] = {}
+
+    def _family(self, fam: str) -> tuple[Any, ...]:
+        """The ``<fam>_tracking_terms`` kernel and where its blocks are (entry names)."""
+        K = self.K
+        name = f"{fam}_tracking_terms"
+        names = list(K.KERNELS[name]["entries"])
+        lower = K.FAMILIES[fam].get("output_entries", ["y1", "y2", "y1_dot"])
+        idx = [names.index(e) for e in ("y1", "y2", "y1_dot") if e in lower]
+        kinds = [e["kind"] for e in K.MANIFEST["families"][fam]["singular_set"]]
+        q = list(K.COORDINATES)
+        state = [j for j, kd in enumerate(kinds) if kd == "state"]
+        return (getattr(K, name), getattr(K, name + "_batch", None), len(names), idx,
+                [names.index(f"Phi{i}{j}") for i in (1, 2) for j in (1, 2)],
+                [names.index(f"drift{i}") for i in (1, 2)],
+                [names.index(f"factor{j + 1}") for j in state],
+                [(names.index(f"dfactor{j + 1}_d{q[2]}"), names.index(f"dfactor{j + 1}_d{q[3]}"))
+                 for j in state])
+
+    def _call(self, key: str, fn: Any, fb: Any, width: int, *args: np.ndarray) -> np.ndarray:
+        """``fn(*args)``, through the batched entry into a reused buffer when there is one."""
+        if fb is None:
+            return fn(*args)
+        n = len(args[0])
+        buf = self._bufs.get(key)
+        if buf is None or len(buf) < n:
+            buf = self._bufs[key] = np.empty((max(n, len(self.ctrls)), width))
+        return fb(*args, out=buf[:n])
 
     @staticmethod
     def _threshold(ctrl: Any, prim: Primitive) -> float:
@@ -321,11 +342,11 @@ class BatchPathFollowing:
                  if on]
         for base in bases:
             for mod in self._mods:
-                f_out, f_phi, f_drift, f_fac, f_grad, idx, state = self._families[(base, mod)]
-                width = 5 if mod else 3
+                fn, fb, width, iy, iphi, idr, ifac, igrad = self._families[(base, mod)]
+                nc = 5 if mod else 3
                 if len(bases) == 1 and len(self._mods) == 1:
                     sel = None
-                    qs, es, cs, ps, cg = q, eta, C[:, :width], r.p, r.cg
+                    qs, es, cs, ps, cg = q, eta, C[:, :nc], r.p, r.cg
                 else:
                     sel = ((line if base == "line" else ~line) if line is not None
                            else np.ones(n, bool))
@@ -333,22 +354,21 @@ class BatchPathFollowing:
                         sel = sel & (r.mod if mod else ~r.mod)
                     if not sel.any():
                         continue
-                    qs, es, cs, ps, cg = q[sel], eta[sel], C[sel, :width], r.p[sel], r.cg[sel]
-                ys = f_out(qs, es, cs, ps)
-                Ps = f_phi(qs, es, cs, ps)
-                ds = f_drift(qs, es, cs, ps)
-                ms = self._state_min(f_fac(qs, es, cs, ps), f_grad(qs, es, cs, ps), state, cg)
+                    qs, es, cs, ps, cg = q[sel], eta[sel], C[sel, :nc], r.p[sel], r.cg[sel]
+                T = self._call(f"{base}{mod}", fn, fb, width, qs, es,
+                               np.ascontiguousarray(cs), ps)
+                ms = self._state_min(T, ifac, igrad, cg)
                 if sel is None:
-                    y, Phi, drift, smin = ys[:, idx], Ps, ds, ms
+                    y, Phi, drift, smin = T[:, iy], T[:, iphi], T[:, idr], ms
                     continue
                 if y is None:
-                    y, Phi = np.empty((n, 3)), np.empty((n, 2, 2))
+                    y, Phi = np.empty((n, 3)), np.empty((n, 4))
                     drift, smin = np.empty((n, 2)), np.full(n, math.inf)
-                y[sel], Phi[sel], drift[sel], smin[sel] = ys[:, idx], Ps, ds, ms
+                y[sel], Phi[sel], drift[sel], smin[sel] = T[:, iy], T[:, iphi], T[:, idr], ms
         assert y is not None and Phi is not None and drift is not None and smin is not None
         v1 = -r.k1 * y[:, 2] - r.k2 * y[:, 0]
         v2 = -r.k3 * (y[:, 1] - r.speed)
-        pa, pb, pc, pd = Phi[:, 0, 0], Phi[:, 0, 1], Phi[:, 1, 0], Phi[:, 1, 1]
+        pa, pb, pc, pd = Phi[:, 0], Phi[:, 1], Phi[:, 2], Phi[:, 3]  # row-major
         det = pa * pd - pb * pc
         r0, r1 = v1 - drift[:, 0], v2 - drift[:, 1]
         U = np.empty((n, 2))
@@ -363,12 +383,13 @@ class BatchPathFollowing:
         bad = ((smin < r.factor_min) | ~(cond <= r.cond_max)
                | ((det > 0) != (dp > 0)) & (dp == dp) & (dp != 0.0))
         U[bad] = 0.0
-        tau = self.K.linearizing_torque(q, eta, U, r.p)
+        tau = self._call("tau", self.K.linearizing_torque,
+                         getattr(self.K, "linearizing_torque_batch", None), 2, q, eta, U, r.p)
         tm = r.torque_max
         bad |= ~((np.abs(tau[:, 0]) <= tm) & (np.abs(tau[:, 1]) <= tm))
         stops: dict[int, dict[str, Any]] = {}
+        tau = tau.copy()  # the buffer is reused by the next call
         if bad.any():
-            tau = np.array(tau)
             for i in np.flatnonzero(bad):
                 mem = self.memory(i)
                 try:
@@ -381,19 +402,18 @@ class BatchPathFollowing:
         return tau, y1_des, stops
 
     @staticmethod
-    def _state_min(vals: np.ndarray, grad: np.ndarray, state: np.ndarray,
+    def _state_min(T: np.ndarray, ifac: list[int], igrad: list[tuple[int, int]],
                    cg: np.ndarray) -> np.ndarray:
         """Smallest normalised ``state`` factor per row (:meth:`DetFactors.normalised` with
-        dq a unit turn of the heading, ``[0, 0, 1/(2c), -1/(2c)]``)."""
-        if not len(state):
-            return np.full(len(vals), math.inf)
-        f = vals[:, state]
-        rate = (grad[:, state, 2] - grad[:, state, 3]) * (0.5 / cg)[:, None]
-        size = np.sqrt(f * f + rate * rate)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ratio = np.where(size > 0.0, np.abs(f) / size, 0.0)
-        ratio = np.where(np.isfinite(f), ratio, 0.0)
-        out = ratio[:, 0]
-        for j in range(1, ratio.shape[1]):
-            out = np.minimum(out, ratio[:, j])
+        dq a unit turn of the heading, ``[0, 0, 1/(2c), -1/(2c)]``), from the columns
+        ``ifac`` of the factors and ``igrad`` of their derivatives in theta_r, theta_l."""
+        out = np.full(len(T), math.inf)
+        h = 0.5 / cg
+        for j, (gr, gl) in zip(ifac, igrad, strict=True):
+            f = T[:, j]
+            rate = (T[:, gr] - T[:, gl]) * h
+            size = np.sqrt(f * f + rate * rate)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                ratio = np.where(size > 0.0, np.abs(f) / size, 0.0)
+            out = np.minimum(out, np.where(np.isfinite(f), ratio, 0.0))
         return out
