@@ -5,14 +5,17 @@ One call integrates N members -- each a :class:`runtime.experiments.path_followi
 fixed-step RK4 and zero-order hold as :func:`runtime.integrate.simulate` (``method =
 "rk4"``, ``feedback = "sampled"``):
 
-* at each control instant the controller of every still-running member is evaluated in
-  Python (``PathFollowingController.step`` is a pure function of state and memory, so it is
-  mapped over the members); a member whose controller raises :class:`StopRun` (singular
-  Phi, diverging torque) stops there and is classified, the others go on;
-* the plant of all running members is then advanced in one batched RK4 step over the
-  generated kernels: ``forward_dynamics`` called once per RK4 stage on arrays of shape
-  (N_running, n) with the per-member plant parameters (N_running, len(PARAMS)); a member
-  whose state becomes non-finite stops as ``diverged``.
+* at each control instant the controllers of all running members are evaluated together
+  by :class:`runtime.controllers.path_following_batch.BatchPathFollowing` (the scalar
+  controller's decisions and law as array expressions over the members, one call of the
+  generated ``<family>_tracking_terms`` and ``linearizing_torque`` kernels per output
+  family in use); a member the monitor stops (singular Phi, diverging torque: the scalar
+  controller's :class:`StopRun` event) is classified there and dropped, the others go on;
+* the plant of all running members is then advanced over the control period in one
+  batched RK4 call (``rk4_forward_dynamics_batch`` of the C kernels; with the NumPy
+  kernels ``forward_dynamics`` once per RK4 stage on arrays of shape (N_running, n)), each
+  member with its own plant parameters; a member whose state becomes non-finite stops as
+  ``diverged``.
 
 No trajectory is kept by default; the run metrics the sweep needs (convergence time, peak
 torque, direction, final errors) are accumulated on line with the same definitions as

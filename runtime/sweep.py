@@ -20,9 +20,10 @@ output), ``generator`` (temporary path generator only), ``generator+modified`` (
 and modified output), ``modified`` (modified output only); default: the scenario's own.
 
 Execution: the runs are split into chunks of ``--chunk`` runs, one Dask task per chunk (a
-batched simulation). Default: an in-process ``LocalCluster`` with 2 workers;
-``--scheduler`` connects to an existing cluster. Each finished chunk is written (by the
-client, atomically: temp file + rename) to ``OUT/sweep/<name>/chunks/chunk-<index>-<hash>
+batched simulation over the C kernels where built). Default: a ``LocalCluster`` started by
+this process with 2 worker processes (``--threads``: workers as threads of this process,
+slower as they share the GIL); ``--scheduler`` connects to an existing cluster. Each
+finished chunk is written (by the client, atomically: temp file + rename) to ``OUT/sweep/<name>/chunks/chunk-<index>-<hash>
 .parquet`` as it completes, where ``<hash>`` identifies the sweep specification; rerunning
 the same command skips the chunks on disk (resume). Tasks are submitted with ``retries`` so
 a chunk whose worker died is recomputed; as files are keyed by chunk index a recomputed

@@ -61,7 +61,8 @@ def test_same_table_on_default_and_on_a_tcp_local_cluster(tmp_path):
 def test_killed_sweep_resumes_with_no_row_missing_or_duplicated(tmp_path):
     out = tmp_path / "out"
     args = [str(BASIN), "--vary", "x0=-2:2:4", "--vary", "y0=-2:2:4", "--controller",
-            "generator+modified", "--duration", "1.0", "--chunk", "2", "--out", str(out),
+            "generator+modified", "--duration", "4.0", "--control-rate", "1000", "--chunk", "2",
+            "--out", str(out),
             "--name", "k", "--quiet", "--no-figures"]
     chunks = out / "sweep" / "k" / "chunks"
     proc = subprocess.Popen([sys.executable, "-m", "runtime.sweep", *args], cwd=ROOT,
@@ -110,7 +111,7 @@ def test_killing_a_worker_mid_sweep_still_gives_the_full_table(tmp_path):
 
     spec = SweepSpec(load_scenario(BASIN), [("x0", [-2.0, -1.0, 1.0, 2.0]),
                                             ("y0", [-2.0, -1.5, 1.5, 2.0])],
-                     ["generator+modified"], chunk=2, duration=6.0)
+                     ["generator+modified"], chunk=2, duration=20.0, control_rate=1000.0)
     seen: dict = {}
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, protocol="tcp",
                       host="127.0.0.1", dashboard_address=None) as cluster:
