@@ -377,6 +377,7 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
     os.replace(tmp, root / "summary.json")
     if figures:
         basin_maps(table, spec, root / "basin.png", name)
+        outcome_fractions(table, spec, root / "outcomes.png", name)
     return summary
 
 
@@ -398,16 +399,33 @@ def summarise_table(table: Any, spec: SweepSpec) -> dict[str, Any]:
             "duration": spec.scenario["integrator"]["duration"]}
 
 
+#: Axes drawn by :func:`basin_maps` rather than :func:`outcome_fractions`.
+_MAP_AXES = ("x0", "y0", "heading")
+
+
 _COLORS = {"converged": "#2ca02c", "singular_phi": "#d62728", "wrong_direction": "#ff7f0e",
            "not_converged": "#7f7f7f", "diverged": "#000000"}
 
 
 def basin_maps(table: Any, spec: SweepSpec, path: Path, name: str) -> bool:
-    """Outcome over (x0, y0): one row per heading, one panel per controller. False if the
-    sweep varies neither x0 nor y0."""
+    """Outcome over (x0, y0): one row per heading, one panel per controller; any other
+    varied axis is held at one value (1 for ``mass_scale`` if swept, else its first value;
+    named in the title, :func:`outcome_fractions` shows them all). False if the sweep
+    varies neither x0 nor y0."""
     d = table.to_pydict()
     if "x0" not in d and "y0" not in d:
         return False
+    held = {n: (1.0 if n == "mass_scale" and 1.0 in v else v[0])
+            for n, v in spec.vary if n not in _MAP_AXES and len(v) > 1}
+    if held:
+        import pyarrow.compute as pc
+
+        mask = None
+        for n, v in held.items():
+            m = pc.equal(table[n], v)
+            mask = m if mask is None else pc.and_(mask, m)
+        table = table.filter(mask)
+        d = table.to_pydict()
     from matplotlib.patches import Patch, Rectangle
 
     from runtime import plots  # noqa: F401 - selects the Agg backend
@@ -449,7 +467,54 @@ def basin_maps(table: Any, spec: SweepSpec, path: Path, name: str) -> bool:
             ax.tick_params(labelsize=7)
     fig.legend(handles=[Patch(color=v, label=k) for k, v in _COLORS.items()],
                loc="outside lower center", ncol=len(_COLORS), fontsize=8)
-    fig.suptitle(f"basin of attraction: {name}", fontsize=10)
+    at = ", ".join(f"{n} = {v:g}" for n, v in held.items())
+    fig.suptitle(f"basin of attraction: {name}" + (f" (at {at})" if at else ""), fontsize=10)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp.png")
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, path)
+    plt.close(fig)
+    return True
+
+
+def outcome_fractions(table: Any, spec: SweepSpec, path: Path, name: str) -> bool:
+    """Fraction of runs per outcome against each varied axis other than x0, y0, heading
+    (model error, speed, gains, ...): one row per axis, one panel per controller, the other
+    axes pooled. False if there is no such axis."""
+    axes = [(n, v) for n, v in spec.vary if n not in _MAP_AXES and len(v) > 1]
+    if not axes:
+        return False
+    from runtime import plots  # noqa: F401 - selects the Agg backend
+    import matplotlib.pyplot as plt
+
+    d = table.to_pydict()
+    ctrls = spec.controllers or ["scenario"]
+    fig = plt.figure(figsize=(3.6 * len(ctrls), 2.8 * len(axes) + 0.6), layout="constrained")
+    axs = fig.subplots(len(axes), len(ctrls), squeeze=False)
+    outcome = np.array(d["outcome"])
+    ctrl = np.array(d["controller"])
+    for r, (an, vals) in enumerate(axes):
+        col = np.array(d[an], dtype=float)
+        for c, cn in enumerate(ctrls):
+            ax = axs[r][c]
+            x = np.arange(len(vals))
+            bottom = np.zeros(len(vals))
+            for o in OUTCOMES:
+                frac = np.array([np.mean(outcome[(ctrl == cn) & (col == v)] == o)
+                                 if np.any((ctrl == cn) & (col == v)) else 0.0 for v in vals])
+                ax.bar(x, frac, bottom=bottom, color=_COLORS[o], width=0.9, label=o)
+                bottom += frac
+            conv = np.mean(outcome[ctrl == cn] == "converged") if np.any(ctrl == cn) else 0.0
+            ax.set_title(f"{cn}: converged {100 * conv:.1f} %", fontsize=8)
+            ax.set_xticks(x, [f"{v:g}" for v in vals], fontsize=7, rotation=45)
+            ax.set_xlabel(an, fontsize=8)
+            ax.set_ylim(0, 1)
+            ax.set_ylabel("fraction of runs", fontsize=8)
+            ax.tick_params(labelsize=7)
+    fig.legend(handles=[plt.Rectangle((0, 0), 1, 1, color=_COLORS[o]) for o in OUTCOMES],
+               labels=list(OUTCOMES), loc="outside lower center", ncol=len(OUTCOMES),
+               fontsize=8)
+    fig.suptitle(f"outcomes per axis value: {name}", fontsize=10)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp.png")
     fig.savefig(tmp, dpi=110)
@@ -528,8 +593,16 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     name = a.name or Path(a.scenario).stem
-    summary = run_sweep(spec, Path(a.out), name, a.scheduler, progress=not a.quiet,
-                        workers=a.workers, processes=not a.threads, figures=not a.no_figures)
+    try:
+        summary = run_sweep(spec, Path(a.out), name, a.scheduler, progress=not a.quiet,
+                            workers=a.workers, processes=not a.threads,
+                            figures=not a.no_figures)
+    except KeyboardInterrupt:
+        done = len(list((Path(a.out) / "sweep" / name / "chunks").glob(
+            f"chunk-*-{spec.digest()}.parquet")))
+        print(f"\ninterrupted: {done}/{spec.n_chunks} chunks are on disk and kept; rerun the "
+              "same command to compute the rest", file=sys.stderr)
+        return 130
     print(f"sweep {name}: {summary['runs']} runs in {summary['chunks']} chunks -> "
           f"{summary['table']}")
     for c, s in summary["controllers"].items():

@@ -105,7 +105,20 @@ def test_deleted_chunk_is_recomputed_identically(tmp_path):
     assert other.digest() != spec.digest()
 
 
-@pytest.mark.slow
+def test_model_error_sweep_draws_outcomes_per_mass_scale(tmp_path):
+    from runtime.sweep import basin_maps, outcome_fractions
+
+    sc = load_scenario(ROOT / "scenarios" / "paper000" / "sweep_model_error.toml")
+    spec = SweepSpec(sc, [("mass_scale", [0.5, 1.0, 4.0])], ["baseline", "generator+modified"],
+                     chunk=6, duration=0.5)
+    s = run_sweep(spec, tmp_path, "m", progress=False, figures=False)
+    t = pq.read_table(s["table"])
+    assert sorted(set(t["mass_scale"].to_pylist())) == [0.5, 1.0, 4.0]
+    assert outcome_fractions(t, spec, tmp_path / "o.png", "m")
+    assert (tmp_path / "o.png").stat().st_size > 10_000
+    assert not basin_maps(t, spec, tmp_path / "b.png", "m")  # no x0, y0: no map
+
+
 def test_killing_a_worker_mid_sweep_still_gives_the_full_table(tmp_path):
     from dask.distributed import Client, LocalCluster
 
