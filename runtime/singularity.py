@@ -147,7 +147,7 @@ class DetFactors:
 
     def normalised(self, q: np.ndarray, eta: np.ndarray, c: np.ndarray | None = None,
                    dq: np.ndarray | None = None, values: np.ndarray | None = None,
-                   ) -> np.ndarray:
+                   grad: np.ndarray | None = None) -> np.ndarray:
         """Dimensionless size of each factor (0 = vanished; inf for ``never`` factors).
 
         Parameters
@@ -159,13 +159,16 @@ class DetFactors:
             the angle s it turns); default: the gradient over all coordinates.
         values : ndarray, optional
             :meth:`values` at (q, eta, c), if already computed.
+        grad : ndarray, optional
+            :meth:`gradient` at (q, eta, c), if already computed.
         """
         q = np.asarray(q, dtype=float)
         f = self.values(q, eta, c) if values is None else np.asarray(values, dtype=float)
         out = np.full(f.shape, math.inf)
         geo = (self._kind == "state") | (self._kind == "pole")
         if geo.any():
-            grad = self.gradient(q, eta, c)  # (k_f, n), derived by the engine
+            if grad is None:
+                grad = self.gradient(q, eta, c)  # (k_f, n), derived by the engine
             rate2 = (np.square(grad @ np.asarray(dq, dtype=float)) if dq is not None
                      else np.sum(np.square(grad), axis=1))
             size = np.sqrt(f * f + rate2)

@@ -56,7 +56,8 @@ from runtime.paths import Circle, Path, Primitive
 from runtime.singularity import DetFactors, SingularityMonitor, cond2, solve2
 from runtime.temporary_path import GeneratorOptions, TemporaryPath, generate, remaining_arc
 
-__all__ = ["DIAG", "Gains", "Memory", "Options", "PathFollowingController"]
+__all__ = ["DIAG", "Gains", "Memory", "Options", "PathFollowingController", "TermsLayout",
+           "terms_layout"]
 
 #: Names of the diagnostics vector returned by :meth:`PathFollowingController.step`.
 DIAG = (
@@ -74,6 +75,43 @@ DIAG = (
     "v1",              # designed y1'' [m/s^2]
     "v2",              # designed y2' [m/s^2]
 )
+
+
+@dataclass(frozen=True)
+class TermsLayout:
+    """Where each block of the generated ``<family>_tracking_terms`` vector is (indices).
+
+    Attributes
+    ----------
+    y : list of int
+        y1, y2, y1_dot.
+    phi : list of int
+        Phi11, Phi12, Phi21, Phi22 (row-major).
+    drift : list of int
+    factors : list of int
+        The det Phi factors, in the manifest's ``singular_set`` order.
+    grad : list of int
+        d factor_i / d q_j, row-major (factors x coordinates).
+    """
+
+    y: list[int]
+    phi: list[int]
+    drift: list[int]
+    factors: list[int]
+    grad: list[int]
+
+
+def terms_layout(kernels: ModuleType, family: str) -> TermsLayout:
+    """:class:`TermsLayout` of ``<family>_tracking_terms`` from its named entries."""
+    names = list(kernels.KERNELS[f"{family}_tracking_terms"]["entries"])
+    nf = len(kernels.MANIFEST["families"][family]["singular_set"])
+    at = names.index
+    return TermsLayout(
+        [at(n) for n in ("y1", "y2", "y1_dot")],
+        [at(f"Phi{i}{j}") for i in (1, 2) for j in (1, 2)],
+        [at("drift1"), at("drift2")],
+        [at(f"factor{k + 1}") for k in range(nf)],
+        [at(f"dfactor{k + 1}_d{v}") for k in range(nf) for v in kernels.COORDINATES])
 
 
 @dataclass(frozen=True)
@@ -168,15 +206,12 @@ class PathFollowingController:
         self.opts = options
         self.cgain = self.pn["r"] / (2.0 * self.pn["b"])  # c = r / (2b)
         self.L = self.pn["L"]
-        self._fam: dict[str, tuple[Any, Any, Any, tuple[int, int, int]]] = {}
+        # one kernel call per instant: outputs, Phi, drift, det Phi factors and their q-Jacobian
+        self._fam: dict[str, tuple[Any, TermsLayout]] = {}
         for base in ("circle", "line"):
             fam = base + ("_modified" if options.modified_output else "")
-            entries = list(kernels.FAMILIES[fam].get("output_entries", ["y1", "y2", "y1_dot"]))
-            idx = tuple(entries.index(n) if n in entries else i
-                        for i, n in enumerate(("y1", "y2", "y1_dot")))
-            self._fam[base] = (getattr(kernels, f"{fam}_output"),
-                               getattr(kernels, f"{fam}_decoupling"),
-                               getattr(kernels, f"{fam}_drift"), idx)  # type: ignore[assignment]
+            self._fam[base] = (getattr(kernels, f"{fam}_tracking_terms"),
+                               terms_layout(kernels, fam))
         self._lin = kernels.linearizing_torque
         # Factors of det Phi (generated kernel + manifest singular_set) per family in use,
         # measured against a unit turn of the heading phi = c (theta_r - theta_l) at fixed
@@ -272,13 +307,12 @@ class PathFollowingController:
             With a ``singular_phi`` event when Phi is singular (if ``check``).
         """
         q, eta = x[:4], x[4:]
-        base = self.active(mem).family
-        f_out, f_phi, f_drift, (i1, i2, i1d) = self._fam[base]
+        f_terms, lay = self._fam[self.active(mem).family]
         c = self.constants(mem)
-        y = f_out(q, eta, c, self.p)
-        Phi = f_phi(q, eta, c, self.p)
-        drift = f_drift(q, eta, c, self.p)
-        y1, y2, y1d = float(y[i1]), float(y[i2]), float(y[i1d])
+        T = f_terms(q, eta, c, self.p)
+        y1, y2, y1d = (float(T[i]) for i in lay.y)
+        Phi = T[lay.phi].reshape(2, 2)
+        drift = T[lay.drift]
         g = self.gains
         v1 = -g.k1 * y1d - g.k2 * y1
         v2 = -g.k3 * (y2 - self.opts.speed)
@@ -287,8 +321,9 @@ class PathFollowingController:
         mon = self.opts.monitor
         if check:
             fac = self._factors[self.family(mem)]
-            vals = fac.values(q, eta, c)
-            norm = fac.normalised(q, eta, c, self._turn, vals)
+            vals = T[lay.factors]
+            norm = fac.normalised(q, eta, c, self._turn, vals,
+                                  T[lay.grad].reshape(len(vals), len(q)))
             reason = mon.check(det, mem.det_prev, cond, fac.state_min(norm))
             if reason is not None:
                 raise StopRun(mon.event(t, x, fac, c, det, cond, reason, self._event_state(x),

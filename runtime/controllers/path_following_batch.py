@@ -32,7 +32,7 @@ from typing import Any
 
 import numpy as np
 
-from runtime.controllers.path_following import Memory
+from runtime.controllers.path_following import Memory, terms_layout
 from runtime.integrate import StopRun
 from runtime.paths import TWO_PI, Circle, Line, Primitive
 from runtime.temporary_path import TemporaryPath, generate
@@ -149,21 +149,18 @@ class BatchPathFollowing:
         self._bufs: dict[str, np.ndarray] = {}
 
     def _family(self, fam: str) -> tuple[Any, ...]:
-        """The ``<fam>_tracking_terms`` kernel and where its blocks are (entry names)."""
+        """The ``<fam>_tracking_terms`` kernel and the columns the batch reads from it."""
         K = self.K
         name = f"{fam}_tracking_terms"
-        names = list(K.KERNELS[name]["entries"])
-        lower = K.FAMILIES[fam].get("output_entries", ["y1", "y2", "y1_dot"])
-        idx = [names.index(e) for e in ("y1", "y2", "y1_dot") if e in lower]
+        lay = terms_layout(K, fam)
         kinds = [e["kind"] for e in K.MANIFEST["families"][fam]["singular_set"]]
-        q = list(K.COORDINATES)
+        n = len(K.COORDINATES)
         state = [j for j, kd in enumerate(kinds) if kd == "state"]
-        return (getattr(K, name), getattr(K, name + "_batch", None), len(names), idx,
-                [names.index(f"Phi{i}{j}") for i in (1, 2) for j in (1, 2)],
-                [names.index(f"drift{i}") for i in (1, 2)],
-                [names.index(f"factor{j + 1}") for j in state],
-                [(names.index(f"dfactor{j + 1}_d{q[2]}"), names.index(f"dfactor{j + 1}_d{q[3]}"))
-                 for j in state])
+        # heading-turn rate of a factor: its derivatives in theta_r and theta_l (q[2], q[3])
+        return (getattr(K, name), getattr(K, name + "_batch", None),
+                int(K.KERNELS[name]["shape"][0]), lay.y, lay.phi, lay.drift,
+                [lay.factors[j] for j in state],
+                [(lay.grad[j * n + 2], lay.grad[j * n + 3]) for j in state])
 
     def _call(self, key: str, fn: Any, fb: Any, width: int, *args: np.ndarray) -> np.ndarray:
         """``fn(*args)``, through the batched entry into a reused buffer when there is one."""
