@@ -162,7 +162,9 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
     events: list[dict[str, Any] | None] = [None] * N
     rec: list[tuple[int, np.ndarray, np.ndarray, np.ndarray]] = []
     rk4_batch = getattr(K, "rk4_forward_dynamics_batch", None)
-    xbufs = (np.empty_like(X), np.empty_like(X))
+    # C steps write into two buffers in turn (never the one being read)
+    xbufs = (np.empty_like(X), np.empty_like(X)) if rk4_batch is not None else ()
+    cur = 0
 
     def flush(rows: np.ndarray, n_steps: int, t: float,
               evs: list[dict[str, Any]] | None = None) -> None:
@@ -191,7 +193,7 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
         if record:
             ok = np.ones(len(a.member), bool)
             ok[list(stops)] = False
-            rec.append((k, a.member[ok], a.x[ok].copy(), U[ok].copy()))
+            rec.append((k, a.member[ok], a.x[ok], U[ok]))
         ev = a.cb * (a.x[:, 4] + a.x[:, 5]) - a.y2d
         a.last_y1, a.last_ev = y1, ev
         a.last_ok = (np.abs(y1) < a.sd) & (np.abs(ev) < a.ss)
@@ -220,9 +222,9 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
         if not len(a.member):
             break
         # Batched plant: RK4 with the torque held, all running members at once.
-        if rk4_batch is not None:  # into the other of two buffers (a.x is one of them)
-            xbuf = xbufs[1] if a.x.base is xbufs[0] else xbufs[0]
-            xn = rk4_batch(a.x, U, a.p, hsub, cfg.substeps, out=xbuf[:len(a.x)])
+        if rk4_batch is not None:
+            cur ^= 1
+            xn = rk4_batch(a.x, U, a.p, hsub, cfg.substeps, out=xbufs[cur][:len(a.x)])
         else:
             xn = a.x
             for _ in range(cfg.substeps):
@@ -234,8 +236,8 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
                 x4 = xn + hsub * k3
                 k4 = K.forward_dynamics(x4[:, :4], x4[:, 4:], U, a.p)
                 xn = xn + (hsub / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
-        fin = np.isfinite(xn).all(axis=1) if not np.isfinite(xn).all() else None
-        if fin is not None:
+        fin = np.isfinite(xn).all(axis=1)
+        if not fin.all():
             rows = np.flatnonzero(~fin)
             flush(rows, k + 1, t + h, [{"type": "integration_failure", "time": t + h,
                                         "message": "state became non-finite"} for _ in rows])

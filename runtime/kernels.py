@@ -104,7 +104,7 @@ def _manifest(model: str) -> dict[str, Any]:
     path = d / "manifest.json" if d is not None else _GENERATED / model / "manifest.json"
     if not path.is_file():
         return {}
-    return dict(json.loads(path.read_text()))
+    return json.loads(path.read_text())
 
 
 def manifest(model: str) -> dict[str, Any]:

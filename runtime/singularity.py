@@ -45,7 +45,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["DetFactors", "Factor", "SingularityMonitor", "cond2", "solve2"]
+__all__ = ["DetFactors", "Factor", "SingularityMonitor", "cond2", "rate_normalised", "solve2"]
 
 #: Kinds of factor the manifest's singular_set uses.
 KINDS = ("state", "parameter", "never", "pole")
@@ -73,6 +73,15 @@ def solve2(Phi: np.ndarray, rhs: np.ndarray) -> tuple[np.ndarray, float]:
         return np.zeros(2), det
     r0, r1 = float(rhs[0]), float(rhs[1])
     return np.array([(d * r0 - b * r1) / det, (a * r1 - c * r0) / det]), det
+
+
+def rate_normalised(f: np.ndarray, rate2: np.ndarray) -> np.ndarray:
+    """``|f| / sqrt(f^2 + rate2)`` (0 where that is 0/0 or f is not finite): a state or pole
+    factor's size against its squared rate ``rate2`` (module docstring, "Normalisation")."""
+    size = np.sqrt(f * f + rate2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.where(size > 0.0, np.abs(f) / size, 0.0)
+    return np.where(np.isfinite(f), ratio, 0.0)
 
 
 @dataclass(frozen=True)
@@ -171,11 +180,7 @@ class DetFactors:
                 grad = self.gradient(q, eta, c)  # (k_f, n), derived by the engine
             rate2 = (np.square(grad @ np.asarray(dq, dtype=float)) if dq is not None
                      else np.sum(np.square(grad), axis=1))
-            size = np.sqrt(f * f + rate2)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                ratio = np.where(size > 0.0, np.abs(f) / size, 0.0)
-            ratio = np.where(np.isfinite(f), ratio, 0.0)
-            out[geo] = ratio[geo]
+            out[geo] = rate_normalised(f, rate2)[geo]
         par = self._kind == "parameter"
         if par.any():
             if self._default_scale is None:  # parameter factors do not depend on the state

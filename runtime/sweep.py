@@ -2,7 +2,8 @@
 
     python -m runtime.sweep SCENARIO --vary NAME=START:STOP:COUNT ... \
         [--controller baseline,generator,generator+modified] [--chunk N] [--out DIR] \
-        [--scheduler tcp://HOST:PORT] [--duration S] [--control-rate HZ] [--name NAME]
+        [--scheduler tcp://HOST:PORT | --workers N [--threads]] [--backend auto|c|numpy] \
+        [--duration S] [--control-rate HZ] [--name NAME] [--no-figures] [--quiet]
 
 The runs are the Cartesian product of the controller axis and the ``--vary`` axes (in that
 order, the last axis varying fastest); each is the scenario with the run's values set,
@@ -23,13 +24,17 @@ Execution: the runs are split into chunks of ``--chunk`` runs, one Dask task per
 batched simulation over the C kernels where built). Default: a ``LocalCluster`` started by
 this process with 2 worker processes (``--threads``: workers as threads of this process,
 slower as they share the GIL); ``--scheduler`` connects to an existing cluster. Each
-finished chunk is written (by the client, atomically: temp file + rename) to ``OUT/sweep/<name>/chunks/chunk-<index>-<hash>
-.parquet`` as it completes, where ``<hash>`` identifies the sweep specification; rerunning
-the same command skips the chunks on disk (resume). Tasks are submitted with ``retries`` so
+finished chunk is written (by the client, atomically: temp file + rename) to
+``OUT/sweep/<name>/chunks/chunk-<index>-<hash>.parquet`` as it completes, where ``<hash>``
+identifies the sweep specification; rerunning the same command skips the chunks on disk
+(resume). Tasks are submitted with ``retries`` so
 a chunk whose worker died is recomputed; as files are keyed by chunk index a recomputed
 chunk replaces, never duplicates. At the end: ``results.parquet`` (all runs, ordered by
-``run``), ``summary.json`` (fraction converged per controller), ``basin.png`` (outcome over
-x0, y0, one row per heading and one panel per controller).
+``run``, with the kernel backend each chunk ran on), ``summary.json`` (fraction converged
+per controller), ``basin.png`` (outcome over x0, y0, one row per heading and one panel per
+controller) and, when other axes are varied (model error, speed, gains), ``outcomes.png``
+(fraction of runs per outcome against each such axis). Ctrl-C stops the sweep keeping
+every finished chunk (exit status 130); rerun the same command to resume.
 """
 
 from __future__ import annotations
@@ -72,7 +77,7 @@ _ALIASES = {
 #: Mass and inertia parameters scaled by ``mass_scale``.
 _MASS_PARAMS = ("m_c", "m_w", "I_c", "I_w", "I_m")
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2  # 2: batch controller vectorised, backend column
 
 
 def parse_vary(text: str) -> tuple[str, list[float]]:
@@ -163,7 +168,7 @@ class SweepSpec:
     def digest(self) -> str:
         """Hash of everything that determines the table (12 hex digits)."""
         doc = {"v": SCHEMA_VERSION, "scenario": self.scenario, "vary": self.vary,
-               "controllers": self.controllers, "chunk": self.chunk}
+               "controllers": self.controllers, "chunk": self.chunk, "backend": self.backend}
         blob = json.dumps(doc, sort_keys=True, default=str).encode()
         return hashlib.sha256(blob).hexdigest()[:12]
 
@@ -247,7 +252,7 @@ def _nominal_controller(sc: dict[str, Any]) -> None:
 
 COLUMNS = ("run", "chunk", "controller", "outcome", "completed", "convergence_time",
            "peak_torque", "final_distance_error", "final_speed_error", "direction",
-           "event_type", "event_time", "t_final", "temporary_paths")
+           "event_type", "event_time", "t_final", "temporary_paths", "backend")
 
 
 def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
@@ -269,12 +274,14 @@ def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
     axis_names = [n for n, _ in vary]
     for n in axis_names:
         cols[n] = []
+    used = getattr(setups[0].K, "BACKEND", "numpy")
     for r, v, m in zip(runs, vals, res.members, strict=True):
         cols["run"].append(r)
         cols["chunk"].append(index)
         cols["controller"].append(v.get("controller", "scenario"))
-        for c in COLUMNS[3:]:
+        for c in COLUMNS[3:-1]:
             cols[c].append(getattr(m, c))
+        cols["backend"].append(used)
         for n in axis_names:
             cols[n].append(float(v[n]))
     return cols
@@ -293,7 +300,7 @@ def _to_table(cols: dict[str, list[Any]]) -> Any:
 
     types = {"run": pa.int64(), "chunk": pa.int64(), "controller": pa.string(),
              "outcome": pa.string(), "completed": pa.bool_(), "direction": pa.string(),
-             "event_type": pa.string(), "temporary_paths": pa.int64()}
+             "event_type": pa.string(), "temporary_paths": pa.int64(), "backend": pa.string()}
     arrays = {k: pa.array(v, type=types.get(k, pa.float64())) for k, v in cols.items()}
     return pa.table(arrays)
 
@@ -407,25 +414,32 @@ _COLORS = {"converged": "#2ca02c", "singular_phi": "#d62728", "wrong_direction":
            "not_converged": "#7f7f7f", "diverged": "#000000"}
 
 
-def basin_maps(table: Any, spec: SweepSpec, path: Path, name: str) -> bool:
-    """Outcome over (x0, y0): one row per heading, one panel per controller; any other
-    varied axis is held at one value (1 for ``mass_scale`` if swept, else its first value;
-    named in the title, :func:`outcome_fractions` shows them all). False if the sweep
-    varies neither x0 nor y0."""
-    d = table.to_pydict()
-    if "x0" not in d and "y0" not in d:
-        return False
+def map_slice(table: Any, spec: SweepSpec) -> tuple[Any, dict[str, float]]:
+    """The rows a basin map draws: every varied axis other than x0, y0 and heading held at
+    one value (1 for ``mass_scale`` if swept, else its first value); returns the rows and
+    the held values."""
     held = {n: (1.0 if n == "mass_scale" and 1.0 in v else v[0])
             for n, v in spec.vary if n not in _MAP_AXES and len(v) > 1}
-    if held:
-        import pyarrow.compute as pc
+    if not held:
+        return table, held
+    import pyarrow.compute as pc
 
-        mask = None
-        for n, v in held.items():
-            m = pc.equal(table[n], v)
-            mask = m if mask is None else pc.and_(mask, m)
-        table = table.filter(mask)
-        d = table.to_pydict()
+    mask = None
+    for n, v in held.items():
+        m = pc.equal(table[n], v)
+        mask = m if mask is None else pc.and_(mask, m)
+    return table.filter(mask), held
+
+
+def basin_maps(table: Any, spec: SweepSpec, path: Path, name: str) -> bool:
+    """Outcome over (x0, y0): one row per heading, one panel per controller; any other
+    varied axis is held at one value (:func:`map_slice`, named in the title;
+    :func:`outcome_fractions` shows them all). False if the sweep varies neither x0 nor
+    y0."""
+    if "x0" not in table.column_names and "y0" not in table.column_names:
+        return False
+    table, held = map_slice(table, spec)
+    d = table.to_pydict()
     from matplotlib.patches import Patch, Rectangle
 
     from runtime import plots  # noqa: F401 - selects the Agg backend
@@ -484,8 +498,9 @@ def outcome_fractions(table: Any, spec: SweepSpec, path: Path, name: str) -> boo
     axes = [(n, v) for n, v in spec.vary if n not in _MAP_AXES and len(v) > 1]
     if not axes:
         return False
-    from runtime import plots  # noqa: F401 - selects the Agg backend
     import matplotlib.pyplot as plt
+
+    from runtime import plots  # noqa: F401 - selects the Agg backend
 
     d = table.to_pydict()
     ctrls = spec.controllers or ["scenario"]
@@ -493,20 +508,21 @@ def outcome_fractions(table: Any, spec: SweepSpec, path: Path, name: str) -> boo
     axs = fig.subplots(len(axes), len(ctrls), squeeze=False)
     outcome = np.array(d["outcome"])
     ctrl = np.array(d["controller"])
+    x = np.arange(max(len(v) for _, v in axes))
     for r, (an, vals) in enumerate(axes):
         col = np.array(d[an], dtype=float)
         for c, cn in enumerate(ctrls):
             ax = axs[r][c]
-            x = np.arange(len(vals))
             bottom = np.zeros(len(vals))
-            for o in OUTCOMES:
-                frac = np.array([np.mean(outcome[(ctrl == cn) & (col == v)] == o)
-                                 if np.any((ctrl == cn) & (col == v)) else 0.0 for v in vals])
-                ax.bar(x, frac, bottom=bottom, color=_COLORS[o], width=0.9, label=o)
-                bottom += frac
+            for k, v in enumerate(vals):
+                sel = outcome[(ctrl == cn) & (col == v)]
+                for o in OUTCOMES:
+                    frac = float(np.mean(sel == o)) if sel.size else 0.0
+                    ax.bar(x[k], frac, bottom=bottom[k], color=_COLORS[o], width=0.9)
+                    bottom[k] += frac
             conv = np.mean(outcome[ctrl == cn] == "converged") if np.any(ctrl == cn) else 0.0
-            ax.set_title(f"{cn}: converged {100 * conv:.1f} %", fontsize=8)
-            ax.set_xticks(x, [f"{v:g}" for v in vals], fontsize=7, rotation=45)
+            ax.set_title(f"{cn}: converged {100 * conv:.1f} % (all runs)", fontsize=8)
+            ax.set_xticks(x[:len(vals)], [f"{v:g}" for v in vals], fontsize=7, rotation=45)
             ax.set_xlabel(an, fontsize=8)
             ax.set_ylim(0, 1)
             ax.set_ylabel("fraction of runs", fontsize=8)
@@ -535,8 +551,6 @@ def sweep_throughput(n_runs: int = 10_000, duration: float = 20.0,
     """
     import tempfile
 
-    from runtime import kernels
-
     root = Path(__file__).resolve().parent.parent
     sc = load_scenario(root / "scenarios" / "paper000" / "fig9.toml")
     side = max(1, int(round(math.sqrt(n_runs))))
@@ -544,18 +558,19 @@ def sweep_throughput(n_runs: int = 10_000, duration: float = 20.0,
                           ("y0", list(np.linspace(-2.0, 2.0, max(1, n_runs // side))))],
                      None, chunk, duration=duration, control_rate=control_rate,
                      backend=backend)
+    import pyarrow.parquet as pq
+
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
         summary = run_sweep(spec, Path(out_dir or tmp), "throughput", progress=False,
                             workers=workers, processes=processes, figures=False)
         wall = time.perf_counter() - t0
-    rate = spec.n_runs / wall
+        used = sorted(set(pq.read_table(summary["table"], columns=["backend"])
+                          ["backend"].to_pylist()))
     return {"runs": spec.n_runs, "duration": duration, "control_rate": control_rate,
             "chunk": chunk, "workers": workers, "processes": processes,
-            "backend": getattr(kernels.load("wmr", backend), "BACKEND", "numpy"),
-            "wall_time": wall, "runs_per_second": rate,
-            "extrapolated_10000_runs_s": 10000 / rate, "target_s": 60.0,
-            "outcomes": summary["controllers"]["scenario"]["outcomes"]}
+            "backend": ",".join(used), "wall_time": wall, "runs_per_second": spec.n_runs / wall,
+            "target_s": 60.0, "outcomes": summary["controllers"]["scenario"]["outcomes"]}
 
 
 # ------------------------------------------------------------------------------ CLI

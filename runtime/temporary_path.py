@@ -39,7 +39,8 @@ from dataclasses import dataclass
 
 from runtime.paths import TWO_PI, Circle, Line, Primitive
 
-__all__ = ["GeneratorOptions", "TemporaryPath", "generate", "remaining_arc", "trigger"]
+__all__ = ["GeneratorOptions", "TemporaryPath", "generate", "remaining_arc", "trigger",
+           "trigger_threshold"]
 
 
 @dataclass(frozen=True)
@@ -99,11 +100,14 @@ def remaining_arc(circle: Circle, px: float, py: float, tx: float, ty: float) ->
     return (circle.sense * (a_t - a_p)) % TWO_PI
 
 
+def trigger_threshold(prim: Primitive, opts: GeneratorOptions) -> float:
+    """|y1| above which primitive ``prim`` calls for a temporary path [m]."""
+    return opts.trigger * prim.R if isinstance(prim, Circle) else opts.line_trigger
+
+
 def trigger(prim: Primitive, y1: float, opts: GeneratorOptions) -> bool:
     """Whether the error ``y1`` to primitive ``prim`` calls for a temporary path."""
-    if isinstance(prim, Circle):
-        return abs(y1) > opts.trigger * prim.R
-    return abs(y1) > opts.line_trigger
+    return abs(y1) > trigger_threshold(prim, opts)
 
 
 def _best(cands: list[tuple[Circle, tuple[float, float]]], px: float, py: float,

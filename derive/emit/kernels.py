@@ -154,18 +154,20 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
         return
     if fa.factors:
         # What a tracking controller needs at a control instant, in one call and one CSE
-        # (the five kernels above share the look-ahead geometry): the batched sweep's path.
-        qn = [s.name for s in q.symbols]
-        rows = range(fa.decoupling.rows)
-        terms = (list(names) + [f"Phi{i + 1}{j + 1}" for i in rows for j in rows]
-                 + [f"drift{i + 1}" for i in rows]
-                 + [f"factor{i + 1}" for i in range(len(fa.factors))]
-                 + [f"dfactor{i + 1}_d{v}" for i in range(len(fa.factors)) for v in qn])
+        # (the five kernels above share the output geometry); the batched sweep's path.
+        terms = sp.Matrix([*lower, *fa.decoupling, *fa.drift, *factors, *d_factors])
+        entries = (list(names)
+                   + [f"Phi{i + 1}{j + 1}" for i in range(fa.decoupling.rows)
+                      for j in range(fa.decoupling.cols)]
+                   + [f"drift{i + 1}" for i in range(fa.drift.rows)]
+                   + [f"factor{i + 1}" for i in range(len(fa.factors))]
+                   + [f"dfactor{i + 1}_d{s.name}" for i in range(len(fa.factors))
+                      for s in q.symbols])
+        assert len(entries) == terms.rows, (name, len(entries), terms.rows)
         yield KernelSpec(f"{name}_tracking_terms",
                          f"[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian "
-                         f"(row-major)] ({name})", (q, eta, *c, p),
-                         {"out": sp.Matrix([*lower, *fa.decoupling, *fa.drift, *factors,
-                                            *d_factors])}, entries=tuple(terms))
+                         f"(row-major)] ({name})", (q, eta, *c, p), {"out": terms},
+                         entries=tuple(entries))
     yield KernelSpec(f"{name}_linearizing_torque",
                      f"tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' ({name})",
                      (q, eta, v, *c, p),

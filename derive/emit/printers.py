@@ -85,9 +85,9 @@ class CKernelPrinter(C99CodePrinter):
             return f"(1.0/sqrt({self._print(base)}))"
         if exp.is_Rational and exp.q == 2 and abs(exp.p) <= 2 * self.MAX_PRODUCT_POWER + 1:
             # x^(k/2) = x^((k-1)/2) sqrt(x): no pow call (pow does not vectorize)
-            b = self.parenthesize(base, PRECEDENCE["Atom"], strict=True)
             n = (abs(int(exp.p)) - 1) // 2
-            prod = "*".join([b] * n + [f"sqrt({self._print(base)})"])
+            root = f"sqrt({self._print(base)})"
+            prod = f"{self._product(base, n)}*{root}" if n else root
             return f"({prod})" if exp > 0 else f"(1.0/({prod}))"
         return super()._print_Pow(expr)
 

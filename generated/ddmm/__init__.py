@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:76706c0f9ea85b42d35d3e98fbdceeafa0622ef3ab4ae309160bd784eeeb2d9a
+# inputs:   sha256:935609dc607a7fe62d34c8655e46690c6091c9ad5abbe888185bcd9cb557d11d
 # content:  sha256:3b570e6ce132227099388cabd70beb21322ab34cd66d2b790ff65a1311fb619e
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c3d922b88462b0c6582c7f4defc72e1f15b97d7c1ba27cdbe14f912865879e16
+// inputs:   sha256:52b6ad44d45c407ad398f6f033012c41f177482c02780e71e39ade87021c3116
 // content:  sha256:c88297f52715a550c4f85c384cc100c0af08562a2326bc1088aebe65fdb4d62c
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

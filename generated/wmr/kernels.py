@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:c3d922b88462b0c6582c7f4defc72e1f15b97d7c1ba27cdbe14f912865879e16
+# inputs:   sha256:52b6ad44d45c407ad398f6f033012c41f177482c02780e71e39ade87021c3116
 # content:  sha256:3569f184ba266242958219cb9841a21c73d2d4b956eae6dfd6d305beb02b22f7
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 

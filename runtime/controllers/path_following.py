@@ -38,8 +38,9 @@ makes y2 = y2d > 0 turn the robot *away* from the path direction when it is near
 the platform has to move"). We use sign((u x xi) . k); see docs/path-following.md.
 
 The controller is a pure function of (state, memory): :meth:`PathFollowingController.step`
-returns the torque, the new :class:`Memory` and a diagnostics vector and mutates nothing,
-so a batched caller can map it over members.
+returns the torque, the new :class:`Memory` and a diagnostics vector and mutates nothing.
+It is the reference for the batch version (:mod:`runtime.controllers.path_following_batch`),
+which calls :meth:`law` for the members it flags.
 """
 
 from __future__ import annotations
@@ -57,7 +58,7 @@ from runtime.singularity import DetFactors, SingularityMonitor, cond2, solve2
 from runtime.temporary_path import GeneratorOptions, TemporaryPath, generate, remaining_arc
 
 __all__ = ["DIAG", "Gains", "Memory", "Options", "PathFollowingController", "TermsLayout",
-           "terms_layout"]
+           "heading_turn", "terms_layout"]
 
 #: Names of the diagnostics vector returned by :meth:`PathFollowingController.step`.
 DIAG = (
@@ -99,6 +100,12 @@ class TermsLayout:
     drift: list[int]
     factors: list[int]
     grad: list[int]
+
+
+def heading_turn(cgain: float) -> np.ndarray:
+    """dq of a unit turn of the heading phi = c (theta_r - theta_l) at fixed position, the
+    direction the det Phi factors are measured along (runtime.singularity)."""
+    return np.array([0.0, 0.0, 0.5 / cgain, -0.5 / cgain])
 
 
 def terms_layout(kernels: ModuleType, family: str) -> TermsLayout:
@@ -209,7 +216,7 @@ class PathFollowingController:
         # one kernel call per instant: outputs, Phi, drift, det Phi factors and their q-Jacobian
         self._fam: dict[str, tuple[Any, TermsLayout]] = {}
         for base in ("circle", "line"):
-            fam = base + ("_modified" if options.modified_output else "")
+            fam = self.family_name(base)
             self._fam[base] = (getattr(kernels, f"{fam}_tracking_terms"),
                                terms_layout(kernels, fam))
         self._lin = kernels.linearizing_torque
@@ -218,7 +225,7 @@ class PathFollowingController:
         # position (runtime.singularity, "Normalisation").
         self._factors = {fam: DetFactors(kernels, fam, self.p)
                          for fam in {self.family_name(b) for b in ("circle", "line")}}
-        self._turn = np.array([0.0, 0.0, 0.5 / self.cgain, -0.5 / self.cgain])
+        self._turn = heading_turn(self.cgain)
 
     # ------------------------------------------------------------------ geometry
     def heading(self, x: np.ndarray) -> float:

@@ -3,20 +3,23 @@ over the members of a batch (issue 6).
 
 :class:`BatchPathFollowing` holds one row per running member (struct of arrays: pose
 decisions, active primitive, modified-output weights, det Phi of the previous instant) and
-evaluates a control instant for all rows at once: the generated output, decoupling, drift,
-det-Phi-factor and linearizing-torque kernels are each called once per output family in
-use on arrays of shape (rows, ...) -- the batched C entry points where built -- and the
-decisions of :meth:`PathFollowingController.decide` (hand-back, segment advance, generator
-trigger, a1 and a2) are array expressions of the same formulas.
+evaluates a control instant for all rows at once: the generated ``<family>_tracking_terms``
+kernel (outputs, Phi, drift, det Phi factors and their Jacobian) is called once per output
+family in use and ``linearizing_torque`` once, on arrays of shape (rows, ...) -- the
+batched C entry points where built -- and the decisions of
+:meth:`PathFollowingController.decide` (hand-back, segment advance, generator trigger, a1
+and a2) are array expressions of the same formulas.
 
 The scalar controller stays the reference and the authority at the edges:
 
 * a temporary path is generated (rare: once or twice per run) by the scalar
   :func:`runtime.temporary_path.generate` for the rows that trigger it;
-* a row that the vectorised monitor flags (singular Phi, torque above ``torque_max``) is
-  re-evaluated by the scalar :meth:`PathFollowingController.law` with the same memory,
-  which raises the :class:`StopRun` event the single run would report (and, if rounding
-  put the row on the regular side there, gives the torque that is used);
+* a row that the vectorised monitor flags (singular Phi, torque above ``torque_max``, or
+  within a relative 1e-9 of those bounds, so that last-bit differences between the array
+  and the scalar arithmetic are settled by the scalar) is re-evaluated by the scalar
+  :meth:`PathFollowingController.law` with the same memory, which raises the
+  :class:`StopRun` event the single run would report (or, on the regular side, gives the
+  torque that is used);
 * segment advance on composite paths is the scalar :meth:`Path.advance` (rows on a
   one-segment path, the sweeps' case, skip it).
 
@@ -32,12 +35,17 @@ from typing import Any
 
 import numpy as np
 
-from runtime.controllers.path_following import Memory, terms_layout
+from runtime.controllers.path_following import Memory, heading_turn, terms_layout
 from runtime.integrate import StopRun
 from runtime.paths import TWO_PI, Circle, Line, Primitive
-from runtime.temporary_path import TemporaryPath, generate
+from runtime.singularity import rate_normalised
+from runtime.temporary_path import TemporaryPath, generate, trigger_threshold
 
 __all__ = ["BatchPathFollowing", "Rows"]
+
+#: Relative band around the monitor's bounds inside which a row is re-checked by the
+#: scalar controller.
+GUARD = 1e-9
 
 
 class Rows:
@@ -77,7 +85,7 @@ def project(kind: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np
             return dist, tx, ty
     ldist = -(px - a) * d + (py - b) * c
     if not any_circle:
-        return ldist, c, d
+        return ldist, c.copy(), d.copy()  # callers may write into the tangent
     line = kind == 1.0
     return np.where(line, ldist, dist), np.where(line, c, tx), np.where(line, d, ty)
 
@@ -129,7 +137,7 @@ class BatchPathFollowing:
         r.dk, r.da, r.db, r.dc, r.dd = np.array(
             [_prim_row(c.path.primitive(m.segment)) for c, m in zip(self.ctrls, mems,
                                                                    strict=True)]).T.copy()
-        r.dthr = np.array([self._threshold(c, c.path.primitive(m.segment))
+        r.dthr = np.array([trigger_threshold(c.path.primitive(m.segment), c.opts.generator)
                            for c, m in zip(self.ctrls, mems, strict=True)])
         r.tx = np.zeros(N)    # temporary circle centre, radius, sense
         r.ty = np.zeros(N)
@@ -156,11 +164,14 @@ class BatchPathFollowing:
         kinds = [e["kind"] for e in K.MANIFEST["families"][fam]["singular_set"]]
         n = len(K.COORDINATES)
         state = [j for j, kd in enumerate(kinds) if kd == "state"]
-        # heading-turn rate of a factor: its derivatives in theta_r and theta_l (q[2], q[3])
+        # a factor's rate along the scalar controller's heading turn (heading_turn(c) =
+        # heading_turn(1) / c): the columns of its nonzero q-derivatives and their weights
+        turn = heading_turn(1.0)
+        rate = [[(lay.grad[j * n + k], float(turn[k])) for k in np.flatnonzero(turn)]
+                for j in state]
         return (getattr(K, name), getattr(K, name + "_batch", None),
                 int(K.KERNELS[name]["shape"][0]), lay.y, lay.phi, lay.drift,
-                [lay.factors[j] for j in state],
-                [(lay.grad[j * n + 2], lay.grad[j * n + 3]) for j in state])
+                [lay.factors[j] for j in state], rate)
 
     def _call(self, key: str, fn: Any, fb: Any, width: int, *args: np.ndarray) -> np.ndarray:
         """``fn(*args)``, through the batched entry into a reused buffer when there is one."""
@@ -171,12 +182,6 @@ class BatchPathFollowing:
         if buf is None or len(buf) < n:
             buf = self._bufs[key] = np.empty((max(n, len(self.ctrls)), width))
         return fb(*args, out=buf[:n])
-
-    @staticmethod
-    def _threshold(ctrl: Any, prim: Primitive) -> float:
-        """|y1| above which the generator triggers (:func:`runtime.temporary_path.trigger`)."""
-        g = ctrl.opts.generator
-        return g.trigger * prim.R if isinstance(prim, Circle) else g.line_trigger
 
     def __len__(self) -> int:
         return len(self.r.member)
@@ -206,8 +211,8 @@ class BatchPathFollowing:
     # ------------------------------------------------------------------ decisions
     def _decide(self, X: np.ndarray, px: np.ndarray, py: np.ndarray, phi: np.ndarray,
                 ux: np.ndarray, uy: np.ndarray, y1: np.ndarray, xix: np.ndarray,
-                xiy: np.ndarray) -> np.ndarray:
-        """:meth:`PathFollowingController.decide` for every row; returns ``switched``.
+                xiy: np.ndarray) -> None:
+        """:meth:`PathFollowingController.decide` for every row.
 
         ``(ux, uy)`` is the unit heading, ``y1`` and ``(xix, xiy)`` the distance and tangent
         of P_L's projection on the desired primitive (updated here on a segment change).
@@ -235,9 +240,10 @@ class BatchPathFollowing:
                     switched[i] = True
                     prim = c.path.primitive(s)
                     r.dk[i], r.da[i], r.db[i], r.dc[i], r.dd[i] = _prim_row(prim)
-                    r.dthr[i] = self._threshold(c, prim)
-                    y1[i], xix[i], xiy[i] = (lambda pr: (pr.distance, *pr.tangent))(
-                        prim.project(float(px[i]), float(py[i])))
+                    r.dthr[i] = trigger_threshold(prim, c.opts.generator)
+                    pr = prim.project(float(px[i]), float(py[i]))
+                    y1[i] = pr.distance
+                    xix[i], xiy[i] = pr.tangent
             self._kinds()
         cand = free & r.gen
         if cand.any():
@@ -272,7 +278,6 @@ class BatchPathFollowing:
                 r.a2 = np.where(r.mod, a2, 1.0)
         if switched.any():
             r.det_prev = np.where(switched, math.nan, r.det_prev)
-        return switched
 
     def _active(self, temp: bool) -> tuple[np.ndarray, ...]:
         """Active primitive per row (temporary circle or desired segment's primitive);
@@ -319,6 +324,7 @@ class BatchPathFollowing:
         py = X[:, 1] + r.L * uy
         y1_des, xix, xiy = project(r.dk, r.da, r.db, r.dc, r.dd, px, py, self._lines,
                                    self._circles)
+        n_tmp = r.n_tmp.copy()  # a run stopped at this instant keeps its former count
         self._decide(X, px, py, phi, ux, uy, y1_des, xix, xiy)
         temp = bool(r.has_temp.any())
         k, a, b, c, d = self._active(temp)
@@ -375,14 +381,15 @@ class BatchPathFollowing:
             f2 = pa * pa + pb * pb + pc * pc + pd * pd
             cond = (f2 + np.sqrt(np.maximum(f2 * f2 - 4.0 * det * det, 0.0))) / (2.0 * np.abs(det))
         dp = r.det_prev
-        # singular (runtime.singularity.SingularityMonitor.check), vectorised; not finite
-        # or zero det gives a nan/inf cond, caught by the last test
-        bad = ((smin < r.factor_min) | ~(cond <= r.cond_max)
+        # singular (runtime.singularity.SingularityMonitor.check), vectorised, with a relative
+        # guard band of GUARD so the scalar law settles borderline rows; a zero or
+        # non-finite det gives a nan/inf cond, caught by the cond test
+        bad = ((smin < r.factor_min * (1.0 + GUARD)) | ~(cond <= r.cond_max * (1.0 - GUARD))
                | ((det > 0) != (dp > 0)) & (dp == dp) & (dp != 0.0))
         U[bad] = 0.0
         tau = self._call("tau", self.K.linearizing_torque,
                          getattr(self.K, "linearizing_torque_batch", None), 2, q, eta, U, r.p)
-        tm = r.torque_max
+        tm = r.torque_max * (1.0 - GUARD)
         bad |= ~((np.abs(tau[:, 0]) <= tm) & (np.abs(tau[:, 1]) <= tm))
         stops: dict[int, dict[str, Any]] = {}
         tau = tau.copy()  # the buffer is reused by the next call
@@ -395,22 +402,18 @@ class BatchPathFollowing:
                 except StopRun as e:
                     stops[int(i)] = e.event
                     tau[i] = 0.0
+                    r.n_tmp[i] = n_tmp[i]
         r.det_prev = det
         return tau, y1_des, stops
 
     @staticmethod
-    def _state_min(T: np.ndarray, ifac: list[int], igrad: list[tuple[int, int]],
+    def _state_min(T: np.ndarray, ifac: list[int], rate: list[list[tuple[int, float]]],
                    cg: np.ndarray) -> np.ndarray:
-        """Smallest normalised ``state`` factor per row (:meth:`DetFactors.normalised` with
-        dq a unit turn of the heading, ``[0, 0, 1/(2c), -1/(2c)]``), from the columns
-        ``ifac`` of the factors and ``igrad`` of their derivatives in theta_r, theta_l."""
+        """Smallest normalised ``state`` factor per row (:meth:`DetFactors.normalised` along
+        the heading turn): the factors in columns ``ifac`` of the terms ``T``, each factor's
+        rate from its (column, weight) list ``rate``, weights divided by ``cg``."""
         out = np.full(len(T), math.inf)
-        h = 0.5 / cg
-        for j, (gr, gl) in zip(ifac, igrad, strict=True):
-            f = T[:, j]
-            rate = (T[:, gr] - T[:, gl]) * h
-            size = np.sqrt(f * f + rate * rate)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                ratio = np.where(size > 0.0, np.abs(f) / size, 0.0)
-            out = np.minimum(out, np.where(np.isfinite(f), ratio, 0.0))
+        for j, cols in zip(ifac, rate, strict=True):
+            dr = sum(T[:, g] * (w / cg) for g, w in cols)
+            out = np.minimum(out, rate_normalised(T[:, j], dr * dr))
         return out

@@ -119,3 +119,33 @@ def test_member_with_model_error_uses_its_own_plant_parameters(batch_and_single)
     s = setups[5]
     assert not np.allclose(s.p_plant, s.p_ctrl)          # plant heavier than the model
     assert not np.allclose(s.p_plant, setups[3].p_plant)
+
+
+def test_batch_of_line_and_composite_members_alone_equals_single_runs(batch_and_single):
+    """No circle among the desired paths: the line-only projection path of the batch."""
+    setups, _, single = batch_and_single
+    idx = [i for i, s in enumerate(setups) if s.path.primitive(0).family == "line"]
+    assert len(idx) == 4 and len(setups[idx[-1]].path) == 3
+    batch = simulate_batch([setups[i] for i in idx], record=True)
+    for m, i in zip(batch.members, idx, strict=True):
+        r = single[i][0]
+        assert m.steps == len(r.t) and m.completed == r.completed, f"member {i}"
+        np.testing.assert_allclose(m.x, r.x, atol=1e-9, rtol=0, err_msg=f"member {i} x")
+
+
+def test_temporary_path_of_the_stopping_instant_is_not_counted():
+    """Starts whose run stops (diverging torque) at the very instant a temporary path is
+    generated: like the single run, the batch counts only the instants that completed."""
+    base = load_scenario(SCEN / "sweep_basin.toml")
+    base["integrator"]["duration"] = 0.2
+    starts = [(-1.0, -1.0, 90.0), (-1.0, 1.0, 0.0), (1.0, -1.0, 180.0), (1.0, 1.0, 270.0)]
+    setups = [build(apply_values(base, {"x0": x, "y0": y, "heading": h,
+                                        "controller": "generator+modified"}), "numpy")
+              for x, y, h in starts]
+    batch = simulate_batch(setups)
+    for s, m in zip(setups, batch.members, strict=True):
+        r = simulate_setup(s, keep_memory=True)
+        assert not r.completed and m.outcome == "diverged"
+        generated_then = s.controller.decide(r.t_final, r.x_final, r.mem[-1]).n_temporary
+        assert generated_then == r.mem[-1].n_temporary + 1   # the case this test is about
+        assert m.temporary_paths == r.mem[-1].n_temporary

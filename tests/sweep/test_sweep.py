@@ -119,6 +119,20 @@ def test_model_error_sweep_draws_outcomes_per_mass_scale(tmp_path):
     assert not basin_maps(t, spec, tmp_path / "b.png", "m")  # no x0, y0: no map
 
 
+def test_basin_map_holds_the_other_axes_at_one_value(tmp_path):
+    from runtime.sweep import basin_maps, map_slice
+
+    sc = load_scenario(ROOT / "scenarios" / "paper000" / "sweep_model_error.toml")
+    spec = SweepSpec(sc, [("mass_scale", [0.5, 1.0]), ("x0", [-2.0, 2.0])], ["baseline"],
+                     chunk=4, duration=0.2)
+    t = pq.read_table(run_sweep(spec, tmp_path, "h", progress=False, figures=False)["table"])
+    drawn, held = map_slice(t, spec)
+    assert held == {"mass_scale": 1.0}
+    assert drawn.num_rows == 2 and set(drawn["mass_scale"].to_pylist()) == {1.0}
+    assert sorted(drawn["x0"].to_pylist()) == [-2.0, 2.0]
+    assert basin_maps(t, spec, tmp_path / "b.png", "h")
+
+
 def test_killing_a_worker_mid_sweep_still_gives_the_full_table(tmp_path):
     from dask.distributed import Client, LocalCluster
 
