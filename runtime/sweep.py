@@ -155,10 +155,18 @@ class SweepSpec:
         sizes = [len(v) for _, v in self.vary]
         self.n_runs = (len(self.controllers) if self.controllers else 1) * int(
             np.prod(sizes) if sizes else 1)
-        # Validate the first run now (bad keys fail before any cluster starts).
+        # Validate every axis value now (bad keys and non-physical values fail before any
+        # cluster starts): each value once, the other axes at their first value.
         from runtime.experiments.path_following import build
 
-        build(self.member_scenario(0), backend)
+        first = {n: v[0] for n, v in self.axes()}
+        for n, vals in self.axes():
+            for v in vals:
+                try:
+                    build(apply_values(self.scenario, {**first, n: v}), backend)
+                except ScenarioError as e:
+                    raise ScenarioError(f"--vary {n}={v:g}: {e}" if n != "controller"
+                                        else f"--controller {v}: {e}") from None
 
     @property
     def n_chunks(self) -> int:
@@ -314,8 +322,15 @@ def chunk_path(chunks_dir: Path, index: int, digest: str) -> Path:
 
 def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None = None,
               progress: bool = True, workers: int = 2, processes: bool = True,
-              retries: int = 3, figures: bool = True) -> dict[str, Any]:
+              retries: int = 3, figures: bool = True,
+              connect_timeout: float = 10.0) -> dict[str, Any]:
     """Run (or resume) a sweep and write its table, summary and maps.
+
+    Raises
+    ------
+    ScenarioError
+        If ``scheduler`` is given and no Dask scheduler answers there within
+        ``connect_timeout`` seconds.
 
     Returns
     -------
@@ -349,7 +364,11 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
     if todo:
         cluster = None
         if scheduler:
-            client = Client(scheduler)
+            try:
+                client = Client(scheduler, timeout=connect_timeout)
+            except (OSError, TimeoutError) as e:
+                raise ScenarioError(f"--scheduler {scheduler!r}: cannot connect to a Dask "
+                                    f"scheduler there ({e})") from None
         else:
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
                                    processes=processes, dashboard_address=None)
@@ -618,6 +637,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"\ninterrupted: {done}/{spec.n_chunks} chunks are on disk and kept; rerun the "
               "same command to compute the rest", file=sys.stderr)
         return 130
+    except ScenarioError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
     print(f"sweep {name}: {summary['runs']} runs in {summary['chunks']} chunks -> "
           f"{summary['table']}")
     for c, s in summary["controllers"].items():

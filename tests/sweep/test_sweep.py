@@ -40,6 +40,10 @@ def test_parse_vary():
             parse_vary(bad)
     with pytest.raises(ScenarioError, match="unknown axis"):
         SweepSpec(load_scenario(BASIN), [("nope", [1.0])])
+    # a non-physical value anywhere on an axis fails before any run, naming axis and value
+    with pytest.raises(ScenarioError, match=r"--vary mass_scale=-1: plant.params.m_c .* "
+                                            "must be positive"):
+        SweepSpec(load_scenario(BASIN), [("x0", [0.0, 1.0]), ("mass_scale", [1.0, -1.0])])
 
 
 def test_same_table_on_default_and_on_a_tcp_local_cluster(tmp_path):
@@ -103,6 +107,17 @@ def test_deleted_chunk_is_recomputed_identically(tmp_path):
     # a different spec gets its own chunk files (hash), never mixes with these
     other = SweepSpec(spec.scenario, spec.vary, spec.controllers, chunk=4)
     assert other.digest() != spec.digest()
+
+
+def test_unreachable_scheduler_is_a_clear_error(tmp_path):
+    import socket
+
+    with socket.socket() as sk:  # a free port nobody listens on
+        sk.bind(("127.0.0.1", 0))
+        port = sk.getsockname()[1]
+    with pytest.raises(ScenarioError, match="cannot connect to a Dask scheduler"):
+        run_sweep(small_spec(), tmp_path, "u", scheduler=f"tcp://127.0.0.1:{port}",
+                  progress=False, figures=False, connect_timeout=1.0)
 
 
 def test_model_error_sweep_draws_outcomes_per_mass_scale(tmp_path):
