@@ -1,3 +1,6 @@
-"""nhgen's build-time half: model specs -> SymPy derivation -> emitted kernels (the only SymPy user)."""
+"""nhgen's build-time half: model specs -> SymPy derivation -> emitted kernels.
+
+The only part of nhgen that imports SymPy.
+"""
 
 __version__ = "0.1.0"

@@ -11,7 +11,7 @@ MAX_SHOWN_OPS = 600  # longer expressions are named (with their size) instead of
 
 def _name(name: str) -> str:
     if name.endswith("_dot"):
-        return r"\dot{%s}" % _name(name[: -len("_dot")])
+        return rf"\dot{{{_name(name[: -len('_dot')])}}}"
     return sp.latex(sp.Symbol(name))
 
 
@@ -26,7 +26,7 @@ def _printer(dv: Derivation):
     def tex(e) -> str:
         e = sp.sympify(e)
         if sp.count_ops(e) > MAX_SHOWN_OPS:
-            return r"\text{(%d operations; see the kernel)}" % sp.count_ops(e)
+            return rf"\text{{({sp.count_ops(e)} operations; see the kernel)}}"
         out = sp.latex(e, symbol_names=names)
         # Plain parentheses let TeX break long inline formulas at + and -.
         return out.replace(r"\left(", "(").replace(r"\right)", ")")

@@ -91,7 +91,8 @@ def classify_factors(model: Model, det: sp.Expr) -> tuple[SingularFactor, ...]:
             if f.xreplace(positive).is_zero is False and f.xreplace(positive).is_positive:
                 out.append(SingularFactor(f, "never", "cannot vanish for positive parameters"))
             elif f.free_symbols <= params:
-                sols = [f"{s} = {sp.sstr(v)}" for s in sorted(f.free_symbols, key=sp.default_sort_key)
+                syms = sorted(f.free_symbols, key=sp.default_sort_key)
+                sols = [f"{s} = {sp.sstr(v)}" for s in syms
                         for v in sp.solve(f, s)]
                 kind = "parameter" if kind_if_state == "state" else "pole"
                 out.append(SingularFactor(f, kind, " or ".join(sols) or f"{f} = 0"))

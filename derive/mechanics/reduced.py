@@ -1,4 +1,6 @@
-"""Reduced dynamics on the constraint manifold, q' = S(q) eta (paper 000 eq. 9-13, paper 001 eq. 22-23).
+"""Reduced dynamics on the constraint manifold, q' = S(q) eta.
+
+Paper 000 eq. 9-13, paper 001 eq. 22-23.
 
     M' eta' + V' = S^T E tau,   M' = S^T M S,   V' = S^T M S' eta + S^T V.
 

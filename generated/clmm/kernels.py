@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:8f42d162c64bde371fbca1436eaf1ade370bfcb8846e555ee66fc1896f3ac980
+# inputs:   sha256:ccc19a95164cb312a0a7626abaf7c1ab3c94c8974127c18c02da4c291bff8124
 # content:  sha256:41f187f2731c6a96dff52bba00d359a189090ee760715d5cfc9ed63542a470e1
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

@@ -30,14 +30,14 @@ class Reference:
         x = [mpmath.mpf(values[s]) for s in self.symbols]
         env = {a.name: mpmath.matrix([[values[s]] for s in a.symbols]) for a in self.spec.args}
         env.update({name: mpmath.matrix(f(*x).tolist()) for name, f in self.blocks.items()})
+        ops = {
+            "solve": lambda a: mpmath.inverse(a[0]) * a[1],
+            "transpose": lambda a: a[0].T, "matvec": lambda a: a[0] * a[1],
+            "add": lambda a: a[0] + a[1], "sub": lambda a: a[0] - a[1],
+            "concat": lambda a: mpmath.matrix(list(a[0]) + list(a[1])),
+        }
         for stp in self.spec.steps:
-            a = [env[name] for name in stp.args]
-            env[stp.out] = {
-                "solve": lambda: mpmath.inverse(a[0]) * a[1],
-                "transpose": lambda: a[0].T, "matvec": lambda: a[0] * a[1],
-                "add": lambda: a[0] + a[1], "sub": lambda: a[0] - a[1],
-                "concat": lambda: mpmath.matrix(list(a[0]) + list(a[1])),
-            }[stp.op]()
+            env[stp.out] = ops[stp.op]([env[name] for name in stp.args])
         return np.array(env[self.spec.result].tolist(), dtype=float)
 
 

@@ -149,7 +149,8 @@ def test_normalised_state_factor_is_zero_on_the_singular_set():
     p0[list(K.PARAMS).index("L")] = 0.0
     fac0 = DetFactors(K, "circle", p0)
     q[2] += 0.3  # heading no longer normal: only L vanishes
-    assert fac0.factors[fac0.vanished(fac0.normalised(q, np.ones(2), np.zeros(3), turn))].expr == "L"
+    norm = fac0.normalised(q, np.ones(2), np.zeros(3), turn)
+    assert fac0.factors[fac0.vanished(norm)].expr == "L"
 
 
 def test_det_vanishes_when_heading_is_normal_to_the_circle():
