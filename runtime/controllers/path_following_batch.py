@@ -340,35 +340,7 @@ class BatchPathFollowing:
             C[:, 0], C[:, 1], C[:, 2] = a, b, c
         C[:, 3] = r.a1
         C[:, 4] = r.a2
-        y = Phi = drift = smin = None
-        bases = [b_ for b_, on in (("circle", self._circles or temp), ("line", self._lines))
-                 if on]
-        for base in bases:
-            for mod in self._mods:
-                fn, fb, width, iy, iphi, idr, ifac, igrad = self._families[(base, mod)]
-                nc = 5 if mod else 3
-                if len(bases) == 1 and len(self._mods) == 1:
-                    sel = None
-                    qs, es, cs, ps, cg = q, eta, C[:, :nc], r.p, r.cg
-                else:
-                    sel = ((line if base == "line" else ~line) if line is not None
-                           else np.ones(n, bool))
-                    if len(self._mods) > 1:
-                        sel = sel & (r.mod if mod else ~r.mod)
-                    if not sel.any():
-                        continue
-                    qs, es, cs, ps, cg = q[sel], eta[sel], C[sel, :nc], r.p[sel], r.cg[sel]
-                T = self._call(f"{base}{mod}", fn, fb, width, qs, es,
-                               np.ascontiguousarray(cs), ps)
-                ms = self._state_min(T, ifac, igrad, cg)
-                if sel is None:
-                    y, Phi, drift, smin = T[:, iy], T[:, iphi], T[:, idr], ms
-                    continue
-                if y is None:
-                    y, Phi = np.empty((n, 3)), np.empty((n, 4))
-                    drift, smin = np.empty((n, 2)), np.full(n, math.inf)
-                y[sel], Phi[sel], drift[sel], smin[sel] = T[:, iy], T[:, iphi], T[:, idr], ms
-        assert y is not None and Phi is not None and drift is not None and smin is not None
+        y, Phi, drift, smin = self._terms(q, eta, C, line, temp)
         v1 = -r.k1 * y[:, 2] - r.k2 * y[:, 0]
         v2 = -r.k3 * (y[:, 1] - r.speed)
         pa, pb, pc, pd = Phi[:, 0], Phi[:, 1], Phi[:, 2], Phi[:, 3]  # row-major
@@ -405,6 +377,36 @@ class BatchPathFollowing:
                     r.n_tmp[i] = n_tmp[i]
         r.det_prev = det
         return tau, y1_des, stops
+
+    def _terms(self, q: np.ndarray, eta: np.ndarray, C: np.ndarray, line: np.ndarray | None,
+               temp: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Outputs (y1, y2, y1_dot), Phi (row-major), drift and the smallest normalised
+        state factor per row: one ``<family>_tracking_terms`` call per output family in use
+        (circle or line, standard or modified), on that family's rows."""
+        r = self.r
+        n = len(q)
+        keys = [(base, mod) for base, on in (("circle", self._circles or temp),
+                                             ("line", self._lines)) if on
+                for mod in self._mods]
+        y, Phi, drift = np.empty((n, 3)), np.empty((n, 4)), np.empty((n, 2))
+        smin = np.full(n, math.inf)
+        for base, mod in keys:
+            fn, fb, width, iy, iphi, idr, ifac, rate = self._families[(base, mod)]
+            nc = 5 if mod else 3  # the modified families take a1, a2 too
+            if len(keys) == 1:
+                T = self._call(f"{base}{mod}", fn, fb, width, q, eta,
+                               np.ascontiguousarray(C[:, :nc]), r.p)
+                return T[:, iy], T[:, iphi], T[:, idr], self._state_min(T, ifac, rate, r.cg)
+            sel = np.ones(n, bool) if line is None else (line if base == "line" else ~line)
+            if len(self._mods) > 1:
+                sel = sel & (r.mod if mod else ~r.mod)
+            if not sel.any():
+                continue
+            T = self._call(f"{base}{mod}", fn, fb, width, q[sel], eta[sel],
+                           np.ascontiguousarray(C[sel, :nc]), r.p[sel])
+            y[sel], Phi[sel], drift[sel] = T[:, iy], T[:, iphi], T[:, idr]
+            smin[sel] = self._state_min(T, ifac, rate, r.cg[sel])
+        return y, Phi, drift, smin
 
     @staticmethod
     def _state_min(T: np.ndarray, ifac: list[int], rate: list[list[tuple[int, float]]],
