@@ -511,10 +511,12 @@ def basin_maps(table: Any, spec: SweepSpec, path: Path, name: str) -> bool:
 
 
 def outcome_fractions(table: Any, spec: SweepSpec, path: Path, name: str) -> bool:
-    """Fraction of runs per outcome against each varied axis other than x0, y0, heading
-    (model error, speed, gains, ...): one row per axis, one panel per controller, the other
-    axes pooled. False if there is no such axis."""
-    axes = [(n, v) for n, v in spec.vary if n not in _MAP_AXES and len(v) > 1]
+    """Fraction of runs per outcome against each varied axis that the basin maps do not
+    show (model error, speed, gains, ...; heading too when neither x0 nor y0 is varied):
+    one row per axis, one panel per controller, the other axes pooled. False if there is
+    no such axis."""
+    mapped = any(n in ("x0", "y0") for n, _ in spec.vary)  # basin_maps draws those
+    axes = [(n, v) for n, v in spec.vary if len(v) > 1 and not (mapped and n in _MAP_AXES)]
     if not axes:
         return False
     import matplotlib.pyplot as plt
