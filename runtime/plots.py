@@ -22,8 +22,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 
-__all__ = ["Series", "Panel", "draw_robot", "robot_poses_at", "time_series", "write_gif",
-           "new_figure"]
+__all__ = ["Series", "Panel", "draw_robot", "new_figure", "robot_poses_at", "save_atomic",
+           "time_series", "write_gif"]
 
 
 def new_figure(width: float = 7.0, height: float = 5.0) -> tuple[Any, Any]:
@@ -163,6 +163,17 @@ def time_series(panels: Sequence[Panel], *, title: str = "", xlabel: str = "time
     if title:
         fig.suptitle(title, fontsize=10)
     return fig
+
+
+def save_atomic(fig: Any, path: str | Path, dpi: int = 110) -> Path:
+    """Save ``fig`` as ``path`` (temp file + rename: never a half-written image) and close it."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp{path.suffix}")
+    fig.savefig(tmp, dpi=dpi)
+    tmp.replace(path)
+    plt.close(fig)
+    return path
 
 
 def write_gif(path: str | Path, fig: Any, draw_frame: Callable[[int], None], n_frames: int,

@@ -461,7 +461,7 @@ def basin_maps(table: Any, spec: SweepSpec, path: Path, name: str) -> bool:
     d = table.to_pydict()
     from matplotlib.patches import Patch, Rectangle
 
-    from runtime import plots  # noqa: F401 - selects the Agg backend
+    from runtime import plots  # also selects the Agg backend
     from runtime.paths import parse_path
 
     xs = d.get("x0") or [float(spec.scenario["initial"]["x"])] * table.num_rows
@@ -502,11 +502,7 @@ def basin_maps(table: Any, spec: SweepSpec, path: Path, name: str) -> bool:
                loc="outside lower center", ncol=len(_COLORS), fontsize=8)
     at = ", ".join(f"{n} = {v:g}" for n, v in held.items())
     fig.suptitle(f"basin of attraction: {name}" + (f" (at {at})" if at else ""), fontsize=10)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, path)
-    plt.close(fig)
+    plots.save_atomic(fig, path)
     return True
 
 
@@ -521,7 +517,7 @@ def outcome_fractions(table: Any, spec: SweepSpec, path: Path, name: str) -> boo
         return False
     import matplotlib.pyplot as plt
 
-    from runtime import plots  # noqa: F401 - selects the Agg backend
+    from runtime import plots  # also selects the Agg backend
 
     d = table.to_pydict()
     ctrls = spec.controllers or ["scenario"]
@@ -552,11 +548,7 @@ def outcome_fractions(table: Any, spec: SweepSpec, path: Path, name: str) -> boo
                labels=list(OUTCOMES), loc="outside lower center", ncol=len(OUTCOMES),
                fontsize=8)
     fig.suptitle(f"outcomes per axis value: {name}", fontsize=10)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, path)
-    plt.close(fig)
+    plots.save_atomic(fig, path)
     return True
 
 
