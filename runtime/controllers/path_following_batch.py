@@ -211,8 +211,11 @@ class BatchPathFollowing:
     # ------------------------------------------------------------------ decisions
     def _decide(self, X: np.ndarray, px: np.ndarray, py: np.ndarray, phi: np.ndarray,
                 ux: np.ndarray, uy: np.ndarray, y1: np.ndarray, xix: np.ndarray,
-                xiy: np.ndarray) -> None:
+                xiy: np.ndarray) -> tuple[set[int], bool, tuple[np.ndarray, ...]]:
         """:meth:`PathFollowingController.decide` for every row.
+
+        Returns the rows that generated a temporary path at this instant, whether any row
+        follows one, and the active primitive per row (:meth:`_active`).
 
         ``(ux, uy)`` is the unit heading, ``y1`` and ``(xix, xiy)`` the distance and tangent
         of P_L's projection on the desired primitive (updated here on a segment change).
@@ -245,6 +248,7 @@ class BatchPathFollowing:
                     y1[i] = pr.distance
                     xix[i], xiy[i] = pr.tangent
             self._kinds()
+        generated: set[int] = set()
         cand = free & r.gen
         if cand.any():
             for i in np.flatnonzero(cand & (np.abs(y1) > r.dthr)):
@@ -259,12 +263,13 @@ class BatchPathFollowing:
                 r.has_temp[i] = True
                 r.sigma[i] = new.sigma0
                 r.n_tmp[i] += 1
+                generated.add(int(i))
                 switched[i] = True
                 r.tx[i], r.ty[i], r.tR[i], r.ts[i] = circ.xf, circ.yf, circ.R, circ.sense
                 r.t_angle[i] = circ.angle_of(*new.tangent_point)
+        temp = bool(r.has_temp.any())
+        k, a, b, c, d = active = self._active(temp)
         if True in self._mods:
-            temp = bool(r.has_temp.any())
-            k, a, b, c, d = self._active(temp)
             al, ac = self._lines, self._circles or temp
             _, x0x, x0y = project(k, a, b, c, d, X[:, 0], X[:, 1], al, ac)
             a1 = np.maximum(0.5 * (1.0 + x0x * ux + x0y * uy), r.a1_min)
@@ -278,6 +283,7 @@ class BatchPathFollowing:
                 r.a2 = np.where(r.mod, a2, 1.0)
         if switched.any():
             r.det_prev = np.where(switched, math.nan, r.det_prev)
+        return generated, temp, active
 
     def _active(self, temp: bool) -> tuple[np.ndarray, ...]:
         """Active primitive per row (temporary circle or desired segment's primitive);
@@ -324,10 +330,8 @@ class BatchPathFollowing:
         py = X[:, 1] + r.L * uy
         y1_des, xix, xiy = project(r.dk, r.da, r.db, r.dc, r.dd, px, py, self._lines,
                                    self._circles)
-        n_tmp = r.n_tmp.copy()  # a run stopped at this instant keeps its former count
-        self._decide(X, px, py, phi, ux, uy, y1_des, xix, xiy)
-        temp = bool(r.has_temp.any())
-        k, a, b, c, d = self._active(temp)
+        generated, temp, (k, a, b, c, d) = self._decide(X, px, py, phi, ux, uy, y1_des, xix,
+                                                        xiy)
         # kernel constants: circle [xf, yf, R], line [A, B, C] (runtime.paths), + [a1, a2]
         C = np.empty((n, 5))
         if self._lines:
@@ -374,7 +378,8 @@ class BatchPathFollowing:
                 except StopRun as e:
                     stops[int(i)] = e.event
                     tau[i] = 0.0
-                    r.n_tmp[i] = n_tmp[i]
+                    if i in generated:  # as in a single run, a stopped instant's path
+                        r.n_tmp[i] -= 1  # does not count
         r.det_prev = det
         return tau, y1_des, stops
 

@@ -75,6 +75,14 @@ def _designed_y1(t, y0, yd0, k1, k2):
     return out
 
 
+def _y1_dot(run, x, prim) -> float:
+    """dy1/dt at state ``x`` from the generated output kernel of ``prim``'s family."""
+    K, ctrl = run.setup.K, run.setup.controller
+    entries = K.FAMILIES[prim.family]["output_entries"]
+    out = getattr(K, f"{prim.family}_output")(x[:4], x[4:], prim.constants, ctrl.p)
+    return float(out[entries.index("y1_dot")])
+
+
 @pytest.mark.parametrize("path", [
     {"type": "circle", "center": [0.0, 0.0], "radius": 1.0, "direction": "ccw"},
     {"type": "line", "point": [0.0, -1.0], "heading_deg": 0.0},
@@ -87,9 +95,8 @@ def test_input_output_linearization_gives_the_designed_error_dynamics(path):
     y1 = _geometric_y1(run, prim)
     # initial y1' from the output kernel at t = 0 (the only kernel value used)
     ctrl = run.setup.controller
-    fam = ctrl._fam[prim.family][0]
     x0 = run.result.x[0]
-    y1d0 = float(fam(x0[:4], x0[4:], prim.constants, ctrl.p)[2])
+    y1d0 = _y1_dot(run, x0, prim)
     k = ctrl.gains
     expected = _designed_y1(t, y1[0], y1d0, k.k1, k.k2)
     assert abs(y1[0]) > 0.05, "the test needs a visible initial error"
@@ -108,7 +115,7 @@ def test_sampled_control_is_close_but_not_exact():
     y1 = _geometric_y1(run, prim)
     ctrl = run.setup.controller
     x0 = run.result.x[0]
-    y1d0 = float(ctrl._fam["circle"][0](x0[:4], x0[4:], prim.constants, ctrl.p)[2])
+    y1d0 = _y1_dot(run, x0, prim)
     expected = _designed_y1(run.result.t, y1[0], y1d0, ctrl.gains.k1, ctrl.gains.k2)
     err = np.max(np.abs(y1 - expected))
     assert 1e-6 < err < 5e-3
@@ -123,7 +130,7 @@ def test_model_error_breaks_the_exact_linearization():
     y1 = _geometric_y1(run, prim)
     ctrl = run.setup.controller
     x0 = run.result.x[0]
-    y1d0 = float(ctrl._fam["circle"][0](x0[:4], x0[4:], prim.constants, ctrl.p)[2])
+    y1d0 = _y1_dot(run, x0, prim)
     expected = _designed_y1(run.result.t, y1[0], y1d0, ctrl.gains.k1, ctrl.gains.k2)
     assert np.max(np.abs(y1 - expected)) > 1e-3
 
@@ -137,7 +144,7 @@ def test_solve_ivp_with_continuous_feedback_also_linearizes():
     y1 = _geometric_y1(run, prim)
     ctrl = run.setup.controller
     x0 = run.result.x[0]
-    y1d0 = float(ctrl._fam["circle"][0](x0[:4], x0[4:], prim.constants, ctrl.p)[2])
+    y1d0 = _y1_dot(run, x0, prim)
     expected = _designed_y1(run.result.t, y1[0], y1d0, ctrl.gains.k1, ctrl.gains.k2)
     assert np.max(np.abs(y1 - expected)) < 1e-6
 
