@@ -72,19 +72,31 @@ def load_scenario(path: str | Path) -> dict[str, Any]:
     Raises
     ------
     ScenarioError
-        If the file does not exist, cannot be read, or is not valid TOML; the message
-        names the file.
+        If the file does not exist, is a folder, cannot be read, is not UTF-8 text (binary,
+        UTF-16) or is not valid TOML; the message (one line) names the file.
     """
     p = Path(path)
+    if p.is_dir():
+        raise ScenarioError(f"{p}: is a folder, not a scenario file (give a .toml file; "
+                            "`python -m runtime.sim --list` lists them)")
     if not p.is_file():
         raise ScenarioError(f"{p}: no such scenario file")
     try:
-        with p.open("rb") as fh:
-            return tomllib.load(fh)
-    except tomllib.TOMLDecodeError as exc:
-        raise ScenarioError(f"{p}: invalid TOML: {exc}") from None
+        raw = p.read_bytes()
     except OSError as exc:
         raise ScenarioError(f"{p}: cannot read: {exc.strerror}") from None
+    if raw[:2] in (b"\xff\xfe", b"\xfe\xff") or b"\x00" in raw:
+        what = "UTF-16 text" if raw[:2] in (b"\xff\xfe", b"\xfe\xff") else "binary data"
+        raise ScenarioError(f"{p}: not a TOML scenario ({what}; save it as UTF-8 text)")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(f"{p}: not UTF-8 text (byte {exc.start}: "
+                            f"{raw[exc.start:exc.start + 1]!r}); save it as UTF-8") from None
+    try:
+        return tomllib.loads(text.removeprefix("\ufeff"))
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"{p}: invalid TOML: {' '.join(str(exc).split())}") from None
 
 
 # ----------------------------------------------------------------------------------------

@@ -60,6 +60,9 @@ INTEGRATOR_SCHEMA = {
                       doc="solve_ivp maximum step [s]"),
     "feedback": Field(str, required=False, default="sampled", choices=("sampled", "continuous"),
                       doc="control held over a period, or re-evaluated continuously"),
+    "record_every": Field(int, required=False, default=1, bound="positive",
+                          doc="keep every k-th control instant in memory (and the last); "
+                              "runtime.sim raises it to bound the memory of long runs"),
 }
 
 
@@ -75,6 +78,7 @@ class IntegratorConfig:
     atol: float = 1e-10
     max_step: float = math.inf
     feedback: str = "sampled"
+    record_every: int = 1
 
     @property
     def control_dt(self) -> float:
@@ -138,26 +142,38 @@ def rk4_step(f: Callable[[float, np.ndarray], np.ndarray], t: float, x: np.ndarr
 
 
 class Progress:
-    """A percentage on stderr for long runs (silent when ``enabled`` is False).
+    """A percentage with rate and ETA on stderr for long runs (silent unless ``enabled``).
 
     On a terminal one line is rewritten in place every 5 %; into a log, a line every 25 %.
+    ``total`` (control steps; :func:`simulate` sets it) adds the rate in steps per second.
     """
 
-    def __init__(self, label: str, enabled: bool = True, every: float = 0.05):
+    def __init__(self, label: str, enabled: bool = True, every: float = 0.05,
+                 total: int | None = None):
         self.label = label
         self.enabled = enabled and sys.stderr is not None
         self.tty = self.enabled and sys.stderr.isatty()
         self.every = every if self.tty else max(every, 0.25)
+        self.total = total
         self._next = 0.0
         self._t0 = time.perf_counter()
+
+    def line(self, fraction: float) -> str:
+        """``label:  45.0%  (2.1 s wall, 9,500 steps/s, ETA 2.6 s)``."""
+        elapsed = time.perf_counter() - self._t0
+        parts = [f"{elapsed:.1f} s wall"]
+        if self.total and elapsed > 0 and fraction >= 0.01:
+            parts.append(f"{fraction * self.total / elapsed:,.0f} steps/s")
+        if 0.01 <= fraction < 1:
+            parts.append(f"ETA {elapsed * (1 - fraction) / fraction:.1f} s")
+        return f"{self.label}: {100 * fraction:5.1f}%  ({', '.join(parts)})"
 
     def __call__(self, fraction: float) -> None:
         """Report progress ``fraction`` in [0, 1]."""
         if not self.enabled or fraction < self._next:
             return
         self._next = fraction + self.every
-        elapsed = time.perf_counter() - self._t0
-        line = f"{self.label}: {100 * fraction:5.1f}%  ({elapsed:.1f} s wall)"
+        line = self.line(fraction)
         sys.stderr.write(f"\r{line}" if self.tty else f"{line}\n")
         if fraction >= 1.0 and self.tty:
             sys.stderr.write("\n")
@@ -279,7 +295,7 @@ def simulate(
     progress : callable, optional
         Called with the completed fraction.
     keep_memory : bool
-        Keep the controller memory of every instant in ``Result.mem``.
+        Keep the controller memory of every (recorded) instant in ``Result.mem``.
     advance : callable, optional
         ``advance(x, u, h, substeps) -> x_next``: the ``substeps`` RK4 steps of ``h`` with
         ``u`` held done in one call (the compiled stepper of the C backend); used for
@@ -288,8 +304,8 @@ def simulate(
     Returns
     -------
     Result
-        Samples at the control instants (the last state is ``x_final``); ``completed`` is
-        False when the run was stopped.
+        Samples at the control instants (every ``cfg.record_every``-th one and the last;
+        the last state is ``x_final``); ``completed`` is False when the run was stopped.
     """
     h = cfg.control_dt
     n = cfg.n_steps
@@ -305,16 +321,24 @@ def simulate(
     t = t0
     wall0 = time.perf_counter()
     hsub = h / cfg.substeps
+    every = max(1, cfg.record_every)
+    last: tuple[Any, ...] | None = None  # the latest instant not recorded (decimation)
+    if isinstance(progress, Progress) and progress.total is None:
+        progress.total = n
     try:
         for k in range(n):
             t = t0 + k * h
             u, mem, diag = controller.step(t, x, mem)
-            ts.append(t)
-            xs.append(x)
-            us.append(u)
-            ds.append(diag)
-            if keep_memory:
-                mems.append(mem)
+            if k % every == 0:
+                ts.append(t)
+                xs.append(x)
+                us.append(u)
+                ds.append(diag)
+                if keep_memory:
+                    mems.append(mem)
+                last = None
+            else:
+                last = (t, x, u, diag, mem)
             rhs = (_continuous(plant, controller, mem) if cfg.feedback == "continuous"
                    else _held(plant, u))
             if cfg.method == "rk4" and advance is not None and cfg.feedback == "sampled":
@@ -352,6 +376,13 @@ def simulate(
         completed = False
         events.append({"type": "interrupted", "time": t, "state": x,
                        "message": "interrupted by the user (Ctrl-C)"})
+    if last is not None:  # the final instant is always recorded
+        ts.append(last[0])
+        xs.append(last[1])
+        us.append(last[2])
+        ds.append(last[3])
+        if keep_memory:
+            mems.append(last[4])
     wall = time.perf_counter() - wall0
     m = len(us[0]) if us else 0
     return Result(

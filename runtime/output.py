@@ -2,8 +2,18 @@
 
 A run writes into a hidden temporary folder next to its destination and renames it into place
 only at the end (:meth:`RunOutput.commit`), so a crash never leaves a half-written folder that
-looks complete. Runs that stop early (singular decoupling matrix, Ctrl-C, integration failure)
-are still written, with ``"completed": false`` and the events that stopped them.
+looks complete. Runs that stop early (singular decoupling matrix, integration failure) are
+still written, with ``"completed": false`` and the events that stopped them.
+
+Outputs never destroy what nhgen did not write (issue 13):
+
+* every folder we write holds a marker file :data:`MARKER`; an existing non-empty folder
+  without it (a user's folder, a file, the current folder) is refused with an
+  :class:`OutputError` before anything is simulated (:func:`check_destination`);
+* a previous result is replaced only by a complete one: a run interrupted by Ctrl-C goes
+  beside it, into ``<name>.partial/`` (:func:`partial_dir`);
+* temporary and half-swapped folders left by a killed run (``.<name>.tmp-<pid>-*``,
+  ``.<name>.old-<pid>``) are cleaned, or the old result restored, by the next run.
 
 Example::
 
@@ -19,6 +29,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import shutil
 import tempfile
 from collections.abc import Mapping, Sequence
@@ -28,7 +39,19 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["RunOutput", "to_jsonable", "write_csv"]
+from runtime.config import ScenarioError
+
+__all__ = ["MARKER", "OutputError", "RunOutput", "check_destination", "is_ours",
+           "partial_dir", "safe_name", "to_jsonable", "write_csv", "write_marker"]
+
+#: File that marks a folder as written by nhgen (a run, a sweep); JSON ``{"tool": "nhgen"}``.
+MARKER = ".nhgen-output"
+#: Files a run folder written before the marker existed may hold (still recognised as ours).
+_LEGACY_SUFFIXES = (".csv", ".json", ".png", ".gif")
+
+
+class OutputError(ScenarioError):
+    """An output location that cannot be used (exit 2, nothing written): one line."""
 
 
 def to_jsonable(obj: Any) -> Any:
@@ -74,6 +97,127 @@ def write_csv(path: Path, columns: Sequence[str], data: np.ndarray) -> None:
     np.savetxt(path, data, delimiter=",", header=",".join(columns), comments="", fmt="%.10g")
 
 
+def write_marker(folder: Path, kind: str) -> None:
+    """Mark ``folder`` as an nhgen output of ``kind`` ("run", "sweep")."""
+    (Path(folder) / MARKER).write_text(json.dumps({"tool": "nhgen", "kind": kind}) + "\n")
+
+
+def is_ours(folder: Path) -> bool:
+    """True if ``folder`` was written by nhgen: it holds :data:`MARKER`, or (a run written
+    before the marker existed) only CSV/JSON/PNG/GIF files with a ``summary.json`` that has
+    ``"completed"``."""
+    folder = Path(folder)
+    if (folder / MARKER).is_file():
+        return True
+    try:
+        entries = list(folder.iterdir())
+        summary = json.loads((folder / "summary.json").read_text())
+    except (OSError, ValueError):
+        return False
+    return (isinstance(summary, dict) and "completed" in summary
+            and all(p.is_file() and p.suffix in _LEGACY_SUFFIXES for p in entries))
+
+
+def _listing(folder: Path, most: int = 3) -> str:
+    names = sorted(p.name + ("/" if p.is_dir() else "") for p in folder.iterdir())
+    more = f", ... ({len(names)} entries)" if len(names) > most else ""
+    return ", ".join(names[:most]) + more
+
+
+def check_destination(out_dir: str | Path, what: str = "--out") -> Path:
+    """Check that a run may write ``out_dir``; return it resolved (absolute).
+
+    Allowed: a folder that does not exist yet, an empty one, or an earlier nhgen output
+    (:func:`is_ours`), whose nearest existing ancestor is a writable folder.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+    what : str
+        How the message names the location (``--out`` or ``output folder``).
+
+    Raises
+    ------
+    OutputError
+        One line naming the location: an empty path, the current folder or one of its
+        parents, a file, a folder of someone else's files, or a place we cannot write.
+    """
+    text = str(out_dir)
+    label = f"{what} {json.dumps(text) if not text or text.strip() != text else text}"
+    if not text.strip():
+        raise OutputError(f"{label}: empty path; give a folder such as out/run")
+    dest = Path(text).expanduser().resolve()
+    cwd = Path.cwd().resolve()
+    if dest == cwd or dest in cwd.parents:
+        raise OutputError(f"{label}: is the current folder or one of its parents; give a "
+                          "new folder (or an earlier run's) such as out/run")
+    if dest.exists() and not dest.is_dir():
+        raise OutputError(f"{label}: is a file, not a folder; give a folder path")
+    if dest.is_dir() and not is_ours(dest) and any(dest.iterdir()):
+        raise OutputError(f"{label}: folder exists and is not an nhgen output (it holds "
+                          f"{_listing(dest)}); give a new folder or an earlier run's")
+    base = dest.parent
+    while not base.exists():
+        base = base.parent
+    if not base.is_dir():
+        raise OutputError(f"{label}: {base} is a file, not a folder")
+    try:
+        tempfile.TemporaryDirectory(prefix=".nhgen-probe-", dir=base).cleanup()
+    except OSError as exc:
+        raise OutputError(f"{label}: cannot write in {base} ({exc.strerror})") from None
+    return dest
+
+
+def partial_dir(out_dir: Path) -> Path:
+    """Where an interrupted run's result goes: ``<out_dir>.partial`` beside the complete one."""
+    out_dir = Path(out_dir)
+    return out_dir.with_name(out_dir.name + ".partial")
+
+
+def safe_name(name: str, what: str = "--name") -> str:
+    """A user-given name of an output below a root: relative, no ``..``, not empty.
+
+    Raises
+    ------
+    OutputError
+        If the name could escape the output root.
+    """
+    parts = Path(name).parts
+    if (not name.strip() or Path(name).is_absolute() or ".." in parts
+            or any(p.startswith("~") for p in parts) or "\\" in name):
+        raise OutputError(f"{what} {json.dumps(name)}: must be a plain relative name (no '..', "
+                          "not absolute) so the output stays under --out")
+    return Path(name).as_posix()
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:
+        return True
+    return pid > 0
+
+
+def _clean_stale(dest: Path) -> None:
+    """Remove the temporary folders a killed run left next to ``dest``; restore ``dest``
+    from ``.<name>.old-<pid>`` if a run died between its two renames."""
+    if not dest.parent.is_dir():
+        return
+    pat = re.compile(rf"^\.{re.escape(dest.name)}\.(tmp|old)-(\d+)(-.*)?$")
+    for p in dest.parent.iterdir():
+        m = pat.match(p.name)
+        if m is None or not p.is_dir() or _alive(int(m.group(2))):
+            continue
+        if not (p / MARKER).is_file() and any(p.iterdir()):
+            continue  # not ours: leave it
+        if m.group(1) == "old" and not dest.exists():
+            os.replace(p, dest)
+        else:
+            shutil.rmtree(p, ignore_errors=True)
+
+
 class RunOutput:
     """A run's output folder, written into a temporary sibling and renamed at the end.
 
@@ -81,26 +225,39 @@ class RunOutput:
     ----------
     out_dir : Path
         The final folder (e.g. ``out/paper000/fig5``). An existing folder of that name is
-        replaced when the new one is committed, never before.
+        replaced when the new one is committed, never before, and only if it is an earlier
+        nhgen output (or empty): :func:`check_destination`.
 
     Notes
     -----
     Used as a context manager, a normal exit commits and an exception discards the
-    temporary folder (nothing is left at ``out_dir`` from this run).
+    temporary folder (nothing is left at ``out_dir`` from this run). A summary with an
+    ``"interrupted"`` event is committed to :func:`partial_dir` instead, leaving an earlier
+    complete result as it was.
     """
 
     def __init__(self, out_dir: str | Path):
         self.out_dir = Path(out_dir)
         self._tmp: Path | None = None
         self.committed = False
+        self.interrupted = False
+
+    @property
+    def destination(self) -> Path:
+        """Where :meth:`commit` puts the folder (``out_dir``, or beside it if interrupted)."""
+        return partial_dir(self.out_dir) if self.interrupted else self.out_dir
 
     @property
     def path(self) -> Path:
         """The temporary folder files are written into (created on first use)."""
         if self._tmp is None:
+            check_destination(self.out_dir, "output folder")
+            _clean_stale(self.out_dir)
+            _clean_stale(partial_dir(self.out_dir))
             self.out_dir.parent.mkdir(parents=True, exist_ok=True)
-            self._tmp = Path(tempfile.mkdtemp(prefix=f".{self.out_dir.name}.tmp-",
+            self._tmp = Path(tempfile.mkdtemp(prefix=f".{self.out_dir.name}.tmp-{os.getpid()}-",
                                               dir=self.out_dir.parent))
+            write_marker(self._tmp, "run")
         return self._tmp
 
     def file(self, name: str) -> Path:
@@ -114,10 +271,19 @@ class RunOutput:
         write_csv(dest, columns, data)
         return dest
 
-    def write_summary(self, summary: Mapping[str, Any], name: str = "summary.json") -> Path:
-        """Write ``summary.json``; it must contain ``"completed"`` (bool)."""
+    def write_summary(self, summary: dict[str, Any], name: str = "summary.json") -> Path:
+        """Write ``summary.json``; it must contain ``"completed"`` (bool).
+
+        A summary whose events include ``"interrupted"`` (Ctrl-C) makes this a partial
+        result: its ``"out_dir"`` (if present) is set to :func:`partial_dir`, where
+        :meth:`commit` will put it.
+        """
         if "completed" not in summary:
             raise ValueError("summary must contain 'completed'")
+        self.interrupted = any(isinstance(e, Mapping) and e.get("type") == "interrupted"
+                               for e in summary.get("events") or [])
+        if self.interrupted and "out_dir" in summary:
+            summary["out_dir"] = str(self.destination)
         dest = self.file(name)
         dest.write_text(json.dumps(to_jsonable(summary), indent=2, sort_keys=False,
                                    allow_nan=False) + "\n")
@@ -133,20 +299,22 @@ class RunOutput:
         return dest
 
     def commit(self) -> Path:
-        """Rename the temporary folder to ``out_dir`` (replacing an older run) and return it."""
+        """Rename the temporary folder into place (replacing an earlier run) and return it."""
         tmp = self.path
+        dest = self.destination
+        check_destination(dest, "output folder")
         old: Path | None = None
-        if self.out_dir.exists():
-            old = self.out_dir.with_name(f".{self.out_dir.name}.old-{os.getpid()}")
+        if dest.exists():
+            old = dest.with_name(f".{dest.name}.old-{os.getpid()}")
             if old.exists():
                 shutil.rmtree(old)
-            os.replace(self.out_dir, old)
-        os.replace(tmp, self.out_dir)
+            os.replace(dest, old)
+        os.replace(tmp, dest)
         if old is not None:
             shutil.rmtree(old, ignore_errors=True)
         self._tmp = None
         self.committed = True
-        return self.out_dir
+        return dest
 
     def discard(self) -> None:
         """Remove the temporary folder (the destination is left untouched)."""

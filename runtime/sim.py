@@ -6,9 +6,16 @@ A scenario is a TOML file under ``scenarios/`` whose top-level ``kind`` names th
 ``out/<scenario>/`` (``trajectory.csv``, ``summary.json``, PNG figures; a GIF with
 ``--animate``). ``python -m runtime.sim --list`` prints one line per scenario.
 
+Before it starts, a run is estimated (control steps, memory, wall time:
+:mod:`runtime.estimate`); one estimated over an hour is refused unless ``--force`` is given,
+and the recorded trajectory is decimated (``integrator.record_every``) to stay within
+``--max-memory``. The output folder is checked first (:func:`runtime.output.check_destination`):
+a folder that is not an earlier nhgen output is never overwritten. Ctrl-C keeps an earlier
+complete result and writes the partial one beside it (``<out>.partial/``).
+
 Exit codes: 0 completed, 1 the run stopped early (e.g. singular decoupling matrix; its
 output is still written with ``"completed": false``), 2 bad input (one error line naming the
-key and value; nothing is written).
+key and value; nothing is written), 130 interrupted (Ctrl-C).
 """
 
 from __future__ import annotations
@@ -20,7 +27,9 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from runtime import estimate as cost
 from runtime.config import ScenarioError, load_scenario
+from runtime.output import check_destination
 
 __all__ = ["EXPERIMENTS", "SCENARIOS", "list_scenarios", "main", "run_scenario",
            "scenario_name"]
@@ -62,7 +71,8 @@ def _experiment(kind: Any) -> Any:
 
 
 def run_scenario(path: str | Path, out_dir: str | Path | None = None, backend: str = "numpy",
-                 animate: bool = False, progress: bool = False) -> dict[str, Any]:
+                 animate: bool = False, progress: bool = False, force: bool = False,
+                 max_memory: float = cost.MEMORY_BUDGET) -> dict[str, Any]:
     """Load, validate and run one scenario file; return its summary.
 
     Parameters
@@ -76,7 +86,12 @@ def run_scenario(path: str | Path, out_dir: str | Path | None = None, backend: s
     animate : bool
         Also write a GIF of the run.
     progress : bool
-        Print a percentage line to stderr while simulating.
+        Print the estimate and a progress line (rate, ETA) to stderr while simulating.
+    force : bool
+        Run even if the estimate is over :data:`runtime.estimate.MAX_SECONDS`.
+    max_memory : float
+        Memory budget of the recorded trajectory [bytes]; a longer run records every k-th
+        control instant (``integrator.record_every``, said on stderr).
 
     Returns
     -------
@@ -86,7 +101,8 @@ def run_scenario(path: str | Path, out_dir: str | Path | None = None, backend: s
     Raises
     ------
     ScenarioError
-        For a bad scenario; nothing is written then.
+        For a bad scenario, an output folder that cannot be used, or a run estimated too
+        long (without ``force``); nothing is written then.
     """
     scenario = load_scenario(path)
     if "kind" not in scenario:
@@ -95,6 +111,21 @@ def run_scenario(path: str | Path, out_dir: str | Path | None = None, backend: s
     module = _experiment(scenario["kind"])
     name = scenario_name(path)
     out = Path(out_dir) if out_dir is not None else Path("out") / name
+    check_destination(out_dir if out_dir is not None else out,
+                      "--out" if out_dir is not None else "output folder")
+    est = cost.estimate_run(scenario)
+    if est is not None:
+        refusal = est.refusal("--force")
+        if refusal and not force:
+            raise ScenarioError(f"{name}: {refusal}")
+        if progress or refusal:
+            print(f"{name}: {est.line()}", file=sys.stderr)
+        k = cost.record_every(est, max_memory)
+        if k > 1:
+            integ = scenario["integrator"]
+            integ["record_every"] = k * int(integ.get("record_every", 1))
+            print(f"{name}: recording every {integ['record_every']}th control instant to stay "
+                  f"within {max_memory / 1e6:.0f} MB (--max-memory)", file=sys.stderr)
     # The contract is run(scenario, out_dir, backend, animate); `progress` and `name` are
     # passed only to experiments that accept them.
     params = inspect.signature(module.run).parameters
@@ -107,15 +138,24 @@ def run_scenario(path: str | Path, out_dir: str | Path | None = None, backend: s
     return summary
 
 
-def list_scenarios(root: Path = SCENARIOS) -> list[tuple[str, str]]:
-    """``(name, title)`` of every scenario file under ``root`` (sorted by name)."""
+def list_scenarios(root: Path = SCENARIOS,
+                   skipped: list[str] | None = None) -> list[tuple[str, str]]:
+    """``(name, title)`` of every scenario file under ``root`` (sorted by name).
+
+    A ``.toml`` file that is not a readable scenario (not UTF-8, invalid TOML, no ``kind``)
+    is left out; its one-line reason is appended to ``skipped`` if given.
+    """
     rows = []
     for p in sorted(root.rglob("*.toml")):
         try:
             doc = load_scenario(p)
-            title = str(doc.get("title") or doc.get("description") or "(no title)")
+            if not isinstance(doc.get("kind"), str):
+                raise ScenarioError(f"{p}: no 'kind' (not a scenario)")
         except ScenarioError as exc:
-            title = f"(unreadable: {exc})"
+            if skipped is not None:
+                skipped.append(str(exc))
+            continue
+        title = str(doc.get("title") or doc.get("description") or "(no title)")
         rows.append((scenario_name(p), title.splitlines()[0] if title else ""))
     return rows
 
@@ -129,16 +169,25 @@ def _parser() -> argparse.ArgumentParser:
             "The scenario's top-level 'kind' selects the experiment ("
             + ", ".join(EXPERIMENTS) + ")."),
         epilog=("Exit status: 0 the run completed; 1 it stopped early (singular decoupling "
-                "matrix, integration failure, Ctrl-C), output written with completed=false; "
-                "2 bad input (one error line naming the key and value, nothing written)."),
+                "matrix, integration failure), output written with completed=false; "
+                "2 bad input (one error line naming the key and value, nothing written); "
+                "130 interrupted (Ctrl-C): an earlier complete result is kept and the "
+                "partial one written beside it, in OUT.partial/."),
     )
     ap.add_argument("scenario", nargs="?", help="scenario file, e.g. scenarios/paper000/fig5.toml")
-    ap.add_argument("--out", metavar="DIR", help="output folder (default out/<scenario>)")
+    ap.add_argument("--out", metavar="DIR",
+                    help="output folder (default out/<scenario>); must be new, empty or an "
+                         "earlier nhgen output")
     ap.add_argument("--backend", default="auto", choices=("auto", "numpy", "c"),
                     help="kernel backend (default auto: c where built, else numpy)")
     ap.add_argument("--animate", action="store_true", help="also write animation.gif")
     ap.add_argument("--list", action="store_true", help="list the scenarios and exit")
-    ap.add_argument("--quiet", action="store_true", help="no progress line")
+    ap.add_argument("--quiet", action="store_true", help="no estimate or progress line")
+    ap.add_argument("--force", action="store_true",
+                    help="run even if the estimate is over an hour")
+    ap.add_argument("--max-memory", type=float, default=cost.MEMORY_BUDGET / 1e6, metavar="MB",
+                    help="memory budget of the recorded trajectory (default %(default).0f MB); "
+                         "longer runs record every k-th control instant")
     return ap
 
 
@@ -147,7 +196,10 @@ def main(argv: list[str] | None = None) -> int:
     ap = _parser()
     args = ap.parse_args(argv)
     if args.list:
-        rows = list_scenarios()
+        skipped: list[str] = []
+        rows = list_scenarios(skipped=skipped)
+        for why in skipped:
+            print(f"note: skipped {why}", file=sys.stderr)
         width = max((len(n) for n, _ in rows), default=0)
         for name, title in rows:
             print(f"{name:<{width}}  {title}")
@@ -156,15 +208,28 @@ def main(argv: list[str] | None = None) -> int:
         ap.print_usage(sys.stderr)
         print("error: give a SCENARIO file or --list", file=sys.stderr)
         return 2
+    if not args.max_memory > 0:
+        print(f"error: --max-memory {args.max_memory:g}: must be positive", file=sys.stderr)
+        return 2
     try:
         summary = run_scenario(args.scenario, args.out, args.backend, args.animate,
-                               progress=not args.quiet)
+                               progress=not args.quiet, force=args.force,
+                               max_memory=args.max_memory * 1e6)
     except ScenarioError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("\ninterrupted before the run finished: nothing written (an earlier result, "
+              "if any, is unchanged)", file=sys.stderr)
+        return 130
     out = summary.get("out_dir", "")
-    for ev in summary.get("events", []):
+    events = summary.get("events", [])
+    for ev in events:
         print(f"event: {ev.get('message', ev.get('type'))}", file=sys.stderr)
+    if any(ev.get("type") == "interrupted" for ev in events):
+        print(f"{scenario_name(args.scenario)}: interrupted; partial output in {out} (an "
+              "earlier complete result is kept)")
+        return 130
     status = "completed" if summary.get("completed") else "stopped early"
     print(f"{scenario_name(args.scenario)}: {status}; output in {out}")
     return 0 if summary.get("completed") else 1

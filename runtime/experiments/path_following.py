@@ -347,6 +347,7 @@ def summarise(setup: Setup, res: Result, cols: dict[str, np.ndarray]) -> dict[st
             "control_rate": setup.integrator.control_rate,
             "substeps": setup.integrator.substeps,
             "feedback": setup.integrator.feedback,
+            "record_every": setup.integrator.record_every,
         },
     }
 
