@@ -3,7 +3,8 @@
     python -m runtime.sweep SCENARIO --vary NAME=START:STOP:COUNT ... \
         [--controller baseline,generator,generator+modified] [--chunk N] [--out DIR] \
         [--scheduler tcp://HOST:PORT | --workers N [--threads]] [--backend auto|c|numpy] \
-        [--duration S] [--control-rate HZ] [--name NAME] [--no-figures] [--quiet]
+        [--duration S] [--control-rate HZ] [--name NAME] [--no-figures] [--quiet] [--force]
+        [--worker-timeout S] [--stall-timeout S]
 
 The runs are the Cartesian product of the controller axis and the ``--vary`` axes (in that
 order, the last axis varying fastest); each is the scenario with the run's values set,
@@ -23,18 +24,23 @@ and modified output), ``modified`` (modified output only); default: the scenario
 Execution: the runs are split into chunks of ``--chunk`` runs, one Dask task per chunk (a
 batched simulation over the C kernels where built). Default: a ``LocalCluster`` started by
 this process with 2 worker processes (``--threads``: workers as threads of this process,
-slower as they share the GIL); ``--scheduler`` connects to an existing cluster. Each
-finished chunk is written (by the client, atomically: temp file + rename) to
-``OUT/sweep/<name>/chunks/chunk-<index>-<hash>.parquet`` as it completes, where ``<hash>``
-identifies the sweep specification; rerunning the same command skips the chunks on disk
-(resume). Tasks are submitted with ``retries`` so
-a chunk whose worker died is recomputed; as files are keyed by chunk index a recomputed
-chunk replaces, never duplicates. At the end: ``results.parquet`` (all runs, ordered by
-``run``, with the kernel backend each chunk ran on), ``summary.json`` (fraction converged
-per controller), ``basin.png`` (outcome over x0, y0, one row per heading and one panel per
-controller) and, when other axes are varied (model error, speed, gains), ``outcomes.png``
-(fraction of runs per outcome against each such axis). Ctrl-C stops the sweep keeping
-every finished chunk (exit status 130); rerun the same command to resume.
+slower as they share the GIL); ``--scheduler`` connects to an existing cluster (checked
+first: runtime/sweep_cluster.py). Each finished chunk is written (by the client, atomically:
+temp file + rename) to ``OUT/sweep/<name>/chunks/chunk-<index>-<hash>.parquet`` as it
+completes, where ``<hash>`` identifies the sweep specification; rerunning the same command
+skips the chunks on disk that verify (resume: runtime/sweep_store.py; a chunk that does not
+is recomputed, with a notice). Tasks are submitted with ``retries`` so a chunk whose worker
+died is recomputed; as files are keyed by chunk index a recomputed chunk replaces, never
+duplicates. A cluster with no worker for ``--worker-timeout`` seconds, or with no chunk
+finished for ``--stall-timeout`` seconds, ends the sweep (exit status 1) keeping the
+finished chunks. Before the cluster starts the sweep is estimated (runs, steps, time); one
+over an hour needs ``--force``. At the end: ``results.parquet`` (all runs, ordered by
+``run``, checked one row per run id, with the kernel backend each chunk ran on),
+``summary.json`` (fraction converged per controller), ``basin.png`` (outcome over x0, y0,
+one row per heading and one panel per controller) and, when other axes are varied (model
+error, speed, gains), ``outcomes.png`` (fraction of runs per outcome against each such
+axis). Ctrl-C stops the sweep keeping every finished chunk (exit status 130); rerun the same
+command to resume.
 """
 
 from __future__ import annotations
@@ -52,11 +58,24 @@ from typing import Any
 
 import numpy as np
 
+from runtime import estimate as cost
 from runtime.batch import OUTCOMES, simulate_batch
 from runtime.config import ScenarioError, load_scenario
+from runtime.output import safe_name
+from runtime.sweep_cluster import ClusterError, Watchdog, check_address, connect
+from runtime.sweep_store import (
+    check_root,
+    chunk_path,
+    clean_temporaries,
+    merge,
+    prepare_root,
+    read_verified,
+    write_atomic,
+    write_chunk,
+)
 
-__all__ = ["CONTROLLERS", "SweepSpec", "main", "parse_vary", "run_chunk", "run_sweep",
-           "sweep_throughput"]
+__all__ = ["CONTROLLERS", "SweepSpec", "chunk_path", "main", "parse_vary", "run_chunk",
+           "run_sweep", "sweep_throughput"]
 
 #: Controller option presets of the controller axis: (temporary_path, modified_output).
 CONTROLLERS = {
@@ -77,7 +96,7 @@ _ALIASES = {
 #: Mass and inertia parameters scaled by ``mass_scale``.
 _MASS_PARAMS = ("m_c", "m_w", "I_c", "I_w", "I_m")
 
-SCHEMA_VERSION = 2  # 2: batch controller vectorised, backend column
+SCHEMA_VERSION = 3  # 2: batch controller vectorised, backend column; 3: chunk metadata
 
 
 def parse_vary(text: str) -> tuple[str, list[float]]:
@@ -136,7 +155,10 @@ class SweepSpec:
         if len(set(names)) != len(names):
             raise ScenarioError("--vary: an axis is given twice")
         if chunk < 1:
-            raise ScenarioError("--chunk must be at least 1")
+            raise ScenarioError(f"--chunk {chunk}: must be at least 1")
+        for flag, v in (("--duration", duration), ("--control-rate", control_rate)):
+            if v is not None and not (math.isfinite(v) and v > 0):
+                raise ScenarioError(f"{flag} {v:g}: must be a positive finite number")
         sc = copy.deepcopy(scenario)
         sc.pop("expect", None)
         integ = sc.setdefault("integrator", {})
@@ -155,10 +177,12 @@ class SweepSpec:
         sizes = [len(v) for _, v in self.vary]
         self.n_runs = (len(self.controllers) if self.controllers else 1) * int(
             np.prod(sizes) if sizes else 1)
-        # Validate every axis value now (bad keys and non-physical values fail before any
-        # cluster starts): each value once, the other axes at their first value.
+        # Validate the base scenario, then every axis value (bad keys and non-physical values
+        # fail before any cluster starts, blamed on the scenario or on the axis that is at
+        # fault): each value once, the other axes at their first value.
         from runtime.experiments.path_following import build
 
+        build(self.scenario, backend)
         first = {n: v[0] for n, v in self.axes()}
         for n, vals in self.axes():
             for v in vals:
@@ -295,14 +319,6 @@ def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
     return cols
 
 
-def _write_atomic(table: Any, path: Path) -> None:
-    import pyarrow.parquet as pq
-
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    pq.write_table(table, tmp)
-    os.replace(tmp, path)
-
-
 def _to_table(cols: dict[str, list[Any]]) -> Any:
     import pyarrow as pa
 
@@ -315,86 +331,135 @@ def _to_table(cols: dict[str, list[Any]]) -> Any:
 
 # ------------------------------------------------------------------------------ the sweep
 
-def chunk_path(chunks_dir: Path, index: int, digest: str) -> Path:
-    """File of chunk ``index`` of the sweep ``digest``."""
-    return chunks_dir / f"chunk-{index:06d}-{digest}.parquet"
-
-
 def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None = None,
               progress: bool = True, workers: int = 2, processes: bool = True,
-              retries: int = 3, figures: bool = True,
-              connect_timeout: float = 10.0) -> dict[str, Any]:
+              retries: int = 3, figures: bool = True, connect_timeout: float = 10.0,
+              worker_timeout: float = 30.0, stall_timeout: float | None = None,
+              poll: float = 1.0) -> dict[str, Any]:
     """Run (or resume) a sweep and write its table, summary and maps.
+
+    Chunks already on disk are verified (runtime/sweep_store.py) and kept; any that fails
+    is recomputed after a one-line notice on stderr.
+
+    Parameters
+    ----------
+    worker_timeout : float
+        Seconds the cluster may have no worker while chunks are pending.
+    stall_timeout : float, optional
+        Seconds with no chunk finished (default: 60 s plus 10x the estimated chunk time).
+    poll : float
+        Seconds between watchdog checks.
 
     Raises
     ------
     ScenarioError
-        If ``scheduler`` is given and no Dask scheduler answers there within
-        ``connect_timeout`` seconds.
+        If ``scheduler`` is not a reachable Dask scheduler within ``connect_timeout``
+        seconds, ``name`` would leave ``out_dir``, or the sweep folder is not ours.
+    ClusterError
+        If the cluster lost its workers or stalled (the finished chunks are kept).
 
     Returns
     -------
     dict
         The summary (also ``summary.json``); ``summary["table"]`` is the Parquet file.
     """
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-    from dask.distributed import Client, LocalCluster, as_completed
+    from dask.distributed import Client, LocalCluster, wait
 
-    root = Path(out_dir) / "sweep" / name
+    root = Path(out_dir) / "sweep" / safe_name(name)
+    check_root(root)  # created once the cluster is up: nothing written on a bad address
     chunks_dir = root / "chunks"
-    chunks_dir.mkdir(parents=True, exist_ok=True)
-    for stale in chunks_dir.glob(".chunk-*.tmp"):  # left by a sweep killed mid-write
-        stale.unlink()
     dg = spec.digest()
-    todo = [i for i in range(spec.n_chunks) if not chunk_path(chunks_dir, i, dg).is_file()]
-    done_chunks = spec.n_chunks - len(todo)
-    done_runs = sum(len(spec.chunk_runs(i)) for i in range(spec.n_chunks) if i not in set(todo))
     t0 = time.perf_counter()
+
+    def bad_chunks(notice: bool) -> list[int]:
+        bad = []
+        for i in range(spec.n_chunks):
+            path = chunk_path(chunks_dir, i, dg)
+            if not path.is_file():
+                bad.append(i)
+                continue
+            table, why = read_verified(path, dg, i, spec.chunk_runs(i))
+            if table is None:
+                if notice:
+                    print(f"sweep {name}: chunk {i} ({path.name}) {why}; recomputing it",
+                          file=sys.stderr)
+                path.unlink(missing_ok=True)
+                bad.append(i)
+        return bad
+
+    todo = bad_chunks(notice=True)
+    done_chunks = spec.n_chunks - len(todo)
+    done_runs = spec.n_runs - sum(len(spec.chunk_runs(i)) for i in todo)
 
     def show(final: bool = False) -> None:
         if progress:
+            el = time.perf_counter() - t0
+            rate = done_runs / el if el > 0 else 0.0
+            eta = (f", ETA {(spec.n_runs - done_runs) / rate:.0f} s"
+                   if 0 < done_runs < spec.n_runs and rate > 0 else "")
             sys.stderr.write(f"\rsweep {name}: chunks {done_chunks}/{spec.n_chunks}, runs "
-                             f"{done_runs}/{spec.n_runs} ({time.perf_counter() - t0:.1f} s)")
+                             f"{done_runs}/{spec.n_runs} ({el:.1f} s, {rate:.0f} runs/s{eta})")
             if final:
                 sys.stderr.write("\n")
             sys.stderr.flush()
 
+    if stall_timeout is None:
+        est = cost.estimate_sweep(spec.scenario, min(spec.chunk, spec.n_runs), 1, spec.chunk,
+                                  spec.backend)
+        stall_timeout = 60.0 + 10.0 * (est.seconds if est else 0.0)
     show()
-    if todo:
+    for _attempt in range(2):  # a second pass recomputes chunks that fail verification
+        if not todo:
+            break
         cluster = None
         if scheduler:
-            try:
-                client = Client(scheduler, timeout=connect_timeout)
-            except (OSError, TimeoutError) as e:
-                raise ScenarioError(f"--scheduler {scheduler!r}: cannot connect to a Dask "
-                                    f"scheduler there ({e})") from None
+            client = connect(scheduler, connect_timeout)
         else:
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
                                    processes=processes, dashboard_address=None)
             client = Client(cluster)
         try:
-            futs = [client.submit(run_chunk, spec.scenario, spec.vary, spec.controllers,
-                                  spec.chunk, i, spec.backend, key=f"sweep-{dg}-chunk-{i}",
-                                  retries=retries, pure=False)
-                    for i in todo]
-            for fut in as_completed(futs):
-                cols = fut.result()
-                idx = int(cols["chunk"][0])
-                _write_atomic(_to_table(cols), chunk_path(chunks_dir, idx, dg))
-                done_chunks += 1
-                done_runs += len(cols["run"])
-                show()
-                fut.release()
+            prepare_root(root)
+            clean_temporaries(chunks_dir)
+            pending = {client.submit(run_chunk, spec.scenario, spec.vary, spec.controllers,
+                                     spec.chunk, i, spec.backend, key=f"sweep-{dg}-chunk-{i}",
+                                     retries=retries, pure=False): i for i in todo}
+            dog = Watchdog(client, worker_timeout, stall_timeout)
+            while pending:
+                try:
+                    done, _ = wait(list(pending), timeout=poll, return_when="FIRST_COMPLETED")
+                except TimeoutError:
+                    done = set()
+                for fut in done:
+                    idx = pending.pop(fut)
+                    try:
+                        cols = fut.result()
+                    except Exception as exc:  # noqa: BLE001 - a task that failed for good
+                        raise ClusterError(f"chunk {idx} failed on the cluster "
+                                           f"({type(exc).__name__}: "
+                                           f"{' '.join(str(exc).split())[:160]})") from None
+                    write_chunk(_to_table(cols), chunks_dir, idx, dg)
+                    done_chunks += 1
+                    done_runs += len(cols["run"])
+                    dog.progressed()
+                    show()
+                    fut.release()
+                if pending:
+                    dog.check()
         finally:
             client.close()
             if cluster is not None:
                 cluster.close()
+        todo = bad_chunks(notice=True)
     show(final=True)
-    tables = [pq.read_table(chunk_path(chunks_dir, i, dg)) for i in range(spec.n_chunks)]
-    table = pa.concat_tables(tables).sort_by("run")
+    if todo:
+        raise ClusterError(f"chunks {todo[:5]} failed verification twice")
+    prepare_root(root)
+    tables = [read_verified(chunk_path(chunks_dir, i, dg), dg, i, spec.chunk_runs(i))[0]
+              for i in range(spec.n_chunks)]
+    table = merge(tables, spec.n_runs)
     table_path = root / "results.parquet"
-    _write_atomic(table, table_path)
+    write_atomic(table, table_path)
     summary = summarise_table(table, spec)
     summary.update({"table": str(table_path), "digest": dg, "wall_time":
                     time.perf_counter() - t0})
@@ -610,21 +675,55 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--backend", default="auto", choices=("numpy", "c", "auto"),
                     help="kernels: auto (C where built, default), c or numpy")
     ap.add_argument("--no-figures", action="store_true")
-    ap.add_argument("--quiet", action="store_true", help="no progress line")
+    ap.add_argument("--quiet", action="store_true", help="no estimate or progress line")
+    ap.add_argument("--force", action="store_true",
+                    help="run even if the estimate is over an hour")
+    ap.add_argument("--connect-timeout", type=float, default=10.0, metavar="S",
+                    help="seconds to reach --scheduler (default 10)")
+    ap.add_argument("--worker-timeout", type=float, default=30.0, metavar="S",
+                    help="end the sweep when the cluster has had no worker this long "
+                         "(default 30)")
+    ap.add_argument("--stall-timeout", type=float, default=None, metavar="S",
+                    help="end the sweep when no chunk finished this long (default 60 s + "
+                         "10x the estimated chunk time)")
     a = ap.parse_args(argv)
     try:
         sc = load_scenario(a.scenario)
         vary = [parse_vary(v) for v in a.vary]
         ctrls = [c.strip() for c in a.controller.split(",")] if a.controller else None
         spec = SweepSpec(sc, vary, ctrls, a.chunk, a.duration, a.control_rate, a.backend)
+        if a.workers < 1:
+            raise ScenarioError(f"--workers {a.workers}: must be at least 1")
+        for flag, v in (("--connect-timeout", a.connect_timeout),
+                        ("--worker-timeout", a.worker_timeout),
+                        ("--stall-timeout", a.stall_timeout)):
+            if v is not None and not (math.isfinite(v) and v > 0):
+                raise ScenarioError(f"{flag} {v:g}: must be a positive number of seconds")
+        name = safe_name(a.name) if a.name is not None else Path(a.scenario).stem
+        if a.scheduler:
+            check_address(a.scheduler)
+        est = cost.estimate_sweep(spec.scenario, spec.n_runs, 2 if a.scheduler else a.workers,
+                                  spec.chunk, spec.backend)
+        if est is not None:
+            refusal = est.refusal("--force")
+            if refusal and not a.force:
+                raise ScenarioError(f"sweep {name}: {refusal}")
+            if not a.quiet:
+                print(f"sweep {name}: {est.line()}", file=sys.stderr)
     except ScenarioError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    name = a.name or Path(a.scenario).stem
     try:
         summary = run_sweep(spec, Path(a.out), name, a.scheduler, progress=not a.quiet,
                             workers=a.workers, processes=not a.threads,
-                            figures=not a.no_figures)
+                            figures=not a.no_figures, connect_timeout=a.connect_timeout,
+                            worker_timeout=a.worker_timeout, stall_timeout=a.stall_timeout)
+    except ClusterError as e:
+        done = len(list((Path(a.out) / "sweep" / name / "chunks").glob(
+            f"chunk-*-{spec.digest()}.parquet")))
+        print(f"\nerror: sweep {name}: {e}; {done}/{spec.n_chunks} chunks are on disk and "
+              "kept; fix the cluster and rerun the same command to resume", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         done = len(list((Path(a.out) / "sweep" / name / "chunks").glob(
             f"chunk-*-{spec.digest()}.parquet")))

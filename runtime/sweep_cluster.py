@@ -1,0 +1,146 @@
+"""The sweep's Dask cluster: checked addresses, bounded connects, a watchdog (issue 13, item 5).
+
+* :func:`check_address` -- ``--scheduler`` must be ``SCHEME://HOST:PORT`` with a known scheme
+  and a port in 1..65535 (one line otherwise);
+* :func:`connect` -- a TCP address is first probed: a Dask scheduler sends its handshake as
+  soon as a connection is accepted, so a server that says nothing (or something else)
+  within the timeout is reported as "not a Dask scheduler"; the client itself is created
+  in a thread joined with the same timeout, so no address hangs the sweep;
+* :class:`Watchdog` -- while chunks are pending: no worker for ``worker_timeout`` seconds,
+  or no chunk finished for ``stall_timeout`` seconds, ends the sweep with a
+  :class:`ClusterError` saying what was kept and how to resume.
+"""
+
+from __future__ import annotations
+
+import socket
+import threading
+import time
+from typing import Any
+from urllib.parse import urlsplit
+
+from runtime.config import ScenarioError
+
+__all__ = ["SCHEMES", "ClusterError", "Watchdog", "check_address", "connect"]
+
+SCHEMES = ("tcp", "tls", "ws", "wss", "ucx", "inproc")
+
+
+class ClusterError(RuntimeError):
+    """The cluster stopped making progress (lost workers, stalled); one line."""
+
+
+def check_address(address: str) -> tuple[str, str, int | None]:
+    """``(scheme, host, port)`` of a scheduler address, or a one-line ScenarioError."""
+    flag = f"--scheduler {address!r}"
+    if "://" not in address:
+        raise ScenarioError(f"{flag}: expected SCHEME://HOST:PORT, e.g. tcp://127.0.0.1:8786")
+    parts = urlsplit(address)
+    if parts.scheme not in SCHEMES:
+        raise ScenarioError(f"{flag}: unknown scheme {parts.scheme!r} (a Dask scheduler "
+                            f"speaks {', '.join(SCHEMES[:4])}; e.g. tcp://HOST:8786)")
+    if parts.scheme == "inproc":
+        return parts.scheme, parts.netloc, None
+    try:
+        port = parts.port
+    except ValueError:
+        port = -1
+    if not parts.hostname or port is None or not 1 <= port <= 65535 or parts.path not in ("", "/"):
+        raise ScenarioError(f"{flag}: expected {parts.scheme}://HOST:PORT with a port in "
+                            "1..65535")
+    return parts.scheme, parts.hostname, port
+
+
+def _probe_tcp(host: str, port: int, timeout: float, flag: str) -> None:
+    """A Dask scheduler's handshake (msgpack with 'compression' and 'python') must arrive."""
+    deadline = time.monotonic() + timeout
+    try:
+        sock = socket.create_connection((host, port), timeout=timeout)
+    except OSError as exc:
+        raise ScenarioError(f"{flag}: cannot connect to a Dask scheduler there "
+                            f"({exc.strerror or exc})") from None
+    data = b""
+    with sock:
+        while time.monotonic() < deadline and len(data) < 512:
+            sock.settimeout(max(0.01, deadline - time.monotonic()))
+            try:
+                part = sock.recv(512)
+            except (TimeoutError, OSError):
+                break
+            if not part:
+                break
+            data += part
+            if b"compression" in data and b"python" in data:
+                return
+    what = "said nothing" if not data else f"answered {data[:16]!r}"
+    raise ScenarioError(f"{flag}: not a Dask scheduler (the server {what} within "
+                        f"{timeout:g} s)")
+
+
+def connect(address: str, timeout: float = 10.0) -> Any:
+    """A ``dask.distributed.Client`` of ``address`` within ``timeout`` seconds, or a
+    one-line ScenarioError."""
+    from dask.distributed import Client
+
+    scheme, host, port = check_address(address)
+    flag = f"--scheduler {address!r}"
+    if scheme == "tcp" and port is not None:
+        _probe_tcp(host, port, timeout, flag)
+    box: dict[str, Any] = {}
+
+    def make() -> None:
+        try:
+            box["client"] = Client(address, timeout=timeout)
+        except Exception as exc:  # noqa: BLE001 - reported as one line below
+            box["error"] = exc
+
+    th = threading.Thread(target=make, daemon=True, name="nhgen-connect")
+    th.start()
+    th.join(timeout + 5.0)
+    if "client" in box:
+        return box["client"]
+    why = box.get("error")
+    detail = " ".join(str(why).split())[:200] if why is not None else "no answer"
+    raise ScenarioError(f"{flag}: cannot connect to a Dask scheduler there within "
+                        f"{timeout:g} s ({detail})")
+
+
+class Watchdog:
+    """Progress of a sweep's pending chunks on a cluster.
+
+    Parameters
+    ----------
+    client : dask.distributed.Client
+    worker_timeout : float
+        Seconds with no worker before giving up.
+    stall_timeout : float
+        Seconds with workers but no finished chunk before giving up.
+    """
+
+    def __init__(self, client: Any, worker_timeout: float, stall_timeout: float):
+        self.client = client
+        self.worker_timeout = worker_timeout
+        self.stall_timeout = stall_timeout
+        self._last = time.monotonic()
+        self._no_worker: float | None = None
+
+    def progressed(self) -> None:
+        """A chunk finished."""
+        self._last = time.monotonic()
+
+    def check(self) -> None:
+        """Raise :class:`ClusterError` if the cluster lost its workers or stalled."""
+        now = time.monotonic()
+        try:
+            workers = len(self.client.scheduler_info()["workers"])
+        except Exception as exc:  # noqa: BLE001 - a scheduler that went away
+            raise ClusterError(f"lost the Dask scheduler ({type(exc).__name__})") from None
+        if workers:
+            self._no_worker = None
+        elif self._no_worker is None:
+            self._no_worker = now
+        elif now - self._no_worker > self.worker_timeout:
+            raise ClusterError(f"no Dask worker for {self.worker_timeout:g} s (all lost?)")
+        if now - self._last > self.stall_timeout:
+            raise ClusterError(f"no chunk finished in {self.stall_timeout:g} s "
+                               "(--stall-timeout)")
