@@ -11,7 +11,6 @@ from __future__ import annotations
 import argparse
 import filecmp
 import fnmatch
-import json
 import os
 import shutil
 import sys
@@ -24,14 +23,14 @@ from derive.derivation import derive
 from derive.emit.render import ROOT, environment, header, inputs_hash, render_model
 from derive.errors import ModelError
 from derive.models import NAMES, load
+from runtime.integrity import up_to_date
 
 
 def write_model(name: str, out: Path, force: bool) -> str:
     """Write out/<name>/ atomically; return what was done ('skipped' or the timing)."""
     digest = inputs_hash(name)
     target = out / name
-    man = target / "manifest.json"
-    if not force and man.exists() and json.loads(man.read_text()).get("inputs_hash") == digest:
+    if not force and up_to_date(target, digest):  # same inputs, no file edited by hand
         return "unchanged, skipped"
     t0 = time.perf_counter()
     files = render_model(derive(load(name)), digest)

@@ -33,7 +33,7 @@ from typing import Any
 
 import numpy as np
 
-from runtime import cbuild
+from runtime import cbuild, integrity
 
 __all__ = ["PARALLEL_MIN", "available", "load", "notice", "set_threads"]
 
@@ -79,7 +79,8 @@ def available(model: str) -> tuple[bool, str]:
     """``(True, "")`` if the model's C extension is built from its current sources.
 
     Otherwise ``(False, reason)``: no ``kernels.c``, nothing built (no C compiler when the
-    package was installed), a stale build, or an extension that does not load.
+    package was installed), a stale build, an extension that does not load, or one built
+    from sources edited by hand (runtime/integrity.py).
     """
     d = _model_dir(model)
     if d is None:
@@ -92,6 +93,9 @@ def available(model: str) -> tuple[bool, str]:
         return False, f"the C extension does not load ({exc})"
     if ext.ffi.string(ext.lib.nhgen_source_hash()).decode() != cbuild.source_hash(d):
         return False, "the C extension is stale (kernels.c changed since it was built)"
+    edited = integrity.problems(d, ("kernels.c", "kernels.h"))
+    if edited:
+        return False, f"it was built from hand-edited sources ({edited[0]})"
     return True, ""
 
 

@@ -8,7 +8,11 @@ loads what was built and falls back to the NumPy kernels when there is nothing (
 stale build) to load.
 
 A build is up to date when the extension's embedded ``nhgen_source_hash()`` equals the
-sha256 of the current ``kernels.c`` and ``kernels.h``; only then is it skipped.
+sha256 of the current ``kernels.c`` and ``kernels.h``; only then is it skipped. Sources
+edited by hand (content not matching their header's hash, runtime/integrity.py) are not
+compiled. ``main`` (what ``make derive`` runs) exits 1 with the compiler's first error when
+a compiler exists and a build fails; with no compiler it exits 0 after the NumPy-fallback
+notice.
 
 Flags are portable (no ``-march=native``): ``-O3 -std=c99 -fno-math-errno
 -fno-trapping-math -ffp-contract=off``; the batched entry points carry their own
@@ -18,18 +22,20 @@ AVX-512/AVX2/baseline clones (GNU ``target_clones``) where the platform has ifun
 from __future__ import annotations
 
 import argparse
+import contextlib
 import hashlib
 import importlib.machinery
-import io
 import os
 import re
+import shlex
 import shutil
 import sys
 import sysconfig
 import tempfile
-from collections.abc import Callable
-from contextlib import redirect_stderr, redirect_stdout
+from collections.abc import Callable, Iterator
 from pathlib import Path
+
+from runtime import integrity
 
 __all__ = ["CFLAGS", "artefact", "build", "build_all", "built_hash", "cdef", "source_hash"]
 
@@ -84,6 +90,46 @@ def _compile_args() -> list[str]:
     return ["/O2"] if os.name == "nt" else list(CFLAGS)
 
 
+#: Start of the reason :func:`build` gives when there is no C compiler at all.
+NO_COMPILER = "C build failed (no C compiler"
+
+
+def compiler() -> str | None:
+    """The C compiler the build would run (``$CC`` or Python's), None if not found."""
+    cc = os.environ.get("CC") or sysconfig.get_config_var("CC") or "cc"
+    words = shlex.split(cc)
+    return shutil.which(words[0]) if words else None
+
+
+@contextlib.contextmanager
+def _captured_output(path: Path) -> Iterator[None]:
+    """Send this process's stdout and stderr (file descriptors: the compiler's too) to
+    ``path`` for the duration."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = [os.dup(1), os.dup(2)]
+    with open(path, "wb") as fh:
+        os.dup2(fh.fileno(), 1)
+        os.dup2(fh.fileno(), 2)
+        try:
+            yield
+        finally:
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os.dup2(saved[0], 1)
+            os.dup2(saved[1], 2)
+            for fd in saved:
+                os.close(fd)
+
+
+def first_error(log: str) -> str | None:
+    """The compiler's first ``error:`` line of a build log (None if there is none)."""
+    for line in log.splitlines():
+        if "error:" in line or "Error:" in line:
+            return " ".join(line.split())[:300]
+    return None
+
+
 def build(model_dir: Path, force: bool = False, target: Path | None = None,
           verbose: bool = False) -> tuple[Path | None, str]:
     """Compile one model's kernels; returns ``(path or None, what happened)``.
@@ -110,6 +156,9 @@ def build(model_dir: Path, force: bool = False, target: Path | None = None,
     dest = Path(target) if target is not None else artefact(model_dir)
     if not (model_dir / "kernels.c").is_file():
         return None, f"{model_dir}/kernels.c not found (run `make derive`)"
+    edited = integrity.problems(model_dir, ("kernels.c", "kernels.h"))
+    if edited:
+        return None, f"C build refused: {edited[0]}; run `make derive` to regenerate it"
     digest = source_hash(model_dir)
     if not force and target is None and built_hash(model_dir) == digest:
         return dest, "up to date"
@@ -117,6 +166,9 @@ def build(model_dir: Path, force: bool = False, target: Path | None = None,
         import cffi
     except ImportError:
         return None, "cffi is not installed"
+    if os.name != "nt" and compiler() is None:
+        cc = os.environ.get("CC") or sysconfig.get_config_var("CC") or "cc"
+        return None, f"{NO_COMPILER}: {cc.split()[0] if cc.split() else cc!r} not found)"
     ffi = cffi.FFI()
     ffi.cdef(cdef((model_dir / "kernels.h").read_text()))
     ffi.set_source(
@@ -128,16 +180,17 @@ def build(model_dir: Path, force: bool = False, target: Path | None = None,
         include_dirs=[str(model_dir)],
         extra_compile_args=_compile_args(),
     )
-    out = io.StringIO()
     with tempfile.TemporaryDirectory(prefix=f"nhgen-cbuild-{name}-") as tmp:
+        log = Path(tmp) / "build.log"
         try:
             if verbose:
                 built = ffi.compile(tmpdir=tmp, verbose=True)
             else:
-                with redirect_stdout(out), redirect_stderr(out):
+                with _captured_output(log):
                     built = ffi.compile(tmpdir=tmp, verbose=False)
         except Exception as exc:  # noqa: BLE001 - report, do not fail the install
-            detail = " ".join(str(exc).split())[:300]
+            first = first_error(log.read_text(errors="replace")) if log.is_file() else None
+            detail = first or " ".join(str(exc).split())[:300]
             return None, f"C build failed ({type(exc).__name__}: {detail})"
         dest.parent.mkdir(parents=True, exist_ok=True)
         part = dest.with_name(f".{dest.name}.{os.getpid()}.tmp")
@@ -157,9 +210,10 @@ def _build_one(args: tuple[Path, bool, Path | None]) -> tuple[Path | None, str]:
 
 
 def build_all(root: Path = GENERATED, names: list[str] | None = None, force: bool = False,
-              target_root: Path | None = None,
-              log: Callable[[str], object] = print) -> dict[str, Path | None]:
-    """Build every model under ``root`` (one process per core); failures are logged."""
+              target_root: Path | None = None, log: Callable[[str], object] = print,
+              reasons: dict[str, str] | None = None) -> dict[str, Path | None]:
+    """Build every model under ``root`` (one process per core); failures are logged (and
+    their reasons stored in ``reasons`` if given)."""
     dirs = model_dirs(root, names)
     jobs = [(d, force, None if target_root is None else artefact(Path(target_root) / d.name))
             for d in dirs]
@@ -175,12 +229,15 @@ def build_all(root: Path = GENERATED, names: list[str] | None = None, force: boo
     built: dict[str, Path | None] = {}
     for d, (path, what) in zip(dirs, results, strict=True):
         built[d.name] = path
+        if reasons is not None:
+            reasons[d.name] = what
         log(f"{d.name}: C kernels {what}" + ("" if path else "; the NumPy kernels will be used"))
     return built
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m runtime.cbuild``; exit status 0 even when no compiler is found."""
+    """``python -m runtime.cbuild``: exit status 1 if a build failed with a compiler present
+    (or ``--strict`` and any build failed), 0 when there is no compiler at all."""
     ap = argparse.ArgumentParser(prog="python -m runtime.cbuild", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--model", action="append", help="model to build (repeatable)")
@@ -189,8 +246,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--root", type=Path, default=GENERATED,
                     help="folder of the model packages (default generated/)")
     args = ap.parse_args(argv)
-    built = build_all(args.root, names=args.model, force=args.force)
-    return 1 if args.strict and not all(built.values()) else 0
+    reasons: dict[str, str] = {}
+    built = build_all(args.root, names=args.model, force=args.force, reasons=reasons)
+    failed = [m for m, path in built.items() if path is None]
+    hard = [m for m in failed if not reasons[m].startswith((NO_COMPILER, "cffi is not"))]
+    for m in hard:
+        print(f"error: {m}: {reasons[m]}", file=sys.stderr)
+    return 1 if hard or (args.strict and failed) else 0
 
 
 if __name__ == "__main__":

@@ -3,6 +3,12 @@
 The runtime never derives anything: it imports the checked-in kernels (DESIGN.md, "Generated
 model package contract"). ``load("wmr")`` returns the module whose functions are the kernels
 listed in ``docs/kernels.md``; ``manifest("wmr")`` returns ``manifest.json`` as a dict.
+
+Both first verify the package once per process (:func:`verify`, runtime/integrity.py): a file
+edited by hand (its content does not match the hash in its header, or the manifest's hash
+in ``__init__.py``) is a one-line :class:`~runtime.config.ScenarioError` saying to run
+``make derive``; a package derived from other inputs than the model file and engine in
+``derive/`` now (a model file edited since) gets one warning on stderr saying the same.
 """
 
 from __future__ import annotations
@@ -10,13 +16,15 @@ from __future__ import annotations
 import functools
 import importlib
 import json
+import sys
 from pathlib import Path
 from types import ModuleType
 from typing import Any
 
+from runtime import integrity
 from runtime.config import ScenarioError
 
-__all__ = ["BACKENDS", "known_models", "load", "manifest"]
+__all__ = ["BACKENDS", "known_models", "load", "manifest", "verify"]
 
 #: Backends the runtime knows about: "numpy" (kernels.py), "c" (the kernels.c extension,
 #: runtime/cbackend.py) and "auto" (c where built, else numpy with one notice).
@@ -57,6 +65,34 @@ def _check_model(model: str) -> None:
     if model not in known_models():
         known = ", ".join(known_models()) or "none (run `make derive`)"
         raise ScenarioError(f"model = {model!r}: unknown model (known: {known})")
+    verify(model)
+
+
+@functools.cache
+def _verified(model_dir: Path) -> None:
+    bad = integrity.problems(model_dir)
+    if bad:
+        more = f" (and {len(bad) - 1} more)" if len(bad) > 1 else ""
+        raise ScenarioError(f"{bad[0]}{more}: run `make derive` to regenerate "
+                            f"generated/{model_dir.name}")
+    if integrity.stale(model_dir):
+        print(f"nhgen: warning: generated/{model_dir.name} was derived from other inputs than "
+              f"derive/ holds now (derive/models/{model_dir.name}.py or the engine changed): "
+              "run `make derive`; using the kernels as generated", file=sys.stderr)
+
+
+def verify(model: str) -> None:
+    """Check the generated package of ``model`` (once per process while it passes).
+
+    Raises
+    ------
+    ScenarioError
+        If a file is edited by hand or corrupt (one line naming it and saying to run
+        ``make derive``); a stale package only warns on stderr.
+    """
+    d = _model_dir(model)
+    if d is not None:
+        _verified(d.resolve())
 
 
 @functools.cache
@@ -104,7 +140,10 @@ def _manifest(model: str) -> dict[str, Any]:
     path = d / "manifest.json" if d is not None else _GENERATED / model / "manifest.json"
     if not path.is_file():
         return {}
-    return json.loads(path.read_text())
+    try:
+        return json.loads(path.read_text())
+    except ValueError as exc:
+        raise ScenarioError(f"{path}: corrupt manifest ({exc}): run `make derive`") from None
 
 
 def manifest(model: str) -> dict[str, Any]:

@@ -50,6 +50,7 @@ def environment() -> jinja2.Environment:
                              lstrip_blocks=True, keep_trailing_newline=True)
     env.filters["tex"] = tex_text
     env.filters["math"] = tex_math
+    env.filters["sha256"] = lambda text: hashlib.sha256(str(text).encode()).hexdigest()
     return env
 
 

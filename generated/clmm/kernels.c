@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ccc19a95164cb312a0a7626abaf7c1ab3c94c8974127c18c02da4c291bff8124
+// inputs:   sha256:380722c7e508a20e83b4fe2dad296d6d4bda4ef1a9f0a716aa433ae3f2cce857
 // content:  sha256:dfd3bf3aa56d3a9129978d8234a52992a4d6d85832b8d605e5b749427fdbbce3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2339111c06e05f41f9551db00cf7696eda08076fe88bcbb11f0c254eacd5491a
+# inputs:   sha256:9e8c36e56927248d5285633e56e986da99c229fc783910c7ed9ace3dc99864c5
 # content:  sha256:0b6f55f01208d90448c23f2acaae1a4b1bc7867efc3847e0381fa375ebd57c6f
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bd9ab5078fc4050cf68e77ffcdb7fc00b7e92c842477b44d4cf76009042e66ad
+// inputs:   sha256:26d7c043888b93fe758441215fec3394529cccbe7b05c70340fd19d800db8b3a
 // content:  sha256:c88297f52715a550c4f85c384cc100c0af08562a2326bc1088aebe65fdb4d62c
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:bd9ab5078fc4050cf68e77ffcdb7fc00b7e92c842477b44d4cf76009042e66ad
+# inputs:   sha256:26d7c043888b93fe758441215fec3394529cccbe7b05c70340fd19d800db8b3a
 # content:  sha256:3569f184ba266242958219cb9841a21c73d2d4b956eae6dfd6d305beb02b22f7
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 

@@ -1,0 +1,149 @@
+"""Generated code that is what it says (issue 13, item 3): content hashes and staleness.
+
+Every emitted file of ``generated/<model>/`` except ``manifest.json`` starts with a header
+whose last line is ``content:  sha256:<hex>``, the hash of the text after the header
+(derive/emit/render.py, ``header``); ``__init__.py`` records the manifest's hash as
+``MANIFEST_SHA256``. :func:`problems` checks them (a few hundred kB of sha256: ~1 ms), so
+a hand-edited ``kernels.py``, ``kernels.c`` or ``manifest.json`` is caught when the runtime
+loads the package (:mod:`runtime.kernels`), before the C build (:mod:`runtime.cbuild`) and by
+``make derive``, which re-derives such a package (:func:`up_to_date`). :func:`stale` says
+whether the model file or the engine changed since the package was derived (the inputs
+hash of its header recomputed from ``derive/``, with the tool versions the header names;
+only where the package sits in a source tree next to ``derive/``).
+
+Standard library only: the runtime never imports SymPy or ``derive``.
+"""
+
+from __future__ import annotations
+
+import ast
+import hashlib
+import json
+import re
+from pathlib import Path
+
+__all__ = ["FILES", "file_problem", "inputs_hash", "problems", "stale", "up_to_date"]
+
+#: Files of a generated package checked by :func:`problems` (those present).
+FILES = ("__init__.py", "kernels.py", "kernels.c", "kernels.h", "equations.tex",
+         "manifest.json")
+_CONTENT = re.compile(rb"^[#/%]+ content:  sha256:([0-9a-f]{64})\n", re.M)
+_INPUTS = re.compile(rb"^[#/%]+ inputs:   sha256:([0-9a-f]{64})\n", re.M)
+_TOOLS = re.compile(rb"^[#/%]+ tools:    (.*)\n", re.M)
+_MANIFEST_HASH = re.compile(rb'^MANIFEST_SHA256 = "([0-9a-f]{64})"', re.M)
+_HEADER_LINES = 6
+
+
+def _rel(path: Path) -> str:
+    parts = Path(path).parts
+    return "/".join(parts[-3:]) if len(parts) >= 3 else str(path)
+
+
+def file_problem(path: Path, manifest_sha256: str | None = None) -> str | None:
+    """Why a generated file is not what its header says (None if it is).
+
+    Parameters
+    ----------
+    path : Path
+        A file with a generated header, or ``manifest.json``.
+    manifest_sha256 : str, optional
+        The manifest's recorded hash (from ``__init__.py``); without it a manifest is only
+        checked to be JSON.
+    """
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        return f"{_rel(path)}: cannot read ({exc.strerror})"
+    if path.name == "manifest.json":
+        if manifest_sha256 is not None and hashlib.sha256(raw).hexdigest() != manifest_sha256:
+            return f"{_rel(path)}: edited or corrupt (its sha256 is not the one in __init__.py)"
+        try:
+            json.loads(raw)
+        except ValueError as exc:
+            return f"{_rel(path)}: corrupt JSON ({exc})"
+        return None
+    head = raw.split(b"\n", _HEADER_LINES)
+    m = _CONTENT.search(b"\n".join(head[:_HEADER_LINES]) + b"\n")
+    if m is None or len(head) <= _HEADER_LINES:
+        return f"{_rel(path)}: no generated header (content hash) at the top"
+    if hashlib.sha256(head[_HEADER_LINES]).hexdigest() != m.group(1).decode():
+        return f"{_rel(path)}: edited by hand (content does not match the hash in its header)"
+    return None
+
+
+def problems(model_dir: Path, files: tuple[str, ...] = FILES) -> list[str]:
+    """One line per file of ``model_dir`` that fails :func:`file_problem` (missing kernels.py
+    or manifest.json count; other absent files are skipped)."""
+    model_dir = Path(model_dir)
+    out: list[str] = []
+    man_hash = None
+    init = model_dir / "__init__.py"
+    if init.is_file():
+        m = _MANIFEST_HASH.search(init.read_bytes())
+        man_hash = m.group(1).decode() if m else None
+    for name in files:
+        path = model_dir / name
+        if not path.is_file():
+            if name in ("kernels.py", "manifest.json"):
+                out.append(f"{_rel(path)}: missing")
+            continue
+        why = file_problem(path, man_hash)
+        if why:
+            out.append(why)
+    return out
+
+
+def _model_names(derive_dir: Path) -> tuple[str, ...]:
+    """``NAMES`` of ``derive/models/__init__.py``, read without importing it."""
+    tree = ast.parse((derive_dir / "models" / "__init__.py").read_text())
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and any(
+                isinstance(t, ast.Name) and t.id == "NAMES" for t in node.targets):
+            return tuple(ast.literal_eval(node.value))
+    return ()
+
+
+def inputs_hash(root: Path, model: str, tools: str) -> str:
+    """derive/emit/render.py's ``inputs_hash`` of ``model`` under the source tree ``root``:
+    sha256 of the tool versions, then of every derive/ ``.py`` and ``.jinja`` file except
+    the other models' files (relative path, then bytes, in sorted order)."""
+    derive_dir = Path(root) / "derive"
+    h = hashlib.sha256(tools.encode())
+    others = {f"{n}.py" for n in _model_names(derive_dir) if n != model}
+    sources = sorted(p for p in derive_dir.rglob("*")
+                     if p.is_file() and p.suffix in (".py", ".jinja") and p.name not in others
+                     and "__pycache__" not in p.parts)
+    for path in sources:
+        h.update(path.relative_to(root).as_posix().encode())
+        h.update(path.read_bytes())
+    return h.hexdigest()
+
+
+def stale(model_dir: Path) -> bool:
+    """True if ``model_dir`` (``<root>/generated/<model>``) was derived from other inputs
+    than ``<root>/derive`` holds now (False where there is no such source tree)."""
+    model_dir = Path(model_dir)
+    root = model_dir.parent.parent
+    model = model_dir.name
+    if not (root / "derive" / "models" / f"{model}.py").is_file():
+        return False
+    try:
+        head = b"".join((model_dir / "kernels.py").open("rb").readline()
+                        for _ in range(_HEADER_LINES))
+    except OSError:
+        return False
+    recorded, tools = _INPUTS.search(head), _TOOLS.search(head)
+    if recorded is None or tools is None:
+        return False
+    return inputs_hash(root, model, tools.group(1).decode()) != recorded.group(1).decode()
+
+
+def up_to_date(model_dir: Path, digest: str) -> bool:
+    """What ``python -m derive`` may skip: the manifest's ``inputs_hash`` is ``digest`` and
+    every file passes :func:`problems` (a hand-edited package is derived again)."""
+    try:
+        recorded = json.loads((Path(model_dir) / "manifest.json").read_text())["inputs_hash"]
+    except (OSError, ValueError, KeyError, TypeError):
+        return False
+    return recorded == digest and not problems(model_dir)
