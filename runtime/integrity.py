@@ -129,8 +129,8 @@ def stale(model_dir: Path) -> bool:
     if not (root / "derive" / "models" / f"{model}.py").is_file():
         return False
     try:
-        head = b"".join((model_dir / "kernels.py").open("rb").readline()
-                        for _ in range(_HEADER_LINES))
+        with (model_dir / "kernels.py").open("rb") as fh:
+            head = b"".join(fh.readline() for _ in range(_HEADER_LINES))
     except OSError:
         return False
     recorded, tools = _INPUTS.search(head), _TOOLS.search(head)

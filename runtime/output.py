@@ -10,8 +10,9 @@ Outputs never destroy what nhgen did not write (issue 13):
 * every folder we write holds a marker file :data:`MARKER`; an existing non-empty folder
   without it (a user's folder, a file, the current folder) is refused with an
   :class:`OutputError` before anything is simulated (:func:`check_destination`);
-* a previous result is replaced only by a complete one: a run interrupted by Ctrl-C goes
-  beside it, into ``<name>.partial/`` (:func:`partial_dir`);
+* a complete result is replaced only by a complete one: a run that stopped early (Ctrl-C,
+  singular decoupling matrix, ...) goes beside it, into ``<name>.partial/``
+  (:func:`partial_dir`); with no complete result there, it goes to ``<name>/`` itself;
 * temporary and half-swapped folders left by a killed run (``.<name>.tmp-<pid>-*``,
   ``.<name>.old-<pid>``) are cleaned, or the old result restored, by the next run.
 
@@ -190,6 +191,14 @@ def safe_name(name: str, what: str = "--name") -> str:
     return Path(name).as_posix()
 
 
+def _complete(folder: Path) -> bool:
+    """True if ``folder`` holds a result whose ``summary.json`` says ``"completed": true``."""
+    try:
+        return json.loads((Path(folder) / "summary.json").read_text()).get("completed") is True
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
 def _alive(pid: int) -> bool:
     try:
         os.kill(pid, 0)
@@ -231,21 +240,24 @@ class RunOutput:
     Notes
     -----
     Used as a context manager, a normal exit commits and an exception discards the
-    temporary folder (nothing is left at ``out_dir`` from this run). A summary with an
-    ``"interrupted"`` event is committed to :func:`partial_dir` instead, leaving an earlier
-    complete result as it was.
+    temporary folder (nothing is left at ``out_dir`` from this run). A summary with
+    ``"completed": false`` is committed to :func:`partial_dir` instead when ``out_dir``
+    holds a complete result, which is left as it was.
     """
 
     def __init__(self, out_dir: str | Path):
         self.out_dir = Path(out_dir)
         self._tmp: Path | None = None
         self.committed = False
-        self.interrupted = False
+        self.incomplete = False
 
     @property
     def destination(self) -> Path:
-        """Where :meth:`commit` puts the folder (``out_dir``, or beside it if interrupted)."""
-        return partial_dir(self.out_dir) if self.interrupted else self.out_dir
+        """Where :meth:`commit` puts the folder: ``out_dir``, or beside it for an incomplete
+        result when ``out_dir`` holds a complete one."""
+        if self.incomplete and _complete(self.out_dir):
+            return partial_dir(self.out_dir)
+        return self.out_dir
 
     @property
     def path(self) -> Path:
@@ -274,15 +286,13 @@ class RunOutput:
     def write_summary(self, summary: dict[str, Any], name: str = "summary.json") -> Path:
         """Write ``summary.json``; it must contain ``"completed"`` (bool).
 
-        A summary whose events include ``"interrupted"`` (Ctrl-C) makes this a partial
-        result: its ``"out_dir"`` (if present) is set to :func:`partial_dir`, where
-        :meth:`commit` will put it.
+        ``"completed": false`` makes this an incomplete result; its ``"out_dir"`` (if
+        present) is set to :attr:`destination`, where :meth:`commit` will put it.
         """
         if "completed" not in summary:
             raise ValueError("summary must contain 'completed'")
-        self.interrupted = any(isinstance(e, Mapping) and e.get("type") == "interrupted"
-                               for e in summary.get("events") or [])
-        if self.interrupted and "out_dir" in summary:
+        self.incomplete = not summary["completed"]
+        if "out_dir" in summary:
             summary["out_dir"] = str(self.destination)
         dest = self.file(name)
         dest.write_text(json.dumps(to_jsonable(summary), indent=2, sort_keys=False,

@@ -10,8 +10,9 @@ Before it starts, a run is estimated (control steps, memory, wall time:
 :mod:`runtime.estimate`); one estimated over an hour is refused unless ``--force`` is given,
 and the recorded trajectory is decimated (``integrator.record_every``) to stay within
 ``--max-memory``. The output folder is checked first (:func:`runtime.output.check_destination`):
-a folder that is not an earlier nhgen output is never overwritten. Ctrl-C keeps an earlier
-complete result and writes the partial one beside it (``<out>.partial/``).
+a folder that is not an earlier nhgen output is never overwritten, and a run that stops
+early (Ctrl-C, singular decoupling matrix) never replaces an earlier complete result: it
+is written beside it (``<out>.partial/``).
 
 Exit codes: 0 completed, 1 the run stopped early (e.g. singular decoupling matrix; its
 output is still written with ``"completed": false``), 2 bad input (one error line naming the
@@ -197,7 +198,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if args.list:
         skipped: list[str] = []
-        rows = list_scenarios(skipped=skipped)
+        rows = list_scenarios(SCENARIOS, skipped)
         for why in skipped:
             print(f"note: skipped {why}", file=sys.stderr)
         width = max((len(n) for n, _ in rows), default=0)
@@ -226,12 +227,12 @@ def main(argv: list[str] | None = None) -> int:
     events = summary.get("events", [])
     for ev in events:
         print(f"event: {ev.get('message', ev.get('type'))}", file=sys.stderr)
+    kept = " (the earlier complete result is kept)" if str(out).endswith(".partial") else ""
     if any(ev.get("type") == "interrupted" for ev in events):
-        print(f"{scenario_name(args.scenario)}: interrupted; partial output in {out} (an "
-              "earlier complete result is kept)")
+        print(f"{scenario_name(args.scenario)}: interrupted; partial output in {out}{kept}")
         return 130
     status = "completed" if summary.get("completed") else "stopped early"
-    print(f"{scenario_name(args.scenario)}: {status}; output in {out}")
+    print(f"{scenario_name(args.scenario)}: {status}; output in {out}{kept}")
     return 0 if summary.get("completed") else 1
 
 

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:9e8c36e56927248d5285633e56e986da99c229fc783910c7ed9ace3dc99864c5
+// inputs:   sha256:6367c5ebf24fdce807eae1dda6eabde05adfa23cee549f1c47d4a522dd3c105e
 // content:  sha256:1035fde9dec1519b7983b51f64ec1b20de7f97533a1087516f01748e3e82e641
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

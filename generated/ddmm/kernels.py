@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:9e8c36e56927248d5285633e56e986da99c229fc783910c7ed9ace3dc99864c5
+# inputs:   sha256:6367c5ebf24fdce807eae1dda6eabde05adfa23cee549f1c47d4a522dd3c105e
 # content:  sha256:0b6f55f01208d90448c23f2acaae1a4b1bc7867efc3847e0381fa375ebd57c6f
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:26d7c043888b93fe758441215fec3394529cccbe7b05c70340fd19d800db8b3a
+// inputs:   sha256:6c202a7bae967ee82e7c3db8186139566eb0f559177a4117b17f0b87f8de5746
 // content:  sha256:c88297f52715a550c4f85c384cc100c0af08562a2326bc1088aebe65fdb4d62c
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

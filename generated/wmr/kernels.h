@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:26d7c043888b93fe758441215fec3394529cccbe7b05c70340fd19d800db8b3a
+// inputs:   sha256:6c202a7bae967ee82e7c3db8186139566eb0f559177a4117b17f0b87f8de5746
 // content:  sha256:21b4f463f079a7e82714335a3a36a89df9b21e5f1510a3f5f950fe832a06a9a4
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

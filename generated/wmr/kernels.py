@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:26d7c043888b93fe758441215fec3394529cccbe7b05c70340fd19d800db8b3a
+# inputs:   sha256:6c202a7bae967ee82e7c3db8186139566eb0f559177a4117b17f0b87f8de5746
 # content:  sha256:3569f184ba266242958219cb9841a21c73d2d4b956eae6dfd6d305beb02b22f7
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 

@@ -1,0 +1,88 @@
+"""Long and large runs are visible and bounded (issue 13, item 4)."""
+
+from __future__ import annotations
+
+import json
+import tracemalloc
+
+from conftest import QUICK, run_cli, snapshot
+
+from runtime import estimate, sim
+from runtime.integrate import Progress
+
+
+def test_a_million_second_scenario_is_refused_up_front(tmp_path):
+    scen = tmp_path / "huge.toml"
+    scen.write_text(QUICK.replace("duration = 0.05", "duration = 1e6"))
+    before = snapshot(tmp_path)
+    proc = run_cli("runtime.sim", [str(scen), "--out", str(tmp_path / "o")], tmp_path)
+    assert proc.returncode == 2
+    (line,) = [ln for ln in proc.stderr.splitlines() if ln.startswith("error")]
+    # 1e6 s at 1 kHz: 1e9 control steps, 2 TB if recorded, ~1 day at 100 us a step
+    assert "1e9 control steps" in line and "TB memory" in line and "days" in line
+    assert "--force" in line
+    assert snapshot(tmp_path) == before
+
+
+def test_absurd_control_rate_is_refused_too():
+    est = estimate.estimate_run({"integrator": {"duration": 20.0, "control_rate": 1e300}})
+    assert est.refusal() and "--force" in est.refusal()
+    assert estimate.estimate_run({"integrator": {"duration": 20.0}}).refusal() is None
+
+
+def test_forced_run_records_within_the_memory_bound(tmp_path, monkeypatch, capsys):
+    """A 1 s run at 1 kHz (1000 steps) made 'absurd' by a tiny limit: refused, then with
+    --force it runs and records every 10th instant for a budget of ~100 samples."""
+    scen = tmp_path / "s.toml"
+    scen.write_text(QUICK.replace("duration = 0.05", "duration = 1.0"))
+    monkeypatch.setattr(estimate, "MAX_SECONDS", 0.01)
+    out = tmp_path / "o"
+    assert sim.main([str(scen), "--out", str(out), "--quiet"]) == 2
+    assert not out.exists()
+    budget_mb = 100 * estimate.SAMPLE_BYTES / 1e6
+    assert sim.main([str(scen), "--out", str(out), "--quiet", "--force",
+                     "--max-memory", str(budget_mb)]) == 0
+    err = capsys.readouterr().err
+    assert "recording every 10th control instant" in err
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["integrator"]["record_every"] == 10
+    assert summary["metrics"]["steps"] == 101  # instants 0, 10, ..., 990 and the last, 999
+    assert summary["completed"] is True
+
+
+def test_decimated_recording_holds_less_memory(tmp_path):
+    """Traced peak memory of the closed loop over 4000 steps: every instant vs every 50th."""
+    import tomllib
+
+    from runtime.experiments.path_following import build, simulate_setup
+
+    doc = tomllib.loads(QUICK.replace("duration = 0.05", "duration = 4.0"))
+    peaks = {}
+    for every in (1, 50):
+        doc["integrator"]["record_every"] = every
+        setup = build(doc, "numpy")
+        tracemalloc.start()
+        res = simulate_setup(setup)
+        peaks[every] = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        assert len(res.t) == (4000 if every == 1 else 81)
+    # recorded samples are ~1.6 kB each; 80 instead of 4000 leaves the fixed cost only
+    assert peaks[50] < peaks[1] / 5, peaks
+
+
+def test_progress_shows_rate_and_eta():
+    bar = Progress("run", enabled=False, total=10_000)
+    line = bar.line(0.5)
+    assert "50.0%" in line and "steps/s" in line and "ETA" in line
+
+
+def test_sweep_estimate_refuses_without_force(tmp_path):
+    """200 runs of 1e6 s at 200 Hz: 4e10 run-steps, ~2 h on 2 workers at 400 ns each."""
+    from conftest import BASIN
+
+    proc = run_cli("runtime.sweep", [str(BASIN), "--vary", "x0=-2:2:200", "--duration",
+                                     "1e6", "--out", str(tmp_path / "o")], tmp_path)
+    assert proc.returncode == 2
+    (line,) = [ln for ln in proc.stderr.splitlines() if ln.startswith("error")]
+    assert "200 runs x 200,000,000 control steps" in line and "--force" in line
+    assert not (tmp_path / "o").exists()
