@@ -51,23 +51,23 @@ def test_forced_run_records_within_the_memory_bound(tmp_path, monkeypatch, capsy
 
 
 def test_decimated_recording_holds_less_memory(tmp_path):
-    """Traced peak memory of the closed loop over 4000 steps: every instant vs every 50th."""
+    """Traced peak memory of the closed loop over 2000 steps: every instant vs every 25th."""
     import tomllib
 
     from runtime.experiments.path_following import build, simulate_setup
 
-    doc = tomllib.loads(QUICK.replace("duration = 0.05", "duration = 4.0"))
+    doc = tomllib.loads(QUICK.replace("duration = 0.05", "duration = 2.0"))
     peaks = {}
-    for every in (1, 50):
+    for every in (1, 25):
         doc["integrator"]["record_every"] = every
         setup = build(doc, "numpy")
         tracemalloc.start()
         res = simulate_setup(setup)
         peaks[every] = tracemalloc.get_traced_memory()[1]
         tracemalloc.stop()
-        assert len(res.t) == (4000 if every == 1 else 81)
-    # recorded samples are ~1.6 kB each; 80 instead of 4000 leaves the fixed cost only
-    assert peaks[50] < peaks[1] / 5, peaks
+        assert len(res.t) == (2000 if every == 1 else 81)  # 0, 25, ..., 1975 and 1999
+    # recorded samples are ~1.6 kB each; 81 instead of 2000 leaves the fixed cost only
+    assert peaks[25] < peaks[1] / 5, peaks
 
 
 def test_progress_shows_rate_and_eta():
