@@ -18,8 +18,10 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install -q -e '.[dev]'
 	touch $@
 
-## derive: regenerate generated/ for models whose inputs changed, then build their C kernels
-## (runtime/cbuild.py; skipped when up to date, NumPy fallback when there is no compiler)
+## derive: regenerate generated/ for models whose inputs changed or whose files were edited by
+## hand (content hashes, runtime/integrity.py), then build their C kernels (runtime/cbuild.py;
+## skipped when up to date; fails with the compiler's first error when a build fails, NumPy
+## fallback with a notice when there is no compiler)
 derive: $(STAMP)
 	$(BIN)/python -m derive
 	$(BIN)/python -m runtime.cbuild

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import functools
 import importlib
+import importlib.util
 import json
 import sys
 from pathlib import Path
@@ -90,9 +91,19 @@ def verify(model: str) -> None:
         If a file is edited by hand or corrupt (one line naming it and saying to run
         ``make derive``); a stale package only warns on stderr.
     """
-    d = _model_dir(model)
+    d = _package_dir(model) or _model_dir(model)
     if d is not None:
         _verified(d.resolve())
+
+
+def _package_dir(model: str) -> Path | None:
+    """Folder the import system takes ``generated.<model>`` from (it is not executed)."""
+    try:
+        spec = importlib.util.find_spec(f"generated.{model}")
+    except (ImportError, ValueError):
+        return None
+    locations = list(spec.submodule_search_locations or []) if spec is not None else []
+    return Path(locations[0]) if locations else None
 
 
 @functools.cache
