@@ -104,6 +104,8 @@ def load_scenario(path: str | Path) -> dict[str, Any]:
 # ----------------------------------------------------------------------------------------
 
 _BOUNDS = ("positive", "nonnegative", "any")
+#: No scenario number is larger in magnitude (SI units): beyond it the models overflow.
+MAX_MAGNITUDE = 1e12
 
 
 @dataclass(frozen=True)
@@ -167,7 +169,8 @@ def _fmt(value: Any) -> str:
 
 
 def check_bound(key: str, value: float, bound: str | None) -> None:
-    """Raise ScenarioError unless ``value`` is finite and satisfies ``bound``.
+    """Raise ScenarioError unless ``value`` is finite, at most :data:`MAX_MAGNITUDE` in
+    magnitude, and satisfies ``bound``.
 
     Parameters
     ----------
@@ -179,6 +182,9 @@ def check_bound(key: str, value: float, bound: str | None) -> None:
     """
     if not math.isfinite(value):
         raise ScenarioError(f"{key} = {_fmt(value)}: must be a finite number")
+    if abs(value) > MAX_MAGNITUDE:
+        raise ScenarioError(f"{key} = {_fmt(value)}: must be at most {MAX_MAGNITUDE:g} in "
+                            "magnitude (SI units)")
     if bound == "positive" and not value > 0:
         raise ScenarioError(f"{key} = {_fmt(value)}: must be positive")
     if bound == "nonnegative" and not value >= 0:

@@ -28,6 +28,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from runtime import estimate as cost
 from runtime.config import ScenarioError, load_scenario
 from runtime.output import check_destination
@@ -218,6 +220,12 @@ def main(argv: list[str] | None = None) -> int:
                                max_memory=args.max_memory * 1e6)
     except ScenarioError as exc:
         print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except (ArithmeticError, np.linalg.LinAlgError) as exc:
+        detail = " ".join(str(exc).split())[:160]
+        print(f"error: {scenario_name(args.scenario)}: the simulation failed numerically "
+              f"({type(exc).__name__}: {detail}); nothing written: check the scenario's "
+              "values", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("\ninterrupted before the run finished: nothing written (an earlier result, "
