@@ -15,6 +15,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -32,7 +33,8 @@ def chunk_path(chunks_dir: Path, index: int, digest: str) -> Path:
 
 
 def check_root(root: Path) -> None:
-    """Refuse a sweep folder that exists and is not ours (nothing is created)."""
+    """Refuse a sweep folder that exists and is not ours, or that cannot be written
+    (nothing is created)."""
     root = Path(root)
     if root.exists() and not root.is_dir():
         raise OutputError(f"sweep folder {root}: is a file, not a folder")
@@ -40,6 +42,16 @@ def check_root(root: Path) -> None:
             and not (root / "chunks").is_dir() and not is_ours(root):
         raise OutputError(f"sweep folder {root}: exists and is not an nhgen sweep; give "
                           "another --name or --out")
+    base = root
+    while not base.exists():
+        base = base.parent
+    if not base.is_dir():
+        raise OutputError(f"sweep folder {root}: {base} is a file, not a folder")
+    try:
+        tempfile.TemporaryDirectory(prefix=".nhgen-probe-", dir=base).cleanup()
+    except OSError as exc:
+        raise OutputError(f"sweep folder {root}: cannot write in {base} "
+                          f"({exc.strerror})") from None
 
 
 def prepare_root(root: Path) -> None:
@@ -52,9 +64,12 @@ def prepare_root(root: Path) -> None:
 
 
 def clean_temporaries(chunks_dir: Path) -> None:
-    """Remove the temp files of a sweep killed mid-write."""
-    for stale in Path(chunks_dir).glob(".chunk-*.tmp"):
-        stale.unlink(missing_ok=True)
+    """Remove the temp files of a sweep killed mid-write (chunks, table, summary, figures)."""
+    chunks_dir = Path(chunks_dir)
+    stale = [*chunks_dir.glob(".chunk-*.tmp"), *chunks_dir.parent.glob(".results.parquet.*.tmp"),
+             *chunks_dir.parent.glob(".summary.json.tmp"), *chunks_dir.parent.glob(".*.tmp.png")]
+    for path in stale:
+        path.unlink(missing_ok=True)
 
 
 def checksum(table: Any) -> str:

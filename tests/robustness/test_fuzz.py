@@ -1,14 +1,15 @@
 """Fuzz: the paper scenarios with keys and values mutated (issue 13, acceptance).
 
-Each example takes one of the paper's figure scenarios (shortened to 0.5 s, figures off where
-the scenario allows it), applies one or two mutations (delete a key, set a value of any
-TOML type, add an unknown key, misspell a key) and runs ``python -m runtime.sim`` in-process
-on it, into an output folder that holds an earlier complete result of the same scenario.
-Invariants: exit status 0, 1 or 2 only; no traceback (an exception escaping ``main`` fails
-the test); on exit 2 one error line and nothing written; after any non-zero exit the earlier
-complete result byte-identical (fig4's own result is incomplete by design, singular Phi:
-an incomplete result may be replaced by another, never a complete one). Runs estimated over 0.5 s are refused (exit 2), so every
-example is cheap; derandomized, 100 examples (~10 s).
+Each example takes one of the paper's figure scenarios (shortened to 0.5 s, figures off
+where the scenario allows it), applies one or two mutations (delete a key, set a value of
+any TOML type, add an unknown key, misspell a key) and runs ``python -m runtime.sim``
+in-process on it, into an output folder that holds an earlier complete result of the same
+scenario. Invariants: exit status 0, 1 or 2 only; no traceback (an exception escaping
+``main`` fails the test); on exit 2 one error line and nothing written; after any non-zero
+exit the earlier complete result byte-identical (fig4's own result is incomplete by design,
+singular Phi: an incomplete result may be replaced by another, never a complete one). Runs
+estimated over 0.5 s are refused (exit 2), so every example is cheap; derandomized, 100
+examples (~15 s).
 """
 
 from __future__ import annotations
@@ -17,11 +18,10 @@ import contextlib
 import io
 import json
 import math
-import tomllib
-from pathlib import Path
 from unittest import mock
 
 import pytest
+import tomllib
 from conftest import ROOT, snapshot
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st

@@ -48,6 +48,16 @@ def run_on(tree: Path, backend: str = "numpy") -> subprocess.CompletedProcess:
                           env={**os.environ, "CC": "/nonexistent/cc"})
 
 
+def _inputs(model_dir: Path) -> str:
+    return json.loads((model_dir / "manifest.json").read_text())["inputs_hash"]
+
+
+def test_an_untouched_package_is_up_to_date(tree):
+    pkg = tree / "generated" / "wmr"
+    assert integrity.up_to_date(pkg, _inputs(pkg))
+    assert not integrity.up_to_date(pkg, "0" * 64)  # other inputs: derived again
+
+
 def error_line(proc) -> str:
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip()
              and not ln.startswith("nhgen: C kernels")]
@@ -87,6 +97,7 @@ def test_edited_kernels_c_is_detected_and_not_compiled(tree):
     path, why = cbuild.build(c.parent, force=True)
     assert path is None and why.startswith("C build refused: ") and "make derive" in why
     assert not list(c.parent.glob("_ckernels*"))
+    assert not integrity.up_to_date(c.parent, _inputs(c.parent))  # derive re-derives it
 
 
 def test_edited_and_truncated_manifest_are_detected_naming_the_file(tree):
@@ -96,6 +107,7 @@ def test_edited_and_truncated_manifest_are_detected_naming_the_file(tree):
     man.write_text(text.replace('"bound": "positive"', '"bound": "any"', 1))
     (why,) = integrity.problems(man.parent)
     assert why.startswith("generated/wmr/manifest.json: edited or corrupt")
+    assert not integrity.up_to_date(man.parent, json.loads(text)["inputs_hash"])
     man.write_text(text[: len(text) // 2])
     proc = run_on(tree)
     assert proc.returncode == 2 and "generated/wmr/manifest.json" in error_line(proc)

@@ -237,3 +237,12 @@ def test_a_bad_base_scenario_fails_before_any_cluster(tmp_path):
                    timeout=60)
     assert proc.returncode == 2 and "kind = 'nope'" in proc.stderr
     assert snapshot(tmp_path) == before
+
+
+def test_a_file_as_sweep_out_is_refused_before_the_cluster(tmp_path):
+    (tmp_path / "plain").write_text("x")
+    before = snapshot(tmp_path)
+    proc = run_cli("runtime.sweep", [str(BASIN), *SMALL, "--out", str(tmp_path / "plain")],
+                   tmp_path, timeout=60)
+    assert proc.returncode == 2 and "is a file, not a folder" in proc.stderr
+    assert snapshot(tmp_path) == before
