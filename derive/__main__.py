@@ -1,8 +1,12 @@
 """python -m derive: derive every model and write generated/<model>/ (skips unchanged models).
 
+A model is derived again only when its own inputs changed (its file, the parts it imports, the
+mechanics code); a template or printer change re-emits from the stored derivation
+(.cache/derive/). All models are derived before any is written: a ModelError writes nothing.
+
     python -m derive                 derive all models whose inputs changed
     python -m derive --model wmr     only one model (repeatable)
-    python -m derive --force         ignore the inputs hash
+    python -m derive --force         ignore the inputs hash and the stored derivations
     python -m derive --check         regenerate into a scratch folder, fail on any difference
 """
 
@@ -20,28 +24,46 @@ import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
-from derive.derivation import derive
+from derive.derivation import stored
 from derive.emit.render import ROOT, environment, header, inputs_hash, render_model
 from derive.errors import ModelError
-from derive.models import NAMES, load
+from derive.models import NAMES
 
 
-def write_model(name: str, out: Path, force: bool) -> str:
-    """Write out/<name>/ atomically; return what was done ('skipped' or the timing)."""
+def build_model(name: str, out: Path, force: bool) -> tuple[str, dict | None, str]:
+    """Derive and render one model (no writing): (digest, files or None if unchanged, note)."""
     digest = inputs_hash(name)
-    target = out / name
-    man = target / "manifest.json"
+    man = out / name / "manifest.json"
     if not force and man.exists() and json.loads(man.read_text()).get("inputs_hash") == digest:
-        return "unchanged, skipped"
+        return digest, None, "unchanged, skipped"
     t0 = time.perf_counter()
-    files = render_model(derive(load(name)), digest)
+    files = render_model(stored(name, refresh=force), digest)
+    return digest, files, f"derived and emitted {len(files)} files in {time.perf_counter() - t0:.1f} s"
+
+
+def write_model(name: str, out: Path, files: dict[str, str]) -> str:
+    """Replace out/<name>/ atomically by ``files``, keeping a built C extension: moved over
+    when kernels.c and kernels.h are unchanged, else rebuilt (so the model stays runnable)."""
+    target = out / name
     tmp = Path(tempfile.mkdtemp(prefix=f".{name}-", dir=out))
     for fname, text in sorted(files.items()):
         (tmp / fname).write_text(text)
+    built = sorted(target.glob("_ckernels*")) if target.exists() else []
+    same_c = all((target / f).is_file() and (target / f).read_text() == files.get(f)
+                 for f in ("kernels.c", "kernels.h"))
+    note = ""
+    if built and same_c:
+        for path in built:
+            os.replace(path, tmp / path.name)
     if target.exists():
         shutil.rmtree(target)
     tmp.rename(target)
-    return f"derived and emitted {len(files)} files in {time.perf_counter() - t0:.1f} s"
+    if built and not same_c:
+        from runtime import cbuild  # the runtime's builder (no SymPy); rebuild what was built
+
+        _, what = cbuild.build(target, force=True)
+        note = f"; C extension {what}"
+    return note
 
 
 def write_package_init(out: Path) -> None:
@@ -50,10 +72,6 @@ def write_package_init(out: Path) -> None:
     path = out / "__init__.py"
     if not path.exists() or path.read_text() != text:
         path.write_text(text)
-
-
-def available(names) -> list[str]:
-    return [n for n in names if (ROOT / "derive" / "models" / f"{n}.py").exists()]
 
 
 #: Build artefacts next to the generated sources (the C extensions of runtime/cbuild.py):
@@ -81,15 +99,34 @@ def compare(a: Path, b: Path) -> list[str]:
 
 
 def derive_all(names: list[str], out: Path, force: bool) -> int:
-    """Derive models in parallel processes (one per core); print each as it finishes."""
-    with ProcessPoolExecutor(max_workers=min(len(names), os.cpu_count() or 1)) as pool:
-        futures = {pool.submit(write_model, name, out, force): name for name in names}
+    """Derive models in parallel processes (one per core), then write them all: a model error
+    leaves out/ untouched (exit 2, its one-line message)."""
+    results: dict[str, tuple[str, dict | None, str]] = {}
+    errors: list[str] = []
+    workers = max(1, min(len(names), os.cpu_count() or 1))
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        futures = {pool.submit(build_model, name, out, force): name for name in names}
         for fut in as_completed(futures):
+            name = futures[fut]
             try:
-                print(f"{futures[fut]}: {fut.result()}", flush=True)
+                results[name] = fut.result()
             except ModelError as exc:
-                print(f"error: {exc}", file=sys.stderr)
-                return 2
+                errors.append(f"error: {exc}")
+                for other in futures:
+                    other.cancel()
+            except Exception as exc:  # noqa: BLE001 - an engine bug: one line, not a traceback
+                errors.append(f"error: model '{name}': derivation failed: "
+                              f"{type(exc).__name__}: {exc}")
+            else:
+                if results[name][1] is None:
+                    print(f"{name}: {results[name][2]}", flush=True)
+    if errors:
+        print("\n".join(errors) + "\nnothing written", file=sys.stderr)
+        return 2
+    for name in names:
+        _, files, what = results[name]
+        if files is not None:
+            print(f"{name}: {what}{write_model(name, out, files)}", flush=True)
     return 0
 
 
@@ -98,11 +135,11 @@ def main(argv=None) -> int:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--model", action="append", choices=NAMES, help="model to derive")
     ap.add_argument("--out", type=Path, default=ROOT / "generated", help="output folder")
-    ap.add_argument("--force", action="store_true", help="derive even if inputs are unchanged")
+    ap.add_argument("--force", action="store_true", help="derive even if inputs are unchanged (no stored derivation)")
     ap.add_argument("--check", action="store_true",
                     help="regenerate into a scratch folder and compare with --out")
     args = ap.parse_args(argv)
-    names = available(args.model or NAMES)
+    names = sorted(set(args.model or NAMES))
     if args.check:
         with tempfile.TemporaryDirectory() as scratch:
             fresh = Path(scratch)

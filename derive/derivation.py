@@ -1,13 +1,27 @@
-"""The whole derivation of one model: spec in, every symbolic result out (no file I/O)."""
+"""The whole derivation of one model: spec in, every symbolic result out; and its store.
+
+:func:`derive` does no file I/O; :func:`stored` keeps one pickled Derivation per model in
+``.cache/derive/`` keyed on :func:`derivation_hash` (model file, parts, spec and mechanics).
+"""
 
 from __future__ import annotations
 
+import ast
+import hashlib
+import os
+import pickle
 from dataclasses import dataclass
+from pathlib import Path
 
 import sympy as sp
 
-from derive.mechanics import constraints, lagrangian, outputs, reduced
+from derive import __version__
+from derive.mechanics import checks, constraints, lagrangian, outputs, reduced
 from derive.spec import Model
+
+ROOT = Path(__file__).resolve().parents[1]
+#: Stored derivations, one pickle per model and derivation hash (git-ignored).
+CACHE = ROOT / ".cache" / "derive"
 
 
 @dataclass(frozen=True)
@@ -30,6 +44,7 @@ class Derivation:
 
 def derive(model: Model) -> Derivation:
     """Derive everything the kernels and the report need, checking the model on the way."""
+    checks.check_model(model)
     A = constraints.constraint_matrix(model)
     S = constraints.null_space(model, A)
     gram_det = constraints.check_null_space(model, A, S)
@@ -41,3 +56,70 @@ def derive(model: Model) -> Derivation:
     T = sp.expand((model.eta.T * M_red * model.eta)[0] / 2)
     families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
     return Derivation(model, M, V, E, A, S, gram_det, M_red, V_red, E_red, T, families)
+
+
+def digest(paths, extra: str = "") -> str:
+    """sha256 of ``extra`` and the files' repository paths and bytes, in sorted order."""
+    h = hashlib.sha256(extra.encode())
+    for path in sorted(set(paths)):
+        h.update(path.relative_to(ROOT).as_posix().encode())
+        h.update(path.read_bytes())
+    return h.hexdigest()
+
+
+def model_sources(model_name: str) -> list[Path]:
+    """The model file and the files of derive/models/parts/ it imports (transitively, read
+    from the import statements without running them)."""
+    models = ROOT / "derive" / "models"
+    todo, seen = [models / f"{model_name}.py"], []
+    while todo:
+        path = todo.pop()
+        if path in seen or not path.is_file():
+            continue
+        seen.append(path)
+        for node in ast.walk(ast.parse(path.read_bytes())):
+            mods = ([a.name for a in node.names] if isinstance(node, ast.Import)
+                    else [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            for mod in mods:
+                if mod.startswith("derive.models.parts."):
+                    todo.append(models / "parts" / (mod.rsplit(".", 1)[1] + ".py"))
+    return seen
+
+
+def derivation_hash(model_name: str) -> str:
+    """sha256 of what a derivation depends on: the model file, the parts it imports, the spec
+    and the mechanics code, and the tool versions. Other model files do not enter."""
+    engine = [ROOT / "derive" / f for f in ("spec.py", "errors.py", "derivation.py")]
+    engine += (ROOT / "derive" / "mechanics").glob("*.py")
+    return digest([*model_sources(model_name), *engine],
+                  f"sympy {sp.__version__}, derive {__version__}")
+
+
+def stored(name: str, cache: Path | None = None, refresh: bool = False) -> Derivation:
+    """The derivation of model ``name``: loaded from the cache when its inputs are unchanged
+    (about a second for sympy's import and the unpickling), else (or with ``refresh``)
+    derived and stored.
+
+        from derive.derivation import stored
+        dv = stored("wmr"); dv.M_red, dv.families[0].decoupling, dv.families[0].det
+    """
+    from derive.models import load
+
+    folder = CACHE if cache is None else Path(cache)
+    path = folder / f"{name}-{derivation_hash(name)}.pickle"
+    if path.is_file() and not refresh:
+        try:
+            return pickle.loads(path.read_bytes())
+        except Exception:  # noqa: BLE001 - a stale or truncated cache entry: derive again
+            pass
+    dv = derive(load(name))
+    folder.mkdir(parents=True, exist_ok=True)
+    for old in folder.glob(f"{name}-*.pickle"):
+        old.unlink(missing_ok=True)
+    data = pickle.dumps(dv, protocol=pickle.HIGHEST_PROTOCOL)
+    part = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    part.write_bytes(data)
+    os.replace(part, path)
+    # Unpickling re-evaluates (e.g. (r**2 + 2)/2 -> r**2/2 + 1): emit from the stored form
+    # in both cases so a fresh and a cached derivation give the same bytes.
+    return pickle.loads(data)

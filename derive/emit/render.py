@@ -16,12 +16,11 @@ import jinja2
 import sympy as sp
 
 import derive
-from derive.derivation import Derivation
+from derive.derivation import ROOT, Derivation, derivation_hash, digest
 from derive.emit import latex
 from derive.emit.kernels import OPS, KernelSpec, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
 
-ROOT = Path(__file__).resolve().parents[2]
 TEMPLATES = Path(__file__).resolve().parent / "templates"
 COMMENT = {".py": "#", ".c": "//", ".h": "//", ".tex": "%", ".json": None}
 
@@ -58,20 +57,11 @@ def tool_versions() -> str:
 
 
 def inputs_hash(model_name: str) -> str:
-    """sha256 of the model file, the shared model parts it may import (every file under
-    derive/models/ that is not another model), every engine source and template, and the
-    tool versions."""
-    from derive.models import NAMES
-
-    h = hashlib.sha256(tool_versions().encode())
-    others = {f"{n}.py" for n in NAMES if n != model_name}
-    sources = sorted(p for p in (ROOT / "derive").rglob("*")
-                     if p.is_file() and p.suffix in (".py", ".jinja") and p.name not in others
-                     and "__pycache__" not in p.parts)
-    for path in sources:
-        h.update(path.relative_to(ROOT).as_posix().encode())
-        h.update(path.read_bytes())
-    return h.hexdigest()
+    """sha256 of everything generated/<model>/ depends on: the derivation hash, the emitters
+    and the templates (a template change re-emits from the stored derivation)."""
+    emit = ROOT / "derive" / "emit"
+    return digest([*emit.glob("*.py"), *(emit / "templates").glob("*.jinja")],
+                  tool_versions() + derivation_hash(model_name))
 
 
 def header(prefix: str, model_name: str, template: str, digest: str, body: str) -> str:
@@ -90,7 +80,9 @@ class KernelCode:
     """Flat, printed data for one kernel in one language; templates only lay it out."""
 
     spec: KernelSpec
-    unpack: list[tuple[list[str], str]]  # (symbol names or '_', argument)
+    argnames: list[str]  # the arguments inside the kernel body: _q, _eta, ... (see local())
+    result: str  # the returned block or step result, as a local name
+    unpack: list[tuple[list[str], str]]  # (symbol names or '_', argument local)
     abbreviations: list[tuple[str, str]]
     temporaries: list[tuple[str, str]]
     blocks: list[dict]
@@ -117,27 +109,38 @@ def cse_kernel(spec: KernelSpec, dv: Derivation):
     return abbrevs, unpack, replacements, reduced, ops
 
 
+def local(name: str) -> str:
+    """The local name of a kernel argument, block or step result inside a kernel body.
+
+    Every name the generated code makes up starts with '_'; declared model names may not
+    (derive/mechanics/checks.py), so a speed named ``v`` or a parameter named ``q`` cannot
+    shadow the kernel's own ``v`` and ``q``.
+    """
+    return "_" + name
+
+
 def kernel_code(spec: KernelSpec, cse, printer) -> KernelCode:
     """The kernel, CSE'd once by :func:`cse_kernel`, printed with ``printer``."""
     abbrevs, unpack, replacements, reduced, ops = cse
+    unpack = [(names, local(arg)) for names, arg in unpack]
     it = iter(reduced)
     blocks = []
     for name, blk in spec.blocks.items():
         entries = [(i, j, printer(next(it))) for i in range(blk.rows) for j in range(blk.cols)]
-        blocks.append({"name": name, "rows": blk.rows, "cols": blk.cols,
+        blocks.append({"name": local(name), "rows": blk.rows, "cols": blk.cols,
                        "vector": blk.cols == 1, "all_entries": entries,
                        "entries": [(i, j, code) for i, j, code in entries if code != "0"]})
     shape = dims(spec)
     steps = []
     for st in spec.steps:
         assert st.op in OPS, st.op
-        step = {"op": st.op, "out": st.out, "args": st.args,
+        step = {"op": st.op, "out": local(st.out), "args": [local(a) for a in st.args],
                 "dims": [shape[a] for a in st.args], "out_dims": shape[st.out],
                 "vector": shape[st.args[-1]][1] == 1}
         if st.op == "solve":
             step.update(_solve_code(shape[st.args[0]][0], shape[st.args[1]][1], printer))
         steps.append(step)
-    return KernelCode(spec, unpack, [(s.name, printer(v)) for s, v in abbrevs],
+    return KernelCode(spec, [local(a.name) for a in spec.args], local(spec.result), unpack, [(s.name, printer(v)) for s, v in abbrevs],
                       [(s.name, printer(v)) for s, v in replacements], blocks, steps, ops)
 
 

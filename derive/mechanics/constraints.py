@@ -8,6 +8,7 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.errors import ModelError
+from derive.mechanics import checks
 from derive.spec import Model
 
 
@@ -30,11 +31,22 @@ def constraint_matrix(model: Model) -> sp.Matrix:
             raise ModelError(model.name, f"constraint {i}",
                              f"has a velocity-free term {rest}; constraints must read A(q) q' = 0")
         rows.append(grad)
-    return sp.Matrix(rows)
+    A = sp.Matrix(rows)
+    if A.rows and checks.rank_everywhere(model, A) < A.rows:
+        raise ModelError(model.name, "constraints",
+                         f"rank deficient: {A.rows} constraints but A(q) has rank "
+                         f"{checks.rank_everywhere(model, A)} (one is a combination of the "
+                         "others); remove the redundant one")
+    return A
 
 
 def null_space(model: Model, A: sp.Matrix) -> sp.Matrix:
-    """S(q), shape (n, m): the model's choice if it gives one, else a computed basis of ker A."""
+    """S(q), shape (n, m): the model's choice if it gives one, else a computed basis of ker A.
+
+    A computed basis has its columns multiplied by their denominators (tan, cot, sec, csc
+    written with sin and cos first), so it has no poles: ker A of [cos t, -sin t ...] gives
+    [cos t, sin t], not [1/tan t, 1].
+    """
     if model.null_space is not None:
         return sp.Matrix(model.null_space)
     basis = A.nullspace(simplify=True)
@@ -42,7 +54,12 @@ def null_space(model: Model, A: sp.Matrix) -> sp.Matrix:
         raise ModelError(model.name, "null space S",
                          f"ker A has dimension {len(basis)} but {len(model.speeds)} speeds are "
                          "declared")
-    return sp.Matrix.hstack(*basis).applyfunc(sp.simplify)
+    cols = []
+    for col in basis:
+        col = col.applyfunc(lambda e: sp.together(checks.as_sin_cos(e)))
+        den = sp.lcm([sp.fraction(e)[1] for e in col])
+        cols.append(col.applyfunc(lambda e, den=den: sp.simplify(sp.cancel(e * den))))
+    return sp.Matrix.hstack(*cols)
 
 
 def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix) -> sp.Expr:
@@ -58,7 +75,22 @@ def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix) -> sp.Expr:
     if residual != sp.zeros(*residual.shape):
         raise ModelError(model.name, "null space S",
                          f"not in the null space of A: A S = {residual.tolist()}")
+    for e in S:
+        poles = checks.state_poles(model, e)
+        if poles:
+            where = " or ".join(f"{sp.sstr(f)} = 0" for f in poles)
+            raise ModelError(model.name, "null space S",
+                             f"entry {sp.sstr(e)} has a pole where {where}; give a basis "
+                             "without it (multiply that column by the denominator)")
+    if checks.rank_everywhere(model, S) < m:
+        raise ModelError(model.name, "null space S", "rank deficient: det(S^T S) = 0")
     gram_det = sp.factor(sp.trigsimp(sp.simplify((S.T * S).det())))
     if gram_det == 0:
         raise ModelError(model.name, "null space S", "rank deficient: det(S^T S) = 0")
+    drops = checks.state_poles(model, 1 / gram_det)
+    if drops:
+        where = " or ".join(f"{sp.sstr(f)} = 0" for f in drops)
+        raise ModelError(model.name, "null space S",
+                         f"loses rank where {where} (det(S^T S) = {sp.sstr(gram_det)}); give a "
+                         "basis of full rank at every state")
     return gram_det

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from derive.errors import ModelError
+from derive.mechanics import checks
 from derive.spec import Model, OutputFamily, symbols
 
 MAX_RELATIVE_DEGREE = 3
@@ -154,6 +155,11 @@ def analyse_family(model: Model, family: OutputFamily, S: sp.Matrix) -> FamilyAn
     if Phi.shape[0] != Phi.shape[1]:
         raise ModelError(model.name, f"output family {family.name}",
                          f"{Phi.shape[0]} outputs for {Phi.shape[1]} inputs: Phi is not square")
+    rank = checks.rank_everywhere(model, Phi)
+    if rank < Phi.rows:
+        raise ModelError(model.name, f"output family {family.name}",
+                         f"Phi is singular at every state (rank {rank} < {Phi.rows}): the outputs "
+                         "are not independent; drop or change one of them")
     det = sp.factor(_simplify(Phi.det()))
     special = tuple((label, sp.simplify(det.subs({sp.Symbol(k, real=True): v
                                                   for k, v in subs.items()})))

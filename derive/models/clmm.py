@@ -35,7 +35,7 @@ same 0.5 m x 0.3 m plate, centre d0 = 0.12 m ahead of G); front wheel radius r =
 
 import sympy as sp
 
-from derive.models.planar_arm import (
+from derive.models.parts.planar_arm import (
     ARM_PARAMS,
     BODIES,
     CONFIGURATIONS,

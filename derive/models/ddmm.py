@@ -37,7 +37,7 @@ and r = 0.10 m: that is l (axle to F). J0 = 1.417 = m0 (0.5^2 + 0.3^2)/12 is a u
 
 import sympy as sp
 
-from derive.models.planar_arm import (
+from derive.models.parts.planar_arm import (
     ARM_PARAMS,
     BODIES,
     CONFIGURATIONS,

@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ccc19a95164cb312a0a7626abaf7c1ab3c94c8974127c18c02da4c291bff8124
-// content:  sha256:dfd3bf3aa56d3a9129978d8234a52992a4d6d85832b8d605e5b749427fdbbce3
+// inputs:   sha256:0b5970179f0c4a20a18d7e89dd0dbb975608ec5574dfcab2c6a741e98bc65d24
+// content:  sha256:7e6bce7a518abf3d1f24b8238830e13dc7d078ba8e7a060d21986778f0fa283d
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -111,23 +111,23 @@ NHGEN_INLINE double nhgen_cos(double x)
 /* ---------------------------------------------------------------------------------------
  * mass_matrix: mass matrix M(q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_mass_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double d0 = p[12 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double d0 = _p[12 * _ld];
     /* Intermediate terms (22) */
     const double _tmp0 = m0 + m1 + m2;
     const double _tmp1 = nhgen_sin(phi);
@@ -152,56 +152,56 @@ NHGEN_INLINE void eval_mass_matrix(const double *q, const double *p, double *_ou
     const double _tmp20 = J1 + 2*_tmp18 + _tmp19 + (l1*l1)*m2 + (lc1*lc1)*m1;
     const double _tmp21 = _tmp18 + _tmp19;
     /* Outputs */
-    double blk_out[25] = {0.0};
-    blk_out[0] = _tmp0;
-    blk_out[2] = _tmp10;
-    blk_out[3] = _tmp11;
-    blk_out[4] = _tmp12;
-    blk_out[6] = _tmp0;
-    blk_out[7] = _tmp17;
-    blk_out[8] = _tmp16;
-    blk_out[9] = _tmp15;
-    blk_out[10] = _tmp10;
-    blk_out[11] = _tmp17;
-    blk_out[12] = J0 + _tmp20 + (d0*d0)*m0 - 2*d0*l*m0 + (l*l)*m0;
-    blk_out[13] = _tmp20;
-    blk_out[14] = _tmp21;
-    blk_out[15] = _tmp11;
-    blk_out[16] = _tmp16;
-    blk_out[17] = _tmp20;
-    blk_out[18] = _tmp20;
-    blk_out[19] = _tmp21;
-    blk_out[20] = _tmp12;
-    blk_out[21] = _tmp15;
-    blk_out[22] = _tmp21;
-    blk_out[23] = _tmp21;
-    blk_out[24] = _tmp19;
+    double _blk_out[25] = {0.0};
+    _blk_out[0] = _tmp0;
+    _blk_out[2] = _tmp10;
+    _blk_out[3] = _tmp11;
+    _blk_out[4] = _tmp12;
+    _blk_out[6] = _tmp0;
+    _blk_out[7] = _tmp17;
+    _blk_out[8] = _tmp16;
+    _blk_out[9] = _tmp15;
+    _blk_out[10] = _tmp10;
+    _blk_out[11] = _tmp17;
+    _blk_out[12] = J0 + _tmp20 + (d0*d0)*m0 - 2*d0*l*m0 + (l*l)*m0;
+    _blk_out[13] = _tmp20;
+    _blk_out[14] = _tmp21;
+    _blk_out[15] = _tmp11;
+    _blk_out[16] = _tmp16;
+    _blk_out[17] = _tmp20;
+    _blk_out[18] = _tmp20;
+    _blk_out[19] = _tmp21;
+    _blk_out[20] = _tmp12;
+    _blk_out[21] = _tmp15;
+    _blk_out[22] = _tmp21;
+    _blk_out[23] = _tmp21;
+    _blk_out[24] = _tmp19;
     /* Total ops: 63 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -268,23 +268,23 @@ const nhgen_kernel_meta *clmm_mass_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * bias: velocity terms V(q, q') (Christoffel form)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_bias(const double *q, const double *qd, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double phi_dot = qd[2 * _ld];
-    const double th1_dot = qd[3 * _ld];
-    const double th2_dot = qd[4 * _ld];
-    const double m0 = p[0 * _ld];
-    const double m1 = p[2 * _ld];
-    const double m2 = p[4 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double d0 = p[12 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double phi_dot = _qd[2 * _ld];
+    const double th1_dot = _qd[3 * _ld];
+    const double th2_dot = _qd[4 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double d0 = _p[12 * _ld];
     /* Intermediate terms (28) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (phi_dot*phi_dot);
@@ -315,18 +315,18 @@ NHGEN_INLINE void eval_bias(const double *q, const double *qd, const double *p, 
     const double _tmp26 = _tmp25*th2_dot;
     const double _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26;
     /* Outputs */
-    double blk_out[5] = {0.0};
-    blk_out[0] = _tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9;
-    blk_out[1] = _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7;
-    blk_out[2] = _tmp27;
-    blk_out[3] = _tmp27;
-    blk_out[4] = _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7;
+    double _blk_out[5] = {0.0};
+    _blk_out[0] = _tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9;
+    _blk_out[1] = _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7;
+    _blk_out[2] = _tmp27;
+    _blk_out[3] = _tmp27;
+    _blk_out[4] = _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7;
     /* Total ops: 102 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -397,43 +397,43 @@ const nhgen_kernel_meta *clmm_bias_meta(void)
 /* ---------------------------------------------------------------------------------------
  * input_matrix: input matrix E(q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_input_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_input_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)p;
-    const double phi = q[2 * _ld];
+    (void)_p;
+    const double phi = _q[2 * _ld];
     /* Intermediate terms (2) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     /* Outputs */
-    double blk_out[20] = {0.0};
-    blk_out[0] = _tmp0;
-    blk_out[1] = -_tmp1;
-    blk_out[4] = _tmp1;
-    blk_out[5] = _tmp0;
-    blk_out[14] = 1;
-    blk_out[19] = 1;
+    double _blk_out[20] = {0.0};
+    _blk_out[0] = _tmp0;
+    _blk_out[1] = -_tmp1;
+    _blk_out[4] = _tmp1;
+    _blk_out[5] = _tmp0;
+    _blk_out[14] = 1;
+    _blk_out[19] = 1;
     /* Total ops: 3 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -500,23 +500,23 @@ const nhgen_kernel_meta *clmm_input_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * constraint_matrix: constraint matrix A(q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_constraint_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_constraint_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double l = p[10 * _ld];
+    const double phi = _q[2 * _ld];
+    const double l = _p[10 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[5] = {0.0};
-    blk_out[0] = nhgen_sin(phi);
-    blk_out[1] = -nhgen_cos(phi);
-    blk_out[2] = l;
+    double _blk_out[5] = {0.0};
+    _blk_out[0] = nhgen_sin(phi);
+    _blk_out[1] = -nhgen_cos(phi);
+    _blk_out[2] = l;
     /* Total ops: 3 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -583,20 +583,20 @@ const nhgen_kernel_meta *clmm_constraint_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * constraint_residual: constraint residual A(q) q'
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_constraint_residual(const double *q, const double *qd, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_constraint_residual(const double *_q, const double *_qd, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double x_F_dot = qd[0 * _ld];
-    const double y_F_dot = qd[1 * _ld];
-    const double phi_dot = qd[2 * _ld];
-    const double l = p[10 * _ld];
+    const double phi = _q[2 * _ld];
+    const double x_F_dot = _qd[0 * _ld];
+    const double y_F_dot = _qd[1 * _ld];
+    const double phi_dot = _qd[2 * _ld];
+    const double l = _p[10 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = l*phi_dot + x_F_dot*nhgen_sin(phi) - y_F_dot*nhgen_cos(phi);
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = l*phi_dot + x_F_dot*nhgen_sin(phi) - y_F_dot*nhgen_cos(phi);
     /* Total ops: 7 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -667,44 +667,44 @@ const nhgen_kernel_meta *clmm_constraint_residual_meta(void)
 /* ---------------------------------------------------------------------------------------
  * null_space: null-space basis S(q), q' = S eta
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_null_space(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_null_space(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double l = p[10 * _ld];
+    const double phi = _q[2 * _ld];
+    const double l = _p[10 * _ld];
     /* Intermediate terms (2) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     /* Outputs */
-    double blk_out[20] = {0.0};
-    blk_out[0] = _tmp0;
-    blk_out[1] = -_tmp1;
-    blk_out[4] = _tmp1;
-    blk_out[5] = _tmp0;
-    blk_out[9] = (1.0/l);
-    blk_out[14] = 1;
-    blk_out[19] = 1;
+    double _blk_out[20] = {0.0};
+    _blk_out[0] = _tmp0;
+    _blk_out[1] = -_tmp1;
+    _blk_out[4] = _tmp1;
+    _blk_out[5] = _tmp0;
+    _blk_out[9] = (1.0/l);
+    _blk_out[14] = 1;
+    _blk_out[19] = 1;
     /* Total ops: 4 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -771,22 +771,22 @@ const nhgen_kernel_meta *clmm_null_space_meta(void)
 /* ---------------------------------------------------------------------------------------
  * reduced_mass_matrix: reduced mass matrix S^T M S
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_reduced_mass_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double d0 = p[12 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double d0 = _p[12 * _ld];
     /* Intermediate terms (28) */
     const double _tmp0 = m1 + m2;
     const double _tmp1 = (1.0/l);
@@ -817,40 +817,40 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *q, const double *p, dou
     const double _tmp26 = J2 + _tmp15;
     const double _tmp27 = _tmp21 + _tmp26;
     /* Outputs */
-    double blk_out[16] = {0.0};
-    blk_out[0] = _tmp0 + m0;
-    blk_out[1] = _tmp9;
-    blk_out[2] = _tmp10;
-    blk_out[3] = _tmp11;
-    blk_out[4] = _tmp9;
-    blk_out[5] = J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp0 + _tmp12*_tmp13 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp22 + _tmp12*(d0*d0)*m0 + _tmp17*_tmp18 + _tmp18*_tmp19 + _tmp18*_tmp20;
-    blk_out[6] = _tmp24;
-    blk_out[7] = _tmp25;
-    blk_out[8] = _tmp10;
-    blk_out[9] = _tmp24;
-    blk_out[10] = J1 + _tmp13 + _tmp14 + _tmp22 + _tmp26;
-    blk_out[11] = _tmp27;
-    blk_out[12] = _tmp11;
-    blk_out[13] = _tmp25;
-    blk_out[14] = _tmp27;
-    blk_out[15] = _tmp26;
+    double _blk_out[16] = {0.0};
+    _blk_out[0] = _tmp0 + m0;
+    _blk_out[1] = _tmp9;
+    _blk_out[2] = _tmp10;
+    _blk_out[3] = _tmp11;
+    _blk_out[4] = _tmp9;
+    _blk_out[5] = J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp0 + _tmp12*_tmp13 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp22 + _tmp12*(d0*d0)*m0 + _tmp17*_tmp18 + _tmp18*_tmp19 + _tmp18*_tmp20;
+    _blk_out[6] = _tmp24;
+    _blk_out[7] = _tmp25;
+    _blk_out[8] = _tmp10;
+    _blk_out[9] = _tmp24;
+    _blk_out[10] = J1 + _tmp13 + _tmp14 + _tmp22 + _tmp26;
+    _blk_out[11] = _tmp27;
+    _blk_out[12] = _tmp11;
+    _blk_out[13] = _tmp25;
+    _blk_out[14] = _tmp27;
+    _blk_out[15] = _tmp26;
     /* Total ops: 82 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -917,23 +917,23 @@ const nhgen_kernel_meta *clmm_reduced_mass_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * reduced_bias: reduced velocity terms S^T M S' eta + S^T V
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_reduced_bias(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double u1 = eta[0 * _ld];
-    const double u2 = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double m0 = p[0 * _ld];
-    const double m1 = p[2 * _ld];
-    const double m2 = p[4 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double d0 = p[12 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double u1 = _eta[0 * _ld];
+    const double u2 = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double d0 = _p[12 * _ld];
     /* Intermediate terms (42) */
     const double _tmp0 = th1 + th2;
     const double _tmp1 = nhgen_cos(_tmp0);
@@ -978,16 +978,16 @@ NHGEN_INLINE void eval_reduced_bias(const double *q, const double *eta, const do
     const double _tmp40 = _tmp35*lc2;
     const double _tmp41 = _tmp13*u2;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp22*(-_tmp14 - _tmp18 - _tmp24 - _tmp25 - _tmp26 - _tmp27) - _tmp3*_tmp5 - _tmp3*_tmp6 + _tmp7*(-_tmp10 - _tmp12 - _tmp3) + u2*(-_tmp15*_tmp17 - _tmp16*_tmp21 - _tmp17*_tmp19 - _tmp21*_tmp4);
-    blk_out[1] = _tmp6*(-_tmp29 - _tmp32) + _tmp7*(-_tmp11*_tmp33 - _tmp29 - _tmp33*_tmp9) + th1_dot*(-_tmp29*_tmp4 - _tmp32*_tmp4) + u1*(_tmp24*u2 + _tmp25*u2 + _tmp26*u2 + _tmp27*u2 + _tmp34 + _tmp35) + u2*(-_tmp16*_tmp36 - _tmp16*_tmp37 - _tmp16*_tmp39 - _tmp23*_tmp38*_tmp4 - _tmp39*_tmp4);
-    blk_out[2] = _tmp22*(_tmp36 + _tmp37 + _tmp39) - _tmp31*_tmp4*_tmp40 - _tmp38*_tmp5 - _tmp38*_tmp6 + u1*(_tmp1*_tmp40 + _tmp34*_tmp8*lc1 + _tmp35*_tmp8*l1);
-    blk_out[3] = _tmp2*(_tmp1*_tmp41*u1 + _tmp16*_tmp31*_tmp41 + _tmp22*(_tmp13*_tmp28 + _tmp23*_tmp31) + _tmp31*_tmp7);
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp22*(-_tmp14 - _tmp18 - _tmp24 - _tmp25 - _tmp26 - _tmp27) - _tmp3*_tmp5 - _tmp3*_tmp6 + _tmp7*(-_tmp10 - _tmp12 - _tmp3) + u2*(-_tmp15*_tmp17 - _tmp16*_tmp21 - _tmp17*_tmp19 - _tmp21*_tmp4);
+    _blk_out[1] = _tmp6*(-_tmp29 - _tmp32) + _tmp7*(-_tmp11*_tmp33 - _tmp29 - _tmp33*_tmp9) + th1_dot*(-_tmp29*_tmp4 - _tmp32*_tmp4) + u1*(_tmp24*u2 + _tmp25*u2 + _tmp26*u2 + _tmp27*u2 + _tmp34 + _tmp35) + u2*(-_tmp16*_tmp36 - _tmp16*_tmp37 - _tmp16*_tmp39 - _tmp23*_tmp38*_tmp4 - _tmp39*_tmp4);
+    _blk_out[2] = _tmp22*(_tmp36 + _tmp37 + _tmp39) - _tmp31*_tmp4*_tmp40 - _tmp38*_tmp5 - _tmp38*_tmp6 + u1*(_tmp1*_tmp40 + _tmp34*_tmp8*lc1 + _tmp35*_tmp8*l1);
+    _blk_out[3] = _tmp2*(_tmp1*_tmp41*u1 + _tmp16*_tmp31*_tmp41 + _tmp22*(_tmp13*_tmp28 + _tmp23*_tmp31) + _tmp31*_tmp7);
     /* Total ops: 143 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1058,26 +1058,26 @@ const nhgen_kernel_meta *clmm_reduced_bias_meta(void)
 /* ---------------------------------------------------------------------------------------
  * kinetic_energy: kinetic energy 1/2 eta^T S^T M S eta
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_kinetic_energy(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double u1 = eta[0 * _ld];
-    const double u2 = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double d0 = p[12 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double u1 = _eta[0 * _ld];
+    const double u2 = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double d0 = _p[12 * _ld];
     /* Intermediate terms (42) */
     const double _tmp0 = J2*th1_dot;
     const double _tmp1 = (th1_dot*th1_dot);
@@ -1122,10 +1122,10 @@ NHGEN_INLINE void eval_kinetic_energy(const double *q, const double *eta, const 
     const double _tmp40 = _tmp11*_tmp23*u1;
     const double _tmp41 = _tmp27*_tmp9;
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = J0*_tmp28 + J1*_tmp12 + J1*_tmp2 + J1*_tmp28 + J2*_tmp13 + J2*_tmp2 + _tmp0*_tmp11 + _tmp0*th2_dot + _tmp1*_tmp26 - _tmp11*_tmp38 + _tmp12*_tmp15 + 2*_tmp12*_tmp26 + _tmp12*_tmp30*m2 + _tmp12*_tmp33 + _tmp13*_tmp15 + _tmp13*_tmp26 + _tmp14*_tmp31 + _tmp14*_tmp41 + _tmp15*_tmp16 + (1.0/2.0)*_tmp15*_tmp3 + _tmp16*_tmp26 - _tmp18*_tmp25 - _tmp18*_tmp40 + _tmp19*_tmp20 + _tmp19*_tmp39 + _tmp2*_tmp33 + _tmp20*_tmp22 + _tmp20*_tmp36 - _tmp21*_tmp25 - _tmp21*_tmp40 + _tmp22*_tmp39 - _tmp24*_tmp37 + _tmp26*_tmp29 + _tmp27*_tmp32*_tmp8 + _tmp28*(d0*d0)*m0 + _tmp29*_tmp4 + _tmp3*_tmp4 + _tmp30*_tmp31 + _tmp30*_tmp41 + _tmp36*_tmp39 + _tmp36*th2_dot*u2 - _tmp38*th2_dot + _tmp5*m0 + _tmp5*m1 + _tmp5*m2 + _tmp8 + _tmp9;
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = J0*_tmp28 + J1*_tmp12 + J1*_tmp2 + J1*_tmp28 + J2*_tmp13 + J2*_tmp2 + _tmp0*_tmp11 + _tmp0*th2_dot + _tmp1*_tmp26 - _tmp11*_tmp38 + _tmp12*_tmp15 + 2*_tmp12*_tmp26 + _tmp12*_tmp30*m2 + _tmp12*_tmp33 + _tmp13*_tmp15 + _tmp13*_tmp26 + _tmp14*_tmp31 + _tmp14*_tmp41 + _tmp15*_tmp16 + (1.0/2.0)*_tmp15*_tmp3 + _tmp16*_tmp26 - _tmp18*_tmp25 - _tmp18*_tmp40 + _tmp19*_tmp20 + _tmp19*_tmp39 + _tmp2*_tmp33 + _tmp20*_tmp22 + _tmp20*_tmp36 - _tmp21*_tmp25 - _tmp21*_tmp40 + _tmp22*_tmp39 - _tmp24*_tmp37 + _tmp26*_tmp29 + _tmp27*_tmp32*_tmp8 + _tmp28*(d0*d0)*m0 + _tmp29*_tmp4 + _tmp3*_tmp4 + _tmp30*_tmp31 + _tmp30*_tmp41 + _tmp36*_tmp39 + _tmp36*th2_dot*u2 - _tmp38*th2_dot + _tmp5*m0 + _tmp5*m1 + _tmp5*m2 + _tmp8 + _tmp9;
     /* Total ops: 147 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1196,27 +1196,27 @@ const nhgen_kernel_meta *clmm_kinetic_energy_meta(void)
 /* ---------------------------------------------------------------------------------------
  * forward_dynamics: [q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, const double *tau, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, const double *_tau, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double u1 = eta[0 * _ld];
-    const double u2 = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double d0 = p[12 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double u1 = _eta[0 * _ld];
+    const double u2 = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double d0 = _p[12 * _ld];
     /* Intermediate terms (63) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
@@ -1282,62 +1282,62 @@ NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, cons
     const double _tmp61 = _tmp46*_tmp60;
     const double _tmp62 = _tmp30*_tmp9;
     /* Outputs */
-    double blk_qdot[5] = {0.0};
-    blk_qdot[0] = _tmp0*u1 - _tmp1*u2;
-    blk_qdot[1] = _tmp0*u2 + _tmp1*u1;
-    blk_qdot[2] = _tmp3;
-    blk_qdot[3] = th1_dot;
-    blk_qdot[4] = th2_dot;
-    double blk_Mr[16] = {0.0};
-    blk_Mr[0] = _tmp4 + m0;
-    blk_Mr[1] = _tmp13;
-    blk_Mr[2] = _tmp14;
-    blk_Mr[3] = _tmp15;
-    blk_Mr[4] = _tmp13;
-    blk_Mr[5] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp35 + _tmp17*(d0*d0) + _tmp25 + _tmp28 + _tmp32 + _tmp4;
-    blk_Mr[6] = _tmp42;
-    blk_Mr[7] = _tmp43;
-    blk_Mr[8] = _tmp14;
-    blk_Mr[9] = _tmp42;
-    blk_Mr[10] = J1 + _tmp18 + _tmp19 + _tmp35 + _tmp44;
-    blk_Mr[11] = _tmp45;
-    blk_Mr[12] = _tmp15;
-    blk_Mr[13] = _tmp43;
-    blk_Mr[14] = _tmp45;
-    blk_Mr[15] = _tmp44;
-    double blk_Vr[4] = {0.0};
-    blk_Vr[0] = -_tmp39*_tmp47 - _tmp39*_tmp48 - _tmp40*_tmp49 + _tmp50*(-_tmp21 - _tmp26 - _tmp51 - _tmp52 - _tmp53 - _tmp54) + u2*(-_tmp25*th1_dot - _tmp28*th1_dot - _tmp32*th1_dot - _tmp32*th2_dot);
-    blk_Vr[1] = _tmp14*_tmp49 + _tmp48*(-_tmp11 - _tmp30*_tmp56) + th1_dot*(-_tmp11*_tmp46 - _tmp31*_tmp56*th2_dot) + u1*(_tmp3*m1 + _tmp3*m2 + _tmp51*u2 + _tmp52*u2 + _tmp53*u2 + _tmp54*u2) + u2*(-_tmp16*_tmp61 - _tmp46*_tmp62 - _tmp57*_tmp58 - _tmp58*_tmp59 - _tmp58*_tmp62);
-    blk_Vr[2] = -_tmp3*_tmp61 - _tmp47*_tmp60 - _tmp48*_tmp60 + _tmp50*(_tmp57 + _tmp59 + _tmp62) + u1*(_tmp3*_tmp37 + _tmp3*_tmp38 + _tmp3*_tmp39);
-    blk_Vr[3] = _tmp10*(_tmp29*_tmp3*u1 + _tmp3*_tmp56*_tmp58 + _tmp49*_tmp56 + _tmp50*(_tmp16*_tmp56 + _tmp2*_tmp9));
-    double blk_rhs[4];
-    blk_rhs[0] = tau[0 * _ld] - blk_Vr[0];
-    blk_rhs[1] = tau[1 * _ld] - blk_Vr[1];
-    blk_rhs[2] = tau[2 * _ld] - blk_Vr[2];
-    blk_rhs[3] = tau[3 * _ld] - blk_Vr[3];
-    double blk_etad[4];
-    /* etad = Mr^-1 rhs (adjugate over determinant) */
+    double _blk_qdot[5] = {0.0};
+    _blk_qdot[0] = _tmp0*u1 - _tmp1*u2;
+    _blk_qdot[1] = _tmp0*u2 + _tmp1*u1;
+    _blk_qdot[2] = _tmp3;
+    _blk_qdot[3] = th1_dot;
+    _blk_qdot[4] = th2_dot;
+    double _blk_Mr[16] = {0.0};
+    _blk_Mr[0] = _tmp4 + m0;
+    _blk_Mr[1] = _tmp13;
+    _blk_Mr[2] = _tmp14;
+    _blk_Mr[3] = _tmp15;
+    _blk_Mr[4] = _tmp13;
+    _blk_Mr[5] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp35 + _tmp17*(d0*d0) + _tmp25 + _tmp28 + _tmp32 + _tmp4;
+    _blk_Mr[6] = _tmp42;
+    _blk_Mr[7] = _tmp43;
+    _blk_Mr[8] = _tmp14;
+    _blk_Mr[9] = _tmp42;
+    _blk_Mr[10] = J1 + _tmp18 + _tmp19 + _tmp35 + _tmp44;
+    _blk_Mr[11] = _tmp45;
+    _blk_Mr[12] = _tmp15;
+    _blk_Mr[13] = _tmp43;
+    _blk_Mr[14] = _tmp45;
+    _blk_Mr[15] = _tmp44;
+    double _blk_Vr[4] = {0.0};
+    _blk_Vr[0] = -_tmp39*_tmp47 - _tmp39*_tmp48 - _tmp40*_tmp49 + _tmp50*(-_tmp21 - _tmp26 - _tmp51 - _tmp52 - _tmp53 - _tmp54) + u2*(-_tmp25*th1_dot - _tmp28*th1_dot - _tmp32*th1_dot - _tmp32*th2_dot);
+    _blk_Vr[1] = _tmp14*_tmp49 + _tmp48*(-_tmp11 - _tmp30*_tmp56) + th1_dot*(-_tmp11*_tmp46 - _tmp31*_tmp56*th2_dot) + u1*(_tmp3*m1 + _tmp3*m2 + _tmp51*u2 + _tmp52*u2 + _tmp53*u2 + _tmp54*u2) + u2*(-_tmp16*_tmp61 - _tmp46*_tmp62 - _tmp57*_tmp58 - _tmp58*_tmp59 - _tmp58*_tmp62);
+    _blk_Vr[2] = -_tmp3*_tmp61 - _tmp47*_tmp60 - _tmp48*_tmp60 + _tmp50*(_tmp57 + _tmp59 + _tmp62) + u1*(_tmp3*_tmp37 + _tmp3*_tmp38 + _tmp3*_tmp39);
+    _blk_Vr[3] = _tmp10*(_tmp29*_tmp3*u1 + _tmp3*_tmp56*_tmp58 + _tmp49*_tmp56 + _tmp50*(_tmp16*_tmp56 + _tmp2*_tmp9));
+    double _blk_rhs[4];
+    _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
+    _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
+    _blk_rhs[2] = _tau[2 * _ld] - _blk_Vr[2];
+    _blk_rhs[3] = _tau[3 * _ld] - _blk_Vr[3];
+    double _blk_etad[4];
+    /* _etad = _Mr^-1 _rhs (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Mr[0];
-        const double _a0_1 = blk_Mr[1];
-        const double _a0_2 = blk_Mr[2];
-        const double _a0_3 = blk_Mr[3];
-        const double _a1_0 = blk_Mr[4];
-        const double _a1_1 = blk_Mr[5];
-        const double _a1_2 = blk_Mr[6];
-        const double _a1_3 = blk_Mr[7];
-        const double _a2_0 = blk_Mr[8];
-        const double _a2_1 = blk_Mr[9];
-        const double _a2_2 = blk_Mr[10];
-        const double _a2_3 = blk_Mr[11];
-        const double _a3_0 = blk_Mr[12];
-        const double _a3_1 = blk_Mr[13];
-        const double _a3_2 = blk_Mr[14];
-        const double _a3_3 = blk_Mr[15];
-        const double _b0_0 = blk_rhs[0];
-        const double _b1_0 = blk_rhs[1];
-        const double _b2_0 = blk_rhs[2];
-        const double _b3_0 = blk_rhs[3];
+        const double _a0_0 = _blk_Mr[0];
+        const double _a0_1 = _blk_Mr[1];
+        const double _a0_2 = _blk_Mr[2];
+        const double _a0_3 = _blk_Mr[3];
+        const double _a1_0 = _blk_Mr[4];
+        const double _a1_1 = _blk_Mr[5];
+        const double _a1_2 = _blk_Mr[6];
+        const double _a1_3 = _blk_Mr[7];
+        const double _a2_0 = _blk_Mr[8];
+        const double _a2_1 = _blk_Mr[9];
+        const double _a2_2 = _blk_Mr[10];
+        const double _a2_3 = _blk_Mr[11];
+        const double _a3_0 = _blk_Mr[12];
+        const double _a3_1 = _blk_Mr[13];
+        const double _a3_2 = _blk_Mr[14];
+        const double _a3_3 = _blk_Mr[15];
+        const double _b0_0 = _blk_rhs[0];
+        const double _b1_0 = _blk_rhs[1];
+        const double _b2_0 = _blk_rhs[2];
+        const double _b3_0 = _blk_rhs[3];
         const double _s0 = _a2_2*_a3_3;
         const double _s1 = _a1_2*_a2_3;
         const double _s2 = _a1_3*_a3_2;
@@ -1368,36 +1368,36 @@ NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, cons
         const double _s27 = _a0_0*_a2_1;
         const double _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15;
         const double _inv = 1.0/_det;
-        blk_etad[0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19));
-        blk_etad[1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19));
-        blk_etad[2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25));
-        blk_etad[3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25));
+        _blk_etad[0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19));
+        _blk_etad[1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19));
+        _blk_etad[2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25));
+        _blk_etad[3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25));
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_a0_2; (void)_a0_3; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_a1_2; (void)_a1_3; (void)_b1_0;
         (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0;
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0;
     }
-    double blk_out[9];
-    blk_out[0] = blk_qdot[0];
-    blk_out[1] = blk_qdot[1];
-    blk_out[2] = blk_qdot[2];
-    blk_out[3] = blk_qdot[3];
-    blk_out[4] = blk_qdot[4];
-    blk_out[5] = blk_etad[0];
-    blk_out[6] = blk_etad[1];
-    blk_out[7] = blk_etad[2];
-    blk_out[8] = blk_etad[3];
+    double _blk_out[9];
+    _blk_out[0] = _blk_qdot[0];
+    _blk_out[1] = _blk_qdot[1];
+    _blk_out[2] = _blk_qdot[2];
+    _blk_out[3] = _blk_qdot[3];
+    _blk_out[4] = _blk_qdot[4];
+    _blk_out[5] = _blk_etad[0];
+    _blk_out[6] = _blk_etad[1];
+    _blk_out[7] = _blk_etad[2];
+    _blk_out[8] = _blk_etad[3];
     /* Total ops: 206 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1472,26 +1472,26 @@ const nhgen_kernel_meta *clmm_forward_dynamics_meta(void)
 /* ---------------------------------------------------------------------------------------
  * linearizing_torque: tau = S^T M S u + V' (paper 000 eq. 12)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_linearizing_torque(const double *q, const double *eta, const double *u, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, const double *_u, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double u1 = eta[0 * _ld];
-    const double u2 = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double d0 = p[12 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double u1 = _eta[0 * _ld];
+    const double u2 = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double d0 = _p[12 * _ld];
     /* Intermediate terms (63) */
     const double _tmp0 = m1 + m2;
     const double _tmp1 = (1.0/l);
@@ -1557,43 +1557,43 @@ NHGEN_INLINE void eval_linearizing_torque(const double *q, const double *eta, co
     const double _tmp61 = _tmp55*lc2;
     const double _tmp62 = _tmp1*u2;
     /* Outputs */
-    double blk_Mr[16] = {0.0};
-    blk_Mr[0] = _tmp0 + m0;
-    blk_Mr[1] = _tmp10;
-    blk_Mr[2] = _tmp11;
-    blk_Mr[3] = _tmp12;
-    blk_Mr[4] = _tmp10;
-    blk_Mr[5] = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp32 + _tmp14*(d0*d0) + _tmp22 + _tmp25 + _tmp29;
-    blk_Mr[6] = _tmp39;
-    blk_Mr[7] = _tmp40;
-    blk_Mr[8] = _tmp11;
-    blk_Mr[9] = _tmp39;
-    blk_Mr[10] = J1 + _tmp15 + _tmp16 + _tmp32 + _tmp41;
-    blk_Mr[11] = _tmp42;
-    blk_Mr[12] = _tmp12;
-    blk_Mr[13] = _tmp40;
-    blk_Mr[14] = _tmp42;
-    blk_Mr[15] = _tmp41;
-    double blk_Vr[4] = {0.0};
-    blk_Vr[0] = -_tmp36*_tmp44 - _tmp36*_tmp45 - _tmp37*_tmp46 + _tmp47*(-_tmp18 - _tmp23 - _tmp48 - _tmp49 - _tmp50 - _tmp51) + u2*(-_tmp22*th1_dot - _tmp25*th1_dot - _tmp29*th1_dot - _tmp29*th2_dot);
-    blk_Vr[1] = _tmp11*_tmp46 + _tmp45*(-_tmp27*_tmp53 - _tmp8) + th1_dot*(-_tmp28*_tmp53*th2_dot - _tmp43*_tmp8) + u1*(_tmp48*u2 + _tmp49*u2 + _tmp50*u2 + _tmp51*u2 + _tmp54 + _tmp55) + u2*(-_tmp13*_tmp43*_tmp59 - _tmp43*_tmp60 - _tmp56*_tmp57 - _tmp57*_tmp58 - _tmp57*_tmp60);
-    blk_Vr[2] = -_tmp43*_tmp53*_tmp61 - _tmp44*_tmp59 - _tmp45*_tmp59 + _tmp47*(_tmp56 + _tmp58 + _tmp60) + u1*(_tmp20*_tmp54*lc1 + _tmp20*_tmp55*l1 + _tmp26*_tmp61);
-    blk_Vr[3] = _tmp7*(_tmp26*_tmp62*u1 + _tmp46*_tmp53 + _tmp47*(_tmp1*_tmp6 + _tmp13*_tmp53) + _tmp53*_tmp57*_tmp62);
-    double blk_Mu[4];
-    blk_Mu[0] = blk_Mr[0]*u[0 * _ld] + blk_Mr[1]*u[1 * _ld] + blk_Mr[2]*u[2 * _ld] + blk_Mr[3]*u[3 * _ld];
-    blk_Mu[1] = blk_Mr[4]*u[0 * _ld] + blk_Mr[5]*u[1 * _ld] + blk_Mr[6]*u[2 * _ld] + blk_Mr[7]*u[3 * _ld];
-    blk_Mu[2] = blk_Mr[8]*u[0 * _ld] + blk_Mr[9]*u[1 * _ld] + blk_Mr[10]*u[2 * _ld] + blk_Mr[11]*u[3 * _ld];
-    blk_Mu[3] = blk_Mr[12]*u[0 * _ld] + blk_Mr[13]*u[1 * _ld] + blk_Mr[14]*u[2 * _ld] + blk_Mr[15]*u[3 * _ld];
-    double blk_out[4];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
-    blk_out[2] = blk_Mu[2] + blk_Vr[2];
-    blk_out[3] = blk_Mu[3] + blk_Vr[3];
+    double _blk_Mr[16] = {0.0};
+    _blk_Mr[0] = _tmp0 + m0;
+    _blk_Mr[1] = _tmp10;
+    _blk_Mr[2] = _tmp11;
+    _blk_Mr[3] = _tmp12;
+    _blk_Mr[4] = _tmp10;
+    _blk_Mr[5] = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp32 + _tmp14*(d0*d0) + _tmp22 + _tmp25 + _tmp29;
+    _blk_Mr[6] = _tmp39;
+    _blk_Mr[7] = _tmp40;
+    _blk_Mr[8] = _tmp11;
+    _blk_Mr[9] = _tmp39;
+    _blk_Mr[10] = J1 + _tmp15 + _tmp16 + _tmp32 + _tmp41;
+    _blk_Mr[11] = _tmp42;
+    _blk_Mr[12] = _tmp12;
+    _blk_Mr[13] = _tmp40;
+    _blk_Mr[14] = _tmp42;
+    _blk_Mr[15] = _tmp41;
+    double _blk_Vr[4] = {0.0};
+    _blk_Vr[0] = -_tmp36*_tmp44 - _tmp36*_tmp45 - _tmp37*_tmp46 + _tmp47*(-_tmp18 - _tmp23 - _tmp48 - _tmp49 - _tmp50 - _tmp51) + u2*(-_tmp22*th1_dot - _tmp25*th1_dot - _tmp29*th1_dot - _tmp29*th2_dot);
+    _blk_Vr[1] = _tmp11*_tmp46 + _tmp45*(-_tmp27*_tmp53 - _tmp8) + th1_dot*(-_tmp28*_tmp53*th2_dot - _tmp43*_tmp8) + u1*(_tmp48*u2 + _tmp49*u2 + _tmp50*u2 + _tmp51*u2 + _tmp54 + _tmp55) + u2*(-_tmp13*_tmp43*_tmp59 - _tmp43*_tmp60 - _tmp56*_tmp57 - _tmp57*_tmp58 - _tmp57*_tmp60);
+    _blk_Vr[2] = -_tmp43*_tmp53*_tmp61 - _tmp44*_tmp59 - _tmp45*_tmp59 + _tmp47*(_tmp56 + _tmp58 + _tmp60) + u1*(_tmp20*_tmp54*lc1 + _tmp20*_tmp55*l1 + _tmp26*_tmp61);
+    _blk_Vr[3] = _tmp7*(_tmp26*_tmp62*u1 + _tmp46*_tmp53 + _tmp47*(_tmp1*_tmp6 + _tmp13*_tmp53) + _tmp53*_tmp57*_tmp62);
+    double _blk_Mu[4];
+    _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld] + _blk_Mr[3]*_u[3 * _ld];
+    _blk_Mu[1] = _blk_Mr[4]*_u[0 * _ld] + _blk_Mr[5]*_u[1 * _ld] + _blk_Mr[6]*_u[2 * _ld] + _blk_Mr[7]*_u[3 * _ld];
+    _blk_Mu[2] = _blk_Mr[8]*_u[0 * _ld] + _blk_Mr[9]*_u[1 * _ld] + _blk_Mr[10]*_u[2 * _ld] + _blk_Mr[11]*_u[3 * _ld];
+    _blk_Mu[3] = _blk_Mr[12]*_u[0 * _ld] + _blk_Mr[13]*_u[1 * _ld] + _blk_Mr[14]*_u[2 * _ld] + _blk_Mr[15]*_u[3 * _ld];
+    double _blk_out[4];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
+    _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
+    _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
     /* Total ops: 202 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1668,29 +1668,29 @@ const nhgen_kernel_meta *clmm_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * platform_output: platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_platform_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_platform_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)p;
-    const double x_F = q[0 * _ld];
-    const double y_F = q[1 * _ld];
-    const double phi = q[2 * _ld];
-    const double u1 = eta[0 * _ld];
-    const double u2 = eta[1 * _ld];
+    (void)_p;
+    const double x_F = _q[0 * _ld];
+    const double y_F = _q[1 * _ld];
+    const double phi = _q[2 * _ld];
+    const double u1 = _eta[0 * _ld];
+    const double u2 = _eta[1 * _ld];
     /* Intermediate terms (2) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = x_F;
-    blk_out[1] = y_F;
-    blk_out[2] = _tmp0*u1 - _tmp1*u2;
-    blk_out[3] = _tmp0*u2 + _tmp1*u1;
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = x_F;
+    _blk_out[1] = y_F;
+    _blk_out[2] = _tmp0*u1 - _tmp1*u2;
+    _blk_out[3] = _tmp0*u2 + _tmp1*u1;
     /* Total ops: 8 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1761,26 +1761,26 @@ const nhgen_kernel_meta *clmm_platform_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * platform_decoupling: decoupling matrix Phi (platform)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_platform_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_platform_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    (void)p;
-    const double phi = q[2 * _ld];
+    (void)_eta;
+    (void)_p;
+    const double phi = _q[2 * _ld];
     /* Intermediate terms (2) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp0;
-    blk_out[1] = -_tmp1;
-    blk_out[2] = _tmp1;
-    blk_out[3] = _tmp0;
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp0;
+    _blk_out[1] = -_tmp1;
+    _blk_out[2] = _tmp1;
+    _blk_out[3] = _tmp0;
     /* Total ops: 3 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1851,24 +1851,24 @@ const nhgen_kernel_meta *clmm_platform_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * platform_drift: drift of y^(r) = drift + Phi u (platform)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_platform_drift(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_platform_drift(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double u1 = eta[0 * _ld];
-    const double u2 = eta[1 * _ld];
-    const double l = p[10 * _ld];
+    const double phi = _q[2 * _ld];
+    const double u1 = _eta[0 * _ld];
+    const double u2 = _eta[1 * _ld];
+    const double l = _p[10 * _ld];
     /* Intermediate terms (3) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = u2/l;
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = _tmp2*(-_tmp0*u1 - _tmp1*u2);
-    blk_out[1] = _tmp2*(-_tmp0*u2 + _tmp1*u1);
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = _tmp2*(-_tmp0*u1 - _tmp1*u2);
+    _blk_out[1] = _tmp2*(-_tmp0*u2 + _tmp1*u1);
     /* Total ops: 12 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1939,18 +1939,18 @@ const nhgen_kernel_meta *clmm_platform_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * platform_det_decoupling: det Phi (platform)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_platform_det_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_platform_det_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    (void)eta;
-    (void)p;
+    (void)_q;
+    (void)_eta;
+    (void)_p;
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = 1;
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = 1;
     /* Total ops: 0 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2021,21 +2021,21 @@ const nhgen_kernel_meta *clmm_platform_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_output: mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x_F = q[0 * _ld];
-    const double y_F = q[1 * _ld];
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double u1 = eta[0 * _ld];
-    const double u2 = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double l = p[10 * _ld];
+    const double x_F = _q[0 * _ld];
+    const double y_F = _q[1 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double u1 = _eta[0 * _ld];
+    const double u2 = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double l = _p[10 * _ld];
     /* Intermediate terms (11) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(_tmp0);
@@ -2049,24 +2049,24 @@ NHGEN_INLINE void eval_task_output(const double *q, const double *eta, const dou
     const double _tmp9 = _tmp6*u2 + _tmp7*u1;
     const double _tmp10 = u2/l;
     /* Outputs */
-    double blk_out[8] = {0.0};
-    blk_out[0] = x_F;
-    blk_out[1] = y_F;
-    blk_out[2] = _tmp1 + _tmp3 + x_F;
-    blk_out[3] = _tmp4 + _tmp5 + y_F;
-    blk_out[4] = _tmp6*u1 - _tmp8;
-    blk_out[5] = _tmp9;
-    blk_out[6] = -_tmp10*_tmp4 - _tmp10*_tmp5 - _tmp4*th1_dot - _tmp5*th1_dot - _tmp5*th2_dot + _tmp6*u1 - _tmp8;
-    blk_out[7] = _tmp1*_tmp10 + _tmp1*th1_dot + _tmp10*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot + _tmp9;
+    double _blk_out[8] = {0.0};
+    _blk_out[0] = x_F;
+    _blk_out[1] = y_F;
+    _blk_out[2] = _tmp1 + _tmp3 + x_F;
+    _blk_out[3] = _tmp4 + _tmp5 + y_F;
+    _blk_out[4] = _tmp6*u1 - _tmp8;
+    _blk_out[5] = _tmp9;
+    _blk_out[6] = -_tmp10*_tmp4 - _tmp10*_tmp5 - _tmp4*th1_dot - _tmp5*th1_dot - _tmp5*th2_dot + _tmp6*u1 - _tmp8;
+    _blk_out[7] = _tmp1*_tmp10 + _tmp1*th1_dot + _tmp10*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot + _tmp9;
     /* Total ops: 45 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2137,16 +2137,16 @@ const nhgen_kernel_meta *clmm_task_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_decoupling: decoupling matrix Phi (task)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double l = p[10 * _ld];
+    (void)_eta;
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double l = _p[10 * _ld];
     /* Intermediate terms (9) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
@@ -2158,36 +2158,36 @@ NHGEN_INLINE void eval_task_decoupling(const double *q, const double *eta, const
     const double _tmp7 = l1*nhgen_cos(_tmp3);
     const double _tmp8 = l2*nhgen_cos(_tmp5);
     /* Outputs */
-    double blk_out[16] = {0.0};
-    blk_out[0] = _tmp0;
-    blk_out[1] = -_tmp1;
-    blk_out[4] = _tmp1;
-    blk_out[5] = _tmp0;
-    blk_out[8] = _tmp0;
-    blk_out[9] = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6;
-    blk_out[10] = -_tmp4 - _tmp6;
-    blk_out[11] = -_tmp6;
-    blk_out[12] = _tmp1;
-    blk_out[13] = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8;
-    blk_out[14] = _tmp7 + _tmp8;
-    blk_out[15] = _tmp8;
+    double _blk_out[16] = {0.0};
+    _blk_out[0] = _tmp0;
+    _blk_out[1] = -_tmp1;
+    _blk_out[4] = _tmp1;
+    _blk_out[5] = _tmp0;
+    _blk_out[8] = _tmp0;
+    _blk_out[9] = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6;
+    _blk_out[10] = -_tmp4 - _tmp6;
+    _blk_out[11] = -_tmp6;
+    _blk_out[12] = _tmp1;
+    _blk_out[13] = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8;
+    _blk_out[14] = _tmp7 + _tmp8;
+    _blk_out[15] = _tmp8;
     /* Total ops: 27 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2258,19 +2258,19 @@ const nhgen_kernel_meta *clmm_task_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_drift: drift of y^(r) = drift + Phi u (task)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_drift(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double u1 = eta[0 * _ld];
-    const double u2 = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double l = p[10 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double u1 = _eta[0 * _ld];
+    const double u2 = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double l = _p[10 * _ld];
     /* Intermediate terms (17) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = nhgen_cos(phi);
@@ -2290,16 +2290,16 @@ NHGEN_INLINE void eval_task_drift(const double *q, const double *eta, const doub
     const double _tmp15 = nhgen_sin(_tmp5);
     const double _tmp16 = _tmp10*_tmp15 + _tmp11*_tmp15 + _tmp14;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = -_tmp2*_tmp3;
-    blk_out[1] = _tmp3*(_tmp1*u1 - _tmp4);
-    blk_out[2] = -_tmp12*th1_dot + _tmp3*(-_tmp12 - _tmp2) - _tmp8*th2_dot;
-    blk_out[3] = -_tmp14*th2_dot - _tmp16*th1_dot + _tmp3*(_tmp1*u1 - _tmp16 - _tmp4);
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = -_tmp2*_tmp3;
+    _blk_out[1] = _tmp3*(_tmp1*u1 - _tmp4);
+    _blk_out[2] = -_tmp12*th1_dot + _tmp3*(-_tmp12 - _tmp2) - _tmp8*th2_dot;
+    _blk_out[3] = -_tmp14*th2_dot - _tmp16*th1_dot + _tmp3*(_tmp1*u1 - _tmp16 - _tmp4);
     /* Total ops: 55 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2370,19 +2370,19 @@ const nhgen_kernel_meta *clmm_task_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_det_decoupling: det Phi (task)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_det_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_det_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double th2 = q[4 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
+    (void)_eta;
+    const double th2 = _q[4 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = l1*l2*nhgen_sin(th2);
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = l1*l2*nhgen_sin(th2);
     /* Total ops: 3 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2453,23 +2453,23 @@ const nhgen_kernel_meta *clmm_task_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_det_factors: factors of det Phi (task), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_det_factors(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_det_factors(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double th2 = q[4 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
+    (void)_eta;
+    const double th2 = _q[4 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[3] = {0.0};
-    blk_out[0] = l1;
-    blk_out[1] = l2;
-    blk_out[2] = nhgen_sin(th2);
+    double _blk_out[3] = {0.0};
+    _blk_out[0] = l1;
+    _blk_out[1] = l2;
+    _blk_out[2] = nhgen_sin(th2);
     /* Total ops: 1 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2540,32 +2540,32 @@ const nhgen_kernel_meta *clmm_task_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_det_factors_D_q: Jacobian of the det Phi factors (task) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_det_factors_D_q(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_det_factors_D_q(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    (void)p;
-    const double th2 = q[4 * _ld];
+    (void)_eta;
+    (void)_p;
+    const double th2 = _q[4 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[15] = {0.0};
-    blk_out[14] = nhgen_cos(th2);
+    double _blk_out[15] = {0.0};
+    _blk_out[14] = nhgen_cos(th2);
     /* Total ops: 1 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2636,21 +2636,21 @@ const nhgen_kernel_meta *clmm_task_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_tracking_terms(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_tracking_terms(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x_F = q[0 * _ld];
-    const double y_F = q[1 * _ld];
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double u1 = eta[0 * _ld];
-    const double u2 = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double l = p[10 * _ld];
+    const double x_F = _q[0 * _ld];
+    const double y_F = _q[1 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double u1 = _eta[0 * _ld];
+    const double u2 = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double l = _p[10 * _ld];
     /* Intermediate terms (25) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(_tmp0);
@@ -2678,82 +2678,82 @@ NHGEN_INLINE void eval_task_tracking_terms(const double *q, const double *eta, c
     const double _tmp23 = _tmp12 + _tmp22;
     const double _tmp24 = _tmp13*u2;
     /* Outputs */
-    double blk_out[46] = {0.0};
-    blk_out[0] = x_F;
-    blk_out[1] = y_F;
-    blk_out[2] = _tmp4 + x_F;
-    blk_out[3] = _tmp7 + y_F;
-    blk_out[4] = _tmp11;
-    blk_out[5] = _tmp12;
-    blk_out[6] = _tmp18;
-    blk_out[7] = _tmp23;
-    blk_out[8] = _tmp8;
-    blk_out[9] = -_tmp9;
-    blk_out[12] = _tmp9;
-    blk_out[13] = _tmp8;
-    blk_out[16] = _tmp8;
-    blk_out[17] = -_tmp14 - _tmp15 - _tmp9;
-    blk_out[18] = -_tmp7;
-    blk_out[19] = -_tmp6;
-    blk_out[20] = _tmp9;
-    blk_out[21] = _tmp19 + _tmp20 + _tmp8;
-    blk_out[22] = _tmp4;
-    blk_out[23] = _tmp3;
-    blk_out[24] = -_tmp12*_tmp24;
-    blk_out[25] = _tmp11*_tmp24;
-    blk_out[26] = -_tmp21*th2_dot - _tmp22*th1_dot - _tmp23*_tmp24;
-    blk_out[27] = -_tmp16*th2_dot - _tmp17*th1_dot + _tmp18*_tmp24;
-    blk_out[28] = l1;
-    blk_out[29] = l2;
-    blk_out[30] = nhgen_sin(th2);
-    blk_out[45] = nhgen_cos(th2);
+    double _blk_out[46] = {0.0};
+    _blk_out[0] = x_F;
+    _blk_out[1] = y_F;
+    _blk_out[2] = _tmp4 + x_F;
+    _blk_out[3] = _tmp7 + y_F;
+    _blk_out[4] = _tmp11;
+    _blk_out[5] = _tmp12;
+    _blk_out[6] = _tmp18;
+    _blk_out[7] = _tmp23;
+    _blk_out[8] = _tmp8;
+    _blk_out[9] = -_tmp9;
+    _blk_out[12] = _tmp9;
+    _blk_out[13] = _tmp8;
+    _blk_out[16] = _tmp8;
+    _blk_out[17] = -_tmp14 - _tmp15 - _tmp9;
+    _blk_out[18] = -_tmp7;
+    _blk_out[19] = -_tmp6;
+    _blk_out[20] = _tmp9;
+    _blk_out[21] = _tmp19 + _tmp20 + _tmp8;
+    _blk_out[22] = _tmp4;
+    _blk_out[23] = _tmp3;
+    _blk_out[24] = -_tmp12*_tmp24;
+    _blk_out[25] = _tmp11*_tmp24;
+    _blk_out[26] = -_tmp21*th2_dot - _tmp22*th1_dot - _tmp23*_tmp24;
+    _blk_out[27] = -_tmp16*th2_dot - _tmp17*th1_dot + _tmp18*_tmp24;
+    _blk_out[28] = l1;
+    _blk_out[29] = l2;
+    _blk_out[30] = nhgen_sin(th2);
+    _blk_out[45] = nhgen_cos(th2);
     /* Total ops: 74 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
-    _out[25 * _ld] = blk_out[25];
-    _out[26 * _ld] = blk_out[26];
-    _out[27 * _ld] = blk_out[27];
-    _out[28 * _ld] = blk_out[28];
-    _out[29 * _ld] = blk_out[29];
-    _out[30 * _ld] = blk_out[30];
-    _out[31 * _ld] = blk_out[31];
-    _out[32 * _ld] = blk_out[32];
-    _out[33 * _ld] = blk_out[33];
-    _out[34 * _ld] = blk_out[34];
-    _out[35 * _ld] = blk_out[35];
-    _out[36 * _ld] = blk_out[36];
-    _out[37 * _ld] = blk_out[37];
-    _out[38 * _ld] = blk_out[38];
-    _out[39 * _ld] = blk_out[39];
-    _out[40 * _ld] = blk_out[40];
-    _out[41 * _ld] = blk_out[41];
-    _out[42 * _ld] = blk_out[42];
-    _out[43 * _ld] = blk_out[43];
-    _out[44 * _ld] = blk_out[44];
-    _out[45 * _ld] = blk_out[45];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
+    _out[34 * _ld] = _blk_out[34];
+    _out[35 * _ld] = _blk_out[35];
+    _out[36 * _ld] = _blk_out[36];
+    _out[37 * _ld] = _blk_out[37];
+    _out[38 * _ld] = _blk_out[38];
+    _out[39 * _ld] = _blk_out[39];
+    _out[40 * _ld] = _blk_out[40];
+    _out[41 * _ld] = _blk_out[41];
+    _out[42 * _ld] = _blk_out[42];
+    _out[43 * _ld] = _blk_out[43];
+    _out[44 * _ld] = _blk_out[44];
+    _out[45 * _ld] = _blk_out[45];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2824,28 +2824,28 @@ const nhgen_kernel_meta *clmm_task_tracking_terms_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_linearizing_torque(const double *q, const double *eta, const double *v, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double u1 = eta[0 * _ld];
-    const double u2 = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double d0 = p[12 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double u1 = _eta[0 * _ld];
+    const double u2 = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double d0 = _p[12 * _ld];
     /* Intermediate terms (81) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
@@ -2929,74 +2929,74 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *q, const double *et
     const double _tmp79 = _tmp25*_tmp46;
     const double _tmp80 = _tmp74*lc2;
     /* Outputs */
-    double blk_Phi[16] = {0.0};
-    blk_Phi[0] = _tmp0;
-    blk_Phi[1] = -_tmp1;
-    blk_Phi[4] = _tmp1;
-    blk_Phi[5] = _tmp0;
-    blk_Phi[8] = _tmp0;
-    blk_Phi[9] = -_tmp1 - _tmp5 - _tmp8;
-    blk_Phi[10] = -_tmp4 - _tmp7;
-    blk_Phi[11] = -_tmp7;
-    blk_Phi[12] = _tmp1;
-    blk_Phi[13] = _tmp0 + _tmp10 + _tmp12;
-    blk_Phi[14] = _tmp11 + _tmp9;
-    blk_Phi[15] = _tmp11;
-    double blk_drift[4] = {0.0};
-    blk_drift[0] = -_tmp13*_tmp14;
-    blk_drift[1] = _tmp14*(_tmp0*u1 - _tmp15);
-    blk_drift[2] = _tmp14*(-_tmp13 - _tmp17) - _tmp16*th2_dot - _tmp17*th1_dot;
-    blk_drift[3] = _tmp14*(_tmp0*u1 - _tmp15 - _tmp19) - _tmp18*th2_dot - _tmp19*th1_dot;
-    double blk_Mr[16] = {0.0};
-    blk_Mr[0] = _tmp20 + m0;
-    blk_Mr[1] = _tmp29;
-    blk_Mr[2] = _tmp30;
-    blk_Mr[3] = _tmp31;
-    blk_Mr[4] = _tmp29;
-    blk_Mr[5] = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp20 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*_tmp51 + _tmp33*(d0*d0) + _tmp41 + _tmp44 + _tmp48;
-    blk_Mr[6] = _tmp58;
-    blk_Mr[7] = _tmp59;
-    blk_Mr[8] = _tmp30;
-    blk_Mr[9] = _tmp58;
-    blk_Mr[10] = J1 + _tmp34 + _tmp35 + _tmp51 + _tmp60;
-    blk_Mr[11] = _tmp61;
-    blk_Mr[12] = _tmp31;
-    blk_Mr[13] = _tmp59;
-    blk_Mr[14] = _tmp61;
-    blk_Mr[15] = _tmp60;
-    double blk_Vr[4] = {0.0};
-    blk_Vr[0] = -_tmp55*_tmp63 - _tmp55*_tmp64 - _tmp56*_tmp65 + _tmp66*(-_tmp37 - _tmp42 - _tmp67 - _tmp68 - _tmp69 - _tmp70) + u2*(-_tmp41*th1_dot - _tmp44*th1_dot - _tmp48*th1_dot - _tmp48*th2_dot);
-    blk_Vr[1] = _tmp30*_tmp65 + _tmp64*(-_tmp27 - _tmp46*_tmp72) + th1_dot*(-_tmp27*_tmp62 - _tmp47*_tmp72*th2_dot) + u1*(_tmp67*u2 + _tmp68*u2 + _tmp69*u2 + _tmp70*u2 + _tmp73 + _tmp74) + u2*(-_tmp32*_tmp62*_tmp78 - _tmp62*_tmp79 - _tmp75*_tmp76 - _tmp76*_tmp77 - _tmp76*_tmp79);
-    blk_Vr[2] = -_tmp62*_tmp72*_tmp80 - _tmp63*_tmp78 - _tmp64*_tmp78 + _tmp66*(_tmp75 + _tmp77 + _tmp79) + u1*(_tmp39*_tmp73*lc1 + _tmp39*_tmp74*l1 + _tmp45*_tmp80);
-    blk_Vr[3] = _tmp26*(_tmp14*_tmp45*u1 + _tmp14*_tmp72*_tmp76 + _tmp65*_tmp72 + _tmp66*(_tmp2*_tmp25 + _tmp32*_tmp72));
-    double blk_e[4];
-    blk_e[0] = v[0 * _ld] - blk_drift[0];
-    blk_e[1] = v[1 * _ld] - blk_drift[1];
-    blk_e[2] = v[2 * _ld] - blk_drift[2];
-    blk_e[3] = v[3 * _ld] - blk_drift[3];
-    double blk_uu[4];
-    /* uu = Phi^-1 e (adjugate over determinant) */
+    double _blk_Phi[16] = {0.0};
+    _blk_Phi[0] = _tmp0;
+    _blk_Phi[1] = -_tmp1;
+    _blk_Phi[4] = _tmp1;
+    _blk_Phi[5] = _tmp0;
+    _blk_Phi[8] = _tmp0;
+    _blk_Phi[9] = -_tmp1 - _tmp5 - _tmp8;
+    _blk_Phi[10] = -_tmp4 - _tmp7;
+    _blk_Phi[11] = -_tmp7;
+    _blk_Phi[12] = _tmp1;
+    _blk_Phi[13] = _tmp0 + _tmp10 + _tmp12;
+    _blk_Phi[14] = _tmp11 + _tmp9;
+    _blk_Phi[15] = _tmp11;
+    double _blk_drift[4] = {0.0};
+    _blk_drift[0] = -_tmp13*_tmp14;
+    _blk_drift[1] = _tmp14*(_tmp0*u1 - _tmp15);
+    _blk_drift[2] = _tmp14*(-_tmp13 - _tmp17) - _tmp16*th2_dot - _tmp17*th1_dot;
+    _blk_drift[3] = _tmp14*(_tmp0*u1 - _tmp15 - _tmp19) - _tmp18*th2_dot - _tmp19*th1_dot;
+    double _blk_Mr[16] = {0.0};
+    _blk_Mr[0] = _tmp20 + m0;
+    _blk_Mr[1] = _tmp29;
+    _blk_Mr[2] = _tmp30;
+    _blk_Mr[3] = _tmp31;
+    _blk_Mr[4] = _tmp29;
+    _blk_Mr[5] = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp20 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*_tmp51 + _tmp33*(d0*d0) + _tmp41 + _tmp44 + _tmp48;
+    _blk_Mr[6] = _tmp58;
+    _blk_Mr[7] = _tmp59;
+    _blk_Mr[8] = _tmp30;
+    _blk_Mr[9] = _tmp58;
+    _blk_Mr[10] = J1 + _tmp34 + _tmp35 + _tmp51 + _tmp60;
+    _blk_Mr[11] = _tmp61;
+    _blk_Mr[12] = _tmp31;
+    _blk_Mr[13] = _tmp59;
+    _blk_Mr[14] = _tmp61;
+    _blk_Mr[15] = _tmp60;
+    double _blk_Vr[4] = {0.0};
+    _blk_Vr[0] = -_tmp55*_tmp63 - _tmp55*_tmp64 - _tmp56*_tmp65 + _tmp66*(-_tmp37 - _tmp42 - _tmp67 - _tmp68 - _tmp69 - _tmp70) + u2*(-_tmp41*th1_dot - _tmp44*th1_dot - _tmp48*th1_dot - _tmp48*th2_dot);
+    _blk_Vr[1] = _tmp30*_tmp65 + _tmp64*(-_tmp27 - _tmp46*_tmp72) + th1_dot*(-_tmp27*_tmp62 - _tmp47*_tmp72*th2_dot) + u1*(_tmp67*u2 + _tmp68*u2 + _tmp69*u2 + _tmp70*u2 + _tmp73 + _tmp74) + u2*(-_tmp32*_tmp62*_tmp78 - _tmp62*_tmp79 - _tmp75*_tmp76 - _tmp76*_tmp77 - _tmp76*_tmp79);
+    _blk_Vr[2] = -_tmp62*_tmp72*_tmp80 - _tmp63*_tmp78 - _tmp64*_tmp78 + _tmp66*(_tmp75 + _tmp77 + _tmp79) + u1*(_tmp39*_tmp73*lc1 + _tmp39*_tmp74*l1 + _tmp45*_tmp80);
+    _blk_Vr[3] = _tmp26*(_tmp14*_tmp45*u1 + _tmp14*_tmp72*_tmp76 + _tmp65*_tmp72 + _tmp66*(_tmp2*_tmp25 + _tmp32*_tmp72));
+    double _blk_e[4];
+    _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
+    _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
+    _blk_e[2] = _v[2 * _ld] - _blk_drift[2];
+    _blk_e[3] = _v[3 * _ld] - _blk_drift[3];
+    double _blk_uu[4];
+    /* _uu = _Phi^-1 _e (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Phi[0];
-        const double _a0_1 = blk_Phi[1];
-        const double _a0_2 = blk_Phi[2];
-        const double _a0_3 = blk_Phi[3];
-        const double _a1_0 = blk_Phi[4];
-        const double _a1_1 = blk_Phi[5];
-        const double _a1_2 = blk_Phi[6];
-        const double _a1_3 = blk_Phi[7];
-        const double _a2_0 = blk_Phi[8];
-        const double _a2_1 = blk_Phi[9];
-        const double _a2_2 = blk_Phi[10];
-        const double _a2_3 = blk_Phi[11];
-        const double _a3_0 = blk_Phi[12];
-        const double _a3_1 = blk_Phi[13];
-        const double _a3_2 = blk_Phi[14];
-        const double _a3_3 = blk_Phi[15];
-        const double _b0_0 = blk_e[0];
-        const double _b1_0 = blk_e[1];
-        const double _b2_0 = blk_e[2];
-        const double _b3_0 = blk_e[3];
+        const double _a0_0 = _blk_Phi[0];
+        const double _a0_1 = _blk_Phi[1];
+        const double _a0_2 = _blk_Phi[2];
+        const double _a0_3 = _blk_Phi[3];
+        const double _a1_0 = _blk_Phi[4];
+        const double _a1_1 = _blk_Phi[5];
+        const double _a1_2 = _blk_Phi[6];
+        const double _a1_3 = _blk_Phi[7];
+        const double _a2_0 = _blk_Phi[8];
+        const double _a2_1 = _blk_Phi[9];
+        const double _a2_2 = _blk_Phi[10];
+        const double _a2_3 = _blk_Phi[11];
+        const double _a3_0 = _blk_Phi[12];
+        const double _a3_1 = _blk_Phi[13];
+        const double _a3_2 = _blk_Phi[14];
+        const double _a3_3 = _blk_Phi[15];
+        const double _b0_0 = _blk_e[0];
+        const double _b1_0 = _blk_e[1];
+        const double _b2_0 = _blk_e[2];
+        const double _b3_0 = _blk_e[3];
         const double _s0 = _a2_2*_a3_3;
         const double _s1 = _a1_2*_a2_3;
         const double _s2 = _a1_3*_a3_2;
@@ -3027,31 +3027,31 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *q, const double *et
         const double _s27 = _a0_0*_a2_1;
         const double _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15;
         const double _inv = 1.0/_det;
-        blk_uu[0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19));
-        blk_uu[1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19));
-        blk_uu[2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25));
-        blk_uu[3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25));
+        _blk_uu[0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19));
+        _blk_uu[1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19));
+        _blk_uu[2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25));
+        _blk_uu[3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25));
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_a0_2; (void)_a0_3; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_a1_2; (void)_a1_3; (void)_b1_0;
         (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0;
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0;
     }
-    double blk_Mu[4];
-    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1] + blk_Mr[2]*blk_uu[2] + blk_Mr[3]*blk_uu[3];
-    blk_Mu[1] = blk_Mr[4]*blk_uu[0] + blk_Mr[5]*blk_uu[1] + blk_Mr[6]*blk_uu[2] + blk_Mr[7]*blk_uu[3];
-    blk_Mu[2] = blk_Mr[8]*blk_uu[0] + blk_Mr[9]*blk_uu[1] + blk_Mr[10]*blk_uu[2] + blk_Mr[11]*blk_uu[3];
-    blk_Mu[3] = blk_Mr[12]*blk_uu[0] + blk_Mr[13]*blk_uu[1] + blk_Mr[14]*blk_uu[2] + blk_Mr[15]*blk_uu[3];
-    double blk_out[4];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
-    blk_out[2] = blk_Mu[2] + blk_Vr[2];
-    blk_out[3] = blk_Mu[3] + blk_Vr[3];
+    double _blk_Mu[4];
+    _blk_Mu[0] = _blk_Mr[0]*_blk_uu[0] + _blk_Mr[1]*_blk_uu[1] + _blk_Mr[2]*_blk_uu[2] + _blk_Mr[3]*_blk_uu[3];
+    _blk_Mu[1] = _blk_Mr[4]*_blk_uu[0] + _blk_Mr[5]*_blk_uu[1] + _blk_Mr[6]*_blk_uu[2] + _blk_Mr[7]*_blk_uu[3];
+    _blk_Mu[2] = _blk_Mr[8]*_blk_uu[0] + _blk_Mr[9]*_blk_uu[1] + _blk_Mr[10]*_blk_uu[2] + _blk_Mr[11]*_blk_uu[3];
+    _blk_Mu[3] = _blk_Mr[12]*_blk_uu[0] + _blk_Mr[13]*_blk_uu[1] + _blk_Mr[14]*_blk_uu[2] + _blk_Mr[15]*_blk_uu[3];
+    double _blk_out[4];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
+    _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
+    _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
     /* Total ops: 270 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */

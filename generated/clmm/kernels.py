@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ccc19a95164cb312a0a7626abaf7c1ab3c94c8974127c18c02da4c291bff8124
-# content:  sha256:41f187f2731c6a96dff52bba00d359a189090ee760715d5cfc9ed63542a470e1
+# inputs:   sha256:0b5970179f0c4a20a18d7e89dd0dbb975608ec5574dfcab2c6a741e98bc65d24
+# content:  sha256:d006b9a2a68cfacf70963e16896763f8ea1cbc5174bf788da48699b7d2406a95
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -92,10 +92,10 @@ KERNELS = {
 }
 
 
-def _mass_matrix_single(q, p):
+def _mass_matrix_single(_q, _p):
     """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = p
+    _, _, phi, th1, th2, = _q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m0 + m1 + m2
     _tmp1 = math.sin(phi)
     _tmp2 = phi + th1
@@ -118,8 +118,8 @@ def _mass_matrix_single(q, p):
     _tmp19 = J2 + lc2**2*m2
     _tmp20 = J1 + 2*_tmp18 + _tmp19 + l1**2*m2 + lc1**2*m1
     _tmp21 = _tmp18 + _tmp19
-    out = [[_tmp0, 0, _tmp10, _tmp11, _tmp12, ], [0, _tmp0, _tmp17, _tmp16, _tmp15, ], [_tmp10, _tmp17, J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0, _tmp20, _tmp21, ], [_tmp11, _tmp16, _tmp20, _tmp20, _tmp21, ], [_tmp12, _tmp15, _tmp21, _tmp21, _tmp19, ], ]
-    return out
+    _out = [[_tmp0, 0, _tmp10, _tmp11, _tmp12, ], [0, _tmp0, _tmp17, _tmp16, _tmp15, ], [_tmp10, _tmp17, J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0, _tmp20, _tmp21, ], [_tmp11, _tmp16, _tmp20, _tmp20, _tmp21, ], [_tmp12, _tmp15, _tmp21, _tmp21, _tmp19, ], ]
+    return _out
 
 
 def mass_matrix(q, p):
@@ -127,19 +127,19 @@ def mass_matrix(q, p):
 
     Returns shape (..., 5, 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _mass_matrix_single(q.tolist(), p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, th1, th2, = _split(q)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(_p)
     # Intermediate terms (22)
     _tmp0 = m0 + m1 + m2
     _tmp1 = np.sin(phi)
@@ -164,39 +164,39 @@ def mass_matrix(q, p):
     _tmp20 = J1 + 2*_tmp18 + _tmp19 + l1**2*m2 + lc1**2*m1
     _tmp21 = _tmp18 + _tmp19
     # Outputs
-    out = np.zeros(_batch + (5, 5))
-    out[..., 0, 0] = _tmp0
-    out[..., 0, 2] = _tmp10
-    out[..., 0, 3] = _tmp11
-    out[..., 0, 4] = _tmp12
-    out[..., 1, 1] = _tmp0
-    out[..., 1, 2] = _tmp17
-    out[..., 1, 3] = _tmp16
-    out[..., 1, 4] = _tmp15
-    out[..., 2, 0] = _tmp10
-    out[..., 2, 1] = _tmp17
-    out[..., 2, 2] = J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
-    out[..., 2, 3] = _tmp20
-    out[..., 2, 4] = _tmp21
-    out[..., 3, 0] = _tmp11
-    out[..., 3, 1] = _tmp16
-    out[..., 3, 2] = _tmp20
-    out[..., 3, 3] = _tmp20
-    out[..., 3, 4] = _tmp21
-    out[..., 4, 0] = _tmp12
-    out[..., 4, 1] = _tmp15
-    out[..., 4, 2] = _tmp21
-    out[..., 4, 3] = _tmp21
-    out[..., 4, 4] = _tmp19
+    _out = np.zeros(_batch + (5, 5))
+    _out[..., 0, 0] = _tmp0
+    _out[..., 0, 2] = _tmp10
+    _out[..., 0, 3] = _tmp11
+    _out[..., 0, 4] = _tmp12
+    _out[..., 1, 1] = _tmp0
+    _out[..., 1, 2] = _tmp17
+    _out[..., 1, 3] = _tmp16
+    _out[..., 1, 4] = _tmp15
+    _out[..., 2, 0] = _tmp10
+    _out[..., 2, 1] = _tmp17
+    _out[..., 2, 2] = J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
+    _out[..., 2, 3] = _tmp20
+    _out[..., 2, 4] = _tmp21
+    _out[..., 3, 0] = _tmp11
+    _out[..., 3, 1] = _tmp16
+    _out[..., 3, 2] = _tmp20
+    _out[..., 3, 3] = _tmp20
+    _out[..., 3, 4] = _tmp21
+    _out[..., 4, 0] = _tmp12
+    _out[..., 4, 1] = _tmp15
+    _out[..., 4, 2] = _tmp21
+    _out[..., 4, 3] = _tmp21
+    _out[..., 4, 4] = _tmp19
     # Total ops: 63
-    return out
+    return _out
 
 
-def _bias_single(q, qd, p):
+def _bias_single(_q, _qd, _p):
     """bias for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    _, _, phi_dot, th1_dot, th2_dot, = qd
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = p
+    _, _, phi, th1, th2, = _q
+    _, _, phi_dot, th1_dot, th2_dot, = _qd
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = phi_dot**2
     _tmp2 = _tmp1*m0
@@ -225,8 +225,8 @@ def _bias_single(q, qd, p):
     _tmp25 = _tmp6*lc2*math.sin(th2)
     _tmp26 = _tmp25*th2_dot
     _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26
-    out = [_tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9, _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7, _tmp27, _tmp27, _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7, ]
-    return out
+    _out = [_tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9, _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7, _tmp27, _tmp27, _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7, ]
+    return _out
 
 
 def bias(q, qd, p):
@@ -234,21 +234,21 @@ def bias(q, qd, p):
 
     Returns shape (..., 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    qd = np.asarray(qd, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _qd = np.asarray(qd, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _bias_single(q.tolist(), qd.tolist(), p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, qd, p)
-    _, _, phi, th1, th2, = _split(q)
-    _, _, phi_dot, th1_dot, th2_dot, = _split(qd)
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    _batch = _batch_shape(_q, _qd, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    _, _, phi_dot, th1_dot, th2_dot, = _split(_qd)
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _split(_p)
     # Intermediate terms (28)
     _tmp0 = np.cos(phi)
     _tmp1 = phi_dot**2
@@ -279,23 +279,23 @@ def bias(q, qd, p):
     _tmp26 = _tmp25*th2_dot
     _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26
     # Outputs
-    out = np.zeros(_batch + (5,))
-    out[..., 0] = _tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9
-    out[..., 1] = _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7
-    out[..., 2] = _tmp27
-    out[..., 3] = _tmp27
-    out[..., 4] = _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7
+    _out = np.zeros(_batch + (5,))
+    _out[..., 0] = _tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9
+    _out[..., 1] = _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7
+    _out[..., 2] = _tmp27
+    _out[..., 3] = _tmp27
+    _out[..., 4] = _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7
     # Total ops: 102
-    return out
+    return _out
 
 
-def _input_matrix_single(q, p):
+def _input_matrix_single(_q, _p):
     """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
+    _, _, phi, _, _, = _q
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    out = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [0, 0, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
-    return out
+    _out = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [0, 0, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
+    return _out
 
 
 def input_matrix(q, p):
@@ -303,39 +303,39 @@ def input_matrix(q, p):
 
     Returns shape (..., 5, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _input_matrix_single(q.tolist(), p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, _, _, = _split(q)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, _, _, = _split(_q)
     # Intermediate terms (2)
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
     # Outputs
-    out = np.zeros(_batch + (5, 4))
-    out[..., 0, 0] = _tmp0
-    out[..., 0, 1] = -_tmp1
-    out[..., 1, 0] = _tmp1
-    out[..., 1, 1] = _tmp0
-    out[..., 3, 2] = 1
-    out[..., 4, 3] = 1
+    _out = np.zeros(_batch + (5, 4))
+    _out[..., 0, 0] = _tmp0
+    _out[..., 0, 1] = -_tmp1
+    _out[..., 1, 0] = _tmp1
+    _out[..., 1, 1] = _tmp0
+    _out[..., 3, 2] = 1
+    _out[..., 4, 3] = 1
     # Total ops: 3
-    return out
+    return _out
 
 
-def _constraint_matrix_single(q, p):
+def _constraint_matrix_single(_q, _p):
     """constraint_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = p
-    out = [[math.sin(phi), -math.cos(phi), l, 0, 0, ], ]
-    return out
+    _, _, phi, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
+    _out = [[math.sin(phi), -math.cos(phi), l, 0, 0, ], ]
+    return _out
 
 
 def constraint_matrix(q, p):
@@ -343,36 +343,36 @@ def constraint_matrix(q, p):
 
     Returns shape (..., 1, 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _constraint_matrix_single(q.tolist(), p.tolist())
+            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, _, _, = _split(q)
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, _, _, = _split(_q)
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1, 5))
-    out[..., 0, 0] = np.sin(phi)
-    out[..., 0, 1] = -np.cos(phi)
-    out[..., 0, 2] = l
+    _out = np.zeros(_batch + (1, 5))
+    _out[..., 0, 0] = np.sin(phi)
+    _out[..., 0, 1] = -np.cos(phi)
+    _out[..., 0, 2] = l
     # Total ops: 3
-    return out
+    return _out
 
 
-def _constraint_residual_single(q, qd, p):
+def _constraint_residual_single(_q, _qd, _p):
     """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    x_F_dot, y_F_dot, phi_dot, _, _, = qd
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = p
-    out = [l*phi_dot + x_F_dot*math.sin(phi) - y_F_dot*math.cos(phi), ]
-    return out
+    _, _, phi, _, _, = _q
+    x_F_dot, y_F_dot, phi_dot, _, _, = _qd
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
+    _out = [l*phi_dot + x_F_dot*math.sin(phi) - y_F_dot*math.cos(phi), ]
+    return _out
 
 
 def constraint_residual(q, qd, p):
@@ -380,37 +380,37 @@ def constraint_residual(q, qd, p):
 
     Returns shape (..., 1).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    qd = np.asarray(qd, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _qd = np.asarray(qd, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _constraint_residual_single(q.tolist(), qd.tolist(), p.tolist())
+            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, qd, p)
-    _, _, phi, _, _, = _split(q)
-    x_F_dot, y_F_dot, phi_dot, _, _, = _split(qd)
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
+    _batch = _batch_shape(_q, _qd, _p)
+    _, _, phi, _, _, = _split(_q)
+    x_F_dot, y_F_dot, phi_dot, _, _, = _split(_qd)
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
     # Total ops: 7
-    return out
+    return _out
 
 
-def _null_space_single(q, p):
+def _null_space_single(_q, _p):
     """null_space for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = p
+    _, _, phi, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    out = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [0, 1/l, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
-    return out
+    _out = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [0, 1/l, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
+    return _out
 
 
 def null_space(q, p):
@@ -418,39 +418,39 @@ def null_space(q, p):
 
     Returns shape (..., 5, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _null_space_single(q.tolist(), p.tolist())
+            _res = _null_space_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, _, _, = _split(q)
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, _, _, = _split(_q)
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(_p)
     # Intermediate terms (2)
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
     # Outputs
-    out = np.zeros(_batch + (5, 4))
-    out[..., 0, 0] = _tmp0
-    out[..., 0, 1] = -_tmp1
-    out[..., 1, 0] = _tmp1
-    out[..., 1, 1] = _tmp0
-    out[..., 2, 1] = 1/l
-    out[..., 3, 2] = 1
-    out[..., 4, 3] = 1
+    _out = np.zeros(_batch + (5, 4))
+    _out[..., 0, 0] = _tmp0
+    _out[..., 0, 1] = -_tmp1
+    _out[..., 1, 0] = _tmp1
+    _out[..., 1, 1] = _tmp0
+    _out[..., 2, 1] = 1/l
+    _out[..., 3, 2] = 1
+    _out[..., 4, 3] = 1
     # Total ops: 4
-    return out
+    return _out
 
 
-def _reduced_mass_matrix_single(q, p):
+def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = q
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = p
+    _, _, _, th1, th2, = _q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
     _tmp1 = 1/l
     _tmp2 = math.sin(th1)
@@ -479,8 +479,8 @@ def _reduced_mass_matrix_single(q, p):
     _tmp25 = _tmp1*_tmp21 + _tmp23
     _tmp26 = J2 + _tmp15
     _tmp27 = _tmp21 + _tmp26
-    out = [[_tmp0 + m0, _tmp9, _tmp10, _tmp11, ], [_tmp9, J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp0 + _tmp12*_tmp13 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp22 + _tmp12*d0**2*m0 + _tmp17*_tmp18 + _tmp18*_tmp19 + _tmp18*_tmp20, _tmp24, _tmp25, ], [_tmp10, _tmp24, J1 + _tmp13 + _tmp14 + _tmp22 + _tmp26, _tmp27, ], [_tmp11, _tmp25, _tmp27, _tmp26, ], ]
-    return out
+    _out = [[_tmp0 + m0, _tmp9, _tmp10, _tmp11, ], [_tmp9, J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp0 + _tmp12*_tmp13 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp22 + _tmp12*d0**2*m0 + _tmp17*_tmp18 + _tmp18*_tmp19 + _tmp18*_tmp20, _tmp24, _tmp25, ], [_tmp10, _tmp24, J1 + _tmp13 + _tmp14 + _tmp22 + _tmp26, _tmp27, ], [_tmp11, _tmp25, _tmp27, _tmp26, ], ]
+    return _out
 
 
 def reduced_mass_matrix(q, p):
@@ -488,19 +488,19 @@ def reduced_mass_matrix(q, p):
 
     Returns shape (..., 4, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _reduced_mass_matrix_single(q.tolist(), p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, _, th1, th2, = _split(q)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, _, th1, th2, = _split(_q)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(_p)
     # Intermediate terms (28)
     _tmp0 = m1 + m2
     _tmp1 = 1/l
@@ -531,32 +531,32 @@ def reduced_mass_matrix(q, p):
     _tmp26 = J2 + _tmp15
     _tmp27 = _tmp21 + _tmp26
     # Outputs
-    out = np.zeros(_batch + (4, 4))
-    out[..., 0, 0] = _tmp0 + m0
-    out[..., 0, 1] = _tmp9
-    out[..., 0, 2] = _tmp10
-    out[..., 0, 3] = _tmp11
-    out[..., 1, 0] = _tmp9
-    out[..., 1, 1] = J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp0 + _tmp12*_tmp13 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp22 + _tmp12*d0**2*m0 + _tmp17*_tmp18 + _tmp18*_tmp19 + _tmp18*_tmp20
-    out[..., 1, 2] = _tmp24
-    out[..., 1, 3] = _tmp25
-    out[..., 2, 0] = _tmp10
-    out[..., 2, 1] = _tmp24
-    out[..., 2, 2] = J1 + _tmp13 + _tmp14 + _tmp22 + _tmp26
-    out[..., 2, 3] = _tmp27
-    out[..., 3, 0] = _tmp11
-    out[..., 3, 1] = _tmp25
-    out[..., 3, 2] = _tmp27
-    out[..., 3, 3] = _tmp26
+    _out = np.zeros(_batch + (4, 4))
+    _out[..., 0, 0] = _tmp0 + m0
+    _out[..., 0, 1] = _tmp9
+    _out[..., 0, 2] = _tmp10
+    _out[..., 0, 3] = _tmp11
+    _out[..., 1, 0] = _tmp9
+    _out[..., 1, 1] = J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp0 + _tmp12*_tmp13 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp22 + _tmp12*d0**2*m0 + _tmp17*_tmp18 + _tmp18*_tmp19 + _tmp18*_tmp20
+    _out[..., 1, 2] = _tmp24
+    _out[..., 1, 3] = _tmp25
+    _out[..., 2, 0] = _tmp10
+    _out[..., 2, 1] = _tmp24
+    _out[..., 2, 2] = J1 + _tmp13 + _tmp14 + _tmp22 + _tmp26
+    _out[..., 2, 3] = _tmp27
+    _out[..., 3, 0] = _tmp11
+    _out[..., 3, 1] = _tmp25
+    _out[..., 3, 2] = _tmp27
+    _out[..., 3, 3] = _tmp26
     # Total ops: 82
-    return out
+    return _out
 
 
-def _reduced_bias_single(q, eta, p):
+def _reduced_bias_single(_q, _eta, _p):
     """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = q
-    u1, u2, th1_dot, th2_dot, = eta
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = p
+    _, _, _, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = th1 + th2
     _tmp1 = math.cos(_tmp0)
     _tmp2 = lc2*m2
@@ -599,8 +599,8 @@ def _reduced_bias_single(q, eta, p):
     _tmp39 = _tmp20*_tmp28
     _tmp40 = _tmp35*lc2
     _tmp41 = _tmp13*u2
-    out = [_tmp22*(-_tmp14 - _tmp18 - _tmp24 - _tmp25 - _tmp26 - _tmp27) - _tmp3*_tmp5 - _tmp3*_tmp6 + _tmp7*(-_tmp10 - _tmp12 - _tmp3) + u2*(-_tmp15*_tmp17 - _tmp16*_tmp21 - _tmp17*_tmp19 - _tmp21*_tmp4), _tmp6*(-_tmp29 - _tmp32) + _tmp7*(-_tmp11*_tmp33 - _tmp29 - _tmp33*_tmp9) + th1_dot*(-_tmp29*_tmp4 - _tmp32*_tmp4) + u1*(_tmp24*u2 + _tmp25*u2 + _tmp26*u2 + _tmp27*u2 + _tmp34 + _tmp35) + u2*(-_tmp16*_tmp36 - _tmp16*_tmp37 - _tmp16*_tmp39 - _tmp23*_tmp38*_tmp4 - _tmp39*_tmp4), _tmp22*(_tmp36 + _tmp37 + _tmp39) - _tmp31*_tmp4*_tmp40 - _tmp38*_tmp5 - _tmp38*_tmp6 + u1*(_tmp1*_tmp40 + _tmp34*_tmp8*lc1 + _tmp35*_tmp8*l1), _tmp2*(_tmp1*_tmp41*u1 + _tmp16*_tmp31*_tmp41 + _tmp22*(_tmp13*_tmp28 + _tmp23*_tmp31) + _tmp31*_tmp7), ]
-    return out
+    _out = [_tmp22*(-_tmp14 - _tmp18 - _tmp24 - _tmp25 - _tmp26 - _tmp27) - _tmp3*_tmp5 - _tmp3*_tmp6 + _tmp7*(-_tmp10 - _tmp12 - _tmp3) + u2*(-_tmp15*_tmp17 - _tmp16*_tmp21 - _tmp17*_tmp19 - _tmp21*_tmp4), _tmp6*(-_tmp29 - _tmp32) + _tmp7*(-_tmp11*_tmp33 - _tmp29 - _tmp33*_tmp9) + th1_dot*(-_tmp29*_tmp4 - _tmp32*_tmp4) + u1*(_tmp24*u2 + _tmp25*u2 + _tmp26*u2 + _tmp27*u2 + _tmp34 + _tmp35) + u2*(-_tmp16*_tmp36 - _tmp16*_tmp37 - _tmp16*_tmp39 - _tmp23*_tmp38*_tmp4 - _tmp39*_tmp4), _tmp22*(_tmp36 + _tmp37 + _tmp39) - _tmp31*_tmp4*_tmp40 - _tmp38*_tmp5 - _tmp38*_tmp6 + u1*(_tmp1*_tmp40 + _tmp34*_tmp8*lc1 + _tmp35*_tmp8*l1), _tmp2*(_tmp1*_tmp41*u1 + _tmp16*_tmp31*_tmp41 + _tmp22*(_tmp13*_tmp28 + _tmp23*_tmp31) + _tmp31*_tmp7), ]
+    return _out
 
 
 def reduced_bias(q, eta, p):
@@ -608,21 +608,21 @@ def reduced_bias(q, eta, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _reduced_bias_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, th1, th2, = _split(q)
-    u1, u2, th1_dot, th2_dot, = _split(eta)
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, th1, th2, = _split(_q)
+    u1, u2, th1_dot, th2_dot, = _split(_eta)
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _split(_p)
     # Intermediate terms (42)
     _tmp0 = th1 + th2
     _tmp1 = np.cos(_tmp0)
@@ -667,20 +667,20 @@ def reduced_bias(q, eta, p):
     _tmp40 = _tmp35*lc2
     _tmp41 = _tmp13*u2
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = _tmp22*(-_tmp14 - _tmp18 - _tmp24 - _tmp25 - _tmp26 - _tmp27) - _tmp3*_tmp5 - _tmp3*_tmp6 + _tmp7*(-_tmp10 - _tmp12 - _tmp3) + u2*(-_tmp15*_tmp17 - _tmp16*_tmp21 - _tmp17*_tmp19 - _tmp21*_tmp4)
-    out[..., 1] = _tmp6*(-_tmp29 - _tmp32) + _tmp7*(-_tmp11*_tmp33 - _tmp29 - _tmp33*_tmp9) + th1_dot*(-_tmp29*_tmp4 - _tmp32*_tmp4) + u1*(_tmp24*u2 + _tmp25*u2 + _tmp26*u2 + _tmp27*u2 + _tmp34 + _tmp35) + u2*(-_tmp16*_tmp36 - _tmp16*_tmp37 - _tmp16*_tmp39 - _tmp23*_tmp38*_tmp4 - _tmp39*_tmp4)
-    out[..., 2] = _tmp22*(_tmp36 + _tmp37 + _tmp39) - _tmp31*_tmp4*_tmp40 - _tmp38*_tmp5 - _tmp38*_tmp6 + u1*(_tmp1*_tmp40 + _tmp34*_tmp8*lc1 + _tmp35*_tmp8*l1)
-    out[..., 3] = _tmp2*(_tmp1*_tmp41*u1 + _tmp16*_tmp31*_tmp41 + _tmp22*(_tmp13*_tmp28 + _tmp23*_tmp31) + _tmp31*_tmp7)
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = _tmp22*(-_tmp14 - _tmp18 - _tmp24 - _tmp25 - _tmp26 - _tmp27) - _tmp3*_tmp5 - _tmp3*_tmp6 + _tmp7*(-_tmp10 - _tmp12 - _tmp3) + u2*(-_tmp15*_tmp17 - _tmp16*_tmp21 - _tmp17*_tmp19 - _tmp21*_tmp4)
+    _out[..., 1] = _tmp6*(-_tmp29 - _tmp32) + _tmp7*(-_tmp11*_tmp33 - _tmp29 - _tmp33*_tmp9) + th1_dot*(-_tmp29*_tmp4 - _tmp32*_tmp4) + u1*(_tmp24*u2 + _tmp25*u2 + _tmp26*u2 + _tmp27*u2 + _tmp34 + _tmp35) + u2*(-_tmp16*_tmp36 - _tmp16*_tmp37 - _tmp16*_tmp39 - _tmp23*_tmp38*_tmp4 - _tmp39*_tmp4)
+    _out[..., 2] = _tmp22*(_tmp36 + _tmp37 + _tmp39) - _tmp31*_tmp4*_tmp40 - _tmp38*_tmp5 - _tmp38*_tmp6 + u1*(_tmp1*_tmp40 + _tmp34*_tmp8*lc1 + _tmp35*_tmp8*l1)
+    _out[..., 3] = _tmp2*(_tmp1*_tmp41*u1 + _tmp16*_tmp31*_tmp41 + _tmp22*(_tmp13*_tmp28 + _tmp23*_tmp31) + _tmp31*_tmp7)
     # Total ops: 143
-    return out
+    return _out
 
 
-def _kinetic_energy_single(q, eta, p):
+def _kinetic_energy_single(_q, _eta, _p):
     """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = q
-    u1, u2, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = p
+    _, _, _, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = J2*th1_dot
     _tmp1 = th1_dot**2
     _tmp2 = (1/2)*_tmp1
@@ -723,8 +723,8 @@ def _kinetic_energy_single(q, eta, p):
     _tmp39 = _tmp10*_tmp6
     _tmp40 = _tmp11*_tmp23*u1
     _tmp41 = _tmp27*_tmp9
-    out = [J0*_tmp28 + J1*_tmp12 + J1*_tmp2 + J1*_tmp28 + J2*_tmp13 + J2*_tmp2 + _tmp0*_tmp11 + _tmp0*th2_dot + _tmp1*_tmp26 - _tmp11*_tmp38 + _tmp12*_tmp15 + 2*_tmp12*_tmp26 + _tmp12*_tmp30*m2 + _tmp12*_tmp33 + _tmp13*_tmp15 + _tmp13*_tmp26 + _tmp14*_tmp31 + _tmp14*_tmp41 + _tmp15*_tmp16 + (1/2)*_tmp15*_tmp3 + _tmp16*_tmp26 - _tmp18*_tmp25 - _tmp18*_tmp40 + _tmp19*_tmp20 + _tmp19*_tmp39 + _tmp2*_tmp33 + _tmp20*_tmp22 + _tmp20*_tmp36 - _tmp21*_tmp25 - _tmp21*_tmp40 + _tmp22*_tmp39 - _tmp24*_tmp37 + _tmp26*_tmp29 + _tmp27*_tmp32*_tmp8 + _tmp28*d0**2*m0 + _tmp29*_tmp4 + _tmp3*_tmp4 + _tmp30*_tmp31 + _tmp30*_tmp41 + _tmp36*_tmp39 + _tmp36*th2_dot*u2 - _tmp38*th2_dot + _tmp5*m0 + _tmp5*m1 + _tmp5*m2 + _tmp8 + _tmp9, ]
-    return out
+    _out = [J0*_tmp28 + J1*_tmp12 + J1*_tmp2 + J1*_tmp28 + J2*_tmp13 + J2*_tmp2 + _tmp0*_tmp11 + _tmp0*th2_dot + _tmp1*_tmp26 - _tmp11*_tmp38 + _tmp12*_tmp15 + 2*_tmp12*_tmp26 + _tmp12*_tmp30*m2 + _tmp12*_tmp33 + _tmp13*_tmp15 + _tmp13*_tmp26 + _tmp14*_tmp31 + _tmp14*_tmp41 + _tmp15*_tmp16 + (1/2)*_tmp15*_tmp3 + _tmp16*_tmp26 - _tmp18*_tmp25 - _tmp18*_tmp40 + _tmp19*_tmp20 + _tmp19*_tmp39 + _tmp2*_tmp33 + _tmp20*_tmp22 + _tmp20*_tmp36 - _tmp21*_tmp25 - _tmp21*_tmp40 + _tmp22*_tmp39 - _tmp24*_tmp37 + _tmp26*_tmp29 + _tmp27*_tmp32*_tmp8 + _tmp28*d0**2*m0 + _tmp29*_tmp4 + _tmp3*_tmp4 + _tmp30*_tmp31 + _tmp30*_tmp41 + _tmp36*_tmp39 + _tmp36*th2_dot*u2 - _tmp38*th2_dot + _tmp5*m0 + _tmp5*m1 + _tmp5*m2 + _tmp8 + _tmp9, ]
+    return _out
 
 
 def kinetic_energy(q, eta, p):
@@ -732,21 +732,21 @@ def kinetic_energy(q, eta, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _kinetic_energy_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, th1, th2, = _split(q)
-    u1, u2, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, th1, th2, = _split(_q)
+    u1, u2, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(_p)
     # Intermediate terms (42)
     _tmp0 = J2*th1_dot
     _tmp1 = th1_dot**2
@@ -791,17 +791,17 @@ def kinetic_energy(q, eta, p):
     _tmp40 = _tmp11*_tmp23*u1
     _tmp41 = _tmp27*_tmp9
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = J0*_tmp28 + J1*_tmp12 + J1*_tmp2 + J1*_tmp28 + J2*_tmp13 + J2*_tmp2 + _tmp0*_tmp11 + _tmp0*th2_dot + _tmp1*_tmp26 - _tmp11*_tmp38 + _tmp12*_tmp15 + 2*_tmp12*_tmp26 + _tmp12*_tmp30*m2 + _tmp12*_tmp33 + _tmp13*_tmp15 + _tmp13*_tmp26 + _tmp14*_tmp31 + _tmp14*_tmp41 + _tmp15*_tmp16 + (1/2)*_tmp15*_tmp3 + _tmp16*_tmp26 - _tmp18*_tmp25 - _tmp18*_tmp40 + _tmp19*_tmp20 + _tmp19*_tmp39 + _tmp2*_tmp33 + _tmp20*_tmp22 + _tmp20*_tmp36 - _tmp21*_tmp25 - _tmp21*_tmp40 + _tmp22*_tmp39 - _tmp24*_tmp37 + _tmp26*_tmp29 + _tmp27*_tmp32*_tmp8 + _tmp28*d0**2*m0 + _tmp29*_tmp4 + _tmp3*_tmp4 + _tmp30*_tmp31 + _tmp30*_tmp41 + _tmp36*_tmp39 + _tmp36*th2_dot*u2 - _tmp38*th2_dot + _tmp5*m0 + _tmp5*m1 + _tmp5*m2 + _tmp8 + _tmp9
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = J0*_tmp28 + J1*_tmp12 + J1*_tmp2 + J1*_tmp28 + J2*_tmp13 + J2*_tmp2 + _tmp0*_tmp11 + _tmp0*th2_dot + _tmp1*_tmp26 - _tmp11*_tmp38 + _tmp12*_tmp15 + 2*_tmp12*_tmp26 + _tmp12*_tmp30*m2 + _tmp12*_tmp33 + _tmp13*_tmp15 + _tmp13*_tmp26 + _tmp14*_tmp31 + _tmp14*_tmp41 + _tmp15*_tmp16 + (1/2)*_tmp15*_tmp3 + _tmp16*_tmp26 - _tmp18*_tmp25 - _tmp18*_tmp40 + _tmp19*_tmp20 + _tmp19*_tmp39 + _tmp2*_tmp33 + _tmp20*_tmp22 + _tmp20*_tmp36 - _tmp21*_tmp25 - _tmp21*_tmp40 + _tmp22*_tmp39 - _tmp24*_tmp37 + _tmp26*_tmp29 + _tmp27*_tmp32*_tmp8 + _tmp28*d0**2*m0 + _tmp29*_tmp4 + _tmp3*_tmp4 + _tmp30*_tmp31 + _tmp30*_tmp41 + _tmp36*_tmp39 + _tmp36*th2_dot*u2 - _tmp38*th2_dot + _tmp5*m0 + _tmp5*m1 + _tmp5*m2 + _tmp8 + _tmp9
     # Total ops: 147
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _forward_dynamics_single(q, eta, tau, p):
+def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    u1, u2, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = p
+    _, _, phi, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
     _tmp2 = 1/l
@@ -865,30 +865,30 @@ def _forward_dynamics_single(q, eta, tau, p):
     _tmp60 = _tmp55*_tmp6*lc2
     _tmp61 = _tmp46*_tmp60
     _tmp62 = _tmp30*_tmp9
-    qdot = [_tmp0*u1 - _tmp1*u2, _tmp0*u2 + _tmp1*u1, _tmp3, th1_dot, th2_dot, ]
-    Mr = [[_tmp4 + m0, _tmp13, _tmp14, _tmp15, ], [_tmp13, J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp35 + _tmp17*d0**2 + _tmp25 + _tmp28 + _tmp32 + _tmp4, _tmp42, _tmp43, ], [_tmp14, _tmp42, J1 + _tmp18 + _tmp19 + _tmp35 + _tmp44, _tmp45, ], [_tmp15, _tmp43, _tmp45, _tmp44, ], ]
-    Vr = [-_tmp39*_tmp47 - _tmp39*_tmp48 - _tmp40*_tmp49 + _tmp50*(-_tmp21 - _tmp26 - _tmp51 - _tmp52 - _tmp53 - _tmp54) + u2*(-_tmp25*th1_dot - _tmp28*th1_dot - _tmp32*th1_dot - _tmp32*th2_dot), _tmp14*_tmp49 + _tmp48*(-_tmp11 - _tmp30*_tmp56) + th1_dot*(-_tmp11*_tmp46 - _tmp31*_tmp56*th2_dot) + u1*(_tmp3*m1 + _tmp3*m2 + _tmp51*u2 + _tmp52*u2 + _tmp53*u2 + _tmp54*u2) + u2*(-_tmp16*_tmp61 - _tmp46*_tmp62 - _tmp57*_tmp58 - _tmp58*_tmp59 - _tmp58*_tmp62), -_tmp3*_tmp61 - _tmp47*_tmp60 - _tmp48*_tmp60 + _tmp50*(_tmp57 + _tmp59 + _tmp62) + u1*(_tmp3*_tmp37 + _tmp3*_tmp38 + _tmp3*_tmp39), _tmp10*(_tmp29*_tmp3*u1 + _tmp3*_tmp56*_tmp58 + _tmp49*_tmp56 + _tmp50*(_tmp16*_tmp56 + _tmp2*_tmp9)), ]
-    rhs = _sub(tau, Vr)
-    _a0_0 = Mr[0][0]
-    _a0_1 = Mr[0][1]
-    _a0_2 = Mr[0][2]
-    _a0_3 = Mr[0][3]
-    _b0_0 = rhs[0]
-    _a1_0 = Mr[1][0]
-    _a1_1 = Mr[1][1]
-    _a1_2 = Mr[1][2]
-    _a1_3 = Mr[1][3]
-    _b1_0 = rhs[1]
-    _a2_0 = Mr[2][0]
-    _a2_1 = Mr[2][1]
-    _a2_2 = Mr[2][2]
-    _a2_3 = Mr[2][3]
-    _b2_0 = rhs[2]
-    _a3_0 = Mr[3][0]
-    _a3_1 = Mr[3][1]
-    _a3_2 = Mr[3][2]
-    _a3_3 = Mr[3][3]
-    _b3_0 = rhs[3]
+    _qdot = [_tmp0*u1 - _tmp1*u2, _tmp0*u2 + _tmp1*u1, _tmp3, th1_dot, th2_dot, ]
+    _Mr = [[_tmp4 + m0, _tmp13, _tmp14, _tmp15, ], [_tmp13, J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp35 + _tmp17*d0**2 + _tmp25 + _tmp28 + _tmp32 + _tmp4, _tmp42, _tmp43, ], [_tmp14, _tmp42, J1 + _tmp18 + _tmp19 + _tmp35 + _tmp44, _tmp45, ], [_tmp15, _tmp43, _tmp45, _tmp44, ], ]
+    _Vr = [-_tmp39*_tmp47 - _tmp39*_tmp48 - _tmp40*_tmp49 + _tmp50*(-_tmp21 - _tmp26 - _tmp51 - _tmp52 - _tmp53 - _tmp54) + u2*(-_tmp25*th1_dot - _tmp28*th1_dot - _tmp32*th1_dot - _tmp32*th2_dot), _tmp14*_tmp49 + _tmp48*(-_tmp11 - _tmp30*_tmp56) + th1_dot*(-_tmp11*_tmp46 - _tmp31*_tmp56*th2_dot) + u1*(_tmp3*m1 + _tmp3*m2 + _tmp51*u2 + _tmp52*u2 + _tmp53*u2 + _tmp54*u2) + u2*(-_tmp16*_tmp61 - _tmp46*_tmp62 - _tmp57*_tmp58 - _tmp58*_tmp59 - _tmp58*_tmp62), -_tmp3*_tmp61 - _tmp47*_tmp60 - _tmp48*_tmp60 + _tmp50*(_tmp57 + _tmp59 + _tmp62) + u1*(_tmp3*_tmp37 + _tmp3*_tmp38 + _tmp3*_tmp39), _tmp10*(_tmp29*_tmp3*u1 + _tmp3*_tmp56*_tmp58 + _tmp49*_tmp56 + _tmp50*(_tmp16*_tmp56 + _tmp2*_tmp9)), ]
+    _rhs = _sub(_tau, _Vr)
+    _a0_0 = _Mr[0][0]
+    _a0_1 = _Mr[0][1]
+    _a0_2 = _Mr[0][2]
+    _a0_3 = _Mr[0][3]
+    _b0_0 = _rhs[0]
+    _a1_0 = _Mr[1][0]
+    _a1_1 = _Mr[1][1]
+    _a1_2 = _Mr[1][2]
+    _a1_3 = _Mr[1][3]
+    _b1_0 = _rhs[1]
+    _a2_0 = _Mr[2][0]
+    _a2_1 = _Mr[2][1]
+    _a2_2 = _Mr[2][2]
+    _a2_3 = _Mr[2][3]
+    _b2_0 = _rhs[2]
+    _a3_0 = _Mr[3][0]
+    _a3_1 = _Mr[3][1]
+    _a3_2 = _Mr[3][2]
+    _a3_3 = _Mr[3][3]
+    _b3_0 = _rhs[3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -919,9 +919,9 @@ def _forward_dynamics_single(q, eta, tau, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    etad = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
-    out = qdot + etad
-    return out
+    _etad = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    _out = _qdot + _etad
+    return _out
 
 
 def forward_dynamics(q, eta, tau, p):
@@ -929,22 +929,22 @@ def forward_dynamics(q, eta, tau, p):
 
     Returns shape (..., 9).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    tau = np.asarray(tau, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and tau.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _tau = np.asarray(tau, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _forward_dynamics_single(q.tolist(), eta.tolist(), tau.tolist(), p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, tau, p)
-    _, _, phi, th1, th2, = _split(q)
-    u1, u2, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    _batch = _batch_shape(_q, _eta, _tau, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    u1, u2, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(_p)
     # Intermediate terms (63)
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
@@ -1010,38 +1010,38 @@ def forward_dynamics(q, eta, tau, p):
     _tmp61 = _tmp46*_tmp60
     _tmp62 = _tmp30*_tmp9
     # Outputs
-    qdot = np.zeros(_batch + (5,))
-    qdot[..., 0] = _tmp0*u1 - _tmp1*u2
-    qdot[..., 1] = _tmp0*u2 + _tmp1*u1
-    qdot[..., 2] = _tmp3
-    qdot[..., 3] = th1_dot
-    qdot[..., 4] = th2_dot
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp4 + m0
-    Mr[..., 0, 1] = _tmp13
-    Mr[..., 0, 2] = _tmp14
-    Mr[..., 0, 3] = _tmp15
-    Mr[..., 1, 0] = _tmp13
-    Mr[..., 1, 1] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp35 + _tmp17*d0**2 + _tmp25 + _tmp28 + _tmp32 + _tmp4
-    Mr[..., 1, 2] = _tmp42
-    Mr[..., 1, 3] = _tmp43
-    Mr[..., 2, 0] = _tmp14
-    Mr[..., 2, 1] = _tmp42
-    Mr[..., 2, 2] = J1 + _tmp18 + _tmp19 + _tmp35 + _tmp44
-    Mr[..., 2, 3] = _tmp45
-    Mr[..., 3, 0] = _tmp15
-    Mr[..., 3, 1] = _tmp43
-    Mr[..., 3, 2] = _tmp45
-    Mr[..., 3, 3] = _tmp44
-    Vr = np.zeros(_batch + (4,))
-    Vr[..., 0] = -_tmp39*_tmp47 - _tmp39*_tmp48 - _tmp40*_tmp49 + _tmp50*(-_tmp21 - _tmp26 - _tmp51 - _tmp52 - _tmp53 - _tmp54) + u2*(-_tmp25*th1_dot - _tmp28*th1_dot - _tmp32*th1_dot - _tmp32*th2_dot)
-    Vr[..., 1] = _tmp14*_tmp49 + _tmp48*(-_tmp11 - _tmp30*_tmp56) + th1_dot*(-_tmp11*_tmp46 - _tmp31*_tmp56*th2_dot) + u1*(_tmp3*m1 + _tmp3*m2 + _tmp51*u2 + _tmp52*u2 + _tmp53*u2 + _tmp54*u2) + u2*(-_tmp16*_tmp61 - _tmp46*_tmp62 - _tmp57*_tmp58 - _tmp58*_tmp59 - _tmp58*_tmp62)
-    Vr[..., 2] = -_tmp3*_tmp61 - _tmp47*_tmp60 - _tmp48*_tmp60 + _tmp50*(_tmp57 + _tmp59 + _tmp62) + u1*(_tmp3*_tmp37 + _tmp3*_tmp38 + _tmp3*_tmp39)
-    Vr[..., 3] = _tmp10*(_tmp29*_tmp3*u1 + _tmp3*_tmp56*_tmp58 + _tmp49*_tmp56 + _tmp50*(_tmp16*_tmp56 + _tmp2*_tmp9))
-    rhs = tau - Vr
-    # etad = Mr^-1 rhs (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(Mr.reshape(_batch + (16,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, = _split(rhs.reshape(_batch + (4,)))
+    _qdot = np.zeros(_batch + (5,))
+    _qdot[..., 0] = _tmp0*u1 - _tmp1*u2
+    _qdot[..., 1] = _tmp0*u2 + _tmp1*u1
+    _qdot[..., 2] = _tmp3
+    _qdot[..., 3] = th1_dot
+    _qdot[..., 4] = th2_dot
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp4 + m0
+    _Mr[..., 0, 1] = _tmp13
+    _Mr[..., 0, 2] = _tmp14
+    _Mr[..., 0, 3] = _tmp15
+    _Mr[..., 1, 0] = _tmp13
+    _Mr[..., 1, 1] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp35 + _tmp17*d0**2 + _tmp25 + _tmp28 + _tmp32 + _tmp4
+    _Mr[..., 1, 2] = _tmp42
+    _Mr[..., 1, 3] = _tmp43
+    _Mr[..., 2, 0] = _tmp14
+    _Mr[..., 2, 1] = _tmp42
+    _Mr[..., 2, 2] = J1 + _tmp18 + _tmp19 + _tmp35 + _tmp44
+    _Mr[..., 2, 3] = _tmp45
+    _Mr[..., 3, 0] = _tmp15
+    _Mr[..., 3, 1] = _tmp43
+    _Mr[..., 3, 2] = _tmp45
+    _Mr[..., 3, 3] = _tmp44
+    _Vr = np.zeros(_batch + (4,))
+    _Vr[..., 0] = -_tmp39*_tmp47 - _tmp39*_tmp48 - _tmp40*_tmp49 + _tmp50*(-_tmp21 - _tmp26 - _tmp51 - _tmp52 - _tmp53 - _tmp54) + u2*(-_tmp25*th1_dot - _tmp28*th1_dot - _tmp32*th1_dot - _tmp32*th2_dot)
+    _Vr[..., 1] = _tmp14*_tmp49 + _tmp48*(-_tmp11 - _tmp30*_tmp56) + th1_dot*(-_tmp11*_tmp46 - _tmp31*_tmp56*th2_dot) + u1*(_tmp3*m1 + _tmp3*m2 + _tmp51*u2 + _tmp52*u2 + _tmp53*u2 + _tmp54*u2) + u2*(-_tmp16*_tmp61 - _tmp46*_tmp62 - _tmp57*_tmp58 - _tmp58*_tmp59 - _tmp58*_tmp62)
+    _Vr[..., 2] = -_tmp3*_tmp61 - _tmp47*_tmp60 - _tmp48*_tmp60 + _tmp50*(_tmp57 + _tmp59 + _tmp62) + u1*(_tmp3*_tmp37 + _tmp3*_tmp38 + _tmp3*_tmp39)
+    _Vr[..., 3] = _tmp10*(_tmp29*_tmp3*u1 + _tmp3*_tmp56*_tmp58 + _tmp49*_tmp56 + _tmp50*(_tmp16*_tmp56 + _tmp2*_tmp9))
+    _rhs = _tau - _Vr
+    # _etad = _Mr^-1 _rhs (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_Mr.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(_rhs.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -1072,21 +1072,21 @@ def forward_dynamics(q, eta, tau, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    etad = np.zeros(_batch + (4,))
-    etad[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
-    etad[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
-    etad[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
-    etad[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
-    out = np.concatenate([qdot, etad], axis=-1)
+    _etad = np.zeros(_batch + (4,))
+    _etad[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
+    _etad[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
+    _etad[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
+    _etad[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
+    _out = np.concatenate([_qdot, _etad], axis=-1)
     # Total ops: 206
-    return out
+    return _out
 
 
-def _linearizing_torque_single(q, eta, u, p):
+def _linearizing_torque_single(_q, _eta, _u, _p):
     """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = q
-    u1, u2, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = p
+    _, _, _, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
     _tmp1 = 1/l
     _tmp2 = math.sin(th1)
@@ -1150,11 +1150,11 @@ def _linearizing_torque_single(q, eta, u, p):
     _tmp60 = _tmp27*_tmp6
     _tmp61 = _tmp55*lc2
     _tmp62 = _tmp1*u2
-    Mr = [[_tmp0 + m0, _tmp10, _tmp11, _tmp12, ], [_tmp10, J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp32 + _tmp14*d0**2 + _tmp22 + _tmp25 + _tmp29, _tmp39, _tmp40, ], [_tmp11, _tmp39, J1 + _tmp15 + _tmp16 + _tmp32 + _tmp41, _tmp42, ], [_tmp12, _tmp40, _tmp42, _tmp41, ], ]
-    Vr = [-_tmp36*_tmp44 - _tmp36*_tmp45 - _tmp37*_tmp46 + _tmp47*(-_tmp18 - _tmp23 - _tmp48 - _tmp49 - _tmp50 - _tmp51) + u2*(-_tmp22*th1_dot - _tmp25*th1_dot - _tmp29*th1_dot - _tmp29*th2_dot), _tmp11*_tmp46 + _tmp45*(-_tmp27*_tmp53 - _tmp8) + th1_dot*(-_tmp28*_tmp53*th2_dot - _tmp43*_tmp8) + u1*(_tmp48*u2 + _tmp49*u2 + _tmp50*u2 + _tmp51*u2 + _tmp54 + _tmp55) + u2*(-_tmp13*_tmp43*_tmp59 - _tmp43*_tmp60 - _tmp56*_tmp57 - _tmp57*_tmp58 - _tmp57*_tmp60), -_tmp43*_tmp53*_tmp61 - _tmp44*_tmp59 - _tmp45*_tmp59 + _tmp47*(_tmp56 + _tmp58 + _tmp60) + u1*(_tmp20*_tmp54*lc1 + _tmp20*_tmp55*l1 + _tmp26*_tmp61), _tmp7*(_tmp26*_tmp62*u1 + _tmp46*_tmp53 + _tmp47*(_tmp1*_tmp6 + _tmp13*_tmp53) + _tmp53*_tmp57*_tmp62), ]
-    Mu = _matvec(Mr, u)
-    out = _add(Mu, Vr)
-    return out
+    _Mr = [[_tmp0 + m0, _tmp10, _tmp11, _tmp12, ], [_tmp10, J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp32 + _tmp14*d0**2 + _tmp22 + _tmp25 + _tmp29, _tmp39, _tmp40, ], [_tmp11, _tmp39, J1 + _tmp15 + _tmp16 + _tmp32 + _tmp41, _tmp42, ], [_tmp12, _tmp40, _tmp42, _tmp41, ], ]
+    _Vr = [-_tmp36*_tmp44 - _tmp36*_tmp45 - _tmp37*_tmp46 + _tmp47*(-_tmp18 - _tmp23 - _tmp48 - _tmp49 - _tmp50 - _tmp51) + u2*(-_tmp22*th1_dot - _tmp25*th1_dot - _tmp29*th1_dot - _tmp29*th2_dot), _tmp11*_tmp46 + _tmp45*(-_tmp27*_tmp53 - _tmp8) + th1_dot*(-_tmp28*_tmp53*th2_dot - _tmp43*_tmp8) + u1*(_tmp48*u2 + _tmp49*u2 + _tmp50*u2 + _tmp51*u2 + _tmp54 + _tmp55) + u2*(-_tmp13*_tmp43*_tmp59 - _tmp43*_tmp60 - _tmp56*_tmp57 - _tmp57*_tmp58 - _tmp57*_tmp60), -_tmp43*_tmp53*_tmp61 - _tmp44*_tmp59 - _tmp45*_tmp59 + _tmp47*(_tmp56 + _tmp58 + _tmp60) + u1*(_tmp20*_tmp54*lc1 + _tmp20*_tmp55*l1 + _tmp26*_tmp61), _tmp7*(_tmp26*_tmp62*u1 + _tmp46*_tmp53 + _tmp47*(_tmp1*_tmp6 + _tmp13*_tmp53) + _tmp53*_tmp57*_tmp62), ]
+    _Mu = _matvec(_Mr, _u)
+    _out = _add(_Mu, _Vr)
+    return _out
 
 
 def linearizing_torque(q, eta, u, p):
@@ -1162,22 +1162,22 @@ def linearizing_torque(q, eta, u, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    u = np.asarray(u, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and u.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _u = np.asarray(u, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _linearizing_torque_single(q.tolist(), eta.tolist(), u.tolist(), p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, u, p)
-    _, _, _, th1, th2, = _split(q)
-    u1, u2, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(p)
+    _batch = _batch_shape(_q, _eta, _u, _p)
+    _, _, _, th1, th2, = _split(_q)
+    u1, u2, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(_p)
     # Intermediate terms (63)
     _tmp0 = m1 + m2
     _tmp1 = 1/l
@@ -1243,42 +1243,42 @@ def linearizing_torque(q, eta, u, p):
     _tmp61 = _tmp55*lc2
     _tmp62 = _tmp1*u2
     # Outputs
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp0 + m0
-    Mr[..., 0, 1] = _tmp10
-    Mr[..., 0, 2] = _tmp11
-    Mr[..., 0, 3] = _tmp12
-    Mr[..., 1, 0] = _tmp10
-    Mr[..., 1, 1] = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp32 + _tmp14*d0**2 + _tmp22 + _tmp25 + _tmp29
-    Mr[..., 1, 2] = _tmp39
-    Mr[..., 1, 3] = _tmp40
-    Mr[..., 2, 0] = _tmp11
-    Mr[..., 2, 1] = _tmp39
-    Mr[..., 2, 2] = J1 + _tmp15 + _tmp16 + _tmp32 + _tmp41
-    Mr[..., 2, 3] = _tmp42
-    Mr[..., 3, 0] = _tmp12
-    Mr[..., 3, 1] = _tmp40
-    Mr[..., 3, 2] = _tmp42
-    Mr[..., 3, 3] = _tmp41
-    Vr = np.zeros(_batch + (4,))
-    Vr[..., 0] = -_tmp36*_tmp44 - _tmp36*_tmp45 - _tmp37*_tmp46 + _tmp47*(-_tmp18 - _tmp23 - _tmp48 - _tmp49 - _tmp50 - _tmp51) + u2*(-_tmp22*th1_dot - _tmp25*th1_dot - _tmp29*th1_dot - _tmp29*th2_dot)
-    Vr[..., 1] = _tmp11*_tmp46 + _tmp45*(-_tmp27*_tmp53 - _tmp8) + th1_dot*(-_tmp28*_tmp53*th2_dot - _tmp43*_tmp8) + u1*(_tmp48*u2 + _tmp49*u2 + _tmp50*u2 + _tmp51*u2 + _tmp54 + _tmp55) + u2*(-_tmp13*_tmp43*_tmp59 - _tmp43*_tmp60 - _tmp56*_tmp57 - _tmp57*_tmp58 - _tmp57*_tmp60)
-    Vr[..., 2] = -_tmp43*_tmp53*_tmp61 - _tmp44*_tmp59 - _tmp45*_tmp59 + _tmp47*(_tmp56 + _tmp58 + _tmp60) + u1*(_tmp20*_tmp54*lc1 + _tmp20*_tmp55*l1 + _tmp26*_tmp61)
-    Vr[..., 3] = _tmp7*(_tmp26*_tmp62*u1 + _tmp46*_tmp53 + _tmp47*(_tmp1*_tmp6 + _tmp13*_tmp53) + _tmp53*_tmp57*_tmp62)
-    Mu = np.matmul(Mr, u[..., None])[..., 0]
-    out = Mu + Vr
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp0 + m0
+    _Mr[..., 0, 1] = _tmp10
+    _Mr[..., 0, 2] = _tmp11
+    _Mr[..., 0, 3] = _tmp12
+    _Mr[..., 1, 0] = _tmp10
+    _Mr[..., 1, 1] = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp32 + _tmp14*d0**2 + _tmp22 + _tmp25 + _tmp29
+    _Mr[..., 1, 2] = _tmp39
+    _Mr[..., 1, 3] = _tmp40
+    _Mr[..., 2, 0] = _tmp11
+    _Mr[..., 2, 1] = _tmp39
+    _Mr[..., 2, 2] = J1 + _tmp15 + _tmp16 + _tmp32 + _tmp41
+    _Mr[..., 2, 3] = _tmp42
+    _Mr[..., 3, 0] = _tmp12
+    _Mr[..., 3, 1] = _tmp40
+    _Mr[..., 3, 2] = _tmp42
+    _Mr[..., 3, 3] = _tmp41
+    _Vr = np.zeros(_batch + (4,))
+    _Vr[..., 0] = -_tmp36*_tmp44 - _tmp36*_tmp45 - _tmp37*_tmp46 + _tmp47*(-_tmp18 - _tmp23 - _tmp48 - _tmp49 - _tmp50 - _tmp51) + u2*(-_tmp22*th1_dot - _tmp25*th1_dot - _tmp29*th1_dot - _tmp29*th2_dot)
+    _Vr[..., 1] = _tmp11*_tmp46 + _tmp45*(-_tmp27*_tmp53 - _tmp8) + th1_dot*(-_tmp28*_tmp53*th2_dot - _tmp43*_tmp8) + u1*(_tmp48*u2 + _tmp49*u2 + _tmp50*u2 + _tmp51*u2 + _tmp54 + _tmp55) + u2*(-_tmp13*_tmp43*_tmp59 - _tmp43*_tmp60 - _tmp56*_tmp57 - _tmp57*_tmp58 - _tmp57*_tmp60)
+    _Vr[..., 2] = -_tmp43*_tmp53*_tmp61 - _tmp44*_tmp59 - _tmp45*_tmp59 + _tmp47*(_tmp56 + _tmp58 + _tmp60) + u1*(_tmp20*_tmp54*lc1 + _tmp20*_tmp55*l1 + _tmp26*_tmp61)
+    _Vr[..., 3] = _tmp7*(_tmp26*_tmp62*u1 + _tmp46*_tmp53 + _tmp47*(_tmp1*_tmp6 + _tmp13*_tmp53) + _tmp53*_tmp57*_tmp62)
+    _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
+    _out = _Mu + _Vr
     # Total ops: 202
-    return out
+    return _out
 
 
-def _platform_output_single(q, eta, p):
+def _platform_output_single(_q, _eta, _p):
     """platform_output for one state, arguments as lists of floats (same CSE as below)."""
-    x_F, y_F, phi, _, _, = q
-    u1, u2, _, _, = eta
+    x_F, y_F, phi, _, _, = _q
+    u1, u2, _, _, = _eta
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    out = [x_F, y_F, _tmp0*u1 - _tmp1*u2, _tmp0*u2 + _tmp1*u1, ]
-    return out
+    _out = [x_F, y_F, _tmp0*u1 - _tmp1*u2, _tmp0*u2 + _tmp1*u1, ]
+    return _out
 
 
 def platform_output(q, eta, p):
@@ -1286,40 +1286,40 @@ def platform_output(q, eta, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_output_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    x_F, y_F, phi, _, _, = _split(q)
-    u1, u2, _, _, = _split(eta)
+    _batch = _batch_shape(_q, _eta, _p)
+    x_F, y_F, phi, _, _, = _split(_q)
+    u1, u2, _, _, = _split(_eta)
     # Intermediate terms (2)
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = x_F
-    out[..., 1] = y_F
-    out[..., 2] = _tmp0*u1 - _tmp1*u2
-    out[..., 3] = _tmp0*u2 + _tmp1*u1
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = x_F
+    _out[..., 1] = y_F
+    _out[..., 2] = _tmp0*u1 - _tmp1*u2
+    _out[..., 3] = _tmp0*u2 + _tmp1*u1
     # Total ops: 8
-    return out
+    return _out
 
 
-def _platform_decoupling_single(q, eta, p):
+def _platform_decoupling_single(_q, _eta, _p):
     """platform_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
+    _, _, phi, _, _, = _q
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    out = [[_tmp0, -_tmp1, ], [_tmp1, _tmp0, ], ]
-    return out
+    _out = [[_tmp0, -_tmp1, ], [_tmp1, _tmp0, ], ]
+    return _out
 
 
 def platform_decoupling(q, eta, p):
@@ -1327,42 +1327,42 @@ def platform_decoupling(q, eta, p):
 
     Returns shape (..., 2, 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, _, _, = _split(q)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, _, _, = _split(_q)
     # Intermediate terms (2)
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
     # Outputs
-    out = np.zeros(_batch + (2, 2))
-    out[..., 0, 0] = _tmp0
-    out[..., 0, 1] = -_tmp1
-    out[..., 1, 0] = _tmp1
-    out[..., 1, 1] = _tmp0
+    _out = np.zeros(_batch + (2, 2))
+    _out[..., 0, 0] = _tmp0
+    _out[..., 0, 1] = -_tmp1
+    _out[..., 1, 0] = _tmp1
+    _out[..., 1, 1] = _tmp0
     # Total ops: 3
-    return out
+    return _out
 
 
-def _platform_drift_single(q, eta, p):
+def _platform_drift_single(_q, _eta, _p):
     """platform_drift for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    u1, u2, _, _, = eta
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = p
+    _, _, phi, _, _, = _q
+    u1, u2, _, _, = _eta
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = u2/l
-    out = [_tmp2*(-_tmp0*u1 - _tmp1*u2), _tmp2*(-_tmp0*u2 + _tmp1*u1), ]
-    return out
+    _out = [_tmp2*(-_tmp0*u1 - _tmp1*u2), _tmp2*(-_tmp0*u2 + _tmp1*u1), ]
+    return _out
 
 
 def platform_drift(q, eta, p):
@@ -1370,37 +1370,37 @@ def platform_drift(q, eta, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_drift_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, _, _, = _split(q)
-    u1, u2, _, _, = _split(eta)
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, _, _, = _split(_q)
+    u1, u2, _, _, = _split(_eta)
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(_p)
     # Intermediate terms (3)
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
     _tmp2 = u2/l
     # Outputs
-    out = np.zeros(_batch + (2,))
-    out[..., 0] = _tmp2*(-_tmp0*u1 - _tmp1*u2)
-    out[..., 1] = _tmp2*(-_tmp0*u2 + _tmp1*u1)
+    _out = np.zeros(_batch + (2,))
+    _out[..., 0] = _tmp2*(-_tmp0*u1 - _tmp1*u2)
+    _out[..., 1] = _tmp2*(-_tmp0*u2 + _tmp1*u1)
     # Total ops: 12
-    return out
+    return _out
 
 
-def _platform_det_decoupling_single(q, eta, p):
+def _platform_det_decoupling_single(_q, _eta, _p):
     """platform_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    out = [1, ]
-    return out
+    _out = [1, ]
+    return _out
 
 
 def platform_det_decoupling(q, eta, p):
@@ -1408,31 +1408,31 @@ def platform_det_decoupling(q, eta, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
+    _batch = _batch_shape(_q, _eta, _p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = 1
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = 1
     # Total ops: 0
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _task_output_single(q, eta, p):
+def _task_output_single(_q, _eta, _p):
     """task_output for one state, arguments as lists of floats (same CSE as below)."""
-    x_F, y_F, phi, th1, th2, = q
-    u1, u2, th1_dot, th2_dot, = eta
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = p
+    x_F, y_F, phi, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(_tmp0)
     _tmp2 = _tmp0 + th2
@@ -1444,8 +1444,8 @@ def _task_output_single(q, eta, p):
     _tmp8 = _tmp7*u2
     _tmp9 = _tmp6*u2 + _tmp7*u1
     _tmp10 = u2/l
-    out = [x_F, y_F, _tmp1 + _tmp3 + x_F, _tmp4 + _tmp5 + y_F, _tmp6*u1 - _tmp8, _tmp9, -_tmp10*_tmp4 - _tmp10*_tmp5 - _tmp4*th1_dot - _tmp5*th1_dot - _tmp5*th2_dot + _tmp6*u1 - _tmp8, _tmp1*_tmp10 + _tmp1*th1_dot + _tmp10*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot + _tmp9, ]
-    return out
+    _out = [x_F, y_F, _tmp1 + _tmp3 + x_F, _tmp4 + _tmp5 + y_F, _tmp6*u1 - _tmp8, _tmp9, -_tmp10*_tmp4 - _tmp10*_tmp5 - _tmp4*th1_dot - _tmp5*th1_dot - _tmp5*th2_dot + _tmp6*u1 - _tmp8, _tmp1*_tmp10 + _tmp1*th1_dot + _tmp10*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot + _tmp9, ]
+    return _out
 
 
 def task_output(q, eta, p):
@@ -1453,21 +1453,21 @@ def task_output(q, eta, p):
 
     Returns shape (..., 8).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_output_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    x_F, y_F, phi, th1, th2, = _split(q)
-    u1, u2, th1_dot, th2_dot, = _split(eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    x_F, y_F, phi, th1, th2, = _split(_q)
+    u1, u2, th1_dot, th2_dot, = _split(_eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(_p)
     # Intermediate terms (11)
     _tmp0 = phi + th1
     _tmp1 = l1*np.cos(_tmp0)
@@ -1481,23 +1481,23 @@ def task_output(q, eta, p):
     _tmp9 = _tmp6*u2 + _tmp7*u1
     _tmp10 = u2/l
     # Outputs
-    out = np.zeros(_batch + (8,))
-    out[..., 0] = x_F
-    out[..., 1] = y_F
-    out[..., 2] = _tmp1 + _tmp3 + x_F
-    out[..., 3] = _tmp4 + _tmp5 + y_F
-    out[..., 4] = _tmp6*u1 - _tmp8
-    out[..., 5] = _tmp9
-    out[..., 6] = -_tmp10*_tmp4 - _tmp10*_tmp5 - _tmp4*th1_dot - _tmp5*th1_dot - _tmp5*th2_dot + _tmp6*u1 - _tmp8
-    out[..., 7] = _tmp1*_tmp10 + _tmp1*th1_dot + _tmp10*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot + _tmp9
+    _out = np.zeros(_batch + (8,))
+    _out[..., 0] = x_F
+    _out[..., 1] = y_F
+    _out[..., 2] = _tmp1 + _tmp3 + x_F
+    _out[..., 3] = _tmp4 + _tmp5 + y_F
+    _out[..., 4] = _tmp6*u1 - _tmp8
+    _out[..., 5] = _tmp9
+    _out[..., 6] = -_tmp10*_tmp4 - _tmp10*_tmp5 - _tmp4*th1_dot - _tmp5*th1_dot - _tmp5*th2_dot + _tmp6*u1 - _tmp8
+    _out[..., 7] = _tmp1*_tmp10 + _tmp1*th1_dot + _tmp10*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot + _tmp9
     # Total ops: 45
-    return out
+    return _out
 
 
-def _task_decoupling_single(q, eta, p):
+def _task_decoupling_single(_q, _eta, _p):
     """task_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = p
+    _, _, phi, th1, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
     _tmp2 = 1/l
@@ -1507,8 +1507,8 @@ def _task_decoupling_single(q, eta, p):
     _tmp6 = l2*math.sin(_tmp5)
     _tmp7 = l1*math.cos(_tmp3)
     _tmp8 = l2*math.cos(_tmp5)
-    out = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [_tmp0, -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6, -_tmp4 - _tmp6, -_tmp6, ], [_tmp1, _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8, _tmp7 + _tmp8, _tmp8, ], ]
-    return out
+    _out = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [_tmp0, -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6, -_tmp4 - _tmp6, -_tmp6, ], [_tmp1, _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8, _tmp7 + _tmp8, _tmp8, ], ]
+    return _out
 
 
 def task_decoupling(q, eta, p):
@@ -1516,20 +1516,20 @@ def task_decoupling(q, eta, p):
 
     Returns shape (..., 4, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, th1, th2, = _split(q)
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(_p)
     # Intermediate terms (9)
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
@@ -1541,28 +1541,28 @@ def task_decoupling(q, eta, p):
     _tmp7 = l1*np.cos(_tmp3)
     _tmp8 = l2*np.cos(_tmp5)
     # Outputs
-    out = np.zeros(_batch + (4, 4))
-    out[..., 0, 0] = _tmp0
-    out[..., 0, 1] = -_tmp1
-    out[..., 1, 0] = _tmp1
-    out[..., 1, 1] = _tmp0
-    out[..., 2, 0] = _tmp0
-    out[..., 2, 1] = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
-    out[..., 2, 2] = -_tmp4 - _tmp6
-    out[..., 2, 3] = -_tmp6
-    out[..., 3, 0] = _tmp1
-    out[..., 3, 1] = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
-    out[..., 3, 2] = _tmp7 + _tmp8
-    out[..., 3, 3] = _tmp8
+    _out = np.zeros(_batch + (4, 4))
+    _out[..., 0, 0] = _tmp0
+    _out[..., 0, 1] = -_tmp1
+    _out[..., 1, 0] = _tmp1
+    _out[..., 1, 1] = _tmp0
+    _out[..., 2, 0] = _tmp0
+    _out[..., 2, 1] = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
+    _out[..., 2, 2] = -_tmp4 - _tmp6
+    _out[..., 2, 3] = -_tmp6
+    _out[..., 3, 0] = _tmp1
+    _out[..., 3, 1] = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
+    _out[..., 3, 2] = _tmp7 + _tmp8
+    _out[..., 3, 3] = _tmp8
     # Total ops: 27
-    return out
+    return _out
 
 
-def _task_drift_single(q, eta, p):
+def _task_drift_single(_q, _eta, _p):
     """task_drift for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    u1, u2, th1_dot, th2_dot, = eta
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = p
+    _, _, phi, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = _tmp0*u1 + _tmp1*u2
@@ -1580,8 +1580,8 @@ def _task_drift_single(q, eta, p):
     _tmp14 = _tmp13*_tmp3 + _tmp13*th1_dot + _tmp13*th2_dot
     _tmp15 = math.sin(_tmp5)
     _tmp16 = _tmp10*_tmp15 + _tmp11*_tmp15 + _tmp14
-    out = [-_tmp2*_tmp3, _tmp3*(_tmp1*u1 - _tmp4), -_tmp12*th1_dot + _tmp3*(-_tmp12 - _tmp2) - _tmp8*th2_dot, -_tmp14*th2_dot - _tmp16*th1_dot + _tmp3*(_tmp1*u1 - _tmp16 - _tmp4), ]
-    return out
+    _out = [-_tmp2*_tmp3, _tmp3*(_tmp1*u1 - _tmp4), -_tmp12*th1_dot + _tmp3*(-_tmp12 - _tmp2) - _tmp8*th2_dot, -_tmp14*th2_dot - _tmp16*th1_dot + _tmp3*(_tmp1*u1 - _tmp16 - _tmp4), ]
+    return _out
 
 
 def task_drift(q, eta, p):
@@ -1589,21 +1589,21 @@ def task_drift(q, eta, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_drift_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, th1, th2, = _split(q)
-    u1, u2, th1_dot, th2_dot, = _split(eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    u1, u2, th1_dot, th2_dot, = _split(_eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(_p)
     # Intermediate terms (17)
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
@@ -1623,21 +1623,21 @@ def task_drift(q, eta, p):
     _tmp15 = np.sin(_tmp5)
     _tmp16 = _tmp10*_tmp15 + _tmp11*_tmp15 + _tmp14
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = -_tmp2*_tmp3
-    out[..., 1] = _tmp3*(_tmp1*u1 - _tmp4)
-    out[..., 2] = -_tmp12*th1_dot + _tmp3*(-_tmp12 - _tmp2) - _tmp8*th2_dot
-    out[..., 3] = -_tmp14*th2_dot - _tmp16*th1_dot + _tmp3*(_tmp1*u1 - _tmp16 - _tmp4)
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = -_tmp2*_tmp3
+    _out[..., 1] = _tmp3*(_tmp1*u1 - _tmp4)
+    _out[..., 2] = -_tmp12*th1_dot + _tmp3*(-_tmp12 - _tmp2) - _tmp8*th2_dot
+    _out[..., 3] = -_tmp14*th2_dot - _tmp16*th1_dot + _tmp3*(_tmp1*u1 - _tmp16 - _tmp4)
     # Total ops: 55
-    return out
+    return _out
 
 
-def _task_det_decoupling_single(q, eta, p):
+def _task_det_decoupling_single(_q, _eta, _p):
     """task_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, th2, = q
-    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = p
-    out = [l1*l2*math.sin(th2), ]
-    return out
+    _, _, _, _, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
+    _out = [l1*l2*math.sin(th2), ]
+    return _out
 
 
 def task_det_decoupling(q, eta, p):
@@ -1645,34 +1645,34 @@ def task_det_decoupling(q, eta, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, th2, = _split(q)
-    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, th2, = _split(_q)
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = l1*l2*np.sin(th2)
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = l1*l2*np.sin(th2)
     # Total ops: 3
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _task_det_factors_single(q, eta, p):
+def _task_det_factors_single(_q, _eta, _p):
     """task_det_factors for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, th2, = q
-    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = p
-    out = [l1, l2, math.sin(th2), ]
-    return out
+    _, _, _, _, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
+    _out = [l1, l2, math.sin(th2), ]
+    return _out
 
 
 def task_det_factors(q, eta, p):
@@ -1680,35 +1680,35 @@ def task_det_factors(q, eta, p):
 
     Returns shape (..., 3).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, th2, = _split(q)
-    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, th2, = _split(_q)
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (3,))
-    out[..., 0] = l1
-    out[..., 1] = l2
-    out[..., 2] = np.sin(th2)
+    _out = np.zeros(_batch + (3,))
+    _out[..., 0] = l1
+    _out[..., 1] = l2
+    _out[..., 2] = np.sin(th2)
     # Total ops: 1
-    return out
+    return _out
 
 
-def _task_det_factors_D_q_single(q, eta, p):
+def _task_det_factors_D_q_single(_q, _eta, _p):
     """task_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, th2, = q
-    out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, math.cos(th2), ], ]
-    return out
+    _, _, _, _, th2, = _q
+    _out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, math.cos(th2), ], ]
+    return _out
 
 
 def task_det_factors_D_q(q, eta, p):
@@ -1716,32 +1716,32 @@ def task_det_factors_D_q(q, eta, p):
 
     Returns shape (..., 3, 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_det_factors_D_q_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, th2, = _split(q)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, th2, = _split(_q)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (3, 5))
-    out[..., 2, 4] = np.cos(th2)
+    _out = np.zeros(_batch + (3, 5))
+    _out[..., 2, 4] = np.cos(th2)
     # Total ops: 1
-    return out
+    return _out
 
 
-def _task_tracking_terms_single(q, eta, p):
+def _task_tracking_terms_single(_q, _eta, _p):
     """task_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x_F, y_F, phi, th1, th2, = q
-    u1, u2, th1_dot, th2_dot, = eta
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = p
+    x_F, y_F, phi, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(_tmp0)
     _tmp2 = _tmp0 + th2
@@ -1767,8 +1767,8 @@ def _task_tracking_terms_single(q, eta, p):
     _tmp22 = _tmp1*th1_dot + _tmp19*u2 + _tmp21
     _tmp23 = _tmp12 + _tmp22
     _tmp24 = _tmp13*u2
-    out = [x_F, y_F, _tmp4 + x_F, _tmp7 + y_F, _tmp11, _tmp12, _tmp18, _tmp23, _tmp8, -_tmp9, 0, 0, _tmp9, _tmp8, 0, 0, _tmp8, -_tmp14 - _tmp15 - _tmp9, -_tmp7, -_tmp6, _tmp9, _tmp19 + _tmp20 + _tmp8, _tmp4, _tmp3, -_tmp12*_tmp24, _tmp11*_tmp24, -_tmp21*th2_dot - _tmp22*th1_dot - _tmp23*_tmp24, -_tmp16*th2_dot - _tmp17*th1_dot + _tmp18*_tmp24, l1, l2, math.sin(th2), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, math.cos(th2), ]
-    return out
+    _out = [x_F, y_F, _tmp4 + x_F, _tmp7 + y_F, _tmp11, _tmp12, _tmp18, _tmp23, _tmp8, -_tmp9, 0, 0, _tmp9, _tmp8, 0, 0, _tmp8, -_tmp14 - _tmp15 - _tmp9, -_tmp7, -_tmp6, _tmp9, _tmp19 + _tmp20 + _tmp8, _tmp4, _tmp3, -_tmp12*_tmp24, _tmp11*_tmp24, -_tmp21*th2_dot - _tmp22*th1_dot - _tmp23*_tmp24, -_tmp16*th2_dot - _tmp17*th1_dot + _tmp18*_tmp24, l1, l2, math.sin(th2), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, math.cos(th2), ]
+    return _out
 
 
 def task_tracking_terms(q, eta, p):
@@ -1776,21 +1776,21 @@ def task_tracking_terms(q, eta, p):
 
     Returns shape (..., 46).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_tracking_terms_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_tracking_terms_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    x_F, y_F, phi, th1, th2, = _split(q)
-    u1, u2, th1_dot, th2_dot, = _split(eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    x_F, y_F, phi, th1, th2, = _split(_q)
+    u1, u2, th1_dot, th2_dot, = _split(_eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(_p)
     # Intermediate terms (25)
     _tmp0 = phi + th1
     _tmp1 = l1*np.cos(_tmp0)
@@ -1818,44 +1818,44 @@ def task_tracking_terms(q, eta, p):
     _tmp23 = _tmp12 + _tmp22
     _tmp24 = _tmp13*u2
     # Outputs
-    out = np.zeros(_batch + (46,))
-    out[..., 0] = x_F
-    out[..., 1] = y_F
-    out[..., 2] = _tmp4 + x_F
-    out[..., 3] = _tmp7 + y_F
-    out[..., 4] = _tmp11
-    out[..., 5] = _tmp12
-    out[..., 6] = _tmp18
-    out[..., 7] = _tmp23
-    out[..., 8] = _tmp8
-    out[..., 9] = -_tmp9
-    out[..., 12] = _tmp9
-    out[..., 13] = _tmp8
-    out[..., 16] = _tmp8
-    out[..., 17] = -_tmp14 - _tmp15 - _tmp9
-    out[..., 18] = -_tmp7
-    out[..., 19] = -_tmp6
-    out[..., 20] = _tmp9
-    out[..., 21] = _tmp19 + _tmp20 + _tmp8
-    out[..., 22] = _tmp4
-    out[..., 23] = _tmp3
-    out[..., 24] = -_tmp12*_tmp24
-    out[..., 25] = _tmp11*_tmp24
-    out[..., 26] = -_tmp21*th2_dot - _tmp22*th1_dot - _tmp23*_tmp24
-    out[..., 27] = -_tmp16*th2_dot - _tmp17*th1_dot + _tmp18*_tmp24
-    out[..., 28] = l1
-    out[..., 29] = l2
-    out[..., 30] = np.sin(th2)
-    out[..., 45] = np.cos(th2)
+    _out = np.zeros(_batch + (46,))
+    _out[..., 0] = x_F
+    _out[..., 1] = y_F
+    _out[..., 2] = _tmp4 + x_F
+    _out[..., 3] = _tmp7 + y_F
+    _out[..., 4] = _tmp11
+    _out[..., 5] = _tmp12
+    _out[..., 6] = _tmp18
+    _out[..., 7] = _tmp23
+    _out[..., 8] = _tmp8
+    _out[..., 9] = -_tmp9
+    _out[..., 12] = _tmp9
+    _out[..., 13] = _tmp8
+    _out[..., 16] = _tmp8
+    _out[..., 17] = -_tmp14 - _tmp15 - _tmp9
+    _out[..., 18] = -_tmp7
+    _out[..., 19] = -_tmp6
+    _out[..., 20] = _tmp9
+    _out[..., 21] = _tmp19 + _tmp20 + _tmp8
+    _out[..., 22] = _tmp4
+    _out[..., 23] = _tmp3
+    _out[..., 24] = -_tmp12*_tmp24
+    _out[..., 25] = _tmp11*_tmp24
+    _out[..., 26] = -_tmp21*th2_dot - _tmp22*th1_dot - _tmp23*_tmp24
+    _out[..., 27] = -_tmp16*th2_dot - _tmp17*th1_dot + _tmp18*_tmp24
+    _out[..., 28] = l1
+    _out[..., 29] = l2
+    _out[..., 30] = np.sin(th2)
+    _out[..., 45] = np.cos(th2)
     # Total ops: 74
-    return out
+    return _out
 
 
-def _task_linearizing_torque_single(q, eta, v, p):
+def _task_linearizing_torque_single(_q, _eta, _v, _p):
     """task_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    u1, u2, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = p
+    _, _, phi, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
     _tmp2 = 1/l
@@ -1937,31 +1937,31 @@ def _task_linearizing_torque_single(q, eta, v, p):
     _tmp78 = _tmp22*_tmp71*lc2
     _tmp79 = _tmp25*_tmp46
     _tmp80 = _tmp74*lc2
-    Phi = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [_tmp0, -_tmp1 - _tmp5 - _tmp8, -_tmp4 - _tmp7, -_tmp7, ], [_tmp1, _tmp0 + _tmp10 + _tmp12, _tmp11 + _tmp9, _tmp11, ], ]
-    drift = [-_tmp13*_tmp14, _tmp14*(_tmp0*u1 - _tmp15), _tmp14*(-_tmp13 - _tmp17) - _tmp16*th2_dot - _tmp17*th1_dot, _tmp14*(_tmp0*u1 - _tmp15 - _tmp19) - _tmp18*th2_dot - _tmp19*th1_dot, ]
-    Mr = [[_tmp20 + m0, _tmp29, _tmp30, _tmp31, ], [_tmp29, J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp20 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*_tmp51 + _tmp33*d0**2 + _tmp41 + _tmp44 + _tmp48, _tmp58, _tmp59, ], [_tmp30, _tmp58, J1 + _tmp34 + _tmp35 + _tmp51 + _tmp60, _tmp61, ], [_tmp31, _tmp59, _tmp61, _tmp60, ], ]
-    Vr = [-_tmp55*_tmp63 - _tmp55*_tmp64 - _tmp56*_tmp65 + _tmp66*(-_tmp37 - _tmp42 - _tmp67 - _tmp68 - _tmp69 - _tmp70) + u2*(-_tmp41*th1_dot - _tmp44*th1_dot - _tmp48*th1_dot - _tmp48*th2_dot), _tmp30*_tmp65 + _tmp64*(-_tmp27 - _tmp46*_tmp72) + th1_dot*(-_tmp27*_tmp62 - _tmp47*_tmp72*th2_dot) + u1*(_tmp67*u2 + _tmp68*u2 + _tmp69*u2 + _tmp70*u2 + _tmp73 + _tmp74) + u2*(-_tmp32*_tmp62*_tmp78 - _tmp62*_tmp79 - _tmp75*_tmp76 - _tmp76*_tmp77 - _tmp76*_tmp79), -_tmp62*_tmp72*_tmp80 - _tmp63*_tmp78 - _tmp64*_tmp78 + _tmp66*(_tmp75 + _tmp77 + _tmp79) + u1*(_tmp39*_tmp73*lc1 + _tmp39*_tmp74*l1 + _tmp45*_tmp80), _tmp26*(_tmp14*_tmp45*u1 + _tmp14*_tmp72*_tmp76 + _tmp65*_tmp72 + _tmp66*(_tmp2*_tmp25 + _tmp32*_tmp72)), ]
-    e = _sub(v, drift)
-    _a0_0 = Phi[0][0]
-    _a0_1 = Phi[0][1]
-    _a0_2 = Phi[0][2]
-    _a0_3 = Phi[0][3]
-    _b0_0 = e[0]
-    _a1_0 = Phi[1][0]
-    _a1_1 = Phi[1][1]
-    _a1_2 = Phi[1][2]
-    _a1_3 = Phi[1][3]
-    _b1_0 = e[1]
-    _a2_0 = Phi[2][0]
-    _a2_1 = Phi[2][1]
-    _a2_2 = Phi[2][2]
-    _a2_3 = Phi[2][3]
-    _b2_0 = e[2]
-    _a3_0 = Phi[3][0]
-    _a3_1 = Phi[3][1]
-    _a3_2 = Phi[3][2]
-    _a3_3 = Phi[3][3]
-    _b3_0 = e[3]
+    _Phi = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [_tmp0, -_tmp1 - _tmp5 - _tmp8, -_tmp4 - _tmp7, -_tmp7, ], [_tmp1, _tmp0 + _tmp10 + _tmp12, _tmp11 + _tmp9, _tmp11, ], ]
+    _drift = [-_tmp13*_tmp14, _tmp14*(_tmp0*u1 - _tmp15), _tmp14*(-_tmp13 - _tmp17) - _tmp16*th2_dot - _tmp17*th1_dot, _tmp14*(_tmp0*u1 - _tmp15 - _tmp19) - _tmp18*th2_dot - _tmp19*th1_dot, ]
+    _Mr = [[_tmp20 + m0, _tmp29, _tmp30, _tmp31, ], [_tmp29, J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp20 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*_tmp51 + _tmp33*d0**2 + _tmp41 + _tmp44 + _tmp48, _tmp58, _tmp59, ], [_tmp30, _tmp58, J1 + _tmp34 + _tmp35 + _tmp51 + _tmp60, _tmp61, ], [_tmp31, _tmp59, _tmp61, _tmp60, ], ]
+    _Vr = [-_tmp55*_tmp63 - _tmp55*_tmp64 - _tmp56*_tmp65 + _tmp66*(-_tmp37 - _tmp42 - _tmp67 - _tmp68 - _tmp69 - _tmp70) + u2*(-_tmp41*th1_dot - _tmp44*th1_dot - _tmp48*th1_dot - _tmp48*th2_dot), _tmp30*_tmp65 + _tmp64*(-_tmp27 - _tmp46*_tmp72) + th1_dot*(-_tmp27*_tmp62 - _tmp47*_tmp72*th2_dot) + u1*(_tmp67*u2 + _tmp68*u2 + _tmp69*u2 + _tmp70*u2 + _tmp73 + _tmp74) + u2*(-_tmp32*_tmp62*_tmp78 - _tmp62*_tmp79 - _tmp75*_tmp76 - _tmp76*_tmp77 - _tmp76*_tmp79), -_tmp62*_tmp72*_tmp80 - _tmp63*_tmp78 - _tmp64*_tmp78 + _tmp66*(_tmp75 + _tmp77 + _tmp79) + u1*(_tmp39*_tmp73*lc1 + _tmp39*_tmp74*l1 + _tmp45*_tmp80), _tmp26*(_tmp14*_tmp45*u1 + _tmp14*_tmp72*_tmp76 + _tmp65*_tmp72 + _tmp66*(_tmp2*_tmp25 + _tmp32*_tmp72)), ]
+    _e = _sub(_v, _drift)
+    _a0_0 = _Phi[0][0]
+    _a0_1 = _Phi[0][1]
+    _a0_2 = _Phi[0][2]
+    _a0_3 = _Phi[0][3]
+    _b0_0 = _e[0]
+    _a1_0 = _Phi[1][0]
+    _a1_1 = _Phi[1][1]
+    _a1_2 = _Phi[1][2]
+    _a1_3 = _Phi[1][3]
+    _b1_0 = _e[1]
+    _a2_0 = _Phi[2][0]
+    _a2_1 = _Phi[2][1]
+    _a2_2 = _Phi[2][2]
+    _a2_3 = _Phi[2][3]
+    _b2_0 = _e[2]
+    _a3_0 = _Phi[3][0]
+    _a3_1 = _Phi[3][1]
+    _a3_2 = _Phi[3][2]
+    _a3_3 = _Phi[3][3]
+    _b3_0 = _e[3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -1992,10 +1992,10 @@ def _task_linearizing_torque_single(q, eta, v, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    uu = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
-    Mu = _matvec(Mr, uu)
-    out = _add(Mu, Vr)
-    return out
+    _uu = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    _Mu = _matvec(_Mr, _uu)
+    _out = _add(_Mu, _Vr)
+    return _out
 
 
 def task_linearizing_torque(q, eta, v, p):
@@ -2003,22 +2003,22 @@ def task_linearizing_torque(q, eta, v, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    v = np.asarray(v, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), p.tolist())
+            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, v, p)
-    _, _, phi, th1, th2, = _split(q)
-    u1, u2, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _split(p)
+    _batch = _batch_shape(_q, _eta, _v, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    u1, u2, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _split(_p)
     # Intermediate terms (81)
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
@@ -2102,50 +2102,50 @@ def task_linearizing_torque(q, eta, v, p):
     _tmp79 = _tmp25*_tmp46
     _tmp80 = _tmp74*lc2
     # Outputs
-    Phi = np.zeros(_batch + (4, 4))
-    Phi[..., 0, 0] = _tmp0
-    Phi[..., 0, 1] = -_tmp1
-    Phi[..., 1, 0] = _tmp1
-    Phi[..., 1, 1] = _tmp0
-    Phi[..., 2, 0] = _tmp0
-    Phi[..., 2, 1] = -_tmp1 - _tmp5 - _tmp8
-    Phi[..., 2, 2] = -_tmp4 - _tmp7
-    Phi[..., 2, 3] = -_tmp7
-    Phi[..., 3, 0] = _tmp1
-    Phi[..., 3, 1] = _tmp0 + _tmp10 + _tmp12
-    Phi[..., 3, 2] = _tmp11 + _tmp9
-    Phi[..., 3, 3] = _tmp11
-    drift = np.zeros(_batch + (4,))
-    drift[..., 0] = -_tmp13*_tmp14
-    drift[..., 1] = _tmp14*(_tmp0*u1 - _tmp15)
-    drift[..., 2] = _tmp14*(-_tmp13 - _tmp17) - _tmp16*th2_dot - _tmp17*th1_dot
-    drift[..., 3] = _tmp14*(_tmp0*u1 - _tmp15 - _tmp19) - _tmp18*th2_dot - _tmp19*th1_dot
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp20 + m0
-    Mr[..., 0, 1] = _tmp29
-    Mr[..., 0, 2] = _tmp30
-    Mr[..., 0, 3] = _tmp31
-    Mr[..., 1, 0] = _tmp29
-    Mr[..., 1, 1] = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp20 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*_tmp51 + _tmp33*d0**2 + _tmp41 + _tmp44 + _tmp48
-    Mr[..., 1, 2] = _tmp58
-    Mr[..., 1, 3] = _tmp59
-    Mr[..., 2, 0] = _tmp30
-    Mr[..., 2, 1] = _tmp58
-    Mr[..., 2, 2] = J1 + _tmp34 + _tmp35 + _tmp51 + _tmp60
-    Mr[..., 2, 3] = _tmp61
-    Mr[..., 3, 0] = _tmp31
-    Mr[..., 3, 1] = _tmp59
-    Mr[..., 3, 2] = _tmp61
-    Mr[..., 3, 3] = _tmp60
-    Vr = np.zeros(_batch + (4,))
-    Vr[..., 0] = -_tmp55*_tmp63 - _tmp55*_tmp64 - _tmp56*_tmp65 + _tmp66*(-_tmp37 - _tmp42 - _tmp67 - _tmp68 - _tmp69 - _tmp70) + u2*(-_tmp41*th1_dot - _tmp44*th1_dot - _tmp48*th1_dot - _tmp48*th2_dot)
-    Vr[..., 1] = _tmp30*_tmp65 + _tmp64*(-_tmp27 - _tmp46*_tmp72) + th1_dot*(-_tmp27*_tmp62 - _tmp47*_tmp72*th2_dot) + u1*(_tmp67*u2 + _tmp68*u2 + _tmp69*u2 + _tmp70*u2 + _tmp73 + _tmp74) + u2*(-_tmp32*_tmp62*_tmp78 - _tmp62*_tmp79 - _tmp75*_tmp76 - _tmp76*_tmp77 - _tmp76*_tmp79)
-    Vr[..., 2] = -_tmp62*_tmp72*_tmp80 - _tmp63*_tmp78 - _tmp64*_tmp78 + _tmp66*(_tmp75 + _tmp77 + _tmp79) + u1*(_tmp39*_tmp73*lc1 + _tmp39*_tmp74*l1 + _tmp45*_tmp80)
-    Vr[..., 3] = _tmp26*(_tmp14*_tmp45*u1 + _tmp14*_tmp72*_tmp76 + _tmp65*_tmp72 + _tmp66*(_tmp2*_tmp25 + _tmp32*_tmp72))
-    e = v - drift
-    # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(Phi.reshape(_batch + (16,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, = _split(e.reshape(_batch + (4,)))
+    _Phi = np.zeros(_batch + (4, 4))
+    _Phi[..., 0, 0] = _tmp0
+    _Phi[..., 0, 1] = -_tmp1
+    _Phi[..., 1, 0] = _tmp1
+    _Phi[..., 1, 1] = _tmp0
+    _Phi[..., 2, 0] = _tmp0
+    _Phi[..., 2, 1] = -_tmp1 - _tmp5 - _tmp8
+    _Phi[..., 2, 2] = -_tmp4 - _tmp7
+    _Phi[..., 2, 3] = -_tmp7
+    _Phi[..., 3, 0] = _tmp1
+    _Phi[..., 3, 1] = _tmp0 + _tmp10 + _tmp12
+    _Phi[..., 3, 2] = _tmp11 + _tmp9
+    _Phi[..., 3, 3] = _tmp11
+    _drift = np.zeros(_batch + (4,))
+    _drift[..., 0] = -_tmp13*_tmp14
+    _drift[..., 1] = _tmp14*(_tmp0*u1 - _tmp15)
+    _drift[..., 2] = _tmp14*(-_tmp13 - _tmp17) - _tmp16*th2_dot - _tmp17*th1_dot
+    _drift[..., 3] = _tmp14*(_tmp0*u1 - _tmp15 - _tmp19) - _tmp18*th2_dot - _tmp19*th1_dot
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp20 + m0
+    _Mr[..., 0, 1] = _tmp29
+    _Mr[..., 0, 2] = _tmp30
+    _Mr[..., 0, 3] = _tmp31
+    _Mr[..., 1, 0] = _tmp29
+    _Mr[..., 1, 1] = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp20 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*_tmp51 + _tmp33*d0**2 + _tmp41 + _tmp44 + _tmp48
+    _Mr[..., 1, 2] = _tmp58
+    _Mr[..., 1, 3] = _tmp59
+    _Mr[..., 2, 0] = _tmp30
+    _Mr[..., 2, 1] = _tmp58
+    _Mr[..., 2, 2] = J1 + _tmp34 + _tmp35 + _tmp51 + _tmp60
+    _Mr[..., 2, 3] = _tmp61
+    _Mr[..., 3, 0] = _tmp31
+    _Mr[..., 3, 1] = _tmp59
+    _Mr[..., 3, 2] = _tmp61
+    _Mr[..., 3, 3] = _tmp60
+    _Vr = np.zeros(_batch + (4,))
+    _Vr[..., 0] = -_tmp55*_tmp63 - _tmp55*_tmp64 - _tmp56*_tmp65 + _tmp66*(-_tmp37 - _tmp42 - _tmp67 - _tmp68 - _tmp69 - _tmp70) + u2*(-_tmp41*th1_dot - _tmp44*th1_dot - _tmp48*th1_dot - _tmp48*th2_dot)
+    _Vr[..., 1] = _tmp30*_tmp65 + _tmp64*(-_tmp27 - _tmp46*_tmp72) + th1_dot*(-_tmp27*_tmp62 - _tmp47*_tmp72*th2_dot) + u1*(_tmp67*u2 + _tmp68*u2 + _tmp69*u2 + _tmp70*u2 + _tmp73 + _tmp74) + u2*(-_tmp32*_tmp62*_tmp78 - _tmp62*_tmp79 - _tmp75*_tmp76 - _tmp76*_tmp77 - _tmp76*_tmp79)
+    _Vr[..., 2] = -_tmp62*_tmp72*_tmp80 - _tmp63*_tmp78 - _tmp64*_tmp78 + _tmp66*(_tmp75 + _tmp77 + _tmp79) + u1*(_tmp39*_tmp73*lc1 + _tmp39*_tmp74*l1 + _tmp45*_tmp80)
+    _Vr[..., 3] = _tmp26*(_tmp14*_tmp45*u1 + _tmp14*_tmp72*_tmp76 + _tmp65*_tmp72 + _tmp66*(_tmp2*_tmp25 + _tmp32*_tmp72))
+    _e = _v - _drift
+    # _uu = _Phi^-1 _e (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_Phi.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(_e.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -2176,12 +2176,12 @@ def task_linearizing_torque(q, eta, v, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    uu = np.zeros(_batch + (4,))
-    uu[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
-    uu[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
-    uu[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
-    uu[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
-    Mu = np.matmul(Mr, uu[..., None])[..., 0]
-    out = Mu + Vr
+    _uu = np.zeros(_batch + (4,))
+    _uu[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
+    _uu[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
+    _uu[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
+    _uu[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
+    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
+    _out = _Mu + _Vr
     # Total ops: 270
-    return out
+    return _out

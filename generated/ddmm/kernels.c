@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2339111c06e05f41f9551db00cf7696eda08076fe88bcbb11f0c254eacd5491a
-// content:  sha256:1035fde9dec1519b7983b51f64ec1b20de7f97533a1087516f01748e3e82e641
+// inputs:   sha256:d0c477ab8c8898d65fabc20735ada4b94f8a7e7742b0851cf59889d59107f2bb
+// content:  sha256:23c35aa1925a6910df90f4c33886ae50ddaf56bb4950a92b0da8354a3b4e74fa
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -111,23 +111,23 @@ NHGEN_INLINE double nhgen_cos(double x)
 /* ---------------------------------------------------------------------------------------
  * mass_matrix: mass matrix M(q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_mass_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double d0 = p[13 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double d0 = _p[13 * _ld];
     /* Intermediate terms (22) */
     const double _tmp0 = m0 + m1 + m2;
     const double _tmp1 = nhgen_sin(phi);
@@ -152,56 +152,56 @@ NHGEN_INLINE void eval_mass_matrix(const double *q, const double *p, double *_ou
     const double _tmp20 = J1 + 2*_tmp18 + _tmp19 + (l1*l1)*m2 + (lc1*lc1)*m1;
     const double _tmp21 = _tmp18 + _tmp19;
     /* Outputs */
-    double blk_out[25] = {0.0};
-    blk_out[0] = _tmp0;
-    blk_out[2] = _tmp10;
-    blk_out[3] = _tmp11;
-    blk_out[4] = _tmp12;
-    blk_out[6] = _tmp0;
-    blk_out[7] = _tmp17;
-    blk_out[8] = _tmp16;
-    blk_out[9] = _tmp15;
-    blk_out[10] = _tmp10;
-    blk_out[11] = _tmp17;
-    blk_out[12] = J0 + _tmp20 + (d0*d0)*m0 - 2*d0*l*m0 + (l*l)*m0;
-    blk_out[13] = _tmp20;
-    blk_out[14] = _tmp21;
-    blk_out[15] = _tmp11;
-    blk_out[16] = _tmp16;
-    blk_out[17] = _tmp20;
-    blk_out[18] = _tmp20;
-    blk_out[19] = _tmp21;
-    blk_out[20] = _tmp12;
-    blk_out[21] = _tmp15;
-    blk_out[22] = _tmp21;
-    blk_out[23] = _tmp21;
-    blk_out[24] = _tmp19;
+    double _blk_out[25] = {0.0};
+    _blk_out[0] = _tmp0;
+    _blk_out[2] = _tmp10;
+    _blk_out[3] = _tmp11;
+    _blk_out[4] = _tmp12;
+    _blk_out[6] = _tmp0;
+    _blk_out[7] = _tmp17;
+    _blk_out[8] = _tmp16;
+    _blk_out[9] = _tmp15;
+    _blk_out[10] = _tmp10;
+    _blk_out[11] = _tmp17;
+    _blk_out[12] = J0 + _tmp20 + (d0*d0)*m0 - 2*d0*l*m0 + (l*l)*m0;
+    _blk_out[13] = _tmp20;
+    _blk_out[14] = _tmp21;
+    _blk_out[15] = _tmp11;
+    _blk_out[16] = _tmp16;
+    _blk_out[17] = _tmp20;
+    _blk_out[18] = _tmp20;
+    _blk_out[19] = _tmp21;
+    _blk_out[20] = _tmp12;
+    _blk_out[21] = _tmp15;
+    _blk_out[22] = _tmp21;
+    _blk_out[23] = _tmp21;
+    _blk_out[24] = _tmp19;
     /* Total ops: 63 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -268,23 +268,23 @@ const nhgen_kernel_meta *ddmm_mass_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * bias: velocity terms V(q, q') (Christoffel form)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_bias(const double *q, const double *qd, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double phi_dot = qd[2 * _ld];
-    const double th1_dot = qd[3 * _ld];
-    const double th2_dot = qd[4 * _ld];
-    const double m0 = p[0 * _ld];
-    const double m1 = p[2 * _ld];
-    const double m2 = p[4 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double d0 = p[13 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double phi_dot = _qd[2 * _ld];
+    const double th1_dot = _qd[3 * _ld];
+    const double th2_dot = _qd[4 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double d0 = _p[13 * _ld];
     /* Intermediate terms (28) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (phi_dot*phi_dot);
@@ -315,18 +315,18 @@ NHGEN_INLINE void eval_bias(const double *q, const double *qd, const double *p, 
     const double _tmp26 = _tmp25*th2_dot;
     const double _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26;
     /* Outputs */
-    double blk_out[5] = {0.0};
-    blk_out[0] = _tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9;
-    blk_out[1] = _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7;
-    blk_out[2] = _tmp27;
-    blk_out[3] = _tmp27;
-    blk_out[4] = _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7;
+    double _blk_out[5] = {0.0};
+    _blk_out[0] = _tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9;
+    _blk_out[1] = _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7;
+    _blk_out[2] = _tmp27;
+    _blk_out[3] = _tmp27;
+    _blk_out[4] = _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7;
     /* Total ops: 102 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -397,48 +397,48 @@ const nhgen_kernel_meta *ddmm_bias_meta(void)
 /* ---------------------------------------------------------------------------------------
  * input_matrix: input matrix E(q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_input_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_input_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    const double phi = _q[2 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (4) */
     const double _tmp0 = (1.0/r);
     const double _tmp1 = _tmp0*nhgen_cos(phi);
     const double _tmp2 = _tmp0*nhgen_sin(phi);
     const double _tmp3 = (1.0/2.0)*_tmp0*b;
     /* Outputs */
-    double blk_out[20] = {0.0};
-    blk_out[0] = _tmp1;
-    blk_out[1] = _tmp1;
-    blk_out[4] = _tmp2;
-    blk_out[5] = _tmp2;
-    blk_out[8] = -_tmp3;
-    blk_out[9] = _tmp3;
-    blk_out[14] = 1;
-    blk_out[19] = 1;
+    double _blk_out[20] = {0.0};
+    _blk_out[0] = _tmp1;
+    _blk_out[1] = _tmp1;
+    _blk_out[4] = _tmp2;
+    _blk_out[5] = _tmp2;
+    _blk_out[8] = -_tmp3;
+    _blk_out[9] = _tmp3;
+    _blk_out[14] = 1;
+    _blk_out[19] = 1;
     /* Total ops: 8 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -505,23 +505,23 @@ const nhgen_kernel_meta *ddmm_input_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * constraint_matrix: constraint matrix A(q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_constraint_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_constraint_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double l = p[10 * _ld];
+    const double phi = _q[2 * _ld];
+    const double l = _p[10 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[5] = {0.0};
-    blk_out[0] = nhgen_sin(phi);
-    blk_out[1] = -nhgen_cos(phi);
-    blk_out[2] = l;
+    double _blk_out[5] = {0.0};
+    _blk_out[0] = nhgen_sin(phi);
+    _blk_out[1] = -nhgen_cos(phi);
+    _blk_out[2] = l;
     /* Total ops: 3 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -588,20 +588,20 @@ const nhgen_kernel_meta *ddmm_constraint_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * constraint_residual: constraint residual A(q) q'
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_constraint_residual(const double *q, const double *qd, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_constraint_residual(const double *_q, const double *_qd, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double x_F_dot = qd[0 * _ld];
-    const double y_F_dot = qd[1 * _ld];
-    const double phi_dot = qd[2 * _ld];
-    const double l = p[10 * _ld];
+    const double phi = _q[2 * _ld];
+    const double x_F_dot = _qd[0 * _ld];
+    const double y_F_dot = _qd[1 * _ld];
+    const double phi_dot = _qd[2 * _ld];
+    const double l = _p[10 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = l*phi_dot + x_F_dot*nhgen_sin(phi) - y_F_dot*nhgen_cos(phi);
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = l*phi_dot + x_F_dot*nhgen_sin(phi) - y_F_dot*nhgen_cos(phi);
     /* Total ops: 7 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -672,13 +672,13 @@ const nhgen_kernel_meta *ddmm_constraint_residual_meta(void)
 /* ---------------------------------------------------------------------------------------
  * null_space: null-space basis S(q), q' = S eta
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_null_space(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_null_space(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    const double phi = _q[2 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (9) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
@@ -690,36 +690,36 @@ NHGEN_INLINE void eval_null_space(const double *q, const double *p, double *_out
     const double _tmp7 = _tmp1*_tmp3;
     const double _tmp8 = _tmp0*_tmp5;
     /* Outputs */
-    double blk_out[20] = {0.0};
-    blk_out[0] = _tmp2 + _tmp6;
-    blk_out[1] = _tmp2 - _tmp6;
-    blk_out[4] = _tmp7 - _tmp8;
-    blk_out[5] = _tmp7 + _tmp8;
-    blk_out[8] = -_tmp4;
-    blk_out[9] = _tmp4;
-    blk_out[14] = 1;
-    blk_out[19] = 1;
+    double _blk_out[20] = {0.0};
+    _blk_out[0] = _tmp2 + _tmp6;
+    _blk_out[1] = _tmp2 - _tmp6;
+    _blk_out[4] = _tmp7 - _tmp8;
+    _blk_out[5] = _tmp7 + _tmp8;
+    _blk_out[8] = -_tmp4;
+    _blk_out[9] = _tmp4;
+    _blk_out[14] = 1;
+    _blk_out[19] = 1;
     /* Total ops: 14 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -786,24 +786,24 @@ const nhgen_kernel_meta *ddmm_null_space_meta(void)
 /* ---------------------------------------------------------------------------------------
  * reduced_mass_matrix: reduced mass matrix S^T M S
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_reduced_mass_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
-    const double d0 = p[13 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
+    const double d0 = _p[13 * _ld];
     /* Intermediate terms (43) */
     const double _tmp0 = (r*r);
     const double _tmp1 = (1.0/b);
@@ -849,40 +849,40 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *q, const double *p, dou
     const double _tmp41 = J2 + _tmp16;
     const double _tmp42 = _tmp22 + _tmp41;
     /* Outputs */
-    double blk_out[16] = {0.0};
-    blk_out[0] = _tmp0*(_tmp11 + _tmp25 + _tmp5 + _tmp7);
-    blk_out[1] = _tmp26;
-    blk_out[2] = _tmp35;
-    blk_out[3] = _tmp37;
-    blk_out[4] = _tmp26;
-    blk_out[5] = _tmp0*(-_tmp11 + _tmp25 - _tmp5 - _tmp7);
-    blk_out[6] = _tmp39;
-    blk_out[7] = _tmp40;
-    blk_out[8] = _tmp35;
-    blk_out[9] = _tmp39;
-    blk_out[10] = J1 + _tmp14 + _tmp15 + _tmp23 + _tmp41;
-    blk_out[11] = _tmp42;
-    blk_out[12] = _tmp37;
-    blk_out[13] = _tmp40;
-    blk_out[14] = _tmp42;
-    blk_out[15] = _tmp41;
+    double _blk_out[16] = {0.0};
+    _blk_out[0] = _tmp0*(_tmp11 + _tmp25 + _tmp5 + _tmp7);
+    _blk_out[1] = _tmp26;
+    _blk_out[2] = _tmp35;
+    _blk_out[3] = _tmp37;
+    _blk_out[4] = _tmp26;
+    _blk_out[5] = _tmp0*(-_tmp11 + _tmp25 - _tmp5 - _tmp7);
+    _blk_out[6] = _tmp39;
+    _blk_out[7] = _tmp40;
+    _blk_out[8] = _tmp35;
+    _blk_out[9] = _tmp39;
+    _blk_out[10] = J1 + _tmp14 + _tmp15 + _tmp23 + _tmp41;
+    _blk_out[11] = _tmp42;
+    _blk_out[12] = _tmp37;
+    _blk_out[13] = _tmp40;
+    _blk_out[14] = _tmp42;
+    _blk_out[15] = _tmp41;
     /* Total ops: 129 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -949,25 +949,25 @@ const nhgen_kernel_meta *ddmm_reduced_mass_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * reduced_bias: reduced velocity terms S^T M S' eta + S^T V
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_reduced_bias(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double theta_l_dot = eta[0 * _ld];
-    const double theta_r_dot = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double m0 = p[0 * _ld];
-    const double m1 = p[2 * _ld];
-    const double m2 = p[4 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
-    const double d0 = p[13 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double theta_l_dot = _eta[0 * _ld];
+    const double theta_r_dot = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
+    const double d0 = _p[13 * _ld];
     /* Intermediate terms (77) */
     const double _tmp0 = (th2_dot*th2_dot);
     const double _tmp1 = th1 + th2;
@@ -1047,16 +1047,16 @@ NHGEN_INLINE void eval_reduced_bias(const double *q, const double *eta, const do
     const double _tmp75 = (1.0/2.0)*_tmp2*_tmp71;
     const double _tmp76 = _tmp69 + _tmp74;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = r*(_tmp0*(_tmp15 - _tmp5) + _tmp19*(_tmp10 + _tmp23 + _tmp26 - _tmp31) + _tmp32*_tmp44 + th1_dot*(-_tmp16 + _tmp18) + theta_l_dot*(-_tmp55 - _tmp56 - _tmp57 - _tmp58 - _tmp60 + _tmp62 + _tmp63) + theta_r_dot*(-_tmp48 - _tmp49 - _tmp50 - _tmp51 + _tmp61));
-    blk_out[1] = r*(_tmp0*(-_tmp15 - _tmp5) + _tmp19*(-_tmp10 - _tmp23 - _tmp26 - _tmp31) + _tmp44*_tmp64 - _tmp65*theta_r_dot + th1_dot*(-_tmp16 - _tmp18) + theta_l_dot*(_tmp63 + _tmp65));
-    blk_out[2] = -_tmp0*_tmp13 - _tmp14*_tmp66*r*th2_dot + _tmp32*(_tmp67 + _tmp68 + _tmp70 + _tmp72) - _tmp59*th1_dot + _tmp64*(_tmp20*_tmp33*_tmp34*l*l1*m2 + _tmp20*_tmp33*_tmp34*l*lc1*m1 + _tmp33*_tmp34*_tmp8*l*lc2*m2 - _tmp72) + theta_l_dot*(2*_tmp11*_tmp6*l1*lc2*m2*r*th2_dot - _tmp66*_tmp67 - _tmp66*_tmp68 - _tmp66*_tmp70);
-    blk_out[3] = _tmp3*(_tmp12*_tmp19 + _tmp32*(_tmp75 + _tmp76) + _tmp64*(-_tmp75 + _tmp76) + _tmp66*_tmp73 + theta_l_dot*(-_tmp66*_tmp69 - _tmp66*_tmp74 - 2*_tmp73));
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = r*(_tmp0*(_tmp15 - _tmp5) + _tmp19*(_tmp10 + _tmp23 + _tmp26 - _tmp31) + _tmp32*_tmp44 + th1_dot*(-_tmp16 + _tmp18) + theta_l_dot*(-_tmp55 - _tmp56 - _tmp57 - _tmp58 - _tmp60 + _tmp62 + _tmp63) + theta_r_dot*(-_tmp48 - _tmp49 - _tmp50 - _tmp51 + _tmp61));
+    _blk_out[1] = r*(_tmp0*(-_tmp15 - _tmp5) + _tmp19*(-_tmp10 - _tmp23 - _tmp26 - _tmp31) + _tmp44*_tmp64 - _tmp65*theta_r_dot + th1_dot*(-_tmp16 - _tmp18) + theta_l_dot*(_tmp63 + _tmp65));
+    _blk_out[2] = -_tmp0*_tmp13 - _tmp14*_tmp66*r*th2_dot + _tmp32*(_tmp67 + _tmp68 + _tmp70 + _tmp72) - _tmp59*th1_dot + _tmp64*(_tmp20*_tmp33*_tmp34*l*l1*m2 + _tmp20*_tmp33*_tmp34*l*lc1*m1 + _tmp33*_tmp34*_tmp8*l*lc2*m2 - _tmp72) + theta_l_dot*(2*_tmp11*_tmp6*l1*lc2*m2*r*th2_dot - _tmp66*_tmp67 - _tmp66*_tmp68 - _tmp66*_tmp70);
+    _blk_out[3] = _tmp3*(_tmp12*_tmp19 + _tmp32*(_tmp75 + _tmp76) + _tmp64*(-_tmp75 + _tmp76) + _tmp66*_tmp73 + theta_l_dot*(-_tmp66*_tmp69 - _tmp66*_tmp74 - 2*_tmp73));
     /* Total ops: 222 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1127,28 +1127,28 @@ const nhgen_kernel_meta *ddmm_reduced_bias_meta(void)
 /* ---------------------------------------------------------------------------------------
  * kinetic_energy: kinetic energy 1/2 eta^T S^T M S eta
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_kinetic_energy(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double theta_l_dot = eta[0 * _ld];
-    const double theta_r_dot = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
-    const double d0 = p[13 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double theta_l_dot = _eta[0 * _ld];
+    const double theta_r_dot = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
+    const double d0 = _p[13 * _ld];
     /* Intermediate terms (82) */
     const double _tmp0 = th1_dot*th2_dot;
     const double _tmp1 = (th1_dot*th1_dot);
@@ -1233,10 +1233,10 @@ NHGEN_INLINE void eval_kinetic_energy(const double *q, const double *eta, const 
     const double _tmp80 = _tmp24*_tmp39;
     const double _tmp81 = _tmp61*_tmp72;
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = -J0*_tmp36 + J1*_tmp14 + J1*_tmp2 - J1*_tmp28 - J1*_tmp36 + J2*_tmp0 + J2*_tmp14 + J2*_tmp2 - J2*_tmp28 + J2*_tmp3 - J2*_tmp36 + _tmp0*_tmp17 + _tmp0*_tmp5 + _tmp1*_tmp17 + _tmp10*m1 + _tmp10*m2 + _tmp13*_tmp15 + _tmp13*_tmp38 + _tmp14*_tmp20 + _tmp14*_tmp37 + _tmp14*_tmp5 + _tmp14*_tmp55 - _tmp15*_tmp27 + _tmp16*_tmp51 - _tmp16*_tmp54 - _tmp16*_tmp77 + _tmp17*_tmp52 - _tmp17*_tmp56 - _tmp17*_tmp76 + _tmp18*_tmp19 + _tmp19*_tmp4 + _tmp2*_tmp20 - _tmp20*_tmp28 - _tmp20*_tmp36 + _tmp20*_tmp64 + _tmp20*_tmp66 + _tmp21*_tmp23 + _tmp21*_tmp25 + _tmp21*_tmp26 + _tmp21*_tmp46 + _tmp21*_tmp47 + _tmp21*_tmp48 + _tmp21*_tmp71 + _tmp21*_tmp74 + _tmp21*_tmp75 + _tmp23*_tmp24 + _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp46 + _tmp24*_tmp47 + _tmp24*_tmp48 - _tmp24*_tmp71 + _tmp24*_tmp74 + _tmp24*_tmp75 - _tmp27*_tmp38 - _tmp28*_tmp37 - _tmp28*_tmp5 - _tmp28*_tmp55 - _tmp28*_tmp63 + _tmp3*_tmp5 - _tmp32*theta_l_dot - _tmp32*theta_r_dot + _tmp33*_tmp51 - _tmp33*_tmp54 - _tmp33*_tmp77 - _tmp34*theta_l_dot - _tmp34*theta_r_dot - _tmp35*_tmp57*_tmp7 - _tmp36*_tmp37 - _tmp36*_tmp5 - _tmp36*_tmp59 - _tmp36*_tmp60 + _tmp37*_tmp64 + _tmp37*_tmp66 - _tmp43*theta_l_dot - _tmp43*theta_r_dot - _tmp44*theta_l_dot - _tmp44*theta_r_dot + _tmp5*_tmp64 + _tmp5*_tmp66 + _tmp50*_tmp62 + _tmp52*_tmp63 - _tmp56*_tmp63 + _tmp59*_tmp64 + _tmp59*_tmp66 + _tmp60*_tmp64 + _tmp60*_tmp66 - _tmp63*_tmp76 + _tmp64*_tmp65 + _tmp65*_tmp66 + _tmp67*_tmp69 + _tmp67*_tmp73 - _tmp69*_tmp70 + _tmp7*_tmp9 + _tmp70*_tmp73 + _tmp78*_tmp79 + _tmp78*_tmp81 - _tmp79*_tmp80 + _tmp80*_tmp81;
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = -J0*_tmp36 + J1*_tmp14 + J1*_tmp2 - J1*_tmp28 - J1*_tmp36 + J2*_tmp0 + J2*_tmp14 + J2*_tmp2 - J2*_tmp28 + J2*_tmp3 - J2*_tmp36 + _tmp0*_tmp17 + _tmp0*_tmp5 + _tmp1*_tmp17 + _tmp10*m1 + _tmp10*m2 + _tmp13*_tmp15 + _tmp13*_tmp38 + _tmp14*_tmp20 + _tmp14*_tmp37 + _tmp14*_tmp5 + _tmp14*_tmp55 - _tmp15*_tmp27 + _tmp16*_tmp51 - _tmp16*_tmp54 - _tmp16*_tmp77 + _tmp17*_tmp52 - _tmp17*_tmp56 - _tmp17*_tmp76 + _tmp18*_tmp19 + _tmp19*_tmp4 + _tmp2*_tmp20 - _tmp20*_tmp28 - _tmp20*_tmp36 + _tmp20*_tmp64 + _tmp20*_tmp66 + _tmp21*_tmp23 + _tmp21*_tmp25 + _tmp21*_tmp26 + _tmp21*_tmp46 + _tmp21*_tmp47 + _tmp21*_tmp48 + _tmp21*_tmp71 + _tmp21*_tmp74 + _tmp21*_tmp75 + _tmp23*_tmp24 + _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp46 + _tmp24*_tmp47 + _tmp24*_tmp48 - _tmp24*_tmp71 + _tmp24*_tmp74 + _tmp24*_tmp75 - _tmp27*_tmp38 - _tmp28*_tmp37 - _tmp28*_tmp5 - _tmp28*_tmp55 - _tmp28*_tmp63 + _tmp3*_tmp5 - _tmp32*theta_l_dot - _tmp32*theta_r_dot + _tmp33*_tmp51 - _tmp33*_tmp54 - _tmp33*_tmp77 - _tmp34*theta_l_dot - _tmp34*theta_r_dot - _tmp35*_tmp57*_tmp7 - _tmp36*_tmp37 - _tmp36*_tmp5 - _tmp36*_tmp59 - _tmp36*_tmp60 + _tmp37*_tmp64 + _tmp37*_tmp66 - _tmp43*theta_l_dot - _tmp43*theta_r_dot - _tmp44*theta_l_dot - _tmp44*theta_r_dot + _tmp5*_tmp64 + _tmp5*_tmp66 + _tmp50*_tmp62 + _tmp52*_tmp63 - _tmp56*_tmp63 + _tmp59*_tmp64 + _tmp59*_tmp66 + _tmp60*_tmp64 + _tmp60*_tmp66 - _tmp63*_tmp76 + _tmp64*_tmp65 + _tmp65*_tmp66 + _tmp67*_tmp69 + _tmp67*_tmp73 - _tmp69*_tmp70 + _tmp7*_tmp9 + _tmp70*_tmp73 + _tmp78*_tmp79 + _tmp78*_tmp81 - _tmp79*_tmp80 + _tmp80*_tmp81;
     /* Total ops: 288 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1307,29 +1307,29 @@ const nhgen_kernel_meta *ddmm_kinetic_energy_meta(void)
 /* ---------------------------------------------------------------------------------------
  * forward_dynamics: [q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, const double *tau, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, const double *_tau, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double theta_l_dot = eta[0 * _ld];
-    const double theta_r_dot = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
-    const double d0 = p[13 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double theta_l_dot = _eta[0 * _ld];
+    const double theta_r_dot = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
+    const double d0 = _p[13 * _ld];
     /* Intermediate terms (116) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
@@ -1448,62 +1448,62 @@ NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, cons
     const double _tmp114 = (1.0/2.0)*_tmp109*_tmp33;
     const double _tmp115 = _tmp112 + _tmp113;
     /* Outputs */
-    double blk_qdot[5] = {0.0};
-    blk_qdot[0] = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7);
-    blk_qdot[1] = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9);
-    blk_qdot[2] = _tmp4*r*theta_r_dot - _tmp5*theta_l_dot;
-    blk_qdot[3] = th1_dot;
-    blk_qdot[4] = th2_dot;
-    double blk_Mr[16] = {0.0};
-    blk_Mr[0] = _tmp10*(_tmp14 + _tmp16 + _tmp21 + _tmp38);
-    blk_Mr[1] = _tmp39;
-    blk_Mr[2] = _tmp48;
-    blk_Mr[3] = _tmp50;
-    blk_Mr[4] = _tmp39;
-    blk_Mr[5] = _tmp10*(-_tmp14 - _tmp16 - _tmp21 + _tmp38);
-    blk_Mr[6] = _tmp52;
-    blk_Mr[7] = _tmp53;
-    blk_Mr[8] = _tmp48;
-    blk_Mr[9] = _tmp52;
-    blk_Mr[10] = J1 + _tmp25 + _tmp26 + _tmp36 + _tmp54;
-    blk_Mr[11] = _tmp55;
-    blk_Mr[12] = _tmp50;
-    blk_Mr[13] = _tmp53;
-    blk_Mr[14] = _tmp55;
-    blk_Mr[15] = _tmp54;
-    double blk_Vr[4] = {0.0};
-    blk_Vr[0] = r*(_tmp56*(-_tmp57 + _tmp63) + _tmp67*(_tmp58 + _tmp68 + _tmp69 - _tmp73) + _tmp74*_tmp83 + th1_dot*(-_tmp64 + _tmp66) + theta_l_dot*(-_tmp92 - _tmp93 - _tmp94 - _tmp95 - _tmp96 + _tmp98 + _tmp99) + theta_r_dot*(-_tmp85 - _tmp86 - _tmp87 - _tmp88 + _tmp97));
-    blk_Vr[1] = r*(_tmp100*_tmp83 - _tmp101*theta_r_dot + _tmp56*(-_tmp57 - _tmp63) + _tmp67*(-_tmp58 - _tmp68 - _tmp69 - _tmp73) + th1_dot*(-_tmp64 - _tmp66) + theta_l_dot*(_tmp101 + _tmp99));
-    blk_Vr[2] = _tmp100*(_tmp10*_tmp11*_tmp22*l*l1*m2 + _tmp10*_tmp11*_tmp22*l*lc1*m1 + _tmp10*_tmp18*_tmp22*l*lc2*m2 - _tmp110) - _tmp102*_tmp103 - _tmp102*th1_dot - _tmp56*_tmp61 + _tmp74*(_tmp105 + _tmp107 + _tmp108 + _tmp110) + theta_l_dot*(-_tmp105*_tmp106 - _tmp106*_tmp107 - _tmp106*_tmp108 + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot);
-    blk_Vr[3] = _tmp19*(_tmp100*(-_tmp114 + _tmp115) + _tmp103*_tmp111*th1_dot + _tmp60*_tmp67 + _tmp74*(_tmp114 + _tmp115) + theta_l_dot*(-_tmp106*_tmp112 - _tmp106*_tmp113 - _tmp111*_tmp84));
-    double blk_rhs[4];
-    blk_rhs[0] = tau[0 * _ld] - blk_Vr[0];
-    blk_rhs[1] = tau[1 * _ld] - blk_Vr[1];
-    blk_rhs[2] = tau[2 * _ld] - blk_Vr[2];
-    blk_rhs[3] = tau[3 * _ld] - blk_Vr[3];
-    double blk_etad[4];
-    /* etad = Mr^-1 rhs (adjugate over determinant) */
+    double _blk_qdot[5] = {0.0};
+    _blk_qdot[0] = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7);
+    _blk_qdot[1] = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9);
+    _blk_qdot[2] = _tmp4*r*theta_r_dot - _tmp5*theta_l_dot;
+    _blk_qdot[3] = th1_dot;
+    _blk_qdot[4] = th2_dot;
+    double _blk_Mr[16] = {0.0};
+    _blk_Mr[0] = _tmp10*(_tmp14 + _tmp16 + _tmp21 + _tmp38);
+    _blk_Mr[1] = _tmp39;
+    _blk_Mr[2] = _tmp48;
+    _blk_Mr[3] = _tmp50;
+    _blk_Mr[4] = _tmp39;
+    _blk_Mr[5] = _tmp10*(-_tmp14 - _tmp16 - _tmp21 + _tmp38);
+    _blk_Mr[6] = _tmp52;
+    _blk_Mr[7] = _tmp53;
+    _blk_Mr[8] = _tmp48;
+    _blk_Mr[9] = _tmp52;
+    _blk_Mr[10] = J1 + _tmp25 + _tmp26 + _tmp36 + _tmp54;
+    _blk_Mr[11] = _tmp55;
+    _blk_Mr[12] = _tmp50;
+    _blk_Mr[13] = _tmp53;
+    _blk_Mr[14] = _tmp55;
+    _blk_Mr[15] = _tmp54;
+    double _blk_Vr[4] = {0.0};
+    _blk_Vr[0] = r*(_tmp56*(-_tmp57 + _tmp63) + _tmp67*(_tmp58 + _tmp68 + _tmp69 - _tmp73) + _tmp74*_tmp83 + th1_dot*(-_tmp64 + _tmp66) + theta_l_dot*(-_tmp92 - _tmp93 - _tmp94 - _tmp95 - _tmp96 + _tmp98 + _tmp99) + theta_r_dot*(-_tmp85 - _tmp86 - _tmp87 - _tmp88 + _tmp97));
+    _blk_Vr[1] = r*(_tmp100*_tmp83 - _tmp101*theta_r_dot + _tmp56*(-_tmp57 - _tmp63) + _tmp67*(-_tmp58 - _tmp68 - _tmp69 - _tmp73) + th1_dot*(-_tmp64 - _tmp66) + theta_l_dot*(_tmp101 + _tmp99));
+    _blk_Vr[2] = _tmp100*(_tmp10*_tmp11*_tmp22*l*l1*m2 + _tmp10*_tmp11*_tmp22*l*lc1*m1 + _tmp10*_tmp18*_tmp22*l*lc2*m2 - _tmp110) - _tmp102*_tmp103 - _tmp102*th1_dot - _tmp56*_tmp61 + _tmp74*(_tmp105 + _tmp107 + _tmp108 + _tmp110) + theta_l_dot*(-_tmp105*_tmp106 - _tmp106*_tmp107 - _tmp106*_tmp108 + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot);
+    _blk_Vr[3] = _tmp19*(_tmp100*(-_tmp114 + _tmp115) + _tmp103*_tmp111*th1_dot + _tmp60*_tmp67 + _tmp74*(_tmp114 + _tmp115) + theta_l_dot*(-_tmp106*_tmp112 - _tmp106*_tmp113 - _tmp111*_tmp84));
+    double _blk_rhs[4];
+    _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
+    _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
+    _blk_rhs[2] = _tau[2 * _ld] - _blk_Vr[2];
+    _blk_rhs[3] = _tau[3 * _ld] - _blk_Vr[3];
+    double _blk_etad[4];
+    /* _etad = _Mr^-1 _rhs (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Mr[0];
-        const double _a0_1 = blk_Mr[1];
-        const double _a0_2 = blk_Mr[2];
-        const double _a0_3 = blk_Mr[3];
-        const double _a1_0 = blk_Mr[4];
-        const double _a1_1 = blk_Mr[5];
-        const double _a1_2 = blk_Mr[6];
-        const double _a1_3 = blk_Mr[7];
-        const double _a2_0 = blk_Mr[8];
-        const double _a2_1 = blk_Mr[9];
-        const double _a2_2 = blk_Mr[10];
-        const double _a2_3 = blk_Mr[11];
-        const double _a3_0 = blk_Mr[12];
-        const double _a3_1 = blk_Mr[13];
-        const double _a3_2 = blk_Mr[14];
-        const double _a3_3 = blk_Mr[15];
-        const double _b0_0 = blk_rhs[0];
-        const double _b1_0 = blk_rhs[1];
-        const double _b2_0 = blk_rhs[2];
-        const double _b3_0 = blk_rhs[3];
+        const double _a0_0 = _blk_Mr[0];
+        const double _a0_1 = _blk_Mr[1];
+        const double _a0_2 = _blk_Mr[2];
+        const double _a0_3 = _blk_Mr[3];
+        const double _a1_0 = _blk_Mr[4];
+        const double _a1_1 = _blk_Mr[5];
+        const double _a1_2 = _blk_Mr[6];
+        const double _a1_3 = _blk_Mr[7];
+        const double _a2_0 = _blk_Mr[8];
+        const double _a2_1 = _blk_Mr[9];
+        const double _a2_2 = _blk_Mr[10];
+        const double _a2_3 = _blk_Mr[11];
+        const double _a3_0 = _blk_Mr[12];
+        const double _a3_1 = _blk_Mr[13];
+        const double _a3_2 = _blk_Mr[14];
+        const double _a3_3 = _blk_Mr[15];
+        const double _b0_0 = _blk_rhs[0];
+        const double _b1_0 = _blk_rhs[1];
+        const double _b2_0 = _blk_rhs[2];
+        const double _b3_0 = _blk_rhs[3];
         const double _s0 = _a2_2*_a3_3;
         const double _s1 = _a1_2*_a2_3;
         const double _s2 = _a1_3*_a3_2;
@@ -1534,36 +1534,36 @@ NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, cons
         const double _s27 = _a0_0*_a2_1;
         const double _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15;
         const double _inv = 1.0/_det;
-        blk_etad[0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19));
-        blk_etad[1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19));
-        blk_etad[2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25));
-        blk_etad[3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25));
+        _blk_etad[0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19));
+        _blk_etad[1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19));
+        _blk_etad[2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25));
+        _blk_etad[3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25));
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_a0_2; (void)_a0_3; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_a1_2; (void)_a1_3; (void)_b1_0;
         (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0;
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0;
     }
-    double blk_out[9];
-    blk_out[0] = blk_qdot[0];
-    blk_out[1] = blk_qdot[1];
-    blk_out[2] = blk_qdot[2];
-    blk_out[3] = blk_qdot[3];
-    blk_out[4] = blk_qdot[4];
-    blk_out[5] = blk_etad[0];
-    blk_out[6] = blk_etad[1];
-    blk_out[7] = blk_etad[2];
-    blk_out[8] = blk_etad[3];
+    double _blk_out[9];
+    _blk_out[0] = _blk_qdot[0];
+    _blk_out[1] = _blk_qdot[1];
+    _blk_out[2] = _blk_qdot[2];
+    _blk_out[3] = _blk_qdot[3];
+    _blk_out[4] = _blk_qdot[4];
+    _blk_out[5] = _blk_etad[0];
+    _blk_out[6] = _blk_etad[1];
+    _blk_out[7] = _blk_etad[2];
+    _blk_out[8] = _blk_etad[3];
     /* Total ops: 354 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1638,28 +1638,28 @@ const nhgen_kernel_meta *ddmm_forward_dynamics_meta(void)
 /* ---------------------------------------------------------------------------------------
  * linearizing_torque: tau = S^T M S u + V' (paper 000 eq. 12)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_linearizing_torque(const double *q, const double *eta, const double *u, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, const double *_u, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double theta_l_dot = eta[0 * _ld];
-    const double theta_r_dot = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
-    const double d0 = p[13 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double theta_l_dot = _eta[0 * _ld];
+    const double theta_r_dot = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
+    const double d0 = _p[13 * _ld];
     /* Intermediate terms (107) */
     const double _tmp0 = (r*r);
     const double _tmp1 = (1.0/b);
@@ -1769,43 +1769,43 @@ NHGEN_INLINE void eval_linearizing_torque(const double *q, const double *eta, co
     const double _tmp105 = (1.0/2.0)*_tmp100*_tmp24;
     const double _tmp106 = _tmp103 + _tmp104;
     /* Outputs */
-    double blk_Mr[16] = {0.0};
-    blk_Mr[0] = _tmp0*(_tmp12 + _tmp29 + _tmp5 + _tmp7);
-    blk_Mr[1] = _tmp30;
-    blk_Mr[2] = _tmp39;
-    blk_Mr[3] = _tmp41;
-    blk_Mr[4] = _tmp30;
-    blk_Mr[5] = _tmp0*(-_tmp12 + _tmp29 - _tmp5 - _tmp7);
-    blk_Mr[6] = _tmp43;
-    blk_Mr[7] = _tmp44;
-    blk_Mr[8] = _tmp39;
-    blk_Mr[9] = _tmp43;
-    blk_Mr[10] = J1 + _tmp16 + _tmp17 + _tmp27 + _tmp45;
-    blk_Mr[11] = _tmp46;
-    blk_Mr[12] = _tmp41;
-    blk_Mr[13] = _tmp44;
-    blk_Mr[14] = _tmp46;
-    blk_Mr[15] = _tmp45;
-    double blk_Vr[4] = {0.0};
-    blk_Vr[0] = r*(_tmp47*(-_tmp48 + _tmp54) + _tmp58*(_tmp49 + _tmp59 + _tmp60 - _tmp64) + _tmp65*_tmp74 + th1_dot*(-_tmp55 + _tmp57) + theta_l_dot*(-_tmp84 - _tmp85 - _tmp86 - _tmp87 - _tmp89 + _tmp91 + _tmp92) + theta_r_dot*(-_tmp77 - _tmp78 - _tmp79 - _tmp80 + _tmp90));
-    blk_Vr[1] = r*(_tmp47*(-_tmp48 - _tmp54) + _tmp58*(-_tmp49 - _tmp59 - _tmp60 - _tmp64) + _tmp74*_tmp93 - _tmp94*theta_r_dot + th1_dot*(-_tmp55 - _tmp57) + theta_l_dot*(_tmp92 + _tmp94));
-    blk_Vr[2] = -_tmp47*_tmp52 - _tmp52*_tmp56*th1_dot - _tmp53*_tmp88*_tmp95 + _tmp65*(_tmp101 + _tmp97 + _tmp98 + _tmp99) + _tmp93*(_tmp0*_tmp13*_tmp2*l*l1*m2 + _tmp0*_tmp13*_tmp2*l*lc1*m1 + _tmp0*_tmp13*_tmp9*l*lc2*m2 - _tmp101) + theta_l_dot*(2*_tmp1*_tmp50*l1*lc2*m2*r*th2_dot - _tmp95*_tmp97 - _tmp95*_tmp98 - _tmp95*_tmp99);
-    blk_Vr[3] = _tmp10*(_tmp102*_tmp95 + _tmp51*_tmp58 + _tmp65*(_tmp105 + _tmp106) + _tmp93*(-_tmp105 + _tmp106) + theta_l_dot*(-2*_tmp102 - _tmp103*_tmp95 - _tmp104*_tmp95));
-    double blk_Mu[4];
-    blk_Mu[0] = blk_Mr[0]*u[0 * _ld] + blk_Mr[1]*u[1 * _ld] + blk_Mr[2]*u[2 * _ld] + blk_Mr[3]*u[3 * _ld];
-    blk_Mu[1] = blk_Mr[4]*u[0 * _ld] + blk_Mr[5]*u[1 * _ld] + blk_Mr[6]*u[2 * _ld] + blk_Mr[7]*u[3 * _ld];
-    blk_Mu[2] = blk_Mr[8]*u[0 * _ld] + blk_Mr[9]*u[1 * _ld] + blk_Mr[10]*u[2 * _ld] + blk_Mr[11]*u[3 * _ld];
-    blk_Mu[3] = blk_Mr[12]*u[0 * _ld] + blk_Mr[13]*u[1 * _ld] + blk_Mr[14]*u[2 * _ld] + blk_Mr[15]*u[3 * _ld];
-    double blk_out[4];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
-    blk_out[2] = blk_Mu[2] + blk_Vr[2];
-    blk_out[3] = blk_Mu[3] + blk_Vr[3];
+    double _blk_Mr[16] = {0.0};
+    _blk_Mr[0] = _tmp0*(_tmp12 + _tmp29 + _tmp5 + _tmp7);
+    _blk_Mr[1] = _tmp30;
+    _blk_Mr[2] = _tmp39;
+    _blk_Mr[3] = _tmp41;
+    _blk_Mr[4] = _tmp30;
+    _blk_Mr[5] = _tmp0*(-_tmp12 + _tmp29 - _tmp5 - _tmp7);
+    _blk_Mr[6] = _tmp43;
+    _blk_Mr[7] = _tmp44;
+    _blk_Mr[8] = _tmp39;
+    _blk_Mr[9] = _tmp43;
+    _blk_Mr[10] = J1 + _tmp16 + _tmp17 + _tmp27 + _tmp45;
+    _blk_Mr[11] = _tmp46;
+    _blk_Mr[12] = _tmp41;
+    _blk_Mr[13] = _tmp44;
+    _blk_Mr[14] = _tmp46;
+    _blk_Mr[15] = _tmp45;
+    double _blk_Vr[4] = {0.0};
+    _blk_Vr[0] = r*(_tmp47*(-_tmp48 + _tmp54) + _tmp58*(_tmp49 + _tmp59 + _tmp60 - _tmp64) + _tmp65*_tmp74 + th1_dot*(-_tmp55 + _tmp57) + theta_l_dot*(-_tmp84 - _tmp85 - _tmp86 - _tmp87 - _tmp89 + _tmp91 + _tmp92) + theta_r_dot*(-_tmp77 - _tmp78 - _tmp79 - _tmp80 + _tmp90));
+    _blk_Vr[1] = r*(_tmp47*(-_tmp48 - _tmp54) + _tmp58*(-_tmp49 - _tmp59 - _tmp60 - _tmp64) + _tmp74*_tmp93 - _tmp94*theta_r_dot + th1_dot*(-_tmp55 - _tmp57) + theta_l_dot*(_tmp92 + _tmp94));
+    _blk_Vr[2] = -_tmp47*_tmp52 - _tmp52*_tmp56*th1_dot - _tmp53*_tmp88*_tmp95 + _tmp65*(_tmp101 + _tmp97 + _tmp98 + _tmp99) + _tmp93*(_tmp0*_tmp13*_tmp2*l*l1*m2 + _tmp0*_tmp13*_tmp2*l*lc1*m1 + _tmp0*_tmp13*_tmp9*l*lc2*m2 - _tmp101) + theta_l_dot*(2*_tmp1*_tmp50*l1*lc2*m2*r*th2_dot - _tmp95*_tmp97 - _tmp95*_tmp98 - _tmp95*_tmp99);
+    _blk_Vr[3] = _tmp10*(_tmp102*_tmp95 + _tmp51*_tmp58 + _tmp65*(_tmp105 + _tmp106) + _tmp93*(-_tmp105 + _tmp106) + theta_l_dot*(-2*_tmp102 - _tmp103*_tmp95 - _tmp104*_tmp95));
+    double _blk_Mu[4];
+    _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld] + _blk_Mr[3]*_u[3 * _ld];
+    _blk_Mu[1] = _blk_Mr[4]*_u[0 * _ld] + _blk_Mr[5]*_u[1 * _ld] + _blk_Mr[6]*_u[2 * _ld] + _blk_Mr[7]*_u[3 * _ld];
+    _blk_Mu[2] = _blk_Mr[8]*_u[0 * _ld] + _blk_Mr[9]*_u[1 * _ld] + _blk_Mr[10]*_u[2 * _ld] + _blk_Mr[11]*_u[3 * _ld];
+    _blk_Mu[3] = _blk_Mr[12]*_u[0 * _ld] + _blk_Mr[13]*_u[1 * _ld] + _blk_Mr[14]*_u[2 * _ld] + _blk_Mr[15]*_u[3 * _ld];
+    double _blk_out[4];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
+    _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
+    _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
     /* Total ops: 331 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1880,17 +1880,17 @@ const nhgen_kernel_meta *ddmm_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * platform_output: platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_platform_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_platform_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x_F = q[0 * _ld];
-    const double y_F = q[1 * _ld];
-    const double phi = q[2 * _ld];
-    const double theta_l_dot = eta[0 * _ld];
-    const double theta_r_dot = eta[1 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    const double x_F = _q[0 * _ld];
+    const double y_F = _q[1 * _ld];
+    const double phi = _q[2 * _ld];
+    const double theta_l_dot = _eta[0 * _ld];
+    const double theta_r_dot = _eta[1 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (7) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*_tmp0;
@@ -1900,16 +1900,16 @@ NHGEN_INLINE void eval_platform_output(const double *q, const double *eta, const
     const double _tmp5 = (1.0/2.0)*_tmp2;
     const double _tmp6 = _tmp0*_tmp3;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = x_F;
-    blk_out[1] = y_F;
-    blk_out[2] = r*(_tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp4*theta_l_dot - _tmp4*theta_r_dot);
-    blk_out[3] = r*(_tmp5*theta_l_dot + _tmp5*theta_r_dot - _tmp6*theta_l_dot + _tmp6*theta_r_dot);
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = x_F;
+    _blk_out[1] = y_F;
+    _blk_out[2] = r*(_tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp4*theta_l_dot - _tmp4*theta_r_dot);
+    _blk_out[3] = r*(_tmp5*theta_l_dot + _tmp5*theta_r_dot - _tmp6*theta_l_dot + _tmp6*theta_r_dot);
     /* Total ops: 23 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1980,14 +1980,14 @@ const nhgen_kernel_meta *ddmm_platform_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * platform_decoupling: decoupling matrix Phi (platform)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_platform_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_platform_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double phi = q[2 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    (void)_eta;
+    const double phi = _q[2 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (7) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*_tmp0;
@@ -1997,16 +1997,16 @@ NHGEN_INLINE void eval_platform_decoupling(const double *q, const double *eta, c
     const double _tmp5 = (1.0/2.0)*_tmp2;
     const double _tmp6 = _tmp0*_tmp3;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = r*(_tmp1 + _tmp4);
-    blk_out[1] = r*(_tmp1 - _tmp4);
-    blk_out[2] = r*(_tmp5 - _tmp6);
-    blk_out[3] = r*(_tmp5 + _tmp6);
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = r*(_tmp1 + _tmp4);
+    _blk_out[1] = r*(_tmp1 - _tmp4);
+    _blk_out[2] = r*(_tmp5 - _tmp6);
+    _blk_out[3] = r*(_tmp5 + _tmp6);
     /* Total ops: 15 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2077,15 +2077,15 @@ const nhgen_kernel_meta *ddmm_platform_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * platform_drift: drift of y^(r) = drift + Phi u (platform)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_platform_drift(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_platform_drift(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double theta_l_dot = eta[0 * _ld];
-    const double theta_r_dot = eta[1 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    const double phi = _q[2 * _ld];
+    const double theta_l_dot = _eta[0 * _ld];
+    const double theta_r_dot = _eta[1 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (11) */
     const double _tmp0 = (1.0/b);
     const double _tmp1 = _tmp0*theta_l_dot;
@@ -2099,12 +2099,12 @@ NHGEN_INLINE void eval_platform_drift(const double *q, const double *eta, const 
     const double _tmp9 = _tmp3*l;
     const double _tmp10 = _tmp1*_tmp9 - _tmp6*_tmp9 + _tmp8*theta_l_dot + _tmp8*theta_r_dot;
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = _tmp0*_tmp2*_tmp7*theta_r_dot - _tmp1*_tmp2*_tmp7;
-    blk_out[1] = _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2;
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = _tmp0*_tmp2*_tmp7*theta_r_dot - _tmp1*_tmp2*_tmp7;
+    _blk_out[1] = _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2;
     /* Total ops: 38 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2175,20 +2175,20 @@ const nhgen_kernel_meta *ddmm_platform_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * platform_det_decoupling: det Phi (platform)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_platform_det_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_platform_det_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    (void)eta;
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    (void)_q;
+    (void)_eta;
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = l*(r*r)/b;
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = l*(r*r)/b;
     /* Total ops: 3 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2259,24 +2259,24 @@ const nhgen_kernel_meta *ddmm_platform_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * platform_det_factors: factors of det Phi (platform), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_platform_det_factors(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_platform_det_factors(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    (void)eta;
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    (void)_q;
+    (void)_eta;
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[3] = {0.0};
-    blk_out[0] = l;
-    blk_out[1] = r;
-    blk_out[2] = b;
+    double _blk_out[3] = {0.0};
+    _blk_out[0] = l;
+    _blk_out[1] = r;
+    _blk_out[2] = b;
     /* Total ops: 0 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2347,31 +2347,31 @@ const nhgen_kernel_meta *ddmm_platform_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * platform_det_factors_D_q: Jacobian of the det Phi factors (platform) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_platform_det_factors_D_q(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_platform_det_factors_D_q(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    (void)eta;
-    (void)p;
+    (void)_q;
+    (void)_eta;
+    (void)_p;
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[15] = {0.0};
+    double _blk_out[15] = {0.0};
     /* Total ops: 0 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2442,23 +2442,23 @@ const nhgen_kernel_meta *ddmm_platform_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_output: mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x_F = q[0 * _ld];
-    const double y_F = q[1 * _ld];
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double theta_l_dot = eta[0 * _ld];
-    const double theta_r_dot = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    const double x_F = _q[0 * _ld];
+    const double y_F = _q[1 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double theta_l_dot = _eta[0 * _ld];
+    const double theta_r_dot = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (24) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(_tmp0);
@@ -2485,24 +2485,24 @@ NHGEN_INLINE void eval_task_output(const double *q, const double *eta, const dou
     const double _tmp22 = _tmp21*theta_r_dot;
     const double _tmp23 = _tmp21*theta_l_dot;
     /* Outputs */
-    double blk_out[8] = {0.0};
-    blk_out[0] = x_F;
-    blk_out[1] = y_F;
-    blk_out[2] = _tmp1 + _tmp3 + x_F;
-    blk_out[3] = _tmp5 + _tmp7 + y_F;
-    blk_out[4] = r*(_tmp13*theta_l_dot - _tmp14 + _tmp9*theta_l_dot + _tmp9*theta_r_dot);
-    blk_out[5] = r*(_tmp16 + _tmp17 + _tmp19 - _tmp20);
-    blk_out[6] = _tmp10*_tmp11*l*r*theta_l_dot + _tmp11*_tmp4*l1*r*theta_l_dot + _tmp11*_tmp6*l2*r*theta_l_dot - _tmp14*r - _tmp22*_tmp5 - _tmp22*_tmp7 - _tmp5*th1_dot - _tmp7*th1_dot - _tmp7*th2_dot + (1.0/2.0)*_tmp8*r*theta_l_dot + (1.0/2.0)*_tmp8*r*theta_r_dot;
-    blk_out[7] = _tmp1*_tmp22 - _tmp1*_tmp23 + _tmp1*th1_dot + _tmp16*r + _tmp17*r + _tmp19*r - _tmp20*r + _tmp22*_tmp3 - _tmp23*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot;
+    double _blk_out[8] = {0.0};
+    _blk_out[0] = x_F;
+    _blk_out[1] = y_F;
+    _blk_out[2] = _tmp1 + _tmp3 + x_F;
+    _blk_out[3] = _tmp5 + _tmp7 + y_F;
+    _blk_out[4] = r*(_tmp13*theta_l_dot - _tmp14 + _tmp9*theta_l_dot + _tmp9*theta_r_dot);
+    _blk_out[5] = r*(_tmp16 + _tmp17 + _tmp19 - _tmp20);
+    _blk_out[6] = _tmp10*_tmp11*l*r*theta_l_dot + _tmp11*_tmp4*l1*r*theta_l_dot + _tmp11*_tmp6*l2*r*theta_l_dot - _tmp14*r - _tmp22*_tmp5 - _tmp22*_tmp7 - _tmp5*th1_dot - _tmp7*th1_dot - _tmp7*th2_dot + (1.0/2.0)*_tmp8*r*theta_l_dot + (1.0/2.0)*_tmp8*r*theta_r_dot;
+    _blk_out[7] = _tmp1*_tmp22 - _tmp1*_tmp23 + _tmp1*th1_dot + _tmp16*r + _tmp17*r + _tmp19*r - _tmp20*r + _tmp22*_tmp3 - _tmp23*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot;
     /* Total ops: 96 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2573,18 +2573,18 @@ const nhgen_kernel_meta *ddmm_task_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_decoupling: decoupling matrix Phi (task)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    (void)_eta;
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (18) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*_tmp0;
@@ -2605,36 +2605,36 @@ NHGEN_INLINE void eval_task_decoupling(const double *q, const double *eta, const
     const double _tmp16 = l2*nhgen_cos(_tmp12);
     const double _tmp17 = _tmp15*_tmp3 + _tmp16*_tmp3;
     /* Outputs */
-    double blk_out[16] = {0.0};
-    blk_out[0] = _tmp6*r;
-    blk_out[1] = r*(_tmp1 - _tmp5);
-    blk_out[4] = r*(_tmp7 - _tmp8);
-    blk_out[5] = _tmp9*r;
-    blk_out[8] = r*(_tmp14 + _tmp6);
-    blk_out[9] = r*((1.0/2.0)*_tmp0 - _tmp14 - _tmp5);
-    blk_out[10] = -_tmp11 - _tmp13;
-    blk_out[11] = -_tmp13;
-    blk_out[12] = r*(-_tmp17 + (1.0/2.0)*_tmp2 - _tmp8);
-    blk_out[13] = r*(_tmp17 + _tmp9);
-    blk_out[14] = _tmp15 + _tmp16;
-    blk_out[15] = _tmp16;
+    double _blk_out[16] = {0.0};
+    _blk_out[0] = _tmp6*r;
+    _blk_out[1] = r*(_tmp1 - _tmp5);
+    _blk_out[4] = r*(_tmp7 - _tmp8);
+    _blk_out[5] = _tmp9*r;
+    _blk_out[8] = r*(_tmp14 + _tmp6);
+    _blk_out[9] = r*((1.0/2.0)*_tmp0 - _tmp14 - _tmp5);
+    _blk_out[10] = -_tmp11 - _tmp13;
+    _blk_out[11] = -_tmp13;
+    _blk_out[12] = r*(-_tmp17 + (1.0/2.0)*_tmp2 - _tmp8);
+    _blk_out[13] = r*(_tmp17 + _tmp9);
+    _blk_out[14] = _tmp15 + _tmp16;
+    _blk_out[15] = _tmp16;
     /* Total ops: 48 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2705,21 +2705,21 @@ const nhgen_kernel_meta *ddmm_task_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_drift: drift of y^(r) = drift + Phi u (task)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_drift(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double theta_l_dot = eta[0 * _ld];
-    const double theta_r_dot = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double theta_l_dot = _eta[0 * _ld];
+    const double theta_r_dot = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (31) */
     const double _tmp0 = (1.0/b);
     const double _tmp1 = _tmp0*theta_l_dot;
@@ -2753,16 +2753,16 @@ NHGEN_INLINE void eval_task_drift(const double *q, const double *eta, const doub
     const double _tmp29 = -_tmp0*_tmp28*l1*r*theta_l_dot + _tmp19*_tmp28*l1 + _tmp22*_tmp28 + _tmp27;
     const double _tmp30 = r*(_tmp0*_tmp3*l*r*theta_l_dot - _tmp13*r - _tmp29 + (1.0/2.0)*_tmp7*r*theta_l_dot + (1.0/2.0)*_tmp7*r*theta_r_dot);
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2;
-    blk_out[1] = _tmp0*_tmp14*_tmp2*theta_r_dot - _tmp1*_tmp14*_tmp2;
-    blk_out[2] = -_tmp1*_tmp24 - _tmp20*th2_dot - _tmp23*th1_dot + _tmp24*_tmp8;
-    blk_out[3] = -_tmp1*_tmp30 - _tmp27*th2_dot - _tmp29*th1_dot + _tmp30*_tmp8;
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2;
+    _blk_out[1] = _tmp0*_tmp14*_tmp2*theta_r_dot - _tmp1*_tmp14*_tmp2;
+    _blk_out[2] = -_tmp1*_tmp24 - _tmp20*th2_dot - _tmp23*th1_dot + _tmp24*_tmp8;
+    _blk_out[3] = -_tmp1*_tmp30 - _tmp27*th2_dot - _tmp29*th1_dot + _tmp30*_tmp8;
     /* Total ops: 130 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2833,22 +2833,22 @@ const nhgen_kernel_meta *ddmm_task_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_det_decoupling: det Phi (task)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_det_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_det_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double th2 = q[4 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    (void)_eta;
+    const double th2 = _q[4 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = l*l1*l2*(r*r)*nhgen_sin(th2)/b;
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = l*l1*l2*(r*r)*nhgen_sin(th2)/b;
     /* Total ops: 7 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2919,32 +2919,32 @@ const nhgen_kernel_meta *ddmm_task_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_det_factors: factors of det Phi (task), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_det_factors(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_det_factors(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double th2 = q[4 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    (void)_eta;
+    const double th2 = _q[4 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[6] = {0.0};
-    blk_out[0] = l;
-    blk_out[1] = l1;
-    blk_out[2] = l2;
-    blk_out[3] = nhgen_sin(th2);
-    blk_out[4] = r;
-    blk_out[5] = b;
+    double _blk_out[6] = {0.0};
+    _blk_out[0] = l;
+    _blk_out[1] = l1;
+    _blk_out[2] = l2;
+    _blk_out[3] = nhgen_sin(th2);
+    _blk_out[4] = r;
+    _blk_out[5] = b;
     /* Total ops: 1 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3015,47 +3015,47 @@ const nhgen_kernel_meta *ddmm_task_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_det_factors_D_q: Jacobian of the det Phi factors (task) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_det_factors_D_q(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_det_factors_D_q(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    (void)p;
-    const double th2 = q[4 * _ld];
+    (void)_eta;
+    (void)_p;
+    const double th2 = _q[4 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[30] = {0.0};
-    blk_out[19] = nhgen_cos(th2);
+    double _blk_out[30] = {0.0};
+    _blk_out[19] = nhgen_cos(th2);
     /* Total ops: 1 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
-    _out[25 * _ld] = blk_out[25];
-    _out[26 * _ld] = blk_out[26];
-    _out[27 * _ld] = blk_out[27];
-    _out[28 * _ld] = blk_out[28];
-    _out[29 * _ld] = blk_out[29];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3126,23 +3126,23 @@ const nhgen_kernel_meta *ddmm_task_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_tracking_terms(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_tracking_terms(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x_F = q[0 * _ld];
-    const double y_F = q[1 * _ld];
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double theta_l_dot = eta[0 * _ld];
-    const double theta_r_dot = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
+    const double x_F = _q[0 * _ld];
+    const double y_F = _q[1 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double theta_l_dot = _eta[0 * _ld];
+    const double theta_r_dot = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
     /* Intermediate terms (47) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(_tmp0);
@@ -3192,103 +3192,103 @@ NHGEN_INLINE void eval_task_tracking_terms(const double *q, const double *eta, c
     const double _tmp45 = -_tmp36*_tmp44;
     const double _tmp46 = _tmp30*_tmp44;
     /* Outputs */
-    double blk_out[64] = {0.0};
-    blk_out[0] = x_F;
-    blk_out[1] = y_F;
-    blk_out[2] = _tmp4 + x_F;
-    blk_out[3] = _tmp9 + y_F;
-    blk_out[4] = _tmp17*r;
-    blk_out[5] = _tmp24*r;
-    blk_out[6] = _tmp30;
-    blk_out[7] = _tmp36;
-    blk_out[8] = _tmp37*r;
-    blk_out[9] = r*(_tmp11 - _tmp15);
-    blk_out[12] = r*(_tmp18 - _tmp21);
-    blk_out[13] = _tmp38*r;
-    blk_out[16] = r*(_tmp37 + _tmp39);
-    blk_out[17] = r*((1.0/2.0)*_tmp10 - _tmp15 - _tmp39);
-    blk_out[18] = -_tmp9;
-    blk_out[19] = -_tmp8;
-    blk_out[20] = r*((1.0/2.0)*_tmp12 - _tmp21 - _tmp40);
-    blk_out[21] = r*(_tmp38 + _tmp40);
-    blk_out[22] = _tmp4;
-    blk_out[23] = _tmp3;
-    blk_out[24] = _tmp13*_tmp41*_tmp42*theta_r_dot - _tmp41*_tmp43*theta_l_dot;
-    blk_out[25] = _tmp13*_tmp17*_tmp42*theta_r_dot - _tmp17*_tmp43*theta_l_dot;
-    blk_out[26] = -_tmp34*th2_dot - _tmp35*th1_dot - _tmp45*theta_l_dot + _tmp45*theta_r_dot;
-    blk_out[27] = -_tmp28*th2_dot - _tmp29*th1_dot - _tmp46*theta_l_dot + _tmp46*theta_r_dot;
-    blk_out[28] = l;
-    blk_out[29] = l1;
-    blk_out[30] = l2;
-    blk_out[31] = nhgen_sin(th2);
-    blk_out[32] = r;
-    blk_out[33] = b;
-    blk_out[53] = nhgen_cos(th2);
+    double _blk_out[64] = {0.0};
+    _blk_out[0] = x_F;
+    _blk_out[1] = y_F;
+    _blk_out[2] = _tmp4 + x_F;
+    _blk_out[3] = _tmp9 + y_F;
+    _blk_out[4] = _tmp17*r;
+    _blk_out[5] = _tmp24*r;
+    _blk_out[6] = _tmp30;
+    _blk_out[7] = _tmp36;
+    _blk_out[8] = _tmp37*r;
+    _blk_out[9] = r*(_tmp11 - _tmp15);
+    _blk_out[12] = r*(_tmp18 - _tmp21);
+    _blk_out[13] = _tmp38*r;
+    _blk_out[16] = r*(_tmp37 + _tmp39);
+    _blk_out[17] = r*((1.0/2.0)*_tmp10 - _tmp15 - _tmp39);
+    _blk_out[18] = -_tmp9;
+    _blk_out[19] = -_tmp8;
+    _blk_out[20] = r*((1.0/2.0)*_tmp12 - _tmp21 - _tmp40);
+    _blk_out[21] = r*(_tmp38 + _tmp40);
+    _blk_out[22] = _tmp4;
+    _blk_out[23] = _tmp3;
+    _blk_out[24] = _tmp13*_tmp41*_tmp42*theta_r_dot - _tmp41*_tmp43*theta_l_dot;
+    _blk_out[25] = _tmp13*_tmp17*_tmp42*theta_r_dot - _tmp17*_tmp43*theta_l_dot;
+    _blk_out[26] = -_tmp34*th2_dot - _tmp35*th1_dot - _tmp45*theta_l_dot + _tmp45*theta_r_dot;
+    _blk_out[27] = -_tmp28*th2_dot - _tmp29*th1_dot - _tmp46*theta_l_dot + _tmp46*theta_r_dot;
+    _blk_out[28] = l;
+    _blk_out[29] = l1;
+    _blk_out[30] = l2;
+    _blk_out[31] = nhgen_sin(th2);
+    _blk_out[32] = r;
+    _blk_out[33] = b;
+    _blk_out[53] = nhgen_cos(th2);
     /* Total ops: 158 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
-    _out[25 * _ld] = blk_out[25];
-    _out[26 * _ld] = blk_out[26];
-    _out[27 * _ld] = blk_out[27];
-    _out[28 * _ld] = blk_out[28];
-    _out[29 * _ld] = blk_out[29];
-    _out[30 * _ld] = blk_out[30];
-    _out[31 * _ld] = blk_out[31];
-    _out[32 * _ld] = blk_out[32];
-    _out[33 * _ld] = blk_out[33];
-    _out[34 * _ld] = blk_out[34];
-    _out[35 * _ld] = blk_out[35];
-    _out[36 * _ld] = blk_out[36];
-    _out[37 * _ld] = blk_out[37];
-    _out[38 * _ld] = blk_out[38];
-    _out[39 * _ld] = blk_out[39];
-    _out[40 * _ld] = blk_out[40];
-    _out[41 * _ld] = blk_out[41];
-    _out[42 * _ld] = blk_out[42];
-    _out[43 * _ld] = blk_out[43];
-    _out[44 * _ld] = blk_out[44];
-    _out[45 * _ld] = blk_out[45];
-    _out[46 * _ld] = blk_out[46];
-    _out[47 * _ld] = blk_out[47];
-    _out[48 * _ld] = blk_out[48];
-    _out[49 * _ld] = blk_out[49];
-    _out[50 * _ld] = blk_out[50];
-    _out[51 * _ld] = blk_out[51];
-    _out[52 * _ld] = blk_out[52];
-    _out[53 * _ld] = blk_out[53];
-    _out[54 * _ld] = blk_out[54];
-    _out[55 * _ld] = blk_out[55];
-    _out[56 * _ld] = blk_out[56];
-    _out[57 * _ld] = blk_out[57];
-    _out[58 * _ld] = blk_out[58];
-    _out[59 * _ld] = blk_out[59];
-    _out[60 * _ld] = blk_out[60];
-    _out[61 * _ld] = blk_out[61];
-    _out[62 * _ld] = blk_out[62];
-    _out[63 * _ld] = blk_out[63];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
+    _out[34 * _ld] = _blk_out[34];
+    _out[35 * _ld] = _blk_out[35];
+    _out[36 * _ld] = _blk_out[36];
+    _out[37 * _ld] = _blk_out[37];
+    _out[38 * _ld] = _blk_out[38];
+    _out[39 * _ld] = _blk_out[39];
+    _out[40 * _ld] = _blk_out[40];
+    _out[41 * _ld] = _blk_out[41];
+    _out[42 * _ld] = _blk_out[42];
+    _out[43 * _ld] = _blk_out[43];
+    _out[44 * _ld] = _blk_out[44];
+    _out[45 * _ld] = _blk_out[45];
+    _out[46 * _ld] = _blk_out[46];
+    _out[47 * _ld] = _blk_out[47];
+    _out[48 * _ld] = _blk_out[48];
+    _out[49 * _ld] = _blk_out[49];
+    _out[50 * _ld] = _blk_out[50];
+    _out[51 * _ld] = _blk_out[51];
+    _out[52 * _ld] = _blk_out[52];
+    _out[53 * _ld] = _blk_out[53];
+    _out[54 * _ld] = _blk_out[54];
+    _out[55 * _ld] = _blk_out[55];
+    _out[56 * _ld] = _blk_out[56];
+    _out[57 * _ld] = _blk_out[57];
+    _out[58 * _ld] = _blk_out[58];
+    _out[59 * _ld] = _blk_out[59];
+    _out[60 * _ld] = _blk_out[60];
+    _out[61 * _ld] = _blk_out[61];
+    _out[62 * _ld] = _blk_out[62];
+    _out[63 * _ld] = _blk_out[63];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3359,30 +3359,30 @@ const nhgen_kernel_meta *ddmm_task_tracking_terms_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_linearizing_torque(const double *q, const double *eta, const double *v, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double theta_l_dot = eta[0 * _ld];
-    const double theta_r_dot = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
-    const double d0 = p[13 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double theta_l_dot = _eta[0 * _ld];
+    const double theta_r_dot = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
+    const double d0 = _p[13 * _ld];
     /* Intermediate terms (147) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*_tmp0;
@@ -3532,74 +3532,74 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *q, const double *et
     const double _tmp145 = (1.0/2.0)*_tmp31*_tmp64;
     const double _tmp146 = _tmp143 + _tmp144;
     /* Outputs */
-    double blk_Phi[16] = {0.0};
-    blk_Phi[0] = _tmp6*r;
-    blk_Phi[1] = r*(_tmp1 - _tmp5);
-    blk_Phi[4] = r*(_tmp7 - _tmp8);
-    blk_Phi[5] = _tmp9*r;
-    blk_Phi[8] = r*(_tmp18 + _tmp6);
-    blk_Phi[9] = r*((1.0/2.0)*_tmp0 - _tmp18 - _tmp5);
-    blk_Phi[10] = -_tmp12 - _tmp16;
-    blk_Phi[11] = -_tmp16;
-    blk_Phi[12] = r*((1.0/2.0)*_tmp2 - _tmp25 - _tmp8);
-    blk_Phi[13] = r*(_tmp25 + _tmp9);
-    blk_Phi[14] = _tmp20 + _tmp23;
-    blk_Phi[15] = _tmp23;
-    double blk_drift[4] = {0.0};
-    blk_drift[0] = _tmp29*_tmp3*_tmp30*theta_r_dot - _tmp29*_tmp31*theta_l_dot;
-    blk_drift[1] = _tmp3*_tmp30*_tmp33*theta_r_dot - _tmp31*_tmp33*theta_l_dot;
-    blk_drift[2] = -_tmp35*th2_dot - _tmp36*th1_dot - _tmp38*theta_l_dot + _tmp38*theta_r_dot;
-    blk_drift[3] = -_tmp39*th2_dot - _tmp40*th1_dot - _tmp41*theta_l_dot + _tmp41*theta_r_dot;
-    double blk_Mr[16] = {0.0};
-    blk_Mr[0] = _tmp30*(_tmp45 + _tmp47 + _tmp52 + _tmp69);
-    blk_Mr[1] = _tmp70;
-    blk_Mr[2] = _tmp79;
-    blk_Mr[3] = _tmp81;
-    blk_Mr[4] = _tmp70;
-    blk_Mr[5] = _tmp30*(-_tmp45 - _tmp47 - _tmp52 + _tmp69);
-    blk_Mr[6] = _tmp83;
-    blk_Mr[7] = _tmp84;
-    blk_Mr[8] = _tmp79;
-    blk_Mr[9] = _tmp83;
-    blk_Mr[10] = J1 + _tmp56 + _tmp57 + _tmp67 + _tmp85;
-    blk_Mr[11] = _tmp86;
-    blk_Mr[12] = _tmp81;
-    blk_Mr[13] = _tmp84;
-    blk_Mr[14] = _tmp86;
-    blk_Mr[15] = _tmp85;
-    double blk_Vr[4] = {0.0};
-    blk_Vr[0] = r*(_tmp106*_tmp116 + _tmp87*(-_tmp88 + _tmp94) + _tmp98*(_tmp100 + _tmp101 - _tmp105 + _tmp89) + th1_dot*(-_tmp95 + _tmp97) + theta_l_dot*(-_tmp125 - _tmp126 - _tmp127 - _tmp128 - _tmp130 + _tmp132 + _tmp133) + theta_r_dot*(-_tmp118 - _tmp119 - _tmp120 - _tmp121 + _tmp131));
-    blk_Vr[1] = r*(_tmp116*_tmp134 - _tmp135*theta_r_dot + _tmp87*(-_tmp88 - _tmp94) + _tmp98*(-_tmp100 - _tmp101 - _tmp105 - _tmp89) + th1_dot*(-_tmp95 - _tmp97) + theta_l_dot*(_tmp133 + _tmp135));
-    blk_Vr[2] = _tmp106*(_tmp138 + _tmp139 + _tmp140 + _tmp141) - _tmp129*_tmp136*_tmp37 + _tmp134*(-_tmp141 + _tmp30*_tmp42*_tmp53*l*l1*m2 + _tmp30*_tmp42*_tmp53*l*lc1*m1 + _tmp30*_tmp49*_tmp53*l*lc2*m2) - _tmp87*_tmp92 - _tmp92*_tmp96*th1_dot + theta_l_dot*(-_tmp136*_tmp138 - _tmp136*_tmp139 - _tmp136*_tmp140 + 2*_tmp3*_tmp90*l1*lc2*m2*r*th2_dot);
-    blk_Vr[3] = _tmp50*(_tmp106*(_tmp145 + _tmp146) + _tmp134*(-_tmp145 + _tmp146) + _tmp136*_tmp142 + _tmp91*_tmp98 + theta_l_dot*(-_tmp136*_tmp143 - _tmp136*_tmp144 - 2*_tmp142));
-    double blk_e[4];
-    blk_e[0] = v[0 * _ld] - blk_drift[0];
-    blk_e[1] = v[1 * _ld] - blk_drift[1];
-    blk_e[2] = v[2 * _ld] - blk_drift[2];
-    blk_e[3] = v[3 * _ld] - blk_drift[3];
-    double blk_uu[4];
-    /* uu = Phi^-1 e (adjugate over determinant) */
+    double _blk_Phi[16] = {0.0};
+    _blk_Phi[0] = _tmp6*r;
+    _blk_Phi[1] = r*(_tmp1 - _tmp5);
+    _blk_Phi[4] = r*(_tmp7 - _tmp8);
+    _blk_Phi[5] = _tmp9*r;
+    _blk_Phi[8] = r*(_tmp18 + _tmp6);
+    _blk_Phi[9] = r*((1.0/2.0)*_tmp0 - _tmp18 - _tmp5);
+    _blk_Phi[10] = -_tmp12 - _tmp16;
+    _blk_Phi[11] = -_tmp16;
+    _blk_Phi[12] = r*((1.0/2.0)*_tmp2 - _tmp25 - _tmp8);
+    _blk_Phi[13] = r*(_tmp25 + _tmp9);
+    _blk_Phi[14] = _tmp20 + _tmp23;
+    _blk_Phi[15] = _tmp23;
+    double _blk_drift[4] = {0.0};
+    _blk_drift[0] = _tmp29*_tmp3*_tmp30*theta_r_dot - _tmp29*_tmp31*theta_l_dot;
+    _blk_drift[1] = _tmp3*_tmp30*_tmp33*theta_r_dot - _tmp31*_tmp33*theta_l_dot;
+    _blk_drift[2] = -_tmp35*th2_dot - _tmp36*th1_dot - _tmp38*theta_l_dot + _tmp38*theta_r_dot;
+    _blk_drift[3] = -_tmp39*th2_dot - _tmp40*th1_dot - _tmp41*theta_l_dot + _tmp41*theta_r_dot;
+    double _blk_Mr[16] = {0.0};
+    _blk_Mr[0] = _tmp30*(_tmp45 + _tmp47 + _tmp52 + _tmp69);
+    _blk_Mr[1] = _tmp70;
+    _blk_Mr[2] = _tmp79;
+    _blk_Mr[3] = _tmp81;
+    _blk_Mr[4] = _tmp70;
+    _blk_Mr[5] = _tmp30*(-_tmp45 - _tmp47 - _tmp52 + _tmp69);
+    _blk_Mr[6] = _tmp83;
+    _blk_Mr[7] = _tmp84;
+    _blk_Mr[8] = _tmp79;
+    _blk_Mr[9] = _tmp83;
+    _blk_Mr[10] = J1 + _tmp56 + _tmp57 + _tmp67 + _tmp85;
+    _blk_Mr[11] = _tmp86;
+    _blk_Mr[12] = _tmp81;
+    _blk_Mr[13] = _tmp84;
+    _blk_Mr[14] = _tmp86;
+    _blk_Mr[15] = _tmp85;
+    double _blk_Vr[4] = {0.0};
+    _blk_Vr[0] = r*(_tmp106*_tmp116 + _tmp87*(-_tmp88 + _tmp94) + _tmp98*(_tmp100 + _tmp101 - _tmp105 + _tmp89) + th1_dot*(-_tmp95 + _tmp97) + theta_l_dot*(-_tmp125 - _tmp126 - _tmp127 - _tmp128 - _tmp130 + _tmp132 + _tmp133) + theta_r_dot*(-_tmp118 - _tmp119 - _tmp120 - _tmp121 + _tmp131));
+    _blk_Vr[1] = r*(_tmp116*_tmp134 - _tmp135*theta_r_dot + _tmp87*(-_tmp88 - _tmp94) + _tmp98*(-_tmp100 - _tmp101 - _tmp105 - _tmp89) + th1_dot*(-_tmp95 - _tmp97) + theta_l_dot*(_tmp133 + _tmp135));
+    _blk_Vr[2] = _tmp106*(_tmp138 + _tmp139 + _tmp140 + _tmp141) - _tmp129*_tmp136*_tmp37 + _tmp134*(-_tmp141 + _tmp30*_tmp42*_tmp53*l*l1*m2 + _tmp30*_tmp42*_tmp53*l*lc1*m1 + _tmp30*_tmp49*_tmp53*l*lc2*m2) - _tmp87*_tmp92 - _tmp92*_tmp96*th1_dot + theta_l_dot*(-_tmp136*_tmp138 - _tmp136*_tmp139 - _tmp136*_tmp140 + 2*_tmp3*_tmp90*l1*lc2*m2*r*th2_dot);
+    _blk_Vr[3] = _tmp50*(_tmp106*(_tmp145 + _tmp146) + _tmp134*(-_tmp145 + _tmp146) + _tmp136*_tmp142 + _tmp91*_tmp98 + theta_l_dot*(-_tmp136*_tmp143 - _tmp136*_tmp144 - 2*_tmp142));
+    double _blk_e[4];
+    _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
+    _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
+    _blk_e[2] = _v[2 * _ld] - _blk_drift[2];
+    _blk_e[3] = _v[3 * _ld] - _blk_drift[3];
+    double _blk_uu[4];
+    /* _uu = _Phi^-1 _e (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Phi[0];
-        const double _a0_1 = blk_Phi[1];
-        const double _a0_2 = blk_Phi[2];
-        const double _a0_3 = blk_Phi[3];
-        const double _a1_0 = blk_Phi[4];
-        const double _a1_1 = blk_Phi[5];
-        const double _a1_2 = blk_Phi[6];
-        const double _a1_3 = blk_Phi[7];
-        const double _a2_0 = blk_Phi[8];
-        const double _a2_1 = blk_Phi[9];
-        const double _a2_2 = blk_Phi[10];
-        const double _a2_3 = blk_Phi[11];
-        const double _a3_0 = blk_Phi[12];
-        const double _a3_1 = blk_Phi[13];
-        const double _a3_2 = blk_Phi[14];
-        const double _a3_3 = blk_Phi[15];
-        const double _b0_0 = blk_e[0];
-        const double _b1_0 = blk_e[1];
-        const double _b2_0 = blk_e[2];
-        const double _b3_0 = blk_e[3];
+        const double _a0_0 = _blk_Phi[0];
+        const double _a0_1 = _blk_Phi[1];
+        const double _a0_2 = _blk_Phi[2];
+        const double _a0_3 = _blk_Phi[3];
+        const double _a1_0 = _blk_Phi[4];
+        const double _a1_1 = _blk_Phi[5];
+        const double _a1_2 = _blk_Phi[6];
+        const double _a1_3 = _blk_Phi[7];
+        const double _a2_0 = _blk_Phi[8];
+        const double _a2_1 = _blk_Phi[9];
+        const double _a2_2 = _blk_Phi[10];
+        const double _a2_3 = _blk_Phi[11];
+        const double _a3_0 = _blk_Phi[12];
+        const double _a3_1 = _blk_Phi[13];
+        const double _a3_2 = _blk_Phi[14];
+        const double _a3_3 = _blk_Phi[15];
+        const double _b0_0 = _blk_e[0];
+        const double _b1_0 = _blk_e[1];
+        const double _b2_0 = _blk_e[2];
+        const double _b3_0 = _blk_e[3];
         const double _s0 = _a2_2*_a3_3;
         const double _s1 = _a1_2*_a2_3;
         const double _s2 = _a1_3*_a3_2;
@@ -3630,31 +3630,31 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *q, const double *et
         const double _s27 = _a0_0*_a2_1;
         const double _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15;
         const double _inv = 1.0/_det;
-        blk_uu[0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19));
-        blk_uu[1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19));
-        blk_uu[2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25));
-        blk_uu[3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25));
+        _blk_uu[0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19));
+        _blk_uu[1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19));
+        _blk_uu[2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25));
+        _blk_uu[3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25));
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_a0_2; (void)_a0_3; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_a1_2; (void)_a1_3; (void)_b1_0;
         (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0;
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0;
     }
-    double blk_Mu[4];
-    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1] + blk_Mr[2]*blk_uu[2] + blk_Mr[3]*blk_uu[3];
-    blk_Mu[1] = blk_Mr[4]*blk_uu[0] + blk_Mr[5]*blk_uu[1] + blk_Mr[6]*blk_uu[2] + blk_Mr[7]*blk_uu[3];
-    blk_Mu[2] = blk_Mr[8]*blk_uu[0] + blk_Mr[9]*blk_uu[1] + blk_Mr[10]*blk_uu[2] + blk_Mr[11]*blk_uu[3];
-    blk_Mu[3] = blk_Mr[12]*blk_uu[0] + blk_Mr[13]*blk_uu[1] + blk_Mr[14]*blk_uu[2] + blk_Mr[15]*blk_uu[3];
-    double blk_out[4];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
-    blk_out[2] = blk_Mu[2] + blk_Vr[2];
-    blk_out[3] = blk_Mu[3] + blk_Vr[3];
+    double _blk_Mu[4];
+    _blk_Mu[0] = _blk_Mr[0]*_blk_uu[0] + _blk_Mr[1]*_blk_uu[1] + _blk_Mr[2]*_blk_uu[2] + _blk_Mr[3]*_blk_uu[3];
+    _blk_Mu[1] = _blk_Mr[4]*_blk_uu[0] + _blk_Mr[5]*_blk_uu[1] + _blk_Mr[6]*_blk_uu[2] + _blk_Mr[7]*_blk_uu[3];
+    _blk_Mu[2] = _blk_Mr[8]*_blk_uu[0] + _blk_Mr[9]*_blk_uu[1] + _blk_Mr[10]*_blk_uu[2] + _blk_Mr[11]*_blk_uu[3];
+    _blk_Mu[3] = _blk_Mr[12]*_blk_uu[0] + _blk_Mr[13]*_blk_uu[1] + _blk_Mr[14]*_blk_uu[2] + _blk_Mr[15]*_blk_uu[3];
+    double _blk_out[4];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
+    _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
+    _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
     /* Total ops: 489 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3729,26 +3729,26 @@ const nhgen_kernel_meta *ddmm_task_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_operational_mass: Mbar = J^-T M' J^-1 (task, eq. 24)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_operational_mass(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
-    const double d0 = p[13 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
+    const double d0 = _p[13 * _ld];
     /* Intermediate terms (59) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*_tmp0;
@@ -3810,71 +3810,71 @@ NHGEN_INLINE void eval_task_operational_mass(const double *q, const double *p, d
     const double _tmp57 = J2 + _tmp33;
     const double _tmp58 = _tmp38 + _tmp57;
     /* Outputs */
-    double blk_JT[16] = {0.0};
-    blk_JT[0] = _tmp6*r;
-    blk_JT[1] = r*(_tmp7 - _tmp8);
-    blk_JT[2] = r*(_tmp13 + _tmp6);
-    blk_JT[3] = r*(-_tmp16 + (1.0/2.0)*_tmp2 - _tmp8);
-    blk_JT[4] = r*(_tmp1 - _tmp5);
-    blk_JT[5] = _tmp17*r;
-    blk_JT[6] = r*((1.0/2.0)*_tmp0 - _tmp13 - _tmp5);
-    blk_JT[7] = r*(_tmp16 + _tmp17);
-    blk_JT[10] = -_tmp10 - _tmp12;
-    blk_JT[11] = _tmp14 + _tmp15;
-    blk_JT[14] = -_tmp12;
-    blk_JT[15] = _tmp15;
-    double blk_Mr[16] = {0.0};
-    blk_Mr[0] = _tmp18*(_tmp22 + _tmp24 + _tmp28 + _tmp41);
-    blk_Mr[1] = _tmp42;
-    blk_Mr[2] = _tmp51;
-    blk_Mr[3] = _tmp53;
-    blk_Mr[4] = _tmp42;
-    blk_Mr[5] = _tmp18*(-_tmp22 - _tmp24 - _tmp28 + _tmp41);
-    blk_Mr[6] = _tmp55;
-    blk_Mr[7] = _tmp56;
-    blk_Mr[8] = _tmp51;
-    blk_Mr[9] = _tmp55;
-    blk_Mr[10] = J1 + _tmp31 + _tmp32 + _tmp39 + _tmp57;
-    blk_Mr[11] = _tmp58;
-    blk_Mr[12] = _tmp53;
-    blk_Mr[13] = _tmp56;
-    blk_Mr[14] = _tmp58;
-    blk_Mr[15] = _tmp57;
-    double blk_Z[16];
-    /* Z = JT^-1 Mr (adjugate over determinant) */
+    double _blk_JT[16] = {0.0};
+    _blk_JT[0] = _tmp6*r;
+    _blk_JT[1] = r*(_tmp7 - _tmp8);
+    _blk_JT[2] = r*(_tmp13 + _tmp6);
+    _blk_JT[3] = r*(-_tmp16 + (1.0/2.0)*_tmp2 - _tmp8);
+    _blk_JT[4] = r*(_tmp1 - _tmp5);
+    _blk_JT[5] = _tmp17*r;
+    _blk_JT[6] = r*((1.0/2.0)*_tmp0 - _tmp13 - _tmp5);
+    _blk_JT[7] = r*(_tmp16 + _tmp17);
+    _blk_JT[10] = -_tmp10 - _tmp12;
+    _blk_JT[11] = _tmp14 + _tmp15;
+    _blk_JT[14] = -_tmp12;
+    _blk_JT[15] = _tmp15;
+    double _blk_Mr[16] = {0.0};
+    _blk_Mr[0] = _tmp18*(_tmp22 + _tmp24 + _tmp28 + _tmp41);
+    _blk_Mr[1] = _tmp42;
+    _blk_Mr[2] = _tmp51;
+    _blk_Mr[3] = _tmp53;
+    _blk_Mr[4] = _tmp42;
+    _blk_Mr[5] = _tmp18*(-_tmp22 - _tmp24 - _tmp28 + _tmp41);
+    _blk_Mr[6] = _tmp55;
+    _blk_Mr[7] = _tmp56;
+    _blk_Mr[8] = _tmp51;
+    _blk_Mr[9] = _tmp55;
+    _blk_Mr[10] = J1 + _tmp31 + _tmp32 + _tmp39 + _tmp57;
+    _blk_Mr[11] = _tmp58;
+    _blk_Mr[12] = _tmp53;
+    _blk_Mr[13] = _tmp56;
+    _blk_Mr[14] = _tmp58;
+    _blk_Mr[15] = _tmp57;
+    double _blk_Z[16];
+    /* _Z = _JT^-1 _Mr (adjugate over determinant) */
     {
-        const double _a0_0 = blk_JT[0];
-        const double _a0_1 = blk_JT[1];
-        const double _a0_2 = blk_JT[2];
-        const double _a0_3 = blk_JT[3];
-        const double _a1_0 = blk_JT[4];
-        const double _a1_1 = blk_JT[5];
-        const double _a1_2 = blk_JT[6];
-        const double _a1_3 = blk_JT[7];
-        const double _a2_0 = blk_JT[8];
-        const double _a2_1 = blk_JT[9];
-        const double _a2_2 = blk_JT[10];
-        const double _a2_3 = blk_JT[11];
-        const double _a3_0 = blk_JT[12];
-        const double _a3_1 = blk_JT[13];
-        const double _a3_2 = blk_JT[14];
-        const double _a3_3 = blk_JT[15];
-        const double _b0_0 = blk_Mr[0];
-        const double _b0_1 = blk_Mr[1];
-        const double _b0_2 = blk_Mr[2];
-        const double _b0_3 = blk_Mr[3];
-        const double _b1_0 = blk_Mr[4];
-        const double _b1_1 = blk_Mr[5];
-        const double _b1_2 = blk_Mr[6];
-        const double _b1_3 = blk_Mr[7];
-        const double _b2_0 = blk_Mr[8];
-        const double _b2_1 = blk_Mr[9];
-        const double _b2_2 = blk_Mr[10];
-        const double _b2_3 = blk_Mr[11];
-        const double _b3_0 = blk_Mr[12];
-        const double _b3_1 = blk_Mr[13];
-        const double _b3_2 = blk_Mr[14];
-        const double _b3_3 = blk_Mr[15];
+        const double _a0_0 = _blk_JT[0];
+        const double _a0_1 = _blk_JT[1];
+        const double _a0_2 = _blk_JT[2];
+        const double _a0_3 = _blk_JT[3];
+        const double _a1_0 = _blk_JT[4];
+        const double _a1_1 = _blk_JT[5];
+        const double _a1_2 = _blk_JT[6];
+        const double _a1_3 = _blk_JT[7];
+        const double _a2_0 = _blk_JT[8];
+        const double _a2_1 = _blk_JT[9];
+        const double _a2_2 = _blk_JT[10];
+        const double _a2_3 = _blk_JT[11];
+        const double _a3_0 = _blk_JT[12];
+        const double _a3_1 = _blk_JT[13];
+        const double _a3_2 = _blk_JT[14];
+        const double _a3_3 = _blk_JT[15];
+        const double _b0_0 = _blk_Mr[0];
+        const double _b0_1 = _blk_Mr[1];
+        const double _b0_2 = _blk_Mr[2];
+        const double _b0_3 = _blk_Mr[3];
+        const double _b1_0 = _blk_Mr[4];
+        const double _b1_1 = _blk_Mr[5];
+        const double _b1_2 = _blk_Mr[6];
+        const double _b1_3 = _blk_Mr[7];
+        const double _b2_0 = _blk_Mr[8];
+        const double _b2_1 = _blk_Mr[9];
+        const double _b2_2 = _blk_Mr[10];
+        const double _b2_3 = _blk_Mr[11];
+        const double _b3_0 = _blk_Mr[12];
+        const double _b3_1 = _blk_Mr[13];
+        const double _b3_2 = _blk_Mr[14];
+        const double _b3_3 = _blk_Mr[15];
         const double _s0 = _a2_2*_a3_3;
         const double _s1 = _a1_2*_a2_3;
         const double _s2 = _a1_3*_a3_2;
@@ -3917,80 +3917,80 @@ NHGEN_INLINE void eval_task_operational_mass(const double *q, const double *p, d
         const double _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33;
         const double _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15;
         const double _inv = 1.0/_det;
-        blk_Z[0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23);
-        blk_Z[1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23);
-        blk_Z[2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23);
-        blk_Z[3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23);
-        blk_Z[4] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27);
-        blk_Z[5] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27);
-        blk_Z[6] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27);
-        blk_Z[7] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27);
-        blk_Z[8] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35);
-        blk_Z[9] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35);
-        blk_Z[10] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35);
-        blk_Z[11] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35);
-        blk_Z[12] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39);
-        blk_Z[13] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39);
-        blk_Z[14] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39);
-        blk_Z[15] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39);
+        _blk_Z[0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23);
+        _blk_Z[1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23);
+        _blk_Z[2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23);
+        _blk_Z[3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23);
+        _blk_Z[4] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27);
+        _blk_Z[5] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27);
+        _blk_Z[6] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27);
+        _blk_Z[7] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27);
+        _blk_Z[8] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35);
+        _blk_Z[9] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35);
+        _blk_Z[10] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35);
+        _blk_Z[11] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35);
+        _blk_Z[12] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39);
+        _blk_Z[13] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39);
+        _blk_Z[14] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39);
+        _blk_Z[15] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_a0_2; (void)_a0_3; (void)_b0_0; (void)_b0_1; (void)_b0_2; (void)_b0_3;
         (void)_a1_0; (void)_a1_1; (void)_a1_2; (void)_a1_3; (void)_b1_0; (void)_b1_1; (void)_b1_2; (void)_b1_3;
         (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0; (void)_b2_1; (void)_b2_2; (void)_b2_3;
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0; (void)_b3_1; (void)_b3_2; (void)_b3_3;
     }
-    double blk_ZT[16];
-    blk_ZT[0] = blk_Z[0];
-    blk_ZT[1] = blk_Z[4];
-    blk_ZT[2] = blk_Z[8];
-    blk_ZT[3] = blk_Z[12];
-    blk_ZT[4] = blk_Z[1];
-    blk_ZT[5] = blk_Z[5];
-    blk_ZT[6] = blk_Z[9];
-    blk_ZT[7] = blk_Z[13];
-    blk_ZT[8] = blk_Z[2];
-    blk_ZT[9] = blk_Z[6];
-    blk_ZT[10] = blk_Z[10];
-    blk_ZT[11] = blk_Z[14];
-    blk_ZT[12] = blk_Z[3];
-    blk_ZT[13] = blk_Z[7];
-    blk_ZT[14] = blk_Z[11];
-    blk_ZT[15] = blk_Z[15];
-    double blk_Mbar[16];
-    /* Mbar = JT^-1 ZT (adjugate over determinant) */
+    double _blk_ZT[16];
+    _blk_ZT[0] = _blk_Z[0];
+    _blk_ZT[1] = _blk_Z[4];
+    _blk_ZT[2] = _blk_Z[8];
+    _blk_ZT[3] = _blk_Z[12];
+    _blk_ZT[4] = _blk_Z[1];
+    _blk_ZT[5] = _blk_Z[5];
+    _blk_ZT[6] = _blk_Z[9];
+    _blk_ZT[7] = _blk_Z[13];
+    _blk_ZT[8] = _blk_Z[2];
+    _blk_ZT[9] = _blk_Z[6];
+    _blk_ZT[10] = _blk_Z[10];
+    _blk_ZT[11] = _blk_Z[14];
+    _blk_ZT[12] = _blk_Z[3];
+    _blk_ZT[13] = _blk_Z[7];
+    _blk_ZT[14] = _blk_Z[11];
+    _blk_ZT[15] = _blk_Z[15];
+    double _blk_Mbar[16];
+    /* _Mbar = _JT^-1 _ZT (adjugate over determinant) */
     {
-        const double _a0_0 = blk_JT[0];
-        const double _a0_1 = blk_JT[1];
-        const double _a0_2 = blk_JT[2];
-        const double _a0_3 = blk_JT[3];
-        const double _a1_0 = blk_JT[4];
-        const double _a1_1 = blk_JT[5];
-        const double _a1_2 = blk_JT[6];
-        const double _a1_3 = blk_JT[7];
-        const double _a2_0 = blk_JT[8];
-        const double _a2_1 = blk_JT[9];
-        const double _a2_2 = blk_JT[10];
-        const double _a2_3 = blk_JT[11];
-        const double _a3_0 = blk_JT[12];
-        const double _a3_1 = blk_JT[13];
-        const double _a3_2 = blk_JT[14];
-        const double _a3_3 = blk_JT[15];
-        const double _b0_0 = blk_ZT[0];
-        const double _b0_1 = blk_ZT[1];
-        const double _b0_2 = blk_ZT[2];
-        const double _b0_3 = blk_ZT[3];
-        const double _b1_0 = blk_ZT[4];
-        const double _b1_1 = blk_ZT[5];
-        const double _b1_2 = blk_ZT[6];
-        const double _b1_3 = blk_ZT[7];
-        const double _b2_0 = blk_ZT[8];
-        const double _b2_1 = blk_ZT[9];
-        const double _b2_2 = blk_ZT[10];
-        const double _b2_3 = blk_ZT[11];
-        const double _b3_0 = blk_ZT[12];
-        const double _b3_1 = blk_ZT[13];
-        const double _b3_2 = blk_ZT[14];
-        const double _b3_3 = blk_ZT[15];
+        const double _a0_0 = _blk_JT[0];
+        const double _a0_1 = _blk_JT[1];
+        const double _a0_2 = _blk_JT[2];
+        const double _a0_3 = _blk_JT[3];
+        const double _a1_0 = _blk_JT[4];
+        const double _a1_1 = _blk_JT[5];
+        const double _a1_2 = _blk_JT[6];
+        const double _a1_3 = _blk_JT[7];
+        const double _a2_0 = _blk_JT[8];
+        const double _a2_1 = _blk_JT[9];
+        const double _a2_2 = _blk_JT[10];
+        const double _a2_3 = _blk_JT[11];
+        const double _a3_0 = _blk_JT[12];
+        const double _a3_1 = _blk_JT[13];
+        const double _a3_2 = _blk_JT[14];
+        const double _a3_3 = _blk_JT[15];
+        const double _b0_0 = _blk_ZT[0];
+        const double _b0_1 = _blk_ZT[1];
+        const double _b0_2 = _blk_ZT[2];
+        const double _b0_3 = _blk_ZT[3];
+        const double _b1_0 = _blk_ZT[4];
+        const double _b1_1 = _blk_ZT[5];
+        const double _b1_2 = _blk_ZT[6];
+        const double _b1_3 = _blk_ZT[7];
+        const double _b2_0 = _blk_ZT[8];
+        const double _b2_1 = _blk_ZT[9];
+        const double _b2_2 = _blk_ZT[10];
+        const double _b2_3 = _blk_ZT[11];
+        const double _b3_0 = _blk_ZT[12];
+        const double _b3_1 = _blk_ZT[13];
+        const double _b3_2 = _blk_ZT[14];
+        const double _b3_3 = _blk_ZT[15];
         const double _s0 = _a2_2*_a3_3;
         const double _s1 = _a1_2*_a2_3;
         const double _s2 = _a1_3*_a3_2;
@@ -4033,22 +4033,22 @@ NHGEN_INLINE void eval_task_operational_mass(const double *q, const double *p, d
         const double _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33;
         const double _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15;
         const double _inv = 1.0/_det;
-        blk_Mbar[0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23);
-        blk_Mbar[1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23);
-        blk_Mbar[2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23);
-        blk_Mbar[3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23);
-        blk_Mbar[4] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27);
-        blk_Mbar[5] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27);
-        blk_Mbar[6] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27);
-        blk_Mbar[7] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27);
-        blk_Mbar[8] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35);
-        blk_Mbar[9] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35);
-        blk_Mbar[10] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35);
-        blk_Mbar[11] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35);
-        blk_Mbar[12] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39);
-        blk_Mbar[13] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39);
-        blk_Mbar[14] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39);
-        blk_Mbar[15] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39);
+        _blk_Mbar[0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23);
+        _blk_Mbar[1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23);
+        _blk_Mbar[2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23);
+        _blk_Mbar[3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23);
+        _blk_Mbar[4] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27);
+        _blk_Mbar[5] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27);
+        _blk_Mbar[6] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27);
+        _blk_Mbar[7] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27);
+        _blk_Mbar[8] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35);
+        _blk_Mbar[9] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35);
+        _blk_Mbar[10] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35);
+        _blk_Mbar[11] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35);
+        _blk_Mbar[12] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39);
+        _blk_Mbar[13] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39);
+        _blk_Mbar[14] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39);
+        _blk_Mbar[15] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_a0_2; (void)_a0_3; (void)_b0_0; (void)_b0_1; (void)_b0_2; (void)_b0_3;
         (void)_a1_0; (void)_a1_1; (void)_a1_2; (void)_a1_3; (void)_b1_0; (void)_b1_1; (void)_b1_2; (void)_b1_3;
@@ -4056,22 +4056,22 @@ NHGEN_INLINE void eval_task_operational_mass(const double *q, const double *p, d
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0; (void)_b3_1; (void)_b3_2; (void)_b3_3;
     }
     /* Total ops: 173 */
-    _out[0 * _ld] = blk_Mbar[0];
-    _out[1 * _ld] = blk_Mbar[1];
-    _out[2 * _ld] = blk_Mbar[2];
-    _out[3 * _ld] = blk_Mbar[3];
-    _out[4 * _ld] = blk_Mbar[4];
-    _out[5 * _ld] = blk_Mbar[5];
-    _out[6 * _ld] = blk_Mbar[6];
-    _out[7 * _ld] = blk_Mbar[7];
-    _out[8 * _ld] = blk_Mbar[8];
-    _out[9 * _ld] = blk_Mbar[9];
-    _out[10 * _ld] = blk_Mbar[10];
-    _out[11 * _ld] = blk_Mbar[11];
-    _out[12 * _ld] = blk_Mbar[12];
-    _out[13 * _ld] = blk_Mbar[13];
-    _out[14 * _ld] = blk_Mbar[14];
-    _out[15 * _ld] = blk_Mbar[15];
+    _out[0 * _ld] = _blk_Mbar[0];
+    _out[1 * _ld] = _blk_Mbar[1];
+    _out[2 * _ld] = _blk_Mbar[2];
+    _out[3 * _ld] = _blk_Mbar[3];
+    _out[4 * _ld] = _blk_Mbar[4];
+    _out[5 * _ld] = _blk_Mbar[5];
+    _out[6 * _ld] = _blk_Mbar[6];
+    _out[7 * _ld] = _blk_Mbar[7];
+    _out[8 * _ld] = _blk_Mbar[8];
+    _out[9 * _ld] = _blk_Mbar[9];
+    _out[10 * _ld] = _blk_Mbar[10];
+    _out[11 * _ld] = _blk_Mbar[11];
+    _out[12 * _ld] = _blk_Mbar[12];
+    _out[13 * _ld] = _blk_Mbar[13];
+    _out[14 * _ld] = _blk_Mbar[14];
+    _out[15 * _ld] = _blk_Mbar[15];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4138,30 +4138,30 @@ const nhgen_kernel_meta *ddmm_task_operational_mass_meta(void)
 /* ---------------------------------------------------------------------------------------
  * task_operational_bias: Vbar = J^-T V' - Mbar J' eta (task, eq. 24)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_operational_bias(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double phi = q[2 * _ld];
-    const double th1 = q[3 * _ld];
-    const double th2 = q[4 * _ld];
-    const double theta_l_dot = eta[0 * _ld];
-    const double theta_r_dot = eta[1 * _ld];
-    const double th1_dot = eta[2 * _ld];
-    const double th2_dot = eta[3 * _ld];
-    const double m0 = p[0 * _ld];
-    const double J0 = p[1 * _ld];
-    const double m1 = p[2 * _ld];
-    const double J1 = p[3 * _ld];
-    const double m2 = p[4 * _ld];
-    const double J2 = p[5 * _ld];
-    const double l1 = p[6 * _ld];
-    const double l2 = p[7 * _ld];
-    const double lc1 = p[8 * _ld];
-    const double lc2 = p[9 * _ld];
-    const double l = p[10 * _ld];
-    const double b = p[11 * _ld];
-    const double r = p[12 * _ld];
-    const double d0 = p[13 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double theta_l_dot = _eta[0 * _ld];
+    const double theta_r_dot = _eta[1 * _ld];
+    const double th1_dot = _eta[2 * _ld];
+    const double th2_dot = _eta[3 * _ld];
+    const double m0 = _p[0 * _ld];
+    const double J0 = _p[1 * _ld];
+    const double m1 = _p[2 * _ld];
+    const double J1 = _p[3 * _ld];
+    const double m2 = _p[4 * _ld];
+    const double J2 = _p[5 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double lc1 = _p[8 * _ld];
+    const double lc2 = _p[9 * _ld];
+    const double l = _p[10 * _ld];
+    const double b = _p[11 * _ld];
+    const double r = _p[12 * _ld];
+    const double d0 = _p[13 * _ld];
     /* Intermediate terms (147) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*_tmp0;
@@ -4311,81 +4311,81 @@ NHGEN_INLINE void eval_task_operational_bias(const double *q, const double *eta,
     const double _tmp145 = -_tmp10*_tmp3*l1*r*theta_l_dot + _tmp11*th1_dot + _tmp12*_tmp140 + _tmp144;
     const double _tmp146 = _tmp102*((1.0/2.0)*_tmp0*r*theta_l_dot + (1.0/2.0)*_tmp0*r*theta_r_dot - _tmp138*r - _tmp145 + _tmp2*_tmp3*l*r*theta_l_dot);
     /* Outputs */
-    double blk_JT[16] = {0.0};
-    blk_JT[0] = _tmp6*r;
-    blk_JT[1] = r*(_tmp7 - _tmp8);
-    blk_JT[2] = r*(_tmp17 + _tmp6);
-    blk_JT[3] = r*((1.0/2.0)*_tmp2 - _tmp24 - _tmp8);
-    blk_JT[4] = r*(_tmp1 - _tmp5);
-    blk_JT[5] = _tmp25*r;
-    blk_JT[6] = r*((1.0/2.0)*_tmp0 - _tmp17 - _tmp5);
-    blk_JT[7] = r*(_tmp24 + _tmp25);
-    blk_JT[10] = -_tmp11 - _tmp15;
-    blk_JT[11] = _tmp19 + _tmp22;
-    blk_JT[14] = -_tmp15;
-    blk_JT[15] = _tmp22;
-    double blk_Mr[16] = {0.0};
-    blk_Mr[0] = _tmp26*(_tmp30 + _tmp32 + _tmp37 + _tmp54);
-    blk_Mr[1] = _tmp55;
-    blk_Mr[2] = _tmp64;
-    blk_Mr[3] = _tmp66;
-    blk_Mr[4] = _tmp55;
-    blk_Mr[5] = _tmp26*(-_tmp30 - _tmp32 - _tmp37 + _tmp54);
-    blk_Mr[6] = _tmp68;
-    blk_Mr[7] = _tmp69;
-    blk_Mr[8] = _tmp64;
-    blk_Mr[9] = _tmp68;
-    blk_Mr[10] = J1 + _tmp41 + _tmp42 + _tmp52 + _tmp70;
-    blk_Mr[11] = _tmp71;
-    blk_Mr[12] = _tmp66;
-    blk_Mr[13] = _tmp69;
-    blk_Mr[14] = _tmp71;
-    blk_Mr[15] = _tmp70;
-    double blk_Vr[4] = {0.0};
-    blk_Vr[0] = r*(_tmp101*_tmp91 + _tmp72*(-_tmp73 + _tmp79) + _tmp83*(_tmp74 + _tmp85 + _tmp86 - _tmp90) + th1_dot*(-_tmp80 + _tmp82) + theta_l_dot*(-_tmp111 - _tmp112 - _tmp113 - _tmp114 - _tmp116 + _tmp118 + _tmp119) + theta_r_dot*(-_tmp104 - _tmp105 - _tmp106 - _tmp107 + _tmp117));
-    blk_Vr[1] = r*(_tmp101*_tmp120 - _tmp121*theta_r_dot + _tmp72*(-_tmp73 - _tmp79) + _tmp83*(-_tmp74 - _tmp85 - _tmp86 - _tmp90) + th1_dot*(-_tmp80 - _tmp82) + theta_l_dot*(_tmp119 + _tmp121));
-    blk_Vr[2] = -_tmp102*_tmp115*_tmp122 + _tmp120*(-_tmp128 + _tmp26*_tmp27*_tmp38*l*l1*m2 + _tmp26*_tmp27*_tmp38*l*lc1*m1 + _tmp26*_tmp34*_tmp38*l*lc2*m2) - _tmp72*_tmp77 - _tmp77*_tmp81*th1_dot + _tmp91*(_tmp124 + _tmp125 + _tmp126 + _tmp128) + theta_l_dot*(-_tmp122*_tmp124 - _tmp122*_tmp125 - _tmp122*_tmp126 + 2*_tmp3*_tmp75*l1*lc2*m2*r*th2_dot);
-    blk_Vr[3] = _tmp35*(_tmp120*(-_tmp132 + _tmp133) + _tmp122*_tmp129 + _tmp76*_tmp83 + _tmp91*(_tmp132 + _tmp133) + theta_l_dot*(-_tmp122*_tmp130 - _tmp122*_tmp131 - 2*_tmp129));
-    double blk_Jdv[4] = {0.0};
-    blk_Jdv[0] = -_tmp127*_tmp137*theta_l_dot + _tmp137*_tmp26*_tmp3*theta_r_dot;
-    blk_Jdv[1] = -_tmp127*_tmp139*theta_l_dot + _tmp139*_tmp26*_tmp3*theta_r_dot;
-    blk_Jdv[2] = -_tmp141*th2_dot - _tmp142*th1_dot - _tmp143*theta_l_dot + _tmp143*theta_r_dot;
-    blk_Jdv[3] = -_tmp144*th2_dot - _tmp145*th1_dot - _tmp146*theta_l_dot + _tmp146*theta_r_dot;
-    double blk_Z[16];
-    /* Z = JT^-1 Mr (adjugate over determinant) */
+    double _blk_JT[16] = {0.0};
+    _blk_JT[0] = _tmp6*r;
+    _blk_JT[1] = r*(_tmp7 - _tmp8);
+    _blk_JT[2] = r*(_tmp17 + _tmp6);
+    _blk_JT[3] = r*((1.0/2.0)*_tmp2 - _tmp24 - _tmp8);
+    _blk_JT[4] = r*(_tmp1 - _tmp5);
+    _blk_JT[5] = _tmp25*r;
+    _blk_JT[6] = r*((1.0/2.0)*_tmp0 - _tmp17 - _tmp5);
+    _blk_JT[7] = r*(_tmp24 + _tmp25);
+    _blk_JT[10] = -_tmp11 - _tmp15;
+    _blk_JT[11] = _tmp19 + _tmp22;
+    _blk_JT[14] = -_tmp15;
+    _blk_JT[15] = _tmp22;
+    double _blk_Mr[16] = {0.0};
+    _blk_Mr[0] = _tmp26*(_tmp30 + _tmp32 + _tmp37 + _tmp54);
+    _blk_Mr[1] = _tmp55;
+    _blk_Mr[2] = _tmp64;
+    _blk_Mr[3] = _tmp66;
+    _blk_Mr[4] = _tmp55;
+    _blk_Mr[5] = _tmp26*(-_tmp30 - _tmp32 - _tmp37 + _tmp54);
+    _blk_Mr[6] = _tmp68;
+    _blk_Mr[7] = _tmp69;
+    _blk_Mr[8] = _tmp64;
+    _blk_Mr[9] = _tmp68;
+    _blk_Mr[10] = J1 + _tmp41 + _tmp42 + _tmp52 + _tmp70;
+    _blk_Mr[11] = _tmp71;
+    _blk_Mr[12] = _tmp66;
+    _blk_Mr[13] = _tmp69;
+    _blk_Mr[14] = _tmp71;
+    _blk_Mr[15] = _tmp70;
+    double _blk_Vr[4] = {0.0};
+    _blk_Vr[0] = r*(_tmp101*_tmp91 + _tmp72*(-_tmp73 + _tmp79) + _tmp83*(_tmp74 + _tmp85 + _tmp86 - _tmp90) + th1_dot*(-_tmp80 + _tmp82) + theta_l_dot*(-_tmp111 - _tmp112 - _tmp113 - _tmp114 - _tmp116 + _tmp118 + _tmp119) + theta_r_dot*(-_tmp104 - _tmp105 - _tmp106 - _tmp107 + _tmp117));
+    _blk_Vr[1] = r*(_tmp101*_tmp120 - _tmp121*theta_r_dot + _tmp72*(-_tmp73 - _tmp79) + _tmp83*(-_tmp74 - _tmp85 - _tmp86 - _tmp90) + th1_dot*(-_tmp80 - _tmp82) + theta_l_dot*(_tmp119 + _tmp121));
+    _blk_Vr[2] = -_tmp102*_tmp115*_tmp122 + _tmp120*(-_tmp128 + _tmp26*_tmp27*_tmp38*l*l1*m2 + _tmp26*_tmp27*_tmp38*l*lc1*m1 + _tmp26*_tmp34*_tmp38*l*lc2*m2) - _tmp72*_tmp77 - _tmp77*_tmp81*th1_dot + _tmp91*(_tmp124 + _tmp125 + _tmp126 + _tmp128) + theta_l_dot*(-_tmp122*_tmp124 - _tmp122*_tmp125 - _tmp122*_tmp126 + 2*_tmp3*_tmp75*l1*lc2*m2*r*th2_dot);
+    _blk_Vr[3] = _tmp35*(_tmp120*(-_tmp132 + _tmp133) + _tmp122*_tmp129 + _tmp76*_tmp83 + _tmp91*(_tmp132 + _tmp133) + theta_l_dot*(-_tmp122*_tmp130 - _tmp122*_tmp131 - 2*_tmp129));
+    double _blk_Jdv[4] = {0.0};
+    _blk_Jdv[0] = -_tmp127*_tmp137*theta_l_dot + _tmp137*_tmp26*_tmp3*theta_r_dot;
+    _blk_Jdv[1] = -_tmp127*_tmp139*theta_l_dot + _tmp139*_tmp26*_tmp3*theta_r_dot;
+    _blk_Jdv[2] = -_tmp141*th2_dot - _tmp142*th1_dot - _tmp143*theta_l_dot + _tmp143*theta_r_dot;
+    _blk_Jdv[3] = -_tmp144*th2_dot - _tmp145*th1_dot - _tmp146*theta_l_dot + _tmp146*theta_r_dot;
+    double _blk_Z[16];
+    /* _Z = _JT^-1 _Mr (adjugate over determinant) */
     {
-        const double _a0_0 = blk_JT[0];
-        const double _a0_1 = blk_JT[1];
-        const double _a0_2 = blk_JT[2];
-        const double _a0_3 = blk_JT[3];
-        const double _a1_0 = blk_JT[4];
-        const double _a1_1 = blk_JT[5];
-        const double _a1_2 = blk_JT[6];
-        const double _a1_3 = blk_JT[7];
-        const double _a2_0 = blk_JT[8];
-        const double _a2_1 = blk_JT[9];
-        const double _a2_2 = blk_JT[10];
-        const double _a2_3 = blk_JT[11];
-        const double _a3_0 = blk_JT[12];
-        const double _a3_1 = blk_JT[13];
-        const double _a3_2 = blk_JT[14];
-        const double _a3_3 = blk_JT[15];
-        const double _b0_0 = blk_Mr[0];
-        const double _b0_1 = blk_Mr[1];
-        const double _b0_2 = blk_Mr[2];
-        const double _b0_3 = blk_Mr[3];
-        const double _b1_0 = blk_Mr[4];
-        const double _b1_1 = blk_Mr[5];
-        const double _b1_2 = blk_Mr[6];
-        const double _b1_3 = blk_Mr[7];
-        const double _b2_0 = blk_Mr[8];
-        const double _b2_1 = blk_Mr[9];
-        const double _b2_2 = blk_Mr[10];
-        const double _b2_3 = blk_Mr[11];
-        const double _b3_0 = blk_Mr[12];
-        const double _b3_1 = blk_Mr[13];
-        const double _b3_2 = blk_Mr[14];
-        const double _b3_3 = blk_Mr[15];
+        const double _a0_0 = _blk_JT[0];
+        const double _a0_1 = _blk_JT[1];
+        const double _a0_2 = _blk_JT[2];
+        const double _a0_3 = _blk_JT[3];
+        const double _a1_0 = _blk_JT[4];
+        const double _a1_1 = _blk_JT[5];
+        const double _a1_2 = _blk_JT[6];
+        const double _a1_3 = _blk_JT[7];
+        const double _a2_0 = _blk_JT[8];
+        const double _a2_1 = _blk_JT[9];
+        const double _a2_2 = _blk_JT[10];
+        const double _a2_3 = _blk_JT[11];
+        const double _a3_0 = _blk_JT[12];
+        const double _a3_1 = _blk_JT[13];
+        const double _a3_2 = _blk_JT[14];
+        const double _a3_3 = _blk_JT[15];
+        const double _b0_0 = _blk_Mr[0];
+        const double _b0_1 = _blk_Mr[1];
+        const double _b0_2 = _blk_Mr[2];
+        const double _b0_3 = _blk_Mr[3];
+        const double _b1_0 = _blk_Mr[4];
+        const double _b1_1 = _blk_Mr[5];
+        const double _b1_2 = _blk_Mr[6];
+        const double _b1_3 = _blk_Mr[7];
+        const double _b2_0 = _blk_Mr[8];
+        const double _b2_1 = _blk_Mr[9];
+        const double _b2_2 = _blk_Mr[10];
+        const double _b2_3 = _blk_Mr[11];
+        const double _b3_0 = _blk_Mr[12];
+        const double _b3_1 = _blk_Mr[13];
+        const double _b3_2 = _blk_Mr[14];
+        const double _b3_3 = _blk_Mr[15];
         const double _s0 = _a2_2*_a3_3;
         const double _s1 = _a1_2*_a2_3;
         const double _s2 = _a1_3*_a3_2;
@@ -4428,80 +4428,80 @@ NHGEN_INLINE void eval_task_operational_bias(const double *q, const double *eta,
         const double _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33;
         const double _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15;
         const double _inv = 1.0/_det;
-        blk_Z[0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23);
-        blk_Z[1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23);
-        blk_Z[2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23);
-        blk_Z[3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23);
-        blk_Z[4] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27);
-        blk_Z[5] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27);
-        blk_Z[6] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27);
-        blk_Z[7] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27);
-        blk_Z[8] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35);
-        blk_Z[9] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35);
-        blk_Z[10] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35);
-        blk_Z[11] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35);
-        blk_Z[12] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39);
-        blk_Z[13] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39);
-        blk_Z[14] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39);
-        blk_Z[15] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39);
+        _blk_Z[0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23);
+        _blk_Z[1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23);
+        _blk_Z[2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23);
+        _blk_Z[3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23);
+        _blk_Z[4] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27);
+        _blk_Z[5] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27);
+        _blk_Z[6] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27);
+        _blk_Z[7] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27);
+        _blk_Z[8] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35);
+        _blk_Z[9] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35);
+        _blk_Z[10] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35);
+        _blk_Z[11] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35);
+        _blk_Z[12] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39);
+        _blk_Z[13] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39);
+        _blk_Z[14] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39);
+        _blk_Z[15] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_a0_2; (void)_a0_3; (void)_b0_0; (void)_b0_1; (void)_b0_2; (void)_b0_3;
         (void)_a1_0; (void)_a1_1; (void)_a1_2; (void)_a1_3; (void)_b1_0; (void)_b1_1; (void)_b1_2; (void)_b1_3;
         (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0; (void)_b2_1; (void)_b2_2; (void)_b2_3;
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0; (void)_b3_1; (void)_b3_2; (void)_b3_3;
     }
-    double blk_ZT[16];
-    blk_ZT[0] = blk_Z[0];
-    blk_ZT[1] = blk_Z[4];
-    blk_ZT[2] = blk_Z[8];
-    blk_ZT[3] = blk_Z[12];
-    blk_ZT[4] = blk_Z[1];
-    blk_ZT[5] = blk_Z[5];
-    blk_ZT[6] = blk_Z[9];
-    blk_ZT[7] = blk_Z[13];
-    blk_ZT[8] = blk_Z[2];
-    blk_ZT[9] = blk_Z[6];
-    blk_ZT[10] = blk_Z[10];
-    blk_ZT[11] = blk_Z[14];
-    blk_ZT[12] = blk_Z[3];
-    blk_ZT[13] = blk_Z[7];
-    blk_ZT[14] = blk_Z[11];
-    blk_ZT[15] = blk_Z[15];
-    double blk_Mbar[16];
-    /* Mbar = JT^-1 ZT (adjugate over determinant) */
+    double _blk_ZT[16];
+    _blk_ZT[0] = _blk_Z[0];
+    _blk_ZT[1] = _blk_Z[4];
+    _blk_ZT[2] = _blk_Z[8];
+    _blk_ZT[3] = _blk_Z[12];
+    _blk_ZT[4] = _blk_Z[1];
+    _blk_ZT[5] = _blk_Z[5];
+    _blk_ZT[6] = _blk_Z[9];
+    _blk_ZT[7] = _blk_Z[13];
+    _blk_ZT[8] = _blk_Z[2];
+    _blk_ZT[9] = _blk_Z[6];
+    _blk_ZT[10] = _blk_Z[10];
+    _blk_ZT[11] = _blk_Z[14];
+    _blk_ZT[12] = _blk_Z[3];
+    _blk_ZT[13] = _blk_Z[7];
+    _blk_ZT[14] = _blk_Z[11];
+    _blk_ZT[15] = _blk_Z[15];
+    double _blk_Mbar[16];
+    /* _Mbar = _JT^-1 _ZT (adjugate over determinant) */
     {
-        const double _a0_0 = blk_JT[0];
-        const double _a0_1 = blk_JT[1];
-        const double _a0_2 = blk_JT[2];
-        const double _a0_3 = blk_JT[3];
-        const double _a1_0 = blk_JT[4];
-        const double _a1_1 = blk_JT[5];
-        const double _a1_2 = blk_JT[6];
-        const double _a1_3 = blk_JT[7];
-        const double _a2_0 = blk_JT[8];
-        const double _a2_1 = blk_JT[9];
-        const double _a2_2 = blk_JT[10];
-        const double _a2_3 = blk_JT[11];
-        const double _a3_0 = blk_JT[12];
-        const double _a3_1 = blk_JT[13];
-        const double _a3_2 = blk_JT[14];
-        const double _a3_3 = blk_JT[15];
-        const double _b0_0 = blk_ZT[0];
-        const double _b0_1 = blk_ZT[1];
-        const double _b0_2 = blk_ZT[2];
-        const double _b0_3 = blk_ZT[3];
-        const double _b1_0 = blk_ZT[4];
-        const double _b1_1 = blk_ZT[5];
-        const double _b1_2 = blk_ZT[6];
-        const double _b1_3 = blk_ZT[7];
-        const double _b2_0 = blk_ZT[8];
-        const double _b2_1 = blk_ZT[9];
-        const double _b2_2 = blk_ZT[10];
-        const double _b2_3 = blk_ZT[11];
-        const double _b3_0 = blk_ZT[12];
-        const double _b3_1 = blk_ZT[13];
-        const double _b3_2 = blk_ZT[14];
-        const double _b3_3 = blk_ZT[15];
+        const double _a0_0 = _blk_JT[0];
+        const double _a0_1 = _blk_JT[1];
+        const double _a0_2 = _blk_JT[2];
+        const double _a0_3 = _blk_JT[3];
+        const double _a1_0 = _blk_JT[4];
+        const double _a1_1 = _blk_JT[5];
+        const double _a1_2 = _blk_JT[6];
+        const double _a1_3 = _blk_JT[7];
+        const double _a2_0 = _blk_JT[8];
+        const double _a2_1 = _blk_JT[9];
+        const double _a2_2 = _blk_JT[10];
+        const double _a2_3 = _blk_JT[11];
+        const double _a3_0 = _blk_JT[12];
+        const double _a3_1 = _blk_JT[13];
+        const double _a3_2 = _blk_JT[14];
+        const double _a3_3 = _blk_JT[15];
+        const double _b0_0 = _blk_ZT[0];
+        const double _b0_1 = _blk_ZT[1];
+        const double _b0_2 = _blk_ZT[2];
+        const double _b0_3 = _blk_ZT[3];
+        const double _b1_0 = _blk_ZT[4];
+        const double _b1_1 = _blk_ZT[5];
+        const double _b1_2 = _blk_ZT[6];
+        const double _b1_3 = _blk_ZT[7];
+        const double _b2_0 = _blk_ZT[8];
+        const double _b2_1 = _blk_ZT[9];
+        const double _b2_2 = _blk_ZT[10];
+        const double _b2_3 = _blk_ZT[11];
+        const double _b3_0 = _blk_ZT[12];
+        const double _b3_1 = _blk_ZT[13];
+        const double _b3_2 = _blk_ZT[14];
+        const double _b3_3 = _blk_ZT[15];
         const double _s0 = _a2_2*_a3_3;
         const double _s1 = _a1_2*_a2_3;
         const double _s2 = _a1_3*_a3_2;
@@ -4544,51 +4544,51 @@ NHGEN_INLINE void eval_task_operational_bias(const double *q, const double *eta,
         const double _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33;
         const double _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15;
         const double _inv = 1.0/_det;
-        blk_Mbar[0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23);
-        blk_Mbar[1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23);
-        blk_Mbar[2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23);
-        blk_Mbar[3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23);
-        blk_Mbar[4] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27);
-        blk_Mbar[5] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27);
-        blk_Mbar[6] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27);
-        blk_Mbar[7] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27);
-        blk_Mbar[8] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35);
-        blk_Mbar[9] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35);
-        blk_Mbar[10] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35);
-        blk_Mbar[11] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35);
-        blk_Mbar[12] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39);
-        blk_Mbar[13] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39);
-        blk_Mbar[14] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39);
-        blk_Mbar[15] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39);
+        _blk_Mbar[0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23);
+        _blk_Mbar[1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23);
+        _blk_Mbar[2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23);
+        _blk_Mbar[3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23);
+        _blk_Mbar[4] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27);
+        _blk_Mbar[5] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27);
+        _blk_Mbar[6] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27);
+        _blk_Mbar[7] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27);
+        _blk_Mbar[8] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35);
+        _blk_Mbar[9] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35);
+        _blk_Mbar[10] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35);
+        _blk_Mbar[11] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35);
+        _blk_Mbar[12] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39);
+        _blk_Mbar[13] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39);
+        _blk_Mbar[14] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39);
+        _blk_Mbar[15] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_a0_2; (void)_a0_3; (void)_b0_0; (void)_b0_1; (void)_b0_2; (void)_b0_3;
         (void)_a1_0; (void)_a1_1; (void)_a1_2; (void)_a1_3; (void)_b1_0; (void)_b1_1; (void)_b1_2; (void)_b1_3;
         (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0; (void)_b2_1; (void)_b2_2; (void)_b2_3;
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0; (void)_b3_1; (void)_b3_2; (void)_b3_3;
     }
-    double blk_a[4];
-    /* a = JT^-1 Vr (adjugate over determinant) */
+    double _blk_a[4];
+    /* _a = _JT^-1 _Vr (adjugate over determinant) */
     {
-        const double _a0_0 = blk_JT[0];
-        const double _a0_1 = blk_JT[1];
-        const double _a0_2 = blk_JT[2];
-        const double _a0_3 = blk_JT[3];
-        const double _a1_0 = blk_JT[4];
-        const double _a1_1 = blk_JT[5];
-        const double _a1_2 = blk_JT[6];
-        const double _a1_3 = blk_JT[7];
-        const double _a2_0 = blk_JT[8];
-        const double _a2_1 = blk_JT[9];
-        const double _a2_2 = blk_JT[10];
-        const double _a2_3 = blk_JT[11];
-        const double _a3_0 = blk_JT[12];
-        const double _a3_1 = blk_JT[13];
-        const double _a3_2 = blk_JT[14];
-        const double _a3_3 = blk_JT[15];
-        const double _b0_0 = blk_Vr[0];
-        const double _b1_0 = blk_Vr[1];
-        const double _b2_0 = blk_Vr[2];
-        const double _b3_0 = blk_Vr[3];
+        const double _a0_0 = _blk_JT[0];
+        const double _a0_1 = _blk_JT[1];
+        const double _a0_2 = _blk_JT[2];
+        const double _a0_3 = _blk_JT[3];
+        const double _a1_0 = _blk_JT[4];
+        const double _a1_1 = _blk_JT[5];
+        const double _a1_2 = _blk_JT[6];
+        const double _a1_3 = _blk_JT[7];
+        const double _a2_0 = _blk_JT[8];
+        const double _a2_1 = _blk_JT[9];
+        const double _a2_2 = _blk_JT[10];
+        const double _a2_3 = _blk_JT[11];
+        const double _a3_0 = _blk_JT[12];
+        const double _a3_1 = _blk_JT[13];
+        const double _a3_2 = _blk_JT[14];
+        const double _a3_3 = _blk_JT[15];
+        const double _b0_0 = _blk_Vr[0];
+        const double _b1_0 = _blk_Vr[1];
+        const double _b2_0 = _blk_Vr[2];
+        const double _b3_0 = _blk_Vr[3];
         const double _s0 = _a2_2*_a3_3;
         const double _s1 = _a1_2*_a2_3;
         const double _s2 = _a1_3*_a3_2;
@@ -4619,31 +4619,31 @@ NHGEN_INLINE void eval_task_operational_bias(const double *q, const double *eta,
         const double _s27 = _a0_0*_a2_1;
         const double _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15;
         const double _inv = 1.0/_det;
-        blk_a[0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19));
-        blk_a[1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19));
-        blk_a[2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25));
-        blk_a[3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25));
+        _blk_a[0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19));
+        _blk_a[1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19));
+        _blk_a[2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25));
+        _blk_a[3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25));
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_a0_2; (void)_a0_3; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_a1_2; (void)_a1_3; (void)_b1_0;
         (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0;
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0;
     }
-    double blk_b[4];
-    blk_b[0] = blk_Mbar[0]*blk_Jdv[0] + blk_Mbar[1]*blk_Jdv[1] + blk_Mbar[2]*blk_Jdv[2] + blk_Mbar[3]*blk_Jdv[3];
-    blk_b[1] = blk_Mbar[4]*blk_Jdv[0] + blk_Mbar[5]*blk_Jdv[1] + blk_Mbar[6]*blk_Jdv[2] + blk_Mbar[7]*blk_Jdv[3];
-    blk_b[2] = blk_Mbar[8]*blk_Jdv[0] + blk_Mbar[9]*blk_Jdv[1] + blk_Mbar[10]*blk_Jdv[2] + blk_Mbar[11]*blk_Jdv[3];
-    blk_b[3] = blk_Mbar[12]*blk_Jdv[0] + blk_Mbar[13]*blk_Jdv[1] + blk_Mbar[14]*blk_Jdv[2] + blk_Mbar[15]*blk_Jdv[3];
-    double blk_out[4];
-    blk_out[0] = blk_a[0] - blk_b[0];
-    blk_out[1] = blk_a[1] - blk_b[1];
-    blk_out[2] = blk_a[2] - blk_b[2];
-    blk_out[3] = blk_a[3] - blk_b[3];
+    double _blk_b[4];
+    _blk_b[0] = _blk_Mbar[0]*_blk_Jdv[0] + _blk_Mbar[1]*_blk_Jdv[1] + _blk_Mbar[2]*_blk_Jdv[2] + _blk_Mbar[3]*_blk_Jdv[3];
+    _blk_b[1] = _blk_Mbar[4]*_blk_Jdv[0] + _blk_Mbar[5]*_blk_Jdv[1] + _blk_Mbar[6]*_blk_Jdv[2] + _blk_Mbar[7]*_blk_Jdv[3];
+    _blk_b[2] = _blk_Mbar[8]*_blk_Jdv[0] + _blk_Mbar[9]*_blk_Jdv[1] + _blk_Mbar[10]*_blk_Jdv[2] + _blk_Mbar[11]*_blk_Jdv[3];
+    _blk_b[3] = _blk_Mbar[12]*_blk_Jdv[0] + _blk_Mbar[13]*_blk_Jdv[1] + _blk_Mbar[14]*_blk_Jdv[2] + _blk_Mbar[15]*_blk_Jdv[3];
+    double _blk_out[4];
+    _blk_out[0] = _blk_a[0] - _blk_b[0];
+    _blk_out[1] = _blk_a[1] - _blk_b[1];
+    _blk_out[2] = _blk_a[2] - _blk_b[2];
+    _blk_out[3] = _blk_a[3] - _blk_b[3];
     /* Total ops: 489 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */

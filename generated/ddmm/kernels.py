@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2339111c06e05f41f9551db00cf7696eda08076fe88bcbb11f0c254eacd5491a
-# content:  sha256:0b6f55f01208d90448c23f2acaae1a4b1bc7867efc3847e0381fa375ebd57c6f
+# inputs:   sha256:d0c477ab8c8898d65fabc20735ada4b94f8a7e7742b0851cf59889d59107f2bb
+# content:  sha256:b7476df0738f27774542e7a253e1c8057f66210ef66876760c6f4223b0f2c7bc
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -96,10 +96,10 @@ KERNELS = {
 }
 
 
-def _mass_matrix_single(q, p):
+def _mass_matrix_single(_q, _p):
     """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = p
+    _, _, phi, th1, th2, = _q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = _p
     _tmp0 = m0 + m1 + m2
     _tmp1 = math.sin(phi)
     _tmp2 = phi + th1
@@ -122,8 +122,8 @@ def _mass_matrix_single(q, p):
     _tmp19 = J2 + lc2**2*m2
     _tmp20 = J1 + 2*_tmp18 + _tmp19 + l1**2*m2 + lc1**2*m1
     _tmp21 = _tmp18 + _tmp19
-    out = [[_tmp0, 0, _tmp10, _tmp11, _tmp12, ], [0, _tmp0, _tmp17, _tmp16, _tmp15, ], [_tmp10, _tmp17, J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0, _tmp20, _tmp21, ], [_tmp11, _tmp16, _tmp20, _tmp20, _tmp21, ], [_tmp12, _tmp15, _tmp21, _tmp21, _tmp19, ], ]
-    return out
+    _out = [[_tmp0, 0, _tmp10, _tmp11, _tmp12, ], [0, _tmp0, _tmp17, _tmp16, _tmp15, ], [_tmp10, _tmp17, J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0, _tmp20, _tmp21, ], [_tmp11, _tmp16, _tmp20, _tmp20, _tmp21, ], [_tmp12, _tmp15, _tmp21, _tmp21, _tmp19, ], ]
+    return _out
 
 
 def mass_matrix(q, p):
@@ -131,19 +131,19 @@ def mass_matrix(q, p):
 
     Returns shape (..., 5, 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _mass_matrix_single(q.tolist(), p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, th1, th2, = _split(q)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = _split(_p)
     # Intermediate terms (22)
     _tmp0 = m0 + m1 + m2
     _tmp1 = np.sin(phi)
@@ -168,39 +168,39 @@ def mass_matrix(q, p):
     _tmp20 = J1 + 2*_tmp18 + _tmp19 + l1**2*m2 + lc1**2*m1
     _tmp21 = _tmp18 + _tmp19
     # Outputs
-    out = np.zeros(_batch + (5, 5))
-    out[..., 0, 0] = _tmp0
-    out[..., 0, 2] = _tmp10
-    out[..., 0, 3] = _tmp11
-    out[..., 0, 4] = _tmp12
-    out[..., 1, 1] = _tmp0
-    out[..., 1, 2] = _tmp17
-    out[..., 1, 3] = _tmp16
-    out[..., 1, 4] = _tmp15
-    out[..., 2, 0] = _tmp10
-    out[..., 2, 1] = _tmp17
-    out[..., 2, 2] = J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
-    out[..., 2, 3] = _tmp20
-    out[..., 2, 4] = _tmp21
-    out[..., 3, 0] = _tmp11
-    out[..., 3, 1] = _tmp16
-    out[..., 3, 2] = _tmp20
-    out[..., 3, 3] = _tmp20
-    out[..., 3, 4] = _tmp21
-    out[..., 4, 0] = _tmp12
-    out[..., 4, 1] = _tmp15
-    out[..., 4, 2] = _tmp21
-    out[..., 4, 3] = _tmp21
-    out[..., 4, 4] = _tmp19
+    _out = np.zeros(_batch + (5, 5))
+    _out[..., 0, 0] = _tmp0
+    _out[..., 0, 2] = _tmp10
+    _out[..., 0, 3] = _tmp11
+    _out[..., 0, 4] = _tmp12
+    _out[..., 1, 1] = _tmp0
+    _out[..., 1, 2] = _tmp17
+    _out[..., 1, 3] = _tmp16
+    _out[..., 1, 4] = _tmp15
+    _out[..., 2, 0] = _tmp10
+    _out[..., 2, 1] = _tmp17
+    _out[..., 2, 2] = J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
+    _out[..., 2, 3] = _tmp20
+    _out[..., 2, 4] = _tmp21
+    _out[..., 3, 0] = _tmp11
+    _out[..., 3, 1] = _tmp16
+    _out[..., 3, 2] = _tmp20
+    _out[..., 3, 3] = _tmp20
+    _out[..., 3, 4] = _tmp21
+    _out[..., 4, 0] = _tmp12
+    _out[..., 4, 1] = _tmp15
+    _out[..., 4, 2] = _tmp21
+    _out[..., 4, 3] = _tmp21
+    _out[..., 4, 4] = _tmp19
     # Total ops: 63
-    return out
+    return _out
 
 
-def _bias_single(q, qd, p):
+def _bias_single(_q, _qd, _p):
     """bias for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    _, _, phi_dot, th1_dot, th2_dot, = qd
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = p
+    _, _, phi, th1, th2, = _q
+    _, _, phi_dot, th1_dot, th2_dot, = _qd
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = phi_dot**2
     _tmp2 = _tmp1*m0
@@ -229,8 +229,8 @@ def _bias_single(q, qd, p):
     _tmp25 = _tmp6*lc2*math.sin(th2)
     _tmp26 = _tmp25*th2_dot
     _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26
-    out = [_tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9, _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7, _tmp27, _tmp27, _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7, ]
-    return out
+    _out = [_tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9, _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7, _tmp27, _tmp27, _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7, ]
+    return _out
 
 
 def bias(q, qd, p):
@@ -238,21 +238,21 @@ def bias(q, qd, p):
 
     Returns shape (..., 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    qd = np.asarray(qd, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _qd = np.asarray(qd, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _bias_single(q.tolist(), qd.tolist(), p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, qd, p)
-    _, _, phi, th1, th2, = _split(q)
-    _, _, phi_dot, th1_dot, th2_dot, = _split(qd)
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = _split(p)
+    _batch = _batch_shape(_q, _qd, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    _, _, phi_dot, th1_dot, th2_dot, = _split(_qd)
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = _split(_p)
     # Intermediate terms (28)
     _tmp0 = np.cos(phi)
     _tmp1 = phi_dot**2
@@ -283,26 +283,26 @@ def bias(q, qd, p):
     _tmp26 = _tmp25*th2_dot
     _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26
     # Outputs
-    out = np.zeros(_batch + (5,))
-    out[..., 0] = _tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9
-    out[..., 1] = _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7
-    out[..., 2] = _tmp27
-    out[..., 3] = _tmp27
-    out[..., 4] = _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7
+    _out = np.zeros(_batch + (5,))
+    _out[..., 0] = _tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9
+    _out[..., 1] = _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7
+    _out[..., 2] = _tmp27
+    _out[..., 3] = _tmp27
+    _out[..., 4] = _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7
     # Total ops: 102
-    return out
+    return _out
 
 
-def _input_matrix_single(q, p):
+def _input_matrix_single(_q, _p):
     """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = p
+    _, _, phi, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
     _tmp0 = 1/r
     _tmp1 = _tmp0*math.cos(phi)
     _tmp2 = _tmp0*math.sin(phi)
     _tmp3 = (1/2)*_tmp0*b
-    out = [[_tmp1, _tmp1, 0, 0, ], [_tmp2, _tmp2, 0, 0, ], [-_tmp3, _tmp3, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
-    return out
+    _out = [[_tmp1, _tmp1, 0, 0, ], [_tmp2, _tmp2, 0, 0, ], [-_tmp3, _tmp3, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
+    return _out
 
 
 def input_matrix(q, p):
@@ -310,44 +310,44 @@ def input_matrix(q, p):
 
     Returns shape (..., 5, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _input_matrix_single(q.tolist(), p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, _, _, = _split(q)
-    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, _, _, = _split(_q)
+    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _split(_p)
     # Intermediate terms (4)
     _tmp0 = 1/r
     _tmp1 = _tmp0*np.cos(phi)
     _tmp2 = _tmp0*np.sin(phi)
     _tmp3 = (1/2)*_tmp0*b
     # Outputs
-    out = np.zeros(_batch + (5, 4))
-    out[..., 0, 0] = _tmp1
-    out[..., 0, 1] = _tmp1
-    out[..., 1, 0] = _tmp2
-    out[..., 1, 1] = _tmp2
-    out[..., 2, 0] = -_tmp3
-    out[..., 2, 1] = _tmp3
-    out[..., 3, 2] = 1
-    out[..., 4, 3] = 1
+    _out = np.zeros(_batch + (5, 4))
+    _out[..., 0, 0] = _tmp1
+    _out[..., 0, 1] = _tmp1
+    _out[..., 1, 0] = _tmp2
+    _out[..., 1, 1] = _tmp2
+    _out[..., 2, 0] = -_tmp3
+    _out[..., 2, 1] = _tmp3
+    _out[..., 3, 2] = 1
+    _out[..., 4, 3] = 1
     # Total ops: 8
-    return out
+    return _out
 
 
-def _constraint_matrix_single(q, p):
+def _constraint_matrix_single(_q, _p):
     """constraint_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = p
-    out = [[math.sin(phi), -math.cos(phi), l, 0, 0, ], ]
-    return out
+    _, _, phi, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _p
+    _out = [[math.sin(phi), -math.cos(phi), l, 0, 0, ], ]
+    return _out
 
 
 def constraint_matrix(q, p):
@@ -355,36 +355,36 @@ def constraint_matrix(q, p):
 
     Returns shape (..., 1, 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _constraint_matrix_single(q.tolist(), p.tolist())
+            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, _, _, = _split(q)
-    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, _, _, = _split(_q)
+    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1, 5))
-    out[..., 0, 0] = np.sin(phi)
-    out[..., 0, 1] = -np.cos(phi)
-    out[..., 0, 2] = l
+    _out = np.zeros(_batch + (1, 5))
+    _out[..., 0, 0] = np.sin(phi)
+    _out[..., 0, 1] = -np.cos(phi)
+    _out[..., 0, 2] = l
     # Total ops: 3
-    return out
+    return _out
 
 
-def _constraint_residual_single(q, qd, p):
+def _constraint_residual_single(_q, _qd, _p):
     """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    x_F_dot, y_F_dot, phi_dot, _, _, = qd
-    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = p
-    out = [l*phi_dot + x_F_dot*math.sin(phi) - y_F_dot*math.cos(phi), ]
-    return out
+    _, _, phi, _, _, = _q
+    x_F_dot, y_F_dot, phi_dot, _, _, = _qd
+    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _p
+    _out = [l*phi_dot + x_F_dot*math.sin(phi) - y_F_dot*math.cos(phi), ]
+    return _out
 
 
 def constraint_residual(q, qd, p):
@@ -392,33 +392,33 @@ def constraint_residual(q, qd, p):
 
     Returns shape (..., 1).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    qd = np.asarray(qd, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _qd = np.asarray(qd, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _constraint_residual_single(q.tolist(), qd.tolist(), p.tolist())
+            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, qd, p)
-    _, _, phi, _, _, = _split(q)
-    x_F_dot, y_F_dot, phi_dot, _, _, = _split(qd)
-    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(p)
+    _batch = _batch_shape(_q, _qd, _p)
+    _, _, phi, _, _, = _split(_q)
+    x_F_dot, y_F_dot, phi_dot, _, _, = _split(_qd)
+    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
     # Total ops: 7
-    return out
+    return _out
 
 
-def _null_space_single(q, p):
+def _null_space_single(_q, _p):
     """null_space for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
+    _, _, phi, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
@@ -428,8 +428,8 @@ def _null_space_single(q, p):
     _tmp6 = _tmp3*_tmp5
     _tmp7 = _tmp1*_tmp3
     _tmp8 = _tmp0*_tmp5
-    out = [[_tmp2 + _tmp6, _tmp2 - _tmp6, 0, 0, ], [_tmp7 - _tmp8, _tmp7 + _tmp8, 0, 0, ], [-_tmp4, _tmp4, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
-    return out
+    _out = [[_tmp2 + _tmp6, _tmp2 - _tmp6, 0, 0, ], [_tmp7 - _tmp8, _tmp7 + _tmp8, 0, 0, ], [-_tmp4, _tmp4, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
+    return _out
 
 
 def null_space(q, p):
@@ -437,19 +437,19 @@ def null_space(q, p):
 
     Returns shape (..., 5, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _null_space_single(q.tolist(), p.tolist())
+            _res = _null_space_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, _, _, = _split(q)
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, _, _, = _split(_q)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (9)
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*r
@@ -461,23 +461,23 @@ def null_space(q, p):
     _tmp7 = _tmp1*_tmp3
     _tmp8 = _tmp0*_tmp5
     # Outputs
-    out = np.zeros(_batch + (5, 4))
-    out[..., 0, 0] = _tmp2 + _tmp6
-    out[..., 0, 1] = _tmp2 - _tmp6
-    out[..., 1, 0] = _tmp7 - _tmp8
-    out[..., 1, 1] = _tmp7 + _tmp8
-    out[..., 2, 0] = -_tmp4
-    out[..., 2, 1] = _tmp4
-    out[..., 3, 2] = 1
-    out[..., 4, 3] = 1
+    _out = np.zeros(_batch + (5, 4))
+    _out[..., 0, 0] = _tmp2 + _tmp6
+    _out[..., 0, 1] = _tmp2 - _tmp6
+    _out[..., 1, 0] = _tmp7 - _tmp8
+    _out[..., 1, 1] = _tmp7 + _tmp8
+    _out[..., 2, 0] = -_tmp4
+    _out[..., 2, 1] = _tmp4
+    _out[..., 3, 2] = 1
+    _out[..., 4, 3] = 1
     # Total ops: 14
-    return out
+    return _out
 
 
-def _reduced_mass_matrix_single(q, p):
+def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = q
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = p
+    _, _, _, th1, th2, = _q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = r**2
     _tmp1 = 1/b
     _tmp2 = math.sin(th1)
@@ -521,8 +521,8 @@ def _reduced_mass_matrix_single(q, p):
     _tmp40 = r*(_tmp36 + _tmp38)
     _tmp41 = J2 + _tmp16
     _tmp42 = _tmp22 + _tmp41
-    out = [[_tmp0*(_tmp11 + _tmp25 + _tmp5 + _tmp7), _tmp26, _tmp35, _tmp37, ], [_tmp26, _tmp0*(-_tmp11 + _tmp25 - _tmp5 - _tmp7), _tmp39, _tmp40, ], [_tmp35, _tmp39, J1 + _tmp14 + _tmp15 + _tmp23 + _tmp41, _tmp42, ], [_tmp37, _tmp40, _tmp42, _tmp41, ], ]
-    return out
+    _out = [[_tmp0*(_tmp11 + _tmp25 + _tmp5 + _tmp7), _tmp26, _tmp35, _tmp37, ], [_tmp26, _tmp0*(-_tmp11 + _tmp25 - _tmp5 - _tmp7), _tmp39, _tmp40, ], [_tmp35, _tmp39, J1 + _tmp14 + _tmp15 + _tmp23 + _tmp41, _tmp42, ], [_tmp37, _tmp40, _tmp42, _tmp41, ], ]
+    return _out
 
 
 def reduced_mass_matrix(q, p):
@@ -530,19 +530,19 @@ def reduced_mass_matrix(q, p):
 
     Returns shape (..., 4, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _reduced_mass_matrix_single(q.tolist(), p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, _, th1, th2, = _split(q)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, _, th1, th2, = _split(_q)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(_p)
     # Intermediate terms (43)
     _tmp0 = r**2
     _tmp1 = 1/b
@@ -588,32 +588,32 @@ def reduced_mass_matrix(q, p):
     _tmp41 = J2 + _tmp16
     _tmp42 = _tmp22 + _tmp41
     # Outputs
-    out = np.zeros(_batch + (4, 4))
-    out[..., 0, 0] = _tmp0*(_tmp11 + _tmp25 + _tmp5 + _tmp7)
-    out[..., 0, 1] = _tmp26
-    out[..., 0, 2] = _tmp35
-    out[..., 0, 3] = _tmp37
-    out[..., 1, 0] = _tmp26
-    out[..., 1, 1] = _tmp0*(-_tmp11 + _tmp25 - _tmp5 - _tmp7)
-    out[..., 1, 2] = _tmp39
-    out[..., 1, 3] = _tmp40
-    out[..., 2, 0] = _tmp35
-    out[..., 2, 1] = _tmp39
-    out[..., 2, 2] = J1 + _tmp14 + _tmp15 + _tmp23 + _tmp41
-    out[..., 2, 3] = _tmp42
-    out[..., 3, 0] = _tmp37
-    out[..., 3, 1] = _tmp40
-    out[..., 3, 2] = _tmp42
-    out[..., 3, 3] = _tmp41
+    _out = np.zeros(_batch + (4, 4))
+    _out[..., 0, 0] = _tmp0*(_tmp11 + _tmp25 + _tmp5 + _tmp7)
+    _out[..., 0, 1] = _tmp26
+    _out[..., 0, 2] = _tmp35
+    _out[..., 0, 3] = _tmp37
+    _out[..., 1, 0] = _tmp26
+    _out[..., 1, 1] = _tmp0*(-_tmp11 + _tmp25 - _tmp5 - _tmp7)
+    _out[..., 1, 2] = _tmp39
+    _out[..., 1, 3] = _tmp40
+    _out[..., 2, 0] = _tmp35
+    _out[..., 2, 1] = _tmp39
+    _out[..., 2, 2] = J1 + _tmp14 + _tmp15 + _tmp23 + _tmp41
+    _out[..., 2, 3] = _tmp42
+    _out[..., 3, 0] = _tmp37
+    _out[..., 3, 1] = _tmp40
+    _out[..., 3, 2] = _tmp42
+    _out[..., 3, 3] = _tmp41
     # Total ops: 129
-    return out
+    return _out
 
 
-def _reduced_bias_single(q, eta, p):
+def _reduced_bias_single(_q, _eta, _p):
     """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = p
+    _, _, _, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = th2_dot**2
     _tmp1 = th1 + th2
     _tmp2 = math.cos(_tmp1)
@@ -691,8 +691,8 @@ def _reduced_bias_single(q, eta, p):
     _tmp74 = _tmp12*_tmp35
     _tmp75 = (1/2)*_tmp2*_tmp71
     _tmp76 = _tmp69 + _tmp74
-    out = [r*(_tmp0*(_tmp15 - _tmp5) + _tmp19*(_tmp10 + _tmp23 + _tmp26 - _tmp31) + _tmp32*_tmp44 + th1_dot*(-_tmp16 + _tmp18) + theta_l_dot*(-_tmp55 - _tmp56 - _tmp57 - _tmp58 - _tmp60 + _tmp62 + _tmp63) + theta_r_dot*(-_tmp48 - _tmp49 - _tmp50 - _tmp51 + _tmp61)), r*(_tmp0*(-_tmp15 - _tmp5) + _tmp19*(-_tmp10 - _tmp23 - _tmp26 - _tmp31) + _tmp44*_tmp64 - _tmp65*theta_r_dot + th1_dot*(-_tmp16 - _tmp18) + theta_l_dot*(_tmp63 + _tmp65)), -_tmp0*_tmp13 - _tmp14*_tmp66*r*th2_dot + _tmp32*(_tmp67 + _tmp68 + _tmp70 + _tmp72) - _tmp59*th1_dot + _tmp64*(_tmp20*_tmp33*_tmp34*l*l1*m2 + _tmp20*_tmp33*_tmp34*l*lc1*m1 + _tmp33*_tmp34*_tmp8*l*lc2*m2 - _tmp72) + theta_l_dot*(2*_tmp11*_tmp6*l1*lc2*m2*r*th2_dot - _tmp66*_tmp67 - _tmp66*_tmp68 - _tmp66*_tmp70), _tmp3*(_tmp12*_tmp19 + _tmp32*(_tmp75 + _tmp76) + _tmp64*(-_tmp75 + _tmp76) + _tmp66*_tmp73 + theta_l_dot*(-_tmp66*_tmp69 - _tmp66*_tmp74 - 2*_tmp73)), ]
-    return out
+    _out = [r*(_tmp0*(_tmp15 - _tmp5) + _tmp19*(_tmp10 + _tmp23 + _tmp26 - _tmp31) + _tmp32*_tmp44 + th1_dot*(-_tmp16 + _tmp18) + theta_l_dot*(-_tmp55 - _tmp56 - _tmp57 - _tmp58 - _tmp60 + _tmp62 + _tmp63) + theta_r_dot*(-_tmp48 - _tmp49 - _tmp50 - _tmp51 + _tmp61)), r*(_tmp0*(-_tmp15 - _tmp5) + _tmp19*(-_tmp10 - _tmp23 - _tmp26 - _tmp31) + _tmp44*_tmp64 - _tmp65*theta_r_dot + th1_dot*(-_tmp16 - _tmp18) + theta_l_dot*(_tmp63 + _tmp65)), -_tmp0*_tmp13 - _tmp14*_tmp66*r*th2_dot + _tmp32*(_tmp67 + _tmp68 + _tmp70 + _tmp72) - _tmp59*th1_dot + _tmp64*(_tmp20*_tmp33*_tmp34*l*l1*m2 + _tmp20*_tmp33*_tmp34*l*lc1*m1 + _tmp33*_tmp34*_tmp8*l*lc2*m2 - _tmp72) + theta_l_dot*(2*_tmp11*_tmp6*l1*lc2*m2*r*th2_dot - _tmp66*_tmp67 - _tmp66*_tmp68 - _tmp66*_tmp70), _tmp3*(_tmp12*_tmp19 + _tmp32*(_tmp75 + _tmp76) + _tmp64*(-_tmp75 + _tmp76) + _tmp66*_tmp73 + theta_l_dot*(-_tmp66*_tmp69 - _tmp66*_tmp74 - 2*_tmp73)), ]
+    return _out
 
 
 def reduced_bias(q, eta, p):
@@ -700,21 +700,21 @@ def reduced_bias(q, eta, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _reduced_bias_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = _split(_p)
     # Intermediate terms (77)
     _tmp0 = th2_dot**2
     _tmp1 = th1 + th2
@@ -794,20 +794,20 @@ def reduced_bias(q, eta, p):
     _tmp75 = (1/2)*_tmp2*_tmp71
     _tmp76 = _tmp69 + _tmp74
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = r*(_tmp0*(_tmp15 - _tmp5) + _tmp19*(_tmp10 + _tmp23 + _tmp26 - _tmp31) + _tmp32*_tmp44 + th1_dot*(-_tmp16 + _tmp18) + theta_l_dot*(-_tmp55 - _tmp56 - _tmp57 - _tmp58 - _tmp60 + _tmp62 + _tmp63) + theta_r_dot*(-_tmp48 - _tmp49 - _tmp50 - _tmp51 + _tmp61))
-    out[..., 1] = r*(_tmp0*(-_tmp15 - _tmp5) + _tmp19*(-_tmp10 - _tmp23 - _tmp26 - _tmp31) + _tmp44*_tmp64 - _tmp65*theta_r_dot + th1_dot*(-_tmp16 - _tmp18) + theta_l_dot*(_tmp63 + _tmp65))
-    out[..., 2] = -_tmp0*_tmp13 - _tmp14*_tmp66*r*th2_dot + _tmp32*(_tmp67 + _tmp68 + _tmp70 + _tmp72) - _tmp59*th1_dot + _tmp64*(_tmp20*_tmp33*_tmp34*l*l1*m2 + _tmp20*_tmp33*_tmp34*l*lc1*m1 + _tmp33*_tmp34*_tmp8*l*lc2*m2 - _tmp72) + theta_l_dot*(2*_tmp11*_tmp6*l1*lc2*m2*r*th2_dot - _tmp66*_tmp67 - _tmp66*_tmp68 - _tmp66*_tmp70)
-    out[..., 3] = _tmp3*(_tmp12*_tmp19 + _tmp32*(_tmp75 + _tmp76) + _tmp64*(-_tmp75 + _tmp76) + _tmp66*_tmp73 + theta_l_dot*(-_tmp66*_tmp69 - _tmp66*_tmp74 - 2*_tmp73))
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = r*(_tmp0*(_tmp15 - _tmp5) + _tmp19*(_tmp10 + _tmp23 + _tmp26 - _tmp31) + _tmp32*_tmp44 + th1_dot*(-_tmp16 + _tmp18) + theta_l_dot*(-_tmp55 - _tmp56 - _tmp57 - _tmp58 - _tmp60 + _tmp62 + _tmp63) + theta_r_dot*(-_tmp48 - _tmp49 - _tmp50 - _tmp51 + _tmp61))
+    _out[..., 1] = r*(_tmp0*(-_tmp15 - _tmp5) + _tmp19*(-_tmp10 - _tmp23 - _tmp26 - _tmp31) + _tmp44*_tmp64 - _tmp65*theta_r_dot + th1_dot*(-_tmp16 - _tmp18) + theta_l_dot*(_tmp63 + _tmp65))
+    _out[..., 2] = -_tmp0*_tmp13 - _tmp14*_tmp66*r*th2_dot + _tmp32*(_tmp67 + _tmp68 + _tmp70 + _tmp72) - _tmp59*th1_dot + _tmp64*(_tmp20*_tmp33*_tmp34*l*l1*m2 + _tmp20*_tmp33*_tmp34*l*lc1*m1 + _tmp33*_tmp34*_tmp8*l*lc2*m2 - _tmp72) + theta_l_dot*(2*_tmp11*_tmp6*l1*lc2*m2*r*th2_dot - _tmp66*_tmp67 - _tmp66*_tmp68 - _tmp66*_tmp70)
+    _out[..., 3] = _tmp3*(_tmp12*_tmp19 + _tmp32*(_tmp75 + _tmp76) + _tmp64*(-_tmp75 + _tmp76) + _tmp66*_tmp73 + theta_l_dot*(-_tmp66*_tmp69 - _tmp66*_tmp74 - 2*_tmp73))
     # Total ops: 222
-    return out
+    return _out
 
 
-def _kinetic_energy_single(q, eta, p):
+def _kinetic_energy_single(_q, _eta, _p):
     """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = p
+    _, _, _, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = th1_dot*th2_dot
     _tmp1 = th1_dot**2
     _tmp2 = (1/2)*_tmp1
@@ -890,8 +890,8 @@ def _kinetic_energy_single(q, eta, p):
     _tmp79 = _tmp41*_tmp68
     _tmp80 = _tmp24*_tmp39
     _tmp81 = _tmp61*_tmp72
-    out = [-J0*_tmp36 + J1*_tmp14 + J1*_tmp2 - J1*_tmp28 - J1*_tmp36 + J2*_tmp0 + J2*_tmp14 + J2*_tmp2 - J2*_tmp28 + J2*_tmp3 - J2*_tmp36 + _tmp0*_tmp17 + _tmp0*_tmp5 + _tmp1*_tmp17 + _tmp10*m1 + _tmp10*m2 + _tmp13*_tmp15 + _tmp13*_tmp38 + _tmp14*_tmp20 + _tmp14*_tmp37 + _tmp14*_tmp5 + _tmp14*_tmp55 - _tmp15*_tmp27 + _tmp16*_tmp51 - _tmp16*_tmp54 - _tmp16*_tmp77 + _tmp17*_tmp52 - _tmp17*_tmp56 - _tmp17*_tmp76 + _tmp18*_tmp19 + _tmp19*_tmp4 + _tmp2*_tmp20 - _tmp20*_tmp28 - _tmp20*_tmp36 + _tmp20*_tmp64 + _tmp20*_tmp66 + _tmp21*_tmp23 + _tmp21*_tmp25 + _tmp21*_tmp26 + _tmp21*_tmp46 + _tmp21*_tmp47 + _tmp21*_tmp48 + _tmp21*_tmp71 + _tmp21*_tmp74 + _tmp21*_tmp75 + _tmp23*_tmp24 + _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp46 + _tmp24*_tmp47 + _tmp24*_tmp48 - _tmp24*_tmp71 + _tmp24*_tmp74 + _tmp24*_tmp75 - _tmp27*_tmp38 - _tmp28*_tmp37 - _tmp28*_tmp5 - _tmp28*_tmp55 - _tmp28*_tmp63 + _tmp3*_tmp5 - _tmp32*theta_l_dot - _tmp32*theta_r_dot + _tmp33*_tmp51 - _tmp33*_tmp54 - _tmp33*_tmp77 - _tmp34*theta_l_dot - _tmp34*theta_r_dot - _tmp35*_tmp57*_tmp7 - _tmp36*_tmp37 - _tmp36*_tmp5 - _tmp36*_tmp59 - _tmp36*_tmp60 + _tmp37*_tmp64 + _tmp37*_tmp66 - _tmp43*theta_l_dot - _tmp43*theta_r_dot - _tmp44*theta_l_dot - _tmp44*theta_r_dot + _tmp5*_tmp64 + _tmp5*_tmp66 + _tmp50*_tmp62 + _tmp52*_tmp63 - _tmp56*_tmp63 + _tmp59*_tmp64 + _tmp59*_tmp66 + _tmp60*_tmp64 + _tmp60*_tmp66 - _tmp63*_tmp76 + _tmp64*_tmp65 + _tmp65*_tmp66 + _tmp67*_tmp69 + _tmp67*_tmp73 - _tmp69*_tmp70 + _tmp7*_tmp9 + _tmp70*_tmp73 + _tmp78*_tmp79 + _tmp78*_tmp81 - _tmp79*_tmp80 + _tmp80*_tmp81, ]
-    return out
+    _out = [-J0*_tmp36 + J1*_tmp14 + J1*_tmp2 - J1*_tmp28 - J1*_tmp36 + J2*_tmp0 + J2*_tmp14 + J2*_tmp2 - J2*_tmp28 + J2*_tmp3 - J2*_tmp36 + _tmp0*_tmp17 + _tmp0*_tmp5 + _tmp1*_tmp17 + _tmp10*m1 + _tmp10*m2 + _tmp13*_tmp15 + _tmp13*_tmp38 + _tmp14*_tmp20 + _tmp14*_tmp37 + _tmp14*_tmp5 + _tmp14*_tmp55 - _tmp15*_tmp27 + _tmp16*_tmp51 - _tmp16*_tmp54 - _tmp16*_tmp77 + _tmp17*_tmp52 - _tmp17*_tmp56 - _tmp17*_tmp76 + _tmp18*_tmp19 + _tmp19*_tmp4 + _tmp2*_tmp20 - _tmp20*_tmp28 - _tmp20*_tmp36 + _tmp20*_tmp64 + _tmp20*_tmp66 + _tmp21*_tmp23 + _tmp21*_tmp25 + _tmp21*_tmp26 + _tmp21*_tmp46 + _tmp21*_tmp47 + _tmp21*_tmp48 + _tmp21*_tmp71 + _tmp21*_tmp74 + _tmp21*_tmp75 + _tmp23*_tmp24 + _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp46 + _tmp24*_tmp47 + _tmp24*_tmp48 - _tmp24*_tmp71 + _tmp24*_tmp74 + _tmp24*_tmp75 - _tmp27*_tmp38 - _tmp28*_tmp37 - _tmp28*_tmp5 - _tmp28*_tmp55 - _tmp28*_tmp63 + _tmp3*_tmp5 - _tmp32*theta_l_dot - _tmp32*theta_r_dot + _tmp33*_tmp51 - _tmp33*_tmp54 - _tmp33*_tmp77 - _tmp34*theta_l_dot - _tmp34*theta_r_dot - _tmp35*_tmp57*_tmp7 - _tmp36*_tmp37 - _tmp36*_tmp5 - _tmp36*_tmp59 - _tmp36*_tmp60 + _tmp37*_tmp64 + _tmp37*_tmp66 - _tmp43*theta_l_dot - _tmp43*theta_r_dot - _tmp44*theta_l_dot - _tmp44*theta_r_dot + _tmp5*_tmp64 + _tmp5*_tmp66 + _tmp50*_tmp62 + _tmp52*_tmp63 - _tmp56*_tmp63 + _tmp59*_tmp64 + _tmp59*_tmp66 + _tmp60*_tmp64 + _tmp60*_tmp66 - _tmp63*_tmp76 + _tmp64*_tmp65 + _tmp65*_tmp66 + _tmp67*_tmp69 + _tmp67*_tmp73 - _tmp69*_tmp70 + _tmp7*_tmp9 + _tmp70*_tmp73 + _tmp78*_tmp79 + _tmp78*_tmp81 - _tmp79*_tmp80 + _tmp80*_tmp81, ]
+    return _out
 
 
 def kinetic_energy(q, eta, p):
@@ -899,21 +899,21 @@ def kinetic_energy(q, eta, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _kinetic_energy_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(_p)
     # Intermediate terms (82)
     _tmp0 = th1_dot*th2_dot
     _tmp1 = th1_dot**2
@@ -998,17 +998,17 @@ def kinetic_energy(q, eta, p):
     _tmp80 = _tmp24*_tmp39
     _tmp81 = _tmp61*_tmp72
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = -J0*_tmp36 + J1*_tmp14 + J1*_tmp2 - J1*_tmp28 - J1*_tmp36 + J2*_tmp0 + J2*_tmp14 + J2*_tmp2 - J2*_tmp28 + J2*_tmp3 - J2*_tmp36 + _tmp0*_tmp17 + _tmp0*_tmp5 + _tmp1*_tmp17 + _tmp10*m1 + _tmp10*m2 + _tmp13*_tmp15 + _tmp13*_tmp38 + _tmp14*_tmp20 + _tmp14*_tmp37 + _tmp14*_tmp5 + _tmp14*_tmp55 - _tmp15*_tmp27 + _tmp16*_tmp51 - _tmp16*_tmp54 - _tmp16*_tmp77 + _tmp17*_tmp52 - _tmp17*_tmp56 - _tmp17*_tmp76 + _tmp18*_tmp19 + _tmp19*_tmp4 + _tmp2*_tmp20 - _tmp20*_tmp28 - _tmp20*_tmp36 + _tmp20*_tmp64 + _tmp20*_tmp66 + _tmp21*_tmp23 + _tmp21*_tmp25 + _tmp21*_tmp26 + _tmp21*_tmp46 + _tmp21*_tmp47 + _tmp21*_tmp48 + _tmp21*_tmp71 + _tmp21*_tmp74 + _tmp21*_tmp75 + _tmp23*_tmp24 + _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp46 + _tmp24*_tmp47 + _tmp24*_tmp48 - _tmp24*_tmp71 + _tmp24*_tmp74 + _tmp24*_tmp75 - _tmp27*_tmp38 - _tmp28*_tmp37 - _tmp28*_tmp5 - _tmp28*_tmp55 - _tmp28*_tmp63 + _tmp3*_tmp5 - _tmp32*theta_l_dot - _tmp32*theta_r_dot + _tmp33*_tmp51 - _tmp33*_tmp54 - _tmp33*_tmp77 - _tmp34*theta_l_dot - _tmp34*theta_r_dot - _tmp35*_tmp57*_tmp7 - _tmp36*_tmp37 - _tmp36*_tmp5 - _tmp36*_tmp59 - _tmp36*_tmp60 + _tmp37*_tmp64 + _tmp37*_tmp66 - _tmp43*theta_l_dot - _tmp43*theta_r_dot - _tmp44*theta_l_dot - _tmp44*theta_r_dot + _tmp5*_tmp64 + _tmp5*_tmp66 + _tmp50*_tmp62 + _tmp52*_tmp63 - _tmp56*_tmp63 + _tmp59*_tmp64 + _tmp59*_tmp66 + _tmp60*_tmp64 + _tmp60*_tmp66 - _tmp63*_tmp76 + _tmp64*_tmp65 + _tmp65*_tmp66 + _tmp67*_tmp69 + _tmp67*_tmp73 - _tmp69*_tmp70 + _tmp7*_tmp9 + _tmp70*_tmp73 + _tmp78*_tmp79 + _tmp78*_tmp81 - _tmp79*_tmp80 + _tmp80*_tmp81
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = -J0*_tmp36 + J1*_tmp14 + J1*_tmp2 - J1*_tmp28 - J1*_tmp36 + J2*_tmp0 + J2*_tmp14 + J2*_tmp2 - J2*_tmp28 + J2*_tmp3 - J2*_tmp36 + _tmp0*_tmp17 + _tmp0*_tmp5 + _tmp1*_tmp17 + _tmp10*m1 + _tmp10*m2 + _tmp13*_tmp15 + _tmp13*_tmp38 + _tmp14*_tmp20 + _tmp14*_tmp37 + _tmp14*_tmp5 + _tmp14*_tmp55 - _tmp15*_tmp27 + _tmp16*_tmp51 - _tmp16*_tmp54 - _tmp16*_tmp77 + _tmp17*_tmp52 - _tmp17*_tmp56 - _tmp17*_tmp76 + _tmp18*_tmp19 + _tmp19*_tmp4 + _tmp2*_tmp20 - _tmp20*_tmp28 - _tmp20*_tmp36 + _tmp20*_tmp64 + _tmp20*_tmp66 + _tmp21*_tmp23 + _tmp21*_tmp25 + _tmp21*_tmp26 + _tmp21*_tmp46 + _tmp21*_tmp47 + _tmp21*_tmp48 + _tmp21*_tmp71 + _tmp21*_tmp74 + _tmp21*_tmp75 + _tmp23*_tmp24 + _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp46 + _tmp24*_tmp47 + _tmp24*_tmp48 - _tmp24*_tmp71 + _tmp24*_tmp74 + _tmp24*_tmp75 - _tmp27*_tmp38 - _tmp28*_tmp37 - _tmp28*_tmp5 - _tmp28*_tmp55 - _tmp28*_tmp63 + _tmp3*_tmp5 - _tmp32*theta_l_dot - _tmp32*theta_r_dot + _tmp33*_tmp51 - _tmp33*_tmp54 - _tmp33*_tmp77 - _tmp34*theta_l_dot - _tmp34*theta_r_dot - _tmp35*_tmp57*_tmp7 - _tmp36*_tmp37 - _tmp36*_tmp5 - _tmp36*_tmp59 - _tmp36*_tmp60 + _tmp37*_tmp64 + _tmp37*_tmp66 - _tmp43*theta_l_dot - _tmp43*theta_r_dot - _tmp44*theta_l_dot - _tmp44*theta_r_dot + _tmp5*_tmp64 + _tmp5*_tmp66 + _tmp50*_tmp62 + _tmp52*_tmp63 - _tmp56*_tmp63 + _tmp59*_tmp64 + _tmp59*_tmp66 + _tmp60*_tmp64 + _tmp60*_tmp66 - _tmp63*_tmp76 + _tmp64*_tmp65 + _tmp65*_tmp66 + _tmp67*_tmp69 + _tmp67*_tmp73 - _tmp69*_tmp70 + _tmp7*_tmp9 + _tmp70*_tmp73 + _tmp78*_tmp79 + _tmp78*_tmp81 - _tmp79*_tmp80 + _tmp80*_tmp81
     # Total ops: 288
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _forward_dynamics_single(q, eta, tau, p):
+def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = p
+    _, _, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
@@ -1125,30 +1125,30 @@ def _forward_dynamics_single(q, eta, tau, p):
     _tmp113 = _tmp18*_tmp77
     _tmp114 = (1/2)*_tmp109*_tmp33
     _tmp115 = _tmp112 + _tmp113
-    qdot = [theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7), theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9), _tmp4*r*theta_r_dot - _tmp5*theta_l_dot, th1_dot, th2_dot, ]
-    Mr = [[_tmp10*(_tmp14 + _tmp16 + _tmp21 + _tmp38), _tmp39, _tmp48, _tmp50, ], [_tmp39, _tmp10*(-_tmp14 - _tmp16 - _tmp21 + _tmp38), _tmp52, _tmp53, ], [_tmp48, _tmp52, J1 + _tmp25 + _tmp26 + _tmp36 + _tmp54, _tmp55, ], [_tmp50, _tmp53, _tmp55, _tmp54, ], ]
-    Vr = [r*(_tmp56*(-_tmp57 + _tmp63) + _tmp67*(_tmp58 + _tmp68 + _tmp69 - _tmp73) + _tmp74*_tmp83 + th1_dot*(-_tmp64 + _tmp66) + theta_l_dot*(-_tmp92 - _tmp93 - _tmp94 - _tmp95 - _tmp96 + _tmp98 + _tmp99) + theta_r_dot*(-_tmp85 - _tmp86 - _tmp87 - _tmp88 + _tmp97)), r*(_tmp100*_tmp83 - _tmp101*theta_r_dot + _tmp56*(-_tmp57 - _tmp63) + _tmp67*(-_tmp58 - _tmp68 - _tmp69 - _tmp73) + th1_dot*(-_tmp64 - _tmp66) + theta_l_dot*(_tmp101 + _tmp99)), _tmp100*(_tmp10*_tmp11*_tmp22*l*l1*m2 + _tmp10*_tmp11*_tmp22*l*lc1*m1 + _tmp10*_tmp18*_tmp22*l*lc2*m2 - _tmp110) - _tmp102*_tmp103 - _tmp102*th1_dot - _tmp56*_tmp61 + _tmp74*(_tmp105 + _tmp107 + _tmp108 + _tmp110) + theta_l_dot*(-_tmp105*_tmp106 - _tmp106*_tmp107 - _tmp106*_tmp108 + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot), _tmp19*(_tmp100*(-_tmp114 + _tmp115) + _tmp103*_tmp111*th1_dot + _tmp60*_tmp67 + _tmp74*(_tmp114 + _tmp115) + theta_l_dot*(-_tmp106*_tmp112 - _tmp106*_tmp113 - _tmp111*_tmp84)), ]
-    rhs = _sub(tau, Vr)
-    _a0_0 = Mr[0][0]
-    _a0_1 = Mr[0][1]
-    _a0_2 = Mr[0][2]
-    _a0_3 = Mr[0][3]
-    _b0_0 = rhs[0]
-    _a1_0 = Mr[1][0]
-    _a1_1 = Mr[1][1]
-    _a1_2 = Mr[1][2]
-    _a1_3 = Mr[1][3]
-    _b1_0 = rhs[1]
-    _a2_0 = Mr[2][0]
-    _a2_1 = Mr[2][1]
-    _a2_2 = Mr[2][2]
-    _a2_3 = Mr[2][3]
-    _b2_0 = rhs[2]
-    _a3_0 = Mr[3][0]
-    _a3_1 = Mr[3][1]
-    _a3_2 = Mr[3][2]
-    _a3_3 = Mr[3][3]
-    _b3_0 = rhs[3]
+    _qdot = [theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7), theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9), _tmp4*r*theta_r_dot - _tmp5*theta_l_dot, th1_dot, th2_dot, ]
+    _Mr = [[_tmp10*(_tmp14 + _tmp16 + _tmp21 + _tmp38), _tmp39, _tmp48, _tmp50, ], [_tmp39, _tmp10*(-_tmp14 - _tmp16 - _tmp21 + _tmp38), _tmp52, _tmp53, ], [_tmp48, _tmp52, J1 + _tmp25 + _tmp26 + _tmp36 + _tmp54, _tmp55, ], [_tmp50, _tmp53, _tmp55, _tmp54, ], ]
+    _Vr = [r*(_tmp56*(-_tmp57 + _tmp63) + _tmp67*(_tmp58 + _tmp68 + _tmp69 - _tmp73) + _tmp74*_tmp83 + th1_dot*(-_tmp64 + _tmp66) + theta_l_dot*(-_tmp92 - _tmp93 - _tmp94 - _tmp95 - _tmp96 + _tmp98 + _tmp99) + theta_r_dot*(-_tmp85 - _tmp86 - _tmp87 - _tmp88 + _tmp97)), r*(_tmp100*_tmp83 - _tmp101*theta_r_dot + _tmp56*(-_tmp57 - _tmp63) + _tmp67*(-_tmp58 - _tmp68 - _tmp69 - _tmp73) + th1_dot*(-_tmp64 - _tmp66) + theta_l_dot*(_tmp101 + _tmp99)), _tmp100*(_tmp10*_tmp11*_tmp22*l*l1*m2 + _tmp10*_tmp11*_tmp22*l*lc1*m1 + _tmp10*_tmp18*_tmp22*l*lc2*m2 - _tmp110) - _tmp102*_tmp103 - _tmp102*th1_dot - _tmp56*_tmp61 + _tmp74*(_tmp105 + _tmp107 + _tmp108 + _tmp110) + theta_l_dot*(-_tmp105*_tmp106 - _tmp106*_tmp107 - _tmp106*_tmp108 + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot), _tmp19*(_tmp100*(-_tmp114 + _tmp115) + _tmp103*_tmp111*th1_dot + _tmp60*_tmp67 + _tmp74*(_tmp114 + _tmp115) + theta_l_dot*(-_tmp106*_tmp112 - _tmp106*_tmp113 - _tmp111*_tmp84)), ]
+    _rhs = _sub(_tau, _Vr)
+    _a0_0 = _Mr[0][0]
+    _a0_1 = _Mr[0][1]
+    _a0_2 = _Mr[0][2]
+    _a0_3 = _Mr[0][3]
+    _b0_0 = _rhs[0]
+    _a1_0 = _Mr[1][0]
+    _a1_1 = _Mr[1][1]
+    _a1_2 = _Mr[1][2]
+    _a1_3 = _Mr[1][3]
+    _b1_0 = _rhs[1]
+    _a2_0 = _Mr[2][0]
+    _a2_1 = _Mr[2][1]
+    _a2_2 = _Mr[2][2]
+    _a2_3 = _Mr[2][3]
+    _b2_0 = _rhs[2]
+    _a3_0 = _Mr[3][0]
+    _a3_1 = _Mr[3][1]
+    _a3_2 = _Mr[3][2]
+    _a3_3 = _Mr[3][3]
+    _b3_0 = _rhs[3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -1179,9 +1179,9 @@ def _forward_dynamics_single(q, eta, tau, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    etad = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
-    out = qdot + etad
-    return out
+    _etad = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    _out = _qdot + _etad
+    return _out
 
 
 def forward_dynamics(q, eta, tau, p):
@@ -1189,22 +1189,22 @@ def forward_dynamics(q, eta, tau, p):
 
     Returns shape (..., 9).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    tau = np.asarray(tau, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and tau.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _tau = np.asarray(tau, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _forward_dynamics_single(q.tolist(), eta.tolist(), tau.tolist(), p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, tau, p)
-    _, _, phi, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
+    _batch = _batch_shape(_q, _eta, _tau, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(_p)
     # Intermediate terms (116)
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*r
@@ -1323,38 +1323,38 @@ def forward_dynamics(q, eta, tau, p):
     _tmp114 = (1/2)*_tmp109*_tmp33
     _tmp115 = _tmp112 + _tmp113
     # Outputs
-    qdot = np.zeros(_batch + (5,))
-    qdot[..., 0] = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
-    qdot[..., 1] = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
-    qdot[..., 2] = _tmp4*r*theta_r_dot - _tmp5*theta_l_dot
-    qdot[..., 3] = th1_dot
-    qdot[..., 4] = th2_dot
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp10*(_tmp14 + _tmp16 + _tmp21 + _tmp38)
-    Mr[..., 0, 1] = _tmp39
-    Mr[..., 0, 2] = _tmp48
-    Mr[..., 0, 3] = _tmp50
-    Mr[..., 1, 0] = _tmp39
-    Mr[..., 1, 1] = _tmp10*(-_tmp14 - _tmp16 - _tmp21 + _tmp38)
-    Mr[..., 1, 2] = _tmp52
-    Mr[..., 1, 3] = _tmp53
-    Mr[..., 2, 0] = _tmp48
-    Mr[..., 2, 1] = _tmp52
-    Mr[..., 2, 2] = J1 + _tmp25 + _tmp26 + _tmp36 + _tmp54
-    Mr[..., 2, 3] = _tmp55
-    Mr[..., 3, 0] = _tmp50
-    Mr[..., 3, 1] = _tmp53
-    Mr[..., 3, 2] = _tmp55
-    Mr[..., 3, 3] = _tmp54
-    Vr = np.zeros(_batch + (4,))
-    Vr[..., 0] = r*(_tmp56*(-_tmp57 + _tmp63) + _tmp67*(_tmp58 + _tmp68 + _tmp69 - _tmp73) + _tmp74*_tmp83 + th1_dot*(-_tmp64 + _tmp66) + theta_l_dot*(-_tmp92 - _tmp93 - _tmp94 - _tmp95 - _tmp96 + _tmp98 + _tmp99) + theta_r_dot*(-_tmp85 - _tmp86 - _tmp87 - _tmp88 + _tmp97))
-    Vr[..., 1] = r*(_tmp100*_tmp83 - _tmp101*theta_r_dot + _tmp56*(-_tmp57 - _tmp63) + _tmp67*(-_tmp58 - _tmp68 - _tmp69 - _tmp73) + th1_dot*(-_tmp64 - _tmp66) + theta_l_dot*(_tmp101 + _tmp99))
-    Vr[..., 2] = _tmp100*(_tmp10*_tmp11*_tmp22*l*l1*m2 + _tmp10*_tmp11*_tmp22*l*lc1*m1 + _tmp10*_tmp18*_tmp22*l*lc2*m2 - _tmp110) - _tmp102*_tmp103 - _tmp102*th1_dot - _tmp56*_tmp61 + _tmp74*(_tmp105 + _tmp107 + _tmp108 + _tmp110) + theta_l_dot*(-_tmp105*_tmp106 - _tmp106*_tmp107 - _tmp106*_tmp108 + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot)
-    Vr[..., 3] = _tmp19*(_tmp100*(-_tmp114 + _tmp115) + _tmp103*_tmp111*th1_dot + _tmp60*_tmp67 + _tmp74*(_tmp114 + _tmp115) + theta_l_dot*(-_tmp106*_tmp112 - _tmp106*_tmp113 - _tmp111*_tmp84))
-    rhs = tau - Vr
-    # etad = Mr^-1 rhs (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(Mr.reshape(_batch + (16,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, = _split(rhs.reshape(_batch + (4,)))
+    _qdot = np.zeros(_batch + (5,))
+    _qdot[..., 0] = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
+    _qdot[..., 1] = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
+    _qdot[..., 2] = _tmp4*r*theta_r_dot - _tmp5*theta_l_dot
+    _qdot[..., 3] = th1_dot
+    _qdot[..., 4] = th2_dot
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp10*(_tmp14 + _tmp16 + _tmp21 + _tmp38)
+    _Mr[..., 0, 1] = _tmp39
+    _Mr[..., 0, 2] = _tmp48
+    _Mr[..., 0, 3] = _tmp50
+    _Mr[..., 1, 0] = _tmp39
+    _Mr[..., 1, 1] = _tmp10*(-_tmp14 - _tmp16 - _tmp21 + _tmp38)
+    _Mr[..., 1, 2] = _tmp52
+    _Mr[..., 1, 3] = _tmp53
+    _Mr[..., 2, 0] = _tmp48
+    _Mr[..., 2, 1] = _tmp52
+    _Mr[..., 2, 2] = J1 + _tmp25 + _tmp26 + _tmp36 + _tmp54
+    _Mr[..., 2, 3] = _tmp55
+    _Mr[..., 3, 0] = _tmp50
+    _Mr[..., 3, 1] = _tmp53
+    _Mr[..., 3, 2] = _tmp55
+    _Mr[..., 3, 3] = _tmp54
+    _Vr = np.zeros(_batch + (4,))
+    _Vr[..., 0] = r*(_tmp56*(-_tmp57 + _tmp63) + _tmp67*(_tmp58 + _tmp68 + _tmp69 - _tmp73) + _tmp74*_tmp83 + th1_dot*(-_tmp64 + _tmp66) + theta_l_dot*(-_tmp92 - _tmp93 - _tmp94 - _tmp95 - _tmp96 + _tmp98 + _tmp99) + theta_r_dot*(-_tmp85 - _tmp86 - _tmp87 - _tmp88 + _tmp97))
+    _Vr[..., 1] = r*(_tmp100*_tmp83 - _tmp101*theta_r_dot + _tmp56*(-_tmp57 - _tmp63) + _tmp67*(-_tmp58 - _tmp68 - _tmp69 - _tmp73) + th1_dot*(-_tmp64 - _tmp66) + theta_l_dot*(_tmp101 + _tmp99))
+    _Vr[..., 2] = _tmp100*(_tmp10*_tmp11*_tmp22*l*l1*m2 + _tmp10*_tmp11*_tmp22*l*lc1*m1 + _tmp10*_tmp18*_tmp22*l*lc2*m2 - _tmp110) - _tmp102*_tmp103 - _tmp102*th1_dot - _tmp56*_tmp61 + _tmp74*(_tmp105 + _tmp107 + _tmp108 + _tmp110) + theta_l_dot*(-_tmp105*_tmp106 - _tmp106*_tmp107 - _tmp106*_tmp108 + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot)
+    _Vr[..., 3] = _tmp19*(_tmp100*(-_tmp114 + _tmp115) + _tmp103*_tmp111*th1_dot + _tmp60*_tmp67 + _tmp74*(_tmp114 + _tmp115) + theta_l_dot*(-_tmp106*_tmp112 - _tmp106*_tmp113 - _tmp111*_tmp84))
+    _rhs = _tau - _Vr
+    # _etad = _Mr^-1 _rhs (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_Mr.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(_rhs.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -1385,21 +1385,21 @@ def forward_dynamics(q, eta, tau, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    etad = np.zeros(_batch + (4,))
-    etad[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
-    etad[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
-    etad[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
-    etad[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
-    out = np.concatenate([qdot, etad], axis=-1)
+    _etad = np.zeros(_batch + (4,))
+    _etad[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
+    _etad[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
+    _etad[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
+    _etad[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
+    _out = np.concatenate([_qdot, _etad], axis=-1)
     # Total ops: 354
-    return out
+    return _out
 
 
-def _linearizing_torque_single(q, eta, u, p):
+def _linearizing_torque_single(_q, _eta, _u, _p):
     """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = p
+    _, _, _, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = r**2
     _tmp1 = 1/b
     _tmp2 = math.sin(th1)
@@ -1507,11 +1507,11 @@ def _linearizing_torque_single(q, eta, u, p):
     _tmp104 = _tmp68*_tmp9
     _tmp105 = (1/2)*_tmp100*_tmp24
     _tmp106 = _tmp103 + _tmp104
-    Mr = [[_tmp0*(_tmp12 + _tmp29 + _tmp5 + _tmp7), _tmp30, _tmp39, _tmp41, ], [_tmp30, _tmp0*(-_tmp12 + _tmp29 - _tmp5 - _tmp7), _tmp43, _tmp44, ], [_tmp39, _tmp43, J1 + _tmp16 + _tmp17 + _tmp27 + _tmp45, _tmp46, ], [_tmp41, _tmp44, _tmp46, _tmp45, ], ]
-    Vr = [r*(_tmp47*(-_tmp48 + _tmp54) + _tmp58*(_tmp49 + _tmp59 + _tmp60 - _tmp64) + _tmp65*_tmp74 + th1_dot*(-_tmp55 + _tmp57) + theta_l_dot*(-_tmp84 - _tmp85 - _tmp86 - _tmp87 - _tmp89 + _tmp91 + _tmp92) + theta_r_dot*(-_tmp77 - _tmp78 - _tmp79 - _tmp80 + _tmp90)), r*(_tmp47*(-_tmp48 - _tmp54) + _tmp58*(-_tmp49 - _tmp59 - _tmp60 - _tmp64) + _tmp74*_tmp93 - _tmp94*theta_r_dot + th1_dot*(-_tmp55 - _tmp57) + theta_l_dot*(_tmp92 + _tmp94)), -_tmp47*_tmp52 - _tmp52*_tmp56*th1_dot - _tmp53*_tmp88*_tmp95 + _tmp65*(_tmp101 + _tmp97 + _tmp98 + _tmp99) + _tmp93*(_tmp0*_tmp13*_tmp2*l*l1*m2 + _tmp0*_tmp13*_tmp2*l*lc1*m1 + _tmp0*_tmp13*_tmp9*l*lc2*m2 - _tmp101) + theta_l_dot*(2*_tmp1*_tmp50*l1*lc2*m2*r*th2_dot - _tmp95*_tmp97 - _tmp95*_tmp98 - _tmp95*_tmp99), _tmp10*(_tmp102*_tmp95 + _tmp51*_tmp58 + _tmp65*(_tmp105 + _tmp106) + _tmp93*(-_tmp105 + _tmp106) + theta_l_dot*(-2*_tmp102 - _tmp103*_tmp95 - _tmp104*_tmp95)), ]
-    Mu = _matvec(Mr, u)
-    out = _add(Mu, Vr)
-    return out
+    _Mr = [[_tmp0*(_tmp12 + _tmp29 + _tmp5 + _tmp7), _tmp30, _tmp39, _tmp41, ], [_tmp30, _tmp0*(-_tmp12 + _tmp29 - _tmp5 - _tmp7), _tmp43, _tmp44, ], [_tmp39, _tmp43, J1 + _tmp16 + _tmp17 + _tmp27 + _tmp45, _tmp46, ], [_tmp41, _tmp44, _tmp46, _tmp45, ], ]
+    _Vr = [r*(_tmp47*(-_tmp48 + _tmp54) + _tmp58*(_tmp49 + _tmp59 + _tmp60 - _tmp64) + _tmp65*_tmp74 + th1_dot*(-_tmp55 + _tmp57) + theta_l_dot*(-_tmp84 - _tmp85 - _tmp86 - _tmp87 - _tmp89 + _tmp91 + _tmp92) + theta_r_dot*(-_tmp77 - _tmp78 - _tmp79 - _tmp80 + _tmp90)), r*(_tmp47*(-_tmp48 - _tmp54) + _tmp58*(-_tmp49 - _tmp59 - _tmp60 - _tmp64) + _tmp74*_tmp93 - _tmp94*theta_r_dot + th1_dot*(-_tmp55 - _tmp57) + theta_l_dot*(_tmp92 + _tmp94)), -_tmp47*_tmp52 - _tmp52*_tmp56*th1_dot - _tmp53*_tmp88*_tmp95 + _tmp65*(_tmp101 + _tmp97 + _tmp98 + _tmp99) + _tmp93*(_tmp0*_tmp13*_tmp2*l*l1*m2 + _tmp0*_tmp13*_tmp2*l*lc1*m1 + _tmp0*_tmp13*_tmp9*l*lc2*m2 - _tmp101) + theta_l_dot*(2*_tmp1*_tmp50*l1*lc2*m2*r*th2_dot - _tmp95*_tmp97 - _tmp95*_tmp98 - _tmp95*_tmp99), _tmp10*(_tmp102*_tmp95 + _tmp51*_tmp58 + _tmp65*(_tmp105 + _tmp106) + _tmp93*(-_tmp105 + _tmp106) + theta_l_dot*(-2*_tmp102 - _tmp103*_tmp95 - _tmp104*_tmp95)), ]
+    _Mu = _matvec(_Mr, _u)
+    _out = _add(_Mu, _Vr)
+    return _out
 
 
 def linearizing_torque(q, eta, u, p):
@@ -1519,22 +1519,22 @@ def linearizing_torque(q, eta, u, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    u = np.asarray(u, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and u.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _u = np.asarray(u, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _linearizing_torque_single(q.tolist(), eta.tolist(), u.tolist(), p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, u, p)
-    _, _, _, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
+    _batch = _batch_shape(_q, _eta, _u, _p)
+    _, _, _, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(_p)
     # Intermediate terms (107)
     _tmp0 = r**2
     _tmp1 = 1/b
@@ -1644,39 +1644,39 @@ def linearizing_torque(q, eta, u, p):
     _tmp105 = (1/2)*_tmp100*_tmp24
     _tmp106 = _tmp103 + _tmp104
     # Outputs
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp0*(_tmp12 + _tmp29 + _tmp5 + _tmp7)
-    Mr[..., 0, 1] = _tmp30
-    Mr[..., 0, 2] = _tmp39
-    Mr[..., 0, 3] = _tmp41
-    Mr[..., 1, 0] = _tmp30
-    Mr[..., 1, 1] = _tmp0*(-_tmp12 + _tmp29 - _tmp5 - _tmp7)
-    Mr[..., 1, 2] = _tmp43
-    Mr[..., 1, 3] = _tmp44
-    Mr[..., 2, 0] = _tmp39
-    Mr[..., 2, 1] = _tmp43
-    Mr[..., 2, 2] = J1 + _tmp16 + _tmp17 + _tmp27 + _tmp45
-    Mr[..., 2, 3] = _tmp46
-    Mr[..., 3, 0] = _tmp41
-    Mr[..., 3, 1] = _tmp44
-    Mr[..., 3, 2] = _tmp46
-    Mr[..., 3, 3] = _tmp45
-    Vr = np.zeros(_batch + (4,))
-    Vr[..., 0] = r*(_tmp47*(-_tmp48 + _tmp54) + _tmp58*(_tmp49 + _tmp59 + _tmp60 - _tmp64) + _tmp65*_tmp74 + th1_dot*(-_tmp55 + _tmp57) + theta_l_dot*(-_tmp84 - _tmp85 - _tmp86 - _tmp87 - _tmp89 + _tmp91 + _tmp92) + theta_r_dot*(-_tmp77 - _tmp78 - _tmp79 - _tmp80 + _tmp90))
-    Vr[..., 1] = r*(_tmp47*(-_tmp48 - _tmp54) + _tmp58*(-_tmp49 - _tmp59 - _tmp60 - _tmp64) + _tmp74*_tmp93 - _tmp94*theta_r_dot + th1_dot*(-_tmp55 - _tmp57) + theta_l_dot*(_tmp92 + _tmp94))
-    Vr[..., 2] = -_tmp47*_tmp52 - _tmp52*_tmp56*th1_dot - _tmp53*_tmp88*_tmp95 + _tmp65*(_tmp101 + _tmp97 + _tmp98 + _tmp99) + _tmp93*(_tmp0*_tmp13*_tmp2*l*l1*m2 + _tmp0*_tmp13*_tmp2*l*lc1*m1 + _tmp0*_tmp13*_tmp9*l*lc2*m2 - _tmp101) + theta_l_dot*(2*_tmp1*_tmp50*l1*lc2*m2*r*th2_dot - _tmp95*_tmp97 - _tmp95*_tmp98 - _tmp95*_tmp99)
-    Vr[..., 3] = _tmp10*(_tmp102*_tmp95 + _tmp51*_tmp58 + _tmp65*(_tmp105 + _tmp106) + _tmp93*(-_tmp105 + _tmp106) + theta_l_dot*(-2*_tmp102 - _tmp103*_tmp95 - _tmp104*_tmp95))
-    Mu = np.matmul(Mr, u[..., None])[..., 0]
-    out = Mu + Vr
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp0*(_tmp12 + _tmp29 + _tmp5 + _tmp7)
+    _Mr[..., 0, 1] = _tmp30
+    _Mr[..., 0, 2] = _tmp39
+    _Mr[..., 0, 3] = _tmp41
+    _Mr[..., 1, 0] = _tmp30
+    _Mr[..., 1, 1] = _tmp0*(-_tmp12 + _tmp29 - _tmp5 - _tmp7)
+    _Mr[..., 1, 2] = _tmp43
+    _Mr[..., 1, 3] = _tmp44
+    _Mr[..., 2, 0] = _tmp39
+    _Mr[..., 2, 1] = _tmp43
+    _Mr[..., 2, 2] = J1 + _tmp16 + _tmp17 + _tmp27 + _tmp45
+    _Mr[..., 2, 3] = _tmp46
+    _Mr[..., 3, 0] = _tmp41
+    _Mr[..., 3, 1] = _tmp44
+    _Mr[..., 3, 2] = _tmp46
+    _Mr[..., 3, 3] = _tmp45
+    _Vr = np.zeros(_batch + (4,))
+    _Vr[..., 0] = r*(_tmp47*(-_tmp48 + _tmp54) + _tmp58*(_tmp49 + _tmp59 + _tmp60 - _tmp64) + _tmp65*_tmp74 + th1_dot*(-_tmp55 + _tmp57) + theta_l_dot*(-_tmp84 - _tmp85 - _tmp86 - _tmp87 - _tmp89 + _tmp91 + _tmp92) + theta_r_dot*(-_tmp77 - _tmp78 - _tmp79 - _tmp80 + _tmp90))
+    _Vr[..., 1] = r*(_tmp47*(-_tmp48 - _tmp54) + _tmp58*(-_tmp49 - _tmp59 - _tmp60 - _tmp64) + _tmp74*_tmp93 - _tmp94*theta_r_dot + th1_dot*(-_tmp55 - _tmp57) + theta_l_dot*(_tmp92 + _tmp94))
+    _Vr[..., 2] = -_tmp47*_tmp52 - _tmp52*_tmp56*th1_dot - _tmp53*_tmp88*_tmp95 + _tmp65*(_tmp101 + _tmp97 + _tmp98 + _tmp99) + _tmp93*(_tmp0*_tmp13*_tmp2*l*l1*m2 + _tmp0*_tmp13*_tmp2*l*lc1*m1 + _tmp0*_tmp13*_tmp9*l*lc2*m2 - _tmp101) + theta_l_dot*(2*_tmp1*_tmp50*l1*lc2*m2*r*th2_dot - _tmp95*_tmp97 - _tmp95*_tmp98 - _tmp95*_tmp99)
+    _Vr[..., 3] = _tmp10*(_tmp102*_tmp95 + _tmp51*_tmp58 + _tmp65*(_tmp105 + _tmp106) + _tmp93*(-_tmp105 + _tmp106) + theta_l_dot*(-2*_tmp102 - _tmp103*_tmp95 - _tmp104*_tmp95))
+    _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
+    _out = _Mu + _Vr
     # Total ops: 331
-    return out
+    return _out
 
 
-def _platform_output_single(q, eta, p):
+def _platform_output_single(_q, _eta, _p):
     """platform_output for one state, arguments as lists of floats (same CSE as below)."""
-    x_F, y_F, phi, _, _, = q
-    theta_l_dot, theta_r_dot, _, _, = eta
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
+    x_F, y_F, phi, _, _, = _q
+    theta_l_dot, theta_r_dot, _, _, = _eta
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*_tmp0
     _tmp2 = math.sin(phi)
@@ -1684,8 +1684,8 @@ def _platform_output_single(q, eta, p):
     _tmp4 = _tmp2*_tmp3
     _tmp5 = (1/2)*_tmp2
     _tmp6 = _tmp0*_tmp3
-    out = [x_F, y_F, r*(_tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp4*theta_l_dot - _tmp4*theta_r_dot), r*(_tmp5*theta_l_dot + _tmp5*theta_r_dot - _tmp6*theta_l_dot + _tmp6*theta_r_dot), ]
-    return out
+    _out = [x_F, y_F, r*(_tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp4*theta_l_dot - _tmp4*theta_r_dot), r*(_tmp5*theta_l_dot + _tmp5*theta_r_dot - _tmp6*theta_l_dot + _tmp6*theta_r_dot), ]
+    return _out
 
 
 def platform_output(q, eta, p):
@@ -1693,21 +1693,21 @@ def platform_output(q, eta, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_output_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    x_F, y_F, phi, _, _, = _split(q)
-    theta_l_dot, theta_r_dot, _, _, = _split(eta)
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    x_F, y_F, phi, _, _, = _split(_q)
+    theta_l_dot, theta_r_dot, _, _, = _split(_eta)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (7)
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*_tmp0
@@ -1717,19 +1717,19 @@ def platform_output(q, eta, p):
     _tmp5 = (1/2)*_tmp2
     _tmp6 = _tmp0*_tmp3
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = x_F
-    out[..., 1] = y_F
-    out[..., 2] = r*(_tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp4*theta_l_dot - _tmp4*theta_r_dot)
-    out[..., 3] = r*(_tmp5*theta_l_dot + _tmp5*theta_r_dot - _tmp6*theta_l_dot + _tmp6*theta_r_dot)
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = x_F
+    _out[..., 1] = y_F
+    _out[..., 2] = r*(_tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp4*theta_l_dot - _tmp4*theta_r_dot)
+    _out[..., 3] = r*(_tmp5*theta_l_dot + _tmp5*theta_r_dot - _tmp6*theta_l_dot + _tmp6*theta_r_dot)
     # Total ops: 23
-    return out
+    return _out
 
 
-def _platform_decoupling_single(q, eta, p):
+def _platform_decoupling_single(_q, _eta, _p):
     """platform_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
+    _, _, phi, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*_tmp0
     _tmp2 = math.sin(phi)
@@ -1737,8 +1737,8 @@ def _platform_decoupling_single(q, eta, p):
     _tmp4 = _tmp2*_tmp3
     _tmp5 = (1/2)*_tmp2
     _tmp6 = _tmp0*_tmp3
-    out = [[r*(_tmp1 + _tmp4), r*(_tmp1 - _tmp4), ], [r*(_tmp5 - _tmp6), r*(_tmp5 + _tmp6), ], ]
-    return out
+    _out = [[r*(_tmp1 + _tmp4), r*(_tmp1 - _tmp4), ], [r*(_tmp5 - _tmp6), r*(_tmp5 + _tmp6), ], ]
+    return _out
 
 
 def platform_decoupling(q, eta, p):
@@ -1746,20 +1746,20 @@ def platform_decoupling(q, eta, p):
 
     Returns shape (..., 2, 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, _, _, = _split(q)
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, _, _, = _split(_q)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (7)
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*_tmp0
@@ -1769,20 +1769,20 @@ def platform_decoupling(q, eta, p):
     _tmp5 = (1/2)*_tmp2
     _tmp6 = _tmp0*_tmp3
     # Outputs
-    out = np.zeros(_batch + (2, 2))
-    out[..., 0, 0] = r*(_tmp1 + _tmp4)
-    out[..., 0, 1] = r*(_tmp1 - _tmp4)
-    out[..., 1, 0] = r*(_tmp5 - _tmp6)
-    out[..., 1, 1] = r*(_tmp5 + _tmp6)
+    _out = np.zeros(_batch + (2, 2))
+    _out[..., 0, 0] = r*(_tmp1 + _tmp4)
+    _out[..., 0, 1] = r*(_tmp1 - _tmp4)
+    _out[..., 1, 0] = r*(_tmp5 - _tmp6)
+    _out[..., 1, 1] = r*(_tmp5 + _tmp6)
     # Total ops: 15
-    return out
+    return _out
 
 
-def _platform_drift_single(q, eta, p):
+def _platform_drift_single(_q, _eta, _p):
     """platform_drift for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    theta_l_dot, theta_r_dot, _, _, = eta
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
+    _, _, phi, _, _, = _q
+    theta_l_dot, theta_r_dot, _, _, = _eta
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _tmp0 = 1/b
     _tmp1 = _tmp0*theta_l_dot
     _tmp2 = r**2
@@ -1794,8 +1794,8 @@ def _platform_drift_single(q, eta, p):
     _tmp8 = (1/2)*_tmp5
     _tmp9 = _tmp3*l
     _tmp10 = _tmp1*_tmp9 - _tmp6*_tmp9 + _tmp8*theta_l_dot + _tmp8*theta_r_dot
-    out = [_tmp0*_tmp2*_tmp7*theta_r_dot - _tmp1*_tmp2*_tmp7, _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2, ]
-    return out
+    _out = [_tmp0*_tmp2*_tmp7*theta_r_dot - _tmp1*_tmp2*_tmp7, _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2, ]
+    return _out
 
 
 def platform_drift(q, eta, p):
@@ -1803,21 +1803,21 @@ def platform_drift(q, eta, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_drift_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, _, _, = _split(q)
-    theta_l_dot, theta_r_dot, _, _, = _split(eta)
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, _, _, = _split(_q)
+    theta_l_dot, theta_r_dot, _, _, = _split(_eta)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (11)
     _tmp0 = 1/b
     _tmp1 = _tmp0*theta_l_dot
@@ -1831,18 +1831,18 @@ def platform_drift(q, eta, p):
     _tmp9 = _tmp3*l
     _tmp10 = _tmp1*_tmp9 - _tmp6*_tmp9 + _tmp8*theta_l_dot + _tmp8*theta_r_dot
     # Outputs
-    out = np.zeros(_batch + (2,))
-    out[..., 0] = _tmp0*_tmp2*_tmp7*theta_r_dot - _tmp1*_tmp2*_tmp7
-    out[..., 1] = _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2
+    _out = np.zeros(_batch + (2,))
+    _out[..., 0] = _tmp0*_tmp2*_tmp7*theta_r_dot - _tmp1*_tmp2*_tmp7
+    _out[..., 1] = _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2
     # Total ops: 38
-    return out
+    return _out
 
 
-def _platform_det_decoupling_single(q, eta, p):
+def _platform_det_decoupling_single(_q, _eta, _p):
     """platform_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
-    out = [l*r**2/b, ]
-    return out
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _out = [l*r**2/b, ]
+    return _out
 
 
 def platform_det_decoupling(q, eta, p):
@@ -1850,32 +1850,32 @@ def platform_det_decoupling(q, eta, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = l*r**2/b
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = l*r**2/b
     # Total ops: 3
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _platform_det_factors_single(q, eta, p):
+def _platform_det_factors_single(_q, _eta, _p):
     """platform_det_factors for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
-    out = [l, r, b, ]
-    return out
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _out = [l, r, b, ]
+    return _out
 
 
 def platform_det_factors(q, eta, p):
@@ -1883,33 +1883,33 @@ def platform_det_factors(q, eta, p):
 
     Returns shape (..., 3).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (3,))
-    out[..., 0] = l
-    out[..., 1] = r
-    out[..., 2] = b
+    _out = np.zeros(_batch + (3,))
+    _out[..., 0] = l
+    _out[..., 1] = r
+    _out[..., 2] = b
     # Total ops: 0
-    return out
+    return _out
 
 
-def _platform_det_factors_D_q_single(q, eta, p):
+def _platform_det_factors_D_q_single(_q, _eta, _p):
     """platform_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], ]
-    return out
+    _out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], ]
+    return _out
 
 
 def platform_det_factors_D_q(q, eta, p):
@@ -1917,30 +1917,30 @@ def platform_det_factors_D_q(q, eta, p):
 
     Returns shape (..., 3, 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_det_factors_D_q_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
+    _batch = _batch_shape(_q, _eta, _p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (3, 5))
+    _out = np.zeros(_batch + (3, 5))
     # Total ops: 0
-    return out
+    return _out
 
 
-def _task_output_single(q, eta, p):
+def _task_output_single(_q, _eta, _p):
     """task_output for one state, arguments as lists of floats (same CSE as below)."""
-    x_F, y_F, phi, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    x_F, y_F, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(_tmp0)
     _tmp2 = _tmp0 + th2
@@ -1965,8 +1965,8 @@ def _task_output_single(q, eta, p):
     _tmp21 = _tmp11*r
     _tmp22 = _tmp21*theta_r_dot
     _tmp23 = _tmp21*theta_l_dot
-    out = [x_F, y_F, _tmp1 + _tmp3 + x_F, _tmp5 + _tmp7 + y_F, r*(_tmp13*theta_l_dot - _tmp14 + _tmp9*theta_l_dot + _tmp9*theta_r_dot), r*(_tmp16 + _tmp17 + _tmp19 - _tmp20), _tmp10*_tmp11*l*r*theta_l_dot + _tmp11*_tmp4*l1*r*theta_l_dot + _tmp11*_tmp6*l2*r*theta_l_dot - _tmp14*r - _tmp22*_tmp5 - _tmp22*_tmp7 - _tmp5*th1_dot - _tmp7*th1_dot - _tmp7*th2_dot + (1/2)*_tmp8*r*theta_l_dot + (1/2)*_tmp8*r*theta_r_dot, _tmp1*_tmp22 - _tmp1*_tmp23 + _tmp1*th1_dot + _tmp16*r + _tmp17*r + _tmp19*r - _tmp20*r + _tmp22*_tmp3 - _tmp23*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot, ]
-    return out
+    _out = [x_F, y_F, _tmp1 + _tmp3 + x_F, _tmp5 + _tmp7 + y_F, r*(_tmp13*theta_l_dot - _tmp14 + _tmp9*theta_l_dot + _tmp9*theta_r_dot), r*(_tmp16 + _tmp17 + _tmp19 - _tmp20), _tmp10*_tmp11*l*r*theta_l_dot + _tmp11*_tmp4*l1*r*theta_l_dot + _tmp11*_tmp6*l2*r*theta_l_dot - _tmp14*r - _tmp22*_tmp5 - _tmp22*_tmp7 - _tmp5*th1_dot - _tmp7*th1_dot - _tmp7*th2_dot + (1/2)*_tmp8*r*theta_l_dot + (1/2)*_tmp8*r*theta_r_dot, _tmp1*_tmp22 - _tmp1*_tmp23 + _tmp1*th1_dot + _tmp16*r + _tmp17*r + _tmp19*r - _tmp20*r + _tmp22*_tmp3 - _tmp23*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot, ]
+    return _out
 
 
 def task_output(q, eta, p):
@@ -1974,21 +1974,21 @@ def task_output(q, eta, p):
 
     Returns shape (..., 8).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_output_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    x_F, y_F, phi, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    x_F, y_F, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (24)
     _tmp0 = phi + th1
     _tmp1 = l1*np.cos(_tmp0)
@@ -2015,23 +2015,23 @@ def task_output(q, eta, p):
     _tmp22 = _tmp21*theta_r_dot
     _tmp23 = _tmp21*theta_l_dot
     # Outputs
-    out = np.zeros(_batch + (8,))
-    out[..., 0] = x_F
-    out[..., 1] = y_F
-    out[..., 2] = _tmp1 + _tmp3 + x_F
-    out[..., 3] = _tmp5 + _tmp7 + y_F
-    out[..., 4] = r*(_tmp13*theta_l_dot - _tmp14 + _tmp9*theta_l_dot + _tmp9*theta_r_dot)
-    out[..., 5] = r*(_tmp16 + _tmp17 + _tmp19 - _tmp20)
-    out[..., 6] = _tmp10*_tmp11*l*r*theta_l_dot + _tmp11*_tmp4*l1*r*theta_l_dot + _tmp11*_tmp6*l2*r*theta_l_dot - _tmp14*r - _tmp22*_tmp5 - _tmp22*_tmp7 - _tmp5*th1_dot - _tmp7*th1_dot - _tmp7*th2_dot + (1/2)*_tmp8*r*theta_l_dot + (1/2)*_tmp8*r*theta_r_dot
-    out[..., 7] = _tmp1*_tmp22 - _tmp1*_tmp23 + _tmp1*th1_dot + _tmp16*r + _tmp17*r + _tmp19*r - _tmp20*r + _tmp22*_tmp3 - _tmp23*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot
+    _out = np.zeros(_batch + (8,))
+    _out[..., 0] = x_F
+    _out[..., 1] = y_F
+    _out[..., 2] = _tmp1 + _tmp3 + x_F
+    _out[..., 3] = _tmp5 + _tmp7 + y_F
+    _out[..., 4] = r*(_tmp13*theta_l_dot - _tmp14 + _tmp9*theta_l_dot + _tmp9*theta_r_dot)
+    _out[..., 5] = r*(_tmp16 + _tmp17 + _tmp19 - _tmp20)
+    _out[..., 6] = _tmp10*_tmp11*l*r*theta_l_dot + _tmp11*_tmp4*l1*r*theta_l_dot + _tmp11*_tmp6*l2*r*theta_l_dot - _tmp14*r - _tmp22*_tmp5 - _tmp22*_tmp7 - _tmp5*th1_dot - _tmp7*th1_dot - _tmp7*th2_dot + (1/2)*_tmp8*r*theta_l_dot + (1/2)*_tmp8*r*theta_r_dot
+    _out[..., 7] = _tmp1*_tmp22 - _tmp1*_tmp23 + _tmp1*th1_dot + _tmp16*r + _tmp17*r + _tmp19*r - _tmp20*r + _tmp22*_tmp3 - _tmp23*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot
     # Total ops: 96
-    return out
+    return _out
 
 
-def _task_decoupling_single(q, eta, p):
+def _task_decoupling_single(_q, _eta, _p):
     """task_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    _, _, phi, th1, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*_tmp0
     _tmp2 = math.sin(phi)
@@ -2050,8 +2050,8 @@ def _task_decoupling_single(q, eta, p):
     _tmp15 = l1*math.cos(_tmp10)
     _tmp16 = l2*math.cos(_tmp12)
     _tmp17 = _tmp15*_tmp3 + _tmp16*_tmp3
-    out = [[_tmp6*r, r*(_tmp1 - _tmp5), 0, 0, ], [r*(_tmp7 - _tmp8), _tmp9*r, 0, 0, ], [r*(_tmp14 + _tmp6), r*((1/2)*_tmp0 - _tmp14 - _tmp5), -_tmp11 - _tmp13, -_tmp13, ], [r*(-_tmp17 + (1/2)*_tmp2 - _tmp8), r*(_tmp17 + _tmp9), _tmp15 + _tmp16, _tmp16, ], ]
-    return out
+    _out = [[_tmp6*r, r*(_tmp1 - _tmp5), 0, 0, ], [r*(_tmp7 - _tmp8), _tmp9*r, 0, 0, ], [r*(_tmp14 + _tmp6), r*((1/2)*_tmp0 - _tmp14 - _tmp5), -_tmp11 - _tmp13, -_tmp13, ], [r*(-_tmp17 + (1/2)*_tmp2 - _tmp8), r*(_tmp17 + _tmp9), _tmp15 + _tmp16, _tmp16, ], ]
+    return _out
 
 
 def task_decoupling(q, eta, p):
@@ -2059,20 +2059,20 @@ def task_decoupling(q, eta, p):
 
     Returns shape (..., 4, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, th1, th2, = _split(q)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (18)
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*_tmp0
@@ -2093,28 +2093,28 @@ def task_decoupling(q, eta, p):
     _tmp16 = l2*np.cos(_tmp12)
     _tmp17 = _tmp15*_tmp3 + _tmp16*_tmp3
     # Outputs
-    out = np.zeros(_batch + (4, 4))
-    out[..., 0, 0] = _tmp6*r
-    out[..., 0, 1] = r*(_tmp1 - _tmp5)
-    out[..., 1, 0] = r*(_tmp7 - _tmp8)
-    out[..., 1, 1] = _tmp9*r
-    out[..., 2, 0] = r*(_tmp14 + _tmp6)
-    out[..., 2, 1] = r*((1/2)*_tmp0 - _tmp14 - _tmp5)
-    out[..., 2, 2] = -_tmp11 - _tmp13
-    out[..., 2, 3] = -_tmp13
-    out[..., 3, 0] = r*(-_tmp17 + (1/2)*_tmp2 - _tmp8)
-    out[..., 3, 1] = r*(_tmp17 + _tmp9)
-    out[..., 3, 2] = _tmp15 + _tmp16
-    out[..., 3, 3] = _tmp16
+    _out = np.zeros(_batch + (4, 4))
+    _out[..., 0, 0] = _tmp6*r
+    _out[..., 0, 1] = r*(_tmp1 - _tmp5)
+    _out[..., 1, 0] = r*(_tmp7 - _tmp8)
+    _out[..., 1, 1] = _tmp9*r
+    _out[..., 2, 0] = r*(_tmp14 + _tmp6)
+    _out[..., 2, 1] = r*((1/2)*_tmp0 - _tmp14 - _tmp5)
+    _out[..., 2, 2] = -_tmp11 - _tmp13
+    _out[..., 2, 3] = -_tmp13
+    _out[..., 3, 0] = r*(-_tmp17 + (1/2)*_tmp2 - _tmp8)
+    _out[..., 3, 1] = r*(_tmp17 + _tmp9)
+    _out[..., 3, 2] = _tmp15 + _tmp16
+    _out[..., 3, 3] = _tmp16
     # Total ops: 48
-    return out
+    return _out
 
 
-def _task_drift_single(q, eta, p):
+def _task_drift_single(_q, _eta, _p):
     """task_drift for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    _, _, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _tmp0 = 1/b
     _tmp1 = _tmp0*theta_l_dot
     _tmp2 = r**2
@@ -2146,8 +2146,8 @@ def _task_drift_single(q, eta, p):
     _tmp28 = math.sin(_tmp15)
     _tmp29 = -_tmp0*_tmp28*l1*r*theta_l_dot + _tmp19*_tmp28*l1 + _tmp22*_tmp28 + _tmp27
     _tmp30 = r*(_tmp0*_tmp3*l*r*theta_l_dot - _tmp13*r - _tmp29 + (1/2)*_tmp7*r*theta_l_dot + (1/2)*_tmp7*r*theta_r_dot)
-    out = [_tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2, _tmp0*_tmp14*_tmp2*theta_r_dot - _tmp1*_tmp14*_tmp2, -_tmp1*_tmp24 - _tmp20*th2_dot - _tmp23*th1_dot + _tmp24*_tmp8, -_tmp1*_tmp30 - _tmp27*th2_dot - _tmp29*th1_dot + _tmp30*_tmp8, ]
-    return out
+    _out = [_tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2, _tmp0*_tmp14*_tmp2*theta_r_dot - _tmp1*_tmp14*_tmp2, -_tmp1*_tmp24 - _tmp20*th2_dot - _tmp23*th1_dot + _tmp24*_tmp8, -_tmp1*_tmp30 - _tmp27*th2_dot - _tmp29*th1_dot + _tmp30*_tmp8, ]
+    return _out
 
 
 def task_drift(q, eta, p):
@@ -2155,21 +2155,21 @@ def task_drift(q, eta, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_drift_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (31)
     _tmp0 = 1/b
     _tmp1 = _tmp0*theta_l_dot
@@ -2203,21 +2203,21 @@ def task_drift(q, eta, p):
     _tmp29 = -_tmp0*_tmp28*l1*r*theta_l_dot + _tmp19*_tmp28*l1 + _tmp22*_tmp28 + _tmp27
     _tmp30 = r*(_tmp0*_tmp3*l*r*theta_l_dot - _tmp13*r - _tmp29 + (1/2)*_tmp7*r*theta_l_dot + (1/2)*_tmp7*r*theta_r_dot)
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2
-    out[..., 1] = _tmp0*_tmp14*_tmp2*theta_r_dot - _tmp1*_tmp14*_tmp2
-    out[..., 2] = -_tmp1*_tmp24 - _tmp20*th2_dot - _tmp23*th1_dot + _tmp24*_tmp8
-    out[..., 3] = -_tmp1*_tmp30 - _tmp27*th2_dot - _tmp29*th1_dot + _tmp30*_tmp8
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2
+    _out[..., 1] = _tmp0*_tmp14*_tmp2*theta_r_dot - _tmp1*_tmp14*_tmp2
+    _out[..., 2] = -_tmp1*_tmp24 - _tmp20*th2_dot - _tmp23*th1_dot + _tmp24*_tmp8
+    _out[..., 3] = -_tmp1*_tmp30 - _tmp27*th2_dot - _tmp29*th1_dot + _tmp30*_tmp8
     # Total ops: 130
-    return out
+    return _out
 
 
-def _task_det_decoupling_single(q, eta, p):
+def _task_det_decoupling_single(_q, _eta, _p):
     """task_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, th2, = q
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
-    out = [l*l1*l2*r**2*math.sin(th2)/b, ]
-    return out
+    _, _, _, _, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _out = [l*l1*l2*r**2*math.sin(th2)/b, ]
+    return _out
 
 
 def task_det_decoupling(q, eta, p):
@@ -2225,34 +2225,34 @@ def task_det_decoupling(q, eta, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, th2, = _split(q)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, th2, = _split(_q)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = l*l1*l2*r**2*np.sin(th2)/b
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = l*l1*l2*r**2*np.sin(th2)/b
     # Total ops: 7
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _task_det_factors_single(q, eta, p):
+def _task_det_factors_single(_q, _eta, _p):
     """task_det_factors for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, th2, = q
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
-    out = [l, l1, l2, math.sin(th2), r, b, ]
-    return out
+    _, _, _, _, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _out = [l, l1, l2, math.sin(th2), r, b, ]
+    return _out
 
 
 def task_det_factors(q, eta, p):
@@ -2260,38 +2260,38 @@ def task_det_factors(q, eta, p):
 
     Returns shape (..., 6).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, th2, = _split(q)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, th2, = _split(_q)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (6,))
-    out[..., 0] = l
-    out[..., 1] = l1
-    out[..., 2] = l2
-    out[..., 3] = np.sin(th2)
-    out[..., 4] = r
-    out[..., 5] = b
+    _out = np.zeros(_batch + (6,))
+    _out[..., 0] = l
+    _out[..., 1] = l1
+    _out[..., 2] = l2
+    _out[..., 3] = np.sin(th2)
+    _out[..., 4] = r
+    _out[..., 5] = b
     # Total ops: 1
-    return out
+    return _out
 
 
-def _task_det_factors_D_q_single(q, eta, p):
+def _task_det_factors_D_q_single(_q, _eta, _p):
     """task_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, th2, = q
-    out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, math.cos(th2), ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], ]
-    return out
+    _, _, _, _, th2, = _q
+    _out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, math.cos(th2), ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], ]
+    return _out
 
 
 def task_det_factors_D_q(q, eta, p):
@@ -2299,32 +2299,32 @@ def task_det_factors_D_q(q, eta, p):
 
     Returns shape (..., 6, 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_det_factors_D_q_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, th2, = _split(q)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, th2, = _split(_q)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (6, 5))
-    out[..., 3, 4] = np.cos(th2)
+    _out = np.zeros(_batch + (6, 5))
+    _out[..., 3, 4] = np.cos(th2)
     # Total ops: 1
-    return out
+    return _out
 
 
-def _task_tracking_terms_single(q, eta, p):
+def _task_tracking_terms_single(_q, _eta, _p):
     """task_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x_F, y_F, phi, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    x_F, y_F, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(_tmp0)
     _tmp2 = _tmp0 + th2
@@ -2372,8 +2372,8 @@ def _task_tracking_terms_single(q, eta, p):
     _tmp44 = _tmp13*r
     _tmp45 = -_tmp36*_tmp44
     _tmp46 = _tmp30*_tmp44
-    out = [x_F, y_F, _tmp4 + x_F, _tmp9 + y_F, _tmp17*r, _tmp24*r, _tmp30, _tmp36, _tmp37*r, r*(_tmp11 - _tmp15), 0, 0, r*(_tmp18 - _tmp21), _tmp38*r, 0, 0, r*(_tmp37 + _tmp39), r*((1/2)*_tmp10 - _tmp15 - _tmp39), -_tmp9, -_tmp8, r*((1/2)*_tmp12 - _tmp21 - _tmp40), r*(_tmp38 + _tmp40), _tmp4, _tmp3, _tmp13*_tmp41*_tmp42*theta_r_dot - _tmp41*_tmp43*theta_l_dot, _tmp13*_tmp17*_tmp42*theta_r_dot - _tmp17*_tmp43*theta_l_dot, -_tmp34*th2_dot - _tmp35*th1_dot - _tmp45*theta_l_dot + _tmp45*theta_r_dot, -_tmp28*th2_dot - _tmp29*th1_dot - _tmp46*theta_l_dot + _tmp46*theta_r_dot, l, l1, l2, math.sin(th2), r, b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, math.cos(th2), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, ]
-    return out
+    _out = [x_F, y_F, _tmp4 + x_F, _tmp9 + y_F, _tmp17*r, _tmp24*r, _tmp30, _tmp36, _tmp37*r, r*(_tmp11 - _tmp15), 0, 0, r*(_tmp18 - _tmp21), _tmp38*r, 0, 0, r*(_tmp37 + _tmp39), r*((1/2)*_tmp10 - _tmp15 - _tmp39), -_tmp9, -_tmp8, r*((1/2)*_tmp12 - _tmp21 - _tmp40), r*(_tmp38 + _tmp40), _tmp4, _tmp3, _tmp13*_tmp41*_tmp42*theta_r_dot - _tmp41*_tmp43*theta_l_dot, _tmp13*_tmp17*_tmp42*theta_r_dot - _tmp17*_tmp43*theta_l_dot, -_tmp34*th2_dot - _tmp35*th1_dot - _tmp45*theta_l_dot + _tmp45*theta_r_dot, -_tmp28*th2_dot - _tmp29*th1_dot - _tmp46*theta_l_dot + _tmp46*theta_r_dot, l, l1, l2, math.sin(th2), r, b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, math.cos(th2), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, ]
+    return _out
 
 
 def task_tracking_terms(q, eta, p):
@@ -2381,21 +2381,21 @@ def task_tracking_terms(q, eta, p):
 
     Returns shape (..., 64).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_tracking_terms_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_tracking_terms_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    x_F, y_F, phi, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    x_F, y_F, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (47)
     _tmp0 = phi + th1
     _tmp1 = l1*np.cos(_tmp0)
@@ -2445,47 +2445,47 @@ def task_tracking_terms(q, eta, p):
     _tmp45 = -_tmp36*_tmp44
     _tmp46 = _tmp30*_tmp44
     # Outputs
-    out = np.zeros(_batch + (64,))
-    out[..., 0] = x_F
-    out[..., 1] = y_F
-    out[..., 2] = _tmp4 + x_F
-    out[..., 3] = _tmp9 + y_F
-    out[..., 4] = _tmp17*r
-    out[..., 5] = _tmp24*r
-    out[..., 6] = _tmp30
-    out[..., 7] = _tmp36
-    out[..., 8] = _tmp37*r
-    out[..., 9] = r*(_tmp11 - _tmp15)
-    out[..., 12] = r*(_tmp18 - _tmp21)
-    out[..., 13] = _tmp38*r
-    out[..., 16] = r*(_tmp37 + _tmp39)
-    out[..., 17] = r*((1/2)*_tmp10 - _tmp15 - _tmp39)
-    out[..., 18] = -_tmp9
-    out[..., 19] = -_tmp8
-    out[..., 20] = r*((1/2)*_tmp12 - _tmp21 - _tmp40)
-    out[..., 21] = r*(_tmp38 + _tmp40)
-    out[..., 22] = _tmp4
-    out[..., 23] = _tmp3
-    out[..., 24] = _tmp13*_tmp41*_tmp42*theta_r_dot - _tmp41*_tmp43*theta_l_dot
-    out[..., 25] = _tmp13*_tmp17*_tmp42*theta_r_dot - _tmp17*_tmp43*theta_l_dot
-    out[..., 26] = -_tmp34*th2_dot - _tmp35*th1_dot - _tmp45*theta_l_dot + _tmp45*theta_r_dot
-    out[..., 27] = -_tmp28*th2_dot - _tmp29*th1_dot - _tmp46*theta_l_dot + _tmp46*theta_r_dot
-    out[..., 28] = l
-    out[..., 29] = l1
-    out[..., 30] = l2
-    out[..., 31] = np.sin(th2)
-    out[..., 32] = r
-    out[..., 33] = b
-    out[..., 53] = np.cos(th2)
+    _out = np.zeros(_batch + (64,))
+    _out[..., 0] = x_F
+    _out[..., 1] = y_F
+    _out[..., 2] = _tmp4 + x_F
+    _out[..., 3] = _tmp9 + y_F
+    _out[..., 4] = _tmp17*r
+    _out[..., 5] = _tmp24*r
+    _out[..., 6] = _tmp30
+    _out[..., 7] = _tmp36
+    _out[..., 8] = _tmp37*r
+    _out[..., 9] = r*(_tmp11 - _tmp15)
+    _out[..., 12] = r*(_tmp18 - _tmp21)
+    _out[..., 13] = _tmp38*r
+    _out[..., 16] = r*(_tmp37 + _tmp39)
+    _out[..., 17] = r*((1/2)*_tmp10 - _tmp15 - _tmp39)
+    _out[..., 18] = -_tmp9
+    _out[..., 19] = -_tmp8
+    _out[..., 20] = r*((1/2)*_tmp12 - _tmp21 - _tmp40)
+    _out[..., 21] = r*(_tmp38 + _tmp40)
+    _out[..., 22] = _tmp4
+    _out[..., 23] = _tmp3
+    _out[..., 24] = _tmp13*_tmp41*_tmp42*theta_r_dot - _tmp41*_tmp43*theta_l_dot
+    _out[..., 25] = _tmp13*_tmp17*_tmp42*theta_r_dot - _tmp17*_tmp43*theta_l_dot
+    _out[..., 26] = -_tmp34*th2_dot - _tmp35*th1_dot - _tmp45*theta_l_dot + _tmp45*theta_r_dot
+    _out[..., 27] = -_tmp28*th2_dot - _tmp29*th1_dot - _tmp46*theta_l_dot + _tmp46*theta_r_dot
+    _out[..., 28] = l
+    _out[..., 29] = l1
+    _out[..., 30] = l2
+    _out[..., 31] = np.sin(th2)
+    _out[..., 32] = r
+    _out[..., 33] = b
+    _out[..., 53] = np.cos(th2)
     # Total ops: 158
-    return out
+    return _out
 
 
-def _task_linearizing_torque_single(q, eta, v, p):
+def _task_linearizing_torque_single(_q, _eta, _v, _p):
     """task_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = p
+    _, _, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*_tmp0
     _tmp2 = math.sin(phi)
@@ -2633,31 +2633,31 @@ def _task_linearizing_torque_single(q, eta, v, p):
     _tmp144 = _tmp109*_tmp49
     _tmp145 = (1/2)*_tmp31*_tmp64
     _tmp146 = _tmp143 + _tmp144
-    Phi = [[_tmp6*r, r*(_tmp1 - _tmp5), 0, 0, ], [r*(_tmp7 - _tmp8), _tmp9*r, 0, 0, ], [r*(_tmp18 + _tmp6), r*((1/2)*_tmp0 - _tmp18 - _tmp5), -_tmp12 - _tmp16, -_tmp16, ], [r*((1/2)*_tmp2 - _tmp25 - _tmp8), r*(_tmp25 + _tmp9), _tmp20 + _tmp23, _tmp23, ], ]
-    drift = [_tmp29*_tmp3*_tmp30*theta_r_dot - _tmp29*_tmp31*theta_l_dot, _tmp3*_tmp30*_tmp33*theta_r_dot - _tmp31*_tmp33*theta_l_dot, -_tmp35*th2_dot - _tmp36*th1_dot - _tmp38*theta_l_dot + _tmp38*theta_r_dot, -_tmp39*th2_dot - _tmp40*th1_dot - _tmp41*theta_l_dot + _tmp41*theta_r_dot, ]
-    Mr = [[_tmp30*(_tmp45 + _tmp47 + _tmp52 + _tmp69), _tmp70, _tmp79, _tmp81, ], [_tmp70, _tmp30*(-_tmp45 - _tmp47 - _tmp52 + _tmp69), _tmp83, _tmp84, ], [_tmp79, _tmp83, J1 + _tmp56 + _tmp57 + _tmp67 + _tmp85, _tmp86, ], [_tmp81, _tmp84, _tmp86, _tmp85, ], ]
-    Vr = [r*(_tmp106*_tmp116 + _tmp87*(-_tmp88 + _tmp94) + _tmp98*(_tmp100 + _tmp101 - _tmp105 + _tmp89) + th1_dot*(-_tmp95 + _tmp97) + theta_l_dot*(-_tmp125 - _tmp126 - _tmp127 - _tmp128 - _tmp130 + _tmp132 + _tmp133) + theta_r_dot*(-_tmp118 - _tmp119 - _tmp120 - _tmp121 + _tmp131)), r*(_tmp116*_tmp134 - _tmp135*theta_r_dot + _tmp87*(-_tmp88 - _tmp94) + _tmp98*(-_tmp100 - _tmp101 - _tmp105 - _tmp89) + th1_dot*(-_tmp95 - _tmp97) + theta_l_dot*(_tmp133 + _tmp135)), _tmp106*(_tmp138 + _tmp139 + _tmp140 + _tmp141) - _tmp129*_tmp136*_tmp37 + _tmp134*(-_tmp141 + _tmp30*_tmp42*_tmp53*l*l1*m2 + _tmp30*_tmp42*_tmp53*l*lc1*m1 + _tmp30*_tmp49*_tmp53*l*lc2*m2) - _tmp87*_tmp92 - _tmp92*_tmp96*th1_dot + theta_l_dot*(-_tmp136*_tmp138 - _tmp136*_tmp139 - _tmp136*_tmp140 + 2*_tmp3*_tmp90*l1*lc2*m2*r*th2_dot), _tmp50*(_tmp106*(_tmp145 + _tmp146) + _tmp134*(-_tmp145 + _tmp146) + _tmp136*_tmp142 + _tmp91*_tmp98 + theta_l_dot*(-_tmp136*_tmp143 - _tmp136*_tmp144 - 2*_tmp142)), ]
-    e = _sub(v, drift)
-    _a0_0 = Phi[0][0]
-    _a0_1 = Phi[0][1]
-    _a0_2 = Phi[0][2]
-    _a0_3 = Phi[0][3]
-    _b0_0 = e[0]
-    _a1_0 = Phi[1][0]
-    _a1_1 = Phi[1][1]
-    _a1_2 = Phi[1][2]
-    _a1_3 = Phi[1][3]
-    _b1_0 = e[1]
-    _a2_0 = Phi[2][0]
-    _a2_1 = Phi[2][1]
-    _a2_2 = Phi[2][2]
-    _a2_3 = Phi[2][3]
-    _b2_0 = e[2]
-    _a3_0 = Phi[3][0]
-    _a3_1 = Phi[3][1]
-    _a3_2 = Phi[3][2]
-    _a3_3 = Phi[3][3]
-    _b3_0 = e[3]
+    _Phi = [[_tmp6*r, r*(_tmp1 - _tmp5), 0, 0, ], [r*(_tmp7 - _tmp8), _tmp9*r, 0, 0, ], [r*(_tmp18 + _tmp6), r*((1/2)*_tmp0 - _tmp18 - _tmp5), -_tmp12 - _tmp16, -_tmp16, ], [r*((1/2)*_tmp2 - _tmp25 - _tmp8), r*(_tmp25 + _tmp9), _tmp20 + _tmp23, _tmp23, ], ]
+    _drift = [_tmp29*_tmp3*_tmp30*theta_r_dot - _tmp29*_tmp31*theta_l_dot, _tmp3*_tmp30*_tmp33*theta_r_dot - _tmp31*_tmp33*theta_l_dot, -_tmp35*th2_dot - _tmp36*th1_dot - _tmp38*theta_l_dot + _tmp38*theta_r_dot, -_tmp39*th2_dot - _tmp40*th1_dot - _tmp41*theta_l_dot + _tmp41*theta_r_dot, ]
+    _Mr = [[_tmp30*(_tmp45 + _tmp47 + _tmp52 + _tmp69), _tmp70, _tmp79, _tmp81, ], [_tmp70, _tmp30*(-_tmp45 - _tmp47 - _tmp52 + _tmp69), _tmp83, _tmp84, ], [_tmp79, _tmp83, J1 + _tmp56 + _tmp57 + _tmp67 + _tmp85, _tmp86, ], [_tmp81, _tmp84, _tmp86, _tmp85, ], ]
+    _Vr = [r*(_tmp106*_tmp116 + _tmp87*(-_tmp88 + _tmp94) + _tmp98*(_tmp100 + _tmp101 - _tmp105 + _tmp89) + th1_dot*(-_tmp95 + _tmp97) + theta_l_dot*(-_tmp125 - _tmp126 - _tmp127 - _tmp128 - _tmp130 + _tmp132 + _tmp133) + theta_r_dot*(-_tmp118 - _tmp119 - _tmp120 - _tmp121 + _tmp131)), r*(_tmp116*_tmp134 - _tmp135*theta_r_dot + _tmp87*(-_tmp88 - _tmp94) + _tmp98*(-_tmp100 - _tmp101 - _tmp105 - _tmp89) + th1_dot*(-_tmp95 - _tmp97) + theta_l_dot*(_tmp133 + _tmp135)), _tmp106*(_tmp138 + _tmp139 + _tmp140 + _tmp141) - _tmp129*_tmp136*_tmp37 + _tmp134*(-_tmp141 + _tmp30*_tmp42*_tmp53*l*l1*m2 + _tmp30*_tmp42*_tmp53*l*lc1*m1 + _tmp30*_tmp49*_tmp53*l*lc2*m2) - _tmp87*_tmp92 - _tmp92*_tmp96*th1_dot + theta_l_dot*(-_tmp136*_tmp138 - _tmp136*_tmp139 - _tmp136*_tmp140 + 2*_tmp3*_tmp90*l1*lc2*m2*r*th2_dot), _tmp50*(_tmp106*(_tmp145 + _tmp146) + _tmp134*(-_tmp145 + _tmp146) + _tmp136*_tmp142 + _tmp91*_tmp98 + theta_l_dot*(-_tmp136*_tmp143 - _tmp136*_tmp144 - 2*_tmp142)), ]
+    _e = _sub(_v, _drift)
+    _a0_0 = _Phi[0][0]
+    _a0_1 = _Phi[0][1]
+    _a0_2 = _Phi[0][2]
+    _a0_3 = _Phi[0][3]
+    _b0_0 = _e[0]
+    _a1_0 = _Phi[1][0]
+    _a1_1 = _Phi[1][1]
+    _a1_2 = _Phi[1][2]
+    _a1_3 = _Phi[1][3]
+    _b1_0 = _e[1]
+    _a2_0 = _Phi[2][0]
+    _a2_1 = _Phi[2][1]
+    _a2_2 = _Phi[2][2]
+    _a2_3 = _Phi[2][3]
+    _b2_0 = _e[2]
+    _a3_0 = _Phi[3][0]
+    _a3_1 = _Phi[3][1]
+    _a3_2 = _Phi[3][2]
+    _a3_3 = _Phi[3][3]
+    _b3_0 = _e[3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -2688,10 +2688,10 @@ def _task_linearizing_torque_single(q, eta, v, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    uu = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
-    Mu = _matvec(Mr, uu)
-    out = _add(Mu, Vr)
-    return out
+    _uu = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    _Mu = _matvec(_Mr, _uu)
+    _out = _add(_Mu, _Vr)
+    return _out
 
 
 def task_linearizing_torque(q, eta, v, p):
@@ -2699,22 +2699,22 @@ def task_linearizing_torque(q, eta, v, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    v = np.asarray(v, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), p.tolist())
+            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, v, p)
-    _, _, phi, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(p)
+    _batch = _batch_shape(_q, _eta, _v, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(_p)
     # Intermediate terms (147)
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*_tmp0
@@ -2864,50 +2864,50 @@ def task_linearizing_torque(q, eta, v, p):
     _tmp145 = (1/2)*_tmp31*_tmp64
     _tmp146 = _tmp143 + _tmp144
     # Outputs
-    Phi = np.zeros(_batch + (4, 4))
-    Phi[..., 0, 0] = _tmp6*r
-    Phi[..., 0, 1] = r*(_tmp1 - _tmp5)
-    Phi[..., 1, 0] = r*(_tmp7 - _tmp8)
-    Phi[..., 1, 1] = _tmp9*r
-    Phi[..., 2, 0] = r*(_tmp18 + _tmp6)
-    Phi[..., 2, 1] = r*((1/2)*_tmp0 - _tmp18 - _tmp5)
-    Phi[..., 2, 2] = -_tmp12 - _tmp16
-    Phi[..., 2, 3] = -_tmp16
-    Phi[..., 3, 0] = r*((1/2)*_tmp2 - _tmp25 - _tmp8)
-    Phi[..., 3, 1] = r*(_tmp25 + _tmp9)
-    Phi[..., 3, 2] = _tmp20 + _tmp23
-    Phi[..., 3, 3] = _tmp23
-    drift = np.zeros(_batch + (4,))
-    drift[..., 0] = _tmp29*_tmp3*_tmp30*theta_r_dot - _tmp29*_tmp31*theta_l_dot
-    drift[..., 1] = _tmp3*_tmp30*_tmp33*theta_r_dot - _tmp31*_tmp33*theta_l_dot
-    drift[..., 2] = -_tmp35*th2_dot - _tmp36*th1_dot - _tmp38*theta_l_dot + _tmp38*theta_r_dot
-    drift[..., 3] = -_tmp39*th2_dot - _tmp40*th1_dot - _tmp41*theta_l_dot + _tmp41*theta_r_dot
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp30*(_tmp45 + _tmp47 + _tmp52 + _tmp69)
-    Mr[..., 0, 1] = _tmp70
-    Mr[..., 0, 2] = _tmp79
-    Mr[..., 0, 3] = _tmp81
-    Mr[..., 1, 0] = _tmp70
-    Mr[..., 1, 1] = _tmp30*(-_tmp45 - _tmp47 - _tmp52 + _tmp69)
-    Mr[..., 1, 2] = _tmp83
-    Mr[..., 1, 3] = _tmp84
-    Mr[..., 2, 0] = _tmp79
-    Mr[..., 2, 1] = _tmp83
-    Mr[..., 2, 2] = J1 + _tmp56 + _tmp57 + _tmp67 + _tmp85
-    Mr[..., 2, 3] = _tmp86
-    Mr[..., 3, 0] = _tmp81
-    Mr[..., 3, 1] = _tmp84
-    Mr[..., 3, 2] = _tmp86
-    Mr[..., 3, 3] = _tmp85
-    Vr = np.zeros(_batch + (4,))
-    Vr[..., 0] = r*(_tmp106*_tmp116 + _tmp87*(-_tmp88 + _tmp94) + _tmp98*(_tmp100 + _tmp101 - _tmp105 + _tmp89) + th1_dot*(-_tmp95 + _tmp97) + theta_l_dot*(-_tmp125 - _tmp126 - _tmp127 - _tmp128 - _tmp130 + _tmp132 + _tmp133) + theta_r_dot*(-_tmp118 - _tmp119 - _tmp120 - _tmp121 + _tmp131))
-    Vr[..., 1] = r*(_tmp116*_tmp134 - _tmp135*theta_r_dot + _tmp87*(-_tmp88 - _tmp94) + _tmp98*(-_tmp100 - _tmp101 - _tmp105 - _tmp89) + th1_dot*(-_tmp95 - _tmp97) + theta_l_dot*(_tmp133 + _tmp135))
-    Vr[..., 2] = _tmp106*(_tmp138 + _tmp139 + _tmp140 + _tmp141) - _tmp129*_tmp136*_tmp37 + _tmp134*(-_tmp141 + _tmp30*_tmp42*_tmp53*l*l1*m2 + _tmp30*_tmp42*_tmp53*l*lc1*m1 + _tmp30*_tmp49*_tmp53*l*lc2*m2) - _tmp87*_tmp92 - _tmp92*_tmp96*th1_dot + theta_l_dot*(-_tmp136*_tmp138 - _tmp136*_tmp139 - _tmp136*_tmp140 + 2*_tmp3*_tmp90*l1*lc2*m2*r*th2_dot)
-    Vr[..., 3] = _tmp50*(_tmp106*(_tmp145 + _tmp146) + _tmp134*(-_tmp145 + _tmp146) + _tmp136*_tmp142 + _tmp91*_tmp98 + theta_l_dot*(-_tmp136*_tmp143 - _tmp136*_tmp144 - 2*_tmp142))
-    e = v - drift
-    # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(Phi.reshape(_batch + (16,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, = _split(e.reshape(_batch + (4,)))
+    _Phi = np.zeros(_batch + (4, 4))
+    _Phi[..., 0, 0] = _tmp6*r
+    _Phi[..., 0, 1] = r*(_tmp1 - _tmp5)
+    _Phi[..., 1, 0] = r*(_tmp7 - _tmp8)
+    _Phi[..., 1, 1] = _tmp9*r
+    _Phi[..., 2, 0] = r*(_tmp18 + _tmp6)
+    _Phi[..., 2, 1] = r*((1/2)*_tmp0 - _tmp18 - _tmp5)
+    _Phi[..., 2, 2] = -_tmp12 - _tmp16
+    _Phi[..., 2, 3] = -_tmp16
+    _Phi[..., 3, 0] = r*((1/2)*_tmp2 - _tmp25 - _tmp8)
+    _Phi[..., 3, 1] = r*(_tmp25 + _tmp9)
+    _Phi[..., 3, 2] = _tmp20 + _tmp23
+    _Phi[..., 3, 3] = _tmp23
+    _drift = np.zeros(_batch + (4,))
+    _drift[..., 0] = _tmp29*_tmp3*_tmp30*theta_r_dot - _tmp29*_tmp31*theta_l_dot
+    _drift[..., 1] = _tmp3*_tmp30*_tmp33*theta_r_dot - _tmp31*_tmp33*theta_l_dot
+    _drift[..., 2] = -_tmp35*th2_dot - _tmp36*th1_dot - _tmp38*theta_l_dot + _tmp38*theta_r_dot
+    _drift[..., 3] = -_tmp39*th2_dot - _tmp40*th1_dot - _tmp41*theta_l_dot + _tmp41*theta_r_dot
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp30*(_tmp45 + _tmp47 + _tmp52 + _tmp69)
+    _Mr[..., 0, 1] = _tmp70
+    _Mr[..., 0, 2] = _tmp79
+    _Mr[..., 0, 3] = _tmp81
+    _Mr[..., 1, 0] = _tmp70
+    _Mr[..., 1, 1] = _tmp30*(-_tmp45 - _tmp47 - _tmp52 + _tmp69)
+    _Mr[..., 1, 2] = _tmp83
+    _Mr[..., 1, 3] = _tmp84
+    _Mr[..., 2, 0] = _tmp79
+    _Mr[..., 2, 1] = _tmp83
+    _Mr[..., 2, 2] = J1 + _tmp56 + _tmp57 + _tmp67 + _tmp85
+    _Mr[..., 2, 3] = _tmp86
+    _Mr[..., 3, 0] = _tmp81
+    _Mr[..., 3, 1] = _tmp84
+    _Mr[..., 3, 2] = _tmp86
+    _Mr[..., 3, 3] = _tmp85
+    _Vr = np.zeros(_batch + (4,))
+    _Vr[..., 0] = r*(_tmp106*_tmp116 + _tmp87*(-_tmp88 + _tmp94) + _tmp98*(_tmp100 + _tmp101 - _tmp105 + _tmp89) + th1_dot*(-_tmp95 + _tmp97) + theta_l_dot*(-_tmp125 - _tmp126 - _tmp127 - _tmp128 - _tmp130 + _tmp132 + _tmp133) + theta_r_dot*(-_tmp118 - _tmp119 - _tmp120 - _tmp121 + _tmp131))
+    _Vr[..., 1] = r*(_tmp116*_tmp134 - _tmp135*theta_r_dot + _tmp87*(-_tmp88 - _tmp94) + _tmp98*(-_tmp100 - _tmp101 - _tmp105 - _tmp89) + th1_dot*(-_tmp95 - _tmp97) + theta_l_dot*(_tmp133 + _tmp135))
+    _Vr[..., 2] = _tmp106*(_tmp138 + _tmp139 + _tmp140 + _tmp141) - _tmp129*_tmp136*_tmp37 + _tmp134*(-_tmp141 + _tmp30*_tmp42*_tmp53*l*l1*m2 + _tmp30*_tmp42*_tmp53*l*lc1*m1 + _tmp30*_tmp49*_tmp53*l*lc2*m2) - _tmp87*_tmp92 - _tmp92*_tmp96*th1_dot + theta_l_dot*(-_tmp136*_tmp138 - _tmp136*_tmp139 - _tmp136*_tmp140 + 2*_tmp3*_tmp90*l1*lc2*m2*r*th2_dot)
+    _Vr[..., 3] = _tmp50*(_tmp106*(_tmp145 + _tmp146) + _tmp134*(-_tmp145 + _tmp146) + _tmp136*_tmp142 + _tmp91*_tmp98 + theta_l_dot*(-_tmp136*_tmp143 - _tmp136*_tmp144 - 2*_tmp142))
+    _e = _v - _drift
+    # _uu = _Phi^-1 _e (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_Phi.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(_e.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -2938,21 +2938,21 @@ def task_linearizing_torque(q, eta, v, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    uu = np.zeros(_batch + (4,))
-    uu[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
-    uu[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
-    uu[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
-    uu[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
-    Mu = np.matmul(Mr, uu[..., None])[..., 0]
-    out = Mu + Vr
+    _uu = np.zeros(_batch + (4,))
+    _uu[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
+    _uu[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
+    _uu[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
+    _uu[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
+    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
+    _out = _Mu + _Vr
     # Total ops: 489
-    return out
+    return _out
 
 
-def _task_operational_mass_single(q, p):
+def _task_operational_mass_single(_q, _p):
     """task_operational_mass for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = p
+    _, _, phi, th1, th2, = _q
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*_tmp0
     _tmp2 = math.sin(phi)
@@ -3012,40 +3012,40 @@ def _task_operational_mass_single(q, p):
     _tmp56 = r*(_tmp52 + _tmp54)
     _tmp57 = J2 + _tmp33
     _tmp58 = _tmp38 + _tmp57
-    JT = [[_tmp6*r, r*(_tmp7 - _tmp8), r*(_tmp13 + _tmp6), r*(-_tmp16 + (1/2)*_tmp2 - _tmp8), ], [r*(_tmp1 - _tmp5), _tmp17*r, r*((1/2)*_tmp0 - _tmp13 - _tmp5), r*(_tmp16 + _tmp17), ], [0, 0, -_tmp10 - _tmp12, _tmp14 + _tmp15, ], [0, 0, -_tmp12, _tmp15, ], ]
-    Mr = [[_tmp18*(_tmp22 + _tmp24 + _tmp28 + _tmp41), _tmp42, _tmp51, _tmp53, ], [_tmp42, _tmp18*(-_tmp22 - _tmp24 - _tmp28 + _tmp41), _tmp55, _tmp56, ], [_tmp51, _tmp55, J1 + _tmp31 + _tmp32 + _tmp39 + _tmp57, _tmp58, ], [_tmp53, _tmp56, _tmp58, _tmp57, ], ]
-    _a0_0 = JT[0][0]
-    _a0_1 = JT[0][1]
-    _a0_2 = JT[0][2]
-    _a0_3 = JT[0][3]
-    _b0_0 = Mr[0][0]
-    _b0_1 = Mr[0][1]
-    _b0_2 = Mr[0][2]
-    _b0_3 = Mr[0][3]
-    _a1_0 = JT[1][0]
-    _a1_1 = JT[1][1]
-    _a1_2 = JT[1][2]
-    _a1_3 = JT[1][3]
-    _b1_0 = Mr[1][0]
-    _b1_1 = Mr[1][1]
-    _b1_2 = Mr[1][2]
-    _b1_3 = Mr[1][3]
-    _a2_0 = JT[2][0]
-    _a2_1 = JT[2][1]
-    _a2_2 = JT[2][2]
-    _a2_3 = JT[2][3]
-    _b2_0 = Mr[2][0]
-    _b2_1 = Mr[2][1]
-    _b2_2 = Mr[2][2]
-    _b2_3 = Mr[2][3]
-    _a3_0 = JT[3][0]
-    _a3_1 = JT[3][1]
-    _a3_2 = JT[3][2]
-    _a3_3 = JT[3][3]
-    _b3_0 = Mr[3][0]
-    _b3_1 = Mr[3][1]
-    _b3_2 = Mr[3][2]
-    _b3_3 = Mr[3][3]
+    _JT = [[_tmp6*r, r*(_tmp7 - _tmp8), r*(_tmp13 + _tmp6), r*(-_tmp16 + (1/2)*_tmp2 - _tmp8), ], [r*(_tmp1 - _tmp5), _tmp17*r, r*((1/2)*_tmp0 - _tmp13 - _tmp5), r*(_tmp16 + _tmp17), ], [0, 0, -_tmp10 - _tmp12, _tmp14 + _tmp15, ], [0, 0, -_tmp12, _tmp15, ], ]
+    _Mr = [[_tmp18*(_tmp22 + _tmp24 + _tmp28 + _tmp41), _tmp42, _tmp51, _tmp53, ], [_tmp42, _tmp18*(-_tmp22 - _tmp24 - _tmp28 + _tmp41), _tmp55, _tmp56, ], [_tmp51, _tmp55, J1 + _tmp31 + _tmp32 + _tmp39 + _tmp57, _tmp58, ], [_tmp53, _tmp56, _tmp58, _tmp57, ], ]
+    _a0_0 = _JT[0][0]
+    _a0_1 = _JT[0][1]
+    _a0_2 = _JT[0][2]
+    _a0_3 = _JT[0][3]
+    _b0_0 = _Mr[0][0]
+    _b0_1 = _Mr[0][1]
+    _b0_2 = _Mr[0][2]
+    _b0_3 = _Mr[0][3]
+    _a1_0 = _JT[1][0]
+    _a1_1 = _JT[1][1]
+    _a1_2 = _JT[1][2]
+    _a1_3 = _JT[1][3]
+    _b1_0 = _Mr[1][0]
+    _b1_1 = _Mr[1][1]
+    _b1_2 = _Mr[1][2]
+    _b1_3 = _Mr[1][3]
+    _a2_0 = _JT[2][0]
+    _a2_1 = _JT[2][1]
+    _a2_2 = _JT[2][2]
+    _a2_3 = _JT[2][3]
+    _b2_0 = _Mr[2][0]
+    _b2_1 = _Mr[2][1]
+    _b2_2 = _Mr[2][2]
+    _b2_3 = _Mr[2][3]
+    _a3_0 = _JT[3][0]
+    _a3_1 = _JT[3][1]
+    _a3_2 = _JT[3][2]
+    _a3_3 = _JT[3][3]
+    _b3_0 = _Mr[3][0]
+    _b3_1 = _Mr[3][1]
+    _b3_2 = _Mr[3][2]
+    _b3_3 = _Mr[3][3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3088,40 +3088,40 @@ def _task_operational_mass_single(q, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Z = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
-    ZT = _transpose(Z)
-    _a0_0 = JT[0][0]
-    _a0_1 = JT[0][1]
-    _a0_2 = JT[0][2]
-    _a0_3 = JT[0][3]
-    _b0_0 = ZT[0][0]
-    _b0_1 = ZT[0][1]
-    _b0_2 = ZT[0][2]
-    _b0_3 = ZT[0][3]
-    _a1_0 = JT[1][0]
-    _a1_1 = JT[1][1]
-    _a1_2 = JT[1][2]
-    _a1_3 = JT[1][3]
-    _b1_0 = ZT[1][0]
-    _b1_1 = ZT[1][1]
-    _b1_2 = ZT[1][2]
-    _b1_3 = ZT[1][3]
-    _a2_0 = JT[2][0]
-    _a2_1 = JT[2][1]
-    _a2_2 = JT[2][2]
-    _a2_3 = JT[2][3]
-    _b2_0 = ZT[2][0]
-    _b2_1 = ZT[2][1]
-    _b2_2 = ZT[2][2]
-    _b2_3 = ZT[2][3]
-    _a3_0 = JT[3][0]
-    _a3_1 = JT[3][1]
-    _a3_2 = JT[3][2]
-    _a3_3 = JT[3][3]
-    _b3_0 = ZT[3][0]
-    _b3_1 = ZT[3][1]
-    _b3_2 = ZT[3][2]
-    _b3_3 = ZT[3][3]
+    _Z = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
+    _ZT = _transpose(_Z)
+    _a0_0 = _JT[0][0]
+    _a0_1 = _JT[0][1]
+    _a0_2 = _JT[0][2]
+    _a0_3 = _JT[0][3]
+    _b0_0 = _ZT[0][0]
+    _b0_1 = _ZT[0][1]
+    _b0_2 = _ZT[0][2]
+    _b0_3 = _ZT[0][3]
+    _a1_0 = _JT[1][0]
+    _a1_1 = _JT[1][1]
+    _a1_2 = _JT[1][2]
+    _a1_3 = _JT[1][3]
+    _b1_0 = _ZT[1][0]
+    _b1_1 = _ZT[1][1]
+    _b1_2 = _ZT[1][2]
+    _b1_3 = _ZT[1][3]
+    _a2_0 = _JT[2][0]
+    _a2_1 = _JT[2][1]
+    _a2_2 = _JT[2][2]
+    _a2_3 = _JT[2][3]
+    _b2_0 = _ZT[2][0]
+    _b2_1 = _ZT[2][1]
+    _b2_2 = _ZT[2][2]
+    _b2_3 = _ZT[2][3]
+    _a3_0 = _JT[3][0]
+    _a3_1 = _JT[3][1]
+    _a3_2 = _JT[3][2]
+    _a3_3 = _JT[3][3]
+    _b3_0 = _ZT[3][0]
+    _b3_1 = _ZT[3][1]
+    _b3_2 = _ZT[3][2]
+    _b3_3 = _ZT[3][3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3164,8 +3164,8 @@ def _task_operational_mass_single(q, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Mbar = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
-    return Mbar
+    _Mbar = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
+    return _Mbar
 
 
 def task_operational_mass(q, p):
@@ -3173,19 +3173,19 @@ def task_operational_mass(q, p):
 
     Returns shape (..., 4, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_operational_mass_single(q.tolist(), p.tolist())
+            _res = _task_operational_mass_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, th1, th2, = _split(q)
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(_p)
     # Intermediate terms (59)
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*_tmp0
@@ -3247,39 +3247,39 @@ def task_operational_mass(q, p):
     _tmp57 = J2 + _tmp33
     _tmp58 = _tmp38 + _tmp57
     # Outputs
-    JT = np.zeros(_batch + (4, 4))
-    JT[..., 0, 0] = _tmp6*r
-    JT[..., 0, 1] = r*(_tmp7 - _tmp8)
-    JT[..., 0, 2] = r*(_tmp13 + _tmp6)
-    JT[..., 0, 3] = r*(-_tmp16 + (1/2)*_tmp2 - _tmp8)
-    JT[..., 1, 0] = r*(_tmp1 - _tmp5)
-    JT[..., 1, 1] = _tmp17*r
-    JT[..., 1, 2] = r*((1/2)*_tmp0 - _tmp13 - _tmp5)
-    JT[..., 1, 3] = r*(_tmp16 + _tmp17)
-    JT[..., 2, 2] = -_tmp10 - _tmp12
-    JT[..., 2, 3] = _tmp14 + _tmp15
-    JT[..., 3, 2] = -_tmp12
-    JT[..., 3, 3] = _tmp15
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp18*(_tmp22 + _tmp24 + _tmp28 + _tmp41)
-    Mr[..., 0, 1] = _tmp42
-    Mr[..., 0, 2] = _tmp51
-    Mr[..., 0, 3] = _tmp53
-    Mr[..., 1, 0] = _tmp42
-    Mr[..., 1, 1] = _tmp18*(-_tmp22 - _tmp24 - _tmp28 + _tmp41)
-    Mr[..., 1, 2] = _tmp55
-    Mr[..., 1, 3] = _tmp56
-    Mr[..., 2, 0] = _tmp51
-    Mr[..., 2, 1] = _tmp55
-    Mr[..., 2, 2] = J1 + _tmp31 + _tmp32 + _tmp39 + _tmp57
-    Mr[..., 2, 3] = _tmp58
-    Mr[..., 3, 0] = _tmp53
-    Mr[..., 3, 1] = _tmp56
-    Mr[..., 3, 2] = _tmp58
-    Mr[..., 3, 3] = _tmp57
-    # Z = JT^-1 Mr (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
-    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(Mr.reshape(_batch + (16,)))
+    _JT = np.zeros(_batch + (4, 4))
+    _JT[..., 0, 0] = _tmp6*r
+    _JT[..., 0, 1] = r*(_tmp7 - _tmp8)
+    _JT[..., 0, 2] = r*(_tmp13 + _tmp6)
+    _JT[..., 0, 3] = r*(-_tmp16 + (1/2)*_tmp2 - _tmp8)
+    _JT[..., 1, 0] = r*(_tmp1 - _tmp5)
+    _JT[..., 1, 1] = _tmp17*r
+    _JT[..., 1, 2] = r*((1/2)*_tmp0 - _tmp13 - _tmp5)
+    _JT[..., 1, 3] = r*(_tmp16 + _tmp17)
+    _JT[..., 2, 2] = -_tmp10 - _tmp12
+    _JT[..., 2, 3] = _tmp14 + _tmp15
+    _JT[..., 3, 2] = -_tmp12
+    _JT[..., 3, 3] = _tmp15
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp18*(_tmp22 + _tmp24 + _tmp28 + _tmp41)
+    _Mr[..., 0, 1] = _tmp42
+    _Mr[..., 0, 2] = _tmp51
+    _Mr[..., 0, 3] = _tmp53
+    _Mr[..., 1, 0] = _tmp42
+    _Mr[..., 1, 1] = _tmp18*(-_tmp22 - _tmp24 - _tmp28 + _tmp41)
+    _Mr[..., 1, 2] = _tmp55
+    _Mr[..., 1, 3] = _tmp56
+    _Mr[..., 2, 0] = _tmp51
+    _Mr[..., 2, 1] = _tmp55
+    _Mr[..., 2, 2] = J1 + _tmp31 + _tmp32 + _tmp39 + _tmp57
+    _Mr[..., 2, 3] = _tmp58
+    _Mr[..., 3, 0] = _tmp53
+    _Mr[..., 3, 1] = _tmp56
+    _Mr[..., 3, 2] = _tmp58
+    _Mr[..., 3, 3] = _tmp57
+    # _Z = _JT^-1 _Mr (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_JT.reshape(_batch + (16,)))
+    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(_Mr.reshape(_batch + (16,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3322,27 +3322,27 @@ def task_operational_mass(q, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Z = np.zeros(_batch + (4, 4))
-    Z[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
-    Z[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
-    Z[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
-    Z[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
-    Z[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
-    Z[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
-    Z[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
-    Z[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
-    Z[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
-    Z[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
-    Z[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
-    Z[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
-    Z[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
-    Z[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
-    Z[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
-    Z[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
-    ZT = np.swapaxes(Z, -1, -2)
-    # Mbar = JT^-1 ZT (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
-    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(ZT.reshape(_batch + (16,)))
+    _Z = np.zeros(_batch + (4, 4))
+    _Z[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
+    _Z[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
+    _Z[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
+    _Z[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
+    _Z[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
+    _Z[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
+    _Z[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
+    _Z[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
+    _Z[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
+    _Z[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
+    _Z[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
+    _Z[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
+    _Z[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
+    _Z[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
+    _Z[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
+    _Z[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
+    _ZT = np.swapaxes(_Z, -1, -2)
+    # _Mbar = _JT^-1 _ZT (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_JT.reshape(_batch + (16,)))
+    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(_ZT.reshape(_batch + (16,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3385,32 +3385,32 @@ def task_operational_mass(q, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Mbar = np.zeros(_batch + (4, 4))
-    Mbar[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
-    Mbar[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
-    Mbar[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
-    Mbar[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
-    Mbar[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
-    Mbar[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
-    Mbar[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
-    Mbar[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
-    Mbar[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
-    Mbar[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
-    Mbar[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
-    Mbar[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
-    Mbar[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
-    Mbar[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
-    Mbar[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
-    Mbar[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
+    _Mbar = np.zeros(_batch + (4, 4))
+    _Mbar[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
+    _Mbar[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
+    _Mbar[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
+    _Mbar[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
+    _Mbar[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
+    _Mbar[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
+    _Mbar[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
+    _Mbar[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
+    _Mbar[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
+    _Mbar[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
+    _Mbar[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
+    _Mbar[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
+    _Mbar[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
+    _Mbar[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
+    _Mbar[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
+    _Mbar[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
     # Total ops: 173
-    return Mbar
+    return _Mbar
 
 
-def _task_operational_bias_single(q, eta, p):
+def _task_operational_bias_single(_q, _eta, _p):
     """task_operational_bias for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = p
+    _, _, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*_tmp0
     _tmp2 = math.sin(phi)
@@ -3558,42 +3558,42 @@ def _task_operational_bias_single(q, eta, p):
     _tmp144 = -_tmp14*_tmp3*l2*r*theta_l_dot + _tmp140*_tmp16 + _tmp15*th1_dot + _tmp15*th2_dot
     _tmp145 = -_tmp10*_tmp3*l1*r*theta_l_dot + _tmp11*th1_dot + _tmp12*_tmp140 + _tmp144
     _tmp146 = _tmp102*((1/2)*_tmp0*r*theta_l_dot + (1/2)*_tmp0*r*theta_r_dot - _tmp138*r - _tmp145 + _tmp2*_tmp3*l*r*theta_l_dot)
-    JT = [[_tmp6*r, r*(_tmp7 - _tmp8), r*(_tmp17 + _tmp6), r*((1/2)*_tmp2 - _tmp24 - _tmp8), ], [r*(_tmp1 - _tmp5), _tmp25*r, r*((1/2)*_tmp0 - _tmp17 - _tmp5), r*(_tmp24 + _tmp25), ], [0, 0, -_tmp11 - _tmp15, _tmp19 + _tmp22, ], [0, 0, -_tmp15, _tmp22, ], ]
-    Mr = [[_tmp26*(_tmp30 + _tmp32 + _tmp37 + _tmp54), _tmp55, _tmp64, _tmp66, ], [_tmp55, _tmp26*(-_tmp30 - _tmp32 - _tmp37 + _tmp54), _tmp68, _tmp69, ], [_tmp64, _tmp68, J1 + _tmp41 + _tmp42 + _tmp52 + _tmp70, _tmp71, ], [_tmp66, _tmp69, _tmp71, _tmp70, ], ]
-    Vr = [r*(_tmp101*_tmp91 + _tmp72*(-_tmp73 + _tmp79) + _tmp83*(_tmp74 + _tmp85 + _tmp86 - _tmp90) + th1_dot*(-_tmp80 + _tmp82) + theta_l_dot*(-_tmp111 - _tmp112 - _tmp113 - _tmp114 - _tmp116 + _tmp118 + _tmp119) + theta_r_dot*(-_tmp104 - _tmp105 - _tmp106 - _tmp107 + _tmp117)), r*(_tmp101*_tmp120 - _tmp121*theta_r_dot + _tmp72*(-_tmp73 - _tmp79) + _tmp83*(-_tmp74 - _tmp85 - _tmp86 - _tmp90) + th1_dot*(-_tmp80 - _tmp82) + theta_l_dot*(_tmp119 + _tmp121)), -_tmp102*_tmp115*_tmp122 + _tmp120*(-_tmp128 + _tmp26*_tmp27*_tmp38*l*l1*m2 + _tmp26*_tmp27*_tmp38*l*lc1*m1 + _tmp26*_tmp34*_tmp38*l*lc2*m2) - _tmp72*_tmp77 - _tmp77*_tmp81*th1_dot + _tmp91*(_tmp124 + _tmp125 + _tmp126 + _tmp128) + theta_l_dot*(-_tmp122*_tmp124 - _tmp122*_tmp125 - _tmp122*_tmp126 + 2*_tmp3*_tmp75*l1*lc2*m2*r*th2_dot), _tmp35*(_tmp120*(-_tmp132 + _tmp133) + _tmp122*_tmp129 + _tmp76*_tmp83 + _tmp91*(_tmp132 + _tmp133) + theta_l_dot*(-_tmp122*_tmp130 - _tmp122*_tmp131 - 2*_tmp129)), ]
-    Jdv = [-_tmp127*_tmp137*theta_l_dot + _tmp137*_tmp26*_tmp3*theta_r_dot, -_tmp127*_tmp139*theta_l_dot + _tmp139*_tmp26*_tmp3*theta_r_dot, -_tmp141*th2_dot - _tmp142*th1_dot - _tmp143*theta_l_dot + _tmp143*theta_r_dot, -_tmp144*th2_dot - _tmp145*th1_dot - _tmp146*theta_l_dot + _tmp146*theta_r_dot, ]
-    _a0_0 = JT[0][0]
-    _a0_1 = JT[0][1]
-    _a0_2 = JT[0][2]
-    _a0_3 = JT[0][3]
-    _b0_0 = Mr[0][0]
-    _b0_1 = Mr[0][1]
-    _b0_2 = Mr[0][2]
-    _b0_3 = Mr[0][3]
-    _a1_0 = JT[1][0]
-    _a1_1 = JT[1][1]
-    _a1_2 = JT[1][2]
-    _a1_3 = JT[1][3]
-    _b1_0 = Mr[1][0]
-    _b1_1 = Mr[1][1]
-    _b1_2 = Mr[1][2]
-    _b1_3 = Mr[1][3]
-    _a2_0 = JT[2][0]
-    _a2_1 = JT[2][1]
-    _a2_2 = JT[2][2]
-    _a2_3 = JT[2][3]
-    _b2_0 = Mr[2][0]
-    _b2_1 = Mr[2][1]
-    _b2_2 = Mr[2][2]
-    _b2_3 = Mr[2][3]
-    _a3_0 = JT[3][0]
-    _a3_1 = JT[3][1]
-    _a3_2 = JT[3][2]
-    _a3_3 = JT[3][3]
-    _b3_0 = Mr[3][0]
-    _b3_1 = Mr[3][1]
-    _b3_2 = Mr[3][2]
-    _b3_3 = Mr[3][3]
+    _JT = [[_tmp6*r, r*(_tmp7 - _tmp8), r*(_tmp17 + _tmp6), r*((1/2)*_tmp2 - _tmp24 - _tmp8), ], [r*(_tmp1 - _tmp5), _tmp25*r, r*((1/2)*_tmp0 - _tmp17 - _tmp5), r*(_tmp24 + _tmp25), ], [0, 0, -_tmp11 - _tmp15, _tmp19 + _tmp22, ], [0, 0, -_tmp15, _tmp22, ], ]
+    _Mr = [[_tmp26*(_tmp30 + _tmp32 + _tmp37 + _tmp54), _tmp55, _tmp64, _tmp66, ], [_tmp55, _tmp26*(-_tmp30 - _tmp32 - _tmp37 + _tmp54), _tmp68, _tmp69, ], [_tmp64, _tmp68, J1 + _tmp41 + _tmp42 + _tmp52 + _tmp70, _tmp71, ], [_tmp66, _tmp69, _tmp71, _tmp70, ], ]
+    _Vr = [r*(_tmp101*_tmp91 + _tmp72*(-_tmp73 + _tmp79) + _tmp83*(_tmp74 + _tmp85 + _tmp86 - _tmp90) + th1_dot*(-_tmp80 + _tmp82) + theta_l_dot*(-_tmp111 - _tmp112 - _tmp113 - _tmp114 - _tmp116 + _tmp118 + _tmp119) + theta_r_dot*(-_tmp104 - _tmp105 - _tmp106 - _tmp107 + _tmp117)), r*(_tmp101*_tmp120 - _tmp121*theta_r_dot + _tmp72*(-_tmp73 - _tmp79) + _tmp83*(-_tmp74 - _tmp85 - _tmp86 - _tmp90) + th1_dot*(-_tmp80 - _tmp82) + theta_l_dot*(_tmp119 + _tmp121)), -_tmp102*_tmp115*_tmp122 + _tmp120*(-_tmp128 + _tmp26*_tmp27*_tmp38*l*l1*m2 + _tmp26*_tmp27*_tmp38*l*lc1*m1 + _tmp26*_tmp34*_tmp38*l*lc2*m2) - _tmp72*_tmp77 - _tmp77*_tmp81*th1_dot + _tmp91*(_tmp124 + _tmp125 + _tmp126 + _tmp128) + theta_l_dot*(-_tmp122*_tmp124 - _tmp122*_tmp125 - _tmp122*_tmp126 + 2*_tmp3*_tmp75*l1*lc2*m2*r*th2_dot), _tmp35*(_tmp120*(-_tmp132 + _tmp133) + _tmp122*_tmp129 + _tmp76*_tmp83 + _tmp91*(_tmp132 + _tmp133) + theta_l_dot*(-_tmp122*_tmp130 - _tmp122*_tmp131 - 2*_tmp129)), ]
+    _Jdv = [-_tmp127*_tmp137*theta_l_dot + _tmp137*_tmp26*_tmp3*theta_r_dot, -_tmp127*_tmp139*theta_l_dot + _tmp139*_tmp26*_tmp3*theta_r_dot, -_tmp141*th2_dot - _tmp142*th1_dot - _tmp143*theta_l_dot + _tmp143*theta_r_dot, -_tmp144*th2_dot - _tmp145*th1_dot - _tmp146*theta_l_dot + _tmp146*theta_r_dot, ]
+    _a0_0 = _JT[0][0]
+    _a0_1 = _JT[0][1]
+    _a0_2 = _JT[0][2]
+    _a0_3 = _JT[0][3]
+    _b0_0 = _Mr[0][0]
+    _b0_1 = _Mr[0][1]
+    _b0_2 = _Mr[0][2]
+    _b0_3 = _Mr[0][3]
+    _a1_0 = _JT[1][0]
+    _a1_1 = _JT[1][1]
+    _a1_2 = _JT[1][2]
+    _a1_3 = _JT[1][3]
+    _b1_0 = _Mr[1][0]
+    _b1_1 = _Mr[1][1]
+    _b1_2 = _Mr[1][2]
+    _b1_3 = _Mr[1][3]
+    _a2_0 = _JT[2][0]
+    _a2_1 = _JT[2][1]
+    _a2_2 = _JT[2][2]
+    _a2_3 = _JT[2][3]
+    _b2_0 = _Mr[2][0]
+    _b2_1 = _Mr[2][1]
+    _b2_2 = _Mr[2][2]
+    _b2_3 = _Mr[2][3]
+    _a3_0 = _JT[3][0]
+    _a3_1 = _JT[3][1]
+    _a3_2 = _JT[3][2]
+    _a3_3 = _JT[3][3]
+    _b3_0 = _Mr[3][0]
+    _b3_1 = _Mr[3][1]
+    _b3_2 = _Mr[3][2]
+    _b3_3 = _Mr[3][3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3636,40 +3636,40 @@ def _task_operational_bias_single(q, eta, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Z = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
-    ZT = _transpose(Z)
-    _a0_0 = JT[0][0]
-    _a0_1 = JT[0][1]
-    _a0_2 = JT[0][2]
-    _a0_3 = JT[0][3]
-    _b0_0 = ZT[0][0]
-    _b0_1 = ZT[0][1]
-    _b0_2 = ZT[0][2]
-    _b0_3 = ZT[0][3]
-    _a1_0 = JT[1][0]
-    _a1_1 = JT[1][1]
-    _a1_2 = JT[1][2]
-    _a1_3 = JT[1][3]
-    _b1_0 = ZT[1][0]
-    _b1_1 = ZT[1][1]
-    _b1_2 = ZT[1][2]
-    _b1_3 = ZT[1][3]
-    _a2_0 = JT[2][0]
-    _a2_1 = JT[2][1]
-    _a2_2 = JT[2][2]
-    _a2_3 = JT[2][3]
-    _b2_0 = ZT[2][0]
-    _b2_1 = ZT[2][1]
-    _b2_2 = ZT[2][2]
-    _b2_3 = ZT[2][3]
-    _a3_0 = JT[3][0]
-    _a3_1 = JT[3][1]
-    _a3_2 = JT[3][2]
-    _a3_3 = JT[3][3]
-    _b3_0 = ZT[3][0]
-    _b3_1 = ZT[3][1]
-    _b3_2 = ZT[3][2]
-    _b3_3 = ZT[3][3]
+    _Z = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
+    _ZT = _transpose(_Z)
+    _a0_0 = _JT[0][0]
+    _a0_1 = _JT[0][1]
+    _a0_2 = _JT[0][2]
+    _a0_3 = _JT[0][3]
+    _b0_0 = _ZT[0][0]
+    _b0_1 = _ZT[0][1]
+    _b0_2 = _ZT[0][2]
+    _b0_3 = _ZT[0][3]
+    _a1_0 = _JT[1][0]
+    _a1_1 = _JT[1][1]
+    _a1_2 = _JT[1][2]
+    _a1_3 = _JT[1][3]
+    _b1_0 = _ZT[1][0]
+    _b1_1 = _ZT[1][1]
+    _b1_2 = _ZT[1][2]
+    _b1_3 = _ZT[1][3]
+    _a2_0 = _JT[2][0]
+    _a2_1 = _JT[2][1]
+    _a2_2 = _JT[2][2]
+    _a2_3 = _JT[2][3]
+    _b2_0 = _ZT[2][0]
+    _b2_1 = _ZT[2][1]
+    _b2_2 = _ZT[2][2]
+    _b2_3 = _ZT[2][3]
+    _a3_0 = _JT[3][0]
+    _a3_1 = _JT[3][1]
+    _a3_2 = _JT[3][2]
+    _a3_3 = _JT[3][3]
+    _b3_0 = _ZT[3][0]
+    _b3_1 = _ZT[3][1]
+    _b3_2 = _ZT[3][2]
+    _b3_3 = _ZT[3][3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3712,27 +3712,27 @@ def _task_operational_bias_single(q, eta, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Mbar = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
-    _a0_0 = JT[0][0]
-    _a0_1 = JT[0][1]
-    _a0_2 = JT[0][2]
-    _a0_3 = JT[0][3]
-    _b0_0 = Vr[0]
-    _a1_0 = JT[1][0]
-    _a1_1 = JT[1][1]
-    _a1_2 = JT[1][2]
-    _a1_3 = JT[1][3]
-    _b1_0 = Vr[1]
-    _a2_0 = JT[2][0]
-    _a2_1 = JT[2][1]
-    _a2_2 = JT[2][2]
-    _a2_3 = JT[2][3]
-    _b2_0 = Vr[2]
-    _a3_0 = JT[3][0]
-    _a3_1 = JT[3][1]
-    _a3_2 = JT[3][2]
-    _a3_3 = JT[3][3]
-    _b3_0 = Vr[3]
+    _Mbar = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
+    _a0_0 = _JT[0][0]
+    _a0_1 = _JT[0][1]
+    _a0_2 = _JT[0][2]
+    _a0_3 = _JT[0][3]
+    _b0_0 = _Vr[0]
+    _a1_0 = _JT[1][0]
+    _a1_1 = _JT[1][1]
+    _a1_2 = _JT[1][2]
+    _a1_3 = _JT[1][3]
+    _b1_0 = _Vr[1]
+    _a2_0 = _JT[2][0]
+    _a2_1 = _JT[2][1]
+    _a2_2 = _JT[2][2]
+    _a2_3 = _JT[2][3]
+    _b2_0 = _Vr[2]
+    _a3_0 = _JT[3][0]
+    _a3_1 = _JT[3][1]
+    _a3_2 = _JT[3][2]
+    _a3_3 = _JT[3][3]
+    _b3_0 = _Vr[3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3763,10 +3763,10 @@ def _task_operational_bias_single(q, eta, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    a = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
-    b = _matvec(Mbar, Jdv)
-    out = _sub(a, b)
-    return out
+    _a = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    _b = _matvec(_Mbar, _Jdv)
+    _out = _sub(_a, _b)
+    return _out
 
 
 def task_operational_bias(q, eta, p):
@@ -3774,21 +3774,21 @@ def task_operational_bias(q, eta, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_operational_bias_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(_p)
     # Intermediate terms (147)
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*_tmp0
@@ -3938,49 +3938,49 @@ def task_operational_bias(q, eta, p):
     _tmp145 = -_tmp10*_tmp3*l1*r*theta_l_dot + _tmp11*th1_dot + _tmp12*_tmp140 + _tmp144
     _tmp146 = _tmp102*((1/2)*_tmp0*r*theta_l_dot + (1/2)*_tmp0*r*theta_r_dot - _tmp138*r - _tmp145 + _tmp2*_tmp3*l*r*theta_l_dot)
     # Outputs
-    JT = np.zeros(_batch + (4, 4))
-    JT[..., 0, 0] = _tmp6*r
-    JT[..., 0, 1] = r*(_tmp7 - _tmp8)
-    JT[..., 0, 2] = r*(_tmp17 + _tmp6)
-    JT[..., 0, 3] = r*((1/2)*_tmp2 - _tmp24 - _tmp8)
-    JT[..., 1, 0] = r*(_tmp1 - _tmp5)
-    JT[..., 1, 1] = _tmp25*r
-    JT[..., 1, 2] = r*((1/2)*_tmp0 - _tmp17 - _tmp5)
-    JT[..., 1, 3] = r*(_tmp24 + _tmp25)
-    JT[..., 2, 2] = -_tmp11 - _tmp15
-    JT[..., 2, 3] = _tmp19 + _tmp22
-    JT[..., 3, 2] = -_tmp15
-    JT[..., 3, 3] = _tmp22
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp26*(_tmp30 + _tmp32 + _tmp37 + _tmp54)
-    Mr[..., 0, 1] = _tmp55
-    Mr[..., 0, 2] = _tmp64
-    Mr[..., 0, 3] = _tmp66
-    Mr[..., 1, 0] = _tmp55
-    Mr[..., 1, 1] = _tmp26*(-_tmp30 - _tmp32 - _tmp37 + _tmp54)
-    Mr[..., 1, 2] = _tmp68
-    Mr[..., 1, 3] = _tmp69
-    Mr[..., 2, 0] = _tmp64
-    Mr[..., 2, 1] = _tmp68
-    Mr[..., 2, 2] = J1 + _tmp41 + _tmp42 + _tmp52 + _tmp70
-    Mr[..., 2, 3] = _tmp71
-    Mr[..., 3, 0] = _tmp66
-    Mr[..., 3, 1] = _tmp69
-    Mr[..., 3, 2] = _tmp71
-    Mr[..., 3, 3] = _tmp70
-    Vr = np.zeros(_batch + (4,))
-    Vr[..., 0] = r*(_tmp101*_tmp91 + _tmp72*(-_tmp73 + _tmp79) + _tmp83*(_tmp74 + _tmp85 + _tmp86 - _tmp90) + th1_dot*(-_tmp80 + _tmp82) + theta_l_dot*(-_tmp111 - _tmp112 - _tmp113 - _tmp114 - _tmp116 + _tmp118 + _tmp119) + theta_r_dot*(-_tmp104 - _tmp105 - _tmp106 - _tmp107 + _tmp117))
-    Vr[..., 1] = r*(_tmp101*_tmp120 - _tmp121*theta_r_dot + _tmp72*(-_tmp73 - _tmp79) + _tmp83*(-_tmp74 - _tmp85 - _tmp86 - _tmp90) + th1_dot*(-_tmp80 - _tmp82) + theta_l_dot*(_tmp119 + _tmp121))
-    Vr[..., 2] = -_tmp102*_tmp115*_tmp122 + _tmp120*(-_tmp128 + _tmp26*_tmp27*_tmp38*l*l1*m2 + _tmp26*_tmp27*_tmp38*l*lc1*m1 + _tmp26*_tmp34*_tmp38*l*lc2*m2) - _tmp72*_tmp77 - _tmp77*_tmp81*th1_dot + _tmp91*(_tmp124 + _tmp125 + _tmp126 + _tmp128) + theta_l_dot*(-_tmp122*_tmp124 - _tmp122*_tmp125 - _tmp122*_tmp126 + 2*_tmp3*_tmp75*l1*lc2*m2*r*th2_dot)
-    Vr[..., 3] = _tmp35*(_tmp120*(-_tmp132 + _tmp133) + _tmp122*_tmp129 + _tmp76*_tmp83 + _tmp91*(_tmp132 + _tmp133) + theta_l_dot*(-_tmp122*_tmp130 - _tmp122*_tmp131 - 2*_tmp129))
-    Jdv = np.zeros(_batch + (4,))
-    Jdv[..., 0] = -_tmp127*_tmp137*theta_l_dot + _tmp137*_tmp26*_tmp3*theta_r_dot
-    Jdv[..., 1] = -_tmp127*_tmp139*theta_l_dot + _tmp139*_tmp26*_tmp3*theta_r_dot
-    Jdv[..., 2] = -_tmp141*th2_dot - _tmp142*th1_dot - _tmp143*theta_l_dot + _tmp143*theta_r_dot
-    Jdv[..., 3] = -_tmp144*th2_dot - _tmp145*th1_dot - _tmp146*theta_l_dot + _tmp146*theta_r_dot
-    # Z = JT^-1 Mr (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
-    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(Mr.reshape(_batch + (16,)))
+    _JT = np.zeros(_batch + (4, 4))
+    _JT[..., 0, 0] = _tmp6*r
+    _JT[..., 0, 1] = r*(_tmp7 - _tmp8)
+    _JT[..., 0, 2] = r*(_tmp17 + _tmp6)
+    _JT[..., 0, 3] = r*((1/2)*_tmp2 - _tmp24 - _tmp8)
+    _JT[..., 1, 0] = r*(_tmp1 - _tmp5)
+    _JT[..., 1, 1] = _tmp25*r
+    _JT[..., 1, 2] = r*((1/2)*_tmp0 - _tmp17 - _tmp5)
+    _JT[..., 1, 3] = r*(_tmp24 + _tmp25)
+    _JT[..., 2, 2] = -_tmp11 - _tmp15
+    _JT[..., 2, 3] = _tmp19 + _tmp22
+    _JT[..., 3, 2] = -_tmp15
+    _JT[..., 3, 3] = _tmp22
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp26*(_tmp30 + _tmp32 + _tmp37 + _tmp54)
+    _Mr[..., 0, 1] = _tmp55
+    _Mr[..., 0, 2] = _tmp64
+    _Mr[..., 0, 3] = _tmp66
+    _Mr[..., 1, 0] = _tmp55
+    _Mr[..., 1, 1] = _tmp26*(-_tmp30 - _tmp32 - _tmp37 + _tmp54)
+    _Mr[..., 1, 2] = _tmp68
+    _Mr[..., 1, 3] = _tmp69
+    _Mr[..., 2, 0] = _tmp64
+    _Mr[..., 2, 1] = _tmp68
+    _Mr[..., 2, 2] = J1 + _tmp41 + _tmp42 + _tmp52 + _tmp70
+    _Mr[..., 2, 3] = _tmp71
+    _Mr[..., 3, 0] = _tmp66
+    _Mr[..., 3, 1] = _tmp69
+    _Mr[..., 3, 2] = _tmp71
+    _Mr[..., 3, 3] = _tmp70
+    _Vr = np.zeros(_batch + (4,))
+    _Vr[..., 0] = r*(_tmp101*_tmp91 + _tmp72*(-_tmp73 + _tmp79) + _tmp83*(_tmp74 + _tmp85 + _tmp86 - _tmp90) + th1_dot*(-_tmp80 + _tmp82) + theta_l_dot*(-_tmp111 - _tmp112 - _tmp113 - _tmp114 - _tmp116 + _tmp118 + _tmp119) + theta_r_dot*(-_tmp104 - _tmp105 - _tmp106 - _tmp107 + _tmp117))
+    _Vr[..., 1] = r*(_tmp101*_tmp120 - _tmp121*theta_r_dot + _tmp72*(-_tmp73 - _tmp79) + _tmp83*(-_tmp74 - _tmp85 - _tmp86 - _tmp90) + th1_dot*(-_tmp80 - _tmp82) + theta_l_dot*(_tmp119 + _tmp121))
+    _Vr[..., 2] = -_tmp102*_tmp115*_tmp122 + _tmp120*(-_tmp128 + _tmp26*_tmp27*_tmp38*l*l1*m2 + _tmp26*_tmp27*_tmp38*l*lc1*m1 + _tmp26*_tmp34*_tmp38*l*lc2*m2) - _tmp72*_tmp77 - _tmp77*_tmp81*th1_dot + _tmp91*(_tmp124 + _tmp125 + _tmp126 + _tmp128) + theta_l_dot*(-_tmp122*_tmp124 - _tmp122*_tmp125 - _tmp122*_tmp126 + 2*_tmp3*_tmp75*l1*lc2*m2*r*th2_dot)
+    _Vr[..., 3] = _tmp35*(_tmp120*(-_tmp132 + _tmp133) + _tmp122*_tmp129 + _tmp76*_tmp83 + _tmp91*(_tmp132 + _tmp133) + theta_l_dot*(-_tmp122*_tmp130 - _tmp122*_tmp131 - 2*_tmp129))
+    _Jdv = np.zeros(_batch + (4,))
+    _Jdv[..., 0] = -_tmp127*_tmp137*theta_l_dot + _tmp137*_tmp26*_tmp3*theta_r_dot
+    _Jdv[..., 1] = -_tmp127*_tmp139*theta_l_dot + _tmp139*_tmp26*_tmp3*theta_r_dot
+    _Jdv[..., 2] = -_tmp141*th2_dot - _tmp142*th1_dot - _tmp143*theta_l_dot + _tmp143*theta_r_dot
+    _Jdv[..., 3] = -_tmp144*th2_dot - _tmp145*th1_dot - _tmp146*theta_l_dot + _tmp146*theta_r_dot
+    # _Z = _JT^-1 _Mr (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_JT.reshape(_batch + (16,)))
+    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(_Mr.reshape(_batch + (16,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -4023,27 +4023,27 @@ def task_operational_bias(q, eta, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Z = np.zeros(_batch + (4, 4))
-    Z[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
-    Z[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
-    Z[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
-    Z[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
-    Z[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
-    Z[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
-    Z[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
-    Z[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
-    Z[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
-    Z[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
-    Z[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
-    Z[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
-    Z[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
-    Z[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
-    Z[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
-    Z[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
-    ZT = np.swapaxes(Z, -1, -2)
-    # Mbar = JT^-1 ZT (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
-    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(ZT.reshape(_batch + (16,)))
+    _Z = np.zeros(_batch + (4, 4))
+    _Z[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
+    _Z[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
+    _Z[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
+    _Z[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
+    _Z[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
+    _Z[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
+    _Z[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
+    _Z[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
+    _Z[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
+    _Z[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
+    _Z[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
+    _Z[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
+    _Z[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
+    _Z[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
+    _Z[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
+    _Z[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
+    _ZT = np.swapaxes(_Z, -1, -2)
+    # _Mbar = _JT^-1 _ZT (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_JT.reshape(_batch + (16,)))
+    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(_ZT.reshape(_batch + (16,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -4086,26 +4086,26 @@ def task_operational_bias(q, eta, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Mbar = np.zeros(_batch + (4, 4))
-    Mbar[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
-    Mbar[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
-    Mbar[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
-    Mbar[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
-    Mbar[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
-    Mbar[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
-    Mbar[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
-    Mbar[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
-    Mbar[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
-    Mbar[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
-    Mbar[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
-    Mbar[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
-    Mbar[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
-    Mbar[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
-    Mbar[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
-    Mbar[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
-    # a = JT^-1 Vr (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, = _split(Vr.reshape(_batch + (4,)))
+    _Mbar = np.zeros(_batch + (4, 4))
+    _Mbar[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
+    _Mbar[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
+    _Mbar[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
+    _Mbar[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
+    _Mbar[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
+    _Mbar[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
+    _Mbar[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
+    _Mbar[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
+    _Mbar[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
+    _Mbar[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
+    _Mbar[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
+    _Mbar[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
+    _Mbar[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
+    _Mbar[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
+    _Mbar[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
+    _Mbar[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
+    # _a = _JT^-1 _Vr (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_JT.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(_Vr.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -4136,12 +4136,12 @@ def task_operational_bias(q, eta, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    a = np.zeros(_batch + (4,))
-    a[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
-    a[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
-    a[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
-    a[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
-    b = np.matmul(Mbar, Jdv[..., None])[..., 0]
-    out = a - b
+    _a = np.zeros(_batch + (4,))
+    _a[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
+    _a[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
+    _a[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
+    _a[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
+    _b = np.matmul(_Mbar, _Jdv[..., None])[..., 0]
+    _out = _a - _b
     # Total ops: 489
-    return out
+    return _out

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bd9ab5078fc4050cf68e77ffcdb7fc00b7e92c842477b44d4cf76009042e66ad
-// content:  sha256:c88297f52715a550c4f85c384cc100c0af08562a2326bc1088aebe65fdb4d62c
+// inputs:   sha256:cd3d5f11b6fa7185b17c7776109171bd3539b6da336bc6872ddc77a502a6ff31
+// content:  sha256:0b883daf57da66301a6c154cee6992a9ce0d063fd8a56ea2d61c580dea0edcf8
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -111,19 +111,19 @@ NHGEN_INLINE double nhgen_cos(double x)
 /* ---------------------------------------------------------------------------------------
  * mass_matrix: mass matrix M(q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_mass_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (13) */
@@ -141,38 +141,38 @@ NHGEN_INLINE void eval_mass_matrix(const double *q, const double *p, double *_ou
     const double _tmp11 = I_w + _tmp10;
     const double _tmp12 = -_tmp10;
     /* Outputs */
-    double blk_out[16] = {0.0};
-    blk_out[0] = _tmp0;
-    blk_out[2] = _tmp3;
-    blk_out[3] = _tmp2;
-    blk_out[5] = _tmp0;
-    blk_out[6] = _tmp4;
-    blk_out[7] = _tmp5;
-    blk_out[8] = _tmp3;
-    blk_out[9] = _tmp4;
-    blk_out[10] = _tmp11;
-    blk_out[11] = _tmp12;
-    blk_out[12] = _tmp2;
-    blk_out[13] = _tmp5;
-    blk_out[14] = _tmp12;
-    blk_out[15] = _tmp11;
+    double _blk_out[16] = {0.0};
+    _blk_out[0] = _tmp0;
+    _blk_out[2] = _tmp3;
+    _blk_out[3] = _tmp2;
+    _blk_out[5] = _tmp0;
+    _blk_out[6] = _tmp4;
+    _blk_out[7] = _tmp5;
+    _blk_out[8] = _tmp3;
+    _blk_out[9] = _tmp4;
+    _blk_out[10] = _tmp11;
+    _blk_out[11] = _tmp12;
+    _blk_out[12] = _tmp2;
+    _blk_out[13] = _tmp5;
+    _blk_out[14] = _tmp12;
+    _blk_out[15] = _tmp11;
     /* Total ops: 30 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -239,17 +239,17 @@ const nhgen_kernel_meta *wmr_mass_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * bias: velocity terms V(q, q') (Christoffel form)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_bias(const double *q, const double *qd, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = qd[2 * _ld];
-    const double theta_l_dot = qd[3 * _ld];
-    const double m_c = p[0 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _qd[2 * _ld];
+    const double theta_l_dot = _qd[3 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (9) */
@@ -263,14 +263,14 @@ NHGEN_INLINE void eval_bias(const double *q, const double *qd, const double *p, 
     const double _tmp7 = nhgen_sin(phi);
     const double _tmp8 = _tmp4*_tmp7;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = (1.0/2.0)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6;
-    blk_out[1] = (1.0/2.0)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8;
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = (1.0/2.0)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6;
+    _blk_out[1] = (1.0/2.0)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8;
     /* Total ops: 35 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -341,25 +341,25 @@ const nhgen_kernel_meta *wmr_bias_meta(void)
 /* ---------------------------------------------------------------------------------------
  * input_matrix: input matrix E(q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_input_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_input_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    (void)p;
+    (void)_q;
+    (void)_p;
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[8] = {0.0};
-    blk_out[4] = 1;
-    blk_out[7] = 1;
+    double _blk_out[8] = {0.0};
+    _blk_out[4] = 1;
+    _blk_out[7] = 1;
     /* Total ops: 0 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -426,13 +426,13 @@ const nhgen_kernel_meta *wmr_input_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * constraint_matrix: constraint matrix A(q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_constraint_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_constraint_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (3) */
@@ -440,22 +440,22 @@ NHGEN_INLINE void eval_constraint_matrix(const double *q, const double *p, doubl
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = (1.0/2.0)*r;
     /* Outputs */
-    double blk_out[8] = {0.0};
-    blk_out[0] = _tmp0;
-    blk_out[1] = _tmp1;
-    blk_out[4] = -_tmp1;
-    blk_out[5] = _tmp0;
-    blk_out[6] = _tmp2;
-    blk_out[7] = _tmp2;
+    double _blk_out[8] = {0.0};
+    _blk_out[0] = _tmp0;
+    _blk_out[1] = _tmp1;
+    _blk_out[4] = -_tmp1;
+    _blk_out[5] = _tmp0;
+    _blk_out[6] = _tmp2;
+    _blk_out[7] = _tmp2;
     /* Total ops: 5 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -522,17 +522,17 @@ const nhgen_kernel_meta *wmr_constraint_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * constraint_residual: constraint residual A(q) q'
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_constraint_residual(const double *q, const double *qd, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_constraint_residual(const double *_q, const double *_qd, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double x0_dot = qd[0 * _ld];
-    const double y0_dot = qd[1 * _ld];
-    const double theta_r_dot = qd[2 * _ld];
-    const double theta_l_dot = qd[3 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double x0_dot = _qd[0 * _ld];
+    const double y0_dot = _qd[1 * _ld];
+    const double theta_r_dot = _qd[2 * _ld];
+    const double theta_l_dot = _qd[3 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (3) */
@@ -540,12 +540,12 @@ NHGEN_INLINE void eval_constraint_residual(const double *q, const double *qd, co
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = (1.0/2.0)*r;
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = -_tmp0*x0_dot + _tmp1*y0_dot;
-    blk_out[1] = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot;
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = -_tmp0*x0_dot + _tmp1*y0_dot;
+    _blk_out[1] = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot;
     /* Total ops: 13 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -616,13 +616,13 @@ const nhgen_kernel_meta *wmr_constraint_residual_meta(void)
 /* ---------------------------------------------------------------------------------------
  * null_space: null-space basis S(q), q' = S eta
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_null_space(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_null_space(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (3) */
@@ -630,22 +630,22 @@ NHGEN_INLINE void eval_null_space(const double *q, const double *p, double *_out
     const double _tmp1 = _tmp0*nhgen_cos(phi);
     const double _tmp2 = _tmp0*nhgen_sin(phi);
     /* Outputs */
-    double blk_out[8] = {0.0};
-    blk_out[0] = _tmp1;
-    blk_out[1] = _tmp1;
-    blk_out[2] = _tmp2;
-    blk_out[3] = _tmp2;
-    blk_out[4] = 1;
-    blk_out[7] = 1;
+    double _blk_out[8] = {0.0};
+    _blk_out[0] = _tmp1;
+    _blk_out[1] = _tmp1;
+    _blk_out[2] = _tmp2;
+    _blk_out[3] = _tmp2;
+    _blk_out[4] = 1;
+    _blk_out[7] = 1;
     /* Total ops: 5 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -712,18 +712,18 @@ const nhgen_kernel_meta *wmr_null_space_meta(void)
 /* ---------------------------------------------------------------------------------------
  * reduced_mass_matrix: reduced mass matrix S^T M S
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_reduced_mass_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    (void)_q;
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Intermediate terms (7) */
     const double _tmp0 = (r*r);
     const double _tmp1 = (1.0/4.0)*_tmp0;
@@ -733,16 +733,16 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *q, const double *p, dou
     const double _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4;
     const double _tmp6 = (1.0/4.0)*_tmp0*m_c - _tmp4;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp5;
-    blk_out[1] = _tmp6;
-    blk_out[2] = _tmp6;
-    blk_out[3] = _tmp5;
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp5;
+    _blk_out[1] = _tmp6;
+    _blk_out[2] = _tmp6;
+    _blk_out[3] = _tmp5;
     /* Total ops: 22 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -809,27 +809,27 @@ const nhgen_kernel_meta *wmr_reduced_mass_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * reduced_bias: reduced velocity terms S^T M S' eta + S^T V
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_reduced_bias(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    (void)_q;
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Intermediate terms (3) */
     const double _tmp0 = (1.0/(b*b));
     const double _tmp1 = (r*r*r);
     const double _tmp2 = (1.0/4.0)*_tmp0*_tmp1*d*m_c;
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = (1.0/4.0)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*(theta_l_dot*theta_l_dot);
-    blk_out[1] = _tmp2*theta_l_dot*theta_r_dot - _tmp2*(theta_r_dot*theta_r_dot);
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = (1.0/4.0)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*(theta_l_dot*theta_l_dot);
+    _blk_out[1] = _tmp2*theta_l_dot*theta_r_dot - _tmp2*(theta_r_dot*theta_r_dot);
     /* Total ops: 21 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -900,20 +900,20 @@ const nhgen_kernel_meta *wmr_reduced_bias_meta(void)
 /* ---------------------------------------------------------------------------------------
  * kinetic_energy: kinetic energy 1/2 eta^T S^T M S eta
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_kinetic_energy(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    (void)_q;
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Intermediate terms (19) */
     const double _tmp0 = (theta_l_dot*theta_l_dot);
     const double _tmp1 = (1.0/2.0)*I_w;
@@ -935,10 +935,10 @@ NHGEN_INLINE void eval_kinetic_energy(const double *q, const double *eta, const 
     const double _tmp17 = (1.0/4.0)*I_m;
     const double _tmp18 = _tmp13*(d*d);
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = -I_c*_tmp13*_tmp5 - 1.0/2.0*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9;
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = -I_c*_tmp13*_tmp5 - 1.0/2.0*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9;
     /* Total ops: 53 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1009,21 +1009,21 @@ const nhgen_kernel_meta *wmr_kinetic_energy_meta(void)
 /* ---------------------------------------------------------------------------------------
  * forward_dynamics: [q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, const double *tau, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, const double *_tau, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (12) */
@@ -1040,53 +1040,53 @@ NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, cons
     const double _tmp10 = (r*r*r);
     const double _tmp11 = (1.0/4.0)*_tmp10*_tmp6*d*m_c;
     /* Outputs */
-    double blk_qdot[4] = {0.0};
-    blk_qdot[0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot;
-    blk_qdot[1] = _tmp2*theta_l_dot + _tmp2*theta_r_dot;
-    blk_qdot[2] = theta_r_dot;
-    blk_qdot[3] = theta_l_dot;
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp8;
-    blk_Mr[1] = _tmp9;
-    blk_Mr[2] = _tmp9;
-    blk_Mr[3] = _tmp8;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp10*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp11*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp11*theta_l_dot*theta_r_dot - _tmp11*(theta_r_dot*theta_r_dot);
-    double blk_rhs[2];
-    blk_rhs[0] = tau[0 * _ld] - blk_Vr[0];
-    blk_rhs[1] = tau[1 * _ld] - blk_Vr[1];
-    double blk_etad[2];
-    /* etad = Mr^-1 rhs (adjugate over determinant) */
+    double _blk_qdot[4] = {0.0};
+    _blk_qdot[0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot;
+    _blk_qdot[1] = _tmp2*theta_l_dot + _tmp2*theta_r_dot;
+    _blk_qdot[2] = theta_r_dot;
+    _blk_qdot[3] = theta_l_dot;
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp8;
+    _blk_Mr[1] = _tmp9;
+    _blk_Mr[2] = _tmp9;
+    _blk_Mr[3] = _tmp8;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = (1.0/4.0)*_tmp10*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp11*(theta_l_dot*theta_l_dot);
+    _blk_Vr[1] = _tmp11*theta_l_dot*theta_r_dot - _tmp11*(theta_r_dot*theta_r_dot);
+    double _blk_rhs[2];
+    _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
+    _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
+    double _blk_etad[2];
+    /* _etad = _Mr^-1 _rhs (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Mr[0];
-        const double _a0_1 = blk_Mr[1];
-        const double _a1_0 = blk_Mr[2];
-        const double _a1_1 = blk_Mr[3];
-        const double _b0_0 = blk_rhs[0];
-        const double _b1_0 = blk_rhs[1];
+        const double _a0_0 = _blk_Mr[0];
+        const double _a0_1 = _blk_Mr[1];
+        const double _a1_0 = _blk_Mr[2];
+        const double _a1_1 = _blk_Mr[3];
+        const double _b0_0 = _blk_rhs[0];
+        const double _b1_0 = _blk_rhs[1];
         const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
         const double _inv = 1.0/_det;
-        blk_etad[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
-        blk_etad[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        _blk_etad[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        _blk_etad[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_b1_0;
     }
-    double blk_out[6];
-    blk_out[0] = blk_qdot[0];
-    blk_out[1] = blk_qdot[1];
-    blk_out[2] = blk_qdot[2];
-    blk_out[3] = blk_qdot[3];
-    blk_out[4] = blk_etad[0];
-    blk_out[5] = blk_etad[1];
+    double _blk_out[6];
+    _blk_out[0] = _blk_qdot[0];
+    _blk_out[1] = _blk_qdot[1];
+    _blk_out[2] = _blk_qdot[2];
+    _blk_out[3] = _blk_qdot[3];
+    _blk_out[4] = _blk_etad[0];
+    _blk_out[5] = _blk_etad[1];
     /* Total ops: 52 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1161,20 +1161,20 @@ const nhgen_kernel_meta *wmr_forward_dynamics_meta(void)
 /* ---------------------------------------------------------------------------------------
  * linearizing_torque: tau = S^T M S u + V' (paper 000 eq. 12)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_linearizing_torque(const double *q, const double *eta, const double *u, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, const double *_u, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    (void)_q;
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Intermediate terms (9) */
     const double _tmp0 = (r*r);
     const double _tmp1 = (1.0/4.0)*_tmp0;
@@ -1186,23 +1186,23 @@ NHGEN_INLINE void eval_linearizing_torque(const double *q, const double *eta, co
     const double _tmp7 = (r*r*r);
     const double _tmp8 = (1.0/4.0)*_tmp3*_tmp7*d*m_c;
     /* Outputs */
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp5;
-    blk_Mr[1] = _tmp6;
-    blk_Mr[2] = _tmp6;
-    blk_Mr[3] = _tmp5;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp3*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp8*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp8*theta_l_dot*theta_r_dot - _tmp8*(theta_r_dot*theta_r_dot);
-    double blk_Mu[2];
-    blk_Mu[0] = blk_Mr[0]*u[0 * _ld] + blk_Mr[1]*u[1 * _ld];
-    blk_Mu[1] = blk_Mr[2]*u[0 * _ld] + blk_Mr[3]*u[1 * _ld];
-    double blk_out[2];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp5;
+    _blk_Mr[1] = _tmp6;
+    _blk_Mr[2] = _tmp6;
+    _blk_Mr[3] = _tmp5;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = (1.0/4.0)*_tmp3*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp8*(theta_l_dot*theta_l_dot);
+    _blk_Vr[1] = _tmp8*theta_l_dot*theta_r_dot - _tmp8*(theta_r_dot*theta_r_dot);
+    double _blk_Mu[2];
+    _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld];
+    _blk_Mu[1] = _blk_Mr[2]*_u[0 * _ld] + _blk_Mr[3]*_u[1 * _ld];
+    double _blk_out[2];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     /* Total ops: 41 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1277,18 +1277,18 @@ const nhgen_kernel_meta *wmr_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_output: look-ahead point (xL, yL): outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (8) */
@@ -1301,16 +1301,16 @@ NHGEN_INLINE void eval_lookahead_output(const double *q, const double *eta, cons
     const double _tmp6 = (1.0/2.0)*r;
     const double _tmp7 = _tmp1*_tmp4;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp1 + x0;
-    blk_out[1] = _tmp3 + y0;
-    blk_out[2] = _tmp6*(_tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot);
-    blk_out[3] = _tmp6*(_tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp7*theta_l_dot + _tmp7*theta_r_dot);
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp1 + x0;
+    _blk_out[1] = _tmp3 + y0;
+    _blk_out[2] = _tmp6*(_tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot);
+    _blk_out[3] = _tmp6*(_tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp7*theta_l_dot + _tmp7*theta_r_dot);
     /* Total ops: 26 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1381,15 +1381,15 @@ const nhgen_kernel_meta *wmr_lookahead_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_decoupling: decoupling matrix Phi (lookahead)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (6) */
@@ -1400,16 +1400,16 @@ NHGEN_INLINE void eval_lookahead_decoupling(const double *q, const double *eta, 
     const double _tmp4 = (1.0/2.0)*r;
     const double _tmp5 = _tmp0*_tmp2;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp4*(_tmp0 - _tmp3);
-    blk_out[1] = _tmp4*(_tmp0 + _tmp3);
-    blk_out[2] = _tmp4*(_tmp1 + _tmp5);
-    blk_out[3] = _tmp4*(_tmp1 - _tmp5);
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp4*(_tmp0 - _tmp3);
+    _blk_out[1] = _tmp4*(_tmp0 + _tmp3);
+    _blk_out[2] = _tmp4*(_tmp1 + _tmp5);
+    _blk_out[3] = _tmp4*(_tmp1 - _tmp5);
     /* Total ops: 14 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1480,16 +1480,16 @@ const nhgen_kernel_meta *wmr_lookahead_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_drift: drift of y^(r) = drift + Phi u (lookahead)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_drift(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_drift(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (11) */
@@ -1505,12 +1505,12 @@ NHGEN_INLINE void eval_lookahead_drift(const double *q, const double *eta, const
     const double _tmp9 = (1.0/4.0)*_tmp5*_tmp8;
     const double _tmp10 = _tmp1*_tmp6 - _tmp2*_tmp6 + _tmp3*theta_l_dot + _tmp4;
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = (1.0/4.0)*_tmp5*_tmp7*_tmp8*theta_r_dot - _tmp7*_tmp9*theta_l_dot;
-    blk_out[1] = (1.0/4.0)*_tmp10*_tmp5*_tmp8*theta_r_dot - _tmp10*_tmp9*theta_l_dot;
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = (1.0/4.0)*_tmp5*_tmp7*_tmp8*theta_r_dot - _tmp7*_tmp9*theta_l_dot;
+    _blk_out[1] = (1.0/4.0)*_tmp10*_tmp5*_tmp8*theta_r_dot - _tmp10*_tmp9*theta_l_dot;
     /* Total ops: 37 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1581,20 +1581,20 @@ const nhgen_kernel_meta *wmr_lookahead_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_det_decoupling: det Phi (lookahead)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_det_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_det_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    (void)eta;
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_q;
+    (void)_eta;
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = -1.0/2.0*L*(r*r)/b;
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = -1.0/2.0*L*(r*r)/b;
     /* Total ops: 5 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1665,24 +1665,24 @@ const nhgen_kernel_meta *wmr_lookahead_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_det_factors: factors of det Phi (lookahead), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_det_factors(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_det_factors(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    (void)eta;
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_q;
+    (void)_eta;
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[3] = {0.0};
-    blk_out[0] = L;
-    blk_out[1] = r;
-    blk_out[2] = b;
+    double _blk_out[3] = {0.0};
+    _blk_out[0] = L;
+    _blk_out[1] = r;
+    _blk_out[2] = b;
     /* Total ops: 0 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1753,28 +1753,28 @@ const nhgen_kernel_meta *wmr_lookahead_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_det_factors_D_q: Jacobian of the det Phi factors (lookahead) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_det_factors_D_q(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_det_factors_D_q(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    (void)eta;
-    (void)p;
+    (void)_q;
+    (void)_eta;
+    (void)_p;
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[12] = {0.0};
+    double _blk_out[12] = {0.0};
     /* Total ops: 0 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1845,18 +1845,18 @@ const nhgen_kernel_meta *wmr_lookahead_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_tracking_terms(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_tracking_terms(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (13) */
@@ -1874,46 +1874,46 @@ NHGEN_INLINE void eval_lookahead_tracking_terms(const double *q, const double *e
     const double _tmp11 = (r*r);
     const double _tmp12 = (1.0/4.0)*_tmp11*_tmp4;
     /* Outputs */
-    double blk_out[25] = {0.0};
-    blk_out[0] = _tmp1 + x0;
-    blk_out[1] = _tmp3 + y0;
-    blk_out[2] = _tmp6*_tmp7;
-    blk_out[3] = _tmp7*_tmp9;
-    blk_out[4] = _tmp7*(_tmp0 - _tmp5);
-    blk_out[5] = _tmp7*(_tmp0 + _tmp5);
-    blk_out[6] = _tmp7*(_tmp2 + _tmp8);
-    blk_out[7] = _tmp7*(_tmp2 - _tmp8);
-    blk_out[8] = (1.0/4.0)*_tmp10*_tmp11*_tmp4*theta_r_dot - _tmp10*_tmp12*theta_l_dot;
-    blk_out[9] = (1.0/4.0)*_tmp11*_tmp4*_tmp6*theta_r_dot - _tmp12*_tmp6*theta_l_dot;
-    blk_out[10] = L;
-    blk_out[11] = r;
-    blk_out[12] = b;
+    double _blk_out[25] = {0.0};
+    _blk_out[0] = _tmp1 + x0;
+    _blk_out[1] = _tmp3 + y0;
+    _blk_out[2] = _tmp6*_tmp7;
+    _blk_out[3] = _tmp7*_tmp9;
+    _blk_out[4] = _tmp7*(_tmp0 - _tmp5);
+    _blk_out[5] = _tmp7*(_tmp0 + _tmp5);
+    _blk_out[6] = _tmp7*(_tmp2 + _tmp8);
+    _blk_out[7] = _tmp7*(_tmp2 - _tmp8);
+    _blk_out[8] = (1.0/4.0)*_tmp10*_tmp11*_tmp4*theta_r_dot - _tmp10*_tmp12*theta_l_dot;
+    _blk_out[9] = (1.0/4.0)*_tmp11*_tmp4*_tmp6*theta_r_dot - _tmp12*_tmp6*theta_l_dot;
+    _blk_out[10] = L;
+    _blk_out[11] = r;
+    _blk_out[12] = b;
     /* Total ops: 52 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1984,22 +1984,22 @@ const nhgen_kernel_meta *wmr_lookahead_tracking_terms_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *q, const double *eta, const double *v, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (22) */
@@ -2026,51 +2026,51 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *q, const doubl
     const double _tmp20 = (r*r*r);
     const double _tmp21 = (1.0/4.0)*_tmp16*_tmp20*d*m_c;
     /* Outputs */
-    double blk_Phi[4] = {0.0};
-    blk_Phi[0] = _tmp5*(_tmp0 - _tmp4);
-    blk_Phi[1] = _tmp5*(_tmp0 + _tmp4);
-    blk_Phi[2] = _tmp5*(_tmp1 + _tmp6);
-    blk_Phi[3] = _tmp5*(_tmp1 - _tmp6);
-    double blk_drift[2] = {0.0};
-    blk_drift[0] = (1.0/4.0)*_tmp10*_tmp11*_tmp2*theta_r_dot - _tmp10*_tmp13*theta_l_dot;
-    blk_drift[1] = (1.0/4.0)*_tmp11*_tmp14*_tmp2*theta_r_dot - _tmp13*_tmp14*theta_l_dot;
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp18;
-    blk_Mr[1] = _tmp19;
-    blk_Mr[2] = _tmp19;
-    blk_Mr[3] = _tmp18;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp16*_tmp20*d*m_c*theta_l_dot*theta_r_dot - _tmp21*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp21*theta_l_dot*theta_r_dot - _tmp21*(theta_r_dot*theta_r_dot);
-    double blk_e[2];
-    blk_e[0] = v[0 * _ld] - blk_drift[0];
-    blk_e[1] = v[1 * _ld] - blk_drift[1];
-    double blk_uu[2];
-    /* uu = Phi^-1 e (adjugate over determinant) */
+    double _blk_Phi[4] = {0.0};
+    _blk_Phi[0] = _tmp5*(_tmp0 - _tmp4);
+    _blk_Phi[1] = _tmp5*(_tmp0 + _tmp4);
+    _blk_Phi[2] = _tmp5*(_tmp1 + _tmp6);
+    _blk_Phi[3] = _tmp5*(_tmp1 - _tmp6);
+    double _blk_drift[2] = {0.0};
+    _blk_drift[0] = (1.0/4.0)*_tmp10*_tmp11*_tmp2*theta_r_dot - _tmp10*_tmp13*theta_l_dot;
+    _blk_drift[1] = (1.0/4.0)*_tmp11*_tmp14*_tmp2*theta_r_dot - _tmp13*_tmp14*theta_l_dot;
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp18;
+    _blk_Mr[1] = _tmp19;
+    _blk_Mr[2] = _tmp19;
+    _blk_Mr[3] = _tmp18;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = (1.0/4.0)*_tmp16*_tmp20*d*m_c*theta_l_dot*theta_r_dot - _tmp21*(theta_l_dot*theta_l_dot);
+    _blk_Vr[1] = _tmp21*theta_l_dot*theta_r_dot - _tmp21*(theta_r_dot*theta_r_dot);
+    double _blk_e[2];
+    _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
+    _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
+    double _blk_uu[2];
+    /* _uu = _Phi^-1 _e (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Phi[0];
-        const double _a0_1 = blk_Phi[1];
-        const double _a1_0 = blk_Phi[2];
-        const double _a1_1 = blk_Phi[3];
-        const double _b0_0 = blk_e[0];
-        const double _b1_0 = blk_e[1];
+        const double _a0_0 = _blk_Phi[0];
+        const double _a0_1 = _blk_Phi[1];
+        const double _a1_0 = _blk_Phi[2];
+        const double _a1_1 = _blk_Phi[3];
+        const double _b0_0 = _blk_e[0];
+        const double _b1_0 = _blk_e[1];
         const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
         const double _inv = 1.0/_det;
-        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
-        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        _blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        _blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_b1_0;
     }
-    double blk_Mu[2];
-    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
-    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
-    double blk_out[2];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    double _blk_Mu[2];
+    _blk_Mu[0] = _blk_Mr[0]*_blk_uu[0] + _blk_Mr[1]*_blk_uu[1];
+    _blk_Mu[1] = _blk_Mr[2]*_blk_uu[0] + _blk_Mr[3]*_blk_uu[1];
+    double _blk_out[2];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     /* Total ops: 87 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2145,21 +2145,21 @@ const nhgen_kernel_meta *wmr_lookahead_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_output: distance to a circle and forward speed: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_output(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_output(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double R = c[2 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double R = _c[2 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (18) */
@@ -2182,14 +2182,14 @@ NHGEN_INLINE void eval_circle_output(const double *q, const double *eta, const d
     const double _tmp16 = _tmp1*_tmp15;
     const double _tmp17 = _tmp15*_tmp3;
     /* Outputs */
-    double blk_out[3] = {0.0};
-    blk_out[0] = -R + sqrt(((_tmp1 + y0 - yf)*(_tmp1 + y0 - yf)) + ((_tmp3 + x0 - xf)*(_tmp3 + x0 - xf)));
-    blk_out[1] = _tmp4*(theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/sqrt((L*L) - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf));
+    double _blk_out[3] = {0.0};
+    _blk_out[0] = -R + sqrt(((_tmp1 + y0 - yf)*(_tmp1 + y0 - yf)) + ((_tmp3 + x0 - xf)*(_tmp3 + x0 - xf)));
+    _blk_out[1] = _tmp4*(theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/sqrt((L*L) - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf));
     /* Total ops: 92 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2264,19 +2264,19 @@ const nhgen_kernel_meta *wmr_circle_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_decoupling: decoupling matrix Phi (circle)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (17) */
@@ -2298,16 +2298,16 @@ NHGEN_INLINE void eval_circle_decoupling(const double *q, const double *eta, con
     const double _tmp15 = (1.0/2.0)*r;
     const double _tmp16 = _tmp15/sqrt((L*L) + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8);
-    blk_out[1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8);
-    blk_out[2] = _tmp15;
-    blk_out[3] = _tmp15;
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8);
+    _blk_out[1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8);
+    _blk_out[2] = _tmp15;
+    _blk_out[3] = _tmp15;
     /* Total ops: 55 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2382,20 +2382,20 @@ const nhgen_kernel_meta *wmr_circle_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_drift: drift of y^(r) = drift + Phi u (circle)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_drift(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_drift(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (31) */
@@ -2431,11 +2431,11 @@ NHGEN_INLINE void eval_circle_drift(const double *q, const double *eta, const do
     const double _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf));
     const double _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf));
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30);
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30);
     /* Total ops: 152 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2510,19 +2510,19 @@ const nhgen_kernel_meta *wmr_circle_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_det_decoupling: det Phi (circle)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_det_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_det_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (6) */
@@ -2533,10 +2533,10 @@ NHGEN_INLINE void eval_circle_det_decoupling(const double *q, const double *eta,
     const double _tmp4 = L*_tmp1;
     const double _tmp5 = L*_tmp0;
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = -1.0/2.0*L*(r*r)*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*sqrt((L*L) - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf)));
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = -1.0/2.0*L*(r*r)*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*sqrt((L*L) - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf)));
     /* Total ops: 45 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2611,19 +2611,19 @@ const nhgen_kernel_meta *wmr_circle_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_det_factors: factors of det Phi (circle), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_det_factors(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_det_factors(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (6) */
@@ -2634,18 +2634,18 @@ NHGEN_INLINE void eval_circle_det_factors(const double *q, const double *eta, co
     const double _tmp4 = L*_tmp1;
     const double _tmp5 = L*_tmp0;
     /* Outputs */
-    double blk_out[5] = {0.0};
-    blk_out[0] = L;
-    blk_out[1] = r;
-    blk_out[2] = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf;
-    blk_out[3] = b;
-    blk_out[4] = (L*L) - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    double _blk_out[5] = {0.0};
+    _blk_out[0] = L;
+    _blk_out[1] = r;
+    _blk_out[2] = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf;
+    _blk_out[3] = b;
+    _blk_out[4] = (L*L) - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
     /* Total ops: 36 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2720,19 +2720,19 @@ const nhgen_kernel_meta *wmr_circle_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_det_factors_D_q: Jacobian of the det Phi factors (circle) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_det_factors_D_q(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_det_factors_D_q(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (8) */
@@ -2745,36 +2745,36 @@ NHGEN_INLINE void eval_circle_det_factors_D_q(const double *q, const double *eta
     const double _tmp6 = 2*yf;
     const double _tmp7 = _tmp2*(-L*_tmp0*_tmp4 + 2*L*_tmp0*xf - L*_tmp1*_tmp6 + 2*L*_tmp1*y0);
     /* Outputs */
-    double blk_out[20] = {0.0};
-    blk_out[8] = _tmp0;
-    blk_out[9] = -_tmp1;
-    blk_out[10] = _tmp3;
-    blk_out[11] = -_tmp3;
-    blk_out[16] = _tmp1*_tmp5 + _tmp4 - 2*xf;
-    blk_out[17] = _tmp0*_tmp5 - _tmp6 + 2*y0;
-    blk_out[18] = _tmp7;
-    blk_out[19] = -_tmp7;
+    double _blk_out[20] = {0.0};
+    _blk_out[8] = _tmp0;
+    _blk_out[9] = -_tmp1;
+    _blk_out[10] = _tmp3;
+    _blk_out[11] = -_tmp3;
+    _blk_out[16] = _tmp1*_tmp5 + _tmp4 - 2*xf;
+    _blk_out[17] = _tmp0*_tmp5 - _tmp6 + 2*y0;
+    _blk_out[18] = _tmp7;
+    _blk_out[19] = -_tmp7;
     /* Total ops: 40 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2849,21 +2849,21 @@ const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_tracking_terms(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_tracking_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double R = c[2 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double R = _c[2 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (45) */
@@ -2913,63 +2913,63 @@ NHGEN_INLINE void eval_circle_tracking_terms(const double *q, const double *eta,
     const double _tmp43 = _tmp27*_tmp40;
     const double _tmp44 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4);
     /* Outputs */
-    double blk_out[34] = {0.0};
-    blk_out[0] = -R + sqrt((_tmp2*_tmp2) + (_tmp5*_tmp5));
-    blk_out[1] = _tmp6*(theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp20*_tmp26;
-    blk_out[3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp28);
-    blk_out[4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp28);
-    blk_out[5] = _tmp6;
-    blk_out[6] = _tmp6;
-    blk_out[7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42);
-    blk_out[9] = L;
-    blk_out[10] = r;
-    blk_out[11] = _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf;
-    blk_out[12] = b;
-    blk_out[13] = _tmp25;
-    blk_out[22] = _tmp0;
-    blk_out[23] = -_tmp3;
-    blk_out[24] = _tmp43;
-    blk_out[25] = -_tmp43;
-    blk_out[30] = -_tmp21 + _tmp23 + 2*_tmp4;
-    blk_out[31] = 2*_tmp1 - _tmp22 + _tmp24;
-    blk_out[32] = _tmp44;
-    blk_out[33] = -_tmp44;
+    double _blk_out[34] = {0.0};
+    _blk_out[0] = -R + sqrt((_tmp2*_tmp2) + (_tmp5*_tmp5));
+    _blk_out[1] = _tmp6*(theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp20*_tmp26;
+    _blk_out[3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp28);
+    _blk_out[4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp28);
+    _blk_out[5] = _tmp6;
+    _blk_out[6] = _tmp6;
+    _blk_out[7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42);
+    _blk_out[9] = L;
+    _blk_out[10] = r;
+    _blk_out[11] = _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf;
+    _blk_out[12] = b;
+    _blk_out[13] = _tmp25;
+    _blk_out[22] = _tmp0;
+    _blk_out[23] = -_tmp3;
+    _blk_out[24] = _tmp43;
+    _blk_out[25] = -_tmp43;
+    _blk_out[30] = -_tmp21 + _tmp23 + 2*_tmp4;
+    _blk_out[31] = 2*_tmp1 - _tmp22 + _tmp24;
+    _blk_out[32] = _tmp44;
+    _blk_out[33] = -_tmp44;
     /* Total ops: 212 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
-    _out[25 * _ld] = blk_out[25];
-    _out[26 * _ld] = blk_out[26];
-    _out[27 * _ld] = blk_out[27];
-    _out[28 * _ld] = blk_out[28];
-    _out[29 * _ld] = blk_out[29];
-    _out[30 * _ld] = blk_out[30];
-    _out[31 * _ld] = blk_out[31];
-    _out[32 * _ld] = blk_out[32];
-    _out[33 * _ld] = blk_out[33];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3044,26 +3044,26 @@ const nhgen_kernel_meta *wmr_circle_tracking_terms_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (50) */
@@ -3118,50 +3118,50 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *q, const double *
     const double _tmp48 = (r*r*r);
     const double _tmp49 = (1.0/4.0)*_tmp44*_tmp48*d*m_c;
     /* Outputs */
-    double blk_Phi[4] = {0.0};
-    blk_Phi[0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8);
-    blk_Phi[1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8);
-    blk_Phi[2] = _tmp20;
-    blk_Phi[3] = _tmp20;
-    double blk_drift[2] = {0.0};
-    blk_drift[0] = theta_l_dot*(-_tmp39 + _tmp40) + theta_r_dot*(_tmp39 + _tmp40);
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp46;
-    blk_Mr[1] = _tmp47;
-    blk_Mr[2] = _tmp47;
-    blk_Mr[3] = _tmp46;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp44*_tmp48*d*m_c*theta_l_dot*theta_r_dot - _tmp49*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp49*theta_l_dot*theta_r_dot - _tmp49*(theta_r_dot*theta_r_dot);
-    double blk_e[2];
-    blk_e[0] = v[0 * _ld] - blk_drift[0];
-    blk_e[1] = v[1 * _ld] - blk_drift[1];
-    double blk_uu[2];
-    /* uu = Phi^-1 e (adjugate over determinant) */
+    double _blk_Phi[4] = {0.0};
+    _blk_Phi[0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8);
+    _blk_Phi[1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8);
+    _blk_Phi[2] = _tmp20;
+    _blk_Phi[3] = _tmp20;
+    double _blk_drift[2] = {0.0};
+    _blk_drift[0] = theta_l_dot*(-_tmp39 + _tmp40) + theta_r_dot*(_tmp39 + _tmp40);
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp46;
+    _blk_Mr[1] = _tmp47;
+    _blk_Mr[2] = _tmp47;
+    _blk_Mr[3] = _tmp46;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = (1.0/4.0)*_tmp44*_tmp48*d*m_c*theta_l_dot*theta_r_dot - _tmp49*(theta_l_dot*theta_l_dot);
+    _blk_Vr[1] = _tmp49*theta_l_dot*theta_r_dot - _tmp49*(theta_r_dot*theta_r_dot);
+    double _blk_e[2];
+    _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
+    _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
+    double _blk_uu[2];
+    /* _uu = _Phi^-1 _e (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Phi[0];
-        const double _a0_1 = blk_Phi[1];
-        const double _a1_0 = blk_Phi[2];
-        const double _a1_1 = blk_Phi[3];
-        const double _b0_0 = blk_e[0];
-        const double _b1_0 = blk_e[1];
+        const double _a0_0 = _blk_Phi[0];
+        const double _a0_1 = _blk_Phi[1];
+        const double _a1_0 = _blk_Phi[2];
+        const double _a1_1 = _blk_Phi[3];
+        const double _b0_0 = _blk_e[0];
+        const double _b1_0 = _blk_e[1];
         const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
         const double _inv = 1.0/_det;
-        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
-        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        _blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        _blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_b1_0;
     }
-    double blk_Mu[2];
-    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
-    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
-    double blk_out[2];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    double _blk_Mu[2];
+    _blk_Mu[0] = _blk_Mr[0]*_blk_uu[0] + _blk_Mr[1]*_blk_uu[1];
+    _blk_Mu[1] = _blk_Mr[2]*_blk_uu[0] + _blk_Mr[3]*_blk_uu[1];
+    double _blk_out[2];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     /* Total ops: 216 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3240,21 +3240,21 @@ const nhgen_kernel_meta *wmr_circle_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_output: distance to a straight line and forward speed: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_output(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_output(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double C = c[2 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double C = _c[2 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (13) */
@@ -3272,14 +3272,14 @@ NHGEN_INLINE void eval_line_output(const double *q, const double *eta, const dou
     const double _tmp11 = _tmp8*theta_r_dot;
     const double _tmp12 = B*_tmp2;
     /* Outputs */
-    double blk_out[3] = {0.0};
-    blk_out[0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C);
-    blk_out[1] = _tmp5*(theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot);
+    double _blk_out[3] = {0.0};
+    _blk_out[0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C);
+    _blk_out[1] = _tmp5*(theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot);
     /* Total ops: 44 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3354,17 +3354,17 @@ const nhgen_kernel_meta *wmr_line_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_decoupling: decoupling matrix Phi (line)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (8) */
@@ -3377,16 +3377,16 @@ NHGEN_INLINE void eval_line_decoupling(const double *q, const double *eta, const
     const double _tmp6 = (1.0/2.0)*r;
     const double _tmp7 = _tmp6/sqrt((A*A) + (B*B));
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp7*(_tmp2 - _tmp4 + _tmp5);
-    blk_out[1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5);
-    blk_out[2] = _tmp6;
-    blk_out[3] = _tmp6;
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp7*(_tmp2 - _tmp4 + _tmp5);
+    _blk_out[1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5);
+    _blk_out[2] = _tmp6;
+    _blk_out[3] = _tmp6;
     /* Total ops: 23 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3461,18 +3461,18 @@ const nhgen_kernel_meta *wmr_line_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_drift: drift of y^(r) = drift + Phi u (line)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_drift(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_drift(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (13) */
@@ -3490,11 +3490,11 @@ NHGEN_INLINE void eval_line_drift(const double *q, const double *eta, const doub
     const double _tmp11 = _tmp7*theta_r_dot;
     const double _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9;
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = -1.0/4.0*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1.0/4.0)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot;
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = -1.0/4.0*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1.0/4.0)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot;
     /* Total ops: 43 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3569,25 +3569,25 @@ const nhgen_kernel_meta *wmr_line_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_det_decoupling: det Phi (line)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_det_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_det_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = -1.0/2.0*L*(r*r)*(A*nhgen_sin(phi) - B*nhgen_cos(phi))/(b*sqrt((A*A) + (B*B)));
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = -1.0/2.0*L*(r*r)*(A*nhgen_sin(phi) - B*nhgen_cos(phi))/(b*sqrt((A*A) + (B*B)));
     /* Total ops: 17 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3662,33 +3662,33 @@ const nhgen_kernel_meta *wmr_line_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_det_factors: factors of det Phi (line), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_det_factors(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_det_factors(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[5] = {0.0};
-    blk_out[0] = L;
-    blk_out[1] = r;
-    blk_out[2] = A*nhgen_sin(phi) - B*nhgen_cos(phi);
-    blk_out[3] = b;
-    blk_out[4] = (A*A) + (B*B);
+    double _blk_out[5] = {0.0};
+    _blk_out[0] = L;
+    _blk_out[1] = r;
+    _blk_out[2] = A*nhgen_sin(phi) - B*nhgen_cos(phi);
+    _blk_out[3] = b;
+    _blk_out[4] = (A*A) + (B*B);
     /* Total ops: 8 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3763,45 +3763,45 @@ const nhgen_kernel_meta *wmr_line_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_det_factors_D_q: Jacobian of the det Phi factors (line) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_det_factors_D_q(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_det_factors_D_q(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (1) */
     const double _tmp0 = (1.0/2.0)*r*(A*nhgen_cos(phi) + B*nhgen_sin(phi))/b;
     /* Outputs */
-    double blk_out[20] = {0.0};
-    blk_out[10] = _tmp0;
-    blk_out[11] = -_tmp0;
+    double _blk_out[20] = {0.0};
+    _blk_out[10] = _tmp0;
+    _blk_out[11] = -_tmp0;
     /* Total ops: 9 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3876,21 +3876,21 @@ const nhgen_kernel_meta *wmr_line_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_tracking_terms(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_tracking_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double C = c[2 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double C = _c[2 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (23) */
@@ -3918,57 +3918,57 @@ NHGEN_INLINE void eval_line_tracking_terms(const double *q, const double *eta, c
     const double _tmp21 = _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp18*theta_l_dot - _tmp18*theta_r_dot + _tmp19*theta_l_dot - _tmp19*theta_r_dot + _tmp20*theta_l_dot - _tmp20*theta_r_dot;
     const double _tmp22 = _tmp15*_tmp6*_tmp9;
     /* Outputs */
-    double blk_out[34] = {0.0};
-    blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
-    blk_out[1] = _tmp6*(theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp14*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot);
-    blk_out[3] = _tmp14*(-_tmp11 + _tmp13 + _tmp15);
-    blk_out[4] = _tmp14*(_tmp11 - _tmp13 + _tmp15);
-    blk_out[5] = _tmp6;
-    blk_out[6] = _tmp6;
-    blk_out[7] = -1.0/4.0*_tmp1*_tmp16*_tmp21*_tmp9*theta_l_dot + (1.0/4.0)*_tmp1*_tmp16*_tmp21*_tmp9*theta_r_dot;
-    blk_out[9] = L;
-    blk_out[10] = r;
-    blk_out[11] = -_tmp17 + _tmp18;
-    blk_out[12] = b;
-    blk_out[13] = _tmp0;
-    blk_out[24] = _tmp22;
-    blk_out[25] = -_tmp22;
+    double _blk_out[34] = {0.0};
+    _blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
+    _blk_out[1] = _tmp6*(theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp14*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot);
+    _blk_out[3] = _tmp14*(-_tmp11 + _tmp13 + _tmp15);
+    _blk_out[4] = _tmp14*(_tmp11 - _tmp13 + _tmp15);
+    _blk_out[5] = _tmp6;
+    _blk_out[6] = _tmp6;
+    _blk_out[7] = -1.0/4.0*_tmp1*_tmp16*_tmp21*_tmp9*theta_l_dot + (1.0/4.0)*_tmp1*_tmp16*_tmp21*_tmp9*theta_r_dot;
+    _blk_out[9] = L;
+    _blk_out[10] = r;
+    _blk_out[11] = -_tmp17 + _tmp18;
+    _blk_out[12] = b;
+    _blk_out[13] = _tmp0;
+    _blk_out[24] = _tmp22;
+    _blk_out[25] = -_tmp22;
     /* Total ops: 86 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
-    _out[25 * _ld] = blk_out[25];
-    _out[26 * _ld] = blk_out[26];
-    _out[27 * _ld] = blk_out[27];
-    _out[28 * _ld] = blk_out[28];
-    _out[29 * _ld] = blk_out[29];
-    _out[30 * _ld] = blk_out[30];
-    _out[31 * _ld] = blk_out[31];
-    _out[32 * _ld] = blk_out[32];
-    _out[33 * _ld] = blk_out[33];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4043,24 +4043,24 @@ const nhgen_kernel_meta *wmr_line_tracking_terms_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (26) */
@@ -4091,50 +4091,50 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *q, const double *et
     const double _tmp24 = (r*r*r);
     const double _tmp25 = (1.0/4.0)*_tmp20*_tmp24*d*m_c;
     /* Outputs */
-    double blk_Phi[4] = {0.0};
-    blk_Phi[0] = _tmp13*(_tmp10 + _tmp4 - _tmp7);
-    blk_Phi[1] = _tmp13*(_tmp10 - _tmp4 + _tmp7);
-    blk_Phi[2] = _tmp12;
-    blk_Phi[3] = _tmp12;
-    double blk_drift[2] = {0.0};
-    blk_drift[0] = (1.0/4.0)*_tmp11*_tmp16*_tmp17*_tmp2*theta_r_dot - _tmp11*_tmp16*_tmp18*_tmp2*theta_l_dot;
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp22;
-    blk_Mr[1] = _tmp23;
-    blk_Mr[2] = _tmp23;
-    blk_Mr[3] = _tmp22;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp20*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp25*theta_l_dot*theta_r_dot - _tmp25*(theta_r_dot*theta_r_dot);
-    double blk_e[2];
-    blk_e[0] = v[0 * _ld] - blk_drift[0];
-    blk_e[1] = v[1 * _ld] - blk_drift[1];
-    double blk_uu[2];
-    /* uu = Phi^-1 e (adjugate over determinant) */
+    double _blk_Phi[4] = {0.0};
+    _blk_Phi[0] = _tmp13*(_tmp10 + _tmp4 - _tmp7);
+    _blk_Phi[1] = _tmp13*(_tmp10 - _tmp4 + _tmp7);
+    _blk_Phi[2] = _tmp12;
+    _blk_Phi[3] = _tmp12;
+    double _blk_drift[2] = {0.0};
+    _blk_drift[0] = (1.0/4.0)*_tmp11*_tmp16*_tmp17*_tmp2*theta_r_dot - _tmp11*_tmp16*_tmp18*_tmp2*theta_l_dot;
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp22;
+    _blk_Mr[1] = _tmp23;
+    _blk_Mr[2] = _tmp23;
+    _blk_Mr[3] = _tmp22;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = (1.0/4.0)*_tmp20*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*(theta_l_dot*theta_l_dot);
+    _blk_Vr[1] = _tmp25*theta_l_dot*theta_r_dot - _tmp25*(theta_r_dot*theta_r_dot);
+    double _blk_e[2];
+    _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
+    _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
+    double _blk_uu[2];
+    /* _uu = _Phi^-1 _e (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Phi[0];
-        const double _a0_1 = blk_Phi[1];
-        const double _a1_0 = blk_Phi[2];
-        const double _a1_1 = blk_Phi[3];
-        const double _b0_0 = blk_e[0];
-        const double _b1_0 = blk_e[1];
+        const double _a0_0 = _blk_Phi[0];
+        const double _a0_1 = _blk_Phi[1];
+        const double _a1_0 = _blk_Phi[2];
+        const double _a1_1 = _blk_Phi[3];
+        const double _b0_0 = _blk_e[0];
+        const double _b1_0 = _blk_e[1];
         const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
         const double _inv = 1.0/_det;
-        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
-        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        _blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        _blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_b1_0;
     }
-    double blk_Mu[2];
-    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
-    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
-    double blk_out[2];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    double _blk_Mu[2];
+    _blk_Mu[0] = _blk_Mr[0]*_blk_uu[0] + _blk_Mr[1]*_blk_uu[1];
+    _blk_Mu[1] = _blk_Mr[2]*_blk_uu[0] + _blk_Mr[3]*_blk_uu[1];
+    double _blk_out[2];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     /* Total ops: 93 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4213,23 +4213,23 @@ const nhgen_kernel_meta *wmr_line_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_output: distance to a circle and modified speed: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_output(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_output(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double R = c[2 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double R = _c[2 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (18) */
@@ -4252,14 +4252,14 @@ NHGEN_INLINE void eval_circle_modified_output(const double *q, const double *eta
     const double _tmp16 = _tmp1*_tmp15;
     const double _tmp17 = _tmp15*_tmp3;
     /* Outputs */
-    double blk_out[3] = {0.0};
-    blk_out[0] = -R + sqrt(((_tmp1 + y0 - yf)*(_tmp1 + y0 - yf)) + ((_tmp3 + x0 - xf)*(_tmp3 + x0 - xf)));
-    blk_out[1] = _tmp4*a1*(theta_l_dot + theta_r_dot) + _tmp4*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/sqrt((L*L) - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf));
+    double _blk_out[3] = {0.0};
+    _blk_out[0] = -R + sqrt(((_tmp1 + y0 - yf)*(_tmp1 + y0 - yf)) + ((_tmp3 + x0 - xf)*(_tmp3 + x0 - xf)));
+    _blk_out[1] = _tmp4*a1*(theta_l_dot + theta_r_dot) + _tmp4*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/sqrt((L*L) - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf));
     /* Total ops: 99 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4334,21 +4334,21 @@ const nhgen_kernel_meta *wmr_circle_modified_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_decoupling: decoupling matrix Phi (circle_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (18) */
@@ -4371,16 +4371,16 @@ NHGEN_INLINE void eval_circle_modified_decoupling(const double *q, const double 
     const double _tmp16 = _tmp15/sqrt((L*L) + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
     const double _tmp17 = a1*a2;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8);
-    blk_out[1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8);
-    blk_out[2] = _tmp15*(-_tmp17 + a1 + a2);
-    blk_out[3] = _tmp15*(_tmp17 + a1 - a2);
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8);
+    _blk_out[1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8);
+    _blk_out[2] = _tmp15*(-_tmp17 + a1 + a2);
+    _blk_out[3] = _tmp15*(_tmp17 + a1 - a2);
     /* Total ops: 62 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4455,20 +4455,20 @@ const nhgen_kernel_meta *wmr_circle_modified_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_drift: drift of y^(r) = drift + Phi u (circle_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_drift(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_drift(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (31) */
@@ -4504,11 +4504,11 @@ NHGEN_INLINE void eval_circle_modified_drift(const double *q, const double *eta,
     const double _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf));
     const double _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf));
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30);
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30);
     /* Total ops: 152 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4583,21 +4583,21 @@ const nhgen_kernel_meta *wmr_circle_modified_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_det_decoupling: det Phi (circle_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_det_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_det_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (16) */
@@ -4618,10 +4618,10 @@ NHGEN_INLINE void eval_circle_modified_det_decoupling(const double *q, const dou
     const double _tmp14 = _tmp10*x0;
     const double _tmp15 = _tmp12*y0;
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = (1.0/2.0)*(r*r)*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*sqrt((L*L) - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf)));
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = (1.0/2.0)*(r*r)*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*sqrt((L*L) - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf)));
     /* Total ops: 68 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4696,21 +4696,21 @@ const nhgen_kernel_meta *wmr_circle_modified_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_det_factors: factors of det Phi (circle_modified), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_det_factors(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_det_factors(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (17) */
@@ -4732,16 +4732,16 @@ NHGEN_INLINE void eval_circle_modified_det_factors(const double *q, const double
     const double _tmp15 = L*_tmp5;
     const double _tmp16 = L*_tmp2;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = r;
-    blk_out[1] = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8;
-    blk_out[2] = b;
-    blk_out[3] = (L*L) - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = r;
+    _blk_out[1] = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8;
+    _blk_out[2] = b;
+    _blk_out[3] = (L*L) - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
     /* Total ops: 62 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4816,21 +4816,21 @@ const nhgen_kernel_meta *wmr_circle_modified_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_det_factors_D_q: Jacobian of the det Phi factors (circle_modified) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_det_factors_D_q(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_det_factors_D_q(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (15) */
@@ -4850,32 +4850,32 @@ NHGEN_INLINE void eval_circle_modified_det_factors_D_q(const double *q, const do
     const double _tmp13 = 2*yf;
     const double _tmp14 = _tmp9*(-L*_tmp0*_tmp11 + 2*L*_tmp0*xf - L*_tmp13*_tmp3 + 2*L*_tmp3*y0);
     /* Outputs */
-    double blk_out[16] = {0.0};
-    blk_out[4] = -_tmp2 + _tmp3*a1*a2*b - _tmp5;
-    blk_out[5] = _tmp6 - _tmp7 + _tmp8;
-    blk_out[6] = _tmp10;
-    blk_out[7] = -_tmp10;
-    blk_out[12] = _tmp11 + _tmp12*_tmp3 - 2*xf;
-    blk_out[13] = _tmp0*_tmp12 - _tmp13 + 2*y0;
-    blk_out[14] = _tmp14;
-    blk_out[15] = -_tmp14;
+    double _blk_out[16] = {0.0};
+    _blk_out[4] = -_tmp2 + _tmp3*a1*a2*b - _tmp5;
+    _blk_out[5] = _tmp6 - _tmp7 + _tmp8;
+    _blk_out[6] = _tmp10;
+    _blk_out[7] = -_tmp10;
+    _blk_out[12] = _tmp11 + _tmp12*_tmp3 - 2*xf;
+    _blk_out[13] = _tmp0*_tmp12 - _tmp13 + 2*y0;
+    _blk_out[14] = _tmp14;
+    _blk_out[15] = -_tmp14;
     /* Total ops: 84 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4950,23 +4950,23 @@ const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_tracking_terms(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_tracking_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double R = c[2 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double R = _c[2 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (52) */
@@ -5023,57 +5023,57 @@ NHGEN_INLINE void eval_circle_modified_tracking_terms(const double *q, const dou
     const double _tmp50 = _tmp40*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp3*_tmp44*yf + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp45*y0 - _tmp46*y0 - _tmp47*x0 - _tmp48*xf - _tmp49*x0);
     const double _tmp51 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4);
     /* Outputs */
-    double blk_out[29] = {0.0};
-    blk_out[0] = -R + sqrt((_tmp2*_tmp2) + (_tmp5*_tmp5));
-    blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp20*_tmp26;
-    blk_out[3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp27);
-    blk_out[4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp27);
-    blk_out[5] = _tmp6*(-_tmp28 + a1 + a2);
-    blk_out[6] = _tmp6*(_tmp28 + a1 - a2);
-    blk_out[7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42);
-    blk_out[9] = r;
-    blk_out[10] = -L*_tmp43 + L*_tmp44 + _tmp10*_tmp43 - _tmp10*_tmp44 - _tmp12*a1 - _tmp14*a1 + _tmp16*a1 + _tmp18*a1 - _tmp43*_tmp7 - _tmp43*_tmp8 + _tmp43*_tmp9 + _tmp44*_tmp7 + _tmp44*_tmp8 - _tmp44*_tmp9;
-    blk_out[11] = b;
-    blk_out[12] = _tmp25;
-    blk_out[17] = _tmp3*a1*a2*b - _tmp45 - _tmp46;
-    blk_out[18] = _tmp47 - _tmp48 + _tmp49;
-    blk_out[19] = _tmp50;
-    blk_out[20] = -_tmp50;
-    blk_out[25] = -_tmp21 + _tmp23 + 2*_tmp4;
-    blk_out[26] = 2*_tmp1 - _tmp22 + _tmp24;
-    blk_out[27] = _tmp51;
-    blk_out[28] = -_tmp51;
+    double _blk_out[29] = {0.0};
+    _blk_out[0] = -R + sqrt((_tmp2*_tmp2) + (_tmp5*_tmp5));
+    _blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp20*_tmp26;
+    _blk_out[3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp27);
+    _blk_out[4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp27);
+    _blk_out[5] = _tmp6*(-_tmp28 + a1 + a2);
+    _blk_out[6] = _tmp6*(_tmp28 + a1 - a2);
+    _blk_out[7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42);
+    _blk_out[9] = r;
+    _blk_out[10] = -L*_tmp43 + L*_tmp44 + _tmp10*_tmp43 - _tmp10*_tmp44 - _tmp12*a1 - _tmp14*a1 + _tmp16*a1 + _tmp18*a1 - _tmp43*_tmp7 - _tmp43*_tmp8 + _tmp43*_tmp9 + _tmp44*_tmp7 + _tmp44*_tmp8 - _tmp44*_tmp9;
+    _blk_out[11] = b;
+    _blk_out[12] = _tmp25;
+    _blk_out[17] = _tmp3*a1*a2*b - _tmp45 - _tmp46;
+    _blk_out[18] = _tmp47 - _tmp48 + _tmp49;
+    _blk_out[19] = _tmp50;
+    _blk_out[20] = -_tmp50;
+    _blk_out[25] = -_tmp21 + _tmp23 + 2*_tmp4;
+    _blk_out[26] = 2*_tmp1 - _tmp22 + _tmp24;
+    _blk_out[27] = _tmp51;
+    _blk_out[28] = -_tmp51;
     /* Total ops: 297 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
-    _out[25 * _ld] = blk_out[25];
-    _out[26 * _ld] = blk_out[26];
-    _out[27 * _ld] = blk_out[27];
-    _out[28 * _ld] = blk_out[28];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5148,28 +5148,28 @@ const nhgen_kernel_meta *wmr_circle_modified_tracking_terms_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (51) */
@@ -5225,50 +5225,50 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *q, const
     const double _tmp49 = (r*r*r);
     const double _tmp50 = (1.0/4.0)*_tmp45*_tmp49*d*m_c;
     /* Outputs */
-    double blk_Phi[4] = {0.0};
-    blk_Phi[0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8);
-    blk_Phi[1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8);
-    blk_Phi[2] = _tmp20*(-_tmp22 + a1 + a2);
-    blk_Phi[3] = _tmp20*(_tmp22 + a1 - a2);
-    double blk_drift[2] = {0.0};
-    blk_drift[0] = theta_l_dot*(-_tmp40 + _tmp41) + theta_r_dot*(_tmp40 + _tmp41);
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp47;
-    blk_Mr[1] = _tmp48;
-    blk_Mr[2] = _tmp48;
-    blk_Mr[3] = _tmp47;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp45*_tmp49*d*m_c*theta_l_dot*theta_r_dot - _tmp50*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp50*theta_l_dot*theta_r_dot - _tmp50*(theta_r_dot*theta_r_dot);
-    double blk_e[2];
-    blk_e[0] = v[0 * _ld] - blk_drift[0];
-    blk_e[1] = v[1 * _ld] - blk_drift[1];
-    double blk_uu[2];
-    /* uu = Phi^-1 e (adjugate over determinant) */
+    double _blk_Phi[4] = {0.0};
+    _blk_Phi[0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8);
+    _blk_Phi[1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8);
+    _blk_Phi[2] = _tmp20*(-_tmp22 + a1 + a2);
+    _blk_Phi[3] = _tmp20*(_tmp22 + a1 - a2);
+    double _blk_drift[2] = {0.0};
+    _blk_drift[0] = theta_l_dot*(-_tmp40 + _tmp41) + theta_r_dot*(_tmp40 + _tmp41);
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp47;
+    _blk_Mr[1] = _tmp48;
+    _blk_Mr[2] = _tmp48;
+    _blk_Mr[3] = _tmp47;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = (1.0/4.0)*_tmp45*_tmp49*d*m_c*theta_l_dot*theta_r_dot - _tmp50*(theta_l_dot*theta_l_dot);
+    _blk_Vr[1] = _tmp50*theta_l_dot*theta_r_dot - _tmp50*(theta_r_dot*theta_r_dot);
+    double _blk_e[2];
+    _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
+    _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
+    double _blk_uu[2];
+    /* _uu = _Phi^-1 _e (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Phi[0];
-        const double _a0_1 = blk_Phi[1];
-        const double _a1_0 = blk_Phi[2];
-        const double _a1_1 = blk_Phi[3];
-        const double _b0_0 = blk_e[0];
-        const double _b1_0 = blk_e[1];
+        const double _a0_0 = _blk_Phi[0];
+        const double _a0_1 = _blk_Phi[1];
+        const double _a1_0 = _blk_Phi[2];
+        const double _a1_1 = _blk_Phi[3];
+        const double _b0_0 = _blk_e[0];
+        const double _b1_0 = _blk_e[1];
         const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
         const double _inv = 1.0/_det;
-        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
-        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        _blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        _blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_b1_0;
     }
-    double blk_Mu[2];
-    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
-    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
-    double blk_out[2];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    double _blk_Mu[2];
+    _blk_Mu[0] = _blk_Mr[0]*_blk_uu[0] + _blk_Mr[1]*_blk_uu[1];
+    _blk_Mu[1] = _blk_Mr[2]*_blk_uu[0] + _blk_Mr[3]*_blk_uu[1];
+    double _blk_out[2];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     /* Total ops: 223 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5347,23 +5347,23 @@ const nhgen_kernel_meta *wmr_circle_modified_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_output: distance to a line and modified speed: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_output(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_output(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double C = c[2 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double C = _c[2 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (13) */
@@ -5381,14 +5381,14 @@ NHGEN_INLINE void eval_line_modified_output(const double *q, const double *eta, 
     const double _tmp11 = _tmp8*theta_r_dot;
     const double _tmp12 = B*_tmp2;
     /* Outputs */
-    double blk_out[3] = {0.0};
-    blk_out[0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C);
-    blk_out[1] = _tmp5*a1*(theta_l_dot + theta_r_dot) + _tmp5*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot);
+    double _blk_out[3] = {0.0};
+    _blk_out[0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C);
+    _blk_out[1] = _tmp5*a1*(theta_l_dot + theta_r_dot) + _tmp5*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot);
     /* Total ops: 51 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5463,19 +5463,19 @@ const nhgen_kernel_meta *wmr_line_modified_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_decoupling: decoupling matrix Phi (line_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (9) */
@@ -5489,16 +5489,16 @@ NHGEN_INLINE void eval_line_modified_decoupling(const double *q, const double *e
     const double _tmp7 = _tmp6/sqrt((A*A) + (B*B));
     const double _tmp8 = a1*a2;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp7*(_tmp2 - _tmp4 + _tmp5);
-    blk_out[1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5);
-    blk_out[2] = _tmp6*(-_tmp8 + a1 + a2);
-    blk_out[3] = _tmp6*(_tmp8 + a1 - a2);
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp7*(_tmp2 - _tmp4 + _tmp5);
+    _blk_out[1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5);
+    _blk_out[2] = _tmp6*(-_tmp8 + a1 + a2);
+    _blk_out[3] = _tmp6*(_tmp8 + a1 - a2);
     /* Total ops: 30 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5573,18 +5573,18 @@ const nhgen_kernel_meta *wmr_line_modified_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_drift: drift of y^(r) = drift + Phi u (line_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_drift(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_drift(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (13) */
@@ -5602,11 +5602,11 @@ NHGEN_INLINE void eval_line_modified_drift(const double *q, const double *eta, c
     const double _tmp11 = _tmp7*theta_r_dot;
     const double _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9;
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = -1.0/4.0*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1.0/4.0)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot;
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = -1.0/4.0*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1.0/4.0)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot;
     /* Total ops: 43 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5681,19 +5681,19 @@ const nhgen_kernel_meta *wmr_line_modified_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_det_decoupling: det Phi (line_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_det_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_det_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (3) */
@@ -5701,10 +5701,10 @@ NHGEN_INLINE void eval_line_modified_det_decoupling(const double *q, const doubl
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = a2*b;
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = (1.0/2.0)*(r*r)*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*sqrt((A*A) + (B*B)));
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = (1.0/2.0)*(r*r)*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*sqrt((A*A) + (B*B)));
     /* Total ops: 36 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5779,19 +5779,19 @@ const nhgen_kernel_meta *wmr_line_modified_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_det_factors: factors of det Phi (line_modified), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_det_factors(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_det_factors(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (3) */
@@ -5799,16 +5799,16 @@ NHGEN_INLINE void eval_line_modified_det_factors(const double *q, const double *
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = a2*b;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = r;
-    blk_out[1] = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b;
-    blk_out[2] = b;
-    blk_out[3] = (A*A) + (B*B);
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = r;
+    _blk_out[1] = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b;
+    _blk_out[2] = b;
+    _blk_out[3] = (A*A) + (B*B);
     /* Total ops: 29 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5883,19 +5883,19 @@ const nhgen_kernel_meta *wmr_line_modified_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_det_factors_D_q: Jacobian of the det Phi factors (line_modified) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_det_factors_D_q(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_det_factors_D_q(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (5) */
@@ -5905,26 +5905,26 @@ NHGEN_INLINE void eval_line_modified_det_factors_D_q(const double *q, const doub
     const double _tmp3 = a2*b;
     const double _tmp4 = (1.0/2.0)*r*(-A*_tmp0*_tmp1 - A*_tmp2*_tmp3*a1 + A*_tmp2*a2*b - B*_tmp0*_tmp3 + B*_tmp0*a1*a2*b - B*_tmp1*_tmp2)/b;
     /* Outputs */
-    double blk_out[16] = {0.0};
-    blk_out[6] = _tmp4;
-    blk_out[7] = -_tmp4;
+    double _blk_out[16] = {0.0};
+    _blk_out[6] = _tmp4;
+    _blk_out[7] = -_tmp4;
     /* Total ops: 29 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5999,23 +5999,23 @@ const nhgen_kernel_meta *wmr_line_modified_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_tracking_terms(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_tracking_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double C = c[2 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double C = _c[2 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (26) */
@@ -6046,51 +6046,51 @@ NHGEN_INLINE void eval_line_modified_tracking_terms(const double *q, const doubl
     const double _tmp24 = a2*b;
     const double _tmp25 = _tmp6*_tmp9*(A*_tmp4*a2*b + B*_tmp2*a1*a2*b - _tmp15*_tmp19*b - _tmp18*_tmp24 - _tmp20*a1 - _tmp21*a1);
     /* Outputs */
-    double blk_out[29] = {0.0};
-    blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
-    blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp13*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp12*theta_l_dot + _tmp12*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot);
-    blk_out[3] = _tmp13*(-_tmp11 + _tmp12 + _tmp14);
-    blk_out[4] = _tmp13*(_tmp11 - _tmp12 + _tmp14);
-    blk_out[5] = _tmp6*(-_tmp15 + a1 + a2);
-    blk_out[6] = _tmp6*(_tmp15 + a1 - a2);
-    blk_out[7] = -1.0/4.0*_tmp1*_tmp16*_tmp17*_tmp23 + (1.0/4.0)*_tmp1*_tmp17*_tmp23*_tmp9*theta_r_dot;
-    blk_out[9] = r;
-    blk_out[10] = A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp10*a1 - _tmp24*_tmp7 - _tmp24*_tmp8;
-    blk_out[11] = b;
-    blk_out[12] = _tmp0;
-    blk_out[19] = _tmp25;
-    blk_out[20] = -_tmp25;
+    double _blk_out[29] = {0.0};
+    _blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
+    _blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp13*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp12*theta_l_dot + _tmp12*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot);
+    _blk_out[3] = _tmp13*(-_tmp11 + _tmp12 + _tmp14);
+    _blk_out[4] = _tmp13*(_tmp11 - _tmp12 + _tmp14);
+    _blk_out[5] = _tmp6*(-_tmp15 + a1 + a2);
+    _blk_out[6] = _tmp6*(_tmp15 + a1 - a2);
+    _blk_out[7] = -1.0/4.0*_tmp1*_tmp16*_tmp17*_tmp23 + (1.0/4.0)*_tmp1*_tmp17*_tmp23*_tmp9*theta_r_dot;
+    _blk_out[9] = r;
+    _blk_out[10] = A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp10*a1 - _tmp24*_tmp7 - _tmp24*_tmp8;
+    _blk_out[11] = b;
+    _blk_out[12] = _tmp0;
+    _blk_out[19] = _tmp25;
+    _blk_out[20] = -_tmp25;
     /* Total ops: 137 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
-    _out[25 * _ld] = blk_out[25];
-    _out[26 * _ld] = blk_out[26];
-    _out[27 * _ld] = blk_out[27];
-    _out[28 * _ld] = blk_out[28];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -6165,26 +6165,26 @@ const nhgen_kernel_meta *wmr_line_modified_tracking_terms_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (27) */
@@ -6216,50 +6216,50 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *q, const d
     const double _tmp25 = (r*r*r);
     const double _tmp26 = (1.0/4.0)*_tmp21*_tmp25*d*m_c;
     /* Outputs */
-    double blk_Phi[4] = {0.0};
-    blk_Phi[0] = _tmp13*(_tmp10 + _tmp4 - _tmp7);
-    blk_Phi[1] = _tmp13*(_tmp10 - _tmp4 + _tmp7);
-    blk_Phi[2] = _tmp12*(-_tmp14 + a1 + a2);
-    blk_Phi[3] = _tmp12*(_tmp14 + a1 - a2);
-    double blk_drift[2] = {0.0};
-    blk_drift[0] = (1.0/4.0)*_tmp11*_tmp17*_tmp18*_tmp2*theta_r_dot - _tmp11*_tmp17*_tmp19*_tmp2*theta_l_dot;
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp23;
-    blk_Mr[1] = _tmp24;
-    blk_Mr[2] = _tmp24;
-    blk_Mr[3] = _tmp23;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp21*_tmp25*d*m_c*theta_l_dot*theta_r_dot - _tmp26*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp26*theta_l_dot*theta_r_dot - _tmp26*(theta_r_dot*theta_r_dot);
-    double blk_e[2];
-    blk_e[0] = v[0 * _ld] - blk_drift[0];
-    blk_e[1] = v[1 * _ld] - blk_drift[1];
-    double blk_uu[2];
-    /* uu = Phi^-1 e (adjugate over determinant) */
+    double _blk_Phi[4] = {0.0};
+    _blk_Phi[0] = _tmp13*(_tmp10 + _tmp4 - _tmp7);
+    _blk_Phi[1] = _tmp13*(_tmp10 - _tmp4 + _tmp7);
+    _blk_Phi[2] = _tmp12*(-_tmp14 + a1 + a2);
+    _blk_Phi[3] = _tmp12*(_tmp14 + a1 - a2);
+    double _blk_drift[2] = {0.0};
+    _blk_drift[0] = (1.0/4.0)*_tmp11*_tmp17*_tmp18*_tmp2*theta_r_dot - _tmp11*_tmp17*_tmp19*_tmp2*theta_l_dot;
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp23;
+    _blk_Mr[1] = _tmp24;
+    _blk_Mr[2] = _tmp24;
+    _blk_Mr[3] = _tmp23;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = (1.0/4.0)*_tmp21*_tmp25*d*m_c*theta_l_dot*theta_r_dot - _tmp26*(theta_l_dot*theta_l_dot);
+    _blk_Vr[1] = _tmp26*theta_l_dot*theta_r_dot - _tmp26*(theta_r_dot*theta_r_dot);
+    double _blk_e[2];
+    _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
+    _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
+    double _blk_uu[2];
+    /* _uu = _Phi^-1 _e (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Phi[0];
-        const double _a0_1 = blk_Phi[1];
-        const double _a1_0 = blk_Phi[2];
-        const double _a1_1 = blk_Phi[3];
-        const double _b0_0 = blk_e[0];
-        const double _b1_0 = blk_e[1];
+        const double _a0_0 = _blk_Phi[0];
+        const double _a0_1 = _blk_Phi[1];
+        const double _a1_0 = _blk_Phi[2];
+        const double _a1_1 = _blk_Phi[3];
+        const double _b0_0 = _blk_e[0];
+        const double _b1_0 = _blk_e[1];
         const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
         const double _inv = 1.0/_det;
-        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
-        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        _blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        _blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_b1_0;
     }
-    double blk_Mu[2];
-    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
-    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
-    double blk_out[2];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
+    double _blk_Mu[2];
+    _blk_Mu[0] = _blk_Mr[0]*_blk_uu[0] + _blk_Mr[1]*_blk_uu[1];
+    _blk_Mu[1] = _blk_Mr[2]*_blk_uu[0] + _blk_Mr[3]*_blk_uu[1];
+    double _blk_out[2];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     /* Total ops: 100 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */

@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:bd9ab5078fc4050cf68e77ffcdb7fc00b7e92c842477b44d4cf76009042e66ad
-# content:  sha256:3569f184ba266242958219cb9841a21c73d2d4b956eae6dfd6d305beb02b22f7
+# inputs:   sha256:cd3d5f11b6fa7185b17c7776109171bd3539b6da336bc6872ddc77a502a6ff31
+# content:  sha256:c223f6c12814ead2e9768ea3ae5ae6564cafdde6dd6c22c6b9a2efb2c7f64a0d
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -123,10 +123,10 @@ KERNELS = {
 }
 
 
-def _mass_matrix_single(q, p):
+def _mass_matrix_single(_q, _p):
     """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = p
+    _, _, theta_r, theta_l, = _q
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = m_c + 2*m_w
     _tmp1 = (1/2)*d*m_c*r/b
@@ -141,8 +141,8 @@ def _mass_matrix_single(q, p):
     _tmp10 = I_c*_tmp9 + I_m*_tmp7*_tmp8 + _tmp7*m_w + _tmp9*d**2*m_c
     _tmp11 = I_w + _tmp10
     _tmp12 = -_tmp10
-    out = [[_tmp0, 0, _tmp3, _tmp2, ], [0, _tmp0, _tmp4, _tmp5, ], [_tmp3, _tmp4, _tmp11, _tmp12, ], [_tmp2, _tmp5, _tmp12, _tmp11, ], ]
-    return out
+    _out = [[_tmp0, 0, _tmp3, _tmp2, ], [0, _tmp0, _tmp4, _tmp5, ], [_tmp3, _tmp4, _tmp11, _tmp12, ], [_tmp2, _tmp5, _tmp12, _tmp11, ], ]
+    return _out
 
 
 def mass_matrix(q, p):
@@ -150,19 +150,19 @@ def mass_matrix(q, p):
 
     Returns shape (..., 4, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _mass_matrix_single(q.tolist(), p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, theta_r, theta_l, = _split(q)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (13)
@@ -180,30 +180,30 @@ def mass_matrix(q, p):
     _tmp11 = I_w + _tmp10
     _tmp12 = -_tmp10
     # Outputs
-    out = np.zeros(_batch + (4, 4))
-    out[..., 0, 0] = _tmp0
-    out[..., 0, 2] = _tmp3
-    out[..., 0, 3] = _tmp2
-    out[..., 1, 1] = _tmp0
-    out[..., 1, 2] = _tmp4
-    out[..., 1, 3] = _tmp5
-    out[..., 2, 0] = _tmp3
-    out[..., 2, 1] = _tmp4
-    out[..., 2, 2] = _tmp11
-    out[..., 2, 3] = _tmp12
-    out[..., 3, 0] = _tmp2
-    out[..., 3, 1] = _tmp5
-    out[..., 3, 2] = _tmp12
-    out[..., 3, 3] = _tmp11
+    _out = np.zeros(_batch + (4, 4))
+    _out[..., 0, 0] = _tmp0
+    _out[..., 0, 2] = _tmp3
+    _out[..., 0, 3] = _tmp2
+    _out[..., 1, 1] = _tmp0
+    _out[..., 1, 2] = _tmp4
+    _out[..., 1, 3] = _tmp5
+    _out[..., 2, 0] = _tmp3
+    _out[..., 2, 1] = _tmp4
+    _out[..., 2, 2] = _tmp11
+    _out[..., 2, 3] = _tmp12
+    _out[..., 3, 0] = _tmp2
+    _out[..., 3, 1] = _tmp5
+    _out[..., 3, 2] = _tmp12
+    _out[..., 3, 3] = _tmp11
     # Total ops: 30
-    return out
+    return _out
 
 
-def _bias_single(q, qd, p):
+def _bias_single(_q, _qd, _p):
     """bias for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    _, _, theta_r_dot, theta_l_dot, = qd
-    m_c, _, _, _, _, d, b, r, _, = p
+    _, _, theta_r, theta_l, = _q
+    _, _, theta_r_dot, theta_l_dot, = _qd
+    m_c, _, _, _, _, d, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.cos(phi)
     _tmp1 = 1/b**2
@@ -214,8 +214,8 @@ def _bias_single(q, qd, p):
     _tmp6 = theta_r_dot**2
     _tmp7 = math.sin(phi)
     _tmp8 = _tmp4*_tmp7
-    out = [(1/2)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6, (1/2)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8, 0, 0, ]
-    return out
+    _out = [(1/2)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6, (1/2)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8, 0, 0, ]
+    return _out
 
 
 def bias(q, qd, p):
@@ -223,21 +223,21 @@ def bias(q, qd, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    qd = np.asarray(qd, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _qd = np.asarray(qd, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _bias_single(q.tolist(), qd.tolist(), p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, qd, p)
-    _, _, theta_r, theta_l, = _split(q)
-    _, _, theta_r_dot, theta_l_dot, = _split(qd)
-    m_c, _, _, _, _, d, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _qd, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    _, _, theta_r_dot, theta_l_dot, = _split(_qd)
+    m_c, _, _, _, _, d, b, r, _, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (9)
@@ -251,17 +251,17 @@ def bias(q, qd, p):
     _tmp7 = np.sin(phi)
     _tmp8 = _tmp4*_tmp7
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = (1/2)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6
-    out[..., 1] = (1/2)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = (1/2)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6
+    _out[..., 1] = (1/2)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8
     # Total ops: 35
-    return out
+    return _out
 
 
-def _input_matrix_single(q, p):
+def _input_matrix_single(_q, _p):
     """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    out = [[0, 0, ], [0, 0, ], [1, 0, ], [0, 1, ], ]
-    return out
+    _out = [[0, 0, ], [0, 0, ], [1, 0, ], [0, 1, ], ]
+    return _out
 
 
 def input_matrix(q, p):
@@ -269,36 +269,36 @@ def input_matrix(q, p):
 
     Returns shape (..., 4, 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _input_matrix_single(q.tolist(), p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
+    _batch = _batch_shape(_q, _p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (4, 2))
-    out[..., 2, 0] = 1
-    out[..., 3, 1] = 1
+    _out = np.zeros(_batch + (4, 2))
+    _out[..., 2, 0] = 1
+    _out[..., 3, 1] = 1
     # Total ops: 0
-    return out
+    return _out
 
 
-def _constraint_matrix_single(q, p):
+def _constraint_matrix_single(_q, _p):
     """constraint_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    _, _, _, _, _, _, b, r, _, = p
+    _, _, theta_r, theta_l, = _q
+    _, _, _, _, _, _, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = -math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = (1/2)*r
-    out = [[_tmp0, _tmp1, 0, 0, ], [-_tmp1, _tmp0, _tmp2, _tmp2, ], ]
-    return out
+    _out = [[_tmp0, _tmp1, 0, 0, ], [-_tmp1, _tmp0, _tmp2, _tmp2, ], ]
+    return _out
 
 
 def constraint_matrix(q, p):
@@ -306,19 +306,19 @@ def constraint_matrix(q, p):
 
     Returns shape (..., 2, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _constraint_matrix_single(q.tolist(), p.tolist())
+            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, theta_r, theta_l, = _split(q)
-    _, _, _, _, _, _, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    _, _, _, _, _, _, b, r, _, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (3)
@@ -326,28 +326,28 @@ def constraint_matrix(q, p):
     _tmp1 = np.cos(phi)
     _tmp2 = (1/2)*r
     # Outputs
-    out = np.zeros(_batch + (2, 4))
-    out[..., 0, 0] = _tmp0
-    out[..., 0, 1] = _tmp1
-    out[..., 1, 0] = -_tmp1
-    out[..., 1, 1] = _tmp0
-    out[..., 1, 2] = _tmp2
-    out[..., 1, 3] = _tmp2
+    _out = np.zeros(_batch + (2, 4))
+    _out[..., 0, 0] = _tmp0
+    _out[..., 0, 1] = _tmp1
+    _out[..., 1, 0] = -_tmp1
+    _out[..., 1, 1] = _tmp0
+    _out[..., 1, 2] = _tmp2
+    _out[..., 1, 3] = _tmp2
     # Total ops: 5
-    return out
+    return _out
 
 
-def _constraint_residual_single(q, qd, p):
+def _constraint_residual_single(_q, _qd, _p):
     """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    x0_dot, y0_dot, theta_r_dot, theta_l_dot, = qd
-    _, _, _, _, _, _, b, r, _, = p
+    _, _, theta_r, theta_l, = _q
+    x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _qd
+    _, _, _, _, _, _, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = (1/2)*r
-    out = [-_tmp0*x0_dot + _tmp1*y0_dot, -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot, ]
-    return out
+    _out = [-_tmp0*x0_dot + _tmp1*y0_dot, -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot, ]
+    return _out
 
 
 def constraint_residual(q, qd, p):
@@ -355,21 +355,21 @@ def constraint_residual(q, qd, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    qd = np.asarray(qd, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _qd = np.asarray(qd, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _constraint_residual_single(q.tolist(), qd.tolist(), p.tolist())
+            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, qd, p)
-    _, _, theta_r, theta_l, = _split(q)
-    x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _split(qd)
-    _, _, _, _, _, _, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _qd, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _split(_qd)
+    _, _, _, _, _, _, b, r, _, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (3)
@@ -377,23 +377,23 @@ def constraint_residual(q, qd, p):
     _tmp1 = np.cos(phi)
     _tmp2 = (1/2)*r
     # Outputs
-    out = np.zeros(_batch + (2,))
-    out[..., 0] = -_tmp0*x0_dot + _tmp1*y0_dot
-    out[..., 1] = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot
+    _out = np.zeros(_batch + (2,))
+    _out[..., 0] = -_tmp0*x0_dot + _tmp1*y0_dot
+    _out[..., 1] = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot
     # Total ops: 13
-    return out
+    return _out
 
 
-def _null_space_single(q, p):
+def _null_space_single(_q, _p):
     """null_space for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    _, _, _, _, _, _, b, r, _, = p
+    _, _, theta_r, theta_l, = _q
+    _, _, _, _, _, _, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = (1/2)*r
     _tmp1 = _tmp0*math.cos(phi)
     _tmp2 = _tmp0*math.sin(phi)
-    out = [[_tmp1, _tmp1, ], [_tmp2, _tmp2, ], [1, 0, ], [0, 1, ], ]
-    return out
+    _out = [[_tmp1, _tmp1, ], [_tmp2, _tmp2, ], [1, 0, ], [0, 1, ], ]
+    return _out
 
 
 def null_space(q, p):
@@ -401,19 +401,19 @@ def null_space(q, p):
 
     Returns shape (..., 4, 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _null_space_single(q.tolist(), p.tolist())
+            _res = _null_space_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, theta_r, theta_l, = _split(q)
-    _, _, _, _, _, _, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    _, _, _, _, _, _, b, r, _, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (3)
@@ -421,20 +421,20 @@ def null_space(q, p):
     _tmp1 = _tmp0*np.cos(phi)
     _tmp2 = _tmp0*np.sin(phi)
     # Outputs
-    out = np.zeros(_batch + (4, 2))
-    out[..., 0, 0] = _tmp1
-    out[..., 0, 1] = _tmp1
-    out[..., 1, 0] = _tmp2
-    out[..., 1, 1] = _tmp2
-    out[..., 2, 0] = 1
-    out[..., 3, 1] = 1
+    _out = np.zeros(_batch + (4, 2))
+    _out[..., 0, 0] = _tmp1
+    _out[..., 0, 1] = _tmp1
+    _out[..., 1, 0] = _tmp2
+    _out[..., 1, 1] = _tmp2
+    _out[..., 2, 0] = 1
+    _out[..., 3, 1] = 1
     # Total ops: 5
-    return out
+    return _out
 
 
-def _reduced_mass_matrix_single(q, p):
+def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = p
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = r**2
     _tmp1 = (1/4)*_tmp0
     _tmp2 = _tmp1*m_c
@@ -442,8 +442,8 @@ def _reduced_mass_matrix_single(q, p):
     _tmp4 = I_c*_tmp1*_tmp3 + (1/2)*I_m*_tmp0*_tmp3 + _tmp2*_tmp3*d**2
     _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4
     _tmp6 = (1/4)*_tmp0*m_c - _tmp4
-    out = [[_tmp5, _tmp6, ], [_tmp6, _tmp5, ], ]
-    return out
+    _out = [[_tmp5, _tmp6, ], [_tmp6, _tmp5, ], ]
+    return _out
 
 
 def reduced_mass_matrix(q, p):
@@ -451,18 +451,18 @@ def reduced_mass_matrix(q, p):
 
     Returns shape (..., 2, 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _reduced_mass_matrix_single(q.tolist(), p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(_p)
     # Intermediate terms (7)
     _tmp0 = r**2
     _tmp1 = (1/4)*_tmp0
@@ -472,24 +472,24 @@ def reduced_mass_matrix(q, p):
     _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4
     _tmp6 = (1/4)*_tmp0*m_c - _tmp4
     # Outputs
-    out = np.zeros(_batch + (2, 2))
-    out[..., 0, 0] = _tmp5
-    out[..., 0, 1] = _tmp6
-    out[..., 1, 0] = _tmp6
-    out[..., 1, 1] = _tmp5
+    _out = np.zeros(_batch + (2, 2))
+    _out[..., 0, 0] = _tmp5
+    _out[..., 0, 1] = _tmp6
+    _out[..., 1, 0] = _tmp6
+    _out[..., 1, 1] = _tmp5
     # Total ops: 22
-    return out
+    return _out
 
 
-def _reduced_bias_single(q, eta, p):
+def _reduced_bias_single(_q, _eta, _p):
     """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
-    theta_r_dot, theta_l_dot, = eta
-    m_c, _, _, _, _, d, b, r, _, = p
+    theta_r_dot, theta_l_dot, = _eta
+    m_c, _, _, _, _, d, b, r, _, = _p
     _tmp0 = 1/b**2
     _tmp1 = r**3
     _tmp2 = (1/4)*_tmp0*_tmp1*d*m_c
-    out = [(1/4)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*theta_l_dot**2, _tmp2*theta_l_dot*theta_r_dot - _tmp2*theta_r_dot**2, ]
-    return out
+    _out = [(1/4)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*theta_l_dot**2, _tmp2*theta_l_dot*theta_r_dot - _tmp2*theta_r_dot**2, ]
+    return _out
 
 
 def reduced_bias(q, eta, p):
@@ -497,36 +497,36 @@ def reduced_bias(q, eta, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _reduced_bias_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    m_c, _, _, _, _, d, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    m_c, _, _, _, _, d, b, r, _, = _split(_p)
     # Intermediate terms (3)
     _tmp0 = 1/b**2
     _tmp1 = r**3
     _tmp2 = (1/4)*_tmp0*_tmp1*d*m_c
     # Outputs
-    out = np.zeros(_batch + (2,))
-    out[..., 0] = (1/4)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*theta_l_dot**2
-    out[..., 1] = _tmp2*theta_l_dot*theta_r_dot - _tmp2*theta_r_dot**2
+    _out = np.zeros(_batch + (2,))
+    _out[..., 0] = (1/4)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*theta_l_dot**2
+    _out[..., 1] = _tmp2*theta_l_dot*theta_r_dot - _tmp2*theta_r_dot**2
     # Total ops: 21
-    return out
+    return _out
 
 
-def _kinetic_energy_single(q, eta, p):
+def _kinetic_energy_single(_q, _eta, _p):
     """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
-    theta_r_dot, theta_l_dot, = eta
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = p
+    theta_r_dot, theta_l_dot, = _eta
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = theta_l_dot**2
     _tmp1 = (1/2)*I_w
     _tmp2 = theta_r_dot**2
@@ -546,8 +546,8 @@ def _kinetic_energy_single(q, eta, p):
     _tmp16 = _tmp10*_tmp13
     _tmp17 = (1/4)*I_m
     _tmp18 = _tmp13*d**2
-    out = [-I_c*_tmp13*_tmp5 - 1/2*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9, ]
-    return out
+    _out = [-I_c*_tmp13*_tmp5 - 1/2*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9, ]
+    return _out
 
 
 def kinetic_energy(q, eta, p):
@@ -555,20 +555,20 @@ def kinetic_energy(q, eta, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _kinetic_energy_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(_p)
     # Intermediate terms (19)
     _tmp0 = theta_l_dot**2
     _tmp1 = (1/2)*I_w
@@ -590,17 +590,17 @@ def kinetic_energy(q, eta, p):
     _tmp17 = (1/4)*I_m
     _tmp18 = _tmp13*d**2
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = -I_c*_tmp13*_tmp5 - 1/2*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = -I_c*_tmp13*_tmp5 - 1/2*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9
     # Total ops: 53
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _forward_dynamics_single(q, eta, tau, p):
+def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = p
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = (1/2)*r
     _tmp1 = _tmp0*math.cos(phi)
@@ -614,21 +614,21 @@ def _forward_dynamics_single(q, eta, tau, p):
     _tmp9 = (1/4)*_tmp3*m_c - _tmp7
     _tmp10 = r**3
     _tmp11 = (1/4)*_tmp10*_tmp6*d*m_c
-    qdot = [_tmp1*theta_l_dot + _tmp1*theta_r_dot, _tmp2*theta_l_dot + _tmp2*theta_r_dot, theta_r_dot, theta_l_dot, ]
-    Mr = [[_tmp8, _tmp9, ], [_tmp9, _tmp8, ], ]
-    Vr = [(1/4)*_tmp10*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp11*theta_l_dot**2, _tmp11*theta_l_dot*theta_r_dot - _tmp11*theta_r_dot**2, ]
-    rhs = _sub(tau, Vr)
-    _a0_0 = Mr[0][0]
-    _a0_1 = Mr[0][1]
-    _b0_0 = rhs[0]
-    _a1_0 = Mr[1][0]
-    _a1_1 = Mr[1][1]
-    _b1_0 = rhs[1]
+    _qdot = [_tmp1*theta_l_dot + _tmp1*theta_r_dot, _tmp2*theta_l_dot + _tmp2*theta_r_dot, theta_r_dot, theta_l_dot, ]
+    _Mr = [[_tmp8, _tmp9, ], [_tmp9, _tmp8, ], ]
+    _Vr = [(1/4)*_tmp10*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp11*theta_l_dot**2, _tmp11*theta_l_dot*theta_r_dot - _tmp11*theta_r_dot**2, ]
+    _rhs = _sub(_tau, _Vr)
+    _a0_0 = _Mr[0][0]
+    _a0_1 = _Mr[0][1]
+    _b0_0 = _rhs[0]
+    _a1_0 = _Mr[1][0]
+    _a1_1 = _Mr[1][1]
+    _b1_0 = _rhs[1]
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
-    etad = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    out = qdot + etad
-    return out
+    _etad = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
+    _out = _qdot + _etad
+    return _out
 
 
 def forward_dynamics(q, eta, tau, p):
@@ -636,22 +636,22 @@ def forward_dynamics(q, eta, tau, p):
 
     Returns shape (..., 6).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    tau = np.asarray(tau, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and tau.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _tau = np.asarray(tau, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _forward_dynamics_single(q.tolist(), eta.tolist(), tau.tolist(), p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, tau, p)
-    _, _, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _tau, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (12)
@@ -668,37 +668,37 @@ def forward_dynamics(q, eta, tau, p):
     _tmp10 = r**3
     _tmp11 = (1/4)*_tmp10*_tmp6*d*m_c
     # Outputs
-    qdot = np.zeros(_batch + (4,))
-    qdot[..., 0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot
-    qdot[..., 1] = _tmp2*theta_l_dot + _tmp2*theta_r_dot
-    qdot[..., 2] = theta_r_dot
-    qdot[..., 3] = theta_l_dot
-    Mr = np.zeros(_batch + (2, 2))
-    Mr[..., 0, 0] = _tmp8
-    Mr[..., 0, 1] = _tmp9
-    Mr[..., 1, 0] = _tmp9
-    Mr[..., 1, 1] = _tmp8
-    Vr = np.zeros(_batch + (2,))
-    Vr[..., 0] = (1/4)*_tmp10*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp11*theta_l_dot**2
-    Vr[..., 1] = _tmp11*theta_l_dot*theta_r_dot - _tmp11*theta_r_dot**2
-    rhs = tau - Vr
-    # etad = Mr^-1 rhs (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(Mr.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(rhs.reshape(_batch + (2,)))
+    _qdot = np.zeros(_batch + (4,))
+    _qdot[..., 0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot
+    _qdot[..., 1] = _tmp2*theta_l_dot + _tmp2*theta_r_dot
+    _qdot[..., 2] = theta_r_dot
+    _qdot[..., 3] = theta_l_dot
+    _Mr = np.zeros(_batch + (2, 2))
+    _Mr[..., 0, 0] = _tmp8
+    _Mr[..., 0, 1] = _tmp9
+    _Mr[..., 1, 0] = _tmp9
+    _Mr[..., 1, 1] = _tmp8
+    _Vr = np.zeros(_batch + (2,))
+    _Vr[..., 0] = (1/4)*_tmp10*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp11*theta_l_dot**2
+    _Vr[..., 1] = _tmp11*theta_l_dot*theta_r_dot - _tmp11*theta_r_dot**2
+    _rhs = _tau - _Vr
+    # _etad = _Mr^-1 _rhs (adjugate over determinant)
+    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Mr.reshape(_batch + (4,)))
+    _b0_0, _b1_0, = _split(_rhs.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
-    etad = np.zeros(_batch + (2,))
-    etad[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    etad[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    out = np.concatenate([qdot, etad], axis=-1)
+    _etad = np.zeros(_batch + (2,))
+    _etad[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
+    _etad[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
+    _out = np.concatenate([_qdot, _etad], axis=-1)
     # Total ops: 52
-    return out
+    return _out
 
 
-def _linearizing_torque_single(q, eta, u, p):
+def _linearizing_torque_single(_q, _eta, _u, _p):
     """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    theta_r_dot, theta_l_dot, = eta
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = p
+    theta_r_dot, theta_l_dot, = _eta
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = r**2
     _tmp1 = (1/4)*_tmp0
     _tmp2 = _tmp1*m_c
@@ -708,11 +708,11 @@ def _linearizing_torque_single(q, eta, u, p):
     _tmp6 = (1/4)*_tmp0*m_c - _tmp4
     _tmp7 = r**3
     _tmp8 = (1/4)*_tmp3*_tmp7*d*m_c
-    Mr = [[_tmp5, _tmp6, ], [_tmp6, _tmp5, ], ]
-    Vr = [(1/4)*_tmp3*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp8*theta_l_dot**2, _tmp8*theta_l_dot*theta_r_dot - _tmp8*theta_r_dot**2, ]
-    Mu = _matvec(Mr, u)
-    out = _add(Mu, Vr)
-    return out
+    _Mr = [[_tmp5, _tmp6, ], [_tmp6, _tmp5, ], ]
+    _Vr = [(1/4)*_tmp3*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp8*theta_l_dot**2, _tmp8*theta_l_dot*theta_r_dot - _tmp8*theta_r_dot**2, ]
+    _Mu = _matvec(_Mr, _u)
+    _out = _add(_Mu, _Vr)
+    return _out
 
 
 def linearizing_torque(q, eta, u, p):
@@ -720,21 +720,21 @@ def linearizing_torque(q, eta, u, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    u = np.asarray(u, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and u.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _u = np.asarray(u, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _linearizing_torque_single(q.tolist(), eta.tolist(), u.tolist(), p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, u, p)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _u, _p)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(_p)
     # Intermediate terms (9)
     _tmp0 = r**2
     _tmp1 = (1/4)*_tmp0
@@ -746,25 +746,25 @@ def linearizing_torque(q, eta, u, p):
     _tmp7 = r**3
     _tmp8 = (1/4)*_tmp3*_tmp7*d*m_c
     # Outputs
-    Mr = np.zeros(_batch + (2, 2))
-    Mr[..., 0, 0] = _tmp5
-    Mr[..., 0, 1] = _tmp6
-    Mr[..., 1, 0] = _tmp6
-    Mr[..., 1, 1] = _tmp5
-    Vr = np.zeros(_batch + (2,))
-    Vr[..., 0] = (1/4)*_tmp3*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp8*theta_l_dot**2
-    Vr[..., 1] = _tmp8*theta_l_dot*theta_r_dot - _tmp8*theta_r_dot**2
-    Mu = np.matmul(Mr, u[..., None])[..., 0]
-    out = Mu + Vr
+    _Mr = np.zeros(_batch + (2, 2))
+    _Mr[..., 0, 0] = _tmp5
+    _Mr[..., 0, 1] = _tmp6
+    _Mr[..., 1, 0] = _tmp6
+    _Mr[..., 1, 1] = _tmp5
+    _Vr = np.zeros(_batch + (2,))
+    _Vr[..., 0] = (1/4)*_tmp3*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp8*theta_l_dot**2
+    _Vr[..., 1] = _tmp8*theta_l_dot*theta_r_dot - _tmp8*theta_r_dot**2
+    _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
+    _out = _Mu + _Vr
     # Total ops: 41
-    return out
+    return _out
 
 
-def _lookahead_output_single(q, eta, p):
+def _lookahead_output_single(_q, _eta, _p):
     """lookahead_output for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.cos(phi)
     _tmp1 = L*_tmp0
@@ -774,8 +774,8 @@ def _lookahead_output_single(q, eta, p):
     _tmp5 = _tmp3*_tmp4
     _tmp6 = (1/2)*r
     _tmp7 = _tmp1*_tmp4
-    out = [_tmp1 + x0, _tmp3 + y0, _tmp6*(_tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot), _tmp6*(_tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp7*theta_l_dot + _tmp7*theta_r_dot), ]
-    return out
+    _out = [_tmp1 + x0, _tmp3 + y0, _tmp6*(_tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot), _tmp6*(_tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp7*theta_l_dot + _tmp7*theta_r_dot), ]
+    return _out
 
 
 def lookahead_output(q, eta, p):
@@ -783,21 +783,21 @@ def lookahead_output(q, eta, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _lookahead_output_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (8)
@@ -810,19 +810,19 @@ def lookahead_output(q, eta, p):
     _tmp6 = (1/2)*r
     _tmp7 = _tmp1*_tmp4
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = _tmp1 + x0
-    out[..., 1] = _tmp3 + y0
-    out[..., 2] = _tmp6*(_tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot)
-    out[..., 3] = _tmp6*(_tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp7*theta_l_dot + _tmp7*theta_r_dot)
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = _tmp1 + x0
+    _out[..., 1] = _tmp3 + y0
+    _out[..., 2] = _tmp6*(_tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot)
+    _out[..., 3] = _tmp6*(_tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp7*theta_l_dot + _tmp7*theta_r_dot)
     # Total ops: 26
-    return out
+    return _out
 
 
-def _lookahead_decoupling_single(q, eta, p):
+def _lookahead_decoupling_single(_q, _eta, _p):
     """lookahead_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    _, _, _, _, _, _, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -830,8 +830,8 @@ def _lookahead_decoupling_single(q, eta, p):
     _tmp3 = _tmp1*_tmp2
     _tmp4 = (1/2)*r
     _tmp5 = _tmp0*_tmp2
-    out = [[_tmp4*(_tmp0 - _tmp3), _tmp4*(_tmp0 + _tmp3), ], [_tmp4*(_tmp1 + _tmp5), _tmp4*(_tmp1 - _tmp5), ], ]
-    return out
+    _out = [[_tmp4*(_tmp0 - _tmp3), _tmp4*(_tmp0 + _tmp3), ], [_tmp4*(_tmp1 + _tmp5), _tmp4*(_tmp1 - _tmp5), ], ]
+    return _out
 
 
 def lookahead_decoupling(q, eta, p):
@@ -839,20 +839,20 @@ def lookahead_decoupling(q, eta, p):
 
     Returns shape (..., 2, 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _lookahead_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, theta_r, theta_l, = _split(q)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (6)
@@ -863,20 +863,20 @@ def lookahead_decoupling(q, eta, p):
     _tmp4 = (1/2)*r
     _tmp5 = _tmp0*_tmp2
     # Outputs
-    out = np.zeros(_batch + (2, 2))
-    out[..., 0, 0] = _tmp4*(_tmp0 - _tmp3)
-    out[..., 0, 1] = _tmp4*(_tmp0 + _tmp3)
-    out[..., 1, 0] = _tmp4*(_tmp1 + _tmp5)
-    out[..., 1, 1] = _tmp4*(_tmp1 - _tmp5)
+    _out = np.zeros(_batch + (2, 2))
+    _out[..., 0, 0] = _tmp4*(_tmp0 - _tmp3)
+    _out[..., 0, 1] = _tmp4*(_tmp0 + _tmp3)
+    _out[..., 1, 0] = _tmp4*(_tmp1 + _tmp5)
+    _out[..., 1, 1] = _tmp4*(_tmp1 - _tmp5)
     # Total ops: 14
-    return out
+    return _out
 
 
-def _lookahead_drift_single(q, eta, p):
+def _lookahead_drift_single(_q, _eta, _p):
     """lookahead_drift for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    _, _, _, _, _, _, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = _tmp0*theta_l_dot
@@ -889,8 +889,8 @@ def _lookahead_drift_single(q, eta, p):
     _tmp8 = r**2
     _tmp9 = (1/4)*_tmp5*_tmp8
     _tmp10 = _tmp1*_tmp6 - _tmp2*_tmp6 + _tmp3*theta_l_dot + _tmp4
-    out = [(1/4)*_tmp5*_tmp7*_tmp8*theta_r_dot - _tmp7*_tmp9*theta_l_dot, (1/4)*_tmp10*_tmp5*_tmp8*theta_r_dot - _tmp10*_tmp9*theta_l_dot, ]
-    return out
+    _out = [(1/4)*_tmp5*_tmp7*_tmp8*theta_r_dot - _tmp7*_tmp9*theta_l_dot, (1/4)*_tmp10*_tmp5*_tmp8*theta_r_dot - _tmp10*_tmp9*theta_l_dot, ]
+    return _out
 
 
 def lookahead_drift(q, eta, p):
@@ -898,21 +898,21 @@ def lookahead_drift(q, eta, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _lookahead_drift_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (11)
@@ -928,18 +928,18 @@ def lookahead_drift(q, eta, p):
     _tmp9 = (1/4)*_tmp5*_tmp8
     _tmp10 = _tmp1*_tmp6 - _tmp2*_tmp6 + _tmp3*theta_l_dot + _tmp4
     # Outputs
-    out = np.zeros(_batch + (2,))
-    out[..., 0] = (1/4)*_tmp5*_tmp7*_tmp8*theta_r_dot - _tmp7*_tmp9*theta_l_dot
-    out[..., 1] = (1/4)*_tmp10*_tmp5*_tmp8*theta_r_dot - _tmp10*_tmp9*theta_l_dot
+    _out = np.zeros(_batch + (2,))
+    _out[..., 0] = (1/4)*_tmp5*_tmp7*_tmp8*theta_r_dot - _tmp7*_tmp9*theta_l_dot
+    _out[..., 1] = (1/4)*_tmp10*_tmp5*_tmp8*theta_r_dot - _tmp10*_tmp9*theta_l_dot
     # Total ops: 37
-    return out
+    return _out
 
 
-def _lookahead_det_decoupling_single(q, eta, p):
+def _lookahead_det_decoupling_single(_q, _eta, _p):
     """lookahead_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, _, _, b, r, L, = p
-    out = [-1/2*L*r**2/b, ]
-    return out
+    _, _, _, _, _, _, b, r, L, = _p
+    _out = [-1/2*L*r**2/b, ]
+    return _out
 
 
 def lookahead_det_decoupling(q, eta, p):
@@ -947,32 +947,32 @@ def lookahead_det_decoupling(q, eta, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _lookahead_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = -1/2*L*r**2/b
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = -1/2*L*r**2/b
     # Total ops: 5
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _lookahead_det_factors_single(q, eta, p):
+def _lookahead_det_factors_single(_q, _eta, _p):
     """lookahead_det_factors for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, _, _, b, r, L, = p
-    out = [L, r, b, ]
-    return out
+    _, _, _, _, _, _, b, r, L, = _p
+    _out = [L, r, b, ]
+    return _out
 
 
 def lookahead_det_factors(q, eta, p):
@@ -980,33 +980,33 @@ def lookahead_det_factors(q, eta, p):
 
     Returns shape (..., 3).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _lookahead_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _lookahead_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (3,))
-    out[..., 0] = L
-    out[..., 1] = r
-    out[..., 2] = b
+    _out = np.zeros(_batch + (3,))
+    _out[..., 0] = L
+    _out[..., 1] = r
+    _out[..., 2] = b
     # Total ops: 0
-    return out
+    return _out
 
 
-def _lookahead_det_factors_D_q_single(q, eta, p):
+def _lookahead_det_factors_D_q_single(_q, _eta, _p):
     """lookahead_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    out = [[0, 0, 0, 0, ], [0, 0, 0, 0, ], [0, 0, 0, 0, ], ]
-    return out
+    _out = [[0, 0, 0, 0, ], [0, 0, 0, 0, ], [0, 0, 0, 0, ], ]
+    return _out
 
 
 def lookahead_det_factors_D_q(q, eta, p):
@@ -1014,30 +1014,30 @@ def lookahead_det_factors_D_q(q, eta, p):
 
     Returns shape (..., 3, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _lookahead_det_factors_D_q_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _lookahead_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
+    _batch = _batch_shape(_q, _eta, _p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (3, 4))
+    _out = np.zeros(_batch + (3, 4))
     # Total ops: 0
-    return out
+    return _out
 
 
-def _lookahead_tracking_terms_single(q, eta, p):
+def _lookahead_tracking_terms_single(_q, _eta, _p):
     """lookahead_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.cos(phi)
     _tmp1 = L*_tmp0
@@ -1052,8 +1052,8 @@ def _lookahead_tracking_terms_single(q, eta, p):
     _tmp10 = -_tmp9
     _tmp11 = r**2
     _tmp12 = (1/4)*_tmp11*_tmp4
-    out = [_tmp1 + x0, _tmp3 + y0, _tmp6*_tmp7, _tmp7*_tmp9, _tmp7*(_tmp0 - _tmp5), _tmp7*(_tmp0 + _tmp5), _tmp7*(_tmp2 + _tmp8), _tmp7*(_tmp2 - _tmp8), (1/4)*_tmp10*_tmp11*_tmp4*theta_r_dot - _tmp10*_tmp12*theta_l_dot, (1/4)*_tmp11*_tmp4*_tmp6*theta_r_dot - _tmp12*_tmp6*theta_l_dot, L, r, b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, ]
-    return out
+    _out = [_tmp1 + x0, _tmp3 + y0, _tmp6*_tmp7, _tmp7*_tmp9, _tmp7*(_tmp0 - _tmp5), _tmp7*(_tmp0 + _tmp5), _tmp7*(_tmp2 + _tmp8), _tmp7*(_tmp2 - _tmp8), (1/4)*_tmp10*_tmp11*_tmp4*theta_r_dot - _tmp10*_tmp12*theta_l_dot, (1/4)*_tmp11*_tmp4*_tmp6*theta_r_dot - _tmp12*_tmp6*theta_l_dot, L, r, b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, ]
+    return _out
 
 
 def lookahead_tracking_terms(q, eta, p):
@@ -1061,21 +1061,21 @@ def lookahead_tracking_terms(q, eta, p):
 
     Returns shape (..., 25).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _lookahead_tracking_terms_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _lookahead_tracking_terms_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (13)
@@ -1093,29 +1093,29 @@ def lookahead_tracking_terms(q, eta, p):
     _tmp11 = r**2
     _tmp12 = (1/4)*_tmp11*_tmp4
     # Outputs
-    out = np.zeros(_batch + (25,))
-    out[..., 0] = _tmp1 + x0
-    out[..., 1] = _tmp3 + y0
-    out[..., 2] = _tmp6*_tmp7
-    out[..., 3] = _tmp7*_tmp9
-    out[..., 4] = _tmp7*(_tmp0 - _tmp5)
-    out[..., 5] = _tmp7*(_tmp0 + _tmp5)
-    out[..., 6] = _tmp7*(_tmp2 + _tmp8)
-    out[..., 7] = _tmp7*(_tmp2 - _tmp8)
-    out[..., 8] = (1/4)*_tmp10*_tmp11*_tmp4*theta_r_dot - _tmp10*_tmp12*theta_l_dot
-    out[..., 9] = (1/4)*_tmp11*_tmp4*_tmp6*theta_r_dot - _tmp12*_tmp6*theta_l_dot
-    out[..., 10] = L
-    out[..., 11] = r
-    out[..., 12] = b
+    _out = np.zeros(_batch + (25,))
+    _out[..., 0] = _tmp1 + x0
+    _out[..., 1] = _tmp3 + y0
+    _out[..., 2] = _tmp6*_tmp7
+    _out[..., 3] = _tmp7*_tmp9
+    _out[..., 4] = _tmp7*(_tmp0 - _tmp5)
+    _out[..., 5] = _tmp7*(_tmp0 + _tmp5)
+    _out[..., 6] = _tmp7*(_tmp2 + _tmp8)
+    _out[..., 7] = _tmp7*(_tmp2 - _tmp8)
+    _out[..., 8] = (1/4)*_tmp10*_tmp11*_tmp4*theta_r_dot - _tmp10*_tmp12*theta_l_dot
+    _out[..., 9] = (1/4)*_tmp11*_tmp4*_tmp6*theta_r_dot - _tmp12*_tmp6*theta_l_dot
+    _out[..., 10] = L
+    _out[..., 11] = r
+    _out[..., 12] = b
     # Total ops: 52
-    return out
+    return _out
 
 
-def _lookahead_linearizing_torque_single(q, eta, v, p):
+def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     """lookahead_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -1139,23 +1139,23 @@ def _lookahead_linearizing_torque_single(q, eta, v, p):
     _tmp19 = (1/4)*_tmp11*m_c - _tmp17
     _tmp20 = r**3
     _tmp21 = (1/4)*_tmp16*_tmp20*d*m_c
-    Phi = [[_tmp5*(_tmp0 - _tmp4), _tmp5*(_tmp0 + _tmp4), ], [_tmp5*(_tmp1 + _tmp6), _tmp5*(_tmp1 - _tmp6), ], ]
-    drift = [(1/4)*_tmp10*_tmp11*_tmp2*theta_r_dot - _tmp10*_tmp13*theta_l_dot, (1/4)*_tmp11*_tmp14*_tmp2*theta_r_dot - _tmp13*_tmp14*theta_l_dot, ]
-    Mr = [[_tmp18, _tmp19, ], [_tmp19, _tmp18, ], ]
-    Vr = [(1/4)*_tmp16*_tmp20*d*m_c*theta_l_dot*theta_r_dot - _tmp21*theta_l_dot**2, _tmp21*theta_l_dot*theta_r_dot - _tmp21*theta_r_dot**2, ]
-    e = _sub(v, drift)
-    _a0_0 = Phi[0][0]
-    _a0_1 = Phi[0][1]
-    _b0_0 = e[0]
-    _a1_0 = Phi[1][0]
-    _a1_1 = Phi[1][1]
-    _b1_0 = e[1]
+    _Phi = [[_tmp5*(_tmp0 - _tmp4), _tmp5*(_tmp0 + _tmp4), ], [_tmp5*(_tmp1 + _tmp6), _tmp5*(_tmp1 - _tmp6), ], ]
+    _drift = [(1/4)*_tmp10*_tmp11*_tmp2*theta_r_dot - _tmp10*_tmp13*theta_l_dot, (1/4)*_tmp11*_tmp14*_tmp2*theta_r_dot - _tmp13*_tmp14*theta_l_dot, ]
+    _Mr = [[_tmp18, _tmp19, ], [_tmp19, _tmp18, ], ]
+    _Vr = [(1/4)*_tmp16*_tmp20*d*m_c*theta_l_dot*theta_r_dot - _tmp21*theta_l_dot**2, _tmp21*theta_l_dot*theta_r_dot - _tmp21*theta_r_dot**2, ]
+    _e = _sub(_v, _drift)
+    _a0_0 = _Phi[0][0]
+    _a0_1 = _Phi[0][1]
+    _b0_0 = _e[0]
+    _a1_0 = _Phi[1][0]
+    _a1_1 = _Phi[1][1]
+    _b1_0 = _e[1]
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
-    uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    Mu = _matvec(Mr, uu)
-    out = _add(Mu, Vr)
-    return out
+    _uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
+    _Mu = _matvec(_Mr, _uu)
+    _out = _add(_Mu, _Vr)
+    return _out
 
 
 def lookahead_linearizing_torque(q, eta, v, p):
@@ -1163,22 +1163,22 @@ def lookahead_linearizing_torque(q, eta, v, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    v = np.asarray(v, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _lookahead_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), p.tolist())
+            _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, v, p)
-    _, _, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _v, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (22)
@@ -1205,43 +1205,43 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _tmp20 = r**3
     _tmp21 = (1/4)*_tmp16*_tmp20*d*m_c
     # Outputs
-    Phi = np.zeros(_batch + (2, 2))
-    Phi[..., 0, 0] = _tmp5*(_tmp0 - _tmp4)
-    Phi[..., 0, 1] = _tmp5*(_tmp0 + _tmp4)
-    Phi[..., 1, 0] = _tmp5*(_tmp1 + _tmp6)
-    Phi[..., 1, 1] = _tmp5*(_tmp1 - _tmp6)
-    drift = np.zeros(_batch + (2,))
-    drift[..., 0] = (1/4)*_tmp10*_tmp11*_tmp2*theta_r_dot - _tmp10*_tmp13*theta_l_dot
-    drift[..., 1] = (1/4)*_tmp11*_tmp14*_tmp2*theta_r_dot - _tmp13*_tmp14*theta_l_dot
-    Mr = np.zeros(_batch + (2, 2))
-    Mr[..., 0, 0] = _tmp18
-    Mr[..., 0, 1] = _tmp19
-    Mr[..., 1, 0] = _tmp19
-    Mr[..., 1, 1] = _tmp18
-    Vr = np.zeros(_batch + (2,))
-    Vr[..., 0] = (1/4)*_tmp16*_tmp20*d*m_c*theta_l_dot*theta_r_dot - _tmp21*theta_l_dot**2
-    Vr[..., 1] = _tmp21*theta_l_dot*theta_r_dot - _tmp21*theta_r_dot**2
-    e = v - drift
-    # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
+    _Phi = np.zeros(_batch + (2, 2))
+    _Phi[..., 0, 0] = _tmp5*(_tmp0 - _tmp4)
+    _Phi[..., 0, 1] = _tmp5*(_tmp0 + _tmp4)
+    _Phi[..., 1, 0] = _tmp5*(_tmp1 + _tmp6)
+    _Phi[..., 1, 1] = _tmp5*(_tmp1 - _tmp6)
+    _drift = np.zeros(_batch + (2,))
+    _drift[..., 0] = (1/4)*_tmp10*_tmp11*_tmp2*theta_r_dot - _tmp10*_tmp13*theta_l_dot
+    _drift[..., 1] = (1/4)*_tmp11*_tmp14*_tmp2*theta_r_dot - _tmp13*_tmp14*theta_l_dot
+    _Mr = np.zeros(_batch + (2, 2))
+    _Mr[..., 0, 0] = _tmp18
+    _Mr[..., 0, 1] = _tmp19
+    _Mr[..., 1, 0] = _tmp19
+    _Mr[..., 1, 1] = _tmp18
+    _Vr = np.zeros(_batch + (2,))
+    _Vr[..., 0] = (1/4)*_tmp16*_tmp20*d*m_c*theta_l_dot*theta_r_dot - _tmp21*theta_l_dot**2
+    _Vr[..., 1] = _tmp21*theta_l_dot*theta_r_dot - _tmp21*theta_r_dot**2
+    _e = _v - _drift
+    # _uu = _Phi^-1 _e (adjugate over determinant)
+    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
+    _b0_0, _b1_0, = _split(_e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
-    uu = np.zeros(_batch + (2,))
-    uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    Mu = np.matmul(Mr, uu[..., None])[..., 0]
-    out = Mu + Vr
+    _uu = np.zeros(_batch + (2,))
+    _uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
+    _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
+    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
+    _out = _Mu + _Vr
     # Total ops: 87
-    return out
+    return _out
 
 
-def _circle_output_single(q, eta, c, p):
+def _circle_output_single(_q, _eta, _c, _p):
     """circle_output for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    xf, yf, R, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, R, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
@@ -1261,8 +1261,8 @@ def _circle_output_single(q, eta, c, p):
     _tmp15 = _tmp11*theta_r_dot
     _tmp16 = _tmp1*_tmp15
     _tmp17 = _tmp15*_tmp3
-    out = [-R + math.sqrt((_tmp1 + y0 - yf)**2 + (_tmp3 + x0 - xf)**2), _tmp4*(theta_l_dot + theta_r_dot), _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/math.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2), ]
-    return out
+    _out = [-R + math.sqrt((_tmp1 + y0 - yf)**2 + (_tmp3 + x0 - xf)**2), _tmp4*(theta_l_dot + theta_r_dot), _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/math.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2), ]
+    return _out
 
 
 def circle_output(q, eta, c, p):
@@ -1270,23 +1270,23 @@ def circle_output(q, eta, c, p):
 
     Returns shape (..., 3).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_output_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    xf, yf, R, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    xf, yf, R, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (18)
@@ -1309,19 +1309,19 @@ def circle_output(q, eta, c, p):
     _tmp16 = _tmp1*_tmp15
     _tmp17 = _tmp15*_tmp3
     # Outputs
-    out = np.zeros(_batch + (3,))
-    out[..., 0] = -R + np.sqrt((_tmp1 + y0 - yf)**2 + (_tmp3 + x0 - xf)**2)
-    out[..., 1] = _tmp4*(theta_l_dot + theta_r_dot)
-    out[..., 2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/np.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2)
+    _out = np.zeros(_batch + (3,))
+    _out[..., 0] = -R + np.sqrt((_tmp1 + y0 - yf)**2 + (_tmp3 + x0 - xf)**2)
+    _out[..., 1] = _tmp4*(theta_l_dot + theta_r_dot)
+    _out[..., 2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/np.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2)
     # Total ops: 92
-    return out
+    return _out
 
 
-def _circle_decoupling_single(q, eta, c, p):
+def _circle_decoupling_single(_q, _eta, _c, _p):
     """circle_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    xf, yf, _, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = L/b
@@ -1340,8 +1340,8 @@ def _circle_decoupling_single(q, eta, c, p):
     _tmp14 = 2*L
     _tmp15 = (1/2)*r
     _tmp16 = _tmp15/math.sqrt(L**2 + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
-    out = [[_tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8), _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8), ], [_tmp15, _tmp15, ], ]
-    return out
+    _out = [[_tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8), _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8), ], [_tmp15, _tmp15, ], ]
+    return _out
 
 
 def circle_decoupling(q, eta, c, p):
@@ -1349,22 +1349,22 @@ def circle_decoupling(q, eta, c, p):
 
     Returns shape (..., 2, 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    xf, yf, _, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    xf, yf, _, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (17)
@@ -1386,21 +1386,21 @@ def circle_decoupling(q, eta, c, p):
     _tmp15 = (1/2)*r
     _tmp16 = _tmp15/np.sqrt(L**2 + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
     # Outputs
-    out = np.zeros(_batch + (2, 2))
-    out[..., 0, 0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8)
-    out[..., 0, 1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8)
-    out[..., 1, 0] = _tmp15
-    out[..., 1, 1] = _tmp15
+    _out = np.zeros(_batch + (2, 2))
+    _out[..., 0, 0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8)
+    _out[..., 0, 1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8)
+    _out[..., 1, 0] = _tmp15
+    _out[..., 1, 1] = _tmp15
     # Total ops: 55
-    return out
+    return _out
 
 
-def _circle_drift_single(q, eta, c, p):
+def _circle_drift_single(_q, _eta, _c, _p):
     """circle_drift for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    xf, yf, _, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
     _tmp1 = math.sin(phi)
@@ -1433,8 +1433,8 @@ def _circle_drift_single(q, eta, c, p):
     _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/_tmp25**(3/2)
     _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf))
     _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf))
-    out = [theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30), 0, ]
-    return out
+    _out = [theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30), 0, ]
+    return _out
 
 
 def circle_drift(q, eta, c, p):
@@ -1442,23 +1442,23 @@ def circle_drift(q, eta, c, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_drift_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    xf, yf, _, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    xf, yf, _, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (31)
@@ -1494,17 +1494,17 @@ def circle_drift(q, eta, c, p):
     _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf))
     _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf))
     # Outputs
-    out = np.zeros(_batch + (2,))
-    out[..., 0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30)
+    _out = np.zeros(_batch + (2,))
+    _out[..., 0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30)
     # Total ops: 152
-    return out
+    return _out
 
 
-def _circle_det_decoupling_single(q, eta, c, p):
+def _circle_det_decoupling_single(_q, _eta, _c, _p):
     """circle_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    xf, yf, _, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
@@ -1512,8 +1512,8 @@ def _circle_det_decoupling_single(q, eta, c, p):
     _tmp3 = 2*yf
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
-    out = [-1/2*L*r**2*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*math.sqrt(L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2)), ]
-    return out
+    _out = [-1/2*L*r**2*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*math.sqrt(L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2)), ]
+    return _out
 
 
 def circle_det_decoupling(q, eta, c, p):
@@ -1521,22 +1521,22 @@ def circle_det_decoupling(q, eta, c, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_det_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    xf, yf, _, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    xf, yf, _, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (6)
@@ -1547,17 +1547,17 @@ def circle_det_decoupling(q, eta, c, p):
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = -1/2*L*r**2*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*np.sqrt(L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = -1/2*L*r**2*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*np.sqrt(L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
     # Total ops: 45
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _circle_det_factors_single(q, eta, c, p):
+def _circle_det_factors_single(_q, _eta, _c, _p):
     """circle_det_factors for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    xf, yf, _, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
@@ -1565,8 +1565,8 @@ def _circle_det_factors_single(q, eta, c, p):
     _tmp3 = 2*yf
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
-    out = [L, r, _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf, b, L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2, ]
-    return out
+    _out = [L, r, _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf, b, L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2, ]
+    return _out
 
 
 def circle_det_factors(q, eta, c, p):
@@ -1574,22 +1574,22 @@ def circle_det_factors(q, eta, c, p):
 
     Returns shape (..., 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_det_factors_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    xf, yf, _, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    xf, yf, _, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (6)
@@ -1600,21 +1600,21 @@ def circle_det_factors(q, eta, c, p):
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
     # Outputs
-    out = np.zeros(_batch + (5,))
-    out[..., 0] = L
-    out[..., 1] = r
-    out[..., 2] = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf
-    out[..., 3] = b
-    out[..., 4] = L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    _out = np.zeros(_batch + (5,))
+    _out[..., 0] = L
+    _out[..., 1] = r
+    _out[..., 2] = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf
+    _out[..., 3] = b
+    _out[..., 4] = L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2
     # Total ops: 36
-    return out
+    return _out
 
 
-def _circle_det_factors_D_q_single(q, eta, c, p):
+def _circle_det_factors_D_q_single(_q, _eta, _c, _p):
     """circle_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    xf, yf, _, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
@@ -1624,8 +1624,8 @@ def _circle_det_factors_D_q_single(q, eta, c, p):
     _tmp5 = 2*L
     _tmp6 = 2*yf
     _tmp7 = _tmp2*(-L*_tmp0*_tmp4 + 2*L*_tmp0*xf - L*_tmp1*_tmp6 + 2*L*_tmp1*y0)
-    out = [[0, 0, 0, 0, ], [0, 0, 0, 0, ], [_tmp0, -_tmp1, _tmp3, -_tmp3, ], [0, 0, 0, 0, ], [_tmp1*_tmp5 + _tmp4 - 2*xf, _tmp0*_tmp5 - _tmp6 + 2*y0, _tmp7, -_tmp7, ], ]
-    return out
+    _out = [[0, 0, 0, 0, ], [0, 0, 0, 0, ], [_tmp0, -_tmp1, _tmp3, -_tmp3, ], [0, 0, 0, 0, ], [_tmp1*_tmp5 + _tmp4 - 2*xf, _tmp0*_tmp5 - _tmp6 + 2*y0, _tmp7, -_tmp7, ], ]
+    return _out
 
 
 def circle_det_factors_D_q(q, eta, c, p):
@@ -1633,22 +1633,22 @@ def circle_det_factors_D_q(q, eta, c, p):
 
     Returns shape (..., 5, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_det_factors_D_q_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    xf, yf, _, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    xf, yf, _, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (8)
@@ -1661,25 +1661,25 @@ def circle_det_factors_D_q(q, eta, c, p):
     _tmp6 = 2*yf
     _tmp7 = _tmp2*(-L*_tmp0*_tmp4 + 2*L*_tmp0*xf - L*_tmp1*_tmp6 + 2*L*_tmp1*y0)
     # Outputs
-    out = np.zeros(_batch + (5, 4))
-    out[..., 2, 0] = _tmp0
-    out[..., 2, 1] = -_tmp1
-    out[..., 2, 2] = _tmp3
-    out[..., 2, 3] = -_tmp3
-    out[..., 4, 0] = _tmp1*_tmp5 + _tmp4 - 2*xf
-    out[..., 4, 1] = _tmp0*_tmp5 - _tmp6 + 2*y0
-    out[..., 4, 2] = _tmp7
-    out[..., 4, 3] = -_tmp7
+    _out = np.zeros(_batch + (5, 4))
+    _out[..., 2, 0] = _tmp0
+    _out[..., 2, 1] = -_tmp1
+    _out[..., 2, 2] = _tmp3
+    _out[..., 2, 3] = -_tmp3
+    _out[..., 4, 0] = _tmp1*_tmp5 + _tmp4 - 2*xf
+    _out[..., 4, 1] = _tmp0*_tmp5 - _tmp6 + 2*y0
+    _out[..., 4, 2] = _tmp7
+    _out[..., 4, 3] = -_tmp7
     # Total ops: 40
-    return out
+    return _out
 
 
-def _circle_tracking_terms_single(q, eta, c, p):
+def _circle_tracking_terms_single(_q, _eta, _c, _p):
     """circle_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    xf, yf, R, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, R, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
@@ -1726,8 +1726,8 @@ def _circle_tracking_terms_single(q, eta, c, p):
     _tmp42 = _tmp0*_tmp6*(-_tmp2*_tmp39 + _tmp26*(_tmp29 + _tmp31 - _tmp34 + _tmp37)) + _tmp3*_tmp6*(_tmp26*(_tmp30 + _tmp32 + _tmp36 - _tmp38) - _tmp39*_tmp5)
     _tmp43 = _tmp27*_tmp40
     _tmp44 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4)
-    out = [-R + math.sqrt(_tmp2**2 + _tmp5**2), _tmp6*(theta_l_dot + theta_r_dot), _tmp20*_tmp26, _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp28), _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp28), _tmp6, _tmp6, theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42), 0, L, r, _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf, b, _tmp25, 0, 0, 0, 0, 0, 0, 0, 0, _tmp0, -_tmp3, _tmp43, -_tmp43, 0, 0, 0, 0, -_tmp21 + _tmp23 + 2*_tmp4, 2*_tmp1 - _tmp22 + _tmp24, _tmp44, -_tmp44, ]
-    return out
+    _out = [-R + math.sqrt(_tmp2**2 + _tmp5**2), _tmp6*(theta_l_dot + theta_r_dot), _tmp20*_tmp26, _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp28), _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp28), _tmp6, _tmp6, theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42), 0, L, r, _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf, b, _tmp25, 0, 0, 0, 0, 0, 0, 0, 0, _tmp0, -_tmp3, _tmp43, -_tmp43, 0, 0, 0, 0, -_tmp21 + _tmp23 + 2*_tmp4, 2*_tmp1 - _tmp22 + _tmp24, _tmp44, -_tmp44, ]
+    return _out
 
 
 def circle_tracking_terms(q, eta, c, p):
@@ -1735,23 +1735,23 @@ def circle_tracking_terms(q, eta, c, p):
 
     Returns shape (..., 34).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_tracking_terms_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_tracking_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    xf, yf, R, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    xf, yf, R, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (45)
@@ -1801,38 +1801,38 @@ def circle_tracking_terms(q, eta, c, p):
     _tmp43 = _tmp27*_tmp40
     _tmp44 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4)
     # Outputs
-    out = np.zeros(_batch + (34,))
-    out[..., 0] = -R + np.sqrt(_tmp2**2 + _tmp5**2)
-    out[..., 1] = _tmp6*(theta_l_dot + theta_r_dot)
-    out[..., 2] = _tmp20*_tmp26
-    out[..., 3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp28)
-    out[..., 4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp28)
-    out[..., 5] = _tmp6
-    out[..., 6] = _tmp6
-    out[..., 7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42)
-    out[..., 9] = L
-    out[..., 10] = r
-    out[..., 11] = _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf
-    out[..., 12] = b
-    out[..., 13] = _tmp25
-    out[..., 22] = _tmp0
-    out[..., 23] = -_tmp3
-    out[..., 24] = _tmp43
-    out[..., 25] = -_tmp43
-    out[..., 30] = -_tmp21 + _tmp23 + 2*_tmp4
-    out[..., 31] = 2*_tmp1 - _tmp22 + _tmp24
-    out[..., 32] = _tmp44
-    out[..., 33] = -_tmp44
+    _out = np.zeros(_batch + (34,))
+    _out[..., 0] = -R + np.sqrt(_tmp2**2 + _tmp5**2)
+    _out[..., 1] = _tmp6*(theta_l_dot + theta_r_dot)
+    _out[..., 2] = _tmp20*_tmp26
+    _out[..., 3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp28)
+    _out[..., 4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp28)
+    _out[..., 5] = _tmp6
+    _out[..., 6] = _tmp6
+    _out[..., 7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42)
+    _out[..., 9] = L
+    _out[..., 10] = r
+    _out[..., 11] = _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf
+    _out[..., 12] = b
+    _out[..., 13] = _tmp25
+    _out[..., 22] = _tmp0
+    _out[..., 23] = -_tmp3
+    _out[..., 24] = _tmp43
+    _out[..., 25] = -_tmp43
+    _out[..., 30] = -_tmp21 + _tmp23 + 2*_tmp4
+    _out[..., 31] = 2*_tmp1 - _tmp22 + _tmp24
+    _out[..., 32] = _tmp44
+    _out[..., 33] = -_tmp44
     # Total ops: 212
-    return out
+    return _out
 
 
-def _circle_linearizing_torque_single(q, eta, v, c, p):
+def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     """circle_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    xf, yf, _, = c
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, _, = _c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
     _tmp1 = math.sin(phi)
@@ -1884,23 +1884,23 @@ def _circle_linearizing_torque_single(q, eta, v, c, p):
     _tmp47 = (1/4)*_tmp41*m_c - _tmp45
     _tmp48 = r**3
     _tmp49 = (1/4)*_tmp44*_tmp48*d*m_c
-    Phi = [[_tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8), _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8), ], [_tmp20, _tmp20, ], ]
-    drift = [theta_l_dot*(-_tmp39 + _tmp40) + theta_r_dot*(_tmp39 + _tmp40), 0, ]
-    Mr = [[_tmp46, _tmp47, ], [_tmp47, _tmp46, ], ]
-    Vr = [(1/4)*_tmp44*_tmp48*d*m_c*theta_l_dot*theta_r_dot - _tmp49*theta_l_dot**2, _tmp49*theta_l_dot*theta_r_dot - _tmp49*theta_r_dot**2, ]
-    e = _sub(v, drift)
-    _a0_0 = Phi[0][0]
-    _a0_1 = Phi[0][1]
-    _b0_0 = e[0]
-    _a1_0 = Phi[1][0]
-    _a1_1 = Phi[1][1]
-    _b1_0 = e[1]
+    _Phi = [[_tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8), _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8), ], [_tmp20, _tmp20, ], ]
+    _drift = [theta_l_dot*(-_tmp39 + _tmp40) + theta_r_dot*(_tmp39 + _tmp40), 0, ]
+    _Mr = [[_tmp46, _tmp47, ], [_tmp47, _tmp46, ], ]
+    _Vr = [(1/4)*_tmp44*_tmp48*d*m_c*theta_l_dot*theta_r_dot - _tmp49*theta_l_dot**2, _tmp49*theta_l_dot*theta_r_dot - _tmp49*theta_r_dot**2, ]
+    _e = _sub(_v, _drift)
+    _a0_0 = _Phi[0][0]
+    _a0_1 = _Phi[0][1]
+    _b0_0 = _e[0]
+    _a1_0 = _Phi[1][0]
+    _a1_1 = _Phi[1][1]
+    _b1_0 = _e[1]
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
-    uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    Mu = _matvec(Mr, uu)
-    out = _add(Mu, Vr)
-    return out
+    _uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
+    _Mu = _matvec(_Mr, _uu)
+    _out = _add(_Mu, _Vr)
+    return _out
 
 
 def circle_linearizing_torque(q, eta, v, c, p):
@@ -1908,24 +1908,24 @@ def circle_linearizing_torque(q, eta, v, c, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    v = np.asarray(v, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), c.tolist(), p.tolist())
+            _res = _circle_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, v, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    xf, yf, _, = _split(c)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _v, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    xf, yf, _, = _split(_c)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (50)
@@ -1980,42 +1980,42 @@ def circle_linearizing_torque(q, eta, v, c, p):
     _tmp48 = r**3
     _tmp49 = (1/4)*_tmp44*_tmp48*d*m_c
     # Outputs
-    Phi = np.zeros(_batch + (2, 2))
-    Phi[..., 0, 0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8)
-    Phi[..., 0, 1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8)
-    Phi[..., 1, 0] = _tmp20
-    Phi[..., 1, 1] = _tmp20
-    drift = np.zeros(_batch + (2,))
-    drift[..., 0] = theta_l_dot*(-_tmp39 + _tmp40) + theta_r_dot*(_tmp39 + _tmp40)
-    Mr = np.zeros(_batch + (2, 2))
-    Mr[..., 0, 0] = _tmp46
-    Mr[..., 0, 1] = _tmp47
-    Mr[..., 1, 0] = _tmp47
-    Mr[..., 1, 1] = _tmp46
-    Vr = np.zeros(_batch + (2,))
-    Vr[..., 0] = (1/4)*_tmp44*_tmp48*d*m_c*theta_l_dot*theta_r_dot - _tmp49*theta_l_dot**2
-    Vr[..., 1] = _tmp49*theta_l_dot*theta_r_dot - _tmp49*theta_r_dot**2
-    e = v - drift
-    # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
+    _Phi = np.zeros(_batch + (2, 2))
+    _Phi[..., 0, 0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8)
+    _Phi[..., 0, 1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8)
+    _Phi[..., 1, 0] = _tmp20
+    _Phi[..., 1, 1] = _tmp20
+    _drift = np.zeros(_batch + (2,))
+    _drift[..., 0] = theta_l_dot*(-_tmp39 + _tmp40) + theta_r_dot*(_tmp39 + _tmp40)
+    _Mr = np.zeros(_batch + (2, 2))
+    _Mr[..., 0, 0] = _tmp46
+    _Mr[..., 0, 1] = _tmp47
+    _Mr[..., 1, 0] = _tmp47
+    _Mr[..., 1, 1] = _tmp46
+    _Vr = np.zeros(_batch + (2,))
+    _Vr[..., 0] = (1/4)*_tmp44*_tmp48*d*m_c*theta_l_dot*theta_r_dot - _tmp49*theta_l_dot**2
+    _Vr[..., 1] = _tmp49*theta_l_dot*theta_r_dot - _tmp49*theta_r_dot**2
+    _e = _v - _drift
+    # _uu = _Phi^-1 _e (adjugate over determinant)
+    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
+    _b0_0, _b1_0, = _split(_e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
-    uu = np.zeros(_batch + (2,))
-    uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    Mu = np.matmul(Mr, uu[..., None])[..., 0]
-    out = Mu + Vr
+    _uu = np.zeros(_batch + (2,))
+    _uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
+    _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
+    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
+    _out = _Mu + _Vr
     # Total ops: 216
-    return out
+    return _out
 
 
-def _line_output_single(q, eta, c, p):
+def _line_output_single(_q, _eta, _c, _p):
     """line_output for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    A, B, C, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, C, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/math.sqrt(A**2 + B**2)
     _tmp1 = math.cos(phi)
@@ -2030,8 +2030,8 @@ def _line_output_single(q, eta, c, p):
     _tmp10 = A*_tmp4
     _tmp11 = _tmp8*theta_r_dot
     _tmp12 = B*_tmp2
-    out = [_tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C), _tmp5*(theta_l_dot + theta_r_dot), _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot), ]
-    return out
+    _out = [_tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C), _tmp5*(theta_l_dot + theta_r_dot), _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot), ]
+    return _out
 
 
 def line_output(q, eta, c, p):
@@ -2039,23 +2039,23 @@ def line_output(q, eta, c, p):
 
     Returns shape (..., 3).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_output_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    A, B, C, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    A, B, C, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (13)
@@ -2073,19 +2073,19 @@ def line_output(q, eta, c, p):
     _tmp11 = _tmp8*theta_r_dot
     _tmp12 = B*_tmp2
     # Outputs
-    out = np.zeros(_batch + (3,))
-    out[..., 0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
-    out[..., 1] = _tmp5*(theta_l_dot + theta_r_dot)
-    out[..., 2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot)
+    _out = np.zeros(_batch + (3,))
+    _out[..., 0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
+    _out[..., 1] = _tmp5*(theta_l_dot + theta_r_dot)
+    _out[..., 2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot)
     # Total ops: 44
-    return out
+    return _out
 
 
-def _line_decoupling_single(q, eta, c, p):
+def _line_decoupling_single(_q, _eta, _c, _p):
     """line_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    A, B, _, = c
-    _, _, _, _, _, _, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    A, B, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.cos(phi)
     _tmp1 = L/b
@@ -2095,8 +2095,8 @@ def _line_decoupling_single(q, eta, c, p):
     _tmp5 = A*_tmp0 + B*_tmp3
     _tmp6 = (1/2)*r
     _tmp7 = _tmp6/math.sqrt(A**2 + B**2)
-    out = [[_tmp7*(_tmp2 - _tmp4 + _tmp5), _tmp7*(-_tmp2 + _tmp4 + _tmp5), ], [_tmp6, _tmp6, ], ]
-    return out
+    _out = [[_tmp7*(_tmp2 - _tmp4 + _tmp5), _tmp7*(-_tmp2 + _tmp4 + _tmp5), ], [_tmp6, _tmp6, ], ]
+    return _out
 
 
 def line_decoupling(q, eta, c, p):
@@ -2104,22 +2104,22 @@ def line_decoupling(q, eta, c, p):
 
     Returns shape (..., 2, 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    _, _, theta_r, theta_l, = _split(q)
-    A, B, _, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    A, B, _, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (8)
@@ -2132,21 +2132,21 @@ def line_decoupling(q, eta, c, p):
     _tmp6 = (1/2)*r
     _tmp7 = _tmp6/np.sqrt(A**2 + B**2)
     # Outputs
-    out = np.zeros(_batch + (2, 2))
-    out[..., 0, 0] = _tmp7*(_tmp2 - _tmp4 + _tmp5)
-    out[..., 0, 1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5)
-    out[..., 1, 0] = _tmp6
-    out[..., 1, 1] = _tmp6
+    _out = np.zeros(_batch + (2, 2))
+    _out[..., 0, 0] = _tmp7*(_tmp2 - _tmp4 + _tmp5)
+    _out[..., 0, 1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5)
+    _out[..., 1, 0] = _tmp6
+    _out[..., 1, 1] = _tmp6
     # Total ops: 23
-    return out
+    return _out
 
 
-def _line_drift_single(q, eta, c, p):
+def _line_drift_single(_q, _eta, _c, _p):
     """line_drift for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    A, B, _, = c
-    _, _, _, _, _, _, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
     _tmp1 = r**2
@@ -2161,8 +2161,8 @@ def _line_drift_single(q, eta, c, p):
     _tmp10 = B*_tmp5
     _tmp11 = _tmp7*theta_r_dot
     _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9
-    out = [-1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot, 0, ]
-    return out
+    _out = [-1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot, 0, ]
+    return _out
 
 
 def line_drift(q, eta, c, p):
@@ -2170,23 +2170,23 @@ def line_drift(q, eta, c, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_drift_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    _, _, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    A, B, _, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    A, B, _, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (13)
@@ -2204,20 +2204,20 @@ def line_drift(q, eta, c, p):
     _tmp11 = _tmp7*theta_r_dot
     _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9
     # Outputs
-    out = np.zeros(_batch + (2,))
-    out[..., 0] = -1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot
+    _out = np.zeros(_batch + (2,))
+    _out[..., 0] = -1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot
     # Total ops: 43
-    return out
+    return _out
 
 
-def _line_det_decoupling_single(q, eta, c, p):
+def _line_det_decoupling_single(_q, _eta, _c, _p):
     """line_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    A, B, _, = c
-    _, _, _, _, _, _, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    A, B, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    out = [-1/2*L*r**2*(A*math.sin(phi) - B*math.cos(phi))/(b*math.sqrt(A**2 + B**2)), ]
-    return out
+    _out = [-1/2*L*r**2*(A*math.sin(phi) - B*math.cos(phi))/(b*math.sqrt(A**2 + B**2)), ]
+    return _out
 
 
 def line_det_decoupling(q, eta, c, p):
@@ -2225,40 +2225,40 @@ def line_det_decoupling(q, eta, c, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_det_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    _, _, theta_r, theta_l, = _split(q)
-    A, B, _, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    A, B, _, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = -1/2*L*r**2*(A*np.sin(phi) - B*np.cos(phi))/(b*np.sqrt(A**2 + B**2))
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = -1/2*L*r**2*(A*np.sin(phi) - B*np.cos(phi))/(b*np.sqrt(A**2 + B**2))
     # Total ops: 17
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _line_det_factors_single(q, eta, c, p):
+def _line_det_factors_single(_q, _eta, _c, _p):
     """line_det_factors for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    A, B, _, = c
-    _, _, _, _, _, _, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    A, B, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    out = [L, r, A*math.sin(phi) - B*math.cos(phi), b, A**2 + B**2, ]
-    return out
+    _out = [L, r, A*math.sin(phi) - B*math.cos(phi), b, A**2 + B**2, ]
+    return _out
 
 
 def line_det_factors(q, eta, c, p):
@@ -2266,45 +2266,45 @@ def line_det_factors(q, eta, c, p):
 
     Returns shape (..., 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_det_factors_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    _, _, theta_r, theta_l, = _split(q)
-    A, B, _, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    A, B, _, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (5,))
-    out[..., 0] = L
-    out[..., 1] = r
-    out[..., 2] = A*np.sin(phi) - B*np.cos(phi)
-    out[..., 3] = b
-    out[..., 4] = A**2 + B**2
+    _out = np.zeros(_batch + (5,))
+    _out[..., 0] = L
+    _out[..., 1] = r
+    _out[..., 2] = A*np.sin(phi) - B*np.cos(phi)
+    _out[..., 3] = b
+    _out[..., 4] = A**2 + B**2
     # Total ops: 8
-    return out
+    return _out
 
 
-def _line_det_factors_D_q_single(q, eta, c, p):
+def _line_det_factors_D_q_single(_q, _eta, _c, _p):
     """line_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    A, B, _, = c
-    _, _, _, _, _, _, b, r, _, = p
+    _, _, theta_r, theta_l, = _q
+    A, B, _, = _c
+    _, _, _, _, _, _, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = (1/2)*r*(A*math.cos(phi) + B*math.sin(phi))/b
-    out = [[0, 0, 0, 0, ], [0, 0, 0, 0, ], [0, 0, _tmp0, -_tmp0, ], [0, 0, 0, 0, ], [0, 0, 0, 0, ], ]
-    return out
+    _out = [[0, 0, 0, 0, ], [0, 0, 0, 0, ], [0, 0, _tmp0, -_tmp0, ], [0, 0, 0, 0, ], [0, 0, 0, 0, ], ]
+    return _out
 
 
 def line_det_factors_D_q(q, eta, c, p):
@@ -2312,40 +2312,40 @@ def line_det_factors_D_q(q, eta, c, p):
 
     Returns shape (..., 5, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_det_factors_D_q_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    _, _, theta_r, theta_l, = _split(q)
-    A, B, _, = _split(c)
-    _, _, _, _, _, _, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    A, B, _, = _split(_c)
+    _, _, _, _, _, _, b, r, _, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (1)
     _tmp0 = (1/2)*r*(A*np.cos(phi) + B*np.sin(phi))/b
     # Outputs
-    out = np.zeros(_batch + (5, 4))
-    out[..., 2, 2] = _tmp0
-    out[..., 2, 3] = -_tmp0
+    _out = np.zeros(_batch + (5, 4))
+    _out[..., 2, 2] = _tmp0
+    _out[..., 2, 3] = -_tmp0
     # Total ops: 9
-    return out
+    return _out
 
 
-def _line_tracking_terms_single(q, eta, c, p):
+def _line_tracking_terms_single(_q, _eta, _c, _p):
     """line_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    A, B, C, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, C, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = A**2 + B**2
     _tmp1 = 1/math.sqrt(_tmp0)
@@ -2370,8 +2370,8 @@ def _line_tracking_terms_single(q, eta, c, p):
     _tmp20 = B*_tmp10
     _tmp21 = _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp18*theta_l_dot - _tmp18*theta_r_dot + _tmp19*theta_l_dot - _tmp19*theta_r_dot + _tmp20*theta_l_dot - _tmp20*theta_r_dot
     _tmp22 = _tmp15*_tmp6*_tmp9
-    out = [_tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C), _tmp6*(theta_l_dot + theta_r_dot), _tmp14*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot), _tmp14*(-_tmp11 + _tmp13 + _tmp15), _tmp14*(_tmp11 - _tmp13 + _tmp15), _tmp6, _tmp6, -1/4*_tmp1*_tmp16*_tmp21*_tmp9*theta_l_dot + (1/4)*_tmp1*_tmp16*_tmp21*_tmp9*theta_r_dot, 0, L, r, -_tmp17 + _tmp18, b, _tmp0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _tmp22, -_tmp22, 0, 0, 0, 0, 0, 0, 0, 0, ]
-    return out
+    _out = [_tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C), _tmp6*(theta_l_dot + theta_r_dot), _tmp14*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot), _tmp14*(-_tmp11 + _tmp13 + _tmp15), _tmp14*(_tmp11 - _tmp13 + _tmp15), _tmp6, _tmp6, -1/4*_tmp1*_tmp16*_tmp21*_tmp9*theta_l_dot + (1/4)*_tmp1*_tmp16*_tmp21*_tmp9*theta_r_dot, 0, L, r, -_tmp17 + _tmp18, b, _tmp0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _tmp22, -_tmp22, 0, 0, 0, 0, 0, 0, 0, 0, ]
+    return _out
 
 
 def line_tracking_terms(q, eta, c, p):
@@ -2379,23 +2379,23 @@ def line_tracking_terms(q, eta, c, p):
 
     Returns shape (..., 34).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_tracking_terms_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_tracking_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    A, B, C, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    A, B, C, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (23)
@@ -2423,32 +2423,32 @@ def line_tracking_terms(q, eta, c, p):
     _tmp21 = _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp18*theta_l_dot - _tmp18*theta_r_dot + _tmp19*theta_l_dot - _tmp19*theta_r_dot + _tmp20*theta_l_dot - _tmp20*theta_r_dot
     _tmp22 = _tmp15*_tmp6*_tmp9
     # Outputs
-    out = np.zeros(_batch + (34,))
-    out[..., 0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C)
-    out[..., 1] = _tmp6*(theta_l_dot + theta_r_dot)
-    out[..., 2] = _tmp14*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot)
-    out[..., 3] = _tmp14*(-_tmp11 + _tmp13 + _tmp15)
-    out[..., 4] = _tmp14*(_tmp11 - _tmp13 + _tmp15)
-    out[..., 5] = _tmp6
-    out[..., 6] = _tmp6
-    out[..., 7] = -1/4*_tmp1*_tmp16*_tmp21*_tmp9*theta_l_dot + (1/4)*_tmp1*_tmp16*_tmp21*_tmp9*theta_r_dot
-    out[..., 9] = L
-    out[..., 10] = r
-    out[..., 11] = -_tmp17 + _tmp18
-    out[..., 12] = b
-    out[..., 13] = _tmp0
-    out[..., 24] = _tmp22
-    out[..., 25] = -_tmp22
+    _out = np.zeros(_batch + (34,))
+    _out[..., 0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C)
+    _out[..., 1] = _tmp6*(theta_l_dot + theta_r_dot)
+    _out[..., 2] = _tmp14*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot)
+    _out[..., 3] = _tmp14*(-_tmp11 + _tmp13 + _tmp15)
+    _out[..., 4] = _tmp14*(_tmp11 - _tmp13 + _tmp15)
+    _out[..., 5] = _tmp6
+    _out[..., 6] = _tmp6
+    _out[..., 7] = -1/4*_tmp1*_tmp16*_tmp21*_tmp9*theta_l_dot + (1/4)*_tmp1*_tmp16*_tmp21*_tmp9*theta_r_dot
+    _out[..., 9] = L
+    _out[..., 10] = r
+    _out[..., 11] = -_tmp17 + _tmp18
+    _out[..., 12] = b
+    _out[..., 13] = _tmp0
+    _out[..., 24] = _tmp22
+    _out[..., 25] = -_tmp22
     # Total ops: 86
-    return out
+    return _out
 
 
-def _line_linearizing_torque_single(q, eta, v, c, p):
+def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     """line_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    A, B, _, = c
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, _, = _c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.cos(phi)
     _tmp1 = B*_tmp0
@@ -2476,23 +2476,23 @@ def _line_linearizing_torque_single(q, eta, v, c, p):
     _tmp23 = (1/4)*_tmp17*m_c - _tmp21
     _tmp24 = r**3
     _tmp25 = (1/4)*_tmp20*_tmp24*d*m_c
-    Phi = [[_tmp13*(_tmp10 + _tmp4 - _tmp7), _tmp13*(_tmp10 - _tmp4 + _tmp7), ], [_tmp12, _tmp12, ], ]
-    drift = [(1/4)*_tmp11*_tmp16*_tmp17*_tmp2*theta_r_dot - _tmp11*_tmp16*_tmp18*_tmp2*theta_l_dot, 0, ]
-    Mr = [[_tmp22, _tmp23, ], [_tmp23, _tmp22, ], ]
-    Vr = [(1/4)*_tmp20*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*theta_l_dot**2, _tmp25*theta_l_dot*theta_r_dot - _tmp25*theta_r_dot**2, ]
-    e = _sub(v, drift)
-    _a0_0 = Phi[0][0]
-    _a0_1 = Phi[0][1]
-    _b0_0 = e[0]
-    _a1_0 = Phi[1][0]
-    _a1_1 = Phi[1][1]
-    _b1_0 = e[1]
+    _Phi = [[_tmp13*(_tmp10 + _tmp4 - _tmp7), _tmp13*(_tmp10 - _tmp4 + _tmp7), ], [_tmp12, _tmp12, ], ]
+    _drift = [(1/4)*_tmp11*_tmp16*_tmp17*_tmp2*theta_r_dot - _tmp11*_tmp16*_tmp18*_tmp2*theta_l_dot, 0, ]
+    _Mr = [[_tmp22, _tmp23, ], [_tmp23, _tmp22, ], ]
+    _Vr = [(1/4)*_tmp20*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*theta_l_dot**2, _tmp25*theta_l_dot*theta_r_dot - _tmp25*theta_r_dot**2, ]
+    _e = _sub(_v, _drift)
+    _a0_0 = _Phi[0][0]
+    _a0_1 = _Phi[0][1]
+    _b0_0 = _e[0]
+    _a1_0 = _Phi[1][0]
+    _a1_1 = _Phi[1][1]
+    _b1_0 = _e[1]
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
-    uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    Mu = _matvec(Mr, uu)
-    out = _add(Mu, Vr)
-    return out
+    _uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
+    _Mu = _matvec(_Mr, _uu)
+    _out = _add(_Mu, _Vr)
+    return _out
 
 
 def line_linearizing_torque(q, eta, v, c, p):
@@ -2500,24 +2500,24 @@ def line_linearizing_torque(q, eta, v, c, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    v = np.asarray(v, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), c.tolist(), p.tolist())
+            _res = _line_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, v, c, p)
-    _, _, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    A, B, _, = _split(c)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _v, _c, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    A, B, _, = _split(_c)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (26)
@@ -2548,42 +2548,42 @@ def line_linearizing_torque(q, eta, v, c, p):
     _tmp24 = r**3
     _tmp25 = (1/4)*_tmp20*_tmp24*d*m_c
     # Outputs
-    Phi = np.zeros(_batch + (2, 2))
-    Phi[..., 0, 0] = _tmp13*(_tmp10 + _tmp4 - _tmp7)
-    Phi[..., 0, 1] = _tmp13*(_tmp10 - _tmp4 + _tmp7)
-    Phi[..., 1, 0] = _tmp12
-    Phi[..., 1, 1] = _tmp12
-    drift = np.zeros(_batch + (2,))
-    drift[..., 0] = (1/4)*_tmp11*_tmp16*_tmp17*_tmp2*theta_r_dot - _tmp11*_tmp16*_tmp18*_tmp2*theta_l_dot
-    Mr = np.zeros(_batch + (2, 2))
-    Mr[..., 0, 0] = _tmp22
-    Mr[..., 0, 1] = _tmp23
-    Mr[..., 1, 0] = _tmp23
-    Mr[..., 1, 1] = _tmp22
-    Vr = np.zeros(_batch + (2,))
-    Vr[..., 0] = (1/4)*_tmp20*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*theta_l_dot**2
-    Vr[..., 1] = _tmp25*theta_l_dot*theta_r_dot - _tmp25*theta_r_dot**2
-    e = v - drift
-    # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
+    _Phi = np.zeros(_batch + (2, 2))
+    _Phi[..., 0, 0] = _tmp13*(_tmp10 + _tmp4 - _tmp7)
+    _Phi[..., 0, 1] = _tmp13*(_tmp10 - _tmp4 + _tmp7)
+    _Phi[..., 1, 0] = _tmp12
+    _Phi[..., 1, 1] = _tmp12
+    _drift = np.zeros(_batch + (2,))
+    _drift[..., 0] = (1/4)*_tmp11*_tmp16*_tmp17*_tmp2*theta_r_dot - _tmp11*_tmp16*_tmp18*_tmp2*theta_l_dot
+    _Mr = np.zeros(_batch + (2, 2))
+    _Mr[..., 0, 0] = _tmp22
+    _Mr[..., 0, 1] = _tmp23
+    _Mr[..., 1, 0] = _tmp23
+    _Mr[..., 1, 1] = _tmp22
+    _Vr = np.zeros(_batch + (2,))
+    _Vr[..., 0] = (1/4)*_tmp20*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*theta_l_dot**2
+    _Vr[..., 1] = _tmp25*theta_l_dot*theta_r_dot - _tmp25*theta_r_dot**2
+    _e = _v - _drift
+    # _uu = _Phi^-1 _e (adjugate over determinant)
+    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
+    _b0_0, _b1_0, = _split(_e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
-    uu = np.zeros(_batch + (2,))
-    uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    Mu = np.matmul(Mr, uu[..., None])[..., 0]
-    out = Mu + Vr
+    _uu = np.zeros(_batch + (2,))
+    _uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
+    _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
+    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
+    _out = _Mu + _Vr
     # Total ops: 93
-    return out
+    return _out
 
 
-def _circle_modified_output_single(q, eta, c, p):
+def _circle_modified_output_single(_q, _eta, _c, _p):
     """circle_modified_output for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    xf, yf, R, a1, a2, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, R, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
@@ -2603,8 +2603,8 @@ def _circle_modified_output_single(q, eta, c, p):
     _tmp15 = _tmp11*theta_r_dot
     _tmp16 = _tmp1*_tmp15
     _tmp17 = _tmp15*_tmp3
-    out = [-R + math.sqrt((_tmp1 + y0 - yf)**2 + (_tmp3 + x0 - xf)**2), _tmp4*a1*(theta_l_dot + theta_r_dot) + _tmp4*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/math.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2), ]
-    return out
+    _out = [-R + math.sqrt((_tmp1 + y0 - yf)**2 + (_tmp3 + x0 - xf)**2), _tmp4*a1*(theta_l_dot + theta_r_dot) + _tmp4*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/math.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2), ]
+    return _out
 
 
 def circle_modified_output(q, eta, c, p):
@@ -2612,23 +2612,23 @@ def circle_modified_output(q, eta, c, p):
 
     Returns shape (..., 3).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_output_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    xf, yf, R, a1, a2, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    xf, yf, R, a1, a2, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (18)
@@ -2651,19 +2651,19 @@ def circle_modified_output(q, eta, c, p):
     _tmp16 = _tmp1*_tmp15
     _tmp17 = _tmp15*_tmp3
     # Outputs
-    out = np.zeros(_batch + (3,))
-    out[..., 0] = -R + np.sqrt((_tmp1 + y0 - yf)**2 + (_tmp3 + x0 - xf)**2)
-    out[..., 1] = _tmp4*a1*(theta_l_dot + theta_r_dot) + _tmp4*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
-    out[..., 2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/np.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2)
+    _out = np.zeros(_batch + (3,))
+    _out[..., 0] = -R + np.sqrt((_tmp1 + y0 - yf)**2 + (_tmp3 + x0 - xf)**2)
+    _out[..., 1] = _tmp4*a1*(theta_l_dot + theta_r_dot) + _tmp4*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
+    _out[..., 2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/np.sqrt(L**2 - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + x0**2 + xf**2 + y0**2 + yf**2)
     # Total ops: 99
-    return out
+    return _out
 
 
-def _circle_modified_decoupling_single(q, eta, c, p):
+def _circle_modified_decoupling_single(_q, _eta, _c, _p):
     """circle_modified_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    xf, yf, _, a1, a2, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = L/b
@@ -2683,8 +2683,8 @@ def _circle_modified_decoupling_single(q, eta, c, p):
     _tmp15 = (1/2)*r
     _tmp16 = _tmp15/math.sqrt(L**2 + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
     _tmp17 = a1*a2
-    out = [[_tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8), _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8), ], [_tmp15*(-_tmp17 + a1 + a2), _tmp15*(_tmp17 + a1 - a2), ], ]
-    return out
+    _out = [[_tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8), _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8), ], [_tmp15*(-_tmp17 + a1 + a2), _tmp15*(_tmp17 + a1 - a2), ], ]
+    return _out
 
 
 def circle_modified_decoupling(q, eta, c, p):
@@ -2692,22 +2692,22 @@ def circle_modified_decoupling(q, eta, c, p):
 
     Returns shape (..., 2, 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    xf, yf, _, a1, a2, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    xf, yf, _, a1, a2, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (18)
@@ -2730,21 +2730,21 @@ def circle_modified_decoupling(q, eta, c, p):
     _tmp16 = _tmp15/np.sqrt(L**2 + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
     _tmp17 = a1*a2
     # Outputs
-    out = np.zeros(_batch + (2, 2))
-    out[..., 0, 0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8)
-    out[..., 0, 1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8)
-    out[..., 1, 0] = _tmp15*(-_tmp17 + a1 + a2)
-    out[..., 1, 1] = _tmp15*(_tmp17 + a1 - a2)
+    _out = np.zeros(_batch + (2, 2))
+    _out[..., 0, 0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8)
+    _out[..., 0, 1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8)
+    _out[..., 1, 0] = _tmp15*(-_tmp17 + a1 + a2)
+    _out[..., 1, 1] = _tmp15*(_tmp17 + a1 - a2)
     # Total ops: 62
-    return out
+    return _out
 
 
-def _circle_modified_drift_single(q, eta, c, p):
+def _circle_modified_drift_single(_q, _eta, _c, _p):
     """circle_modified_drift for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    xf, yf, _, _, _, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, _, _, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
     _tmp1 = math.sin(phi)
@@ -2777,8 +2777,8 @@ def _circle_modified_drift_single(q, eta, c, p):
     _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/_tmp25**(3/2)
     _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf))
     _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf))
-    out = [theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30), 0, ]
-    return out
+    _out = [theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30), 0, ]
+    return _out
 
 
 def circle_modified_drift(q, eta, c, p):
@@ -2786,23 +2786,23 @@ def circle_modified_drift(q, eta, c, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_drift_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    xf, yf, _, _, _, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    xf, yf, _, _, _, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (31)
@@ -2838,17 +2838,17 @@ def circle_modified_drift(q, eta, c, p):
     _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf))
     _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf))
     # Outputs
-    out = np.zeros(_batch + (2,))
-    out[..., 0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30)
+    _out = np.zeros(_batch + (2,))
+    _out[..., 0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30)
     # Total ops: 152
-    return out
+    return _out
 
 
-def _circle_modified_det_decoupling_single(q, eta, c, p):
+def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
     """circle_modified_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    xf, yf, _, a1, a2, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 2*xf
     _tmp1 = 2*yf
@@ -2866,8 +2866,8 @@ def _circle_modified_det_decoupling_single(q, eta, c, p):
     _tmp13 = _tmp12*yf
     _tmp14 = _tmp10*x0
     _tmp15 = _tmp12*y0
-    out = [(1/2)*r**2*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*math.sqrt(L**2 - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2)), ]
-    return out
+    _out = [(1/2)*r**2*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*math.sqrt(L**2 - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2)), ]
+    return _out
 
 
 def circle_modified_det_decoupling(q, eta, c, p):
@@ -2875,22 +2875,22 @@ def circle_modified_det_decoupling(q, eta, c, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_det_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    xf, yf, _, a1, a2, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    xf, yf, _, a1, a2, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (16)
@@ -2911,17 +2911,17 @@ def circle_modified_det_decoupling(q, eta, c, p):
     _tmp14 = _tmp10*x0
     _tmp15 = _tmp12*y0
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = (1/2)*r**2*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*np.sqrt(L**2 - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = (1/2)*r**2*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*np.sqrt(L**2 - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
     # Total ops: 68
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _circle_modified_det_factors_single(q, eta, c, p):
+def _circle_modified_det_factors_single(_q, _eta, _c, _p):
     """circle_modified_det_factors for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    xf, yf, _, a1, a2, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = a2*b
     _tmp1 = L*_tmp0
@@ -2940,8 +2940,8 @@ def _circle_modified_det_factors_single(q, eta, c, p):
     _tmp14 = 2*yf
     _tmp15 = L*_tmp5
     _tmp16 = L*_tmp2
-    out = [r, _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8, b, L**2 - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + x0**2 + xf**2 + y0**2 + yf**2, ]
-    return out
+    _out = [r, _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8, b, L**2 - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + x0**2 + xf**2 + y0**2 + yf**2, ]
+    return _out
 
 
 def circle_modified_det_factors(q, eta, c, p):
@@ -2949,22 +2949,22 @@ def circle_modified_det_factors(q, eta, c, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_det_factors_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    xf, yf, _, a1, a2, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    xf, yf, _, a1, a2, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (17)
@@ -2986,20 +2986,20 @@ def circle_modified_det_factors(q, eta, c, p):
     _tmp15 = L*_tmp5
     _tmp16 = L*_tmp2
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = r
-    out[..., 1] = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8
-    out[..., 2] = b
-    out[..., 3] = L**2 - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = r
+    _out[..., 1] = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8
+    _out[..., 2] = b
+    _out[..., 3] = L**2 - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + x0**2 + xf**2 + y0**2 + yf**2
     # Total ops: 62
-    return out
+    return _out
 
 
-def _circle_modified_det_factors_D_q_single(q, eta, c, p):
+def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     """circle_modified_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    xf, yf, _, a1, a2, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = L*a1
@@ -3016,8 +3016,8 @@ def _circle_modified_det_factors_D_q_single(q, eta, c, p):
     _tmp12 = 2*L
     _tmp13 = 2*yf
     _tmp14 = _tmp9*(-L*_tmp0*_tmp11 + 2*L*_tmp0*xf - L*_tmp13*_tmp3 + 2*L*_tmp3*y0)
-    out = [[0, 0, 0, 0, ], [-_tmp2 + _tmp3*a1*a2*b - _tmp5, _tmp6 - _tmp7 + _tmp8, _tmp10, -_tmp10, ], [0, 0, 0, 0, ], [_tmp11 + _tmp12*_tmp3 - 2*xf, _tmp0*_tmp12 - _tmp13 + 2*y0, _tmp14, -_tmp14, ], ]
-    return out
+    _out = [[0, 0, 0, 0, ], [-_tmp2 + _tmp3*a1*a2*b - _tmp5, _tmp6 - _tmp7 + _tmp8, _tmp10, -_tmp10, ], [0, 0, 0, 0, ], [_tmp11 + _tmp12*_tmp3 - 2*xf, _tmp0*_tmp12 - _tmp13 + 2*y0, _tmp14, -_tmp14, ], ]
+    return _out
 
 
 def circle_modified_det_factors_D_q(q, eta, c, p):
@@ -3025,22 +3025,22 @@ def circle_modified_det_factors_D_q(q, eta, c, p):
 
     Returns shape (..., 4, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_det_factors_D_q_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    xf, yf, _, a1, a2, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    xf, yf, _, a1, a2, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (15)
@@ -3060,25 +3060,25 @@ def circle_modified_det_factors_D_q(q, eta, c, p):
     _tmp13 = 2*yf
     _tmp14 = _tmp9*(-L*_tmp0*_tmp11 + 2*L*_tmp0*xf - L*_tmp13*_tmp3 + 2*L*_tmp3*y0)
     # Outputs
-    out = np.zeros(_batch + (4, 4))
-    out[..., 1, 0] = -_tmp2 + _tmp3*a1*a2*b - _tmp5
-    out[..., 1, 1] = _tmp6 - _tmp7 + _tmp8
-    out[..., 1, 2] = _tmp10
-    out[..., 1, 3] = -_tmp10
-    out[..., 3, 0] = _tmp11 + _tmp12*_tmp3 - 2*xf
-    out[..., 3, 1] = _tmp0*_tmp12 - _tmp13 + 2*y0
-    out[..., 3, 2] = _tmp14
-    out[..., 3, 3] = -_tmp14
+    _out = np.zeros(_batch + (4, 4))
+    _out[..., 1, 0] = -_tmp2 + _tmp3*a1*a2*b - _tmp5
+    _out[..., 1, 1] = _tmp6 - _tmp7 + _tmp8
+    _out[..., 1, 2] = _tmp10
+    _out[..., 1, 3] = -_tmp10
+    _out[..., 3, 0] = _tmp11 + _tmp12*_tmp3 - 2*xf
+    _out[..., 3, 1] = _tmp0*_tmp12 - _tmp13 + 2*y0
+    _out[..., 3, 2] = _tmp14
+    _out[..., 3, 3] = -_tmp14
     # Total ops: 84
-    return out
+    return _out
 
 
-def _circle_modified_tracking_terms_single(q, eta, c, p):
+def _circle_modified_tracking_terms_single(_q, _eta, _c, _p):
     """circle_modified_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    xf, yf, R, a1, a2, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, R, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
@@ -3132,8 +3132,8 @@ def _circle_modified_tracking_terms_single(q, eta, c, p):
     _tmp49 = _tmp0*_tmp44
     _tmp50 = _tmp40*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp3*_tmp44*yf + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp45*y0 - _tmp46*y0 - _tmp47*x0 - _tmp48*xf - _tmp49*x0)
     _tmp51 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4)
-    out = [-R + math.sqrt(_tmp2**2 + _tmp5**2), _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp20*_tmp26, _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp27), _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp27), _tmp6*(-_tmp28 + a1 + a2), _tmp6*(_tmp28 + a1 - a2), theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42), 0, r, -L*_tmp43 + L*_tmp44 + _tmp10*_tmp43 - _tmp10*_tmp44 - _tmp12*a1 - _tmp14*a1 + _tmp16*a1 + _tmp18*a1 - _tmp43*_tmp7 - _tmp43*_tmp8 + _tmp43*_tmp9 + _tmp44*_tmp7 + _tmp44*_tmp8 - _tmp44*_tmp9, b, _tmp25, 0, 0, 0, 0, _tmp3*a1*a2*b - _tmp45 - _tmp46, _tmp47 - _tmp48 + _tmp49, _tmp50, -_tmp50, 0, 0, 0, 0, -_tmp21 + _tmp23 + 2*_tmp4, 2*_tmp1 - _tmp22 + _tmp24, _tmp51, -_tmp51, ]
-    return out
+    _out = [-R + math.sqrt(_tmp2**2 + _tmp5**2), _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp20*_tmp26, _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp27), _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp27), _tmp6*(-_tmp28 + a1 + a2), _tmp6*(_tmp28 + a1 - a2), theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42), 0, r, -L*_tmp43 + L*_tmp44 + _tmp10*_tmp43 - _tmp10*_tmp44 - _tmp12*a1 - _tmp14*a1 + _tmp16*a1 + _tmp18*a1 - _tmp43*_tmp7 - _tmp43*_tmp8 + _tmp43*_tmp9 + _tmp44*_tmp7 + _tmp44*_tmp8 - _tmp44*_tmp9, b, _tmp25, 0, 0, 0, 0, _tmp3*a1*a2*b - _tmp45 - _tmp46, _tmp47 - _tmp48 + _tmp49, _tmp50, -_tmp50, 0, 0, 0, 0, -_tmp21 + _tmp23 + 2*_tmp4, 2*_tmp1 - _tmp22 + _tmp24, _tmp51, -_tmp51, ]
+    return _out
 
 
 def circle_modified_tracking_terms(q, eta, c, p):
@@ -3141,23 +3141,23 @@ def circle_modified_tracking_terms(q, eta, c, p):
 
     Returns shape (..., 29).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_tracking_terms_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _circle_modified_tracking_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    xf, yf, R, a1, a2, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    xf, yf, R, a1, a2, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (52)
@@ -3214,37 +3214,37 @@ def circle_modified_tracking_terms(q, eta, c, p):
     _tmp50 = _tmp40*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp3*_tmp44*yf + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp45*y0 - _tmp46*y0 - _tmp47*x0 - _tmp48*xf - _tmp49*x0)
     _tmp51 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4)
     # Outputs
-    out = np.zeros(_batch + (29,))
-    out[..., 0] = -R + np.sqrt(_tmp2**2 + _tmp5**2)
-    out[..., 1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
-    out[..., 2] = _tmp20*_tmp26
-    out[..., 3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp27)
-    out[..., 4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp27)
-    out[..., 5] = _tmp6*(-_tmp28 + a1 + a2)
-    out[..., 6] = _tmp6*(_tmp28 + a1 - a2)
-    out[..., 7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42)
-    out[..., 9] = r
-    out[..., 10] = -L*_tmp43 + L*_tmp44 + _tmp10*_tmp43 - _tmp10*_tmp44 - _tmp12*a1 - _tmp14*a1 + _tmp16*a1 + _tmp18*a1 - _tmp43*_tmp7 - _tmp43*_tmp8 + _tmp43*_tmp9 + _tmp44*_tmp7 + _tmp44*_tmp8 - _tmp44*_tmp9
-    out[..., 11] = b
-    out[..., 12] = _tmp25
-    out[..., 17] = _tmp3*a1*a2*b - _tmp45 - _tmp46
-    out[..., 18] = _tmp47 - _tmp48 + _tmp49
-    out[..., 19] = _tmp50
-    out[..., 20] = -_tmp50
-    out[..., 25] = -_tmp21 + _tmp23 + 2*_tmp4
-    out[..., 26] = 2*_tmp1 - _tmp22 + _tmp24
-    out[..., 27] = _tmp51
-    out[..., 28] = -_tmp51
+    _out = np.zeros(_batch + (29,))
+    _out[..., 0] = -R + np.sqrt(_tmp2**2 + _tmp5**2)
+    _out[..., 1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
+    _out[..., 2] = _tmp20*_tmp26
+    _out[..., 3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp27)
+    _out[..., 4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp27)
+    _out[..., 5] = _tmp6*(-_tmp28 + a1 + a2)
+    _out[..., 6] = _tmp6*(_tmp28 + a1 - a2)
+    _out[..., 7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42)
+    _out[..., 9] = r
+    _out[..., 10] = -L*_tmp43 + L*_tmp44 + _tmp10*_tmp43 - _tmp10*_tmp44 - _tmp12*a1 - _tmp14*a1 + _tmp16*a1 + _tmp18*a1 - _tmp43*_tmp7 - _tmp43*_tmp8 + _tmp43*_tmp9 + _tmp44*_tmp7 + _tmp44*_tmp8 - _tmp44*_tmp9
+    _out[..., 11] = b
+    _out[..., 12] = _tmp25
+    _out[..., 17] = _tmp3*a1*a2*b - _tmp45 - _tmp46
+    _out[..., 18] = _tmp47 - _tmp48 + _tmp49
+    _out[..., 19] = _tmp50
+    _out[..., 20] = -_tmp50
+    _out[..., 25] = -_tmp21 + _tmp23 + 2*_tmp4
+    _out[..., 26] = 2*_tmp1 - _tmp22 + _tmp24
+    _out[..., 27] = _tmp51
+    _out[..., 28] = -_tmp51
     # Total ops: 297
-    return out
+    return _out
 
 
-def _circle_modified_linearizing_torque_single(q, eta, v, c, p):
+def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     """circle_modified_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    xf, yf, _, a1, a2, = c
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, _, a1, a2, = _c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
     _tmp1 = math.sin(phi)
@@ -3297,23 +3297,23 @@ def _circle_modified_linearizing_torque_single(q, eta, v, c, p):
     _tmp48 = (1/4)*_tmp42*m_c - _tmp46
     _tmp49 = r**3
     _tmp50 = (1/4)*_tmp45*_tmp49*d*m_c
-    Phi = [[_tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8), _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8), ], [_tmp20*(-_tmp22 + a1 + a2), _tmp20*(_tmp22 + a1 - a2), ], ]
-    drift = [theta_l_dot*(-_tmp40 + _tmp41) + theta_r_dot*(_tmp40 + _tmp41), 0, ]
-    Mr = [[_tmp47, _tmp48, ], [_tmp48, _tmp47, ], ]
-    Vr = [(1/4)*_tmp45*_tmp49*d*m_c*theta_l_dot*theta_r_dot - _tmp50*theta_l_dot**2, _tmp50*theta_l_dot*theta_r_dot - _tmp50*theta_r_dot**2, ]
-    e = _sub(v, drift)
-    _a0_0 = Phi[0][0]
-    _a0_1 = Phi[0][1]
-    _b0_0 = e[0]
-    _a1_0 = Phi[1][0]
-    _a1_1 = Phi[1][1]
-    _b1_0 = e[1]
+    _Phi = [[_tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8), _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8), ], [_tmp20*(-_tmp22 + a1 + a2), _tmp20*(_tmp22 + a1 - a2), ], ]
+    _drift = [theta_l_dot*(-_tmp40 + _tmp41) + theta_r_dot*(_tmp40 + _tmp41), 0, ]
+    _Mr = [[_tmp47, _tmp48, ], [_tmp48, _tmp47, ], ]
+    _Vr = [(1/4)*_tmp45*_tmp49*d*m_c*theta_l_dot*theta_r_dot - _tmp50*theta_l_dot**2, _tmp50*theta_l_dot*theta_r_dot - _tmp50*theta_r_dot**2, ]
+    _e = _sub(_v, _drift)
+    _a0_0 = _Phi[0][0]
+    _a0_1 = _Phi[0][1]
+    _b0_0 = _e[0]
+    _a1_0 = _Phi[1][0]
+    _a1_1 = _Phi[1][1]
+    _b1_0 = _e[1]
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
-    uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    Mu = _matvec(Mr, uu)
-    out = _add(Mu, Vr)
-    return out
+    _uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
+    _Mu = _matvec(_Mr, _uu)
+    _out = _add(_Mu, _Vr)
+    return _out
 
 
 def circle_modified_linearizing_torque(q, eta, v, c, p):
@@ -3321,24 +3321,24 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    v = np.asarray(v, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), c.tolist(), p.tolist())
+            _res = _circle_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, v, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    xf, yf, _, a1, a2, = _split(c)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _v, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    xf, yf, _, a1, a2, = _split(_c)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (51)
@@ -3394,42 +3394,42 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     _tmp49 = r**3
     _tmp50 = (1/4)*_tmp45*_tmp49*d*m_c
     # Outputs
-    Phi = np.zeros(_batch + (2, 2))
-    Phi[..., 0, 0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8)
-    Phi[..., 0, 1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8)
-    Phi[..., 1, 0] = _tmp20*(-_tmp22 + a1 + a2)
-    Phi[..., 1, 1] = _tmp20*(_tmp22 + a1 - a2)
-    drift = np.zeros(_batch + (2,))
-    drift[..., 0] = theta_l_dot*(-_tmp40 + _tmp41) + theta_r_dot*(_tmp40 + _tmp41)
-    Mr = np.zeros(_batch + (2, 2))
-    Mr[..., 0, 0] = _tmp47
-    Mr[..., 0, 1] = _tmp48
-    Mr[..., 1, 0] = _tmp48
-    Mr[..., 1, 1] = _tmp47
-    Vr = np.zeros(_batch + (2,))
-    Vr[..., 0] = (1/4)*_tmp45*_tmp49*d*m_c*theta_l_dot*theta_r_dot - _tmp50*theta_l_dot**2
-    Vr[..., 1] = _tmp50*theta_l_dot*theta_r_dot - _tmp50*theta_r_dot**2
-    e = v - drift
-    # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
+    _Phi = np.zeros(_batch + (2, 2))
+    _Phi[..., 0, 0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8)
+    _Phi[..., 0, 1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8)
+    _Phi[..., 1, 0] = _tmp20*(-_tmp22 + a1 + a2)
+    _Phi[..., 1, 1] = _tmp20*(_tmp22 + a1 - a2)
+    _drift = np.zeros(_batch + (2,))
+    _drift[..., 0] = theta_l_dot*(-_tmp40 + _tmp41) + theta_r_dot*(_tmp40 + _tmp41)
+    _Mr = np.zeros(_batch + (2, 2))
+    _Mr[..., 0, 0] = _tmp47
+    _Mr[..., 0, 1] = _tmp48
+    _Mr[..., 1, 0] = _tmp48
+    _Mr[..., 1, 1] = _tmp47
+    _Vr = np.zeros(_batch + (2,))
+    _Vr[..., 0] = (1/4)*_tmp45*_tmp49*d*m_c*theta_l_dot*theta_r_dot - _tmp50*theta_l_dot**2
+    _Vr[..., 1] = _tmp50*theta_l_dot*theta_r_dot - _tmp50*theta_r_dot**2
+    _e = _v - _drift
+    # _uu = _Phi^-1 _e (adjugate over determinant)
+    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
+    _b0_0, _b1_0, = _split(_e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
-    uu = np.zeros(_batch + (2,))
-    uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    Mu = np.matmul(Mr, uu[..., None])[..., 0]
-    out = Mu + Vr
+    _uu = np.zeros(_batch + (2,))
+    _uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
+    _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
+    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
+    _out = _Mu + _Vr
     # Total ops: 223
-    return out
+    return _out
 
 
-def _line_modified_output_single(q, eta, c, p):
+def _line_modified_output_single(_q, _eta, _c, _p):
     """line_modified_output for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    A, B, C, a1, a2, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, C, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/math.sqrt(A**2 + B**2)
     _tmp1 = math.cos(phi)
@@ -3444,8 +3444,8 @@ def _line_modified_output_single(q, eta, c, p):
     _tmp10 = A*_tmp4
     _tmp11 = _tmp8*theta_r_dot
     _tmp12 = B*_tmp2
-    out = [_tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C), _tmp5*a1*(theta_l_dot + theta_r_dot) + _tmp5*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot), ]
-    return out
+    _out = [_tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C), _tmp5*a1*(theta_l_dot + theta_r_dot) + _tmp5*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot), ]
+    return _out
 
 
 def line_modified_output(q, eta, c, p):
@@ -3453,23 +3453,23 @@ def line_modified_output(q, eta, c, p):
 
     Returns shape (..., 3).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_modified_output_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    A, B, C, a1, a2, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    A, B, C, a1, a2, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (13)
@@ -3487,19 +3487,19 @@ def line_modified_output(q, eta, c, p):
     _tmp11 = _tmp8*theta_r_dot
     _tmp12 = B*_tmp2
     # Outputs
-    out = np.zeros(_batch + (3,))
-    out[..., 0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
-    out[..., 1] = _tmp5*a1*(theta_l_dot + theta_r_dot) + _tmp5*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
-    out[..., 2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot)
+    _out = np.zeros(_batch + (3,))
+    _out[..., 0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
+    _out[..., 1] = _tmp5*a1*(theta_l_dot + theta_r_dot) + _tmp5*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
+    _out[..., 2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot)
     # Total ops: 51
-    return out
+    return _out
 
 
-def _line_modified_decoupling_single(q, eta, c, p):
+def _line_modified_decoupling_single(_q, _eta, _c, _p):
     """line_modified_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    A, B, _, a1, a2, = c
-    _, _, _, _, _, _, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    A, B, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.cos(phi)
     _tmp1 = L/b
@@ -3510,8 +3510,8 @@ def _line_modified_decoupling_single(q, eta, c, p):
     _tmp6 = (1/2)*r
     _tmp7 = _tmp6/math.sqrt(A**2 + B**2)
     _tmp8 = a1*a2
-    out = [[_tmp7*(_tmp2 - _tmp4 + _tmp5), _tmp7*(-_tmp2 + _tmp4 + _tmp5), ], [_tmp6*(-_tmp8 + a1 + a2), _tmp6*(_tmp8 + a1 - a2), ], ]
-    return out
+    _out = [[_tmp7*(_tmp2 - _tmp4 + _tmp5), _tmp7*(-_tmp2 + _tmp4 + _tmp5), ], [_tmp6*(-_tmp8 + a1 + a2), _tmp6*(_tmp8 + a1 - a2), ], ]
+    return _out
 
 
 def line_modified_decoupling(q, eta, c, p):
@@ -3519,22 +3519,22 @@ def line_modified_decoupling(q, eta, c, p):
 
     Returns shape (..., 2, 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_modified_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    _, _, theta_r, theta_l, = _split(q)
-    A, B, _, a1, a2, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    A, B, _, a1, a2, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (9)
@@ -3548,21 +3548,21 @@ def line_modified_decoupling(q, eta, c, p):
     _tmp7 = _tmp6/np.sqrt(A**2 + B**2)
     _tmp8 = a1*a2
     # Outputs
-    out = np.zeros(_batch + (2, 2))
-    out[..., 0, 0] = _tmp7*(_tmp2 - _tmp4 + _tmp5)
-    out[..., 0, 1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5)
-    out[..., 1, 0] = _tmp6*(-_tmp8 + a1 + a2)
-    out[..., 1, 1] = _tmp6*(_tmp8 + a1 - a2)
+    _out = np.zeros(_batch + (2, 2))
+    _out[..., 0, 0] = _tmp7*(_tmp2 - _tmp4 + _tmp5)
+    _out[..., 0, 1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5)
+    _out[..., 1, 0] = _tmp6*(-_tmp8 + a1 + a2)
+    _out[..., 1, 1] = _tmp6*(_tmp8 + a1 - a2)
     # Total ops: 30
-    return out
+    return _out
 
 
-def _line_modified_drift_single(q, eta, c, p):
+def _line_modified_drift_single(_q, _eta, _c, _p):
     """line_modified_drift for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    A, B, _, _, _, = c
-    _, _, _, _, _, _, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, _, _, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
     _tmp1 = r**2
@@ -3577,8 +3577,8 @@ def _line_modified_drift_single(q, eta, c, p):
     _tmp10 = B*_tmp5
     _tmp11 = _tmp7*theta_r_dot
     _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9
-    out = [-1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot, 0, ]
-    return out
+    _out = [-1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot, 0, ]
+    return _out
 
 
 def line_modified_drift(q, eta, c, p):
@@ -3586,23 +3586,23 @@ def line_modified_drift(q, eta, c, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_modified_drift_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    _, _, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    A, B, _, _, _, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    A, B, _, _, _, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (13)
@@ -3620,23 +3620,23 @@ def line_modified_drift(q, eta, c, p):
     _tmp11 = _tmp7*theta_r_dot
     _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9
     # Outputs
-    out = np.zeros(_batch + (2,))
-    out[..., 0] = -1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot
+    _out = np.zeros(_batch + (2,))
+    _out[..., 0] = -1/4*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1/4)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot
     # Total ops: 43
-    return out
+    return _out
 
 
-def _line_modified_det_decoupling_single(q, eta, c, p):
+def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
     """line_modified_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    A, B, _, a1, a2, = c
-    _, _, _, _, _, _, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    A, B, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = a2*b
-    out = [(1/2)*r**2*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*math.sqrt(A**2 + B**2)), ]
-    return out
+    _out = [(1/2)*r**2*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*math.sqrt(A**2 + B**2)), ]
+    return _out
 
 
 def line_modified_det_decoupling(q, eta, c, p):
@@ -3644,22 +3644,22 @@ def line_modified_det_decoupling(q, eta, c, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_modified_det_decoupling_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    _, _, theta_r, theta_l, = _split(q)
-    A, B, _, a1, a2, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    A, B, _, a1, a2, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (3)
@@ -3667,23 +3667,23 @@ def line_modified_det_decoupling(q, eta, c, p):
     _tmp1 = np.cos(phi)
     _tmp2 = a2*b
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = (1/2)*r**2*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*np.sqrt(A**2 + B**2))
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = (1/2)*r**2*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*np.sqrt(A**2 + B**2))
     # Total ops: 36
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _line_modified_det_factors_single(q, eta, c, p):
+def _line_modified_det_factors_single(_q, _eta, _c, _p):
     """line_modified_det_factors for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    A, B, _, a1, a2, = c
-    _, _, _, _, _, _, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    A, B, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = a2*b
-    out = [r, -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b, b, A**2 + B**2, ]
-    return out
+    _out = [r, -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b, b, A**2 + B**2, ]
+    return _out
 
 
 def line_modified_det_factors(q, eta, c, p):
@@ -3691,22 +3691,22 @@ def line_modified_det_factors(q, eta, c, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_modified_det_factors_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    _, _, theta_r, theta_l, = _split(q)
-    A, B, _, a1, a2, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    A, B, _, a1, a2, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (3)
@@ -3714,28 +3714,28 @@ def line_modified_det_factors(q, eta, c, p):
     _tmp1 = np.cos(phi)
     _tmp2 = a2*b
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = r
-    out[..., 1] = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b
-    out[..., 2] = b
-    out[..., 3] = A**2 + B**2
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = r
+    _out[..., 1] = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b
+    _out[..., 2] = b
+    _out[..., 3] = A**2 + B**2
     # Total ops: 29
-    return out
+    return _out
 
 
-def _line_modified_det_factors_D_q_single(q, eta, c, p):
+def _line_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     """line_modified_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    A, B, _, a1, a2, = c
-    _, _, _, _, _, _, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    A, B, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.cos(phi)
     _tmp1 = L*a1
     _tmp2 = math.sin(phi)
     _tmp3 = a2*b
     _tmp4 = (1/2)*r*(-A*_tmp0*_tmp1 - A*_tmp2*_tmp3*a1 + A*_tmp2*a2*b - B*_tmp0*_tmp3 + B*_tmp0*a1*a2*b - B*_tmp1*_tmp2)/b
-    out = [[0, 0, 0, 0, ], [0, 0, _tmp4, -_tmp4, ], [0, 0, 0, 0, ], [0, 0, 0, 0, ], ]
-    return out
+    _out = [[0, 0, 0, 0, ], [0, 0, _tmp4, -_tmp4, ], [0, 0, 0, 0, ], [0, 0, 0, 0, ], ]
+    return _out
 
 
 def line_modified_det_factors_D_q(q, eta, c, p):
@@ -3743,22 +3743,22 @@ def line_modified_det_factors_D_q(q, eta, c, p):
 
     Returns shape (..., 4, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_modified_det_factors_D_q_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    _, _, theta_r, theta_l, = _split(q)
-    A, B, _, a1, a2, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    A, B, _, a1, a2, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (5)
@@ -3768,19 +3768,19 @@ def line_modified_det_factors_D_q(q, eta, c, p):
     _tmp3 = a2*b
     _tmp4 = (1/2)*r*(-A*_tmp0*_tmp1 - A*_tmp2*_tmp3*a1 + A*_tmp2*a2*b - B*_tmp0*_tmp3 + B*_tmp0*a1*a2*b - B*_tmp1*_tmp2)/b
     # Outputs
-    out = np.zeros(_batch + (4, 4))
-    out[..., 1, 2] = _tmp4
-    out[..., 1, 3] = -_tmp4
+    _out = np.zeros(_batch + (4, 4))
+    _out[..., 1, 2] = _tmp4
+    _out[..., 1, 3] = -_tmp4
     # Total ops: 29
-    return out
+    return _out
 
 
-def _line_modified_tracking_terms_single(q, eta, c, p):
+def _line_modified_tracking_terms_single(_q, _eta, _c, _p):
     """line_modified_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    A, B, C, a1, a2, = c
-    _, _, _, _, _, _, b, r, L, = p
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, C, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = A**2 + B**2
     _tmp1 = 1/math.sqrt(_tmp0)
@@ -3808,8 +3808,8 @@ def _line_modified_tracking_terms_single(q, eta, c, p):
     _tmp23 = _tmp16*_tmp20 + _tmp16*_tmp21 + _tmp18*theta_l_dot + _tmp18*theta_r_dot - _tmp19*theta_l_dot - _tmp19*theta_r_dot - _tmp20*_tmp22 - _tmp21*_tmp22
     _tmp24 = a2*b
     _tmp25 = _tmp6*_tmp9*(A*_tmp4*a2*b + B*_tmp2*a1*a2*b - _tmp15*_tmp19*b - _tmp18*_tmp24 - _tmp20*a1 - _tmp21*a1)
-    out = [_tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C), _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp13*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp12*theta_l_dot + _tmp12*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot), _tmp13*(-_tmp11 + _tmp12 + _tmp14), _tmp13*(_tmp11 - _tmp12 + _tmp14), _tmp6*(-_tmp15 + a1 + a2), _tmp6*(_tmp15 + a1 - a2), -1/4*_tmp1*_tmp16*_tmp17*_tmp23 + (1/4)*_tmp1*_tmp17*_tmp23*_tmp9*theta_r_dot, 0, r, A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp10*a1 - _tmp24*_tmp7 - _tmp24*_tmp8, b, _tmp0, 0, 0, 0, 0, 0, 0, _tmp25, -_tmp25, 0, 0, 0, 0, 0, 0, 0, 0, ]
-    return out
+    _out = [_tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C), _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp13*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp12*theta_l_dot + _tmp12*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot), _tmp13*(-_tmp11 + _tmp12 + _tmp14), _tmp13*(_tmp11 - _tmp12 + _tmp14), _tmp6*(-_tmp15 + a1 + a2), _tmp6*(_tmp15 + a1 - a2), -1/4*_tmp1*_tmp16*_tmp17*_tmp23 + (1/4)*_tmp1*_tmp17*_tmp23*_tmp9*theta_r_dot, 0, r, A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp10*a1 - _tmp24*_tmp7 - _tmp24*_tmp8, b, _tmp0, 0, 0, 0, 0, 0, 0, _tmp25, -_tmp25, 0, 0, 0, 0, 0, 0, 0, 0, ]
+    return _out
 
 
 def line_modified_tracking_terms(q, eta, c, p):
@@ -3817,23 +3817,23 @@ def line_modified_tracking_terms(q, eta, c, p):
 
     Returns shape (..., 29).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_modified_tracking_terms_single(q.tolist(), eta.tolist(), c.tolist(), p.tolist())
+            _res = _line_modified_tracking_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, c, p)
-    x0, y0, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    A, B, C, a1, a2, = _split(c)
-    _, _, _, _, _, _, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _c, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    A, B, C, a1, a2, = _split(_c)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (26)
@@ -3864,31 +3864,31 @@ def line_modified_tracking_terms(q, eta, c, p):
     _tmp24 = a2*b
     _tmp25 = _tmp6*_tmp9*(A*_tmp4*a2*b + B*_tmp2*a1*a2*b - _tmp15*_tmp19*b - _tmp18*_tmp24 - _tmp20*a1 - _tmp21*a1)
     # Outputs
-    out = np.zeros(_batch + (29,))
-    out[..., 0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C)
-    out[..., 1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
-    out[..., 2] = _tmp13*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp12*theta_l_dot + _tmp12*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot)
-    out[..., 3] = _tmp13*(-_tmp11 + _tmp12 + _tmp14)
-    out[..., 4] = _tmp13*(_tmp11 - _tmp12 + _tmp14)
-    out[..., 5] = _tmp6*(-_tmp15 + a1 + a2)
-    out[..., 6] = _tmp6*(_tmp15 + a1 - a2)
-    out[..., 7] = -1/4*_tmp1*_tmp16*_tmp17*_tmp23 + (1/4)*_tmp1*_tmp17*_tmp23*_tmp9*theta_r_dot
-    out[..., 9] = r
-    out[..., 10] = A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp10*a1 - _tmp24*_tmp7 - _tmp24*_tmp8
-    out[..., 11] = b
-    out[..., 12] = _tmp0
-    out[..., 19] = _tmp25
-    out[..., 20] = -_tmp25
+    _out = np.zeros(_batch + (29,))
+    _out[..., 0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C)
+    _out[..., 1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
+    _out[..., 2] = _tmp13*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp12*theta_l_dot + _tmp12*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot)
+    _out[..., 3] = _tmp13*(-_tmp11 + _tmp12 + _tmp14)
+    _out[..., 4] = _tmp13*(_tmp11 - _tmp12 + _tmp14)
+    _out[..., 5] = _tmp6*(-_tmp15 + a1 + a2)
+    _out[..., 6] = _tmp6*(_tmp15 + a1 - a2)
+    _out[..., 7] = -1/4*_tmp1*_tmp16*_tmp17*_tmp23 + (1/4)*_tmp1*_tmp17*_tmp23*_tmp9*theta_r_dot
+    _out[..., 9] = r
+    _out[..., 10] = A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp10*a1 - _tmp24*_tmp7 - _tmp24*_tmp8
+    _out[..., 11] = b
+    _out[..., 12] = _tmp0
+    _out[..., 19] = _tmp25
+    _out[..., 20] = -_tmp25
     # Total ops: 137
-    return out
+    return _out
 
 
-def _line_modified_linearizing_torque_single(q, eta, v, c, p):
+def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     """line_modified_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = q
-    theta_r_dot, theta_l_dot, = eta
-    A, B, _, a1, a2, = c
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = p
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, _, a1, a2, = _c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = math.cos(phi)
     _tmp1 = B*_tmp0
@@ -3917,23 +3917,23 @@ def _line_modified_linearizing_torque_single(q, eta, v, c, p):
     _tmp24 = (1/4)*_tmp18*m_c - _tmp22
     _tmp25 = r**3
     _tmp26 = (1/4)*_tmp21*_tmp25*d*m_c
-    Phi = [[_tmp13*(_tmp10 + _tmp4 - _tmp7), _tmp13*(_tmp10 - _tmp4 + _tmp7), ], [_tmp12*(-_tmp14 + a1 + a2), _tmp12*(_tmp14 + a1 - a2), ], ]
-    drift = [(1/4)*_tmp11*_tmp17*_tmp18*_tmp2*theta_r_dot - _tmp11*_tmp17*_tmp19*_tmp2*theta_l_dot, 0, ]
-    Mr = [[_tmp23, _tmp24, ], [_tmp24, _tmp23, ], ]
-    Vr = [(1/4)*_tmp21*_tmp25*d*m_c*theta_l_dot*theta_r_dot - _tmp26*theta_l_dot**2, _tmp26*theta_l_dot*theta_r_dot - _tmp26*theta_r_dot**2, ]
-    e = _sub(v, drift)
-    _a0_0 = Phi[0][0]
-    _a0_1 = Phi[0][1]
-    _b0_0 = e[0]
-    _a1_0 = Phi[1][0]
-    _a1_1 = Phi[1][1]
-    _b1_0 = e[1]
+    _Phi = [[_tmp13*(_tmp10 + _tmp4 - _tmp7), _tmp13*(_tmp10 - _tmp4 + _tmp7), ], [_tmp12*(-_tmp14 + a1 + a2), _tmp12*(_tmp14 + a1 - a2), ], ]
+    _drift = [(1/4)*_tmp11*_tmp17*_tmp18*_tmp2*theta_r_dot - _tmp11*_tmp17*_tmp19*_tmp2*theta_l_dot, 0, ]
+    _Mr = [[_tmp23, _tmp24, ], [_tmp24, _tmp23, ], ]
+    _Vr = [(1/4)*_tmp21*_tmp25*d*m_c*theta_l_dot*theta_r_dot - _tmp26*theta_l_dot**2, _tmp26*theta_l_dot*theta_r_dot - _tmp26*theta_r_dot**2, ]
+    _e = _sub(_v, _drift)
+    _a0_0 = _Phi[0][0]
+    _a0_1 = _Phi[0][1]
+    _b0_0 = _e[0]
+    _a1_0 = _Phi[1][0]
+    _a1_1 = _Phi[1][1]
+    _b1_0 = _e[1]
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
-    uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    Mu = _matvec(Mr, uu)
-    out = _add(Mu, Vr)
-    return out
+    _uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
+    _Mu = _matvec(_Mr, _uu)
+    _out = _add(_Mu, _Vr)
+    return _out
 
 
 def line_modified_linearizing_torque(q, eta, v, c, p):
@@ -3941,24 +3941,24 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    v = np.asarray(v, dtype=float)
-    c = np.asarray(c, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and c.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_modified_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), c.tolist(), p.tolist())
+            _res = _line_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, v, c, p)
-    _, _, theta_r, theta_l, = _split(q)
-    theta_r_dot, theta_l_dot, = _split(eta)
-    A, B, _, a1, a2, = _split(c)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(p)
+    _batch = _batch_shape(_q, _eta, _v, _c, _p)
+    _, _, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    A, B, _, a1, a2, = _split(_c)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
     # Intermediate terms (27)
@@ -3990,31 +3990,31 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     _tmp25 = r**3
     _tmp26 = (1/4)*_tmp21*_tmp25*d*m_c
     # Outputs
-    Phi = np.zeros(_batch + (2, 2))
-    Phi[..., 0, 0] = _tmp13*(_tmp10 + _tmp4 - _tmp7)
-    Phi[..., 0, 1] = _tmp13*(_tmp10 - _tmp4 + _tmp7)
-    Phi[..., 1, 0] = _tmp12*(-_tmp14 + a1 + a2)
-    Phi[..., 1, 1] = _tmp12*(_tmp14 + a1 - a2)
-    drift = np.zeros(_batch + (2,))
-    drift[..., 0] = (1/4)*_tmp11*_tmp17*_tmp18*_tmp2*theta_r_dot - _tmp11*_tmp17*_tmp19*_tmp2*theta_l_dot
-    Mr = np.zeros(_batch + (2, 2))
-    Mr[..., 0, 0] = _tmp23
-    Mr[..., 0, 1] = _tmp24
-    Mr[..., 1, 0] = _tmp24
-    Mr[..., 1, 1] = _tmp23
-    Vr = np.zeros(_batch + (2,))
-    Vr[..., 0] = (1/4)*_tmp21*_tmp25*d*m_c*theta_l_dot*theta_r_dot - _tmp26*theta_l_dot**2
-    Vr[..., 1] = _tmp26*theta_l_dot*theta_r_dot - _tmp26*theta_r_dot**2
-    e = v - drift
-    # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(Phi.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(e.reshape(_batch + (2,)))
+    _Phi = np.zeros(_batch + (2, 2))
+    _Phi[..., 0, 0] = _tmp13*(_tmp10 + _tmp4 - _tmp7)
+    _Phi[..., 0, 1] = _tmp13*(_tmp10 - _tmp4 + _tmp7)
+    _Phi[..., 1, 0] = _tmp12*(-_tmp14 + a1 + a2)
+    _Phi[..., 1, 1] = _tmp12*(_tmp14 + a1 - a2)
+    _drift = np.zeros(_batch + (2,))
+    _drift[..., 0] = (1/4)*_tmp11*_tmp17*_tmp18*_tmp2*theta_r_dot - _tmp11*_tmp17*_tmp19*_tmp2*theta_l_dot
+    _Mr = np.zeros(_batch + (2, 2))
+    _Mr[..., 0, 0] = _tmp23
+    _Mr[..., 0, 1] = _tmp24
+    _Mr[..., 1, 0] = _tmp24
+    _Mr[..., 1, 1] = _tmp23
+    _Vr = np.zeros(_batch + (2,))
+    _Vr[..., 0] = (1/4)*_tmp21*_tmp25*d*m_c*theta_l_dot*theta_r_dot - _tmp26*theta_l_dot**2
+    _Vr[..., 1] = _tmp26*theta_l_dot*theta_r_dot - _tmp26*theta_r_dot**2
+    _e = _v - _drift
+    # _uu = _Phi^-1 _e (adjugate over determinant)
+    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
+    _b0_0, _b1_0, = _split(_e.reshape(_batch + (2,)))
     _det = _a0_0*_a1_1 - _a0_1*_a1_0
     _inv = 1/_det
-    uu = np.zeros(_batch + (2,))
-    uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    Mu = np.matmul(Mr, uu[..., None])[..., 0]
-    out = Mu + Vr
+    _uu = np.zeros(_batch + (2,))
+    _uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
+    _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
+    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
+    _out = _Mu + _Vr
     # Total ops: 100
-    return out
+    return _out

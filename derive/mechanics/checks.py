@@ -1,0 +1,202 @@
+"""Checks of a model's declarations before anything is derived (names, symbols, defaults).
+
+Every failure is a ModelError naming the model, the quantity and the fix. The kernels use the
+declared names as local variables, so a name must be an identifier that cannot clash with
+the generated code: no leading underscore (the kernels' own names all start with one), no
+Python or C keyword, and none of the module or C library names a kernel calls.
+"""
+
+from __future__ import annotations
+
+import keyword
+import re
+
+import sympy as sp
+from sympy.core.function import AppliedUndef
+
+from derive.errors import ModelError
+from derive.spec import Model, rate
+
+IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
+C_KEYWORDS = frozenset(
+    "auto break case char const continue default do double else enum extern float for goto "
+    "if inline int long register restrict return short signed sizeof static struct switch "
+    "typedef union unsigned void volatile while _Bool _Complex _Imaginary".split())
+#: Module and library names a kernel body calls (NumPy, math, C99 <math.h>, the prelude).
+CALLED = frozenset(
+    "np math sqrt sin cos tan asin acos atan atan2 sinh cosh tanh exp log log10 pow fabs "
+    "floor ceil hypot fmin fmax copysign fmod cbrt expm1 log1p erf tgamma lgamma M_PI "
+    "NAN INFINITY size_t ptrdiff_t".split())
+
+
+def check_model(model: Model) -> None:
+    """Names, symbol declarations, parameter defaults: everything checkable before deriving."""
+    _check_names(model)
+    _check_defaults(model)
+    _check_free_symbols(model)
+
+
+def _check_names(model: Model) -> None:
+    groups = [("coordinate", model.coordinates), ("speed", model.speeds),
+              ("input", model.inputs), ("parameter", model.params)]
+    groups += [(f"constant of output family {fam.name}", fam.constants) for fam in model.outputs]
+    seen: dict[str, str] = {}
+    for kind, vars_ in groups:
+        for v in vars_:
+            _check_identifier(model, f"{kind} {v.name!r}", v.name)
+            other = seen.get(v.name)
+            # a family constant may be shared by several families; nothing else may repeat
+            if other is not None and not (other.startswith("constant")
+                                          and kind.startswith("constant")):
+                raise ModelError(model.name, f"{kind} {v.name!r}",
+                                 f"the name is also a {other}; every coordinate, speed, "
+                                 "input and parameter needs its own name")
+            seen.setdefault(v.name, kind)
+    speeds = {v.name for v in model.speeds}
+    for v in model.coordinates:
+        name = rate(v.symbol).name  # the rate symbol of a coordinate
+        # a speed may be a coordinate's rate (wmr: eta = wheel rates); nothing else may
+        if name in seen and name not in speeds:
+            raise ModelError(model.name, f"{seen[name]} {name!r}",
+                             f"the name is the rate of coordinate {v.name!r}; rename it")
+    for sym, _ in model.abbreviations:
+        _check_identifier(model, f"abbreviation {sym.name!r}", sym.name)
+        if sym.name in seen:
+            raise ModelError(model.name, f"abbreviation {sym.name!r}",
+                             f"the name is also a {seen[sym.name]}; rename one of them")
+    for fam in model.outputs:
+        _check_identifier(model, f"output family {fam.name!r}", fam.name)
+        outs = [o.name for o in fam.outputs]
+        if len(set(outs)) != len(outs):
+            raise ModelError(model.name, f"output family {fam.name}",
+                             f"output names repeat: {outs}")
+    fams = [fam.name for fam in model.outputs]
+    if len(set(fams)) != len(fams):
+        raise ModelError(model.name, "outputs", f"family names repeat: {fams}")
+
+
+def _check_identifier(model: Model, what: str, name: str) -> None:
+    if not IDENTIFIER.match(name):
+        raise ModelError(model.name, what, "not a valid name: use letters, digits and '_', "
+                         "starting with a letter (names starting with '_' are the kernels' own)")
+    if keyword.iskeyword(name) or name in C_KEYWORDS or name in CALLED:
+        raise ModelError(model.name, what, "the name is a Python/C keyword or a function the "
+                         "generated kernels call; rename it (e.g. append '_')")
+
+
+def _check_defaults(model: Model) -> None:
+    for prm in model.params:
+        ok = {"positive": prm.default > 0, "nonnegative": prm.default >= 0}.get(prm.bound, True)
+        if not ok:
+            raise ModelError(model.name, f"parameter {prm.name}",
+                             f"default {prm.default} is not {prm.bound} (its declared bound); "
+                             "fix the default or declare bound='any'")
+
+
+def _check_free_symbols(model: Model) -> None:
+    """Every symbol in every expression is declared (with real=True) where it may appear."""
+    q, p = set(model.q), set(model.p)
+    ab = {sym for sym, _ in model.abbreviations}
+    eta, qd = set(model.eta), set(model.qd)
+    geometry = q | p | ab
+    declared = {s.name: s for s in (*q, *p, *ab, *eta, *qd)}
+    for fam in model.outputs:
+        declared.update({c.name: c.symbol for c in fam.constants})
+    items = [(f"abbreviation {sym.name}", value, q | p | {s for s, _ in
+                                                          model.abbreviations[:i]})
+             for i, (sym, value) in enumerate(model.abbreviations)]
+    for b in model.bodies:
+        items.append((f"body {b.name!r} mass", b.mass, p))
+        items += [(f"body {b.name!r} position", c, geometry) for c in b.position]
+        for k, (inertia, angle) in enumerate(b.rotations):
+            items.append((f"body {b.name!r} rotation {k} inertia", inertia, p))
+            items.append((f"body {b.name!r} rotation {k} angle", angle, geometry))
+    items += [(f"constraint {i}", c, geometry | qd) for i, c in enumerate(model.constraints)]
+    items += [(f"actuated rate {i}", w, geometry | qd)
+              for i, w in enumerate(model.actuated_rates)]
+    if model.null_space is not None:
+        items += [("null space S", e, geometry) for e in sp.Matrix(model.null_space)]
+    if model.frame_angle is not None:
+        items.append(("frame_angle", model.frame_angle, geometry))
+    for fam in model.outputs:
+        consts = {c.symbol for c in fam.constants}
+        items += [(f"output {fam.name}.{o.name}", o.expr, geometry | eta | consts)
+                  for o in fam.outputs]
+    for what, expr, allowed in items:
+        expr = sp.sympify(expr)
+        undef = expr.atoms(AppliedUndef)
+        if undef:
+            raise ModelError(model.name, what, f"uses undefined function(s) "
+                             f"{', '.join(sorted(map(str, undef)))}; write it in declared "
+                             "symbols")
+        stray = sorted(expr.free_symbols - allowed, key=sp.default_sort_key)
+        for s in stray:
+            known = declared.get(s.name)
+            if known is not None and known != s:
+                raise ModelError(model.name, what, f"symbol {s.name} is not the declared one "
+                                 f"(assumptions {_assumptions(s)}); declare it "
+                                 f"sp.Symbol({s.name!r}, real=True)")
+        if stray:
+            names = ", ".join(s.name for s in stray)
+            where = ("declare it in params (or coordinates / output constants)"
+                     if not any(s in declared.values() for s in stray)
+                     else "it is declared but may not appear here")
+            raise ModelError(model.name, what, f"uses undeclared symbol(s) {names}; {where}")
+
+
+def _assumptions(s: sp.Symbol) -> str:
+    facts = {k: v for k, v in s.assumptions0.items() if v is not None}
+    return ", ".join(f"{k}={v}" for k, v in sorted(facts.items())) or "none"
+
+
+def probe_points(model: Model, count: int = 3, seed: int = 0) -> list[dict]:
+    """Random admissible points {symbol: value}: coordinates and speeds in [-2, 2], output
+    constants normal, parameters within +-20 % of their defaults (exact rationals)."""
+    import random
+
+    rng = random.Random(seed)
+    consts = {c.symbol for fam in model.outputs for c in fam.constants}
+    pts = []
+    for _ in range(count):
+        pt = {s: sp.Rational(rng.randint(-2000, 2000), 1000)
+              for s in (*model.q, *model.eta, *model.qd, *consts)}
+        for prm in model.params:
+            base = prm.default if prm.default != 0 else 1.0
+            pt[prm.symbol] = sp.nsimplify(round(base * rng.uniform(0.8, 1.2), 6))
+        pts.append(pt)
+    return pts
+
+
+def numeric_rank(model: Model, X: sp.Matrix, point: dict) -> int:
+    """Rank of X at one point (abbreviations expanded), relative tolerance 1e-10."""
+    import numpy as np
+
+    vals = model.expand_abbreviations(sp.Matrix(X)).xreplace(point).evalf(30)
+    arr = np.array(vals.tolist(), dtype=float)
+    if arr.size == 0:
+        return 0
+    scale = max(np.abs(arr).max(), 1e-300)
+    return int(np.linalg.matrix_rank(arr / scale, tol=1e-10))
+
+
+def rank_everywhere(model: Model, X: sp.Matrix, probes: int = 3) -> int:
+    """The largest rank of X over a few random points: its generic rank."""
+    return max(numeric_rank(model, X, pt) for pt in probe_points(model, probes))
+
+
+def as_sin_cos(e: sp.Expr) -> sp.Expr:
+    """tan, cot, sec, csc written with sin and cos (so their poles are denominators)."""
+    return sp.sympify(e).replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x)).replace(
+        sp.cot, lambda x: sp.cos(x) / sp.sin(x)).replace(
+        sp.sec, lambda x: 1 / sp.cos(x)).replace(sp.csc, lambda x: 1 / sp.sin(x))
+
+
+def state_poles(model: Model, e: sp.Expr) -> list[sp.Expr]:
+    """Factors of the denominator of e that depend on q and may vanish (poles in the state)."""
+    q = set(model.q) | {sym for sym, _ in model.abbreviations}
+    positive = {prm.symbol: sp.Symbol(prm.name, positive=True)
+                for prm in model.params if prm.bound == "positive"}
+    _, den = sp.fraction(sp.together(as_sin_cos(e)))
+    _, factors = sp.factor_list(den)
+    return [f for f, _ in factors
+            if f.free_symbols & q and not f.xreplace(positive).is_positive]
