@@ -162,7 +162,7 @@ def probe_points(model: Model, count: int = 3, seed: int = 0) -> list[dict]:
               for s in (*model.q, *model.eta, *model.qd, *consts)}
         for prm in model.params:
             base = prm.default if prm.default != 0 else 1.0
-            pt[prm.symbol] = sp.nsimplify(round(base * rng.uniform(0.8, 1.2), 6))
+            pt[prm.symbol] = sp.Rational(round(base * rng.uniform(0.8, 1.2) * 10**6), 10**6)
         pts.append(pt)
     return pts
 

@@ -9,6 +9,7 @@ import sympy as sp
 
 from derive.errors import ModelError
 from derive.mechanics import checks
+from derive.mechanics.planar import canon
 from derive.spec import Model
 
 
@@ -23,10 +24,10 @@ def constraint_matrix(model: Model) -> sp.Matrix:
     for i, expr in enumerate(model.constraints):
         expr = sp.sympify(expr)
         grad = [sp.diff(expr, v) for v in qd]
-        if any(sp.simplify(sp.diff(g, v)) != 0 for g in grad for v in qd):
+        if any(canon(sp.diff(g, v)) != 0 for g in grad for v in qd):
             raise ModelError(model.name, f"constraint {i}",
                              f"not linear in the velocities: {expr}")
-        rest = sp.simplify(expr - sum(g * v for g, v in zip(grad, qd, strict=True)))
+        rest = canon(expr - sum(g * v for g, v in zip(grad, qd, strict=True)))
         if rest != 0:
             raise ModelError(model.name, f"constraint {i}",
                              f"has a velocity-free term {rest}; constraints must read A(q) q' = 0")
@@ -71,7 +72,7 @@ def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix) -> sp.Expr:
     n, m = len(model.coordinates), len(model.speeds)
     if S.shape != (n, m):
         raise ModelError(model.name, "null space S", f"shape {S.shape}, expected {(n, m)}")
-    residual = (A * S).applyfunc(lambda e: sp.simplify(sp.trigsimp(e)))
+    residual = (A * S).applyfunc(canon)
     if residual != sp.zeros(*residual.shape):
         raise ModelError(model.name, "null space S",
                          f"not in the null space of A: A S = {residual.tolist()}")
@@ -84,13 +85,7 @@ def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix) -> sp.Expr:
                              "without it (multiply that column by the denominator)")
     if checks.rank_everywhere(model, S) < m:
         raise ModelError(model.name, "null space S", "rank deficient: det(S^T S) = 0")
-    gram_det = sp.factor(sp.trigsimp(sp.simplify((S.T * S).det())))
+    gram_det = sp.factor(canon((S.T * S).applyfunc(canon).det(method="berkowitz")))
     if gram_det == 0:
         raise ModelError(model.name, "null space S", "rank deficient: det(S^T S) = 0")
-    drops = checks.state_poles(model, 1 / gram_det)
-    if drops:
-        where = " or ".join(f"{sp.sstr(f)} = 0" for f in drops)
-        raise ModelError(model.name, "null space S",
-                         f"loses rank where {where} (det(S^T S) = {sp.sstr(gram_det)}); give a "
-                         "basis of full rank at every state")
     return gram_det

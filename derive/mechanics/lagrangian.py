@@ -6,11 +6,11 @@
 
 from __future__ import annotations
 
-import random
-
 import sympy as sp
 
 from derive.errors import ModelError
+from derive.mechanics import checks
+from derive.mechanics.planar import canon
 from derive.spec import Model
 
 
@@ -21,7 +21,7 @@ def body_rows(model: Model) -> list[tuple[sp.Expr, sp.Matrix, sp.Matrix | None]]
     frame at ``model.frame_angle`` (same norm as the inertial rows, smaller terms); per rotation
     (inertia, j, None) with j the gradient of the angle.
     """
-    tidy = lambda e: sp.trigsimp(sp.expand(e))  # noqa: E731
+    tidy = canon
     rows = []
     for body in model.bodies:
         px, py = (model.jacobian(sp.Matrix([c])) for c in body.position)
@@ -46,22 +46,11 @@ def mass_matrix(model: Model) -> sp.Matrix:
         M += weight * (row_x.T * row_x)
         if row_y is not None:
             M += weight * (row_y.T * row_y)
-    M = M.applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
-    if _singular_everywhere(model, M):
+    M = M.applyfunc(canon)
+    if checks.rank_everywhere(model, M) < n:
         raise ModelError(model.name, "mass matrix M", "singular for every state (det M = 0); "
                          "does every coordinate carry mass or inertia?")
     return M
-
-
-def _singular_everywhere(model: Model, M: sp.Matrix, probes: int = 3) -> bool:
-    """det M = 0 at every probe point (exact rationals; symbolic det of a 5x5 M takes minutes)."""
-    rng = random.Random(0)
-    free = sorted(M.free_symbols, key=sp.default_sort_key)
-    for _ in range(probes):
-        point = {s: sp.Rational(rng.randint(1, 97), rng.randint(1, 13)) for s in free}
-        if M.subs(point).evalf(30).det() != 0:
-            return False
-    return True
 
 
 def christoffel_bias(model: Model, M: sp.Matrix) -> sp.Matrix:

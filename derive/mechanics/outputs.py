@@ -17,6 +17,7 @@ import sympy as sp
 
 from derive.errors import ModelError
 from derive.mechanics import checks
+from derive.mechanics.planar import canon
 from derive.spec import Model, OutputFamily, symbols
 
 MAX_RELATIVE_DEGREE = 3
@@ -62,7 +63,7 @@ def _lie_g(h: sp.Expr, model: Model, speeds: tuple[str, ...] = ()) -> sp.Matrix:
 
 
 def _simplify(e: sp.Expr) -> sp.Expr:
-    return sp.factor_terms(sp.trigsimp(sp.expand(e)))
+    return canon(e)
 
 
 def check_symbols(model: Model, family: OutputFamily) -> tuple[sp.Symbol, ...]:
@@ -140,8 +141,7 @@ def analyse_family(model: Model, family: OutputFamily, S: sp.Matrix) -> FamilyAn
             gain = _lie_g(h, model, family.speeds).applyfunc(_simplify)
             if gain != sp.zeros(*gain.shape):
                 rows.append(gain)
-                # Left unsimplified: trigsimp of this term costs minutes and CSE does better.
-                drift.append(_lie_f(h, model, S))
+                drift.append(_simplify(_lie_f(h, model, S)))
                 degrees.append(k + 1)
                 break
             h = _simplify(_lie_f(h, model, S))

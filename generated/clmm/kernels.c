@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0b5970179f0c4a20a18d7e89dd0dbb975608ec5574dfcab2c6a741e98bc65d24
-// content:  sha256:7e6bce7a518abf3d1f24b8238830e13dc7d078ba8e7a060d21986778f0fa283d
+// inputs:   sha256:2a7ec0ee7ac4fa4be5b9d8d4eeaaae581e6ba3de00e66fb535ffbbaf2db29c07
+// content:  sha256:658ce5416c8d03bbc843753f0f106646e771d7be53f1f7bb61bea93867858669
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -128,55 +128,52 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (22) */
+    /* Intermediate terms (19) */
     const double _tmp0 = m0 + m1 + m2;
-    const double _tmp1 = nhgen_sin(phi);
+    const double _tmp1 = d0 - l;
     const double _tmp2 = phi + th1;
-    const double _tmp3 = nhgen_sin(_tmp2);
-    const double _tmp4 = l1*m2;
-    const double _tmp5 = lc1*m1;
-    const double _tmp6 = _tmp2 + th2;
-    const double _tmp7 = lc2*m2;
-    const double _tmp8 = _tmp7*nhgen_sin(_tmp6);
-    const double _tmp9 = _tmp3*_tmp4 + _tmp3*_tmp5 + _tmp8;
-    const double _tmp10 = -_tmp1*d0*m0 + _tmp1*l*m0 - _tmp9;
-    const double _tmp11 = -_tmp9;
-    const double _tmp12 = -_tmp8;
-    const double _tmp13 = m0*nhgen_cos(phi);
-    const double _tmp14 = nhgen_cos(_tmp2);
-    const double _tmp15 = _tmp7*nhgen_cos(_tmp6);
-    const double _tmp16 = _tmp14*_tmp4 + _tmp14*_tmp5 + _tmp15;
-    const double _tmp17 = _tmp13*d0 - _tmp13*l + _tmp16;
-    const double _tmp18 = _tmp4*lc2*nhgen_cos(th2);
-    const double _tmp19 = J2 + (lc2*lc2)*m2;
-    const double _tmp20 = J1 + 2*_tmp18 + _tmp19 + (l1*l1)*m2 + (lc1*lc1)*m1;
-    const double _tmp21 = _tmp18 + _tmp19;
+    const double _tmp3 = _tmp2 + th2;
+    const double _tmp4 = lc2*m2;
+    const double _tmp5 = _tmp4*nhgen_sin(_tmp3);
+    const double _tmp6 = l1*m2;
+    const double _tmp7 = _tmp6 + lc1*m1;
+    const double _tmp8 = _tmp5 + _tmp7*nhgen_sin(_tmp2);
+    const double _tmp9 = -_tmp1*m0*nhgen_sin(phi) - _tmp8;
+    const double _tmp10 = -_tmp8;
+    const double _tmp11 = -_tmp5;
+    const double _tmp12 = _tmp4*nhgen_cos(_tmp3);
+    const double _tmp13 = _tmp12 + _tmp7*nhgen_cos(_tmp2);
+    const double _tmp14 = _tmp1*m0*nhgen_cos(phi) + _tmp13;
+    const double _tmp15 = _tmp6*lc2*nhgen_cos(th2);
+    const double _tmp16 = J2 + (lc2*lc2)*m2;
+    const double _tmp17 = J1 + 2*_tmp15 + _tmp16 + (l1*l1)*m2 + (lc1*lc1)*m1;
+    const double _tmp18 = _tmp15 + _tmp16;
     /* Outputs */
     double _blk_out[25] = {0.0};
     _blk_out[0] = _tmp0;
-    _blk_out[2] = _tmp10;
-    _blk_out[3] = _tmp11;
-    _blk_out[4] = _tmp12;
+    _blk_out[2] = _tmp9;
+    _blk_out[3] = _tmp10;
+    _blk_out[4] = _tmp11;
     _blk_out[6] = _tmp0;
-    _blk_out[7] = _tmp17;
-    _blk_out[8] = _tmp16;
-    _blk_out[9] = _tmp15;
-    _blk_out[10] = _tmp10;
-    _blk_out[11] = _tmp17;
-    _blk_out[12] = J0 + _tmp20 + (d0*d0)*m0 - 2*d0*l*m0 + (l*l)*m0;
-    _blk_out[13] = _tmp20;
-    _blk_out[14] = _tmp21;
-    _blk_out[15] = _tmp11;
-    _blk_out[16] = _tmp16;
-    _blk_out[17] = _tmp20;
-    _blk_out[18] = _tmp20;
-    _blk_out[19] = _tmp21;
-    _blk_out[20] = _tmp12;
-    _blk_out[21] = _tmp15;
-    _blk_out[22] = _tmp21;
-    _blk_out[23] = _tmp21;
-    _blk_out[24] = _tmp19;
-    /* Total ops: 63 */
+    _blk_out[7] = _tmp14;
+    _blk_out[8] = _tmp13;
+    _blk_out[9] = _tmp12;
+    _blk_out[10] = _tmp9;
+    _blk_out[11] = _tmp14;
+    _blk_out[12] = J0 + _tmp17 + (d0*d0)*m0 - 2*d0*l*m0 + (l*l)*m0;
+    _blk_out[13] = _tmp17;
+    _blk_out[14] = _tmp18;
+    _blk_out[15] = _tmp10;
+    _blk_out[16] = _tmp13;
+    _blk_out[17] = _tmp17;
+    _blk_out[18] = _tmp17;
+    _blk_out[19] = _tmp18;
+    _blk_out[20] = _tmp11;
+    _blk_out[21] = _tmp12;
+    _blk_out[22] = _tmp18;
+    _blk_out[23] = _tmp18;
+    _blk_out[24] = _tmp16;
+    /* Total ops: 57 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -257,7 +254,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {5, 5}, 25, 63,
+    2, {5, 5}, 25, 57,
 };
 
 const nhgen_kernel_meta *clmm_mass_matrix_meta(void)
@@ -787,54 +784,48 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (28) */
-    const double _tmp0 = m1 + m2;
-    const double _tmp1 = (1.0/l);
-    const double _tmp2 = nhgen_sin(th1);
-    const double _tmp3 = l1*m2;
-    const double _tmp4 = lc1*m1;
-    const double _tmp5 = th1 + th2;
-    const double _tmp6 = lc2*m2;
-    const double _tmp7 = _tmp6*nhgen_sin(_tmp5);
-    const double _tmp8 = _tmp2*_tmp3 + _tmp2*_tmp4 + _tmp7;
-    const double _tmp9 = -_tmp1*_tmp8;
-    const double _tmp10 = -_tmp8;
-    const double _tmp11 = -_tmp7;
-    const double _tmp12 = (1.0/(l*l));
-    const double _tmp13 = (lc1*lc1)*m1;
-    const double _tmp14 = (l1*l1)*m2;
-    const double _tmp15 = (lc2*lc2)*m2;
-    const double _tmp16 = nhgen_cos(th1);
-    const double _tmp17 = _tmp16*_tmp3;
-    const double _tmp18 = 2*_tmp1;
-    const double _tmp19 = _tmp16*_tmp4;
-    const double _tmp20 = _tmp6*nhgen_cos(_tmp5);
-    const double _tmp21 = _tmp3*lc2*nhgen_cos(th2);
-    const double _tmp22 = 2*_tmp21;
-    const double _tmp23 = J2*_tmp1 + _tmp1*_tmp15 + _tmp20;
-    const double _tmp24 = J1*_tmp1 + _tmp1*_tmp13 + _tmp1*_tmp14 + _tmp17 + _tmp18*_tmp21 + _tmp19 + _tmp23;
-    const double _tmp25 = _tmp1*_tmp21 + _tmp23;
-    const double _tmp26 = J2 + _tmp15;
-    const double _tmp27 = _tmp21 + _tmp26;
+    /* Intermediate terms (22) */
+    const double _tmp0 = (1.0/l);
+    const double _tmp1 = th1 + th2;
+    const double _tmp2 = lc2*m2;
+    const double _tmp3 = _tmp2*nhgen_sin(_tmp1);
+    const double _tmp4 = l1*m2;
+    const double _tmp5 = _tmp4 + lc1*m1;
+    const double _tmp6 = _tmp5*nhgen_sin(th1);
+    const double _tmp7 = -_tmp0*_tmp3 - _tmp0*_tmp6;
+    const double _tmp8 = -_tmp3 - _tmp6;
+    const double _tmp9 = -_tmp3;
+    const double _tmp10 = (l*l);
+    const double _tmp11 = (1.0/_tmp10);
+    const double _tmp12 = _tmp4*lc2*nhgen_cos(th2);
+    const double _tmp13 = 2*_tmp12;
+    const double _tmp14 = _tmp2*nhgen_cos(_tmp1);
+    const double _tmp15 = 2*_tmp0;
+    const double _tmp16 = _tmp5*nhgen_cos(th1);
+    const double _tmp17 = J2 + (lc2*lc2)*m2;
+    const double _tmp18 = J1 + _tmp17 + (l1*l1)*m2 + (lc1*lc1)*m1;
+    const double _tmp19 = _tmp0*_tmp18 + _tmp12*_tmp15 + _tmp14 + _tmp16;
+    const double _tmp20 = _tmp0*_tmp12 + _tmp0*_tmp17 + _tmp14;
+    const double _tmp21 = _tmp12 + _tmp17;
     /* Outputs */
     double _blk_out[16] = {0.0};
-    _blk_out[0] = _tmp0 + m0;
-    _blk_out[1] = _tmp9;
-    _blk_out[2] = _tmp10;
-    _blk_out[3] = _tmp11;
-    _blk_out[4] = _tmp9;
-    _blk_out[5] = J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp0 + _tmp12*_tmp13 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp22 + _tmp12*(d0*d0)*m0 + _tmp17*_tmp18 + _tmp18*_tmp19 + _tmp18*_tmp20;
-    _blk_out[6] = _tmp24;
-    _blk_out[7] = _tmp25;
-    _blk_out[8] = _tmp10;
-    _blk_out[9] = _tmp24;
-    _blk_out[10] = J1 + _tmp13 + _tmp14 + _tmp22 + _tmp26;
-    _blk_out[11] = _tmp27;
-    _blk_out[12] = _tmp11;
-    _blk_out[13] = _tmp25;
-    _blk_out[14] = _tmp27;
-    _blk_out[15] = _tmp26;
-    /* Total ops: 82 */
+    _blk_out[0] = m0 + m1 + m2;
+    _blk_out[1] = _tmp7;
+    _blk_out[2] = _tmp8;
+    _blk_out[3] = _tmp9;
+    _blk_out[4] = _tmp7;
+    _blk_out[5] = _tmp11*_tmp13 + _tmp11*(J0 + _tmp10*m1 + _tmp10*m2 + _tmp18 + (d0*d0)*m0) + _tmp14*_tmp15 + _tmp15*_tmp16;
+    _blk_out[6] = _tmp19;
+    _blk_out[7] = _tmp20;
+    _blk_out[8] = _tmp8;
+    _blk_out[9] = _tmp19;
+    _blk_out[10] = _tmp13 + _tmp18;
+    _blk_out[11] = _tmp21;
+    _blk_out[12] = _tmp9;
+    _blk_out[13] = _tmp20;
+    _blk_out[14] = _tmp21;
+    _blk_out[15] = _tmp17;
+    /* Total ops: 66 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -906,7 +897,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {4, 4}, 16, 82,
+    2, {4, 4}, 16, 66,
 };
 
 const nhgen_kernel_meta *clmm_reduced_mass_matrix_meta(void)
@@ -934,56 +925,44 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (42) */
-    const double _tmp0 = th1 + th2;
-    const double _tmp1 = nhgen_cos(_tmp0);
+    /* Intermediate terms (30) */
+    const double _tmp0 = (th2_dot*th2_dot);
+    const double _tmp1 = th1 + th2;
     const double _tmp2 = lc2*m2;
-    const double _tmp3 = _tmp1*_tmp2;
-    const double _tmp4 = 2*th2_dot;
-    const double _tmp5 = _tmp4*th1_dot;
-    const double _tmp6 = (th2_dot*th2_dot);
-    const double _tmp7 = (th1_dot*th1_dot);
-    const double _tmp8 = nhgen_cos(th1);
-    const double _tmp9 = l1*m2;
-    const double _tmp10 = _tmp8*_tmp9;
-    const double _tmp11 = lc1*m1;
-    const double _tmp12 = _tmp11*_tmp8;
-    const double _tmp13 = (1.0/l);
-    const double _tmp14 = _tmp13*m2;
-    const double _tmp15 = _tmp14*l1;
-    const double _tmp16 = 2*th1_dot;
-    const double _tmp17 = _tmp16*_tmp8;
-    const double _tmp18 = _tmp13*m1;
-    const double _tmp19 = _tmp18*lc1;
-    const double _tmp20 = _tmp14*lc2;
-    const double _tmp21 = _tmp1*_tmp20;
-    const double _tmp22 = (u2*u2);
-    const double _tmp23 = (1.0/(l*l));
-    const double _tmp24 = _tmp23*d0*m0;
-    const double _tmp25 = _tmp10*_tmp23;
-    const double _tmp26 = _tmp12*_tmp23;
-    const double _tmp27 = _tmp23*_tmp3;
-    const double _tmp28 = nhgen_sin(_tmp0);
-    const double _tmp29 = _tmp2*_tmp28;
-    const double _tmp30 = nhgen_sin(th2);
-    const double _tmp31 = _tmp30*l1;
-    const double _tmp32 = _tmp20*_tmp31;
-    const double _tmp33 = nhgen_sin(th1);
-    const double _tmp34 = _tmp18*u2;
-    const double _tmp35 = _tmp14*u2;
-    const double _tmp36 = _tmp15*_tmp33;
-    const double _tmp37 = _tmp19*_tmp33;
-    const double _tmp38 = _tmp30*_tmp9*lc2;
-    const double _tmp39 = _tmp20*_tmp28;
-    const double _tmp40 = _tmp35*lc2;
-    const double _tmp41 = _tmp13*u2;
+    const double _tmp3 = _tmp2*nhgen_cos(_tmp1);
+    const double _tmp4 = th1_dot*th2_dot;
+    const double _tmp5 = 2*_tmp4;
+    const double _tmp6 = th2_dot*u2;
+    const double _tmp7 = (1.0/l);
+    const double _tmp8 = _tmp3*_tmp7;
+    const double _tmp9 = 2*_tmp8;
+    const double _tmp10 = (th1_dot*th1_dot);
+    const double _tmp11 = l1*m2;
+    const double _tmp12 = _tmp11 + lc1*m1;
+    const double _tmp13 = _tmp12*nhgen_cos(th1);
+    const double _tmp14 = _tmp13*_tmp7;
+    const double _tmp15 = (u2*u2);
+    const double _tmp16 = (1.0/(l*l));
+    const double _tmp17 = _tmp13*_tmp16 + _tmp16*_tmp3 + _tmp16*(d0*m0 + l*m1 + l*m2);
+    const double _tmp18 = _tmp2*nhgen_sin(_tmp1);
+    const double _tmp19 = 2*_tmp18;
+    const double _tmp20 = _tmp11*lc2*nhgen_sin(th2);
+    const double _tmp21 = _tmp20*_tmp7;
+    const double _tmp22 = 2*_tmp21;
+    const double _tmp23 = _tmp12*nhgen_sin(th1);
+    const double _tmp24 = _tmp16*_tmp20;
+    const double _tmp25 = _tmp19*_tmp7;
+    const double _tmp26 = _tmp23*_tmp7;
+    const double _tmp27 = th1_dot*u2;
+    const double _tmp28 = u1*u2;
+    const double _tmp29 = _tmp18*_tmp7;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp22*(-_tmp14 - _tmp18 - _tmp24 - _tmp25 - _tmp26 - _tmp27) - _tmp3*_tmp5 - _tmp3*_tmp6 + _tmp7*(-_tmp10 - _tmp12 - _tmp3) + u2*(-_tmp15*_tmp17 - _tmp16*_tmp21 - _tmp17*_tmp19 - _tmp21*_tmp4);
-    _blk_out[1] = _tmp6*(-_tmp29 - _tmp32) + _tmp7*(-_tmp11*_tmp33 - _tmp29 - _tmp33*_tmp9) + th1_dot*(-_tmp29*_tmp4 - _tmp32*_tmp4) + u1*(_tmp24*u2 + _tmp25*u2 + _tmp26*u2 + _tmp27*u2 + _tmp34 + _tmp35) + u2*(-_tmp16*_tmp36 - _tmp16*_tmp37 - _tmp16*_tmp39 - _tmp23*_tmp38*_tmp4 - _tmp39*_tmp4);
-    _blk_out[2] = _tmp22*(_tmp36 + _tmp37 + _tmp39) - _tmp31*_tmp4*_tmp40 - _tmp38*_tmp5 - _tmp38*_tmp6 + u1*(_tmp1*_tmp40 + _tmp34*_tmp8*lc1 + _tmp35*_tmp8*l1);
-    _blk_out[3] = _tmp2*(_tmp1*_tmp41*u1 + _tmp16*_tmp31*_tmp41 + _tmp22*(_tmp13*_tmp28 + _tmp23*_tmp31) + _tmp31*_tmp7);
-    /* Total ops: 143 */
+    _blk_out[0] = -_tmp0*_tmp3 + _tmp10*(-_tmp13 - _tmp3) - _tmp15*_tmp17 - _tmp3*_tmp5 - _tmp6*_tmp9 + th1_dot*u2*(-2*_tmp14 - _tmp9);
+    _blk_out[1] = _tmp0*(-_tmp18 - _tmp21) + _tmp10*(-_tmp18 - _tmp23) + _tmp17*_tmp28 + _tmp27*(-_tmp25 - 2*_tmp26) + _tmp4*(-_tmp19 - _tmp22) + _tmp6*(-2*_tmp24 - _tmp25);
+    _blk_out[2] = -_tmp0*_tmp20 + _tmp15*(_tmp26 + _tmp29) - _tmp20*_tmp5 - _tmp22*_tmp6 + u1*u2*(_tmp14 + _tmp8);
+    _blk_out[3] = _tmp10*_tmp20 + _tmp15*(_tmp24 + _tmp29) + _tmp22*_tmp27 + _tmp28*_tmp8;
+    /* Total ops: 107 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1047,7 +1026,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {4, 1}, 4, 143,
+    1, {4, 1}, 4, 107,
 };
 
 const nhgen_kernel_meta *clmm_reduced_bias_meta(void)
@@ -1217,70 +1196,52 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (63) */
+    /* Intermediate terms (45) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp2 = (1.0/l);
     const double _tmp3 = _tmp2*u2;
-    const double _tmp4 = m1 + m2;
-    const double _tmp5 = nhgen_sin(th1);
-    const double _tmp6 = l1*m2;
-    const double _tmp7 = lc1*m1;
-    const double _tmp8 = th1 + th2;
-    const double _tmp9 = nhgen_sin(_tmp8);
-    const double _tmp10 = lc2*m2;
-    const double _tmp11 = _tmp10*_tmp9;
-    const double _tmp12 = _tmp11 + _tmp5*_tmp6 + _tmp5*_tmp7;
-    const double _tmp13 = -_tmp12*_tmp2;
-    const double _tmp14 = -_tmp12;
-    const double _tmp15 = -_tmp11;
-    const double _tmp16 = (1.0/(l*l));
-    const double _tmp17 = _tmp16*m0;
-    const double _tmp18 = (lc1*lc1)*m1;
-    const double _tmp19 = (l1*l1)*m2;
-    const double _tmp20 = (lc2*lc2)*m2;
-    const double _tmp21 = _tmp2*m2;
-    const double _tmp22 = _tmp21*l1;
-    const double _tmp23 = nhgen_cos(th1);
-    const double _tmp24 = 2*_tmp23;
-    const double _tmp25 = _tmp22*_tmp24;
-    const double _tmp26 = _tmp2*m1;
-    const double _tmp27 = _tmp26*lc1;
-    const double _tmp28 = _tmp24*_tmp27;
-    const double _tmp29 = nhgen_cos(_tmp8);
-    const double _tmp30 = _tmp21*lc2;
-    const double _tmp31 = 2*_tmp30;
-    const double _tmp32 = _tmp29*_tmp31;
-    const double _tmp33 = lc2*nhgen_cos(th2);
-    const double _tmp34 = _tmp33*_tmp6;
-    const double _tmp35 = 2*_tmp34;
-    const double _tmp36 = _tmp22*_tmp33;
-    const double _tmp37 = _tmp23*_tmp6;
-    const double _tmp38 = _tmp23*_tmp7;
-    const double _tmp39 = _tmp10*_tmp29;
-    const double _tmp40 = _tmp37 + _tmp38 + _tmp39;
-    const double _tmp41 = J2*_tmp2 + _tmp2*_tmp20;
-    const double _tmp42 = J1*_tmp2 + _tmp18*_tmp2 + _tmp19*_tmp2 + 2*_tmp36 + _tmp40 + _tmp41;
-    const double _tmp43 = _tmp36 + _tmp39 + _tmp41;
-    const double _tmp44 = J2 + _tmp20;
-    const double _tmp45 = _tmp34 + _tmp44;
-    const double _tmp46 = 2*th2_dot;
-    const double _tmp47 = _tmp46*th1_dot;
-    const double _tmp48 = (th2_dot*th2_dot);
-    const double _tmp49 = (th1_dot*th1_dot);
-    const double _tmp50 = (u2*u2);
-    const double _tmp51 = _tmp17*d0;
-    const double _tmp52 = _tmp16*_tmp37;
-    const double _tmp53 = _tmp16*_tmp38;
-    const double _tmp54 = _tmp16*_tmp39;
-    const double _tmp55 = nhgen_sin(th2);
-    const double _tmp56 = _tmp55*l1;
-    const double _tmp57 = _tmp22*_tmp5;
-    const double _tmp58 = 2*th1_dot;
-    const double _tmp59 = _tmp27*_tmp5;
-    const double _tmp60 = _tmp55*_tmp6*lc2;
-    const double _tmp61 = _tmp46*_tmp60;
-    const double _tmp62 = _tmp30*_tmp9;
+    const double _tmp4 = th1 + th2;
+    const double _tmp5 = lc2*m2;
+    const double _tmp6 = _tmp5*nhgen_sin(_tmp4);
+    const double _tmp7 = _tmp2*_tmp6;
+    const double _tmp8 = l1*m2;
+    const double _tmp9 = _tmp8 + lc1*m1;
+    const double _tmp10 = _tmp9*nhgen_sin(th1);
+    const double _tmp11 = _tmp10*_tmp2;
+    const double _tmp12 = _tmp11 + _tmp7;
+    const double _tmp13 = -_tmp12;
+    const double _tmp14 = -_tmp10 - _tmp6;
+    const double _tmp15 = -_tmp6;
+    const double _tmp16 = (l*l);
+    const double _tmp17 = (1.0/_tmp16);
+    const double _tmp18 = J2 + (lc2*lc2)*m2;
+    const double _tmp19 = J1 + _tmp18 + (l1*l1)*m2 + (lc1*lc1)*m1;
+    const double _tmp20 = _tmp8*lc2;
+    const double _tmp21 = _tmp20*nhgen_cos(th2);
+    const double _tmp22 = 2*_tmp21;
+    const double _tmp23 = _tmp5*nhgen_cos(_tmp4);
+    const double _tmp24 = _tmp2*_tmp23;
+    const double _tmp25 = _tmp9*nhgen_cos(th1);
+    const double _tmp26 = _tmp2*_tmp25;
+    const double _tmp27 = 2*_tmp24 + 2*_tmp26;
+    const double _tmp28 = _tmp2*_tmp21;
+    const double _tmp29 = _tmp23 + _tmp25;
+    const double _tmp30 = _tmp19*_tmp2 + 2*_tmp28 + _tmp29;
+    const double _tmp31 = _tmp18*_tmp2 + _tmp23 + _tmp28;
+    const double _tmp32 = _tmp18 + _tmp21;
+    const double _tmp33 = (th2_dot*th2_dot);
+    const double _tmp34 = th1_dot*th2_dot;
+    const double _tmp35 = 2*_tmp23;
+    const double _tmp36 = _tmp3*th2_dot;
+    const double _tmp37 = (th1_dot*th1_dot);
+    const double _tmp38 = (u2*u2);
+    const double _tmp39 = _tmp17*_tmp23 + _tmp17*_tmp25 + _tmp17*(d0*m0 + l*m1 + l*m2);
+    const double _tmp40 = _tmp20*nhgen_sin(th2);
+    const double _tmp41 = _tmp2*_tmp40;
+    const double _tmp42 = _tmp17*_tmp40;
+    const double _tmp43 = 2*_tmp7;
+    const double _tmp44 = 2*_tmp40;
     /* Outputs */
     double _blk_qdot[5] = {0.0};
     _blk_qdot[0] = _tmp0*u1 - _tmp1*u2;
@@ -1289,27 +1250,27 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_qdot[3] = th1_dot;
     _blk_qdot[4] = th2_dot;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp4 + m0;
+    _blk_Mr[0] = m0 + m1 + m2;
     _blk_Mr[1] = _tmp13;
     _blk_Mr[2] = _tmp14;
     _blk_Mr[3] = _tmp15;
     _blk_Mr[4] = _tmp13;
-    _blk_Mr[5] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp35 + _tmp17*(d0*d0) + _tmp25 + _tmp28 + _tmp32 + _tmp4;
-    _blk_Mr[6] = _tmp42;
-    _blk_Mr[7] = _tmp43;
+    _blk_Mr[5] = _tmp17*_tmp22 + _tmp17*(J0 + _tmp16*m1 + _tmp16*m2 + _tmp19 + (d0*d0)*m0) + _tmp27;
+    _blk_Mr[6] = _tmp30;
+    _blk_Mr[7] = _tmp31;
     _blk_Mr[8] = _tmp14;
-    _blk_Mr[9] = _tmp42;
-    _blk_Mr[10] = J1 + _tmp18 + _tmp19 + _tmp35 + _tmp44;
-    _blk_Mr[11] = _tmp45;
+    _blk_Mr[9] = _tmp30;
+    _blk_Mr[10] = _tmp19 + _tmp22;
+    _blk_Mr[11] = _tmp32;
     _blk_Mr[12] = _tmp15;
-    _blk_Mr[13] = _tmp43;
-    _blk_Mr[14] = _tmp45;
-    _blk_Mr[15] = _tmp44;
+    _blk_Mr[13] = _tmp31;
+    _blk_Mr[14] = _tmp32;
+    _blk_Mr[15] = _tmp18;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp39*_tmp47 - _tmp39*_tmp48 - _tmp40*_tmp49 + _tmp50*(-_tmp21 - _tmp26 - _tmp51 - _tmp52 - _tmp53 - _tmp54) + u2*(-_tmp25*th1_dot - _tmp28*th1_dot - _tmp32*th1_dot - _tmp32*th2_dot);
-    _blk_Vr[1] = _tmp14*_tmp49 + _tmp48*(-_tmp11 - _tmp30*_tmp56) + th1_dot*(-_tmp11*_tmp46 - _tmp31*_tmp56*th2_dot) + u1*(_tmp3*m1 + _tmp3*m2 + _tmp51*u2 + _tmp52*u2 + _tmp53*u2 + _tmp54*u2) + u2*(-_tmp16*_tmp61 - _tmp46*_tmp62 - _tmp57*_tmp58 - _tmp58*_tmp59 - _tmp58*_tmp62);
-    _blk_Vr[2] = -_tmp3*_tmp61 - _tmp47*_tmp60 - _tmp48*_tmp60 + _tmp50*(_tmp57 + _tmp59 + _tmp62) + u1*(_tmp3*_tmp37 + _tmp3*_tmp38 + _tmp3*_tmp39);
-    _blk_Vr[3] = _tmp10*(_tmp29*_tmp3*u1 + _tmp3*_tmp56*_tmp58 + _tmp49*_tmp56 + _tmp50*(_tmp16*_tmp56 + _tmp2*_tmp9));
+    _blk_Vr[0] = -_tmp23*_tmp33 - _tmp27*th1_dot*u2 - _tmp29*_tmp37 - _tmp34*_tmp35 - _tmp35*_tmp36 - _tmp38*_tmp39;
+    _blk_Vr[1] = _tmp14*_tmp37 + _tmp33*(-_tmp41 - _tmp6) + _tmp34*(-2*_tmp41 - 2*_tmp6) + _tmp39*u1*u2 + th1_dot*u2*(-2*_tmp11 - _tmp43) + th2_dot*u2*(-2*_tmp42 - _tmp43);
+    _blk_Vr[2] = _tmp12*_tmp38 - _tmp33*_tmp40 - _tmp34*_tmp44 - _tmp36*_tmp44 + u1*u2*(_tmp24 + _tmp26);
+    _blk_Vr[3] = _tmp23*_tmp3*u1 + _tmp3*_tmp44*th1_dot + _tmp37*_tmp40 + _tmp38*(_tmp42 + _tmp7);
     double _blk_rhs[4];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1388,7 +1349,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[6] = _blk_etad[1];
     _blk_out[7] = _blk_etad[2];
     _blk_out[8] = _blk_etad[3];
-    /* Total ops: 206 */
+    /* Total ops: 158 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1461,7 +1422,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {9, 1}, 9, 206,
+    1, {9, 1}, 9, 158,
 };
 
 const nhgen_kernel_meta *clmm_forward_dynamics_meta(void)
@@ -1492,93 +1453,75 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (63) */
-    const double _tmp0 = m1 + m2;
-    const double _tmp1 = (1.0/l);
-    const double _tmp2 = nhgen_sin(th1);
-    const double _tmp3 = l1*m2;
-    const double _tmp4 = lc1*m1;
-    const double _tmp5 = th1 + th2;
-    const double _tmp6 = nhgen_sin(_tmp5);
-    const double _tmp7 = lc2*m2;
-    const double _tmp8 = _tmp6*_tmp7;
-    const double _tmp9 = _tmp2*_tmp3 + _tmp2*_tmp4 + _tmp8;
-    const double _tmp10 = -_tmp1*_tmp9;
-    const double _tmp11 = -_tmp9;
-    const double _tmp12 = -_tmp8;
-    const double _tmp13 = (1.0/(l*l));
-    const double _tmp14 = _tmp13*m0;
-    const double _tmp15 = (lc1*lc1)*m1;
-    const double _tmp16 = (l1*l1)*m2;
-    const double _tmp17 = (lc2*lc2)*m2;
-    const double _tmp18 = _tmp1*m2;
-    const double _tmp19 = _tmp18*l1;
-    const double _tmp20 = nhgen_cos(th1);
-    const double _tmp21 = 2*_tmp20;
-    const double _tmp22 = _tmp19*_tmp21;
-    const double _tmp23 = _tmp1*m1;
-    const double _tmp24 = _tmp23*lc1;
-    const double _tmp25 = _tmp21*_tmp24;
-    const double _tmp26 = nhgen_cos(_tmp5);
-    const double _tmp27 = _tmp18*lc2;
-    const double _tmp28 = 2*_tmp27;
-    const double _tmp29 = _tmp26*_tmp28;
-    const double _tmp30 = lc2*nhgen_cos(th2);
-    const double _tmp31 = _tmp3*_tmp30;
-    const double _tmp32 = 2*_tmp31;
-    const double _tmp33 = _tmp19*_tmp30;
-    const double _tmp34 = _tmp20*_tmp3;
-    const double _tmp35 = _tmp20*_tmp4;
-    const double _tmp36 = _tmp26*_tmp7;
-    const double _tmp37 = _tmp34 + _tmp35 + _tmp36;
-    const double _tmp38 = J2*_tmp1 + _tmp1*_tmp17;
-    const double _tmp39 = J1*_tmp1 + _tmp1*_tmp15 + _tmp1*_tmp16 + 2*_tmp33 + _tmp37 + _tmp38;
-    const double _tmp40 = _tmp33 + _tmp36 + _tmp38;
-    const double _tmp41 = J2 + _tmp17;
-    const double _tmp42 = _tmp31 + _tmp41;
-    const double _tmp43 = 2*th2_dot;
-    const double _tmp44 = _tmp43*th1_dot;
-    const double _tmp45 = (th2_dot*th2_dot);
-    const double _tmp46 = (th1_dot*th1_dot);
-    const double _tmp47 = (u2*u2);
-    const double _tmp48 = _tmp14*d0;
-    const double _tmp49 = _tmp13*_tmp34;
-    const double _tmp50 = _tmp13*_tmp35;
-    const double _tmp51 = _tmp13*_tmp36;
-    const double _tmp52 = nhgen_sin(th2);
-    const double _tmp53 = _tmp52*l1;
-    const double _tmp54 = _tmp23*u2;
-    const double _tmp55 = _tmp18*u2;
-    const double _tmp56 = _tmp19*_tmp2;
-    const double _tmp57 = 2*th1_dot;
-    const double _tmp58 = _tmp2*_tmp24;
-    const double _tmp59 = _tmp3*_tmp52*lc2;
-    const double _tmp60 = _tmp27*_tmp6;
-    const double _tmp61 = _tmp55*lc2;
-    const double _tmp62 = _tmp1*u2;
+    /* Intermediate terms (45) */
+    const double _tmp0 = (1.0/l);
+    const double _tmp1 = th1 + th2;
+    const double _tmp2 = lc2*m2;
+    const double _tmp3 = _tmp2*nhgen_sin(_tmp1);
+    const double _tmp4 = _tmp0*_tmp3;
+    const double _tmp5 = l1*m2;
+    const double _tmp6 = _tmp5 + lc1*m1;
+    const double _tmp7 = _tmp6*nhgen_sin(th1);
+    const double _tmp8 = _tmp0*_tmp7;
+    const double _tmp9 = _tmp4 + _tmp8;
+    const double _tmp10 = -_tmp9;
+    const double _tmp11 = -_tmp3 - _tmp7;
+    const double _tmp12 = -_tmp3;
+    const double _tmp13 = (l*l);
+    const double _tmp14 = (1.0/_tmp13);
+    const double _tmp15 = J2 + (lc2*lc2)*m2;
+    const double _tmp16 = J1 + _tmp15 + (l1*l1)*m2 + (lc1*lc1)*m1;
+    const double _tmp17 = _tmp5*lc2;
+    const double _tmp18 = _tmp17*nhgen_cos(th2);
+    const double _tmp19 = 2*_tmp18;
+    const double _tmp20 = _tmp2*nhgen_cos(_tmp1);
+    const double _tmp21 = _tmp0*_tmp20;
+    const double _tmp22 = 2*_tmp21;
+    const double _tmp23 = _tmp6*nhgen_cos(th1);
+    const double _tmp24 = _tmp0*_tmp23;
+    const double _tmp25 = _tmp22 + 2*_tmp24;
+    const double _tmp26 = _tmp0*_tmp18;
+    const double _tmp27 = _tmp20 + _tmp23;
+    const double _tmp28 = _tmp0*_tmp16 + 2*_tmp26 + _tmp27;
+    const double _tmp29 = _tmp0*_tmp15 + _tmp20 + _tmp26;
+    const double _tmp30 = _tmp15 + _tmp18;
+    const double _tmp31 = (th2_dot*th2_dot);
+    const double _tmp32 = th1_dot*th2_dot;
+    const double _tmp33 = 2*_tmp32;
+    const double _tmp34 = th2_dot*u2;
+    const double _tmp35 = (th1_dot*th1_dot);
+    const double _tmp36 = (u2*u2);
+    const double _tmp37 = _tmp14*_tmp20 + _tmp14*_tmp23 + _tmp14*(d0*m0 + l*m1 + l*m2);
+    const double _tmp38 = _tmp17*nhgen_sin(th2);
+    const double _tmp39 = _tmp0*_tmp38;
+    const double _tmp40 = 2*_tmp39;
+    const double _tmp41 = _tmp14*_tmp38;
+    const double _tmp42 = 2*_tmp4;
+    const double _tmp43 = th1_dot*u2;
+    const double _tmp44 = u1*u2;
     /* Outputs */
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp0 + m0;
+    _blk_Mr[0] = m0 + m1 + m2;
     _blk_Mr[1] = _tmp10;
     _blk_Mr[2] = _tmp11;
     _blk_Mr[3] = _tmp12;
     _blk_Mr[4] = _tmp10;
-    _blk_Mr[5] = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp32 + _tmp14*(d0*d0) + _tmp22 + _tmp25 + _tmp29;
-    _blk_Mr[6] = _tmp39;
-    _blk_Mr[7] = _tmp40;
+    _blk_Mr[5] = _tmp14*_tmp19 + _tmp14*(J0 + _tmp13*m1 + _tmp13*m2 + _tmp16 + (d0*d0)*m0) + _tmp25;
+    _blk_Mr[6] = _tmp28;
+    _blk_Mr[7] = _tmp29;
     _blk_Mr[8] = _tmp11;
-    _blk_Mr[9] = _tmp39;
-    _blk_Mr[10] = J1 + _tmp15 + _tmp16 + _tmp32 + _tmp41;
-    _blk_Mr[11] = _tmp42;
+    _blk_Mr[9] = _tmp28;
+    _blk_Mr[10] = _tmp16 + _tmp19;
+    _blk_Mr[11] = _tmp30;
     _blk_Mr[12] = _tmp12;
-    _blk_Mr[13] = _tmp40;
-    _blk_Mr[14] = _tmp42;
-    _blk_Mr[15] = _tmp41;
+    _blk_Mr[13] = _tmp29;
+    _blk_Mr[14] = _tmp30;
+    _blk_Mr[15] = _tmp15;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp36*_tmp44 - _tmp36*_tmp45 - _tmp37*_tmp46 + _tmp47*(-_tmp18 - _tmp23 - _tmp48 - _tmp49 - _tmp50 - _tmp51) + u2*(-_tmp22*th1_dot - _tmp25*th1_dot - _tmp29*th1_dot - _tmp29*th2_dot);
-    _blk_Vr[1] = _tmp11*_tmp46 + _tmp45*(-_tmp27*_tmp53 - _tmp8) + th1_dot*(-_tmp28*_tmp53*th2_dot - _tmp43*_tmp8) + u1*(_tmp48*u2 + _tmp49*u2 + _tmp50*u2 + _tmp51*u2 + _tmp54 + _tmp55) + u2*(-_tmp13*_tmp43*_tmp59 - _tmp43*_tmp60 - _tmp56*_tmp57 - _tmp57*_tmp58 - _tmp57*_tmp60);
-    _blk_Vr[2] = -_tmp43*_tmp53*_tmp61 - _tmp44*_tmp59 - _tmp45*_tmp59 + _tmp47*(_tmp56 + _tmp58 + _tmp60) + u1*(_tmp20*_tmp54*lc1 + _tmp20*_tmp55*l1 + _tmp26*_tmp61);
-    _blk_Vr[3] = _tmp7*(_tmp26*_tmp62*u1 + _tmp46*_tmp53 + _tmp47*(_tmp1*_tmp6 + _tmp13*_tmp53) + _tmp53*_tmp57*_tmp62);
+    _blk_Vr[0] = -_tmp20*_tmp31 - _tmp20*_tmp33 - _tmp22*_tmp34 - _tmp25*th1_dot*u2 - _tmp27*_tmp35 - _tmp36*_tmp37;
+    _blk_Vr[1] = _tmp11*_tmp35 + _tmp31*(-_tmp3 - _tmp39) + _tmp32*(-2*_tmp3 - _tmp40) + _tmp34*(-2*_tmp41 - _tmp42) + _tmp37*_tmp44 + _tmp43*(-_tmp42 - 2*_tmp8);
+    _blk_Vr[2] = -_tmp31*_tmp38 - _tmp33*_tmp38 - _tmp34*_tmp40 + _tmp36*_tmp9 + u1*u2*(_tmp21 + _tmp24);
+    _blk_Vr[3] = _tmp21*_tmp44 + _tmp35*_tmp38 + _tmp36*(_tmp4 + _tmp41) + _tmp40*_tmp43;
     double _blk_Mu[4];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld] + _blk_Mr[3]*_u[3 * _ld];
     _blk_Mu[1] = _blk_Mr[4]*_u[0 * _ld] + _blk_Mr[5]*_u[1 * _ld] + _blk_Mr[6]*_u[2 * _ld] + _blk_Mr[7]*_u[3 * _ld];
@@ -1589,7 +1532,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 202 */
+    /* Total ops: 145 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1657,7 +1600,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {4, 1}, 4, 202,
+    1, {4, 1}, 4, 145,
 };
 
 const nhgen_kernel_meta *clmm_linearizing_torque_meta(void)
@@ -1858,15 +1801,17 @@ NHGEN_INLINE void eval_platform_drift(const double *_q, const double *_eta, cons
     const double u1 = _eta[0 * _ld];
     const double u2 = _eta[1 * _ld];
     const double l = _p[10 * _ld];
-    /* Intermediate terms (3) */
+    /* Intermediate terms (5) */
     const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = u2/l;
+    const double _tmp1 = (1.0/l);
+    const double _tmp2 = _tmp1*u1*u2;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = _tmp1*(u2*u2);
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp2*(-_tmp0*u1 - _tmp1*u2);
-    _blk_out[1] = _tmp2*(-_tmp0*u2 + _tmp1*u1);
-    /* Total ops: 12 */
+    _blk_out[0] = -_tmp0*_tmp2 - _tmp3*_tmp4;
+    _blk_out[1] = -_tmp0*_tmp4 + _tmp2*_tmp3;
+    /* Total ops: 14 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1928,7 +1873,7 @@ static const nhgen_arg_meta platform_drift_args_[] = {
 
 static const nhgen_kernel_meta platform_drift_meta_ = {
     "platform_drift", "drift of y^(r) = drift + Phi u (platform)", 3, platform_drift_args_,
-    1, {2, 1}, 2, 12,
+    1, {2, 1}, 2, 14,
 };
 
 const nhgen_kernel_meta *clmm_platform_drift_meta(void)
@@ -2036,7 +1981,7 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     const double l1 = _p[6 * _ld];
     const double l2 = _p[7 * _ld];
     const double l = _p[10 * _ld];
-    /* Intermediate terms (11) */
+    /* Intermediate terms (14) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(_tmp0);
     const double _tmp2 = _tmp0 + th2;
@@ -2047,7 +1992,10 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     const double _tmp7 = nhgen_sin(phi);
     const double _tmp8 = _tmp7*u2;
     const double _tmp9 = _tmp6*u2 + _tmp7*u1;
-    const double _tmp10 = u2/l;
+    const double _tmp10 = (1.0/l);
+    const double _tmp11 = l*th1_dot + u2;
+    const double _tmp12 = _tmp10*_tmp11;
+    const double _tmp13 = _tmp10*(_tmp11 + l*th2_dot);
     /* Outputs */
     double _blk_out[8] = {0.0};
     _blk_out[0] = x_F;
@@ -2056,9 +2004,9 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     _blk_out[3] = _tmp4 + _tmp5 + y_F;
     _blk_out[4] = _tmp6*u1 - _tmp8;
     _blk_out[5] = _tmp9;
-    _blk_out[6] = -_tmp10*_tmp4 - _tmp10*_tmp5 - _tmp4*th1_dot - _tmp5*th1_dot - _tmp5*th2_dot + _tmp6*u1 - _tmp8;
-    _blk_out[7] = _tmp1*_tmp10 + _tmp1*th1_dot + _tmp10*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot + _tmp9;
-    /* Total ops: 45 */
+    _blk_out[6] = -_tmp12*_tmp4 - _tmp13*_tmp5 + _tmp6*u1 - _tmp8;
+    _blk_out[7] = _tmp1*_tmp12 + _tmp13*_tmp3 + _tmp9;
+    /* Total ops: 39 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2126,7 +2074,7 @@ static const nhgen_arg_meta task_output_args_[] = {
 
 static const nhgen_kernel_meta task_output_meta_ = {
     "task_output", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", 3, task_output_args_,
-    1, {8, 1}, 8, 45,
+    1, {8, 1}, 8, 39,
 };
 
 const nhgen_kernel_meta *clmm_task_output_meta(void)
@@ -2273,28 +2221,28 @@ NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const do
     const double l = _p[10 * _ld];
     /* Intermediate terms (17) */
     const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = _tmp0*u1 + _tmp1*u2;
-    const double _tmp3 = u2/l;
-    const double _tmp4 = _tmp0*u2;
-    const double _tmp5 = phi + th1;
-    const double _tmp6 = _tmp5 + th2;
-    const double _tmp7 = l2*nhgen_cos(_tmp6);
-    const double _tmp8 = _tmp3*_tmp7 + _tmp7*th1_dot + _tmp7*th2_dot;
-    const double _tmp9 = nhgen_cos(_tmp5);
-    const double _tmp10 = l1*th1_dot;
-    const double _tmp11 = _tmp3*l1;
-    const double _tmp12 = _tmp10*_tmp9 + _tmp11*_tmp9 + _tmp8;
-    const double _tmp13 = l2*nhgen_sin(_tmp6);
-    const double _tmp14 = _tmp13*_tmp3 + _tmp13*th1_dot + _tmp13*th2_dot;
-    const double _tmp15 = nhgen_sin(_tmp5);
-    const double _tmp16 = _tmp10*_tmp15 + _tmp11*_tmp15 + _tmp14;
+    const double _tmp1 = (1.0/l);
+    const double _tmp2 = _tmp1*u1*u2;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = (u2*u2);
+    const double _tmp5 = _tmp1*_tmp4;
+    const double _tmp6 = _tmp0*_tmp2 + _tmp3*_tmp5;
+    const double _tmp7 = _tmp0*_tmp5;
+    const double _tmp8 = phi + th1;
+    const double _tmp9 = (l*l);
+    const double _tmp10 = (1.0/_tmp9);
+    const double _tmp11 = 2*th1_dot;
+    const double _tmp12 = l*u2;
+    const double _tmp13 = _tmp11*_tmp12 + _tmp4 + _tmp9*(th1_dot*th1_dot);
+    const double _tmp14 = _tmp10*_tmp13*l1;
+    const double _tmp15 = _tmp8 + th2;
+    const double _tmp16 = _tmp10*l2*(_tmp11*_tmp9*th2_dot + 2*_tmp12*th2_dot + _tmp13 + _tmp9*(th2_dot*th2_dot));
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = -_tmp2*_tmp3;
-    _blk_out[1] = _tmp3*(_tmp1*u1 - _tmp4);
-    _blk_out[2] = -_tmp12*th1_dot + _tmp3*(-_tmp12 - _tmp2) - _tmp8*th2_dot;
-    _blk_out[3] = -_tmp14*th2_dot - _tmp16*th1_dot + _tmp3*(_tmp1*u1 - _tmp16 - _tmp4);
+    _blk_out[0] = -_tmp6;
+    _blk_out[1] = _tmp2*_tmp3 - _tmp7;
+    _blk_out[2] = -_tmp14*nhgen_cos(_tmp8) - _tmp16*nhgen_cos(_tmp15) - _tmp6;
+    _blk_out[3] = _tmp1*_tmp3*u1*u2 - _tmp14*nhgen_sin(_tmp8) - _tmp16*nhgen_sin(_tmp15) - _tmp7;
     /* Total ops: 55 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
@@ -2651,7 +2599,7 @@ NHGEN_INLINE void eval_task_tracking_terms(const double *_q, const double *_eta,
     const double l1 = _p[6 * _ld];
     const double l2 = _p[7 * _ld];
     const double l = _p[10 * _ld];
-    /* Intermediate terms (25) */
+    /* Intermediate terms (32) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(_tmp0);
     const double _tmp2 = _tmp0 + th2;
@@ -2661,53 +2609,60 @@ NHGEN_INLINE void eval_task_tracking_terms(const double *_q, const double *_eta,
     const double _tmp6 = l2*nhgen_sin(_tmp2);
     const double _tmp7 = _tmp5 + _tmp6;
     const double _tmp8 = nhgen_cos(phi);
-    const double _tmp9 = nhgen_sin(phi);
-    const double _tmp10 = _tmp9*u2;
-    const double _tmp11 = -_tmp10 + _tmp8*u1;
-    const double _tmp12 = _tmp8*u2 + _tmp9*u1;
-    const double _tmp13 = (1.0/l);
-    const double _tmp14 = _tmp13*_tmp5;
-    const double _tmp15 = _tmp13*_tmp6;
-    const double _tmp16 = _tmp15*u2 + _tmp6*th1_dot + _tmp6*th2_dot;
-    const double _tmp17 = _tmp14*u2 + _tmp16 + _tmp5*th1_dot;
-    const double _tmp18 = -_tmp10 - _tmp17 + _tmp8*u1;
-    const double _tmp19 = _tmp1*_tmp13;
-    const double _tmp20 = _tmp13*_tmp3;
-    const double _tmp21 = _tmp20*u2 + _tmp3*th1_dot + _tmp3*th2_dot;
-    const double _tmp22 = _tmp1*th1_dot + _tmp19*u2 + _tmp21;
-    const double _tmp23 = _tmp12 + _tmp22;
-    const double _tmp24 = _tmp13*u2;
+    const double _tmp9 = _tmp8*u1;
+    const double _tmp10 = nhgen_sin(phi);
+    const double _tmp11 = _tmp10*u2;
+    const double _tmp12 = _tmp10*u1 + _tmp8*u2;
+    const double _tmp13 = l*th1_dot;
+    const double _tmp14 = _tmp13 + u2;
+    const double _tmp15 = (1.0/l);
+    const double _tmp16 = _tmp15*_tmp5;
+    const double _tmp17 = l*th2_dot;
+    const double _tmp18 = _tmp14 + _tmp17;
+    const double _tmp19 = _tmp15*_tmp6;
+    const double _tmp20 = _tmp1*_tmp15;
+    const double _tmp21 = _tmp15*_tmp3;
+    const double _tmp22 = (u2*u2);
+    const double _tmp23 = _tmp15*_tmp22;
+    const double _tmp24 = _tmp11*_tmp15*u1 + _tmp23*_tmp8;
+    const double _tmp25 = _tmp10*_tmp23;
+    const double _tmp26 = (l*l);
+    const double _tmp27 = (1.0/_tmp26);
+    const double _tmp28 = 2*u2;
+    const double _tmp29 = _tmp13*_tmp28 + _tmp22 + _tmp26*(th1_dot*th1_dot);
+    const double _tmp30 = _tmp27*_tmp29;
+    const double _tmp31 = _tmp27*(_tmp17*_tmp28 + 2*_tmp26*th1_dot*th2_dot + _tmp26*(th2_dot*th2_dot) + _tmp29);
     /* Outputs */
     double _blk_out[46] = {0.0};
     _blk_out[0] = x_F;
     _blk_out[1] = y_F;
     _blk_out[2] = _tmp4 + x_F;
     _blk_out[3] = _tmp7 + y_F;
-    _blk_out[4] = _tmp11;
+    _blk_out[4] = -_tmp11 + _tmp9;
     _blk_out[5] = _tmp12;
-    _blk_out[6] = _tmp18;
-    _blk_out[7] = _tmp23;
+    _blk_out[6] = -_tmp11 - _tmp14*_tmp16 - _tmp18*_tmp19 + _tmp8*u1;
+    _blk_out[7] = _tmp12 + _tmp14*_tmp20 + _tmp18*_tmp21;
     _blk_out[8] = _tmp8;
-    _blk_out[9] = -_tmp9;
-    _blk_out[12] = _tmp9;
+    _blk_out[9] = -_tmp10;
+    _blk_out[12] = _tmp10;
     _blk_out[13] = _tmp8;
     _blk_out[16] = _tmp8;
-    _blk_out[17] = -_tmp14 - _tmp15 - _tmp9;
+    _blk_out[17] = -_tmp10 - _tmp16 - _tmp19;
     _blk_out[18] = -_tmp7;
     _blk_out[19] = -_tmp6;
-    _blk_out[20] = _tmp9;
-    _blk_out[21] = _tmp19 + _tmp20 + _tmp8;
+    _blk_out[20] = _tmp10;
+    _blk_out[21] = _tmp20 + _tmp21 + _tmp8;
     _blk_out[22] = _tmp4;
     _blk_out[23] = _tmp3;
-    _blk_out[24] = -_tmp12*_tmp24;
-    _blk_out[25] = _tmp11*_tmp24;
-    _blk_out[26] = -_tmp21*th2_dot - _tmp22*th1_dot - _tmp23*_tmp24;
-    _blk_out[27] = -_tmp16*th2_dot - _tmp17*th1_dot + _tmp18*_tmp24;
+    _blk_out[24] = -_tmp24;
+    _blk_out[25] = _tmp15*_tmp9*u2 - _tmp25;
+    _blk_out[26] = -_tmp1*_tmp30 - _tmp24 - _tmp3*_tmp31;
+    _blk_out[27] = _tmp15*_tmp8*u1*u2 - _tmp25 - _tmp30*_tmp5 - _tmp31*_tmp6;
     _blk_out[28] = l1;
     _blk_out[29] = l2;
     _blk_out[30] = nhgen_sin(th2);
     _blk_out[45] = nhgen_cos(th2);
-    /* Total ops: 74 */
+    /* Total ops: 94 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2813,7 +2768,7 @@ static const nhgen_arg_meta task_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta task_tracking_terms_meta_ = {
     "task_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)", 3, task_tracking_terms_args_,
-    1, {46, 1}, 46, 74,
+    1, {46, 1}, 46, 94,
 };
 
 const nhgen_kernel_meta *clmm_task_tracking_terms_meta(void)
@@ -2846,88 +2801,68 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (81) */
+    /* Intermediate terms (61) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp2 = (1.0/l);
     const double _tmp3 = phi + th1;
     const double _tmp4 = l1*nhgen_sin(_tmp3);
-    const double _tmp5 = _tmp2*_tmp4;
-    const double _tmp6 = _tmp3 + th2;
-    const double _tmp7 = l2*nhgen_sin(_tmp6);
-    const double _tmp8 = _tmp2*_tmp7;
-    const double _tmp9 = l1*nhgen_cos(_tmp3);
+    const double _tmp5 = _tmp3 + th2;
+    const double _tmp6 = l2*nhgen_sin(_tmp5);
+    const double _tmp7 = l1*nhgen_cos(_tmp3);
+    const double _tmp8 = l2*nhgen_cos(_tmp5);
+    const double _tmp9 = u1*u2;
     const double _tmp10 = _tmp2*_tmp9;
-    const double _tmp11 = l2*nhgen_cos(_tmp6);
+    const double _tmp11 = (u2*u2);
     const double _tmp12 = _tmp11*_tmp2;
-    const double _tmp13 = _tmp0*u2 + _tmp1*u1;
-    const double _tmp14 = _tmp2*u2;
-    const double _tmp15 = _tmp1*u2;
-    const double _tmp16 = _tmp11*th1_dot + _tmp11*th2_dot + _tmp12*u2;
-    const double _tmp17 = _tmp10*u2 + _tmp16 + _tmp9*th1_dot;
-    const double _tmp18 = _tmp7*th1_dot + _tmp7*th2_dot + _tmp8*u2;
-    const double _tmp19 = _tmp18 + _tmp4*th1_dot + _tmp5*u2;
-    const double _tmp20 = m1 + m2;
-    const double _tmp21 = nhgen_sin(th1);
-    const double _tmp22 = l1*m2;
-    const double _tmp23 = lc1*m1;
-    const double _tmp24 = th1 + th2;
-    const double _tmp25 = nhgen_sin(_tmp24);
-    const double _tmp26 = lc2*m2;
-    const double _tmp27 = _tmp25*_tmp26;
-    const double _tmp28 = _tmp21*_tmp22 + _tmp21*_tmp23 + _tmp27;
-    const double _tmp29 = -_tmp2*_tmp28;
-    const double _tmp30 = -_tmp28;
-    const double _tmp31 = -_tmp27;
-    const double _tmp32 = (1.0/(l*l));
-    const double _tmp33 = _tmp32*m0;
-    const double _tmp34 = (lc1*lc1)*m1;
-    const double _tmp35 = (l1*l1)*m2;
-    const double _tmp36 = (lc2*lc2)*m2;
-    const double _tmp37 = _tmp2*m2;
-    const double _tmp38 = _tmp37*l1;
-    const double _tmp39 = nhgen_cos(th1);
-    const double _tmp40 = 2*_tmp39;
-    const double _tmp41 = _tmp38*_tmp40;
-    const double _tmp42 = _tmp2*m1;
-    const double _tmp43 = _tmp42*lc1;
-    const double _tmp44 = _tmp40*_tmp43;
-    const double _tmp45 = nhgen_cos(_tmp24);
-    const double _tmp46 = _tmp37*lc2;
-    const double _tmp47 = 2*_tmp46;
-    const double _tmp48 = _tmp45*_tmp47;
-    const double _tmp49 = lc2*nhgen_cos(th2);
-    const double _tmp50 = _tmp22*_tmp49;
-    const double _tmp51 = 2*_tmp50;
-    const double _tmp52 = _tmp38*_tmp49;
-    const double _tmp53 = _tmp22*_tmp39;
-    const double _tmp54 = _tmp23*_tmp39;
-    const double _tmp55 = _tmp26*_tmp45;
-    const double _tmp56 = _tmp53 + _tmp54 + _tmp55;
-    const double _tmp57 = J2*_tmp2 + _tmp2*_tmp36;
-    const double _tmp58 = J1*_tmp2 + _tmp2*_tmp34 + _tmp2*_tmp35 + 2*_tmp52 + _tmp56 + _tmp57;
-    const double _tmp59 = _tmp52 + _tmp55 + _tmp57;
-    const double _tmp60 = J2 + _tmp36;
-    const double _tmp61 = _tmp50 + _tmp60;
-    const double _tmp62 = 2*th2_dot;
-    const double _tmp63 = _tmp62*th1_dot;
-    const double _tmp64 = (th2_dot*th2_dot);
-    const double _tmp65 = (th1_dot*th1_dot);
-    const double _tmp66 = (u2*u2);
-    const double _tmp67 = _tmp33*d0;
-    const double _tmp68 = _tmp32*_tmp53;
-    const double _tmp69 = _tmp32*_tmp54;
-    const double _tmp70 = _tmp32*_tmp55;
-    const double _tmp71 = nhgen_sin(th2);
-    const double _tmp72 = _tmp71*l1;
-    const double _tmp73 = _tmp42*u2;
-    const double _tmp74 = _tmp37*u2;
-    const double _tmp75 = _tmp21*_tmp38;
-    const double _tmp76 = 2*th1_dot;
-    const double _tmp77 = _tmp21*_tmp43;
-    const double _tmp78 = _tmp22*_tmp71*lc2;
-    const double _tmp79 = _tmp25*_tmp46;
-    const double _tmp80 = _tmp74*lc2;
+    const double _tmp13 = _tmp0*_tmp12 + _tmp1*_tmp10;
+    const double _tmp14 = _tmp1*_tmp12;
+    const double _tmp15 = (l*l);
+    const double _tmp16 = (1.0/_tmp15);
+    const double _tmp17 = th1_dot*u2;
+    const double _tmp18 = 2*l;
+    const double _tmp19 = (th1_dot*th1_dot);
+    const double _tmp20 = _tmp11 + _tmp15*_tmp19 + _tmp17*_tmp18;
+    const double _tmp21 = _tmp16*_tmp20;
+    const double _tmp22 = (th2_dot*th2_dot);
+    const double _tmp23 = th2_dot*u2;
+    const double _tmp24 = th1_dot*th2_dot;
+    const double _tmp25 = 2*_tmp24;
+    const double _tmp26 = _tmp16*(_tmp15*_tmp22 + _tmp15*_tmp25 + _tmp18*_tmp23 + _tmp20);
+    const double _tmp27 = th1 + th2;
+    const double _tmp28 = lc2*m2;
+    const double _tmp29 = _tmp28*nhgen_sin(_tmp27);
+    const double _tmp30 = _tmp2*_tmp29;
+    const double _tmp31 = l1*m2;
+    const double _tmp32 = _tmp31 + lc1*m1;
+    const double _tmp33 = _tmp32*nhgen_sin(th1);
+    const double _tmp34 = _tmp2*_tmp33;
+    const double _tmp35 = _tmp30 + _tmp34;
+    const double _tmp36 = -_tmp35;
+    const double _tmp37 = -_tmp29 - _tmp33;
+    const double _tmp38 = -_tmp29;
+    const double _tmp39 = J2 + (lc2*lc2)*m2;
+    const double _tmp40 = J1 + _tmp39 + (l1*l1)*m2 + (lc1*lc1)*m1;
+    const double _tmp41 = _tmp31*lc2;
+    const double _tmp42 = _tmp41*nhgen_cos(th2);
+    const double _tmp43 = 2*_tmp42;
+    const double _tmp44 = _tmp28*nhgen_cos(_tmp27);
+    const double _tmp45 = _tmp2*_tmp44;
+    const double _tmp46 = 2*_tmp45;
+    const double _tmp47 = _tmp32*nhgen_cos(th1);
+    const double _tmp48 = _tmp2*_tmp47;
+    const double _tmp49 = _tmp46 + 2*_tmp48;
+    const double _tmp50 = _tmp2*_tmp42;
+    const double _tmp51 = _tmp44 + _tmp47;
+    const double _tmp52 = _tmp2*_tmp40 + 2*_tmp50 + _tmp51;
+    const double _tmp53 = _tmp2*_tmp39 + _tmp44 + _tmp50;
+    const double _tmp54 = _tmp39 + _tmp42;
+    const double _tmp55 = _tmp16*_tmp44 + _tmp16*_tmp47 + _tmp16*(d0*m0 + l*m1 + l*m2);
+    const double _tmp56 = _tmp41*nhgen_sin(th2);
+    const double _tmp57 = _tmp2*_tmp56;
+    const double _tmp58 = 2*_tmp57;
+    const double _tmp59 = _tmp16*_tmp56;
+    const double _tmp60 = 2*_tmp30;
     /* Outputs */
     double _blk_Phi[16] = {0.0};
     _blk_Phi[0] = _tmp0;
@@ -2935,40 +2870,40 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_Phi[4] = _tmp1;
     _blk_Phi[5] = _tmp0;
     _blk_Phi[8] = _tmp0;
-    _blk_Phi[9] = -_tmp1 - _tmp5 - _tmp8;
-    _blk_Phi[10] = -_tmp4 - _tmp7;
-    _blk_Phi[11] = -_tmp7;
+    _blk_Phi[9] = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6;
+    _blk_Phi[10] = -_tmp4 - _tmp6;
+    _blk_Phi[11] = -_tmp6;
     _blk_Phi[12] = _tmp1;
-    _blk_Phi[13] = _tmp0 + _tmp10 + _tmp12;
-    _blk_Phi[14] = _tmp11 + _tmp9;
-    _blk_Phi[15] = _tmp11;
+    _blk_Phi[13] = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8;
+    _blk_Phi[14] = _tmp7 + _tmp8;
+    _blk_Phi[15] = _tmp8;
     double _blk_drift[4] = {0.0};
-    _blk_drift[0] = -_tmp13*_tmp14;
-    _blk_drift[1] = _tmp14*(_tmp0*u1 - _tmp15);
-    _blk_drift[2] = _tmp14*(-_tmp13 - _tmp17) - _tmp16*th2_dot - _tmp17*th1_dot;
-    _blk_drift[3] = _tmp14*(_tmp0*u1 - _tmp15 - _tmp19) - _tmp18*th2_dot - _tmp19*th1_dot;
+    _blk_drift[0] = -_tmp13;
+    _blk_drift[1] = _tmp0*_tmp10 - _tmp14;
+    _blk_drift[2] = -_tmp13 - _tmp21*_tmp7 - _tmp26*_tmp8;
+    _blk_drift[3] = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp21*_tmp4 - _tmp26*_tmp6;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp20 + m0;
-    _blk_Mr[1] = _tmp29;
-    _blk_Mr[2] = _tmp30;
-    _blk_Mr[3] = _tmp31;
-    _blk_Mr[4] = _tmp29;
-    _blk_Mr[5] = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp20 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*_tmp51 + _tmp33*(d0*d0) + _tmp41 + _tmp44 + _tmp48;
-    _blk_Mr[6] = _tmp58;
-    _blk_Mr[7] = _tmp59;
-    _blk_Mr[8] = _tmp30;
-    _blk_Mr[9] = _tmp58;
-    _blk_Mr[10] = J1 + _tmp34 + _tmp35 + _tmp51 + _tmp60;
-    _blk_Mr[11] = _tmp61;
-    _blk_Mr[12] = _tmp31;
-    _blk_Mr[13] = _tmp59;
-    _blk_Mr[14] = _tmp61;
-    _blk_Mr[15] = _tmp60;
+    _blk_Mr[0] = m0 + m1 + m2;
+    _blk_Mr[1] = _tmp36;
+    _blk_Mr[2] = _tmp37;
+    _blk_Mr[3] = _tmp38;
+    _blk_Mr[4] = _tmp36;
+    _blk_Mr[5] = _tmp16*_tmp43 + _tmp16*(J0 + _tmp15*m1 + _tmp15*m2 + _tmp40 + (d0*d0)*m0) + _tmp49;
+    _blk_Mr[6] = _tmp52;
+    _blk_Mr[7] = _tmp53;
+    _blk_Mr[8] = _tmp37;
+    _blk_Mr[9] = _tmp52;
+    _blk_Mr[10] = _tmp40 + _tmp43;
+    _blk_Mr[11] = _tmp54;
+    _blk_Mr[12] = _tmp38;
+    _blk_Mr[13] = _tmp53;
+    _blk_Mr[14] = _tmp54;
+    _blk_Mr[15] = _tmp39;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp55*_tmp63 - _tmp55*_tmp64 - _tmp56*_tmp65 + _tmp66*(-_tmp37 - _tmp42 - _tmp67 - _tmp68 - _tmp69 - _tmp70) + u2*(-_tmp41*th1_dot - _tmp44*th1_dot - _tmp48*th1_dot - _tmp48*th2_dot);
-    _blk_Vr[1] = _tmp30*_tmp65 + _tmp64*(-_tmp27 - _tmp46*_tmp72) + th1_dot*(-_tmp27*_tmp62 - _tmp47*_tmp72*th2_dot) + u1*(_tmp67*u2 + _tmp68*u2 + _tmp69*u2 + _tmp70*u2 + _tmp73 + _tmp74) + u2*(-_tmp32*_tmp62*_tmp78 - _tmp62*_tmp79 - _tmp75*_tmp76 - _tmp76*_tmp77 - _tmp76*_tmp79);
-    _blk_Vr[2] = -_tmp62*_tmp72*_tmp80 - _tmp63*_tmp78 - _tmp64*_tmp78 + _tmp66*(_tmp75 + _tmp77 + _tmp79) + u1*(_tmp39*_tmp73*lc1 + _tmp39*_tmp74*l1 + _tmp45*_tmp80);
-    _blk_Vr[3] = _tmp26*(_tmp14*_tmp45*u1 + _tmp14*_tmp72*_tmp76 + _tmp65*_tmp72 + _tmp66*(_tmp2*_tmp25 + _tmp32*_tmp72));
+    _blk_Vr[0] = -_tmp11*_tmp55 - _tmp19*_tmp51 - _tmp22*_tmp44 - _tmp23*_tmp46 - _tmp25*_tmp44 - _tmp49*th1_dot*u2;
+    _blk_Vr[1] = _tmp17*(-2*_tmp34 - _tmp60) + _tmp19*_tmp37 + _tmp22*(-_tmp29 - _tmp57) + _tmp23*(-2*_tmp59 - _tmp60) + _tmp24*(-2*_tmp29 - _tmp58) + _tmp55*_tmp9;
+    _blk_Vr[2] = _tmp11*_tmp35 - _tmp22*_tmp56 - _tmp23*_tmp58 - _tmp25*_tmp56 + u1*u2*(_tmp45 + _tmp48);
+    _blk_Vr[3] = _tmp10*_tmp44 + _tmp11*(_tmp30 + _tmp59) + _tmp17*_tmp58 + _tmp19*_tmp56;
     double _blk_e[4];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -3047,7 +2982,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 270 */
+    /* Total ops: 206 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3115,7 +3050,7 @@ static const nhgen_arg_meta task_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta task_linearizing_torque_meta_ = {
     "task_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)", 4, task_linearizing_torque_args_,
-    1, {4, 1}, 4, 270,
+    1, {4, 1}, 4, 206,
 };
 
 const nhgen_kernel_meta *clmm_task_linearizing_torque_meta(void)

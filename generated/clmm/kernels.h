@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0b5970179f0c4a20a18d7e89dd0dbb975608ec5574dfcab2c6a741e98bc65d24
+// inputs:   sha256:2a7ec0ee7ac4fa4be5b9d8d4eeaaae581e6ba3de00e66fb535ffbbaf2db29c07
 // content:  sha256:880ee8fd467f1143da67df138aef41af0c7d75a3c8a1d1990f3968930af24bc9
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

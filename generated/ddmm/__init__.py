@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d0c477ab8c8898d65fabc20735ada4b94f8a7e7742b0851cf59889d59107f2bb
+# inputs:   sha256:91c46d6d742cab408fa6272e8bb480f2870df0d2cb592d50b4f7c420886a702b
 # content:  sha256:3b570e6ce132227099388cabd70beb21322ab34cd66d2b790ff65a1311fb619e
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 

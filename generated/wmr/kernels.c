@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:cd3d5f11b6fa7185b17c7776109171bd3539b6da336bc6872ddc77a502a6ff31
-// content:  sha256:0b883daf57da66301a6c154cee6992a9ce0d063fd8a56ea2d61c580dea0edcf8
+// inputs:   sha256:58a8422f0e6afcbb9c0b11dce537b754221236cbfa08ab13699a14da051efa97
+// content:  sha256:d441f9293f6192661edad8c3afc94541a0dbaa01b0f7912806c5e9e9a342604b
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -126,37 +126,39 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
-    const double _tmp0 = m_c + 2*m_w;
-    const double _tmp1 = (1.0/2.0)*d*m_c*r/b;
-    const double _tmp2 = _tmp1*nhgen_sin(phi);
-    const double _tmp3 = -_tmp2;
-    const double _tmp4 = _tmp1*nhgen_cos(phi);
-    const double _tmp5 = -_tmp4;
-    const double _tmp6 = (r*r);
-    const double _tmp7 = (1.0/2.0)*_tmp6;
-    const double _tmp8 = (1.0/(b*b));
-    const double _tmp9 = (1.0/4.0)*_tmp6*_tmp8;
-    const double _tmp10 = I_c*_tmp9 + I_m*_tmp7*_tmp8 + _tmp7*m_w + _tmp9*(d*d)*m_c;
-    const double _tmp11 = I_w + _tmp10;
-    const double _tmp12 = -_tmp10;
+    /* Intermediate terms (15) */
+    const double _tmp0 = 2*m_w;
+    const double _tmp1 = _tmp0 + m_c;
+    const double _tmp2 = (1.0/2.0)*d*m_c*r/b;
+    const double _tmp3 = _tmp2*nhgen_sin(phi);
+    const double _tmp4 = -_tmp3;
+    const double _tmp5 = _tmp2*nhgen_cos(phi);
+    const double _tmp6 = -_tmp5;
+    const double _tmp7 = (r*r);
+    const double _tmp8 = 2*I_m;
+    const double _tmp9 = (b*b);
+    const double _tmp10 = (d*d)*m_c;
+    const double _tmp11 = _tmp0*_tmp9;
+    const double _tmp12 = (1.0/4.0)/_tmp9;
+    const double _tmp13 = _tmp12*(I_c*_tmp7 + 4*I_w*_tmp9 + _tmp10*_tmp7 + _tmp11*_tmp7 + _tmp7*_tmp8);
+    const double _tmp14 = -_tmp12*_tmp7*(I_c + _tmp10 + _tmp11 + _tmp8);
     /* Outputs */
     double _blk_out[16] = {0.0};
-    _blk_out[0] = _tmp0;
-    _blk_out[2] = _tmp3;
-    _blk_out[3] = _tmp2;
-    _blk_out[5] = _tmp0;
-    _blk_out[6] = _tmp4;
-    _blk_out[7] = _tmp5;
-    _blk_out[8] = _tmp3;
-    _blk_out[9] = _tmp4;
-    _blk_out[10] = _tmp11;
-    _blk_out[11] = _tmp12;
-    _blk_out[12] = _tmp2;
-    _blk_out[13] = _tmp5;
-    _blk_out[14] = _tmp12;
-    _blk_out[15] = _tmp11;
-    /* Total ops: 30 */
+    _blk_out[0] = _tmp1;
+    _blk_out[2] = _tmp4;
+    _blk_out[3] = _tmp3;
+    _blk_out[5] = _tmp1;
+    _blk_out[6] = _tmp5;
+    _blk_out[7] = _tmp6;
+    _blk_out[8] = _tmp4;
+    _blk_out[9] = _tmp5;
+    _blk_out[10] = _tmp13;
+    _blk_out[11] = _tmp14;
+    _blk_out[12] = _tmp3;
+    _blk_out[13] = _tmp6;
+    _blk_out[14] = _tmp14;
+    _blk_out[15] = _tmp13;
+    /* Total ops: 37 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -228,7 +230,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {4, 4}, 16, 30,
+    2, {4, 4}, 16, 37,
 };
 
 const nhgen_kernel_meta *wmr_mass_matrix_meta(void)
@@ -724,21 +726,22 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double d = _p[5 * _ld];
     const double b = _p[6 * _ld];
     const double r = _p[7 * _ld];
-    /* Intermediate terms (7) */
+    /* Intermediate terms (8) */
     const double _tmp0 = (r*r);
-    const double _tmp1 = (1.0/4.0)*_tmp0;
-    const double _tmp2 = _tmp1*m_c;
-    const double _tmp3 = (1.0/(b*b));
-    const double _tmp4 = I_c*_tmp1*_tmp3 + (1.0/2.0)*I_m*_tmp0*_tmp3 + _tmp2*_tmp3*(d*d);
-    const double _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4;
-    const double _tmp6 = (1.0/4.0)*_tmp0*m_c - _tmp4;
+    const double _tmp1 = 2*I_m;
+    const double _tmp2 = (b*b);
+    const double _tmp3 = 4*_tmp2;
+    const double _tmp4 = (d*d)*m_c;
+    const double _tmp5 = (1.0/4.0)/_tmp2;
+    const double _tmp6 = _tmp5*(I_c*_tmp0 + I_w*_tmp3 + _tmp0*_tmp1 + _tmp0*_tmp2*m_c + _tmp0*_tmp3*m_w + _tmp0*_tmp4);
+    const double _tmp7 = _tmp0*_tmp5*(-I_c - _tmp1 + _tmp2*m_c - _tmp4);
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp5;
-    _blk_out[1] = _tmp6;
-    _blk_out[2] = _tmp6;
-    _blk_out[3] = _tmp5;
-    /* Total ops: 22 */
+    _blk_out[0] = _tmp6;
+    _blk_out[1] = _tmp7;
+    _blk_out[2] = _tmp7;
+    _blk_out[3] = _tmp6;
+    /* Total ops: 28 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -798,7 +801,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {2, 2}, 4, 22,
+    2, {2, 2}, 4, 28,
 };
 
 const nhgen_kernel_meta *wmr_reduced_mass_matrix_meta(void)
@@ -1026,19 +1029,21 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (12) */
+    /* Intermediate terms (14) */
     const double _tmp0 = (1.0/2.0)*r;
     const double _tmp1 = _tmp0*nhgen_cos(phi);
     const double _tmp2 = _tmp0*nhgen_sin(phi);
     const double _tmp3 = (r*r);
-    const double _tmp4 = (1.0/4.0)*_tmp3;
-    const double _tmp5 = _tmp4*m_c;
-    const double _tmp6 = (1.0/(b*b));
-    const double _tmp7 = I_c*_tmp4*_tmp6 + (1.0/2.0)*I_m*_tmp3*_tmp6 + _tmp5*_tmp6*(d*d);
-    const double _tmp8 = I_w + _tmp3*m_w + _tmp5 + _tmp7;
-    const double _tmp9 = (1.0/4.0)*_tmp3*m_c - _tmp7;
-    const double _tmp10 = (r*r*r);
-    const double _tmp11 = (1.0/4.0)*_tmp10*_tmp6*d*m_c;
+    const double _tmp4 = 2*I_m;
+    const double _tmp5 = (b*b);
+    const double _tmp6 = 4*_tmp5;
+    const double _tmp7 = (d*d)*m_c;
+    const double _tmp8 = (1.0/_tmp5);
+    const double _tmp9 = (1.0/4.0)*_tmp8;
+    const double _tmp10 = _tmp9*(I_c*_tmp3 + I_w*_tmp6 + _tmp3*_tmp4 + _tmp3*_tmp5*m_c + _tmp3*_tmp6*m_w + _tmp3*_tmp7);
+    const double _tmp11 = _tmp3*_tmp9*(-I_c - _tmp4 + _tmp5*m_c - _tmp7);
+    const double _tmp12 = (r*r*r);
+    const double _tmp13 = _tmp12*_tmp9*d*m_c;
     /* Outputs */
     double _blk_qdot[4] = {0.0};
     _blk_qdot[0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot;
@@ -1046,13 +1051,13 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_qdot[2] = theta_r_dot;
     _blk_qdot[3] = theta_l_dot;
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp8;
-    _blk_Mr[1] = _tmp9;
-    _blk_Mr[2] = _tmp9;
-    _blk_Mr[3] = _tmp8;
+    _blk_Mr[0] = _tmp10;
+    _blk_Mr[1] = _tmp11;
+    _blk_Mr[2] = _tmp11;
+    _blk_Mr[3] = _tmp10;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp10*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp11*(theta_l_dot*theta_l_dot);
-    _blk_Vr[1] = _tmp11*theta_l_dot*theta_r_dot - _tmp11*(theta_r_dot*theta_r_dot);
+    _blk_Vr[0] = (1.0/4.0)*_tmp12*_tmp8*d*m_c*theta_l_dot*theta_r_dot - _tmp13*(theta_l_dot*theta_l_dot);
+    _blk_Vr[1] = _tmp13*theta_l_dot*theta_r_dot - _tmp13*(theta_r_dot*theta_r_dot);
     double _blk_rhs[2];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1080,7 +1085,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[3] = _blk_qdot[3];
     _blk_out[4] = _blk_etad[0];
     _blk_out[5] = _blk_etad[1];
-    /* Total ops: 52 */
+    /* Total ops: 57 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1150,7 +1155,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {6, 1}, 6, 52,
+    1, {6, 1}, 6, 57,
 };
 
 const nhgen_kernel_meta *wmr_forward_dynamics_meta(void)
@@ -1175,32 +1180,34 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double d = _p[5 * _ld];
     const double b = _p[6 * _ld];
     const double r = _p[7 * _ld];
-    /* Intermediate terms (9) */
+    /* Intermediate terms (11) */
     const double _tmp0 = (r*r);
-    const double _tmp1 = (1.0/4.0)*_tmp0;
-    const double _tmp2 = _tmp1*m_c;
-    const double _tmp3 = (1.0/(b*b));
-    const double _tmp4 = I_c*_tmp1*_tmp3 + (1.0/2.0)*I_m*_tmp0*_tmp3 + _tmp2*_tmp3*(d*d);
-    const double _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4;
-    const double _tmp6 = (1.0/4.0)*_tmp0*m_c - _tmp4;
-    const double _tmp7 = (r*r*r);
-    const double _tmp8 = (1.0/4.0)*_tmp3*_tmp7*d*m_c;
+    const double _tmp1 = 2*I_m;
+    const double _tmp2 = (b*b);
+    const double _tmp3 = 4*_tmp2;
+    const double _tmp4 = (d*d)*m_c;
+    const double _tmp5 = (1.0/_tmp2);
+    const double _tmp6 = (1.0/4.0)*_tmp5;
+    const double _tmp7 = _tmp6*(I_c*_tmp0 + I_w*_tmp3 + _tmp0*_tmp1 + _tmp0*_tmp2*m_c + _tmp0*_tmp3*m_w + _tmp0*_tmp4);
+    const double _tmp8 = _tmp0*_tmp6*(-I_c - _tmp1 + _tmp2*m_c - _tmp4);
+    const double _tmp9 = (r*r*r);
+    const double _tmp10 = _tmp6*_tmp9*d*m_c;
     /* Outputs */
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp5;
-    _blk_Mr[1] = _tmp6;
-    _blk_Mr[2] = _tmp6;
-    _blk_Mr[3] = _tmp5;
+    _blk_Mr[0] = _tmp7;
+    _blk_Mr[1] = _tmp8;
+    _blk_Mr[2] = _tmp8;
+    _blk_Mr[3] = _tmp7;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp3*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp8*(theta_l_dot*theta_l_dot);
-    _blk_Vr[1] = _tmp8*theta_l_dot*theta_r_dot - _tmp8*(theta_r_dot*theta_r_dot);
+    _blk_Vr[0] = -_tmp10*(theta_l_dot*theta_l_dot) + (1.0/4.0)*_tmp5*_tmp9*d*m_c*theta_l_dot*theta_r_dot;
+    _blk_Vr[1] = _tmp10*theta_l_dot*theta_r_dot - _tmp10*(theta_r_dot*theta_r_dot);
     double _blk_Mu[2];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld];
     _blk_Mu[1] = _blk_Mr[2]*_u[0 * _ld] + _blk_Mr[3]*_u[1 * _ld];
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 41 */
+    /* Total ops: 46 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1266,7 +1273,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {2, 1}, 2, 41,
+    1, {2, 1}, 2, 46,
 };
 
 const nhgen_kernel_meta *wmr_linearizing_torque_meta(void)
@@ -1296,17 +1303,17 @@ NHGEN_INLINE void eval_lookahead_output(const double *_q, const double *_eta, co
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = nhgen_sin(phi);
     const double _tmp3 = L*_tmp2;
-    const double _tmp4 = (1.0/b);
-    const double _tmp5 = _tmp3*_tmp4;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp1*_tmp4;
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = _tmp4*(theta_l_dot + theta_r_dot);
+    const double _tmp6 = theta_l_dot - theta_r_dot;
+    const double _tmp7 = _tmp4/b;
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = _tmp1 + x0;
     _blk_out[1] = _tmp3 + y0;
-    _blk_out[2] = _tmp6*(_tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot);
-    _blk_out[3] = _tmp6*(_tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp7*theta_l_dot + _tmp7*theta_r_dot);
-    /* Total ops: 26 */
+    _blk_out[2] = _tmp0*_tmp5 + _tmp3*_tmp6*_tmp7;
+    _blk_out[3] = -_tmp1*_tmp6*_tmp7 + _tmp2*_tmp5;
+    /* Total ops: 19 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1370,7 +1377,7 @@ static const nhgen_arg_meta lookahead_output_args_[] = {
 
 static const nhgen_kernel_meta lookahead_output_meta_ = {
     "lookahead_output", "look-ahead point (xL, yL): outputs and derivatives below r", 3, lookahead_output_args_,
-    1, {4, 1}, 4, 26,
+    1, {4, 1}, 4, 19,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_output_meta(void)
@@ -1392,20 +1399,22 @@ NHGEN_INLINE void eval_lookahead_decoupling(const double *_q, const double *_eta
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (6) */
+    /* Intermediate terms (8) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
-    const double _tmp2 = L/b;
+    const double _tmp2 = (1.0/2.0)*r;
     const double _tmp3 = _tmp1*_tmp2;
-    const double _tmp4 = (1.0/2.0)*r;
-    const double _tmp5 = _tmp0*_tmp2;
+    const double _tmp4 = L/b;
+    const double _tmp5 = _tmp3*_tmp4;
+    const double _tmp6 = _tmp0*_tmp2;
+    const double _tmp7 = _tmp4*_tmp6;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp4*(_tmp0 - _tmp3);
-    _blk_out[1] = _tmp4*(_tmp0 + _tmp3);
-    _blk_out[2] = _tmp4*(_tmp1 + _tmp5);
-    _blk_out[3] = _tmp4*(_tmp1 - _tmp5);
-    /* Total ops: 14 */
+    _blk_out[0] = (1.0/2.0)*_tmp0*r - _tmp5;
+    _blk_out[1] = _tmp5 + _tmp6;
+    _blk_out[2] = _tmp3 + _tmp7;
+    _blk_out[3] = (1.0/2.0)*_tmp1*r - _tmp7;
+    /* Total ops: 16 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1469,7 +1478,7 @@ static const nhgen_arg_meta lookahead_decoupling_args_[] = {
 
 static const nhgen_kernel_meta lookahead_decoupling_meta_ = {
     "lookahead_decoupling", "decoupling matrix Phi (lookahead)", 3, lookahead_decoupling_args_,
-    2, {2, 2}, 4, 14,
+    2, {2, 2}, 4, 16,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_decoupling_meta(void)
@@ -1492,23 +1501,20 @@ NHGEN_INLINE void eval_lookahead_drift(const double *_q, const double *_eta, con
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (11) */
-    const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = _tmp0*theta_l_dot;
-    const double _tmp2 = _tmp0*theta_r_dot;
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = _tmp3*theta_r_dot;
-    const double _tmp5 = (1.0/b);
-    const double _tmp6 = L*_tmp5;
-    const double _tmp7 = L*_tmp3*_tmp5*theta_l_dot - _tmp1 - _tmp2 - _tmp4*_tmp6;
-    const double _tmp8 = (r*r);
-    const double _tmp9 = (1.0/4.0)*_tmp5*_tmp8;
-    const double _tmp10 = _tmp1*_tmp6 - _tmp2*_tmp6 + _tmp3*theta_l_dot + _tmp4;
+    /* Intermediate terms (8) */
+    const double _tmp0 = (theta_l_dot*theta_l_dot);
+    const double _tmp1 = (theta_r_dot*theta_r_dot);
+    const double _tmp2 = _tmp0 - _tmp1;
+    const double _tmp3 = nhgen_sin(phi);
+    const double _tmp4 = (1.0/4.0)*(r*r);
+    const double _tmp5 = _tmp4/b;
+    const double _tmp6 = nhgen_cos(phi);
+    const double _tmp7 = L*_tmp4*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/(b*b);
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = (1.0/4.0)*_tmp5*_tmp7*_tmp8*theta_r_dot - _tmp7*_tmp9*theta_l_dot;
-    _blk_out[1] = (1.0/4.0)*_tmp10*_tmp5*_tmp8*theta_r_dot - _tmp10*_tmp9*theta_l_dot;
-    /* Total ops: 37 */
+    _blk_out[0] = _tmp2*_tmp3*_tmp5 + _tmp6*_tmp7;
+    _blk_out[1] = -_tmp2*_tmp5*_tmp6 + _tmp3*_tmp7;
+    /* Total ops: 24 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1570,7 +1576,7 @@ static const nhgen_arg_meta lookahead_drift_args_[] = {
 
 static const nhgen_kernel_meta lookahead_drift_meta_ = {
     "lookahead_drift", "drift of y^(r) = drift + Phi u (lookahead)", 3, lookahead_drift_args_,
-    1, {2, 1}, 2, 37,
+    1, {2, 1}, 2, 24,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_drift_meta(void)
@@ -1859,36 +1865,42 @@ NHGEN_INLINE void eval_lookahead_tracking_terms(const double *_q, const double *
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
+    /* Intermediate terms (19) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = nhgen_sin(phi);
     const double _tmp3 = L*_tmp2;
-    const double _tmp4 = (1.0/b);
-    const double _tmp5 = _tmp3*_tmp4;
-    const double _tmp6 = _tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot;
-    const double _tmp7 = (1.0/2.0)*r;
-    const double _tmp8 = _tmp1*_tmp4;
-    const double _tmp9 = _tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp8*theta_l_dot + _tmp8*theta_r_dot;
-    const double _tmp10 = -_tmp9;
-    const double _tmp11 = (r*r);
-    const double _tmp12 = (1.0/4.0)*_tmp11*_tmp4;
+    const double _tmp4 = theta_l_dot + theta_r_dot;
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp0*_tmp5;
+    const double _tmp7 = theta_l_dot - theta_r_dot;
+    const double _tmp8 = (1.0/b);
+    const double _tmp9 = _tmp5*_tmp8;
+    const double _tmp10 = _tmp3*_tmp9;
+    const double _tmp11 = _tmp2*_tmp5;
+    const double _tmp12 = _tmp1*_tmp9;
+    const double _tmp13 = (theta_l_dot*theta_l_dot);
+    const double _tmp14 = (theta_r_dot*theta_r_dot);
+    const double _tmp15 = _tmp13 - _tmp14;
+    const double _tmp16 = (1.0/4.0)*(r*r);
+    const double _tmp17 = _tmp16*_tmp8;
+    const double _tmp18 = _tmp16*(-_tmp13 - _tmp14 + 2*theta_l_dot*theta_r_dot)/(b*b);
     /* Outputs */
     double _blk_out[25] = {0.0};
     _blk_out[0] = _tmp1 + x0;
     _blk_out[1] = _tmp3 + y0;
-    _blk_out[2] = _tmp6*_tmp7;
-    _blk_out[3] = _tmp7*_tmp9;
-    _blk_out[4] = _tmp7*(_tmp0 - _tmp5);
-    _blk_out[5] = _tmp7*(_tmp0 + _tmp5);
-    _blk_out[6] = _tmp7*(_tmp2 + _tmp8);
-    _blk_out[7] = _tmp7*(_tmp2 - _tmp8);
-    _blk_out[8] = (1.0/4.0)*_tmp10*_tmp11*_tmp4*theta_r_dot - _tmp10*_tmp12*theta_l_dot;
-    _blk_out[9] = (1.0/4.0)*_tmp11*_tmp4*_tmp6*theta_r_dot - _tmp12*_tmp6*theta_l_dot;
+    _blk_out[2] = _tmp10*_tmp7 + _tmp4*_tmp6;
+    _blk_out[3] = _tmp11*_tmp4 - _tmp12*_tmp7;
+    _blk_out[4] = (1.0/2.0)*_tmp0*r - _tmp10;
+    _blk_out[5] = _tmp10 + _tmp6;
+    _blk_out[6] = _tmp11 + _tmp12;
+    _blk_out[7] = -_tmp12 + (1.0/2.0)*_tmp2*r;
+    _blk_out[8] = _tmp1*_tmp18 + _tmp15*_tmp17*_tmp2;
+    _blk_out[9] = -_tmp0*_tmp15*_tmp17 + _tmp18*_tmp3;
     _blk_out[10] = L;
     _blk_out[11] = r;
     _blk_out[12] = b;
-    /* Total ops: 52 */
+    /* Total ops: 50 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1973,7 +1985,7 @@ static const nhgen_arg_meta lookahead_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta lookahead_tracking_terms_meta_ = {
     "lookahead_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)", 3, lookahead_tracking_terms_args_,
-    1, {25, 1}, 25, 52,
+    1, {25, 1}, 25, 50,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_tracking_terms_meta(void)
@@ -2002,46 +2014,50 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (22) */
+    /* Intermediate terms (26) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
-    const double _tmp2 = (1.0/b);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = _tmp1*_tmp3;
-    const double _tmp5 = (1.0/2.0)*r;
-    const double _tmp6 = _tmp0*_tmp3;
-    const double _tmp7 = _tmp1*theta_l_dot;
-    const double _tmp8 = _tmp1*theta_r_dot;
-    const double _tmp9 = _tmp0*theta_r_dot;
-    const double _tmp10 = L*_tmp0*_tmp2*theta_l_dot - _tmp3*_tmp9 - _tmp7 - _tmp8;
-    const double _tmp11 = (r*r);
-    const double _tmp12 = (1.0/4.0)*_tmp11;
-    const double _tmp13 = _tmp12*_tmp2;
-    const double _tmp14 = _tmp0*theta_l_dot + _tmp3*_tmp7 - _tmp3*_tmp8 + _tmp9;
-    const double _tmp15 = _tmp12*m_c;
-    const double _tmp16 = (1.0/(b*b));
-    const double _tmp17 = I_c*_tmp12*_tmp16 + (1.0/2.0)*I_m*_tmp11*_tmp16 + _tmp15*_tmp16*(d*d);
-    const double _tmp18 = I_w + _tmp11*m_w + _tmp15 + _tmp17;
-    const double _tmp19 = (1.0/4.0)*_tmp11*m_c - _tmp17;
-    const double _tmp20 = (r*r*r);
-    const double _tmp21 = (1.0/4.0)*_tmp16*_tmp20*d*m_c;
+    const double _tmp2 = (1.0/2.0)*r;
+    const double _tmp3 = _tmp1*_tmp2;
+    const double _tmp4 = (1.0/b);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = _tmp3*_tmp5;
+    const double _tmp7 = _tmp0*_tmp2;
+    const double _tmp8 = _tmp5*_tmp7;
+    const double _tmp9 = (theta_l_dot*theta_l_dot);
+    const double _tmp10 = (theta_r_dot*theta_r_dot);
+    const double _tmp11 = -_tmp10 + _tmp9;
+    const double _tmp12 = (r*r);
+    const double _tmp13 = (1.0/4.0)*_tmp12*_tmp4;
+    const double _tmp14 = (b*b);
+    const double _tmp15 = (1.0/_tmp14);
+    const double _tmp16 = (1.0/4.0)*_tmp15;
+    const double _tmp17 = _tmp12*_tmp16;
+    const double _tmp18 = L*_tmp17*(-_tmp10 - _tmp9 + 2*theta_l_dot*theta_r_dot);
+    const double _tmp19 = 2*I_m;
+    const double _tmp20 = 4*_tmp14;
+    const double _tmp21 = (d*d)*m_c;
+    const double _tmp22 = _tmp16*(I_c*_tmp12 + I_w*_tmp20 + _tmp12*_tmp14*m_c + _tmp12*_tmp19 + _tmp12*_tmp20*m_w + _tmp12*_tmp21);
+    const double _tmp23 = _tmp17*(-I_c + _tmp14*m_c - _tmp19 - _tmp21);
+    const double _tmp24 = (r*r*r);
+    const double _tmp25 = _tmp16*_tmp24*d*m_c;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp5*(_tmp0 - _tmp4);
-    _blk_Phi[1] = _tmp5*(_tmp0 + _tmp4);
-    _blk_Phi[2] = _tmp5*(_tmp1 + _tmp6);
-    _blk_Phi[3] = _tmp5*(_tmp1 - _tmp6);
+    _blk_Phi[0] = (1.0/2.0)*_tmp0*r - _tmp6;
+    _blk_Phi[1] = _tmp6 + _tmp7;
+    _blk_Phi[2] = _tmp3 + _tmp8;
+    _blk_Phi[3] = (1.0/2.0)*_tmp1*r - _tmp8;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = (1.0/4.0)*_tmp10*_tmp11*_tmp2*theta_r_dot - _tmp10*_tmp13*theta_l_dot;
-    _blk_drift[1] = (1.0/4.0)*_tmp11*_tmp14*_tmp2*theta_r_dot - _tmp13*_tmp14*theta_l_dot;
+    _blk_drift[0] = _tmp0*_tmp18 + _tmp1*_tmp11*_tmp13;
+    _blk_drift[1] = -_tmp0*_tmp11*_tmp13 + _tmp1*_tmp18;
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp18;
-    _blk_Mr[1] = _tmp19;
-    _blk_Mr[2] = _tmp19;
-    _blk_Mr[3] = _tmp18;
+    _blk_Mr[0] = _tmp22;
+    _blk_Mr[1] = _tmp23;
+    _blk_Mr[2] = _tmp23;
+    _blk_Mr[3] = _tmp22;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp16*_tmp20*d*m_c*theta_l_dot*theta_r_dot - _tmp21*(theta_l_dot*theta_l_dot);
-    _blk_Vr[1] = _tmp21*theta_l_dot*theta_r_dot - _tmp21*(theta_r_dot*theta_r_dot);
+    _blk_Vr[0] = (1.0/4.0)*_tmp15*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*_tmp9;
+    _blk_Vr[1] = -_tmp10*_tmp25 + _tmp25*theta_l_dot*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -2068,7 +2084,7 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 87 */
+    /* Total ops: 80 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2134,7 +2150,7 @@ static const nhgen_arg_meta lookahead_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta lookahead_linearizing_torque_meta_ = {
     "lookahead_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)", 4, lookahead_linearizing_torque_args_,
-    1, {2, 1}, 2, 87,
+    1, {2, 1}, 2, 80,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_linearizing_torque_meta(void)
@@ -2162,31 +2178,28 @@ NHGEN_INLINE void eval_circle_output(const double *_q, const double *_eta, const
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (18) */
+    /* Intermediate terms (15) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
-    const double _tmp2 = nhgen_cos(phi);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = (1.0/2.0)*r;
-    const double _tmp5 = 2*xf;
-    const double _tmp6 = 2*yf;
-    const double _tmp7 = _tmp2*x0;
-    const double _tmp8 = _tmp0*y0;
-    const double _tmp9 = _tmp2*xf;
-    const double _tmp10 = _tmp0*yf;
-    const double _tmp11 = (1.0/b);
-    const double _tmp12 = _tmp11*theta_l_dot;
-    const double _tmp13 = _tmp1*_tmp12;
-    const double _tmp14 = _tmp12*_tmp3;
-    const double _tmp15 = _tmp11*theta_r_dot;
-    const double _tmp16 = _tmp1*_tmp15;
-    const double _tmp17 = _tmp15*_tmp3;
+    const double _tmp2 = y0 - yf;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = L*_tmp3;
+    const double _tmp5 = x0 - xf;
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = _tmp6*(theta_l_dot + theta_r_dot);
+    const double _tmp8 = (1.0/sqrt((L*L) + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf)));
+    const double _tmp9 = L*theta_l_dot;
+    const double _tmp10 = L*theta_r_dot;
+    const double _tmp11 = b*y0;
+    const double _tmp12 = b*yf;
+    const double _tmp13 = _tmp6*_tmp8/b;
+    const double _tmp14 = b*xf;
     /* Outputs */
     double _blk_out[3] = {0.0};
-    _blk_out[0] = -R + sqrt(((_tmp1 + y0 - yf)*(_tmp1 + y0 - yf)) + ((_tmp3 + x0 - xf)*(_tmp3 + x0 - xf)));
-    _blk_out[1] = _tmp4*(theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/sqrt((L*L) - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf));
-    /* Total ops: 92 */
+    _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
+    _blk_out[1] = _tmp7;
+    _blk_out[2] = L*_tmp7*_tmp8 + _tmp0*_tmp13*(-_tmp10*x0 + _tmp10*xf + _tmp11*theta_l_dot + _tmp11*theta_r_dot - _tmp12*theta_l_dot - _tmp12*theta_r_dot + _tmp9*x0 - _tmp9*xf) + _tmp13*_tmp3*(L*theta_l_dot*yf + L*theta_r_dot*y0 - _tmp10*yf - _tmp14*theta_l_dot - _tmp14*theta_r_dot - _tmp9*y0 + b*theta_l_dot*x0 + b*theta_r_dot*x0);
+    /* Total ops: 90 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2253,7 +2266,7 @@ static const nhgen_arg_meta circle_output_args_[] = {
 
 static const nhgen_kernel_meta circle_output_meta_ = {
     "circle_output", "distance to a circle and forward speed: outputs and derivatives below r", 4, circle_output_args_,
-    1, {3, 1}, 3, 92,
+    1, {3, 1}, 3, 90,
 };
 
 const nhgen_kernel_meta *wmr_circle_output_meta(void)
@@ -2279,31 +2292,27 @@ NHGEN_INLINE void eval_circle_decoupling(const double *_q, const double *_eta, c
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (17) */
-    const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = L/b;
-    const double _tmp2 = _tmp0*_tmp1;
-    const double _tmp3 = _tmp2*xf;
-    const double _tmp4 = nhgen_cos(phi);
-    const double _tmp5 = _tmp1*_tmp4;
-    const double _tmp6 = _tmp5*y0;
-    const double _tmp7 = _tmp2*x0;
-    const double _tmp8 = _tmp5*yf;
-    const double _tmp9 = _tmp4*x0;
-    const double _tmp10 = _tmp0*y0;
-    const double _tmp11 = _tmp4*xf;
-    const double _tmp12 = _tmp0*yf;
-    const double _tmp13 = L + _tmp10 - _tmp11 - _tmp12 + _tmp9;
-    const double _tmp14 = 2*L;
-    const double _tmp15 = (1.0/2.0)*r;
-    const double _tmp16 = _tmp15/sqrt((L*L) + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
+    /* Intermediate terms (13) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = 2*L;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = (1.0/2.0)*r;
+    const double _tmp4 = _tmp3/sqrt((L*L) + _tmp0*_tmp1*(x0 - xf) + _tmp1*_tmp2*(y0 - yf) + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = b*yf;
+    const double _tmp7 = L*x0 - L*xf;
+    const double _tmp8 = _tmp4/b;
+    const double _tmp9 = _tmp2*_tmp8;
+    const double _tmp10 = b*xf;
+    const double _tmp11 = L*y0 - L*yf;
+    const double _tmp12 = _tmp0*_tmp8;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8);
-    _blk_out[1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8);
-    _blk_out[2] = _tmp15;
-    _blk_out[3] = _tmp15;
-    /* Total ops: 55 */
+    _blk_out[0] = _tmp12*(-_tmp10 + _tmp11 + b*x0) + _tmp5 + _tmp9*(-_tmp6 - _tmp7 + b*y0);
+    _blk_out[1] = _tmp12*(-_tmp10 - _tmp11 + b*x0) + _tmp5 + _tmp9*(-_tmp6 + _tmp7 + b*y0);
+    _blk_out[2] = _tmp3;
+    _blk_out[3] = _tmp3;
+    /* Total ops: 62 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2371,7 +2380,7 @@ static const nhgen_arg_meta circle_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_decoupling_meta_ = {
     "circle_decoupling", "decoupling matrix Phi (circle)", 4, circle_decoupling_args_,
-    2, {2, 2}, 4, 55,
+    2, {2, 2}, 4, 62,
 };
 
 const nhgen_kernel_meta *wmr_circle_decoupling_meta(void)
@@ -2398,42 +2407,88 @@ NHGEN_INLINE void eval_circle_drift(const double *_q, const double *_eta, const 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (31) */
-    const double _tmp0 = (1.0/b);
-    const double _tmp1 = nhgen_sin(phi);
-    const double _tmp2 = _tmp1*theta_l_dot;
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = _tmp3*theta_l_dot;
-    const double _tmp5 = _tmp4*y0;
-    const double _tmp6 = _tmp1*theta_r_dot;
-    const double _tmp7 = _tmp3*theta_r_dot;
-    const double _tmp8 = _tmp7*y0;
-    const double _tmp9 = _tmp4*yf;
-    const double _tmp10 = _tmp7*yf;
-    const double _tmp11 = _tmp4*x0;
-    const double _tmp12 = L*_tmp0;
-    const double _tmp13 = L*theta_l_dot;
-    const double _tmp14 = _tmp0*_tmp1;
-    const double _tmp15 = _tmp13*_tmp14;
-    const double _tmp16 = _tmp7*xf;
-    const double _tmp17 = L*theta_r_dot;
-    const double _tmp18 = _tmp14*_tmp17;
-    const double _tmp19 = _tmp4*xf;
-    const double _tmp20 = _tmp7*x0;
-    const double _tmp21 = 2*xf;
-    const double _tmp22 = 2*yf;
-    const double _tmp23 = L*_tmp3;
-    const double _tmp24 = L*_tmp1;
-    const double _tmp25 = (L*L) - _tmp21*_tmp23 - _tmp21*x0 - _tmp22*_tmp24 - _tmp22*y0 + 2*_tmp23*x0 + 2*_tmp24*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
-    const double _tmp26 = (1.0/2.0)*r;
-    const double _tmp27 = _tmp26/sqrt(_tmp25);
-    const double _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/(_tmp25*sqrt(_tmp25));
-    const double _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf));
-    const double _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf));
+    /* Intermediate terms (77) */
+    const double _tmp0 = (y0*y0);
+    const double _tmp1 = (theta_l_dot*theta_l_dot);
+    const double _tmp2 = L*b;
+    const double _tmp3 = _tmp1*_tmp2;
+    const double _tmp4 = (yf*yf);
+    const double _tmp5 = (x0*x0);
+    const double _tmp6 = (theta_r_dot*theta_r_dot);
+    const double _tmp7 = _tmp2*_tmp6;
+    const double _tmp8 = (xf*xf);
+    const double _tmp9 = (L*L);
+    const double _tmp10 = _tmp1*_tmp9;
+    const double _tmp11 = x0*y0;
+    const double _tmp12 = xf*yf;
+    const double _tmp13 = _tmp6*_tmp9;
+    const double _tmp14 = (b*b);
+    const double _tmp15 = _tmp1*_tmp14;
+    const double _tmp16 = x0*yf;
+    const double _tmp17 = xf*y0;
+    const double _tmp18 = _tmp14*_tmp6;
+    const double _tmp19 = 2*x0;
+    const double _tmp20 = _tmp19*xf;
+    const double _tmp21 = 2*y0;
+    const double _tmp22 = _tmp21*yf;
+    const double _tmp23 = theta_l_dot*theta_r_dot;
+    const double _tmp24 = _tmp23*_tmp9;
+    const double _tmp25 = _tmp19*y0;
+    const double _tmp26 = _tmp19*yf;
+    const double _tmp27 = _tmp21*xf;
+    const double _tmp28 = 2*_tmp24;
+    const double _tmp29 = _tmp14*_tmp23;
+    const double _tmp30 = 2*_tmp14;
+    const double _tmp31 = _tmp23*_tmp30;
+    const double _tmp32 = 2*phi;
+    const double _tmp33 = nhgen_cos(phi);
+    const double _tmp34 = 2*L;
+    const double _tmp35 = nhgen_sin(phi);
+    const double _tmp36 = _tmp0 - _tmp20 - _tmp22 + _tmp33*_tmp34*(x0 - xf) + _tmp34*_tmp35*(y0 - yf) + _tmp4 + _tmp5 + _tmp8 + _tmp9;
+    const double _tmp37 = (r*r)/(_tmp14*(_tmp36*sqrt(_tmp36)));
+    const double _tmp38 = (1.0/4.0)*_tmp37;
+    const double _tmp39 = _tmp0*_tmp10;
+    const double _tmp40 = _tmp10*_tmp4;
+    const double _tmp41 = _tmp0*_tmp13;
+    const double _tmp42 = _tmp13*_tmp4;
+    const double _tmp43 = _tmp15*_tmp5;
+    const double _tmp44 = _tmp15*_tmp8;
+    const double _tmp45 = _tmp18*_tmp5;
+    const double _tmp46 = _tmp18*_tmp8;
+    const double _tmp47 = _tmp31*_tmp5;
+    const double _tmp48 = _tmp31*_tmp8;
+    const double _tmp49 = b*y0;
+    const double _tmp50 = L*x0;
+    const double _tmp51 = 4*_tmp50;
+    const double _tmp52 = _tmp49*_tmp51;
+    const double _tmp53 = b*yf;
+    const double _tmp54 = _tmp51*_tmp53;
+    const double _tmp55 = L*xf;
+    const double _tmp56 = 4*_tmp55;
+    const double _tmp57 = _tmp49*_tmp56;
+    const double _tmp58 = _tmp53*_tmp56;
+    const double _tmp59 = 4*_tmp24;
+    const double _tmp60 = y0*yf;
+    const double _tmp61 = _tmp59*_tmp60;
+    const double _tmp62 = 4*_tmp14;
+    const double _tmp63 = _tmp23*_tmp62;
+    const double _tmp64 = x0*xf;
+    const double _tmp65 = _tmp0*_tmp15 + _tmp0*_tmp18 + _tmp0*_tmp31 - _tmp10*_tmp20 + _tmp10*_tmp5 + _tmp10*_tmp8 - _tmp13*_tmp20 + _tmp13*_tmp5 + _tmp13*_tmp8 - _tmp15*_tmp22 + _tmp15*_tmp4 - _tmp18*_tmp22 + _tmp18*_tmp4 - _tmp28*_tmp5 - _tmp28*_tmp8 + _tmp31*_tmp4 + _tmp59*_tmp64 - _tmp60*_tmp63;
+    const double _tmp66 = (1.0/8.0)*_tmp37;
+    const double _tmp67 = L*y0;
+    const double _tmp68 = L*_tmp21;
+    const double _tmp69 = b*xf;
+    const double _tmp70 = _tmp1*_tmp36;
+    const double _tmp71 = _tmp36*_tmp6;
+    const double _tmp72 = _tmp23*_tmp36;
+    const double _tmp73 = L*_tmp19;
+    const double _tmp74 = _tmp34*xf;
+    const double _tmp75 = _tmp21*b;
+    const double _tmp76 = 2*_tmp53;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30);
-    /* Total ops: 152 */
+    _blk_out[0] = _tmp33*_tmp38*(_tmp10*_tmp75 - _tmp10*_tmp76 - _tmp13*_tmp75 + _tmp13*_tmp76 - _tmp15*_tmp73 + _tmp15*_tmp74 - _tmp18*_tmp73 + _tmp18*_tmp74 - _tmp49*_tmp70 + _tmp49*_tmp71 - _tmp50*_tmp63 - _tmp50*_tmp70 - _tmp50*_tmp71 + _tmp53*_tmp70 - _tmp53*_tmp71 + _tmp55*_tmp63 + _tmp55*_tmp70 + _tmp55*_tmp71 + _tmp72*_tmp73 - _tmp72*_tmp74) + _tmp35*_tmp38*(2*L*_tmp1*_tmp14*yf + L*_tmp1*_tmp36*yf + 2*L*_tmp14*_tmp6*yf + 4*L*_tmp14*theta_l_dot*theta_r_dot*yf + L*_tmp36*_tmp6*yf + 2*L*_tmp36*theta_l_dot*theta_r_dot*y0 + _tmp1*_tmp36*b*x0 + 2*_tmp1*_tmp9*b*xf - _tmp10*_tmp19*b - 2*_tmp13*_tmp69 - _tmp15*_tmp68 - _tmp18*_tmp68 - _tmp34*_tmp72*yf + _tmp36*_tmp6*b*xf + 2*_tmp6*_tmp9*b*x0 - _tmp63*_tmp67 - _tmp67*_tmp70 - _tmp67*_tmp71 - _tmp69*_tmp70 - _tmp71*b*x0) + _tmp38*(_tmp0*_tmp3 - _tmp0*_tmp7 + _tmp10*_tmp11 + _tmp10*_tmp12 - _tmp10*_tmp16 - _tmp10*_tmp17 + _tmp11*_tmp13 - _tmp11*_tmp15 - _tmp11*_tmp18 + _tmp12*_tmp13 - _tmp12*_tmp15 - _tmp12*_tmp18 - _tmp12*_tmp28 - _tmp12*_tmp31 - _tmp13*_tmp16 - _tmp13*_tmp17 + _tmp15*_tmp16 + _tmp15*_tmp17 + _tmp16*_tmp18 + _tmp17*_tmp18 + _tmp20*_tmp3 - _tmp20*_tmp7 - _tmp22*_tmp3 + _tmp22*_tmp7 - _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp27 - _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp27*_tmp29 + _tmp3*_tmp4 - _tmp3*_tmp5 - _tmp3*_tmp8 - _tmp4*_tmp7 + _tmp5*_tmp7 + _tmp7*_tmp8)*nhgen_sin(_tmp32) + _tmp66*(2*_tmp0*_tmp9*theta_l_dot*theta_r_dot + 2*_tmp1*_tmp14*_tmp36 + 2*_tmp1*_tmp14*x0*xf + 2*_tmp1*_tmp9*y0*yf - _tmp10*_tmp30 - _tmp13*_tmp30 + 2*_tmp14*_tmp36*_tmp6 + 4*_tmp14*_tmp36*theta_l_dot*theta_r_dot + 2*_tmp14*_tmp6*x0*xf + 4*_tmp14*theta_l_dot*theta_r_dot*x0*xf - _tmp24*_tmp62 - _tmp39 + 2*_tmp4*_tmp9*theta_l_dot*theta_r_dot - _tmp40 - _tmp41 - _tmp42 - _tmp43 - _tmp44 - _tmp45 - _tmp46 - _tmp47 - _tmp48 + 2*_tmp6*_tmp9*y0*yf - _tmp61 - _tmp65) + _tmp66*(_tmp0*_tmp28 + _tmp1*_tmp52 - _tmp1*_tmp54 - _tmp1*_tmp57 + _tmp1*_tmp58 + _tmp10*_tmp22 + _tmp13*_tmp22 + _tmp15*_tmp20 + _tmp18*_tmp20 + _tmp28*_tmp4 - _tmp39 - _tmp40 - _tmp41 - _tmp42 - _tmp43 - _tmp44 - _tmp45 - _tmp46 - _tmp47 - _tmp48 - _tmp52*_tmp6 + _tmp54*_tmp6 + _tmp57*_tmp6 - _tmp58*_tmp6 - _tmp61 + _tmp63*_tmp64 + _tmp65)*nhgen_cos(_tmp32);
+    /* Total ops: 431 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2499,7 +2554,7 @@ static const nhgen_arg_meta circle_drift_args_[] = {
 
 static const nhgen_kernel_meta circle_drift_meta_ = {
     "circle_drift", "drift of y^(r) = drift + Phi u (circle)", 4, circle_drift_args_,
-    1, {2, 1}, 2, 152,
+    1, {2, 1}, 2, 431,
 };
 
 const nhgen_kernel_meta *wmr_circle_drift_meta(void)
@@ -2866,76 +2921,139 @@ NHGEN_INLINE void eval_circle_tracking_terms(const double *_q, const double *_et
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (45) */
+    /* Intermediate terms (108) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
-    const double _tmp2 = _tmp1 + y0 - yf;
+    const double _tmp2 = y0 - yf;
     const double _tmp3 = nhgen_cos(phi);
     const double _tmp4 = L*_tmp3;
-    const double _tmp5 = _tmp4 + x0 - xf;
+    const double _tmp5 = x0 - xf;
     const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp3*x0;
-    const double _tmp8 = _tmp0*y0;
-    const double _tmp9 = _tmp3*xf;
-    const double _tmp10 = _tmp0*yf;
-    const double _tmp11 = (1.0/b);
-    const double _tmp12 = _tmp1*x0;
-    const double _tmp13 = _tmp11*_tmp12;
-    const double _tmp14 = _tmp4*yf;
-    const double _tmp15 = _tmp11*_tmp14;
-    const double _tmp16 = _tmp1*xf;
-    const double _tmp17 = _tmp11*_tmp16;
-    const double _tmp18 = _tmp4*y0;
-    const double _tmp19 = _tmp11*_tmp18;
-    const double _tmp20 = L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*theta_l_dot - _tmp13*theta_r_dot + _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp19*theta_l_dot + _tmp19*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot;
-    const double _tmp21 = 2*xf;
-    const double _tmp22 = 2*yf;
-    const double _tmp23 = 2*x0;
-    const double _tmp24 = 2*y0;
-    const double _tmp25 = (L*L) - _tmp1*_tmp22 + _tmp1*_tmp24 - _tmp21*_tmp4 - _tmp21*x0 - _tmp22*y0 + _tmp23*_tmp4 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
-    const double _tmp26 = _tmp6/sqrt(_tmp25);
-    const double _tmp27 = -_tmp10 + _tmp7 + _tmp8 - _tmp9;
-    const double _tmp28 = L + _tmp27;
-    const double _tmp29 = _tmp0*theta_l_dot;
-    const double _tmp30 = _tmp3*theta_l_dot;
-    const double _tmp31 = _tmp0*theta_r_dot;
-    const double _tmp32 = _tmp3*theta_r_dot;
-    const double _tmp33 = _tmp11*_tmp4;
-    const double _tmp34 = _tmp33*theta_l_dot;
-    const double _tmp35 = _tmp1*_tmp11;
-    const double _tmp36 = _tmp35*theta_l_dot;
-    const double _tmp37 = _tmp33*theta_r_dot;
-    const double _tmp38 = _tmp35*theta_r_dot;
-    const double _tmp39 = _tmp20*_tmp6/(_tmp25*sqrt(_tmp25));
-    const double _tmp40 = _tmp11*_tmp6;
-    const double _tmp41 = _tmp40*(_tmp26*(-_tmp29*x0 + _tmp29*xf + _tmp30*y0 - _tmp30*yf - _tmp31*x0 + _tmp31*xf + _tmp32*y0 - _tmp32*yf + _tmp34*x0 - _tmp34*xf + _tmp36*y0 - _tmp36*yf - _tmp37*x0 + _tmp37*xf - _tmp38*y0 + _tmp38*yf) + _tmp39*(_tmp12 + _tmp14 - _tmp16 - _tmp18));
-    const double _tmp42 = _tmp0*_tmp6*(-_tmp2*_tmp39 + _tmp26*(_tmp29 + _tmp31 - _tmp34 + _tmp37)) + _tmp3*_tmp6*(_tmp26*(_tmp30 + _tmp32 + _tmp36 - _tmp38) - _tmp39*_tmp5);
-    const double _tmp43 = _tmp27*_tmp40;
-    const double _tmp44 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4);
+    const double _tmp7 = _tmp6*(theta_l_dot + theta_r_dot);
+    const double _tmp8 = 2*_tmp4;
+    const double _tmp9 = 2*_tmp1;
+    const double _tmp10 = (L*L);
+    const double _tmp11 = (x0*x0);
+    const double _tmp12 = (xf*xf);
+    const double _tmp13 = (y0*y0);
+    const double _tmp14 = (yf*yf);
+    const double _tmp15 = 2*xf;
+    const double _tmp16 = _tmp15*x0;
+    const double _tmp17 = 2*yf;
+    const double _tmp18 = _tmp17*y0;
+    const double _tmp19 = _tmp10 + _tmp11 + _tmp12 + _tmp13 + _tmp14 - _tmp16 - _tmp18;
+    const double _tmp20 = _tmp19 + _tmp2*_tmp9 + _tmp5*_tmp8;
+    const double _tmp21 = (1.0/sqrt(_tmp20));
+    const double _tmp22 = L*_tmp21;
+    const double _tmp23 = L*x0;
+    const double _tmp24 = _tmp23*theta_l_dot;
+    const double _tmp25 = L*xf;
+    const double _tmp26 = _tmp25*theta_r_dot;
+    const double _tmp27 = b*y0;
+    const double _tmp28 = b*yf;
+    const double _tmp29 = _tmp6/b;
+    const double _tmp30 = _tmp21*_tmp29;
+    const double _tmp31 = _tmp0*_tmp30;
+    const double _tmp32 = L*y0;
+    const double _tmp33 = L*yf;
+    const double _tmp34 = b*xf;
+    const double _tmp35 = _tmp3*_tmp30;
+    const double _tmp36 = _tmp22*_tmp6;
+    const double _tmp37 = _tmp23 - _tmp25;
+    const double _tmp38 = b*x0;
+    const double _tmp39 = _tmp32 - _tmp33;
+    const double _tmp40 = (theta_l_dot*theta_l_dot);
+    const double _tmp41 = L*b;
+    const double _tmp42 = _tmp40*_tmp41;
+    const double _tmp43 = (theta_r_dot*theta_r_dot);
+    const double _tmp44 = _tmp41*_tmp43;
+    const double _tmp45 = _tmp10*_tmp40;
+    const double _tmp46 = x0*y0;
+    const double _tmp47 = xf*yf;
+    const double _tmp48 = _tmp10*_tmp43;
+    const double _tmp49 = (b*b);
+    const double _tmp50 = _tmp40*_tmp49;
+    const double _tmp51 = x0*yf;
+    const double _tmp52 = xf*y0;
+    const double _tmp53 = _tmp43*_tmp49;
+    const double _tmp54 = 2*_tmp25;
+    const double _tmp55 = _tmp38*_tmp54;
+    const double _tmp56 = 2*_tmp27;
+    const double _tmp57 = _tmp33*_tmp56;
+    const double _tmp58 = theta_l_dot*theta_r_dot;
+    const double _tmp59 = _tmp10*_tmp58;
+    const double _tmp60 = 2*x0;
+    const double _tmp61 = _tmp60*y0;
+    const double _tmp62 = _tmp60*yf;
+    const double _tmp63 = _tmp15*y0;
+    const double _tmp64 = _tmp15*yf;
+    const double _tmp65 = _tmp49*_tmp58;
+    const double _tmp66 = 2*phi;
+    const double _tmp67 = (r*r)/((_tmp20*sqrt(_tmp20))*_tmp49);
+    const double _tmp68 = (1.0/4.0)*_tmp67;
+    const double _tmp69 = _tmp13*_tmp45;
+    const double _tmp70 = _tmp14*_tmp45;
+    const double _tmp71 = _tmp13*_tmp48;
+    const double _tmp72 = _tmp14*_tmp48;
+    const double _tmp73 = _tmp11*_tmp50;
+    const double _tmp74 = _tmp12*_tmp50;
+    const double _tmp75 = _tmp11*_tmp53;
+    const double _tmp76 = _tmp12*_tmp53;
+    const double _tmp77 = 2*_tmp49;
+    const double _tmp78 = _tmp58*_tmp77;
+    const double _tmp79 = _tmp11*_tmp78;
+    const double _tmp80 = _tmp12*_tmp78;
+    const double _tmp81 = 2*_tmp59;
+    const double _tmp82 = 4*_tmp23;
+    const double _tmp83 = _tmp27*_tmp82;
+    const double _tmp84 = _tmp28*_tmp82;
+    const double _tmp85 = 4*_tmp25;
+    const double _tmp86 = _tmp27*_tmp85;
+    const double _tmp87 = _tmp28*_tmp85;
+    const double _tmp88 = 4*_tmp59;
+    const double _tmp89 = y0*yf;
+    const double _tmp90 = _tmp88*_tmp89;
+    const double _tmp91 = 4*_tmp49;
+    const double _tmp92 = _tmp58*_tmp91;
+    const double _tmp93 = x0*xf;
+    const double _tmp94 = _tmp11*_tmp45 + _tmp11*_tmp48 - _tmp11*_tmp81 + _tmp12*_tmp45 + _tmp12*_tmp48 - _tmp12*_tmp81 + _tmp13*_tmp50 + _tmp13*_tmp53 + _tmp13*_tmp78 + _tmp14*_tmp50 + _tmp14*_tmp53 + _tmp14*_tmp78 - _tmp16*_tmp45 - _tmp16*_tmp48 - _tmp18*_tmp50 - _tmp18*_tmp53 + _tmp88*_tmp93 - _tmp89*_tmp92;
+    const double _tmp95 = (1.0/8.0)*_tmp67;
+    const double _tmp96 = 2*_tmp32;
+    const double _tmp97 = _tmp20*_tmp40;
+    const double _tmp98 = _tmp20*_tmp43;
+    const double _tmp99 = 2*_tmp20;
+    const double _tmp100 = _tmp24*theta_r_dot;
+    const double _tmp101 = _tmp26*theta_l_dot;
+    const double _tmp102 = 2*_tmp23;
+    const double _tmp103 = 2*_tmp28;
+    const double _tmp104 = _tmp20*_tmp25;
+    const double _tmp105 = 2*y0;
+    const double _tmp106 = _tmp29*(_tmp0*y0 - _tmp0*yf + _tmp3*x0 - _tmp3*xf);
+    const double _tmp107 = _tmp29*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp60 - _tmp17*_tmp4);
     /* Outputs */
     double _blk_out[34] = {0.0};
-    _blk_out[0] = -R + sqrt((_tmp2*_tmp2) + (_tmp5*_tmp5));
-    _blk_out[1] = _tmp6*(theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp20*_tmp26;
-    _blk_out[3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp28);
-    _blk_out[4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp28);
+    _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
+    _blk_out[1] = _tmp7;
+    _blk_out[2] = _tmp22*_tmp7 + _tmp31*(-_tmp23*theta_r_dot + _tmp24 - _tmp25*theta_l_dot + _tmp26 + _tmp27*theta_l_dot + _tmp27*theta_r_dot - _tmp28*theta_l_dot - _tmp28*theta_r_dot) + _tmp35*(L*theta_l_dot*yf + L*theta_r_dot*y0 - _tmp32*theta_l_dot - _tmp33*theta_r_dot - _tmp34*theta_l_dot - _tmp34*theta_r_dot + b*theta_l_dot*x0 + b*theta_r_dot*x0);
+    _blk_out[3] = _tmp31*(-_tmp28 - _tmp37 + b*y0) + _tmp35*(-_tmp34 + _tmp38 + _tmp39) + _tmp36;
+    _blk_out[4] = _tmp31*(_tmp27 - _tmp28 + _tmp37) + _tmp35*(-_tmp34 - _tmp39 + b*x0) + _tmp36;
     _blk_out[5] = _tmp6;
     _blk_out[6] = _tmp6;
-    _blk_out[7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42);
+    _blk_out[7] = _tmp0*_tmp68*(L*_tmp20*_tmp40*yf + L*_tmp20*_tmp43*yf + 2*L*_tmp20*theta_l_dot*theta_r_dot*y0 + 2*L*_tmp40*_tmp49*yf + 2*L*_tmp43*_tmp49*yf + 4*L*_tmp49*theta_l_dot*theta_r_dot*yf + 2*_tmp10*_tmp40*b*xf + 2*_tmp10*_tmp43*b*x0 + _tmp20*_tmp40*b*x0 + _tmp20*_tmp43*b*xf - _tmp32*_tmp91*theta_l_dot*theta_r_dot - _tmp32*_tmp97 - _tmp32*_tmp98 - _tmp33*_tmp99*theta_l_dot*theta_r_dot - 2*_tmp34*_tmp48 - _tmp34*_tmp97 - 2*_tmp38*_tmp45 - _tmp38*_tmp98 - _tmp50*_tmp96 - _tmp53*_tmp96) + _tmp3*_tmp68*(-_tmp100*_tmp91 + _tmp100*_tmp99 + _tmp101*_tmp91 - _tmp101*_tmp99 - _tmp102*_tmp50 - _tmp102*_tmp53 - _tmp103*_tmp45 + _tmp103*_tmp48 + _tmp104*_tmp40 + _tmp104*_tmp43 - _tmp23*_tmp97 - _tmp23*_tmp98 - _tmp27*_tmp97 + _tmp27*_tmp98 + _tmp28*_tmp97 - _tmp28*_tmp98 + _tmp45*_tmp56 - _tmp48*_tmp56 + _tmp50*_tmp54 + _tmp53*_tmp54) + _tmp68*(-_tmp11*_tmp42 + _tmp11*_tmp44 - _tmp12*_tmp42 + _tmp12*_tmp44 + _tmp13*_tmp42 - _tmp13*_tmp44 + _tmp14*_tmp42 - _tmp14*_tmp44 + _tmp40*_tmp55 - _tmp40*_tmp57 - _tmp43*_tmp55 + _tmp43*_tmp57 + _tmp45*_tmp46 + _tmp45*_tmp47 - _tmp45*_tmp51 - _tmp45*_tmp52 + _tmp46*_tmp48 - _tmp46*_tmp50 - _tmp46*_tmp53 + _tmp47*_tmp48 - _tmp47*_tmp50 - _tmp47*_tmp53 - _tmp48*_tmp51 - _tmp48*_tmp52 + _tmp50*_tmp51 + _tmp50*_tmp52 + _tmp51*_tmp53 + _tmp52*_tmp53 - _tmp59*_tmp61 + _tmp59*_tmp62 + _tmp59*_tmp63 - _tmp59*_tmp64 - _tmp61*_tmp65 + _tmp62*_tmp65 + _tmp63*_tmp65 - _tmp64*_tmp65)*nhgen_sin(_tmp66) + _tmp95*(2*_tmp10*_tmp13*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp14*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp40*y0*yf + 2*_tmp10*_tmp43*y0*yf + 2*_tmp20*_tmp40*_tmp49 + 2*_tmp20*_tmp43*_tmp49 + 4*_tmp20*_tmp49*theta_l_dot*theta_r_dot + 2*_tmp40*_tmp49*x0*xf + 2*_tmp43*_tmp49*x0*xf - _tmp45*_tmp77 - _tmp48*_tmp77 + 4*_tmp49*theta_l_dot*theta_r_dot*x0*xf - _tmp59*_tmp91 - _tmp69 - _tmp70 - _tmp71 - _tmp72 - _tmp73 - _tmp74 - _tmp75 - _tmp76 - _tmp79 - _tmp80 - _tmp90 - _tmp94) + _tmp95*(_tmp13*_tmp81 + _tmp14*_tmp81 + _tmp16*_tmp50 + _tmp16*_tmp53 + _tmp18*_tmp45 + _tmp18*_tmp48 + _tmp40*_tmp83 - _tmp40*_tmp84 - _tmp40*_tmp86 + _tmp40*_tmp87 - _tmp43*_tmp83 + _tmp43*_tmp84 + _tmp43*_tmp86 - _tmp43*_tmp87 - _tmp69 - _tmp70 - _tmp71 - _tmp72 - _tmp73 - _tmp74 - _tmp75 - _tmp76 - _tmp79 - _tmp80 - _tmp90 + _tmp92*_tmp93 + _tmp94)*nhgen_cos(_tmp66);
     _blk_out[9] = L;
     _blk_out[10] = r;
     _blk_out[11] = _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf;
     _blk_out[12] = b;
-    _blk_out[13] = _tmp25;
+    _blk_out[13] = _tmp1*_tmp105 - _tmp1*_tmp17 - _tmp15*_tmp4 + _tmp19 + _tmp4*_tmp60;
     _blk_out[22] = _tmp0;
     _blk_out[23] = -_tmp3;
-    _blk_out[24] = _tmp43;
-    _blk_out[25] = -_tmp43;
-    _blk_out[30] = -_tmp21 + _tmp23 + 2*_tmp4;
-    _blk_out[31] = 2*_tmp1 - _tmp22 + _tmp24;
-    _blk_out[32] = _tmp44;
-    _blk_out[33] = -_tmp44;
-    /* Total ops: 212 */
+    _blk_out[24] = _tmp106;
+    _blk_out[25] = -_tmp106;
+    _blk_out[30] = -_tmp15 + _tmp60 + _tmp8;
+    _blk_out[31] = _tmp105 - _tmp17 + _tmp9;
+    _blk_out[32] = _tmp107;
+    _blk_out[33] = -_tmp107;
+    /* Total ops: 565 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3033,7 +3151,7 @@ static const nhgen_arg_meta circle_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta circle_tracking_terms_meta_ = {
     "circle_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)", 4, circle_tracking_terms_args_,
-    1, {34, 1}, 34, 212,
+    1, {34, 1}, 34, 565,
 };
 
 const nhgen_kernel_meta *wmr_circle_tracking_terms_meta(void)
@@ -3066,73 +3184,117 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (50) */
-    const double _tmp0 = (1.0/b);
-    const double _tmp1 = nhgen_sin(phi);
-    const double _tmp2 = L*_tmp1;
-    const double _tmp3 = _tmp2*xf;
-    const double _tmp4 = _tmp0*_tmp3;
-    const double _tmp5 = nhgen_cos(phi);
-    const double _tmp6 = L*_tmp5;
-    const double _tmp7 = _tmp6*y0;
-    const double _tmp8 = _tmp0*_tmp7;
-    const double _tmp9 = _tmp2*x0;
-    const double _tmp10 = _tmp0*_tmp9;
-    const double _tmp11 = _tmp6*yf;
-    const double _tmp12 = _tmp0*_tmp11;
-    const double _tmp13 = _tmp5*x0;
-    const double _tmp14 = _tmp1*y0;
-    const double _tmp15 = _tmp5*xf;
-    const double _tmp16 = _tmp1*yf;
-    const double _tmp17 = L + _tmp13 + _tmp14 - _tmp15 - _tmp16;
-    const double _tmp18 = 2*L;
-    const double _tmp19 = (L*L) + _tmp13*_tmp18 + _tmp14*_tmp18 - _tmp15*_tmp18 - _tmp16*_tmp18 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
-    const double _tmp20 = (1.0/2.0)*r;
-    const double _tmp21 = _tmp20/sqrt(_tmp19);
-    const double _tmp22 = _tmp1*theta_l_dot;
-    const double _tmp23 = _tmp5*theta_l_dot;
-    const double _tmp24 = _tmp23*y0;
-    const double _tmp25 = _tmp1*theta_r_dot;
-    const double _tmp26 = _tmp5*theta_r_dot;
-    const double _tmp27 = _tmp26*y0;
-    const double _tmp28 = _tmp23*yf;
-    const double _tmp29 = _tmp26*yf;
-    const double _tmp30 = L*theta_l_dot;
-    const double _tmp31 = _tmp0*_tmp30;
-    const double _tmp32 = L*theta_r_dot;
-    const double _tmp33 = _tmp0*_tmp32;
-    const double _tmp34 = _tmp0*_tmp1;
-    const double _tmp35 = _tmp30*_tmp34;
-    const double _tmp36 = L*_tmp0;
-    const double _tmp37 = _tmp32*_tmp34;
-    const double _tmp38 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp24*_tmp36 + _tmp27*_tmp36 + _tmp28*_tmp36 - _tmp29*_tmp36 + _tmp30 + _tmp32 + _tmp35*x0 - _tmp35*xf - _tmp37*x0 + _tmp37*xf)/(_tmp19*sqrt(_tmp19));
-    const double _tmp39 = _tmp0*_tmp20*(_tmp21*(_tmp13*_tmp31 - _tmp13*_tmp33 + _tmp14*_tmp31 - _tmp14*_tmp33 - _tmp15*_tmp31 + _tmp15*_tmp33 - _tmp16*_tmp31 + _tmp16*_tmp33 - _tmp22*x0 + _tmp22*xf + _tmp24 - _tmp25*x0 + _tmp25*xf + _tmp27 - _tmp28 - _tmp29) + _tmp38*(_tmp11 - _tmp3 - _tmp7 + _tmp9));
-    const double _tmp40 = _tmp1*_tmp20*(_tmp21*(_tmp22 - _tmp23*_tmp36 + _tmp25 + _tmp26*_tmp36) + _tmp38*(-_tmp2 - y0 + yf)) + _tmp20*_tmp5*(_tmp21*(_tmp23 + _tmp26 + _tmp35 - _tmp37) + _tmp38*(-_tmp6 - x0 + xf));
-    const double _tmp41 = (r*r);
-    const double _tmp42 = (1.0/4.0)*_tmp41;
-    const double _tmp43 = _tmp42*m_c;
-    const double _tmp44 = (1.0/(b*b));
-    const double _tmp45 = I_c*_tmp42*_tmp44 + (1.0/2.0)*I_m*_tmp41*_tmp44 + _tmp43*_tmp44*(d*d);
-    const double _tmp46 = I_w + _tmp41*m_w + _tmp43 + _tmp45;
-    const double _tmp47 = (1.0/4.0)*_tmp41*m_c - _tmp45;
-    const double _tmp48 = (r*r*r);
-    const double _tmp49 = (1.0/4.0)*_tmp44*_tmp48*d*m_c;
+    /* Intermediate terms (94) */
+    const double _tmp0 = (L*L);
+    const double _tmp1 = (x0*x0);
+    const double _tmp2 = (xf*xf);
+    const double _tmp3 = (y0*y0);
+    const double _tmp4 = (yf*yf);
+    const double _tmp5 = x0*xf;
+    const double _tmp6 = 2*_tmp5;
+    const double _tmp7 = y0*yf;
+    const double _tmp8 = 2*_tmp7;
+    const double _tmp9 = nhgen_cos(phi);
+    const double _tmp10 = 2*L;
+    const double _tmp11 = nhgen_sin(phi);
+    const double _tmp12 = _tmp0 + _tmp1 + _tmp10*_tmp11*(y0 - yf) + _tmp10*_tmp9*(x0 - xf) + _tmp2 + _tmp3 + _tmp4 - _tmp6 - _tmp8;
+    const double _tmp13 = (1.0/2.0)*r;
+    const double _tmp14 = _tmp13/sqrt(_tmp12);
+    const double _tmp15 = L*_tmp14;
+    const double _tmp16 = b*yf;
+    const double _tmp17 = L*x0;
+    const double _tmp18 = L*xf;
+    const double _tmp19 = _tmp17 - _tmp18;
+    const double _tmp20 = _tmp14/b;
+    const double _tmp21 = _tmp11*_tmp20;
+    const double _tmp22 = b*x0;
+    const double _tmp23 = b*xf;
+    const double _tmp24 = L*y0;
+    const double _tmp25 = L*yf;
+    const double _tmp26 = _tmp24 - _tmp25;
+    const double _tmp27 = _tmp20*_tmp9;
+    const double _tmp28 = b*y0;
+    const double _tmp29 = (theta_l_dot*theta_l_dot);
+    const double _tmp30 = L*b;
+    const double _tmp31 = _tmp29*_tmp30;
+    const double _tmp32 = (theta_r_dot*theta_r_dot);
+    const double _tmp33 = _tmp30*_tmp32;
+    const double _tmp34 = _tmp0*_tmp29;
+    const double _tmp35 = x0*y0;
+    const double _tmp36 = xf*yf;
+    const double _tmp37 = _tmp0*_tmp32;
+    const double _tmp38 = (b*b);
+    const double _tmp39 = _tmp29*_tmp38;
+    const double _tmp40 = x0*yf;
+    const double _tmp41 = xf*y0;
+    const double _tmp42 = _tmp32*_tmp38;
+    const double _tmp43 = 2*_tmp18;
+    const double _tmp44 = _tmp22*_tmp43;
+    const double _tmp45 = 2*_tmp28;
+    const double _tmp46 = _tmp25*_tmp45;
+    const double _tmp47 = theta_l_dot*theta_r_dot;
+    const double _tmp48 = _tmp0*_tmp47;
+    const double _tmp49 = 2*_tmp48;
+    const double _tmp50 = 2*_tmp38;
+    const double _tmp51 = _tmp47*_tmp50;
+    const double _tmp52 = 2*phi;
+    const double _tmp53 = (1.0/(_tmp12*sqrt(_tmp12)));
+    const double _tmp54 = (r*r);
+    const double _tmp55 = (1.0/_tmp38);
+    const double _tmp56 = (1.0/4.0)*_tmp55;
+    const double _tmp57 = _tmp54*_tmp56;
+    const double _tmp58 = _tmp53*_tmp57;
+    const double _tmp59 = _tmp3*_tmp34;
+    const double _tmp60 = _tmp34*_tmp4;
+    const double _tmp61 = _tmp3*_tmp37;
+    const double _tmp62 = _tmp37*_tmp4;
+    const double _tmp63 = _tmp1*_tmp39;
+    const double _tmp64 = _tmp2*_tmp39;
+    const double _tmp65 = _tmp1*_tmp42;
+    const double _tmp66 = _tmp2*_tmp42;
+    const double _tmp67 = _tmp1*_tmp51;
+    const double _tmp68 = _tmp2*_tmp51;
+    const double _tmp69 = 4*_tmp17;
+    const double _tmp70 = _tmp28*_tmp69;
+    const double _tmp71 = _tmp16*_tmp69;
+    const double _tmp72 = 4*_tmp18;
+    const double _tmp73 = _tmp28*_tmp72;
+    const double _tmp74 = _tmp16*_tmp72;
+    const double _tmp75 = 4*_tmp48;
+    const double _tmp76 = _tmp7*_tmp75;
+    const double _tmp77 = 4*_tmp38;
+    const double _tmp78 = _tmp47*_tmp77;
+    const double _tmp79 = _tmp1*_tmp34 + _tmp1*_tmp37 - _tmp1*_tmp49 + _tmp2*_tmp34 + _tmp2*_tmp37 - _tmp2*_tmp49 + _tmp3*_tmp39 + _tmp3*_tmp42 + _tmp3*_tmp51 - _tmp34*_tmp6 - _tmp37*_tmp6 + _tmp39*_tmp4 - _tmp39*_tmp8 + _tmp4*_tmp42 + _tmp4*_tmp51 - _tmp42*_tmp8 + _tmp5*_tmp75 - _tmp7*_tmp78;
+    const double _tmp80 = (1.0/8.0)*_tmp53*_tmp54*_tmp55;
+    const double _tmp81 = 2*_tmp24;
+    const double _tmp82 = _tmp12*_tmp29;
+    const double _tmp83 = _tmp12*_tmp32;
+    const double _tmp84 = 2*_tmp12*_tmp47;
+    const double _tmp85 = 2*_tmp17;
+    const double _tmp86 = 2*_tmp16;
+    const double _tmp87 = _tmp12*_tmp18;
+    const double _tmp88 = 2*I_m;
+    const double _tmp89 = (d*d)*m_c;
+    const double _tmp90 = _tmp56*(I_c*_tmp54 + I_w*_tmp77 + _tmp38*_tmp54*m_c + _tmp54*_tmp77*m_w + _tmp54*_tmp88 + _tmp54*_tmp89);
+    const double _tmp91 = _tmp57*(-I_c + _tmp38*m_c - _tmp88 - _tmp89);
+    const double _tmp92 = (r*r*r);
+    const double _tmp93 = _tmp56*_tmp92*d*m_c;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8);
-    _blk_Phi[1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8);
-    _blk_Phi[2] = _tmp20;
-    _blk_Phi[3] = _tmp20;
+    _blk_Phi[0] = _tmp15 + _tmp21*(-_tmp16 - _tmp19 + b*y0) + _tmp27*(_tmp22 - _tmp23 + _tmp26);
+    _blk_Phi[1] = _tmp15 + _tmp21*(-_tmp16 + _tmp19 + _tmp28) + _tmp27*(-_tmp23 - _tmp26 + b*x0);
+    _blk_Phi[2] = _tmp13;
+    _blk_Phi[3] = _tmp13;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = theta_l_dot*(-_tmp39 + _tmp40) + theta_r_dot*(_tmp39 + _tmp40);
+    _blk_drift[0] = _tmp11*_tmp58*(L*_tmp12*_tmp29*yf + L*_tmp12*_tmp32*yf + 2*L*_tmp12*theta_l_dot*theta_r_dot*y0 + 2*L*_tmp29*_tmp38*yf + 2*L*_tmp32*_tmp38*yf + 4*L*_tmp38*theta_l_dot*theta_r_dot*yf + 2*_tmp0*_tmp29*b*xf + 2*_tmp0*_tmp32*b*x0 + _tmp12*_tmp29*b*x0 + _tmp12*_tmp32*b*xf - 2*_tmp22*_tmp34 - _tmp22*_tmp83 - 2*_tmp23*_tmp37 - _tmp23*_tmp82 - _tmp24*_tmp78 - _tmp24*_tmp82 - _tmp24*_tmp83 - _tmp25*_tmp84 - _tmp39*_tmp81 - _tmp42*_tmp81) + _tmp58*_tmp9*(_tmp16*_tmp82 - _tmp16*_tmp83 - _tmp17*_tmp78 - _tmp17*_tmp82 - _tmp17*_tmp83 + _tmp17*_tmp84 + _tmp18*_tmp78 - _tmp18*_tmp84 - _tmp28*_tmp82 + _tmp28*_tmp83 + _tmp29*_tmp87 + _tmp32*_tmp87 + _tmp34*_tmp45 - _tmp34*_tmp86 - _tmp37*_tmp45 + _tmp37*_tmp86 + _tmp39*_tmp43 - _tmp39*_tmp85 + _tmp42*_tmp43 - _tmp42*_tmp85) + _tmp58*(-_tmp1*_tmp31 + _tmp1*_tmp33 - _tmp2*_tmp31 + _tmp2*_tmp33 + _tmp29*_tmp44 - _tmp29*_tmp46 + _tmp3*_tmp31 - _tmp3*_tmp33 + _tmp31*_tmp4 - _tmp32*_tmp44 + _tmp32*_tmp46 - _tmp33*_tmp4 + _tmp34*_tmp35 + _tmp34*_tmp36 - _tmp34*_tmp40 - _tmp34*_tmp41 + _tmp35*_tmp37 - _tmp35*_tmp39 - _tmp35*_tmp42 - _tmp35*_tmp49 - _tmp35*_tmp51 + _tmp36*_tmp37 - _tmp36*_tmp39 - _tmp36*_tmp42 - _tmp36*_tmp49 - _tmp36*_tmp51 - _tmp37*_tmp40 - _tmp37*_tmp41 + _tmp39*_tmp40 + _tmp39*_tmp41 + _tmp40*_tmp42 + _tmp40*_tmp49 + _tmp40*_tmp51 + _tmp41*_tmp42 + _tmp41*_tmp49 + _tmp41*_tmp51)*nhgen_sin(_tmp52) + _tmp80*(2*_tmp0*_tmp29*y0*yf + 2*_tmp0*_tmp3*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp32*y0*yf + 2*_tmp0*_tmp4*theta_l_dot*theta_r_dot + 2*_tmp12*_tmp29*_tmp38 + 2*_tmp12*_tmp32*_tmp38 + 4*_tmp12*_tmp38*theta_l_dot*theta_r_dot + 2*_tmp29*_tmp38*x0*xf + 2*_tmp32*_tmp38*x0*xf - _tmp34*_tmp50 - _tmp37*_tmp50 + 4*_tmp38*theta_l_dot*theta_r_dot*x0*xf - _tmp48*_tmp77 - _tmp59 - _tmp60 - _tmp61 - _tmp62 - _tmp63 - _tmp64 - _tmp65 - _tmp66 - _tmp67 - _tmp68 - _tmp76 - _tmp79) + _tmp80*(_tmp29*_tmp70 - _tmp29*_tmp71 - _tmp29*_tmp73 + _tmp29*_tmp74 + _tmp3*_tmp49 - _tmp32*_tmp70 + _tmp32*_tmp71 + _tmp32*_tmp73 - _tmp32*_tmp74 + _tmp34*_tmp8 + _tmp37*_tmp8 + _tmp39*_tmp6 + _tmp4*_tmp49 + _tmp42*_tmp6 + _tmp5*_tmp78 - _tmp59 - _tmp60 - _tmp61 - _tmp62 - _tmp63 - _tmp64 - _tmp65 - _tmp66 - _tmp67 - _tmp68 - _tmp76 + _tmp79)*nhgen_cos(_tmp52);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp46;
-    _blk_Mr[1] = _tmp47;
-    _blk_Mr[2] = _tmp47;
-    _blk_Mr[3] = _tmp46;
+    _blk_Mr[0] = _tmp90;
+    _blk_Mr[1] = _tmp91;
+    _blk_Mr[2] = _tmp91;
+    _blk_Mr[3] = _tmp90;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp44*_tmp48*d*m_c*theta_l_dot*theta_r_dot - _tmp49*(theta_l_dot*theta_l_dot);
-    _blk_Vr[1] = _tmp49*theta_l_dot*theta_r_dot - _tmp49*(theta_r_dot*theta_r_dot);
+    _blk_Vr[0] = -_tmp29*_tmp93 + (1.0/4.0)*_tmp55*_tmp92*d*m_c*theta_l_dot*theta_r_dot;
+    _blk_Vr[1] = -_tmp32*_tmp93 + _tmp47*_tmp93;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -3159,7 +3321,7 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 216 */
+    /* Total ops: 498 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -3229,7 +3391,7 @@ static const nhgen_arg_meta circle_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_linearizing_torque_meta_ = {
     "circle_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)", 5, circle_linearizing_torque_args_,
-    1, {2, 1}, 2, 216,
+    1, {2, 1}, 2, 498,
 };
 
 const nhgen_kernel_meta *wmr_circle_linearizing_torque_meta(void)
@@ -3257,26 +3419,22 @@ NHGEN_INLINE void eval_line_output(const double *_q, const double *_eta, const d
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
+    /* Intermediate terms (9) */
     const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = L*_tmp1;
-    const double _tmp3 = nhgen_sin(phi);
-    const double _tmp4 = L*_tmp3;
-    const double _tmp5 = (1.0/2.0)*r;
-    const double _tmp6 = A*_tmp1;
-    const double _tmp7 = B*_tmp3;
-    const double _tmp8 = (1.0/b);
-    const double _tmp9 = _tmp8*theta_l_dot;
-    const double _tmp10 = A*_tmp4;
-    const double _tmp11 = _tmp8*theta_r_dot;
-    const double _tmp12 = B*_tmp2;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = (1.0/2.0)*r;
+    const double _tmp4 = A*L;
+    const double _tmp5 = B*b;
+    const double _tmp6 = _tmp0*_tmp3/b;
+    const double _tmp7 = A*b;
+    const double _tmp8 = B*L;
     /* Outputs */
     double _blk_out[3] = {0.0};
-    _blk_out[0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C);
-    _blk_out[1] = _tmp5*(theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot);
-    /* Total ops: 44 */
+    _blk_out[0] = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
+    _blk_out[1] = _tmp3*(theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp1*_tmp6*(_tmp7*theta_l_dot + _tmp7*theta_r_dot - _tmp8*theta_l_dot + _tmp8*theta_r_dot) + _tmp2*_tmp6*(_tmp4*theta_l_dot - _tmp4*theta_r_dot + _tmp5*theta_l_dot + _tmp5*theta_r_dot);
+    /* Total ops: 45 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3343,7 +3501,7 @@ static const nhgen_arg_meta line_output_args_[] = {
 
 static const nhgen_kernel_meta line_output_meta_ = {
     "line_output", "distance to a straight line and forward speed: outputs and derivatives below r", 4, line_output_args_,
-    1, {3, 1}, 3, 44,
+    1, {3, 1}, 3, 45,
 };
 
 const nhgen_kernel_meta *wmr_line_output_meta(void)
@@ -3367,22 +3525,21 @@ NHGEN_INLINE void eval_line_decoupling(const double *_q, const double *_eta, con
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (8) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = L/b;
-    const double _tmp2 = B*_tmp0*_tmp1;
-    const double _tmp3 = nhgen_sin(phi);
-    const double _tmp4 = A*_tmp1*_tmp3;
-    const double _tmp5 = A*_tmp0 + B*_tmp3;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp6/sqrt((A*A) + (B*B));
+    /* Intermediate terms (7) */
+    const double _tmp0 = A*b;
+    const double _tmp1 = B*L;
+    const double _tmp2 = (1.0/2.0)*r;
+    const double _tmp3 = _tmp2/(b*sqrt((A*A) + (B*B)));
+    const double _tmp4 = _tmp3*nhgen_cos(phi);
+    const double _tmp5 = A*L;
+    const double _tmp6 = _tmp3*nhgen_sin(phi);
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp7*(_tmp2 - _tmp4 + _tmp5);
-    _blk_out[1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5);
-    _blk_out[2] = _tmp6;
-    _blk_out[3] = _tmp6;
-    /* Total ops: 23 */
+    _blk_out[0] = _tmp4*(_tmp0 + _tmp1) + _tmp6*(B*b - _tmp5);
+    _blk_out[1] = _tmp4*(_tmp0 - _tmp1) + _tmp6*(B*b + _tmp5);
+    _blk_out[2] = _tmp2;
+    _blk_out[3] = _tmp2;
+    /* Total ops: 27 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3450,7 +3607,7 @@ static const nhgen_arg_meta line_decoupling_args_[] = {
 
 static const nhgen_kernel_meta line_decoupling_meta_ = {
     "line_decoupling", "decoupling matrix Phi (line)", 4, line_decoupling_args_,
-    2, {2, 2}, 4, 23,
+    2, {2, 2}, 4, 27,
 };
 
 const nhgen_kernel_meta *wmr_line_decoupling_meta(void)
@@ -3475,24 +3632,16 @@ NHGEN_INLINE void eval_line_drift(const double *_q, const double *_eta, const do
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
-    const double _tmp0 = (1.0/b);
-    const double _tmp1 = (r*r);
-    const double _tmp2 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = B*_tmp3;
-    const double _tmp5 = nhgen_sin(phi);
-    const double _tmp6 = A*_tmp5;
-    const double _tmp7 = L*_tmp0;
-    const double _tmp8 = _tmp7*theta_l_dot;
-    const double _tmp9 = A*_tmp3;
-    const double _tmp10 = B*_tmp5;
-    const double _tmp11 = _tmp7*theta_r_dot;
-    const double _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9;
+    /* Intermediate terms (5) */
+    const double _tmp0 = (theta_l_dot*theta_l_dot);
+    const double _tmp1 = A*L;
+    const double _tmp2 = (theta_r_dot*theta_r_dot);
+    const double _tmp3 = (1.0/4.0)*(r*r)/((b*b)*sqrt((A*A) + (B*B)));
+    const double _tmp4 = B*L;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -1.0/4.0*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1.0/4.0)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot;
-    /* Total ops: 43 */
+    _blk_out[0] = _tmp3*(A*_tmp0*b - A*_tmp2*b + 2*B*L*theta_l_dot*theta_r_dot - _tmp0*_tmp4 - _tmp2*_tmp4)*nhgen_sin(phi) + _tmp3*(2*A*L*theta_l_dot*theta_r_dot - B*_tmp0*b + B*_tmp2*b - _tmp0*_tmp1 - _tmp1*_tmp2)*nhgen_cos(phi);
+    /* Total ops: 49 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -3558,7 +3707,7 @@ static const nhgen_arg_meta line_drift_args_[] = {
 
 static const nhgen_kernel_meta line_drift_meta_ = {
     "line_drift", "drift of y^(r) = drift + Phi u (line)", 4, line_drift_args_,
-    1, {2, 1}, 2, 43,
+    1, {2, 1}, 2, 49,
 };
 
 const nhgen_kernel_meta *wmr_line_drift_meta(void)
@@ -3893,48 +4042,42 @@ NHGEN_INLINE void eval_line_tracking_terms(const double *_q, const double *_eta,
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (23) */
+    /* Intermediate terms (17) */
     const double _tmp0 = (A*A) + (B*B);
     const double _tmp1 = (1.0/sqrt(_tmp0));
     const double _tmp2 = nhgen_cos(phi);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = nhgen_sin(phi);
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = A*_tmp2;
-    const double _tmp8 = B*_tmp4;
-    const double _tmp9 = (1.0/b);
-    const double _tmp10 = _tmp5*_tmp9;
-    const double _tmp11 = A*_tmp10;
-    const double _tmp12 = _tmp3*_tmp9;
-    const double _tmp13 = B*_tmp12;
-    const double _tmp14 = _tmp1*_tmp6;
-    const double _tmp15 = _tmp7 + _tmp8;
-    const double _tmp16 = (r*r);
-    const double _tmp17 = B*_tmp2;
-    const double _tmp18 = A*_tmp4;
-    const double _tmp19 = A*_tmp12;
-    const double _tmp20 = B*_tmp10;
-    const double _tmp21 = _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp18*theta_l_dot - _tmp18*theta_r_dot + _tmp19*theta_l_dot - _tmp19*theta_r_dot + _tmp20*theta_l_dot - _tmp20*theta_r_dot;
-    const double _tmp22 = _tmp15*_tmp6*_tmp9;
+    const double _tmp3 = nhgen_sin(phi);
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = A*L;
+    const double _tmp6 = B*b;
+    const double _tmp7 = _tmp4/b;
+    const double _tmp8 = _tmp1*_tmp7;
+    const double _tmp9 = _tmp3*_tmp8;
+    const double _tmp10 = A*b;
+    const double _tmp11 = B*L;
+    const double _tmp12 = _tmp2*_tmp8;
+    const double _tmp13 = (theta_l_dot*theta_l_dot);
+    const double _tmp14 = (theta_r_dot*theta_r_dot);
+    const double _tmp15 = (1.0/4.0)*_tmp1*(r*r)/(b*b);
+    const double _tmp16 = _tmp7*(A*_tmp2 + B*_tmp3);
     /* Outputs */
     double _blk_out[34] = {0.0};
-    _blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
-    _blk_out[1] = _tmp6*(theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp14*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot);
-    _blk_out[3] = _tmp14*(-_tmp11 + _tmp13 + _tmp15);
-    _blk_out[4] = _tmp14*(_tmp11 - _tmp13 + _tmp15);
-    _blk_out[5] = _tmp6;
-    _blk_out[6] = _tmp6;
-    _blk_out[7] = -1.0/4.0*_tmp1*_tmp16*_tmp21*_tmp9*theta_l_dot + (1.0/4.0)*_tmp1*_tmp16*_tmp21*_tmp9*theta_r_dot;
+    _blk_out[0] = _tmp1*(A*(L*_tmp2 + x0) + B*(L*_tmp3 + y0) + C);
+    _blk_out[1] = _tmp4*(theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp12*(_tmp10*theta_l_dot + _tmp10*theta_r_dot - _tmp11*theta_l_dot + _tmp11*theta_r_dot) + _tmp9*(_tmp5*theta_l_dot - _tmp5*theta_r_dot + _tmp6*theta_l_dot + _tmp6*theta_r_dot);
+    _blk_out[3] = _tmp12*(_tmp10 + _tmp11) + _tmp9*(B*b - _tmp5);
+    _blk_out[4] = _tmp12*(_tmp10 - _tmp11) + _tmp9*(_tmp5 + _tmp6);
+    _blk_out[5] = _tmp4;
+    _blk_out[6] = _tmp4;
+    _blk_out[7] = _tmp15*_tmp2*(2*A*L*theta_l_dot*theta_r_dot + B*_tmp14*b - _tmp13*_tmp5 - _tmp13*_tmp6 - _tmp14*_tmp5) + _tmp15*_tmp3*(A*_tmp13*b + 2*B*L*theta_l_dot*theta_r_dot - _tmp10*_tmp14 - _tmp11*_tmp13 - _tmp11*_tmp14);
     _blk_out[9] = L;
     _blk_out[10] = r;
-    _blk_out[11] = -_tmp17 + _tmp18;
+    _blk_out[11] = A*_tmp3 - B*_tmp2;
     _blk_out[12] = b;
     _blk_out[13] = _tmp0;
-    _blk_out[24] = _tmp22;
-    _blk_out[25] = -_tmp22;
-    /* Total ops: 86 */
+    _blk_out[24] = _tmp16;
+    _blk_out[25] = -_tmp16;
+    /* Total ops: 102 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4032,7 +4175,7 @@ static const nhgen_arg_meta line_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta line_tracking_terms_meta_ = {
     "line_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)", 4, line_tracking_terms_args_,
-    1, {34, 1}, 34, 86,
+    1, {34, 1}, 34, 102,
 };
 
 const nhgen_kernel_meta *wmr_line_tracking_terms_meta(void)
@@ -4063,49 +4206,48 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (26) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = B*_tmp0;
-    const double _tmp2 = (1.0/b);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = _tmp1*_tmp3;
-    const double _tmp5 = nhgen_sin(phi);
-    const double _tmp6 = A*_tmp5;
-    const double _tmp7 = _tmp3*_tmp6;
-    const double _tmp8 = A*_tmp0;
-    const double _tmp9 = B*_tmp5;
-    const double _tmp10 = _tmp8 + _tmp9;
-    const double _tmp11 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp12 = (1.0/2.0)*r;
-    const double _tmp13 = _tmp11*_tmp12;
-    const double _tmp14 = _tmp3*theta_l_dot;
-    const double _tmp15 = _tmp3*theta_r_dot;
-    const double _tmp16 = _tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp14*_tmp8 + _tmp14*_tmp9 - _tmp15*_tmp8 - _tmp15*_tmp9 - _tmp6*theta_l_dot - _tmp6*theta_r_dot;
-    const double _tmp17 = (r*r);
-    const double _tmp18 = (1.0/4.0)*_tmp17;
-    const double _tmp19 = _tmp18*m_c;
-    const double _tmp20 = (1.0/(b*b));
-    const double _tmp21 = I_c*_tmp18*_tmp20 + (1.0/2.0)*I_m*_tmp17*_tmp20 + _tmp19*_tmp20*(d*d);
-    const double _tmp22 = I_w + _tmp17*m_w + _tmp19 + _tmp21;
-    const double _tmp23 = (1.0/4.0)*_tmp17*m_c - _tmp21;
-    const double _tmp24 = (r*r*r);
-    const double _tmp25 = (1.0/4.0)*_tmp20*_tmp24*d*m_c;
+    /* Intermediate terms (25) */
+    const double _tmp0 = A*b;
+    const double _tmp1 = B*L;
+    const double _tmp2 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp3 = _tmp2*nhgen_cos(phi);
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = _tmp4/b;
+    const double _tmp6 = _tmp3*_tmp5;
+    const double _tmp7 = A*L;
+    const double _tmp8 = _tmp2*nhgen_sin(phi);
+    const double _tmp9 = _tmp5*_tmp8;
+    const double _tmp10 = B*b;
+    const double _tmp11 = (theta_l_dot*theta_l_dot);
+    const double _tmp12 = (theta_r_dot*theta_r_dot);
+    const double _tmp13 = (r*r);
+    const double _tmp14 = (b*b);
+    const double _tmp15 = (1.0/_tmp14);
+    const double _tmp16 = (1.0/4.0)*_tmp15;
+    const double _tmp17 = _tmp13*_tmp16;
+    const double _tmp18 = 2*I_m;
+    const double _tmp19 = 4*_tmp14;
+    const double _tmp20 = (d*d)*m_c;
+    const double _tmp21 = _tmp16*(I_c*_tmp13 + I_w*_tmp19 + _tmp13*_tmp14*m_c + _tmp13*_tmp18 + _tmp13*_tmp19*m_w + _tmp13*_tmp20);
+    const double _tmp22 = _tmp17*(-I_c + _tmp14*m_c - _tmp18 - _tmp20);
+    const double _tmp23 = (r*r*r);
+    const double _tmp24 = _tmp16*_tmp23*d*m_c;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp13*(_tmp10 + _tmp4 - _tmp7);
-    _blk_Phi[1] = _tmp13*(_tmp10 - _tmp4 + _tmp7);
-    _blk_Phi[2] = _tmp12;
-    _blk_Phi[3] = _tmp12;
+    _blk_Phi[0] = _tmp6*(_tmp0 + _tmp1) + _tmp9*(B*b - _tmp7);
+    _blk_Phi[1] = _tmp6*(_tmp0 - _tmp1) + _tmp9*(_tmp10 + _tmp7);
+    _blk_Phi[2] = _tmp4;
+    _blk_Phi[3] = _tmp4;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = (1.0/4.0)*_tmp11*_tmp16*_tmp17*_tmp2*theta_r_dot - _tmp11*_tmp16*_tmp18*_tmp2*theta_l_dot;
+    _blk_drift[0] = _tmp17*_tmp3*(2*A*L*theta_l_dot*theta_r_dot + B*_tmp12*b - _tmp10*_tmp11 - _tmp11*_tmp7 - _tmp12*_tmp7) + _tmp17*_tmp8*(A*_tmp11*b + 2*B*L*theta_l_dot*theta_r_dot - _tmp0*_tmp12 - _tmp1*_tmp11 - _tmp1*_tmp12);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp22;
-    _blk_Mr[1] = _tmp23;
-    _blk_Mr[2] = _tmp23;
-    _blk_Mr[3] = _tmp22;
+    _blk_Mr[0] = _tmp21;
+    _blk_Mr[1] = _tmp22;
+    _blk_Mr[2] = _tmp22;
+    _blk_Mr[3] = _tmp21;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp20*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*(theta_l_dot*theta_l_dot);
-    _blk_Vr[1] = _tmp25*theta_l_dot*theta_r_dot - _tmp25*(theta_r_dot*theta_r_dot);
+    _blk_Vr[0] = -_tmp11*_tmp24 + (1.0/4.0)*_tmp15*_tmp23*d*m_c*theta_l_dot*theta_r_dot;
+    _blk_Vr[1] = -_tmp12*_tmp24 + _tmp24*theta_l_dot*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -4132,7 +4274,7 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 93 */
+    /* Total ops: 106 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -4202,7 +4344,7 @@ static const nhgen_arg_meta line_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_linearizing_torque_meta_ = {
     "line_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line)", 5, line_linearizing_torque_args_,
-    1, {2, 1}, 2, 93,
+    1, {2, 1}, 2, 106,
 };
 
 const nhgen_kernel_meta *wmr_line_linearizing_torque_meta(void)
@@ -4232,31 +4374,28 @@ NHGEN_INLINE void eval_circle_modified_output(const double *_q, const double *_e
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (18) */
+    /* Intermediate terms (15) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
-    const double _tmp2 = nhgen_cos(phi);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = (1.0/2.0)*r;
-    const double _tmp5 = 2*xf;
-    const double _tmp6 = 2*yf;
-    const double _tmp7 = _tmp2*x0;
-    const double _tmp8 = _tmp0*y0;
-    const double _tmp9 = _tmp2*xf;
-    const double _tmp10 = _tmp0*yf;
-    const double _tmp11 = (1.0/b);
-    const double _tmp12 = _tmp11*theta_l_dot;
-    const double _tmp13 = _tmp1*_tmp12;
-    const double _tmp14 = _tmp12*_tmp3;
-    const double _tmp15 = _tmp11*theta_r_dot;
-    const double _tmp16 = _tmp1*_tmp15;
-    const double _tmp17 = _tmp15*_tmp3;
+    const double _tmp2 = y0 - yf;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = L*_tmp3;
+    const double _tmp5 = x0 - xf;
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = _tmp6*(theta_l_dot + theta_r_dot);
+    const double _tmp8 = (1.0/sqrt((L*L) + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf)));
+    const double _tmp9 = L*theta_l_dot;
+    const double _tmp10 = L*theta_r_dot;
+    const double _tmp11 = b*y0;
+    const double _tmp12 = b*yf;
+    const double _tmp13 = _tmp6*_tmp8/b;
+    const double _tmp14 = b*xf;
     /* Outputs */
     double _blk_out[3] = {0.0};
-    _blk_out[0] = -R + sqrt(((_tmp1 + y0 - yf)*(_tmp1 + y0 - yf)) + ((_tmp3 + x0 - xf)*(_tmp3 + x0 - xf)));
-    _blk_out[1] = _tmp4*a1*(theta_l_dot + theta_r_dot) + _tmp4*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/sqrt((L*L) - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf));
-    /* Total ops: 99 */
+    _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
+    _blk_out[1] = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1;
+    _blk_out[2] = L*_tmp7*_tmp8 + _tmp0*_tmp13*(-_tmp10*x0 + _tmp10*xf + _tmp11*theta_l_dot + _tmp11*theta_r_dot - _tmp12*theta_l_dot - _tmp12*theta_r_dot + _tmp9*x0 - _tmp9*xf) + _tmp13*_tmp3*(L*theta_l_dot*yf + L*theta_r_dot*y0 - _tmp10*yf - _tmp14*theta_l_dot - _tmp14*theta_r_dot - _tmp9*y0 + b*theta_l_dot*x0 + b*theta_r_dot*x0);
+    /* Total ops: 97 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4323,7 +4462,7 @@ static const nhgen_arg_meta circle_modified_output_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_output_meta_ = {
     "circle_modified_output", "distance to a circle and modified speed: outputs and derivatives below r", 4, circle_modified_output_args_,
-    1, {3, 1}, 3, 99,
+    1, {3, 1}, 3, 97,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_output_meta(void)
@@ -4351,32 +4490,28 @@ NHGEN_INLINE void eval_circle_modified_decoupling(const double *_q, const double
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (18) */
-    const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = L/b;
-    const double _tmp2 = _tmp0*_tmp1;
-    const double _tmp3 = _tmp2*xf;
-    const double _tmp4 = nhgen_cos(phi);
-    const double _tmp5 = _tmp1*_tmp4;
-    const double _tmp6 = _tmp5*y0;
-    const double _tmp7 = _tmp2*x0;
-    const double _tmp8 = _tmp5*yf;
-    const double _tmp9 = _tmp4*x0;
-    const double _tmp10 = _tmp0*y0;
-    const double _tmp11 = _tmp4*xf;
-    const double _tmp12 = _tmp0*yf;
-    const double _tmp13 = L + _tmp10 - _tmp11 - _tmp12 + _tmp9;
-    const double _tmp14 = 2*L;
-    const double _tmp15 = (1.0/2.0)*r;
-    const double _tmp16 = _tmp15/sqrt((L*L) + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
-    const double _tmp17 = a1*a2;
+    /* Intermediate terms (14) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = 2*L;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = (1.0/2.0)*r;
+    const double _tmp4 = _tmp3/sqrt((L*L) + _tmp0*_tmp1*(x0 - xf) + _tmp1*_tmp2*(y0 - yf) + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = b*yf;
+    const double _tmp7 = L*x0 - L*xf;
+    const double _tmp8 = _tmp4/b;
+    const double _tmp9 = _tmp2*_tmp8;
+    const double _tmp10 = b*xf;
+    const double _tmp11 = L*y0 - L*yf;
+    const double _tmp12 = _tmp0*_tmp8;
+    const double _tmp13 = a1*a2;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8);
-    _blk_out[1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8);
-    _blk_out[2] = _tmp15*(-_tmp17 + a1 + a2);
-    _blk_out[3] = _tmp15*(_tmp17 + a1 - a2);
-    /* Total ops: 62 */
+    _blk_out[0] = _tmp12*(-_tmp10 + _tmp11 + b*x0) + _tmp5 + _tmp9*(-_tmp6 - _tmp7 + b*y0);
+    _blk_out[1] = _tmp12*(-_tmp10 - _tmp11 + b*x0) + _tmp5 + _tmp9*(-_tmp6 + _tmp7 + b*y0);
+    _blk_out[2] = _tmp3*(-_tmp13 + a1 + a2);
+    _blk_out[3] = _tmp3*(_tmp13 + a1 - a2);
+    /* Total ops: 69 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4444,7 +4579,7 @@ static const nhgen_arg_meta circle_modified_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_decoupling_meta_ = {
     "circle_modified_decoupling", "decoupling matrix Phi (circle_modified)", 4, circle_modified_decoupling_args_,
-    2, {2, 2}, 4, 62,
+    2, {2, 2}, 4, 69,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_decoupling_meta(void)
@@ -4471,42 +4606,88 @@ NHGEN_INLINE void eval_circle_modified_drift(const double *_q, const double *_et
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (31) */
-    const double _tmp0 = (1.0/b);
-    const double _tmp1 = nhgen_sin(phi);
-    const double _tmp2 = _tmp1*theta_l_dot;
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = _tmp3*theta_l_dot;
-    const double _tmp5 = _tmp4*y0;
-    const double _tmp6 = _tmp1*theta_r_dot;
-    const double _tmp7 = _tmp3*theta_r_dot;
-    const double _tmp8 = _tmp7*y0;
-    const double _tmp9 = _tmp4*yf;
-    const double _tmp10 = _tmp7*yf;
-    const double _tmp11 = _tmp4*x0;
-    const double _tmp12 = L*_tmp0;
-    const double _tmp13 = L*theta_l_dot;
-    const double _tmp14 = _tmp0*_tmp1;
-    const double _tmp15 = _tmp13*_tmp14;
-    const double _tmp16 = _tmp7*xf;
-    const double _tmp17 = L*theta_r_dot;
-    const double _tmp18 = _tmp14*_tmp17;
-    const double _tmp19 = _tmp4*xf;
-    const double _tmp20 = _tmp7*x0;
-    const double _tmp21 = 2*xf;
-    const double _tmp22 = 2*yf;
-    const double _tmp23 = L*_tmp3;
-    const double _tmp24 = L*_tmp1;
-    const double _tmp25 = (L*L) - _tmp21*_tmp23 - _tmp21*x0 - _tmp22*_tmp24 - _tmp22*y0 + 2*_tmp23*x0 + 2*_tmp24*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
-    const double _tmp26 = (1.0/2.0)*r;
-    const double _tmp27 = _tmp26/sqrt(_tmp25);
-    const double _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/(_tmp25*sqrt(_tmp25));
-    const double _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf));
-    const double _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf));
+    /* Intermediate terms (77) */
+    const double _tmp0 = (y0*y0);
+    const double _tmp1 = (theta_l_dot*theta_l_dot);
+    const double _tmp2 = L*b;
+    const double _tmp3 = _tmp1*_tmp2;
+    const double _tmp4 = (yf*yf);
+    const double _tmp5 = (x0*x0);
+    const double _tmp6 = (theta_r_dot*theta_r_dot);
+    const double _tmp7 = _tmp2*_tmp6;
+    const double _tmp8 = (xf*xf);
+    const double _tmp9 = (L*L);
+    const double _tmp10 = _tmp1*_tmp9;
+    const double _tmp11 = x0*y0;
+    const double _tmp12 = xf*yf;
+    const double _tmp13 = _tmp6*_tmp9;
+    const double _tmp14 = (b*b);
+    const double _tmp15 = _tmp1*_tmp14;
+    const double _tmp16 = x0*yf;
+    const double _tmp17 = xf*y0;
+    const double _tmp18 = _tmp14*_tmp6;
+    const double _tmp19 = 2*x0;
+    const double _tmp20 = _tmp19*xf;
+    const double _tmp21 = 2*y0;
+    const double _tmp22 = _tmp21*yf;
+    const double _tmp23 = theta_l_dot*theta_r_dot;
+    const double _tmp24 = _tmp23*_tmp9;
+    const double _tmp25 = _tmp19*y0;
+    const double _tmp26 = _tmp19*yf;
+    const double _tmp27 = _tmp21*xf;
+    const double _tmp28 = 2*_tmp24;
+    const double _tmp29 = _tmp14*_tmp23;
+    const double _tmp30 = 2*_tmp14;
+    const double _tmp31 = _tmp23*_tmp30;
+    const double _tmp32 = 2*phi;
+    const double _tmp33 = nhgen_cos(phi);
+    const double _tmp34 = 2*L;
+    const double _tmp35 = nhgen_sin(phi);
+    const double _tmp36 = _tmp0 - _tmp20 - _tmp22 + _tmp33*_tmp34*(x0 - xf) + _tmp34*_tmp35*(y0 - yf) + _tmp4 + _tmp5 + _tmp8 + _tmp9;
+    const double _tmp37 = (r*r)/(_tmp14*(_tmp36*sqrt(_tmp36)));
+    const double _tmp38 = (1.0/4.0)*_tmp37;
+    const double _tmp39 = _tmp0*_tmp10;
+    const double _tmp40 = _tmp10*_tmp4;
+    const double _tmp41 = _tmp0*_tmp13;
+    const double _tmp42 = _tmp13*_tmp4;
+    const double _tmp43 = _tmp15*_tmp5;
+    const double _tmp44 = _tmp15*_tmp8;
+    const double _tmp45 = _tmp18*_tmp5;
+    const double _tmp46 = _tmp18*_tmp8;
+    const double _tmp47 = _tmp31*_tmp5;
+    const double _tmp48 = _tmp31*_tmp8;
+    const double _tmp49 = b*y0;
+    const double _tmp50 = L*x0;
+    const double _tmp51 = 4*_tmp50;
+    const double _tmp52 = _tmp49*_tmp51;
+    const double _tmp53 = b*yf;
+    const double _tmp54 = _tmp51*_tmp53;
+    const double _tmp55 = L*xf;
+    const double _tmp56 = 4*_tmp55;
+    const double _tmp57 = _tmp49*_tmp56;
+    const double _tmp58 = _tmp53*_tmp56;
+    const double _tmp59 = 4*_tmp24;
+    const double _tmp60 = y0*yf;
+    const double _tmp61 = _tmp59*_tmp60;
+    const double _tmp62 = 4*_tmp14;
+    const double _tmp63 = _tmp23*_tmp62;
+    const double _tmp64 = x0*xf;
+    const double _tmp65 = _tmp0*_tmp15 + _tmp0*_tmp18 + _tmp0*_tmp31 - _tmp10*_tmp20 + _tmp10*_tmp5 + _tmp10*_tmp8 - _tmp13*_tmp20 + _tmp13*_tmp5 + _tmp13*_tmp8 - _tmp15*_tmp22 + _tmp15*_tmp4 - _tmp18*_tmp22 + _tmp18*_tmp4 - _tmp28*_tmp5 - _tmp28*_tmp8 + _tmp31*_tmp4 + _tmp59*_tmp64 - _tmp60*_tmp63;
+    const double _tmp66 = (1.0/8.0)*_tmp37;
+    const double _tmp67 = L*y0;
+    const double _tmp68 = L*_tmp21;
+    const double _tmp69 = b*xf;
+    const double _tmp70 = _tmp1*_tmp36;
+    const double _tmp71 = _tmp36*_tmp6;
+    const double _tmp72 = _tmp23*_tmp36;
+    const double _tmp73 = L*_tmp19;
+    const double _tmp74 = _tmp34*xf;
+    const double _tmp75 = _tmp21*b;
+    const double _tmp76 = 2*_tmp53;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30);
-    /* Total ops: 152 */
+    _blk_out[0] = _tmp33*_tmp38*(_tmp10*_tmp75 - _tmp10*_tmp76 - _tmp13*_tmp75 + _tmp13*_tmp76 - _tmp15*_tmp73 + _tmp15*_tmp74 - _tmp18*_tmp73 + _tmp18*_tmp74 - _tmp49*_tmp70 + _tmp49*_tmp71 - _tmp50*_tmp63 - _tmp50*_tmp70 - _tmp50*_tmp71 + _tmp53*_tmp70 - _tmp53*_tmp71 + _tmp55*_tmp63 + _tmp55*_tmp70 + _tmp55*_tmp71 + _tmp72*_tmp73 - _tmp72*_tmp74) + _tmp35*_tmp38*(2*L*_tmp1*_tmp14*yf + L*_tmp1*_tmp36*yf + 2*L*_tmp14*_tmp6*yf + 4*L*_tmp14*theta_l_dot*theta_r_dot*yf + L*_tmp36*_tmp6*yf + 2*L*_tmp36*theta_l_dot*theta_r_dot*y0 + _tmp1*_tmp36*b*x0 + 2*_tmp1*_tmp9*b*xf - _tmp10*_tmp19*b - 2*_tmp13*_tmp69 - _tmp15*_tmp68 - _tmp18*_tmp68 - _tmp34*_tmp72*yf + _tmp36*_tmp6*b*xf + 2*_tmp6*_tmp9*b*x0 - _tmp63*_tmp67 - _tmp67*_tmp70 - _tmp67*_tmp71 - _tmp69*_tmp70 - _tmp71*b*x0) + _tmp38*(_tmp0*_tmp3 - _tmp0*_tmp7 + _tmp10*_tmp11 + _tmp10*_tmp12 - _tmp10*_tmp16 - _tmp10*_tmp17 + _tmp11*_tmp13 - _tmp11*_tmp15 - _tmp11*_tmp18 + _tmp12*_tmp13 - _tmp12*_tmp15 - _tmp12*_tmp18 - _tmp12*_tmp28 - _tmp12*_tmp31 - _tmp13*_tmp16 - _tmp13*_tmp17 + _tmp15*_tmp16 + _tmp15*_tmp17 + _tmp16*_tmp18 + _tmp17*_tmp18 + _tmp20*_tmp3 - _tmp20*_tmp7 - _tmp22*_tmp3 + _tmp22*_tmp7 - _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp27 - _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp27*_tmp29 + _tmp3*_tmp4 - _tmp3*_tmp5 - _tmp3*_tmp8 - _tmp4*_tmp7 + _tmp5*_tmp7 + _tmp7*_tmp8)*nhgen_sin(_tmp32) + _tmp66*(2*_tmp0*_tmp9*theta_l_dot*theta_r_dot + 2*_tmp1*_tmp14*_tmp36 + 2*_tmp1*_tmp14*x0*xf + 2*_tmp1*_tmp9*y0*yf - _tmp10*_tmp30 - _tmp13*_tmp30 + 2*_tmp14*_tmp36*_tmp6 + 4*_tmp14*_tmp36*theta_l_dot*theta_r_dot + 2*_tmp14*_tmp6*x0*xf + 4*_tmp14*theta_l_dot*theta_r_dot*x0*xf - _tmp24*_tmp62 - _tmp39 + 2*_tmp4*_tmp9*theta_l_dot*theta_r_dot - _tmp40 - _tmp41 - _tmp42 - _tmp43 - _tmp44 - _tmp45 - _tmp46 - _tmp47 - _tmp48 + 2*_tmp6*_tmp9*y0*yf - _tmp61 - _tmp65) + _tmp66*(_tmp0*_tmp28 + _tmp1*_tmp52 - _tmp1*_tmp54 - _tmp1*_tmp57 + _tmp1*_tmp58 + _tmp10*_tmp22 + _tmp13*_tmp22 + _tmp15*_tmp20 + _tmp18*_tmp20 + _tmp28*_tmp4 - _tmp39 - _tmp40 - _tmp41 - _tmp42 - _tmp43 - _tmp44 - _tmp45 - _tmp46 - _tmp47 - _tmp48 - _tmp52*_tmp6 + _tmp54*_tmp6 + _tmp57*_tmp6 - _tmp58*_tmp6 - _tmp61 + _tmp63*_tmp64 + _tmp65)*nhgen_cos(_tmp32);
+    /* Total ops: 431 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -4572,7 +4753,7 @@ static const nhgen_arg_meta circle_modified_drift_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_drift_meta_ = {
     "circle_modified_drift", "drift of y^(r) = drift + Phi u (circle_modified)", 4, circle_modified_drift_args_,
-    1, {2, 1}, 2, 152,
+    1, {2, 1}, 2, 431,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_drift_meta(void)
@@ -4969,82 +5150,146 @@ NHGEN_INLINE void eval_circle_modified_tracking_terms(const double *_q, const do
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (52) */
+    /* Intermediate terms (116) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
-    const double _tmp2 = _tmp1 + y0 - yf;
+    const double _tmp2 = y0 - yf;
     const double _tmp3 = nhgen_cos(phi);
     const double _tmp4 = L*_tmp3;
-    const double _tmp5 = _tmp4 + x0 - xf;
+    const double _tmp5 = x0 - xf;
     const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp3*x0;
-    const double _tmp8 = _tmp0*y0;
-    const double _tmp9 = _tmp3*xf;
-    const double _tmp10 = _tmp0*yf;
-    const double _tmp11 = (1.0/b);
-    const double _tmp12 = _tmp1*x0;
-    const double _tmp13 = _tmp11*_tmp12;
-    const double _tmp14 = _tmp4*yf;
-    const double _tmp15 = _tmp11*_tmp14;
-    const double _tmp16 = _tmp1*xf;
-    const double _tmp17 = _tmp11*_tmp16;
-    const double _tmp18 = _tmp4*y0;
-    const double _tmp19 = _tmp11*_tmp18;
-    const double _tmp20 = L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*theta_l_dot - _tmp13*theta_r_dot + _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp19*theta_l_dot + _tmp19*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot;
-    const double _tmp21 = 2*xf;
-    const double _tmp22 = 2*yf;
-    const double _tmp23 = 2*x0;
-    const double _tmp24 = 2*y0;
-    const double _tmp25 = (L*L) - _tmp1*_tmp22 + _tmp1*_tmp24 - _tmp21*_tmp4 - _tmp21*x0 - _tmp22*y0 + _tmp23*_tmp4 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
-    const double _tmp26 = _tmp6/sqrt(_tmp25);
-    const double _tmp27 = L - _tmp10 + _tmp7 + _tmp8 - _tmp9;
-    const double _tmp28 = a1*a2;
-    const double _tmp29 = _tmp0*theta_l_dot;
-    const double _tmp30 = _tmp3*theta_l_dot;
-    const double _tmp31 = _tmp0*theta_r_dot;
-    const double _tmp32 = _tmp3*theta_r_dot;
-    const double _tmp33 = _tmp11*_tmp4;
-    const double _tmp34 = _tmp33*theta_l_dot;
-    const double _tmp35 = _tmp1*_tmp11;
-    const double _tmp36 = _tmp35*theta_l_dot;
-    const double _tmp37 = _tmp33*theta_r_dot;
-    const double _tmp38 = _tmp35*theta_r_dot;
-    const double _tmp39 = _tmp20*_tmp6/(_tmp25*sqrt(_tmp25));
-    const double _tmp40 = _tmp11*_tmp6;
-    const double _tmp41 = _tmp40*(_tmp26*(-_tmp29*x0 + _tmp29*xf + _tmp30*y0 - _tmp30*yf - _tmp31*x0 + _tmp31*xf + _tmp32*y0 - _tmp32*yf + _tmp34*x0 - _tmp34*xf + _tmp36*y0 - _tmp36*yf - _tmp37*x0 + _tmp37*xf - _tmp38*y0 + _tmp38*yf) + _tmp39*(_tmp12 + _tmp14 - _tmp16 - _tmp18));
-    const double _tmp42 = _tmp0*_tmp6*(-_tmp2*_tmp39 + _tmp26*(_tmp29 + _tmp31 - _tmp34 + _tmp37)) + _tmp3*_tmp6*(_tmp26*(_tmp30 + _tmp32 + _tmp36 - _tmp38) - _tmp39*_tmp5);
-    const double _tmp43 = a2*b;
-    const double _tmp44 = _tmp28*b;
-    const double _tmp45 = _tmp1*a1;
-    const double _tmp46 = _tmp3*_tmp43;
-    const double _tmp47 = _tmp4*a1;
-    const double _tmp48 = _tmp0*_tmp43;
-    const double _tmp49 = _tmp0*_tmp44;
-    const double _tmp50 = _tmp40*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp3*_tmp44*yf + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp45*y0 - _tmp46*y0 - _tmp47*x0 - _tmp48*xf - _tmp49*x0);
-    const double _tmp51 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4);
+    const double _tmp7 = _tmp6*(theta_l_dot + theta_r_dot);
+    const double _tmp8 = 2*_tmp4;
+    const double _tmp9 = 2*_tmp1;
+    const double _tmp10 = (L*L);
+    const double _tmp11 = (x0*x0);
+    const double _tmp12 = (xf*xf);
+    const double _tmp13 = (y0*y0);
+    const double _tmp14 = (yf*yf);
+    const double _tmp15 = 2*xf;
+    const double _tmp16 = _tmp15*x0;
+    const double _tmp17 = 2*yf;
+    const double _tmp18 = _tmp17*y0;
+    const double _tmp19 = _tmp10 + _tmp11 + _tmp12 + _tmp13 + _tmp14 - _tmp16 - _tmp18;
+    const double _tmp20 = _tmp19 + _tmp2*_tmp9 + _tmp5*_tmp8;
+    const double _tmp21 = (1.0/sqrt(_tmp20));
+    const double _tmp22 = L*_tmp21;
+    const double _tmp23 = L*x0;
+    const double _tmp24 = _tmp23*theta_l_dot;
+    const double _tmp25 = L*xf;
+    const double _tmp26 = _tmp25*theta_r_dot;
+    const double _tmp27 = b*y0;
+    const double _tmp28 = b*yf;
+    const double _tmp29 = _tmp6/b;
+    const double _tmp30 = _tmp21*_tmp29;
+    const double _tmp31 = _tmp0*_tmp30;
+    const double _tmp32 = L*y0;
+    const double _tmp33 = L*yf;
+    const double _tmp34 = b*xf;
+    const double _tmp35 = _tmp3*_tmp30;
+    const double _tmp36 = _tmp22*_tmp6;
+    const double _tmp37 = _tmp23 - _tmp25;
+    const double _tmp38 = b*x0;
+    const double _tmp39 = _tmp32 - _tmp33;
+    const double _tmp40 = a1*a2;
+    const double _tmp41 = (theta_l_dot*theta_l_dot);
+    const double _tmp42 = L*b;
+    const double _tmp43 = _tmp41*_tmp42;
+    const double _tmp44 = (theta_r_dot*theta_r_dot);
+    const double _tmp45 = _tmp42*_tmp44;
+    const double _tmp46 = _tmp10*_tmp41;
+    const double _tmp47 = x0*y0;
+    const double _tmp48 = xf*yf;
+    const double _tmp49 = _tmp10*_tmp44;
+    const double _tmp50 = (b*b);
+    const double _tmp51 = _tmp41*_tmp50;
+    const double _tmp52 = x0*yf;
+    const double _tmp53 = xf*y0;
+    const double _tmp54 = _tmp44*_tmp50;
+    const double _tmp55 = 2*_tmp25;
+    const double _tmp56 = _tmp38*_tmp55;
+    const double _tmp57 = 2*_tmp27;
+    const double _tmp58 = _tmp33*_tmp57;
+    const double _tmp59 = theta_l_dot*theta_r_dot;
+    const double _tmp60 = _tmp10*_tmp59;
+    const double _tmp61 = 2*x0;
+    const double _tmp62 = _tmp61*y0;
+    const double _tmp63 = _tmp61*yf;
+    const double _tmp64 = _tmp15*y0;
+    const double _tmp65 = _tmp15*yf;
+    const double _tmp66 = _tmp50*_tmp59;
+    const double _tmp67 = 2*phi;
+    const double _tmp68 = (r*r)/((_tmp20*sqrt(_tmp20))*_tmp50);
+    const double _tmp69 = (1.0/4.0)*_tmp68;
+    const double _tmp70 = _tmp13*_tmp46;
+    const double _tmp71 = _tmp14*_tmp46;
+    const double _tmp72 = _tmp13*_tmp49;
+    const double _tmp73 = _tmp14*_tmp49;
+    const double _tmp74 = _tmp11*_tmp51;
+    const double _tmp75 = _tmp12*_tmp51;
+    const double _tmp76 = _tmp11*_tmp54;
+    const double _tmp77 = _tmp12*_tmp54;
+    const double _tmp78 = 2*_tmp50;
+    const double _tmp79 = _tmp59*_tmp78;
+    const double _tmp80 = _tmp11*_tmp79;
+    const double _tmp81 = _tmp12*_tmp79;
+    const double _tmp82 = 2*_tmp60;
+    const double _tmp83 = 4*_tmp23;
+    const double _tmp84 = _tmp27*_tmp83;
+    const double _tmp85 = _tmp28*_tmp83;
+    const double _tmp86 = 4*_tmp25;
+    const double _tmp87 = _tmp27*_tmp86;
+    const double _tmp88 = _tmp28*_tmp86;
+    const double _tmp89 = 4*_tmp60;
+    const double _tmp90 = y0*yf;
+    const double _tmp91 = _tmp89*_tmp90;
+    const double _tmp92 = 4*_tmp50;
+    const double _tmp93 = _tmp59*_tmp92;
+    const double _tmp94 = x0*xf;
+    const double _tmp95 = _tmp11*_tmp46 + _tmp11*_tmp49 - _tmp11*_tmp82 + _tmp12*_tmp46 + _tmp12*_tmp49 - _tmp12*_tmp82 + _tmp13*_tmp51 + _tmp13*_tmp54 + _tmp13*_tmp79 + _tmp14*_tmp51 + _tmp14*_tmp54 + _tmp14*_tmp79 - _tmp16*_tmp46 - _tmp16*_tmp49 - _tmp18*_tmp51 - _tmp18*_tmp54 + _tmp89*_tmp94 - _tmp90*_tmp93;
+    const double _tmp96 = (1.0/8.0)*_tmp68;
+    const double _tmp97 = 2*_tmp32;
+    const double _tmp98 = _tmp20*_tmp41;
+    const double _tmp99 = _tmp20*_tmp44;
+    const double _tmp100 = 2*_tmp20;
+    const double _tmp101 = _tmp24*theta_r_dot;
+    const double _tmp102 = _tmp26*theta_l_dot;
+    const double _tmp103 = 2*_tmp23;
+    const double _tmp104 = 2*_tmp28;
+    const double _tmp105 = _tmp20*_tmp25;
+    const double _tmp106 = a2*b;
+    const double _tmp107 = _tmp1*a1;
+    const double _tmp108 = _tmp4*a1;
+    const double _tmp109 = _tmp3*a2;
+    const double _tmp110 = _tmp0*a2;
+    const double _tmp111 = _tmp3*_tmp40;
+    const double _tmp112 = _tmp0*_tmp40;
+    const double _tmp113 = 2*y0;
+    const double _tmp114 = _tmp29*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp107*y0 - _tmp108*x0 - _tmp109*_tmp27 - _tmp110*_tmp34 - _tmp111*_tmp28 - _tmp112*_tmp38 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf);
+    const double _tmp115 = _tmp29*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp61 - _tmp17*_tmp4);
     /* Outputs */
     double _blk_out[29] = {0.0};
-    _blk_out[0] = -R + sqrt((_tmp2*_tmp2) + (_tmp5*_tmp5));
-    _blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp20*_tmp26;
-    _blk_out[3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp27);
-    _blk_out[4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp27);
-    _blk_out[5] = _tmp6*(-_tmp28 + a1 + a2);
-    _blk_out[6] = _tmp6*(_tmp28 + a1 - a2);
-    _blk_out[7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42);
+    _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
+    _blk_out[1] = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1;
+    _blk_out[2] = _tmp22*_tmp7 + _tmp31*(-_tmp23*theta_r_dot + _tmp24 - _tmp25*theta_l_dot + _tmp26 + _tmp27*theta_l_dot + _tmp27*theta_r_dot - _tmp28*theta_l_dot - _tmp28*theta_r_dot) + _tmp35*(L*theta_l_dot*yf + L*theta_r_dot*y0 - _tmp32*theta_l_dot - _tmp33*theta_r_dot - _tmp34*theta_l_dot - _tmp34*theta_r_dot + b*theta_l_dot*x0 + b*theta_r_dot*x0);
+    _blk_out[3] = _tmp31*(-_tmp28 - _tmp37 + b*y0) + _tmp35*(-_tmp34 + _tmp38 + _tmp39) + _tmp36;
+    _blk_out[4] = _tmp31*(_tmp27 - _tmp28 + _tmp37) + _tmp35*(-_tmp34 - _tmp39 + b*x0) + _tmp36;
+    _blk_out[5] = _tmp6*(-_tmp40 + a1 + a2);
+    _blk_out[6] = _tmp6*(_tmp40 + a1 - a2);
+    _blk_out[7] = _tmp0*_tmp69*(L*_tmp20*_tmp41*yf + L*_tmp20*_tmp44*yf + 2*L*_tmp20*theta_l_dot*theta_r_dot*y0 + 2*L*_tmp41*_tmp50*yf + 2*L*_tmp44*_tmp50*yf + 4*L*_tmp50*theta_l_dot*theta_r_dot*yf + 2*_tmp10*_tmp41*b*xf + 2*_tmp10*_tmp44*b*x0 - _tmp100*_tmp33*theta_l_dot*theta_r_dot + _tmp20*_tmp41*b*x0 + _tmp20*_tmp44*b*xf - _tmp32*_tmp92*theta_l_dot*theta_r_dot - _tmp32*_tmp98 - _tmp32*_tmp99 - 2*_tmp34*_tmp49 - _tmp34*_tmp98 - 2*_tmp38*_tmp46 - _tmp38*_tmp99 - _tmp51*_tmp97 - _tmp54*_tmp97) + _tmp3*_tmp69*(_tmp100*_tmp101 - _tmp100*_tmp102 - _tmp101*_tmp92 + _tmp102*_tmp92 - _tmp103*_tmp51 - _tmp103*_tmp54 - _tmp104*_tmp46 + _tmp104*_tmp49 + _tmp105*_tmp41 + _tmp105*_tmp44 - _tmp23*_tmp98 - _tmp23*_tmp99 - _tmp27*_tmp98 + _tmp27*_tmp99 + _tmp28*_tmp98 - _tmp28*_tmp99 + _tmp46*_tmp57 - _tmp49*_tmp57 + _tmp51*_tmp55 + _tmp54*_tmp55) + _tmp69*(-_tmp11*_tmp43 + _tmp11*_tmp45 - _tmp12*_tmp43 + _tmp12*_tmp45 + _tmp13*_tmp43 - _tmp13*_tmp45 + _tmp14*_tmp43 - _tmp14*_tmp45 + _tmp41*_tmp56 - _tmp41*_tmp58 - _tmp44*_tmp56 + _tmp44*_tmp58 + _tmp46*_tmp47 + _tmp46*_tmp48 - _tmp46*_tmp52 - _tmp46*_tmp53 + _tmp47*_tmp49 - _tmp47*_tmp51 - _tmp47*_tmp54 + _tmp48*_tmp49 - _tmp48*_tmp51 - _tmp48*_tmp54 - _tmp49*_tmp52 - _tmp49*_tmp53 + _tmp51*_tmp52 + _tmp51*_tmp53 + _tmp52*_tmp54 + _tmp53*_tmp54 - _tmp60*_tmp62 + _tmp60*_tmp63 + _tmp60*_tmp64 - _tmp60*_tmp65 - _tmp62*_tmp66 + _tmp63*_tmp66 + _tmp64*_tmp66 - _tmp65*_tmp66)*nhgen_sin(_tmp67) + _tmp96*(2*_tmp10*_tmp13*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp14*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp41*y0*yf + 2*_tmp10*_tmp44*y0*yf + 2*_tmp20*_tmp41*_tmp50 + 2*_tmp20*_tmp44*_tmp50 + 4*_tmp20*_tmp50*theta_l_dot*theta_r_dot + 2*_tmp41*_tmp50*x0*xf + 2*_tmp44*_tmp50*x0*xf - _tmp46*_tmp78 - _tmp49*_tmp78 + 4*_tmp50*theta_l_dot*theta_r_dot*x0*xf - _tmp60*_tmp92 - _tmp70 - _tmp71 - _tmp72 - _tmp73 - _tmp74 - _tmp75 - _tmp76 - _tmp77 - _tmp80 - _tmp81 - _tmp91 - _tmp95) + _tmp96*(_tmp13*_tmp82 + _tmp14*_tmp82 + _tmp16*_tmp51 + _tmp16*_tmp54 + _tmp18*_tmp46 + _tmp18*_tmp49 + _tmp41*_tmp84 - _tmp41*_tmp85 - _tmp41*_tmp87 + _tmp41*_tmp88 - _tmp44*_tmp84 + _tmp44*_tmp85 + _tmp44*_tmp87 - _tmp44*_tmp88 - _tmp70 - _tmp71 - _tmp72 - _tmp73 - _tmp74 - _tmp75 - _tmp76 - _tmp77 - _tmp80 - _tmp81 - _tmp91 + _tmp93*_tmp94 + _tmp95)*nhgen_cos(_tmp67);
     _blk_out[9] = r;
-    _blk_out[10] = -L*_tmp43 + L*_tmp44 + _tmp10*_tmp43 - _tmp10*_tmp44 - _tmp12*a1 - _tmp14*a1 + _tmp16*a1 + _tmp18*a1 - _tmp43*_tmp7 - _tmp43*_tmp8 + _tmp43*_tmp9 + _tmp44*_tmp7 + _tmp44*_tmp8 - _tmp44*_tmp9;
+    _blk_out[10] = -L*_tmp106 - _tmp107*x0 + _tmp107*xf + _tmp108*y0 - _tmp108*yf + _tmp109*_tmp34 - _tmp109*_tmp38 - _tmp110*_tmp27 + _tmp110*_tmp28 - _tmp111*_tmp34 + _tmp111*_tmp38 + _tmp112*_tmp27 - _tmp112*_tmp28 + _tmp40*_tmp42;
     _blk_out[11] = b;
-    _blk_out[12] = _tmp25;
-    _blk_out[17] = _tmp3*a1*a2*b - _tmp45 - _tmp46;
-    _blk_out[18] = _tmp47 - _tmp48 + _tmp49;
-    _blk_out[19] = _tmp50;
-    _blk_out[20] = -_tmp50;
-    _blk_out[25] = -_tmp21 + _tmp23 + 2*_tmp4;
-    _blk_out[26] = 2*_tmp1 - _tmp22 + _tmp24;
-    _blk_out[27] = _tmp51;
-    _blk_out[28] = -_tmp51;
-    /* Total ops: 297 */
+    _blk_out[12] = _tmp1*_tmp113 - _tmp1*_tmp17 - _tmp15*_tmp4 + _tmp19 + _tmp4*_tmp61;
+    _blk_out[17] = -_tmp106*_tmp3 - _tmp107 + _tmp3*a1*a2*b;
+    _blk_out[18] = -_tmp0*_tmp106 + _tmp0*_tmp40*b + _tmp108;
+    _blk_out[19] = _tmp114;
+    _blk_out[20] = -_tmp114;
+    _blk_out[25] = -_tmp15 + _tmp61 + _tmp8;
+    _blk_out[26] = _tmp113 - _tmp17 + _tmp9;
+    _blk_out[27] = _tmp115;
+    _blk_out[28] = -_tmp115;
+    /* Total ops: 646 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5137,7 +5382,7 @@ static const nhgen_arg_meta circle_modified_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_tracking_terms_meta_ = {
     "circle_modified_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)", 4, circle_modified_tracking_terms_args_,
-    1, {29, 1}, 29, 297,
+    1, {29, 1}, 29, 646,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_tracking_terms_meta(void)
@@ -5172,74 +5417,118 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (51) */
-    const double _tmp0 = (1.0/b);
-    const double _tmp1 = nhgen_sin(phi);
-    const double _tmp2 = L*_tmp1;
-    const double _tmp3 = _tmp2*xf;
-    const double _tmp4 = _tmp0*_tmp3;
-    const double _tmp5 = nhgen_cos(phi);
-    const double _tmp6 = L*_tmp5;
-    const double _tmp7 = _tmp6*y0;
-    const double _tmp8 = _tmp0*_tmp7;
-    const double _tmp9 = _tmp2*x0;
-    const double _tmp10 = _tmp0*_tmp9;
-    const double _tmp11 = _tmp6*yf;
-    const double _tmp12 = _tmp0*_tmp11;
-    const double _tmp13 = _tmp5*x0;
-    const double _tmp14 = _tmp1*y0;
-    const double _tmp15 = _tmp5*xf;
-    const double _tmp16 = _tmp1*yf;
-    const double _tmp17 = L + _tmp13 + _tmp14 - _tmp15 - _tmp16;
-    const double _tmp18 = 2*L;
-    const double _tmp19 = (L*L) + _tmp13*_tmp18 + _tmp14*_tmp18 - _tmp15*_tmp18 - _tmp16*_tmp18 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
-    const double _tmp20 = (1.0/2.0)*r;
-    const double _tmp21 = _tmp20/sqrt(_tmp19);
-    const double _tmp22 = a1*a2;
-    const double _tmp23 = _tmp1*theta_l_dot;
-    const double _tmp24 = _tmp5*theta_l_dot;
-    const double _tmp25 = _tmp24*y0;
-    const double _tmp26 = _tmp1*theta_r_dot;
-    const double _tmp27 = _tmp5*theta_r_dot;
-    const double _tmp28 = _tmp27*y0;
-    const double _tmp29 = _tmp24*yf;
-    const double _tmp30 = _tmp27*yf;
-    const double _tmp31 = L*theta_l_dot;
-    const double _tmp32 = _tmp0*_tmp31;
-    const double _tmp33 = L*theta_r_dot;
-    const double _tmp34 = _tmp0*_tmp33;
-    const double _tmp35 = _tmp0*_tmp1;
-    const double _tmp36 = _tmp31*_tmp35;
-    const double _tmp37 = L*_tmp0;
-    const double _tmp38 = _tmp33*_tmp35;
-    const double _tmp39 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp25*_tmp37 + _tmp28*_tmp37 + _tmp29*_tmp37 - _tmp30*_tmp37 + _tmp31 + _tmp33 + _tmp36*x0 - _tmp36*xf - _tmp38*x0 + _tmp38*xf)/(_tmp19*sqrt(_tmp19));
-    const double _tmp40 = _tmp0*_tmp20*(_tmp21*(_tmp13*_tmp32 - _tmp13*_tmp34 + _tmp14*_tmp32 - _tmp14*_tmp34 - _tmp15*_tmp32 + _tmp15*_tmp34 - _tmp16*_tmp32 + _tmp16*_tmp34 - _tmp23*x0 + _tmp23*xf + _tmp25 - _tmp26*x0 + _tmp26*xf + _tmp28 - _tmp29 - _tmp30) + _tmp39*(_tmp11 - _tmp3 - _tmp7 + _tmp9));
-    const double _tmp41 = _tmp1*_tmp20*(_tmp21*(_tmp23 - _tmp24*_tmp37 + _tmp26 + _tmp27*_tmp37) + _tmp39*(-_tmp2 - y0 + yf)) + _tmp20*_tmp5*(_tmp21*(_tmp24 + _tmp27 + _tmp36 - _tmp38) + _tmp39*(-_tmp6 - x0 + xf));
-    const double _tmp42 = (r*r);
-    const double _tmp43 = (1.0/4.0)*_tmp42;
-    const double _tmp44 = _tmp43*m_c;
-    const double _tmp45 = (1.0/(b*b));
-    const double _tmp46 = I_c*_tmp43*_tmp45 + (1.0/2.0)*I_m*_tmp42*_tmp45 + _tmp44*_tmp45*(d*d);
-    const double _tmp47 = I_w + _tmp42*m_w + _tmp44 + _tmp46;
-    const double _tmp48 = (1.0/4.0)*_tmp42*m_c - _tmp46;
-    const double _tmp49 = (r*r*r);
-    const double _tmp50 = (1.0/4.0)*_tmp45*_tmp49*d*m_c;
+    /* Intermediate terms (95) */
+    const double _tmp0 = (L*L);
+    const double _tmp1 = (x0*x0);
+    const double _tmp2 = (xf*xf);
+    const double _tmp3 = (y0*y0);
+    const double _tmp4 = (yf*yf);
+    const double _tmp5 = x0*xf;
+    const double _tmp6 = 2*_tmp5;
+    const double _tmp7 = y0*yf;
+    const double _tmp8 = 2*_tmp7;
+    const double _tmp9 = nhgen_cos(phi);
+    const double _tmp10 = 2*L;
+    const double _tmp11 = nhgen_sin(phi);
+    const double _tmp12 = _tmp0 + _tmp1 + _tmp10*_tmp11*(y0 - yf) + _tmp10*_tmp9*(x0 - xf) + _tmp2 + _tmp3 + _tmp4 - _tmp6 - _tmp8;
+    const double _tmp13 = (1.0/2.0)*r;
+    const double _tmp14 = _tmp13/sqrt(_tmp12);
+    const double _tmp15 = L*_tmp14;
+    const double _tmp16 = b*yf;
+    const double _tmp17 = L*x0;
+    const double _tmp18 = L*xf;
+    const double _tmp19 = _tmp17 - _tmp18;
+    const double _tmp20 = _tmp14/b;
+    const double _tmp21 = _tmp11*_tmp20;
+    const double _tmp22 = b*x0;
+    const double _tmp23 = b*xf;
+    const double _tmp24 = L*y0;
+    const double _tmp25 = L*yf;
+    const double _tmp26 = _tmp24 - _tmp25;
+    const double _tmp27 = _tmp20*_tmp9;
+    const double _tmp28 = b*y0;
+    const double _tmp29 = a1*a2;
+    const double _tmp30 = (theta_l_dot*theta_l_dot);
+    const double _tmp31 = L*b;
+    const double _tmp32 = _tmp30*_tmp31;
+    const double _tmp33 = (theta_r_dot*theta_r_dot);
+    const double _tmp34 = _tmp31*_tmp33;
+    const double _tmp35 = _tmp0*_tmp30;
+    const double _tmp36 = x0*y0;
+    const double _tmp37 = xf*yf;
+    const double _tmp38 = _tmp0*_tmp33;
+    const double _tmp39 = (b*b);
+    const double _tmp40 = _tmp30*_tmp39;
+    const double _tmp41 = x0*yf;
+    const double _tmp42 = xf*y0;
+    const double _tmp43 = _tmp33*_tmp39;
+    const double _tmp44 = 2*_tmp18;
+    const double _tmp45 = _tmp22*_tmp44;
+    const double _tmp46 = 2*_tmp28;
+    const double _tmp47 = _tmp25*_tmp46;
+    const double _tmp48 = theta_l_dot*theta_r_dot;
+    const double _tmp49 = _tmp0*_tmp48;
+    const double _tmp50 = 2*_tmp49;
+    const double _tmp51 = 2*_tmp39;
+    const double _tmp52 = _tmp48*_tmp51;
+    const double _tmp53 = 2*phi;
+    const double _tmp54 = (1.0/(_tmp12*sqrt(_tmp12)));
+    const double _tmp55 = (r*r);
+    const double _tmp56 = (1.0/_tmp39);
+    const double _tmp57 = (1.0/4.0)*_tmp56;
+    const double _tmp58 = _tmp55*_tmp57;
+    const double _tmp59 = _tmp54*_tmp58;
+    const double _tmp60 = _tmp3*_tmp35;
+    const double _tmp61 = _tmp35*_tmp4;
+    const double _tmp62 = _tmp3*_tmp38;
+    const double _tmp63 = _tmp38*_tmp4;
+    const double _tmp64 = _tmp1*_tmp40;
+    const double _tmp65 = _tmp2*_tmp40;
+    const double _tmp66 = _tmp1*_tmp43;
+    const double _tmp67 = _tmp2*_tmp43;
+    const double _tmp68 = _tmp1*_tmp52;
+    const double _tmp69 = _tmp2*_tmp52;
+    const double _tmp70 = 4*_tmp17;
+    const double _tmp71 = _tmp28*_tmp70;
+    const double _tmp72 = _tmp16*_tmp70;
+    const double _tmp73 = 4*_tmp18;
+    const double _tmp74 = _tmp28*_tmp73;
+    const double _tmp75 = _tmp16*_tmp73;
+    const double _tmp76 = 4*_tmp49;
+    const double _tmp77 = _tmp7*_tmp76;
+    const double _tmp78 = 4*_tmp39;
+    const double _tmp79 = _tmp48*_tmp78;
+    const double _tmp80 = _tmp1*_tmp35 + _tmp1*_tmp38 - _tmp1*_tmp50 + _tmp2*_tmp35 + _tmp2*_tmp38 - _tmp2*_tmp50 + _tmp3*_tmp40 + _tmp3*_tmp43 + _tmp3*_tmp52 - _tmp35*_tmp6 - _tmp38*_tmp6 + _tmp4*_tmp40 + _tmp4*_tmp43 + _tmp4*_tmp52 - _tmp40*_tmp8 - _tmp43*_tmp8 + _tmp5*_tmp76 - _tmp7*_tmp79;
+    const double _tmp81 = (1.0/8.0)*_tmp54*_tmp55*_tmp56;
+    const double _tmp82 = 2*_tmp24;
+    const double _tmp83 = _tmp12*_tmp30;
+    const double _tmp84 = _tmp12*_tmp33;
+    const double _tmp85 = 2*_tmp12*_tmp48;
+    const double _tmp86 = 2*_tmp17;
+    const double _tmp87 = 2*_tmp16;
+    const double _tmp88 = _tmp12*_tmp18;
+    const double _tmp89 = 2*I_m;
+    const double _tmp90 = (d*d)*m_c;
+    const double _tmp91 = _tmp57*(I_c*_tmp55 + I_w*_tmp78 + _tmp39*_tmp55*m_c + _tmp55*_tmp78*m_w + _tmp55*_tmp89 + _tmp55*_tmp90);
+    const double _tmp92 = _tmp58*(-I_c + _tmp39*m_c - _tmp89 - _tmp90);
+    const double _tmp93 = (r*r*r);
+    const double _tmp94 = _tmp57*_tmp93*d*m_c;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8);
-    _blk_Phi[1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8);
-    _blk_Phi[2] = _tmp20*(-_tmp22 + a1 + a2);
-    _blk_Phi[3] = _tmp20*(_tmp22 + a1 - a2);
+    _blk_Phi[0] = _tmp15 + _tmp21*(-_tmp16 - _tmp19 + b*y0) + _tmp27*(_tmp22 - _tmp23 + _tmp26);
+    _blk_Phi[1] = _tmp15 + _tmp21*(-_tmp16 + _tmp19 + _tmp28) + _tmp27*(-_tmp23 - _tmp26 + b*x0);
+    _blk_Phi[2] = _tmp13*(-_tmp29 + a1 + a2);
+    _blk_Phi[3] = _tmp13*(_tmp29 + a1 - a2);
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = theta_l_dot*(-_tmp40 + _tmp41) + theta_r_dot*(_tmp40 + _tmp41);
+    _blk_drift[0] = _tmp11*_tmp59*(L*_tmp12*_tmp30*yf + L*_tmp12*_tmp33*yf + 2*L*_tmp12*theta_l_dot*theta_r_dot*y0 + 2*L*_tmp30*_tmp39*yf + 2*L*_tmp33*_tmp39*yf + 4*L*_tmp39*theta_l_dot*theta_r_dot*yf + 2*_tmp0*_tmp30*b*xf + 2*_tmp0*_tmp33*b*x0 + _tmp12*_tmp30*b*x0 + _tmp12*_tmp33*b*xf - 2*_tmp22*_tmp35 - _tmp22*_tmp84 - 2*_tmp23*_tmp38 - _tmp23*_tmp83 - _tmp24*_tmp79 - _tmp24*_tmp83 - _tmp24*_tmp84 - _tmp25*_tmp85 - _tmp40*_tmp82 - _tmp43*_tmp82) + _tmp59*_tmp9*(_tmp16*_tmp83 - _tmp16*_tmp84 - _tmp17*_tmp79 - _tmp17*_tmp83 - _tmp17*_tmp84 + _tmp17*_tmp85 + _tmp18*_tmp79 - _tmp18*_tmp85 - _tmp28*_tmp83 + _tmp28*_tmp84 + _tmp30*_tmp88 + _tmp33*_tmp88 + _tmp35*_tmp46 - _tmp35*_tmp87 - _tmp38*_tmp46 + _tmp38*_tmp87 + _tmp40*_tmp44 - _tmp40*_tmp86 + _tmp43*_tmp44 - _tmp43*_tmp86) + _tmp59*(-_tmp1*_tmp32 + _tmp1*_tmp34 - _tmp2*_tmp32 + _tmp2*_tmp34 + _tmp3*_tmp32 - _tmp3*_tmp34 + _tmp30*_tmp45 - _tmp30*_tmp47 + _tmp32*_tmp4 - _tmp33*_tmp45 + _tmp33*_tmp47 - _tmp34*_tmp4 + _tmp35*_tmp36 + _tmp35*_tmp37 - _tmp35*_tmp41 - _tmp35*_tmp42 + _tmp36*_tmp38 - _tmp36*_tmp40 - _tmp36*_tmp43 - _tmp36*_tmp50 - _tmp36*_tmp52 + _tmp37*_tmp38 - _tmp37*_tmp40 - _tmp37*_tmp43 - _tmp37*_tmp50 - _tmp37*_tmp52 - _tmp38*_tmp41 - _tmp38*_tmp42 + _tmp40*_tmp41 + _tmp40*_tmp42 + _tmp41*_tmp43 + _tmp41*_tmp50 + _tmp41*_tmp52 + _tmp42*_tmp43 + _tmp42*_tmp50 + _tmp42*_tmp52)*nhgen_sin(_tmp53) + _tmp81*(2*_tmp0*_tmp3*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp30*y0*yf + 2*_tmp0*_tmp33*y0*yf + 2*_tmp0*_tmp4*theta_l_dot*theta_r_dot + 2*_tmp12*_tmp30*_tmp39 + 2*_tmp12*_tmp33*_tmp39 + 4*_tmp12*_tmp39*theta_l_dot*theta_r_dot + 2*_tmp30*_tmp39*x0*xf + 2*_tmp33*_tmp39*x0*xf - _tmp35*_tmp51 - _tmp38*_tmp51 + 4*_tmp39*theta_l_dot*theta_r_dot*x0*xf - _tmp49*_tmp78 - _tmp60 - _tmp61 - _tmp62 - _tmp63 - _tmp64 - _tmp65 - _tmp66 - _tmp67 - _tmp68 - _tmp69 - _tmp77 - _tmp80) + _tmp81*(_tmp3*_tmp50 + _tmp30*_tmp71 - _tmp30*_tmp72 - _tmp30*_tmp74 + _tmp30*_tmp75 - _tmp33*_tmp71 + _tmp33*_tmp72 + _tmp33*_tmp74 - _tmp33*_tmp75 + _tmp35*_tmp8 + _tmp38*_tmp8 + _tmp4*_tmp50 + _tmp40*_tmp6 + _tmp43*_tmp6 + _tmp5*_tmp79 - _tmp60 - _tmp61 - _tmp62 - _tmp63 - _tmp64 - _tmp65 - _tmp66 - _tmp67 - _tmp68 - _tmp69 - _tmp77 + _tmp80)*nhgen_cos(_tmp53);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp47;
-    _blk_Mr[1] = _tmp48;
-    _blk_Mr[2] = _tmp48;
-    _blk_Mr[3] = _tmp47;
+    _blk_Mr[0] = _tmp91;
+    _blk_Mr[1] = _tmp92;
+    _blk_Mr[2] = _tmp92;
+    _blk_Mr[3] = _tmp91;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp45*_tmp49*d*m_c*theta_l_dot*theta_r_dot - _tmp50*(theta_l_dot*theta_l_dot);
-    _blk_Vr[1] = _tmp50*theta_l_dot*theta_r_dot - _tmp50*(theta_r_dot*theta_r_dot);
+    _blk_Vr[0] = -_tmp30*_tmp94 + (1.0/4.0)*_tmp56*_tmp93*d*m_c*theta_l_dot*theta_r_dot;
+    _blk_Vr[1] = -_tmp33*_tmp94 + _tmp48*_tmp94;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -5266,7 +5555,7 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 223 */
+    /* Total ops: 505 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -5336,7 +5625,7 @@ static const nhgen_arg_meta circle_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_linearizing_torque_meta_ = {
     "circle_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)", 5, circle_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 223,
+    1, {2, 1}, 2, 505,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_linearizing_torque_meta(void)
@@ -5366,26 +5655,22 @@ NHGEN_INLINE void eval_line_modified_output(const double *_q, const double *_eta
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
+    /* Intermediate terms (9) */
     const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = L*_tmp1;
-    const double _tmp3 = nhgen_sin(phi);
-    const double _tmp4 = L*_tmp3;
-    const double _tmp5 = (1.0/2.0)*r;
-    const double _tmp6 = A*_tmp1;
-    const double _tmp7 = B*_tmp3;
-    const double _tmp8 = (1.0/b);
-    const double _tmp9 = _tmp8*theta_l_dot;
-    const double _tmp10 = A*_tmp4;
-    const double _tmp11 = _tmp8*theta_r_dot;
-    const double _tmp12 = B*_tmp2;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = (1.0/2.0)*r;
+    const double _tmp4 = A*L;
+    const double _tmp5 = B*b;
+    const double _tmp6 = _tmp0*_tmp3/b;
+    const double _tmp7 = A*b;
+    const double _tmp8 = B*L;
     /* Outputs */
     double _blk_out[3] = {0.0};
-    _blk_out[0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C);
-    _blk_out[1] = _tmp5*a1*(theta_l_dot + theta_r_dot) + _tmp5*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot);
-    /* Total ops: 51 */
+    _blk_out[0] = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
+    _blk_out[1] = _tmp3*a1*(theta_l_dot + theta_r_dot) + _tmp3*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp1*_tmp6*(_tmp7*theta_l_dot + _tmp7*theta_r_dot - _tmp8*theta_l_dot + _tmp8*theta_r_dot) + _tmp2*_tmp6*(_tmp4*theta_l_dot - _tmp4*theta_r_dot + _tmp5*theta_l_dot + _tmp5*theta_r_dot);
+    /* Total ops: 52 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5452,7 +5737,7 @@ static const nhgen_arg_meta line_modified_output_args_[] = {
 
 static const nhgen_kernel_meta line_modified_output_meta_ = {
     "line_modified_output", "distance to a line and modified speed: outputs and derivatives below r", 4, line_modified_output_args_,
-    1, {3, 1}, 3, 51,
+    1, {3, 1}, 3, 52,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_output_meta(void)
@@ -5478,23 +5763,22 @@ NHGEN_INLINE void eval_line_modified_decoupling(const double *_q, const double *
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (9) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = L/b;
-    const double _tmp2 = B*_tmp0*_tmp1;
-    const double _tmp3 = nhgen_sin(phi);
-    const double _tmp4 = A*_tmp1*_tmp3;
-    const double _tmp5 = A*_tmp0 + B*_tmp3;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp6/sqrt((A*A) + (B*B));
-    const double _tmp8 = a1*a2;
+    /* Intermediate terms (8) */
+    const double _tmp0 = A*b;
+    const double _tmp1 = B*L;
+    const double _tmp2 = (1.0/2.0)*r;
+    const double _tmp3 = _tmp2/(b*sqrt((A*A) + (B*B)));
+    const double _tmp4 = _tmp3*nhgen_cos(phi);
+    const double _tmp5 = A*L;
+    const double _tmp6 = _tmp3*nhgen_sin(phi);
+    const double _tmp7 = a1*a2;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp7*(_tmp2 - _tmp4 + _tmp5);
-    _blk_out[1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5);
-    _blk_out[2] = _tmp6*(-_tmp8 + a1 + a2);
-    _blk_out[3] = _tmp6*(_tmp8 + a1 - a2);
-    /* Total ops: 30 */
+    _blk_out[0] = _tmp4*(_tmp0 + _tmp1) + _tmp6*(B*b - _tmp5);
+    _blk_out[1] = _tmp4*(_tmp0 - _tmp1) + _tmp6*(B*b + _tmp5);
+    _blk_out[2] = _tmp2*(-_tmp7 + a1 + a2);
+    _blk_out[3] = _tmp2*(_tmp7 + a1 - a2);
+    /* Total ops: 34 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5562,7 +5846,7 @@ static const nhgen_arg_meta line_modified_decoupling_args_[] = {
 
 static const nhgen_kernel_meta line_modified_decoupling_meta_ = {
     "line_modified_decoupling", "decoupling matrix Phi (line_modified)", 4, line_modified_decoupling_args_,
-    2, {2, 2}, 4, 30,
+    2, {2, 2}, 4, 34,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_decoupling_meta(void)
@@ -5587,24 +5871,16 @@ NHGEN_INLINE void eval_line_modified_drift(const double *_q, const double *_eta,
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
-    const double _tmp0 = (1.0/b);
-    const double _tmp1 = (r*r);
-    const double _tmp2 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = B*_tmp3;
-    const double _tmp5 = nhgen_sin(phi);
-    const double _tmp6 = A*_tmp5;
-    const double _tmp7 = L*_tmp0;
-    const double _tmp8 = _tmp7*theta_l_dot;
-    const double _tmp9 = A*_tmp3;
-    const double _tmp10 = B*_tmp5;
-    const double _tmp11 = _tmp7*theta_r_dot;
-    const double _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9;
+    /* Intermediate terms (5) */
+    const double _tmp0 = (theta_l_dot*theta_l_dot);
+    const double _tmp1 = A*L;
+    const double _tmp2 = (theta_r_dot*theta_r_dot);
+    const double _tmp3 = (1.0/4.0)*(r*r)/((b*b)*sqrt((A*A) + (B*B)));
+    const double _tmp4 = B*L;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -1.0/4.0*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1.0/4.0)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot;
-    /* Total ops: 43 */
+    _blk_out[0] = _tmp3*(A*_tmp0*b - A*_tmp2*b + 2*B*L*theta_l_dot*theta_r_dot - _tmp0*_tmp4 - _tmp2*_tmp4)*nhgen_sin(phi) + _tmp3*(2*A*L*theta_l_dot*theta_r_dot - B*_tmp0*b + B*_tmp2*b - _tmp0*_tmp1 - _tmp1*_tmp2)*nhgen_cos(phi);
+    /* Total ops: 49 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -5670,7 +5946,7 @@ static const nhgen_arg_meta line_modified_drift_args_[] = {
 
 static const nhgen_kernel_meta line_modified_drift_meta_ = {
     "line_modified_drift", "drift of y^(r) = drift + Phi u (line_modified)", 4, line_modified_drift_args_,
-    1, {2, 1}, 2, 43,
+    1, {2, 1}, 2, 49,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_drift_meta(void)
@@ -6018,7 +6294,7 @@ NHGEN_INLINE void eval_line_modified_tracking_terms(const double *_q, const doub
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (26) */
+    /* Intermediate terms (22) */
     const double _tmp0 = (A*A) + (B*B);
     const double _tmp1 = (1.0/sqrt(_tmp0));
     const double _tmp2 = nhgen_cos(phi);
@@ -6026,42 +6302,38 @@ NHGEN_INLINE void eval_line_modified_tracking_terms(const double *_q, const doub
     const double _tmp4 = nhgen_sin(phi);
     const double _tmp5 = L*_tmp4;
     const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = A*_tmp2;
-    const double _tmp8 = B*_tmp4;
-    const double _tmp9 = (1.0/b);
-    const double _tmp10 = A*_tmp5;
-    const double _tmp11 = _tmp10*_tmp9;
-    const double _tmp12 = B*_tmp3*_tmp9;
-    const double _tmp13 = _tmp1*_tmp6;
-    const double _tmp14 = _tmp7 + _tmp8;
+    const double _tmp7 = A*L;
+    const double _tmp8 = B*b;
+    const double _tmp9 = _tmp6/b;
+    const double _tmp10 = _tmp1*_tmp9;
+    const double _tmp11 = _tmp10*_tmp4;
+    const double _tmp12 = A*b;
+    const double _tmp13 = B*L;
+    const double _tmp14 = _tmp10*_tmp2;
     const double _tmp15 = a1*a2;
-    const double _tmp16 = _tmp9*theta_l_dot;
-    const double _tmp17 = (r*r);
-    const double _tmp18 = B*_tmp2;
-    const double _tmp19 = A*_tmp4;
-    const double _tmp20 = A*_tmp3;
-    const double _tmp21 = B*_tmp5;
-    const double _tmp22 = _tmp9*theta_r_dot;
-    const double _tmp23 = _tmp16*_tmp20 + _tmp16*_tmp21 + _tmp18*theta_l_dot + _tmp18*theta_r_dot - _tmp19*theta_l_dot - _tmp19*theta_r_dot - _tmp20*_tmp22 - _tmp21*_tmp22;
-    const double _tmp24 = a2*b;
-    const double _tmp25 = _tmp6*_tmp9*(A*_tmp4*a2*b + B*_tmp2*a1*a2*b - _tmp15*_tmp19*b - _tmp18*_tmp24 - _tmp20*a1 - _tmp21*a1);
+    const double _tmp16 = (theta_l_dot*theta_l_dot);
+    const double _tmp17 = (theta_r_dot*theta_r_dot);
+    const double _tmp18 = (1.0/4.0)*_tmp1*(r*r)/(b*b);
+    const double _tmp19 = _tmp5*a1;
+    const double _tmp20 = _tmp8*a2;
+    const double _tmp21 = _tmp9*(-A*_tmp3*a1 + A*_tmp4*a2*b - B*_tmp19 + B*_tmp2*a1*a2*b - _tmp12*_tmp15*_tmp4 - _tmp2*_tmp20);
     /* Outputs */
     double _blk_out[29] = {0.0};
     _blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
     _blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp13*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp12*theta_l_dot + _tmp12*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot);
-    _blk_out[3] = _tmp13*(-_tmp11 + _tmp12 + _tmp14);
-    _blk_out[4] = _tmp13*(_tmp11 - _tmp12 + _tmp14);
+    _blk_out[2] = _tmp11*(_tmp7*theta_l_dot - _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot) + _tmp14*(_tmp12*theta_l_dot + _tmp12*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot);
+    _blk_out[3] = _tmp11*(B*b - _tmp7) + _tmp14*(_tmp12 + _tmp13);
+    _blk_out[4] = _tmp11*(_tmp7 + _tmp8) + _tmp14*(_tmp12 - _tmp13);
     _blk_out[5] = _tmp6*(-_tmp15 + a1 + a2);
     _blk_out[6] = _tmp6*(_tmp15 + a1 - a2);
-    _blk_out[7] = -1.0/4.0*_tmp1*_tmp16*_tmp17*_tmp23 + (1.0/4.0)*_tmp1*_tmp17*_tmp23*_tmp9*theta_r_dot;
+    _blk_out[7] = _tmp18*_tmp2*(2*A*L*theta_l_dot*theta_r_dot + B*_tmp17*b - _tmp16*_tmp7 - _tmp16*_tmp8 - _tmp17*_tmp7) + _tmp18*_tmp4*(A*_tmp16*b + 2*B*L*theta_l_dot*theta_r_dot - _tmp12*_tmp17 - _tmp13*_tmp16 - _tmp13*_tmp17);
     _blk_out[9] = r;
-    _blk_out[10] = A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp10*a1 - _tmp24*_tmp7 - _tmp24*_tmp8;
+    _blk_out[10] = -A*_tmp19 + A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp12*_tmp2*a2 - _tmp20*_tmp4;
     _blk_out[11] = b;
     _blk_out[12] = _tmp0;
-    _blk_out[19] = _tmp25;
-    _blk_out[20] = -_tmp25;
-    /* Total ops: 137 */
+    _blk_out[19] = _tmp21;
+    _blk_out[20] = -_tmp21;
+    /* Total ops: 150 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -6154,7 +6426,7 @@ static const nhgen_arg_meta line_modified_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta line_modified_tracking_terms_meta_ = {
     "line_modified_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)", 4, line_modified_tracking_terms_args_,
-    1, {29, 1}, 29, 137,
+    1, {29, 1}, 29, 150,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_tracking_terms_meta(void)
@@ -6187,50 +6459,49 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (27) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = B*_tmp0;
-    const double _tmp2 = (1.0/b);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = _tmp1*_tmp3;
-    const double _tmp5 = nhgen_sin(phi);
-    const double _tmp6 = A*_tmp5;
-    const double _tmp7 = _tmp3*_tmp6;
-    const double _tmp8 = A*_tmp0;
-    const double _tmp9 = B*_tmp5;
-    const double _tmp10 = _tmp8 + _tmp9;
-    const double _tmp11 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp12 = (1.0/2.0)*r;
-    const double _tmp13 = _tmp11*_tmp12;
-    const double _tmp14 = a1*a2;
-    const double _tmp15 = _tmp3*theta_l_dot;
-    const double _tmp16 = _tmp3*theta_r_dot;
-    const double _tmp17 = _tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp15*_tmp8 + _tmp15*_tmp9 - _tmp16*_tmp8 - _tmp16*_tmp9 - _tmp6*theta_l_dot - _tmp6*theta_r_dot;
-    const double _tmp18 = (r*r);
-    const double _tmp19 = (1.0/4.0)*_tmp18;
-    const double _tmp20 = _tmp19*m_c;
-    const double _tmp21 = (1.0/(b*b));
-    const double _tmp22 = I_c*_tmp19*_tmp21 + (1.0/2.0)*I_m*_tmp18*_tmp21 + _tmp20*_tmp21*(d*d);
-    const double _tmp23 = I_w + _tmp18*m_w + _tmp20 + _tmp22;
-    const double _tmp24 = (1.0/4.0)*_tmp18*m_c - _tmp22;
-    const double _tmp25 = (r*r*r);
-    const double _tmp26 = (1.0/4.0)*_tmp21*_tmp25*d*m_c;
+    /* Intermediate terms (26) */
+    const double _tmp0 = A*b;
+    const double _tmp1 = B*L;
+    const double _tmp2 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp3 = _tmp2*nhgen_cos(phi);
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = _tmp4/b;
+    const double _tmp6 = _tmp3*_tmp5;
+    const double _tmp7 = A*L;
+    const double _tmp8 = _tmp2*nhgen_sin(phi);
+    const double _tmp9 = _tmp5*_tmp8;
+    const double _tmp10 = B*b;
+    const double _tmp11 = a1*a2;
+    const double _tmp12 = (theta_l_dot*theta_l_dot);
+    const double _tmp13 = (theta_r_dot*theta_r_dot);
+    const double _tmp14 = (r*r);
+    const double _tmp15 = (b*b);
+    const double _tmp16 = (1.0/_tmp15);
+    const double _tmp17 = (1.0/4.0)*_tmp16;
+    const double _tmp18 = _tmp14*_tmp17;
+    const double _tmp19 = 2*I_m;
+    const double _tmp20 = 4*_tmp15;
+    const double _tmp21 = (d*d)*m_c;
+    const double _tmp22 = _tmp17*(I_c*_tmp14 + I_w*_tmp20 + _tmp14*_tmp15*m_c + _tmp14*_tmp19 + _tmp14*_tmp20*m_w + _tmp14*_tmp21);
+    const double _tmp23 = _tmp18*(-I_c + _tmp15*m_c - _tmp19 - _tmp21);
+    const double _tmp24 = (r*r*r);
+    const double _tmp25 = _tmp17*_tmp24*d*m_c;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp13*(_tmp10 + _tmp4 - _tmp7);
-    _blk_Phi[1] = _tmp13*(_tmp10 - _tmp4 + _tmp7);
-    _blk_Phi[2] = _tmp12*(-_tmp14 + a1 + a2);
-    _blk_Phi[3] = _tmp12*(_tmp14 + a1 - a2);
+    _blk_Phi[0] = _tmp6*(_tmp0 + _tmp1) + _tmp9*(B*b - _tmp7);
+    _blk_Phi[1] = _tmp6*(_tmp0 - _tmp1) + _tmp9*(_tmp10 + _tmp7);
+    _blk_Phi[2] = _tmp4*(-_tmp11 + a1 + a2);
+    _blk_Phi[3] = _tmp4*(_tmp11 + a1 - a2);
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = (1.0/4.0)*_tmp11*_tmp17*_tmp18*_tmp2*theta_r_dot - _tmp11*_tmp17*_tmp19*_tmp2*theta_l_dot;
+    _blk_drift[0] = _tmp18*_tmp3*(2*A*L*theta_l_dot*theta_r_dot + B*_tmp13*b - _tmp10*_tmp12 - _tmp12*_tmp7 - _tmp13*_tmp7) + _tmp18*_tmp8*(A*_tmp12*b + 2*B*L*theta_l_dot*theta_r_dot - _tmp0*_tmp13 - _tmp1*_tmp12 - _tmp1*_tmp13);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp23;
-    _blk_Mr[1] = _tmp24;
-    _blk_Mr[2] = _tmp24;
-    _blk_Mr[3] = _tmp23;
+    _blk_Mr[0] = _tmp22;
+    _blk_Mr[1] = _tmp23;
+    _blk_Mr[2] = _tmp23;
+    _blk_Mr[3] = _tmp22;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp21*_tmp25*d*m_c*theta_l_dot*theta_r_dot - _tmp26*(theta_l_dot*theta_l_dot);
-    _blk_Vr[1] = _tmp26*theta_l_dot*theta_r_dot - _tmp26*(theta_r_dot*theta_r_dot);
+    _blk_Vr[0] = -_tmp12*_tmp25 + (1.0/4.0)*_tmp16*_tmp24*d*m_c*theta_l_dot*theta_r_dot;
+    _blk_Vr[1] = -_tmp13*_tmp25 + _tmp25*theta_l_dot*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -6257,7 +6528,7 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 100 */
+    /* Total ops: 113 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -6327,7 +6598,7 @@ static const nhgen_arg_meta line_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_modified_linearizing_torque_meta_ = {
     "line_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)", 5, line_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 100,
+    1, {2, 1}, 2, 113,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_linearizing_torque_meta(void)

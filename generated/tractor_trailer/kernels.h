@@ -1,0 +1,302 @@
+// GENERATED FILE - DO NOT EDIT. Regenerate with `make derive`.
+// model:    derive/models/tractor_trailer.py
+// template: kernels.h.jinja
+// tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
+// inputs:   sha256:9ea27ca8765427f7ceaf41bab70d5e65407cfd70ac7eade4ffd88a5532b1aaae
+// content:  sha256:7a3e33032b5c84849765fd79ee7b6ba104fa36b2782f1623b20294871259f9fe
+/* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
+ *
+ * Calling convention (the C side of docs/kernels.md):
+ *   - double precision; no allocation; the caller provides every output array;
+ *   - arguments in the order of the kernel's `args` (see <kernel>_meta()), each a pointer to
+ *     the entries of that vector, e.g. q[TRACTOR_TRAILER_NQ]; the parameter vector p is last, ordered
+ *     as in manifest.json (m0, J0, d0, m1, J1, d1, e1, L);
+ *   - outputs are written to `out`, matrices row-major;
+ *   - <model>_<kernel>(args..., out): one state;
+ *     <model>_<kernel>_packed(in, out): one state, the arguments concatenated in one buffer;
+ *     <model>_<kernel>_batch(n, arg, arg_stride, ..., out): n states, state i of an argument
+ *     at arg + i * arg_stride (in doubles; 0 broadcasts one vector), out of shape
+ *     (n, out_size); vectorized across states (multiversioned where GNU ifunc exists).
+ *   - tractor_trailer_rk4_forward_dynamics*: fixed-step RK4 of x = [q, eta] with tau held per step;
+ *     tractor_trailer_<family>_rk4_track: the closed-loop output-tracking stepper of each family.
+ */
+#ifndef NHGEN_TRACTOR_TRAILER_KERNELS_H
+#define NHGEN_TRACTOR_TRAILER_KERNELS_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+#ifndef restrict
+#define restrict __restrict
+#endif
+extern "C" {
+#endif
+
+/* Sizes */
+#define TRACTOR_TRAILER_NQ 4
+#define TRACTOR_TRAILER_NETA 2
+#define TRACTOR_TRAILER_NTAU 2
+#define TRACTOR_TRAILER_NP 8
+#define TRACTOR_TRAILER_NX (TRACTOR_TRAILER_NQ + TRACTOR_TRAILER_NETA)
+#define TRACTOR_TRAILER_N_KERNELS 27
+#define TRACTOR_TRAILER_LOOKAHEAD_NY 4
+#define TRACTOR_TRAILER_LOOKAHEAD_NK 2
+#define TRACTOR_TRAILER_LOOKAHEAD_TRACK_WIDTH (TRACTOR_TRAILER_NX + TRACTOR_TRAILER_NTAU + TRACTOR_TRAILER_LOOKAHEAD_NY + TRACTOR_TRAILER_LOOKAHEAD_NK + 1 + TRACTOR_TRAILER_LOOKAHEAD_NK * TRACTOR_TRAILER_LOOKAHEAD_NK)
+#define TRACTOR_TRAILER_HEADINGS_NY 4
+#define TRACTOR_TRAILER_HEADINGS_NK 2
+#define TRACTOR_TRAILER_HEADINGS_TRACK_WIDTH (TRACTOR_TRAILER_NX + TRACTOR_TRAILER_NTAU + TRACTOR_TRAILER_HEADINGS_NY + TRACTOR_TRAILER_HEADINGS_NK + 1 + TRACTOR_TRAILER_HEADINGS_NK * TRACTOR_TRAILER_HEADINGS_NK)
+
+/* Why a tracking run stopped (the `status` of <model>_<family>_rk4_track). */
+#define TRACTOR_TRAILER_TRACK_OK 0
+#define TRACTOR_TRAILER_TRACK_SINGULAR 1
+#define TRACTOR_TRAILER_TRACK_SIGN_CHANGE 2
+#define TRACTOR_TRAILER_TRACK_TORQUE 3
+#define TRACTOR_TRAILER_TRACK_NONFINITE 4
+
+/* nhgen-cdef-begin: the declarations below are also the cffi cdef (no preprocessor lines
+   between the markers other than the include guards of the shared types). */
+#ifndef NHGEN_KERNEL_META_DEFINED
+#define NHGEN_KERNEL_META_DEFINED
+/* Metadata of one kernel argument. */
+typedef struct nhgen_arg_meta {
+    const char *name;    /* argument name, e.g. "q" */
+    int size;            /* number of entries */
+    const char *entries; /* entry names in order, comma-separated */
+    const char *meaning;
+} nhgen_arg_meta;
+
+/* Metadata of one kernel (cf. Drake common/symbolic/codegen.h). */
+typedef struct nhgen_kernel_meta {
+    const char *name;
+    const char *meaning;
+    int n_args;
+    const nhgen_arg_meta *args;
+    int ndim;      /* 0 scalar, 1 vector, 2 matrix (the NumPy result's trailing axes) */
+    int shape[2];  /* rows, cols of the output (a vector has cols = 1, a scalar 1 x 1) */
+    int out_size;  /* doubles written per state */
+    int ops;       /* operation count after CSE */
+} nhgen_kernel_meta;
+
+/* Metadata of a model: sizes, comma-separated names, default parameters. */
+typedef struct nhgen_model_meta {
+    const char *name;
+    int nq, neta, ntau, np, n_kernels;
+    const char *coordinates;
+    const char *speeds;
+    const char *inputs;
+    const char *params;
+    const double *defaults;
+} nhgen_model_meta;
+#endif
+
+const nhgen_model_meta *tractor_trailer_model_meta(void);
+/* Kernel i (0 <= i < TRACTOR_TRAILER_N_KERNELS) in the order of manifest.json; NULL past the end. */
+const nhgen_kernel_meta *tractor_trailer_kernel_meta(size_t i);
+
+/* mass matrix M(q). Args: q[4], p[8]; out[16] (4 x 4, row-major). */
+void tractor_trailer_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out);
+void tractor_trailer_mass_matrix_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_mass_matrix_meta(void);
+
+/* velocity terms V(q, q') (Christoffel form). Args: q[4], qd[4], p[8]; out[4]. */
+void tractor_trailer_bias(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out);
+void tractor_trailer_bias_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict qd, ptrdiff_t qd_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_bias_meta(void);
+
+/* input matrix E(q). Args: q[4], p[8]; out[8] (4 x 2, row-major). */
+void tractor_trailer_input_matrix(const double *restrict q, const double *restrict p, double *restrict out);
+void tractor_trailer_input_matrix_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_input_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_input_matrix_meta(void);
+
+/* constraint matrix A(q). Args: q[4], p[8]; out[8] (2 x 4, row-major). */
+void tractor_trailer_constraint_matrix(const double *restrict q, const double *restrict p, double *restrict out);
+void tractor_trailer_constraint_matrix_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_constraint_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_constraint_matrix_meta(void);
+
+/* constraint residual A(q) q'. Args: q[4], qd[4], p[8]; out[2]. */
+void tractor_trailer_constraint_residual(const double *restrict q, const double *restrict qd, const double *restrict p, double *restrict out);
+void tractor_trailer_constraint_residual_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_constraint_residual_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict qd, ptrdiff_t qd_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_constraint_residual_meta(void);
+
+/* null-space basis S(q), q' = S eta. Args: q[4], p[8]; out[8] (4 x 2, row-major). */
+void tractor_trailer_null_space(const double *restrict q, const double *restrict p, double *restrict out);
+void tractor_trailer_null_space_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_null_space_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_null_space_meta(void);
+
+/* reduced mass matrix S^T M S. Args: q[4], p[8]; out[4] (2 x 2, row-major). */
+void tractor_trailer_reduced_mass_matrix(const double *restrict q, const double *restrict p, double *restrict out);
+void tractor_trailer_reduced_mass_matrix_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_reduced_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_reduced_mass_matrix_meta(void);
+
+/* reduced velocity terms S^T M S' eta + S^T V. Args: q[4], eta[2], p[8]; out[2]. */
+void tractor_trailer_reduced_bias(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_reduced_bias_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_reduced_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_reduced_bias_meta(void);
+
+/* kinetic energy 1/2 eta^T S^T M S eta. Args: q[4], eta[2], p[8]; out[1]. */
+void tractor_trailer_kinetic_energy(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_kinetic_energy_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_kinetic_energy_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_kinetic_energy_meta(void);
+
+/* [q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]. Args: q[4], eta[2], tau[2], p[8]; out[6]. */
+void tractor_trailer_forward_dynamics(const double *restrict q, const double *restrict eta, const double *restrict tau, const double *restrict p, double *restrict out);
+void tractor_trailer_forward_dynamics_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_forward_dynamics_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict tau, ptrdiff_t tau_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_forward_dynamics_meta(void);
+
+/* tau = S^T M S u + V' (paper 000 eq. 12). Args: q[4], eta[2], u[2], p[8]; out[2]. */
+void tractor_trailer_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict u, const double *restrict p, double *restrict out);
+void tractor_trailer_linearizing_torque_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict u, ptrdiff_t u_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_linearizing_torque_meta(void);
+
+/* point L ahead of the tractor axle: outputs and derivatives below r. Args: q[4], eta[2], p[8]; out[4]. */
+void tractor_trailer_lookahead_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_lookahead_output_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_lookahead_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_lookahead_output_meta(void);
+
+/* decoupling matrix Phi (lookahead). Args: q[4], eta[2], p[8]; out[4] (2 x 2, row-major). */
+void tractor_trailer_lookahead_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_lookahead_decoupling_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_lookahead_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_lookahead_decoupling_meta(void);
+
+/* drift of y^(r) = drift + Phi u (lookahead). Args: q[4], eta[2], p[8]; out[2]. */
+void tractor_trailer_lookahead_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_lookahead_drift_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_lookahead_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_lookahead_drift_meta(void);
+
+/* det Phi (lookahead). Args: q[4], eta[2], p[8]; out[1]. */
+void tractor_trailer_lookahead_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_lookahead_det_decoupling_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_lookahead_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_lookahead_det_decoupling_meta(void);
+
+/* factors of det Phi (lookahead), ordered as the manifest's singular_set. Args: q[4], eta[2], p[8]; out[1]. */
+void tractor_trailer_lookahead_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_lookahead_det_factors_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_lookahead_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_lookahead_det_factors_meta(void);
+
+/* Jacobian of the det Phi factors (lookahead) with respect to q. Args: q[4], eta[2], p[8]; out[4] (1 x 4, row-major). */
+void tractor_trailer_lookahead_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_lookahead_det_factors_D_q_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_lookahead_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_lookahead_det_factors_D_q_meta(void);
+
+/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead). Args: q[4], eta[2], p[8]; out[15]. */
+void tractor_trailer_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_lookahead_tracking_terms_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_lookahead_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_lookahead_tracking_terms_meta(void);
+
+/* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead). Args: q[4], eta[2], v[2], p[8]; out[2]. */
+void tractor_trailer_lookahead_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
+void tractor_trailer_lookahead_linearizing_torque_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_lookahead_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_lookahead_linearizing_torque_meta(void);
+
+/* trailer and tractor headings: outputs and derivatives below r. Args: q[4], eta[2], p[8]; out[4]. */
+void tractor_trailer_headings_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_headings_output_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_headings_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_headings_output_meta(void);
+
+/* decoupling matrix Phi (headings). Args: q[4], eta[2], p[8]; out[4] (2 x 2, row-major). */
+void tractor_trailer_headings_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_headings_decoupling_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_headings_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_headings_decoupling_meta(void);
+
+/* drift of y^(r) = drift + Phi u (headings). Args: q[4], eta[2], p[8]; out[2]. */
+void tractor_trailer_headings_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_headings_drift_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_headings_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_headings_drift_meta(void);
+
+/* det Phi (headings). Args: q[4], eta[2], p[8]; out[1]. */
+void tractor_trailer_headings_det_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_headings_det_decoupling_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_headings_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_headings_det_decoupling_meta(void);
+
+/* factors of det Phi (headings), ordered as the manifest's singular_set. Args: q[4], eta[2], p[8]; out[2]. */
+void tractor_trailer_headings_det_factors(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_headings_det_factors_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_headings_det_factors_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_headings_det_factors_meta(void);
+
+/* Jacobian of the det Phi factors (headings) with respect to q. Args: q[4], eta[2], p[8]; out[8] (2 x 4, row-major). */
+void tractor_trailer_headings_det_factors_D_q(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_headings_det_factors_D_q_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_headings_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_headings_det_factors_D_q_meta(void);
+
+/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (headings). Args: q[4], eta[2], p[8]; out[20]. */
+void tractor_trailer_headings_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void tractor_trailer_headings_tracking_terms_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_headings_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_headings_tracking_terms_meta(void);
+
+/* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings). Args: q[4], eta[2], v[2], p[8]; out[2]. */
+void tractor_trailer_headings_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
+void tractor_trailer_headings_linearizing_torque_packed(const double *restrict in, double *restrict out);
+void tractor_trailer_headings_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *tractor_trailer_headings_linearizing_torque_meta(void);
+
+/* RK4 of x = [q, eta] from (q, eta) over nsteps steps of dt, tau of step k at
+   tau + k * tau_step_stride (0: one tau held throughout); writes the state after each step,
+   out[nsteps][TRACTOR_TRAILER_NX]; stops at the first non-finite state and returns the number of
+   steps written. */
+size_t tractor_trailer_rk4_forward_dynamics(const double *restrict q, const double *restrict eta,
+                                   const double *restrict tau, ptrdiff_t tau_step_stride,
+                                   const double *restrict p, double dt, size_t nsteps,
+                                   double *restrict out);
+/* The same for n states: x0 (n, TRACTOR_TRAILER_NX) with stride x0_stride, tau of state i and step k
+   at tau + i * tau_stride + k * tau_step_stride, p with stride p_stride; writes x_final
+   (n, TRACTOR_TRAILER_NX) and, unless traj is NULL, traj (n, nsteps, TRACTOR_TRAILER_NX). */
+void tractor_trailer_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff_t x0_stride,
+                                       const double *restrict tau, ptrdiff_t tau_stride,
+                                       ptrdiff_t tau_step_stride, const double *restrict p,
+                                       ptrdiff_t p_stride, double dt, size_t nsteps,
+                                       double *restrict x_final, double *restrict traj);
+/* Closed-loop tracking of the lookahead outputs (see kernels.c): gain G (TRACTOR_TRAILER_LOOKAHEAD_NK x
+   TRACTOR_TRAILER_LOOKAHEAD_NY, row-major), yref (TRACTOR_TRAILER_LOOKAHEAD_NY), controller parameters pc, plant
+   parameters pp; rec (nsteps, TRACTOR_TRAILER_LOOKAHEAD_TRACK_WIDTH); returns the rows written and sets
+   *status (TRACTOR_TRAILER_TRACK_*); x_final is the state at the last row's instant (or after the
+   horizon). */
+size_t tractor_trailer_lookahead_rk4_track(const double *restrict x0, const double *restrict c,
+                              const double *restrict gain, const double *restrict yref,
+                              const double *restrict pc, const double *restrict pp, double dt,
+                              size_t substeps, size_t nsteps, double tau_max,
+                              double *restrict rec, double *restrict x_final,
+                              int *restrict status);
+/* Closed-loop tracking of the headings outputs (see kernels.c): gain G (TRACTOR_TRAILER_HEADINGS_NK x
+   TRACTOR_TRAILER_HEADINGS_NY, row-major), yref (TRACTOR_TRAILER_HEADINGS_NY), controller parameters pc, plant
+   parameters pp; rec (nsteps, TRACTOR_TRAILER_HEADINGS_TRACK_WIDTH); returns the rows written and sets
+   *status (TRACTOR_TRAILER_TRACK_*); x_final is the state at the last row's instant (or after the
+   horizon). */
+size_t tractor_trailer_headings_rk4_track(const double *restrict x0, const double *restrict c,
+                              const double *restrict gain, const double *restrict yref,
+                              const double *restrict pc, const double *restrict pp, double dt,
+                              size_t substeps, size_t nsteps, double tau_max,
+                              double *restrict rec, double *restrict x_final,
+                              int *restrict status);
+/* nhgen-cdef-end */
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* NHGEN_TRACTOR_TRAILER_KERNELS_H */
