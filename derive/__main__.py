@@ -27,17 +27,18 @@ from pathlib import Path
 from derive.derivation import stored
 from derive.emit.render import ROOT, environment, header, inputs_hash, render_model
 from derive.errors import ModelError
-from derive.models import NAMES
+from derive.models import NAMES, discover
 
 
-def build_model(name: str, out: Path, force: bool) -> tuple[str, dict | None, str]:
+def build_model(name: str, out: Path, force: bool,
+                folder: Path | None = None) -> tuple[str, dict | None, str]:
     """Derive and render one model (no writing): (digest, files or None if unchanged, note)."""
-    digest = inputs_hash(name)
+    digest = inputs_hash(name, folder)
     man = out / name / "manifest.json"
     if not force and man.exists() and json.loads(man.read_text()).get("inputs_hash") == digest:
         return digest, None, "unchanged, skipped"
     t0 = time.perf_counter()
-    files = render_model(stored(name, refresh=force), digest)
+    files = render_model(stored(name, refresh=force, folder=folder), digest)
     return digest, files, f"derived and emitted {len(files)} files in {time.perf_counter() - t0:.1f} s"
 
 
@@ -98,14 +99,14 @@ def compare(a: Path, b: Path) -> list[str]:
     return diffs
 
 
-def derive_all(names: list[str], out: Path, force: bool) -> int:
+def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = None) -> int:
     """Derive models in parallel processes (one per core), then write them all: a model error
     leaves out/ untouched (exit 2, its one-line message)."""
     results: dict[str, tuple[str, dict | None, str]] = {}
     errors: list[str] = []
     workers = max(1, min(len(names), os.cpu_count() or 1))
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        futures = {pool.submit(build_model, name, out, force): name for name in names}
+        futures = {pool.submit(build_model, name, out, force, folder): name for name in names}
         for fut in as_completed(futures):
             name = futures[fut]
             try:
@@ -133,17 +134,25 @@ def derive_all(names: list[str], out: Path, force: bool) -> int:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--model", action="append", choices=NAMES, help="model to derive")
+    ap.add_argument("--model", action="append", help="model to derive (repeatable; default all)")
+    ap.add_argument("--models", type=Path, default=None, metavar="DIR",
+                    help="folder of model files (default derive/models/)")
     ap.add_argument("--out", type=Path, default=ROOT / "generated", help="output folder")
     ap.add_argument("--force", action="store_true", help="derive even if inputs are unchanged (no stored derivation)")
     ap.add_argument("--check", action="store_true",
                     help="regenerate into a scratch folder and compare with --out")
     args = ap.parse_args(argv)
-    names = sorted(set(args.model or NAMES))
+    known = discover(args.models)
+    unknown = sorted(set(args.model or ()) - set(known))
+    if unknown:
+        print(f"error: unknown model(s) {', '.join(unknown)}; known: {', '.join(known)} (a "
+              "model is a file <name>.py in the models folder defining MODEL)", file=sys.stderr)
+        return 2
+    names = sorted(set(args.model or known))
     if args.check:
         with tempfile.TemporaryDirectory() as scratch:
             fresh = Path(scratch)
-            if derive_all(names, fresh, force=True):
+            if derive_all(names, fresh, force=True, folder=args.models):
                 return 2
             write_package_init(fresh)
             diffs = compare(args.out, fresh)
@@ -155,7 +164,7 @@ def main(argv=None) -> int:
         return 0
     args.out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    status = derive_all(names, args.out, args.force)
+    status = derive_all(names, args.out, args.force, args.models)
     if status:
         return status
     write_package_init(args.out)

@@ -63,16 +63,19 @@ def digest(paths, extra: str = "") -> str:
     """sha256 of ``extra`` and the files' repository paths and bytes, in sorted order."""
     h = hashlib.sha256(extra.encode())
     for path in sorted(set(paths)):
-        h.update(path.relative_to(ROOT).as_posix().encode())
+        path = Path(path).resolve()
+        rel = path.relative_to(ROOT) if path.is_relative_to(ROOT) else path
+        h.update(rel.as_posix().encode())
         h.update(path.read_bytes())
     return h.hexdigest()
 
 
-def model_sources(model_name: str) -> list[Path]:
+def model_sources(model_name: str, folder: Path | None = None) -> list[Path]:
     """The model file and the files of derive/models/parts/ it imports (transitively, read
     from the import statements without running them)."""
     models = ROOT / "derive" / "models"
-    todo, seen = [models / f"{model_name}.py"], []
+    first = (models if folder is None else Path(folder)) / f"{model_name}.py"
+    todo, seen = [first], []
     while todo:
         path = todo.pop()
         if path in seen or not path.is_file():
@@ -87,16 +90,17 @@ def model_sources(model_name: str) -> list[Path]:
     return seen
 
 
-def derivation_hash(model_name: str) -> str:
+def derivation_hash(model_name: str, folder: Path | None = None) -> str:
     """sha256 of what a derivation depends on: the model file, the parts it imports, the spec
     and the mechanics code, and the tool versions. Other model files do not enter."""
     engine = [ROOT / "derive" / f for f in ("spec.py", "errors.py", "derivation.py")]
     engine += (ROOT / "derive" / "mechanics").glob("*.py")
-    return digest([*model_sources(model_name), *engine],
+    return digest([*model_sources(model_name, folder), *engine],
                   f"sympy {sp.__version__}, derive {__version__}")
 
 
-def stored(name: str, cache: Path | None = None, refresh: bool = False) -> Derivation:
+def stored(name: str, cache: Path | None = None, refresh: bool = False,
+           folder: Path | None = None) -> Derivation:
     """The derivation of model ``name``: loaded from the cache when its inputs are unchanged
     (about a second for sympy's import and the unpickling), else (or with ``refresh``)
     derived and stored.
@@ -106,16 +110,16 @@ def stored(name: str, cache: Path | None = None, refresh: bool = False) -> Deriv
     """
     from derive.models import load
 
-    folder = CACHE if cache is None else Path(cache)
-    path = folder / f"{name}-{derivation_hash(name)}.pickle"
+    store = CACHE if cache is None else Path(cache)
+    path = store / f"{name}-{derivation_hash(name, folder)}.pickle"
     if path.is_file() and not refresh:
         try:
             return pickle.loads(path.read_bytes())
         except Exception:  # noqa: BLE001 - a stale or truncated cache entry: derive again
             pass
-    dv = derive(load(name))
-    folder.mkdir(parents=True, exist_ok=True)
-    for old in folder.glob(f"{name}-*.pickle"):
+    dv = derive(load(name, folder))
+    store.mkdir(parents=True, exist_ok=True)
+    for old in store.glob(f"{name}-*.pickle"):
         old.unlink(missing_ok=True)
     data = pickle.dumps(dv, protocol=pickle.HIGHEST_PROTOCOL)
     part = path.with_name(f".{path.name}.{os.getpid()}.tmp")

@@ -56,12 +56,12 @@ def tool_versions() -> str:
     return f"sympy {sp.__version__}, jinja2 {jinja2.__version__}, derive {derive.__version__}"
 
 
-def inputs_hash(model_name: str) -> str:
+def inputs_hash(model_name: str, folder: Path | None = None) -> str:
     """sha256 of everything generated/<model>/ depends on: the derivation hash, the emitters
     and the templates (a template change re-emits from the stored derivation)."""
     emit = ROOT / "derive" / "emit"
     return digest([*emit.glob("*.py"), *(emit / "templates").glob("*.jinja")],
-                  tool_versions() + derivation_hash(model_name))
+                  tool_versions() + derivation_hash(model_name, folder))
 
 
 def header(prefix: str, model_name: str, template: str, digest: str, body: str) -> str:

@@ -72,10 +72,6 @@ def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix) -> sp.Expr:
     n, m = len(model.coordinates), len(model.speeds)
     if S.shape != (n, m):
         raise ModelError(model.name, "null space S", f"shape {S.shape}, expected {(n, m)}")
-    residual = (A * S).applyfunc(canon)
-    if residual != sp.zeros(*residual.shape):
-        raise ModelError(model.name, "null space S",
-                         f"not in the null space of A: A S = {residual.tolist()}")
     for e in S:
         poles = checks.state_poles(model, e)
         if poles:
@@ -83,6 +79,10 @@ def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix) -> sp.Expr:
             raise ModelError(model.name, "null space S",
                              f"entry {sp.sstr(e)} has a pole where {where}; give a basis "
                              "without it (multiply that column by the denominator)")
+    residual = (A * S).applyfunc(canon)
+    if residual != sp.zeros(*residual.shape):
+        raise ModelError(model.name, "null space S",
+                         f"not in the null space of A: A S = {residual.tolist()}")
     if checks.rank_everywhere(model, S) < m:
         raise ModelError(model.name, "null space S", "rank deficient: det(S^T S) = 0")
     gram_det = sp.factor(canon((S.T * S).applyfunc(canon).det(method="berkowitz")))

@@ -92,6 +92,12 @@ def _canon_any(expr: sp.Expr) -> sp.Expr:
     if not expr.has(sp.sin, sp.cos):
         return _coefficient(expr) if expr.free_symbols else expr
     try:
+        if any(p.exp.is_negative and p.base.has(sp.sin, sp.cos) for p in expr.atoms(sp.Pow)
+               if not p.exp.is_Rational or p.exp.q == 1):
+            # a trigonometric denominator: numerator and denominator each in canonical form
+            num, den = sp.fraction(sp.together(expr))
+            num = _canon(num) if num.has(sp.sin, sp.cos) else _coefficient(num)
+            return 0 if num == 0 else num / canon(den)
         return _canon(expr)
     except (_NotPlanar, sp.PolynomialError):
         return sp.factor_terms(sp.trigsimp(sp.expand(expr)))

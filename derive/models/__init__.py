@@ -3,6 +3,7 @@
 is a new model (no list to edit). Shared parts live in ``derive/models/parts/``."""
 
 import importlib
+import importlib.util
 from pathlib import Path
 
 from derive.errors import ModelError
@@ -10,35 +11,48 @@ from derive.errors import ModelError
 FOLDER = Path(__file__).resolve().parent
 
 
-def discover() -> tuple[str, ...]:
-    """Model names: the ``*.py`` files of this folder not starting with ``_``, sorted."""
-    return tuple(sorted(p.stem for p in FOLDER.glob("*.py") if not p.name.startswith("_")))
+def discover(folder: Path | None = None) -> tuple[str, ...]:
+    """Model names: the ``*.py`` files of the folder (default this one) not starting with
+    ``_``, sorted."""
+    folder = FOLDER if folder is None else Path(folder)
+    return tuple(sorted(p.stem for p in folder.glob("*.py") if not p.name.startswith("_")))
 
 
 NAMES = discover()
 
 
-def load(name: str):
-    """The ``MODEL`` of ``derive/models/<name>.py``.
+def source(name: str, folder: Path | None = None) -> Path:
+    """The model file of ``name``."""
+    return (FOLDER if folder is None else Path(folder)) / f"{name}.py"
+
+
+def load(name: str, folder: Path | None = None):
+    """The ``MODEL`` of ``derive/models/<name>.py`` (or ``<folder>/<name>.py``).
 
     An unknown name lists the known ones (KeyError); a file that fails to import, defines no
     ``MODEL`` or one whose ``name`` is not the file's name is a ModelError.
     """
-    if name not in discover():
-        raise KeyError(f"unknown model '{name}'; known models: {', '.join(discover())} "
+    if name not in discover(folder):
+        raise KeyError(f"unknown model '{name}'; known models: {', '.join(discover(folder))} "
                        f"(a model is a file derive/models/<name>.py defining MODEL)")
+    path = source(name, folder)
     try:
-        module = importlib.import_module(f"derive.models.{name}")
+        if folder is None or Path(folder).resolve() == FOLDER:
+            module = importlib.import_module(f"derive.models.{name}")
+        else:  # a model file outside the package: imported by path
+            spec = importlib.util.spec_from_file_location(f"nhgen_model_{name}", path)
+            module = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(module)
     except ModelError:
         raise
     except Exception as exc:  # noqa: BLE001 - a model file's own bug, reported in one line
-        raise ModelError(name, f"derive/models/{name}.py",
+        raise ModelError(name, str(path.name),
                          f"fails to import: {type(exc).__name__}: {exc}") from None
     model = getattr(module, "MODEL", None)
     from derive.spec import Model
 
     if not isinstance(model, Model):
-        raise ModelError(name, f"derive/models/{name}.py",
+        raise ModelError(name, str(path.name),
                          "defines no MODEL = Model(...)")
     if model.name != name:
         raise ModelError(name, "name", f"name={model.name!r} but the file is {name}.py; "

@@ -1,0 +1,37 @@
+"""An independent check of every model's dynamics: sympy.physics.mechanics' KanesMethod on the
+same bodies and velocity constraints (dependent speeds, bench/kanes.py) against the generated
+reduced_mass_matrix, reduced_bias and forward_dynamics kernels at random states."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from bench import kanes
+from derive.models import NAMES
+from runtime.kernels import load
+
+from .conftest import stored
+
+
+@pytest.fixture(scope="module", params=NAMES)
+def case(request):
+    dv = stored(request.param)
+    return dv, kanes.build(dv.model, dv.S), load(request.param)
+
+
+def test_reduced_dynamics_match_kanes_method(case):
+    dv, kane, K = case
+    rng = np.random.default_rng(11)
+    n, m = len(dv.model.q), len(dv.model.eta)
+    for _ in range(4):
+        q, eta = rng.uniform(-2, 2, n), rng.uniform(-2, 2, m)
+        p = K.DEFAULTS * rng.uniform(0.8, 1.2, len(K.DEFAULTS))
+        MK, VK = kanes.reduced(kane, dv.S, q, eta, p)
+        Mr, Vr = K.reduced_mass_matrix(q, p), K.reduced_bias(q, eta, p)
+        scale = np.abs(MK).max()
+        assert np.abs(Mr - MK).max() <= 1e-12 * scale
+        assert np.abs(Vr - VK).max() <= 1e-12 * max(scale * (eta @ eta), 1.0)
+        # forward dynamics with no input: eta' = -M'^-1 V' from KanesMethod's equations
+        etad = K.forward_dynamics(q, eta, np.zeros(m), p)[n:]
+        assert etad == pytest.approx(np.linalg.solve(MK, -VK), rel=1e-9, abs=1e-12)
