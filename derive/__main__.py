@@ -42,9 +42,10 @@ def build_model(name: str, out: Path, force: bool,
     return digest, files, f"derived and emitted {len(files)} files in {time.perf_counter() - t0:.1f} s"
 
 
-def write_model(name: str, out: Path, files: dict[str, str]) -> str:
-    """Replace out/<name>/ atomically by ``files``, keeping a built C extension: moved over
-    when kernels.c and kernels.h are unchanged, else rebuilt (so the model stays runnable)."""
+def write_model(name: str, out: Path, files: dict[str, str]) -> bool:
+    """Replace out/<name>/ atomically by ``files``, keeping a built C extension when kernels.c
+    and kernels.h are unchanged; returns whether one was built but is now stale (to rebuild,
+    so that the model stays runnable)."""
     target = out / name
     tmp = Path(tempfile.mkdtemp(prefix=f".{name}-", dir=out))
     for fname, text in sorted(files.items()):
@@ -52,19 +53,13 @@ def write_model(name: str, out: Path, files: dict[str, str]) -> str:
     built = sorted(target.glob("_ckernels*")) if target.exists() else []
     same_c = all((target / f).is_file() and (target / f).read_text() == files.get(f)
                  for f in ("kernels.c", "kernels.h"))
-    note = ""
     if built and same_c:
         for path in built:
             os.replace(path, tmp / path.name)
     if target.exists():
         shutil.rmtree(target)
     tmp.rename(target)
-    if built and not same_c:
-        from runtime import cbuild  # the runtime's builder (no SymPy); rebuild what was built
-
-        _, what = cbuild.build(target, force=True)
-        note = f"; C extension {what}"
-    return note
+    return bool(built) and not same_c
 
 
 def write_package_init(out: Path) -> None:
@@ -124,10 +119,17 @@ def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = N
     if errors:
         print("\n".join(errors) + "\nnothing written", file=sys.stderr)
         return 2
+    rebuild = []
     for name in names:
         _, files, what = results[name]
         if files is not None:
-            print(f"{name}: {what}{write_model(name, out, files)}", flush=True)
+            print(f"{name}: {what}", flush=True)
+            if write_model(name, out, files):
+                rebuild.append(name)
+    if rebuild:  # the runtime's builder (no SymPy), one process per core
+        from runtime import cbuild
+
+        cbuild.build_all(out, names=rebuild, force=True)
     return 0
 
 

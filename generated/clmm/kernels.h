@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2a7ec0ee7ac4fa4be5b9d8d4eeaaae581e6ba3de00e66fb535ffbbaf2db29c07
+// inputs:   sha256:48a2e2e11b89773f0f3e76998b058306b9860d6ff2b6bff79d8000f2fc674d17
 // content:  sha256:880ee8fd467f1143da67df138aef41af0c7d75a3c8a1d1990f3968930af24bc9
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:91c46d6d742cab408fa6272e8bb480f2870df0d2cb592d50b4f7c420886a702b
+# inputs:   sha256:26b8629cdb95f44b2db317e0bb342e305733309f54b16a39e04b6fd88d9f6816
 # content:  sha256:99dd6bdce009d2a774cc0e6fc976611294adeea007817a1764309f6e9cd12d33
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

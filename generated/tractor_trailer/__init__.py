@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:9ea27ca8765427f7ceaf41bab70d5e65407cfd70ac7eade4ffd88a5532b1aaae
+# inputs:   sha256:3ba67409049202e9aac03655c1ab66ee0817d233a99a6eee195642c61a8897c3
 # content:  sha256:f8336d9d947f04e8e6b164d508f1dc6f6baa995b948cf3d5d6c65397aeeb3a4b
 """Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:58a8422f0e6afcbb9c0b11dce537b754221236cbfa08ab13699a14da051efa97
+// inputs:   sha256:4b50cdd61a1654c0a906a74ca87b7e34dc572c052cb86e4f212ceafc87a2697b
 // content:  sha256:d441f9293f6192661edad8c3afc94541a0dbaa01b0f7912806c5e9e9a342604b
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:58a8422f0e6afcbb9c0b11dce537b754221236cbfa08ab13699a14da051efa97
+// inputs:   sha256:4b50cdd61a1654c0a906a74ca87b7e34dc572c052cb86e4f212ceafc87a2697b
 // content:  sha256:21b4f463f079a7e82714335a3a36a89df9b21e5f1510a3f5f950fe832a06a9a4
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:58a8422f0e6afcbb9c0b11dce537b754221236cbfa08ab13699a14da051efa97
+# inputs:   sha256:4b50cdd61a1654c0a906a74ca87b7e34dc572c052cb86e4f212ceafc87a2697b
 # content:  sha256:cffc8f121078024f6e169f3f1da12d8d0b88bd1c7a4e9132524a7753f841efc1
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
