@@ -103,6 +103,24 @@ def classify_factors(model: Model, det: sp.Expr) -> tuple[SingularFactor, ...]:
     return tuple(out)
 
 
+def _solve_speeds(eqs: list[sp.Expr], eta: list[sp.Symbol]) -> list[sp.Expr] | None:
+    """The unique eta with eqs = 0, for eqs linear in eta (a square regular system); else
+    sympy's solve; None when eta is not fixed."""
+    if not eqs:
+        return None
+    try:
+        Ae, be = sp.linear_eq_to_matrix(eqs, eta)
+    except sp.solvers.solveset.NonlinearError:
+        sol = sp.solve(eqs, eta, dict=True)
+        return [sol[0][e] for e in eta] if len(sol) == 1 and len(sol[0]) == len(eta) else None
+    if Ae.shape != (len(eta), len(eta)):
+        return None
+    det = canon(Ae.det(method="berkowitz"))
+    if det == 0:
+        return None
+    return list(Ae.adjugate() * be / det)
+
+
 def zero_dynamics(model: Model, lower: list[tuple[str, sp.Expr]], S: sp.Matrix) -> dict:
     """Zero dynamics (paper 000 eq. 37-38): hold every output derivative below r at zero.
 
@@ -112,12 +130,12 @@ def zero_dynamics(model: Model, lower: list[tuple[str, sp.Expr]], S: sp.Matrix) 
     n, m = len(model.q), len(model.speeds)
     eqs = [e for _, e in lower if e.has(*model.eta)]
     dim = n + m - len(lower)
-    sol = sp.solve(eqs, list(model.eta), dict=True) if eqs else []
-    if len(sol) != 1 or len(sol[0]) != m:
+    sol = _solve_speeds(eqs, list(model.eta))
+    if sol is None:
         return {"dimension": dim, "eta": None, "qdot": None,
                 "form": "eta not fixed by the outputs on the zero-output manifold"}
-    eta_star = sp.Matrix([sp.simplify(sol[0][e]) for e in model.eta])
-    qdot = (S * eta_star).applyfunc(sp.simplify)
+    eta_star = sp.Matrix([canon(e) for e in sol])
+    qdot = (S * eta_star).applyfunc(canon)
     static = qdot == sp.zeros(n, 1)
     form = ("q' = 0: every point of the zero-output manifold is an equilibrium; the zero "
             "dynamics are Lagrange stable but not asymptotically stable" if static

@@ -72,7 +72,7 @@ def _coefficient(c: sp.Expr) -> sp.Expr:
     c = sp.expand(c)
     if c == 0:
         return c
-    return sp.factor_terms(sp.cancel(c) if c.has(sp.Pow) else c)
+    return sp.factor_terms(c)
 
 
 def canon(expr: sp.Expr) -> sp.Expr:

@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:48a2e2e11b89773f0f3e76998b058306b9860d6ff2b6bff79d8000f2fc674d17
-// content:  sha256:658ce5416c8d03bbc843753f0f106646e771d7be53f1f7bb61bea93867858669
+// inputs:   sha256:6e0a49f52cd5381815ddf85eac968760d44c43d2173394071889739e4c6480a9
+// content:  sha256:74482d472590564c8b40a65c025b442123432c795ffe560aa99fb134c4265e5d
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -784,48 +784,51 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (22) */
-    const double _tmp0 = (1.0/l);
-    const double _tmp1 = th1 + th2;
-    const double _tmp2 = lc2*m2;
-    const double _tmp3 = _tmp2*nhgen_sin(_tmp1);
-    const double _tmp4 = l1*m2;
-    const double _tmp5 = _tmp4 + lc1*m1;
-    const double _tmp6 = _tmp5*nhgen_sin(th1);
-    const double _tmp7 = -_tmp0*_tmp3 - _tmp0*_tmp6;
-    const double _tmp8 = -_tmp3 - _tmp6;
-    const double _tmp9 = -_tmp3;
-    const double _tmp10 = (l*l);
-    const double _tmp11 = (1.0/_tmp10);
-    const double _tmp12 = _tmp4*lc2*nhgen_cos(th2);
-    const double _tmp13 = 2*_tmp12;
-    const double _tmp14 = _tmp2*nhgen_cos(_tmp1);
-    const double _tmp15 = 2*_tmp0;
-    const double _tmp16 = _tmp5*nhgen_cos(th1);
-    const double _tmp17 = J2 + (lc2*lc2)*m2;
-    const double _tmp18 = J1 + _tmp17 + (l1*l1)*m2 + (lc1*lc1)*m1;
-    const double _tmp19 = _tmp0*_tmp18 + _tmp12*_tmp15 + _tmp14 + _tmp16;
-    const double _tmp20 = _tmp0*_tmp12 + _tmp0*_tmp17 + _tmp14;
-    const double _tmp21 = _tmp12 + _tmp17;
+    /* Intermediate terms (25) */
+    const double _tmp0 = m1 + m2;
+    const double _tmp1 = (1.0/l);
+    const double _tmp2 = th1 + th2;
+    const double _tmp3 = lc2*m2;
+    const double _tmp4 = _tmp3*nhgen_sin(_tmp2);
+    const double _tmp5 = l1*m2;
+    const double _tmp6 = _tmp5 + lc1*m1;
+    const double _tmp7 = _tmp6*nhgen_sin(th1);
+    const double _tmp8 = -_tmp1*_tmp4 - _tmp1*_tmp7;
+    const double _tmp9 = -_tmp4 - _tmp7;
+    const double _tmp10 = -_tmp4;
+    const double _tmp11 = (1.0/(l*l));
+    const double _tmp12 = (lc1*lc1)*m1;
+    const double _tmp13 = (l1*l1)*m2;
+    const double _tmp14 = (lc2*lc2)*m2;
+    const double _tmp15 = _tmp6*nhgen_cos(th1);
+    const double _tmp16 = 2*_tmp1;
+    const double _tmp17 = _tmp3*nhgen_cos(_tmp2);
+    const double _tmp18 = _tmp5*lc2*nhgen_cos(th2);
+    const double _tmp19 = 2*_tmp18;
+    const double _tmp20 = J2 + _tmp14;
+    const double _tmp21 = J1 + _tmp12 + _tmp13 + _tmp20;
+    const double _tmp22 = _tmp1*_tmp21 + _tmp15 + _tmp16*_tmp18 + _tmp17;
+    const double _tmp23 = _tmp1*_tmp18 + _tmp1*_tmp20 + _tmp17;
+    const double _tmp24 = _tmp18 + _tmp20;
     /* Outputs */
     double _blk_out[16] = {0.0};
-    _blk_out[0] = m0 + m1 + m2;
-    _blk_out[1] = _tmp7;
-    _blk_out[2] = _tmp8;
-    _blk_out[3] = _tmp9;
-    _blk_out[4] = _tmp7;
-    _blk_out[5] = _tmp11*_tmp13 + _tmp11*(J0 + _tmp10*m1 + _tmp10*m2 + _tmp18 + (d0*d0)*m0) + _tmp14*_tmp15 + _tmp15*_tmp16;
-    _blk_out[6] = _tmp19;
-    _blk_out[7] = _tmp20;
-    _blk_out[8] = _tmp8;
-    _blk_out[9] = _tmp19;
-    _blk_out[10] = _tmp13 + _tmp18;
-    _blk_out[11] = _tmp21;
-    _blk_out[12] = _tmp9;
-    _blk_out[13] = _tmp20;
-    _blk_out[14] = _tmp21;
-    _blk_out[15] = _tmp17;
-    /* Total ops: 66 */
+    _blk_out[0] = _tmp0 + m0;
+    _blk_out[1] = _tmp8;
+    _blk_out[2] = _tmp9;
+    _blk_out[3] = _tmp10;
+    _blk_out[4] = _tmp8;
+    _blk_out[5] = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp0 + _tmp11*_tmp12 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp19 + _tmp11*(d0*d0)*m0 + _tmp15*_tmp16 + _tmp16*_tmp17;
+    _blk_out[6] = _tmp22;
+    _blk_out[7] = _tmp23;
+    _blk_out[8] = _tmp9;
+    _blk_out[9] = _tmp22;
+    _blk_out[10] = _tmp19 + _tmp21;
+    _blk_out[11] = _tmp24;
+    _blk_out[12] = _tmp10;
+    _blk_out[13] = _tmp23;
+    _blk_out[14] = _tmp24;
+    _blk_out[15] = _tmp20;
+    /* Total ops: 73 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -897,7 +900,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {4, 4}, 16, 66,
+    2, {4, 4}, 16, 73,
 };
 
 const nhgen_kernel_meta *clmm_reduced_mass_matrix_meta(void)
@@ -943,7 +946,7 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp14 = _tmp13*_tmp7;
     const double _tmp15 = (u2*u2);
     const double _tmp16 = (1.0/(l*l));
-    const double _tmp17 = _tmp13*_tmp16 + _tmp16*_tmp3 + _tmp16*(d0*m0 + l*m1 + l*m2);
+    const double _tmp17 = _tmp13*_tmp16 + _tmp16*_tmp3 + _tmp7*(_tmp7*d0*m0 + m1 + m2);
     const double _tmp18 = _tmp2*nhgen_sin(_tmp1);
     const double _tmp19 = 2*_tmp18;
     const double _tmp20 = _tmp11*lc2*nhgen_sin(th2);
@@ -962,7 +965,7 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     _blk_out[1] = _tmp0*(-_tmp18 - _tmp21) + _tmp10*(-_tmp18 - _tmp23) + _tmp17*_tmp28 + _tmp27*(-_tmp25 - 2*_tmp26) + _tmp4*(-_tmp19 - _tmp22) + _tmp6*(-2*_tmp24 - _tmp25);
     _blk_out[2] = -_tmp0*_tmp20 + _tmp15*(_tmp26 + _tmp29) - _tmp20*_tmp5 - _tmp22*_tmp6 + u1*u2*(_tmp14 + _tmp8);
     _blk_out[3] = _tmp10*_tmp20 + _tmp15*(_tmp24 + _tmp29) + _tmp22*_tmp27 + _tmp28*_tmp8;
-    /* Total ops: 107 */
+    /* Total ops: 106 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1026,7 +1029,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {4, 1}, 4, 107,
+    1, {4, 1}, 4, 106,
 };
 
 const nhgen_kernel_meta *clmm_reduced_bias_meta(void)
@@ -1196,52 +1199,55 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (45) */
+    /* Intermediate terms (48) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp2 = (1.0/l);
     const double _tmp3 = _tmp2*u2;
-    const double _tmp4 = th1 + th2;
-    const double _tmp5 = lc2*m2;
-    const double _tmp6 = _tmp5*nhgen_sin(_tmp4);
-    const double _tmp7 = _tmp2*_tmp6;
-    const double _tmp8 = l1*m2;
-    const double _tmp9 = _tmp8 + lc1*m1;
-    const double _tmp10 = _tmp9*nhgen_sin(th1);
-    const double _tmp11 = _tmp10*_tmp2;
-    const double _tmp12 = _tmp11 + _tmp7;
-    const double _tmp13 = -_tmp12;
-    const double _tmp14 = -_tmp10 - _tmp6;
-    const double _tmp15 = -_tmp6;
-    const double _tmp16 = (l*l);
-    const double _tmp17 = (1.0/_tmp16);
-    const double _tmp18 = J2 + (lc2*lc2)*m2;
-    const double _tmp19 = J1 + _tmp18 + (l1*l1)*m2 + (lc1*lc1)*m1;
-    const double _tmp20 = _tmp8*lc2;
-    const double _tmp21 = _tmp20*nhgen_cos(th2);
-    const double _tmp22 = 2*_tmp21;
-    const double _tmp23 = _tmp5*nhgen_cos(_tmp4);
-    const double _tmp24 = _tmp2*_tmp23;
-    const double _tmp25 = _tmp9*nhgen_cos(th1);
-    const double _tmp26 = _tmp2*_tmp25;
-    const double _tmp27 = 2*_tmp24 + 2*_tmp26;
-    const double _tmp28 = _tmp2*_tmp21;
-    const double _tmp29 = _tmp23 + _tmp25;
-    const double _tmp30 = _tmp19*_tmp2 + 2*_tmp28 + _tmp29;
-    const double _tmp31 = _tmp18*_tmp2 + _tmp23 + _tmp28;
-    const double _tmp32 = _tmp18 + _tmp21;
-    const double _tmp33 = (th2_dot*th2_dot);
-    const double _tmp34 = th1_dot*th2_dot;
-    const double _tmp35 = 2*_tmp23;
-    const double _tmp36 = _tmp3*th2_dot;
-    const double _tmp37 = (th1_dot*th1_dot);
-    const double _tmp38 = (u2*u2);
-    const double _tmp39 = _tmp17*_tmp23 + _tmp17*_tmp25 + _tmp17*(d0*m0 + l*m1 + l*m2);
-    const double _tmp40 = _tmp20*nhgen_sin(th2);
-    const double _tmp41 = _tmp2*_tmp40;
-    const double _tmp42 = _tmp17*_tmp40;
-    const double _tmp43 = 2*_tmp7;
-    const double _tmp44 = 2*_tmp40;
+    const double _tmp4 = m1 + m2;
+    const double _tmp5 = th1 + th2;
+    const double _tmp6 = lc2*m2;
+    const double _tmp7 = _tmp6*nhgen_sin(_tmp5);
+    const double _tmp8 = _tmp2*_tmp7;
+    const double _tmp9 = l1*m2;
+    const double _tmp10 = _tmp9 + lc1*m1;
+    const double _tmp11 = _tmp10*nhgen_sin(th1);
+    const double _tmp12 = _tmp11*_tmp2;
+    const double _tmp13 = _tmp12 + _tmp8;
+    const double _tmp14 = -_tmp13;
+    const double _tmp15 = -_tmp11 - _tmp7;
+    const double _tmp16 = -_tmp7;
+    const double _tmp17 = (1.0/(l*l));
+    const double _tmp18 = (lc1*lc1)*m1;
+    const double _tmp19 = (l1*l1)*m2;
+    const double _tmp20 = (lc2*lc2)*m2;
+    const double _tmp21 = _tmp9*lc2;
+    const double _tmp22 = _tmp21*nhgen_cos(th2);
+    const double _tmp23 = 2*_tmp22;
+    const double _tmp24 = _tmp6*nhgen_cos(_tmp5);
+    const double _tmp25 = _tmp2*_tmp24;
+    const double _tmp26 = _tmp10*nhgen_cos(th1);
+    const double _tmp27 = _tmp2*_tmp26;
+    const double _tmp28 = 2*_tmp25 + 2*_tmp27;
+    const double _tmp29 = J2 + _tmp20;
+    const double _tmp30 = J1 + _tmp18 + _tmp19 + _tmp29;
+    const double _tmp31 = _tmp2*_tmp22;
+    const double _tmp32 = _tmp24 + _tmp26;
+    const double _tmp33 = _tmp2*_tmp30 + 2*_tmp31 + _tmp32;
+    const double _tmp34 = _tmp2*_tmp29 + _tmp24 + _tmp31;
+    const double _tmp35 = _tmp22 + _tmp29;
+    const double _tmp36 = (th2_dot*th2_dot);
+    const double _tmp37 = th1_dot*th2_dot;
+    const double _tmp38 = 2*_tmp24;
+    const double _tmp39 = _tmp3*th2_dot;
+    const double _tmp40 = (th1_dot*th1_dot);
+    const double _tmp41 = (u2*u2);
+    const double _tmp42 = _tmp17*_tmp24 + _tmp17*_tmp26 + _tmp2*(_tmp2*d0*m0 + _tmp4);
+    const double _tmp43 = _tmp21*nhgen_sin(th2);
+    const double _tmp44 = _tmp2*_tmp43;
+    const double _tmp45 = _tmp17*_tmp43;
+    const double _tmp46 = 2*_tmp8;
+    const double _tmp47 = 2*_tmp43;
     /* Outputs */
     double _blk_qdot[5] = {0.0};
     _blk_qdot[0] = _tmp0*u1 - _tmp1*u2;
@@ -1250,27 +1256,27 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_qdot[3] = th1_dot;
     _blk_qdot[4] = th2_dot;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = m0 + m1 + m2;
-    _blk_Mr[1] = _tmp13;
-    _blk_Mr[2] = _tmp14;
-    _blk_Mr[3] = _tmp15;
-    _blk_Mr[4] = _tmp13;
-    _blk_Mr[5] = _tmp17*_tmp22 + _tmp17*(J0 + _tmp16*m1 + _tmp16*m2 + _tmp19 + (d0*d0)*m0) + _tmp27;
-    _blk_Mr[6] = _tmp30;
-    _blk_Mr[7] = _tmp31;
-    _blk_Mr[8] = _tmp14;
-    _blk_Mr[9] = _tmp30;
-    _blk_Mr[10] = _tmp19 + _tmp22;
-    _blk_Mr[11] = _tmp32;
-    _blk_Mr[12] = _tmp15;
-    _blk_Mr[13] = _tmp31;
-    _blk_Mr[14] = _tmp32;
-    _blk_Mr[15] = _tmp18;
+    _blk_Mr[0] = _tmp4 + m0;
+    _blk_Mr[1] = _tmp14;
+    _blk_Mr[2] = _tmp15;
+    _blk_Mr[3] = _tmp16;
+    _blk_Mr[4] = _tmp14;
+    _blk_Mr[5] = J0*_tmp17 + J1*_tmp17 + J2*_tmp17 + _tmp17*_tmp18 + _tmp17*_tmp19 + _tmp17*_tmp20 + _tmp17*_tmp23 + _tmp17*(d0*d0)*m0 + _tmp28 + _tmp4;
+    _blk_Mr[6] = _tmp33;
+    _blk_Mr[7] = _tmp34;
+    _blk_Mr[8] = _tmp15;
+    _blk_Mr[9] = _tmp33;
+    _blk_Mr[10] = _tmp23 + _tmp30;
+    _blk_Mr[11] = _tmp35;
+    _blk_Mr[12] = _tmp16;
+    _blk_Mr[13] = _tmp34;
+    _blk_Mr[14] = _tmp35;
+    _blk_Mr[15] = _tmp29;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp23*_tmp33 - _tmp27*th1_dot*u2 - _tmp29*_tmp37 - _tmp34*_tmp35 - _tmp35*_tmp36 - _tmp38*_tmp39;
-    _blk_Vr[1] = _tmp14*_tmp37 + _tmp33*(-_tmp41 - _tmp6) + _tmp34*(-2*_tmp41 - 2*_tmp6) + _tmp39*u1*u2 + th1_dot*u2*(-2*_tmp11 - _tmp43) + th2_dot*u2*(-2*_tmp42 - _tmp43);
-    _blk_Vr[2] = _tmp12*_tmp38 - _tmp33*_tmp40 - _tmp34*_tmp44 - _tmp36*_tmp44 + u1*u2*(_tmp24 + _tmp26);
-    _blk_Vr[3] = _tmp23*_tmp3*u1 + _tmp3*_tmp44*th1_dot + _tmp37*_tmp40 + _tmp38*(_tmp42 + _tmp7);
+    _blk_Vr[0] = -_tmp24*_tmp36 - _tmp28*th1_dot*u2 - _tmp32*_tmp40 - _tmp37*_tmp38 - _tmp38*_tmp39 - _tmp41*_tmp42;
+    _blk_Vr[1] = _tmp15*_tmp40 + _tmp36*(-_tmp44 - _tmp7) + _tmp37*(-2*_tmp44 - 2*_tmp7) + _tmp42*u1*u2 + th1_dot*u2*(-2*_tmp12 - _tmp46) + th2_dot*u2*(-2*_tmp45 - _tmp46);
+    _blk_Vr[2] = _tmp13*_tmp41 - _tmp36*_tmp43 - _tmp37*_tmp47 - _tmp39*_tmp47 + u1*u2*(_tmp25 + _tmp27);
+    _blk_Vr[3] = _tmp24*_tmp3*u1 + _tmp3*_tmp47*th1_dot + _tmp40*_tmp43 + _tmp41*(_tmp45 + _tmp8);
     double _blk_rhs[4];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1349,7 +1355,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[6] = _blk_etad[1];
     _blk_out[7] = _blk_etad[2];
     _blk_out[8] = _blk_etad[3];
-    /* Total ops: 158 */
+    /* Total ops: 163 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1422,7 +1428,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {9, 1}, 9, 158,
+    1, {9, 1}, 9, 163,
 };
 
 const nhgen_kernel_meta *clmm_forward_dynamics_meta(void)
@@ -1453,75 +1459,78 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (45) */
-    const double _tmp0 = (1.0/l);
-    const double _tmp1 = th1 + th2;
-    const double _tmp2 = lc2*m2;
-    const double _tmp3 = _tmp2*nhgen_sin(_tmp1);
-    const double _tmp4 = _tmp0*_tmp3;
-    const double _tmp5 = l1*m2;
-    const double _tmp6 = _tmp5 + lc1*m1;
-    const double _tmp7 = _tmp6*nhgen_sin(th1);
-    const double _tmp8 = _tmp0*_tmp7;
-    const double _tmp9 = _tmp4 + _tmp8;
-    const double _tmp10 = -_tmp9;
-    const double _tmp11 = -_tmp3 - _tmp7;
-    const double _tmp12 = -_tmp3;
-    const double _tmp13 = (l*l);
-    const double _tmp14 = (1.0/_tmp13);
-    const double _tmp15 = J2 + (lc2*lc2)*m2;
-    const double _tmp16 = J1 + _tmp15 + (l1*l1)*m2 + (lc1*lc1)*m1;
-    const double _tmp17 = _tmp5*lc2;
-    const double _tmp18 = _tmp17*nhgen_cos(th2);
-    const double _tmp19 = 2*_tmp18;
-    const double _tmp20 = _tmp2*nhgen_cos(_tmp1);
-    const double _tmp21 = _tmp0*_tmp20;
-    const double _tmp22 = 2*_tmp21;
-    const double _tmp23 = _tmp6*nhgen_cos(th1);
-    const double _tmp24 = _tmp0*_tmp23;
-    const double _tmp25 = _tmp22 + 2*_tmp24;
-    const double _tmp26 = _tmp0*_tmp18;
-    const double _tmp27 = _tmp20 + _tmp23;
-    const double _tmp28 = _tmp0*_tmp16 + 2*_tmp26 + _tmp27;
-    const double _tmp29 = _tmp0*_tmp15 + _tmp20 + _tmp26;
-    const double _tmp30 = _tmp15 + _tmp18;
-    const double _tmp31 = (th2_dot*th2_dot);
-    const double _tmp32 = th1_dot*th2_dot;
-    const double _tmp33 = 2*_tmp32;
-    const double _tmp34 = th2_dot*u2;
-    const double _tmp35 = (th1_dot*th1_dot);
-    const double _tmp36 = (u2*u2);
-    const double _tmp37 = _tmp14*_tmp20 + _tmp14*_tmp23 + _tmp14*(d0*m0 + l*m1 + l*m2);
-    const double _tmp38 = _tmp17*nhgen_sin(th2);
-    const double _tmp39 = _tmp0*_tmp38;
-    const double _tmp40 = 2*_tmp39;
-    const double _tmp41 = _tmp14*_tmp38;
-    const double _tmp42 = 2*_tmp4;
-    const double _tmp43 = th1_dot*u2;
-    const double _tmp44 = u1*u2;
+    /* Intermediate terms (48) */
+    const double _tmp0 = m1 + m2;
+    const double _tmp1 = (1.0/l);
+    const double _tmp2 = th1 + th2;
+    const double _tmp3 = lc2*m2;
+    const double _tmp4 = _tmp3*nhgen_sin(_tmp2);
+    const double _tmp5 = _tmp1*_tmp4;
+    const double _tmp6 = l1*m2;
+    const double _tmp7 = _tmp6 + lc1*m1;
+    const double _tmp8 = _tmp7*nhgen_sin(th1);
+    const double _tmp9 = _tmp1*_tmp8;
+    const double _tmp10 = _tmp5 + _tmp9;
+    const double _tmp11 = -_tmp10;
+    const double _tmp12 = -_tmp4 - _tmp8;
+    const double _tmp13 = -_tmp4;
+    const double _tmp14 = (1.0/(l*l));
+    const double _tmp15 = (lc1*lc1)*m1;
+    const double _tmp16 = (l1*l1)*m2;
+    const double _tmp17 = (lc2*lc2)*m2;
+    const double _tmp18 = _tmp6*lc2;
+    const double _tmp19 = _tmp18*nhgen_cos(th2);
+    const double _tmp20 = 2*_tmp19;
+    const double _tmp21 = _tmp3*nhgen_cos(_tmp2);
+    const double _tmp22 = _tmp1*_tmp21;
+    const double _tmp23 = 2*_tmp22;
+    const double _tmp24 = _tmp7*nhgen_cos(th1);
+    const double _tmp25 = _tmp1*_tmp24;
+    const double _tmp26 = _tmp23 + 2*_tmp25;
+    const double _tmp27 = J2 + _tmp17;
+    const double _tmp28 = J1 + _tmp15 + _tmp16 + _tmp27;
+    const double _tmp29 = _tmp1*_tmp19;
+    const double _tmp30 = _tmp21 + _tmp24;
+    const double _tmp31 = _tmp1*_tmp28 + 2*_tmp29 + _tmp30;
+    const double _tmp32 = _tmp1*_tmp27 + _tmp21 + _tmp29;
+    const double _tmp33 = _tmp19 + _tmp27;
+    const double _tmp34 = (th2_dot*th2_dot);
+    const double _tmp35 = th1_dot*th2_dot;
+    const double _tmp36 = 2*_tmp35;
+    const double _tmp37 = th2_dot*u2;
+    const double _tmp38 = (th1_dot*th1_dot);
+    const double _tmp39 = (u2*u2);
+    const double _tmp40 = _tmp1*(_tmp0 + _tmp1*d0*m0) + _tmp14*_tmp21 + _tmp14*_tmp24;
+    const double _tmp41 = _tmp18*nhgen_sin(th2);
+    const double _tmp42 = _tmp1*_tmp41;
+    const double _tmp43 = 2*_tmp42;
+    const double _tmp44 = _tmp14*_tmp41;
+    const double _tmp45 = 2*_tmp5;
+    const double _tmp46 = th1_dot*u2;
+    const double _tmp47 = u1*u2;
     /* Outputs */
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = m0 + m1 + m2;
-    _blk_Mr[1] = _tmp10;
-    _blk_Mr[2] = _tmp11;
-    _blk_Mr[3] = _tmp12;
-    _blk_Mr[4] = _tmp10;
-    _blk_Mr[5] = _tmp14*_tmp19 + _tmp14*(J0 + _tmp13*m1 + _tmp13*m2 + _tmp16 + (d0*d0)*m0) + _tmp25;
-    _blk_Mr[6] = _tmp28;
-    _blk_Mr[7] = _tmp29;
-    _blk_Mr[8] = _tmp11;
-    _blk_Mr[9] = _tmp28;
-    _blk_Mr[10] = _tmp16 + _tmp19;
-    _blk_Mr[11] = _tmp30;
-    _blk_Mr[12] = _tmp12;
-    _blk_Mr[13] = _tmp29;
-    _blk_Mr[14] = _tmp30;
-    _blk_Mr[15] = _tmp15;
+    _blk_Mr[0] = _tmp0 + m0;
+    _blk_Mr[1] = _tmp11;
+    _blk_Mr[2] = _tmp12;
+    _blk_Mr[3] = _tmp13;
+    _blk_Mr[4] = _tmp11;
+    _blk_Mr[5] = J0*_tmp14 + J1*_tmp14 + J2*_tmp14 + _tmp0 + _tmp14*_tmp15 + _tmp14*_tmp16 + _tmp14*_tmp17 + _tmp14*_tmp20 + _tmp14*(d0*d0)*m0 + _tmp26;
+    _blk_Mr[6] = _tmp31;
+    _blk_Mr[7] = _tmp32;
+    _blk_Mr[8] = _tmp12;
+    _blk_Mr[9] = _tmp31;
+    _blk_Mr[10] = _tmp20 + _tmp28;
+    _blk_Mr[11] = _tmp33;
+    _blk_Mr[12] = _tmp13;
+    _blk_Mr[13] = _tmp32;
+    _blk_Mr[14] = _tmp33;
+    _blk_Mr[15] = _tmp27;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp20*_tmp31 - _tmp20*_tmp33 - _tmp22*_tmp34 - _tmp25*th1_dot*u2 - _tmp27*_tmp35 - _tmp36*_tmp37;
-    _blk_Vr[1] = _tmp11*_tmp35 + _tmp31*(-_tmp3 - _tmp39) + _tmp32*(-2*_tmp3 - _tmp40) + _tmp34*(-2*_tmp41 - _tmp42) + _tmp37*_tmp44 + _tmp43*(-_tmp42 - 2*_tmp8);
-    _blk_Vr[2] = -_tmp31*_tmp38 - _tmp33*_tmp38 - _tmp34*_tmp40 + _tmp36*_tmp9 + u1*u2*(_tmp21 + _tmp24);
-    _blk_Vr[3] = _tmp21*_tmp44 + _tmp35*_tmp38 + _tmp36*(_tmp4 + _tmp41) + _tmp40*_tmp43;
+    _blk_Vr[0] = -_tmp21*_tmp34 - _tmp21*_tmp36 - _tmp23*_tmp37 - _tmp26*th1_dot*u2 - _tmp30*_tmp38 - _tmp39*_tmp40;
+    _blk_Vr[1] = _tmp12*_tmp38 + _tmp34*(-_tmp4 - _tmp42) + _tmp35*(-2*_tmp4 - _tmp43) + _tmp37*(-2*_tmp44 - _tmp45) + _tmp40*_tmp47 + _tmp46*(-_tmp45 - 2*_tmp9);
+    _blk_Vr[2] = _tmp10*_tmp39 - _tmp34*_tmp41 - _tmp36*_tmp41 - _tmp37*_tmp43 + u1*u2*(_tmp22 + _tmp25);
+    _blk_Vr[3] = _tmp22*_tmp47 + _tmp38*_tmp41 + _tmp39*(_tmp44 + _tmp5) + _tmp43*_tmp46;
     double _blk_Mu[4];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld] + _blk_Mr[3]*_u[3 * _ld];
     _blk_Mu[1] = _blk_Mr[4]*_u[0 * _ld] + _blk_Mr[5]*_u[1 * _ld] + _blk_Mr[6]*_u[2 * _ld] + _blk_Mr[7]*_u[3 * _ld];
@@ -1532,7 +1541,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 145 */
+    /* Total ops: 150 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1600,7 +1609,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {4, 1}, 4, 145,
+    1, {4, 1}, 4, 150,
 };
 
 const nhgen_kernel_meta *clmm_linearizing_torque_meta(void)
@@ -1981,7 +1990,7 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     const double l1 = _p[6 * _ld];
     const double l2 = _p[7 * _ld];
     const double l = _p[10 * _ld];
-    /* Intermediate terms (14) */
+    /* Intermediate terms (12) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(_tmp0);
     const double _tmp2 = _tmp0 + th2;
@@ -1992,10 +2001,8 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     const double _tmp7 = nhgen_sin(phi);
     const double _tmp8 = _tmp7*u2;
     const double _tmp9 = _tmp6*u2 + _tmp7*u1;
-    const double _tmp10 = (1.0/l);
-    const double _tmp11 = l*th1_dot + u2;
-    const double _tmp12 = _tmp10*_tmp11;
-    const double _tmp13 = _tmp10*(_tmp11 + l*th2_dot);
+    const double _tmp10 = th1_dot + u2/l;
+    const double _tmp11 = _tmp10 + th2_dot;
     /* Outputs */
     double _blk_out[8] = {0.0};
     _blk_out[0] = x_F;
@@ -2004,9 +2011,9 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     _blk_out[3] = _tmp4 + _tmp5 + y_F;
     _blk_out[4] = _tmp6*u1 - _tmp8;
     _blk_out[5] = _tmp9;
-    _blk_out[6] = -_tmp12*_tmp4 - _tmp13*_tmp5 + _tmp6*u1 - _tmp8;
-    _blk_out[7] = _tmp1*_tmp12 + _tmp13*_tmp3 + _tmp9;
-    /* Total ops: 39 */
+    _blk_out[6] = -_tmp10*_tmp4 - _tmp11*_tmp5 + _tmp6*u1 - _tmp8;
+    _blk_out[7] = _tmp1*_tmp10 + _tmp11*_tmp3 + _tmp9;
+    /* Total ops: 35 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2074,7 +2081,7 @@ static const nhgen_arg_meta task_output_args_[] = {
 
 static const nhgen_kernel_meta task_output_meta_ = {
     "task_output", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", 3, task_output_args_,
-    1, {8, 1}, 8, 39,
+    1, {8, 1}, 8, 35,
 };
 
 const nhgen_kernel_meta *clmm_task_output_meta(void)
@@ -2219,31 +2226,29 @@ NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const do
     const double l1 = _p[6 * _ld];
     const double l2 = _p[7 * _ld];
     const double l = _p[10 * _ld];
-    /* Intermediate terms (17) */
+    /* Intermediate terms (15) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = (1.0/l);
-    const double _tmp2 = _tmp1*u1*u2;
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = (u2*u2);
-    const double _tmp5 = _tmp1*_tmp4;
-    const double _tmp6 = _tmp0*_tmp2 + _tmp3*_tmp5;
-    const double _tmp7 = _tmp0*_tmp5;
-    const double _tmp8 = phi + th1;
-    const double _tmp9 = (l*l);
-    const double _tmp10 = (1.0/_tmp9);
-    const double _tmp11 = 2*th1_dot;
-    const double _tmp12 = l*u2;
-    const double _tmp13 = _tmp11*_tmp12 + _tmp4 + _tmp9*(th1_dot*th1_dot);
-    const double _tmp14 = _tmp10*_tmp13*l1;
-    const double _tmp15 = _tmp8 + th2;
-    const double _tmp16 = _tmp10*l2*(_tmp11*_tmp9*th2_dot + 2*_tmp12*th2_dot + _tmp13 + _tmp9*(th2_dot*th2_dot));
+    const double _tmp2 = _tmp1*u2;
+    const double _tmp3 = _tmp2*u1;
+    const double _tmp4 = nhgen_cos(phi);
+    const double _tmp5 = (u2*u2);
+    const double _tmp6 = _tmp1*_tmp5;
+    const double _tmp7 = _tmp0*_tmp3 + _tmp4*_tmp6;
+    const double _tmp8 = _tmp0*_tmp6;
+    const double _tmp9 = phi + th1;
+    const double _tmp10 = 2*th1_dot;
+    const double _tmp11 = _tmp10*_tmp2 + _tmp5/(l*l) + (th1_dot*th1_dot);
+    const double _tmp12 = _tmp11*l1;
+    const double _tmp13 = _tmp9 + th2;
+    const double _tmp14 = l2*(_tmp10*th2_dot + _tmp11 + 2*_tmp2*th2_dot + (th2_dot*th2_dot));
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = -_tmp6;
-    _blk_out[1] = _tmp2*_tmp3 - _tmp7;
-    _blk_out[2] = -_tmp14*nhgen_cos(_tmp8) - _tmp16*nhgen_cos(_tmp15) - _tmp6;
-    _blk_out[3] = _tmp1*_tmp3*u1*u2 - _tmp14*nhgen_sin(_tmp8) - _tmp16*nhgen_sin(_tmp15) - _tmp7;
-    /* Total ops: 55 */
+    _blk_out[0] = -_tmp7;
+    _blk_out[1] = _tmp3*_tmp4 - _tmp8;
+    _blk_out[2] = -_tmp12*nhgen_cos(_tmp9) - _tmp14*nhgen_cos(_tmp13) - _tmp7;
+    _blk_out[3] = _tmp1*_tmp4*u1*u2 - _tmp12*nhgen_sin(_tmp9) - _tmp14*nhgen_sin(_tmp13) - _tmp8;
+    /* Total ops: 49 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2307,7 +2312,7 @@ static const nhgen_arg_meta task_drift_args_[] = {
 
 static const nhgen_kernel_meta task_drift_meta_ = {
     "task_drift", "drift of y^(r) = drift + Phi u (task)", 3, task_drift_args_,
-    1, {4, 1}, 4, 55,
+    1, {4, 1}, 4, 49,
 };
 
 const nhgen_kernel_meta *clmm_task_drift_meta(void)
@@ -2599,7 +2604,7 @@ NHGEN_INLINE void eval_task_tracking_terms(const double *_q, const double *_eta,
     const double l1 = _p[6 * _ld];
     const double l2 = _p[7 * _ld];
     const double l = _p[10 * _ld];
-    /* Intermediate terms (32) */
+    /* Intermediate terms (24) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(_tmp0);
     const double _tmp2 = _tmp0 + th2;
@@ -2613,25 +2618,17 @@ NHGEN_INLINE void eval_task_tracking_terms(const double *_q, const double *_eta,
     const double _tmp10 = nhgen_sin(phi);
     const double _tmp11 = _tmp10*u2;
     const double _tmp12 = _tmp10*u1 + _tmp8*u2;
-    const double _tmp13 = l*th1_dot;
-    const double _tmp14 = _tmp13 + u2;
-    const double _tmp15 = (1.0/l);
-    const double _tmp16 = _tmp15*_tmp5;
-    const double _tmp17 = l*th2_dot;
-    const double _tmp18 = _tmp14 + _tmp17;
-    const double _tmp19 = _tmp15*_tmp6;
-    const double _tmp20 = _tmp1*_tmp15;
-    const double _tmp21 = _tmp15*_tmp3;
-    const double _tmp22 = (u2*u2);
-    const double _tmp23 = _tmp15*_tmp22;
-    const double _tmp24 = _tmp11*_tmp15*u1 + _tmp23*_tmp8;
-    const double _tmp25 = _tmp10*_tmp23;
-    const double _tmp26 = (l*l);
-    const double _tmp27 = (1.0/_tmp26);
-    const double _tmp28 = 2*u2;
-    const double _tmp29 = _tmp13*_tmp28 + _tmp22 + _tmp26*(th1_dot*th1_dot);
-    const double _tmp30 = _tmp27*_tmp29;
-    const double _tmp31 = _tmp27*(_tmp17*_tmp28 + 2*_tmp26*th1_dot*th2_dot + _tmp26*(th2_dot*th2_dot) + _tmp29);
+    const double _tmp13 = (1.0/l);
+    const double _tmp14 = _tmp13*u2;
+    const double _tmp15 = _tmp14 + th1_dot;
+    const double _tmp16 = _tmp15 + th2_dot;
+    const double _tmp17 = (u2*u2);
+    const double _tmp18 = _tmp13*_tmp17;
+    const double _tmp19 = _tmp11*_tmp13*u1 + _tmp18*_tmp8;
+    const double _tmp20 = _tmp10*_tmp18;
+    const double _tmp21 = 2*th1_dot;
+    const double _tmp22 = _tmp14*_tmp21 + _tmp17/(l*l) + (th1_dot*th1_dot);
+    const double _tmp23 = 2*_tmp14*th2_dot + _tmp21*th2_dot + _tmp22 + (th2_dot*th2_dot);
     /* Outputs */
     double _blk_out[46] = {0.0};
     _blk_out[0] = x_F;
@@ -2640,29 +2637,29 @@ NHGEN_INLINE void eval_task_tracking_terms(const double *_q, const double *_eta,
     _blk_out[3] = _tmp7 + y_F;
     _blk_out[4] = -_tmp11 + _tmp9;
     _blk_out[5] = _tmp12;
-    _blk_out[6] = -_tmp11 - _tmp14*_tmp16 - _tmp18*_tmp19 + _tmp8*u1;
-    _blk_out[7] = _tmp12 + _tmp14*_tmp20 + _tmp18*_tmp21;
+    _blk_out[6] = -_tmp11 - _tmp15*_tmp5 - _tmp16*_tmp6 + _tmp8*u1;
+    _blk_out[7] = _tmp1*_tmp15 + _tmp12 + _tmp16*_tmp3;
     _blk_out[8] = _tmp8;
     _blk_out[9] = -_tmp10;
     _blk_out[12] = _tmp10;
     _blk_out[13] = _tmp8;
     _blk_out[16] = _tmp8;
-    _blk_out[17] = -_tmp10 - _tmp16 - _tmp19;
+    _blk_out[17] = -_tmp10 - _tmp13*_tmp5 - _tmp13*_tmp6;
     _blk_out[18] = -_tmp7;
     _blk_out[19] = -_tmp6;
     _blk_out[20] = _tmp10;
-    _blk_out[21] = _tmp20 + _tmp21 + _tmp8;
+    _blk_out[21] = _tmp1*_tmp13 + _tmp13*_tmp3 + _tmp8;
     _blk_out[22] = _tmp4;
     _blk_out[23] = _tmp3;
-    _blk_out[24] = -_tmp24;
-    _blk_out[25] = _tmp15*_tmp9*u2 - _tmp25;
-    _blk_out[26] = -_tmp1*_tmp30 - _tmp24 - _tmp3*_tmp31;
-    _blk_out[27] = _tmp15*_tmp8*u1*u2 - _tmp25 - _tmp30*_tmp5 - _tmp31*_tmp6;
+    _blk_out[24] = -_tmp19;
+    _blk_out[25] = _tmp14*_tmp9 - _tmp20;
+    _blk_out[26] = -_tmp1*_tmp22 - _tmp19 - _tmp23*_tmp3;
+    _blk_out[27] = _tmp13*_tmp8*u1*u2 - _tmp20 - _tmp22*_tmp5 - _tmp23*_tmp6;
     _blk_out[28] = l1;
     _blk_out[29] = l2;
     _blk_out[30] = nhgen_sin(th2);
     _blk_out[45] = nhgen_cos(th2);
-    /* Total ops: 94 */
+    /* Total ops: 87 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2768,7 +2765,7 @@ static const nhgen_arg_meta task_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta task_tracking_terms_meta_ = {
     "task_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)", 3, task_tracking_terms_args_,
-    1, {46, 1}, 46, 94,
+    1, {46, 1}, 46, 87,
 };
 
 const nhgen_kernel_meta *clmm_task_tracking_terms_meta(void)
@@ -2801,7 +2798,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (61) */
+    /* Intermediate terms (60) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp2 = (1.0/l);
@@ -2817,52 +2814,51 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp12 = _tmp11*_tmp2;
     const double _tmp13 = _tmp0*_tmp12 + _tmp1*_tmp10;
     const double _tmp14 = _tmp1*_tmp12;
-    const double _tmp15 = (l*l);
-    const double _tmp16 = (1.0/_tmp15);
+    const double _tmp15 = (th1_dot*th1_dot);
+    const double _tmp16 = (1.0/(l*l));
     const double _tmp17 = th1_dot*u2;
-    const double _tmp18 = 2*l;
-    const double _tmp19 = (th1_dot*th1_dot);
-    const double _tmp20 = _tmp11 + _tmp15*_tmp19 + _tmp17*_tmp18;
-    const double _tmp21 = _tmp16*_tmp20;
-    const double _tmp22 = (th2_dot*th2_dot);
-    const double _tmp23 = th2_dot*u2;
-    const double _tmp24 = th1_dot*th2_dot;
-    const double _tmp25 = 2*_tmp24;
-    const double _tmp26 = _tmp16*(_tmp15*_tmp22 + _tmp15*_tmp25 + _tmp18*_tmp23 + _tmp20);
-    const double _tmp27 = th1 + th2;
-    const double _tmp28 = lc2*m2;
-    const double _tmp29 = _tmp28*nhgen_sin(_tmp27);
-    const double _tmp30 = _tmp2*_tmp29;
-    const double _tmp31 = l1*m2;
-    const double _tmp32 = _tmp31 + lc1*m1;
-    const double _tmp33 = _tmp32*nhgen_sin(th1);
-    const double _tmp34 = _tmp2*_tmp33;
-    const double _tmp35 = _tmp30 + _tmp34;
-    const double _tmp36 = -_tmp35;
-    const double _tmp37 = -_tmp29 - _tmp33;
-    const double _tmp38 = -_tmp29;
-    const double _tmp39 = J2 + (lc2*lc2)*m2;
-    const double _tmp40 = J1 + _tmp39 + (l1*l1)*m2 + (lc1*lc1)*m1;
-    const double _tmp41 = _tmp31*lc2;
-    const double _tmp42 = _tmp41*nhgen_cos(th2);
-    const double _tmp43 = 2*_tmp42;
-    const double _tmp44 = _tmp28*nhgen_cos(_tmp27);
-    const double _tmp45 = _tmp2*_tmp44;
-    const double _tmp46 = 2*_tmp45;
-    const double _tmp47 = _tmp32*nhgen_cos(th1);
+    const double _tmp18 = 2*_tmp2;
+    const double _tmp19 = _tmp17*_tmp18;
+    const double _tmp20 = _tmp11*_tmp16 + _tmp15 + _tmp19;
+    const double _tmp21 = (th2_dot*th2_dot);
+    const double _tmp22 = th1_dot*th2_dot;
+    const double _tmp23 = 2*_tmp22;
+    const double _tmp24 = th2_dot*u2;
+    const double _tmp25 = _tmp18*_tmp24;
+    const double _tmp26 = _tmp20 + _tmp21 + _tmp23 + _tmp25;
+    const double _tmp27 = m1 + m2;
+    const double _tmp28 = th1 + th2;
+    const double _tmp29 = lc2*m2;
+    const double _tmp30 = _tmp29*nhgen_sin(_tmp28);
+    const double _tmp31 = _tmp2*_tmp30;
+    const double _tmp32 = l1*m2;
+    const double _tmp33 = _tmp32 + lc1*m1;
+    const double _tmp34 = _tmp33*nhgen_sin(th1);
+    const double _tmp35 = _tmp2*_tmp34;
+    const double _tmp36 = _tmp31 + _tmp35;
+    const double _tmp37 = -_tmp36;
+    const double _tmp38 = -_tmp30 - _tmp34;
+    const double _tmp39 = -_tmp30;
+    const double _tmp40 = (lc1*lc1)*m1;
+    const double _tmp41 = (l1*l1)*m2;
+    const double _tmp42 = (lc2*lc2)*m2;
+    const double _tmp43 = _tmp32*lc2;
+    const double _tmp44 = _tmp43*nhgen_cos(th2);
+    const double _tmp45 = 2*_tmp44;
+    const double _tmp46 = _tmp29*nhgen_cos(_tmp28);
+    const double _tmp47 = _tmp33*nhgen_cos(th1);
     const double _tmp48 = _tmp2*_tmp47;
-    const double _tmp49 = _tmp46 + 2*_tmp48;
-    const double _tmp50 = _tmp2*_tmp42;
-    const double _tmp51 = _tmp44 + _tmp47;
-    const double _tmp52 = _tmp2*_tmp40 + 2*_tmp50 + _tmp51;
-    const double _tmp53 = _tmp2*_tmp39 + _tmp44 + _tmp50;
-    const double _tmp54 = _tmp39 + _tmp42;
-    const double _tmp55 = _tmp16*_tmp44 + _tmp16*_tmp47 + _tmp16*(d0*m0 + l*m1 + l*m2);
-    const double _tmp56 = _tmp41*nhgen_sin(th2);
-    const double _tmp57 = _tmp2*_tmp56;
-    const double _tmp58 = 2*_tmp57;
-    const double _tmp59 = _tmp16*_tmp56;
-    const double _tmp60 = 2*_tmp30;
+    const double _tmp49 = _tmp18*_tmp46 + 2*_tmp48;
+    const double _tmp50 = J2 + _tmp42;
+    const double _tmp51 = J1 + _tmp40 + _tmp41 + _tmp50;
+    const double _tmp52 = _tmp46 + _tmp47;
+    const double _tmp53 = _tmp18*_tmp44 + _tmp2*_tmp51 + _tmp52;
+    const double _tmp54 = _tmp2*_tmp44 + _tmp2*_tmp50 + _tmp46;
+    const double _tmp55 = _tmp44 + _tmp50;
+    const double _tmp56 = _tmp16*_tmp46 + _tmp16*_tmp47 + _tmp2*(_tmp2*d0*m0 + _tmp27);
+    const double _tmp57 = _tmp43*nhgen_sin(th2);
+    const double _tmp58 = _tmp16*_tmp57;
+    const double _tmp59 = _tmp18*_tmp30;
     /* Outputs */
     double _blk_Phi[16] = {0.0};
     _blk_Phi[0] = _tmp0;
@@ -2880,30 +2876,30 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     double _blk_drift[4] = {0.0};
     _blk_drift[0] = -_tmp13;
     _blk_drift[1] = _tmp0*_tmp10 - _tmp14;
-    _blk_drift[2] = -_tmp13 - _tmp21*_tmp7 - _tmp26*_tmp8;
-    _blk_drift[3] = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp21*_tmp4 - _tmp26*_tmp6;
+    _blk_drift[2] = -_tmp13 - _tmp20*_tmp7 - _tmp26*_tmp8;
+    _blk_drift[3] = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp20*_tmp4 - _tmp26*_tmp6;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = m0 + m1 + m2;
-    _blk_Mr[1] = _tmp36;
-    _blk_Mr[2] = _tmp37;
-    _blk_Mr[3] = _tmp38;
-    _blk_Mr[4] = _tmp36;
-    _blk_Mr[5] = _tmp16*_tmp43 + _tmp16*(J0 + _tmp15*m1 + _tmp15*m2 + _tmp40 + (d0*d0)*m0) + _tmp49;
-    _blk_Mr[6] = _tmp52;
-    _blk_Mr[7] = _tmp53;
-    _blk_Mr[8] = _tmp37;
-    _blk_Mr[9] = _tmp52;
-    _blk_Mr[10] = _tmp40 + _tmp43;
-    _blk_Mr[11] = _tmp54;
-    _blk_Mr[12] = _tmp38;
-    _blk_Mr[13] = _tmp53;
-    _blk_Mr[14] = _tmp54;
-    _blk_Mr[15] = _tmp39;
+    _blk_Mr[0] = _tmp27 + m0;
+    _blk_Mr[1] = _tmp37;
+    _blk_Mr[2] = _tmp38;
+    _blk_Mr[3] = _tmp39;
+    _blk_Mr[4] = _tmp37;
+    _blk_Mr[5] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp40 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp16*_tmp45 + _tmp16*(d0*d0)*m0 + _tmp27 + _tmp49;
+    _blk_Mr[6] = _tmp53;
+    _blk_Mr[7] = _tmp54;
+    _blk_Mr[8] = _tmp38;
+    _blk_Mr[9] = _tmp53;
+    _blk_Mr[10] = _tmp45 + _tmp51;
+    _blk_Mr[11] = _tmp55;
+    _blk_Mr[12] = _tmp39;
+    _blk_Mr[13] = _tmp54;
+    _blk_Mr[14] = _tmp55;
+    _blk_Mr[15] = _tmp50;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp11*_tmp55 - _tmp19*_tmp51 - _tmp22*_tmp44 - _tmp23*_tmp46 - _tmp25*_tmp44 - _tmp49*th1_dot*u2;
-    _blk_Vr[1] = _tmp17*(-2*_tmp34 - _tmp60) + _tmp19*_tmp37 + _tmp22*(-_tmp29 - _tmp57) + _tmp23*(-2*_tmp59 - _tmp60) + _tmp24*(-2*_tmp29 - _tmp58) + _tmp55*_tmp9;
-    _blk_Vr[2] = _tmp11*_tmp35 - _tmp22*_tmp56 - _tmp23*_tmp58 - _tmp25*_tmp56 + u1*u2*(_tmp45 + _tmp48);
-    _blk_Vr[3] = _tmp10*_tmp44 + _tmp11*(_tmp30 + _tmp59) + _tmp17*_tmp58 + _tmp19*_tmp56;
+    _blk_Vr[0] = -_tmp11*_tmp56 - _tmp15*_tmp52 - _tmp21*_tmp46 - _tmp23*_tmp46 - _tmp25*_tmp46 - _tmp49*th1_dot*u2;
+    _blk_Vr[1] = _tmp15*_tmp38 + _tmp17*(-2*_tmp35 - _tmp59) + _tmp21*(-_tmp2*_tmp57 - _tmp30) + _tmp22*(-_tmp18*_tmp57 - 2*_tmp30) + _tmp24*(-2*_tmp58 - _tmp59) + _tmp56*_tmp9;
+    _blk_Vr[2] = _tmp11*_tmp36 - _tmp21*_tmp57 - _tmp23*_tmp57 - _tmp25*_tmp57 + u1*u2*(_tmp2*_tmp46 + _tmp48);
+    _blk_Vr[3] = _tmp10*_tmp46 + _tmp11*(_tmp31 + _tmp58) + _tmp15*_tmp57 + _tmp19*_tmp57;
     double _blk_e[4];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -2982,7 +2978,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 206 */
+    /* Total ops: 207 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3050,7 +3046,7 @@ static const nhgen_arg_meta task_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta task_linearizing_torque_meta_ = {
     "task_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)", 4, task_linearizing_torque_args_,
-    1, {4, 1}, 4, 206,
+    1, {4, 1}, 4, 207,
 };
 
 const nhgen_kernel_meta *clmm_task_linearizing_torque_meta(void)

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:26b8629cdb95f44b2db317e0bb342e305733309f54b16a39e04b6fd88d9f6816
+# inputs:   sha256:2d0fc6df7cb94930b83ee7f8eaa2238729ed831ff9bdf67ea89d0dcdb5958abf
 # content:  sha256:3b570e6ce132227099388cabd70beb21322ab34cd66d2b790ff65a1311fb619e
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 

@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:26b8629cdb95f44b2db317e0bb342e305733309f54b16a39e04b6fd88d9f6816
-// content:  sha256:825726095f4768edbe6445350c588f25e3367b43ba3c8a89e815db1897b89674
+// inputs:   sha256:2d0fc6df7cb94930b83ee7f8eaa2238729ed831ff9bdf67ea89d0dcdb5958abf
+// content:  sha256:eef1e4921177cbc522e0d96f94594bfdf067c21e4172bbddc0ef973fba616a3a
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -801,70 +801,69 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (44) */
+    /* Intermediate terms (43) */
     const double _tmp0 = l1*m2;
     const double _tmp1 = _tmp0 + lc1*m1;
     const double _tmp2 = _tmp1*nhgen_sin(th1);
-    const double _tmp3 = (1.0/b);
-    const double _tmp4 = (r*r);
+    const double _tmp3 = (r*r);
+    const double _tmp4 = (1.0/b);
     const double _tmp5 = _tmp3*_tmp4;
     const double _tmp6 = _tmp2*_tmp5;
     const double _tmp7 = th1 + th2;
     const double _tmp8 = lc2*m2;
     const double _tmp9 = _tmp8*nhgen_sin(_tmp7);
     const double _tmp10 = _tmp5*_tmp9;
-    const double _tmp11 = (b*b);
-    const double _tmp12 = 4*(l*l);
+    const double _tmp11 = (1.0/(b*b));
+    const double _tmp12 = _tmp11*(l*l);
     const double _tmp13 = (lc1*lc1)*m1;
     const double _tmp14 = (l1*l1)*m2;
     const double _tmp15 = (lc2*lc2)*m2;
-    const double _tmp16 = 4*J0 + 4*J1 + 4*J2 + _tmp12*m1 + _tmp12*m2 + 4*_tmp13 + 4*_tmp14 + 4*_tmp15 + 4*(d0*d0)*m0;
-    const double _tmp17 = (1.0/_tmp11);
-    const double _tmp18 = _tmp17*_tmp4;
-    const double _tmp19 = _tmp1*nhgen_cos(th1);
-    const double _tmp20 = 2*_tmp18*l;
-    const double _tmp21 = _tmp8*nhgen_cos(_tmp7);
-    const double _tmp22 = _tmp0*lc2*nhgen_cos(th2);
-    const double _tmp23 = 2*_tmp22;
-    const double _tmp24 = _tmp18*_tmp23 + _tmp19*_tmp20 + _tmp20*_tmp21;
-    const double _tmp25 = (1.0/4.0)*_tmp18*(_tmp11*m0 + _tmp11*m1 + _tmp11*m2 + _tmp16) + _tmp24;
-    const double _tmp26 = (1.0/4.0)*_tmp17*_tmp4*(_tmp11*m0 + _tmp11*m1 + _tmp11*m2 - _tmp16) - _tmp24;
-    const double _tmp27 = (1.0/2.0)*r;
-    const double _tmp28 = _tmp2*_tmp27;
-    const double _tmp29 = _tmp27*_tmp9;
-    const double _tmp30 = _tmp3*r;
-    const double _tmp31 = _tmp30*l;
-    const double _tmp32 = _tmp21*_tmp31;
-    const double _tmp33 = _tmp29 + _tmp32;
-    const double _tmp34 = J2 + _tmp15;
-    const double _tmp35 = J1 + _tmp13 + _tmp14 + _tmp34;
-    const double _tmp36 = _tmp19*_tmp31 + _tmp23*_tmp30 + _tmp30*_tmp35;
-    const double _tmp37 = -_tmp28 - _tmp33 - _tmp36;
-    const double _tmp38 = _tmp22*_tmp30 + _tmp30*_tmp34;
-    const double _tmp39 = -_tmp33 - _tmp38;
-    const double _tmp40 = -_tmp29 + _tmp32;
-    const double _tmp41 = -_tmp28 + _tmp36 + _tmp40;
-    const double _tmp42 = _tmp38 + _tmp40;
-    const double _tmp43 = _tmp22 + _tmp34;
+    const double _tmp16 = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp15 + _tmp11*(d0*d0)*m0 + _tmp12*m1 + _tmp12*m2;
+    const double _tmp17 = _tmp1*nhgen_cos(th1);
+    const double _tmp18 = _tmp11*_tmp3;
+    const double _tmp19 = 2*_tmp18*l;
+    const double _tmp20 = _tmp8*nhgen_cos(_tmp7);
+    const double _tmp21 = _tmp0*lc2*nhgen_cos(th2);
+    const double _tmp22 = 2*_tmp21;
+    const double _tmp23 = _tmp17*_tmp19 + _tmp18*_tmp22 + _tmp19*_tmp20;
+    const double _tmp24 = _tmp23 + _tmp3*(_tmp16 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2);
+    const double _tmp25 = -_tmp23 + _tmp3*(-_tmp16 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2);
+    const double _tmp26 = (1.0/2.0)*r;
+    const double _tmp27 = _tmp2*_tmp26;
+    const double _tmp28 = _tmp26*_tmp9;
+    const double _tmp29 = _tmp4*r;
+    const double _tmp30 = _tmp29*l;
+    const double _tmp31 = _tmp20*_tmp30;
+    const double _tmp32 = _tmp28 + _tmp31;
+    const double _tmp33 = J2 + _tmp15;
+    const double _tmp34 = J1 + _tmp13 + _tmp14 + _tmp33;
+    const double _tmp35 = _tmp17*_tmp30 + _tmp22*_tmp29 + _tmp29*_tmp34;
+    const double _tmp36 = -_tmp27 - _tmp32 - _tmp35;
+    const double _tmp37 = _tmp21*_tmp29 + _tmp29*_tmp33;
+    const double _tmp38 = -_tmp32 - _tmp37;
+    const double _tmp39 = -_tmp28 + _tmp31;
+    const double _tmp40 = -_tmp27 + _tmp35 + _tmp39;
+    const double _tmp41 = _tmp37 + _tmp39;
+    const double _tmp42 = _tmp21 + _tmp33;
     /* Outputs */
     double _blk_out[16] = {0.0};
-    _blk_out[0] = _tmp10 + _tmp25 + _tmp6;
-    _blk_out[1] = _tmp26;
-    _blk_out[2] = _tmp37;
-    _blk_out[3] = _tmp39;
-    _blk_out[4] = _tmp26;
-    _blk_out[5] = -_tmp10 + _tmp25 - _tmp6;
-    _blk_out[6] = _tmp41;
-    _blk_out[7] = _tmp42;
-    _blk_out[8] = _tmp37;
-    _blk_out[9] = _tmp41;
-    _blk_out[10] = _tmp23 + _tmp35;
-    _blk_out[11] = _tmp43;
-    _blk_out[12] = _tmp39;
-    _blk_out[13] = _tmp42;
-    _blk_out[14] = _tmp43;
-    _blk_out[15] = _tmp34;
-    /* Total ops: 112 */
+    _blk_out[0] = _tmp10 + _tmp24 + _tmp6;
+    _blk_out[1] = _tmp25;
+    _blk_out[2] = _tmp36;
+    _blk_out[3] = _tmp38;
+    _blk_out[4] = _tmp25;
+    _blk_out[5] = -_tmp10 + _tmp24 - _tmp6;
+    _blk_out[6] = _tmp40;
+    _blk_out[7] = _tmp41;
+    _blk_out[8] = _tmp36;
+    _blk_out[9] = _tmp40;
+    _blk_out[10] = _tmp22 + _tmp34;
+    _blk_out[11] = _tmp42;
+    _blk_out[12] = _tmp38;
+    _blk_out[13] = _tmp41;
+    _blk_out[14] = _tmp42;
+    _blk_out[15] = _tmp33;
+    /* Total ops: 109 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -936,7 +935,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {4, 4}, 16, 112,
+    2, {4, 4}, 16, 109,
 };
 
 const nhgen_kernel_meta *ddmm_reduced_mass_matrix_meta(void)
@@ -1312,7 +1311,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (103) */
+    /* Intermediate terms (102) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
     const double _tmp2 = _tmp0*_tmp1;
@@ -1336,86 +1335,85 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp20 = lc2*m2;
     const double _tmp21 = _tmp19*_tmp20;
     const double _tmp22 = _tmp16*_tmp21;
-    const double _tmp23 = (b*b);
-    const double _tmp24 = 4*(l*l);
+    const double _tmp23 = (1.0/(b*b));
+    const double _tmp24 = _tmp23*(l*l);
     const double _tmp25 = (lc1*lc1)*m1;
     const double _tmp26 = (l1*l1)*m2;
     const double _tmp27 = (lc2*lc2)*m2;
-    const double _tmp28 = 4*J0 + 4*J1 + 4*J2 + _tmp24*m1 + _tmp24*m2 + 4*_tmp25 + 4*_tmp26 + 4*_tmp27 + 4*(d0*d0)*m0;
-    const double _tmp29 = (1.0/_tmp23);
-    const double _tmp30 = _tmp15*_tmp29;
-    const double _tmp31 = _tmp12*nhgen_cos(th1);
-    const double _tmp32 = _tmp30*l;
-    const double _tmp33 = nhgen_cos(_tmp18);
-    const double _tmp34 = l*m2;
-    const double _tmp35 = _tmp34*lc2;
-    const double _tmp36 = _tmp30*_tmp35;
-    const double _tmp37 = _tmp11*lc2;
-    const double _tmp38 = _tmp37*nhgen_cos(th2);
-    const double _tmp39 = 2*_tmp38;
-    const double _tmp40 = _tmp30*_tmp39 + 2*_tmp31*_tmp32 + 2*_tmp33*_tmp36;
-    const double _tmp41 = (1.0/4.0)*_tmp30*(_tmp23*m0 + _tmp23*m1 + _tmp23*m2 + _tmp28) + _tmp40;
-    const double _tmp42 = (1.0/4.0)*_tmp15*_tmp29*(_tmp23*m0 + _tmp23*m1 + _tmp23*m2 - _tmp28) - _tmp40;
-    const double _tmp43 = _tmp1*_tmp14;
-    const double _tmp44 = _tmp1*_tmp21;
-    const double _tmp45 = _tmp35*_tmp5;
-    const double _tmp46 = _tmp33*_tmp45;
-    const double _tmp47 = _tmp44 + _tmp46;
-    const double _tmp48 = J2 + _tmp27;
-    const double _tmp49 = J1 + _tmp25 + _tmp26 + _tmp48;
-    const double _tmp50 = _tmp31*_tmp6 + _tmp39*_tmp5 + _tmp49*_tmp5;
-    const double _tmp51 = -_tmp43 - _tmp47 - _tmp50;
-    const double _tmp52 = _tmp38*_tmp5 + _tmp48*_tmp5;
-    const double _tmp53 = -_tmp47 - _tmp52;
-    const double _tmp54 = -_tmp44 + _tmp46;
-    const double _tmp55 = -_tmp43 + _tmp50 + _tmp54;
-    const double _tmp56 = _tmp52 + _tmp54;
-    const double _tmp57 = _tmp38 + _tmp48;
-    const double _tmp58 = (th2_dot*th2_dot);
-    const double _tmp59 = _tmp20*_tmp33;
-    const double _tmp60 = _tmp1*_tmp59;
-    const double _tmp61 = _tmp19*_tmp45;
-    const double _tmp62 = _tmp37*nhgen_sin(th2);
-    const double _tmp63 = _tmp5*_tmp62;
-    const double _tmp64 = _tmp61 + _tmp63;
-    const double _tmp65 = _tmp59*r;
-    const double _tmp66 = 2*_tmp61 + 2*_tmp63;
-    const double _tmp67 = th1_dot*th2_dot;
-    const double _tmp68 = _tmp16*_tmp59;
-    const double _tmp69 = _tmp30*_tmp62;
-    const double _tmp70 = _tmp19*_tmp36;
-    const double _tmp71 = 2*_tmp70;
-    const double _tmp72 = 2*_tmp69 + _tmp71;
-    const double _tmp73 = -_tmp68 + _tmp72;
-    const double _tmp74 = th2_dot*theta_l_dot;
-    const double _tmp75 = th2_dot*theta_r_dot;
-    const double _tmp76 = _tmp29*(r*r*r);
-    const double _tmp77 = _tmp31*_tmp76 + _tmp59*_tmp76 + _tmp76*(_tmp34 + d0*m0 + l*m1);
-    const double _tmp78 = theta_l_dot*theta_r_dot;
-    const double _tmp79 = _tmp77*_tmp78;
-    const double _tmp80 = (th1_dot*th1_dot);
-    const double _tmp81 = _tmp14*_tmp6;
-    const double _tmp82 = _tmp1*_tmp31 + _tmp60;
-    const double _tmp83 = (theta_r_dot*theta_r_dot);
-    const double _tmp84 = -_tmp77;
-    const double _tmp85 = _tmp14*_tmp32;
-    const double _tmp86 = 2*_tmp85;
-    const double _tmp87 = _tmp16*_tmp31;
-    const double _tmp88 = _tmp68 + _tmp87;
-    const double _tmp89 = -_tmp71 - _tmp86 + _tmp88;
-    const double _tmp90 = th1_dot*theta_l_dot;
-    const double _tmp91 = th1_dot*theta_r_dot;
-    const double _tmp92 = _tmp68 + _tmp72;
-    const double _tmp93 = (theta_l_dot*theta_l_dot);
-    const double _tmp94 = _tmp71 + _tmp86;
-    const double _tmp95 = _tmp88 + _tmp94;
-    const double _tmp96 = 2*_tmp62;
-    const double _tmp97 = _tmp96*th2_dot;
-    const double _tmp98 = _tmp5*theta_r_dot;
-    const double _tmp99 = (1.0/2.0)*_tmp68;
-    const double _tmp100 = (1.0/2.0)*_tmp87 + _tmp99;
-    const double _tmp101 = _tmp96*th1_dot;
-    const double _tmp102 = _tmp69 + _tmp70;
+    const double _tmp28 = J0*_tmp23 + J1*_tmp23 + J2*_tmp23 + _tmp23*_tmp25 + _tmp23*_tmp26 + _tmp23*_tmp27 + _tmp23*(d0*d0)*m0 + _tmp24*m1 + _tmp24*m2;
+    const double _tmp29 = _tmp12*nhgen_cos(th1);
+    const double _tmp30 = _tmp15*_tmp23;
+    const double _tmp31 = _tmp30*l;
+    const double _tmp32 = nhgen_cos(_tmp18);
+    const double _tmp33 = l*m2;
+    const double _tmp34 = _tmp33*lc2;
+    const double _tmp35 = _tmp30*_tmp34;
+    const double _tmp36 = _tmp11*lc2;
+    const double _tmp37 = _tmp36*nhgen_cos(th2);
+    const double _tmp38 = 2*_tmp37;
+    const double _tmp39 = 2*_tmp29*_tmp31 + _tmp30*_tmp38 + 2*_tmp32*_tmp35;
+    const double _tmp40 = _tmp15*(_tmp28 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) + _tmp39;
+    const double _tmp41 = _tmp15*(-_tmp28 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) - _tmp39;
+    const double _tmp42 = _tmp1*_tmp14;
+    const double _tmp43 = _tmp1*_tmp21;
+    const double _tmp44 = _tmp34*_tmp5;
+    const double _tmp45 = _tmp32*_tmp44;
+    const double _tmp46 = _tmp43 + _tmp45;
+    const double _tmp47 = J2 + _tmp27;
+    const double _tmp48 = J1 + _tmp25 + _tmp26 + _tmp47;
+    const double _tmp49 = _tmp29*_tmp6 + _tmp38*_tmp5 + _tmp48*_tmp5;
+    const double _tmp50 = -_tmp42 - _tmp46 - _tmp49;
+    const double _tmp51 = _tmp37*_tmp5 + _tmp47*_tmp5;
+    const double _tmp52 = -_tmp46 - _tmp51;
+    const double _tmp53 = -_tmp43 + _tmp45;
+    const double _tmp54 = -_tmp42 + _tmp49 + _tmp53;
+    const double _tmp55 = _tmp51 + _tmp53;
+    const double _tmp56 = _tmp37 + _tmp47;
+    const double _tmp57 = (th2_dot*th2_dot);
+    const double _tmp58 = _tmp20*_tmp32;
+    const double _tmp59 = _tmp1*_tmp58;
+    const double _tmp60 = _tmp19*_tmp44;
+    const double _tmp61 = _tmp36*nhgen_sin(th2);
+    const double _tmp62 = _tmp5*_tmp61;
+    const double _tmp63 = _tmp60 + _tmp62;
+    const double _tmp64 = _tmp58*r;
+    const double _tmp65 = 2*_tmp60 + 2*_tmp62;
+    const double _tmp66 = th1_dot*th2_dot;
+    const double _tmp67 = _tmp16*_tmp58;
+    const double _tmp68 = _tmp30*_tmp61;
+    const double _tmp69 = _tmp19*_tmp35;
+    const double _tmp70 = 2*_tmp69;
+    const double _tmp71 = 2*_tmp68 + _tmp70;
+    const double _tmp72 = -_tmp67 + _tmp71;
+    const double _tmp73 = th2_dot*theta_l_dot;
+    const double _tmp74 = th2_dot*theta_r_dot;
+    const double _tmp75 = _tmp23*(r*r*r);
+    const double _tmp76 = _tmp29*_tmp75 + _tmp58*_tmp75 + _tmp75*(_tmp33 + d0*m0 + l*m1);
+    const double _tmp77 = theta_l_dot*theta_r_dot;
+    const double _tmp78 = _tmp76*_tmp77;
+    const double _tmp79 = (th1_dot*th1_dot);
+    const double _tmp80 = _tmp14*_tmp6;
+    const double _tmp81 = _tmp1*_tmp29 + _tmp59;
+    const double _tmp82 = (theta_r_dot*theta_r_dot);
+    const double _tmp83 = -_tmp76;
+    const double _tmp84 = _tmp14*_tmp31;
+    const double _tmp85 = 2*_tmp84;
+    const double _tmp86 = _tmp16*_tmp29;
+    const double _tmp87 = _tmp67 + _tmp86;
+    const double _tmp88 = -_tmp70 - _tmp85 + _tmp87;
+    const double _tmp89 = th1_dot*theta_l_dot;
+    const double _tmp90 = th1_dot*theta_r_dot;
+    const double _tmp91 = _tmp67 + _tmp71;
+    const double _tmp92 = (theta_l_dot*theta_l_dot);
+    const double _tmp93 = _tmp70 + _tmp85;
+    const double _tmp94 = _tmp87 + _tmp93;
+    const double _tmp95 = 2*_tmp61;
+    const double _tmp96 = _tmp95*th2_dot;
+    const double _tmp97 = _tmp5*theta_r_dot;
+    const double _tmp98 = (1.0/2.0)*_tmp67;
+    const double _tmp99 = (1.0/2.0)*_tmp86 + _tmp98;
+    const double _tmp100 = _tmp95*th1_dot;
+    const double _tmp101 = _tmp68 + _tmp69;
     /* Outputs */
     double _blk_qdot[5] = {0.0};
     _blk_qdot[0] = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7);
@@ -1424,27 +1422,27 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_qdot[3] = th1_dot;
     _blk_qdot[4] = th2_dot;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp17 + _tmp22 + _tmp41;
-    _blk_Mr[1] = _tmp42;
-    _blk_Mr[2] = _tmp51;
-    _blk_Mr[3] = _tmp53;
-    _blk_Mr[4] = _tmp42;
-    _blk_Mr[5] = -_tmp17 - _tmp22 + _tmp41;
-    _blk_Mr[6] = _tmp55;
-    _blk_Mr[7] = _tmp56;
-    _blk_Mr[8] = _tmp51;
-    _blk_Mr[9] = _tmp55;
-    _blk_Mr[10] = _tmp39 + _tmp49;
-    _blk_Mr[11] = _tmp57;
-    _blk_Mr[12] = _tmp53;
-    _blk_Mr[13] = _tmp56;
-    _blk_Mr[14] = _tmp57;
-    _blk_Mr[15] = _tmp48;
+    _blk_Mr[0] = _tmp17 + _tmp22 + _tmp40;
+    _blk_Mr[1] = _tmp41;
+    _blk_Mr[2] = _tmp50;
+    _blk_Mr[3] = _tmp52;
+    _blk_Mr[4] = _tmp41;
+    _blk_Mr[5] = -_tmp17 - _tmp22 + _tmp40;
+    _blk_Mr[6] = _tmp54;
+    _blk_Mr[7] = _tmp55;
+    _blk_Mr[8] = _tmp50;
+    _blk_Mr[9] = _tmp54;
+    _blk_Mr[10] = _tmp38 + _tmp48;
+    _blk_Mr[11] = _tmp56;
+    _blk_Mr[12] = _tmp52;
+    _blk_Mr[13] = _tmp55;
+    _blk_Mr[14] = _tmp56;
+    _blk_Mr[15] = _tmp47;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = _tmp58*(-_tmp60 + _tmp64) + _tmp67*(-_tmp65 + _tmp66) - _tmp73*_tmp74 + _tmp73*_tmp75 + _tmp79 + _tmp80*(_tmp61 + _tmp81 - _tmp82) + _tmp83*_tmp84 + _tmp89*_tmp90 - _tmp89*_tmp91;
-    _blk_Vr[1] = _tmp58*(-_tmp60 - _tmp64) + _tmp67*(-_tmp65 - _tmp66) + _tmp74*_tmp92 - _tmp75*_tmp92 + _tmp79 + _tmp80*(-_tmp61 - _tmp81 - _tmp82) + _tmp84*_tmp93 + _tmp90*_tmp95 - _tmp91*_tmp95;
-    _blk_Vr[2] = _tmp10*_tmp97 - _tmp58*_tmp62 - _tmp67*_tmp96 - _tmp78*_tmp94 + _tmp83*(_tmp100 + _tmp70 + _tmp85) + _tmp93*(-_tmp100 + _tmp12*_tmp13*_tmp15*_tmp29*l + _tmp15*_tmp19*_tmp29*l*lc2*m2) - _tmp97*_tmp98;
-    _blk_Vr[3] = -_tmp10*_tmp101 + _tmp101*_tmp98 + _tmp62*_tmp80 - _tmp72*_tmp78 + _tmp83*(_tmp102 + _tmp99) + _tmp93*(_tmp102 - _tmp99);
+    _blk_Vr[0] = _tmp57*(-_tmp59 + _tmp63) + _tmp66*(-_tmp64 + _tmp65) - _tmp72*_tmp73 + _tmp72*_tmp74 + _tmp78 + _tmp79*(_tmp60 + _tmp80 - _tmp81) + _tmp82*_tmp83 + _tmp88*_tmp89 - _tmp88*_tmp90;
+    _blk_Vr[1] = _tmp57*(-_tmp59 - _tmp63) + _tmp66*(-_tmp64 - _tmp65) + _tmp73*_tmp91 - _tmp74*_tmp91 + _tmp78 + _tmp79*(-_tmp60 - _tmp80 - _tmp81) + _tmp83*_tmp92 + _tmp89*_tmp94 - _tmp90*_tmp94;
+    _blk_Vr[2] = _tmp10*_tmp96 - _tmp57*_tmp61 - _tmp66*_tmp95 - _tmp77*_tmp93 + _tmp82*(_tmp69 + _tmp84 + _tmp99) + _tmp92*(_tmp12*_tmp13*_tmp15*_tmp23*l + _tmp15*_tmp19*_tmp23*l*lc2*m2 - _tmp99) - _tmp96*_tmp97;
+    _blk_Vr[3] = -_tmp10*_tmp100 + _tmp100*_tmp97 + _tmp61*_tmp79 - _tmp71*_tmp77 + _tmp82*(_tmp101 + _tmp98) + _tmp92*(_tmp101 - _tmp98);
     double _blk_rhs[4];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1523,7 +1521,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[6] = _blk_etad[1];
     _blk_out[7] = _blk_etad[2];
     _blk_out[8] = _blk_etad[3];
-    /* Total ops: 279 */
+    /* Total ops: 276 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1596,7 +1594,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {9, 1}, 9, 279,
+    1, {9, 1}, 9, 276,
 };
 
 const nhgen_kernel_meta *ddmm_forward_dynamics_meta(void)
@@ -1629,13 +1627,13 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (93) */
+    /* Intermediate terms (92) */
     const double _tmp0 = l1*m2;
     const double _tmp1 = _tmp0 + lc1*m1;
     const double _tmp2 = nhgen_sin(th1);
     const double _tmp3 = _tmp1*_tmp2;
-    const double _tmp4 = (1.0/b);
-    const double _tmp5 = (r*r);
+    const double _tmp4 = (r*r);
+    const double _tmp5 = (1.0/b);
     const double _tmp6 = _tmp4*_tmp5;
     const double _tmp7 = _tmp3*_tmp6;
     const double _tmp8 = th1 + th2;
@@ -1643,109 +1641,108 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp10 = lc2*m2;
     const double _tmp11 = _tmp10*_tmp9;
     const double _tmp12 = _tmp11*_tmp6;
-    const double _tmp13 = (b*b);
-    const double _tmp14 = 4*(l*l);
+    const double _tmp13 = (1.0/(b*b));
+    const double _tmp14 = _tmp13*(l*l);
     const double _tmp15 = (lc1*lc1)*m1;
     const double _tmp16 = (l1*l1)*m2;
     const double _tmp17 = (lc2*lc2)*m2;
-    const double _tmp18 = 4*J0 + 4*J1 + 4*J2 + _tmp14*m1 + _tmp14*m2 + 4*_tmp15 + 4*_tmp16 + 4*_tmp17 + 4*(d0*d0)*m0;
-    const double _tmp19 = (1.0/_tmp13);
-    const double _tmp20 = _tmp19*_tmp5;
-    const double _tmp21 = _tmp1*nhgen_cos(th1);
-    const double _tmp22 = _tmp20*l;
-    const double _tmp23 = nhgen_cos(_tmp8);
-    const double _tmp24 = l*m2;
-    const double _tmp25 = _tmp24*lc2;
-    const double _tmp26 = _tmp20*_tmp25;
-    const double _tmp27 = _tmp0*lc2;
-    const double _tmp28 = _tmp27*nhgen_cos(th2);
-    const double _tmp29 = 2*_tmp28;
-    const double _tmp30 = _tmp20*_tmp29 + 2*_tmp21*_tmp22 + 2*_tmp23*_tmp26;
-    const double _tmp31 = (1.0/4.0)*_tmp20*(_tmp13*m0 + _tmp13*m1 + _tmp13*m2 + _tmp18) + _tmp30;
-    const double _tmp32 = (1.0/4.0)*_tmp19*_tmp5*(_tmp13*m0 + _tmp13*m1 + _tmp13*m2 - _tmp18) - _tmp30;
-    const double _tmp33 = (1.0/2.0)*r;
-    const double _tmp34 = _tmp3*_tmp33;
-    const double _tmp35 = _tmp11*_tmp33;
-    const double _tmp36 = _tmp4*r;
-    const double _tmp37 = _tmp25*_tmp36;
-    const double _tmp38 = _tmp23*_tmp37;
-    const double _tmp39 = _tmp35 + _tmp38;
-    const double _tmp40 = J2 + _tmp17;
-    const double _tmp41 = J1 + _tmp15 + _tmp16 + _tmp40;
-    const double _tmp42 = _tmp36*l;
-    const double _tmp43 = _tmp21*_tmp42 + _tmp29*_tmp36 + _tmp36*_tmp41;
-    const double _tmp44 = -_tmp34 - _tmp39 - _tmp43;
-    const double _tmp45 = _tmp28*_tmp36 + _tmp36*_tmp40;
-    const double _tmp46 = -_tmp39 - _tmp45;
-    const double _tmp47 = -_tmp35 + _tmp38;
-    const double _tmp48 = -_tmp34 + _tmp43 + _tmp47;
-    const double _tmp49 = _tmp45 + _tmp47;
-    const double _tmp50 = _tmp28 + _tmp40;
-    const double _tmp51 = (th2_dot*th2_dot);
-    const double _tmp52 = _tmp10*_tmp23;
-    const double _tmp53 = _tmp33*_tmp52;
-    const double _tmp54 = _tmp37*_tmp9;
-    const double _tmp55 = _tmp27*nhgen_sin(th2);
-    const double _tmp56 = _tmp36*_tmp55;
-    const double _tmp57 = _tmp54 + _tmp56;
-    const double _tmp58 = _tmp52*r;
-    const double _tmp59 = 2*_tmp56;
-    const double _tmp60 = 2*_tmp54 + _tmp59;
-    const double _tmp61 = th1_dot*th2_dot;
-    const double _tmp62 = _tmp52*_tmp6;
-    const double _tmp63 = _tmp20*_tmp55;
-    const double _tmp64 = _tmp26*_tmp9;
-    const double _tmp65 = 2*_tmp64;
-    const double _tmp66 = 2*_tmp63 + _tmp65;
-    const double _tmp67 = -_tmp62 + _tmp66;
-    const double _tmp68 = th2_dot*theta_l_dot;
-    const double _tmp69 = th2_dot*theta_r_dot;
-    const double _tmp70 = _tmp19*(r*r*r);
-    const double _tmp71 = _tmp21*_tmp70 + _tmp52*_tmp70 + _tmp70*(_tmp24 + d0*m0 + l*m1);
-    const double _tmp72 = theta_l_dot*theta_r_dot;
-    const double _tmp73 = _tmp71*_tmp72;
-    const double _tmp74 = (th1_dot*th1_dot);
-    const double _tmp75 = _tmp3*_tmp42;
-    const double _tmp76 = _tmp21*_tmp33 + _tmp53;
-    const double _tmp77 = (theta_r_dot*theta_r_dot);
-    const double _tmp78 = -_tmp71;
-    const double _tmp79 = _tmp22*_tmp3;
-    const double _tmp80 = 2*_tmp79;
-    const double _tmp81 = _tmp21*_tmp6;
-    const double _tmp82 = _tmp62 + _tmp81;
-    const double _tmp83 = -_tmp65 - _tmp80 + _tmp82;
-    const double _tmp84 = th1_dot*theta_l_dot;
-    const double _tmp85 = th1_dot*theta_r_dot;
-    const double _tmp86 = _tmp62 + _tmp66;
-    const double _tmp87 = (theta_l_dot*theta_l_dot);
-    const double _tmp88 = _tmp65 + _tmp80;
-    const double _tmp89 = _tmp82 + _tmp88;
-    const double _tmp90 = (1.0/2.0)*_tmp62;
-    const double _tmp91 = (1.0/2.0)*_tmp81 + _tmp90;
-    const double _tmp92 = _tmp63 + _tmp64;
+    const double _tmp18 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*(d0*d0)*m0 + _tmp14*m1 + _tmp14*m2;
+    const double _tmp19 = _tmp1*nhgen_cos(th1);
+    const double _tmp20 = _tmp13*_tmp4;
+    const double _tmp21 = _tmp20*l;
+    const double _tmp22 = nhgen_cos(_tmp8);
+    const double _tmp23 = l*m2;
+    const double _tmp24 = _tmp23*lc2;
+    const double _tmp25 = _tmp20*_tmp24;
+    const double _tmp26 = _tmp0*lc2;
+    const double _tmp27 = _tmp26*nhgen_cos(th2);
+    const double _tmp28 = 2*_tmp27;
+    const double _tmp29 = 2*_tmp19*_tmp21 + _tmp20*_tmp28 + 2*_tmp22*_tmp25;
+    const double _tmp30 = _tmp29 + _tmp4*(_tmp18 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2);
+    const double _tmp31 = -_tmp29 + _tmp4*(-_tmp18 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2);
+    const double _tmp32 = (1.0/2.0)*r;
+    const double _tmp33 = _tmp3*_tmp32;
+    const double _tmp34 = _tmp11*_tmp32;
+    const double _tmp35 = _tmp5*r;
+    const double _tmp36 = _tmp24*_tmp35;
+    const double _tmp37 = _tmp22*_tmp36;
+    const double _tmp38 = _tmp34 + _tmp37;
+    const double _tmp39 = J2 + _tmp17;
+    const double _tmp40 = J1 + _tmp15 + _tmp16 + _tmp39;
+    const double _tmp41 = _tmp35*l;
+    const double _tmp42 = _tmp19*_tmp41 + _tmp28*_tmp35 + _tmp35*_tmp40;
+    const double _tmp43 = -_tmp33 - _tmp38 - _tmp42;
+    const double _tmp44 = _tmp27*_tmp35 + _tmp35*_tmp39;
+    const double _tmp45 = -_tmp38 - _tmp44;
+    const double _tmp46 = -_tmp34 + _tmp37;
+    const double _tmp47 = -_tmp33 + _tmp42 + _tmp46;
+    const double _tmp48 = _tmp44 + _tmp46;
+    const double _tmp49 = _tmp27 + _tmp39;
+    const double _tmp50 = (th2_dot*th2_dot);
+    const double _tmp51 = _tmp10*_tmp22;
+    const double _tmp52 = _tmp32*_tmp51;
+    const double _tmp53 = _tmp36*_tmp9;
+    const double _tmp54 = _tmp26*nhgen_sin(th2);
+    const double _tmp55 = _tmp35*_tmp54;
+    const double _tmp56 = _tmp53 + _tmp55;
+    const double _tmp57 = _tmp51*r;
+    const double _tmp58 = 2*_tmp55;
+    const double _tmp59 = 2*_tmp53 + _tmp58;
+    const double _tmp60 = th1_dot*th2_dot;
+    const double _tmp61 = _tmp51*_tmp6;
+    const double _tmp62 = _tmp20*_tmp54;
+    const double _tmp63 = _tmp25*_tmp9;
+    const double _tmp64 = 2*_tmp63;
+    const double _tmp65 = 2*_tmp62 + _tmp64;
+    const double _tmp66 = -_tmp61 + _tmp65;
+    const double _tmp67 = th2_dot*theta_l_dot;
+    const double _tmp68 = th2_dot*theta_r_dot;
+    const double _tmp69 = _tmp13*(r*r*r);
+    const double _tmp70 = _tmp19*_tmp69 + _tmp51*_tmp69 + _tmp69*(_tmp23 + d0*m0 + l*m1);
+    const double _tmp71 = theta_l_dot*theta_r_dot;
+    const double _tmp72 = _tmp70*_tmp71;
+    const double _tmp73 = (th1_dot*th1_dot);
+    const double _tmp74 = _tmp3*_tmp41;
+    const double _tmp75 = _tmp19*_tmp32 + _tmp52;
+    const double _tmp76 = (theta_r_dot*theta_r_dot);
+    const double _tmp77 = -_tmp70;
+    const double _tmp78 = _tmp21*_tmp3;
+    const double _tmp79 = 2*_tmp78;
+    const double _tmp80 = _tmp19*_tmp6;
+    const double _tmp81 = _tmp61 + _tmp80;
+    const double _tmp82 = -_tmp64 - _tmp79 + _tmp81;
+    const double _tmp83 = th1_dot*theta_l_dot;
+    const double _tmp84 = th1_dot*theta_r_dot;
+    const double _tmp85 = _tmp61 + _tmp65;
+    const double _tmp86 = (theta_l_dot*theta_l_dot);
+    const double _tmp87 = _tmp64 + _tmp79;
+    const double _tmp88 = _tmp81 + _tmp87;
+    const double _tmp89 = (1.0/2.0)*_tmp61;
+    const double _tmp90 = (1.0/2.0)*_tmp80 + _tmp89;
+    const double _tmp91 = _tmp62 + _tmp63;
     /* Outputs */
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp12 + _tmp31 + _tmp7;
-    _blk_Mr[1] = _tmp32;
-    _blk_Mr[2] = _tmp44;
-    _blk_Mr[3] = _tmp46;
-    _blk_Mr[4] = _tmp32;
-    _blk_Mr[5] = -_tmp12 + _tmp31 - _tmp7;
-    _blk_Mr[6] = _tmp48;
-    _blk_Mr[7] = _tmp49;
-    _blk_Mr[8] = _tmp44;
-    _blk_Mr[9] = _tmp48;
-    _blk_Mr[10] = _tmp29 + _tmp41;
-    _blk_Mr[11] = _tmp50;
-    _blk_Mr[12] = _tmp46;
-    _blk_Mr[13] = _tmp49;
-    _blk_Mr[14] = _tmp50;
-    _blk_Mr[15] = _tmp40;
+    _blk_Mr[0] = _tmp12 + _tmp30 + _tmp7;
+    _blk_Mr[1] = _tmp31;
+    _blk_Mr[2] = _tmp43;
+    _blk_Mr[3] = _tmp45;
+    _blk_Mr[4] = _tmp31;
+    _blk_Mr[5] = -_tmp12 + _tmp30 - _tmp7;
+    _blk_Mr[6] = _tmp47;
+    _blk_Mr[7] = _tmp48;
+    _blk_Mr[8] = _tmp43;
+    _blk_Mr[9] = _tmp47;
+    _blk_Mr[10] = _tmp28 + _tmp40;
+    _blk_Mr[11] = _tmp49;
+    _blk_Mr[12] = _tmp45;
+    _blk_Mr[13] = _tmp48;
+    _blk_Mr[14] = _tmp49;
+    _blk_Mr[15] = _tmp39;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = _tmp51*(-_tmp53 + _tmp57) + _tmp61*(-_tmp58 + _tmp60) - _tmp67*_tmp68 + _tmp67*_tmp69 + _tmp73 + _tmp74*(_tmp54 + _tmp75 - _tmp76) + _tmp77*_tmp78 + _tmp83*_tmp84 - _tmp83*_tmp85;
-    _blk_Vr[1] = _tmp51*(-_tmp53 - _tmp57) + _tmp61*(-_tmp58 - _tmp60) + _tmp68*_tmp86 - _tmp69*_tmp86 + _tmp73 + _tmp74*(-_tmp54 - _tmp75 - _tmp76) + _tmp78*_tmp87 + _tmp84*_tmp89 - _tmp85*_tmp89;
-    _blk_Vr[2] = -_tmp51*_tmp55 - 2*_tmp55*_tmp61 + _tmp59*_tmp68 - _tmp59*_tmp69 - _tmp72*_tmp88 + _tmp77*(_tmp64 + _tmp79 + _tmp91) + _tmp87*(_tmp1*_tmp19*_tmp2*_tmp5*l + _tmp19*_tmp5*_tmp9*l*lc2*m2 - _tmp91);
-    _blk_Vr[3] = _tmp55*_tmp74 - _tmp59*_tmp84 + _tmp59*_tmp85 - _tmp66*_tmp72 + _tmp77*(_tmp90 + _tmp92) + _tmp87*(-_tmp90 + _tmp92);
+    _blk_Vr[0] = _tmp50*(-_tmp52 + _tmp56) + _tmp60*(-_tmp57 + _tmp59) - _tmp66*_tmp67 + _tmp66*_tmp68 + _tmp72 + _tmp73*(_tmp53 + _tmp74 - _tmp75) + _tmp76*_tmp77 + _tmp82*_tmp83 - _tmp82*_tmp84;
+    _blk_Vr[1] = _tmp50*(-_tmp52 - _tmp56) + _tmp60*(-_tmp57 - _tmp59) + _tmp67*_tmp85 - _tmp68*_tmp85 + _tmp72 + _tmp73*(-_tmp53 - _tmp74 - _tmp75) + _tmp77*_tmp86 + _tmp83*_tmp88 - _tmp84*_tmp88;
+    _blk_Vr[2] = -_tmp50*_tmp54 - 2*_tmp54*_tmp60 + _tmp58*_tmp67 - _tmp58*_tmp68 - _tmp71*_tmp87 + _tmp76*(_tmp63 + _tmp78 + _tmp90) + _tmp86*(_tmp1*_tmp13*_tmp2*_tmp4*l + _tmp13*_tmp4*_tmp9*l*lc2*m2 - _tmp90);
+    _blk_Vr[3] = _tmp54*_tmp73 - _tmp58*_tmp83 + _tmp58*_tmp84 - _tmp65*_tmp71 + _tmp76*(_tmp89 + _tmp91) + _tmp86*(-_tmp89 + _tmp91);
     double _blk_Mu[4];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld] + _blk_Mr[3]*_u[3 * _ld];
     _blk_Mu[1] = _blk_Mr[4]*_u[0 * _ld] + _blk_Mr[5]*_u[1 * _ld] + _blk_Mr[6]*_u[2 * _ld] + _blk_Mr[7]*_u[3 * _ld];
@@ -1756,7 +1753,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 256 */
+    /* Total ops: 253 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1824,7 +1821,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {4, 1}, 4, 256,
+    1, {4, 1}, 4, 253,
 };
 
 const nhgen_kernel_meta *ddmm_linearizing_torque_meta(void)
@@ -2410,34 +2407,35 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     const double l = _p[10 * _ld];
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
-    /* Intermediate terms (16) */
+    /* Intermediate terms (17) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(_tmp0);
     const double _tmp2 = _tmp0 + th2;
     const double _tmp3 = l2*nhgen_cos(_tmp2);
     const double _tmp4 = l1*nhgen_sin(_tmp0);
     const double _tmp5 = l2*nhgen_sin(_tmp2);
-    const double _tmp6 = r*nhgen_cos(phi);
-    const double _tmp7 = (1.0/2.0)*theta_l_dot + (1.0/2.0)*theta_r_dot;
-    const double _tmp8 = theta_l_dot - theta_r_dot;
-    const double _tmp9 = r*nhgen_sin(phi);
+    const double _tmp6 = nhgen_cos(phi);
+    const double _tmp7 = (1.0/2.0)*r*(theta_l_dot + theta_r_dot);
+    const double _tmp8 = nhgen_sin(phi);
+    const double _tmp9 = theta_l_dot - theta_r_dot;
     const double _tmp10 = (1.0/b);
-    const double _tmp11 = _tmp10*l;
-    const double _tmp12 = _tmp11*_tmp8*_tmp9 + _tmp6*_tmp7;
-    const double _tmp13 = -_tmp11*_tmp6*_tmp8 + _tmp7*_tmp9;
-    const double _tmp14 = b*th1_dot - r*theta_l_dot + r*theta_r_dot;
-    const double _tmp15 = _tmp14 + b*th2_dot;
+    const double _tmp11 = _tmp10*r;
+    const double _tmp12 = _tmp11*l;
+    const double _tmp13 = _tmp12*_tmp8*_tmp9 + _tmp6*_tmp7;
+    const double _tmp14 = -_tmp12*_tmp6*_tmp9 + _tmp7*_tmp8;
+    const double _tmp15 = -_tmp10*r*theta_l_dot + _tmp11*theta_r_dot + th1_dot;
+    const double _tmp16 = _tmp15 + th2_dot;
     /* Outputs */
     double _blk_out[8] = {0.0};
     _blk_out[0] = x_F;
     _blk_out[1] = y_F;
     _blk_out[2] = _tmp1 + _tmp3 + x_F;
     _blk_out[3] = _tmp4 + _tmp5 + y_F;
-    _blk_out[4] = _tmp12;
-    _blk_out[5] = _tmp13;
-    _blk_out[6] = -_tmp10*_tmp14*_tmp4 - _tmp10*_tmp15*_tmp5 + _tmp12;
-    _blk_out[7] = _tmp1*_tmp10*_tmp14 + _tmp10*_tmp15*_tmp3 + _tmp13;
-    /* Total ops: 51 */
+    _blk_out[4] = _tmp13;
+    _blk_out[5] = _tmp14;
+    _blk_out[6] = _tmp13 - _tmp15*_tmp4 - _tmp16*_tmp5;
+    _blk_out[7] = _tmp1*_tmp15 + _tmp14 + _tmp16*_tmp3;
+    /* Total ops: 45 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2505,7 +2503,7 @@ static const nhgen_arg_meta task_output_args_[] = {
 
 static const nhgen_kernel_meta task_output_meta_ = {
     "task_output", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", 3, task_output_args_,
-    1, {8, 1}, 8, 51,
+    1, {8, 1}, 8, 45,
 };
 
 const nhgen_kernel_meta *ddmm_task_output_meta(void)
@@ -2664,32 +2662,33 @@ NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const do
     const double l = _p[10 * _ld];
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
-    /* Intermediate terms (18) */
+    /* Intermediate terms (19) */
     const double _tmp0 = (theta_l_dot*theta_l_dot);
     const double _tmp1 = (theta_r_dot*theta_r_dot);
     const double _tmp2 = _tmp0 - _tmp1;
-    const double _tmp3 = (r*r);
-    const double _tmp4 = _tmp3*nhgen_sin(phi);
-    const double _tmp5 = (1.0/2.0)/b;
-    const double _tmp6 = _tmp3*nhgen_cos(phi);
-    const double _tmp7 = (b*b);
-    const double _tmp8 = (1.0/_tmp7);
-    const double _tmp9 = _tmp8*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp10 = _tmp2*_tmp4*_tmp5 + _tmp6*_tmp9;
-    const double _tmp11 = -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp9;
-    const double _tmp12 = phi + th1;
-    const double _tmp13 = 2*b*r*theta_r_dot;
-    const double _tmp14 = _tmp0*_tmp3 + _tmp1*_tmp3 + _tmp13*th1_dot - 2*_tmp3*theta_l_dot*theta_r_dot + _tmp7*(th1_dot*th1_dot) - 2*b*r*th1_dot*theta_l_dot;
-    const double _tmp15 = -_tmp14*_tmp8*l1;
-    const double _tmp16 = _tmp12 + th2;
-    const double _tmp17 = _tmp8*l2*(-_tmp13*th2_dot - _tmp14 - 2*_tmp7*th1_dot*th2_dot - _tmp7*(th2_dot*th2_dot) + 2*b*r*th2_dot*theta_l_dot);
+    const double _tmp3 = nhgen_sin(phi);
+    const double _tmp4 = (r*r);
+    const double _tmp5 = (1.0/b);
+    const double _tmp6 = (1.0/2.0)*_tmp4*_tmp5;
+    const double _tmp7 = nhgen_cos(phi);
+    const double _tmp8 = (1.0/(b*b));
+    const double _tmp9 = _tmp4*_tmp8;
+    const double _tmp10 = _tmp9*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot);
+    const double _tmp11 = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6;
+    const double _tmp12 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7;
+    const double _tmp13 = phi + th1;
+    const double _tmp14 = 2*_tmp5*r*theta_r_dot;
+    const double _tmp15 = _tmp0*_tmp9 + _tmp1*_tmp9 + _tmp14*th1_dot - 2*_tmp4*_tmp8*theta_l_dot*theta_r_dot - 2*_tmp5*r*th1_dot*theta_l_dot + (th1_dot*th1_dot);
+    const double _tmp16 = -_tmp15*l1;
+    const double _tmp17 = _tmp13 + th2;
+    const double _tmp18 = l2*(-_tmp14*th2_dot - _tmp15 + 2*_tmp5*r*th2_dot*theta_l_dot - 2*th1_dot*th2_dot - (th2_dot*th2_dot));
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp10;
-    _blk_out[1] = _tmp11;
-    _blk_out[2] = _tmp10 + _tmp15*nhgen_cos(_tmp12) + _tmp17*nhgen_cos(_tmp16);
-    _blk_out[3] = _tmp11 + _tmp15*nhgen_sin(_tmp12) + _tmp17*nhgen_sin(_tmp16);
-    /* Total ops: 79 */
+    _blk_out[0] = _tmp11;
+    _blk_out[1] = _tmp12;
+    _blk_out[2] = _tmp11 + _tmp16*nhgen_cos(_tmp13) + _tmp18*nhgen_cos(_tmp17);
+    _blk_out[3] = _tmp12 + _tmp16*nhgen_sin(_tmp13) + _tmp18*nhgen_sin(_tmp17);
+    /* Total ops: 75 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2753,7 +2752,7 @@ static const nhgen_arg_meta task_drift_args_[] = {
 
 static const nhgen_kernel_meta task_drift_meta_ = {
     "task_drift", "drift of y^(r) = drift + Phi u (task)", 3, task_drift_args_,
-    1, {4, 1}, 4, 79,
+    1, {4, 1}, 4, 75,
 };
 
 const nhgen_kernel_meta *ddmm_task_drift_meta(void)
@@ -3074,7 +3073,7 @@ NHGEN_INLINE void eval_task_tracking_terms(const double *_q, const double *_eta,
     const double l = _p[10 * _ld];
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
-    /* Intermediate terms (49) */
+    /* Intermediate terms (43) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(_tmp0);
     const double _tmp2 = _tmp0 + th2;
@@ -3090,40 +3089,34 @@ NHGEN_INLINE void eval_task_tracking_terms(const double *_q, const double *_eta,
     const double _tmp12 = theta_l_dot - theta_r_dot;
     const double _tmp13 = nhgen_sin(phi);
     const double _tmp14 = (1.0/b);
-    const double _tmp15 = _tmp13*_tmp14;
-    const double _tmp16 = l*r;
-    const double _tmp17 = _tmp15*_tmp16;
+    const double _tmp15 = _tmp14*r;
+    const double _tmp16 = _tmp15*l;
+    const double _tmp17 = _tmp13*_tmp16;
     const double _tmp18 = _tmp11*_tmp8 + _tmp12*_tmp17;
     const double _tmp19 = _tmp10*_tmp13;
-    const double _tmp20 = _tmp14*_tmp9;
-    const double _tmp21 = _tmp16*_tmp20;
-    const double _tmp22 = -_tmp12*_tmp21 + _tmp19*_tmp8;
-    const double _tmp23 = b*th1_dot;
-    const double _tmp24 = r*theta_r_dot;
-    const double _tmp25 = _tmp23 + _tmp24 - r*theta_l_dot;
-    const double _tmp26 = _tmp14*_tmp5;
-    const double _tmp27 = b*th2_dot;
-    const double _tmp28 = _tmp25 + _tmp27;
-    const double _tmp29 = _tmp14*_tmp6;
-    const double _tmp30 = _tmp1*_tmp14;
-    const double _tmp31 = _tmp14*_tmp3;
-    const double _tmp32 = _tmp11 + _tmp17;
-    const double _tmp33 = _tmp19 + _tmp21;
-    const double _tmp34 = _tmp26*r + _tmp29*r;
-    const double _tmp35 = _tmp30*r + _tmp31*r;
-    const double _tmp36 = (theta_l_dot*theta_l_dot);
-    const double _tmp37 = (theta_r_dot*theta_r_dot);
-    const double _tmp38 = _tmp36 - _tmp37;
-    const double _tmp39 = (r*r);
-    const double _tmp40 = (1.0/2.0)*_tmp39;
-    const double _tmp41 = (b*b);
-    const double _tmp42 = (1.0/_tmp41);
-    const double _tmp43 = _tmp39*_tmp42*l*(-_tmp36 - _tmp37 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp44 = _tmp15*_tmp38*_tmp40 + _tmp43*_tmp9;
-    const double _tmp45 = _tmp13*_tmp43 - _tmp20*_tmp38*_tmp40;
-    const double _tmp46 = 2*_tmp23*_tmp24 + _tmp36*_tmp39 + _tmp37*_tmp39 - 2*_tmp39*theta_l_dot*theta_r_dot + _tmp41*(th1_dot*th1_dot) - 2*b*r*th1_dot*theta_l_dot;
-    const double _tmp47 = -_tmp42*_tmp46;
-    const double _tmp48 = _tmp42*(-2*_tmp24*_tmp27 - 2*_tmp41*th1_dot*th2_dot - _tmp41*(th2_dot*th2_dot) - _tmp46 + 2*b*r*th2_dot*theta_l_dot);
+    const double _tmp20 = _tmp16*_tmp9;
+    const double _tmp21 = -_tmp12*_tmp20 + _tmp19*_tmp8;
+    const double _tmp22 = _tmp15*theta_r_dot;
+    const double _tmp23 = -_tmp14*r*theta_l_dot + _tmp22 + th1_dot;
+    const double _tmp24 = _tmp23 + th2_dot;
+    const double _tmp25 = _tmp11 + _tmp17;
+    const double _tmp26 = _tmp19 + _tmp20;
+    const double _tmp27 = _tmp15*_tmp5 + _tmp15*_tmp6;
+    const double _tmp28 = _tmp1*_tmp15 + _tmp15*_tmp3;
+    const double _tmp29 = (theta_l_dot*theta_l_dot);
+    const double _tmp30 = (theta_r_dot*theta_r_dot);
+    const double _tmp31 = _tmp29 - _tmp30;
+    const double _tmp32 = (r*r);
+    const double _tmp33 = (1.0/2.0)*_tmp14*_tmp32;
+    const double _tmp34 = (1.0/(b*b));
+    const double _tmp35 = _tmp32*_tmp34;
+    const double _tmp36 = _tmp35*l*(-_tmp29 - _tmp30 + 2*theta_l_dot*theta_r_dot);
+    const double _tmp37 = _tmp13*_tmp31*_tmp33 + _tmp36*_tmp9;
+    const double _tmp38 = _tmp13*_tmp36 - _tmp31*_tmp33*_tmp9;
+    const double _tmp39 = 2*th1_dot;
+    const double _tmp40 = -2*_tmp14*r*th1_dot*theta_l_dot + _tmp22*_tmp39 + _tmp29*_tmp35 + _tmp30*_tmp35 - 2*_tmp32*_tmp34*theta_l_dot*theta_r_dot + (th1_dot*th1_dot);
+    const double _tmp41 = -_tmp40;
+    const double _tmp42 = 2*_tmp14*r*th2_dot*theta_l_dot - 2*_tmp22*th2_dot - _tmp39*th2_dot - _tmp40 - (th2_dot*th2_dot);
     /* Outputs */
     double _blk_out[64] = {0.0};
     _blk_out[0] = x_F;
@@ -3131,25 +3124,25 @@ NHGEN_INLINE void eval_task_tracking_terms(const double *_q, const double *_eta,
     _blk_out[2] = _tmp4 + x_F;
     _blk_out[3] = _tmp7 + y_F;
     _blk_out[4] = _tmp18;
-    _blk_out[5] = _tmp22;
-    _blk_out[6] = _tmp18 - _tmp25*_tmp26 - _tmp28*_tmp29;
-    _blk_out[7] = _tmp22 + _tmp25*_tmp30 + _tmp28*_tmp31;
-    _blk_out[8] = _tmp32;
+    _blk_out[5] = _tmp21;
+    _blk_out[6] = _tmp18 - _tmp23*_tmp5 - _tmp24*_tmp6;
+    _blk_out[7] = _tmp1*_tmp23 + _tmp21 + _tmp24*_tmp3;
+    _blk_out[8] = _tmp25;
     _blk_out[9] = _tmp11 - _tmp17;
-    _blk_out[12] = _tmp19 - _tmp21;
-    _blk_out[13] = _tmp33;
-    _blk_out[16] = _tmp32 + _tmp34;
-    _blk_out[17] = -_tmp17 - _tmp34 + (1.0/2.0)*_tmp9*r;
+    _blk_out[12] = _tmp19 - _tmp20;
+    _blk_out[13] = _tmp26;
+    _blk_out[16] = _tmp25 + _tmp27;
+    _blk_out[17] = -_tmp17 - _tmp27 + (1.0/2.0)*_tmp9*r;
     _blk_out[18] = -_tmp7;
     _blk_out[19] = -_tmp6;
-    _blk_out[20] = (1.0/2.0)*_tmp13*r - _tmp21 - _tmp35;
-    _blk_out[21] = _tmp33 + _tmp35;
+    _blk_out[20] = (1.0/2.0)*_tmp13*r - _tmp20 - _tmp28;
+    _blk_out[21] = _tmp26 + _tmp28;
     _blk_out[22] = _tmp4;
     _blk_out[23] = _tmp3;
-    _blk_out[24] = _tmp44;
-    _blk_out[25] = _tmp45;
-    _blk_out[26] = _tmp1*_tmp47 + _tmp3*_tmp48 + _tmp44;
-    _blk_out[27] = _tmp45 + _tmp47*_tmp5 + _tmp48*_tmp6;
+    _blk_out[24] = _tmp37;
+    _blk_out[25] = _tmp38;
+    _blk_out[26] = _tmp1*_tmp41 + _tmp3*_tmp42 + _tmp37;
+    _blk_out[27] = _tmp38 + _tmp41*_tmp5 + _tmp42*_tmp6;
     _blk_out[28] = l;
     _blk_out[29] = l1;
     _blk_out[30] = l2;
@@ -3157,7 +3150,7 @@ NHGEN_INLINE void eval_task_tracking_terms(const double *_q, const double *_eta,
     _blk_out[32] = r;
     _blk_out[33] = b;
     _blk_out[53] = nhgen_cos(th2);
-    /* Total ops: 142 */
+    /* Total ops: 132 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3281,7 +3274,7 @@ static const nhgen_arg_meta task_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta task_tracking_terms_meta_ = {
     "task_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)", 3, task_tracking_terms_args_,
-    1, {64, 1}, 64, 142,
+    1, {64, 1}, 64, 132,
 };
 
 const nhgen_kernel_meta *ddmm_task_tracking_terms_meta(void)
@@ -3316,7 +3309,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (120) */
+    /* Intermediate terms (118) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
     const double _tmp2 = _tmp0*_tmp1;
@@ -3343,24 +3336,24 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp23 = (r*r);
     const double _tmp24 = _tmp23*_tmp4;
     const double _tmp25 = (1.0/2.0)*_tmp24;
-    const double _tmp26 = (b*b);
-    const double _tmp27 = (1.0/_tmp26);
-    const double _tmp28 = _tmp23*_tmp27;
-    const double _tmp29 = _tmp28*l;
-    const double _tmp30 = _tmp29*(-_tmp20 - _tmp21 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp31 = _tmp0*_tmp30 + _tmp22*_tmp25*_tmp3;
-    const double _tmp32 = -_tmp0*_tmp22*_tmp25 + _tmp3*_tmp30;
+    const double _tmp26 = (1.0/(b*b));
+    const double _tmp27 = _tmp23*_tmp26;
+    const double _tmp28 = _tmp27*l;
+    const double _tmp29 = _tmp28*(-_tmp20 - _tmp21 + 2*theta_l_dot*theta_r_dot);
+    const double _tmp30 = _tmp0*_tmp29 + _tmp22*_tmp25*_tmp3;
+    const double _tmp31 = -_tmp0*_tmp22*_tmp25 + _tmp29*_tmp3;
+    const double _tmp32 = (th1_dot*th1_dot);
     const double _tmp33 = th1_dot*theta_r_dot;
-    const double _tmp34 = 2*_tmp33;
-    const double _tmp35 = b*r;
-    const double _tmp36 = (th1_dot*th1_dot);
-    const double _tmp37 = _tmp20*_tmp23 + _tmp21*_tmp23 - 2*_tmp23*theta_l_dot*theta_r_dot + _tmp26*_tmp36 + _tmp34*_tmp35 - 2*b*r*th1_dot*theta_l_dot;
-    const double _tmp38 = -_tmp27*_tmp37;
-    const double _tmp39 = (th2_dot*th2_dot);
-    const double _tmp40 = th1_dot*th2_dot;
-    const double _tmp41 = 2*_tmp40;
-    const double _tmp42 = th2_dot*theta_r_dot;
-    const double _tmp43 = _tmp27*(-_tmp26*_tmp39 - _tmp26*_tmp41 - 2*_tmp35*_tmp42 - _tmp37 + 2*b*r*th2_dot*theta_l_dot);
+    const double _tmp34 = 2*_tmp5;
+    const double _tmp35 = _tmp33*_tmp34;
+    const double _tmp36 = _tmp20*_tmp27 + _tmp21*_tmp27 - 2*_tmp23*_tmp26*theta_l_dot*theta_r_dot + _tmp32 + _tmp35 - 2*_tmp4*r*th1_dot*theta_l_dot;
+    const double _tmp37 = -_tmp36;
+    const double _tmp38 = (th2_dot*th2_dot);
+    const double _tmp39 = th1_dot*th2_dot;
+    const double _tmp40 = 2*_tmp39;
+    const double _tmp41 = th2_dot*theta_r_dot;
+    const double _tmp42 = _tmp34*_tmp41;
+    const double _tmp43 = -_tmp36 - _tmp38 + 2*_tmp4*r*th2_dot*theta_l_dot - _tmp40 - _tmp42;
     const double _tmp44 = l1*m2;
     const double _tmp45 = _tmp44 + lc1*m1;
     const double _tmp46 = nhgen_sin(th1);
@@ -3371,22 +3364,22 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp51 = lc2*m2;
     const double _tmp52 = _tmp50*_tmp51;
     const double _tmp53 = _tmp24*_tmp52;
-    const double _tmp54 = 4*(l*l);
+    const double _tmp54 = _tmp26*(l*l);
     const double _tmp55 = (lc1*lc1)*m1;
     const double _tmp56 = (l1*l1)*m2;
     const double _tmp57 = (lc2*lc2)*m2;
-    const double _tmp58 = 4*J0 + 4*J1 + 4*J2 + _tmp54*m1 + _tmp54*m2 + 4*_tmp55 + 4*_tmp56 + 4*_tmp57 + 4*(d0*d0)*m0;
+    const double _tmp58 = J0*_tmp26 + J1*_tmp26 + J2*_tmp26 + _tmp26*_tmp55 + _tmp26*_tmp56 + _tmp26*_tmp57 + _tmp26*(d0*d0)*m0 + _tmp54*m1 + _tmp54*m2;
     const double _tmp59 = _tmp45*nhgen_cos(th1);
     const double _tmp60 = nhgen_cos(_tmp49);
     const double _tmp61 = l*m2;
     const double _tmp62 = _tmp61*lc2;
-    const double _tmp63 = _tmp28*_tmp62;
+    const double _tmp63 = _tmp27*_tmp62;
     const double _tmp64 = _tmp44*lc2;
     const double _tmp65 = _tmp64*nhgen_cos(th2);
     const double _tmp66 = 2*_tmp65;
-    const double _tmp67 = _tmp28*_tmp66 + 2*_tmp29*_tmp59 + 2*_tmp60*_tmp63;
-    const double _tmp68 = (1.0/4.0)*_tmp28*(_tmp26*m0 + _tmp26*m1 + _tmp26*m2 + _tmp58) + _tmp67;
-    const double _tmp69 = (1.0/4.0)*_tmp23*_tmp27*(_tmp26*m0 + _tmp26*m1 + _tmp26*m2 - _tmp58) - _tmp67;
+    const double _tmp67 = _tmp27*_tmp66 + 2*_tmp28*_tmp59 + 2*_tmp60*_tmp63;
+    const double _tmp68 = _tmp23*(_tmp58 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) + _tmp67;
+    const double _tmp69 = _tmp23*(-_tmp58 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) - _tmp67;
     const double _tmp70 = _tmp1*_tmp47;
     const double _tmp71 = _tmp1*_tmp52;
     const double _tmp72 = _tmp5*_tmp62;
@@ -3394,7 +3387,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp74 = _tmp71 + _tmp73;
     const double _tmp75 = J2 + _tmp57;
     const double _tmp76 = J1 + _tmp55 + _tmp56 + _tmp75;
-    const double _tmp77 = _tmp5*_tmp66 + _tmp5*_tmp76 + _tmp59*_tmp6;
+    const double _tmp77 = _tmp34*_tmp65 + _tmp5*_tmp76 + _tmp59*_tmp6;
     const double _tmp78 = -_tmp70 - _tmp74 - _tmp77;
     const double _tmp79 = _tmp5*_tmp65 + _tmp5*_tmp75;
     const double _tmp80 = -_tmp74 - _tmp79;
@@ -3406,37 +3399,35 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp86 = _tmp1*_tmp85;
     const double _tmp87 = _tmp50*_tmp72;
     const double _tmp88 = _tmp64*nhgen_sin(th2);
-    const double _tmp89 = _tmp5*_tmp88;
-    const double _tmp90 = _tmp87 + _tmp89;
-    const double _tmp91 = _tmp85*r;
-    const double _tmp92 = 2*_tmp89;
-    const double _tmp93 = 2*_tmp87 + _tmp92;
-    const double _tmp94 = _tmp24*_tmp85;
-    const double _tmp95 = _tmp28*_tmp88;
-    const double _tmp96 = _tmp50*_tmp63;
-    const double _tmp97 = 2*_tmp96;
-    const double _tmp98 = 2*_tmp95 + _tmp97;
-    const double _tmp99 = -_tmp94 + _tmp98;
-    const double _tmp100 = th2_dot*theta_l_dot;
-    const double _tmp101 = _tmp27*(r*r*r);
-    const double _tmp102 = _tmp101*_tmp59 + _tmp101*_tmp85 + _tmp101*(_tmp61 + d0*m0 + l*m1);
-    const double _tmp103 = theta_l_dot*theta_r_dot;
-    const double _tmp104 = _tmp102*_tmp103;
-    const double _tmp105 = _tmp47*_tmp6;
-    const double _tmp106 = _tmp1*_tmp59 + _tmp86;
-    const double _tmp107 = -_tmp102;
-    const double _tmp108 = _tmp29*_tmp47;
-    const double _tmp109 = 2*_tmp108;
-    const double _tmp110 = _tmp24*_tmp59;
-    const double _tmp111 = _tmp110 + _tmp94;
-    const double _tmp112 = -_tmp109 + _tmp111 - _tmp97;
-    const double _tmp113 = th1_dot*theta_l_dot;
-    const double _tmp114 = _tmp94 + _tmp98;
-    const double _tmp115 = _tmp109 + _tmp97;
-    const double _tmp116 = _tmp111 + _tmp115;
-    const double _tmp117 = _tmp25*_tmp85;
-    const double _tmp118 = (1.0/2.0)*_tmp110 + _tmp117;
-    const double _tmp119 = _tmp95 + _tmp96;
+    const double _tmp89 = _tmp5*_tmp88 + _tmp87;
+    const double _tmp90 = _tmp85*r;
+    const double _tmp91 = _tmp34*_tmp50*_tmp62 + _tmp34*_tmp88;
+    const double _tmp92 = _tmp24*_tmp85;
+    const double _tmp93 = _tmp27*_tmp88;
+    const double _tmp94 = _tmp50*_tmp63;
+    const double _tmp95 = 2*_tmp94;
+    const double _tmp96 = 2*_tmp93 + _tmp95;
+    const double _tmp97 = -_tmp92 + _tmp96;
+    const double _tmp98 = th2_dot*theta_l_dot;
+    const double _tmp99 = _tmp26*(r*r*r);
+    const double _tmp100 = _tmp59*_tmp99 + _tmp85*_tmp99 + _tmp99*(_tmp61 + d0*m0 + l*m1);
+    const double _tmp101 = theta_l_dot*theta_r_dot;
+    const double _tmp102 = _tmp100*_tmp101;
+    const double _tmp103 = _tmp47*_tmp6;
+    const double _tmp104 = _tmp1*_tmp59 + _tmp86;
+    const double _tmp105 = -_tmp100;
+    const double _tmp106 = _tmp28*_tmp47;
+    const double _tmp107 = 2*_tmp106;
+    const double _tmp108 = _tmp24*_tmp59;
+    const double _tmp109 = _tmp108 + _tmp92;
+    const double _tmp110 = -_tmp107 + _tmp109 - _tmp95;
+    const double _tmp111 = th1_dot*theta_l_dot;
+    const double _tmp112 = _tmp92 + _tmp96;
+    const double _tmp113 = _tmp107 + _tmp95;
+    const double _tmp114 = _tmp109 + _tmp113;
+    const double _tmp115 = _tmp25*_tmp85;
+    const double _tmp116 = (1.0/2.0)*_tmp108 + _tmp115;
+    const double _tmp117 = _tmp93 + _tmp94;
     /* Outputs */
     double _blk_Phi[16] = {0.0};
     _blk_Phi[0] = _tmp8;
@@ -3452,10 +3443,10 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_Phi[14] = _tmp17 + _tmp18;
     _blk_Phi[15] = _tmp18;
     double _blk_drift[4] = {0.0};
-    _blk_drift[0] = _tmp31;
-    _blk_drift[1] = _tmp32;
-    _blk_drift[2] = _tmp17*_tmp38 + _tmp18*_tmp43 + _tmp31;
-    _blk_drift[3] = _tmp13*_tmp38 + _tmp15*_tmp43 + _tmp32;
+    _blk_drift[0] = _tmp30;
+    _blk_drift[1] = _tmp31;
+    _blk_drift[2] = _tmp17*_tmp37 + _tmp18*_tmp43 + _tmp30;
+    _blk_drift[3] = _tmp13*_tmp37 + _tmp15*_tmp43 + _tmp31;
     double _blk_Mr[16] = {0.0};
     _blk_Mr[0] = _tmp48 + _tmp53 + _tmp68;
     _blk_Mr[1] = _tmp69;
@@ -3474,10 +3465,10 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_Mr[14] = _tmp84;
     _blk_Mr[15] = _tmp75;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp100*_tmp99 + _tmp104 + _tmp107*_tmp21 + _tmp112*_tmp113 - _tmp112*_tmp33 + _tmp36*(_tmp105 - _tmp106 + _tmp87) + _tmp39*(-_tmp86 + _tmp90) + _tmp40*(-_tmp91 + _tmp93) + _tmp42*_tmp99;
-    _blk_Vr[1] = _tmp100*_tmp114 + _tmp104 + _tmp107*_tmp20 + _tmp113*_tmp116 - _tmp114*_tmp42 - _tmp116*_tmp33 + _tmp36*(-_tmp105 - _tmp106 - _tmp87) + _tmp39*(-_tmp86 - _tmp90) + _tmp40*(-_tmp91 - _tmp93);
-    _blk_Vr[2] = _tmp100*_tmp92 - _tmp103*_tmp115 + _tmp20*(-_tmp118 + _tmp23*_tmp27*_tmp45*_tmp46*l + _tmp23*_tmp27*_tmp50*l*lc2*m2) + _tmp21*(_tmp108 + _tmp118 + _tmp96) - _tmp39*_tmp88 - _tmp41*_tmp88 - _tmp42*_tmp92;
-    _blk_Vr[3] = -_tmp103*_tmp98 - _tmp113*_tmp92 + _tmp20*(-_tmp117 + _tmp119) + _tmp21*(_tmp117 + _tmp119) + _tmp34*_tmp89 + _tmp36*_tmp88;
+    _blk_Vr[0] = _tmp102 + _tmp105*_tmp21 + _tmp110*_tmp111 - _tmp110*_tmp33 + _tmp32*(_tmp103 - _tmp104 + _tmp87) + _tmp38*(-_tmp86 + _tmp89) + _tmp39*(-_tmp90 + _tmp91) + _tmp41*_tmp97 - _tmp97*_tmp98;
+    _blk_Vr[1] = _tmp102 + _tmp105*_tmp20 + _tmp111*_tmp114 - _tmp112*_tmp41 + _tmp112*_tmp98 - _tmp114*_tmp33 + _tmp32*(-_tmp103 - _tmp104 - _tmp87) + _tmp38*(-_tmp86 - _tmp89) + _tmp39*(-_tmp90 - _tmp91);
+    _blk_Vr[2] = -_tmp101*_tmp113 + _tmp20*(-_tmp116 + _tmp23*_tmp26*_tmp45*_tmp46*l + _tmp23*_tmp26*_tmp50*l*lc2*m2) + _tmp21*(_tmp106 + _tmp116 + _tmp94) + _tmp34*_tmp88*_tmp98 - _tmp38*_tmp88 - _tmp40*_tmp88 - _tmp42*_tmp88;
+    _blk_Vr[3] = -_tmp101*_tmp96 - _tmp111*_tmp34*_tmp88 + _tmp20*(-_tmp115 + _tmp117) + _tmp21*(_tmp115 + _tmp117) + _tmp32*_tmp88 + _tmp35*_tmp88;
     double _blk_e[4];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -3556,7 +3547,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 352 */
+    /* Total ops: 346 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3624,7 +3615,7 @@ static const nhgen_arg_meta task_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta task_linearizing_torque_meta_ = {
     "task_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)", 4, task_linearizing_torque_args_,
-    1, {4, 1}, 4, 352,
+    1, {4, 1}, 4, 346,
 };
 
 const nhgen_kernel_meta *ddmm_task_linearizing_torque_meta(void)
@@ -3655,7 +3646,7 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (60) */
+    /* Intermediate terms (59) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
     const double _tmp2 = _tmp0*_tmp1;
@@ -3686,36 +3677,35 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     const double _tmp27 = lc2*m2;
     const double _tmp28 = _tmp27*nhgen_sin(_tmp26);
     const double _tmp29 = _tmp24*_tmp28;
-    const double _tmp30 = (b*b);
-    const double _tmp31 = 4*(l*l);
+    const double _tmp30 = (1.0/(b*b));
+    const double _tmp31 = _tmp30*(l*l);
     const double _tmp32 = (lc1*lc1)*m1;
     const double _tmp33 = (l1*l1)*m2;
     const double _tmp34 = (lc2*lc2)*m2;
-    const double _tmp35 = 4*J0 + 4*J1 + 4*J2 + _tmp31*m1 + _tmp31*m2 + 4*_tmp32 + 4*_tmp33 + 4*_tmp34 + 4*(d0*d0)*m0;
-    const double _tmp36 = (1.0/_tmp30);
-    const double _tmp37 = _tmp23*_tmp36;
-    const double _tmp38 = _tmp21*nhgen_cos(th1);
-    const double _tmp39 = 2*_tmp37*l;
-    const double _tmp40 = _tmp27*nhgen_cos(_tmp26);
-    const double _tmp41 = _tmp20*lc2*nhgen_cos(th2);
-    const double _tmp42 = 2*_tmp41;
-    const double _tmp43 = _tmp37*_tmp42 + _tmp38*_tmp39 + _tmp39*_tmp40;
-    const double _tmp44 = (1.0/4.0)*_tmp37*(_tmp30*m0 + _tmp30*m1 + _tmp30*m2 + _tmp35) + _tmp43;
-    const double _tmp45 = (1.0/4.0)*_tmp23*_tmp36*(_tmp30*m0 + _tmp30*m1 + _tmp30*m2 - _tmp35) - _tmp43;
-    const double _tmp46 = _tmp1*_tmp22;
-    const double _tmp47 = _tmp1*_tmp28;
-    const double _tmp48 = _tmp40*_tmp6;
-    const double _tmp49 = _tmp47 + _tmp48;
-    const double _tmp50 = J2 + _tmp34;
-    const double _tmp51 = J1 + _tmp32 + _tmp33 + _tmp50;
-    const double _tmp52 = _tmp38*_tmp6 + _tmp42*_tmp5 + _tmp5*_tmp51;
-    const double _tmp53 = -_tmp46 - _tmp49 - _tmp52;
-    const double _tmp54 = _tmp41*_tmp5 + _tmp5*_tmp50;
-    const double _tmp55 = -_tmp49 - _tmp54;
-    const double _tmp56 = -_tmp47 + _tmp48;
-    const double _tmp57 = -_tmp46 + _tmp52 + _tmp56;
-    const double _tmp58 = _tmp54 + _tmp56;
-    const double _tmp59 = _tmp41 + _tmp50;
+    const double _tmp35 = J0*_tmp30 + J1*_tmp30 + J2*_tmp30 + _tmp30*_tmp32 + _tmp30*_tmp33 + _tmp30*_tmp34 + _tmp30*(d0*d0)*m0 + _tmp31*m1 + _tmp31*m2;
+    const double _tmp36 = _tmp21*nhgen_cos(th1);
+    const double _tmp37 = _tmp23*_tmp30;
+    const double _tmp38 = 2*_tmp37*l;
+    const double _tmp39 = _tmp27*nhgen_cos(_tmp26);
+    const double _tmp40 = _tmp20*lc2*nhgen_cos(th2);
+    const double _tmp41 = 2*_tmp40;
+    const double _tmp42 = _tmp36*_tmp38 + _tmp37*_tmp41 + _tmp38*_tmp39;
+    const double _tmp43 = _tmp23*(_tmp35 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) + _tmp42;
+    const double _tmp44 = _tmp23*(-_tmp35 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) - _tmp42;
+    const double _tmp45 = _tmp1*_tmp22;
+    const double _tmp46 = _tmp1*_tmp28;
+    const double _tmp47 = _tmp39*_tmp6;
+    const double _tmp48 = _tmp46 + _tmp47;
+    const double _tmp49 = J2 + _tmp34;
+    const double _tmp50 = J1 + _tmp32 + _tmp33 + _tmp49;
+    const double _tmp51 = _tmp36*_tmp6 + _tmp41*_tmp5 + _tmp5*_tmp50;
+    const double _tmp52 = -_tmp45 - _tmp48 - _tmp51;
+    const double _tmp53 = _tmp40*_tmp5 + _tmp49*_tmp5;
+    const double _tmp54 = -_tmp48 - _tmp53;
+    const double _tmp55 = -_tmp46 + _tmp47;
+    const double _tmp56 = -_tmp45 + _tmp51 + _tmp55;
+    const double _tmp57 = _tmp53 + _tmp55;
+    const double _tmp58 = _tmp40 + _tmp49;
     /* Outputs */
     double _blk_JT[16] = {0.0};
     _blk_JT[0] = _tmp8;
@@ -3731,22 +3721,22 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     _blk_JT[14] = -_tmp14;
     _blk_JT[15] = _tmp17;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp25 + _tmp29 + _tmp44;
-    _blk_Mr[1] = _tmp45;
-    _blk_Mr[2] = _tmp53;
-    _blk_Mr[3] = _tmp55;
-    _blk_Mr[4] = _tmp45;
-    _blk_Mr[5] = -_tmp25 - _tmp29 + _tmp44;
-    _blk_Mr[6] = _tmp57;
-    _blk_Mr[7] = _tmp58;
-    _blk_Mr[8] = _tmp53;
-    _blk_Mr[9] = _tmp57;
-    _blk_Mr[10] = _tmp42 + _tmp51;
-    _blk_Mr[11] = _tmp59;
-    _blk_Mr[12] = _tmp55;
-    _blk_Mr[13] = _tmp58;
-    _blk_Mr[14] = _tmp59;
-    _blk_Mr[15] = _tmp50;
+    _blk_Mr[0] = _tmp25 + _tmp29 + _tmp43;
+    _blk_Mr[1] = _tmp44;
+    _blk_Mr[2] = _tmp52;
+    _blk_Mr[3] = _tmp54;
+    _blk_Mr[4] = _tmp44;
+    _blk_Mr[5] = -_tmp25 - _tmp29 + _tmp43;
+    _blk_Mr[6] = _tmp56;
+    _blk_Mr[7] = _tmp57;
+    _blk_Mr[8] = _tmp52;
+    _blk_Mr[9] = _tmp56;
+    _blk_Mr[10] = _tmp41 + _tmp50;
+    _blk_Mr[11] = _tmp58;
+    _blk_Mr[12] = _tmp54;
+    _blk_Mr[13] = _tmp57;
+    _blk_Mr[14] = _tmp58;
+    _blk_Mr[15] = _tmp49;
     double _blk_Z[16];
     /* _Z = _JT^-1 _Mr (adjugate over determinant) */
     {
@@ -3962,7 +3952,7 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
         (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0; (void)_b2_1; (void)_b2_2; (void)_b2_3;
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0; (void)_b3_1; (void)_b3_2; (void)_b3_3;
     }
-    /* Total ops: 152 */
+    /* Total ops: 149 */
     _out[0 * _ld] = _blk_Mbar[0];
     _out[1 * _ld] = _blk_Mbar[1];
     _out[2 * _ld] = _blk_Mbar[2];
@@ -4034,7 +4024,7 @@ static const nhgen_arg_meta task_operational_mass_args_[] = {
 
 static const nhgen_kernel_meta task_operational_mass_meta_ = {
     "task_operational_mass", "Mbar = J^-T M' J^-1 (task, eq. 24)", 2, task_operational_mass_args_,
-    2, {4, 4}, 16, 152,
+    2, {4, 4}, 16, 149,
 };
 
 const nhgen_kernel_meta *ddmm_task_operational_mass_meta(void)
@@ -4069,7 +4059,7 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (120) */
+    /* Intermediate terms (118) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
     const double _tmp2 = _tmp0*_tmp1;
@@ -4102,94 +4092,92 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double _tmp29 = lc2*m2;
     const double _tmp30 = _tmp28*_tmp29;
     const double _tmp31 = _tmp25*_tmp30;
-    const double _tmp32 = (b*b);
-    const double _tmp33 = 4*(l*l);
+    const double _tmp32 = (1.0/(b*b));
+    const double _tmp33 = _tmp32*(l*l);
     const double _tmp34 = (lc1*lc1)*m1;
     const double _tmp35 = (l1*l1)*m2;
     const double _tmp36 = (lc2*lc2)*m2;
-    const double _tmp37 = 4*J0 + 4*J1 + 4*J2 + _tmp33*m1 + _tmp33*m2 + 4*_tmp34 + 4*_tmp35 + 4*_tmp36 + 4*(d0*d0)*m0;
-    const double _tmp38 = (1.0/_tmp32);
-    const double _tmp39 = _tmp24*_tmp38;
-    const double _tmp40 = _tmp21*nhgen_cos(th1);
-    const double _tmp41 = _tmp39*l;
-    const double _tmp42 = nhgen_cos(_tmp27);
-    const double _tmp43 = l*m2;
-    const double _tmp44 = _tmp43*lc2;
-    const double _tmp45 = _tmp39*_tmp44;
-    const double _tmp46 = _tmp20*lc2;
-    const double _tmp47 = _tmp46*nhgen_cos(th2);
-    const double _tmp48 = 2*_tmp47;
-    const double _tmp49 = _tmp39*_tmp48 + 2*_tmp40*_tmp41 + 2*_tmp42*_tmp45;
-    const double _tmp50 = (1.0/4.0)*_tmp39*(_tmp32*m0 + _tmp32*m1 + _tmp32*m2 + _tmp37) + _tmp49;
-    const double _tmp51 = (1.0/4.0)*_tmp24*_tmp38*(_tmp32*m0 + _tmp32*m1 + _tmp32*m2 - _tmp37) - _tmp49;
-    const double _tmp52 = _tmp1*_tmp23;
-    const double _tmp53 = _tmp1*_tmp30;
-    const double _tmp54 = _tmp44*_tmp5;
-    const double _tmp55 = _tmp42*_tmp54;
-    const double _tmp56 = _tmp53 + _tmp55;
-    const double _tmp57 = J2 + _tmp36;
-    const double _tmp58 = J1 + _tmp34 + _tmp35 + _tmp57;
-    const double _tmp59 = _tmp40*_tmp6 + _tmp48*_tmp5 + _tmp5*_tmp58;
-    const double _tmp60 = -_tmp52 - _tmp56 - _tmp59;
-    const double _tmp61 = _tmp47*_tmp5 + _tmp5*_tmp57;
-    const double _tmp62 = -_tmp56 - _tmp61;
-    const double _tmp63 = -_tmp53 + _tmp55;
-    const double _tmp64 = -_tmp52 + _tmp59 + _tmp63;
-    const double _tmp65 = _tmp61 + _tmp63;
-    const double _tmp66 = _tmp47 + _tmp57;
-    const double _tmp67 = (th2_dot*th2_dot);
-    const double _tmp68 = _tmp29*_tmp42;
-    const double _tmp69 = _tmp1*_tmp68;
-    const double _tmp70 = _tmp28*_tmp54;
-    const double _tmp71 = _tmp46*nhgen_sin(th2);
-    const double _tmp72 = _tmp5*_tmp71;
-    const double _tmp73 = _tmp70 + _tmp72;
-    const double _tmp74 = _tmp68*r;
-    const double _tmp75 = 2*_tmp72;
-    const double _tmp76 = 2*_tmp70 + _tmp75;
-    const double _tmp77 = th1_dot*th2_dot;
-    const double _tmp78 = _tmp25*_tmp68;
-    const double _tmp79 = _tmp39*_tmp71;
-    const double _tmp80 = _tmp28*_tmp45;
-    const double _tmp81 = 2*_tmp80;
-    const double _tmp82 = 2*_tmp79 + _tmp81;
-    const double _tmp83 = -_tmp78 + _tmp82;
-    const double _tmp84 = th2_dot*theta_l_dot;
-    const double _tmp85 = th2_dot*theta_r_dot;
-    const double _tmp86 = _tmp38*(r*r*r);
-    const double _tmp87 = _tmp40*_tmp86 + _tmp68*_tmp86 + _tmp86*(_tmp43 + d0*m0 + l*m1);
-    const double _tmp88 = theta_l_dot*theta_r_dot;
-    const double _tmp89 = _tmp87*_tmp88;
-    const double _tmp90 = (th1_dot*th1_dot);
-    const double _tmp91 = _tmp23*_tmp6;
-    const double _tmp92 = _tmp1*_tmp40 + _tmp69;
-    const double _tmp93 = (theta_r_dot*theta_r_dot);
-    const double _tmp94 = -_tmp87;
-    const double _tmp95 = _tmp23*_tmp41;
-    const double _tmp96 = 2*_tmp95;
-    const double _tmp97 = _tmp25*_tmp40;
-    const double _tmp98 = _tmp78 + _tmp97;
-    const double _tmp99 = -_tmp81 - _tmp96 + _tmp98;
-    const double _tmp100 = th1_dot*theta_l_dot;
-    const double _tmp101 = th1_dot*theta_r_dot;
-    const double _tmp102 = _tmp78 + _tmp82;
-    const double _tmp103 = (theta_l_dot*theta_l_dot);
-    const double _tmp104 = _tmp81 + _tmp96;
-    const double _tmp105 = _tmp104 + _tmp98;
-    const double _tmp106 = 2*_tmp77;
-    const double _tmp107 = (1.0/2.0)*_tmp78;
-    const double _tmp108 = _tmp107 + (1.0/2.0)*_tmp97;
-    const double _tmp109 = 2*_tmp101;
-    const double _tmp110 = _tmp79 + _tmp80;
-    const double _tmp111 = _tmp103 - _tmp93;
-    const double _tmp112 = (1.0/2.0)*_tmp25;
-    const double _tmp113 = _tmp41*(-_tmp103 - _tmp93 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp114 = _tmp0*_tmp113 + _tmp111*_tmp112*_tmp3;
-    const double _tmp115 = -_tmp0*_tmp111*_tmp112 + _tmp113*_tmp3;
-    const double _tmp116 = b*r;
-    const double _tmp117 = _tmp103*_tmp24 + _tmp109*_tmp116 + _tmp24*_tmp93 - 2*_tmp24*theta_l_dot*theta_r_dot + _tmp32*_tmp90 - 2*b*r*th1_dot*theta_l_dot;
-    const double _tmp118 = -_tmp117*_tmp38;
-    const double _tmp119 = _tmp38*(-_tmp106*_tmp32 - 2*_tmp116*_tmp85 - _tmp117 - _tmp32*_tmp67 + 2*b*r*th2_dot*theta_l_dot);
+    const double _tmp37 = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*(d0*d0)*m0 + _tmp33*m1 + _tmp33*m2;
+    const double _tmp38 = _tmp21*nhgen_cos(th1);
+    const double _tmp39 = _tmp24*_tmp32;
+    const double _tmp40 = _tmp39*l;
+    const double _tmp41 = nhgen_cos(_tmp27);
+    const double _tmp42 = l*m2;
+    const double _tmp43 = _tmp42*lc2;
+    const double _tmp44 = _tmp39*_tmp43;
+    const double _tmp45 = _tmp20*lc2;
+    const double _tmp46 = _tmp45*nhgen_cos(th2);
+    const double _tmp47 = 2*_tmp46;
+    const double _tmp48 = 2*_tmp38*_tmp40 + _tmp39*_tmp47 + 2*_tmp41*_tmp44;
+    const double _tmp49 = _tmp24*(_tmp37 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) + _tmp48;
+    const double _tmp50 = _tmp24*(-_tmp37 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) - _tmp48;
+    const double _tmp51 = _tmp1*_tmp23;
+    const double _tmp52 = _tmp1*_tmp30;
+    const double _tmp53 = _tmp43*_tmp5;
+    const double _tmp54 = _tmp41*_tmp53;
+    const double _tmp55 = _tmp52 + _tmp54;
+    const double _tmp56 = J2 + _tmp36;
+    const double _tmp57 = J1 + _tmp34 + _tmp35 + _tmp56;
+    const double _tmp58 = _tmp38*_tmp6 + _tmp47*_tmp5 + _tmp5*_tmp57;
+    const double _tmp59 = -_tmp51 - _tmp55 - _tmp58;
+    const double _tmp60 = _tmp46*_tmp5 + _tmp5*_tmp56;
+    const double _tmp61 = -_tmp55 - _tmp60;
+    const double _tmp62 = -_tmp52 + _tmp54;
+    const double _tmp63 = -_tmp51 + _tmp58 + _tmp62;
+    const double _tmp64 = _tmp60 + _tmp62;
+    const double _tmp65 = _tmp46 + _tmp56;
+    const double _tmp66 = (th2_dot*th2_dot);
+    const double _tmp67 = _tmp29*_tmp41;
+    const double _tmp68 = _tmp1*_tmp67;
+    const double _tmp69 = _tmp28*_tmp53;
+    const double _tmp70 = _tmp45*nhgen_sin(th2);
+    const double _tmp71 = _tmp5*_tmp70 + _tmp69;
+    const double _tmp72 = _tmp67*r;
+    const double _tmp73 = 2*_tmp5;
+    const double _tmp74 = _tmp28*_tmp43*_tmp73 + _tmp70*_tmp73;
+    const double _tmp75 = th1_dot*th2_dot;
+    const double _tmp76 = _tmp25*_tmp67;
+    const double _tmp77 = _tmp39*_tmp70;
+    const double _tmp78 = _tmp28*_tmp44;
+    const double _tmp79 = 2*_tmp78;
+    const double _tmp80 = 2*_tmp77 + _tmp79;
+    const double _tmp81 = -_tmp76 + _tmp80;
+    const double _tmp82 = th2_dot*theta_l_dot;
+    const double _tmp83 = th2_dot*theta_r_dot;
+    const double _tmp84 = _tmp32*(r*r*r);
+    const double _tmp85 = _tmp38*_tmp84 + _tmp67*_tmp84 + _tmp84*(_tmp42 + d0*m0 + l*m1);
+    const double _tmp86 = theta_l_dot*theta_r_dot;
+    const double _tmp87 = _tmp85*_tmp86;
+    const double _tmp88 = (th1_dot*th1_dot);
+    const double _tmp89 = _tmp23*_tmp6;
+    const double _tmp90 = _tmp1*_tmp38 + _tmp68;
+    const double _tmp91 = (theta_r_dot*theta_r_dot);
+    const double _tmp92 = -_tmp85;
+    const double _tmp93 = _tmp23*_tmp40;
+    const double _tmp94 = 2*_tmp93;
+    const double _tmp95 = _tmp25*_tmp38;
+    const double _tmp96 = _tmp76 + _tmp95;
+    const double _tmp97 = -_tmp79 - _tmp94 + _tmp96;
+    const double _tmp98 = th1_dot*theta_l_dot;
+    const double _tmp99 = th1_dot*theta_r_dot;
+    const double _tmp100 = _tmp76 + _tmp80;
+    const double _tmp101 = (theta_l_dot*theta_l_dot);
+    const double _tmp102 = _tmp79 + _tmp94;
+    const double _tmp103 = _tmp102 + _tmp96;
+    const double _tmp104 = 2*_tmp75;
+    const double _tmp105 = _tmp73*_tmp83;
+    const double _tmp106 = (1.0/2.0)*_tmp76;
+    const double _tmp107 = _tmp106 + (1.0/2.0)*_tmp95;
+    const double _tmp108 = _tmp73*_tmp99;
+    const double _tmp109 = _tmp77 + _tmp78;
+    const double _tmp110 = _tmp101 - _tmp91;
+    const double _tmp111 = (1.0/2.0)*_tmp25;
+    const double _tmp112 = _tmp40*(-_tmp101 - _tmp91 + 2*theta_l_dot*theta_r_dot);
+    const double _tmp113 = _tmp0*_tmp112 + _tmp110*_tmp111*_tmp3;
+    const double _tmp114 = -_tmp0*_tmp110*_tmp111 + _tmp112*_tmp3;
+    const double _tmp115 = _tmp101*_tmp39 + _tmp108 - 2*_tmp24*_tmp32*theta_l_dot*theta_r_dot + _tmp39*_tmp91 - 2*_tmp4*r*th1_dot*theta_l_dot + _tmp88;
+    const double _tmp116 = -_tmp115;
+    const double _tmp117 = -_tmp104 - _tmp105 - _tmp115 + 2*_tmp4*r*th2_dot*theta_l_dot - _tmp66;
     /* Outputs */
     double _blk_JT[16] = {0.0};
     _blk_JT[0] = _tmp8;
@@ -4205,32 +4193,32 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     _blk_JT[14] = -_tmp14;
     _blk_JT[15] = _tmp17;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp26 + _tmp31 + _tmp50;
-    _blk_Mr[1] = _tmp51;
-    _blk_Mr[2] = _tmp60;
-    _blk_Mr[3] = _tmp62;
-    _blk_Mr[4] = _tmp51;
-    _blk_Mr[5] = -_tmp26 - _tmp31 + _tmp50;
-    _blk_Mr[6] = _tmp64;
-    _blk_Mr[7] = _tmp65;
-    _blk_Mr[8] = _tmp60;
-    _blk_Mr[9] = _tmp64;
-    _blk_Mr[10] = _tmp48 + _tmp58;
-    _blk_Mr[11] = _tmp66;
-    _blk_Mr[12] = _tmp62;
-    _blk_Mr[13] = _tmp65;
-    _blk_Mr[14] = _tmp66;
-    _blk_Mr[15] = _tmp57;
+    _blk_Mr[0] = _tmp26 + _tmp31 + _tmp49;
+    _blk_Mr[1] = _tmp50;
+    _blk_Mr[2] = _tmp59;
+    _blk_Mr[3] = _tmp61;
+    _blk_Mr[4] = _tmp50;
+    _blk_Mr[5] = -_tmp26 - _tmp31 + _tmp49;
+    _blk_Mr[6] = _tmp63;
+    _blk_Mr[7] = _tmp64;
+    _blk_Mr[8] = _tmp59;
+    _blk_Mr[9] = _tmp63;
+    _blk_Mr[10] = _tmp47 + _tmp57;
+    _blk_Mr[11] = _tmp65;
+    _blk_Mr[12] = _tmp61;
+    _blk_Mr[13] = _tmp64;
+    _blk_Mr[14] = _tmp65;
+    _blk_Mr[15] = _tmp56;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = _tmp100*_tmp99 - _tmp101*_tmp99 + _tmp67*(-_tmp69 + _tmp73) + _tmp77*(-_tmp74 + _tmp76) - _tmp83*_tmp84 + _tmp83*_tmp85 + _tmp89 + _tmp90*(_tmp70 + _tmp91 - _tmp92) + _tmp93*_tmp94;
-    _blk_Vr[1] = _tmp100*_tmp105 - _tmp101*_tmp105 + _tmp102*_tmp84 - _tmp102*_tmp85 + _tmp103*_tmp94 + _tmp67*(-_tmp69 - _tmp73) + _tmp77*(-_tmp74 - _tmp76) + _tmp89 + _tmp90*(-_tmp70 - _tmp91 - _tmp92);
-    _blk_Vr[2] = _tmp103*(-_tmp108 + _tmp21*_tmp22*_tmp24*_tmp38*l + _tmp24*_tmp28*_tmp38*l*lc2*m2) - _tmp104*_tmp88 - _tmp106*_tmp71 - _tmp67*_tmp71 + _tmp75*_tmp84 - _tmp75*_tmp85 + _tmp93*(_tmp108 + _tmp80 + _tmp95);
-    _blk_Vr[3] = -_tmp100*_tmp75 + _tmp103*(-_tmp107 + _tmp110) + _tmp109*_tmp72 + _tmp71*_tmp90 - _tmp82*_tmp88 + _tmp93*(_tmp107 + _tmp110);
+    _blk_Vr[0] = _tmp66*(-_tmp68 + _tmp71) + _tmp75*(-_tmp72 + _tmp74) - _tmp81*_tmp82 + _tmp81*_tmp83 + _tmp87 + _tmp88*(_tmp69 + _tmp89 - _tmp90) + _tmp91*_tmp92 + _tmp97*_tmp98 - _tmp97*_tmp99;
+    _blk_Vr[1] = _tmp100*_tmp82 - _tmp100*_tmp83 + _tmp101*_tmp92 + _tmp103*_tmp98 - _tmp103*_tmp99 + _tmp66*(-_tmp68 - _tmp71) + _tmp75*(-_tmp72 - _tmp74) + _tmp87 + _tmp88*(-_tmp69 - _tmp89 - _tmp90);
+    _blk_Vr[2] = _tmp101*(-_tmp107 + _tmp21*_tmp22*_tmp24*_tmp32*l + _tmp24*_tmp28*_tmp32*l*lc2*m2) - _tmp102*_tmp86 - _tmp104*_tmp70 - _tmp105*_tmp70 - _tmp66*_tmp70 + _tmp70*_tmp73*_tmp82 + _tmp91*(_tmp107 + _tmp78 + _tmp93);
+    _blk_Vr[3] = _tmp101*(-_tmp106 + _tmp109) + _tmp108*_tmp70 - _tmp70*_tmp73*_tmp98 + _tmp70*_tmp88 - _tmp80*_tmp86 + _tmp91*(_tmp106 + _tmp109);
     double _blk_Jdv[4] = {0.0};
-    _blk_Jdv[0] = _tmp114;
-    _blk_Jdv[1] = _tmp115;
-    _blk_Jdv[2] = _tmp114 + _tmp118*_tmp16 + _tmp119*_tmp17;
-    _blk_Jdv[3] = _tmp115 + _tmp118*_tmp12 + _tmp119*_tmp14;
+    _blk_Jdv[0] = _tmp113;
+    _blk_Jdv[1] = _tmp114;
+    _blk_Jdv[2] = _tmp113 + _tmp116*_tmp16 + _tmp117*_tmp17;
+    _blk_Jdv[3] = _tmp114 + _tmp116*_tmp12 + _tmp117*_tmp14;
     double _blk_Z[16];
     /* _Z = _JT^-1 _Mr (adjugate over determinant) */
     {
@@ -4519,7 +4507,7 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     _blk_out[1] = _blk_a[1] - _blk_b[1];
     _blk_out[2] = _blk_a[2] - _blk_b[2];
     _blk_out[3] = _blk_a[3] - _blk_b[3];
-    /* Total ops: 352 */
+    /* Total ops: 346 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4583,7 +4571,7 @@ static const nhgen_arg_meta task_operational_bias_args_[] = {
 
 static const nhgen_kernel_meta task_operational_bias_meta_ = {
     "task_operational_bias", "Vbar = J^-T V' - Mbar J' eta (task, eq. 24)", 3, task_operational_bias_args_,
-    1, {4, 1}, 4, 352,
+    1, {4, 1}, 4, 346,
 };
 
 const nhgen_kernel_meta *ddmm_task_operational_bias_meta(void)

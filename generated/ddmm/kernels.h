@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:26b8629cdb95f44b2db317e0bb342e305733309f54b16a39e04b6fd88d9f6816
+// inputs:   sha256:2d0fc6df7cb94930b83ee7f8eaa2238729ed831ff9bdf67ea89d0dcdb5958abf
 // content:  sha256:d7fb065978e720275528bc316526467297070e47cd14ece9b8d281c6ac74ff61
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:3ba67409049202e9aac03655c1ab66ee0817d233a99a6eee195642c61a8897c3
+# inputs:   sha256:20efcfd90df30aca93475139c43ceaf5804bc5107168396298aad6d2e1f7d021
 # content:  sha256:f8336d9d947f04e8e6b164d508f1dc6f6baa995b948cf3d5d6c65397aeeb3a4b
 """Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 

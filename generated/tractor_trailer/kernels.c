@@ -2,8 +2,8 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3ba67409049202e9aac03655c1ab66ee0817d233a99a6eee195642c61a8897c3
-// content:  sha256:fa69cb1d905a84f994be2c92c628eefee225cf55feb9246348b5edd143714871
+// inputs:   sha256:20efcfd90df30aca93475139c43ceaf5804bc5107168396298aad6d2e1f7d021
+// content:  sha256:bc96f9e7cc0199ea16965f15d4de41fb5c16bd3e388dedeb89ee80985a1cd4b8
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *
  * Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -687,13 +687,14 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (3) */
-    const double _tmp0 = (d1*d1);
-    const double _tmp1 = J1 + (e1*e1)*m1;
-    const double _tmp2 = (1.0/2.0)/_tmp0;
+    /* Intermediate terms (4) */
+    const double _tmp0 = (1.0/2.0)*m1;
+    const double _tmp1 = (1.0/(d1*d1));
+    const double _tmp2 = J1*_tmp1;
+    const double _tmp3 = _tmp1*(e1*e1);
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp2*(_tmp0*m1 - _tmp1)*nhgen_cos(2*theta0 - 2*theta1) + _tmp2*(2*_tmp0*m0 + _tmp0*m1 + _tmp1);
+    _blk_out[0] = _tmp0*_tmp3 + _tmp0 + (1.0/2.0)*_tmp2 + m0 + (1.0/2.0)*(-_tmp2 - _tmp3*m1 + m1)*nhgen_cos(2*theta0 - 2*theta1);
     _blk_out[3] = J0 + (d0*d0)*m0;
     /* Total ops: 24 */
     _out[0 * _ld] = _blk_out[0];
@@ -781,13 +782,13 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double e1 = _p[6 * _ld];
     /* Intermediate terms (5) */
     const double _tmp0 = d0*m0;
-    const double _tmp1 = (d1*d1);
-    const double _tmp2 = J1 - _tmp1*m1 + (e1*e1)*m1;
+    const double _tmp1 = (1.0/(d1*d1));
+    const double _tmp2 = J1*_tmp1 + _tmp1*(e1*e1)*m1 - m1;
     const double _tmp3 = v*w;
-    const double _tmp4 = (1.0/4.0)/(d1*d1*d1);
+    const double _tmp4 = (1.0/4.0)/d1;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp0*(w*w) + (v*v)*(-_tmp2*_tmp4*nhgen_cos(theta0 - theta1) + _tmp2*_tmp4*nhgen_cos(3*theta0 - 3*theta1)) + (1.0/2.0)*_tmp2*_tmp3*nhgen_sin(2*theta0 - 2*theta1)/_tmp1;
+    _blk_out[0] = -_tmp0*(w*w) + (1.0/2.0)*_tmp2*_tmp3*nhgen_sin(2*theta0 - 2*theta1) + (v*v)*(-_tmp2*_tmp4*nhgen_cos(theta0 - theta1) + _tmp2*_tmp4*nhgen_cos(3*theta0 - 3*theta1));
     _blk_out[1] = _tmp0*_tmp3;
     /* Total ops: 37 */
     _out[0 * _ld] = _blk_out[0];
@@ -975,29 +976,31 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (10) */
-    const double _tmp0 = theta0 - theta1;
-    const double _tmp1 = (d1*d1);
-    const double _tmp2 = J1 + (e1*e1)*m1;
-    const double _tmp3 = (1.0/2.0)/_tmp1;
-    const double _tmp4 = -_tmp1*m1 + _tmp2;
-    const double _tmp5 = -_tmp4;
+    /* Intermediate terms (12) */
+    const double _tmp0 = (1.0/d1);
+    const double _tmp1 = theta0 - theta1;
+    const double _tmp2 = (1.0/2.0)*m1;
+    const double _tmp3 = (1.0/(d1*d1));
+    const double _tmp4 = J1*_tmp3;
+    const double _tmp5 = _tmp3*(e1*e1);
     const double _tmp6 = 2*theta0 - 2*theta1;
-    const double _tmp7 = d0*m0;
-    const double _tmp8 = v*w;
-    const double _tmp9 = (1.0/4.0)/(d1*d1*d1);
+    const double _tmp7 = _tmp4 + _tmp5*m1 - m1;
+    const double _tmp8 = -_tmp7;
+    const double _tmp9 = d0*m0;
+    const double _tmp10 = v*w;
+    const double _tmp11 = (1.0/4.0)*_tmp0;
     /* Outputs */
     double _blk_qdot[4] = {0.0};
     _blk_qdot[0] = v*nhgen_cos(theta0);
     _blk_qdot[1] = v*nhgen_sin(theta0);
     _blk_qdot[2] = w;
-    _blk_qdot[3] = v*nhgen_sin(_tmp0)/d1;
+    _blk_qdot[3] = _tmp0*v*nhgen_sin(_tmp1);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp3*_tmp5*nhgen_cos(_tmp6) + _tmp3*(2*_tmp1*m0 + _tmp1*m1 + _tmp2);
+    _blk_Mr[0] = _tmp2*_tmp5 + _tmp2 + (1.0/2.0)*_tmp4 + (1.0/2.0)*_tmp8*nhgen_cos(_tmp6) + m0;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = _tmp3*_tmp4*_tmp8*nhgen_sin(_tmp6) - _tmp7*(w*w) + (v*v)*(_tmp4*_tmp9*nhgen_cos(3*theta0 - 3*theta1) + _tmp5*_tmp9*nhgen_cos(_tmp0));
-    _blk_Vr[1] = _tmp7*_tmp8;
+    _blk_Vr[0] = (1.0/2.0)*_tmp10*_tmp7*nhgen_sin(_tmp6) - _tmp9*(w*w) + (v*v)*(_tmp11*_tmp7*nhgen_cos(3*theta0 - 3*theta1) + _tmp11*_tmp8*nhgen_cos(_tmp1));
+    _blk_Vr[1] = _tmp10*_tmp9;
     double _blk_rhs[2];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1025,7 +1028,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[3] = _blk_qdot[3];
     _blk_out[4] = _blk_etad[0];
     _blk_out[5] = _blk_etad[1];
-    /* Total ops: 59 */
+    /* Total ops: 58 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1095,7 +1098,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {6, 1}, 6, 59,
+    1, {6, 1}, 6, 58,
 };
 
 const nhgen_kernel_meta *tractor_trailer_forward_dynamics_meta(void)
@@ -1120,30 +1123,31 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (9) */
-    const double _tmp0 = (d1*d1);
-    const double _tmp1 = J1 + (e1*e1)*m1;
-    const double _tmp2 = (1.0/2.0)/_tmp0;
-    const double _tmp3 = -_tmp0*m1 + _tmp1;
-    const double _tmp4 = -_tmp3;
-    const double _tmp5 = 2*theta0 - 2*theta1;
-    const double _tmp6 = d0*m0;
-    const double _tmp7 = v*w;
-    const double _tmp8 = (1.0/4.0)/(d1*d1*d1);
+    /* Intermediate terms (10) */
+    const double _tmp0 = (1.0/2.0)*m1;
+    const double _tmp1 = (1.0/(d1*d1));
+    const double _tmp2 = J1*_tmp1;
+    const double _tmp3 = _tmp1*(e1*e1);
+    const double _tmp4 = 2*theta0 - 2*theta1;
+    const double _tmp5 = _tmp2 + _tmp3*m1 - m1;
+    const double _tmp6 = -_tmp5;
+    const double _tmp7 = d0*m0;
+    const double _tmp8 = v*w;
+    const double _tmp9 = (1.0/4.0)/d1;
     /* Outputs */
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp2*_tmp4*nhgen_cos(_tmp5) + _tmp2*(2*_tmp0*m0 + _tmp0*m1 + _tmp1);
+    _blk_Mr[0] = _tmp0*_tmp3 + _tmp0 + (1.0/2.0)*_tmp2 + (1.0/2.0)*_tmp6*nhgen_cos(_tmp4) + m0;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = _tmp2*_tmp3*_tmp7*nhgen_sin(_tmp5) - _tmp6*(w*w) + (v*v)*(_tmp3*_tmp8*nhgen_cos(3*theta0 - 3*theta1) + _tmp4*_tmp8*nhgen_cos(theta0 - theta1));
-    _blk_Vr[1] = _tmp6*_tmp7;
+    _blk_Vr[0] = (1.0/2.0)*_tmp5*_tmp8*nhgen_sin(_tmp4) - _tmp7*(w*w) + (v*v)*(_tmp5*_tmp9*nhgen_cos(3*theta0 - 3*theta1) + _tmp6*_tmp9*nhgen_cos(theta0 - theta1));
+    _blk_Vr[1] = _tmp7*_tmp8;
     double _blk_Mu[2];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld];
     _blk_Mu[1] = _blk_Mr[2]*_u[0 * _ld] + _blk_Mr[3]*_u[1 * _ld];
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 52 */
+    /* Total ops: 51 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1209,7 +1213,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {2, 1}, 2, 52,
+    1, {2, 1}, 2, 51,
 };
 
 const nhgen_kernel_meta *tractor_trailer_linearizing_torque_meta(void)
@@ -1871,21 +1875,22 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
     const double L = _p[7 * _ld];
-    /* Intermediate terms (14) */
+    /* Intermediate terms (15) */
     const double _tmp0 = nhgen_cos(theta0);
     const double _tmp1 = nhgen_sin(theta0);
     const double _tmp2 = L*_tmp1;
     const double _tmp3 = L*_tmp0;
     const double _tmp4 = v*w;
     const double _tmp5 = (w*w);
-    const double _tmp6 = (d1*d1);
-    const double _tmp7 = J1 + (e1*e1)*m1;
-    const double _tmp8 = (1.0/2.0)/_tmp6;
-    const double _tmp9 = -_tmp6*m1 + _tmp7;
-    const double _tmp10 = -_tmp9;
-    const double _tmp11 = 2*theta0 - 2*theta1;
-    const double _tmp12 = d0*m0;
-    const double _tmp13 = (1.0/4.0)/(d1*d1*d1);
+    const double _tmp6 = (1.0/2.0)*m1;
+    const double _tmp7 = (1.0/(d1*d1));
+    const double _tmp8 = J1*_tmp7;
+    const double _tmp9 = _tmp7*(e1*e1);
+    const double _tmp10 = 2*theta0 - 2*theta1;
+    const double _tmp11 = _tmp8 + _tmp9*m1 - m1;
+    const double _tmp12 = -_tmp11;
+    const double _tmp13 = d0*m0;
+    const double _tmp14 = (1.0/4.0)/d1;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = _tmp0;
@@ -1896,11 +1901,11 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     _blk_drift[0] = -_tmp1*_tmp4 - _tmp3*_tmp5;
     _blk_drift[1] = _tmp0*v*w - _tmp2*_tmp5;
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp10*_tmp8*nhgen_cos(_tmp11) + _tmp8*(2*_tmp6*m0 + _tmp6*m1 + _tmp7);
+    _blk_Mr[0] = (1.0/2.0)*_tmp12*nhgen_cos(_tmp10) + _tmp6*_tmp9 + _tmp6 + (1.0/2.0)*_tmp8 + m0;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp12*_tmp5 + _tmp4*_tmp8*_tmp9*nhgen_sin(_tmp11) + (v*v)*(_tmp10*_tmp13*nhgen_cos(theta0 - theta1) + _tmp13*_tmp9*nhgen_cos(3*theta0 - 3*theta1));
-    _blk_Vr[1] = _tmp12*_tmp4;
+    _blk_Vr[0] = (1.0/2.0)*_tmp11*_tmp4*nhgen_sin(_tmp10) - _tmp13*_tmp5 + (v*v)*(_tmp11*_tmp14*nhgen_cos(3*theta0 - 3*theta1) + _tmp12*_tmp14*nhgen_cos(theta0 - theta1));
+    _blk_Vr[1] = _tmp13*_tmp4;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -1927,7 +1932,7 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 65 */
+    /* Total ops: 64 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1993,7 +1998,7 @@ static const nhgen_arg_meta lookahead_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta lookahead_linearizing_torque_meta_ = {
     "lookahead_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)", 4, lookahead_linearizing_torque_args_,
-    1, {2, 1}, 2, 65,
+    1, {2, 1}, 2, 64,
 };
 
 const nhgen_kernel_meta *tractor_trailer_lookahead_linearizing_torque_meta(void)
@@ -2661,30 +2666,30 @@ NHGEN_INLINE void eval_headings_linearizing_torque(const double *_q, const doubl
     /* Intermediate terms (14) */
     const double _tmp0 = (1.0/d1);
     const double _tmp1 = theta0 - theta1;
-    const double _tmp2 = nhgen_cos(_tmp1);
+    const double _tmp2 = _tmp0*nhgen_cos(_tmp1);
     const double _tmp3 = v*w;
-    const double _tmp4 = (v*v);
-    const double _tmp5 = 2*theta0 - 2*theta1;
-    const double _tmp6 = (d1*d1);
-    const double _tmp7 = (1.0/2.0)/_tmp6;
-    const double _tmp8 = _tmp7*nhgen_sin(_tmp5);
-    const double _tmp9 = J1 + (e1*e1)*m1;
-    const double _tmp10 = -_tmp6*m1 + _tmp9;
-    const double _tmp11 = -_tmp10;
-    const double _tmp12 = d0*m0;
-    const double _tmp13 = (1.0/4.0)/(d1*d1*d1);
+    const double _tmp4 = (1.0/(d1*d1));
+    const double _tmp5 = (v*v);
+    const double _tmp6 = 2*theta0 - 2*theta1;
+    const double _tmp7 = (1.0/2.0)*nhgen_sin(_tmp6);
+    const double _tmp8 = (1.0/2.0)*m1;
+    const double _tmp9 = J1*_tmp4;
+    const double _tmp10 = _tmp4*(e1*e1);
+    const double _tmp11 = _tmp10*m1 + _tmp9 - m1;
+    const double _tmp12 = -_tmp11;
+    const double _tmp13 = d0*m0;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = _tmp0*nhgen_sin(_tmp1);
     _blk_Phi[3] = 1;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp8;
+    _blk_drift[0] = _tmp2*_tmp3 - _tmp4*_tmp5*_tmp7;
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp11*_tmp7*nhgen_cos(_tmp5) + _tmp7*(2*_tmp6*m0 + _tmp6*m1 + _tmp9);
+    _blk_Mr[0] = _tmp10*_tmp8 + (1.0/2.0)*_tmp12*nhgen_cos(_tmp6) + _tmp8 + (1.0/2.0)*_tmp9 + m0;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = _tmp10*_tmp3*_tmp8 - _tmp12*(w*w) + _tmp4*(_tmp10*_tmp13*nhgen_cos(3*theta0 - 3*theta1) + _tmp11*_tmp13*_tmp2);
-    _blk_Vr[1] = _tmp12*_tmp3;
+    _blk_Vr[0] = _tmp11*_tmp3*_tmp7 - _tmp13*(w*w) + _tmp5*((1.0/4.0)*_tmp0*_tmp11*nhgen_cos(3*theta0 - 3*theta1) + (1.0/4.0)*_tmp12*_tmp2);
+    _blk_Vr[1] = _tmp13*_tmp3;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -2711,7 +2716,7 @@ NHGEN_INLINE void eval_headings_linearizing_torque(const double *_q, const doubl
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 59 */
+    /* Total ops: 58 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2777,7 +2782,7 @@ static const nhgen_arg_meta headings_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta headings_linearizing_torque_meta_ = {
     "headings_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings)", 4, headings_linearizing_torque_args_,
-    1, {2, 1}, 2, 59,
+    1, {2, 1}, 2, 58,
 };
 
 const nhgen_kernel_meta *tractor_trailer_headings_linearizing_torque_meta(void)

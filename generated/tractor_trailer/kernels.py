@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:3ba67409049202e9aac03655c1ab66ee0817d233a99a6eee195642c61a8897c3
-# content:  sha256:8b4ddf2296847c3f32acef22b7fada380e29ef1c382bf33d69c2d5bfb0f4b211
+# inputs:   sha256:20efcfd90df30aca93475139c43ceaf5804bc5107168396298aad6d2e1f7d021
+# content:  sha256:7bc818e9fbf9e7ee47eb38a182740c7c11cd4df05b3ab83fbd9fcb6d78f0da9c
 """Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -354,10 +354,11 @@ def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
     _, _, theta0, theta1, = _q
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = d1**2
-    _tmp1 = J1 + e1**2*m1
-    _tmp2 = (1/2)/_tmp0
-    _out = [[_tmp2*(_tmp0*m1 - _tmp1)*math.cos(2*theta0 - 2*theta1) + _tmp2*(2*_tmp0*m0 + _tmp0*m1 + _tmp1), 0, ], [0, J0 + d0**2*m0, ], ]
+    _tmp0 = (1/2)*m1
+    _tmp1 = 1/d1**2
+    _tmp2 = J1*_tmp1
+    _tmp3 = _tmp1*e1**2
+    _out = [[_tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + m0 + (1/2)*(-_tmp2 - _tmp3*m1 + m1)*math.cos(2*theta0 - 2*theta1), 0, ], [0, J0 + d0**2*m0, ], ]
     return _out
 
 
@@ -379,13 +380,14 @@ def reduced_mass_matrix(q, p):
     _batch = _batch_shape(_q, _p)
     _, _, theta0, theta1, = _split(_q)
     m0, J0, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (3)
-    _tmp0 = d1**2
-    _tmp1 = J1 + e1**2*m1
-    _tmp2 = (1/2)/_tmp0
+    # Intermediate terms (4)
+    _tmp0 = (1/2)*m1
+    _tmp1 = 1/d1**2
+    _tmp2 = J1*_tmp1
+    _tmp3 = _tmp1*e1**2
     # Outputs
     _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = _tmp2*(_tmp0*m1 - _tmp1)*np.cos(2*theta0 - 2*theta1) + _tmp2*(2*_tmp0*m0 + _tmp0*m1 + _tmp1)
+    _out[..., 0, 0] = _tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + m0 + (1/2)*(-_tmp2 - _tmp3*m1 + m1)*np.cos(2*theta0 - 2*theta1)
     _out[..., 1, 1] = J0 + d0**2*m0
     # Total ops: 24
     return _out
@@ -397,11 +399,11 @@ def _reduced_bias_single(_q, _eta, _p):
     v, w, = _eta
     m0, _, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = d0*m0
-    _tmp1 = d1**2
-    _tmp2 = J1 - _tmp1*m1 + e1**2*m1
+    _tmp1 = 1/d1**2
+    _tmp2 = J1*_tmp1 + _tmp1*e1**2*m1 - m1
     _tmp3 = v*w
-    _tmp4 = (1/4)/d1**3
-    _out = [-_tmp0*w**2 + v**2*(-_tmp2*_tmp4*math.cos(theta0 - theta1) + _tmp2*_tmp4*math.cos(3*theta0 - 3*theta1)) + (1/2)*_tmp2*_tmp3*math.sin(2*theta0 - 2*theta1)/_tmp1, _tmp0*_tmp3, ]
+    _tmp4 = (1/4)/d1
+    _out = [-_tmp0*w**2 + (1/2)*_tmp2*_tmp3*math.sin(2*theta0 - 2*theta1) + v**2*(-_tmp2*_tmp4*math.cos(theta0 - theta1) + _tmp2*_tmp4*math.cos(3*theta0 - 3*theta1)), _tmp0*_tmp3, ]
     return _out
 
 
@@ -427,13 +429,13 @@ def reduced_bias(q, eta, p):
     m0, _, d0, m1, J1, d1, e1, _, = _split(_p)
     # Intermediate terms (5)
     _tmp0 = d0*m0
-    _tmp1 = d1**2
-    _tmp2 = J1 - _tmp1*m1 + e1**2*m1
+    _tmp1 = 1/d1**2
+    _tmp2 = J1*_tmp1 + _tmp1*e1**2*m1 - m1
     _tmp3 = v*w
-    _tmp4 = (1/4)/d1**3
+    _tmp4 = (1/4)/d1
     # Outputs
     _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -_tmp0*w**2 + v**2*(-_tmp2*_tmp4*np.cos(theta0 - theta1) + _tmp2*_tmp4*np.cos(3*theta0 - 3*theta1)) + (1/2)*_tmp2*_tmp3*np.sin(2*theta0 - 2*theta1)/_tmp1
+    _out[..., 0] = -_tmp0*w**2 + (1/2)*_tmp2*_tmp3*np.sin(2*theta0 - 2*theta1) + v**2*(-_tmp2*_tmp4*np.cos(theta0 - theta1) + _tmp2*_tmp4*np.cos(3*theta0 - 3*theta1))
     _out[..., 1] = _tmp0*_tmp3
     # Total ops: 37
     return _out
@@ -499,19 +501,21 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _, _, theta0, theta1, = _q
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = theta0 - theta1
-    _tmp1 = d1**2
-    _tmp2 = J1 + e1**2*m1
-    _tmp3 = (1/2)/_tmp1
-    _tmp4 = -_tmp1*m1 + _tmp2
-    _tmp5 = -_tmp4
+    _tmp0 = 1/d1
+    _tmp1 = theta0 - theta1
+    _tmp2 = (1/2)*m1
+    _tmp3 = 1/d1**2
+    _tmp4 = J1*_tmp3
+    _tmp5 = _tmp3*e1**2
     _tmp6 = 2*theta0 - 2*theta1
-    _tmp7 = d0*m0
-    _tmp8 = v*w
-    _tmp9 = (1/4)/d1**3
-    _qdot = [v*math.cos(theta0), v*math.sin(theta0), w, v*math.sin(_tmp0)/d1, ]
-    _Mr = [[_tmp3*_tmp5*math.cos(_tmp6) + _tmp3*(2*_tmp1*m0 + _tmp1*m1 + _tmp2), 0, ], [0, J0 + d0**2*m0, ], ]
-    _Vr = [_tmp3*_tmp4*_tmp8*math.sin(_tmp6) - _tmp7*w**2 + v**2*(_tmp4*_tmp9*math.cos(3*theta0 - 3*theta1) + _tmp5*_tmp9*math.cos(_tmp0)), _tmp7*_tmp8, ]
+    _tmp7 = _tmp4 + _tmp5*m1 - m1
+    _tmp8 = -_tmp7
+    _tmp9 = d0*m0
+    _tmp10 = v*w
+    _tmp11 = (1/4)*_tmp0
+    _qdot = [v*math.cos(theta0), v*math.sin(theta0), w, _tmp0*v*math.sin(_tmp1), ]
+    _Mr = [[_tmp2*_tmp5 + _tmp2 + (1/2)*_tmp4 + (1/2)*_tmp8*math.cos(_tmp6) + m0, 0, ], [0, J0 + d0**2*m0, ], ]
+    _Vr = [(1/2)*_tmp10*_tmp7*math.sin(_tmp6) - _tmp9*w**2 + v**2*(_tmp11*_tmp7*math.cos(3*theta0 - 3*theta1) + _tmp11*_tmp8*math.cos(_tmp1)), _tmp10*_tmp9, ]
     _rhs = _sub(_tau, _Vr)
     _a0_0 = _Mr[0][0]
     _a0_1 = _Mr[0][1]
@@ -547,29 +551,31 @@ def forward_dynamics(q, eta, tau, p):
     _, _, theta0, theta1, = _split(_q)
     v, w, = _split(_eta)
     m0, J0, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (10)
-    _tmp0 = theta0 - theta1
-    _tmp1 = d1**2
-    _tmp2 = J1 + e1**2*m1
-    _tmp3 = (1/2)/_tmp1
-    _tmp4 = -_tmp1*m1 + _tmp2
-    _tmp5 = -_tmp4
+    # Intermediate terms (12)
+    _tmp0 = 1/d1
+    _tmp1 = theta0 - theta1
+    _tmp2 = (1/2)*m1
+    _tmp3 = 1/d1**2
+    _tmp4 = J1*_tmp3
+    _tmp5 = _tmp3*e1**2
     _tmp6 = 2*theta0 - 2*theta1
-    _tmp7 = d0*m0
-    _tmp8 = v*w
-    _tmp9 = (1/4)/d1**3
+    _tmp7 = _tmp4 + _tmp5*m1 - m1
+    _tmp8 = -_tmp7
+    _tmp9 = d0*m0
+    _tmp10 = v*w
+    _tmp11 = (1/4)*_tmp0
     # Outputs
     _qdot = np.zeros(_batch + (4,))
     _qdot[..., 0] = v*np.cos(theta0)
     _qdot[..., 1] = v*np.sin(theta0)
     _qdot[..., 2] = w
-    _qdot[..., 3] = v*np.sin(_tmp0)/d1
+    _qdot[..., 3] = _tmp0*v*np.sin(_tmp1)
     _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp3*_tmp5*np.cos(_tmp6) + _tmp3*(2*_tmp1*m0 + _tmp1*m1 + _tmp2)
+    _Mr[..., 0, 0] = _tmp2*_tmp5 + _tmp2 + (1/2)*_tmp4 + (1/2)*_tmp8*np.cos(_tmp6) + m0
     _Mr[..., 1, 1] = J0 + d0**2*m0
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = _tmp3*_tmp4*_tmp8*np.sin(_tmp6) - _tmp7*w**2 + v**2*(_tmp4*_tmp9*np.cos(3*theta0 - 3*theta1) + _tmp5*_tmp9*np.cos(_tmp0))
-    _Vr[..., 1] = _tmp7*_tmp8
+    _Vr[..., 0] = (1/2)*_tmp10*_tmp7*np.sin(_tmp6) - _tmp9*w**2 + v**2*(_tmp11*_tmp7*np.cos(3*theta0 - 3*theta1) + _tmp11*_tmp8*np.cos(_tmp1))
+    _Vr[..., 1] = _tmp10*_tmp9
     _rhs = _tau - _Vr
     # _etad = _Mr^-1 _rhs (adjugate over determinant)
     _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Mr.reshape(_batch + (4,)))
@@ -580,7 +586,7 @@ def forward_dynamics(q, eta, tau, p):
     _etad[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
     _etad[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     _out = np.concatenate([_qdot, _etad], axis=-1)
-    # Total ops: 59
+    # Total ops: 58
     return _out
 
 
@@ -589,17 +595,18 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _, _, theta0, theta1, = _q
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = d1**2
-    _tmp1 = J1 + e1**2*m1
-    _tmp2 = (1/2)/_tmp0
-    _tmp3 = -_tmp0*m1 + _tmp1
-    _tmp4 = -_tmp3
-    _tmp5 = 2*theta0 - 2*theta1
-    _tmp6 = d0*m0
-    _tmp7 = v*w
-    _tmp8 = (1/4)/d1**3
-    _Mr = [[_tmp2*_tmp4*math.cos(_tmp5) + _tmp2*(2*_tmp0*m0 + _tmp0*m1 + _tmp1), 0, ], [0, J0 + d0**2*m0, ], ]
-    _Vr = [_tmp2*_tmp3*_tmp7*math.sin(_tmp5) - _tmp6*w**2 + v**2*(_tmp3*_tmp8*math.cos(3*theta0 - 3*theta1) + _tmp4*_tmp8*math.cos(theta0 - theta1)), _tmp6*_tmp7, ]
+    _tmp0 = (1/2)*m1
+    _tmp1 = 1/d1**2
+    _tmp2 = J1*_tmp1
+    _tmp3 = _tmp1*e1**2
+    _tmp4 = 2*theta0 - 2*theta1
+    _tmp5 = _tmp2 + _tmp3*m1 - m1
+    _tmp6 = -_tmp5
+    _tmp7 = d0*m0
+    _tmp8 = v*w
+    _tmp9 = (1/4)/d1
+    _Mr = [[_tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + (1/2)*_tmp6*math.cos(_tmp4) + m0, 0, ], [0, J0 + d0**2*m0, ], ]
+    _Vr = [(1/2)*_tmp5*_tmp8*math.sin(_tmp4) - _tmp7*w**2 + v**2*(_tmp5*_tmp9*math.cos(3*theta0 - 3*theta1) + _tmp6*_tmp9*math.cos(theta0 - theta1)), _tmp7*_tmp8, ]
     _Mu = _matvec(_Mr, _u)
     _out = _add(_Mu, _Vr)
     return _out
@@ -626,26 +633,27 @@ def linearizing_torque(q, eta, u, p):
     _, _, theta0, theta1, = _split(_q)
     v, w, = _split(_eta)
     m0, J0, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (9)
-    _tmp0 = d1**2
-    _tmp1 = J1 + e1**2*m1
-    _tmp2 = (1/2)/_tmp0
-    _tmp3 = -_tmp0*m1 + _tmp1
-    _tmp4 = -_tmp3
-    _tmp5 = 2*theta0 - 2*theta1
-    _tmp6 = d0*m0
-    _tmp7 = v*w
-    _tmp8 = (1/4)/d1**3
+    # Intermediate terms (10)
+    _tmp0 = (1/2)*m1
+    _tmp1 = 1/d1**2
+    _tmp2 = J1*_tmp1
+    _tmp3 = _tmp1*e1**2
+    _tmp4 = 2*theta0 - 2*theta1
+    _tmp5 = _tmp2 + _tmp3*m1 - m1
+    _tmp6 = -_tmp5
+    _tmp7 = d0*m0
+    _tmp8 = v*w
+    _tmp9 = (1/4)/d1
     # Outputs
     _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp2*_tmp4*np.cos(_tmp5) + _tmp2*(2*_tmp0*m0 + _tmp0*m1 + _tmp1)
+    _Mr[..., 0, 0] = _tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + (1/2)*_tmp6*np.cos(_tmp4) + m0
     _Mr[..., 1, 1] = J0 + d0**2*m0
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = _tmp2*_tmp3*_tmp7*np.sin(_tmp5) - _tmp6*w**2 + v**2*(_tmp3*_tmp8*np.cos(3*theta0 - 3*theta1) + _tmp4*_tmp8*np.cos(theta0 - theta1))
-    _Vr[..., 1] = _tmp6*_tmp7
+    _Vr[..., 0] = (1/2)*_tmp5*_tmp8*np.sin(_tmp4) - _tmp7*w**2 + v**2*(_tmp5*_tmp9*np.cos(3*theta0 - 3*theta1) + _tmp6*_tmp9*np.cos(theta0 - theta1))
+    _Vr[..., 1] = _tmp7*_tmp8
     _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 52
+    # Total ops: 51
     return _out
 
 
@@ -949,18 +957,19 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp3 = L*_tmp0
     _tmp4 = v*w
     _tmp5 = w**2
-    _tmp6 = d1**2
-    _tmp7 = J1 + e1**2*m1
-    _tmp8 = (1/2)/_tmp6
-    _tmp9 = -_tmp6*m1 + _tmp7
-    _tmp10 = -_tmp9
-    _tmp11 = 2*theta0 - 2*theta1
-    _tmp12 = d0*m0
-    _tmp13 = (1/4)/d1**3
+    _tmp6 = (1/2)*m1
+    _tmp7 = 1/d1**2
+    _tmp8 = J1*_tmp7
+    _tmp9 = _tmp7*e1**2
+    _tmp10 = 2*theta0 - 2*theta1
+    _tmp11 = _tmp8 + _tmp9*m1 - m1
+    _tmp12 = -_tmp11
+    _tmp13 = d0*m0
+    _tmp14 = (1/4)/d1
     _Phi = [[_tmp0, -_tmp2, ], [_tmp1, _tmp3, ], ]
     _drift = [-_tmp1*_tmp4 - _tmp3*_tmp5, _tmp0*v*w - _tmp2*_tmp5, ]
-    _Mr = [[_tmp10*_tmp8*math.cos(_tmp11) + _tmp8*(2*_tmp6*m0 + _tmp6*m1 + _tmp7), 0, ], [0, J0 + d0**2*m0, ], ]
-    _Vr = [-_tmp12*_tmp5 + _tmp4*_tmp8*_tmp9*math.sin(_tmp11) + v**2*(_tmp10*_tmp13*math.cos(theta0 - theta1) + _tmp13*_tmp9*math.cos(3*theta0 - 3*theta1)), _tmp12*_tmp4, ]
+    _Mr = [[(1/2)*_tmp12*math.cos(_tmp10) + _tmp6*_tmp9 + _tmp6 + (1/2)*_tmp8 + m0, 0, ], [0, J0 + d0**2*m0, ], ]
+    _Vr = [(1/2)*_tmp11*_tmp4*math.sin(_tmp10) - _tmp13*_tmp5 + v**2*(_tmp11*_tmp14*math.cos(3*theta0 - 3*theta1) + _tmp12*_tmp14*math.cos(theta0 - theta1)), _tmp13*_tmp4, ]
     _e = _sub(_v, _drift)
     _a0_0 = _Phi[0][0]
     _a0_1 = _Phi[0][1]
@@ -997,21 +1006,22 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _, _, theta0, theta1, = _split(_q)
     v, w, = _split(_eta)
     m0, J0, d0, m1, J1, d1, e1, L, = _split(_p)
-    # Intermediate terms (14)
+    # Intermediate terms (15)
     _tmp0 = np.cos(theta0)
     _tmp1 = np.sin(theta0)
     _tmp2 = L*_tmp1
     _tmp3 = L*_tmp0
     _tmp4 = v*w
     _tmp5 = w**2
-    _tmp6 = d1**2
-    _tmp7 = J1 + e1**2*m1
-    _tmp8 = (1/2)/_tmp6
-    _tmp9 = -_tmp6*m1 + _tmp7
-    _tmp10 = -_tmp9
-    _tmp11 = 2*theta0 - 2*theta1
-    _tmp12 = d0*m0
-    _tmp13 = (1/4)/d1**3
+    _tmp6 = (1/2)*m1
+    _tmp7 = 1/d1**2
+    _tmp8 = J1*_tmp7
+    _tmp9 = _tmp7*e1**2
+    _tmp10 = 2*theta0 - 2*theta1
+    _tmp11 = _tmp8 + _tmp9*m1 - m1
+    _tmp12 = -_tmp11
+    _tmp13 = d0*m0
+    _tmp14 = (1/4)/d1
     # Outputs
     _Phi = np.zeros(_batch + (2, 2))
     _Phi[..., 0, 0] = _tmp0
@@ -1022,11 +1032,11 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _drift[..., 0] = -_tmp1*_tmp4 - _tmp3*_tmp5
     _drift[..., 1] = _tmp0*v*w - _tmp2*_tmp5
     _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp10*_tmp8*np.cos(_tmp11) + _tmp8*(2*_tmp6*m0 + _tmp6*m1 + _tmp7)
+    _Mr[..., 0, 0] = (1/2)*_tmp12*np.cos(_tmp10) + _tmp6*_tmp9 + _tmp6 + (1/2)*_tmp8 + m0
     _Mr[..., 1, 1] = J0 + d0**2*m0
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -_tmp12*_tmp5 + _tmp4*_tmp8*_tmp9*np.sin(_tmp11) + v**2*(_tmp10*_tmp13*np.cos(theta0 - theta1) + _tmp13*_tmp9*np.cos(3*theta0 - 3*theta1))
-    _Vr[..., 1] = _tmp12*_tmp4
+    _Vr[..., 0] = (1/2)*_tmp11*_tmp4*np.sin(_tmp10) - _tmp13*_tmp5 + v**2*(_tmp11*_tmp14*np.cos(3*theta0 - 3*theta1) + _tmp12*_tmp14*np.cos(theta0 - theta1))
+    _Vr[..., 1] = _tmp13*_tmp4
     _e = _v - _drift
     # _uu = _Phi^-1 _e (adjugate over determinant)
     _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
@@ -1038,7 +1048,7 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 65
+    # Total ops: 64
     return _out
 
 
@@ -1326,22 +1336,22 @@ def _headings_linearizing_torque_single(_q, _eta, _v, _p):
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1
     _tmp1 = theta0 - theta1
-    _tmp2 = math.cos(_tmp1)
+    _tmp2 = _tmp0*math.cos(_tmp1)
     _tmp3 = v*w
-    _tmp4 = v**2
-    _tmp5 = 2*theta0 - 2*theta1
-    _tmp6 = d1**2
-    _tmp7 = (1/2)/_tmp6
-    _tmp8 = _tmp7*math.sin(_tmp5)
-    _tmp9 = J1 + e1**2*m1
-    _tmp10 = -_tmp6*m1 + _tmp9
-    _tmp11 = -_tmp10
-    _tmp12 = d0*m0
-    _tmp13 = (1/4)/d1**3
+    _tmp4 = 1/d1**2
+    _tmp5 = v**2
+    _tmp6 = 2*theta0 - 2*theta1
+    _tmp7 = (1/2)*math.sin(_tmp6)
+    _tmp8 = (1/2)*m1
+    _tmp9 = J1*_tmp4
+    _tmp10 = _tmp4*e1**2
+    _tmp11 = _tmp10*m1 + _tmp9 - m1
+    _tmp12 = -_tmp11
+    _tmp13 = d0*m0
     _Phi = [[_tmp0*math.sin(_tmp1), 0, ], [0, 1, ], ]
-    _drift = [_tmp0*_tmp2*_tmp3 - _tmp4*_tmp8, 0, ]
-    _Mr = [[_tmp11*_tmp7*math.cos(_tmp5) + _tmp7*(2*_tmp6*m0 + _tmp6*m1 + _tmp9), 0, ], [0, J0 + d0**2*m0, ], ]
-    _Vr = [_tmp10*_tmp3*_tmp8 - _tmp12*w**2 + _tmp4*(_tmp10*_tmp13*math.cos(3*theta0 - 3*theta1) + _tmp11*_tmp13*_tmp2), _tmp12*_tmp3, ]
+    _drift = [_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7, 0, ]
+    _Mr = [[_tmp10*_tmp8 + (1/2)*_tmp12*math.cos(_tmp6) + _tmp8 + (1/2)*_tmp9 + m0, 0, ], [0, J0 + d0**2*m0, ], ]
+    _Vr = [_tmp11*_tmp3*_tmp7 - _tmp13*w**2 + _tmp5*((1/4)*_tmp0*_tmp11*math.cos(3*theta0 - 3*theta1) + (1/4)*_tmp12*_tmp2), _tmp13*_tmp3, ]
     _e = _sub(_v, _drift)
     _a0_0 = _Phi[0][0]
     _a0_1 = _Phi[0][1]
@@ -1381,30 +1391,30 @@ def headings_linearizing_torque(q, eta, v, p):
     # Intermediate terms (14)
     _tmp0 = 1/d1
     _tmp1 = theta0 - theta1
-    _tmp2 = np.cos(_tmp1)
+    _tmp2 = _tmp0*np.cos(_tmp1)
     _tmp3 = v*w
-    _tmp4 = v**2
-    _tmp5 = 2*theta0 - 2*theta1
-    _tmp6 = d1**2
-    _tmp7 = (1/2)/_tmp6
-    _tmp8 = _tmp7*np.sin(_tmp5)
-    _tmp9 = J1 + e1**2*m1
-    _tmp10 = -_tmp6*m1 + _tmp9
-    _tmp11 = -_tmp10
-    _tmp12 = d0*m0
-    _tmp13 = (1/4)/d1**3
+    _tmp4 = 1/d1**2
+    _tmp5 = v**2
+    _tmp6 = 2*theta0 - 2*theta1
+    _tmp7 = (1/2)*np.sin(_tmp6)
+    _tmp8 = (1/2)*m1
+    _tmp9 = J1*_tmp4
+    _tmp10 = _tmp4*e1**2
+    _tmp11 = _tmp10*m1 + _tmp9 - m1
+    _tmp12 = -_tmp11
+    _tmp13 = d0*m0
     # Outputs
     _Phi = np.zeros(_batch + (2, 2))
     _Phi[..., 0, 0] = _tmp0*np.sin(_tmp1)
     _Phi[..., 1, 1] = 1
     _drift = np.zeros(_batch + (2,))
-    _drift[..., 0] = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp8
+    _drift[..., 0] = _tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
     _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp11*_tmp7*np.cos(_tmp5) + _tmp7*(2*_tmp6*m0 + _tmp6*m1 + _tmp9)
+    _Mr[..., 0, 0] = _tmp10*_tmp8 + (1/2)*_tmp12*np.cos(_tmp6) + _tmp8 + (1/2)*_tmp9 + m0
     _Mr[..., 1, 1] = J0 + d0**2*m0
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = _tmp10*_tmp3*_tmp8 - _tmp12*w**2 + _tmp4*(_tmp10*_tmp13*np.cos(3*theta0 - 3*theta1) + _tmp11*_tmp13*_tmp2)
-    _Vr[..., 1] = _tmp12*_tmp3
+    _Vr[..., 0] = _tmp11*_tmp3*_tmp7 - _tmp13*w**2 + _tmp5*((1/4)*_tmp0*_tmp11*np.cos(3*theta0 - 3*theta1) + (1/4)*_tmp12*_tmp2)
+    _Vr[..., 1] = _tmp13*_tmp3
     _e = _v - _drift
     # _uu = _Phi^-1 _e (adjugate over determinant)
     _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
@@ -1416,5 +1426,5 @@ def headings_linearizing_torque(q, eta, v, p):
     _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 59
+    # Total ops: 58
     return _out

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:4b50cdd61a1654c0a906a74ca87b7e34dc572c052cb86e4f212ceafc87a2697b
-// content:  sha256:d441f9293f6192661edad8c3afc94541a0dbaa01b0f7912806c5e9e9a342604b
+// inputs:   sha256:abaf34f6ae4365a06c2152bb6f957c45915307b738e356595fae95e259fe9cd7
+// content:  sha256:9707e8ccbd9f792e1ba921b9a6a7361d857fde0dcf69322d64e152e251179610
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -126,7 +126,7 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (15) */
+    /* Intermediate terms (16) */
     const double _tmp0 = 2*m_w;
     const double _tmp1 = _tmp0 + m_c;
     const double _tmp2 = (1.0/2.0)*d*m_c*r/b;
@@ -135,13 +135,14 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double _tmp5 = _tmp2*nhgen_cos(phi);
     const double _tmp6 = -_tmp5;
     const double _tmp7 = (r*r);
-    const double _tmp8 = 2*I_m;
-    const double _tmp9 = (b*b);
-    const double _tmp10 = (d*d)*m_c;
-    const double _tmp11 = _tmp0*_tmp9;
-    const double _tmp12 = (1.0/4.0)/_tmp9;
-    const double _tmp13 = _tmp12*(I_c*_tmp7 + 4*I_w*_tmp9 + _tmp10*_tmp7 + _tmp11*_tmp7 + _tmp7*_tmp8);
-    const double _tmp14 = -_tmp12*_tmp7*(I_c + _tmp10 + _tmp11 + _tmp8);
+    const double _tmp8 = (1.0/2.0)*_tmp7;
+    const double _tmp9 = (1.0/(b*b));
+    const double _tmp10 = I_c*_tmp9;
+    const double _tmp11 = (1.0/4.0)*_tmp7;
+    const double _tmp12 = I_m*_tmp9;
+    const double _tmp13 = _tmp9*(d*d)*m_c;
+    const double _tmp14 = I_w + _tmp10*_tmp11 + _tmp11*_tmp13 + _tmp12*_tmp8 + _tmp8*m_w;
+    const double _tmp15 = -_tmp11*(_tmp0 + _tmp10 + 2*_tmp12 + _tmp13);
     /* Outputs */
     double _blk_out[16] = {0.0};
     _blk_out[0] = _tmp1;
@@ -152,13 +153,13 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     _blk_out[7] = _tmp6;
     _blk_out[8] = _tmp4;
     _blk_out[9] = _tmp5;
-    _blk_out[10] = _tmp13;
-    _blk_out[11] = _tmp14;
+    _blk_out[10] = _tmp14;
+    _blk_out[11] = _tmp15;
     _blk_out[12] = _tmp3;
     _blk_out[13] = _tmp6;
-    _blk_out[14] = _tmp14;
-    _blk_out[15] = _tmp13;
-    /* Total ops: 37 */
+    _blk_out[14] = _tmp15;
+    _blk_out[15] = _tmp14;
+    /* Total ops: 36 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -230,7 +231,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {4, 4}, 16, 37,
+    2, {4, 4}, 16, 36,
 };
 
 const nhgen_kernel_meta *wmr_mass_matrix_meta(void)
@@ -726,22 +727,23 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double d = _p[5 * _ld];
     const double b = _p[6 * _ld];
     const double r = _p[7 * _ld];
-    /* Intermediate terms (8) */
+    /* Intermediate terms (9) */
     const double _tmp0 = (r*r);
-    const double _tmp1 = 2*I_m;
-    const double _tmp2 = (b*b);
-    const double _tmp3 = 4*_tmp2;
-    const double _tmp4 = (d*d)*m_c;
-    const double _tmp5 = (1.0/4.0)/_tmp2;
-    const double _tmp6 = _tmp5*(I_c*_tmp0 + I_w*_tmp3 + _tmp0*_tmp1 + _tmp0*_tmp2*m_c + _tmp0*_tmp3*m_w + _tmp0*_tmp4);
-    const double _tmp7 = _tmp0*_tmp5*(-I_c - _tmp1 + _tmp2*m_c - _tmp4);
+    const double _tmp1 = (1.0/4.0)*_tmp0;
+    const double _tmp2 = _tmp1*m_c;
+    const double _tmp3 = (1.0/(b*b));
+    const double _tmp4 = I_c*_tmp3;
+    const double _tmp5 = I_m*_tmp3;
+    const double _tmp6 = _tmp3*(d*d);
+    const double _tmp7 = I_w + (1.0/2.0)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2;
+    const double _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c);
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp6;
-    _blk_out[1] = _tmp7;
-    _blk_out[2] = _tmp7;
-    _blk_out[3] = _tmp6;
-    /* Total ops: 28 */
+    _blk_out[0] = _tmp7;
+    _blk_out[1] = _tmp8;
+    _blk_out[2] = _tmp8;
+    _blk_out[3] = _tmp7;
+    /* Total ops: 25 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -801,7 +803,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {2, 2}, 4, 28,
+    2, {2, 2}, 4, 25,
 };
 
 const nhgen_kernel_meta *wmr_reduced_mass_matrix_meta(void)
@@ -1034,16 +1036,16 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp1 = _tmp0*nhgen_cos(phi);
     const double _tmp2 = _tmp0*nhgen_sin(phi);
     const double _tmp3 = (r*r);
-    const double _tmp4 = 2*I_m;
-    const double _tmp5 = (b*b);
-    const double _tmp6 = 4*_tmp5;
-    const double _tmp7 = (d*d)*m_c;
-    const double _tmp8 = (1.0/_tmp5);
-    const double _tmp9 = (1.0/4.0)*_tmp8;
-    const double _tmp10 = _tmp9*(I_c*_tmp3 + I_w*_tmp6 + _tmp3*_tmp4 + _tmp3*_tmp5*m_c + _tmp3*_tmp6*m_w + _tmp3*_tmp7);
-    const double _tmp11 = _tmp3*_tmp9*(-I_c - _tmp4 + _tmp5*m_c - _tmp7);
+    const double _tmp4 = (1.0/4.0)*_tmp3;
+    const double _tmp5 = _tmp4*m_c;
+    const double _tmp6 = (1.0/(b*b));
+    const double _tmp7 = I_c*_tmp6;
+    const double _tmp8 = I_m*_tmp6;
+    const double _tmp9 = _tmp6*(d*d);
+    const double _tmp10 = I_w + (1.0/2.0)*_tmp3*_tmp8 + _tmp3*m_w + _tmp4*_tmp7 + _tmp5*_tmp9 + _tmp5;
+    const double _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c);
     const double _tmp12 = (r*r*r);
-    const double _tmp13 = _tmp12*_tmp9*d*m_c;
+    const double _tmp13 = (1.0/4.0)*_tmp12*_tmp6*d*m_c;
     /* Outputs */
     double _blk_qdot[4] = {0.0};
     _blk_qdot[0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot;
@@ -1056,7 +1058,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_Mr[2] = _tmp11;
     _blk_Mr[3] = _tmp10;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp12*_tmp8*d*m_c*theta_l_dot*theta_r_dot - _tmp13*(theta_l_dot*theta_l_dot);
+    _blk_Vr[0] = (1.0/4.0)*_tmp12*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp13*(theta_l_dot*theta_l_dot);
     _blk_Vr[1] = _tmp13*theta_l_dot*theta_r_dot - _tmp13*(theta_r_dot*theta_r_dot);
     double _blk_rhs[2];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
@@ -1085,7 +1087,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[3] = _blk_qdot[3];
     _blk_out[4] = _blk_etad[0];
     _blk_out[5] = _blk_etad[1];
-    /* Total ops: 57 */
+    /* Total ops: 55 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1155,7 +1157,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {6, 1}, 6, 57,
+    1, {6, 1}, 6, 55,
 };
 
 const nhgen_kernel_meta *wmr_forward_dynamics_meta(void)
@@ -1182,16 +1184,16 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double r = _p[7 * _ld];
     /* Intermediate terms (11) */
     const double _tmp0 = (r*r);
-    const double _tmp1 = 2*I_m;
-    const double _tmp2 = (b*b);
-    const double _tmp3 = 4*_tmp2;
-    const double _tmp4 = (d*d)*m_c;
-    const double _tmp5 = (1.0/_tmp2);
-    const double _tmp6 = (1.0/4.0)*_tmp5;
-    const double _tmp7 = _tmp6*(I_c*_tmp0 + I_w*_tmp3 + _tmp0*_tmp1 + _tmp0*_tmp2*m_c + _tmp0*_tmp3*m_w + _tmp0*_tmp4);
-    const double _tmp8 = _tmp0*_tmp6*(-I_c - _tmp1 + _tmp2*m_c - _tmp4);
+    const double _tmp1 = (1.0/4.0)*_tmp0;
+    const double _tmp2 = _tmp1*m_c;
+    const double _tmp3 = (1.0/(b*b));
+    const double _tmp4 = I_c*_tmp3;
+    const double _tmp5 = I_m*_tmp3;
+    const double _tmp6 = _tmp3*(d*d);
+    const double _tmp7 = I_w + (1.0/2.0)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2;
+    const double _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c);
     const double _tmp9 = (r*r*r);
-    const double _tmp10 = _tmp6*_tmp9*d*m_c;
+    const double _tmp10 = (1.0/4.0)*_tmp3*_tmp9*d*m_c;
     /* Outputs */
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = _tmp7;
@@ -1199,7 +1201,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_Mr[2] = _tmp8;
     _blk_Mr[3] = _tmp7;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp10*(theta_l_dot*theta_l_dot) + (1.0/4.0)*_tmp5*_tmp9*d*m_c*theta_l_dot*theta_r_dot;
+    _blk_Vr[0] = -_tmp10*(theta_l_dot*theta_l_dot) + (1.0/4.0)*_tmp3*_tmp9*d*m_c*theta_l_dot*theta_r_dot;
     _blk_Vr[1] = _tmp10*theta_l_dot*theta_r_dot - _tmp10*(theta_r_dot*theta_r_dot);
     double _blk_Mu[2];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld];
@@ -1207,7 +1209,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 46 */
+    /* Total ops: 44 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1273,7 +1275,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {2, 1}, 2, 46,
+    1, {2, 1}, 2, 44,
 };
 
 const nhgen_kernel_meta *wmr_linearizing_torque_meta(void)
@@ -2014,7 +2016,7 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (26) */
+    /* Intermediate terms (25) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp2 = (1.0/2.0)*r;
@@ -2028,19 +2030,18 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     const double _tmp10 = (theta_r_dot*theta_r_dot);
     const double _tmp11 = -_tmp10 + _tmp9;
     const double _tmp12 = (r*r);
-    const double _tmp13 = (1.0/4.0)*_tmp12*_tmp4;
-    const double _tmp14 = (b*b);
-    const double _tmp15 = (1.0/_tmp14);
-    const double _tmp16 = (1.0/4.0)*_tmp15;
-    const double _tmp17 = _tmp12*_tmp16;
-    const double _tmp18 = L*_tmp17*(-_tmp10 - _tmp9 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp19 = 2*I_m;
-    const double _tmp20 = 4*_tmp14;
-    const double _tmp21 = (d*d)*m_c;
-    const double _tmp22 = _tmp16*(I_c*_tmp12 + I_w*_tmp20 + _tmp12*_tmp14*m_c + _tmp12*_tmp19 + _tmp12*_tmp20*m_w + _tmp12*_tmp21);
-    const double _tmp23 = _tmp17*(-I_c + _tmp14*m_c - _tmp19 - _tmp21);
-    const double _tmp24 = (r*r*r);
-    const double _tmp25 = _tmp16*_tmp24*d*m_c;
+    const double _tmp13 = (1.0/4.0)*_tmp12;
+    const double _tmp14 = _tmp13*_tmp4;
+    const double _tmp15 = (1.0/(b*b));
+    const double _tmp16 = L*_tmp13*_tmp15*(-_tmp10 - _tmp9 + 2*theta_l_dot*theta_r_dot);
+    const double _tmp17 = _tmp13*m_c;
+    const double _tmp18 = I_c*_tmp15;
+    const double _tmp19 = I_m*_tmp15;
+    const double _tmp20 = _tmp15*(d*d);
+    const double _tmp21 = I_w + (1.0/2.0)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17;
+    const double _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c);
+    const double _tmp23 = (r*r*r);
+    const double _tmp24 = (1.0/4.0)*_tmp15*_tmp23*d*m_c;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = (1.0/2.0)*_tmp0*r - _tmp6;
@@ -2048,16 +2049,16 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     _blk_Phi[2] = _tmp3 + _tmp8;
     _blk_Phi[3] = (1.0/2.0)*_tmp1*r - _tmp8;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp0*_tmp18 + _tmp1*_tmp11*_tmp13;
-    _blk_drift[1] = -_tmp0*_tmp11*_tmp13 + _tmp1*_tmp18;
+    _blk_drift[0] = _tmp0*_tmp16 + _tmp1*_tmp11*_tmp14;
+    _blk_drift[1] = -_tmp0*_tmp11*_tmp14 + _tmp1*_tmp16;
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp22;
-    _blk_Mr[1] = _tmp23;
-    _blk_Mr[2] = _tmp23;
-    _blk_Mr[3] = _tmp22;
+    _blk_Mr[0] = _tmp21;
+    _blk_Mr[1] = _tmp22;
+    _blk_Mr[2] = _tmp22;
+    _blk_Mr[3] = _tmp21;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp15*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*_tmp9;
-    _blk_Vr[1] = -_tmp10*_tmp25 + _tmp25*theta_l_dot*theta_r_dot;
+    _blk_Vr[0] = (1.0/4.0)*_tmp15*_tmp23*d*m_c*theta_l_dot*theta_r_dot - _tmp24*_tmp9;
+    _blk_Vr[1] = -_tmp10*_tmp24 + _tmp24*theta_l_dot*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -2084,7 +2085,7 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 80 */
+    /* Total ops: 78 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2150,7 +2151,7 @@ static const nhgen_arg_meta lookahead_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta lookahead_linearizing_torque_meta_ = {
     "lookahead_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)", 4, lookahead_linearizing_torque_args_,
-    1, {2, 1}, 2, 80,
+    1, {2, 1}, 2, 78,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_linearizing_torque_meta(void)
@@ -2178,7 +2179,7 @@ NHGEN_INLINE void eval_circle_output(const double *_q, const double *_eta, const
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (15) */
+    /* Intermediate terms (16) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = y0 - yf;
@@ -2188,18 +2189,19 @@ NHGEN_INLINE void eval_circle_output(const double *_q, const double *_eta, const
     const double _tmp6 = (1.0/2.0)*r;
     const double _tmp7 = _tmp6*(theta_l_dot + theta_r_dot);
     const double _tmp8 = (1.0/sqrt((L*L) + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf)));
-    const double _tmp9 = L*theta_l_dot;
-    const double _tmp10 = L*theta_r_dot;
-    const double _tmp11 = b*y0;
-    const double _tmp12 = b*yf;
-    const double _tmp13 = _tmp6*_tmp8/b;
-    const double _tmp14 = b*xf;
+    const double _tmp9 = theta_l_dot*y0;
+    const double _tmp10 = theta_r_dot*yf;
+    const double _tmp11 = (1.0/b);
+    const double _tmp12 = L*_tmp11;
+    const double _tmp13 = theta_r_dot*xf;
+    const double _tmp14 = theta_l_dot*xf;
+    const double _tmp15 = _tmp6*_tmp8;
     /* Outputs */
     double _blk_out[3] = {0.0};
     _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
     _blk_out[1] = _tmp7;
-    _blk_out[2] = L*_tmp7*_tmp8 + _tmp0*_tmp13*(-_tmp10*x0 + _tmp10*xf + _tmp11*theta_l_dot + _tmp11*theta_r_dot - _tmp12*theta_l_dot - _tmp12*theta_r_dot + _tmp9*x0 - _tmp9*xf) + _tmp13*_tmp3*(L*theta_l_dot*yf + L*theta_r_dot*y0 - _tmp10*yf - _tmp14*theta_l_dot - _tmp14*theta_r_dot - _tmp9*y0 + b*theta_l_dot*x0 + b*theta_r_dot*x0);
-    /* Total ops: 90 */
+    _blk_out[2] = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0);
+    /* Total ops: 88 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2266,7 +2268,7 @@ static const nhgen_arg_meta circle_output_args_[] = {
 
 static const nhgen_kernel_meta circle_output_meta_ = {
     "circle_output", "distance to a circle and forward speed: outputs and derivatives below r", 4, circle_output_args_,
-    1, {3, 1}, 3, 90,
+    1, {3, 1}, 3, 88,
 };
 
 const nhgen_kernel_meta *wmr_circle_output_meta(void)
@@ -2293,26 +2295,26 @@ NHGEN_INLINE void eval_circle_decoupling(const double *_q, const double *_eta, c
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (13) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = 2*L;
-    const double _tmp2 = nhgen_sin(phi);
-    const double _tmp3 = (1.0/2.0)*r;
-    const double _tmp4 = _tmp3/sqrt((L*L) + _tmp0*_tmp1*(x0 - xf) + _tmp1*_tmp2*(y0 - yf) + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = b*yf;
-    const double _tmp7 = L*x0 - L*xf;
-    const double _tmp8 = _tmp4/b;
-    const double _tmp9 = _tmp2*_tmp8;
-    const double _tmp10 = b*xf;
-    const double _tmp11 = L*y0 - L*yf;
-    const double _tmp12 = _tmp0*_tmp8;
+    const double _tmp0 = x0 - xf;
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = 2*L;
+    const double _tmp3 = y0 - yf;
+    const double _tmp4 = nhgen_sin(phi);
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp5/sqrt((L*L) + _tmp0*_tmp1*_tmp2 + _tmp2*_tmp3*_tmp4 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
+    const double _tmp7 = L*_tmp6;
+    const double _tmp8 = L/b;
+    const double _tmp9 = _tmp8*x0 - _tmp8*xf;
+    const double _tmp10 = _tmp4*_tmp6;
+    const double _tmp11 = _tmp8*y0 - _tmp8*yf;
+    const double _tmp12 = _tmp1*_tmp6;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp12*(-_tmp10 + _tmp11 + b*x0) + _tmp5 + _tmp9*(-_tmp6 - _tmp7 + b*y0);
-    _blk_out[1] = _tmp12*(-_tmp10 - _tmp11 + b*x0) + _tmp5 + _tmp9*(-_tmp6 + _tmp7 + b*y0);
-    _blk_out[2] = _tmp3;
-    _blk_out[3] = _tmp3;
-    /* Total ops: 62 */
+    _blk_out[0] = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7;
+    _blk_out[1] = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7;
+    _blk_out[2] = _tmp5;
+    _blk_out[3] = _tmp5;
+    /* Total ops: 54 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2380,7 +2382,7 @@ static const nhgen_arg_meta circle_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_decoupling_meta_ = {
     "circle_decoupling", "decoupling matrix Phi (circle)", 4, circle_decoupling_args_,
-    2, {2, 2}, 4, 62,
+    2, {2, 2}, 4, 54,
 };
 
 const nhgen_kernel_meta *wmr_circle_decoupling_meta(void)
@@ -2407,88 +2409,106 @@ NHGEN_INLINE void eval_circle_drift(const double *_q, const double *_eta, const 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (77) */
-    const double _tmp0 = (y0*y0);
-    const double _tmp1 = (theta_l_dot*theta_l_dot);
-    const double _tmp2 = L*b;
-    const double _tmp3 = _tmp1*_tmp2;
-    const double _tmp4 = (yf*yf);
-    const double _tmp5 = (x0*x0);
-    const double _tmp6 = (theta_r_dot*theta_r_dot);
-    const double _tmp7 = _tmp2*_tmp6;
-    const double _tmp8 = (xf*xf);
-    const double _tmp9 = (L*L);
-    const double _tmp10 = _tmp1*_tmp9;
-    const double _tmp11 = x0*y0;
-    const double _tmp12 = xf*yf;
-    const double _tmp13 = _tmp6*_tmp9;
-    const double _tmp14 = (b*b);
-    const double _tmp15 = _tmp1*_tmp14;
-    const double _tmp16 = x0*yf;
-    const double _tmp17 = xf*y0;
-    const double _tmp18 = _tmp14*_tmp6;
-    const double _tmp19 = 2*x0;
-    const double _tmp20 = _tmp19*xf;
-    const double _tmp21 = 2*y0;
-    const double _tmp22 = _tmp21*yf;
-    const double _tmp23 = theta_l_dot*theta_r_dot;
-    const double _tmp24 = _tmp23*_tmp9;
-    const double _tmp25 = _tmp19*y0;
-    const double _tmp26 = _tmp19*yf;
-    const double _tmp27 = _tmp21*xf;
-    const double _tmp28 = 2*_tmp24;
-    const double _tmp29 = _tmp14*_tmp23;
-    const double _tmp30 = 2*_tmp14;
-    const double _tmp31 = _tmp23*_tmp30;
-    const double _tmp32 = 2*phi;
-    const double _tmp33 = nhgen_cos(phi);
-    const double _tmp34 = 2*L;
-    const double _tmp35 = nhgen_sin(phi);
-    const double _tmp36 = _tmp0 - _tmp20 - _tmp22 + _tmp33*_tmp34*(x0 - xf) + _tmp34*_tmp35*(y0 - yf) + _tmp4 + _tmp5 + _tmp8 + _tmp9;
-    const double _tmp37 = (r*r)/(_tmp14*(_tmp36*sqrt(_tmp36)));
-    const double _tmp38 = (1.0/4.0)*_tmp37;
-    const double _tmp39 = _tmp0*_tmp10;
-    const double _tmp40 = _tmp10*_tmp4;
-    const double _tmp41 = _tmp0*_tmp13;
-    const double _tmp42 = _tmp13*_tmp4;
-    const double _tmp43 = _tmp15*_tmp5;
-    const double _tmp44 = _tmp15*_tmp8;
-    const double _tmp45 = _tmp18*_tmp5;
-    const double _tmp46 = _tmp18*_tmp8;
-    const double _tmp47 = _tmp31*_tmp5;
-    const double _tmp48 = _tmp31*_tmp8;
-    const double _tmp49 = b*y0;
-    const double _tmp50 = L*x0;
-    const double _tmp51 = 4*_tmp50;
-    const double _tmp52 = _tmp49*_tmp51;
-    const double _tmp53 = b*yf;
-    const double _tmp54 = _tmp51*_tmp53;
-    const double _tmp55 = L*xf;
-    const double _tmp56 = 4*_tmp55;
-    const double _tmp57 = _tmp49*_tmp56;
-    const double _tmp58 = _tmp53*_tmp56;
-    const double _tmp59 = 4*_tmp24;
-    const double _tmp60 = y0*yf;
-    const double _tmp61 = _tmp59*_tmp60;
-    const double _tmp62 = 4*_tmp14;
-    const double _tmp63 = _tmp23*_tmp62;
-    const double _tmp64 = x0*xf;
-    const double _tmp65 = _tmp0*_tmp15 + _tmp0*_tmp18 + _tmp0*_tmp31 - _tmp10*_tmp20 + _tmp10*_tmp5 + _tmp10*_tmp8 - _tmp13*_tmp20 + _tmp13*_tmp5 + _tmp13*_tmp8 - _tmp15*_tmp22 + _tmp15*_tmp4 - _tmp18*_tmp22 + _tmp18*_tmp4 - _tmp28*_tmp5 - _tmp28*_tmp8 + _tmp31*_tmp4 + _tmp59*_tmp64 - _tmp60*_tmp63;
-    const double _tmp66 = (1.0/8.0)*_tmp37;
-    const double _tmp67 = L*y0;
-    const double _tmp68 = L*_tmp21;
-    const double _tmp69 = b*xf;
-    const double _tmp70 = _tmp1*_tmp36;
-    const double _tmp71 = _tmp36*_tmp6;
-    const double _tmp72 = _tmp23*_tmp36;
-    const double _tmp73 = L*_tmp19;
-    const double _tmp74 = _tmp34*xf;
-    const double _tmp75 = _tmp21*b;
-    const double _tmp76 = 2*_tmp53;
+    /* Intermediate terms (95) */
+    const double _tmp0 = (theta_l_dot*theta_l_dot);
+    const double _tmp1 = x0*yf;
+    const double _tmp2 = _tmp0*_tmp1;
+    const double _tmp3 = xf*y0;
+    const double _tmp4 = _tmp0*_tmp3;
+    const double _tmp5 = (theta_r_dot*theta_r_dot);
+    const double _tmp6 = _tmp1*_tmp5;
+    const double _tmp7 = _tmp3*_tmp5;
+    const double _tmp8 = x0*y0;
+    const double _tmp9 = theta_l_dot*theta_r_dot;
+    const double _tmp10 = 2*_tmp9;
+    const double _tmp11 = _tmp10*_tmp8;
+    const double _tmp12 = _tmp1*_tmp10;
+    const double _tmp13 = _tmp10*_tmp3;
+    const double _tmp14 = xf*yf;
+    const double _tmp15 = _tmp10*_tmp14;
+    const double _tmp16 = _tmp0*_tmp8;
+    const double _tmp17 = _tmp0*_tmp14;
+    const double _tmp18 = _tmp5*_tmp8;
+    const double _tmp19 = _tmp14*_tmp5;
+    const double _tmp20 = (y0*y0);
+    const double _tmp21 = _tmp0*_tmp20;
+    const double _tmp22 = (1.0/b);
+    const double _tmp23 = L*_tmp22;
+    const double _tmp24 = (yf*yf);
+    const double _tmp25 = _tmp0*_tmp24;
+    const double _tmp26 = (x0*x0);
+    const double _tmp27 = _tmp26*_tmp5;
+    const double _tmp28 = (xf*xf);
+    const double _tmp29 = _tmp28*_tmp5;
+    const double _tmp30 = 2*_tmp0;
+    const double _tmp31 = x0*xf;
+    const double _tmp32 = _tmp30*_tmp31;
+    const double _tmp33 = y0*yf;
+    const double _tmp34 = _tmp30*_tmp33;
+    const double _tmp35 = 2*_tmp5;
+    const double _tmp36 = _tmp31*_tmp35;
+    const double _tmp37 = _tmp33*_tmp35;
+    const double _tmp38 = _tmp0*_tmp26;
+    const double _tmp39 = _tmp0*_tmp28;
+    const double _tmp40 = _tmp20*_tmp5;
+    const double _tmp41 = _tmp24*_tmp5;
+    const double _tmp42 = (L*L);
+    const double _tmp43 = (1.0/(b*b));
+    const double _tmp44 = _tmp42*_tmp43;
+    const double _tmp45 = 2*phi;
+    const double _tmp46 = (r*r);
+    const double _tmp47 = nhgen_cos(phi);
+    const double _tmp48 = 2*L;
+    const double _tmp49 = nhgen_sin(phi);
+    const double _tmp50 = _tmp20 + _tmp24 + _tmp26 + _tmp28 - 2*_tmp31 - 2*_tmp33 + _tmp42 + _tmp47*_tmp48*(x0 - xf) + _tmp48*_tmp49*(y0 - yf);
+    const double _tmp51 = _tmp46/(_tmp50*sqrt(_tmp50));
+    const double _tmp52 = 4*_tmp9;
+    const double _tmp53 = _tmp31*_tmp52;
+    const double _tmp54 = _tmp33*_tmp52;
+    const double _tmp55 = _tmp10*_tmp26;
+    const double _tmp56 = _tmp10*_tmp28;
+    const double _tmp57 = _tmp10*_tmp20;
+    const double _tmp58 = _tmp10*_tmp24;
+    const double _tmp59 = 4*_tmp23;
+    const double _tmp60 = (1.0/4.0)*_tmp22;
+    const double _tmp61 = _tmp0*_tmp60;
+    const double _tmp62 = _tmp5*x0;
+    const double _tmp63 = (1.0/2.0)*yf;
+    const double _tmp64 = L*_tmp9;
+    const double _tmp65 = _tmp43*_tmp64;
+    const double _tmp66 = L*_tmp0;
+    const double _tmp67 = _tmp66*y0;
+    const double _tmp68 = (1.0/4.0)*_tmp43;
+    const double _tmp69 = L*_tmp5;
+    const double _tmp70 = _tmp69*y0;
+    const double _tmp71 = (1.0/_tmp50);
+    const double _tmp72 = _tmp64*_tmp71;
+    const double _tmp73 = (1.0/2.0)*_tmp71;
+    const double _tmp74 = _tmp42*_tmp71;
+    const double _tmp75 = _tmp22*_tmp74;
+    const double _tmp76 = (1.0/2.0)*_tmp75;
+    const double _tmp77 = _tmp46/sqrt(_tmp50);
+    const double _tmp78 = _tmp5*_tmp60;
+    const double _tmp79 = (1.0/2.0)*_tmp65;
+    const double _tmp80 = _tmp66*x0;
+    const double _tmp81 = _tmp68*xf;
+    const double _tmp82 = L*_tmp62;
+    const double _tmp83 = _tmp73*xf;
+    const double _tmp84 = (1.0/2.0)*_tmp75*y0;
+    const double _tmp85 = _tmp63*_tmp75;
+    const double _tmp86 = _tmp38*_tmp71;
+    const double _tmp87 = _tmp39*_tmp71;
+    const double _tmp88 = _tmp21*_tmp71;
+    const double _tmp89 = _tmp25*_tmp71;
+    const double _tmp90 = _tmp27*_tmp71;
+    const double _tmp91 = _tmp29*_tmp71;
+    const double _tmp92 = _tmp40*_tmp71;
+    const double _tmp93 = _tmp41*_tmp71;
+    const double _tmp94 = _tmp52*_tmp74;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp33*_tmp38*(_tmp10*_tmp75 - _tmp10*_tmp76 - _tmp13*_tmp75 + _tmp13*_tmp76 - _tmp15*_tmp73 + _tmp15*_tmp74 - _tmp18*_tmp73 + _tmp18*_tmp74 - _tmp49*_tmp70 + _tmp49*_tmp71 - _tmp50*_tmp63 - _tmp50*_tmp70 - _tmp50*_tmp71 + _tmp53*_tmp70 - _tmp53*_tmp71 + _tmp55*_tmp63 + _tmp55*_tmp70 + _tmp55*_tmp71 + _tmp72*_tmp73 - _tmp72*_tmp74) + _tmp35*_tmp38*(2*L*_tmp1*_tmp14*yf + L*_tmp1*_tmp36*yf + 2*L*_tmp14*_tmp6*yf + 4*L*_tmp14*theta_l_dot*theta_r_dot*yf + L*_tmp36*_tmp6*yf + 2*L*_tmp36*theta_l_dot*theta_r_dot*y0 + _tmp1*_tmp36*b*x0 + 2*_tmp1*_tmp9*b*xf - _tmp10*_tmp19*b - 2*_tmp13*_tmp69 - _tmp15*_tmp68 - _tmp18*_tmp68 - _tmp34*_tmp72*yf + _tmp36*_tmp6*b*xf + 2*_tmp6*_tmp9*b*x0 - _tmp63*_tmp67 - _tmp67*_tmp70 - _tmp67*_tmp71 - _tmp69*_tmp70 - _tmp71*b*x0) + _tmp38*(_tmp0*_tmp3 - _tmp0*_tmp7 + _tmp10*_tmp11 + _tmp10*_tmp12 - _tmp10*_tmp16 - _tmp10*_tmp17 + _tmp11*_tmp13 - _tmp11*_tmp15 - _tmp11*_tmp18 + _tmp12*_tmp13 - _tmp12*_tmp15 - _tmp12*_tmp18 - _tmp12*_tmp28 - _tmp12*_tmp31 - _tmp13*_tmp16 - _tmp13*_tmp17 + _tmp15*_tmp16 + _tmp15*_tmp17 + _tmp16*_tmp18 + _tmp17*_tmp18 + _tmp20*_tmp3 - _tmp20*_tmp7 - _tmp22*_tmp3 + _tmp22*_tmp7 - _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp27 - _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp27*_tmp29 + _tmp3*_tmp4 - _tmp3*_tmp5 - _tmp3*_tmp8 - _tmp4*_tmp7 + _tmp5*_tmp7 + _tmp7*_tmp8)*nhgen_sin(_tmp32) + _tmp66*(2*_tmp0*_tmp9*theta_l_dot*theta_r_dot + 2*_tmp1*_tmp14*_tmp36 + 2*_tmp1*_tmp14*x0*xf + 2*_tmp1*_tmp9*y0*yf - _tmp10*_tmp30 - _tmp13*_tmp30 + 2*_tmp14*_tmp36*_tmp6 + 4*_tmp14*_tmp36*theta_l_dot*theta_r_dot + 2*_tmp14*_tmp6*x0*xf + 4*_tmp14*theta_l_dot*theta_r_dot*x0*xf - _tmp24*_tmp62 - _tmp39 + 2*_tmp4*_tmp9*theta_l_dot*theta_r_dot - _tmp40 - _tmp41 - _tmp42 - _tmp43 - _tmp44 - _tmp45 - _tmp46 - _tmp47 - _tmp48 + 2*_tmp6*_tmp9*y0*yf - _tmp61 - _tmp65) + _tmp66*(_tmp0*_tmp28 + _tmp1*_tmp52 - _tmp1*_tmp54 - _tmp1*_tmp57 + _tmp1*_tmp58 + _tmp10*_tmp22 + _tmp13*_tmp22 + _tmp15*_tmp20 + _tmp18*_tmp20 + _tmp28*_tmp4 - _tmp39 - _tmp40 - _tmp41 - _tmp42 - _tmp43 - _tmp44 - _tmp45 - _tmp46 - _tmp47 - _tmp48 - _tmp52*_tmp6 + _tmp54*_tmp6 + _tmp57*_tmp6 - _tmp58*_tmp6 - _tmp61 + _tmp63*_tmp64 + _tmp65)*nhgen_cos(_tmp32);
-    /* Total ops: 431 */
+    _blk_out[0] = _tmp47*_tmp77*(_tmp0*_tmp84 - _tmp0*_tmp85 - _tmp5*_tmp84 + _tmp5*_tmp85 - _tmp61*y0 + _tmp61*yf + _tmp66*_tmp81 + _tmp66*_tmp83 - _tmp68*_tmp80 - _tmp68*_tmp82 + _tmp69*_tmp81 + _tmp69*_tmp83 - _tmp72*x0 + _tmp72*xf - _tmp73*_tmp80 - _tmp73*_tmp82 + _tmp78*y0 - _tmp78*yf + _tmp79*x0 - _tmp79*xf) + _tmp49*_tmp77*((1.0/4.0)*L*_tmp0*_tmp43*yf + (1.0/2.0)*L*_tmp0*_tmp71*yf + (1.0/4.0)*L*_tmp43*_tmp5*yf + (1.0/2.0)*L*_tmp43*theta_l_dot*theta_r_dot*y0 + (1.0/2.0)*L*_tmp5*_tmp71*yf + L*_tmp71*theta_l_dot*theta_r_dot*yf + (1.0/2.0)*_tmp0*_tmp22*_tmp42*_tmp71*xf + (1.0/4.0)*_tmp0*_tmp22*x0 - _tmp0*_tmp76*x0 + (1.0/2.0)*_tmp22*_tmp42*_tmp5*_tmp71*x0 + (1.0/4.0)*_tmp22*_tmp5*xf - _tmp5*_tmp76*xf - _tmp60*_tmp62 - _tmp61*xf - _tmp63*_tmp65 - _tmp67*_tmp68 - _tmp67*_tmp73 - _tmp68*_tmp70 - _tmp70*_tmp73 - _tmp72*y0) + (1.0/4.0)*_tmp51*(-_tmp11*_tmp44 - _tmp11 + _tmp12*_tmp44 + _tmp12 + _tmp13*_tmp44 + _tmp13 - _tmp15*_tmp44 - _tmp15 + _tmp16*_tmp44 - _tmp16 + _tmp17*_tmp44 - _tmp17 + _tmp18*_tmp44 - _tmp18 + _tmp19*_tmp44 - _tmp19 - _tmp2*_tmp44 + _tmp2 + _tmp21*_tmp23 + _tmp23*_tmp25 + _tmp23*_tmp27 + _tmp23*_tmp29 + _tmp23*_tmp32 - _tmp23*_tmp34 - _tmp23*_tmp36 + _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp23*_tmp39 - _tmp23*_tmp40 - _tmp23*_tmp41 - _tmp4*_tmp44 + _tmp4 - _tmp44*_tmp6 - _tmp44*_tmp7 + _tmp6 + _tmp7)*nhgen_sin(_tmp45) + (1.0/8.0)*_tmp51*(_tmp16*_tmp59 + _tmp17*_tmp59 - _tmp18*_tmp59 - _tmp19*_tmp59 - _tmp2*_tmp59 - _tmp21*_tmp44 + _tmp21 - _tmp25*_tmp44 + _tmp25 + _tmp27*_tmp44 - _tmp27 + _tmp29*_tmp44 - _tmp29 - _tmp32*_tmp44 + _tmp32 + _tmp34*_tmp44 - _tmp34 - _tmp36*_tmp44 + _tmp36 + _tmp37*_tmp44 - _tmp37 + _tmp38*_tmp44 - _tmp38 + _tmp39*_tmp44 - _tmp39 - _tmp4*_tmp59 - _tmp40*_tmp44 + _tmp40 - _tmp41*_tmp44 + _tmp41 + _tmp44*_tmp53 - _tmp44*_tmp54 - _tmp44*_tmp55 - _tmp44*_tmp56 + _tmp44*_tmp57 + _tmp44*_tmp58 + _tmp53 - _tmp54 - _tmp55 - _tmp56 + _tmp57 + _tmp58 + _tmp59*_tmp6 + _tmp59*_tmp7)*nhgen_cos(_tmp45) + (1.0/8.0)*_tmp77*(2*_tmp0*_tmp42*_tmp43*_tmp71*x0*xf + 2*_tmp0*_tmp42*_tmp43*_tmp71*y0*yf + 2*_tmp0*_tmp71*x0*xf + 2*_tmp0*_tmp71*y0*yf + 2*_tmp0 + 2*_tmp20*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp24*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp26*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp28*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot - _tmp30*_tmp74 - _tmp31*_tmp43*_tmp94 - _tmp33*_tmp43*_tmp94 - _tmp35*_tmp74 + 2*_tmp42*_tmp43*_tmp5*_tmp71*x0*xf + 2*_tmp42*_tmp43*_tmp5*_tmp71*y0*yf - _tmp44*_tmp86 - _tmp44*_tmp87 - _tmp44*_tmp88 - _tmp44*_tmp89 - _tmp44*_tmp90 - _tmp44*_tmp91 - _tmp44*_tmp92 - _tmp44*_tmp93 + 2*_tmp5*_tmp71*x0*xf + 2*_tmp5*_tmp71*y0*yf + 2*_tmp5 - _tmp55*_tmp71 - _tmp56*_tmp71 - _tmp57*_tmp71 - _tmp58*_tmp71 + 4*_tmp71*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp71*theta_l_dot*theta_r_dot*y0*yf - _tmp86 - _tmp87 - _tmp88 - _tmp89 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp94 + 4*theta_l_dot*theta_r_dot);
+    /* Total ops: 510 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2554,7 +2574,7 @@ static const nhgen_arg_meta circle_drift_args_[] = {
 
 static const nhgen_kernel_meta circle_drift_meta_ = {
     "circle_drift", "drift of y^(r) = drift + Phi u (circle)", 4, circle_drift_args_,
-    1, {2, 1}, 2, 431,
+    1, {2, 1}, 2, 510,
 };
 
 const nhgen_kernel_meta *wmr_circle_drift_meta(void)
@@ -2921,7 +2941,7 @@ NHGEN_INLINE void eval_circle_tracking_terms(const double *_q, const double *_et
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (108) */
+    /* Intermediate terms (134) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = y0 - yf;
@@ -2938,122 +2958,148 @@ NHGEN_INLINE void eval_circle_tracking_terms(const double *_q, const double *_et
     const double _tmp13 = (y0*y0);
     const double _tmp14 = (yf*yf);
     const double _tmp15 = 2*xf;
-    const double _tmp16 = _tmp15*x0;
-    const double _tmp17 = 2*yf;
-    const double _tmp18 = _tmp17*y0;
-    const double _tmp19 = _tmp10 + _tmp11 + _tmp12 + _tmp13 + _tmp14 - _tmp16 - _tmp18;
-    const double _tmp20 = _tmp19 + _tmp2*_tmp9 + _tmp5*_tmp8;
-    const double _tmp21 = (1.0/sqrt(_tmp20));
-    const double _tmp22 = L*_tmp21;
-    const double _tmp23 = L*x0;
-    const double _tmp24 = _tmp23*theta_l_dot;
-    const double _tmp25 = L*xf;
-    const double _tmp26 = _tmp25*theta_r_dot;
-    const double _tmp27 = b*y0;
-    const double _tmp28 = b*yf;
-    const double _tmp29 = _tmp6/b;
-    const double _tmp30 = _tmp21*_tmp29;
+    const double _tmp16 = 2*yf;
+    const double _tmp17 = _tmp10 + _tmp11 + _tmp12 + _tmp13 + _tmp14 - _tmp15*x0 - _tmp16*y0;
+    const double _tmp18 = _tmp17 + _tmp2*_tmp9 + _tmp5*_tmp8;
+    const double _tmp19 = (1.0/sqrt(_tmp18));
+    const double _tmp20 = L*_tmp19;
+    const double _tmp21 = theta_l_dot*y0;
+    const double _tmp22 = theta_r_dot*y0;
+    const double _tmp23 = theta_l_dot*yf;
+    const double _tmp24 = theta_r_dot*yf;
+    const double _tmp25 = theta_l_dot*x0;
+    const double _tmp26 = (1.0/b);
+    const double _tmp27 = L*_tmp26;
+    const double _tmp28 = theta_r_dot*xf;
+    const double _tmp29 = theta_l_dot*xf;
+    const double _tmp30 = _tmp19*_tmp6;
     const double _tmp31 = _tmp0*_tmp30;
-    const double _tmp32 = L*y0;
-    const double _tmp33 = L*yf;
-    const double _tmp34 = b*xf;
-    const double _tmp35 = _tmp3*_tmp30;
-    const double _tmp36 = _tmp22*_tmp6;
-    const double _tmp37 = _tmp23 - _tmp25;
-    const double _tmp38 = b*x0;
-    const double _tmp39 = _tmp32 - _tmp33;
-    const double _tmp40 = (theta_l_dot*theta_l_dot);
-    const double _tmp41 = L*b;
-    const double _tmp42 = _tmp40*_tmp41;
-    const double _tmp43 = (theta_r_dot*theta_r_dot);
-    const double _tmp44 = _tmp41*_tmp43;
-    const double _tmp45 = _tmp10*_tmp40;
-    const double _tmp46 = x0*y0;
-    const double _tmp47 = xf*yf;
-    const double _tmp48 = _tmp10*_tmp43;
-    const double _tmp49 = (b*b);
-    const double _tmp50 = _tmp40*_tmp49;
-    const double _tmp51 = x0*yf;
-    const double _tmp52 = xf*y0;
-    const double _tmp53 = _tmp43*_tmp49;
-    const double _tmp54 = 2*_tmp25;
-    const double _tmp55 = _tmp38*_tmp54;
-    const double _tmp56 = 2*_tmp27;
-    const double _tmp57 = _tmp33*_tmp56;
-    const double _tmp58 = theta_l_dot*theta_r_dot;
-    const double _tmp59 = _tmp10*_tmp58;
-    const double _tmp60 = 2*x0;
-    const double _tmp61 = _tmp60*y0;
-    const double _tmp62 = _tmp60*yf;
-    const double _tmp63 = _tmp15*y0;
-    const double _tmp64 = _tmp15*yf;
-    const double _tmp65 = _tmp49*_tmp58;
-    const double _tmp66 = 2*phi;
-    const double _tmp67 = (r*r)/((_tmp20*sqrt(_tmp20))*_tmp49);
-    const double _tmp68 = (1.0/4.0)*_tmp67;
-    const double _tmp69 = _tmp13*_tmp45;
-    const double _tmp70 = _tmp14*_tmp45;
-    const double _tmp71 = _tmp13*_tmp48;
-    const double _tmp72 = _tmp14*_tmp48;
-    const double _tmp73 = _tmp11*_tmp50;
-    const double _tmp74 = _tmp12*_tmp50;
-    const double _tmp75 = _tmp11*_tmp53;
-    const double _tmp76 = _tmp12*_tmp53;
-    const double _tmp77 = 2*_tmp49;
-    const double _tmp78 = _tmp58*_tmp77;
-    const double _tmp79 = _tmp11*_tmp78;
-    const double _tmp80 = _tmp12*_tmp78;
-    const double _tmp81 = 2*_tmp59;
-    const double _tmp82 = 4*_tmp23;
-    const double _tmp83 = _tmp27*_tmp82;
-    const double _tmp84 = _tmp28*_tmp82;
-    const double _tmp85 = 4*_tmp25;
-    const double _tmp86 = _tmp27*_tmp85;
-    const double _tmp87 = _tmp28*_tmp85;
-    const double _tmp88 = 4*_tmp59;
-    const double _tmp89 = y0*yf;
-    const double _tmp90 = _tmp88*_tmp89;
-    const double _tmp91 = 4*_tmp49;
-    const double _tmp92 = _tmp58*_tmp91;
-    const double _tmp93 = x0*xf;
-    const double _tmp94 = _tmp11*_tmp45 + _tmp11*_tmp48 - _tmp11*_tmp81 + _tmp12*_tmp45 + _tmp12*_tmp48 - _tmp12*_tmp81 + _tmp13*_tmp50 + _tmp13*_tmp53 + _tmp13*_tmp78 + _tmp14*_tmp50 + _tmp14*_tmp53 + _tmp14*_tmp78 - _tmp16*_tmp45 - _tmp16*_tmp48 - _tmp18*_tmp50 - _tmp18*_tmp53 + _tmp88*_tmp93 - _tmp89*_tmp92;
-    const double _tmp95 = (1.0/8.0)*_tmp67;
-    const double _tmp96 = 2*_tmp32;
-    const double _tmp97 = _tmp20*_tmp40;
-    const double _tmp98 = _tmp20*_tmp43;
-    const double _tmp99 = 2*_tmp20;
-    const double _tmp100 = _tmp24*theta_r_dot;
-    const double _tmp101 = _tmp26*theta_l_dot;
-    const double _tmp102 = 2*_tmp23;
-    const double _tmp103 = 2*_tmp28;
-    const double _tmp104 = _tmp20*_tmp25;
-    const double _tmp105 = 2*y0;
-    const double _tmp106 = _tmp29*(_tmp0*y0 - _tmp0*yf + _tmp3*x0 - _tmp3*xf);
-    const double _tmp107 = _tmp29*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp60 - _tmp17*_tmp4);
+    const double _tmp32 = _tmp3*_tmp30;
+    const double _tmp33 = _tmp20*_tmp6;
+    const double _tmp34 = _tmp27*xf;
+    const double _tmp35 = _tmp27*x0 - _tmp34;
+    const double _tmp36 = _tmp27*y0;
+    const double _tmp37 = _tmp27*yf;
+    const double _tmp38 = _tmp36 - _tmp37;
+    const double _tmp39 = (theta_l_dot*theta_l_dot);
+    const double _tmp40 = x0*yf;
+    const double _tmp41 = _tmp39*_tmp40;
+    const double _tmp42 = xf*y0;
+    const double _tmp43 = _tmp39*_tmp42;
+    const double _tmp44 = (theta_r_dot*theta_r_dot);
+    const double _tmp45 = _tmp40*_tmp44;
+    const double _tmp46 = _tmp42*_tmp44;
+    const double _tmp47 = 2*_tmp25;
+    const double _tmp48 = _tmp22*_tmp47;
+    const double _tmp49 = _tmp24*_tmp47;
+    const double _tmp50 = 2*_tmp29;
+    const double _tmp51 = _tmp22*_tmp50;
+    const double _tmp52 = _tmp24*_tmp50;
+    const double _tmp53 = x0*y0;
+    const double _tmp54 = _tmp39*_tmp53;
+    const double _tmp55 = xf*yf;
+    const double _tmp56 = _tmp39*_tmp55;
+    const double _tmp57 = _tmp44*_tmp53;
+    const double _tmp58 = _tmp44*_tmp55;
+    const double _tmp59 = _tmp13*_tmp39;
+    const double _tmp60 = _tmp14*_tmp39;
+    const double _tmp61 = _tmp11*_tmp44;
+    const double _tmp62 = _tmp12*_tmp44;
+    const double _tmp63 = 2*_tmp39;
+    const double _tmp64 = _tmp34*x0;
+    const double _tmp65 = _tmp36*yf;
+    const double _tmp66 = 2*_tmp44;
+    const double _tmp67 = _tmp11*_tmp39;
+    const double _tmp68 = _tmp12*_tmp39;
+    const double _tmp69 = _tmp13*_tmp44;
+    const double _tmp70 = _tmp14*_tmp44;
+    const double _tmp71 = (1.0/(b*b));
+    const double _tmp72 = _tmp10*_tmp71;
+    const double _tmp73 = 2*phi;
+    const double _tmp74 = (r*r);
+    const double _tmp75 = _tmp74/(_tmp18*sqrt(_tmp18));
+    const double _tmp76 = 4*_tmp25*_tmp28;
+    const double _tmp77 = 4*_tmp21*_tmp24;
+    const double _tmp78 = theta_l_dot*theta_r_dot;
+    const double _tmp79 = 2*_tmp78;
+    const double _tmp80 = _tmp11*_tmp79;
+    const double _tmp81 = _tmp12*_tmp79;
+    const double _tmp82 = _tmp13*_tmp79;
+    const double _tmp83 = _tmp14*_tmp79;
+    const double _tmp84 = x0*xf;
+    const double _tmp85 = _tmp63*_tmp84;
+    const double _tmp86 = y0*yf;
+    const double _tmp87 = _tmp63*_tmp86;
+    const double _tmp88 = _tmp66*_tmp84;
+    const double _tmp89 = _tmp66*_tmp86;
+    const double _tmp90 = 4*_tmp36;
+    const double _tmp91 = _tmp39*x0;
+    const double _tmp92 = 4*_tmp37;
+    const double _tmp93 = _tmp90*xf;
+    const double _tmp94 = _tmp92*xf;
+    const double _tmp95 = _tmp44*x0;
+    const double _tmp96 = (1.0/4.0)*_tmp26;
+    const double _tmp97 = _tmp39*_tmp96;
+    const double _tmp98 = L*theta_r_dot;
+    const double _tmp99 = (1.0/2.0)*_tmp71*_tmp98;
+    const double _tmp100 = L*_tmp39;
+    const double _tmp101 = _tmp100*y0;
+    const double _tmp102 = (1.0/4.0)*_tmp71;
+    const double _tmp103 = L*_tmp44;
+    const double _tmp104 = _tmp103*y0;
+    const double _tmp105 = (1.0/_tmp18);
+    const double _tmp106 = _tmp105*_tmp98;
+    const double _tmp107 = (1.0/2.0)*_tmp105;
+    const double _tmp108 = _tmp10*_tmp105;
+    const double _tmp109 = _tmp108*_tmp26;
+    const double _tmp110 = (1.0/2.0)*_tmp109;
+    const double _tmp111 = _tmp110*_tmp39;
+    const double _tmp112 = _tmp110*_tmp44;
+    const double _tmp113 = _tmp19*_tmp74;
+    const double _tmp114 = _tmp44*_tmp96;
+    const double _tmp115 = _tmp100*x0;
+    const double _tmp116 = _tmp102*xf;
+    const double _tmp117 = L*_tmp95;
+    const double _tmp118 = _tmp107*xf;
+    const double _tmp119 = (1.0/2.0)*_tmp109*yf;
+    const double _tmp120 = _tmp105*_tmp67;
+    const double _tmp121 = _tmp105*_tmp68;
+    const double _tmp122 = _tmp105*_tmp59;
+    const double _tmp123 = _tmp105*_tmp60;
+    const double _tmp124 = _tmp105*_tmp61;
+    const double _tmp125 = _tmp105*_tmp62;
+    const double _tmp126 = _tmp105*_tmp69;
+    const double _tmp127 = _tmp105*_tmp70;
+    const double _tmp128 = _tmp108*_tmp71;
+    const double _tmp129 = 2*x0;
+    const double _tmp130 = 2*y0;
+    const double _tmp131 = _tmp26*_tmp6;
+    const double _tmp132 = _tmp131*(_tmp0*y0 - _tmp0*yf + _tmp3*x0 - _tmp3*xf);
+    const double _tmp133 = _tmp131*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp129 - _tmp16*_tmp4);
     /* Outputs */
     double _blk_out[34] = {0.0};
     _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
     _blk_out[1] = _tmp7;
-    _blk_out[2] = _tmp22*_tmp7 + _tmp31*(-_tmp23*theta_r_dot + _tmp24 - _tmp25*theta_l_dot + _tmp26 + _tmp27*theta_l_dot + _tmp27*theta_r_dot - _tmp28*theta_l_dot - _tmp28*theta_r_dot) + _tmp35*(L*theta_l_dot*yf + L*theta_r_dot*y0 - _tmp32*theta_l_dot - _tmp33*theta_r_dot - _tmp34*theta_l_dot - _tmp34*theta_r_dot + b*theta_l_dot*x0 + b*theta_r_dot*x0);
-    _blk_out[3] = _tmp31*(-_tmp28 - _tmp37 + b*y0) + _tmp35*(-_tmp34 + _tmp38 + _tmp39) + _tmp36;
-    _blk_out[4] = _tmp31*(_tmp27 - _tmp28 + _tmp37) + _tmp35*(-_tmp34 - _tmp39 + b*x0) + _tmp36;
+    _blk_out[2] = _tmp20*_tmp7 + _tmp31*(_tmp21 + _tmp22 - _tmp23 - _tmp24 + _tmp25*_tmp27 + _tmp27*_tmp28 - _tmp27*_tmp29 - _tmp27*theta_r_dot*x0) + _tmp32*(L*_tmp26*theta_l_dot*yf + L*_tmp26*theta_r_dot*y0 - _tmp21*_tmp27 - _tmp24*_tmp27 - _tmp28 - _tmp29 + theta_l_dot*x0 + theta_r_dot*x0);
+    _blk_out[3] = _tmp31*(-_tmp35 + y0 - yf) + _tmp32*(_tmp38 + _tmp5) + _tmp33;
+    _blk_out[4] = _tmp31*(_tmp2 + _tmp35) + _tmp32*(-_tmp38 + x0 - xf) + _tmp33;
     _blk_out[5] = _tmp6;
     _blk_out[6] = _tmp6;
-    _blk_out[7] = _tmp0*_tmp68*(L*_tmp20*_tmp40*yf + L*_tmp20*_tmp43*yf + 2*L*_tmp20*theta_l_dot*theta_r_dot*y0 + 2*L*_tmp40*_tmp49*yf + 2*L*_tmp43*_tmp49*yf + 4*L*_tmp49*theta_l_dot*theta_r_dot*yf + 2*_tmp10*_tmp40*b*xf + 2*_tmp10*_tmp43*b*x0 + _tmp20*_tmp40*b*x0 + _tmp20*_tmp43*b*xf - _tmp32*_tmp91*theta_l_dot*theta_r_dot - _tmp32*_tmp97 - _tmp32*_tmp98 - _tmp33*_tmp99*theta_l_dot*theta_r_dot - 2*_tmp34*_tmp48 - _tmp34*_tmp97 - 2*_tmp38*_tmp45 - _tmp38*_tmp98 - _tmp50*_tmp96 - _tmp53*_tmp96) + _tmp3*_tmp68*(-_tmp100*_tmp91 + _tmp100*_tmp99 + _tmp101*_tmp91 - _tmp101*_tmp99 - _tmp102*_tmp50 - _tmp102*_tmp53 - _tmp103*_tmp45 + _tmp103*_tmp48 + _tmp104*_tmp40 + _tmp104*_tmp43 - _tmp23*_tmp97 - _tmp23*_tmp98 - _tmp27*_tmp97 + _tmp27*_tmp98 + _tmp28*_tmp97 - _tmp28*_tmp98 + _tmp45*_tmp56 - _tmp48*_tmp56 + _tmp50*_tmp54 + _tmp53*_tmp54) + _tmp68*(-_tmp11*_tmp42 + _tmp11*_tmp44 - _tmp12*_tmp42 + _tmp12*_tmp44 + _tmp13*_tmp42 - _tmp13*_tmp44 + _tmp14*_tmp42 - _tmp14*_tmp44 + _tmp40*_tmp55 - _tmp40*_tmp57 - _tmp43*_tmp55 + _tmp43*_tmp57 + _tmp45*_tmp46 + _tmp45*_tmp47 - _tmp45*_tmp51 - _tmp45*_tmp52 + _tmp46*_tmp48 - _tmp46*_tmp50 - _tmp46*_tmp53 + _tmp47*_tmp48 - _tmp47*_tmp50 - _tmp47*_tmp53 - _tmp48*_tmp51 - _tmp48*_tmp52 + _tmp50*_tmp51 + _tmp50*_tmp52 + _tmp51*_tmp53 + _tmp52*_tmp53 - _tmp59*_tmp61 + _tmp59*_tmp62 + _tmp59*_tmp63 - _tmp59*_tmp64 - _tmp61*_tmp65 + _tmp62*_tmp65 + _tmp63*_tmp65 - _tmp64*_tmp65)*nhgen_sin(_tmp66) + _tmp95*(2*_tmp10*_tmp13*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp14*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp40*y0*yf + 2*_tmp10*_tmp43*y0*yf + 2*_tmp20*_tmp40*_tmp49 + 2*_tmp20*_tmp43*_tmp49 + 4*_tmp20*_tmp49*theta_l_dot*theta_r_dot + 2*_tmp40*_tmp49*x0*xf + 2*_tmp43*_tmp49*x0*xf - _tmp45*_tmp77 - _tmp48*_tmp77 + 4*_tmp49*theta_l_dot*theta_r_dot*x0*xf - _tmp59*_tmp91 - _tmp69 - _tmp70 - _tmp71 - _tmp72 - _tmp73 - _tmp74 - _tmp75 - _tmp76 - _tmp79 - _tmp80 - _tmp90 - _tmp94) + _tmp95*(_tmp13*_tmp81 + _tmp14*_tmp81 + _tmp16*_tmp50 + _tmp16*_tmp53 + _tmp18*_tmp45 + _tmp18*_tmp48 + _tmp40*_tmp83 - _tmp40*_tmp84 - _tmp40*_tmp86 + _tmp40*_tmp87 - _tmp43*_tmp83 + _tmp43*_tmp84 + _tmp43*_tmp86 - _tmp43*_tmp87 - _tmp69 - _tmp70 - _tmp71 - _tmp72 - _tmp73 - _tmp74 - _tmp75 - _tmp76 - _tmp79 - _tmp80 - _tmp90 + _tmp92*_tmp93 + _tmp94)*nhgen_cos(_tmp66);
+    _blk_out[7] = _tmp0*_tmp113*((1.0/2.0)*L*_tmp105*_tmp39*yf + (1.0/2.0)*L*_tmp105*_tmp44*yf + L*_tmp105*theta_l_dot*theta_r_dot*yf + (1.0/4.0)*L*_tmp39*_tmp71*yf + (1.0/4.0)*L*_tmp44*_tmp71*yf + (1.0/2.0)*L*_tmp71*theta_l_dot*theta_r_dot*y0 + (1.0/2.0)*_tmp10*_tmp105*_tmp26*_tmp39*xf + (1.0/2.0)*_tmp10*_tmp105*_tmp26*_tmp44*x0 - _tmp101*_tmp102 - _tmp101*_tmp107 - _tmp102*_tmp104 - _tmp104*_tmp107 - _tmp106*_tmp21 - _tmp111*x0 - _tmp112*xf - _tmp23*_tmp99 + (1.0/4.0)*_tmp26*_tmp39*x0 + (1.0/4.0)*_tmp26*_tmp44*xf - _tmp95*_tmp96 - _tmp97*xf) + _tmp113*_tmp3*(_tmp100*_tmp116 + _tmp100*_tmp118 - _tmp102*_tmp115 - _tmp102*_tmp117 + _tmp103*_tmp116 + _tmp103*_tmp118 - _tmp106*_tmp25 + _tmp106*_tmp29 - _tmp107*_tmp115 - _tmp107*_tmp117 + _tmp111*y0 - _tmp112*y0 + _tmp114*y0 - _tmp114*yf - _tmp119*_tmp39 + _tmp119*_tmp44 + _tmp25*_tmp99 - _tmp29*_tmp99 - _tmp97*y0 + _tmp97*yf) + (1.0/8.0)*_tmp113*(2*_tmp10*_tmp105*_tmp11*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp105*_tmp12*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp105*_tmp13*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp105*_tmp14*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp105*_tmp39*_tmp71*x0*xf + 2*_tmp10*_tmp105*_tmp39*_tmp71*y0*yf + 2*_tmp10*_tmp105*_tmp44*_tmp71*x0*xf + 2*_tmp10*_tmp105*_tmp44*_tmp71*y0*yf + 2*_tmp105*_tmp39*x0*xf + 2*_tmp105*_tmp39*y0*yf + 2*_tmp105*_tmp44*x0*xf + 2*_tmp105*_tmp44*y0*yf - _tmp105*_tmp80 - _tmp105*_tmp81 - _tmp105*_tmp82 - _tmp105*_tmp83 + 4*_tmp105*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp105*theta_l_dot*theta_r_dot*y0*yf - _tmp108*_tmp63 - _tmp108*_tmp66 - 4*_tmp108*_tmp78 - _tmp120*_tmp72 - _tmp120 - _tmp121*_tmp72 - _tmp121 - _tmp122*_tmp72 - _tmp122 - _tmp123*_tmp72 - _tmp123 - _tmp124*_tmp72 - _tmp124 - _tmp125*_tmp72 - _tmp125 - _tmp126*_tmp72 - _tmp126 - _tmp127*_tmp72 - _tmp127 - _tmp128*_tmp76 - _tmp128*_tmp77 + 2*_tmp39 + 2*_tmp44 + 4*theta_l_dot*theta_r_dot) + (1.0/4.0)*_tmp75*(_tmp27*_tmp59 + _tmp27*_tmp60 + _tmp27*_tmp61 + _tmp27*_tmp62 - _tmp27*_tmp67 - _tmp27*_tmp68 - _tmp27*_tmp69 - _tmp27*_tmp70 - _tmp41*_tmp72 + _tmp41 - _tmp43*_tmp72 + _tmp43 - _tmp45*_tmp72 + _tmp45 - _tmp46*_tmp72 + _tmp46 - _tmp48*_tmp72 - _tmp48 + _tmp49*_tmp72 + _tmp49 + _tmp51*_tmp72 + _tmp51 - _tmp52*_tmp72 - _tmp52 + _tmp54*_tmp72 - _tmp54 + _tmp56*_tmp72 - _tmp56 + _tmp57*_tmp72 - _tmp57 + _tmp58*_tmp72 - _tmp58 + _tmp63*_tmp64 - _tmp63*_tmp65 - _tmp64*_tmp66 + _tmp65*_tmp66)*nhgen_sin(_tmp73) + (1.0/8.0)*_tmp75*(-_tmp39*_tmp93 + _tmp39*_tmp94 + _tmp44*_tmp93 - _tmp44*_tmp94 - _tmp59*_tmp72 + _tmp59 - _tmp60*_tmp72 + _tmp60 + _tmp61*_tmp72 - _tmp61 + _tmp62*_tmp72 - _tmp62 + _tmp67*_tmp72 - _tmp67 + _tmp68*_tmp72 - _tmp68 - _tmp69*_tmp72 + _tmp69 - _tmp70*_tmp72 + _tmp70 + _tmp72*_tmp76 - _tmp72*_tmp77 - _tmp72*_tmp80 - _tmp72*_tmp81 + _tmp72*_tmp82 + _tmp72*_tmp83 - _tmp72*_tmp85 + _tmp72*_tmp87 - _tmp72*_tmp88 + _tmp72*_tmp89 + _tmp76 - _tmp77 - _tmp80 - _tmp81 + _tmp82 + _tmp83 + _tmp85 - _tmp87 + _tmp88 - _tmp89 + _tmp90*_tmp91 - _tmp90*_tmp95 - _tmp91*_tmp92 + _tmp92*_tmp95)*nhgen_cos(_tmp73);
     _blk_out[9] = L;
     _blk_out[10] = r;
     _blk_out[11] = _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf;
     _blk_out[12] = b;
-    _blk_out[13] = _tmp1*_tmp105 - _tmp1*_tmp17 - _tmp15*_tmp4 + _tmp19 + _tmp4*_tmp60;
+    _blk_out[13] = _tmp1*_tmp130 - _tmp1*_tmp16 + _tmp129*_tmp4 - _tmp15*_tmp4 + _tmp17;
     _blk_out[22] = _tmp0;
     _blk_out[23] = -_tmp3;
-    _blk_out[24] = _tmp106;
-    _blk_out[25] = -_tmp106;
-    _blk_out[30] = -_tmp15 + _tmp60 + _tmp8;
-    _blk_out[31] = _tmp105 - _tmp17 + _tmp9;
-    _blk_out[32] = _tmp107;
-    _blk_out[33] = -_tmp107;
-    /* Total ops: 565 */
+    _blk_out[24] = _tmp132;
+    _blk_out[25] = -_tmp132;
+    _blk_out[30] = _tmp129 - _tmp15 + _tmp8;
+    _blk_out[31] = _tmp130 - _tmp16 + _tmp9;
+    _blk_out[32] = _tmp133;
+    _blk_out[33] = -_tmp133;
+    /* Total ops: 643 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3151,7 +3197,7 @@ static const nhgen_arg_meta circle_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta circle_tracking_terms_meta_ = {
     "circle_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)", 4, circle_tracking_terms_args_,
-    1, {34, 1}, 34, 565,
+    1, {34, 1}, 34, 643,
 };
 
 const nhgen_kernel_meta *wmr_circle_tracking_terms_meta(void)
@@ -3184,117 +3230,143 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (94) */
+    /* Intermediate terms (120) */
     const double _tmp0 = (L*L);
     const double _tmp1 = (x0*x0);
     const double _tmp2 = (xf*xf);
     const double _tmp3 = (y0*y0);
     const double _tmp4 = (yf*yf);
     const double _tmp5 = x0*xf;
-    const double _tmp6 = 2*_tmp5;
-    const double _tmp7 = y0*yf;
-    const double _tmp8 = 2*_tmp7;
-    const double _tmp9 = nhgen_cos(phi);
-    const double _tmp10 = 2*L;
+    const double _tmp6 = y0*yf;
+    const double _tmp7 = x0 - xf;
+    const double _tmp8 = nhgen_cos(phi);
+    const double _tmp9 = 2*L;
+    const double _tmp10 = y0 - yf;
     const double _tmp11 = nhgen_sin(phi);
-    const double _tmp12 = _tmp0 + _tmp1 + _tmp10*_tmp11*(y0 - yf) + _tmp10*_tmp9*(x0 - xf) + _tmp2 + _tmp3 + _tmp4 - _tmp6 - _tmp8;
-    const double _tmp13 = (1.0/2.0)*r;
-    const double _tmp14 = _tmp13/sqrt(_tmp12);
-    const double _tmp15 = L*_tmp14;
-    const double _tmp16 = b*yf;
-    const double _tmp17 = L*x0;
-    const double _tmp18 = L*xf;
-    const double _tmp19 = _tmp17 - _tmp18;
-    const double _tmp20 = _tmp14/b;
-    const double _tmp21 = _tmp11*_tmp20;
-    const double _tmp22 = b*x0;
-    const double _tmp23 = b*xf;
-    const double _tmp24 = L*y0;
-    const double _tmp25 = L*yf;
-    const double _tmp26 = _tmp24 - _tmp25;
-    const double _tmp27 = _tmp20*_tmp9;
-    const double _tmp28 = b*y0;
-    const double _tmp29 = (theta_l_dot*theta_l_dot);
-    const double _tmp30 = L*b;
-    const double _tmp31 = _tmp29*_tmp30;
-    const double _tmp32 = (theta_r_dot*theta_r_dot);
-    const double _tmp33 = _tmp30*_tmp32;
-    const double _tmp34 = _tmp0*_tmp29;
-    const double _tmp35 = x0*y0;
-    const double _tmp36 = xf*yf;
-    const double _tmp37 = _tmp0*_tmp32;
-    const double _tmp38 = (b*b);
-    const double _tmp39 = _tmp29*_tmp38;
-    const double _tmp40 = x0*yf;
-    const double _tmp41 = xf*y0;
-    const double _tmp42 = _tmp32*_tmp38;
-    const double _tmp43 = 2*_tmp18;
-    const double _tmp44 = _tmp22*_tmp43;
-    const double _tmp45 = 2*_tmp28;
-    const double _tmp46 = _tmp25*_tmp45;
-    const double _tmp47 = theta_l_dot*theta_r_dot;
-    const double _tmp48 = _tmp0*_tmp47;
-    const double _tmp49 = 2*_tmp48;
-    const double _tmp50 = 2*_tmp38;
-    const double _tmp51 = _tmp47*_tmp50;
-    const double _tmp52 = 2*phi;
-    const double _tmp53 = (1.0/(_tmp12*sqrt(_tmp12)));
-    const double _tmp54 = (r*r);
-    const double _tmp55 = (1.0/_tmp38);
-    const double _tmp56 = (1.0/4.0)*_tmp55;
-    const double _tmp57 = _tmp54*_tmp56;
-    const double _tmp58 = _tmp53*_tmp57;
-    const double _tmp59 = _tmp3*_tmp34;
-    const double _tmp60 = _tmp34*_tmp4;
-    const double _tmp61 = _tmp3*_tmp37;
-    const double _tmp62 = _tmp37*_tmp4;
-    const double _tmp63 = _tmp1*_tmp39;
-    const double _tmp64 = _tmp2*_tmp39;
-    const double _tmp65 = _tmp1*_tmp42;
-    const double _tmp66 = _tmp2*_tmp42;
-    const double _tmp67 = _tmp1*_tmp51;
-    const double _tmp68 = _tmp2*_tmp51;
-    const double _tmp69 = 4*_tmp17;
-    const double _tmp70 = _tmp28*_tmp69;
-    const double _tmp71 = _tmp16*_tmp69;
-    const double _tmp72 = 4*_tmp18;
-    const double _tmp73 = _tmp28*_tmp72;
-    const double _tmp74 = _tmp16*_tmp72;
-    const double _tmp75 = 4*_tmp48;
-    const double _tmp76 = _tmp7*_tmp75;
-    const double _tmp77 = 4*_tmp38;
-    const double _tmp78 = _tmp47*_tmp77;
-    const double _tmp79 = _tmp1*_tmp34 + _tmp1*_tmp37 - _tmp1*_tmp49 + _tmp2*_tmp34 + _tmp2*_tmp37 - _tmp2*_tmp49 + _tmp3*_tmp39 + _tmp3*_tmp42 + _tmp3*_tmp51 - _tmp34*_tmp6 - _tmp37*_tmp6 + _tmp39*_tmp4 - _tmp39*_tmp8 + _tmp4*_tmp42 + _tmp4*_tmp51 - _tmp42*_tmp8 + _tmp5*_tmp75 - _tmp7*_tmp78;
-    const double _tmp80 = (1.0/8.0)*_tmp53*_tmp54*_tmp55;
-    const double _tmp81 = 2*_tmp24;
-    const double _tmp82 = _tmp12*_tmp29;
-    const double _tmp83 = _tmp12*_tmp32;
-    const double _tmp84 = 2*_tmp12*_tmp47;
-    const double _tmp85 = 2*_tmp17;
-    const double _tmp86 = 2*_tmp16;
-    const double _tmp87 = _tmp12*_tmp18;
-    const double _tmp88 = 2*I_m;
-    const double _tmp89 = (d*d)*m_c;
-    const double _tmp90 = _tmp56*(I_c*_tmp54 + I_w*_tmp77 + _tmp38*_tmp54*m_c + _tmp54*_tmp77*m_w + _tmp54*_tmp88 + _tmp54*_tmp89);
-    const double _tmp91 = _tmp57*(-I_c + _tmp38*m_c - _tmp88 - _tmp89);
-    const double _tmp92 = (r*r*r);
-    const double _tmp93 = _tmp56*_tmp92*d*m_c;
+    const double _tmp12 = _tmp0 + _tmp1 + _tmp10*_tmp11*_tmp9 + _tmp2 + _tmp3 + _tmp4 - 2*_tmp5 - 2*_tmp6 + _tmp7*_tmp8*_tmp9;
+    const double _tmp13 = (1.0/sqrt(_tmp12));
+    const double _tmp14 = (1.0/2.0)*r;
+    const double _tmp15 = _tmp13*_tmp14;
+    const double _tmp16 = L*_tmp15;
+    const double _tmp17 = (1.0/b);
+    const double _tmp18 = L*_tmp17;
+    const double _tmp19 = _tmp18*x0 - _tmp18*xf;
+    const double _tmp20 = _tmp11*_tmp15;
+    const double _tmp21 = _tmp18*y0;
+    const double _tmp22 = _tmp18*yf;
+    const double _tmp23 = _tmp21 - _tmp22;
+    const double _tmp24 = _tmp15*_tmp8;
+    const double _tmp25 = (1.0/(_tmp12*sqrt(_tmp12)));
+    const double _tmp26 = (theta_l_dot*theta_l_dot);
+    const double _tmp27 = x0*yf;
+    const double _tmp28 = _tmp26*_tmp27;
+    const double _tmp29 = xf*y0;
+    const double _tmp30 = _tmp26*_tmp29;
+    const double _tmp31 = (theta_r_dot*theta_r_dot);
+    const double _tmp32 = _tmp27*_tmp31;
+    const double _tmp33 = _tmp29*_tmp31;
+    const double _tmp34 = x0*y0;
+    const double _tmp35 = theta_l_dot*theta_r_dot;
+    const double _tmp36 = 2*_tmp35;
+    const double _tmp37 = _tmp34*_tmp36;
+    const double _tmp38 = _tmp27*_tmp36;
+    const double _tmp39 = _tmp29*_tmp36;
+    const double _tmp40 = xf*yf;
+    const double _tmp41 = _tmp36*_tmp40;
+    const double _tmp42 = _tmp26*_tmp34;
+    const double _tmp43 = _tmp26*_tmp40;
+    const double _tmp44 = _tmp31*_tmp34;
+    const double _tmp45 = _tmp31*_tmp40;
+    const double _tmp46 = _tmp26*_tmp3;
+    const double _tmp47 = _tmp26*_tmp4;
+    const double _tmp48 = _tmp1*_tmp31;
+    const double _tmp49 = _tmp2*_tmp31;
+    const double _tmp50 = 2*_tmp26;
+    const double _tmp51 = _tmp5*_tmp50;
+    const double _tmp52 = _tmp50*_tmp6;
+    const double _tmp53 = 2*_tmp31;
+    const double _tmp54 = _tmp5*_tmp53;
+    const double _tmp55 = _tmp53*_tmp6;
+    const double _tmp56 = _tmp1*_tmp26;
+    const double _tmp57 = _tmp2*_tmp26;
+    const double _tmp58 = _tmp3*_tmp31;
+    const double _tmp59 = _tmp31*_tmp4;
+    const double _tmp60 = (1.0/(b*b));
+    const double _tmp61 = _tmp0*_tmp60;
+    const double _tmp62 = 2*phi;
+    const double _tmp63 = (r*r);
+    const double _tmp64 = (1.0/4.0)*_tmp63;
+    const double _tmp65 = 4*_tmp35;
+    const double _tmp66 = _tmp5*_tmp65;
+    const double _tmp67 = _tmp6*_tmp65;
+    const double _tmp68 = _tmp1*_tmp36;
+    const double _tmp69 = _tmp2*_tmp36;
+    const double _tmp70 = _tmp3*_tmp36;
+    const double _tmp71 = _tmp36*_tmp4;
+    const double _tmp72 = 4*_tmp21;
+    const double _tmp73 = _tmp26*x0;
+    const double _tmp74 = 4*_tmp22;
+    const double _tmp75 = _tmp26*xf;
+    const double _tmp76 = _tmp31*x0;
+    const double _tmp77 = _tmp31*xf;
+    const double _tmp78 = (1.0/4.0)*_tmp17;
+    const double _tmp79 = _tmp26*_tmp78;
+    const double _tmp80 = (1.0/2.0)*yf;
+    const double _tmp81 = L*_tmp35;
+    const double _tmp82 = _tmp60*_tmp81;
+    const double _tmp83 = L*_tmp26;
+    const double _tmp84 = _tmp83*y0;
+    const double _tmp85 = (1.0/4.0)*_tmp60;
+    const double _tmp86 = L*_tmp31;
+    const double _tmp87 = _tmp86*y0;
+    const double _tmp88 = (1.0/_tmp12);
+    const double _tmp89 = _tmp81*_tmp88;
+    const double _tmp90 = (1.0/2.0)*_tmp88;
+    const double _tmp91 = _tmp0*_tmp88;
+    const double _tmp92 = _tmp17*_tmp91;
+    const double _tmp93 = (1.0/2.0)*_tmp92;
+    const double _tmp94 = _tmp13*_tmp63;
+    const double _tmp95 = _tmp31*_tmp78;
+    const double _tmp96 = (1.0/2.0)*_tmp82;
+    const double _tmp97 = _tmp83*x0;
+    const double _tmp98 = _tmp85*xf;
+    const double _tmp99 = L*_tmp76;
+    const double _tmp100 = _tmp90*xf;
+    const double _tmp101 = (1.0/2.0)*_tmp92*y0;
+    const double _tmp102 = _tmp80*_tmp92;
+    const double _tmp103 = _tmp56*_tmp88;
+    const double _tmp104 = _tmp57*_tmp88;
+    const double _tmp105 = _tmp46*_tmp88;
+    const double _tmp106 = _tmp47*_tmp88;
+    const double _tmp107 = _tmp48*_tmp88;
+    const double _tmp108 = _tmp49*_tmp88;
+    const double _tmp109 = _tmp58*_tmp88;
+    const double _tmp110 = _tmp59*_tmp88;
+    const double _tmp111 = _tmp65*_tmp91;
+    const double _tmp112 = _tmp64*m_c;
+    const double _tmp113 = I_c*_tmp60;
+    const double _tmp114 = I_m*_tmp60;
+    const double _tmp115 = _tmp60*(d*d);
+    const double _tmp116 = I_w + _tmp112*_tmp115 + _tmp112 + _tmp113*_tmp64 + (1.0/2.0)*_tmp114*_tmp63 + _tmp63*m_w;
+    const double _tmp117 = _tmp64*(-_tmp113 - 2*_tmp114 - _tmp115*m_c + m_c);
+    const double _tmp118 = (r*r*r);
+    const double _tmp119 = _tmp118*_tmp85*d*m_c;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp15 + _tmp21*(-_tmp16 - _tmp19 + b*y0) + _tmp27*(_tmp22 - _tmp23 + _tmp26);
-    _blk_Phi[1] = _tmp15 + _tmp21*(-_tmp16 + _tmp19 + _tmp28) + _tmp27*(-_tmp23 - _tmp26 + b*x0);
-    _blk_Phi[2] = _tmp13;
-    _blk_Phi[3] = _tmp13;
+    _blk_Phi[0] = _tmp16 + _tmp20*(-_tmp19 + y0 - yf) + _tmp24*(_tmp23 + _tmp7);
+    _blk_Phi[1] = _tmp16 + _tmp20*(_tmp10 + _tmp19) + _tmp24*(-_tmp23 + x0 - xf);
+    _blk_Phi[2] = _tmp14;
+    _blk_Phi[3] = _tmp14;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp11*_tmp58*(L*_tmp12*_tmp29*yf + L*_tmp12*_tmp32*yf + 2*L*_tmp12*theta_l_dot*theta_r_dot*y0 + 2*L*_tmp29*_tmp38*yf + 2*L*_tmp32*_tmp38*yf + 4*L*_tmp38*theta_l_dot*theta_r_dot*yf + 2*_tmp0*_tmp29*b*xf + 2*_tmp0*_tmp32*b*x0 + _tmp12*_tmp29*b*x0 + _tmp12*_tmp32*b*xf - 2*_tmp22*_tmp34 - _tmp22*_tmp83 - 2*_tmp23*_tmp37 - _tmp23*_tmp82 - _tmp24*_tmp78 - _tmp24*_tmp82 - _tmp24*_tmp83 - _tmp25*_tmp84 - _tmp39*_tmp81 - _tmp42*_tmp81) + _tmp58*_tmp9*(_tmp16*_tmp82 - _tmp16*_tmp83 - _tmp17*_tmp78 - _tmp17*_tmp82 - _tmp17*_tmp83 + _tmp17*_tmp84 + _tmp18*_tmp78 - _tmp18*_tmp84 - _tmp28*_tmp82 + _tmp28*_tmp83 + _tmp29*_tmp87 + _tmp32*_tmp87 + _tmp34*_tmp45 - _tmp34*_tmp86 - _tmp37*_tmp45 + _tmp37*_tmp86 + _tmp39*_tmp43 - _tmp39*_tmp85 + _tmp42*_tmp43 - _tmp42*_tmp85) + _tmp58*(-_tmp1*_tmp31 + _tmp1*_tmp33 - _tmp2*_tmp31 + _tmp2*_tmp33 + _tmp29*_tmp44 - _tmp29*_tmp46 + _tmp3*_tmp31 - _tmp3*_tmp33 + _tmp31*_tmp4 - _tmp32*_tmp44 + _tmp32*_tmp46 - _tmp33*_tmp4 + _tmp34*_tmp35 + _tmp34*_tmp36 - _tmp34*_tmp40 - _tmp34*_tmp41 + _tmp35*_tmp37 - _tmp35*_tmp39 - _tmp35*_tmp42 - _tmp35*_tmp49 - _tmp35*_tmp51 + _tmp36*_tmp37 - _tmp36*_tmp39 - _tmp36*_tmp42 - _tmp36*_tmp49 - _tmp36*_tmp51 - _tmp37*_tmp40 - _tmp37*_tmp41 + _tmp39*_tmp40 + _tmp39*_tmp41 + _tmp40*_tmp42 + _tmp40*_tmp49 + _tmp40*_tmp51 + _tmp41*_tmp42 + _tmp41*_tmp49 + _tmp41*_tmp51)*nhgen_sin(_tmp52) + _tmp80*(2*_tmp0*_tmp29*y0*yf + 2*_tmp0*_tmp3*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp32*y0*yf + 2*_tmp0*_tmp4*theta_l_dot*theta_r_dot + 2*_tmp12*_tmp29*_tmp38 + 2*_tmp12*_tmp32*_tmp38 + 4*_tmp12*_tmp38*theta_l_dot*theta_r_dot + 2*_tmp29*_tmp38*x0*xf + 2*_tmp32*_tmp38*x0*xf - _tmp34*_tmp50 - _tmp37*_tmp50 + 4*_tmp38*theta_l_dot*theta_r_dot*x0*xf - _tmp48*_tmp77 - _tmp59 - _tmp60 - _tmp61 - _tmp62 - _tmp63 - _tmp64 - _tmp65 - _tmp66 - _tmp67 - _tmp68 - _tmp76 - _tmp79) + _tmp80*(_tmp29*_tmp70 - _tmp29*_tmp71 - _tmp29*_tmp73 + _tmp29*_tmp74 + _tmp3*_tmp49 - _tmp32*_tmp70 + _tmp32*_tmp71 + _tmp32*_tmp73 - _tmp32*_tmp74 + _tmp34*_tmp8 + _tmp37*_tmp8 + _tmp39*_tmp6 + _tmp4*_tmp49 + _tmp42*_tmp6 + _tmp5*_tmp78 - _tmp59 - _tmp60 - _tmp61 - _tmp62 - _tmp63 - _tmp64 - _tmp65 - _tmp66 - _tmp67 - _tmp68 - _tmp76 + _tmp79)*nhgen_cos(_tmp52);
+    _blk_drift[0] = _tmp11*_tmp94*((1.0/4.0)*L*_tmp26*_tmp60*yf + (1.0/2.0)*L*_tmp26*_tmp88*yf + (1.0/4.0)*L*_tmp31*_tmp60*yf + (1.0/2.0)*L*_tmp31*_tmp88*yf + (1.0/2.0)*L*_tmp60*theta_l_dot*theta_r_dot*y0 + L*_tmp88*theta_l_dot*theta_r_dot*yf + (1.0/2.0)*_tmp0*_tmp17*_tmp26*_tmp88*xf + (1.0/2.0)*_tmp0*_tmp17*_tmp31*_tmp88*x0 + (1.0/4.0)*_tmp17*_tmp26*x0 + (1.0/4.0)*_tmp17*_tmp31*xf - _tmp26*_tmp93*x0 - _tmp76*_tmp78 - _tmp77*_tmp93 - _tmp79*xf - _tmp80*_tmp82 - _tmp84*_tmp85 - _tmp84*_tmp90 - _tmp85*_tmp87 - _tmp87*_tmp90 - _tmp89*y0) + (1.0/8.0)*_tmp25*_tmp63*(-_tmp46*_tmp61 + _tmp46 - _tmp47*_tmp61 + _tmp47 + _tmp48*_tmp61 - _tmp48 + _tmp49*_tmp61 - _tmp49 - _tmp51*_tmp61 + _tmp51 + _tmp52*_tmp61 - _tmp52 - _tmp54*_tmp61 + _tmp54 + _tmp55*_tmp61 - _tmp55 + _tmp56*_tmp61 - _tmp56 + _tmp57*_tmp61 - _tmp57 - _tmp58*_tmp61 + _tmp58 - _tmp59*_tmp61 + _tmp59 + _tmp61*_tmp66 - _tmp61*_tmp67 - _tmp61*_tmp68 - _tmp61*_tmp69 + _tmp61*_tmp70 + _tmp61*_tmp71 + _tmp66 - _tmp67 - _tmp68 - _tmp69 + _tmp70 + _tmp71 + _tmp72*_tmp73 - _tmp72*_tmp75 - _tmp72*_tmp76 + _tmp72*_tmp77 - _tmp73*_tmp74 + _tmp74*_tmp75 + _tmp74*_tmp76 - _tmp74*_tmp77)*nhgen_cos(_tmp62) + _tmp25*_tmp64*(_tmp18*_tmp46 + _tmp18*_tmp47 + _tmp18*_tmp48 + _tmp18*_tmp49 + _tmp18*_tmp51 - _tmp18*_tmp52 - _tmp18*_tmp54 + _tmp18*_tmp55 - _tmp18*_tmp56 - _tmp18*_tmp57 - _tmp18*_tmp58 - _tmp18*_tmp59 - _tmp28*_tmp61 + _tmp28 - _tmp30*_tmp61 + _tmp30 - _tmp32*_tmp61 + _tmp32 - _tmp33*_tmp61 + _tmp33 - _tmp37*_tmp61 - _tmp37 + _tmp38*_tmp61 + _tmp38 + _tmp39*_tmp61 + _tmp39 - _tmp41*_tmp61 - _tmp41 + _tmp42*_tmp61 - _tmp42 + _tmp43*_tmp61 - _tmp43 + _tmp44*_tmp61 - _tmp44 + _tmp45*_tmp61 - _tmp45)*nhgen_sin(_tmp62) + _tmp8*_tmp94*(_tmp100*_tmp83 + _tmp100*_tmp86 + _tmp101*_tmp26 - _tmp101*_tmp31 - _tmp102*_tmp26 + _tmp102*_tmp31 - _tmp79*y0 + _tmp79*yf + _tmp83*_tmp98 - _tmp85*_tmp97 - _tmp85*_tmp99 + _tmp86*_tmp98 - _tmp89*x0 + _tmp89*xf - _tmp90*_tmp97 - _tmp90*_tmp99 + _tmp95*y0 - _tmp95*yf + _tmp96*x0 - _tmp96*xf) + (1.0/8.0)*_tmp94*(2*_tmp0*_tmp1*_tmp60*_tmp88*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp2*_tmp60*_tmp88*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp26*_tmp60*_tmp88*x0*xf + 2*_tmp0*_tmp26*_tmp60*_tmp88*y0*yf + 2*_tmp0*_tmp3*_tmp60*_tmp88*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp31*_tmp60*_tmp88*x0*xf + 2*_tmp0*_tmp31*_tmp60*_tmp88*y0*yf + 2*_tmp0*_tmp4*_tmp60*_tmp88*theta_l_dot*theta_r_dot - _tmp103*_tmp61 - _tmp103 - _tmp104*_tmp61 - _tmp104 - _tmp105*_tmp61 - _tmp105 - _tmp106*_tmp61 - _tmp106 - _tmp107*_tmp61 - _tmp107 - _tmp108*_tmp61 - _tmp108 - _tmp109*_tmp61 - _tmp109 - _tmp110*_tmp61 - _tmp110 - _tmp111*_tmp5*_tmp60 - _tmp111*_tmp6*_tmp60 - _tmp111 + 2*_tmp26*_tmp88*x0*xf + 2*_tmp26*_tmp88*y0*yf + 2*_tmp26 + 2*_tmp31*_tmp88*x0*xf + 2*_tmp31*_tmp88*y0*yf + 2*_tmp31 - _tmp50*_tmp91 - _tmp53*_tmp91 - _tmp68*_tmp88 - _tmp69*_tmp88 - _tmp70*_tmp88 - _tmp71*_tmp88 + 4*_tmp88*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp88*theta_l_dot*theta_r_dot*y0*yf + 4*theta_l_dot*theta_r_dot);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp90;
-    _blk_Mr[1] = _tmp91;
-    _blk_Mr[2] = _tmp91;
-    _blk_Mr[3] = _tmp90;
+    _blk_Mr[0] = _tmp116;
+    _blk_Mr[1] = _tmp117;
+    _blk_Mr[2] = _tmp117;
+    _blk_Mr[3] = _tmp116;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp29*_tmp93 + (1.0/4.0)*_tmp55*_tmp92*d*m_c*theta_l_dot*theta_r_dot;
-    _blk_Vr[1] = -_tmp32*_tmp93 + _tmp47*_tmp93;
+    _blk_Vr[0] = (1.0/4.0)*_tmp118*_tmp60*d*m_c*theta_l_dot*theta_r_dot - _tmp119*_tmp26;
+    _blk_Vr[1] = -_tmp119*_tmp31 + _tmp119*_tmp35;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -3321,7 +3393,7 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 498 */
+    /* Total ops: 577 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -3391,7 +3463,7 @@ static const nhgen_arg_meta circle_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_linearizing_torque_meta_ = {
     "circle_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)", 5, circle_linearizing_torque_args_,
-    1, {2, 1}, 2, 498,
+    1, {2, 1}, 2, 577,
 };
 
 const nhgen_kernel_meta *wmr_circle_linearizing_torque_meta(void)
@@ -3419,22 +3491,23 @@ NHGEN_INLINE void eval_line_output(const double *_q, const double *_eta, const d
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (9) */
+    /* Intermediate terms (10) */
     const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = nhgen_sin(phi);
     const double _tmp3 = (1.0/2.0)*r;
-    const double _tmp4 = A*L;
-    const double _tmp5 = B*b;
-    const double _tmp6 = _tmp0*_tmp3/b;
-    const double _tmp7 = A*b;
-    const double _tmp8 = B*L;
+    const double _tmp4 = A*theta_l_dot;
+    const double _tmp5 = A*theta_r_dot;
+    const double _tmp6 = B*theta_r_dot;
+    const double _tmp7 = L/b;
+    const double _tmp8 = B*theta_l_dot;
+    const double _tmp9 = _tmp0*_tmp3;
     /* Outputs */
     double _blk_out[3] = {0.0};
     _blk_out[0] = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
     _blk_out[1] = _tmp3*(theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp1*_tmp6*(_tmp7*theta_l_dot + _tmp7*theta_r_dot - _tmp8*theta_l_dot + _tmp8*theta_r_dot) + _tmp2*_tmp6*(_tmp4*theta_l_dot - _tmp4*theta_r_dot + _tmp5*theta_l_dot + _tmp5*theta_r_dot);
-    /* Total ops: 45 */
+    _blk_out[2] = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8);
+    /* Total ops: 41 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3501,7 +3574,7 @@ static const nhgen_arg_meta line_output_args_[] = {
 
 static const nhgen_kernel_meta line_output_meta_ = {
     "line_output", "distance to a straight line and forward speed: outputs and derivatives below r", 4, line_output_args_,
-    1, {3, 1}, 3, 45,
+    1, {3, 1}, 3, 41,
 };
 
 const nhgen_kernel_meta *wmr_line_output_meta(void)
@@ -3526,20 +3599,20 @@ NHGEN_INLINE void eval_line_decoupling(const double *_q, const double *_eta, con
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (7) */
-    const double _tmp0 = A*b;
-    const double _tmp1 = B*L;
+    const double _tmp0 = L/b;
+    const double _tmp1 = B*_tmp0;
     const double _tmp2 = (1.0/2.0)*r;
-    const double _tmp3 = _tmp2/(b*sqrt((A*A) + (B*B)));
+    const double _tmp3 = _tmp2/sqrt((A*A) + (B*B));
     const double _tmp4 = _tmp3*nhgen_cos(phi);
-    const double _tmp5 = A*L;
+    const double _tmp5 = A*_tmp0;
     const double _tmp6 = _tmp3*nhgen_sin(phi);
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp4*(_tmp0 + _tmp1) + _tmp6*(B*b - _tmp5);
-    _blk_out[1] = _tmp4*(_tmp0 - _tmp1) + _tmp6*(B*b + _tmp5);
+    _blk_out[0] = _tmp4*(A + _tmp1) + _tmp6*(B - _tmp5);
+    _blk_out[1] = _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5);
     _blk_out[2] = _tmp2;
     _blk_out[3] = _tmp2;
-    /* Total ops: 27 */
+    /* Total ops: 24 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3607,7 +3680,7 @@ static const nhgen_arg_meta line_decoupling_args_[] = {
 
 static const nhgen_kernel_meta line_decoupling_meta_ = {
     "line_decoupling", "decoupling matrix Phi (line)", 4, line_decoupling_args_,
-    2, {2, 2}, 4, 27,
+    2, {2, 2}, 4, 24,
 };
 
 const nhgen_kernel_meta *wmr_line_decoupling_meta(void)
@@ -3632,16 +3705,18 @@ NHGEN_INLINE void eval_line_drift(const double *_q, const double *_eta, const do
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (5) */
-    const double _tmp0 = (theta_l_dot*theta_l_dot);
-    const double _tmp1 = A*L;
-    const double _tmp2 = (theta_r_dot*theta_r_dot);
-    const double _tmp3 = (1.0/4.0)*(r*r)/((b*b)*sqrt((A*A) + (B*B)));
-    const double _tmp4 = B*L;
+    /* Intermediate terms (7) */
+    const double _tmp0 = (theta_r_dot*theta_r_dot);
+    const double _tmp1 = A*_tmp0;
+    const double _tmp2 = (theta_l_dot*theta_l_dot);
+    const double _tmp3 = B*_tmp2;
+    const double _tmp4 = (1.0/b);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = (1.0/4.0)*_tmp4*(r*r)/sqrt((A*A) + (B*B));
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp3*(A*_tmp0*b - A*_tmp2*b + 2*B*L*theta_l_dot*theta_r_dot - _tmp0*_tmp4 - _tmp2*_tmp4)*nhgen_sin(phi) + _tmp3*(2*A*L*theta_l_dot*theta_r_dot - B*_tmp0*b + B*_tmp2*b - _tmp0*_tmp1 - _tmp1*_tmp2)*nhgen_cos(phi);
-    /* Total ops: 49 */
+    _blk_out[0] = _tmp6*(A*_tmp2 + 2*B*L*_tmp4*theta_l_dot*theta_r_dot - B*_tmp0*_tmp5 - _tmp1 - _tmp3*_tmp5)*nhgen_sin(phi) + _tmp6*(2*A*L*_tmp4*theta_l_dot*theta_r_dot - A*_tmp2*_tmp5 + B*_tmp0 - _tmp1*_tmp5 - _tmp3)*nhgen_cos(phi);
+    /* Total ops: 48 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -3707,7 +3782,7 @@ static const nhgen_arg_meta line_drift_args_[] = {
 
 static const nhgen_kernel_meta line_drift_meta_ = {
     "line_drift", "drift of y^(r) = drift + Phi u (line)", 4, line_drift_args_,
-    1, {2, 1}, 2, 49,
+    1, {2, 1}, 2, 48,
 };
 
 const nhgen_kernel_meta *wmr_line_drift_meta(void)
@@ -4042,41 +4117,46 @@ NHGEN_INLINE void eval_line_tracking_terms(const double *_q, const double *_eta,
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (17) */
+    /* Intermediate terms (22) */
     const double _tmp0 = (A*A) + (B*B);
     const double _tmp1 = (1.0/sqrt(_tmp0));
     const double _tmp2 = nhgen_cos(phi);
     const double _tmp3 = nhgen_sin(phi);
     const double _tmp4 = (1.0/2.0)*r;
-    const double _tmp5 = A*L;
-    const double _tmp6 = B*b;
-    const double _tmp7 = _tmp4/b;
-    const double _tmp8 = _tmp1*_tmp7;
-    const double _tmp9 = _tmp3*_tmp8;
-    const double _tmp10 = A*b;
-    const double _tmp11 = B*L;
-    const double _tmp12 = _tmp2*_tmp8;
-    const double _tmp13 = (theta_l_dot*theta_l_dot);
-    const double _tmp14 = (theta_r_dot*theta_r_dot);
-    const double _tmp15 = (1.0/4.0)*_tmp1*(r*r)/(b*b);
-    const double _tmp16 = _tmp7*(A*_tmp2 + B*_tmp3);
+    const double _tmp5 = A*theta_l_dot;
+    const double _tmp6 = A*theta_r_dot;
+    const double _tmp7 = B*theta_r_dot;
+    const double _tmp8 = (1.0/b);
+    const double _tmp9 = L*_tmp8;
+    const double _tmp10 = B*theta_l_dot;
+    const double _tmp11 = _tmp1*_tmp4;
+    const double _tmp12 = _tmp11*_tmp2;
+    const double _tmp13 = _tmp11*_tmp3;
+    const double _tmp14 = B*_tmp9;
+    const double _tmp15 = A*_tmp9;
+    const double _tmp16 = (theta_r_dot*theta_r_dot);
+    const double _tmp17 = A*_tmp16;
+    const double _tmp18 = (theta_l_dot*theta_l_dot);
+    const double _tmp19 = B*_tmp18;
+    const double _tmp20 = (1.0/4.0)*_tmp1*_tmp8*(r*r);
+    const double _tmp21 = _tmp4*_tmp8*(A*_tmp2 + B*_tmp3);
     /* Outputs */
     double _blk_out[34] = {0.0};
     _blk_out[0] = _tmp1*(A*(L*_tmp2 + x0) + B*(L*_tmp3 + y0) + C);
     _blk_out[1] = _tmp4*(theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp12*(_tmp10*theta_l_dot + _tmp10*theta_r_dot - _tmp11*theta_l_dot + _tmp11*theta_r_dot) + _tmp9*(_tmp5*theta_l_dot - _tmp5*theta_r_dot + _tmp6*theta_l_dot + _tmp6*theta_r_dot);
-    _blk_out[3] = _tmp12*(_tmp10 + _tmp11) + _tmp9*(B*b - _tmp5);
-    _blk_out[4] = _tmp12*(_tmp10 - _tmp11) + _tmp9*(_tmp5 + _tmp6);
+    _blk_out[2] = _tmp12*(-_tmp10*_tmp9 + _tmp5 + _tmp6 + _tmp7*_tmp9) + _tmp13*(_tmp10 + _tmp5*_tmp9 - _tmp6*_tmp9 + _tmp7);
+    _blk_out[3] = _tmp12*(A + _tmp14) + _tmp13*(B - _tmp15);
+    _blk_out[4] = _tmp12*(A - _tmp14) + _tmp13*(B + _tmp15);
     _blk_out[5] = _tmp4;
     _blk_out[6] = _tmp4;
-    _blk_out[7] = _tmp15*_tmp2*(2*A*L*theta_l_dot*theta_r_dot + B*_tmp14*b - _tmp13*_tmp5 - _tmp13*_tmp6 - _tmp14*_tmp5) + _tmp15*_tmp3*(A*_tmp13*b + 2*B*L*theta_l_dot*theta_r_dot - _tmp10*_tmp14 - _tmp11*_tmp13 - _tmp11*_tmp14);
+    _blk_out[7] = _tmp2*_tmp20*(2*A*L*_tmp8*theta_l_dot*theta_r_dot - A*_tmp18*_tmp9 + B*_tmp16 - _tmp17*_tmp9 - _tmp19) + _tmp20*_tmp3*(A*_tmp18 + 2*B*L*_tmp8*theta_l_dot*theta_r_dot - B*_tmp16*_tmp9 - _tmp17 - _tmp19*_tmp9);
     _blk_out[9] = L;
     _blk_out[10] = r;
     _blk_out[11] = A*_tmp3 - B*_tmp2;
     _blk_out[12] = b;
     _blk_out[13] = _tmp0;
-    _blk_out[24] = _tmp16;
-    _blk_out[25] = -_tmp16;
+    _blk_out[24] = _tmp21;
+    _blk_out[25] = -_tmp21;
     /* Total ops: 102 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
@@ -4206,48 +4286,50 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (25) */
-    const double _tmp0 = A*b;
-    const double _tmp1 = B*L;
-    const double _tmp2 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp3 = _tmp2*nhgen_cos(phi);
-    const double _tmp4 = (1.0/2.0)*r;
-    const double _tmp5 = _tmp4/b;
-    const double _tmp6 = _tmp3*_tmp5;
-    const double _tmp7 = A*L;
-    const double _tmp8 = _tmp2*nhgen_sin(phi);
-    const double _tmp9 = _tmp5*_tmp8;
-    const double _tmp10 = B*b;
-    const double _tmp11 = (theta_l_dot*theta_l_dot);
-    const double _tmp12 = (theta_r_dot*theta_r_dot);
-    const double _tmp13 = (r*r);
-    const double _tmp14 = (b*b);
-    const double _tmp15 = (1.0/_tmp14);
+    /* Intermediate terms (27) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = B*_tmp1;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp4*_tmp5;
+    const double _tmp7 = _tmp3*_tmp6;
+    const double _tmp8 = A*_tmp1;
+    const double _tmp9 = nhgen_sin(phi);
+    const double _tmp10 = _tmp6*_tmp9;
+    const double _tmp11 = (theta_r_dot*theta_r_dot);
+    const double _tmp12 = A*_tmp11;
+    const double _tmp13 = (theta_l_dot*theta_l_dot);
+    const double _tmp14 = B*_tmp13;
+    const double _tmp15 = (r*r);
     const double _tmp16 = (1.0/4.0)*_tmp15;
-    const double _tmp17 = _tmp13*_tmp16;
-    const double _tmp18 = 2*I_m;
-    const double _tmp19 = 4*_tmp14;
-    const double _tmp20 = (d*d)*m_c;
-    const double _tmp21 = _tmp16*(I_c*_tmp13 + I_w*_tmp19 + _tmp13*_tmp14*m_c + _tmp13*_tmp18 + _tmp13*_tmp19*m_w + _tmp13*_tmp20);
-    const double _tmp22 = _tmp17*(-I_c + _tmp14*m_c - _tmp18 - _tmp20);
-    const double _tmp23 = (r*r*r);
-    const double _tmp24 = _tmp16*_tmp23*d*m_c;
+    const double _tmp17 = _tmp0*_tmp16*_tmp4;
+    const double _tmp18 = _tmp16*m_c;
+    const double _tmp19 = (1.0/(b*b));
+    const double _tmp20 = I_c*_tmp19;
+    const double _tmp21 = I_m*_tmp19;
+    const double _tmp22 = _tmp19*(d*d);
+    const double _tmp23 = I_w + (1.0/2.0)*_tmp15*_tmp21 + _tmp15*m_w + _tmp16*_tmp20 + _tmp18*_tmp22 + _tmp18;
+    const double _tmp24 = _tmp16*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c);
+    const double _tmp25 = (r*r*r);
+    const double _tmp26 = (1.0/4.0)*_tmp19*_tmp25*d*m_c;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp6*(_tmp0 + _tmp1) + _tmp9*(B*b - _tmp7);
-    _blk_Phi[1] = _tmp6*(_tmp0 - _tmp1) + _tmp9*(_tmp10 + _tmp7);
-    _blk_Phi[2] = _tmp4;
-    _blk_Phi[3] = _tmp4;
+    _blk_Phi[0] = _tmp10*(B - _tmp8) + _tmp7*(A + _tmp2);
+    _blk_Phi[1] = _tmp10*(B + _tmp8) + _tmp7*(A - _tmp2);
+    _blk_Phi[2] = _tmp5;
+    _blk_Phi[3] = _tmp5;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp17*_tmp3*(2*A*L*theta_l_dot*theta_r_dot + B*_tmp12*b - _tmp10*_tmp11 - _tmp11*_tmp7 - _tmp12*_tmp7) + _tmp17*_tmp8*(A*_tmp11*b + 2*B*L*theta_l_dot*theta_r_dot - _tmp0*_tmp12 - _tmp1*_tmp11 - _tmp1*_tmp12);
+    _blk_drift[0] = _tmp17*_tmp3*(2*A*L*_tmp0*theta_l_dot*theta_r_dot - A*_tmp1*_tmp13 + B*_tmp11 - _tmp1*_tmp12 - _tmp14) + _tmp17*_tmp9*(A*_tmp13 + 2*B*L*_tmp0*theta_l_dot*theta_r_dot - B*_tmp1*_tmp11 - _tmp1*_tmp14 - _tmp12);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp21;
-    _blk_Mr[1] = _tmp22;
-    _blk_Mr[2] = _tmp22;
-    _blk_Mr[3] = _tmp21;
+    _blk_Mr[0] = _tmp23;
+    _blk_Mr[1] = _tmp24;
+    _blk_Mr[2] = _tmp24;
+    _blk_Mr[3] = _tmp23;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp11*_tmp24 + (1.0/4.0)*_tmp15*_tmp23*d*m_c*theta_l_dot*theta_r_dot;
-    _blk_Vr[1] = -_tmp12*_tmp24 + _tmp24*theta_l_dot*theta_r_dot;
+    _blk_Vr[0] = -_tmp13*_tmp26 + (1.0/4.0)*_tmp19*_tmp25*d*m_c*theta_l_dot*theta_r_dot;
+    _blk_Vr[1] = -_tmp11*_tmp26 + _tmp26*theta_l_dot*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -4274,7 +4356,7 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 106 */
+    /* Total ops: 105 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -4344,7 +4426,7 @@ static const nhgen_arg_meta line_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_linearizing_torque_meta_ = {
     "line_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line)", 5, line_linearizing_torque_args_,
-    1, {2, 1}, 2, 106,
+    1, {2, 1}, 2, 105,
 };
 
 const nhgen_kernel_meta *wmr_line_linearizing_torque_meta(void)
@@ -4374,7 +4456,7 @@ NHGEN_INLINE void eval_circle_modified_output(const double *_q, const double *_e
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (15) */
+    /* Intermediate terms (16) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = y0 - yf;
@@ -4384,18 +4466,19 @@ NHGEN_INLINE void eval_circle_modified_output(const double *_q, const double *_e
     const double _tmp6 = (1.0/2.0)*r;
     const double _tmp7 = _tmp6*(theta_l_dot + theta_r_dot);
     const double _tmp8 = (1.0/sqrt((L*L) + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf)));
-    const double _tmp9 = L*theta_l_dot;
-    const double _tmp10 = L*theta_r_dot;
-    const double _tmp11 = b*y0;
-    const double _tmp12 = b*yf;
-    const double _tmp13 = _tmp6*_tmp8/b;
-    const double _tmp14 = b*xf;
+    const double _tmp9 = theta_l_dot*y0;
+    const double _tmp10 = theta_r_dot*yf;
+    const double _tmp11 = (1.0/b);
+    const double _tmp12 = L*_tmp11;
+    const double _tmp13 = theta_r_dot*xf;
+    const double _tmp14 = theta_l_dot*xf;
+    const double _tmp15 = _tmp6*_tmp8;
     /* Outputs */
     double _blk_out[3] = {0.0};
     _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
     _blk_out[1] = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1;
-    _blk_out[2] = L*_tmp7*_tmp8 + _tmp0*_tmp13*(-_tmp10*x0 + _tmp10*xf + _tmp11*theta_l_dot + _tmp11*theta_r_dot - _tmp12*theta_l_dot - _tmp12*theta_r_dot + _tmp9*x0 - _tmp9*xf) + _tmp13*_tmp3*(L*theta_l_dot*yf + L*theta_r_dot*y0 - _tmp10*yf - _tmp14*theta_l_dot - _tmp14*theta_r_dot - _tmp9*y0 + b*theta_l_dot*x0 + b*theta_r_dot*x0);
-    /* Total ops: 97 */
+    _blk_out[2] = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0);
+    /* Total ops: 95 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4462,7 +4545,7 @@ static const nhgen_arg_meta circle_modified_output_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_output_meta_ = {
     "circle_modified_output", "distance to a circle and modified speed: outputs and derivatives below r", 4, circle_modified_output_args_,
-    1, {3, 1}, 3, 97,
+    1, {3, 1}, 3, 95,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_output_meta(void)
@@ -4491,27 +4574,27 @@ NHGEN_INLINE void eval_circle_modified_decoupling(const double *_q, const double
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (14) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = 2*L;
-    const double _tmp2 = nhgen_sin(phi);
-    const double _tmp3 = (1.0/2.0)*r;
-    const double _tmp4 = _tmp3/sqrt((L*L) + _tmp0*_tmp1*(x0 - xf) + _tmp1*_tmp2*(y0 - yf) + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = b*yf;
-    const double _tmp7 = L*x0 - L*xf;
-    const double _tmp8 = _tmp4/b;
-    const double _tmp9 = _tmp2*_tmp8;
-    const double _tmp10 = b*xf;
-    const double _tmp11 = L*y0 - L*yf;
-    const double _tmp12 = _tmp0*_tmp8;
+    const double _tmp0 = x0 - xf;
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = 2*L;
+    const double _tmp3 = y0 - yf;
+    const double _tmp4 = nhgen_sin(phi);
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp5/sqrt((L*L) + _tmp0*_tmp1*_tmp2 + _tmp2*_tmp3*_tmp4 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
+    const double _tmp7 = L*_tmp6;
+    const double _tmp8 = L/b;
+    const double _tmp9 = _tmp8*x0 - _tmp8*xf;
+    const double _tmp10 = _tmp4*_tmp6;
+    const double _tmp11 = _tmp8*y0 - _tmp8*yf;
+    const double _tmp12 = _tmp1*_tmp6;
     const double _tmp13 = a1*a2;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp12*(-_tmp10 + _tmp11 + b*x0) + _tmp5 + _tmp9*(-_tmp6 - _tmp7 + b*y0);
-    _blk_out[1] = _tmp12*(-_tmp10 - _tmp11 + b*x0) + _tmp5 + _tmp9*(-_tmp6 + _tmp7 + b*y0);
-    _blk_out[2] = _tmp3*(-_tmp13 + a1 + a2);
-    _blk_out[3] = _tmp3*(_tmp13 + a1 - a2);
-    /* Total ops: 69 */
+    _blk_out[0] = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7;
+    _blk_out[1] = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7;
+    _blk_out[2] = _tmp5*(-_tmp13 + a1 + a2);
+    _blk_out[3] = _tmp5*(_tmp13 + a1 - a2);
+    /* Total ops: 61 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4579,7 +4662,7 @@ static const nhgen_arg_meta circle_modified_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_decoupling_meta_ = {
     "circle_modified_decoupling", "decoupling matrix Phi (circle_modified)", 4, circle_modified_decoupling_args_,
-    2, {2, 2}, 4, 69,
+    2, {2, 2}, 4, 61,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_decoupling_meta(void)
@@ -4606,88 +4689,106 @@ NHGEN_INLINE void eval_circle_modified_drift(const double *_q, const double *_et
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (77) */
-    const double _tmp0 = (y0*y0);
-    const double _tmp1 = (theta_l_dot*theta_l_dot);
-    const double _tmp2 = L*b;
-    const double _tmp3 = _tmp1*_tmp2;
-    const double _tmp4 = (yf*yf);
-    const double _tmp5 = (x0*x0);
-    const double _tmp6 = (theta_r_dot*theta_r_dot);
-    const double _tmp7 = _tmp2*_tmp6;
-    const double _tmp8 = (xf*xf);
-    const double _tmp9 = (L*L);
-    const double _tmp10 = _tmp1*_tmp9;
-    const double _tmp11 = x0*y0;
-    const double _tmp12 = xf*yf;
-    const double _tmp13 = _tmp6*_tmp9;
-    const double _tmp14 = (b*b);
-    const double _tmp15 = _tmp1*_tmp14;
-    const double _tmp16 = x0*yf;
-    const double _tmp17 = xf*y0;
-    const double _tmp18 = _tmp14*_tmp6;
-    const double _tmp19 = 2*x0;
-    const double _tmp20 = _tmp19*xf;
-    const double _tmp21 = 2*y0;
-    const double _tmp22 = _tmp21*yf;
-    const double _tmp23 = theta_l_dot*theta_r_dot;
-    const double _tmp24 = _tmp23*_tmp9;
-    const double _tmp25 = _tmp19*y0;
-    const double _tmp26 = _tmp19*yf;
-    const double _tmp27 = _tmp21*xf;
-    const double _tmp28 = 2*_tmp24;
-    const double _tmp29 = _tmp14*_tmp23;
-    const double _tmp30 = 2*_tmp14;
-    const double _tmp31 = _tmp23*_tmp30;
-    const double _tmp32 = 2*phi;
-    const double _tmp33 = nhgen_cos(phi);
-    const double _tmp34 = 2*L;
-    const double _tmp35 = nhgen_sin(phi);
-    const double _tmp36 = _tmp0 - _tmp20 - _tmp22 + _tmp33*_tmp34*(x0 - xf) + _tmp34*_tmp35*(y0 - yf) + _tmp4 + _tmp5 + _tmp8 + _tmp9;
-    const double _tmp37 = (r*r)/(_tmp14*(_tmp36*sqrt(_tmp36)));
-    const double _tmp38 = (1.0/4.0)*_tmp37;
-    const double _tmp39 = _tmp0*_tmp10;
-    const double _tmp40 = _tmp10*_tmp4;
-    const double _tmp41 = _tmp0*_tmp13;
-    const double _tmp42 = _tmp13*_tmp4;
-    const double _tmp43 = _tmp15*_tmp5;
-    const double _tmp44 = _tmp15*_tmp8;
-    const double _tmp45 = _tmp18*_tmp5;
-    const double _tmp46 = _tmp18*_tmp8;
-    const double _tmp47 = _tmp31*_tmp5;
-    const double _tmp48 = _tmp31*_tmp8;
-    const double _tmp49 = b*y0;
-    const double _tmp50 = L*x0;
-    const double _tmp51 = 4*_tmp50;
-    const double _tmp52 = _tmp49*_tmp51;
-    const double _tmp53 = b*yf;
-    const double _tmp54 = _tmp51*_tmp53;
-    const double _tmp55 = L*xf;
-    const double _tmp56 = 4*_tmp55;
-    const double _tmp57 = _tmp49*_tmp56;
-    const double _tmp58 = _tmp53*_tmp56;
-    const double _tmp59 = 4*_tmp24;
-    const double _tmp60 = y0*yf;
-    const double _tmp61 = _tmp59*_tmp60;
-    const double _tmp62 = 4*_tmp14;
-    const double _tmp63 = _tmp23*_tmp62;
-    const double _tmp64 = x0*xf;
-    const double _tmp65 = _tmp0*_tmp15 + _tmp0*_tmp18 + _tmp0*_tmp31 - _tmp10*_tmp20 + _tmp10*_tmp5 + _tmp10*_tmp8 - _tmp13*_tmp20 + _tmp13*_tmp5 + _tmp13*_tmp8 - _tmp15*_tmp22 + _tmp15*_tmp4 - _tmp18*_tmp22 + _tmp18*_tmp4 - _tmp28*_tmp5 - _tmp28*_tmp8 + _tmp31*_tmp4 + _tmp59*_tmp64 - _tmp60*_tmp63;
-    const double _tmp66 = (1.0/8.0)*_tmp37;
-    const double _tmp67 = L*y0;
-    const double _tmp68 = L*_tmp21;
-    const double _tmp69 = b*xf;
-    const double _tmp70 = _tmp1*_tmp36;
-    const double _tmp71 = _tmp36*_tmp6;
-    const double _tmp72 = _tmp23*_tmp36;
-    const double _tmp73 = L*_tmp19;
-    const double _tmp74 = _tmp34*xf;
-    const double _tmp75 = _tmp21*b;
-    const double _tmp76 = 2*_tmp53;
+    /* Intermediate terms (95) */
+    const double _tmp0 = (theta_l_dot*theta_l_dot);
+    const double _tmp1 = x0*yf;
+    const double _tmp2 = _tmp0*_tmp1;
+    const double _tmp3 = xf*y0;
+    const double _tmp4 = _tmp0*_tmp3;
+    const double _tmp5 = (theta_r_dot*theta_r_dot);
+    const double _tmp6 = _tmp1*_tmp5;
+    const double _tmp7 = _tmp3*_tmp5;
+    const double _tmp8 = x0*y0;
+    const double _tmp9 = theta_l_dot*theta_r_dot;
+    const double _tmp10 = 2*_tmp9;
+    const double _tmp11 = _tmp10*_tmp8;
+    const double _tmp12 = _tmp1*_tmp10;
+    const double _tmp13 = _tmp10*_tmp3;
+    const double _tmp14 = xf*yf;
+    const double _tmp15 = _tmp10*_tmp14;
+    const double _tmp16 = _tmp0*_tmp8;
+    const double _tmp17 = _tmp0*_tmp14;
+    const double _tmp18 = _tmp5*_tmp8;
+    const double _tmp19 = _tmp14*_tmp5;
+    const double _tmp20 = (y0*y0);
+    const double _tmp21 = _tmp0*_tmp20;
+    const double _tmp22 = (1.0/b);
+    const double _tmp23 = L*_tmp22;
+    const double _tmp24 = (yf*yf);
+    const double _tmp25 = _tmp0*_tmp24;
+    const double _tmp26 = (x0*x0);
+    const double _tmp27 = _tmp26*_tmp5;
+    const double _tmp28 = (xf*xf);
+    const double _tmp29 = _tmp28*_tmp5;
+    const double _tmp30 = 2*_tmp0;
+    const double _tmp31 = x0*xf;
+    const double _tmp32 = _tmp30*_tmp31;
+    const double _tmp33 = y0*yf;
+    const double _tmp34 = _tmp30*_tmp33;
+    const double _tmp35 = 2*_tmp5;
+    const double _tmp36 = _tmp31*_tmp35;
+    const double _tmp37 = _tmp33*_tmp35;
+    const double _tmp38 = _tmp0*_tmp26;
+    const double _tmp39 = _tmp0*_tmp28;
+    const double _tmp40 = _tmp20*_tmp5;
+    const double _tmp41 = _tmp24*_tmp5;
+    const double _tmp42 = (L*L);
+    const double _tmp43 = (1.0/(b*b));
+    const double _tmp44 = _tmp42*_tmp43;
+    const double _tmp45 = 2*phi;
+    const double _tmp46 = (r*r);
+    const double _tmp47 = nhgen_cos(phi);
+    const double _tmp48 = 2*L;
+    const double _tmp49 = nhgen_sin(phi);
+    const double _tmp50 = _tmp20 + _tmp24 + _tmp26 + _tmp28 - 2*_tmp31 - 2*_tmp33 + _tmp42 + _tmp47*_tmp48*(x0 - xf) + _tmp48*_tmp49*(y0 - yf);
+    const double _tmp51 = _tmp46/(_tmp50*sqrt(_tmp50));
+    const double _tmp52 = 4*_tmp9;
+    const double _tmp53 = _tmp31*_tmp52;
+    const double _tmp54 = _tmp33*_tmp52;
+    const double _tmp55 = _tmp10*_tmp26;
+    const double _tmp56 = _tmp10*_tmp28;
+    const double _tmp57 = _tmp10*_tmp20;
+    const double _tmp58 = _tmp10*_tmp24;
+    const double _tmp59 = 4*_tmp23;
+    const double _tmp60 = (1.0/4.0)*_tmp22;
+    const double _tmp61 = _tmp0*_tmp60;
+    const double _tmp62 = _tmp5*x0;
+    const double _tmp63 = (1.0/2.0)*yf;
+    const double _tmp64 = L*_tmp9;
+    const double _tmp65 = _tmp43*_tmp64;
+    const double _tmp66 = L*_tmp0;
+    const double _tmp67 = _tmp66*y0;
+    const double _tmp68 = (1.0/4.0)*_tmp43;
+    const double _tmp69 = L*_tmp5;
+    const double _tmp70 = _tmp69*y0;
+    const double _tmp71 = (1.0/_tmp50);
+    const double _tmp72 = _tmp64*_tmp71;
+    const double _tmp73 = (1.0/2.0)*_tmp71;
+    const double _tmp74 = _tmp42*_tmp71;
+    const double _tmp75 = _tmp22*_tmp74;
+    const double _tmp76 = (1.0/2.0)*_tmp75;
+    const double _tmp77 = _tmp46/sqrt(_tmp50);
+    const double _tmp78 = _tmp5*_tmp60;
+    const double _tmp79 = (1.0/2.0)*_tmp65;
+    const double _tmp80 = _tmp66*x0;
+    const double _tmp81 = _tmp68*xf;
+    const double _tmp82 = L*_tmp62;
+    const double _tmp83 = _tmp73*xf;
+    const double _tmp84 = (1.0/2.0)*_tmp75*y0;
+    const double _tmp85 = _tmp63*_tmp75;
+    const double _tmp86 = _tmp38*_tmp71;
+    const double _tmp87 = _tmp39*_tmp71;
+    const double _tmp88 = _tmp21*_tmp71;
+    const double _tmp89 = _tmp25*_tmp71;
+    const double _tmp90 = _tmp27*_tmp71;
+    const double _tmp91 = _tmp29*_tmp71;
+    const double _tmp92 = _tmp40*_tmp71;
+    const double _tmp93 = _tmp41*_tmp71;
+    const double _tmp94 = _tmp52*_tmp74;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp33*_tmp38*(_tmp10*_tmp75 - _tmp10*_tmp76 - _tmp13*_tmp75 + _tmp13*_tmp76 - _tmp15*_tmp73 + _tmp15*_tmp74 - _tmp18*_tmp73 + _tmp18*_tmp74 - _tmp49*_tmp70 + _tmp49*_tmp71 - _tmp50*_tmp63 - _tmp50*_tmp70 - _tmp50*_tmp71 + _tmp53*_tmp70 - _tmp53*_tmp71 + _tmp55*_tmp63 + _tmp55*_tmp70 + _tmp55*_tmp71 + _tmp72*_tmp73 - _tmp72*_tmp74) + _tmp35*_tmp38*(2*L*_tmp1*_tmp14*yf + L*_tmp1*_tmp36*yf + 2*L*_tmp14*_tmp6*yf + 4*L*_tmp14*theta_l_dot*theta_r_dot*yf + L*_tmp36*_tmp6*yf + 2*L*_tmp36*theta_l_dot*theta_r_dot*y0 + _tmp1*_tmp36*b*x0 + 2*_tmp1*_tmp9*b*xf - _tmp10*_tmp19*b - 2*_tmp13*_tmp69 - _tmp15*_tmp68 - _tmp18*_tmp68 - _tmp34*_tmp72*yf + _tmp36*_tmp6*b*xf + 2*_tmp6*_tmp9*b*x0 - _tmp63*_tmp67 - _tmp67*_tmp70 - _tmp67*_tmp71 - _tmp69*_tmp70 - _tmp71*b*x0) + _tmp38*(_tmp0*_tmp3 - _tmp0*_tmp7 + _tmp10*_tmp11 + _tmp10*_tmp12 - _tmp10*_tmp16 - _tmp10*_tmp17 + _tmp11*_tmp13 - _tmp11*_tmp15 - _tmp11*_tmp18 + _tmp12*_tmp13 - _tmp12*_tmp15 - _tmp12*_tmp18 - _tmp12*_tmp28 - _tmp12*_tmp31 - _tmp13*_tmp16 - _tmp13*_tmp17 + _tmp15*_tmp16 + _tmp15*_tmp17 + _tmp16*_tmp18 + _tmp17*_tmp18 + _tmp20*_tmp3 - _tmp20*_tmp7 - _tmp22*_tmp3 + _tmp22*_tmp7 - _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp27 - _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp27*_tmp29 + _tmp3*_tmp4 - _tmp3*_tmp5 - _tmp3*_tmp8 - _tmp4*_tmp7 + _tmp5*_tmp7 + _tmp7*_tmp8)*nhgen_sin(_tmp32) + _tmp66*(2*_tmp0*_tmp9*theta_l_dot*theta_r_dot + 2*_tmp1*_tmp14*_tmp36 + 2*_tmp1*_tmp14*x0*xf + 2*_tmp1*_tmp9*y0*yf - _tmp10*_tmp30 - _tmp13*_tmp30 + 2*_tmp14*_tmp36*_tmp6 + 4*_tmp14*_tmp36*theta_l_dot*theta_r_dot + 2*_tmp14*_tmp6*x0*xf + 4*_tmp14*theta_l_dot*theta_r_dot*x0*xf - _tmp24*_tmp62 - _tmp39 + 2*_tmp4*_tmp9*theta_l_dot*theta_r_dot - _tmp40 - _tmp41 - _tmp42 - _tmp43 - _tmp44 - _tmp45 - _tmp46 - _tmp47 - _tmp48 + 2*_tmp6*_tmp9*y0*yf - _tmp61 - _tmp65) + _tmp66*(_tmp0*_tmp28 + _tmp1*_tmp52 - _tmp1*_tmp54 - _tmp1*_tmp57 + _tmp1*_tmp58 + _tmp10*_tmp22 + _tmp13*_tmp22 + _tmp15*_tmp20 + _tmp18*_tmp20 + _tmp28*_tmp4 - _tmp39 - _tmp40 - _tmp41 - _tmp42 - _tmp43 - _tmp44 - _tmp45 - _tmp46 - _tmp47 - _tmp48 - _tmp52*_tmp6 + _tmp54*_tmp6 + _tmp57*_tmp6 - _tmp58*_tmp6 - _tmp61 + _tmp63*_tmp64 + _tmp65)*nhgen_cos(_tmp32);
-    /* Total ops: 431 */
+    _blk_out[0] = _tmp47*_tmp77*(_tmp0*_tmp84 - _tmp0*_tmp85 - _tmp5*_tmp84 + _tmp5*_tmp85 - _tmp61*y0 + _tmp61*yf + _tmp66*_tmp81 + _tmp66*_tmp83 - _tmp68*_tmp80 - _tmp68*_tmp82 + _tmp69*_tmp81 + _tmp69*_tmp83 - _tmp72*x0 + _tmp72*xf - _tmp73*_tmp80 - _tmp73*_tmp82 + _tmp78*y0 - _tmp78*yf + _tmp79*x0 - _tmp79*xf) + _tmp49*_tmp77*((1.0/4.0)*L*_tmp0*_tmp43*yf + (1.0/2.0)*L*_tmp0*_tmp71*yf + (1.0/4.0)*L*_tmp43*_tmp5*yf + (1.0/2.0)*L*_tmp43*theta_l_dot*theta_r_dot*y0 + (1.0/2.0)*L*_tmp5*_tmp71*yf + L*_tmp71*theta_l_dot*theta_r_dot*yf + (1.0/2.0)*_tmp0*_tmp22*_tmp42*_tmp71*xf + (1.0/4.0)*_tmp0*_tmp22*x0 - _tmp0*_tmp76*x0 + (1.0/2.0)*_tmp22*_tmp42*_tmp5*_tmp71*x0 + (1.0/4.0)*_tmp22*_tmp5*xf - _tmp5*_tmp76*xf - _tmp60*_tmp62 - _tmp61*xf - _tmp63*_tmp65 - _tmp67*_tmp68 - _tmp67*_tmp73 - _tmp68*_tmp70 - _tmp70*_tmp73 - _tmp72*y0) + (1.0/4.0)*_tmp51*(-_tmp11*_tmp44 - _tmp11 + _tmp12*_tmp44 + _tmp12 + _tmp13*_tmp44 + _tmp13 - _tmp15*_tmp44 - _tmp15 + _tmp16*_tmp44 - _tmp16 + _tmp17*_tmp44 - _tmp17 + _tmp18*_tmp44 - _tmp18 + _tmp19*_tmp44 - _tmp19 - _tmp2*_tmp44 + _tmp2 + _tmp21*_tmp23 + _tmp23*_tmp25 + _tmp23*_tmp27 + _tmp23*_tmp29 + _tmp23*_tmp32 - _tmp23*_tmp34 - _tmp23*_tmp36 + _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp23*_tmp39 - _tmp23*_tmp40 - _tmp23*_tmp41 - _tmp4*_tmp44 + _tmp4 - _tmp44*_tmp6 - _tmp44*_tmp7 + _tmp6 + _tmp7)*nhgen_sin(_tmp45) + (1.0/8.0)*_tmp51*(_tmp16*_tmp59 + _tmp17*_tmp59 - _tmp18*_tmp59 - _tmp19*_tmp59 - _tmp2*_tmp59 - _tmp21*_tmp44 + _tmp21 - _tmp25*_tmp44 + _tmp25 + _tmp27*_tmp44 - _tmp27 + _tmp29*_tmp44 - _tmp29 - _tmp32*_tmp44 + _tmp32 + _tmp34*_tmp44 - _tmp34 - _tmp36*_tmp44 + _tmp36 + _tmp37*_tmp44 - _tmp37 + _tmp38*_tmp44 - _tmp38 + _tmp39*_tmp44 - _tmp39 - _tmp4*_tmp59 - _tmp40*_tmp44 + _tmp40 - _tmp41*_tmp44 + _tmp41 + _tmp44*_tmp53 - _tmp44*_tmp54 - _tmp44*_tmp55 - _tmp44*_tmp56 + _tmp44*_tmp57 + _tmp44*_tmp58 + _tmp53 - _tmp54 - _tmp55 - _tmp56 + _tmp57 + _tmp58 + _tmp59*_tmp6 + _tmp59*_tmp7)*nhgen_cos(_tmp45) + (1.0/8.0)*_tmp77*(2*_tmp0*_tmp42*_tmp43*_tmp71*x0*xf + 2*_tmp0*_tmp42*_tmp43*_tmp71*y0*yf + 2*_tmp0*_tmp71*x0*xf + 2*_tmp0*_tmp71*y0*yf + 2*_tmp0 + 2*_tmp20*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp24*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp26*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp28*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot - _tmp30*_tmp74 - _tmp31*_tmp43*_tmp94 - _tmp33*_tmp43*_tmp94 - _tmp35*_tmp74 + 2*_tmp42*_tmp43*_tmp5*_tmp71*x0*xf + 2*_tmp42*_tmp43*_tmp5*_tmp71*y0*yf - _tmp44*_tmp86 - _tmp44*_tmp87 - _tmp44*_tmp88 - _tmp44*_tmp89 - _tmp44*_tmp90 - _tmp44*_tmp91 - _tmp44*_tmp92 - _tmp44*_tmp93 + 2*_tmp5*_tmp71*x0*xf + 2*_tmp5*_tmp71*y0*yf + 2*_tmp5 - _tmp55*_tmp71 - _tmp56*_tmp71 - _tmp57*_tmp71 - _tmp58*_tmp71 + 4*_tmp71*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp71*theta_l_dot*theta_r_dot*y0*yf - _tmp86 - _tmp87 - _tmp88 - _tmp89 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp94 + 4*theta_l_dot*theta_r_dot);
+    /* Total ops: 510 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -4753,7 +4854,7 @@ static const nhgen_arg_meta circle_modified_drift_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_drift_meta_ = {
     "circle_modified_drift", "drift of y^(r) = drift + Phi u (circle_modified)", 4, circle_modified_drift_args_,
-    1, {2, 1}, 2, 431,
+    1, {2, 1}, 2, 510,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_drift_meta(void)
@@ -5150,7 +5251,7 @@ NHGEN_INLINE void eval_circle_modified_tracking_terms(const double *_q, const do
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (116) */
+    /* Intermediate terms (143) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = y0 - yf;
@@ -5167,129 +5268,156 @@ NHGEN_INLINE void eval_circle_modified_tracking_terms(const double *_q, const do
     const double _tmp13 = (y0*y0);
     const double _tmp14 = (yf*yf);
     const double _tmp15 = 2*xf;
-    const double _tmp16 = _tmp15*x0;
-    const double _tmp17 = 2*yf;
-    const double _tmp18 = _tmp17*y0;
-    const double _tmp19 = _tmp10 + _tmp11 + _tmp12 + _tmp13 + _tmp14 - _tmp16 - _tmp18;
-    const double _tmp20 = _tmp19 + _tmp2*_tmp9 + _tmp5*_tmp8;
-    const double _tmp21 = (1.0/sqrt(_tmp20));
-    const double _tmp22 = L*_tmp21;
-    const double _tmp23 = L*x0;
-    const double _tmp24 = _tmp23*theta_l_dot;
-    const double _tmp25 = L*xf;
-    const double _tmp26 = _tmp25*theta_r_dot;
-    const double _tmp27 = b*y0;
-    const double _tmp28 = b*yf;
-    const double _tmp29 = _tmp6/b;
-    const double _tmp30 = _tmp21*_tmp29;
+    const double _tmp16 = 2*yf;
+    const double _tmp17 = _tmp10 + _tmp11 + _tmp12 + _tmp13 + _tmp14 - _tmp15*x0 - _tmp16*y0;
+    const double _tmp18 = _tmp17 + _tmp2*_tmp9 + _tmp5*_tmp8;
+    const double _tmp19 = (1.0/sqrt(_tmp18));
+    const double _tmp20 = L*_tmp19;
+    const double _tmp21 = theta_l_dot*y0;
+    const double _tmp22 = theta_r_dot*y0;
+    const double _tmp23 = theta_l_dot*yf;
+    const double _tmp24 = theta_r_dot*yf;
+    const double _tmp25 = theta_l_dot*x0;
+    const double _tmp26 = (1.0/b);
+    const double _tmp27 = L*_tmp26;
+    const double _tmp28 = theta_r_dot*xf;
+    const double _tmp29 = theta_l_dot*xf;
+    const double _tmp30 = _tmp19*_tmp6;
     const double _tmp31 = _tmp0*_tmp30;
-    const double _tmp32 = L*y0;
-    const double _tmp33 = L*yf;
-    const double _tmp34 = b*xf;
-    const double _tmp35 = _tmp3*_tmp30;
-    const double _tmp36 = _tmp22*_tmp6;
-    const double _tmp37 = _tmp23 - _tmp25;
-    const double _tmp38 = b*x0;
-    const double _tmp39 = _tmp32 - _tmp33;
-    const double _tmp40 = a1*a2;
-    const double _tmp41 = (theta_l_dot*theta_l_dot);
-    const double _tmp42 = L*b;
-    const double _tmp43 = _tmp41*_tmp42;
-    const double _tmp44 = (theta_r_dot*theta_r_dot);
-    const double _tmp45 = _tmp42*_tmp44;
-    const double _tmp46 = _tmp10*_tmp41;
-    const double _tmp47 = x0*y0;
-    const double _tmp48 = xf*yf;
-    const double _tmp49 = _tmp10*_tmp44;
-    const double _tmp50 = (b*b);
-    const double _tmp51 = _tmp41*_tmp50;
-    const double _tmp52 = x0*yf;
-    const double _tmp53 = xf*y0;
-    const double _tmp54 = _tmp44*_tmp50;
-    const double _tmp55 = 2*_tmp25;
-    const double _tmp56 = _tmp38*_tmp55;
-    const double _tmp57 = 2*_tmp27;
-    const double _tmp58 = _tmp33*_tmp57;
-    const double _tmp59 = theta_l_dot*theta_r_dot;
-    const double _tmp60 = _tmp10*_tmp59;
-    const double _tmp61 = 2*x0;
-    const double _tmp62 = _tmp61*y0;
-    const double _tmp63 = _tmp61*yf;
-    const double _tmp64 = _tmp15*y0;
-    const double _tmp65 = _tmp15*yf;
-    const double _tmp66 = _tmp50*_tmp59;
-    const double _tmp67 = 2*phi;
-    const double _tmp68 = (r*r)/((_tmp20*sqrt(_tmp20))*_tmp50);
-    const double _tmp69 = (1.0/4.0)*_tmp68;
-    const double _tmp70 = _tmp13*_tmp46;
-    const double _tmp71 = _tmp14*_tmp46;
-    const double _tmp72 = _tmp13*_tmp49;
-    const double _tmp73 = _tmp14*_tmp49;
-    const double _tmp74 = _tmp11*_tmp51;
-    const double _tmp75 = _tmp12*_tmp51;
-    const double _tmp76 = _tmp11*_tmp54;
-    const double _tmp77 = _tmp12*_tmp54;
-    const double _tmp78 = 2*_tmp50;
-    const double _tmp79 = _tmp59*_tmp78;
-    const double _tmp80 = _tmp11*_tmp79;
-    const double _tmp81 = _tmp12*_tmp79;
-    const double _tmp82 = 2*_tmp60;
-    const double _tmp83 = 4*_tmp23;
-    const double _tmp84 = _tmp27*_tmp83;
-    const double _tmp85 = _tmp28*_tmp83;
-    const double _tmp86 = 4*_tmp25;
-    const double _tmp87 = _tmp27*_tmp86;
-    const double _tmp88 = _tmp28*_tmp86;
-    const double _tmp89 = 4*_tmp60;
-    const double _tmp90 = y0*yf;
-    const double _tmp91 = _tmp89*_tmp90;
-    const double _tmp92 = 4*_tmp50;
-    const double _tmp93 = _tmp59*_tmp92;
-    const double _tmp94 = x0*xf;
-    const double _tmp95 = _tmp11*_tmp46 + _tmp11*_tmp49 - _tmp11*_tmp82 + _tmp12*_tmp46 + _tmp12*_tmp49 - _tmp12*_tmp82 + _tmp13*_tmp51 + _tmp13*_tmp54 + _tmp13*_tmp79 + _tmp14*_tmp51 + _tmp14*_tmp54 + _tmp14*_tmp79 - _tmp16*_tmp46 - _tmp16*_tmp49 - _tmp18*_tmp51 - _tmp18*_tmp54 + _tmp89*_tmp94 - _tmp90*_tmp93;
-    const double _tmp96 = (1.0/8.0)*_tmp68;
-    const double _tmp97 = 2*_tmp32;
-    const double _tmp98 = _tmp20*_tmp41;
-    const double _tmp99 = _tmp20*_tmp44;
-    const double _tmp100 = 2*_tmp20;
-    const double _tmp101 = _tmp24*theta_r_dot;
-    const double _tmp102 = _tmp26*theta_l_dot;
-    const double _tmp103 = 2*_tmp23;
-    const double _tmp104 = 2*_tmp28;
-    const double _tmp105 = _tmp20*_tmp25;
-    const double _tmp106 = a2*b;
-    const double _tmp107 = _tmp1*a1;
-    const double _tmp108 = _tmp4*a1;
-    const double _tmp109 = _tmp3*a2;
-    const double _tmp110 = _tmp0*a2;
-    const double _tmp111 = _tmp3*_tmp40;
-    const double _tmp112 = _tmp0*_tmp40;
-    const double _tmp113 = 2*y0;
-    const double _tmp114 = _tmp29*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp107*y0 - _tmp108*x0 - _tmp109*_tmp27 - _tmp110*_tmp34 - _tmp111*_tmp28 - _tmp112*_tmp38 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf);
-    const double _tmp115 = _tmp29*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp61 - _tmp17*_tmp4);
+    const double _tmp32 = _tmp3*_tmp30;
+    const double _tmp33 = _tmp20*_tmp6;
+    const double _tmp34 = _tmp27*xf;
+    const double _tmp35 = _tmp27*x0 - _tmp34;
+    const double _tmp36 = _tmp27*y0;
+    const double _tmp37 = _tmp27*yf;
+    const double _tmp38 = _tmp36 - _tmp37;
+    const double _tmp39 = a1*a2;
+    const double _tmp40 = (theta_l_dot*theta_l_dot);
+    const double _tmp41 = x0*yf;
+    const double _tmp42 = _tmp40*_tmp41;
+    const double _tmp43 = xf*y0;
+    const double _tmp44 = _tmp40*_tmp43;
+    const double _tmp45 = (theta_r_dot*theta_r_dot);
+    const double _tmp46 = _tmp41*_tmp45;
+    const double _tmp47 = _tmp43*_tmp45;
+    const double _tmp48 = 2*_tmp25;
+    const double _tmp49 = _tmp22*_tmp48;
+    const double _tmp50 = _tmp24*_tmp48;
+    const double _tmp51 = 2*_tmp29;
+    const double _tmp52 = _tmp22*_tmp51;
+    const double _tmp53 = _tmp24*_tmp51;
+    const double _tmp54 = x0*y0;
+    const double _tmp55 = _tmp40*_tmp54;
+    const double _tmp56 = xf*yf;
+    const double _tmp57 = _tmp40*_tmp56;
+    const double _tmp58 = _tmp45*_tmp54;
+    const double _tmp59 = _tmp45*_tmp56;
+    const double _tmp60 = _tmp13*_tmp40;
+    const double _tmp61 = _tmp14*_tmp40;
+    const double _tmp62 = _tmp11*_tmp45;
+    const double _tmp63 = _tmp12*_tmp45;
+    const double _tmp64 = 2*_tmp40;
+    const double _tmp65 = _tmp34*x0;
+    const double _tmp66 = _tmp36*yf;
+    const double _tmp67 = 2*_tmp45;
+    const double _tmp68 = _tmp11*_tmp40;
+    const double _tmp69 = _tmp12*_tmp40;
+    const double _tmp70 = _tmp13*_tmp45;
+    const double _tmp71 = _tmp14*_tmp45;
+    const double _tmp72 = (1.0/(b*b));
+    const double _tmp73 = _tmp10*_tmp72;
+    const double _tmp74 = 2*phi;
+    const double _tmp75 = (r*r);
+    const double _tmp76 = _tmp75/(_tmp18*sqrt(_tmp18));
+    const double _tmp77 = 4*_tmp25*_tmp28;
+    const double _tmp78 = 4*_tmp21*_tmp24;
+    const double _tmp79 = theta_l_dot*theta_r_dot;
+    const double _tmp80 = 2*_tmp79;
+    const double _tmp81 = _tmp11*_tmp80;
+    const double _tmp82 = _tmp12*_tmp80;
+    const double _tmp83 = _tmp13*_tmp80;
+    const double _tmp84 = _tmp14*_tmp80;
+    const double _tmp85 = x0*xf;
+    const double _tmp86 = _tmp64*_tmp85;
+    const double _tmp87 = y0*yf;
+    const double _tmp88 = _tmp64*_tmp87;
+    const double _tmp89 = _tmp67*_tmp85;
+    const double _tmp90 = _tmp67*_tmp87;
+    const double _tmp91 = 4*_tmp36;
+    const double _tmp92 = _tmp40*x0;
+    const double _tmp93 = 4*_tmp37;
+    const double _tmp94 = _tmp91*xf;
+    const double _tmp95 = _tmp93*xf;
+    const double _tmp96 = _tmp45*x0;
+    const double _tmp97 = (1.0/4.0)*_tmp26;
+    const double _tmp98 = _tmp40*_tmp97;
+    const double _tmp99 = L*theta_r_dot;
+    const double _tmp100 = (1.0/2.0)*_tmp72*_tmp99;
+    const double _tmp101 = L*_tmp40;
+    const double _tmp102 = _tmp101*y0;
+    const double _tmp103 = (1.0/4.0)*_tmp72;
+    const double _tmp104 = L*_tmp45;
+    const double _tmp105 = _tmp104*y0;
+    const double _tmp106 = (1.0/_tmp18);
+    const double _tmp107 = _tmp106*_tmp99;
+    const double _tmp108 = (1.0/2.0)*_tmp106;
+    const double _tmp109 = _tmp10*_tmp106;
+    const double _tmp110 = _tmp109*_tmp26;
+    const double _tmp111 = (1.0/2.0)*_tmp110;
+    const double _tmp112 = _tmp111*_tmp40;
+    const double _tmp113 = _tmp111*_tmp45;
+    const double _tmp114 = _tmp19*_tmp75;
+    const double _tmp115 = _tmp45*_tmp97;
+    const double _tmp116 = _tmp101*x0;
+    const double _tmp117 = _tmp103*xf;
+    const double _tmp118 = L*_tmp96;
+    const double _tmp119 = _tmp108*xf;
+    const double _tmp120 = (1.0/2.0)*_tmp110*yf;
+    const double _tmp121 = _tmp106*_tmp68;
+    const double _tmp122 = _tmp106*_tmp69;
+    const double _tmp123 = _tmp106*_tmp60;
+    const double _tmp124 = _tmp106*_tmp61;
+    const double _tmp125 = _tmp106*_tmp62;
+    const double _tmp126 = _tmp106*_tmp63;
+    const double _tmp127 = _tmp106*_tmp70;
+    const double _tmp128 = _tmp106*_tmp71;
+    const double _tmp129 = _tmp109*_tmp72;
+    const double _tmp130 = a2*b;
+    const double _tmp131 = _tmp39*b;
+    const double _tmp132 = _tmp1*a1;
+    const double _tmp133 = _tmp4*a1;
+    const double _tmp134 = _tmp130*_tmp3;
+    const double _tmp135 = _tmp0*_tmp130;
+    const double _tmp136 = _tmp131*_tmp3;
+    const double _tmp137 = _tmp0*_tmp131;
+    const double _tmp138 = 2*x0;
+    const double _tmp139 = 2*y0;
+    const double _tmp140 = _tmp26*_tmp6;
+    const double _tmp141 = _tmp140*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp132*y0 - _tmp133*x0 - _tmp134*y0 - _tmp135*xf - _tmp136*yf - _tmp137*x0 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf);
+    const double _tmp142 = _tmp140*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp138 - _tmp16*_tmp4);
     /* Outputs */
     double _blk_out[29] = {0.0};
     _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
     _blk_out[1] = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1;
-    _blk_out[2] = _tmp22*_tmp7 + _tmp31*(-_tmp23*theta_r_dot + _tmp24 - _tmp25*theta_l_dot + _tmp26 + _tmp27*theta_l_dot + _tmp27*theta_r_dot - _tmp28*theta_l_dot - _tmp28*theta_r_dot) + _tmp35*(L*theta_l_dot*yf + L*theta_r_dot*y0 - _tmp32*theta_l_dot - _tmp33*theta_r_dot - _tmp34*theta_l_dot - _tmp34*theta_r_dot + b*theta_l_dot*x0 + b*theta_r_dot*x0);
-    _blk_out[3] = _tmp31*(-_tmp28 - _tmp37 + b*y0) + _tmp35*(-_tmp34 + _tmp38 + _tmp39) + _tmp36;
-    _blk_out[4] = _tmp31*(_tmp27 - _tmp28 + _tmp37) + _tmp35*(-_tmp34 - _tmp39 + b*x0) + _tmp36;
-    _blk_out[5] = _tmp6*(-_tmp40 + a1 + a2);
-    _blk_out[6] = _tmp6*(_tmp40 + a1 - a2);
-    _blk_out[7] = _tmp0*_tmp69*(L*_tmp20*_tmp41*yf + L*_tmp20*_tmp44*yf + 2*L*_tmp20*theta_l_dot*theta_r_dot*y0 + 2*L*_tmp41*_tmp50*yf + 2*L*_tmp44*_tmp50*yf + 4*L*_tmp50*theta_l_dot*theta_r_dot*yf + 2*_tmp10*_tmp41*b*xf + 2*_tmp10*_tmp44*b*x0 - _tmp100*_tmp33*theta_l_dot*theta_r_dot + _tmp20*_tmp41*b*x0 + _tmp20*_tmp44*b*xf - _tmp32*_tmp92*theta_l_dot*theta_r_dot - _tmp32*_tmp98 - _tmp32*_tmp99 - 2*_tmp34*_tmp49 - _tmp34*_tmp98 - 2*_tmp38*_tmp46 - _tmp38*_tmp99 - _tmp51*_tmp97 - _tmp54*_tmp97) + _tmp3*_tmp69*(_tmp100*_tmp101 - _tmp100*_tmp102 - _tmp101*_tmp92 + _tmp102*_tmp92 - _tmp103*_tmp51 - _tmp103*_tmp54 - _tmp104*_tmp46 + _tmp104*_tmp49 + _tmp105*_tmp41 + _tmp105*_tmp44 - _tmp23*_tmp98 - _tmp23*_tmp99 - _tmp27*_tmp98 + _tmp27*_tmp99 + _tmp28*_tmp98 - _tmp28*_tmp99 + _tmp46*_tmp57 - _tmp49*_tmp57 + _tmp51*_tmp55 + _tmp54*_tmp55) + _tmp69*(-_tmp11*_tmp43 + _tmp11*_tmp45 - _tmp12*_tmp43 + _tmp12*_tmp45 + _tmp13*_tmp43 - _tmp13*_tmp45 + _tmp14*_tmp43 - _tmp14*_tmp45 + _tmp41*_tmp56 - _tmp41*_tmp58 - _tmp44*_tmp56 + _tmp44*_tmp58 + _tmp46*_tmp47 + _tmp46*_tmp48 - _tmp46*_tmp52 - _tmp46*_tmp53 + _tmp47*_tmp49 - _tmp47*_tmp51 - _tmp47*_tmp54 + _tmp48*_tmp49 - _tmp48*_tmp51 - _tmp48*_tmp54 - _tmp49*_tmp52 - _tmp49*_tmp53 + _tmp51*_tmp52 + _tmp51*_tmp53 + _tmp52*_tmp54 + _tmp53*_tmp54 - _tmp60*_tmp62 + _tmp60*_tmp63 + _tmp60*_tmp64 - _tmp60*_tmp65 - _tmp62*_tmp66 + _tmp63*_tmp66 + _tmp64*_tmp66 - _tmp65*_tmp66)*nhgen_sin(_tmp67) + _tmp96*(2*_tmp10*_tmp13*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp14*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp41*y0*yf + 2*_tmp10*_tmp44*y0*yf + 2*_tmp20*_tmp41*_tmp50 + 2*_tmp20*_tmp44*_tmp50 + 4*_tmp20*_tmp50*theta_l_dot*theta_r_dot + 2*_tmp41*_tmp50*x0*xf + 2*_tmp44*_tmp50*x0*xf - _tmp46*_tmp78 - _tmp49*_tmp78 + 4*_tmp50*theta_l_dot*theta_r_dot*x0*xf - _tmp60*_tmp92 - _tmp70 - _tmp71 - _tmp72 - _tmp73 - _tmp74 - _tmp75 - _tmp76 - _tmp77 - _tmp80 - _tmp81 - _tmp91 - _tmp95) + _tmp96*(_tmp13*_tmp82 + _tmp14*_tmp82 + _tmp16*_tmp51 + _tmp16*_tmp54 + _tmp18*_tmp46 + _tmp18*_tmp49 + _tmp41*_tmp84 - _tmp41*_tmp85 - _tmp41*_tmp87 + _tmp41*_tmp88 - _tmp44*_tmp84 + _tmp44*_tmp85 + _tmp44*_tmp87 - _tmp44*_tmp88 - _tmp70 - _tmp71 - _tmp72 - _tmp73 - _tmp74 - _tmp75 - _tmp76 - _tmp77 - _tmp80 - _tmp81 - _tmp91 + _tmp93*_tmp94 + _tmp95)*nhgen_cos(_tmp67);
+    _blk_out[2] = _tmp20*_tmp7 + _tmp31*(_tmp21 + _tmp22 - _tmp23 - _tmp24 + _tmp25*_tmp27 + _tmp27*_tmp28 - _tmp27*_tmp29 - _tmp27*theta_r_dot*x0) + _tmp32*(L*_tmp26*theta_l_dot*yf + L*_tmp26*theta_r_dot*y0 - _tmp21*_tmp27 - _tmp24*_tmp27 - _tmp28 - _tmp29 + theta_l_dot*x0 + theta_r_dot*x0);
+    _blk_out[3] = _tmp31*(-_tmp35 + y0 - yf) + _tmp32*(_tmp38 + _tmp5) + _tmp33;
+    _blk_out[4] = _tmp31*(_tmp2 + _tmp35) + _tmp32*(-_tmp38 + x0 - xf) + _tmp33;
+    _blk_out[5] = _tmp6*(-_tmp39 + a1 + a2);
+    _blk_out[6] = _tmp6*(_tmp39 + a1 - a2);
+    _blk_out[7] = _tmp0*_tmp114*((1.0/2.0)*L*_tmp106*_tmp40*yf + (1.0/2.0)*L*_tmp106*_tmp45*yf + L*_tmp106*theta_l_dot*theta_r_dot*yf + (1.0/4.0)*L*_tmp40*_tmp72*yf + (1.0/4.0)*L*_tmp45*_tmp72*yf + (1.0/2.0)*L*_tmp72*theta_l_dot*theta_r_dot*y0 + (1.0/2.0)*_tmp10*_tmp106*_tmp26*_tmp40*xf + (1.0/2.0)*_tmp10*_tmp106*_tmp26*_tmp45*x0 - _tmp100*_tmp23 - _tmp102*_tmp103 - _tmp102*_tmp108 - _tmp103*_tmp105 - _tmp105*_tmp108 - _tmp107*_tmp21 - _tmp112*x0 - _tmp113*xf + (1.0/4.0)*_tmp26*_tmp40*x0 + (1.0/4.0)*_tmp26*_tmp45*xf - _tmp96*_tmp97 - _tmp98*xf) + _tmp114*_tmp3*(_tmp100*_tmp25 - _tmp100*_tmp29 + _tmp101*_tmp117 + _tmp101*_tmp119 - _tmp103*_tmp116 - _tmp103*_tmp118 + _tmp104*_tmp117 + _tmp104*_tmp119 - _tmp107*_tmp25 + _tmp107*_tmp29 - _tmp108*_tmp116 - _tmp108*_tmp118 + _tmp112*y0 - _tmp113*y0 + _tmp115*y0 - _tmp115*yf - _tmp120*_tmp40 + _tmp120*_tmp45 - _tmp98*y0 + _tmp98*yf) + (1.0/8.0)*_tmp114*(2*_tmp10*_tmp106*_tmp11*_tmp72*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp106*_tmp12*_tmp72*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp106*_tmp13*_tmp72*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp106*_tmp14*_tmp72*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp106*_tmp40*_tmp72*x0*xf + 2*_tmp10*_tmp106*_tmp40*_tmp72*y0*yf + 2*_tmp10*_tmp106*_tmp45*_tmp72*x0*xf + 2*_tmp10*_tmp106*_tmp45*_tmp72*y0*yf + 2*_tmp106*_tmp40*x0*xf + 2*_tmp106*_tmp40*y0*yf + 2*_tmp106*_tmp45*x0*xf + 2*_tmp106*_tmp45*y0*yf - _tmp106*_tmp81 - _tmp106*_tmp82 - _tmp106*_tmp83 - _tmp106*_tmp84 + 4*_tmp106*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp106*theta_l_dot*theta_r_dot*y0*yf - _tmp109*_tmp64 - _tmp109*_tmp67 - 4*_tmp109*_tmp79 - _tmp121*_tmp73 - _tmp121 - _tmp122*_tmp73 - _tmp122 - _tmp123*_tmp73 - _tmp123 - _tmp124*_tmp73 - _tmp124 - _tmp125*_tmp73 - _tmp125 - _tmp126*_tmp73 - _tmp126 - _tmp127*_tmp73 - _tmp127 - _tmp128*_tmp73 - _tmp128 - _tmp129*_tmp77 - _tmp129*_tmp78 + 2*_tmp40 + 2*_tmp45 + 4*theta_l_dot*theta_r_dot) + (1.0/4.0)*_tmp76*(_tmp27*_tmp60 + _tmp27*_tmp61 + _tmp27*_tmp62 + _tmp27*_tmp63 - _tmp27*_tmp68 - _tmp27*_tmp69 - _tmp27*_tmp70 - _tmp27*_tmp71 - _tmp42*_tmp73 + _tmp42 - _tmp44*_tmp73 + _tmp44 - _tmp46*_tmp73 + _tmp46 - _tmp47*_tmp73 + _tmp47 - _tmp49*_tmp73 - _tmp49 + _tmp50*_tmp73 + _tmp50 + _tmp52*_tmp73 + _tmp52 - _tmp53*_tmp73 - _tmp53 + _tmp55*_tmp73 - _tmp55 + _tmp57*_tmp73 - _tmp57 + _tmp58*_tmp73 - _tmp58 + _tmp59*_tmp73 - _tmp59 + _tmp64*_tmp65 - _tmp64*_tmp66 - _tmp65*_tmp67 + _tmp66*_tmp67)*nhgen_sin(_tmp74) + (1.0/8.0)*_tmp76*(-_tmp40*_tmp94 + _tmp40*_tmp95 + _tmp45*_tmp94 - _tmp45*_tmp95 - _tmp60*_tmp73 + _tmp60 - _tmp61*_tmp73 + _tmp61 + _tmp62*_tmp73 - _tmp62 + _tmp63*_tmp73 - _tmp63 + _tmp68*_tmp73 - _tmp68 + _tmp69*_tmp73 - _tmp69 - _tmp70*_tmp73 + _tmp70 - _tmp71*_tmp73 + _tmp71 + _tmp73*_tmp77 - _tmp73*_tmp78 - _tmp73*_tmp81 - _tmp73*_tmp82 + _tmp73*_tmp83 + _tmp73*_tmp84 - _tmp73*_tmp86 + _tmp73*_tmp88 - _tmp73*_tmp89 + _tmp73*_tmp90 + _tmp77 - _tmp78 - _tmp81 - _tmp82 + _tmp83 + _tmp84 + _tmp86 - _tmp88 + _tmp89 - _tmp90 + _tmp91*_tmp92 - _tmp91*_tmp96 - _tmp92*_tmp93 + _tmp93*_tmp96)*nhgen_cos(_tmp74);
     _blk_out[9] = r;
-    _blk_out[10] = -L*_tmp106 - _tmp107*x0 + _tmp107*xf + _tmp108*y0 - _tmp108*yf + _tmp109*_tmp34 - _tmp109*_tmp38 - _tmp110*_tmp27 + _tmp110*_tmp28 - _tmp111*_tmp34 + _tmp111*_tmp38 + _tmp112*_tmp27 - _tmp112*_tmp28 + _tmp40*_tmp42;
+    _blk_out[10] = -L*_tmp130 + L*_tmp131 - _tmp132*x0 + _tmp132*xf + _tmp133*y0 - _tmp133*yf - _tmp134*x0 + _tmp134*xf - _tmp135*y0 + _tmp135*yf + _tmp136*x0 - _tmp136*xf + _tmp137*y0 - _tmp137*yf;
     _blk_out[11] = b;
-    _blk_out[12] = _tmp1*_tmp113 - _tmp1*_tmp17 - _tmp15*_tmp4 + _tmp19 + _tmp4*_tmp61;
-    _blk_out[17] = -_tmp106*_tmp3 - _tmp107 + _tmp3*a1*a2*b;
-    _blk_out[18] = -_tmp0*_tmp106 + _tmp0*_tmp40*b + _tmp108;
-    _blk_out[19] = _tmp114;
-    _blk_out[20] = -_tmp114;
-    _blk_out[25] = -_tmp15 + _tmp61 + _tmp8;
-    _blk_out[26] = _tmp113 - _tmp17 + _tmp9;
-    _blk_out[27] = _tmp115;
-    _blk_out[28] = -_tmp115;
-    /* Total ops: 646 */
+    _blk_out[12] = _tmp1*_tmp139 - _tmp1*_tmp16 + _tmp138*_tmp4 - _tmp15*_tmp4 + _tmp17;
+    _blk_out[17] = -_tmp132 - _tmp134 + _tmp3*a1*a2*b;
+    _blk_out[18] = _tmp133 - _tmp135 + _tmp137;
+    _blk_out[19] = _tmp141;
+    _blk_out[20] = -_tmp141;
+    _blk_out[25] = _tmp138 - _tmp15 + _tmp8;
+    _blk_out[26] = _tmp139 - _tmp16 + _tmp9;
+    _blk_out[27] = _tmp142;
+    _blk_out[28] = -_tmp142;
+    /* Total ops: 721 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5382,7 +5510,7 @@ static const nhgen_arg_meta circle_modified_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_tracking_terms_meta_ = {
     "circle_modified_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)", 4, circle_modified_tracking_terms_args_,
-    1, {29, 1}, 29, 646,
+    1, {29, 1}, 29, 721,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_tracking_terms_meta(void)
@@ -5417,118 +5545,144 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (95) */
+    /* Intermediate terms (121) */
     const double _tmp0 = (L*L);
     const double _tmp1 = (x0*x0);
     const double _tmp2 = (xf*xf);
     const double _tmp3 = (y0*y0);
     const double _tmp4 = (yf*yf);
     const double _tmp5 = x0*xf;
-    const double _tmp6 = 2*_tmp5;
-    const double _tmp7 = y0*yf;
-    const double _tmp8 = 2*_tmp7;
-    const double _tmp9 = nhgen_cos(phi);
-    const double _tmp10 = 2*L;
+    const double _tmp6 = y0*yf;
+    const double _tmp7 = x0 - xf;
+    const double _tmp8 = nhgen_cos(phi);
+    const double _tmp9 = 2*L;
+    const double _tmp10 = y0 - yf;
     const double _tmp11 = nhgen_sin(phi);
-    const double _tmp12 = _tmp0 + _tmp1 + _tmp10*_tmp11*(y0 - yf) + _tmp10*_tmp9*(x0 - xf) + _tmp2 + _tmp3 + _tmp4 - _tmp6 - _tmp8;
-    const double _tmp13 = (1.0/2.0)*r;
-    const double _tmp14 = _tmp13/sqrt(_tmp12);
-    const double _tmp15 = L*_tmp14;
-    const double _tmp16 = b*yf;
-    const double _tmp17 = L*x0;
-    const double _tmp18 = L*xf;
-    const double _tmp19 = _tmp17 - _tmp18;
-    const double _tmp20 = _tmp14/b;
-    const double _tmp21 = _tmp11*_tmp20;
-    const double _tmp22 = b*x0;
-    const double _tmp23 = b*xf;
-    const double _tmp24 = L*y0;
-    const double _tmp25 = L*yf;
-    const double _tmp26 = _tmp24 - _tmp25;
-    const double _tmp27 = _tmp20*_tmp9;
-    const double _tmp28 = b*y0;
-    const double _tmp29 = a1*a2;
-    const double _tmp30 = (theta_l_dot*theta_l_dot);
-    const double _tmp31 = L*b;
-    const double _tmp32 = _tmp30*_tmp31;
-    const double _tmp33 = (theta_r_dot*theta_r_dot);
-    const double _tmp34 = _tmp31*_tmp33;
-    const double _tmp35 = _tmp0*_tmp30;
-    const double _tmp36 = x0*y0;
-    const double _tmp37 = xf*yf;
-    const double _tmp38 = _tmp0*_tmp33;
-    const double _tmp39 = (b*b);
-    const double _tmp40 = _tmp30*_tmp39;
-    const double _tmp41 = x0*yf;
-    const double _tmp42 = xf*y0;
-    const double _tmp43 = _tmp33*_tmp39;
-    const double _tmp44 = 2*_tmp18;
-    const double _tmp45 = _tmp22*_tmp44;
-    const double _tmp46 = 2*_tmp28;
-    const double _tmp47 = _tmp25*_tmp46;
-    const double _tmp48 = theta_l_dot*theta_r_dot;
-    const double _tmp49 = _tmp0*_tmp48;
-    const double _tmp50 = 2*_tmp49;
-    const double _tmp51 = 2*_tmp39;
-    const double _tmp52 = _tmp48*_tmp51;
-    const double _tmp53 = 2*phi;
-    const double _tmp54 = (1.0/(_tmp12*sqrt(_tmp12)));
-    const double _tmp55 = (r*r);
-    const double _tmp56 = (1.0/_tmp39);
-    const double _tmp57 = (1.0/4.0)*_tmp56;
-    const double _tmp58 = _tmp55*_tmp57;
-    const double _tmp59 = _tmp54*_tmp58;
-    const double _tmp60 = _tmp3*_tmp35;
-    const double _tmp61 = _tmp35*_tmp4;
-    const double _tmp62 = _tmp3*_tmp38;
-    const double _tmp63 = _tmp38*_tmp4;
-    const double _tmp64 = _tmp1*_tmp40;
-    const double _tmp65 = _tmp2*_tmp40;
-    const double _tmp66 = _tmp1*_tmp43;
-    const double _tmp67 = _tmp2*_tmp43;
-    const double _tmp68 = _tmp1*_tmp52;
-    const double _tmp69 = _tmp2*_tmp52;
-    const double _tmp70 = 4*_tmp17;
-    const double _tmp71 = _tmp28*_tmp70;
-    const double _tmp72 = _tmp16*_tmp70;
-    const double _tmp73 = 4*_tmp18;
-    const double _tmp74 = _tmp28*_tmp73;
-    const double _tmp75 = _tmp16*_tmp73;
-    const double _tmp76 = 4*_tmp49;
-    const double _tmp77 = _tmp7*_tmp76;
-    const double _tmp78 = 4*_tmp39;
-    const double _tmp79 = _tmp48*_tmp78;
-    const double _tmp80 = _tmp1*_tmp35 + _tmp1*_tmp38 - _tmp1*_tmp50 + _tmp2*_tmp35 + _tmp2*_tmp38 - _tmp2*_tmp50 + _tmp3*_tmp40 + _tmp3*_tmp43 + _tmp3*_tmp52 - _tmp35*_tmp6 - _tmp38*_tmp6 + _tmp4*_tmp40 + _tmp4*_tmp43 + _tmp4*_tmp52 - _tmp40*_tmp8 - _tmp43*_tmp8 + _tmp5*_tmp76 - _tmp7*_tmp79;
-    const double _tmp81 = (1.0/8.0)*_tmp54*_tmp55*_tmp56;
-    const double _tmp82 = 2*_tmp24;
-    const double _tmp83 = _tmp12*_tmp30;
-    const double _tmp84 = _tmp12*_tmp33;
-    const double _tmp85 = 2*_tmp12*_tmp48;
-    const double _tmp86 = 2*_tmp17;
-    const double _tmp87 = 2*_tmp16;
-    const double _tmp88 = _tmp12*_tmp18;
-    const double _tmp89 = 2*I_m;
-    const double _tmp90 = (d*d)*m_c;
-    const double _tmp91 = _tmp57*(I_c*_tmp55 + I_w*_tmp78 + _tmp39*_tmp55*m_c + _tmp55*_tmp78*m_w + _tmp55*_tmp89 + _tmp55*_tmp90);
-    const double _tmp92 = _tmp58*(-I_c + _tmp39*m_c - _tmp89 - _tmp90);
-    const double _tmp93 = (r*r*r);
-    const double _tmp94 = _tmp57*_tmp93*d*m_c;
+    const double _tmp12 = _tmp0 + _tmp1 + _tmp10*_tmp11*_tmp9 + _tmp2 + _tmp3 + _tmp4 - 2*_tmp5 - 2*_tmp6 + _tmp7*_tmp8*_tmp9;
+    const double _tmp13 = (1.0/sqrt(_tmp12));
+    const double _tmp14 = (1.0/2.0)*r;
+    const double _tmp15 = _tmp13*_tmp14;
+    const double _tmp16 = L*_tmp15;
+    const double _tmp17 = (1.0/b);
+    const double _tmp18 = L*_tmp17;
+    const double _tmp19 = _tmp18*x0 - _tmp18*xf;
+    const double _tmp20 = _tmp11*_tmp15;
+    const double _tmp21 = _tmp18*y0;
+    const double _tmp22 = _tmp18*yf;
+    const double _tmp23 = _tmp21 - _tmp22;
+    const double _tmp24 = _tmp15*_tmp8;
+    const double _tmp25 = a1*a2;
+    const double _tmp26 = (1.0/(_tmp12*sqrt(_tmp12)));
+    const double _tmp27 = (theta_l_dot*theta_l_dot);
+    const double _tmp28 = x0*yf;
+    const double _tmp29 = _tmp27*_tmp28;
+    const double _tmp30 = xf*y0;
+    const double _tmp31 = _tmp27*_tmp30;
+    const double _tmp32 = (theta_r_dot*theta_r_dot);
+    const double _tmp33 = _tmp28*_tmp32;
+    const double _tmp34 = _tmp30*_tmp32;
+    const double _tmp35 = x0*y0;
+    const double _tmp36 = theta_l_dot*theta_r_dot;
+    const double _tmp37 = 2*_tmp36;
+    const double _tmp38 = _tmp35*_tmp37;
+    const double _tmp39 = _tmp28*_tmp37;
+    const double _tmp40 = _tmp30*_tmp37;
+    const double _tmp41 = xf*yf;
+    const double _tmp42 = _tmp37*_tmp41;
+    const double _tmp43 = _tmp27*_tmp35;
+    const double _tmp44 = _tmp27*_tmp41;
+    const double _tmp45 = _tmp32*_tmp35;
+    const double _tmp46 = _tmp32*_tmp41;
+    const double _tmp47 = _tmp27*_tmp3;
+    const double _tmp48 = _tmp27*_tmp4;
+    const double _tmp49 = _tmp1*_tmp32;
+    const double _tmp50 = _tmp2*_tmp32;
+    const double _tmp51 = 2*_tmp27;
+    const double _tmp52 = _tmp5*_tmp51;
+    const double _tmp53 = _tmp51*_tmp6;
+    const double _tmp54 = 2*_tmp32;
+    const double _tmp55 = _tmp5*_tmp54;
+    const double _tmp56 = _tmp54*_tmp6;
+    const double _tmp57 = _tmp1*_tmp27;
+    const double _tmp58 = _tmp2*_tmp27;
+    const double _tmp59 = _tmp3*_tmp32;
+    const double _tmp60 = _tmp32*_tmp4;
+    const double _tmp61 = (1.0/(b*b));
+    const double _tmp62 = _tmp0*_tmp61;
+    const double _tmp63 = 2*phi;
+    const double _tmp64 = (r*r);
+    const double _tmp65 = (1.0/4.0)*_tmp64;
+    const double _tmp66 = 4*_tmp36;
+    const double _tmp67 = _tmp5*_tmp66;
+    const double _tmp68 = _tmp6*_tmp66;
+    const double _tmp69 = _tmp1*_tmp37;
+    const double _tmp70 = _tmp2*_tmp37;
+    const double _tmp71 = _tmp3*_tmp37;
+    const double _tmp72 = _tmp37*_tmp4;
+    const double _tmp73 = 4*_tmp21;
+    const double _tmp74 = _tmp27*x0;
+    const double _tmp75 = 4*_tmp22;
+    const double _tmp76 = _tmp27*xf;
+    const double _tmp77 = _tmp32*x0;
+    const double _tmp78 = _tmp32*xf;
+    const double _tmp79 = (1.0/4.0)*_tmp17;
+    const double _tmp80 = _tmp27*_tmp79;
+    const double _tmp81 = (1.0/2.0)*yf;
+    const double _tmp82 = L*_tmp36;
+    const double _tmp83 = _tmp61*_tmp82;
+    const double _tmp84 = L*_tmp27;
+    const double _tmp85 = _tmp84*y0;
+    const double _tmp86 = (1.0/4.0)*_tmp61;
+    const double _tmp87 = L*_tmp32;
+    const double _tmp88 = _tmp87*y0;
+    const double _tmp89 = (1.0/_tmp12);
+    const double _tmp90 = _tmp82*_tmp89;
+    const double _tmp91 = (1.0/2.0)*_tmp89;
+    const double _tmp92 = _tmp0*_tmp89;
+    const double _tmp93 = _tmp17*_tmp92;
+    const double _tmp94 = (1.0/2.0)*_tmp93;
+    const double _tmp95 = _tmp13*_tmp64;
+    const double _tmp96 = _tmp32*_tmp79;
+    const double _tmp97 = (1.0/2.0)*_tmp83;
+    const double _tmp98 = _tmp84*x0;
+    const double _tmp99 = _tmp86*xf;
+    const double _tmp100 = L*_tmp77;
+    const double _tmp101 = _tmp91*xf;
+    const double _tmp102 = (1.0/2.0)*_tmp93*y0;
+    const double _tmp103 = _tmp81*_tmp93;
+    const double _tmp104 = _tmp57*_tmp89;
+    const double _tmp105 = _tmp58*_tmp89;
+    const double _tmp106 = _tmp47*_tmp89;
+    const double _tmp107 = _tmp48*_tmp89;
+    const double _tmp108 = _tmp49*_tmp89;
+    const double _tmp109 = _tmp50*_tmp89;
+    const double _tmp110 = _tmp59*_tmp89;
+    const double _tmp111 = _tmp60*_tmp89;
+    const double _tmp112 = _tmp66*_tmp92;
+    const double _tmp113 = _tmp65*m_c;
+    const double _tmp114 = I_c*_tmp61;
+    const double _tmp115 = I_m*_tmp61;
+    const double _tmp116 = _tmp61*(d*d);
+    const double _tmp117 = I_w + _tmp113*_tmp116 + _tmp113 + _tmp114*_tmp65 + (1.0/2.0)*_tmp115*_tmp64 + _tmp64*m_w;
+    const double _tmp118 = _tmp65*(-_tmp114 - 2*_tmp115 - _tmp116*m_c + m_c);
+    const double _tmp119 = (r*r*r);
+    const double _tmp120 = _tmp119*_tmp86*d*m_c;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp15 + _tmp21*(-_tmp16 - _tmp19 + b*y0) + _tmp27*(_tmp22 - _tmp23 + _tmp26);
-    _blk_Phi[1] = _tmp15 + _tmp21*(-_tmp16 + _tmp19 + _tmp28) + _tmp27*(-_tmp23 - _tmp26 + b*x0);
-    _blk_Phi[2] = _tmp13*(-_tmp29 + a1 + a2);
-    _blk_Phi[3] = _tmp13*(_tmp29 + a1 - a2);
+    _blk_Phi[0] = _tmp16 + _tmp20*(-_tmp19 + y0 - yf) + _tmp24*(_tmp23 + _tmp7);
+    _blk_Phi[1] = _tmp16 + _tmp20*(_tmp10 + _tmp19) + _tmp24*(-_tmp23 + x0 - xf);
+    _blk_Phi[2] = _tmp14*(-_tmp25 + a1 + a2);
+    _blk_Phi[3] = _tmp14*(_tmp25 + a1 - a2);
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp11*_tmp59*(L*_tmp12*_tmp30*yf + L*_tmp12*_tmp33*yf + 2*L*_tmp12*theta_l_dot*theta_r_dot*y0 + 2*L*_tmp30*_tmp39*yf + 2*L*_tmp33*_tmp39*yf + 4*L*_tmp39*theta_l_dot*theta_r_dot*yf + 2*_tmp0*_tmp30*b*xf + 2*_tmp0*_tmp33*b*x0 + _tmp12*_tmp30*b*x0 + _tmp12*_tmp33*b*xf - 2*_tmp22*_tmp35 - _tmp22*_tmp84 - 2*_tmp23*_tmp38 - _tmp23*_tmp83 - _tmp24*_tmp79 - _tmp24*_tmp83 - _tmp24*_tmp84 - _tmp25*_tmp85 - _tmp40*_tmp82 - _tmp43*_tmp82) + _tmp59*_tmp9*(_tmp16*_tmp83 - _tmp16*_tmp84 - _tmp17*_tmp79 - _tmp17*_tmp83 - _tmp17*_tmp84 + _tmp17*_tmp85 + _tmp18*_tmp79 - _tmp18*_tmp85 - _tmp28*_tmp83 + _tmp28*_tmp84 + _tmp30*_tmp88 + _tmp33*_tmp88 + _tmp35*_tmp46 - _tmp35*_tmp87 - _tmp38*_tmp46 + _tmp38*_tmp87 + _tmp40*_tmp44 - _tmp40*_tmp86 + _tmp43*_tmp44 - _tmp43*_tmp86) + _tmp59*(-_tmp1*_tmp32 + _tmp1*_tmp34 - _tmp2*_tmp32 + _tmp2*_tmp34 + _tmp3*_tmp32 - _tmp3*_tmp34 + _tmp30*_tmp45 - _tmp30*_tmp47 + _tmp32*_tmp4 - _tmp33*_tmp45 + _tmp33*_tmp47 - _tmp34*_tmp4 + _tmp35*_tmp36 + _tmp35*_tmp37 - _tmp35*_tmp41 - _tmp35*_tmp42 + _tmp36*_tmp38 - _tmp36*_tmp40 - _tmp36*_tmp43 - _tmp36*_tmp50 - _tmp36*_tmp52 + _tmp37*_tmp38 - _tmp37*_tmp40 - _tmp37*_tmp43 - _tmp37*_tmp50 - _tmp37*_tmp52 - _tmp38*_tmp41 - _tmp38*_tmp42 + _tmp40*_tmp41 + _tmp40*_tmp42 + _tmp41*_tmp43 + _tmp41*_tmp50 + _tmp41*_tmp52 + _tmp42*_tmp43 + _tmp42*_tmp50 + _tmp42*_tmp52)*nhgen_sin(_tmp53) + _tmp81*(2*_tmp0*_tmp3*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp30*y0*yf + 2*_tmp0*_tmp33*y0*yf + 2*_tmp0*_tmp4*theta_l_dot*theta_r_dot + 2*_tmp12*_tmp30*_tmp39 + 2*_tmp12*_tmp33*_tmp39 + 4*_tmp12*_tmp39*theta_l_dot*theta_r_dot + 2*_tmp30*_tmp39*x0*xf + 2*_tmp33*_tmp39*x0*xf - _tmp35*_tmp51 - _tmp38*_tmp51 + 4*_tmp39*theta_l_dot*theta_r_dot*x0*xf - _tmp49*_tmp78 - _tmp60 - _tmp61 - _tmp62 - _tmp63 - _tmp64 - _tmp65 - _tmp66 - _tmp67 - _tmp68 - _tmp69 - _tmp77 - _tmp80) + _tmp81*(_tmp3*_tmp50 + _tmp30*_tmp71 - _tmp30*_tmp72 - _tmp30*_tmp74 + _tmp30*_tmp75 - _tmp33*_tmp71 + _tmp33*_tmp72 + _tmp33*_tmp74 - _tmp33*_tmp75 + _tmp35*_tmp8 + _tmp38*_tmp8 + _tmp4*_tmp50 + _tmp40*_tmp6 + _tmp43*_tmp6 + _tmp5*_tmp79 - _tmp60 - _tmp61 - _tmp62 - _tmp63 - _tmp64 - _tmp65 - _tmp66 - _tmp67 - _tmp68 - _tmp69 - _tmp77 + _tmp80)*nhgen_cos(_tmp53);
+    _blk_drift[0] = _tmp11*_tmp95*((1.0/4.0)*L*_tmp27*_tmp61*yf + (1.0/2.0)*L*_tmp27*_tmp89*yf + (1.0/4.0)*L*_tmp32*_tmp61*yf + (1.0/2.0)*L*_tmp32*_tmp89*yf + (1.0/2.0)*L*_tmp61*theta_l_dot*theta_r_dot*y0 + L*_tmp89*theta_l_dot*theta_r_dot*yf + (1.0/2.0)*_tmp0*_tmp17*_tmp27*_tmp89*xf + (1.0/2.0)*_tmp0*_tmp17*_tmp32*_tmp89*x0 + (1.0/4.0)*_tmp17*_tmp27*x0 + (1.0/4.0)*_tmp17*_tmp32*xf - _tmp27*_tmp94*x0 - _tmp77*_tmp79 - _tmp78*_tmp94 - _tmp80*xf - _tmp81*_tmp83 - _tmp85*_tmp86 - _tmp85*_tmp91 - _tmp86*_tmp88 - _tmp88*_tmp91 - _tmp90*y0) + (1.0/8.0)*_tmp26*_tmp64*(-_tmp47*_tmp62 + _tmp47 - _tmp48*_tmp62 + _tmp48 + _tmp49*_tmp62 - _tmp49 + _tmp50*_tmp62 - _tmp50 - _tmp52*_tmp62 + _tmp52 + _tmp53*_tmp62 - _tmp53 - _tmp55*_tmp62 + _tmp55 + _tmp56*_tmp62 - _tmp56 + _tmp57*_tmp62 - _tmp57 + _tmp58*_tmp62 - _tmp58 - _tmp59*_tmp62 + _tmp59 - _tmp60*_tmp62 + _tmp60 + _tmp62*_tmp67 - _tmp62*_tmp68 - _tmp62*_tmp69 - _tmp62*_tmp70 + _tmp62*_tmp71 + _tmp62*_tmp72 + _tmp67 - _tmp68 - _tmp69 - _tmp70 + _tmp71 + _tmp72 + _tmp73*_tmp74 - _tmp73*_tmp76 - _tmp73*_tmp77 + _tmp73*_tmp78 - _tmp74*_tmp75 + _tmp75*_tmp76 + _tmp75*_tmp77 - _tmp75*_tmp78)*nhgen_cos(_tmp63) + _tmp26*_tmp65*(_tmp18*_tmp47 + _tmp18*_tmp48 + _tmp18*_tmp49 + _tmp18*_tmp50 + _tmp18*_tmp52 - _tmp18*_tmp53 - _tmp18*_tmp55 + _tmp18*_tmp56 - _tmp18*_tmp57 - _tmp18*_tmp58 - _tmp18*_tmp59 - _tmp18*_tmp60 - _tmp29*_tmp62 + _tmp29 - _tmp31*_tmp62 + _tmp31 - _tmp33*_tmp62 + _tmp33 - _tmp34*_tmp62 + _tmp34 - _tmp38*_tmp62 - _tmp38 + _tmp39*_tmp62 + _tmp39 + _tmp40*_tmp62 + _tmp40 - _tmp42*_tmp62 - _tmp42 + _tmp43*_tmp62 - _tmp43 + _tmp44*_tmp62 - _tmp44 + _tmp45*_tmp62 - _tmp45 + _tmp46*_tmp62 - _tmp46)*nhgen_sin(_tmp63) + _tmp8*_tmp95*(-_tmp100*_tmp86 - _tmp100*_tmp91 + _tmp101*_tmp84 + _tmp101*_tmp87 + _tmp102*_tmp27 - _tmp102*_tmp32 - _tmp103*_tmp27 + _tmp103*_tmp32 - _tmp80*y0 + _tmp80*yf + _tmp84*_tmp99 - _tmp86*_tmp98 + _tmp87*_tmp99 - _tmp90*x0 + _tmp90*xf - _tmp91*_tmp98 + _tmp96*y0 - _tmp96*yf + _tmp97*x0 - _tmp97*xf) + (1.0/8.0)*_tmp95*(2*_tmp0*_tmp1*_tmp61*_tmp89*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp2*_tmp61*_tmp89*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp27*_tmp61*_tmp89*x0*xf + 2*_tmp0*_tmp27*_tmp61*_tmp89*y0*yf + 2*_tmp0*_tmp3*_tmp61*_tmp89*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp32*_tmp61*_tmp89*x0*xf + 2*_tmp0*_tmp32*_tmp61*_tmp89*y0*yf + 2*_tmp0*_tmp4*_tmp61*_tmp89*theta_l_dot*theta_r_dot - _tmp104*_tmp62 - _tmp104 - _tmp105*_tmp62 - _tmp105 - _tmp106*_tmp62 - _tmp106 - _tmp107*_tmp62 - _tmp107 - _tmp108*_tmp62 - _tmp108 - _tmp109*_tmp62 - _tmp109 - _tmp110*_tmp62 - _tmp110 - _tmp111*_tmp62 - _tmp111 - _tmp112*_tmp5*_tmp61 - _tmp112*_tmp6*_tmp61 - _tmp112 + 2*_tmp27*_tmp89*x0*xf + 2*_tmp27*_tmp89*y0*yf + 2*_tmp27 + 2*_tmp32*_tmp89*x0*xf + 2*_tmp32*_tmp89*y0*yf + 2*_tmp32 - _tmp51*_tmp92 - _tmp54*_tmp92 - _tmp69*_tmp89 - _tmp70*_tmp89 - _tmp71*_tmp89 - _tmp72*_tmp89 + 4*_tmp89*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp89*theta_l_dot*theta_r_dot*y0*yf + 4*theta_l_dot*theta_r_dot);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp91;
-    _blk_Mr[1] = _tmp92;
-    _blk_Mr[2] = _tmp92;
-    _blk_Mr[3] = _tmp91;
+    _blk_Mr[0] = _tmp117;
+    _blk_Mr[1] = _tmp118;
+    _blk_Mr[2] = _tmp118;
+    _blk_Mr[3] = _tmp117;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp30*_tmp94 + (1.0/4.0)*_tmp56*_tmp93*d*m_c*theta_l_dot*theta_r_dot;
-    _blk_Vr[1] = -_tmp33*_tmp94 + _tmp48*_tmp94;
+    _blk_Vr[0] = (1.0/4.0)*_tmp119*_tmp61*d*m_c*theta_l_dot*theta_r_dot - _tmp120*_tmp27;
+    _blk_Vr[1] = -_tmp120*_tmp32 + _tmp120*_tmp36;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -5555,7 +5709,7 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 505 */
+    /* Total ops: 584 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -5625,7 +5779,7 @@ static const nhgen_arg_meta circle_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_linearizing_torque_meta_ = {
     "circle_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)", 5, circle_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 505,
+    1, {2, 1}, 2, 584,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_linearizing_torque_meta(void)
@@ -5655,22 +5809,23 @@ NHGEN_INLINE void eval_line_modified_output(const double *_q, const double *_eta
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (9) */
+    /* Intermediate terms (10) */
     const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = nhgen_sin(phi);
     const double _tmp3 = (1.0/2.0)*r;
-    const double _tmp4 = A*L;
-    const double _tmp5 = B*b;
-    const double _tmp6 = _tmp0*_tmp3/b;
-    const double _tmp7 = A*b;
-    const double _tmp8 = B*L;
+    const double _tmp4 = A*theta_l_dot;
+    const double _tmp5 = A*theta_r_dot;
+    const double _tmp6 = B*theta_r_dot;
+    const double _tmp7 = L/b;
+    const double _tmp8 = B*theta_l_dot;
+    const double _tmp9 = _tmp0*_tmp3;
     /* Outputs */
     double _blk_out[3] = {0.0};
     _blk_out[0] = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
     _blk_out[1] = _tmp3*a1*(theta_l_dot + theta_r_dot) + _tmp3*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp1*_tmp6*(_tmp7*theta_l_dot + _tmp7*theta_r_dot - _tmp8*theta_l_dot + _tmp8*theta_r_dot) + _tmp2*_tmp6*(_tmp4*theta_l_dot - _tmp4*theta_r_dot + _tmp5*theta_l_dot + _tmp5*theta_r_dot);
-    /* Total ops: 52 */
+    _blk_out[2] = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8);
+    /* Total ops: 48 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5737,7 +5892,7 @@ static const nhgen_arg_meta line_modified_output_args_[] = {
 
 static const nhgen_kernel_meta line_modified_output_meta_ = {
     "line_modified_output", "distance to a line and modified speed: outputs and derivatives below r", 4, line_modified_output_args_,
-    1, {3, 1}, 3, 52,
+    1, {3, 1}, 3, 48,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_output_meta(void)
@@ -5764,21 +5919,21 @@ NHGEN_INLINE void eval_line_modified_decoupling(const double *_q, const double *
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (8) */
-    const double _tmp0 = A*b;
-    const double _tmp1 = B*L;
+    const double _tmp0 = L/b;
+    const double _tmp1 = B*_tmp0;
     const double _tmp2 = (1.0/2.0)*r;
-    const double _tmp3 = _tmp2/(b*sqrt((A*A) + (B*B)));
+    const double _tmp3 = _tmp2/sqrt((A*A) + (B*B));
     const double _tmp4 = _tmp3*nhgen_cos(phi);
-    const double _tmp5 = A*L;
+    const double _tmp5 = A*_tmp0;
     const double _tmp6 = _tmp3*nhgen_sin(phi);
     const double _tmp7 = a1*a2;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp4*(_tmp0 + _tmp1) + _tmp6*(B*b - _tmp5);
-    _blk_out[1] = _tmp4*(_tmp0 - _tmp1) + _tmp6*(B*b + _tmp5);
+    _blk_out[0] = _tmp4*(A + _tmp1) + _tmp6*(B - _tmp5);
+    _blk_out[1] = _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5);
     _blk_out[2] = _tmp2*(-_tmp7 + a1 + a2);
     _blk_out[3] = _tmp2*(_tmp7 + a1 - a2);
-    /* Total ops: 34 */
+    /* Total ops: 31 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5846,7 +6001,7 @@ static const nhgen_arg_meta line_modified_decoupling_args_[] = {
 
 static const nhgen_kernel_meta line_modified_decoupling_meta_ = {
     "line_modified_decoupling", "decoupling matrix Phi (line_modified)", 4, line_modified_decoupling_args_,
-    2, {2, 2}, 4, 34,
+    2, {2, 2}, 4, 31,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_decoupling_meta(void)
@@ -5871,16 +6026,18 @@ NHGEN_INLINE void eval_line_modified_drift(const double *_q, const double *_eta,
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (5) */
-    const double _tmp0 = (theta_l_dot*theta_l_dot);
-    const double _tmp1 = A*L;
-    const double _tmp2 = (theta_r_dot*theta_r_dot);
-    const double _tmp3 = (1.0/4.0)*(r*r)/((b*b)*sqrt((A*A) + (B*B)));
-    const double _tmp4 = B*L;
+    /* Intermediate terms (7) */
+    const double _tmp0 = (theta_r_dot*theta_r_dot);
+    const double _tmp1 = A*_tmp0;
+    const double _tmp2 = (theta_l_dot*theta_l_dot);
+    const double _tmp3 = B*_tmp2;
+    const double _tmp4 = (1.0/b);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = (1.0/4.0)*_tmp4*(r*r)/sqrt((A*A) + (B*B));
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp3*(A*_tmp0*b - A*_tmp2*b + 2*B*L*theta_l_dot*theta_r_dot - _tmp0*_tmp4 - _tmp2*_tmp4)*nhgen_sin(phi) + _tmp3*(2*A*L*theta_l_dot*theta_r_dot - B*_tmp0*b + B*_tmp2*b - _tmp0*_tmp1 - _tmp1*_tmp2)*nhgen_cos(phi);
-    /* Total ops: 49 */
+    _blk_out[0] = _tmp6*(A*_tmp2 + 2*B*L*_tmp4*theta_l_dot*theta_r_dot - B*_tmp0*_tmp5 - _tmp1 - _tmp3*_tmp5)*nhgen_sin(phi) + _tmp6*(2*A*L*_tmp4*theta_l_dot*theta_r_dot - A*_tmp2*_tmp5 + B*_tmp0 - _tmp1*_tmp5 - _tmp3)*nhgen_cos(phi);
+    /* Total ops: 48 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -5946,7 +6103,7 @@ static const nhgen_arg_meta line_modified_drift_args_[] = {
 
 static const nhgen_kernel_meta line_modified_drift_meta_ = {
     "line_modified_drift", "drift of y^(r) = drift + Phi u (line_modified)", 4, line_modified_drift_args_,
-    1, {2, 1}, 2, 49,
+    1, {2, 1}, 2, 48,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_drift_meta(void)
@@ -6294,7 +6451,7 @@ NHGEN_INLINE void eval_line_modified_tracking_terms(const double *_q, const doub
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (22) */
+    /* Intermediate terms (28) */
     const double _tmp0 = (A*A) + (B*B);
     const double _tmp1 = (1.0/sqrt(_tmp0));
     const double _tmp2 = nhgen_cos(phi);
@@ -6302,38 +6459,44 @@ NHGEN_INLINE void eval_line_modified_tracking_terms(const double *_q, const doub
     const double _tmp4 = nhgen_sin(phi);
     const double _tmp5 = L*_tmp4;
     const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = A*L;
-    const double _tmp8 = B*b;
-    const double _tmp9 = _tmp6/b;
-    const double _tmp10 = _tmp1*_tmp9;
-    const double _tmp11 = _tmp10*_tmp4;
-    const double _tmp12 = A*b;
-    const double _tmp13 = B*L;
-    const double _tmp14 = _tmp10*_tmp2;
-    const double _tmp15 = a1*a2;
-    const double _tmp16 = (theta_l_dot*theta_l_dot);
-    const double _tmp17 = (theta_r_dot*theta_r_dot);
-    const double _tmp18 = (1.0/4.0)*_tmp1*(r*r)/(b*b);
-    const double _tmp19 = _tmp5*a1;
-    const double _tmp20 = _tmp8*a2;
-    const double _tmp21 = _tmp9*(-A*_tmp3*a1 + A*_tmp4*a2*b - B*_tmp19 + B*_tmp2*a1*a2*b - _tmp12*_tmp15*_tmp4 - _tmp2*_tmp20);
+    const double _tmp7 = A*theta_l_dot;
+    const double _tmp8 = A*theta_r_dot;
+    const double _tmp9 = B*theta_r_dot;
+    const double _tmp10 = (1.0/b);
+    const double _tmp11 = L*_tmp10;
+    const double _tmp12 = B*theta_l_dot;
+    const double _tmp13 = _tmp1*_tmp6;
+    const double _tmp14 = _tmp13*_tmp2;
+    const double _tmp15 = _tmp13*_tmp4;
+    const double _tmp16 = B*_tmp11;
+    const double _tmp17 = A*_tmp11;
+    const double _tmp18 = a1*a2;
+    const double _tmp19 = (theta_r_dot*theta_r_dot);
+    const double _tmp20 = A*_tmp19;
+    const double _tmp21 = (theta_l_dot*theta_l_dot);
+    const double _tmp22 = B*_tmp21;
+    const double _tmp23 = (1.0/4.0)*_tmp1*_tmp10*(r*r);
+    const double _tmp24 = _tmp5*a1;
+    const double _tmp25 = a2*b;
+    const double _tmp26 = B*_tmp25;
+    const double _tmp27 = _tmp10*_tmp6*(-A*_tmp18*_tmp4*b - A*_tmp3*a1 + A*_tmp4*a2*b + B*_tmp2*a1*a2*b - B*_tmp24 - _tmp2*_tmp26);
     /* Outputs */
     double _blk_out[29] = {0.0};
     _blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
     _blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp11*(_tmp7*theta_l_dot - _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot) + _tmp14*(_tmp12*theta_l_dot + _tmp12*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot);
-    _blk_out[3] = _tmp11*(B*b - _tmp7) + _tmp14*(_tmp12 + _tmp13);
-    _blk_out[4] = _tmp11*(_tmp7 + _tmp8) + _tmp14*(_tmp12 - _tmp13);
-    _blk_out[5] = _tmp6*(-_tmp15 + a1 + a2);
-    _blk_out[6] = _tmp6*(_tmp15 + a1 - a2);
-    _blk_out[7] = _tmp18*_tmp2*(2*A*L*theta_l_dot*theta_r_dot + B*_tmp17*b - _tmp16*_tmp7 - _tmp16*_tmp8 - _tmp17*_tmp7) + _tmp18*_tmp4*(A*_tmp16*b + 2*B*L*theta_l_dot*theta_r_dot - _tmp12*_tmp17 - _tmp13*_tmp16 - _tmp13*_tmp17);
+    _blk_out[2] = _tmp14*(-_tmp11*_tmp12 + _tmp11*_tmp9 + _tmp7 + _tmp8) + _tmp15*(_tmp11*_tmp7 - _tmp11*_tmp8 + _tmp12 + _tmp9);
+    _blk_out[3] = _tmp14*(A + _tmp16) + _tmp15*(B - _tmp17);
+    _blk_out[4] = _tmp14*(A - _tmp16) + _tmp15*(B + _tmp17);
+    _blk_out[5] = _tmp6*(-_tmp18 + a1 + a2);
+    _blk_out[6] = _tmp6*(_tmp18 + a1 - a2);
+    _blk_out[7] = _tmp2*_tmp23*(2*A*L*_tmp10*theta_l_dot*theta_r_dot - A*_tmp11*_tmp21 + B*_tmp19 - _tmp11*_tmp20 - _tmp22) + _tmp23*_tmp4*(A*_tmp21 + 2*B*L*_tmp10*theta_l_dot*theta_r_dot - B*_tmp11*_tmp19 - _tmp11*_tmp22 - _tmp20);
     _blk_out[9] = r;
-    _blk_out[10] = -A*_tmp19 + A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp12*_tmp2*a2 - _tmp20*_tmp4;
+    _blk_out[10] = -A*_tmp2*_tmp25 + A*_tmp2*a1*a2*b - A*_tmp24 + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp26*_tmp4;
     _blk_out[11] = b;
     _blk_out[12] = _tmp0;
-    _blk_out[19] = _tmp21;
-    _blk_out[20] = -_tmp21;
-    /* Total ops: 150 */
+    _blk_out[19] = _tmp27;
+    _blk_out[20] = -_tmp27;
+    /* Total ops: 152 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -6426,7 +6589,7 @@ static const nhgen_arg_meta line_modified_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta line_modified_tracking_terms_meta_ = {
     "line_modified_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)", 4, line_modified_tracking_terms_args_,
-    1, {29, 1}, 29, 150,
+    1, {29, 1}, 29, 152,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_tracking_terms_meta(void)
@@ -6459,49 +6622,51 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (26) */
-    const double _tmp0 = A*b;
-    const double _tmp1 = B*L;
-    const double _tmp2 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp3 = _tmp2*nhgen_cos(phi);
-    const double _tmp4 = (1.0/2.0)*r;
-    const double _tmp5 = _tmp4/b;
-    const double _tmp6 = _tmp3*_tmp5;
-    const double _tmp7 = A*L;
-    const double _tmp8 = _tmp2*nhgen_sin(phi);
-    const double _tmp9 = _tmp5*_tmp8;
-    const double _tmp10 = B*b;
+    /* Intermediate terms (28) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = B*_tmp1;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp4*_tmp5;
+    const double _tmp7 = _tmp3*_tmp6;
+    const double _tmp8 = A*_tmp1;
+    const double _tmp9 = nhgen_sin(phi);
+    const double _tmp10 = _tmp6*_tmp9;
     const double _tmp11 = a1*a2;
-    const double _tmp12 = (theta_l_dot*theta_l_dot);
-    const double _tmp13 = (theta_r_dot*theta_r_dot);
-    const double _tmp14 = (r*r);
-    const double _tmp15 = (b*b);
-    const double _tmp16 = (1.0/_tmp15);
+    const double _tmp12 = (theta_r_dot*theta_r_dot);
+    const double _tmp13 = A*_tmp12;
+    const double _tmp14 = (theta_l_dot*theta_l_dot);
+    const double _tmp15 = B*_tmp14;
+    const double _tmp16 = (r*r);
     const double _tmp17 = (1.0/4.0)*_tmp16;
-    const double _tmp18 = _tmp14*_tmp17;
-    const double _tmp19 = 2*I_m;
-    const double _tmp20 = 4*_tmp15;
-    const double _tmp21 = (d*d)*m_c;
-    const double _tmp22 = _tmp17*(I_c*_tmp14 + I_w*_tmp20 + _tmp14*_tmp15*m_c + _tmp14*_tmp19 + _tmp14*_tmp20*m_w + _tmp14*_tmp21);
-    const double _tmp23 = _tmp18*(-I_c + _tmp15*m_c - _tmp19 - _tmp21);
-    const double _tmp24 = (r*r*r);
-    const double _tmp25 = _tmp17*_tmp24*d*m_c;
+    const double _tmp18 = _tmp0*_tmp17*_tmp4;
+    const double _tmp19 = _tmp17*m_c;
+    const double _tmp20 = (1.0/(b*b));
+    const double _tmp21 = I_c*_tmp20;
+    const double _tmp22 = I_m*_tmp20;
+    const double _tmp23 = _tmp20*(d*d);
+    const double _tmp24 = I_w + (1.0/2.0)*_tmp16*_tmp22 + _tmp16*m_w + _tmp17*_tmp21 + _tmp19*_tmp23 + _tmp19;
+    const double _tmp25 = _tmp17*(-_tmp21 - 2*_tmp22 - _tmp23*m_c + m_c);
+    const double _tmp26 = (r*r*r);
+    const double _tmp27 = (1.0/4.0)*_tmp20*_tmp26*d*m_c;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp6*(_tmp0 + _tmp1) + _tmp9*(B*b - _tmp7);
-    _blk_Phi[1] = _tmp6*(_tmp0 - _tmp1) + _tmp9*(_tmp10 + _tmp7);
-    _blk_Phi[2] = _tmp4*(-_tmp11 + a1 + a2);
-    _blk_Phi[3] = _tmp4*(_tmp11 + a1 - a2);
+    _blk_Phi[0] = _tmp10*(B - _tmp8) + _tmp7*(A + _tmp2);
+    _blk_Phi[1] = _tmp10*(B + _tmp8) + _tmp7*(A - _tmp2);
+    _blk_Phi[2] = _tmp5*(-_tmp11 + a1 + a2);
+    _blk_Phi[3] = _tmp5*(_tmp11 + a1 - a2);
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp18*_tmp3*(2*A*L*theta_l_dot*theta_r_dot + B*_tmp13*b - _tmp10*_tmp12 - _tmp12*_tmp7 - _tmp13*_tmp7) + _tmp18*_tmp8*(A*_tmp12*b + 2*B*L*theta_l_dot*theta_r_dot - _tmp0*_tmp13 - _tmp1*_tmp12 - _tmp1*_tmp13);
+    _blk_drift[0] = _tmp18*_tmp3*(2*A*L*_tmp0*theta_l_dot*theta_r_dot - A*_tmp1*_tmp14 + B*_tmp12 - _tmp1*_tmp13 - _tmp15) + _tmp18*_tmp9*(A*_tmp14 + 2*B*L*_tmp0*theta_l_dot*theta_r_dot - B*_tmp1*_tmp12 - _tmp1*_tmp15 - _tmp13);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp22;
-    _blk_Mr[1] = _tmp23;
-    _blk_Mr[2] = _tmp23;
-    _blk_Mr[3] = _tmp22;
+    _blk_Mr[0] = _tmp24;
+    _blk_Mr[1] = _tmp25;
+    _blk_Mr[2] = _tmp25;
+    _blk_Mr[3] = _tmp24;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp12*_tmp25 + (1.0/4.0)*_tmp16*_tmp24*d*m_c*theta_l_dot*theta_r_dot;
-    _blk_Vr[1] = -_tmp13*_tmp25 + _tmp25*theta_l_dot*theta_r_dot;
+    _blk_Vr[0] = -_tmp14*_tmp27 + (1.0/4.0)*_tmp20*_tmp26*d*m_c*theta_l_dot*theta_r_dot;
+    _blk_Vr[1] = -_tmp12*_tmp27 + _tmp27*theta_l_dot*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -6528,7 +6693,7 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 113 */
+    /* Total ops: 112 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -6598,7 +6763,7 @@ static const nhgen_arg_meta line_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_modified_linearizing_torque_meta_ = {
     "line_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)", 5, line_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 113,
+    1, {2, 1}, 2, 112,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_linearizing_torque_meta(void)
