@@ -17,7 +17,7 @@ import sympy as sp
 
 from derive import __version__
 from derive.mechanics import checks, constraints, lagrangian, outputs, reduced
-from derive.mechanics.planar import canon
+from derive.mechanics.planar import canon, quadratic_form
 from derive.spec import Model
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -54,7 +54,7 @@ def derive(model: Model) -> Derivation:
     E = lagrangian.input_matrix(model)
     M_red, V_red = reduced.reduced_mass_and_bias(model, S)
     E_red = (S.T * E).applyfunc(canon)
-    T = sp.expand((model.eta.T * M_red * model.eta)[0] / 2)
+    T = quadratic_form(sp.Matrix([(model.eta.T * M_red * model.eta)[0] / 2]), list(model.eta))[0]
     families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
     return Derivation(model, M, V, E, A, S, gram_det, M_red, V_red, E_red, T, families)
 

@@ -163,7 +163,10 @@ def _solve_code(n: int, cols: int, printer) -> dict:
                               for i in range(n) for j in range(cols)]}
 
 
-def manifest(dv: Derivation, specs: list[KernelSpec], digest: str) -> dict:
+def manifest(dv: Derivation, specs: list[KernelSpec], digest: str,
+             ops: list[int] | None = None) -> dict:
+    """The model's manifest.json; ``ops`` are the kernels' operation counts after CSE
+    (sympy's count_ops of the temporaries and entries, the linear-algebra steps excluded)."""
     mdl = dv.model
     return {
         "model": mdl.name,
@@ -192,8 +195,9 @@ def manifest(dv: Derivation, specs: list[KernelSpec], digest: str) -> dict:
                                         else fa.zero_dynamics["dimension"]),
         } for fa in dv.families},
         "kernels": [{"name": s.name, "args": [a.name for a in s.args], "shape": list(s.shape),
-                     "meaning": s.meaning, **({"entries": list(s.entries)} if s.entries else {})}
-                    for s in specs],
+                     "meaning": s.meaning, **({"entries": list(s.entries)} if s.entries else {}),
+                     **({"ops": ops[i]} if ops is not None else {})}
+                    for i, s in enumerate(specs)],
         "inputs_hash": digest,
         "sympy": sp.__version__,
     }
@@ -204,8 +208,8 @@ def render_model(dv: Derivation, digest: str) -> dict[str, str]:
     env = environment()
     specs = kernel_specs(dv)
     name = dv.model.name
-    man = manifest(dv, specs, digest)
     cses = [cse_kernel(s, dv) for s in specs]
+    man = manifest(dv, specs, digest, [int(c[-1]) for c in cses])
     py, single, c = ([kernel_code(s, cse, printer) for s, cse in zip(specs, cses, strict=True)]
                      for printer in (numpy_code, math_code, c_code))
     context = {"model": dv.model, "manifest": man, "kernels": py, "c_kernels": c,

@@ -10,7 +10,7 @@ import sympy as sp
 
 from derive.errors import ModelError
 from derive.mechanics import checks
-from derive.mechanics.planar import canon
+from derive.mechanics.planar import canon, quadratic_form
 from derive.spec import Model
 
 
@@ -67,7 +67,7 @@ def christoffel_bias(model: Model, M: sp.Matrix) -> sp.Matrix:
         V[i] = sp.Rational(1, 2) * sum(
             (dM[k][i, j] + dM[j][i, k] - dM[i][j, k]) * qd[j] * qd[k]
             for j in range(n) for k in range(n))
-    return V.applyfunc(sp.expand)
+    return quadratic_form(V, list(qd))
 
 
 def input_matrix(model: Model) -> sp.Matrix:

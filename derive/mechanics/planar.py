@@ -15,6 +15,8 @@ symbols falls back to sympy's trigsimp for that expression.
 
 from __future__ import annotations
 
+import itertools
+
 import sympy as sp
 
 I = sp.I
@@ -154,3 +156,22 @@ def _canon(expr: sp.Expr) -> sp.Expr:
     if result.has(I):
         raise _NotPlanar(expr)
     return result.xreplace({ph: key for key, ph in table.items()})
+
+
+def quadratic_form(rows: sp.Matrix, speeds: list[sp.Symbol]) -> sp.Matrix:
+    """Each entry, a quadratic form in the speeds, rebuilt from the canonical forms of its
+    coefficients of the speed products s_j s_k (collecting by speed products keeps V, V' and
+    T compact)."""
+    out = sp.zeros(rows.rows, 1)
+    for i, e in enumerate(rows):
+        poly = sp.Poly(sp.expand(e), *speeds)
+        terms = []
+        for j, k in itertools.combinations_with_replacement(range(len(speeds)), 2):
+            mono = [0] * len(speeds)
+            mono[j] += 1
+            mono[k] += 1
+            coeff = poly.coeff_monomial(tuple(mono))
+            if coeff != 0:
+                terms.append(canon(coeff) * speeds[j] * speeds[k])
+        out[i] = sp.factor_terms(sp.Add(*terms))
+    return out

@@ -17,11 +17,9 @@ sympy.physics.mechanics' KanesMethod.
 
 from __future__ import annotations
 
-import itertools
-
 import sympy as sp
 
-from derive.mechanics.planar import canon
+from derive.mechanics.planar import canon, quadratic_form
 from derive.spec import Model
 
 
@@ -57,25 +55,6 @@ def _body_frame(model: Model, S: sp.Matrix, body) -> tuple[sp.Expr | None, sp.Ma
     return best[1], best[2]
 
 
-def quadratic_form(model: Model, expr_rows: sp.Matrix) -> sp.Matrix:
-    """Each entry (a quadratic form in eta) rebuilt from its simplified coefficients of the
-    speed products eta_j eta_k (collecting by speed products keeps V' compact)."""
-    eta = list(model.eta)
-    out = sp.zeros(expr_rows.rows, 1)
-    for i, e in enumerate(expr_rows):
-        poly = sp.Poly(sp.expand(e), *eta)
-        terms = []
-        for (j, k) in itertools.combinations_with_replacement(range(len(eta)), 2):
-            mono = [0] * len(eta)
-            mono[j] += 1
-            mono[k] += 1
-            coeff = poly.coeff_monomial(tuple(mono))
-            if coeff != 0:
-                terms.append(tidy(coeff) * eta[j] * eta[k])
-        out[i] = sp.Add(*terms)
-    return out
-
-
 def reduced_mass_and_bias(model: Model, S: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:
     """M' (m, m) and V' (m,) from the bodies' frame velocities (module docstring)."""
     m = len(model.speeds)
@@ -96,7 +75,7 @@ def reduced_mass_and_bias(model: Model, S: sp.Matrix) -> tuple[sp.Matrix, sp.Mat
             g = (model.jacobian(sp.Matrix([angle])) * S).applyfunc(tidy)
             Mr += sp.sympify(inertia) * (g.T * g)
             Vr += sp.sympify(inertia) * g.T * _rate(model, S, g)
-    return Mr.applyfunc(tidy), quadratic_form(model, Vr)
+    return Mr.applyfunc(tidy), quadratic_form(Vr, list(eta))
 
 
 def null_space_rate(model: Model, S: sp.Matrix) -> sp.Matrix:

@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6e0a49f52cd5381815ddf85eac968760d44c43d2173394071889739e4c6480a9
-// content:  sha256:74482d472590564c8b40a65c025b442123432c795ffe560aa99fb134c4265e5d
+// inputs:   sha256:333796fd1e70c024243530c10acf442bff5592837cf580d5e20fb7856804fc49
+// content:  sha256:fc2a33dbcd277a57c76cac7d6c3927c589e04e559502a0e83ae7b05cc854fc71
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -282,43 +282,35 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (28) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = (phi_dot*phi_dot);
-    const double _tmp2 = _tmp1*m0;
-    const double _tmp3 = phi + th1;
-    const double _tmp4 = nhgen_cos(_tmp3);
-    const double _tmp5 = _tmp1*_tmp4;
-    const double _tmp6 = l1*m2;
-    const double _tmp7 = (th1_dot*th1_dot);
-    const double _tmp8 = _tmp4*_tmp7;
-    const double _tmp9 = lc1*m1;
-    const double _tmp10 = 2*phi_dot;
-    const double _tmp11 = _tmp10*th1_dot;
-    const double _tmp12 = _tmp11*_tmp4;
-    const double _tmp13 = _tmp3 + th2;
-    const double _tmp14 = lc2*m2;
-    const double _tmp15 = _tmp14*nhgen_cos(_tmp13);
-    const double _tmp16 = (th2_dot*th2_dot);
-    const double _tmp17 = _tmp15*th2_dot;
-    const double _tmp18 = 2*th1_dot;
-    const double _tmp19 = nhgen_sin(phi);
-    const double _tmp20 = nhgen_sin(_tmp3);
-    const double _tmp21 = _tmp20*_tmp6;
-    const double _tmp22 = _tmp20*_tmp9;
-    const double _tmp23 = _tmp14*nhgen_sin(_tmp13);
-    const double _tmp24 = _tmp23*th2_dot;
-    const double _tmp25 = _tmp6*lc2*nhgen_sin(th2);
-    const double _tmp26 = _tmp25*th2_dot;
-    const double _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26;
+    /* Intermediate terms (20) */
+    const double _tmp0 = (th2_dot*th2_dot);
+    const double _tmp1 = phi + th1;
+    const double _tmp2 = _tmp1 + th2;
+    const double _tmp3 = lc2*m2;
+    const double _tmp4 = _tmp3*nhgen_cos(_tmp2);
+    const double _tmp5 = 2*phi_dot;
+    const double _tmp6 = _tmp4*th2_dot;
+    const double _tmp7 = 2*th1_dot;
+    const double _tmp8 = (th1_dot*th1_dot);
+    const double _tmp9 = l1*m2;
+    const double _tmp10 = _tmp9 + lc1*m1;
+    const double _tmp11 = _tmp10*nhgen_cos(_tmp1) + _tmp4;
+    const double _tmp12 = _tmp5*th1_dot;
+    const double _tmp13 = (phi_dot*phi_dot);
+    const double _tmp14 = -d0 + l;
+    const double _tmp15 = _tmp3*nhgen_sin(_tmp2);
+    const double _tmp16 = _tmp15*th2_dot;
+    const double _tmp17 = _tmp10*nhgen_sin(_tmp1) + _tmp15;
+    const double _tmp18 = _tmp9*lc2*nhgen_sin(th2);
+    const double _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot);
     /* Outputs */
     double _blk_out[5] = {0.0};
-    _blk_out[0] = _tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9;
-    _blk_out[1] = _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7;
-    _blk_out[2] = _tmp27;
-    _blk_out[3] = _tmp27;
-    _blk_out[4] = _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7;
-    /* Total ops: 102 */
+    _blk_out[0] = -_tmp0*_tmp4 - _tmp11*_tmp12 - _tmp11*_tmp8 + _tmp13*(-_tmp11 + _tmp14*m0*nhgen_cos(phi)) - _tmp5*_tmp6 - _tmp6*_tmp7;
+    _blk_out[1] = -_tmp0*_tmp15 - _tmp12*_tmp17 + _tmp13*(_tmp14*m0*nhgen_sin(phi) - _tmp17) - _tmp16*_tmp5 - _tmp16*_tmp7 - _tmp17*_tmp8;
+    _blk_out[2] = _tmp19;
+    _blk_out[3] = _tmp19;
+    _blk_out[4] = _tmp18*(_tmp12 + _tmp13 + _tmp8);
+    /* Total ops: 66 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -383,7 +375,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {5, 1}, 5, 102,
+    1, {5, 1}, 5, 66,
 };
 
 const nhgen_kernel_meta *clmm_bias_meta(void)
@@ -928,44 +920,43 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (30) */
+    /* Intermediate terms (29) */
     const double _tmp0 = (th2_dot*th2_dot);
     const double _tmp1 = th1 + th2;
-    const double _tmp2 = lc2*m2;
-    const double _tmp3 = _tmp2*nhgen_cos(_tmp1);
-    const double _tmp4 = th1_dot*th2_dot;
-    const double _tmp5 = 2*_tmp4;
-    const double _tmp6 = th2_dot*u2;
+    const double _tmp2 = nhgen_cos(_tmp1);
+    const double _tmp3 = lc2*m2;
+    const double _tmp4 = _tmp2*_tmp3;
+    const double _tmp5 = 2*th1_dot;
+    const double _tmp6 = _tmp5*th2_dot;
     const double _tmp7 = (1.0/l);
-    const double _tmp8 = _tmp3*_tmp7;
-    const double _tmp9 = 2*_tmp8;
+    const double _tmp8 = _tmp4*_tmp7;
+    const double _tmp9 = 2*th2_dot;
     const double _tmp10 = (th1_dot*th1_dot);
     const double _tmp11 = l1*m2;
     const double _tmp12 = _tmp11 + lc1*m1;
     const double _tmp13 = _tmp12*nhgen_cos(th1);
-    const double _tmp14 = _tmp13*_tmp7;
-    const double _tmp15 = (u2*u2);
-    const double _tmp16 = (1.0/(l*l));
-    const double _tmp17 = _tmp13*_tmp16 + _tmp16*_tmp3 + _tmp7*(_tmp7*d0*m0 + m1 + m2);
-    const double _tmp18 = _tmp2*nhgen_sin(_tmp1);
-    const double _tmp19 = 2*_tmp18;
-    const double _tmp20 = _tmp11*lc2*nhgen_sin(th2);
-    const double _tmp21 = _tmp20*_tmp7;
-    const double _tmp22 = 2*_tmp21;
-    const double _tmp23 = _tmp12*nhgen_sin(th1);
-    const double _tmp24 = _tmp16*_tmp20;
-    const double _tmp25 = _tmp19*_tmp7;
-    const double _tmp26 = _tmp23*_tmp7;
-    const double _tmp27 = th1_dot*u2;
-    const double _tmp28 = u1*u2;
-    const double _tmp29 = _tmp18*_tmp7;
+    const double _tmp14 = _tmp13 + _tmp4;
+    const double _tmp15 = _tmp7*u2;
+    const double _tmp16 = _tmp15*_tmp5;
+    const double _tmp17 = _tmp13*_tmp7 + _tmp7*d0*m0 + _tmp8 + m1 + m2;
+    const double _tmp18 = (u2*u2);
+    const double _tmp19 = _tmp18*_tmp7;
+    const double _tmp20 = nhgen_sin(_tmp1);
+    const double _tmp21 = nhgen_sin(th2);
+    const double _tmp22 = _tmp21*l1;
+    const double _tmp23 = _tmp22*_tmp7;
+    const double _tmp24 = _tmp20 + _tmp23;
+    const double _tmp25 = _tmp24*_tmp3;
+    const double _tmp26 = _tmp15*_tmp9;
+    const double _tmp27 = _tmp12*nhgen_sin(th1) + _tmp20*_tmp3;
+    const double _tmp28 = _tmp11*_tmp21*lc2;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = -_tmp0*_tmp3 + _tmp10*(-_tmp13 - _tmp3) - _tmp15*_tmp17 - _tmp3*_tmp5 - _tmp6*_tmp9 + th1_dot*u2*(-2*_tmp14 - _tmp9);
-    _blk_out[1] = _tmp0*(-_tmp18 - _tmp21) + _tmp10*(-_tmp18 - _tmp23) + _tmp17*_tmp28 + _tmp27*(-_tmp25 - 2*_tmp26) + _tmp4*(-_tmp19 - _tmp22) + _tmp6*(-2*_tmp24 - _tmp25);
-    _blk_out[2] = -_tmp0*_tmp20 + _tmp15*(_tmp26 + _tmp29) - _tmp20*_tmp5 - _tmp22*_tmp6 + u1*u2*(_tmp14 + _tmp8);
-    _blk_out[3] = _tmp10*_tmp20 + _tmp15*(_tmp24 + _tmp29) + _tmp22*_tmp27 + _tmp28*_tmp8;
-    /* Total ops: 106 */
+    _blk_out[0] = -_tmp0*_tmp4 - _tmp10*_tmp14 - _tmp14*_tmp16 - _tmp17*_tmp19 - _tmp4*_tmp6 - _tmp8*_tmp9*u2;
+    _blk_out[1] = -_tmp0*_tmp25 - _tmp10*_tmp27 - _tmp16*_tmp27 + _tmp17*_tmp7*u1*u2 - _tmp25*_tmp26 - _tmp25*_tmp6;
+    _blk_out[2] = -_tmp0*_tmp28 + _tmp14*_tmp7*u1*u2 + _tmp18*_tmp27*_tmp7 - _tmp26*_tmp28 - _tmp28*_tmp6;
+    _blk_out[3] = _tmp3*(_tmp10*_tmp22 + _tmp15*_tmp2*u1 + _tmp19*_tmp24 + _tmp23*_tmp5*u2);
+    /* Total ops: 89 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1029,7 +1020,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {4, 1}, 4, 106,
+    1, {4, 1}, 4, 89,
 };
 
 const nhgen_kernel_meta *clmm_reduced_bias_meta(void)
@@ -1060,53 +1051,30 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (42) */
-    const double _tmp0 = J2*th1_dot;
-    const double _tmp1 = (th1_dot*th1_dot);
-    const double _tmp2 = (1.0/2.0)*_tmp1;
-    const double _tmp3 = (th2_dot*th2_dot);
-    const double _tmp4 = (1.0/2.0)*J2;
-    const double _tmp5 = (1.0/2.0)*(u1*u1);
-    const double _tmp6 = (u2*u2);
-    const double _tmp7 = (1.0/2.0)*_tmp6;
-    const double _tmp8 = _tmp7*m1;
-    const double _tmp9 = _tmp7*m2;
+    /* Intermediate terms (19) */
+    const double _tmp0 = m1 + m2;
+    const double _tmp1 = th1 + th2;
+    const double _tmp2 = lc2*m2;
+    const double _tmp3 = _tmp2*nhgen_sin(_tmp1);
+    const double _tmp4 = (lc2*lc2)*m2;
+    const double _tmp5 = J2 + _tmp4;
+    const double _tmp6 = l1*m2;
+    const double _tmp7 = _tmp6*lc2*nhgen_cos(th2);
+    const double _tmp8 = _tmp6 + lc1*m1;
+    const double _tmp9 = u1*(_tmp3 + _tmp8*nhgen_sin(th1));
     const double _tmp10 = (1.0/l);
-    const double _tmp11 = _tmp10*u2;
-    const double _tmp12 = _tmp11*th1_dot;
-    const double _tmp13 = _tmp11*th2_dot;
-    const double _tmp14 = (lc2*lc2);
-    const double _tmp15 = _tmp14*m2;
-    const double _tmp16 = th1_dot*th2_dot;
-    const double _tmp17 = nhgen_cos(th1);
-    const double _tmp18 = l1*m2;
-    const double _tmp19 = _tmp17*_tmp18;
-    const double _tmp20 = th1_dot*u2;
-    const double _tmp21 = lc1*m1;
-    const double _tmp22 = _tmp17*_tmp21;
-    const double _tmp23 = nhgen_sin(th1);
-    const double _tmp24 = th1_dot*u1;
-    const double _tmp25 = _tmp23*_tmp24;
-    const double _tmp26 = _tmp18*lc2*nhgen_cos(th2);
-    const double _tmp27 = (1.0/(l*l));
-    const double _tmp28 = _tmp27*_tmp7;
-    const double _tmp29 = _tmp27*_tmp6;
-    const double _tmp30 = (l1*l1);
-    const double _tmp31 = _tmp2*m2;
-    const double _tmp32 = (lc1*lc1);
-    const double _tmp33 = _tmp32*m1;
-    const double _tmp34 = th1 + th2;
-    const double _tmp35 = lc2*m2;
-    const double _tmp36 = _tmp35*nhgen_cos(_tmp34);
-    const double _tmp37 = _tmp35*nhgen_sin(_tmp34);
-    const double _tmp38 = _tmp37*u1;
-    const double _tmp39 = _tmp10*_tmp6;
-    const double _tmp40 = _tmp11*_tmp23*u1;
-    const double _tmp41 = _tmp27*_tmp9;
+    const double _tmp11 = 2*_tmp7;
+    const double _tmp12 = (lc1*lc1)*m1;
+    const double _tmp13 = (l1*l1)*m2;
+    const double _tmp14 = J1 + _tmp12 + _tmp13 + _tmp5;
+    const double _tmp15 = _tmp2*nhgen_cos(_tmp1);
+    const double _tmp16 = _tmp8*nhgen_cos(th1);
+    const double _tmp17 = 2*_tmp10;
+    const double _tmp18 = (1.0/(l*l));
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = J0*_tmp28 + J1*_tmp12 + J1*_tmp2 + J1*_tmp28 + J2*_tmp13 + J2*_tmp2 + _tmp0*_tmp11 + _tmp0*th2_dot + _tmp1*_tmp26 - _tmp11*_tmp38 + _tmp12*_tmp15 + 2*_tmp12*_tmp26 + _tmp12*_tmp30*m2 + _tmp12*_tmp33 + _tmp13*_tmp15 + _tmp13*_tmp26 + _tmp14*_tmp31 + _tmp14*_tmp41 + _tmp15*_tmp16 + (1.0/2.0)*_tmp15*_tmp3 + _tmp16*_tmp26 - _tmp18*_tmp25 - _tmp18*_tmp40 + _tmp19*_tmp20 + _tmp19*_tmp39 + _tmp2*_tmp33 + _tmp20*_tmp22 + _tmp20*_tmp36 - _tmp21*_tmp25 - _tmp21*_tmp40 + _tmp22*_tmp39 - _tmp24*_tmp37 + _tmp26*_tmp29 + _tmp27*_tmp32*_tmp8 + _tmp28*(d0*d0)*m0 + _tmp29*_tmp4 + _tmp3*_tmp4 + _tmp30*_tmp31 + _tmp30*_tmp41 + _tmp36*_tmp39 + _tmp36*th2_dot*u2 - _tmp38*th2_dot + _tmp5*m0 + _tmp5*m1 + _tmp5*m2 + _tmp8 + _tmp9;
-    /* Total ops: 147 */
+    _blk_out[0] = -_tmp10*_tmp9*u2 - _tmp3*th2_dot*u1 + (1.0/2.0)*_tmp5*(th2_dot*th2_dot) - _tmp9*th1_dot + (1.0/2.0)*(th1_dot*th1_dot)*(_tmp11 + _tmp14) + th1_dot*th2_dot*(_tmp5 + _tmp7) + th1_dot*u2*(_tmp10*_tmp14 + _tmp15 + _tmp16 + _tmp17*_tmp7) + th2_dot*u2*(_tmp10*_tmp5 + _tmp10*_tmp7 + _tmp15) + (1.0/2.0)*(u1*u1)*(_tmp0 + m0) + (1.0/2.0)*(u2*u2)*(J0*_tmp18 + J1*_tmp18 + J2*_tmp18 + _tmp0 + _tmp11*_tmp18 + _tmp12*_tmp18 + _tmp13*_tmp18 + _tmp15*_tmp17 + _tmp16*_tmp17 + _tmp18*_tmp4 + _tmp18*(d0*d0)*m0);
+    /* Total ops: 100 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -1167,7 +1135,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 147,
+    0, {1, 1}, 1, 100,
 };
 
 const nhgen_kernel_meta *clmm_kinetic_energy_meta(void)
@@ -1199,55 +1167,56 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (48) */
+    /* Intermediate terms (49) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp2 = (1.0/l);
     const double _tmp3 = _tmp2*u2;
     const double _tmp4 = m1 + m2;
     const double _tmp5 = th1 + th2;
-    const double _tmp6 = lc2*m2;
-    const double _tmp7 = _tmp6*nhgen_sin(_tmp5);
-    const double _tmp8 = _tmp2*_tmp7;
+    const double _tmp6 = nhgen_sin(_tmp5);
+    const double _tmp7 = lc2*m2;
+    const double _tmp8 = _tmp6*_tmp7;
     const double _tmp9 = l1*m2;
     const double _tmp10 = _tmp9 + lc1*m1;
     const double _tmp11 = _tmp10*nhgen_sin(th1);
-    const double _tmp12 = _tmp11*_tmp2;
-    const double _tmp13 = _tmp12 + _tmp8;
+    const double _tmp12 = -_tmp11*_tmp2 - _tmp2*_tmp8;
+    const double _tmp13 = _tmp11 + _tmp8;
     const double _tmp14 = -_tmp13;
-    const double _tmp15 = -_tmp11 - _tmp7;
-    const double _tmp16 = -_tmp7;
-    const double _tmp17 = (1.0/(l*l));
-    const double _tmp18 = (lc1*lc1)*m1;
-    const double _tmp19 = (l1*l1)*m2;
-    const double _tmp20 = (lc2*lc2)*m2;
-    const double _tmp21 = _tmp9*lc2;
-    const double _tmp22 = _tmp21*nhgen_cos(th2);
-    const double _tmp23 = 2*_tmp22;
-    const double _tmp24 = _tmp6*nhgen_cos(_tmp5);
-    const double _tmp25 = _tmp2*_tmp24;
-    const double _tmp26 = _tmp10*nhgen_cos(th1);
-    const double _tmp27 = _tmp2*_tmp26;
-    const double _tmp28 = 2*_tmp25 + 2*_tmp27;
-    const double _tmp29 = J2 + _tmp20;
-    const double _tmp30 = J1 + _tmp18 + _tmp19 + _tmp29;
-    const double _tmp31 = _tmp2*_tmp22;
-    const double _tmp32 = _tmp24 + _tmp26;
-    const double _tmp33 = _tmp2*_tmp30 + 2*_tmp31 + _tmp32;
-    const double _tmp34 = _tmp2*_tmp29 + _tmp24 + _tmp31;
-    const double _tmp35 = _tmp22 + _tmp29;
-    const double _tmp36 = (th2_dot*th2_dot);
-    const double _tmp37 = th1_dot*th2_dot;
-    const double _tmp38 = 2*_tmp24;
-    const double _tmp39 = _tmp3*th2_dot;
-    const double _tmp40 = (th1_dot*th1_dot);
-    const double _tmp41 = (u2*u2);
-    const double _tmp42 = _tmp17*_tmp24 + _tmp17*_tmp26 + _tmp2*(_tmp2*d0*m0 + _tmp4);
-    const double _tmp43 = _tmp21*nhgen_sin(th2);
-    const double _tmp44 = _tmp2*_tmp43;
-    const double _tmp45 = _tmp17*_tmp43;
-    const double _tmp46 = 2*_tmp8;
-    const double _tmp47 = 2*_tmp43;
+    const double _tmp15 = -_tmp8;
+    const double _tmp16 = (1.0/(l*l));
+    const double _tmp17 = (lc1*lc1)*m1;
+    const double _tmp18 = (l1*l1)*m2;
+    const double _tmp19 = (lc2*lc2)*m2;
+    const double _tmp20 = _tmp10*nhgen_cos(th1);
+    const double _tmp21 = _tmp2*_tmp20;
+    const double _tmp22 = nhgen_cos(_tmp5);
+    const double _tmp23 = _tmp22*_tmp7;
+    const double _tmp24 = _tmp2*_tmp23;
+    const double _tmp25 = _tmp9*lc2;
+    const double _tmp26 = _tmp25*nhgen_cos(th2);
+    const double _tmp27 = 2*_tmp26;
+    const double _tmp28 = J2 + _tmp19;
+    const double _tmp29 = J1 + _tmp17 + _tmp18 + _tmp28;
+    const double _tmp30 = _tmp2*_tmp26;
+    const double _tmp31 = _tmp20 + _tmp23;
+    const double _tmp32 = _tmp2*_tmp29 + 2*_tmp30 + _tmp31;
+    const double _tmp33 = _tmp2*_tmp28 + _tmp23 + _tmp30;
+    const double _tmp34 = _tmp26 + _tmp28;
+    const double _tmp35 = (th2_dot*th2_dot);
+    const double _tmp36 = 2*th1_dot;
+    const double _tmp37 = _tmp36*th2_dot;
+    const double _tmp38 = 2*_tmp3*th2_dot;
+    const double _tmp39 = (th1_dot*th1_dot);
+    const double _tmp40 = _tmp3*_tmp36;
+    const double _tmp41 = _tmp2*d0*m0 + _tmp21 + _tmp24 + _tmp4;
+    const double _tmp42 = (u2*u2);
+    const double _tmp43 = _tmp2*_tmp42;
+    const double _tmp44 = nhgen_sin(th2);
+    const double _tmp45 = _tmp44*l1;
+    const double _tmp46 = _tmp2*_tmp45 + _tmp6;
+    const double _tmp47 = _tmp46*_tmp7;
+    const double _tmp48 = _tmp25*_tmp44;
     /* Outputs */
     double _blk_qdot[5] = {0.0};
     _blk_qdot[0] = _tmp0*u1 - _tmp1*u2;
@@ -1257,26 +1226,26 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_qdot[4] = th2_dot;
     double _blk_Mr[16] = {0.0};
     _blk_Mr[0] = _tmp4 + m0;
-    _blk_Mr[1] = _tmp14;
-    _blk_Mr[2] = _tmp15;
-    _blk_Mr[3] = _tmp16;
-    _blk_Mr[4] = _tmp14;
-    _blk_Mr[5] = J0*_tmp17 + J1*_tmp17 + J2*_tmp17 + _tmp17*_tmp18 + _tmp17*_tmp19 + _tmp17*_tmp20 + _tmp17*_tmp23 + _tmp17*(d0*d0)*m0 + _tmp28 + _tmp4;
-    _blk_Mr[6] = _tmp33;
-    _blk_Mr[7] = _tmp34;
-    _blk_Mr[8] = _tmp15;
-    _blk_Mr[9] = _tmp33;
-    _blk_Mr[10] = _tmp23 + _tmp30;
-    _blk_Mr[11] = _tmp35;
-    _blk_Mr[12] = _tmp16;
-    _blk_Mr[13] = _tmp34;
-    _blk_Mr[14] = _tmp35;
-    _blk_Mr[15] = _tmp29;
+    _blk_Mr[1] = _tmp12;
+    _blk_Mr[2] = _tmp14;
+    _blk_Mr[3] = _tmp15;
+    _blk_Mr[4] = _tmp12;
+    _blk_Mr[5] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp27 + _tmp16*(d0*d0)*m0 + 2*_tmp21 + 2*_tmp24 + _tmp4;
+    _blk_Mr[6] = _tmp32;
+    _blk_Mr[7] = _tmp33;
+    _blk_Mr[8] = _tmp14;
+    _blk_Mr[9] = _tmp32;
+    _blk_Mr[10] = _tmp27 + _tmp29;
+    _blk_Mr[11] = _tmp34;
+    _blk_Mr[12] = _tmp15;
+    _blk_Mr[13] = _tmp33;
+    _blk_Mr[14] = _tmp34;
+    _blk_Mr[15] = _tmp28;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp24*_tmp36 - _tmp28*th1_dot*u2 - _tmp32*_tmp40 - _tmp37*_tmp38 - _tmp38*_tmp39 - _tmp41*_tmp42;
-    _blk_Vr[1] = _tmp15*_tmp40 + _tmp36*(-_tmp44 - _tmp7) + _tmp37*(-2*_tmp44 - 2*_tmp7) + _tmp42*u1*u2 + th1_dot*u2*(-2*_tmp12 - _tmp46) + th2_dot*u2*(-2*_tmp45 - _tmp46);
-    _blk_Vr[2] = _tmp13*_tmp41 - _tmp36*_tmp43 - _tmp37*_tmp47 - _tmp39*_tmp47 + u1*u2*(_tmp25 + _tmp27);
-    _blk_Vr[3] = _tmp24*_tmp3*u1 + _tmp3*_tmp47*th1_dot + _tmp40*_tmp43 + _tmp41*(_tmp45 + _tmp8);
+    _blk_Vr[0] = -_tmp23*_tmp35 - _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp31*_tmp39 - _tmp31*_tmp40 - _tmp41*_tmp43;
+    _blk_Vr[1] = -_tmp13*_tmp39 - _tmp13*_tmp40 + _tmp2*_tmp41*u1*u2 - _tmp35*_tmp47 - _tmp37*_tmp47 - _tmp38*_tmp47;
+    _blk_Vr[2] = _tmp13*_tmp2*_tmp42 + _tmp2*_tmp31*u1*u2 - _tmp35*_tmp48 - _tmp37*_tmp48 - _tmp38*_tmp48;
+    _blk_Vr[3] = _tmp7*(_tmp22*_tmp3*u1 + _tmp39*_tmp45 + _tmp40*_tmp45 + _tmp43*_tmp46);
     double _blk_rhs[4];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1355,7 +1324,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[6] = _blk_etad[1];
     _blk_out[7] = _blk_etad[2];
     _blk_out[8] = _blk_etad[3];
-    /* Total ops: 163 */
+    /* Total ops: 149 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1428,7 +1397,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {9, 1}, 9, 163,
+    1, {9, 1}, 9, 149,
 };
 
 const nhgen_kernel_meta *clmm_forward_dynamics_meta(void)
@@ -1459,78 +1428,79 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (48) */
+    /* Intermediate terms (49) */
     const double _tmp0 = m1 + m2;
     const double _tmp1 = (1.0/l);
     const double _tmp2 = th1 + th2;
-    const double _tmp3 = lc2*m2;
-    const double _tmp4 = _tmp3*nhgen_sin(_tmp2);
-    const double _tmp5 = _tmp1*_tmp4;
+    const double _tmp3 = nhgen_sin(_tmp2);
+    const double _tmp4 = lc2*m2;
+    const double _tmp5 = _tmp3*_tmp4;
     const double _tmp6 = l1*m2;
     const double _tmp7 = _tmp6 + lc1*m1;
     const double _tmp8 = _tmp7*nhgen_sin(th1);
-    const double _tmp9 = _tmp1*_tmp8;
-    const double _tmp10 = _tmp5 + _tmp9;
+    const double _tmp9 = -_tmp1*_tmp5 - _tmp1*_tmp8;
+    const double _tmp10 = _tmp5 + _tmp8;
     const double _tmp11 = -_tmp10;
-    const double _tmp12 = -_tmp4 - _tmp8;
-    const double _tmp13 = -_tmp4;
-    const double _tmp14 = (1.0/(l*l));
-    const double _tmp15 = (lc1*lc1)*m1;
-    const double _tmp16 = (l1*l1)*m2;
-    const double _tmp17 = (lc2*lc2)*m2;
-    const double _tmp18 = _tmp6*lc2;
-    const double _tmp19 = _tmp18*nhgen_cos(th2);
-    const double _tmp20 = 2*_tmp19;
-    const double _tmp21 = _tmp3*nhgen_cos(_tmp2);
-    const double _tmp22 = _tmp1*_tmp21;
-    const double _tmp23 = 2*_tmp22;
-    const double _tmp24 = _tmp7*nhgen_cos(th1);
-    const double _tmp25 = _tmp1*_tmp24;
-    const double _tmp26 = _tmp23 + 2*_tmp25;
-    const double _tmp27 = J2 + _tmp17;
-    const double _tmp28 = J1 + _tmp15 + _tmp16 + _tmp27;
-    const double _tmp29 = _tmp1*_tmp19;
-    const double _tmp30 = _tmp21 + _tmp24;
-    const double _tmp31 = _tmp1*_tmp28 + 2*_tmp29 + _tmp30;
-    const double _tmp32 = _tmp1*_tmp27 + _tmp21 + _tmp29;
-    const double _tmp33 = _tmp19 + _tmp27;
-    const double _tmp34 = (th2_dot*th2_dot);
-    const double _tmp35 = th1_dot*th2_dot;
-    const double _tmp36 = 2*_tmp35;
-    const double _tmp37 = th2_dot*u2;
-    const double _tmp38 = (th1_dot*th1_dot);
-    const double _tmp39 = (u2*u2);
-    const double _tmp40 = _tmp1*(_tmp0 + _tmp1*d0*m0) + _tmp14*_tmp21 + _tmp14*_tmp24;
-    const double _tmp41 = _tmp18*nhgen_sin(th2);
-    const double _tmp42 = _tmp1*_tmp41;
-    const double _tmp43 = 2*_tmp42;
-    const double _tmp44 = _tmp14*_tmp41;
-    const double _tmp45 = 2*_tmp5;
-    const double _tmp46 = th1_dot*u2;
-    const double _tmp47 = u1*u2;
+    const double _tmp12 = -_tmp5;
+    const double _tmp13 = (1.0/(l*l));
+    const double _tmp14 = (lc1*lc1)*m1;
+    const double _tmp15 = (l1*l1)*m2;
+    const double _tmp16 = (lc2*lc2)*m2;
+    const double _tmp17 = _tmp7*nhgen_cos(th1);
+    const double _tmp18 = _tmp1*_tmp17;
+    const double _tmp19 = nhgen_cos(_tmp2);
+    const double _tmp20 = _tmp19*_tmp4;
+    const double _tmp21 = _tmp1*_tmp20;
+    const double _tmp22 = 2*_tmp21;
+    const double _tmp23 = _tmp6*lc2;
+    const double _tmp24 = _tmp23*nhgen_cos(th2);
+    const double _tmp25 = 2*_tmp24;
+    const double _tmp26 = J2 + _tmp16;
+    const double _tmp27 = J1 + _tmp14 + _tmp15 + _tmp26;
+    const double _tmp28 = _tmp1*_tmp24;
+    const double _tmp29 = _tmp17 + _tmp20;
+    const double _tmp30 = _tmp1*_tmp27 + 2*_tmp28 + _tmp29;
+    const double _tmp31 = _tmp1*_tmp26 + _tmp20 + _tmp28;
+    const double _tmp32 = _tmp24 + _tmp26;
+    const double _tmp33 = (th2_dot*th2_dot);
+    const double _tmp34 = 2*th1_dot;
+    const double _tmp35 = _tmp34*th2_dot;
+    const double _tmp36 = (th1_dot*th1_dot);
+    const double _tmp37 = _tmp1*u2;
+    const double _tmp38 = _tmp34*_tmp37;
+    const double _tmp39 = _tmp0 + _tmp1*d0*m0 + _tmp18 + _tmp21;
+    const double _tmp40 = (u2*u2);
+    const double _tmp41 = _tmp1*_tmp40;
+    const double _tmp42 = nhgen_sin(th2);
+    const double _tmp43 = _tmp42*l1;
+    const double _tmp44 = _tmp1*_tmp43;
+    const double _tmp45 = _tmp3 + _tmp44;
+    const double _tmp46 = _tmp4*_tmp45;
+    const double _tmp47 = 2*_tmp37*th2_dot;
+    const double _tmp48 = _tmp23*_tmp42;
     /* Outputs */
     double _blk_Mr[16] = {0.0};
     _blk_Mr[0] = _tmp0 + m0;
-    _blk_Mr[1] = _tmp11;
-    _blk_Mr[2] = _tmp12;
-    _blk_Mr[3] = _tmp13;
-    _blk_Mr[4] = _tmp11;
-    _blk_Mr[5] = J0*_tmp14 + J1*_tmp14 + J2*_tmp14 + _tmp0 + _tmp14*_tmp15 + _tmp14*_tmp16 + _tmp14*_tmp17 + _tmp14*_tmp20 + _tmp14*(d0*d0)*m0 + _tmp26;
-    _blk_Mr[6] = _tmp31;
-    _blk_Mr[7] = _tmp32;
-    _blk_Mr[8] = _tmp12;
-    _blk_Mr[9] = _tmp31;
-    _blk_Mr[10] = _tmp20 + _tmp28;
-    _blk_Mr[11] = _tmp33;
-    _blk_Mr[12] = _tmp13;
-    _blk_Mr[13] = _tmp32;
-    _blk_Mr[14] = _tmp33;
-    _blk_Mr[15] = _tmp27;
+    _blk_Mr[1] = _tmp9;
+    _blk_Mr[2] = _tmp11;
+    _blk_Mr[3] = _tmp12;
+    _blk_Mr[4] = _tmp9;
+    _blk_Mr[5] = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp14 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp25 + _tmp13*(d0*d0)*m0 + 2*_tmp18 + _tmp22;
+    _blk_Mr[6] = _tmp30;
+    _blk_Mr[7] = _tmp31;
+    _blk_Mr[8] = _tmp11;
+    _blk_Mr[9] = _tmp30;
+    _blk_Mr[10] = _tmp25 + _tmp27;
+    _blk_Mr[11] = _tmp32;
+    _blk_Mr[12] = _tmp12;
+    _blk_Mr[13] = _tmp31;
+    _blk_Mr[14] = _tmp32;
+    _blk_Mr[15] = _tmp26;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp21*_tmp34 - _tmp21*_tmp36 - _tmp23*_tmp37 - _tmp26*th1_dot*u2 - _tmp30*_tmp38 - _tmp39*_tmp40;
-    _blk_Vr[1] = _tmp12*_tmp38 + _tmp34*(-_tmp4 - _tmp42) + _tmp35*(-2*_tmp4 - _tmp43) + _tmp37*(-2*_tmp44 - _tmp45) + _tmp40*_tmp47 + _tmp46*(-_tmp45 - 2*_tmp9);
-    _blk_Vr[2] = _tmp10*_tmp39 - _tmp34*_tmp41 - _tmp36*_tmp41 - _tmp37*_tmp43 + u1*u2*(_tmp22 + _tmp25);
-    _blk_Vr[3] = _tmp22*_tmp47 + _tmp38*_tmp41 + _tmp39*(_tmp44 + _tmp5) + _tmp43*_tmp46;
+    _blk_Vr[0] = -_tmp20*_tmp33 - _tmp20*_tmp35 - _tmp22*th2_dot*u2 - _tmp29*_tmp36 - _tmp29*_tmp38 - _tmp39*_tmp41;
+    _blk_Vr[1] = _tmp1*_tmp39*u1*u2 - _tmp10*_tmp36 - _tmp10*_tmp38 - _tmp33*_tmp46 - _tmp35*_tmp46 - _tmp46*_tmp47;
+    _blk_Vr[2] = _tmp1*_tmp10*_tmp40 + _tmp1*_tmp29*u1*u2 - _tmp33*_tmp48 - _tmp35*_tmp48 - _tmp47*_tmp48;
+    _blk_Vr[3] = _tmp4*(_tmp19*_tmp37*u1 + _tmp34*_tmp44*u2 + _tmp36*_tmp43 + _tmp41*_tmp45);
     double _blk_Mu[4];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld] + _blk_Mr[3]*_u[3 * _ld];
     _blk_Mu[1] = _blk_Mr[4]*_u[0 * _ld] + _blk_Mr[5]*_u[1 * _ld] + _blk_Mr[6]*_u[2 * _ld] + _blk_Mr[7]*_u[3 * _ld];
@@ -1541,7 +1511,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 150 */
+    /* Total ops: 143 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1609,7 +1579,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {4, 1}, 4, 150,
+    1, {4, 1}, 4, 143,
 };
 
 const nhgen_kernel_meta *clmm_linearizing_torque_meta(void)
@@ -2798,7 +2768,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (60) */
+    /* Intermediate terms (61) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp2 = (1.0/l);
@@ -2808,57 +2778,58 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp6 = l2*nhgen_sin(_tmp5);
     const double _tmp7 = l1*nhgen_cos(_tmp3);
     const double _tmp8 = l2*nhgen_cos(_tmp5);
-    const double _tmp9 = u1*u2;
-    const double _tmp10 = _tmp2*_tmp9;
+    const double _tmp9 = _tmp2*u2;
+    const double _tmp10 = _tmp9*u1;
     const double _tmp11 = (u2*u2);
     const double _tmp12 = _tmp11*_tmp2;
     const double _tmp13 = _tmp0*_tmp12 + _tmp1*_tmp10;
     const double _tmp14 = _tmp1*_tmp12;
     const double _tmp15 = (th1_dot*th1_dot);
     const double _tmp16 = (1.0/(l*l));
-    const double _tmp17 = th1_dot*u2;
-    const double _tmp18 = 2*_tmp2;
-    const double _tmp19 = _tmp17*_tmp18;
-    const double _tmp20 = _tmp11*_tmp16 + _tmp15 + _tmp19;
-    const double _tmp21 = (th2_dot*th2_dot);
-    const double _tmp22 = th1_dot*th2_dot;
-    const double _tmp23 = 2*_tmp22;
-    const double _tmp24 = th2_dot*u2;
-    const double _tmp25 = _tmp18*_tmp24;
-    const double _tmp26 = _tmp20 + _tmp21 + _tmp23 + _tmp25;
-    const double _tmp27 = m1 + m2;
-    const double _tmp28 = th1 + th2;
-    const double _tmp29 = lc2*m2;
-    const double _tmp30 = _tmp29*nhgen_sin(_tmp28);
-    const double _tmp31 = _tmp2*_tmp30;
-    const double _tmp32 = l1*m2;
-    const double _tmp33 = _tmp32 + lc1*m1;
-    const double _tmp34 = _tmp33*nhgen_sin(th1);
-    const double _tmp35 = _tmp2*_tmp34;
-    const double _tmp36 = _tmp31 + _tmp35;
-    const double _tmp37 = -_tmp36;
-    const double _tmp38 = -_tmp30 - _tmp34;
-    const double _tmp39 = -_tmp30;
-    const double _tmp40 = (lc1*lc1)*m1;
-    const double _tmp41 = (l1*l1)*m2;
-    const double _tmp42 = (lc2*lc2)*m2;
-    const double _tmp43 = _tmp32*lc2;
-    const double _tmp44 = _tmp43*nhgen_cos(th2);
-    const double _tmp45 = 2*_tmp44;
-    const double _tmp46 = _tmp29*nhgen_cos(_tmp28);
-    const double _tmp47 = _tmp33*nhgen_cos(th1);
-    const double _tmp48 = _tmp2*_tmp47;
-    const double _tmp49 = _tmp18*_tmp46 + 2*_tmp48;
-    const double _tmp50 = J2 + _tmp42;
-    const double _tmp51 = J1 + _tmp40 + _tmp41 + _tmp50;
-    const double _tmp52 = _tmp46 + _tmp47;
-    const double _tmp53 = _tmp18*_tmp44 + _tmp2*_tmp51 + _tmp52;
-    const double _tmp54 = _tmp2*_tmp44 + _tmp2*_tmp50 + _tmp46;
-    const double _tmp55 = _tmp44 + _tmp50;
-    const double _tmp56 = _tmp16*_tmp46 + _tmp16*_tmp47 + _tmp2*(_tmp2*d0*m0 + _tmp27);
-    const double _tmp57 = _tmp43*nhgen_sin(th2);
-    const double _tmp58 = _tmp16*_tmp57;
-    const double _tmp59 = _tmp18*_tmp30;
+    const double _tmp17 = 2*th1_dot;
+    const double _tmp18 = _tmp17*_tmp9;
+    const double _tmp19 = _tmp11*_tmp16 + _tmp15 + _tmp18;
+    const double _tmp20 = (th2_dot*th2_dot);
+    const double _tmp21 = _tmp17*th2_dot;
+    const double _tmp22 = 2*_tmp9*th2_dot;
+    const double _tmp23 = _tmp19 + _tmp20 + _tmp21 + _tmp22;
+    const double _tmp24 = m1 + m2;
+    const double _tmp25 = th1 + th2;
+    const double _tmp26 = nhgen_sin(_tmp25);
+    const double _tmp27 = lc2*m2;
+    const double _tmp28 = _tmp26*_tmp27;
+    const double _tmp29 = l1*m2;
+    const double _tmp30 = _tmp29 + lc1*m1;
+    const double _tmp31 = _tmp30*nhgen_sin(th1);
+    const double _tmp32 = -_tmp2*_tmp28 - _tmp2*_tmp31;
+    const double _tmp33 = _tmp28 + _tmp31;
+    const double _tmp34 = -_tmp33;
+    const double _tmp35 = -_tmp28;
+    const double _tmp36 = (lc1*lc1)*m1;
+    const double _tmp37 = (l1*l1)*m2;
+    const double _tmp38 = (lc2*lc2)*m2;
+    const double _tmp39 = _tmp30*nhgen_cos(th1);
+    const double _tmp40 = _tmp2*_tmp39;
+    const double _tmp41 = nhgen_cos(_tmp25);
+    const double _tmp42 = _tmp27*_tmp41;
+    const double _tmp43 = _tmp2*_tmp42;
+    const double _tmp44 = _tmp29*lc2;
+    const double _tmp45 = _tmp44*nhgen_cos(th2);
+    const double _tmp46 = 2*_tmp45;
+    const double _tmp47 = J2 + _tmp38;
+    const double _tmp48 = J1 + _tmp36 + _tmp37 + _tmp47;
+    const double _tmp49 = _tmp2*_tmp45;
+    const double _tmp50 = _tmp39 + _tmp42;
+    const double _tmp51 = _tmp2*_tmp48 + 2*_tmp49 + _tmp50;
+    const double _tmp52 = _tmp2*_tmp47 + _tmp42 + _tmp49;
+    const double _tmp53 = _tmp45 + _tmp47;
+    const double _tmp54 = _tmp2*d0*m0 + _tmp24 + _tmp40 + _tmp43;
+    const double _tmp55 = nhgen_sin(th2);
+    const double _tmp56 = _tmp55*l1;
+    const double _tmp57 = _tmp2*_tmp56;
+    const double _tmp58 = _tmp26 + _tmp57;
+    const double _tmp59 = _tmp27*_tmp58;
+    const double _tmp60 = _tmp44*_tmp55;
     /* Outputs */
     double _blk_Phi[16] = {0.0};
     _blk_Phi[0] = _tmp0;
@@ -2876,30 +2847,30 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     double _blk_drift[4] = {0.0};
     _blk_drift[0] = -_tmp13;
     _blk_drift[1] = _tmp0*_tmp10 - _tmp14;
-    _blk_drift[2] = -_tmp13 - _tmp20*_tmp7 - _tmp26*_tmp8;
-    _blk_drift[3] = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp20*_tmp4 - _tmp26*_tmp6;
+    _blk_drift[2] = -_tmp13 - _tmp19*_tmp7 - _tmp23*_tmp8;
+    _blk_drift[3] = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp19*_tmp4 - _tmp23*_tmp6;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp27 + m0;
-    _blk_Mr[1] = _tmp37;
-    _blk_Mr[2] = _tmp38;
-    _blk_Mr[3] = _tmp39;
-    _blk_Mr[4] = _tmp37;
-    _blk_Mr[5] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp40 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp16*_tmp45 + _tmp16*(d0*d0)*m0 + _tmp27 + _tmp49;
-    _blk_Mr[6] = _tmp53;
-    _blk_Mr[7] = _tmp54;
-    _blk_Mr[8] = _tmp38;
-    _blk_Mr[9] = _tmp53;
-    _blk_Mr[10] = _tmp45 + _tmp51;
-    _blk_Mr[11] = _tmp55;
-    _blk_Mr[12] = _tmp39;
-    _blk_Mr[13] = _tmp54;
-    _blk_Mr[14] = _tmp55;
-    _blk_Mr[15] = _tmp50;
+    _blk_Mr[0] = _tmp24 + m0;
+    _blk_Mr[1] = _tmp32;
+    _blk_Mr[2] = _tmp34;
+    _blk_Mr[3] = _tmp35;
+    _blk_Mr[4] = _tmp32;
+    _blk_Mr[5] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp36 + _tmp16*_tmp37 + _tmp16*_tmp38 + _tmp16*_tmp46 + _tmp16*(d0*d0)*m0 + _tmp24 + 2*_tmp40 + 2*_tmp43;
+    _blk_Mr[6] = _tmp51;
+    _blk_Mr[7] = _tmp52;
+    _blk_Mr[8] = _tmp34;
+    _blk_Mr[9] = _tmp51;
+    _blk_Mr[10] = _tmp46 + _tmp48;
+    _blk_Mr[11] = _tmp53;
+    _blk_Mr[12] = _tmp35;
+    _blk_Mr[13] = _tmp52;
+    _blk_Mr[14] = _tmp53;
+    _blk_Mr[15] = _tmp47;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp11*_tmp56 - _tmp15*_tmp52 - _tmp21*_tmp46 - _tmp23*_tmp46 - _tmp25*_tmp46 - _tmp49*th1_dot*u2;
-    _blk_Vr[1] = _tmp15*_tmp38 + _tmp17*(-2*_tmp35 - _tmp59) + _tmp21*(-_tmp2*_tmp57 - _tmp30) + _tmp22*(-_tmp18*_tmp57 - 2*_tmp30) + _tmp24*(-2*_tmp58 - _tmp59) + _tmp56*_tmp9;
-    _blk_Vr[2] = _tmp11*_tmp36 - _tmp21*_tmp57 - _tmp23*_tmp57 - _tmp25*_tmp57 + u1*u2*(_tmp2*_tmp46 + _tmp48);
-    _blk_Vr[3] = _tmp10*_tmp46 + _tmp11*(_tmp31 + _tmp58) + _tmp15*_tmp57 + _tmp19*_tmp57;
+    _blk_Vr[0] = -_tmp12*_tmp54 - _tmp15*_tmp50 - _tmp18*_tmp50 - _tmp20*_tmp42 - _tmp21*_tmp42 - _tmp22*_tmp42;
+    _blk_Vr[1] = -_tmp15*_tmp33 - _tmp18*_tmp33 + _tmp2*_tmp54*u1*u2 - _tmp20*_tmp59 - _tmp21*_tmp59 - _tmp22*_tmp59;
+    _blk_Vr[2] = _tmp11*_tmp2*_tmp33 + _tmp2*_tmp50*u1*u2 - _tmp20*_tmp60 - _tmp21*_tmp60 - _tmp22*_tmp60;
+    _blk_Vr[3] = _tmp27*(_tmp10*_tmp41 + _tmp12*_tmp58 + _tmp15*_tmp56 + _tmp17*_tmp57*u2);
     double _blk_e[4];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -2978,7 +2949,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 207 */
+    /* Total ops: 194 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3046,7 +3017,7 @@ static const nhgen_arg_meta task_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta task_linearizing_torque_meta_ = {
     "task_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)", 4, task_linearizing_torque_args_,
-    1, {4, 1}, 4, 207,
+    1, {4, 1}, 4, 194,
 };
 
 const nhgen_kernel_meta *clmm_task_linearizing_torque_meta(void)

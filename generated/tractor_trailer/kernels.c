@@ -2,8 +2,8 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:20efcfd90df30aca93475139c43ceaf5804bc5107168396298aad6d2e1f7d021
-// content:  sha256:bc96f9e7cc0199ea16965f15d4de41fb5c16bd3e388dedeb89ee80985a1cd4b8
+// inputs:   sha256:126da60b2c0f2beefd6fa0568a1148653eeebfb48c21b4891db3dfebf1b75c18
+// content:  sha256:bb446d2b057c95c0da04628246bf3cab61f8bba25b49452766e2dde6c1666a96
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *
  * Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -240,17 +240,15 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double m1 = _p[3 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (5) */
+    /* Intermediate terms (3) */
     const double _tmp0 = d0*m0*(theta0_dot*theta0_dot);
-    const double _tmp1 = nhgen_cos(theta1);
-    const double _tmp2 = (theta1_dot*theta1_dot);
-    const double _tmp3 = _tmp2*m1;
-    const double _tmp4 = nhgen_sin(theta1);
+    const double _tmp1 = (theta1_dot*theta1_dot);
+    const double _tmp2 = d1 - e1;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = -_tmp0*nhgen_cos(theta0) + _tmp1*_tmp2*d1*m1 - _tmp1*_tmp3*e1;
-    _blk_out[1] = -_tmp0*nhgen_sin(theta0) + _tmp2*_tmp4*d1*m1 - _tmp3*_tmp4*e1;
-    /* Total ops: 25 */
+    _blk_out[0] = -_tmp0*nhgen_cos(theta0) + _tmp1*_tmp2*m1*nhgen_cos(theta1);
+    _blk_out[1] = -_tmp0*nhgen_sin(theta0) + _tmp1*_tmp2*m1*nhgen_sin(theta1);
+    /* Total ops: 19 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -314,7 +312,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {4, 1}, 4, 25,
+    1, {4, 1}, 4, 19,
 };
 
 const nhgen_kernel_meta *tractor_trailer_bias_meta(void)
@@ -780,17 +778,16 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (5) */
+    /* Intermediate terms (4) */
     const double _tmp0 = d0*m0;
     const double _tmp1 = (1.0/(d1*d1));
     const double _tmp2 = J1*_tmp1 + _tmp1*(e1*e1)*m1 - m1;
     const double _tmp3 = v*w;
-    const double _tmp4 = (1.0/4.0)/d1;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp0*(w*w) + (1.0/2.0)*_tmp2*_tmp3*nhgen_sin(2*theta0 - 2*theta1) + (v*v)*(-_tmp2*_tmp4*nhgen_cos(theta0 - theta1) + _tmp2*_tmp4*nhgen_cos(3*theta0 - 3*theta1));
+    _blk_out[0] = -_tmp0*(w*w) + (1.0/2.0)*_tmp2*_tmp3*nhgen_sin(2*theta0 - 2*theta1) + (1.0/4.0)*(v*v)*(-_tmp2*nhgen_cos(theta0 - theta1) + _tmp2*nhgen_cos(3*theta0 - 3*theta1))/d1;
     _blk_out[1] = _tmp0*_tmp3;
-    /* Total ops: 37 */
+    /* Total ops: 35 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -852,7 +849,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {2, 1}, 2, 37,
+    1, {2, 1}, 2, 35,
 };
 
 const nhgen_kernel_meta *tractor_trailer_reduced_bias_meta(void)
@@ -877,20 +874,13 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (9) */
-    const double _tmp0 = (1.0/2.0)*(w*w);
-    const double _tmp1 = (v*v);
-    const double _tmp2 = (1.0/4.0)*_tmp1;
-    const double _tmp3 = _tmp2*m1;
-    const double _tmp4 = (1.0/(d1*d1));
-    const double _tmp5 = J1*_tmp2*_tmp4;
-    const double _tmp6 = _tmp4*(e1*e1);
-    const double _tmp7 = nhgen_cos(2*theta0 - 2*theta1);
-    const double _tmp8 = _tmp3*_tmp7;
+    /* Intermediate terms (2) */
+    const double _tmp0 = (1.0/(d1*d1));
+    const double _tmp1 = J1*_tmp0 + _tmp0*(e1*e1)*m1;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = J0*_tmp0 + _tmp0*(d0*d0)*m0 + (1.0/2.0)*_tmp1*m0 + _tmp3*_tmp6 + _tmp3 - _tmp5*_tmp7 + _tmp5 - _tmp6*_tmp8 + _tmp8;
-    /* Total ops: 33 */
+    _blk_out[0] = (1.0/4.0)*(v*v)*(_tmp1 + 2*m0 + m1 + (-_tmp1 + m1)*nhgen_cos(2*theta0 - 2*theta1)) + (1.0/2.0)*(w*w)*(J0 + (d0*d0)*m0);
+    /* Total ops: 27 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -951,7 +941,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 33,
+    0, {1, 1}, 1, 27,
 };
 
 const nhgen_kernel_meta *tractor_trailer_kinetic_energy_meta(void)
@@ -976,7 +966,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (12) */
+    /* Intermediate terms (11) */
     const double _tmp0 = (1.0/d1);
     const double _tmp1 = theta0 - theta1;
     const double _tmp2 = (1.0/2.0)*m1;
@@ -988,7 +978,6 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp8 = -_tmp7;
     const double _tmp9 = d0*m0;
     const double _tmp10 = v*w;
-    const double _tmp11 = (1.0/4.0)*_tmp0;
     /* Outputs */
     double _blk_qdot[4] = {0.0};
     _blk_qdot[0] = v*nhgen_cos(theta0);
@@ -999,7 +988,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_Mr[0] = _tmp2*_tmp5 + _tmp2 + (1.0/2.0)*_tmp4 + (1.0/2.0)*_tmp8*nhgen_cos(_tmp6) + m0;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/2.0)*_tmp10*_tmp7*nhgen_sin(_tmp6) - _tmp9*(w*w) + (v*v)*(_tmp11*_tmp7*nhgen_cos(3*theta0 - 3*theta1) + _tmp11*_tmp8*nhgen_cos(_tmp1));
+    _blk_Vr[0] = (1.0/4.0)*_tmp0*(v*v)*(_tmp7*nhgen_cos(3*theta0 - 3*theta1) + _tmp8*nhgen_cos(_tmp1)) + (1.0/2.0)*_tmp10*_tmp7*nhgen_sin(_tmp6) - _tmp9*(w*w);
     _blk_Vr[1] = _tmp10*_tmp9;
     double _blk_rhs[2];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
@@ -1028,7 +1017,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[3] = _blk_qdot[3];
     _blk_out[4] = _blk_etad[0];
     _blk_out[5] = _blk_etad[1];
-    /* Total ops: 58 */
+    /* Total ops: 57 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1098,7 +1087,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {6, 1}, 6, 58,
+    1, {6, 1}, 6, 57,
 };
 
 const nhgen_kernel_meta *tractor_trailer_forward_dynamics_meta(void)
@@ -1123,7 +1112,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (10) */
+    /* Intermediate terms (9) */
     const double _tmp0 = (1.0/2.0)*m1;
     const double _tmp1 = (1.0/(d1*d1));
     const double _tmp2 = J1*_tmp1;
@@ -1133,13 +1122,12 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp6 = -_tmp5;
     const double _tmp7 = d0*m0;
     const double _tmp8 = v*w;
-    const double _tmp9 = (1.0/4.0)/d1;
     /* Outputs */
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = _tmp0*_tmp3 + _tmp0 + (1.0/2.0)*_tmp2 + (1.0/2.0)*_tmp6*nhgen_cos(_tmp4) + m0;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/2.0)*_tmp5*_tmp8*nhgen_sin(_tmp4) - _tmp7*(w*w) + (v*v)*(_tmp5*_tmp9*nhgen_cos(3*theta0 - 3*theta1) + _tmp6*_tmp9*nhgen_cos(theta0 - theta1));
+    _blk_Vr[0] = (1.0/2.0)*_tmp5*_tmp8*nhgen_sin(_tmp4) - _tmp7*(w*w) + (1.0/4.0)*(v*v)*(_tmp5*nhgen_cos(3*theta0 - 3*theta1) + _tmp6*nhgen_cos(theta0 - theta1))/d1;
     _blk_Vr[1] = _tmp7*_tmp8;
     double _blk_Mu[2];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld];
@@ -1147,7 +1135,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 51 */
+    /* Total ops: 49 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1213,7 +1201,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {2, 1}, 2, 51,
+    1, {2, 1}, 2, 49,
 };
 
 const nhgen_kernel_meta *tractor_trailer_linearizing_torque_meta(void)
@@ -1875,7 +1863,7 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
     const double L = _p[7 * _ld];
-    /* Intermediate terms (15) */
+    /* Intermediate terms (14) */
     const double _tmp0 = nhgen_cos(theta0);
     const double _tmp1 = nhgen_sin(theta0);
     const double _tmp2 = L*_tmp1;
@@ -1890,7 +1878,6 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     const double _tmp11 = _tmp8 + _tmp9*m1 - m1;
     const double _tmp12 = -_tmp11;
     const double _tmp13 = d0*m0;
-    const double _tmp14 = (1.0/4.0)/d1;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = _tmp0;
@@ -1904,7 +1891,7 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     _blk_Mr[0] = (1.0/2.0)*_tmp12*nhgen_cos(_tmp10) + _tmp6*_tmp9 + _tmp6 + (1.0/2.0)*_tmp8 + m0;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/2.0)*_tmp11*_tmp4*nhgen_sin(_tmp10) - _tmp13*_tmp5 + (v*v)*(_tmp11*_tmp14*nhgen_cos(3*theta0 - 3*theta1) + _tmp12*_tmp14*nhgen_cos(theta0 - theta1));
+    _blk_Vr[0] = (1.0/2.0)*_tmp11*_tmp4*nhgen_sin(_tmp10) - _tmp13*_tmp5 + (1.0/4.0)*(v*v)*(_tmp11*nhgen_cos(3*theta0 - 3*theta1) + _tmp12*nhgen_cos(theta0 - theta1))/d1;
     _blk_Vr[1] = _tmp13*_tmp4;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
@@ -1932,7 +1919,7 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 64 */
+    /* Total ops: 62 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1998,7 +1985,7 @@ static const nhgen_arg_meta lookahead_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta lookahead_linearizing_torque_meta_ = {
     "lookahead_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)", 4, lookahead_linearizing_torque_args_,
-    1, {2, 1}, 2, 64,
+    1, {2, 1}, 2, 62,
 };
 
 const nhgen_kernel_meta *tractor_trailer_lookahead_linearizing_torque_meta(void)
@@ -2666,7 +2653,7 @@ NHGEN_INLINE void eval_headings_linearizing_torque(const double *_q, const doubl
     /* Intermediate terms (14) */
     const double _tmp0 = (1.0/d1);
     const double _tmp1 = theta0 - theta1;
-    const double _tmp2 = _tmp0*nhgen_cos(_tmp1);
+    const double _tmp2 = nhgen_cos(_tmp1);
     const double _tmp3 = v*w;
     const double _tmp4 = (1.0/(d1*d1));
     const double _tmp5 = (v*v);
@@ -2683,12 +2670,12 @@ NHGEN_INLINE void eval_headings_linearizing_torque(const double *_q, const doubl
     _blk_Phi[0] = _tmp0*nhgen_sin(_tmp1);
     _blk_Phi[3] = 1;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp2*_tmp3 - _tmp4*_tmp5*_tmp7;
+    _blk_drift[0] = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7;
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = _tmp10*_tmp8 + (1.0/2.0)*_tmp12*nhgen_cos(_tmp6) + _tmp8 + (1.0/2.0)*_tmp9 + m0;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = _tmp11*_tmp3*_tmp7 - _tmp13*(w*w) + _tmp5*((1.0/4.0)*_tmp0*_tmp11*nhgen_cos(3*theta0 - 3*theta1) + (1.0/4.0)*_tmp12*_tmp2);
+    _blk_Vr[0] = (1.0/4.0)*_tmp0*_tmp5*(_tmp11*nhgen_cos(3*theta0 - 3*theta1) + _tmp12*_tmp2) + _tmp11*_tmp3*_tmp7 - _tmp13*(w*w);
     _blk_Vr[1] = _tmp13*_tmp3;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
@@ -2716,7 +2703,7 @@ NHGEN_INLINE void eval_headings_linearizing_torque(const double *_q, const doubl
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 58 */
+    /* Total ops: 57 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2782,7 +2769,7 @@ static const nhgen_arg_meta headings_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta headings_linearizing_torque_meta_ = {
     "headings_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings)", 4, headings_linearizing_torque_args_,
-    1, {2, 1}, 2, 58,
+    1, {2, 1}, 2, 57,
 };
 
 const nhgen_kernel_meta *tractor_trailer_headings_linearizing_torque_meta(void)

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:20efcfd90df30aca93475139c43ceaf5804bc5107168396298aad6d2e1f7d021
+// inputs:   sha256:126da60b2c0f2beefd6fa0568a1148653eeebfb48c21b4891db3dfebf1b75c18
 // content:  sha256:7a3e33032b5c84849765fd79ee7b6ba104fa36b2782f1623b20294871259f9fe
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

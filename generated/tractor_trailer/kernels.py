@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:20efcfd90df30aca93475139c43ceaf5804bc5107168396298aad6d2e1f7d021
-# content:  sha256:7bc818e9fbf9e7ee47eb38a182740c7c11cd4df05b3ab83fbd9fcb6d78f0da9c
+# inputs:   sha256:126da60b2c0f2beefd6fa0568a1148653eeebfb48c21b4891db3dfebf1b75c18
+# content:  sha256:fbc129ed5afae3b5282825e6e4bf5f86738504e267a519f9a1eb7d25dd1593a1
 """Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -66,33 +66,33 @@ def _matvec(a, x):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)"},
-    "bias": {"args": ["q", "qd", "p"], "shape": [4], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)"},
-    "input_matrix": {"args": ["q", "p"], "shape": [4, 2], "meaning": "input matrix E(q)"},
-    "constraint_matrix": {"args": ["q", "p"], "shape": [2, 4], "meaning": "constraint matrix A(q)"},
-    "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027"},
-    "null_space": {"args": ["q", "p"], "shape": [4, 2], "meaning": "null-space basis S(q), q\u0027 = S eta"},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S"},
-    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V"},
-    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta"},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]"},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)"},
-    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "point L ahead of the tractor axle: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"]},
-    "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)"},
-    "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)"},
-    "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)"},
-    "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [1], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set"},
-    "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [1, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q"},
-    "lookahead_tracking_terms": {"args": ["q", "eta", "p"], "shape": [15], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)", "entries": ["xL", "yL", "xL_dot", "yL_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta0", "dfactor1_dtheta1"]},
-    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)"},
-    "headings_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "trailer and tractor headings: outputs and derivatives below r", "entries": ["theta1", "theta0", "theta1_dot", "theta0_dot"]},
-    "headings_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (headings)"},
-    "headings_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (headings)"},
-    "headings_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (headings)"},
-    "headings_det_factors": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "factors of det Phi (headings), ordered as the manifest\u0027s singular_set"},
-    "headings_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [2, 4], "meaning": "Jacobian of the det Phi factors (headings) with respect to q"},
-    "headings_tracking_terms": {"args": ["q", "eta", "p"], "shape": [20], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (headings)", "entries": ["theta1", "theta0", "theta1_dot", "theta0_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta0", "dfactor1_dtheta1", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta0", "dfactor2_dtheta1"]},
-    "headings_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (headings)"},
+    "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)", "ops": 28},
+    "bias": {"args": ["q", "qd", "p"], "shape": [4], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 19},
+    "input_matrix": {"args": ["q", "p"], "shape": [4, 2], "meaning": "input matrix E(q)", "ops": 2},
+    "constraint_matrix": {"args": ["q", "p"], "shape": [2, 4], "meaning": "constraint matrix A(q)", "ops": 7},
+    "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027", "ops": 12},
+    "null_space": {"args": ["q", "p"], "shape": [4, 2], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 5},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S", "ops": 24},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 35},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 27},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 57},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 49},
+    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "point L ahead of the tractor axle: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 12},
+    "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 5},
+    "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 13},
+    "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 0},
+    "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [1], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set", "ops": 0},
+    "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [1, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q", "ops": 0},
+    "lookahead_tracking_terms": {"args": ["q", "eta", "p"], "shape": [15], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)", "entries": ["xL", "yL", "xL_dot", "yL_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta0", "dfactor1_dtheta1"], "ops": 22},
+    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 62},
+    "headings_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "trailer and tractor headings: outputs and derivatives below r", "entries": ["theta1", "theta0", "theta1_dot", "theta0_dot"], "ops": 4},
+    "headings_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (headings)", "ops": 3},
+    "headings_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (headings)", "ops": 15},
+    "headings_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (headings)", "ops": 3},
+    "headings_det_factors": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "factors of det Phi (headings), ordered as the manifest\u0027s singular_set", "ops": 2},
+    "headings_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [2, 4], "meaning": "Jacobian of the det Phi factors (headings) with respect to q", "ops": 3},
+    "headings_tracking_terms": {"args": ["q", "eta", "p"], "shape": [20], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (headings)", "entries": ["theta1", "theta0", "theta1_dot", "theta0_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta0", "dfactor1_dtheta1", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta0", "dfactor2_dtheta1"], "ops": 20},
+    "headings_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (headings)", "ops": 57},
 }
 
 
@@ -161,11 +161,9 @@ def _bias_single(_q, _qd, _p):
     _, _, theta0_dot, theta1_dot, = _qd
     m0, _, d0, m1, _, d1, e1, _, = _p
     _tmp0 = d0*m0*theta0_dot**2
-    _tmp1 = math.cos(theta1)
-    _tmp2 = theta1_dot**2
-    _tmp3 = _tmp2*m1
-    _tmp4 = math.sin(theta1)
-    _out = [-_tmp0*math.cos(theta0) + _tmp1*_tmp2*d1*m1 - _tmp1*_tmp3*e1, -_tmp0*math.sin(theta0) + _tmp2*_tmp4*d1*m1 - _tmp3*_tmp4*e1, 0, 0, ]
+    _tmp1 = theta1_dot**2
+    _tmp2 = d1 - e1
+    _out = [-_tmp0*math.cos(theta0) + _tmp1*_tmp2*m1*math.cos(theta1), -_tmp0*math.sin(theta0) + _tmp1*_tmp2*m1*math.sin(theta1), 0, 0, ]
     return _out
 
 
@@ -189,17 +187,15 @@ def bias(q, qd, p):
     _, _, theta0, theta1, = _split(_q)
     _, _, theta0_dot, theta1_dot, = _split(_qd)
     m0, _, d0, m1, _, d1, e1, _, = _split(_p)
-    # Intermediate terms (5)
+    # Intermediate terms (3)
     _tmp0 = d0*m0*theta0_dot**2
-    _tmp1 = np.cos(theta1)
-    _tmp2 = theta1_dot**2
-    _tmp3 = _tmp2*m1
-    _tmp4 = np.sin(theta1)
+    _tmp1 = theta1_dot**2
+    _tmp2 = d1 - e1
     # Outputs
     _out = np.zeros(_batch + (4,))
-    _out[..., 0] = -_tmp0*np.cos(theta0) + _tmp1*_tmp2*d1*m1 - _tmp1*_tmp3*e1
-    _out[..., 1] = -_tmp0*np.sin(theta0) + _tmp2*_tmp4*d1*m1 - _tmp3*_tmp4*e1
-    # Total ops: 25
+    _out[..., 0] = -_tmp0*np.cos(theta0) + _tmp1*_tmp2*m1*np.cos(theta1)
+    _out[..., 1] = -_tmp0*np.sin(theta0) + _tmp1*_tmp2*m1*np.sin(theta1)
+    # Total ops: 19
     return _out
 
 
@@ -402,8 +398,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp1 = 1/d1**2
     _tmp2 = J1*_tmp1 + _tmp1*e1**2*m1 - m1
     _tmp3 = v*w
-    _tmp4 = (1/4)/d1
-    _out = [-_tmp0*w**2 + (1/2)*_tmp2*_tmp3*math.sin(2*theta0 - 2*theta1) + v**2*(-_tmp2*_tmp4*math.cos(theta0 - theta1) + _tmp2*_tmp4*math.cos(3*theta0 - 3*theta1)), _tmp0*_tmp3, ]
+    _out = [-_tmp0*w**2 + (1/2)*_tmp2*_tmp3*math.sin(2*theta0 - 2*theta1) + (1/4)*v**2*(-_tmp2*math.cos(theta0 - theta1) + _tmp2*math.cos(3*theta0 - 3*theta1))/d1, _tmp0*_tmp3, ]
     return _out
 
 
@@ -427,17 +422,16 @@ def reduced_bias(q, eta, p):
     _, _, theta0, theta1, = _split(_q)
     v, w, = _split(_eta)
     m0, _, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (5)
+    # Intermediate terms (4)
     _tmp0 = d0*m0
     _tmp1 = 1/d1**2
     _tmp2 = J1*_tmp1 + _tmp1*e1**2*m1 - m1
     _tmp3 = v*w
-    _tmp4 = (1/4)/d1
     # Outputs
     _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -_tmp0*w**2 + (1/2)*_tmp2*_tmp3*np.sin(2*theta0 - 2*theta1) + v**2*(-_tmp2*_tmp4*np.cos(theta0 - theta1) + _tmp2*_tmp4*np.cos(3*theta0 - 3*theta1))
+    _out[..., 0] = -_tmp0*w**2 + (1/2)*_tmp2*_tmp3*np.sin(2*theta0 - 2*theta1) + (1/4)*v**2*(-_tmp2*np.cos(theta0 - theta1) + _tmp2*np.cos(3*theta0 - 3*theta1))/d1
     _out[..., 1] = _tmp0*_tmp3
-    # Total ops: 37
+    # Total ops: 35
     return _out
 
 
@@ -446,16 +440,9 @@ def _kinetic_energy_single(_q, _eta, _p):
     _, _, theta0, theta1, = _q
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = (1/2)*w**2
-    _tmp1 = v**2
-    _tmp2 = (1/4)*_tmp1
-    _tmp3 = _tmp2*m1
-    _tmp4 = 1/d1**2
-    _tmp5 = J1*_tmp2*_tmp4
-    _tmp6 = _tmp4*e1**2
-    _tmp7 = math.cos(2*theta0 - 2*theta1)
-    _tmp8 = _tmp3*_tmp7
-    _out = [J0*_tmp0 + _tmp0*d0**2*m0 + (1/2)*_tmp1*m0 + _tmp3*_tmp6 + _tmp3 - _tmp5*_tmp7 + _tmp5 - _tmp6*_tmp8 + _tmp8, ]
+    _tmp0 = 1/d1**2
+    _tmp1 = J1*_tmp0 + _tmp0*e1**2*m1
+    _out = [(1/4)*v**2*(_tmp1 + 2*m0 + m1 + (-_tmp1 + m1)*math.cos(2*theta0 - 2*theta1)) + (1/2)*w**2*(J0 + d0**2*m0), ]
     return _out
 
 
@@ -479,20 +466,13 @@ def kinetic_energy(q, eta, p):
     _, _, theta0, theta1, = _split(_q)
     v, w, = _split(_eta)
     m0, J0, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (9)
-    _tmp0 = (1/2)*w**2
-    _tmp1 = v**2
-    _tmp2 = (1/4)*_tmp1
-    _tmp3 = _tmp2*m1
-    _tmp4 = 1/d1**2
-    _tmp5 = J1*_tmp2*_tmp4
-    _tmp6 = _tmp4*e1**2
-    _tmp7 = np.cos(2*theta0 - 2*theta1)
-    _tmp8 = _tmp3*_tmp7
+    # Intermediate terms (2)
+    _tmp0 = 1/d1**2
+    _tmp1 = J1*_tmp0 + _tmp0*e1**2*m1
     # Outputs
     _out = np.zeros(_batch + (1,))
-    _out[..., 0] = J0*_tmp0 + _tmp0*d0**2*m0 + (1/2)*_tmp1*m0 + _tmp3*_tmp6 + _tmp3 - _tmp5*_tmp7 + _tmp5 - _tmp6*_tmp8 + _tmp8
-    # Total ops: 33
+    _out[..., 0] = (1/4)*v**2*(_tmp1 + 2*m0 + m1 + (-_tmp1 + m1)*np.cos(2*theta0 - 2*theta1)) + (1/2)*w**2*(J0 + d0**2*m0)
+    # Total ops: 27
     return _out[..., 0]
 
 
@@ -512,10 +492,9 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp8 = -_tmp7
     _tmp9 = d0*m0
     _tmp10 = v*w
-    _tmp11 = (1/4)*_tmp0
     _qdot = [v*math.cos(theta0), v*math.sin(theta0), w, _tmp0*v*math.sin(_tmp1), ]
     _Mr = [[_tmp2*_tmp5 + _tmp2 + (1/2)*_tmp4 + (1/2)*_tmp8*math.cos(_tmp6) + m0, 0, ], [0, J0 + d0**2*m0, ], ]
-    _Vr = [(1/2)*_tmp10*_tmp7*math.sin(_tmp6) - _tmp9*w**2 + v**2*(_tmp11*_tmp7*math.cos(3*theta0 - 3*theta1) + _tmp11*_tmp8*math.cos(_tmp1)), _tmp10*_tmp9, ]
+    _Vr = [(1/4)*_tmp0*v**2*(_tmp7*math.cos(3*theta0 - 3*theta1) + _tmp8*math.cos(_tmp1)) + (1/2)*_tmp10*_tmp7*math.sin(_tmp6) - _tmp9*w**2, _tmp10*_tmp9, ]
     _rhs = _sub(_tau, _Vr)
     _a0_0 = _Mr[0][0]
     _a0_1 = _Mr[0][1]
@@ -551,7 +530,7 @@ def forward_dynamics(q, eta, tau, p):
     _, _, theta0, theta1, = _split(_q)
     v, w, = _split(_eta)
     m0, J0, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (12)
+    # Intermediate terms (11)
     _tmp0 = 1/d1
     _tmp1 = theta0 - theta1
     _tmp2 = (1/2)*m1
@@ -563,7 +542,6 @@ def forward_dynamics(q, eta, tau, p):
     _tmp8 = -_tmp7
     _tmp9 = d0*m0
     _tmp10 = v*w
-    _tmp11 = (1/4)*_tmp0
     # Outputs
     _qdot = np.zeros(_batch + (4,))
     _qdot[..., 0] = v*np.cos(theta0)
@@ -574,7 +552,7 @@ def forward_dynamics(q, eta, tau, p):
     _Mr[..., 0, 0] = _tmp2*_tmp5 + _tmp2 + (1/2)*_tmp4 + (1/2)*_tmp8*np.cos(_tmp6) + m0
     _Mr[..., 1, 1] = J0 + d0**2*m0
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = (1/2)*_tmp10*_tmp7*np.sin(_tmp6) - _tmp9*w**2 + v**2*(_tmp11*_tmp7*np.cos(3*theta0 - 3*theta1) + _tmp11*_tmp8*np.cos(_tmp1))
+    _Vr[..., 0] = (1/4)*_tmp0*v**2*(_tmp7*np.cos(3*theta0 - 3*theta1) + _tmp8*np.cos(_tmp1)) + (1/2)*_tmp10*_tmp7*np.sin(_tmp6) - _tmp9*w**2
     _Vr[..., 1] = _tmp10*_tmp9
     _rhs = _tau - _Vr
     # _etad = _Mr^-1 _rhs (adjugate over determinant)
@@ -586,7 +564,7 @@ def forward_dynamics(q, eta, tau, p):
     _etad[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
     _etad[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     _out = np.concatenate([_qdot, _etad], axis=-1)
-    # Total ops: 58
+    # Total ops: 57
     return _out
 
 
@@ -604,9 +582,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp6 = -_tmp5
     _tmp7 = d0*m0
     _tmp8 = v*w
-    _tmp9 = (1/4)/d1
     _Mr = [[_tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + (1/2)*_tmp6*math.cos(_tmp4) + m0, 0, ], [0, J0 + d0**2*m0, ], ]
-    _Vr = [(1/2)*_tmp5*_tmp8*math.sin(_tmp4) - _tmp7*w**2 + v**2*(_tmp5*_tmp9*math.cos(3*theta0 - 3*theta1) + _tmp6*_tmp9*math.cos(theta0 - theta1)), _tmp7*_tmp8, ]
+    _Vr = [(1/2)*_tmp5*_tmp8*math.sin(_tmp4) - _tmp7*w**2 + (1/4)*v**2*(_tmp5*math.cos(3*theta0 - 3*theta1) + _tmp6*math.cos(theta0 - theta1))/d1, _tmp7*_tmp8, ]
     _Mu = _matvec(_Mr, _u)
     _out = _add(_Mu, _Vr)
     return _out
@@ -633,7 +610,7 @@ def linearizing_torque(q, eta, u, p):
     _, _, theta0, theta1, = _split(_q)
     v, w, = _split(_eta)
     m0, J0, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (10)
+    # Intermediate terms (9)
     _tmp0 = (1/2)*m1
     _tmp1 = 1/d1**2
     _tmp2 = J1*_tmp1
@@ -643,17 +620,16 @@ def linearizing_torque(q, eta, u, p):
     _tmp6 = -_tmp5
     _tmp7 = d0*m0
     _tmp8 = v*w
-    _tmp9 = (1/4)/d1
     # Outputs
     _Mr = np.zeros(_batch + (2, 2))
     _Mr[..., 0, 0] = _tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + (1/2)*_tmp6*np.cos(_tmp4) + m0
     _Mr[..., 1, 1] = J0 + d0**2*m0
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = (1/2)*_tmp5*_tmp8*np.sin(_tmp4) - _tmp7*w**2 + v**2*(_tmp5*_tmp9*np.cos(3*theta0 - 3*theta1) + _tmp6*_tmp9*np.cos(theta0 - theta1))
+    _Vr[..., 0] = (1/2)*_tmp5*_tmp8*np.sin(_tmp4) - _tmp7*w**2 + (1/4)*v**2*(_tmp5*np.cos(3*theta0 - 3*theta1) + _tmp6*np.cos(theta0 - theta1))/d1
     _Vr[..., 1] = _tmp7*_tmp8
     _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 51
+    # Total ops: 49
     return _out
 
 
@@ -965,11 +941,10 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp11 = _tmp8 + _tmp9*m1 - m1
     _tmp12 = -_tmp11
     _tmp13 = d0*m0
-    _tmp14 = (1/4)/d1
     _Phi = [[_tmp0, -_tmp2, ], [_tmp1, _tmp3, ], ]
     _drift = [-_tmp1*_tmp4 - _tmp3*_tmp5, _tmp0*v*w - _tmp2*_tmp5, ]
     _Mr = [[(1/2)*_tmp12*math.cos(_tmp10) + _tmp6*_tmp9 + _tmp6 + (1/2)*_tmp8 + m0, 0, ], [0, J0 + d0**2*m0, ], ]
-    _Vr = [(1/2)*_tmp11*_tmp4*math.sin(_tmp10) - _tmp13*_tmp5 + v**2*(_tmp11*_tmp14*math.cos(3*theta0 - 3*theta1) + _tmp12*_tmp14*math.cos(theta0 - theta1)), _tmp13*_tmp4, ]
+    _Vr = [(1/2)*_tmp11*_tmp4*math.sin(_tmp10) - _tmp13*_tmp5 + (1/4)*v**2*(_tmp11*math.cos(3*theta0 - 3*theta1) + _tmp12*math.cos(theta0 - theta1))/d1, _tmp13*_tmp4, ]
     _e = _sub(_v, _drift)
     _a0_0 = _Phi[0][0]
     _a0_1 = _Phi[0][1]
@@ -1006,7 +981,7 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _, _, theta0, theta1, = _split(_q)
     v, w, = _split(_eta)
     m0, J0, d0, m1, J1, d1, e1, L, = _split(_p)
-    # Intermediate terms (15)
+    # Intermediate terms (14)
     _tmp0 = np.cos(theta0)
     _tmp1 = np.sin(theta0)
     _tmp2 = L*_tmp1
@@ -1021,7 +996,6 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _tmp11 = _tmp8 + _tmp9*m1 - m1
     _tmp12 = -_tmp11
     _tmp13 = d0*m0
-    _tmp14 = (1/4)/d1
     # Outputs
     _Phi = np.zeros(_batch + (2, 2))
     _Phi[..., 0, 0] = _tmp0
@@ -1035,7 +1009,7 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _Mr[..., 0, 0] = (1/2)*_tmp12*np.cos(_tmp10) + _tmp6*_tmp9 + _tmp6 + (1/2)*_tmp8 + m0
     _Mr[..., 1, 1] = J0 + d0**2*m0
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = (1/2)*_tmp11*_tmp4*np.sin(_tmp10) - _tmp13*_tmp5 + v**2*(_tmp11*_tmp14*np.cos(3*theta0 - 3*theta1) + _tmp12*_tmp14*np.cos(theta0 - theta1))
+    _Vr[..., 0] = (1/2)*_tmp11*_tmp4*np.sin(_tmp10) - _tmp13*_tmp5 + (1/4)*v**2*(_tmp11*np.cos(3*theta0 - 3*theta1) + _tmp12*np.cos(theta0 - theta1))/d1
     _Vr[..., 1] = _tmp13*_tmp4
     _e = _v - _drift
     # _uu = _Phi^-1 _e (adjugate over determinant)
@@ -1048,7 +1022,7 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 64
+    # Total ops: 62
     return _out
 
 
@@ -1336,7 +1310,7 @@ def _headings_linearizing_torque_single(_q, _eta, _v, _p):
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1
     _tmp1 = theta0 - theta1
-    _tmp2 = _tmp0*math.cos(_tmp1)
+    _tmp2 = math.cos(_tmp1)
     _tmp3 = v*w
     _tmp4 = 1/d1**2
     _tmp5 = v**2
@@ -1349,9 +1323,9 @@ def _headings_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp12 = -_tmp11
     _tmp13 = d0*m0
     _Phi = [[_tmp0*math.sin(_tmp1), 0, ], [0, 1, ], ]
-    _drift = [_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7, 0, ]
+    _drift = [_tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7, 0, ]
     _Mr = [[_tmp10*_tmp8 + (1/2)*_tmp12*math.cos(_tmp6) + _tmp8 + (1/2)*_tmp9 + m0, 0, ], [0, J0 + d0**2*m0, ], ]
-    _Vr = [_tmp11*_tmp3*_tmp7 - _tmp13*w**2 + _tmp5*((1/4)*_tmp0*_tmp11*math.cos(3*theta0 - 3*theta1) + (1/4)*_tmp12*_tmp2), _tmp13*_tmp3, ]
+    _Vr = [(1/4)*_tmp0*_tmp5*(_tmp11*math.cos(3*theta0 - 3*theta1) + _tmp12*_tmp2) + _tmp11*_tmp3*_tmp7 - _tmp13*w**2, _tmp13*_tmp3, ]
     _e = _sub(_v, _drift)
     _a0_0 = _Phi[0][0]
     _a0_1 = _Phi[0][1]
@@ -1391,7 +1365,7 @@ def headings_linearizing_torque(q, eta, v, p):
     # Intermediate terms (14)
     _tmp0 = 1/d1
     _tmp1 = theta0 - theta1
-    _tmp2 = _tmp0*np.cos(_tmp1)
+    _tmp2 = np.cos(_tmp1)
     _tmp3 = v*w
     _tmp4 = 1/d1**2
     _tmp5 = v**2
@@ -1408,12 +1382,12 @@ def headings_linearizing_torque(q, eta, v, p):
     _Phi[..., 0, 0] = _tmp0*np.sin(_tmp1)
     _Phi[..., 1, 1] = 1
     _drift = np.zeros(_batch + (2,))
-    _drift[..., 0] = _tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
+    _drift[..., 0] = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
     _Mr = np.zeros(_batch + (2, 2))
     _Mr[..., 0, 0] = _tmp10*_tmp8 + (1/2)*_tmp12*np.cos(_tmp6) + _tmp8 + (1/2)*_tmp9 + m0
     _Mr[..., 1, 1] = J0 + d0**2*m0
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = _tmp11*_tmp3*_tmp7 - _tmp13*w**2 + _tmp5*((1/4)*_tmp0*_tmp11*np.cos(3*theta0 - 3*theta1) + (1/4)*_tmp12*_tmp2)
+    _Vr[..., 0] = (1/4)*_tmp0*_tmp5*(_tmp11*np.cos(3*theta0 - 3*theta1) + _tmp12*_tmp2) + _tmp11*_tmp3*_tmp7 - _tmp13*w**2
     _Vr[..., 1] = _tmp13*_tmp3
     _e = _v - _drift
     # _uu = _Phi^-1 _e (adjugate over determinant)
@@ -1426,5 +1400,5 @@ def headings_linearizing_torque(q, eta, v, p):
     _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 58
+    # Total ops: 57
     return _out

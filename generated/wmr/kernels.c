@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:abaf34f6ae4365a06c2152bb6f957c45915307b738e356595fae95e259fe9cd7
-// content:  sha256:9707e8ccbd9f792e1ba921b9a6a7361d857fde0dcf69322d64e152e251179610
+// inputs:   sha256:90b83b1ff870fe6ffcad5bfa0e733b0fbb30b481763f733f95e0676899a08638
+// content:  sha256:7af84ee05575de4159e1fd10e33e67b8772a703196b87061c1b62049e586ec67
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -255,21 +255,13 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (9) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = (1.0/(b*b));
-    const double _tmp2 = (r*r);
-    const double _tmp3 = (theta_l_dot*theta_l_dot);
-    const double _tmp4 = (1.0/4.0)*_tmp1*_tmp2*d*m_c;
-    const double _tmp5 = _tmp0*_tmp4;
-    const double _tmp6 = (theta_r_dot*theta_r_dot);
-    const double _tmp7 = nhgen_sin(phi);
-    const double _tmp8 = _tmp4*_tmp7;
+    /* Intermediate terms (1) */
+    const double _tmp0 = (1.0/4.0)*d*m_c*(r*r)*(-(theta_l_dot*theta_l_dot) + 2*theta_l_dot*theta_r_dot - (theta_r_dot*theta_r_dot))/(b*b);
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = (1.0/2.0)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6;
-    _blk_out[1] = (1.0/2.0)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8;
-    /* Total ops: 35 */
+    _blk_out[0] = _tmp0*nhgen_cos(phi);
+    _blk_out[1] = _tmp0*nhgen_sin(phi);
+    /* Total ops: 17 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -333,7 +325,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {4, 1}, 4, 35,
+    1, {4, 1}, 4, 17,
 };
 
 const nhgen_kernel_meta *wmr_bias_meta(void)
@@ -824,15 +816,14 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double d = _p[5 * _ld];
     const double b = _p[6 * _ld];
     const double r = _p[7 * _ld];
-    /* Intermediate terms (3) */
-    const double _tmp0 = (1.0/(b*b));
-    const double _tmp1 = (r*r*r);
-    const double _tmp2 = (1.0/4.0)*_tmp0*_tmp1*d*m_c;
+    /* Intermediate terms (2) */
+    const double _tmp0 = theta_l_dot - theta_r_dot;
+    const double _tmp1 = (1.0/4.0)*d*m_c*(r*r*r)/(b*b);
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = (1.0/4.0)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*(theta_l_dot*theta_l_dot);
-    _blk_out[1] = _tmp2*theta_l_dot*theta_r_dot - _tmp2*(theta_r_dot*theta_r_dot);
-    /* Total ops: 21 */
+    _blk_out[0] = -_tmp0*_tmp1*theta_l_dot;
+    _blk_out[1] = _tmp0*_tmp1*theta_r_dot;
+    /* Total ops: 12 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -894,7 +885,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {2, 1}, 2, 21,
+    1, {2, 1}, 2, 12,
 };
 
 const nhgen_kernel_meta *wmr_reduced_bias_meta(void)
@@ -919,30 +910,18 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double d = _p[5 * _ld];
     const double b = _p[6 * _ld];
     const double r = _p[7 * _ld];
-    /* Intermediate terms (19) */
-    const double _tmp0 = (theta_l_dot*theta_l_dot);
-    const double _tmp1 = (1.0/2.0)*I_w;
-    const double _tmp2 = (theta_r_dot*theta_r_dot);
-    const double _tmp3 = (r*r);
-    const double _tmp4 = _tmp3*theta_l_dot*theta_r_dot;
-    const double _tmp5 = (1.0/4.0)*_tmp4;
-    const double _tmp6 = _tmp5*m_c;
-    const double _tmp7 = _tmp0*_tmp3;
-    const double _tmp8 = (1.0/8.0)*m_c;
-    const double _tmp9 = _tmp7*_tmp8;
-    const double _tmp10 = _tmp2*_tmp3;
-    const double _tmp11 = _tmp10*_tmp8;
-    const double _tmp12 = (1.0/2.0)*m_w;
-    const double _tmp13 = (1.0/(b*b));
-    const double _tmp14 = _tmp13*_tmp7;
-    const double _tmp15 = (1.0/8.0)*I_c;
-    const double _tmp16 = _tmp10*_tmp13;
-    const double _tmp17 = (1.0/4.0)*I_m;
-    const double _tmp18 = _tmp13*(d*d);
+    /* Intermediate terms (7) */
+    const double _tmp0 = (r*r);
+    const double _tmp1 = (1.0/(b*b));
+    const double _tmp2 = I_c*_tmp1;
+    const double _tmp3 = 2*I_m*_tmp1;
+    const double _tmp4 = _tmp1*(d*d);
+    const double _tmp5 = _tmp0*m_c;
+    const double _tmp6 = (1.0/2.0)*I_w + (1.0/8.0)*_tmp0*_tmp2 + (1.0/8.0)*_tmp0*_tmp3 + (1.0/2.0)*_tmp0*m_w + (1.0/8.0)*_tmp4*_tmp5 + (1.0/8.0)*_tmp5;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = -I_c*_tmp13*_tmp5 - 1.0/2.0*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9;
-    /* Total ops: 53 */
+    _blk_out[0] = (1.0/4.0)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp2 - _tmp3 - _tmp4*m_c + m_c) + _tmp6*(theta_l_dot*theta_l_dot) + _tmp6*(theta_r_dot*theta_r_dot);
+    /* Total ops: 38 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -1003,7 +982,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 53,
+    0, {1, 1}, 1, 38,
 };
 
 const nhgen_kernel_meta *wmr_kinetic_energy_meta(void)
@@ -1044,8 +1023,8 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp9 = _tmp6*(d*d);
     const double _tmp10 = I_w + (1.0/2.0)*_tmp3*_tmp8 + _tmp3*m_w + _tmp4*_tmp7 + _tmp5*_tmp9 + _tmp5;
     const double _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c);
-    const double _tmp12 = (r*r*r);
-    const double _tmp13 = (1.0/4.0)*_tmp12*_tmp6*d*m_c;
+    const double _tmp12 = theta_l_dot - theta_r_dot;
+    const double _tmp13 = (1.0/4.0)*_tmp6*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_qdot[4] = {0.0};
     _blk_qdot[0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot;
@@ -1058,8 +1037,8 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_Mr[2] = _tmp11;
     _blk_Mr[3] = _tmp10;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp12*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp13*(theta_l_dot*theta_l_dot);
-    _blk_Vr[1] = _tmp13*theta_l_dot*theta_r_dot - _tmp13*(theta_r_dot*theta_r_dot);
+    _blk_Vr[0] = -_tmp12*_tmp13*theta_l_dot;
+    _blk_Vr[1] = _tmp12*_tmp13*theta_r_dot;
     double _blk_rhs[2];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1087,7 +1066,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[3] = _blk_qdot[3];
     _blk_out[4] = _blk_etad[0];
     _blk_out[5] = _blk_etad[1];
-    /* Total ops: 55 */
+    /* Total ops: 47 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1157,7 +1136,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {6, 1}, 6, 55,
+    1, {6, 1}, 6, 47,
 };
 
 const nhgen_kernel_meta *wmr_forward_dynamics_meta(void)
@@ -1192,8 +1171,8 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp6 = _tmp3*(d*d);
     const double _tmp7 = I_w + (1.0/2.0)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2;
     const double _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c);
-    const double _tmp9 = (r*r*r);
-    const double _tmp10 = (1.0/4.0)*_tmp3*_tmp9*d*m_c;
+    const double _tmp9 = theta_l_dot - theta_r_dot;
+    const double _tmp10 = (1.0/4.0)*_tmp3*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = _tmp7;
@@ -1201,15 +1180,15 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_Mr[2] = _tmp8;
     _blk_Mr[3] = _tmp7;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp10*(theta_l_dot*theta_l_dot) + (1.0/4.0)*_tmp3*_tmp9*d*m_c*theta_l_dot*theta_r_dot;
-    _blk_Vr[1] = _tmp10*theta_l_dot*theta_r_dot - _tmp10*(theta_r_dot*theta_r_dot);
+    _blk_Vr[0] = -_tmp10*_tmp9*theta_l_dot;
+    _blk_Vr[1] = _tmp10*_tmp9*theta_r_dot;
     double _blk_Mu[2];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld];
     _blk_Mu[1] = _blk_Mr[2]*_u[0 * _ld] + _blk_Mr[3]*_u[1 * _ld];
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 44 */
+    /* Total ops: 36 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1275,7 +1254,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {2, 1}, 2, 44,
+    1, {2, 1}, 2, 36,
 };
 
 const nhgen_kernel_meta *wmr_linearizing_torque_meta(void)
@@ -2040,8 +2019,8 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     const double _tmp20 = _tmp15*(d*d);
     const double _tmp21 = I_w + (1.0/2.0)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17;
     const double _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c);
-    const double _tmp23 = (r*r*r);
-    const double _tmp24 = (1.0/4.0)*_tmp15*_tmp23*d*m_c;
+    const double _tmp23 = theta_l_dot - theta_r_dot;
+    const double _tmp24 = (1.0/4.0)*_tmp15*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = (1.0/2.0)*_tmp0*r - _tmp6;
@@ -2057,8 +2036,8 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     _blk_Mr[2] = _tmp22;
     _blk_Mr[3] = _tmp21;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp15*_tmp23*d*m_c*theta_l_dot*theta_r_dot - _tmp24*_tmp9;
-    _blk_Vr[1] = -_tmp10*_tmp24 + _tmp24*theta_l_dot*theta_r_dot;
+    _blk_Vr[0] = -_tmp23*_tmp24*theta_l_dot;
+    _blk_Vr[1] = _tmp23*_tmp24*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -2085,7 +2064,7 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 78 */
+    /* Total ops: 72 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2151,7 +2130,7 @@ static const nhgen_arg_meta lookahead_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta lookahead_linearizing_torque_meta_ = {
     "lookahead_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)", 4, lookahead_linearizing_torque_args_,
-    1, {2, 1}, 2, 78,
+    1, {2, 1}, 2, 72,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_linearizing_torque_meta(void)
@@ -3349,8 +3328,8 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     const double _tmp115 = _tmp60*(d*d);
     const double _tmp116 = I_w + _tmp112*_tmp115 + _tmp112 + _tmp113*_tmp64 + (1.0/2.0)*_tmp114*_tmp63 + _tmp63*m_w;
     const double _tmp117 = _tmp64*(-_tmp113 - 2*_tmp114 - _tmp115*m_c + m_c);
-    const double _tmp118 = (r*r*r);
-    const double _tmp119 = _tmp118*_tmp85*d*m_c;
+    const double _tmp118 = theta_l_dot - theta_r_dot;
+    const double _tmp119 = _tmp85*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = _tmp16 + _tmp20*(-_tmp19 + y0 - yf) + _tmp24*(_tmp23 + _tmp7);
@@ -3365,8 +3344,8 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     _blk_Mr[2] = _tmp117;
     _blk_Mr[3] = _tmp116;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp118*_tmp60*d*m_c*theta_l_dot*theta_r_dot - _tmp119*_tmp26;
-    _blk_Vr[1] = -_tmp119*_tmp31 + _tmp119*_tmp35;
+    _blk_Vr[0] = -_tmp118*_tmp119*theta_l_dot;
+    _blk_Vr[1] = _tmp118*_tmp119*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -3393,7 +3372,7 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 577 */
+    /* Total ops: 572 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -3463,7 +3442,7 @@ static const nhgen_arg_meta circle_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_linearizing_torque_meta_ = {
     "circle_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)", 5, circle_linearizing_torque_args_,
-    1, {2, 1}, 2, 577,
+    1, {2, 1}, 2, 572,
 };
 
 const nhgen_kernel_meta *wmr_circle_linearizing_torque_meta(void)
@@ -4312,8 +4291,8 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     const double _tmp22 = _tmp19*(d*d);
     const double _tmp23 = I_w + (1.0/2.0)*_tmp15*_tmp21 + _tmp15*m_w + _tmp16*_tmp20 + _tmp18*_tmp22 + _tmp18;
     const double _tmp24 = _tmp16*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c);
-    const double _tmp25 = (r*r*r);
-    const double _tmp26 = (1.0/4.0)*_tmp19*_tmp25*d*m_c;
+    const double _tmp25 = theta_l_dot - theta_r_dot;
+    const double _tmp26 = (1.0/4.0)*_tmp19*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = _tmp10*(B - _tmp8) + _tmp7*(A + _tmp2);
@@ -4328,8 +4307,8 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     _blk_Mr[2] = _tmp24;
     _blk_Mr[3] = _tmp23;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp13*_tmp26 + (1.0/4.0)*_tmp19*_tmp25*d*m_c*theta_l_dot*theta_r_dot;
-    _blk_Vr[1] = -_tmp11*_tmp26 + _tmp26*theta_l_dot*theta_r_dot;
+    _blk_Vr[0] = -_tmp25*_tmp26*theta_l_dot;
+    _blk_Vr[1] = _tmp25*_tmp26*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -4356,7 +4335,7 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 105 */
+    /* Total ops: 99 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -4426,7 +4405,7 @@ static const nhgen_arg_meta line_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_linearizing_torque_meta_ = {
     "line_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line)", 5, line_linearizing_torque_args_,
-    1, {2, 1}, 2, 105,
+    1, {2, 1}, 2, 99,
 };
 
 const nhgen_kernel_meta *wmr_line_linearizing_torque_meta(void)
@@ -5665,8 +5644,8 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     const double _tmp116 = _tmp61*(d*d);
     const double _tmp117 = I_w + _tmp113*_tmp116 + _tmp113 + _tmp114*_tmp65 + (1.0/2.0)*_tmp115*_tmp64 + _tmp64*m_w;
     const double _tmp118 = _tmp65*(-_tmp114 - 2*_tmp115 - _tmp116*m_c + m_c);
-    const double _tmp119 = (r*r*r);
-    const double _tmp120 = _tmp119*_tmp86*d*m_c;
+    const double _tmp119 = theta_l_dot - theta_r_dot;
+    const double _tmp120 = _tmp86*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = _tmp16 + _tmp20*(-_tmp19 + y0 - yf) + _tmp24*(_tmp23 + _tmp7);
@@ -5681,8 +5660,8 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     _blk_Mr[2] = _tmp118;
     _blk_Mr[3] = _tmp117;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp119*_tmp61*d*m_c*theta_l_dot*theta_r_dot - _tmp120*_tmp27;
-    _blk_Vr[1] = -_tmp120*_tmp32 + _tmp120*_tmp36;
+    _blk_Vr[0] = -_tmp119*_tmp120*theta_l_dot;
+    _blk_Vr[1] = _tmp119*_tmp120*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -5709,7 +5688,7 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 584 */
+    /* Total ops: 579 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -5779,7 +5758,7 @@ static const nhgen_arg_meta circle_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_linearizing_torque_meta_ = {
     "circle_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)", 5, circle_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 584,
+    1, {2, 1}, 2, 579,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_linearizing_torque_meta(void)
@@ -6649,8 +6628,8 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     const double _tmp23 = _tmp20*(d*d);
     const double _tmp24 = I_w + (1.0/2.0)*_tmp16*_tmp22 + _tmp16*m_w + _tmp17*_tmp21 + _tmp19*_tmp23 + _tmp19;
     const double _tmp25 = _tmp17*(-_tmp21 - 2*_tmp22 - _tmp23*m_c + m_c);
-    const double _tmp26 = (r*r*r);
-    const double _tmp27 = (1.0/4.0)*_tmp20*_tmp26*d*m_c;
+    const double _tmp26 = theta_l_dot - theta_r_dot;
+    const double _tmp27 = (1.0/4.0)*_tmp20*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = _tmp10*(B - _tmp8) + _tmp7*(A + _tmp2);
@@ -6665,8 +6644,8 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     _blk_Mr[2] = _tmp25;
     _blk_Mr[3] = _tmp24;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp14*_tmp27 + (1.0/4.0)*_tmp20*_tmp26*d*m_c*theta_l_dot*theta_r_dot;
-    _blk_Vr[1] = -_tmp12*_tmp27 + _tmp27*theta_l_dot*theta_r_dot;
+    _blk_Vr[0] = -_tmp26*_tmp27*theta_l_dot;
+    _blk_Vr[1] = _tmp26*_tmp27*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -6693,7 +6672,7 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 112 */
+    /* Total ops: 106 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -6763,7 +6742,7 @@ static const nhgen_arg_meta line_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_modified_linearizing_torque_meta_ = {
     "line_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)", 5, line_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 112,
+    1, {2, 1}, 2, 106,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_linearizing_torque_meta(void)

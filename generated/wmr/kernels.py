@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:abaf34f6ae4365a06c2152bb6f957c45915307b738e356595fae95e259fe9cd7
-# content:  sha256:40229bc1af3826eebb8e93fa2e979c7b1552e3419ec066b448806089f012773a
+# inputs:   sha256:90b83b1ff870fe6ffcad5bfa0e733b0fbb30b481763f733f95e0676899a08638
+# content:  sha256:1ac571317ff0de903569c2c9ce7559b7885bd151081af96b40bd61263dc19085
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -69,57 +69,57 @@ def _matvec(a, x):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)"},
-    "bias": {"args": ["q", "qd", "p"], "shape": [4], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)"},
-    "input_matrix": {"args": ["q", "p"], "shape": [4, 2], "meaning": "input matrix E(q)"},
-    "constraint_matrix": {"args": ["q", "p"], "shape": [2, 4], "meaning": "constraint matrix A(q)"},
-    "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027"},
-    "null_space": {"args": ["q", "p"], "shape": [4, 2], "meaning": "null-space basis S(q), q\u0027 = S eta"},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S"},
-    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V"},
-    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta"},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]"},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)"},
-    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "look-ahead point (xL, yL): outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"]},
-    "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)"},
-    "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)"},
-    "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)"},
-    "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set"},
-    "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q"},
-    "lookahead_tracking_terms": {"args": ["q", "eta", "p"], "shape": [25], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)", "entries": ["xL", "yL", "xL_dot", "yL_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l"]},
-    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)"},
-    "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"]},
-    "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)"},
-    "circle_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle)"},
-    "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)"},
-    "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set"},
-    "circle_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (circle) with respect to q"},
-    "circle_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"]},
-    "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)"},
-    "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"]},
-    "line_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line)"},
-    "line_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line)"},
-    "line_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line)"},
-    "line_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (line), ordered as the manifest\u0027s singular_set"},
-    "line_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (line) with respect to q"},
-    "line_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"]},
-    "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)"},
-    "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"]},
-    "circle_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle_modified)"},
-    "circle_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle_modified)"},
-    "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)"},
-    "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set"},
-    "circle_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (circle_modified) with respect to q"},
-    "circle_modified_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"]},
-    "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)"},
-    "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"]},
-    "line_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line_modified)"},
-    "line_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line_modified)"},
-    "line_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line_modified)"},
-    "line_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (line_modified), ordered as the manifest\u0027s singular_set"},
-    "line_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (line_modified) with respect to q"},
-    "line_modified_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"]},
-    "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)"},
+    "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)", "ops": 36},
+    "bias": {"args": ["q", "qd", "p"], "shape": [4], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 17},
+    "input_matrix": {"args": ["q", "p"], "shape": [4, 2], "meaning": "input matrix E(q)", "ops": 0},
+    "constraint_matrix": {"args": ["q", "p"], "shape": [2, 4], "meaning": "constraint matrix A(q)", "ops": 5},
+    "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027", "ops": 13},
+    "null_space": {"args": ["q", "p"], "shape": [4, 2], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 5},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S", "ops": 25},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 12},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 38},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 47},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 36},
+    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "look-ahead point (xL, yL): outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 19},
+    "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 16},
+    "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 24},
+    "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 5},
+    "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set", "ops": 0},
+    "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q", "ops": 0},
+    "lookahead_tracking_terms": {"args": ["q", "eta", "p"], "shape": [25], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)", "entries": ["xL", "yL", "xL_dot", "yL_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l"], "ops": 50},
+    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 72},
+    "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 88},
+    "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)", "ops": 54},
+    "circle_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle)", "ops": 510},
+    "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)", "ops": 45},
+    "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set", "ops": 36},
+    "circle_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (circle) with respect to q", "ops": 40},
+    "circle_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"], "ops": 643},
+    "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)", "ops": 572},
+    "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 41},
+    "line_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line)", "ops": 24},
+    "line_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line)", "ops": 48},
+    "line_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line)", "ops": 17},
+    "line_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (line), ordered as the manifest\u0027s singular_set", "ops": 8},
+    "line_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (line) with respect to q", "ops": 9},
+    "line_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"], "ops": 102},
+    "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)", "ops": 99},
+    "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 95},
+    "circle_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle_modified)", "ops": 61},
+    "circle_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle_modified)", "ops": 510},
+    "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)", "ops": 68},
+    "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set", "ops": 62},
+    "circle_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (circle_modified) with respect to q", "ops": 84},
+    "circle_modified_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"], "ops": 721},
+    "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)", "ops": 579},
+    "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 48},
+    "line_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line_modified)", "ops": 31},
+    "line_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line_modified)", "ops": 48},
+    "line_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line_modified)", "ops": 36},
+    "line_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (line_modified), ordered as the manifest\u0027s singular_set", "ops": 29},
+    "line_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (line_modified) with respect to q", "ops": 29},
+    "line_modified_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"], "ops": 152},
+    "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)", "ops": 106},
 }
 
 
@@ -211,16 +211,8 @@ def _bias_single(_q, _qd, _p):
     _, _, theta_r_dot, theta_l_dot, = _qd
     m_c, _, _, _, _, d, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.cos(phi)
-    _tmp1 = 1/b**2
-    _tmp2 = r**2
-    _tmp3 = theta_l_dot**2
-    _tmp4 = (1/4)*_tmp1*_tmp2*d*m_c
-    _tmp5 = _tmp0*_tmp4
-    _tmp6 = theta_r_dot**2
-    _tmp7 = math.sin(phi)
-    _tmp8 = _tmp4*_tmp7
-    _out = [(1/2)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6, (1/2)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8, 0, 0, ]
+    _tmp0 = (1/4)*d*m_c*r**2*(-theta_l_dot**2 + 2*theta_l_dot*theta_r_dot - theta_r_dot**2)/b**2
+    _out = [_tmp0*math.cos(phi), _tmp0*math.sin(phi), 0, 0, ]
     return _out
 
 
@@ -246,21 +238,13 @@ def bias(q, qd, p):
     m_c, _, _, _, _, d, b, r, _, = _split(_p)
     # Abbreviations
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (9)
-    _tmp0 = np.cos(phi)
-    _tmp1 = 1/b**2
-    _tmp2 = r**2
-    _tmp3 = theta_l_dot**2
-    _tmp4 = (1/4)*_tmp1*_tmp2*d*m_c
-    _tmp5 = _tmp0*_tmp4
-    _tmp6 = theta_r_dot**2
-    _tmp7 = np.sin(phi)
-    _tmp8 = _tmp4*_tmp7
+    # Intermediate terms (1)
+    _tmp0 = (1/4)*d*m_c*r**2*(-theta_l_dot**2 + 2*theta_l_dot*theta_r_dot - theta_r_dot**2)/b**2
     # Outputs
     _out = np.zeros(_batch + (4,))
-    _out[..., 0] = (1/2)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6
-    _out[..., 1] = (1/2)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8
-    # Total ops: 35
+    _out[..., 0] = _tmp0*np.cos(phi)
+    _out[..., 1] = _tmp0*np.sin(phi)
+    # Total ops: 17
     return _out
 
 
@@ -495,10 +479,9 @@ def _reduced_bias_single(_q, _eta, _p):
     """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
     theta_r_dot, theta_l_dot, = _eta
     m_c, _, _, _, _, d, b, r, _, = _p
-    _tmp0 = 1/b**2
-    _tmp1 = r**3
-    _tmp2 = (1/4)*_tmp0*_tmp1*d*m_c
-    _out = [(1/4)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*theta_l_dot**2, _tmp2*theta_l_dot*theta_r_dot - _tmp2*theta_r_dot**2, ]
+    _tmp0 = theta_l_dot - theta_r_dot
+    _tmp1 = (1/4)*d*m_c*r**3/b**2
+    _out = [-_tmp0*_tmp1*theta_l_dot, _tmp0*_tmp1*theta_r_dot, ]
     return _out
 
 
@@ -521,15 +504,14 @@ def reduced_bias(q, eta, p):
     _batch = _batch_shape(_q, _eta, _p)
     theta_r_dot, theta_l_dot, = _split(_eta)
     m_c, _, _, _, _, d, b, r, _, = _split(_p)
-    # Intermediate terms (3)
-    _tmp0 = 1/b**2
-    _tmp1 = r**3
-    _tmp2 = (1/4)*_tmp0*_tmp1*d*m_c
+    # Intermediate terms (2)
+    _tmp0 = theta_l_dot - theta_r_dot
+    _tmp1 = (1/4)*d*m_c*r**3/b**2
     # Outputs
     _out = np.zeros(_batch + (2,))
-    _out[..., 0] = (1/4)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*theta_l_dot**2
-    _out[..., 1] = _tmp2*theta_l_dot*theta_r_dot - _tmp2*theta_r_dot**2
-    # Total ops: 21
+    _out[..., 0] = -_tmp0*_tmp1*theta_l_dot
+    _out[..., 1] = _tmp0*_tmp1*theta_r_dot
+    # Total ops: 12
     return _out
 
 
@@ -537,26 +519,14 @@ def _kinetic_energy_single(_q, _eta, _p):
     """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
-    _tmp0 = theta_l_dot**2
-    _tmp1 = (1/2)*I_w
-    _tmp2 = theta_r_dot**2
-    _tmp3 = r**2
-    _tmp4 = _tmp3*theta_l_dot*theta_r_dot
-    _tmp5 = (1/4)*_tmp4
-    _tmp6 = _tmp5*m_c
-    _tmp7 = _tmp0*_tmp3
-    _tmp8 = (1/8)*m_c
-    _tmp9 = _tmp7*_tmp8
-    _tmp10 = _tmp2*_tmp3
-    _tmp11 = _tmp10*_tmp8
-    _tmp12 = (1/2)*m_w
-    _tmp13 = 1/b**2
-    _tmp14 = _tmp13*_tmp7
-    _tmp15 = (1/8)*I_c
-    _tmp16 = _tmp10*_tmp13
-    _tmp17 = (1/4)*I_m
-    _tmp18 = _tmp13*d**2
-    _out = [-I_c*_tmp13*_tmp5 - 1/2*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9, ]
+    _tmp0 = r**2
+    _tmp1 = 1/b**2
+    _tmp2 = I_c*_tmp1
+    _tmp3 = 2*I_m*_tmp1
+    _tmp4 = _tmp1*d**2
+    _tmp5 = _tmp0*m_c
+    _tmp6 = (1/2)*I_w + (1/8)*_tmp0*_tmp2 + (1/8)*_tmp0*_tmp3 + (1/2)*_tmp0*m_w + (1/8)*_tmp4*_tmp5 + (1/8)*_tmp5
+    _out = [(1/4)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp2 - _tmp3 - _tmp4*m_c + m_c) + _tmp6*theta_l_dot**2 + _tmp6*theta_r_dot**2, ]
     return _out
 
 
@@ -579,30 +549,18 @@ def kinetic_energy(q, eta, p):
     _batch = _batch_shape(_q, _eta, _p)
     theta_r_dot, theta_l_dot, = _split(_eta)
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(_p)
-    # Intermediate terms (19)
-    _tmp0 = theta_l_dot**2
-    _tmp1 = (1/2)*I_w
-    _tmp2 = theta_r_dot**2
-    _tmp3 = r**2
-    _tmp4 = _tmp3*theta_l_dot*theta_r_dot
-    _tmp5 = (1/4)*_tmp4
-    _tmp6 = _tmp5*m_c
-    _tmp7 = _tmp0*_tmp3
-    _tmp8 = (1/8)*m_c
-    _tmp9 = _tmp7*_tmp8
-    _tmp10 = _tmp2*_tmp3
-    _tmp11 = _tmp10*_tmp8
-    _tmp12 = (1/2)*m_w
-    _tmp13 = 1/b**2
-    _tmp14 = _tmp13*_tmp7
-    _tmp15 = (1/8)*I_c
-    _tmp16 = _tmp10*_tmp13
-    _tmp17 = (1/4)*I_m
-    _tmp18 = _tmp13*d**2
+    # Intermediate terms (7)
+    _tmp0 = r**2
+    _tmp1 = 1/b**2
+    _tmp2 = I_c*_tmp1
+    _tmp3 = 2*I_m*_tmp1
+    _tmp4 = _tmp1*d**2
+    _tmp5 = _tmp0*m_c
+    _tmp6 = (1/2)*I_w + (1/8)*_tmp0*_tmp2 + (1/8)*_tmp0*_tmp3 + (1/2)*_tmp0*m_w + (1/8)*_tmp4*_tmp5 + (1/8)*_tmp5
     # Outputs
     _out = np.zeros(_batch + (1,))
-    _out[..., 0] = -I_c*_tmp13*_tmp5 - 1/2*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9
-    # Total ops: 53
+    _out[..., 0] = (1/4)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp2 - _tmp3 - _tmp4*m_c + m_c) + _tmp6*theta_l_dot**2 + _tmp6*theta_r_dot**2
+    # Total ops: 38
     return _out[..., 0]
 
 
@@ -624,11 +582,11 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp9 = _tmp6*d**2
     _tmp10 = I_w + (1/2)*_tmp3*_tmp8 + _tmp3*m_w + _tmp4*_tmp7 + _tmp5*_tmp9 + _tmp5
     _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c)
-    _tmp12 = r**3
-    _tmp13 = (1/4)*_tmp12*_tmp6*d*m_c
+    _tmp12 = theta_l_dot - theta_r_dot
+    _tmp13 = (1/4)*_tmp6*d*m_c*r**3
     _qdot = [_tmp1*theta_l_dot + _tmp1*theta_r_dot, _tmp2*theta_l_dot + _tmp2*theta_r_dot, theta_r_dot, theta_l_dot, ]
     _Mr = [[_tmp10, _tmp11, ], [_tmp11, _tmp10, ], ]
-    _Vr = [(1/4)*_tmp12*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp13*theta_l_dot**2, _tmp13*theta_l_dot*theta_r_dot - _tmp13*theta_r_dot**2, ]
+    _Vr = [-_tmp12*_tmp13*theta_l_dot, _tmp12*_tmp13*theta_r_dot, ]
     _rhs = _sub(_tau, _Vr)
     _a0_0 = _Mr[0][0]
     _a0_1 = _Mr[0][1]
@@ -679,8 +637,8 @@ def forward_dynamics(q, eta, tau, p):
     _tmp9 = _tmp6*d**2
     _tmp10 = I_w + (1/2)*_tmp3*_tmp8 + _tmp3*m_w + _tmp4*_tmp7 + _tmp5*_tmp9 + _tmp5
     _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c)
-    _tmp12 = r**3
-    _tmp13 = (1/4)*_tmp12*_tmp6*d*m_c
+    _tmp12 = theta_l_dot - theta_r_dot
+    _tmp13 = (1/4)*_tmp6*d*m_c*r**3
     # Outputs
     _qdot = np.zeros(_batch + (4,))
     _qdot[..., 0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot
@@ -693,8 +651,8 @@ def forward_dynamics(q, eta, tau, p):
     _Mr[..., 1, 0] = _tmp11
     _Mr[..., 1, 1] = _tmp10
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = (1/4)*_tmp12*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp13*theta_l_dot**2
-    _Vr[..., 1] = _tmp13*theta_l_dot*theta_r_dot - _tmp13*theta_r_dot**2
+    _Vr[..., 0] = -_tmp12*_tmp13*theta_l_dot
+    _Vr[..., 1] = _tmp12*_tmp13*theta_r_dot
     _rhs = _tau - _Vr
     # _etad = _Mr^-1 _rhs (adjugate over determinant)
     _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Mr.reshape(_batch + (4,)))
@@ -705,7 +663,7 @@ def forward_dynamics(q, eta, tau, p):
     _etad[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
     _etad[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     _out = np.concatenate([_qdot, _etad], axis=-1)
-    # Total ops: 55
+    # Total ops: 47
     return _out
 
 
@@ -722,10 +680,10 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp6 = _tmp3*d**2
     _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
     _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
-    _tmp9 = r**3
-    _tmp10 = (1/4)*_tmp3*_tmp9*d*m_c
+    _tmp9 = theta_l_dot - theta_r_dot
+    _tmp10 = (1/4)*_tmp3*d*m_c*r**3
     _Mr = [[_tmp7, _tmp8, ], [_tmp8, _tmp7, ], ]
-    _Vr = [-_tmp10*theta_l_dot**2 + (1/4)*_tmp3*_tmp9*d*m_c*theta_l_dot*theta_r_dot, _tmp10*theta_l_dot*theta_r_dot - _tmp10*theta_r_dot**2, ]
+    _Vr = [-_tmp10*_tmp9*theta_l_dot, _tmp10*_tmp9*theta_r_dot, ]
     _Mu = _matvec(_Mr, _u)
     _out = _add(_Mu, _Vr)
     return _out
@@ -761,8 +719,8 @@ def linearizing_torque(q, eta, u, p):
     _tmp6 = _tmp3*d**2
     _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
     _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
-    _tmp9 = r**3
-    _tmp10 = (1/4)*_tmp3*_tmp9*d*m_c
+    _tmp9 = theta_l_dot - theta_r_dot
+    _tmp10 = (1/4)*_tmp3*d*m_c*r**3
     # Outputs
     _Mr = np.zeros(_batch + (2, 2))
     _Mr[..., 0, 0] = _tmp7
@@ -770,11 +728,11 @@ def linearizing_torque(q, eta, u, p):
     _Mr[..., 1, 0] = _tmp8
     _Mr[..., 1, 1] = _tmp7
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -_tmp10*theta_l_dot**2 + (1/4)*_tmp3*_tmp9*d*m_c*theta_l_dot*theta_r_dot
-    _Vr[..., 1] = _tmp10*theta_l_dot*theta_r_dot - _tmp10*theta_r_dot**2
+    _Vr[..., 0] = -_tmp10*_tmp9*theta_l_dot
+    _Vr[..., 1] = _tmp10*_tmp9*theta_r_dot
     _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 44
+    # Total ops: 36
     return _out
 
 
@@ -1168,12 +1126,12 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp20 = _tmp15*d**2
     _tmp21 = I_w + (1/2)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17
     _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c)
-    _tmp23 = r**3
-    _tmp24 = (1/4)*_tmp15*_tmp23*d*m_c
+    _tmp23 = theta_l_dot - theta_r_dot
+    _tmp24 = (1/4)*_tmp15*d*m_c*r**3
     _Phi = [[(1/2)*_tmp0*r - _tmp6, _tmp6 + _tmp7, ], [_tmp3 + _tmp8, (1/2)*_tmp1*r - _tmp8, ], ]
     _drift = [_tmp0*_tmp16 + _tmp1*_tmp11*_tmp14, -_tmp0*_tmp11*_tmp14 + _tmp1*_tmp16, ]
     _Mr = [[_tmp21, _tmp22, ], [_tmp22, _tmp21, ], ]
-    _Vr = [(1/4)*_tmp15*_tmp23*d*m_c*theta_l_dot*theta_r_dot - _tmp24*_tmp9, -_tmp10*_tmp24 + _tmp24*theta_l_dot*theta_r_dot, ]
+    _Vr = [-_tmp23*_tmp24*theta_l_dot, _tmp23*_tmp24*theta_r_dot, ]
     _e = _sub(_v, _drift)
     _a0_0 = _Phi[0][0]
     _a0_1 = _Phi[0][1]
@@ -1236,8 +1194,8 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _tmp20 = _tmp15*d**2
     _tmp21 = I_w + (1/2)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17
     _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c)
-    _tmp23 = r**3
-    _tmp24 = (1/4)*_tmp15*_tmp23*d*m_c
+    _tmp23 = theta_l_dot - theta_r_dot
+    _tmp24 = (1/4)*_tmp15*d*m_c*r**3
     # Outputs
     _Phi = np.zeros(_batch + (2, 2))
     _Phi[..., 0, 0] = (1/2)*_tmp0*r - _tmp6
@@ -1253,8 +1211,8 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _Mr[..., 1, 0] = _tmp22
     _Mr[..., 1, 1] = _tmp21
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = (1/4)*_tmp15*_tmp23*d*m_c*theta_l_dot*theta_r_dot - _tmp24*_tmp9
-    _Vr[..., 1] = -_tmp10*_tmp24 + _tmp24*theta_l_dot*theta_r_dot
+    _Vr[..., 0] = -_tmp23*_tmp24*theta_l_dot
+    _Vr[..., 1] = _tmp23*_tmp24*theta_r_dot
     _e = _v - _drift
     # _uu = _Phi^-1 _e (adjugate over determinant)
     _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
@@ -1266,7 +1224,7 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 78
+    # Total ops: 72
     return _out
 
 
@@ -2280,12 +2238,12 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp115 = _tmp60*d**2
     _tmp116 = I_w + _tmp112*_tmp115 + _tmp112 + _tmp113*_tmp64 + (1/2)*_tmp114*_tmp63 + _tmp63*m_w
     _tmp117 = _tmp64*(-_tmp113 - 2*_tmp114 - _tmp115*m_c + m_c)
-    _tmp118 = r**3
-    _tmp119 = _tmp118*_tmp85*d*m_c
+    _tmp118 = theta_l_dot - theta_r_dot
+    _tmp119 = _tmp85*d*m_c*r**3
     _Phi = [[_tmp16 + _tmp20*(-_tmp19 + y0 - yf) + _tmp24*(_tmp23 + _tmp7), _tmp16 + _tmp20*(_tmp10 + _tmp19) + _tmp24*(-_tmp23 + x0 - xf), ], [_tmp14, _tmp14, ], ]
     _drift = [_tmp11*_tmp94*((1/4)*L*_tmp26*_tmp60*yf + (1/2)*L*_tmp26*_tmp88*yf + (1/4)*L*_tmp31*_tmp60*yf + (1/2)*L*_tmp31*_tmp88*yf + (1/2)*L*_tmp60*theta_l_dot*theta_r_dot*y0 + L*_tmp88*theta_l_dot*theta_r_dot*yf + (1/2)*_tmp0*_tmp17*_tmp26*_tmp88*xf + (1/2)*_tmp0*_tmp17*_tmp31*_tmp88*x0 + (1/4)*_tmp17*_tmp26*x0 + (1/4)*_tmp17*_tmp31*xf - _tmp26*_tmp93*x0 - _tmp76*_tmp78 - _tmp77*_tmp93 - _tmp79*xf - _tmp80*_tmp82 - _tmp84*_tmp85 - _tmp84*_tmp90 - _tmp85*_tmp87 - _tmp87*_tmp90 - _tmp89*y0) + (1/8)*_tmp25*_tmp63*(-_tmp46*_tmp61 + _tmp46 - _tmp47*_tmp61 + _tmp47 + _tmp48*_tmp61 - _tmp48 + _tmp49*_tmp61 - _tmp49 - _tmp51*_tmp61 + _tmp51 + _tmp52*_tmp61 - _tmp52 - _tmp54*_tmp61 + _tmp54 + _tmp55*_tmp61 - _tmp55 + _tmp56*_tmp61 - _tmp56 + _tmp57*_tmp61 - _tmp57 - _tmp58*_tmp61 + _tmp58 - _tmp59*_tmp61 + _tmp59 + _tmp61*_tmp66 - _tmp61*_tmp67 - _tmp61*_tmp68 - _tmp61*_tmp69 + _tmp61*_tmp70 + _tmp61*_tmp71 + _tmp66 - _tmp67 - _tmp68 - _tmp69 + _tmp70 + _tmp71 + _tmp72*_tmp73 - _tmp72*_tmp75 - _tmp72*_tmp76 + _tmp72*_tmp77 - _tmp73*_tmp74 + _tmp74*_tmp75 + _tmp74*_tmp76 - _tmp74*_tmp77)*math.cos(_tmp62) + _tmp25*_tmp64*(_tmp18*_tmp46 + _tmp18*_tmp47 + _tmp18*_tmp48 + _tmp18*_tmp49 + _tmp18*_tmp51 - _tmp18*_tmp52 - _tmp18*_tmp54 + _tmp18*_tmp55 - _tmp18*_tmp56 - _tmp18*_tmp57 - _tmp18*_tmp58 - _tmp18*_tmp59 - _tmp28*_tmp61 + _tmp28 - _tmp30*_tmp61 + _tmp30 - _tmp32*_tmp61 + _tmp32 - _tmp33*_tmp61 + _tmp33 - _tmp37*_tmp61 - _tmp37 + _tmp38*_tmp61 + _tmp38 + _tmp39*_tmp61 + _tmp39 - _tmp41*_tmp61 - _tmp41 + _tmp42*_tmp61 - _tmp42 + _tmp43*_tmp61 - _tmp43 + _tmp44*_tmp61 - _tmp44 + _tmp45*_tmp61 - _tmp45)*math.sin(_tmp62) + _tmp8*_tmp94*(_tmp100*_tmp83 + _tmp100*_tmp86 + _tmp101*_tmp26 - _tmp101*_tmp31 - _tmp102*_tmp26 + _tmp102*_tmp31 - _tmp79*y0 + _tmp79*yf + _tmp83*_tmp98 - _tmp85*_tmp97 - _tmp85*_tmp99 + _tmp86*_tmp98 - _tmp89*x0 + _tmp89*xf - _tmp90*_tmp97 - _tmp90*_tmp99 + _tmp95*y0 - _tmp95*yf + _tmp96*x0 - _tmp96*xf) + (1/8)*_tmp94*(2*_tmp0*_tmp1*_tmp60*_tmp88*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp2*_tmp60*_tmp88*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp26*_tmp60*_tmp88*x0*xf + 2*_tmp0*_tmp26*_tmp60*_tmp88*y0*yf + 2*_tmp0*_tmp3*_tmp60*_tmp88*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp31*_tmp60*_tmp88*x0*xf + 2*_tmp0*_tmp31*_tmp60*_tmp88*y0*yf + 2*_tmp0*_tmp4*_tmp60*_tmp88*theta_l_dot*theta_r_dot - _tmp103*_tmp61 - _tmp103 - _tmp104*_tmp61 - _tmp104 - _tmp105*_tmp61 - _tmp105 - _tmp106*_tmp61 - _tmp106 - _tmp107*_tmp61 - _tmp107 - _tmp108*_tmp61 - _tmp108 - _tmp109*_tmp61 - _tmp109 - _tmp110*_tmp61 - _tmp110 - _tmp111*_tmp5*_tmp60 - _tmp111*_tmp6*_tmp60 - _tmp111 + 2*_tmp26*_tmp88*x0*xf + 2*_tmp26*_tmp88*y0*yf + 2*_tmp26 + 2*_tmp31*_tmp88*x0*xf + 2*_tmp31*_tmp88*y0*yf + 2*_tmp31 - _tmp50*_tmp91 - _tmp53*_tmp91 - _tmp68*_tmp88 - _tmp69*_tmp88 - _tmp70*_tmp88 - _tmp71*_tmp88 + 4*_tmp88*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp88*theta_l_dot*theta_r_dot*y0*yf + 4*theta_l_dot*theta_r_dot), 0, ]
     _Mr = [[_tmp116, _tmp117, ], [_tmp117, _tmp116, ], ]
-    _Vr = [(1/4)*_tmp118*_tmp60*d*m_c*theta_l_dot*theta_r_dot - _tmp119*_tmp26, -_tmp119*_tmp31 + _tmp119*_tmp35, ]
+    _Vr = [-_tmp118*_tmp119*theta_l_dot, _tmp118*_tmp119*theta_r_dot, ]
     _e = _sub(_v, _drift)
     _a0_0 = _Phi[0][0]
     _a0_1 = _Phi[0][1]
@@ -2445,8 +2403,8 @@ def circle_linearizing_torque(q, eta, v, c, p):
     _tmp115 = _tmp60*d**2
     _tmp116 = I_w + _tmp112*_tmp115 + _tmp112 + _tmp113*_tmp64 + (1/2)*_tmp114*_tmp63 + _tmp63*m_w
     _tmp117 = _tmp64*(-_tmp113 - 2*_tmp114 - _tmp115*m_c + m_c)
-    _tmp118 = r**3
-    _tmp119 = _tmp118*_tmp85*d*m_c
+    _tmp118 = theta_l_dot - theta_r_dot
+    _tmp119 = _tmp85*d*m_c*r**3
     # Outputs
     _Phi = np.zeros(_batch + (2, 2))
     _Phi[..., 0, 0] = _tmp16 + _tmp20*(-_tmp19 + y0 - yf) + _tmp24*(_tmp23 + _tmp7)
@@ -2461,8 +2419,8 @@ def circle_linearizing_torque(q, eta, v, c, p):
     _Mr[..., 1, 0] = _tmp117
     _Mr[..., 1, 1] = _tmp116
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = (1/4)*_tmp118*_tmp60*d*m_c*theta_l_dot*theta_r_dot - _tmp119*_tmp26
-    _Vr[..., 1] = -_tmp119*_tmp31 + _tmp119*_tmp35
+    _Vr[..., 0] = -_tmp118*_tmp119*theta_l_dot
+    _Vr[..., 1] = _tmp118*_tmp119*theta_r_dot
     _e = _v - _drift
     # _uu = _Phi^-1 _e (adjugate over determinant)
     _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
@@ -2474,7 +2432,7 @@ def circle_linearizing_torque(q, eta, v, c, p):
     _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 577
+    # Total ops: 572
     return _out
 
 
@@ -2921,12 +2879,12 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp22 = _tmp19*d**2
     _tmp23 = I_w + (1/2)*_tmp15*_tmp21 + _tmp15*m_w + _tmp16*_tmp20 + _tmp18*_tmp22 + _tmp18
     _tmp24 = _tmp16*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c)
-    _tmp25 = r**3
-    _tmp26 = (1/4)*_tmp19*_tmp25*d*m_c
+    _tmp25 = theta_l_dot - theta_r_dot
+    _tmp26 = (1/4)*_tmp19*d*m_c*r**3
     _Phi = [[_tmp10*(B - _tmp8) + _tmp7*(A + _tmp2), _tmp10*(B + _tmp8) + _tmp7*(A - _tmp2), ], [_tmp5, _tmp5, ], ]
     _drift = [_tmp17*_tmp3*(2*A*L*_tmp0*theta_l_dot*theta_r_dot - A*_tmp1*_tmp13 + B*_tmp11 - _tmp1*_tmp12 - _tmp14) + _tmp17*_tmp9*(A*_tmp13 + 2*B*L*_tmp0*theta_l_dot*theta_r_dot - B*_tmp1*_tmp11 - _tmp1*_tmp14 - _tmp12), 0, ]
     _Mr = [[_tmp23, _tmp24, ], [_tmp24, _tmp23, ], ]
-    _Vr = [-_tmp13*_tmp26 + (1/4)*_tmp19*_tmp25*d*m_c*theta_l_dot*theta_r_dot, -_tmp11*_tmp26 + _tmp26*theta_l_dot*theta_r_dot, ]
+    _Vr = [-_tmp25*_tmp26*theta_l_dot, _tmp25*_tmp26*theta_r_dot, ]
     _e = _sub(_v, _drift)
     _a0_0 = _Phi[0][0]
     _a0_1 = _Phi[0][1]
@@ -2993,8 +2951,8 @@ def line_linearizing_torque(q, eta, v, c, p):
     _tmp22 = _tmp19*d**2
     _tmp23 = I_w + (1/2)*_tmp15*_tmp21 + _tmp15*m_w + _tmp16*_tmp20 + _tmp18*_tmp22 + _tmp18
     _tmp24 = _tmp16*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c)
-    _tmp25 = r**3
-    _tmp26 = (1/4)*_tmp19*_tmp25*d*m_c
+    _tmp25 = theta_l_dot - theta_r_dot
+    _tmp26 = (1/4)*_tmp19*d*m_c*r**3
     # Outputs
     _Phi = np.zeros(_batch + (2, 2))
     _Phi[..., 0, 0] = _tmp10*(B - _tmp8) + _tmp7*(A + _tmp2)
@@ -3009,8 +2967,8 @@ def line_linearizing_torque(q, eta, v, c, p):
     _Mr[..., 1, 0] = _tmp24
     _Mr[..., 1, 1] = _tmp23
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -_tmp13*_tmp26 + (1/4)*_tmp19*_tmp25*d*m_c*theta_l_dot*theta_r_dot
-    _Vr[..., 1] = -_tmp11*_tmp26 + _tmp26*theta_l_dot*theta_r_dot
+    _Vr[..., 0] = -_tmp25*_tmp26*theta_l_dot
+    _Vr[..., 1] = _tmp25*_tmp26*theta_r_dot
     _e = _v - _drift
     # _uu = _Phi^-1 _e (adjugate over determinant)
     _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
@@ -3022,7 +2980,7 @@ def line_linearizing_torque(q, eta, v, c, p):
     _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 105
+    # Total ops: 99
     return _out
 
 
@@ -4111,12 +4069,12 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp116 = _tmp61*d**2
     _tmp117 = I_w + _tmp113*_tmp116 + _tmp113 + _tmp114*_tmp65 + (1/2)*_tmp115*_tmp64 + _tmp64*m_w
     _tmp118 = _tmp65*(-_tmp114 - 2*_tmp115 - _tmp116*m_c + m_c)
-    _tmp119 = r**3
-    _tmp120 = _tmp119*_tmp86*d*m_c
+    _tmp119 = theta_l_dot - theta_r_dot
+    _tmp120 = _tmp86*d*m_c*r**3
     _Phi = [[_tmp16 + _tmp20*(-_tmp19 + y0 - yf) + _tmp24*(_tmp23 + _tmp7), _tmp16 + _tmp20*(_tmp10 + _tmp19) + _tmp24*(-_tmp23 + x0 - xf), ], [_tmp14*(-_tmp25 + a1 + a2), _tmp14*(_tmp25 + a1 - a2), ], ]
     _drift = [_tmp11*_tmp95*((1/4)*L*_tmp27*_tmp61*yf + (1/2)*L*_tmp27*_tmp89*yf + (1/4)*L*_tmp32*_tmp61*yf + (1/2)*L*_tmp32*_tmp89*yf + (1/2)*L*_tmp61*theta_l_dot*theta_r_dot*y0 + L*_tmp89*theta_l_dot*theta_r_dot*yf + (1/2)*_tmp0*_tmp17*_tmp27*_tmp89*xf + (1/2)*_tmp0*_tmp17*_tmp32*_tmp89*x0 + (1/4)*_tmp17*_tmp27*x0 + (1/4)*_tmp17*_tmp32*xf - _tmp27*_tmp94*x0 - _tmp77*_tmp79 - _tmp78*_tmp94 - _tmp80*xf - _tmp81*_tmp83 - _tmp85*_tmp86 - _tmp85*_tmp91 - _tmp86*_tmp88 - _tmp88*_tmp91 - _tmp90*y0) + (1/8)*_tmp26*_tmp64*(-_tmp47*_tmp62 + _tmp47 - _tmp48*_tmp62 + _tmp48 + _tmp49*_tmp62 - _tmp49 + _tmp50*_tmp62 - _tmp50 - _tmp52*_tmp62 + _tmp52 + _tmp53*_tmp62 - _tmp53 - _tmp55*_tmp62 + _tmp55 + _tmp56*_tmp62 - _tmp56 + _tmp57*_tmp62 - _tmp57 + _tmp58*_tmp62 - _tmp58 - _tmp59*_tmp62 + _tmp59 - _tmp60*_tmp62 + _tmp60 + _tmp62*_tmp67 - _tmp62*_tmp68 - _tmp62*_tmp69 - _tmp62*_tmp70 + _tmp62*_tmp71 + _tmp62*_tmp72 + _tmp67 - _tmp68 - _tmp69 - _tmp70 + _tmp71 + _tmp72 + _tmp73*_tmp74 - _tmp73*_tmp76 - _tmp73*_tmp77 + _tmp73*_tmp78 - _tmp74*_tmp75 + _tmp75*_tmp76 + _tmp75*_tmp77 - _tmp75*_tmp78)*math.cos(_tmp63) + _tmp26*_tmp65*(_tmp18*_tmp47 + _tmp18*_tmp48 + _tmp18*_tmp49 + _tmp18*_tmp50 + _tmp18*_tmp52 - _tmp18*_tmp53 - _tmp18*_tmp55 + _tmp18*_tmp56 - _tmp18*_tmp57 - _tmp18*_tmp58 - _tmp18*_tmp59 - _tmp18*_tmp60 - _tmp29*_tmp62 + _tmp29 - _tmp31*_tmp62 + _tmp31 - _tmp33*_tmp62 + _tmp33 - _tmp34*_tmp62 + _tmp34 - _tmp38*_tmp62 - _tmp38 + _tmp39*_tmp62 + _tmp39 + _tmp40*_tmp62 + _tmp40 - _tmp42*_tmp62 - _tmp42 + _tmp43*_tmp62 - _tmp43 + _tmp44*_tmp62 - _tmp44 + _tmp45*_tmp62 - _tmp45 + _tmp46*_tmp62 - _tmp46)*math.sin(_tmp63) + _tmp8*_tmp95*(-_tmp100*_tmp86 - _tmp100*_tmp91 + _tmp101*_tmp84 + _tmp101*_tmp87 + _tmp102*_tmp27 - _tmp102*_tmp32 - _tmp103*_tmp27 + _tmp103*_tmp32 - _tmp80*y0 + _tmp80*yf + _tmp84*_tmp99 - _tmp86*_tmp98 + _tmp87*_tmp99 - _tmp90*x0 + _tmp90*xf - _tmp91*_tmp98 + _tmp96*y0 - _tmp96*yf + _tmp97*x0 - _tmp97*xf) + (1/8)*_tmp95*(2*_tmp0*_tmp1*_tmp61*_tmp89*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp2*_tmp61*_tmp89*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp27*_tmp61*_tmp89*x0*xf + 2*_tmp0*_tmp27*_tmp61*_tmp89*y0*yf + 2*_tmp0*_tmp3*_tmp61*_tmp89*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp32*_tmp61*_tmp89*x0*xf + 2*_tmp0*_tmp32*_tmp61*_tmp89*y0*yf + 2*_tmp0*_tmp4*_tmp61*_tmp89*theta_l_dot*theta_r_dot - _tmp104*_tmp62 - _tmp104 - _tmp105*_tmp62 - _tmp105 - _tmp106*_tmp62 - _tmp106 - _tmp107*_tmp62 - _tmp107 - _tmp108*_tmp62 - _tmp108 - _tmp109*_tmp62 - _tmp109 - _tmp110*_tmp62 - _tmp110 - _tmp111*_tmp62 - _tmp111 - _tmp112*_tmp5*_tmp61 - _tmp112*_tmp6*_tmp61 - _tmp112 + 2*_tmp27*_tmp89*x0*xf + 2*_tmp27*_tmp89*y0*yf + 2*_tmp27 + 2*_tmp32*_tmp89*x0*xf + 2*_tmp32*_tmp89*y0*yf + 2*_tmp32 - _tmp51*_tmp92 - _tmp54*_tmp92 - _tmp69*_tmp89 - _tmp70*_tmp89 - _tmp71*_tmp89 - _tmp72*_tmp89 + 4*_tmp89*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp89*theta_l_dot*theta_r_dot*y0*yf + 4*theta_l_dot*theta_r_dot), 0, ]
     _Mr = [[_tmp117, _tmp118, ], [_tmp118, _tmp117, ], ]
-    _Vr = [(1/4)*_tmp119*_tmp61*d*m_c*theta_l_dot*theta_r_dot - _tmp120*_tmp27, -_tmp120*_tmp32 + _tmp120*_tmp36, ]
+    _Vr = [-_tmp119*_tmp120*theta_l_dot, _tmp119*_tmp120*theta_r_dot, ]
     _e = _sub(_v, _drift)
     _a0_0 = _Phi[0][0]
     _a0_1 = _Phi[0][1]
@@ -4277,8 +4235,8 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     _tmp116 = _tmp61*d**2
     _tmp117 = I_w + _tmp113*_tmp116 + _tmp113 + _tmp114*_tmp65 + (1/2)*_tmp115*_tmp64 + _tmp64*m_w
     _tmp118 = _tmp65*(-_tmp114 - 2*_tmp115 - _tmp116*m_c + m_c)
-    _tmp119 = r**3
-    _tmp120 = _tmp119*_tmp86*d*m_c
+    _tmp119 = theta_l_dot - theta_r_dot
+    _tmp120 = _tmp86*d*m_c*r**3
     # Outputs
     _Phi = np.zeros(_batch + (2, 2))
     _Phi[..., 0, 0] = _tmp16 + _tmp20*(-_tmp19 + y0 - yf) + _tmp24*(_tmp23 + _tmp7)
@@ -4293,8 +4251,8 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     _Mr[..., 1, 0] = _tmp118
     _Mr[..., 1, 1] = _tmp117
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = (1/4)*_tmp119*_tmp61*d*m_c*theta_l_dot*theta_r_dot - _tmp120*_tmp27
-    _Vr[..., 1] = -_tmp120*_tmp32 + _tmp120*_tmp36
+    _Vr[..., 0] = -_tmp119*_tmp120*theta_l_dot
+    _Vr[..., 1] = _tmp119*_tmp120*theta_r_dot
     _e = _v - _drift
     # _uu = _Phi^-1 _e (adjugate over determinant)
     _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
@@ -4306,7 +4264,7 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 584
+    # Total ops: 579
     return _out
 
 
@@ -4786,12 +4744,12 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp23 = _tmp20*d**2
     _tmp24 = I_w + (1/2)*_tmp16*_tmp22 + _tmp16*m_w + _tmp17*_tmp21 + _tmp19*_tmp23 + _tmp19
     _tmp25 = _tmp17*(-_tmp21 - 2*_tmp22 - _tmp23*m_c + m_c)
-    _tmp26 = r**3
-    _tmp27 = (1/4)*_tmp20*_tmp26*d*m_c
+    _tmp26 = theta_l_dot - theta_r_dot
+    _tmp27 = (1/4)*_tmp20*d*m_c*r**3
     _Phi = [[_tmp10*(B - _tmp8) + _tmp7*(A + _tmp2), _tmp10*(B + _tmp8) + _tmp7*(A - _tmp2), ], [_tmp5*(-_tmp11 + a1 + a2), _tmp5*(_tmp11 + a1 - a2), ], ]
     _drift = [_tmp18*_tmp3*(2*A*L*_tmp0*theta_l_dot*theta_r_dot - A*_tmp1*_tmp14 + B*_tmp12 - _tmp1*_tmp13 - _tmp15) + _tmp18*_tmp9*(A*_tmp14 + 2*B*L*_tmp0*theta_l_dot*theta_r_dot - B*_tmp1*_tmp12 - _tmp1*_tmp15 - _tmp13), 0, ]
     _Mr = [[_tmp24, _tmp25, ], [_tmp25, _tmp24, ], ]
-    _Vr = [-_tmp14*_tmp27 + (1/4)*_tmp20*_tmp26*d*m_c*theta_l_dot*theta_r_dot, -_tmp12*_tmp27 + _tmp27*theta_l_dot*theta_r_dot, ]
+    _Vr = [-_tmp26*_tmp27*theta_l_dot, _tmp26*_tmp27*theta_r_dot, ]
     _e = _sub(_v, _drift)
     _a0_0 = _Phi[0][0]
     _a0_1 = _Phi[0][1]
@@ -4859,8 +4817,8 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     _tmp23 = _tmp20*d**2
     _tmp24 = I_w + (1/2)*_tmp16*_tmp22 + _tmp16*m_w + _tmp17*_tmp21 + _tmp19*_tmp23 + _tmp19
     _tmp25 = _tmp17*(-_tmp21 - 2*_tmp22 - _tmp23*m_c + m_c)
-    _tmp26 = r**3
-    _tmp27 = (1/4)*_tmp20*_tmp26*d*m_c
+    _tmp26 = theta_l_dot - theta_r_dot
+    _tmp27 = (1/4)*_tmp20*d*m_c*r**3
     # Outputs
     _Phi = np.zeros(_batch + (2, 2))
     _Phi[..., 0, 0] = _tmp10*(B - _tmp8) + _tmp7*(A + _tmp2)
@@ -4875,8 +4833,8 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     _Mr[..., 1, 0] = _tmp25
     _Mr[..., 1, 1] = _tmp24
     _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -_tmp14*_tmp27 + (1/4)*_tmp20*_tmp26*d*m_c*theta_l_dot*theta_r_dot
-    _Vr[..., 1] = -_tmp12*_tmp27 + _tmp27*theta_l_dot*theta_r_dot
+    _Vr[..., 0] = -_tmp26*_tmp27*theta_l_dot
+    _Vr[..., 1] = _tmp26*_tmp27*theta_r_dot
     _e = _v - _drift
     # _uu = _Phi^-1 _e (adjugate over determinant)
     _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
@@ -4888,5 +4846,5 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
     _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 112
+    # Total ops: 106
     return _out
