@@ -8,7 +8,9 @@ measured in one run on this machine; writes ``out/bench/bench.md`` and ``bench.j
    batched per state over N states (default 100,000) where the tool takes arrays, nhgen C on
    one and on every core.
 2. Derivation: ``python -m derive`` for all models cold (``--force``) and cached (nothing
-   changed), per model; the C build cold and cached (what ``make derive`` adds).
+   changed), per model; the C build cold and cached (what ``make derive`` adds). In-process
+   per stage (checks, dynamics, outputs, emission) beside sympy.physics.mechanics'
+   KanesMethod on the same model (bench/kanes.py), and the operation count of every kernel.
 3. Scenarios: wall time of every scenario under ``scenarios/`` per backend (numpy, c; the
    paper-000 path-following ones also on plain-lambdify kernels), through ``runtime.sim``.
 
@@ -121,6 +123,31 @@ def derivation_times(models: list[str], tmp: Path) -> dict[str, Any]:
     res["make_derive_cold_s"] = res["cold_total_s"] + res["c_build_cold_total_s"]
     res["make_derive_cached_s"] = res["cached_total_s"] + res["c_build_cached_total_s"]
     return res
+
+
+def engine_times(model: str) -> dict[str, Any]:
+    """In-process derivation stages and emission of one model (fresh: the planar-form memo
+    cleared), KanesMethod's kanes_equations + mass matrix + forcing on the same bodies and
+    constraints (the anchor), and the operation count of every kernel."""
+    from bench import kanes
+    from derive.derivation import derive
+    from derive.emit.render import render_model
+    from derive.mechanics import planar
+    from derive.models import load
+
+    planar._MEMO.clear()
+    stages: dict[str, float] = {}
+    t0 = time.perf_counter()
+    dv = derive(load(model), stages)
+    stages["derive"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    files = render_model(dv, "bench")
+    stages["emit"] = time.perf_counter() - t0
+    stages["total"] = stages["derive"] + stages["emit"]
+    stages["kanes_s"] = min(kanes.build(dv.model, dv.S).seconds for _ in range(2))
+    man = json.loads(files["manifest.json"])
+    stages["ops"] = {k["name"]: k["ops"] for k in man["kernels"]}
+    return stages
 
 
 # --------------------------------------------------------------------------------- kernels
@@ -327,6 +354,10 @@ def _cell(row: dict[str, Any] | None, key: str, fmt: str) -> str:
     return fmt.format(v) + wrong
 
 
+CORE_OPS = ("mass_matrix", "bias", "reduced_mass_matrix", "reduced_bias", "kinetic_energy",
+            "forward_dynamics")
+
+
 def markdown(res: dict[str, Any]) -> str:
     models = list(res["kernels"])
     env = res["environment"]
@@ -385,6 +416,26 @@ def markdown(res: dict[str, Any]) -> str:
                     cells.append(f"{r['run_scenario_s']:.3f}{loop}")
             lines.append(f"| {name} | " + " | ".join(cells) + " |")
         lines.append("")
+    e = res.get("engine")
+    if e:
+        lines += ["## Derivation in-process, per stage [s], beside KanesMethod", "",
+                  "KanesMethod: sympy.physics.mechanics on the same bodies and velocity "
+                  "constraints (dependent speeds), kanes_equations + mass matrix + forcing, "
+                  "unsimplified (bench/kanes.py). nhgen's dynamics: M, V, E, M', V', T in "
+                  "canonical planar form; checks: declarations, A, S.", "",
+                  "| model | checks | dynamics | KanesMethod | outputs | emission | total |",
+                  "|---|---|---|---|---|---|---|"]
+        for m, r in e.items():
+            lines.append(f"| {m} | {r['checks']:.2f} | {r['dynamics']:.2f} | "
+                         f"{r['kanes_s']:.2f} | {r['outputs']:.2f} | {r['emit']:.2f} | "
+                         f"{r['total']:.2f} |")
+        lines += ["", "Operations per kernel (sympy count_ops after CSE):", "",
+                  "| model | " + " | ".join(CORE_OPS) + " | all kernels |",
+                  "|---|" + "---|" * (len(CORE_OPS) + 1)]
+        for m, r in e.items():
+            lines.append(f"| {m} | " + " | ".join(str(r["ops"].get(k, "-")) for k in CORE_OPS)
+                         + f" | {sum(r['ops'].values())} |")
+        lines.append("")
     cl = res.get("compiled_loop")
     if cl and cl.get("available"):
         lines += [f"Compiled closed loop (`wmr_circle_rk4_track`: output, linearizing torque, "
@@ -438,6 +489,12 @@ def targets(res: dict[str, Any]) -> list[dict[str, Any]]:
                                 f"({sw['runs_per_second']:.0f} runs/s, {sw['backend']} kernels, "
                                 f"{sw['workers']} worker processes)",
                     "met": sw["runs"] >= 10000 and sw["wall_time"] < 60})
+    for m, r in res.get("engine", {}).items():
+        out.append({"target": f"{m}: derivation + emission <= 5 s (in-process)",
+                    "measured": f"{r['total']:.2f} s", "met": r["total"] <= 5})
+        out.append({"target": f"{m}: dynamics no slower than KanesMethod",
+                    "measured": f"{r['dynamics']:.2f} s vs {r['kanes_s']:.2f} s",
+                    "met": r["dynamics"] <= r["kanes_s"]})
     d = res.get("derive")
     if d and "make_derive_cold_s" in d:
         out.append({"target": "make derive, all models, cold <= 30 s",
@@ -477,6 +534,12 @@ def main(argv: list[str] | None = None) -> int:
             res["derive"] = derivation_times(models, tmp)
             print(f"  cold {res['derive'].get('cold_total_s', 0):.1f} s, cached "
                   f"{res['derive'].get('cached_total_s', 0):.2f} s", flush=True)
+        res["engine"] = {}
+        for m in models:
+            res["engine"][m] = engine_times(m)
+            print(f"{m}: derivation {res['engine'][m]['derive']:.2f} s, emission "
+                  f"{res['engine'][m]['emit']:.2f} s, KanesMethod "
+                  f"{res['engine'][m]['kanes_s']:.2f} s", flush=True)
         dvs = {}
         res["kernels"] = {}
         for m in models:

@@ -10,6 +10,7 @@ import ast
 import hashlib
 import os
 import pickle
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -43,19 +44,34 @@ class Derivation:
     families: tuple[outputs.FamilyAnalysis, ...]
 
 
-def derive(model: Model) -> Derivation:
-    """Derive everything the kernels and the report need, checking the model on the way."""
+def derive(model: Model, timings: dict | None = None) -> Derivation:
+    """Derive everything the kernels and the report need, checking the model on the way.
+
+    ``timings``, if given, receives the seconds of each stage: "checks" (declarations, A, S),
+    "dynamics" (M, V, E, M', V', T) and "outputs" (every family).
+    """
+    clock = [time.perf_counter()]
+
+    def lap(stage: str) -> None:
+        now = time.perf_counter()
+        if timings is not None:
+            timings[stage] = now - clock[0]
+        clock[0] = now
+
     checks.check_model(model)
     A = constraints.constraint_matrix(model)
     S = constraints.null_space(model, A)
     gram_det = constraints.check_null_space(model, A, S)
+    lap("checks")
     M = lagrangian.mass_matrix(model)
     V = lagrangian.christoffel_bias(model, M)
     E = lagrangian.input_matrix(model)
     M_red, V_red = reduced.reduced_mass_and_bias(model, S)
     E_red = (S.T * E).applyfunc(canon)
     T = quadratic_form(sp.Matrix([(model.eta.T * M_red * model.eta)[0] / 2]), list(model.eta))[0]
+    lap("dynamics")
     families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
+    lap("outputs")
     return Derivation(model, M, V, E, A, S, gram_det, M_red, V_red, E_red, T, families)
 
 
