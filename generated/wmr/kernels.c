@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:90b83b1ff870fe6ffcad5bfa0e733b0fbb30b481763f733f95e0676899a08638
+// inputs:   sha256:10b0d815a6f1a03707f7f7502004edcb8338572fd3ded591c97e2c165b2a01c2
 // content:  sha256:7af84ee05575de4159e1fd10e33e67b8772a703196b87061c1b62049e586ec67
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

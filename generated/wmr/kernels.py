@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:90b83b1ff870fe6ffcad5bfa0e733b0fbb30b481763f733f95e0676899a08638
+# inputs:   sha256:10b0d815a6f1a03707f7f7502004edcb8338572fd3ded591c97e2c165b2a01c2
 # content:  sha256:1ac571317ff0de903569c2c9ce7559b7885bd151081af96b40bd61263dc19085
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
