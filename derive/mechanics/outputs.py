@@ -66,6 +66,15 @@ def _simplify(e: sp.Expr) -> sp.Expr:
     return canon(e)
 
 
+def _drift_form(e: sp.Expr) -> sp.Expr:
+    """The drift in canonical form, except under a radical (a distance output): expanding
+    through sqrt triples the terms there (152 -> 510 operations for wmr's circle), and CSE
+    does better on the Lie derivative as formed."""
+    if any(p.exp.is_Rational and p.exp.q != 1 for p in e.atoms(sp.Pow)):
+        return e
+    return _simplify(e)
+
+
 def check_symbols(model: Model, family: OutputFamily) -> tuple[sp.Symbol, ...]:
     """The family's constant symbols; an output using an undeclared symbol is a ModelError."""
     consts = symbols(family.constants)
@@ -159,7 +168,7 @@ def analyse_family(model: Model, family: OutputFamily, S: sp.Matrix) -> FamilyAn
             gain = _lie_g(h, model, family.speeds).applyfunc(_simplify)
             if gain != sp.zeros(*gain.shape):
                 rows.append(gain)
-                drift.append(_simplify(_lie_f(h, model, S)))
+                drift.append(_drift_form(_lie_f(h, model, S)))
                 degrees.append(k + 1)
                 break
             h = _simplify(_lie_f(h, model, S))

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:10b0d815a6f1a03707f7f7502004edcb8338572fd3ded591c97e2c165b2a01c2
-// content:  sha256:7af84ee05575de4159e1fd10e33e67b8772a703196b87061c1b62049e586ec67
+// inputs:   sha256:dcd07529bfb44e9cdb17b093bbabb0dd65bedff7b71fb33fecf03c71f681a338
+// content:  sha256:a63a7385e46e9b07d1ca66a0ac9cc582e87fd4b49ee70e958fa582e5bc0ed9e3
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -2388,106 +2388,44 @@ NHGEN_INLINE void eval_circle_drift(const double *_q, const double *_eta, const 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (95) */
-    const double _tmp0 = (theta_l_dot*theta_l_dot);
-    const double _tmp1 = x0*yf;
-    const double _tmp2 = _tmp0*_tmp1;
-    const double _tmp3 = xf*y0;
-    const double _tmp4 = _tmp0*_tmp3;
-    const double _tmp5 = (theta_r_dot*theta_r_dot);
-    const double _tmp6 = _tmp1*_tmp5;
-    const double _tmp7 = _tmp3*_tmp5;
-    const double _tmp8 = x0*y0;
-    const double _tmp9 = theta_l_dot*theta_r_dot;
-    const double _tmp10 = 2*_tmp9;
-    const double _tmp11 = _tmp10*_tmp8;
-    const double _tmp12 = _tmp1*_tmp10;
-    const double _tmp13 = _tmp10*_tmp3;
-    const double _tmp14 = xf*yf;
-    const double _tmp15 = _tmp10*_tmp14;
-    const double _tmp16 = _tmp0*_tmp8;
-    const double _tmp17 = _tmp0*_tmp14;
-    const double _tmp18 = _tmp5*_tmp8;
-    const double _tmp19 = _tmp14*_tmp5;
-    const double _tmp20 = (y0*y0);
-    const double _tmp21 = _tmp0*_tmp20;
-    const double _tmp22 = (1.0/b);
-    const double _tmp23 = L*_tmp22;
-    const double _tmp24 = (yf*yf);
-    const double _tmp25 = _tmp0*_tmp24;
-    const double _tmp26 = (x0*x0);
-    const double _tmp27 = _tmp26*_tmp5;
-    const double _tmp28 = (xf*xf);
-    const double _tmp29 = _tmp28*_tmp5;
-    const double _tmp30 = 2*_tmp0;
-    const double _tmp31 = x0*xf;
-    const double _tmp32 = _tmp30*_tmp31;
-    const double _tmp33 = y0*yf;
-    const double _tmp34 = _tmp30*_tmp33;
-    const double _tmp35 = 2*_tmp5;
-    const double _tmp36 = _tmp31*_tmp35;
-    const double _tmp37 = _tmp33*_tmp35;
-    const double _tmp38 = _tmp0*_tmp26;
-    const double _tmp39 = _tmp0*_tmp28;
-    const double _tmp40 = _tmp20*_tmp5;
-    const double _tmp41 = _tmp24*_tmp5;
-    const double _tmp42 = (L*L);
-    const double _tmp43 = (1.0/(b*b));
-    const double _tmp44 = _tmp42*_tmp43;
-    const double _tmp45 = 2*phi;
-    const double _tmp46 = (r*r);
-    const double _tmp47 = nhgen_cos(phi);
-    const double _tmp48 = 2*L;
-    const double _tmp49 = nhgen_sin(phi);
-    const double _tmp50 = _tmp20 + _tmp24 + _tmp26 + _tmp28 - 2*_tmp31 - 2*_tmp33 + _tmp42 + _tmp47*_tmp48*(x0 - xf) + _tmp48*_tmp49*(y0 - yf);
-    const double _tmp51 = _tmp46/(_tmp50*sqrt(_tmp50));
-    const double _tmp52 = 4*_tmp9;
-    const double _tmp53 = _tmp31*_tmp52;
-    const double _tmp54 = _tmp33*_tmp52;
-    const double _tmp55 = _tmp10*_tmp26;
-    const double _tmp56 = _tmp10*_tmp28;
-    const double _tmp57 = _tmp10*_tmp20;
-    const double _tmp58 = _tmp10*_tmp24;
-    const double _tmp59 = 4*_tmp23;
-    const double _tmp60 = (1.0/4.0)*_tmp22;
-    const double _tmp61 = _tmp0*_tmp60;
-    const double _tmp62 = _tmp5*x0;
-    const double _tmp63 = (1.0/2.0)*yf;
-    const double _tmp64 = L*_tmp9;
-    const double _tmp65 = _tmp43*_tmp64;
-    const double _tmp66 = L*_tmp0;
-    const double _tmp67 = _tmp66*y0;
-    const double _tmp68 = (1.0/4.0)*_tmp43;
-    const double _tmp69 = L*_tmp5;
-    const double _tmp70 = _tmp69*y0;
-    const double _tmp71 = (1.0/_tmp50);
-    const double _tmp72 = _tmp64*_tmp71;
-    const double _tmp73 = (1.0/2.0)*_tmp71;
-    const double _tmp74 = _tmp42*_tmp71;
-    const double _tmp75 = _tmp22*_tmp74;
-    const double _tmp76 = (1.0/2.0)*_tmp75;
-    const double _tmp77 = _tmp46/sqrt(_tmp50);
-    const double _tmp78 = _tmp5*_tmp60;
-    const double _tmp79 = (1.0/2.0)*_tmp65;
-    const double _tmp80 = _tmp66*x0;
-    const double _tmp81 = _tmp68*xf;
-    const double _tmp82 = L*_tmp62;
-    const double _tmp83 = _tmp73*xf;
-    const double _tmp84 = (1.0/2.0)*_tmp75*y0;
-    const double _tmp85 = _tmp63*_tmp75;
-    const double _tmp86 = _tmp38*_tmp71;
-    const double _tmp87 = _tmp39*_tmp71;
-    const double _tmp88 = _tmp21*_tmp71;
-    const double _tmp89 = _tmp25*_tmp71;
-    const double _tmp90 = _tmp27*_tmp71;
-    const double _tmp91 = _tmp29*_tmp71;
-    const double _tmp92 = _tmp40*_tmp71;
-    const double _tmp93 = _tmp41*_tmp71;
-    const double _tmp94 = _tmp52*_tmp74;
+    /* Intermediate terms (33) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = theta_l_dot + theta_r_dot;
+    const double _tmp2 = (1.0/2.0)*r;
+    const double _tmp3 = L*_tmp1*_tmp2;
+    const double _tmp4 = x0 - xf;
+    const double _tmp5 = nhgen_cos(phi);
+    const double _tmp6 = L*_tmp5;
+    const double _tmp7 = y0 - yf;
+    const double _tmp8 = nhgen_sin(phi);
+    const double _tmp9 = L*_tmp8;
+    const double _tmp10 = (L*L) + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp11 = (1.0/(_tmp10*sqrt(_tmp10)));
+    const double _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7);
+    const double _tmp13 = theta_l_dot*y0;
+    const double _tmp14 = theta_r_dot*yf;
+    const double _tmp15 = L*_tmp0;
+    const double _tmp16 = theta_r_dot*xf;
+    const double _tmp17 = theta_l_dot*xf;
+    const double _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp19 = (1.0/sqrt(_tmp10));
+    const double _tmp20 = _tmp2*_tmp5;
+    const double _tmp21 = _tmp19*_tmp20;
+    const double _tmp22 = L*_tmp0*theta_l_dot*yf + L*_tmp0*theta_r_dot*y0 - _tmp13*_tmp15 - _tmp14*_tmp15 - _tmp16 - _tmp17 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp23 = _tmp2*_tmp8;
+    const double _tmp24 = _tmp19*_tmp23;
+    const double _tmp25 = _tmp18*_tmp23;
+    const double _tmp26 = _tmp20*_tmp22;
+    const double _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp25 + _tmp12*_tmp26 + _tmp12*_tmp3 + _tmp18*_tmp21 - _tmp22*_tmp24);
+    const double _tmp28 = _tmp1*_tmp19;
+    const double _tmp29 = _tmp11*(-_tmp4 - _tmp6);
+    const double _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot;
+    const double _tmp31 = _tmp11*(-_tmp7 - _tmp9);
+    const double _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31);
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp47*_tmp77*(_tmp0*_tmp84 - _tmp0*_tmp85 - _tmp5*_tmp84 + _tmp5*_tmp85 - _tmp61*y0 + _tmp61*yf + _tmp66*_tmp81 + _tmp66*_tmp83 - _tmp68*_tmp80 - _tmp68*_tmp82 + _tmp69*_tmp81 + _tmp69*_tmp83 - _tmp72*x0 + _tmp72*xf - _tmp73*_tmp80 - _tmp73*_tmp82 + _tmp78*y0 - _tmp78*yf + _tmp79*x0 - _tmp79*xf) + _tmp49*_tmp77*((1.0/4.0)*L*_tmp0*_tmp43*yf + (1.0/2.0)*L*_tmp0*_tmp71*yf + (1.0/4.0)*L*_tmp43*_tmp5*yf + (1.0/2.0)*L*_tmp43*theta_l_dot*theta_r_dot*y0 + (1.0/2.0)*L*_tmp5*_tmp71*yf + L*_tmp71*theta_l_dot*theta_r_dot*yf + (1.0/2.0)*_tmp0*_tmp22*_tmp42*_tmp71*xf + (1.0/4.0)*_tmp0*_tmp22*x0 - _tmp0*_tmp76*x0 + (1.0/2.0)*_tmp22*_tmp42*_tmp5*_tmp71*x0 + (1.0/4.0)*_tmp22*_tmp5*xf - _tmp5*_tmp76*xf - _tmp60*_tmp62 - _tmp61*xf - _tmp63*_tmp65 - _tmp67*_tmp68 - _tmp67*_tmp73 - _tmp68*_tmp70 - _tmp70*_tmp73 - _tmp72*y0) + (1.0/4.0)*_tmp51*(-_tmp11*_tmp44 - _tmp11 + _tmp12*_tmp44 + _tmp12 + _tmp13*_tmp44 + _tmp13 - _tmp15*_tmp44 - _tmp15 + _tmp16*_tmp44 - _tmp16 + _tmp17*_tmp44 - _tmp17 + _tmp18*_tmp44 - _tmp18 + _tmp19*_tmp44 - _tmp19 - _tmp2*_tmp44 + _tmp2 + _tmp21*_tmp23 + _tmp23*_tmp25 + _tmp23*_tmp27 + _tmp23*_tmp29 + _tmp23*_tmp32 - _tmp23*_tmp34 - _tmp23*_tmp36 + _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp23*_tmp39 - _tmp23*_tmp40 - _tmp23*_tmp41 - _tmp4*_tmp44 + _tmp4 - _tmp44*_tmp6 - _tmp44*_tmp7 + _tmp6 + _tmp7)*nhgen_sin(_tmp45) + (1.0/8.0)*_tmp51*(_tmp16*_tmp59 + _tmp17*_tmp59 - _tmp18*_tmp59 - _tmp19*_tmp59 - _tmp2*_tmp59 - _tmp21*_tmp44 + _tmp21 - _tmp25*_tmp44 + _tmp25 + _tmp27*_tmp44 - _tmp27 + _tmp29*_tmp44 - _tmp29 - _tmp32*_tmp44 + _tmp32 + _tmp34*_tmp44 - _tmp34 - _tmp36*_tmp44 + _tmp36 + _tmp37*_tmp44 - _tmp37 + _tmp38*_tmp44 - _tmp38 + _tmp39*_tmp44 - _tmp39 - _tmp4*_tmp59 - _tmp40*_tmp44 + _tmp40 - _tmp41*_tmp44 + _tmp41 + _tmp44*_tmp53 - _tmp44*_tmp54 - _tmp44*_tmp55 - _tmp44*_tmp56 + _tmp44*_tmp57 + _tmp44*_tmp58 + _tmp53 - _tmp54 - _tmp55 - _tmp56 + _tmp57 + _tmp58 + _tmp59*_tmp6 + _tmp59*_tmp7)*nhgen_cos(_tmp45) + (1.0/8.0)*_tmp77*(2*_tmp0*_tmp42*_tmp43*_tmp71*x0*xf + 2*_tmp0*_tmp42*_tmp43*_tmp71*y0*yf + 2*_tmp0*_tmp71*x0*xf + 2*_tmp0*_tmp71*y0*yf + 2*_tmp0 + 2*_tmp20*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp24*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp26*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp28*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot - _tmp30*_tmp74 - _tmp31*_tmp43*_tmp94 - _tmp33*_tmp43*_tmp94 - _tmp35*_tmp74 + 2*_tmp42*_tmp43*_tmp5*_tmp71*x0*xf + 2*_tmp42*_tmp43*_tmp5*_tmp71*y0*yf - _tmp44*_tmp86 - _tmp44*_tmp87 - _tmp44*_tmp88 - _tmp44*_tmp89 - _tmp44*_tmp90 - _tmp44*_tmp91 - _tmp44*_tmp92 - _tmp44*_tmp93 + 2*_tmp5*_tmp71*x0*xf + 2*_tmp5*_tmp71*y0*yf + 2*_tmp5 - _tmp55*_tmp71 - _tmp56*_tmp71 - _tmp57*_tmp71 - _tmp58*_tmp71 + 4*_tmp71*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp71*theta_l_dot*theta_r_dot*y0*yf - _tmp86 - _tmp87 - _tmp88 - _tmp89 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp94 + 4*theta_l_dot*theta_r_dot);
-    /* Total ops: 510 */
+    _blk_out[0] = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32);
+    /* Total ops: 132 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2553,7 +2491,7 @@ static const nhgen_arg_meta circle_drift_args_[] = {
 
 static const nhgen_kernel_meta circle_drift_meta_ = {
     "circle_drift", "drift of y^(r) = drift + Phi u (circle)", 4, circle_drift_args_,
-    1, {2, 1}, 2, 510,
+    1, {2, 1}, 2, 132,
 };
 
 const nhgen_kernel_meta *wmr_circle_drift_meta(void)
@@ -2920,165 +2858,80 @@ NHGEN_INLINE void eval_circle_tracking_terms(const double *_q, const double *_et
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (134) */
+    /* Intermediate terms (49) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = y0 - yf;
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = L*_tmp3;
-    const double _tmp5 = x0 - xf;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp6*(theta_l_dot + theta_r_dot);
-    const double _tmp8 = 2*_tmp4;
-    const double _tmp9 = 2*_tmp1;
-    const double _tmp10 = (L*L);
-    const double _tmp11 = (x0*x0);
-    const double _tmp12 = (xf*xf);
-    const double _tmp13 = (y0*y0);
-    const double _tmp14 = (yf*yf);
-    const double _tmp15 = 2*xf;
-    const double _tmp16 = 2*yf;
-    const double _tmp17 = _tmp10 + _tmp11 + _tmp12 + _tmp13 + _tmp14 - _tmp15*x0 - _tmp16*y0;
-    const double _tmp18 = _tmp17 + _tmp2*_tmp9 + _tmp5*_tmp8;
-    const double _tmp19 = (1.0/sqrt(_tmp18));
-    const double _tmp20 = L*_tmp19;
-    const double _tmp21 = theta_l_dot*y0;
-    const double _tmp22 = theta_r_dot*y0;
-    const double _tmp23 = theta_l_dot*yf;
-    const double _tmp24 = theta_r_dot*yf;
-    const double _tmp25 = theta_l_dot*x0;
-    const double _tmp26 = (1.0/b);
-    const double _tmp27 = L*_tmp26;
-    const double _tmp28 = theta_r_dot*xf;
-    const double _tmp29 = theta_l_dot*xf;
-    const double _tmp30 = _tmp19*_tmp6;
-    const double _tmp31 = _tmp0*_tmp30;
-    const double _tmp32 = _tmp3*_tmp30;
-    const double _tmp33 = _tmp20*_tmp6;
-    const double _tmp34 = _tmp27*xf;
-    const double _tmp35 = _tmp27*x0 - _tmp34;
-    const double _tmp36 = _tmp27*y0;
-    const double _tmp37 = _tmp27*yf;
-    const double _tmp38 = _tmp36 - _tmp37;
-    const double _tmp39 = (theta_l_dot*theta_l_dot);
-    const double _tmp40 = x0*yf;
-    const double _tmp41 = _tmp39*_tmp40;
-    const double _tmp42 = xf*y0;
-    const double _tmp43 = _tmp39*_tmp42;
-    const double _tmp44 = (theta_r_dot*theta_r_dot);
-    const double _tmp45 = _tmp40*_tmp44;
-    const double _tmp46 = _tmp42*_tmp44;
-    const double _tmp47 = 2*_tmp25;
-    const double _tmp48 = _tmp22*_tmp47;
-    const double _tmp49 = _tmp24*_tmp47;
-    const double _tmp50 = 2*_tmp29;
-    const double _tmp51 = _tmp22*_tmp50;
-    const double _tmp52 = _tmp24*_tmp50;
-    const double _tmp53 = x0*y0;
-    const double _tmp54 = _tmp39*_tmp53;
-    const double _tmp55 = xf*yf;
-    const double _tmp56 = _tmp39*_tmp55;
-    const double _tmp57 = _tmp44*_tmp53;
-    const double _tmp58 = _tmp44*_tmp55;
-    const double _tmp59 = _tmp13*_tmp39;
-    const double _tmp60 = _tmp14*_tmp39;
-    const double _tmp61 = _tmp11*_tmp44;
-    const double _tmp62 = _tmp12*_tmp44;
-    const double _tmp63 = 2*_tmp39;
-    const double _tmp64 = _tmp34*x0;
-    const double _tmp65 = _tmp36*yf;
-    const double _tmp66 = 2*_tmp44;
-    const double _tmp67 = _tmp11*_tmp39;
-    const double _tmp68 = _tmp12*_tmp39;
-    const double _tmp69 = _tmp13*_tmp44;
-    const double _tmp70 = _tmp14*_tmp44;
-    const double _tmp71 = (1.0/(b*b));
-    const double _tmp72 = _tmp10*_tmp71;
-    const double _tmp73 = 2*phi;
-    const double _tmp74 = (r*r);
-    const double _tmp75 = _tmp74/(_tmp18*sqrt(_tmp18));
-    const double _tmp76 = 4*_tmp25*_tmp28;
-    const double _tmp77 = 4*_tmp21*_tmp24;
-    const double _tmp78 = theta_l_dot*theta_r_dot;
-    const double _tmp79 = 2*_tmp78;
-    const double _tmp80 = _tmp11*_tmp79;
-    const double _tmp81 = _tmp12*_tmp79;
-    const double _tmp82 = _tmp13*_tmp79;
-    const double _tmp83 = _tmp14*_tmp79;
-    const double _tmp84 = x0*xf;
-    const double _tmp85 = _tmp63*_tmp84;
-    const double _tmp86 = y0*yf;
-    const double _tmp87 = _tmp63*_tmp86;
-    const double _tmp88 = _tmp66*_tmp84;
-    const double _tmp89 = _tmp66*_tmp86;
-    const double _tmp90 = 4*_tmp36;
-    const double _tmp91 = _tmp39*x0;
-    const double _tmp92 = 4*_tmp37;
-    const double _tmp93 = _tmp90*xf;
-    const double _tmp94 = _tmp92*xf;
-    const double _tmp95 = _tmp44*x0;
-    const double _tmp96 = (1.0/4.0)*_tmp26;
-    const double _tmp97 = _tmp39*_tmp96;
-    const double _tmp98 = L*theta_r_dot;
-    const double _tmp99 = (1.0/2.0)*_tmp71*_tmp98;
-    const double _tmp100 = L*_tmp39;
-    const double _tmp101 = _tmp100*y0;
-    const double _tmp102 = (1.0/4.0)*_tmp71;
-    const double _tmp103 = L*_tmp44;
-    const double _tmp104 = _tmp103*y0;
-    const double _tmp105 = (1.0/_tmp18);
-    const double _tmp106 = _tmp105*_tmp98;
-    const double _tmp107 = (1.0/2.0)*_tmp105;
-    const double _tmp108 = _tmp10*_tmp105;
-    const double _tmp109 = _tmp108*_tmp26;
-    const double _tmp110 = (1.0/2.0)*_tmp109;
-    const double _tmp111 = _tmp110*_tmp39;
-    const double _tmp112 = _tmp110*_tmp44;
-    const double _tmp113 = _tmp19*_tmp74;
-    const double _tmp114 = _tmp44*_tmp96;
-    const double _tmp115 = _tmp100*x0;
-    const double _tmp116 = _tmp102*xf;
-    const double _tmp117 = L*_tmp95;
-    const double _tmp118 = _tmp107*xf;
-    const double _tmp119 = (1.0/2.0)*_tmp109*yf;
-    const double _tmp120 = _tmp105*_tmp67;
-    const double _tmp121 = _tmp105*_tmp68;
-    const double _tmp122 = _tmp105*_tmp59;
-    const double _tmp123 = _tmp105*_tmp60;
-    const double _tmp124 = _tmp105*_tmp61;
-    const double _tmp125 = _tmp105*_tmp62;
-    const double _tmp126 = _tmp105*_tmp69;
-    const double _tmp127 = _tmp105*_tmp70;
-    const double _tmp128 = _tmp108*_tmp71;
-    const double _tmp129 = 2*x0;
-    const double _tmp130 = 2*y0;
-    const double _tmp131 = _tmp26*_tmp6;
-    const double _tmp132 = _tmp131*(_tmp0*y0 - _tmp0*yf + _tmp3*x0 - _tmp3*xf);
-    const double _tmp133 = _tmp131*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp129 - _tmp16*_tmp4);
+    const double _tmp3 = _tmp1 + _tmp2;
+    const double _tmp4 = nhgen_cos(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = x0 - xf;
+    const double _tmp7 = _tmp5 + _tmp6;
+    const double _tmp8 = (1.0/2.0)*r;
+    const double _tmp9 = _tmp8*(theta_l_dot + theta_r_dot);
+    const double _tmp10 = 2*_tmp5;
+    const double _tmp11 = 2*_tmp1;
+    const double _tmp12 = 2*xf;
+    const double _tmp13 = 2*yf;
+    const double _tmp14 = (L*L) - _tmp12*x0 - _tmp13*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    const double _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14;
+    const double _tmp16 = (1.0/sqrt(_tmp15));
+    const double _tmp17 = L*_tmp16;
+    const double _tmp18 = theta_l_dot*y0;
+    const double _tmp19 = theta_r_dot*yf;
+    const double _tmp20 = (1.0/b);
+    const double _tmp21 = L*_tmp20;
+    const double _tmp22 = theta_r_dot*xf;
+    const double _tmp23 = theta_l_dot*xf;
+    const double _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp25 = _tmp0*_tmp8;
+    const double _tmp26 = _tmp16*_tmp25;
+    const double _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp28 = _tmp4*_tmp8;
+    const double _tmp29 = _tmp16*_tmp28;
+    const double _tmp30 = _tmp17*_tmp8;
+    const double _tmp31 = _tmp21*x0 - _tmp21*xf;
+    const double _tmp32 = _tmp21*y0 - _tmp21*yf;
+    const double _tmp33 = L*_tmp9;
+    const double _tmp34 = (1.0/(_tmp15*sqrt(_tmp15)));
+    const double _tmp35 = _tmp34*(_tmp1*_tmp6 - _tmp2*_tmp5);
+    const double _tmp36 = _tmp24*_tmp25;
+    const double _tmp37 = _tmp27*_tmp28;
+    const double _tmp38 = _tmp20*_tmp8;
+    const double _tmp39 = _tmp38*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp33*_tmp35 + _tmp35*_tmp36 + _tmp35*_tmp37);
+    const double _tmp40 = _tmp16*_tmp9;
+    const double _tmp41 = -_tmp34*_tmp7;
+    const double _tmp42 = _tmp21*theta_l_dot - _tmp21*theta_r_dot;
+    const double _tmp43 = -_tmp3*_tmp34;
+    const double _tmp44 = _tmp25*(_tmp0*_tmp40 - _tmp29*_tmp42 + _tmp33*_tmp43 + _tmp36*_tmp43 + _tmp37*_tmp43) + _tmp28*(_tmp26*_tmp42 + _tmp33*_tmp41 + _tmp36*_tmp41 + _tmp37*_tmp41 + _tmp4*_tmp40);
+    const double _tmp45 = 2*x0;
+    const double _tmp46 = 2*y0;
+    const double _tmp47 = _tmp38*(_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf);
+    const double _tmp48 = _tmp38*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp45 - _tmp13*_tmp5);
     /* Outputs */
     double _blk_out[34] = {0.0};
-    _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
-    _blk_out[1] = _tmp7;
-    _blk_out[2] = _tmp20*_tmp7 + _tmp31*(_tmp21 + _tmp22 - _tmp23 - _tmp24 + _tmp25*_tmp27 + _tmp27*_tmp28 - _tmp27*_tmp29 - _tmp27*theta_r_dot*x0) + _tmp32*(L*_tmp26*theta_l_dot*yf + L*_tmp26*theta_r_dot*y0 - _tmp21*_tmp27 - _tmp24*_tmp27 - _tmp28 - _tmp29 + theta_l_dot*x0 + theta_r_dot*x0);
-    _blk_out[3] = _tmp31*(-_tmp35 + y0 - yf) + _tmp32*(_tmp38 + _tmp5) + _tmp33;
-    _blk_out[4] = _tmp31*(_tmp2 + _tmp35) + _tmp32*(-_tmp38 + x0 - xf) + _tmp33;
-    _blk_out[5] = _tmp6;
-    _blk_out[6] = _tmp6;
-    _blk_out[7] = _tmp0*_tmp113*((1.0/2.0)*L*_tmp105*_tmp39*yf + (1.0/2.0)*L*_tmp105*_tmp44*yf + L*_tmp105*theta_l_dot*theta_r_dot*yf + (1.0/4.0)*L*_tmp39*_tmp71*yf + (1.0/4.0)*L*_tmp44*_tmp71*yf + (1.0/2.0)*L*_tmp71*theta_l_dot*theta_r_dot*y0 + (1.0/2.0)*_tmp10*_tmp105*_tmp26*_tmp39*xf + (1.0/2.0)*_tmp10*_tmp105*_tmp26*_tmp44*x0 - _tmp101*_tmp102 - _tmp101*_tmp107 - _tmp102*_tmp104 - _tmp104*_tmp107 - _tmp106*_tmp21 - _tmp111*x0 - _tmp112*xf - _tmp23*_tmp99 + (1.0/4.0)*_tmp26*_tmp39*x0 + (1.0/4.0)*_tmp26*_tmp44*xf - _tmp95*_tmp96 - _tmp97*xf) + _tmp113*_tmp3*(_tmp100*_tmp116 + _tmp100*_tmp118 - _tmp102*_tmp115 - _tmp102*_tmp117 + _tmp103*_tmp116 + _tmp103*_tmp118 - _tmp106*_tmp25 + _tmp106*_tmp29 - _tmp107*_tmp115 - _tmp107*_tmp117 + _tmp111*y0 - _tmp112*y0 + _tmp114*y0 - _tmp114*yf - _tmp119*_tmp39 + _tmp119*_tmp44 + _tmp25*_tmp99 - _tmp29*_tmp99 - _tmp97*y0 + _tmp97*yf) + (1.0/8.0)*_tmp113*(2*_tmp10*_tmp105*_tmp11*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp105*_tmp12*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp105*_tmp13*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp105*_tmp14*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp105*_tmp39*_tmp71*x0*xf + 2*_tmp10*_tmp105*_tmp39*_tmp71*y0*yf + 2*_tmp10*_tmp105*_tmp44*_tmp71*x0*xf + 2*_tmp10*_tmp105*_tmp44*_tmp71*y0*yf + 2*_tmp105*_tmp39*x0*xf + 2*_tmp105*_tmp39*y0*yf + 2*_tmp105*_tmp44*x0*xf + 2*_tmp105*_tmp44*y0*yf - _tmp105*_tmp80 - _tmp105*_tmp81 - _tmp105*_tmp82 - _tmp105*_tmp83 + 4*_tmp105*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp105*theta_l_dot*theta_r_dot*y0*yf - _tmp108*_tmp63 - _tmp108*_tmp66 - 4*_tmp108*_tmp78 - _tmp120*_tmp72 - _tmp120 - _tmp121*_tmp72 - _tmp121 - _tmp122*_tmp72 - _tmp122 - _tmp123*_tmp72 - _tmp123 - _tmp124*_tmp72 - _tmp124 - _tmp125*_tmp72 - _tmp125 - _tmp126*_tmp72 - _tmp126 - _tmp127*_tmp72 - _tmp127 - _tmp128*_tmp76 - _tmp128*_tmp77 + 2*_tmp39 + 2*_tmp44 + 4*theta_l_dot*theta_r_dot) + (1.0/4.0)*_tmp75*(_tmp27*_tmp59 + _tmp27*_tmp60 + _tmp27*_tmp61 + _tmp27*_tmp62 - _tmp27*_tmp67 - _tmp27*_tmp68 - _tmp27*_tmp69 - _tmp27*_tmp70 - _tmp41*_tmp72 + _tmp41 - _tmp43*_tmp72 + _tmp43 - _tmp45*_tmp72 + _tmp45 - _tmp46*_tmp72 + _tmp46 - _tmp48*_tmp72 - _tmp48 + _tmp49*_tmp72 + _tmp49 + _tmp51*_tmp72 + _tmp51 - _tmp52*_tmp72 - _tmp52 + _tmp54*_tmp72 - _tmp54 + _tmp56*_tmp72 - _tmp56 + _tmp57*_tmp72 - _tmp57 + _tmp58*_tmp72 - _tmp58 + _tmp63*_tmp64 - _tmp63*_tmp65 - _tmp64*_tmp66 + _tmp65*_tmp66)*nhgen_sin(_tmp73) + (1.0/8.0)*_tmp75*(-_tmp39*_tmp93 + _tmp39*_tmp94 + _tmp44*_tmp93 - _tmp44*_tmp94 - _tmp59*_tmp72 + _tmp59 - _tmp60*_tmp72 + _tmp60 + _tmp61*_tmp72 - _tmp61 + _tmp62*_tmp72 - _tmp62 + _tmp67*_tmp72 - _tmp67 + _tmp68*_tmp72 - _tmp68 - _tmp69*_tmp72 + _tmp69 - _tmp70*_tmp72 + _tmp70 + _tmp72*_tmp76 - _tmp72*_tmp77 - _tmp72*_tmp80 - _tmp72*_tmp81 + _tmp72*_tmp82 + _tmp72*_tmp83 - _tmp72*_tmp85 + _tmp72*_tmp87 - _tmp72*_tmp88 + _tmp72*_tmp89 + _tmp76 - _tmp77 - _tmp80 - _tmp81 + _tmp82 + _tmp83 + _tmp85 - _tmp87 + _tmp88 - _tmp89 + _tmp90*_tmp91 - _tmp90*_tmp95 - _tmp91*_tmp92 + _tmp92*_tmp95)*nhgen_cos(_tmp73);
+    _blk_out[0] = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
+    _blk_out[1] = _tmp9;
+    _blk_out[2] = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29;
+    _blk_out[3] = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30;
+    _blk_out[4] = _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30;
+    _blk_out[5] = _tmp8;
+    _blk_out[6] = _tmp8;
+    _blk_out[7] = theta_l_dot*(-_tmp39 + _tmp44) + theta_r_dot*(_tmp39 + _tmp44);
     _blk_out[9] = L;
     _blk_out[10] = r;
-    _blk_out[11] = _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf;
+    _blk_out[11] = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf;
     _blk_out[12] = b;
-    _blk_out[13] = _tmp1*_tmp130 - _tmp1*_tmp16 + _tmp129*_tmp4 - _tmp15*_tmp4 + _tmp17;
+    _blk_out[13] = -_tmp1*_tmp13 + _tmp1*_tmp46 - _tmp12*_tmp5 + _tmp14 + _tmp45*_tmp5;
     _blk_out[22] = _tmp0;
-    _blk_out[23] = -_tmp3;
-    _blk_out[24] = _tmp132;
-    _blk_out[25] = -_tmp132;
-    _blk_out[30] = _tmp129 - _tmp15 + _tmp8;
-    _blk_out[31] = _tmp130 - _tmp16 + _tmp9;
-    _blk_out[32] = _tmp133;
-    _blk_out[33] = -_tmp133;
-    /* Total ops: 643 */
+    _blk_out[23] = -_tmp4;
+    _blk_out[24] = _tmp47;
+    _blk_out[25] = -_tmp47;
+    _blk_out[30] = _tmp10 - _tmp12 + _tmp45;
+    _blk_out[31] = _tmp11 - _tmp13 + _tmp46;
+    _blk_out[32] = _tmp48;
+    _blk_out[33] = -_tmp48;
+    /* Total ops: 209 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3176,7 +3029,7 @@ static const nhgen_arg_meta circle_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta circle_tracking_terms_meta_ = {
     "circle_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)", 4, circle_tracking_terms_args_,
-    1, {34, 1}, 34, 643,
+    1, {34, 1}, 34, 209,
 };
 
 const nhgen_kernel_meta *wmr_circle_tracking_terms_meta(void)
@@ -3209,143 +3062,69 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (120) */
-    const double _tmp0 = (L*L);
-    const double _tmp1 = (x0*x0);
-    const double _tmp2 = (xf*xf);
-    const double _tmp3 = (y0*y0);
-    const double _tmp4 = (yf*yf);
-    const double _tmp5 = x0*xf;
-    const double _tmp6 = y0*yf;
-    const double _tmp7 = x0 - xf;
-    const double _tmp8 = nhgen_cos(phi);
-    const double _tmp9 = 2*L;
-    const double _tmp10 = y0 - yf;
-    const double _tmp11 = nhgen_sin(phi);
-    const double _tmp12 = _tmp0 + _tmp1 + _tmp10*_tmp11*_tmp9 + _tmp2 + _tmp3 + _tmp4 - 2*_tmp5 - 2*_tmp6 + _tmp7*_tmp8*_tmp9;
-    const double _tmp13 = (1.0/sqrt(_tmp12));
-    const double _tmp14 = (1.0/2.0)*r;
-    const double _tmp15 = _tmp13*_tmp14;
-    const double _tmp16 = L*_tmp15;
-    const double _tmp17 = (1.0/b);
-    const double _tmp18 = L*_tmp17;
-    const double _tmp19 = _tmp18*x0 - _tmp18*xf;
-    const double _tmp20 = _tmp11*_tmp15;
-    const double _tmp21 = _tmp18*y0;
-    const double _tmp22 = _tmp18*yf;
-    const double _tmp23 = _tmp21 - _tmp22;
-    const double _tmp24 = _tmp15*_tmp8;
-    const double _tmp25 = (1.0/(_tmp12*sqrt(_tmp12)));
-    const double _tmp26 = (theta_l_dot*theta_l_dot);
-    const double _tmp27 = x0*yf;
-    const double _tmp28 = _tmp26*_tmp27;
-    const double _tmp29 = xf*y0;
-    const double _tmp30 = _tmp26*_tmp29;
-    const double _tmp31 = (theta_r_dot*theta_r_dot);
-    const double _tmp32 = _tmp27*_tmp31;
-    const double _tmp33 = _tmp29*_tmp31;
-    const double _tmp34 = x0*y0;
-    const double _tmp35 = theta_l_dot*theta_r_dot;
-    const double _tmp36 = 2*_tmp35;
-    const double _tmp37 = _tmp34*_tmp36;
-    const double _tmp38 = _tmp27*_tmp36;
-    const double _tmp39 = _tmp29*_tmp36;
-    const double _tmp40 = xf*yf;
-    const double _tmp41 = _tmp36*_tmp40;
-    const double _tmp42 = _tmp26*_tmp34;
-    const double _tmp43 = _tmp26*_tmp40;
-    const double _tmp44 = _tmp31*_tmp34;
-    const double _tmp45 = _tmp31*_tmp40;
-    const double _tmp46 = _tmp26*_tmp3;
-    const double _tmp47 = _tmp26*_tmp4;
-    const double _tmp48 = _tmp1*_tmp31;
-    const double _tmp49 = _tmp2*_tmp31;
-    const double _tmp50 = 2*_tmp26;
-    const double _tmp51 = _tmp5*_tmp50;
-    const double _tmp52 = _tmp50*_tmp6;
-    const double _tmp53 = 2*_tmp31;
-    const double _tmp54 = _tmp5*_tmp53;
-    const double _tmp55 = _tmp53*_tmp6;
-    const double _tmp56 = _tmp1*_tmp26;
-    const double _tmp57 = _tmp2*_tmp26;
-    const double _tmp58 = _tmp3*_tmp31;
-    const double _tmp59 = _tmp31*_tmp4;
-    const double _tmp60 = (1.0/(b*b));
-    const double _tmp61 = _tmp0*_tmp60;
-    const double _tmp62 = 2*phi;
-    const double _tmp63 = (r*r);
-    const double _tmp64 = (1.0/4.0)*_tmp63;
-    const double _tmp65 = 4*_tmp35;
-    const double _tmp66 = _tmp5*_tmp65;
-    const double _tmp67 = _tmp6*_tmp65;
-    const double _tmp68 = _tmp1*_tmp36;
-    const double _tmp69 = _tmp2*_tmp36;
-    const double _tmp70 = _tmp3*_tmp36;
-    const double _tmp71 = _tmp36*_tmp4;
-    const double _tmp72 = 4*_tmp21;
-    const double _tmp73 = _tmp26*x0;
-    const double _tmp74 = 4*_tmp22;
-    const double _tmp75 = _tmp26*xf;
-    const double _tmp76 = _tmp31*x0;
-    const double _tmp77 = _tmp31*xf;
-    const double _tmp78 = (1.0/4.0)*_tmp17;
-    const double _tmp79 = _tmp26*_tmp78;
-    const double _tmp80 = (1.0/2.0)*yf;
-    const double _tmp81 = L*_tmp35;
-    const double _tmp82 = _tmp60*_tmp81;
-    const double _tmp83 = L*_tmp26;
-    const double _tmp84 = _tmp83*y0;
-    const double _tmp85 = (1.0/4.0)*_tmp60;
-    const double _tmp86 = L*_tmp31;
-    const double _tmp87 = _tmp86*y0;
-    const double _tmp88 = (1.0/_tmp12);
-    const double _tmp89 = _tmp81*_tmp88;
-    const double _tmp90 = (1.0/2.0)*_tmp88;
-    const double _tmp91 = _tmp0*_tmp88;
-    const double _tmp92 = _tmp17*_tmp91;
-    const double _tmp93 = (1.0/2.0)*_tmp92;
-    const double _tmp94 = _tmp13*_tmp63;
-    const double _tmp95 = _tmp31*_tmp78;
-    const double _tmp96 = (1.0/2.0)*_tmp82;
-    const double _tmp97 = _tmp83*x0;
-    const double _tmp98 = _tmp85*xf;
-    const double _tmp99 = L*_tmp76;
-    const double _tmp100 = _tmp90*xf;
-    const double _tmp101 = (1.0/2.0)*_tmp92*y0;
-    const double _tmp102 = _tmp80*_tmp92;
-    const double _tmp103 = _tmp56*_tmp88;
-    const double _tmp104 = _tmp57*_tmp88;
-    const double _tmp105 = _tmp46*_tmp88;
-    const double _tmp106 = _tmp47*_tmp88;
-    const double _tmp107 = _tmp48*_tmp88;
-    const double _tmp108 = _tmp49*_tmp88;
-    const double _tmp109 = _tmp58*_tmp88;
-    const double _tmp110 = _tmp59*_tmp88;
-    const double _tmp111 = _tmp65*_tmp91;
-    const double _tmp112 = _tmp64*m_c;
-    const double _tmp113 = I_c*_tmp60;
-    const double _tmp114 = I_m*_tmp60;
-    const double _tmp115 = _tmp60*(d*d);
-    const double _tmp116 = I_w + _tmp112*_tmp115 + _tmp112 + _tmp113*_tmp64 + (1.0/2.0)*_tmp114*_tmp63 + _tmp63*m_w;
-    const double _tmp117 = _tmp64*(-_tmp113 - 2*_tmp114 - _tmp115*m_c + m_c);
-    const double _tmp118 = theta_l_dot - theta_r_dot;
-    const double _tmp119 = _tmp85*d*m_c*(r*r*r);
+    /* Intermediate terms (46) */
+    const double _tmp0 = x0 - xf;
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = L*_tmp1;
+    const double _tmp3 = y0 - yf;
+    const double _tmp4 = nhgen_sin(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = (L*L) + 2*_tmp0*_tmp2 + 2*_tmp3*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp7 = (1.0/2.0)*r;
+    const double _tmp8 = _tmp7/sqrt(_tmp6);
+    const double _tmp9 = L*_tmp8;
+    const double _tmp10 = (1.0/b);
+    const double _tmp11 = L*_tmp10;
+    const double _tmp12 = _tmp11*x0 - _tmp11*xf;
+    const double _tmp13 = _tmp4*_tmp8;
+    const double _tmp14 = _tmp11*y0 - _tmp11*yf;
+    const double _tmp15 = _tmp1*_tmp8;
+    const double _tmp16 = theta_l_dot + theta_r_dot;
+    const double _tmp17 = L*_tmp16*_tmp7;
+    const double _tmp18 = (1.0/(_tmp6*sqrt(_tmp6)));
+    const double _tmp19 = _tmp18*(_tmp0*_tmp5 - _tmp2*_tmp3);
+    const double _tmp20 = theta_l_dot*y0;
+    const double _tmp21 = theta_r_dot*yf;
+    const double _tmp22 = theta_r_dot*xf;
+    const double _tmp23 = theta_l_dot*xf;
+    const double _tmp24 = _tmp11*_tmp22 - _tmp11*_tmp23 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp20 - _tmp21 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp25 = L*_tmp10*theta_l_dot*yf + L*_tmp10*theta_r_dot*y0 - _tmp11*_tmp20 - _tmp11*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp26 = _tmp4*_tmp7;
+    const double _tmp27 = _tmp24*_tmp26;
+    const double _tmp28 = _tmp1*_tmp7;
+    const double _tmp29 = _tmp25*_tmp28;
+    const double _tmp30 = _tmp10*_tmp7*(-_tmp13*_tmp25 + _tmp15*_tmp24 + _tmp17*_tmp19 + _tmp19*_tmp27 + _tmp19*_tmp29);
+    const double _tmp31 = _tmp18*(-_tmp0 - _tmp2);
+    const double _tmp32 = _tmp11*theta_l_dot - _tmp11*theta_r_dot;
+    const double _tmp33 = _tmp18*(-_tmp3 - _tmp5);
+    const double _tmp34 = _tmp26*(_tmp13*_tmp16 - _tmp15*_tmp32 + _tmp17*_tmp33 + _tmp27*_tmp33 + _tmp29*_tmp33) + _tmp28*(_tmp13*_tmp32 + _tmp15*_tmp16 + _tmp17*_tmp31 + _tmp27*_tmp31 + _tmp29*_tmp31);
+    const double _tmp35 = (r*r);
+    const double _tmp36 = (1.0/4.0)*_tmp35;
+    const double _tmp37 = _tmp36*m_c;
+    const double _tmp38 = (1.0/(b*b));
+    const double _tmp39 = I_c*_tmp38;
+    const double _tmp40 = I_m*_tmp38;
+    const double _tmp41 = _tmp38*(d*d);
+    const double _tmp42 = I_w + (1.0/2.0)*_tmp35*_tmp40 + _tmp35*m_w + _tmp36*_tmp39 + _tmp37*_tmp41 + _tmp37;
+    const double _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 - _tmp41*m_c + m_c);
+    const double _tmp44 = theta_l_dot - theta_r_dot;
+    const double _tmp45 = (1.0/4.0)*_tmp38*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp16 + _tmp20*(-_tmp19 + y0 - yf) + _tmp24*(_tmp23 + _tmp7);
-    _blk_Phi[1] = _tmp16 + _tmp20*(_tmp10 + _tmp19) + _tmp24*(-_tmp23 + x0 - xf);
-    _blk_Phi[2] = _tmp14;
-    _blk_Phi[3] = _tmp14;
+    _blk_Phi[0] = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9;
+    _blk_Phi[1] = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9;
+    _blk_Phi[2] = _tmp7;
+    _blk_Phi[3] = _tmp7;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp11*_tmp94*((1.0/4.0)*L*_tmp26*_tmp60*yf + (1.0/2.0)*L*_tmp26*_tmp88*yf + (1.0/4.0)*L*_tmp31*_tmp60*yf + (1.0/2.0)*L*_tmp31*_tmp88*yf + (1.0/2.0)*L*_tmp60*theta_l_dot*theta_r_dot*y0 + L*_tmp88*theta_l_dot*theta_r_dot*yf + (1.0/2.0)*_tmp0*_tmp17*_tmp26*_tmp88*xf + (1.0/2.0)*_tmp0*_tmp17*_tmp31*_tmp88*x0 + (1.0/4.0)*_tmp17*_tmp26*x0 + (1.0/4.0)*_tmp17*_tmp31*xf - _tmp26*_tmp93*x0 - _tmp76*_tmp78 - _tmp77*_tmp93 - _tmp79*xf - _tmp80*_tmp82 - _tmp84*_tmp85 - _tmp84*_tmp90 - _tmp85*_tmp87 - _tmp87*_tmp90 - _tmp89*y0) + (1.0/8.0)*_tmp25*_tmp63*(-_tmp46*_tmp61 + _tmp46 - _tmp47*_tmp61 + _tmp47 + _tmp48*_tmp61 - _tmp48 + _tmp49*_tmp61 - _tmp49 - _tmp51*_tmp61 + _tmp51 + _tmp52*_tmp61 - _tmp52 - _tmp54*_tmp61 + _tmp54 + _tmp55*_tmp61 - _tmp55 + _tmp56*_tmp61 - _tmp56 + _tmp57*_tmp61 - _tmp57 - _tmp58*_tmp61 + _tmp58 - _tmp59*_tmp61 + _tmp59 + _tmp61*_tmp66 - _tmp61*_tmp67 - _tmp61*_tmp68 - _tmp61*_tmp69 + _tmp61*_tmp70 + _tmp61*_tmp71 + _tmp66 - _tmp67 - _tmp68 - _tmp69 + _tmp70 + _tmp71 + _tmp72*_tmp73 - _tmp72*_tmp75 - _tmp72*_tmp76 + _tmp72*_tmp77 - _tmp73*_tmp74 + _tmp74*_tmp75 + _tmp74*_tmp76 - _tmp74*_tmp77)*nhgen_cos(_tmp62) + _tmp25*_tmp64*(_tmp18*_tmp46 + _tmp18*_tmp47 + _tmp18*_tmp48 + _tmp18*_tmp49 + _tmp18*_tmp51 - _tmp18*_tmp52 - _tmp18*_tmp54 + _tmp18*_tmp55 - _tmp18*_tmp56 - _tmp18*_tmp57 - _tmp18*_tmp58 - _tmp18*_tmp59 - _tmp28*_tmp61 + _tmp28 - _tmp30*_tmp61 + _tmp30 - _tmp32*_tmp61 + _tmp32 - _tmp33*_tmp61 + _tmp33 - _tmp37*_tmp61 - _tmp37 + _tmp38*_tmp61 + _tmp38 + _tmp39*_tmp61 + _tmp39 - _tmp41*_tmp61 - _tmp41 + _tmp42*_tmp61 - _tmp42 + _tmp43*_tmp61 - _tmp43 + _tmp44*_tmp61 - _tmp44 + _tmp45*_tmp61 - _tmp45)*nhgen_sin(_tmp62) + _tmp8*_tmp94*(_tmp100*_tmp83 + _tmp100*_tmp86 + _tmp101*_tmp26 - _tmp101*_tmp31 - _tmp102*_tmp26 + _tmp102*_tmp31 - _tmp79*y0 + _tmp79*yf + _tmp83*_tmp98 - _tmp85*_tmp97 - _tmp85*_tmp99 + _tmp86*_tmp98 - _tmp89*x0 + _tmp89*xf - _tmp90*_tmp97 - _tmp90*_tmp99 + _tmp95*y0 - _tmp95*yf + _tmp96*x0 - _tmp96*xf) + (1.0/8.0)*_tmp94*(2*_tmp0*_tmp1*_tmp60*_tmp88*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp2*_tmp60*_tmp88*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp26*_tmp60*_tmp88*x0*xf + 2*_tmp0*_tmp26*_tmp60*_tmp88*y0*yf + 2*_tmp0*_tmp3*_tmp60*_tmp88*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp31*_tmp60*_tmp88*x0*xf + 2*_tmp0*_tmp31*_tmp60*_tmp88*y0*yf + 2*_tmp0*_tmp4*_tmp60*_tmp88*theta_l_dot*theta_r_dot - _tmp103*_tmp61 - _tmp103 - _tmp104*_tmp61 - _tmp104 - _tmp105*_tmp61 - _tmp105 - _tmp106*_tmp61 - _tmp106 - _tmp107*_tmp61 - _tmp107 - _tmp108*_tmp61 - _tmp108 - _tmp109*_tmp61 - _tmp109 - _tmp110*_tmp61 - _tmp110 - _tmp111*_tmp5*_tmp60 - _tmp111*_tmp6*_tmp60 - _tmp111 + 2*_tmp26*_tmp88*x0*xf + 2*_tmp26*_tmp88*y0*yf + 2*_tmp26 + 2*_tmp31*_tmp88*x0*xf + 2*_tmp31*_tmp88*y0*yf + 2*_tmp31 - _tmp50*_tmp91 - _tmp53*_tmp91 - _tmp68*_tmp88 - _tmp69*_tmp88 - _tmp70*_tmp88 - _tmp71*_tmp88 + 4*_tmp88*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp88*theta_l_dot*theta_r_dot*y0*yf + 4*theta_l_dot*theta_r_dot);
+    _blk_drift[0] = theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp116;
-    _blk_Mr[1] = _tmp117;
-    _blk_Mr[2] = _tmp117;
-    _blk_Mr[3] = _tmp116;
+    _blk_Mr[0] = _tmp42;
+    _blk_Mr[1] = _tmp43;
+    _blk_Mr[2] = _tmp43;
+    _blk_Mr[3] = _tmp42;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp118*_tmp119*theta_l_dot;
-    _blk_Vr[1] = _tmp118*_tmp119*theta_r_dot;
+    _blk_Vr[0] = -_tmp44*_tmp45*theta_l_dot;
+    _blk_Vr[1] = _tmp44*_tmp45*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -3372,7 +3151,7 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 572 */
+    /* Total ops: 188 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -3442,7 +3221,7 @@ static const nhgen_arg_meta circle_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_linearizing_torque_meta_ = {
     "circle_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)", 5, circle_linearizing_torque_args_,
-    1, {2, 1}, 2, 572,
+    1, {2, 1}, 2, 188,
 };
 
 const nhgen_kernel_meta *wmr_circle_linearizing_torque_meta(void)
@@ -3684,18 +3463,20 @@ NHGEN_INLINE void eval_line_drift(const double *_q, const double *_eta, const do
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (7) */
-    const double _tmp0 = (theta_r_dot*theta_r_dot);
-    const double _tmp1 = A*_tmp0;
-    const double _tmp2 = (theta_l_dot*theta_l_dot);
-    const double _tmp3 = B*_tmp2;
-    const double _tmp4 = (1.0/b);
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = (1.0/4.0)*_tmp4*(r*r)/sqrt((A*A) + (B*B));
+    /* Intermediate terms (9) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = A*theta_l_dot;
+    const double _tmp2 = A*theta_r_dot;
+    const double _tmp3 = B*theta_r_dot;
+    const double _tmp4 = L*_tmp0;
+    const double _tmp5 = B*theta_l_dot;
+    const double _tmp6 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp7 = (1.0/2.0)*r;
+    const double _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*nhgen_sin(phi) + (1.0/2.0)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*nhgen_cos(phi);
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp6*(A*_tmp2 + 2*B*L*_tmp4*theta_l_dot*theta_r_dot - B*_tmp0*_tmp5 - _tmp1 - _tmp3*_tmp5)*nhgen_sin(phi) + _tmp6*(2*A*L*_tmp4*theta_l_dot*theta_r_dot - A*_tmp2*_tmp5 + B*_tmp0 - _tmp1*_tmp5 - _tmp3)*nhgen_cos(phi);
-    /* Total ops: 48 */
+    _blk_out[0] = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1.0/2.0)*_tmp0*_tmp8*r*theta_r_dot;
+    /* Total ops: 41 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -3761,7 +3542,7 @@ static const nhgen_arg_meta line_drift_args_[] = {
 
 static const nhgen_kernel_meta line_drift_meta_ = {
     "line_drift", "drift of y^(r) = drift + Phi u (line)", 4, line_drift_args_,
-    1, {2, 1}, 2, 48,
+    1, {2, 1}, 2, 41,
 };
 
 const nhgen_kernel_meta *wmr_line_drift_meta(void)
@@ -4096,7 +3877,7 @@ NHGEN_INLINE void eval_line_tracking_terms(const double *_q, const double *_eta,
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (22) */
+    /* Intermediate terms (21) */
     const double _tmp0 = (A*A) + (B*B);
     const double _tmp1 = (1.0/sqrt(_tmp0));
     const double _tmp2 = nhgen_cos(phi);
@@ -4108,35 +3889,34 @@ NHGEN_INLINE void eval_line_tracking_terms(const double *_q, const double *_eta,
     const double _tmp8 = (1.0/b);
     const double _tmp9 = L*_tmp8;
     const double _tmp10 = B*theta_l_dot;
-    const double _tmp11 = _tmp1*_tmp4;
-    const double _tmp12 = _tmp11*_tmp2;
-    const double _tmp13 = _tmp11*_tmp3;
-    const double _tmp14 = B*_tmp9;
-    const double _tmp15 = A*_tmp9;
-    const double _tmp16 = (theta_r_dot*theta_r_dot);
-    const double _tmp17 = A*_tmp16;
-    const double _tmp18 = (theta_l_dot*theta_l_dot);
-    const double _tmp19 = B*_tmp18;
-    const double _tmp20 = (1.0/4.0)*_tmp1*_tmp8*(r*r);
-    const double _tmp21 = _tmp4*_tmp8*(A*_tmp2 + B*_tmp3);
+    const double _tmp11 = -_tmp10*_tmp9 + _tmp5 + _tmp6 + _tmp7*_tmp9;
+    const double _tmp12 = _tmp1*_tmp4;
+    const double _tmp13 = _tmp12*_tmp2;
+    const double _tmp14 = _tmp10 + _tmp5*_tmp9 - _tmp6*_tmp9 + _tmp7;
+    const double _tmp15 = _tmp12*_tmp3;
+    const double _tmp16 = B*_tmp9;
+    const double _tmp17 = A*_tmp9;
+    const double _tmp18 = (1.0/2.0)*_tmp1*_tmp14*_tmp2*r - _tmp11*_tmp15;
+    const double _tmp19 = _tmp4*_tmp8;
+    const double _tmp20 = _tmp19*(A*_tmp2 + B*_tmp3);
     /* Outputs */
     double _blk_out[34] = {0.0};
     _blk_out[0] = _tmp1*(A*(L*_tmp2 + x0) + B*(L*_tmp3 + y0) + C);
     _blk_out[1] = _tmp4*(theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp12*(-_tmp10*_tmp9 + _tmp5 + _tmp6 + _tmp7*_tmp9) + _tmp13*(_tmp10 + _tmp5*_tmp9 - _tmp6*_tmp9 + _tmp7);
-    _blk_out[3] = _tmp12*(A + _tmp14) + _tmp13*(B - _tmp15);
-    _blk_out[4] = _tmp12*(A - _tmp14) + _tmp13*(B + _tmp15);
+    _blk_out[2] = _tmp11*_tmp13 + _tmp14*_tmp15;
+    _blk_out[3] = _tmp13*(A + _tmp16) + _tmp15*(B - _tmp17);
+    _blk_out[4] = _tmp13*(A - _tmp16) + _tmp15*(B + _tmp17);
     _blk_out[5] = _tmp4;
     _blk_out[6] = _tmp4;
-    _blk_out[7] = _tmp2*_tmp20*(2*A*L*_tmp8*theta_l_dot*theta_r_dot - A*_tmp18*_tmp9 + B*_tmp16 - _tmp17*_tmp9 - _tmp19) + _tmp20*_tmp3*(A*_tmp18 + 2*B*L*_tmp8*theta_l_dot*theta_r_dot - B*_tmp16*_tmp9 - _tmp17 - _tmp19*_tmp9);
+    _blk_out[7] = -_tmp18*_tmp19*theta_l_dot + (1.0/2.0)*_tmp18*_tmp8*r*theta_r_dot;
     _blk_out[9] = L;
     _blk_out[10] = r;
     _blk_out[11] = A*_tmp3 - B*_tmp2;
     _blk_out[12] = b;
     _blk_out[13] = _tmp0;
-    _blk_out[24] = _tmp21;
-    _blk_out[25] = -_tmp21;
-    /* Total ops: 102 */
+    _blk_out[24] = _tmp20;
+    _blk_out[25] = -_tmp20;
+    /* Total ops: 76 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4234,7 +4014,7 @@ static const nhgen_arg_meta line_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta line_tracking_terms_meta_ = {
     "line_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)", 4, line_tracking_terms_args_,
-    1, {34, 1}, 34, 102,
+    1, {34, 1}, 34, 76,
 };
 
 const nhgen_kernel_meta *wmr_line_tracking_terms_meta(void)
@@ -4265,7 +4045,7 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (27) */
+    /* Intermediate terms (26) */
     const double _tmp0 = (1.0/b);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = B*_tmp1;
@@ -4275,40 +4055,39 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     const double _tmp6 = _tmp4*_tmp5;
     const double _tmp7 = _tmp3*_tmp6;
     const double _tmp8 = A*_tmp1;
-    const double _tmp9 = nhgen_sin(phi);
-    const double _tmp10 = _tmp6*_tmp9;
-    const double _tmp11 = (theta_r_dot*theta_r_dot);
-    const double _tmp12 = A*_tmp11;
-    const double _tmp13 = (theta_l_dot*theta_l_dot);
-    const double _tmp14 = B*_tmp13;
+    const double _tmp9 = _tmp6*nhgen_sin(phi);
+    const double _tmp10 = A*theta_l_dot;
+    const double _tmp11 = A*theta_r_dot;
+    const double _tmp12 = B*theta_r_dot;
+    const double _tmp13 = B*theta_l_dot;
+    const double _tmp14 = (1.0/2.0)*_tmp3*_tmp4*r*(_tmp1*_tmp10 - _tmp1*_tmp11 + _tmp12 + _tmp13) - _tmp9*(_tmp1*_tmp12 - _tmp1*_tmp13 + _tmp10 + _tmp11);
     const double _tmp15 = (r*r);
     const double _tmp16 = (1.0/4.0)*_tmp15;
-    const double _tmp17 = _tmp0*_tmp16*_tmp4;
-    const double _tmp18 = _tmp16*m_c;
-    const double _tmp19 = (1.0/(b*b));
-    const double _tmp20 = I_c*_tmp19;
-    const double _tmp21 = I_m*_tmp19;
-    const double _tmp22 = _tmp19*(d*d);
-    const double _tmp23 = I_w + (1.0/2.0)*_tmp15*_tmp21 + _tmp15*m_w + _tmp16*_tmp20 + _tmp18*_tmp22 + _tmp18;
-    const double _tmp24 = _tmp16*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c);
-    const double _tmp25 = theta_l_dot - theta_r_dot;
-    const double _tmp26 = (1.0/4.0)*_tmp19*d*m_c*(r*r*r);
+    const double _tmp17 = _tmp16*m_c;
+    const double _tmp18 = (1.0/(b*b));
+    const double _tmp19 = I_c*_tmp18;
+    const double _tmp20 = I_m*_tmp18;
+    const double _tmp21 = _tmp18*(d*d);
+    const double _tmp22 = I_w + (1.0/2.0)*_tmp15*_tmp20 + _tmp15*m_w + _tmp16*_tmp19 + _tmp17*_tmp21 + _tmp17;
+    const double _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 - _tmp21*m_c + m_c);
+    const double _tmp24 = theta_l_dot - theta_r_dot;
+    const double _tmp25 = (1.0/4.0)*_tmp18*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp10*(B - _tmp8) + _tmp7*(A + _tmp2);
-    _blk_Phi[1] = _tmp10*(B + _tmp8) + _tmp7*(A - _tmp2);
+    _blk_Phi[0] = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8);
+    _blk_Phi[1] = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8);
     _blk_Phi[2] = _tmp5;
     _blk_Phi[3] = _tmp5;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp17*_tmp3*(2*A*L*_tmp0*theta_l_dot*theta_r_dot - A*_tmp1*_tmp13 + B*_tmp11 - _tmp1*_tmp12 - _tmp14) + _tmp17*_tmp9*(A*_tmp13 + 2*B*L*_tmp0*theta_l_dot*theta_r_dot - B*_tmp1*_tmp11 - _tmp1*_tmp14 - _tmp12);
+    _blk_drift[0] = -_tmp0*_tmp14*_tmp5*theta_l_dot + (1.0/2.0)*_tmp0*_tmp14*r*theta_r_dot;
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp23;
-    _blk_Mr[1] = _tmp24;
-    _blk_Mr[2] = _tmp24;
-    _blk_Mr[3] = _tmp23;
+    _blk_Mr[0] = _tmp22;
+    _blk_Mr[1] = _tmp23;
+    _blk_Mr[2] = _tmp23;
+    _blk_Mr[3] = _tmp22;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp25*_tmp26*theta_l_dot;
-    _blk_Vr[1] = _tmp25*_tmp26*theta_r_dot;
+    _blk_Vr[0] = -_tmp24*_tmp25*theta_l_dot;
+    _blk_Vr[1] = _tmp24*_tmp25*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -4335,7 +4114,7 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 99 */
+    /* Total ops: 90 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -4405,7 +4184,7 @@ static const nhgen_arg_meta line_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_linearizing_torque_meta_ = {
     "line_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line)", 5, line_linearizing_torque_args_,
-    1, {2, 1}, 2, 99,
+    1, {2, 1}, 2, 90,
 };
 
 const nhgen_kernel_meta *wmr_line_linearizing_torque_meta(void)
@@ -4668,106 +4447,44 @@ NHGEN_INLINE void eval_circle_modified_drift(const double *_q, const double *_et
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (95) */
-    const double _tmp0 = (theta_l_dot*theta_l_dot);
-    const double _tmp1 = x0*yf;
-    const double _tmp2 = _tmp0*_tmp1;
-    const double _tmp3 = xf*y0;
-    const double _tmp4 = _tmp0*_tmp3;
-    const double _tmp5 = (theta_r_dot*theta_r_dot);
-    const double _tmp6 = _tmp1*_tmp5;
-    const double _tmp7 = _tmp3*_tmp5;
-    const double _tmp8 = x0*y0;
-    const double _tmp9 = theta_l_dot*theta_r_dot;
-    const double _tmp10 = 2*_tmp9;
-    const double _tmp11 = _tmp10*_tmp8;
-    const double _tmp12 = _tmp1*_tmp10;
-    const double _tmp13 = _tmp10*_tmp3;
-    const double _tmp14 = xf*yf;
-    const double _tmp15 = _tmp10*_tmp14;
-    const double _tmp16 = _tmp0*_tmp8;
-    const double _tmp17 = _tmp0*_tmp14;
-    const double _tmp18 = _tmp5*_tmp8;
-    const double _tmp19 = _tmp14*_tmp5;
-    const double _tmp20 = (y0*y0);
-    const double _tmp21 = _tmp0*_tmp20;
-    const double _tmp22 = (1.0/b);
-    const double _tmp23 = L*_tmp22;
-    const double _tmp24 = (yf*yf);
-    const double _tmp25 = _tmp0*_tmp24;
-    const double _tmp26 = (x0*x0);
-    const double _tmp27 = _tmp26*_tmp5;
-    const double _tmp28 = (xf*xf);
-    const double _tmp29 = _tmp28*_tmp5;
-    const double _tmp30 = 2*_tmp0;
-    const double _tmp31 = x0*xf;
-    const double _tmp32 = _tmp30*_tmp31;
-    const double _tmp33 = y0*yf;
-    const double _tmp34 = _tmp30*_tmp33;
-    const double _tmp35 = 2*_tmp5;
-    const double _tmp36 = _tmp31*_tmp35;
-    const double _tmp37 = _tmp33*_tmp35;
-    const double _tmp38 = _tmp0*_tmp26;
-    const double _tmp39 = _tmp0*_tmp28;
-    const double _tmp40 = _tmp20*_tmp5;
-    const double _tmp41 = _tmp24*_tmp5;
-    const double _tmp42 = (L*L);
-    const double _tmp43 = (1.0/(b*b));
-    const double _tmp44 = _tmp42*_tmp43;
-    const double _tmp45 = 2*phi;
-    const double _tmp46 = (r*r);
-    const double _tmp47 = nhgen_cos(phi);
-    const double _tmp48 = 2*L;
-    const double _tmp49 = nhgen_sin(phi);
-    const double _tmp50 = _tmp20 + _tmp24 + _tmp26 + _tmp28 - 2*_tmp31 - 2*_tmp33 + _tmp42 + _tmp47*_tmp48*(x0 - xf) + _tmp48*_tmp49*(y0 - yf);
-    const double _tmp51 = _tmp46/(_tmp50*sqrt(_tmp50));
-    const double _tmp52 = 4*_tmp9;
-    const double _tmp53 = _tmp31*_tmp52;
-    const double _tmp54 = _tmp33*_tmp52;
-    const double _tmp55 = _tmp10*_tmp26;
-    const double _tmp56 = _tmp10*_tmp28;
-    const double _tmp57 = _tmp10*_tmp20;
-    const double _tmp58 = _tmp10*_tmp24;
-    const double _tmp59 = 4*_tmp23;
-    const double _tmp60 = (1.0/4.0)*_tmp22;
-    const double _tmp61 = _tmp0*_tmp60;
-    const double _tmp62 = _tmp5*x0;
-    const double _tmp63 = (1.0/2.0)*yf;
-    const double _tmp64 = L*_tmp9;
-    const double _tmp65 = _tmp43*_tmp64;
-    const double _tmp66 = L*_tmp0;
-    const double _tmp67 = _tmp66*y0;
-    const double _tmp68 = (1.0/4.0)*_tmp43;
-    const double _tmp69 = L*_tmp5;
-    const double _tmp70 = _tmp69*y0;
-    const double _tmp71 = (1.0/_tmp50);
-    const double _tmp72 = _tmp64*_tmp71;
-    const double _tmp73 = (1.0/2.0)*_tmp71;
-    const double _tmp74 = _tmp42*_tmp71;
-    const double _tmp75 = _tmp22*_tmp74;
-    const double _tmp76 = (1.0/2.0)*_tmp75;
-    const double _tmp77 = _tmp46/sqrt(_tmp50);
-    const double _tmp78 = _tmp5*_tmp60;
-    const double _tmp79 = (1.0/2.0)*_tmp65;
-    const double _tmp80 = _tmp66*x0;
-    const double _tmp81 = _tmp68*xf;
-    const double _tmp82 = L*_tmp62;
-    const double _tmp83 = _tmp73*xf;
-    const double _tmp84 = (1.0/2.0)*_tmp75*y0;
-    const double _tmp85 = _tmp63*_tmp75;
-    const double _tmp86 = _tmp38*_tmp71;
-    const double _tmp87 = _tmp39*_tmp71;
-    const double _tmp88 = _tmp21*_tmp71;
-    const double _tmp89 = _tmp25*_tmp71;
-    const double _tmp90 = _tmp27*_tmp71;
-    const double _tmp91 = _tmp29*_tmp71;
-    const double _tmp92 = _tmp40*_tmp71;
-    const double _tmp93 = _tmp41*_tmp71;
-    const double _tmp94 = _tmp52*_tmp74;
+    /* Intermediate terms (33) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = theta_l_dot + theta_r_dot;
+    const double _tmp2 = (1.0/2.0)*r;
+    const double _tmp3 = L*_tmp1*_tmp2;
+    const double _tmp4 = x0 - xf;
+    const double _tmp5 = nhgen_cos(phi);
+    const double _tmp6 = L*_tmp5;
+    const double _tmp7 = y0 - yf;
+    const double _tmp8 = nhgen_sin(phi);
+    const double _tmp9 = L*_tmp8;
+    const double _tmp10 = (L*L) + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp11 = (1.0/(_tmp10*sqrt(_tmp10)));
+    const double _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7);
+    const double _tmp13 = theta_l_dot*y0;
+    const double _tmp14 = theta_r_dot*yf;
+    const double _tmp15 = L*_tmp0;
+    const double _tmp16 = theta_r_dot*xf;
+    const double _tmp17 = theta_l_dot*xf;
+    const double _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp19 = (1.0/sqrt(_tmp10));
+    const double _tmp20 = _tmp2*_tmp5;
+    const double _tmp21 = _tmp19*_tmp20;
+    const double _tmp22 = L*_tmp0*theta_l_dot*yf + L*_tmp0*theta_r_dot*y0 - _tmp13*_tmp15 - _tmp14*_tmp15 - _tmp16 - _tmp17 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp23 = _tmp2*_tmp8;
+    const double _tmp24 = _tmp19*_tmp23;
+    const double _tmp25 = _tmp18*_tmp23;
+    const double _tmp26 = _tmp20*_tmp22;
+    const double _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp25 + _tmp12*_tmp26 + _tmp12*_tmp3 + _tmp18*_tmp21 - _tmp22*_tmp24);
+    const double _tmp28 = _tmp1*_tmp19;
+    const double _tmp29 = _tmp11*(-_tmp4 - _tmp6);
+    const double _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot;
+    const double _tmp31 = _tmp11*(-_tmp7 - _tmp9);
+    const double _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31);
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp47*_tmp77*(_tmp0*_tmp84 - _tmp0*_tmp85 - _tmp5*_tmp84 + _tmp5*_tmp85 - _tmp61*y0 + _tmp61*yf + _tmp66*_tmp81 + _tmp66*_tmp83 - _tmp68*_tmp80 - _tmp68*_tmp82 + _tmp69*_tmp81 + _tmp69*_tmp83 - _tmp72*x0 + _tmp72*xf - _tmp73*_tmp80 - _tmp73*_tmp82 + _tmp78*y0 - _tmp78*yf + _tmp79*x0 - _tmp79*xf) + _tmp49*_tmp77*((1.0/4.0)*L*_tmp0*_tmp43*yf + (1.0/2.0)*L*_tmp0*_tmp71*yf + (1.0/4.0)*L*_tmp43*_tmp5*yf + (1.0/2.0)*L*_tmp43*theta_l_dot*theta_r_dot*y0 + (1.0/2.0)*L*_tmp5*_tmp71*yf + L*_tmp71*theta_l_dot*theta_r_dot*yf + (1.0/2.0)*_tmp0*_tmp22*_tmp42*_tmp71*xf + (1.0/4.0)*_tmp0*_tmp22*x0 - _tmp0*_tmp76*x0 + (1.0/2.0)*_tmp22*_tmp42*_tmp5*_tmp71*x0 + (1.0/4.0)*_tmp22*_tmp5*xf - _tmp5*_tmp76*xf - _tmp60*_tmp62 - _tmp61*xf - _tmp63*_tmp65 - _tmp67*_tmp68 - _tmp67*_tmp73 - _tmp68*_tmp70 - _tmp70*_tmp73 - _tmp72*y0) + (1.0/4.0)*_tmp51*(-_tmp11*_tmp44 - _tmp11 + _tmp12*_tmp44 + _tmp12 + _tmp13*_tmp44 + _tmp13 - _tmp15*_tmp44 - _tmp15 + _tmp16*_tmp44 - _tmp16 + _tmp17*_tmp44 - _tmp17 + _tmp18*_tmp44 - _tmp18 + _tmp19*_tmp44 - _tmp19 - _tmp2*_tmp44 + _tmp2 + _tmp21*_tmp23 + _tmp23*_tmp25 + _tmp23*_tmp27 + _tmp23*_tmp29 + _tmp23*_tmp32 - _tmp23*_tmp34 - _tmp23*_tmp36 + _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp23*_tmp39 - _tmp23*_tmp40 - _tmp23*_tmp41 - _tmp4*_tmp44 + _tmp4 - _tmp44*_tmp6 - _tmp44*_tmp7 + _tmp6 + _tmp7)*nhgen_sin(_tmp45) + (1.0/8.0)*_tmp51*(_tmp16*_tmp59 + _tmp17*_tmp59 - _tmp18*_tmp59 - _tmp19*_tmp59 - _tmp2*_tmp59 - _tmp21*_tmp44 + _tmp21 - _tmp25*_tmp44 + _tmp25 + _tmp27*_tmp44 - _tmp27 + _tmp29*_tmp44 - _tmp29 - _tmp32*_tmp44 + _tmp32 + _tmp34*_tmp44 - _tmp34 - _tmp36*_tmp44 + _tmp36 + _tmp37*_tmp44 - _tmp37 + _tmp38*_tmp44 - _tmp38 + _tmp39*_tmp44 - _tmp39 - _tmp4*_tmp59 - _tmp40*_tmp44 + _tmp40 - _tmp41*_tmp44 + _tmp41 + _tmp44*_tmp53 - _tmp44*_tmp54 - _tmp44*_tmp55 - _tmp44*_tmp56 + _tmp44*_tmp57 + _tmp44*_tmp58 + _tmp53 - _tmp54 - _tmp55 - _tmp56 + _tmp57 + _tmp58 + _tmp59*_tmp6 + _tmp59*_tmp7)*nhgen_cos(_tmp45) + (1.0/8.0)*_tmp77*(2*_tmp0*_tmp42*_tmp43*_tmp71*x0*xf + 2*_tmp0*_tmp42*_tmp43*_tmp71*y0*yf + 2*_tmp0*_tmp71*x0*xf + 2*_tmp0*_tmp71*y0*yf + 2*_tmp0 + 2*_tmp20*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp24*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp26*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot + 2*_tmp28*_tmp42*_tmp43*_tmp71*theta_l_dot*theta_r_dot - _tmp30*_tmp74 - _tmp31*_tmp43*_tmp94 - _tmp33*_tmp43*_tmp94 - _tmp35*_tmp74 + 2*_tmp42*_tmp43*_tmp5*_tmp71*x0*xf + 2*_tmp42*_tmp43*_tmp5*_tmp71*y0*yf - _tmp44*_tmp86 - _tmp44*_tmp87 - _tmp44*_tmp88 - _tmp44*_tmp89 - _tmp44*_tmp90 - _tmp44*_tmp91 - _tmp44*_tmp92 - _tmp44*_tmp93 + 2*_tmp5*_tmp71*x0*xf + 2*_tmp5*_tmp71*y0*yf + 2*_tmp5 - _tmp55*_tmp71 - _tmp56*_tmp71 - _tmp57*_tmp71 - _tmp58*_tmp71 + 4*_tmp71*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp71*theta_l_dot*theta_r_dot*y0*yf - _tmp86 - _tmp87 - _tmp88 - _tmp89 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp94 + 4*theta_l_dot*theta_r_dot);
-    /* Total ops: 510 */
+    _blk_out[0] = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32);
+    /* Total ops: 132 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -4833,7 +4550,7 @@ static const nhgen_arg_meta circle_modified_drift_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_drift_meta_ = {
     "circle_modified_drift", "drift of y^(r) = drift + Phi u (circle_modified)", 4, circle_modified_drift_args_,
-    1, {2, 1}, 2, 510,
+    1, {2, 1}, 2, 132,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_drift_meta(void)
@@ -5230,173 +4947,88 @@ NHGEN_INLINE void eval_circle_modified_tracking_terms(const double *_q, const do
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (143) */
+    /* Intermediate terms (58) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = y0 - yf;
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = L*_tmp3;
-    const double _tmp5 = x0 - xf;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp6*(theta_l_dot + theta_r_dot);
-    const double _tmp8 = 2*_tmp4;
-    const double _tmp9 = 2*_tmp1;
-    const double _tmp10 = (L*L);
-    const double _tmp11 = (x0*x0);
-    const double _tmp12 = (xf*xf);
-    const double _tmp13 = (y0*y0);
-    const double _tmp14 = (yf*yf);
-    const double _tmp15 = 2*xf;
-    const double _tmp16 = 2*yf;
-    const double _tmp17 = _tmp10 + _tmp11 + _tmp12 + _tmp13 + _tmp14 - _tmp15*x0 - _tmp16*y0;
-    const double _tmp18 = _tmp17 + _tmp2*_tmp9 + _tmp5*_tmp8;
-    const double _tmp19 = (1.0/sqrt(_tmp18));
-    const double _tmp20 = L*_tmp19;
-    const double _tmp21 = theta_l_dot*y0;
-    const double _tmp22 = theta_r_dot*y0;
-    const double _tmp23 = theta_l_dot*yf;
-    const double _tmp24 = theta_r_dot*yf;
-    const double _tmp25 = theta_l_dot*x0;
-    const double _tmp26 = (1.0/b);
-    const double _tmp27 = L*_tmp26;
-    const double _tmp28 = theta_r_dot*xf;
-    const double _tmp29 = theta_l_dot*xf;
-    const double _tmp30 = _tmp19*_tmp6;
-    const double _tmp31 = _tmp0*_tmp30;
-    const double _tmp32 = _tmp3*_tmp30;
-    const double _tmp33 = _tmp20*_tmp6;
-    const double _tmp34 = _tmp27*xf;
-    const double _tmp35 = _tmp27*x0 - _tmp34;
-    const double _tmp36 = _tmp27*y0;
-    const double _tmp37 = _tmp27*yf;
-    const double _tmp38 = _tmp36 - _tmp37;
-    const double _tmp39 = a1*a2;
-    const double _tmp40 = (theta_l_dot*theta_l_dot);
-    const double _tmp41 = x0*yf;
-    const double _tmp42 = _tmp40*_tmp41;
-    const double _tmp43 = xf*y0;
-    const double _tmp44 = _tmp40*_tmp43;
-    const double _tmp45 = (theta_r_dot*theta_r_dot);
-    const double _tmp46 = _tmp41*_tmp45;
-    const double _tmp47 = _tmp43*_tmp45;
-    const double _tmp48 = 2*_tmp25;
-    const double _tmp49 = _tmp22*_tmp48;
-    const double _tmp50 = _tmp24*_tmp48;
-    const double _tmp51 = 2*_tmp29;
-    const double _tmp52 = _tmp22*_tmp51;
-    const double _tmp53 = _tmp24*_tmp51;
-    const double _tmp54 = x0*y0;
-    const double _tmp55 = _tmp40*_tmp54;
-    const double _tmp56 = xf*yf;
-    const double _tmp57 = _tmp40*_tmp56;
-    const double _tmp58 = _tmp45*_tmp54;
-    const double _tmp59 = _tmp45*_tmp56;
-    const double _tmp60 = _tmp13*_tmp40;
-    const double _tmp61 = _tmp14*_tmp40;
-    const double _tmp62 = _tmp11*_tmp45;
-    const double _tmp63 = _tmp12*_tmp45;
-    const double _tmp64 = 2*_tmp40;
-    const double _tmp65 = _tmp34*x0;
-    const double _tmp66 = _tmp36*yf;
-    const double _tmp67 = 2*_tmp45;
-    const double _tmp68 = _tmp11*_tmp40;
-    const double _tmp69 = _tmp12*_tmp40;
-    const double _tmp70 = _tmp13*_tmp45;
-    const double _tmp71 = _tmp14*_tmp45;
-    const double _tmp72 = (1.0/(b*b));
-    const double _tmp73 = _tmp10*_tmp72;
-    const double _tmp74 = 2*phi;
-    const double _tmp75 = (r*r);
-    const double _tmp76 = _tmp75/(_tmp18*sqrt(_tmp18));
-    const double _tmp77 = 4*_tmp25*_tmp28;
-    const double _tmp78 = 4*_tmp21*_tmp24;
-    const double _tmp79 = theta_l_dot*theta_r_dot;
-    const double _tmp80 = 2*_tmp79;
-    const double _tmp81 = _tmp11*_tmp80;
-    const double _tmp82 = _tmp12*_tmp80;
-    const double _tmp83 = _tmp13*_tmp80;
-    const double _tmp84 = _tmp14*_tmp80;
-    const double _tmp85 = x0*xf;
-    const double _tmp86 = _tmp64*_tmp85;
-    const double _tmp87 = y0*yf;
-    const double _tmp88 = _tmp64*_tmp87;
-    const double _tmp89 = _tmp67*_tmp85;
-    const double _tmp90 = _tmp67*_tmp87;
-    const double _tmp91 = 4*_tmp36;
-    const double _tmp92 = _tmp40*x0;
-    const double _tmp93 = 4*_tmp37;
-    const double _tmp94 = _tmp91*xf;
-    const double _tmp95 = _tmp93*xf;
-    const double _tmp96 = _tmp45*x0;
-    const double _tmp97 = (1.0/4.0)*_tmp26;
-    const double _tmp98 = _tmp40*_tmp97;
-    const double _tmp99 = L*theta_r_dot;
-    const double _tmp100 = (1.0/2.0)*_tmp72*_tmp99;
-    const double _tmp101 = L*_tmp40;
-    const double _tmp102 = _tmp101*y0;
-    const double _tmp103 = (1.0/4.0)*_tmp72;
-    const double _tmp104 = L*_tmp45;
-    const double _tmp105 = _tmp104*y0;
-    const double _tmp106 = (1.0/_tmp18);
-    const double _tmp107 = _tmp106*_tmp99;
-    const double _tmp108 = (1.0/2.0)*_tmp106;
-    const double _tmp109 = _tmp10*_tmp106;
-    const double _tmp110 = _tmp109*_tmp26;
-    const double _tmp111 = (1.0/2.0)*_tmp110;
-    const double _tmp112 = _tmp111*_tmp40;
-    const double _tmp113 = _tmp111*_tmp45;
-    const double _tmp114 = _tmp19*_tmp75;
-    const double _tmp115 = _tmp45*_tmp97;
-    const double _tmp116 = _tmp101*x0;
-    const double _tmp117 = _tmp103*xf;
-    const double _tmp118 = L*_tmp96;
-    const double _tmp119 = _tmp108*xf;
-    const double _tmp120 = (1.0/2.0)*_tmp110*yf;
-    const double _tmp121 = _tmp106*_tmp68;
-    const double _tmp122 = _tmp106*_tmp69;
-    const double _tmp123 = _tmp106*_tmp60;
-    const double _tmp124 = _tmp106*_tmp61;
-    const double _tmp125 = _tmp106*_tmp62;
-    const double _tmp126 = _tmp106*_tmp63;
-    const double _tmp127 = _tmp106*_tmp70;
-    const double _tmp128 = _tmp106*_tmp71;
-    const double _tmp129 = _tmp109*_tmp72;
-    const double _tmp130 = a2*b;
-    const double _tmp131 = _tmp39*b;
-    const double _tmp132 = _tmp1*a1;
-    const double _tmp133 = _tmp4*a1;
-    const double _tmp134 = _tmp130*_tmp3;
-    const double _tmp135 = _tmp0*_tmp130;
-    const double _tmp136 = _tmp131*_tmp3;
-    const double _tmp137 = _tmp0*_tmp131;
-    const double _tmp138 = 2*x0;
-    const double _tmp139 = 2*y0;
-    const double _tmp140 = _tmp26*_tmp6;
-    const double _tmp141 = _tmp140*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp132*y0 - _tmp133*x0 - _tmp134*y0 - _tmp135*xf - _tmp136*yf - _tmp137*x0 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf);
-    const double _tmp142 = _tmp140*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp138 - _tmp16*_tmp4);
+    const double _tmp3 = _tmp1 + _tmp2;
+    const double _tmp4 = nhgen_cos(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = x0 - xf;
+    const double _tmp7 = _tmp5 + _tmp6;
+    const double _tmp8 = (1.0/2.0)*r;
+    const double _tmp9 = _tmp8*(theta_l_dot + theta_r_dot);
+    const double _tmp10 = 2*_tmp5;
+    const double _tmp11 = 2*_tmp1;
+    const double _tmp12 = 2*xf;
+    const double _tmp13 = 2*yf;
+    const double _tmp14 = (L*L) - _tmp12*x0 - _tmp13*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    const double _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14;
+    const double _tmp16 = (1.0/sqrt(_tmp15));
+    const double _tmp17 = L*_tmp16;
+    const double _tmp18 = theta_l_dot*y0;
+    const double _tmp19 = theta_r_dot*yf;
+    const double _tmp20 = (1.0/b);
+    const double _tmp21 = L*_tmp20;
+    const double _tmp22 = theta_r_dot*xf;
+    const double _tmp23 = theta_l_dot*xf;
+    const double _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp25 = _tmp0*_tmp8;
+    const double _tmp26 = _tmp16*_tmp25;
+    const double _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp28 = _tmp4*_tmp8;
+    const double _tmp29 = _tmp16*_tmp28;
+    const double _tmp30 = _tmp17*_tmp8;
+    const double _tmp31 = _tmp21*x0 - _tmp21*xf;
+    const double _tmp32 = _tmp21*y0 - _tmp21*yf;
+    const double _tmp33 = a1*a2;
+    const double _tmp34 = L*_tmp9;
+    const double _tmp35 = (1.0/(_tmp15*sqrt(_tmp15)));
+    const double _tmp36 = _tmp35*(_tmp1*_tmp6 - _tmp2*_tmp5);
+    const double _tmp37 = _tmp24*_tmp25;
+    const double _tmp38 = _tmp27*_tmp28;
+    const double _tmp39 = _tmp20*_tmp8;
+    const double _tmp40 = _tmp39*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp34*_tmp36 + _tmp36*_tmp37 + _tmp36*_tmp38);
+    const double _tmp41 = _tmp16*_tmp9;
+    const double _tmp42 = -_tmp35*_tmp7;
+    const double _tmp43 = _tmp21*theta_l_dot - _tmp21*theta_r_dot;
+    const double _tmp44 = -_tmp3*_tmp35;
+    const double _tmp45 = _tmp25*(_tmp0*_tmp41 - _tmp29*_tmp43 + _tmp34*_tmp44 + _tmp37*_tmp44 + _tmp38*_tmp44) + _tmp28*(_tmp26*_tmp43 + _tmp34*_tmp42 + _tmp37*_tmp42 + _tmp38*_tmp42 + _tmp4*_tmp41);
+    const double _tmp46 = a2*b;
+    const double _tmp47 = _tmp33*b;
+    const double _tmp48 = _tmp1*a1;
+    const double _tmp49 = _tmp5*a1;
+    const double _tmp50 = _tmp4*_tmp46;
+    const double _tmp51 = _tmp0*_tmp46;
+    const double _tmp52 = _tmp4*_tmp47;
+    const double _tmp53 = _tmp0*_tmp47;
+    const double _tmp54 = 2*x0;
+    const double _tmp55 = 2*y0;
+    const double _tmp56 = _tmp39*(L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp48*y0 - _tmp49*x0 - _tmp50*y0 - _tmp51*xf - _tmp52*yf - _tmp53*x0);
+    const double _tmp57 = _tmp39*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp54 - _tmp13*_tmp5);
     /* Outputs */
     double _blk_out[29] = {0.0};
-    _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
-    _blk_out[1] = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1;
-    _blk_out[2] = _tmp20*_tmp7 + _tmp31*(_tmp21 + _tmp22 - _tmp23 - _tmp24 + _tmp25*_tmp27 + _tmp27*_tmp28 - _tmp27*_tmp29 - _tmp27*theta_r_dot*x0) + _tmp32*(L*_tmp26*theta_l_dot*yf + L*_tmp26*theta_r_dot*y0 - _tmp21*_tmp27 - _tmp24*_tmp27 - _tmp28 - _tmp29 + theta_l_dot*x0 + theta_r_dot*x0);
-    _blk_out[3] = _tmp31*(-_tmp35 + y0 - yf) + _tmp32*(_tmp38 + _tmp5) + _tmp33;
-    _blk_out[4] = _tmp31*(_tmp2 + _tmp35) + _tmp32*(-_tmp38 + x0 - xf) + _tmp33;
-    _blk_out[5] = _tmp6*(-_tmp39 + a1 + a2);
-    _blk_out[6] = _tmp6*(_tmp39 + a1 - a2);
-    _blk_out[7] = _tmp0*_tmp114*((1.0/2.0)*L*_tmp106*_tmp40*yf + (1.0/2.0)*L*_tmp106*_tmp45*yf + L*_tmp106*theta_l_dot*theta_r_dot*yf + (1.0/4.0)*L*_tmp40*_tmp72*yf + (1.0/4.0)*L*_tmp45*_tmp72*yf + (1.0/2.0)*L*_tmp72*theta_l_dot*theta_r_dot*y0 + (1.0/2.0)*_tmp10*_tmp106*_tmp26*_tmp40*xf + (1.0/2.0)*_tmp10*_tmp106*_tmp26*_tmp45*x0 - _tmp100*_tmp23 - _tmp102*_tmp103 - _tmp102*_tmp108 - _tmp103*_tmp105 - _tmp105*_tmp108 - _tmp107*_tmp21 - _tmp112*x0 - _tmp113*xf + (1.0/4.0)*_tmp26*_tmp40*x0 + (1.0/4.0)*_tmp26*_tmp45*xf - _tmp96*_tmp97 - _tmp98*xf) + _tmp114*_tmp3*(_tmp100*_tmp25 - _tmp100*_tmp29 + _tmp101*_tmp117 + _tmp101*_tmp119 - _tmp103*_tmp116 - _tmp103*_tmp118 + _tmp104*_tmp117 + _tmp104*_tmp119 - _tmp107*_tmp25 + _tmp107*_tmp29 - _tmp108*_tmp116 - _tmp108*_tmp118 + _tmp112*y0 - _tmp113*y0 + _tmp115*y0 - _tmp115*yf - _tmp120*_tmp40 + _tmp120*_tmp45 - _tmp98*y0 + _tmp98*yf) + (1.0/8.0)*_tmp114*(2*_tmp10*_tmp106*_tmp11*_tmp72*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp106*_tmp12*_tmp72*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp106*_tmp13*_tmp72*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp106*_tmp14*_tmp72*theta_l_dot*theta_r_dot + 2*_tmp10*_tmp106*_tmp40*_tmp72*x0*xf + 2*_tmp10*_tmp106*_tmp40*_tmp72*y0*yf + 2*_tmp10*_tmp106*_tmp45*_tmp72*x0*xf + 2*_tmp10*_tmp106*_tmp45*_tmp72*y0*yf + 2*_tmp106*_tmp40*x0*xf + 2*_tmp106*_tmp40*y0*yf + 2*_tmp106*_tmp45*x0*xf + 2*_tmp106*_tmp45*y0*yf - _tmp106*_tmp81 - _tmp106*_tmp82 - _tmp106*_tmp83 - _tmp106*_tmp84 + 4*_tmp106*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp106*theta_l_dot*theta_r_dot*y0*yf - _tmp109*_tmp64 - _tmp109*_tmp67 - 4*_tmp109*_tmp79 - _tmp121*_tmp73 - _tmp121 - _tmp122*_tmp73 - _tmp122 - _tmp123*_tmp73 - _tmp123 - _tmp124*_tmp73 - _tmp124 - _tmp125*_tmp73 - _tmp125 - _tmp126*_tmp73 - _tmp126 - _tmp127*_tmp73 - _tmp127 - _tmp128*_tmp73 - _tmp128 - _tmp129*_tmp77 - _tmp129*_tmp78 + 2*_tmp40 + 2*_tmp45 + 4*theta_l_dot*theta_r_dot) + (1.0/4.0)*_tmp76*(_tmp27*_tmp60 + _tmp27*_tmp61 + _tmp27*_tmp62 + _tmp27*_tmp63 - _tmp27*_tmp68 - _tmp27*_tmp69 - _tmp27*_tmp70 - _tmp27*_tmp71 - _tmp42*_tmp73 + _tmp42 - _tmp44*_tmp73 + _tmp44 - _tmp46*_tmp73 + _tmp46 - _tmp47*_tmp73 + _tmp47 - _tmp49*_tmp73 - _tmp49 + _tmp50*_tmp73 + _tmp50 + _tmp52*_tmp73 + _tmp52 - _tmp53*_tmp73 - _tmp53 + _tmp55*_tmp73 - _tmp55 + _tmp57*_tmp73 - _tmp57 + _tmp58*_tmp73 - _tmp58 + _tmp59*_tmp73 - _tmp59 + _tmp64*_tmp65 - _tmp64*_tmp66 - _tmp65*_tmp67 + _tmp66*_tmp67)*nhgen_sin(_tmp74) + (1.0/8.0)*_tmp76*(-_tmp40*_tmp94 + _tmp40*_tmp95 + _tmp45*_tmp94 - _tmp45*_tmp95 - _tmp60*_tmp73 + _tmp60 - _tmp61*_tmp73 + _tmp61 + _tmp62*_tmp73 - _tmp62 + _tmp63*_tmp73 - _tmp63 + _tmp68*_tmp73 - _tmp68 + _tmp69*_tmp73 - _tmp69 - _tmp70*_tmp73 + _tmp70 - _tmp71*_tmp73 + _tmp71 + _tmp73*_tmp77 - _tmp73*_tmp78 - _tmp73*_tmp81 - _tmp73*_tmp82 + _tmp73*_tmp83 + _tmp73*_tmp84 - _tmp73*_tmp86 + _tmp73*_tmp88 - _tmp73*_tmp89 + _tmp73*_tmp90 + _tmp77 - _tmp78 - _tmp81 - _tmp82 + _tmp83 + _tmp84 + _tmp86 - _tmp88 + _tmp89 - _tmp90 + _tmp91*_tmp92 - _tmp91*_tmp96 - _tmp92*_tmp93 + _tmp93*_tmp96)*nhgen_cos(_tmp74);
+    _blk_out[0] = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
+    _blk_out[1] = _tmp8*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp9*a1;
+    _blk_out[2] = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29;
+    _blk_out[3] = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30;
+    _blk_out[4] = _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30;
+    _blk_out[5] = _tmp8*(-_tmp33 + a1 + a2);
+    _blk_out[6] = _tmp8*(_tmp33 + a1 - a2);
+    _blk_out[7] = theta_l_dot*(-_tmp40 + _tmp45) + theta_r_dot*(_tmp40 + _tmp45);
     _blk_out[9] = r;
-    _blk_out[10] = -L*_tmp130 + L*_tmp131 - _tmp132*x0 + _tmp132*xf + _tmp133*y0 - _tmp133*yf - _tmp134*x0 + _tmp134*xf - _tmp135*y0 + _tmp135*yf + _tmp136*x0 - _tmp136*xf + _tmp137*y0 - _tmp137*yf;
+    _blk_out[10] = -L*_tmp46 + L*_tmp47 - _tmp48*x0 + _tmp48*xf + _tmp49*y0 - _tmp49*yf - _tmp50*x0 + _tmp50*xf - _tmp51*y0 + _tmp51*yf + _tmp52*x0 - _tmp52*xf + _tmp53*y0 - _tmp53*yf;
     _blk_out[11] = b;
-    _blk_out[12] = _tmp1*_tmp139 - _tmp1*_tmp16 + _tmp138*_tmp4 - _tmp15*_tmp4 + _tmp17;
-    _blk_out[17] = -_tmp132 - _tmp134 + _tmp3*a1*a2*b;
-    _blk_out[18] = _tmp133 - _tmp135 + _tmp137;
-    _blk_out[19] = _tmp141;
-    _blk_out[20] = -_tmp141;
-    _blk_out[25] = _tmp138 - _tmp15 + _tmp8;
-    _blk_out[26] = _tmp139 - _tmp16 + _tmp9;
-    _blk_out[27] = _tmp142;
-    _blk_out[28] = -_tmp142;
-    /* Total ops: 721 */
+    _blk_out[12] = -_tmp1*_tmp13 + _tmp1*_tmp55 - _tmp12*_tmp5 + _tmp14 + _tmp5*_tmp54;
+    _blk_out[17] = _tmp4*a1*a2*b - _tmp48 - _tmp50;
+    _blk_out[18] = _tmp49 - _tmp51 + _tmp53;
+    _blk_out[19] = _tmp56;
+    _blk_out[20] = -_tmp56;
+    _blk_out[25] = _tmp10 - _tmp12 + _tmp54;
+    _blk_out[26] = _tmp11 - _tmp13 + _tmp55;
+    _blk_out[27] = _tmp57;
+    _blk_out[28] = -_tmp57;
+    /* Total ops: 287 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5489,7 +5121,7 @@ static const nhgen_arg_meta circle_modified_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_tracking_terms_meta_ = {
     "circle_modified_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)", 4, circle_modified_tracking_terms_args_,
-    1, {29, 1}, 29, 721,
+    1, {29, 1}, 29, 287,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_tracking_terms_meta(void)
@@ -5524,144 +5156,70 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (121) */
-    const double _tmp0 = (L*L);
-    const double _tmp1 = (x0*x0);
-    const double _tmp2 = (xf*xf);
-    const double _tmp3 = (y0*y0);
-    const double _tmp4 = (yf*yf);
-    const double _tmp5 = x0*xf;
-    const double _tmp6 = y0*yf;
-    const double _tmp7 = x0 - xf;
-    const double _tmp8 = nhgen_cos(phi);
-    const double _tmp9 = 2*L;
-    const double _tmp10 = y0 - yf;
-    const double _tmp11 = nhgen_sin(phi);
-    const double _tmp12 = _tmp0 + _tmp1 + _tmp10*_tmp11*_tmp9 + _tmp2 + _tmp3 + _tmp4 - 2*_tmp5 - 2*_tmp6 + _tmp7*_tmp8*_tmp9;
-    const double _tmp13 = (1.0/sqrt(_tmp12));
-    const double _tmp14 = (1.0/2.0)*r;
-    const double _tmp15 = _tmp13*_tmp14;
-    const double _tmp16 = L*_tmp15;
-    const double _tmp17 = (1.0/b);
-    const double _tmp18 = L*_tmp17;
-    const double _tmp19 = _tmp18*x0 - _tmp18*xf;
-    const double _tmp20 = _tmp11*_tmp15;
-    const double _tmp21 = _tmp18*y0;
-    const double _tmp22 = _tmp18*yf;
-    const double _tmp23 = _tmp21 - _tmp22;
-    const double _tmp24 = _tmp15*_tmp8;
-    const double _tmp25 = a1*a2;
-    const double _tmp26 = (1.0/(_tmp12*sqrt(_tmp12)));
-    const double _tmp27 = (theta_l_dot*theta_l_dot);
-    const double _tmp28 = x0*yf;
-    const double _tmp29 = _tmp27*_tmp28;
-    const double _tmp30 = xf*y0;
-    const double _tmp31 = _tmp27*_tmp30;
-    const double _tmp32 = (theta_r_dot*theta_r_dot);
-    const double _tmp33 = _tmp28*_tmp32;
-    const double _tmp34 = _tmp30*_tmp32;
-    const double _tmp35 = x0*y0;
-    const double _tmp36 = theta_l_dot*theta_r_dot;
-    const double _tmp37 = 2*_tmp36;
-    const double _tmp38 = _tmp35*_tmp37;
-    const double _tmp39 = _tmp28*_tmp37;
-    const double _tmp40 = _tmp30*_tmp37;
-    const double _tmp41 = xf*yf;
-    const double _tmp42 = _tmp37*_tmp41;
-    const double _tmp43 = _tmp27*_tmp35;
-    const double _tmp44 = _tmp27*_tmp41;
-    const double _tmp45 = _tmp32*_tmp35;
-    const double _tmp46 = _tmp32*_tmp41;
-    const double _tmp47 = _tmp27*_tmp3;
-    const double _tmp48 = _tmp27*_tmp4;
-    const double _tmp49 = _tmp1*_tmp32;
-    const double _tmp50 = _tmp2*_tmp32;
-    const double _tmp51 = 2*_tmp27;
-    const double _tmp52 = _tmp5*_tmp51;
-    const double _tmp53 = _tmp51*_tmp6;
-    const double _tmp54 = 2*_tmp32;
-    const double _tmp55 = _tmp5*_tmp54;
-    const double _tmp56 = _tmp54*_tmp6;
-    const double _tmp57 = _tmp1*_tmp27;
-    const double _tmp58 = _tmp2*_tmp27;
-    const double _tmp59 = _tmp3*_tmp32;
-    const double _tmp60 = _tmp32*_tmp4;
-    const double _tmp61 = (1.0/(b*b));
-    const double _tmp62 = _tmp0*_tmp61;
-    const double _tmp63 = 2*phi;
-    const double _tmp64 = (r*r);
-    const double _tmp65 = (1.0/4.0)*_tmp64;
-    const double _tmp66 = 4*_tmp36;
-    const double _tmp67 = _tmp5*_tmp66;
-    const double _tmp68 = _tmp6*_tmp66;
-    const double _tmp69 = _tmp1*_tmp37;
-    const double _tmp70 = _tmp2*_tmp37;
-    const double _tmp71 = _tmp3*_tmp37;
-    const double _tmp72 = _tmp37*_tmp4;
-    const double _tmp73 = 4*_tmp21;
-    const double _tmp74 = _tmp27*x0;
-    const double _tmp75 = 4*_tmp22;
-    const double _tmp76 = _tmp27*xf;
-    const double _tmp77 = _tmp32*x0;
-    const double _tmp78 = _tmp32*xf;
-    const double _tmp79 = (1.0/4.0)*_tmp17;
-    const double _tmp80 = _tmp27*_tmp79;
-    const double _tmp81 = (1.0/2.0)*yf;
-    const double _tmp82 = L*_tmp36;
-    const double _tmp83 = _tmp61*_tmp82;
-    const double _tmp84 = L*_tmp27;
-    const double _tmp85 = _tmp84*y0;
-    const double _tmp86 = (1.0/4.0)*_tmp61;
-    const double _tmp87 = L*_tmp32;
-    const double _tmp88 = _tmp87*y0;
-    const double _tmp89 = (1.0/_tmp12);
-    const double _tmp90 = _tmp82*_tmp89;
-    const double _tmp91 = (1.0/2.0)*_tmp89;
-    const double _tmp92 = _tmp0*_tmp89;
-    const double _tmp93 = _tmp17*_tmp92;
-    const double _tmp94 = (1.0/2.0)*_tmp93;
-    const double _tmp95 = _tmp13*_tmp64;
-    const double _tmp96 = _tmp32*_tmp79;
-    const double _tmp97 = (1.0/2.0)*_tmp83;
-    const double _tmp98 = _tmp84*x0;
-    const double _tmp99 = _tmp86*xf;
-    const double _tmp100 = L*_tmp77;
-    const double _tmp101 = _tmp91*xf;
-    const double _tmp102 = (1.0/2.0)*_tmp93*y0;
-    const double _tmp103 = _tmp81*_tmp93;
-    const double _tmp104 = _tmp57*_tmp89;
-    const double _tmp105 = _tmp58*_tmp89;
-    const double _tmp106 = _tmp47*_tmp89;
-    const double _tmp107 = _tmp48*_tmp89;
-    const double _tmp108 = _tmp49*_tmp89;
-    const double _tmp109 = _tmp50*_tmp89;
-    const double _tmp110 = _tmp59*_tmp89;
-    const double _tmp111 = _tmp60*_tmp89;
-    const double _tmp112 = _tmp66*_tmp92;
-    const double _tmp113 = _tmp65*m_c;
-    const double _tmp114 = I_c*_tmp61;
-    const double _tmp115 = I_m*_tmp61;
-    const double _tmp116 = _tmp61*(d*d);
-    const double _tmp117 = I_w + _tmp113*_tmp116 + _tmp113 + _tmp114*_tmp65 + (1.0/2.0)*_tmp115*_tmp64 + _tmp64*m_w;
-    const double _tmp118 = _tmp65*(-_tmp114 - 2*_tmp115 - _tmp116*m_c + m_c);
-    const double _tmp119 = theta_l_dot - theta_r_dot;
-    const double _tmp120 = _tmp86*d*m_c*(r*r*r);
+    /* Intermediate terms (47) */
+    const double _tmp0 = x0 - xf;
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = L*_tmp1;
+    const double _tmp3 = y0 - yf;
+    const double _tmp4 = nhgen_sin(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = (L*L) + 2*_tmp0*_tmp2 + 2*_tmp3*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp7 = (1.0/2.0)*r;
+    const double _tmp8 = _tmp7/sqrt(_tmp6);
+    const double _tmp9 = L*_tmp8;
+    const double _tmp10 = (1.0/b);
+    const double _tmp11 = L*_tmp10;
+    const double _tmp12 = _tmp11*x0 - _tmp11*xf;
+    const double _tmp13 = _tmp4*_tmp8;
+    const double _tmp14 = _tmp11*y0 - _tmp11*yf;
+    const double _tmp15 = _tmp1*_tmp8;
+    const double _tmp16 = a1*a2;
+    const double _tmp17 = theta_l_dot + theta_r_dot;
+    const double _tmp18 = L*_tmp17*_tmp7;
+    const double _tmp19 = (1.0/(_tmp6*sqrt(_tmp6)));
+    const double _tmp20 = _tmp19*(_tmp0*_tmp5 - _tmp2*_tmp3);
+    const double _tmp21 = theta_l_dot*y0;
+    const double _tmp22 = theta_r_dot*yf;
+    const double _tmp23 = theta_r_dot*xf;
+    const double _tmp24 = theta_l_dot*xf;
+    const double _tmp25 = _tmp11*_tmp23 - _tmp11*_tmp24 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp21 - _tmp22 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp26 = L*_tmp10*theta_l_dot*yf + L*_tmp10*theta_r_dot*y0 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp23 - _tmp24 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp27 = _tmp4*_tmp7;
+    const double _tmp28 = _tmp25*_tmp27;
+    const double _tmp29 = _tmp1*_tmp7;
+    const double _tmp30 = _tmp26*_tmp29;
+    const double _tmp31 = _tmp10*_tmp7*(-_tmp13*_tmp26 + _tmp15*_tmp25 + _tmp18*_tmp20 + _tmp20*_tmp28 + _tmp20*_tmp30);
+    const double _tmp32 = _tmp19*(-_tmp0 - _tmp2);
+    const double _tmp33 = _tmp11*theta_l_dot - _tmp11*theta_r_dot;
+    const double _tmp34 = _tmp19*(-_tmp3 - _tmp5);
+    const double _tmp35 = _tmp27*(_tmp13*_tmp17 - _tmp15*_tmp33 + _tmp18*_tmp34 + _tmp28*_tmp34 + _tmp30*_tmp34) + _tmp29*(_tmp13*_tmp33 + _tmp15*_tmp17 + _tmp18*_tmp32 + _tmp28*_tmp32 + _tmp30*_tmp32);
+    const double _tmp36 = (r*r);
+    const double _tmp37 = (1.0/4.0)*_tmp36;
+    const double _tmp38 = _tmp37*m_c;
+    const double _tmp39 = (1.0/(b*b));
+    const double _tmp40 = I_c*_tmp39;
+    const double _tmp41 = I_m*_tmp39;
+    const double _tmp42 = _tmp39*(d*d);
+    const double _tmp43 = I_w + (1.0/2.0)*_tmp36*_tmp41 + _tmp36*m_w + _tmp37*_tmp40 + _tmp38*_tmp42 + _tmp38;
+    const double _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c);
+    const double _tmp45 = theta_l_dot - theta_r_dot;
+    const double _tmp46 = (1.0/4.0)*_tmp39*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp16 + _tmp20*(-_tmp19 + y0 - yf) + _tmp24*(_tmp23 + _tmp7);
-    _blk_Phi[1] = _tmp16 + _tmp20*(_tmp10 + _tmp19) + _tmp24*(-_tmp23 + x0 - xf);
-    _blk_Phi[2] = _tmp14*(-_tmp25 + a1 + a2);
-    _blk_Phi[3] = _tmp14*(_tmp25 + a1 - a2);
+    _blk_Phi[0] = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9;
+    _blk_Phi[1] = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9;
+    _blk_Phi[2] = _tmp7*(-_tmp16 + a1 + a2);
+    _blk_Phi[3] = _tmp7*(_tmp16 + a1 - a2);
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp11*_tmp95*((1.0/4.0)*L*_tmp27*_tmp61*yf + (1.0/2.0)*L*_tmp27*_tmp89*yf + (1.0/4.0)*L*_tmp32*_tmp61*yf + (1.0/2.0)*L*_tmp32*_tmp89*yf + (1.0/2.0)*L*_tmp61*theta_l_dot*theta_r_dot*y0 + L*_tmp89*theta_l_dot*theta_r_dot*yf + (1.0/2.0)*_tmp0*_tmp17*_tmp27*_tmp89*xf + (1.0/2.0)*_tmp0*_tmp17*_tmp32*_tmp89*x0 + (1.0/4.0)*_tmp17*_tmp27*x0 + (1.0/4.0)*_tmp17*_tmp32*xf - _tmp27*_tmp94*x0 - _tmp77*_tmp79 - _tmp78*_tmp94 - _tmp80*xf - _tmp81*_tmp83 - _tmp85*_tmp86 - _tmp85*_tmp91 - _tmp86*_tmp88 - _tmp88*_tmp91 - _tmp90*y0) + (1.0/8.0)*_tmp26*_tmp64*(-_tmp47*_tmp62 + _tmp47 - _tmp48*_tmp62 + _tmp48 + _tmp49*_tmp62 - _tmp49 + _tmp50*_tmp62 - _tmp50 - _tmp52*_tmp62 + _tmp52 + _tmp53*_tmp62 - _tmp53 - _tmp55*_tmp62 + _tmp55 + _tmp56*_tmp62 - _tmp56 + _tmp57*_tmp62 - _tmp57 + _tmp58*_tmp62 - _tmp58 - _tmp59*_tmp62 + _tmp59 - _tmp60*_tmp62 + _tmp60 + _tmp62*_tmp67 - _tmp62*_tmp68 - _tmp62*_tmp69 - _tmp62*_tmp70 + _tmp62*_tmp71 + _tmp62*_tmp72 + _tmp67 - _tmp68 - _tmp69 - _tmp70 + _tmp71 + _tmp72 + _tmp73*_tmp74 - _tmp73*_tmp76 - _tmp73*_tmp77 + _tmp73*_tmp78 - _tmp74*_tmp75 + _tmp75*_tmp76 + _tmp75*_tmp77 - _tmp75*_tmp78)*nhgen_cos(_tmp63) + _tmp26*_tmp65*(_tmp18*_tmp47 + _tmp18*_tmp48 + _tmp18*_tmp49 + _tmp18*_tmp50 + _tmp18*_tmp52 - _tmp18*_tmp53 - _tmp18*_tmp55 + _tmp18*_tmp56 - _tmp18*_tmp57 - _tmp18*_tmp58 - _tmp18*_tmp59 - _tmp18*_tmp60 - _tmp29*_tmp62 + _tmp29 - _tmp31*_tmp62 + _tmp31 - _tmp33*_tmp62 + _tmp33 - _tmp34*_tmp62 + _tmp34 - _tmp38*_tmp62 - _tmp38 + _tmp39*_tmp62 + _tmp39 + _tmp40*_tmp62 + _tmp40 - _tmp42*_tmp62 - _tmp42 + _tmp43*_tmp62 - _tmp43 + _tmp44*_tmp62 - _tmp44 + _tmp45*_tmp62 - _tmp45 + _tmp46*_tmp62 - _tmp46)*nhgen_sin(_tmp63) + _tmp8*_tmp95*(-_tmp100*_tmp86 - _tmp100*_tmp91 + _tmp101*_tmp84 + _tmp101*_tmp87 + _tmp102*_tmp27 - _tmp102*_tmp32 - _tmp103*_tmp27 + _tmp103*_tmp32 - _tmp80*y0 + _tmp80*yf + _tmp84*_tmp99 - _tmp86*_tmp98 + _tmp87*_tmp99 - _tmp90*x0 + _tmp90*xf - _tmp91*_tmp98 + _tmp96*y0 - _tmp96*yf + _tmp97*x0 - _tmp97*xf) + (1.0/8.0)*_tmp95*(2*_tmp0*_tmp1*_tmp61*_tmp89*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp2*_tmp61*_tmp89*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp27*_tmp61*_tmp89*x0*xf + 2*_tmp0*_tmp27*_tmp61*_tmp89*y0*yf + 2*_tmp0*_tmp3*_tmp61*_tmp89*theta_l_dot*theta_r_dot + 2*_tmp0*_tmp32*_tmp61*_tmp89*x0*xf + 2*_tmp0*_tmp32*_tmp61*_tmp89*y0*yf + 2*_tmp0*_tmp4*_tmp61*_tmp89*theta_l_dot*theta_r_dot - _tmp104*_tmp62 - _tmp104 - _tmp105*_tmp62 - _tmp105 - _tmp106*_tmp62 - _tmp106 - _tmp107*_tmp62 - _tmp107 - _tmp108*_tmp62 - _tmp108 - _tmp109*_tmp62 - _tmp109 - _tmp110*_tmp62 - _tmp110 - _tmp111*_tmp62 - _tmp111 - _tmp112*_tmp5*_tmp61 - _tmp112*_tmp6*_tmp61 - _tmp112 + 2*_tmp27*_tmp89*x0*xf + 2*_tmp27*_tmp89*y0*yf + 2*_tmp27 + 2*_tmp32*_tmp89*x0*xf + 2*_tmp32*_tmp89*y0*yf + 2*_tmp32 - _tmp51*_tmp92 - _tmp54*_tmp92 - _tmp69*_tmp89 - _tmp70*_tmp89 - _tmp71*_tmp89 - _tmp72*_tmp89 + 4*_tmp89*theta_l_dot*theta_r_dot*x0*xf + 4*_tmp89*theta_l_dot*theta_r_dot*y0*yf + 4*theta_l_dot*theta_r_dot);
+    _blk_drift[0] = theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp117;
-    _blk_Mr[1] = _tmp118;
-    _blk_Mr[2] = _tmp118;
-    _blk_Mr[3] = _tmp117;
+    _blk_Mr[0] = _tmp43;
+    _blk_Mr[1] = _tmp44;
+    _blk_Mr[2] = _tmp44;
+    _blk_Mr[3] = _tmp43;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp119*_tmp120*theta_l_dot;
-    _blk_Vr[1] = _tmp119*_tmp120*theta_r_dot;
+    _blk_Vr[0] = -_tmp45*_tmp46*theta_l_dot;
+    _blk_Vr[1] = _tmp45*_tmp46*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -5688,7 +5246,7 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 579 */
+    /* Total ops: 195 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -5758,7 +5316,7 @@ static const nhgen_arg_meta circle_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_linearizing_torque_meta_ = {
     "circle_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)", 5, circle_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 579,
+    1, {2, 1}, 2, 195,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_linearizing_torque_meta(void)
@@ -6005,18 +5563,20 @@ NHGEN_INLINE void eval_line_modified_drift(const double *_q, const double *_eta,
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (7) */
-    const double _tmp0 = (theta_r_dot*theta_r_dot);
-    const double _tmp1 = A*_tmp0;
-    const double _tmp2 = (theta_l_dot*theta_l_dot);
-    const double _tmp3 = B*_tmp2;
-    const double _tmp4 = (1.0/b);
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = (1.0/4.0)*_tmp4*(r*r)/sqrt((A*A) + (B*B));
+    /* Intermediate terms (9) */
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = A*theta_l_dot;
+    const double _tmp2 = A*theta_r_dot;
+    const double _tmp3 = B*theta_r_dot;
+    const double _tmp4 = L*_tmp0;
+    const double _tmp5 = B*theta_l_dot;
+    const double _tmp6 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp7 = (1.0/2.0)*r;
+    const double _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*nhgen_sin(phi) + (1.0/2.0)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*nhgen_cos(phi);
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp6*(A*_tmp2 + 2*B*L*_tmp4*theta_l_dot*theta_r_dot - B*_tmp0*_tmp5 - _tmp1 - _tmp3*_tmp5)*nhgen_sin(phi) + _tmp6*(2*A*L*_tmp4*theta_l_dot*theta_r_dot - A*_tmp2*_tmp5 + B*_tmp0 - _tmp1*_tmp5 - _tmp3)*nhgen_cos(phi);
-    /* Total ops: 48 */
+    _blk_out[0] = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1.0/2.0)*_tmp0*_tmp8*r*theta_r_dot;
+    /* Total ops: 41 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -6082,7 +5642,7 @@ static const nhgen_arg_meta line_modified_drift_args_[] = {
 
 static const nhgen_kernel_meta line_modified_drift_meta_ = {
     "line_modified_drift", "drift of y^(r) = drift + Phi u (line_modified)", 4, line_modified_drift_args_,
-    1, {2, 1}, 2, 48,
+    1, {2, 1}, 2, 41,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_drift_meta(void)
@@ -6430,7 +5990,7 @@ NHGEN_INLINE void eval_line_modified_tracking_terms(const double *_q, const doub
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (28) */
+    /* Intermediate terms (27) */
     const double _tmp0 = (A*A) + (B*B);
     const double _tmp1 = (1.0/sqrt(_tmp0));
     const double _tmp2 = nhgen_cos(phi);
@@ -6444,38 +6004,37 @@ NHGEN_INLINE void eval_line_modified_tracking_terms(const double *_q, const doub
     const double _tmp10 = (1.0/b);
     const double _tmp11 = L*_tmp10;
     const double _tmp12 = B*theta_l_dot;
-    const double _tmp13 = _tmp1*_tmp6;
-    const double _tmp14 = _tmp13*_tmp2;
-    const double _tmp15 = _tmp13*_tmp4;
-    const double _tmp16 = B*_tmp11;
-    const double _tmp17 = A*_tmp11;
-    const double _tmp18 = a1*a2;
-    const double _tmp19 = (theta_r_dot*theta_r_dot);
-    const double _tmp20 = A*_tmp19;
-    const double _tmp21 = (theta_l_dot*theta_l_dot);
-    const double _tmp22 = B*_tmp21;
-    const double _tmp23 = (1.0/4.0)*_tmp1*_tmp10*(r*r);
-    const double _tmp24 = _tmp5*a1;
-    const double _tmp25 = a2*b;
-    const double _tmp26 = B*_tmp25;
-    const double _tmp27 = _tmp10*_tmp6*(-A*_tmp18*_tmp4*b - A*_tmp3*a1 + A*_tmp4*a2*b + B*_tmp2*a1*a2*b - B*_tmp24 - _tmp2*_tmp26);
+    const double _tmp13 = -_tmp11*_tmp12 + _tmp11*_tmp9 + _tmp7 + _tmp8;
+    const double _tmp14 = _tmp1*_tmp6;
+    const double _tmp15 = _tmp14*_tmp2;
+    const double _tmp16 = _tmp11*_tmp7 - _tmp11*_tmp8 + _tmp12 + _tmp9;
+    const double _tmp17 = _tmp14*_tmp4;
+    const double _tmp18 = B*_tmp11;
+    const double _tmp19 = A*_tmp11;
+    const double _tmp20 = a1*a2;
+    const double _tmp21 = (1.0/2.0)*_tmp1*_tmp16*_tmp2*r - _tmp13*_tmp17;
+    const double _tmp22 = _tmp10*_tmp6;
+    const double _tmp23 = _tmp5*a1;
+    const double _tmp24 = a2*b;
+    const double _tmp25 = B*_tmp24;
+    const double _tmp26 = _tmp22*(-A*_tmp20*_tmp4*b - A*_tmp3*a1 + A*_tmp4*a2*b + B*_tmp2*a1*a2*b - B*_tmp23 - _tmp2*_tmp25);
     /* Outputs */
     double _blk_out[29] = {0.0};
     _blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
     _blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp14*(-_tmp11*_tmp12 + _tmp11*_tmp9 + _tmp7 + _tmp8) + _tmp15*(_tmp11*_tmp7 - _tmp11*_tmp8 + _tmp12 + _tmp9);
-    _blk_out[3] = _tmp14*(A + _tmp16) + _tmp15*(B - _tmp17);
-    _blk_out[4] = _tmp14*(A - _tmp16) + _tmp15*(B + _tmp17);
-    _blk_out[5] = _tmp6*(-_tmp18 + a1 + a2);
-    _blk_out[6] = _tmp6*(_tmp18 + a1 - a2);
-    _blk_out[7] = _tmp2*_tmp23*(2*A*L*_tmp10*theta_l_dot*theta_r_dot - A*_tmp11*_tmp21 + B*_tmp19 - _tmp11*_tmp20 - _tmp22) + _tmp23*_tmp4*(A*_tmp21 + 2*B*L*_tmp10*theta_l_dot*theta_r_dot - B*_tmp11*_tmp19 - _tmp11*_tmp22 - _tmp20);
+    _blk_out[2] = _tmp13*_tmp15 + _tmp16*_tmp17;
+    _blk_out[3] = _tmp15*(A + _tmp18) + _tmp17*(B - _tmp19);
+    _blk_out[4] = _tmp15*(A - _tmp18) + _tmp17*(B + _tmp19);
+    _blk_out[5] = _tmp6*(-_tmp20 + a1 + a2);
+    _blk_out[6] = _tmp6*(_tmp20 + a1 - a2);
+    _blk_out[7] = (1.0/2.0)*_tmp10*_tmp21*r*theta_r_dot - _tmp21*_tmp22*theta_l_dot;
     _blk_out[9] = r;
-    _blk_out[10] = -A*_tmp2*_tmp25 + A*_tmp2*a1*a2*b - A*_tmp24 + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp26*_tmp4;
+    _blk_out[10] = -A*_tmp2*_tmp24 + A*_tmp2*a1*a2*b - A*_tmp23 + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp25*_tmp4;
     _blk_out[11] = b;
     _blk_out[12] = _tmp0;
-    _blk_out[19] = _tmp27;
-    _blk_out[20] = -_tmp27;
-    /* Total ops: 152 */
+    _blk_out[19] = _tmp26;
+    _blk_out[20] = -_tmp26;
+    /* Total ops: 126 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -6568,7 +6127,7 @@ static const nhgen_arg_meta line_modified_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta line_modified_tracking_terms_meta_ = {
     "line_modified_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)", 4, line_modified_tracking_terms_args_,
-    1, {29, 1}, 29, 152,
+    1, {29, 1}, 29, 126,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_tracking_terms_meta(void)
@@ -6601,7 +6160,7 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (28) */
+    /* Intermediate terms (27) */
     const double _tmp0 = (1.0/b);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = B*_tmp1;
@@ -6611,41 +6170,40 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     const double _tmp6 = _tmp4*_tmp5;
     const double _tmp7 = _tmp3*_tmp6;
     const double _tmp8 = A*_tmp1;
-    const double _tmp9 = nhgen_sin(phi);
-    const double _tmp10 = _tmp6*_tmp9;
-    const double _tmp11 = a1*a2;
-    const double _tmp12 = (theta_r_dot*theta_r_dot);
-    const double _tmp13 = A*_tmp12;
-    const double _tmp14 = (theta_l_dot*theta_l_dot);
-    const double _tmp15 = B*_tmp14;
+    const double _tmp9 = _tmp6*nhgen_sin(phi);
+    const double _tmp10 = a1*a2;
+    const double _tmp11 = A*theta_l_dot;
+    const double _tmp12 = A*theta_r_dot;
+    const double _tmp13 = B*theta_r_dot;
+    const double _tmp14 = B*theta_l_dot;
+    const double _tmp15 = (1.0/2.0)*_tmp3*_tmp4*r*(_tmp1*_tmp11 - _tmp1*_tmp12 + _tmp13 + _tmp14) - _tmp9*(_tmp1*_tmp13 - _tmp1*_tmp14 + _tmp11 + _tmp12);
     const double _tmp16 = (r*r);
     const double _tmp17 = (1.0/4.0)*_tmp16;
-    const double _tmp18 = _tmp0*_tmp17*_tmp4;
-    const double _tmp19 = _tmp17*m_c;
-    const double _tmp20 = (1.0/(b*b));
-    const double _tmp21 = I_c*_tmp20;
-    const double _tmp22 = I_m*_tmp20;
-    const double _tmp23 = _tmp20*(d*d);
-    const double _tmp24 = I_w + (1.0/2.0)*_tmp16*_tmp22 + _tmp16*m_w + _tmp17*_tmp21 + _tmp19*_tmp23 + _tmp19;
-    const double _tmp25 = _tmp17*(-_tmp21 - 2*_tmp22 - _tmp23*m_c + m_c);
-    const double _tmp26 = theta_l_dot - theta_r_dot;
-    const double _tmp27 = (1.0/4.0)*_tmp20*d*m_c*(r*r*r);
+    const double _tmp18 = _tmp17*m_c;
+    const double _tmp19 = (1.0/(b*b));
+    const double _tmp20 = I_c*_tmp19;
+    const double _tmp21 = I_m*_tmp19;
+    const double _tmp22 = _tmp19*(d*d);
+    const double _tmp23 = I_w + (1.0/2.0)*_tmp16*_tmp21 + _tmp16*m_w + _tmp17*_tmp20 + _tmp18*_tmp22 + _tmp18;
+    const double _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c);
+    const double _tmp25 = theta_l_dot - theta_r_dot;
+    const double _tmp26 = (1.0/4.0)*_tmp19*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp10*(B - _tmp8) + _tmp7*(A + _tmp2);
-    _blk_Phi[1] = _tmp10*(B + _tmp8) + _tmp7*(A - _tmp2);
-    _blk_Phi[2] = _tmp5*(-_tmp11 + a1 + a2);
-    _blk_Phi[3] = _tmp5*(_tmp11 + a1 - a2);
+    _blk_Phi[0] = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8);
+    _blk_Phi[1] = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8);
+    _blk_Phi[2] = _tmp5*(-_tmp10 + a1 + a2);
+    _blk_Phi[3] = _tmp5*(_tmp10 + a1 - a2);
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp18*_tmp3*(2*A*L*_tmp0*theta_l_dot*theta_r_dot - A*_tmp1*_tmp14 + B*_tmp12 - _tmp1*_tmp13 - _tmp15) + _tmp18*_tmp9*(A*_tmp14 + 2*B*L*_tmp0*theta_l_dot*theta_r_dot - B*_tmp1*_tmp12 - _tmp1*_tmp15 - _tmp13);
+    _blk_drift[0] = -_tmp0*_tmp15*_tmp5*theta_l_dot + (1.0/2.0)*_tmp0*_tmp15*r*theta_r_dot;
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp24;
-    _blk_Mr[1] = _tmp25;
-    _blk_Mr[2] = _tmp25;
-    _blk_Mr[3] = _tmp24;
+    _blk_Mr[0] = _tmp23;
+    _blk_Mr[1] = _tmp24;
+    _blk_Mr[2] = _tmp24;
+    _blk_Mr[3] = _tmp23;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp26*_tmp27*theta_l_dot;
-    _blk_Vr[1] = _tmp26*_tmp27*theta_r_dot;
+    _blk_Vr[0] = -_tmp25*_tmp26*theta_l_dot;
+    _blk_Vr[1] = _tmp25*_tmp26*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -6672,7 +6230,7 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 106 */
+    /* Total ops: 97 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -6742,7 +6300,7 @@ static const nhgen_arg_meta line_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_modified_linearizing_torque_meta_ = {
     "line_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)", 5, line_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 106,
+    1, {2, 1}, 2, 97,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_linearizing_torque_meta(void)
