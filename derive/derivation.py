@@ -18,7 +18,7 @@ import sympy as sp
 
 from derive import __version__
 from derive.mechanics import checks, constraints, lagrangian, outputs, reduced
-from derive.mechanics.planar import canon, quadratic_form
+from derive.mechanics.planar import canon
 from derive.spec import Model
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -68,7 +68,9 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
     E = lagrangian.input_matrix(model)
     M_red, V_red = reduced.reduced_mass_and_bias(model, S)
     E_red = (S.T * E).applyfunc(canon)
-    T = quadratic_form(sp.Matrix([(model.eta.T * M_red * model.eta)[0] / 2]), list(model.eta))[0]
+    eta = list(model.eta)  # T = 1/2 eta^T M' eta by speed products, M' already canonical
+    T = sp.factor_terms(sp.Add(*(M_red[j, k] * (sp.S.Half if j == k else 1) * eta[j] * eta[k]
+                                 for j in range(len(eta)) for k in range(j, len(eta)))))
     lap("dynamics")
     families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
     lap("outputs")

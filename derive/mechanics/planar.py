@@ -161,17 +161,17 @@ def _canon(expr: sp.Expr) -> sp.Expr:
 def quadratic_form(rows: sp.Matrix, speeds: list[sp.Symbol]) -> sp.Matrix:
     """Each entry, a quadratic form in the speeds, rebuilt from the canonical forms of its
     coefficients of the speed products s_j s_k (collecting by speed products keeps V, V' and
-    T compact)."""
+    T compact). The coefficients are second derivatives (the entries are homogeneous
+    quadratics), which avoids expanding the whole entry."""
     out = sp.zeros(rows.rows, 1)
     for i, e in enumerate(rows):
-        poly = sp.Poly(sp.expand(e), *speeds)
         terms = []
         for j, k in itertools.combinations_with_replacement(range(len(speeds)), 2):
-            mono = [0] * len(speeds)
-            mono[j] += 1
-            mono[k] += 1
-            coeff = poly.coeff_monomial(tuple(mono))
+            coeff = sp.diff(e, speeds[j], speeds[k])
+            if j == k:
+                coeff = coeff / 2
+            coeff = canon(coeff)
             if coeff != 0:
-                terms.append(canon(coeff) * speeds[j] * speeds[k])
+                terms.append(coeff * speeds[j] * speeds[k])
         out[i] = sp.factor_terms(sp.Add(*terms))
     return out

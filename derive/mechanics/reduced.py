@@ -4,8 +4,8 @@ Paper 000 eq. 9-13, paper 001 eq. 22-23:
 
     M' eta' + V' = S^T E tau,   M' = S^T M S,   V' = S^T M S' eta + S^T V.
 
-Each body's centre-of-mass velocity is written in a frame turning with the body (angle psi,
-chosen per body as the candidate angle giving the smallest velocity terms):
+Each body's centre-of-mass velocity is written in a frame turning with the body (angle psi:
+the body's own heading where its position turns with it, else the model's frame angle):
     u_b = R(-psi) (dp_b/dq) S eta = G_b eta,   psi' = (dpsi/dq) S eta,
 and its acceleration in that frame at eta' = 0 is a_b = G_b' eta + psi' [-u_y, u_x]. Then
     M' = sum m_b G_b^T G_b + I_k g_k^T g_k,   V' = sum m_b G_b^T a_b + I_k g_k^T (g_k' eta),
@@ -19,18 +19,13 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.mechanics.planar import canon, quadratic_form
+from derive.mechanics.planar import canon
 from derive.spec import Model
 
 
 def tidy(e: sp.Expr) -> sp.Expr:
     """The canonical planar form of a small piece (derive/mechanics/planar.py)."""
     return canon(e)
-
-
-def _rate(model: Model, S: sp.Matrix, X: sp.Matrix) -> sp.Matrix:
-    """d/dt X(q) eta at fixed eta along q' = S eta: (d(X eta)/dq) S eta."""
-    return model.jacobian(X * model.eta) * (S * model.eta)
 
 
 def _frame_velocity(model: Model, S: sp.Matrix, position, psi) -> sp.Matrix:
@@ -43,39 +38,59 @@ def _frame_velocity(model: Model, S: sp.Matrix, position, psi) -> sp.Matrix:
 
 
 def _body_frame(model: Model, S: sp.Matrix, body) -> tuple[sp.Expr | None, sp.Matrix]:
-    """(psi, G): the candidate frame (inertial, the model's frame angle or one of the body's
-    rotation angles) in which the body's velocity rows count the fewest operations."""
-    candidates = [None, model.frame_angle, *(angle for _, angle in body.rotations)]
-    best = None
-    for psi in dict.fromkeys(candidates):
-        G = _frame_velocity(model, S, body.position, psi)
-        ops = sp.count_ops(G)
-        if best is None or ops < best[0]:
-            best = (ops, psi, G)
-    return best[1], best[2]
+    """(psi, G): the body's own heading if one of its rotation angles turns its position
+    vector (the argument of a sin or cos in it: a link's absolute angle, the trailer's
+    heading), else the model's frame angle, else the inertial frame."""
+    args = {f.args[0] for c in body.position for f in sp.sympify(c).atoms(sp.sin, sp.cos)}
+    own = [angle for _, angle in body.rotations if sp.sympify(angle) in args]
+    psi = own[-1] if own else model.frame_angle
+    return psi, _frame_velocity(model, S, body.position, psi)
 
 
 def reduced_mass_and_bias(model: Model, S: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:
-    """M' (m, m) and V' (m,) from the bodies' frame velocities (module docstring)."""
+    """M' (m, m) and V' (m,) from the bodies' frame velocities (module docstring).
+
+    V' is assembled by speed products: with a_b = sum_jl a_b^(jl) eta_j eta_l,
+    a^(jl) = (dG[:, j]/dq) S[:, l] + psi_l [-G[1, j], G[0, j]], the coefficient of
+    eta_j eta_l in V'_i is sum_b m_b G_b[:, i] . a_b^(jl) (plus I g_i (dg_j/dq) S[:, l] per
+    rotation), each put in canonical form on its own.
+    """
     m = len(model.speeds)
-    eta = model.eta
-    Mr, Vr = sp.zeros(m, m), sp.zeros(m, 1)
+    Mr = sp.zeros(m, m)
+    C = [[[sp.S.Zero] * m for _ in range(m)] for _ in range(m)]  # C[i][j][l]
+
+    def add_rows(weight, G, psi):
+        rates = (model.jacobian(sp.Matrix([psi])) * S if psi is not None else sp.zeros(1, m))
+        for j in range(m):
+            dG = model.jacobian(G[:, j]) * S  # column l: (dG[:, j]/dq) S[:, l]
+            for l_ in range(m):
+                a = dG[:, l_]
+                if G.rows == 2:
+                    a = a + rates[l_] * sp.Matrix([-G[1, j], G[0, j]])
+                for i in range(m):
+                    C[i][j][l_] += weight * (G[:, i].T * a)[0]
+
     for body in model.bodies:
         weight = sp.sympify(body.mass)
-        psi, G = _body_frame(model, S, body)
         if weight != 0:
-            u = G * eta
-            a = _rate(model, S, G)
-            if psi is not None:
-                psi_rate = (model.jacobian(sp.Matrix([psi])) * S * eta)[0]
-                a += psi_rate * sp.Matrix([-u[1], u[0]])
+            psi, G = _body_frame(model, S, body)
             Mr += weight * (G.T * G)
-            Vr += weight * (G.T * a)
+            add_rows(weight, G, psi)
         for inertia, angle in body.rotations:
             g = (model.jacobian(sp.Matrix([angle])) * S).applyfunc(tidy)
             Mr += sp.sympify(inertia) * (g.T * g)
-            Vr += sp.sympify(inertia) * g.T * _rate(model, S, g)
-    return Mr.applyfunc(tidy), quadratic_form(Vr, list(eta))
+            add_rows(sp.sympify(inertia), g, None)
+    eta = list(model.eta)
+    Vr = sp.zeros(m, 1)
+    for i in range(m):
+        terms = []
+        for j in range(m):
+            for l_ in range(j, m):
+                coeff = tidy(C[i][j][l_] + (C[i][l_][j] if l_ != j else 0))
+                if coeff != 0:
+                    terms.append(coeff * eta[j] * eta[l_])
+        Vr[i] = sp.factor_terms(sp.Add(*terms))
+    return Mr.applyfunc(tidy), Vr
 
 
 def null_space_rate(model: Model, S: sp.Matrix) -> sp.Matrix:
