@@ -64,23 +64,23 @@ def build(model, S: sp.Matrix) -> KaneSystem:
     rows = independent_rows(model, S)
     t0 = time.perf_counter()
     N = me.ReferenceFrame("N")
-    O = me.Point("O")
-    O.set_vel(N, 0)
+    origin = me.Point("O")
+    origin.set_vel(N, 0)
     bodies = []
+    to_speed = {q.diff(t): u for q, u in zip(qs, us, strict=True)}
     for b, body in enumerate(model.bodies):
-        P = O.locatenew(f"P{b}", in_q(body.position[0]) * N.x + in_q(body.position[1]) * N.y)
-        P.set_vel(N, P.pos_from(O).dt(N).xreplace({q.diff(t): u for q, u in zip(qs, us)}))
+        P = origin.locatenew(f"P{b}", in_q(body.position[0]) * N.x + in_q(body.position[1]) * N.y)
+        P.set_vel(N, P.pos_from(origin).dt(N).xreplace(to_speed))
         bodies.append(me.Particle(f"m{b}", P, in_q(body.mass)))
         for k, (inertia, angle) in enumerate(body.rotations):
             B = N.orientnew(f"B{b}_{k}", "Axis", (in_q(angle), N.z))
-            w = B.ang_vel_in(N).to_matrix(N)[2].xreplace(
-                {q.diff(t): u for q, u in zip(qs, us)})
+            w = B.ang_vel_in(N).to_matrix(N)[2].xreplace(to_speed)
             B.set_ang_vel(N, w * N.z)
-            bodies.append(me.RigidBody(f"I{b}_{k}", O, B, 0,
-                                       (me.inertia(B, 0, 0, in_q(inertia)), O)))
+            bodies.append(me.RigidBody(f"I{b}_{k}", origin, B, 0,
+                                       (me.inertia(B, 0, 0, in_q(inertia)), origin)))
     A = model.expand_abbreviations(sp.Matrix([sp.sympify(c) for c in model.constraints]))
     constraints = [sp.sympify(c).xreplace(to_u).xreplace(to_q) for c in A]
-    kd = [q.diff(t) - u for q, u in zip(qs, us)]
+    kd = [q.diff(t) - u for q, u in zip(qs, us, strict=True)]
     u_ind = [us[i] for i in rows]
     u_dep = [us[i] for i in range(n) if i not in rows]
     kane = me.KanesMethod(N, q_ind=qs, u_ind=u_ind, kd_eqs=kd, u_dependent=u_dep,

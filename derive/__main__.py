@@ -39,7 +39,8 @@ def build_model(name: str, out: Path, force: bool,
         return digest, None, "unchanged, skipped"
     t0 = time.perf_counter()
     files = render_model(stored(name, refresh=force, folder=folder), digest)
-    return digest, files, f"derived and emitted {len(files)} files in {time.perf_counter() - t0:.1f} s"
+    took = time.perf_counter() - t0
+    return digest, files, f"derived and emitted {len(files)} files in {took:.1f} s"
 
 
 def write_model(name: str, out: Path, files: dict[str, str]) -> bool:
@@ -140,7 +141,8 @@ def main(argv=None) -> int:
     ap.add_argument("--models", type=Path, default=None, metavar="DIR",
                     help="folder of model files (default derive/models/)")
     ap.add_argument("--out", type=Path, default=ROOT / "generated", help="output folder")
-    ap.add_argument("--force", action="store_true", help="derive even if inputs are unchanged (no stored derivation)")
+    ap.add_argument("--force", action="store_true",
+                    help="derive even if inputs are unchanged (no stored derivation)")
     ap.add_argument("--check", action="store_true",
                     help="regenerate into a scratch folder and compare with --out")
     args = ap.parse_args(argv)

@@ -140,7 +140,8 @@ def kernel_code(spec: KernelSpec, cse, printer) -> KernelCode:
         if st.op == "solve":
             step.update(_solve_code(shape[st.args[0]][0], shape[st.args[1]][1], printer))
         steps.append(step)
-    return KernelCode(spec, [local(a.name) for a in spec.args], local(spec.result), unpack, [(s.name, printer(v)) for s, v in abbrevs],
+    return KernelCode(spec, [local(a.name) for a in spec.args], local(spec.result), unpack,
+                      [(s.name, printer(v)) for s, v in abbrevs],
                       [(s.name, printer(v)) for s, v in replacements], blocks, steps, ops)
 
 

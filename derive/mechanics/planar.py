@@ -19,7 +19,7 @@ import itertools
 
 import sympy as sp
 
-I = sp.I
+IMAG = sp.I
 
 
 class _NotPlanar(Exception):
@@ -117,9 +117,9 @@ def _canon(expr: sp.Expr) -> sp.Expr:
 
     def trig(f):
         n, rest = _split_arg(f.args[0], angles)
-        e = power(n) * (sp.cos(rest) + I * sp.sin(rest)) if rest != 0 else power(n)
+        e = power(n) * (sp.cos(rest) + IMAG * sp.sin(rest)) if rest != 0 else power(n)
         inv = 1 / e
-        return (e + inv) / 2 if isinstance(f, sp.cos) else (e - inv) / (2 * I)
+        return (e + inv) / 2 if isinstance(f, sp.cos) else (e - inv) / (2 * IMAG)
 
     lin = body.replace(lambda x: isinstance(x, (sp.sin, sp.cos)) and
                        bool(x.args[0].free_symbols & set(angles)), trig)
@@ -149,11 +149,11 @@ def _canon(expr: sp.Expr) -> sp.Expr:
             n, c, d = neg, d, c
         # c z^n + d z^-n = (c + d) cos(n.q) + i (c - d) sin(n.q)
         a = _coefficient(c + d)
-        b = _coefficient(I * (c - d))
+        b = _coefficient(IMAG * (c - d))
         arg = sum(k * s for k, s in zip(n, angles, strict=True))
         out += [a * sp.cos(arg), b * sp.sin(arg)]
     result = sp.Add(*out)
-    if result.has(I):
+    if result.has(IMAG):
         raise _NotPlanar(expr)
     return result.xreplace({ph: key for key, ph in table.items()})
 

@@ -14,19 +14,13 @@ import textwrap
 from pathlib import Path
 
 import pytest
-import sympy as sp
 
 from derive.derivation import derive
 from derive.errors import ModelError
 from derive.models import load
-from derive.models.tractor_trailer import MODEL, d1, th0, th1, v, x0, xd, yd
-from derive.spec import Body, Output, OutputFamily, Param, Var
+from derive.models.tractor_trailer import MODEL
 
 ROOT = Path(__file__).resolve().parents[2]
-a = sp.Symbol("a", real=True)
-tractor, trailer = MODEL.bodies
-c0, c1 = MODEL.constraints
-fam = MODEL.outputs[0]
 
 #: name -> (source of the keyword arguments of dataclasses.replace, expected message part)
 TRAPS = {
@@ -64,9 +58,23 @@ TRAPS = {
 }
 
 
+HEADER = """\
+import dataclasses
+import sympy as sp
+from derive.models.tractor_trailer import MODEL, d1, th0, th1, v, x0, xd, yd
+from derive.spec import Body, Output, OutputFamily, Param, Var
+a = sp.Symbol("a", real=True)
+tractor, trailer = MODEL.bodies
+c0, c1 = MODEL.constraints
+"""
+
+
 def bad_model(name: str):
-    change, _ = TRAPS[name]
-    return eval(f"dataclasses.replace(MODEL, name={name!r}, {change})")  # noqa: S307
+    """The bad model as its model file would build it (HEADER, then the change)."""
+    namespace: dict = {}
+    exec(HEADER, namespace)  # noqa: S102
+    return eval(f"dataclasses.replace(MODEL, name={name!r}, {TRAPS[name][0]})",  # noqa: S307
+                namespace)
 
 
 @pytest.mark.parametrize("name", sorted(TRAPS))
@@ -85,15 +93,6 @@ def _write(folder: Path, name: str, body: str) -> None:
     (folder / f"{name}.py").write_text(textwrap.dedent(body))
 
 
-HEADER = """\
-import dataclasses
-import sympy as sp
-from derive.models.tractor_trailer import MODEL, d1, th0, th1, v, x0, xd, yd
-from derive.spec import Body, Output, OutputFamily, Param, Var
-a = sp.Symbol("a", real=True)
-tractor, trailer = MODEL.bodies
-c0, c1 = MODEL.constraints
-"""
 
 
 @pytest.fixture(scope="module")
