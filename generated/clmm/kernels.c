@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7b88153579ea135fcf7b4a70fc27da37824aceb28c824183bb1707c677498edc
+// inputs:   sha256:2dcd642fbc27e065ceac76a0d0b2b5bd9e230f51ef902cb4a2ed1950b98a71f2
 // content:  sha256:fc2a33dbcd277a57c76cac7d6c3927c589e04e559502a0e83ae7b05cc854fc71
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

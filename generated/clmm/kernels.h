@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7b88153579ea135fcf7b4a70fc27da37824aceb28c824183bb1707c677498edc
+// inputs:   sha256:2dcd642fbc27e065ceac76a0d0b2b5bd9e230f51ef902cb4a2ed1950b98a71f2
 // content:  sha256:880ee8fd467f1143da67df138aef41af0c7d75a3c8a1d1990f3968930af24bc9
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:7b88153579ea135fcf7b4a70fc27da37824aceb28c824183bb1707c677498edc
+# inputs:   sha256:2dcd642fbc27e065ceac76a0d0b2b5bd9e230f51ef902cb4a2ed1950b98a71f2
 # content:  sha256:b63e0b8880814799605d09c1f7a357caf0f42dcaf81d22a386d9e16767d16483
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

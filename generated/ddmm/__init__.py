@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a18a0148bb0320cef36e3b45cf7679d3aba25ffb9e581dc90b677ea2db60d562
+# inputs:   sha256:2556a682cbff530cfc56b9d3e4ad40e610d714773ac46a37c9042f40c9690dff
 # content:  sha256:3b570e6ce132227099388cabd70beb21322ab34cd66d2b790ff65a1311fb619e
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:a18a0148bb0320cef36e3b45cf7679d3aba25ffb9e581dc90b677ea2db60d562
+// inputs:   sha256:2556a682cbff530cfc56b9d3e4ad40e610d714773ac46a37c9042f40c9690dff
 // content:  sha256:5f69995e8c6399af2acfa6d4573d2c575a6c0e07f4952544a922cdf2cc1ca003
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

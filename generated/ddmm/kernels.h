@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:a18a0148bb0320cef36e3b45cf7679d3aba25ffb9e581dc90b677ea2db60d562
+// inputs:   sha256:2556a682cbff530cfc56b9d3e4ad40e610d714773ac46a37c9042f40c9690dff
 // content:  sha256:d7fb065978e720275528bc316526467297070e47cd14ece9b8d281c6ac74ff61
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a18a0148bb0320cef36e3b45cf7679d3aba25ffb9e581dc90b677ea2db60d562
+# inputs:   sha256:2556a682cbff530cfc56b9d3e4ad40e610d714773ac46a37c9042f40c9690dff
 # content:  sha256:e6afa2a65986f9323dbbcd5071a73f5e2e1dbd72ee15a27f3f64853c69e2f983
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

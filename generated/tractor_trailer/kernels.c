@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:506c6aeb9a93264b934cc894cd13f072c8bd5c872e92eaf2d017ec9242848eb5
+// inputs:   sha256:21c464175bca68cf59c1919c5c914f4b444e4aa1372a1ceec7b44222c7ca3a8e
 // content:  sha256:bb446d2b057c95c0da04628246bf3cab61f8bba25b49452766e2dde6c1666a96
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

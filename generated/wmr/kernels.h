@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2907beec5f03b040b43ff1f4e1b92fa34fde61e422a478abf47df6f77ef7f88f
+// inputs:   sha256:cdc345f5a670969e1f0876013ea77d521c87fd327492e07b543265c15ab633a2
 // content:  sha256:21b4f463f079a7e82714335a3a36a89df9b21e5f1510a3f5f950fe832a06a9a4
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
