@@ -8,6 +8,7 @@ mechanics code); a template or printer change re-emits from the stored derivatio
     python -m derive --model wmr     only one model (repeatable)
     python -m derive --force         ignore the inputs hash and the stored derivations
     python -m derive --check         regenerate into a scratch folder, fail on any difference
+    python -m derive --models DIR    model files from DIR instead of derive/models/
 """
 
 from __future__ import annotations
@@ -118,7 +119,7 @@ def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = N
                 if results[name][1] is None:
                     print(f"{name}: {results[name][2]}", flush=True)
     if errors:
-        print("\n".join(errors) + "\nnothing written", file=sys.stderr)
+        print("\n".join(errors), file=sys.stderr)  # one line per failing model; none written
         return 2
     rebuild = []
     for name in names:

@@ -126,6 +126,7 @@ def test_trap_through_the_cli(bad_folder, tmp_path, name):
     res = run_cli(bad_folder, tmp_path, name, "good")
     assert res.returncode == 2, res.stdout + res.stderr
     assert "Traceback" not in res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1, res.stderr  # one message
     first = res.stderr.splitlines()[0]
     assert first.startswith(f"error: model '{name}': ")
     import re
