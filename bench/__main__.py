@@ -140,6 +140,9 @@ def engine_times(model: str) -> dict[str, Any]:
     t0 = time.perf_counter()
     dv = derive(load(model), stages)
     stages["derive"] = time.perf_counter() - t0
+    import pickle
+
+    dv = pickle.loads(pickle.dumps(dv))  # the stored form generated/ is emitted from
     t0 = time.perf_counter()
     files = render_model(dv, "bench")
     stages["emit"] = time.perf_counter() - t0
