@@ -1,9 +1,14 @@
 """python -m derive: derive every model and write generated/<model>/ (skips unchanged models).
 
+A model is derived again only when its own inputs changed (its file, the parts it imports, the
+mechanics code); a template or printer change re-emits from the stored derivation
+(.cache/derive/). All models are derived before any is written: a ModelError writes nothing.
+
     python -m derive                 derive all models whose inputs changed
     python -m derive --model wmr     only one model (repeatable)
-    python -m derive --force         ignore the inputs hash
+    python -m derive --force         ignore the inputs hash and the stored derivations
     python -m derive --check         regenerate into a scratch folder, fail on any difference
+    python -m derive --models DIR    model files from DIR instead of derive/models/
 """
 
 from __future__ import annotations
@@ -19,28 +24,43 @@ import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
-from derive.derivation import derive
+from derive.derivation import stored
 from derive.emit.render import ROOT, environment, header, inputs_hash, render_model
 from derive.errors import ModelError
-from derive.models import NAMES, load
+from derive.models import NAMES, discover
 from runtime.integrity import up_to_date
 
 
-def write_model(name: str, out: Path, force: bool) -> str:
-    """Write out/<name>/ atomically; return what was done ('skipped' or the timing)."""
-    digest = inputs_hash(name)
-    target = out / name
-    if not force and up_to_date(target, digest):  # same inputs, no file edited by hand
-        return "unchanged, skipped"
+def build_model(name: str, out: Path, force: bool,
+                folder: Path | None = None) -> tuple[str, dict | None, str]:
+    """Derive and render one model (no writing): (digest, files or None if unchanged, note)."""
+    digest = inputs_hash(name, folder)
+    if not force and up_to_date(out / name, digest):  # same inputs, no file edited by hand
+        return digest, None, "unchanged, skipped"
     t0 = time.perf_counter()
-    files = render_model(derive(load(name)), digest)
+    files = render_model(stored(name, refresh=force, folder=folder), digest)
+    took = time.perf_counter() - t0
+    return digest, files, f"derived and emitted {len(files)} files in {took:.1f} s"
+
+
+def write_model(name: str, out: Path, files: dict[str, str]) -> bool:
+    """Replace out/<name>/ atomically by ``files``, keeping a built C extension when kernels.c
+    and kernels.h are unchanged; returns whether one was built but is now stale (to rebuild,
+    so that the model stays runnable)."""
+    target = out / name
     tmp = Path(tempfile.mkdtemp(prefix=f".{name}-", dir=out))
     for fname, text in sorted(files.items()):
         (tmp / fname).write_text(text)
+    built = sorted(target.glob("_ckernels*")) if target.exists() else []
+    same_c = all((target / f).is_file() and (target / f).read_text() == files.get(f)
+                 for f in ("kernels.c", "kernels.h"))
+    if built and same_c:
+        for path in built:
+            os.replace(path, tmp / path.name)
     if target.exists():
         shutil.rmtree(target)
     tmp.rename(target)
-    return f"derived and emitted {len(files)} files in {time.perf_counter() - t0:.1f} s"
+    return bool(built) and not same_c
 
 
 def write_package_init(out: Path) -> None:
@@ -49,10 +69,6 @@ def write_package_init(out: Path) -> None:
     path = out / "__init__.py"
     if not path.exists() or path.read_text() != text:
         path.write_text(text)
-
-
-def available(names) -> list[str]:
-    return [n for n in names if (ROOT / "derive" / "models" / f"{n}.py").exists()]
 
 
 #: Build artefacts next to the generated sources (the C extensions of runtime/cbuild.py):
@@ -79,33 +95,68 @@ def compare(a: Path, b: Path) -> list[str]:
     return diffs
 
 
-def derive_all(names: list[str], out: Path, force: bool) -> int:
-    """Derive models in parallel processes (one per core); print each as it finishes."""
-    with ProcessPoolExecutor(max_workers=min(len(names), os.cpu_count() or 1)) as pool:
-        futures = {pool.submit(write_model, name, out, force): name for name in names}
+def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = None) -> int:
+    """Derive models in parallel processes (one per core), then write them all: a model error
+    leaves out/ untouched (exit 2, its one-line message)."""
+    results: dict[str, tuple[str, dict | None, str]] = {}
+    errors: list[str] = []
+    workers = max(1, min(len(names), os.cpu_count() or 1))
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        futures = {pool.submit(build_model, name, out, force, folder): name for name in names}
         for fut in as_completed(futures):
+            name = futures[fut]
             try:
-                print(f"{futures[fut]}: {fut.result()}", flush=True)
+                results[name] = fut.result()
             except ModelError as exc:
-                print(f"error: {exc}", file=sys.stderr)
-                return 2
+                errors.append(f"error: {exc}")
+                for other in futures:
+                    other.cancel()
+            except Exception as exc:  # noqa: BLE001 - an engine bug: one line, not a traceback
+                errors.append(f"error: model '{name}': derivation failed: "
+                              f"{type(exc).__name__}: {exc}")
+            else:
+                if results[name][1] is None:
+                    print(f"{name}: {results[name][2]}", flush=True)
+    if errors:
+        print("\n".join(errors), file=sys.stderr)  # one line per failing model; none written
+        return 2
+    rebuild = []
+    for name in names:
+        _, files, what = results[name]
+        if files is not None:
+            print(f"{name}: {what}", flush=True)
+            if write_model(name, out, files):
+                rebuild.append(name)
+    if rebuild:  # the runtime's builder (no SymPy), one process per core
+        from runtime import cbuild
+
+        cbuild.build_all(out, names=rebuild, force=True)
     return 0
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--model", action="append", choices=NAMES, help="model to derive")
+    ap.add_argument("--model", action="append", help="model to derive (repeatable; default all)")
+    ap.add_argument("--models", type=Path, default=None, metavar="DIR",
+                    help="folder of model files (default derive/models/)")
     ap.add_argument("--out", type=Path, default=ROOT / "generated", help="output folder")
-    ap.add_argument("--force", action="store_true", help="derive even if inputs are unchanged")
+    ap.add_argument("--force", action="store_true",
+                    help="derive even if inputs are unchanged (no stored derivation)")
     ap.add_argument("--check", action="store_true",
                     help="regenerate into a scratch folder and compare with --out")
     args = ap.parse_args(argv)
-    names = available(args.model or NAMES)
+    known = discover(args.models)
+    unknown = sorted(set(args.model or ()) - set(known))
+    if unknown:
+        print(f"error: unknown model(s) {', '.join(unknown)}; known: {', '.join(known)} (a "
+              "model is a file <name>.py in the models folder defining MODEL)", file=sys.stderr)
+        return 2
+    names = sorted(set(args.model or known))
     if args.check:
         with tempfile.TemporaryDirectory() as scratch:
             fresh = Path(scratch)
-            if derive_all(names, fresh, force=True):
+            if derive_all(names, fresh, force=True, folder=args.models):
                 return 2
             write_package_init(fresh)
             diffs = compare(args.out, fresh)
@@ -117,7 +168,7 @@ def main(argv=None) -> int:
         return 0
     args.out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    status = derive_all(names, args.out, args.force)
+    status = derive_all(names, args.out, args.force, args.models)
     if status:
         return status
     write_package_init(args.out)

@@ -1,13 +1,29 @@
-"""The whole derivation of one model: spec in, every symbolic result out (no file I/O)."""
+"""The whole derivation of one model: spec in, every symbolic result out; and its store.
+
+:func:`derive` does no file I/O; :func:`stored` keeps one pickled Derivation per model in
+``.cache/derive/`` keyed on :func:`derivation_hash` (model file, parts, spec and mechanics).
+"""
 
 from __future__ import annotations
 
+import os
+import pickle
+import time
 from dataclasses import dataclass
+from pathlib import Path
 
+import jinja2
 import sympy as sp
 
-from derive.mechanics import constraints, lagrangian, outputs, reduced
+from derive import __version__
+from derive.mechanics import checks, constraints, lagrangian, outputs, reduced
+from derive.mechanics.planar import canon
 from derive.spec import Model
+from runtime import integrity
+
+ROOT = Path(__file__).resolve().parents[1]
+#: Stored derivations, one pickle per model and derivation hash (git-ignored).
+CACHE = ROOT / ".cache" / "derive"
 
 
 @dataclass(frozen=True)
@@ -28,16 +44,81 @@ class Derivation:
     families: tuple[outputs.FamilyAnalysis, ...]
 
 
-def derive(model: Model) -> Derivation:
-    """Derive everything the kernels and the report need, checking the model on the way."""
+def derive(model: Model, timings: dict | None = None) -> Derivation:
+    """Derive everything the kernels and the report need, checking the model on the way.
+
+    ``timings``, if given, receives the seconds of each stage: "checks" (declarations, A, S),
+    "dynamics" (M, V, E, M', V', T) and "outputs" (every family).
+    """
+    clock = [time.perf_counter()]
+
+    def lap(stage: str) -> None:
+        now = time.perf_counter()
+        if timings is not None:
+            timings[stage] = now - clock[0]
+        clock[0] = now
+
+    checks.check_model(model)
     A = constraints.constraint_matrix(model)
     S = constraints.null_space(model, A)
     gram_det = constraints.check_null_space(model, A, S)
+    lap("checks")
     M = lagrangian.mass_matrix(model)
     V = lagrangian.christoffel_bias(model, M)
     E = lagrangian.input_matrix(model)
     M_red, V_red = reduced.reduced_mass_and_bias(model, S)
-    E_red = (S.T * E).applyfunc(lambda e: sp.simplify(sp.trigsimp(e)))
-    T = sp.expand((model.eta.T * M_red * model.eta)[0] / 2)
+    E_red = (S.T * E).applyfunc(canon)
+    eta = list(model.eta)  # T = 1/2 eta^T M' eta by speed products, M' already canonical
+    T = sp.factor_terms(sp.Add(*(M_red[j, k] * (sp.S.Half if j == k else 1) * eta[j] * eta[k]
+                                 for j in range(len(eta)) for k in range(j, len(eta)))))
+    lap("dynamics")
     families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
+    lap("outputs")
     return Derivation(model, M, V, E, A, S, gram_det, M_red, V_red, E_red, T, families)
+
+
+def tool_versions() -> str:
+    """The tools whose versions enter every hash and generated header."""
+    return f"sympy {sp.__version__}, jinja2 {jinja2.__version__}, derive {__version__}"
+
+
+def model_sources(model_name: str, folder: Path | None = None) -> list[Path]:
+    """The model file and the parts of derive/models/parts/ it imports (transitively)."""
+    return integrity.model_sources(ROOT, model_name, folder)
+
+
+def derivation_hash(model_name: str, folder: Path | None = None) -> str:
+    """What a derivation depends on (runtime/integrity.py holds the one definition, so that
+    the runtime can tell a stale package without SymPy)."""
+    return integrity.derivation_hash(ROOT, model_name, tool_versions(), folder)
+
+
+def stored(name: str, cache: Path | None = None, refresh: bool = False,
+           folder: Path | None = None) -> Derivation:
+    """The derivation of model ``name``: loaded from the cache when its inputs are unchanged
+    (about a second for sympy's import and the unpickling), else (or with ``refresh``)
+    derived and stored.
+
+        from derive.derivation import stored
+        dv = stored("wmr"); dv.M_red, dv.families[0].decoupling, dv.families[0].det
+    """
+    from derive.models import load
+
+    store = CACHE if cache is None else Path(cache)
+    path = store / f"{name}-{derivation_hash(name, folder)}.pickle"
+    if path.is_file() and not refresh:
+        try:
+            return pickle.loads(path.read_bytes())
+        except Exception:  # noqa: BLE001 - a stale or truncated cache entry: derive again
+            pass
+    dv = derive(load(name, folder))
+    store.mkdir(parents=True, exist_ok=True)
+    for old in store.glob(f"{name}-*.pickle"):
+        old.unlink(missing_ok=True)
+    data = pickle.dumps(dv, protocol=pickle.HIGHEST_PROTOCOL)
+    part = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    part.write_bytes(data)
+    os.replace(part, path)
+    # Unpickling re-evaluates (e.g. (r**2 + 2)/2 -> r**2/2 + 1): emit from the stored form
+    # in both cases so a fresh and a cached derivation give the same bytes.
+    return pickle.loads(data)

@@ -22,7 +22,8 @@ import json
 import re
 from pathlib import Path
 
-__all__ = ["FILES", "file_problem", "inputs_hash", "problems", "stale", "up_to_date"]
+__all__ = ["FILES", "derivation_hash", "file_problem", "inputs_hash", "model_sources", "problems",
+           "source_digest", "stale", "up_to_date"]
 
 #: Files of a generated package checked by :func:`problems` (those present).
 FILES = ("__init__.py", "kernels.py", "kernels.c", "kernels.h", "equations.tex",
@@ -94,30 +95,51 @@ def problems(model_dir: Path, files: tuple[str, ...] = FILES) -> list[str]:
     return out
 
 
-def _model_names(derive_dir: Path) -> tuple[str, ...]:
-    """``NAMES`` of ``derive/models/__init__.py``, read without importing it."""
-    tree = ast.parse((derive_dir / "models" / "__init__.py").read_text())
-    for node in tree.body:
-        if isinstance(node, ast.Assign) and any(
-                isinstance(t, ast.Name) and t.id == "NAMES" for t in node.targets):
-            return tuple(ast.literal_eval(node.value))
-    return ()
-
-
-def inputs_hash(root: Path, model: str, tools: str) -> str:
-    """derive/emit/render.py's ``inputs_hash`` of ``model`` under the source tree ``root``:
-    sha256 of the tool versions, then of every derive/ ``.py`` and ``.jinja`` file except
-    the other models' files (relative path, then bytes, in sorted order)."""
-    derive_dir = Path(root) / "derive"
-    h = hashlib.sha256(tools.encode())
-    others = {f"{n}.py" for n in _model_names(derive_dir) if n != model}
-    sources = sorted(p for p in derive_dir.rglob("*")
-                     if p.is_file() and p.suffix in (".py", ".jinja") and p.name not in others
-                     and "__pycache__" not in p.parts)
-    for path in sources:
-        h.update(path.relative_to(root).as_posix().encode())
+def source_digest(root: Path, paths, extra: str = "") -> str:
+    """sha256 of ``extra`` and the files' paths (relative to ``root`` where inside it) and
+    bytes, in sorted order."""
+    root = Path(root).resolve()
+    h = hashlib.sha256(extra.encode())
+    for path in sorted({Path(p).resolve() for p in paths}):
+        rel = path.relative_to(root) if path.is_relative_to(root) else path
+        h.update(rel.as_posix().encode())
         h.update(path.read_bytes())
     return h.hexdigest()
+
+
+def model_sources(root: Path, model: str, folder: Path | None = None) -> list[Path]:
+    """The model file (``<root>/derive/models/<model>.py`` or ``<folder>/<model>.py``) and the
+    files of derive/models/parts/ it imports, transitively, read from its import statements."""
+    models = Path(root) / "derive" / "models"
+    todo, seen = [(models if folder is None else Path(folder)) / f"{model}.py"], []
+    while todo:
+        path = todo.pop()
+        if path in seen or not path.is_file():
+            continue
+        seen.append(path)
+        for node in ast.walk(ast.parse(path.read_bytes())):
+            mods = ([a.name for a in node.names] if isinstance(node, ast.Import)
+                    else [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            todo += [models / "parts" / (mod.rsplit(".", 1)[1] + ".py") for mod in mods
+                     if mod.startswith("derive.models.parts.")]
+    return seen
+
+
+def derivation_hash(root: Path, model: str, tools: str, folder: Path | None = None) -> str:
+    """What a derivation depends on: the model file, the parts it imports, the spec and the
+    mechanics code, and the tool versions. Other model files do not enter."""
+    derive_dir = Path(root) / "derive"
+    engine = [derive_dir / f for f in ("spec.py", "errors.py", "derivation.py")]
+    engine += (derive_dir / "mechanics").glob("*.py")
+    return source_digest(root, [*model_sources(root, model, folder), *engine], tools)
+
+
+def inputs_hash(root: Path, model: str, tools: str, folder: Path | None = None) -> str:
+    """What ``generated/<model>/`` depends on (the ``inputs`` line of every header): the
+    derivation hash, the emitters and the templates. The one definition: derive uses it too."""
+    emit = Path(root) / "derive" / "emit"
+    return source_digest(root, [*emit.glob("*.py"), *(emit / "templates").glob("*.jinja")],
+                         tools + derivation_hash(root, model, tools, folder))
 
 
 def stale(model_dir: Path) -> bool:

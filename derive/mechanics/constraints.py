@@ -8,6 +8,8 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.errors import ModelError
+from derive.mechanics import checks
+from derive.mechanics.planar import canon
 from derive.spec import Model
 
 
@@ -22,19 +24,30 @@ def constraint_matrix(model: Model) -> sp.Matrix:
     for i, expr in enumerate(model.constraints):
         expr = sp.sympify(expr)
         grad = [sp.diff(expr, v) for v in qd]
-        if any(sp.simplify(sp.diff(g, v)) != 0 for g in grad for v in qd):
+        if any(canon(sp.diff(g, v)) != 0 for g in grad for v in qd):
             raise ModelError(model.name, f"constraint {i}",
                              f"not linear in the velocities: {expr}")
-        rest = sp.simplify(expr - sum(g * v for g, v in zip(grad, qd, strict=True)))
+        rest = canon(expr - sum(g * v for g, v in zip(grad, qd, strict=True)))
         if rest != 0:
             raise ModelError(model.name, f"constraint {i}",
                              f"has a velocity-free term {rest}; constraints must read A(q) q' = 0")
         rows.append(grad)
-    return sp.Matrix(rows)
+    A = sp.Matrix(rows)
+    if A.rows and checks.rank_everywhere(model, A) < A.rows:
+        raise ModelError(model.name, "constraints",
+                         f"rank deficient: {A.rows} constraints but A(q) has rank "
+                         f"{checks.rank_everywhere(model, A)} (one is a combination of the "
+                         "others); remove the redundant one")
+    return A
 
 
 def null_space(model: Model, A: sp.Matrix) -> sp.Matrix:
-    """S(q), shape (n, m): the model's choice if it gives one, else a computed basis of ker A."""
+    """S(q), shape (n, m): the model's choice if it gives one, else a computed basis of ker A.
+
+    A computed basis has its columns multiplied by their denominators (tan, cot, sec, csc
+    written with sin and cos first), so it has no poles: ker A of [cos t, -sin t ...] gives
+    [cos t, sin t], not [1/tan t, 1].
+    """
     if model.null_space is not None:
         return sp.Matrix(model.null_space)
     basis = A.nullspace(simplify=True)
@@ -42,7 +55,12 @@ def null_space(model: Model, A: sp.Matrix) -> sp.Matrix:
         raise ModelError(model.name, "null space S",
                          f"ker A has dimension {len(basis)} but {len(model.speeds)} speeds are "
                          "declared")
-    return sp.Matrix.hstack(*basis).applyfunc(sp.simplify)
+    cols = []
+    for col in basis:
+        col = col.applyfunc(lambda e: sp.together(checks.as_sin_cos(e)))
+        den = sp.lcm([sp.fraction(e)[1] for e in col])
+        cols.append(col.applyfunc(lambda e, den=den: sp.simplify(sp.cancel(e * den))))
+    return sp.Matrix.hstack(*cols)
 
 
 def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix) -> sp.Expr:
@@ -54,11 +72,20 @@ def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix) -> sp.Expr:
     n, m = len(model.coordinates), len(model.speeds)
     if S.shape != (n, m):
         raise ModelError(model.name, "null space S", f"shape {S.shape}, expected {(n, m)}")
-    residual = (A * S).applyfunc(lambda e: sp.simplify(sp.trigsimp(e)))
+    for e in S:
+        poles = checks.state_poles(model, e)
+        if poles:
+            where = " or ".join(f"{sp.sstr(f)} = 0" for f in poles)
+            raise ModelError(model.name, "null space S",
+                             f"entry {sp.sstr(e)} has a pole where {where}; give a basis "
+                             "without it (multiply that column by the denominator)")
+    residual = (A * S).applyfunc(canon)
     if residual != sp.zeros(*residual.shape):
         raise ModelError(model.name, "null space S",
                          f"not in the null space of A: A S = {residual.tolist()}")
-    gram_det = sp.factor(sp.trigsimp(sp.simplify((S.T * S).det())))
+    if checks.rank_everywhere(model, S) < m:
+        raise ModelError(model.name, "null space S", "rank deficient: det(S^T S) = 0")
+    gram_det = sp.factor(canon((S.T * S).applyfunc(canon).det(method="berkowitz")))
     if gram_det == 0:
         raise ModelError(model.name, "null space S", "rank deficient: det(S^T S) = 0")
     return gram_det

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from derive.errors import ModelError
+from derive.mechanics import checks
+from derive.mechanics.planar import canon
 from derive.spec import Model, OutputFamily, symbols
 
 MAX_RELATIVE_DEGREE = 3
@@ -61,7 +63,16 @@ def _lie_g(h: sp.Expr, model: Model, speeds: tuple[str, ...] = ()) -> sp.Matrix:
 
 
 def _simplify(e: sp.Expr) -> sp.Expr:
-    return sp.factor_terms(sp.trigsimp(sp.expand(e)))
+    return canon(e)
+
+
+def _drift_form(e: sp.Expr) -> sp.Expr:
+    """The drift in canonical form, except under a radical (a distance output): expanding
+    through sqrt triples the terms there (152 -> 510 operations for wmr's circle), and CSE
+    does better on the Lie derivative as formed."""
+    if any(p.exp.is_Rational and p.exp.q != 1 for p in e.atoms(sp.Pow)):
+        return e
+    return _simplify(e)
 
 
 def check_symbols(model: Model, family: OutputFamily) -> tuple[sp.Symbol, ...]:
@@ -101,6 +112,24 @@ def classify_factors(model: Model, det: sp.Expr) -> tuple[SingularFactor, ...]:
     return tuple(out)
 
 
+def _solve_speeds(eqs: list[sp.Expr], eta: list[sp.Symbol]) -> list[sp.Expr] | None:
+    """The unique eta with eqs = 0, for eqs linear in eta (a square regular system); else
+    sympy's solve; None when eta is not fixed."""
+    if not eqs:
+        return None
+    try:
+        Ae, be = sp.linear_eq_to_matrix(eqs, eta)
+    except sp.solvers.solveset.NonlinearError:
+        sol = sp.solve(eqs, eta, dict=True)
+        return [sol[0][e] for e in eta] if len(sol) == 1 and len(sol[0]) == len(eta) else None
+    if Ae.shape != (len(eta), len(eta)):
+        return None
+    det = canon(Ae.det(method="berkowitz"))
+    if det == 0:
+        return None
+    return list(Ae.adjugate() * be / det)
+
+
 def zero_dynamics(model: Model, lower: list[tuple[str, sp.Expr]], S: sp.Matrix) -> dict:
     """Zero dynamics (paper 000 eq. 37-38): hold every output derivative below r at zero.
 
@@ -110,12 +139,12 @@ def zero_dynamics(model: Model, lower: list[tuple[str, sp.Expr]], S: sp.Matrix) 
     n, m = len(model.q), len(model.speeds)
     eqs = [e for _, e in lower if e.has(*model.eta)]
     dim = n + m - len(lower)
-    sol = sp.solve(eqs, list(model.eta), dict=True) if eqs else []
-    if len(sol) != 1 or len(sol[0]) != m:
+    sol = _solve_speeds(eqs, list(model.eta))
+    if sol is None:
         return {"dimension": dim, "eta": None, "qdot": None,
                 "form": "eta not fixed by the outputs on the zero-output manifold"}
-    eta_star = sp.Matrix([sp.simplify(sol[0][e]) for e in model.eta])
-    qdot = (S * eta_star).applyfunc(sp.simplify)
+    eta_star = sp.Matrix([canon(e) for e in sol])
+    qdot = (S * eta_star).applyfunc(canon)
     static = qdot == sp.zeros(n, 1)
     form = ("q' = 0: every point of the zero-output manifold is an equilibrium; the zero "
             "dynamics are Lagrange stable but not asymptotically stable" if static
@@ -139,8 +168,7 @@ def analyse_family(model: Model, family: OutputFamily, S: sp.Matrix) -> FamilyAn
             gain = _lie_g(h, model, family.speeds).applyfunc(_simplify)
             if gain != sp.zeros(*gain.shape):
                 rows.append(gain)
-                # Left unsimplified: trigsimp of this term costs minutes and CSE does better.
-                drift.append(_lie_f(h, model, S))
+                drift.append(_drift_form(_lie_f(h, model, S)))
                 degrees.append(k + 1)
                 break
             h = _simplify(_lie_f(h, model, S))
@@ -154,6 +182,11 @@ def analyse_family(model: Model, family: OutputFamily, S: sp.Matrix) -> FamilyAn
     if Phi.shape[0] != Phi.shape[1]:
         raise ModelError(model.name, f"output family {family.name}",
                          f"{Phi.shape[0]} outputs for {Phi.shape[1]} inputs: Phi is not square")
+    rank = checks.rank_everywhere(model, Phi)
+    if rank < Phi.rows:
+        raise ModelError(model.name, f"output family {family.name}",
+                         f"Phi is singular at every state (rank {rank} < {Phi.rows}): the outputs "
+                         "are not independent; drop or change one of them")
     det = sp.factor(_simplify(Phi.det()))
     special = tuple((label, sp.simplify(det.subs({sp.Symbol(k, real=True): v
                                                   for k, v in subs.items()})))

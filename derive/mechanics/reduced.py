@@ -1,56 +1,96 @@
-"""Reduced dynamics on the constraint manifold, q' = S(q) eta.
+"""Reduced dynamics on the constraint manifold, q' = S(q) eta, formed body by body (Kane).
 
-Paper 000 eq. 9-13, paper 001 eq. 22-23.
+Paper 000 eq. 9-13, paper 001 eq. 22-23:
 
     M' eta' + V' = S^T E tau,   M' = S^T M S,   V' = S^T M S' eta + S^T V.
 
-Both M' and V' are formed body by body from the platform-frame velocity rows, which keeps the
-platform heading out of them; tests check them against S^T M S and S^T (M S' eta + V) formed
-from the Christoffel route (a second formulation).
+Each body's centre-of-mass velocity is written in a frame turning with the body (angle psi:
+the body's own heading where its position turns with it, else the model's frame angle):
+    u_b = R(-psi) (dp_b/dq) S eta = G_b eta,   psi' = (dpsi/dq) S eta,
+and its acceleration in that frame at eta' = 0 is a_b = G_b' eta + psi' [-u_y, u_x]. Then
+    M' = sum m_b G_b^T G_b + I_k g_k^T g_k,   V' = sum m_b G_b^T a_b + I_k g_k^T (g_k' eta),
+with g_k = (d angle_k/dq) S. Every entry of G_b, and every coefficient of the speed products
+eta_j eta_k in V', is simplified on its own (small pieces, never a large sum); the tests check
+M' and V' against the Christoffel route S^T M S, S^T (M S' eta + V) and against
+sympy.physics.mechanics' KanesMethod.
 """
 
 from __future__ import annotations
 
 import sympy as sp
 
-from derive.mechanics.lagrangian import body_rows
+from derive.mechanics.planar import canon
 from derive.spec import Model
 
 
-def _tidy(e: sp.Expr) -> sp.Expr:
-    return sp.trigsimp(sp.expand(e))
+def tidy(e: sp.Expr) -> sp.Expr:
+    """The canonical planar form of a small piece (derive/mechanics/planar.py)."""
+    return canon(e)
 
 
-def _rate(X: sp.Matrix, model: Model, S: sp.Matrix) -> sp.Matrix:
-    """d/dt X(q) eta at fixed eta, along q' = S eta: (d(X eta)/dq) S eta."""
-    Xe = X * model.eta
-    return (model.jacobian(Xe) * S * model.eta).applyfunc(_tidy)
+def _frame_velocity(model: Model, S: sp.Matrix, position, psi) -> sp.Matrix:
+    """G (2, m): the centre-of-mass velocity rows of a body in the frame at angle psi."""
+    J = model.jacobian(sp.Matrix(position)) * S
+    if psi is None:
+        return J.applyfunc(tidy)
+    c, s = sp.cos(psi), sp.sin(psi)
+    return sp.Matrix.vstack(c * J[0, :] + s * J[1, :], -s * J[0, :] + c * J[1, :]).applyfunc(tidy)
+
+
+def _body_frame(model: Model, S: sp.Matrix, body) -> tuple[sp.Expr | None, sp.Matrix]:
+    """(psi, G): the body's own heading if one of its rotation angles turns its position
+    vector (the argument of a sin or cos in it: a link's absolute angle, the trailer's
+    heading), else the model's frame angle, else the inertial frame."""
+    args = {f.args[0] for c in body.position for f in sp.sympify(c).atoms(sp.sin, sp.cos)}
+    own = [angle for _, angle in body.rotations if sp.sympify(angle) in args]
+    psi = own[-1] if own else model.frame_angle
+    return psi, _frame_velocity(model, S, body.position, psi)
 
 
 def reduced_mass_and_bias(model: Model, S: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:
-    """M' (m, m) and V' (m,), with the body accelerations written in the platform frame.
+    """M' (m, m) and V' (m,) from the bodies' frame velocities (module docstring).
 
-    For a body with frame velocity rows (vx, vy) and frame rate psi' = (dpsi/dq) S eta:
-        a_x = d/dt(vx S eta) - psi' vy S eta,   a_y = d/dt(vy S eta) + psi' vx S eta,
-        M' += m [(vx S)^T vx S + (vy S)^T vy S],   V' += m [(vx S)^T a_x0 + (vy S)^T a_y0]
-    where a_0 is the acceleration at eta' = 0; a rotation (I, j) adds I (j S)^T d/dt(j S) eta.
+    V' is assembled by speed products: with a_b = sum_jl a_b^(jl) eta_j eta_l,
+    a^(jl) = (dG[:, j]/dq) S[:, l] + psi_l [-G[1, j], G[0, j]], the coefficient of
+    eta_j eta_l in V'_i is sum_b m_b G_b[:, i] . a_b^(jl) (plus I g_i (dg_j/dq) S[:, l] per
+    rotation), each put in canonical form on its own.
     """
     m = len(model.speeds)
-    Mr, Vr = sp.zeros(m, m), sp.zeros(m, 1)
-    psi = model.frame_angle
-    psi_rate = 0 if psi is None else (model.jacobian(sp.Matrix([psi])) * S * model.eta)[0]
-    for weight, row_x, row_y in body_rows(model):
-        gx = (row_x * S).applyfunc(_tidy)
-        if row_y is None:
-            Mr += weight * gx.T * gx
-            Vr += weight * gx.T * _rate(gx, model, S)
-            continue
-        gy = (row_y * S).applyfunc(_tidy)
-        ax = _rate(gx, model, S) - psi_rate * gy * model.eta
-        ay = _rate(gy, model, S) + psi_rate * gx * model.eta
-        Mr += weight * (gx.T * gx + gy.T * gy)
-        Vr += weight * (gx.T * ax + gy.T * ay)
-    return Mr.applyfunc(_tidy), Vr.applyfunc(lambda e: sp.collect(_tidy(e), list(model.eta)))
+    Mr = sp.zeros(m, m)
+    C = [[[sp.S.Zero] * m for _ in range(m)] for _ in range(m)]  # C[i][j][l]
+
+    def add_rows(weight, G, psi):
+        rates = (model.jacobian(sp.Matrix([psi])) * S if psi is not None else sp.zeros(1, m))
+        for j in range(m):
+            dG = model.jacobian(G[:, j]) * S  # column l: (dG[:, j]/dq) S[:, l]
+            for l_ in range(m):
+                a = dG[:, l_]
+                if G.rows == 2:
+                    a = a + rates[l_] * sp.Matrix([-G[1, j], G[0, j]])
+                for i in range(m):
+                    C[i][j][l_] += weight * (G[:, i].T * a)[0]
+
+    for body in model.bodies:
+        weight = sp.sympify(body.mass)
+        if weight != 0:
+            psi, G = _body_frame(model, S, body)
+            Mr += weight * (G.T * G)
+            add_rows(weight, G, psi)
+        for inertia, angle in body.rotations:
+            g = (model.jacobian(sp.Matrix([angle])) * S).applyfunc(tidy)
+            Mr += sp.sympify(inertia) * (g.T * g)
+            add_rows(sp.sympify(inertia), g, None)
+    eta = list(model.eta)
+    Vr = sp.zeros(m, 1)
+    for i in range(m):
+        terms = []
+        for j in range(m):
+            for l_ in range(j, m):
+                coeff = tidy(C[i][j][l_] + (C[i][l_][j] if l_ != j else 0))
+                if coeff != 0:
+                    terms.append(coeff * eta[j] * eta[l_])
+        Vr[i] = sp.factor_terms(sp.Add(*terms))
+    return Mr.applyfunc(tidy), Vr
 
 
 def null_space_rate(model: Model, S: sp.Matrix) -> sp.Matrix:

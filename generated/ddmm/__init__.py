@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:6367c5ebf24fdce807eae1dda6eabde05adfa23cee549f1c47d4a522dd3c105e
-# content:  sha256:0d4004da9f3ef94fee982e9c4841429cae21af04f13ab67c4ffa4b2425289674
+# inputs:   sha256:7d87f79d60738113b78ae2eaccecc76f55d14716685e5c530ffc086844f54d80
+# content:  sha256:63bde014ed7b7d15b5e0558d714317b5d6effa9fccf7c2dee798ce45b8eff1ea
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "017127d87fcebc6fef1c6528c7b4e4d1ce8fe04b5823ba7e33b7d7abf93d8c93"
+MANIFEST_SHA256 = "e05f5db8359471333236cf6b3ceff31e38e6de30ea732ec480744459ba60f39b"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:6367c5ebf24fdce807eae1dda6eabde05adfa23cee549f1c47d4a522dd3c105e
-# content:  sha256:0b6f55f01208d90448c23f2acaae1a4b1bc7867efc3847e0381fa375ebd57c6f
+# inputs:   sha256:7d87f79d60738113b78ae2eaccecc76f55d14716685e5c530ffc086844f54d80
+# content:  sha256:e6afa2a65986f9323dbbcd5071a73f5e2e1dbd72ee15a27f3f64853c69e2f983
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -66,64 +66,61 @@ def _matvec(a, x):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)"},
-    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)"},
-    "input_matrix": {"args": ["q", "p"], "shape": [5, 4], "meaning": "input matrix E(q)"},
-    "constraint_matrix": {"args": ["q", "p"], "shape": [1, 5], "meaning": "constraint matrix A(q)"},
-    "constraint_residual": {"args": ["q", "qd", "p"], "shape": [1], "meaning": "constraint residual A(q) q\u0027"},
-    "null_space": {"args": ["q", "p"], "shape": [5, 4], "meaning": "null-space basis S(q), q\u0027 = S eta"},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "reduced mass matrix S^T M S"},
-    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V"},
-    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta"},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]"},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)"},
-    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] from the wheel rates: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"]},
-    "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)"},
-    "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)"},
-    "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)"},
-    "platform_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (platform), ordered as the manifest\u0027s singular_set"},
-    "platform_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 5], "meaning": "Jacobian of the det Phi factors (platform) with respect to q"},
-    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"]},
-    "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)"},
-    "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)"},
-    "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)"},
-    "task_det_factors": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set"},
-    "task_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [6, 5], "meaning": "Jacobian of the det Phi factors (task) with respect to q"},
-    "task_tracking_terms": {"args": ["q", "eta", "p"], "shape": [64], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot", "Phi11", "Phi12", "Phi13", "Phi14", "Phi21", "Phi22", "Phi23", "Phi24", "Phi31", "Phi32", "Phi33", "Phi34", "Phi41", "Phi42", "Phi43", "Phi44", "drift1", "drift2", "drift3", "drift4", "factor1", "factor2", "factor3", "factor4", "factor5", "factor6", "dfactor1_dx_F", "dfactor1_dy_F", "dfactor1_dphi", "dfactor1_dth1", "dfactor1_dth2", "dfactor2_dx_F", "dfactor2_dy_F", "dfactor2_dphi", "dfactor2_dth1", "dfactor2_dth2", "dfactor3_dx_F", "dfactor3_dy_F", "dfactor3_dphi", "dfactor3_dth1", "dfactor3_dth2", "dfactor4_dx_F", "dfactor4_dy_F", "dfactor4_dphi", "dfactor4_dth1", "dfactor4_dth2", "dfactor5_dx_F", "dfactor5_dy_F", "dfactor5_dphi", "dfactor5_dth1", "dfactor5_dth2", "dfactor6_dx_F", "dfactor6_dy_F", "dfactor6_dphi", "dfactor6_dth1", "dfactor6_dth2"]},
-    "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)"},
-    "task_operational_mass": {"args": ["q", "p"], "shape": [4, 4], "meaning": "Mbar = J^-T M\u0027 J^-1 (task, eq. 24)"},
-    "task_operational_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "Vbar = J^-T V\u0027 - Mbar J\u0027 eta (task, eq. 24)"},
+    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 57},
+    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 66},
+    "input_matrix": {"args": ["q", "p"], "shape": [5, 4], "meaning": "input matrix E(q)", "ops": 8},
+    "constraint_matrix": {"args": ["q", "p"], "shape": [1, 5], "meaning": "constraint matrix A(q)", "ops": 3},
+    "constraint_residual": {"args": ["q", "qd", "p"], "shape": [1], "meaning": "constraint residual A(q) q\u0027", "ops": 7},
+    "null_space": {"args": ["q", "p"], "shape": [5, 4], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 14},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "reduced mass matrix S^T M S", "ops": 109},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 176},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 134},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 277},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 257},
+    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] from the wheel rates: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 17},
+    "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)", "ops": 13},
+    "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 25},
+    "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)", "ops": 3},
+    "platform_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (platform), ordered as the manifest\u0027s singular_set", "ops": 0},
+    "platform_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 5], "meaning": "Jacobian of the det Phi factors (platform) with respect to q", "ops": 0},
+    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 45},
+    "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)", "ops": 43},
+    "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 75},
+    "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)", "ops": 7},
+    "task_det_factors": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set", "ops": 1},
+    "task_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [6, 5], "meaning": "Jacobian of the det Phi factors (task) with respect to q", "ops": 1},
+    "task_tracking_terms": {"args": ["q", "eta", "p"], "shape": [64], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot", "Phi11", "Phi12", "Phi13", "Phi14", "Phi21", "Phi22", "Phi23", "Phi24", "Phi31", "Phi32", "Phi33", "Phi34", "Phi41", "Phi42", "Phi43", "Phi44", "drift1", "drift2", "drift3", "drift4", "factor1", "factor2", "factor3", "factor4", "factor5", "factor6", "dfactor1_dx_F", "dfactor1_dy_F", "dfactor1_dphi", "dfactor1_dth1", "dfactor1_dth2", "dfactor2_dx_F", "dfactor2_dy_F", "dfactor2_dphi", "dfactor2_dth1", "dfactor2_dth2", "dfactor3_dx_F", "dfactor3_dy_F", "dfactor3_dphi", "dfactor3_dth1", "dfactor3_dth2", "dfactor4_dx_F", "dfactor4_dy_F", "dfactor4_dphi", "dfactor4_dth1", "dfactor4_dth2", "dfactor5_dx_F", "dfactor5_dy_F", "dfactor5_dphi", "dfactor5_dth1", "dfactor5_dth2", "dfactor6_dx_F", "dfactor6_dy_F", "dfactor6_dphi", "dfactor6_dth1", "dfactor6_dth2"], "ops": 132},
+    "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)", "ops": 351},
+    "task_operational_mass": {"args": ["q", "p"], "shape": [4, 4], "meaning": "Mbar = J^-T M\u0027 J^-1 (task, eq. 24)", "ops": 149},
+    "task_operational_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "Vbar = J^-T V\u0027 - Mbar J\u0027 eta (task, eq. 24)", "ops": 349},
 }
 
 
-def _mass_matrix_single(q, p):
+def _mass_matrix_single(_q, _p):
     """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = p
+    _, _, phi, th1, th2, = _q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = _p
     _tmp0 = m0 + m1 + m2
-    _tmp1 = math.sin(phi)
+    _tmp1 = d0 - l
     _tmp2 = phi + th1
-    _tmp3 = math.sin(_tmp2)
-    _tmp4 = l1*m2
-    _tmp5 = lc1*m1
-    _tmp6 = _tmp2 + th2
-    _tmp7 = lc2*m2
-    _tmp8 = _tmp7*math.sin(_tmp6)
-    _tmp9 = _tmp3*_tmp4 + _tmp3*_tmp5 + _tmp8
-    _tmp10 = -_tmp1*d0*m0 + _tmp1*l*m0 - _tmp9
-    _tmp11 = -_tmp9
-    _tmp12 = -_tmp8
-    _tmp13 = m0*math.cos(phi)
-    _tmp14 = math.cos(_tmp2)
-    _tmp15 = _tmp7*math.cos(_tmp6)
-    _tmp16 = _tmp14*_tmp4 + _tmp14*_tmp5 + _tmp15
-    _tmp17 = _tmp13*d0 - _tmp13*l + _tmp16
-    _tmp18 = _tmp4*lc2*math.cos(th2)
-    _tmp19 = J2 + lc2**2*m2
-    _tmp20 = J1 + 2*_tmp18 + _tmp19 + l1**2*m2 + lc1**2*m1
-    _tmp21 = _tmp18 + _tmp19
-    out = [[_tmp0, 0, _tmp10, _tmp11, _tmp12, ], [0, _tmp0, _tmp17, _tmp16, _tmp15, ], [_tmp10, _tmp17, J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0, _tmp20, _tmp21, ], [_tmp11, _tmp16, _tmp20, _tmp20, _tmp21, ], [_tmp12, _tmp15, _tmp21, _tmp21, _tmp19, ], ]
-    return out
+    _tmp3 = _tmp2 + th2
+    _tmp4 = lc2*m2
+    _tmp5 = _tmp4*math.sin(_tmp3)
+    _tmp6 = l1*m2
+    _tmp7 = _tmp6 + lc1*m1
+    _tmp8 = _tmp5 + _tmp7*math.sin(_tmp2)
+    _tmp9 = -_tmp1*m0*math.sin(phi) - _tmp8
+    _tmp10 = -_tmp8
+    _tmp11 = -_tmp5
+    _tmp12 = _tmp4*math.cos(_tmp3)
+    _tmp13 = _tmp12 + _tmp7*math.cos(_tmp2)
+    _tmp14 = _tmp1*m0*math.cos(phi) + _tmp13
+    _tmp15 = _tmp6*lc2*math.cos(th2)
+    _tmp16 = J2 + lc2**2*m2
+    _tmp17 = J1 + 2*_tmp15 + _tmp16 + l1**2*m2 + lc1**2*m1
+    _tmp18 = _tmp15 + _tmp16
+    _out = [[_tmp0, 0, _tmp9, _tmp10, _tmp11, ], [0, _tmp0, _tmp14, _tmp13, _tmp12, ], [_tmp9, _tmp14, J0 + _tmp17 + d0**2*m0 - 2*d0*l*m0 + l**2*m0, _tmp17, _tmp18, ], [_tmp10, _tmp13, _tmp17, _tmp17, _tmp18, ], [_tmp11, _tmp12, _tmp18, _tmp18, _tmp16, ], ]
+    return _out
 
 
 def mass_matrix(q, p):
@@ -131,106 +128,95 @@ def mass_matrix(q, p):
 
     Returns shape (..., 5, 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _mass_matrix_single(q.tolist(), p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, th1, th2, = _split(q)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = _split(p)
-    # Intermediate terms (22)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = _split(_p)
+    # Intermediate terms (19)
     _tmp0 = m0 + m1 + m2
-    _tmp1 = np.sin(phi)
+    _tmp1 = d0 - l
     _tmp2 = phi + th1
-    _tmp3 = np.sin(_tmp2)
-    _tmp4 = l1*m2
-    _tmp5 = lc1*m1
-    _tmp6 = _tmp2 + th2
-    _tmp7 = lc2*m2
-    _tmp8 = _tmp7*np.sin(_tmp6)
-    _tmp9 = _tmp3*_tmp4 + _tmp3*_tmp5 + _tmp8
-    _tmp10 = -_tmp1*d0*m0 + _tmp1*l*m0 - _tmp9
-    _tmp11 = -_tmp9
-    _tmp12 = -_tmp8
-    _tmp13 = m0*np.cos(phi)
-    _tmp14 = np.cos(_tmp2)
-    _tmp15 = _tmp7*np.cos(_tmp6)
-    _tmp16 = _tmp14*_tmp4 + _tmp14*_tmp5 + _tmp15
-    _tmp17 = _tmp13*d0 - _tmp13*l + _tmp16
-    _tmp18 = _tmp4*lc2*np.cos(th2)
-    _tmp19 = J2 + lc2**2*m2
-    _tmp20 = J1 + 2*_tmp18 + _tmp19 + l1**2*m2 + lc1**2*m1
-    _tmp21 = _tmp18 + _tmp19
-    # Outputs
-    out = np.zeros(_batch + (5, 5))
-    out[..., 0, 0] = _tmp0
-    out[..., 0, 2] = _tmp10
-    out[..., 0, 3] = _tmp11
-    out[..., 0, 4] = _tmp12
-    out[..., 1, 1] = _tmp0
-    out[..., 1, 2] = _tmp17
-    out[..., 1, 3] = _tmp16
-    out[..., 1, 4] = _tmp15
-    out[..., 2, 0] = _tmp10
-    out[..., 2, 1] = _tmp17
-    out[..., 2, 2] = J0 + _tmp20 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
-    out[..., 2, 3] = _tmp20
-    out[..., 2, 4] = _tmp21
-    out[..., 3, 0] = _tmp11
-    out[..., 3, 1] = _tmp16
-    out[..., 3, 2] = _tmp20
-    out[..., 3, 3] = _tmp20
-    out[..., 3, 4] = _tmp21
-    out[..., 4, 0] = _tmp12
-    out[..., 4, 1] = _tmp15
-    out[..., 4, 2] = _tmp21
-    out[..., 4, 3] = _tmp21
-    out[..., 4, 4] = _tmp19
-    # Total ops: 63
-    return out
-
-
-def _bias_single(q, qd, p):
-    """bias for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    _, _, phi_dot, th1_dot, th2_dot, = qd
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = p
-    _tmp0 = math.cos(phi)
-    _tmp1 = phi_dot**2
-    _tmp2 = _tmp1*m0
-    _tmp3 = phi + th1
-    _tmp4 = math.cos(_tmp3)
-    _tmp5 = _tmp1*_tmp4
+    _tmp3 = _tmp2 + th2
+    _tmp4 = lc2*m2
+    _tmp5 = _tmp4*np.sin(_tmp3)
     _tmp6 = l1*m2
-    _tmp7 = th1_dot**2
-    _tmp8 = _tmp4*_tmp7
-    _tmp9 = lc1*m1
-    _tmp10 = 2*phi_dot
-    _tmp11 = _tmp10*th1_dot
-    _tmp12 = _tmp11*_tmp4
-    _tmp13 = _tmp3 + th2
-    _tmp14 = lc2*m2
-    _tmp15 = _tmp14*math.cos(_tmp13)
-    _tmp16 = th2_dot**2
-    _tmp17 = _tmp15*th2_dot
-    _tmp18 = 2*th1_dot
-    _tmp19 = math.sin(phi)
-    _tmp20 = math.sin(_tmp3)
-    _tmp21 = _tmp20*_tmp6
-    _tmp22 = _tmp20*_tmp9
-    _tmp23 = _tmp14*math.sin(_tmp13)
-    _tmp24 = _tmp23*th2_dot
-    _tmp25 = _tmp6*lc2*math.sin(th2)
-    _tmp26 = _tmp25*th2_dot
-    _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26
-    out = [_tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9, _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7, _tmp27, _tmp27, _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7, ]
-    return out
+    _tmp7 = _tmp6 + lc1*m1
+    _tmp8 = _tmp5 + _tmp7*np.sin(_tmp2)
+    _tmp9 = -_tmp1*m0*np.sin(phi) - _tmp8
+    _tmp10 = -_tmp8
+    _tmp11 = -_tmp5
+    _tmp12 = _tmp4*np.cos(_tmp3)
+    _tmp13 = _tmp12 + _tmp7*np.cos(_tmp2)
+    _tmp14 = _tmp1*m0*np.cos(phi) + _tmp13
+    _tmp15 = _tmp6*lc2*np.cos(th2)
+    _tmp16 = J2 + lc2**2*m2
+    _tmp17 = J1 + 2*_tmp15 + _tmp16 + l1**2*m2 + lc1**2*m1
+    _tmp18 = _tmp15 + _tmp16
+    # Outputs
+    _out = np.zeros(_batch + (5, 5))
+    _out[..., 0, 0] = _tmp0
+    _out[..., 0, 2] = _tmp9
+    _out[..., 0, 3] = _tmp10
+    _out[..., 0, 4] = _tmp11
+    _out[..., 1, 1] = _tmp0
+    _out[..., 1, 2] = _tmp14
+    _out[..., 1, 3] = _tmp13
+    _out[..., 1, 4] = _tmp12
+    _out[..., 2, 0] = _tmp9
+    _out[..., 2, 1] = _tmp14
+    _out[..., 2, 2] = J0 + _tmp17 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
+    _out[..., 2, 3] = _tmp17
+    _out[..., 2, 4] = _tmp18
+    _out[..., 3, 0] = _tmp10
+    _out[..., 3, 1] = _tmp13
+    _out[..., 3, 2] = _tmp17
+    _out[..., 3, 3] = _tmp17
+    _out[..., 3, 4] = _tmp18
+    _out[..., 4, 0] = _tmp11
+    _out[..., 4, 1] = _tmp12
+    _out[..., 4, 2] = _tmp18
+    _out[..., 4, 3] = _tmp18
+    _out[..., 4, 4] = _tmp16
+    # Total ops: 57
+    return _out
+
+
+def _bias_single(_q, _qd, _p):
+    """bias for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, phi, th1, th2, = _q
+    _, _, phi_dot, th1_dot, th2_dot, = _qd
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = _p
+    _tmp0 = th2_dot**2
+    _tmp1 = phi + th1
+    _tmp2 = _tmp1 + th2
+    _tmp3 = lc2*m2
+    _tmp4 = _tmp3*math.cos(_tmp2)
+    _tmp5 = 2*phi_dot
+    _tmp6 = _tmp4*th2_dot
+    _tmp7 = 2*th1_dot
+    _tmp8 = th1_dot**2
+    _tmp9 = l1*m2
+    _tmp10 = _tmp9 + lc1*m1
+    _tmp11 = _tmp10*math.cos(_tmp1) + _tmp4
+    _tmp12 = _tmp5*th1_dot
+    _tmp13 = phi_dot**2
+    _tmp14 = -d0 + l
+    _tmp15 = _tmp3*math.sin(_tmp2)
+    _tmp16 = _tmp15*th2_dot
+    _tmp17 = _tmp10*math.sin(_tmp1) + _tmp15
+    _tmp18 = _tmp9*lc2*math.sin(th2)
+    _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot)
+    _out = [-_tmp0*_tmp4 - _tmp11*_tmp12 - _tmp11*_tmp8 + _tmp13*(-_tmp11 + _tmp14*m0*math.cos(phi)) - _tmp5*_tmp6 - _tmp6*_tmp7, -_tmp0*_tmp15 - _tmp12*_tmp17 + _tmp13*(_tmp14*m0*math.sin(phi) - _tmp17) - _tmp16*_tmp5 - _tmp16*_tmp7 - _tmp17*_tmp8, _tmp19, _tmp19, _tmp18*(_tmp12 + _tmp13 + _tmp8), ]
+    return _out
 
 
 def bias(q, qd, p):
@@ -238,71 +224,63 @@ def bias(q, qd, p):
 
     Returns shape (..., 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    qd = np.asarray(qd, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _qd = np.asarray(qd, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _bias_single(q.tolist(), qd.tolist(), p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, qd, p)
-    _, _, phi, th1, th2, = _split(q)
-    _, _, phi_dot, th1_dot, th2_dot, = _split(qd)
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = _split(p)
-    # Intermediate terms (28)
-    _tmp0 = np.cos(phi)
-    _tmp1 = phi_dot**2
-    _tmp2 = _tmp1*m0
-    _tmp3 = phi + th1
-    _tmp4 = np.cos(_tmp3)
-    _tmp5 = _tmp1*_tmp4
-    _tmp6 = l1*m2
-    _tmp7 = th1_dot**2
-    _tmp8 = _tmp4*_tmp7
-    _tmp9 = lc1*m1
-    _tmp10 = 2*phi_dot
-    _tmp11 = _tmp10*th1_dot
-    _tmp12 = _tmp11*_tmp4
-    _tmp13 = _tmp3 + th2
-    _tmp14 = lc2*m2
-    _tmp15 = _tmp14*np.cos(_tmp13)
-    _tmp16 = th2_dot**2
-    _tmp17 = _tmp15*th2_dot
-    _tmp18 = 2*th1_dot
-    _tmp19 = np.sin(phi)
-    _tmp20 = np.sin(_tmp3)
-    _tmp21 = _tmp20*_tmp6
-    _tmp22 = _tmp20*_tmp9
-    _tmp23 = _tmp14*np.sin(_tmp13)
-    _tmp24 = _tmp23*th2_dot
-    _tmp25 = _tmp6*lc2*np.sin(th2)
-    _tmp26 = _tmp25*th2_dot
-    _tmp27 = -_tmp10*_tmp26 - _tmp16*_tmp25 - _tmp18*_tmp26
+    _batch = _batch_shape(_q, _qd, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    _, _, phi_dot, th1_dot, th2_dot, = _split(_qd)
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = _split(_p)
+    # Intermediate terms (20)
+    _tmp0 = th2_dot**2
+    _tmp1 = phi + th1
+    _tmp2 = _tmp1 + th2
+    _tmp3 = lc2*m2
+    _tmp4 = _tmp3*np.cos(_tmp2)
+    _tmp5 = 2*phi_dot
+    _tmp6 = _tmp4*th2_dot
+    _tmp7 = 2*th1_dot
+    _tmp8 = th1_dot**2
+    _tmp9 = l1*m2
+    _tmp10 = _tmp9 + lc1*m1
+    _tmp11 = _tmp10*np.cos(_tmp1) + _tmp4
+    _tmp12 = _tmp5*th1_dot
+    _tmp13 = phi_dot**2
+    _tmp14 = -d0 + l
+    _tmp15 = _tmp3*np.sin(_tmp2)
+    _tmp16 = _tmp15*th2_dot
+    _tmp17 = _tmp10*np.sin(_tmp1) + _tmp15
+    _tmp18 = _tmp9*lc2*np.sin(th2)
+    _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot)
     # Outputs
-    out = np.zeros(_batch + (5,))
-    out[..., 0] = _tmp0*_tmp1*l*m0 - _tmp0*_tmp2*d0 - _tmp1*_tmp15 - _tmp10*_tmp17 - _tmp11*_tmp15 - _tmp12*_tmp6 - _tmp12*_tmp9 - _tmp15*_tmp16 - _tmp15*_tmp7 - _tmp17*_tmp18 - _tmp5*_tmp6 - _tmp5*_tmp9 - _tmp6*_tmp8 - _tmp8*_tmp9
-    out[..., 1] = _tmp1*_tmp19*l*m0 - _tmp1*_tmp21 - _tmp1*_tmp22 - _tmp1*_tmp23 - _tmp10*_tmp24 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp11*_tmp23 - _tmp16*_tmp23 - _tmp18*_tmp24 - _tmp19*_tmp2*d0 - _tmp21*_tmp7 - _tmp22*_tmp7 - _tmp23*_tmp7
-    out[..., 2] = _tmp27
-    out[..., 3] = _tmp27
-    out[..., 4] = _tmp1*_tmp25 + _tmp11*_tmp25 + _tmp25*_tmp7
-    # Total ops: 102
-    return out
+    _out = np.zeros(_batch + (5,))
+    _out[..., 0] = -_tmp0*_tmp4 - _tmp11*_tmp12 - _tmp11*_tmp8 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp5*_tmp6 - _tmp6*_tmp7
+    _out[..., 1] = -_tmp0*_tmp15 - _tmp12*_tmp17 + _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp16*_tmp5 - _tmp16*_tmp7 - _tmp17*_tmp8
+    _out[..., 2] = _tmp19
+    _out[..., 3] = _tmp19
+    _out[..., 4] = _tmp18*(_tmp12 + _tmp13 + _tmp8)
+    # Total ops: 66
+    return _out
 
 
-def _input_matrix_single(q, p):
+def _input_matrix_single(_q, _p):
     """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = p
+    _, _, phi, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
     _tmp0 = 1/r
     _tmp1 = _tmp0*math.cos(phi)
     _tmp2 = _tmp0*math.sin(phi)
     _tmp3 = (1/2)*_tmp0*b
-    out = [[_tmp1, _tmp1, 0, 0, ], [_tmp2, _tmp2, 0, 0, ], [-_tmp3, _tmp3, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
-    return out
+    _out = [[_tmp1, _tmp1, 0, 0, ], [_tmp2, _tmp2, 0, 0, ], [-_tmp3, _tmp3, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
+    return _out
 
 
 def input_matrix(q, p):
@@ -310,44 +288,44 @@ def input_matrix(q, p):
 
     Returns shape (..., 5, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _input_matrix_single(q.tolist(), p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, _, _, = _split(q)
-    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, _, _, = _split(_q)
+    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _split(_p)
     # Intermediate terms (4)
     _tmp0 = 1/r
     _tmp1 = _tmp0*np.cos(phi)
     _tmp2 = _tmp0*np.sin(phi)
     _tmp3 = (1/2)*_tmp0*b
     # Outputs
-    out = np.zeros(_batch + (5, 4))
-    out[..., 0, 0] = _tmp1
-    out[..., 0, 1] = _tmp1
-    out[..., 1, 0] = _tmp2
-    out[..., 1, 1] = _tmp2
-    out[..., 2, 0] = -_tmp3
-    out[..., 2, 1] = _tmp3
-    out[..., 3, 2] = 1
-    out[..., 4, 3] = 1
+    _out = np.zeros(_batch + (5, 4))
+    _out[..., 0, 0] = _tmp1
+    _out[..., 0, 1] = _tmp1
+    _out[..., 1, 0] = _tmp2
+    _out[..., 1, 1] = _tmp2
+    _out[..., 2, 0] = -_tmp3
+    _out[..., 2, 1] = _tmp3
+    _out[..., 3, 2] = 1
+    _out[..., 4, 3] = 1
     # Total ops: 8
-    return out
+    return _out
 
 
-def _constraint_matrix_single(q, p):
+def _constraint_matrix_single(_q, _p):
     """constraint_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = p
-    out = [[math.sin(phi), -math.cos(phi), l, 0, 0, ], ]
-    return out
+    _, _, phi, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _p
+    _out = [[math.sin(phi), -math.cos(phi), l, 0, 0, ], ]
+    return _out
 
 
 def constraint_matrix(q, p):
@@ -355,36 +333,36 @@ def constraint_matrix(q, p):
 
     Returns shape (..., 1, 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _constraint_matrix_single(q.tolist(), p.tolist())
+            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, _, _, = _split(q)
-    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, _, _, = _split(_q)
+    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1, 5))
-    out[..., 0, 0] = np.sin(phi)
-    out[..., 0, 1] = -np.cos(phi)
-    out[..., 0, 2] = l
+    _out = np.zeros(_batch + (1, 5))
+    _out[..., 0, 0] = np.sin(phi)
+    _out[..., 0, 1] = -np.cos(phi)
+    _out[..., 0, 2] = l
     # Total ops: 3
-    return out
+    return _out
 
 
-def _constraint_residual_single(q, qd, p):
+def _constraint_residual_single(_q, _qd, _p):
     """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    x_F_dot, y_F_dot, phi_dot, _, _, = qd
-    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = p
-    out = [l*phi_dot + x_F_dot*math.sin(phi) - y_F_dot*math.cos(phi), ]
-    return out
+    _, _, phi, _, _, = _q
+    x_F_dot, y_F_dot, phi_dot, _, _, = _qd
+    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _p
+    _out = [l*phi_dot + x_F_dot*math.sin(phi) - y_F_dot*math.cos(phi), ]
+    return _out
 
 
 def constraint_residual(q, qd, p):
@@ -392,33 +370,33 @@ def constraint_residual(q, qd, p):
 
     Returns shape (..., 1).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    qd = np.asarray(qd, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and qd.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _qd = np.asarray(qd, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _constraint_residual_single(q.tolist(), qd.tolist(), p.tolist())
+            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, qd, p)
-    _, _, phi, _, _, = _split(q)
-    x_F_dot, y_F_dot, phi_dot, _, _, = _split(qd)
-    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(p)
+    _batch = _batch_shape(_q, _qd, _p)
+    _, _, phi, _, _, = _split(_q)
+    x_F_dot, y_F_dot, phi_dot, _, _, = _split(_qd)
+    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
     # Total ops: 7
-    return out
+    return _out
 
 
-def _null_space_single(q, p):
+def _null_space_single(_q, _p):
     """null_space for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
+    _, _, phi, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
@@ -428,8 +406,8 @@ def _null_space_single(q, p):
     _tmp6 = _tmp3*_tmp5
     _tmp7 = _tmp1*_tmp3
     _tmp8 = _tmp0*_tmp5
-    out = [[_tmp2 + _tmp6, _tmp2 - _tmp6, 0, 0, ], [_tmp7 - _tmp8, _tmp7 + _tmp8, 0, 0, ], [-_tmp4, _tmp4, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
-    return out
+    _out = [[_tmp2 + _tmp6, _tmp2 - _tmp6, 0, 0, ], [_tmp7 - _tmp8, _tmp7 + _tmp8, 0, 0, ], [-_tmp4, _tmp4, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
+    return _out
 
 
 def null_space(q, p):
@@ -437,19 +415,19 @@ def null_space(q, p):
 
     Returns shape (..., 5, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _null_space_single(q.tolist(), p.tolist())
+            _res = _null_space_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, _, _, = _split(q)
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, _, _, = _split(_q)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (9)
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*r
@@ -461,68 +439,68 @@ def null_space(q, p):
     _tmp7 = _tmp1*_tmp3
     _tmp8 = _tmp0*_tmp5
     # Outputs
-    out = np.zeros(_batch + (5, 4))
-    out[..., 0, 0] = _tmp2 + _tmp6
-    out[..., 0, 1] = _tmp2 - _tmp6
-    out[..., 1, 0] = _tmp7 - _tmp8
-    out[..., 1, 1] = _tmp7 + _tmp8
-    out[..., 2, 0] = -_tmp4
-    out[..., 2, 1] = _tmp4
-    out[..., 3, 2] = 1
-    out[..., 4, 3] = 1
+    _out = np.zeros(_batch + (5, 4))
+    _out[..., 0, 0] = _tmp2 + _tmp6
+    _out[..., 0, 1] = _tmp2 - _tmp6
+    _out[..., 1, 0] = _tmp7 - _tmp8
+    _out[..., 1, 1] = _tmp7 + _tmp8
+    _out[..., 2, 0] = -_tmp4
+    _out[..., 2, 1] = _tmp4
+    _out[..., 3, 2] = 1
+    _out[..., 4, 3] = 1
     # Total ops: 14
-    return out
+    return _out
 
 
-def _reduced_mass_matrix_single(q, p):
+def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = q
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = p
-    _tmp0 = r**2
-    _tmp1 = 1/b
-    _tmp2 = math.sin(th1)
-    _tmp3 = _tmp1*_tmp2
-    _tmp4 = l1*m2
+    _, _, _, th1, th2, = _q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
+    _tmp0 = l1*m2
+    _tmp1 = _tmp0 + lc1*m1
+    _tmp2 = _tmp1*math.sin(th1)
+    _tmp3 = r**2
+    _tmp4 = 1/b
     _tmp5 = _tmp3*_tmp4
-    _tmp6 = lc1*m1
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp1*lc2
-    _tmp9 = th1 + th2
-    _tmp10 = m2*math.sin(_tmp9)
-    _tmp11 = _tmp10*_tmp8
-    _tmp12 = 1/b**2
-    _tmp13 = _tmp12*l**2
-    _tmp14 = lc1**2*m1
-    _tmp15 = l1**2*m2
-    _tmp16 = lc2**2*m2
-    _tmp17 = l*math.cos(th1)
-    _tmp18 = 2*_tmp12
-    _tmp19 = _tmp17*_tmp18
-    _tmp20 = l*m2*math.cos(_tmp9)
-    _tmp21 = _tmp4*math.cos(th2)
-    _tmp22 = _tmp21*lc2
-    _tmp23 = 2*_tmp22
-    _tmp24 = J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp16 + _tmp12*_tmp23 + _tmp12*d0**2*m0 + _tmp13*m1 + _tmp13*m2 + _tmp18*_tmp20*lc2 + _tmp19*_tmp4 + _tmp19*_tmp6
-    _tmp25 = _tmp24 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp26 = _tmp0*(-_tmp24 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp27 = (1/2)*_tmp10*lc2
-    _tmp28 = (1/2)*_tmp2
-    _tmp29 = _tmp28*_tmp4
-    _tmp30 = _tmp28*_tmp6
-    _tmp31 = _tmp1*_tmp17
-    _tmp32 = _tmp21*_tmp8
-    _tmp33 = J2*_tmp1 + _tmp1*_tmp16 + _tmp20*_tmp8
-    _tmp34 = J1*_tmp1 + _tmp1*_tmp14 + _tmp1*_tmp15 + _tmp31*_tmp4 + _tmp31*_tmp6 + 2*_tmp32 + _tmp33
-    _tmp35 = -r*(_tmp27 + _tmp29 + _tmp30 + _tmp34)
-    _tmp36 = _tmp32 + _tmp33
-    _tmp37 = -r*(_tmp27 + _tmp36)
-    _tmp38 = -_tmp27
-    _tmp39 = r*(-_tmp29 - _tmp30 + _tmp34 + _tmp38)
-    _tmp40 = r*(_tmp36 + _tmp38)
-    _tmp41 = J2 + _tmp16
-    _tmp42 = _tmp22 + _tmp41
-    out = [[_tmp0*(_tmp11 + _tmp25 + _tmp5 + _tmp7), _tmp26, _tmp35, _tmp37, ], [_tmp26, _tmp0*(-_tmp11 + _tmp25 - _tmp5 - _tmp7), _tmp39, _tmp40, ], [_tmp35, _tmp39, J1 + _tmp14 + _tmp15 + _tmp23 + _tmp41, _tmp42, ], [_tmp37, _tmp40, _tmp42, _tmp41, ], ]
-    return out
+    _tmp6 = _tmp2*_tmp5
+    _tmp7 = th1 + th2
+    _tmp8 = lc2*m2
+    _tmp9 = _tmp8*math.sin(_tmp7)
+    _tmp10 = _tmp5*_tmp9
+    _tmp11 = 1/b**2
+    _tmp12 = _tmp11*l**2
+    _tmp13 = lc1**2*m1
+    _tmp14 = l1**2*m2
+    _tmp15 = lc2**2*m2
+    _tmp16 = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp15 + _tmp11*d0**2*m0 + _tmp12*m1 + _tmp12*m2
+    _tmp17 = _tmp1*math.cos(th1)
+    _tmp18 = _tmp11*_tmp3
+    _tmp19 = 2*_tmp18*l
+    _tmp20 = _tmp8*math.cos(_tmp7)
+    _tmp21 = _tmp0*lc2*math.cos(th2)
+    _tmp22 = 2*_tmp21
+    _tmp23 = _tmp17*_tmp19 + _tmp18*_tmp22 + _tmp19*_tmp20
+    _tmp24 = _tmp23 + _tmp3*(_tmp16 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp25 = -_tmp23 + _tmp3*(-_tmp16 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp26 = (1/2)*r
+    _tmp27 = _tmp2*_tmp26
+    _tmp28 = _tmp26*_tmp9
+    _tmp29 = _tmp4*r
+    _tmp30 = _tmp29*l
+    _tmp31 = _tmp20*_tmp30
+    _tmp32 = _tmp28 + _tmp31
+    _tmp33 = J2 + _tmp15
+    _tmp34 = J1 + _tmp13 + _tmp14 + _tmp33
+    _tmp35 = _tmp17*_tmp30 + _tmp22*_tmp29 + _tmp29*_tmp34
+    _tmp36 = -_tmp27 - _tmp32 - _tmp35
+    _tmp37 = _tmp21*_tmp29 + _tmp29*_tmp33
+    _tmp38 = -_tmp32 - _tmp37
+    _tmp39 = -_tmp28 + _tmp31
+    _tmp40 = -_tmp27 + _tmp35 + _tmp39
+    _tmp41 = _tmp37 + _tmp39
+    _tmp42 = _tmp21 + _tmp33
+    _out = [[_tmp10 + _tmp24 + _tmp6, _tmp25, _tmp36, _tmp38, ], [_tmp25, -_tmp10 + _tmp24 - _tmp6, _tmp40, _tmp41, ], [_tmp36, _tmp40, _tmp22 + _tmp34, _tmp42, ], [_tmp38, _tmp41, _tmp42, _tmp33, ], ]
+    return _out
 
 
 def reduced_mass_matrix(q, p):
@@ -530,169 +508,140 @@ def reduced_mass_matrix(q, p):
 
     Returns shape (..., 4, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _reduced_mass_matrix_single(q.tolist(), p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, _, th1, th2, = _split(q)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, _, th1, th2, = _split(_q)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(_p)
     # Intermediate terms (43)
-    _tmp0 = r**2
-    _tmp1 = 1/b
-    _tmp2 = np.sin(th1)
-    _tmp3 = _tmp1*_tmp2
-    _tmp4 = l1*m2
+    _tmp0 = l1*m2
+    _tmp1 = _tmp0 + lc1*m1
+    _tmp2 = _tmp1*np.sin(th1)
+    _tmp3 = r**2
+    _tmp4 = 1/b
     _tmp5 = _tmp3*_tmp4
-    _tmp6 = lc1*m1
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp1*lc2
-    _tmp9 = th1 + th2
-    _tmp10 = m2*np.sin(_tmp9)
-    _tmp11 = _tmp10*_tmp8
-    _tmp12 = 1/b**2
-    _tmp13 = _tmp12*l**2
-    _tmp14 = lc1**2*m1
-    _tmp15 = l1**2*m2
-    _tmp16 = lc2**2*m2
-    _tmp17 = l*np.cos(th1)
-    _tmp18 = 2*_tmp12
-    _tmp19 = _tmp17*_tmp18
-    _tmp20 = l*m2*np.cos(_tmp9)
-    _tmp21 = _tmp4*np.cos(th2)
-    _tmp22 = _tmp21*lc2
-    _tmp23 = 2*_tmp22
-    _tmp24 = J0*_tmp12 + J1*_tmp12 + J2*_tmp12 + _tmp12*_tmp14 + _tmp12*_tmp15 + _tmp12*_tmp16 + _tmp12*_tmp23 + _tmp12*d0**2*m0 + _tmp13*m1 + _tmp13*m2 + _tmp18*_tmp20*lc2 + _tmp19*_tmp4 + _tmp19*_tmp6
-    _tmp25 = _tmp24 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp26 = _tmp0*(-_tmp24 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp27 = (1/2)*_tmp10*lc2
-    _tmp28 = (1/2)*_tmp2
-    _tmp29 = _tmp28*_tmp4
-    _tmp30 = _tmp28*_tmp6
-    _tmp31 = _tmp1*_tmp17
-    _tmp32 = _tmp21*_tmp8
-    _tmp33 = J2*_tmp1 + _tmp1*_tmp16 + _tmp20*_tmp8
-    _tmp34 = J1*_tmp1 + _tmp1*_tmp14 + _tmp1*_tmp15 + _tmp31*_tmp4 + _tmp31*_tmp6 + 2*_tmp32 + _tmp33
-    _tmp35 = -r*(_tmp27 + _tmp29 + _tmp30 + _tmp34)
-    _tmp36 = _tmp32 + _tmp33
-    _tmp37 = -r*(_tmp27 + _tmp36)
-    _tmp38 = -_tmp27
-    _tmp39 = r*(-_tmp29 - _tmp30 + _tmp34 + _tmp38)
-    _tmp40 = r*(_tmp36 + _tmp38)
-    _tmp41 = J2 + _tmp16
-    _tmp42 = _tmp22 + _tmp41
+    _tmp6 = _tmp2*_tmp5
+    _tmp7 = th1 + th2
+    _tmp8 = lc2*m2
+    _tmp9 = _tmp8*np.sin(_tmp7)
+    _tmp10 = _tmp5*_tmp9
+    _tmp11 = 1/b**2
+    _tmp12 = _tmp11*l**2
+    _tmp13 = lc1**2*m1
+    _tmp14 = l1**2*m2
+    _tmp15 = lc2**2*m2
+    _tmp16 = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp15 + _tmp11*d0**2*m0 + _tmp12*m1 + _tmp12*m2
+    _tmp17 = _tmp1*np.cos(th1)
+    _tmp18 = _tmp11*_tmp3
+    _tmp19 = 2*_tmp18*l
+    _tmp20 = _tmp8*np.cos(_tmp7)
+    _tmp21 = _tmp0*lc2*np.cos(th2)
+    _tmp22 = 2*_tmp21
+    _tmp23 = _tmp17*_tmp19 + _tmp18*_tmp22 + _tmp19*_tmp20
+    _tmp24 = _tmp23 + _tmp3*(_tmp16 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp25 = -_tmp23 + _tmp3*(-_tmp16 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp26 = (1/2)*r
+    _tmp27 = _tmp2*_tmp26
+    _tmp28 = _tmp26*_tmp9
+    _tmp29 = _tmp4*r
+    _tmp30 = _tmp29*l
+    _tmp31 = _tmp20*_tmp30
+    _tmp32 = _tmp28 + _tmp31
+    _tmp33 = J2 + _tmp15
+    _tmp34 = J1 + _tmp13 + _tmp14 + _tmp33
+    _tmp35 = _tmp17*_tmp30 + _tmp22*_tmp29 + _tmp29*_tmp34
+    _tmp36 = -_tmp27 - _tmp32 - _tmp35
+    _tmp37 = _tmp21*_tmp29 + _tmp29*_tmp33
+    _tmp38 = -_tmp32 - _tmp37
+    _tmp39 = -_tmp28 + _tmp31
+    _tmp40 = -_tmp27 + _tmp35 + _tmp39
+    _tmp41 = _tmp37 + _tmp39
+    _tmp42 = _tmp21 + _tmp33
     # Outputs
-    out = np.zeros(_batch + (4, 4))
-    out[..., 0, 0] = _tmp0*(_tmp11 + _tmp25 + _tmp5 + _tmp7)
-    out[..., 0, 1] = _tmp26
-    out[..., 0, 2] = _tmp35
-    out[..., 0, 3] = _tmp37
-    out[..., 1, 0] = _tmp26
-    out[..., 1, 1] = _tmp0*(-_tmp11 + _tmp25 - _tmp5 - _tmp7)
-    out[..., 1, 2] = _tmp39
-    out[..., 1, 3] = _tmp40
-    out[..., 2, 0] = _tmp35
-    out[..., 2, 1] = _tmp39
-    out[..., 2, 2] = J1 + _tmp14 + _tmp15 + _tmp23 + _tmp41
-    out[..., 2, 3] = _tmp42
-    out[..., 3, 0] = _tmp37
-    out[..., 3, 1] = _tmp40
-    out[..., 3, 2] = _tmp42
-    out[..., 3, 3] = _tmp41
-    # Total ops: 129
-    return out
+    _out = np.zeros(_batch + (4, 4))
+    _out[..., 0, 0] = _tmp10 + _tmp24 + _tmp6
+    _out[..., 0, 1] = _tmp25
+    _out[..., 0, 2] = _tmp36
+    _out[..., 0, 3] = _tmp38
+    _out[..., 1, 0] = _tmp25
+    _out[..., 1, 1] = -_tmp10 + _tmp24 - _tmp6
+    _out[..., 1, 2] = _tmp40
+    _out[..., 1, 3] = _tmp41
+    _out[..., 2, 0] = _tmp36
+    _out[..., 2, 1] = _tmp40
+    _out[..., 2, 2] = _tmp22 + _tmp34
+    _out[..., 2, 3] = _tmp42
+    _out[..., 3, 0] = _tmp38
+    _out[..., 3, 1] = _tmp41
+    _out[..., 3, 2] = _tmp42
+    _out[..., 3, 3] = _tmp33
+    # Total ops: 109
+    return _out
 
 
-def _reduced_bias_single(q, eta, p):
+def _reduced_bias_single(_q, _eta, _p):
     """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = p
-    _tmp0 = th2_dot**2
-    _tmp1 = th1 + th2
-    _tmp2 = math.cos(_tmp1)
-    _tmp3 = lc2*m2
-    _tmp4 = _tmp2*_tmp3
-    _tmp5 = (1/2)*_tmp4
-    _tmp6 = 1/b
-    _tmp7 = _tmp6*l
-    _tmp8 = math.sin(_tmp1)
-    _tmp9 = _tmp3*_tmp8
-    _tmp10 = _tmp7*_tmp9
-    _tmp11 = math.sin(th2)
-    _tmp12 = _tmp11*l1
-    _tmp13 = _tmp12*_tmp3
-    _tmp14 = _tmp13*_tmp6
-    _tmp15 = _tmp10 + _tmp14
-    _tmp16 = _tmp4*th2_dot
-    _tmp17 = 2*th2_dot
-    _tmp18 = _tmp10*_tmp17 + _tmp14*_tmp17
-    _tmp19 = th1_dot**2
-    _tmp20 = math.sin(th1)
-    _tmp21 = l1*m2
-    _tmp22 = _tmp20*_tmp21
-    _tmp23 = _tmp22*_tmp7
-    _tmp24 = lc1*m1
-    _tmp25 = _tmp20*_tmp24
-    _tmp26 = _tmp25*_tmp7
-    _tmp27 = math.cos(th1)
-    _tmp28 = (1/2)*_tmp27
-    _tmp29 = _tmp21*_tmp28
-    _tmp30 = _tmp24*_tmp28
-    _tmp31 = _tmp29 + _tmp30 + _tmp5
-    _tmp32 = theta_r_dot**2
-    _tmp33 = 1/b**2
-    _tmp34 = r**2
-    _tmp35 = _tmp33*_tmp34
-    _tmp36 = _tmp35*d0*m0
-    _tmp37 = _tmp35*l
-    _tmp38 = _tmp37*m1
-    _tmp39 = _tmp37*m2
-    _tmp40 = _tmp27*_tmp35
-    _tmp41 = _tmp21*_tmp40
-    _tmp42 = _tmp24*_tmp40
-    _tmp43 = _tmp35*_tmp4
-    _tmp44 = -_tmp36 - _tmp38 - _tmp39 - _tmp41 - _tmp42 - _tmp43
-    _tmp45 = _tmp6*r
-    _tmp46 = _tmp45*th1_dot
-    _tmp47 = _tmp27*_tmp46
-    _tmp48 = _tmp21*_tmp47
-    _tmp49 = _tmp24*_tmp47
-    _tmp50 = _tmp4*_tmp46
-    _tmp51 = _tmp16*_tmp45
-    _tmp52 = _tmp33*r
-    _tmp53 = _tmp52*l
-    _tmp54 = 2*_tmp53*th1_dot
-    _tmp55 = _tmp22*_tmp54
-    _tmp56 = _tmp25*_tmp54
-    _tmp57 = _tmp54*_tmp9
-    _tmp58 = _tmp17*_tmp53*_tmp9
-    _tmp59 = _tmp13*_tmp17
-    _tmp60 = _tmp52*_tmp59
-    _tmp61 = _tmp55 + _tmp56 + _tmp57 + _tmp58 + _tmp60
-    _tmp62 = _tmp48 + _tmp49 + _tmp50 + _tmp51
-    _tmp63 = _tmp36*theta_r_dot + _tmp38*theta_r_dot + _tmp39*theta_r_dot + _tmp41*theta_r_dot + _tmp42*theta_r_dot + _tmp43*theta_r_dot
-    _tmp64 = theta_l_dot**2
-    _tmp65 = _tmp61 + _tmp62
-    _tmp66 = 2*theta_r_dot
-    _tmp67 = _tmp22*_tmp37
-    _tmp68 = _tmp25*_tmp37
-    _tmp69 = _tmp37*_tmp8
-    _tmp70 = _tmp3*_tmp69
-    _tmp71 = _tmp34*_tmp6
-    _tmp72 = _tmp29*_tmp71 + _tmp30*_tmp71 + _tmp5*_tmp71
-    _tmp73 = _tmp12*_tmp46
-    _tmp74 = _tmp12*_tmp35
-    _tmp75 = (1/2)*_tmp2*_tmp71
-    _tmp76 = _tmp69 + _tmp74
-    out = [r*(_tmp0*(_tmp15 - _tmp5) + _tmp19*(_tmp10 + _tmp23 + _tmp26 - _tmp31) + _tmp32*_tmp44 + th1_dot*(-_tmp16 + _tmp18) + theta_l_dot*(-_tmp55 - _tmp56 - _tmp57 - _tmp58 - _tmp60 + _tmp62 + _tmp63) + theta_r_dot*(-_tmp48 - _tmp49 - _tmp50 - _tmp51 + _tmp61)), r*(_tmp0*(-_tmp15 - _tmp5) + _tmp19*(-_tmp10 - _tmp23 - _tmp26 - _tmp31) + _tmp44*_tmp64 - _tmp65*theta_r_dot + th1_dot*(-_tmp16 - _tmp18) + theta_l_dot*(_tmp63 + _tmp65)), -_tmp0*_tmp13 - _tmp14*_tmp66*r*th2_dot + _tmp32*(_tmp67 + _tmp68 + _tmp70 + _tmp72) - _tmp59*th1_dot + _tmp64*(_tmp20*_tmp33*_tmp34*l*l1*m2 + _tmp20*_tmp33*_tmp34*l*lc1*m1 + _tmp33*_tmp34*_tmp8*l*lc2*m2 - _tmp72) + theta_l_dot*(2*_tmp11*_tmp6*l1*lc2*m2*r*th2_dot - _tmp66*_tmp67 - _tmp66*_tmp68 - _tmp66*_tmp70), _tmp3*(_tmp12*_tmp19 + _tmp32*(_tmp75 + _tmp76) + _tmp64*(-_tmp75 + _tmp76) + _tmp66*_tmp73 + theta_l_dot*(-_tmp66*_tmp69 - _tmp66*_tmp74 - 2*_tmp73)), ]
-    return out
+    _, _, _, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = _p
+    _tmp0 = th1 + th2
+    _tmp1 = math.cos(_tmp0)
+    _tmp2 = math.sin(_tmp0)
+    _tmp3 = _tmp2*l
+    _tmp4 = 1/b
+    _tmp5 = 2*_tmp4
+    _tmp6 = math.sin(th2)
+    _tmp7 = _tmp6*l1
+    _tmp8 = _tmp5*_tmp7
+    _tmp9 = _tmp3*_tmp5 + _tmp8
+    _tmp10 = -_tmp1 + _tmp9
+    _tmp11 = lc2*m2
+    _tmp12 = _tmp10*_tmp11
+    _tmp13 = th1_dot*th2_dot
+    _tmp14 = th2_dot**2
+    _tmp15 = (1/2)*_tmp14
+    _tmp16 = _tmp4*r
+    _tmp17 = _tmp16*th2_dot
+    _tmp18 = _tmp17*theta_r_dot
+    _tmp19 = r**2
+    _tmp20 = 1/b**2
+    _tmp21 = l*m2
+    _tmp22 = l1*m2
+    _tmp23 = _tmp22 + lc1*m1
+    _tmp24 = _tmp1*_tmp11 + _tmp23*math.cos(th1)
+    _tmp25 = _tmp21 + _tmp24 + d0*m0 + l*m1
+    _tmp26 = _tmp20*_tmp25
+    _tmp27 = _tmp19*_tmp26
+    _tmp28 = theta_l_dot*theta_r_dot
+    _tmp29 = theta_r_dot**2
+    _tmp30 = _tmp19*_tmp29
+    _tmp31 = math.sin(th1)
+    _tmp32 = -2*_tmp2*_tmp4*l*lc2*m2 - 2*_tmp23*_tmp31*_tmp4*l + _tmp24
+    _tmp33 = -_tmp32
+    _tmp34 = th1_dot**2
+    _tmp35 = (1/2)*_tmp34
+    _tmp36 = _tmp16*th1_dot
+    _tmp37 = _tmp36*theta_r_dot
+    _tmp38 = _tmp1 + _tmp9
+    _tmp39 = _tmp11*_tmp38
+    _tmp40 = theta_l_dot**2
+    _tmp41 = _tmp23*_tmp31
+    _tmp42 = _tmp2*_tmp21*_tmp5*lc2 + _tmp24 + _tmp41*_tmp5*l
+    _tmp43 = _tmp22*_tmp6*lc2
+    _tmp44 = r*theta_r_dot
+    _tmp45 = 2*_tmp19*_tmp20*_tmp28
+    _tmp46 = _tmp8*th1_dot
+    _tmp47 = (1/2)*_tmp4
+    _out = [r*(-_tmp10*_tmp11*_tmp17*theta_l_dot + _tmp12*_tmp13 + _tmp12*_tmp15 + _tmp12*_tmp18 - _tmp26*_tmp30 + _tmp27*_tmp28 + _tmp32*_tmp36*theta_l_dot + _tmp33*_tmp35 + _tmp33*_tmp37), r*(-_tmp13*_tmp39 - _tmp15*_tmp39 - _tmp18*_tmp39 + _tmp19*_tmp20*_tmp25*theta_l_dot*theta_r_dot - _tmp27*_tmp40 - _tmp35*_tmp42 - _tmp37*_tmp42 + _tmp38*_tmp4*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp42*r*th1_dot*theta_l_dot), -2*_tmp13*_tmp43 - _tmp14*_tmp43 + (1/2)*_tmp19*_tmp29*_tmp4*_tmp42 + (1/2)*_tmp19*_tmp33*_tmp4*_tmp40 + 2*_tmp4*_tmp6*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp43*_tmp44*_tmp5*th2_dot - _tmp45*l*(_tmp11*_tmp2 + _tmp41), _tmp11*(_tmp10*_tmp19*_tmp40*_tmp47 + _tmp30*_tmp38*_tmp47 + _tmp34*_tmp7 + _tmp44*_tmp46 - _tmp45*(_tmp3 + _tmp7) - _tmp46*r*theta_l_dot), ]
+    return _out
 
 
 def reduced_bias(q, eta, p):
@@ -700,198 +649,122 @@ def reduced_bias(q, eta, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _reduced_bias_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
-    # Intermediate terms (77)
-    _tmp0 = th2_dot**2
-    _tmp1 = th1 + th2
-    _tmp2 = np.cos(_tmp1)
-    _tmp3 = lc2*m2
-    _tmp4 = _tmp2*_tmp3
-    _tmp5 = (1/2)*_tmp4
-    _tmp6 = 1/b
-    _tmp7 = _tmp6*l
-    _tmp8 = np.sin(_tmp1)
-    _tmp9 = _tmp3*_tmp8
-    _tmp10 = _tmp7*_tmp9
-    _tmp11 = np.sin(th2)
-    _tmp12 = _tmp11*l1
-    _tmp13 = _tmp12*_tmp3
-    _tmp14 = _tmp13*_tmp6
-    _tmp15 = _tmp10 + _tmp14
-    _tmp16 = _tmp4*th2_dot
-    _tmp17 = 2*th2_dot
-    _tmp18 = _tmp10*_tmp17 + _tmp14*_tmp17
-    _tmp19 = th1_dot**2
-    _tmp20 = np.sin(th1)
-    _tmp21 = l1*m2
-    _tmp22 = _tmp20*_tmp21
-    _tmp23 = _tmp22*_tmp7
-    _tmp24 = lc1*m1
-    _tmp25 = _tmp20*_tmp24
-    _tmp26 = _tmp25*_tmp7
-    _tmp27 = np.cos(th1)
-    _tmp28 = (1/2)*_tmp27
-    _tmp29 = _tmp21*_tmp28
-    _tmp30 = _tmp24*_tmp28
-    _tmp31 = _tmp29 + _tmp30 + _tmp5
-    _tmp32 = theta_r_dot**2
-    _tmp33 = 1/b**2
-    _tmp34 = r**2
-    _tmp35 = _tmp33*_tmp34
-    _tmp36 = _tmp35*d0*m0
-    _tmp37 = _tmp35*l
-    _tmp38 = _tmp37*m1
-    _tmp39 = _tmp37*m2
-    _tmp40 = _tmp27*_tmp35
-    _tmp41 = _tmp21*_tmp40
-    _tmp42 = _tmp24*_tmp40
-    _tmp43 = _tmp35*_tmp4
-    _tmp44 = -_tmp36 - _tmp38 - _tmp39 - _tmp41 - _tmp42 - _tmp43
-    _tmp45 = _tmp6*r
-    _tmp46 = _tmp45*th1_dot
-    _tmp47 = _tmp27*_tmp46
-    _tmp48 = _tmp21*_tmp47
-    _tmp49 = _tmp24*_tmp47
-    _tmp50 = _tmp4*_tmp46
-    _tmp51 = _tmp16*_tmp45
-    _tmp52 = _tmp33*r
-    _tmp53 = _tmp52*l
-    _tmp54 = 2*_tmp53*th1_dot
-    _tmp55 = _tmp22*_tmp54
-    _tmp56 = _tmp25*_tmp54
-    _tmp57 = _tmp54*_tmp9
-    _tmp58 = _tmp17*_tmp53*_tmp9
-    _tmp59 = _tmp13*_tmp17
-    _tmp60 = _tmp52*_tmp59
-    _tmp61 = _tmp55 + _tmp56 + _tmp57 + _tmp58 + _tmp60
-    _tmp62 = _tmp48 + _tmp49 + _tmp50 + _tmp51
-    _tmp63 = _tmp36*theta_r_dot + _tmp38*theta_r_dot + _tmp39*theta_r_dot + _tmp41*theta_r_dot + _tmp42*theta_r_dot + _tmp43*theta_r_dot
-    _tmp64 = theta_l_dot**2
-    _tmp65 = _tmp61 + _tmp62
-    _tmp66 = 2*theta_r_dot
-    _tmp67 = _tmp22*_tmp37
-    _tmp68 = _tmp25*_tmp37
-    _tmp69 = _tmp37*_tmp8
-    _tmp70 = _tmp3*_tmp69
-    _tmp71 = _tmp34*_tmp6
-    _tmp72 = _tmp29*_tmp71 + _tmp30*_tmp71 + _tmp5*_tmp71
-    _tmp73 = _tmp12*_tmp46
-    _tmp74 = _tmp12*_tmp35
-    _tmp75 = (1/2)*_tmp2*_tmp71
-    _tmp76 = _tmp69 + _tmp74
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = _split(_p)
+    # Intermediate terms (48)
+    _tmp0 = th1 + th2
+    _tmp1 = np.cos(_tmp0)
+    _tmp2 = np.sin(_tmp0)
+    _tmp3 = _tmp2*l
+    _tmp4 = 1/b
+    _tmp5 = 2*_tmp4
+    _tmp6 = np.sin(th2)
+    _tmp7 = _tmp6*l1
+    _tmp8 = _tmp5*_tmp7
+    _tmp9 = _tmp3*_tmp5 + _tmp8
+    _tmp10 = -_tmp1 + _tmp9
+    _tmp11 = lc2*m2
+    _tmp12 = _tmp10*_tmp11
+    _tmp13 = th1_dot*th2_dot
+    _tmp14 = th2_dot**2
+    _tmp15 = (1/2)*_tmp14
+    _tmp16 = _tmp4*r
+    _tmp17 = _tmp16*th2_dot
+    _tmp18 = _tmp17*theta_r_dot
+    _tmp19 = r**2
+    _tmp20 = 1/b**2
+    _tmp21 = l*m2
+    _tmp22 = l1*m2
+    _tmp23 = _tmp22 + lc1*m1
+    _tmp24 = _tmp1*_tmp11 + _tmp23*np.cos(th1)
+    _tmp25 = _tmp21 + _tmp24 + d0*m0 + l*m1
+    _tmp26 = _tmp20*_tmp25
+    _tmp27 = _tmp19*_tmp26
+    _tmp28 = theta_l_dot*theta_r_dot
+    _tmp29 = theta_r_dot**2
+    _tmp30 = _tmp19*_tmp29
+    _tmp31 = np.sin(th1)
+    _tmp32 = -2*_tmp2*_tmp4*l*lc2*m2 - 2*_tmp23*_tmp31*_tmp4*l + _tmp24
+    _tmp33 = -_tmp32
+    _tmp34 = th1_dot**2
+    _tmp35 = (1/2)*_tmp34
+    _tmp36 = _tmp16*th1_dot
+    _tmp37 = _tmp36*theta_r_dot
+    _tmp38 = _tmp1 + _tmp9
+    _tmp39 = _tmp11*_tmp38
+    _tmp40 = theta_l_dot**2
+    _tmp41 = _tmp23*_tmp31
+    _tmp42 = _tmp2*_tmp21*_tmp5*lc2 + _tmp24 + _tmp41*_tmp5*l
+    _tmp43 = _tmp22*_tmp6*lc2
+    _tmp44 = r*theta_r_dot
+    _tmp45 = 2*_tmp19*_tmp20*_tmp28
+    _tmp46 = _tmp8*th1_dot
+    _tmp47 = (1/2)*_tmp4
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = r*(_tmp0*(_tmp15 - _tmp5) + _tmp19*(_tmp10 + _tmp23 + _tmp26 - _tmp31) + _tmp32*_tmp44 + th1_dot*(-_tmp16 + _tmp18) + theta_l_dot*(-_tmp55 - _tmp56 - _tmp57 - _tmp58 - _tmp60 + _tmp62 + _tmp63) + theta_r_dot*(-_tmp48 - _tmp49 - _tmp50 - _tmp51 + _tmp61))
-    out[..., 1] = r*(_tmp0*(-_tmp15 - _tmp5) + _tmp19*(-_tmp10 - _tmp23 - _tmp26 - _tmp31) + _tmp44*_tmp64 - _tmp65*theta_r_dot + th1_dot*(-_tmp16 - _tmp18) + theta_l_dot*(_tmp63 + _tmp65))
-    out[..., 2] = -_tmp0*_tmp13 - _tmp14*_tmp66*r*th2_dot + _tmp32*(_tmp67 + _tmp68 + _tmp70 + _tmp72) - _tmp59*th1_dot + _tmp64*(_tmp20*_tmp33*_tmp34*l*l1*m2 + _tmp20*_tmp33*_tmp34*l*lc1*m1 + _tmp33*_tmp34*_tmp8*l*lc2*m2 - _tmp72) + theta_l_dot*(2*_tmp11*_tmp6*l1*lc2*m2*r*th2_dot - _tmp66*_tmp67 - _tmp66*_tmp68 - _tmp66*_tmp70)
-    out[..., 3] = _tmp3*(_tmp12*_tmp19 + _tmp32*(_tmp75 + _tmp76) + _tmp64*(-_tmp75 + _tmp76) + _tmp66*_tmp73 + theta_l_dot*(-_tmp66*_tmp69 - _tmp66*_tmp74 - 2*_tmp73))
-    # Total ops: 222
-    return out
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = r*(-_tmp10*_tmp11*_tmp17*theta_l_dot + _tmp12*_tmp13 + _tmp12*_tmp15 + _tmp12*_tmp18 - _tmp26*_tmp30 + _tmp27*_tmp28 + _tmp32*_tmp36*theta_l_dot + _tmp33*_tmp35 + _tmp33*_tmp37)
+    _out[..., 1] = r*(-_tmp13*_tmp39 - _tmp15*_tmp39 - _tmp18*_tmp39 + _tmp19*_tmp20*_tmp25*theta_l_dot*theta_r_dot - _tmp27*_tmp40 - _tmp35*_tmp42 - _tmp37*_tmp42 + _tmp38*_tmp4*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp42*r*th1_dot*theta_l_dot)
+    _out[..., 2] = -2*_tmp13*_tmp43 - _tmp14*_tmp43 + (1/2)*_tmp19*_tmp29*_tmp4*_tmp42 + (1/2)*_tmp19*_tmp33*_tmp4*_tmp40 + 2*_tmp4*_tmp6*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp43*_tmp44*_tmp5*th2_dot - _tmp45*l*(_tmp11*_tmp2 + _tmp41)
+    _out[..., 3] = _tmp11*(_tmp10*_tmp19*_tmp40*_tmp47 + _tmp30*_tmp38*_tmp47 + _tmp34*_tmp7 + _tmp44*_tmp46 - _tmp45*(_tmp3 + _tmp7) - _tmp46*r*theta_l_dot)
+    # Total ops: 176
+    return _out
 
 
-def _kinetic_energy_single(q, eta, p):
+def _kinetic_energy_single(_q, _eta, _p):
     """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = p
-    _tmp0 = th1_dot*th2_dot
-    _tmp1 = th1_dot**2
-    _tmp2 = (1/2)*_tmp1
-    _tmp3 = (1/2)*th2_dot**2
-    _tmp4 = lc2**2
-    _tmp5 = _tmp4*m2
-    _tmp6 = theta_l_dot*theta_r_dot
-    _tmp7 = _tmp6*m0
-    _tmp8 = r**2
-    _tmp9 = (1/4)*_tmp8
-    _tmp10 = _tmp6*_tmp9
-    _tmp11 = 1/b
-    _tmp12 = _tmp11*r
-    _tmp13 = _tmp12*theta_r_dot
-    _tmp14 = _tmp13*th1_dot
-    _tmp15 = J2*th2_dot
-    _tmp16 = l1*m2
-    _tmp17 = _tmp16*lc2*math.cos(th2)
-    _tmp18 = l1**2
-    _tmp19 = _tmp2*m2
-    _tmp20 = lc1**2*m1
-    _tmp21 = theta_l_dot**2
-    _tmp22 = (1/8)*_tmp8
-    _tmp23 = _tmp22*m0
-    _tmp24 = theta_r_dot**2
-    _tmp25 = _tmp22*m1
-    _tmp26 = _tmp22*m2
-    _tmp27 = _tmp12*theta_l_dot
-    _tmp28 = _tmp27*th1_dot
-    _tmp29 = (1/2)*math.sin(th1)
-    _tmp30 = r*th1_dot
-    _tmp31 = _tmp29*_tmp30
-    _tmp32 = _tmp16*_tmp31
-    _tmp33 = lc1*m1
-    _tmp34 = _tmp31*_tmp33
-    _tmp35 = _tmp8/b**2
-    _tmp36 = _tmp35*_tmp6
-    _tmp37 = _tmp18*m2
-    _tmp38 = _tmp5*th2_dot
-    _tmp39 = lc2*m2
-    _tmp40 = th1 + th2
-    _tmp41 = (1/2)*math.sin(_tmp40)
-    _tmp42 = _tmp39*_tmp41
-    _tmp43 = _tmp30*_tmp42
-    _tmp44 = _tmp42*r*th2_dot
-    _tmp45 = (1/2)*_tmp35
-    _tmp46 = J0*_tmp45
-    _tmp47 = J1*_tmp45
-    _tmp48 = J2*_tmp45
-    _tmp49 = math.cos(th1)
-    _tmp50 = _tmp14*l
-    _tmp51 = _tmp49*_tmp50
-    _tmp52 = _tmp13*th2_dot
-    _tmp53 = _tmp49*l
-    _tmp54 = _tmp28*_tmp53
-    _tmp55 = 2*_tmp17
-    _tmp56 = _tmp27*th2_dot
-    _tmp57 = d0**2
-    _tmp58 = l**2
-    _tmp59 = _tmp58*m1
-    _tmp60 = _tmp58*m2
-    _tmp61 = math.cos(_tmp40)
-    _tmp62 = _tmp39*_tmp61
-    _tmp63 = _tmp62*l
-    _tmp64 = _tmp21*_tmp45
-    _tmp65 = _tmp57*m0
-    _tmp66 = _tmp24*_tmp45
-    _tmp67 = _tmp16*_tmp21
-    _tmp68 = _tmp11*_tmp8
-    _tmp69 = _tmp29*_tmp68
-    _tmp70 = _tmp16*_tmp24
-    _tmp71 = _tmp33*_tmp69
-    _tmp72 = _tmp35*l
-    _tmp73 = _tmp49*_tmp72
-    _tmp74 = _tmp33*_tmp73
-    _tmp75 = _tmp17*_tmp35
-    _tmp76 = 2*_tmp36
-    _tmp77 = _tmp53*_tmp76
-    _tmp78 = _tmp21*_tmp39
-    _tmp79 = _tmp41*_tmp68
-    _tmp80 = _tmp24*_tmp39
-    _tmp81 = _tmp61*_tmp72
-    out = [-J0*_tmp36 + J1*_tmp14 + J1*_tmp2 - J1*_tmp28 - J1*_tmp36 + J2*_tmp0 + J2*_tmp14 + J2*_tmp2 - J2*_tmp28 + J2*_tmp3 - J2*_tmp36 + _tmp0*_tmp17 + _tmp0*_tmp5 + _tmp1*_tmp17 + _tmp10*m1 + _tmp10*m2 + _tmp13*_tmp15 + _tmp13*_tmp38 + _tmp14*_tmp20 + _tmp14*_tmp37 + _tmp14*_tmp5 + _tmp14*_tmp55 - _tmp15*_tmp27 + _tmp16*_tmp51 - _tmp16*_tmp54 - _tmp16*_tmp77 + _tmp17*_tmp52 - _tmp17*_tmp56 - _tmp17*_tmp76 + _tmp18*_tmp19 + _tmp19*_tmp4 + _tmp2*_tmp20 - _tmp20*_tmp28 - _tmp20*_tmp36 + _tmp20*_tmp64 + _tmp20*_tmp66 + _tmp21*_tmp23 + _tmp21*_tmp25 + _tmp21*_tmp26 + _tmp21*_tmp46 + _tmp21*_tmp47 + _tmp21*_tmp48 + _tmp21*_tmp71 + _tmp21*_tmp74 + _tmp21*_tmp75 + _tmp23*_tmp24 + _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp46 + _tmp24*_tmp47 + _tmp24*_tmp48 - _tmp24*_tmp71 + _tmp24*_tmp74 + _tmp24*_tmp75 - _tmp27*_tmp38 - _tmp28*_tmp37 - _tmp28*_tmp5 - _tmp28*_tmp55 - _tmp28*_tmp63 + _tmp3*_tmp5 - _tmp32*theta_l_dot - _tmp32*theta_r_dot + _tmp33*_tmp51 - _tmp33*_tmp54 - _tmp33*_tmp77 - _tmp34*theta_l_dot - _tmp34*theta_r_dot - _tmp35*_tmp57*_tmp7 - _tmp36*_tmp37 - _tmp36*_tmp5 - _tmp36*_tmp59 - _tmp36*_tmp60 + _tmp37*_tmp64 + _tmp37*_tmp66 - _tmp43*theta_l_dot - _tmp43*theta_r_dot - _tmp44*theta_l_dot - _tmp44*theta_r_dot + _tmp5*_tmp64 + _tmp5*_tmp66 + _tmp50*_tmp62 + _tmp52*_tmp63 - _tmp56*_tmp63 + _tmp59*_tmp64 + _tmp59*_tmp66 + _tmp60*_tmp64 + _tmp60*_tmp66 - _tmp63*_tmp76 + _tmp64*_tmp65 + _tmp65*_tmp66 + _tmp67*_tmp69 + _tmp67*_tmp73 - _tmp69*_tmp70 + _tmp7*_tmp9 + _tmp70*_tmp73 + _tmp78*_tmp79 + _tmp78*_tmp81 - _tmp79*_tmp80 + _tmp80*_tmp81, ]
-    return out
+    _, _, _, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
+    _tmp0 = lc2**2*m2
+    _tmp1 = J2 + _tmp0
+    _tmp2 = l1*m2
+    _tmp3 = _tmp2*lc2*math.cos(th2)
+    _tmp4 = lc1**2*m1
+    _tmp5 = l1**2*m2
+    _tmp6 = J1 + _tmp1 + _tmp4 + _tmp5
+    _tmp7 = 1/b
+    _tmp8 = 2*_tmp7
+    _tmp9 = _tmp1*_tmp8 + _tmp3*_tmp8
+    _tmp10 = th1 + th2
+    _tmp11 = lc2*m2
+    _tmp12 = _tmp11*l*math.cos(_tmp10)
+    _tmp13 = _tmp12*_tmp8
+    _tmp14 = _tmp11*math.sin(_tmp10)
+    _tmp15 = _tmp13 + _tmp14
+    _tmp16 = (1/2)*r
+    _tmp17 = _tmp16*theta_l_dot
+    _tmp18 = _tmp13 - _tmp14
+    _tmp19 = _tmp16*theta_r_dot
+    _tmp20 = _tmp2 + lc1*m1
+    _tmp21 = _tmp20*math.sin(th1)
+    _tmp22 = _tmp20*l*math.cos(th1)
+    _tmp23 = 4*_tmp7
+    _tmp24 = _tmp22*_tmp8 + _tmp23*_tmp3 + _tmp6*_tmp8
+    _tmp25 = r**2
+    _tmp26 = 1/b**2
+    _tmp27 = 4*_tmp26
+    _tmp28 = _tmp27*l**2
+    _tmp29 = 8*_tmp26
+    _tmp30 = J0*_tmp27 + J1*_tmp27 + J2*_tmp27 + _tmp0*_tmp27 + _tmp12*_tmp29 + _tmp22*_tmp29 + _tmp27*_tmp4 + _tmp27*_tmp5 + _tmp27*d0**2*m0 + _tmp28*m1 + _tmp28*m2 + _tmp29*_tmp3
+    _tmp31 = _tmp21*_tmp23
+    _tmp32 = _tmp14*_tmp23
+    _tmp33 = _tmp30 + m0 + m1 + m2
+    _tmp34 = (1/8)*_tmp25
+    _out = [(1/2)*_tmp1*th2_dot**2 - _tmp17*th1_dot*(_tmp15 + _tmp21 + _tmp24) - _tmp17*th2_dot*(_tmp15 + _tmp9) + _tmp19*th1_dot*(_tmp18 - _tmp21 + _tmp24) + _tmp19*th2_dot*(_tmp18 + _tmp9) + (1/4)*_tmp25*theta_l_dot*theta_r_dot*(-_tmp30 + m0 + m1 + m2) + _tmp34*theta_l_dot**2*(_tmp31 + _tmp32 + _tmp33) + _tmp34*theta_r_dot**2*(-_tmp31 - _tmp32 + _tmp33) + (1/2)*th1_dot**2*(2*_tmp3 + _tmp6) + th1_dot*th2_dot*(_tmp1 + _tmp3), ]
+    return _out
 
 
 def kinetic_energy(q, eta, p):
@@ -899,116 +772,69 @@ def kinetic_energy(q, eta, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _kinetic_energy_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
-    # Intermediate terms (82)
-    _tmp0 = th1_dot*th2_dot
-    _tmp1 = th1_dot**2
-    _tmp2 = (1/2)*_tmp1
-    _tmp3 = (1/2)*th2_dot**2
-    _tmp4 = lc2**2
-    _tmp5 = _tmp4*m2
-    _tmp6 = theta_l_dot*theta_r_dot
-    _tmp7 = _tmp6*m0
-    _tmp8 = r**2
-    _tmp9 = (1/4)*_tmp8
-    _tmp10 = _tmp6*_tmp9
-    _tmp11 = 1/b
-    _tmp12 = _tmp11*r
-    _tmp13 = _tmp12*theta_r_dot
-    _tmp14 = _tmp13*th1_dot
-    _tmp15 = J2*th2_dot
-    _tmp16 = l1*m2
-    _tmp17 = _tmp16*lc2*np.cos(th2)
-    _tmp18 = l1**2
-    _tmp19 = _tmp2*m2
-    _tmp20 = lc1**2*m1
-    _tmp21 = theta_l_dot**2
-    _tmp22 = (1/8)*_tmp8
-    _tmp23 = _tmp22*m0
-    _tmp24 = theta_r_dot**2
-    _tmp25 = _tmp22*m1
-    _tmp26 = _tmp22*m2
-    _tmp27 = _tmp12*theta_l_dot
-    _tmp28 = _tmp27*th1_dot
-    _tmp29 = (1/2)*np.sin(th1)
-    _tmp30 = r*th1_dot
-    _tmp31 = _tmp29*_tmp30
-    _tmp32 = _tmp16*_tmp31
-    _tmp33 = lc1*m1
-    _tmp34 = _tmp31*_tmp33
-    _tmp35 = _tmp8/b**2
-    _tmp36 = _tmp35*_tmp6
-    _tmp37 = _tmp18*m2
-    _tmp38 = _tmp5*th2_dot
-    _tmp39 = lc2*m2
-    _tmp40 = th1 + th2
-    _tmp41 = (1/2)*np.sin(_tmp40)
-    _tmp42 = _tmp39*_tmp41
-    _tmp43 = _tmp30*_tmp42
-    _tmp44 = _tmp42*r*th2_dot
-    _tmp45 = (1/2)*_tmp35
-    _tmp46 = J0*_tmp45
-    _tmp47 = J1*_tmp45
-    _tmp48 = J2*_tmp45
-    _tmp49 = np.cos(th1)
-    _tmp50 = _tmp14*l
-    _tmp51 = _tmp49*_tmp50
-    _tmp52 = _tmp13*th2_dot
-    _tmp53 = _tmp49*l
-    _tmp54 = _tmp28*_tmp53
-    _tmp55 = 2*_tmp17
-    _tmp56 = _tmp27*th2_dot
-    _tmp57 = d0**2
-    _tmp58 = l**2
-    _tmp59 = _tmp58*m1
-    _tmp60 = _tmp58*m2
-    _tmp61 = np.cos(_tmp40)
-    _tmp62 = _tmp39*_tmp61
-    _tmp63 = _tmp62*l
-    _tmp64 = _tmp21*_tmp45
-    _tmp65 = _tmp57*m0
-    _tmp66 = _tmp24*_tmp45
-    _tmp67 = _tmp16*_tmp21
-    _tmp68 = _tmp11*_tmp8
-    _tmp69 = _tmp29*_tmp68
-    _tmp70 = _tmp16*_tmp24
-    _tmp71 = _tmp33*_tmp69
-    _tmp72 = _tmp35*l
-    _tmp73 = _tmp49*_tmp72
-    _tmp74 = _tmp33*_tmp73
-    _tmp75 = _tmp17*_tmp35
-    _tmp76 = 2*_tmp36
-    _tmp77 = _tmp53*_tmp76
-    _tmp78 = _tmp21*_tmp39
-    _tmp79 = _tmp41*_tmp68
-    _tmp80 = _tmp24*_tmp39
-    _tmp81 = _tmp61*_tmp72
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(_p)
+    # Intermediate terms (35)
+    _tmp0 = lc2**2*m2
+    _tmp1 = J2 + _tmp0
+    _tmp2 = l1*m2
+    _tmp3 = _tmp2*lc2*np.cos(th2)
+    _tmp4 = lc1**2*m1
+    _tmp5 = l1**2*m2
+    _tmp6 = J1 + _tmp1 + _tmp4 + _tmp5
+    _tmp7 = 1/b
+    _tmp8 = 2*_tmp7
+    _tmp9 = _tmp1*_tmp8 + _tmp3*_tmp8
+    _tmp10 = th1 + th2
+    _tmp11 = lc2*m2
+    _tmp12 = _tmp11*l*np.cos(_tmp10)
+    _tmp13 = _tmp12*_tmp8
+    _tmp14 = _tmp11*np.sin(_tmp10)
+    _tmp15 = _tmp13 + _tmp14
+    _tmp16 = (1/2)*r
+    _tmp17 = _tmp16*theta_l_dot
+    _tmp18 = _tmp13 - _tmp14
+    _tmp19 = _tmp16*theta_r_dot
+    _tmp20 = _tmp2 + lc1*m1
+    _tmp21 = _tmp20*np.sin(th1)
+    _tmp22 = _tmp20*l*np.cos(th1)
+    _tmp23 = 4*_tmp7
+    _tmp24 = _tmp22*_tmp8 + _tmp23*_tmp3 + _tmp6*_tmp8
+    _tmp25 = r**2
+    _tmp26 = 1/b**2
+    _tmp27 = 4*_tmp26
+    _tmp28 = _tmp27*l**2
+    _tmp29 = 8*_tmp26
+    _tmp30 = J0*_tmp27 + J1*_tmp27 + J2*_tmp27 + _tmp0*_tmp27 + _tmp12*_tmp29 + _tmp22*_tmp29 + _tmp27*_tmp4 + _tmp27*_tmp5 + _tmp27*d0**2*m0 + _tmp28*m1 + _tmp28*m2 + _tmp29*_tmp3
+    _tmp31 = _tmp21*_tmp23
+    _tmp32 = _tmp14*_tmp23
+    _tmp33 = _tmp30 + m0 + m1 + m2
+    _tmp34 = (1/8)*_tmp25
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = -J0*_tmp36 + J1*_tmp14 + J1*_tmp2 - J1*_tmp28 - J1*_tmp36 + J2*_tmp0 + J2*_tmp14 + J2*_tmp2 - J2*_tmp28 + J2*_tmp3 - J2*_tmp36 + _tmp0*_tmp17 + _tmp0*_tmp5 + _tmp1*_tmp17 + _tmp10*m1 + _tmp10*m2 + _tmp13*_tmp15 + _tmp13*_tmp38 + _tmp14*_tmp20 + _tmp14*_tmp37 + _tmp14*_tmp5 + _tmp14*_tmp55 - _tmp15*_tmp27 + _tmp16*_tmp51 - _tmp16*_tmp54 - _tmp16*_tmp77 + _tmp17*_tmp52 - _tmp17*_tmp56 - _tmp17*_tmp76 + _tmp18*_tmp19 + _tmp19*_tmp4 + _tmp2*_tmp20 - _tmp20*_tmp28 - _tmp20*_tmp36 + _tmp20*_tmp64 + _tmp20*_tmp66 + _tmp21*_tmp23 + _tmp21*_tmp25 + _tmp21*_tmp26 + _tmp21*_tmp46 + _tmp21*_tmp47 + _tmp21*_tmp48 + _tmp21*_tmp71 + _tmp21*_tmp74 + _tmp21*_tmp75 + _tmp23*_tmp24 + _tmp24*_tmp25 + _tmp24*_tmp26 + _tmp24*_tmp46 + _tmp24*_tmp47 + _tmp24*_tmp48 - _tmp24*_tmp71 + _tmp24*_tmp74 + _tmp24*_tmp75 - _tmp27*_tmp38 - _tmp28*_tmp37 - _tmp28*_tmp5 - _tmp28*_tmp55 - _tmp28*_tmp63 + _tmp3*_tmp5 - _tmp32*theta_l_dot - _tmp32*theta_r_dot + _tmp33*_tmp51 - _tmp33*_tmp54 - _tmp33*_tmp77 - _tmp34*theta_l_dot - _tmp34*theta_r_dot - _tmp35*_tmp57*_tmp7 - _tmp36*_tmp37 - _tmp36*_tmp5 - _tmp36*_tmp59 - _tmp36*_tmp60 + _tmp37*_tmp64 + _tmp37*_tmp66 - _tmp43*theta_l_dot - _tmp43*theta_r_dot - _tmp44*theta_l_dot - _tmp44*theta_r_dot + _tmp5*_tmp64 + _tmp5*_tmp66 + _tmp50*_tmp62 + _tmp52*_tmp63 - _tmp56*_tmp63 + _tmp59*_tmp64 + _tmp59*_tmp66 + _tmp60*_tmp64 + _tmp60*_tmp66 - _tmp63*_tmp76 + _tmp64*_tmp65 + _tmp65*_tmp66 + _tmp67*_tmp69 + _tmp67*_tmp73 - _tmp69*_tmp70 + _tmp7*_tmp9 + _tmp70*_tmp73 + _tmp78*_tmp79 + _tmp78*_tmp81 - _tmp79*_tmp80 + _tmp80*_tmp81
-    # Total ops: 288
-    return out[..., 0]
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = (1/2)*_tmp1*th2_dot**2 - _tmp17*th1_dot*(_tmp15 + _tmp21 + _tmp24) - _tmp17*th2_dot*(_tmp15 + _tmp9) + _tmp19*th1_dot*(_tmp18 - _tmp21 + _tmp24) + _tmp19*th2_dot*(_tmp18 + _tmp9) + (1/4)*_tmp25*theta_l_dot*theta_r_dot*(-_tmp30 + m0 + m1 + m2) + _tmp34*theta_l_dot**2*(_tmp31 + _tmp32 + _tmp33) + _tmp34*theta_r_dot**2*(-_tmp31 - _tmp32 + _tmp33) + (1/2)*th1_dot**2*(2*_tmp3 + _tmp6) + th1_dot*th2_dot*(_tmp1 + _tmp3)
+    # Total ops: 134
+    return _out[..., 0]
 
 
-def _forward_dynamics_single(q, eta, tau, p):
+def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = p
+    _, _, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
@@ -1019,136 +845,108 @@ def _forward_dynamics_single(q, eta, tau, p):
     _tmp7 = _tmp3*_tmp6
     _tmp8 = _tmp1*_tmp3
     _tmp9 = _tmp0*_tmp6
-    _tmp10 = r**2
+    _tmp10 = _tmp5*theta_l_dot
     _tmp11 = math.sin(th1)
-    _tmp12 = _tmp11*_tmp4
-    _tmp13 = l1*m2
-    _tmp14 = _tmp12*_tmp13
-    _tmp15 = lc1*m1
-    _tmp16 = _tmp12*_tmp15
-    _tmp17 = th1 + th2
-    _tmp18 = math.sin(_tmp17)
-    _tmp19 = lc2*m2
-    _tmp20 = _tmp18*_tmp19
-    _tmp21 = _tmp20*_tmp4
-    _tmp22 = 1/b**2
-    _tmp23 = _tmp22*m0
-    _tmp24 = _tmp22*l**2
+    _tmp12 = l1*m2
+    _tmp13 = _tmp12 + lc1*m1
+    _tmp14 = _tmp11*_tmp13
+    _tmp15 = r**2
+    _tmp16 = _tmp15*_tmp4
+    _tmp17 = _tmp14*_tmp16
+    _tmp18 = th1 + th2
+    _tmp19 = math.sin(_tmp18)
+    _tmp20 = lc2*m2
+    _tmp21 = _tmp19*_tmp20
+    _tmp22 = _tmp16*_tmp21
+    _tmp23 = 1/b**2
+    _tmp24 = _tmp23*l**2
     _tmp25 = lc1**2*m1
     _tmp26 = l1**2*m2
     _tmp27 = lc2**2*m2
-    _tmp28 = math.cos(th1)
-    _tmp29 = _tmp13*_tmp28
-    _tmp30 = 2*_tmp22
-    _tmp31 = _tmp30*l
-    _tmp32 = _tmp15*_tmp28
-    _tmp33 = math.cos(_tmp17)
-    _tmp34 = _tmp19*_tmp33
-    _tmp35 = _tmp19*l1*math.cos(th2)
-    _tmp36 = 2*_tmp35
-    _tmp37 = J0*_tmp22 + J1*_tmp22 + J2*_tmp22 + _tmp22*_tmp25 + _tmp22*_tmp26 + _tmp22*_tmp27 + _tmp22*_tmp36 + _tmp23*d0**2 + _tmp24*m1 + _tmp24*m2 + _tmp29*_tmp31 + _tmp31*_tmp32 + _tmp31*_tmp34
-    _tmp38 = _tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp39 = _tmp10*(-_tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp40 = (1/2)*_tmp20
-    _tmp41 = (1/2)*_tmp11
-    _tmp42 = _tmp13*_tmp41
-    _tmp43 = _tmp15*_tmp41
-    _tmp44 = _tmp4*l
-    _tmp45 = _tmp35*_tmp4
-    _tmp46 = J2*_tmp4 + _tmp27*_tmp4 + _tmp34*_tmp44
-    _tmp47 = J1*_tmp4 + _tmp25*_tmp4 + _tmp26*_tmp4 + _tmp29*_tmp44 + _tmp32*_tmp44 + 2*_tmp45 + _tmp46
-    _tmp48 = -r*(_tmp40 + _tmp42 + _tmp43 + _tmp47)
-    _tmp49 = _tmp45 + _tmp46
-    _tmp50 = -r*(_tmp40 + _tmp49)
-    _tmp51 = -_tmp40
-    _tmp52 = r*(-_tmp42 - _tmp43 + _tmp47 + _tmp51)
-    _tmp53 = r*(_tmp49 + _tmp51)
-    _tmp54 = J2 + _tmp27
-    _tmp55 = _tmp35 + _tmp54
-    _tmp56 = th2_dot**2
-    _tmp57 = (1/2)*_tmp34
-    _tmp58 = _tmp21*l
+    _tmp28 = J0*_tmp23 + J1*_tmp23 + J2*_tmp23 + _tmp23*_tmp25 + _tmp23*_tmp26 + _tmp23*_tmp27 + _tmp23*d0**2*m0 + _tmp24*m1 + _tmp24*m2
+    _tmp29 = _tmp13*math.cos(th1)
+    _tmp30 = _tmp15*_tmp23
+    _tmp31 = 2*_tmp30
+    _tmp32 = _tmp31*l
+    _tmp33 = math.cos(_tmp18)
+    _tmp34 = l*m2
+    _tmp35 = _tmp34*lc2
+    _tmp36 = _tmp33*_tmp35
+    _tmp37 = _tmp12*lc2
+    _tmp38 = _tmp37*math.cos(th2)
+    _tmp39 = 2*_tmp38
+    _tmp40 = _tmp29*_tmp32 + _tmp30*_tmp39 + _tmp31*_tmp36
+    _tmp41 = _tmp15*(_tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp40
+    _tmp42 = _tmp15*(-_tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp40
+    _tmp43 = _tmp1*_tmp14
+    _tmp44 = _tmp1*_tmp21
+    _tmp45 = _tmp36*_tmp5
+    _tmp46 = _tmp44 + _tmp45
+    _tmp47 = J2 + _tmp27
+    _tmp48 = J1 + _tmp25 + _tmp26 + _tmp47
+    _tmp49 = _tmp29*_tmp6 + _tmp39*_tmp5 + _tmp48*_tmp5
+    _tmp50 = -_tmp43 - _tmp46 - _tmp49
+    _tmp51 = _tmp38*_tmp5 + _tmp47*_tmp5
+    _tmp52 = -_tmp46 - _tmp51
+    _tmp53 = -_tmp44 + _tmp45
+    _tmp54 = -_tmp43 + _tmp49 + _tmp53
+    _tmp55 = _tmp51 + _tmp53
+    _tmp56 = _tmp38 + _tmp47
+    _tmp57 = _tmp19*l
+    _tmp58 = 2*_tmp4
     _tmp59 = math.sin(th2)
     _tmp60 = _tmp59*l1
-    _tmp61 = _tmp19*_tmp60
-    _tmp62 = _tmp4*_tmp61
-    _tmp63 = _tmp58 + _tmp62
-    _tmp64 = _tmp34*th2_dot
-    _tmp65 = 2*th2_dot
-    _tmp66 = _tmp58*_tmp65 + _tmp62*_tmp65
-    _tmp67 = th1_dot**2
-    _tmp68 = _tmp14*l
-    _tmp69 = _tmp16*l
-    _tmp70 = (1/2)*_tmp28
-    _tmp71 = _tmp13*_tmp70
-    _tmp72 = _tmp15*_tmp70
-    _tmp73 = _tmp57 + _tmp71 + _tmp72
-    _tmp74 = theta_r_dot**2
-    _tmp75 = _tmp10*_tmp23*d0
-    _tmp76 = _tmp10*_tmp22
-    _tmp77 = _tmp76*l
-    _tmp78 = _tmp77*m1
-    _tmp79 = _tmp77*m2
-    _tmp80 = _tmp29*_tmp76
-    _tmp81 = _tmp32*_tmp76
-    _tmp82 = _tmp34*_tmp76
-    _tmp83 = -_tmp75 - _tmp78 - _tmp79 - _tmp80 - _tmp81 - _tmp82
-    _tmp84 = _tmp5*th1_dot
-    _tmp85 = _tmp29*_tmp84
-    _tmp86 = _tmp32*_tmp84
-    _tmp87 = _tmp34*_tmp84
-    _tmp88 = _tmp5*_tmp64
-    _tmp89 = _tmp31*r
-    _tmp90 = _tmp89*th1_dot
-    _tmp91 = _tmp11*_tmp90
-    _tmp92 = _tmp13*_tmp91
-    _tmp93 = _tmp15*_tmp91
-    _tmp94 = _tmp20*_tmp90
-    _tmp95 = _tmp20*_tmp89*th2_dot
-    _tmp96 = _tmp30*_tmp61*r*th2_dot
-    _tmp97 = _tmp92 + _tmp93 + _tmp94 + _tmp95 + _tmp96
-    _tmp98 = _tmp85 + _tmp86 + _tmp87 + _tmp88
-    _tmp99 = _tmp75*theta_r_dot + _tmp78*theta_r_dot + _tmp79*theta_r_dot + _tmp80*theta_r_dot + _tmp81*theta_r_dot + _tmp82*theta_r_dot
-    _tmp100 = theta_l_dot**2
-    _tmp101 = _tmp97 + _tmp98
-    _tmp102 = _tmp61*_tmp65
-    _tmp103 = _tmp5*theta_r_dot
-    _tmp104 = _tmp11*_tmp77
-    _tmp105 = _tmp104*_tmp13
-    _tmp106 = 2*theta_r_dot
-    _tmp107 = _tmp104*_tmp15
-    _tmp108 = _tmp20*_tmp77
-    _tmp109 = _tmp10*_tmp4
-    _tmp110 = _tmp109*_tmp57 + _tmp109*_tmp71 + _tmp109*_tmp72
-    _tmp111 = 2*_tmp60
-    _tmp112 = _tmp60*_tmp76
-    _tmp113 = _tmp18*_tmp77
-    _tmp114 = (1/2)*_tmp109*_tmp33
-    _tmp115 = _tmp112 + _tmp113
-    qdot = [theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7), theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9), _tmp4*r*theta_r_dot - _tmp5*theta_l_dot, th1_dot, th2_dot, ]
-    Mr = [[_tmp10*(_tmp14 + _tmp16 + _tmp21 + _tmp38), _tmp39, _tmp48, _tmp50, ], [_tmp39, _tmp10*(-_tmp14 - _tmp16 - _tmp21 + _tmp38), _tmp52, _tmp53, ], [_tmp48, _tmp52, J1 + _tmp25 + _tmp26 + _tmp36 + _tmp54, _tmp55, ], [_tmp50, _tmp53, _tmp55, _tmp54, ], ]
-    Vr = [r*(_tmp56*(-_tmp57 + _tmp63) + _tmp67*(_tmp58 + _tmp68 + _tmp69 - _tmp73) + _tmp74*_tmp83 + th1_dot*(-_tmp64 + _tmp66) + theta_l_dot*(-_tmp92 - _tmp93 - _tmp94 - _tmp95 - _tmp96 + _tmp98 + _tmp99) + theta_r_dot*(-_tmp85 - _tmp86 - _tmp87 - _tmp88 + _tmp97)), r*(_tmp100*_tmp83 - _tmp101*theta_r_dot + _tmp56*(-_tmp57 - _tmp63) + _tmp67*(-_tmp58 - _tmp68 - _tmp69 - _tmp73) + th1_dot*(-_tmp64 - _tmp66) + theta_l_dot*(_tmp101 + _tmp99)), _tmp100*(_tmp10*_tmp11*_tmp22*l*l1*m2 + _tmp10*_tmp11*_tmp22*l*lc1*m1 + _tmp10*_tmp18*_tmp22*l*lc2*m2 - _tmp110) - _tmp102*_tmp103 - _tmp102*th1_dot - _tmp56*_tmp61 + _tmp74*(_tmp105 + _tmp107 + _tmp108 + _tmp110) + theta_l_dot*(-_tmp105*_tmp106 - _tmp106*_tmp107 - _tmp106*_tmp108 + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot), _tmp19*(_tmp100*(-_tmp114 + _tmp115) + _tmp103*_tmp111*th1_dot + _tmp60*_tmp67 + _tmp74*(_tmp114 + _tmp115) + theta_l_dot*(-_tmp106*_tmp112 - _tmp106*_tmp113 - _tmp111*_tmp84)), ]
-    rhs = _sub(tau, Vr)
-    _a0_0 = Mr[0][0]
-    _a0_1 = Mr[0][1]
-    _a0_2 = Mr[0][2]
-    _a0_3 = Mr[0][3]
-    _b0_0 = rhs[0]
-    _a1_0 = Mr[1][0]
-    _a1_1 = Mr[1][1]
-    _a1_2 = Mr[1][2]
-    _a1_3 = Mr[1][3]
-    _b1_0 = rhs[1]
-    _a2_0 = Mr[2][0]
-    _a2_1 = Mr[2][1]
-    _a2_2 = Mr[2][2]
-    _a2_3 = Mr[2][3]
-    _b2_0 = rhs[2]
-    _a3_0 = Mr[3][0]
-    _a3_1 = Mr[3][1]
-    _a3_2 = Mr[3][2]
-    _a3_3 = Mr[3][3]
-    _b3_0 = rhs[3]
+    _tmp61 = _tmp57*_tmp58 + _tmp58*_tmp60
+    _tmp62 = -_tmp33 + _tmp61
+    _tmp63 = _tmp20*_tmp62
+    _tmp64 = th1_dot*th2_dot
+    _tmp65 = th2_dot**2
+    _tmp66 = (1/2)*_tmp65
+    _tmp67 = _tmp5*theta_r_dot
+    _tmp68 = _tmp67*th2_dot
+    _tmp69 = _tmp20*_tmp33 + _tmp29
+    _tmp70 = _tmp34 + _tmp69 + d0*m0 + l*m1
+    _tmp71 = _tmp30*_tmp70
+    _tmp72 = theta_l_dot*theta_r_dot
+    _tmp73 = theta_r_dot**2
+    _tmp74 = -2*_tmp11*_tmp13*_tmp4*l - 2*_tmp19*_tmp4*l*lc2*m2 + _tmp69
+    _tmp75 = -_tmp74
+    _tmp76 = th1_dot**2
+    _tmp77 = (1/2)*_tmp76
+    _tmp78 = _tmp10*th1_dot
+    _tmp79 = _tmp67*th1_dot
+    _tmp80 = _tmp33 + _tmp61
+    _tmp81 = _tmp20*_tmp80
+    _tmp82 = theta_l_dot**2
+    _tmp83 = _tmp14*_tmp58*l + _tmp19*_tmp35*_tmp58 + _tmp69
+    _tmp84 = _tmp37*_tmp59
+    _tmp85 = 2*_tmp84
+    _tmp86 = 2*_tmp60
+    _tmp87 = (1/2)*_tmp16
+    _qdot = [theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7), theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9), -_tmp10 + _tmp4*r*theta_r_dot, th1_dot, th2_dot, ]
+    _Mr = [[_tmp17 + _tmp22 + _tmp41, _tmp42, _tmp50, _tmp52, ], [_tmp42, -_tmp17 - _tmp22 + _tmp41, _tmp54, _tmp55, ], [_tmp50, _tmp54, _tmp39 + _tmp48, _tmp56, ], [_tmp52, _tmp55, _tmp56, _tmp47, ], ]
+    _Vr = [r*(-_tmp10*_tmp20*_tmp62*th2_dot + _tmp63*_tmp64 + _tmp63*_tmp66 + _tmp63*_tmp68 + _tmp71*_tmp72 - _tmp71*_tmp73 + _tmp74*_tmp78 + _tmp75*_tmp77 + _tmp75*_tmp79), r*(_tmp15*_tmp23*_tmp70*theta_l_dot*theta_r_dot + _tmp4*_tmp80*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp83*r*th1_dot*theta_l_dot - _tmp64*_tmp81 - _tmp66*_tmp81 - _tmp68*_tmp81 - _tmp71*_tmp82 - _tmp77*_tmp83 - _tmp79*_tmp83), (1/2)*_tmp15*_tmp4*_tmp73*_tmp83 + (1/2)*_tmp15*_tmp4*_tmp75*_tmp82 - _tmp32*_tmp72*(_tmp14 + _tmp21) + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp64*_tmp85 - _tmp65*_tmp84 - _tmp68*_tmp85, _tmp20*(-_tmp31*_tmp72*(_tmp57 + _tmp60) + _tmp60*_tmp76 + _tmp62*_tmp82*_tmp87 + _tmp73*_tmp80*_tmp87 - _tmp78*_tmp86 + _tmp79*_tmp86), ]
+    _rhs = _sub(_tau, _Vr)
+    _a0_0 = _Mr[0][0]
+    _a0_1 = _Mr[0][1]
+    _a0_2 = _Mr[0][2]
+    _a0_3 = _Mr[0][3]
+    _b0_0 = _rhs[0]
+    _a1_0 = _Mr[1][0]
+    _a1_1 = _Mr[1][1]
+    _a1_2 = _Mr[1][2]
+    _a1_3 = _Mr[1][3]
+    _b1_0 = _rhs[1]
+    _a2_0 = _Mr[2][0]
+    _a2_1 = _Mr[2][1]
+    _a2_2 = _Mr[2][2]
+    _a2_3 = _Mr[2][3]
+    _b2_0 = _rhs[2]
+    _a3_0 = _Mr[3][0]
+    _a3_1 = _Mr[3][1]
+    _a3_2 = _Mr[3][2]
+    _a3_3 = _Mr[3][3]
+    _b3_0 = _rhs[3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -1179,9 +977,9 @@ def _forward_dynamics_single(q, eta, tau, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    etad = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
-    out = qdot + etad
-    return out
+    _etad = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    _out = _qdot + _etad
+    return _out
 
 
 def forward_dynamics(q, eta, tau, p):
@@ -1189,23 +987,23 @@ def forward_dynamics(q, eta, tau, p):
 
     Returns shape (..., 9).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    tau = np.asarray(tau, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and tau.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _tau = np.asarray(tau, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _forward_dynamics_single(q.tolist(), eta.tolist(), tau.tolist(), p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, tau, p)
-    _, _, phi, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
-    # Intermediate terms (116)
+    _batch = _batch_shape(_q, _eta, _tau, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(_p)
+    # Intermediate terms (88)
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
@@ -1216,145 +1014,117 @@ def forward_dynamics(q, eta, tau, p):
     _tmp7 = _tmp3*_tmp6
     _tmp8 = _tmp1*_tmp3
     _tmp9 = _tmp0*_tmp6
-    _tmp10 = r**2
+    _tmp10 = _tmp5*theta_l_dot
     _tmp11 = np.sin(th1)
-    _tmp12 = _tmp11*_tmp4
-    _tmp13 = l1*m2
-    _tmp14 = _tmp12*_tmp13
-    _tmp15 = lc1*m1
-    _tmp16 = _tmp12*_tmp15
-    _tmp17 = th1 + th2
-    _tmp18 = np.sin(_tmp17)
-    _tmp19 = lc2*m2
-    _tmp20 = _tmp18*_tmp19
-    _tmp21 = _tmp20*_tmp4
-    _tmp22 = 1/b**2
-    _tmp23 = _tmp22*m0
-    _tmp24 = _tmp22*l**2
+    _tmp12 = l1*m2
+    _tmp13 = _tmp12 + lc1*m1
+    _tmp14 = _tmp11*_tmp13
+    _tmp15 = r**2
+    _tmp16 = _tmp15*_tmp4
+    _tmp17 = _tmp14*_tmp16
+    _tmp18 = th1 + th2
+    _tmp19 = np.sin(_tmp18)
+    _tmp20 = lc2*m2
+    _tmp21 = _tmp19*_tmp20
+    _tmp22 = _tmp16*_tmp21
+    _tmp23 = 1/b**2
+    _tmp24 = _tmp23*l**2
     _tmp25 = lc1**2*m1
     _tmp26 = l1**2*m2
     _tmp27 = lc2**2*m2
-    _tmp28 = np.cos(th1)
-    _tmp29 = _tmp13*_tmp28
-    _tmp30 = 2*_tmp22
-    _tmp31 = _tmp30*l
-    _tmp32 = _tmp15*_tmp28
-    _tmp33 = np.cos(_tmp17)
-    _tmp34 = _tmp19*_tmp33
-    _tmp35 = _tmp19*l1*np.cos(th2)
-    _tmp36 = 2*_tmp35
-    _tmp37 = J0*_tmp22 + J1*_tmp22 + J2*_tmp22 + _tmp22*_tmp25 + _tmp22*_tmp26 + _tmp22*_tmp27 + _tmp22*_tmp36 + _tmp23*d0**2 + _tmp24*m1 + _tmp24*m2 + _tmp29*_tmp31 + _tmp31*_tmp32 + _tmp31*_tmp34
-    _tmp38 = _tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp39 = _tmp10*(-_tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp40 = (1/2)*_tmp20
-    _tmp41 = (1/2)*_tmp11
-    _tmp42 = _tmp13*_tmp41
-    _tmp43 = _tmp15*_tmp41
-    _tmp44 = _tmp4*l
-    _tmp45 = _tmp35*_tmp4
-    _tmp46 = J2*_tmp4 + _tmp27*_tmp4 + _tmp34*_tmp44
-    _tmp47 = J1*_tmp4 + _tmp25*_tmp4 + _tmp26*_tmp4 + _tmp29*_tmp44 + _tmp32*_tmp44 + 2*_tmp45 + _tmp46
-    _tmp48 = -r*(_tmp40 + _tmp42 + _tmp43 + _tmp47)
-    _tmp49 = _tmp45 + _tmp46
-    _tmp50 = -r*(_tmp40 + _tmp49)
-    _tmp51 = -_tmp40
-    _tmp52 = r*(-_tmp42 - _tmp43 + _tmp47 + _tmp51)
-    _tmp53 = r*(_tmp49 + _tmp51)
-    _tmp54 = J2 + _tmp27
-    _tmp55 = _tmp35 + _tmp54
-    _tmp56 = th2_dot**2
-    _tmp57 = (1/2)*_tmp34
-    _tmp58 = _tmp21*l
+    _tmp28 = J0*_tmp23 + J1*_tmp23 + J2*_tmp23 + _tmp23*_tmp25 + _tmp23*_tmp26 + _tmp23*_tmp27 + _tmp23*d0**2*m0 + _tmp24*m1 + _tmp24*m2
+    _tmp29 = _tmp13*np.cos(th1)
+    _tmp30 = _tmp15*_tmp23
+    _tmp31 = 2*_tmp30
+    _tmp32 = _tmp31*l
+    _tmp33 = np.cos(_tmp18)
+    _tmp34 = l*m2
+    _tmp35 = _tmp34*lc2
+    _tmp36 = _tmp33*_tmp35
+    _tmp37 = _tmp12*lc2
+    _tmp38 = _tmp37*np.cos(th2)
+    _tmp39 = 2*_tmp38
+    _tmp40 = _tmp29*_tmp32 + _tmp30*_tmp39 + _tmp31*_tmp36
+    _tmp41 = _tmp15*(_tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp40
+    _tmp42 = _tmp15*(-_tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp40
+    _tmp43 = _tmp1*_tmp14
+    _tmp44 = _tmp1*_tmp21
+    _tmp45 = _tmp36*_tmp5
+    _tmp46 = _tmp44 + _tmp45
+    _tmp47 = J2 + _tmp27
+    _tmp48 = J1 + _tmp25 + _tmp26 + _tmp47
+    _tmp49 = _tmp29*_tmp6 + _tmp39*_tmp5 + _tmp48*_tmp5
+    _tmp50 = -_tmp43 - _tmp46 - _tmp49
+    _tmp51 = _tmp38*_tmp5 + _tmp47*_tmp5
+    _tmp52 = -_tmp46 - _tmp51
+    _tmp53 = -_tmp44 + _tmp45
+    _tmp54 = -_tmp43 + _tmp49 + _tmp53
+    _tmp55 = _tmp51 + _tmp53
+    _tmp56 = _tmp38 + _tmp47
+    _tmp57 = _tmp19*l
+    _tmp58 = 2*_tmp4
     _tmp59 = np.sin(th2)
     _tmp60 = _tmp59*l1
-    _tmp61 = _tmp19*_tmp60
-    _tmp62 = _tmp4*_tmp61
-    _tmp63 = _tmp58 + _tmp62
-    _tmp64 = _tmp34*th2_dot
-    _tmp65 = 2*th2_dot
-    _tmp66 = _tmp58*_tmp65 + _tmp62*_tmp65
-    _tmp67 = th1_dot**2
-    _tmp68 = _tmp14*l
-    _tmp69 = _tmp16*l
-    _tmp70 = (1/2)*_tmp28
-    _tmp71 = _tmp13*_tmp70
-    _tmp72 = _tmp15*_tmp70
-    _tmp73 = _tmp57 + _tmp71 + _tmp72
-    _tmp74 = theta_r_dot**2
-    _tmp75 = _tmp10*_tmp23*d0
-    _tmp76 = _tmp10*_tmp22
-    _tmp77 = _tmp76*l
-    _tmp78 = _tmp77*m1
-    _tmp79 = _tmp77*m2
-    _tmp80 = _tmp29*_tmp76
-    _tmp81 = _tmp32*_tmp76
-    _tmp82 = _tmp34*_tmp76
-    _tmp83 = -_tmp75 - _tmp78 - _tmp79 - _tmp80 - _tmp81 - _tmp82
-    _tmp84 = _tmp5*th1_dot
-    _tmp85 = _tmp29*_tmp84
-    _tmp86 = _tmp32*_tmp84
-    _tmp87 = _tmp34*_tmp84
-    _tmp88 = _tmp5*_tmp64
-    _tmp89 = _tmp31*r
-    _tmp90 = _tmp89*th1_dot
-    _tmp91 = _tmp11*_tmp90
-    _tmp92 = _tmp13*_tmp91
-    _tmp93 = _tmp15*_tmp91
-    _tmp94 = _tmp20*_tmp90
-    _tmp95 = _tmp20*_tmp89*th2_dot
-    _tmp96 = _tmp30*_tmp61*r*th2_dot
-    _tmp97 = _tmp92 + _tmp93 + _tmp94 + _tmp95 + _tmp96
-    _tmp98 = _tmp85 + _tmp86 + _tmp87 + _tmp88
-    _tmp99 = _tmp75*theta_r_dot + _tmp78*theta_r_dot + _tmp79*theta_r_dot + _tmp80*theta_r_dot + _tmp81*theta_r_dot + _tmp82*theta_r_dot
-    _tmp100 = theta_l_dot**2
-    _tmp101 = _tmp97 + _tmp98
-    _tmp102 = _tmp61*_tmp65
-    _tmp103 = _tmp5*theta_r_dot
-    _tmp104 = _tmp11*_tmp77
-    _tmp105 = _tmp104*_tmp13
-    _tmp106 = 2*theta_r_dot
-    _tmp107 = _tmp104*_tmp15
-    _tmp108 = _tmp20*_tmp77
-    _tmp109 = _tmp10*_tmp4
-    _tmp110 = _tmp109*_tmp57 + _tmp109*_tmp71 + _tmp109*_tmp72
-    _tmp111 = 2*_tmp60
-    _tmp112 = _tmp60*_tmp76
-    _tmp113 = _tmp18*_tmp77
-    _tmp114 = (1/2)*_tmp109*_tmp33
-    _tmp115 = _tmp112 + _tmp113
+    _tmp61 = _tmp57*_tmp58 + _tmp58*_tmp60
+    _tmp62 = -_tmp33 + _tmp61
+    _tmp63 = _tmp20*_tmp62
+    _tmp64 = th1_dot*th2_dot
+    _tmp65 = th2_dot**2
+    _tmp66 = (1/2)*_tmp65
+    _tmp67 = _tmp5*theta_r_dot
+    _tmp68 = _tmp67*th2_dot
+    _tmp69 = _tmp20*_tmp33 + _tmp29
+    _tmp70 = _tmp34 + _tmp69 + d0*m0 + l*m1
+    _tmp71 = _tmp30*_tmp70
+    _tmp72 = theta_l_dot*theta_r_dot
+    _tmp73 = theta_r_dot**2
+    _tmp74 = -2*_tmp11*_tmp13*_tmp4*l - 2*_tmp19*_tmp4*l*lc2*m2 + _tmp69
+    _tmp75 = -_tmp74
+    _tmp76 = th1_dot**2
+    _tmp77 = (1/2)*_tmp76
+    _tmp78 = _tmp10*th1_dot
+    _tmp79 = _tmp67*th1_dot
+    _tmp80 = _tmp33 + _tmp61
+    _tmp81 = _tmp20*_tmp80
+    _tmp82 = theta_l_dot**2
+    _tmp83 = _tmp14*_tmp58*l + _tmp19*_tmp35*_tmp58 + _tmp69
+    _tmp84 = _tmp37*_tmp59
+    _tmp85 = 2*_tmp84
+    _tmp86 = 2*_tmp60
+    _tmp87 = (1/2)*_tmp16
     # Outputs
-    qdot = np.zeros(_batch + (5,))
-    qdot[..., 0] = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
-    qdot[..., 1] = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
-    qdot[..., 2] = _tmp4*r*theta_r_dot - _tmp5*theta_l_dot
-    qdot[..., 3] = th1_dot
-    qdot[..., 4] = th2_dot
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp10*(_tmp14 + _tmp16 + _tmp21 + _tmp38)
-    Mr[..., 0, 1] = _tmp39
-    Mr[..., 0, 2] = _tmp48
-    Mr[..., 0, 3] = _tmp50
-    Mr[..., 1, 0] = _tmp39
-    Mr[..., 1, 1] = _tmp10*(-_tmp14 - _tmp16 - _tmp21 + _tmp38)
-    Mr[..., 1, 2] = _tmp52
-    Mr[..., 1, 3] = _tmp53
-    Mr[..., 2, 0] = _tmp48
-    Mr[..., 2, 1] = _tmp52
-    Mr[..., 2, 2] = J1 + _tmp25 + _tmp26 + _tmp36 + _tmp54
-    Mr[..., 2, 3] = _tmp55
-    Mr[..., 3, 0] = _tmp50
-    Mr[..., 3, 1] = _tmp53
-    Mr[..., 3, 2] = _tmp55
-    Mr[..., 3, 3] = _tmp54
-    Vr = np.zeros(_batch + (4,))
-    Vr[..., 0] = r*(_tmp56*(-_tmp57 + _tmp63) + _tmp67*(_tmp58 + _tmp68 + _tmp69 - _tmp73) + _tmp74*_tmp83 + th1_dot*(-_tmp64 + _tmp66) + theta_l_dot*(-_tmp92 - _tmp93 - _tmp94 - _tmp95 - _tmp96 + _tmp98 + _tmp99) + theta_r_dot*(-_tmp85 - _tmp86 - _tmp87 - _tmp88 + _tmp97))
-    Vr[..., 1] = r*(_tmp100*_tmp83 - _tmp101*theta_r_dot + _tmp56*(-_tmp57 - _tmp63) + _tmp67*(-_tmp58 - _tmp68 - _tmp69 - _tmp73) + th1_dot*(-_tmp64 - _tmp66) + theta_l_dot*(_tmp101 + _tmp99))
-    Vr[..., 2] = _tmp100*(_tmp10*_tmp11*_tmp22*l*l1*m2 + _tmp10*_tmp11*_tmp22*l*lc1*m1 + _tmp10*_tmp18*_tmp22*l*lc2*m2 - _tmp110) - _tmp102*_tmp103 - _tmp102*th1_dot - _tmp56*_tmp61 + _tmp74*(_tmp105 + _tmp107 + _tmp108 + _tmp110) + theta_l_dot*(-_tmp105*_tmp106 - _tmp106*_tmp107 - _tmp106*_tmp108 + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot)
-    Vr[..., 3] = _tmp19*(_tmp100*(-_tmp114 + _tmp115) + _tmp103*_tmp111*th1_dot + _tmp60*_tmp67 + _tmp74*(_tmp114 + _tmp115) + theta_l_dot*(-_tmp106*_tmp112 - _tmp106*_tmp113 - _tmp111*_tmp84))
-    rhs = tau - Vr
-    # etad = Mr^-1 rhs (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(Mr.reshape(_batch + (16,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, = _split(rhs.reshape(_batch + (4,)))
+    _qdot = np.zeros(_batch + (5,))
+    _qdot[..., 0] = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
+    _qdot[..., 1] = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
+    _qdot[..., 2] = -_tmp10 + _tmp4*r*theta_r_dot
+    _qdot[..., 3] = th1_dot
+    _qdot[..., 4] = th2_dot
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp17 + _tmp22 + _tmp41
+    _Mr[..., 0, 1] = _tmp42
+    _Mr[..., 0, 2] = _tmp50
+    _Mr[..., 0, 3] = _tmp52
+    _Mr[..., 1, 0] = _tmp42
+    _Mr[..., 1, 1] = -_tmp17 - _tmp22 + _tmp41
+    _Mr[..., 1, 2] = _tmp54
+    _Mr[..., 1, 3] = _tmp55
+    _Mr[..., 2, 0] = _tmp50
+    _Mr[..., 2, 1] = _tmp54
+    _Mr[..., 2, 2] = _tmp39 + _tmp48
+    _Mr[..., 2, 3] = _tmp56
+    _Mr[..., 3, 0] = _tmp52
+    _Mr[..., 3, 1] = _tmp55
+    _Mr[..., 3, 2] = _tmp56
+    _Mr[..., 3, 3] = _tmp47
+    _Vr = np.zeros(_batch + (4,))
+    _Vr[..., 0] = r*(-_tmp10*_tmp20*_tmp62*th2_dot + _tmp63*_tmp64 + _tmp63*_tmp66 + _tmp63*_tmp68 + _tmp71*_tmp72 - _tmp71*_tmp73 + _tmp74*_tmp78 + _tmp75*_tmp77 + _tmp75*_tmp79)
+    _Vr[..., 1] = r*(_tmp15*_tmp23*_tmp70*theta_l_dot*theta_r_dot + _tmp4*_tmp80*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp83*r*th1_dot*theta_l_dot - _tmp64*_tmp81 - _tmp66*_tmp81 - _tmp68*_tmp81 - _tmp71*_tmp82 - _tmp77*_tmp83 - _tmp79*_tmp83)
+    _Vr[..., 2] = (1/2)*_tmp15*_tmp4*_tmp73*_tmp83 + (1/2)*_tmp15*_tmp4*_tmp75*_tmp82 - _tmp32*_tmp72*(_tmp14 + _tmp21) + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp64*_tmp85 - _tmp65*_tmp84 - _tmp68*_tmp85
+    _Vr[..., 3] = _tmp20*(-_tmp31*_tmp72*(_tmp57 + _tmp60) + _tmp60*_tmp76 + _tmp62*_tmp82*_tmp87 + _tmp73*_tmp80*_tmp87 - _tmp78*_tmp86 + _tmp79*_tmp86)
+    _rhs = _tau - _Vr
+    # _etad = _Mr^-1 _rhs (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_Mr.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(_rhs.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -1385,133 +1155,108 @@ def forward_dynamics(q, eta, tau, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    etad = np.zeros(_batch + (4,))
-    etad[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
-    etad[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
-    etad[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
-    etad[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
-    out = np.concatenate([qdot, etad], axis=-1)
-    # Total ops: 354
-    return out
+    _etad = np.zeros(_batch + (4,))
+    _etad[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
+    _etad[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
+    _etad[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
+    _etad[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
+    _out = np.concatenate([_qdot, _etad], axis=-1)
+    # Total ops: 277
+    return _out
 
 
-def _linearizing_torque_single(q, eta, u, p):
+def _linearizing_torque_single(_q, _eta, _u, _p):
     """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = p
-    _tmp0 = r**2
-    _tmp1 = 1/b
-    _tmp2 = math.sin(th1)
-    _tmp3 = _tmp1*_tmp2
-    _tmp4 = l1*m2
-    _tmp5 = _tmp3*_tmp4
-    _tmp6 = lc1*m1
+    _, _, _, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
+    _tmp0 = math.sin(th1)
+    _tmp1 = l1*m2
+    _tmp2 = _tmp1 + lc1*m1
+    _tmp3 = _tmp0*_tmp2
+    _tmp4 = r**2
+    _tmp5 = 1/b
+    _tmp6 = _tmp4*_tmp5
     _tmp7 = _tmp3*_tmp6
     _tmp8 = th1 + th2
     _tmp9 = math.sin(_tmp8)
     _tmp10 = lc2*m2
     _tmp11 = _tmp10*_tmp9
-    _tmp12 = _tmp1*_tmp11
+    _tmp12 = _tmp11*_tmp6
     _tmp13 = 1/b**2
-    _tmp14 = _tmp13*m0
-    _tmp15 = _tmp13*l**2
-    _tmp16 = lc1**2*m1
-    _tmp17 = l1**2*m2
-    _tmp18 = lc2**2*m2
-    _tmp19 = math.cos(th1)
-    _tmp20 = _tmp19*_tmp4
-    _tmp21 = 2*_tmp13
-    _tmp22 = _tmp21*l
-    _tmp23 = _tmp19*_tmp6
-    _tmp24 = math.cos(_tmp8)
-    _tmp25 = _tmp10*_tmp24
-    _tmp26 = _tmp10*l1*math.cos(th2)
-    _tmp27 = 2*_tmp26
-    _tmp28 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp18 + _tmp13*_tmp27 + _tmp14*d0**2 + _tmp15*m1 + _tmp15*m2 + _tmp20*_tmp22 + _tmp22*_tmp23 + _tmp22*_tmp25
-    _tmp29 = _tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp30 = _tmp0*(-_tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp31 = (1/2)*_tmp11
-    _tmp32 = (1/2)*_tmp2
-    _tmp33 = _tmp32*_tmp4
-    _tmp34 = _tmp32*_tmp6
-    _tmp35 = _tmp1*l
-    _tmp36 = _tmp1*_tmp26
-    _tmp37 = J2*_tmp1 + _tmp1*_tmp18 + _tmp25*_tmp35
-    _tmp38 = J1*_tmp1 + _tmp1*_tmp16 + _tmp1*_tmp17 + _tmp20*_tmp35 + _tmp23*_tmp35 + 2*_tmp36 + _tmp37
-    _tmp39 = -r*(_tmp31 + _tmp33 + _tmp34 + _tmp38)
-    _tmp40 = _tmp36 + _tmp37
-    _tmp41 = -r*(_tmp31 + _tmp40)
-    _tmp42 = -_tmp31
-    _tmp43 = r*(-_tmp33 - _tmp34 + _tmp38 + _tmp42)
-    _tmp44 = r*(_tmp40 + _tmp42)
-    _tmp45 = J2 + _tmp18
-    _tmp46 = _tmp26 + _tmp45
-    _tmp47 = th2_dot**2
-    _tmp48 = (1/2)*_tmp25
-    _tmp49 = _tmp12*l
-    _tmp50 = math.sin(th2)
-    _tmp51 = _tmp50*l1
-    _tmp52 = _tmp10*_tmp51
-    _tmp53 = _tmp1*_tmp52
-    _tmp54 = _tmp49 + _tmp53
-    _tmp55 = _tmp25*th2_dot
-    _tmp56 = 2*th2_dot
-    _tmp57 = _tmp49*_tmp56 + _tmp53*_tmp56
-    _tmp58 = th1_dot**2
-    _tmp59 = _tmp5*l
-    _tmp60 = _tmp7*l
-    _tmp61 = (1/2)*_tmp19
-    _tmp62 = _tmp4*_tmp61
-    _tmp63 = _tmp6*_tmp61
-    _tmp64 = _tmp48 + _tmp62 + _tmp63
+    _tmp14 = _tmp13*l**2
+    _tmp15 = lc1**2*m1
+    _tmp16 = l1**2*m2
+    _tmp17 = lc2**2*m2
+    _tmp18 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*d0**2*m0 + _tmp14*m1 + _tmp14*m2
+    _tmp19 = _tmp2*math.cos(th1)
+    _tmp20 = _tmp19*l
+    _tmp21 = _tmp13*_tmp4
+    _tmp22 = 2*_tmp21
+    _tmp23 = math.cos(_tmp8)
+    _tmp24 = l*m2
+    _tmp25 = _tmp24*lc2
+    _tmp26 = _tmp23*_tmp25
+    _tmp27 = _tmp1*lc2
+    _tmp28 = _tmp27*math.cos(th2)
+    _tmp29 = 2*_tmp28
+    _tmp30 = _tmp20*_tmp22 + _tmp21*_tmp29 + _tmp22*_tmp26
+    _tmp31 = _tmp30 + _tmp4*(_tmp18 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp32 = -_tmp30 + _tmp4*(-_tmp18 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp33 = (1/2)*r
+    _tmp34 = _tmp3*_tmp33
+    _tmp35 = _tmp11*_tmp33
+    _tmp36 = _tmp5*r
+    _tmp37 = _tmp26*_tmp36
+    _tmp38 = _tmp35 + _tmp37
+    _tmp39 = J2 + _tmp17
+    _tmp40 = J1 + _tmp15 + _tmp16 + _tmp39
+    _tmp41 = _tmp20*_tmp36 + _tmp29*_tmp36 + _tmp36*_tmp40
+    _tmp42 = -_tmp34 - _tmp38 - _tmp41
+    _tmp43 = _tmp28*_tmp36 + _tmp36*_tmp39
+    _tmp44 = -_tmp38 - _tmp43
+    _tmp45 = -_tmp35 + _tmp37
+    _tmp46 = -_tmp34 + _tmp41 + _tmp45
+    _tmp47 = _tmp43 + _tmp45
+    _tmp48 = _tmp28 + _tmp39
+    _tmp49 = _tmp9*l
+    _tmp50 = 2*_tmp5
+    _tmp51 = math.sin(th2)
+    _tmp52 = _tmp51*l1
+    _tmp53 = _tmp49*_tmp50 + _tmp50*_tmp52
+    _tmp54 = -_tmp23 + _tmp53
+    _tmp55 = _tmp10*_tmp54
+    _tmp56 = th1_dot*th2_dot
+    _tmp57 = th2_dot**2
+    _tmp58 = (1/2)*_tmp57
+    _tmp59 = _tmp36*th2_dot
+    _tmp60 = _tmp59*theta_r_dot
+    _tmp61 = _tmp10*_tmp23 + _tmp19
+    _tmp62 = _tmp24 + _tmp61 + d0*m0 + l*m1
+    _tmp63 = _tmp21*_tmp62
+    _tmp64 = theta_l_dot*theta_r_dot
     _tmp65 = theta_r_dot**2
-    _tmp66 = _tmp0*_tmp14*d0
-    _tmp67 = _tmp0*_tmp13
-    _tmp68 = _tmp67*l
-    _tmp69 = _tmp68*m1
-    _tmp70 = _tmp68*m2
-    _tmp71 = _tmp20*_tmp67
-    _tmp72 = _tmp23*_tmp67
-    _tmp73 = _tmp25*_tmp67
-    _tmp74 = -_tmp66 - _tmp69 - _tmp70 - _tmp71 - _tmp72 - _tmp73
-    _tmp75 = _tmp1*r
-    _tmp76 = _tmp75*th1_dot
-    _tmp77 = _tmp20*_tmp76
-    _tmp78 = _tmp23*_tmp76
-    _tmp79 = _tmp25*_tmp76
-    _tmp80 = _tmp55*_tmp75
-    _tmp81 = _tmp22*r
-    _tmp82 = _tmp81*th1_dot
-    _tmp83 = _tmp2*_tmp82
-    _tmp84 = _tmp4*_tmp83
-    _tmp85 = _tmp6*_tmp83
-    _tmp86 = _tmp11*_tmp82
-    _tmp87 = _tmp11*_tmp81*th2_dot
-    _tmp88 = r*th2_dot
-    _tmp89 = _tmp21*_tmp52*_tmp88
-    _tmp90 = _tmp84 + _tmp85 + _tmp86 + _tmp87 + _tmp89
-    _tmp91 = _tmp77 + _tmp78 + _tmp79 + _tmp80
-    _tmp92 = _tmp66*theta_r_dot + _tmp69*theta_r_dot + _tmp70*theta_r_dot + _tmp71*theta_r_dot + _tmp72*theta_r_dot + _tmp73*theta_r_dot
-    _tmp93 = theta_l_dot**2
-    _tmp94 = _tmp90 + _tmp91
-    _tmp95 = 2*theta_r_dot
-    _tmp96 = _tmp2*_tmp68
-    _tmp97 = _tmp4*_tmp96
-    _tmp98 = _tmp6*_tmp96
-    _tmp99 = _tmp11*_tmp68
-    _tmp100 = _tmp0*_tmp1
-    _tmp101 = _tmp100*_tmp48 + _tmp100*_tmp62 + _tmp100*_tmp63
-    _tmp102 = _tmp51*_tmp76
-    _tmp103 = _tmp51*_tmp67
-    _tmp104 = _tmp68*_tmp9
-    _tmp105 = (1/2)*_tmp100*_tmp24
-    _tmp106 = _tmp103 + _tmp104
-    Mr = [[_tmp0*(_tmp12 + _tmp29 + _tmp5 + _tmp7), _tmp30, _tmp39, _tmp41, ], [_tmp30, _tmp0*(-_tmp12 + _tmp29 - _tmp5 - _tmp7), _tmp43, _tmp44, ], [_tmp39, _tmp43, J1 + _tmp16 + _tmp17 + _tmp27 + _tmp45, _tmp46, ], [_tmp41, _tmp44, _tmp46, _tmp45, ], ]
-    Vr = [r*(_tmp47*(-_tmp48 + _tmp54) + _tmp58*(_tmp49 + _tmp59 + _tmp60 - _tmp64) + _tmp65*_tmp74 + th1_dot*(-_tmp55 + _tmp57) + theta_l_dot*(-_tmp84 - _tmp85 - _tmp86 - _tmp87 - _tmp89 + _tmp91 + _tmp92) + theta_r_dot*(-_tmp77 - _tmp78 - _tmp79 - _tmp80 + _tmp90)), r*(_tmp47*(-_tmp48 - _tmp54) + _tmp58*(-_tmp49 - _tmp59 - _tmp60 - _tmp64) + _tmp74*_tmp93 - _tmp94*theta_r_dot + th1_dot*(-_tmp55 - _tmp57) + theta_l_dot*(_tmp92 + _tmp94)), -_tmp47*_tmp52 - _tmp52*_tmp56*th1_dot - _tmp53*_tmp88*_tmp95 + _tmp65*(_tmp101 + _tmp97 + _tmp98 + _tmp99) + _tmp93*(_tmp0*_tmp13*_tmp2*l*l1*m2 + _tmp0*_tmp13*_tmp2*l*lc1*m1 + _tmp0*_tmp13*_tmp9*l*lc2*m2 - _tmp101) + theta_l_dot*(2*_tmp1*_tmp50*l1*lc2*m2*r*th2_dot - _tmp95*_tmp97 - _tmp95*_tmp98 - _tmp95*_tmp99), _tmp10*(_tmp102*_tmp95 + _tmp51*_tmp58 + _tmp65*(_tmp105 + _tmp106) + _tmp93*(-_tmp105 + _tmp106) + theta_l_dot*(-2*_tmp102 - _tmp103*_tmp95 - _tmp104*_tmp95)), ]
-    Mu = _matvec(Mr, u)
-    out = _add(Mu, Vr)
-    return out
+    _tmp66 = -2*_tmp0*_tmp2*_tmp5*l - 2*_tmp5*_tmp9*l*lc2*m2 + _tmp61
+    _tmp67 = -_tmp66
+    _tmp68 = th1_dot**2
+    _tmp69 = (1/2)*_tmp68
+    _tmp70 = _tmp36*th1_dot
+    _tmp71 = _tmp70*theta_l_dot
+    _tmp72 = _tmp70*theta_r_dot
+    _tmp73 = _tmp23 + _tmp53
+    _tmp74 = _tmp10*_tmp73
+    _tmp75 = theta_l_dot**2
+    _tmp76 = _tmp25*_tmp50*_tmp9 + _tmp3*_tmp50*l + _tmp61
+    _tmp77 = _tmp27*_tmp51
+    _tmp78 = 2*_tmp77
+    _tmp79 = _tmp22*_tmp64
+    _tmp80 = 2*_tmp52
+    _tmp81 = (1/2)*_tmp6
+    _Mr = [[_tmp12 + _tmp31 + _tmp7, _tmp32, _tmp42, _tmp44, ], [_tmp32, -_tmp12 + _tmp31 - _tmp7, _tmp46, _tmp47, ], [_tmp42, _tmp46, _tmp29 + _tmp40, _tmp48, ], [_tmp44, _tmp47, _tmp48, _tmp39, ], ]
+    _Vr = [r*(-_tmp10*_tmp54*_tmp59*theta_l_dot + _tmp55*_tmp56 + _tmp55*_tmp58 + _tmp55*_tmp60 + _tmp63*_tmp64 - _tmp63*_tmp65 + _tmp66*_tmp71 + _tmp67*_tmp69 + _tmp67*_tmp72), r*(_tmp13*_tmp4*_tmp62*theta_l_dot*theta_r_dot + _tmp5*_tmp73*lc2*m2*r*th2_dot*theta_l_dot + _tmp5*_tmp76*r*th1_dot*theta_l_dot - _tmp56*_tmp74 - _tmp58*_tmp74 - _tmp60*_tmp74 - _tmp63*_tmp75 - _tmp69*_tmp76 - _tmp72*_tmp76), (1/2)*_tmp4*_tmp5*_tmp65*_tmp76 + (1/2)*_tmp4*_tmp5*_tmp67*_tmp75 + 2*_tmp5*_tmp51*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp56*_tmp78 - _tmp57*_tmp77 - _tmp60*_tmp78 - _tmp79*l*(_tmp11 + _tmp3), _tmp10*(_tmp52*_tmp68 + _tmp54*_tmp75*_tmp81 + _tmp65*_tmp73*_tmp81 - _tmp71*_tmp80 + _tmp72*_tmp80 - _tmp79*(_tmp49 + _tmp52)), ]
+    _Mu = _matvec(_Mr, _u)
+    _out = _add(_Mu, _Vr)
+    return _out
 
 
 def linearizing_torque(q, eta, u, p):
@@ -1519,173 +1264,146 @@ def linearizing_torque(q, eta, u, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    u = np.asarray(u, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and u.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _u = np.asarray(u, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _linearizing_torque_single(q.tolist(), eta.tolist(), u.tolist(), p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, u, p)
-    _, _, _, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(p)
-    # Intermediate terms (107)
-    _tmp0 = r**2
-    _tmp1 = 1/b
-    _tmp2 = np.sin(th1)
-    _tmp3 = _tmp1*_tmp2
-    _tmp4 = l1*m2
-    _tmp5 = _tmp3*_tmp4
-    _tmp6 = lc1*m1
+    _batch = _batch_shape(_q, _eta, _u, _p)
+    _, _, _, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _split(_p)
+    # Intermediate terms (82)
+    _tmp0 = np.sin(th1)
+    _tmp1 = l1*m2
+    _tmp2 = _tmp1 + lc1*m1
+    _tmp3 = _tmp0*_tmp2
+    _tmp4 = r**2
+    _tmp5 = 1/b
+    _tmp6 = _tmp4*_tmp5
     _tmp7 = _tmp3*_tmp6
     _tmp8 = th1 + th2
     _tmp9 = np.sin(_tmp8)
     _tmp10 = lc2*m2
     _tmp11 = _tmp10*_tmp9
-    _tmp12 = _tmp1*_tmp11
+    _tmp12 = _tmp11*_tmp6
     _tmp13 = 1/b**2
-    _tmp14 = _tmp13*m0
-    _tmp15 = _tmp13*l**2
-    _tmp16 = lc1**2*m1
-    _tmp17 = l1**2*m2
-    _tmp18 = lc2**2*m2
-    _tmp19 = np.cos(th1)
-    _tmp20 = _tmp19*_tmp4
-    _tmp21 = 2*_tmp13
-    _tmp22 = _tmp21*l
-    _tmp23 = _tmp19*_tmp6
-    _tmp24 = np.cos(_tmp8)
-    _tmp25 = _tmp10*_tmp24
-    _tmp26 = _tmp10*l1*np.cos(th2)
-    _tmp27 = 2*_tmp26
-    _tmp28 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*_tmp18 + _tmp13*_tmp27 + _tmp14*d0**2 + _tmp15*m1 + _tmp15*m2 + _tmp20*_tmp22 + _tmp22*_tmp23 + _tmp22*_tmp25
-    _tmp29 = _tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp30 = _tmp0*(-_tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp31 = (1/2)*_tmp11
-    _tmp32 = (1/2)*_tmp2
-    _tmp33 = _tmp32*_tmp4
-    _tmp34 = _tmp32*_tmp6
-    _tmp35 = _tmp1*l
-    _tmp36 = _tmp1*_tmp26
-    _tmp37 = J2*_tmp1 + _tmp1*_tmp18 + _tmp25*_tmp35
-    _tmp38 = J1*_tmp1 + _tmp1*_tmp16 + _tmp1*_tmp17 + _tmp20*_tmp35 + _tmp23*_tmp35 + 2*_tmp36 + _tmp37
-    _tmp39 = -r*(_tmp31 + _tmp33 + _tmp34 + _tmp38)
-    _tmp40 = _tmp36 + _tmp37
-    _tmp41 = -r*(_tmp31 + _tmp40)
-    _tmp42 = -_tmp31
-    _tmp43 = r*(-_tmp33 - _tmp34 + _tmp38 + _tmp42)
-    _tmp44 = r*(_tmp40 + _tmp42)
-    _tmp45 = J2 + _tmp18
-    _tmp46 = _tmp26 + _tmp45
-    _tmp47 = th2_dot**2
-    _tmp48 = (1/2)*_tmp25
-    _tmp49 = _tmp12*l
-    _tmp50 = np.sin(th2)
-    _tmp51 = _tmp50*l1
-    _tmp52 = _tmp10*_tmp51
-    _tmp53 = _tmp1*_tmp52
-    _tmp54 = _tmp49 + _tmp53
-    _tmp55 = _tmp25*th2_dot
-    _tmp56 = 2*th2_dot
-    _tmp57 = _tmp49*_tmp56 + _tmp53*_tmp56
-    _tmp58 = th1_dot**2
-    _tmp59 = _tmp5*l
-    _tmp60 = _tmp7*l
-    _tmp61 = (1/2)*_tmp19
-    _tmp62 = _tmp4*_tmp61
-    _tmp63 = _tmp6*_tmp61
-    _tmp64 = _tmp48 + _tmp62 + _tmp63
+    _tmp14 = _tmp13*l**2
+    _tmp15 = lc1**2*m1
+    _tmp16 = l1**2*m2
+    _tmp17 = lc2**2*m2
+    _tmp18 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*d0**2*m0 + _tmp14*m1 + _tmp14*m2
+    _tmp19 = _tmp2*np.cos(th1)
+    _tmp20 = _tmp19*l
+    _tmp21 = _tmp13*_tmp4
+    _tmp22 = 2*_tmp21
+    _tmp23 = np.cos(_tmp8)
+    _tmp24 = l*m2
+    _tmp25 = _tmp24*lc2
+    _tmp26 = _tmp23*_tmp25
+    _tmp27 = _tmp1*lc2
+    _tmp28 = _tmp27*np.cos(th2)
+    _tmp29 = 2*_tmp28
+    _tmp30 = _tmp20*_tmp22 + _tmp21*_tmp29 + _tmp22*_tmp26
+    _tmp31 = _tmp30 + _tmp4*(_tmp18 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp32 = -_tmp30 + _tmp4*(-_tmp18 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp33 = (1/2)*r
+    _tmp34 = _tmp3*_tmp33
+    _tmp35 = _tmp11*_tmp33
+    _tmp36 = _tmp5*r
+    _tmp37 = _tmp26*_tmp36
+    _tmp38 = _tmp35 + _tmp37
+    _tmp39 = J2 + _tmp17
+    _tmp40 = J1 + _tmp15 + _tmp16 + _tmp39
+    _tmp41 = _tmp20*_tmp36 + _tmp29*_tmp36 + _tmp36*_tmp40
+    _tmp42 = -_tmp34 - _tmp38 - _tmp41
+    _tmp43 = _tmp28*_tmp36 + _tmp36*_tmp39
+    _tmp44 = -_tmp38 - _tmp43
+    _tmp45 = -_tmp35 + _tmp37
+    _tmp46 = -_tmp34 + _tmp41 + _tmp45
+    _tmp47 = _tmp43 + _tmp45
+    _tmp48 = _tmp28 + _tmp39
+    _tmp49 = _tmp9*l
+    _tmp50 = 2*_tmp5
+    _tmp51 = np.sin(th2)
+    _tmp52 = _tmp51*l1
+    _tmp53 = _tmp49*_tmp50 + _tmp50*_tmp52
+    _tmp54 = -_tmp23 + _tmp53
+    _tmp55 = _tmp10*_tmp54
+    _tmp56 = th1_dot*th2_dot
+    _tmp57 = th2_dot**2
+    _tmp58 = (1/2)*_tmp57
+    _tmp59 = _tmp36*th2_dot
+    _tmp60 = _tmp59*theta_r_dot
+    _tmp61 = _tmp10*_tmp23 + _tmp19
+    _tmp62 = _tmp24 + _tmp61 + d0*m0 + l*m1
+    _tmp63 = _tmp21*_tmp62
+    _tmp64 = theta_l_dot*theta_r_dot
     _tmp65 = theta_r_dot**2
-    _tmp66 = _tmp0*_tmp14*d0
-    _tmp67 = _tmp0*_tmp13
-    _tmp68 = _tmp67*l
-    _tmp69 = _tmp68*m1
-    _tmp70 = _tmp68*m2
-    _tmp71 = _tmp20*_tmp67
-    _tmp72 = _tmp23*_tmp67
-    _tmp73 = _tmp25*_tmp67
-    _tmp74 = -_tmp66 - _tmp69 - _tmp70 - _tmp71 - _tmp72 - _tmp73
-    _tmp75 = _tmp1*r
-    _tmp76 = _tmp75*th1_dot
-    _tmp77 = _tmp20*_tmp76
-    _tmp78 = _tmp23*_tmp76
-    _tmp79 = _tmp25*_tmp76
-    _tmp80 = _tmp55*_tmp75
-    _tmp81 = _tmp22*r
-    _tmp82 = _tmp81*th1_dot
-    _tmp83 = _tmp2*_tmp82
-    _tmp84 = _tmp4*_tmp83
-    _tmp85 = _tmp6*_tmp83
-    _tmp86 = _tmp11*_tmp82
-    _tmp87 = _tmp11*_tmp81*th2_dot
-    _tmp88 = r*th2_dot
-    _tmp89 = _tmp21*_tmp52*_tmp88
-    _tmp90 = _tmp84 + _tmp85 + _tmp86 + _tmp87 + _tmp89
-    _tmp91 = _tmp77 + _tmp78 + _tmp79 + _tmp80
-    _tmp92 = _tmp66*theta_r_dot + _tmp69*theta_r_dot + _tmp70*theta_r_dot + _tmp71*theta_r_dot + _tmp72*theta_r_dot + _tmp73*theta_r_dot
-    _tmp93 = theta_l_dot**2
-    _tmp94 = _tmp90 + _tmp91
-    _tmp95 = 2*theta_r_dot
-    _tmp96 = _tmp2*_tmp68
-    _tmp97 = _tmp4*_tmp96
-    _tmp98 = _tmp6*_tmp96
-    _tmp99 = _tmp11*_tmp68
-    _tmp100 = _tmp0*_tmp1
-    _tmp101 = _tmp100*_tmp48 + _tmp100*_tmp62 + _tmp100*_tmp63
-    _tmp102 = _tmp51*_tmp76
-    _tmp103 = _tmp51*_tmp67
-    _tmp104 = _tmp68*_tmp9
-    _tmp105 = (1/2)*_tmp100*_tmp24
-    _tmp106 = _tmp103 + _tmp104
+    _tmp66 = -2*_tmp0*_tmp2*_tmp5*l - 2*_tmp5*_tmp9*l*lc2*m2 + _tmp61
+    _tmp67 = -_tmp66
+    _tmp68 = th1_dot**2
+    _tmp69 = (1/2)*_tmp68
+    _tmp70 = _tmp36*th1_dot
+    _tmp71 = _tmp70*theta_l_dot
+    _tmp72 = _tmp70*theta_r_dot
+    _tmp73 = _tmp23 + _tmp53
+    _tmp74 = _tmp10*_tmp73
+    _tmp75 = theta_l_dot**2
+    _tmp76 = _tmp25*_tmp50*_tmp9 + _tmp3*_tmp50*l + _tmp61
+    _tmp77 = _tmp27*_tmp51
+    _tmp78 = 2*_tmp77
+    _tmp79 = _tmp22*_tmp64
+    _tmp80 = 2*_tmp52
+    _tmp81 = (1/2)*_tmp6
     # Outputs
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp0*(_tmp12 + _tmp29 + _tmp5 + _tmp7)
-    Mr[..., 0, 1] = _tmp30
-    Mr[..., 0, 2] = _tmp39
-    Mr[..., 0, 3] = _tmp41
-    Mr[..., 1, 0] = _tmp30
-    Mr[..., 1, 1] = _tmp0*(-_tmp12 + _tmp29 - _tmp5 - _tmp7)
-    Mr[..., 1, 2] = _tmp43
-    Mr[..., 1, 3] = _tmp44
-    Mr[..., 2, 0] = _tmp39
-    Mr[..., 2, 1] = _tmp43
-    Mr[..., 2, 2] = J1 + _tmp16 + _tmp17 + _tmp27 + _tmp45
-    Mr[..., 2, 3] = _tmp46
-    Mr[..., 3, 0] = _tmp41
-    Mr[..., 3, 1] = _tmp44
-    Mr[..., 3, 2] = _tmp46
-    Mr[..., 3, 3] = _tmp45
-    Vr = np.zeros(_batch + (4,))
-    Vr[..., 0] = r*(_tmp47*(-_tmp48 + _tmp54) + _tmp58*(_tmp49 + _tmp59 + _tmp60 - _tmp64) + _tmp65*_tmp74 + th1_dot*(-_tmp55 + _tmp57) + theta_l_dot*(-_tmp84 - _tmp85 - _tmp86 - _tmp87 - _tmp89 + _tmp91 + _tmp92) + theta_r_dot*(-_tmp77 - _tmp78 - _tmp79 - _tmp80 + _tmp90))
-    Vr[..., 1] = r*(_tmp47*(-_tmp48 - _tmp54) + _tmp58*(-_tmp49 - _tmp59 - _tmp60 - _tmp64) + _tmp74*_tmp93 - _tmp94*theta_r_dot + th1_dot*(-_tmp55 - _tmp57) + theta_l_dot*(_tmp92 + _tmp94))
-    Vr[..., 2] = -_tmp47*_tmp52 - _tmp52*_tmp56*th1_dot - _tmp53*_tmp88*_tmp95 + _tmp65*(_tmp101 + _tmp97 + _tmp98 + _tmp99) + _tmp93*(_tmp0*_tmp13*_tmp2*l*l1*m2 + _tmp0*_tmp13*_tmp2*l*lc1*m1 + _tmp0*_tmp13*_tmp9*l*lc2*m2 - _tmp101) + theta_l_dot*(2*_tmp1*_tmp50*l1*lc2*m2*r*th2_dot - _tmp95*_tmp97 - _tmp95*_tmp98 - _tmp95*_tmp99)
-    Vr[..., 3] = _tmp10*(_tmp102*_tmp95 + _tmp51*_tmp58 + _tmp65*(_tmp105 + _tmp106) + _tmp93*(-_tmp105 + _tmp106) + theta_l_dot*(-2*_tmp102 - _tmp103*_tmp95 - _tmp104*_tmp95))
-    Mu = np.matmul(Mr, u[..., None])[..., 0]
-    out = Mu + Vr
-    # Total ops: 331
-    return out
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp12 + _tmp31 + _tmp7
+    _Mr[..., 0, 1] = _tmp32
+    _Mr[..., 0, 2] = _tmp42
+    _Mr[..., 0, 3] = _tmp44
+    _Mr[..., 1, 0] = _tmp32
+    _Mr[..., 1, 1] = -_tmp12 + _tmp31 - _tmp7
+    _Mr[..., 1, 2] = _tmp46
+    _Mr[..., 1, 3] = _tmp47
+    _Mr[..., 2, 0] = _tmp42
+    _Mr[..., 2, 1] = _tmp46
+    _Mr[..., 2, 2] = _tmp29 + _tmp40
+    _Mr[..., 2, 3] = _tmp48
+    _Mr[..., 3, 0] = _tmp44
+    _Mr[..., 3, 1] = _tmp47
+    _Mr[..., 3, 2] = _tmp48
+    _Mr[..., 3, 3] = _tmp39
+    _Vr = np.zeros(_batch + (4,))
+    _Vr[..., 0] = r*(-_tmp10*_tmp54*_tmp59*theta_l_dot + _tmp55*_tmp56 + _tmp55*_tmp58 + _tmp55*_tmp60 + _tmp63*_tmp64 - _tmp63*_tmp65 + _tmp66*_tmp71 + _tmp67*_tmp69 + _tmp67*_tmp72)
+    _Vr[..., 1] = r*(_tmp13*_tmp4*_tmp62*theta_l_dot*theta_r_dot + _tmp5*_tmp73*lc2*m2*r*th2_dot*theta_l_dot + _tmp5*_tmp76*r*th1_dot*theta_l_dot - _tmp56*_tmp74 - _tmp58*_tmp74 - _tmp60*_tmp74 - _tmp63*_tmp75 - _tmp69*_tmp76 - _tmp72*_tmp76)
+    _Vr[..., 2] = (1/2)*_tmp4*_tmp5*_tmp65*_tmp76 + (1/2)*_tmp4*_tmp5*_tmp67*_tmp75 + 2*_tmp5*_tmp51*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp56*_tmp78 - _tmp57*_tmp77 - _tmp60*_tmp78 - _tmp79*l*(_tmp11 + _tmp3)
+    _Vr[..., 3] = _tmp10*(_tmp52*_tmp68 + _tmp54*_tmp75*_tmp81 + _tmp65*_tmp73*_tmp81 - _tmp71*_tmp80 + _tmp72*_tmp80 - _tmp79*(_tmp49 + _tmp52))
+    _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
+    _out = _Mu + _Vr
+    # Total ops: 257
+    return _out
 
 
-def _platform_output_single(q, eta, p):
+def _platform_output_single(_q, _eta, _p):
     """platform_output for one state, arguments as lists of floats (same CSE as below)."""
-    x_F, y_F, phi, _, _, = q
-    theta_l_dot, theta_r_dot, _, _, = eta
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
-    _tmp0 = math.cos(phi)
-    _tmp1 = (1/2)*_tmp0
-    _tmp2 = math.sin(phi)
-    _tmp3 = l/b
-    _tmp4 = _tmp2*_tmp3
-    _tmp5 = (1/2)*_tmp2
-    _tmp6 = _tmp0*_tmp3
-    out = [x_F, y_F, r*(_tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp4*theta_l_dot - _tmp4*theta_r_dot), r*(_tmp5*theta_l_dot + _tmp5*theta_r_dot - _tmp6*theta_l_dot + _tmp6*theta_r_dot), ]
-    return out
+    x_F, y_F, phi, _, _, = _q
+    theta_l_dot, theta_r_dot, _, _, = _eta
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _tmp0 = r*math.cos(phi)
+    _tmp1 = (1/2)*theta_l_dot + (1/2)*theta_r_dot
+    _tmp2 = theta_l_dot - theta_r_dot
+    _tmp3 = r*math.sin(phi)
+    _tmp4 = l/b
+    _out = [x_F, y_F, _tmp0*_tmp1 + _tmp2*_tmp3*_tmp4, -_tmp0*_tmp2*_tmp4 + _tmp1*_tmp3, ]
+    return _out
 
 
 def platform_output(q, eta, p):
@@ -1693,52 +1411,51 @@ def platform_output(q, eta, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_output_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    x_F, y_F, phi, _, _, = _split(q)
-    theta_l_dot, theta_r_dot, _, _, = _split(eta)
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
-    # Intermediate terms (7)
-    _tmp0 = np.cos(phi)
-    _tmp1 = (1/2)*_tmp0
-    _tmp2 = np.sin(phi)
-    _tmp3 = l/b
-    _tmp4 = _tmp2*_tmp3
-    _tmp5 = (1/2)*_tmp2
-    _tmp6 = _tmp0*_tmp3
+    _batch = _batch_shape(_q, _eta, _p)
+    x_F, y_F, phi, _, _, = _split(_q)
+    theta_l_dot, theta_r_dot, _, _, = _split(_eta)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
+    # Intermediate terms (5)
+    _tmp0 = r*np.cos(phi)
+    _tmp1 = (1/2)*theta_l_dot + (1/2)*theta_r_dot
+    _tmp2 = theta_l_dot - theta_r_dot
+    _tmp3 = r*np.sin(phi)
+    _tmp4 = l/b
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = x_F
-    out[..., 1] = y_F
-    out[..., 2] = r*(_tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp4*theta_l_dot - _tmp4*theta_r_dot)
-    out[..., 3] = r*(_tmp5*theta_l_dot + _tmp5*theta_r_dot - _tmp6*theta_l_dot + _tmp6*theta_r_dot)
-    # Total ops: 23
-    return out
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = x_F
+    _out[..., 1] = y_F
+    _out[..., 2] = _tmp0*_tmp1 + _tmp2*_tmp3*_tmp4
+    _out[..., 3] = -_tmp0*_tmp2*_tmp4 + _tmp1*_tmp3
+    # Total ops: 17
+    return _out
 
 
-def _platform_decoupling_single(q, eta, p):
+def _platform_decoupling_single(_q, _eta, _p):
     """platform_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
+    _, _, phi, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _tmp0 = math.cos(phi)
-    _tmp1 = (1/2)*_tmp0
-    _tmp2 = math.sin(phi)
-    _tmp3 = l/b
-    _tmp4 = _tmp2*_tmp3
-    _tmp5 = (1/2)*_tmp2
-    _tmp6 = _tmp0*_tmp3
-    out = [[r*(_tmp1 + _tmp4), r*(_tmp1 - _tmp4), ], [r*(_tmp5 - _tmp6), r*(_tmp5 + _tmp6), ], ]
-    return out
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp4 = l*r/b
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = _tmp1*_tmp3
+    _tmp7 = _tmp0*_tmp4
+    _out = [[_tmp2 + _tmp5, _tmp2 - _tmp5, ], [_tmp6 - _tmp7, _tmp6 + _tmp7, ], ]
+    return _out
 
 
 def platform_decoupling(q, eta, p):
@@ -1746,56 +1463,54 @@ def platform_decoupling(q, eta, p):
 
     Returns shape (..., 2, 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, _, _, = _split(q)
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
-    # Intermediate terms (7)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, _, _, = _split(_q)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
+    # Intermediate terms (8)
     _tmp0 = np.cos(phi)
-    _tmp1 = (1/2)*_tmp0
-    _tmp2 = np.sin(phi)
-    _tmp3 = l/b
-    _tmp4 = _tmp2*_tmp3
-    _tmp5 = (1/2)*_tmp2
-    _tmp6 = _tmp0*_tmp3
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = np.sin(phi)
+    _tmp4 = l*r/b
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = _tmp1*_tmp3
+    _tmp7 = _tmp0*_tmp4
     # Outputs
-    out = np.zeros(_batch + (2, 2))
-    out[..., 0, 0] = r*(_tmp1 + _tmp4)
-    out[..., 0, 1] = r*(_tmp1 - _tmp4)
-    out[..., 1, 0] = r*(_tmp5 - _tmp6)
-    out[..., 1, 1] = r*(_tmp5 + _tmp6)
-    # Total ops: 15
-    return out
+    _out = np.zeros(_batch + (2, 2))
+    _out[..., 0, 0] = _tmp2 + _tmp5
+    _out[..., 0, 1] = _tmp2 - _tmp5
+    _out[..., 1, 0] = _tmp6 - _tmp7
+    _out[..., 1, 1] = _tmp6 + _tmp7
+    # Total ops: 13
+    return _out
 
 
-def _platform_drift_single(q, eta, p):
+def _platform_drift_single(_q, _eta, _p):
     """platform_drift for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, _, _, = q
-    theta_l_dot, theta_r_dot, _, _, = eta
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
-    _tmp0 = 1/b
-    _tmp1 = _tmp0*theta_l_dot
-    _tmp2 = r**2
-    _tmp3 = math.sin(phi)
-    _tmp4 = (1/2)*_tmp3
-    _tmp5 = math.cos(phi)
-    _tmp6 = _tmp0*theta_r_dot
-    _tmp7 = _tmp0*_tmp5*l*theta_l_dot - _tmp4*theta_l_dot - _tmp4*theta_r_dot - _tmp5*_tmp6*l
-    _tmp8 = (1/2)*_tmp5
-    _tmp9 = _tmp3*l
-    _tmp10 = _tmp1*_tmp9 - _tmp6*_tmp9 + _tmp8*theta_l_dot + _tmp8*theta_r_dot
-    out = [_tmp0*_tmp2*_tmp7*theta_r_dot - _tmp1*_tmp2*_tmp7, _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2, ]
-    return out
+    _, _, phi, _, _, = _q
+    theta_l_dot, theta_r_dot, _, _, = _eta
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _tmp0 = theta_l_dot**2
+    _tmp1 = theta_r_dot**2
+    _tmp2 = _tmp0 - _tmp1
+    _tmp3 = r**2
+    _tmp4 = _tmp3*math.sin(phi)
+    _tmp5 = (1/2)/b
+    _tmp6 = _tmp3*math.cos(phi)
+    _tmp7 = l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/b**2
+    _out = [_tmp2*_tmp4*_tmp5 + _tmp6*_tmp7, -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp7, ]
+    return _out
 
 
 def platform_drift(q, eta, p):
@@ -1803,46 +1518,43 @@ def platform_drift(q, eta, p):
 
     Returns shape (..., 2).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_drift_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, _, _, = _split(q)
-    theta_l_dot, theta_r_dot, _, _, = _split(eta)
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
-    # Intermediate terms (11)
-    _tmp0 = 1/b
-    _tmp1 = _tmp0*theta_l_dot
-    _tmp2 = r**2
-    _tmp3 = np.sin(phi)
-    _tmp4 = (1/2)*_tmp3
-    _tmp5 = np.cos(phi)
-    _tmp6 = _tmp0*theta_r_dot
-    _tmp7 = _tmp0*_tmp5*l*theta_l_dot - _tmp4*theta_l_dot - _tmp4*theta_r_dot - _tmp5*_tmp6*l
-    _tmp8 = (1/2)*_tmp5
-    _tmp9 = _tmp3*l
-    _tmp10 = _tmp1*_tmp9 - _tmp6*_tmp9 + _tmp8*theta_l_dot + _tmp8*theta_r_dot
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, _, _, = _split(_q)
+    theta_l_dot, theta_r_dot, _, _, = _split(_eta)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
+    # Intermediate terms (8)
+    _tmp0 = theta_l_dot**2
+    _tmp1 = theta_r_dot**2
+    _tmp2 = _tmp0 - _tmp1
+    _tmp3 = r**2
+    _tmp4 = _tmp3*np.sin(phi)
+    _tmp5 = (1/2)/b
+    _tmp6 = _tmp3*np.cos(phi)
+    _tmp7 = l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/b**2
     # Outputs
-    out = np.zeros(_batch + (2,))
-    out[..., 0] = _tmp0*_tmp2*_tmp7*theta_r_dot - _tmp1*_tmp2*_tmp7
-    out[..., 1] = _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2
-    # Total ops: 38
-    return out
+    _out = np.zeros(_batch + (2,))
+    _out[..., 0] = _tmp2*_tmp4*_tmp5 + _tmp6*_tmp7
+    _out[..., 1] = -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp7
+    # Total ops: 25
+    return _out
 
 
-def _platform_det_decoupling_single(q, eta, p):
+def _platform_det_decoupling_single(_q, _eta, _p):
     """platform_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
-    out = [l*r**2/b, ]
-    return out
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _out = [l*r**2/b, ]
+    return _out
 
 
 def platform_det_decoupling(q, eta, p):
@@ -1850,32 +1562,32 @@ def platform_det_decoupling(q, eta, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = l*r**2/b
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = l*r**2/b
     # Total ops: 3
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _platform_det_factors_single(q, eta, p):
+def _platform_det_factors_single(_q, _eta, _p):
     """platform_det_factors for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = p
-    out = [l, r, b, ]
-    return out
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _out = [l, r, b, ]
+    return _out
 
 
 def platform_det_factors(q, eta, p):
@@ -1883,33 +1595,33 @@ def platform_det_factors(q, eta, p):
 
     Returns shape (..., 3).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (3,))
-    out[..., 0] = l
-    out[..., 1] = r
-    out[..., 2] = b
+    _out = np.zeros(_batch + (3,))
+    _out[..., 0] = l
+    _out[..., 1] = r
+    _out[..., 2] = b
     # Total ops: 0
-    return out
+    return _out
 
 
-def _platform_det_factors_D_q_single(q, eta, p):
+def _platform_det_factors_D_q_single(_q, _eta, _p):
     """platform_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], ]
-    return out
+    _out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], ]
+    return _out
 
 
 def platform_det_factors_D_q(q, eta, p):
@@ -1917,56 +1629,49 @@ def platform_det_factors_D_q(q, eta, p):
 
     Returns shape (..., 3, 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _platform_det_factors_D_q_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _platform_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
+    _batch = _batch_shape(_q, _eta, _p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (3, 5))
+    _out = np.zeros(_batch + (3, 5))
     # Total ops: 0
-    return out
+    return _out
 
 
-def _task_output_single(q, eta, p):
+def _task_output_single(_q, _eta, _p):
     """task_output for one state, arguments as lists of floats (same CSE as below)."""
-    x_F, y_F, phi, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    x_F, y_F, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(_tmp0)
     _tmp2 = _tmp0 + th2
     _tmp3 = l2*math.cos(_tmp2)
-    _tmp4 = math.sin(_tmp0)
-    _tmp5 = _tmp4*l1
-    _tmp6 = math.sin(_tmp2)
-    _tmp7 = _tmp6*l2
-    _tmp8 = math.cos(phi)
-    _tmp9 = (1/2)*_tmp8
-    _tmp10 = math.sin(phi)
-    _tmp11 = 1/b
+    _tmp4 = l1*math.sin(_tmp0)
+    _tmp5 = l2*math.sin(_tmp2)
+    _tmp6 = math.cos(phi)
+    _tmp7 = (1/2)*r*(theta_l_dot + theta_r_dot)
+    _tmp8 = math.sin(phi)
+    _tmp9 = theta_l_dot - theta_r_dot
+    _tmp10 = 1/b
+    _tmp11 = _tmp10*r
     _tmp12 = _tmp11*l
-    _tmp13 = _tmp10*_tmp12
-    _tmp14 = _tmp13*theta_r_dot
-    _tmp15 = (1/2)*_tmp10
-    _tmp16 = _tmp15*theta_l_dot
-    _tmp17 = _tmp15*theta_r_dot
-    _tmp18 = _tmp12*_tmp8
-    _tmp19 = _tmp18*theta_r_dot
-    _tmp20 = _tmp18*theta_l_dot
-    _tmp21 = _tmp11*r
-    _tmp22 = _tmp21*theta_r_dot
-    _tmp23 = _tmp21*theta_l_dot
-    out = [x_F, y_F, _tmp1 + _tmp3 + x_F, _tmp5 + _tmp7 + y_F, r*(_tmp13*theta_l_dot - _tmp14 + _tmp9*theta_l_dot + _tmp9*theta_r_dot), r*(_tmp16 + _tmp17 + _tmp19 - _tmp20), _tmp10*_tmp11*l*r*theta_l_dot + _tmp11*_tmp4*l1*r*theta_l_dot + _tmp11*_tmp6*l2*r*theta_l_dot - _tmp14*r - _tmp22*_tmp5 - _tmp22*_tmp7 - _tmp5*th1_dot - _tmp7*th1_dot - _tmp7*th2_dot + (1/2)*_tmp8*r*theta_l_dot + (1/2)*_tmp8*r*theta_r_dot, _tmp1*_tmp22 - _tmp1*_tmp23 + _tmp1*th1_dot + _tmp16*r + _tmp17*r + _tmp19*r - _tmp20*r + _tmp22*_tmp3 - _tmp23*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot, ]
-    return out
+    _tmp13 = _tmp12*_tmp8*_tmp9 + _tmp6*_tmp7
+    _tmp14 = -_tmp12*_tmp6*_tmp9 + _tmp7*_tmp8
+    _tmp15 = -_tmp10*r*theta_l_dot + _tmp11*theta_r_dot + th1_dot
+    _tmp16 = _tmp15 + th2_dot
+    _out = [x_F, y_F, _tmp1 + _tmp3 + x_F, _tmp4 + _tmp5 + y_F, _tmp13, _tmp14, _tmp13 - _tmp15*_tmp4 - _tmp16*_tmp5, _tmp1*_tmp15 + _tmp14 + _tmp16*_tmp3, ]
+    return _out
 
 
 def task_output(q, eta, p):
@@ -1974,84 +1679,78 @@ def task_output(q, eta, p):
 
     Returns shape (..., 8).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_output_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    x_F, y_F, phi, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
-    # Intermediate terms (24)
+    _batch = _batch_shape(_q, _eta, _p)
+    x_F, y_F, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
+    # Intermediate terms (17)
     _tmp0 = phi + th1
     _tmp1 = l1*np.cos(_tmp0)
     _tmp2 = _tmp0 + th2
     _tmp3 = l2*np.cos(_tmp2)
-    _tmp4 = np.sin(_tmp0)
-    _tmp5 = _tmp4*l1
-    _tmp6 = np.sin(_tmp2)
-    _tmp7 = _tmp6*l2
-    _tmp8 = np.cos(phi)
-    _tmp9 = (1/2)*_tmp8
-    _tmp10 = np.sin(phi)
-    _tmp11 = 1/b
+    _tmp4 = l1*np.sin(_tmp0)
+    _tmp5 = l2*np.sin(_tmp2)
+    _tmp6 = np.cos(phi)
+    _tmp7 = (1/2)*r*(theta_l_dot + theta_r_dot)
+    _tmp8 = np.sin(phi)
+    _tmp9 = theta_l_dot - theta_r_dot
+    _tmp10 = 1/b
+    _tmp11 = _tmp10*r
     _tmp12 = _tmp11*l
-    _tmp13 = _tmp10*_tmp12
-    _tmp14 = _tmp13*theta_r_dot
-    _tmp15 = (1/2)*_tmp10
-    _tmp16 = _tmp15*theta_l_dot
-    _tmp17 = _tmp15*theta_r_dot
-    _tmp18 = _tmp12*_tmp8
-    _tmp19 = _tmp18*theta_r_dot
-    _tmp20 = _tmp18*theta_l_dot
-    _tmp21 = _tmp11*r
-    _tmp22 = _tmp21*theta_r_dot
-    _tmp23 = _tmp21*theta_l_dot
+    _tmp13 = _tmp12*_tmp8*_tmp9 + _tmp6*_tmp7
+    _tmp14 = -_tmp12*_tmp6*_tmp9 + _tmp7*_tmp8
+    _tmp15 = -_tmp10*r*theta_l_dot + _tmp11*theta_r_dot + th1_dot
+    _tmp16 = _tmp15 + th2_dot
     # Outputs
-    out = np.zeros(_batch + (8,))
-    out[..., 0] = x_F
-    out[..., 1] = y_F
-    out[..., 2] = _tmp1 + _tmp3 + x_F
-    out[..., 3] = _tmp5 + _tmp7 + y_F
-    out[..., 4] = r*(_tmp13*theta_l_dot - _tmp14 + _tmp9*theta_l_dot + _tmp9*theta_r_dot)
-    out[..., 5] = r*(_tmp16 + _tmp17 + _tmp19 - _tmp20)
-    out[..., 6] = _tmp10*_tmp11*l*r*theta_l_dot + _tmp11*_tmp4*l1*r*theta_l_dot + _tmp11*_tmp6*l2*r*theta_l_dot - _tmp14*r - _tmp22*_tmp5 - _tmp22*_tmp7 - _tmp5*th1_dot - _tmp7*th1_dot - _tmp7*th2_dot + (1/2)*_tmp8*r*theta_l_dot + (1/2)*_tmp8*r*theta_r_dot
-    out[..., 7] = _tmp1*_tmp22 - _tmp1*_tmp23 + _tmp1*th1_dot + _tmp16*r + _tmp17*r + _tmp19*r - _tmp20*r + _tmp22*_tmp3 - _tmp23*_tmp3 + _tmp3*th1_dot + _tmp3*th2_dot
-    # Total ops: 96
-    return out
+    _out = np.zeros(_batch + (8,))
+    _out[..., 0] = x_F
+    _out[..., 1] = y_F
+    _out[..., 2] = _tmp1 + _tmp3 + x_F
+    _out[..., 3] = _tmp4 + _tmp5 + y_F
+    _out[..., 4] = _tmp13
+    _out[..., 5] = _tmp14
+    _out[..., 6] = _tmp13 - _tmp15*_tmp4 - _tmp16*_tmp5
+    _out[..., 7] = _tmp1*_tmp15 + _tmp14 + _tmp16*_tmp3
+    # Total ops: 45
+    return _out
 
 
-def _task_decoupling_single(q, eta, p):
+def _task_decoupling_single(_q, _eta, _p):
     """task_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    _, _, phi, th1, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _tmp0 = math.cos(phi)
-    _tmp1 = (1/2)*_tmp0
-    _tmp2 = math.sin(phi)
-    _tmp3 = 1/b
-    _tmp4 = _tmp3*l
-    _tmp5 = _tmp2*_tmp4
-    _tmp6 = _tmp1 + _tmp5
-    _tmp7 = (1/2)*_tmp2
-    _tmp8 = _tmp0*_tmp4
-    _tmp9 = _tmp7 + _tmp8
-    _tmp10 = phi + th1
-    _tmp11 = l1*math.sin(_tmp10)
-    _tmp12 = _tmp10 + th2
-    _tmp13 = l2*math.sin(_tmp12)
-    _tmp14 = _tmp11*_tmp3 + _tmp13*_tmp3
-    _tmp15 = l1*math.cos(_tmp10)
-    _tmp16 = l2*math.cos(_tmp12)
-    _tmp17 = _tmp15*_tmp3 + _tmp16*_tmp3
-    out = [[_tmp6*r, r*(_tmp1 - _tmp5), 0, 0, ], [r*(_tmp7 - _tmp8), _tmp9*r, 0, 0, ], [r*(_tmp14 + _tmp6), r*((1/2)*_tmp0 - _tmp14 - _tmp5), -_tmp11 - _tmp13, -_tmp13, ], [r*(-_tmp17 + (1/2)*_tmp2 - _tmp8), r*(_tmp17 + _tmp9), _tmp15 + _tmp16, _tmp16, ], ]
-    return out
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp4 = r/b
+    _tmp5 = _tmp4*l
+    _tmp6 = _tmp3*_tmp5
+    _tmp7 = _tmp2 + _tmp6
+    _tmp8 = _tmp1*_tmp3
+    _tmp9 = _tmp0*_tmp5
+    _tmp10 = _tmp8 + _tmp9
+    _tmp11 = phi + th1
+    _tmp12 = l1*math.sin(_tmp11)
+    _tmp13 = _tmp11 + th2
+    _tmp14 = l2*math.sin(_tmp13)
+    _tmp15 = _tmp12*_tmp4 + _tmp14*_tmp4
+    _tmp16 = l1*math.cos(_tmp11)
+    _tmp17 = l2*math.cos(_tmp13)
+    _tmp18 = _tmp16*_tmp4 + _tmp17*_tmp4
+    _out = [[_tmp7, _tmp2 - _tmp6, 0, 0, ], [_tmp8 - _tmp9, _tmp10, 0, 0, ], [_tmp15 + _tmp7, (1/2)*_tmp0*r - _tmp15 - _tmp6, -_tmp12 - _tmp14, -_tmp14, ], [-_tmp18 + (1/2)*_tmp3*r - _tmp9, _tmp10 + _tmp18, _tmp16 + _tmp17, _tmp17, ], ]
+    return _out
 
 
 def task_decoupling(q, eta, p):
@@ -2059,95 +1758,84 @@ def task_decoupling(q, eta, p):
 
     Returns shape (..., 4, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, th1, th2, = _split(q)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
-    # Intermediate terms (18)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
+    # Intermediate terms (19)
     _tmp0 = np.cos(phi)
-    _tmp1 = (1/2)*_tmp0
-    _tmp2 = np.sin(phi)
-    _tmp3 = 1/b
-    _tmp4 = _tmp3*l
-    _tmp5 = _tmp2*_tmp4
-    _tmp6 = _tmp1 + _tmp5
-    _tmp7 = (1/2)*_tmp2
-    _tmp8 = _tmp0*_tmp4
-    _tmp9 = _tmp7 + _tmp8
-    _tmp10 = phi + th1
-    _tmp11 = l1*np.sin(_tmp10)
-    _tmp12 = _tmp10 + th2
-    _tmp13 = l2*np.sin(_tmp12)
-    _tmp14 = _tmp11*_tmp3 + _tmp13*_tmp3
-    _tmp15 = l1*np.cos(_tmp10)
-    _tmp16 = l2*np.cos(_tmp12)
-    _tmp17 = _tmp15*_tmp3 + _tmp16*_tmp3
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = np.sin(phi)
+    _tmp4 = r/b
+    _tmp5 = _tmp4*l
+    _tmp6 = _tmp3*_tmp5
+    _tmp7 = _tmp2 + _tmp6
+    _tmp8 = _tmp1*_tmp3
+    _tmp9 = _tmp0*_tmp5
+    _tmp10 = _tmp8 + _tmp9
+    _tmp11 = phi + th1
+    _tmp12 = l1*np.sin(_tmp11)
+    _tmp13 = _tmp11 + th2
+    _tmp14 = l2*np.sin(_tmp13)
+    _tmp15 = _tmp12*_tmp4 + _tmp14*_tmp4
+    _tmp16 = l1*np.cos(_tmp11)
+    _tmp17 = l2*np.cos(_tmp13)
+    _tmp18 = _tmp16*_tmp4 + _tmp17*_tmp4
     # Outputs
-    out = np.zeros(_batch + (4, 4))
-    out[..., 0, 0] = _tmp6*r
-    out[..., 0, 1] = r*(_tmp1 - _tmp5)
-    out[..., 1, 0] = r*(_tmp7 - _tmp8)
-    out[..., 1, 1] = _tmp9*r
-    out[..., 2, 0] = r*(_tmp14 + _tmp6)
-    out[..., 2, 1] = r*((1/2)*_tmp0 - _tmp14 - _tmp5)
-    out[..., 2, 2] = -_tmp11 - _tmp13
-    out[..., 2, 3] = -_tmp13
-    out[..., 3, 0] = r*(-_tmp17 + (1/2)*_tmp2 - _tmp8)
-    out[..., 3, 1] = r*(_tmp17 + _tmp9)
-    out[..., 3, 2] = _tmp15 + _tmp16
-    out[..., 3, 3] = _tmp16
-    # Total ops: 48
-    return out
+    _out = np.zeros(_batch + (4, 4))
+    _out[..., 0, 0] = _tmp7
+    _out[..., 0, 1] = _tmp2 - _tmp6
+    _out[..., 1, 0] = _tmp8 - _tmp9
+    _out[..., 1, 1] = _tmp10
+    _out[..., 2, 0] = _tmp15 + _tmp7
+    _out[..., 2, 1] = (1/2)*_tmp0*r - _tmp15 - _tmp6
+    _out[..., 2, 2] = -_tmp12 - _tmp14
+    _out[..., 2, 3] = -_tmp14
+    _out[..., 3, 0] = -_tmp18 + (1/2)*_tmp3*r - _tmp9
+    _out[..., 3, 1] = _tmp10 + _tmp18
+    _out[..., 3, 2] = _tmp16 + _tmp17
+    _out[..., 3, 3] = _tmp17
+    # Total ops: 43
+    return _out
 
 
-def _task_drift_single(q, eta, p):
+def _task_drift_single(_q, _eta, _p):
     """task_drift for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
-    _tmp0 = 1/b
-    _tmp1 = _tmp0*theta_l_dot
-    _tmp2 = r**2
+    _, _, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _tmp0 = theta_l_dot**2
+    _tmp1 = theta_r_dot**2
+    _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
-    _tmp4 = (1/2)*_tmp3
-    _tmp5 = _tmp4*theta_l_dot
-    _tmp6 = _tmp4*theta_r_dot
+    _tmp4 = r**2
+    _tmp5 = 1/b
+    _tmp6 = (1/2)*_tmp4*_tmp5
     _tmp7 = math.cos(phi)
-    _tmp8 = _tmp0*theta_r_dot
-    _tmp9 = _tmp7*_tmp8*l
-    _tmp10 = _tmp0*_tmp7*l*theta_l_dot - _tmp5 - _tmp6 - _tmp9
-    _tmp11 = (1/2)*_tmp7
-    _tmp12 = _tmp3*l
-    _tmp13 = _tmp12*_tmp8
-    _tmp14 = _tmp1*_tmp12 + _tmp11*theta_l_dot + _tmp11*theta_r_dot - _tmp13
-    _tmp15 = phi + th1
-    _tmp16 = _tmp15 + th2
-    _tmp17 = math.cos(_tmp16)
-    _tmp18 = _tmp17*l2
-    _tmp19 = _tmp8*r
-    _tmp20 = -_tmp0*_tmp17*l2*r*theta_l_dot + _tmp18*_tmp19 + _tmp18*th1_dot + _tmp18*th2_dot
-    _tmp21 = math.cos(_tmp15)
-    _tmp22 = l1*th1_dot
-    _tmp23 = -_tmp0*_tmp21*l1*r*theta_l_dot + _tmp19*_tmp21*l1 + _tmp20 + _tmp21*_tmp22
-    _tmp24 = r*(_tmp0*_tmp7*l*r*theta_l_dot - _tmp23 - _tmp5*r - _tmp6*r - _tmp9*r)
-    _tmp25 = math.sin(_tmp16)
-    _tmp26 = _tmp25*l2
-    _tmp27 = -_tmp0*_tmp25*l2*r*theta_l_dot + _tmp19*_tmp26 + _tmp26*th1_dot + _tmp26*th2_dot
-    _tmp28 = math.sin(_tmp15)
-    _tmp29 = -_tmp0*_tmp28*l1*r*theta_l_dot + _tmp19*_tmp28*l1 + _tmp22*_tmp28 + _tmp27
-    _tmp30 = r*(_tmp0*_tmp3*l*r*theta_l_dot - _tmp13*r - _tmp29 + (1/2)*_tmp7*r*theta_l_dot + (1/2)*_tmp7*r*theta_r_dot)
-    out = [_tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2, _tmp0*_tmp14*_tmp2*theta_r_dot - _tmp1*_tmp14*_tmp2, -_tmp1*_tmp24 - _tmp20*th2_dot - _tmp23*th1_dot + _tmp24*_tmp8, -_tmp1*_tmp30 - _tmp27*th2_dot - _tmp29*th1_dot + _tmp30*_tmp8, ]
-    return out
+    _tmp8 = 1/b**2
+    _tmp9 = _tmp4*_tmp8
+    _tmp10 = _tmp9*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)
+    _tmp11 = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6
+    _tmp12 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7
+    _tmp13 = phi + th1
+    _tmp14 = 2*_tmp5*r*theta_r_dot
+    _tmp15 = _tmp0*_tmp9 + _tmp1*_tmp9 + _tmp14*th1_dot - 2*_tmp4*_tmp8*theta_l_dot*theta_r_dot - 2*_tmp5*r*th1_dot*theta_l_dot + th1_dot**2
+    _tmp16 = -_tmp15*l1
+    _tmp17 = _tmp13 + th2
+    _tmp18 = l2*(-_tmp14*th2_dot - _tmp15 + 2*_tmp5*r*th2_dot*theta_l_dot - 2*th1_dot*th2_dot - th2_dot**2)
+    _out = [_tmp11, _tmp12, _tmp11 + _tmp16*math.cos(_tmp13) + _tmp18*math.cos(_tmp17), _tmp12 + _tmp16*math.sin(_tmp13) + _tmp18*math.sin(_tmp17), ]
+    return _out
 
 
 def task_drift(q, eta, p):
@@ -2155,69 +1843,57 @@ def task_drift(q, eta, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_drift_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
-    # Intermediate terms (31)
-    _tmp0 = 1/b
-    _tmp1 = _tmp0*theta_l_dot
-    _tmp2 = r**2
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
+    # Intermediate terms (19)
+    _tmp0 = theta_l_dot**2
+    _tmp1 = theta_r_dot**2
+    _tmp2 = _tmp0 - _tmp1
     _tmp3 = np.sin(phi)
-    _tmp4 = (1/2)*_tmp3
-    _tmp5 = _tmp4*theta_l_dot
-    _tmp6 = _tmp4*theta_r_dot
+    _tmp4 = r**2
+    _tmp5 = 1/b
+    _tmp6 = (1/2)*_tmp4*_tmp5
     _tmp7 = np.cos(phi)
-    _tmp8 = _tmp0*theta_r_dot
-    _tmp9 = _tmp7*_tmp8*l
-    _tmp10 = _tmp0*_tmp7*l*theta_l_dot - _tmp5 - _tmp6 - _tmp9
-    _tmp11 = (1/2)*_tmp7
-    _tmp12 = _tmp3*l
-    _tmp13 = _tmp12*_tmp8
-    _tmp14 = _tmp1*_tmp12 + _tmp11*theta_l_dot + _tmp11*theta_r_dot - _tmp13
-    _tmp15 = phi + th1
-    _tmp16 = _tmp15 + th2
-    _tmp17 = np.cos(_tmp16)
-    _tmp18 = _tmp17*l2
-    _tmp19 = _tmp8*r
-    _tmp20 = -_tmp0*_tmp17*l2*r*theta_l_dot + _tmp18*_tmp19 + _tmp18*th1_dot + _tmp18*th2_dot
-    _tmp21 = np.cos(_tmp15)
-    _tmp22 = l1*th1_dot
-    _tmp23 = -_tmp0*_tmp21*l1*r*theta_l_dot + _tmp19*_tmp21*l1 + _tmp20 + _tmp21*_tmp22
-    _tmp24 = r*(_tmp0*_tmp7*l*r*theta_l_dot - _tmp23 - _tmp5*r - _tmp6*r - _tmp9*r)
-    _tmp25 = np.sin(_tmp16)
-    _tmp26 = _tmp25*l2
-    _tmp27 = -_tmp0*_tmp25*l2*r*theta_l_dot + _tmp19*_tmp26 + _tmp26*th1_dot + _tmp26*th2_dot
-    _tmp28 = np.sin(_tmp15)
-    _tmp29 = -_tmp0*_tmp28*l1*r*theta_l_dot + _tmp19*_tmp28*l1 + _tmp22*_tmp28 + _tmp27
-    _tmp30 = r*(_tmp0*_tmp3*l*r*theta_l_dot - _tmp13*r - _tmp29 + (1/2)*_tmp7*r*theta_l_dot + (1/2)*_tmp7*r*theta_r_dot)
+    _tmp8 = 1/b**2
+    _tmp9 = _tmp4*_tmp8
+    _tmp10 = _tmp9*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)
+    _tmp11 = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6
+    _tmp12 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7
+    _tmp13 = phi + th1
+    _tmp14 = 2*_tmp5*r*theta_r_dot
+    _tmp15 = _tmp0*_tmp9 + _tmp1*_tmp9 + _tmp14*th1_dot - 2*_tmp4*_tmp8*theta_l_dot*theta_r_dot - 2*_tmp5*r*th1_dot*theta_l_dot + th1_dot**2
+    _tmp16 = -_tmp15*l1
+    _tmp17 = _tmp13 + th2
+    _tmp18 = l2*(-_tmp14*th2_dot - _tmp15 + 2*_tmp5*r*th2_dot*theta_l_dot - 2*th1_dot*th2_dot - th2_dot**2)
     # Outputs
-    out = np.zeros(_batch + (4,))
-    out[..., 0] = _tmp0*_tmp10*_tmp2*theta_r_dot - _tmp1*_tmp10*_tmp2
-    out[..., 1] = _tmp0*_tmp14*_tmp2*theta_r_dot - _tmp1*_tmp14*_tmp2
-    out[..., 2] = -_tmp1*_tmp24 - _tmp20*th2_dot - _tmp23*th1_dot + _tmp24*_tmp8
-    out[..., 3] = -_tmp1*_tmp30 - _tmp27*th2_dot - _tmp29*th1_dot + _tmp30*_tmp8
-    # Total ops: 130
-    return out
+    _out = np.zeros(_batch + (4,))
+    _out[..., 0] = _tmp11
+    _out[..., 1] = _tmp12
+    _out[..., 2] = _tmp11 + _tmp16*np.cos(_tmp13) + _tmp18*np.cos(_tmp17)
+    _out[..., 3] = _tmp12 + _tmp16*np.sin(_tmp13) + _tmp18*np.sin(_tmp17)
+    # Total ops: 75
+    return _out
 
 
-def _task_det_decoupling_single(q, eta, p):
+def _task_det_decoupling_single(_q, _eta, _p):
     """task_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, th2, = q
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
-    out = [l*l1*l2*r**2*math.sin(th2)/b, ]
-    return out
+    _, _, _, _, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _out = [l*l1*l2*r**2*math.sin(th2)/b, ]
+    return _out
 
 
 def task_det_decoupling(q, eta, p):
@@ -2225,34 +1901,34 @@ def task_det_decoupling(q, eta, p):
 
     Returns shape (...).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_det_decoupling_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res[0], dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, th2, = _split(q)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, th2, = _split(_q)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (1,))
-    out[..., 0] = l*l1*l2*r**2*np.sin(th2)/b
+    _out = np.zeros(_batch + (1,))
+    _out[..., 0] = l*l1*l2*r**2*np.sin(th2)/b
     # Total ops: 7
-    return out[..., 0]
+    return _out[..., 0]
 
 
-def _task_det_factors_single(q, eta, p):
+def _task_det_factors_single(_q, _eta, _p):
     """task_det_factors for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, th2, = q
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
-    out = [l, l1, l2, math.sin(th2), r, b, ]
-    return out
+    _, _, _, _, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _out = [l, l1, l2, math.sin(th2), r, b, ]
+    return _out
 
 
 def task_det_factors(q, eta, p):
@@ -2260,38 +1936,38 @@ def task_det_factors(q, eta, p):
 
     Returns shape (..., 6).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_det_factors_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, th2, = _split(q)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, th2, = _split(_q)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (6,))
-    out[..., 0] = l
-    out[..., 1] = l1
-    out[..., 2] = l2
-    out[..., 3] = np.sin(th2)
-    out[..., 4] = r
-    out[..., 5] = b
+    _out = np.zeros(_batch + (6,))
+    _out[..., 0] = l
+    _out[..., 1] = l1
+    _out[..., 2] = l2
+    _out[..., 3] = np.sin(th2)
+    _out[..., 4] = r
+    _out[..., 5] = b
     # Total ops: 1
-    return out
+    return _out
 
 
-def _task_det_factors_D_q_single(q, eta, p):
+def _task_det_factors_D_q_single(_q, _eta, _p):
     """task_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, _, th2, = q
-    out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, math.cos(th2), ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], ]
-    return out
+    _, _, _, _, th2, = _q
+    _out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, math.cos(th2), ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], ]
+    return _out
 
 
 def task_det_factors_D_q(q, eta, p):
@@ -2299,81 +1975,77 @@ def task_det_factors_D_q(q, eta, p):
 
     Returns shape (..., 6, 5).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_det_factors_D_q_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, _, _, th2, = _split(q)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, _, _, th2, = _split(_q)
     # Intermediate terms (0)
     # Outputs
-    out = np.zeros(_batch + (6, 5))
-    out[..., 3, 4] = np.cos(th2)
+    _out = np.zeros(_batch + (6, 5))
+    _out[..., 3, 4] = np.cos(th2)
     # Total ops: 1
-    return out
+    return _out
 
 
-def _task_tracking_terms_single(q, eta, p):
+def _task_tracking_terms_single(_q, _eta, _p):
     """task_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x_F, y_F, phi, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = p
+    x_F, y_F, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(_tmp0)
     _tmp2 = _tmp0 + th2
     _tmp3 = l2*math.cos(_tmp2)
     _tmp4 = _tmp1 + _tmp3
-    _tmp5 = math.sin(_tmp0)
-    _tmp6 = _tmp5*l1
-    _tmp7 = math.sin(_tmp2)
-    _tmp8 = _tmp7*l2
-    _tmp9 = _tmp6 + _tmp8
-    _tmp10 = math.cos(phi)
-    _tmp11 = (1/2)*_tmp10
-    _tmp12 = math.sin(phi)
-    _tmp13 = 1/b
-    _tmp14 = _tmp13*l
-    _tmp15 = _tmp12*_tmp14
-    _tmp16 = _tmp15*theta_r_dot
-    _tmp17 = _tmp11*theta_l_dot + _tmp11*theta_r_dot + _tmp15*theta_l_dot - _tmp16
-    _tmp18 = (1/2)*_tmp12
-    _tmp19 = _tmp18*theta_l_dot
-    _tmp20 = _tmp18*theta_r_dot
-    _tmp21 = _tmp10*_tmp14
-    _tmp22 = _tmp21*theta_r_dot
-    _tmp23 = _tmp21*theta_l_dot
-    _tmp24 = _tmp19 + _tmp20 + _tmp22 - _tmp23
-    _tmp25 = _tmp13*_tmp6
-    _tmp26 = r*theta_r_dot
-    _tmp27 = _tmp13*_tmp8
-    _tmp28 = -_tmp13*_tmp7*l2*r*theta_l_dot + _tmp26*_tmp27 + _tmp8*th1_dot + _tmp8*th2_dot
-    _tmp29 = -_tmp13*_tmp5*l1*r*theta_l_dot + _tmp25*_tmp26 + _tmp28 + _tmp6*th1_dot
-    _tmp30 = (1/2)*_tmp10*r*theta_l_dot + (1/2)*_tmp10*r*theta_r_dot + _tmp12*_tmp13*l*r*theta_l_dot - _tmp16*r - _tmp29
-    _tmp31 = _tmp1*_tmp13
-    _tmp32 = r*theta_l_dot
-    _tmp33 = _tmp13*_tmp3
-    _tmp34 = _tmp26*_tmp33 + _tmp3*th1_dot + _tmp3*th2_dot - _tmp32*_tmp33
-    _tmp35 = _tmp1*th1_dot + _tmp26*_tmp31 - _tmp31*_tmp32 + _tmp34
-    _tmp36 = _tmp19*r + _tmp20*r + _tmp22*r - _tmp23*r + _tmp35
-    _tmp37 = _tmp11 + _tmp15
-    _tmp38 = _tmp18 + _tmp21
-    _tmp39 = _tmp25 + _tmp27
-    _tmp40 = _tmp31 + _tmp33
-    _tmp41 = -_tmp24
-    _tmp42 = r**2
-    _tmp43 = _tmp13*_tmp42
-    _tmp44 = _tmp13*r
-    _tmp45 = -_tmp36*_tmp44
-    _tmp46 = _tmp30*_tmp44
-    out = [x_F, y_F, _tmp4 + x_F, _tmp9 + y_F, _tmp17*r, _tmp24*r, _tmp30, _tmp36, _tmp37*r, r*(_tmp11 - _tmp15), 0, 0, r*(_tmp18 - _tmp21), _tmp38*r, 0, 0, r*(_tmp37 + _tmp39), r*((1/2)*_tmp10 - _tmp15 - _tmp39), -_tmp9, -_tmp8, r*((1/2)*_tmp12 - _tmp21 - _tmp40), r*(_tmp38 + _tmp40), _tmp4, _tmp3, _tmp13*_tmp41*_tmp42*theta_r_dot - _tmp41*_tmp43*theta_l_dot, _tmp13*_tmp17*_tmp42*theta_r_dot - _tmp17*_tmp43*theta_l_dot, -_tmp34*th2_dot - _tmp35*th1_dot - _tmp45*theta_l_dot + _tmp45*theta_r_dot, -_tmp28*th2_dot - _tmp29*th1_dot - _tmp46*theta_l_dot + _tmp46*theta_r_dot, l, l1, l2, math.sin(th2), r, b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, math.cos(th2), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, ]
-    return out
+    _tmp5 = l1*math.sin(_tmp0)
+    _tmp6 = l2*math.sin(_tmp2)
+    _tmp7 = _tmp5 + _tmp6
+    _tmp8 = theta_l_dot + theta_r_dot
+    _tmp9 = math.cos(phi)
+    _tmp10 = (1/2)*r
+    _tmp11 = _tmp10*_tmp9
+    _tmp12 = theta_l_dot - theta_r_dot
+    _tmp13 = math.sin(phi)
+    _tmp14 = 1/b
+    _tmp15 = _tmp14*r
+    _tmp16 = _tmp15*l
+    _tmp17 = _tmp13*_tmp16
+    _tmp18 = _tmp11*_tmp8 + _tmp12*_tmp17
+    _tmp19 = _tmp10*_tmp13
+    _tmp20 = _tmp16*_tmp9
+    _tmp21 = -_tmp12*_tmp20 + _tmp19*_tmp8
+    _tmp22 = _tmp15*theta_r_dot
+    _tmp23 = -_tmp14*r*theta_l_dot + _tmp22 + th1_dot
+    _tmp24 = _tmp23 + th2_dot
+    _tmp25 = _tmp11 + _tmp17
+    _tmp26 = _tmp19 + _tmp20
+    _tmp27 = _tmp15*_tmp5 + _tmp15*_tmp6
+    _tmp28 = _tmp1*_tmp15 + _tmp15*_tmp3
+    _tmp29 = theta_l_dot**2
+    _tmp30 = theta_r_dot**2
+    _tmp31 = _tmp29 - _tmp30
+    _tmp32 = r**2
+    _tmp33 = (1/2)*_tmp14*_tmp32
+    _tmp34 = 1/b**2
+    _tmp35 = _tmp32*_tmp34
+    _tmp36 = _tmp35*l*(-_tmp29 - _tmp30 + 2*theta_l_dot*theta_r_dot)
+    _tmp37 = _tmp13*_tmp31*_tmp33 + _tmp36*_tmp9
+    _tmp38 = _tmp13*_tmp36 - _tmp31*_tmp33*_tmp9
+    _tmp39 = 2*th1_dot
+    _tmp40 = -2*_tmp14*r*th1_dot*theta_l_dot + _tmp22*_tmp39 + _tmp29*_tmp35 + _tmp30*_tmp35 - 2*_tmp32*_tmp34*theta_l_dot*theta_r_dot + th1_dot**2
+    _tmp41 = -_tmp40
+    _tmp42 = 2*_tmp14*r*th2_dot*theta_l_dot - 2*_tmp22*th2_dot - _tmp39*th2_dot - _tmp40 - th2_dot**2
+    _out = [x_F, y_F, _tmp4 + x_F, _tmp7 + y_F, _tmp18, _tmp21, _tmp18 - _tmp23*_tmp5 - _tmp24*_tmp6, _tmp1*_tmp23 + _tmp21 + _tmp24*_tmp3, _tmp25, _tmp11 - _tmp17, 0, 0, _tmp19 - _tmp20, _tmp26, 0, 0, _tmp25 + _tmp27, -_tmp17 - _tmp27 + (1/2)*_tmp9*r, -_tmp7, -_tmp6, (1/2)*_tmp13*r - _tmp20 - _tmp28, _tmp26 + _tmp28, _tmp4, _tmp3, _tmp37, _tmp38, _tmp1*_tmp41 + _tmp3*_tmp42 + _tmp37, _tmp38 + _tmp41*_tmp5 + _tmp42*_tmp6, l, l1, l2, math.sin(th2), r, b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, math.cos(th2), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, ]
+    return _out
 
 
 def task_tracking_terms(q, eta, p):
@@ -2381,283 +2053,240 @@ def task_tracking_terms(q, eta, p):
 
     Returns shape (..., 64).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_tracking_terms_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_tracking_terms_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    x_F, y_F, phi, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(p)
-    # Intermediate terms (47)
+    _batch = _batch_shape(_q, _eta, _p)
+    x_F, y_F, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
+    # Intermediate terms (43)
     _tmp0 = phi + th1
     _tmp1 = l1*np.cos(_tmp0)
     _tmp2 = _tmp0 + th2
     _tmp3 = l2*np.cos(_tmp2)
     _tmp4 = _tmp1 + _tmp3
-    _tmp5 = np.sin(_tmp0)
-    _tmp6 = _tmp5*l1
-    _tmp7 = np.sin(_tmp2)
-    _tmp8 = _tmp7*l2
-    _tmp9 = _tmp6 + _tmp8
-    _tmp10 = np.cos(phi)
-    _tmp11 = (1/2)*_tmp10
-    _tmp12 = np.sin(phi)
-    _tmp13 = 1/b
-    _tmp14 = _tmp13*l
-    _tmp15 = _tmp12*_tmp14
-    _tmp16 = _tmp15*theta_r_dot
-    _tmp17 = _tmp11*theta_l_dot + _tmp11*theta_r_dot + _tmp15*theta_l_dot - _tmp16
-    _tmp18 = (1/2)*_tmp12
-    _tmp19 = _tmp18*theta_l_dot
-    _tmp20 = _tmp18*theta_r_dot
-    _tmp21 = _tmp10*_tmp14
-    _tmp22 = _tmp21*theta_r_dot
-    _tmp23 = _tmp21*theta_l_dot
-    _tmp24 = _tmp19 + _tmp20 + _tmp22 - _tmp23
-    _tmp25 = _tmp13*_tmp6
-    _tmp26 = r*theta_r_dot
-    _tmp27 = _tmp13*_tmp8
-    _tmp28 = -_tmp13*_tmp7*l2*r*theta_l_dot + _tmp26*_tmp27 + _tmp8*th1_dot + _tmp8*th2_dot
-    _tmp29 = -_tmp13*_tmp5*l1*r*theta_l_dot + _tmp25*_tmp26 + _tmp28 + _tmp6*th1_dot
-    _tmp30 = (1/2)*_tmp10*r*theta_l_dot + (1/2)*_tmp10*r*theta_r_dot + _tmp12*_tmp13*l*r*theta_l_dot - _tmp16*r - _tmp29
-    _tmp31 = _tmp1*_tmp13
-    _tmp32 = r*theta_l_dot
-    _tmp33 = _tmp13*_tmp3
-    _tmp34 = _tmp26*_tmp33 + _tmp3*th1_dot + _tmp3*th2_dot - _tmp32*_tmp33
-    _tmp35 = _tmp1*th1_dot + _tmp26*_tmp31 - _tmp31*_tmp32 + _tmp34
-    _tmp36 = _tmp19*r + _tmp20*r + _tmp22*r - _tmp23*r + _tmp35
-    _tmp37 = _tmp11 + _tmp15
-    _tmp38 = _tmp18 + _tmp21
-    _tmp39 = _tmp25 + _tmp27
-    _tmp40 = _tmp31 + _tmp33
-    _tmp41 = -_tmp24
-    _tmp42 = r**2
-    _tmp43 = _tmp13*_tmp42
-    _tmp44 = _tmp13*r
-    _tmp45 = -_tmp36*_tmp44
-    _tmp46 = _tmp30*_tmp44
+    _tmp5 = l1*np.sin(_tmp0)
+    _tmp6 = l2*np.sin(_tmp2)
+    _tmp7 = _tmp5 + _tmp6
+    _tmp8 = theta_l_dot + theta_r_dot
+    _tmp9 = np.cos(phi)
+    _tmp10 = (1/2)*r
+    _tmp11 = _tmp10*_tmp9
+    _tmp12 = theta_l_dot - theta_r_dot
+    _tmp13 = np.sin(phi)
+    _tmp14 = 1/b
+    _tmp15 = _tmp14*r
+    _tmp16 = _tmp15*l
+    _tmp17 = _tmp13*_tmp16
+    _tmp18 = _tmp11*_tmp8 + _tmp12*_tmp17
+    _tmp19 = _tmp10*_tmp13
+    _tmp20 = _tmp16*_tmp9
+    _tmp21 = -_tmp12*_tmp20 + _tmp19*_tmp8
+    _tmp22 = _tmp15*theta_r_dot
+    _tmp23 = -_tmp14*r*theta_l_dot + _tmp22 + th1_dot
+    _tmp24 = _tmp23 + th2_dot
+    _tmp25 = _tmp11 + _tmp17
+    _tmp26 = _tmp19 + _tmp20
+    _tmp27 = _tmp15*_tmp5 + _tmp15*_tmp6
+    _tmp28 = _tmp1*_tmp15 + _tmp15*_tmp3
+    _tmp29 = theta_l_dot**2
+    _tmp30 = theta_r_dot**2
+    _tmp31 = _tmp29 - _tmp30
+    _tmp32 = r**2
+    _tmp33 = (1/2)*_tmp14*_tmp32
+    _tmp34 = 1/b**2
+    _tmp35 = _tmp32*_tmp34
+    _tmp36 = _tmp35*l*(-_tmp29 - _tmp30 + 2*theta_l_dot*theta_r_dot)
+    _tmp37 = _tmp13*_tmp31*_tmp33 + _tmp36*_tmp9
+    _tmp38 = _tmp13*_tmp36 - _tmp31*_tmp33*_tmp9
+    _tmp39 = 2*th1_dot
+    _tmp40 = -2*_tmp14*r*th1_dot*theta_l_dot + _tmp22*_tmp39 + _tmp29*_tmp35 + _tmp30*_tmp35 - 2*_tmp32*_tmp34*theta_l_dot*theta_r_dot + th1_dot**2
+    _tmp41 = -_tmp40
+    _tmp42 = 2*_tmp14*r*th2_dot*theta_l_dot - 2*_tmp22*th2_dot - _tmp39*th2_dot - _tmp40 - th2_dot**2
     # Outputs
-    out = np.zeros(_batch + (64,))
-    out[..., 0] = x_F
-    out[..., 1] = y_F
-    out[..., 2] = _tmp4 + x_F
-    out[..., 3] = _tmp9 + y_F
-    out[..., 4] = _tmp17*r
-    out[..., 5] = _tmp24*r
-    out[..., 6] = _tmp30
-    out[..., 7] = _tmp36
-    out[..., 8] = _tmp37*r
-    out[..., 9] = r*(_tmp11 - _tmp15)
-    out[..., 12] = r*(_tmp18 - _tmp21)
-    out[..., 13] = _tmp38*r
-    out[..., 16] = r*(_tmp37 + _tmp39)
-    out[..., 17] = r*((1/2)*_tmp10 - _tmp15 - _tmp39)
-    out[..., 18] = -_tmp9
-    out[..., 19] = -_tmp8
-    out[..., 20] = r*((1/2)*_tmp12 - _tmp21 - _tmp40)
-    out[..., 21] = r*(_tmp38 + _tmp40)
-    out[..., 22] = _tmp4
-    out[..., 23] = _tmp3
-    out[..., 24] = _tmp13*_tmp41*_tmp42*theta_r_dot - _tmp41*_tmp43*theta_l_dot
-    out[..., 25] = _tmp13*_tmp17*_tmp42*theta_r_dot - _tmp17*_tmp43*theta_l_dot
-    out[..., 26] = -_tmp34*th2_dot - _tmp35*th1_dot - _tmp45*theta_l_dot + _tmp45*theta_r_dot
-    out[..., 27] = -_tmp28*th2_dot - _tmp29*th1_dot - _tmp46*theta_l_dot + _tmp46*theta_r_dot
-    out[..., 28] = l
-    out[..., 29] = l1
-    out[..., 30] = l2
-    out[..., 31] = np.sin(th2)
-    out[..., 32] = r
-    out[..., 33] = b
-    out[..., 53] = np.cos(th2)
-    # Total ops: 158
-    return out
+    _out = np.zeros(_batch + (64,))
+    _out[..., 0] = x_F
+    _out[..., 1] = y_F
+    _out[..., 2] = _tmp4 + x_F
+    _out[..., 3] = _tmp7 + y_F
+    _out[..., 4] = _tmp18
+    _out[..., 5] = _tmp21
+    _out[..., 6] = _tmp18 - _tmp23*_tmp5 - _tmp24*_tmp6
+    _out[..., 7] = _tmp1*_tmp23 + _tmp21 + _tmp24*_tmp3
+    _out[..., 8] = _tmp25
+    _out[..., 9] = _tmp11 - _tmp17
+    _out[..., 12] = _tmp19 - _tmp20
+    _out[..., 13] = _tmp26
+    _out[..., 16] = _tmp25 + _tmp27
+    _out[..., 17] = -_tmp17 - _tmp27 + (1/2)*_tmp9*r
+    _out[..., 18] = -_tmp7
+    _out[..., 19] = -_tmp6
+    _out[..., 20] = (1/2)*_tmp13*r - _tmp20 - _tmp28
+    _out[..., 21] = _tmp26 + _tmp28
+    _out[..., 22] = _tmp4
+    _out[..., 23] = _tmp3
+    _out[..., 24] = _tmp37
+    _out[..., 25] = _tmp38
+    _out[..., 26] = _tmp1*_tmp41 + _tmp3*_tmp42 + _tmp37
+    _out[..., 27] = _tmp38 + _tmp41*_tmp5 + _tmp42*_tmp6
+    _out[..., 28] = l
+    _out[..., 29] = l1
+    _out[..., 30] = l2
+    _out[..., 31] = np.sin(th2)
+    _out[..., 32] = r
+    _out[..., 33] = b
+    _out[..., 53] = np.cos(th2)
+    # Total ops: 132
+    return _out
 
 
-def _task_linearizing_torque_single(q, eta, v, p):
+def _task_linearizing_torque_single(_q, _eta, _v, _p):
     """task_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = p
+    _, _, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = math.cos(phi)
-    _tmp1 = (1/2)*_tmp0
-    _tmp2 = math.sin(phi)
-    _tmp3 = 1/b
-    _tmp4 = _tmp3*l
-    _tmp5 = _tmp2*_tmp4
-    _tmp6 = _tmp1 + _tmp5
-    _tmp7 = (1/2)*_tmp2
-    _tmp8 = _tmp0*_tmp4
-    _tmp9 = _tmp7 + _tmp8
-    _tmp10 = phi + th1
-    _tmp11 = math.sin(_tmp10)
-    _tmp12 = _tmp11*l1
-    _tmp13 = _tmp12*_tmp3
-    _tmp14 = _tmp10 + th2
-    _tmp15 = math.sin(_tmp14)
-    _tmp16 = _tmp15*l2
-    _tmp17 = _tmp16*_tmp3
-    _tmp18 = _tmp13 + _tmp17
-    _tmp19 = math.cos(_tmp10)
-    _tmp20 = _tmp19*l1
-    _tmp21 = _tmp20*_tmp3
-    _tmp22 = math.cos(_tmp14)
-    _tmp23 = _tmp22*l2
-    _tmp24 = _tmp23*_tmp3
-    _tmp25 = _tmp21 + _tmp24
-    _tmp26 = _tmp7*theta_l_dot
-    _tmp27 = _tmp7*theta_r_dot
-    _tmp28 = _tmp8*theta_r_dot
-    _tmp29 = _tmp0*_tmp3*l*theta_l_dot - _tmp26 - _tmp27 - _tmp28
-    _tmp30 = r**2
-    _tmp31 = _tmp3*_tmp30
-    _tmp32 = _tmp5*theta_r_dot
-    _tmp33 = _tmp1*theta_l_dot + _tmp1*theta_r_dot - _tmp32 + _tmp5*theta_l_dot
-    _tmp34 = r*theta_r_dot
-    _tmp35 = -_tmp22*_tmp3*l2*r*theta_l_dot + _tmp23*th1_dot + _tmp23*th2_dot + _tmp24*_tmp34
-    _tmp36 = -_tmp19*_tmp3*l1*r*theta_l_dot + _tmp20*th1_dot + _tmp21*_tmp34 + _tmp35
-    _tmp37 = _tmp3*r
-    _tmp38 = _tmp37*(_tmp0*_tmp3*l*r*theta_l_dot - _tmp26*r - _tmp27*r - _tmp28*r - _tmp36)
-    _tmp39 = -_tmp15*_tmp3*l2*r*theta_l_dot + _tmp16*th1_dot + _tmp16*th2_dot + _tmp17*_tmp34
-    _tmp40 = -_tmp11*_tmp3*l1*r*theta_l_dot + _tmp12*th1_dot + _tmp13*_tmp34 + _tmp39
-    _tmp41 = _tmp37*((1/2)*_tmp0*r*theta_l_dot + (1/2)*_tmp0*r*theta_r_dot + _tmp2*_tmp3*l*r*theta_l_dot - _tmp32*r - _tmp40)
-    _tmp42 = math.sin(th1)
-    _tmp43 = _tmp3*_tmp42
-    _tmp44 = l1*m2
-    _tmp45 = _tmp43*_tmp44
-    _tmp46 = lc1*m1
-    _tmp47 = _tmp43*_tmp46
-    _tmp48 = th1 + th2
-    _tmp49 = math.sin(_tmp48)
-    _tmp50 = lc2*m2
-    _tmp51 = _tmp49*_tmp50
-    _tmp52 = _tmp3*_tmp51
-    _tmp53 = 1/b**2
-    _tmp54 = _tmp53*m0
-    _tmp55 = _tmp53*l**2
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp4 = 1/b
+    _tmp5 = _tmp4*r
+    _tmp6 = _tmp5*l
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = _tmp2 + _tmp7
+    _tmp9 = _tmp1*_tmp3
+    _tmp10 = _tmp0*_tmp6
+    _tmp11 = _tmp10 + _tmp9
+    _tmp12 = phi + th1
+    _tmp13 = l1*math.sin(_tmp12)
+    _tmp14 = _tmp12 + th2
+    _tmp15 = l2*math.sin(_tmp14)
+    _tmp16 = _tmp13*_tmp5 + _tmp15*_tmp5
+    _tmp17 = l1*math.cos(_tmp12)
+    _tmp18 = l2*math.cos(_tmp14)
+    _tmp19 = _tmp17*_tmp5 + _tmp18*_tmp5
+    _tmp20 = theta_l_dot**2
+    _tmp21 = theta_r_dot**2
+    _tmp22 = _tmp20 - _tmp21
+    _tmp23 = r**2
+    _tmp24 = _tmp23*_tmp4
+    _tmp25 = (1/2)*_tmp24
+    _tmp26 = 1/b**2
+    _tmp27 = _tmp23*_tmp26
+    _tmp28 = _tmp27*l
+    _tmp29 = _tmp28*(-_tmp20 - _tmp21 + 2*theta_l_dot*theta_r_dot)
+    _tmp30 = _tmp0*_tmp29 + _tmp22*_tmp25*_tmp3
+    _tmp31 = -_tmp0*_tmp22*_tmp25 + _tmp29*_tmp3
+    _tmp32 = th1_dot**2
+    _tmp33 = 2*theta_r_dot
+    _tmp34 = _tmp33*_tmp5
+    _tmp35 = _tmp34*th1_dot
+    _tmp36 = _tmp20*_tmp27
+    _tmp37 = _tmp21*_tmp27
+    _tmp38 = -2*_tmp23*_tmp26*theta_l_dot*theta_r_dot + _tmp32 + _tmp35 + _tmp36 + _tmp37 - 2*_tmp4*r*th1_dot*theta_l_dot
+    _tmp39 = -_tmp38
+    _tmp40 = th2_dot**2
+    _tmp41 = 2*th1_dot
+    _tmp42 = _tmp41*th2_dot
+    _tmp43 = _tmp34*th2_dot
+    _tmp44 = -_tmp38 + 2*_tmp4*r*th2_dot*theta_l_dot - _tmp40 - _tmp42 - _tmp43
+    _tmp45 = math.sin(th1)
+    _tmp46 = l1*m2
+    _tmp47 = _tmp46 + lc1*m1
+    _tmp48 = _tmp45*_tmp47
+    _tmp49 = _tmp24*_tmp48
+    _tmp50 = th1 + th2
+    _tmp51 = math.sin(_tmp50)
+    _tmp52 = lc2*m2
+    _tmp53 = _tmp51*_tmp52
+    _tmp54 = _tmp24*_tmp53
+    _tmp55 = _tmp26*l**2
     _tmp56 = lc1**2*m1
     _tmp57 = l1**2*m2
     _tmp58 = lc2**2*m2
-    _tmp59 = math.cos(th1)
-    _tmp60 = _tmp44*_tmp59
-    _tmp61 = 2*_tmp53
-    _tmp62 = _tmp61*l
-    _tmp63 = _tmp46*_tmp59
-    _tmp64 = math.cos(_tmp48)
-    _tmp65 = _tmp50*_tmp64
-    _tmp66 = _tmp50*l1*math.cos(th2)
+    _tmp59 = J0*_tmp26 + J1*_tmp26 + J2*_tmp26 + _tmp26*_tmp56 + _tmp26*_tmp57 + _tmp26*_tmp58 + _tmp26*d0**2*m0 + _tmp55*m1 + _tmp55*m2
+    _tmp60 = _tmp47*math.cos(th1)
+    _tmp61 = math.cos(_tmp50)
+    _tmp62 = l*m2
+    _tmp63 = _tmp62*lc2
+    _tmp64 = _tmp61*_tmp63
+    _tmp65 = _tmp46*lc2
+    _tmp66 = _tmp65*math.cos(th2)
     _tmp67 = 2*_tmp66
-    _tmp68 = J0*_tmp53 + J1*_tmp53 + J2*_tmp53 + _tmp53*_tmp56 + _tmp53*_tmp57 + _tmp53*_tmp58 + _tmp53*_tmp67 + _tmp54*d0**2 + _tmp55*m1 + _tmp55*m2 + _tmp60*_tmp62 + _tmp62*_tmp63 + _tmp62*_tmp65
-    _tmp69 = _tmp68 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp70 = _tmp30*(-_tmp68 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp71 = (1/2)*_tmp51
-    _tmp72 = (1/2)*_tmp42
-    _tmp73 = _tmp44*_tmp72
-    _tmp74 = _tmp46*_tmp72
-    _tmp75 = _tmp4*_tmp59
-    _tmp76 = _tmp3*_tmp66
-    _tmp77 = J2*_tmp3 + _tmp3*_tmp58 + _tmp4*_tmp65
-    _tmp78 = J1*_tmp3 + _tmp3*_tmp56 + _tmp3*_tmp57 + _tmp44*_tmp75 + _tmp46*_tmp75 + 2*_tmp76 + _tmp77
-    _tmp79 = -r*(_tmp71 + _tmp73 + _tmp74 + _tmp78)
-    _tmp80 = _tmp76 + _tmp77
-    _tmp81 = -r*(_tmp71 + _tmp80)
-    _tmp82 = -_tmp71
-    _tmp83 = r*(-_tmp73 - _tmp74 + _tmp78 + _tmp82)
-    _tmp84 = r*(_tmp80 + _tmp82)
-    _tmp85 = J2 + _tmp58
-    _tmp86 = _tmp66 + _tmp85
-    _tmp87 = th2_dot**2
-    _tmp88 = (1/2)*_tmp65
-    _tmp89 = _tmp4*_tmp51
-    _tmp90 = math.sin(th2)
-    _tmp91 = _tmp90*l1
-    _tmp92 = _tmp50*_tmp91
-    _tmp93 = _tmp3*_tmp92
-    _tmp94 = _tmp89 + _tmp93
-    _tmp95 = _tmp65*th2_dot
-    _tmp96 = 2*th2_dot
-    _tmp97 = _tmp89*_tmp96 + _tmp93*_tmp96
-    _tmp98 = th1_dot**2
-    _tmp99 = _tmp4*_tmp42
-    _tmp100 = _tmp44*_tmp99
-    _tmp101 = _tmp46*_tmp99
-    _tmp102 = (1/2)*_tmp59
-    _tmp103 = _tmp102*_tmp44
-    _tmp104 = _tmp102*_tmp46
-    _tmp105 = _tmp103 + _tmp104 + _tmp88
-    _tmp106 = theta_r_dot**2
-    _tmp107 = _tmp30*_tmp54*d0
-    _tmp108 = _tmp30*_tmp53
-    _tmp109 = _tmp108*l
-    _tmp110 = _tmp109*m1
-    _tmp111 = _tmp109*m2
-    _tmp112 = _tmp108*_tmp59
-    _tmp113 = _tmp112*_tmp44
-    _tmp114 = _tmp112*_tmp46
-    _tmp115 = _tmp108*_tmp65
-    _tmp116 = -_tmp107 - _tmp110 - _tmp111 - _tmp113 - _tmp114 - _tmp115
-    _tmp117 = _tmp37*th1_dot
-    _tmp118 = _tmp117*_tmp60
-    _tmp119 = _tmp117*_tmp63
-    _tmp120 = _tmp117*_tmp65
-    _tmp121 = _tmp37*_tmp95
-    _tmp122 = _tmp62*r
-    _tmp123 = _tmp122*th1_dot
-    _tmp124 = _tmp123*_tmp42
-    _tmp125 = _tmp124*_tmp44
-    _tmp126 = _tmp124*_tmp46
-    _tmp127 = _tmp123*_tmp51
-    _tmp128 = _tmp122*_tmp51*th2_dot
-    _tmp129 = _tmp92*th2_dot
-    _tmp130 = _tmp129*_tmp61*r
-    _tmp131 = _tmp125 + _tmp126 + _tmp127 + _tmp128 + _tmp130
-    _tmp132 = _tmp118 + _tmp119 + _tmp120 + _tmp121
-    _tmp133 = _tmp107*theta_r_dot + _tmp110*theta_r_dot + _tmp111*theta_r_dot + _tmp113*theta_r_dot + _tmp114*theta_r_dot + _tmp115*theta_r_dot
-    _tmp134 = theta_l_dot**2
-    _tmp135 = _tmp131 + _tmp132
-    _tmp136 = 2*theta_r_dot
-    _tmp137 = _tmp109*_tmp42
-    _tmp138 = _tmp137*_tmp44
-    _tmp139 = _tmp137*_tmp46
-    _tmp140 = _tmp109*_tmp51
-    _tmp141 = _tmp103*_tmp31 + _tmp104*_tmp31 + _tmp31*_tmp88
-    _tmp142 = _tmp117*_tmp91
-    _tmp143 = _tmp108*_tmp91
-    _tmp144 = _tmp109*_tmp49
-    _tmp145 = (1/2)*_tmp31*_tmp64
-    _tmp146 = _tmp143 + _tmp144
-    Phi = [[_tmp6*r, r*(_tmp1 - _tmp5), 0, 0, ], [r*(_tmp7 - _tmp8), _tmp9*r, 0, 0, ], [r*(_tmp18 + _tmp6), r*((1/2)*_tmp0 - _tmp18 - _tmp5), -_tmp12 - _tmp16, -_tmp16, ], [r*((1/2)*_tmp2 - _tmp25 - _tmp8), r*(_tmp25 + _tmp9), _tmp20 + _tmp23, _tmp23, ], ]
-    drift = [_tmp29*_tmp3*_tmp30*theta_r_dot - _tmp29*_tmp31*theta_l_dot, _tmp3*_tmp30*_tmp33*theta_r_dot - _tmp31*_tmp33*theta_l_dot, -_tmp35*th2_dot - _tmp36*th1_dot - _tmp38*theta_l_dot + _tmp38*theta_r_dot, -_tmp39*th2_dot - _tmp40*th1_dot - _tmp41*theta_l_dot + _tmp41*theta_r_dot, ]
-    Mr = [[_tmp30*(_tmp45 + _tmp47 + _tmp52 + _tmp69), _tmp70, _tmp79, _tmp81, ], [_tmp70, _tmp30*(-_tmp45 - _tmp47 - _tmp52 + _tmp69), _tmp83, _tmp84, ], [_tmp79, _tmp83, J1 + _tmp56 + _tmp57 + _tmp67 + _tmp85, _tmp86, ], [_tmp81, _tmp84, _tmp86, _tmp85, ], ]
-    Vr = [r*(_tmp106*_tmp116 + _tmp87*(-_tmp88 + _tmp94) + _tmp98*(_tmp100 + _tmp101 - _tmp105 + _tmp89) + th1_dot*(-_tmp95 + _tmp97) + theta_l_dot*(-_tmp125 - _tmp126 - _tmp127 - _tmp128 - _tmp130 + _tmp132 + _tmp133) + theta_r_dot*(-_tmp118 - _tmp119 - _tmp120 - _tmp121 + _tmp131)), r*(_tmp116*_tmp134 - _tmp135*theta_r_dot + _tmp87*(-_tmp88 - _tmp94) + _tmp98*(-_tmp100 - _tmp101 - _tmp105 - _tmp89) + th1_dot*(-_tmp95 - _tmp97) + theta_l_dot*(_tmp133 + _tmp135)), _tmp106*(_tmp138 + _tmp139 + _tmp140 + _tmp141) - _tmp129*_tmp136*_tmp37 + _tmp134*(-_tmp141 + _tmp30*_tmp42*_tmp53*l*l1*m2 + _tmp30*_tmp42*_tmp53*l*lc1*m1 + _tmp30*_tmp49*_tmp53*l*lc2*m2) - _tmp87*_tmp92 - _tmp92*_tmp96*th1_dot + theta_l_dot*(-_tmp136*_tmp138 - _tmp136*_tmp139 - _tmp136*_tmp140 + 2*_tmp3*_tmp90*l1*lc2*m2*r*th2_dot), _tmp50*(_tmp106*(_tmp145 + _tmp146) + _tmp134*(-_tmp145 + _tmp146) + _tmp136*_tmp142 + _tmp91*_tmp98 + theta_l_dot*(-_tmp136*_tmp143 - _tmp136*_tmp144 - 2*_tmp142)), ]
-    e = _sub(v, drift)
-    _a0_0 = Phi[0][0]
-    _a0_1 = Phi[0][1]
-    _a0_2 = Phi[0][2]
-    _a0_3 = Phi[0][3]
-    _b0_0 = e[0]
-    _a1_0 = Phi[1][0]
-    _a1_1 = Phi[1][1]
-    _a1_2 = Phi[1][2]
-    _a1_3 = Phi[1][3]
-    _b1_0 = e[1]
-    _a2_0 = Phi[2][0]
-    _a2_1 = Phi[2][1]
-    _a2_2 = Phi[2][2]
-    _a2_3 = Phi[2][3]
-    _b2_0 = e[2]
-    _a3_0 = Phi[3][0]
-    _a3_1 = Phi[3][1]
-    _a3_2 = Phi[3][2]
-    _a3_3 = Phi[3][3]
-    _b3_0 = e[3]
+    _tmp68 = 2*_tmp27*_tmp64 + _tmp27*_tmp67 + 2*_tmp28*_tmp60
+    _tmp69 = _tmp23*(_tmp59 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp68
+    _tmp70 = _tmp23*(-_tmp59 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp68
+    _tmp71 = _tmp1*_tmp48
+    _tmp72 = _tmp1*_tmp53
+    _tmp73 = _tmp5*_tmp64
+    _tmp74 = _tmp72 + _tmp73
+    _tmp75 = J2 + _tmp58
+    _tmp76 = J1 + _tmp56 + _tmp57 + _tmp75
+    _tmp77 = _tmp5*_tmp67 + _tmp5*_tmp76 + _tmp6*_tmp60
+    _tmp78 = -_tmp71 - _tmp74 - _tmp77
+    _tmp79 = _tmp5*_tmp66 + _tmp5*_tmp75
+    _tmp80 = -_tmp74 - _tmp79
+    _tmp81 = -_tmp72 + _tmp73
+    _tmp82 = -_tmp71 + _tmp77 + _tmp81
+    _tmp83 = _tmp79 + _tmp81
+    _tmp84 = _tmp66 + _tmp75
+    _tmp85 = _tmp51*l
+    _tmp86 = 2*_tmp4
+    _tmp87 = math.sin(th2)
+    _tmp88 = _tmp87*l1
+    _tmp89 = _tmp85*_tmp86 + _tmp86*_tmp88
+    _tmp90 = -_tmp61 + _tmp89
+    _tmp91 = _tmp52*_tmp90
+    _tmp92 = th1_dot*th2_dot
+    _tmp93 = (1/2)*_tmp40
+    _tmp94 = _tmp5*theta_l_dot
+    _tmp95 = _tmp5*theta_r_dot
+    _tmp96 = _tmp95*th2_dot
+    _tmp97 = _tmp52*_tmp61 + _tmp60
+    _tmp98 = _tmp62 + _tmp97 + d0*m0 + l*m1
+    _tmp99 = -2*_tmp4*_tmp45*_tmp47*l - 2*_tmp4*_tmp51*l*lc2*m2 + _tmp97
+    _tmp100 = -_tmp99
+    _tmp101 = (1/2)*_tmp32
+    _tmp102 = _tmp95*th1_dot
+    _tmp103 = _tmp61 + _tmp89
+    _tmp104 = _tmp103*_tmp52
+    _tmp105 = _tmp48*_tmp86*l + _tmp51*_tmp63*_tmp86 + _tmp97
+    _tmp106 = _tmp65*_tmp87
+    _tmp107 = _tmp33*theta_l_dot
+    _Phi = [[_tmp8, _tmp2 - _tmp7, 0, 0, ], [-_tmp10 + _tmp9, _tmp11, 0, 0, ], [_tmp16 + _tmp8, (1/2)*_tmp0*r - _tmp16 - _tmp7, -_tmp13 - _tmp15, -_tmp15, ], [-_tmp10 - _tmp19 + (1/2)*_tmp3*r, _tmp11 + _tmp19, _tmp17 + _tmp18, _tmp18, ], ]
+    _drift = [_tmp30, _tmp31, _tmp17*_tmp39 + _tmp18*_tmp44 + _tmp30, _tmp13*_tmp39 + _tmp15*_tmp44 + _tmp31, ]
+    _Mr = [[_tmp49 + _tmp54 + _tmp69, _tmp70, _tmp78, _tmp80, ], [_tmp70, -_tmp49 - _tmp54 + _tmp69, _tmp82, _tmp83, ], [_tmp78, _tmp82, _tmp67 + _tmp76, _tmp84, ], [_tmp80, _tmp83, _tmp84, _tmp75, ], ]
+    _Vr = [r*(_tmp100*_tmp101 + _tmp100*_tmp102 + _tmp27*_tmp98*theta_l_dot*theta_r_dot - _tmp37*_tmp98 - _tmp52*_tmp90*_tmp94*th2_dot + _tmp91*_tmp92 + _tmp91*_tmp93 + _tmp91*_tmp96 + _tmp94*_tmp99*th1_dot), r*(-_tmp101*_tmp105 - _tmp102*_tmp105 + _tmp103*_tmp4*lc2*m2*r*th2_dot*theta_l_dot - _tmp104*_tmp92 - _tmp104*_tmp93 - _tmp104*_tmp96 + _tmp105*_tmp4*r*th1_dot*theta_l_dot + _tmp23*_tmp26*_tmp98*theta_l_dot*theta_r_dot - _tmp36*_tmp98), (1/2)*_tmp100*_tmp20*_tmp23*_tmp4 + (1/2)*_tmp105*_tmp21*_tmp23*_tmp4 - _tmp106*_tmp40 - _tmp106*_tmp42 - _tmp106*_tmp43 - _tmp107*_tmp28*(_tmp48 + _tmp53) + 2*_tmp4*_tmp87*l1*lc2*m2*r*th2_dot*theta_l_dot, _tmp52*(_tmp103*_tmp21*_tmp25 - _tmp107*_tmp27*(_tmp85 + _tmp88) + _tmp20*_tmp25*_tmp90 + _tmp32*_tmp88 + _tmp35*_tmp88 - _tmp41*_tmp88*_tmp94), ]
+    _e = _sub(_v, _drift)
+    _a0_0 = _Phi[0][0]
+    _a0_1 = _Phi[0][1]
+    _a0_2 = _Phi[0][2]
+    _a0_3 = _Phi[0][3]
+    _b0_0 = _e[0]
+    _a1_0 = _Phi[1][0]
+    _a1_1 = _Phi[1][1]
+    _a1_2 = _Phi[1][2]
+    _a1_3 = _Phi[1][3]
+    _b1_0 = _e[1]
+    _a2_0 = _Phi[2][0]
+    _a2_1 = _Phi[2][1]
+    _a2_2 = _Phi[2][2]
+    _a2_3 = _Phi[2][3]
+    _b2_0 = _e[2]
+    _a3_0 = _Phi[3][0]
+    _a3_1 = _Phi[3][1]
+    _a3_2 = _Phi[3][2]
+    _a3_3 = _Phi[3][3]
+    _b3_0 = _e[3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -2688,10 +2317,10 @@ def _task_linearizing_torque_single(q, eta, v, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    uu = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
-    Mu = _matvec(Mr, uu)
-    out = _add(Mu, Vr)
-    return out
+    _uu = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    _Mu = _matvec(_Mr, _uu)
+    _out = _add(_Mu, _Vr)
+    return _out
 
 
 def task_linearizing_torque(q, eta, v, p):
@@ -2699,215 +2328,176 @@ def task_linearizing_torque(q, eta, v, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    v = np.asarray(v, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and v.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_linearizing_torque_single(q.tolist(), eta.tolist(), v.tolist(), p.tolist())
+            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, v, p)
-    _, _, phi, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(p)
-    # Intermediate terms (147)
+    _batch = _batch_shape(_q, _eta, _v, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(_p)
+    # Intermediate terms (108)
     _tmp0 = np.cos(phi)
-    _tmp1 = (1/2)*_tmp0
-    _tmp2 = np.sin(phi)
-    _tmp3 = 1/b
-    _tmp4 = _tmp3*l
-    _tmp5 = _tmp2*_tmp4
-    _tmp6 = _tmp1 + _tmp5
-    _tmp7 = (1/2)*_tmp2
-    _tmp8 = _tmp0*_tmp4
-    _tmp9 = _tmp7 + _tmp8
-    _tmp10 = phi + th1
-    _tmp11 = np.sin(_tmp10)
-    _tmp12 = _tmp11*l1
-    _tmp13 = _tmp12*_tmp3
-    _tmp14 = _tmp10 + th2
-    _tmp15 = np.sin(_tmp14)
-    _tmp16 = _tmp15*l2
-    _tmp17 = _tmp16*_tmp3
-    _tmp18 = _tmp13 + _tmp17
-    _tmp19 = np.cos(_tmp10)
-    _tmp20 = _tmp19*l1
-    _tmp21 = _tmp20*_tmp3
-    _tmp22 = np.cos(_tmp14)
-    _tmp23 = _tmp22*l2
-    _tmp24 = _tmp23*_tmp3
-    _tmp25 = _tmp21 + _tmp24
-    _tmp26 = _tmp7*theta_l_dot
-    _tmp27 = _tmp7*theta_r_dot
-    _tmp28 = _tmp8*theta_r_dot
-    _tmp29 = _tmp0*_tmp3*l*theta_l_dot - _tmp26 - _tmp27 - _tmp28
-    _tmp30 = r**2
-    _tmp31 = _tmp3*_tmp30
-    _tmp32 = _tmp5*theta_r_dot
-    _tmp33 = _tmp1*theta_l_dot + _tmp1*theta_r_dot - _tmp32 + _tmp5*theta_l_dot
-    _tmp34 = r*theta_r_dot
-    _tmp35 = -_tmp22*_tmp3*l2*r*theta_l_dot + _tmp23*th1_dot + _tmp23*th2_dot + _tmp24*_tmp34
-    _tmp36 = -_tmp19*_tmp3*l1*r*theta_l_dot + _tmp20*th1_dot + _tmp21*_tmp34 + _tmp35
-    _tmp37 = _tmp3*r
-    _tmp38 = _tmp37*(_tmp0*_tmp3*l*r*theta_l_dot - _tmp26*r - _tmp27*r - _tmp28*r - _tmp36)
-    _tmp39 = -_tmp15*_tmp3*l2*r*theta_l_dot + _tmp16*th1_dot + _tmp16*th2_dot + _tmp17*_tmp34
-    _tmp40 = -_tmp11*_tmp3*l1*r*theta_l_dot + _tmp12*th1_dot + _tmp13*_tmp34 + _tmp39
-    _tmp41 = _tmp37*((1/2)*_tmp0*r*theta_l_dot + (1/2)*_tmp0*r*theta_r_dot + _tmp2*_tmp3*l*r*theta_l_dot - _tmp32*r - _tmp40)
-    _tmp42 = np.sin(th1)
-    _tmp43 = _tmp3*_tmp42
-    _tmp44 = l1*m2
-    _tmp45 = _tmp43*_tmp44
-    _tmp46 = lc1*m1
-    _tmp47 = _tmp43*_tmp46
-    _tmp48 = th1 + th2
-    _tmp49 = np.sin(_tmp48)
-    _tmp50 = lc2*m2
-    _tmp51 = _tmp49*_tmp50
-    _tmp52 = _tmp3*_tmp51
-    _tmp53 = 1/b**2
-    _tmp54 = _tmp53*m0
-    _tmp55 = _tmp53*l**2
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = np.sin(phi)
+    _tmp4 = 1/b
+    _tmp5 = _tmp4*r
+    _tmp6 = _tmp5*l
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = _tmp2 + _tmp7
+    _tmp9 = _tmp1*_tmp3
+    _tmp10 = _tmp0*_tmp6
+    _tmp11 = _tmp10 + _tmp9
+    _tmp12 = phi + th1
+    _tmp13 = l1*np.sin(_tmp12)
+    _tmp14 = _tmp12 + th2
+    _tmp15 = l2*np.sin(_tmp14)
+    _tmp16 = _tmp13*_tmp5 + _tmp15*_tmp5
+    _tmp17 = l1*np.cos(_tmp12)
+    _tmp18 = l2*np.cos(_tmp14)
+    _tmp19 = _tmp17*_tmp5 + _tmp18*_tmp5
+    _tmp20 = theta_l_dot**2
+    _tmp21 = theta_r_dot**2
+    _tmp22 = _tmp20 - _tmp21
+    _tmp23 = r**2
+    _tmp24 = _tmp23*_tmp4
+    _tmp25 = (1/2)*_tmp24
+    _tmp26 = 1/b**2
+    _tmp27 = _tmp23*_tmp26
+    _tmp28 = _tmp27*l
+    _tmp29 = _tmp28*(-_tmp20 - _tmp21 + 2*theta_l_dot*theta_r_dot)
+    _tmp30 = _tmp0*_tmp29 + _tmp22*_tmp25*_tmp3
+    _tmp31 = -_tmp0*_tmp22*_tmp25 + _tmp29*_tmp3
+    _tmp32 = th1_dot**2
+    _tmp33 = 2*theta_r_dot
+    _tmp34 = _tmp33*_tmp5
+    _tmp35 = _tmp34*th1_dot
+    _tmp36 = _tmp20*_tmp27
+    _tmp37 = _tmp21*_tmp27
+    _tmp38 = -2*_tmp23*_tmp26*theta_l_dot*theta_r_dot + _tmp32 + _tmp35 + _tmp36 + _tmp37 - 2*_tmp4*r*th1_dot*theta_l_dot
+    _tmp39 = -_tmp38
+    _tmp40 = th2_dot**2
+    _tmp41 = 2*th1_dot
+    _tmp42 = _tmp41*th2_dot
+    _tmp43 = _tmp34*th2_dot
+    _tmp44 = -_tmp38 + 2*_tmp4*r*th2_dot*theta_l_dot - _tmp40 - _tmp42 - _tmp43
+    _tmp45 = np.sin(th1)
+    _tmp46 = l1*m2
+    _tmp47 = _tmp46 + lc1*m1
+    _tmp48 = _tmp45*_tmp47
+    _tmp49 = _tmp24*_tmp48
+    _tmp50 = th1 + th2
+    _tmp51 = np.sin(_tmp50)
+    _tmp52 = lc2*m2
+    _tmp53 = _tmp51*_tmp52
+    _tmp54 = _tmp24*_tmp53
+    _tmp55 = _tmp26*l**2
     _tmp56 = lc1**2*m1
     _tmp57 = l1**2*m2
     _tmp58 = lc2**2*m2
-    _tmp59 = np.cos(th1)
-    _tmp60 = _tmp44*_tmp59
-    _tmp61 = 2*_tmp53
-    _tmp62 = _tmp61*l
-    _tmp63 = _tmp46*_tmp59
-    _tmp64 = np.cos(_tmp48)
-    _tmp65 = _tmp50*_tmp64
-    _tmp66 = _tmp50*l1*np.cos(th2)
+    _tmp59 = J0*_tmp26 + J1*_tmp26 + J2*_tmp26 + _tmp26*_tmp56 + _tmp26*_tmp57 + _tmp26*_tmp58 + _tmp26*d0**2*m0 + _tmp55*m1 + _tmp55*m2
+    _tmp60 = _tmp47*np.cos(th1)
+    _tmp61 = np.cos(_tmp50)
+    _tmp62 = l*m2
+    _tmp63 = _tmp62*lc2
+    _tmp64 = _tmp61*_tmp63
+    _tmp65 = _tmp46*lc2
+    _tmp66 = _tmp65*np.cos(th2)
     _tmp67 = 2*_tmp66
-    _tmp68 = J0*_tmp53 + J1*_tmp53 + J2*_tmp53 + _tmp53*_tmp56 + _tmp53*_tmp57 + _tmp53*_tmp58 + _tmp53*_tmp67 + _tmp54*d0**2 + _tmp55*m1 + _tmp55*m2 + _tmp60*_tmp62 + _tmp62*_tmp63 + _tmp62*_tmp65
-    _tmp69 = _tmp68 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp70 = _tmp30*(-_tmp68 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp71 = (1/2)*_tmp51
-    _tmp72 = (1/2)*_tmp42
-    _tmp73 = _tmp44*_tmp72
-    _tmp74 = _tmp46*_tmp72
-    _tmp75 = _tmp4*_tmp59
-    _tmp76 = _tmp3*_tmp66
-    _tmp77 = J2*_tmp3 + _tmp3*_tmp58 + _tmp4*_tmp65
-    _tmp78 = J1*_tmp3 + _tmp3*_tmp56 + _tmp3*_tmp57 + _tmp44*_tmp75 + _tmp46*_tmp75 + 2*_tmp76 + _tmp77
-    _tmp79 = -r*(_tmp71 + _tmp73 + _tmp74 + _tmp78)
-    _tmp80 = _tmp76 + _tmp77
-    _tmp81 = -r*(_tmp71 + _tmp80)
-    _tmp82 = -_tmp71
-    _tmp83 = r*(-_tmp73 - _tmp74 + _tmp78 + _tmp82)
-    _tmp84 = r*(_tmp80 + _tmp82)
-    _tmp85 = J2 + _tmp58
-    _tmp86 = _tmp66 + _tmp85
-    _tmp87 = th2_dot**2
-    _tmp88 = (1/2)*_tmp65
-    _tmp89 = _tmp4*_tmp51
-    _tmp90 = np.sin(th2)
-    _tmp91 = _tmp90*l1
-    _tmp92 = _tmp50*_tmp91
-    _tmp93 = _tmp3*_tmp92
-    _tmp94 = _tmp89 + _tmp93
-    _tmp95 = _tmp65*th2_dot
-    _tmp96 = 2*th2_dot
-    _tmp97 = _tmp89*_tmp96 + _tmp93*_tmp96
-    _tmp98 = th1_dot**2
-    _tmp99 = _tmp4*_tmp42
-    _tmp100 = _tmp44*_tmp99
-    _tmp101 = _tmp46*_tmp99
-    _tmp102 = (1/2)*_tmp59
-    _tmp103 = _tmp102*_tmp44
-    _tmp104 = _tmp102*_tmp46
-    _tmp105 = _tmp103 + _tmp104 + _tmp88
-    _tmp106 = theta_r_dot**2
-    _tmp107 = _tmp30*_tmp54*d0
-    _tmp108 = _tmp30*_tmp53
-    _tmp109 = _tmp108*l
-    _tmp110 = _tmp109*m1
-    _tmp111 = _tmp109*m2
-    _tmp112 = _tmp108*_tmp59
-    _tmp113 = _tmp112*_tmp44
-    _tmp114 = _tmp112*_tmp46
-    _tmp115 = _tmp108*_tmp65
-    _tmp116 = -_tmp107 - _tmp110 - _tmp111 - _tmp113 - _tmp114 - _tmp115
-    _tmp117 = _tmp37*th1_dot
-    _tmp118 = _tmp117*_tmp60
-    _tmp119 = _tmp117*_tmp63
-    _tmp120 = _tmp117*_tmp65
-    _tmp121 = _tmp37*_tmp95
-    _tmp122 = _tmp62*r
-    _tmp123 = _tmp122*th1_dot
-    _tmp124 = _tmp123*_tmp42
-    _tmp125 = _tmp124*_tmp44
-    _tmp126 = _tmp124*_tmp46
-    _tmp127 = _tmp123*_tmp51
-    _tmp128 = _tmp122*_tmp51*th2_dot
-    _tmp129 = _tmp92*th2_dot
-    _tmp130 = _tmp129*_tmp61*r
-    _tmp131 = _tmp125 + _tmp126 + _tmp127 + _tmp128 + _tmp130
-    _tmp132 = _tmp118 + _tmp119 + _tmp120 + _tmp121
-    _tmp133 = _tmp107*theta_r_dot + _tmp110*theta_r_dot + _tmp111*theta_r_dot + _tmp113*theta_r_dot + _tmp114*theta_r_dot + _tmp115*theta_r_dot
-    _tmp134 = theta_l_dot**2
-    _tmp135 = _tmp131 + _tmp132
-    _tmp136 = 2*theta_r_dot
-    _tmp137 = _tmp109*_tmp42
-    _tmp138 = _tmp137*_tmp44
-    _tmp139 = _tmp137*_tmp46
-    _tmp140 = _tmp109*_tmp51
-    _tmp141 = _tmp103*_tmp31 + _tmp104*_tmp31 + _tmp31*_tmp88
-    _tmp142 = _tmp117*_tmp91
-    _tmp143 = _tmp108*_tmp91
-    _tmp144 = _tmp109*_tmp49
-    _tmp145 = (1/2)*_tmp31*_tmp64
-    _tmp146 = _tmp143 + _tmp144
+    _tmp68 = 2*_tmp27*_tmp64 + _tmp27*_tmp67 + 2*_tmp28*_tmp60
+    _tmp69 = _tmp23*(_tmp59 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp68
+    _tmp70 = _tmp23*(-_tmp59 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp68
+    _tmp71 = _tmp1*_tmp48
+    _tmp72 = _tmp1*_tmp53
+    _tmp73 = _tmp5*_tmp64
+    _tmp74 = _tmp72 + _tmp73
+    _tmp75 = J2 + _tmp58
+    _tmp76 = J1 + _tmp56 + _tmp57 + _tmp75
+    _tmp77 = _tmp5*_tmp67 + _tmp5*_tmp76 + _tmp6*_tmp60
+    _tmp78 = -_tmp71 - _tmp74 - _tmp77
+    _tmp79 = _tmp5*_tmp66 + _tmp5*_tmp75
+    _tmp80 = -_tmp74 - _tmp79
+    _tmp81 = -_tmp72 + _tmp73
+    _tmp82 = -_tmp71 + _tmp77 + _tmp81
+    _tmp83 = _tmp79 + _tmp81
+    _tmp84 = _tmp66 + _tmp75
+    _tmp85 = _tmp51*l
+    _tmp86 = 2*_tmp4
+    _tmp87 = np.sin(th2)
+    _tmp88 = _tmp87*l1
+    _tmp89 = _tmp85*_tmp86 + _tmp86*_tmp88
+    _tmp90 = -_tmp61 + _tmp89
+    _tmp91 = _tmp52*_tmp90
+    _tmp92 = th1_dot*th2_dot
+    _tmp93 = (1/2)*_tmp40
+    _tmp94 = _tmp5*theta_l_dot
+    _tmp95 = _tmp5*theta_r_dot
+    _tmp96 = _tmp95*th2_dot
+    _tmp97 = _tmp52*_tmp61 + _tmp60
+    _tmp98 = _tmp62 + _tmp97 + d0*m0 + l*m1
+    _tmp99 = -2*_tmp4*_tmp45*_tmp47*l - 2*_tmp4*_tmp51*l*lc2*m2 + _tmp97
+    _tmp100 = -_tmp99
+    _tmp101 = (1/2)*_tmp32
+    _tmp102 = _tmp95*th1_dot
+    _tmp103 = _tmp61 + _tmp89
+    _tmp104 = _tmp103*_tmp52
+    _tmp105 = _tmp48*_tmp86*l + _tmp51*_tmp63*_tmp86 + _tmp97
+    _tmp106 = _tmp65*_tmp87
+    _tmp107 = _tmp33*theta_l_dot
     # Outputs
-    Phi = np.zeros(_batch + (4, 4))
-    Phi[..., 0, 0] = _tmp6*r
-    Phi[..., 0, 1] = r*(_tmp1 - _tmp5)
-    Phi[..., 1, 0] = r*(_tmp7 - _tmp8)
-    Phi[..., 1, 1] = _tmp9*r
-    Phi[..., 2, 0] = r*(_tmp18 + _tmp6)
-    Phi[..., 2, 1] = r*((1/2)*_tmp0 - _tmp18 - _tmp5)
-    Phi[..., 2, 2] = -_tmp12 - _tmp16
-    Phi[..., 2, 3] = -_tmp16
-    Phi[..., 3, 0] = r*((1/2)*_tmp2 - _tmp25 - _tmp8)
-    Phi[..., 3, 1] = r*(_tmp25 + _tmp9)
-    Phi[..., 3, 2] = _tmp20 + _tmp23
-    Phi[..., 3, 3] = _tmp23
-    drift = np.zeros(_batch + (4,))
-    drift[..., 0] = _tmp29*_tmp3*_tmp30*theta_r_dot - _tmp29*_tmp31*theta_l_dot
-    drift[..., 1] = _tmp3*_tmp30*_tmp33*theta_r_dot - _tmp31*_tmp33*theta_l_dot
-    drift[..., 2] = -_tmp35*th2_dot - _tmp36*th1_dot - _tmp38*theta_l_dot + _tmp38*theta_r_dot
-    drift[..., 3] = -_tmp39*th2_dot - _tmp40*th1_dot - _tmp41*theta_l_dot + _tmp41*theta_r_dot
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp30*(_tmp45 + _tmp47 + _tmp52 + _tmp69)
-    Mr[..., 0, 1] = _tmp70
-    Mr[..., 0, 2] = _tmp79
-    Mr[..., 0, 3] = _tmp81
-    Mr[..., 1, 0] = _tmp70
-    Mr[..., 1, 1] = _tmp30*(-_tmp45 - _tmp47 - _tmp52 + _tmp69)
-    Mr[..., 1, 2] = _tmp83
-    Mr[..., 1, 3] = _tmp84
-    Mr[..., 2, 0] = _tmp79
-    Mr[..., 2, 1] = _tmp83
-    Mr[..., 2, 2] = J1 + _tmp56 + _tmp57 + _tmp67 + _tmp85
-    Mr[..., 2, 3] = _tmp86
-    Mr[..., 3, 0] = _tmp81
-    Mr[..., 3, 1] = _tmp84
-    Mr[..., 3, 2] = _tmp86
-    Mr[..., 3, 3] = _tmp85
-    Vr = np.zeros(_batch + (4,))
-    Vr[..., 0] = r*(_tmp106*_tmp116 + _tmp87*(-_tmp88 + _tmp94) + _tmp98*(_tmp100 + _tmp101 - _tmp105 + _tmp89) + th1_dot*(-_tmp95 + _tmp97) + theta_l_dot*(-_tmp125 - _tmp126 - _tmp127 - _tmp128 - _tmp130 + _tmp132 + _tmp133) + theta_r_dot*(-_tmp118 - _tmp119 - _tmp120 - _tmp121 + _tmp131))
-    Vr[..., 1] = r*(_tmp116*_tmp134 - _tmp135*theta_r_dot + _tmp87*(-_tmp88 - _tmp94) + _tmp98*(-_tmp100 - _tmp101 - _tmp105 - _tmp89) + th1_dot*(-_tmp95 - _tmp97) + theta_l_dot*(_tmp133 + _tmp135))
-    Vr[..., 2] = _tmp106*(_tmp138 + _tmp139 + _tmp140 + _tmp141) - _tmp129*_tmp136*_tmp37 + _tmp134*(-_tmp141 + _tmp30*_tmp42*_tmp53*l*l1*m2 + _tmp30*_tmp42*_tmp53*l*lc1*m1 + _tmp30*_tmp49*_tmp53*l*lc2*m2) - _tmp87*_tmp92 - _tmp92*_tmp96*th1_dot + theta_l_dot*(-_tmp136*_tmp138 - _tmp136*_tmp139 - _tmp136*_tmp140 + 2*_tmp3*_tmp90*l1*lc2*m2*r*th2_dot)
-    Vr[..., 3] = _tmp50*(_tmp106*(_tmp145 + _tmp146) + _tmp134*(-_tmp145 + _tmp146) + _tmp136*_tmp142 + _tmp91*_tmp98 + theta_l_dot*(-_tmp136*_tmp143 - _tmp136*_tmp144 - 2*_tmp142))
-    e = v - drift
-    # uu = Phi^-1 e (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(Phi.reshape(_batch + (16,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, = _split(e.reshape(_batch + (4,)))
+    _Phi = np.zeros(_batch + (4, 4))
+    _Phi[..., 0, 0] = _tmp8
+    _Phi[..., 0, 1] = _tmp2 - _tmp7
+    _Phi[..., 1, 0] = -_tmp10 + _tmp9
+    _Phi[..., 1, 1] = _tmp11
+    _Phi[..., 2, 0] = _tmp16 + _tmp8
+    _Phi[..., 2, 1] = (1/2)*_tmp0*r - _tmp16 - _tmp7
+    _Phi[..., 2, 2] = -_tmp13 - _tmp15
+    _Phi[..., 2, 3] = -_tmp15
+    _Phi[..., 3, 0] = -_tmp10 - _tmp19 + (1/2)*_tmp3*r
+    _Phi[..., 3, 1] = _tmp11 + _tmp19
+    _Phi[..., 3, 2] = _tmp17 + _tmp18
+    _Phi[..., 3, 3] = _tmp18
+    _drift = np.zeros(_batch + (4,))
+    _drift[..., 0] = _tmp30
+    _drift[..., 1] = _tmp31
+    _drift[..., 2] = _tmp17*_tmp39 + _tmp18*_tmp44 + _tmp30
+    _drift[..., 3] = _tmp13*_tmp39 + _tmp15*_tmp44 + _tmp31
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp49 + _tmp54 + _tmp69
+    _Mr[..., 0, 1] = _tmp70
+    _Mr[..., 0, 2] = _tmp78
+    _Mr[..., 0, 3] = _tmp80
+    _Mr[..., 1, 0] = _tmp70
+    _Mr[..., 1, 1] = -_tmp49 - _tmp54 + _tmp69
+    _Mr[..., 1, 2] = _tmp82
+    _Mr[..., 1, 3] = _tmp83
+    _Mr[..., 2, 0] = _tmp78
+    _Mr[..., 2, 1] = _tmp82
+    _Mr[..., 2, 2] = _tmp67 + _tmp76
+    _Mr[..., 2, 3] = _tmp84
+    _Mr[..., 3, 0] = _tmp80
+    _Mr[..., 3, 1] = _tmp83
+    _Mr[..., 3, 2] = _tmp84
+    _Mr[..., 3, 3] = _tmp75
+    _Vr = np.zeros(_batch + (4,))
+    _Vr[..., 0] = r*(_tmp100*_tmp101 + _tmp100*_tmp102 + _tmp27*_tmp98*theta_l_dot*theta_r_dot - _tmp37*_tmp98 - _tmp52*_tmp90*_tmp94*th2_dot + _tmp91*_tmp92 + _tmp91*_tmp93 + _tmp91*_tmp96 + _tmp94*_tmp99*th1_dot)
+    _Vr[..., 1] = r*(-_tmp101*_tmp105 - _tmp102*_tmp105 + _tmp103*_tmp4*lc2*m2*r*th2_dot*theta_l_dot - _tmp104*_tmp92 - _tmp104*_tmp93 - _tmp104*_tmp96 + _tmp105*_tmp4*r*th1_dot*theta_l_dot + _tmp23*_tmp26*_tmp98*theta_l_dot*theta_r_dot - _tmp36*_tmp98)
+    _Vr[..., 2] = (1/2)*_tmp100*_tmp20*_tmp23*_tmp4 + (1/2)*_tmp105*_tmp21*_tmp23*_tmp4 - _tmp106*_tmp40 - _tmp106*_tmp42 - _tmp106*_tmp43 - _tmp107*_tmp28*(_tmp48 + _tmp53) + 2*_tmp4*_tmp87*l1*lc2*m2*r*th2_dot*theta_l_dot
+    _Vr[..., 3] = _tmp52*(_tmp103*_tmp21*_tmp25 - _tmp107*_tmp27*(_tmp85 + _tmp88) + _tmp20*_tmp25*_tmp90 + _tmp32*_tmp88 + _tmp35*_tmp88 - _tmp41*_tmp88*_tmp94)
+    _e = _v - _drift
+    # _uu = _Phi^-1 _e (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_Phi.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(_e.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -2938,114 +2528,114 @@ def task_linearizing_torque(q, eta, v, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    uu = np.zeros(_batch + (4,))
-    uu[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
-    uu[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
-    uu[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
-    uu[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
-    Mu = np.matmul(Mr, uu[..., None])[..., 0]
-    out = Mu + Vr
-    # Total ops: 489
-    return out
+    _uu = np.zeros(_batch + (4,))
+    _uu[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
+    _uu[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
+    _uu[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
+    _uu[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
+    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
+    _out = _Mu + _Vr
+    # Total ops: 351
+    return _out
 
 
-def _task_operational_mass_single(q, p):
+def _task_operational_mass_single(_q, _p):
     """task_operational_mass for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = p
+    _, _, phi, th1, th2, = _q
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = math.cos(phi)
-    _tmp1 = (1/2)*_tmp0
-    _tmp2 = math.sin(phi)
-    _tmp3 = 1/b
-    _tmp4 = _tmp3*l
-    _tmp5 = _tmp2*_tmp4
-    _tmp6 = _tmp1 + _tmp5
-    _tmp7 = (1/2)*_tmp2
-    _tmp8 = _tmp0*_tmp4
-    _tmp9 = phi + th1
-    _tmp10 = l1*math.sin(_tmp9)
-    _tmp11 = _tmp9 + th2
-    _tmp12 = l2*math.sin(_tmp11)
-    _tmp13 = _tmp10*_tmp3 + _tmp12*_tmp3
-    _tmp14 = l1*math.cos(_tmp9)
-    _tmp15 = l2*math.cos(_tmp11)
-    _tmp16 = _tmp14*_tmp3 + _tmp15*_tmp3
-    _tmp17 = _tmp7 + _tmp8
-    _tmp18 = r**2
-    _tmp19 = math.sin(th1)
-    _tmp20 = _tmp19*_tmp3
-    _tmp21 = l1*m2
-    _tmp22 = _tmp20*_tmp21
-    _tmp23 = lc1*m1
-    _tmp24 = _tmp20*_tmp23
-    _tmp25 = th1 + th2
-    _tmp26 = lc2*m2
-    _tmp27 = _tmp26*math.sin(_tmp25)
-    _tmp28 = _tmp27*_tmp3
-    _tmp29 = 1/b**2
-    _tmp30 = _tmp29*l**2
-    _tmp31 = lc1**2*m1
-    _tmp32 = l1**2*m2
-    _tmp33 = lc2**2*m2
-    _tmp34 = math.cos(th1)
-    _tmp35 = 2*_tmp29*l
-    _tmp36 = _tmp34*_tmp35
-    _tmp37 = _tmp26*math.cos(_tmp25)
-    _tmp38 = _tmp21*lc2*math.cos(th2)
-    _tmp39 = 2*_tmp38
-    _tmp40 = J0*_tmp29 + J1*_tmp29 + J2*_tmp29 + _tmp21*_tmp36 + _tmp23*_tmp36 + _tmp29*_tmp31 + _tmp29*_tmp32 + _tmp29*_tmp33 + _tmp29*_tmp39 + _tmp29*d0**2*m0 + _tmp30*m1 + _tmp30*m2 + _tmp35*_tmp37
-    _tmp41 = _tmp40 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp42 = _tmp18*(-_tmp40 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp43 = (1/2)*_tmp27
-    _tmp44 = (1/2)*_tmp19
-    _tmp45 = _tmp21*_tmp44
-    _tmp46 = _tmp23*_tmp44
-    _tmp47 = _tmp34*_tmp4
-    _tmp48 = _tmp3*_tmp38
-    _tmp49 = J2*_tmp3 + _tmp3*_tmp33 + _tmp37*_tmp4
-    _tmp50 = J1*_tmp3 + _tmp21*_tmp47 + _tmp23*_tmp47 + _tmp3*_tmp31 + _tmp3*_tmp32 + 2*_tmp48 + _tmp49
-    _tmp51 = -r*(_tmp43 + _tmp45 + _tmp46 + _tmp50)
-    _tmp52 = _tmp48 + _tmp49
-    _tmp53 = -r*(_tmp43 + _tmp52)
-    _tmp54 = -_tmp43
-    _tmp55 = r*(-_tmp45 - _tmp46 + _tmp50 + _tmp54)
-    _tmp56 = r*(_tmp52 + _tmp54)
-    _tmp57 = J2 + _tmp33
-    _tmp58 = _tmp38 + _tmp57
-    JT = [[_tmp6*r, r*(_tmp7 - _tmp8), r*(_tmp13 + _tmp6), r*(-_tmp16 + (1/2)*_tmp2 - _tmp8), ], [r*(_tmp1 - _tmp5), _tmp17*r, r*((1/2)*_tmp0 - _tmp13 - _tmp5), r*(_tmp16 + _tmp17), ], [0, 0, -_tmp10 - _tmp12, _tmp14 + _tmp15, ], [0, 0, -_tmp12, _tmp15, ], ]
-    Mr = [[_tmp18*(_tmp22 + _tmp24 + _tmp28 + _tmp41), _tmp42, _tmp51, _tmp53, ], [_tmp42, _tmp18*(-_tmp22 - _tmp24 - _tmp28 + _tmp41), _tmp55, _tmp56, ], [_tmp51, _tmp55, J1 + _tmp31 + _tmp32 + _tmp39 + _tmp57, _tmp58, ], [_tmp53, _tmp56, _tmp58, _tmp57, ], ]
-    _a0_0 = JT[0][0]
-    _a0_1 = JT[0][1]
-    _a0_2 = JT[0][2]
-    _a0_3 = JT[0][3]
-    _b0_0 = Mr[0][0]
-    _b0_1 = Mr[0][1]
-    _b0_2 = Mr[0][2]
-    _b0_3 = Mr[0][3]
-    _a1_0 = JT[1][0]
-    _a1_1 = JT[1][1]
-    _a1_2 = JT[1][2]
-    _a1_3 = JT[1][3]
-    _b1_0 = Mr[1][0]
-    _b1_1 = Mr[1][1]
-    _b1_2 = Mr[1][2]
-    _b1_3 = Mr[1][3]
-    _a2_0 = JT[2][0]
-    _a2_1 = JT[2][1]
-    _a2_2 = JT[2][2]
-    _a2_3 = JT[2][3]
-    _b2_0 = Mr[2][0]
-    _b2_1 = Mr[2][1]
-    _b2_2 = Mr[2][2]
-    _b2_3 = Mr[2][3]
-    _a3_0 = JT[3][0]
-    _a3_1 = JT[3][1]
-    _a3_2 = JT[3][2]
-    _a3_3 = JT[3][3]
-    _b3_0 = Mr[3][0]
-    _b3_1 = Mr[3][1]
-    _b3_2 = Mr[3][2]
-    _b3_3 = Mr[3][3]
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp4 = 1/b
+    _tmp5 = _tmp4*r
+    _tmp6 = _tmp5*l
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = _tmp2 + _tmp7
+    _tmp9 = _tmp1*_tmp3
+    _tmp10 = _tmp0*_tmp6
+    _tmp11 = phi + th1
+    _tmp12 = l1*math.sin(_tmp11)
+    _tmp13 = _tmp11 + th2
+    _tmp14 = l2*math.sin(_tmp13)
+    _tmp15 = _tmp12*_tmp5 + _tmp14*_tmp5
+    _tmp16 = l1*math.cos(_tmp11)
+    _tmp17 = l2*math.cos(_tmp13)
+    _tmp18 = _tmp16*_tmp5 + _tmp17*_tmp5
+    _tmp19 = _tmp10 + _tmp9
+    _tmp20 = l1*m2
+    _tmp21 = _tmp20 + lc1*m1
+    _tmp22 = _tmp21*math.sin(th1)
+    _tmp23 = r**2
+    _tmp24 = _tmp23*_tmp4
+    _tmp25 = _tmp22*_tmp24
+    _tmp26 = th1 + th2
+    _tmp27 = lc2*m2
+    _tmp28 = _tmp27*math.sin(_tmp26)
+    _tmp29 = _tmp24*_tmp28
+    _tmp30 = 1/b**2
+    _tmp31 = _tmp30*l**2
+    _tmp32 = lc1**2*m1
+    _tmp33 = l1**2*m2
+    _tmp34 = lc2**2*m2
+    _tmp35 = J0*_tmp30 + J1*_tmp30 + J2*_tmp30 + _tmp30*_tmp32 + _tmp30*_tmp33 + _tmp30*_tmp34 + _tmp30*d0**2*m0 + _tmp31*m1 + _tmp31*m2
+    _tmp36 = _tmp21*math.cos(th1)
+    _tmp37 = _tmp23*_tmp30
+    _tmp38 = 2*_tmp37*l
+    _tmp39 = _tmp27*math.cos(_tmp26)
+    _tmp40 = _tmp20*lc2*math.cos(th2)
+    _tmp41 = 2*_tmp40
+    _tmp42 = _tmp36*_tmp38 + _tmp37*_tmp41 + _tmp38*_tmp39
+    _tmp43 = _tmp23*(_tmp35 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp42
+    _tmp44 = _tmp23*(-_tmp35 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp42
+    _tmp45 = _tmp1*_tmp22
+    _tmp46 = _tmp1*_tmp28
+    _tmp47 = _tmp39*_tmp6
+    _tmp48 = _tmp46 + _tmp47
+    _tmp49 = J2 + _tmp34
+    _tmp50 = J1 + _tmp32 + _tmp33 + _tmp49
+    _tmp51 = _tmp36*_tmp6 + _tmp41*_tmp5 + _tmp5*_tmp50
+    _tmp52 = -_tmp45 - _tmp48 - _tmp51
+    _tmp53 = _tmp40*_tmp5 + _tmp49*_tmp5
+    _tmp54 = -_tmp48 - _tmp53
+    _tmp55 = -_tmp46 + _tmp47
+    _tmp56 = -_tmp45 + _tmp51 + _tmp55
+    _tmp57 = _tmp53 + _tmp55
+    _tmp58 = _tmp40 + _tmp49
+    _JT = [[_tmp8, -_tmp10 + _tmp9, _tmp15 + _tmp8, -_tmp10 - _tmp18 + (1/2)*_tmp3*r, ], [_tmp2 - _tmp7, _tmp19, (1/2)*_tmp0*r - _tmp15 - _tmp7, _tmp18 + _tmp19, ], [0, 0, -_tmp12 - _tmp14, _tmp16 + _tmp17, ], [0, 0, -_tmp14, _tmp17, ], ]
+    _Mr = [[_tmp25 + _tmp29 + _tmp43, _tmp44, _tmp52, _tmp54, ], [_tmp44, -_tmp25 - _tmp29 + _tmp43, _tmp56, _tmp57, ], [_tmp52, _tmp56, _tmp41 + _tmp50, _tmp58, ], [_tmp54, _tmp57, _tmp58, _tmp49, ], ]
+    _a0_0 = _JT[0][0]
+    _a0_1 = _JT[0][1]
+    _a0_2 = _JT[0][2]
+    _a0_3 = _JT[0][3]
+    _b0_0 = _Mr[0][0]
+    _b0_1 = _Mr[0][1]
+    _b0_2 = _Mr[0][2]
+    _b0_3 = _Mr[0][3]
+    _a1_0 = _JT[1][0]
+    _a1_1 = _JT[1][1]
+    _a1_2 = _JT[1][2]
+    _a1_3 = _JT[1][3]
+    _b1_0 = _Mr[1][0]
+    _b1_1 = _Mr[1][1]
+    _b1_2 = _Mr[1][2]
+    _b1_3 = _Mr[1][3]
+    _a2_0 = _JT[2][0]
+    _a2_1 = _JT[2][1]
+    _a2_2 = _JT[2][2]
+    _a2_3 = _JT[2][3]
+    _b2_0 = _Mr[2][0]
+    _b2_1 = _Mr[2][1]
+    _b2_2 = _Mr[2][2]
+    _b2_3 = _Mr[2][3]
+    _a3_0 = _JT[3][0]
+    _a3_1 = _JT[3][1]
+    _a3_2 = _JT[3][2]
+    _a3_3 = _JT[3][3]
+    _b3_0 = _Mr[3][0]
+    _b3_1 = _Mr[3][1]
+    _b3_2 = _Mr[3][2]
+    _b3_3 = _Mr[3][3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3088,40 +2678,40 @@ def _task_operational_mass_single(q, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Z = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
-    ZT = _transpose(Z)
-    _a0_0 = JT[0][0]
-    _a0_1 = JT[0][1]
-    _a0_2 = JT[0][2]
-    _a0_3 = JT[0][3]
-    _b0_0 = ZT[0][0]
-    _b0_1 = ZT[0][1]
-    _b0_2 = ZT[0][2]
-    _b0_3 = ZT[0][3]
-    _a1_0 = JT[1][0]
-    _a1_1 = JT[1][1]
-    _a1_2 = JT[1][2]
-    _a1_3 = JT[1][3]
-    _b1_0 = ZT[1][0]
-    _b1_1 = ZT[1][1]
-    _b1_2 = ZT[1][2]
-    _b1_3 = ZT[1][3]
-    _a2_0 = JT[2][0]
-    _a2_1 = JT[2][1]
-    _a2_2 = JT[2][2]
-    _a2_3 = JT[2][3]
-    _b2_0 = ZT[2][0]
-    _b2_1 = ZT[2][1]
-    _b2_2 = ZT[2][2]
-    _b2_3 = ZT[2][3]
-    _a3_0 = JT[3][0]
-    _a3_1 = JT[3][1]
-    _a3_2 = JT[3][2]
-    _a3_3 = JT[3][3]
-    _b3_0 = ZT[3][0]
-    _b3_1 = ZT[3][1]
-    _b3_2 = ZT[3][2]
-    _b3_3 = ZT[3][3]
+    _Z = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
+    _ZT = _transpose(_Z)
+    _a0_0 = _JT[0][0]
+    _a0_1 = _JT[0][1]
+    _a0_2 = _JT[0][2]
+    _a0_3 = _JT[0][3]
+    _b0_0 = _ZT[0][0]
+    _b0_1 = _ZT[0][1]
+    _b0_2 = _ZT[0][2]
+    _b0_3 = _ZT[0][3]
+    _a1_0 = _JT[1][0]
+    _a1_1 = _JT[1][1]
+    _a1_2 = _JT[1][2]
+    _a1_3 = _JT[1][3]
+    _b1_0 = _ZT[1][0]
+    _b1_1 = _ZT[1][1]
+    _b1_2 = _ZT[1][2]
+    _b1_3 = _ZT[1][3]
+    _a2_0 = _JT[2][0]
+    _a2_1 = _JT[2][1]
+    _a2_2 = _JT[2][2]
+    _a2_3 = _JT[2][3]
+    _b2_0 = _ZT[2][0]
+    _b2_1 = _ZT[2][1]
+    _b2_2 = _ZT[2][2]
+    _b2_3 = _ZT[2][3]
+    _a3_0 = _JT[3][0]
+    _a3_1 = _JT[3][1]
+    _a3_2 = _JT[3][2]
+    _a3_3 = _JT[3][3]
+    _b3_0 = _ZT[3][0]
+    _b3_1 = _ZT[3][1]
+    _b3_2 = _ZT[3][2]
+    _b3_3 = _ZT[3][3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3164,8 +2754,8 @@ def _task_operational_mass_single(q, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Mbar = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
-    return Mbar
+    _Mbar = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
+    return _Mbar
 
 
 def task_operational_mass(q, p):
@@ -3173,113 +2763,113 @@ def task_operational_mass(q, p):
 
     Returns shape (..., 4, 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_operational_mass_single(q.tolist(), p.tolist())
+            _res = _task_operational_mass_single(_q.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, p)
-    _, _, phi, th1, th2, = _split(q)
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(p)
+    _batch = _batch_shape(_q, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(_p)
     # Intermediate terms (59)
     _tmp0 = np.cos(phi)
-    _tmp1 = (1/2)*_tmp0
-    _tmp2 = np.sin(phi)
-    _tmp3 = 1/b
-    _tmp4 = _tmp3*l
-    _tmp5 = _tmp2*_tmp4
-    _tmp6 = _tmp1 + _tmp5
-    _tmp7 = (1/2)*_tmp2
-    _tmp8 = _tmp0*_tmp4
-    _tmp9 = phi + th1
-    _tmp10 = l1*np.sin(_tmp9)
-    _tmp11 = _tmp9 + th2
-    _tmp12 = l2*np.sin(_tmp11)
-    _tmp13 = _tmp10*_tmp3 + _tmp12*_tmp3
-    _tmp14 = l1*np.cos(_tmp9)
-    _tmp15 = l2*np.cos(_tmp11)
-    _tmp16 = _tmp14*_tmp3 + _tmp15*_tmp3
-    _tmp17 = _tmp7 + _tmp8
-    _tmp18 = r**2
-    _tmp19 = np.sin(th1)
-    _tmp20 = _tmp19*_tmp3
-    _tmp21 = l1*m2
-    _tmp22 = _tmp20*_tmp21
-    _tmp23 = lc1*m1
-    _tmp24 = _tmp20*_tmp23
-    _tmp25 = th1 + th2
-    _tmp26 = lc2*m2
-    _tmp27 = _tmp26*np.sin(_tmp25)
-    _tmp28 = _tmp27*_tmp3
-    _tmp29 = 1/b**2
-    _tmp30 = _tmp29*l**2
-    _tmp31 = lc1**2*m1
-    _tmp32 = l1**2*m2
-    _tmp33 = lc2**2*m2
-    _tmp34 = np.cos(th1)
-    _tmp35 = 2*_tmp29*l
-    _tmp36 = _tmp34*_tmp35
-    _tmp37 = _tmp26*np.cos(_tmp25)
-    _tmp38 = _tmp21*lc2*np.cos(th2)
-    _tmp39 = 2*_tmp38
-    _tmp40 = J0*_tmp29 + J1*_tmp29 + J2*_tmp29 + _tmp21*_tmp36 + _tmp23*_tmp36 + _tmp29*_tmp31 + _tmp29*_tmp32 + _tmp29*_tmp33 + _tmp29*_tmp39 + _tmp29*d0**2*m0 + _tmp30*m1 + _tmp30*m2 + _tmp35*_tmp37
-    _tmp41 = _tmp40 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp42 = _tmp18*(-_tmp40 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp43 = (1/2)*_tmp27
-    _tmp44 = (1/2)*_tmp19
-    _tmp45 = _tmp21*_tmp44
-    _tmp46 = _tmp23*_tmp44
-    _tmp47 = _tmp34*_tmp4
-    _tmp48 = _tmp3*_tmp38
-    _tmp49 = J2*_tmp3 + _tmp3*_tmp33 + _tmp37*_tmp4
-    _tmp50 = J1*_tmp3 + _tmp21*_tmp47 + _tmp23*_tmp47 + _tmp3*_tmp31 + _tmp3*_tmp32 + 2*_tmp48 + _tmp49
-    _tmp51 = -r*(_tmp43 + _tmp45 + _tmp46 + _tmp50)
-    _tmp52 = _tmp48 + _tmp49
-    _tmp53 = -r*(_tmp43 + _tmp52)
-    _tmp54 = -_tmp43
-    _tmp55 = r*(-_tmp45 - _tmp46 + _tmp50 + _tmp54)
-    _tmp56 = r*(_tmp52 + _tmp54)
-    _tmp57 = J2 + _tmp33
-    _tmp58 = _tmp38 + _tmp57
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = np.sin(phi)
+    _tmp4 = 1/b
+    _tmp5 = _tmp4*r
+    _tmp6 = _tmp5*l
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = _tmp2 + _tmp7
+    _tmp9 = _tmp1*_tmp3
+    _tmp10 = _tmp0*_tmp6
+    _tmp11 = phi + th1
+    _tmp12 = l1*np.sin(_tmp11)
+    _tmp13 = _tmp11 + th2
+    _tmp14 = l2*np.sin(_tmp13)
+    _tmp15 = _tmp12*_tmp5 + _tmp14*_tmp5
+    _tmp16 = l1*np.cos(_tmp11)
+    _tmp17 = l2*np.cos(_tmp13)
+    _tmp18 = _tmp16*_tmp5 + _tmp17*_tmp5
+    _tmp19 = _tmp10 + _tmp9
+    _tmp20 = l1*m2
+    _tmp21 = _tmp20 + lc1*m1
+    _tmp22 = _tmp21*np.sin(th1)
+    _tmp23 = r**2
+    _tmp24 = _tmp23*_tmp4
+    _tmp25 = _tmp22*_tmp24
+    _tmp26 = th1 + th2
+    _tmp27 = lc2*m2
+    _tmp28 = _tmp27*np.sin(_tmp26)
+    _tmp29 = _tmp24*_tmp28
+    _tmp30 = 1/b**2
+    _tmp31 = _tmp30*l**2
+    _tmp32 = lc1**2*m1
+    _tmp33 = l1**2*m2
+    _tmp34 = lc2**2*m2
+    _tmp35 = J0*_tmp30 + J1*_tmp30 + J2*_tmp30 + _tmp30*_tmp32 + _tmp30*_tmp33 + _tmp30*_tmp34 + _tmp30*d0**2*m0 + _tmp31*m1 + _tmp31*m2
+    _tmp36 = _tmp21*np.cos(th1)
+    _tmp37 = _tmp23*_tmp30
+    _tmp38 = 2*_tmp37*l
+    _tmp39 = _tmp27*np.cos(_tmp26)
+    _tmp40 = _tmp20*lc2*np.cos(th2)
+    _tmp41 = 2*_tmp40
+    _tmp42 = _tmp36*_tmp38 + _tmp37*_tmp41 + _tmp38*_tmp39
+    _tmp43 = _tmp23*(_tmp35 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp42
+    _tmp44 = _tmp23*(-_tmp35 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp42
+    _tmp45 = _tmp1*_tmp22
+    _tmp46 = _tmp1*_tmp28
+    _tmp47 = _tmp39*_tmp6
+    _tmp48 = _tmp46 + _tmp47
+    _tmp49 = J2 + _tmp34
+    _tmp50 = J1 + _tmp32 + _tmp33 + _tmp49
+    _tmp51 = _tmp36*_tmp6 + _tmp41*_tmp5 + _tmp5*_tmp50
+    _tmp52 = -_tmp45 - _tmp48 - _tmp51
+    _tmp53 = _tmp40*_tmp5 + _tmp49*_tmp5
+    _tmp54 = -_tmp48 - _tmp53
+    _tmp55 = -_tmp46 + _tmp47
+    _tmp56 = -_tmp45 + _tmp51 + _tmp55
+    _tmp57 = _tmp53 + _tmp55
+    _tmp58 = _tmp40 + _tmp49
     # Outputs
-    JT = np.zeros(_batch + (4, 4))
-    JT[..., 0, 0] = _tmp6*r
-    JT[..., 0, 1] = r*(_tmp7 - _tmp8)
-    JT[..., 0, 2] = r*(_tmp13 + _tmp6)
-    JT[..., 0, 3] = r*(-_tmp16 + (1/2)*_tmp2 - _tmp8)
-    JT[..., 1, 0] = r*(_tmp1 - _tmp5)
-    JT[..., 1, 1] = _tmp17*r
-    JT[..., 1, 2] = r*((1/2)*_tmp0 - _tmp13 - _tmp5)
-    JT[..., 1, 3] = r*(_tmp16 + _tmp17)
-    JT[..., 2, 2] = -_tmp10 - _tmp12
-    JT[..., 2, 3] = _tmp14 + _tmp15
-    JT[..., 3, 2] = -_tmp12
-    JT[..., 3, 3] = _tmp15
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp18*(_tmp22 + _tmp24 + _tmp28 + _tmp41)
-    Mr[..., 0, 1] = _tmp42
-    Mr[..., 0, 2] = _tmp51
-    Mr[..., 0, 3] = _tmp53
-    Mr[..., 1, 0] = _tmp42
-    Mr[..., 1, 1] = _tmp18*(-_tmp22 - _tmp24 - _tmp28 + _tmp41)
-    Mr[..., 1, 2] = _tmp55
-    Mr[..., 1, 3] = _tmp56
-    Mr[..., 2, 0] = _tmp51
-    Mr[..., 2, 1] = _tmp55
-    Mr[..., 2, 2] = J1 + _tmp31 + _tmp32 + _tmp39 + _tmp57
-    Mr[..., 2, 3] = _tmp58
-    Mr[..., 3, 0] = _tmp53
-    Mr[..., 3, 1] = _tmp56
-    Mr[..., 3, 2] = _tmp58
-    Mr[..., 3, 3] = _tmp57
-    # Z = JT^-1 Mr (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
-    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(Mr.reshape(_batch + (16,)))
+    _JT = np.zeros(_batch + (4, 4))
+    _JT[..., 0, 0] = _tmp8
+    _JT[..., 0, 1] = -_tmp10 + _tmp9
+    _JT[..., 0, 2] = _tmp15 + _tmp8
+    _JT[..., 0, 3] = -_tmp10 - _tmp18 + (1/2)*_tmp3*r
+    _JT[..., 1, 0] = _tmp2 - _tmp7
+    _JT[..., 1, 1] = _tmp19
+    _JT[..., 1, 2] = (1/2)*_tmp0*r - _tmp15 - _tmp7
+    _JT[..., 1, 3] = _tmp18 + _tmp19
+    _JT[..., 2, 2] = -_tmp12 - _tmp14
+    _JT[..., 2, 3] = _tmp16 + _tmp17
+    _JT[..., 3, 2] = -_tmp14
+    _JT[..., 3, 3] = _tmp17
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp25 + _tmp29 + _tmp43
+    _Mr[..., 0, 1] = _tmp44
+    _Mr[..., 0, 2] = _tmp52
+    _Mr[..., 0, 3] = _tmp54
+    _Mr[..., 1, 0] = _tmp44
+    _Mr[..., 1, 1] = -_tmp25 - _tmp29 + _tmp43
+    _Mr[..., 1, 2] = _tmp56
+    _Mr[..., 1, 3] = _tmp57
+    _Mr[..., 2, 0] = _tmp52
+    _Mr[..., 2, 1] = _tmp56
+    _Mr[..., 2, 2] = _tmp41 + _tmp50
+    _Mr[..., 2, 3] = _tmp58
+    _Mr[..., 3, 0] = _tmp54
+    _Mr[..., 3, 1] = _tmp57
+    _Mr[..., 3, 2] = _tmp58
+    _Mr[..., 3, 3] = _tmp49
+    # _Z = _JT^-1 _Mr (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_JT.reshape(_batch + (16,)))
+    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(_Mr.reshape(_batch + (16,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3322,27 +2912,27 @@ def task_operational_mass(q, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Z = np.zeros(_batch + (4, 4))
-    Z[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
-    Z[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
-    Z[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
-    Z[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
-    Z[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
-    Z[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
-    Z[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
-    Z[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
-    Z[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
-    Z[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
-    Z[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
-    Z[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
-    Z[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
-    Z[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
-    Z[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
-    Z[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
-    ZT = np.swapaxes(Z, -1, -2)
-    # Mbar = JT^-1 ZT (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
-    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(ZT.reshape(_batch + (16,)))
+    _Z = np.zeros(_batch + (4, 4))
+    _Z[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
+    _Z[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
+    _Z[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
+    _Z[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
+    _Z[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
+    _Z[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
+    _Z[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
+    _Z[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
+    _Z[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
+    _Z[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
+    _Z[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
+    _Z[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
+    _Z[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
+    _Z[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
+    _Z[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
+    _Z[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
+    _ZT = np.swapaxes(_Z, -1, -2)
+    # _Mbar = _JT^-1 _ZT (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_JT.reshape(_batch + (16,)))
+    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(_ZT.reshape(_batch + (16,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3385,215 +2975,175 @@ def task_operational_mass(q, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Mbar = np.zeros(_batch + (4, 4))
-    Mbar[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
-    Mbar[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
-    Mbar[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
-    Mbar[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
-    Mbar[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
-    Mbar[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
-    Mbar[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
-    Mbar[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
-    Mbar[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
-    Mbar[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
-    Mbar[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
-    Mbar[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
-    Mbar[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
-    Mbar[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
-    Mbar[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
-    Mbar[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
-    # Total ops: 173
-    return Mbar
+    _Mbar = np.zeros(_batch + (4, 4))
+    _Mbar[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
+    _Mbar[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
+    _Mbar[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
+    _Mbar[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
+    _Mbar[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
+    _Mbar[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
+    _Mbar[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
+    _Mbar[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
+    _Mbar[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
+    _Mbar[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
+    _Mbar[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
+    _Mbar[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
+    _Mbar[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
+    _Mbar[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
+    _Mbar[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
+    _Mbar[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
+    # Total ops: 149
+    return _Mbar
 
 
-def _task_operational_bias_single(q, eta, p):
+def _task_operational_bias_single(_q, _eta, _p):
     """task_operational_bias for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = eta
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = p
+    _, _, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = math.cos(phi)
-    _tmp1 = (1/2)*_tmp0
-    _tmp2 = math.sin(phi)
-    _tmp3 = 1/b
-    _tmp4 = _tmp3*l
-    _tmp5 = _tmp2*_tmp4
-    _tmp6 = _tmp1 + _tmp5
-    _tmp7 = (1/2)*_tmp2
-    _tmp8 = _tmp0*_tmp4
-    _tmp9 = phi + th1
-    _tmp10 = math.sin(_tmp9)
-    _tmp11 = _tmp10*l1
-    _tmp12 = _tmp11*_tmp3
-    _tmp13 = _tmp9 + th2
-    _tmp14 = math.sin(_tmp13)
-    _tmp15 = _tmp14*l2
-    _tmp16 = _tmp15*_tmp3
-    _tmp17 = _tmp12 + _tmp16
-    _tmp18 = math.cos(_tmp9)
-    _tmp19 = _tmp18*l1
-    _tmp20 = _tmp19*_tmp3
-    _tmp21 = math.cos(_tmp13)
-    _tmp22 = _tmp21*l2
-    _tmp23 = _tmp22*_tmp3
-    _tmp24 = _tmp20 + _tmp23
-    _tmp25 = _tmp7 + _tmp8
-    _tmp26 = r**2
-    _tmp27 = math.sin(th1)
-    _tmp28 = _tmp27*_tmp3
-    _tmp29 = l1*m2
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp4 = 1/b
+    _tmp5 = _tmp4*r
+    _tmp6 = _tmp5*l
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = _tmp2 + _tmp7
+    _tmp9 = _tmp1*_tmp3
+    _tmp10 = _tmp0*_tmp6
+    _tmp11 = phi + th1
+    _tmp12 = l1*math.sin(_tmp11)
+    _tmp13 = _tmp11 + th2
+    _tmp14 = l2*math.sin(_tmp13)
+    _tmp15 = _tmp12*_tmp5 + _tmp14*_tmp5
+    _tmp16 = l1*math.cos(_tmp11)
+    _tmp17 = l2*math.cos(_tmp13)
+    _tmp18 = _tmp16*_tmp5 + _tmp17*_tmp5
+    _tmp19 = _tmp10 + _tmp9
+    _tmp20 = math.sin(th1)
+    _tmp21 = l1*m2
+    _tmp22 = _tmp21 + lc1*m1
+    _tmp23 = _tmp20*_tmp22
+    _tmp24 = r**2
+    _tmp25 = _tmp24*_tmp4
+    _tmp26 = _tmp23*_tmp25
+    _tmp27 = th1 + th2
+    _tmp28 = math.sin(_tmp27)
+    _tmp29 = lc2*m2
     _tmp30 = _tmp28*_tmp29
-    _tmp31 = lc1*m1
-    _tmp32 = _tmp28*_tmp31
-    _tmp33 = th1 + th2
-    _tmp34 = math.sin(_tmp33)
-    _tmp35 = lc2*m2
-    _tmp36 = _tmp34*_tmp35
-    _tmp37 = _tmp3*_tmp36
-    _tmp38 = 1/b**2
-    _tmp39 = _tmp38*m0
-    _tmp40 = _tmp38*l**2
-    _tmp41 = lc1**2*m1
-    _tmp42 = l1**2*m2
-    _tmp43 = lc2**2*m2
-    _tmp44 = math.cos(th1)
-    _tmp45 = _tmp29*_tmp44
-    _tmp46 = 2*_tmp38
-    _tmp47 = _tmp46*l
-    _tmp48 = _tmp31*_tmp44
-    _tmp49 = math.cos(_tmp33)
-    _tmp50 = _tmp35*_tmp49
-    _tmp51 = _tmp35*l1*math.cos(th2)
-    _tmp52 = 2*_tmp51
-    _tmp53 = J0*_tmp38 + J1*_tmp38 + J2*_tmp38 + _tmp38*_tmp41 + _tmp38*_tmp42 + _tmp38*_tmp43 + _tmp38*_tmp52 + _tmp39*d0**2 + _tmp40*m1 + _tmp40*m2 + _tmp45*_tmp47 + _tmp47*_tmp48 + _tmp47*_tmp50
-    _tmp54 = _tmp53 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp55 = _tmp26*(-_tmp53 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp56 = (1/2)*_tmp36
-    _tmp57 = (1/2)*_tmp27
-    _tmp58 = _tmp29*_tmp57
-    _tmp59 = _tmp31*_tmp57
-    _tmp60 = _tmp4*_tmp44
-    _tmp61 = _tmp3*_tmp51
-    _tmp62 = J2*_tmp3 + _tmp3*_tmp43 + _tmp4*_tmp50
-    _tmp63 = J1*_tmp3 + _tmp29*_tmp60 + _tmp3*_tmp41 + _tmp3*_tmp42 + _tmp31*_tmp60 + 2*_tmp61 + _tmp62
-    _tmp64 = -r*(_tmp56 + _tmp58 + _tmp59 + _tmp63)
-    _tmp65 = _tmp61 + _tmp62
-    _tmp66 = -r*(_tmp56 + _tmp65)
-    _tmp67 = -_tmp56
-    _tmp68 = r*(-_tmp58 - _tmp59 + _tmp63 + _tmp67)
-    _tmp69 = r*(_tmp65 + _tmp67)
-    _tmp70 = J2 + _tmp43
-    _tmp71 = _tmp51 + _tmp70
-    _tmp72 = th2_dot**2
-    _tmp73 = (1/2)*_tmp50
-    _tmp74 = _tmp36*_tmp4
-    _tmp75 = math.sin(th2)
-    _tmp76 = _tmp75*l1
-    _tmp77 = _tmp35*_tmp76
-    _tmp78 = _tmp3*_tmp77
-    _tmp79 = _tmp74 + _tmp78
-    _tmp80 = _tmp50*th2_dot
-    _tmp81 = 2*th2_dot
-    _tmp82 = _tmp74*_tmp81 + _tmp78*_tmp81
-    _tmp83 = th1_dot**2
-    _tmp84 = _tmp27*_tmp4
-    _tmp85 = _tmp29*_tmp84
-    _tmp86 = _tmp31*_tmp84
-    _tmp87 = (1/2)*_tmp44
-    _tmp88 = _tmp29*_tmp87
-    _tmp89 = _tmp31*_tmp87
-    _tmp90 = _tmp73 + _tmp88 + _tmp89
-    _tmp91 = theta_r_dot**2
-    _tmp92 = _tmp26*_tmp39*d0
-    _tmp93 = _tmp26*_tmp38
-    _tmp94 = _tmp93*l
-    _tmp95 = _tmp94*m1
-    _tmp96 = _tmp94*m2
-    _tmp97 = _tmp44*_tmp93
-    _tmp98 = _tmp29*_tmp97
-    _tmp99 = _tmp31*_tmp97
-    _tmp100 = _tmp50*_tmp93
-    _tmp101 = -_tmp100 - _tmp92 - _tmp95 - _tmp96 - _tmp98 - _tmp99
-    _tmp102 = _tmp3*r
-    _tmp103 = _tmp102*th1_dot
-    _tmp104 = _tmp103*_tmp45
-    _tmp105 = _tmp103*_tmp48
-    _tmp106 = _tmp103*_tmp50
-    _tmp107 = _tmp102*_tmp80
-    _tmp108 = _tmp47*r
-    _tmp109 = _tmp108*th1_dot
-    _tmp110 = _tmp109*_tmp27
-    _tmp111 = _tmp110*_tmp29
-    _tmp112 = _tmp110*_tmp31
-    _tmp113 = _tmp109*_tmp36
-    _tmp114 = _tmp108*_tmp36*th2_dot
-    _tmp115 = _tmp77*th2_dot
-    _tmp116 = _tmp115*_tmp46*r
-    _tmp117 = _tmp111 + _tmp112 + _tmp113 + _tmp114 + _tmp116
-    _tmp118 = _tmp104 + _tmp105 + _tmp106 + _tmp107
-    _tmp119 = _tmp100*theta_r_dot + _tmp92*theta_r_dot + _tmp95*theta_r_dot + _tmp96*theta_r_dot + _tmp98*theta_r_dot + _tmp99*theta_r_dot
-    _tmp120 = theta_l_dot**2
-    _tmp121 = _tmp117 + _tmp118
-    _tmp122 = 2*theta_r_dot
-    _tmp123 = _tmp27*_tmp94
-    _tmp124 = _tmp123*_tmp29
-    _tmp125 = _tmp123*_tmp31
-    _tmp126 = _tmp36*_tmp94
-    _tmp127 = _tmp26*_tmp3
-    _tmp128 = _tmp127*_tmp73 + _tmp127*_tmp88 + _tmp127*_tmp89
-    _tmp129 = _tmp103*_tmp76
-    _tmp130 = _tmp76*_tmp93
-    _tmp131 = _tmp34*_tmp94
-    _tmp132 = (1/2)*_tmp127*_tmp49
-    _tmp133 = _tmp130 + _tmp131
-    _tmp134 = _tmp7*theta_l_dot
-    _tmp135 = _tmp7*theta_r_dot
-    _tmp136 = _tmp8*theta_r_dot
-    _tmp137 = _tmp0*_tmp3*l*theta_l_dot - _tmp134 - _tmp135 - _tmp136
-    _tmp138 = _tmp5*theta_r_dot
-    _tmp139 = _tmp1*theta_l_dot + _tmp1*theta_r_dot - _tmp138 + _tmp5*theta_l_dot
-    _tmp140 = r*theta_r_dot
-    _tmp141 = _tmp140*_tmp23 - _tmp21*_tmp3*l2*r*theta_l_dot + _tmp22*th1_dot + _tmp22*th2_dot
-    _tmp142 = _tmp140*_tmp20 + _tmp141 - _tmp18*_tmp3*l1*r*theta_l_dot + _tmp19*th1_dot
-    _tmp143 = _tmp102*(_tmp0*_tmp3*l*r*theta_l_dot - _tmp134*r - _tmp135*r - _tmp136*r - _tmp142)
-    _tmp144 = -_tmp14*_tmp3*l2*r*theta_l_dot + _tmp140*_tmp16 + _tmp15*th1_dot + _tmp15*th2_dot
-    _tmp145 = -_tmp10*_tmp3*l1*r*theta_l_dot + _tmp11*th1_dot + _tmp12*_tmp140 + _tmp144
-    _tmp146 = _tmp102*((1/2)*_tmp0*r*theta_l_dot + (1/2)*_tmp0*r*theta_r_dot - _tmp138*r - _tmp145 + _tmp2*_tmp3*l*r*theta_l_dot)
-    JT = [[_tmp6*r, r*(_tmp7 - _tmp8), r*(_tmp17 + _tmp6), r*((1/2)*_tmp2 - _tmp24 - _tmp8), ], [r*(_tmp1 - _tmp5), _tmp25*r, r*((1/2)*_tmp0 - _tmp17 - _tmp5), r*(_tmp24 + _tmp25), ], [0, 0, -_tmp11 - _tmp15, _tmp19 + _tmp22, ], [0, 0, -_tmp15, _tmp22, ], ]
-    Mr = [[_tmp26*(_tmp30 + _tmp32 + _tmp37 + _tmp54), _tmp55, _tmp64, _tmp66, ], [_tmp55, _tmp26*(-_tmp30 - _tmp32 - _tmp37 + _tmp54), _tmp68, _tmp69, ], [_tmp64, _tmp68, J1 + _tmp41 + _tmp42 + _tmp52 + _tmp70, _tmp71, ], [_tmp66, _tmp69, _tmp71, _tmp70, ], ]
-    Vr = [r*(_tmp101*_tmp91 + _tmp72*(-_tmp73 + _tmp79) + _tmp83*(_tmp74 + _tmp85 + _tmp86 - _tmp90) + th1_dot*(-_tmp80 + _tmp82) + theta_l_dot*(-_tmp111 - _tmp112 - _tmp113 - _tmp114 - _tmp116 + _tmp118 + _tmp119) + theta_r_dot*(-_tmp104 - _tmp105 - _tmp106 - _tmp107 + _tmp117)), r*(_tmp101*_tmp120 - _tmp121*theta_r_dot + _tmp72*(-_tmp73 - _tmp79) + _tmp83*(-_tmp74 - _tmp85 - _tmp86 - _tmp90) + th1_dot*(-_tmp80 - _tmp82) + theta_l_dot*(_tmp119 + _tmp121)), -_tmp102*_tmp115*_tmp122 + _tmp120*(-_tmp128 + _tmp26*_tmp27*_tmp38*l*l1*m2 + _tmp26*_tmp27*_tmp38*l*lc1*m1 + _tmp26*_tmp34*_tmp38*l*lc2*m2) - _tmp72*_tmp77 - _tmp77*_tmp81*th1_dot + _tmp91*(_tmp124 + _tmp125 + _tmp126 + _tmp128) + theta_l_dot*(-_tmp122*_tmp124 - _tmp122*_tmp125 - _tmp122*_tmp126 + 2*_tmp3*_tmp75*l1*lc2*m2*r*th2_dot), _tmp35*(_tmp120*(-_tmp132 + _tmp133) + _tmp122*_tmp129 + _tmp76*_tmp83 + _tmp91*(_tmp132 + _tmp133) + theta_l_dot*(-_tmp122*_tmp130 - _tmp122*_tmp131 - 2*_tmp129)), ]
-    Jdv = [-_tmp127*_tmp137*theta_l_dot + _tmp137*_tmp26*_tmp3*theta_r_dot, -_tmp127*_tmp139*theta_l_dot + _tmp139*_tmp26*_tmp3*theta_r_dot, -_tmp141*th2_dot - _tmp142*th1_dot - _tmp143*theta_l_dot + _tmp143*theta_r_dot, -_tmp144*th2_dot - _tmp145*th1_dot - _tmp146*theta_l_dot + _tmp146*theta_r_dot, ]
-    _a0_0 = JT[0][0]
-    _a0_1 = JT[0][1]
-    _a0_2 = JT[0][2]
-    _a0_3 = JT[0][3]
-    _b0_0 = Mr[0][0]
-    _b0_1 = Mr[0][1]
-    _b0_2 = Mr[0][2]
-    _b0_3 = Mr[0][3]
-    _a1_0 = JT[1][0]
-    _a1_1 = JT[1][1]
-    _a1_2 = JT[1][2]
-    _a1_3 = JT[1][3]
-    _b1_0 = Mr[1][0]
-    _b1_1 = Mr[1][1]
-    _b1_2 = Mr[1][2]
-    _b1_3 = Mr[1][3]
-    _a2_0 = JT[2][0]
-    _a2_1 = JT[2][1]
-    _a2_2 = JT[2][2]
-    _a2_3 = JT[2][3]
-    _b2_0 = Mr[2][0]
-    _b2_1 = Mr[2][1]
-    _b2_2 = Mr[2][2]
-    _b2_3 = Mr[2][3]
-    _a3_0 = JT[3][0]
-    _a3_1 = JT[3][1]
-    _a3_2 = JT[3][2]
-    _a3_3 = JT[3][3]
-    _b3_0 = Mr[3][0]
-    _b3_1 = Mr[3][1]
-    _b3_2 = Mr[3][2]
-    _b3_3 = Mr[3][3]
+    _tmp31 = _tmp25*_tmp30
+    _tmp32 = 1/b**2
+    _tmp33 = _tmp32*l**2
+    _tmp34 = lc1**2*m1
+    _tmp35 = l1**2*m2
+    _tmp36 = lc2**2*m2
+    _tmp37 = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*d0**2*m0 + _tmp33*m1 + _tmp33*m2
+    _tmp38 = _tmp22*math.cos(th1)
+    _tmp39 = _tmp24*_tmp32
+    _tmp40 = _tmp39*l
+    _tmp41 = math.cos(_tmp27)
+    _tmp42 = l*m2
+    _tmp43 = _tmp42*lc2
+    _tmp44 = _tmp41*_tmp43
+    _tmp45 = _tmp21*lc2
+    _tmp46 = _tmp45*math.cos(th2)
+    _tmp47 = 2*_tmp46
+    _tmp48 = 2*_tmp38*_tmp40 + 2*_tmp39*_tmp44 + _tmp39*_tmp47
+    _tmp49 = _tmp24*(_tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp48
+    _tmp50 = _tmp24*(-_tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp48
+    _tmp51 = _tmp1*_tmp23
+    _tmp52 = _tmp1*_tmp30
+    _tmp53 = _tmp44*_tmp5
+    _tmp54 = _tmp52 + _tmp53
+    _tmp55 = J2 + _tmp36
+    _tmp56 = J1 + _tmp34 + _tmp35 + _tmp55
+    _tmp57 = _tmp38*_tmp6 + _tmp47*_tmp5 + _tmp5*_tmp56
+    _tmp58 = -_tmp51 - _tmp54 - _tmp57
+    _tmp59 = _tmp46*_tmp5 + _tmp5*_tmp55
+    _tmp60 = -_tmp54 - _tmp59
+    _tmp61 = -_tmp52 + _tmp53
+    _tmp62 = -_tmp51 + _tmp57 + _tmp61
+    _tmp63 = _tmp59 + _tmp61
+    _tmp64 = _tmp46 + _tmp55
+    _tmp65 = th1_dot*th2_dot
+    _tmp66 = _tmp28*l
+    _tmp67 = 2*_tmp4
+    _tmp68 = math.sin(th2)
+    _tmp69 = _tmp68*l1
+    _tmp70 = _tmp66*_tmp67 + _tmp67*_tmp69
+    _tmp71 = -_tmp41 + _tmp70
+    _tmp72 = _tmp29*_tmp71
+    _tmp73 = th2_dot**2
+    _tmp74 = (1/2)*_tmp73
+    _tmp75 = _tmp5*th2_dot
+    _tmp76 = _tmp75*theta_r_dot
+    _tmp77 = _tmp29*_tmp41 + _tmp38
+    _tmp78 = _tmp42 + _tmp77 + d0*m0 + l*m1
+    _tmp79 = theta_l_dot*theta_r_dot
+    _tmp80 = theta_r_dot**2
+    _tmp81 = _tmp39*_tmp80
+    _tmp82 = -2*_tmp20*_tmp22*_tmp4*l - 2*_tmp28*_tmp4*l*lc2*m2 + _tmp77
+    _tmp83 = -_tmp82
+    _tmp84 = th1_dot**2
+    _tmp85 = (1/2)*_tmp84
+    _tmp86 = _tmp5*th1_dot
+    _tmp87 = _tmp86*theta_l_dot
+    _tmp88 = _tmp86*theta_r_dot
+    _tmp89 = _tmp41 + _tmp70
+    _tmp90 = _tmp29*_tmp89
+    _tmp91 = theta_l_dot**2
+    _tmp92 = _tmp39*_tmp91
+    _tmp93 = _tmp23*_tmp67*l + _tmp28*_tmp43*_tmp67 + _tmp77
+    _tmp94 = _tmp45*_tmp68
+    _tmp95 = 2*_tmp65
+    _tmp96 = 2*_tmp75*theta_r_dot
+    _tmp97 = 2*_tmp79
+    _tmp98 = 2*_tmp88
+    _tmp99 = (1/2)*_tmp25
+    _tmp100 = -_tmp80 + _tmp91
+    _tmp101 = _tmp40*(-_tmp80 - _tmp91 + 2*theta_l_dot*theta_r_dot)
+    _tmp102 = _tmp0*_tmp101 + _tmp100*_tmp3*_tmp99
+    _tmp103 = -_tmp0*_tmp100*_tmp99 + _tmp101*_tmp3
+    _tmp104 = -2*_tmp24*_tmp32*theta_l_dot*theta_r_dot - 2*_tmp4*r*th1_dot*theta_l_dot + _tmp81 + _tmp84 + _tmp92 + _tmp98
+    _tmp105 = -_tmp104
+    _tmp106 = -_tmp104 + 2*_tmp4*r*th2_dot*theta_l_dot - _tmp73 - _tmp95 - _tmp96
+    _JT = [[_tmp8, -_tmp10 + _tmp9, _tmp15 + _tmp8, -_tmp10 - _tmp18 + (1/2)*_tmp3*r, ], [_tmp2 - _tmp7, _tmp19, (1/2)*_tmp0*r - _tmp15 - _tmp7, _tmp18 + _tmp19, ], [0, 0, -_tmp12 - _tmp14, _tmp16 + _tmp17, ], [0, 0, -_tmp14, _tmp17, ], ]
+    _Mr = [[_tmp26 + _tmp31 + _tmp49, _tmp50, _tmp58, _tmp60, ], [_tmp50, -_tmp26 - _tmp31 + _tmp49, _tmp62, _tmp63, ], [_tmp58, _tmp62, _tmp47 + _tmp56, _tmp64, ], [_tmp60, _tmp63, _tmp64, _tmp55, ], ]
+    _Vr = [r*(-_tmp29*_tmp71*_tmp75*theta_l_dot + _tmp39*_tmp78*_tmp79 + _tmp65*_tmp72 + _tmp72*_tmp74 + _tmp72*_tmp76 - _tmp78*_tmp81 + _tmp82*_tmp87 + _tmp83*_tmp85 + _tmp83*_tmp88), r*(_tmp24*_tmp32*_tmp78*theta_l_dot*theta_r_dot + _tmp4*_tmp89*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp93*r*th1_dot*theta_l_dot - _tmp65*_tmp90 - _tmp74*_tmp90 - _tmp76*_tmp90 - _tmp78*_tmp92 - _tmp85*_tmp93 - _tmp88*_tmp93), (1/2)*_tmp24*_tmp4*_tmp80*_tmp93 + (1/2)*_tmp24*_tmp4*_tmp83*_tmp91 + 2*_tmp4*_tmp68*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp40*_tmp97*(_tmp23 + _tmp30) - _tmp73*_tmp94 - _tmp94*_tmp95 - _tmp94*_tmp96, _tmp29*(-_tmp39*_tmp97*(_tmp66 + _tmp69) + _tmp69*_tmp84 - 2*_tmp69*_tmp87 + _tmp69*_tmp98 + _tmp71*_tmp91*_tmp99 + _tmp80*_tmp89*_tmp99), ]
+    _Jdv = [_tmp102, _tmp103, _tmp102 + _tmp105*_tmp16 + _tmp106*_tmp17, _tmp103 + _tmp105*_tmp12 + _tmp106*_tmp14, ]
+    _a0_0 = _JT[0][0]
+    _a0_1 = _JT[0][1]
+    _a0_2 = _JT[0][2]
+    _a0_3 = _JT[0][3]
+    _b0_0 = _Mr[0][0]
+    _b0_1 = _Mr[0][1]
+    _b0_2 = _Mr[0][2]
+    _b0_3 = _Mr[0][3]
+    _a1_0 = _JT[1][0]
+    _a1_1 = _JT[1][1]
+    _a1_2 = _JT[1][2]
+    _a1_3 = _JT[1][3]
+    _b1_0 = _Mr[1][0]
+    _b1_1 = _Mr[1][1]
+    _b1_2 = _Mr[1][2]
+    _b1_3 = _Mr[1][3]
+    _a2_0 = _JT[2][0]
+    _a2_1 = _JT[2][1]
+    _a2_2 = _JT[2][2]
+    _a2_3 = _JT[2][3]
+    _b2_0 = _Mr[2][0]
+    _b2_1 = _Mr[2][1]
+    _b2_2 = _Mr[2][2]
+    _b2_3 = _Mr[2][3]
+    _a3_0 = _JT[3][0]
+    _a3_1 = _JT[3][1]
+    _a3_2 = _JT[3][2]
+    _a3_3 = _JT[3][3]
+    _b3_0 = _Mr[3][0]
+    _b3_1 = _Mr[3][1]
+    _b3_2 = _Mr[3][2]
+    _b3_3 = _Mr[3][3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3636,40 +3186,40 @@ def _task_operational_bias_single(q, eta, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Z = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
-    ZT = _transpose(Z)
-    _a0_0 = JT[0][0]
-    _a0_1 = JT[0][1]
-    _a0_2 = JT[0][2]
-    _a0_3 = JT[0][3]
-    _b0_0 = ZT[0][0]
-    _b0_1 = ZT[0][1]
-    _b0_2 = ZT[0][2]
-    _b0_3 = ZT[0][3]
-    _a1_0 = JT[1][0]
-    _a1_1 = JT[1][1]
-    _a1_2 = JT[1][2]
-    _a1_3 = JT[1][3]
-    _b1_0 = ZT[1][0]
-    _b1_1 = ZT[1][1]
-    _b1_2 = ZT[1][2]
-    _b1_3 = ZT[1][3]
-    _a2_0 = JT[2][0]
-    _a2_1 = JT[2][1]
-    _a2_2 = JT[2][2]
-    _a2_3 = JT[2][3]
-    _b2_0 = ZT[2][0]
-    _b2_1 = ZT[2][1]
-    _b2_2 = ZT[2][2]
-    _b2_3 = ZT[2][3]
-    _a3_0 = JT[3][0]
-    _a3_1 = JT[3][1]
-    _a3_2 = JT[3][2]
-    _a3_3 = JT[3][3]
-    _b3_0 = ZT[3][0]
-    _b3_1 = ZT[3][1]
-    _b3_2 = ZT[3][2]
-    _b3_3 = ZT[3][3]
+    _Z = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
+    _ZT = _transpose(_Z)
+    _a0_0 = _JT[0][0]
+    _a0_1 = _JT[0][1]
+    _a0_2 = _JT[0][2]
+    _a0_3 = _JT[0][3]
+    _b0_0 = _ZT[0][0]
+    _b0_1 = _ZT[0][1]
+    _b0_2 = _ZT[0][2]
+    _b0_3 = _ZT[0][3]
+    _a1_0 = _JT[1][0]
+    _a1_1 = _JT[1][1]
+    _a1_2 = _JT[1][2]
+    _a1_3 = _JT[1][3]
+    _b1_0 = _ZT[1][0]
+    _b1_1 = _ZT[1][1]
+    _b1_2 = _ZT[1][2]
+    _b1_3 = _ZT[1][3]
+    _a2_0 = _JT[2][0]
+    _a2_1 = _JT[2][1]
+    _a2_2 = _JT[2][2]
+    _a2_3 = _JT[2][3]
+    _b2_0 = _ZT[2][0]
+    _b2_1 = _ZT[2][1]
+    _b2_2 = _ZT[2][2]
+    _b2_3 = _ZT[2][3]
+    _a3_0 = _JT[3][0]
+    _a3_1 = _JT[3][1]
+    _a3_2 = _JT[3][2]
+    _a3_3 = _JT[3][3]
+    _b3_0 = _ZT[3][0]
+    _b3_1 = _ZT[3][1]
+    _b3_2 = _ZT[3][2]
+    _b3_3 = _ZT[3][3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3712,27 +3262,27 @@ def _task_operational_bias_single(q, eta, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Mbar = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
-    _a0_0 = JT[0][0]
-    _a0_1 = JT[0][1]
-    _a0_2 = JT[0][2]
-    _a0_3 = JT[0][3]
-    _b0_0 = Vr[0]
-    _a1_0 = JT[1][0]
-    _a1_1 = JT[1][1]
-    _a1_2 = JT[1][2]
-    _a1_3 = JT[1][3]
-    _b1_0 = Vr[1]
-    _a2_0 = JT[2][0]
-    _a2_1 = JT[2][1]
-    _a2_2 = JT[2][2]
-    _a2_3 = JT[2][3]
-    _b2_0 = Vr[2]
-    _a3_0 = JT[3][0]
-    _a3_1 = JT[3][1]
-    _a3_2 = JT[3][2]
-    _a3_3 = JT[3][3]
-    _b3_0 = Vr[3]
+    _Mbar = [[_inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23), _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23), _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23), _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23), ], [_inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27), _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27), _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27), _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27), ], [_inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35), _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35), _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35), _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35), ], [_inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39), _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39), _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39), _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39), ], ]
+    _a0_0 = _JT[0][0]
+    _a0_1 = _JT[0][1]
+    _a0_2 = _JT[0][2]
+    _a0_3 = _JT[0][3]
+    _b0_0 = _Vr[0]
+    _a1_0 = _JT[1][0]
+    _a1_1 = _JT[1][1]
+    _a1_2 = _JT[1][2]
+    _a1_3 = _JT[1][3]
+    _b1_0 = _Vr[1]
+    _a2_0 = _JT[2][0]
+    _a2_1 = _JT[2][1]
+    _a2_2 = _JT[2][2]
+    _a2_3 = _JT[2][3]
+    _b2_0 = _Vr[2]
+    _a3_0 = _JT[3][0]
+    _a3_1 = _JT[3][1]
+    _a3_2 = _JT[3][2]
+    _a3_3 = _JT[3][3]
+    _b3_0 = _Vr[3]
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -3763,10 +3313,10 @@ def _task_operational_bias_single(q, eta, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    a = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
-    b = _matvec(Mbar, Jdv)
-    out = _sub(a, b)
-    return out
+    _a = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
+    _b = _matvec(_Mbar, _Jdv)
+    _out = _sub(_a, _b)
+    return _out
 
 
 def task_operational_bias(q, eta, p):
@@ -3774,213 +3324,173 @@ def task_operational_bias(q, eta, p):
 
     Returns shape (..., 4).
     """
-    # Inputs
-    q = np.asarray(q, dtype=float)
-    eta = np.asarray(eta, dtype=float)
-    p = np.asarray(p, dtype=float)
-    if q.ndim == 1 and eta.ndim == 1 and p.ndim == 1:
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_operational_bias_single(q.tolist(), eta.tolist(), p.tolist())
+            _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(q, eta, p)
-    _, _, phi, th1, th2, = _split(q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(eta)
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(p)
-    # Intermediate terms (147)
+    _batch = _batch_shape(_q, _eta, _p)
+    _, _, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _split(_p)
+    # Intermediate terms (107)
     _tmp0 = np.cos(phi)
-    _tmp1 = (1/2)*_tmp0
-    _tmp2 = np.sin(phi)
-    _tmp3 = 1/b
-    _tmp4 = _tmp3*l
-    _tmp5 = _tmp2*_tmp4
-    _tmp6 = _tmp1 + _tmp5
-    _tmp7 = (1/2)*_tmp2
-    _tmp8 = _tmp0*_tmp4
-    _tmp9 = phi + th1
-    _tmp10 = np.sin(_tmp9)
-    _tmp11 = _tmp10*l1
-    _tmp12 = _tmp11*_tmp3
-    _tmp13 = _tmp9 + th2
-    _tmp14 = np.sin(_tmp13)
-    _tmp15 = _tmp14*l2
-    _tmp16 = _tmp15*_tmp3
-    _tmp17 = _tmp12 + _tmp16
-    _tmp18 = np.cos(_tmp9)
-    _tmp19 = _tmp18*l1
-    _tmp20 = _tmp19*_tmp3
-    _tmp21 = np.cos(_tmp13)
-    _tmp22 = _tmp21*l2
-    _tmp23 = _tmp22*_tmp3
-    _tmp24 = _tmp20 + _tmp23
-    _tmp25 = _tmp7 + _tmp8
-    _tmp26 = r**2
-    _tmp27 = np.sin(th1)
-    _tmp28 = _tmp27*_tmp3
-    _tmp29 = l1*m2
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = np.sin(phi)
+    _tmp4 = 1/b
+    _tmp5 = _tmp4*r
+    _tmp6 = _tmp5*l
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = _tmp2 + _tmp7
+    _tmp9 = _tmp1*_tmp3
+    _tmp10 = _tmp0*_tmp6
+    _tmp11 = phi + th1
+    _tmp12 = l1*np.sin(_tmp11)
+    _tmp13 = _tmp11 + th2
+    _tmp14 = l2*np.sin(_tmp13)
+    _tmp15 = _tmp12*_tmp5 + _tmp14*_tmp5
+    _tmp16 = l1*np.cos(_tmp11)
+    _tmp17 = l2*np.cos(_tmp13)
+    _tmp18 = _tmp16*_tmp5 + _tmp17*_tmp5
+    _tmp19 = _tmp10 + _tmp9
+    _tmp20 = np.sin(th1)
+    _tmp21 = l1*m2
+    _tmp22 = _tmp21 + lc1*m1
+    _tmp23 = _tmp20*_tmp22
+    _tmp24 = r**2
+    _tmp25 = _tmp24*_tmp4
+    _tmp26 = _tmp23*_tmp25
+    _tmp27 = th1 + th2
+    _tmp28 = np.sin(_tmp27)
+    _tmp29 = lc2*m2
     _tmp30 = _tmp28*_tmp29
-    _tmp31 = lc1*m1
-    _tmp32 = _tmp28*_tmp31
-    _tmp33 = th1 + th2
-    _tmp34 = np.sin(_tmp33)
-    _tmp35 = lc2*m2
-    _tmp36 = _tmp34*_tmp35
-    _tmp37 = _tmp3*_tmp36
-    _tmp38 = 1/b**2
-    _tmp39 = _tmp38*m0
-    _tmp40 = _tmp38*l**2
-    _tmp41 = lc1**2*m1
-    _tmp42 = l1**2*m2
-    _tmp43 = lc2**2*m2
-    _tmp44 = np.cos(th1)
-    _tmp45 = _tmp29*_tmp44
-    _tmp46 = 2*_tmp38
-    _tmp47 = _tmp46*l
-    _tmp48 = _tmp31*_tmp44
-    _tmp49 = np.cos(_tmp33)
-    _tmp50 = _tmp35*_tmp49
-    _tmp51 = _tmp35*l1*np.cos(th2)
-    _tmp52 = 2*_tmp51
-    _tmp53 = J0*_tmp38 + J1*_tmp38 + J2*_tmp38 + _tmp38*_tmp41 + _tmp38*_tmp42 + _tmp38*_tmp43 + _tmp38*_tmp52 + _tmp39*d0**2 + _tmp40*m1 + _tmp40*m2 + _tmp45*_tmp47 + _tmp47*_tmp48 + _tmp47*_tmp50
-    _tmp54 = _tmp53 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp55 = _tmp26*(-_tmp53 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp56 = (1/2)*_tmp36
-    _tmp57 = (1/2)*_tmp27
-    _tmp58 = _tmp29*_tmp57
-    _tmp59 = _tmp31*_tmp57
-    _tmp60 = _tmp4*_tmp44
-    _tmp61 = _tmp3*_tmp51
-    _tmp62 = J2*_tmp3 + _tmp3*_tmp43 + _tmp4*_tmp50
-    _tmp63 = J1*_tmp3 + _tmp29*_tmp60 + _tmp3*_tmp41 + _tmp3*_tmp42 + _tmp31*_tmp60 + 2*_tmp61 + _tmp62
-    _tmp64 = -r*(_tmp56 + _tmp58 + _tmp59 + _tmp63)
-    _tmp65 = _tmp61 + _tmp62
-    _tmp66 = -r*(_tmp56 + _tmp65)
-    _tmp67 = -_tmp56
-    _tmp68 = r*(-_tmp58 - _tmp59 + _tmp63 + _tmp67)
-    _tmp69 = r*(_tmp65 + _tmp67)
-    _tmp70 = J2 + _tmp43
-    _tmp71 = _tmp51 + _tmp70
-    _tmp72 = th2_dot**2
-    _tmp73 = (1/2)*_tmp50
-    _tmp74 = _tmp36*_tmp4
-    _tmp75 = np.sin(th2)
-    _tmp76 = _tmp75*l1
-    _tmp77 = _tmp35*_tmp76
-    _tmp78 = _tmp3*_tmp77
-    _tmp79 = _tmp74 + _tmp78
-    _tmp80 = _tmp50*th2_dot
-    _tmp81 = 2*th2_dot
-    _tmp82 = _tmp74*_tmp81 + _tmp78*_tmp81
-    _tmp83 = th1_dot**2
-    _tmp84 = _tmp27*_tmp4
-    _tmp85 = _tmp29*_tmp84
-    _tmp86 = _tmp31*_tmp84
-    _tmp87 = (1/2)*_tmp44
-    _tmp88 = _tmp29*_tmp87
-    _tmp89 = _tmp31*_tmp87
-    _tmp90 = _tmp73 + _tmp88 + _tmp89
-    _tmp91 = theta_r_dot**2
-    _tmp92 = _tmp26*_tmp39*d0
-    _tmp93 = _tmp26*_tmp38
-    _tmp94 = _tmp93*l
-    _tmp95 = _tmp94*m1
-    _tmp96 = _tmp94*m2
-    _tmp97 = _tmp44*_tmp93
-    _tmp98 = _tmp29*_tmp97
-    _tmp99 = _tmp31*_tmp97
-    _tmp100 = _tmp50*_tmp93
-    _tmp101 = -_tmp100 - _tmp92 - _tmp95 - _tmp96 - _tmp98 - _tmp99
-    _tmp102 = _tmp3*r
-    _tmp103 = _tmp102*th1_dot
-    _tmp104 = _tmp103*_tmp45
-    _tmp105 = _tmp103*_tmp48
-    _tmp106 = _tmp103*_tmp50
-    _tmp107 = _tmp102*_tmp80
-    _tmp108 = _tmp47*r
-    _tmp109 = _tmp108*th1_dot
-    _tmp110 = _tmp109*_tmp27
-    _tmp111 = _tmp110*_tmp29
-    _tmp112 = _tmp110*_tmp31
-    _tmp113 = _tmp109*_tmp36
-    _tmp114 = _tmp108*_tmp36*th2_dot
-    _tmp115 = _tmp77*th2_dot
-    _tmp116 = _tmp115*_tmp46*r
-    _tmp117 = _tmp111 + _tmp112 + _tmp113 + _tmp114 + _tmp116
-    _tmp118 = _tmp104 + _tmp105 + _tmp106 + _tmp107
-    _tmp119 = _tmp100*theta_r_dot + _tmp92*theta_r_dot + _tmp95*theta_r_dot + _tmp96*theta_r_dot + _tmp98*theta_r_dot + _tmp99*theta_r_dot
-    _tmp120 = theta_l_dot**2
-    _tmp121 = _tmp117 + _tmp118
-    _tmp122 = 2*theta_r_dot
-    _tmp123 = _tmp27*_tmp94
-    _tmp124 = _tmp123*_tmp29
-    _tmp125 = _tmp123*_tmp31
-    _tmp126 = _tmp36*_tmp94
-    _tmp127 = _tmp26*_tmp3
-    _tmp128 = _tmp127*_tmp73 + _tmp127*_tmp88 + _tmp127*_tmp89
-    _tmp129 = _tmp103*_tmp76
-    _tmp130 = _tmp76*_tmp93
-    _tmp131 = _tmp34*_tmp94
-    _tmp132 = (1/2)*_tmp127*_tmp49
-    _tmp133 = _tmp130 + _tmp131
-    _tmp134 = _tmp7*theta_l_dot
-    _tmp135 = _tmp7*theta_r_dot
-    _tmp136 = _tmp8*theta_r_dot
-    _tmp137 = _tmp0*_tmp3*l*theta_l_dot - _tmp134 - _tmp135 - _tmp136
-    _tmp138 = _tmp5*theta_r_dot
-    _tmp139 = _tmp1*theta_l_dot + _tmp1*theta_r_dot - _tmp138 + _tmp5*theta_l_dot
-    _tmp140 = r*theta_r_dot
-    _tmp141 = _tmp140*_tmp23 - _tmp21*_tmp3*l2*r*theta_l_dot + _tmp22*th1_dot + _tmp22*th2_dot
-    _tmp142 = _tmp140*_tmp20 + _tmp141 - _tmp18*_tmp3*l1*r*theta_l_dot + _tmp19*th1_dot
-    _tmp143 = _tmp102*(_tmp0*_tmp3*l*r*theta_l_dot - _tmp134*r - _tmp135*r - _tmp136*r - _tmp142)
-    _tmp144 = -_tmp14*_tmp3*l2*r*theta_l_dot + _tmp140*_tmp16 + _tmp15*th1_dot + _tmp15*th2_dot
-    _tmp145 = -_tmp10*_tmp3*l1*r*theta_l_dot + _tmp11*th1_dot + _tmp12*_tmp140 + _tmp144
-    _tmp146 = _tmp102*((1/2)*_tmp0*r*theta_l_dot + (1/2)*_tmp0*r*theta_r_dot - _tmp138*r - _tmp145 + _tmp2*_tmp3*l*r*theta_l_dot)
+    _tmp31 = _tmp25*_tmp30
+    _tmp32 = 1/b**2
+    _tmp33 = _tmp32*l**2
+    _tmp34 = lc1**2*m1
+    _tmp35 = l1**2*m2
+    _tmp36 = lc2**2*m2
+    _tmp37 = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*d0**2*m0 + _tmp33*m1 + _tmp33*m2
+    _tmp38 = _tmp22*np.cos(th1)
+    _tmp39 = _tmp24*_tmp32
+    _tmp40 = _tmp39*l
+    _tmp41 = np.cos(_tmp27)
+    _tmp42 = l*m2
+    _tmp43 = _tmp42*lc2
+    _tmp44 = _tmp41*_tmp43
+    _tmp45 = _tmp21*lc2
+    _tmp46 = _tmp45*np.cos(th2)
+    _tmp47 = 2*_tmp46
+    _tmp48 = 2*_tmp38*_tmp40 + 2*_tmp39*_tmp44 + _tmp39*_tmp47
+    _tmp49 = _tmp24*(_tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp48
+    _tmp50 = _tmp24*(-_tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp48
+    _tmp51 = _tmp1*_tmp23
+    _tmp52 = _tmp1*_tmp30
+    _tmp53 = _tmp44*_tmp5
+    _tmp54 = _tmp52 + _tmp53
+    _tmp55 = J2 + _tmp36
+    _tmp56 = J1 + _tmp34 + _tmp35 + _tmp55
+    _tmp57 = _tmp38*_tmp6 + _tmp47*_tmp5 + _tmp5*_tmp56
+    _tmp58 = -_tmp51 - _tmp54 - _tmp57
+    _tmp59 = _tmp46*_tmp5 + _tmp5*_tmp55
+    _tmp60 = -_tmp54 - _tmp59
+    _tmp61 = -_tmp52 + _tmp53
+    _tmp62 = -_tmp51 + _tmp57 + _tmp61
+    _tmp63 = _tmp59 + _tmp61
+    _tmp64 = _tmp46 + _tmp55
+    _tmp65 = th1_dot*th2_dot
+    _tmp66 = _tmp28*l
+    _tmp67 = 2*_tmp4
+    _tmp68 = np.sin(th2)
+    _tmp69 = _tmp68*l1
+    _tmp70 = _tmp66*_tmp67 + _tmp67*_tmp69
+    _tmp71 = -_tmp41 + _tmp70
+    _tmp72 = _tmp29*_tmp71
+    _tmp73 = th2_dot**2
+    _tmp74 = (1/2)*_tmp73
+    _tmp75 = _tmp5*th2_dot
+    _tmp76 = _tmp75*theta_r_dot
+    _tmp77 = _tmp29*_tmp41 + _tmp38
+    _tmp78 = _tmp42 + _tmp77 + d0*m0 + l*m1
+    _tmp79 = theta_l_dot*theta_r_dot
+    _tmp80 = theta_r_dot**2
+    _tmp81 = _tmp39*_tmp80
+    _tmp82 = -2*_tmp20*_tmp22*_tmp4*l - 2*_tmp28*_tmp4*l*lc2*m2 + _tmp77
+    _tmp83 = -_tmp82
+    _tmp84 = th1_dot**2
+    _tmp85 = (1/2)*_tmp84
+    _tmp86 = _tmp5*th1_dot
+    _tmp87 = _tmp86*theta_l_dot
+    _tmp88 = _tmp86*theta_r_dot
+    _tmp89 = _tmp41 + _tmp70
+    _tmp90 = _tmp29*_tmp89
+    _tmp91 = theta_l_dot**2
+    _tmp92 = _tmp39*_tmp91
+    _tmp93 = _tmp23*_tmp67*l + _tmp28*_tmp43*_tmp67 + _tmp77
+    _tmp94 = _tmp45*_tmp68
+    _tmp95 = 2*_tmp65
+    _tmp96 = 2*_tmp75*theta_r_dot
+    _tmp97 = 2*_tmp79
+    _tmp98 = 2*_tmp88
+    _tmp99 = (1/2)*_tmp25
+    _tmp100 = -_tmp80 + _tmp91
+    _tmp101 = _tmp40*(-_tmp80 - _tmp91 + 2*theta_l_dot*theta_r_dot)
+    _tmp102 = _tmp0*_tmp101 + _tmp100*_tmp3*_tmp99
+    _tmp103 = -_tmp0*_tmp100*_tmp99 + _tmp101*_tmp3
+    _tmp104 = -2*_tmp24*_tmp32*theta_l_dot*theta_r_dot - 2*_tmp4*r*th1_dot*theta_l_dot + _tmp81 + _tmp84 + _tmp92 + _tmp98
+    _tmp105 = -_tmp104
+    _tmp106 = -_tmp104 + 2*_tmp4*r*th2_dot*theta_l_dot - _tmp73 - _tmp95 - _tmp96
     # Outputs
-    JT = np.zeros(_batch + (4, 4))
-    JT[..., 0, 0] = _tmp6*r
-    JT[..., 0, 1] = r*(_tmp7 - _tmp8)
-    JT[..., 0, 2] = r*(_tmp17 + _tmp6)
-    JT[..., 0, 3] = r*((1/2)*_tmp2 - _tmp24 - _tmp8)
-    JT[..., 1, 0] = r*(_tmp1 - _tmp5)
-    JT[..., 1, 1] = _tmp25*r
-    JT[..., 1, 2] = r*((1/2)*_tmp0 - _tmp17 - _tmp5)
-    JT[..., 1, 3] = r*(_tmp24 + _tmp25)
-    JT[..., 2, 2] = -_tmp11 - _tmp15
-    JT[..., 2, 3] = _tmp19 + _tmp22
-    JT[..., 3, 2] = -_tmp15
-    JT[..., 3, 3] = _tmp22
-    Mr = np.zeros(_batch + (4, 4))
-    Mr[..., 0, 0] = _tmp26*(_tmp30 + _tmp32 + _tmp37 + _tmp54)
-    Mr[..., 0, 1] = _tmp55
-    Mr[..., 0, 2] = _tmp64
-    Mr[..., 0, 3] = _tmp66
-    Mr[..., 1, 0] = _tmp55
-    Mr[..., 1, 1] = _tmp26*(-_tmp30 - _tmp32 - _tmp37 + _tmp54)
-    Mr[..., 1, 2] = _tmp68
-    Mr[..., 1, 3] = _tmp69
-    Mr[..., 2, 0] = _tmp64
-    Mr[..., 2, 1] = _tmp68
-    Mr[..., 2, 2] = J1 + _tmp41 + _tmp42 + _tmp52 + _tmp70
-    Mr[..., 2, 3] = _tmp71
-    Mr[..., 3, 0] = _tmp66
-    Mr[..., 3, 1] = _tmp69
-    Mr[..., 3, 2] = _tmp71
-    Mr[..., 3, 3] = _tmp70
-    Vr = np.zeros(_batch + (4,))
-    Vr[..., 0] = r*(_tmp101*_tmp91 + _tmp72*(-_tmp73 + _tmp79) + _tmp83*(_tmp74 + _tmp85 + _tmp86 - _tmp90) + th1_dot*(-_tmp80 + _tmp82) + theta_l_dot*(-_tmp111 - _tmp112 - _tmp113 - _tmp114 - _tmp116 + _tmp118 + _tmp119) + theta_r_dot*(-_tmp104 - _tmp105 - _tmp106 - _tmp107 + _tmp117))
-    Vr[..., 1] = r*(_tmp101*_tmp120 - _tmp121*theta_r_dot + _tmp72*(-_tmp73 - _tmp79) + _tmp83*(-_tmp74 - _tmp85 - _tmp86 - _tmp90) + th1_dot*(-_tmp80 - _tmp82) + theta_l_dot*(_tmp119 + _tmp121))
-    Vr[..., 2] = -_tmp102*_tmp115*_tmp122 + _tmp120*(-_tmp128 + _tmp26*_tmp27*_tmp38*l*l1*m2 + _tmp26*_tmp27*_tmp38*l*lc1*m1 + _tmp26*_tmp34*_tmp38*l*lc2*m2) - _tmp72*_tmp77 - _tmp77*_tmp81*th1_dot + _tmp91*(_tmp124 + _tmp125 + _tmp126 + _tmp128) + theta_l_dot*(-_tmp122*_tmp124 - _tmp122*_tmp125 - _tmp122*_tmp126 + 2*_tmp3*_tmp75*l1*lc2*m2*r*th2_dot)
-    Vr[..., 3] = _tmp35*(_tmp120*(-_tmp132 + _tmp133) + _tmp122*_tmp129 + _tmp76*_tmp83 + _tmp91*(_tmp132 + _tmp133) + theta_l_dot*(-_tmp122*_tmp130 - _tmp122*_tmp131 - 2*_tmp129))
-    Jdv = np.zeros(_batch + (4,))
-    Jdv[..., 0] = -_tmp127*_tmp137*theta_l_dot + _tmp137*_tmp26*_tmp3*theta_r_dot
-    Jdv[..., 1] = -_tmp127*_tmp139*theta_l_dot + _tmp139*_tmp26*_tmp3*theta_r_dot
-    Jdv[..., 2] = -_tmp141*th2_dot - _tmp142*th1_dot - _tmp143*theta_l_dot + _tmp143*theta_r_dot
-    Jdv[..., 3] = -_tmp144*th2_dot - _tmp145*th1_dot - _tmp146*theta_l_dot + _tmp146*theta_r_dot
-    # Z = JT^-1 Mr (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
-    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(Mr.reshape(_batch + (16,)))
+    _JT = np.zeros(_batch + (4, 4))
+    _JT[..., 0, 0] = _tmp8
+    _JT[..., 0, 1] = -_tmp10 + _tmp9
+    _JT[..., 0, 2] = _tmp15 + _tmp8
+    _JT[..., 0, 3] = -_tmp10 - _tmp18 + (1/2)*_tmp3*r
+    _JT[..., 1, 0] = _tmp2 - _tmp7
+    _JT[..., 1, 1] = _tmp19
+    _JT[..., 1, 2] = (1/2)*_tmp0*r - _tmp15 - _tmp7
+    _JT[..., 1, 3] = _tmp18 + _tmp19
+    _JT[..., 2, 2] = -_tmp12 - _tmp14
+    _JT[..., 2, 3] = _tmp16 + _tmp17
+    _JT[..., 3, 2] = -_tmp14
+    _JT[..., 3, 3] = _tmp17
+    _Mr = np.zeros(_batch + (4, 4))
+    _Mr[..., 0, 0] = _tmp26 + _tmp31 + _tmp49
+    _Mr[..., 0, 1] = _tmp50
+    _Mr[..., 0, 2] = _tmp58
+    _Mr[..., 0, 3] = _tmp60
+    _Mr[..., 1, 0] = _tmp50
+    _Mr[..., 1, 1] = -_tmp26 - _tmp31 + _tmp49
+    _Mr[..., 1, 2] = _tmp62
+    _Mr[..., 1, 3] = _tmp63
+    _Mr[..., 2, 0] = _tmp58
+    _Mr[..., 2, 1] = _tmp62
+    _Mr[..., 2, 2] = _tmp47 + _tmp56
+    _Mr[..., 2, 3] = _tmp64
+    _Mr[..., 3, 0] = _tmp60
+    _Mr[..., 3, 1] = _tmp63
+    _Mr[..., 3, 2] = _tmp64
+    _Mr[..., 3, 3] = _tmp55
+    _Vr = np.zeros(_batch + (4,))
+    _Vr[..., 0] = r*(-_tmp29*_tmp71*_tmp75*theta_l_dot + _tmp39*_tmp78*_tmp79 + _tmp65*_tmp72 + _tmp72*_tmp74 + _tmp72*_tmp76 - _tmp78*_tmp81 + _tmp82*_tmp87 + _tmp83*_tmp85 + _tmp83*_tmp88)
+    _Vr[..., 1] = r*(_tmp24*_tmp32*_tmp78*theta_l_dot*theta_r_dot + _tmp4*_tmp89*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp93*r*th1_dot*theta_l_dot - _tmp65*_tmp90 - _tmp74*_tmp90 - _tmp76*_tmp90 - _tmp78*_tmp92 - _tmp85*_tmp93 - _tmp88*_tmp93)
+    _Vr[..., 2] = (1/2)*_tmp24*_tmp4*_tmp80*_tmp93 + (1/2)*_tmp24*_tmp4*_tmp83*_tmp91 + 2*_tmp4*_tmp68*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp40*_tmp97*(_tmp23 + _tmp30) - _tmp73*_tmp94 - _tmp94*_tmp95 - _tmp94*_tmp96
+    _Vr[..., 3] = _tmp29*(-_tmp39*_tmp97*(_tmp66 + _tmp69) + _tmp69*_tmp84 - 2*_tmp69*_tmp87 + _tmp69*_tmp98 + _tmp71*_tmp91*_tmp99 + _tmp80*_tmp89*_tmp99)
+    _Jdv = np.zeros(_batch + (4,))
+    _Jdv[..., 0] = _tmp102
+    _Jdv[..., 1] = _tmp103
+    _Jdv[..., 2] = _tmp102 + _tmp105*_tmp16 + _tmp106*_tmp17
+    _Jdv[..., 3] = _tmp103 + _tmp105*_tmp12 + _tmp106*_tmp14
+    # _Z = _JT^-1 _Mr (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_JT.reshape(_batch + (16,)))
+    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(_Mr.reshape(_batch + (16,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -4023,27 +3533,27 @@ def task_operational_bias(q, eta, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Z = np.zeros(_batch + (4, 4))
-    Z[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
-    Z[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
-    Z[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
-    Z[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
-    Z[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
-    Z[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
-    Z[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
-    Z[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
-    Z[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
-    Z[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
-    Z[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
-    Z[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
-    Z[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
-    Z[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
-    Z[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
-    Z[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
-    ZT = np.swapaxes(Z, -1, -2)
-    # Mbar = JT^-1 ZT (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
-    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(ZT.reshape(_batch + (16,)))
+    _Z = np.zeros(_batch + (4, 4))
+    _Z[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
+    _Z[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
+    _Z[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
+    _Z[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
+    _Z[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
+    _Z[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
+    _Z[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
+    _Z[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
+    _Z[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
+    _Z[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
+    _Z[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
+    _Z[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
+    _Z[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
+    _Z[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
+    _Z[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
+    _Z[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
+    _ZT = np.swapaxes(_Z, -1, -2)
+    # _Mbar = _JT^-1 _ZT (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_JT.reshape(_batch + (16,)))
+    _b0_0, _b0_1, _b0_2, _b0_3, _b1_0, _b1_1, _b1_2, _b1_3, _b2_0, _b2_1, _b2_2, _b2_3, _b3_0, _b3_1, _b3_2, _b3_3, = _split(_ZT.reshape(_batch + (16,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -4086,26 +3596,26 @@ def task_operational_bias(q, eta, p):
     _s39 = -_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s34 - _a1_2*_s36 + _a2_2*_s33
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    Mbar = np.zeros(_batch + (4, 4))
-    Mbar[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
-    Mbar[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
-    Mbar[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
-    Mbar[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
-    Mbar[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
-    Mbar[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
-    Mbar[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
-    Mbar[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
-    Mbar[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
-    Mbar[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
-    Mbar[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
-    Mbar[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
-    Mbar[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
-    Mbar[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
-    Mbar[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
-    Mbar[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
-    # a = JT^-1 Vr (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(JT.reshape(_batch + (16,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, = _split(Vr.reshape(_batch + (4,)))
+    _Mbar = np.zeros(_batch + (4, 4))
+    _Mbar[..., 0, 0] = _inv*(_b0_0*_s6 + _b1_0*_s18 + _b2_0*_s20 + _b3_0*_s23)
+    _Mbar[..., 0, 1] = _inv*(_b0_1*_s6 + _b1_1*_s18 + _b2_1*_s20 + _b3_1*_s23)
+    _Mbar[..., 0, 2] = _inv*(_b0_2*_s6 + _b1_2*_s18 + _b2_2*_s20 + _b3_2*_s23)
+    _Mbar[..., 0, 3] = _inv*(_b0_3*_s6 + _b1_3*_s18 + _b2_3*_s20 + _b3_3*_s23)
+    _Mbar[..., 1, 0] = _inv*(_b0_0*_s7 + _b1_0*_s25 + _b2_0*_s26 + _b3_0*_s27)
+    _Mbar[..., 1, 1] = _inv*(_b0_1*_s7 + _b1_1*_s25 + _b2_1*_s26 + _b3_1*_s27)
+    _Mbar[..., 1, 2] = _inv*(_b0_2*_s7 + _b1_2*_s25 + _b2_2*_s26 + _b3_2*_s27)
+    _Mbar[..., 1, 3] = _inv*(_b0_3*_s7 + _b1_3*_s25 + _b2_3*_s26 + _b3_3*_s27)
+    _Mbar[..., 2, 0] = _inv*(_b0_0*_s14 + _b1_0*_s30 + _b2_0*_s32 + _b3_0*_s35)
+    _Mbar[..., 2, 1] = _inv*(_b0_1*_s14 + _b1_1*_s30 + _b2_1*_s32 + _b3_1*_s35)
+    _Mbar[..., 2, 2] = _inv*(_b0_2*_s14 + _b1_2*_s30 + _b2_2*_s32 + _b3_2*_s35)
+    _Mbar[..., 2, 3] = _inv*(_b0_3*_s14 + _b1_3*_s30 + _b2_3*_s32 + _b3_3*_s35)
+    _Mbar[..., 3, 0] = _inv*(_b0_0*_s15 + _b1_0*_s37 + _b2_0*_s38 + _b3_0*_s39)
+    _Mbar[..., 3, 1] = _inv*(_b0_1*_s15 + _b1_1*_s37 + _b2_1*_s38 + _b3_1*_s39)
+    _Mbar[..., 3, 2] = _inv*(_b0_2*_s15 + _b1_2*_s37 + _b2_2*_s38 + _b3_2*_s39)
+    _Mbar[..., 3, 3] = _inv*(_b0_3*_s15 + _b1_3*_s37 + _b2_3*_s38 + _b3_3*_s39)
+    # _a = _JT^-1 _Vr (adjugate over determinant)
+    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_JT.reshape(_batch + (16,)))
+    _b0_0, _b1_0, _b2_0, _b3_0, = _split(_Vr.reshape(_batch + (4,)))
     _s0 = _a2_2*_a3_3
     _s1 = _a1_2*_a2_3
     _s2 = _a1_3*_a3_2
@@ -4136,12 +3646,12 @@ def task_operational_bias(q, eta, p):
     _s27 = _a0_0*_a2_1
     _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
     _inv = 1/_det
-    a = np.zeros(_batch + (4,))
-    a[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
-    a[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
-    a[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
-    a[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
-    b = np.matmul(Mbar, Jdv[..., None])[..., 0]
-    out = a - b
-    # Total ops: 489
-    return out
+    _a = np.zeros(_batch + (4,))
+    _a[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
+    _a[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
+    _a[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
+    _a[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
+    _b = np.matmul(_Mbar, _Jdv[..., None])[..., 0]
+    _out = _a - _b
+    # Total ops: 349
+    return _out

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6c202a7bae967ee82e7c3db8186139566eb0f559177a4117b17f0b87f8de5746
-// content:  sha256:c88297f52715a550c4f85c384cc100c0af08562a2326bc1088aebe65fdb4d62c
+// inputs:   sha256:346cf97ef9b1fb287860befbd878708c6a3ff75841a38a8a7c0003e546c9979c
+// content:  sha256:a63a7385e46e9b07d1ca66a0ac9cc582e87fd4b49ee70e958fa582e5bc0ed9e3
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -111,68 +111,71 @@ NHGEN_INLINE double nhgen_cos(double x)
 /* ---------------------------------------------------------------------------------------
  * mass_matrix: mass matrix M(q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_mass_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
-    const double _tmp0 = m_c + 2*m_w;
-    const double _tmp1 = (1.0/2.0)*d*m_c*r/b;
-    const double _tmp2 = _tmp1*nhgen_sin(phi);
-    const double _tmp3 = -_tmp2;
-    const double _tmp4 = _tmp1*nhgen_cos(phi);
-    const double _tmp5 = -_tmp4;
-    const double _tmp6 = (r*r);
-    const double _tmp7 = (1.0/2.0)*_tmp6;
-    const double _tmp8 = (1.0/(b*b));
-    const double _tmp9 = (1.0/4.0)*_tmp6*_tmp8;
-    const double _tmp10 = I_c*_tmp9 + I_m*_tmp7*_tmp8 + _tmp7*m_w + _tmp9*(d*d)*m_c;
-    const double _tmp11 = I_w + _tmp10;
-    const double _tmp12 = -_tmp10;
+    /* Intermediate terms (16) */
+    const double _tmp0 = 2*m_w;
+    const double _tmp1 = _tmp0 + m_c;
+    const double _tmp2 = (1.0/2.0)*d*m_c*r/b;
+    const double _tmp3 = _tmp2*nhgen_sin(phi);
+    const double _tmp4 = -_tmp3;
+    const double _tmp5 = _tmp2*nhgen_cos(phi);
+    const double _tmp6 = -_tmp5;
+    const double _tmp7 = (r*r);
+    const double _tmp8 = (1.0/2.0)*_tmp7;
+    const double _tmp9 = (1.0/(b*b));
+    const double _tmp10 = I_c*_tmp9;
+    const double _tmp11 = (1.0/4.0)*_tmp7;
+    const double _tmp12 = I_m*_tmp9;
+    const double _tmp13 = _tmp9*(d*d)*m_c;
+    const double _tmp14 = I_w + _tmp10*_tmp11 + _tmp11*_tmp13 + _tmp12*_tmp8 + _tmp8*m_w;
+    const double _tmp15 = -_tmp11*(_tmp0 + _tmp10 + 2*_tmp12 + _tmp13);
     /* Outputs */
-    double blk_out[16] = {0.0};
-    blk_out[0] = _tmp0;
-    blk_out[2] = _tmp3;
-    blk_out[3] = _tmp2;
-    blk_out[5] = _tmp0;
-    blk_out[6] = _tmp4;
-    blk_out[7] = _tmp5;
-    blk_out[8] = _tmp3;
-    blk_out[9] = _tmp4;
-    blk_out[10] = _tmp11;
-    blk_out[11] = _tmp12;
-    blk_out[12] = _tmp2;
-    blk_out[13] = _tmp5;
-    blk_out[14] = _tmp12;
-    blk_out[15] = _tmp11;
-    /* Total ops: 30 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
+    double _blk_out[16] = {0.0};
+    _blk_out[0] = _tmp1;
+    _blk_out[2] = _tmp4;
+    _blk_out[3] = _tmp3;
+    _blk_out[5] = _tmp1;
+    _blk_out[6] = _tmp5;
+    _blk_out[7] = _tmp6;
+    _blk_out[8] = _tmp4;
+    _blk_out[9] = _tmp5;
+    _blk_out[10] = _tmp14;
+    _blk_out[11] = _tmp15;
+    _blk_out[12] = _tmp3;
+    _blk_out[13] = _tmp6;
+    _blk_out[14] = _tmp15;
+    _blk_out[15] = _tmp14;
+    /* Total ops: 36 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -228,7 +231,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {4, 4}, 16, 30,
+    2, {4, 4}, 16, 36,
 };
 
 const nhgen_kernel_meta *wmr_mass_matrix_meta(void)
@@ -239,38 +242,30 @@ const nhgen_kernel_meta *wmr_mass_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * bias: velocity terms V(q, q') (Christoffel form)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_bias(const double *q, const double *qd, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = qd[2 * _ld];
-    const double theta_l_dot = qd[3 * _ld];
-    const double m_c = p[0 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _qd[2 * _ld];
+    const double theta_l_dot = _qd[3 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (9) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = (1.0/(b*b));
-    const double _tmp2 = (r*r);
-    const double _tmp3 = (theta_l_dot*theta_l_dot);
-    const double _tmp4 = (1.0/4.0)*_tmp1*_tmp2*d*m_c;
-    const double _tmp5 = _tmp0*_tmp4;
-    const double _tmp6 = (theta_r_dot*theta_r_dot);
-    const double _tmp7 = nhgen_sin(phi);
-    const double _tmp8 = _tmp4*_tmp7;
+    /* Intermediate terms (1) */
+    const double _tmp0 = (1.0/4.0)*d*m_c*(r*r)*(-(theta_l_dot*theta_l_dot) + 2*theta_l_dot*theta_r_dot - (theta_r_dot*theta_r_dot))/(b*b);
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = (1.0/2.0)*_tmp0*_tmp1*_tmp2*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp5 - _tmp5*_tmp6;
-    blk_out[1] = (1.0/2.0)*_tmp1*_tmp2*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp3*_tmp8 - _tmp6*_tmp8;
-    /* Total ops: 35 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp0*nhgen_cos(phi);
+    _blk_out[1] = _tmp0*nhgen_sin(phi);
+    /* Total ops: 17 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -330,7 +325,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {4, 1}, 4, 35,
+    1, {4, 1}, 4, 17,
 };
 
 const nhgen_kernel_meta *wmr_bias_meta(void)
@@ -341,25 +336,25 @@ const nhgen_kernel_meta *wmr_bias_meta(void)
 /* ---------------------------------------------------------------------------------------
  * input_matrix: input matrix E(q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_input_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_input_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    (void)p;
+    (void)_q;
+    (void)_p;
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[8] = {0.0};
-    blk_out[4] = 1;
-    blk_out[7] = 1;
+    double _blk_out[8] = {0.0};
+    _blk_out[4] = 1;
+    _blk_out[7] = 1;
     /* Total ops: 0 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -426,13 +421,13 @@ const nhgen_kernel_meta *wmr_input_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * constraint_matrix: constraint matrix A(q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_constraint_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_constraint_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (3) */
@@ -440,22 +435,22 @@ NHGEN_INLINE void eval_constraint_matrix(const double *q, const double *p, doubl
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = (1.0/2.0)*r;
     /* Outputs */
-    double blk_out[8] = {0.0};
-    blk_out[0] = _tmp0;
-    blk_out[1] = _tmp1;
-    blk_out[4] = -_tmp1;
-    blk_out[5] = _tmp0;
-    blk_out[6] = _tmp2;
-    blk_out[7] = _tmp2;
+    double _blk_out[8] = {0.0};
+    _blk_out[0] = _tmp0;
+    _blk_out[1] = _tmp1;
+    _blk_out[4] = -_tmp1;
+    _blk_out[5] = _tmp0;
+    _blk_out[6] = _tmp2;
+    _blk_out[7] = _tmp2;
     /* Total ops: 5 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -522,17 +517,17 @@ const nhgen_kernel_meta *wmr_constraint_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * constraint_residual: constraint residual A(q) q'
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_constraint_residual(const double *q, const double *qd, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_constraint_residual(const double *_q, const double *_qd, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double x0_dot = qd[0 * _ld];
-    const double y0_dot = qd[1 * _ld];
-    const double theta_r_dot = qd[2 * _ld];
-    const double theta_l_dot = qd[3 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double x0_dot = _qd[0 * _ld];
+    const double y0_dot = _qd[1 * _ld];
+    const double theta_r_dot = _qd[2 * _ld];
+    const double theta_l_dot = _qd[3 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (3) */
@@ -540,12 +535,12 @@ NHGEN_INLINE void eval_constraint_residual(const double *q, const double *qd, co
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = (1.0/2.0)*r;
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = -_tmp0*x0_dot + _tmp1*y0_dot;
-    blk_out[1] = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot;
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = -_tmp0*x0_dot + _tmp1*y0_dot;
+    _blk_out[1] = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot;
     /* Total ops: 13 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -616,13 +611,13 @@ const nhgen_kernel_meta *wmr_constraint_residual_meta(void)
 /* ---------------------------------------------------------------------------------------
  * null_space: null-space basis S(q), q' = S eta
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_null_space(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_null_space(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (3) */
@@ -630,22 +625,22 @@ NHGEN_INLINE void eval_null_space(const double *q, const double *p, double *_out
     const double _tmp1 = _tmp0*nhgen_cos(phi);
     const double _tmp2 = _tmp0*nhgen_sin(phi);
     /* Outputs */
-    double blk_out[8] = {0.0};
-    blk_out[0] = _tmp1;
-    blk_out[1] = _tmp1;
-    blk_out[2] = _tmp2;
-    blk_out[3] = _tmp2;
-    blk_out[4] = 1;
-    blk_out[7] = 1;
+    double _blk_out[8] = {0.0};
+    _blk_out[0] = _tmp1;
+    _blk_out[1] = _tmp1;
+    _blk_out[2] = _tmp2;
+    _blk_out[3] = _tmp2;
+    _blk_out[4] = 1;
+    _blk_out[7] = 1;
     /* Total ops: 5 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -712,37 +707,39 @@ const nhgen_kernel_meta *wmr_null_space_meta(void)
 /* ---------------------------------------------------------------------------------------
  * reduced_mass_matrix: reduced mass matrix S^T M S
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_reduced_mass_matrix(const double *q, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    /* Intermediate terms (7) */
+    (void)_q;
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    /* Intermediate terms (9) */
     const double _tmp0 = (r*r);
     const double _tmp1 = (1.0/4.0)*_tmp0;
     const double _tmp2 = _tmp1*m_c;
     const double _tmp3 = (1.0/(b*b));
-    const double _tmp4 = I_c*_tmp1*_tmp3 + (1.0/2.0)*I_m*_tmp0*_tmp3 + _tmp2*_tmp3*(d*d);
-    const double _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4;
-    const double _tmp6 = (1.0/4.0)*_tmp0*m_c - _tmp4;
+    const double _tmp4 = I_c*_tmp3;
+    const double _tmp5 = I_m*_tmp3;
+    const double _tmp6 = _tmp3*(d*d);
+    const double _tmp7 = I_w + (1.0/2.0)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2;
+    const double _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c);
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp5;
-    blk_out[1] = _tmp6;
-    blk_out[2] = _tmp6;
-    blk_out[3] = _tmp5;
-    /* Total ops: 22 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp7;
+    _blk_out[1] = _tmp8;
+    _blk_out[2] = _tmp8;
+    _blk_out[3] = _tmp7;
+    /* Total ops: 25 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -798,7 +795,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {2, 2}, 4, 22,
+    2, {2, 2}, 4, 25,
 };
 
 const nhgen_kernel_meta *wmr_reduced_mass_matrix_meta(void)
@@ -809,27 +806,26 @@ const nhgen_kernel_meta *wmr_reduced_mass_matrix_meta(void)
 /* ---------------------------------------------------------------------------------------
  * reduced_bias: reduced velocity terms S^T M S' eta + S^T V
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_reduced_bias(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    /* Intermediate terms (3) */
-    const double _tmp0 = (1.0/(b*b));
-    const double _tmp1 = (r*r*r);
-    const double _tmp2 = (1.0/4.0)*_tmp0*_tmp1*d*m_c;
+    (void)_q;
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    /* Intermediate terms (2) */
+    const double _tmp0 = theta_l_dot - theta_r_dot;
+    const double _tmp1 = (1.0/4.0)*d*m_c*(r*r*r)/(b*b);
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = (1.0/4.0)*_tmp0*_tmp1*d*m_c*theta_l_dot*theta_r_dot - _tmp2*(theta_l_dot*theta_l_dot);
-    blk_out[1] = _tmp2*theta_l_dot*theta_r_dot - _tmp2*(theta_r_dot*theta_r_dot);
-    /* Total ops: 21 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = -_tmp0*_tmp1*theta_l_dot;
+    _blk_out[1] = _tmp0*_tmp1*theta_r_dot;
+    /* Total ops: 12 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -889,7 +885,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {2, 1}, 2, 21,
+    1, {2, 1}, 2, 12,
 };
 
 const nhgen_kernel_meta *wmr_reduced_bias_meta(void)
@@ -900,45 +896,33 @@ const nhgen_kernel_meta *wmr_reduced_bias_meta(void)
 /* ---------------------------------------------------------------------------------------
  * kinetic_energy: kinetic energy 1/2 eta^T S^T M S eta
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_kinetic_energy(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    /* Intermediate terms (19) */
-    const double _tmp0 = (theta_l_dot*theta_l_dot);
-    const double _tmp1 = (1.0/2.0)*I_w;
-    const double _tmp2 = (theta_r_dot*theta_r_dot);
-    const double _tmp3 = (r*r);
-    const double _tmp4 = _tmp3*theta_l_dot*theta_r_dot;
-    const double _tmp5 = (1.0/4.0)*_tmp4;
-    const double _tmp6 = _tmp5*m_c;
-    const double _tmp7 = _tmp0*_tmp3;
-    const double _tmp8 = (1.0/8.0)*m_c;
-    const double _tmp9 = _tmp7*_tmp8;
-    const double _tmp10 = _tmp2*_tmp3;
-    const double _tmp11 = _tmp10*_tmp8;
-    const double _tmp12 = (1.0/2.0)*m_w;
-    const double _tmp13 = (1.0/(b*b));
-    const double _tmp14 = _tmp13*_tmp7;
-    const double _tmp15 = (1.0/8.0)*I_c;
-    const double _tmp16 = _tmp10*_tmp13;
-    const double _tmp17 = (1.0/4.0)*I_m;
-    const double _tmp18 = _tmp13*(d*d);
+    (void)_q;
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    /* Intermediate terms (7) */
+    const double _tmp0 = (r*r);
+    const double _tmp1 = (1.0/(b*b));
+    const double _tmp2 = I_c*_tmp1;
+    const double _tmp3 = 2*I_m*_tmp1;
+    const double _tmp4 = _tmp1*(d*d);
+    const double _tmp5 = _tmp0*m_c;
+    const double _tmp6 = (1.0/2.0)*I_w + (1.0/8.0)*_tmp0*_tmp2 + (1.0/8.0)*_tmp0*_tmp3 + (1.0/2.0)*_tmp0*m_w + (1.0/8.0)*_tmp4*_tmp5 + (1.0/8.0)*_tmp5;
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = -I_c*_tmp13*_tmp5 - 1.0/2.0*I_m*_tmp13*_tmp4 + _tmp0*_tmp1 + _tmp1*_tmp2 + _tmp10*_tmp12 + _tmp11*_tmp18 + _tmp11 + _tmp12*_tmp7 + _tmp14*_tmp15 + _tmp14*_tmp17 + _tmp15*_tmp16 + _tmp16*_tmp17 - _tmp18*_tmp6 + _tmp18*_tmp9 + _tmp6 + _tmp9;
-    /* Total ops: 53 */
-    _out[0 * _ld] = blk_out[0];
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = (1.0/4.0)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp2 - _tmp3 - _tmp4*m_c + m_c) + _tmp6*(theta_l_dot*theta_l_dot) + _tmp6*(theta_r_dot*theta_r_dot);
+    /* Total ops: 38 */
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -998,7 +982,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 53,
+    0, {1, 1}, 1, 38,
 };
 
 const nhgen_kernel_meta *wmr_kinetic_energy_meta(void)
@@ -1009,24 +993,24 @@ const nhgen_kernel_meta *wmr_kinetic_energy_meta(void)
 /* ---------------------------------------------------------------------------------------
  * forward_dynamics: [q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, const double *tau, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, const double *_tau, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (12) */
+    /* Intermediate terms (14) */
     const double _tmp0 = (1.0/2.0)*r;
     const double _tmp1 = _tmp0*nhgen_cos(phi);
     const double _tmp2 = _tmp0*nhgen_sin(phi);
@@ -1034,59 +1018,61 @@ NHGEN_INLINE void eval_forward_dynamics(const double *q, const double *eta, cons
     const double _tmp4 = (1.0/4.0)*_tmp3;
     const double _tmp5 = _tmp4*m_c;
     const double _tmp6 = (1.0/(b*b));
-    const double _tmp7 = I_c*_tmp4*_tmp6 + (1.0/2.0)*I_m*_tmp3*_tmp6 + _tmp5*_tmp6*(d*d);
-    const double _tmp8 = I_w + _tmp3*m_w + _tmp5 + _tmp7;
-    const double _tmp9 = (1.0/4.0)*_tmp3*m_c - _tmp7;
-    const double _tmp10 = (r*r*r);
-    const double _tmp11 = (1.0/4.0)*_tmp10*_tmp6*d*m_c;
+    const double _tmp7 = I_c*_tmp6;
+    const double _tmp8 = I_m*_tmp6;
+    const double _tmp9 = _tmp6*(d*d);
+    const double _tmp10 = I_w + (1.0/2.0)*_tmp3*_tmp8 + _tmp3*m_w + _tmp4*_tmp7 + _tmp5*_tmp9 + _tmp5;
+    const double _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c);
+    const double _tmp12 = theta_l_dot - theta_r_dot;
+    const double _tmp13 = (1.0/4.0)*_tmp6*d*m_c*(r*r*r);
     /* Outputs */
-    double blk_qdot[4] = {0.0};
-    blk_qdot[0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot;
-    blk_qdot[1] = _tmp2*theta_l_dot + _tmp2*theta_r_dot;
-    blk_qdot[2] = theta_r_dot;
-    blk_qdot[3] = theta_l_dot;
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp8;
-    blk_Mr[1] = _tmp9;
-    blk_Mr[2] = _tmp9;
-    blk_Mr[3] = _tmp8;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp10*_tmp6*d*m_c*theta_l_dot*theta_r_dot - _tmp11*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp11*theta_l_dot*theta_r_dot - _tmp11*(theta_r_dot*theta_r_dot);
-    double blk_rhs[2];
-    blk_rhs[0] = tau[0 * _ld] - blk_Vr[0];
-    blk_rhs[1] = tau[1 * _ld] - blk_Vr[1];
-    double blk_etad[2];
-    /* etad = Mr^-1 rhs (adjugate over determinant) */
+    double _blk_qdot[4] = {0.0};
+    _blk_qdot[0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot;
+    _blk_qdot[1] = _tmp2*theta_l_dot + _tmp2*theta_r_dot;
+    _blk_qdot[2] = theta_r_dot;
+    _blk_qdot[3] = theta_l_dot;
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp10;
+    _blk_Mr[1] = _tmp11;
+    _blk_Mr[2] = _tmp11;
+    _blk_Mr[3] = _tmp10;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = -_tmp12*_tmp13*theta_l_dot;
+    _blk_Vr[1] = _tmp12*_tmp13*theta_r_dot;
+    double _blk_rhs[2];
+    _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
+    _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
+    double _blk_etad[2];
+    /* _etad = _Mr^-1 _rhs (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Mr[0];
-        const double _a0_1 = blk_Mr[1];
-        const double _a1_0 = blk_Mr[2];
-        const double _a1_1 = blk_Mr[3];
-        const double _b0_0 = blk_rhs[0];
-        const double _b1_0 = blk_rhs[1];
+        const double _a0_0 = _blk_Mr[0];
+        const double _a0_1 = _blk_Mr[1];
+        const double _a1_0 = _blk_Mr[2];
+        const double _a1_1 = _blk_Mr[3];
+        const double _b0_0 = _blk_rhs[0];
+        const double _b1_0 = _blk_rhs[1];
         const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
         const double _inv = 1.0/_det;
-        blk_etad[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
-        blk_etad[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        _blk_etad[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        _blk_etad[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_b1_0;
     }
-    double blk_out[6];
-    blk_out[0] = blk_qdot[0];
-    blk_out[1] = blk_qdot[1];
-    blk_out[2] = blk_qdot[2];
-    blk_out[3] = blk_qdot[3];
-    blk_out[4] = blk_etad[0];
-    blk_out[5] = blk_etad[1];
-    /* Total ops: 52 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
+    double _blk_out[6];
+    _blk_out[0] = _blk_qdot[0];
+    _blk_out[1] = _blk_qdot[1];
+    _blk_out[2] = _blk_qdot[2];
+    _blk_out[3] = _blk_qdot[3];
+    _blk_out[4] = _blk_etad[0];
+    _blk_out[5] = _blk_etad[1];
+    /* Total ops: 47 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1150,7 +1136,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {6, 1}, 6, 52,
+    1, {6, 1}, 6, 47,
 };
 
 const nhgen_kernel_meta *wmr_forward_dynamics_meta(void)
@@ -1161,48 +1147,50 @@ const nhgen_kernel_meta *wmr_forward_dynamics_meta(void)
 /* ---------------------------------------------------------------------------------------
  * linearizing_torque: tau = S^T M S u + V' (paper 000 eq. 12)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_linearizing_torque(const double *q, const double *eta, const double *u, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, const double *_u, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    /* Intermediate terms (9) */
+    (void)_q;
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    /* Intermediate terms (11) */
     const double _tmp0 = (r*r);
     const double _tmp1 = (1.0/4.0)*_tmp0;
     const double _tmp2 = _tmp1*m_c;
     const double _tmp3 = (1.0/(b*b));
-    const double _tmp4 = I_c*_tmp1*_tmp3 + (1.0/2.0)*I_m*_tmp0*_tmp3 + _tmp2*_tmp3*(d*d);
-    const double _tmp5 = I_w + _tmp0*m_w + _tmp2 + _tmp4;
-    const double _tmp6 = (1.0/4.0)*_tmp0*m_c - _tmp4;
-    const double _tmp7 = (r*r*r);
-    const double _tmp8 = (1.0/4.0)*_tmp3*_tmp7*d*m_c;
+    const double _tmp4 = I_c*_tmp3;
+    const double _tmp5 = I_m*_tmp3;
+    const double _tmp6 = _tmp3*(d*d);
+    const double _tmp7 = I_w + (1.0/2.0)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2;
+    const double _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c);
+    const double _tmp9 = theta_l_dot - theta_r_dot;
+    const double _tmp10 = (1.0/4.0)*_tmp3*d*m_c*(r*r*r);
     /* Outputs */
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp5;
-    blk_Mr[1] = _tmp6;
-    blk_Mr[2] = _tmp6;
-    blk_Mr[3] = _tmp5;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp3*_tmp7*d*m_c*theta_l_dot*theta_r_dot - _tmp8*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp8*theta_l_dot*theta_r_dot - _tmp8*(theta_r_dot*theta_r_dot);
-    double blk_Mu[2];
-    blk_Mu[0] = blk_Mr[0]*u[0 * _ld] + blk_Mr[1]*u[1 * _ld];
-    blk_Mu[1] = blk_Mr[2]*u[0 * _ld] + blk_Mr[3]*u[1 * _ld];
-    double blk_out[2];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
-    /* Total ops: 41 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp7;
+    _blk_Mr[1] = _tmp8;
+    _blk_Mr[2] = _tmp8;
+    _blk_Mr[3] = _tmp7;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = -_tmp10*_tmp9*theta_l_dot;
+    _blk_Vr[1] = _tmp10*_tmp9*theta_r_dot;
+    double _blk_Mu[2];
+    _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld];
+    _blk_Mu[1] = _blk_Mr[2]*_u[0 * _ld] + _blk_Mr[3]*_u[1 * _ld];
+    double _blk_out[2];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
+    /* Total ops: 36 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1266,7 +1254,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {2, 1}, 2, 41,
+    1, {2, 1}, 2, 36,
 };
 
 const nhgen_kernel_meta *wmr_linearizing_torque_meta(void)
@@ -1277,18 +1265,18 @@ const nhgen_kernel_meta *wmr_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_output: look-ahead point (xL, yL): outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (8) */
@@ -1296,21 +1284,21 @@ NHGEN_INLINE void eval_lookahead_output(const double *q, const double *eta, cons
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = nhgen_sin(phi);
     const double _tmp3 = L*_tmp2;
-    const double _tmp4 = (1.0/b);
-    const double _tmp5 = _tmp3*_tmp4;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp1*_tmp4;
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = _tmp4*(theta_l_dot + theta_r_dot);
+    const double _tmp6 = theta_l_dot - theta_r_dot;
+    const double _tmp7 = _tmp4/b;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp1 + x0;
-    blk_out[1] = _tmp3 + y0;
-    blk_out[2] = _tmp6*(_tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot);
-    blk_out[3] = _tmp6*(_tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp7*theta_l_dot + _tmp7*theta_r_dot);
-    /* Total ops: 26 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp1 + x0;
+    _blk_out[1] = _tmp3 + y0;
+    _blk_out[2] = _tmp0*_tmp5 + _tmp3*_tmp6*_tmp7;
+    _blk_out[3] = -_tmp1*_tmp6*_tmp7 + _tmp2*_tmp5;
+    /* Total ops: 19 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1370,7 +1358,7 @@ static const nhgen_arg_meta lookahead_output_args_[] = {
 
 static const nhgen_kernel_meta lookahead_output_meta_ = {
     "lookahead_output", "look-ahead point (xL, yL): outputs and derivatives below r", 3, lookahead_output_args_,
-    1, {4, 1}, 4, 26,
+    1, {4, 1}, 4, 19,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_output_meta(void)
@@ -1381,35 +1369,37 @@ const nhgen_kernel_meta *wmr_lookahead_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_decoupling: decoupling matrix Phi (lookahead)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (6) */
+    /* Intermediate terms (8) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
-    const double _tmp2 = L/b;
+    const double _tmp2 = (1.0/2.0)*r;
     const double _tmp3 = _tmp1*_tmp2;
-    const double _tmp4 = (1.0/2.0)*r;
-    const double _tmp5 = _tmp0*_tmp2;
+    const double _tmp4 = L/b;
+    const double _tmp5 = _tmp3*_tmp4;
+    const double _tmp6 = _tmp0*_tmp2;
+    const double _tmp7 = _tmp4*_tmp6;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp4*(_tmp0 - _tmp3);
-    blk_out[1] = _tmp4*(_tmp0 + _tmp3);
-    blk_out[2] = _tmp4*(_tmp1 + _tmp5);
-    blk_out[3] = _tmp4*(_tmp1 - _tmp5);
-    /* Total ops: 14 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = (1.0/2.0)*_tmp0*r - _tmp5;
+    _blk_out[1] = _tmp5 + _tmp6;
+    _blk_out[2] = _tmp3 + _tmp7;
+    _blk_out[3] = (1.0/2.0)*_tmp1*r - _tmp7;
+    /* Total ops: 16 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1469,7 +1459,7 @@ static const nhgen_arg_meta lookahead_decoupling_args_[] = {
 
 static const nhgen_kernel_meta lookahead_decoupling_meta_ = {
     "lookahead_decoupling", "decoupling matrix Phi (lookahead)", 3, lookahead_decoupling_args_,
-    2, {2, 2}, 4, 14,
+    2, {2, 2}, 4, 16,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_decoupling_meta(void)
@@ -1480,37 +1470,34 @@ const nhgen_kernel_meta *wmr_lookahead_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_drift: drift of y^(r) = drift + Phi u (lookahead)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_drift(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_drift(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (11) */
-    const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = _tmp0*theta_l_dot;
-    const double _tmp2 = _tmp0*theta_r_dot;
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = _tmp3*theta_r_dot;
-    const double _tmp5 = (1.0/b);
-    const double _tmp6 = L*_tmp5;
-    const double _tmp7 = L*_tmp3*_tmp5*theta_l_dot - _tmp1 - _tmp2 - _tmp4*_tmp6;
-    const double _tmp8 = (r*r);
-    const double _tmp9 = (1.0/4.0)*_tmp5*_tmp8;
-    const double _tmp10 = _tmp1*_tmp6 - _tmp2*_tmp6 + _tmp3*theta_l_dot + _tmp4;
+    /* Intermediate terms (8) */
+    const double _tmp0 = (theta_l_dot*theta_l_dot);
+    const double _tmp1 = (theta_r_dot*theta_r_dot);
+    const double _tmp2 = _tmp0 - _tmp1;
+    const double _tmp3 = nhgen_sin(phi);
+    const double _tmp4 = (1.0/4.0)*(r*r);
+    const double _tmp5 = _tmp4/b;
+    const double _tmp6 = nhgen_cos(phi);
+    const double _tmp7 = L*_tmp4*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/(b*b);
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = (1.0/4.0)*_tmp5*_tmp7*_tmp8*theta_r_dot - _tmp7*_tmp9*theta_l_dot;
-    blk_out[1] = (1.0/4.0)*_tmp10*_tmp5*_tmp8*theta_r_dot - _tmp10*_tmp9*theta_l_dot;
-    /* Total ops: 37 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = _tmp2*_tmp3*_tmp5 + _tmp6*_tmp7;
+    _blk_out[1] = -_tmp2*_tmp5*_tmp6 + _tmp3*_tmp7;
+    /* Total ops: 24 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1570,7 +1557,7 @@ static const nhgen_arg_meta lookahead_drift_args_[] = {
 
 static const nhgen_kernel_meta lookahead_drift_meta_ = {
     "lookahead_drift", "drift of y^(r) = drift + Phi u (lookahead)", 3, lookahead_drift_args_,
-    1, {2, 1}, 2, 37,
+    1, {2, 1}, 2, 24,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_drift_meta(void)
@@ -1581,20 +1568,20 @@ const nhgen_kernel_meta *wmr_lookahead_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_det_decoupling: det Phi (lookahead)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_det_decoupling(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_det_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    (void)eta;
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_q;
+    (void)_eta;
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = -1.0/2.0*L*(r*r)/b;
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = -1.0/2.0*L*(r*r)/b;
     /* Total ops: 5 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1665,24 +1652,24 @@ const nhgen_kernel_meta *wmr_lookahead_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_det_factors: factors of det Phi (lookahead), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_det_factors(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_det_factors(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    (void)eta;
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_q;
+    (void)_eta;
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[3] = {0.0};
-    blk_out[0] = L;
-    blk_out[1] = r;
-    blk_out[2] = b;
+    double _blk_out[3] = {0.0};
+    _blk_out[0] = L;
+    _blk_out[1] = r;
+    _blk_out[2] = b;
     /* Total ops: 0 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1753,28 +1740,28 @@ const nhgen_kernel_meta *wmr_lookahead_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_det_factors_D_q: Jacobian of the det Phi factors (lookahead) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_det_factors_D_q(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_det_factors_D_q(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)q;
-    (void)eta;
-    (void)p;
+    (void)_q;
+    (void)_eta;
+    (void)_p;
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[12] = {0.0};
+    double _blk_out[12] = {0.0};
     /* Total ops: 0 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1845,75 +1832,81 @@ const nhgen_kernel_meta *wmr_lookahead_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_tracking_terms(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_tracking_terms(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
+    /* Intermediate terms (19) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = nhgen_sin(phi);
     const double _tmp3 = L*_tmp2;
-    const double _tmp4 = (1.0/b);
-    const double _tmp5 = _tmp3*_tmp4;
-    const double _tmp6 = _tmp0*theta_l_dot + _tmp0*theta_r_dot + _tmp5*theta_l_dot - _tmp5*theta_r_dot;
-    const double _tmp7 = (1.0/2.0)*r;
-    const double _tmp8 = _tmp1*_tmp4;
-    const double _tmp9 = _tmp2*theta_l_dot + _tmp2*theta_r_dot - _tmp8*theta_l_dot + _tmp8*theta_r_dot;
-    const double _tmp10 = -_tmp9;
-    const double _tmp11 = (r*r);
-    const double _tmp12 = (1.0/4.0)*_tmp11*_tmp4;
+    const double _tmp4 = theta_l_dot + theta_r_dot;
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp0*_tmp5;
+    const double _tmp7 = theta_l_dot - theta_r_dot;
+    const double _tmp8 = (1.0/b);
+    const double _tmp9 = _tmp5*_tmp8;
+    const double _tmp10 = _tmp3*_tmp9;
+    const double _tmp11 = _tmp2*_tmp5;
+    const double _tmp12 = _tmp1*_tmp9;
+    const double _tmp13 = (theta_l_dot*theta_l_dot);
+    const double _tmp14 = (theta_r_dot*theta_r_dot);
+    const double _tmp15 = _tmp13 - _tmp14;
+    const double _tmp16 = (1.0/4.0)*(r*r);
+    const double _tmp17 = _tmp16*_tmp8;
+    const double _tmp18 = _tmp16*(-_tmp13 - _tmp14 + 2*theta_l_dot*theta_r_dot)/(b*b);
     /* Outputs */
-    double blk_out[25] = {0.0};
-    blk_out[0] = _tmp1 + x0;
-    blk_out[1] = _tmp3 + y0;
-    blk_out[2] = _tmp6*_tmp7;
-    blk_out[3] = _tmp7*_tmp9;
-    blk_out[4] = _tmp7*(_tmp0 - _tmp5);
-    blk_out[5] = _tmp7*(_tmp0 + _tmp5);
-    blk_out[6] = _tmp7*(_tmp2 + _tmp8);
-    blk_out[7] = _tmp7*(_tmp2 - _tmp8);
-    blk_out[8] = (1.0/4.0)*_tmp10*_tmp11*_tmp4*theta_r_dot - _tmp10*_tmp12*theta_l_dot;
-    blk_out[9] = (1.0/4.0)*_tmp11*_tmp4*_tmp6*theta_r_dot - _tmp12*_tmp6*theta_l_dot;
-    blk_out[10] = L;
-    blk_out[11] = r;
-    blk_out[12] = b;
-    /* Total ops: 52 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
+    double _blk_out[25] = {0.0};
+    _blk_out[0] = _tmp1 + x0;
+    _blk_out[1] = _tmp3 + y0;
+    _blk_out[2] = _tmp10*_tmp7 + _tmp4*_tmp6;
+    _blk_out[3] = _tmp11*_tmp4 - _tmp12*_tmp7;
+    _blk_out[4] = (1.0/2.0)*_tmp0*r - _tmp10;
+    _blk_out[5] = _tmp10 + _tmp6;
+    _blk_out[6] = _tmp11 + _tmp12;
+    _blk_out[7] = -_tmp12 + (1.0/2.0)*_tmp2*r;
+    _blk_out[8] = _tmp1*_tmp18 + _tmp15*_tmp17*_tmp2;
+    _blk_out[9] = -_tmp0*_tmp15*_tmp17 + _tmp18*_tmp3;
+    _blk_out[10] = L;
+    _blk_out[11] = r;
+    _blk_out[12] = b;
+    /* Total ops: 50 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -1973,7 +1966,7 @@ static const nhgen_arg_meta lookahead_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta lookahead_tracking_terms_meta_ = {
     "lookahead_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)", 3, lookahead_tracking_terms_args_,
-    1, {25, 1}, 25, 52,
+    1, {25, 1}, 25, 50,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_tracking_terms_meta(void)
@@ -1984,93 +1977,96 @@ const nhgen_kernel_meta *wmr_lookahead_tracking_terms_meta(void)
 /* ---------------------------------------------------------------------------------------
  * lookahead_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *q, const double *eta, const double *v, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (22) */
+    /* Intermediate terms (25) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
-    const double _tmp2 = (1.0/b);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = _tmp1*_tmp3;
-    const double _tmp5 = (1.0/2.0)*r;
-    const double _tmp6 = _tmp0*_tmp3;
-    const double _tmp7 = _tmp1*theta_l_dot;
-    const double _tmp8 = _tmp1*theta_r_dot;
-    const double _tmp9 = _tmp0*theta_r_dot;
-    const double _tmp10 = L*_tmp0*_tmp2*theta_l_dot - _tmp3*_tmp9 - _tmp7 - _tmp8;
-    const double _tmp11 = (r*r);
-    const double _tmp12 = (1.0/4.0)*_tmp11;
-    const double _tmp13 = _tmp12*_tmp2;
-    const double _tmp14 = _tmp0*theta_l_dot + _tmp3*_tmp7 - _tmp3*_tmp8 + _tmp9;
-    const double _tmp15 = _tmp12*m_c;
-    const double _tmp16 = (1.0/(b*b));
-    const double _tmp17 = I_c*_tmp12*_tmp16 + (1.0/2.0)*I_m*_tmp11*_tmp16 + _tmp15*_tmp16*(d*d);
-    const double _tmp18 = I_w + _tmp11*m_w + _tmp15 + _tmp17;
-    const double _tmp19 = (1.0/4.0)*_tmp11*m_c - _tmp17;
-    const double _tmp20 = (r*r*r);
-    const double _tmp21 = (1.0/4.0)*_tmp16*_tmp20*d*m_c;
+    const double _tmp2 = (1.0/2.0)*r;
+    const double _tmp3 = _tmp1*_tmp2;
+    const double _tmp4 = (1.0/b);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = _tmp3*_tmp5;
+    const double _tmp7 = _tmp0*_tmp2;
+    const double _tmp8 = _tmp5*_tmp7;
+    const double _tmp9 = (theta_l_dot*theta_l_dot);
+    const double _tmp10 = (theta_r_dot*theta_r_dot);
+    const double _tmp11 = -_tmp10 + _tmp9;
+    const double _tmp12 = (r*r);
+    const double _tmp13 = (1.0/4.0)*_tmp12;
+    const double _tmp14 = _tmp13*_tmp4;
+    const double _tmp15 = (1.0/(b*b));
+    const double _tmp16 = L*_tmp13*_tmp15*(-_tmp10 - _tmp9 + 2*theta_l_dot*theta_r_dot);
+    const double _tmp17 = _tmp13*m_c;
+    const double _tmp18 = I_c*_tmp15;
+    const double _tmp19 = I_m*_tmp15;
+    const double _tmp20 = _tmp15*(d*d);
+    const double _tmp21 = I_w + (1.0/2.0)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17;
+    const double _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c);
+    const double _tmp23 = theta_l_dot - theta_r_dot;
+    const double _tmp24 = (1.0/4.0)*_tmp15*d*m_c*(r*r*r);
     /* Outputs */
-    double blk_Phi[4] = {0.0};
-    blk_Phi[0] = _tmp5*(_tmp0 - _tmp4);
-    blk_Phi[1] = _tmp5*(_tmp0 + _tmp4);
-    blk_Phi[2] = _tmp5*(_tmp1 + _tmp6);
-    blk_Phi[3] = _tmp5*(_tmp1 - _tmp6);
-    double blk_drift[2] = {0.0};
-    blk_drift[0] = (1.0/4.0)*_tmp10*_tmp11*_tmp2*theta_r_dot - _tmp10*_tmp13*theta_l_dot;
-    blk_drift[1] = (1.0/4.0)*_tmp11*_tmp14*_tmp2*theta_r_dot - _tmp13*_tmp14*theta_l_dot;
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp18;
-    blk_Mr[1] = _tmp19;
-    blk_Mr[2] = _tmp19;
-    blk_Mr[3] = _tmp18;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp16*_tmp20*d*m_c*theta_l_dot*theta_r_dot - _tmp21*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp21*theta_l_dot*theta_r_dot - _tmp21*(theta_r_dot*theta_r_dot);
-    double blk_e[2];
-    blk_e[0] = v[0 * _ld] - blk_drift[0];
-    blk_e[1] = v[1 * _ld] - blk_drift[1];
-    double blk_uu[2];
-    /* uu = Phi^-1 e (adjugate over determinant) */
+    double _blk_Phi[4] = {0.0};
+    _blk_Phi[0] = (1.0/2.0)*_tmp0*r - _tmp6;
+    _blk_Phi[1] = _tmp6 + _tmp7;
+    _blk_Phi[2] = _tmp3 + _tmp8;
+    _blk_Phi[3] = (1.0/2.0)*_tmp1*r - _tmp8;
+    double _blk_drift[2] = {0.0};
+    _blk_drift[0] = _tmp0*_tmp16 + _tmp1*_tmp11*_tmp14;
+    _blk_drift[1] = -_tmp0*_tmp11*_tmp14 + _tmp1*_tmp16;
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp21;
+    _blk_Mr[1] = _tmp22;
+    _blk_Mr[2] = _tmp22;
+    _blk_Mr[3] = _tmp21;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = -_tmp23*_tmp24*theta_l_dot;
+    _blk_Vr[1] = _tmp23*_tmp24*theta_r_dot;
+    double _blk_e[2];
+    _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
+    _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
+    double _blk_uu[2];
+    /* _uu = _Phi^-1 _e (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Phi[0];
-        const double _a0_1 = blk_Phi[1];
-        const double _a1_0 = blk_Phi[2];
-        const double _a1_1 = blk_Phi[3];
-        const double _b0_0 = blk_e[0];
-        const double _b1_0 = blk_e[1];
+        const double _a0_0 = _blk_Phi[0];
+        const double _a0_1 = _blk_Phi[1];
+        const double _a1_0 = _blk_Phi[2];
+        const double _a1_1 = _blk_Phi[3];
+        const double _b0_0 = _blk_e[0];
+        const double _b1_0 = _blk_e[1];
         const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
         const double _inv = 1.0/_det;
-        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
-        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        _blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        _blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_b1_0;
     }
-    double blk_Mu[2];
-    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
-    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
-    double blk_out[2];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
-    /* Total ops: 87 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    double _blk_Mu[2];
+    _blk_Mu[0] = _blk_Mr[0]*_blk_uu[0] + _blk_Mr[1]*_blk_uu[1];
+    _blk_Mu[1] = _blk_Mr[2]*_blk_uu[0] + _blk_Mr[3]*_blk_uu[1];
+    double _blk_out[2];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
+    /* Total ops: 72 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2134,7 +2130,7 @@ static const nhgen_arg_meta lookahead_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta lookahead_linearizing_torque_meta_ = {
     "lookahead_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)", 4, lookahead_linearizing_torque_args_,
-    1, {2, 1}, 2, 87,
+    1, {2, 1}, 2, 72,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_linearizing_torque_meta(void)
@@ -2145,51 +2141,49 @@ const nhgen_kernel_meta *wmr_lookahead_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_output: distance to a circle and forward speed: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_output(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_output(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double R = c[2 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double R = _c[2 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (18) */
+    /* Intermediate terms (16) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
-    const double _tmp2 = nhgen_cos(phi);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = (1.0/2.0)*r;
-    const double _tmp5 = 2*xf;
-    const double _tmp6 = 2*yf;
-    const double _tmp7 = _tmp2*x0;
-    const double _tmp8 = _tmp0*y0;
-    const double _tmp9 = _tmp2*xf;
-    const double _tmp10 = _tmp0*yf;
+    const double _tmp2 = y0 - yf;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = L*_tmp3;
+    const double _tmp5 = x0 - xf;
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = _tmp6*(theta_l_dot + theta_r_dot);
+    const double _tmp8 = (1.0/sqrt((L*L) + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf)));
+    const double _tmp9 = theta_l_dot*y0;
+    const double _tmp10 = theta_r_dot*yf;
     const double _tmp11 = (1.0/b);
-    const double _tmp12 = _tmp11*theta_l_dot;
-    const double _tmp13 = _tmp1*_tmp12;
-    const double _tmp14 = _tmp12*_tmp3;
-    const double _tmp15 = _tmp11*theta_r_dot;
-    const double _tmp16 = _tmp1*_tmp15;
-    const double _tmp17 = _tmp15*_tmp3;
+    const double _tmp12 = L*_tmp11;
+    const double _tmp13 = theta_r_dot*xf;
+    const double _tmp14 = theta_l_dot*xf;
+    const double _tmp15 = _tmp6*_tmp8;
     /* Outputs */
-    double blk_out[3] = {0.0};
-    blk_out[0] = -R + sqrt(((_tmp1 + y0 - yf)*(_tmp1 + y0 - yf)) + ((_tmp3 + x0 - xf)*(_tmp3 + x0 - xf)));
-    blk_out[1] = _tmp4*(theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/sqrt((L*L) - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf));
-    /* Total ops: 92 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
+    double _blk_out[3] = {0.0};
+    _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
+    _blk_out[1] = _tmp7;
+    _blk_out[2] = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0);
+    /* Total ops: 88 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2253,7 +2247,7 @@ static const nhgen_arg_meta circle_output_args_[] = {
 
 static const nhgen_kernel_meta circle_output_meta_ = {
     "circle_output", "distance to a circle and forward speed: outputs and derivatives below r", 4, circle_output_args_,
-    1, {3, 1}, 3, 92,
+    1, {3, 1}, 3, 88,
 };
 
 const nhgen_kernel_meta *wmr_circle_output_meta(void)
@@ -2264,50 +2258,46 @@ const nhgen_kernel_meta *wmr_circle_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_decoupling: decoupling matrix Phi (circle)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (17) */
-    const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = L/b;
-    const double _tmp2 = _tmp0*_tmp1;
-    const double _tmp3 = _tmp2*xf;
-    const double _tmp4 = nhgen_cos(phi);
-    const double _tmp5 = _tmp1*_tmp4;
-    const double _tmp6 = _tmp5*y0;
-    const double _tmp7 = _tmp2*x0;
-    const double _tmp8 = _tmp5*yf;
-    const double _tmp9 = _tmp4*x0;
-    const double _tmp10 = _tmp0*y0;
-    const double _tmp11 = _tmp4*xf;
-    const double _tmp12 = _tmp0*yf;
-    const double _tmp13 = L + _tmp10 - _tmp11 - _tmp12 + _tmp9;
-    const double _tmp14 = 2*L;
-    const double _tmp15 = (1.0/2.0)*r;
-    const double _tmp16 = _tmp15/sqrt((L*L) + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
+    /* Intermediate terms (13) */
+    const double _tmp0 = x0 - xf;
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = 2*L;
+    const double _tmp3 = y0 - yf;
+    const double _tmp4 = nhgen_sin(phi);
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp5/sqrt((L*L) + _tmp0*_tmp1*_tmp2 + _tmp2*_tmp3*_tmp4 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
+    const double _tmp7 = L*_tmp6;
+    const double _tmp8 = L/b;
+    const double _tmp9 = _tmp8*x0 - _tmp8*xf;
+    const double _tmp10 = _tmp4*_tmp6;
+    const double _tmp11 = _tmp8*y0 - _tmp8*yf;
+    const double _tmp12 = _tmp1*_tmp6;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8);
-    blk_out[1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8);
-    blk_out[2] = _tmp15;
-    blk_out[3] = _tmp15;
-    /* Total ops: 55 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7;
+    _blk_out[1] = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7;
+    _blk_out[2] = _tmp5;
+    _blk_out[3] = _tmp5;
+    /* Total ops: 54 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2371,7 +2361,7 @@ static const nhgen_arg_meta circle_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_decoupling_meta_ = {
     "circle_decoupling", "decoupling matrix Phi (circle)", 4, circle_decoupling_args_,
-    2, {2, 2}, 4, 55,
+    2, {2, 2}, 4, 54,
 };
 
 const nhgen_kernel_meta *wmr_circle_decoupling_meta(void)
@@ -2382,60 +2372,62 @@ const nhgen_kernel_meta *wmr_circle_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_drift: drift of y^(r) = drift + Phi u (circle)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_drift(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_drift(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (31) */
+    /* Intermediate terms (33) */
     const double _tmp0 = (1.0/b);
-    const double _tmp1 = nhgen_sin(phi);
-    const double _tmp2 = _tmp1*theta_l_dot;
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = _tmp3*theta_l_dot;
-    const double _tmp5 = _tmp4*y0;
-    const double _tmp6 = _tmp1*theta_r_dot;
-    const double _tmp7 = _tmp3*theta_r_dot;
-    const double _tmp8 = _tmp7*y0;
-    const double _tmp9 = _tmp4*yf;
-    const double _tmp10 = _tmp7*yf;
-    const double _tmp11 = _tmp4*x0;
-    const double _tmp12 = L*_tmp0;
-    const double _tmp13 = L*theta_l_dot;
-    const double _tmp14 = _tmp0*_tmp1;
-    const double _tmp15 = _tmp13*_tmp14;
-    const double _tmp16 = _tmp7*xf;
-    const double _tmp17 = L*theta_r_dot;
-    const double _tmp18 = _tmp14*_tmp17;
-    const double _tmp19 = _tmp4*xf;
-    const double _tmp20 = _tmp7*x0;
-    const double _tmp21 = 2*xf;
-    const double _tmp22 = 2*yf;
-    const double _tmp23 = L*_tmp3;
-    const double _tmp24 = L*_tmp1;
-    const double _tmp25 = (L*L) - _tmp21*_tmp23 - _tmp21*x0 - _tmp22*_tmp24 - _tmp22*y0 + 2*_tmp23*x0 + 2*_tmp24*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
-    const double _tmp26 = (1.0/2.0)*r;
-    const double _tmp27 = _tmp26/sqrt(_tmp25);
-    const double _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/(_tmp25*sqrt(_tmp25));
-    const double _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf));
-    const double _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf));
+    const double _tmp1 = theta_l_dot + theta_r_dot;
+    const double _tmp2 = (1.0/2.0)*r;
+    const double _tmp3 = L*_tmp1*_tmp2;
+    const double _tmp4 = x0 - xf;
+    const double _tmp5 = nhgen_cos(phi);
+    const double _tmp6 = L*_tmp5;
+    const double _tmp7 = y0 - yf;
+    const double _tmp8 = nhgen_sin(phi);
+    const double _tmp9 = L*_tmp8;
+    const double _tmp10 = (L*L) + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp11 = (1.0/(_tmp10*sqrt(_tmp10)));
+    const double _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7);
+    const double _tmp13 = theta_l_dot*y0;
+    const double _tmp14 = theta_r_dot*yf;
+    const double _tmp15 = L*_tmp0;
+    const double _tmp16 = theta_r_dot*xf;
+    const double _tmp17 = theta_l_dot*xf;
+    const double _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp19 = (1.0/sqrt(_tmp10));
+    const double _tmp20 = _tmp2*_tmp5;
+    const double _tmp21 = _tmp19*_tmp20;
+    const double _tmp22 = L*_tmp0*theta_l_dot*yf + L*_tmp0*theta_r_dot*y0 - _tmp13*_tmp15 - _tmp14*_tmp15 - _tmp16 - _tmp17 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp23 = _tmp2*_tmp8;
+    const double _tmp24 = _tmp19*_tmp23;
+    const double _tmp25 = _tmp18*_tmp23;
+    const double _tmp26 = _tmp20*_tmp22;
+    const double _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp25 + _tmp12*_tmp26 + _tmp12*_tmp3 + _tmp18*_tmp21 - _tmp22*_tmp24);
+    const double _tmp28 = _tmp1*_tmp19;
+    const double _tmp29 = _tmp11*(-_tmp4 - _tmp6);
+    const double _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot;
+    const double _tmp31 = _tmp11*(-_tmp7 - _tmp9);
+    const double _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31);
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30);
-    /* Total ops: 152 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32);
+    /* Total ops: 132 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2499,7 +2491,7 @@ static const nhgen_arg_meta circle_drift_args_[] = {
 
 static const nhgen_kernel_meta circle_drift_meta_ = {
     "circle_drift", "drift of y^(r) = drift + Phi u (circle)", 4, circle_drift_args_,
-    1, {2, 1}, 2, 152,
+    1, {2, 1}, 2, 132,
 };
 
 const nhgen_kernel_meta *wmr_circle_drift_meta(void)
@@ -2510,19 +2502,19 @@ const nhgen_kernel_meta *wmr_circle_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_det_decoupling: det Phi (circle)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_det_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_det_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (6) */
@@ -2533,10 +2525,10 @@ NHGEN_INLINE void eval_circle_det_decoupling(const double *q, const double *eta,
     const double _tmp4 = L*_tmp1;
     const double _tmp5 = L*_tmp0;
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = -1.0/2.0*L*(r*r)*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*sqrt((L*L) - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf)));
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = -1.0/2.0*L*(r*r)*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*sqrt((L*L) - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf)));
     /* Total ops: 45 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2611,19 +2603,19 @@ const nhgen_kernel_meta *wmr_circle_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_det_factors: factors of det Phi (circle), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_det_factors(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_det_factors(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (6) */
@@ -2634,18 +2626,18 @@ NHGEN_INLINE void eval_circle_det_factors(const double *q, const double *eta, co
     const double _tmp4 = L*_tmp1;
     const double _tmp5 = L*_tmp0;
     /* Outputs */
-    double blk_out[5] = {0.0};
-    blk_out[0] = L;
-    blk_out[1] = r;
-    blk_out[2] = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf;
-    blk_out[3] = b;
-    blk_out[4] = (L*L) - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    double _blk_out[5] = {0.0};
+    _blk_out[0] = L;
+    _blk_out[1] = r;
+    _blk_out[2] = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf;
+    _blk_out[3] = b;
+    _blk_out[4] = (L*L) - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
     /* Total ops: 36 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2720,19 +2712,19 @@ const nhgen_kernel_meta *wmr_circle_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_det_factors_D_q: Jacobian of the det Phi factors (circle) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_det_factors_D_q(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_det_factors_D_q(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (8) */
@@ -2745,36 +2737,36 @@ NHGEN_INLINE void eval_circle_det_factors_D_q(const double *q, const double *eta
     const double _tmp6 = 2*yf;
     const double _tmp7 = _tmp2*(-L*_tmp0*_tmp4 + 2*L*_tmp0*xf - L*_tmp1*_tmp6 + 2*L*_tmp1*y0);
     /* Outputs */
-    double blk_out[20] = {0.0};
-    blk_out[8] = _tmp0;
-    blk_out[9] = -_tmp1;
-    blk_out[10] = _tmp3;
-    blk_out[11] = -_tmp3;
-    blk_out[16] = _tmp1*_tmp5 + _tmp4 - 2*xf;
-    blk_out[17] = _tmp0*_tmp5 - _tmp6 + 2*y0;
-    blk_out[18] = _tmp7;
-    blk_out[19] = -_tmp7;
+    double _blk_out[20] = {0.0};
+    _blk_out[8] = _tmp0;
+    _blk_out[9] = -_tmp1;
+    _blk_out[10] = _tmp3;
+    _blk_out[11] = -_tmp3;
+    _blk_out[16] = _tmp1*_tmp5 + _tmp4 - 2*xf;
+    _blk_out[17] = _tmp0*_tmp5 - _tmp6 + 2*y0;
+    _blk_out[18] = _tmp7;
+    _blk_out[19] = -_tmp7;
     /* Total ops: 40 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -2849,127 +2841,131 @@ const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_tracking_terms(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_tracking_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double R = c[2 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double R = _c[2 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (45) */
+    /* Intermediate terms (49) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
-    const double _tmp2 = _tmp1 + y0 - yf;
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = L*_tmp3;
-    const double _tmp5 = _tmp4 + x0 - xf;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp3*x0;
-    const double _tmp8 = _tmp0*y0;
-    const double _tmp9 = _tmp3*xf;
-    const double _tmp10 = _tmp0*yf;
-    const double _tmp11 = (1.0/b);
-    const double _tmp12 = _tmp1*x0;
-    const double _tmp13 = _tmp11*_tmp12;
-    const double _tmp14 = _tmp4*yf;
-    const double _tmp15 = _tmp11*_tmp14;
-    const double _tmp16 = _tmp1*xf;
-    const double _tmp17 = _tmp11*_tmp16;
-    const double _tmp18 = _tmp4*y0;
-    const double _tmp19 = _tmp11*_tmp18;
-    const double _tmp20 = L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*theta_l_dot - _tmp13*theta_r_dot + _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp19*theta_l_dot + _tmp19*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot;
-    const double _tmp21 = 2*xf;
-    const double _tmp22 = 2*yf;
-    const double _tmp23 = 2*x0;
-    const double _tmp24 = 2*y0;
-    const double _tmp25 = (L*L) - _tmp1*_tmp22 + _tmp1*_tmp24 - _tmp21*_tmp4 - _tmp21*x0 - _tmp22*y0 + _tmp23*_tmp4 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
-    const double _tmp26 = _tmp6/sqrt(_tmp25);
-    const double _tmp27 = -_tmp10 + _tmp7 + _tmp8 - _tmp9;
-    const double _tmp28 = L + _tmp27;
-    const double _tmp29 = _tmp0*theta_l_dot;
-    const double _tmp30 = _tmp3*theta_l_dot;
-    const double _tmp31 = _tmp0*theta_r_dot;
-    const double _tmp32 = _tmp3*theta_r_dot;
-    const double _tmp33 = _tmp11*_tmp4;
-    const double _tmp34 = _tmp33*theta_l_dot;
-    const double _tmp35 = _tmp1*_tmp11;
-    const double _tmp36 = _tmp35*theta_l_dot;
-    const double _tmp37 = _tmp33*theta_r_dot;
-    const double _tmp38 = _tmp35*theta_r_dot;
-    const double _tmp39 = _tmp20*_tmp6/(_tmp25*sqrt(_tmp25));
-    const double _tmp40 = _tmp11*_tmp6;
-    const double _tmp41 = _tmp40*(_tmp26*(-_tmp29*x0 + _tmp29*xf + _tmp30*y0 - _tmp30*yf - _tmp31*x0 + _tmp31*xf + _tmp32*y0 - _tmp32*yf + _tmp34*x0 - _tmp34*xf + _tmp36*y0 - _tmp36*yf - _tmp37*x0 + _tmp37*xf - _tmp38*y0 + _tmp38*yf) + _tmp39*(_tmp12 + _tmp14 - _tmp16 - _tmp18));
-    const double _tmp42 = _tmp0*_tmp6*(-_tmp2*_tmp39 + _tmp26*(_tmp29 + _tmp31 - _tmp34 + _tmp37)) + _tmp3*_tmp6*(_tmp26*(_tmp30 + _tmp32 + _tmp36 - _tmp38) - _tmp39*_tmp5);
-    const double _tmp43 = _tmp27*_tmp40;
-    const double _tmp44 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4);
+    const double _tmp2 = y0 - yf;
+    const double _tmp3 = _tmp1 + _tmp2;
+    const double _tmp4 = nhgen_cos(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = x0 - xf;
+    const double _tmp7 = _tmp5 + _tmp6;
+    const double _tmp8 = (1.0/2.0)*r;
+    const double _tmp9 = _tmp8*(theta_l_dot + theta_r_dot);
+    const double _tmp10 = 2*_tmp5;
+    const double _tmp11 = 2*_tmp1;
+    const double _tmp12 = 2*xf;
+    const double _tmp13 = 2*yf;
+    const double _tmp14 = (L*L) - _tmp12*x0 - _tmp13*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    const double _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14;
+    const double _tmp16 = (1.0/sqrt(_tmp15));
+    const double _tmp17 = L*_tmp16;
+    const double _tmp18 = theta_l_dot*y0;
+    const double _tmp19 = theta_r_dot*yf;
+    const double _tmp20 = (1.0/b);
+    const double _tmp21 = L*_tmp20;
+    const double _tmp22 = theta_r_dot*xf;
+    const double _tmp23 = theta_l_dot*xf;
+    const double _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp25 = _tmp0*_tmp8;
+    const double _tmp26 = _tmp16*_tmp25;
+    const double _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp28 = _tmp4*_tmp8;
+    const double _tmp29 = _tmp16*_tmp28;
+    const double _tmp30 = _tmp17*_tmp8;
+    const double _tmp31 = _tmp21*x0 - _tmp21*xf;
+    const double _tmp32 = _tmp21*y0 - _tmp21*yf;
+    const double _tmp33 = L*_tmp9;
+    const double _tmp34 = (1.0/(_tmp15*sqrt(_tmp15)));
+    const double _tmp35 = _tmp34*(_tmp1*_tmp6 - _tmp2*_tmp5);
+    const double _tmp36 = _tmp24*_tmp25;
+    const double _tmp37 = _tmp27*_tmp28;
+    const double _tmp38 = _tmp20*_tmp8;
+    const double _tmp39 = _tmp38*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp33*_tmp35 + _tmp35*_tmp36 + _tmp35*_tmp37);
+    const double _tmp40 = _tmp16*_tmp9;
+    const double _tmp41 = -_tmp34*_tmp7;
+    const double _tmp42 = _tmp21*theta_l_dot - _tmp21*theta_r_dot;
+    const double _tmp43 = -_tmp3*_tmp34;
+    const double _tmp44 = _tmp25*(_tmp0*_tmp40 - _tmp29*_tmp42 + _tmp33*_tmp43 + _tmp36*_tmp43 + _tmp37*_tmp43) + _tmp28*(_tmp26*_tmp42 + _tmp33*_tmp41 + _tmp36*_tmp41 + _tmp37*_tmp41 + _tmp4*_tmp40);
+    const double _tmp45 = 2*x0;
+    const double _tmp46 = 2*y0;
+    const double _tmp47 = _tmp38*(_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf);
+    const double _tmp48 = _tmp38*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp45 - _tmp13*_tmp5);
     /* Outputs */
-    double blk_out[34] = {0.0};
-    blk_out[0] = -R + sqrt((_tmp2*_tmp2) + (_tmp5*_tmp5));
-    blk_out[1] = _tmp6*(theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp20*_tmp26;
-    blk_out[3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp28);
-    blk_out[4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp28);
-    blk_out[5] = _tmp6;
-    blk_out[6] = _tmp6;
-    blk_out[7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42);
-    blk_out[9] = L;
-    blk_out[10] = r;
-    blk_out[11] = _tmp0*x0 - _tmp0*xf - _tmp3*y0 + _tmp3*yf;
-    blk_out[12] = b;
-    blk_out[13] = _tmp25;
-    blk_out[22] = _tmp0;
-    blk_out[23] = -_tmp3;
-    blk_out[24] = _tmp43;
-    blk_out[25] = -_tmp43;
-    blk_out[30] = -_tmp21 + _tmp23 + 2*_tmp4;
-    blk_out[31] = 2*_tmp1 - _tmp22 + _tmp24;
-    blk_out[32] = _tmp44;
-    blk_out[33] = -_tmp44;
-    /* Total ops: 212 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
-    _out[25 * _ld] = blk_out[25];
-    _out[26 * _ld] = blk_out[26];
-    _out[27 * _ld] = blk_out[27];
-    _out[28 * _ld] = blk_out[28];
-    _out[29 * _ld] = blk_out[29];
-    _out[30 * _ld] = blk_out[30];
-    _out[31 * _ld] = blk_out[31];
-    _out[32 * _ld] = blk_out[32];
-    _out[33 * _ld] = blk_out[33];
+    double _blk_out[34] = {0.0};
+    _blk_out[0] = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
+    _blk_out[1] = _tmp9;
+    _blk_out[2] = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29;
+    _blk_out[3] = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30;
+    _blk_out[4] = _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30;
+    _blk_out[5] = _tmp8;
+    _blk_out[6] = _tmp8;
+    _blk_out[7] = theta_l_dot*(-_tmp39 + _tmp44) + theta_r_dot*(_tmp39 + _tmp44);
+    _blk_out[9] = L;
+    _blk_out[10] = r;
+    _blk_out[11] = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf;
+    _blk_out[12] = b;
+    _blk_out[13] = -_tmp1*_tmp13 + _tmp1*_tmp46 - _tmp12*_tmp5 + _tmp14 + _tmp45*_tmp5;
+    _blk_out[22] = _tmp0;
+    _blk_out[23] = -_tmp4;
+    _blk_out[24] = _tmp47;
+    _blk_out[25] = -_tmp47;
+    _blk_out[30] = _tmp10 - _tmp12 + _tmp45;
+    _blk_out[31] = _tmp11 - _tmp13 + _tmp46;
+    _blk_out[32] = _tmp48;
+    _blk_out[33] = -_tmp48;
+    /* Total ops: 209 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3033,7 +3029,7 @@ static const nhgen_arg_meta circle_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta circle_tracking_terms_meta_ = {
     "circle_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)", 4, circle_tracking_terms_args_,
-    1, {34, 1}, 34, 212,
+    1, {34, 1}, 34, 209,
 };
 
 const nhgen_kernel_meta *wmr_circle_tracking_terms_meta(void)
@@ -3044,124 +3040,120 @@ const nhgen_kernel_meta *wmr_circle_tracking_terms_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (50) */
-    const double _tmp0 = (1.0/b);
-    const double _tmp1 = nhgen_sin(phi);
+    /* Intermediate terms (46) */
+    const double _tmp0 = x0 - xf;
+    const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = L*_tmp1;
-    const double _tmp3 = _tmp2*xf;
-    const double _tmp4 = _tmp0*_tmp3;
-    const double _tmp5 = nhgen_cos(phi);
-    const double _tmp6 = L*_tmp5;
-    const double _tmp7 = _tmp6*y0;
-    const double _tmp8 = _tmp0*_tmp7;
-    const double _tmp9 = _tmp2*x0;
-    const double _tmp10 = _tmp0*_tmp9;
-    const double _tmp11 = _tmp6*yf;
-    const double _tmp12 = _tmp0*_tmp11;
-    const double _tmp13 = _tmp5*x0;
-    const double _tmp14 = _tmp1*y0;
-    const double _tmp15 = _tmp5*xf;
-    const double _tmp16 = _tmp1*yf;
-    const double _tmp17 = L + _tmp13 + _tmp14 - _tmp15 - _tmp16;
-    const double _tmp18 = 2*L;
-    const double _tmp19 = (L*L) + _tmp13*_tmp18 + _tmp14*_tmp18 - _tmp15*_tmp18 - _tmp16*_tmp18 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
-    const double _tmp20 = (1.0/2.0)*r;
-    const double _tmp21 = _tmp20/sqrt(_tmp19);
-    const double _tmp22 = _tmp1*theta_l_dot;
-    const double _tmp23 = _tmp5*theta_l_dot;
-    const double _tmp24 = _tmp23*y0;
-    const double _tmp25 = _tmp1*theta_r_dot;
-    const double _tmp26 = _tmp5*theta_r_dot;
-    const double _tmp27 = _tmp26*y0;
-    const double _tmp28 = _tmp23*yf;
-    const double _tmp29 = _tmp26*yf;
-    const double _tmp30 = L*theta_l_dot;
-    const double _tmp31 = _tmp0*_tmp30;
-    const double _tmp32 = L*theta_r_dot;
-    const double _tmp33 = _tmp0*_tmp32;
-    const double _tmp34 = _tmp0*_tmp1;
-    const double _tmp35 = _tmp30*_tmp34;
-    const double _tmp36 = L*_tmp0;
-    const double _tmp37 = _tmp32*_tmp34;
-    const double _tmp38 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp24*_tmp36 + _tmp27*_tmp36 + _tmp28*_tmp36 - _tmp29*_tmp36 + _tmp30 + _tmp32 + _tmp35*x0 - _tmp35*xf - _tmp37*x0 + _tmp37*xf)/(_tmp19*sqrt(_tmp19));
-    const double _tmp39 = _tmp0*_tmp20*(_tmp21*(_tmp13*_tmp31 - _tmp13*_tmp33 + _tmp14*_tmp31 - _tmp14*_tmp33 - _tmp15*_tmp31 + _tmp15*_tmp33 - _tmp16*_tmp31 + _tmp16*_tmp33 - _tmp22*x0 + _tmp22*xf + _tmp24 - _tmp25*x0 + _tmp25*xf + _tmp27 - _tmp28 - _tmp29) + _tmp38*(_tmp11 - _tmp3 - _tmp7 + _tmp9));
-    const double _tmp40 = _tmp1*_tmp20*(_tmp21*(_tmp22 - _tmp23*_tmp36 + _tmp25 + _tmp26*_tmp36) + _tmp38*(-_tmp2 - y0 + yf)) + _tmp20*_tmp5*(_tmp21*(_tmp23 + _tmp26 + _tmp35 - _tmp37) + _tmp38*(-_tmp6 - x0 + xf));
-    const double _tmp41 = (r*r);
-    const double _tmp42 = (1.0/4.0)*_tmp41;
-    const double _tmp43 = _tmp42*m_c;
-    const double _tmp44 = (1.0/(b*b));
-    const double _tmp45 = I_c*_tmp42*_tmp44 + (1.0/2.0)*I_m*_tmp41*_tmp44 + _tmp43*_tmp44*(d*d);
-    const double _tmp46 = I_w + _tmp41*m_w + _tmp43 + _tmp45;
-    const double _tmp47 = (1.0/4.0)*_tmp41*m_c - _tmp45;
-    const double _tmp48 = (r*r*r);
-    const double _tmp49 = (1.0/4.0)*_tmp44*_tmp48*d*m_c;
+    const double _tmp3 = y0 - yf;
+    const double _tmp4 = nhgen_sin(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = (L*L) + 2*_tmp0*_tmp2 + 2*_tmp3*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp7 = (1.0/2.0)*r;
+    const double _tmp8 = _tmp7/sqrt(_tmp6);
+    const double _tmp9 = L*_tmp8;
+    const double _tmp10 = (1.0/b);
+    const double _tmp11 = L*_tmp10;
+    const double _tmp12 = _tmp11*x0 - _tmp11*xf;
+    const double _tmp13 = _tmp4*_tmp8;
+    const double _tmp14 = _tmp11*y0 - _tmp11*yf;
+    const double _tmp15 = _tmp1*_tmp8;
+    const double _tmp16 = theta_l_dot + theta_r_dot;
+    const double _tmp17 = L*_tmp16*_tmp7;
+    const double _tmp18 = (1.0/(_tmp6*sqrt(_tmp6)));
+    const double _tmp19 = _tmp18*(_tmp0*_tmp5 - _tmp2*_tmp3);
+    const double _tmp20 = theta_l_dot*y0;
+    const double _tmp21 = theta_r_dot*yf;
+    const double _tmp22 = theta_r_dot*xf;
+    const double _tmp23 = theta_l_dot*xf;
+    const double _tmp24 = _tmp11*_tmp22 - _tmp11*_tmp23 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp20 - _tmp21 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp25 = L*_tmp10*theta_l_dot*yf + L*_tmp10*theta_r_dot*y0 - _tmp11*_tmp20 - _tmp11*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp26 = _tmp4*_tmp7;
+    const double _tmp27 = _tmp24*_tmp26;
+    const double _tmp28 = _tmp1*_tmp7;
+    const double _tmp29 = _tmp25*_tmp28;
+    const double _tmp30 = _tmp10*_tmp7*(-_tmp13*_tmp25 + _tmp15*_tmp24 + _tmp17*_tmp19 + _tmp19*_tmp27 + _tmp19*_tmp29);
+    const double _tmp31 = _tmp18*(-_tmp0 - _tmp2);
+    const double _tmp32 = _tmp11*theta_l_dot - _tmp11*theta_r_dot;
+    const double _tmp33 = _tmp18*(-_tmp3 - _tmp5);
+    const double _tmp34 = _tmp26*(_tmp13*_tmp16 - _tmp15*_tmp32 + _tmp17*_tmp33 + _tmp27*_tmp33 + _tmp29*_tmp33) + _tmp28*(_tmp13*_tmp32 + _tmp15*_tmp16 + _tmp17*_tmp31 + _tmp27*_tmp31 + _tmp29*_tmp31);
+    const double _tmp35 = (r*r);
+    const double _tmp36 = (1.0/4.0)*_tmp35;
+    const double _tmp37 = _tmp36*m_c;
+    const double _tmp38 = (1.0/(b*b));
+    const double _tmp39 = I_c*_tmp38;
+    const double _tmp40 = I_m*_tmp38;
+    const double _tmp41 = _tmp38*(d*d);
+    const double _tmp42 = I_w + (1.0/2.0)*_tmp35*_tmp40 + _tmp35*m_w + _tmp36*_tmp39 + _tmp37*_tmp41 + _tmp37;
+    const double _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 - _tmp41*m_c + m_c);
+    const double _tmp44 = theta_l_dot - theta_r_dot;
+    const double _tmp45 = (1.0/4.0)*_tmp38*d*m_c*(r*r*r);
     /* Outputs */
-    double blk_Phi[4] = {0.0};
-    blk_Phi[0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8);
-    blk_Phi[1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8);
-    blk_Phi[2] = _tmp20;
-    blk_Phi[3] = _tmp20;
-    double blk_drift[2] = {0.0};
-    blk_drift[0] = theta_l_dot*(-_tmp39 + _tmp40) + theta_r_dot*(_tmp39 + _tmp40);
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp46;
-    blk_Mr[1] = _tmp47;
-    blk_Mr[2] = _tmp47;
-    blk_Mr[3] = _tmp46;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp44*_tmp48*d*m_c*theta_l_dot*theta_r_dot - _tmp49*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp49*theta_l_dot*theta_r_dot - _tmp49*(theta_r_dot*theta_r_dot);
-    double blk_e[2];
-    blk_e[0] = v[0 * _ld] - blk_drift[0];
-    blk_e[1] = v[1 * _ld] - blk_drift[1];
-    double blk_uu[2];
-    /* uu = Phi^-1 e (adjugate over determinant) */
+    double _blk_Phi[4] = {0.0};
+    _blk_Phi[0] = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9;
+    _blk_Phi[1] = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9;
+    _blk_Phi[2] = _tmp7;
+    _blk_Phi[3] = _tmp7;
+    double _blk_drift[2] = {0.0};
+    _blk_drift[0] = theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34);
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp42;
+    _blk_Mr[1] = _tmp43;
+    _blk_Mr[2] = _tmp43;
+    _blk_Mr[3] = _tmp42;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = -_tmp44*_tmp45*theta_l_dot;
+    _blk_Vr[1] = _tmp44*_tmp45*theta_r_dot;
+    double _blk_e[2];
+    _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
+    _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
+    double _blk_uu[2];
+    /* _uu = _Phi^-1 _e (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Phi[0];
-        const double _a0_1 = blk_Phi[1];
-        const double _a1_0 = blk_Phi[2];
-        const double _a1_1 = blk_Phi[3];
-        const double _b0_0 = blk_e[0];
-        const double _b1_0 = blk_e[1];
+        const double _a0_0 = _blk_Phi[0];
+        const double _a0_1 = _blk_Phi[1];
+        const double _a1_0 = _blk_Phi[2];
+        const double _a1_1 = _blk_Phi[3];
+        const double _b0_0 = _blk_e[0];
+        const double _b1_0 = _blk_e[1];
         const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
         const double _inv = 1.0/_det;
-        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
-        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        _blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        _blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_b1_0;
     }
-    double blk_Mu[2];
-    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
-    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
-    double blk_out[2];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
-    /* Total ops: 216 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    double _blk_Mu[2];
+    _blk_Mu[0] = _blk_Mr[0]*_blk_uu[0] + _blk_Mr[1]*_blk_uu[1];
+    _blk_Mu[1] = _blk_Mr[2]*_blk_uu[0] + _blk_Mr[3]*_blk_uu[1];
+    double _blk_out[2];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
+    /* Total ops: 188 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3229,7 +3221,7 @@ static const nhgen_arg_meta circle_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_linearizing_torque_meta_ = {
     "circle_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)", 5, circle_linearizing_torque_args_,
-    1, {2, 1}, 2, 216,
+    1, {2, 1}, 2, 188,
 };
 
 const nhgen_kernel_meta *wmr_circle_linearizing_torque_meta(void)
@@ -3240,46 +3232,43 @@ const nhgen_kernel_meta *wmr_circle_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_output: distance to a straight line and forward speed: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_output(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_output(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double C = c[2 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double C = _c[2 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
+    /* Intermediate terms (10) */
     const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = L*_tmp1;
-    const double _tmp3 = nhgen_sin(phi);
-    const double _tmp4 = L*_tmp3;
-    const double _tmp5 = (1.0/2.0)*r;
-    const double _tmp6 = A*_tmp1;
-    const double _tmp7 = B*_tmp3;
-    const double _tmp8 = (1.0/b);
-    const double _tmp9 = _tmp8*theta_l_dot;
-    const double _tmp10 = A*_tmp4;
-    const double _tmp11 = _tmp8*theta_r_dot;
-    const double _tmp12 = B*_tmp2;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = (1.0/2.0)*r;
+    const double _tmp4 = A*theta_l_dot;
+    const double _tmp5 = A*theta_r_dot;
+    const double _tmp6 = B*theta_r_dot;
+    const double _tmp7 = L/b;
+    const double _tmp8 = B*theta_l_dot;
+    const double _tmp9 = _tmp0*_tmp3;
     /* Outputs */
-    double blk_out[3] = {0.0};
-    blk_out[0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C);
-    blk_out[1] = _tmp5*(theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot);
-    /* Total ops: 44 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
+    double _blk_out[3] = {0.0};
+    _blk_out[0] = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
+    _blk_out[1] = _tmp3*(theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8);
+    /* Total ops: 41 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3343,7 +3332,7 @@ static const nhgen_arg_meta line_output_args_[] = {
 
 static const nhgen_kernel_meta line_output_meta_ = {
     "line_output", "distance to a straight line and forward speed: outputs and derivatives below r", 4, line_output_args_,
-    1, {3, 1}, 3, 44,
+    1, {3, 1}, 3, 41,
 };
 
 const nhgen_kernel_meta *wmr_line_output_meta(void)
@@ -3354,39 +3343,38 @@ const nhgen_kernel_meta *wmr_line_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_decoupling: decoupling matrix Phi (line)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (8) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = L/b;
-    const double _tmp2 = B*_tmp0*_tmp1;
-    const double _tmp3 = nhgen_sin(phi);
-    const double _tmp4 = A*_tmp1*_tmp3;
-    const double _tmp5 = A*_tmp0 + B*_tmp3;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp6/sqrt((A*A) + (B*B));
+    /* Intermediate terms (7) */
+    const double _tmp0 = L/b;
+    const double _tmp1 = B*_tmp0;
+    const double _tmp2 = (1.0/2.0)*r;
+    const double _tmp3 = _tmp2/sqrt((A*A) + (B*B));
+    const double _tmp4 = _tmp3*nhgen_cos(phi);
+    const double _tmp5 = A*_tmp0;
+    const double _tmp6 = _tmp3*nhgen_sin(phi);
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp7*(_tmp2 - _tmp4 + _tmp5);
-    blk_out[1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5);
-    blk_out[2] = _tmp6;
-    blk_out[3] = _tmp6;
-    /* Total ops: 23 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp4*(A + _tmp1) + _tmp6*(B - _tmp5);
+    _blk_out[1] = _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5);
+    _blk_out[2] = _tmp2;
+    _blk_out[3] = _tmp2;
+    /* Total ops: 24 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3450,7 +3438,7 @@ static const nhgen_arg_meta line_decoupling_args_[] = {
 
 static const nhgen_kernel_meta line_decoupling_meta_ = {
     "line_decoupling", "decoupling matrix Phi (line)", 4, line_decoupling_args_,
-    2, {2, 2}, 4, 23,
+    2, {2, 2}, 4, 24,
 };
 
 const nhgen_kernel_meta *wmr_line_decoupling_meta(void)
@@ -3461,40 +3449,36 @@ const nhgen_kernel_meta *wmr_line_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_drift: drift of y^(r) = drift + Phi u (line)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_drift(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_drift(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
+    /* Intermediate terms (9) */
     const double _tmp0 = (1.0/b);
-    const double _tmp1 = (r*r);
-    const double _tmp2 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = B*_tmp3;
-    const double _tmp5 = nhgen_sin(phi);
-    const double _tmp6 = A*_tmp5;
-    const double _tmp7 = L*_tmp0;
-    const double _tmp8 = _tmp7*theta_l_dot;
-    const double _tmp9 = A*_tmp3;
-    const double _tmp10 = B*_tmp5;
-    const double _tmp11 = _tmp7*theta_r_dot;
-    const double _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9;
+    const double _tmp1 = A*theta_l_dot;
+    const double _tmp2 = A*theta_r_dot;
+    const double _tmp3 = B*theta_r_dot;
+    const double _tmp4 = L*_tmp0;
+    const double _tmp5 = B*theta_l_dot;
+    const double _tmp6 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp7 = (1.0/2.0)*r;
+    const double _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*nhgen_sin(phi) + (1.0/2.0)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*nhgen_cos(phi);
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = -1.0/4.0*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1.0/4.0)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot;
-    /* Total ops: 43 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1.0/2.0)*_tmp0*_tmp8*r*theta_r_dot;
+    /* Total ops: 41 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3558,7 +3542,7 @@ static const nhgen_arg_meta line_drift_args_[] = {
 
 static const nhgen_kernel_meta line_drift_meta_ = {
     "line_drift", "drift of y^(r) = drift + Phi u (line)", 4, line_drift_args_,
-    1, {2, 1}, 2, 43,
+    1, {2, 1}, 2, 41,
 };
 
 const nhgen_kernel_meta *wmr_line_drift_meta(void)
@@ -3569,25 +3553,25 @@ const nhgen_kernel_meta *wmr_line_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_det_decoupling: det Phi (line)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_det_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_det_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = -1.0/2.0*L*(r*r)*(A*nhgen_sin(phi) - B*nhgen_cos(phi))/(b*sqrt((A*A) + (B*B)));
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = -1.0/2.0*L*(r*r)*(A*nhgen_sin(phi) - B*nhgen_cos(phi))/(b*sqrt((A*A) + (B*B)));
     /* Total ops: 17 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3662,33 +3646,33 @@ const nhgen_kernel_meta *wmr_line_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_det_factors: factors of det Phi (line), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_det_factors(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_det_factors(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (0) */
     /* Outputs */
-    double blk_out[5] = {0.0};
-    blk_out[0] = L;
-    blk_out[1] = r;
-    blk_out[2] = A*nhgen_sin(phi) - B*nhgen_cos(phi);
-    blk_out[3] = b;
-    blk_out[4] = (A*A) + (B*B);
+    double _blk_out[5] = {0.0};
+    _blk_out[0] = L;
+    _blk_out[1] = r;
+    _blk_out[2] = A*nhgen_sin(phi) - B*nhgen_cos(phi);
+    _blk_out[3] = b;
+    _blk_out[4] = (A*A) + (B*B);
     /* Total ops: 8 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3763,45 +3747,45 @@ const nhgen_kernel_meta *wmr_line_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_det_factors_D_q: Jacobian of the det Phi factors (line) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_det_factors_D_q(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_det_factors_D_q(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (1) */
     const double _tmp0 = (1.0/2.0)*r*(A*nhgen_cos(phi) + B*nhgen_sin(phi))/b;
     /* Outputs */
-    double blk_out[20] = {0.0};
-    blk_out[10] = _tmp0;
-    blk_out[11] = -_tmp0;
+    double _blk_out[20] = {0.0};
+    _blk_out[10] = _tmp0;
+    _blk_out[11] = -_tmp0;
     /* Total ops: 9 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -3876,99 +3860,97 @@ const nhgen_kernel_meta *wmr_line_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_tracking_terms(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_tracking_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double C = c[2 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double C = _c[2 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (23) */
+    /* Intermediate terms (21) */
     const double _tmp0 = (A*A) + (B*B);
     const double _tmp1 = (1.0/sqrt(_tmp0));
     const double _tmp2 = nhgen_cos(phi);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = nhgen_sin(phi);
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = A*_tmp2;
-    const double _tmp8 = B*_tmp4;
-    const double _tmp9 = (1.0/b);
-    const double _tmp10 = _tmp5*_tmp9;
-    const double _tmp11 = A*_tmp10;
-    const double _tmp12 = _tmp3*_tmp9;
-    const double _tmp13 = B*_tmp12;
-    const double _tmp14 = _tmp1*_tmp6;
-    const double _tmp15 = _tmp7 + _tmp8;
-    const double _tmp16 = (r*r);
-    const double _tmp17 = B*_tmp2;
-    const double _tmp18 = A*_tmp4;
-    const double _tmp19 = A*_tmp12;
-    const double _tmp20 = B*_tmp10;
-    const double _tmp21 = _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp18*theta_l_dot - _tmp18*theta_r_dot + _tmp19*theta_l_dot - _tmp19*theta_r_dot + _tmp20*theta_l_dot - _tmp20*theta_r_dot;
-    const double _tmp22 = _tmp15*_tmp6*_tmp9;
+    const double _tmp3 = nhgen_sin(phi);
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = A*theta_l_dot;
+    const double _tmp6 = A*theta_r_dot;
+    const double _tmp7 = B*theta_r_dot;
+    const double _tmp8 = (1.0/b);
+    const double _tmp9 = L*_tmp8;
+    const double _tmp10 = B*theta_l_dot;
+    const double _tmp11 = -_tmp10*_tmp9 + _tmp5 + _tmp6 + _tmp7*_tmp9;
+    const double _tmp12 = _tmp1*_tmp4;
+    const double _tmp13 = _tmp12*_tmp2;
+    const double _tmp14 = _tmp10 + _tmp5*_tmp9 - _tmp6*_tmp9 + _tmp7;
+    const double _tmp15 = _tmp12*_tmp3;
+    const double _tmp16 = B*_tmp9;
+    const double _tmp17 = A*_tmp9;
+    const double _tmp18 = (1.0/2.0)*_tmp1*_tmp14*_tmp2*r - _tmp11*_tmp15;
+    const double _tmp19 = _tmp4*_tmp8;
+    const double _tmp20 = _tmp19*(A*_tmp2 + B*_tmp3);
     /* Outputs */
-    double blk_out[34] = {0.0};
-    blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
-    blk_out[1] = _tmp6*(theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp14*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot);
-    blk_out[3] = _tmp14*(-_tmp11 + _tmp13 + _tmp15);
-    blk_out[4] = _tmp14*(_tmp11 - _tmp13 + _tmp15);
-    blk_out[5] = _tmp6;
-    blk_out[6] = _tmp6;
-    blk_out[7] = -1.0/4.0*_tmp1*_tmp16*_tmp21*_tmp9*theta_l_dot + (1.0/4.0)*_tmp1*_tmp16*_tmp21*_tmp9*theta_r_dot;
-    blk_out[9] = L;
-    blk_out[10] = r;
-    blk_out[11] = -_tmp17 + _tmp18;
-    blk_out[12] = b;
-    blk_out[13] = _tmp0;
-    blk_out[24] = _tmp22;
-    blk_out[25] = -_tmp22;
-    /* Total ops: 86 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
-    _out[25 * _ld] = blk_out[25];
-    _out[26 * _ld] = blk_out[26];
-    _out[27 * _ld] = blk_out[27];
-    _out[28 * _ld] = blk_out[28];
-    _out[29 * _ld] = blk_out[29];
-    _out[30 * _ld] = blk_out[30];
-    _out[31 * _ld] = blk_out[31];
-    _out[32 * _ld] = blk_out[32];
-    _out[33 * _ld] = blk_out[33];
+    double _blk_out[34] = {0.0};
+    _blk_out[0] = _tmp1*(A*(L*_tmp2 + x0) + B*(L*_tmp3 + y0) + C);
+    _blk_out[1] = _tmp4*(theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp11*_tmp13 + _tmp14*_tmp15;
+    _blk_out[3] = _tmp13*(A + _tmp16) + _tmp15*(B - _tmp17);
+    _blk_out[4] = _tmp13*(A - _tmp16) + _tmp15*(B + _tmp17);
+    _blk_out[5] = _tmp4;
+    _blk_out[6] = _tmp4;
+    _blk_out[7] = -_tmp18*_tmp19*theta_l_dot + (1.0/2.0)*_tmp18*_tmp8*r*theta_r_dot;
+    _blk_out[9] = L;
+    _blk_out[10] = r;
+    _blk_out[11] = A*_tmp3 - B*_tmp2;
+    _blk_out[12] = b;
+    _blk_out[13] = _tmp0;
+    _blk_out[24] = _tmp20;
+    _blk_out[25] = -_tmp20;
+    /* Total ops: 76 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4032,7 +4014,7 @@ static const nhgen_arg_meta line_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta line_tracking_terms_meta_ = {
     "line_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)", 4, line_tracking_terms_args_,
-    1, {34, 1}, 34, 86,
+    1, {34, 1}, 34, 76,
 };
 
 const nhgen_kernel_meta *wmr_line_tracking_terms_meta(void)
@@ -4043,98 +4025,98 @@ const nhgen_kernel_meta *wmr_line_tracking_terms_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (26) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = B*_tmp0;
-    const double _tmp2 = (1.0/b);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = _tmp1*_tmp3;
-    const double _tmp5 = nhgen_sin(phi);
-    const double _tmp6 = A*_tmp5;
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = B*_tmp1;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp4*_tmp5;
     const double _tmp7 = _tmp3*_tmp6;
-    const double _tmp8 = A*_tmp0;
-    const double _tmp9 = B*_tmp5;
-    const double _tmp10 = _tmp8 + _tmp9;
-    const double _tmp11 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp12 = (1.0/2.0)*r;
-    const double _tmp13 = _tmp11*_tmp12;
-    const double _tmp14 = _tmp3*theta_l_dot;
-    const double _tmp15 = _tmp3*theta_r_dot;
-    const double _tmp16 = _tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp14*_tmp8 + _tmp14*_tmp9 - _tmp15*_tmp8 - _tmp15*_tmp9 - _tmp6*theta_l_dot - _tmp6*theta_r_dot;
-    const double _tmp17 = (r*r);
-    const double _tmp18 = (1.0/4.0)*_tmp17;
-    const double _tmp19 = _tmp18*m_c;
-    const double _tmp20 = (1.0/(b*b));
-    const double _tmp21 = I_c*_tmp18*_tmp20 + (1.0/2.0)*I_m*_tmp17*_tmp20 + _tmp19*_tmp20*(d*d);
-    const double _tmp22 = I_w + _tmp17*m_w + _tmp19 + _tmp21;
-    const double _tmp23 = (1.0/4.0)*_tmp17*m_c - _tmp21;
-    const double _tmp24 = (r*r*r);
-    const double _tmp25 = (1.0/4.0)*_tmp20*_tmp24*d*m_c;
+    const double _tmp8 = A*_tmp1;
+    const double _tmp9 = _tmp6*nhgen_sin(phi);
+    const double _tmp10 = A*theta_l_dot;
+    const double _tmp11 = A*theta_r_dot;
+    const double _tmp12 = B*theta_r_dot;
+    const double _tmp13 = B*theta_l_dot;
+    const double _tmp14 = (1.0/2.0)*_tmp3*_tmp4*r*(_tmp1*_tmp10 - _tmp1*_tmp11 + _tmp12 + _tmp13) - _tmp9*(_tmp1*_tmp12 - _tmp1*_tmp13 + _tmp10 + _tmp11);
+    const double _tmp15 = (r*r);
+    const double _tmp16 = (1.0/4.0)*_tmp15;
+    const double _tmp17 = _tmp16*m_c;
+    const double _tmp18 = (1.0/(b*b));
+    const double _tmp19 = I_c*_tmp18;
+    const double _tmp20 = I_m*_tmp18;
+    const double _tmp21 = _tmp18*(d*d);
+    const double _tmp22 = I_w + (1.0/2.0)*_tmp15*_tmp20 + _tmp15*m_w + _tmp16*_tmp19 + _tmp17*_tmp21 + _tmp17;
+    const double _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 - _tmp21*m_c + m_c);
+    const double _tmp24 = theta_l_dot - theta_r_dot;
+    const double _tmp25 = (1.0/4.0)*_tmp18*d*m_c*(r*r*r);
     /* Outputs */
-    double blk_Phi[4] = {0.0};
-    blk_Phi[0] = _tmp13*(_tmp10 + _tmp4 - _tmp7);
-    blk_Phi[1] = _tmp13*(_tmp10 - _tmp4 + _tmp7);
-    blk_Phi[2] = _tmp12;
-    blk_Phi[3] = _tmp12;
-    double blk_drift[2] = {0.0};
-    blk_drift[0] = (1.0/4.0)*_tmp11*_tmp16*_tmp17*_tmp2*theta_r_dot - _tmp11*_tmp16*_tmp18*_tmp2*theta_l_dot;
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp22;
-    blk_Mr[1] = _tmp23;
-    blk_Mr[2] = _tmp23;
-    blk_Mr[3] = _tmp22;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp20*_tmp24*d*m_c*theta_l_dot*theta_r_dot - _tmp25*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp25*theta_l_dot*theta_r_dot - _tmp25*(theta_r_dot*theta_r_dot);
-    double blk_e[2];
-    blk_e[0] = v[0 * _ld] - blk_drift[0];
-    blk_e[1] = v[1 * _ld] - blk_drift[1];
-    double blk_uu[2];
-    /* uu = Phi^-1 e (adjugate over determinant) */
+    double _blk_Phi[4] = {0.0};
+    _blk_Phi[0] = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8);
+    _blk_Phi[1] = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8);
+    _blk_Phi[2] = _tmp5;
+    _blk_Phi[3] = _tmp5;
+    double _blk_drift[2] = {0.0};
+    _blk_drift[0] = -_tmp0*_tmp14*_tmp5*theta_l_dot + (1.0/2.0)*_tmp0*_tmp14*r*theta_r_dot;
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp22;
+    _blk_Mr[1] = _tmp23;
+    _blk_Mr[2] = _tmp23;
+    _blk_Mr[3] = _tmp22;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = -_tmp24*_tmp25*theta_l_dot;
+    _blk_Vr[1] = _tmp24*_tmp25*theta_r_dot;
+    double _blk_e[2];
+    _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
+    _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
+    double _blk_uu[2];
+    /* _uu = _Phi^-1 _e (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Phi[0];
-        const double _a0_1 = blk_Phi[1];
-        const double _a1_0 = blk_Phi[2];
-        const double _a1_1 = blk_Phi[3];
-        const double _b0_0 = blk_e[0];
-        const double _b1_0 = blk_e[1];
+        const double _a0_0 = _blk_Phi[0];
+        const double _a0_1 = _blk_Phi[1];
+        const double _a1_0 = _blk_Phi[2];
+        const double _a1_1 = _blk_Phi[3];
+        const double _b0_0 = _blk_e[0];
+        const double _b1_0 = _blk_e[1];
         const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
         const double _inv = 1.0/_det;
-        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
-        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        _blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        _blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_b1_0;
     }
-    double blk_Mu[2];
-    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
-    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
-    double blk_out[2];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
-    /* Total ops: 93 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    double _blk_Mu[2];
+    _blk_Mu[0] = _blk_Mr[0]*_blk_uu[0] + _blk_Mr[1]*_blk_uu[1];
+    _blk_Mu[1] = _blk_Mr[2]*_blk_uu[0] + _blk_Mr[3]*_blk_uu[1];
+    double _blk_out[2];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
+    /* Total ops: 90 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4202,7 +4184,7 @@ static const nhgen_arg_meta line_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_linearizing_torque_meta_ = {
     "line_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line)", 5, line_linearizing_torque_args_,
-    1, {2, 1}, 2, 93,
+    1, {2, 1}, 2, 90,
 };
 
 const nhgen_kernel_meta *wmr_line_linearizing_torque_meta(void)
@@ -4213,53 +4195,51 @@ const nhgen_kernel_meta *wmr_line_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_output: distance to a circle and modified speed: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_output(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_output(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double R = c[2 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double R = _c[2 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (18) */
+    /* Intermediate terms (16) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
-    const double _tmp2 = nhgen_cos(phi);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = (1.0/2.0)*r;
-    const double _tmp5 = 2*xf;
-    const double _tmp6 = 2*yf;
-    const double _tmp7 = _tmp2*x0;
-    const double _tmp8 = _tmp0*y0;
-    const double _tmp9 = _tmp2*xf;
-    const double _tmp10 = _tmp0*yf;
+    const double _tmp2 = y0 - yf;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = L*_tmp3;
+    const double _tmp5 = x0 - xf;
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = _tmp6*(theta_l_dot + theta_r_dot);
+    const double _tmp8 = (1.0/sqrt((L*L) + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf)));
+    const double _tmp9 = theta_l_dot*y0;
+    const double _tmp10 = theta_r_dot*yf;
     const double _tmp11 = (1.0/b);
-    const double _tmp12 = _tmp11*theta_l_dot;
-    const double _tmp13 = _tmp1*_tmp12;
-    const double _tmp14 = _tmp12*_tmp3;
-    const double _tmp15 = _tmp11*theta_r_dot;
-    const double _tmp16 = _tmp1*_tmp15;
-    const double _tmp17 = _tmp15*_tmp3;
+    const double _tmp12 = L*_tmp11;
+    const double _tmp13 = theta_r_dot*xf;
+    const double _tmp14 = theta_l_dot*xf;
+    const double _tmp15 = _tmp6*_tmp8;
     /* Outputs */
-    double blk_out[3] = {0.0};
-    blk_out[0] = -R + sqrt(((_tmp1 + y0 - yf)*(_tmp1 + y0 - yf)) + ((_tmp3 + x0 - xf)*(_tmp3 + x0 - xf)));
-    blk_out[1] = _tmp4*a1*(theta_l_dot + theta_r_dot) + _tmp4*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp4*(L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*x0 - _tmp13*xf - _tmp14*y0 + _tmp14*yf - _tmp16*x0 + _tmp16*xf + _tmp17*y0 - _tmp17*yf + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot)/sqrt((L*L) - _tmp1*_tmp6 + 2*_tmp1*y0 - _tmp3*_tmp5 + 2*_tmp3*x0 - _tmp5*x0 - _tmp6*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf));
-    /* Total ops: 99 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
+    double _blk_out[3] = {0.0};
+    _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
+    _blk_out[1] = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1;
+    _blk_out[2] = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0);
+    /* Total ops: 95 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4323,7 +4303,7 @@ static const nhgen_arg_meta circle_modified_output_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_output_meta_ = {
     "circle_modified_output", "distance to a circle and modified speed: outputs and derivatives below r", 4, circle_modified_output_args_,
-    1, {3, 1}, 3, 99,
+    1, {3, 1}, 3, 95,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_output_meta(void)
@@ -4334,53 +4314,49 @@ const nhgen_kernel_meta *wmr_circle_modified_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_decoupling: decoupling matrix Phi (circle_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (18) */
-    const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = L/b;
-    const double _tmp2 = _tmp0*_tmp1;
-    const double _tmp3 = _tmp2*xf;
-    const double _tmp4 = nhgen_cos(phi);
-    const double _tmp5 = _tmp1*_tmp4;
-    const double _tmp6 = _tmp5*y0;
-    const double _tmp7 = _tmp2*x0;
-    const double _tmp8 = _tmp5*yf;
-    const double _tmp9 = _tmp4*x0;
-    const double _tmp10 = _tmp0*y0;
-    const double _tmp11 = _tmp4*xf;
-    const double _tmp12 = _tmp0*yf;
-    const double _tmp13 = L + _tmp10 - _tmp11 - _tmp12 + _tmp9;
-    const double _tmp14 = 2*L;
-    const double _tmp15 = (1.0/2.0)*r;
-    const double _tmp16 = _tmp15/sqrt((L*L) + _tmp10*_tmp14 - _tmp11*_tmp14 - _tmp12*_tmp14 + _tmp14*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
-    const double _tmp17 = a1*a2;
+    /* Intermediate terms (14) */
+    const double _tmp0 = x0 - xf;
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = 2*L;
+    const double _tmp3 = y0 - yf;
+    const double _tmp4 = nhgen_sin(phi);
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp5/sqrt((L*L) + _tmp0*_tmp1*_tmp2 + _tmp2*_tmp3*_tmp4 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
+    const double _tmp7 = L*_tmp6;
+    const double _tmp8 = L/b;
+    const double _tmp9 = _tmp8*x0 - _tmp8*xf;
+    const double _tmp10 = _tmp4*_tmp6;
+    const double _tmp11 = _tmp8*y0 - _tmp8*yf;
+    const double _tmp12 = _tmp1*_tmp6;
+    const double _tmp13 = a1*a2;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp16*(_tmp13 + _tmp3 + _tmp6 - _tmp7 - _tmp8);
-    blk_out[1] = _tmp16*(_tmp13 - _tmp3 - _tmp6 + _tmp7 + _tmp8);
-    blk_out[2] = _tmp15*(-_tmp17 + a1 + a2);
-    blk_out[3] = _tmp15*(_tmp17 + a1 - a2);
-    /* Total ops: 62 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7;
+    _blk_out[1] = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7;
+    _blk_out[2] = _tmp5*(-_tmp13 + a1 + a2);
+    _blk_out[3] = _tmp5*(_tmp13 + a1 - a2);
+    /* Total ops: 61 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4444,7 +4420,7 @@ static const nhgen_arg_meta circle_modified_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_decoupling_meta_ = {
     "circle_modified_decoupling", "decoupling matrix Phi (circle_modified)", 4, circle_modified_decoupling_args_,
-    2, {2, 2}, 4, 62,
+    2, {2, 2}, 4, 61,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_decoupling_meta(void)
@@ -4455,60 +4431,62 @@ const nhgen_kernel_meta *wmr_circle_modified_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_drift: drift of y^(r) = drift + Phi u (circle_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_drift(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_drift(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (31) */
+    /* Intermediate terms (33) */
     const double _tmp0 = (1.0/b);
-    const double _tmp1 = nhgen_sin(phi);
-    const double _tmp2 = _tmp1*theta_l_dot;
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = _tmp3*theta_l_dot;
-    const double _tmp5 = _tmp4*y0;
-    const double _tmp6 = _tmp1*theta_r_dot;
-    const double _tmp7 = _tmp3*theta_r_dot;
-    const double _tmp8 = _tmp7*y0;
-    const double _tmp9 = _tmp4*yf;
-    const double _tmp10 = _tmp7*yf;
-    const double _tmp11 = _tmp4*x0;
-    const double _tmp12 = L*_tmp0;
-    const double _tmp13 = L*theta_l_dot;
-    const double _tmp14 = _tmp0*_tmp1;
-    const double _tmp15 = _tmp13*_tmp14;
-    const double _tmp16 = _tmp7*xf;
-    const double _tmp17 = L*theta_r_dot;
-    const double _tmp18 = _tmp14*_tmp17;
-    const double _tmp19 = _tmp4*xf;
-    const double _tmp20 = _tmp7*x0;
-    const double _tmp21 = 2*xf;
-    const double _tmp22 = 2*yf;
-    const double _tmp23 = L*_tmp3;
-    const double _tmp24 = L*_tmp1;
-    const double _tmp25 = (L*L) - _tmp21*_tmp23 - _tmp21*x0 - _tmp22*_tmp24 - _tmp22*y0 + 2*_tmp23*x0 + 2*_tmp24*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
-    const double _tmp26 = (1.0/2.0)*r;
-    const double _tmp27 = _tmp26/sqrt(_tmp25);
-    const double _tmp28 = _tmp26*(-_tmp10*_tmp12 + _tmp11 - _tmp12*_tmp5 + _tmp12*_tmp8 + _tmp12*_tmp9 + _tmp13 + _tmp15*x0 - _tmp15*xf - _tmp16 + _tmp17 - _tmp18*x0 + _tmp18*xf - _tmp19 + _tmp2*y0 - _tmp2*yf + _tmp20 + _tmp6*y0 - _tmp6*yf)/(_tmp25*sqrt(_tmp25));
-    const double _tmp29 = _tmp0*_tmp26*(_tmp27*(-_tmp10 + _tmp11*_tmp12 + _tmp12*_tmp16 - _tmp12*_tmp19 - _tmp12*_tmp20 + _tmp15*y0 - _tmp15*yf - _tmp18*y0 + _tmp18*yf - _tmp2*x0 + _tmp2*xf + _tmp5 - _tmp6*x0 + _tmp6*xf + _tmp8 - _tmp9) + _tmp28*(-_tmp23*y0 + _tmp23*yf + _tmp24*x0 - _tmp24*xf));
-    const double _tmp30 = _tmp1*_tmp26*(_tmp27*(-_tmp12*_tmp4 + _tmp12*_tmp7 + _tmp2 + _tmp6) + _tmp28*(-_tmp24 - y0 + yf)) + _tmp26*_tmp3*(_tmp27*(_tmp15 - _tmp18 + _tmp4 + _tmp7) + _tmp28*(-_tmp23 - x0 + xf));
+    const double _tmp1 = theta_l_dot + theta_r_dot;
+    const double _tmp2 = (1.0/2.0)*r;
+    const double _tmp3 = L*_tmp1*_tmp2;
+    const double _tmp4 = x0 - xf;
+    const double _tmp5 = nhgen_cos(phi);
+    const double _tmp6 = L*_tmp5;
+    const double _tmp7 = y0 - yf;
+    const double _tmp8 = nhgen_sin(phi);
+    const double _tmp9 = L*_tmp8;
+    const double _tmp10 = (L*L) + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp11 = (1.0/(_tmp10*sqrt(_tmp10)));
+    const double _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7);
+    const double _tmp13 = theta_l_dot*y0;
+    const double _tmp14 = theta_r_dot*yf;
+    const double _tmp15 = L*_tmp0;
+    const double _tmp16 = theta_r_dot*xf;
+    const double _tmp17 = theta_l_dot*xf;
+    const double _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp19 = (1.0/sqrt(_tmp10));
+    const double _tmp20 = _tmp2*_tmp5;
+    const double _tmp21 = _tmp19*_tmp20;
+    const double _tmp22 = L*_tmp0*theta_l_dot*yf + L*_tmp0*theta_r_dot*y0 - _tmp13*_tmp15 - _tmp14*_tmp15 - _tmp16 - _tmp17 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp23 = _tmp2*_tmp8;
+    const double _tmp24 = _tmp19*_tmp23;
+    const double _tmp25 = _tmp18*_tmp23;
+    const double _tmp26 = _tmp20*_tmp22;
+    const double _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp25 + _tmp12*_tmp26 + _tmp12*_tmp3 + _tmp18*_tmp21 - _tmp22*_tmp24);
+    const double _tmp28 = _tmp1*_tmp19;
+    const double _tmp29 = _tmp11*(-_tmp4 - _tmp6);
+    const double _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot;
+    const double _tmp31 = _tmp11*(-_tmp7 - _tmp9);
+    const double _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31);
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = theta_l_dot*(-_tmp29 + _tmp30) + theta_r_dot*(_tmp29 + _tmp30);
-    /* Total ops: 152 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32);
+    /* Total ops: 132 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4572,7 +4550,7 @@ static const nhgen_arg_meta circle_modified_drift_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_drift_meta_ = {
     "circle_modified_drift", "drift of y^(r) = drift + Phi u (circle_modified)", 4, circle_modified_drift_args_,
-    1, {2, 1}, 2, 152,
+    1, {2, 1}, 2, 132,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_drift_meta(void)
@@ -4583,21 +4561,21 @@ const nhgen_kernel_meta *wmr_circle_modified_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_det_decoupling: det Phi (circle_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_det_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_det_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (16) */
@@ -4618,10 +4596,10 @@ NHGEN_INLINE void eval_circle_modified_det_decoupling(const double *q, const dou
     const double _tmp14 = _tmp10*x0;
     const double _tmp15 = _tmp12*y0;
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = (1.0/2.0)*(r*r)*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*sqrt((L*L) - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf)));
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = (1.0/2.0)*(r*r)*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*sqrt((L*L) - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf)));
     /* Total ops: 68 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4696,21 +4674,21 @@ const nhgen_kernel_meta *wmr_circle_modified_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_det_factors: factors of det Phi (circle_modified), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_det_factors(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_det_factors(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (17) */
@@ -4732,16 +4710,16 @@ NHGEN_INLINE void eval_circle_modified_det_factors(const double *q, const double
     const double _tmp15 = L*_tmp5;
     const double _tmp16 = L*_tmp2;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = r;
-    blk_out[1] = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8;
-    blk_out[2] = b;
-    blk_out[3] = (L*L) - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = r;
+    _blk_out[1] = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8;
+    _blk_out[2] = b;
+    _blk_out[3] = (L*L) - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
     /* Total ops: 62 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4816,21 +4794,21 @@ const nhgen_kernel_meta *wmr_circle_modified_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_det_factors_D_q: Jacobian of the det Phi factors (circle_modified) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_det_factors_D_q(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_det_factors_D_q(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (15) */
@@ -4850,32 +4828,32 @@ NHGEN_INLINE void eval_circle_modified_det_factors_D_q(const double *q, const do
     const double _tmp13 = 2*yf;
     const double _tmp14 = _tmp9*(-L*_tmp0*_tmp11 + 2*L*_tmp0*xf - L*_tmp13*_tmp3 + 2*L*_tmp3*y0);
     /* Outputs */
-    double blk_out[16] = {0.0};
-    blk_out[4] = -_tmp2 + _tmp3*a1*a2*b - _tmp5;
-    blk_out[5] = _tmp6 - _tmp7 + _tmp8;
-    blk_out[6] = _tmp10;
-    blk_out[7] = -_tmp10;
-    blk_out[12] = _tmp11 + _tmp12*_tmp3 - 2*xf;
-    blk_out[13] = _tmp0*_tmp12 - _tmp13 + 2*y0;
-    blk_out[14] = _tmp14;
-    blk_out[15] = -_tmp14;
+    double _blk_out[16] = {0.0};
+    _blk_out[4] = -_tmp2 + _tmp3*a1*a2*b - _tmp5;
+    _blk_out[5] = _tmp6 - _tmp7 + _tmp8;
+    _blk_out[6] = _tmp10;
+    _blk_out[7] = -_tmp10;
+    _blk_out[12] = _tmp11 + _tmp12*_tmp3 - 2*xf;
+    _blk_out[13] = _tmp0*_tmp12 - _tmp13 + 2*y0;
+    _blk_out[14] = _tmp14;
+    _blk_out[15] = -_tmp14;
     /* Total ops: 84 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -4950,130 +4928,136 @@ const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_tracking_terms(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_tracking_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double R = c[2 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double R = _c[2 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (52) */
+    /* Intermediate terms (58) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
-    const double _tmp2 = _tmp1 + y0 - yf;
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = L*_tmp3;
-    const double _tmp5 = _tmp4 + x0 - xf;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp3*x0;
-    const double _tmp8 = _tmp0*y0;
-    const double _tmp9 = _tmp3*xf;
-    const double _tmp10 = _tmp0*yf;
-    const double _tmp11 = (1.0/b);
-    const double _tmp12 = _tmp1*x0;
-    const double _tmp13 = _tmp11*_tmp12;
-    const double _tmp14 = _tmp4*yf;
-    const double _tmp15 = _tmp11*_tmp14;
-    const double _tmp16 = _tmp1*xf;
-    const double _tmp17 = _tmp11*_tmp16;
-    const double _tmp18 = _tmp4*y0;
-    const double _tmp19 = _tmp11*_tmp18;
-    const double _tmp20 = L*theta_l_dot + L*theta_r_dot - _tmp10*theta_l_dot - _tmp10*theta_r_dot + _tmp13*theta_l_dot - _tmp13*theta_r_dot + _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp17*theta_l_dot + _tmp17*theta_r_dot - _tmp19*theta_l_dot + _tmp19*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot - _tmp9*theta_l_dot - _tmp9*theta_r_dot;
-    const double _tmp21 = 2*xf;
-    const double _tmp22 = 2*yf;
-    const double _tmp23 = 2*x0;
-    const double _tmp24 = 2*y0;
-    const double _tmp25 = (L*L) - _tmp1*_tmp22 + _tmp1*_tmp24 - _tmp21*_tmp4 - _tmp21*x0 - _tmp22*y0 + _tmp23*_tmp4 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
-    const double _tmp26 = _tmp6/sqrt(_tmp25);
-    const double _tmp27 = L - _tmp10 + _tmp7 + _tmp8 - _tmp9;
-    const double _tmp28 = a1*a2;
-    const double _tmp29 = _tmp0*theta_l_dot;
-    const double _tmp30 = _tmp3*theta_l_dot;
-    const double _tmp31 = _tmp0*theta_r_dot;
-    const double _tmp32 = _tmp3*theta_r_dot;
-    const double _tmp33 = _tmp11*_tmp4;
-    const double _tmp34 = _tmp33*theta_l_dot;
-    const double _tmp35 = _tmp1*_tmp11;
-    const double _tmp36 = _tmp35*theta_l_dot;
-    const double _tmp37 = _tmp33*theta_r_dot;
-    const double _tmp38 = _tmp35*theta_r_dot;
-    const double _tmp39 = _tmp20*_tmp6/(_tmp25*sqrt(_tmp25));
-    const double _tmp40 = _tmp11*_tmp6;
-    const double _tmp41 = _tmp40*(_tmp26*(-_tmp29*x0 + _tmp29*xf + _tmp30*y0 - _tmp30*yf - _tmp31*x0 + _tmp31*xf + _tmp32*y0 - _tmp32*yf + _tmp34*x0 - _tmp34*xf + _tmp36*y0 - _tmp36*yf - _tmp37*x0 + _tmp37*xf - _tmp38*y0 + _tmp38*yf) + _tmp39*(_tmp12 + _tmp14 - _tmp16 - _tmp18));
-    const double _tmp42 = _tmp0*_tmp6*(-_tmp2*_tmp39 + _tmp26*(_tmp29 + _tmp31 - _tmp34 + _tmp37)) + _tmp3*_tmp6*(_tmp26*(_tmp30 + _tmp32 + _tmp36 - _tmp38) - _tmp39*_tmp5);
-    const double _tmp43 = a2*b;
-    const double _tmp44 = _tmp28*b;
-    const double _tmp45 = _tmp1*a1;
-    const double _tmp46 = _tmp3*_tmp43;
-    const double _tmp47 = _tmp4*a1;
-    const double _tmp48 = _tmp0*_tmp43;
-    const double _tmp49 = _tmp0*_tmp44;
-    const double _tmp50 = _tmp40*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp3*_tmp44*yf + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp45*y0 - _tmp46*y0 - _tmp47*x0 - _tmp48*xf - _tmp49*x0);
-    const double _tmp51 = _tmp40*(2*L*_tmp0*xf + 2*L*_tmp3*y0 - _tmp1*_tmp23 - _tmp22*_tmp4);
+    const double _tmp2 = y0 - yf;
+    const double _tmp3 = _tmp1 + _tmp2;
+    const double _tmp4 = nhgen_cos(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = x0 - xf;
+    const double _tmp7 = _tmp5 + _tmp6;
+    const double _tmp8 = (1.0/2.0)*r;
+    const double _tmp9 = _tmp8*(theta_l_dot + theta_r_dot);
+    const double _tmp10 = 2*_tmp5;
+    const double _tmp11 = 2*_tmp1;
+    const double _tmp12 = 2*xf;
+    const double _tmp13 = 2*yf;
+    const double _tmp14 = (L*L) - _tmp12*x0 - _tmp13*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    const double _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14;
+    const double _tmp16 = (1.0/sqrt(_tmp15));
+    const double _tmp17 = L*_tmp16;
+    const double _tmp18 = theta_l_dot*y0;
+    const double _tmp19 = theta_r_dot*yf;
+    const double _tmp20 = (1.0/b);
+    const double _tmp21 = L*_tmp20;
+    const double _tmp22 = theta_r_dot*xf;
+    const double _tmp23 = theta_l_dot*xf;
+    const double _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp25 = _tmp0*_tmp8;
+    const double _tmp26 = _tmp16*_tmp25;
+    const double _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp28 = _tmp4*_tmp8;
+    const double _tmp29 = _tmp16*_tmp28;
+    const double _tmp30 = _tmp17*_tmp8;
+    const double _tmp31 = _tmp21*x0 - _tmp21*xf;
+    const double _tmp32 = _tmp21*y0 - _tmp21*yf;
+    const double _tmp33 = a1*a2;
+    const double _tmp34 = L*_tmp9;
+    const double _tmp35 = (1.0/(_tmp15*sqrt(_tmp15)));
+    const double _tmp36 = _tmp35*(_tmp1*_tmp6 - _tmp2*_tmp5);
+    const double _tmp37 = _tmp24*_tmp25;
+    const double _tmp38 = _tmp27*_tmp28;
+    const double _tmp39 = _tmp20*_tmp8;
+    const double _tmp40 = _tmp39*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp34*_tmp36 + _tmp36*_tmp37 + _tmp36*_tmp38);
+    const double _tmp41 = _tmp16*_tmp9;
+    const double _tmp42 = -_tmp35*_tmp7;
+    const double _tmp43 = _tmp21*theta_l_dot - _tmp21*theta_r_dot;
+    const double _tmp44 = -_tmp3*_tmp35;
+    const double _tmp45 = _tmp25*(_tmp0*_tmp41 - _tmp29*_tmp43 + _tmp34*_tmp44 + _tmp37*_tmp44 + _tmp38*_tmp44) + _tmp28*(_tmp26*_tmp43 + _tmp34*_tmp42 + _tmp37*_tmp42 + _tmp38*_tmp42 + _tmp4*_tmp41);
+    const double _tmp46 = a2*b;
+    const double _tmp47 = _tmp33*b;
+    const double _tmp48 = _tmp1*a1;
+    const double _tmp49 = _tmp5*a1;
+    const double _tmp50 = _tmp4*_tmp46;
+    const double _tmp51 = _tmp0*_tmp46;
+    const double _tmp52 = _tmp4*_tmp47;
+    const double _tmp53 = _tmp0*_tmp47;
+    const double _tmp54 = 2*x0;
+    const double _tmp55 = 2*y0;
+    const double _tmp56 = _tmp39*(L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp48*y0 - _tmp49*x0 - _tmp50*y0 - _tmp51*xf - _tmp52*yf - _tmp53*x0);
+    const double _tmp57 = _tmp39*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp54 - _tmp13*_tmp5);
     /* Outputs */
-    double blk_out[29] = {0.0};
-    blk_out[0] = -R + sqrt((_tmp2*_tmp2) + (_tmp5*_tmp5));
-    blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp20*_tmp26;
-    blk_out[3] = _tmp26*(-_tmp13 - _tmp15 + _tmp17 + _tmp19 + _tmp27);
-    blk_out[4] = _tmp26*(_tmp13 + _tmp15 - _tmp17 - _tmp19 + _tmp27);
-    blk_out[5] = _tmp6*(-_tmp28 + a1 + a2);
-    blk_out[6] = _tmp6*(_tmp28 + a1 - a2);
-    blk_out[7] = theta_l_dot*(-_tmp41 + _tmp42) + theta_r_dot*(_tmp41 + _tmp42);
-    blk_out[9] = r;
-    blk_out[10] = -L*_tmp43 + L*_tmp44 + _tmp10*_tmp43 - _tmp10*_tmp44 - _tmp12*a1 - _tmp14*a1 + _tmp16*a1 + _tmp18*a1 - _tmp43*_tmp7 - _tmp43*_tmp8 + _tmp43*_tmp9 + _tmp44*_tmp7 + _tmp44*_tmp8 - _tmp44*_tmp9;
-    blk_out[11] = b;
-    blk_out[12] = _tmp25;
-    blk_out[17] = _tmp3*a1*a2*b - _tmp45 - _tmp46;
-    blk_out[18] = _tmp47 - _tmp48 + _tmp49;
-    blk_out[19] = _tmp50;
-    blk_out[20] = -_tmp50;
-    blk_out[25] = -_tmp21 + _tmp23 + 2*_tmp4;
-    blk_out[26] = 2*_tmp1 - _tmp22 + _tmp24;
-    blk_out[27] = _tmp51;
-    blk_out[28] = -_tmp51;
-    /* Total ops: 297 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
-    _out[25 * _ld] = blk_out[25];
-    _out[26 * _ld] = blk_out[26];
-    _out[27 * _ld] = blk_out[27];
-    _out[28 * _ld] = blk_out[28];
+    double _blk_out[29] = {0.0};
+    _blk_out[0] = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
+    _blk_out[1] = _tmp8*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp9*a1;
+    _blk_out[2] = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29;
+    _blk_out[3] = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30;
+    _blk_out[4] = _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30;
+    _blk_out[5] = _tmp8*(-_tmp33 + a1 + a2);
+    _blk_out[6] = _tmp8*(_tmp33 + a1 - a2);
+    _blk_out[7] = theta_l_dot*(-_tmp40 + _tmp45) + theta_r_dot*(_tmp40 + _tmp45);
+    _blk_out[9] = r;
+    _blk_out[10] = -L*_tmp46 + L*_tmp47 - _tmp48*x0 + _tmp48*xf + _tmp49*y0 - _tmp49*yf - _tmp50*x0 + _tmp50*xf - _tmp51*y0 + _tmp51*yf + _tmp52*x0 - _tmp52*xf + _tmp53*y0 - _tmp53*yf;
+    _blk_out[11] = b;
+    _blk_out[12] = -_tmp1*_tmp13 + _tmp1*_tmp55 - _tmp12*_tmp5 + _tmp14 + _tmp5*_tmp54;
+    _blk_out[17] = _tmp4*a1*a2*b - _tmp48 - _tmp50;
+    _blk_out[18] = _tmp49 - _tmp51 + _tmp53;
+    _blk_out[19] = _tmp56;
+    _blk_out[20] = -_tmp56;
+    _blk_out[25] = _tmp10 - _tmp12 + _tmp54;
+    _blk_out[26] = _tmp11 - _tmp13 + _tmp55;
+    _blk_out[27] = _tmp57;
+    _blk_out[28] = -_tmp57;
+    /* Total ops: 287 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5137,7 +5121,7 @@ static const nhgen_arg_meta circle_modified_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_tracking_terms_meta_ = {
     "circle_modified_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)", 4, circle_modified_tracking_terms_args_,
-    1, {29, 1}, 29, 297,
+    1, {29, 1}, 29, 287,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_tracking_terms_meta(void)
@@ -5148,127 +5132,123 @@ const nhgen_kernel_meta *wmr_circle_modified_tracking_terms_meta(void)
 /* ---------------------------------------------------------------------------------------
  * circle_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double xf = c[0 * _ld];
-    const double yf = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (51) */
-    const double _tmp0 = (1.0/b);
-    const double _tmp1 = nhgen_sin(phi);
+    /* Intermediate terms (47) */
+    const double _tmp0 = x0 - xf;
+    const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = L*_tmp1;
-    const double _tmp3 = _tmp2*xf;
-    const double _tmp4 = _tmp0*_tmp3;
-    const double _tmp5 = nhgen_cos(phi);
-    const double _tmp6 = L*_tmp5;
-    const double _tmp7 = _tmp6*y0;
-    const double _tmp8 = _tmp0*_tmp7;
-    const double _tmp9 = _tmp2*x0;
-    const double _tmp10 = _tmp0*_tmp9;
-    const double _tmp11 = _tmp6*yf;
-    const double _tmp12 = _tmp0*_tmp11;
-    const double _tmp13 = _tmp5*x0;
-    const double _tmp14 = _tmp1*y0;
-    const double _tmp15 = _tmp5*xf;
-    const double _tmp16 = _tmp1*yf;
-    const double _tmp17 = L + _tmp13 + _tmp14 - _tmp15 - _tmp16;
-    const double _tmp18 = 2*L;
-    const double _tmp19 = (L*L) + _tmp13*_tmp18 + _tmp14*_tmp18 - _tmp15*_tmp18 - _tmp16*_tmp18 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
-    const double _tmp20 = (1.0/2.0)*r;
-    const double _tmp21 = _tmp20/sqrt(_tmp19);
-    const double _tmp22 = a1*a2;
-    const double _tmp23 = _tmp1*theta_l_dot;
-    const double _tmp24 = _tmp5*theta_l_dot;
-    const double _tmp25 = _tmp24*y0;
-    const double _tmp26 = _tmp1*theta_r_dot;
-    const double _tmp27 = _tmp5*theta_r_dot;
-    const double _tmp28 = _tmp27*y0;
-    const double _tmp29 = _tmp24*yf;
-    const double _tmp30 = _tmp27*yf;
-    const double _tmp31 = L*theta_l_dot;
-    const double _tmp32 = _tmp0*_tmp31;
-    const double _tmp33 = L*theta_r_dot;
-    const double _tmp34 = _tmp0*_tmp33;
-    const double _tmp35 = _tmp0*_tmp1;
-    const double _tmp36 = _tmp31*_tmp35;
-    const double _tmp37 = L*_tmp0;
-    const double _tmp38 = _tmp33*_tmp35;
-    const double _tmp39 = _tmp20*(_tmp13*theta_l_dot + _tmp13*theta_r_dot + _tmp14*theta_l_dot + _tmp14*theta_r_dot - _tmp15*theta_l_dot - _tmp15*theta_r_dot - _tmp16*theta_l_dot - _tmp16*theta_r_dot - _tmp25*_tmp37 + _tmp28*_tmp37 + _tmp29*_tmp37 - _tmp30*_tmp37 + _tmp31 + _tmp33 + _tmp36*x0 - _tmp36*xf - _tmp38*x0 + _tmp38*xf)/(_tmp19*sqrt(_tmp19));
-    const double _tmp40 = _tmp0*_tmp20*(_tmp21*(_tmp13*_tmp32 - _tmp13*_tmp34 + _tmp14*_tmp32 - _tmp14*_tmp34 - _tmp15*_tmp32 + _tmp15*_tmp34 - _tmp16*_tmp32 + _tmp16*_tmp34 - _tmp23*x0 + _tmp23*xf + _tmp25 - _tmp26*x0 + _tmp26*xf + _tmp28 - _tmp29 - _tmp30) + _tmp39*(_tmp11 - _tmp3 - _tmp7 + _tmp9));
-    const double _tmp41 = _tmp1*_tmp20*(_tmp21*(_tmp23 - _tmp24*_tmp37 + _tmp26 + _tmp27*_tmp37) + _tmp39*(-_tmp2 - y0 + yf)) + _tmp20*_tmp5*(_tmp21*(_tmp24 + _tmp27 + _tmp36 - _tmp38) + _tmp39*(-_tmp6 - x0 + xf));
-    const double _tmp42 = (r*r);
-    const double _tmp43 = (1.0/4.0)*_tmp42;
-    const double _tmp44 = _tmp43*m_c;
-    const double _tmp45 = (1.0/(b*b));
-    const double _tmp46 = I_c*_tmp43*_tmp45 + (1.0/2.0)*I_m*_tmp42*_tmp45 + _tmp44*_tmp45*(d*d);
-    const double _tmp47 = I_w + _tmp42*m_w + _tmp44 + _tmp46;
-    const double _tmp48 = (1.0/4.0)*_tmp42*m_c - _tmp46;
-    const double _tmp49 = (r*r*r);
-    const double _tmp50 = (1.0/4.0)*_tmp45*_tmp49*d*m_c;
+    const double _tmp3 = y0 - yf;
+    const double _tmp4 = nhgen_sin(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = (L*L) + 2*_tmp0*_tmp2 + 2*_tmp3*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp7 = (1.0/2.0)*r;
+    const double _tmp8 = _tmp7/sqrt(_tmp6);
+    const double _tmp9 = L*_tmp8;
+    const double _tmp10 = (1.0/b);
+    const double _tmp11 = L*_tmp10;
+    const double _tmp12 = _tmp11*x0 - _tmp11*xf;
+    const double _tmp13 = _tmp4*_tmp8;
+    const double _tmp14 = _tmp11*y0 - _tmp11*yf;
+    const double _tmp15 = _tmp1*_tmp8;
+    const double _tmp16 = a1*a2;
+    const double _tmp17 = theta_l_dot + theta_r_dot;
+    const double _tmp18 = L*_tmp17*_tmp7;
+    const double _tmp19 = (1.0/(_tmp6*sqrt(_tmp6)));
+    const double _tmp20 = _tmp19*(_tmp0*_tmp5 - _tmp2*_tmp3);
+    const double _tmp21 = theta_l_dot*y0;
+    const double _tmp22 = theta_r_dot*yf;
+    const double _tmp23 = theta_r_dot*xf;
+    const double _tmp24 = theta_l_dot*xf;
+    const double _tmp25 = _tmp11*_tmp23 - _tmp11*_tmp24 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp21 - _tmp22 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp26 = L*_tmp10*theta_l_dot*yf + L*_tmp10*theta_r_dot*y0 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp23 - _tmp24 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp27 = _tmp4*_tmp7;
+    const double _tmp28 = _tmp25*_tmp27;
+    const double _tmp29 = _tmp1*_tmp7;
+    const double _tmp30 = _tmp26*_tmp29;
+    const double _tmp31 = _tmp10*_tmp7*(-_tmp13*_tmp26 + _tmp15*_tmp25 + _tmp18*_tmp20 + _tmp20*_tmp28 + _tmp20*_tmp30);
+    const double _tmp32 = _tmp19*(-_tmp0 - _tmp2);
+    const double _tmp33 = _tmp11*theta_l_dot - _tmp11*theta_r_dot;
+    const double _tmp34 = _tmp19*(-_tmp3 - _tmp5);
+    const double _tmp35 = _tmp27*(_tmp13*_tmp17 - _tmp15*_tmp33 + _tmp18*_tmp34 + _tmp28*_tmp34 + _tmp30*_tmp34) + _tmp29*(_tmp13*_tmp33 + _tmp15*_tmp17 + _tmp18*_tmp32 + _tmp28*_tmp32 + _tmp30*_tmp32);
+    const double _tmp36 = (r*r);
+    const double _tmp37 = (1.0/4.0)*_tmp36;
+    const double _tmp38 = _tmp37*m_c;
+    const double _tmp39 = (1.0/(b*b));
+    const double _tmp40 = I_c*_tmp39;
+    const double _tmp41 = I_m*_tmp39;
+    const double _tmp42 = _tmp39*(d*d);
+    const double _tmp43 = I_w + (1.0/2.0)*_tmp36*_tmp41 + _tmp36*m_w + _tmp37*_tmp40 + _tmp38*_tmp42 + _tmp38;
+    const double _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c);
+    const double _tmp45 = theta_l_dot - theta_r_dot;
+    const double _tmp46 = (1.0/4.0)*_tmp39*d*m_c*(r*r*r);
     /* Outputs */
-    double blk_Phi[4] = {0.0};
-    blk_Phi[0] = _tmp21*(-_tmp10 - _tmp12 + _tmp17 + _tmp4 + _tmp8);
-    blk_Phi[1] = _tmp21*(_tmp10 + _tmp12 + _tmp17 - _tmp4 - _tmp8);
-    blk_Phi[2] = _tmp20*(-_tmp22 + a1 + a2);
-    blk_Phi[3] = _tmp20*(_tmp22 + a1 - a2);
-    double blk_drift[2] = {0.0};
-    blk_drift[0] = theta_l_dot*(-_tmp40 + _tmp41) + theta_r_dot*(_tmp40 + _tmp41);
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp47;
-    blk_Mr[1] = _tmp48;
-    blk_Mr[2] = _tmp48;
-    blk_Mr[3] = _tmp47;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp45*_tmp49*d*m_c*theta_l_dot*theta_r_dot - _tmp50*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp50*theta_l_dot*theta_r_dot - _tmp50*(theta_r_dot*theta_r_dot);
-    double blk_e[2];
-    blk_e[0] = v[0 * _ld] - blk_drift[0];
-    blk_e[1] = v[1 * _ld] - blk_drift[1];
-    double blk_uu[2];
-    /* uu = Phi^-1 e (adjugate over determinant) */
+    double _blk_Phi[4] = {0.0};
+    _blk_Phi[0] = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9;
+    _blk_Phi[1] = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9;
+    _blk_Phi[2] = _tmp7*(-_tmp16 + a1 + a2);
+    _blk_Phi[3] = _tmp7*(_tmp16 + a1 - a2);
+    double _blk_drift[2] = {0.0};
+    _blk_drift[0] = theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35);
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp43;
+    _blk_Mr[1] = _tmp44;
+    _blk_Mr[2] = _tmp44;
+    _blk_Mr[3] = _tmp43;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = -_tmp45*_tmp46*theta_l_dot;
+    _blk_Vr[1] = _tmp45*_tmp46*theta_r_dot;
+    double _blk_e[2];
+    _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
+    _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
+    double _blk_uu[2];
+    /* _uu = _Phi^-1 _e (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Phi[0];
-        const double _a0_1 = blk_Phi[1];
-        const double _a1_0 = blk_Phi[2];
-        const double _a1_1 = blk_Phi[3];
-        const double _b0_0 = blk_e[0];
-        const double _b1_0 = blk_e[1];
+        const double _a0_0 = _blk_Phi[0];
+        const double _a0_1 = _blk_Phi[1];
+        const double _a1_0 = _blk_Phi[2];
+        const double _a1_1 = _blk_Phi[3];
+        const double _b0_0 = _blk_e[0];
+        const double _b1_0 = _blk_e[1];
         const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
         const double _inv = 1.0/_det;
-        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
-        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        _blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        _blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_b1_0;
     }
-    double blk_Mu[2];
-    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
-    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
-    double blk_out[2];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
-    /* Total ops: 223 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    double _blk_Mu[2];
+    _blk_Mu[0] = _blk_Mr[0]*_blk_uu[0] + _blk_Mr[1]*_blk_uu[1];
+    _blk_Mu[1] = _blk_Mr[2]*_blk_uu[0] + _blk_Mr[3]*_blk_uu[1];
+    double _blk_out[2];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
+    /* Total ops: 195 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5336,7 +5316,7 @@ static const nhgen_arg_meta circle_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_linearizing_torque_meta_ = {
     "circle_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)", 5, circle_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 223,
+    1, {2, 1}, 2, 195,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_linearizing_torque_meta(void)
@@ -5347,48 +5327,45 @@ const nhgen_kernel_meta *wmr_circle_modified_linearizing_torque_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_output: distance to a line and modified speed: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_output(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_output(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double C = c[2 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double C = _c[2 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
+    /* Intermediate terms (10) */
     const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = L*_tmp1;
-    const double _tmp3 = nhgen_sin(phi);
-    const double _tmp4 = L*_tmp3;
-    const double _tmp5 = (1.0/2.0)*r;
-    const double _tmp6 = A*_tmp1;
-    const double _tmp7 = B*_tmp3;
-    const double _tmp8 = (1.0/b);
-    const double _tmp9 = _tmp8*theta_l_dot;
-    const double _tmp10 = A*_tmp4;
-    const double _tmp11 = _tmp8*theta_r_dot;
-    const double _tmp12 = B*_tmp2;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = (1.0/2.0)*r;
+    const double _tmp4 = A*theta_l_dot;
+    const double _tmp5 = A*theta_r_dot;
+    const double _tmp6 = B*theta_r_dot;
+    const double _tmp7 = L/b;
+    const double _tmp8 = B*theta_l_dot;
+    const double _tmp9 = _tmp0*_tmp3;
     /* Outputs */
-    double blk_out[3] = {0.0};
-    blk_out[0] = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C);
-    blk_out[1] = _tmp5*a1*(theta_l_dot + theta_r_dot) + _tmp5*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp0*_tmp5*(-_tmp10*_tmp11 + _tmp10*_tmp9 + _tmp11*_tmp12 - _tmp12*_tmp9 + _tmp6*theta_l_dot + _tmp6*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot);
-    /* Total ops: 51 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
+    double _blk_out[3] = {0.0};
+    _blk_out[0] = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
+    _blk_out[1] = _tmp3*a1*(theta_l_dot + theta_r_dot) + _tmp3*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8);
+    /* Total ops: 48 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5452,7 +5429,7 @@ static const nhgen_arg_meta line_modified_output_args_[] = {
 
 static const nhgen_kernel_meta line_modified_output_meta_ = {
     "line_modified_output", "distance to a line and modified speed: outputs and derivatives below r", 4, line_modified_output_args_,
-    1, {3, 1}, 3, 51,
+    1, {3, 1}, 3, 48,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_output_meta(void)
@@ -5463,42 +5440,41 @@ const nhgen_kernel_meta *wmr_line_modified_output_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_decoupling: decoupling matrix Phi (line_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (9) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = L/b;
-    const double _tmp2 = B*_tmp0*_tmp1;
-    const double _tmp3 = nhgen_sin(phi);
-    const double _tmp4 = A*_tmp1*_tmp3;
-    const double _tmp5 = A*_tmp0 + B*_tmp3;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp6/sqrt((A*A) + (B*B));
-    const double _tmp8 = a1*a2;
+    /* Intermediate terms (8) */
+    const double _tmp0 = L/b;
+    const double _tmp1 = B*_tmp0;
+    const double _tmp2 = (1.0/2.0)*r;
+    const double _tmp3 = _tmp2/sqrt((A*A) + (B*B));
+    const double _tmp4 = _tmp3*nhgen_cos(phi);
+    const double _tmp5 = A*_tmp0;
+    const double _tmp6 = _tmp3*nhgen_sin(phi);
+    const double _tmp7 = a1*a2;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = _tmp7*(_tmp2 - _tmp4 + _tmp5);
-    blk_out[1] = _tmp7*(-_tmp2 + _tmp4 + _tmp5);
-    blk_out[2] = _tmp6*(-_tmp8 + a1 + a2);
-    blk_out[3] = _tmp6*(_tmp8 + a1 - a2);
-    /* Total ops: 30 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = _tmp4*(A + _tmp1) + _tmp6*(B - _tmp5);
+    _blk_out[1] = _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5);
+    _blk_out[2] = _tmp2*(-_tmp7 + a1 + a2);
+    _blk_out[3] = _tmp2*(_tmp7 + a1 - a2);
+    /* Total ops: 31 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5562,7 +5538,7 @@ static const nhgen_arg_meta line_modified_decoupling_args_[] = {
 
 static const nhgen_kernel_meta line_modified_decoupling_meta_ = {
     "line_modified_decoupling", "decoupling matrix Phi (line_modified)", 4, line_modified_decoupling_args_,
-    2, {2, 2}, 4, 30,
+    2, {2, 2}, 4, 31,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_decoupling_meta(void)
@@ -5573,40 +5549,36 @@ const nhgen_kernel_meta *wmr_line_modified_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_drift: drift of y^(r) = drift + Phi u (line_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_drift(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_drift(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
+    /* Intermediate terms (9) */
     const double _tmp0 = (1.0/b);
-    const double _tmp1 = (r*r);
-    const double _tmp2 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = B*_tmp3;
-    const double _tmp5 = nhgen_sin(phi);
-    const double _tmp6 = A*_tmp5;
-    const double _tmp7 = L*_tmp0;
-    const double _tmp8 = _tmp7*theta_l_dot;
-    const double _tmp9 = A*_tmp3;
-    const double _tmp10 = B*_tmp5;
-    const double _tmp11 = _tmp7*theta_r_dot;
-    const double _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 - _tmp11*_tmp9 + _tmp4*theta_l_dot + _tmp4*theta_r_dot - _tmp6*theta_l_dot - _tmp6*theta_r_dot + _tmp8*_tmp9;
+    const double _tmp1 = A*theta_l_dot;
+    const double _tmp2 = A*theta_r_dot;
+    const double _tmp3 = B*theta_r_dot;
+    const double _tmp4 = L*_tmp0;
+    const double _tmp5 = B*theta_l_dot;
+    const double _tmp6 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp7 = (1.0/2.0)*r;
+    const double _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*nhgen_sin(phi) + (1.0/2.0)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*nhgen_cos(phi);
     /* Outputs */
-    double blk_out[2] = {0.0};
-    blk_out[0] = -1.0/4.0*_tmp0*_tmp1*_tmp12*_tmp2*theta_l_dot + (1.0/4.0)*_tmp0*_tmp1*_tmp12*_tmp2*theta_r_dot;
-    /* Total ops: 43 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    double _blk_out[2] = {0.0};
+    _blk_out[0] = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1.0/2.0)*_tmp0*_tmp8*r*theta_r_dot;
+    /* Total ops: 41 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5670,7 +5642,7 @@ static const nhgen_arg_meta line_modified_drift_args_[] = {
 
 static const nhgen_kernel_meta line_modified_drift_meta_ = {
     "line_modified_drift", "drift of y^(r) = drift + Phi u (line_modified)", 4, line_modified_drift_args_,
-    1, {2, 1}, 2, 43,
+    1, {2, 1}, 2, 41,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_drift_meta(void)
@@ -5681,19 +5653,19 @@ const nhgen_kernel_meta *wmr_line_modified_drift_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_det_decoupling: det Phi (line_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_det_decoupling(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_det_decoupling(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (3) */
@@ -5701,10 +5673,10 @@ NHGEN_INLINE void eval_line_modified_det_decoupling(const double *q, const doubl
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = a2*b;
     /* Outputs */
-    double blk_out[1] = {0.0};
-    blk_out[0] = (1.0/2.0)*(r*r)*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*sqrt((A*A) + (B*B)));
+    double _blk_out[1] = {0.0};
+    _blk_out[0] = (1.0/2.0)*(r*r)*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*sqrt((A*A) + (B*B)));
     /* Total ops: 36 */
-    _out[0 * _ld] = blk_out[0];
+    _out[0 * _ld] = _blk_out[0];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5779,19 +5751,19 @@ const nhgen_kernel_meta *wmr_line_modified_det_decoupling_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_det_factors: factors of det Phi (line_modified), ordered as the manifest's singular_set
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_det_factors(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_det_factors(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (3) */
@@ -5799,16 +5771,16 @@ NHGEN_INLINE void eval_line_modified_det_factors(const double *q, const double *
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = a2*b;
     /* Outputs */
-    double blk_out[4] = {0.0};
-    blk_out[0] = r;
-    blk_out[1] = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b;
-    blk_out[2] = b;
-    blk_out[3] = (A*A) + (B*B);
+    double _blk_out[4] = {0.0};
+    _blk_out[0] = r;
+    _blk_out[1] = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b;
+    _blk_out[2] = b;
+    _blk_out[3] = (A*A) + (B*B);
     /* Total ops: 29 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5883,19 +5855,19 @@ const nhgen_kernel_meta *wmr_line_modified_det_factors_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_det_factors_D_q: Jacobian of the det Phi factors (line_modified) with respect to q
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_det_factors_D_q(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_det_factors_D_q(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    (void)eta;
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    (void)_eta;
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (5) */
@@ -5905,26 +5877,26 @@ NHGEN_INLINE void eval_line_modified_det_factors_D_q(const double *q, const doub
     const double _tmp3 = a2*b;
     const double _tmp4 = (1.0/2.0)*r*(-A*_tmp0*_tmp1 - A*_tmp2*_tmp3*a1 + A*_tmp2*a2*b - B*_tmp0*_tmp3 + B*_tmp0*a1*a2*b - B*_tmp1*_tmp2)/b;
     /* Outputs */
-    double blk_out[16] = {0.0};
-    blk_out[6] = _tmp4;
-    blk_out[7] = -_tmp4;
+    double _blk_out[16] = {0.0};
+    _blk_out[6] = _tmp4;
+    _blk_out[7] = -_tmp4;
     /* Total ops: 29 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -5999,26 +5971,26 @@ const nhgen_kernel_meta *wmr_line_modified_det_factors_D_q_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_tracking_terms(const double *q, const double *eta, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_tracking_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double x0 = q[0 * _ld];
-    const double y0 = q[1 * _ld];
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double C = c[2 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double C = _c[2 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (26) */
+    /* Intermediate terms (27) */
     const double _tmp0 = (A*A) + (B*B);
     const double _tmp1 = (1.0/sqrt(_tmp0));
     const double _tmp2 = nhgen_cos(phi);
@@ -6026,71 +5998,72 @@ NHGEN_INLINE void eval_line_modified_tracking_terms(const double *q, const doubl
     const double _tmp4 = nhgen_sin(phi);
     const double _tmp5 = L*_tmp4;
     const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = A*_tmp2;
-    const double _tmp8 = B*_tmp4;
-    const double _tmp9 = (1.0/b);
-    const double _tmp10 = A*_tmp5;
-    const double _tmp11 = _tmp10*_tmp9;
-    const double _tmp12 = B*_tmp3*_tmp9;
-    const double _tmp13 = _tmp1*_tmp6;
-    const double _tmp14 = _tmp7 + _tmp8;
-    const double _tmp15 = a1*a2;
-    const double _tmp16 = _tmp9*theta_l_dot;
-    const double _tmp17 = (r*r);
-    const double _tmp18 = B*_tmp2;
-    const double _tmp19 = A*_tmp4;
-    const double _tmp20 = A*_tmp3;
-    const double _tmp21 = B*_tmp5;
-    const double _tmp22 = _tmp9*theta_r_dot;
-    const double _tmp23 = _tmp16*_tmp20 + _tmp16*_tmp21 + _tmp18*theta_l_dot + _tmp18*theta_r_dot - _tmp19*theta_l_dot - _tmp19*theta_r_dot - _tmp20*_tmp22 - _tmp21*_tmp22;
+    const double _tmp7 = A*theta_l_dot;
+    const double _tmp8 = A*theta_r_dot;
+    const double _tmp9 = B*theta_r_dot;
+    const double _tmp10 = (1.0/b);
+    const double _tmp11 = L*_tmp10;
+    const double _tmp12 = B*theta_l_dot;
+    const double _tmp13 = -_tmp11*_tmp12 + _tmp11*_tmp9 + _tmp7 + _tmp8;
+    const double _tmp14 = _tmp1*_tmp6;
+    const double _tmp15 = _tmp14*_tmp2;
+    const double _tmp16 = _tmp11*_tmp7 - _tmp11*_tmp8 + _tmp12 + _tmp9;
+    const double _tmp17 = _tmp14*_tmp4;
+    const double _tmp18 = B*_tmp11;
+    const double _tmp19 = A*_tmp11;
+    const double _tmp20 = a1*a2;
+    const double _tmp21 = (1.0/2.0)*_tmp1*_tmp16*_tmp2*r - _tmp13*_tmp17;
+    const double _tmp22 = _tmp10*_tmp6;
+    const double _tmp23 = _tmp5*a1;
     const double _tmp24 = a2*b;
-    const double _tmp25 = _tmp6*_tmp9*(A*_tmp4*a2*b + B*_tmp2*a1*a2*b - _tmp15*_tmp19*b - _tmp18*_tmp24 - _tmp20*a1 - _tmp21*a1);
+    const double _tmp25 = B*_tmp24;
+    const double _tmp26 = _tmp22*(-A*_tmp20*_tmp4*b - A*_tmp3*a1 + A*_tmp4*a2*b + B*_tmp2*a1*a2*b - B*_tmp23 - _tmp2*_tmp25);
     /* Outputs */
-    double blk_out[29] = {0.0};
-    blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
-    blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    blk_out[2] = _tmp13*(_tmp11*theta_l_dot - _tmp11*theta_r_dot - _tmp12*theta_l_dot + _tmp12*theta_r_dot + _tmp7*theta_l_dot + _tmp7*theta_r_dot + _tmp8*theta_l_dot + _tmp8*theta_r_dot);
-    blk_out[3] = _tmp13*(-_tmp11 + _tmp12 + _tmp14);
-    blk_out[4] = _tmp13*(_tmp11 - _tmp12 + _tmp14);
-    blk_out[5] = _tmp6*(-_tmp15 + a1 + a2);
-    blk_out[6] = _tmp6*(_tmp15 + a1 - a2);
-    blk_out[7] = -1.0/4.0*_tmp1*_tmp16*_tmp17*_tmp23 + (1.0/4.0)*_tmp1*_tmp17*_tmp23*_tmp9*theta_r_dot;
-    blk_out[9] = r;
-    blk_out[10] = A*_tmp2*a1*a2*b + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp10*a1 - _tmp24*_tmp7 - _tmp24*_tmp8;
-    blk_out[11] = b;
-    blk_out[12] = _tmp0;
-    blk_out[19] = _tmp25;
-    blk_out[20] = -_tmp25;
-    /* Total ops: 137 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
-    _out[2 * _ld] = blk_out[2];
-    _out[3 * _ld] = blk_out[3];
-    _out[4 * _ld] = blk_out[4];
-    _out[5 * _ld] = blk_out[5];
-    _out[6 * _ld] = blk_out[6];
-    _out[7 * _ld] = blk_out[7];
-    _out[8 * _ld] = blk_out[8];
-    _out[9 * _ld] = blk_out[9];
-    _out[10 * _ld] = blk_out[10];
-    _out[11 * _ld] = blk_out[11];
-    _out[12 * _ld] = blk_out[12];
-    _out[13 * _ld] = blk_out[13];
-    _out[14 * _ld] = blk_out[14];
-    _out[15 * _ld] = blk_out[15];
-    _out[16 * _ld] = blk_out[16];
-    _out[17 * _ld] = blk_out[17];
-    _out[18 * _ld] = blk_out[18];
-    _out[19 * _ld] = blk_out[19];
-    _out[20 * _ld] = blk_out[20];
-    _out[21 * _ld] = blk_out[21];
-    _out[22 * _ld] = blk_out[22];
-    _out[23 * _ld] = blk_out[23];
-    _out[24 * _ld] = blk_out[24];
-    _out[25 * _ld] = blk_out[25];
-    _out[26 * _ld] = blk_out[26];
-    _out[27 * _ld] = blk_out[27];
-    _out[28 * _ld] = blk_out[28];
+    double _blk_out[29] = {0.0};
+    _blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
+    _blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp13*_tmp15 + _tmp16*_tmp17;
+    _blk_out[3] = _tmp15*(A + _tmp18) + _tmp17*(B - _tmp19);
+    _blk_out[4] = _tmp15*(A - _tmp18) + _tmp17*(B + _tmp19);
+    _blk_out[5] = _tmp6*(-_tmp20 + a1 + a2);
+    _blk_out[6] = _tmp6*(_tmp20 + a1 - a2);
+    _blk_out[7] = (1.0/2.0)*_tmp10*_tmp21*r*theta_r_dot - _tmp21*_tmp22*theta_l_dot;
+    _blk_out[9] = r;
+    _blk_out[10] = -A*_tmp2*_tmp24 + A*_tmp2*a1*a2*b - A*_tmp23 + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp25*_tmp4;
+    _blk_out[11] = b;
+    _blk_out[12] = _tmp0;
+    _blk_out[19] = _tmp26;
+    _blk_out[20] = -_tmp26;
+    /* Total ops: 126 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -6154,7 +6127,7 @@ static const nhgen_arg_meta line_modified_tracking_terms_args_[] = {
 
 static const nhgen_kernel_meta line_modified_tracking_terms_meta_ = {
     "line_modified_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)", 4, line_modified_tracking_terms_args_,
-    1, {29, 1}, 29, 137,
+    1, {29, 1}, 29, 126,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_tracking_terms_meta(void)
@@ -6165,101 +6138,101 @@ const nhgen_kernel_meta *wmr_line_modified_tracking_terms_meta(void)
 /* ---------------------------------------------------------------------------------------
  * line_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *q, const double *eta, const double *v, const double *c, const double *p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double theta_r = q[2 * _ld];
-    const double theta_l = q[3 * _ld];
-    const double theta_r_dot = eta[0 * _ld];
-    const double theta_l_dot = eta[1 * _ld];
-    const double A = c[0 * _ld];
-    const double B = c[1 * _ld];
-    const double a1 = c[3 * _ld];
-    const double a2 = c[4 * _ld];
-    const double m_c = p[0 * _ld];
-    const double m_w = p[1 * _ld];
-    const double I_c = p[2 * _ld];
-    const double I_w = p[3 * _ld];
-    const double I_m = p[4 * _ld];
-    const double d = p[5 * _ld];
-    const double b = p[6 * _ld];
-    const double r = p[7 * _ld];
-    const double L = p[8 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (27) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = B*_tmp0;
-    const double _tmp2 = (1.0/b);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = _tmp1*_tmp3;
-    const double _tmp5 = nhgen_sin(phi);
-    const double _tmp6 = A*_tmp5;
+    const double _tmp0 = (1.0/b);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = B*_tmp1;
+    const double _tmp3 = nhgen_cos(phi);
+    const double _tmp4 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp4*_tmp5;
     const double _tmp7 = _tmp3*_tmp6;
-    const double _tmp8 = A*_tmp0;
-    const double _tmp9 = B*_tmp5;
-    const double _tmp10 = _tmp8 + _tmp9;
-    const double _tmp11 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp12 = (1.0/2.0)*r;
-    const double _tmp13 = _tmp11*_tmp12;
-    const double _tmp14 = a1*a2;
-    const double _tmp15 = _tmp3*theta_l_dot;
-    const double _tmp16 = _tmp3*theta_r_dot;
-    const double _tmp17 = _tmp1*theta_l_dot + _tmp1*theta_r_dot + _tmp15*_tmp8 + _tmp15*_tmp9 - _tmp16*_tmp8 - _tmp16*_tmp9 - _tmp6*theta_l_dot - _tmp6*theta_r_dot;
-    const double _tmp18 = (r*r);
-    const double _tmp19 = (1.0/4.0)*_tmp18;
-    const double _tmp20 = _tmp19*m_c;
-    const double _tmp21 = (1.0/(b*b));
-    const double _tmp22 = I_c*_tmp19*_tmp21 + (1.0/2.0)*I_m*_tmp18*_tmp21 + _tmp20*_tmp21*(d*d);
-    const double _tmp23 = I_w + _tmp18*m_w + _tmp20 + _tmp22;
-    const double _tmp24 = (1.0/4.0)*_tmp18*m_c - _tmp22;
-    const double _tmp25 = (r*r*r);
-    const double _tmp26 = (1.0/4.0)*_tmp21*_tmp25*d*m_c;
+    const double _tmp8 = A*_tmp1;
+    const double _tmp9 = _tmp6*nhgen_sin(phi);
+    const double _tmp10 = a1*a2;
+    const double _tmp11 = A*theta_l_dot;
+    const double _tmp12 = A*theta_r_dot;
+    const double _tmp13 = B*theta_r_dot;
+    const double _tmp14 = B*theta_l_dot;
+    const double _tmp15 = (1.0/2.0)*_tmp3*_tmp4*r*(_tmp1*_tmp11 - _tmp1*_tmp12 + _tmp13 + _tmp14) - _tmp9*(_tmp1*_tmp13 - _tmp1*_tmp14 + _tmp11 + _tmp12);
+    const double _tmp16 = (r*r);
+    const double _tmp17 = (1.0/4.0)*_tmp16;
+    const double _tmp18 = _tmp17*m_c;
+    const double _tmp19 = (1.0/(b*b));
+    const double _tmp20 = I_c*_tmp19;
+    const double _tmp21 = I_m*_tmp19;
+    const double _tmp22 = _tmp19*(d*d);
+    const double _tmp23 = I_w + (1.0/2.0)*_tmp16*_tmp21 + _tmp16*m_w + _tmp17*_tmp20 + _tmp18*_tmp22 + _tmp18;
+    const double _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c);
+    const double _tmp25 = theta_l_dot - theta_r_dot;
+    const double _tmp26 = (1.0/4.0)*_tmp19*d*m_c*(r*r*r);
     /* Outputs */
-    double blk_Phi[4] = {0.0};
-    blk_Phi[0] = _tmp13*(_tmp10 + _tmp4 - _tmp7);
-    blk_Phi[1] = _tmp13*(_tmp10 - _tmp4 + _tmp7);
-    blk_Phi[2] = _tmp12*(-_tmp14 + a1 + a2);
-    blk_Phi[3] = _tmp12*(_tmp14 + a1 - a2);
-    double blk_drift[2] = {0.0};
-    blk_drift[0] = (1.0/4.0)*_tmp11*_tmp17*_tmp18*_tmp2*theta_r_dot - _tmp11*_tmp17*_tmp19*_tmp2*theta_l_dot;
-    double blk_Mr[4] = {0.0};
-    blk_Mr[0] = _tmp23;
-    blk_Mr[1] = _tmp24;
-    blk_Mr[2] = _tmp24;
-    blk_Mr[3] = _tmp23;
-    double blk_Vr[2] = {0.0};
-    blk_Vr[0] = (1.0/4.0)*_tmp21*_tmp25*d*m_c*theta_l_dot*theta_r_dot - _tmp26*(theta_l_dot*theta_l_dot);
-    blk_Vr[1] = _tmp26*theta_l_dot*theta_r_dot - _tmp26*(theta_r_dot*theta_r_dot);
-    double blk_e[2];
-    blk_e[0] = v[0 * _ld] - blk_drift[0];
-    blk_e[1] = v[1 * _ld] - blk_drift[1];
-    double blk_uu[2];
-    /* uu = Phi^-1 e (adjugate over determinant) */
+    double _blk_Phi[4] = {0.0};
+    _blk_Phi[0] = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8);
+    _blk_Phi[1] = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8);
+    _blk_Phi[2] = _tmp5*(-_tmp10 + a1 + a2);
+    _blk_Phi[3] = _tmp5*(_tmp10 + a1 - a2);
+    double _blk_drift[2] = {0.0};
+    _blk_drift[0] = -_tmp0*_tmp15*_tmp5*theta_l_dot + (1.0/2.0)*_tmp0*_tmp15*r*theta_r_dot;
+    double _blk_Mr[4] = {0.0};
+    _blk_Mr[0] = _tmp23;
+    _blk_Mr[1] = _tmp24;
+    _blk_Mr[2] = _tmp24;
+    _blk_Mr[3] = _tmp23;
+    double _blk_Vr[2] = {0.0};
+    _blk_Vr[0] = -_tmp25*_tmp26*theta_l_dot;
+    _blk_Vr[1] = _tmp25*_tmp26*theta_r_dot;
+    double _blk_e[2];
+    _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
+    _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
+    double _blk_uu[2];
+    /* _uu = _Phi^-1 _e (adjugate over determinant) */
     {
-        const double _a0_0 = blk_Phi[0];
-        const double _a0_1 = blk_Phi[1];
-        const double _a1_0 = blk_Phi[2];
-        const double _a1_1 = blk_Phi[3];
-        const double _b0_0 = blk_e[0];
-        const double _b1_0 = blk_e[1];
+        const double _a0_0 = _blk_Phi[0];
+        const double _a0_1 = _blk_Phi[1];
+        const double _a1_0 = _blk_Phi[2];
+        const double _a1_1 = _blk_Phi[3];
+        const double _b0_0 = _blk_e[0];
+        const double _b1_0 = _blk_e[1];
         const double _det = _a0_0*_a1_1 - _a0_1*_a1_0;
         const double _inv = 1.0/_det;
-        blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
-        blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
+        _blk_uu[0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0);
+        _blk_uu[1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0);
         /* every binding counts as used, whichever entries the closed form needs */
         (void)_a0_0; (void)_a0_1; (void)_b0_0;
         (void)_a1_0; (void)_a1_1; (void)_b1_0;
     }
-    double blk_Mu[2];
-    blk_Mu[0] = blk_Mr[0]*blk_uu[0] + blk_Mr[1]*blk_uu[1];
-    blk_Mu[1] = blk_Mr[2]*blk_uu[0] + blk_Mr[3]*blk_uu[1];
-    double blk_out[2];
-    blk_out[0] = blk_Mu[0] + blk_Vr[0];
-    blk_out[1] = blk_Mu[1] + blk_Vr[1];
-    /* Total ops: 100 */
-    _out[0 * _ld] = blk_out[0];
-    _out[1 * _ld] = blk_out[1];
+    double _blk_Mu[2];
+    _blk_Mu[0] = _blk_Mr[0]*_blk_uu[0] + _blk_Mr[1]*_blk_uu[1];
+    _blk_Mu[1] = _blk_Mr[2]*_blk_uu[0] + _blk_Mr[3]*_blk_uu[1];
+    double _blk_out[2];
+    _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
+    _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
+    /* Total ops: 97 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
@@ -6327,7 +6300,7 @@ static const nhgen_arg_meta line_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_modified_linearizing_torque_meta_ = {
     "line_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)", 5, line_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 100,
+    1, {2, 1}, 2, 97,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_linearizing_torque_meta(void)
