@@ -427,7 +427,10 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
             dog = Watchdog(client, worker_timeout, stall_timeout)
             while pending:
                 try:
-                    done, _ = wait(list(pending), timeout=poll, return_when="FIRST_COMPLETED")
+                    # as_current: another Client opened in this process (a user's, a test's)
+                    # must not become the one that waits on these futures.
+                    with client.as_current():
+                        done, _ = wait(list(pending), timeout=poll, return_when="FIRST_COMPLETED")
                 except TimeoutError:
                     done = set()
                 for fut in done:
