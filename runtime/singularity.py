@@ -256,11 +256,14 @@ class SingularityMonitor:
             return "det Phi changed sign within a control period"
         return None
 
-    def event(self, t: float, x: np.ndarray, factors: DetFactors, c: np.ndarray | None,
+    def event(self, *, t: float, x: np.ndarray, factors: DetFactors, c: np.ndarray | None,
               det: float, cond: float, reason: str, state: dict[str, float],
               values: np.ndarray | None = None, norm: np.ndarray | None = None,
               dq: np.ndarray | None = None) -> dict[str, Any]:
         """The ``singular_phi`` event dict: time, state, det, cond and the vanished factor.
+
+        Keyword arguments only (eleven of them; a positional call once passed a family name
+        where the factors belong).
 
         Parameters
         ----------

@@ -333,15 +333,13 @@ class PathFollowingController:
                                   T[lay.grad].reshape(len(vals), len(q)))
             reason = mon.check(det, mem.det_prev, cond, fac.state_min(norm))
             if reason is not None:
-                raise StopRun(mon.event(t, x, fac, c, det, cond, reason, self._event_state(x),
-                                        vals, norm, self._turn))
+                raise StopRun(self.singular_event(t, x, mem, reason, terms=T))
         tau = self._lin(q, eta, u, self.p)
         if check and not (abs(float(tau[0])) <= mon.torque_max
                           and abs(float(tau[1])) <= mon.torque_max):
-            ev = mon.event(t, x, self._factors[self.family(mem)], c, det, cond,
-                           f"linearizing torque {np.max(np.abs(tau)):.3g} N m exceeds "
-                           f"torque_max = {mon.torque_max:.3g} N m", self._event_state(x),
-                           dq=self._turn)
+            ev = self.singular_event(t, x, mem,
+                                     f"linearizing torque {np.max(np.abs(tau)):.3g} N m exceeds "
+                                     f"torque_max = {mon.torque_max:.3g} N m", terms=T)
             ev["type"] = "diverged"
             ev["message"] = "diverged: " + ev["message"].replace("singular decoupling matrix", "")
             raise StopRun(ev)
@@ -352,6 +350,27 @@ class PathFollowingController:
                          float(mem.segment), 0.0 if tmp is None else float(tmp.case),
                          mem.a1, mem.a2, v1, v2])
         return np.asarray(tau, dtype=float), diag
+
+    def singular_event(self, t: float, x: np.ndarray, mem: Memory, reason: str,
+                       terms: np.ndarray | None = None) -> dict[str, Any]:
+        """The ``singular_phi`` event at (t, x) under ``mem``: the one place events are built.
+
+        Used by the monitor checks of :meth:`law` and by the ``solve_ivp`` zero crossing of
+        :meth:`det_event`. ``terms`` is the family's ``<fam>_tracking_terms`` at (t, x), if
+        already evaluated.
+        """
+        q, eta = x[:4], x[4:]
+        f_terms, lay = self._fam[self.active(mem).family]
+        c = self.constants(mem)
+        T = f_terms(q, eta, c, self.p) if terms is None else terms
+        Phi = T[lay.phi].reshape(2, 2)
+        fac = self._factors[self.family(mem)]
+        vals = T[lay.factors]
+        norm = fac.normalised(q, eta, c, self._turn, vals, T[lay.grad].reshape(len(vals), len(q)))
+        det = float(Phi[0, 0] * Phi[1, 1] - Phi[0, 1] * Phi[1, 0])
+        return self.opts.monitor.event(t=t, x=x, factors=fac, c=c, det=det, cond=cond2(Phi),
+                                       reason=reason, state=self._event_state(x), values=vals,
+                                       norm=norm, dq=self._turn)
 
     def step(self, t: float, x: np.ndarray, mem: Memory) -> tuple[np.ndarray, Memory, np.ndarray]:
         """One control instant: decide, compute the torque, remember det Phi.

@@ -220,9 +220,8 @@ def simulate_setup(setup: Setup, progress: Any = None, keep_memory: bool = True)
     return simulate(
         setup.plant, ctrl, setup.x0, ctrl.initial_memory(setup.x0), setup.integrator,
         ivp_events=ctrl.det_event if setup.integrator.method != "rk4" else None,
-        on_ivp_event=lambda te, xe, mem: ctrl.opts.monitor.event(
-            te, xe, ctrl.family(mem), ctrl.constants(mem), ctrl.pn, 0.0, math.inf,
-            "det Phi crossed zero (solve_ivp event)"),
+        on_ivp_event=lambda te, xe, mem: ctrl.singular_event(
+            te, xe, mem, "det Phi changed sign (solve_ivp zero crossing)"),
         progress=progress,
         keep_memory=keep_memory,
         advance=setup.advance if hasattr(setup.K, "rk4_forward_dynamics") else None,
