@@ -6,9 +6,12 @@ import os
 import pytest
 from hypothesis import settings
 
-settings.register_profile("ci", derandomize=True, deadline=None, max_examples=25)
-settings.register_profile("dev", deadline=None, max_examples=25)
-settings.load_profile("ci" if os.environ.get("CI") else "dev")
+# Derandomized everywhere (CI, `make test`, a bare pytest): the same examples every run, so a
+# failure reproduces and consecutive runs agree. HYPOTHESIS_PROFILE=explore draws new ones.
+settings.register_profile("fixed", derandomize=True, deadline=None, max_examples=25,
+                          database=None, print_blob=True)
+settings.register_profile("explore", deadline=None, max_examples=200)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "fixed"))
 
 
 @functools.cache
