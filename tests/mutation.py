@@ -1,0 +1,280 @@
+"""Mutation check: does the test suite catch small deliberate bugs?
+
+A fixed list of small mutations (each a 1 % change of a coefficient or a flipped sign) across
+derive/, generated/ and runtime/. Each one is applied in a scratch copy of the tree under
+/tmp (the worktree is never touched; ``.venv`` is symlinked), regenerated where the mutation
+is in derive/ (``python -m derive --model X --force``), and the tests relevant to it run
+there. A mutation *survives* when those tests still pass: the suite did not notice the bug.
+
+    python tests/mutation.py                 # all mutations (~20-40 min on 2 cores)
+    python tests/mutation.py --only rk4_weight,factor_min_x100
+    python tests/mutation.py --list
+    make mutation
+
+Exit status 1 if any mutation survived or could not be applied (the target text moved: edit
+the list). Results go to stdout and ``out/mutation.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# Test groups (paths relative to the tree root); each mutation runs the groups that cover it.
+PHYSICS = ["tests/physics"]
+SYMBOLIC = ["tests/symbolic"]
+WMR_KERNELS = ["tests/numeric/test_wmr_kernels.py", "tests/numeric/test_wmr_kernels_vs_geometry.py"]
+CONTROL = ["tests/numeric/test_path_following_numeric.py", "tests/scenarios/test_singular_events.py",
+           "tests/scenarios/test_paper000.py"]
+SWEEP = ["tests/sweep"]
+MM = ["tests/manipulators"]
+C = ["tests/ckernels/test_c_vs_numpy.py"]
+
+
+@dataclass(frozen=True)
+class Mutation:
+    """Replace ``old`` by ``new`` in ``path`` (a regex if ``regex``), only inside the bodies of
+    the generated kernel ``within`` (its ``_<name>_single`` and ``<name>`` functions) if given;
+    every occurrence there. ``regen``: model to regenerate after a derive/ mutation."""
+
+    id: str
+    path: str
+    old: str
+    new: str
+    tests: tuple[str, ...]
+    within: str | None = None
+    regex: bool = False
+    regen: str | None = None
+    note: str = ""
+
+
+def M(id, path, old, new, *groups, **kw):  # noqa: A002, N802
+    return Mutation(id, path, old, new, tuple(t for g in groups for t in g), **kw)
+
+
+WMR_PY = "generated/wmr/kernels.py"
+DDMM_PY = "generated/ddmm/kernels.py"
+CLMM_PY = "generated/clmm/kernels.py"
+
+MUTATIONS: tuple[Mutation, ...] = (
+    # ---- derive/: the engine (regenerated, so the kernel tests see the mutation too)
+    M("kinetic_energy_x1.01", "derive/derivation.py",
+      "T = sp.expand((model.eta.T * M_red * model.eta)[0] / 2)",
+      "T = sp.expand((model.eta.T * M_red * model.eta)[0] / 2 * sp.Rational(101, 100))",
+      PHYSICS, SYMBOLIC, regen="wmr", note="issue 14: T x 1.01 in the derivation"),
+    M("mass_matrix_rotation_x1.01", "derive/mechanics/lagrangian.py",
+      "M += weight * (row_x.T * row_x)\n        if row_y is not None:",
+      "M += weight * (row_x.T * row_x) * (sp.Rational(101, 100) if row_y is None else 1)\n"
+      "        if row_y is not None:", PHYSICS, SYMBOLIC, regen="wmr"),
+    M("christoffel_sign", "derive/mechanics/lagrangian.py",
+      "(dM[k][i, j] + dM[j][i, k] - dM[i][j, k])", "(dM[k][i, j] + dM[j][i, k] + dM[i][j, k])",
+      PHYSICS, SYMBOLIC, MM, regen="ddmm"),
+    M("reduced_frame_rate_sign", "derive/mechanics/reduced.py",
+      "ax = _rate(gx, model, S) - psi_rate * gy * model.eta",
+      "ax = _rate(gx, model, S) + psi_rate * gy * model.eta", PHYSICS, SYMBOLIC, regen="wmr"),
+    # ---- generated/: every kernel family of the three models (edited directly)
+    M("wmr_plant_wheel_inertia", WMR_PY, "_tmp8 = I_w + _tmp3*m_w", "_tmp8 = 1.01*I_w + _tmp3*m_w",
+      PHYSICS, WMR_KERNELS, within="forward_dynamics"),
+    M("wmr_plant_vprime", WMR_PY, "_tmp11 = (1/4)*_tmp10", "_tmp11 = (1.01/4)*_tmp10",
+      PHYSICS, WMR_KERNELS, within="forward_dynamics", note="V' of the plant, wmr (M' constant)"),
+    M("wmr_mass_matrix", WMR_PY, r"\bm_w\b(?!,)", "1.01*m_w", PHYSICS, WMR_KERNELS,
+      within="mass_matrix", regex=True),
+    M("wmr_kinetic_energy", WMR_PY, "_tmp1 = (1/2)*I_w", "_tmp1 = (1.01/2)*I_w", PHYSICS,
+      WMR_KERNELS, within="kinetic_energy"),
+    M("wmr_linearizing_torque_vprime", WMR_PY, "_tmp8 = (1/4)*_tmp3*_tmp7*d*m_c",
+      "_tmp8 = (1.01/4)*_tmp3*_tmp7*d*m_c", WMR_KERNELS, CONTROL, within="linearizing_torque"),
+    M("wmr_circle_output_radius", WMR_PY, "-R + ", "-1.01*R + ", WMR_KERNELS,
+      within="circle_output"),
+    M("wmr_circle_tracking_terms", WMR_PY, "(1/2)*r", "(1.01/2)*r", WMR_KERNELS, CONTROL,
+      within="circle_tracking_terms"),
+    M("wmr_line_tracking_terms", WMR_PY, "(1/2)*r", "(1.01/2)*r", WMR_KERNELS, CONTROL,
+      within="line_tracking_terms"),
+    M("wmr_circle_modified_tracking_terms", WMR_PY, "(1/2)*r", "(1.01/2)*r", WMR_KERNELS, CONTROL,
+      within="circle_modified_tracking_terms"),
+    M("wmr_circle_decoupling", WMR_PY, "(1/2)*r", "(1.01/2)*r", WMR_KERNELS,
+      within="circle_decoupling"),
+    M("wmr_line_drift", WMR_PY, "(1/2)*r", "(1.01/2)*r", WMR_KERNELS, within="line_drift"),
+    M("wmr_circle_det_factors", WMR_PY, "(1/2)*r", "(1.01/2)*r", WMR_KERNELS,
+      within="circle_det_factors"),
+    M("wmr_lookahead_output", WMR_PY, r"\bL\*", "1.01*L*", WMR_KERNELS,
+      within="lookahead_output", regex=True),
+    M("wmr_null_space", WMR_PY, "(1/2)*r", "(1.01/2)*r", PHYSICS, WMR_KERNELS, within="null_space"),
+    M("ddmm_forward_dynamics_m1", DDMM_PY, r"\bm1\b(?!,)", "1.01*m1", PHYSICS, MM,
+      within="forward_dynamics", regex=True),
+    M("ddmm_task_output_l1", DDMM_PY, r"\bl1\b(?!,)", "1.01*l1", MM, within="task_output",
+      regex=True),
+    M("ddmm_task_operational_bias", DDMM_PY, r"\bm2\b(?!,)", "1.01*m2", MM,
+      within="task_operational_bias", regex=True),
+    M("ddmm_task_linearizing_torque", DDMM_PY, r"\bm2\b(?!,)", "1.01*m2", MM,
+      within="task_linearizing_torque", regex=True),
+    M("clmm_forward_dynamics_m0", CLMM_PY, r"\bm0\b(?!,)", "1.01*m0", PHYSICS, MM,
+      within="forward_dynamics", regex=True),
+    M("clmm_task_decoupling_l2", CLMM_PY, r"\bl2\b(?!,)", "1.01*l2", MM, within="task_decoupling",
+      regex=True),
+    # ---- runtime/: integrators, controllers, paths, planners, monitor, sweep
+    M("rk4_weight", "runtime/integrate.py", "(k1 + 2.0 * k2 + 2.0 * k3 + k4)",
+      "(k1 + 2.02 * k2 + 2.0 * k3 + k4)", CONTROL),
+    M("batch_rk4_weight", "runtime/batch.py", "(k1 + 2.0 * k2 + 2.0 * k3 + k4)",
+      "(k1 + 2.0 * k2 + 2.02 * k3 + k4)", SWEEP),
+    M("gain_k1", "runtime/controllers/path_following.py", "v1 = -g.k1 * y1d - g.k2 * y1",
+      "v1 = -1.01 * g.k1 * y1d - g.k2 * y1", CONTROL),
+    M("batch_gain_k2", "runtime/controllers/path_following_batch.py",
+      "v1 = -r.k1 * y[:, 2] - r.k2 * y[:, 0]", "v1 = -r.k1 * y[:, 2] - 1.01 * r.k2 * y[:, 0]",
+      SWEEP),
+    M("gain_k3", "runtime/controllers/path_following.py", "v2 = -g.k3 * (y2 - self.opts.speed)",
+      "v2 = -1.01 * g.k3 * (y2 - self.opts.speed)", CONTROL),
+    M("a1_weight", "runtime/controllers/path_following.py",
+      "a1 = max(0.5 * (1.0 + xi0[0] * ux + xi0[1] * uy)",
+      "a1 = max(0.505 * (1.0 + xi0[0] * ux + xi0[1] * uy)", CONTROL),
+    M("a2_sign", "runtime/controllers/path_following.py", "a2 = 1.0 if cross >= 0.0 else -1.0",
+      "a2 = -1.0 if cross >= 0.0 else 1.0", CONTROL),
+    M("circle_projection_radius", "runtime/paths.py", "return Projection(rho - self.R,",
+      "return Projection(rho - 1.01 * self.R,", CONTROL),
+    M("line_constant_C", "runtime/paths.py", "return np.array([A, B, -(A * self.x + B * self.y)])",
+      "return np.array([A, B, -(A * self.x + 1.01 * B * self.y)])", CONTROL),
+    M("temporary_radius_case1", "runtime/temporary_path.py", "Rt = y1 + opts.margin",
+      "Rt = 1.01 * y1 + opts.margin", CONTROL),
+    M("temporary_radius_case2", "runtime/temporary_path.py", "Rt = 0.5 * (R + rho)",
+      "Rt = 0.505 * (R + rho)", CONTROL),
+    M("temporary_radius_case3", "runtime/temporary_path.py",
+      "Rt = max(opts.line_gain * e + opts.line_offset", "Rt = max(1.01 * opts.line_gain * e + "
+      "opts.line_offset", CONTROL),
+    M("factor_min_x100", "runtime/singularity.py", "factor_min: float = 1e-3",
+      "factor_min: float = 1e-1", CONTROL, note="issue 14: monitor threshold 100x"),
+    M("cond2_x1.01", "runtime/singularity.py", "return (f2 + disc) / (2.0 * abs(det))",
+      "return (1.01 * f2 + disc) / (2.0 * abs(det))", WMR_KERNELS, CONTROL),
+    M("initial_heading_from_pose", "runtime/experiments/path_following.py",
+      "phi0 / (2 * c), -phi0 / (2 * c)", "phi0 / (2.02 * c), -phi0 / (2 * c)", CONTROL),
+    M("mass_scale_only_m_c", "runtime/sweep.py", '_MASS_PARAMS = ("m_c", "m_w", "I_c", "I_w", "I_m")',
+      '_MASS_PARAMS = ("m_c",)', SWEEP, note="issue 14: model-error sweep scales only m_c"),
+    M("outcome_direction_sign", "runtime/batch.py",
+      'return "converged" if direction != "against" else "wrong_direction"',
+      'return "converged" if direction == "along" else "wrong_direction"', SWEEP),
+    M("crack_wheel_rate_x1.01", "runtime/crack_sealing/planner.py", "omega = speed / r",
+      "omega = 1.01 * speed / r", MM, note="issue 14: planner's wheel rate omega off by 1 %"),
+    M("mm_control_kv", "runtime/crack_sealing/control.py",
+      "accel = xd_ddot + self.kv * (xd_dot - x_dot)", "accel = xd_ddot + 1.01 * self.kv * "
+      "(xd_dot - x_dot)", MM),
+)
+
+
+def _copy_tree(dst: Path) -> None:
+    skip = {".venv", ".git", "out", ".pytest_cache", ".hypothesis", "build", ".ruff_cache"}
+
+    def ignore(folder, names):
+        return [n for n in names if n in skip or n == "__pycache__" or n.endswith(".egg-info")]
+
+    shutil.copytree(ROOT, dst, ignore=ignore, symlinks=True)
+    os.symlink(os.path.realpath(ROOT / ".venv"), dst / ".venv")
+
+
+def _kernel_spans(text: str, name: str) -> list[tuple[int, int]]:
+    spans = []
+    for m in re.finditer(rf"^def (_{name}_single|{name})\(", text, flags=re.M):
+        end = text.find("\ndef ", m.end())
+        spans.append((m.start(), len(text) if end < 0 else end))
+    return spans
+
+
+def apply(mut: Mutation, tree: Path) -> int:
+    """Apply ``mut`` in ``tree``; returns the number of replacements (0: not applicable)."""
+    f = tree / mut.path
+    text = f.read_text()
+    pattern = mut.old if mut.regex else re.escape(mut.old)
+    spans = _kernel_spans(text, mut.within) if mut.within else [(0, len(text))]
+    count, out, pos = 0, [], 0
+    for a, b in spans:
+        body, k = re.subn(pattern, lambda _m: mut.new, text[a:b])
+        out += [text[pos:a], body]
+        pos, count = b, count + k
+    out.append(text[pos:])
+    f.write_text("".join(out))
+    return count
+
+
+def run_one(mut: Mutation, keep: bool = False) -> dict:
+    t0 = time.perf_counter()
+    tree = Path(tempfile.mkdtemp(prefix=f"nhgen-mut-{mut.id}-"))
+    shutil.rmtree(tree)
+    res = {"id": mut.id, "path": mut.path, "note": mut.note, "tests": list(mut.tests)}
+    try:
+        _copy_tree(tree)
+        n = apply(mut, tree)
+        res["replacements"] = n
+        if n == 0:
+            res["status"] = "not applicable"
+            return res
+        env = dict(os.environ, PYTHONHASHSEED="0", MPLBACKEND="Agg", PYTHONDONTWRITEBYTECODE="1")
+        py = str(tree / ".venv" / "bin" / "python")
+        if mut.regen:
+            r = subprocess.run([py, "-m", "derive", "--model", mut.regen, "--force"], cwd=tree,
+                               env=env, capture_output=True, text=True)
+            if r.returncode != 0:  # the engine itself refused the mutated model: caught
+                res["status"] = "caught"
+                res["by"] = "derive: " + (r.stderr.strip().splitlines() or ["?"])[-1][:200]
+                return res
+        cmd = [py, "-m", "pytest", "-x", "-q", "-m", "not slow", "-p", "no:cacheprovider",
+               *mut.tests]
+        r = subprocess.run(cmd, cwd=tree, env=env, capture_output=True, text=True)
+        if r.returncode == 0:
+            res["status"] = "SURVIVED"
+        elif r.returncode == 1:
+            res["status"] = "caught"
+            failed = [ln for ln in r.stdout.splitlines() if ln.startswith(("FAILED", "ERROR"))]
+            res["by"] = failed[0][:200] if failed else r.stdout.strip().splitlines()[-1][:200]
+        else:
+            res["status"] = f"error (pytest exit {r.returncode})"
+            res["by"] = r.stdout[-400:] + r.stderr[-400:]
+        return res
+    finally:
+        res["seconds"] = round(time.perf_counter() - t0, 1)
+        if not keep:
+            shutil.rmtree(tree, ignore_errors=True)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--only", help="comma-separated mutation ids")
+    ap.add_argument("--list", action="store_true")
+    ap.add_argument("--keep", action="store_true", help="keep the scratch trees")
+    ap.add_argument("--json", default=str(ROOT / "out" / "mutation.json"))
+    a = ap.parse_args(argv)
+    muts = MUTATIONS
+    if a.only:
+        want = a.only.split(",")
+        unknown = set(want) - {m.id for m in MUTATIONS}
+        if unknown:
+            print(f"--only: unknown mutation ids {sorted(unknown)}", file=sys.stderr)
+            return 2
+        muts = tuple(m for m in MUTATIONS if m.id in want)
+    if a.list:
+        for m in muts:
+            print(f"{m.id:40s} {m.path}")
+        return 0
+    results = []
+    for i, m in enumerate(muts, 1):
+        r = run_one(m, a.keep)
+        results.append(r)
+        print(f"[{i:2d}/{len(muts)}] {r['status']:15s} {m.id:38s} {r['seconds']:6.1f} s  "
+              f"{r.get('by', '')}", flush=True)
+    bad = [r for r in results if r["status"] != "caught"]
+    print(f"\n{len(results) - len(bad)} of {len(results)} mutations caught; "
+          f"{len(bad)} not: {', '.join(r['id'] + ' (' + r['status'] + ')' for r in bad) or '-'}")
+    Path(a.json).parent.mkdir(parents=True, exist_ok=True)
+    Path(a.json).write_text(json.dumps(results, indent=1) + "\n")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
