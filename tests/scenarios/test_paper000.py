@@ -1,9 +1,10 @@
 """Paper 000's experiments (Figs. 4-11) as scenarios: the acceptance bullets of issue 3.
 
-Each scenario is simulated once per session (no files written). The default suite runs
-them with the horizon cut to what the claim needs; ``@pytest.mark.slow`` reruns the full
-horizons written in the scenario files. Directions and errors are measured here from the
-recorded states with plain geometry, not taken from the runtime's own diagnostics.
+Each scenario is simulated once per session over the horizon its file gives (no files
+written; ~12 s for the six). Directions, errors and constraint residuals are measured here
+from the recorded states with plain geometry, not taken from the runtime's own diagnostics;
+bounds on measured quantities are the measured value within a factor 2 (stated at each).
+The fig4 event time is checked against the recorded beta crossing in test_singular_events.
 """
 
 import math
@@ -20,21 +21,14 @@ ROOT = Path(__file__).resolve().parents[2]
 SCEN = ROOT / "scenarios" / "paper000"
 NAMES = ("fig4", "fig5", "fig8", "fig9", "fig10", "fig11")
 
-#: Horizons [s] long enough for each claim (the files' own horizons run in the slow tests).
-SHORT = {"fig4": 1.0, "fig5": 6.0, "fig8": 4.0, "fig9": 9.0, "fig10": 23.0, "fig11": 18.0}
-
-_CACHE: dict[tuple[str, bool], pf.Run] = {}
+_CACHE: dict[str, pf.Run] = {}
 
 
-def run(name: str, full: bool = False) -> pf.Run:
-    """Simulate ``scenarios/paper000/<name>.toml`` once (short horizon unless ``full``)."""
-    key = (name, full)
-    if key not in _CACHE:
-        s = load_scenario(SCEN / f"{name}.toml")
-        if not full:
-            s["integrator"]["duration"] = min(s["integrator"]["duration"], SHORT[name])
-        _CACHE[key] = pf.execute(s)
-    return _CACHE[key]
+def run(name: str) -> pf.Run:
+    """Simulate ``scenarios/paper000/<name>.toml`` once, over its own horizon."""
+    if name not in _CACHE:
+        _CACHE[name] = pf.execute(load_scenario(SCEN / f"{name}.toml"))
+    return _CACHE[name]
 
 
 def _heading_and_projection(r: pf.Run):
@@ -90,7 +84,6 @@ def test_fig4_stops_with_a_reported_singular_phi_event():
                   if f["kind"] == "state"]
     assert ev["factor"] == heading["factor"] and ev["factor_kind"] == "state"
     assert ev["factor_condition"] == heading["condition"]
-    assert 0.0 < ev["time"] < 1.0
     for key in ("x0", "y0", "theta_r", "theta_l", "theta_r_dot", "theta_l_dot", "phi_deg"):
         assert math.isfinite(ev["state"][key])
     assert np.all(np.isfinite(r.data))  # stopped cleanly: no NaN in what was recorded
@@ -105,8 +98,10 @@ def test_fig5_same_start_completes_and_converges_below_1mm():
     assert tc < 5.0
     m = r5.summary["metrics"]
     assert m["temporary_paths"] >= 1 and m["hand_backs"] >= 1
-    assert m["peak_torque"] is not None and 0 < m["peak_torque"] < 100.0
-    assert m["peak_torque_after_1s"] < 1.0  # "the input torque is reasonably small"
+    # "the input torque is reasonably small": measured 19.2 N m peak (the first instants),
+    # 0.186 N m after 1 s; bounds: those values within a factor 2
+    assert 19.2 / 2 < m["peak_torque"] < 19.2 * 2
+    assert m["peak_torque_after_1s"] < 0.186 * 2
 
 
 def test_fig8_travels_against_the_desired_direction():
@@ -157,20 +152,36 @@ def test_fig11_heavier_plant_converges_and_reports_errors_and_torques():
     for key in ("final_distance_error", "final_speed_error", "peak_distance_error",
                 "peak_torque", "peak_torque_r", "peak_torque_l"):
         assert m[key] is not None and math.isfinite(m[key])
-    assert m["final_distance_error"] > 0  # the model error leaves a (small) residual
-    assert m["peak_torque"] < 20.0
+    # the model error leaves a small residual that the exact model (fig9: 4e-11 m) does not:
+    # measured 3.1e-5 m; peak torque measured 2.12 N m. Bounds: measured within a factor 2.
+    assert 3.1e-5 / 2 < m["final_distance_error"] < 3.1e-5 * 2
+    assert run("fig9").summary["metrics"]["final_distance_error"] < 1e-9
+    assert 2.12 / 2 < m["peak_torque"] < 2.12 * 2
 
 
 @pytest.mark.parametrize("name", NAMES)
-def test_constraint_residual_stays_below_1e8(name):
+def test_recorded_trajectory_satisfies_the_rolling_constraints(name):
+    """Eq. (2)-(3) on the integrated states, q' by central differences of the recorded q:
+    no side slip x0' sin phi - y0' cos phi = 0 and rolling x0' cos phi + y0' sin phi =
+    c b (theta_r' + theta_l'). The bound is the difference quotient's own error,
+    h^2/6 max|q'''| with q''' from third differences of the same samples (factor 2)."""
     r = run(name)
-    K = r.setup.K
-    x = r.result.x
-    qd = K.forward_dynamics(x[:, :4], x[:, 4:], r.result.u, r.setup.p_plant)[:, :4]
-    A = K.constraint_matrix(x[:, :4], r.setup.p_plant)
-    resid = np.abs(np.einsum("nij,nj->ni", A, qd)).max()
-    assert resid < 1e-8
-    assert r.summary["metrics"]["max_constraint_residual"] < 1e-8
+    s = r.setup
+    pn = dict(zip(s.K.PARAMS, s.p_plant, strict=True))
+    c, b = pn["r"] / (2 * pn["b"]), pn["b"]
+    q, t = r.result.x[:, :4], r.result.t
+    h = 1.0 / s.integrator.control_rate
+    np.testing.assert_allclose(np.diff(t), h, rtol=1e-9, atol=0)
+    qd = (q[2:] - q[:-2]) / (2 * h)
+    qm = q[1:-1]
+    phi = c * (qm[:, 2] - qm[:, 3])
+    slip = qd[:, 0] * np.sin(phi) - qd[:, 1] * np.cos(phi)
+    roll = qd[:, 0] * np.cos(phi) + qd[:, 1] * np.sin(phi) - c * b * (qd[:, 2] + qd[:, 3])
+    fd = h**2 / 6 * np.abs(np.diff(q, 3, axis=0)).max(axis=0) / h**3
+    assert np.abs(slip).max() <= 2 * (fd[0] + fd[1])
+    assert np.abs(roll).max() <= 2 * (fd[0] + fd[1] + c * b * (fd[2] + fd[3]))
+    speed = np.abs(c * b * (qd[:, 2] + qd[:, 3])).max()
+    assert speed > 0.09  # the robot moved (fig8-11 at 0.1 m/s, fig4-5 at 1 m/s)
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -183,10 +194,9 @@ def test_scenario_files_name_their_figure_and_readings(name):
     assert "start" in head.lower() or "initial" in head.lower()
 
 
-@pytest.mark.slow
 @pytest.mark.parametrize("name", NAMES)
 def test_full_horizon_meets_its_own_expectations(name):
-    r = run(name, full=True)
+    r = run(name)
     exp = r.setup.table["expect"]
     m = r.summary["metrics"]
     if exp.get("completed") is not None:
