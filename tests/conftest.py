@@ -25,3 +25,36 @@ def derivation(name: str):
 @pytest.fixture(scope="session")
 def wmr_derivation():
     return derivation("wmr")
+
+
+@pytest.fixture(scope="session")
+def cbuilt():
+    """``cbuilt(model)``: build the model's C extension if stale and load the C backend.
+
+    Fails if a C compiler exists but the build does not work; skips only where there is no
+    C compiler at all (never because an extension is merely stale or missing).
+    """
+    import shutil
+    import sysconfig
+    from pathlib import Path
+
+    from runtime import cbackend, cbuild
+
+    generated = Path(__file__).resolve().parents[1] / "generated"
+    cache: dict[str, object] = {}
+
+    def get(model: str):
+        if model not in cache:
+            path, what = cbuild.build(generated / model)
+            if path is None:
+                cc = (sysconfig.get_config_var("CC") or "cc").split()[0]
+                if not (shutil.which(cc) or shutil.which("cc") or shutil.which("gcc")):
+                    pytest.skip(f"no C compiler: {what}")
+                pytest.fail(f"C build of {model} failed with a compiler present: {what}")
+            cbackend.available.cache_clear()
+            ok, reason = cbackend.available(model)
+            assert ok, reason
+            cache[model] = cbackend.load(model)
+        return cache[model]
+
+    return get

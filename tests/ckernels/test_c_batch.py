@@ -1,4 +1,10 @@
-"""The batched C entry point gives exactly the results of N single calls."""
+"""The batched C entry point gives exactly the results of N single calls.
+
+The batch loop is one template for every kernel, so a representative subset is tested: per
+model one kernel of each emitted shape (a matrix block, a fused bundle, a Jacobian block, a
+kernel with a linear solve, a scalar); what each kernel computes is checked against NumPy
+in test_c_vs_numpy.py and against physics in tests/physics.
+"""
 
 from __future__ import annotations
 
@@ -8,8 +14,23 @@ import numpy as np
 import pytest
 from ck_helpers import SEED, kernel_cases, manifest, random_args
 
+#: One kernel per emitted shape (suffixes of kernel names; the first match per model).
+SHAPES = ("mass_matrix", "forward_dynamics", "kinetic_energy", "_tracking_terms",
+          "_det_factors_D_q", "_linearizing_torque")
 
-@pytest.mark.parametrize(("model", "kernel"), kernel_cases())
+
+def representative_cases() -> list[tuple[str, str]]:
+    out = []
+    for suffix in SHAPES:
+        seen = set()
+        for model, kernel in kernel_cases():
+            if model not in seen and kernel.endswith(suffix):
+                out.append((model, kernel))
+                seen.add(model)
+    return out
+
+
+@pytest.mark.parametrize(("model", "kernel"), representative_cases())
 def test_batch_equals_single_calls(cbuilt, model, kernel):
     C = cbuilt(model)
     rng = np.random.default_rng([SEED, 7, zlib.crc32(kernel.encode())])

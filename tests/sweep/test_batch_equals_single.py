@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runtime.batch import OUTCOMES, classify, simulate_batch
+from runtime.batch import simulate_batch
 from runtime.config import load_scenario
 from runtime.experiments.path_following import _columns, build, simulate_setup, summarise
 from runtime.sweep import apply_values
@@ -48,13 +48,9 @@ def _members() -> list:
 
 
 @pytest.fixture(scope="module", params=["numpy", "c"])
-def batch_and_single(request):
+def batch_and_single(request, cbuilt):
     if request.param == "c":
-        from runtime import cbackend
-
-        ok, why = cbackend.available("wmr")
-        if not ok:
-            pytest.skip(f"C kernels: {why}")
+        cbuilt("wmr")  # built if stale; skips only without a C compiler
     setups = [build(sc, request.param) for sc in _members()]
     batch = simulate_batch(setups, record=True)
     single = []
@@ -86,18 +82,30 @@ def test_stopped_member_does_not_stop_the_others(batch_and_single):
     assert all(m.steps == batch.control_steps for m in batch.members[1:] if m.completed)
 
 
+#: Outcome of each member of _members() over 1.5 s, written out: fig4 singular (paper Fig. 4,
+#: the normal crossed at 0.029 s); fig5, fig9, fig11 still converging at 1.5 s (their full
+#: runs settle at 3.2, 6.0 and 14.8 s); fig8 settled on the circle against its direction by
+#: 0.27 s (paper Fig. 8); the mass-error baseline start heading 120 deg crosses the normal;
+#: the generator start at 200 deg settles; the line and composite members are still
+#: converging.
+OUTCOMES_1_5_S = ["singular_phi", "not_converged", "wrong_direction", "not_converged",
+                  "not_converged", "singular_phi", "converged", "not_converged",
+                  "not_converged", "not_converged", "not_converged"]
+
+
 def test_metrics_match_the_single_run_summary(batch_and_single):
     _, batch, single = batch_and_single
+    assert [m.outcome for m in batch.members] == OUTCOMES_1_5_S
     for i, (m, (r, s)) in enumerate(zip(batch.members, single, strict=True)):
         met = s["metrics"]
         assert m.convergence_time == met["convergence_time"], f"member {i}"
         assert m.peak_torque == pytest.approx(met["peak_torque"], rel=1e-9, abs=1e-9)
         if r.completed:
             assert m.direction == met["direction"], f"member {i}"
-        assert m.final_distance_error == pytest.approx(met["final_distance_error"], abs=1e-9)
-        want = classify(r.completed, r.events[0]["type"] if r.events else None,
-                        met["converged"], met["direction"])
-        assert m.outcome == want in OUTCOMES
+        assert m.final_distance_error == pytest.approx(met["final_distance_error"], abs=1e-9,
+                                                       rel=0)
+        assert (m.outcome == "converged") == bool(met["converged"] and
+                                                  met["direction"] != "against")
 
 
 def test_members_exercise_paths_generator_and_hand_back(batch_and_single):
