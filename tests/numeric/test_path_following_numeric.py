@@ -108,17 +108,34 @@ def test_input_output_linearization_gives_the_designed_error_dynamics(path):
     assert np.max(np.abs(y2 - y2_expected)) < 1e-6
 
 
-def test_sampled_control_is_close_but_not_exact():
-    """With zero-order hold at 1 kHz the error dynamics are only approximately linear."""
+def _zoh_y1(t, y0, yd0, k1, k2):
+    """y1 of the double integrator y1'' = v1 with v1 = -k1 y1' - k2 y1 sampled and held over
+    each period (the exact zero-order-hold discretisation)."""
+    h = t[1] - t[0]
+    Ad, Bd = np.array([[1.0, h], [0.0, 1.0]]), np.array([h * h / 2, h])
+    z, out = np.array([y0, yd0]), np.empty(len(t))
+    for i in range(len(t)):
+        out[i] = z[0]
+        z = Ad @ z + Bd * (-k1 * z[1] - k2 * z[0])
+    return out
+
+
+def test_sampled_control_is_the_zero_order_hold_of_the_designed_dynamics():
+    """With the torque held over each 1 ms period, y1 departs from the continuous design by
+    the zero-order-hold error (5.46e-4 m here) and follows the held double integrator to
+    what the drift's change within a period leaves (measured 6.6e-6 m; bound 2x)."""
     run = pf.execute(_scenario(integrator={"feedback": "sampled"}))
     prim = run.setup.path.primitive(0)
     y1 = _geometric_y1(run, prim)
     ctrl = run.setup.controller
     x0 = run.result.x[0]
     y1d0 = _y1_dot(run, x0, prim)
-    expected = _designed_y1(run.result.t, y1[0], y1d0, ctrl.gains.k1, ctrl.gains.k2)
-    err = np.max(np.abs(y1 - expected))
-    assert 1e-6 < err < 5e-3
+    t, k1, k2 = run.result.t, ctrl.gains.k1, ctrl.gains.k2
+    continuous = _designed_y1(t, y1[0], y1d0, k1, k2)
+    held = _zoh_y1(t, y1[0], y1d0, k1, k2)
+    zoh_error = np.max(np.abs(held - continuous))
+    assert np.max(np.abs(y1 - held)) < 2 * 6.6e-6
+    assert np.max(np.abs(y1 - continuous)) > 0.9 * zoh_error  # not exact: the ZOH error
 
 
 def test_model_error_breaks_the_exact_linearization():

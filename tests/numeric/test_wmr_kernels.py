@@ -1,4 +1,7 @@
-"""Generated NumPy kernels against a direct SymPy (mpmath) evaluation, and physics checks."""
+"""Generated NumPy kernels against a direct SymPy (mpmath) evaluation of their own
+derivation (a test of printing, CSE and the kernel steps: it holds for any derivation; the
+physics of the derivation is checked in tests/physics and tests/symbolic), and free motion
+by finite differences of the integrated states."""
 
 import mpmath
 import numpy as np
@@ -30,8 +33,15 @@ class Reference:
         x = [mpmath.mpf(values[s]) for s in self.symbols]
         env = {a.name: mpmath.matrix([[values[s]] for s in a.symbols]) for a in self.spec.args}
         env.update({name: mpmath.matrix(f(*x).tolist()) for name, f in self.blocks.items()})
+        self.cond = 1.0  # condition number of the systems the kernel solves (1: none)
+
+        def solve(a):
+            self.cond = max(self.cond, float(mpmath.norm(a[0], 2) * mpmath.norm(
+                mpmath.inverse(a[0]), 2)) if a[0].rows > 0 else 1.0)
+            return mpmath.inverse(a[0]) * a[1]
+
         ops = {
-            "solve": lambda a: mpmath.inverse(a[0]) * a[1],
+            "solve": solve,
             "transpose": lambda a: a[0].T, "matvec": lambda a: a[0] * a[1],
             "add": lambda a: a[0] + a[1], "sub": lambda a: a[0] - a[1],
             "concat": lambda a: mpmath.matrix(list(a[0]) + list(a[1])),
@@ -73,7 +83,7 @@ def draw_values(specs, data):
 
 @settings(max_examples=10)
 @given(data=st.data())
-def test_every_kernel_matches_sympy(specs, data):
+def test_every_kernel_prints_its_derivation(specs, data):
     vals = draw_values(specs, data)
     compared = 0
     for spec, reference in specs:
@@ -85,8 +95,9 @@ def test_every_kernel_matches_sympy(specs, data):
         got = np.asarray(getattr(wmr, spec.name)(*args))
         want = want.reshape(got.shape)
         scale = max(1.0, float(np.max(np.abs(want))))
-        np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12 * scale,
-                                   err_msg=spec.name)
+        # a kernel that solves a system loses cond(matrix) digits to round-off in float64
+        tol = 1e-12 * reference.cond
+        np.testing.assert_allclose(got, want, rtol=tol, atol=tol * scale, err_msg=spec.name)
         compared += 1
     assert compared >= len(specs) - 8  # only kernels with a solve may be singular at a draw
 
@@ -94,13 +105,6 @@ def test_every_kernel_matches_sympy(specs, data):
 def random_states(n, seed=1):
     rng = np.random.default_rng(seed)
     return rng.uniform(-3, 3, (n, 4)), rng.uniform(-5, 5, (n, 2))
-
-
-def test_mass_matrices_symmetric_positive_definite():
-    q, _ = random_states(200)
-    for M in (wmr.mass_matrix(q, wmr.DEFAULTS), wmr.reduced_mass_matrix(q, wmr.DEFAULTS)):
-        np.testing.assert_allclose(M, np.swapaxes(M, -1, -2), atol=1e-14)
-        assert np.all(np.linalg.eigvalsh(M) > 0)
 
 
 def test_kernels_broadcast_over_batches():
@@ -124,9 +128,18 @@ def test_free_motion_conserves_energy_and_constraints():
     assert sol.success
     xs = sol.sol(np.linspace(0, 5, 400)).T
     T = wmr.kinetic_energy(xs[:, :4], xs[:, 4:], p)
-    assert np.max(np.abs(T / T[0] - 1)) < 1e-8
-    qd = np.einsum("tij,tj->ti", wmr.null_space(xs[:, :4], p), xs[:, 4:])
-    assert np.max(np.abs(wmr.constraint_residual(xs[:, :4], qd, p))) < 1e-9
+    assert np.max(np.abs(T / T[0] - 1)) < 8e-13  # measured 4.0e-13 (DOP853 at 1e-12)
+    # q' of the integrated trajectory itself (central differences of the dense output, step
+    # 1e-4 s), not S eta: eq. (2)-(3) by hand; measured 8.6e-12 and 1.5e-11
+    ts, hd = np.linspace(0.01, 4.99, 400), 1e-4
+    qd = (sol.sol(ts + hd)[:4] - sol.sol(ts - hd)[:4]).T / (2 * hd)
+    q = sol.sol(ts)[:4].T
+    pn = dict(zip(wmr.PARAMS, p, strict=True))
+    c = pn["r"] / (2 * pn["b"])
+    phi = c * (q[:, 2] - q[:, 3])
+    slip = qd[:, 0] * np.sin(phi) - qd[:, 1] * np.cos(phi)
+    roll = qd[:, 0] * np.cos(phi) + qd[:, 1] * np.sin(phi) - c * pn["b"] * (qd[:, 2] + qd[:, 3])
+    assert np.abs(slip).max() < 1.7e-11 and np.abs(roll).max() < 3e-11  # 2x measured
     # the robot really moved and turned (the check is not vacuous)
     assert np.ptp(xs[:, 0]) > 0.1 and np.ptp(xs[:, 2] - xs[:, 3]) > 0.1
 

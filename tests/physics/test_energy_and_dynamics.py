@@ -88,6 +88,11 @@ def test_wmr_reduced_dynamics_are_the_unicycles():
     acc = WMR.forward_dynamics(q, eta, tau, WMR.DEFAULTS)[:, 4:]
     want = np.linalg.solve(J.T @ np.diag([m, Iz]) @ J, (tau - V_hand).T).T
     np.testing.assert_allclose(acc, want, rtol=1e-10, atol=1e-12 * np.abs(want).max())
+    # and the linearizing torque of eq. (9)-(13) is M' u + V' with them
+    u = np.random.default_rng(RNG_SEED + 3).normal(size=(200, 2))
+    tau_lin = WMR.linearizing_torque(q, eta, u, WMR.DEFAULTS)
+    want = u @ (J.T @ np.diag([m, Iz]) @ J).T + V_hand
+    np.testing.assert_allclose(tau_lin, want, rtol=1e-11, atol=1e-12 * np.abs(want).max())
 
 
 def _mm_energy_by_hand(model, q, qd, pn):
