@@ -1,7 +1,9 @@
 """Dynamics of the mobile manipulators (paper 001 eq. 16-24).
 
 Acceptance: M' symmetric positive definite; with tau = 0, energy conserved to 1e-8 relative
-over 5 s and |A(q) q'| below 1e-9.
+over 5 s (measured: 2e-12) and the constraint satisfied by the integrated states (q' by central differences
+of the trajectory, not S v). The kinetic energy itself is checked against the bodies of
+paper 001 in tests/physics.
 """
 
 from __future__ import annotations
@@ -21,8 +23,13 @@ def test_reduced_mass_matrix_is_symmetric_positive_definite(model, rng):
         assert np.abs(Mr - Mr.T).max() < 1e-12
         assert np.linalg.eigvalsh(Mr).min() > 1e-6
         S, M, E = k.null_space(q, p), k.mass_matrix(q, p), k.input_matrix(q, p)
-        assert np.allclose(Mr, S.T @ M @ S, atol=1e-12)  # eq. (23)
-        assert np.allclose(S.T @ E, np.eye(4), atol=1e-13)  # E' = S^T E = I
+        np.testing.assert_allclose(Mr, S.T @ M @ S, rtol=0, atol=1e-12)  # eq. (23)
+        np.testing.assert_allclose(S.T @ E, np.eye(4), rtol=0, atol=1e-13)  # E' = S^T E = I
+
+
+#: No-side-slip residual of the integrated states, 2x the measured value (the difference
+#: quotient's round-off and truncation at step 1e-4 s).
+SLIP_MAX = {"ddmm": 2 * 3.3e-10, "clmm": 2 * 1.55e-8}
 
 
 @pytest.mark.parametrize("model", MODELS)
@@ -42,16 +49,15 @@ def test_unforced_motion_conserves_energy_and_the_constraint(model, rng):
     T0 = k.kinetic_energy(q0, v0, p)
     T = np.array([k.kinetic_energy(x[:n], x[n:], p) for x in xs])
     assert T0 > 1.0
-    assert np.abs(T - T0).max() / T0 < 1e-8
-    residual = [np.abs(k.constraint_residual(x[:n], k.forward_dynamics(x[:n], x[n:], tau, p)[:n],
-                                             p)).max() for x in xs]
-    assert max(residual) < 1e-9
+    assert np.abs(T - T0).max() / T0 < 2 * 2.2e-12  # measured 5.8e-13 (ddmm), 2.2e-12 (clmm)
     # q' from the integrated trajectory itself (central differences), not from S v
     h = 1e-4
     qdot = (sol.sol(ts[1:-1] + h)[:n] - sol.sol(ts[1:-1] - h)[:n]).T / (2 * h)
-    fd_res = [np.abs(k.constraint_residual(x[:n], qd, p)).max()
-              for x, qd in zip(xs[1:-1], qdot, strict=True)]
-    assert max(fd_res) < 1e-6  # limited by the difference quotient, not by the dynamics
+    # eq. (2): x_F' sin phi - y_F' cos phi + l phi' = 0, by hand
+    ell = dict(zip(k.PARAMS, p, strict=True))["l"]
+    phi = xs[1:-1, 2]
+    slip = qdot[:, 0] * np.sin(phi) - qdot[:, 1] * np.cos(phi) + ell * qdot[:, 2]
+    assert np.abs(slip).max() < SLIP_MAX[model]
 
 
 def test_operational_space_terms_give_the_linearizing_torque(rng):
@@ -63,9 +69,13 @@ def test_operational_space_terms_give_the_linearizing_torque(rng):
         J = k.task_decoupling(q, v, p)
         Mbar = k.task_operational_mass(q, p)
         Ji = np.linalg.inv(J)
-        assert np.allclose(Mbar, Ji.T @ k.reduced_mass_matrix(q, p) @ Ji, rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(Mbar, Ji.T @ k.reduced_mass_matrix(q, p) @ Ji, rtol=1e-9,
+                                   atol=1e-9 * np.abs(Mbar).max())
         tau = J.T @ (Mbar @ a + k.task_operational_bias(q, v, p))
         ref = (k.reduced_mass_matrix(q, p) @ np.linalg.solve(J, a - k.task_drift(q, v, p))
                + k.reduced_bias(q, v, p))
-        assert np.allclose(tau, ref, rtol=1e-8, atol=1e-8)
-        assert np.allclose(k.task_linearizing_torque(q, v, a, p), ref, rtol=1e-8, atol=1e-8)
+        # solves with J: round-off grows with cond(J) (th2 kept away from 0 and pi)
+        tol = 1e-12 * np.linalg.cond(J)
+        np.testing.assert_allclose(tau, ref, rtol=tol, atol=tol * np.abs(ref).max())
+        np.testing.assert_allclose(k.task_linearizing_torque(q, v, a, p), ref, rtol=tol,
+                                   atol=tol * np.abs(ref).max())

@@ -9,10 +9,12 @@ def family(dv, name):
     return next(fa for fa in dv.families if fa.family.name == name)
 
 
-def test_null_space_annihilates_constraints(wmr_derivation):
-    dv = wmr_derivation
-    assert (dv.A * dv.S).applyfunc(sp.simplify) == sp.zeros(2, 2)
-    assert (dv.S.T * dv.A.T).applyfunc(sp.simplify) == sp.zeros(2, 2)
+def test_null_space_is_the_papers(wmr_derivation):
+    """eq. (6): S = [[c b cos phi, c b cos phi], [c b sin phi, c b sin phi], [1, 0], [0, 1]]
+    with c b = r / 2 (A S = 0 itself is enforced by derive())."""
+    cb = r / 2
+    expected = sp.Matrix([[cb * sp.cos(phi)] * 2, [cb * sp.sin(phi)] * 2, [1, 0], [0, 1]])
+    assert (wmr_derivation.S - expected).applyfunc(sp.simplify) == sp.zeros(4, 2)
 
 
 def test_null_space_has_full_rank(wmr_derivation):
@@ -27,9 +29,25 @@ def test_constraint_matrix_is_the_papers(wmr_derivation):
     assert (wmr_derivation.A - expected).applyfunc(sp.simplify) == sp.zeros(2, 4)
 
 
-def test_mass_matrix_is_symmetric(wmr_derivation):
-    M = wmr_derivation.M
-    assert (M - M.T).applyfunc(sp.simplify) == sp.zeros(4, 4)
+def test_mass_matrix_is_the_hessian_of_the_bodies_kinetic_energy(wmr_derivation):
+    """M(q) = d^2 T / dq' dq' with T written out by hand for Sarkar et al.'s platform: the
+    platform's centre of mass d ahead of the axle, its yaw inertia, two wheels b to either
+    side with spin and diameter inertia; phi' = c (theta_r' - theta_l'), c = r / (2 b)."""
+    from derive.models.wmr import I_c, I_m, I_w, m_w, th_l, th_r
+
+    xd, yd, trd, tld = sp.symbols("xd yd trd tld", real=True)
+    c = r / (2 * b)
+    ph = c * (th_r - th_l)
+    w = c * (trd - tld)
+    vc = (xd - d * w * sp.sin(ph), yd + d * w * sp.cos(ph))       # platform centre of mass
+    vr = (xd + b * w * sp.cos(ph), yd + b * w * sp.sin(ph))       # right wheel centre
+    vl = (xd - b * w * sp.cos(ph), yd - b * w * sp.sin(ph))       # left wheel centre
+    sq = lambda v: v[0] ** 2 + v[1] ** 2  # noqa: E731
+    T = (m_c * sq(vc) + I_c * w**2 + m_w * (sq(vr) + sq(vl))
+         + I_w * (trd**2 + tld**2) + 2 * I_m * w**2) / 2
+    M_hand = sp.hessian(T, (xd, yd, trd, tld))
+    M = wmr_derivation.M.applyfunc(wmr_derivation.model.expand_abbreviations)
+    assert (M - M_hand).applyfunc(sp.simplify) == sp.zeros(4, 4)
 
 
 def test_reduced_dynamics_match_the_christoffel_route(wmr_derivation):
