@@ -8,7 +8,7 @@ SCENARIO ?= scenarios/paper000/fig5.toml
 export PYTHONHASHSEED := 0
 export MPLBACKEND := Agg
 
-.PHONY: all derive check-generated test test-all sim report bench lint fmt clean
+.PHONY: all derive check-generated test test-all mutation sim report bench lint fmt clean
 
 all: sim
 
@@ -34,6 +34,11 @@ test: $(STAMP)
 
 test-all: $(STAMP)
 	$(BIN)/python -m pytest
+
+## mutation: apply each small mutation of tests/mutation.py in a scratch copy under /tmp and
+## run the tests relevant to it; lists the survivors (~30-60 min; MUTATIONS=id,id for a few)
+mutation: $(STAMP)
+	$(BIN)/python tests/mutation.py $(if $(MUTATIONS),--only $(MUTATIONS))
 
 ## sim: the main job: derive if needed, then run SCENARIO with its figures (out/<scenario>/)
 sim: derive

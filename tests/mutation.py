@@ -34,11 +34,12 @@ ROOT = Path(__file__).resolve().parents[1]
 # Test groups (paths relative to the tree root); each mutation runs the groups that cover it.
 PHYSICS = ["tests/physics"]
 SYMBOLIC = ["tests/symbolic"]
-WMR_KERNELS = ["tests/numeric/test_wmr_kernels.py", "tests/numeric/test_wmr_kernels_vs_geometry.py"]
-CONTROL = ["tests/numeric/test_path_following_numeric.py", "tests/scenarios/test_singular_events.py",
+# (fast, independent references first: pytest -x stops at the first failure)
+WMR_KERNELS = ["tests/numeric/test_wmr_kernels_vs_geometry.py", "tests/numeric/test_wmr_kernels.py"]
+CONTROL = ["tests/scenarios/test_singular_events.py", "tests/numeric/test_path_following_numeric.py",
            "tests/scenarios/test_paper000.py"]
 SWEEP = ["tests/sweep"]
-MM = ["tests/manipulators"]
+MM = ["tests/manipulators/test_mm_wheel_rates.py", "tests/manipulators"]
 C = ["tests/ckernels/test_c_vs_numpy.py"]
 
 
@@ -88,19 +89,24 @@ MUTATIONS: tuple[Mutation, ...] = (
       PHYSICS, WMR_KERNELS, within="forward_dynamics"),
     M("wmr_plant_vprime", WMR_PY, "_tmp11 = (1/4)*_tmp10", "_tmp11 = (1.01/4)*_tmp10",
       PHYSICS, WMR_KERNELS, within="forward_dynamics", note="V' of the plant, wmr (M' constant)"),
+    M("wmr_plant_qdot", WMR_PY, r"_tmp1 = _tmp0\*", "_tmp1 = 1.01*_tmp0*", CONTROL,
+      within="forward_dynamics", regex=True, note="x0' of the plant: constraint on the states"),
+    M("c_wmr_plant_vprime", "generated/wmr/kernels.c",
+      "const double _tmp11 = (1.0/4.0)*_tmp10*_tmp6*d*m_c;",
+      "const double _tmp11 = (1.01/4.0)*_tmp10*_tmp6*d*m_c;", C, note="C kernel (rebuilt)"),
     M("wmr_mass_matrix", WMR_PY, r"\bm_w\b(?!,)", "1.01*m_w", PHYSICS, WMR_KERNELS,
       within="mass_matrix", regex=True),
     M("wmr_kinetic_energy", WMR_PY, "_tmp1 = (1/2)*I_w", "_tmp1 = (1.01/2)*I_w", PHYSICS,
       WMR_KERNELS, within="kinetic_energy"),
     M("wmr_linearizing_torque_vprime", WMR_PY, "_tmp8 = (1/4)*_tmp3*_tmp7*d*m_c",
-      "_tmp8 = (1.01/4)*_tmp3*_tmp7*d*m_c", WMR_KERNELS, CONTROL, within="linearizing_torque"),
+      "_tmp8 = (1.01/4)*_tmp3*_tmp7*d*m_c", PHYSICS, CONTROL, within="linearizing_torque"),
     M("wmr_circle_output_radius", WMR_PY, "-R + ", "-1.01*R + ", WMR_KERNELS,
       within="circle_output"),
-    M("wmr_circle_tracking_terms", WMR_PY, "(1/2)*r", "(1.01/2)*r", WMR_KERNELS, CONTROL,
+    M("wmr_circle_tracking_terms", WMR_PY, "(1/2)*r", "(1.01/2)*r", CONTROL, WMR_KERNELS,
       within="circle_tracking_terms"),
-    M("wmr_line_tracking_terms", WMR_PY, "(1/2)*r", "(1.01/2)*r", WMR_KERNELS, CONTROL,
+    M("wmr_line_tracking_terms", WMR_PY, "(1/2)*r", "(1.01/2)*r", CONTROL, WMR_KERNELS,
       within="line_tracking_terms"),
-    M("wmr_circle_modified_tracking_terms", WMR_PY, "(1/2)*r", "(1.01/2)*r", WMR_KERNELS, CONTROL,
+    M("wmr_circle_modified_tracking_terms", WMR_PY, "(1/2)*r", "(1.01/2)*r", CONTROL, WMR_KERNELS,
       within="circle_modified_tracking_terms"),
     M("wmr_circle_decoupling", WMR_PY, "(1/2)*r", "(1.01/2)*r", WMR_KERNELS,
       within="circle_decoupling"),
@@ -153,7 +159,7 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("factor_min_x100", "runtime/singularity.py", "factor_min: float = 1e-3",
       "factor_min: float = 1e-1", CONTROL, note="issue 14: monitor threshold 100x"),
     M("cond2_x1.01", "runtime/singularity.py", "return (f2 + disc) / (2.0 * abs(det))",
-      "return (1.01 * f2 + disc) / (2.0 * abs(det))", WMR_KERNELS, CONTROL),
+      "return (1.01 * f2 + disc) / (2.0 * abs(det))", CONTROL, WMR_KERNELS),
     M("initial_heading_from_pose", "runtime/experiments/path_following.py",
       "phi0 / (2 * c), -phi0 / (2 * c)", "phi0 / (2.02 * c), -phi0 / (2 * c)", CONTROL),
     M("mass_scale_only_m_c", "runtime/sweep.py", '_MASS_PARAMS = ("m_c", "m_w", "I_c", "I_w", "I_m")',
