@@ -14,13 +14,15 @@ from runtime import kernels as kernel_packages
 
 
 @pytest.mark.parametrize("model", MODELS)
-def test_null_space_is_the_papers_and_annihilates_A(model, rng):
+def test_null_space_and_constraint_are_the_papers(model, rng):
+    """S of eq. (21) / (9c, 11) and A = [sin phi, -cos phi, l, 0, 0] of eq. (16) / (8)."""
     k = kernels(model)
     p, par = k.DEFAULTS, params(k)
     for q in random_states(rng, 20):
         S = k.null_space(q, p)
-        assert np.allclose(S, paper_null_space(model, q, par), atol=1e-13)
-        assert np.abs(k.constraint_matrix(q, p) @ S).max() < 1e-13
+        np.testing.assert_allclose(S, paper_null_space(model, q, par), rtol=0, atol=1e-13)
+        A = np.array([[np.sin(q[2]), -np.cos(q[2]), par["l"], 0.0, 0.0]])
+        np.testing.assert_allclose(k.constraint_matrix(q, p), A, rtol=0, atol=1e-15)
 
 
 @pytest.mark.parametrize("model", MODELS)
@@ -40,12 +42,13 @@ def test_task_jacobian_equals_finite_differences_of_forward_kinematics(model, rn
         assert np.abs(J - fd).max() < 1e-8 * max(1.0, np.abs(fd).max())
         # The output kernel's first entries are the forward kinematics, then x' = J v.
         y = k.task_output(q, v, p)
-        assert np.allclose(y[:4], forward_kinematics(q, par), atol=1e-13)
-        assert np.allclose(y[4:8], J @ v, atol=1e-12)
+        np.testing.assert_allclose(y[:4], forward_kinematics(q, par), rtol=0, atol=1e-13)
+        np.testing.assert_allclose(y[4:8], J @ v, rtol=0, atol=1e-12)
         # drift = J' v along q' = S v
         Jp = k.task_decoupling(q + eps * S @ v, v, p)
         Jm = k.task_decoupling(q - eps * S @ v, v, p)
-        assert np.allclose(k.task_drift(q, v, p), (Jp - Jm) @ v / (2 * eps), atol=1e-7)
+        np.testing.assert_allclose(k.task_drift(q, v, p), (Jp - Jm) @ v / (2 * eps), rtol=0,
+                                   atol=1e-7)
 
 
 def closed_form_det(model: str, q: np.ndarray, par: dict[str, float]) -> float:
