@@ -31,7 +31,7 @@ def test_errors_fall_below_the_bound_within_3_s(fig6):
     assert m["initial_F_error"] > 1e-3 and m["initial_E_error"] > 1e-3  # it had work to do
     assert m["F_error_below_bound_after"] <= 3.0
     assert m["E_error_below_bound_after"] <= 3.0
-    assert m["max_error_after_3s"] < 1e-4
+    assert m["max_error_after_3s"] < 2 * 2.9e-9  # measured 2.9e-9 m (bound of the issue: 1e-4)
 
 
 def test_peak_torques_are_reported(fig6):
@@ -39,7 +39,11 @@ def test_peak_torques_are_reported(fig6):
     m = json.loads((out / "summary.json").read_text())["metrics"]
     peaks = m["peak_torques"]
     assert set(peaks) == {"tau_l", "tau_r", "tau_1", "tau_2"}
-    assert all(0.0 < v < 50.0 for v in peaks.values())
+    # Figs. 6-7: wheel torques "within a few N m", arm torques within ~3 N m; measured
+    # 2.71, 2.75, 0.64, 0.25 N m: each within a factor 2 of that
+    measured = {"tau_l": 2.71, "tau_r": 2.75, "tau_1": 0.64, "tau_2": 0.25}
+    for name, v in measured.items():
+        assert v / 2 < peaks[name] < 2 * v, name
     assert m["peak_wheel_torque"] == max(peaks["tau_l"], peaks["tau_r"])
     assert m["peak_joint_torque"] == max(peaks["tau_1"], peaks["tau_2"])
     for name in ("wheel_torques.png", "joint_torques.png", "errors.png", "trajectory.csv"):
@@ -50,7 +54,7 @@ def test_closed_loop_error_obeys_the_linear_error_equation(fig6):
     """From rest, e' (0) = 0, so e(t) = e(0) (1 + 6 t) exp(-6 t) for Kp = 36, Kv = 12."""
     summary, out = fig6
     assert summary["metrics"]["exact_model"]
-    assert summary["metrics"]["error_model_deviation"] < 1e-6
+    assert summary["metrics"]["error_model_deviation"] < 2 * 8.4e-14  # measured 8.4e-14
     with open(out / "trajectory.csv") as fh:
         header = fh.readline().strip().split(",")
     data = np.loadtxt(out / "trajectory.csv", delimiter=",", skiprows=1)
