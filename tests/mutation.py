@@ -36,7 +36,7 @@ PHYSICS = ["tests/physics"]
 SYMBOLIC = ["tests/symbolic"]
 # (fast, independent references first: pytest -x stops at the first failure)
 WMR_KERNELS = ["tests/numeric/test_wmr_kernels_vs_geometry.py", "tests/numeric/test_wmr_kernels.py"]
-CONTROL = ["tests/scenarios/test_singular_events.py", "tests/numeric/test_path_following_numeric.py",
+CONTROL = ["tests/scenarios/test_initial_state.py", "tests/scenarios/test_singular_events.py", "tests/numeric/test_path_following_numeric.py",
            "tests/scenarios/test_paper000.py"]
 SWEEP = ["tests/sweep"]
 MM = ["tests/manipulators/test_mm_wheel_rates.py", "tests/manipulators"]
@@ -166,7 +166,7 @@ MUTATIONS: tuple[Mutation, ...] = (
       '_MASS_PARAMS = ("m_c",)', SWEEP, note="issue 14: model-error sweep scales only m_c"),
     M("outcome_direction_sign", "runtime/batch.py",
       'return "converged" if direction != "against" else "wrong_direction"',
-      'return "converged" if direction == "along" else "wrong_direction"', SWEEP),
+      'return "converged" if direction != "along" else "wrong_direction"', SWEEP),
     M("crack_wheel_rate_x1.01", "runtime/crack_sealing/planner.py", "omega = speed / r",
       "omega = 1.01 * speed / r", MM, note="issue 14: planner's wheel rate omega off by 1 %"),
     M("mm_control_kv", "runtime/crack_sealing/control.py",
