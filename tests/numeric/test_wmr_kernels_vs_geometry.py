@@ -61,11 +61,12 @@ def test_speed_outputs():
     cb = C_GAIN * PN["b"]
     for q, eta, rng in _states(10, 3):
         c = np.r_[0.0, 0.0, 1.0]
-        assert K.circle_output(q, eta, c, P)[1] == pytest.approx(cb * (eta[0] + eta[1]))
+        assert K.circle_output(q, eta, c, P)[1] == pytest.approx(cb * (eta[0] + eta[1]), rel=1e-13)
         a1, a2 = rng.uniform(0.1, 1.0), rng.choice([-1.0, 1.0])
         cm = np.r_[c, a1, a2]
         expected = a1 * cb * (eta[0] + eta[1]) + a2 * (1 - a1) * cb * (eta[0] - eta[1])
-        assert K.circle_modified_output(q, eta, cm, P)[1] == pytest.approx(expected)
+        assert K.circle_modified_output(q, eta, cm, P)[1] == pytest.approx(expected, rel=1e-13,
+                                                                         abs=1e-15)
 
 
 def _geometric_det(fam, q, c):
@@ -171,7 +172,7 @@ def test_cond2_and_solve2_match_numpy():
         rhs = rng.normal(size=2)
         assert cond2(A) == pytest.approx(np.linalg.cond(A), rel=1e-9)
         u, det = solve2(A, rhs)
-        assert det == pytest.approx(np.linalg.det(A))
-        np.testing.assert_allclose(A @ u, rhs, atol=1e-9)
+        assert det == pytest.approx(np.linalg.det(A), rel=1e-12)
+        np.testing.assert_allclose(A @ u, rhs, rtol=0, atol=1e-14 * np.linalg.cond(A))
     u, det = solve2(np.zeros((2, 2)), np.ones(2))
     assert det == 0.0 and np.all(u == 0.0)
