@@ -35,8 +35,10 @@ ROOT = Path(__file__).resolve().parents[1]
 PHYSICS = ["tests/physics"]
 SYMBOLIC = ["tests/symbolic"]
 # (fast, independent references first: pytest -x stops at the first failure)
-WMR_KERNELS = ["tests/numeric/test_wmr_kernels_vs_geometry.py", "tests/numeric/test_wmr_kernels.py"]
-CONTROL = ["tests/scenarios/test_initial_state.py", "tests/scenarios/test_singular_events.py", "tests/numeric/test_path_following_numeric.py",
+WMR_KERNELS = ["tests/numeric/test_wmr_kernels_vs_geometry.py",
+               "tests/numeric/test_wmr_kernels.py"]
+CONTROL = ["tests/scenarios/test_initial_state.py", "tests/scenarios/test_singular_events.py",
+           "tests/numeric/test_path_following_numeric.py",
            "tests/scenarios/test_paper000.py"]
 SWEEP = ["tests/sweep"]
 MM = ["tests/manipulators/test_mm_wheel_rates.py", "tests/manipulators"]
@@ -162,8 +164,9 @@ MUTATIONS: tuple[Mutation, ...] = (
       "return (1.01 * f2 + disc) / (2.0 * abs(det))", CONTROL, WMR_KERNELS),
     M("initial_heading_from_pose", "runtime/experiments/path_following.py",
       "phi0 / (2 * c), -phi0 / (2 * c)", "phi0 / (2.02 * c), -phi0 / (2 * c)", CONTROL),
-    M("mass_scale_only_m_c", "runtime/sweep.py", '_MASS_PARAMS = ("m_c", "m_w", "I_c", "I_w", "I_m")',
-      '_MASS_PARAMS = ("m_c",)', SWEEP, note="issue 14: model-error sweep scales only m_c"),
+    M("mass_scale_only_m_c", "runtime/sweep.py",
+      '_MASS_PARAMS = ("m_c", "m_w", "I_c", "I_w", "I_m")', '_MASS_PARAMS = ("m_c",)', SWEEP,
+      note="issue 14: model-error sweep scales only m_c"),
     M("outcome_direction_sign", "runtime/batch.py",
       'return "converged" if direction != "against" else "wrong_direction"',
       'return "converged" if direction != "along" else "wrong_direction"', SWEEP),

@@ -1,9 +1,9 @@
 """Dynamics of the mobile manipulators (paper 001 eq. 16-24).
 
-Acceptance: M' symmetric positive definite; with tau = 0, energy conserved to 1e-8 relative
-over 5 s (measured: 2e-12) and the constraint satisfied by the integrated states (q' by central differences
-of the trajectory, not S v). The kinetic energy itself is checked against the bodies of
-paper 001 in tests/physics.
+Acceptance: M' symmetric positive definite; with tau = 0, energy conserved over 5 s (to 2x
+the measured 2.2e-12 relative) and the constraint satisfied by the integrated states (q' by
+central differences of the trajectory, not S v). The kinetic energy itself is checked
+against the bodies of paper 001 in tests/physics.
 """
 
 from __future__ import annotations
