@@ -41,10 +41,12 @@ def test_fig4_and_fig5_start_singular_without_and_converged_with_the_generator()
 
 def test_fig8_goes_the_wrong_way_and_fig9_the_right_way():
     """Fig. 8: without the generator on the CW path the robot follows the circle against its
-    direction; Fig. 9: with the generator and the modified output, along."""
+    direction; Fig. 9: with the generator and the modified output, along. Horizons: past
+    the settling instants of the full runs (0.27 s and 5.96 s, test_paper000) by 2 s."""
     out = {}
-    for name, ctl in (("fig8", "baseline"), ("fig9", "generator+modified")):
+    for name, ctl, horizon in (("fig8", "baseline", 2.3), ("fig9", "generator+modified", 8.0)):
         sc = load_scenario(SCEN / f"{name}.toml")
+        sc["integrator"]["duration"] = horizon
         (row,) = _rows(run_chunk(sc, [], [ctl], 1, 0, "numpy"))
         out[name] = row
     assert out["fig8"]["outcome"] == "wrong_direction" and out["fig8"]["direction"] == "against"
