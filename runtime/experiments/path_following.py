@@ -93,9 +93,13 @@ SCHEMA: dict[str, Field] = {
                                      bound="positive"),
         }),
         "singularity": Field(dict, required=False, default={}, schema={
-            "cond_max": Field(float, required=False, default=1e4, bound="positive"),
-            "factor_min": Field(float, required=False, default=1e-3, bound="nonnegative"),
-            "torque_max": Field(float, required=False, default=1e5, bound="positive"),
+            # defaults: the monitor's own (one place, runtime.singularity)
+            "cond_max": Field(float, required=False, default=SingularityMonitor.cond_max,
+                              bound="positive"),
+            "factor_min": Field(float, required=False, default=SingularityMonitor.factor_min,
+                                bound="nonnegative"),
+            "torque_max": Field(float, required=False, default=SingularityMonitor.torque_max,
+                                bound="positive"),
         }),
     }),
     "initial": Field(dict, schema={
