@@ -26,7 +26,7 @@ WMR = kernel_loader.load("wmr")
 RNG_SEED = 20241215
 
 
-def _wmr_params(scale=1.0):
+def _wmr_params():
     return dict(zip(WMR.PARAMS, (float(v) for v in WMR.DEFAULTS), strict=True))
 
 
@@ -95,7 +95,7 @@ def test_wmr_reduced_dynamics_are_the_unicycles():
     np.testing.assert_allclose(tau_lin, want, rtol=1e-11, atol=1e-12 * np.abs(want).max())
 
 
-def _mm_energy_by_hand(model, q, qd, pn):
+def _mm_energy_by_hand(q, qd, pn):
     """T of paper 001 eq. (17): 1/2 sum m_i |v_ci|^2 + 1/2 sum J_i w_i^2, the centre-of-mass
     velocities by central differences of their positions along q' (step 1e-6 s)."""
 
@@ -126,7 +126,7 @@ def test_manipulator_kinetic_energy_from_the_bodies_of_paper_001(model):
         q = np.r_[rng.uniform(-2, 2, 2), rng.uniform(-np.pi, np.pi, 3)]
         v = rng.uniform(-2, 2, 4)
         qd = paper_null_space(model, q, pn) @ v
-        T_hand = _mm_energy_by_hand(model, q, qd, pn)
+        T_hand = _mm_energy_by_hand(q, qd, pn)
         # difference quotient error ~ h^2 |x'''| / 6 relative: well below 1e-8
         assert float(k.kinetic_energy(q, v, k.DEFAULTS)) == pytest.approx(T_hand, rel=1e-8)
         M = k.mass_matrix(q, k.DEFAULTS)
