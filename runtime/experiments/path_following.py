@@ -93,9 +93,13 @@ SCHEMA: dict[str, Field] = {
                                      bound="positive"),
         }),
         "singularity": Field(dict, required=False, default={}, schema={
-            "cond_max": Field(float, required=False, default=1e4, bound="positive"),
-            "factor_min": Field(float, required=False, default=1e-3, bound="nonnegative"),
-            "torque_max": Field(float, required=False, default=1e5, bound="positive"),
+            # defaults: the monitor's own (one place, runtime.singularity)
+            "cond_max": Field(float, required=False, default=SingularityMonitor.cond_max,
+                              bound="positive"),
+            "factor_min": Field(float, required=False, default=SingularityMonitor.factor_min,
+                                bound="nonnegative"),
+            "torque_max": Field(float, required=False, default=SingularityMonitor.torque_max,
+                                bound="positive"),
         }),
     }),
     "initial": Field(dict, schema={
@@ -220,9 +224,8 @@ def simulate_setup(setup: Setup, progress: Any = None, keep_memory: bool = True)
     return simulate(
         setup.plant, ctrl, setup.x0, ctrl.initial_memory(setup.x0), setup.integrator,
         ivp_events=ctrl.det_event if setup.integrator.method != "rk4" else None,
-        on_ivp_event=lambda te, xe, mem: ctrl.opts.monitor.event(
-            te, xe, ctrl.family(mem), ctrl.constants(mem), ctrl.pn, 0.0, math.inf,
-            "det Phi crossed zero (solve_ivp event)"),
+        on_ivp_event=lambda te, xe, mem: ctrl.singular_event(
+            te, xe, mem, "det Phi changed sign (solve_ivp zero crossing)"),
         progress=progress,
         keep_memory=keep_memory,
         advance=setup.advance if hasattr(setup.K, "rk4_forward_dynamics") else None,
