@@ -73,8 +73,8 @@ CLMM_PY = "generated/clmm/kernels.py"
 MUTATIONS: tuple[Mutation, ...] = (
     # ---- derive/: the engine (regenerated, so the kernel tests see the mutation too)
     M("kinetic_energy_x1.01", "derive/derivation.py",
-      "T = sp.expand((model.eta.T * M_red * model.eta)[0] / 2)",
-      "T = sp.expand((model.eta.T * M_red * model.eta)[0] / 2 * sp.Rational(101, 100))",
+      "T = sp.factor_terms(sp.Add(*(M_red[j, k] * (sp.S.Half",
+      "T = sp.factor_terms(sp.Rational(101, 100) * sp.Add(*(M_red[j, k] * (sp.S.Half",
       PHYSICS, SYMBOLIC, regen="wmr", note="issue 14: T x 1.01 in the derivation"),
     M("mass_matrix_rotation_x1.01", "derive/mechanics/lagrangian.py",
       "M += weight * (row_x.T * row_x)\n        if row_y is not None:",
@@ -84,8 +84,8 @@ MUTATIONS: tuple[Mutation, ...] = (
       "(dM[k][i, j] + dM[j][i, k] - dM[i][j, k])", "(dM[k][i, j] + dM[j][i, k] + dM[i][j, k])",
       PHYSICS, SYMBOLIC, MM, regen="ddmm"),
     M("reduced_frame_rate_sign", "derive/mechanics/reduced.py",
-      "ax = _rate(gx, model, S) - psi_rate * gy * model.eta",
-      "ax = _rate(gx, model, S) + psi_rate * gy * model.eta", PHYSICS, SYMBOLIC, regen="wmr"),
+      "a = a + rates[l_] * sp.Matrix([-G[1, j], G[0, j]])",
+      "a = a - rates[l_] * sp.Matrix([-G[1, j], G[0, j]])", PHYSICS, SYMBOLIC, regen="wmr"),
     # ---- generated/: every kernel family of the three models (edited directly)
     M("wmr_plant_wheel_inertia", WMR_PY, "_tmp8 = I_w + _tmp3*m_w", "_tmp8 = 1.01*I_w + _tmp3*m_w",
       PHYSICS, WMR_KERNELS, within="forward_dynamics"),
