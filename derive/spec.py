@@ -65,6 +65,50 @@ class Body:
 
 
 @dataclass(frozen=True)
+class ReportName:
+    """A named sub-expression for the report only (kernels never see it), e.g. c = r/(2b).
+
+    ``definition`` may use earlier names. With ``eliminates`` (a coordinate or parameter
+    name) the report solves the definition for that symbol and substitutes, which is exact
+    and finds the name wherever it hides (r = 2 b c); otherwise the definition is replaced
+    where it occurs literally (a sum, a factor or a power of it).
+    """
+
+    name: str
+    tex: str
+    definition: sp.Expr
+    meaning: str
+    eliminates: str = ""
+
+    @property
+    def symbol(self) -> sp.Symbol:
+        return sp.Symbol(self.name, real=True)
+
+
+@dataclass(frozen=True)
+class PaperStatement:
+    """What a paper prints for one numbered equation, and how to compare it with the derivation.
+
+    ``quantity`` names a derived quantity (see derive/emit/paper.py, QUANTITIES); ``printed``
+    is the paper's expression in the model's symbols (None: the model does not derive it, and
+    ``note`` says why). ``relation``: "equal" (exact), "proportional" (the paper states the
+    quantity up to a factor; derived = scale x printed is checked, and a state-dependent
+    ratio is a difference), "factor" (printed vanishes exactly where a factor of the derived
+    quantity does). ``subs`` maps the model to the paper's conventions before comparing
+    (applied to the derived side, e.g. d0 = 0 or a1 as a function of the state).
+    """
+
+    paper: str
+    eq: str
+    quantity: str
+    printed: sp.Expr | sp.Matrix | None
+    note: str = ""
+    relation: str = "equal"
+    subs: tuple[tuple[str, sp.Expr], ...] = ()
+    scale: sp.Expr = sp.Integer(1)
+
+
+@dataclass(frozen=True)
 class Output:
     """One output y(q, eta; c, p) with its name, meaning and the paper's equation number."""
 
@@ -93,6 +137,8 @@ class OutputFamily:
     speeds: tuple[str, ...] = ()
     #: Substitutions under which the family is also analysed (e.g. L = 0, paper 000 eq. 23).
     special_cases: tuple[tuple[str, dict[str, float]], ...] = ()
+    #: Named sub-expressions the report writes this family's results in (after the model's).
+    report_names: tuple[ReportName, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -123,6 +169,16 @@ class Model:
     conventions: str = ""
     #: Named reference configurations q (e.g. the paper's initial posture).
     configurations: dict[str, tuple[float, ...]] = field(default_factory=dict)
+    #: LaTeX names of symbols whose SymPy default reads wrongly (th1 -> \theta_1).
+    tex_names: dict[str, str] = field(default_factory=dict)
+    #: Angles printed as c_{..}, s_{..} in the report: symbol name -> index label.
+    angle_labels: dict[str, str] = field(default_factory=dict)
+    #: Named sub-expressions of the report (the paper's abbreviations), in dependency order.
+    report_names: tuple[ReportName, ...] = ()
+    #: What the papers print, checked against the derivation (the report's agreement table).
+    paper: tuple[PaperStatement, ...] = ()
+    #: The model in words, for the report's summary page.
+    summary: str = ""
 
     @property
     def q(self) -> sp.Matrix:

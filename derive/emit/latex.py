@@ -1,80 +1,475 @@
-"""LaTeX text of every derived quantity, for ``equations.tex`` (the template lays it out)."""
+"""The report's content: every derived quantity as display-math rows, for ``equations.tex``.
+
+Expressions are printed in the model's named sub-expressions (``Model.report_names``, the
+papers' abbreviations such as c = r/(2b), d_k, the arm Jacobian J_ij), grouped the way a
+paper writes them: velocity terms, drifts and the kinetic energy by speed products (one
+coefficient per eta_i eta_j), coefficients by cos/sin of the joint angles (c_1, s_12).
+Output drifts of families with named sub-expressions are printed by the chain rule through
+those names (d_k'' = ...), which tests check against the engine's drift. The task Jacobian
+of paper 001 is shown as R(phi) J with the heading-free J (eq. 4, 7, 13). The template only
+lays these rows out.
+"""
 
 from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
 
 import sympy as sp
 
 from derive.derivation import Derivation
+from derive.emit import paper, texmath
+from derive.emit.texmath import ReportPrinter, pieces, rows, width
+from derive.spec import Model, ReportName
 
-MAX_SHOWN_OPS = 600  # longer expressions are named (with their size) instead of printed
+MATRIX_WIDTH = 70  # a matrix is shown whole when its estimated width fits this
 
 
-def _name(name: str) -> str:
+def tex_name(name: str, model: Model) -> str:
+    """LaTeX of a declared symbol name: the model's tex_names, then SymPy's default;
+    ``_dot`` suffixes become dots."""
+    if name in model.tex_names:
+        return model.tex_names[name]
     if name.endswith("_dot"):
-        return rf"\dot{{{_name(name[: -len('_dot')])}}}"
+        return dotted(tex_name(name[: -len("_dot")], model))
     return sp.latex(sp.Symbol(name))
 
 
-def _printer(dv: Derivation):
-    mdl = dv.model
-    syms = set(mdl.q) | set(mdl.qd) | set(mdl.eta) | set(mdl.p)
-    syms |= {s for s, _ in mdl.abbreviations}
-    for fa in dv.families:
-        syms |= set(fa.constants)
-    names = {s: _name(s.name) for s in syms}
+def dotted(tex: str, mark: str = "dot") -> str:
+    """\\dot over the kernel of a name only: \\dot{\\theta}_{l}, not \\dot{\\theta_{l}}."""
+    head, sep, sub = tex.partition("_")
+    return rf"\{mark}{{{head}}}{sep}{sub}" if sep and head else rf"\{mark}{{{tex}}}"
 
-    def tex(e) -> str:
+
+@dataclass
+class Names:
+    """The report names in force (model-level, then a family's) and how to rewrite with them."""
+
+    model: Model
+    names: tuple[ReportName, ...]
+    _solved: dict = field(default_factory=dict)
+
+    def blocks(self):
+        """Consecutive eliminating names solved jointly, literal names one by one."""
+        out, cur = [], []
+        for nm in self.names:
+            if nm.eliminates:
+                cur.append(nm)
+                continue
+            if cur:
+                out.append(tuple(cur))
+                cur = []
+            out.append(nm)
+        if cur:
+            out.append(tuple(cur))
+        return out
+
+    def _solution(self, block):
+        if block not in self._solved:
+            elim = [sp.Symbol(nm.eliminates, real=True) for nm in block]
+            sol = sp.solve([nm.definition - nm.symbol for nm in block], elim, dict=True)
+            self._solved[block] = sol[0]
+        return self._solved[block]
+
+    def rewrite(self, e):
+        """e in the report names: eliminations substituted, literal definitions replaced."""
         e = sp.sympify(e)
-        if sp.count_ops(e) > MAX_SHOWN_OPS:
-            return rf"\text{{({sp.count_ops(e)} operations; see the kernel)}}"
-        out = sp.latex(e, symbol_names=names)
-        # Plain parentheses let TeX break long inline formulas at + and -.
-        return out.replace(r"\left(", "(").replace(r"\right)", ")")
+        for blk in self.blocks():
+            if isinstance(blk, tuple):
+                sol = self._solution(blk)
+                if e.has(*sol):
+                    e = e.subs(sol)
+                    if any(v.is_Add for v in sol.values()):
+                        e = sp.expand(e)
+                    e = e.replace(lambda x: x.is_Pow and not x.exp.is_Integer,
+                                  lambda x: sp.Pow(sp.factor(sp.trigsimp(sp.expand(x.base))),
+                                                   x.exp))
+            elif blk.definition.is_Add:
+                e = e.replace(lambda x, d=blk.definition: x.is_Add and len(x.args) >= len(d.args),
+                              lambda x, d=blk.definition, z=blk.symbol: replace_sum(x, d, z))
+            else:
+                e = e.subs(blk.definition, blk.symbol)
+        return e
 
-    return tex
+    @property
+    def outer(self) -> list[sp.Symbol]:
+        """Parameters in no name's definition: coefficients are collected in them first."""
+        inside = set().union(*(nm.definition.free_symbols for nm in self.names))
+        return [p for p in self.model.p if p not in inside]
+
+    def expand(self, e):
+        """e in the model's own symbols (every report name substituted back)."""
+        for nm in reversed(self.names):
+            e = sp.sympify(e).subs(nm.symbol, nm.definition)
+        return e
 
 
-def _entries(tex, name: str, X: sp.Matrix) -> list[str]:
-    """'name_{ij} = ...' for every nonzero entry (column vectors get one index)."""
-    out = []
-    for i in range(X.rows):
-        for j in range(X.cols):
-            if X[i, j] != 0:
+class Report:
+    """Printing context of one derivation."""
+
+    def __init__(self, dv: Derivation):
+        self.dv = dv
+        mdl = self.model = dv.model
+        syms = set(mdl.q) | set(mdl.qd) | set(mdl.eta) | set(mdl.p)
+        syms |= {s for s, _ in mdl.abbreviations}
+        for fa in dv.families:
+            syms |= set(fa.constants)
+        names = {s: tex_name(s.name, mdl) for s in syms}
+        for nm in self.all_names:
+            names[nm.symbol] = nm.tex
+            names[_dot(nm.symbol)] = dotted(nm.tex)
+            names[_ddot(nm.symbol)] = dotted(nm.tex, "ddot")
+        angles = {sp.Symbol(k, real=True): v for k, v in mdl.angle_labels.items()}
+        self.printer = ReportPrinter(names, angles)
+        self.names = Names(mdl, mdl.report_names)
+        self.state = set(mdl.q) | set(mdl.eta) | {s for s, _ in mdl.abbreviations}
+
+    @cached_property
+    def all_names(self) -> list[ReportName]:
+        out = list(self.model.report_names)
+        for fam in self.model.outputs:
+            out.extend(nm for nm in fam.report_names if nm not in out)
+        return out
+
+    def tex(self, e) -> str:
+        return self.printer.tex(e)
+
+    # -- grouping -------------------------------------------------------------------------
+
+    def coefficient(self, e, names: Names):
+        """A coefficient free of speeds: collected by its trig atoms, each factor factored
+        and written in the report names."""
+        e = pythagoras(sp.expand(e))
+        atoms = sorted(e.atoms(sp.sin, sp.cos), key=sp.default_sort_key)
+        parts = sp.collect(e, atoms, evaluate=False) if atoms else {sp.Integer(1): e}
+        return sp.Add(*(self._param_group(v, names) * k for k, v in parts.items()))
+
+    def _param_group(self, v, names: Names):
+        """A coefficient of parameters: factored, each long factor collected in the outer
+        parameters and written in the report names."""
+        v = sp.factor(v)
+        outer = names.outer
+        fs = []
+        for f in sp.Mul.make_args(v):
+            base, ex = f.as_base_exp()
+            if base.is_Add:
+                base = sp.collect(sp.expand(base), outer) if outer else base
+                f = names.rewrite(base) ** ex
+            fs.append(f)
+        return names.rewrite(sp.Mul(*fs))
+
+    def grouped(self, e, names: Names, speeds=None) -> list[str]:
+        """Pieces of e: a common factor, then one coefficient per speed product."""
+        speeds = list(self.model.eta if speeds is None else speeds)
+        e = names.rewrite(e)
+        e = sp.expand(e)
+        if e == 0:
+            return ["0"]
+        present = [s for s in speeds if e.has(s)]
+        try:
+            poly = sp.Poly(e, *present) if present else None
+        except sp.PolynomialError:
+            poly = None
+        if poly is None:
+            return pieces(self.coefficient(e, names), self.printer)
+        terms = []
+        for monom, coeff in poly.terms():
+            mon = sp.Mul(*(s**k for s, k in zip(present, monom, strict=True)))
+            terms.append((mon, self.coefficient(coeff, names)))
+        items = []
+        for k, (mon, c) in enumerate(terms):
+            items.extend(self._term(c, mon, first=k == 0))
+        return items
+
+    def _term(self, coeff, mon, first: bool) -> list[str]:
+        """'(coefficient) monomial' as pieces; a long coefficient breaks inside its parentheses."""
+        mon_tex = "" if mon == 1 else self.tex(mon)
+        if not coeff.is_Add:
+            t = self.tex(coeff * mon) if mon != 1 else self.tex(coeff)
+            return [texmath.signed(t, first)]
+        neg = all(sp.Mul.make_args(t)[0].is_negative for t in sp.Add.make_args(coeff)
+                  if sp.Mul.make_args(t)[0].is_Number)
+        neg = neg and all(t.as_coeff_Mul()[0] < 0 for t in sp.Add.make_args(coeff))
+        if neg:
+            coeff = -coeff
+        inner = self._inner(coeff)
+        if mon == 1:
+            if neg:
+                inner = self._inner(-coeff)
+            if not first:
+                inner[0] = texmath.signed(inner[0], False)
+            return inner
+        sign = "- " if neg else ("" if first else "+ ")
+        body = " ".join(inner)
+        if width(body) + width(mon_tex) < texmath.WIDTH - 10:
+            return [rf"{sign}\bigl({body}\bigr)\,{mon_tex}"]
+        return [rf"{sign}\Bigl({inner[0]}", *inner[1:-1], rf"{inner[-1]}\Bigr)\,{mon_tex}"]
+
+    def _inner(self, coeff) -> list[str]:
+        """Pieces of a sum, each long term broken further (a fraction over a long sum)."""
+        out = []
+        for k, t in enumerate(self.printer._as_ordered_terms(coeff)):
+            sub = pieces(t, self.printer, texmath.WIDTH - 14)
+            out.extend([texmath.signed(sub[0], k == 0), *sub[1:]])
+        return out
+
+    # -- layouts --------------------------------------------------------------------------
+
+    def equation(self, lhs: str, e, names: Names | None = None, grouped=False,
+                 speeds=None) -> list[str]:
+        names = names or self.names
+        if grouped:
+            items = self.grouped(e, names, speeds)
+        else:
+            items = pieces(names.rewrite(e), self.printer)
+        return rows(lhs, items)
+
+    def matrix(self, X: sp.Matrix, names: Names | None = None) -> str | None:
+        """bmatrix of X if it fits the line, else None."""
+        names = names or self.names
+        cells = [[self.tex(names.rewrite(X[i, j])) for j in range(X.cols)]
+                 for i in range(X.rows)]
+        widths = [max(width(cells[i][j]) for i in range(X.rows)) for j in range(X.cols)]
+        if sum(widths) + 2 * X.cols > MATRIX_WIDTH:
+            return None
+        body = r" \\ ".join(" & ".join(r) for r in cells)
+        return rf"\begin{{bmatrix}} {body} \end{{bmatrix}}"
+
+    def entries(self, sym: str, X: sp.Matrix, names: Names | None = None, grouped=False,
+                symmetric=False, speeds=None) -> dict:
+        """Nonzero entries as equations; zeros (and the lower triangle if symmetric) omitted."""
+        eqs, zeros, total = [], 0, 0
+        for i in range(X.rows):
+            for j in range(X.cols):
+                if symmetric and j < i:
+                    continue
+                total += 1
+                if X[i, j] == 0:
+                    zeros += 1
+                    continue
                 idx = f"{i + 1}" if X.cols == 1 else f"{i + 1}{j + 1}"
-                out.append(f"{name}_{{{idx}}} = {tex(X[i, j])}")
-    return out or [f"{name} = 0"]
+                eqs.append(self.equation(f"{sym}_{{{idx}}}", X[i, j], names, grouped, speeds))
+        return {"matrix": None, "rows": eqs, "zeros": zeros, "total": total, "symmetric": symmetric,
+                "lines": texmath.display_lines(eqs)}
+
+    def shown(self, sym: str, X: sp.Matrix, names: Names | None = None, grouped=False,
+              symmetric=False, speeds=None) -> dict:
+        """A matrix whole if it fits, else its entries."""
+        mat = None if grouped else self.matrix(X, names)
+        if mat is not None:
+            return {"matrix": f"{sym} = {mat}", "rows": [], "zeros": 0, "lines": X.rows}
+        return self.entries(sym, X, names, grouped, symmetric, speeds)
 
 
-def report(dv: Derivation) -> dict:
-    """Flat data for equations.tex: strings of LaTeX, grouped by section."""
-    mdl, tex = dv.model, _printer(dv)
-    fams = []
-    for fa in dv.families:
-        fams.append({
-            "name": fa.family.name, "meaning": fa.family.meaning, "paper": fa.family.paper,
-            "constants": [(_name(v.name), v.unit, v.meaning) for v in fa.family.constants],
-            "outputs": [(_name(o.name), tex(o.expr), o.paper, o.meaning, r)
-                        for o, r in zip(fa.family.outputs, fa.relative_degrees, strict=True)],
-            "lower": [(_name(n), tex(e)) for n, e in fa.lower_derivatives],
-            "phi": _entries(tex, r"\Phi", fa.decoupling),
-            "drift": _entries(tex, r"\phi", fa.drift),
-            "det": tex(fa.det),
-            "factors": [(tex(f.factor), f.kind, f.condition) for f in fa.factors],
-            "special": [(label, tex(d)) for label, d in fa.special_cases],
-            "zero": None if fa.zero_dynamics is None else {
-                "dim": fa.zero_dynamics["dimension"], "form": fa.zero_dynamics["form"],
-                "eta": (tex(fa.zero_dynamics["eta"].T) if fa.zero_dynamics["eta"] is not None
-                        else None)},
-        })
-    return {
-        "coordinates": [(_name(v.name), v.unit, v.meaning) for v in mdl.coordinates],
-        "speeds": [(_name(v.name), v.unit, v.meaning) for v in mdl.speeds],
-        "inputs": [(_name(v.name), v.unit, v.meaning) for v in mdl.inputs],
-        "params": [(_name(p.name), p.default, p.unit, p.meaning) for p in mdl.params],
-        "abbreviations": [(_name(s.name), tex(v)) for s, v in mdl.abbreviations],
-        "A": tex(dv.A), "S": tex(dv.S), "gram_det": tex(dv.gram_det),
-        "M": _entries(tex, "M", dv.M), "V": _entries(tex, "V", dv.V), "E": tex(dv.E),
-        "M_red": _entries(tex, "M'", dv.M_red), "V_red": _entries(tex, "V'", dv.V_red),
-        "E_red": tex(dv.E_red), "energy": tex(dv.kinetic_energy),
+def replace_sum(F, D, z):
+    """F with k D replaced by k z when every term of the sum D occurs in F with one factor k."""
+    have = F.as_coefficients_dict()
+    ks = set()
+    for t, cd in D.as_coefficients_dict().items():
+        if t not in have:
+            return F
+        ks.add(have[t] / cd)
+    if len(ks) != 1:
+        return F
+    k = ks.pop()
+    return sp.Add(*(cf * t for t, cf in have.items() if t not in D.as_coefficients_dict()),
+                  k * z)
+
+
+def pythagoras(e):
+    """e with cos^2 + sin^2 = 1 used for every angle: the shorter of the remainders of e
+    modulo cos^2 + sin^2 - 1 with sin or with cos leading."""
+    for arg in sorted({a.args[0] for a in e.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key):
+        s_, c_ = sp.sin(arg), sp.cos(arg)
+        if not (e.has(s_**2) or e.has(c_**2) or e.has(s_**3) or e.has(c_**3)):
+            continue
+        S, C = sp.Dummy("s"), sp.Dummy("c")
+        p = e.xreplace({s_: S, c_: C})
+        num, den = sp.fraction(sp.together(p))
+        best = e
+        for gens in ((S, C), (C, S)):
+            try:
+                rem = sp.reduced(sp.expand(num), [S**2 + C**2 - 1], *gens)[1]
+            except sp.PolynomialError:
+                continue
+            cand = sp.expand(rem.xreplace({S: s_, C: c_})) / den.xreplace({S: s_, C: c_})
+            if sp.count_ops(cand) < sp.count_ops(best):
+                best = cand
+        e = sp.expand(best)
+    return e
+
+
+def _dot(s: sp.Symbol) -> sp.Symbol:
+    return sp.Symbol(f"{s.name}__d", real=True)
+
+
+def _ddot(s: sp.Symbol) -> sp.Symbol:
+    return sp.Symbol(f"{s.name}__dd", real=True)
+
+
+def chain_drift(rp: Report, fa, names: Names):
+    """Drifts of a family by the chain rule through its q-dependent report names.
+
+    D(e) = sum_z (de/dz z' + de/dz' z'') + (de/dq) S eta is the time derivative along
+    x' = [S eta; 0]; each name z gets z' = D(def z) and z'' = D(z') as lines of their own.
+    Returns (name lines [(symbol, expr)], drift entries) with every entry in q, eta and the
+    names; ``names.expand`` of both gives the engine's quantities back.
+    """
+    mdl, S = rp.model, rp.dv.S
+    by_sym = {nm.symbol: nm for nm in names.names}
+    need = set().union(*(names.rewrite(o.expr).free_symbols for o in fa.family.outputs))
+    need &= set(by_sym)
+    grow = need
+    while grow:
+        grow = set().union(*(by_sym[z].definition.free_symbols for z in grow)) & set(by_sym)
+        grow -= need
+        need |= grow
+    names = Names(mdl, tuple(nm for nm in names.names
+                             if nm.symbol in need or nm in mdl.report_names))
+    qnames = [nm for nm in names.names if nm.symbol in need and (
+        names.expand(nm.definition).has(*mdl.q)
+        or names.expand(nm.definition).has(*[s for s, _ in mdl.abbreviations]))]
+    qsyms = {nm.symbol for nm in qnames}
+
+    def D(e):
+        out = (mdl.jacobian(sp.Matrix([e])) * S * mdl.eta)[0]
+        for nm in qnames:
+            z = nm.symbol
+            out += sp.diff(e, z) * _dot(z) + sp.diff(e, _dot(z)) * _ddot(z)
+        return out
+
+    lines = []
+    for nm in qnames:
+        d = D(nm.definition)
+        lines.append((_dot(nm.symbol), names.rewrite(d)))
+    for nm in qnames:
+        lines.append((_ddot(nm.symbol), names.rewrite(D(dict(lines)[_dot(nm.symbol)]))))
+    drift = []
+    for out, r in zip(fa.family.outputs, fa.relative_degrees, strict=True):
+        h = names.rewrite(out.expr)
+        for _ in range(r - 1):
+            h = D(h)
+        drift.append(names.rewrite(D(h)))
+    return lines, drift, names
+
+
+def family_report(rp: Report, fa) -> dict:
+    mdl, fam = rp.model, fa.family
+    names = Names(mdl, mdl.report_names + fam.report_names)
+    tex = rp.tex
+    speeds = ([s for s in mdl.eta if s.name in fam.speeds] if fam.speeds else list(mdl.eta))
+    out = {"name": fam.name, "meaning": fam.meaning, "paper": fam.paper,
+           "constants": [(tex_name(v.name, mdl), v.unit, v.meaning) for v in fam.constants],
+           "names": [(rows(nm.tex, pieces(nm.definition, rp.printer)), nm.meaning)
+                     for nm in fam.report_names],
+           "outputs": [(rp.equation(tex_name(o.name, mdl), o.expr, names), o.meaning, o.paper, r)
+                       for o, r in zip(fam.outputs, fa.relative_degrees, strict=True)]}
+    out["lower"] = [rp.equation(tex_name(n, mdl), e, names, grouped=True)
+                    for n, e in fa.lower_derivatives if n.endswith("_dot")]
+    Phi = fa.decoupling
+    block = task_blocks(mdl, Phi)
+    out["block"] = None
+    if block is not None:
+        R, J = block
+        out["block"] = {"R": rp.matrix(R), "J": rp.shown("J", J, names)}
+    out["phi"] = rp.shown(r"\Phi", Phi, names)
+    chain = chain_drift(rp, fa, names) if fam.report_names else None
+    if chain is not None:
+        lines, drift, cnames = chain
+        out["chain"] = [rp.equation(tex(s), e, cnames, grouped=True) for s, e in lines]
+        out["drift"] = rp.entries(r"\delta", sp.Matrix(drift), cnames, grouped=True)
+    else:
+        out["chain"] = []
+        out["drift"] = rp.entries(r"\delta", fa.drift, names, grouped=True)
+    out["det"] = rp.equation(r"\det\Phi", sp.factor(names.rewrite(fa.det)), names)
+    out["factors"] = []
+    out["never"] = []
+    for f in fa.factors:
+        if f.kind == "never":
+            out["never"].append(tex(f.factor))
+            continue
+        fr = names.rewrite(f.factor)
+        cond = {"state": "the states where it vanishes",
+                "parameter": "a parameter value",
+                "pole": r"a pole: $\Phi$ is undefined where it vanishes"}[f.kind]
+        if f.kind == "parameter":
+            sols = [f"{tex(s)} = {tex(v)}" for s in sorted(f.factor.free_symbols,
+                                                           key=sp.default_sort_key)
+                    for v in sp.solve(f.factor, s)]
+            lhs = r" \ \text{or}\ ".join(sols)
+            out["factors"].append({"rows": [lhs], "kind": f.kind, "what": cond})
+        else:
+            out["factors"].append({"rows": texmath.zero_rows(pieces(fr, rp.printer)),
+                                   "kind": f.kind, "what": cond})
+    out["special"] = [(label, tex(names.rewrite(d))) for label, d in fa.special_cases]
+    zd = fa.zero_dynamics
+    out["zero"] = None if zd is None else {
+        "dim": zd["dimension"], "form": zd["form"],
+        "eta": None if zd["eta"] is None else tex(zd["eta"].T)}
+    return out
+
+
+def task_blocks(model: Model, Phi: sp.Matrix):
+    """R(phi) and the heading-free J with Phi = R J, R = diag(R(phi), ...) (paper 001 eq. 4,
+    7, 13), when every 2-row block of Phi rotates with the platform; else None."""
+    psi = model.frame_angle
+    if psi is None or Phi.rows % 2 or model.abbreviations:
+        return None
+    c, s = sp.cos(psi), sp.sin(psi)
+    R2 = sp.Matrix([[c, -s], [s, c]])
+    R = sp.diag(*([R2] * (Phi.rows // 2)))
+    J = (R.T * Phi).applyfunc(lambda e: sp.trigsimp(sp.expand(sp.expand_trig(e))))
+    if J.has(psi):
+        return None
+    return R2, J
+
+
+def report(dv: Derivation, agreement: list[dict]) -> dict:
+    """Flat data for equations.tex, grouped by section; ``agreement`` from paper.check."""
+    rp = Report(dv)
+    mdl, tex, names = rp.model, rp.tex, rp.names
+    var = lambda vs: [(tex_name(v.name, mdl), v.unit, v.meaning) for v in vs]  # noqa: E731
+    fams = [family_report(rp, fa) for fa in dv.families]
+    qd = sp.Matrix(mdl.qd)
+    Mq = rp.shown("M", dv.M, names, grouped=True, symmetric=True, speeds=[])
+    data = {
+        "coordinates": var(mdl.coordinates), "speeds": var(mdl.speeds),
+        "inputs": var(mdl.inputs),
+        "params": [(tex_name(p.name, mdl), p.default, p.unit, p.meaning) for p in mdl.params],
+        "abbreviations": [rows(tex_name(s.name, mdl), pieces(v, rp.printer))
+                          for s, v in mdl.abbreviations],
+        "names": [(rows(nm.tex, pieces(nm.definition, rp.printer)), nm.meaning)
+                  for nm in mdl.report_names],
+        "A": rp.shown("A(q)", dv.A), "S": rp.shown("S(q)", dv.S),
+        "gram_det": rp.equation(r"\det(S^{T} S)", sp.factor(dv.gram_det)),
+        "M": Mq,
+        "V": rp.entries("V", dv.V, names, grouped=True, speeds=list(qd)),
+        "E": rp.shown("E(q)", dv.E),
+        "M_red": rp.shown("M'", dv.M_red, names, grouped=True, symmetric=True, speeds=[]),
+        "M_red_matrix": rp.matrix(dv.M_red),
+        "V_red": rp.entries("V'", dv.V_red, names, grouped=True),
+        "E_red": rp.shown("S^{T} E", dv.E_red),
+        "energy": rp.equation("T", dv.kinetic_energy, names, grouped=True),
         "families": fams,
+        "agreement": [paper.tex_row(row, rp) for row in agreement],
+        "agreement_counts": paper.counts(agreement),
+        "summary": mdl.summary,
     }
+    data["lines"] = {
+        "M'": data["M_red"]["lines"], "V'": data["V_red"]["lines"],
+        "T": len(data["energy"]),
+        **{f"drift {f['name']}": f["drift"]["lines"] + sum(len(r) for r in f["chain"])
+           for f in fams}}
+    data["longest"] = {k: v for k, v in longest(data).items()}
+    return data
+
+
+def longest(data) -> dict:
+    """Display lines of the longest single equation of M', V', drifts and T."""
+    def mx(eqs):
+        return max((len(r) for r in eqs), default=0)
+    out = {"M'": mx(data["M_red"]["rows"]) or 1, "V'": mx(data["V_red"]["rows"]),
+           "T": len(data["energy"])}
+    for f in data["families"]:
+        out[f"drift {f['name']}"] = max(mx(f["drift"]["rows"]), mx(f["chain"]))
+    return out

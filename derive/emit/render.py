@@ -17,7 +17,7 @@ import sympy as sp
 
 import derive
 from derive.derivation import Derivation
-from derive.emit import latex
+from derive.emit import latex, paper
 from derive.emit.kernels import OPS, KernelSpec, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
 
@@ -35,21 +35,11 @@ def tex_text(value) -> str:
     return "".join(TEX_SPECIAL.get(ch, ch) for ch in str(value))
 
 
-def tex_math(formula: str) -> str:
-    """Inline math; a formula with an unbreakable fraction at its top level is fitted to the
-    line (\\fitline), the rest may break at + and -."""
-    rhs = formula.split(" = ", 1)[-1].lstrip("- ")
-    if rhs.startswith(r"\frac"):
-        return rf"\fitline{{${formula}$}}"
-    return f"${formula}$"
-
-
 def environment() -> jinja2.Environment:
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES),
                              undefined=jinja2.StrictUndefined, trim_blocks=True,
                              lstrip_blocks=True, keep_trailing_newline=True)
     env.filters["tex"] = tex_text
-    env.filters["math"] = tex_math
     return env
 
 
@@ -160,7 +150,8 @@ def _solve_code(n: int, cols: int, printer) -> dict:
                               for i in range(n) for j in range(cols)]}
 
 
-def manifest(dv: Derivation, specs: list[KernelSpec], digest: str) -> dict:
+def manifest(dv: Derivation, specs: list[KernelSpec], digest: str,
+             agreement: list[dict] | None = None) -> dict:
     mdl = dv.model
     return {
         "model": mdl.name,
@@ -193,6 +184,7 @@ def manifest(dv: Derivation, specs: list[KernelSpec], digest: str) -> dict:
                     for s in specs],
         "inputs_hash": digest,
         "sympy": sp.__version__,
+        "paper_agreement": paper.manifest_rows(agreement or []),
     }
 
 
@@ -201,14 +193,15 @@ def render_model(dv: Derivation, digest: str) -> dict[str, str]:
     env = environment()
     specs = kernel_specs(dv)
     name = dv.model.name
-    man = manifest(dv, specs, digest)
+    agreement = paper.check(dv)
+    man = manifest(dv, specs, digest, agreement)
     cses = [cse_kernel(s, dv) for s in specs]
     py, single, c = ([kernel_code(s, cse, printer) for s, cse in zip(specs, cses, strict=True)]
                      for printer in (numpy_code, math_code, c_code))
     context = {"model": dv.model, "manifest": man, "kernels": py, "c_kernels": c,
                "single_kernels": single,
                "manifest_json": json.dumps(man, indent=2, sort_keys=True),
-               "report": latex.report(dv)}
+               "report": latex.report(dv, agreement)}
     files = {}
     for template, out in (("kernels.py.jinja", "kernels.py"), ("__init__.py.jinja", "__init__.py"),
                           ("kernels.c.jinja", "kernels.c"), ("kernels.h.jinja", "kernels.h"),

@@ -21,21 +21,23 @@ first two inputs are the forces at F along and across the platform axis) and the
 
 Constraint (eq. 8): x_F' sin phi - y_F' cos phi + l phi' = 0 (no side slip of the rear axle).
 
-Bodies (eq. 17 as for the DDMM, wheels massless): platform (m0, J0) with its centre of mass d0
-ahead of G, upper arm (m1, J1) and forearm (m2, J2) with centres lc1, lc2 along the links.
+Bodies (eq. 17 as for the DDMM, wheels massless): platform (m0, J0) with its centre of mass at
+G (optional offset d0), upper arm (m1, J1) and forearm (m2, J2) with centres lc1, lc2 along the links.
 
 Outputs: the task x = [x_F, y_F, x_E, y_E] (eq. 13), whose decoupling matrix is J_c and
 det J_c (eq. 15) vanishes when the arm is stretched or folded.
 
-Geometry reading: the arm and platform are those of the DDMM (derive/models/ddmm.py): l1 =
-0.30 m, l2 = 0.35 m, lc1 = 0.15 m, lc2 = 0.175 m from the uniform-rod inertias of Table 1;
-Fig. 2 shows no legible distance from F to the rear axle, so l = 0.30 m as on the DDMM (the
-same 0.5 m x 0.3 m plate, centre d0 = 0.12 m ahead of G); front wheel radius r = 0.10 m.
+Geometry reading: the arm and platform are those of the DDMM (derive/models/ddmm.py): Fig. 2
+lists l1 = 0.30, l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of mass is the
+rear axle centre G (d0 = 0 by default, as eq. 17 for the DDMM). Fig. 2 shows no legible
+distance from F to the rear axle, so l = 0.30 m as on the DDMM; front wheel radius r = 0.10 m.
 """
 
 import sympy as sp
 
 from derive.models.planar_arm import (
+    ANGLE_LABELS,
+    ARM_JACOBIAN,
     ARM_PARAMS,
     BODIES,
     CONFIGURATIONS,
@@ -45,17 +47,54 @@ from derive.models.planar_arm import (
     JOINT_TORQUES,
     NO_SIDE_SLIP,
     PLATFORM_COM,
+    REPORT_NAMES,
+    TEX_NAMES,
+    J11,
+    J12,
+    J21,
+    J22,
     c,
     l,
+    l1,
+    l2,
     phi,
+    phid,
     s,
+    th2,
     task,
     x_F,
     xFd,
     y_F,
     yFd,
 )
-from derive.spec import Model, Output, OutputFamily, Param, Var
+from derive.spec import Model, Output, OutputFamily, PaperStatement, Param, Var
+
+r = sp.Symbol("r", real=True)
+omega, gamma = sp.symbols("omega gamma", real=True)
+# What paper 001 prints for the CLMM, checked by derive/emit/paper.py.
+_Jc = sp.Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [1, J11 / l, J11, J12],
+                 [0, 1 + J21 / l, J21, J22]]).subs(ARM_JACOBIAN)
+PAPER = (
+    PaperStatement("001", "8", "constraints",
+                   sp.Matrix([xFd * s - yFd * c + l * phid])),
+    PaperStatement("001", "9", "qdot[0:3,0:1]",
+                   sp.Matrix([omega * r * sp.cos(phi + gamma), omega * r * sp.sin(phi + gamma),
+                              omega * r / l * sp.sin(gamma)]),
+                   "with eq. (11)'s speeds u1 = omega r cos(gamma), u2 = omega r sin(gamma)",
+                   subs=(("u1", omega * r * sp.cos(gamma)), ("u2", omega * r * sp.sin(gamma)))),
+    PaperStatement("001", "10", "qdot", None,
+                   "the map from (omega, gamma') has a zero gamma' column; the model uses "
+                   "eq. (11)'s speeds, so (10) is (9) in matrix form and not a separate result"),
+    PaperStatement("001", "11", "family:platform:decoupling",
+                   sp.Matrix([[c, -s], [s, c]]), "[x_F', y_F'] = R(phi) [u1, u2]"),
+    PaperStatement("001", "12", "family:task:J[2:4,0:4]", _Jc[2:4, :],
+                   "E' in the platform frame with phi' = u2/l (eq. 9c); our reading of the "
+                   "garbled matrix"),
+    PaperStatement("001", "13", "family:task:J", _Jc, "x' = R J_c w"),
+    PaperStatement("001", "15", "family:task:det", l1 * l2 * r**2 * sp.sin(th2),
+                   "the OCR reads det J_c = l1 l2 r^2 sin(th2): the paper's speeds carry the "
+                   "wheel radius; the model's u1, u2 are velocities of F, so no r^2"),
+)
 
 MODEL = Model(
     name="clmm",
@@ -99,6 +138,17 @@ MODEL = Model(
                      task("eq. (12)-(13)"), paper="eq. (13), (15)"),
     ),
     conventions="Speeds w = [u1, u2, th1', th2'] are eq. (11)'s platform-frame velocity of F; "
-                "omega r = hypot(u1, u2), gamma = atan2(u2, u1).",
+                "omega r = hypot(u1, u2), gamma = atan2(u2, u1). Geometry (Fig. 2): l1 = 0.30, "
+                "l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of mass is the "
+                "rear axle centre G, d0 = 0 by default.",
     configurations=CONFIGURATIONS,
+    tex_names=TEX_NAMES,
+    angle_labels=ANGLE_LABELS,
+    report_names=REPORT_NAMES,
+    paper=PAPER,
+    summary="A car-like (tricycle) platform whose front wheel at F drives and steers, with a "
+            "planar two-link arm mounted at F, a distance l ahead of the rear axle centre G "
+            "(paper 001, section 2.2). One nonholonomic constraint (no side slip of the rear "
+            "axle); the speeds are eq. (11)'s platform-frame velocity of F and the joint "
+            "rates. Output: the task x = [x_F, y_F, x_E, y_E], decoupling matrix J_c (eq. 13).",
 )

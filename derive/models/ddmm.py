@@ -17,27 +17,29 @@ theta_{r,l}' = (x_F' cos phi + y_F' sin phi)/r +- b phi' / (2 r), which gives E 
 Constraint (eq. 2, 16): x_F' sin phi - y_F' cos phi + l phi' = 0 (no side slip at G).
 
 Bodies (eq. 17; wheels and casters massless as in the paper): the platform (m0, J0) with its
-centre of mass d0 ahead of G; link 1 (m1, J1) and link 2 (m2, J2), their centres of mass lc1,
+centre of mass at G (d0 = 0; d0 is an optional offset ahead of G); link 1 (m1, J1) and link 2 (m2, J2), their centres of mass lc1,
 lc2 along the links from their joints. Body velocities are taken in the platform frame.
 
 Outputs: the task x = [x_F, y_F, x_E, y_E] (eq. 7), with the operational-space terms of
 eq. (24); the engine's Phi is J = dh/dq S, eq. (7), and det J (eq. 14) with its singular set
 (arm stretched or folded, and l = 0, the special case of eq. 4).
 
-Geometry reading (the figure labels of Fig. 1 are illegible; paper notes in
-shared/papers/README.md): J1 = 0.030 = m1 l1^2/12 and J2 = 0.036 = m2 l2^2/12 pin the links
-as uniform rods l1 = 0.30 m, l2 = 0.35 m (0.3513), centres at the midpoints lc1 = 0.15 m (also
-a legible label), lc2 = 0.175 m. The platform column of Fig. 1 reads 0.30 m next to b = 0.30 m
-and r = 0.10 m: that is l (axle to F). J0 = 1.417 = m0 (0.5^2 + 0.3^2)/12 is a uniform
-0.5 m x 0.3 m plate; the remaining legible 0.12 m is read as its centre d0 ahead of the axle
-(so the plate spans -0.13 m .. 0.37 m along the axis and F at 0.30 m lies on it). Reach:
-|l1 - l2| = 0.05 m <= |E - F| <= l1 + l2 = 0.65 m; the paper's initial posture puts E at
-0.640 m from F and its final E - F = (-0.1, 0.1) m at 0.141 m (tests/manipulators).
+Geometry reading (paper 001 Fig. 1 and the notes in shared/papers/README.md): Fig. 1 prints
+l1 = 0.30, l = 0.30, l_c1 = 0.15, b = 0.30, l2 = 0.35, r = 0.10, l_c2 = 0.12 m (the OCR
+`l,,=0.12m` has the two-letter subscript of a centre of mass, as Fig. 2's list l1, l_c1, l2,
+l_c2 = 0.30, 0.15, 0.35, 0.12 m shows). The platform's centre of mass is the axle centre G
+(eq. 17 uses v_G): d0 = 0 by default, an optional parameter otherwise. (Before issue 11 the
+model read 0.12 m as d0 and took l_c2 = 0.175 m from a uniform-rod reading of J2; the
+paper's text supports the reading above.) Reach: |l1 - l2| = 0.05 m <= |E - F| <= l1 + l2 =
+0.65 m; the paper's initial posture puts E at 0.640 m from F and its final E - F = (-0.1,
+0.1) m at 0.141 m (tests/manipulators).
 """
 
 import sympy as sp
 
 from derive.models.planar_arm import (
+    ANGLE_LABELS,
+    ARM_JACOBIAN,
     ARM_PARAMS,
     BODIES,
     CONFIGURATIONS,
@@ -47,14 +49,26 @@ from derive.models.planar_arm import (
     JOINT_TORQUES,
     NO_SIDE_SLIP,
     PLATFORM_COM,
+    REPORT_NAMES,
+    TEX_NAMES,
+    J11,
+    J12,
+    J21,
+    J22,
     l,
+    l1,
+    l2,
     phi,
     phid,
+    platform_energy,
     task,
+    th2,
+    x_F,
     xFd,
+    y_F,
     yFd,
 )
-from derive.spec import Model, OutputFamily, Param, Var
+from derive.spec import Model, OutputFamily, PaperStatement, Param, Var
 
 b, r = sp.symbols("b r", real=True)
 
@@ -63,6 +77,63 @@ forward = (xFd * sp.cos(phi) + yFd * sp.sin(phi)) / r
 theta_l_rate = forward - b * phid / (2 * r)
 theta_r_rate = forward + b * phid / (2 * r)
 TASK = task("eq. (5)-(7)")
+
+# What paper 001 prints for the DDMM, checked by derive/emit/paper.py.
+_c, _s = sp.cos(phi), sp.sin(phi)
+_P = sp.Matrix([[r / 2, r / 2], [-l * r / b, l * r / b]])  # eq. (4), platform frame
+_J = sp.Matrix([[r / 2, r / 2, 0, 0], [-l * r / b, l * r / b, 0, 0],
+                [r / 2 - J11 * r / b, r / 2 + J11 * r / b, J11, J12],
+                [-(l + J21) * r / b, (l + J21) * r / b, J21, J22]]).subs(ARM_JACOBIAN)
+_S = sp.Matrix([[r / 2 * _c + l * r / b * _s, r / 2 * _c - l * r / b * _s, 0, 0],
+                [r / 2 * _s - l * r / b * _c, r / 2 * _s + l * r / b * _c, 0, 0],
+                [-r / b, r / b, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+_vG = (xFd + l * _s * phid, yFd - l * _c * phid)  # G = F - l (cos phi, sin phi)
+_tl, _tr = sp.symbols("theta_l_dot theta_r_dot", real=True)
+PAPER = (
+    PaperStatement("001", "1", "constraints", sp.Matrix([_vG[0] * _s - _vG[1] * _c]),
+                   "no side slip at G, x_G' sin phi - y_G' cos phi = 0, with G = F - l u"),
+    PaperStatement("001", "2", "constraints", sp.Matrix([xFd * _s - yFd * _c + l * phid])),
+    PaperStatement("001", "3", "S[0:3,0:2]", _S[0:3, 0:2],
+                   "[x_F', y_F', phi'] from the wheel rates [theta_l', theta_r']"),
+    PaperStatement("001", "4", "family:platform:decoupling",
+                   sp.Matrix([[_c, -_s], [_s, _c]]) * _P, "R(phi) times the platform matrix"),
+    PaperStatement("001", "5", "family:task:J[2:4,2:4]",
+                   sp.Matrix([[J11, J12], [J21, J22]]).subs(ARM_JACOBIAN),
+                   "the joint-rate block of E' in the platform frame; the phi' term of (5) "
+                   "enters the wheel columns of (7)"),
+    PaperStatement("001", "6", "family:task:J[2:4,2:4]",
+                   sp.Matrix([[J11, J12], [J21, J22]]).subs(ARM_JACOBIAN),
+                   "J11 = -l1 s1 - l2 s12, J12 = -l2 s12, J21 = l1 c1 + l2 c12, J22 = l2 c12"),
+    PaperStatement("001", "7", "family:task:J", _J,
+                   "x' = R J v; rows in the model's order [x_F, y_F, x_E, y_E] (the OCR "
+                   "prints the E rows first)"),
+    PaperStatement("001", "14", "family:task:det", l1 * l2 * l * r**2 * sp.sin(th2),
+                   "the OCR reads det J = l l1 l2 r^2 sin(th2); J's wheel columns carry r/b "
+                   "twice and r/2 twice, so det J has a 1/b the OCR omits"),
+    PaperStatement("001", "16", "A", sp.Matrix([[_s, -_c, l, 0, 0]])),
+    PaperStatement("001", "17", "energy_q", platform_energy(_vG),
+                   "T with v_G (the platform's centre of mass at G): compared at d0 = 0",
+                   subs=(("d0", sp.Integer(0)),)),
+    PaperStatement("001", "18", "qdot", None,
+                   "Lagrange's equations with multipliers: the engine forms M and V of (19) "
+                   "directly (Christoffel form), with no intermediate to compare"),
+    PaperStatement("001", "19", "E", (5, 4),
+                   "M q'' + V = E tau - A^T lambda with M 5x5 and E 5x4; no entries printed",
+                   relation="shape"),
+    PaperStatement("001", "20", "speeds", sp.Matrix([_tl, _tr, sp.Symbol("th1_dot", real=True),
+                                                     sp.Symbol("th2_dot", real=True)]),
+                   "v = [theta_l', theta_r', th1', th2']"),
+    PaperStatement("001", "21", "S", _S),
+    PaperStatement("001", "21", "gram_det", (1 + l**2) * r**2 / b**2,
+                   "det(S^T S) as printed; the derived r^4 (1 + l^2)/b^2 (every entry of the "
+                   "wheel columns carries r, so the 2x2 wheel block's Gram determinant has r^4)"),
+    PaperStatement("001", "22", "V_red", "V_red_christoffel",
+                   "S^T (M S v' + M S' v + V) = S^T E tau: V' against S^T (M S' v + V)"),
+    PaperStatement("001", "23", "E_red", sp.eye(4), "E' = S^T E = I"),
+    PaperStatement("001", "24", "qdot", None,
+                   "operational space Mbar = J^-T M' J^-1, Vbar: emitted as kernels only "
+                   "(their closed forms carry 1/det J and are not printed)"),
+)
 
 MODEL = Model(
     name="ddmm",
@@ -104,10 +175,22 @@ MODEL = Model(
                      paper="eq. (3)-(4)", speeds=("theta_l_dot", "theta_r_dot"),
                      special_cases=(("l = 0 (eq. 4)", {"l": 0.0}),)),
         OutputFamily("task", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]",
-                     TASK, paper="eq. (7), (14), (24)-(27)", operational_space=True,
+                     TASK, paper="eq. (7), (14); (24) as kernels", operational_space=True,
                      special_cases=(("l = 0 (eq. 4)", {"l": 0.0}),)),
     ),
     conventions="Wheels ordered [left, right]; b is the FULL wheel track, "
-                "phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3).",
+                "phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3). Geometry (Fig. 1): "
+                "l1 = 0.30, l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of "
+                "mass is the axle centre G (eq. 17), d0 = 0 by default.",
     configurations=CONFIGURATIONS,
+    tex_names=TEX_NAMES,
+    angle_labels=ANGLE_LABELS,
+    report_names=REPORT_NAMES,
+    paper=PAPER,
+    summary="A differential-drive platform (two driven wheels on one axle, casters ignored) "
+            "carrying a planar two-link arm mounted at F, a distance l ahead of the axle "
+            "centre G (paper 001, section 2.1 and 4). One nonholonomic constraint (no side "
+            "slip at G) leaves four speeds: the two wheel rates and the two joint rates. "
+            "Output: the task x = [x_F, y_F, x_E, y_E] of the mount point and the end "
+            "effector, whose decoupling matrix is the system Jacobian J of eq. (7).",
 )

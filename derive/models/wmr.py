@@ -25,7 +25,17 @@ a1, a2 computed by the runtime from the path direction and held constant over a 
 
 import sympy as sp
 
-from derive.spec import Body, Model, Output, OutputFamily, Param, Var, rate
+from derive.spec import (
+    Body,
+    Model,
+    Output,
+    OutputFamily,
+    PaperStatement,
+    Param,
+    ReportName,
+    Var,
+    rate,
+)
 
 x0, y0, th_r, th_l = sp.symbols("x0 y0 theta_r theta_l", real=True)
 m_c, m_w, I_c, I_w, I_m, d, b, r, L = sp.symbols("m_c m_w I_c I_w I_m d b r L", real=True)
@@ -51,10 +61,113 @@ LINE = (Var("A", "1", "line coefficient A"), Var("B", "1", "line coefficient B")
 DIRECTION = (Var("a1", "1", "alignment weight a1 in [a1_min, 1], eq. (30)"),
              Var("a2", "1", "turning side a2 = +-1, eq. (31)"))
 
+# Report names (paper 000's abbreviations): c = r/(2b); the look-ahead point's offset from the
+# circle centre and its distance d_k (eq. 18); alpha, beta of the singularity study (eq. 32-36),
+# our reading: beta = d_k (xi . u) with xi the counter-clockwise tangent, alpha = -(e . u).
+C_NAME = ReportName("c", "c", r / (2 * b), "wheel radius over the wheel track (eq. 3)", "r")
+ex, ey, dk, alpha, beta = sp.symbols("e_x e_y d_k alpha beta", real=True)
+CIRCLE_NAMES = (
+    ReportName("e_x", "e_x", x0 + L * sp.cos(phi) - xf, "x_L - x_f", "x0"),
+    ReportName("e_y", "e_y", y0 + L * sp.sin(phi) - yf, "y_L - y_f", "y0"),
+    ReportName("d_k", "d_k", sp.sqrt(ex**2 + ey**2), "distance of P_L from the centre (eq. 18)"),
+)
+ALPHA_BETA = (
+    ReportName("alpha", r"\alpha", -(ex * sp.cos(phi) + ey * sp.sin(phi)),
+               "component of P_f - P_L along the heading", "e_x"),
+    ReportName("beta", r"\beta", ex * sp.sin(phi) - ey * sp.cos(phi),
+               "d_k (xi . u), xi the counter-clockwise tangent", "e_y"),
+)
+
 y_circle = Output("y1", circle_distance, "look-ahead distance to the circle", "eq. (14)")
 y_line = Output("y1", line_distance, "signed look-ahead distance to the line", "eq. (25)")
 y_speed = Output("y2", forward_speed, "forward speed of the axle centre", "eq. (17)")
 y_modified = Output("y2", modified_speed, "direction-aware speed output", "eq. (29)")
+
+# What paper 000 prints (OCR readings in shared/papers/README.md), checked by derive/emit/paper.py.
+_cb = c * b
+_S = sp.Matrix([[_cb * sp.cos(phi)] * 2, [_cb * sp.sin(phi)] * 2, [1, 0], [0, 1]])
+_xL, _yL = x0 + L * sp.cos(phi), y0 + L * sp.sin(phi)
+_Jh = sp.Matrix([[(_xL - xf) / dk, (_yL - yf) / dk,
+                  (-L * c * (x0 - xf) * sp.sin(phi) + L * c * (y0 - yf) * sp.cos(phi)) / dk,
+                  (L * c * (x0 - xf) * sp.sin(phi) - L * c * (y0 - yf) * sp.cos(phi)) / dk]])
+_NOT_DERIVED = "derived quantities only: the controller and the runtime hold this"
+PAPER = (
+    PaperStatement("000", "1", "coordinates", sp.Matrix([x0, y0, th_r, th_l])),
+    PaperStatement("000", "2", "constraints[0:1,0:1]",
+                   sp.Matrix([xd * sp.sin(phi) - yd * sp.cos(phi)]),
+                   "the paper's sign; A's first row (eq. 4) is its negative",
+                   relation="proportional", scale=sp.Integer(-1)),
+    PaperStatement("000", "3", "constraints[1:2,0:1]",
+                   sp.Matrix([xd * sp.cos(phi) + yd * sp.sin(phi) - _cb * (thrd + thld)]),
+                   "written as lhs - rhs; A's second row is its negative",
+                   relation="proportional", scale=sp.Integer(-1)),
+    PaperStatement("000", "4", "A", sp.Matrix([[-sp.sin(phi), sp.cos(phi), 0, 0],
+                                               [-sp.cos(phi), -sp.sin(phi), _cb, _cb]])),
+    PaperStatement("000", "5", "M", (4, 4),
+                   "M q'' + V = E tau - A^T lambda; the paper prints no entries of M, V, E: "
+                   "the shape is compared", relation="shape"),
+    PaperStatement("000", "6", "S", _S),
+    PaperStatement("000", "7", "speeds", sp.Matrix([thrd, thld]), "eta = [theta_r', theta_l']"),
+    PaperStatement("000", "8", "qdot", None,
+                   "q'' = S' eta + S eta' is used inside V' (eq. 9); S' is not printed"),
+    PaperStatement("000", "9", "E_red", sp.eye(2), "S^T E = I: the torques act on the wheels"),
+    PaperStatement("000", "9", "V_red", "V_red_christoffel",
+                   "V' = S^T M S' eta + S^T V against the Christoffel route"),
+    PaperStatement("000", "10", "qdot", None, "state x = [q; eta]: a definition"),
+    PaperStatement("000", "11", "qdot", None,
+                   "x' = f(x) + g(x) tau: printed in section 4 from S, M', V', no new expression"),
+    PaperStatement("000", "12", "qdot", None,
+                   "feedback tau = M' u + V': emitted as the torque kernel"),
+    PaperStatement("000", "13", "qdot", None, "x' = [S eta; u]: the linearized system used by "
+                   "the output analysis"),
+    PaperStatement("000", "14", "family:circle:outputs[0:1,0:1]",
+                   sp.Matrix([sp.sqrt((_xL - xf) ** 2 + (_yL - yf) ** 2) - R])),
+    PaperStatement("000", "15", "family:lookahead:outputs[0:1,0:1]", sp.Matrix([_xL])),
+    PaperStatement("000", "16", "family:lookahead:outputs[1:2,0:1]", sp.Matrix([_yL])),
+    PaperStatement("000", "17", "family:circle:outputs[1:2,0:1]",
+                   sp.Matrix([_cb * (thrd + thld)]),
+                   "y2 = x0' cos phi + y0' sin phi = c b (eta1 + eta2)"),
+    PaperStatement("000", "18", "family:circle:jacobian[0:1,0:4]", _Jh,
+                   "J_h = dh1/dq; the OCR writes x0 - xf where x_L - x_f would be expected in "
+                   "the last two entries, which is the same expression"),
+    PaperStatement("000", "19", "qdot", None, "v1 = -k1 y1' - k2 y1: " + _NOT_DERIVED),
+    PaperStatement("000", "20", "qdot", None, "v2 = y2d' - k3 (y2 - y2d): " + _NOT_DERIVED),
+    PaperStatement("000", "21", "family:circle:decoupling",
+                   sp.Matrix.vstack(_Jh * _S, sp.Matrix([[_cb, _cb]])),
+                   "Phi = [J_h S; c b, c b] (the printed matrix is illegible; this is its "
+                   "reading from eq. 17-18)"),
+    PaperStatement("000", "22", "family:circle:det",
+                   (y0 - yf) * sp.cos(phi) - (x0 - xf) * sp.sin(phi),
+                   "the factor in front is illegible in the OCR; the derived one is 2 L b c^2/d_k",
+                   relation="proportional", scale=2 * L * b * c**2 / dk),
+    PaperStatement("000", "23-24", "family:circle:special:0", sp.Integer(0),
+                   "L = 0 (axle centre as output point): Phi singular for every state"),
+    PaperStatement("000", "25", "family:line:outputs[0:1,0:1]",
+                   sp.Matrix([(A * _xL + B * _yL + C) / sp.sqrt(A**2 + B**2)])),
+    PaperStatement("000", "26", "family:line:outputs[1:2,0:1]", sp.Matrix([_cb * (thrd + thld)])),
+    PaperStatement("000", "27", "family:circle:det",
+                   (x0 - xf) * sp.sin(phi) - (y0 - yf) * sp.cos(phi),
+                   "singular set of the circle output", relation="factor"),
+    PaperStatement("000", "28", "family:line:det", B * sp.cos(phi) - A * sp.sin(phi),
+                   "singular set of the line output", relation="factor"),
+    PaperStatement("000", "29", "family:circle_modified:outputs[1:2,0:1]",
+                   sp.Matrix([a1 * _cb * (thrd + thld) + a2 * (1 - a1) * _cb * (thrd - thld)]),
+                   "the last factor (eta1 - eta2) is uncertain in the OCR"),
+    PaperStatement("000", "30", "qdot", None,
+                   "a1 = (1 + xi . u)/2: computed by the runtime from the path direction"),
+    PaperStatement("000", "31", "qdot", None, "a2 = sign((xi x u) . k): computed by the runtime"),
+    *(PaperStatement("000", k, "qdot", None,
+                     "illegible in the OCR (the singularity study of the modified output); "
+                     "its det Phi is derived in the circle_modified section")
+      for k in ("32", "33", "34", "35", "36a")),
+    PaperStatement("000", "36b", "family:circle_modified:det",
+                   beta**2 + (dk + alpha) * beta - dk * alpha,
+                   "singular condition for a2 = 1 with a1 = (1 + beta/d_k)/2 (eq. 30): the "
+                   "derived factor is L beta^2 + (L d_k + b alpha) beta - b d_k alpha, which is "
+                   "b times the printed one only when L = b",
+                   relation="factor", scale=b,
+                   subs=(("a2", sp.Integer(1)), ("a1", (1 + beta / dk) / 2))),
+)
 
 MODEL = Model(
     name="wmr",
@@ -107,15 +220,26 @@ MODEL = Model(
                      paper="eq. (15)-(16)", special_cases=(("L = 0", {"L": 0.0}),)),
         OutputFamily("circle", "distance to a circle and forward speed", (y_circle, y_speed),
                      CIRCLE, paper="eq. (14), (17)-(22), (27)",
-                     special_cases=(("L = 0 (eq. 23-24)", {"L": 0.0}),)),
+                     special_cases=(("L = 0 (eq. 23-24)", {"L": 0.0}),),
+                     report_names=CIRCLE_NAMES),
         OutputFamily("line", "distance to a straight line and forward speed", (y_line, y_speed),
                      LINE, paper="eq. (25)-(26), (28)",
                      special_cases=(("L = 0", {"L": 0.0}),)),
         OutputFamily("circle_modified", "distance to a circle and modified speed",
-                     (y_circle, y_modified), CIRCLE + DIRECTION, paper="eq. (14), (29)-(36)"),
+                     (y_circle, y_modified), CIRCLE + DIRECTION, paper="eq. (14), (29), (36b)",
+                     report_names=CIRCLE_NAMES + ALPHA_BETA),
         OutputFamily("line_modified", "distance to a line and modified speed",
                      (y_line, y_modified), LINE + DIRECTION, paper="eq. (25), (29)-(36)"),
     ),
     conventions="Wheels ordered [right, left]; b is half the wheel track, c = r/(2b).",
     configurations={"origin": (0.0, 0.0, 0.0, 0.0)},
+    tex_names={"xf": "x_f", "yf": "y_f", "xL": "x_L", "yL": "y_L"},
+    angle_labels={"phi": r"\phi"},
+    report_names=(C_NAME,),
+    paper=PAPER,
+    summary="A differential-drive platform (paper 000, after Sarkar, Yun and Kumar): two driven "
+            "wheels on one axle, the platform's centre of mass a distance d ahead of the axle, "
+            "two nonholonomic constraints (no side slip, rolling). Outputs: a look-ahead point "
+            "L ahead of the axle, its distance to a circle or a line, and the forward speed or "
+            "the direction-aware modified speed.",
 )

@@ -1,0 +1,237 @@
+"""Agreement with the papers: each ``PaperStatement`` of a model checked against the derivation.
+
+For a statement the derived quantity (``QUANTITIES``, optionally sliced ``S[0:3,0:2]``) is
+mapped to the paper's conventions (``subs``) and written in the report names; then
+    equal:         derived - printed == 0
+    proportional:  derived - scale printed == 0 (else the ratio, or the difference)
+    factor:        printed is, up to a nonzero constant, a factor of the derived quantity
+    shape:         the derived matrix has the printed shape
+Zero is decided exactly (sp.simplify) for small expressions and, for the large ones (V'
+against S^T (M S' eta + V)), at 6 random points to 1e-9 relative; the row records which.
+Status: "agrees", "differs" (with the ratio or difference, simplified), "not derived".
+"""
+
+from __future__ import annotations
+
+import random
+import re
+
+import sympy as sp
+
+from derive.derivation import Derivation
+from derive.mechanics.reduced import null_space_rate
+from derive.spec import PaperStatement
+
+STATUSES = ("agrees", "differs", "not derived")
+EXACT_LIMIT = 400  # count_ops above which zero is decided numerically
+_SLICE = re.compile(r"^(.*)\[(\d+):(\d+),(\d+):(\d+)\]$")
+
+
+def _family(dv: Derivation, name: str):
+    for fa in dv.families:
+        if fa.family.name == name:
+            return fa
+    raise KeyError(f"{dv.model.name}: paper statement names unknown family {name!r}")
+
+
+def task_jacobian(dv: Derivation, fa) -> sp.Matrix:
+    """J = diag(R(phi), ...)^T Phi, the heading-free task Jacobian (paper 001 eq. 7, 13)."""
+    psi = dv.model.frame_angle
+    c, s = sp.cos(psi), sp.sin(psi)
+    R = sp.diag(*([sp.Matrix([[c, -s], [s, c]])] * (fa.decoupling.rows // 2)))
+    return (R.T * fa.decoupling).applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
+
+
+def quantity(dv: Derivation, key: str):
+    """The derived quantity a statement names."""
+    m = _SLICE.match(key)
+    if m:
+        X = quantity(dv, m.group(1))
+        r0, r1, c0, c1 = (int(g) for g in m.groups()[1:])
+        return X[r0:r1, c0:c1]
+    mdl = dv.model
+    if key.startswith("family:"):
+        _, fam, what = key.split(":", 2)
+        fa = _family(dv, fam)
+        if what == "outputs":
+            return sp.Matrix([o.expr for o in fa.family.outputs])
+        if what == "jacobian":
+            return mdl.jacobian(sp.Matrix([o.expr for o in fa.family.outputs]))
+        if what == "J":
+            return task_jacobian(dv, fa)
+        if what == "det":
+            return fa.det
+        if what == "decoupling":
+            return fa.decoupling
+        if what.startswith("special:"):
+            return fa.special_cases[int(what.split(":")[1])][1]
+        raise KeyError(f"{mdl.name}: unknown family quantity {what!r}")
+    qd = sp.Matrix(mdl.qd)
+    simple = {"coordinates": lambda: mdl.q, "speeds": lambda: mdl.eta,
+              "constraints": lambda: dv.A * qd, "A": lambda: dv.A, "S": lambda: dv.S,
+              "E": lambda: dv.E, "M": lambda: dv.M, "V": lambda: dv.V,
+              "gram_det": lambda: dv.gram_det, "M_red": lambda: dv.M_red,
+              "V_red": lambda: dv.V_red, "E_red": lambda: dv.E_red,
+              "qdot": lambda: dv.S * mdl.eta,
+              "energy_q": lambda: sp.expand((qd.T * dv.M * qd)[0] / 2),
+              # S^T (M S' eta + V) on the constraint manifold: the second formulation (eq. 22)
+              "V_red_christoffel": lambda: dv.S.T * (
+                  dv.M * null_space_rate(mdl, dv.S) * mdl.eta
+                  + dv.V.subs(dict(zip(mdl.qd, dv.S * mdl.eta, strict=True))))}
+    if key in simple:
+        return simple[key]()
+    raise KeyError(f"{mdl.name}: unknown paper quantity {key!r}")
+
+
+def _as_list(X):
+    return list(X) if isinstance(X, sp.MatrixBase) else [sp.sympify(X)]
+
+
+def _numeric_zero(exprs, rng: random.Random) -> bool:
+    syms = sorted(set().union(*(e.free_symbols for e in exprs)), key=sp.default_sort_key)
+    if not syms:
+        return all(abs(complex(e)) < 1e-12 for e in exprs)
+    f = sp.lambdify(syms, exprs, "math")
+    for _ in range(6):
+        vals = [rng.uniform(0.3, 1.7) for _ in syms]
+        try:
+            out = f(*vals)
+        except (ZeroDivisionError, ValueError):
+            continue
+        scale = 1.0
+        if any(abs(v) > 1e-9 * scale for v in out):
+            return False
+    return True
+
+
+def _is_zero(exprs, rng) -> tuple[bool, str]:
+    if not _numeric_zero(exprs, rng):
+        return False, "numeric"
+    if sum(sp.count_ops(e) for e in exprs) > EXACT_LIMIT:
+        return True, "numeric"
+    return all(sp.simplify(sp.expand_trig(e)) == 0 for e in exprs), "exact"
+
+
+def _names(dv: Derivation):
+    from derive.emit.latex import Names
+
+    mdl = dv.model
+    extra = [nm for fam in mdl.outputs for nm in fam.report_names]
+    seen, allnames = set(), []
+    for nm in (*mdl.report_names, *extra):
+        if nm.name not in seen:
+            seen.add(nm.name)
+            allnames.append(nm)
+    return Names(mdl, tuple(allnames))
+
+
+def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
+    row = {"paper": st.paper, "eq": st.eq, "quantity": st.quantity, "note": st.note,
+           "relation": st.relation, "printed": st.printed, "derived": None,
+           "difference": None, "ratio": None, "method": ""}
+    if st.printed is None:
+        return {**row, "status": "not derived"}
+    derived = quantity(dv, st.quantity)
+    subs = {sp.Symbol(k, real=True): v for k, v in st.subs}
+    if subs:
+        derived = (derived.subs(subs) if isinstance(derived, sp.MatrixBase)
+                   else sp.sympify(derived).subs(subs))
+    row["derived"] = derived
+    printed = quantity(dv, st.printed) if isinstance(st.printed, str) else st.printed
+    if st.relation == "shape":
+        ok = tuple(derived.shape) == tuple(st.printed)
+        return {**row, "status": "agrees" if ok else "differs", "method": "shape"}
+    d_list = [names.expand(e) for e in _as_list(derived)]
+    p_list = [names.expand(e) for e in _as_list(printed)]
+    if len(d_list) != len(p_list):
+        return {**row, "status": "differs", "method": "shape"}
+    if st.relation == "factor":
+        return {**row, **_factor(d_list[0], p_list[0], names, st.scale)}
+    scale = names.expand(st.scale)
+    diffs = [sp.expand(d - scale * p) for d, p in zip(d_list, p_list, strict=True)]
+    zero, method = _is_zero(diffs, rng)
+    row["method"] = method
+    if zero:
+        return {**row, "status": "agrees"}
+    # Differs: the ratio when it is one expression of the parameters, else the difference.
+    state = set(dv.model.q) | set(dv.model.eta) | {s for s, _ in dv.model.abbreviations}
+    ratios = [sp.factor(sp.simplify(d / (scale * p))) if p != 0 else None
+              for d, p in zip(d_list, p_list, strict=True)]
+    nonzero = [r for r, dd in zip(ratios, diffs, strict=True) if dd != 0]
+    if nonzero and all(r is not None and not (r.free_symbols & state) for r in nonzero) \
+            and len(set(nonzero)) == 1:
+        row["ratio"] = nonzero[0]
+    else:
+        d_names = [sp.factor(names.rewrite(sp.simplify(dd))) for dd in diffs]
+        row["difference"] = (sp.Matrix(d_names) if isinstance(derived, sp.MatrixBase)
+                             else d_names[0])
+    return {**row, "status": "differs"}
+
+
+def _factor(derived, printed, names, scale) -> dict:
+    """Is ``printed`` (up to a constant) a factor of the derived numerator? Compared in the
+    report names, where the factors are short; a miss reports the difference to scale x
+    printed of the largest factor."""
+    num = sp.numer(sp.together(names.rewrite(derived)))
+    target = sp.expand(names.rewrite(printed))
+    factors = [f for f, _ in sp.factor_list(num)[1] if f.free_symbols]
+    for f in factors:
+        ratio = sp.cancel(f / target)
+        if not ratio.free_symbols:
+            return {"status": "agrees", "method": "exact", "ratio": None}
+    if not factors:
+        return {"status": "differs", "method": "exact"}
+    best = max(factors, key=sp.count_ops)
+    diffs = [sp.factor(sp.expand(sg * best - scale * target)) for sg in (1, -1)]
+    return {"status": "differs", "method": "exact",
+            "difference": min(diffs, key=sp.count_ops)}
+
+
+def check(dv: Derivation) -> list[dict]:
+    """Every statement of the model, in the model's order, checked."""
+    rng = random.Random(11)
+    names = _names(dv)
+    return [check_one(dv, st, names, rng) for st in dv.model.paper]
+
+
+def counts(rows: list[dict]) -> dict:
+    return {s: sum(r["status"] == s for r in rows) for s in STATUSES}
+
+
+def manifest_rows(rows: list[dict]) -> list[dict]:
+    """The agreement table as plain data for manifest.json."""
+    out = []
+    for r in rows:
+        out.append({"paper": r["paper"], "eq": r["eq"], "quantity": r["quantity"],
+                    "status": r["status"], "method": r["method"],
+                    "ratio": None if r["ratio"] is None else sp.sstr(r["ratio"]),
+                    "difference": (None if r["difference"] is None
+                                   else sp.sstr(r["difference"])),
+                    "note": r["note"]})
+    return out
+
+
+def tex_row(r: dict, rp) -> dict:
+    """The agreement row printed: paper form, and for a difference the ratio or difference."""
+    def show(X):
+        if X is None:
+            return None
+        if isinstance(X, str):
+            return {"V_red_christoffel": r"S^{T}(M \dot S \eta + V)"}.get(X, r"\text{" + X + "}")
+        if isinstance(X, tuple):
+            return r"\text{shape } " + r"\times".join(str(k) for k in X)
+        if isinstance(X, sp.MatrixBase):
+            mat = rp.matrix(X)
+            if mat is not None:
+                return mat
+            return r",\ ".join(rp.tex(e) for e in X if e != 0) + r"\ (\text{nonzero entries})"
+        return rp.tex(X)
+    printed = show(r["printed"])
+    extra = None
+    if r["status"] == "differs":
+        if r["ratio"] is not None:
+            extra = rf"\text{{derived}} = \bigl({rp.tex(r['ratio'])}\bigr)\times\text{{printed}}"
+        elif r["difference"] is not None:
+            extra = rf"\text{{derived}} - \text{{printed}} = {show(r['difference'])}"
+    return {"paper": r["paper"], "eq": r["eq"], "status": r["status"], "printed": printed,
+            "extra": extra, "note": r["note"], "method": r["method"]}

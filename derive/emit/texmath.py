@@ -1,0 +1,196 @@
+"""Display math for the report: SymPy's LaTeX printer with the model's names, and line breaking.
+
+A formula is cut into pieces at the top-level + and - of a sum (and inside the parentheses
+of a product with one long sum); pieces are packed into display lines of at most
+``WIDTH`` units (about one character of 10 pt math each; a 17 cm line holds ~85), which
+the template sets as rows of an ``align*``. Nothing is scaled: a formula that does not fit
+on one line goes on more lines.
+"""
+
+from __future__ import annotations
+
+import re
+
+import sympy as sp
+from sympy.printing.latex import LatexPrinter
+
+WIDTH = 66  # units per display line after the left-hand side
+
+
+class ReportPrinter(LatexPrinter):
+    """LaTeX with the model's symbol names; cos/sin of declared angles as c_{..}, s_{..}."""
+
+    def __init__(self, names: dict[sp.Symbol, str], angles: dict[sp.Symbol, str]):
+        super().__init__({"symbol_names": names})
+        self.angles = angles
+        self.angle_order = list(angles)
+
+    def _angle_label(self, arg) -> str | None:
+        terms = sp.Add.make_args(arg)
+        if not self.angles or any(t not in self.angles for t in terms):
+            return None
+        return "".join(self.angles[t] for t in sorted(terms, key=self.angle_order.index))
+
+    def _trig(self, letter, expr, exp=None):
+        label = self._angle_label(expr.args[0])
+        if label is None:
+            fn = type(expr).__name__
+            head = rf"\{fn}" if exp is None else rf"\{fn}^{{{exp}}}"
+            return rf"{head}{{\left({self._print(expr.args[0])} \right)}}"
+        out = f"{letter}_{{{label}}}"
+        return out if exp is None else f"{out}^{{{exp}}}"
+
+    def _print_cos(self, expr, exp=None):
+        return self._trig("c", expr, exp)
+
+    def _print_sin(self, expr, exp=None):
+        return self._trig("s", expr, exp)
+
+    def tex(self, e) -> str:
+        out = self.doprint(sp.sympify(e))
+        return out.replace(r"\left(", "(").replace(r"\right)", ")")
+
+
+_CMD = re.compile(r"\\([a-zA-Z]+)")
+_NARROW = {"left", "right", "Bigl", "Bigr", "bigl", "bigr", "quad", "qquad", "mathrm", "text",
+           "operatorname", "dot", "ddot", "mathcal", "boldsymbol", "displaystyle", "cdot"}
+_WIDE = {"sin": 3, "cos": 3, "tan": 3, "sqrt": 1, "det": 3, "atan": 4, "operatorname": 0}
+
+
+def width(tex: str) -> float:
+    """Estimated printed width of a LaTeX math string, in units of about one character."""
+    total, i, n = 0.0, 0, len(tex)
+    while i < n:
+        ch = tex[i]
+        if ch == "\\":
+            m = _CMD.match(tex, i)
+            if not m:
+                total += 1
+                i += 2
+                continue
+            cmd = m.group(1)
+            i = m.end()
+            if cmd == "frac":
+                num, i = _group(tex, i)
+                den, i = _group(tex, i)
+                total += max(width(num), width(den)) + 0.5
+            elif cmd in _NARROW:
+                total += 2 if cmd in ("quad",) else 4 if cmd == "qquad" else 0
+            else:
+                total += _WIDE.get(cmd, 1)
+        elif ch in "_^":
+            i += 1
+            if i < n and tex[i] == "{":
+                sub, i = _group(tex, i)
+            else:
+                sub, i = tex[i:i + 1], i + 1
+            total += 0.7 * width(sub)
+        elif ch in "{}":
+            i += 1
+        elif ch in "+-=<>":
+            total += 2.2
+            i += 1
+        elif ch == " ":
+            i += 1
+        else:
+            total += 1
+            i += 1
+    return total
+
+
+def _group(tex: str, i: int) -> tuple[str, int]:
+    """The brace group starting at tex[i] (or one character) and the index after it."""
+    while i < len(tex) and tex[i] == " ":
+        i += 1
+    if i >= len(tex) or tex[i] != "{":
+        return tex[i:i + 1], i + 1
+    depth, j = 0, i
+    while j < len(tex):
+        if tex[j] == "{":
+            depth += 1
+        elif tex[j] == "}":
+            depth -= 1
+            if depth == 0:
+                return tex[i + 1:j], j + 1
+        j += 1
+    return tex[i + 1:], len(tex)
+
+
+def signed(tex: str, first: bool) -> str:
+    """A term with its sign as a piece of a sum: '+ t' / '- t' (the first keeps only a minus)."""
+    if tex.startswith("-"):
+        return "- " + tex[1:].lstrip()
+    return tex if first else "+ " + tex
+
+
+def sum_pieces(terms: list[str]) -> list[str]:
+    return [signed(t, k == 0) for k, t in enumerate(terms)]
+
+
+def pieces(e, pr: ReportPrinter, limit: float = WIDTH) -> list[str]:
+    """Breakable pieces of e: its terms if a sum; a long product c (t1 + t2 + ...) as
+    'c \\Bigl(', terms, '\\Bigr)'; one piece otherwise."""
+    e = sp.sympify(e)
+    whole = pr.tex(e)
+    if width(whole) <= limit:
+        return [whole]
+    if e.is_Add:
+        out = []
+        for k, t in enumerate(pr._as_ordered_terms(e)):
+            sub = pieces(t, pr, limit)
+            if len(sub) == 1:
+                out.append(signed(sub[0], k == 0))
+            else:
+                out.extend([signed(sub[0], k == 0), *sub[1:]])
+        return out
+    if e.is_Mul:
+        coeff, rest = e.as_coeff_Mul()
+        num, den = sp.fraction(rest)
+        sums = [f for f in sp.Mul.make_args(num) if f.is_Add]
+        if sums:
+            big = max(sums, key=sp.count_ops)
+            pre = sp.Mul(coeff, num / big, evaluate=True) / den
+            pre_tex = pr.tex(pre)
+            pre_tex = {"1": "", "-1": "-"}.get(pre_tex, pre_tex)
+            inner = pieces(big, pr, limit)
+            if len(inner) == 1:
+                inner = sum_pieces([pr.tex(t) for t in pr._as_ordered_terms(big)])
+            return [f"{pre_tex} \\Bigl( {inner[0]}", *inner[1:-1],
+                    f"{inner[-1]} \\Bigr)"] if len(inner) > 1 else [whole]
+    return [whole]
+
+
+def pack(items: list[str], first_limit: float = WIDTH, limit: float = WIDTH) -> list[str]:
+    """Greedy line filling: pieces joined by spaces into lines of at most ``limit`` units."""
+    lines, cur, cur_w, lim = [], [], 0.0, first_limit
+    for it in items:
+        w = width(it)
+        if cur and cur_w + w > lim:
+            lines.append(" ".join(cur))
+            cur, cur_w, lim = [], 0.0, limit
+        cur.append(it)
+        cur_w += w
+    if cur:
+        lines.append(" ".join(cur))
+    return lines
+
+
+def rows(lhs: str, items: list[str], rel: str = "=") -> list[str]:
+    """align* rows 'lhs &= line1', '&\\quad line2', ... for one equation."""
+    lines = pack(items, WIDTH - max(0.0, width(lhs) - 8), WIDTH - 4)
+    out = [f"{lhs} &{rel} {lines[0]}"]
+    out.extend(rf"&\quad {{}}{ln}" if ln[:1] in "+-" else rf"&\quad {ln}" for ln in lines[1:])
+    return out
+
+
+def display_lines(equations: list[list[str]]) -> int:
+    """Number of display lines of a block of equations (each a list of rows)."""
+    return sum(len(r) for r in equations)
+
+
+def zero_rows(items: list[str]) -> list[str]:
+    """align* rows of 'items = 0' (a singular-set condition), broken like :func:`rows`."""
+    lines = pack(items, WIDTH, WIDTH - 4)
+    out = [f"& {lines[0]}"] + [rf"&\quad {ln}" for ln in lines[1:]]
+    out[-1] += " = 0"
+    return out
