@@ -39,7 +39,9 @@ test-all: $(STAMP)
 sim: derive
 	$(BIN)/python -m runtime.sim $(SCENARIO)
 
-## report: PDF of every generated/*/equations.tex (needs pdflatex)
+## report: PDF of every generated/*/equations.tex (needs pdflatex); run twice for the
+## cross-references, then fail on any overfull box wider than 5 pt or any scaled formula
+REPORT_CHECK = awk '/^Overfull \\hbox/ { w = $$3; gsub(/[(pt]/, "", w); if (w + 0 > 5) { print FILENAME ": " $$0; bad = 1 } } END { exit bad }'
 report: derive
 	@command -v pdflatex >/dev/null || { echo "pdflatex not found: install it with" \
 	  "'apt-get install texlive-latex-base texlive-latex-recommended' (Debian/Ubuntu)"; exit 1; }
@@ -48,6 +50,10 @@ report: derive
 	  m=$$(basename $$(dirname $$tex)); \
 	  pdflatex -interaction=nonstopmode -halt-on-error -output-directory out/report \
 	    -jobname $$m $$tex >out/report/$$m.log 2>&1 || { tail -30 out/report/$$m.log; exit 1; }; \
+	  pdflatex -interaction=nonstopmode -halt-on-error -output-directory out/report \
+	    -jobname $$m $$tex >out/report/$$m.log 2>&1 || { tail -30 out/report/$$m.log; exit 1; }; \
+	  $(REPORT_CHECK) out/report/$$m.log || exit 1; \
+	  ! grep -nE '\\(resizebox|scalebox|fitline)' $$tex || { echo "$$tex: scaled formula"; exit 1; }; \
 	  echo "out/report/$$m.pdf"; \
 	done
 

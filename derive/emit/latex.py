@@ -12,6 +12,7 @@ lays these rows out.
 
 from __future__ import annotations
 
+import random
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -71,10 +72,13 @@ class Names:
             self._solved[block] = sol[0]
         return self._solved[block]
 
-    def rewrite(self, e):
-        """e in the report names: eliminations substituted, literal definitions replaced."""
+    def rewrite(self, e, literal: bool = True):
+        """e in the report names: eliminations substituted, literal definitions replaced
+        (unless ``literal`` is False)."""
         e = sp.sympify(e)
         for blk in self.blocks():
+            if not literal and not isinstance(blk, tuple):
+                continue
             if isinstance(blk, tuple):
                 sol = self._solution(blk)
                 if e.has(*sol):
@@ -82,8 +86,12 @@ class Names:
                     if any(v.is_Add for v in sol.values()):
                         e = sp.expand(e)
                     e = e.replace(lambda x: x.is_Pow and not x.exp.is_Integer,
-                                  lambda x: sp.Pow(sp.factor(sp.trigsimp(sp.expand(x.base))),
+                                  lambda x: sp.Pow(sp.factor(pythagoras(sp.expand(x.base))),
                                                    x.exp))
+            elif blk.definition.is_Pow and not blk.definition.exp.is_Integer:
+                d = blk.definition
+                e = e.subs(d, blk.symbol).subs(d.base, blk.symbol ** (1 / d.exp))
+                e = e.subs(sp.Abs(blk.symbol), blk.symbol)  # a root is nonnegative
             elif blk.definition.is_Add:
                 e = e.replace(lambda x, d=blk.definition: x.is_Add and len(x.args) >= len(d.args),
                               lambda x, d=blk.definition, z=blk.symbol: replace_sum(x, d, z))
@@ -147,7 +155,7 @@ class Report:
     def _param_group(self, v, names: Names):
         """A coefficient of parameters: factored, each long factor collected in the outer
         parameters and written in the report names."""
-        v = sp.factor(v)
+        v = sp.factor_terms(v)
         outer = names.outer
         fs = []
         for f in sp.Mul.make_args(v):
@@ -161,8 +169,7 @@ class Report:
     def grouped(self, e, names: Names, speeds=None) -> list[str]:
         """Pieces of e: a common factor, then one coefficient per speed product."""
         speeds = list(self.model.eta if speeds is None else speeds)
-        e = names.rewrite(e)
-        e = sp.expand(e)
+        e = sp.expand(names.rewrite(e, literal=False))
         if e == 0:
             return ["0"]
         present = [s for s in speeds if e.has(s)]
@@ -192,14 +199,23 @@ class Report:
         neg = neg and all(t.as_coeff_Mul()[0] < 0 for t in sp.Add.make_args(coeff))
         if neg:
             coeff = -coeff
-        inner = self._inner(coeff)
         if mon == 1:
-            if neg:
-                inner = self._inner(-coeff)
+            inner = self._inner(-coeff if neg else coeff)
             if not first:
                 inner[0] = texmath.signed(inner[0], False)
             return inner
-        sign = "- " if neg else ("" if first else "+ ")
+        # A factor common to the coefficient's terms (r^2/b^2, say) goes in front.
+        pre = ""
+        ft = sp.factor_terms(coeff)
+        adds = [f for f in sp.Mul.make_args(ft) if f.is_Add]
+        if ft.is_Mul and len(adds) == 1 and sp.count_ops(ft) < sp.count_ops(coeff):
+            front = ft / adds[0]
+            if front.could_extract_minus_sign():
+                front, neg = -front, not neg
+            pre = self.tex(front) + " "
+            coeff = adds[0]
+        inner = self._inner(coeff)
+        sign = ("- " if neg else ("" if first else "+ ")) + pre
         body = " ".join(inner)
         if width(body) + width(mon_tex) < texmath.WIDTH - 10:
             return [rf"{sign}\bigl({body}\bigr)\,{mon_tex}"]
@@ -221,14 +237,21 @@ class Report:
         if grouped:
             items = self.grouped(e, names, speeds)
         else:
-            items = pieces(names.rewrite(e), self.printer)
+            e = names.rewrite(e)
+            if sp.count_ops(e) < 400:
+                e = sp.factor_terms(pythagoras(sp.expand(e)))
+            items = pieces(e, self.printer)
         return rows(lhs, items)
 
-    def matrix(self, X: sp.Matrix, names: Names | None = None) -> str | None:
+    def matrix(self, X: sp.Matrix, names: Names | None = None, grouped=False) -> str | None:
         """bmatrix of X if it fits the line, else None."""
         names = names or self.names
-        cells = [[self.tex(names.rewrite(X[i, j])) for j in range(X.cols)]
-                 for i in range(X.rows)]
+        if grouped:
+            cells = [[" ".join(self.grouped(X[i, j], names, [])) for j in range(X.cols)]
+                     for i in range(X.rows)]
+        else:
+            cells = [[self.tex(names.rewrite(X[i, j])) for j in range(X.cols)]
+                     for i in range(X.rows)]
         widths = [max(width(cells[i][j]) for i in range(X.rows)) for j in range(X.cols)]
         if sum(widths) + 2 * X.cols > MATRIX_WIDTH:
             return None
@@ -264,6 +287,7 @@ class Report:
 def replace_sum(F, D, z):
     """F with k D replaced by k z when every term of the sum D occurs in F with one factor k."""
     have = F.as_coefficients_dict()
+    D = sp.expand(D)
     ks = set()
     for t, cd in D.as_coefficients_dict().items():
         if t not in have:
@@ -289,10 +313,12 @@ def pythagoras(e):
         best = e
         for gens in ((S, C), (C, S)):
             try:
-                rem = sp.reduced(sp.expand(num), [S**2 + C**2 - 1], *gens)[1]
+                rn, rd = (sp.reduced(sp.expand(x), [S**2 + C**2 - 1], *gens)[1]
+                          for x in (num, den))
             except sp.PolynomialError:
                 continue
-            cand = sp.expand(rem.xreplace({S: s_, C: c_})) / den.xreplace({S: s_, C: c_})
+            back = {S: s_, C: c_}
+            cand = sp.expand(rn.xreplace(back)) / sp.expand(rd.xreplace(back))
             if sp.count_ops(cand) < sp.count_ops(best):
                 best = cand
         e = sp.expand(best)
@@ -360,8 +386,7 @@ def family_report(rp: Report, fa) -> dict:
     speeds = ([s for s in mdl.eta if s.name in fam.speeds] if fam.speeds else list(mdl.eta))
     out = {"name": fam.name, "meaning": fam.meaning, "paper": fam.paper,
            "constants": [(tex_name(v.name, mdl), v.unit, v.meaning) for v in fam.constants],
-           "names": [(rows(nm.tex, pieces(nm.definition, rp.printer)), nm.meaning)
-                     for nm in fam.report_names],
+           "names": named_rows(fam.report_names, rp),
            "outputs": [(rp.equation(tex_name(o.name, mdl), o.expr, names), o.meaning, o.paper, r)
                        for o, r in zip(fam.outputs, fa.relative_degrees, strict=True)]}
     out["lower"] = [rp.equation(tex_name(n, mdl), e, names, grouped=True)
@@ -381,7 +406,8 @@ def family_report(rp: Report, fa) -> dict:
     else:
         out["chain"] = []
         out["drift"] = rp.entries(r"\delta", fa.drift, names, grouped=True)
-    out["det"] = rp.equation(r"\det\Phi", sp.factor(names.rewrite(fa.det)), names)
+    det = sp.factor(pythagoras(sp.expand(names.rewrite(fa.det))))
+    out["det"] = rp.equation(r"\det\Phi", det, names)
     out["factors"] = []
     out["never"] = []
     for f in fa.factors:
@@ -389,9 +415,9 @@ def family_report(rp: Report, fa) -> dict:
             out["never"].append(tex(f.factor))
             continue
         fr = names.rewrite(f.factor)
-        cond = {"state": "the states where it vanishes",
-                "parameter": "a parameter value",
-                "pole": r"a pole: $\Phi$ is undefined where it vanishes"}[f.kind]
+        cond = {"state": "singular on the states where it vanishes",
+                "parameter": "singular for this parameter value",
+                "pole": r"$\Phi$ is undefined where it vanishes"}[f.kind]
         if f.kind == "parameter":
             sols = [f"{tex(s)} = {tex(v)}" for s in sorted(f.factor.free_symbols,
                                                            key=sp.default_sort_key)
@@ -399,8 +425,11 @@ def family_report(rp: Report, fa) -> dict:
             lhs = r" \ \text{or}\ ".join(sols)
             out["factors"].append({"rows": [lhs], "kind": f.kind, "what": cond})
         else:
+            fr = sp.factor(pythagoras(sp.expand(fr)))
+            short = tex(fr) + " = 0"
             out["factors"].append({"rows": texmath.zero_rows(pieces(fr, rp.printer)),
-                                   "kind": f.kind, "what": cond})
+                                   "kind": f.kind, "what": cond,
+                                   "short": short if width(short) < 40 else None})
     out["special"] = [(label, tex(names.rewrite(d))) for label, d in fa.special_cases]
     zd = fa.zero_dynamics
     out["zero"] = None if zd is None else {
@@ -411,15 +440,21 @@ def family_report(rp: Report, fa) -> dict:
 
 def task_blocks(model: Model, Phi: sp.Matrix):
     """R(phi) and the heading-free J with Phi = R J, R = diag(R(phi), ...) (paper 001 eq. 4,
-    7, 13), when every 2-row block of Phi rotates with the platform; else None."""
+    7, 13), when every 2-row block of Phi rotates with the platform; else None.
+
+    If Phi = R(phi) J with J free of phi then J = Phi at phi = 0 (R(0) = I); that J is
+    accepted when R J = Phi holds at random states.
+    """
     psi = model.frame_angle
     if psi is None or Phi.rows % 2 or model.abbreviations:
         return None
     c, s = sp.cos(psi), sp.sin(psi)
     R2 = sp.Matrix([[c, -s], [s, c]])
     R = sp.diag(*([R2] * (Phi.rows // 2)))
-    J = (R.T * Phi).applyfunc(lambda e: sp.trigsimp(sp.expand(sp.expand_trig(e))))
-    if J.has(psi):
+    J = Phi.subs(psi, 0)
+    from derive.emit.paper import numeric_zero
+
+    if not numeric_zero(list(R * J - Phi), random.Random(7)):
         return None
     return R2, J
 
@@ -438,18 +473,17 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
         "params": [(tex_name(p.name, mdl), p.default, p.unit, p.meaning) for p in mdl.params],
         "abbreviations": [rows(tex_name(s.name, mdl), pieces(v, rp.printer))
                           for s, v in mdl.abbreviations],
-        "names": [(rows(nm.tex, pieces(nm.definition, rp.printer)), nm.meaning)
-                  for nm in mdl.report_names],
+        "names": named_rows(mdl.report_names, rp),
         "A": rp.shown("A(q)", dv.A), "S": rp.shown("S(q)", dv.S),
         "gram_det": rp.equation(r"\det(S^{T} S)", sp.factor(dv.gram_det)),
         "M": Mq,
         "V": rp.entries("V", dv.V, names, grouped=True, speeds=list(qd)),
         "E": rp.shown("E(q)", dv.E),
         "M_red": rp.shown("M'", dv.M_red, names, grouped=True, symmetric=True, speeds=[]),
-        "M_red_matrix": rp.matrix(dv.M_red),
+        "M_red_matrix": rp.matrix(dv.M_red, grouped=True),
         "V_red": rp.entries("V'", dv.V_red, names, grouped=True),
         "E_red": rp.shown("S^{T} E", dv.E_red),
-        "energy": rp.equation("T", dv.kinetic_energy, names, grouped=True),
+        "energy": energy_rows(dv.M_red, rp),
         "families": fams,
         "agreement": [paper.tex_row(row, rp) for row in agreement],
         "agreement_counts": paper.counts(agreement),
@@ -462,6 +496,37 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
            for f in fams}}
     data["longest"] = {k: v for k, v in longest(data).items()}
     return data
+
+
+def named_rows(names, rp: Report) -> list[str]:
+    """One align* block of 'name = definition && (meaning)' rows."""
+    out = []
+    for nm in names:
+        eq = rows(nm.tex, pieces(nm.definition, rp.printer))
+        eq[-1] += rf" && \text{{{_text(nm.meaning)}}}"
+        out.extend(eq)
+    return out
+
+
+def _text(s: str) -> str:
+    from derive.emit.render import tex_text
+
+    return tex_text(s)
+
+
+def energy_rows(Mr: sp.Matrix, rp: Report) -> list[str]:
+    """T = 1/2 eta^T M' eta written with the entries M'_ij printed above (one term per
+    speed product), which is the kinetic energy exactly and stays a line or two."""
+    eta = rp.model.eta
+    items = []
+    for i in range(Mr.rows):
+        for j in range(i, Mr.cols):
+            if Mr[i, j] == 0:
+                continue
+            k = r"\tfrac12 " if i == j else ""
+            mon = rp.tex(eta[i] ** 2 if i == j else eta[i] * eta[j])
+            items.append(texmath.signed(rf"{k}M'_{{{i + 1}{j + 1}}}\, {mon}", not items))
+    return rows("T", items)
 
 
 def longest(data) -> dict:

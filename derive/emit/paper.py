@@ -36,14 +36,27 @@ def _family(dv: Derivation, name: str):
 
 def task_jacobian(dv: Derivation, fa) -> sp.Matrix:
     """J = diag(R(phi), ...)^T Phi, the heading-free task Jacobian (paper 001 eq. 7, 13)."""
-    psi = dv.model.frame_angle
-    c, s = sp.cos(psi), sp.sin(psi)
-    R = sp.diag(*([sp.Matrix([[c, -s], [s, c]])] * (fa.decoupling.rows // 2)))
-    return (R.T * fa.decoupling).applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
+    from derive.emit.latex import task_blocks
+
+    blocks = task_blocks(dv.model, fa.decoupling)
+    if blocks is None:
+        raise KeyError(f"{dv.model.name}: family {fa.family.name} has no R(phi) J form")
+    return blocks[1]
+
+
+_CACHE: dict = {}
 
 
 def quantity(dv: Derivation, key: str):
-    """The derived quantity a statement names."""
+    """The derived quantity a statement names (each formed once per derivation)."""
+    ck = (id(dv), key)
+    if ck not in _CACHE:
+        _CACHE.clear() if len(_CACHE) > 64 else None
+        _CACHE[ck] = (dv, _quantity(dv, key))
+    return _CACHE[ck][1]
+
+
+def _quantity(dv: Derivation, key: str):
     m = _SLICE.match(key)
     if m:
         X = quantity(dv, m.group(1))
@@ -87,7 +100,8 @@ def _as_list(X):
     return list(X) if isinstance(X, sp.MatrixBase) else [sp.sympify(X)]
 
 
-def _numeric_zero(exprs, rng: random.Random) -> bool:
+def numeric_zero(exprs, rng: random.Random) -> bool:
+    """Every expression vanishes (to 1e-9) at 6 random points with coordinates in [0.3, 1.7]."""
     syms = sorted(set().union(*(e.free_symbols for e in exprs)), key=sp.default_sort_key)
     if not syms:
         return all(abs(complex(e)) < 1e-12 for e in exprs)
@@ -105,11 +119,14 @@ def _numeric_zero(exprs, rng: random.Random) -> bool:
 
 
 def _is_zero(exprs, rng) -> tuple[bool, str]:
-    if not _numeric_zero(exprs, rng):
+    if not numeric_zero(exprs, rng):
         return False, "numeric"
     if sum(sp.count_ops(e) for e in exprs) > EXACT_LIMIT:
         return True, "numeric"
-    return all(sp.simplify(sp.expand_trig(e)) == 0 for e in exprs), "exact"
+    from derive.emit.latex import pythagoras
+
+    exact = all(pythagoras(sp.expand(sp.expand_trig(e))) == 0 for e in exprs)
+    return True, "exact" if exact else "numeric"
 
 
 def _names(dv: Derivation):
@@ -155,14 +172,19 @@ def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
         return {**row, "status": "agrees"}
     # Differs: the ratio when it is one expression of the parameters, else the difference.
     state = set(dv.model.q) | set(dv.model.eta) | {s for s, _ in dv.model.abbreviations}
-    ratios = [sp.factor(sp.simplify(d / (scale * p))) if p != 0 else None
+    from derive.emit.latex import pythagoras
+
+    def tidy(e):
+        num, den = sp.fraction(sp.cancel(sp.expand_trig(e)))
+        return sp.factor(pythagoras(sp.expand(num)) / pythagoras(sp.expand(den)))
+    ratios = [tidy(d / (scale * p)) if p != 0 else None
               for d, p in zip(d_list, p_list, strict=True)]
     nonzero = [r for r, dd in zip(ratios, diffs, strict=True) if dd != 0]
     if nonzero and all(r is not None and not (r.free_symbols & state) for r in nonzero) \
             and len(set(nonzero)) == 1:
         row["ratio"] = nonzero[0]
     else:
-        d_names = [sp.factor(names.rewrite(sp.simplify(dd))) for dd in diffs]
+        d_names = [sp.factor(names.rewrite(tidy(dd))) for dd in diffs]
         row["difference"] = (sp.Matrix(d_names) if isinstance(derived, sp.MatrixBase)
                              else d_names[0])
     return {**row, "status": "differs"}
@@ -172,8 +194,10 @@ def _factor(derived, printed, names, scale) -> dict:
     """Is ``printed`` (up to a constant) a factor of the derived numerator? Compared in the
     report names, where the factors are short; a miss reports the difference to scale x
     printed of the largest factor."""
-    num = sp.numer(sp.together(names.rewrite(derived)))
-    target = sp.expand(names.rewrite(printed))
+    from derive.emit.latex import pythagoras
+
+    num = pythagoras(sp.expand(sp.numer(sp.together(names.rewrite(derived)))))
+    target = pythagoras(sp.expand(names.rewrite(printed)))
     factors = [f for f, _ in sp.factor_list(num)[1] if f.free_symbols]
     for f in factors:
         ratio = sp.cancel(f / target)
@@ -224,8 +248,9 @@ def tex_row(r: dict, rp) -> dict:
             mat = rp.matrix(X)
             if mat is not None:
                 return mat
-            return r",\ ".join(rp.tex(e) for e in X if e != 0) + r"\ (\text{nonzero entries})"
-        return rp.tex(X)
+            return (r",\allowbreak\ ".join(rp.tex(rp.names.rewrite(e)) for e in X if e != 0)
+                    + r"\ (\text{nonzero entries})")
+        return rp.tex(rp.names.rewrite(X))
     printed = show(r["printed"])
     extra = None
     if r["status"] == "differs":

@@ -137,7 +137,7 @@ MODEL = Model(
         OutputFamily("task", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]",
                      task("eq. (12)-(13)"), paper="eq. (13), (15)"),
     ),
-    conventions="Speeds w = [u1, u2, th1', th2'] are eq. (11)'s platform-frame velocity of F; "
+    conventions="Speeds w: u1, u2 are eq. (11)'s platform-frame velocity of F, then the joint rates; "
                 "omega r = hypot(u1, u2), gamma = atan2(u2, u1). Geometry (Fig. 2): l1 = 0.30, "
                 "l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of mass is the "
                 "rear axle centre G, d0 = 0 by default.",

@@ -67,15 +67,15 @@ DIRECTION = (Var("a1", "1", "alignment weight a1 in [a1_min, 1], eq. (30)"),
 C_NAME = ReportName("c", "c", r / (2 * b), "wheel radius over the wheel track (eq. 3)", "r")
 ex, ey, dk, alpha, beta = sp.symbols("e_x e_y d_k alpha beta", real=True)
 CIRCLE_NAMES = (
-    ReportName("e_x", "e_x", x0 + L * sp.cos(phi) - xf, "x_L - x_f", "x0"),
-    ReportName("e_y", "e_y", y0 + L * sp.sin(phi) - yf, "y_L - y_f", "y0"),
-    ReportName("d_k", "d_k", sp.sqrt(ex**2 + ey**2), "distance of P_L from the centre (eq. 18)"),
+    ReportName("e_x", "e_x", x0 + L * sp.cos(phi) - xf, "x offset of the look-ahead point from the centre", "x0"),
+    ReportName("e_y", "e_y", y0 + L * sp.sin(phi) - yf, "y offset of the look-ahead point from the centre", "y0"),
+    ReportName("d_k", "d_k", sp.sqrt(ex**2 + ey**2), "distance of the look-ahead point from the centre (eq. 18)"),
 )
 ALPHA_BETA = (
     ReportName("alpha", r"\alpha", -(ex * sp.cos(phi) + ey * sp.sin(phi)),
-               "component of P_f - P_L along the heading", "e_x"),
+               "component along the heading of the way to the centre", "e_x"),
     ReportName("beta", r"\beta", ex * sp.sin(phi) - ey * sp.cos(phi),
-               "d_k (xi . u), xi the counter-clockwise tangent", "e_y"),
+               "d_k times the cosine between the heading and the counter-clockwise tangent", "e_y"),
 )
 
 y_circle = Output("y1", circle_distance, "look-ahead distance to the circle", "eq. (14)")
@@ -214,7 +214,7 @@ MODEL = Model(
     frame_angle=phi,
     abbreviations=((phi, c * (th_r - th_l)),),
     outputs=(
-        OutputFamily("lookahead", "look-ahead point (xL, yL)",
+        OutputFamily("lookahead", "the look-ahead point, L ahead of the axle centre",
                      (Output("xL", xL, "look-ahead point x", "eq. (15)"),
                       Output("yL", yL, "look-ahead point y", "eq. (16)")),
                      paper="eq. (15)-(16)", special_cases=(("L = 0", {"L": 0.0}),)),
@@ -229,7 +229,7 @@ MODEL = Model(
                      (y_circle, y_modified), CIRCLE + DIRECTION, paper="eq. (14), (29), (36b)",
                      report_names=CIRCLE_NAMES + ALPHA_BETA),
         OutputFamily("line_modified", "distance to a line and modified speed",
-                     (y_line, y_modified), LINE + DIRECTION, paper="eq. (25), (29)-(36)"),
+                     (y_line, y_modified), LINE + DIRECTION, paper="eq. (25), (29)"),
     ),
     conventions="Wheels ordered [right, left]; b is half the wheel track, c = r/(2b).",
     configurations={"origin": (0.0, 0.0, 0.0, 0.0)},

@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ccc19a95164cb312a0a7626abaf7c1ab3c94c8974127c18c02da4c291bff8124
+# inputs:   sha256:af431b8f90551fd7a5b6d3822ad0919839f3f3eaf8dc693a9537093d6c1c95c0
 # content:  sha256:a03d9134ccd028c9da571a44950b4d66afcbb07651057b42f7aa9f19a58abaa2
 """Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 

@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ccc19a95164cb312a0a7626abaf7c1ab3c94c8974127c18c02da4c291bff8124
-// content:  sha256:dfd3bf3aa56d3a9129978d8234a52992a4d6d85832b8d605e5b749427fdbbce3
+// inputs:   sha256:af431b8f90551fd7a5b6d3822ad0919839f3f3eaf8dc693a9537093d6c1c95c0
+// content:  sha256:ee7547d9e7de858f891b640596a25c12ae466e8dd3e38969e9d31a9c5aa60845
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -3167,10 +3167,10 @@ static const double defaults_[CLMM_NP] = {
     0.3, /* l1 [m] */
     0.35, /* l2 [m] */
     0.15, /* lc1 [m] */
-    0.175, /* lc2 [m] */
+    0.12, /* lc2 [m] */
     0.3, /* l [m] */
     0.1, /* r [m] */
-    0.12, /* d0 [m] */
+    0.0, /* d0 [m] */
 };
 
 static const nhgen_model_meta model_meta_ = {

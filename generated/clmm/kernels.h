@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ccc19a95164cb312a0a7626abaf7c1ab3c94c8974127c18c02da4c291bff8124
+// inputs:   sha256:af431b8f90551fd7a5b6d3822ad0919839f3f3eaf8dc693a9537093d6c1c95c0
 // content:  sha256:880ee8fd467f1143da67df138aef41af0c7d75a3c8a1d1990f3968930af24bc9
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

@@ -2,12 +2,12 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ccc19a95164cb312a0a7626abaf7c1ab3c94c8974127c18c02da4c291bff8124
-# content:  sha256:41f187f2731c6a96dff52bba00d359a189090ee760715d5cfc9ed63542a470e1
+# inputs:   sha256:af431b8f90551fd7a5b6d3822ad0919839f3f3eaf8dc693a9537093d6c1c95c0
+# content:  sha256:e8eb807bcd346deb51ecb295cd7dd8f72b1a533a1d45516ddb7448903ebe26f2
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
-Speeds w = [u1, u2, th1', th2'] are eq. (11)'s platform-frame velocity of F; omega r = hypot(u1, u2), gamma = atan2(u2, u1).
+Speeds w: u1, u2 are eq. (11)'s platform-frame velocity of F, then the joint rates; omega r = hypot(u1, u2), gamma = atan2(u2, u1). Geometry (Fig. 2): l1 = 0.30, l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of mass is the rear axle centre G, d0 = 0 by default.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
@@ -19,7 +19,7 @@ import numpy as np
 
 MODEL = "clmm"
 PARAMS = ("m0", "J0", "m1", "J1", "m2", "J2", "l1", "l2", "lc1", "lc2", "l", "r", "d0", )
-DEFAULTS = np.array([50.0, 1.417, 4.0, 0.03, 3.5, 0.036, 0.3, 0.35, 0.15, 0.175, 0.3, 0.1, 0.12, ])
+DEFAULTS = np.array([50.0, 1.417, 4.0, 0.03, 3.5, 0.036, 0.3, 0.35, 0.15, 0.12, 0.3, 0.1, 0.0, ])
 COORDINATES = ("x_F", "y_F", "phi", "th1", "th2", )
 SPEEDS = ("u1", "u2", "th1_dot", "th2_dot", )
 INPUTS = ("f_1", "f_2", "tau_1", "tau_2", )

@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2339111c06e05f41f9551db00cf7696eda08076fe88bcbb11f0c254eacd5491a
-// content:  sha256:1035fde9dec1519b7983b51f64ec1b20de7f97533a1087516f01748e3e82e641
+// inputs:   sha256:0b11fac9cd3cbcb4b96496d34d13f3622f22258e61dafbfa15146dcc0e8d8f67
+// content:  sha256:1293ff71eaba524052043b369be3968403b9182d220957339224c35ecfa69626
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -4759,11 +4759,11 @@ static const double defaults_[DDMM_NP] = {
     0.3, /* l1 [m] */
     0.35, /* l2 [m] */
     0.15, /* lc1 [m] */
-    0.175, /* lc2 [m] */
+    0.12, /* lc2 [m] */
     0.3, /* l [m] */
     0.3, /* b [m] */
     0.1, /* r [m] */
-    0.12, /* d0 [m] */
+    0.0, /* d0 [m] */
 };
 
 static const nhgen_model_meta model_meta_ = {

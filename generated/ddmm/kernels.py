@@ -2,12 +2,12 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2339111c06e05f41f9551db00cf7696eda08076fe88bcbb11f0c254eacd5491a
-# content:  sha256:0b6f55f01208d90448c23f2acaae1a4b1bc7867efc3847e0381fa375ebd57c6f
+# inputs:   sha256:0b11fac9cd3cbcb4b96496d34d13f3622f22258e61dafbfa15146dcc0e8d8f67
+# content:  sha256:e19f9078e43779d379accdad2c22e492b42acadbf5423500462a06dab072c9a0
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
-Wheels ordered [left, right]; b is the FULL wheel track, phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3).
+Wheels ordered [left, right]; b is the FULL wheel track, phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3). Geometry (Fig. 1): l1 = 0.30, l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of mass is the axle centre G (eq. 17), d0 = 0 by default.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
@@ -19,7 +19,7 @@ import numpy as np
 
 MODEL = "ddmm"
 PARAMS = ("m0", "J0", "m1", "J1", "m2", "J2", "l1", "l2", "lc1", "lc2", "l", "b", "r", "d0", )
-DEFAULTS = np.array([50.0, 1.417, 4.0, 0.03, 3.5, 0.036, 0.3, 0.35, 0.15, 0.175, 0.3, 0.3, 0.1, 0.12, ])
+DEFAULTS = np.array([50.0, 1.417, 4.0, 0.03, 3.5, 0.036, 0.3, 0.35, 0.15, 0.12, 0.3, 0.3, 0.1, 0.0, ])
 COORDINATES = ("x_F", "y_F", "phi", "th1", "th2", )
 SPEEDS = ("theta_l_dot", "theta_r_dot", "th1_dot", "th2_dot", )
 INPUTS = ("tau_l", "tau_r", "tau_1", "tau_2", )

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:bd9ab5078fc4050cf68e77ffcdb7fc00b7e92c842477b44d4cf76009042e66ad
+# inputs:   sha256:e30b9a1f5e53af4c30f6c2036676dc94580dd34132d0f1e0e86bb489d2acac3d
 # content:  sha256:6bb707d0a5ed91d9d85ae1c1a229992347ff5dda6012b2820a7f30c84c44d04b
 """Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 

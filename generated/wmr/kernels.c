@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bd9ab5078fc4050cf68e77ffcdb7fc00b7e92c842477b44d4cf76009042e66ad
-// content:  sha256:c88297f52715a550c4f85c384cc100c0af08562a2326bc1088aebe65fdb4d62c
+// inputs:   sha256:e30b9a1f5e53af4c30f6c2036676dc94580dd34132d0f1e0e86bb489d2acac3d
+// content:  sha256:e2d128997a5301c1d67e12eefca734915267da470b55a9d77a5087fe2d04232d
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -1275,7 +1275,7 @@ const nhgen_kernel_meta *wmr_linearizing_torque_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * lookahead_output: look-ahead point (xL, yL): outputs and derivatives below r
+ * lookahead_output: the look-ahead point, L ahead of the axle centre: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_lookahead_output(const double *q, const double *eta, const double *p, double *_out, const ptrdiff_t _ld)
 {
@@ -1369,7 +1369,7 @@ static const nhgen_arg_meta lookahead_output_args_[] = {
 };
 
 static const nhgen_kernel_meta lookahead_output_meta_ = {
-    "lookahead_output", "look-ahead point (xL, yL): outputs and derivatives below r", 3, lookahead_output_args_,
+    "lookahead_output", "the look-ahead point, L ahead of the axle centre: outputs and derivatives below r", 3, lookahead_output_args_,
     1, {4, 1}, 4, 26,
 };
 

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bd9ab5078fc4050cf68e77ffcdb7fc00b7e92c842477b44d4cf76009042e66ad
-// content:  sha256:21b4f463f079a7e82714335a3a36a89df9b21e5f1510a3f5f950fe832a06a9a4
+// inputs:   sha256:e30b9a1f5e53af4c30f6c2036676dc94580dd34132d0f1e0e86bb489d2acac3d
+// content:  sha256:00561f38816f7e67ca642125c186af21feb3356b92ab3acebcc9f5b3e8b634b9
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -168,7 +168,7 @@ void wmr_linearizing_torque_packed(const double *restrict in, double *restrict o
 void wmr_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict u, ptrdiff_t u_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_linearizing_torque_meta(void);
 
-/* look-ahead point (xL, yL): outputs and derivatives below r. Args: q[4], eta[2], p[9]; out[4]. */
+/* the look-ahead point, L ahead of the axle centre: outputs and derivatives below r. Args: q[4], eta[2], p[9]; out[4]. */
 void wmr_lookahead_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void wmr_lookahead_output_packed(const double *restrict in, double *restrict out);
 void wmr_lookahead_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);

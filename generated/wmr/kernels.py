@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:bd9ab5078fc4050cf68e77ffcdb7fc00b7e92c842477b44d4cf76009042e66ad
-# content:  sha256:3569f184ba266242958219cb9841a21c73d2d4b956eae6dfd6d305beb02b22f7
+# inputs:   sha256:e30b9a1f5e53af4c30f6c2036676dc94580dd34132d0f1e0e86bb489d2acac3d
+# content:  sha256:32d1e3c0cf1b48182fed66f801384b29b477af2492a93bea5a2c691a3056205d
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -80,7 +80,7 @@ KERNELS = {
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta"},
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]"},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)"},
-    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "look-ahead point (xL, yL): outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"]},
+    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "the look-ahead point, L ahead of the axle centre: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"]},
     "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)"},
     "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)"},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)"},
@@ -779,7 +779,7 @@ def _lookahead_output_single(q, eta, p):
 
 
 def lookahead_output(q, eta, p):
-    """Look-ahead point (xL, yL): outputs and derivatives below r.
+    """The look-ahead point, L ahead of the axle centre: outputs and derivatives below r.
 
     Returns shape (..., 4).
     """

@@ -110,11 +110,13 @@ def test_det_StS_of_the_ddmm(rng):
 
 @pytest.mark.parametrize("model", MODELS)
 def test_geometry_reading_and_reach_of_the_papers_offsets(model):
-    """Rod inertias pin the links; the arm reaches section 6.1's initial and final offsets."""
+    """Fig. 1-2 labels l1, l_c1, l2, l_c2 = 0.30, 0.15, 0.35, 0.12 m; the platform's centre of
+    mass is the axle centre G (eq. 17, d0 = 0); rod inertias match the link lengths; the arm
+    reaches section 6.1's initial and final offsets."""
     k = kernels(model)
     par = params(k)
-    assert (par["l1"], par["l2"]) == (0.30, 0.35)
-    assert par["lc1"] == par["l1"] / 2 and par["lc2"] == par["l2"] / 2
+    assert (par["l1"], par["lc1"], par["l2"], par["lc2"]) == (0.30, 0.15, 0.35, 0.12)
+    assert par["d0"] == 0.0
     assert par["J1"] == pytest.approx(par["m1"] * par["l1"] ** 2 / 12, rel=1e-9)
     assert par["J2"] == pytest.approx(par["m2"] * par["l2"] ** 2 / 12, rel=0.02)
     assert par["J0"] == pytest.approx(par["m0"] * (0.5**2 + 0.3**2) / 12, rel=1e-3)
