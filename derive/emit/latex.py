@@ -123,6 +123,12 @@ class Report:
         for fa in dv.families:
             syms |= set(fa.constants)
         names = {s: tex_name(s.name, mdl) for s in syms}
+        self._groups: dict = {}
+        self.counting: dict | None = None  # coefficient sum -> occurrences (first pass)
+        self.repeated: dict = {}  # coefficient sum -> its name kappa_k
+        self.kappa = [sp.Symbol(f"kappa{k}") for k in range(1, 200)]
+        for k, s in enumerate(self.kappa):
+            names[s] = rf"\kappa_{{{k + 1}}}"
         for nm in self.all_names:
             names[nm.symbol] = nm.tex
             names[_dot(nm.symbol)] = dotted(nm.tex)
@@ -167,26 +173,46 @@ class Report:
         return names.rewrite(sp.Mul(*fs))
 
     def grouped(self, e, names: Names, speeds=None) -> list[str]:
-        """Pieces of e: a common factor, then one coefficient per speed product."""
-        speeds = list(self.model.eta if speeds is None else speeds)
+        """Pieces of e: one coefficient per speed product."""
+        terms = self._grouped_terms(e, names, tuple(self.model.eta if speeds is None
+                                                    else speeds))
+        if not isinstance(terms, list):
+            return pieces(terms, self.printer) if terms != 0 else ["0"]
+        items = []
+        for k, (mon, c) in enumerate(terms):
+            items.extend(self._term(c, mon, first=k == 0))
+        return items
+
+    def _grouped_terms(self, e, names: Names, speeds: tuple):
+        """[(speed monomial, coefficient)] of e, or e itself if it is not polynomial in the
+        speeds (cached: the repeated-coefficient pass groups every entry twice)."""
+        key = (e, id(names), speeds)
+        if key in self._groups:
+            return self._groups[key]
         e = sp.expand(names.rewrite(e, literal=False))
-        if e == 0:
-            return ["0"]
         present = [s for s in speeds if e.has(s)]
         try:
             poly = sp.Poly(e, *present) if present else None
         except sp.PolynomialError:
             poly = None
-        if poly is None:
-            return pieces(self.coefficient(e, names), self.printer)
-        terms = []
-        for monom, coeff in poly.terms():
-            mon = sp.Mul(*(s**k for s, k in zip(present, monom, strict=True)))
-            terms.append((mon, self.coefficient(coeff, names)))
-        items = []
-        for k, (mon, c) in enumerate(terms):
-            items.extend(self._term(c, mon, first=k == 0))
-        return items
+        if e == 0:
+            out = sp.Integer(0)
+        elif poly is None:
+            out = self.coefficient(e, names)
+        else:
+            out = [(sp.Mul(*(s**k for s, k in zip(present, monom, strict=True))),
+                    self.coefficient(coeff, names)) for monom, coeff in poly.terms()]
+        self._groups[key] = out
+        return out
+
+    def _named(self, coeff):
+        """A repeated coefficient sum: counted in the first pass, its name in the second."""
+        key, sign = (-coeff, -1) if coeff.could_extract_minus_sign() else (coeff, 1)
+        if self.counting is not None:
+            self.counting[key] = self.counting.get(key, 0) + 1
+        if key in self.repeated:
+            return sign * self.repeated[key]
+        return None
 
     def _term(self, coeff, mon, first: bool) -> list[str]:
         """'(coefficient) monomial' as pieces; a long coefficient breaks inside its parentheses."""
@@ -214,6 +240,12 @@ class Report:
                 front, neg = -front, not neg
             pre = self.tex(front) + " "
             coeff = adds[0]
+        named = self._named(coeff)
+        if named is not None:
+            if named.could_extract_minus_sign():
+                named, neg = -named, not neg
+            t = pre + self.tex(named) + r"\," + mon_tex
+            return [texmath.signed("- " + t if neg else t, first)]
         inner = self._inner(coeff)
         sign = ("- " if neg else ("" if first else "+ ")) + pre
         body = " ".join(inner)
@@ -259,8 +291,21 @@ class Report:
         return rf"\begin{{bmatrix}} {body} \end{{bmatrix}}"
 
     def entries(self, sym: str, X: sp.Matrix, names: Names | None = None, grouped=False,
-                symmetric=False, speeds=None) -> dict:
-        """Nonzero entries as equations; zeros (and the lower triangle if symmetric) omitted."""
+                symmetric=False, speeds=None, repeated=False) -> dict:
+        """Nonzero entries as equations; zeros (and the lower triangle if symmetric) omitted.
+
+        ``repeated``: coefficient sums of three or more terms that occur twice or more over
+        the entries get a name kappa_k and a line of their own (a human-sized CSE)."""
+        where = []
+        if repeated and grouped:
+            self.counting = {}
+            self.entries(sym, X, names, grouped, symmetric, speeds)
+            counts, self.counting = self.counting, None
+            for key, n in counts.items():
+                if n >= 2 and len(key.args) >= 3 and key not in self.repeated:
+                    z = self.kappa[len(self.repeated)]
+                    self.repeated[key] = z
+                    where.append(rows(self.tex(z), self._inner(key)))
         eqs, zeros, total = [], 0, 0
         for i in range(X.rows):
             for j in range(X.cols):
@@ -272,15 +317,15 @@ class Report:
                     continue
                 idx = f"{i + 1}" if X.cols == 1 else f"{i + 1}{j + 1}"
                 eqs.append(self.equation(f"{sym}_{{{idx}}}", X[i, j], names, grouped, speeds))
-        return {"matrix": None, "rows": eqs, "zeros": zeros, "total": total, "symmetric": symmetric,
-                "lines": texmath.display_lines(eqs)}
+        return {"matrix": None, "rows": eqs, "zeros": zeros, "total": total,
+                "symmetric": symmetric, "where": where}
 
     def shown(self, sym: str, X: sp.Matrix, names: Names | None = None, grouped=False,
               symmetric=False, speeds=None) -> dict:
         """A matrix whole if it fits, else its entries."""
         mat = None if grouped else self.matrix(X, names)
         if mat is not None:
-            return {"matrix": f"{sym} = {mat}", "rows": [], "zeros": 0, "lines": X.rows}
+            return {"matrix": f"{sym} = {mat}", "rows": [], "zeros": 0, "where": []}
         return self.entries(sym, X, names, grouped, symmetric, speeds)
 
 
@@ -355,7 +400,6 @@ def chain_drift(rp: Report, fa, names: Names):
     qnames = [nm for nm in names.names if nm.symbol in need and (
         names.expand(nm.definition).has(*mdl.q)
         or names.expand(nm.definition).has(*[s for s, _ in mdl.abbreviations]))]
-    qsyms = {nm.symbol for nm in qnames}
 
     def D(e):
         out = (mdl.jacobian(sp.Matrix([e])) * S * mdl.eta)[0]
@@ -383,7 +427,6 @@ def family_report(rp: Report, fa) -> dict:
     mdl, fam = rp.model, fa.family
     names = Names(mdl, mdl.report_names + fam.report_names)
     tex = rp.tex
-    speeds = ([s for s in mdl.eta if s.name in fam.speeds] if fam.speeds else list(mdl.eta))
     out = {"name": fam.name, "meaning": fam.meaning, "paper": fam.paper,
            "constants": [(tex_name(v.name, mdl), v.unit, v.meaning) for v in fam.constants],
            "names": named_rows(fam.report_names, rp),
@@ -405,7 +448,7 @@ def family_report(rp: Report, fa) -> dict:
         out["drift"] = rp.entries(r"\delta", sp.Matrix(drift), cnames, grouped=True)
     else:
         out["chain"] = []
-        out["drift"] = rp.entries(r"\delta", fa.drift, names, grouped=True)
+        out["drift"] = rp.entries(r"\delta", fa.drift, names, grouped=True, repeated=True)
     det = sp.factor(pythagoras(sp.expand(names.rewrite(fa.det))))
     out["det"] = rp.equation(r"\det\Phi", det, names)
     out["factors"] = []
@@ -462,7 +505,7 @@ def task_blocks(model: Model, Phi: sp.Matrix):
 def report(dv: Derivation, agreement: list[dict]) -> dict:
     """Flat data for equations.tex, grouped by section; ``agreement`` from paper.check."""
     rp = Report(dv)
-    mdl, tex, names = rp.model, rp.tex, rp.names
+    mdl, names = rp.model, rp.names
     var = lambda vs: [(tex_name(v.name, mdl), v.unit, v.meaning) for v in vs]  # noqa: E731
     fams = [family_report(rp, fa) for fa in dv.families]
     qd = sp.Matrix(mdl.qd)
@@ -477,11 +520,11 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
         "A": rp.shown("A(q)", dv.A), "S": rp.shown("S(q)", dv.S),
         "gram_det": rp.equation(r"\det(S^{T} S)", sp.factor(dv.gram_det)),
         "M": Mq,
-        "V": rp.entries("V", dv.V, names, grouped=True, speeds=list(qd)),
+        "V": rp.entries("V", dv.V, names, grouped=True, speeds=list(qd), repeated=True),
         "E": rp.shown("E(q)", dv.E),
         "M_red": rp.shown("M'", dv.M_red, names, grouped=True, symmetric=True, speeds=[]),
         "M_red_matrix": rp.matrix(dv.M_red, grouped=True),
-        "V_red": rp.entries("V'", dv.V_red, names, grouped=True),
+        "V_red": rp.entries("V'", dv.V_red, names, grouped=True, repeated=True),
         "E_red": rp.shown("S^{T} E", dv.E_red),
         "energy": energy_rows(dv.M_red, rp),
         "families": fams,
@@ -489,12 +532,6 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
         "agreement_counts": paper.counts(agreement),
         "summary": mdl.summary,
     }
-    data["lines"] = {
-        "M'": data["M_red"]["lines"], "V'": data["V_red"]["lines"],
-        "T": len(data["energy"]),
-        **{f"drift {f['name']}": f["drift"]["lines"] + sum(len(r) for r in f["chain"])
-           for f in fams}}
-    data["longest"] = {k: v for k, v in longest(data).items()}
     return data
 
 
@@ -527,14 +564,3 @@ def energy_rows(Mr: sp.Matrix, rp: Report) -> list[str]:
             mon = rp.tex(eta[i] ** 2 if i == j else eta[i] * eta[j])
             items.append(texmath.signed(rf"{k}M'_{{{i + 1}{j + 1}}}\, {mon}", not items))
     return rows("T", items)
-
-
-def longest(data) -> dict:
-    """Display lines of the longest single equation of M', V', drifts and T."""
-    def mx(eqs):
-        return max((len(r) for r in eqs), default=0)
-    out = {"M'": mx(data["M_red"]["rows"]) or 1, "V'": mx(data["V_red"]["rows"]),
-           "T": len(data["energy"])}
-    for f in data["families"]:
-        out[f"drift {f['name']}"] = max(mx(f["drift"]["rows"]), mx(f["chain"]))
-    return out

@@ -183,11 +183,6 @@ def rows(lhs: str, items: list[str], rel: str = "=") -> list[str]:
     return out
 
 
-def display_lines(equations: list[list[str]]) -> int:
-    """Number of display lines of a block of equations (each a list of rows)."""
-    return sum(len(r) for r in equations)
-
-
 def zero_rows(items: list[str]) -> list[str]:
     """align* rows of 'items = 0' (a singular-set condition), broken like :func:`rows`."""
     lines = pack(items, WIDTH, WIDTH - 4)

@@ -22,7 +22,8 @@ first two inputs are the forces at F along and across the platform axis) and the
 Constraint (eq. 8): x_F' sin phi - y_F' cos phi + l phi' = 0 (no side slip of the rear axle).
 
 Bodies (eq. 17 as for the DDMM, wheels massless): platform (m0, J0) with its centre of mass at
-G (optional offset d0), upper arm (m1, J1) and forearm (m2, J2) with centres lc1, lc2 along the links.
+G (optional offset d0), upper arm (m1, J1) and forearm (m2, J2) with centres lc1, lc2 along
+the links.
 
 Outputs: the task x = [x_F, y_F, x_E, y_E] (eq. 13), whose decoupling matrix is J_c and
 det J_c (eq. 15) vanishes when the arm is stretched or folded.
@@ -42,6 +43,10 @@ from derive.models.planar_arm import (
     BODIES,
     CONFIGURATIONS,
     COORDINATES,
+    J11,
+    J12,
+    J21,
+    J22,
     JOINT_RATES,
     JOINT_SPEEDS,
     JOINT_TORQUES,
@@ -49,10 +54,6 @@ from derive.models.planar_arm import (
     PLATFORM_COM,
     REPORT_NAMES,
     TEX_NAMES,
-    J11,
-    J12,
-    J21,
-    J22,
     c,
     l,
     l1,
@@ -60,8 +61,8 @@ from derive.models.planar_arm import (
     phi,
     phid,
     s,
-    th2,
     task,
+    th2,
     x_F,
     xFd,
     y_F,
@@ -137,10 +138,10 @@ MODEL = Model(
         OutputFamily("task", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]",
                      task("eq. (12)-(13)"), paper="eq. (13), (15)"),
     ),
-    conventions="Speeds w: u1, u2 are eq. (11)'s platform-frame velocity of F, then the joint rates; "
-                "omega r = hypot(u1, u2), gamma = atan2(u2, u1). Geometry (Fig. 2): l1 = 0.30, "
-                "l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of mass is the "
-                "rear axle centre G, d0 = 0 by default.",
+    conventions="Speeds w: u1, u2 are eq. (11)'s platform-frame velocity of F, then the joint "
+                "rates; omega r = hypot(u1, u2), gamma = atan2(u2, u1). Geometry (Fig. 2): "
+                "l1 = 0.30, l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of "
+                "mass is the rear axle centre G, d0 = 0 by default.",
     configurations=CONFIGURATIONS,
     tex_names=TEX_NAMES,
     angle_labels=ANGLE_LABELS,

@@ -17,8 +17,9 @@ theta_{r,l}' = (x_F' cos phi + y_F' sin phi)/r +- b phi' / (2 r), which gives E 
 Constraint (eq. 2, 16): x_F' sin phi - y_F' cos phi + l phi' = 0 (no side slip at G).
 
 Bodies (eq. 17; wheels and casters massless as in the paper): the platform (m0, J0) with its
-centre of mass at G (d0 = 0; d0 is an optional offset ahead of G); link 1 (m1, J1) and link 2 (m2, J2), their centres of mass lc1,
-lc2 along the links from their joints. Body velocities are taken in the platform frame.
+centre of mass at G (d0 = 0; d0 is an optional offset ahead of G); link 1 (m1, J1) and link 2
+(m2, J2), their centres of mass lc1, lc2 along the links from their joints. Body velocities
+are taken in the platform frame.
 
 Outputs: the task x = [x_F, y_F, x_E, y_E] (eq. 7), with the operational-space terms of
 eq. (24); the engine's Phi is J = dh/dq S, eq. (7), and det J (eq. 14) with its singular set
@@ -44,6 +45,10 @@ from derive.models.planar_arm import (
     BODIES,
     CONFIGURATIONS,
     COORDINATES,
+    J11,
+    J12,
+    J21,
+    J22,
     JOINT_RATES,
     JOINT_SPEEDS,
     JOINT_TORQUES,
@@ -51,10 +56,6 @@ from derive.models.planar_arm import (
     PLATFORM_COM,
     REPORT_NAMES,
     TEX_NAMES,
-    J11,
-    J12,
-    J21,
-    J22,
     l,
     l1,
     l2,
@@ -63,9 +64,7 @@ from derive.models.planar_arm import (
     platform_energy,
     task,
     th2,
-    x_F,
     xFd,
-    y_F,
     yFd,
 )
 from derive.spec import Model, OutputFamily, PaperStatement, Param, Var

@@ -67,9 +67,12 @@ DIRECTION = (Var("a1", "1", "alignment weight a1 in [a1_min, 1], eq. (30)"),
 C_NAME = ReportName("c", "c", r / (2 * b), "wheel radius over the wheel track (eq. 3)", "r")
 ex, ey, dk, alpha, beta = sp.symbols("e_x e_y d_k alpha beta", real=True)
 CIRCLE_NAMES = (
-    ReportName("e_x", "e_x", x0 + L * sp.cos(phi) - xf, "x offset of the look-ahead point from the centre", "x0"),
-    ReportName("e_y", "e_y", y0 + L * sp.sin(phi) - yf, "y offset of the look-ahead point from the centre", "y0"),
-    ReportName("d_k", "d_k", sp.sqrt(ex**2 + ey**2), "distance of the look-ahead point from the centre (eq. 18)"),
+    ReportName("e_x", "e_x", x0 + L * sp.cos(phi) - xf,
+               "x offset of the look-ahead point from the centre", "x0"),
+    ReportName("e_y", "e_y", y0 + L * sp.sin(phi) - yf,
+               "y offset of the look-ahead point from the centre", "y0"),
+    ReportName("d_k", "d_k", sp.sqrt(ex**2 + ey**2),
+               "distance of the look-ahead point from the centre (eq. 18)"),
 )
 ALPHA_BETA = (
     ReportName("alpha", r"\alpha", -(ex * sp.cos(phi) + ey * sp.sin(phi)),

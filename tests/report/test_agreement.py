@@ -99,10 +99,10 @@ def test_gram_determinant_has_r4_where_paper_001_prints_r2():
     """Eq. (21): det(S^T S) of the model's S is r^4 (1 + l^2)/b^2; the paper prints
     (1 + l^2) r^2 / b^2, smaller by the factor r^2."""
     S = load("ddmm").null_space
-    r, b, l = sym("r"), sym("b"), sym("l")
+    r, b, ell = sym("r"), sym("b"), sym("l")
     det = sp.factor(sp.trigsimp(sp.expand((S.T * S).det())))
-    assert sp.simplify(det - r**4 * (1 + l**2) / b**2) == 0
-    assert sp.simplify(det / ((1 + l**2) * r**2 / b**2)) == r**2
+    assert sp.simplify(det - r**4 * (1 + ell**2) / b**2) == 0
+    assert sp.simplify(det / ((1 + ell**2) * r**2 / b**2)) == r**2
 
 
 def _task_jacobian(name):
