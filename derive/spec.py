@@ -106,6 +106,9 @@ class PaperStatement:
     relation: str = "equal"
     subs: tuple[tuple[str, sp.Expr], ...] = ()
     scale: sp.Expr = sp.Integer(1)
+    #: LaTeX of the printed form as the paper writes it, when ``printed`` (the same in the
+    #: model's symbols) is too long for the table.
+    display: str = ""
 
 
 @dataclass(frozen=True)

@@ -287,6 +287,8 @@ class Report:
         widths = [max(width(cells[i][j]) for i in range(X.rows)) for j in range(X.cols)]
         if sum(widths) + 2 * X.cols > MATRIX_WIDTH:
             return None
+        if any(texmath.nested_fraction(cell) for row in cells for cell in row):
+            return None  # nested fractions in a matrix cell print too small: entries instead
         body = r" \\ ".join(" & ".join(r) for r in cells)
         return rf"\begin{{bmatrix}} {body} \end{{bmatrix}}"
 

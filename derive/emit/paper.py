@@ -144,6 +144,7 @@ def _names(dv: Derivation):
 
 def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
     row = {"paper": st.paper, "eq": st.eq, "quantity": st.quantity, "note": st.note,
+           "display": st.display, "scale": st.scale,
            "relation": st.relation, "printed": st.printed, "derived": None,
            "difference": None, "ratio": None, "method": ""}
     if st.printed is None:
@@ -251,12 +252,13 @@ def tex_row(r: dict, rp) -> dict:
             return (r",\allowbreak\ ".join(rp.tex(rp.names.rewrite(e)) for e in X if e != 0)
                     + r"\ (\text{nonzero entries})")
         return rp.tex(rp.names.rewrite(X))
-    printed = show(r["printed"])
+    printed = r["display"] or show(r["printed"])
     extra = None
     if r["status"] == "differs":
         if r["ratio"] is not None:
             extra = rf"\text{{derived}} = \bigl({rp.tex(r['ratio'])}\bigr)\times\text{{printed}}"
         elif r["difference"] is not None:
-            extra = rf"\text{{derived}} - \text{{printed}} = {show(r['difference'])}"
+            k = "" if r.get("scale", 1) == 1 else rf"{rp.tex(r['scale'])}\times"
+            extra = rf"\text{{derived}} - {k}\text{{printed}} = {show(r['difference'])}"
     return {"paper": r["paper"], "eq": r["eq"], "status": r["status"], "printed": printed,
             "extra": extra, "note": r["note"], "method": r["method"]}

@@ -116,6 +116,18 @@ def _group(tex: str, i: int) -> tuple[str, int]:
     return tex[i + 1:], len(tex)
 
 
+def nested_fraction(tex: str) -> bool:
+    """Does a \\frac hold another \\frac in its numerator or denominator?"""
+    i = tex.find(r"\frac")
+    while i >= 0:
+        num, j = _group(tex, i + 5)
+        den, _ = _group(tex, j)
+        if r"\frac" in num or r"\frac" in den:
+            return True
+        i = tex.find(r"\frac", i + 5)
+    return False
+
+
 def signed(tex: str, first: bool) -> str:
     """A term with its sign as a piece of a sum: '+ t' / '- t' (the first keeps only a minus)."""
     if tex.startswith("-"):

@@ -111,8 +111,13 @@ PAPER = (
                    "twice and r/2 twice, so det J has a 1/b the OCR omits"),
     PaperStatement("001", "16", "A", sp.Matrix([[_s, -_c, l, 0, 0]])),
     PaperStatement("001", "17", "energy_q", platform_energy(_vG),
-                   "T with v_G (the platform's centre of mass at G): compared at d0 = 0",
-                   subs=(("d0", sp.Integer(0)),)),
+                   "T with v_G (the platform's centre of mass at G) and the links' centre-of-"
+                   "mass velocities v_1, v_2 (planar_arm.platform_energy): compared at d0 = 0",
+                   subs=(("d0", sp.Integer(0)),),
+                   display=r"T = \tfrac12 m_0 |v_G|^2 + \tfrac12 J_0 \dot\phi^2 "
+                           r"+ \tfrac12 m_1 |v_1|^2 + \tfrac12 J_1 (\dot\phi + \dot\theta_1)^2 "
+                           r"+ \tfrac12 m_2 |v_2|^2 + \tfrac12 J_2 (\dot\phi + \dot\theta_1 "
+                           r"+ \dot\theta_2)^2"),
     PaperStatement("001", "18", "qdot", None,
                    "Lagrange's equations with multipliers: the engine forms M and V of (19) "
                    "directly (Christoffel form), with no intermediate to compare"),

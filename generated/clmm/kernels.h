@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ee91150082d92d8470f295799f960f07256381be51903f3ea989a036a711585e
+// inputs:   sha256:209195fea4776e86cb618cf70504e35853d4a1f1ac31ee511ccd2b134e139c7d
 // content:  sha256:880ee8fd467f1143da67df138aef41af0c7d75a3c8a1d1990f3968930af24bc9
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *
