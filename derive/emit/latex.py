@@ -74,30 +74,31 @@ class Names:
 
     def rewrite(self, e, literal: bool = True):
         """e in the report names: eliminations substituted, literal definitions replaced
-        (unless ``literal`` is False)."""
+        (unless ``literal`` is False). A literal name is also found in the form its
+        definition takes after later eliminations (d_k = sqrt(alpha^2 + beta^2))."""
         e = sp.sympify(e)
-        for blk in self.blocks():
-            if not literal and not isinstance(blk, tuple):
-                continue
+        blocks = self.blocks()
+        for k, blk in enumerate(blocks):
             if isinstance(blk, tuple):
-                sol = self._solution(blk)
-                if e.has(*sol):
-                    e = e.subs(sol)
-                    if any(v.is_Add for v in sol.values()):
-                        e = sp.expand(e)
-                    e = e.replace(lambda x: x.is_Pow and not x.exp.is_Integer,
-                                  lambda x: sp.Pow(sp.factor(pythagoras(sp.expand(x.base))),
-                                                   x.exp))
-            elif blk.definition.is_Pow and not blk.definition.exp.is_Integer:
-                d = blk.definition
-                e = e.subs(d, blk.symbol).subs(d.base, blk.symbol ** (1 / d.exp))
-                e = e.subs(sp.Abs(blk.symbol), blk.symbol)  # a root is nonnegative
-            elif blk.definition.is_Add:
-                e = e.replace(lambda x, d=blk.definition: x.is_Add and len(x.args) >= len(d.args),
-                              lambda x, d=blk.definition, z=blk.symbol: replace_sum(x, d, z))
-            else:
-                e = e.subs(blk.definition, blk.symbol)
+                e = self._eliminate(e, blk)
+                for earlier in blocks[:k] if literal else ():
+                    if not isinstance(earlier, tuple):
+                        later = self._eliminate(earlier.definition, blk)
+                        if later != earlier.definition:
+                            e = _literal(e, later, earlier.symbol)
+            elif literal:
+                e = _literal(e, blk.definition, blk.symbol)
         return e
+
+    def _eliminate(self, e, blk):
+        sol = self._solution(blk)
+        if not e.has(*sol):
+            return e
+        e = e.subs(sol)
+        if any(v.is_Add for v in sol.values()):
+            e = sp.expand(e)
+        return e.replace(lambda x: x.is_Pow and not x.exp.is_Integer,
+                         lambda x: sp.Pow(sp.factor(pythagoras(sp.expand(x.base))), x.exp))
 
     @property
     def outer(self) -> list[sp.Symbol]:
@@ -186,7 +187,7 @@ class Report:
     def _grouped_terms(self, e, names: Names, speeds: tuple):
         """[(speed monomial, coefficient)] of e, or e itself if it is not polynomial in the
         speeds (cached: the repeated-coefficient pass groups every entry twice)."""
-        key = (e, id(names), speeds)
+        key = (e, names.names, speeds)
         if key in self._groups:
             return self._groups[key]
         e = sp.expand(names.rewrite(e, literal=False))
@@ -329,6 +330,18 @@ class Report:
         if mat is not None:
             return {"matrix": f"{sym} = {mat}", "rows": [], "zeros": 0, "where": []}
         return self.entries(sym, X, names, grouped, symmetric, speeds)
+
+
+def _literal(e, d, z):
+    """e with the definition d replaced by the name z: a root also where its radicand
+    occurs (d_k^2), a sum wherever k times it occurs, anything else by subs."""
+    if d.is_Pow and not d.exp.is_Integer:
+        e = e.subs(d, z).subs(d.base, z ** (1 / d.exp))
+        return e.subs(sp.Abs(z), z)  # a root is nonnegative
+    if d.is_Add:
+        return e.replace(lambda x: x.is_Add and len(x.args) >= len(d.args),
+                         lambda x: replace_sum(x, d, z))
+    return e.subs(d, z)
 
 
 def replace_sum(F, D, z):
