@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:818edc0f8cc140837927f782c0050cbe62a3d1226b5d8a12fa68f099cc202172
+# inputs:   sha256:e6798b9216904f814ecde721d41a9712a5ad639513bc5360a0b28c444c7551c6
 # content:  sha256:a03d9134ccd028c9da571a44950b4d66afcbb07651057b42f7aa9f19a58abaa2
 """Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 

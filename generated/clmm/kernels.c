@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:818edc0f8cc140837927f782c0050cbe62a3d1226b5d8a12fa68f099cc202172
+// inputs:   sha256:e6798b9216904f814ecde721d41a9712a5ad639513bc5360a0b28c444c7551c6
 // content:  sha256:ee7547d9e7de858f891b640596a25c12ae466e8dd3e38969e9d31a9c5aa60845
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

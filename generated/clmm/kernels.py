@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:818edc0f8cc140837927f782c0050cbe62a3d1226b5d8a12fa68f099cc202172
+# inputs:   sha256:e6798b9216904f814ecde721d41a9712a5ad639513bc5360a0b28c444c7551c6
 # content:  sha256:e8eb807bcd346deb51ecb295cd7dd8f72b1a533a1d45516ddb7448903ebe26f2
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

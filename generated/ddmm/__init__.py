@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:46a18bd06b79988c6c64b38e71609ec06ce4f270f32b87025ea7ab0b4bd9c896
+# inputs:   sha256:d7f5a5568b820d363388dd7663cc5cf369ba3ebb59b0183b632679932c5725aa
 # content:  sha256:3b570e6ce132227099388cabd70beb21322ab34cd66d2b790ff65a1311fb619e
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:46a18bd06b79988c6c64b38e71609ec06ce4f270f32b87025ea7ab0b4bd9c896
+# inputs:   sha256:d7f5a5568b820d363388dd7663cc5cf369ba3ebb59b0183b632679932c5725aa
 # content:  sha256:e19f9078e43779d379accdad2c22e492b42acadbf5423500462a06dab072c9a0
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

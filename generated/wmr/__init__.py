@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a035b82842e648a70e31befe6bf6f5a54db493b2af3ba8828d02528df62897fc
+# inputs:   sha256:1de92a8929a2b257a75147f1fbe5aff9008559a9df9886c8462319a8fb6a4685
 # content:  sha256:6bb707d0a5ed91d9d85ae1c1a229992347ff5dda6012b2820a7f30c84c44d04b
 """Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 

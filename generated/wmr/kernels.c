@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:a035b82842e648a70e31befe6bf6f5a54db493b2af3ba8828d02528df62897fc
+// inputs:   sha256:1de92a8929a2b257a75147f1fbe5aff9008559a9df9886c8462319a8fb6a4685
 // content:  sha256:e2d128997a5301c1d67e12eefca734915267da470b55a9d77a5087fe2d04232d
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:a035b82842e648a70e31befe6bf6f5a54db493b2af3ba8828d02528df62897fc
+// inputs:   sha256:1de92a8929a2b257a75147f1fbe5aff9008559a9df9886c8462319a8fb6a4685
 // content:  sha256:00561f38816f7e67ca642125c186af21feb3356b92ab3acebcc9f5b3e8b634b9
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

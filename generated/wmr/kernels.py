@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a035b82842e648a70e31befe6bf6f5a54db493b2af3ba8828d02528df62897fc
+# inputs:   sha256:1de92a8929a2b257a75147f1fbe5aff9008559a9df9886c8462319a8fb6a4685
 # content:  sha256:32d1e3c0cf1b48182fed66f801384b29b477af2492a93bea5a2c691a3056205d
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
