@@ -1,80 +1,581 @@
-"""LaTeX text of every derived quantity, for ``equations.tex`` (the template lays it out)."""
+"""The report's content: every derived quantity as display-math rows, for ``equations.tex``.
+
+Expressions are printed in the model's named sub-expressions (``Model.report_names``, the
+papers' abbreviations such as c = r/(2b), d_k, the arm Jacobian J_ij), grouped the way a
+paper writes them: velocity terms, drifts and the kinetic energy by speed products (one
+coefficient per eta_i eta_j), coefficients by cos/sin of the joint angles (c_1, s_12).
+Output drifts of families with named sub-expressions are printed by the chain rule through
+those names (d_k'' = ...), which tests check against the engine's drift. The task Jacobian
+of paper 001 is shown as R(phi) J with the heading-free J (eq. 4, 7, 13). The template only
+lays these rows out.
+"""
 
 from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+from functools import cached_property
 
 import sympy as sp
 
 from derive.derivation import Derivation
+from derive.emit import paper, texmath
+from derive.emit.texmath import ReportPrinter, pieces, rows, width
+from derive.spec import Model, ReportName
 
-MAX_SHOWN_OPS = 600  # longer expressions are named (with their size) instead of printed
+MATRIX_WIDTH = 70  # a matrix is shown whole when its estimated width fits this
 
 
-def _name(name: str) -> str:
+def tex_name(name: str, model: Model) -> str:
+    """LaTeX of a declared symbol name: the model's tex_names, then SymPy's default;
+    ``_dot`` suffixes become dots."""
+    if name in model.tex_names:
+        return model.tex_names[name]
     if name.endswith("_dot"):
-        return rf"\dot{{{_name(name[: -len('_dot')])}}}"
+        return dotted(tex_name(name[: -len("_dot")], model))
     return sp.latex(sp.Symbol(name))
 
 
-def _printer(dv: Derivation):
-    mdl = dv.model
-    syms = set(mdl.q) | set(mdl.qd) | set(mdl.eta) | set(mdl.p)
-    syms |= {s for s, _ in mdl.abbreviations}
-    for fa in dv.families:
-        syms |= set(fa.constants)
-    names = {s: _name(s.name) for s in syms}
+def dotted(tex: str, mark: str = "dot") -> str:
+    """\\dot over the kernel of a name only: \\dot{\\theta}_{l}, not \\dot{\\theta_{l}}."""
+    head, sep, sub = tex.partition("_")
+    return rf"\{mark}{{{head}}}{sep}{sub}" if sep and head else rf"\{mark}{{{tex}}}"
 
-    def tex(e) -> str:
+
+@dataclass
+class Names:
+    """The report names in force (model-level, then a family's) and how to rewrite with them."""
+
+    model: Model
+    names: tuple[ReportName, ...]
+    _solved: dict = field(default_factory=dict)
+
+    def blocks(self):
+        """Consecutive eliminating names solved jointly, literal names one by one."""
+        out, cur = [], []
+        for nm in self.names:
+            if nm.eliminates:
+                cur.append(nm)
+                continue
+            if cur:
+                out.append(tuple(cur))
+                cur = []
+            out.append(nm)
+        if cur:
+            out.append(tuple(cur))
+        return out
+
+    def _solution(self, block):
+        if block not in self._solved:
+            elim = [sp.Symbol(nm.eliminates, real=True) for nm in block]
+            sol = sp.solve([nm.definition - nm.symbol for nm in block], elim, dict=True)
+            self._solved[block] = sol[0]
+        return self._solved[block]
+
+    def rewrite(self, e, literal: bool = True):
+        """e in the report names: eliminations substituted, literal definitions replaced
+        (unless ``literal`` is False). A literal name is also found in the form its
+        definition takes after later eliminations (d_k = sqrt(alpha^2 + beta^2))."""
         e = sp.sympify(e)
-        if sp.count_ops(e) > MAX_SHOWN_OPS:
-            return rf"\text{{({sp.count_ops(e)} operations; see the kernel)}}"
-        out = sp.latex(e, symbol_names=names)
-        # Plain parentheses let TeX break long inline formulas at + and -.
-        return out.replace(r"\left(", "(").replace(r"\right)", ")")
+        blocks = self.blocks()
+        for k, blk in enumerate(blocks):
+            if isinstance(blk, tuple):
+                e = self._eliminate(e, blk)
+                for earlier in blocks[:k] if literal else ():
+                    if not isinstance(earlier, tuple):
+                        later = self._eliminate(earlier.definition, blk)
+                        if later != earlier.definition:
+                            e = _literal(e, later, earlier.symbol)
+            elif literal:
+                e = _literal(e, blk.definition, blk.symbol)
+        return e
 
-    return tex
+    def _eliminate(self, e, blk):
+        sol = self._solution(blk)
+        if not e.has(*sol):
+            return e
+        e = e.subs(sol)
+        if any(v.is_Add for v in sol.values()):
+            e = sp.expand(e)
+        return e.replace(lambda x: x.is_Pow and not x.exp.is_Integer,
+                         lambda x: sp.Pow(sp.factor(pythagoras(sp.expand(x.base))), x.exp))
+
+    @property
+    def outer(self) -> list[sp.Symbol]:
+        """Parameters in no name's definition: coefficients are collected in them first."""
+        inside = set().union(*(nm.definition.free_symbols for nm in self.names))
+        return [p for p in self.model.p if p not in inside]
+
+    def expand(self, e):
+        """e in the model's own symbols (every report name substituted back)."""
+        for nm in reversed(self.names):
+            e = sp.sympify(e).subs(nm.symbol, nm.definition)
+        return e
 
 
-def _entries(tex, name: str, X: sp.Matrix) -> list[str]:
-    """'name_{ij} = ...' for every nonzero entry (column vectors get one index)."""
-    out = []
-    for i in range(X.rows):
-        for j in range(X.cols):
-            if X[i, j] != 0:
+class Report:
+    """Printing context of one derivation."""
+
+    def __init__(self, dv: Derivation):
+        self.dv = dv
+        mdl = self.model = dv.model
+        syms = set(mdl.q) | set(mdl.qd) | set(mdl.eta) | set(mdl.p)
+        syms |= {s for s, _ in mdl.abbreviations}
+        for fa in dv.families:
+            syms |= set(fa.constants)
+        names = {s: tex_name(s.name, mdl) for s in syms}
+        self._groups: dict = {}
+        self.counting: dict | None = None  # coefficient sum -> occurrences (first pass)
+        self.repeated: dict = {}  # coefficient sum -> its name kappa_k
+        self.kappa = [sp.Symbol(f"kappa{k}") for k in range(1, 200)]
+        for k, s in enumerate(self.kappa):
+            names[s] = rf"\kappa_{{{k + 1}}}"
+        for nm in self.all_names:
+            names[nm.symbol] = nm.tex
+            names[_dot(nm.symbol)] = dotted(nm.tex)
+            names[_ddot(nm.symbol)] = dotted(nm.tex, "ddot")
+        angles = {sp.Symbol(k, real=True): v for k, v in mdl.angle_labels.items()}
+        self.printer = ReportPrinter(names, angles)
+        self.names = Names(mdl, mdl.report_names)
+        self.state = set(mdl.q) | set(mdl.eta) | {s for s, _ in mdl.abbreviations}
+
+    @cached_property
+    def all_names(self) -> list[ReportName]:
+        out = list(self.model.report_names)
+        for fam in self.model.outputs:
+            out.extend(nm for nm in fam.report_names if nm not in out)
+        return out
+
+    def tex(self, e) -> str:
+        return self.printer.tex(e)
+
+    # -- grouping -------------------------------------------------------------------------
+
+    def coefficient(self, e, names: Names):
+        """A coefficient free of speeds: collected by its trig atoms, each factor factored
+        and written in the report names."""
+        e = pythagoras(sp.expand(e))
+        atoms = sorted(e.atoms(sp.sin, sp.cos), key=sp.default_sort_key)
+        parts = sp.collect(e, atoms, evaluate=False) if atoms else {sp.Integer(1): e}
+        return sp.Add(*(self._param_group(v, names) * k for k, v in parts.items()))
+
+    def _param_group(self, v, names: Names):
+        """A coefficient of parameters: factored, each long factor collected in the outer
+        parameters and written in the report names."""
+        v = sp.factor_terms(v)
+        outer = names.outer
+        fs = []
+        for f in sp.Mul.make_args(v):
+            base, ex = f.as_base_exp()
+            if base.is_Add:
+                base = sp.collect(sp.expand(base), outer) if outer else base
+                f = names.rewrite(base) ** ex
+            fs.append(f)
+        return names.rewrite(sp.Mul(*fs))
+
+    def grouped(self, e, names: Names, speeds=None) -> list[str]:
+        """Pieces of e: one coefficient per speed product."""
+        terms = self._grouped_terms(e, names, tuple(self.model.eta if speeds is None
+                                                    else speeds))
+        if not isinstance(terms, list):
+            return pieces(terms, self.printer) if terms != 0 else ["0"]
+        items = []
+        for k, (mon, c) in enumerate(terms):
+            items.extend(self._term(c, mon, first=k == 0))
+        return items
+
+    def _grouped_terms(self, e, names: Names, speeds: tuple):
+        """[(speed monomial, coefficient)] of e, or e itself if it is not polynomial in the
+        speeds (cached: the repeated-coefficient pass groups every entry twice)."""
+        key = (e, names.names, speeds)
+        if key in self._groups:
+            return self._groups[key]
+        e = sp.expand(names.rewrite(e, literal=False))
+        present = [s for s in speeds if e.has(s)]
+        try:
+            poly = sp.Poly(e, *present) if present else None
+        except sp.PolynomialError:
+            poly = None
+        if e == 0:
+            out = sp.Integer(0)
+        elif poly is None:
+            out = self.coefficient(e, names)
+        else:
+            out = [(sp.Mul(*(s**k for s, k in zip(present, monom, strict=True))),
+                    self.coefficient(coeff, names)) for monom, coeff in poly.terms()]
+        self._groups[key] = out
+        return out
+
+    def _named(self, coeff):
+        """A repeated coefficient sum: counted in the first pass, its name in the second."""
+        key, sign = (-coeff, -1) if coeff.could_extract_minus_sign() else (coeff, 1)
+        if self.counting is not None:
+            self.counting[key] = self.counting.get(key, 0) + 1
+        if key in self.repeated:
+            return sign * self.repeated[key]
+        return None
+
+    def _term(self, coeff, mon, first: bool) -> list[str]:
+        """'(coefficient) monomial' as pieces; a long coefficient breaks inside its parentheses."""
+        mon_tex = "" if mon == 1 else self.tex(mon)
+        if not coeff.is_Add:
+            t = self.tex(coeff * mon) if mon != 1 else self.tex(coeff)
+            return [texmath.signed(t, first)]
+        neg = all(sp.Mul.make_args(t)[0].is_negative for t in sp.Add.make_args(coeff)
+                  if sp.Mul.make_args(t)[0].is_Number)
+        neg = neg and all(t.as_coeff_Mul()[0] < 0 for t in sp.Add.make_args(coeff))
+        if neg:
+            coeff = -coeff
+        if mon == 1:
+            inner = self._inner(-coeff if neg else coeff)
+            if not first:
+                inner[0] = texmath.signed(inner[0], False)
+            return inner
+        # A factor common to the coefficient's terms (r^2/b^2, say) goes in front.
+        pre = ""
+        ft = sp.factor_terms(coeff)
+        adds = [f for f in sp.Mul.make_args(ft) if f.is_Add]
+        if ft.is_Mul and len(adds) == 1 and sp.count_ops(ft) < sp.count_ops(coeff):
+            front = ft / adds[0]
+            if front.could_extract_minus_sign():
+                front, neg = -front, not neg
+            pre = self.tex(front) + " "
+            coeff = adds[0]
+        named = self._named(coeff)
+        if named is not None:
+            if named.could_extract_minus_sign():
+                named, neg = -named, not neg
+            t = pre + self.tex(named) + r"\," + mon_tex
+            return [texmath.signed("- " + t if neg else t, first)]
+        inner = self._inner(coeff)
+        sign = ("- " if neg else ("" if first else "+ ")) + pre
+        body = " ".join(inner)
+        if width(body) + width(mon_tex) < texmath.WIDTH - 10:
+            return [rf"{sign}\bigl({body}\bigr)\,{mon_tex}"]
+        return [rf"{sign}\Bigl({inner[0]}", *inner[1:-1], rf"{inner[-1]}\Bigr)\,{mon_tex}"]
+
+    def _inner(self, coeff) -> list[str]:
+        """Pieces of a sum, each long term broken further (a fraction over a long sum)."""
+        out = []
+        for k, t in enumerate(self.printer._as_ordered_terms(coeff)):
+            sub = pieces(t, self.printer, texmath.WIDTH - 14)
+            out.extend([texmath.signed(sub[0], k == 0), *sub[1:]])
+        return out
+
+    # -- layouts --------------------------------------------------------------------------
+
+    def equation(self, lhs: str, e, names: Names | None = None, grouped=False,
+                 speeds=None) -> list[str]:
+        names = names or self.names
+        if grouped:
+            items = self.grouped(e, names, speeds)
+        else:
+            e = names.rewrite(e)
+            if sp.count_ops(e) < 400:
+                e = sp.factor_terms(pythagoras(sp.expand(e)))
+            items = pieces(e, self.printer)
+        return rows(lhs, items)
+
+    def matrix(self, X: sp.Matrix, names: Names | None = None, grouped=False) -> str | None:
+        """bmatrix of X if it fits the line, else None."""
+        names = names or self.names
+        if grouped:
+            cells = [[" ".join(self.grouped(X[i, j], names, [])) for j in range(X.cols)]
+                     for i in range(X.rows)]
+        else:
+            cells = [[self.tex(names.rewrite(X[i, j])) for j in range(X.cols)]
+                     for i in range(X.rows)]
+        widths = [max(width(cells[i][j]) for i in range(X.rows)) for j in range(X.cols)]
+        if sum(widths) + 2 * X.cols > MATRIX_WIDTH:
+            return None
+        if any(texmath.nested_fraction(cell) for row in cells for cell in row):
+            return None  # nested fractions in a matrix cell print too small: entries instead
+        body = r" \\ ".join(" & ".join(r) for r in cells)
+        return rf"\begin{{bmatrix}} {body} \end{{bmatrix}}"
+
+    def entries(self, sym: str, X: sp.Matrix, names: Names | None = None, grouped=False,
+                symmetric=False, speeds=None, repeated=False) -> dict:
+        """Nonzero entries as equations; zeros (and the lower triangle if symmetric) omitted.
+
+        ``repeated``: coefficient sums of three or more terms that occur twice or more over
+        the entries get a name kappa_k and a line of their own (a human-sized CSE)."""
+        where = []
+        if repeated and grouped:
+            self.counting = {}
+            self.entries(sym, X, names, grouped, symmetric, speeds)
+            counts, self.counting = self.counting, None
+            for key, n in counts.items():
+                if n >= 2 and len(key.args) >= 3 and key not in self.repeated:
+                    z = self.kappa[len(self.repeated)]
+                    self.repeated[key] = z
+                    where.append(rows(self.tex(z), self._inner(key)))
+        eqs, zeros, total = [], 0, 0
+        for i in range(X.rows):
+            for j in range(X.cols):
+                if symmetric and j < i:
+                    continue
+                total += 1
+                if X[i, j] == 0:
+                    zeros += 1
+                    continue
                 idx = f"{i + 1}" if X.cols == 1 else f"{i + 1}{j + 1}"
-                out.append(f"{name}_{{{idx}}} = {tex(X[i, j])}")
-    return out or [f"{name} = 0"]
+                eqs.append(self.equation(f"{sym}_{{{idx}}}", X[i, j], names, grouped, speeds))
+        return {"matrix": None, "rows": eqs, "zeros": zeros, "total": total,
+                "symmetric": symmetric, "where": where}
+
+    def shown(self, sym: str, X: sp.Matrix, names: Names | None = None, grouped=False,
+              symmetric=False, speeds=None) -> dict:
+        """A matrix whole if it fits, else its entries."""
+        mat = None if grouped else self.matrix(X, names)
+        if mat is not None:
+            return {"matrix": f"{sym} = {mat}", "rows": [], "zeros": 0, "where": []}
+        return self.entries(sym, X, names, grouped, symmetric, speeds)
 
 
-def report(dv: Derivation) -> dict:
-    """Flat data for equations.tex: strings of LaTeX, grouped by section."""
-    mdl, tex = dv.model, _printer(dv)
-    fams = []
-    for fa in dv.families:
-        fams.append({
-            "name": fa.family.name, "meaning": fa.family.meaning, "paper": fa.family.paper,
-            "constants": [(_name(v.name), v.unit, v.meaning) for v in fa.family.constants],
-            "outputs": [(_name(o.name), tex(o.expr), o.paper, o.meaning, r)
-                        for o, r in zip(fa.family.outputs, fa.relative_degrees, strict=True)],
-            "lower": [(_name(n), tex(e)) for n, e in fa.lower_derivatives],
-            "phi": _entries(tex, r"\Phi", fa.decoupling),
-            "drift": _entries(tex, r"\phi", fa.drift),
-            "det": tex(fa.det),
-            "factors": [(tex(f.factor), f.kind, f.condition) for f in fa.factors],
-            "special": [(label, tex(d)) for label, d in fa.special_cases],
-            "zero": None if fa.zero_dynamics is None else {
-                "dim": fa.zero_dynamics["dimension"], "form": fa.zero_dynamics["form"],
-                "eta": (tex(fa.zero_dynamics["eta"].T) if fa.zero_dynamics["eta"] is not None
-                        else None)},
-        })
-    return {
-        "coordinates": [(_name(v.name), v.unit, v.meaning) for v in mdl.coordinates],
-        "speeds": [(_name(v.name), v.unit, v.meaning) for v in mdl.speeds],
-        "inputs": [(_name(v.name), v.unit, v.meaning) for v in mdl.inputs],
-        "params": [(_name(p.name), p.default, p.unit, p.meaning) for p in mdl.params],
-        "abbreviations": [(_name(s.name), tex(v)) for s, v in mdl.abbreviations],
-        "A": tex(dv.A), "S": tex(dv.S), "gram_det": tex(dv.gram_det),
-        "M": _entries(tex, "M", dv.M), "V": _entries(tex, "V", dv.V), "E": tex(dv.E),
-        "M_red": _entries(tex, "M'", dv.M_red), "V_red": _entries(tex, "V'", dv.V_red),
-        "E_red": tex(dv.E_red), "energy": tex(dv.kinetic_energy),
+def _literal(e, d, z):
+    """e with the definition d replaced by the name z: a root also where its radicand
+    occurs (d_k^2), a sum wherever k times it occurs, anything else by subs."""
+    if d.is_Pow and not d.exp.is_Integer:
+        e = e.subs(d, z).subs(d.base, z ** (1 / d.exp))
+        return e.subs(sp.Abs(z), z)  # a root is nonnegative
+    if d.is_Add:
+        return e.replace(lambda x: x.is_Add and len(x.args) >= len(d.args),
+                         lambda x: replace_sum(x, d, z))
+    return e.subs(d, z)
+
+
+def replace_sum(F, D, z):
+    """F with k D replaced by k z when every term of the sum D occurs in F with one factor k."""
+    have = F.as_coefficients_dict()
+    D = sp.expand(D)
+    ks = set()
+    for t, cd in D.as_coefficients_dict().items():
+        if t not in have:
+            return F
+        ks.add(have[t] / cd)
+    if len(ks) != 1:
+        return F
+    k = ks.pop()
+    return sp.Add(*(cf * t for t, cf in have.items() if t not in D.as_coefficients_dict()),
+                  k * z)
+
+
+def pythagoras(e):
+    """e with cos^2 + sin^2 = 1 used for every angle: the shorter of the remainders of e
+    modulo cos^2 + sin^2 - 1 with sin or with cos leading."""
+    for arg in sorted({a.args[0] for a in e.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key):
+        s_, c_ = sp.sin(arg), sp.cos(arg)
+        if not (e.has(s_**2) or e.has(c_**2) or e.has(s_**3) or e.has(c_**3)):
+            continue
+        S, C = sp.Dummy("s"), sp.Dummy("c")
+        p = e.xreplace({s_: S, c_: C})
+        num, den = sp.fraction(sp.together(p))
+        best = e
+        for gens in ((S, C), (C, S)):
+            try:
+                rn, rd = (sp.reduced(sp.expand(x), [S**2 + C**2 - 1], *gens)[1]
+                          for x in (num, den))
+            except sp.PolynomialError:
+                continue
+            back = {S: s_, C: c_}
+            cand = sp.expand(rn.xreplace(back)) / sp.expand(rd.xreplace(back))
+            if sp.count_ops(cand) < sp.count_ops(best):
+                best = cand
+        e = sp.expand(best)
+    return e
+
+
+def _dot(s: sp.Symbol) -> sp.Symbol:
+    return sp.Symbol(f"{s.name}__d", real=True)
+
+
+def _ddot(s: sp.Symbol) -> sp.Symbol:
+    return sp.Symbol(f"{s.name}__dd", real=True)
+
+
+def chain_drift(rp: Report, fa, names: Names):
+    """Drifts of a family by the chain rule through its q-dependent report names.
+
+    D(e) = sum_z (de/dz z' + de/dz' z'') + (de/dq) S eta is the time derivative along
+    x' = [S eta; 0]; each name z gets z' = D(def z) and z'' = D(z') as lines of their own.
+    Returns (name lines [(symbol, expr)], drift entries) with every entry in q, eta and the
+    names; ``names.expand`` of both gives the engine's quantities back.
+    """
+    mdl, S = rp.model, rp.dv.S
+    by_sym = {nm.symbol: nm for nm in names.names}
+    need = set().union(*(names.rewrite(o.expr).free_symbols for o in fa.family.outputs))
+    need &= set(by_sym)
+    grow = need
+    while grow:
+        grow = set().union(*(by_sym[z].definition.free_symbols for z in grow)) & set(by_sym)
+        grow -= need
+        need |= grow
+    names = Names(mdl, tuple(nm for nm in names.names
+                             if nm.symbol in need or nm in mdl.report_names))
+    qnames = [nm for nm in names.names if nm.symbol in need and (
+        names.expand(nm.definition).has(*mdl.q)
+        or names.expand(nm.definition).has(*[s for s, _ in mdl.abbreviations]))]
+
+    def D(e):
+        out = (mdl.jacobian(sp.Matrix([e])) * S * mdl.eta)[0]
+        for nm in qnames:
+            z = nm.symbol
+            out += sp.diff(e, z) * _dot(z) + sp.diff(e, _dot(z)) * _ddot(z)
+        return out
+
+    lines = []
+    for nm in qnames:
+        d = D(nm.definition)
+        lines.append((_dot(nm.symbol), names.rewrite(d)))
+    for nm in qnames:
+        lines.append((_ddot(nm.symbol), names.rewrite(D(dict(lines)[_dot(nm.symbol)]))))
+    drift = []
+    for out, r in zip(fa.family.outputs, fa.relative_degrees, strict=True):
+        h = names.rewrite(out.expr)
+        for _ in range(r - 1):
+            h = D(h)
+        drift.append(names.rewrite(D(h)))
+    return lines, drift, names
+
+
+def family_report(rp: Report, fa) -> dict:
+    mdl, fam = rp.model, fa.family
+    names = Names(mdl, mdl.report_names + fam.report_names)
+    tex = rp.tex
+    out = {"name": fam.name, "meaning": fam.meaning, "paper": fam.paper,
+           "constants": [(tex_name(v.name, mdl), v.unit, v.meaning) for v in fam.constants],
+           "names": named_rows(fam.report_names, rp),
+           "outputs": [(rp.equation(tex_name(o.name, mdl), o.expr, names), o.meaning, o.paper, r)
+                       for o, r in zip(fam.outputs, fa.relative_degrees, strict=True)]}
+    out["lower"] = [rp.equation(tex_name(n, mdl), e, names, grouped=True)
+                    for n, e in fa.lower_derivatives if n.endswith("_dot")]
+    Phi = fa.decoupling
+    block = task_blocks(mdl, Phi)
+    out["block"] = None
+    if block is not None:
+        R, J = block
+        out["block"] = {"R": rp.matrix(R), "J": rp.shown("J", J, names)}
+    out["phi"] = rp.shown(r"\Phi", Phi, names)
+    chain = chain_drift(rp, fa, names) if fam.report_names else None
+    if chain is not None:
+        lines, drift, cnames = chain
+        out["chain"] = [rp.equation(tex(s), e, cnames, grouped=True) for s, e in lines]
+        out["drift"] = rp.entries(r"\delta", sp.Matrix(drift), cnames, grouped=True)
+    else:
+        out["chain"] = []
+        out["drift"] = rp.entries(r"\delta", fa.drift, names, grouped=True, repeated=True)
+    det = sp.factor(pythagoras(sp.expand(names.rewrite(fa.det))))
+    out["det"] = rp.equation(r"\det\Phi", det, names)
+    out["factors"] = []
+    out["never"] = []
+    for f in fa.factors:
+        if f.kind == "never":
+            out["never"].append(tex(f.factor))
+            continue
+        fr = names.rewrite(f.factor)
+        cond = {"state": "singular on the states where it vanishes",
+                "parameter": "singular for this parameter value",
+                "pole": r"$\Phi$ is undefined where it vanishes"}[f.kind]
+        if f.kind == "parameter":
+            sols = [f"{tex(s)} = {tex(v)}" for s in sorted(f.factor.free_symbols,
+                                                           key=sp.default_sort_key)
+                    for v in sp.solve(f.factor, s)]
+            lhs = r" \ \text{or}\ ".join(sols)
+            out["factors"].append({"rows": [lhs], "kind": f.kind, "what": cond})
+        else:
+            fr = sp.factor(pythagoras(sp.expand(fr)))
+            short = tex(fr) + " = 0"
+            out["factors"].append({"rows": texmath.zero_rows(pieces(fr, rp.printer)),
+                                   "kind": f.kind, "what": cond,
+                                   "short": short if width(short) < 40 else None})
+    out["special"] = [(label, tex(names.rewrite(d))) for label, d in fa.special_cases]
+    zd = fa.zero_dynamics
+    out["zero"] = None if zd is None else {
+        "dim": zd["dimension"], "form": zd["form"],
+        "eta": None if zd["eta"] is None else tex(zd["eta"].T)}
+    return out
+
+
+def task_blocks(model: Model, Phi: sp.Matrix):
+    """R(phi) and the heading-free J with Phi = R J, R = diag(R(phi), ...) (paper 001 eq. 4,
+    7, 13), when every 2-row block of Phi rotates with the platform; else None.
+
+    If Phi = R(phi) J with J free of phi then J = Phi at phi = 0 (R(0) = I); that J is
+    accepted when R J = Phi holds at random states.
+    """
+    psi = model.frame_angle
+    if psi is None or Phi.rows % 2 or model.abbreviations:
+        return None
+    c, s = sp.cos(psi), sp.sin(psi)
+    R2 = sp.Matrix([[c, -s], [s, c]])
+    R = sp.diag(*([R2] * (Phi.rows // 2)))
+    J = Phi.subs(psi, 0)
+    from derive.emit.paper import numeric_zero
+
+    if not numeric_zero(list(R * J - Phi), random.Random(7)):
+        return None
+    return R2, J
+
+
+def report(dv: Derivation, agreement: list[dict]) -> dict:
+    """Flat data for equations.tex, grouped by section; ``agreement`` from paper.check."""
+    rp = Report(dv)
+    mdl, names = rp.model, rp.names
+    var = lambda vs: [(tex_name(v.name, mdl), v.unit, v.meaning) for v in vs]  # noqa: E731
+    fams = [family_report(rp, fa) for fa in dv.families]
+    qd = sp.Matrix(mdl.qd)
+    Mq = rp.shown("M", dv.M, names, grouped=True, symmetric=True, speeds=[])
+    data = {
+        "coordinates": var(mdl.coordinates), "speeds": var(mdl.speeds),
+        "inputs": var(mdl.inputs),
+        "params": [(tex_name(p.name, mdl), p.default, p.unit, p.meaning) for p in mdl.params],
+        "abbreviations": [rows(tex_name(s.name, mdl), pieces(v, rp.printer))
+                          for s, v in mdl.abbreviations],
+        "names": named_rows(mdl.report_names, rp),
+        "A": rp.shown("A(q)", dv.A), "S": rp.shown("S(q)", dv.S),
+        "gram_det": rp.equation(r"\det(S^{T} S)", sp.factor(dv.gram_det)),
+        "M": Mq,
+        "V": rp.entries("V", dv.V, names, grouped=True, speeds=list(qd), repeated=True),
+        "E": rp.shown("E(q)", dv.E),
+        "M_red": rp.shown("M'", dv.M_red, names, grouped=True, symmetric=True, speeds=[]),
+        "M_red_matrix": rp.matrix(dv.M_red, grouped=True),
+        "V_red": rp.entries("V'", dv.V_red, names, grouped=True, repeated=True),
+        "E_red": rp.shown("S^{T} E", dv.E_red),
+        "energy": energy_rows(dv.M_red, rp),
         "families": fams,
+        "agreement": [paper.tex_row(row, rp) for row in agreement],
+        "agreement_counts": paper.counts(agreement),
+        "summary": mdl.summary,
     }
+    return data
+
+
+def named_rows(names, rp: Report) -> list[str]:
+    """One align* block of 'name = definition && (meaning)' rows."""
+    out = []
+    for nm in names:
+        eq = rows(nm.tex, pieces(nm.definition, rp.printer))
+        eq[-1] += rf" && \text{{{_text(nm.meaning)}}}"
+        out.extend(eq)
+    return out
+
+
+def _text(s: str) -> str:
+    from derive.emit.render import tex_text
+
+    return tex_text(s)
+
+
+def energy_rows(Mr: sp.Matrix, rp: Report) -> list[str]:
+    """T = 1/2 eta^T M' eta written with the entries M'_ij printed above (one term per
+    speed product), which is the kinetic energy exactly and stays a line or two."""
+    eta = rp.model.eta
+    items = []
+    for i in range(Mr.rows):
+        for j in range(i, Mr.cols):
+            if Mr[i, j] == 0:
+                continue
+            k = r"\tfrac12 " if i == j else ""
+            mon = rp.tex(eta[i] ** 2 if i == j else eta[i] * eta[j])
+            items.append(texmath.signed(rf"{k}M'_{{{i + 1}{j + 1}}}\, {mon}", not items))
+    return rows("T", items)

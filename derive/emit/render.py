@@ -16,7 +16,7 @@ import jinja2
 import sympy as sp
 
 from derive.derivation import ROOT, Derivation, tool_versions
-from derive.emit import latex
+from derive.emit import latex, paper
 from derive.emit.kernels import OPS, KernelSpec, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
 from runtime import integrity
@@ -34,21 +34,11 @@ def tex_text(value) -> str:
     return "".join(TEX_SPECIAL.get(ch, ch) for ch in str(value))
 
 
-def tex_math(formula: str) -> str:
-    """Inline math; a formula with an unbreakable fraction at its top level is fitted to the
-    line (\\fitline), the rest may break at + and -."""
-    rhs = formula.split(" = ", 1)[-1].lstrip("- ")
-    if rhs.startswith(r"\frac"):
-        return rf"\fitline{{${formula}$}}"
-    return f"${formula}$"
-
-
 def environment() -> jinja2.Environment:
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES),
                              undefined=jinja2.StrictUndefined, trim_blocks=True,
                              lstrip_blocks=True, keep_trailing_newline=True)
     env.filters["tex"] = tex_text
-    env.filters["math"] = tex_math
     env.filters["sha256"] = lambda text: hashlib.sha256(str(text).encode()).hexdigest()
     return env
 
@@ -160,9 +150,10 @@ def _solve_code(n: int, cols: int, printer) -> dict:
 
 
 def manifest(dv: Derivation, specs: list[KernelSpec], digest: str,
-             ops: list[int] | None = None) -> dict:
+             ops: list[int] | None = None, agreement: list[dict] | None = None) -> dict:
     """The model's manifest.json; ``ops`` are the kernels' operation counts after CSE
-    (sympy's count_ops of the temporaries and entries, the linear-algebra steps excluded)."""
+    (sympy's count_ops of the temporaries and entries, the linear-algebra steps excluded),
+    ``agreement`` the rows of the paper-agreement check (derive/emit/paper.py)."""
     mdl = dv.model
     return {
         "model": mdl.name,
@@ -196,6 +187,7 @@ def manifest(dv: Derivation, specs: list[KernelSpec], digest: str,
                     for i, s in enumerate(specs)],
         "inputs_hash": digest,
         "sympy": sp.__version__,
+        "paper_agreement": paper.manifest_rows(agreement or []),
     }
 
 
@@ -205,13 +197,14 @@ def render_model(dv: Derivation, digest: str) -> dict[str, str]:
     specs = kernel_specs(dv)
     name = dv.model.name
     cses = [cse_kernel(s, dv) for s in specs]
-    man = manifest(dv, specs, digest, [int(c[-1]) for c in cses])
+    agreement = paper.check(dv)
+    man = manifest(dv, specs, digest, [int(c[-1]) for c in cses], agreement)
     py, single, c = ([kernel_code(s, cse, printer) for s, cse in zip(specs, cses, strict=True)]
                      for printer in (numpy_code, math_code, c_code))
     context = {"model": dv.model, "manifest": man, "kernels": py, "c_kernels": c,
                "single_kernels": single,
                "manifest_json": json.dumps(man, indent=2, sort_keys=True),
-               "report": latex.report(dv)}
+               "report": latex.report(dv, agreement)}
     files = {}
     for template, out in (("kernels.py.jinja", "kernels.py"), ("__init__.py.jinja", "__init__.py"),
                           ("kernels.c.jinja", "kernels.c"), ("kernels.h.jinja", "kernels.h"),

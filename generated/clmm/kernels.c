@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:8f1b1dfe0f94e2c4d30c58f0dc901e725fa36d8145b5a47ed46fd34902a8cdc9
-// content:  sha256:fc2a33dbcd277a57c76cac7d6c3927c589e04e559502a0e83ae7b05cc854fc71
+// inputs:   sha256:bdfd9bbdc39545bb0cb70f35aace9304e40bdd73162b5a89992d61081cbe6bd1
+// content:  sha256:e0e7a06c70c954b826ccba69a1e63afe294cc4c9337fffe0a8333b677f84be86
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -3069,10 +3069,10 @@ static const double defaults_[CLMM_NP] = {
     0.3, /* l1 [m] */
     0.35, /* l2 [m] */
     0.15, /* lc1 [m] */
-    0.175, /* lc2 [m] */
+    0.12, /* lc2 [m] */
     0.3, /* l [m] */
     0.1, /* r [m] */
-    0.12, /* d0 [m] */
+    0.0, /* d0 [m] */
 };
 
 static const nhgen_model_meta model_meta_ = {

@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7d87f79d60738113b78ae2eaccecc76f55d14716685e5c530ffc086844f54d80
-// content:  sha256:5f69995e8c6399af2acfa6d4573d2c575a6c0e07f4952544a922cdf2cc1ca003
+// inputs:   sha256:d92dda8cdda072f1a1ebef855dc0d37a9efd2cc13ee0fb597c441b00ffaab793
+// content:  sha256:5ea8f5078961fbd420915bcd2c232dd1eaaec29926c5b470242b3d44741a954d
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -4514,11 +4514,11 @@ static const double defaults_[DDMM_NP] = {
     0.3, /* l1 [m] */
     0.35, /* l2 [m] */
     0.15, /* lc1 [m] */
-    0.175, /* lc2 [m] */
+    0.12, /* lc2 [m] */
     0.3, /* l [m] */
     0.3, /* b [m] */
     0.1, /* r [m] */
-    0.12, /* d0 [m] */
+    0.0, /* d0 [m] */
 };
 
 static const nhgen_model_meta model_meta_ = {

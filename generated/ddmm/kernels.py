@@ -2,12 +2,12 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:7d87f79d60738113b78ae2eaccecc76f55d14716685e5c530ffc086844f54d80
-# content:  sha256:e6afa2a65986f9323dbbcd5071a73f5e2e1dbd72ee15a27f3f64853c69e2f983
+# inputs:   sha256:d92dda8cdda072f1a1ebef855dc0d37a9efd2cc13ee0fb597c441b00ffaab793
+# content:  sha256:4eb60c8787457f97aa1826647f0db8376fa87f44c9134181c6449a02f047952a
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
-Wheels ordered [left, right]; b is the FULL wheel track, phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3).
+Wheels ordered [left, right]; b is the FULL wheel track, phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3). Geometry (Fig. 1): l1 = 0.30, l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of mass is the axle centre G (eq. 17), d0 = 0 by default.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
@@ -19,7 +19,7 @@ import numpy as np
 
 MODEL = "ddmm"
 PARAMS = ("m0", "J0", "m1", "J1", "m2", "J2", "l1", "l2", "lc1", "lc2", "l", "b", "r", "d0", )
-DEFAULTS = np.array([50.0, 1.417, 4.0, 0.03, 3.5, 0.036, 0.3, 0.35, 0.15, 0.175, 0.3, 0.3, 0.1, 0.12, ])
+DEFAULTS = np.array([50.0, 1.417, 4.0, 0.03, 3.5, 0.036, 0.3, 0.35, 0.15, 0.12, 0.3, 0.3, 0.1, 0.0, ])
 COORDINATES = ("x_F", "y_F", "phi", "th1", "th2", )
 SPEEDS = ("theta_l_dot", "theta_r_dot", "th1_dot", "th2_dot", )
 INPUTS = ("tau_l", "tau_r", "tau_1", "tau_2", )

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:fdc7c6c6a66e82cd1d111ea6c7c87ba4a90e89bab2b5b7edc3e25cc600db2b61
+// inputs:   sha256:1ac08a18d225aa0303cd7c4488975447b5a4b1748c404c8a222c06346f0e0630
 // content:  sha256:bb446d2b057c95c0da04628246bf3cab61f8bba25b49452766e2dde6c1666a96
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

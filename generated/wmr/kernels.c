@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:346cf97ef9b1fb287860befbd878708c6a3ff75841a38a8a7c0003e546c9979c
-// content:  sha256:a63a7385e46e9b07d1ca66a0ac9cc582e87fd4b49ee70e958fa582e5bc0ed9e3
+// inputs:   sha256:83489b7709b0d7b40a4c98961ba643e1d202ce55013458648420eee0179ed98c
+// content:  sha256:7231a913c7afa20e8bf6d5f4b7f6950ab19e3c38ffe5b926e58a05fb7348e3ab
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -1263,7 +1263,7 @@ const nhgen_kernel_meta *wmr_linearizing_torque_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * lookahead_output: look-ahead point (xL, yL): outputs and derivatives below r
+ * lookahead_output: the look-ahead point, L ahead of the axle centre: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_lookahead_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
@@ -1357,7 +1357,7 @@ static const nhgen_arg_meta lookahead_output_args_[] = {
 };
 
 static const nhgen_kernel_meta lookahead_output_meta_ = {
-    "lookahead_output", "look-ahead point (xL, yL): outputs and derivatives below r", 3, lookahead_output_args_,
+    "lookahead_output", "the look-ahead point, L ahead of the axle centre: outputs and derivatives below r", 3, lookahead_output_args_,
     1, {4, 1}, 4, 19,
 };
 
