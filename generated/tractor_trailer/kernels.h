@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1ac08a18d225aa0303cd7c4488975447b5a4b1748c404c8a222c06346f0e0630
+// inputs:   sha256:8e3ec3bca4ba0d238d908a5570777867eaf9b1e6c59f59aad5f80b49a397cc4a
 // content:  sha256:7a3e33032b5c84849765fd79ee7b6ba104fa36b2782f1623b20294871259f9fe
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:83489b7709b0d7b40a4c98961ba643e1d202ce55013458648420eee0179ed98c
+// inputs:   sha256:9d9d0df1d2b22ca70398d70ea5ec8a851fa515ce7a6cc8baef2375534f84dea5
 // content:  sha256:00561f38816f7e67ca642125c186af21feb3356b92ab3acebcc9f5b3e8b634b9
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
