@@ -28,8 +28,9 @@ def test_reduced_mass_matrix_is_symmetric_positive_definite(model, rng):
 
 
 #: No-side-slip residual of the integrated states, 2x the measured value (the difference
-#: quotient's round-off and truncation at step 1e-4 s).
-SLIP_MAX = {"ddmm": 2 * 3.3e-10, "clmm": 2 * 1.55e-8}
+#: quotient's round-off and truncation at step 1e-4 s; measured with the paper-001 geometry
+#: l_c2 = 0.12 m, d0 = 0).
+SLIP_MAX = {"ddmm": 2 * 8.2e-10, "clmm": 2 * 5.8e-8}
 
 
 @pytest.mark.parametrize("model", MODELS)
