@@ -157,7 +157,14 @@ def check_destination(out_dir: str | Path, what: str = "--out") -> Path:
     if dest.is_dir() and not is_ours(dest) and any(dest.iterdir()):
         raise OutputError(f"{label}: folder exists and is not an nhgen output (it holds "
                           f"{_listing(dest)}); give a new folder or an earlier run's")
-    base = dest.parent
+    probe_writable(dest.parent, label)
+    return dest
+
+
+def probe_writable(folder: Path, label: str) -> None:
+    """OutputError unless a folder can be made in ``folder`` or in its nearest existing
+    ancestor (checked before any work starts, not after it)."""
+    base = Path(folder)
     while not base.exists():
         base = base.parent
     if not base.is_dir():
@@ -166,7 +173,6 @@ def check_destination(out_dir: str | Path, what: str = "--out") -> Path:
         tempfile.TemporaryDirectory(prefix=".nhgen-probe-", dir=base).cleanup()
     except OSError as exc:
         raise OutputError(f"{label}: cannot write in {base} ({exc.strerror})") from None
-    return dest
 
 
 def partial_dir(out_dir: Path) -> Path:

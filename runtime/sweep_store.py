@@ -15,11 +15,10 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
-from runtime.output import MARKER, OutputError, is_ours, write_marker
+from runtime.output import MARKER, OutputError, is_ours, probe_writable, write_marker
 
 __all__ = ["check_root", "checksum", "chunk_path", "clean_temporaries", "merge", "prepare_root",
            "read_verified", "verify_chunk", "write_atomic", "write_chunk"]
@@ -42,16 +41,7 @@ def check_root(root: Path) -> None:
             and not (root / "chunks").is_dir() and not is_ours(root):
         raise OutputError(f"sweep folder {root}: exists and is not an nhgen sweep; give "
                           "another --name or --out")
-    base = root
-    while not base.exists():
-        base = base.parent
-    if not base.is_dir():
-        raise OutputError(f"sweep folder {root}: {base} is a file, not a folder")
-    try:
-        tempfile.TemporaryDirectory(prefix=".nhgen-probe-", dir=base).cleanup()
-    except OSError as exc:
-        raise OutputError(f"sweep folder {root}: cannot write in {base} "
-                          f"({exc.strerror})") from None
+    probe_writable(root, f"sweep folder {root}")
 
 
 def prepare_root(root: Path) -> None:
