@@ -42,6 +42,11 @@ def dotted(tex: str, mark: str = "dot") -> str:
     return rf"\{mark}{{{head}}}{sep}{sub}" if sep and head else rf"\{mark}{{{tex}}}"
 
 
+#: Operations above which an expression is not expanded and grouped by speed products (that
+#: costs minutes for a look-ahead drift under a square root); it is shown through sub-expressions.
+LARGE = 300
+
+
 @dataclass
 class Names:
     """The report names in force (model-level, then a family's) and how to rewrite with them."""
@@ -127,7 +132,7 @@ class Report:
         self._groups: dict = {}
         self.counting: dict | None = None  # coefficient sum -> occurrences (first pass)
         self.repeated: dict = {}  # coefficient sum -> its name kappa_k
-        self.kappa = [sp.Symbol(f"kappa{k}") for k in range(1, 200)]
+        self.kappa = [sp.Symbol(f"kappa{k}") for k in range(1, 500)]
         for k, s in enumerate(self.kappa):
             names[s] = rf"\kappa_{{{k + 1}}}"
         for nm in self.all_names:
@@ -267,14 +272,30 @@ class Report:
     def equation(self, lhs: str, e, names: Names | None = None, grouped=False,
                  speeds=None) -> list[str]:
         names = names or self.names
-        if grouped:
+        if grouped and sp.count_ops(e) <= LARGE:
             items = self.grouped(e, names, speeds)
         else:
             e = names.rewrite(e)
             if sp.count_ops(e) < 400:
                 e = sp.factor_terms(pythagoras(sp.expand(e)))
             items = pieces(e, self.printer)
+            if max(width(t) for t in items) > texmath.WIDTH:
+                return self._with_named_roots(lhs, e)
         return rows(lhs, items)
+
+    def _with_named_roots(self, lhs: str, e) -> list[str]:
+        """An equation whose pieces cannot be broken (a fraction over the root of a long sum,
+        the distance of a look-ahead point when the model names no e_x, d_k): each such root's
+        radicand gets a name kappa_k on a line of its own below."""
+        where = []
+        for pw in sorted(e.atoms(sp.Pow), key=sp.default_sort_key):
+            if not pw.exp.is_Integer and pw.base.is_Add and width(self.tex(pw.base)) > 30:
+                z = self.repeated.get(pw.base)
+                if z is None:
+                    z = self.repeated[pw.base] = self.kappa[len(self.repeated)]
+                    where.append(rows(self.tex(z), pieces(pw.base, self.printer)))
+                e = e.xreplace({pw: z**pw.exp})
+        return rows(lhs, pieces(e, self.printer)) + sum(where, [])
 
     def matrix(self, X: sp.Matrix, names: Names | None = None, grouped=False) -> str | None:
         """bmatrix of X if it fits the line, else None."""
@@ -300,6 +321,8 @@ class Report:
         ``repeated``: coefficient sums of three or more terms that occur twice or more over
         the entries get a name kappa_k and a line of their own (a human-sized CSE)."""
         where = []
+        if grouped and any(sp.count_ops(e) > LARGE for e in X):
+            return self._cse_entries(sym, X, names, symmetric)
         if repeated and grouped:
             self.counting = {}
             self.entries(sym, X, names, grouped, symmetric, speeds)
@@ -322,6 +345,25 @@ class Report:
                 eqs.append(self.equation(f"{sym}_{{{idx}}}", X[i, j], names, grouped, speeds))
         return {"matrix": None, "rows": eqs, "zeros": zeros, "total": total,
                 "symmetric": symmetric, "where": where}
+
+    def _cse_entries(self, sym: str, X: sp.Matrix, names: Names, symmetric: bool) -> dict:
+        """Entries too large to expand and group (a model that declares no report names for
+        them): shared sub-expressions get a name kappa_k and a line of their own (sympy's CSE,
+        no expansion), the entries are written in them."""
+        cells = [(i, j) for i in range(X.rows) for j in range(X.cols)
+                 if not (symmetric and j < i)]
+        nonzero = [(i, j) for i, j in cells if X[i, j] != 0]
+        free = iter(self.kappa[len(self.repeated):])
+        subs, reduced = sp.cse([names.rewrite(X[i, j], literal=False) for i, j in nonzero],
+                               symbols=free, order="none")
+        where = []
+        for z, expr in subs:
+            self.repeated[expr] = z
+            where.append(rows(self.tex(z), pieces(expr, self.printer)))
+        eqs = [rows(f"{sym}_{{{i + 1}}}" if X.cols == 1 else f"{sym}_{{{i + 1}{j + 1}}}",
+                    pieces(e, self.printer)) for (i, j), e in zip(nonzero, reduced, strict=True)]
+        return {"matrix": None, "rows": eqs, "zeros": len(cells) - len(nonzero),
+                "total": len(cells), "symmetric": symmetric, "where": where}
 
     def shown(self, sym: str, X: sp.Matrix, names: Names | None = None, grouped=False,
               symmetric=False, speeds=None) -> dict:

@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bc275b9aca2afa7e9b6ab86d7935abdcb049a046d4d5b6f7d8d97138e4c0ee4a
+// inputs:   sha256:314265722738aad7553e56f44534575fd64610151eb43127a01f2a97bf822607
 // content:  sha256:e0e7a06c70c954b826ccba69a1e63afe294cc4c9337fffe0a8333b677f84be86
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:8e3ec3bca4ba0d238d908a5570777867eaf9b1e6c59f59aad5f80b49a397cc4a
+// inputs:   sha256:eb6e2535b56d353673399f667a3e85c183b3ac64277450da9b21976010b6b3c5
 // content:  sha256:bb446d2b057c95c0da04628246bf3cab61f8bba25b49452766e2dde6c1666a96
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:8e3ec3bca4ba0d238d908a5570777867eaf9b1e6c59f59aad5f80b49a397cc4a
+// inputs:   sha256:eb6e2535b56d353673399f667a3e85c183b3ac64277450da9b21976010b6b3c5
 // content:  sha256:7a3e33032b5c84849765fd79ee7b6ba104fa36b2782f1623b20294871259f9fe
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:9d9d0df1d2b22ca70398d70ea5ec8a851fa515ce7a6cc8baef2375534f84dea5
+// inputs:   sha256:e3c7d8e5a2d40f61c49fd080e1ff94cd0e41037a3618715ec1d780bbe586dd6b
 // content:  sha256:00561f38816f7e67ca642125c186af21feb3356b92ab3acebcc9f5b3e8b634b9
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
