@@ -49,6 +49,9 @@ def write_model(name: str, out: Path, files: dict[str, str]) -> bool:
     so that the model stays runnable)."""
     target = out / name
     tmp = Path(tempfile.mkdtemp(prefix=f".{name}-", dir=out))
+    umask = os.umask(0)
+    os.umask(umask)
+    tmp.chmod(0o777 & ~umask)  # mkdtemp's 0700 would otherwise stay on the renamed package
     for fname, text in sorted(files.items()):
         (tmp / fname).write_text(text)
     built = sorted(target.glob("_ckernels*")) if target.exists() else []
@@ -120,6 +123,7 @@ def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = N
     if errors:
         print("\n".join(errors), file=sys.stderr)  # one line per failing model; none written
         return 2
+    out.mkdir(parents=True, exist_ok=True)
     rebuild = []
     for name in names:
         _, files, what = results[name]
@@ -146,7 +150,14 @@ def main(argv=None) -> int:
     ap.add_argument("--check", action="store_true",
                     help="regenerate into a scratch folder and compare with --out")
     args = ap.parse_args(argv)
+    if args.models is not None and not args.models.is_dir():
+        print(f"error: --models {args.models}: no such folder", file=sys.stderr)
+        return 2
     known = discover(args.models)
+    if not known:
+        print(f"error: --models {args.models}: no model files (<name>.py defining MODEL) in it",
+              file=sys.stderr)
+        return 2
     unknown = sorted(set(args.model or ()) - set(known))
     if unknown:
         print(f"error: unknown model(s) {', '.join(unknown)}; known: {', '.join(known)} (a "
@@ -166,7 +177,6 @@ def main(argv=None) -> int:
             return 1
         print("generated/ is up to date")
         return 0
-    args.out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     status = derive_all(names, args.out, args.force, args.models)
     if status:

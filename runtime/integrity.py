@@ -117,7 +117,11 @@ def model_sources(root: Path, model: str, folder: Path | None = None) -> list[Pa
         if path in seen or not path.is_file():
             continue
         seen.append(path)
-        for node in ast.walk(ast.parse(path.read_bytes())):
+        try:
+            tree = ast.parse(path.read_bytes(), filename=str(path))
+        except SyntaxError:  # the model's import reports it, naming the file and line
+            continue
+        for node in ast.walk(tree):
             mods = ([a.name for a in node.names] if isinstance(node, ast.Import)
                     else [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
             todo += [models / "parts" / (mod.rsplit(".", 1)[1] + ".py") for mod in mods

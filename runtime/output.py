@@ -275,6 +275,9 @@ class RunOutput:
             self.out_dir.parent.mkdir(parents=True, exist_ok=True)
             self._tmp = Path(tempfile.mkdtemp(prefix=f".{self.out_dir.name}.tmp-{os.getpid()}-",
                                               dir=self.out_dir.parent))
+            umask = os.umask(0)
+            os.umask(umask)
+            self._tmp.chmod(0o777 & ~umask)  # as mkdir would: mkdtemp's 0700 stays on rename
             write_marker(self._tmp, "run")
         return self._tmp
 

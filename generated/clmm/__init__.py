@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:314265722738aad7553e56f44534575fd64610151eb43127a01f2a97bf822607
-# content:  sha256:0106016199f40f4a3e956f6832af953b91a1dcf68a32e85095b4684e1b7abb97
+# inputs:   sha256:301714041aae70e9de0bd1e06ff88bb0dc5add568959e8902367effc18558d61
+# content:  sha256:663075befbe52830946c073b1f9da945e711f98349608054af98ba2c3edd1775
 """Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "c82edefcb614198639e2fdec101367da4b25b5d3bef5b61df0b33c8d43ee0072"
+MANIFEST_SHA256 = "e49f722208285a123a966c7fc3e9deb217fc168e6ce38547ec5e6256ee4c599d"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
