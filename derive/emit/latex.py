@@ -363,7 +363,8 @@ class Report:
         eqs = [rows(f"{sym}_{{{i + 1}}}" if X.cols == 1 else f"{sym}_{{{i + 1}{j + 1}}}",
                     pieces(e, self.printer)) for (i, j), e in zip(nonzero, reduced, strict=True)]
         return {"matrix": None, "rows": eqs, "zeros": len(cells) - len(nonzero),
-                "total": len(cells), "symmetric": symmetric, "where": where}
+                "total": len(cells), "symmetric": symmetric, "where": where,
+                "cse": (subs, dict(zip(nonzero, reduced, strict=True)))}
 
     def shown(self, sym: str, X: sp.Matrix, names: Names | None = None, grouped=False,
               symmetric=False, speeds=None) -> dict:

@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:301714041aae70e9de0bd1e06ff88bb0dc5add568959e8902367effc18558d61
-# content:  sha256:663075befbe52830946c073b1f9da945e711f98349608054af98ba2c3edd1775
+# inputs:   sha256:ff9858bdee15239bd5228022f70364697f64b16f55ffb593b2d38ab79c794c3b
+# content:  sha256:899c246cce2fafa3b2484fd86625ca3e9e605794e81a31fab5395266cebdcd1b
 """Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "e49f722208285a123a966c7fc3e9deb217fc168e6ce38547ec5e6256ee4c599d"
+MANIFEST_SHA256 = "2d6b9840816c53cb47190cad89bdd5ba7bac32ced25db5155dcdaa70585b2476"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

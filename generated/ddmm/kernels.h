@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:846ef1c5430d3000a4dbda7c8931dd7aff86161264e57e635619ccbe96c6f1b6
+// inputs:   sha256:806aa039c3095efb15dcb730060f0030bda5e9f7ead288ec015262ee858dd66f
 // content:  sha256:d7fb065978e720275528bc316526467297070e47cd14ece9b8d281c6ac74ff61
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:846ef1c5430d3000a4dbda7c8931dd7aff86161264e57e635619ccbe96c6f1b6
+# inputs:   sha256:806aa039c3095efb15dcb730060f0030bda5e9f7ead288ec015262ee858dd66f
 # content:  sha256:4eb60c8787457f97aa1826647f0db8376fa87f44c9134181c6449a02f047952a
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

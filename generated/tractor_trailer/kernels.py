@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:98945d8b6ae5cc69ba53bdd254a7e0fca06f2f6474927e9f81e5d09a35173208
+# inputs:   sha256:448966a3f79c06485d4f0a7bfa097f27081be3e8f043c037ce7ae43871bbd58d
 # content:  sha256:fbc129ed5afae3b5282825e6e4bf5f86738504e267a519f9a1eb7d25dd1593a1
 """Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

@@ -153,3 +153,25 @@ def test_computed_null_space_has_no_poles():
     assert not [e for e in S if state_poles(model, e)], S
     constraints.check_null_space(model, A, S)  # A S = 0, full rank
     assert load("tractor_trailer").null_space is not None
+
+
+@pytest.mark.parametrize("kind", ["missing", "empty"])
+def test_a_models_folder_that_is_missing_or_holds_no_model_is_exit_2(tmp_path, kind):
+    folder = tmp_path / "models"
+    if kind == "empty":
+        folder.mkdir()
+    res = run_cli(folder, tmp_path / "out")
+    assert res.returncode == 2 and "Traceback" not in res.stderr
+    assert f"--models {folder}" in res.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_syntax_error_names_the_file_and_line(tmp_path):
+    folder = tmp_path / "models"
+    folder.mkdir()
+    _write(folder, "syntax", "import sympy as sp\nMODEL = dict((\n")
+    res = run_cli(folder, tmp_path / "out")
+    assert res.returncode == 2 and "Traceback" not in res.stderr
+    assert "syntax.py: fails to import: SyntaxError" in res.stderr
+    assert "(syntax.py, line 2)" in res.stderr
+    assert not (tmp_path / "out").exists()

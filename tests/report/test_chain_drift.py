@@ -46,3 +46,30 @@ def test_det_phi_in_the_names_is_the_engines(wmr_derivation):
         names = Names(dv.model, dv.model.report_names + fa.family.report_names)
         back = names.expand(names.rewrite(fa.det))
         assert at_random_points(back, fa.det, rng) < 1e-9, fa.family.name
+
+
+def test_a_model_that_names_no_sub_expressions_still_gets_its_drifts_printed(wmr_derivation):
+    """A wmr copy without report names (a user's robot): the circle drift, a root of a long
+    sum, is shown through named sub-expressions rather than expanded (expanding it took more
+    than ten minutes), and the kappa lines substituted back give the engine's drift."""
+    import dataclasses
+
+    from derive.emit.latex import family_report
+
+    dv = wmr_derivation
+    bare = dataclasses.replace(dv.model, report_names=())
+    fa = next(f for f in dv.families if f.family.name == "circle")
+    fa = dataclasses.replace(fa, family=dataclasses.replace(fa.family, report_names=()))
+    rp = Report(dataclasses.replace(dv, model=bare, families=(fa,)))
+    out = family_report(rp, fa)
+    drift = out["drift"]
+    nonzero = [(i, e) for i, e in enumerate(fa.drift) if e != 0]
+    assert len(drift["rows"]) == len(nonzero) and drift["where"]  # entries and kappa lines
+    subs, reduced = drift["cse"]
+    rng = random.Random(5)
+    for row, (i, engine) in zip(drift["rows"], nonzero, strict=True):
+        assert row[0].startswith(rf"\delta_{{{i + 1}}}")
+        e = reduced[(i, 0)]
+        for z, sub in reversed(subs):  # substitute the kappa lines back, last first
+            e = e.subs(z, sub)
+        assert at_random_points(e, engine, rng) < 1e-12, i
