@@ -21,10 +21,21 @@ key and value; nothing is written), 130 interrupted (Ctrl-C).
 
 from __future__ import annotations
 
+import signal
+import sys
+
+
+def _interrupted_at_start(*_) -> None:
+    print("\ninterrupted while starting: nothing written", file=sys.stderr)
+    sys.exit(130)
+
+
+if __name__ == "__main__":  # Ctrl-C while NumPy and the kernels load: exit 130, no traceback
+    signal.signal(signal.SIGINT, _interrupted_at_start)
+
 import argparse
 import importlib
 import inspect
-import sys
 from pathlib import Path
 from typing import Any
 
@@ -196,6 +207,7 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point; returns the exit status."""
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # the run handles Ctrl-C itself
     ap = _parser()
     args = ap.parse_args(argv)
     if args.list:
