@@ -325,17 +325,21 @@ def simulate(
     last: tuple[Any, ...] | None = None  # the latest instant not recorded (decimation)
     if isinstance(progress, Progress) and progress.total is None:
         progress.total = n
+
+    def record(t, x, u, diag, mem) -> None:
+        ts.append(t)
+        xs.append(x)
+        us.append(u)
+        ds.append(diag)
+        if keep_memory:
+            mems.append(mem)
+
     try:
         for k in range(n):
             t = t0 + k * h
             u, mem, diag = controller.step(t, x, mem)
             if k % every == 0:
-                ts.append(t)
-                xs.append(x)
-                us.append(u)
-                ds.append(diag)
-                if keep_memory:
-                    mems.append(mem)
+                record(t, x, u, diag, mem)
                 last = None
             else:
                 last = (t, x, u, diag, mem)
@@ -377,12 +381,7 @@ def simulate(
         events.append({"type": "interrupted", "time": t, "state": x,
                        "message": "interrupted by the user (Ctrl-C)"})
     if last is not None:  # the final instant is always recorded
-        ts.append(last[0])
-        xs.append(last[1])
-        us.append(last[2])
-        ds.append(last[3])
-        if keep_memory:
-            mems.append(last[4])
+        record(*last)
     wall = time.perf_counter() - wall0
     m = len(us[0]) if us else 0
     return Result(

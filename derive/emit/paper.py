@@ -112,8 +112,7 @@ def numeric_zero(exprs, rng: random.Random) -> bool:
             out = f(*vals)
         except (ZeroDivisionError, ValueError):
             continue
-        scale = 1.0
-        if any(abs(v) > 1e-9 * scale for v in out):
+        if any(abs(v) > 1e-9 for v in out):
             return False
     return True
 

@@ -33,11 +33,11 @@ def constraint_matrix(model: Model) -> sp.Matrix:
                              f"has a velocity-free term {rest}; constraints must read A(q) q' = 0")
         rows.append(grad)
     A = sp.Matrix(rows)
-    if A.rows and checks.rank_everywhere(model, A) < A.rows:
+    rank = checks.rank_everywhere(model, A) if A.rows else 0
+    if rank < A.rows:
         raise ModelError(model.name, "constraints",
-                         f"rank deficient: {A.rows} constraints but A(q) has rank "
-                         f"{checks.rank_everywhere(model, A)} (one is a combination of the "
-                         "others); remove the redundant one")
+                         f"rank deficient: {A.rows} constraints but A(q) has rank {rank} (one "
+                         "is a combination of the others); remove the redundant one")
     return A
 
 

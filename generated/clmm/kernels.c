@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ff9858bdee15239bd5228022f70364697f64b16f55ffb593b2d38ab79c794c3b
+// inputs:   sha256:f0c03ffa27db245f9c073a79fe64e4ccbebd66fdd109cd42ced2f13b253831f6
 // content:  sha256:e0e7a06c70c954b826ccba69a1e63afe294cc4c9337fffe0a8333b677f84be86
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ff9858bdee15239bd5228022f70364697f64b16f55ffb593b2d38ab79c794c3b
+// inputs:   sha256:f0c03ffa27db245f9c073a79fe64e4ccbebd66fdd109cd42ced2f13b253831f6
 // content:  sha256:880ee8fd467f1143da67df138aef41af0c7d75a3c8a1d1990f3968930af24bc9
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

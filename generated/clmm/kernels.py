@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ff9858bdee15239bd5228022f70364697f64b16f55ffb593b2d38ab79c794c3b
+# inputs:   sha256:f0c03ffa27db245f9c073a79fe64e4ccbebd66fdd109cd42ced2f13b253831f6
 # content:  sha256:1f9263342533d406d7a36cc1fc4ae8017d9f234cc930cf669e18308a48b13657
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:806aa039c3095efb15dcb730060f0030bda5e9f7ead288ec015262ee858dd66f
+// inputs:   sha256:dc763bc0dd200f4aac0ad8d36040f20e72313a2f05d83674c5cf2bb94a597147
 // content:  sha256:5ea8f5078961fbd420915bcd2c232dd1eaaec29926c5b470242b3d44741a954d
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:806aa039c3095efb15dcb730060f0030bda5e9f7ead288ec015262ee858dd66f
+// inputs:   sha256:dc763bc0dd200f4aac0ad8d36040f20e72313a2f05d83674c5cf2bb94a597147
 // content:  sha256:d7fb065978e720275528bc316526467297070e47cd14ece9b8d281c6ac74ff61
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

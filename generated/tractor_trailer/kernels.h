@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:448966a3f79c06485d4f0a7bfa097f27081be3e8f043c037ce7ae43871bbd58d
+// inputs:   sha256:d9bb246e05affd176a9bc9706dfbbc2977cc13b5940b1ac77c10f881cc45371d
 // content:  sha256:7a3e33032b5c84849765fd79ee7b6ba104fa36b2782f1623b20294871259f9fe
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

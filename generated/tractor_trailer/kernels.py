@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:448966a3f79c06485d4f0a7bfa097f27081be3e8f043c037ce7ae43871bbd58d
+# inputs:   sha256:d9bb246e05affd176a9bc9706dfbbc2977cc13b5940b1ac77c10f881cc45371d
 # content:  sha256:fbc129ed5afae3b5282825e6e4bf5f86738504e267a519f9a1eb7d25dd1593a1
 """Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f6fd8036aa0945830e7e35e779ce97a6c900a1f9e9b217ea22742af1b590bb13
-# content:  sha256:f6db6455c8c8427c99093c0ad086de71542ffdd1f00d10fc3edb1353161c1984
+# inputs:   sha256:96956078c6b724c09f361be7c573d394b3a68274364ac4b2293639425ccfb347
+# content:  sha256:9436bb0ec75f0fb7ee88e1dedfb25e1b43206f0ac3582c0796fa968a4ac9ec31
 """Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "f7b445e6de96c15c283c299d074a9ef14cbcb2286c66a84c3396a79393e2e0cf"
+MANIFEST_SHA256 = "326a6a26bb9b8a19036c4cddf95e3c5c883182c30a6311877b439e7c1c6bffe1"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f6fd8036aa0945830e7e35e779ce97a6c900a1f9e9b217ea22742af1b590bb13
+// inputs:   sha256:96956078c6b724c09f361be7c573d394b3a68274364ac4b2293639425ccfb347
 // content:  sha256:00561f38816f7e67ca642125c186af21feb3356b92ab3acebcc9f5b3e8b634b9
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
