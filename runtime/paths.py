@@ -35,6 +35,7 @@ __all__ = [
     "Projection",
     "PATH_SCHEMAS",
     "parse_path",
+    "project",
     "wrap_angle",
 ]
 
@@ -87,17 +88,16 @@ class Circle:
         """+1 for CCW, -1 for CW."""
         return 1.0 if self.ccw else -1.0
 
+    @property
+    def row(self) -> tuple[float, float, float, float, float]:
+        """(kind, a, b, c, d) = (0, xf, yf, R, sense): the primitive as :func:`project` takes it."""
+        return (0.0, self.xf, self.yf, self.R, self.sense)
+
     def project(self, px: float, py: float) -> Projection:
         """Closest point to (px, py); at the centre itself the +x radius is used."""
-        ex, ey = px - self.xf, py - self.yf
-        rho = math.hypot(ex, ey)
-        if rho > 0.0:
-            erx, ery = ex / rho, ey / rho
-        else:
-            erx, ery = 1.0, 0.0
-        s = self.sense
-        return Projection(rho - self.R, (self.xf + self.R * erx, self.yf + self.R * ery),
-                          (-s * ery, s * erx))
+        dist, tx, ty = (float(v) for v in project(*self.row, px, py))
+        s = self.sense  # outward radius e_r = s (ty, -tx)
+        return Projection(dist, (px - dist * s * ty, py + dist * s * tx), (tx, ty))
 
     def angle_of(self, px: float, py: float) -> float:
         """Polar angle of (px, py) about the centre [rad]."""
@@ -130,12 +130,15 @@ class Line:
         A, B = -self.dy, self.dx
         return np.array([A, B, -(A * self.x + B * self.y)])
 
+    @property
+    def row(self) -> tuple[float, float, float, float, float]:
+        """(kind, a, b, c, d) = (1, x, y, dx, dy): the primitive as :func:`project` takes it."""
+        return (1.0, self.x, self.y, self.dx, self.dy)
+
     def project(self, px: float, py: float) -> Projection:
         """Closest point to (px, py)."""
-        s = (px - self.x) * self.dx + (py - self.y) * self.dy
-        fx, fy = self.x + s * self.dx, self.y + s * self.dy
-        dist = -(px - self.x) * self.dy + (py - self.y) * self.dx
-        return Projection(dist, (fx, fy), (self.dx, self.dy))
+        dist, tx, ty = (float(v) for v in project(*self.row, px, py))
+        return Projection(dist, (px + dist * ty, py - dist * tx), (tx, ty))  # P - dist (-ty, tx)
 
     def abscissa(self, px: float, py: float) -> float:
         """Signed arc length of the projection of (px, py) from the line's point [m]."""
@@ -143,6 +146,35 @@ class Line:
 
 
 Primitive = Circle | Line
+
+
+def project(kind: Any, a: Any, b: Any, c: Any, d: Any, px: Any, py: Any,
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Signed distance of P = (px, py) to a primitive and the unit direction of travel xi at
+    its closest point, over arrays of primitives (:attr:`Circle.row`, :attr:`Line.row`).
+
+    Circle (kind 0; a, b the centre, c the radius, d the sense +-1): distance |P - P_f| - R
+    (outside positive, the kernels' y1 of eq. 14), xi = d (-e_r,y, e_r,x), at the centre the
+    +x radius. Line (kind 1; a, b a point, c, d the unit direction): distance positive left
+    of the direction (eq. 25), xi = (c, d). The one definition of a path projection.
+    """
+    kind = np.asarray(kind)
+    lines, circles = bool(np.any(kind == 1.0)), bool(np.any(kind != 1.0))
+    if circles:
+        ex, ey = px - a, py - b
+        rho = np.hypot(ex, ey)
+        pos = rho > 0.0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            erx = np.where(pos, ex / rho, 1.0)
+            ery = np.where(pos, ey / rho, 0.0)
+        dist, tx, ty = rho - c, -d * ery, d * erx
+        if not lines:
+            return dist, tx, ty
+    ldist = -(px - a) * d + (py - b) * c
+    if not circles:
+        return ldist, np.array(c, dtype=float), np.array(d, dtype=float)  # callers may write
+    line = kind == 1.0
+    return np.where(line, ldist, dist), np.where(line, c, tx), np.where(line, d, ty)
 
 
 @dataclass(frozen=True)

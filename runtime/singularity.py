@@ -45,34 +45,51 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["DetFactors", "Factor", "SingularityMonitor", "cond2", "rate_normalised", "solve2"]
+__all__ = ["REASONS", "DetFactors", "Factor", "SingularityMonitor", "rate_normalised",
+           "solve_rows"]
 
 #: Kinds of factor the manifest's singular_set uses.
 KINDS = ("state", "parameter", "never", "pole")
 
-
-def cond2(Phi: np.ndarray) -> float:
-    """2-norm condition number of a 2x2 matrix from its Frobenius norm and determinant."""
-    a, b, c, d = float(Phi[0, 0]), float(Phi[0, 1]), float(Phi[1, 0]), float(Phi[1, 1])
-    det = a * d - b * c
-    f2 = a * a + b * b + c * c + d * d
-    if det == 0.0 or not math.isfinite(det):
-        return math.inf
-    disc = math.sqrt(max(f2 * f2 - 4.0 * det * det, 0.0))
-    return (f2 + disc) / (2.0 * abs(det))
+#: Codes of :meth:`SingularityMonitor.codes`, in the order they are tested (the first
+#: that holds is reported); TORQUE is the controller's (a ``diverged`` stop).
+DET_ZERO, FACTOR, COND, SIGN_CHANGE, TORQUE = 1, 2, 3, 4, 5
+REASONS = {DET_ZERO: "det_zero", FACTOR: "factor", COND: "cond", SIGN_CHANGE: "sign_change",
+           TORQUE: "torque"}
 
 
-def solve2(Phi: np.ndarray, rhs: np.ndarray) -> tuple[np.ndarray, float]:
-    """Solve the 2x2 system ``Phi u = rhs`` by Cramer's rule; returns ``(u, det)``.
+def solve_rows(Phi: np.ndarray, rhs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Solve ``Phi u = rhs`` for a batch of 2x2 systems by Cramer's rule.
 
-    The caller checks ``det`` first (this never raises; a zero det gives inf/nan-free zeros).
+    Parameters
+    ----------
+    Phi : ndarray, shape (N, 4)
+        Row-major entries.
+    rhs : ndarray, shape (N, 2)
+
+    Returns
+    -------
+    u : ndarray, shape (N, 2)
+        Zero where det Phi is zero or not finite.
+    det : ndarray, shape (N,)
+    cond : ndarray, shape (N,)
+        2-norm condition number from the Frobenius norm and the determinant (inf where det
+        is zero or not finite).
     """
-    a, b, c, d = float(Phi[0, 0]), float(Phi[0, 1]), float(Phi[1, 0]), float(Phi[1, 1])
+    a, b, c, d = Phi[:, 0], Phi[:, 1], Phi[:, 2], Phi[:, 3]
     det = a * d - b * c
-    if det == 0.0 or not math.isfinite(det):
-        return np.zeros(2), det
-    r0, r1 = float(rhs[0]), float(rhs[1])
-    return np.array([(d * r0 - b * r1) / det, (a * r1 - c * r0) / det]), det
+    r0, r1 = rhs[:, 0], rhs[:, 1]
+    ok = np.isfinite(det) & (det != 0.0)
+    u = np.zeros((len(det), 2))
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        u[:, 0] = (d * r0 - b * r1) / det
+        u[:, 1] = (a * r1 - c * r0) / det
+        f2 = a * a + b * b + c * c + d * d
+        cond = (f2 + np.sqrt(np.maximum(f2 * f2 - 4.0 * det * det, 0.0))) / (2.0 * np.abs(det))
+    if not ok.all():
+        u[~ok] = 0.0
+        cond = np.where(ok, cond, math.inf)
+    return u, det, cond
 
 
 def rate_normalised(f: np.ndarray, rate2: np.ndarray) -> np.ndarray:
@@ -231,68 +248,70 @@ class SingularityMonitor:
     factor_min: float = 1e-3
     torque_max: float = 1e5
 
-    def check(self, det: float, det_prev: float, cond: float,
-              factor: float = math.inf) -> str | None:
-        """Reason the sample is singular, or None.
+    @staticmethod
+    def codes(det: np.ndarray, det_prev: np.ndarray, cond: np.ndarray, factor: np.ndarray,
+              cond_max: Any, factor_min: Any) -> np.ndarray:
+        """Why each sample is singular, as a code of :data:`REASONS` (0: regular).
 
-        Parameters
-        ----------
-        det : float
-            det Phi now.
-        det_prev : float
-            det Phi at the previous sample on the same path (nan if none).
-        cond : float
-            cond Phi now.
-        factor : float
-            Smallest normalised ``state`` factor (:meth:`DetFactors.state_min`).
+        The one definition of the monitor's test, over arrays of samples: ``det`` det Phi
+        now, ``det_prev`` at the previous sample on the same path (nan if none), ``cond``
+        cond Phi, ``factor`` the smallest normalised ``state`` factor; ``cond_max`` and
+        ``factor_min`` the bounds (scalars or per sample). The first reason that holds, in
+        the order of :data:`REASONS`.
         """
-        if not math.isfinite(det) or det == 0.0:
-            return "det Phi is zero or not finite"
-        if factor < self.factor_min:
-            return f"normalised factor {factor:.3g} below factor_min = {self.factor_min:.3g}"
-        if cond > self.cond_max:
-            return f"cond Phi = {cond:.3g} exceeds cond_max = {self.cond_max:.3g}"
-        if math.isfinite(det_prev) and det_prev != 0.0 and (det > 0) != (det_prev > 0):
-            return "det Phi changed sign within a control period"
-        return None
+        crossed = (det_prev == det_prev) & (det_prev != 0.0) & ((det > 0.0) != (det_prev > 0.0))
+        code = np.where(crossed, SIGN_CHANGE, 0)
+        code = np.where(cond > cond_max, COND, code)
+        code = np.where(factor < factor_min, FACTOR, code)
+        return np.where(np.isfinite(det) & (det != 0.0), code, DET_ZERO)
 
-    def event(self, *, t: float, x: np.ndarray, factors: DetFactors, c: np.ndarray | None,
-              det: float, cond: float, reason: str, state: dict[str, float],
-              values: np.ndarray | None = None, norm: np.ndarray | None = None,
-              dq: np.ndarray | None = None) -> dict[str, Any]:
+    def reason(self, code: int, cond: float, factor: float, torque: float) -> str:
+        """The text of reason ``code`` for one sample."""
+        if code == DET_ZERO:
+            return "det Phi is zero or not finite"
+        if code == FACTOR:
+            return f"normalised factor {factor:.3g} below factor_min = {self.factor_min:.3g}"
+        if code == COND:
+            return f"cond Phi = {cond:.3g} exceeds cond_max = {self.cond_max:.3g}"
+        if code == SIGN_CHANGE:
+            return "det Phi changed sign within a control period"
+        return (f"linearizing torque {torque:.3g} N m exceeds torque_max = "
+                f"{self.torque_max:.3g} N m")
+
+    def event(self, *, t: float, q: np.ndarray, eta: np.ndarray, factors: DetFactors,
+              c: np.ndarray | None, det: float, cond: float, reason: str,
+              state: dict[str, float], dq: np.ndarray | None = None,
+              point: tuple[float, float] | None = None) -> dict[str, Any]:
         """The ``singular_phi`` event dict: time, state, det, cond and the vanished factor.
 
-        Keyword arguments only (eleven of them; a positional call once passed a family name
-        where the factors belong).
+        Keyword arguments only (a positional call once passed a family name where the
+        factors belong).
 
         Parameters
         ----------
         t : float
-        x : ndarray
-            Full state; ``x[:n]`` the coordinates q and the rest the speeds eta, with
-            n = ``len(dq)`` if given, else half the state.
+        q, eta : ndarray
+            Coordinates and speeds.
         factors : DetFactors
             Factors of the family in use.
         c : ndarray or None
             Family constants.
         det, cond : float
         reason : str
-            From :meth:`check` (or the caller's, e.g. a torque bound).
+            From :meth:`reason` (or the caller's, e.g. a zero crossing).
         state : dict
             Named state values to report (coordinates, speeds and any derived ones).
-        values, norm : ndarray, optional
-            :meth:`DetFactors.values` and :meth:`DetFactors.normalised`, if computed.
         dq : ndarray, optional
             Direction for :meth:`DetFactors.normalised`.
+        point : (float, float), optional
+            Where the robot is in the plane (for figures).
         """
-        n = len(dq) if dq is not None else len(x) // 2
-        q, eta = np.asarray(x[:n], dtype=float), np.asarray(x[n:], dtype=float)
-        vals = factors.values(q, eta, c) if values is None else values
-        nrm = factors.normalised(q, eta, c, dq, vals) if norm is None else norm
+        vals = factors.values(q, eta, c)
+        nrm = factors.normalised(q, eta, c, dq, vals)
         i = factors.vanished(nrm, sign_change="changed sign" in reason)
         f = factors.factors[i]
         where = ", ".join(f"{k} = {v:.4g}" for k, v in state.items())
-        return {
+        ev = {
             "type": "singular_phi",
             "time": t,
             "state": dict(state),
@@ -310,3 +329,6 @@ class SingularityMonitor:
             "message": (f"singular decoupling matrix at t = {t:.4f} s ({reason}); vanishing "
                         f"{f.kind} factor: {f.condition or f.expr}; state {where}"),
         }
+        if point is not None:
+            ev["point"] = [float(point[0]), float(point[1])]
+        return ev

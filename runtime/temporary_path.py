@@ -29,17 +29,21 @@ Readings chosen where the paper (OCR) is garbled; see also scenarios/paper000/*.
   tried: from 24 reversed starts outside a CW circle at 0.1 m/s it recovered 6, against 20
   for the shorter arc.)
 
-Functions here are pure and take plain floats, so a batched caller can map them per member.
+Functions here are pure and take plain floats (:func:`arc_to` also arrays), so a batched
+caller maps them per member.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
 
 from runtime.paths import TWO_PI, Circle, Line, Primitive
 
-__all__ = ["GeneratorOptions", "TemporaryPath", "generate", "remaining_arc", "trigger",
+__all__ = ["GeneratorOptions", "TemporaryPath", "arc_to", "generate", "remaining_arc", "trigger",
            "trigger_threshold"]
 
 
@@ -95,9 +99,13 @@ class TemporaryPath:
 
 def remaining_arc(circle: Circle, px: float, py: float, tx: float, ty: float) -> float:
     """Angle still to travel on ``circle`` (in its sense) from P=(px, py) to T, in [0, 2 pi)."""
-    a_p = circle.angle_of(px, py)
-    a_t = circle.angle_of(tx, ty)
-    return (circle.sense * (a_t - a_p)) % TWO_PI
+    return float(arc_to(circle.xf, circle.yf, circle.sense, circle.angle_of(tx, ty), px, py))
+
+
+def arc_to(xf: Any, yf: Any, sense: Any, angle_t: Any, px: Any, py: Any) -> np.ndarray:
+    """:func:`remaining_arc` over arrays of circles (centre, sense) and tangent-point polar
+    angles ``angle_t``: sense (angle_t - angle of P) mod 2 pi."""
+    return np.mod(sense * (angle_t - np.arctan2(py - yf, px - xf)), TWO_PI)
 
 
 def trigger_threshold(prim: Primitive, opts: GeneratorOptions) -> float:

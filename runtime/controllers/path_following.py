@@ -1,8 +1,12 @@
 """Dynamic path following of a differential-drive robot (Sarkar, Yun & Kumar; paper 000).
 
-Outputs (generated kernels ``<family>_output``): the look-ahead distance to the path y1
-(eq. 14 or 25) and a speed output y2 (eq. 17, or the modified eq. 29). Input-output
-linearization through the decoupling matrix Phi (``<family>_decoupling``, ``_drift``):
+One controller for one member or ten thousand: :class:`PathFollowing` evaluates a control
+instant for N >= 1 members at once (one row each; a single run is a batch of one).
+
+Outputs (generated bundle ``<family>_terms``, block ``output``): the look-ahead distance to
+the path y1 (eq. 14 or 25) and a speed output y2 (eq. 17, or the modified eq. 29).
+Input-output linearization through the decoupling matrix Phi (blocks ``decoupling``,
+``drift``):
 
     [y1'', y2'] = drift + Phi u,   u = eta',    tau = M' u + V'   (``linearizing_torque``)
 
@@ -13,6 +17,13 @@ with the designed error dynamics (eq. 20-21; Table 1: k1 = 40, k2 = 400, k3 = 4)
 The OCR of eq. (20) reads "-k1 y1 - k2 y1'"; we read v1 = -k1 y1' - k2 y1, which with
 Table 1's gains is a critically damped double pole at -20 (the other reading, s^2 + 400 s +
 40, is badly overdamped).
+
+What the controller knows of the robot is what its model file declares (runtime/layout.py):
+the observables ``heading``, the points ``axle`` (wheel-axis centre) and ``lookahead``,
+``heading_turn`` (dq of a unit heading turn at fixed position, along which the det Phi
+factors are measured, runtime/singularity.py) and the output families ``circle``, ``line``,
+``circle_modified``, ``line_modified`` with constants [centre x, centre y, radius] and
+[A, B, C] (+ [a1, a2] for the modified ones).
 
 Options, each switched by one scenario flag so the paper's comparisons are one code path:
 
@@ -37,30 +48,40 @@ makes y2 = y2d > 0 turn the robot *away* from the path direction when it is near
 (u x xi) turns it towards xi, which is what eq. (31) says a2 is for ("the direction in which
 the platform has to move"). We use sign((u x xi) . k); see docs/path-following.md.
 
-The controller is a pure function of (state, memory): :meth:`PathFollowingController.step`
-returns the torque, the new :class:`Memory` and a diagnostics vector and mutates nothing.
-It is the reference for the batch version (:mod:`runtime.controllers.path_following_batch`),
-which calls :meth:`law` for the members it flags.
+The controller is a pure function of (state, memory): :meth:`PathFollowing.step` returns
+the torques, a new :class:`Memory` and the instant's :class:`Sample` and mutates nothing.
+Rare decisions (a segment change, generating a temporary path) are taken per row by the
+scalar :meth:`runtime.paths.Path.advance` and :func:`runtime.temporary_path.generate`.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 from types import ModuleType
 from typing import Any
 
 import numpy as np
 
+from runtime import layout
+from runtime.config import ScenarioError
 from runtime.integrate import StopRun
-from runtime.paths import Circle, Path, Primitive
-from runtime.singularity import DetFactors, SingularityMonitor, cond2, solve2
-from runtime.temporary_path import GeneratorOptions, TemporaryPath, generate, remaining_arc
+from runtime.paths import Path, Primitive, project
+from runtime.singularity import (
+    TORQUE,
+    DetFactors,
+    SingularityMonitor,
+    rate_normalised,
+    solve_rows,
+)
+from runtime.temporary_path import GeneratorOptions, TemporaryPath, arc_to, generate, \
+    trigger_threshold
 
-__all__ = ["DIAG", "Gains", "Memory", "Options", "PathFollowingController", "TermsLayout",
-           "heading_turn", "terms_layout"]
+__all__ = ["DIAG", "Gains", "Member", "Memory", "Options", "PathFollowing", "Sample", "SingleRun",
+           "require"]
 
-#: Names of the diagnostics vector returned by :meth:`PathFollowingController.step`.
+#: Names of the diagnostics vector of a single run (:meth:`Sample.diag`).
 DIAG = (
     "y1",              # look-ahead distance to the desired path [m]
     "y1_active",       # output y1 of the active (desired or temporary) path [m]
@@ -77,48 +98,12 @@ DIAG = (
     "v2",              # designed y2' [m/s^2]
 )
 
+#: Path-following families: (primitive family, modified output) -> output family name.
+FAMILIES = {(base, mod): base + ("_modified" if mod else "")
+            for base in ("circle", "line") for mod in (False, True)}
 
-@dataclass(frozen=True)
-class TermsLayout:
-    """Where each block of the generated ``<family>_tracking_terms`` vector is (indices).
-
-    Attributes
-    ----------
-    y : list of int
-        y1, y2, y1_dot.
-    phi : list of int
-        Phi11, Phi12, Phi21, Phi22 (row-major).
-    drift : list of int
-    factors : list of int
-        The det Phi factors, in the manifest's ``singular_set`` order.
-    grad : list of int
-        d factor_i / d q_j, row-major (factors x coordinates).
-    """
-
-    y: list[int]
-    phi: list[int]
-    drift: list[int]
-    factors: list[int]
-    grad: list[int]
-
-
-def heading_turn(cgain: float) -> np.ndarray:
-    """dq of a unit turn of the heading phi = c (theta_r - theta_l) at fixed position, the
-    direction the det Phi factors are measured along (runtime.singularity)."""
-    return np.array([0.0, 0.0, 0.5 / cgain, -0.5 / cgain])
-
-
-def terms_layout(kernels: ModuleType, family: str) -> TermsLayout:
-    """:class:`TermsLayout` of ``<family>_tracking_terms`` from its named entries."""
-    names = list(kernels.KERNELS[f"{family}_tracking_terms"]["entries"])
-    nf = len(kernels.MANIFEST["families"][family]["singular_set"])
-    at = names.index
-    return TermsLayout(
-        [at(n) for n in ("y1", "y2", "y1_dot")],
-        [at(f"Phi{i}{j}") for i in (1, 2) for j in (1, 2)],
-        [at("drift1"), at("drift2")],
-        [at(f"factor{k + 1}") for k in range(nf)],
-        [at(f"dfactor{k + 1}_d{v}") for k in range(nf) for v in kernels.COORDINATES])
+#: Observables the controller reads (declared by the model file).
+OBSERVABLES = ("heading", "axle", "lookahead")
 
 
 @dataclass(frozen=True)
@@ -157,262 +142,483 @@ class Options:
 
 
 @dataclass(frozen=True)
-class Memory:
-    """The controller's discrete state, updated at the control instants.
+class Member:
+    """One member's controller: its model parameters, desired path, gains and options."""
 
-    Attributes
-    ----------
-    segment : int
-        Active segment of the desired path.
-    temp : TemporaryPath or None
-        The temporary path being followed.
-    sigma : float
-        Arc angle still to travel on the temporary path to its tangent point [rad].
-    a1, a2 : float
-        Modified-output weights of the current period.
-    det_prev : float
-        det Phi at the previous instant on the same active path (nan after a switch).
-    n_temporary : int
-        Temporary paths generated so far.
-    n_hand_back : int
-        Hand-backs to the desired path so far.
+    p: np.ndarray
+    path: Path
+    gains: Gains = Gains()
+    options: Options = Options()
+
+
+# The controller's discrete state, one entry per row: the active segment and its desired
+# primitive (kind, a, b, c, d as runtime.paths.project takes it, and its generator
+# trigger), the temporary circle (flag, centre, radius, sense, polar angle of its tangent
+# point, case) and the arc sigma still to travel on it, the modified-output weights, det Phi
+# at the previous instant on the same path (nan after a switch), and the counters.
+_FIELDS = ("segment", "dk", "da", "db", "dc", "dd", "dthr",
+           "temp", "tx", "ty", "tR", "ts", "t_angle", "case", "sigma",
+           "a1", "a2", "det_prev", "n_temporary", "n_hand_back")
+
+
+class Memory:
+    """The controller's discrete state over the rows (fields: ``_FIELDS``, each an array).
+
+    ``temps`` holds each row's :class:`TemporaryPath` (None when on the desired path).
     """
 
-    segment: int = 0
-    temp: TemporaryPath | None = None
-    sigma: float = math.nan
-    a1: float = 1.0
-    a2: float = 1.0
-    det_prev: float = math.nan
-    n_temporary: int = 0
-    n_hand_back: int = 0
+    __slots__ = ("a", "temps")
+
+    def __init__(self, a: np.ndarray, temps: list[TemporaryPath | None]):
+        self.a = a
+        self.temps = temps
+
+    def copy(self) -> Memory:
+        return Memory(self.a.copy(), list(self.temps))
+
+    def keep(self, sel: np.ndarray) -> Memory:
+        """The rows ``sel`` (indices)."""
+        return Memory(self.a[:, sel], [self.temps[i] for i in sel])
+
+    def __len__(self) -> int:
+        return self.a.shape[1]
 
 
-class PathFollowingController:
-    """Sarkar-Yun-Kumar dynamic path following with the options of paper 000.
+def _field(i: int) -> property:
+    def get(self: Memory) -> np.ndarray:
+        return self.a[i]
+
+    def put(self: Memory, v: Any) -> None:
+        self.a[i] = v
+
+    return property(get, put)
+
+
+for _i, _name in enumerate(_FIELDS):
+    setattr(Memory, _name, _field(_i))
+
+
+@dataclass
+class Sample:
+    """What a control instant computed, per row (arrays of shape (rows,))."""
+
+    y1: np.ndarray          # look-ahead distance to the desired path
+    y: np.ndarray           # (rows, 3): y1, y2, y1_dot of the active family
+    det: np.ndarray
+    cond: np.ndarray
+    v1: np.ndarray
+    v2: np.ndarray
+    mem: Memory = field(repr=False)
+
+    def diag(self, i: int = 0) -> np.ndarray:
+        """Row ``i`` as the :data:`DIAG` vector."""
+        m = self.mem
+        return np.array([self.y1[i], self.y[i, 0], self.y[i, 2], self.y[i, 1], self.det[i],
+                         self.cond[i], m.temp[i], m.segment[i], m.case[i], m.a1[i], m.a2[i],
+                         self.v1[i], self.v2[i]])
+
+
+class _Rows:
+    """Per-row settings (arrays over the rows); :meth:`keep` drops rows from all of them."""
+
+    def keep(self, sel: np.ndarray) -> None:
+        for k, v in vars(self).items():
+            setattr(self, k, v[sel])
+
+
+class _Family:
+    """An output family's ``<family>_terms`` bundle: kernel, batch entry, blocks, factors."""
+
+    def __init__(self, K: ModuleType, fam: str, nq: int):
+        name = f"{fam}_terms"
+        b = layout.blocks(K, name)
+        self.name = fam
+        self.fn = getattr(K, name)
+        self.fb = getattr(K, name + "_batch", None)
+        self.width = int(K.KERNELS[name]["shape"][0])
+        self.nc = len(K.FAMILIES[fam]["constants"])
+        out = b["output"]
+        self.y = [out.offset + layout.entry(K, f"{fam}_output", n) for n in ("y1", "y2", "y1_dot")]
+        self.phi, self.drift = b["decoupling"].cols, b["drift"].cols
+        kinds = [e["kind"] for e in K.MANIFEST["families"][fam]["singular_set"]]
+        self.state = [j for j, k in enumerate(kinds) if k == "state"]
+        self.factors, self.grad = b["det_factors"], b["det_factors_D_q"]
+        self.nq = nq
+
+
+def require(K: ModuleType) -> None:
+    """Raise a :class:`ScenarioError` unless the model ``K`` declares what path following
+    reads: the observables of :data:`OBSERVABLES`, ``heading_turn`` and the four families."""
+    layout.Observables(K).require(*OBSERVABLES)
+    model = getattr(K, "MANIFEST", {}).get("model", "?")
+    for fam in FAMILIES.values():
+        if fam not in getattr(K, "FAMILIES", {}):
+            raise ScenarioError(f"plant.model = {model!r}: has no '{fam}' output family; path "
+                                "following needs circle, line, circle_modified and "
+                                "line_modified (docs/adding-a-robot.md)")
+    if not hasattr(K, "heading_turn"):
+        raise ScenarioError(f"plant.model = {model!r}: declares no pose map, so no "
+                            "heading_turn kernel (docs/adding-a-robot.md, 'Observables')")
+
+
+class PathFollowing:
+    """Sarkar-Yun-Kumar dynamic path following with the options of paper 000, over rows.
 
     Parameters
     ----------
     kernels : module
-        Generated ``wmr`` kernels.
-    p : ndarray, shape (len(PARAMS),)
-        The controller's model parameters (may differ from the plant's).
-    path : Path
-        Desired path.
-    gains : Gains
-    options : Options
+        Generated kernels of the controller's model (``runtime.kernels.load``).
+    members : sequence of Member
+        One per row.
     """
 
-    def __init__(self, kernels: ModuleType, p: np.ndarray, path: Path, gains: Gains,
-                 options: Options):
-        self.K = kernels
-        self.p = np.asarray(p, dtype=float)
-        self.pn = {n: float(v) for n, v in zip(kernels.PARAMS, self.p, strict=True)}
-        self.path = path
-        self.gains = gains
-        self.opts = options
-        self.cgain = self.pn["r"] / (2.0 * self.pn["b"])  # c = r / (2b)
-        self.L = self.pn["L"]
-        # one kernel call per instant: outputs, Phi, drift, det Phi factors and their q-Jacobian
-        self._fam: dict[str, tuple[Any, TermsLayout]] = {}
-        for base in ("circle", "line"):
-            fam = self.family_name(base)
-            self._fam[base] = (getattr(kernels, f"{fam}_tracking_terms"),
-                               terms_layout(kernels, fam))
-        self._lin = kernels.linearizing_torque
-        # Factors of det Phi (generated kernel + manifest singular_set) per family in use,
-        # measured against a unit turn of the heading phi = c (theta_r - theta_l) at fixed
-        # position (runtime.singularity, "Normalisation").
-        self._factors = {fam: DetFactors(kernels, fam, self.p)
-                         for fam in {self.family_name(b) for b in ("circle", "line")}}
-        self._turn = heading_turn(self.cgain)
+    def __init__(self, kernels: ModuleType, members: Sequence[Member]):
+        K = self.K = kernels
+        require(K)
+        self.members = list(members)
+        self.state = layout.state(K)
+        self.obs = layout.Observables(K)
+        nq = len(K.COORDINATES)
+        self._fam = {key: _Family(K, fam, nq) for key, fam in FAMILIES.items()}
+        self._turn = K.heading_turn
+        self._torque = K.linearizing_torque
+        self._torque_b = getattr(K, "linearizing_torque_batch", None)
+        ms = self.members
+        r = self.rows = _Rows()
+        r.member = np.arange(len(ms))
+        r.p = np.array([m.p for m in ms], dtype=float)
+        for k in ("k1", "k2", "k3"):
+            setattr(r, k, np.array([getattr(m.gains, k) for m in ms], dtype=float))
+        r.speed = np.array([m.options.speed for m in ms], dtype=float)
+        r.a1_min = np.array([m.options.a1_min for m in ms], dtype=float)
+        r.gen = np.array([m.options.temporary_path for m in ms], dtype=bool)
+        r.mod = np.array([m.options.modified_output for m in ms], dtype=bool)
+        r.hand_back = np.array([m.options.generator.hand_back_angle for m in ms], dtype=float)
+        for k in ("cond_max", "factor_min", "torque_max"):
+            setattr(r, k, np.array([getattr(m.options.monitor, k) for m in ms], dtype=float))
+        r.multi = np.array([len(m.path) > 1 for m in ms], dtype=bool)
+        self._bufs: dict[str, np.ndarray] = {}
+        self._factors: dict[str, DetFactors] = {}
 
-    # ------------------------------------------------------------------ geometry
-    def heading(self, x: np.ndarray) -> float:
-        """Heading phi = c (theta_r - theta_l) [rad] (controller's model)."""
-        return self.cgain * (float(x[2]) - float(x[3]))
+    def __len__(self) -> int:
+        return len(self.rows.member)
 
-    def lookahead(self, x: np.ndarray) -> tuple[float, float, float]:
-        """(xL, yL, phi) of state ``x``."""
-        phi = self.heading(x)
-        return (float(x[0]) + self.L * math.cos(phi), float(x[1]) + self.L * math.sin(phi), phi)
+    def keep(self, sel: np.ndarray) -> None:
+        """Drop the rows not in ``sel`` (indices; members that stopped)."""
+        self.rows.keep(sel)
 
-    def active(self, mem: Memory) -> Primitive:
-        """The primitive being tracked: the temporary circle or the desired segment's."""
-        return mem.temp.circle if mem.temp is not None else self.path.primitive(mem.segment)
+    def _split(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        q, eta = self.state.split(X)
+        return np.ascontiguousarray(q), np.ascontiguousarray(eta)
 
-    def family_name(self, base: str) -> str:
-        """Generated output family for a path primitive's family ``base``."""
-        return base + ("_modified" if self.opts.modified_output else "")
+    # ------------------------------------------------------------------ memory
+    def initial_memory(self) -> Memory:
+        """Memory before the first instant: desired path, first segment, no temporary path."""
+        n = len(self.members)
+        a = np.zeros((len(_FIELDS), n))
+        mem = Memory(a, [None] * n)
+        mem.sigma = math.nan
+        mem.det_prev = math.nan
+        mem.a1 = 1.0
+        mem.a2 = 1.0
+        mem.tR = 1.0
+        mem.ts = 1.0
+        for i, m in enumerate(self.members):
+            self._set_segment(mem, i, m.path.primitive(0), m.options.generator)
+        return mem
 
-    def family(self, mem: Memory) -> str:
-        """Generated output family in use for ``mem``."""
-        return self.family_name(self.active(mem).family)
+    @staticmethod
+    def _set_segment(mem: Memory, i: int, prim: Primitive, gen: GeneratorOptions) -> None:
+        mem.a[1:6, i] = prim.row
+        mem.dthr[i] = trigger_threshold(prim, gen)
 
-    def _event_state(self, x: np.ndarray) -> dict[str, float]:
-        names = ("x0", "y0", "theta_r", "theta_l", "theta_r_dot", "theta_l_dot")
-        st = {n: float(v) for n, v in zip(names, x, strict=True)}
-        st["phi_deg"] = math.degrees(self.heading(x))
-        return st
+    def _active(self, mem: Memory) -> tuple[Any, ...]:
+        """Active primitive per row, as :func:`runtime.paths.project` takes it."""
+        if not mem.temp.any():
+            return mem.dk, mem.da, mem.db, mem.dc, mem.dd
+        T = mem.temp == 1.0
+        return (np.where(T, 0.0, mem.dk), np.where(T, mem.tx, mem.da),
+                np.where(T, mem.ty, mem.db), np.where(T, mem.tR, mem.dc),
+                np.where(T, mem.ts, mem.dd))
 
-    def constants(self, mem: Memory) -> np.ndarray:
-        """Kernel constants of the active family (with a1, a2 for the modified output)."""
-        c = self.active(mem).constants
-        if self.opts.modified_output:
-            return np.concatenate([c, [mem.a1, mem.a2]])
-        return c
-
-    # ------------------------------------------------------------------ control law
-    def initial_memory(self, x: np.ndarray) -> Memory:
-        """Memory before the first instant (desired path, first segment)."""
-        return Memory()
-
-    def decide(self, t: float, x: np.ndarray, mem: Memory) -> Memory:
-        """Discrete decisions at a control instant: segment, temporary path, a1 and a2."""
-        px, py, phi = self.lookahead(x)
-        temp, sigma = mem.temp, mem.sigma
-        seg, n_tmp, n_back = mem.segment, mem.n_temporary, mem.n_hand_back
-        switched = False
-        if temp is not None:
-            s_new = remaining_arc(temp.circle, px, py, *temp.tangent_point)
-            if s_new <= self.opts.generator.hand_back_angle or s_new - sigma > math.pi:
-                temp, sigma, n_back, switched = None, math.nan, n_back + 1, True
-            else:
-                sigma = s_new
-        if temp is None:
-            seg_new = self.path.advance(seg, px, py)
-            switched = switched or seg_new != seg
-            seg = seg_new
-            if self.opts.temporary_path:
-                new = generate(self.path.primitive(seg), px, py, phi, self.opts.generator)
-                if new is not None:
-                    temp, sigma, n_tmp, switched = new, new.sigma0, n_tmp + 1, True
-        prim: Primitive = temp.circle if temp is not None else self.path.primitive(seg)
-        a1, a2 = 1.0, 1.0
-        if self.opts.modified_output:
-            ux, uy = math.cos(phi), math.sin(phi)
+    # ------------------------------------------------------------------ decisions
+    def decide(self, t: float, X: np.ndarray, mem: Memory) -> tuple[Memory, np.ndarray]:
+        """Discrete decisions at a control instant: hand-back, segment, temporary path,
+        a1 and a2. Returns the new memory and y1 to the desired path (look-ahead point)."""
+        r = self.rows
+        q, eta = self._split(X)
+        O = self.obs(q, eta, r.p)
+        phi = O["heading"]
+        px, py = O.point("lookahead")
+        mem = mem.copy()
+        switched = np.zeros(len(mem), bool)
+        if mem.temp.any():
+            T = mem.temp == 1.0
+            s_new = arc_to(mem.tx, mem.ty, mem.ts, mem.t_angle, px, py)
+            back = T & ((s_new <= r.hand_back) | (s_new - mem.sigma > math.pi))
+            mem.sigma = np.where(T, np.where(back, math.nan, s_new), mem.sigma)
+            if back.any():
+                mem.temp = np.where(back, 0.0, mem.temp)
+                mem.case = np.where(back, 0.0, mem.case)
+                mem.n_hand_back = mem.n_hand_back + back
+                switched |= back
+                for i in np.flatnonzero(back):
+                    mem.temps[i] = None
+        free = mem.temp == 0.0
+        if r.multi.any():
+            for i in np.flatnonzero(free & r.multi):
+                m = self.members[r.member[i]]
+                s = m.path.advance(int(mem.segment[i]), float(px[i]), float(py[i]))
+                if s != mem.segment[i]:
+                    mem.segment[i] = s
+                    switched[i] = True
+                    self._set_segment(mem, i, m.path.primitive(s), m.options.generator)
+        y1, xix, xiy = project(mem.dk, mem.da, mem.db, mem.dc, mem.dd, px, py)
+        cand = free & r.gen
+        if cand.any():
+            for i in np.flatnonzero(cand & (np.abs(y1) > mem.dthr)):
+                m = self.members[r.member[i]]
+                new = generate(m.path.primitive(int(mem.segment[i])), float(px[i]),
+                               float(py[i]), float(phi[i]), m.options.generator)
+                if new is None:
+                    continue
+                circ = new.circle
+                mem.temps[i] = new
+                mem.a[7:14, i] = (1.0, circ.xf, circ.yf, circ.R, circ.sense,
+                                  circ.angle_of(*new.tangent_point), new.case)
+                mem.sigma[i] = new.sigma0
+                mem.n_temporary[i] += 1
+                switched[i] = True
+        if r.mod.any():
+            ux, uy = np.cos(phi), np.sin(phi)
+            active = self._active(mem)
+            ax, ay = O.point("axle")
             # a1 from xi at the point closest to the wheel-axis centre, whose velocity is
             # along u: in steady state on the path xi0 = u, so a1 = 1 and y2 = v exactly.
-            xi0 = prim.project(float(x[0]), float(x[1])).tangent
-            a1 = max(0.5 * (1.0 + xi0[0] * ux + xi0[1] * uy), self.opts.a1_min)
+            _, x0x, x0y = project(*active, ax, ay)
+            a1 = np.maximum(0.5 * (1.0 + x0x * ux + x0y * uy), r.a1_min)
             # a2 from xi at the point closest to the look-ahead point: it flips where the
             # heading's component along (P_L - closest point) vanishes, which keeps det Phi
             # continuous (a2 * alpha = |alpha| up to the path's sense).
-            xil = prim.project(px, py).tangent
-            cross = ux * xil[1] - uy * xil[0]  # (u x xi) . k
-            a2 = 1.0 if cross >= 0.0 else -1.0
-        return Memory(seg, temp, sigma, a1, a2, math.nan if switched else mem.det_prev,
-                      n_tmp, n_back)
+            if mem.temp.any():
+                _, xix, xiy = project(*active, px, py)
+            a2 = np.where(ux * xiy - uy * xix >= 0.0, 1.0, -1.0)  # (u x xi) . k
+            mem.a1 = np.where(r.mod, a1, 1.0)
+            mem.a2 = np.where(r.mod, a2, 1.0)
+        if switched.any():
+            mem.det_prev = np.where(switched, math.nan, mem.det_prev)
+        return mem, y1
 
-    def law(self, t: float, x: np.ndarray, mem: Memory,
-            check: bool = True) -> tuple[np.ndarray, np.ndarray]:
-        """Torque and diagnostics for ``x`` with the decisions in ``mem`` held.
+    # ------------------------------------------------------------------ control law
+    def _constants(self, mem: Memory) -> tuple[np.ndarray, np.ndarray]:
+        """Kernel constants per row, [xf, yf, R] or [A, B, C] then [a1, a2], and which rows
+        are on a line (runtime/paths.py: the line's A, B is its unit left normal)."""
+        k, a, b, c, d = self._active(mem)
+        line = k == 1.0
+        C = np.empty((len(mem), 5))
+        C[:, 0] = np.where(line, -d, a)
+        C[:, 1] = np.where(line, c, b)
+        C[:, 2] = np.where(line, d * a - c * b, c)
+        C[:, 3] = mem.a1
+        C[:, 4] = mem.a2
+        return C, line
 
-        Raises
-        ------
-        StopRun
-            With a ``singular_phi`` event when Phi is singular (if ``check``).
+    def _call(self, key: str, fn: Any, fb: Any, width: int, *args: np.ndarray) -> np.ndarray:
+        """``fn(*args)``, through the batched C entry into a reused buffer when there is one
+        (a fresh large array per call costs page faults); a copy the caller may keep."""
+        if fb is None:
+            return fn(*args)
+        n = len(args[0])
+        buf = self._bufs.get(key)
+        if buf is None or len(buf) < n:
+            buf = self._bufs[key] = np.empty((max(n, len(self.members)), width))
+        return fb(*args, out=buf[:n])
+
+    def _groups(self, mem: Memory, line: np.ndarray) -> list[tuple[_Family, Any]]:
+        """(family, rows) of every output family in use; rows None when all rows share it."""
+        mod = self.rows.mod
+        out = []
+        for (base, m), fam in self._fam.items():
+            sel = (line if base == "line" else ~line) & (mod if m else ~mod)
+            if sel.all():
+                return [(fam, None)]
+            if sel.any():
+                out.append((fam, np.flatnonzero(sel)))
+        return out
+
+    def terms(self, q: np.ndarray, eta: np.ndarray, mem: Memory,
+              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Outputs (y1, y2, y1_dot), Phi (row-major), drift and the smallest normalised
+        ``state`` factor of det Phi per row: one ``<family>_terms`` call per family in use.
+
+        A factor f is normalised against its rate along ``heading_turn`` (a unit turn of
+        the heading at fixed position; runtime/singularity.py, "Normalisation").
         """
-        q, eta = x[:4], x[4:]
-        f_terms, lay = self._fam[self.active(mem).family]
-        c = self.constants(mem)
-        T = f_terms(q, eta, c, self.p)
-        y1, y2, y1d = (float(T[i]) for i in lay.y)
-        Phi = T[lay.phi].reshape(2, 2)
-        drift = T[lay.drift]
-        g = self.gains
-        v1 = -g.k1 * y1d - g.k2 * y1
-        v2 = -g.k3 * (y2 - self.opts.speed)
-        u, det = solve2(Phi, np.array([v1 - float(drift[0]), v2 - float(drift[1])]))
-        cond = cond2(Phi)
-        mon = self.opts.monitor
+        r = self.rows
+        C, line = self._constants(mem)
+        n = len(q)
+        y, Phi, drift = np.empty((n, 3)), np.empty((n, 4)), np.empty((n, 2))
+        smin = np.full(n, math.inf)
+        turn = self._turn(q, r.p)
+        for fam, sel in self._groups(mem, line):
+            if sel is None:
+                args = (q, eta, np.ascontiguousarray(C[:, :fam.nc]), r.p)
+                tn = turn
+            else:
+                args = (q[sel], eta[sel], np.ascontiguousarray(C[sel, :fam.nc]), r.p[sel])
+                tn = turn[sel]
+            T = self._call(fam.name, fam.fn, fam.fb, fam.width, *args)
+            G = fam.grad.take(T)
+            f = fam.factors.take(T)
+            s = np.full(len(T), math.inf)
+            for j in fam.state:
+                rate = np.einsum("ij,ij->i", G[:, j, :], tn)
+                s = np.minimum(s, rate_normalised(f[:, j], rate * rate))
+            if sel is None:
+                return T[:, fam.y], T[:, fam.phi], T[:, fam.drift], s
+            y[sel], Phi[sel], drift[sel], smin[sel] = T[:, fam.y], T[:, fam.phi], T[:, fam.drift], s
+        return y, Phi, drift, smin
+
+    def law(self, t: float, X: np.ndarray, mem: Memory, check: bool = True,
+            ) -> tuple[np.ndarray, np.ndarray, Sample, dict[int, dict[str, Any]]]:
+        """Torques for the rows ``X`` with the decisions in ``mem`` held.
+
+        Returns the torques (zeros on stopped rows), the monitor code per row (0 regular,
+        see :data:`runtime.singularity.REASONS`), the :class:`Sample` (its ``y1`` is left to
+        the caller) and the stop event of every row the monitor stopped (``check``).
+        """
+        r = self.rows
+        q, eta = self._split(X)
+        y, Phi, drift, smin = self.terms(q, eta, mem)
+        v1 = -r.k1 * y[:, 2] - r.k2 * y[:, 0]
+        v2 = -r.k3 * (y[:, 1] - r.speed)
+        U, det, cond = solve_rows(Phi, np.stack([v1 - drift[:, 0], v2 - drift[:, 1]], axis=1))
+        code = (SingularityMonitor.codes(det, mem.det_prev, cond, smin, r.cond_max,
+                                         r.factor_min) if check else np.zeros(len(q), int))
+        bad = code != 0
+        if bad.any():
+            U[bad] = 0.0
+        tau = self._call("tau", self._torque, self._torque_b, U.shape[1], q, eta, U, r.p).copy()
         if check:
-            fac = self._factors[self.family(mem)]
-            vals = T[lay.factors]
-            norm = fac.normalised(q, eta, c, self._turn, vals,
-                                  T[lay.grad].reshape(len(vals), len(q)))
-            reason = mon.check(det, mem.det_prev, cond, fac.state_min(norm))
-            if reason is not None:
-                raise StopRun(self.singular_event(t, x, mem, reason, terms=T))
-        tau = self._lin(q, eta, u, self.p)
-        if check and not (abs(float(tau[0])) <= mon.torque_max
-                          and abs(float(tau[1])) <= mon.torque_max):
-            ev = self.singular_event(t, x, mem,
-                                     f"linearizing torque {np.max(np.abs(tau)):.3g} N m exceeds "
-                                     f"torque_max = {mon.torque_max:.3g} N m", terms=T)
-            ev["type"] = "diverged"
-            ev["message"] = "diverged: " + ev["message"].replace("singular decoupling matrix", "")
-            raise StopRun(ev)
-        px, py, _ = self.lookahead(x)
-        y1_des = self.path.project(mem.segment, px, py).distance
-        tmp = mem.temp
-        diag = np.array([y1_des, y1, y1d, y2, det, cond, 0.0 if tmp is None else 1.0,
-                         float(mem.segment), 0.0 if tmp is None else float(tmp.case),
-                         mem.a1, mem.a2, v1, v2])
-        return np.asarray(tau, dtype=float), diag
+            big = ~((np.abs(tau) <= r.torque_max[:, None]).all(axis=1)) & ~bad
+            code = np.where(big, TORQUE, code)
+            bad |= big
+        sample = Sample(np.empty(0), y, det, cond, v1, v2, mem)
+        stops: dict[int, dict[str, Any]] = {}
+        for i in np.flatnonzero(bad):
+            m = self.members[r.member[i]].options.monitor
+            reason = m.reason(int(code[i]), float(cond[i]), float(smin[i]),
+                              float(np.max(np.abs(tau[i]))))
+            stops[int(i)] = self.event(t, X[i], mem, int(i), reason, diverged=code[i] == TORQUE)
+            tau[i] = 0.0
+        return tau, code, sample, stops
 
-    def singular_event(self, t: float, x: np.ndarray, mem: Memory, reason: str,
-                       terms: np.ndarray | None = None) -> dict[str, Any]:
-        """The ``singular_phi`` event at (t, x) under ``mem``: the one place events are built.
-
-        Used by the monitor checks of :meth:`law` and by the ``solve_ivp`` zero crossing of
-        :meth:`det_event`. ``terms`` is the family's ``<fam>_tracking_terms`` at (t, x), if
-        already evaluated.
-        """
-        q, eta = x[:4], x[4:]
-        f_terms, lay = self._fam[self.active(mem).family]
-        c = self.constants(mem)
-        T = f_terms(q, eta, c, self.p) if terms is None else terms
-        Phi = T[lay.phi].reshape(2, 2)
-        fac = self._factors[self.family(mem)]
-        vals = T[lay.factors]
-        norm = fac.normalised(q, eta, c, self._turn, vals, T[lay.grad].reshape(len(vals), len(q)))
-        det = float(Phi[0, 0] * Phi[1, 1] - Phi[0, 1] * Phi[1, 0])
-        return self.opts.monitor.event(t=t, x=x, factors=fac, c=c, det=det, cond=cond2(Phi),
-                                       reason=reason, state=self._event_state(x), values=vals,
-                                       norm=norm, dq=self._turn)
-
-    def step(self, t: float, x: np.ndarray, mem: Memory) -> tuple[np.ndarray, Memory, np.ndarray]:
-        """One control instant: decide, compute the torque, remember det Phi.
+    def step(self, t: float, X: np.ndarray, mem: Memory,
+             ) -> tuple[np.ndarray, Memory, Sample, dict[int, dict[str, Any]]]:
+        """One control instant for every row: decide, torque, remember det Phi.
 
         Parameters
         ----------
         t : float
-            Time [s].
-        x : ndarray, shape (6,)
-            [x0, y0, theta_r, theta_l, theta_r_dot, theta_l_dot].
+        X : ndarray, shape (rows, n)
         mem : Memory
 
         Returns
         -------
-        tau : ndarray, shape (2,)
-            Wheel torques [N m] to hold over the period.
+        tau : ndarray, shape (rows, inputs)
+            Torques to hold over the period (stopped rows: zeros).
         mem : Memory
-            Updated memory.
-        diag : ndarray, shape (len(DIAG),)
+            After the decisions (stopped rows: as they were before this instant).
+        sample : Sample
+        stops : dict
+            Row -> event of the rows that stopped at this instant.
         """
-        m1 = self.decide(t, x, mem)
-        tau, diag = self.law(t, x, m1)
-        return tau, Memory(m1.segment, m1.temp, m1.sigma, m1.a1, m1.a2, float(diag[4]),
-                           m1.n_temporary, m1.n_hand_back), diag
+        new, y1 = self.decide(t, X, mem)
+        tau, _code, sample, stops = self.law(t, X, new)
+        sample.y1 = y1
+        new.det_prev = sample.det
+        if stops:
+            rows = list(stops)
+            new.a[:, rows] = mem.a[:, rows]  # a stopped instant's decisions do not count
+            for i in rows:
+                new.temps[i] = mem.temps[i]
+        return tau, new, sample, stops
+
+    # ------------------------------------------------------------------ events
+    def _det_factors(self, fam: str, p: np.ndarray) -> DetFactors:
+        return DetFactors(self.K, fam, p)
+
+    def family(self, mem: Memory, i: int) -> str:
+        """Output family row ``i`` of ``mem`` uses."""
+        line = (mem.temp[i] == 0.0) and mem.dk[i] == 1.0
+        return FAMILIES[("line" if line else "circle", bool(self.rows.mod[i]))]
+
+    def event(self, t: float, x: np.ndarray, mem: Memory, i: int, reason: str,
+              diverged: bool = False) -> dict[str, Any]:
+        """The stop event of row ``i`` at (t, x) under ``mem``: the one place they are built
+        (the monitor's stops of :meth:`law` and the ``solve_ivp`` zero crossing)."""
+        r = self.rows
+        fam = self.family(mem, i)
+        C, _ = self._constants(mem)
+        c = C[i, :len(self.K.FAMILIES[fam]["constants"])]
+        p = r.p[i]
+        q, eta = (np.asarray(v, dtype=float) for v in self.state.split(np.asarray(x)))
+        Phi = np.asarray(getattr(self.K, f"{fam}_decoupling")(q, eta, c, p)).reshape(1, -1)
+        _, det, cond = solve_rows(Phi, np.zeros((1, 2)))
+        dq = np.asarray(self._turn(q, p), dtype=float)
+        O = self.obs(q, eta, p)
+        st = dict(zip(self.state.names, (float(v) for v in x), strict=True))
+        st["heading_deg"] = math.degrees(float(O["heading"]))
+        ax, ay = O.point("axle")
+        ev = self.members[r.member[i]].options.monitor.event(
+            t=t, q=q, eta=eta, factors=self._det_factors(fam, p), c=c,
+            det=float(det[0]), cond=float(cond[0]), reason=reason, state=st, dq=dq,
+            point=(float(ax), float(ay)))
+        if diverged:
+            ev["type"] = "diverged"
+            ev["message"] = "diverged: " + ev["message"].replace("singular decoupling matrix", "")
+        return ev
+
+
+class SingleRun:
+    """A one-member :class:`PathFollowing` as :func:`runtime.integrate.simulate` takes a
+    controller: ``step(t, x, mem) -> (tau, mem, diag)`` raising :class:`StopRun`."""
+
+    def __init__(self, ctrl: PathFollowing):
+        if len(ctrl) != 1:
+            raise ValueError("SingleRun: the controller must have one member")
+        self.ctrl = ctrl
+
+    def initial_memory(self) -> Memory:
+        return self.ctrl.initial_memory()
+
+    def step(self, t: float, x: np.ndarray, mem: Memory) -> tuple[np.ndarray, Memory, np.ndarray]:
+        tau, new, sample, stops = self.ctrl.step(t, x[None, :], mem)
+        if stops:
+            raise StopRun(stops[0])
+        return tau[0], new, sample.diag(0)
 
     def torque(self, t: float, x: np.ndarray, mem: Memory) -> np.ndarray:
         """Torque for continuous feedback (decisions of ``mem`` held, no monitor checks)."""
-        return self.law(t, x, mem, check=False)[0]
+        return self.ctrl.law(t, x[None, :], mem, check=False)[0][0]
 
     def det_event(self, mem: Memory) -> list[Any]:
         """``solve_ivp`` terminal event: det Phi of the active family crossing zero."""
-        base = self.active(mem).family
-        fam = base + ("_modified" if self.opts.modified_output else "")
-        f_det = getattr(self.K, f"{fam}_det_decoupling")
-        c = self.constants(mem)
+        ctrl = self.ctrl
+        fam = ctrl.family(mem, 0)
+        f_det = getattr(ctrl.K, f"{fam}_det_decoupling")
+        C, _ = ctrl._constants(mem)
+        c = C[0, :len(ctrl.K.FAMILIES[fam]["constants"])]
+        p = ctrl.rows.p[0]
+        split = ctrl.state.split
 
         def g(t: float, x: np.ndarray) -> float:
-            return float(f_det(x[:4], x[4:], c, self.p))
+            q, eta = split(x)
+            return float(f_det(q, eta, c, p))
 
         g.terminal = True  # type: ignore[attr-defined]
         return [g]
 
-    def temporary_circle(self, mem: Memory) -> Circle | None:
-        """The temporary circle in ``mem`` (None when following the desired path)."""
-        return mem.temp.circle if mem.temp is not None else None
+    def singular_event(self, t: float, x: np.ndarray, mem: Memory, reason: str) -> dict[str, Any]:
+        """The ``singular_phi`` event at (t, x) (the ``solve_ivp`` zero crossing)."""
+        return self.ctrl.event(t, x, mem, 0, reason)

@@ -1,0 +1,140 @@
+"""Run metrics of path following, one definition for single runs, batches and sweeps.
+
+* **Settled** at an instant: |y1| < ``settle_distance`` and |v - y2d| < ``settle_speed``
+  (y1 the look-ahead distance to the desired path, v the forward speed).
+* **Convergence time**: the first instant from which the run stays settled to its end
+  (None when it is not settled at the end or did not complete).
+* **Direction**: the heading projected on the desired path's tangent at the wheel-axis
+  centre, averaged over the last 20 % of the control instants: "along" if positive,
+  "against" otherwise.
+* **Peak torque**: the largest |tau_j| applied.
+
+:class:`Tracker` accumulates them instant by instant over many members (the batch keeps no
+trajectory); :func:`from_series` applies the same rules to a recorded single run.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["TAIL", "Metrics", "Tracker", "direction", "from_series", "settled", "tail_start"]
+
+#: Fraction of the run after which the heading projection is averaged.
+TAIL = 0.8
+
+
+def settled(y1: np.ndarray, speed_error: np.ndarray, settle_distance: np.ndarray,
+            settle_speed: np.ndarray) -> np.ndarray:
+    """Whether each sample is within the convergence tolerances."""
+    return (np.abs(y1) < settle_distance) & (np.abs(speed_error) < settle_speed)
+
+
+def tail_start(n: int) -> int:
+    """First of ``n`` instants over which the direction is measured."""
+    return int(TAIL * n)
+
+
+def direction(mean_projection: float | None) -> str | None:
+    """"along" or "against" from the mean heading projection (None without samples)."""
+    if mean_projection is None:
+        return None
+    return "along" if mean_projection > 0 else "against"
+
+
+@dataclass
+class Metrics:
+    """The metrics of one run (None where undefined)."""
+
+    convergence_time: float | None
+    peak_torque: float | None
+    final_distance_error: float | None
+    final_speed_error: float | None
+    mean_projection: float | None
+
+    @property
+    def direction(self) -> str | None:
+        return direction(self.mean_projection)
+
+
+class Tracker:
+    """Metrics of N members accumulated one control instant at a time.
+
+    Parameters
+    ----------
+    settle_distance, settle_speed : ndarray, shape (N,)
+    n_steps : int
+        Control instants of a complete run (the direction's tail starts at
+        :func:`tail_start`).
+    h : float
+        Control period [s] (instant k is at k h).
+    """
+
+    def __init__(self, settle_distance: np.ndarray, settle_speed: np.ndarray, n_steps: int,
+                 h: float):
+        N = len(settle_distance)
+        self.sd, self.ss = np.asarray(settle_distance), np.asarray(settle_speed)
+        self.tail_from = tail_start(n_steps)
+        self.h = h
+        self.last_bad = np.full(N, -1)   # last instant at which the run was not settled
+        self.last_ok = np.zeros(N, bool)
+        self.peak = np.zeros(N)
+        self.last_y1 = np.full(N, np.nan)
+        self.last_ev = np.full(N, np.nan)
+        self.proj_sum = np.zeros(N)
+        self.proj_cnt = np.zeros(N, int)
+        self.samples = np.zeros(N, int)
+
+    def wants_projection(self, k: int) -> bool:
+        """Whether instant ``k`` is in the direction's tail."""
+        return k >= self.tail_from
+
+    def add(self, m: np.ndarray, k: int, y1: np.ndarray, speed_error: np.ndarray,
+            tau: np.ndarray, projection: np.ndarray | None = None) -> None:
+        """Instant ``k`` of the members ``m`` (distinct indices): y1, speed error, torques
+        (rows, inputs) and, in the tail, the heading projection."""
+        ok = settled(y1, speed_error, self.sd[m], self.ss[m])
+        self.last_ok[m] = ok
+        self.last_bad[m] = np.where(ok, self.last_bad[m], k)
+        self.peak[m] = np.maximum(self.peak[m], np.max(np.abs(tau), axis=1))
+        self.last_y1[m], self.last_ev[m] = y1, speed_error
+        self.samples[m] += 1
+        if projection is not None:
+            self.proj_sum[m] += projection
+            self.proj_cnt[m] += 1
+
+    def result(self, i: int, completed: bool) -> Metrics:
+        """The metrics of member ``i``."""
+        n = int(self.samples[i])
+        ok = bool(completed and n > 0 and self.last_ok[i])
+        cnt = int(self.proj_cnt[i])
+        return Metrics(
+            convergence_time=float((self.last_bad[i] + 1) * self.h) if ok else None,
+            peak_torque=float(self.peak[i]) if n else None,
+            final_distance_error=float(abs(self.last_y1[i])) if n else None,
+            final_speed_error=float(abs(self.last_ev[i])) if n else None,
+            mean_projection=float(self.proj_sum[i] / cnt) if cnt else None,
+        )
+
+
+def from_series(t: np.ndarray, y1: np.ndarray, speed_error: np.ndarray, tau: np.ndarray,
+                projection: np.ndarray, settle_distance: float, settle_speed: float,
+                completed: bool) -> Metrics:
+    """The :class:`Tracker` rules applied to one recorded run (samples at times ``t``)."""
+    n = len(t)
+    if n == 0:
+        return Metrics(None, None, None, None, None)
+    ok = settled(y1, speed_error, settle_distance, settle_speed)
+    bad = np.flatnonzero(~ok)
+    conv = None
+    if completed and ok[-1]:
+        conv = float(t[0]) if len(bad) == 0 else float(t[bad[-1] + 1])
+    tail = projection[tail_start(n):]
+    return Metrics(
+        convergence_time=conv,
+        peak_torque=float(np.max(np.abs(tau))),
+        final_distance_error=float(abs(y1[-1])),
+        final_speed_error=float(abs(speed_error[-1])),
+        mean_projection=float(np.mean(tail)) if len(tail) else None,
+    )
