@@ -555,7 +555,7 @@ def main(argv: list[str] | None = None) -> int:
             print("scenarios ...", flush=True)
             res["scenarios"] = scenario_times(dvs, tmp, args.lambdify_all)
             print("sweep throughput (10,000 runs, 20 s at 1 kHz, fig9 grid) ...", flush=True)
-            from runtime.sweep import sweep_throughput
+            from bench.sweep import sweep_throughput
 
             res["sweep"] = sweep_throughput(out_dir=tmp / "sweep")
     res["targets"] = targets(res)

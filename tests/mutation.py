@@ -165,7 +165,7 @@ MUTATIONS: tuple[Mutation, ...] = (
       "return (1.01 * f2 + disc) / (2.0 * abs(det))", CONTROL, WMR_KERNELS),
     M("initial_heading_from_pose", "runtime/experiments/path_following.py",
       "phi0 / (2 * c), -phi0 / (2 * c)", "phi0 / (2.02 * c), -phi0 / (2 * c)", CONTROL),
-    M("mass_scale_only_m_c", "runtime/sweep.py",
+    M("mass_scale_only_m_c", "runtime/sweep/spec.py",
       '_MASS_PARAMS = ("m_c", "m_w", "I_c", "I_w", "I_m")', '_MASS_PARAMS = ("m_c",)', SWEEP,
       note="issue 14: model-error sweep scales only m_c"),
     M("outcome_direction_sign", "runtime/batch.py",

@@ -70,7 +70,7 @@ def test_the_real_list_still_lists_every_scenario(capsys):
 
 def test_sweep_vary_errors_name_the_axis_and_value():
     sc = load_scenario(BASIN)
-    from runtime.sweep import SweepSpec
+    from runtime.sweep.spec import SweepSpec
 
     with pytest.raises(ScenarioError, match=r"^--vary controller.k1=-1: controller.k1 = -1.0: "
                                             "must be positive$"):

@@ -16,8 +16,10 @@ import pytest
 from conftest import BASIN, ROOT, run_cli, snapshot
 
 from runtime.config import ScenarioError, load_scenario
-from runtime.sweep import SweepSpec, chunk_path, main, run_sweep
-from runtime.sweep_store import merge, verify_chunk
+from runtime.sweep.cli import main
+from runtime.sweep.runner import run_sweep
+from runtime.sweep.spec import SweepSpec
+from runtime.sweep.store import chunk_path, merge, verify_chunk
 
 SMALL = ["--vary", "x0=-2:2:3", "--vary", "y0=-2:1:2", "--controller",
          "baseline,generator+modified", "--duration", "0.3", "--chunk", "3", "--quiet",

@@ -10,7 +10,7 @@ import pytest
 from runtime.batch import simulate_batch
 from runtime.config import load_scenario
 from runtime.experiments.path_following import _columns, build, simulate_setup, summarise
-from runtime.sweep import apply_values
+from runtime.sweep.spec import apply_values
 
 SCEN = Path(__file__).resolve().parents[2] / "scenarios" / "paper000"
 

@@ -13,7 +13,10 @@ import pyarrow.parquet as pq
 import pytest
 
 from runtime.config import ScenarioError, load_scenario
-from runtime.sweep import SweepSpec, chunk_path, main, parse_vary, run_sweep
+from runtime.sweep.cli import main
+from runtime.sweep.runner import run_sweep
+from runtime.sweep.spec import SweepSpec, parse_vary
+from runtime.sweep.store import chunk_path
 
 ROOT = Path(__file__).resolve().parents[2]
 BASIN = ROOT / "scenarios" / "paper000" / "sweep_basin.toml"
@@ -121,7 +124,7 @@ def test_unreachable_scheduler_is_a_clear_error(tmp_path):
 
 
 def test_model_error_sweep_draws_outcomes_per_mass_scale(tmp_path):
-    from runtime.sweep import basin_maps, outcome_fractions
+    from runtime.sweep.figures import basin_maps, outcome_fractions
 
     sc = load_scenario(ROOT / "scenarios" / "paper000" / "sweep_model_error.toml")
     spec = SweepSpec(sc, [("mass_scale", [0.5, 1.0, 4.0])], ["baseline", "generator+modified"],
@@ -135,7 +138,7 @@ def test_model_error_sweep_draws_outcomes_per_mass_scale(tmp_path):
 
 
 def test_basin_map_holds_the_other_axes_at_one_value(tmp_path):
-    from runtime.sweep import basin_maps, map_slice
+    from runtime.sweep.figures import basin_maps, map_slice
 
     sc = load_scenario(ROOT / "scenarios" / "paper000" / "sweep_model_error.toml")
     spec = SweepSpec(sc, [("mass_scale", [0.5, 1.0]), ("x0", [-2.0, 2.0])], ["baseline"],

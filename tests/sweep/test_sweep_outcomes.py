@@ -14,7 +14,8 @@ import pytest
 
 from runtime.config import load_scenario
 from runtime.experiments.path_following import build
-from runtime.sweep import apply_values, run_chunk
+from runtime.sweep.runner import run_chunk
+from runtime.sweep.spec import apply_values
 
 SCEN = Path(__file__).resolve().parents[2] / "scenarios" / "paper000"
 

@@ -1,0 +1,131 @@
+"""Robustness sweeps of a path-following scenario on Dask (issue 6).
+
+    python -m runtime.sweep SCENARIO --vary NAME=START:STOP:COUNT ... \
+        [--controller baseline,generator,generator+modified] [--chunk N] [--out DIR] \
+        [--scheduler tcp://HOST:PORT | --workers N [--threads]] [--backend auto|c|numpy] \
+        [--duration S] [--control-rate HZ] [--name NAME] [--no-figures] [--quiet] [--force]
+        [--worker-timeout S] [--stall-timeout S]
+
+The runs are the Cartesian product of the controller axis and the ``--vary`` axes (in that
+order, the last axis varying fastest); each is the scenario with the run's values set
+(axes and controller options: runtime/sweep/spec.py), simulated by
+:func:`runtime.batch.simulate_batch` in chunks on a Dask cluster (runtime/sweep/runner.py)
+and classified (``converged``, ``singular_phi``, ``wrong_direction``, ``not_converged``,
+``diverged``).
+
+Before the cluster starts the sweep is estimated (runs, steps, time); one over an hour needs
+``--force``. At the end: ``results.parquet`` (all runs, ordered by ``run``, checked one row
+per run id, with the kernel backend each chunk ran on), ``summary.json`` (fraction converged
+per controller), ``basin.png`` (outcome over x0, y0, one row per heading and one panel per
+controller) and, when other axes are varied (model error, speed, gains), ``outcomes.png``
+(fraction of runs per outcome against each such axis). Exit status 2 on a bad input (one
+line), 1 when the cluster lost its workers or stalled (finished chunks kept); Ctrl-C stops
+the sweep keeping every finished chunk (exit status 130); rerun the same command to resume.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+from runtime import estimate as cost
+from runtime.config import ScenarioError, load_scenario
+from runtime.output import safe_name
+from runtime.sweep.cluster import ClusterError, check_address
+from runtime.sweep.runner import run_sweep
+from runtime.sweep.spec import CONTROLLERS, SweepSpec, parse_vary
+
+__all__ = ["main"]
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command line entry point (see the module docstring)."""
+    ap = argparse.ArgumentParser(prog="python -m runtime.sweep", description=__doc__.split(
+        "\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scenario")
+    ap.add_argument("--vary", action="append", default=[], metavar="NAME=START:STOP:COUNT")
+    ap.add_argument("--controller", default=None,
+                    help="comma-separated: " + ", ".join(CONTROLLERS))
+    ap.add_argument("--chunk", type=int, default=1000,
+                    help="runs per chunk, each one batched simulation (default 1000)")
+    ap.add_argument("--out", default="out", help="output root (default out/)")
+    ap.add_argument("--name", default=None, help="sweep name (default: the scenario's stem)")
+    ap.add_argument("--scheduler", default=None, help="tcp://HOST:PORT of a Dask scheduler")
+    ap.add_argument("--workers", type=int, default=2, help="local cluster workers (default 2)")
+    ap.add_argument("--threads", action="store_true",
+                    help="local cluster workers as threads of this process (default: worker "
+                         "processes; threads share the GIL and run ~2.5x slower)")
+    ap.add_argument("--duration", type=float, default=None, help="override the horizon [s]")
+    ap.add_argument("--control-rate", type=float, default=None, help="override [Hz]")
+    ap.add_argument("--backend", default="auto", choices=("numpy", "c", "auto"),
+                    help="kernels: auto (C where built, default), c or numpy")
+    ap.add_argument("--no-figures", action="store_true")
+    ap.add_argument("--quiet", action="store_true", help="no estimate or progress line")
+    ap.add_argument("--force", action="store_true",
+                    help="run even if the estimate is over an hour")
+    ap.add_argument("--connect-timeout", type=float, default=10.0, metavar="S",
+                    help="seconds to reach --scheduler (default 10)")
+    ap.add_argument("--worker-timeout", type=float, default=30.0, metavar="S",
+                    help="end the sweep when the cluster has had no worker this long "
+                         "(default 30)")
+    ap.add_argument("--stall-timeout", type=float, default=None, metavar="S",
+                    help="end the sweep when no chunk finished this long (default 60 s + "
+                         "10x the estimated chunk time)")
+    a = ap.parse_args(argv)
+    try:
+        sc = load_scenario(a.scenario)
+        vary = [parse_vary(v) for v in a.vary]
+        ctrls = [c.strip() for c in a.controller.split(",")] if a.controller else None
+        spec = SweepSpec(sc, vary, ctrls, a.chunk, a.duration, a.control_rate, a.backend)
+        if a.workers < 1:
+            raise ScenarioError(f"--workers {a.workers}: must be at least 1")
+        for flag, v in (("--connect-timeout", a.connect_timeout),
+                        ("--worker-timeout", a.worker_timeout),
+                        ("--stall-timeout", a.stall_timeout)):
+            if v is not None and not (math.isfinite(v) and v > 0):
+                raise ScenarioError(f"{flag} {v:g}: must be a positive number of seconds")
+        name = safe_name(a.name) if a.name is not None else Path(a.scenario).stem
+        if a.scheduler:
+            check_address(a.scheduler)
+        est = cost.estimate_sweep(spec.scenario, spec.n_runs, 2 if a.scheduler else a.workers,
+                                  spec.chunk, spec.backend)
+        if est is not None:
+            refusal = est.refusal("--force")
+            if refusal and not a.force:
+                raise ScenarioError(f"sweep {name}: {refusal}")
+            if not a.quiet:
+                print(f"sweep {name}: {est.line()}", file=sys.stderr)
+    except ScenarioError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    try:
+        summary = run_sweep(spec, Path(a.out), name, a.scheduler, progress=not a.quiet,
+                            workers=a.workers, processes=not a.threads,
+                            figures=not a.no_figures, connect_timeout=a.connect_timeout,
+                            worker_timeout=a.worker_timeout, stall_timeout=a.stall_timeout)
+    except ClusterError as e:
+        done = len(list((Path(a.out) / "sweep" / name / "chunks").glob(
+            f"chunk-*-{spec.digest()}.parquet")))
+        print(f"\nerror: sweep {name}: {e}; {done}/{spec.n_chunks} chunks are on disk and "
+              "kept; fix the cluster and rerun the same command to resume", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        done = len(list((Path(a.out) / "sweep" / name / "chunks").glob(
+            f"chunk-*-{spec.digest()}.parquet")))
+        print(f"\ninterrupted: {done}/{spec.n_chunks} chunks are on disk and kept; rerun the "
+              "same command to compute the rest", file=sys.stderr)
+        return 130
+    except ScenarioError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    print(f"sweep {name}: {summary['runs']} runs in {summary['chunks']} chunks -> "
+          f"{summary['table']}")
+    for c, s in summary["controllers"].items():
+        fr = s["fraction_converged"]
+        oc = ", ".join(f"{k} {v}" for k, v in s["outcomes"].items() if v)
+        print(f"  {c:20s} converged {s['outcomes']['converged']}/{s['runs']} "
+              f"({100 * fr:.1f} %)  [{oc}]" if fr is not None else f"  {c}: no runs")
+    return 0
+

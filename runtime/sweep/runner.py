@@ -1,0 +1,205 @@
+"""A sweep's execution: chunks as Dask tasks on a local or a given cluster, resumed from disk.
+
+The runs are split into chunks of ``--chunk`` runs, one Dask task per chunk
+(:func:`run_chunk`: one batched simulation, :func:`runtime.batch.simulate_batch`, over the C
+kernels where built). Default: a ``LocalCluster`` started by this process with 2 worker
+processes (``--threads``: workers as threads of this process, slower as they share the GIL);
+``--scheduler`` connects to an existing cluster (checked first: runtime/sweep/cluster.py).
+Each finished chunk is written (by the client, atomically: temp file + rename) to
+``OUT/sweep/<name>/chunks/chunk-<index>-<hash>.parquet`` as it completes, where ``<hash>``
+identifies the sweep specification; rerunning the same command skips the chunks on disk that
+verify (resume: runtime/sweep/store.py; a chunk that does not is recomputed, with a notice).
+Tasks are submitted with ``retries`` so a chunk whose worker died is recomputed; as files are
+keyed by chunk index a recomputed chunk replaces, never duplicates. A cluster with no worker
+for ``--worker-timeout`` seconds, or with no chunk finished for ``--stall-timeout`` seconds,
+ends the sweep (:class:`~runtime.sweep.cluster.ClusterError`) keeping the finished chunks.
+At the end: ``results.parquet``, ``summary.json`` and the figures (runtime/sweep/figures.py).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from runtime import estimate as cost
+from runtime.batch import simulate_batch
+from runtime.output import safe_name
+from runtime.sweep.cluster import ClusterError, Watchdog, connect
+from runtime.sweep.figures import basin_maps, outcome_fractions
+from runtime.sweep.spec import SweepSpec, apply_values
+from runtime.sweep.store import (
+    check_root,
+    chunk_path,
+    clean_temporaries,
+    merge,
+    prepare_root,
+    read_verified,
+    write_atomic,
+    write_chunk,
+)
+from runtime.sweep.tables import chunk_columns, summarise_table, to_table
+
+__all__ = ["run_chunk", "run_sweep"]
+
+
+def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
+              controllers: list[str] | None, chunk: int, index: int,
+              backend: str = "auto") -> dict[str, list[Any]]:
+    """Simulate chunk ``index`` of a sweep (a Dask task): columns as lists."""
+    from runtime.experiments.path_following import build
+
+    spec = SweepSpec.of_task(scenario, vary, controllers, chunk, backend)
+    runs = spec.chunk_runs(index)
+    vals = [spec.values(r) for r in runs]
+    setups = [build(apply_values(scenario, v), backend) for v in vals]
+    res = simulate_batch(setups)
+    used = getattr(setups[0].K, "BACKEND", "numpy")
+    return chunk_columns(index, runs, vals, res.members, [n for n, _ in vary], used)
+
+
+def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None = None,
+              progress: bool = True, workers: int = 2, processes: bool = True,
+              retries: int = 3, figures: bool = True, connect_timeout: float = 10.0,
+              worker_timeout: float = 30.0, stall_timeout: float | None = None,
+              poll: float = 1.0) -> dict[str, Any]:
+    """Run (or resume) a sweep and write its table, summary and maps.
+
+    Chunks already on disk are verified (runtime/sweep/store.py) and kept; any that fails
+    is recomputed after a one-line notice on stderr.
+
+    Parameters
+    ----------
+    worker_timeout : float
+        Seconds the cluster may have no worker while chunks are pending.
+    stall_timeout : float, optional
+        Seconds with no chunk finished (default: 60 s plus 10x the estimated chunk time).
+    poll : float
+        Seconds between watchdog checks.
+
+    Raises
+    ------
+    ScenarioError
+        If ``scheduler`` is not a reachable Dask scheduler within ``connect_timeout``
+        seconds, ``name`` would leave ``out_dir``, or the sweep folder is not ours.
+    ClusterError
+        If the cluster lost its workers or stalled (the finished chunks are kept).
+
+    Returns
+    -------
+    dict
+        The summary (also ``summary.json``); ``summary["table"]`` is the Parquet file.
+    """
+    from dask.distributed import Client, LocalCluster, wait
+
+    root = Path(out_dir) / "sweep" / safe_name(name)
+    check_root(root)  # created once the cluster is up: nothing written on a bad address
+    chunks_dir = root / "chunks"
+    dg = spec.digest()
+    t0 = time.perf_counter()
+
+    def bad_chunks(notice: bool) -> list[int]:
+        bad = []
+        for i in range(spec.n_chunks):
+            path = chunk_path(chunks_dir, i, dg)
+            if not path.is_file():
+                bad.append(i)
+                continue
+            table, why = read_verified(path, dg, i, spec.chunk_runs(i))
+            if table is None:
+                if notice:
+                    print(f"sweep {name}: chunk {i} ({path.name}) {why}; recomputing it",
+                          file=sys.stderr)
+                path.unlink(missing_ok=True)
+                bad.append(i)
+        return bad
+
+    todo = bad_chunks(notice=True)
+    done_chunks = spec.n_chunks - len(todo)
+    done_runs = spec.n_runs - sum(len(spec.chunk_runs(i)) for i in todo)
+
+    def show(final: bool = False) -> None:
+        if progress:
+            el = time.perf_counter() - t0
+            rate = done_runs / el if el > 0 else 0.0
+            eta = (f", ETA {(spec.n_runs - done_runs) / rate:.0f} s"
+                   if 0 < done_runs < spec.n_runs and rate > 0 else "")
+            sys.stderr.write(f"\rsweep {name}: chunks {done_chunks}/{spec.n_chunks}, runs "
+                             f"{done_runs}/{spec.n_runs} ({el:.1f} s, {rate:.0f} runs/s{eta})")
+            if final:
+                sys.stderr.write("\n")
+            sys.stderr.flush()
+
+    if stall_timeout is None:
+        est = cost.estimate_sweep(spec.scenario, min(spec.chunk, spec.n_runs), 1, spec.chunk,
+                                  spec.backend)
+        stall_timeout = 60.0 + 10.0 * (est.seconds if est else 0.0)
+    show()
+    for _attempt in range(2):  # a second pass recomputes chunks that fail verification
+        if not todo:
+            break
+        cluster = None
+        if scheduler:
+            client = connect(scheduler, connect_timeout)
+        else:
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
+                                   processes=processes, dashboard_address=None)
+            client = Client(cluster)
+        try:
+            prepare_root(root)
+            clean_temporaries(chunks_dir)
+            pending = {client.submit(run_chunk, spec.scenario, spec.vary, spec.controllers,
+                                     spec.chunk, i, spec.backend, key=f"sweep-{dg}-chunk-{i}",
+                                     retries=retries, pure=False): i for i in todo}
+            dog = Watchdog(client, worker_timeout, stall_timeout)
+            while pending:
+                try:
+                    # as_current: another Client opened in this process (a user's, a test's)
+                    # must not become the one that waits on these futures.
+                    with client.as_current():
+                        done, _ = wait(list(pending), timeout=poll, return_when="FIRST_COMPLETED")
+                except TimeoutError:
+                    done = set()
+                for fut in done:
+                    idx = pending.pop(fut)
+                    try:
+                        cols = fut.result()
+                    except Exception as exc:  # noqa: BLE001 - a task that failed for good
+                        raise ClusterError(f"chunk {idx} failed on the cluster "
+                                           f"({type(exc).__name__}: "
+                                           f"{' '.join(str(exc).split())[:160]})") from None
+                    write_chunk(to_table(cols), chunks_dir, idx, dg)
+                    done_chunks += 1
+                    done_runs += len(cols["run"])
+                    dog.progressed()
+                    show()
+                    fut.release()
+                if pending:
+                    dog.check()
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+        todo = bad_chunks(notice=True)
+    show(final=True)
+    if todo:
+        raise ClusterError(f"chunks {todo[:5]} failed verification twice")
+    prepare_root(root)
+    tables = [read_verified(chunk_path(chunks_dir, i, dg), dg, i, spec.chunk_runs(i))[0]
+              for i in range(spec.n_chunks)]
+    table = merge(tables, spec.n_runs)
+    table_path = root / "results.parquet"
+    write_atomic(table, table_path)
+    summary = summarise_table(table, spec)
+    summary.update({"table": str(table_path), "digest": dg, "wall_time":
+                    time.perf_counter() - t0})
+    tmp = root / ".summary.json.tmp"
+    tmp.write_text(json.dumps(summary, indent=2, default=float) + "\n")
+    os.replace(tmp, root / "summary.json")
+    if figures:
+        basin_maps(table, spec, root / "basin.png", name)
+        outcome_fractions(table, spec, root / "outcomes.png", name)
+    return summary
