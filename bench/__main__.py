@@ -149,7 +149,7 @@ def engine_times(model: str) -> dict[str, Any]:
     stages["total"] = stages["derive"] + stages["emit"]
     stages["kanes_s"] = min(kanes.build(dv.model, dv.S).seconds for _ in range(2))
     man = json.loads(files["manifest.json"])
-    stages["ops"] = {k["name"]: k["ops"] for k in man["kernels"]}
+    stages["ops"] = {name: k["ops"] for name, k in man["kernels"].items()}
     return stages
 
 
@@ -310,25 +310,20 @@ def scenario_times(dvs: dict[str, Any], tmp: Path, lambdify_all: bool) -> dict[s
     return res
 
 
-def compiled_loop(n_steps: int = 20000) -> dict[str, Any]:
-    """The compiled closed loop (wmr circle family, fixed constants, 1 kHz) over 20 s."""
-    from runtime import cbackend
+def compiled_loop() -> dict[str, Any]:
+    """The runtime's batch path-following simulation of one member (fig5.toml, 20 s at
+    1 kHz) on the C kernels: the closed loop as the sweep runs it."""
+    from runtime import batch, cbackend
+    from runtime.config import load_scenario
+    from runtime.experiments import path_following
 
     if not cbackend.available("wmr")[0]:
         return {"available": False, "reason": cbackend.available("wmr")[1]}
-    C = cbackend.load("wmr")
-    p = C.DEFAULTS.copy()
-    e = C.FAMILIES["circle"]["output_entries"]
-    G = np.zeros((2, len(e)))
-    G[0, e.index("y1_dot")], G[0, e.index("y1")], G[1, e.index("y2")] = 40.0, 400.0, 4.0
-    yref = np.zeros(len(e))
-    yref[e.index("y2")] = 1.0
-    x0 = np.array([0.0, -1.2, 0.0, 0.0, 2.0, 2.0])
-    c = np.array([0.0, 0.0, 1.0])
-    rec, _, status = C.circle_rk4_track(x0, c, G, yref, p, p, 1e-3, n_steps)
-    t = best_of(lambda: C.circle_rk4_track(x0, c, G, yref, p, p, 1e-3, n_steps), 5)
-    return {"available": True, "steps": n_steps, "status": status, "wall_s": t,
-            "final_y": rec["y"][-1].tolist()}
+    setup = path_following.build(load_scenario(ROOT / "scenarios" / "paper000" / "fig5.toml"),
+                                 "c")
+    steps = int(round(setup.integrator.duration * setup.integrator.control_rate))
+    t = best_of(lambda: batch.simulate_batch([setup]), 3)
+    return {"available": True, "steps": steps, "wall_s": t}
 
 
 # ---------------------------------------------------------------------------------- report
@@ -441,9 +436,9 @@ def markdown(res: dict[str, Any]) -> str:
         lines.append("")
     cl = res.get("compiled_loop")
     if cl and cl.get("available"):
-        lines += [f"Compiled closed loop (`wmr_circle_rk4_track`: output, linearizing torque, "
-                  f"det Phi and RK4 in C; fixed family constants) over {cl['steps']} control "
-                  f"periods (20 s at 1 kHz): {cl['wall_s'] * 1e3:.2f} ms.", ""]
+        lines += [f"Closed loop of one member (`runtime.batch.simulate_batch`, fig5.toml on the "
+                  f"C kernels) over {cl['steps']} control periods (20 s at 1 kHz): "
+                  f"{cl['wall_s'] * 1e3:.2f} ms.", ""]
     t = res.get("targets")
     if t:
         lines += ["## Targets", "", "| target | measured | met |", "|---|---|---|"]

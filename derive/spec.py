@@ -21,6 +21,14 @@ import sympy as sp
 
 BOUNDS = ("positive", "nonnegative", "any")
 
+#: The planar pose and speed a Pose maps to the state: position, heading, forward speed,
+#: yaw rate (the argument ``pose`` of the kernel state_from_pose, in this order).
+pose_x, pose_y, pose_heading, pose_speed, pose_yaw_rate = sp.symbols(
+    "pose_x pose_y pose_heading pose_speed pose_yaw_rate", real=True)
+POSE = (pose_x, pose_y, pose_heading, pose_speed, pose_yaw_rate)
+#: Kernel suffixes of an output family that a Bundle may fuse, in the order they are emitted.
+BUNDLE_PARTS = ("output", "decoupling", "drift", "det_factors", "det_factors_D_q")
+
 
 @dataclass(frozen=True)
 class Param:
@@ -145,6 +153,47 @@ class OutputFamily:
 
 
 @dataclass(frozen=True)
+class Observable:
+    """A named scalar of the state the runtime reads (heading, forward speed, a length):
+    an expression in q, eta and p (abbreviations allowed), emitted in the kernel observables."""
+
+    name: str
+    expr: sp.Expr
+    unit: str
+    meaning: str
+
+
+@dataclass(frozen=True)
+class Point:
+    """A named planar point (x(q, p), y(q, p)), e.g. the axle centre or an arm tip; emitted in
+    the kernel observables as entries ``<name>_x``, ``<name>_y``."""
+
+    name: str
+    x: sp.Expr
+    y: sp.Expr
+    meaning: str
+
+
+@dataclass(frozen=True)
+class Pose:
+    """The state [q; eta] of a planar pose and speed: expressions in POSE and the parameters
+    (kernel state_from_pose). The model then declares an observable named ``heading``."""
+
+    q: tuple[sp.Expr, ...]
+    eta: tuple[sp.Expr, ...]
+
+
+@dataclass(frozen=True)
+class Bundle:
+    """A fused kernel ``<family>_<name>``: the kernels ``<family>_<part>`` (parts from
+    BUNDLE_PARTS) in one flat vector and one CSE, for every family that has all the parts."""
+
+    name: str
+    parts: tuple[str, ...]
+    meaning: str
+
+
+@dataclass(frozen=True)
 class Model:
     """A wheeled robot: coordinates, speeds, parameters, bodies, constraints, inputs, outputs.
 
@@ -182,6 +231,12 @@ class Model:
     paper: tuple[PaperStatement, ...] = ()
     #: The model in words, for the report's summary page.
     summary: str = ""
+    #: What the runtime reads of the state (Observable and Point), kernel observables.
+    observables: tuple[Observable | Point, ...] = ()
+    #: The state of a planar pose and speed (kernels state_from_pose, heading_turn).
+    pose: Pose | None = None
+    #: Fused per-family kernels.
+    bundles: tuple[Bundle, ...] = ()
 
     @property
     def q(self) -> sp.Matrix:

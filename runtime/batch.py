@@ -8,7 +8,7 @@ fixed-step RK4 and zero-order hold as :func:`runtime.integrate.simulate` (``meth
 * at each control instant the controllers of all running members are evaluated together
   by :class:`runtime.controllers.path_following_batch.BatchPathFollowing` (the scalar
   controller's decisions and law as array expressions over the members, one call of the
-  generated ``<family>_tracking_terms`` and ``linearizing_torque`` kernels per output
+  generated ``<family>_terms`` and ``linearizing_torque`` kernels per output
   family in use); a member the monitor stops (singular Phi, diverging torque: the scalar
   controller's :class:`StopRun` event) is classified there and dropped, the others go on;
 * the plant of all running members is then advanced over the control period in one

@@ -10,7 +10,6 @@ runtime does not care which backend it runs on. On top of that it has
   is split over ``threads`` worker threads (default: every core; cffi releases the GIL);
 * ``rk4_forward_dynamics(q, eta, tau, p, dt, nsteps)`` and ``rk4_forward_dynamics_batch``:
   the compiled fixed-step RK4 over a whole horizon with the torque held per step;
-* ``<family>_rk4_track(...)``: the compiled closed-loop output-tracking stepper;
 * ``ffi``, ``lib``: the raw cffi objects (``lib.<model>_<kernel>_packed(in, out)`` is the
   single call on one packed buffer).
 
@@ -42,8 +41,6 @@ PARALLEL_MIN = 16384
 _THREADS = max(1, int(os.environ.get("NHGEN_THREADS", os.cpu_count() or 1)))
 _POOL: concurrent.futures.ThreadPoolExecutor | None = None
 _NOTICED: set[str] = set()
-#: ``status`` codes of the tracking steppers (``<MODEL>_TRACK_*`` in kernels.h).
-TRACK_STATUS = {0: "ok", 1: "singular", 2: "sign_change", 3: "torque", 4: "nonfinite"}
 
 
 def set_threads(n: int) -> None:
@@ -273,7 +270,7 @@ def load(model: str) -> types.ModuleType:
 
 def _steppers(mod: types.ModuleType, model: str, ffi: Any, lib: Any,
               sizes: dict[str, int]) -> None:
-    """Attach the compiled RK4 and tracking steppers."""
+    """Attach the compiled RK4 steppers."""
     nq, neta, ntau = sizes["q"], sizes["eta"], sizes["tau"]
     nx = nq + neta
     fb = ffi.from_buffer
@@ -357,51 +354,3 @@ def _steppers(mod: types.ModuleType, model: str, ffi: Any, lib: Any,
 
     setattr(mod, "rk4_forward_dynamics", rk4_forward_dynamics)  # noqa: B010
     setattr(mod, "rk4_forward_dynamics_batch", rk4_forward_dynamics_batch)  # noqa: B010
-    setattr(mod, "TRACK_STATUS", TRACK_STATUS)  # noqa: B010
-    for fam in mod.FAMILIES:
-        if f"{fam}_linearizing_torque" in mod.KERNELS:  # families with torque kernels
-            setattr(mod, f"{fam}_rk4_track", _track(mod, model, fam, ffi, lib, nx, ntau))
-
-
-def _track(mod: types.ModuleType, model: str, fam: str, ffi: Any, lib: Any, nx: int,
-           ntau: int) -> Any:
-    fn = getattr(lib, f"{model}_{fam}_rk4_track")
-    ny = int(mod.KERNELS[f"{fam}_output"]["shape"][0])
-    nk = int(mod.KERNELS[f"{fam}_decoupling"]["shape"][0])
-    width = nx + ntau + ny + nk + 1 + nk * nk
-    has_c = "c" in mod.KERNELS[f"{fam}_output"]["args"]
-    fb = ffi.from_buffer
-
-    def track(x0: Any, c: Any, gain: Any, yref: Any, p_ctrl: Any, p_plant: Any, dt: float,
-              nsteps: int, substeps: int = 1,
-              tau_max: float = np.inf) -> tuple[dict[str, np.ndarray], np.ndarray, str]:
-        """Closed loop v = -G (y - yref), tau = linearizing torque, RK4 of the plant.
-
-        Returns ``(record, x_final, status)``: ``record`` has per control instant ``x``
-        (k, n + m), ``tau`` (k, m), ``y`` (k, ny), ``v`` (k, nk), ``det`` (k,) and ``Phi``
-        (k, nk, nk); ``status`` is "ok" or why it stopped (the last row is that instant).
-        """
-        x0 = np.ascontiguousarray(x0, dtype=np.float64)
-        gain = np.ascontiguousarray(gain, dtype=np.float64)
-        yref = np.ascontiguousarray(yref, dtype=np.float64)
-        pc = np.ascontiguousarray(p_ctrl, dtype=np.float64)
-        pp = np.ascontiguousarray(p_plant, dtype=np.float64)
-        cc = np.ascontiguousarray(c if has_c else np.zeros(1), dtype=np.float64)
-        if x0.shape != (nx,) or gain.shape != (nk, ny) or yref.shape != (ny,):
-            raise ValueError(f"{fam}_rk4_track: x0 ({nx},), gain ({nk}, {ny}), yref ({ny},)")
-        rec = np.empty((int(nsteps), width))
-        xf = np.empty(nx)
-        status = ffi.new("int *")
-        k = fn(fb("double[]", x0), fb("double[]", cc), fb("double[]", gain),
-               fb("double[]", yref), fb("double[]", pc), fb("double[]", pp), float(dt),
-               int(substeps), int(nsteps), float(tau_max), fb("double[]", rec),
-               fb("double[]", xf), status)
-        r = rec[:k]
-        o = nx + ntau
-        record = {"x": r[:, :nx], "tau": r[:, nx:o], "y": r[:, o:o + ny],
-                  "v": r[:, o + ny:o + ny + nk], "det": r[:, o + ny + nk],
-                  "Phi": r[:, o + ny + nk + 1:].reshape(k, nk, nk)}
-        return record, xf, TRACK_STATUS[status[0]]
-
-    track.__name__ = f"{fam}_rk4_track"
-    return track

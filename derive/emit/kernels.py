@@ -13,8 +13,9 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from derive.derivation import Derivation
+from derive.errors import ModelError
 from derive.mechanics.outputs import FamilyAnalysis
-from derive.spec import symbols
+from derive.spec import POSE, Point, pose_heading, pose_speed, pose_yaw_rate, symbols
 
 OPS = ("solve", "transpose", "matvec", "add", "sub", "concat")
 
@@ -49,6 +50,8 @@ class KernelSpec:
     result: str = "out"
     entries: tuple[str, ...] = ()  # names of the result's entries, for vectors that have them
     scalar: bool = False  # a 1x1 result returned with the batch shape alone
+    #: the named blocks of a fused vector result: name -> (offset, shape), in order
+    layout: dict[str, tuple[int, tuple[int, ...]]] = field(default_factory=dict)
     shape: tuple[int, ...] = field(init=False)
 
     def __post_init__(self) -> None:
@@ -121,8 +124,48 @@ def kernel_specs(dv: Derivation) -> list[KernelSpec]:
                    (q, eta, u, p), {"Mr": dv.M_red, "Vr": dv.V_red},
                    (Step("matvec", "Mu", ("Mr", "u")), Step("add", "out", ("Mu", "Vr")))),
     ]
+    specs += _observable_specs(dv, q, eta, p)
     for fam in dv.families:
         specs.extend(_family_specs(dv, fam, q, eta, p))
+    return specs
+
+
+def _observable_specs(dv: Derivation, q: Arg, eta: Arg, p: Arg) -> list[KernelSpec]:
+    """observables (scalars and points, one flat vector), and for a model with a pose map
+    state_from_pose and heading_turn."""
+    mdl = dv.model
+    specs = []
+    if mdl.observables:
+        exprs, entries, layout = [], [], {}
+        for ob in mdl.observables:
+            if isinstance(ob, Point):
+                layout[ob.name] = (len(exprs), (2,))
+                exprs += [ob.x, ob.y]
+                entries += [f"{ob.name}_x", f"{ob.name}_y"]
+            else:
+                layout[ob.name] = (len(exprs), ())
+                exprs.append(ob.expr)
+                entries.append(ob.name)
+        specs.append(KernelSpec("observables", "the model's observables and points (manifest "
+                                "observables), one flat vector", (q, eta, p),
+                                {"out": sp.Matrix(exprs)}, entries=tuple(entries),
+                                layout=layout))
+    if mdl.pose is None:
+        return specs
+    pose = Arg("pose", POSE, "planar pose and speed: x, y, heading, forward speed, yaw rate")
+    specs.append(KernelSpec("state_from_pose", "[q; eta] of a planar pose and speed",
+                            (pose, p), {"out": sp.Matrix([*mdl.pose.q, *mdl.pose.eta])}))
+    heading = next(ob.expr for ob in mdl.observables
+                   if ob.name == "heading" and not isinstance(ob, Point))
+    turn = sp.Matrix(mdl.pose.q).diff(pose_heading).subs({pose_speed: 0, pose_yaw_rate: 0})
+    turn = turn.subs(pose_heading, heading)
+    left = sorted({s.name for s in turn.free_symbols} & {s.name for s in POSE})
+    if left:
+        raise ModelError(mdl.name, "pose.q", f"d q / d pose_heading depends on {left}: "
+                         "heading_turn needs it in the heading alone")
+    specs.append(KernelSpec("heading_turn", "dq of a unit turn of the heading at fixed "
+                            "position and zero speed, d q(pose) / d pose_heading", (q, p),
+                            {"out": sp.simplify(turn)}))
     return specs
 
 
@@ -150,24 +193,16 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
         yield KernelSpec(f"{name}_det_factors_D_q",
                          f"Jacobian of the det Phi factors ({name}) with respect to q",
                          (q, eta, *c, p), {"out": d_factors})
+    parts = {"output": (lower, names), "decoupling": (fa.decoupling, None),
+             "drift": (fa.drift, None)}
+    if fa.factors:
+        parts["det_factors"] = (factors, None)
+        parts["det_factors_D_q"] = (d_factors, None)
+    for bd in dv.model.bundles:
+        if set(bd.parts) <= set(parts):
+            yield _bundle(name, bd, parts, (q, eta, *c, p))
     if fa.family.speeds:  # a velocity map over some speeds: no torque kernels
         return
-    if fa.factors:
-        # What a tracking controller needs at a control instant, in one call and one CSE
-        # (the five kernels above share the output geometry); the batched sweep's path.
-        terms = sp.Matrix([*lower, *fa.decoupling, *fa.drift, *factors, *d_factors])
-        entries = (list(names)
-                   + [f"Phi{i + 1}{j + 1}" for i in range(fa.decoupling.rows)
-                      for j in range(fa.decoupling.cols)]
-                   + [f"drift{i + 1}" for i in range(fa.drift.rows)]
-                   + [f"factor{i + 1}" for i in range(len(fa.factors))]
-                   + [f"dfactor{i + 1}_d{s.name}" for i in range(len(fa.factors))
-                      for s in q.symbols])
-        assert len(entries) == terms.rows, (name, len(entries), terms.rows)
-        yield KernelSpec(f"{name}_tracking_terms",
-                         f"[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian "
-                         f"(row-major)] ({name})", (q, eta, *c, p), {"out": terms},
-                         entries=tuple(entries))
     yield KernelSpec(f"{name}_linearizing_torque",
                      f"tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' ({name})",
                      (q, eta, v, *c, p),
@@ -185,3 +220,26 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
                          {"JT": jt, "Mr": dv.M_red, "Vr": dv.V_red, "Jdv": fa.drift},
                          (*mbar, Step("solve", "a", ("JT", "Vr")),
                           Step("matvec", "b", ("Mbar", "Jdv")), Step("sub", "out", ("a", "b"))))
+
+
+ENTRY_BASE = {"decoupling": "Phi", "drift": "drift", "det_factors": "factor"}
+
+
+def _bundle(family: str, bd, parts: dict, args: tuple[Arg, ...]) -> KernelSpec:
+    """``<family>_<bundle>``: the parts' matrices flattened row-major into one vector."""
+    exprs, entries, layout = [], [], {}
+    for part in bd.parts:
+        X, names = parts[part]
+        layout[part] = (len(exprs), (X.rows,) if X.cols == 1 else (X.rows, X.cols))
+        exprs += list(X)
+        if names is not None:
+            entries += list(names)
+        elif part == "det_factors_D_q":
+            entries += [f"dfactor{i + 1}_d{s.name}" for i in range(X.rows)
+                        for s in args[0].symbols]
+        else:  # Phi11, Phi12, ..; drift1, ..; factor1, ..
+            entries += [f"{ENTRY_BASE[part]}{i + 1}{'' if X.cols == 1 else j + 1}"
+                        for i in range(X.rows) for j in range(X.cols)]
+    return KernelSpec(f"{family}_{bd.name}", f"{bd.meaning} ({family}; blocks "
+                      f"{', '.join(bd.parts)})", args, {"out": sp.Matrix(exprs)},
+                      entries=tuple(entries), layout=layout)

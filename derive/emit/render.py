@@ -19,6 +19,7 @@ from derive.derivation import ROOT, Derivation, tool_versions
 from derive.emit import latex, paper
 from derive.emit.kernels import OPS, KernelSpec, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
+from derive.spec import Point
 from runtime import integrity
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
@@ -181,14 +182,33 @@ def manifest(dv: Derivation, specs: list[KernelSpec], digest: str,
             "zero_dynamics_dimension": (None if fa.zero_dynamics is None
                                         else fa.zero_dynamics["dimension"]),
         } for fa in dv.families},
-        "kernels": [{"name": s.name, "args": [a.name for a in s.args], "shape": list(s.shape),
-                     "meaning": s.meaning, **({"entries": list(s.entries)} if s.entries else {}),
-                     **({"ops": ops[i]} if ops is not None else {})}
-                    for i, s in enumerate(specs)],
+        "kernels": {s.name: {
+            "name": s.name, "args": [a.name for a in s.args], "shape": list(s.shape),
+            "meaning": s.meaning, **({"entries": list(s.entries)} if s.entries else {}),
+            **({"blocks": {b: {"offset": off, "shape": list(shape)}
+                           for b, (off, shape) in s.layout.items()}} if s.layout else {}),
+            **({"ops": ops[i]} if ops is not None else {})} for i, s in enumerate(specs)},
+        "state": {"q": {"offset": 0, "shape": [len(mdl.coordinates)],
+                        "names": [v.name for v in mdl.coordinates]},
+                  "eta": {"offset": len(mdl.coordinates), "shape": [len(mdl.speeds)],
+                          "names": [v.name for v in mdl.speeds]}},
+        "mass_params": mass_params(mdl),
+        "observables": [{"name": ob.name, "kind": "point" if isinstance(ob, Point) else "scalar",
+                         "unit": "m" if isinstance(ob, Point) else ob.unit,
+                         "meaning": ob.meaning} for ob in mdl.observables],
         "inputs_hash": digest,
         "sympy": sp.__version__,
         "paper_agreement": paper.manifest_rows(agreement or []),
     }
+
+
+def mass_params(mdl) -> list[str]:
+    """Parameters in a body's mass or in an inertia of its rotations, in PARAMS order."""
+    used = set()
+    for b in mdl.bodies:
+        for e in (b.mass, *(inertia for inertia, _ in b.rotations)):
+            used |= sp.sympify(e).free_symbols
+    return [prm.name for prm in mdl.params if prm.symbol in used]
 
 
 def render_model(dv: Derivation, digest: str) -> dict[str, str]:

@@ -15,7 +15,7 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from derive.errors import ModelError
-from derive.spec import Model, rate
+from derive.spec import BUNDLE_PARTS, POSE, Model, Point, rate
 
 IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 C_KEYWORDS = frozenset(
@@ -34,6 +34,36 @@ def check_model(model: Model) -> None:
     _check_names(model)
     _check_defaults(model)
     _check_free_symbols(model)
+    _check_declarations(model)
+
+
+def _check_declarations(model: Model) -> None:
+    """Observables, points, the pose map and bundles: names, lengths, parts."""
+    entries: list[str] = []
+    for ob in model.observables:
+        _check_identifier(model, f"observable {ob.name!r}", ob.name)
+        entries += [f"{ob.name}_x", f"{ob.name}_y"] if isinstance(ob, Point) else [ob.name]
+    if len(set(entries)) != len(entries):
+        raise ModelError(model.name, "observables", f"entry names repeat: {entries}")
+    if model.pose is not None:
+        for part, n in (("q", len(model.coordinates)), ("eta", len(model.speeds))):
+            got = len(getattr(model.pose, part))
+            if got != n:
+                raise ModelError(model.name, f"pose.{part}", f"{got} expressions for {n} "
+                                 f"{'coordinates' if part == 'q' else 'speeds'}")
+        if not any(ob.name == "heading" and not isinstance(ob, Point)
+                   for ob in model.observables):
+            raise ModelError(model.name, "pose", "a model with a pose map declares a scalar "
+                             "observable named 'heading' (heading_turn is expressed in it)")
+    names = [bd.name for bd in model.bundles]
+    if len(set(names)) != len(names):
+        raise ModelError(model.name, "bundles", f"bundle names repeat: {names}")
+    for bd in model.bundles:
+        _check_identifier(model, f"bundle {bd.name!r}", bd.name)
+        bad = [pt for pt in bd.parts if pt not in BUNDLE_PARTS]
+        if bad or not bd.parts or len(set(bd.parts)) != len(bd.parts):
+            raise ModelError(model.name, f"bundle {bd.name} parts", f"{list(bd.parts)}: each "
+                             f"part once, from {list(BUNDLE_PARTS)}")
 
 
 def _check_names(model: Model) -> None:
@@ -122,6 +152,16 @@ def _check_free_symbols(model: Model) -> None:
         consts = {c.symbol for c in fam.constants}
         items += [(f"output {fam.name}.{o.name}", o.expr, geometry | eta | consts)
                   for o in fam.outputs]
+    for ob in model.observables:
+        if isinstance(ob, Point):
+            items += [(f"point {ob.name}.{ax}", e, geometry)
+                      for ax, e in (("x", ob.x), ("y", ob.y))]
+        else:
+            items.append((f"observable {ob.name}", ob.expr, geometry | eta))
+    if model.pose is not None:
+        declared.update({s.name: s for s in POSE})
+        items += [(f"pose.{part}[{i}]", e, set(POSE) | p)
+                  for part in ("q", "eta") for i, e in enumerate(getattr(model.pose, part))]
     for what, expr, allowed in items:
         expr = sp.sympify(expr)
         undef = expr.atoms(AppliedUndef)

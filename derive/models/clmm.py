@@ -39,6 +39,7 @@ import sympy as sp
 from derive.models.parts.planar_arm import (
     ANGLE_LABELS,
     ARM_JACOBIAN,
+    ARM_OBSERVABLES,
     ARM_PARAMS,
     BODIES,
     CONFIGURATIONS,
@@ -68,10 +69,27 @@ from derive.models.parts.planar_arm import (
     y_F,
     yFd,
 )
-from derive.spec import Model, Output, OutputFamily, PaperStatement, Param, Var
+from derive.spec import Model, Observable, Output, OutputFamily, PaperStatement, Param, Point, Var
 
 r = sp.Symbol("r", real=True)
 omega, gamma = sp.symbols("omega gamma", real=True)
+# Observables (the arm's, then the platform's): G's forward speed u1 and the yaw rate u2 / l
+# (eq. 9c); the front wheel at F, its rate omega = hypot(u1, u2) / r (omega >= 0) and steering
+# angle gamma = atan2(u2, u1) in (-pi, pi] (eq. 11; undefined where the wheel stands); the
+# curvature of F's path in a steady turn is sin(gamma) / l.
+_u1, _u2 = sp.symbols("u1 u2", real=True)
+OBSERVABLES = (
+    *ARM_OBSERVABLES,
+    Observable("forward_speed", _u1, "m/s", "forward speed of the rear axle centre G"),
+    Observable("yaw_rate", _u2 / l, "rad/s", "yaw rate phi' = u2 / l"),
+    Observable("wheel_radius", r, "m", "front wheel radius"),
+    Observable("front_wheel_rate", sp.sqrt(_u1**2 + _u2**2) / r, "rad/s",
+               "front wheel rate omega = hypot(u1, u2) / r (rolling forwards)"),
+    Observable("steering_angle", sp.atan2(_u2, _u1), "rad",
+               "steering angle gamma = atan2(u2, u1), in (-pi, pi]"),
+    Point("front_wheel", x_F, y_F, "front (drive and steering) wheel centre F"),
+)
+
 # What paper 001 prints for the CLMM, checked by derive/emit/paper.py.
 _Jc = sp.Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [1, J11 / l, J11, J12],
                  [0, 1 + J21 / l, J21, J22]]).subs(ARM_JACOBIAN)
@@ -152,4 +170,5 @@ MODEL = Model(
             "(paper 001, section 2.2). One nonholonomic constraint (no side slip of the rear "
             "axle); the speeds are eq. (11)'s platform-frame velocity of F and the joint "
             "rates. Output: the task x = [x_F, y_F, x_E, y_E], decoupling matrix J_c (eq. 13).",
+    observables=OBSERVABLES,
 )

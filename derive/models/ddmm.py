@@ -41,6 +41,7 @@ import sympy as sp
 from derive.models.parts.planar_arm import (
     ANGLE_LABELS,
     ARM_JACOBIAN,
+    ARM_OBSERVABLES,
     ARM_PARAMS,
     BODIES,
     CONFIGURATIONS,
@@ -67,7 +68,7 @@ from derive.models.parts.planar_arm import (
     xFd,
     yFd,
 )
-from derive.spec import Model, OutputFamily, PaperStatement, Param, Var
+from derive.spec import Model, Observable, OutputFamily, PaperStatement, Param, Point, Var
 
 b, r = sp.symbols("b r", real=True)
 
@@ -76,6 +77,22 @@ forward = (xFd * sp.cos(phi) + yFd * sp.sin(phi)) / r
 theta_l_rate = forward - b * phid / (2 * r)
 theta_r_rate = forward + b * phid / (2 * r)
 TASK = task("eq. (5)-(7)")
+# Observables (the arm's, then the platform's): forward speed of G (r/2)(theta_l' + theta_r')
+# and yaw rate (r/b)(theta_r' - theta_l') (eq. 3), the wheel centres b/2 to either side of G.
+_tl_, _tr_ = sp.symbols("theta_l_dot theta_r_dot", real=True)
+_G = (ARM_OBSERVABLES[2].x, ARM_OBSERVABLES[2].y)
+OBSERVABLES = (
+    *ARM_OBSERVABLES,
+    Observable("forward_speed", r / 2 * (_tl_ + _tr_), "m/s", "forward speed of the axle "
+               "centre G"),
+    Observable("yaw_rate", r / b * (_tr_ - _tl_), "rad/s", "yaw rate phi'"),
+    Observable("wheel_radius", r, "m", "wheel radius"),
+    Observable("half_track", b / 2, "m", "half the wheel track (b is the full track)"),
+    Point("wheel_left", _G[0] - b / 2 * sp.sin(phi), _G[1] + b / 2 * sp.cos(phi),
+          "left wheel centre"),
+    Point("wheel_right", _G[0] + b / 2 * sp.sin(phi), _G[1] - b / 2 * sp.cos(phi),
+          "right wheel centre"),
+)
 
 # What paper 001 prints for the DDMM, checked by derive/emit/paper.py.
 _c, _s = sp.cos(phi), sp.sin(phi)
@@ -197,4 +214,5 @@ MODEL = Model(
             "slip at G) leaves four speeds: the two wheel rates and the two joint rates. "
             "Output: the task x = [x_F, y_F, x_E, y_E] of the mount point and the end "
             "effector, whose decoupling matrix is the system Jacobian J of eq. (7).",
+    observables=OBSERVABLES,
 )

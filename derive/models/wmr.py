@@ -27,13 +27,22 @@ import sympy as sp
 
 from derive.spec import (
     Body,
+    Bundle,
     Model,
+    Observable,
     Output,
     OutputFamily,
     PaperStatement,
     Param,
+    Point,
+    Pose,
     ReportName,
     Var,
+    pose_heading,
+    pose_speed,
+    pose_x,
+    pose_y,
+    pose_yaw_rate,
     rate,
 )
 
@@ -172,6 +181,28 @@ PAPER = (
                    subs=(("a2", sp.Integer(1)), ("a1", (1 + beta / dk) / 2))),
 )
 
+# What the runtime reads of the state (kernel observables), and the state of a planar pose:
+# heading phi, forward speed v = c b (eta1 + eta2), yaw rate w = c (eta1 - eta2), so
+# theta_r = phi/(2c), theta_l = -phi/(2c), eta1 = (v/(c b) + w/c)/2, eta2 = (v/(c b) - w/c)/2.
+OBSERVABLES = (
+    Observable("heading", phi, "rad", "platform heading phi = c (theta_r - theta_l)"),
+    Observable("forward_speed", forward_speed, "m/s", "forward speed of the axle centre"),
+    Observable("yaw_rate", c * (eta1 - eta2), "rad/s", "yaw rate phi'"),
+    Observable("wheel_radius", r, "m", "wheel radius"),
+    Observable("half_track", b, "m", "half the wheel track"),
+    Observable("lookahead_distance", L, "m", "look-ahead distance"),
+    Point("axle", x0, y0, "wheel-axis centre"),
+    Point("lookahead", xL, yL, "look-ahead point, L ahead of the axle centre"),
+    Point("wheel_right", x0 + b * sp.sin(phi), y0 - b * sp.cos(phi), "right wheel centre"),
+    Point("wheel_left", x0 - b * sp.sin(phi), y0 + b * sp.cos(phi), "left wheel centre"),
+)
+POSE = Pose(q=(pose_x, pose_y, pose_heading / (2 * c), -pose_heading / (2 * c)),
+            eta=((pose_speed / (c * b) + pose_yaw_rate / c) / 2,
+                 (pose_speed / (c * b) - pose_yaw_rate / c) / 2))
+TERMS = Bundle("terms", ("output", "decoupling", "drift", "det_factors", "det_factors_D_q"),
+               "what a tracking controller needs at a control instant: outputs, Phi "
+               "(row-major), drift, det Phi factors, their q-Jacobian (row-major)")
+
 MODEL = Model(
     name="wmr",
     title="Differential-drive platform (Sarkar-Yun-Kumar), paper 000",
@@ -245,4 +276,7 @@ MODEL = Model(
             "two nonholonomic constraints (no side slip, rolling). Outputs: a look-ahead point "
             "L ahead of the axle, its distance to a circle or a line, and the forward speed or "
             "the direction-aware modified speed.",
+    observables=OBSERVABLES,
+    pose=POSE,
+    bundles=(TERMS,),
 )

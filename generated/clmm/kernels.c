@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f0c03ffa27db245f9c073a79fe64e4ccbebd66fdd109cd42ced2f13b253831f6
-// content:  sha256:e0e7a06c70c954b826ccba69a1e63afe294cc4c9337fffe0a8333b677f84be86
+// inputs:   sha256:b09c8e4436fe9cbb4e3595884bb68536c6dd1d11b89d05c74bbfed79b02cb271
+// content:  sha256:d3b3e356012a242ea452cf7ab3827c37303c8a72e57e86bb013cf723e9fff6de
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -1588,6 +1588,140 @@ const nhgen_kernel_meta *clmm_linearizing_torque_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * observables: the model's observables and points (manifest observables), one flat vector
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_observables(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x_F = _q[0 * _ld];
+    const double y_F = _q[1 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double u1 = _eta[0 * _ld];
+    const double u2 = _eta[1 * _ld];
+    const double l1 = _p[6 * _ld];
+    const double l2 = _p[7 * _ld];
+    const double l = _p[10 * _ld];
+    const double r = _p[11 * _ld];
+    const double d0 = _p[12 * _ld];
+    /* Intermediate terms (7) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = nhgen_sin(phi);
+    const double _tmp2 = -d0 + l;
+    const double _tmp3 = phi + th1;
+    const double _tmp4 = l1*nhgen_cos(_tmp3) + x_F;
+    const double _tmp5 = l1*nhgen_sin(_tmp3) + y_F;
+    const double _tmp6 = _tmp3 + th2;
+    /* Outputs */
+    double _blk_out[19] = {0.0};
+    _blk_out[0] = phi;
+    _blk_out[1] = l;
+    _blk_out[2] = -_tmp0*l + x_F;
+    _blk_out[3] = -_tmp1*l + y_F;
+    _blk_out[4] = -_tmp0*_tmp2 + x_F;
+    _blk_out[5] = -_tmp1*_tmp2 + y_F;
+    _blk_out[6] = x_F;
+    _blk_out[7] = y_F;
+    _blk_out[8] = _tmp4;
+    _blk_out[9] = _tmp5;
+    _blk_out[10] = _tmp4 + l2*nhgen_cos(_tmp6);
+    _blk_out[11] = _tmp5 + l2*nhgen_sin(_tmp6);
+    _blk_out[12] = u1;
+    _blk_out[13] = u2/l;
+    _blk_out[14] = r;
+    _blk_out[15] = sqrt((u1*u1) + (u2*u2))/r;
+    _blk_out[16] = atan2(u2, u1);
+    _blk_out[17] = x_F;
+    _blk_out[18] = y_F;
+    /* Total ops: 33 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_observables(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_observables(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_observables(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_observables(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void clmm_observables(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_observables(q, eta, p, out);
+}
+
+void clmm_observables_packed(const double *restrict in, double *restrict out)
+{
+    one_observables(in + 0, in + 5, in + 9, out);
+}
+
+void clmm_observables_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[5 * NHGEN_LANES];
+    double b_eta[4 * NHGEN_LANES];
+    double b_p[13 * NHGEN_LANES];
+    double b_out[19 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 13; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_observables(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 19; ++j)
+                out[(i0 + l) * 19 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta observables_args_[] = {
+    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
+    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
+};
+
+static const nhgen_kernel_meta observables_meta_ = {
+    "observables", "the model's observables and points (manifest observables), one flat vector", 3, observables_args_,
+    1, {19, 1}, 19, 33,
+};
+
+const nhgen_kernel_meta *clmm_observables_meta(void)
+{
+    return &observables_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * platform_output: platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_platform_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -2557,193 +2691,6 @@ const nhgen_kernel_meta *clmm_task_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * task_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)
- * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_task_tracking_terms(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
-{
-    /* Inputs */
-    const double x_F = _q[0 * _ld];
-    const double y_F = _q[1 * _ld];
-    const double phi = _q[2 * _ld];
-    const double th1 = _q[3 * _ld];
-    const double th2 = _q[4 * _ld];
-    const double u1 = _eta[0 * _ld];
-    const double u2 = _eta[1 * _ld];
-    const double th1_dot = _eta[2 * _ld];
-    const double th2_dot = _eta[3 * _ld];
-    const double l1 = _p[6 * _ld];
-    const double l2 = _p[7 * _ld];
-    const double l = _p[10 * _ld];
-    /* Intermediate terms (24) */
-    const double _tmp0 = phi + th1;
-    const double _tmp1 = l1*nhgen_cos(_tmp0);
-    const double _tmp2 = _tmp0 + th2;
-    const double _tmp3 = l2*nhgen_cos(_tmp2);
-    const double _tmp4 = _tmp1 + _tmp3;
-    const double _tmp5 = l1*nhgen_sin(_tmp0);
-    const double _tmp6 = l2*nhgen_sin(_tmp2);
-    const double _tmp7 = _tmp5 + _tmp6;
-    const double _tmp8 = nhgen_cos(phi);
-    const double _tmp9 = _tmp8*u1;
-    const double _tmp10 = nhgen_sin(phi);
-    const double _tmp11 = _tmp10*u2;
-    const double _tmp12 = _tmp10*u1 + _tmp8*u2;
-    const double _tmp13 = (1.0/l);
-    const double _tmp14 = _tmp13*u2;
-    const double _tmp15 = _tmp14 + th1_dot;
-    const double _tmp16 = _tmp15 + th2_dot;
-    const double _tmp17 = (u2*u2);
-    const double _tmp18 = _tmp13*_tmp17;
-    const double _tmp19 = _tmp11*_tmp13*u1 + _tmp18*_tmp8;
-    const double _tmp20 = _tmp10*_tmp18;
-    const double _tmp21 = 2*th1_dot;
-    const double _tmp22 = _tmp14*_tmp21 + _tmp17/(l*l) + (th1_dot*th1_dot);
-    const double _tmp23 = 2*_tmp14*th2_dot + _tmp21*th2_dot + _tmp22 + (th2_dot*th2_dot);
-    /* Outputs */
-    double _blk_out[46] = {0.0};
-    _blk_out[0] = x_F;
-    _blk_out[1] = y_F;
-    _blk_out[2] = _tmp4 + x_F;
-    _blk_out[3] = _tmp7 + y_F;
-    _blk_out[4] = -_tmp11 + _tmp9;
-    _blk_out[5] = _tmp12;
-    _blk_out[6] = -_tmp11 - _tmp15*_tmp5 - _tmp16*_tmp6 + _tmp8*u1;
-    _blk_out[7] = _tmp1*_tmp15 + _tmp12 + _tmp16*_tmp3;
-    _blk_out[8] = _tmp8;
-    _blk_out[9] = -_tmp10;
-    _blk_out[12] = _tmp10;
-    _blk_out[13] = _tmp8;
-    _blk_out[16] = _tmp8;
-    _blk_out[17] = -_tmp10 - _tmp13*_tmp5 - _tmp13*_tmp6;
-    _blk_out[18] = -_tmp7;
-    _blk_out[19] = -_tmp6;
-    _blk_out[20] = _tmp10;
-    _blk_out[21] = _tmp1*_tmp13 + _tmp13*_tmp3 + _tmp8;
-    _blk_out[22] = _tmp4;
-    _blk_out[23] = _tmp3;
-    _blk_out[24] = -_tmp19;
-    _blk_out[25] = _tmp14*_tmp9 - _tmp20;
-    _blk_out[26] = -_tmp1*_tmp22 - _tmp19 - _tmp23*_tmp3;
-    _blk_out[27] = _tmp13*_tmp8*u1*u2 - _tmp20 - _tmp22*_tmp5 - _tmp23*_tmp6;
-    _blk_out[28] = l1;
-    _blk_out[29] = l2;
-    _blk_out[30] = nhgen_sin(th2);
-    _blk_out[45] = nhgen_cos(th2);
-    /* Total ops: 87 */
-    _out[0 * _ld] = _blk_out[0];
-    _out[1 * _ld] = _blk_out[1];
-    _out[2 * _ld] = _blk_out[2];
-    _out[3 * _ld] = _blk_out[3];
-    _out[4 * _ld] = _blk_out[4];
-    _out[5 * _ld] = _blk_out[5];
-    _out[6 * _ld] = _blk_out[6];
-    _out[7 * _ld] = _blk_out[7];
-    _out[8 * _ld] = _blk_out[8];
-    _out[9 * _ld] = _blk_out[9];
-    _out[10 * _ld] = _blk_out[10];
-    _out[11 * _ld] = _blk_out[11];
-    _out[12 * _ld] = _blk_out[12];
-    _out[13 * _ld] = _blk_out[13];
-    _out[14 * _ld] = _blk_out[14];
-    _out[15 * _ld] = _blk_out[15];
-    _out[16 * _ld] = _blk_out[16];
-    _out[17 * _ld] = _blk_out[17];
-    _out[18 * _ld] = _blk_out[18];
-    _out[19 * _ld] = _blk_out[19];
-    _out[20 * _ld] = _blk_out[20];
-    _out[21 * _ld] = _blk_out[21];
-    _out[22 * _ld] = _blk_out[22];
-    _out[23 * _ld] = _blk_out[23];
-    _out[24 * _ld] = _blk_out[24];
-    _out[25 * _ld] = _blk_out[25];
-    _out[26 * _ld] = _blk_out[26];
-    _out[27 * _ld] = _blk_out[27];
-    _out[28 * _ld] = _blk_out[28];
-    _out[29 * _ld] = _blk_out[29];
-    _out[30 * _ld] = _blk_out[30];
-    _out[31 * _ld] = _blk_out[31];
-    _out[32 * _ld] = _blk_out[32];
-    _out[33 * _ld] = _blk_out[33];
-    _out[34 * _ld] = _blk_out[34];
-    _out[35 * _ld] = _blk_out[35];
-    _out[36 * _ld] = _blk_out[36];
-    _out[37 * _ld] = _blk_out[37];
-    _out[38 * _ld] = _blk_out[38];
-    _out[39 * _ld] = _blk_out[39];
-    _out[40 * _ld] = _blk_out[40];
-    _out[41 * _ld] = _blk_out[41];
-    _out[42 * _ld] = _blk_out[42];
-    _out[43 * _ld] = _blk_out[43];
-    _out[44 * _ld] = _blk_out[44];
-    _out[45 * _ld] = _blk_out[45];
-}
-
-/* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
-{
-    eval_task_tracking_terms(q, eta, p, out, 1);
-}
-
-/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
-NHGEN_CLONES
-static void block_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
-{
-    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_task_tracking_terms(q + l, eta + l, p + l, out + l, NHGEN_LANES);
-}
-
-void clmm_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
-{
-    one_task_tracking_terms(q, eta, p, out);
-}
-
-void clmm_task_tracking_terms_packed(const double *restrict in, double *restrict out)
-{
-    one_task_tracking_terms(in + 0, in + 5, in + 9, out);
-}
-
-void clmm_task_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
-{
-    double b_q[5 * NHGEN_LANES];
-    double b_eta[4 * NHGEN_LANES];
-    double b_p[13 * NHGEN_LANES];
-    double b_out[46 * NHGEN_LANES];
-    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
-        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
-        for (size_t l = 0; l < NHGEN_LANES; ++l) {
-            /* a partial last block repeats its last state */
-            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
-            for (ptrdiff_t j = 0; j < 5; ++j)
-                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
-            for (ptrdiff_t j = 0; j < 4; ++j)
-                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
-            for (ptrdiff_t j = 0; j < 13; ++j)
-                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
-        }
-        block_task_tracking_terms(b_q, b_eta, b_p, b_out);
-        for (size_t l = 0; l < nb; ++l)
-            for (size_t j = 0; j < 46; ++j)
-                out[(i0 + l) * 46 + j] = b_out[j * NHGEN_LANES + l];
-    }
-}
-
-static const nhgen_arg_meta task_tracking_terms_args_[] = {
-    {"q", 5, "x_F,y_F,phi,th1,th2", "generalized coordinates"},
-    {"eta", 4, "u1,u2,th1_dot,th2_dot", "independent speeds, q' = S(q) eta"},
-    {"p", 13, "m0,J0,m1,J1,m2,J2,l1,l2,lc1,lc2,l,r,d0", "model parameters"},
-};
-
-static const nhgen_kernel_meta task_tracking_terms_meta_ = {
-    "task_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)", 3, task_tracking_terms_args_,
-    1, {46, 1}, 46, 87,
-};
-
-const nhgen_kernel_meta *clmm_task_tracking_terms_meta(void)
-{
-    return &task_tracking_terms_meta_;
-}
-
-/* ---------------------------------------------------------------------------------------
  * task_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -3040,6 +2987,7 @@ static const nhgen_kernel_meta *const kernel_table_[CLMM_N_KERNELS] = {
     &kinetic_energy_meta_,
     &forward_dynamics_meta_,
     &linearizing_torque_meta_,
+    &observables_meta_,
     &platform_output_meta_,
     &platform_decoupling_meta_,
     &platform_drift_meta_,
@@ -3050,7 +2998,6 @@ static const nhgen_kernel_meta *const kernel_table_[CLMM_N_KERNELS] = {
     &task_det_decoupling_meta_,
     &task_det_factors_meta_,
     &task_det_factors_D_q_meta_,
-    &task_tracking_terms_meta_,
     &task_linearizing_torque_meta_,
 };
 
@@ -3091,43 +3038,44 @@ const nhgen_model_meta *clmm_model_meta(void)
 
 /* ---------------------------------------------------------------------------------------
  * Fixed-step RK4 of the plant x = [q, eta], x' = forward_dynamics(q, eta, tau, p), with
- * tau held over each step; same operation order as runtime/integrate.py:rk4_step. rk4_one
- * advances one state, rk4_block an entry-major block of NHGEN_LANES states.
+ * tau held over each step; same operation order as runtime/integrate.py:rk4_step. One
+ * definition (the macro rk4) for rk4_one, one state, and rk4_block, an entry-major block of
+ * NHGEN_LANES states.
  * ------------------------------------------------------------------------------------- */
 static void rk4_one(double *restrict x, const double *restrict tau,
                     const double *restrict p, const double h)
 {
-    double k1[CLMM_NX], k2[CLMM_NX], k3[CLMM_NX], k4[CLMM_NX], xt[CLMM_NX];
-    one_forward_dynamics(x, x + CLMM_NQ, tau, p, k1);
-    for (ptrdiff_t i = 0; i < CLMM_NX; ++i)
+    enum { NX = CLMM_NX * 1, Q = CLMM_NQ * 1 };
+    double k1[NX], k2[NX], k3[NX], k4[NX], xt[NX];
+    one_forward_dynamics(x, x + Q, tau, p, k1);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k1[i];
-    one_forward_dynamics(xt, xt + CLMM_NQ, tau, p, k2);
-    for (ptrdiff_t i = 0; i < CLMM_NX; ++i)
+    one_forward_dynamics(xt, xt + Q, tau, p, k2);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k2[i];
-    one_forward_dynamics(xt, xt + CLMM_NQ, tau, p, k3);
-    for (ptrdiff_t i = 0; i < CLMM_NX; ++i)
+    one_forward_dynamics(xt, xt + Q, tau, p, k3);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + h * k3[i];
-    one_forward_dynamics(xt, xt + CLMM_NQ, tau, p, k4);
-    for (ptrdiff_t i = 0; i < CLMM_NX; ++i)
+    one_forward_dynamics(xt, xt + Q, tau, p, k4);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         x[i] = x[i] + (h / 6.0) * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
 }
 
-/* the same on an entry-major block of NHGEN_LANES states */
 static void rk4_block(double *restrict x, const double *restrict tau,
-                      const double *restrict p, const double h)
+                    const double *restrict p, const double h)
 {
-    enum { L = NHGEN_LANES, NX = CLMM_NX * NHGEN_LANES };
+    enum { NX = CLMM_NX * NHGEN_LANES, Q = CLMM_NQ * NHGEN_LANES };
     double k1[NX], k2[NX], k3[NX], k4[NX], xt[NX];
-    block_forward_dynamics(x, x + CLMM_NQ * L, tau, p, k1);
+    block_forward_dynamics(x, x + Q, tau, p, k1);
     for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k1[i];
-    block_forward_dynamics(xt, xt + CLMM_NQ * L, tau, p, k2);
+    block_forward_dynamics(xt, xt + Q, tau, p, k2);
     for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k2[i];
-    block_forward_dynamics(xt, xt + CLMM_NQ * L, tau, p, k3);
+    block_forward_dynamics(xt, xt + Q, tau, p, k3);
     for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + h * k3[i];
-    block_forward_dynamics(xt, xt + CLMM_NQ * L, tau, p, k4);
+    block_forward_dynamics(xt, xt + Q, tau, p, k4);
     for (ptrdiff_t i = 0; i < NX; ++i)
         x[i] = x[i] + (h / 6.0) * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
 }
@@ -3194,76 +3142,4 @@ void clmm_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdif
             for (size_t j = 0; j < CLMM_NX; ++j)
                 x_final[(i0 + l) * CLMM_NX + j] = b_x[j * NHGEN_LANES + l];
     }
-}
-
-/* ---------------------------------------------------------------------------------------
- * Closed-loop tracking of the task outputs over nsteps control periods of length dt.
- * At each control instant: y = task_output(q, eta, c, pc); v = -G (y - yref);
- * tau = task_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
- * forward_dynamics(q, eta, tau, pp). Row k of rec (width CLMM_TASK_TRACK_WIDTH) is
- * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
- * ------------------------------------------------------------------------------------- */
-size_t clmm_task_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status)
-{
-    enum { NY = CLMM_TASK_NY, NK = CLMM_TASK_NK };
-    double x[CLMM_NX], y[NY], v[NK], tau[CLMM_NTAU], phi[NK * NK], det = 0.0;
-    double det_prev = 0.0;
-    const double h = dt / (double)substeps;
-    (void)c;
-    for (ptrdiff_t j = 0; j < CLMM_NX; ++j)
-        x[j] = x0[j];
-    int st = CLMM_TRACK_OK;
-    size_t rows = nsteps;
-    for (size_t k = 0; k < nsteps; ++k) {
-        double *row = rec + (ptrdiff_t)k * CLMM_TASK_TRACK_WIDTH;
-        one_task_output(x, x + CLMM_NQ, pc, y);
-        for (ptrdiff_t i = 0; i < NK; ++i) {
-            double acc = 0.0;
-            for (ptrdiff_t j = 0; j < NY; ++j)
-                acc += gain[i * NY + j] * (y[j] - yref[j]);
-            v[i] = -acc;
-        }
-        one_task_linearizing_torque(x, x + CLMM_NQ, v, pc, tau);
-        one_task_decoupling(x, x + CLMM_NQ, pc, phi);
-        one_task_det_decoupling(x, x + CLMM_NQ, pc, &det);
-        for (ptrdiff_t j = 0; j < CLMM_NX; ++j)
-            row[j] = x[j];
-        for (ptrdiff_t j = 0; j < CLMM_NTAU; ++j)
-            row[CLMM_NX + j] = tau[j];
-        for (ptrdiff_t j = 0; j < NY; ++j)
-            row[CLMM_NX + CLMM_NTAU + j] = y[j];
-        for (ptrdiff_t j = 0; j < NK; ++j)
-            row[CLMM_NX + CLMM_NTAU + NY + j] = v[j];
-        row[CLMM_NX + CLMM_NTAU + NY + NK] = det;
-        for (ptrdiff_t j = 0; j < NK * NK; ++j)
-            row[CLMM_NX + CLMM_NTAU + NY + NK + 1 + j] = phi[j];
-        if (!(det - det == 0.0) || det == 0.0)
-            st = CLMM_TRACK_SINGULAR;
-        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
-            st = CLMM_TRACK_SIGN_CHANGE;
-        for (ptrdiff_t j = 0; j < CLMM_NTAU; ++j)
-            if (st == CLMM_TRACK_OK && !(fabs(tau[j]) <= tau_max))
-                st = CLMM_TRACK_TORQUE;
-        if (st != CLMM_TRACK_OK) {
-            rows = k + 1;
-            break;
-        }
-        det_prev = det;
-        for (size_t s = 0; s < substeps; ++s)
-            rk4_one(x, tau, pp, h);
-        if (!all_finite(x, CLMM_NX)) {
-            st = CLMM_TRACK_NONFINITE;
-            rows = k + 1;
-            break;
-        }
-    }
-    for (ptrdiff_t j = 0; j < CLMM_NX; ++j)
-        x_final[j] = x[j];
-    *status = st;
-    return rows;
 }

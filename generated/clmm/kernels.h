@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f0c03ffa27db245f9c073a79fe64e4ccbebd66fdd109cd42ced2f13b253831f6
-// content:  sha256:880ee8fd467f1143da67df138aef41af0c7d75a3c8a1d1990f3968930af24bc9
+// inputs:   sha256:b09c8e4436fe9cbb4e3595884bb68536c6dd1d11b89d05c74bbfed79b02cb271
+// content:  sha256:18f2b1cbe81ec84b9c947a968a339177b93b49aa135952caab8a13f16cca80d0
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -17,8 +17,7 @@
  *     <model>_<kernel>_batch(n, arg, arg_stride, ..., out): n states, state i of an argument
  *     at arg + i * arg_stride (in doubles; 0 broadcasts one vector), out of shape
  *     (n, out_size); vectorized across states (multiversioned where GNU ifunc exists).
- *   - clmm_rk4_forward_dynamics*: fixed-step RK4 of x = [q, eta] with tau held per step;
- *     clmm_<family>_rk4_track: the closed-loop output-tracking stepper of each family.
+ *   - clmm_rk4_forward_dynamics*: fixed-step RK4 of x = [q, eta] with tau held per step.
  */
 #ifndef NHGEN_CLMM_KERNELS_H
 #define NHGEN_CLMM_KERNELS_H
@@ -39,16 +38,6 @@ extern "C" {
 #define CLMM_NP 13
 #define CLMM_NX (CLMM_NQ + CLMM_NETA)
 #define CLMM_N_KERNELS 23
-#define CLMM_TASK_NY 8
-#define CLMM_TASK_NK 4
-#define CLMM_TASK_TRACK_WIDTH (CLMM_NX + CLMM_NTAU + CLMM_TASK_NY + CLMM_TASK_NK + 1 + CLMM_TASK_NK * CLMM_TASK_NK)
-
-/* Why a tracking run stopped (the `status` of <model>_<family>_rk4_track). */
-#define CLMM_TRACK_OK 0
-#define CLMM_TRACK_SINGULAR 1
-#define CLMM_TRACK_SIGN_CHANGE 2
-#define CLMM_TRACK_TORQUE 3
-#define CLMM_TRACK_NONFINITE 4
 
 /* nhgen-cdef-begin: the declarations below are also the cffi cdef (no preprocessor lines
    between the markers other than the include guards of the shared types). */
@@ -87,7 +76,7 @@ typedef struct nhgen_model_meta {
 #endif
 
 const nhgen_model_meta *clmm_model_meta(void);
-/* Kernel i (0 <= i < CLMM_N_KERNELS) in the order of manifest.json; NULL past the end. */
+/* Kernel i (0 <= i < CLMM_N_KERNELS) in the order of KERNELS in kernels.py; NULL past the end. */
 const nhgen_kernel_meta *clmm_kernel_meta(size_t i);
 
 /* mass matrix M(q). Args: q[5], p[13]; out[25] (5 x 5, row-major). */
@@ -156,6 +145,12 @@ void clmm_linearizing_torque_packed(const double *restrict in, double *restrict 
 void clmm_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict u, ptrdiff_t u_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *clmm_linearizing_torque_meta(void);
 
+/* the model's observables and points (manifest observables), one flat vector. Args: q[5], eta[4], p[13]; out[19]. */
+void clmm_observables(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void clmm_observables_packed(const double *restrict in, double *restrict out);
+void clmm_observables_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *clmm_observables_meta(void);
+
 /* platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r. Args: q[5], eta[4], p[13]; out[4]. */
 void clmm_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void clmm_platform_output_packed(const double *restrict in, double *restrict out);
@@ -216,12 +211,6 @@ void clmm_task_det_factors_D_q_packed(const double *restrict in, double *restric
 void clmm_task_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *clmm_task_det_factors_D_q_meta(void);
 
-/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task). Args: q[5], eta[4], p[13]; out[46]. */
-void clmm_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
-void clmm_task_tracking_terms_packed(const double *restrict in, double *restrict out);
-void clmm_task_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *clmm_task_tracking_terms_meta(void);
-
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task). Args: q[5], eta[4], v[4], p[13]; out[4]. */
 void clmm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
 void clmm_task_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -244,17 +233,6 @@ void clmm_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdif
                                        ptrdiff_t tau_step_stride, const double *restrict p,
                                        ptrdiff_t p_stride, double dt, size_t nsteps,
                                        double *restrict x_final, double *restrict traj);
-/* Closed-loop tracking of the task outputs (see kernels.c): gain G (CLMM_TASK_NK x
-   CLMM_TASK_NY, row-major), yref (CLMM_TASK_NY), controller parameters pc, plant
-   parameters pp; rec (nsteps, CLMM_TASK_TRACK_WIDTH); returns the rows written and sets
-   *status (CLMM_TRACK_*); x_final is the state at the last row's instant (or after the
-   horizon). */
-size_t clmm_task_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status);
 /* nhgen-cdef-end */
 
 #ifdef __cplusplus

@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f0c03ffa27db245f9c073a79fe64e4ccbebd66fdd109cd42ced2f13b253831f6
-# content:  sha256:1f9263342533d406d7a36cc1fc4ae8017d9f234cc930cf669e18308a48b13657
+# inputs:   sha256:b09c8e4436fe9cbb4e3595884bb68536c6dd1d11b89d05c74bbfed79b02cb271
+# content:  sha256:5cb71cffa78bbd9b332e1049df907205e789a891609462fab613f9d8400aa459
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -77,6 +77,7 @@ KERNELS = {
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 100},
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 149},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 143},
+    "observables": {"args": ["q", "eta", "p"], "shape": [19], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "wheel_base", "axle_x", "axle_y", "platform_com_x", "platform_com_y", "shoulder_x", "shoulder_y", "elbow_x", "elbow_y", "tip_x", "tip_y", "forward_speed", "yaw_rate", "wheel_radius", "front_wheel_rate", "steering_angle", "front_wheel_x", "front_wheel_y"], "blocks": {"axle": {"offset": 2, "shape": [2]}, "elbow": {"offset": 8, "shape": [2]}, "forward_speed": {"offset": 12, "shape": []}, "front_wheel": {"offset": 17, "shape": [2]}, "front_wheel_rate": {"offset": 15, "shape": []}, "heading": {"offset": 0, "shape": []}, "platform_com": {"offset": 4, "shape": [2]}, "shoulder": {"offset": 6, "shape": [2]}, "steering_angle": {"offset": 16, "shape": []}, "tip": {"offset": 10, "shape": [2]}, "wheel_base": {"offset": 1, "shape": []}, "wheel_radius": {"offset": 14, "shape": []}, "yaw_rate": {"offset": 13, "shape": []}}, "ops": 33},
     "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] = R(phi) [u1, u2]: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 8},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)", "ops": 3},
     "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 14},
@@ -87,7 +88,6 @@ KERNELS = {
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)", "ops": 3},
     "task_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set", "ops": 1},
     "task_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 5], "meaning": "Jacobian of the det Phi factors (task) with respect to q", "ops": 1},
-    "task_tracking_terms": {"args": ["q", "eta", "p"], "shape": [46], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot", "Phi11", "Phi12", "Phi13", "Phi14", "Phi21", "Phi22", "Phi23", "Phi24", "Phi31", "Phi32", "Phi33", "Phi34", "Phi41", "Phi42", "Phi43", "Phi44", "drift1", "drift2", "drift3", "drift4", "factor1", "factor2", "factor3", "dfactor1_dx_F", "dfactor1_dy_F", "dfactor1_dphi", "dfactor1_dth1", "dfactor1_dth2", "dfactor2_dx_F", "dfactor2_dy_F", "dfactor2_dphi", "dfactor2_dth1", "dfactor2_dth2", "dfactor3_dx_F", "dfactor3_dy_F", "dfactor3_dphi", "dfactor3_dth1", "dfactor3_dth2"], "ops": 87},
     "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)", "ops": 194},
 }
 
@@ -1115,6 +1115,75 @@ def linearizing_torque(q, eta, u, p):
     return _out
 
 
+def _observables_single(_q, _eta, _p):
+    """observables for one state, arguments as lists of floats (same CSE as below)."""
+    x_F, y_F, phi, th1, th2, = _q
+    u1, u2, _, _, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, r, d0, = _p
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    _tmp2 = -d0 + l
+    _tmp3 = phi + th1
+    _tmp4 = l1*math.cos(_tmp3) + x_F
+    _tmp5 = l1*math.sin(_tmp3) + y_F
+    _tmp6 = _tmp3 + th2
+    _out = [phi, l, -_tmp0*l + x_F, -_tmp1*l + y_F, -_tmp0*_tmp2 + x_F, -_tmp1*_tmp2 + y_F, x_F, y_F, _tmp4, _tmp5, _tmp4 + l2*math.cos(_tmp6), _tmp5 + l2*math.sin(_tmp6), u1, u2/l, r, math.sqrt(u1**2 + u2**2)/r, math.atan2(u2, u1), x_F, y_F, ]
+    return _out
+
+
+def observables(q, eta, p):
+    """The model's observables and points (manifest observables), one flat vector.
+
+    Returns shape (..., 19).
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(_q, _eta, _p)
+    x_F, y_F, phi, th1, th2, = _split(_q)
+    u1, u2, _, _, = _split(_eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, r, d0, = _split(_p)
+    # Intermediate terms (7)
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    _tmp2 = -d0 + l
+    _tmp3 = phi + th1
+    _tmp4 = l1*np.cos(_tmp3) + x_F
+    _tmp5 = l1*np.sin(_tmp3) + y_F
+    _tmp6 = _tmp3 + th2
+    # Outputs
+    _out = np.zeros(_batch + (19,))
+    _out[..., 0] = phi
+    _out[..., 1] = l
+    _out[..., 2] = -_tmp0*l + x_F
+    _out[..., 3] = -_tmp1*l + y_F
+    _out[..., 4] = -_tmp0*_tmp2 + x_F
+    _out[..., 5] = -_tmp1*_tmp2 + y_F
+    _out[..., 6] = x_F
+    _out[..., 7] = y_F
+    _out[..., 8] = _tmp4
+    _out[..., 9] = _tmp5
+    _out[..., 10] = _tmp4 + l2*np.cos(_tmp6)
+    _out[..., 11] = _tmp5 + l2*np.sin(_tmp6)
+    _out[..., 12] = u1
+    _out[..., 13] = u2/l
+    _out[..., 14] = r
+    _out[..., 15] = np.sqrt(u1**2 + u2**2)/r
+    _out[..., 16] = np.arctan2(u2, u1)
+    _out[..., 17] = x_F
+    _out[..., 18] = y_F
+    # Total ops: 33
+    return _out
+
+
 def _platform_output_single(_q, _eta, _p):
     """platform_output for one state, arguments as lists of floats (same CSE as below)."""
     x_F, y_F, phi, _, _, = _q
@@ -1580,118 +1649,6 @@ def task_det_factors_D_q(q, eta, p):
     _out = np.zeros(_batch + (3, 5))
     _out[..., 2, 4] = np.cos(th2)
     # Total ops: 1
-    return _out
-
-
-def _task_tracking_terms_single(_q, _eta, _p):
-    """task_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x_F, y_F, phi, th1, th2, = _q
-    u1, u2, th1_dot, th2_dot, = _eta
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
-    _tmp0 = phi + th1
-    _tmp1 = l1*math.cos(_tmp0)
-    _tmp2 = _tmp0 + th2
-    _tmp3 = l2*math.cos(_tmp2)
-    _tmp4 = _tmp1 + _tmp3
-    _tmp5 = l1*math.sin(_tmp0)
-    _tmp6 = l2*math.sin(_tmp2)
-    _tmp7 = _tmp5 + _tmp6
-    _tmp8 = math.cos(phi)
-    _tmp9 = _tmp8*u1
-    _tmp10 = math.sin(phi)
-    _tmp11 = _tmp10*u2
-    _tmp12 = _tmp10*u1 + _tmp8*u2
-    _tmp13 = 1/l
-    _tmp14 = _tmp13*u2
-    _tmp15 = _tmp14 + th1_dot
-    _tmp16 = _tmp15 + th2_dot
-    _tmp17 = u2**2
-    _tmp18 = _tmp13*_tmp17
-    _tmp19 = _tmp11*_tmp13*u1 + _tmp18*_tmp8
-    _tmp20 = _tmp10*_tmp18
-    _tmp21 = 2*th1_dot
-    _tmp22 = _tmp14*_tmp21 + _tmp17/l**2 + th1_dot**2
-    _tmp23 = 2*_tmp14*th2_dot + _tmp21*th2_dot + _tmp22 + th2_dot**2
-    _out = [x_F, y_F, _tmp4 + x_F, _tmp7 + y_F, -_tmp11 + _tmp9, _tmp12, -_tmp11 - _tmp15*_tmp5 - _tmp16*_tmp6 + _tmp8*u1, _tmp1*_tmp15 + _tmp12 + _tmp16*_tmp3, _tmp8, -_tmp10, 0, 0, _tmp10, _tmp8, 0, 0, _tmp8, -_tmp10 - _tmp13*_tmp5 - _tmp13*_tmp6, -_tmp7, -_tmp6, _tmp10, _tmp1*_tmp13 + _tmp13*_tmp3 + _tmp8, _tmp4, _tmp3, -_tmp19, _tmp14*_tmp9 - _tmp20, -_tmp1*_tmp22 - _tmp19 - _tmp23*_tmp3, _tmp13*_tmp8*u1*u2 - _tmp20 - _tmp22*_tmp5 - _tmp23*_tmp6, l1, l2, math.sin(th2), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, math.cos(th2), ]
-    return _out
-
-
-def task_tracking_terms(q, eta, p):
-    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task).
-
-    Returns shape (..., 46).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_tracking_terms_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x_F, y_F, phi, th1, th2, = _split(_q)
-    u1, u2, th1_dot, th2_dot, = _split(_eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(_p)
-    # Intermediate terms (24)
-    _tmp0 = phi + th1
-    _tmp1 = l1*np.cos(_tmp0)
-    _tmp2 = _tmp0 + th2
-    _tmp3 = l2*np.cos(_tmp2)
-    _tmp4 = _tmp1 + _tmp3
-    _tmp5 = l1*np.sin(_tmp0)
-    _tmp6 = l2*np.sin(_tmp2)
-    _tmp7 = _tmp5 + _tmp6
-    _tmp8 = np.cos(phi)
-    _tmp9 = _tmp8*u1
-    _tmp10 = np.sin(phi)
-    _tmp11 = _tmp10*u2
-    _tmp12 = _tmp10*u1 + _tmp8*u2
-    _tmp13 = 1/l
-    _tmp14 = _tmp13*u2
-    _tmp15 = _tmp14 + th1_dot
-    _tmp16 = _tmp15 + th2_dot
-    _tmp17 = u2**2
-    _tmp18 = _tmp13*_tmp17
-    _tmp19 = _tmp11*_tmp13*u1 + _tmp18*_tmp8
-    _tmp20 = _tmp10*_tmp18
-    _tmp21 = 2*th1_dot
-    _tmp22 = _tmp14*_tmp21 + _tmp17/l**2 + th1_dot**2
-    _tmp23 = 2*_tmp14*th2_dot + _tmp21*th2_dot + _tmp22 + th2_dot**2
-    # Outputs
-    _out = np.zeros(_batch + (46,))
-    _out[..., 0] = x_F
-    _out[..., 1] = y_F
-    _out[..., 2] = _tmp4 + x_F
-    _out[..., 3] = _tmp7 + y_F
-    _out[..., 4] = -_tmp11 + _tmp9
-    _out[..., 5] = _tmp12
-    _out[..., 6] = -_tmp11 - _tmp15*_tmp5 - _tmp16*_tmp6 + _tmp8*u1
-    _out[..., 7] = _tmp1*_tmp15 + _tmp12 + _tmp16*_tmp3
-    _out[..., 8] = _tmp8
-    _out[..., 9] = -_tmp10
-    _out[..., 12] = _tmp10
-    _out[..., 13] = _tmp8
-    _out[..., 16] = _tmp8
-    _out[..., 17] = -_tmp10 - _tmp13*_tmp5 - _tmp13*_tmp6
-    _out[..., 18] = -_tmp7
-    _out[..., 19] = -_tmp6
-    _out[..., 20] = _tmp10
-    _out[..., 21] = _tmp1*_tmp13 + _tmp13*_tmp3 + _tmp8
-    _out[..., 22] = _tmp4
-    _out[..., 23] = _tmp3
-    _out[..., 24] = -_tmp19
-    _out[..., 25] = _tmp14*_tmp9 - _tmp20
-    _out[..., 26] = -_tmp1*_tmp22 - _tmp19 - _tmp23*_tmp3
-    _out[..., 27] = _tmp13*_tmp8*u1*u2 - _tmp20 - _tmp22*_tmp5 - _tmp23*_tmp6
-    _out[..., 28] = l1
-    _out[..., 29] = l2
-    _out[..., 30] = np.sin(th2)
-    _out[..., 45] = np.cos(th2)
-    # Total ops: 87
     return _out
 
 

@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:dc763bc0dd200f4aac0ad8d36040f20e72313a2f05d83674c5cf2bb94a597147
-// content:  sha256:d7fb065978e720275528bc316526467297070e47cd14ece9b8d281c6ac74ff61
+// inputs:   sha256:7a1c482f1c8e8c8d1eb07f661d3a757019421941ead7dcba9e2e2e9a1860443b
+// content:  sha256:57efd947406095a003d11c389dea9bbbdda097f3a29d5bfab7fae41f78321a22
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -17,8 +17,7 @@
  *     <model>_<kernel>_batch(n, arg, arg_stride, ..., out): n states, state i of an argument
  *     at arg + i * arg_stride (in doubles; 0 broadcasts one vector), out of shape
  *     (n, out_size); vectorized across states (multiversioned where GNU ifunc exists).
- *   - ddmm_rk4_forward_dynamics*: fixed-step RK4 of x = [q, eta] with tau held per step;
- *     ddmm_<family>_rk4_track: the closed-loop output-tracking stepper of each family.
+ *   - ddmm_rk4_forward_dynamics*: fixed-step RK4 of x = [q, eta] with tau held per step.
  */
 #ifndef NHGEN_DDMM_KERNELS_H
 #define NHGEN_DDMM_KERNELS_H
@@ -39,16 +38,6 @@ extern "C" {
 #define DDMM_NP 14
 #define DDMM_NX (DDMM_NQ + DDMM_NETA)
 #define DDMM_N_KERNELS 27
-#define DDMM_TASK_NY 8
-#define DDMM_TASK_NK 4
-#define DDMM_TASK_TRACK_WIDTH (DDMM_NX + DDMM_NTAU + DDMM_TASK_NY + DDMM_TASK_NK + 1 + DDMM_TASK_NK * DDMM_TASK_NK)
-
-/* Why a tracking run stopped (the `status` of <model>_<family>_rk4_track). */
-#define DDMM_TRACK_OK 0
-#define DDMM_TRACK_SINGULAR 1
-#define DDMM_TRACK_SIGN_CHANGE 2
-#define DDMM_TRACK_TORQUE 3
-#define DDMM_TRACK_NONFINITE 4
 
 /* nhgen-cdef-begin: the declarations below are also the cffi cdef (no preprocessor lines
    between the markers other than the include guards of the shared types). */
@@ -87,7 +76,7 @@ typedef struct nhgen_model_meta {
 #endif
 
 const nhgen_model_meta *ddmm_model_meta(void);
-/* Kernel i (0 <= i < DDMM_N_KERNELS) in the order of manifest.json; NULL past the end. */
+/* Kernel i (0 <= i < DDMM_N_KERNELS) in the order of KERNELS in kernels.py; NULL past the end. */
 const nhgen_kernel_meta *ddmm_kernel_meta(size_t i);
 
 /* mass matrix M(q). Args: q[5], p[14]; out[25] (5 x 5, row-major). */
@@ -155,6 +144,12 @@ void ddmm_linearizing_torque(const double *restrict q, const double *restrict et
 void ddmm_linearizing_torque_packed(const double *restrict in, double *restrict out);
 void ddmm_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict u, ptrdiff_t u_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *ddmm_linearizing_torque_meta(void);
+
+/* the model's observables and points (manifest observables), one flat vector. Args: q[5], eta[4], p[14]; out[20]. */
+void ddmm_observables(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void ddmm_observables_packed(const double *restrict in, double *restrict out);
+void ddmm_observables_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *ddmm_observables_meta(void);
 
 /* platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r. Args: q[5], eta[4], p[14]; out[4]. */
 void ddmm_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
@@ -228,12 +223,6 @@ void ddmm_task_det_factors_D_q_packed(const double *restrict in, double *restric
 void ddmm_task_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *ddmm_task_det_factors_D_q_meta(void);
 
-/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task). Args: q[5], eta[4], p[14]; out[64]. */
-void ddmm_task_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
-void ddmm_task_tracking_terms_packed(const double *restrict in, double *restrict out);
-void ddmm_task_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *ddmm_task_tracking_terms_meta(void);
-
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task). Args: q[5], eta[4], v[4], p[14]; out[4]. */
 void ddmm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
 void ddmm_task_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -268,17 +257,6 @@ void ddmm_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdif
                                        ptrdiff_t tau_step_stride, const double *restrict p,
                                        ptrdiff_t p_stride, double dt, size_t nsteps,
                                        double *restrict x_final, double *restrict traj);
-/* Closed-loop tracking of the task outputs (see kernels.c): gain G (DDMM_TASK_NK x
-   DDMM_TASK_NY, row-major), yref (DDMM_TASK_NY), controller parameters pc, plant
-   parameters pp; rec (nsteps, DDMM_TASK_TRACK_WIDTH); returns the rows written and sets
-   *status (DDMM_TRACK_*); x_final is the state at the last row's instant (or after the
-   horizon). */
-size_t ddmm_task_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status);
 /* nhgen-cdef-end */
 
 #ifdef __cplusplus

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:dc763bc0dd200f4aac0ad8d36040f20e72313a2f05d83674c5cf2bb94a597147
-# content:  sha256:4eb60c8787457f97aa1826647f0db8376fa87f44c9134181c6449a02f047952a
+# inputs:   sha256:7a1c482f1c8e8c8d1eb07f661d3a757019421941ead7dcba9e2e2e9a1860443b
+# content:  sha256:c6c173e9d21aa1f6e8e40a5a11d7d249cb7edf99513a0bd6983736fe7c1fb8ed
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -77,6 +77,7 @@ KERNELS = {
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 134},
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 277},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 257},
+    "observables": {"args": ["q", "eta", "p"], "shape": [20], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "wheel_base", "axle_x", "axle_y", "platform_com_x", "platform_com_y", "shoulder_x", "shoulder_y", "elbow_x", "elbow_y", "tip_x", "tip_y", "forward_speed", "yaw_rate", "wheel_radius", "half_track", "wheel_left_x", "wheel_left_y", "wheel_right_x", "wheel_right_y"], "blocks": {"axle": {"offset": 2, "shape": [2]}, "elbow": {"offset": 8, "shape": [2]}, "forward_speed": {"offset": 12, "shape": []}, "half_track": {"offset": 15, "shape": []}, "heading": {"offset": 0, "shape": []}, "platform_com": {"offset": 4, "shape": [2]}, "shoulder": {"offset": 6, "shape": [2]}, "tip": {"offset": 10, "shape": [2]}, "wheel_base": {"offset": 1, "shape": []}, "wheel_left": {"offset": 16, "shape": [2]}, "wheel_radius": {"offset": 14, "shape": []}, "wheel_right": {"offset": 18, "shape": [2]}, "yaw_rate": {"offset": 13, "shape": []}}, "ops": 44},
     "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] from the wheel rates: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 17},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)", "ops": 13},
     "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 25},
@@ -89,7 +90,6 @@ KERNELS = {
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)", "ops": 7},
     "task_det_factors": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set", "ops": 1},
     "task_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [6, 5], "meaning": "Jacobian of the det Phi factors (task) with respect to q", "ops": 1},
-    "task_tracking_terms": {"args": ["q", "eta", "p"], "shape": [64], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task)", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot", "Phi11", "Phi12", "Phi13", "Phi14", "Phi21", "Phi22", "Phi23", "Phi24", "Phi31", "Phi32", "Phi33", "Phi34", "Phi41", "Phi42", "Phi43", "Phi44", "drift1", "drift2", "drift3", "drift4", "factor1", "factor2", "factor3", "factor4", "factor5", "factor6", "dfactor1_dx_F", "dfactor1_dy_F", "dfactor1_dphi", "dfactor1_dth1", "dfactor1_dth2", "dfactor2_dx_F", "dfactor2_dy_F", "dfactor2_dphi", "dfactor2_dth1", "dfactor2_dth2", "dfactor3_dx_F", "dfactor3_dy_F", "dfactor3_dphi", "dfactor3_dth1", "dfactor3_dth2", "dfactor4_dx_F", "dfactor4_dy_F", "dfactor4_dphi", "dfactor4_dth1", "dfactor4_dth2", "dfactor5_dx_F", "dfactor5_dy_F", "dfactor5_dphi", "dfactor5_dth1", "dfactor5_dth2", "dfactor6_dx_F", "dfactor6_dy_F", "dfactor6_dphi", "dfactor6_dth1", "dfactor6_dth2"], "ops": 132},
     "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)", "ops": 351},
     "task_operational_mass": {"args": ["q", "p"], "shape": [4, 4], "meaning": "Mbar = J^-T M\u0027 J^-1 (task, eq. 24)", "ops": 149},
     "task_operational_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "Vbar = J^-T V\u0027 - Mbar J\u0027 eta (task, eq. 24)", "ops": 349},
@@ -1392,6 +1392,90 @@ def linearizing_torque(q, eta, u, p):
     return _out
 
 
+def _observables_single(_q, _eta, _p):
+    """observables for one state, arguments as lists of floats (same CSE as below)."""
+    x_F, y_F, phi, th1, th2, = _q
+    theta_l_dot, theta_r_dot, _, _, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, d0, = _p
+    _tmp0 = math.cos(phi)
+    _tmp1 = _tmp0*l
+    _tmp2 = _tmp1 - x_F
+    _tmp3 = math.sin(phi)
+    _tmp4 = _tmp3*l
+    _tmp5 = _tmp4 - y_F
+    _tmp6 = -d0 + l
+    _tmp7 = phi + th1
+    _tmp8 = l1*math.cos(_tmp7) + x_F
+    _tmp9 = l1*math.sin(_tmp7) + y_F
+    _tmp10 = _tmp7 + th2
+    _tmp11 = (1/2)*b
+    _tmp12 = _tmp11*_tmp3
+    _tmp13 = _tmp0*_tmp11
+    _out = [phi, l, -_tmp2, -_tmp5, -_tmp0*_tmp6 + x_F, -_tmp3*_tmp6 + y_F, x_F, y_F, _tmp8, _tmp9, _tmp8 + l2*math.cos(_tmp10), _tmp9 + l2*math.sin(_tmp10), (1/2)*r*(theta_l_dot + theta_r_dot), r*(-theta_l_dot + theta_r_dot)/b, r, _tmp11, -_tmp12 - _tmp2, _tmp13 - _tmp4 + y_F, -_tmp1 + _tmp12 + x_F, -_tmp13 - _tmp5, ]
+    return _out
+
+
+def observables(q, eta, p):
+    """The model's observables and points (manifest observables), one flat vector.
+
+    Returns shape (..., 20).
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(_q, _eta, _p)
+    x_F, y_F, phi, th1, th2, = _split(_q)
+    theta_l_dot, theta_r_dot, _, _, = _split(_eta)
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, d0, = _split(_p)
+    # Intermediate terms (14)
+    _tmp0 = np.cos(phi)
+    _tmp1 = _tmp0*l
+    _tmp2 = _tmp1 - x_F
+    _tmp3 = np.sin(phi)
+    _tmp4 = _tmp3*l
+    _tmp5 = _tmp4 - y_F
+    _tmp6 = -d0 + l
+    _tmp7 = phi + th1
+    _tmp8 = l1*np.cos(_tmp7) + x_F
+    _tmp9 = l1*np.sin(_tmp7) + y_F
+    _tmp10 = _tmp7 + th2
+    _tmp11 = (1/2)*b
+    _tmp12 = _tmp11*_tmp3
+    _tmp13 = _tmp0*_tmp11
+    # Outputs
+    _out = np.zeros(_batch + (20,))
+    _out[..., 0] = phi
+    _out[..., 1] = l
+    _out[..., 2] = -_tmp2
+    _out[..., 3] = -_tmp5
+    _out[..., 4] = -_tmp0*_tmp6 + x_F
+    _out[..., 5] = -_tmp3*_tmp6 + y_F
+    _out[..., 6] = x_F
+    _out[..., 7] = y_F
+    _out[..., 8] = _tmp8
+    _out[..., 9] = _tmp9
+    _out[..., 10] = _tmp8 + l2*np.cos(_tmp10)
+    _out[..., 11] = _tmp9 + l2*np.sin(_tmp10)
+    _out[..., 12] = (1/2)*r*(theta_l_dot + theta_r_dot)
+    _out[..., 13] = r*(-theta_l_dot + theta_r_dot)/b
+    _out[..., 14] = r
+    _out[..., 15] = _tmp11
+    _out[..., 16] = -_tmp12 - _tmp2
+    _out[..., 17] = _tmp13 - _tmp4 + y_F
+    _out[..., 18] = -_tmp1 + _tmp12 + x_F
+    _out[..., 19] = -_tmp13 - _tmp5
+    # Total ops: 44
+    return _out
+
+
 def _platform_output_single(_q, _eta, _p):
     """platform_output for one state, arguments as lists of floats (same CSE as below)."""
     x_F, y_F, phi, _, _, = _q
@@ -1993,159 +2077,6 @@ def task_det_factors_D_q(q, eta, p):
     _out = np.zeros(_batch + (6, 5))
     _out[..., 3, 4] = np.cos(th2)
     # Total ops: 1
-    return _out
-
-
-def _task_tracking_terms_single(_q, _eta, _p):
-    """task_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x_F, y_F, phi, th1, th2, = _q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
-    _tmp0 = phi + th1
-    _tmp1 = l1*math.cos(_tmp0)
-    _tmp2 = _tmp0 + th2
-    _tmp3 = l2*math.cos(_tmp2)
-    _tmp4 = _tmp1 + _tmp3
-    _tmp5 = l1*math.sin(_tmp0)
-    _tmp6 = l2*math.sin(_tmp2)
-    _tmp7 = _tmp5 + _tmp6
-    _tmp8 = theta_l_dot + theta_r_dot
-    _tmp9 = math.cos(phi)
-    _tmp10 = (1/2)*r
-    _tmp11 = _tmp10*_tmp9
-    _tmp12 = theta_l_dot - theta_r_dot
-    _tmp13 = math.sin(phi)
-    _tmp14 = 1/b
-    _tmp15 = _tmp14*r
-    _tmp16 = _tmp15*l
-    _tmp17 = _tmp13*_tmp16
-    _tmp18 = _tmp11*_tmp8 + _tmp12*_tmp17
-    _tmp19 = _tmp10*_tmp13
-    _tmp20 = _tmp16*_tmp9
-    _tmp21 = -_tmp12*_tmp20 + _tmp19*_tmp8
-    _tmp22 = _tmp15*theta_r_dot
-    _tmp23 = -_tmp14*r*theta_l_dot + _tmp22 + th1_dot
-    _tmp24 = _tmp23 + th2_dot
-    _tmp25 = _tmp11 + _tmp17
-    _tmp26 = _tmp19 + _tmp20
-    _tmp27 = _tmp15*_tmp5 + _tmp15*_tmp6
-    _tmp28 = _tmp1*_tmp15 + _tmp15*_tmp3
-    _tmp29 = theta_l_dot**2
-    _tmp30 = theta_r_dot**2
-    _tmp31 = _tmp29 - _tmp30
-    _tmp32 = r**2
-    _tmp33 = (1/2)*_tmp14*_tmp32
-    _tmp34 = 1/b**2
-    _tmp35 = _tmp32*_tmp34
-    _tmp36 = _tmp35*l*(-_tmp29 - _tmp30 + 2*theta_l_dot*theta_r_dot)
-    _tmp37 = _tmp13*_tmp31*_tmp33 + _tmp36*_tmp9
-    _tmp38 = _tmp13*_tmp36 - _tmp31*_tmp33*_tmp9
-    _tmp39 = 2*th1_dot
-    _tmp40 = -2*_tmp14*r*th1_dot*theta_l_dot + _tmp22*_tmp39 + _tmp29*_tmp35 + _tmp30*_tmp35 - 2*_tmp32*_tmp34*theta_l_dot*theta_r_dot + th1_dot**2
-    _tmp41 = -_tmp40
-    _tmp42 = 2*_tmp14*r*th2_dot*theta_l_dot - 2*_tmp22*th2_dot - _tmp39*th2_dot - _tmp40 - th2_dot**2
-    _out = [x_F, y_F, _tmp4 + x_F, _tmp7 + y_F, _tmp18, _tmp21, _tmp18 - _tmp23*_tmp5 - _tmp24*_tmp6, _tmp1*_tmp23 + _tmp21 + _tmp24*_tmp3, _tmp25, _tmp11 - _tmp17, 0, 0, _tmp19 - _tmp20, _tmp26, 0, 0, _tmp25 + _tmp27, -_tmp17 - _tmp27 + (1/2)*_tmp9*r, -_tmp7, -_tmp6, (1/2)*_tmp13*r - _tmp20 - _tmp28, _tmp26 + _tmp28, _tmp4, _tmp3, _tmp37, _tmp38, _tmp1*_tmp41 + _tmp3*_tmp42 + _tmp37, _tmp38 + _tmp41*_tmp5 + _tmp42*_tmp6, l, l1, l2, math.sin(th2), r, b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, math.cos(th2), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, ]
-    return _out
-
-
-def task_tracking_terms(q, eta, p):
-    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (task).
-
-    Returns shape (..., 64).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_tracking_terms_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x_F, y_F, phi, th1, th2, = _split(_q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _split(_eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (43)
-    _tmp0 = phi + th1
-    _tmp1 = l1*np.cos(_tmp0)
-    _tmp2 = _tmp0 + th2
-    _tmp3 = l2*np.cos(_tmp2)
-    _tmp4 = _tmp1 + _tmp3
-    _tmp5 = l1*np.sin(_tmp0)
-    _tmp6 = l2*np.sin(_tmp2)
-    _tmp7 = _tmp5 + _tmp6
-    _tmp8 = theta_l_dot + theta_r_dot
-    _tmp9 = np.cos(phi)
-    _tmp10 = (1/2)*r
-    _tmp11 = _tmp10*_tmp9
-    _tmp12 = theta_l_dot - theta_r_dot
-    _tmp13 = np.sin(phi)
-    _tmp14 = 1/b
-    _tmp15 = _tmp14*r
-    _tmp16 = _tmp15*l
-    _tmp17 = _tmp13*_tmp16
-    _tmp18 = _tmp11*_tmp8 + _tmp12*_tmp17
-    _tmp19 = _tmp10*_tmp13
-    _tmp20 = _tmp16*_tmp9
-    _tmp21 = -_tmp12*_tmp20 + _tmp19*_tmp8
-    _tmp22 = _tmp15*theta_r_dot
-    _tmp23 = -_tmp14*r*theta_l_dot + _tmp22 + th1_dot
-    _tmp24 = _tmp23 + th2_dot
-    _tmp25 = _tmp11 + _tmp17
-    _tmp26 = _tmp19 + _tmp20
-    _tmp27 = _tmp15*_tmp5 + _tmp15*_tmp6
-    _tmp28 = _tmp1*_tmp15 + _tmp15*_tmp3
-    _tmp29 = theta_l_dot**2
-    _tmp30 = theta_r_dot**2
-    _tmp31 = _tmp29 - _tmp30
-    _tmp32 = r**2
-    _tmp33 = (1/2)*_tmp14*_tmp32
-    _tmp34 = 1/b**2
-    _tmp35 = _tmp32*_tmp34
-    _tmp36 = _tmp35*l*(-_tmp29 - _tmp30 + 2*theta_l_dot*theta_r_dot)
-    _tmp37 = _tmp13*_tmp31*_tmp33 + _tmp36*_tmp9
-    _tmp38 = _tmp13*_tmp36 - _tmp31*_tmp33*_tmp9
-    _tmp39 = 2*th1_dot
-    _tmp40 = -2*_tmp14*r*th1_dot*theta_l_dot + _tmp22*_tmp39 + _tmp29*_tmp35 + _tmp30*_tmp35 - 2*_tmp32*_tmp34*theta_l_dot*theta_r_dot + th1_dot**2
-    _tmp41 = -_tmp40
-    _tmp42 = 2*_tmp14*r*th2_dot*theta_l_dot - 2*_tmp22*th2_dot - _tmp39*th2_dot - _tmp40 - th2_dot**2
-    # Outputs
-    _out = np.zeros(_batch + (64,))
-    _out[..., 0] = x_F
-    _out[..., 1] = y_F
-    _out[..., 2] = _tmp4 + x_F
-    _out[..., 3] = _tmp7 + y_F
-    _out[..., 4] = _tmp18
-    _out[..., 5] = _tmp21
-    _out[..., 6] = _tmp18 - _tmp23*_tmp5 - _tmp24*_tmp6
-    _out[..., 7] = _tmp1*_tmp23 + _tmp21 + _tmp24*_tmp3
-    _out[..., 8] = _tmp25
-    _out[..., 9] = _tmp11 - _tmp17
-    _out[..., 12] = _tmp19 - _tmp20
-    _out[..., 13] = _tmp26
-    _out[..., 16] = _tmp25 + _tmp27
-    _out[..., 17] = -_tmp17 - _tmp27 + (1/2)*_tmp9*r
-    _out[..., 18] = -_tmp7
-    _out[..., 19] = -_tmp6
-    _out[..., 20] = (1/2)*_tmp13*r - _tmp20 - _tmp28
-    _out[..., 21] = _tmp26 + _tmp28
-    _out[..., 22] = _tmp4
-    _out[..., 23] = _tmp3
-    _out[..., 24] = _tmp37
-    _out[..., 25] = _tmp38
-    _out[..., 26] = _tmp1*_tmp41 + _tmp3*_tmp42 + _tmp37
-    _out[..., 27] = _tmp38 + _tmp41*_tmp5 + _tmp42*_tmp6
-    _out[..., 28] = l
-    _out[..., 29] = l1
-    _out[..., 30] = l2
-    _out[..., 31] = np.sin(th2)
-    _out[..., 32] = r
-    _out[..., 33] = b
-    _out[..., 53] = np.cos(th2)
-    # Total ops: 132
     return _out
 
 

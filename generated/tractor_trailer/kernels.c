@@ -2,8 +2,8 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d9bb246e05affd176a9bc9706dfbbc2977cc13b5940b1ac77c10f881cc45371d
-// content:  sha256:bb446d2b057c95c0da04628246bf3cab61f8bba25b49452766e2dde6c1666a96
+// inputs:   sha256:781313e67cc07cdefd6bd63ca13b12bf860cce62ea89e63fcd0a29f44978cdcb
+// content:  sha256:51457ab0c37979e1adc31f70fe8ad30bd0b82cd6986e79254062e2e79ce1a8cf
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *
  * Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -1731,121 +1731,6 @@ const nhgen_kernel_meta *tractor_trailer_lookahead_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * lookahead_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)
- * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_tracking_terms(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
-{
-    /* Inputs */
-    const double x0 = _q[0 * _ld];
-    const double y0 = _q[1 * _ld];
-    const double theta0 = _q[2 * _ld];
-    const double v = _eta[0 * _ld];
-    const double w = _eta[1 * _ld];
-    const double L = _p[7 * _ld];
-    /* Intermediate terms (6) */
-    const double _tmp0 = nhgen_cos(theta0);
-    const double _tmp1 = L*_tmp0;
-    const double _tmp2 = nhgen_sin(theta0);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = _tmp2*v;
-    const double _tmp5 = (w*w);
-    /* Outputs */
-    double _blk_out[15] = {0.0};
-    _blk_out[0] = _tmp1 + x0;
-    _blk_out[1] = _tmp3 + y0;
-    _blk_out[2] = _tmp0*v - _tmp3*w;
-    _blk_out[3] = _tmp1*w + _tmp4;
-    _blk_out[4] = _tmp0;
-    _blk_out[5] = -_tmp3;
-    _blk_out[6] = _tmp2;
-    _blk_out[7] = _tmp1;
-    _blk_out[8] = -_tmp1*_tmp5 - _tmp4*w;
-    _blk_out[9] = _tmp0*v*w - _tmp3*_tmp5;
-    _blk_out[10] = L;
-    /* Total ops: 22 */
-    _out[0 * _ld] = _blk_out[0];
-    _out[1 * _ld] = _blk_out[1];
-    _out[2 * _ld] = _blk_out[2];
-    _out[3 * _ld] = _blk_out[3];
-    _out[4 * _ld] = _blk_out[4];
-    _out[5 * _ld] = _blk_out[5];
-    _out[6 * _ld] = _blk_out[6];
-    _out[7 * _ld] = _blk_out[7];
-    _out[8 * _ld] = _blk_out[8];
-    _out[9 * _ld] = _blk_out[9];
-    _out[10 * _ld] = _blk_out[10];
-    _out[11 * _ld] = _blk_out[11];
-    _out[12 * _ld] = _blk_out[12];
-    _out[13 * _ld] = _blk_out[13];
-    _out[14 * _ld] = _blk_out[14];
-}
-
-/* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
-{
-    eval_lookahead_tracking_terms(q, eta, p, out, 1);
-}
-
-/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
-NHGEN_CLONES
-static void block_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
-{
-    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_lookahead_tracking_terms(q + l, eta + l, p + l, out + l, NHGEN_LANES);
-}
-
-void tractor_trailer_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
-{
-    one_lookahead_tracking_terms(q, eta, p, out);
-}
-
-void tractor_trailer_lookahead_tracking_terms_packed(const double *restrict in, double *restrict out)
-{
-    one_lookahead_tracking_terms(in + 0, in + 4, in + 6, out);
-}
-
-void tractor_trailer_lookahead_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
-{
-    double b_q[4 * NHGEN_LANES];
-    double b_eta[2 * NHGEN_LANES];
-    double b_p[8 * NHGEN_LANES];
-    double b_out[15 * NHGEN_LANES];
-    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
-        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
-        for (size_t l = 0; l < NHGEN_LANES; ++l) {
-            /* a partial last block repeats its last state */
-            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
-            for (ptrdiff_t j = 0; j < 4; ++j)
-                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
-            for (ptrdiff_t j = 0; j < 2; ++j)
-                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
-            for (ptrdiff_t j = 0; j < 8; ++j)
-                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
-        }
-        block_lookahead_tracking_terms(b_q, b_eta, b_p, b_out);
-        for (size_t l = 0; l < nb; ++l)
-            for (size_t j = 0; j < 15; ++j)
-                out[(i0 + l) * 15 + j] = b_out[j * NHGEN_LANES + l];
-    }
-}
-
-static const nhgen_arg_meta lookahead_tracking_terms_args_[] = {
-    {"q", 4, "x0,y0,theta0,theta1", "generalized coordinates"},
-    {"eta", 2, "v,w", "independent speeds, q' = S(q) eta"},
-    {"p", 8, "m0,J0,d0,m1,J1,d1,e1,L", "model parameters"},
-};
-
-static const nhgen_kernel_meta lookahead_tracking_terms_meta_ = {
-    "lookahead_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)", 3, lookahead_tracking_terms_args_,
-    1, {15, 1}, 15, 22,
-};
-
-const nhgen_kernel_meta *tractor_trailer_lookahead_tracking_terms_meta(void)
-{
-    return &lookahead_tracking_terms_meta_;
-}
-
-/* ---------------------------------------------------------------------------------------
  * lookahead_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -2516,124 +2401,6 @@ const nhgen_kernel_meta *tractor_trailer_headings_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * headings_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (headings)
- * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_headings_tracking_terms(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
-{
-    /* Inputs */
-    const double theta0 = _q[2 * _ld];
-    const double theta1 = _q[3 * _ld];
-    const double v = _eta[0 * _ld];
-    const double w = _eta[1 * _ld];
-    const double d1 = _p[5 * _ld];
-    /* Intermediate terms (5) */
-    const double _tmp0 = (1.0/d1);
-    const double _tmp1 = theta0 - theta1;
-    const double _tmp2 = nhgen_sin(_tmp1);
-    const double _tmp3 = _tmp0*_tmp2;
-    const double _tmp4 = nhgen_cos(_tmp1);
-    /* Outputs */
-    double _blk_out[20] = {0.0};
-    _blk_out[0] = theta1;
-    _blk_out[1] = theta0;
-    _blk_out[2] = _tmp3*v;
-    _blk_out[3] = w;
-    _blk_out[4] = _tmp3;
-    _blk_out[7] = 1;
-    _blk_out[8] = _tmp0*_tmp4*v*w - 1.0/2.0*(v*v)*nhgen_sin(2*theta0 - 2*theta1)/(d1*d1);
-    _blk_out[10] = _tmp2;
-    _blk_out[11] = d1;
-    _blk_out[14] = _tmp4;
-    _blk_out[15] = -_tmp4;
-    /* Total ops: 20 */
-    _out[0 * _ld] = _blk_out[0];
-    _out[1 * _ld] = _blk_out[1];
-    _out[2 * _ld] = _blk_out[2];
-    _out[3 * _ld] = _blk_out[3];
-    _out[4 * _ld] = _blk_out[4];
-    _out[5 * _ld] = _blk_out[5];
-    _out[6 * _ld] = _blk_out[6];
-    _out[7 * _ld] = _blk_out[7];
-    _out[8 * _ld] = _blk_out[8];
-    _out[9 * _ld] = _blk_out[9];
-    _out[10 * _ld] = _blk_out[10];
-    _out[11 * _ld] = _blk_out[11];
-    _out[12 * _ld] = _blk_out[12];
-    _out[13 * _ld] = _blk_out[13];
-    _out[14 * _ld] = _blk_out[14];
-    _out[15 * _ld] = _blk_out[15];
-    _out[16 * _ld] = _blk_out[16];
-    _out[17 * _ld] = _blk_out[17];
-    _out[18 * _ld] = _blk_out[18];
-    _out[19 * _ld] = _blk_out[19];
-}
-
-/* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_headings_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
-{
-    eval_headings_tracking_terms(q, eta, p, out, 1);
-}
-
-/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
-NHGEN_CLONES
-static void block_headings_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
-{
-    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_headings_tracking_terms(q + l, eta + l, p + l, out + l, NHGEN_LANES);
-}
-
-void tractor_trailer_headings_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
-{
-    one_headings_tracking_terms(q, eta, p, out);
-}
-
-void tractor_trailer_headings_tracking_terms_packed(const double *restrict in, double *restrict out)
-{
-    one_headings_tracking_terms(in + 0, in + 4, in + 6, out);
-}
-
-void tractor_trailer_headings_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
-{
-    double b_q[4 * NHGEN_LANES];
-    double b_eta[2 * NHGEN_LANES];
-    double b_p[8 * NHGEN_LANES];
-    double b_out[20 * NHGEN_LANES];
-    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
-        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
-        for (size_t l = 0; l < NHGEN_LANES; ++l) {
-            /* a partial last block repeats its last state */
-            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
-            for (ptrdiff_t j = 0; j < 4; ++j)
-                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
-            for (ptrdiff_t j = 0; j < 2; ++j)
-                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
-            for (ptrdiff_t j = 0; j < 8; ++j)
-                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
-        }
-        block_headings_tracking_terms(b_q, b_eta, b_p, b_out);
-        for (size_t l = 0; l < nb; ++l)
-            for (size_t j = 0; j < 20; ++j)
-                out[(i0 + l) * 20 + j] = b_out[j * NHGEN_LANES + l];
-    }
-}
-
-static const nhgen_arg_meta headings_tracking_terms_args_[] = {
-    {"q", 4, "x0,y0,theta0,theta1", "generalized coordinates"},
-    {"eta", 2, "v,w", "independent speeds, q' = S(q) eta"},
-    {"p", 8, "m0,J0,d0,m1,J1,d1,e1,L", "model parameters"},
-};
-
-static const nhgen_kernel_meta headings_tracking_terms_meta_ = {
-    "headings_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (headings)", 3, headings_tracking_terms_args_,
-    1, {20, 1}, 20, 20,
-};
-
-const nhgen_kernel_meta *tractor_trailer_headings_tracking_terms_meta(void)
-{
-    return &headings_tracking_terms_meta_;
-}
-
-/* ---------------------------------------------------------------------------------------
  * headings_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_headings_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -2798,7 +2565,6 @@ static const nhgen_kernel_meta *const kernel_table_[TRACTOR_TRAILER_N_KERNELS] =
     &lookahead_det_decoupling_meta_,
     &lookahead_det_factors_meta_,
     &lookahead_det_factors_D_q_meta_,
-    &lookahead_tracking_terms_meta_,
     &lookahead_linearizing_torque_meta_,
     &headings_output_meta_,
     &headings_decoupling_meta_,
@@ -2806,7 +2572,6 @@ static const nhgen_kernel_meta *const kernel_table_[TRACTOR_TRAILER_N_KERNELS] =
     &headings_det_decoupling_meta_,
     &headings_det_factors_meta_,
     &headings_det_factors_D_q_meta_,
-    &headings_tracking_terms_meta_,
     &headings_linearizing_torque_meta_,
 };
 
@@ -2842,43 +2607,44 @@ const nhgen_model_meta *tractor_trailer_model_meta(void)
 
 /* ---------------------------------------------------------------------------------------
  * Fixed-step RK4 of the plant x = [q, eta], x' = forward_dynamics(q, eta, tau, p), with
- * tau held over each step; same operation order as runtime/integrate.py:rk4_step. rk4_one
- * advances one state, rk4_block an entry-major block of NHGEN_LANES states.
+ * tau held over each step; same operation order as runtime/integrate.py:rk4_step. One
+ * definition (the macro rk4) for rk4_one, one state, and rk4_block, an entry-major block of
+ * NHGEN_LANES states.
  * ------------------------------------------------------------------------------------- */
 static void rk4_one(double *restrict x, const double *restrict tau,
                     const double *restrict p, const double h)
 {
-    double k1[TRACTOR_TRAILER_NX], k2[TRACTOR_TRAILER_NX], k3[TRACTOR_TRAILER_NX], k4[TRACTOR_TRAILER_NX], xt[TRACTOR_TRAILER_NX];
-    one_forward_dynamics(x, x + TRACTOR_TRAILER_NQ, tau, p, k1);
-    for (ptrdiff_t i = 0; i < TRACTOR_TRAILER_NX; ++i)
+    enum { NX = TRACTOR_TRAILER_NX * 1, Q = TRACTOR_TRAILER_NQ * 1 };
+    double k1[NX], k2[NX], k3[NX], k4[NX], xt[NX];
+    one_forward_dynamics(x, x + Q, tau, p, k1);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k1[i];
-    one_forward_dynamics(xt, xt + TRACTOR_TRAILER_NQ, tau, p, k2);
-    for (ptrdiff_t i = 0; i < TRACTOR_TRAILER_NX; ++i)
+    one_forward_dynamics(xt, xt + Q, tau, p, k2);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k2[i];
-    one_forward_dynamics(xt, xt + TRACTOR_TRAILER_NQ, tau, p, k3);
-    for (ptrdiff_t i = 0; i < TRACTOR_TRAILER_NX; ++i)
+    one_forward_dynamics(xt, xt + Q, tau, p, k3);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + h * k3[i];
-    one_forward_dynamics(xt, xt + TRACTOR_TRAILER_NQ, tau, p, k4);
-    for (ptrdiff_t i = 0; i < TRACTOR_TRAILER_NX; ++i)
+    one_forward_dynamics(xt, xt + Q, tau, p, k4);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         x[i] = x[i] + (h / 6.0) * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
 }
 
-/* the same on an entry-major block of NHGEN_LANES states */
 static void rk4_block(double *restrict x, const double *restrict tau,
-                      const double *restrict p, const double h)
+                    const double *restrict p, const double h)
 {
-    enum { L = NHGEN_LANES, NX = TRACTOR_TRAILER_NX * NHGEN_LANES };
+    enum { NX = TRACTOR_TRAILER_NX * NHGEN_LANES, Q = TRACTOR_TRAILER_NQ * NHGEN_LANES };
     double k1[NX], k2[NX], k3[NX], k4[NX], xt[NX];
-    block_forward_dynamics(x, x + TRACTOR_TRAILER_NQ * L, tau, p, k1);
+    block_forward_dynamics(x, x + Q, tau, p, k1);
     for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k1[i];
-    block_forward_dynamics(xt, xt + TRACTOR_TRAILER_NQ * L, tau, p, k2);
+    block_forward_dynamics(xt, xt + Q, tau, p, k2);
     for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k2[i];
-    block_forward_dynamics(xt, xt + TRACTOR_TRAILER_NQ * L, tau, p, k3);
+    block_forward_dynamics(xt, xt + Q, tau, p, k3);
     for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + h * k3[i];
-    block_forward_dynamics(xt, xt + TRACTOR_TRAILER_NQ * L, tau, p, k4);
+    block_forward_dynamics(xt, xt + Q, tau, p, k4);
     for (ptrdiff_t i = 0; i < NX; ++i)
         x[i] = x[i] + (h / 6.0) * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
 }
@@ -2945,148 +2711,4 @@ void tractor_trailer_rk4_forward_dynamics_batch(size_t n, const double *restrict
             for (size_t j = 0; j < TRACTOR_TRAILER_NX; ++j)
                 x_final[(i0 + l) * TRACTOR_TRAILER_NX + j] = b_x[j * NHGEN_LANES + l];
     }
-}
-
-/* ---------------------------------------------------------------------------------------
- * Closed-loop tracking of the lookahead outputs over nsteps control periods of length dt.
- * At each control instant: y = lookahead_output(q, eta, c, pc); v = -G (y - yref);
- * tau = lookahead_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
- * forward_dynamics(q, eta, tau, pp). Row k of rec (width TRACTOR_TRAILER_LOOKAHEAD_TRACK_WIDTH) is
- * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
- * ------------------------------------------------------------------------------------- */
-size_t tractor_trailer_lookahead_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status)
-{
-    enum { NY = TRACTOR_TRAILER_LOOKAHEAD_NY, NK = TRACTOR_TRAILER_LOOKAHEAD_NK };
-    double x[TRACTOR_TRAILER_NX], y[NY], v[NK], tau[TRACTOR_TRAILER_NTAU], phi[NK * NK], det = 0.0;
-    double det_prev = 0.0;
-    const double h = dt / (double)substeps;
-    (void)c;
-    for (ptrdiff_t j = 0; j < TRACTOR_TRAILER_NX; ++j)
-        x[j] = x0[j];
-    int st = TRACTOR_TRAILER_TRACK_OK;
-    size_t rows = nsteps;
-    for (size_t k = 0; k < nsteps; ++k) {
-        double *row = rec + (ptrdiff_t)k * TRACTOR_TRAILER_LOOKAHEAD_TRACK_WIDTH;
-        one_lookahead_output(x, x + TRACTOR_TRAILER_NQ, pc, y);
-        for (ptrdiff_t i = 0; i < NK; ++i) {
-            double acc = 0.0;
-            for (ptrdiff_t j = 0; j < NY; ++j)
-                acc += gain[i * NY + j] * (y[j] - yref[j]);
-            v[i] = -acc;
-        }
-        one_lookahead_linearizing_torque(x, x + TRACTOR_TRAILER_NQ, v, pc, tau);
-        one_lookahead_decoupling(x, x + TRACTOR_TRAILER_NQ, pc, phi);
-        one_lookahead_det_decoupling(x, x + TRACTOR_TRAILER_NQ, pc, &det);
-        for (ptrdiff_t j = 0; j < TRACTOR_TRAILER_NX; ++j)
-            row[j] = x[j];
-        for (ptrdiff_t j = 0; j < TRACTOR_TRAILER_NTAU; ++j)
-            row[TRACTOR_TRAILER_NX + j] = tau[j];
-        for (ptrdiff_t j = 0; j < NY; ++j)
-            row[TRACTOR_TRAILER_NX + TRACTOR_TRAILER_NTAU + j] = y[j];
-        for (ptrdiff_t j = 0; j < NK; ++j)
-            row[TRACTOR_TRAILER_NX + TRACTOR_TRAILER_NTAU + NY + j] = v[j];
-        row[TRACTOR_TRAILER_NX + TRACTOR_TRAILER_NTAU + NY + NK] = det;
-        for (ptrdiff_t j = 0; j < NK * NK; ++j)
-            row[TRACTOR_TRAILER_NX + TRACTOR_TRAILER_NTAU + NY + NK + 1 + j] = phi[j];
-        if (!(det - det == 0.0) || det == 0.0)
-            st = TRACTOR_TRAILER_TRACK_SINGULAR;
-        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
-            st = TRACTOR_TRAILER_TRACK_SIGN_CHANGE;
-        for (ptrdiff_t j = 0; j < TRACTOR_TRAILER_NTAU; ++j)
-            if (st == TRACTOR_TRAILER_TRACK_OK && !(fabs(tau[j]) <= tau_max))
-                st = TRACTOR_TRAILER_TRACK_TORQUE;
-        if (st != TRACTOR_TRAILER_TRACK_OK) {
-            rows = k + 1;
-            break;
-        }
-        det_prev = det;
-        for (size_t s = 0; s < substeps; ++s)
-            rk4_one(x, tau, pp, h);
-        if (!all_finite(x, TRACTOR_TRAILER_NX)) {
-            st = TRACTOR_TRAILER_TRACK_NONFINITE;
-            rows = k + 1;
-            break;
-        }
-    }
-    for (ptrdiff_t j = 0; j < TRACTOR_TRAILER_NX; ++j)
-        x_final[j] = x[j];
-    *status = st;
-    return rows;
-}
-
-/* ---------------------------------------------------------------------------------------
- * Closed-loop tracking of the headings outputs over nsteps control periods of length dt.
- * At each control instant: y = headings_output(q, eta, c, pc); v = -G (y - yref);
- * tau = headings_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
- * forward_dynamics(q, eta, tau, pp). Row k of rec (width TRACTOR_TRAILER_HEADINGS_TRACK_WIDTH) is
- * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
- * ------------------------------------------------------------------------------------- */
-size_t tractor_trailer_headings_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status)
-{
-    enum { NY = TRACTOR_TRAILER_HEADINGS_NY, NK = TRACTOR_TRAILER_HEADINGS_NK };
-    double x[TRACTOR_TRAILER_NX], y[NY], v[NK], tau[TRACTOR_TRAILER_NTAU], phi[NK * NK], det = 0.0;
-    double det_prev = 0.0;
-    const double h = dt / (double)substeps;
-    (void)c;
-    for (ptrdiff_t j = 0; j < TRACTOR_TRAILER_NX; ++j)
-        x[j] = x0[j];
-    int st = TRACTOR_TRAILER_TRACK_OK;
-    size_t rows = nsteps;
-    for (size_t k = 0; k < nsteps; ++k) {
-        double *row = rec + (ptrdiff_t)k * TRACTOR_TRAILER_HEADINGS_TRACK_WIDTH;
-        one_headings_output(x, x + TRACTOR_TRAILER_NQ, pc, y);
-        for (ptrdiff_t i = 0; i < NK; ++i) {
-            double acc = 0.0;
-            for (ptrdiff_t j = 0; j < NY; ++j)
-                acc += gain[i * NY + j] * (y[j] - yref[j]);
-            v[i] = -acc;
-        }
-        one_headings_linearizing_torque(x, x + TRACTOR_TRAILER_NQ, v, pc, tau);
-        one_headings_decoupling(x, x + TRACTOR_TRAILER_NQ, pc, phi);
-        one_headings_det_decoupling(x, x + TRACTOR_TRAILER_NQ, pc, &det);
-        for (ptrdiff_t j = 0; j < TRACTOR_TRAILER_NX; ++j)
-            row[j] = x[j];
-        for (ptrdiff_t j = 0; j < TRACTOR_TRAILER_NTAU; ++j)
-            row[TRACTOR_TRAILER_NX + j] = tau[j];
-        for (ptrdiff_t j = 0; j < NY; ++j)
-            row[TRACTOR_TRAILER_NX + TRACTOR_TRAILER_NTAU + j] = y[j];
-        for (ptrdiff_t j = 0; j < NK; ++j)
-            row[TRACTOR_TRAILER_NX + TRACTOR_TRAILER_NTAU + NY + j] = v[j];
-        row[TRACTOR_TRAILER_NX + TRACTOR_TRAILER_NTAU + NY + NK] = det;
-        for (ptrdiff_t j = 0; j < NK * NK; ++j)
-            row[TRACTOR_TRAILER_NX + TRACTOR_TRAILER_NTAU + NY + NK + 1 + j] = phi[j];
-        if (!(det - det == 0.0) || det == 0.0)
-            st = TRACTOR_TRAILER_TRACK_SINGULAR;
-        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
-            st = TRACTOR_TRAILER_TRACK_SIGN_CHANGE;
-        for (ptrdiff_t j = 0; j < TRACTOR_TRAILER_NTAU; ++j)
-            if (st == TRACTOR_TRAILER_TRACK_OK && !(fabs(tau[j]) <= tau_max))
-                st = TRACTOR_TRAILER_TRACK_TORQUE;
-        if (st != TRACTOR_TRAILER_TRACK_OK) {
-            rows = k + 1;
-            break;
-        }
-        det_prev = det;
-        for (size_t s = 0; s < substeps; ++s)
-            rk4_one(x, tau, pp, h);
-        if (!all_finite(x, TRACTOR_TRAILER_NX)) {
-            st = TRACTOR_TRAILER_TRACK_NONFINITE;
-            rows = k + 1;
-            break;
-        }
-    }
-    for (ptrdiff_t j = 0; j < TRACTOR_TRAILER_NX; ++j)
-        x_final[j] = x[j];
-    *status = st;
-    return rows;
 }

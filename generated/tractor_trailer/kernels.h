@@ -2,8 +2,8 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d9bb246e05affd176a9bc9706dfbbc2977cc13b5940b1ac77c10f881cc45371d
-// content:  sha256:7a3e33032b5c84849765fd79ee7b6ba104fa36b2782f1623b20294871259f9fe
+// inputs:   sha256:781313e67cc07cdefd6bd63ca13b12bf860cce62ea89e63fcd0a29f44978cdcb
+// content:  sha256:ac161a7ff60804e53232cb3fb2b3fc3e97fc67f509e346500b76aaaa0104611b
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -17,8 +17,7 @@
  *     <model>_<kernel>_batch(n, arg, arg_stride, ..., out): n states, state i of an argument
  *     at arg + i * arg_stride (in doubles; 0 broadcasts one vector), out of shape
  *     (n, out_size); vectorized across states (multiversioned where GNU ifunc exists).
- *   - tractor_trailer_rk4_forward_dynamics*: fixed-step RK4 of x = [q, eta] with tau held per step;
- *     tractor_trailer_<family>_rk4_track: the closed-loop output-tracking stepper of each family.
+ *   - tractor_trailer_rk4_forward_dynamics*: fixed-step RK4 of x = [q, eta] with tau held per step.
  */
 #ifndef NHGEN_TRACTOR_TRAILER_KERNELS_H
 #define NHGEN_TRACTOR_TRAILER_KERNELS_H
@@ -38,20 +37,7 @@ extern "C" {
 #define TRACTOR_TRAILER_NTAU 2
 #define TRACTOR_TRAILER_NP 8
 #define TRACTOR_TRAILER_NX (TRACTOR_TRAILER_NQ + TRACTOR_TRAILER_NETA)
-#define TRACTOR_TRAILER_N_KERNELS 27
-#define TRACTOR_TRAILER_LOOKAHEAD_NY 4
-#define TRACTOR_TRAILER_LOOKAHEAD_NK 2
-#define TRACTOR_TRAILER_LOOKAHEAD_TRACK_WIDTH (TRACTOR_TRAILER_NX + TRACTOR_TRAILER_NTAU + TRACTOR_TRAILER_LOOKAHEAD_NY + TRACTOR_TRAILER_LOOKAHEAD_NK + 1 + TRACTOR_TRAILER_LOOKAHEAD_NK * TRACTOR_TRAILER_LOOKAHEAD_NK)
-#define TRACTOR_TRAILER_HEADINGS_NY 4
-#define TRACTOR_TRAILER_HEADINGS_NK 2
-#define TRACTOR_TRAILER_HEADINGS_TRACK_WIDTH (TRACTOR_TRAILER_NX + TRACTOR_TRAILER_NTAU + TRACTOR_TRAILER_HEADINGS_NY + TRACTOR_TRAILER_HEADINGS_NK + 1 + TRACTOR_TRAILER_HEADINGS_NK * TRACTOR_TRAILER_HEADINGS_NK)
-
-/* Why a tracking run stopped (the `status` of <model>_<family>_rk4_track). */
-#define TRACTOR_TRAILER_TRACK_OK 0
-#define TRACTOR_TRAILER_TRACK_SINGULAR 1
-#define TRACTOR_TRAILER_TRACK_SIGN_CHANGE 2
-#define TRACTOR_TRAILER_TRACK_TORQUE 3
-#define TRACTOR_TRAILER_TRACK_NONFINITE 4
+#define TRACTOR_TRAILER_N_KERNELS 25
 
 /* nhgen-cdef-begin: the declarations below are also the cffi cdef (no preprocessor lines
    between the markers other than the include guards of the shared types). */
@@ -90,7 +76,7 @@ typedef struct nhgen_model_meta {
 #endif
 
 const nhgen_model_meta *tractor_trailer_model_meta(void);
-/* Kernel i (0 <= i < TRACTOR_TRAILER_N_KERNELS) in the order of manifest.json; NULL past the end. */
+/* Kernel i (0 <= i < TRACTOR_TRAILER_N_KERNELS) in the order of KERNELS in kernels.py; NULL past the end. */
 const nhgen_kernel_meta *tractor_trailer_kernel_meta(size_t i);
 
 /* mass matrix M(q). Args: q[4], p[8]; out[16] (4 x 4, row-major). */
@@ -195,12 +181,6 @@ void tractor_trailer_lookahead_det_factors_D_q_packed(const double *restrict in,
 void tractor_trailer_lookahead_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *tractor_trailer_lookahead_det_factors_D_q_meta(void);
 
-/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead). Args: q[4], eta[2], p[8]; out[15]. */
-void tractor_trailer_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
-void tractor_trailer_lookahead_tracking_terms_packed(const double *restrict in, double *restrict out);
-void tractor_trailer_lookahead_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *tractor_trailer_lookahead_tracking_terms_meta(void);
-
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead). Args: q[4], eta[2], v[2], p[8]; out[2]. */
 void tractor_trailer_lookahead_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
 void tractor_trailer_lookahead_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -243,12 +223,6 @@ void tractor_trailer_headings_det_factors_D_q_packed(const double *restrict in, 
 void tractor_trailer_headings_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *tractor_trailer_headings_det_factors_D_q_meta(void);
 
-/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (headings). Args: q[4], eta[2], p[8]; out[20]. */
-void tractor_trailer_headings_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
-void tractor_trailer_headings_tracking_terms_packed(const double *restrict in, double *restrict out);
-void tractor_trailer_headings_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *tractor_trailer_headings_tracking_terms_meta(void);
-
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings). Args: q[4], eta[2], v[2], p[8]; out[2]. */
 void tractor_trailer_headings_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
 void tractor_trailer_headings_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -271,28 +245,6 @@ void tractor_trailer_rk4_forward_dynamics_batch(size_t n, const double *restrict
                                        ptrdiff_t tau_step_stride, const double *restrict p,
                                        ptrdiff_t p_stride, double dt, size_t nsteps,
                                        double *restrict x_final, double *restrict traj);
-/* Closed-loop tracking of the lookahead outputs (see kernels.c): gain G (TRACTOR_TRAILER_LOOKAHEAD_NK x
-   TRACTOR_TRAILER_LOOKAHEAD_NY, row-major), yref (TRACTOR_TRAILER_LOOKAHEAD_NY), controller parameters pc, plant
-   parameters pp; rec (nsteps, TRACTOR_TRAILER_LOOKAHEAD_TRACK_WIDTH); returns the rows written and sets
-   *status (TRACTOR_TRAILER_TRACK_*); x_final is the state at the last row's instant (or after the
-   horizon). */
-size_t tractor_trailer_lookahead_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status);
-/* Closed-loop tracking of the headings outputs (see kernels.c): gain G (TRACTOR_TRAILER_HEADINGS_NK x
-   TRACTOR_TRAILER_HEADINGS_NY, row-major), yref (TRACTOR_TRAILER_HEADINGS_NY), controller parameters pc, plant
-   parameters pp; rec (nsteps, TRACTOR_TRAILER_HEADINGS_TRACK_WIDTH); returns the rows written and sets
-   *status (TRACTOR_TRAILER_TRACK_*); x_final is the state at the last row's instant (or after the
-   horizon). */
-size_t tractor_trailer_headings_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status);
 /* nhgen-cdef-end */
 
 #ifdef __cplusplus

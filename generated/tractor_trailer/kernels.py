@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d9bb246e05affd176a9bc9706dfbbc2977cc13b5940b1ac77c10f881cc45371d
-# content:  sha256:fbc129ed5afae3b5282825e6e4bf5f86738504e267a519f9a1eb7d25dd1593a1
+# inputs:   sha256:781313e67cc07cdefd6bd63ca13b12bf860cce62ea89e63fcd0a29f44978cdcb
+# content:  sha256:3ea4b0ab6c555aa8bcdd58da286060f6cb3014e1a9eee053067de4644bd244f5
 """Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -83,7 +83,6 @@ KERNELS = {
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 0},
     "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [1], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set", "ops": 0},
     "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [1, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q", "ops": 0},
-    "lookahead_tracking_terms": {"args": ["q", "eta", "p"], "shape": [15], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)", "entries": ["xL", "yL", "xL_dot", "yL_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta0", "dfactor1_dtheta1"], "ops": 22},
     "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 62},
     "headings_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "trailer and tractor headings: outputs and derivatives below r", "entries": ["theta1", "theta0", "theta1_dot", "theta0_dot"], "ops": 4},
     "headings_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (headings)", "ops": 3},
@@ -91,7 +90,6 @@ KERNELS = {
     "headings_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (headings)", "ops": 3},
     "headings_det_factors": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "factors of det Phi (headings), ordered as the manifest\u0027s singular_set", "ops": 2},
     "headings_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [2, 4], "meaning": "Jacobian of the det Phi factors (headings) with respect to q", "ops": 3},
-    "headings_tracking_terms": {"args": ["q", "eta", "p"], "shape": [20], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (headings)", "entries": ["theta1", "theta0", "theta1_dot", "theta0_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta0", "dfactor1_dtheta1", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta0", "dfactor2_dtheta1"], "ops": 20},
     "headings_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (headings)", "ops": 57},
 }
 
@@ -863,65 +861,6 @@ def lookahead_det_factors_D_q(q, eta, p):
     return _out
 
 
-def _lookahead_tracking_terms_single(_q, _eta, _p):
-    """lookahead_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta0, _, = _q
-    v, w, = _eta
-    _, _, _, _, _, _, _, L, = _p
-    _tmp0 = math.cos(theta0)
-    _tmp1 = L*_tmp0
-    _tmp2 = math.sin(theta0)
-    _tmp3 = L*_tmp2
-    _tmp4 = _tmp2*v
-    _tmp5 = w**2
-    _out = [_tmp1 + x0, _tmp3 + y0, _tmp0*v - _tmp3*w, _tmp1*w + _tmp4, _tmp0, -_tmp3, _tmp2, _tmp1, -_tmp1*_tmp5 - _tmp4*w, _tmp0*v*w - _tmp3*_tmp5, L, 0, 0, 0, 0, ]
-    return _out
-
-
-def lookahead_tracking_terms(q, eta, p):
-    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead).
-
-    Returns shape (..., 15).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _lookahead_tracking_terms_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x0, y0, theta0, _, = _split(_q)
-    v, w, = _split(_eta)
-    _, _, _, _, _, _, _, L, = _split(_p)
-    # Intermediate terms (6)
-    _tmp0 = np.cos(theta0)
-    _tmp1 = L*_tmp0
-    _tmp2 = np.sin(theta0)
-    _tmp3 = L*_tmp2
-    _tmp4 = _tmp2*v
-    _tmp5 = w**2
-    # Outputs
-    _out = np.zeros(_batch + (15,))
-    _out[..., 0] = _tmp1 + x0
-    _out[..., 1] = _tmp3 + y0
-    _out[..., 2] = _tmp0*v - _tmp3*w
-    _out[..., 3] = _tmp1*w + _tmp4
-    _out[..., 4] = _tmp0
-    _out[..., 5] = -_tmp3
-    _out[..., 6] = _tmp2
-    _out[..., 7] = _tmp1
-    _out[..., 8] = -_tmp1*_tmp5 - _tmp4*w
-    _out[..., 9] = _tmp0*v*w - _tmp3*_tmp5
-    _out[..., 10] = L
-    # Total ops: 22
-    return _out
-
-
 def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     """lookahead_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
     _, _, theta0, theta1, = _q
@@ -1243,63 +1182,6 @@ def headings_det_factors_D_q(q, eta, p):
     _out[..., 0, 2] = _tmp0
     _out[..., 0, 3] = -_tmp0
     # Total ops: 3
-    return _out
-
-
-def _headings_tracking_terms_single(_q, _eta, _p):
-    """headings_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta0, theta1, = _q
-    v, w, = _eta
-    _, _, _, _, _, d1, _, _, = _p
-    _tmp0 = 1/d1
-    _tmp1 = theta0 - theta1
-    _tmp2 = math.sin(_tmp1)
-    _tmp3 = _tmp0*_tmp2
-    _tmp4 = math.cos(_tmp1)
-    _out = [theta1, theta0, _tmp3*v, w, _tmp3, 0, 0, 1, _tmp0*_tmp4*v*w - 1/2*v**2*math.sin(2*theta0 - 2*theta1)/d1**2, 0, _tmp2, d1, 0, 0, _tmp4, -_tmp4, 0, 0, 0, 0, ]
-    return _out
-
-
-def headings_tracking_terms(q, eta, p):
-    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (headings).
-
-    Returns shape (..., 20).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _headings_tracking_terms_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta0, theta1, = _split(_q)
-    v, w, = _split(_eta)
-    _, _, _, _, _, d1, _, _, = _split(_p)
-    # Intermediate terms (5)
-    _tmp0 = 1/d1
-    _tmp1 = theta0 - theta1
-    _tmp2 = np.sin(_tmp1)
-    _tmp3 = _tmp0*_tmp2
-    _tmp4 = np.cos(_tmp1)
-    # Outputs
-    _out = np.zeros(_batch + (20,))
-    _out[..., 0] = theta1
-    _out[..., 1] = theta0
-    _out[..., 2] = _tmp3*v
-    _out[..., 3] = w
-    _out[..., 4] = _tmp3
-    _out[..., 7] = 1
-    _out[..., 8] = _tmp0*_tmp4*v*w - 1/2*v**2*np.sin(2*theta0 - 2*theta1)/d1**2
-    _out[..., 10] = _tmp2
-    _out[..., 11] = d1
-    _out[..., 14] = _tmp4
-    _out[..., 15] = -_tmp4
-    # Total ops: 20
     return _out
 
 

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:96956078c6b724c09f361be7c573d394b3a68274364ac4b2293639425ccfb347
-// content:  sha256:7231a913c7afa20e8bf6d5f4b7f6950ab19e3c38ffe5b926e58a05fb7348e3ab
+// inputs:   sha256:3b13b1ef9d05fc820208a4612e9ad61ba7ab8710999ed264de0429134bd4b320
+// content:  sha256:3aa065575c7c3c50064b8981ccf306b2acacae78a1cdca1ecd4353f307892597
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -1263,6 +1263,306 @@ const nhgen_kernel_meta *wmr_linearizing_torque_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * observables: the model's observables and points (manifest observables), one flat vector
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_observables(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (5) */
+    const double _tmp0 = (1.0/2.0)*r;
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = _tmp2*b;
+    const double _tmp4 = _tmp1*b;
+    /* Outputs */
+    double _blk_out[14] = {0.0};
+    _blk_out[0] = phi;
+    _blk_out[1] = _tmp0*(theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp0*(-theta_l_dot + theta_r_dot)/b;
+    _blk_out[3] = r;
+    _blk_out[4] = b;
+    _blk_out[5] = L;
+    _blk_out[6] = x0;
+    _blk_out[7] = y0;
+    _blk_out[8] = L*_tmp1 + x0;
+    _blk_out[9] = L*_tmp2 + y0;
+    _blk_out[10] = _tmp3 + x0;
+    _blk_out[11] = -_tmp4 + y0;
+    _blk_out[12] = -_tmp3 + x0;
+    _blk_out[13] = _tmp4 + y0;
+    /* Total ops: 18 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_observables(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_observables(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_observables(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_observables(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_observables(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_observables(q, eta, p, out);
+}
+
+void wmr_observables_packed(const double *restrict in, double *restrict out)
+{
+    one_observables(in + 0, in + 4, in + 6, out);
+}
+
+void wmr_observables_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[14 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_observables(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 14; ++j)
+                out[(i0 + l) * 14 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta observables_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta observables_meta_ = {
+    "observables", "the model's observables and points (manifest observables), one flat vector", 3, observables_args_,
+    1, {14, 1}, 14, 18,
+};
+
+const nhgen_kernel_meta *wmr_observables_meta(void)
+{
+    return &observables_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * state_from_pose: [q; eta] of a planar pose and speed
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_state_from_pose(const double *_pose, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double pose_x = _pose[0 * _ld];
+    const double pose_y = _pose[1 * _ld];
+    const double pose_heading = _pose[2 * _ld];
+    const double pose_speed = _pose[3 * _ld];
+    const double pose_yaw_rate = _pose[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    /* Intermediate terms (4) */
+    const double _tmp0 = (1.0/r);
+    const double _tmp1 = _tmp0*b;
+    const double _tmp2 = _tmp1*pose_heading;
+    const double _tmp3 = _tmp1*pose_yaw_rate;
+    /* Outputs */
+    double _blk_out[6] = {0.0};
+    _blk_out[0] = pose_x;
+    _blk_out[1] = pose_y;
+    _blk_out[2] = _tmp2;
+    _blk_out[3] = -_tmp2;
+    _blk_out[4] = _tmp0*pose_speed + _tmp3;
+    _blk_out[5] = _tmp0*pose_speed - _tmp3;
+    /* Total ops: 9 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_state_from_pose(const double *restrict pose, const double *restrict p, double *restrict out)
+{
+    eval_state_from_pose(pose, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_state_from_pose(const double *restrict pose, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_state_from_pose(pose + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_state_from_pose(const double *restrict pose, const double *restrict p, double *restrict out)
+{
+    one_state_from_pose(pose, p, out);
+}
+
+void wmr_state_from_pose_packed(const double *restrict in, double *restrict out)
+{
+    one_state_from_pose(in + 0, in + 5, out);
+}
+
+void wmr_state_from_pose_batch(size_t n, const double *restrict pose, ptrdiff_t pose_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_pose[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[6 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_pose[j * NHGEN_LANES + (ptrdiff_t)l] = pose[i * pose_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_state_from_pose(b_pose, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 6; ++j)
+                out[(i0 + l) * 6 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta state_from_pose_args_[] = {
+    {"pose", 5, "pose_x,pose_y,pose_heading,pose_speed,pose_yaw_rate", "planar pose and speed: x, y, heading, forward speed, yaw rate"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta state_from_pose_meta_ = {
+    "state_from_pose", "[q; eta] of a planar pose and speed", 2, state_from_pose_args_,
+    1, {6, 1}, 6, 9,
+};
+
+const nhgen_kernel_meta *wmr_state_from_pose_meta(void)
+{
+    return &state_from_pose_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * heading_turn: dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_heading_turn(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)_q;
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    /* Intermediate terms (1) */
+    const double _tmp0 = b/r;
+    /* Outputs */
+    double _blk_out[4] = {0.0};
+    _blk_out[2] = _tmp0;
+    _blk_out[3] = -_tmp0;
+    /* Total ops: 2 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_heading_turn(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_heading_turn(q, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_heading_turn(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_heading_turn(q + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_heading_turn(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_heading_turn(q, p, out);
+}
+
+void wmr_heading_turn_packed(const double *restrict in, double *restrict out)
+{
+    one_heading_turn(in + 0, in + 4, out);
+}
+
+void wmr_heading_turn_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[4 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_heading_turn(b_q, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 4; ++j)
+                out[(i0 + l) * 4 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta heading_turn_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta heading_turn_meta_ = {
+    "heading_turn", "dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading", 2, heading_turn_args_,
+    1, {4, 1}, 4, 2,
+};
+
+const nhgen_kernel_meta *wmr_heading_turn_meta(void)
+{
+    return &heading_turn_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * lookahead_output: the look-ahead point, L ahead of the axle centre: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_lookahead_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -1830,9 +2130,9 @@ const nhgen_kernel_meta *wmr_lookahead_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * lookahead_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)
+ * lookahead_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_tracking_terms(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_lookahead_terms(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
     const double x0 = _q[0 * _ld];
@@ -1910,30 +2210,30 @@ NHGEN_INLINE void eval_lookahead_tracking_terms(const double *_q, const double *
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+static void one_lookahead_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    eval_lookahead_tracking_terms(q, eta, p, out, 1);
+    eval_lookahead_terms(q, eta, p, out, 1);
 }
 
 /* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
 NHGEN_CLONES
-static void block_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+static void block_lookahead_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
     for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_lookahead_tracking_terms(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+        eval_lookahead_terms(q + l, eta + l, p + l, out + l, NHGEN_LANES);
 }
 
-void wmr_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+void wmr_lookahead_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
 {
-    one_lookahead_tracking_terms(q, eta, p, out);
+    one_lookahead_terms(q, eta, p, out);
 }
 
-void wmr_lookahead_tracking_terms_packed(const double *restrict in, double *restrict out)
+void wmr_lookahead_terms_packed(const double *restrict in, double *restrict out)
 {
-    one_lookahead_tracking_terms(in + 0, in + 4, in + 6, out);
+    one_lookahead_terms(in + 0, in + 4, in + 6, out);
 }
 
-void wmr_lookahead_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+void wmr_lookahead_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
     double b_eta[2 * NHGEN_LANES];
@@ -1951,27 +2251,27 @@ void wmr_lookahead_tracking_terms_batch(size_t n, const double *restrict q, ptrd
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        block_lookahead_tracking_terms(b_q, b_eta, b_p, b_out);
+        block_lookahead_terms(b_q, b_eta, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 25; ++j)
                 out[(i0 + l) * 25 + j] = b_out[j * NHGEN_LANES + l];
     }
 }
 
-static const nhgen_arg_meta lookahead_tracking_terms_args_[] = {
+static const nhgen_arg_meta lookahead_terms_args_[] = {
     {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
     {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
     {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
 };
 
-static const nhgen_kernel_meta lookahead_tracking_terms_meta_ = {
-    "lookahead_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)", 3, lookahead_tracking_terms_args_,
+static const nhgen_kernel_meta lookahead_terms_meta_ = {
+    "lookahead_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 3, lookahead_terms_args_,
     1, {25, 1}, 25, 50,
 };
 
-const nhgen_kernel_meta *wmr_lookahead_tracking_terms_meta(void)
+const nhgen_kernel_meta *wmr_lookahead_terms_meta(void)
 {
-    return &lookahead_tracking_terms_meta_;
+    return &lookahead_terms_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -2839,9 +3139,9 @@ const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * circle_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)
+ * circle_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_tracking_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
     const double x0 = _q[0 * _ld];
@@ -2969,30 +3269,30 @@ NHGEN_INLINE void eval_circle_tracking_terms(const double *_q, const double *_et
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_circle_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+static void one_circle_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_circle_tracking_terms(q, eta, c, p, out, 1);
+    eval_circle_terms(q, eta, c, p, out, 1);
 }
 
 /* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
 NHGEN_CLONES
-static void block_circle_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+static void block_circle_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_circle_tracking_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+        eval_circle_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-void wmr_circle_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+void wmr_circle_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    one_circle_tracking_terms(q, eta, c, p, out);
+    one_circle_terms(q, eta, c, p, out);
 }
 
-void wmr_circle_tracking_terms_packed(const double *restrict in, double *restrict out)
+void wmr_circle_terms_packed(const double *restrict in, double *restrict out)
 {
-    one_circle_tracking_terms(in + 0, in + 4, in + 6, in + 9, out);
+    one_circle_terms(in + 0, in + 4, in + 6, in + 9, out);
 }
 
-void wmr_circle_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+void wmr_circle_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
     double b_eta[2 * NHGEN_LANES];
@@ -3013,28 +3313,28 @@ void wmr_circle_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        block_circle_tracking_terms(b_q, b_eta, b_c, b_p, b_out);
+        block_circle_terms(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 34; ++j)
                 out[(i0 + l) * 34 + j] = b_out[j * NHGEN_LANES + l];
     }
 }
 
-static const nhgen_arg_meta circle_tracking_terms_args_[] = {
+static const nhgen_arg_meta circle_terms_args_[] = {
     {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
     {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
     {"c", 3, "xf,yf,R", "constants of the circle outputs"},
     {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
 };
 
-static const nhgen_kernel_meta circle_tracking_terms_meta_ = {
-    "circle_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)", 4, circle_tracking_terms_args_,
+static const nhgen_kernel_meta circle_terms_meta_ = {
+    "circle_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 4, circle_terms_args_,
     1, {34, 1}, 34, 209,
 };
 
-const nhgen_kernel_meta *wmr_circle_tracking_terms_meta(void)
+const nhgen_kernel_meta *wmr_circle_terms_meta(void)
 {
-    return &circle_tracking_terms_meta_;
+    return &circle_terms_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -3858,9 +4158,9 @@ const nhgen_kernel_meta *wmr_line_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * line_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)
+ * line_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_tracking_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
     const double x0 = _q[0 * _ld];
@@ -3954,30 +4254,30 @@ NHGEN_INLINE void eval_line_tracking_terms(const double *_q, const double *_eta,
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_line_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+static void one_line_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_line_tracking_terms(q, eta, c, p, out, 1);
+    eval_line_terms(q, eta, c, p, out, 1);
 }
 
 /* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
 NHGEN_CLONES
-static void block_line_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+static void block_line_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_line_tracking_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+        eval_line_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-void wmr_line_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+void wmr_line_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    one_line_tracking_terms(q, eta, c, p, out);
+    one_line_terms(q, eta, c, p, out);
 }
 
-void wmr_line_tracking_terms_packed(const double *restrict in, double *restrict out)
+void wmr_line_terms_packed(const double *restrict in, double *restrict out)
 {
-    one_line_tracking_terms(in + 0, in + 4, in + 6, in + 9, out);
+    one_line_terms(in + 0, in + 4, in + 6, in + 9, out);
 }
 
-void wmr_line_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+void wmr_line_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
     double b_eta[2 * NHGEN_LANES];
@@ -3998,28 +4298,28 @@ void wmr_line_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        block_line_tracking_terms(b_q, b_eta, b_c, b_p, b_out);
+        block_line_terms(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 34; ++j)
                 out[(i0 + l) * 34 + j] = b_out[j * NHGEN_LANES + l];
     }
 }
 
-static const nhgen_arg_meta line_tracking_terms_args_[] = {
+static const nhgen_arg_meta line_terms_args_[] = {
     {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
     {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
     {"c", 3, "A,B,C", "constants of the line outputs"},
     {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
 };
 
-static const nhgen_kernel_meta line_tracking_terms_meta_ = {
-    "line_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)", 4, line_tracking_terms_args_,
+static const nhgen_kernel_meta line_terms_meta_ = {
+    "line_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 4, line_terms_args_,
     1, {34, 1}, 34, 76,
 };
 
-const nhgen_kernel_meta *wmr_line_tracking_terms_meta(void)
+const nhgen_kernel_meta *wmr_line_terms_meta(void)
 {
-    return &line_tracking_terms_meta_;
+    return &line_terms_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -4926,9 +5226,9 @@ const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * circle_modified_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)
+ * circle_modified_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_tracking_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_circle_modified_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
     const double x0 = _q[0 * _ld];
@@ -5061,30 +5361,30 @@ NHGEN_INLINE void eval_circle_modified_tracking_terms(const double *_q, const do
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_circle_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+static void one_circle_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_circle_modified_tracking_terms(q, eta, c, p, out, 1);
+    eval_circle_modified_terms(q, eta, c, p, out, 1);
 }
 
 /* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
 NHGEN_CLONES
-static void block_circle_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+static void block_circle_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_circle_modified_tracking_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+        eval_circle_modified_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-void wmr_circle_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+void wmr_circle_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    one_circle_modified_tracking_terms(q, eta, c, p, out);
+    one_circle_modified_terms(q, eta, c, p, out);
 }
 
-void wmr_circle_modified_tracking_terms_packed(const double *restrict in, double *restrict out)
+void wmr_circle_modified_terms_packed(const double *restrict in, double *restrict out)
 {
-    one_circle_modified_tracking_terms(in + 0, in + 4, in + 6, in + 11, out);
+    one_circle_modified_terms(in + 0, in + 4, in + 6, in + 11, out);
 }
 
-void wmr_circle_modified_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+void wmr_circle_modified_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
     double b_eta[2 * NHGEN_LANES];
@@ -5105,28 +5405,28 @@ void wmr_circle_modified_tracking_terms_batch(size_t n, const double *restrict q
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        block_circle_modified_tracking_terms(b_q, b_eta, b_c, b_p, b_out);
+        block_circle_modified_terms(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 29; ++j)
                 out[(i0 + l) * 29 + j] = b_out[j * NHGEN_LANES + l];
     }
 }
 
-static const nhgen_arg_meta circle_modified_tracking_terms_args_[] = {
+static const nhgen_arg_meta circle_modified_terms_args_[] = {
     {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
     {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
     {"c", 5, "xf,yf,R,a1,a2", "constants of the circle_modified outputs"},
     {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
 };
 
-static const nhgen_kernel_meta circle_modified_tracking_terms_meta_ = {
-    "circle_modified_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)", 4, circle_modified_tracking_terms_args_,
+static const nhgen_kernel_meta circle_modified_terms_meta_ = {
+    "circle_modified_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 4, circle_modified_terms_args_,
     1, {29, 1}, 29, 287,
 };
 
-const nhgen_kernel_meta *wmr_circle_modified_tracking_terms_meta(void)
+const nhgen_kernel_meta *wmr_circle_modified_terms_meta(void)
 {
-    return &circle_modified_tracking_terms_meta_;
+    return &circle_modified_terms_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -5969,9 +6269,9 @@ const nhgen_kernel_meta *wmr_line_modified_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * line_modified_tracking_terms: [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)
+ * line_modified_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)
  * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_tracking_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
+NHGEN_INLINE void eval_line_modified_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
     const double x0 = _q[0 * _ld];
@@ -6067,30 +6367,30 @@ NHGEN_INLINE void eval_line_modified_tracking_terms(const double *_q, const doub
 }
 
 /* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_line_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+static void one_line_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    eval_line_modified_tracking_terms(q, eta, c, p, out, 1);
+    eval_line_modified_terms(q, eta, c, p, out, 1);
 }
 
 /* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
 NHGEN_CLONES
-static void block_line_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+static void block_line_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
     for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_line_modified_tracking_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+        eval_line_modified_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
 }
 
-void wmr_line_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+void wmr_line_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
 {
-    one_line_modified_tracking_terms(q, eta, c, p, out);
+    one_line_modified_terms(q, eta, c, p, out);
 }
 
-void wmr_line_modified_tracking_terms_packed(const double *restrict in, double *restrict out)
+void wmr_line_modified_terms_packed(const double *restrict in, double *restrict out)
 {
-    one_line_modified_tracking_terms(in + 0, in + 4, in + 6, in + 11, out);
+    one_line_modified_terms(in + 0, in + 4, in + 6, in + 11, out);
 }
 
-void wmr_line_modified_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+void wmr_line_modified_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
 {
     double b_q[4 * NHGEN_LANES];
     double b_eta[2 * NHGEN_LANES];
@@ -6111,28 +6411,28 @@ void wmr_line_modified_tracking_terms_batch(size_t n, const double *restrict q, 
             for (ptrdiff_t j = 0; j < 9; ++j)
                 b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
         }
-        block_line_modified_tracking_terms(b_q, b_eta, b_c, b_p, b_out);
+        block_line_modified_terms(b_q, b_eta, b_c, b_p, b_out);
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < 29; ++j)
                 out[(i0 + l) * 29 + j] = b_out[j * NHGEN_LANES + l];
     }
 }
 
-static const nhgen_arg_meta line_modified_tracking_terms_args_[] = {
+static const nhgen_arg_meta line_modified_terms_args_[] = {
     {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
     {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
     {"c", 5, "A,B,C,a1,a2", "constants of the line_modified outputs"},
     {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
 };
 
-static const nhgen_kernel_meta line_modified_tracking_terms_meta_ = {
-    "line_modified_tracking_terms", "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)", 4, line_modified_tracking_terms_args_,
+static const nhgen_kernel_meta line_modified_terms_meta_ = {
+    "line_modified_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 4, line_modified_terms_args_,
     1, {29, 1}, 29, 126,
 };
 
-const nhgen_kernel_meta *wmr_line_modified_tracking_terms_meta(void)
+const nhgen_kernel_meta *wmr_line_modified_terms_meta(void)
 {
-    return &line_modified_tracking_terms_meta_;
+    return &line_modified_terms_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -6323,13 +6623,16 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &kinetic_energy_meta_,
     &forward_dynamics_meta_,
     &linearizing_torque_meta_,
+    &observables_meta_,
+    &state_from_pose_meta_,
+    &heading_turn_meta_,
     &lookahead_output_meta_,
     &lookahead_decoupling_meta_,
     &lookahead_drift_meta_,
     &lookahead_det_decoupling_meta_,
     &lookahead_det_factors_meta_,
     &lookahead_det_factors_D_q_meta_,
-    &lookahead_tracking_terms_meta_,
+    &lookahead_terms_meta_,
     &lookahead_linearizing_torque_meta_,
     &circle_output_meta_,
     &circle_decoupling_meta_,
@@ -6337,7 +6640,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &circle_det_decoupling_meta_,
     &circle_det_factors_meta_,
     &circle_det_factors_D_q_meta_,
-    &circle_tracking_terms_meta_,
+    &circle_terms_meta_,
     &circle_linearizing_torque_meta_,
     &line_output_meta_,
     &line_decoupling_meta_,
@@ -6345,7 +6648,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &line_det_decoupling_meta_,
     &line_det_factors_meta_,
     &line_det_factors_D_q_meta_,
-    &line_tracking_terms_meta_,
+    &line_terms_meta_,
     &line_linearizing_torque_meta_,
     &circle_modified_output_meta_,
     &circle_modified_decoupling_meta_,
@@ -6353,7 +6656,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &circle_modified_det_decoupling_meta_,
     &circle_modified_det_factors_meta_,
     &circle_modified_det_factors_D_q_meta_,
-    &circle_modified_tracking_terms_meta_,
+    &circle_modified_terms_meta_,
     &circle_modified_linearizing_torque_meta_,
     &line_modified_output_meta_,
     &line_modified_decoupling_meta_,
@@ -6361,7 +6664,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &line_modified_det_decoupling_meta_,
     &line_modified_det_factors_meta_,
     &line_modified_det_factors_D_q_meta_,
-    &line_modified_tracking_terms_meta_,
+    &line_modified_terms_meta_,
     &line_modified_linearizing_torque_meta_,
 };
 
@@ -6398,43 +6701,44 @@ const nhgen_model_meta *wmr_model_meta(void)
 
 /* ---------------------------------------------------------------------------------------
  * Fixed-step RK4 of the plant x = [q, eta], x' = forward_dynamics(q, eta, tau, p), with
- * tau held over each step; same operation order as runtime/integrate.py:rk4_step. rk4_one
- * advances one state, rk4_block an entry-major block of NHGEN_LANES states.
+ * tau held over each step; same operation order as runtime/integrate.py:rk4_step. One
+ * definition (the macro rk4) for rk4_one, one state, and rk4_block, an entry-major block of
+ * NHGEN_LANES states.
  * ------------------------------------------------------------------------------------- */
 static void rk4_one(double *restrict x, const double *restrict tau,
                     const double *restrict p, const double h)
 {
-    double k1[WMR_NX], k2[WMR_NX], k3[WMR_NX], k4[WMR_NX], xt[WMR_NX];
-    one_forward_dynamics(x, x + WMR_NQ, tau, p, k1);
-    for (ptrdiff_t i = 0; i < WMR_NX; ++i)
+    enum { NX = WMR_NX * 1, Q = WMR_NQ * 1 };
+    double k1[NX], k2[NX], k3[NX], k4[NX], xt[NX];
+    one_forward_dynamics(x, x + Q, tau, p, k1);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k1[i];
-    one_forward_dynamics(xt, xt + WMR_NQ, tau, p, k2);
-    for (ptrdiff_t i = 0; i < WMR_NX; ++i)
+    one_forward_dynamics(xt, xt + Q, tau, p, k2);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k2[i];
-    one_forward_dynamics(xt, xt + WMR_NQ, tau, p, k3);
-    for (ptrdiff_t i = 0; i < WMR_NX; ++i)
+    one_forward_dynamics(xt, xt + Q, tau, p, k3);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + h * k3[i];
-    one_forward_dynamics(xt, xt + WMR_NQ, tau, p, k4);
-    for (ptrdiff_t i = 0; i < WMR_NX; ++i)
+    one_forward_dynamics(xt, xt + Q, tau, p, k4);
+    for (ptrdiff_t i = 0; i < NX; ++i)
         x[i] = x[i] + (h / 6.0) * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
 }
 
-/* the same on an entry-major block of NHGEN_LANES states */
 static void rk4_block(double *restrict x, const double *restrict tau,
-                      const double *restrict p, const double h)
+                    const double *restrict p, const double h)
 {
-    enum { L = NHGEN_LANES, NX = WMR_NX * NHGEN_LANES };
+    enum { NX = WMR_NX * NHGEN_LANES, Q = WMR_NQ * NHGEN_LANES };
     double k1[NX], k2[NX], k3[NX], k4[NX], xt[NX];
-    block_forward_dynamics(x, x + WMR_NQ * L, tau, p, k1);
+    block_forward_dynamics(x, x + Q, tau, p, k1);
     for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k1[i];
-    block_forward_dynamics(xt, xt + WMR_NQ * L, tau, p, k2);
+    block_forward_dynamics(xt, xt + Q, tau, p, k2);
     for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + (0.5 * h) * k2[i];
-    block_forward_dynamics(xt, xt + WMR_NQ * L, tau, p, k3);
+    block_forward_dynamics(xt, xt + Q, tau, p, k3);
     for (ptrdiff_t i = 0; i < NX; ++i)
         xt[i] = x[i] + h * k3[i];
-    block_forward_dynamics(xt, xt + WMR_NQ * L, tau, p, k4);
+    block_forward_dynamics(xt, xt + Q, tau, p, k4);
     for (ptrdiff_t i = 0; i < NX; ++i)
         x[i] = x[i] + (h / 6.0) * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
 }
@@ -6501,364 +6805,4 @@ void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff
             for (size_t j = 0; j < WMR_NX; ++j)
                 x_final[(i0 + l) * WMR_NX + j] = b_x[j * NHGEN_LANES + l];
     }
-}
-
-/* ---------------------------------------------------------------------------------------
- * Closed-loop tracking of the lookahead outputs over nsteps control periods of length dt.
- * At each control instant: y = lookahead_output(q, eta, c, pc); v = -G (y - yref);
- * tau = lookahead_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
- * forward_dynamics(q, eta, tau, pp). Row k of rec (width WMR_LOOKAHEAD_TRACK_WIDTH) is
- * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
- * ------------------------------------------------------------------------------------- */
-size_t wmr_lookahead_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status)
-{
-    enum { NY = WMR_LOOKAHEAD_NY, NK = WMR_LOOKAHEAD_NK };
-    double x[WMR_NX], y[NY], v[NK], tau[WMR_NTAU], phi[NK * NK], det = 0.0;
-    double det_prev = 0.0;
-    const double h = dt / (double)substeps;
-    (void)c;
-    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-        x[j] = x0[j];
-    int st = WMR_TRACK_OK;
-    size_t rows = nsteps;
-    for (size_t k = 0; k < nsteps; ++k) {
-        double *row = rec + (ptrdiff_t)k * WMR_LOOKAHEAD_TRACK_WIDTH;
-        one_lookahead_output(x, x + WMR_NQ, pc, y);
-        for (ptrdiff_t i = 0; i < NK; ++i) {
-            double acc = 0.0;
-            for (ptrdiff_t j = 0; j < NY; ++j)
-                acc += gain[i * NY + j] * (y[j] - yref[j]);
-            v[i] = -acc;
-        }
-        one_lookahead_linearizing_torque(x, x + WMR_NQ, v, pc, tau);
-        one_lookahead_decoupling(x, x + WMR_NQ, pc, phi);
-        one_lookahead_det_decoupling(x, x + WMR_NQ, pc, &det);
-        for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-            row[j] = x[j];
-        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
-            row[WMR_NX + j] = tau[j];
-        for (ptrdiff_t j = 0; j < NY; ++j)
-            row[WMR_NX + WMR_NTAU + j] = y[j];
-        for (ptrdiff_t j = 0; j < NK; ++j)
-            row[WMR_NX + WMR_NTAU + NY + j] = v[j];
-        row[WMR_NX + WMR_NTAU + NY + NK] = det;
-        for (ptrdiff_t j = 0; j < NK * NK; ++j)
-            row[WMR_NX + WMR_NTAU + NY + NK + 1 + j] = phi[j];
-        if (!(det - det == 0.0) || det == 0.0)
-            st = WMR_TRACK_SINGULAR;
-        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
-            st = WMR_TRACK_SIGN_CHANGE;
-        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
-            if (st == WMR_TRACK_OK && !(fabs(tau[j]) <= tau_max))
-                st = WMR_TRACK_TORQUE;
-        if (st != WMR_TRACK_OK) {
-            rows = k + 1;
-            break;
-        }
-        det_prev = det;
-        for (size_t s = 0; s < substeps; ++s)
-            rk4_one(x, tau, pp, h);
-        if (!all_finite(x, WMR_NX)) {
-            st = WMR_TRACK_NONFINITE;
-            rows = k + 1;
-            break;
-        }
-    }
-    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-        x_final[j] = x[j];
-    *status = st;
-    return rows;
-}
-
-/* ---------------------------------------------------------------------------------------
- * Closed-loop tracking of the circle outputs over nsteps control periods of length dt.
- * At each control instant: y = circle_output(q, eta, c, pc); v = -G (y - yref);
- * tau = circle_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
- * forward_dynamics(q, eta, tau, pp). Row k of rec (width WMR_CIRCLE_TRACK_WIDTH) is
- * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
- * ------------------------------------------------------------------------------------- */
-size_t wmr_circle_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status)
-{
-    enum { NY = WMR_CIRCLE_NY, NK = WMR_CIRCLE_NK };
-    double x[WMR_NX], y[NY], v[NK], tau[WMR_NTAU], phi[NK * NK], det = 0.0;
-    double det_prev = 0.0;
-    const double h = dt / (double)substeps;
-    (void)c;
-    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-        x[j] = x0[j];
-    int st = WMR_TRACK_OK;
-    size_t rows = nsteps;
-    for (size_t k = 0; k < nsteps; ++k) {
-        double *row = rec + (ptrdiff_t)k * WMR_CIRCLE_TRACK_WIDTH;
-        one_circle_output(x, x + WMR_NQ, c, pc, y);
-        for (ptrdiff_t i = 0; i < NK; ++i) {
-            double acc = 0.0;
-            for (ptrdiff_t j = 0; j < NY; ++j)
-                acc += gain[i * NY + j] * (y[j] - yref[j]);
-            v[i] = -acc;
-        }
-        one_circle_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau);
-        one_circle_decoupling(x, x + WMR_NQ, c, pc, phi);
-        one_circle_det_decoupling(x, x + WMR_NQ, c, pc, &det);
-        for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-            row[j] = x[j];
-        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
-            row[WMR_NX + j] = tau[j];
-        for (ptrdiff_t j = 0; j < NY; ++j)
-            row[WMR_NX + WMR_NTAU + j] = y[j];
-        for (ptrdiff_t j = 0; j < NK; ++j)
-            row[WMR_NX + WMR_NTAU + NY + j] = v[j];
-        row[WMR_NX + WMR_NTAU + NY + NK] = det;
-        for (ptrdiff_t j = 0; j < NK * NK; ++j)
-            row[WMR_NX + WMR_NTAU + NY + NK + 1 + j] = phi[j];
-        if (!(det - det == 0.0) || det == 0.0)
-            st = WMR_TRACK_SINGULAR;
-        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
-            st = WMR_TRACK_SIGN_CHANGE;
-        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
-            if (st == WMR_TRACK_OK && !(fabs(tau[j]) <= tau_max))
-                st = WMR_TRACK_TORQUE;
-        if (st != WMR_TRACK_OK) {
-            rows = k + 1;
-            break;
-        }
-        det_prev = det;
-        for (size_t s = 0; s < substeps; ++s)
-            rk4_one(x, tau, pp, h);
-        if (!all_finite(x, WMR_NX)) {
-            st = WMR_TRACK_NONFINITE;
-            rows = k + 1;
-            break;
-        }
-    }
-    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-        x_final[j] = x[j];
-    *status = st;
-    return rows;
-}
-
-/* ---------------------------------------------------------------------------------------
- * Closed-loop tracking of the line outputs over nsteps control periods of length dt.
- * At each control instant: y = line_output(q, eta, c, pc); v = -G (y - yref);
- * tau = line_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
- * forward_dynamics(q, eta, tau, pp). Row k of rec (width WMR_LINE_TRACK_WIDTH) is
- * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
- * ------------------------------------------------------------------------------------- */
-size_t wmr_line_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status)
-{
-    enum { NY = WMR_LINE_NY, NK = WMR_LINE_NK };
-    double x[WMR_NX], y[NY], v[NK], tau[WMR_NTAU], phi[NK * NK], det = 0.0;
-    double det_prev = 0.0;
-    const double h = dt / (double)substeps;
-    (void)c;
-    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-        x[j] = x0[j];
-    int st = WMR_TRACK_OK;
-    size_t rows = nsteps;
-    for (size_t k = 0; k < nsteps; ++k) {
-        double *row = rec + (ptrdiff_t)k * WMR_LINE_TRACK_WIDTH;
-        one_line_output(x, x + WMR_NQ, c, pc, y);
-        for (ptrdiff_t i = 0; i < NK; ++i) {
-            double acc = 0.0;
-            for (ptrdiff_t j = 0; j < NY; ++j)
-                acc += gain[i * NY + j] * (y[j] - yref[j]);
-            v[i] = -acc;
-        }
-        one_line_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau);
-        one_line_decoupling(x, x + WMR_NQ, c, pc, phi);
-        one_line_det_decoupling(x, x + WMR_NQ, c, pc, &det);
-        for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-            row[j] = x[j];
-        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
-            row[WMR_NX + j] = tau[j];
-        for (ptrdiff_t j = 0; j < NY; ++j)
-            row[WMR_NX + WMR_NTAU + j] = y[j];
-        for (ptrdiff_t j = 0; j < NK; ++j)
-            row[WMR_NX + WMR_NTAU + NY + j] = v[j];
-        row[WMR_NX + WMR_NTAU + NY + NK] = det;
-        for (ptrdiff_t j = 0; j < NK * NK; ++j)
-            row[WMR_NX + WMR_NTAU + NY + NK + 1 + j] = phi[j];
-        if (!(det - det == 0.0) || det == 0.0)
-            st = WMR_TRACK_SINGULAR;
-        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
-            st = WMR_TRACK_SIGN_CHANGE;
-        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
-            if (st == WMR_TRACK_OK && !(fabs(tau[j]) <= tau_max))
-                st = WMR_TRACK_TORQUE;
-        if (st != WMR_TRACK_OK) {
-            rows = k + 1;
-            break;
-        }
-        det_prev = det;
-        for (size_t s = 0; s < substeps; ++s)
-            rk4_one(x, tau, pp, h);
-        if (!all_finite(x, WMR_NX)) {
-            st = WMR_TRACK_NONFINITE;
-            rows = k + 1;
-            break;
-        }
-    }
-    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-        x_final[j] = x[j];
-    *status = st;
-    return rows;
-}
-
-/* ---------------------------------------------------------------------------------------
- * Closed-loop tracking of the circle_modified outputs over nsteps control periods of length dt.
- * At each control instant: y = circle_modified_output(q, eta, c, pc); v = -G (y - yref);
- * tau = circle_modified_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
- * forward_dynamics(q, eta, tau, pp). Row k of rec (width WMR_CIRCLE_MODIFIED_TRACK_WIDTH) is
- * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
- * ------------------------------------------------------------------------------------- */
-size_t wmr_circle_modified_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status)
-{
-    enum { NY = WMR_CIRCLE_MODIFIED_NY, NK = WMR_CIRCLE_MODIFIED_NK };
-    double x[WMR_NX], y[NY], v[NK], tau[WMR_NTAU], phi[NK * NK], det = 0.0;
-    double det_prev = 0.0;
-    const double h = dt / (double)substeps;
-    (void)c;
-    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-        x[j] = x0[j];
-    int st = WMR_TRACK_OK;
-    size_t rows = nsteps;
-    for (size_t k = 0; k < nsteps; ++k) {
-        double *row = rec + (ptrdiff_t)k * WMR_CIRCLE_MODIFIED_TRACK_WIDTH;
-        one_circle_modified_output(x, x + WMR_NQ, c, pc, y);
-        for (ptrdiff_t i = 0; i < NK; ++i) {
-            double acc = 0.0;
-            for (ptrdiff_t j = 0; j < NY; ++j)
-                acc += gain[i * NY + j] * (y[j] - yref[j]);
-            v[i] = -acc;
-        }
-        one_circle_modified_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau);
-        one_circle_modified_decoupling(x, x + WMR_NQ, c, pc, phi);
-        one_circle_modified_det_decoupling(x, x + WMR_NQ, c, pc, &det);
-        for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-            row[j] = x[j];
-        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
-            row[WMR_NX + j] = tau[j];
-        for (ptrdiff_t j = 0; j < NY; ++j)
-            row[WMR_NX + WMR_NTAU + j] = y[j];
-        for (ptrdiff_t j = 0; j < NK; ++j)
-            row[WMR_NX + WMR_NTAU + NY + j] = v[j];
-        row[WMR_NX + WMR_NTAU + NY + NK] = det;
-        for (ptrdiff_t j = 0; j < NK * NK; ++j)
-            row[WMR_NX + WMR_NTAU + NY + NK + 1 + j] = phi[j];
-        if (!(det - det == 0.0) || det == 0.0)
-            st = WMR_TRACK_SINGULAR;
-        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
-            st = WMR_TRACK_SIGN_CHANGE;
-        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
-            if (st == WMR_TRACK_OK && !(fabs(tau[j]) <= tau_max))
-                st = WMR_TRACK_TORQUE;
-        if (st != WMR_TRACK_OK) {
-            rows = k + 1;
-            break;
-        }
-        det_prev = det;
-        for (size_t s = 0; s < substeps; ++s)
-            rk4_one(x, tau, pp, h);
-        if (!all_finite(x, WMR_NX)) {
-            st = WMR_TRACK_NONFINITE;
-            rows = k + 1;
-            break;
-        }
-    }
-    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-        x_final[j] = x[j];
-    *status = st;
-    return rows;
-}
-
-/* ---------------------------------------------------------------------------------------
- * Closed-loop tracking of the line_modified outputs over nsteps control periods of length dt.
- * At each control instant: y = line_modified_output(q, eta, c, pc); v = -G (y - yref);
- * tau = line_modified_linearizing_torque(q, eta, v, c, pc), held over `substeps` RK4 steps of
- * forward_dynamics(q, eta, tau, pp). Row k of rec (width WMR_LINE_MODIFIED_TRACK_WIDTH) is
- * [x_k, tau_k, y_k, v_k, det Phi_k, Phi_k (row-major)] at the instant t0 + k dt.
- * ------------------------------------------------------------------------------------- */
-size_t wmr_line_modified_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status)
-{
-    enum { NY = WMR_LINE_MODIFIED_NY, NK = WMR_LINE_MODIFIED_NK };
-    double x[WMR_NX], y[NY], v[NK], tau[WMR_NTAU], phi[NK * NK], det = 0.0;
-    double det_prev = 0.0;
-    const double h = dt / (double)substeps;
-    (void)c;
-    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-        x[j] = x0[j];
-    int st = WMR_TRACK_OK;
-    size_t rows = nsteps;
-    for (size_t k = 0; k < nsteps; ++k) {
-        double *row = rec + (ptrdiff_t)k * WMR_LINE_MODIFIED_TRACK_WIDTH;
-        one_line_modified_output(x, x + WMR_NQ, c, pc, y);
-        for (ptrdiff_t i = 0; i < NK; ++i) {
-            double acc = 0.0;
-            for (ptrdiff_t j = 0; j < NY; ++j)
-                acc += gain[i * NY + j] * (y[j] - yref[j]);
-            v[i] = -acc;
-        }
-        one_line_modified_linearizing_torque(x, x + WMR_NQ, v, c, pc, tau);
-        one_line_modified_decoupling(x, x + WMR_NQ, c, pc, phi);
-        one_line_modified_det_decoupling(x, x + WMR_NQ, c, pc, &det);
-        for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-            row[j] = x[j];
-        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
-            row[WMR_NX + j] = tau[j];
-        for (ptrdiff_t j = 0; j < NY; ++j)
-            row[WMR_NX + WMR_NTAU + j] = y[j];
-        for (ptrdiff_t j = 0; j < NK; ++j)
-            row[WMR_NX + WMR_NTAU + NY + j] = v[j];
-        row[WMR_NX + WMR_NTAU + NY + NK] = det;
-        for (ptrdiff_t j = 0; j < NK * NK; ++j)
-            row[WMR_NX + WMR_NTAU + NY + NK + 1 + j] = phi[j];
-        if (!(det - det == 0.0) || det == 0.0)
-            st = WMR_TRACK_SINGULAR;
-        else if (k > 0 && (det > 0.0) != (det_prev > 0.0))
-            st = WMR_TRACK_SIGN_CHANGE;
-        for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
-            if (st == WMR_TRACK_OK && !(fabs(tau[j]) <= tau_max))
-                st = WMR_TRACK_TORQUE;
-        if (st != WMR_TRACK_OK) {
-            rows = k + 1;
-            break;
-        }
-        det_prev = det;
-        for (size_t s = 0; s < substeps; ++s)
-            rk4_one(x, tau, pp, h);
-        if (!all_finite(x, WMR_NX)) {
-            st = WMR_TRACK_NONFINITE;
-            rows = k + 1;
-            break;
-        }
-    }
-    for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-        x_final[j] = x[j];
-    *status = st;
-    return rows;
 }

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:96956078c6b724c09f361be7c573d394b3a68274364ac4b2293639425ccfb347
-// content:  sha256:00561f38816f7e67ca642125c186af21feb3356b92ab3acebcc9f5b3e8b634b9
+// inputs:   sha256:3b13b1ef9d05fc820208a4612e9ad61ba7ab8710999ed264de0429134bd4b320
+// content:  sha256:3c7b13bcae99e1c0078c09e33562f992c2d6a322094d33469fc33a48e6cfd7b6
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -17,8 +17,7 @@
  *     <model>_<kernel>_batch(n, arg, arg_stride, ..., out): n states, state i of an argument
  *     at arg + i * arg_stride (in doubles; 0 broadcasts one vector), out of shape
  *     (n, out_size); vectorized across states (multiversioned where GNU ifunc exists).
- *   - wmr_rk4_forward_dynamics*: fixed-step RK4 of x = [q, eta] with tau held per step;
- *     wmr_<family>_rk4_track: the closed-loop output-tracking stepper of each family.
+ *   - wmr_rk4_forward_dynamics*: fixed-step RK4 of x = [q, eta] with tau held per step.
  */
 #ifndef NHGEN_WMR_KERNELS_H
 #define NHGEN_WMR_KERNELS_H
@@ -38,29 +37,7 @@ extern "C" {
 #define WMR_NTAU 2
 #define WMR_NP 9
 #define WMR_NX (WMR_NQ + WMR_NETA)
-#define WMR_N_KERNELS 51
-#define WMR_LOOKAHEAD_NY 4
-#define WMR_LOOKAHEAD_NK 2
-#define WMR_LOOKAHEAD_TRACK_WIDTH (WMR_NX + WMR_NTAU + WMR_LOOKAHEAD_NY + WMR_LOOKAHEAD_NK + 1 + WMR_LOOKAHEAD_NK * WMR_LOOKAHEAD_NK)
-#define WMR_CIRCLE_NY 3
-#define WMR_CIRCLE_NK 2
-#define WMR_CIRCLE_TRACK_WIDTH (WMR_NX + WMR_NTAU + WMR_CIRCLE_NY + WMR_CIRCLE_NK + 1 + WMR_CIRCLE_NK * WMR_CIRCLE_NK)
-#define WMR_LINE_NY 3
-#define WMR_LINE_NK 2
-#define WMR_LINE_TRACK_WIDTH (WMR_NX + WMR_NTAU + WMR_LINE_NY + WMR_LINE_NK + 1 + WMR_LINE_NK * WMR_LINE_NK)
-#define WMR_CIRCLE_MODIFIED_NY 3
-#define WMR_CIRCLE_MODIFIED_NK 2
-#define WMR_CIRCLE_MODIFIED_TRACK_WIDTH (WMR_NX + WMR_NTAU + WMR_CIRCLE_MODIFIED_NY + WMR_CIRCLE_MODIFIED_NK + 1 + WMR_CIRCLE_MODIFIED_NK * WMR_CIRCLE_MODIFIED_NK)
-#define WMR_LINE_MODIFIED_NY 3
-#define WMR_LINE_MODIFIED_NK 2
-#define WMR_LINE_MODIFIED_TRACK_WIDTH (WMR_NX + WMR_NTAU + WMR_LINE_MODIFIED_NY + WMR_LINE_MODIFIED_NK + 1 + WMR_LINE_MODIFIED_NK * WMR_LINE_MODIFIED_NK)
-
-/* Why a tracking run stopped (the `status` of <model>_<family>_rk4_track). */
-#define WMR_TRACK_OK 0
-#define WMR_TRACK_SINGULAR 1
-#define WMR_TRACK_SIGN_CHANGE 2
-#define WMR_TRACK_TORQUE 3
-#define WMR_TRACK_NONFINITE 4
+#define WMR_N_KERNELS 54
 
 /* nhgen-cdef-begin: the declarations below are also the cffi cdef (no preprocessor lines
    between the markers other than the include guards of the shared types). */
@@ -99,7 +76,7 @@ typedef struct nhgen_model_meta {
 #endif
 
 const nhgen_model_meta *wmr_model_meta(void);
-/* Kernel i (0 <= i < WMR_N_KERNELS) in the order of manifest.json; NULL past the end. */
+/* Kernel i (0 <= i < WMR_N_KERNELS) in the order of KERNELS in kernels.py; NULL past the end. */
 const nhgen_kernel_meta *wmr_kernel_meta(size_t i);
 
 /* mass matrix M(q). Args: q[4], p[9]; out[16] (4 x 4, row-major). */
@@ -168,6 +145,24 @@ void wmr_linearizing_torque_packed(const double *restrict in, double *restrict o
 void wmr_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict u, ptrdiff_t u_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_linearizing_torque_meta(void);
 
+/* the model's observables and points (manifest observables), one flat vector. Args: q[4], eta[2], p[9]; out[14]. */
+void wmr_observables(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void wmr_observables_packed(const double *restrict in, double *restrict out);
+void wmr_observables_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_observables_meta(void);
+
+/* [q; eta] of a planar pose and speed. Args: pose[5], p[9]; out[6]. */
+void wmr_state_from_pose(const double *restrict pose, const double *restrict p, double *restrict out);
+void wmr_state_from_pose_packed(const double *restrict in, double *restrict out);
+void wmr_state_from_pose_batch(size_t n, const double *restrict pose, ptrdiff_t pose_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_state_from_pose_meta(void);
+
+/* dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading. Args: q[4], p[9]; out[4]. */
+void wmr_heading_turn(const double *restrict q, const double *restrict p, double *restrict out);
+void wmr_heading_turn_packed(const double *restrict in, double *restrict out);
+void wmr_heading_turn_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_heading_turn_meta(void);
+
 /* the look-ahead point, L ahead of the axle centre: outputs and derivatives below r. Args: q[4], eta[2], p[9]; out[4]. */
 void wmr_lookahead_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void wmr_lookahead_output_packed(const double *restrict in, double *restrict out);
@@ -204,11 +199,11 @@ void wmr_lookahead_det_factors_D_q_packed(const double *restrict in, double *res
 void wmr_lookahead_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_lookahead_det_factors_D_q_meta(void);
 
-/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead). Args: q[4], eta[2], p[9]; out[25]. */
-void wmr_lookahead_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
-void wmr_lookahead_tracking_terms_packed(const double *restrict in, double *restrict out);
-void wmr_lookahead_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *wmr_lookahead_tracking_terms_meta(void);
+/* what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q). Args: q[4], eta[2], p[9]; out[25]. */
+void wmr_lookahead_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void wmr_lookahead_terms_packed(const double *restrict in, double *restrict out);
+void wmr_lookahead_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_lookahead_terms_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead). Args: q[4], eta[2], v[2], p[9]; out[2]. */
 void wmr_lookahead_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
@@ -252,11 +247,11 @@ void wmr_circle_det_factors_D_q_packed(const double *restrict in, double *restri
 void wmr_circle_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void);
 
-/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle). Args: q[4], eta[2], c[3], p[9]; out[34]. */
-void wmr_circle_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
-void wmr_circle_tracking_terms_packed(const double *restrict in, double *restrict out);
-void wmr_circle_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *wmr_circle_tracking_terms_meta(void);
+/* what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q). Args: q[4], eta[2], c[3], p[9]; out[34]. */
+void wmr_circle_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_circle_terms_packed(const double *restrict in, double *restrict out);
+void wmr_circle_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_circle_terms_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle). Args: q[4], eta[2], v[2], c[3], p[9]; out[2]. */
 void wmr_circle_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
@@ -300,11 +295,11 @@ void wmr_line_det_factors_D_q_packed(const double *restrict in, double *restrict
 void wmr_line_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_line_det_factors_D_q_meta(void);
 
-/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line). Args: q[4], eta[2], c[3], p[9]; out[34]. */
-void wmr_line_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
-void wmr_line_tracking_terms_packed(const double *restrict in, double *restrict out);
-void wmr_line_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *wmr_line_tracking_terms_meta(void);
+/* what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q). Args: q[4], eta[2], c[3], p[9]; out[34]. */
+void wmr_line_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_line_terms_packed(const double *restrict in, double *restrict out);
+void wmr_line_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_line_terms_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line). Args: q[4], eta[2], v[2], c[3], p[9]; out[2]. */
 void wmr_line_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
@@ -348,11 +343,11 @@ void wmr_circle_modified_det_factors_D_q_packed(const double *restrict in, doubl
 void wmr_circle_modified_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void);
 
-/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified). Args: q[4], eta[2], c[5], p[9]; out[29]. */
-void wmr_circle_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
-void wmr_circle_modified_tracking_terms_packed(const double *restrict in, double *restrict out);
-void wmr_circle_modified_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *wmr_circle_modified_tracking_terms_meta(void);
+/* what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q). Args: q[4], eta[2], c[5], p[9]; out[29]. */
+void wmr_circle_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_circle_modified_terms_packed(const double *restrict in, double *restrict out);
+void wmr_circle_modified_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_circle_modified_terms_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified). Args: q[4], eta[2], v[2], c[5], p[9]; out[2]. */
 void wmr_circle_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
@@ -396,11 +391,11 @@ void wmr_line_modified_det_factors_D_q_packed(const double *restrict in, double 
 void wmr_line_modified_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_line_modified_det_factors_D_q_meta(void);
 
-/* [outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified). Args: q[4], eta[2], c[5], p[9]; out[29]. */
-void wmr_line_modified_tracking_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
-void wmr_line_modified_tracking_terms_packed(const double *restrict in, double *restrict out);
-void wmr_line_modified_tracking_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *wmr_line_modified_tracking_terms_meta(void);
+/* what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q). Args: q[4], eta[2], c[5], p[9]; out[29]. */
+void wmr_line_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
+void wmr_line_modified_terms_packed(const double *restrict in, double *restrict out);
+void wmr_line_modified_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_line_modified_terms_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified). Args: q[4], eta[2], v[2], c[5], p[9]; out[2]. */
 void wmr_line_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
@@ -424,61 +419,6 @@ void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff
                                        ptrdiff_t tau_step_stride, const double *restrict p,
                                        ptrdiff_t p_stride, double dt, size_t nsteps,
                                        double *restrict x_final, double *restrict traj);
-/* Closed-loop tracking of the lookahead outputs (see kernels.c): gain G (WMR_LOOKAHEAD_NK x
-   WMR_LOOKAHEAD_NY, row-major), yref (WMR_LOOKAHEAD_NY), controller parameters pc, plant
-   parameters pp; rec (nsteps, WMR_LOOKAHEAD_TRACK_WIDTH); returns the rows written and sets
-   *status (WMR_TRACK_*); x_final is the state at the last row's instant (or after the
-   horizon). */
-size_t wmr_lookahead_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status);
-/* Closed-loop tracking of the circle outputs (see kernels.c): gain G (WMR_CIRCLE_NK x
-   WMR_CIRCLE_NY, row-major), yref (WMR_CIRCLE_NY), controller parameters pc, plant
-   parameters pp; rec (nsteps, WMR_CIRCLE_TRACK_WIDTH); returns the rows written and sets
-   *status (WMR_TRACK_*); x_final is the state at the last row's instant (or after the
-   horizon). */
-size_t wmr_circle_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status);
-/* Closed-loop tracking of the line outputs (see kernels.c): gain G (WMR_LINE_NK x
-   WMR_LINE_NY, row-major), yref (WMR_LINE_NY), controller parameters pc, plant
-   parameters pp; rec (nsteps, WMR_LINE_TRACK_WIDTH); returns the rows written and sets
-   *status (WMR_TRACK_*); x_final is the state at the last row's instant (or after the
-   horizon). */
-size_t wmr_line_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status);
-/* Closed-loop tracking of the circle_modified outputs (see kernels.c): gain G (WMR_CIRCLE_MODIFIED_NK x
-   WMR_CIRCLE_MODIFIED_NY, row-major), yref (WMR_CIRCLE_MODIFIED_NY), controller parameters pc, plant
-   parameters pp; rec (nsteps, WMR_CIRCLE_MODIFIED_TRACK_WIDTH); returns the rows written and sets
-   *status (WMR_TRACK_*); x_final is the state at the last row's instant (or after the
-   horizon). */
-size_t wmr_circle_modified_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status);
-/* Closed-loop tracking of the line_modified outputs (see kernels.c): gain G (WMR_LINE_MODIFIED_NK x
-   WMR_LINE_MODIFIED_NY, row-major), yref (WMR_LINE_MODIFIED_NY), controller parameters pc, plant
-   parameters pp; rec (nsteps, WMR_LINE_MODIFIED_TRACK_WIDTH); returns the rows written and sets
-   *status (WMR_TRACK_*); x_final is the state at the last row's instant (or after the
-   horizon). */
-size_t wmr_line_modified_rk4_track(const double *restrict x0, const double *restrict c,
-                              const double *restrict gain, const double *restrict yref,
-                              const double *restrict pc, const double *restrict pp, double dt,
-                              size_t substeps, size_t nsteps, double tau_max,
-                              double *restrict rec, double *restrict x_final,
-                              int *restrict status);
 /* nhgen-cdef-end */
 
 #ifdef __cplusplus

@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:96956078c6b724c09f361be7c573d394b3a68274364ac4b2293639425ccfb347
-# content:  sha256:501c3a5538c6cb2343fbc09ea31224c1db16c03bd5f1c793f9901c68c10874e6
+# inputs:   sha256:3b13b1ef9d05fc820208a4612e9ad61ba7ab8710999ed264de0429134bd4b320
+# content:  sha256:f63d3b2b572d129886d93425ba405a2dadacd501e78b3eb18f1bffd85d57a767
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -80,13 +80,16 @@ KERNELS = {
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 38},
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 47},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 36},
+    "observables": {"args": ["q", "eta", "p"], "shape": [14], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "forward_speed", "yaw_rate", "wheel_radius", "half_track", "lookahead_distance", "axle_x", "axle_y", "lookahead_x", "lookahead_y", "wheel_right_x", "wheel_right_y", "wheel_left_x", "wheel_left_y"], "blocks": {"axle": {"offset": 6, "shape": [2]}, "forward_speed": {"offset": 1, "shape": []}, "half_track": {"offset": 4, "shape": []}, "heading": {"offset": 0, "shape": []}, "lookahead": {"offset": 8, "shape": [2]}, "lookahead_distance": {"offset": 5, "shape": []}, "wheel_left": {"offset": 12, "shape": [2]}, "wheel_radius": {"offset": 3, "shape": []}, "wheel_right": {"offset": 10, "shape": [2]}, "yaw_rate": {"offset": 2, "shape": []}}, "ops": 18},
+    "state_from_pose": {"args": ["pose", "p"], "shape": [6], "meaning": "[q; eta] of a planar pose and speed", "ops": 9},
+    "heading_turn": {"args": ["q", "p"], "shape": [4], "meaning": "dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading", "ops": 2},
     "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "the look-ahead point, L ahead of the axle centre: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 19},
     "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 16},
     "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 24},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 5},
     "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set", "ops": 0},
     "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q", "ops": 0},
-    "lookahead_tracking_terms": {"args": ["q", "eta", "p"], "shape": [25], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead)", "entries": ["xL", "yL", "xL_dot", "yL_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l"], "ops": 50},
+    "lookahead_terms": {"args": ["q", "eta", "p"], "shape": [25], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["xL", "yL", "xL_dot", "yL_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l"], "blocks": {"decoupling": {"offset": 4, "shape": [2, 2]}, "det_factors": {"offset": 10, "shape": [3]}, "det_factors_D_q": {"offset": 13, "shape": [3, 4]}, "drift": {"offset": 8, "shape": [2]}, "output": {"offset": 0, "shape": [4]}}, "ops": 50},
     "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 72},
     "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 88},
     "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)", "ops": 54},
@@ -94,7 +97,7 @@ KERNELS = {
     "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)", "ops": 45},
     "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set", "ops": 36},
     "circle_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (circle) with respect to q", "ops": 40},
-    "circle_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"], "ops": 209},
+    "circle_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [5]}, "det_factors_D_q": {"offset": 14, "shape": [5, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 209},
     "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)", "ops": 188},
     "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 41},
     "line_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line)", "ops": 24},
@@ -102,7 +105,7 @@ KERNELS = {
     "line_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line)", "ops": 17},
     "line_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (line), ordered as the manifest\u0027s singular_set", "ops": 8},
     "line_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (line) with respect to q", "ops": 9},
-    "line_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"], "ops": 76},
+    "line_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [5]}, "det_factors_D_q": {"offset": 14, "shape": [5, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 76},
     "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)", "ops": 90},
     "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 95},
     "circle_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle_modified)", "ops": 61},
@@ -110,7 +113,7 @@ KERNELS = {
     "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)", "ops": 68},
     "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set", "ops": 62},
     "circle_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (circle_modified) with respect to q", "ops": 84},
-    "circle_modified_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"], "ops": 287},
+    "circle_modified_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [4]}, "det_factors_D_q": {"offset": 13, "shape": [4, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 287},
     "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)", "ops": 195},
     "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 48},
     "line_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line_modified)", "ops": 31},
@@ -118,7 +121,7 @@ KERNELS = {
     "line_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line_modified)", "ops": 36},
     "line_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (line_modified), ordered as the manifest\u0027s singular_set", "ops": 29},
     "line_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (line_modified) with respect to q", "ops": 29},
-    "line_modified_tracking_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"], "ops": 126},
+    "line_modified_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [4]}, "det_factors_D_q": {"offset": 13, "shape": [4, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 126},
     "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)", "ops": 97},
 }
 
@@ -736,6 +739,151 @@ def linearizing_torque(q, eta, u, p):
     return _out
 
 
+def _observables_single(_q, _eta, _p):
+    """observables for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    _, _, _, _, _, _, b, r, L, = _p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = (1/2)*r
+    _tmp1 = math.cos(phi)
+    _tmp2 = math.sin(phi)
+    _tmp3 = _tmp2*b
+    _tmp4 = _tmp1*b
+    _out = [phi, _tmp0*(theta_l_dot + theta_r_dot), _tmp0*(-theta_l_dot + theta_r_dot)/b, r, b, L, x0, y0, L*_tmp1 + x0, L*_tmp2 + y0, _tmp3 + x0, -_tmp4 + y0, -_tmp3 + x0, _tmp4 + y0, ]
+    return _out
+
+
+def observables(q, eta, p):
+    """The model's observables and points (manifest observables), one flat vector.
+
+    Returns shape (..., 14).
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(_q, _eta, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    _, _, _, _, _, _, b, r, L, = _split(_p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (5)
+    _tmp0 = (1/2)*r
+    _tmp1 = np.cos(phi)
+    _tmp2 = np.sin(phi)
+    _tmp3 = _tmp2*b
+    _tmp4 = _tmp1*b
+    # Outputs
+    _out = np.zeros(_batch + (14,))
+    _out[..., 0] = phi
+    _out[..., 1] = _tmp0*(theta_l_dot + theta_r_dot)
+    _out[..., 2] = _tmp0*(-theta_l_dot + theta_r_dot)/b
+    _out[..., 3] = r
+    _out[..., 4] = b
+    _out[..., 5] = L
+    _out[..., 6] = x0
+    _out[..., 7] = y0
+    _out[..., 8] = L*_tmp1 + x0
+    _out[..., 9] = L*_tmp2 + y0
+    _out[..., 10] = _tmp3 + x0
+    _out[..., 11] = -_tmp4 + y0
+    _out[..., 12] = -_tmp3 + x0
+    _out[..., 13] = _tmp4 + y0
+    # Total ops: 18
+    return _out
+
+
+def _state_from_pose_single(_pose, _p):
+    """state_from_pose for one state, arguments as lists of floats (same CSE as below)."""
+    pose_x, pose_y, pose_heading, pose_speed, pose_yaw_rate, = _pose
+    _, _, _, _, _, _, b, r, _, = _p
+    _tmp0 = 1/r
+    _tmp1 = _tmp0*b
+    _tmp2 = _tmp1*pose_heading
+    _tmp3 = _tmp1*pose_yaw_rate
+    _out = [pose_x, pose_y, _tmp2, -_tmp2, _tmp0*pose_speed + _tmp3, _tmp0*pose_speed - _tmp3, ]
+    return _out
+
+
+def state_from_pose(pose, p):
+    """[q; eta] of a planar pose and speed.
+
+    Returns shape (..., 6).
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _pose = np.asarray(pose, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _pose.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _state_from_pose_single(_pose.tolist(), _p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(_pose, _p)
+    pose_x, pose_y, pose_heading, pose_speed, pose_yaw_rate, = _split(_pose)
+    _, _, _, _, _, _, b, r, _, = _split(_p)
+    # Intermediate terms (4)
+    _tmp0 = 1/r
+    _tmp1 = _tmp0*b
+    _tmp2 = _tmp1*pose_heading
+    _tmp3 = _tmp1*pose_yaw_rate
+    # Outputs
+    _out = np.zeros(_batch + (6,))
+    _out[..., 0] = pose_x
+    _out[..., 1] = pose_y
+    _out[..., 2] = _tmp2
+    _out[..., 3] = -_tmp2
+    _out[..., 4] = _tmp0*pose_speed + _tmp3
+    _out[..., 5] = _tmp0*pose_speed - _tmp3
+    # Total ops: 9
+    return _out
+
+
+def _heading_turn_single(_q, _p):
+    """heading_turn for one state, arguments as lists of floats (same CSE as below)."""
+    _, _, _, _, _, _, b, r, _, = _p
+    _tmp0 = b/r
+    _out = [0, 0, _tmp0, -_tmp0, ]
+    return _out
+
+
+def heading_turn(q, p):
+    """Dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading.
+
+    Returns shape (..., 4).
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _heading_turn_single(_q.tolist(), _p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(_q, _p)
+    _, _, _, _, _, _, b, r, _, = _split(_p)
+    # Intermediate terms (1)
+    _tmp0 = b/r
+    # Outputs
+    _out = np.zeros(_batch + (4,))
+    _out[..., 2] = _tmp0
+    _out[..., 3] = -_tmp0
+    # Total ops: 2
+    return _out
+
+
 def _lookahead_output_single(_q, _eta, _p):
     """lookahead_output for one state, arguments as lists of floats (same CSE as below)."""
     x0, y0, theta_r, theta_l, = _q
@@ -1007,8 +1155,8 @@ def lookahead_det_factors_D_q(q, eta, p):
     return _out
 
 
-def _lookahead_tracking_terms_single(_q, _eta, _p):
-    """lookahead_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
+def _lookahead_terms_single(_q, _eta, _p):
+    """lookahead_terms for one state, arguments as lists of floats (same CSE as below)."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
@@ -1036,8 +1184,8 @@ def _lookahead_tracking_terms_single(_q, _eta, _p):
     return _out
 
 
-def lookahead_tracking_terms(q, eta, p):
-    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (lookahead).
+def lookahead_terms(q, eta, p):
+    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 25).
     """
@@ -1048,7 +1196,7 @@ def lookahead_tracking_terms(q, eta, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _lookahead_tracking_terms_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _lookahead_terms_single(_q.tolist(), _eta.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
@@ -1658,8 +1806,8 @@ def circle_det_factors_D_q(q, eta, c, p):
     return _out
 
 
-def _circle_tracking_terms_single(_q, _eta, _c, _p):
-    """circle_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
+def _circle_terms_single(_q, _eta, _c, _p):
+    """circle_terms for one state, arguments as lists of floats (same CSE as below)."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, R, = _c
@@ -1718,8 +1866,8 @@ def _circle_tracking_terms_single(_q, _eta, _c, _p):
     return _out
 
 
-def circle_tracking_terms(q, eta, c, p):
-    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle).
+def circle_terms(q, eta, c, p):
+    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 34).
     """
@@ -1731,7 +1879,7 @@ def circle_tracking_terms(q, eta, c, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_tracking_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
@@ -2308,8 +2456,8 @@ def line_det_factors_D_q(q, eta, c, p):
     return _out
 
 
-def _line_tracking_terms_single(_q, _eta, _c, _p):
-    """line_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
+def _line_terms_single(_q, _eta, _c, _p):
+    """line_terms for one state, arguments as lists of floats (same CSE as below)."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, C, = _c
@@ -2340,8 +2488,8 @@ def _line_tracking_terms_single(_q, _eta, _c, _p):
     return _out
 
 
-def line_tracking_terms(q, eta, c, p):
-    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line).
+def line_terms(q, eta, c, p):
+    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 34).
     """
@@ -2353,7 +2501,7 @@ def line_tracking_terms(q, eta, c, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_tracking_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
@@ -3029,8 +3177,8 @@ def circle_modified_det_factors_D_q(q, eta, c, p):
     return _out
 
 
-def _circle_modified_tracking_terms_single(_q, _eta, _c, _p):
-    """circle_modified_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
+def _circle_modified_terms_single(_q, _eta, _c, _p):
+    """circle_modified_terms for one state, arguments as lists of floats (same CSE as below)."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, R, a1, a2, = _c
@@ -3098,8 +3246,8 @@ def _circle_modified_tracking_terms_single(_q, _eta, _c, _p):
     return _out
 
 
-def circle_modified_tracking_terms(q, eta, c, p):
-    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (circle_modified).
+def circle_modified_terms(q, eta, c, p):
+    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 29).
     """
@@ -3111,7 +3259,7 @@ def circle_modified_tracking_terms(q, eta, c, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_tracking_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
@@ -3719,8 +3867,8 @@ def line_modified_det_factors_D_q(q, eta, c, p):
     return _out
 
 
-def _line_modified_tracking_terms_single(_q, _eta, _c, _p):
-    """line_modified_tracking_terms for one state, arguments as lists of floats (same CSE as below)."""
+def _line_modified_terms_single(_q, _eta, _c, _p):
+    """line_modified_terms for one state, arguments as lists of floats (same CSE as below)."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, C, a1, a2, = _c
@@ -3757,8 +3905,8 @@ def _line_modified_tracking_terms_single(_q, _eta, _c, _p):
     return _out
 
 
-def line_modified_tracking_terms(q, eta, c, p):
-    """[outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major)] (line_modified).
+def line_modified_terms(q, eta, c, p):
+    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 29).
     """
@@ -3770,7 +3918,7 @@ def line_modified_tracking_terms(q, eta, c, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _line_modified_tracking_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
             return np.asarray(_res, dtype=float)
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does

@@ -80,7 +80,7 @@ DIAG = (
 
 @dataclass(frozen=True)
 class TermsLayout:
-    """Where each block of the generated ``<family>_tracking_terms`` vector is (indices).
+    """Where each block of the generated ``<family>_terms`` vector is (indices).
 
     Attributes
     ----------
@@ -109,16 +109,17 @@ def heading_turn(cgain: float) -> np.ndarray:
 
 
 def terms_layout(kernels: ModuleType, family: str) -> TermsLayout:
-    """:class:`TermsLayout` of ``<family>_tracking_terms`` from its named entries."""
-    names = list(kernels.KERNELS[f"{family}_tracking_terms"]["entries"])
-    nf = len(kernels.MANIFEST["families"][family]["singular_set"])
-    at = names.index
-    return TermsLayout(
-        [at(n) for n in ("y1", "y2", "y1_dot")],
-        [at(f"Phi{i}{j}") for i in (1, 2) for j in (1, 2)],
-        [at("drift1"), at("drift2")],
-        [at(f"factor{k + 1}") for k in range(nf)],
-        [at(f"dfactor{k + 1}_d{v}") for k in range(nf) for v in kernels.COORDINATES])
+    """:class:`TermsLayout` of ``<family>_terms`` from its manifest blocks."""
+    blocks = kernels.KERNELS[f"{family}_terms"]["blocks"]
+
+    def span(block: str) -> list[int]:
+        off, shape = blocks[block]["offset"], blocks[block]["shape"]
+        return list(range(off, off + int(np.prod(shape))))
+
+    out = kernels.FAMILIES[family]["output_entries"]
+    return TermsLayout([span("output")[out.index(n)] for n in ("y1", "y2", "y1_dot")],
+                       span("decoupling"), span("drift"), span("det_factors"),
+                       span("det_factors_D_q"))
 
 
 @dataclass(frozen=True)
@@ -217,7 +218,7 @@ class PathFollowingController:
         self._fam: dict[str, tuple[Any, TermsLayout]] = {}
         for base in ("circle", "line"):
             fam = self.family_name(base)
-            self._fam[base] = (getattr(kernels, f"{fam}_tracking_terms"),
+            self._fam[base] = (getattr(kernels, f"{fam}_terms"),
                                terms_layout(kernels, fam))
         self._lin = kernels.linearizing_torque
         # Factors of det Phi (generated kernel + manifest singular_set) per family in use,
@@ -356,7 +357,7 @@ class PathFollowingController:
         """The ``singular_phi`` event at (t, x) under ``mem``: the one place events are built.
 
         Used by the monitor checks of :meth:`law` and by the ``solve_ivp`` zero crossing of
-        :meth:`det_event`. ``terms`` is the family's ``<fam>_tracking_terms`` at (t, x), if
+        :meth:`det_event`. ``terms`` is the family's ``<fam>_terms`` at (t, x), if
         already evaluated.
         """
         q, eta = x[:4], x[4:]

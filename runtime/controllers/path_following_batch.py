@@ -3,7 +3,7 @@ over the members of a batch (issue 6).
 
 :class:`BatchPathFollowing` holds one row per running member (struct of arrays: pose
 decisions, active primitive, modified-output weights, det Phi of the previous instant) and
-evaluates a control instant for all rows at once: the generated ``<family>_tracking_terms``
+evaluates a control instant for all rows at once: the generated ``<family>_terms``
 kernel (outputs, Phi, drift, det Phi factors and their Jacobian) is called once per output
 family in use and ``linearizing_torque`` once, on arrays of shape (rows, ...) -- the
 batched C entry points where built -- and the decisions of
@@ -157,9 +157,9 @@ class BatchPathFollowing:
         self._bufs: dict[str, np.ndarray] = {}
 
     def _family(self, fam: str) -> tuple[Any, ...]:
-        """The ``<fam>_tracking_terms`` kernel and the columns the batch reads from it."""
+        """The ``<fam>_terms`` kernel and the columns the batch reads from it."""
         K = self.K
-        name = f"{fam}_tracking_terms"
+        name = f"{fam}_terms"
         lay = terms_layout(K, fam)
         kinds = [e["kind"] for e in K.MANIFEST["families"][fam]["singular_set"]]
         n = len(K.COORDINATES)
@@ -386,7 +386,7 @@ class BatchPathFollowing:
     def _terms(self, q: np.ndarray, eta: np.ndarray, C: np.ndarray, line: np.ndarray | None,
                temp: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Outputs (y1, y2, y1_dot), Phi (row-major), drift and the smallest normalised
-        state factor per row: one ``<family>_tracking_terms`` call per output family in use
+        state factor per row: one ``<family>_terms`` call per output family in use
         (circle or line, standard or modified), on that family's rows."""
         r = self.r
         n = len(q)

@@ -25,7 +25,7 @@ def manifest(model: str) -> dict:
 
 
 def kernel_cases() -> list[tuple[str, str]]:
-    return [(m, k["name"]) for m in c_models() for k in manifest(m)["kernels"]]
+    return [(m, k["name"]) for m in c_models() for k in manifest(m)["kernels"].values()]
 
 
 def compiler() -> str | None:
@@ -42,10 +42,11 @@ def family_of(man: dict, kernel: str) -> str | None:
 def random_args(man: dict, kernel: str, n: int, rng: np.random.Generator) -> list[np.ndarray]:
     """Arguments of shape (n, size) for ``kernel``: coordinates and speeds in [-2, 2],
     parameters within +-20 % of their defaults, family constants and inputs normal."""
-    spec = next(k for k in man["kernels"] if k["name"] == kernel)
+    spec = man["kernels"][kernel]
     fam = family_of(man, kernel)
     sizes = {"q": len(man["coordinates"]), "qd": len(man["coordinates"]),
-             "eta": len(man["speeds"]), "tau": len(man["inputs"]), "u": len(man["speeds"])}
+             "eta": len(man["speeds"]), "tau": len(man["inputs"]), "u": len(man["speeds"]),
+             "pose": 5}
     defaults = np.array([p["default"] for p in man["params"]], dtype=float)
     out = []
     for a in spec["args"]:

@@ -15,7 +15,7 @@ import pytest
 from ck_helpers import SEED, kernel_cases, manifest, random_args
 
 #: One kernel per emitted shape (suffixes of kernel names; the first match per model).
-SHAPES = ("mass_matrix", "forward_dynamics", "kinetic_energy", "_tracking_terms",
+SHAPES = ("mass_matrix", "forward_dynamics", "kinetic_energy", "_terms",
           "_det_factors_D_q", "_linearizing_torque")
 
 

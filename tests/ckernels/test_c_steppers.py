@@ -1,4 +1,4 @@
-"""The compiled RK4 and tracking steppers against the Python loop over the same kernels."""
+"""The compiled RK4 steppers against the Python loop over the same kernels."""
 
 from __future__ import annotations
 
@@ -63,41 +63,6 @@ def test_rk4_batch_equals_single(cbuilt, model):
         assert np.array_equal(final[i], one[-1])
 
 
-def test_track_matches_python_loop(cbuilt):
-    """wmr circle family: the compiled closed loop = the same law written with the kernels."""
-    if "wmr" not in c_models():
-        pytest.skip("no wmr")
-    C = cbuilt("wmr")
-    p = C.DEFAULTS.copy()
-    c = np.array([0.0, 0.0, 1.0])  # circle centre and radius
-    entries = C.FAMILIES["circle"]["output_entries"]
-    i1, i2, i1d = (entries.index(n) for n in ("y1", "y2", "y1_dot"))
-    k1, k2, k3, speed = 40.0, 400.0, 4.0, 1.0
-    G = np.zeros((2, len(entries)))
-    G[0, i1d], G[0, i1], G[1, i2] = k1, k2, k3
-    yref = np.zeros(len(entries))
-    yref[i2] = speed
-    x0 = np.array([0.0, -1.2, 0.0, 0.0, 2.0, 2.0])  # outside the CCW circle, heading along it
-    steps, h = 400, 1e-3
-    rec, xf, status = C.circle_rk4_track(x0, c, G, yref, p, p, h, steps)
-    assert status == "ok" and len(rec["x"]) == steps
-    x = x0.copy()
-    for k in range(steps):
-        q, eta = x[:4], x[4:]
-        y = C.circle_output(q, eta, c, p)
-        # v = -G (y - yref), summed in the C loop's order (BLAS may use another)
-        v = -np.array([sum(G[i, j] * (y[j] - yref[j]) for j in range(len(y))) for i in range(2)])
-        tau = C.circle_linearizing_torque(q, eta, v, c, p)
-        assert np.array_equal(rec["x"][k], x) and np.array_equal(rec["tau"][k], tau)
-        assert rec["det"][k] == C.circle_det_decoupling(q, eta, c, p)
-        x = rk4_step(lambda t, xx, tau=tau: C.forward_dynamics(xx[:4], xx[4:], tau, p), 0.0,
-                     x, h)
-    assert np.array_equal(xf, x)
-    # a torque bound stops the run at the first instant above it, with that row recorded
-    rec, _, status = C.circle_rk4_track(x0, c, G, yref, p, p, h, steps, tau_max=1e-6)
-    assert status == "torque" and len(rec["x"]) == 1
-
-
 @pytest.mark.parametrize("model", c_models())
 def test_metadata_matches_manifest(cbuilt, model):
     """<kernel>_meta() and <model>_model_meta() describe the kernels as manifest.json does."""
@@ -110,7 +75,11 @@ def test_metadata_matches_manifest(cbuilt, model):
     assert s(mm.params).decode().split(",") == [p["name"] for p in man["params"]]
     assert [mm.defaults[i] for i in range(mm.np)] == [p["default"] for p in man["params"]]
     assert mm.n_kernels == len(man["kernels"])
-    for i, k in enumerate(man["kernels"]):
+    names = [s(getattr(lib, f"{model}_kernel_meta")(i).name).decode()
+             for i in range(mm.n_kernels)]
+    assert sorted(names) == sorted(man["kernels"])
+    for i, name in enumerate(names):
+        k = man["kernels"][name]
         m = getattr(lib, f"{model}_kernel_meta")(i)
         assert m == getattr(lib, f"{model}_{k['name']}_meta")()
         assert s(m.name).decode() == k["name"] and s(m.meaning).decode() == k["meaning"]

@@ -25,7 +25,7 @@ paper's initial (0.640 m) and final (0.141 m) F-to-E offsets.
 
 import sympy as sp
 
-from derive.spec import Body, Output, Param, ReportName, Var, rate
+from derive.spec import Body, Observable, Output, Param, Point, ReportName, Var, rate
 
 x_F, y_F, phi, th1, th2 = sp.symbols("x_F y_F phi th1 th2", real=True)
 m0, J0, m1, J1, m2, J2 = sp.symbols("m0 J0 m1 J1 m2 J2", real=True)
@@ -65,6 +65,19 @@ BODIES = (
     Body("forearm", m2,
          (x_F + l1 * sp.cos(a1) + lc2 * sp.cos(a12), y_F + l1 * sp.sin(a1) + lc2 * sp.sin(a12)),
          ((J2, a12),)),
+)
+#: What the runtime and figures read of a posture (kernel observables): heading, the axle
+#: centre G = F - l u, the platform's centre of mass, the mount (shoulder) F, elbow and tip E.
+_elbow = (x_F + l1 * sp.cos(a1), y_F + l1 * sp.sin(a1))
+ARM_OBSERVABLES = (
+    Observable("heading", phi, "rad", "platform heading phi"),
+    Observable("wheel_base", l, "m", "axle centre G to the mount point F"),
+    Point("axle", x_F - l * c, y_F - l * s, "axle centre G = F - l (cos phi, sin phi)"),
+    Point("platform_com", x_F - (l - d0) * c, y_F - (l - d0) * s,
+          "platform centre of mass, d0 ahead of G"),
+    Point("shoulder", x_F, y_F, "arm mount point F (joint 1)"),
+    Point("elbow", *_elbow, "joint 2"),
+    Point("tip", x_E, y_E, "end effector E"),
 )
 #: No side slip of the axle centre G, written at F (eq. 2, 8, 16).
 NO_SIDE_SLIP = xFd * s - yFd * c + l * phid
