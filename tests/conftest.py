@@ -58,3 +58,26 @@ def cbuilt():
         return cache[model]
 
     return get
+
+
+@pytest.fixture(scope="session")
+def diffdrive_kernels():
+    """The NumPy kernels of tests/fixtures/models/diffdrive.py (wmr's physics, renamed and
+    reordered), derived once into .cache/fixtures/generated (``python -m derive`` skips it
+    while its inputs are unchanged); ``runtime.kernels.load("diffdrive")`` and
+    ``runtime.kernels.manifest("diffdrive")`` find it from then on."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    import generated
+    from runtime import kernels
+
+    root = Path(__file__).resolve().parents[1]
+    out = root / ".cache" / "fixtures" / "generated"
+    subprocess.run([sys.executable, "-m", "derive", "--models",
+                    str(root / "tests" / "fixtures" / "models"), "--out", str(out)],
+                   cwd=root, check=True, capture_output=True)
+    if str(out) not in generated.__path__:
+        generated.__path__.append(str(out))
+    return kernels.load("diffdrive")

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7a1c482f1c8e8c8d1eb07f661d3a757019421941ead7dcba9e2e2e9a1860443b
+// inputs:   sha256:e53810fcf9082c82362b6e4e6a9adca98ea2b153c51db84e803ae52e6a795068
 // content:  sha256:52145ac321c41d45654eb457e612a0c6aaf73cc7d5973e608851686bfce52e56
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

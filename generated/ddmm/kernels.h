@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7a1c482f1c8e8c8d1eb07f661d3a757019421941ead7dcba9e2e2e9a1860443b
+// inputs:   sha256:e53810fcf9082c82362b6e4e6a9adca98ea2b153c51db84e803ae52e6a795068
 // content:  sha256:57efd947406095a003d11c389dea9bbbdda097f3a29d5bfab7fae41f78321a22
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3b13b1ef9d05fc820208a4612e9ad61ba7ab8710999ed264de0429134bd4b320
+// inputs:   sha256:5a09152609c7e84e513039600df88f80166dcc4ec650cd420ecc21d8ca46c40f
 // content:  sha256:3aa065575c7c3c50064b8981ccf306b2acacae78a1cdca1ecd4353f307892597
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
