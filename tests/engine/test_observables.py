@@ -134,3 +134,37 @@ def test_terms_agree(pair, family):
              for s in D.COORDINATES]
     np.testing.assert_allclose(got["det_factors_D_q"],
                                sign[:, None] * want["det_factors_D_q"][:, qcols], **tol)
+
+
+def _checked(**changes):
+    import dataclasses
+
+    from derive.mechanics.checks import check_model
+    from derive.models.wmr import MODEL
+
+    check_model(dataclasses.replace(MODEL, **changes))
+
+
+def test_declaration_errors_name_the_field():
+    import sympy as sp
+
+    from derive.errors import ModelError
+    from derive.models.wmr import MODEL, POSE
+    from derive.spec import Bundle, Observable, Point, Pose
+
+    a = sp.Symbol("a", real=True)
+    cases = [
+        ({"observables": (Observable("heading", a, "rad", "x"),)},
+         r"observable heading: uses undeclared symbol\(s\) a"),
+        ({"observables": MODEL.observables + (Point("tip", MODEL.q[0], MODEL.eta[0], "x"),)},
+         r"point tip.y: uses undeclared symbol\(s\) theta_r_dot"),
+        ({"observables": MODEL.observables + (Observable("axle_x", MODEL.q[0], "m", "x"),)},
+         "entry names repeat"),
+        ({"pose": Pose(POSE.q[:3], POSE.eta)}, r"pose.q: 3 expressions for 4 coordinates"),
+        ({"pose": Pose((a, *POSE.q[1:]), POSE.eta)}, r"pose.q\[0\]: uses undeclared"),
+        ({"observables": MODEL.observables[1:]}, "named 'heading'"),
+        ({"bundles": (Bundle("terms", ("output", "torque"), "x"),)}, "bundle terms parts"),
+    ]
+    for changes, message in cases:
+        with pytest.raises(ModelError, match=message):
+            _checked(**changes)
