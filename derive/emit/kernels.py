@@ -223,6 +223,7 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
 
 
 ENTRY_BASE = {"decoupling": "Phi", "drift": "drift", "det_factors": "factor"}
+MATRIX_PARTS = ("decoupling", "det_factors_D_q")  # [k, k] and [factors, n], row-major
 
 
 def _bundle(family: str, bd, parts: dict, args: tuple[Arg, ...]) -> KernelSpec:
@@ -230,7 +231,7 @@ def _bundle(family: str, bd, parts: dict, args: tuple[Arg, ...]) -> KernelSpec:
     exprs, entries, layout = [], [], {}
     for part in bd.parts:
         X, names = parts[part]
-        layout[part] = (len(exprs), (X.rows,) if X.cols == 1 else (X.rows, X.cols))
+        layout[part] = (len(exprs), (X.rows, X.cols) if part in MATRIX_PARTS else (X.rows,))
         exprs += list(X)
         if names is not None:
             entries += list(names)
@@ -238,7 +239,7 @@ def _bundle(family: str, bd, parts: dict, args: tuple[Arg, ...]) -> KernelSpec:
             entries += [f"dfactor{i + 1}_d{s.name}" for i in range(X.rows)
                         for s in args[0].symbols]
         else:  # Phi11, Phi12, ..; drift1, ..; factor1, ..
-            entries += [f"{ENTRY_BASE[part]}{i + 1}{'' if X.cols == 1 else j + 1}"
+            entries += [f"{ENTRY_BASE[part]}{i + 1}{j + 1 if part in MATRIX_PARTS else ''}"
                         for i in range(X.rows) for j in range(X.cols)]
     return KernelSpec(f"{family}_{bd.name}", f"{bd.meaning} ({family}; blocks "
                       f"{', '.join(bd.parts)})", args, {"out": sp.Matrix(exprs)},

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e53810fcf9082c82362b6e4e6a9adca98ea2b153c51db84e803ae52e6a795068
+// inputs:   sha256:a2226ddb5536fc6f6bcfb9bff0a6ac92afa22f54e1f56df12a83489be53d245b
 // content:  sha256:52145ac321c41d45654eb457e612a0c6aaf73cc7d5973e608851686bfce52e56
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e53810fcf9082c82362b6e4e6a9adca98ea2b153c51db84e803ae52e6a795068
+# inputs:   sha256:a2226ddb5536fc6f6bcfb9bff0a6ac92afa22f54e1f56df12a83489be53d245b
 # content:  sha256:c6c173e9d21aa1f6e8e40a5a11d7d249cb7edf99513a0bd6983736fe7c1fb8ed
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
