@@ -46,9 +46,6 @@ _ALIASES = {
     "initial_speed": ("initial", "speed"),
 }
 
-#: Mass and inertia parameters scaled by ``mass_scale``.
-_MASS_PARAMS = ("m_c", "m_w", "I_c", "I_w", "I_m")
-
 
 def parse_vary(text: str) -> tuple[str, list[float]]:
     """``NAME=START:STOP:COUNT`` (linspace) or ``NAME=v1,v2,...`` -> (name, values)."""
@@ -209,9 +206,9 @@ def apply_values(scenario: dict[str, Any], values: dict[str, Any]) -> dict[str, 
         elif name == "mass_scale":
             _nominal_controller(sc)
             pp = sc["plant"].setdefault("params", {})
-            for pn, dv in _defaults(sc).items():
-                if pn in _MASS_PARAMS:
-                    pp[pn] = float(pp.get(pn, dv)) * float(v)
+            defaults = _defaults(sc)
+            for pn in _mass_params(sc):  # the model's masses and inertias (its bodies)
+                pp[pn] = float(pp.get(pn, defaults[pn])) * float(v)
         elif name.startswith("plant.") and name.count(".") == 1:
             _nominal_controller(sc)
             sc["plant"].setdefault("params", {})[name.split(".", 1)[1]] = float(v)
@@ -232,6 +229,12 @@ def _defaults(sc: dict[str, Any]) -> dict[str, float]:
 
     K = kernels.load(sc.get("plant", {}).get("model", "wmr"), "numpy")
     return dict(zip(K.PARAMS, map(float, K.DEFAULTS), strict=True))
+
+
+def _mass_params(sc: dict[str, Any]) -> list[str]:
+    from runtime import kernels
+
+    return list(kernels.manifest(sc.get("plant", {}).get("model", "wmr"))["mass_params"])
 
 
 def _nominal_controller(sc: dict[str, Any]) -> None:

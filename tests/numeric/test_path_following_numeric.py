@@ -20,6 +20,7 @@ from scipy.linalg import expm
 
 from runtime.config import ScenarioError
 from runtime.experiments import path_following as pf
+from runtime.path_following.run import controller
 from runtime.integrate import IntegratorConfig, StopRun, rk4_step, simulate
 from runtime.paths import Circle, Line, parse_path
 from runtime.temporary_path import GeneratorOptions, generate, is_tangent, remaining_arc
@@ -49,7 +50,7 @@ def _scenario(**updates):
 
 def _geometric_y1(run, prim):
     """y1 from the recorded states by plain geometry (not the output kernels)."""
-    pn = run.setup.controller.pn
+    pn = dict(zip(run.setup.K.PARAMS, run.setup.p_ctrl, strict=True))
     c = pn["r"] / (2 * pn["b"])
     x = run.result.x
     phi = c * (x[:, 2] - x[:, 3])
@@ -77,9 +78,9 @@ def _designed_y1(t, y0, yd0, k1, k2):
 
 def _y1_dot(run, x, prim) -> float:
     """dy1/dt at state ``x`` from the generated output kernel of ``prim``'s family."""
-    K, ctrl = run.setup.K, run.setup.controller
+    K = run.setup.K
     entries = K.FAMILIES[prim.family]["output_entries"]
-    out = getattr(K, f"{prim.family}_output")(x[:4], x[4:], prim.constants, ctrl.p)
+    out = getattr(K, f"{prim.family}_output")(x[:4], x[4:], prim.constants, run.setup.p_ctrl)
     return float(out[entries.index("y1_dot")])
 
 
@@ -94,15 +95,14 @@ def test_input_output_linearization_gives_the_designed_error_dynamics(path):
     t = run.result.t
     y1 = _geometric_y1(run, prim)
     # initial y1' from the output kernel at t = 0 (the only kernel value used)
-    ctrl = run.setup.controller
     x0 = run.result.x[0]
     y1d0 = _y1_dot(run, x0, prim)
-    k = ctrl.gains
+    k = run.setup.member.gains
     expected = _designed_y1(t, y1[0], y1d0, k.k1, k.k2)
     assert abs(y1[0]) > 0.05, "the test needs a visible initial error"
     assert np.max(np.abs(y1 - expected)) < 1e-6
     # speed output: y2' = -k3 (y2 - y2d)
-    pn = ctrl.pn
+    pn = dict(zip(run.setup.K.PARAMS, run.setup.p_ctrl, strict=True))
     y2 = pn["r"] / 2 * (run.result.x[:, 4] + run.result.x[:, 5])
     y2_expected = 0.5 + (y2[0] - 0.5) * np.exp(-k.k3 * (t - t[0]))
     assert np.max(np.abs(y2 - y2_expected)) < 1e-6
@@ -127,10 +127,9 @@ def test_sampled_control_is_the_zero_order_hold_of_the_designed_dynamics():
     run = pf.execute(_scenario(integrator={"feedback": "sampled"}))
     prim = run.setup.path.primitive(0)
     y1 = _geometric_y1(run, prim)
-    ctrl = run.setup.controller
     x0 = run.result.x[0]
     y1d0 = _y1_dot(run, x0, prim)
-    t, k1, k2 = run.result.t, ctrl.gains.k1, ctrl.gains.k2
+    t, k1, k2 = run.result.t, run.setup.member.gains.k1, run.setup.member.gains.k2
     continuous = _designed_y1(t, y1[0], y1d0, k1, k2)
     held = _zoh_y1(t, y1[0], y1d0, k1, k2)
     zoh_error = np.max(np.abs(held - continuous))
@@ -145,10 +144,10 @@ def test_model_error_breaks_the_exact_linearization():
                                controller={"params": {}}))
     prim = run.setup.path.primitive(0)
     y1 = _geometric_y1(run, prim)
-    ctrl = run.setup.controller
     x0 = run.result.x[0]
     y1d0 = _y1_dot(run, x0, prim)
-    expected = _designed_y1(run.result.t, y1[0], y1d0, ctrl.gains.k1, ctrl.gains.k2)
+    g = run.setup.member.gains
+    expected = _designed_y1(run.result.t, y1[0], y1d0, g.k1, g.k2)
     assert np.max(np.abs(y1 - expected)) > 1e-3
 
 
@@ -159,10 +158,10 @@ def test_solve_ivp_with_continuous_feedback_also_linearizes():
     assert run.result.completed
     prim = run.setup.path.primitive(0)
     y1 = _geometric_y1(run, prim)
-    ctrl = run.setup.controller
     x0 = run.result.x[0]
     y1d0 = _y1_dot(run, x0, prim)
-    expected = _designed_y1(run.result.t, y1[0], y1d0, ctrl.gains.k1, ctrl.gains.k2)
+    g = run.setup.member.gains
+    expected = _designed_y1(run.result.t, y1[0], y1d0, g.k1, g.k2)
     assert np.max(np.abs(y1 - expected)) < 1e-6
 
 
@@ -179,15 +178,18 @@ def test_zero_lookahead_makes_phi_singular_for_every_state():
 def test_controller_step_is_pure():
     setup = pf.build(_scenario(controller={"temporary_path": True, "modified_output": True},
                                initial={"x": 0.0, "y": -3.0, "heading_deg": 180.0}))
-    ctrl = setup.controller
+    ctrl = controller(setup)
     x = setup.x0.copy()
-    mem = ctrl.initial_memory(x)
+    mem = ctrl.initial_memory()
+    before = mem.a.copy()
     tau1, mem1, d1 = ctrl.step(0.0, x, mem)
     tau2, mem2, d2 = ctrl.step(0.0, x, mem)
     np.testing.assert_array_equal(tau1, tau2)
     np.testing.assert_array_equal(d1, d2)
-    assert mem1 == mem2 and mem1 is not mem
-    assert mem.temp is None and mem1.temp is not None  # the input memory is untouched
+    np.testing.assert_array_equal(mem1.a, mem2.a)
+    assert mem1 is not mem and mem1.temps == mem2.temps
+    np.testing.assert_array_equal(mem.a, before)  # the input memory is untouched
+    assert mem.temps[0] is None and mem1.temps[0] is not None
     np.testing.assert_array_equal(x, setup.x0)
 
 

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from runtime import kernels as kernel_loader
-from runtime.singularity import DetFactors, cond2, solve2
+from runtime.singularity import DetFactors, solve_rows
 
 K = kernel_loader.load("wmr")
 P = np.array(K.DEFAULTS, dtype=float)
@@ -161,18 +161,20 @@ def test_det_vanishes_when_heading_is_normal_to_the_circle():
     q = np.array([0.0, -2.0, phi / (2 * C_GAIN), -phi / (2 * C_GAIN)])
     det = float(K.circle_det_decoupling(q, np.array([1.0, 1.0]), c, P))
     assert abs(det) < 1e-15
-    assert cond2(K.circle_decoupling(q, np.array([1.0, 1.0]), c, P)) == math.inf or \
-        cond2(K.circle_decoupling(q, np.array([1.0, 1.0]), c, P)) > 1e12
+    Phi = K.circle_decoupling(q, np.array([1.0, 1.0]), c, P).reshape(1, 4)
+    cond = solve_rows(Phi, np.zeros((1, 2)))[2][0]
+    assert cond == math.inf or cond > 1e12
 
 
-def test_cond2_and_solve2_match_numpy():
+def test_solve_rows_matches_numpy():
     rng = np.random.default_rng(5)
-    for _ in range(50):
-        A = rng.normal(size=(2, 2))
-        rhs = rng.normal(size=2)
-        assert cond2(A) == pytest.approx(np.linalg.cond(A), rel=1e-9)
-        u, det = solve2(A, rhs)
-        assert det == pytest.approx(np.linalg.det(A), rel=1e-12)
-        np.testing.assert_allclose(A @ u, rhs, rtol=0, atol=1e-14 * np.linalg.cond(A))
-    u, det = solve2(np.zeros((2, 2)), np.ones(2))
-    assert det == 0.0 and np.all(u == 0.0)
+    A = rng.normal(size=(50, 2, 2))
+    rhs = rng.normal(size=(50, 2))
+    u, det, cond = solve_rows(A.reshape(50, 4), rhs)
+    np.testing.assert_allclose(cond, np.linalg.cond(A), rtol=1e-9)
+    np.testing.assert_allclose(det, np.linalg.det(A), rtol=1e-12)
+    for i in range(50):
+        np.testing.assert_allclose(A[i] @ u[i], rhs[i], rtol=0,
+                                   atol=1e-14 * np.linalg.cond(A[i]))
+    u, det, cond = solve_rows(np.zeros((1, 4)), np.ones((1, 2)))
+    assert det[0] == 0.0 and np.all(u == 0.0) and cond[0] == math.inf

@@ -49,14 +49,14 @@ def _errors(r: pf.Run):
     """Look-ahead distance to the desired circle and speed error, from the states."""
     s = r.setup
     pn = dict(zip(s.K.PARAMS, s.p_plant, strict=True))
-    L = s.controller.L
+    L = dict(zip(s.K.PARAMS, s.p_ctrl, strict=True))["L"]
     x = r.result.x
     phi, _ = _heading_and_projection(r)
     circ = s.path.primitive(0)
     y1 = np.hypot(x[:, 0] + L * np.cos(phi) - circ.xf, x[:, 1] + L * np.sin(phi) - circ.yf) \
         - circ.R
     v = pn["r"] / 2 * (x[:, 4] + x[:, 5])
-    return y1, v - s.controller.opts.speed
+    return y1, v - s.member.options.speed
 
 
 def _assert_converged_from(r: pf.Run, tol_d=1e-3, tol_v=1e-3):
@@ -80,11 +80,11 @@ def test_fig4_stops_with_a_reported_singular_phi_event():
     assert ev["type"] == "singular_phi"
     # the vanished factor is the manifest's state factor of the circle family: the heading
     # normal to the circle, eq. (27): (x0 - xf) sin(phi) - (y0 - yf) cos(phi) = 0
-    (heading,) = [f for f in r.setup.controller.K.MANIFEST["families"]["circle"]["singular_set"]
+    (heading,) = [f for f in r.setup.K.MANIFEST["families"]["circle"]["singular_set"]
                   if f["kind"] == "state"]
     assert ev["factor"] == heading["factor"] and ev["factor_kind"] == "state"
     assert ev["factor_condition"] == heading["condition"]
-    for key in ("x0", "y0", "theta_r", "theta_l", "theta_r_dot", "theta_l_dot", "phi_deg"):
+    for key in ("x0", "y0", "theta_r", "theta_l", "theta_r_dot", "theta_l_dot", "heading_deg"):
         assert math.isfinite(ev["state"][key])
     assert np.all(np.isfinite(r.data))  # stopped cleanly: no NaN in what was recorded
 
@@ -93,7 +93,7 @@ def test_fig5_same_start_completes_and_converges_below_1mm():
     r4, r5 = run("fig4"), run("fig5")
     np.testing.assert_array_equal(r4.setup.x0, r5.setup.x0)  # same start as Fig. 4
     assert r5.result.completed and r5.summary["completed"]
-    assert r5.setup.controller.opts.temporary_path and r5.setup.controller.opts.modified_output
+    assert r5.setup.member.options.temporary_path and r5.setup.member.options.modified_output
     tc = _assert_converged_from(r5)
     assert tc < 5.0
     m = r5.summary["metrics"]
@@ -107,8 +107,8 @@ def test_fig5_same_start_completes_and_converges_below_1mm():
 def test_fig8_travels_against_the_desired_direction():
     r = run("fig8")
     assert r.result.completed
-    assert not r.setup.controller.opts.temporary_path
-    assert not r.setup.controller.opts.modified_output
+    assert not r.setup.member.options.temporary_path
+    assert not r.setup.member.options.modified_output
     assert r.setup.path.primitive(0).ccw is False  # CW path
     _, proj = _heading_and_projection(r)
     tail = proj[len(proj) // 2:]
@@ -150,7 +150,7 @@ def test_fig11_heavier_plant_converges_and_reports_errors_and_torques():
     _assert_converged_from(r)
     m = r.summary["metrics"]
     for key in ("final_distance_error", "final_speed_error", "peak_distance_error",
-                "peak_torque", "peak_torque_r", "peak_torque_l"):
+                "peak_torque", "peak_torque_tau_r", "peak_torque_tau_l"):
         assert m[key] is not None and math.isfinite(m[key])
     # the model error leaves a small residual that the exact model (fig9: 4e-11 m) does not:
     # measured 3.1e-5 m; peak torque measured 2.12 N m. Bounds: measured within a factor 2.

@@ -140,7 +140,8 @@ def test_singular_run_writes_an_incomplete_output_folder(tmp_path):
     with (out / "trajectory.csv").open() as fh:
         rows = list(csv.reader(fh))
     header = rows[0]
-    for col in ("t", "x0", "y0", "phi", "y1", "speed_error", "tau_r", "tau_l", "det_phi",
+    for col in ("t", "x0", "y0", "heading", "axle_x", "lookahead_x", "y1", "speed_error", "tau_r",
+                "tau_l", "det_phi",
                 "cond_phi", "mode"):
         assert col in header
     assert len(rows) > 2

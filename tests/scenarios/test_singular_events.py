@@ -14,6 +14,7 @@ import pytest
 
 from runtime.config import load_scenario
 from runtime.experiments import path_following as pf
+from runtime.path_following.run import controller
 from runtime.integrate import StopRun
 
 FIG4 = Path(__file__).resolve().parents[2] / "scenarios" / "paper000" / "fig4.toml"
@@ -67,7 +68,7 @@ def test_monitor_flags_a_heading_within_factor_min_of_the_normal_and_not_beyond(
     """factor_min = 1e-3 is the angular distance [rad] to beta = 0 that stops a run: a
     heading 0.5 mrad off the circle's normal is singular, one 2 mrad off is not."""
     r = _fig4()
-    ctrl = r.setup.controller
+    ctrl = controller(r.setup)
     pn = dict(zip(r.setup.K.PARAMS, r.setup.p_plant, strict=True))
     c = pn["r"] / (2.0 * pn["b"])
     circ = r.setup.path.primitive(0)
@@ -78,7 +79,7 @@ def test_monitor_flags_a_heading_within_factor_min_of_the_normal_and_not_beyond(
         x = np.array([circ.xf, circ.yf - 3.0, phi / (2 * c), -phi / (2 * c), 1.0, 1.0])
         assert abs(_beta(r.setup, x[:4])[0]) == pytest.approx(3.0 * abs(math.sin(delta)))
         try:
-            ctrl.step(0.0, x, ctrl.initial_memory(x))
+            ctrl.step(0.0, x, ctrl.initial_memory())
         except StopRun as stop:
             return stop.event
         return None

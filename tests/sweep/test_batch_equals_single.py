@@ -9,7 +9,8 @@ import pytest
 
 from runtime.batch import simulate_batch
 from runtime.config import load_scenario
-from runtime.experiments.path_following import _columns, build, simulate_setup, summarise
+from runtime.controllers.path_following import PathFollowing
+from runtime.experiments.path_following import build, columns, simulate_setup, summarise
 from runtime.sweep.spec import apply_values
 
 SCEN = Path(__file__).resolve().parents[2] / "scenarios" / "paper000"
@@ -56,7 +57,7 @@ def batch_and_single(request, cbuilt):
     single = []
     for s in setups:
         r = simulate_setup(s, keep_memory=True)
-        _, _, cols = _columns(s, r)
+        _, _, cols = columns(s, r)
         single.append((r, summarise(s, r, cols)))
     return setups, batch, single
 
@@ -113,13 +114,13 @@ def test_members_exercise_paths_generator_and_hand_back(batch_and_single):
     and lines, hand-back, segment advance on a composite path."""
     setups, batch, single = batch_and_single
     tmp = [m.temporary_paths for m in batch.members]
-    assert tmp == [r.mem[-1].n_temporary if r.mem else 0 for r, _ in single]
+    assert tmp == [int(r.mem[-1].n_temporary[0]) if r.mem else 0 for r, _ in single]
     kinds = [s.path.primitive(0).family for s in setups]
     assert any(t > 0 and k == "line" for t, k in zip(tmp, kinds, strict=True))
     assert any(t > 0 and k == "circle" for t, k in zip(tmp, kinds, strict=True))
-    assert any(r.mem and r.mem[-1].n_hand_back > 0 for r, _ in single)
+    assert any(r.mem and r.mem[-1].n_hand_back[0] > 0 for r, _ in single)
     assert len(setups[-1].path) == 3
-    assert max(m.segment for m in single[-1][0].mem) >= 1
+    assert max(m.segment[0] for m in single[-1][0].mem) >= 1
 
 
 def test_member_with_model_error_uses_its_own_plant_parameters(batch_and_single):
@@ -154,6 +155,7 @@ def test_temporary_path_of_the_stopping_instant_is_not_counted():
     for s, m in zip(setups, batch.members, strict=True):
         r = simulate_setup(s, keep_memory=True)
         assert not r.completed and m.outcome == "diverged"
-        generated_then = s.controller.decide(r.t_final, r.x_final, r.mem[-1]).n_temporary
-        assert generated_then == r.mem[-1].n_temporary + 1   # the case this test is about
-        assert m.temporary_paths == r.mem[-1].n_temporary
+        ctrl = PathFollowing(s.K, [s.member])
+        generated_then = ctrl.decide(r.t_final, r.x_final[None, :], r.mem[-1])[0].n_temporary[0]
+        assert generated_then == r.mem[-1].n_temporary[0] + 1   # the case this test is about
+        assert m.temporary_paths == r.mem[-1].n_temporary[0]
