@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 from scipy.linalg import expm
 
-from runtime.crack_sealing.planner import Task
+from runtime.crack_sealing.planner import Task, TaskOutput
 
 
 @dataclass
@@ -31,10 +31,12 @@ class ModelBasedController:
     kp: float  # [1/s^2]
     kv: float  # [1/s]
 
+    def __post_init__(self) -> None:
+        self.output = TaskOutput(self.kernels)
+
     def task_state(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """x and x' from the measured q and v (the controller's kinematic parameters)."""
-        y = self.kernels.task_output(q, v, self.p)
-        return y[:4], y[4:8]
+        return self.output(q, v, self.p)
 
     def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """tau (4,) = [tau_l, tau_r, tau_1, tau_2] [N m], eq. (25)-(26)."""

@@ -1,7 +1,11 @@
 """Figures of paper 001 section 6: paths (Fig. 3), snapshots (Fig. 4-5), torques (Fig. 6-7).
 
-Drawing only: the platform is drawn as the 0.5 m x 0.3 m plate that J0 = 1.417 kg m^2 implies
-(derive/models/ddmm.py), centred d0 ahead of the axle centre G = F - l (cos phi, sin phi).
+Drawing only, from the model's point and scalar observables (runtime/layout.py): the arm
+shoulder F - elbow - tip E; the platform as the 0.5 m x 0.3 m plate that J0 = 1.417 kg m^2
+implies (derive/models/ddmm.py; a drawing constant) centred at ``platform_com`` and turned by
+``heading``; wheels 2 ``wheel_radius`` long at ``wheel_left`` / ``wheel_right`` where the
+model declares them, else at the plate's sides beside the ``axle`` (drawing), and a wheel
+steered by gamma at ``front_wheel`` where declared.
 """
 
 from __future__ import annotations
@@ -15,9 +19,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from runtime import layout  # noqa: E402
+from runtime.crack_sealing.planner import E, F  # noqa: E402
 from runtime.plots import Panel, Series, time_series, write_gif  # noqa: E402
 
 PLATE = (0.5, 0.3)  # drawn plate length and width [m]
+WHEEL_WIDTH = 0.04  # drawn wheel width [m]
 
 
 def _rect(centre: np.ndarray, angle: float, length: float, width: float) -> np.ndarray:
@@ -28,32 +35,34 @@ def _rect(centre: np.ndarray, angle: float, length: float, width: float) -> np.n
     return centre + pts @ R.T
 
 
-def robot_lines(model: str, q: np.ndarray, par: dict[str, float],
-                gamma: float = 0.0) -> dict[str, Any]:
-    """Polylines of one posture: plate, wheels, arm; and the points G, F, E."""
-    x_F, y_F, phi, th1, th2 = q
-    u = np.array([np.cos(phi), np.sin(phi)])
-    n = np.array([-u[1], u[0]])
-    F = np.array([x_F, y_F])
-    G = F - par["l"] * u
-    elbow = F + par["l1"] * np.array([np.cos(phi + th1), np.sin(phi + th1)])
-    E = elbow + par["l2"] * np.array([np.cos(phi + th1 + th2), np.sin(phi + th1 + th2)])
-    plate = _rect(G + par["d0"] * u, phi, *PLATE)
-    r = par["r"]
-    if model == "ddmm":
-        track = par["b"]
-        wheels = [_rect(G + s * track / 2 * n, phi, 2 * r, 0.04) for s in (1, -1)]
+def robot_lines(K: Any, p: np.ndarray, q: np.ndarray, gamma: float = 0.0) -> dict[str, Any]:
+    """Polylines of the posture q: plate, wheels, arm; and the points G, F, E."""
+    obs = layout.Observables(K)
+    obs.require("heading", "axle", "platform_com", "shoulder", "elbow", "tip", "wheel_radius")
+    v = obs(q, np.zeros(len(layout.state(K).eta_names)), p)
+
+    def pt(name: str) -> np.ndarray:
+        return np.array([float(c) for c in v.point(name)])
+
+    phi, length = float(v["heading"]), 2 * float(v["wheel_radius"])
+    G, F, E = pt("axle"), pt("shoulder"), pt("tip")
+    plate = _rect(pt("platform_com"), phi, *PLATE)
+    if "wheel_left" in obs.names and "wheel_right" in obs.names:
+        centres = [pt("wheel_left"), pt("wheel_right")]
     else:
-        wheels = [_rect(G + s * PLATE[1] / 2 * n, phi, 2 * r, 0.04) for s in (1, -1)]
-        wheels.append(_rect(F, phi + gamma, 2 * r, 0.04))
-    return {"plate": plate, "wheels": wheels, "arm": np.array([F, elbow, E]), "G": G, "F": F,
-            "E": E}
+        n = np.array([-np.sin(phi), np.cos(phi)])
+        centres = [G + s * PLATE[1] / 2 * n for s in (1, -1)]
+    wheels = [_rect(c, phi, length, WHEEL_WIDTH) for c in centres]
+    if "front_wheel" in obs.names:
+        wheels.append(_rect(pt("front_wheel"), phi + gamma, length, WHEEL_WIDTH))
+    return {"plate": plate, "wheels": wheels, "arm": np.array([F, pt("elbow"), E]), "G": G,
+            "F": F, "E": E}
 
 
-def draw_robot(ax: Any, model: str, q: np.ndarray, par: dict[str, float], gamma: float = 0.0,
+def draw_robot(ax: Any, K: Any, p: np.ndarray, q: np.ndarray, gamma: float = 0.0,
                alpha: float = 1.0) -> list[Any]:
     """Draw one posture on ``ax``; returns the artists."""
-    g = robot_lines(model, q, par, gamma)
+    g = robot_lines(K, p, q, gamma)
     arts = [ax.plot(*g["plate"].T, color="0.35", lw=1.0, alpha=alpha)[0]]
     arts += [ax.fill(*w.T, color="0.1", alpha=alpha)[0] for w in g["wheels"]]
     arts.append(ax.plot(*g["arm"].T, "-o", color="tab:red", lw=2.0, ms=3, alpha=alpha)[0])
@@ -77,26 +86,26 @@ def fig_paths(x: np.ndarray, crack: np.ndarray, platform: np.ndarray, G: np.ndar
     fig, ax = plt.subplots(figsize=(6, 6))
     ax.plot(*crack.T, "k--", lw=1.2, label="end-effector desired path (crack)")
     ax.plot(*platform.T, "b-", lw=1.2, label="front point F desired path")
-    ax.plot(*x[:, 2:].T, ":", color="tab:red", lw=1.5, label="E (motion)")
+    ax.plot(*x[:, E].T, ":", color="tab:red", lw=1.5, label="E (motion)")
     ax.plot(*G.T, "-", color="tab:green", lw=0.8, label="axle centre G")
-    ax.plot(*x[0, :2], "bo", ms=4)
-    ax.plot(*x[-1, :2], "bs", ms=4)
+    ax.plot(*x[0, F], "bo", ms=4)
+    ax.plot(*x[-1, F], "bs", ms=4)
     _axes_equal(ax, title)
     ax.legend(fontsize=8, loc="best")
     fig.tight_layout()
     return fig
 
 
-def fig_snapshots(model: str, plan: Any, par: dict[str, float], crack: np.ndarray,
-                  count: int, title: str, gamma: np.ndarray | None = None) -> Any:
+def fig_snapshots(K: Any, p: np.ndarray, plan: Any, crack: np.ndarray, count: int, title: str,
+                  gamma: np.ndarray | None = None) -> Any:
     """Fig. 4-5: postures at ``count`` evenly spaced times over the plan."""
     fig, ax = plt.subplots(figsize=(6.5, 6.5))
     ax.plot(*crack.T, "k--", lw=1.0)
     idx = np.unique(np.linspace(0, len(plan.t) - 1, count).round().astype(int))
     for j, i in enumerate(idx):
-        draw_robot(ax, model, plan.q[i], par, 0.0 if gamma is None else gamma[i],
+        draw_robot(ax, K, p, plan.q[i], 0.0 if gamma is None else gamma[i],
                    alpha=0.35 + 0.65 * j / max(1, len(idx) - 1))
-        ax.annotate(f"{plan.t[i]:.1f} s", plan.x[i, 2:], fontsize=7, xytext=(3, 3),
+        ax.annotate(f"{plan.t[i]:.1f} s", plan.x[i, E], fontsize=7, xytext=(3, 3),
                     textcoords="offset points")
     _axes_equal(ax, title)
     fig.tight_layout()
@@ -119,9 +128,8 @@ def fig_errors(t: np.ndarray, err_F: np.ndarray, err_E: np.ndarray, bound: float
                        height_per_panel=3.0)
 
 
-def animate(path: Any, model: str, t: np.ndarray, q: np.ndarray, par: dict[str, float],
-            crack: np.ndarray, platform: np.ndarray, gamma: np.ndarray | None = None,
-            frames: int = 60) -> None:
+def animate(path: Any, K: Any, p: np.ndarray, t: np.ndarray, q: np.ndarray, crack: np.ndarray,
+            platform: np.ndarray, gamma: np.ndarray | None = None, frames: int = 60) -> None:
     """Write a GIF of the motion to ``path``."""
     fig, ax = plt.subplots(figsize=(5, 5))
     pts = np.vstack([crack, platform])
@@ -133,10 +141,10 @@ def animate(path: Any, model: str, t: np.ndarray, q: np.ndarray, par: dict[str, 
         ax.clear()
         ax.plot(*crack.T, "k--", lw=1.0)
         ax.plot(*platform.T, "b-", lw=0.8)
-        draw_robot(ax, model, q[i], par, 0.0 if gamma is None else gamma[i])
+        draw_robot(ax, K, p, q[i], 0.0 if gamma is None else gamma[i])
         ax.set_xlim(pts[:, 0].min() - pad, pts[:, 0].max() + pad)
         ax.set_ylim(pts[:, 1].min() - pad, pts[:, 1].max() + pad)
         ax.set_aspect("equal")
-        ax.set_title(f"{model.upper()}  t = {t[i]:.2f} s")
+        ax.set_title(f"{K.MODEL.upper()}  t = {t[i]:.2f} s")
 
     write_gif(path, fig, frame, len(idx), fps=12)

@@ -5,8 +5,9 @@ and the end effector E along the crack, both on one time law. With the task Jaco
 eq. (7) (DDMM) or J_c of eq. (13) (CLMM), the generated ``task_decoupling`` kernel, the speeds
 are v = J^-1 x_d' and the posture follows from q' = S(q) v; the heading phi is integrated like
 every other coordinate. The speeds v are wheel and joint rates for the DDMM, and the
-platform-frame velocity of F (eq. 11) and joint rates for the CLMM, converted to the drive rate
-omega and steering angle gamma by :func:`drive_and_steering`.
+platform-frame velocity of F (eq. 11) and joint rates for the CLMM; the model's observables
+``front_wheel_rate`` and ``steering_angle`` give the drive rate omega and steering angle gamma,
+folded and held by :func:`drive_and_steering`.
 
 Before integrating, the desired task is checked against the arm's reach
 |l1 - l2| <= |E_d - F_d| <= l1 + l2 (section 3: outside it "a singularity will occur");
@@ -22,8 +23,17 @@ from typing import Any
 import numpy as np
 from scipy.optimize import brentq
 
+from runtime import layout
+from runtime.config import ScenarioError
 from runtime.crack_sealing.curves import Curve, TimeLaw
 from runtime.integrate import IntegratorConfig, StopRun, simulate
+
+#: The task x = [x_F, y_F, x_E, y_E] of :class:`Task`: F = x[F], E = x[E].
+TASK = ("x_F", "y_F", "x_E", "y_E")
+F, E = slice(0, 2), slice(2, 4)
+#: The elbow coordinate named in a singular event (J is singular on sin(th2) = 0, the arm
+#: stretched or folded; paper 001 eq. 7).
+ELBOW = "th2"
 
 
 @dataclass(frozen=True)
@@ -41,9 +51,38 @@ class Task:
         return np.concatenate([pf, pe]), np.concatenate([vf, ve]), np.concatenate([af, ae])
 
 
-def reach_limits(p: dict[str, float]) -> tuple[float, float]:
-    """The arm's annulus |l1 - l2| .. l1 + l2 [m] around F."""
-    return float(abs(p["l1"] - p["l2"])), float(p["l1"] + p["l2"])
+class TaskOutput:
+    """x and x' (each in :data:`TASK` order) from the generated ``task_output`` kernel.
+
+    Its entries are read by name (runtime/layout.py); the task family's outputs must be
+    :data:`TASK` in this order, the rows of its decoupling matrix J.
+    """
+
+    def __init__(self, K: Any):
+        outputs = tuple(K.FAMILIES.get("task", {}).get("outputs", ()))
+        if outputs != TASK:
+            raise ScenarioError(f"plant.model = {K.MODEL!r}: task family outputs "
+                                f"{list(outputs)}, the crack-sealing task needs {list(TASK)}")
+        self.K = K
+        self.x = [layout.entry(K, "task_output", n) for n in TASK]
+        self.x_dot = [layout.entry(K, "task_output", f"{n}_dot") for n in TASK]
+
+    def __call__(self, q: np.ndarray, eta: np.ndarray, p: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray]:
+        y = np.asarray(self.K.task_output(q, eta, p))
+        return y[..., self.x], y[..., self.x_dot]
+
+
+def reach_limits(K: Any, p: np.ndarray) -> tuple[float, float]:
+    """The arm's annulus |l1 - l2| .. l1 + l2 [m] around F.
+
+    l1 = |elbow - shoulder| and l2 = |tip - elbow|, the model's points (any posture).
+    """
+    st = layout.state(K)
+    v = layout.Observables(K)(np.zeros(len(st.q_names)), np.zeros(len(st.eta_names)), p)
+    (sx, sy), (ex, ey), (tx, ty) = (v.point(n) for n in ("shoulder", "elbow", "tip"))
+    l1, l2 = np.hypot(ex - sx, ey - sy), np.hypot(tx - ex, ty - ey)
+    return float(abs(l1 - l2)), float(l1 + l2)
 
 
 def check_reach(task: Task, limits: tuple[float, float], t_end: float, margin: float = 0.0,
@@ -57,7 +96,7 @@ def check_reach(task: Task, limits: tuple[float, float], t_end: float, margin: f
 
     def slack(t: float) -> float:  # >= 0 inside the reach
         x = task.at(t)[0]
-        d = np.hypot(*(x[2:] - x[:2]))
+        d = np.hypot(*(x[E] - x[F]))
         return min(d - lo, hi - d)
 
     ts = np.linspace(0.0, t_end, samples)
@@ -68,11 +107,13 @@ def check_reach(task: Task, limits: tuple[float, float], t_end: float, margin: f
     i = bad[0]
     t_hit = 0.0 if i == 0 else brentq(slack, ts[i - 1], ts[i], xtol=1e-12)
     x = task.at(t_hit)[0]
-    d = float(np.hypot(*(x[2:] - x[:2])))
+    d = float(np.hypot(*(x[E] - x[F])))
     side = "beyond the arm's reach" if d > 0.5 * (lo + hi) else "inside the arm's inner limit"
-    return {"type": "workspace", "time": float(t_hit), "crack_point": x[2:].tolist(),
-            "platform_point": x[:2].tolist(), "distance": d, "reach": [lo, hi],
-            "message": f"crack point ({x[2]:.4f}, {x[3]:.4f}) m at t = {t_hit:.4f} s is "
+    crack_point = x[E].tolist()
+    return {"type": "workspace", "time": float(t_hit), "crack_point": crack_point,
+            "platform_point": x[F].tolist(), "distance": d, "reach": [lo, hi],
+            "message": f"crack point ({crack_point[0]:.4f}, {crack_point[1]:.4f}) m at "
+                       f"t = {t_hit:.4f} s is "
                        f"{d:.4f} m from F, {side} [{lo:.4f}, {hi:.4f}] m: re-plan F's path"}
 
 
@@ -114,12 +155,17 @@ class InverseKinematics:
     singular_tol: float = 1e-3
     clik_gain: float = 0.0
 
+    def __post_init__(self) -> None:
+        self.output = TaskOutput(self.kernels)
+        self.state = layout.state(self.kernels)
+        self.zero = np.zeros(len(self.state.eta_names))
+
     def jacobian(self, q: np.ndarray) -> np.ndarray:
-        return self.kernels.task_decoupling(q, np.zeros(len(self.kernels.SPEEDS)), self.p)
+        return self.kernels.task_decoupling(q, self.zero, self.p)
 
     def torque(self, t: float, q: np.ndarray, mem: Any = None) -> np.ndarray:
         xd, xd_dot, _ = self.task.at(t)
-        x = self.kernels.task_output(q, np.zeros(len(self.kernels.SPEEDS)), self.p)[:4]
+        x = self.output(q, self.zero, self.p)[0]
         return np.linalg.solve(self.jacobian(q), xd_dot + self.clik_gain * (xd - x))
 
     def step(self, t: float, q: np.ndarray, mem: Any) -> tuple[np.ndarray, Any, np.ndarray]:
@@ -132,11 +178,14 @@ class InverseKinematics:
         return conditioning(self.jacobian(q)) - self.singular_tol
 
     def singular_event(self, t: float, q: np.ndarray, mem: Any = None) -> dict[str, Any]:
-        zero = np.zeros(len(self.kernels.SPEEDS))
+        """The event; names the elbow angle ``ELBOW`` where the model has that coordinate."""
+        names = self.state.q_names
+        where = (f", {ELBOW} = {np.degrees(q[names.index(ELBOW)]):.2f} deg"
+                 if ELBOW in names else "")
         return {"type": "singular", "time": float(t), "state": np.asarray(q).tolist(),
-                "det_J": float(self.kernels.task_det_decoupling(q, zero, self.p)),
+                "det_J": float(self.kernels.task_det_decoupling(q, self.zero, self.p)),
                 "message": f"task Jacobian singular (cond < {self.singular_tol:g}) at "
-                           f"t = {t:.4f} s, th2 = {np.degrees(q[4]):.2f} deg"}
+                           f"t = {t:.4f} s{where}"}
 
     def check(self, t: float, q: np.ndarray) -> None:
         if self.margin(t, q) < 0:
@@ -173,34 +222,36 @@ def plan(kernels: Any, p: np.ndarray, q0: np.ndarray, task: Task, cfg: Integrato
             events = list(res.events) + events
     else:
         ts, qs = np.array([0.0]), np.asarray(q0, float)[None, :]
-    zero = np.zeros(len(kernels.SPEEDS))
     v = np.array([ik.torque(t, q) for t, q in zip(ts, qs, strict=True)])
-    x = np.array([kernels.task_output(q, zero, p)[:4] for q in qs])
+    x = np.array([ik.output(q, ik.zero, p)[0] for q in qs])
     x_d = np.array([task.at(t)[0] for t in ts])
-    det_J = np.array([kernels.task_det_decoupling(q, zero, p) for q in qs])
+    det_J = np.array([kernels.task_det_decoupling(q, ik.zero, p) for q in qs])
     cond = np.array([conditioning(ik.jacobian(q)) for q in qs])
     return Plan(ts, qs, v, x, x_d, det_J, cond, events)
 
 
-def drive_and_steering(u: np.ndarray, r: float, reverse: bool = True,
-                       eps: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
-    """Front-wheel rate omega [rad/s] and steering angle gamma [rad] from eq. (11)'s u.
+def drive_and_steering(rate: np.ndarray, steering: np.ndarray, radius: np.ndarray,
+                       reverse: bool = True, eps: float = 1e-9
+                       ) -> tuple[np.ndarray, np.ndarray]:
+    """Front-wheel rate omega [rad/s] and steering angle gamma [rad] along a motion.
 
-    u1 = omega r cos(gamma), u2 = omega r sin(gamma), shape (N, 2). With ``reverse`` the wheel
-    may roll backwards and gamma is folded into (-pi/2, pi/2]; otherwise omega >= 0. Where the
-    wheel stands (|u| < eps) gamma is undefined (eq. 10's zero column) and is held at its
-    nearest defined value.
+    ``rate`` >= 0 and ``steering`` in (-pi, pi] are the model's observables
+    ``front_wheel_rate`` and ``steering_angle``, ``radius`` its ``wheel_radius`` (each (N,)).
+    With ``reverse`` the wheel may roll backwards and gamma is folded into (-pi/2, pi/2]
+    with omega negated; otherwise omega >= 0. Where the wheel stands (ground speed
+    |omega| r < eps) gamma is undefined (eq. 10's zero column) and is held at its nearest
+    defined value.
     """
-    speed = np.hypot(u[:, 0], u[:, 1])
-    gamma = np.arctan2(u[:, 1], u[:, 0])
-    omega = speed / r
+    speed = np.abs(rate) * radius
+    gamma = np.asarray(steering, float)
+    omega = np.asarray(rate, float)
     if reverse:
         back = np.abs(gamma) > np.pi / 2
         gamma = np.where(back, gamma - np.sign(gamma) * np.pi, gamma)
         omega = np.where(back, -omega, omega)
     idx = np.nonzero(speed > eps)[0]
     if idx.size:
-        i = np.arange(len(u))
+        i = np.arange(len(gamma))
         pos = np.clip(np.searchsorted(idx, i), 1, max(1, idx.size - 1))
         lo, hi = idx[pos - 1], idx[np.minimum(pos, idx.size - 1)]
         gamma = gamma[np.where(np.abs(i - lo) <= np.abs(hi - i), lo, hi)]

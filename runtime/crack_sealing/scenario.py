@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from runtime import kernels as kernel_packages
+from runtime import layout
 from runtime.config import Field, ScenarioError, check_params, check_table
 from runtime.crack_sealing.curves import (
     Curve,
@@ -28,7 +29,7 @@ from runtime.crack_sealing.curves import (
     WavyCrack,
     free_path,
 )
-from runtime.crack_sealing.planner import Task, check_reach, reach_limits
+from runtime.crack_sealing.planner import E, F, Task, TaskOutput, check_reach, reach_limits
 
 MODELS = ("ddmm", "clmm")
 
@@ -100,36 +101,54 @@ def parse_plant(table: Any, backend: str, where: str = "plant") -> tuple[str, An
     return plant["model"], k, p
 
 
-def initial_posture(table: Any, where: str = "initial") -> np.ndarray:
+def posture(K: Any, values: dict[str, float], where: str) -> np.ndarray:
+    """q with ``values[name]`` at each coordinate ``name`` of the model's state layout."""
+    names = layout.state(K).q_names
+    missing = [n for n in names if n not in values]
+    if missing:
+        raise ScenarioError(f"{where}: plant.model = {K.MODEL!r} has the coordinates "
+                            f"{', '.join(missing)}, which this table does not set (it sets "
+                            f"{', '.join(values)})")
+    return np.array([values[n] for n in names], float)
+
+
+def initial_posture(K: Any, table: Any, where: str = "initial") -> np.ndarray:
+    """q0 from the table: positions [m] by name, angles ``<name>_deg`` [deg]."""
     ini = check_table(table, INITIAL, where)
-    return np.array([ini["x_F"], ini["y_F"], np.radians(ini["phi_deg"]),
-                     np.radians(ini["th1_deg"]), np.radians(ini["th2_deg"])])
+    return posture(K, {k.removesuffix("_deg"): np.radians(v) if k.endswith("_deg") else v
+                       for k, v in ini.items()}, where)
 
 
 def build_setup(scenario: dict[str, Any], backend: str) -> Setup:
     """Validate the shared tables and build the kernels, parameters, posture and task."""
     model, k, p = parse_plant(scenario.get("plant"), backend)
     params = dict(zip(k.PARAMS, (float(v) for v in p), strict=True))
-    q0 = initial_posture(scenario.get("initial"))
+    q0 = initial_posture(k, scenario.get("initial"))
     task_t = check_table(scenario.get("task"), TASK, "task")
     check = check_table(scenario.get("check", {}), CHECK, "check")
-    x0 = k.task_output(q0, np.zeros(len(k.SPEEDS)), p)[:4]
-    F0, E0 = tuple(float(v) for v in x0[:2]), tuple(float(v) for v in x0[2:])
+    st = layout.state(k)
+    x0 = TaskOutput(k)(q0, np.zeros(len(st.eta_names)), p)[0]
+    F0, E0 = tuple(float(v) for v in x0[F]), tuple(float(v) for v in x0[E])
     endF, endE = tuple(task_t["end_F"]), tuple(task_t["end_E"])
     law = TimeLaw(task_t["duration"])
     crack = _crack(scenario.get("crack"), E0, endE)
+    limits = reach_limits(k, p)
 
     def within_reach(path: Curve) -> bool:
-        return check_reach(Task(path, crack, law), reach_limits(params), law.duration,
+        return check_reach(Task(path, crack, law), limits, law.duration,
                            check["reach_margin"], samples=301) is None
 
-    platform = _platform_path(scenario.get("platform_path"), F0, endF, q0[2], params, check,
+    obs = layout.Observables(k)
+    obs.require("heading", "wheel_base")
+    at_q0 = obs(q0, np.zeros(len(st.eta_names)), p)
+    platform = _platform_path(scenario.get("platform_path"), F0, endF,
+                              float(at_q0["heading"]), float(at_q0["wheel_base"]), check,
                               within_reach)
     return Setup(model, k, p, params, q0, Task(platform, crack, law), check)
 
 
 def _platform_path(table: Any, F0: tuple[float, float], endF: tuple[float, float],
-                   heading: float, params: dict[str, float], check: dict[str, Any],
+                   heading: float, wheel_base: float, check: dict[str, Any],
                    accept: Callable[[Curve], bool]) -> Curve:
     t = check_table(table, PLATFORM_PATH, "platform_path")
     if t["kind"] == "polynomial":
@@ -137,8 +156,9 @@ def _platform_path(table: Any, F0: tuple[float, float], endF: tuple[float, float
             raise ScenarioError(f"task.end_F = {list(endF)}: a path y_F = f(x_F) needs a final "
                                 f"x_F different from the initial {F0[0]}")
         return QuadraticPath(F0, endF, t["quadratic"])
-    # Steady turning of the car-like platform: curvature of F's path = sin(gamma) / l.
-    kappa = np.sin(np.radians(min(check["steering_limit_deg"], 90.0))) / params["l"]
+    # Steady turning of the car-like platform: curvature of F's path = sin(gamma) / l, l the
+    # model's wheel_base (axle centre G to F).
+    kappa = np.sin(np.radians(min(check["steering_limit_deg"], 90.0))) / wheel_base
     end_heading = None if t["end_heading_deg"] is None else np.radians(t["end_heading_deg"])
     try:
         return free_path(F0, endF, heading, kappa, end_heading, accept, t["start"])

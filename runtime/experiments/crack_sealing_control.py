@@ -20,10 +20,11 @@ from typing import Any
 import numpy as np
 
 from runtime import kernels as kernel_packages
+from runtime import layout
 from runtime.config import Field, ScenarioError, check_params, check_table
 from runtime.crack_sealing import figures
 from runtime.crack_sealing.control import ModelBasedController, linear_error_response
-from runtime.crack_sealing.planner import check_reach, conditioning, reach_limits
+from runtime.crack_sealing.planner import E, F, check_reach, conditioning, reach_limits
 from runtime.crack_sealing.scenario import (
     CHECK,
     CRACK,
@@ -32,6 +33,7 @@ from runtime.crack_sealing.scenario import (
     PLATFORM_PATH,
     TASK,
     build_setup,
+    posture,
 )
 from runtime.experiments.crack_sealing_plan import axle_centre
 from runtime.integrate import INTEGRATOR_SCHEMA, Progress, StopRun, parse_integrator, simulate
@@ -73,14 +75,15 @@ SCHEMA = {
 class _Loop:
     """The controller in runtime.integrate's protocol (continuous feedback on x = [q, v])."""
 
-    def __init__(self, ctl: ModelBasedController, n: int, singular_tol: float):
-        self.ctl, self.n, self.tol = ctl, n, singular_tol
+    def __init__(self, ctl: ModelBasedController, state: layout.StateLayout,
+                 singular_tol: float):
+        self.ctl, self.state, self.tol = ctl, state, singular_tol
 
     def torque(self, t: float, x: np.ndarray, mem: Any = None) -> np.ndarray:
-        return self.ctl.torque(t, x[:self.n], x[self.n:])
+        return self.ctl.torque(t, *self.state.split(x))
 
     def step(self, t: float, x: np.ndarray, mem: Any) -> tuple[np.ndarray, Any, np.ndarray]:
-        q, v = x[:self.n], x[self.n:]
+        q, v = self.state.split(x)
         J = self.ctl.kernels.task_decoupling(q, v, self.ctl.p)
         if conditioning(J) < self.tol:
             raise StopRun({"type": "singular", "time": float(t), "state": x.tolist(),
@@ -111,21 +114,23 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
     p_ctl = (p.copy() if ctl_t["params"] is None else
              check_params(ctl_t["params"], k, "controller.params",
                           kernel_packages.manifest(setup.model)))
-    reach = check_reach(setup.task, reach_limits(par), setup.task.law.duration,
+    reach = check_reach(setup.task, reach_limits(k, p), setup.task.law.duration,
                         setup.check["reach_margin"])
     if reach is not None:
         raise ScenarioError(f"task: the desired motion leaves the arm's reach: "
                             f"{reach['message']}")
     off = sc["plant"]["initial_offset"]
-    dq = np.array([off["dx_F"], off["dy_F"], *np.radians([off["dphi_deg"], off["dth1_deg"],
-                                                          off["dth2_deg"]])])
-    n, m = len(k.COORDINATES), len(k.SPEEDS)
-    x0 = np.concatenate([setup.q0 + dq, np.zeros(m)])
+    dq = posture(k, {key.removeprefix("d").removesuffix("_deg"):
+                     np.radians(val) if key.endswith("_deg") else val
+                     for key, val in off.items()}, "plant.initial_offset")
+    state = layout.state(k)
+    x0 = np.zeros(len(state.names))
+    x0[state.q] = setup.q0 + dq  # at rest: eta = 0
     ctl = ModelBasedController(k, p_ctl, setup.task, ctl_t["kp"], ctl_t["kv"])
-    loop = _Loop(ctl, n, setup.check["singular_tol"])
+    loop = _Loop(ctl, state, setup.check["singular_tol"])
 
     def plant(t: float, x: np.ndarray, tau: np.ndarray) -> np.ndarray:
-        return k.forward_dynamics(x[:n], x[n:], tau, p)
+        return k.forward_dynamics(*state.split(x), tau, p)
 
     bar = Progress(name or "crack_sealing_control", enabled=progress)
     res = simulate(plant, loop, x0, None, cfg, progress=bar)
@@ -133,7 +138,7 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
     ts = np.append(res.t, res.t_final)
     xs = np.vstack([res.x, res.x_final])
     tau = np.vstack([res.u, loop.torque(res.t_final, res.x_final)])
-    q, v = xs[:, :n], xs[:, n:]
+    q, v = state.split(xs)
     task_x = np.array([ctl.task_state(qi, vi)[0] for qi, vi in zip(q, v, strict=True)])
     task_xd = np.array([ctl.task_state(qi, vi)[1] for qi, vi in zip(q, v, strict=True)])
     des = [setup.task.at(t) for t in ts]
@@ -141,8 +146,8 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
     xd_dot = np.array([d[1] for d in des])
     e, e_dot = xd - task_x, xd_dot - task_xd
     e_lin = linear_error_response(e[0], e_dot[0], ctl_t["kp"], ctl_t["kv"], ts)
-    err_F = np.hypot(*e[:, :2].T)
-    err_E = np.hypot(*e[:, 2:].T)
+    err_F = np.hypot(*e[:, F].T)
+    err_E = np.hypot(*e[:, E].T)
     det_J = np.array([k.task_det_decoupling(qi, vi, p) for qi, vi in zip(q, v, strict=True)])
     bound = ctl_t["error_bound"]
     names = list(k.INPUTS)
@@ -169,7 +174,7 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
                "out_dir": str(out_dir)}
     cols = ["t", *k.COORDINATES, *k.SPEEDS, "x_E", "y_E", "x_F_d", "y_F_d", "x_E_d", "y_E_d",
             "e_x_F", "e_y_F", "e_x_E", "e_y_E", *names, "det_J"]
-    data = np.hstack([ts[:, None], q, v, task_x[:, 2:], xd, e, tau, det_J[:, None]])
+    data = np.hstack([ts[:, None], q, v, task_x[:, E], xd, e, tau, det_J[:, None]])
     with RunOutput(out_dir) as out:
         out.write_trajectory(cols, data)
         out.write_summary(summary)
@@ -183,8 +188,8 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
                                            f"DDMM tracking errors (Kp = {ctl_t['kp']:g}, "
                                            f"Kv = {ctl_t['kv']:g})"), "errors.png")
         crack, platform = setup.task.crack.sample(), setup.task.platform.sample()
-        out.save_figure(figures.fig_paths(task_x, crack, platform, axle_centre(q, par),
+        out.save_figure(figures.fig_paths(task_x, crack, platform, axle_centre(k, p, q),
                                           "DDMM under model-based control"), "paths.png")
         if animate:
-            figures.animate(out.file("animation.gif"), "ddmm", ts, q, par, crack, platform)
+            figures.animate(out.file("animation.gif"), k, p, ts, q, crack, platform)
     return summary

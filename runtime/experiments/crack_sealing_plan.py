@@ -14,9 +14,10 @@ from typing import Any
 
 import numpy as np
 
+from runtime import layout
 from runtime.config import Field, check_table
 from runtime.crack_sealing import figures
-from runtime.crack_sealing.planner import Plan, drive_and_steering, plan, reach_limits
+from runtime.crack_sealing.planner import E, F, Plan, drive_and_steering, plan, reach_limits
 from runtime.crack_sealing.scenario import (
     CHECK,
     CRACK,
@@ -59,17 +60,25 @@ def cusp_times(t: np.ndarray, forward_speed: np.ndarray, eps: float = 1e-6) -> l
     return [float(0.5 * (tm[i] + tm[i + 1])) for i in flips]
 
 
-def axle_centre(q: np.ndarray, par: dict[str, float]) -> np.ndarray:
-    """G = F - l (cos phi, sin phi), shape (N, 2)."""
-    return q[:, :2] - par["l"] * np.column_stack([np.cos(q[:, 2]), np.sin(q[:, 2])])
+def axle_centre(K: Any, p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """The model's point ``axle`` (G) at the postures q (N, n), shape (N, 2)."""
+    obs = layout.Observables(K)
+    obs.require("axle")
+    return np.column_stack(obs(q, np.zeros(len(layout.state(K).eta_names)), p).point("axle"))
 
 
-def platform_extras(model: str, pl: Plan, par: dict[str, float]) -> dict[str, np.ndarray]:
-    """Wheel rates (DDMM) or drive rate and steering angle (CLMM), and G's forward speed."""
-    if model == "ddmm":
-        return {"forward_speed": par["r"] / 2 * (pl.v[:, 0] + pl.v[:, 1])}
-    omega, gamma = drive_and_steering(pl.v[:, :2], par["r"])
-    return {"forward_speed": pl.v[:, 0], "omega": omega, "gamma": gamma}
+def platform_extras(K: Any, p: np.ndarray, pl: Plan) -> dict[str, np.ndarray]:
+    """G's forward speed and the heading along the plan; where the model declares them, the
+    front-wheel drive rate omega and steering angle gamma (:func:`drive_and_steering`)."""
+    obs = layout.Observables(K)
+    obs.require("forward_speed", "heading")
+    v = obs(pl.q, pl.v, p)
+    out = {"forward_speed": v["forward_speed"], "heading": v["heading"]}
+    if "steering_angle" in obs.names:
+        obs.require("front_wheel_rate", "wheel_radius")
+        out["omega"], out["gamma"] = drive_and_steering(v["front_wheel_rate"],
+                                                        v["steering_angle"], v["wheel_radius"])
+    return out
 
 
 def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
@@ -80,9 +89,9 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
     cfg = parse_integrator(scenario["integrator"])
     k, p, par, model = setup.kernels, setup.p, setup.params, setup.model
     chk = setup.check
-    pl = plan(k, p, setup.q0, setup.task, cfg, reach_limits(par), chk["reach_margin"],
+    pl = plan(k, p, setup.q0, setup.task, cfg, reach_limits(k, p), chk["reach_margin"],
               chk["singular_tol"], chk["clik_gain"])
-    extra = platform_extras(model, pl, par)
+    extra = platform_extras(k, p, pl)
     events = list(pl.events)
     metrics: dict[str, Any] = {}
     if model == "clmm":
@@ -104,15 +113,15 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
     end_F, end_E = np.array(sc["task"]["end_F"]), np.array(sc["task"]["end_E"])
     metrics.update({
         "final_time": float(pl.t[-1]),
-        "final_F": pl.x[-1, :2], "final_E": pl.x[-1, 2:],
-        "final_F_error": float(np.hypot(*(pl.x[-1, :2] - end_F))),
-        "final_E_error": float(np.hypot(*(pl.x[-1, 2:] - end_E))),
-        "final_q": pl.q[-1], "final_phi_deg": float(np.degrees(pl.q[-1, 2])),
+        "final_F": pl.x[-1, F], "final_E": pl.x[-1, E],
+        "final_F_error": float(np.hypot(*(pl.x[-1, F] - end_F))),
+        "final_E_error": float(np.hypot(*(pl.x[-1, E] - end_E))),
+        "final_q": pl.q[-1], "final_phi_deg": float(np.degrees(extra["heading"][-1])),
         "peak_task_deviation": float(np.abs(pl.x - pl.x_d).max()),
         "peak_joint_rates": dict(zip(k.SPEEDS[2:], np.abs(pl.v[:, 2:]).max(0), strict=True)),
         "reach_distance_range": [float(d) for d in (
-            np.hypot(*(pl.x[:, 2:] - pl.x[:, :2]).T).min(),
-            np.hypot(*(pl.x[:, 2:] - pl.x[:, :2]).T).max())],
+            np.hypot(*(pl.x[:, E] - pl.x[:, F]).T).min(),
+            np.hypot(*(pl.x[:, E] - pl.x[:, F]).T).max())],
         "min_abs_det_J": float(np.abs(pl.det_J).min()),
         "min_cond_J": float(pl.cond_J.min()),
         "cusp_times": cusp_times(pl.t, extra["forward_speed"]),
@@ -122,7 +131,7 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
                "params": par, "out_dir": str(out_dir)}
     cols = (["t", *k.COORDINATES, *k.SPEEDS, "x_E", "y_E", "x_F_d", "y_F_d", "x_E_d", "y_E_d",
              "det_J", "cond_J"] + (["omega", "gamma"] if model == "clmm" else []))
-    data = [pl.t[:, None], pl.q, pl.v, pl.x[:, 2:], pl.x_d, pl.det_J[:, None], pl.cond_J[:, None]]
+    data = [pl.t[:, None], pl.q, pl.v, pl.x[:, E], pl.x_d, pl.det_J[:, None], pl.cond_J[:, None]]
     if model == "clmm":
         data += [extra["omega"][:, None], extra["gamma"][:, None]]
     crack = setup.task.crack.sample()
@@ -132,11 +141,11 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
         out.write_trajectory(cols, np.hstack(data))
         out.write_summary(summary)
         label = "DDMM" if model == "ddmm" else "CLMM"
-        out.save_figure(figures.fig_paths(pl.x, crack, platform, axle_centre(pl.q, par),
+        out.save_figure(figures.fig_paths(pl.x, crack, platform, axle_centre(k, p, pl.q),
                                           f"{label}: desired paths (paper 001 Fig. 3)"),
                         "paths.png")
         fig_no = "4" if model == "ddmm" else "5"
-        out.save_figure(figures.fig_snapshots(model, pl, par, crack, sc["plot"]["snapshots"],
+        out.save_figure(figures.fig_snapshots(k, p, pl, crack, sc["plot"]["snapshots"],
                                               f"{label} motion (paper 001 Fig. {fig_no})", gamma),
                         "snapshots.png")
         if model == "ddmm":
@@ -147,6 +156,6 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
         out.save_figure(figures.fig_series(pl.t, series, labels, "rate",
                                            f"{label}: planned actuator rates"), "rates.png")
         if animate:
-            figures.animate(out.file("animation.gif"), model, pl.t, pl.q, par, crack, platform,
-                            gamma, sc["plot"]["frames"])
+            figures.animate(out.file("animation.gif"), k, p, pl.t, pl.q, crack, platform, gamma,
+                            sc["plot"]["frames"])
     return summary

@@ -11,8 +11,9 @@ import numpy as np
 import pytest
 from mm_helpers import paper_null_space, scenario
 
-from runtime.crack_sealing.planner import drive_and_steering, plan, reach_limits
+from runtime.crack_sealing.planner import plan, reach_limits
 from runtime.crack_sealing.scenario import build_setup
+from runtime.experiments import crack_sealing_plan
 from runtime.integrate import parse_integrator
 
 RATE = 400.0  # [Hz] recorded samples
@@ -26,7 +27,8 @@ def _plan(fig):
     setup = build_setup(sc, "numpy")
     cfg = parse_integrator(sc["integrator"])
     chk = setup.check
-    pl = plan(setup.kernels, setup.p, setup.q0, setup.task, cfg, reach_limits(setup.params),
+    pl = plan(setup.kernels, setup.p, setup.q0, setup.task, cfg,
+              reach_limits(setup.kernels, setup.p),
               chk["reach_margin"], chk["singular_tol"], chk["clik_gain"])
     assert not pl.events, pl.events
     return setup, pl
@@ -60,7 +62,8 @@ def test_recorded_postures_move_as_the_papers_null_space_says(fig):
 def test_front_wheel_rate_and_steering_reproduce_the_recorded_motion():
     setup, pl = _plan("fig5")
     par = setup.params
-    omega, gamma = drive_and_steering(pl.v[:, :2], par["r"])
+    extra = crack_sealing_plan.platform_extras(setup.kernels, setup.p, pl)
+    omega, gamma = extra["omega"], extra["gamma"]
     q, qd, _ = _central(pl)
     om, ga = omega[1:-1], gamma[1:-1]
     speed = om * par["r"]
