@@ -6,7 +6,8 @@ never slices a state or a kernel result by a literal index or parses an entry na
 * ``MANIFEST["state"]``: where q and eta sit in the state vector x = [q; eta];
 * ``KERNELS[name]["blocks"]``: offset and shape of every block of a fused kernel (the
   model's bundles, e.g. ``<family>_terms``, and ``observables``);
-* ``KERNELS[name]["entries"]``: the names of a vector kernel's entries.
+* ``KERNELS[name]["entries"]``: the names of a vector kernel's entries;
+* ``MANIFEST["families"][family]["speeds"]``: the speeds (entries of eta) a family maps.
 """
 
 from __future__ import annotations
@@ -20,7 +21,8 @@ import numpy as np
 
 from runtime.config import ScenarioError
 
-__all__ = ["Block", "Observables", "StateLayout", "blocks", "entry", "state"]
+__all__ = ["Block", "Observables", "StateLayout", "blocks", "entry", "family_speeds",
+           "state"]
 
 
 @dataclass(frozen=True)
@@ -102,6 +104,17 @@ def state(K: ModuleType) -> StateLayout:
     sl = {k: slice(int(st[k]["offset"]), int(st[k]["offset"]) + int(st[k]["shape"][0]))
           for k in ("q", "eta")}
     return StateLayout(sl["q"], sl["eta"], tuple(st["q"]["names"]), tuple(st["eta"]["names"]))
+
+
+def family_speeds(K: ModuleType, family: str) -> list[int]:
+    """Indices in eta of the speeds the output family ``family`` maps."""
+    fam = getattr(K, "MANIFEST", {}).get("families", {}).get(family)
+    if fam is None or "speeds" not in fam:
+        model = getattr(K, "MANIFEST", {}).get("model", "?")
+        raise ScenarioError(f"model {model!r}: the manifest has no speeds of the family "
+                            f"{family!r} (declare it in the model file and run `make derive`)")
+    names = state(K).eta_names
+    return [names.index(n) for n in fam["speeds"]]
 
 
 class Observables:

@@ -171,8 +171,9 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("outcome_direction_sign", "runtime/batch.py",
       'return "converged" if direction != "against" else "wrong_direction"',
       'return "converged" if direction != "along" else "wrong_direction"', SWEEP),
-    M("crack_wheel_rate_x1.01", "runtime/crack_sealing/planner.py", "omega = speed / r",
-      "omega = 1.01 * speed / r", MM, note="issue 14: planner's wheel rate omega off by 1 %"),
+    M("crack_wheel_rate_x1.01", "runtime/crack_sealing/planner.py",
+      "omega = np.asarray(rate, float)", "omega = 1.01 * np.asarray(rate, float)", MM,
+      note="issue 14: planner's wheel rate omega off by 1 %"),
     M("mm_control_kv", "runtime/crack_sealing/control.py",
       "accel = xd_ddot + self.kv * (xd_dot - x_dot)", "accel = xd_ddot + 1.01 * self.kv * "
       "(xd_dot - x_dot)", MM),

@@ -73,6 +73,13 @@ class TaskOutput:
         return y[..., self.x], y[..., self.x_dot]
 
 
+def speed_groups(K: Any) -> tuple[list[int], list[int]]:
+    """Indices in eta of the platform's speeds (the ``platform`` family's: the DDMM's wheel
+    rates, the CLMM's u1, u2) and of the others, the arm's joint rates."""
+    platform = layout.family_speeds(K, "platform")
+    return platform, [i for i in range(len(layout.state(K).eta_names)) if i not in platform]
+
+
 def reach_limits(K: Any, p: np.ndarray) -> tuple[float, float]:
     """The arm's annulus |l1 - l2| .. l1 + l2 [m] around F.
 

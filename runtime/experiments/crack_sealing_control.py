@@ -24,7 +24,14 @@ from runtime import layout
 from runtime.config import Field, ScenarioError, check_params, check_table
 from runtime.crack_sealing import figures
 from runtime.crack_sealing.control import ModelBasedController, linear_error_response
-from runtime.crack_sealing.planner import E, F, check_reach, conditioning, reach_limits
+from runtime.crack_sealing.planner import (
+    E,
+    F,
+    check_reach,
+    conditioning,
+    reach_limits,
+    speed_groups,
+)
 from runtime.crack_sealing.scenario import (
     CHECK,
     CRACK,
@@ -151,6 +158,8 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
     det_J = np.array([k.task_det_decoupling(qi, vi, p) for qi, vi in zip(q, v, strict=True)])
     bound = ctl_t["error_bound"]
     names = list(k.INPUTS)
+    wheels, joints = speed_groups(k)  # tau = J^T (...) is indexed like the speeds, eq. (25)
+    wheel_names, joint_names = [names[i] for i in wheels], [names[i] for i in joints]
     peak = np.abs(tau).max(0)
     metrics = {
         "final_time": float(ts[-1]),
@@ -161,8 +170,8 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
         "error_bound": bound,
         "max_error_after_3s": float(np.abs(e[ts >= 3.0]).max()) if ts[-1] >= 3.0 else None,
         "peak_torques": dict(zip(names, peak, strict=True)),
-        "peak_wheel_torque": float(peak[:2].max()),
-        "peak_joint_torque": float(peak[2:].max()),
+        "peak_wheel_torque": float(peak[wheels].max()),
+        "peak_joint_torque": float(peak[joints].max()),
         "error_model_deviation": float(np.abs(e - e_lin).max()),
         "min_abs_det_J": float(np.abs(det_J).min()),
         "kp": ctl_t["kp"], "kv": ctl_t["kv"],
@@ -178,10 +187,10 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
     with RunOutput(out_dir) as out:
         out.write_trajectory(cols, data)
         out.write_summary(summary)
-        out.save_figure(figures.fig_series(ts, tau[:, :2], names[:2], "torque (N m)",
+        out.save_figure(figures.fig_series(ts, tau[:, wheels], wheel_names, "torque (N m)",
                                            "DDMM driving wheel torques (paper 001 Fig. 6)"),
                         "wheel_torques.png")
-        out.save_figure(figures.fig_series(ts, tau[:, 2:], names[2:], "torque (N m)",
+        out.save_figure(figures.fig_series(ts, tau[:, joints], joint_names, "torque (N m)",
                                            "DDMM manipulator torques (paper 001 Fig. 7)"),
                         "joint_torques.png")
         out.save_figure(figures.fig_errors(ts, err_F, err_E, bound,

@@ -17,7 +17,15 @@ import numpy as np
 from runtime import layout
 from runtime.config import Field, check_table
 from runtime.crack_sealing import figures
-from runtime.crack_sealing.planner import E, F, Plan, drive_and_steering, plan, reach_limits
+from runtime.crack_sealing.planner import (
+    E,
+    F,
+    Plan,
+    drive_and_steering,
+    plan,
+    reach_limits,
+    speed_groups,
+)
 from runtime.crack_sealing.scenario import (
     CHECK,
     CRACK,
@@ -92,6 +100,9 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
     pl = plan(k, p, setup.q0, setup.task, cfg, reach_limits(k, p), chk["reach_margin"],
               chk["singular_tol"], chk["clik_gain"])
     extra = platform_extras(k, p, pl)
+    wheels, joints = speed_groups(k)
+    speeds = layout.state(k).eta_names
+    wheel_names, joint_names = [speeds[i] for i in wheels], [speeds[i] for i in joints]
     events = list(pl.events)
     metrics: dict[str, Any] = {}
     if model == "clmm":
@@ -108,7 +119,7 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
         metrics["peak_steering_deg"] = float(np.degrees(np.abs(extra["gamma"]).max()))
         metrics["peak_drive_rate"] = float(np.abs(extra["omega"]).max())
     else:
-        metrics["peak_wheel_rates"] = dict(zip(k.SPEEDS[:2], np.abs(pl.v[:, :2]).max(0),
+        metrics["peak_wheel_rates"] = dict(zip(wheel_names, np.abs(pl.v[:, wheels]).max(0),
                                                strict=True))
     end_F, end_E = np.array(sc["task"]["end_F"]), np.array(sc["task"]["end_E"])
     metrics.update({
@@ -118,7 +129,7 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
         "final_E_error": float(np.hypot(*(pl.x[-1, E] - end_E))),
         "final_q": pl.q[-1], "final_phi_deg": float(np.degrees(extra["heading"][-1])),
         "peak_task_deviation": float(np.abs(pl.x - pl.x_d).max()),
-        "peak_joint_rates": dict(zip(k.SPEEDS[2:], np.abs(pl.v[:, 2:]).max(0), strict=True)),
+        "peak_joint_rates": dict(zip(joint_names, np.abs(pl.v[:, joints]).max(0), strict=True)),
         "reach_distance_range": [float(d) for d in (
             np.hypot(*(pl.x[:, E] - pl.x[:, F]).T).min(),
             np.hypot(*(pl.x[:, E] - pl.x[:, F]).T).max())],
@@ -151,8 +162,9 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
         if model == "ddmm":
             series, labels = pl.v, list(k.SPEEDS)
         else:
-            series = np.column_stack([extra["omega"], np.degrees(extra["gamma"]), pl.v[:, 2:]])
-            labels = ["omega (rad/s)", "gamma (deg)", *k.SPEEDS[2:]]
+            series = np.column_stack([extra["omega"], np.degrees(extra["gamma"]),
+                                      pl.v[:, joints]])
+            labels = ["omega (rad/s)", "gamma (deg)", *joint_names]
         out.save_figure(figures.fig_series(pl.t, series, labels, "rate",
                                            f"{label}: planned actuator rates"), "rates.png")
         if animate:
