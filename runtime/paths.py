@@ -34,6 +34,7 @@ __all__ = [
     "Path",
     "Projection",
     "PATH_SCHEMAS",
+    "kernel_constants",
     "parse_path",
     "project",
     "wrap_angle",
@@ -80,8 +81,8 @@ class Circle:
 
     @property
     def constants(self) -> np.ndarray:
-        """Kernel constants ``[xf, yf, R]``."""
-        return np.array([self.xf, self.yf, self.R])
+        """Kernel constants ``[xf, yf, R]`` (:func:`kernel_constants`)."""
+        return kernel_constants(*self.row)
 
     @property
     def sense(self) -> float:
@@ -126,9 +127,8 @@ class Line:
 
     @property
     def constants(self) -> np.ndarray:
-        """Kernel constants ``[A, B, C]``: (A, B) the unit left normal, A x + B y + C = 0."""
-        A, B = -self.dy, self.dx
-        return np.array([A, B, -(A * self.x + B * self.y)])
+        """Kernel constants ``[A, B, C]`` (:func:`kernel_constants`)."""
+        return kernel_constants(*self.row)
 
     @property
     def row(self) -> tuple[float, float, float, float, float]:
@@ -146,6 +146,15 @@ class Line:
 
 
 Primitive = Circle | Line
+
+
+def kernel_constants(kind: Any, a: Any, b: Any, c: Any, d: Any) -> np.ndarray:
+    """The output kernels' constants of primitives given as rows (:attr:`Circle.row`,
+    :attr:`Line.row`), shape (..., 3): a circle's ``[xf, yf, R]``; a line's ``[A, B, C]``
+    with (A, B) = (-dy, dx) its unit left normal and A x + B y + C = 0 on it (eq. 25)."""
+    line = np.asarray(kind) == 1.0
+    return np.stack([np.where(line, -d, a), np.where(line, c, b),
+                     np.where(line, d * a - c * b, c)], axis=-1)
 
 
 def project(kind: Any, a: Any, b: Any, c: Any, d: Any, px: Any, py: Any,

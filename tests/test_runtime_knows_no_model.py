@@ -46,8 +46,10 @@ def test_no_runtime_file_names_a_model_coordinate():
     """A coordinate or speed name as a string (``st["x0"]``, ``names = ("theta_r", ...)``)
     means the runtime assumes one model's state; names come from the manifest."""
     _, states = _model_names()
-    # sweep axes x0, y0 (the start's [initial] x, y) and the sweep digest's version key "v"
-    allowed = {"x0", "y0", "v"}
+    # sweep axes x0, y0 (the start's [initial] x, y), the sweep digest's version key "v", and
+    # the crack-sealing task outputs x_F, y_F (the task family's output names, the runtime
+    # contract of paper 001's models; ddmm's and clmm's first coordinates share them)
+    allowed = {"x0", "y0", "v", "x_F", "y_F"}
     found = []
     for path, tree in _sources():
         for node in ast.walk(tree):
@@ -73,6 +75,6 @@ def test_path_projection_modified_output_monitor_and_rk4_are_each_defined_once()
     for name in ("decide", "codes", "rk4_step", "settled", "solve_rows"):
         assert len(_definitions(name)) == 1, (name, _definitions(name))
     src = "\n".join(p.read_text() for p in RUNTIME.rglob("*.py"))
-    assert src.count("a1_min)") == 1                    # a1 = max(..., a1_min): once
+    assert src.count("np.maximum(0.5 * (1.0 +") == 1      # a1 = max((1 + xi.u)/2, a1_min)
     assert src.count("(k1 + 2.0 * k2 + 2.0 * k3 + k4)") == 1   # the RK4 combination: once
     assert not (RUNTIME / "controllers" / "path_following_batch.py").exists()

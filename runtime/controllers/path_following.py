@@ -67,7 +67,7 @@ import numpy as np
 from runtime import layout
 from runtime.config import ScenarioError
 from runtime.integrate import StopRun
-from runtime.paths import Path, Primitive, project
+from runtime.paths import Path, Primitive, kernel_constants, project
 from runtime.singularity import (
     TORQUE,
     DetFactors,
@@ -411,17 +411,14 @@ class PathFollowing:
 
     # ------------------------------------------------------------------ control law
     def _constants(self, mem: Memory) -> tuple[np.ndarray, np.ndarray]:
-        """Kernel constants per row, [xf, yf, R] or [A, B, C] then [a1, a2], and which rows
-        are on a line (runtime/paths.py: the line's A, B is its unit left normal)."""
-        k, a, b, c, d = self._active(mem)
-        line = k == 1.0
+        """Kernel constants per row (runtime.paths.kernel_constants, then [a1, a2]) and which
+        rows are on a line."""
+        active = self._active(mem)
         C = np.empty((len(mem), 5))
-        C[:, 0] = np.where(line, -d, a)
-        C[:, 1] = np.where(line, c, b)
-        C[:, 2] = np.where(line, d * a - c * b, c)
+        C[:, :3] = kernel_constants(*active)
         C[:, 3] = mem.a1
         C[:, 4] = mem.a2
-        return C, line
+        return C, active[0] == 1.0
 
     def _call(self, key: str, fn: Any, fb: Any, width: int, *args: np.ndarray) -> np.ndarray:
         """``fn(*args)``, through the batched C entry into a reused buffer when there is one

@@ -31,9 +31,6 @@ from runtime.integrate import IntegratorConfig, StopRun, simulate
 #: The task x = [x_F, y_F, x_E, y_E] of :class:`Task`: F = x[F], E = x[E].
 TASK = ("x_F", "y_F", "x_E", "y_E")
 F, E = slice(0, 2), slice(2, 4)
-#: The elbow coordinate named in a singular event (J is singular on sin(th2) = 0, the arm
-#: stretched or folded; paper 001 eq. 7).
-ELBOW = "th2"
 
 
 @dataclass(frozen=True)
@@ -185,10 +182,10 @@ class InverseKinematics:
         return conditioning(self.jacobian(q)) - self.singular_tol
 
     def singular_event(self, t: float, q: np.ndarray, mem: Any = None) -> dict[str, Any]:
-        """The event; names the elbow angle ``ELBOW`` where the model has that coordinate."""
-        names = self.state.q_names
-        where = (f", {ELBOW} = {np.degrees(q[names.index(ELBOW)]):.2f} deg"
-                 if ELBOW in names else "")
+        """The event, with the posture by the model's coordinate names (for DDMM and CLMM J
+        is singular where sin(th2) = 0, the arm stretched or folded; paper 001 eq. 7)."""
+        where = ", posture " + ", ".join(f"{n} = {v:.4g}"
+                                         for n, v in zip(self.state.q_names, q, strict=True))
         return {"type": "singular", "time": float(t), "state": np.asarray(q).tolist(),
                 "det_J": float(self.kernels.task_det_decoupling(q, self.zero, self.p)),
                 "message": f"task Jacobian singular (cond < {self.singular_tol:g}) at "
