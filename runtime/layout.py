@@ -106,15 +106,51 @@ def state(K: ModuleType) -> StateLayout:
     return StateLayout(sl["q"], sl["eta"], tuple(st["q"]["names"]), tuple(st["eta"]["names"]))
 
 
-def family_speeds(K: ModuleType, family: str) -> list[int]:
-    """Indices in eta of the speeds the output family ``family`` maps."""
-    fam = getattr(K, "MANIFEST", {}).get("families", {}).get(family)
-    if fam is None or "speeds" not in fam:
+@dataclass(frozen=True)
+class Family:
+    """What the manifest says of an output family: outputs, constants (the kernel argument
+    ``c``, in order), the speeds it maps (indices in eta; all when it maps none) and its det
+    Phi factors (the ``singular_set`` entries, in the ``<family>_det_factors`` order)."""
+
+    name: str
+    outputs: tuple[str, ...]
+    constants: tuple[str, ...]
+    speeds: tuple[int, ...]
+    factors: tuple[dict[str, Any], ...]
+
+
+def families(K: ModuleType) -> tuple[str, ...]:
+    """Names of the model's output families."""
+    return tuple(getattr(K, "MANIFEST", {}).get("families", {}))
+
+
+def family(K: ModuleType, name: str) -> Family:
+    """The output family ``name`` of the kernels ``K``."""
+    fam = getattr(K, "MANIFEST", {}).get("families", {}).get(name)
+    if fam is None:
         model = getattr(K, "MANIFEST", {}).get("model", "?")
-        raise ScenarioError(f"model {model!r}: the manifest has no speeds of the family "
-                            f"{family!r} (declare it in the model file and run `make derive`)")
-    names = state(K).eta_names
-    return [names.index(n) for n in fam["speeds"]]
+        raise ScenarioError(f"model {model!r}: has no output family {name!r} (it has: "
+                            f"{', '.join(families(K)) or 'none'})")
+    eta = state(K).eta_names
+    speeds = fam.get("speeds") or eta
+    return Family(name, tuple(fam.get("outputs", ())),
+                  tuple(c["name"] for c in fam.get("constants", ())),
+                  tuple(eta.index(n) for n in speeds), tuple(fam.get("singular_set") or ()))
+
+
+def family_speeds(K: ModuleType, name: str) -> list[int]:
+    """Indices in eta of the speeds the output family ``name`` maps."""
+    return list(family(K, name).speeds)
+
+
+def width(K: ModuleType, kernel: str) -> int:
+    """Length of the flat result of the vector kernel ``kernel``."""
+    return math.prod(int(s) for s in _meta(K, kernel)["shape"])
+
+
+def args(K: ModuleType, kernel: str) -> tuple[str, ...]:
+    """Argument names of ``kernel``, in order."""
+    return tuple(_meta(K, kernel)["args"])
 
 
 class Observables:
@@ -138,7 +174,7 @@ class Observables:
             raise ScenarioError(f"plant.model = {model!r}: declares no observable "
                                 f"{', '.join(map(repr, missing))} (it declares: "
                                 f"{', '.join(self.names) or 'none'}); see "
-                                "docs/adding-a-robot.md, 'Observables'")
+                                "docs/adding-a-robot.md, 'What the runtime reads'")
 
     def __call__(self, q: np.ndarray, eta: np.ndarray, p: np.ndarray) -> Values:
         return Values(np.asarray(self._fn(q, eta, p)), self.blocks)

@@ -45,6 +45,8 @@ from typing import Any
 
 import numpy as np
 
+from runtime import layout
+
 __all__ = ["REASONS", "DetFactors", "Factor", "SingularityMonitor", "rate_normalised",
            "solve_rows"]
 
@@ -132,9 +134,8 @@ class DetFactors:
 
     def __init__(self, kernels: ModuleType, family: str, p: np.ndarray):
         name = f"{family}_det_factors"
-        fams = (getattr(kernels, "MANIFEST", None) or {}).get("families", {})
-        entries = fams.get(family, {}).get("singular_set")
-        if entries is None or not hasattr(kernels, name):
+        entries = layout.family(kernels, family).factors
+        if not entries or not hasattr(kernels, name):
             raise ValueError(f"family {family!r}: the generated package has no {name} kernel "
                              "or singular_set (run `make derive`)")
         self.family = family
@@ -143,16 +144,15 @@ class DetFactors:
         unknown = {f.kind for f in self.factors} - set(KINDS)
         if unknown:
             raise ValueError(f"family {family!r}: unknown factor kinds {sorted(unknown)}")
-        shape = kernels.KERNELS[name].get("shape", [len(self.factors)])
-        if list(shape) != [len(self.factors)]:
-            raise ValueError(f"{name} returns shape {shape}, singular_set has "
-                             f"{len(self.factors)} entries")
+        if layout.width(kernels, name) != len(self.factors):
+            raise ValueError(f"{name} returns {layout.width(kernels, name)} values, "
+                             f"singular_set has {len(self.factors)} entries")
         self._fn = getattr(kernels, name)
         if not hasattr(kernels, name + "_D_q"):
             raise ValueError(f"family {family!r}: the generated package has no {name}_D_q "
                              "kernel (run `make derive`)")
         self._grad = getattr(kernels, name + "_D_q")
-        self._args = tuple(kernels.KERNELS[name]["args"])
+        self._args = layout.args(kernels, name)
         self.p = np.asarray(p, dtype=float)
         self._p_default = np.asarray(kernels.DEFAULTS, dtype=float)
         self._kind = np.array([f.kind for f in self.factors])

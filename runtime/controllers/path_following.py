@@ -102,8 +102,9 @@ DIAG = (
 FAMILIES = {(base, mod): base + ("_modified" if mod else "")
             for base in ("circle", "line") for mod in (False, True)}
 
-#: Observables the controller reads (declared by the model file).
-OBSERVABLES = ("heading", "axle", "lookahead")
+#: Observables path following reads (declared by the model file): the controller's, and
+#: the forward speed of the run metrics.
+OBSERVABLES = ("heading", "axle", "lookahead", "forward_speed")
 
 
 @dataclass(frozen=True)
@@ -235,13 +236,13 @@ class _Family:
         self.name = fam
         self.fn = getattr(K, name)
         self.fb = getattr(K, name + "_batch", None)
-        self.width = int(K.KERNELS[name]["shape"][0])
-        self.nc = len(K.FAMILIES[fam]["constants"])
+        meta = layout.family(K, fam)
+        self.width = layout.width(K, name)
+        self.nc = len(meta.constants)
         out = b["output"]
         self.y = [out.offset + layout.entry(K, f"{fam}_output", n) for n in ("y1", "y2", "y1_dot")]
         self.phi, self.drift = b["decoupling"].cols, b["drift"].cols
-        kinds = [e["kind"] for e in K.MANIFEST["families"][fam]["singular_set"]]
-        self.state = [j for j, k in enumerate(kinds) if k == "state"]
+        self.state = [j for j, f in enumerate(meta.factors) if f["kind"] == "state"]
         self.factors, self.grad = b["det_factors"], b["det_factors_D_q"]
         self.nq = nq
 
@@ -252,13 +253,13 @@ def require(K: ModuleType) -> None:
     layout.Observables(K).require(*OBSERVABLES)
     model = getattr(K, "MANIFEST", {}).get("model", "?")
     for fam in FAMILIES.values():
-        if fam not in getattr(K, "FAMILIES", {}):
+        if fam not in layout.families(K):
             raise ScenarioError(f"plant.model = {model!r}: has no '{fam}' output family; path "
                                 "following needs circle, line, circle_modified and "
                                 "line_modified (docs/adding-a-robot.md)")
     if not hasattr(K, "heading_turn"):
         raise ScenarioError(f"plant.model = {model!r}: declares no pose map, so no "
-                            "heading_turn kernel (docs/adding-a-robot.md, 'Observables')")
+                            "heading_turn kernel (docs/adding-a-robot.md, 'What the runtime reads')")
 
 
 class PathFollowing:
@@ -280,6 +281,7 @@ class PathFollowing:
         self.obs = layout.Observables(K)
         nq = len(K.COORDINATES)
         self._fam = {key: _Family(K, fam, nq) for key, fam in FAMILIES.items()}
+        self._nc = {f.name: f.nc for f in self._fam.values()}
         self._turn = K.heading_turn
         self._torque = K.linearizing_torque
         self._torque_b = getattr(K, "linearizing_torque_batch", None)
@@ -557,7 +559,7 @@ class PathFollowing:
         r = self.rows
         fam = self.family(mem, i)
         C, _ = self._constants(mem)
-        c = C[i, :len(self.K.FAMILIES[fam]["constants"])]
+        c = C[i, :self._nc[fam]]
         p = r.p[i]
         q, eta = (np.asarray(v, dtype=float) for v in self.state.split(np.asarray(x)))
         Phi = np.asarray(getattr(self.K, f"{fam}_decoupling")(q, eta, c, p)).reshape(1, -1)
@@ -605,7 +607,7 @@ class SingleRun:
         fam = ctrl.family(mem, 0)
         f_det = getattr(ctrl.K, f"{fam}_det_decoupling")
         C, _ = ctrl._constants(mem)
-        c = C[0, :len(ctrl.K.FAMILIES[fam]["constants"])]
+        c = C[0, :ctrl._nc[fam]]
         p = ctrl.rows.p[0]
         split = ctrl.state.split
 

@@ -56,7 +56,7 @@ class TaskOutput:
     """
 
     def __init__(self, K: Any):
-        outputs = tuple(K.FAMILIES.get("task", {}).get("outputs", ()))
+        outputs = layout.family(K, "task").outputs
         if outputs != TASK:
             raise ScenarioError(f"plant.model = {K.MODEL!r}: task family outputs "
                                 f"{list(outputs)}, the crack-sealing task needs {list(TASK)}")

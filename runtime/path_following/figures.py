@@ -26,10 +26,11 @@ def _temp_circles(res: Result) -> list[tuple[float, Circle, tuple[float, float]]
 
 
 def _robot(cols: dict[str, np.ndarray], i: int) -> dict[str, float]:
-    """draw_robot's geometry at sample ``i`` from the model's observables."""
-    return {"half_track": float(cols["half_track"][i]),
-            "wheel_radius": float(cols["wheel_radius"][i]),
-            "lookahead": float(cols["lookahead_distance"][i])}
+    """draw_robot's geometry at sample ``i`` from the model's observables (those it
+    declares; draw_robot's defaults otherwise)."""
+    keys = {"half_track": "half_track", "wheel_radius": "wheel_radius",
+            "lookahead": "lookahead_distance"}
+    return {k: float(cols[c][i]) for k, c in keys.items() if c in cols}
 
 
 def figures(r: Run, out: RunOutput) -> None:
