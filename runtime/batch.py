@@ -140,7 +140,8 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
     X = np.array([s.x0 for s in setups], dtype=float)
     P = np.array([s.p_plant for s in setups], dtype=float)       # plant parameters by row
     rows = np.arange(N)                                          # member of each row
-    y2d = np.array([s.member.options.speed for s in setups])
+    same_p = np.array_equal(P, ctrl.rows.p)
+    y2d = np.array([s.member.options.speed for s in setups])  # by row
     out = [s.table["output"] for s in setups]
     tracker = Tracker(np.array([o["settle_distance"] for o in out]),
                       np.array([o["settle_speed"] for o in out]), n, h)
@@ -162,6 +163,7 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
         i = rows[sel]
         steps[i], t_final[i], x_final[i] = n_steps, t, X[sel]
         n_tmp[i] = m.n_temporary[sel]
+        tracker.retire(sel, i)
         if evs is not None:
             completed[i] = False
             for j, ev in zip(i, evs, strict=True):
@@ -178,15 +180,17 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
             stop(sel, k, t, [stops[i] for i in sel], mem)
         if record:
             rec.append((k, rows[ok], X[ok], U[ok]))
-        q, eta = (np.ascontiguousarray(v) for v in state.split(X))
-        O = obs(q, eta, P)
+        if same_p:  # the plant's observables are the controller's
+            O = sample.obs
+        else:
+            O = obs(*(np.ascontiguousarray(v) for v in state.split(X)), P)
         proj = None
         if tracker.wants_projection(k):
             _, tgx, tgy = project(mem.dk, mem.da, mem.db, mem.dc, mem.dd, *O.point("axle"))
             phi = O["heading"]
-            proj = (tgx * np.cos(phi) + tgy * np.sin(phi))[ok]
+            proj = tgx * np.cos(phi) + tgy * np.sin(phi)
         y1 = sample.y1
-        tracker.add(rows[ok], k, y1[ok], (O["forward_speed"] - y2d[rows])[ok], U[ok], proj)
+        tracker.add(k, y1, O["forward_speed"] - y2d, U, proj)  # stopped rows: retired above
         far = ok & ~(np.abs(y1) <= distance_max)
         if far.any():
             sel = np.flatnonzero(far)
@@ -197,8 +201,9 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
         if not ok.all():
             keep = np.flatnonzero(ok)
             ctrl.keep(keep)
+            tracker.keep(keep)
             mem = mem.keep(keep)
-            rows, X, P, U = rows[keep], X[keep], P[keep], U[keep]
+            rows, X, P, U, y2d = rows[keep], X[keep], P[keep], U[keep], y2d[keep]
         if not len(rows):
             break
         # Batched plant: RK4 with the torque held, all running members at once.
@@ -219,8 +224,9 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
                                       "message": "state became non-finite"} for _ in sel], mem)
             keep = np.flatnonzero(fin)
             ctrl.keep(keep)
+            tracker.keep(keep)
             mem = mem.keep(keep)
-            rows, P, xn = rows[keep], P[keep], xn[keep]
+            rows, P, xn, y2d = rows[keep], P[keep], xn[keep], y2d[keep]
         X = xn
     if len(rows):
         stop(np.arange(len(rows)), k + 1, (k + 1) * h, None, mem)

@@ -59,7 +59,10 @@ class Metrics:
 
 
 class Tracker:
-    """Metrics of N members accumulated one control instant at a time.
+    """Metrics of N members accumulated one control instant at a time, over the rows of a
+    batch (one per running member): :meth:`add` an instant to every row, :meth:`retire`
+    the rows whose member stops (before adding the instant it stopped at), :meth:`keep`
+    the others.
 
     Parameters
     ----------
@@ -74,47 +77,62 @@ class Tracker:
     def __init__(self, settle_distance: np.ndarray, settle_speed: np.ndarray, n_steps: int,
                  h: float):
         N = len(settle_distance)
-        self.sd, self.ss = np.asarray(settle_distance), np.asarray(settle_speed)
         self.tail_from = tail_start(n_steps)
         self.h = h
-        self.last_bad = np.full(N, -1)   # last instant at which the run was not settled
-        self.last_ok = np.zeros(N, bool)
-        self.peak = np.zeros(N)
-        self.last_y1 = np.full(N, np.nan)
-        self.last_ev = np.full(N, np.nan)
-        self.proj_sum = np.zeros(N)
-        self.proj_cnt = np.zeros(N, int)
-        self.samples = np.zeros(N, int)
+        self.row = {
+            "sd": np.asarray(settle_distance, dtype=float),
+            "ss": np.asarray(settle_speed, dtype=float),
+            "last_bad": np.full(N, -1),   # last instant at which the run was not settled
+            "last_ok": np.zeros(N, bool),
+            "peak": np.zeros(N),
+            "last_y1": np.full(N, np.nan),
+            "last_ev": np.full(N, np.nan),
+            "proj_sum": np.zeros(N),
+            "proj_cnt": np.zeros(N, int),
+            "samples": np.zeros(N, int),
+        }
+        self.member = {k: v.copy() for k, v in self.row.items()}  # by member, once retired
 
     def wants_projection(self, k: int) -> bool:
         """Whether instant ``k`` is in the direction's tail."""
         return k >= self.tail_from
 
-    def add(self, m: np.ndarray, k: int, y1: np.ndarray, speed_error: np.ndarray,
-            tau: np.ndarray, projection: np.ndarray | None = None) -> None:
-        """Instant ``k`` of the members ``m`` (distinct indices): y1, speed error, torques
-        (rows, inputs) and, in the tail, the heading projection."""
-        ok = settled(y1, speed_error, self.sd[m], self.ss[m])
-        self.last_ok[m] = ok
-        self.last_bad[m] = np.where(ok, self.last_bad[m], k)
-        self.peak[m] = np.maximum(self.peak[m], np.max(np.abs(tau), axis=1))
-        self.last_y1[m], self.last_ev[m] = y1, speed_error
-        self.samples[m] += 1
+    def add(self, k: int, y1: np.ndarray, speed_error: np.ndarray, tau: np.ndarray,
+            projection: np.ndarray | None = None) -> None:
+        """Instant ``k`` of every row: y1, speed error, torques (rows, inputs) and, in the
+        tail, the heading projection."""
+        r = self.row
+        ok = settled(y1, speed_error, r["sd"], r["ss"])
+        r["last_ok"] = ok
+        r["last_bad"] = np.where(ok, r["last_bad"], k)
+        r["peak"] = np.maximum(r["peak"], np.max(np.abs(tau), axis=1))
+        r["last_y1"], r["last_ev"] = y1, speed_error
+        r["samples"] = r["samples"] + 1
         if projection is not None:
-            self.proj_sum[m] += projection
-            self.proj_cnt[m] += 1
+            r["proj_sum"] = r["proj_sum"] + projection
+            r["proj_cnt"] = r["proj_cnt"] + 1
+
+    def retire(self, sel: np.ndarray, members: np.ndarray) -> None:
+        """The rows ``sel`` end: their metrics become those of ``members``."""
+        for k, v in self.row.items():
+            self.member[k][members] = v[sel]
+
+    def keep(self, sel: np.ndarray) -> None:
+        """Keep the rows ``sel``."""
+        self.row = {k: v[sel] for k, v in self.row.items()}
 
     def result(self, i: int, completed: bool) -> Metrics:
-        """The metrics of member ``i``."""
-        n = int(self.samples[i])
-        ok = bool(completed and n > 0 and self.last_ok[i])
-        cnt = int(self.proj_cnt[i])
+        """The metrics of member ``i`` (retired)."""
+        m = self.member
+        n = int(m["samples"][i])
+        ok = bool(completed and n > 0 and m["last_ok"][i])
+        cnt = int(m["proj_cnt"][i])
         return Metrics(
-            convergence_time=float((self.last_bad[i] + 1) * self.h) if ok else None,
-            peak_torque=float(self.peak[i]) if n else None,
-            final_distance_error=float(abs(self.last_y1[i])) if n else None,
-            final_speed_error=float(abs(self.last_ev[i])) if n else None,
-            mean_projection=float(self.proj_sum[i] / cnt) if cnt else None,
+            convergence_time=float((m["last_bad"][i] + 1) * self.h) if ok else None,
+            peak_torque=float(m["peak"][i]) if n else None,
+            final_distance_error=float(abs(m["last_y1"][i])) if n else None,
+            final_speed_error=float(abs(m["last_ev"][i])) if n else None,
+            mean_projection=float(m["proj_sum"][i] / cnt) if cnt else None,
         )
 
 

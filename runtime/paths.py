@@ -167,22 +167,22 @@ def project(kind: Any, a: Any, b: Any, c: Any, d: Any, px: Any, py: Any,
     +x radius. Line (kind 1; a, b a point, c, d the unit direction): distance positive left
     of the direction (eq. 25), xi = (c, d). The one definition of a path projection.
     """
-    kind = np.asarray(kind)
-    lines, circles = bool(np.any(kind == 1.0)), bool(np.any(kind != 1.0))
+    line = np.asarray(kind) == 1.0
+    lines = bool(line.any())
+    circles = not lines or not bool(line.all())
     if circles:
         ex, ey = px - a, py - b
         rho = np.hypot(ex, ey)
         pos = rho > 0.0
-        with np.errstate(divide="ignore", invalid="ignore"):
-            erx = np.where(pos, ex / rho, 1.0)
-            ery = np.where(pos, ey / rho, 0.0)
+        safe = np.where(pos, rho, 1.0)
+        erx = np.where(pos, ex / safe, 1.0)
+        ery = ey / safe  # 0 where rho = 0
         dist, tx, ty = rho - c, -d * ery, d * erx
         if not lines:
             return dist, tx, ty
     ldist = -(px - a) * d + (py - b) * c
     if not circles:
         return ldist, np.array(c, dtype=float), np.array(d, dtype=float)  # callers may write
-    line = kind == 1.0
     return np.where(line, ldist, dist), np.where(line, c, tx), np.where(line, d, ty)
 
 

@@ -168,18 +168,20 @@ class Memory:
     ``temps`` holds each row's :class:`TemporaryPath` (None when on the desired path).
     """
 
-    __slots__ = ("a", "temps")
+    __slots__ = ("a", "temps", "active")
 
     def __init__(self, a: np.ndarray, temps: list[TemporaryPath | None]):
         self.a = a
         self.temps = temps
+        self.active: tuple[Any, ...] | None = None  # the active primitive, once computed
 
     def copy(self) -> Memory:
         return Memory(self.a.copy(), list(self.temps))
 
     def keep(self, sel: np.ndarray) -> Memory:
         """The rows ``sel`` (indices)."""
-        return Memory(self.a[:, sel], [self.temps[i] for i in sel])
+        temps = self.temps
+        return Memory(self.a[:, sel], [temps[i] for i in sel.tolist()])
 
     def __len__(self) -> int:
         return self.a.shape[1]
@@ -210,6 +212,7 @@ class Sample:
     v1: np.ndarray
     v2: np.ndarray
     mem: Memory = field(repr=False)
+    obs: layout.Values | None = field(default=None, repr=False)  # observables (controller's p)
 
     def diag(self, i: int = 0) -> np.ndarray:
         """Row ``i`` as the :data:`DIAG` vector."""
@@ -242,9 +245,10 @@ class _Family:
         out = b["output"]
         self.y = [out.offset + layout.entry(K, f"{fam}_output", n) for n in ("y1", "y2", "y1_dot")]
         self.phi, self.drift = b["decoupling"].cols, b["drift"].cols
-        self.state = [j for j, f in enumerate(meta.factors) if f["kind"] == "state"]
-        self.factors, self.grad = b["det_factors"], b["det_factors_D_q"]
-        self.nq = nq
+        # (column of the factor, columns of its q-gradient) of every ``state`` factor
+        f0, g0 = b["det_factors"].offset, b["det_factors_D_q"].offset
+        self.state = [(f0 + j, slice(g0 + j * nq, g0 + (j + 1) * nq))
+                      for j, f in enumerate(meta.factors) if f["kind"] == "state"]
 
 
 def require(K: ModuleType) -> None:
@@ -282,7 +286,10 @@ class PathFollowing:
         nq = len(K.COORDINATES)
         self._fam = {key: _Family(K, fam, nq) for key, fam in FAMILIES.items()}
         self._nc = {f.name: f.nc for f in self._fam.values()}
-        self._turn = K.heading_turn
+        self._turn = (K.heading_turn, getattr(K, "heading_turn_batch", None),
+                      layout.width(K, "heading_turn"))
+        self._obs = (K.observables, getattr(K, "observables_batch", None),
+                     layout.width(K, "observables"))
         self._torque = K.linearizing_torque
         self._torque_b = getattr(K, "linearizing_torque_batch", None)
         ms = self.members
@@ -300,7 +307,7 @@ class PathFollowing:
             setattr(r, k, np.array([getattr(m.options.monitor, k) for m in ms], dtype=float))
         r.multi = np.array([len(m.path) > 1 for m in ms], dtype=bool)
         self._bufs: dict[str, np.ndarray] = {}
-        self._factors: dict[str, DetFactors] = {}
+        self._modes()
 
     def __len__(self) -> int:
         return len(self.rows.member)
@@ -308,6 +315,12 @@ class PathFollowing:
     def keep(self, sel: np.ndarray) -> None:
         """Drop the rows not in ``sel`` (indices; members that stopped)."""
         self.rows.keep(sel)
+        self._modes()
+
+    def _modes(self) -> None:
+        """Which outputs the rows use: all the modified one, none, or some."""
+        mod = self.rows.mod
+        self._mod = (True,) if mod.all() else (False,) if not mod.any() else (False, True)
 
     def _split(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         q, eta = self.state.split(X)
@@ -334,39 +347,51 @@ class PathFollowing:
         mem.a[1:6, i] = prim.row
         mem.dthr[i] = trigger_threshold(prim, gen)
 
-    def _active(self, mem: Memory) -> tuple[Any, ...]:
+    @staticmethod
+    def _active(mem: Memory) -> tuple[Any, ...]:
         """Active primitive per row, as :func:`runtime.paths.project` takes it."""
-        if not mem.temp.any():
-            return mem.dk, mem.da, mem.db, mem.dc, mem.dd
-        T = mem.temp == 1.0
-        return (np.where(T, 0.0, mem.dk), np.where(T, mem.tx, mem.da),
-                np.where(T, mem.ty, mem.db), np.where(T, mem.tR, mem.dc),
-                np.where(T, mem.ts, mem.dd))
+        if mem.active is None:
+            T = mem.temp == 1.0
+            if not T.any():
+                mem.active = (mem.dk, mem.da, mem.db, mem.dc, mem.dd)
+            else:
+                mem.active = (np.where(T, 0.0, mem.dk), np.where(T, mem.tx, mem.da),
+                              np.where(T, mem.ty, mem.db), np.where(T, mem.tR, mem.dc),
+                              np.where(T, mem.ts, mem.dd))
+        return mem.active
+
+    def observables(self, q: np.ndarray, eta: np.ndarray) -> layout.Values:
+        """The model's observables at the rows' states, with the controller's parameters."""
+        return layout.Values(self._call("obs", *self._obs, q, eta, self.rows.p),
+                             self.obs.blocks)
 
     # ------------------------------------------------------------------ decisions
-    def decide(self, t: float, X: np.ndarray, mem: Memory) -> tuple[Memory, np.ndarray]:
+    def decide(self, t: float, X: np.ndarray, mem: Memory,
+               ) -> tuple[Memory, np.ndarray, layout.Values]:
         """Discrete decisions at a control instant: hand-back, segment, temporary path,
-        a1 and a2. Returns the new memory and y1 to the desired path (look-ahead point)."""
+        a1 and a2. Returns the new memory, y1 to the desired path (look-ahead point) and the
+        observables at ``X``."""
         r = self.rows
         q, eta = self._split(X)
-        O = self.obs(q, eta, r.p)
+        O = self.observables(q, eta)
         phi = O["heading"]
         px, py = O.point("lookahead")
         mem = mem.copy()
         switched = np.zeros(len(mem), bool)
-        if mem.temp.any():
-            T = mem.temp == 1.0
+        T = mem.temp == 1.0
+        if T.any():
             s_new = arc_to(mem.tx, mem.ty, mem.ts, mem.t_angle, px, py)
             back = T & ((s_new <= r.hand_back) | (s_new - mem.sigma > math.pi))
             mem.sigma = np.where(T, np.where(back, math.nan, s_new), mem.sigma)
             if back.any():
+                T = T & ~back
                 mem.temp = np.where(back, 0.0, mem.temp)
                 mem.case = np.where(back, 0.0, mem.case)
                 mem.n_hand_back = mem.n_hand_back + back
                 switched |= back
                 for i in np.flatnonzero(back):
                     mem.temps[i] = None
-        free = mem.temp == 0.0
+        free = ~T
         if r.multi.any():
             for i in np.flatnonzero(free & r.multi):
                 m = self.members[r.member[i]]
@@ -391,7 +416,8 @@ class PathFollowing:
                 mem.sigma[i] = new.sigma0
                 mem.n_temporary[i] += 1
                 switched[i] = True
-        if r.mod.any():
+                T[i] = True
+        if True in self._mod:
             ux, uy = np.cos(phi), np.sin(phi)
             active = self._active(mem)
             ax, ay = O.point("axle")
@@ -402,14 +428,17 @@ class PathFollowing:
             # a2 from xi at the point closest to the look-ahead point: it flips where the
             # heading's component along (P_L - closest point) vanishes, which keeps det Phi
             # continuous (a2 * alpha = |alpha| up to the path's sense).
-            if mem.temp.any():
+            if T.any():
                 _, xix, xiy = project(*active, px, py)
             a2 = np.where(ux * xiy - uy * xix >= 0.0, 1.0, -1.0)  # (u x xi) . k
-            mem.a1 = np.where(r.mod, a1, 1.0)
-            mem.a2 = np.where(r.mod, a2, 1.0)
+            if self._mod == (True,):
+                mem.a1, mem.a2 = a1, a2
+            else:
+                mem.a1 = np.where(r.mod, a1, 1.0)
+                mem.a2 = np.where(r.mod, a2, 1.0)
         if switched.any():
             mem.det_prev = np.where(switched, math.nan, mem.det_prev)
-        return mem, y1
+        return mem, y1, O
 
     # ------------------------------------------------------------------ control law
     def _constants(self, mem: Memory) -> tuple[np.ndarray, np.ndarray]:
@@ -422,27 +451,39 @@ class PathFollowing:
         C[:, 4] = mem.a2
         return C, active[0] == 1.0
 
+    def constants(self, mem: Memory, i: int) -> np.ndarray:
+        """Kernel constants of row ``i`` (:meth:`_constants`)."""
+        prim = [float(v[i]) for v in self._active(mem)]
+        return np.r_[kernel_constants(*prim), mem.a1[i], mem.a2[i]]
+
     def _call(self, key: str, fn: Any, fb: Any, width: int, *args: np.ndarray) -> np.ndarray:
-        """``fn(*args)``, through the batched C entry into a reused buffer when there is one
-        (a fresh large array per call costs page faults); a copy the caller may keep."""
+        """``fn(*args)`` over rows, shape (rows, width): for one row the kernel's single-state
+        call (several times faster), else the batched C entry into a reused buffer when there
+        is one (a fresh large array per call costs page faults)."""
+        n = len(args[0])
+        if n == 1:
+            return np.asarray(fn(*(a[0] for a in args))).reshape(1, width)
         if fb is None:
             return fn(*args)
-        n = len(args[0])
         buf = self._bufs.get(key)
         if buf is None or len(buf) < n:
             buf = self._bufs[key] = np.empty((max(n, len(self.members)), width))
         return fb(*args, out=buf[:n])
 
-    def _groups(self, mem: Memory, line: np.ndarray) -> list[tuple[_Family, Any]]:
+    def _groups(self, line: np.ndarray) -> list[tuple[_Family, Any]]:
         """(family, rows) of every output family in use; rows None when all rows share it."""
+        lines = bool(line.any())
+        bases = ("line",) if lines and line.all() else ("circle", "line") if lines else \
+            ("circle",)
+        if len(bases) == 1 and len(self._mod) == 1:
+            return [(self._fam[(bases[0], self._mod[0])], None)]
         mod = self.rows.mod
         out = []
-        for (base, m), fam in self._fam.items():
-            sel = (line if base == "line" else ~line) & (mod if m else ~mod)
-            if sel.all():
-                return [(fam, None)]
-            if sel.any():
-                out.append((fam, np.flatnonzero(sel)))
+        for base in bases:
+            for m in self._mod:
+                sel = (line if base == "line" else ~line) & (mod if m else ~mod)
+                if sel.any():
+                    out.append((self._fam[(base, m)], np.flatnonzero(sel)))
         return out
 
     def terms(self, q: np.ndarray, eta: np.ndarray, mem: Memory,
@@ -458,8 +499,8 @@ class PathFollowing:
         n = len(q)
         y, Phi, drift = np.empty((n, 3)), np.empty((n, 4)), np.empty((n, 2))
         smin = np.full(n, math.inf)
-        turn = self._turn(q, r.p)
-        for fam, sel in self._groups(mem, line):
+        turn = self._call("turn", *self._turn, q, r.p)
+        for fam, sel in self._groups(line):
             if sel is None:
                 args = (q, eta, np.ascontiguousarray(C[:, :fam.nc]), r.p)
                 tn = turn
@@ -467,12 +508,10 @@ class PathFollowing:
                 args = (q[sel], eta[sel], np.ascontiguousarray(C[sel, :fam.nc]), r.p[sel])
                 tn = turn[sel]
             T = self._call(fam.name, fam.fn, fam.fb, fam.width, *args)
-            G = fam.grad.take(T)
-            f = fam.factors.take(T)
             s = np.full(len(T), math.inf)
-            for j in fam.state:
-                rate = np.einsum("ij,ij->i", G[:, j, :], tn)
-                s = np.minimum(s, rate_normalised(f[:, j], rate * rate))
+            for f, g in fam.state:
+                rate = (T[:, g] * tn).sum(axis=1)
+                s = np.minimum(s, rate_normalised(T[:, f], rate * rate))
             if sel is None:
                 return T[:, fam.y], T[:, fam.phi], T[:, fam.drift], s
             y[sel], Phi[sel], drift[sel], smin[sel] = T[:, fam.y], T[:, fam.phi], T[:, fam.drift], s
@@ -532,9 +571,9 @@ class PathFollowing:
         stops : dict
             Row -> event of the rows that stopped at this instant.
         """
-        new, y1 = self.decide(t, X, mem)
+        new, y1, O = self.decide(t, X, mem)
         tau, _code, sample, stops = self.law(t, X, new)
-        sample.y1 = y1
+        sample.y1, sample.obs = y1, O
         new.det_prev = sample.det
         if stops:
             rows = list(stops)
@@ -558,13 +597,12 @@ class PathFollowing:
         (the monitor's stops of :meth:`law` and the ``solve_ivp`` zero crossing)."""
         r = self.rows
         fam = self.family(mem, i)
-        C, _ = self._constants(mem)
-        c = C[i, :self._nc[fam]]
+        c = self.constants(mem, i)[:self._nc[fam]]
         p = r.p[i]
         q, eta = (np.asarray(v, dtype=float) for v in self.state.split(np.asarray(x)))
         Phi = np.asarray(getattr(self.K, f"{fam}_decoupling")(q, eta, c, p)).reshape(1, -1)
         _, det, cond = solve_rows(Phi, np.zeros((1, 2)))
-        dq = np.asarray(self._turn(q, p), dtype=float)
+        dq = np.asarray(self._turn[0](q, p), dtype=float)
         O = self.obs(q, eta, p)
         st = dict(zip(self.state.names, (float(v) for v in x), strict=True))
         st["heading_deg"] = math.degrees(float(O["heading"]))
@@ -606,8 +644,7 @@ class SingleRun:
         ctrl = self.ctrl
         fam = ctrl.family(mem, 0)
         f_det = getattr(ctrl.K, f"{fam}_det_decoupling")
-        C, _ = ctrl._constants(mem)
-        c = C[0, :ctrl._nc[fam]]
+        c = ctrl.constants(mem, 0)[:ctrl._nc[fam]]
         p = ctrl.rows.p[0]
         split = ctrl.state.split
 
