@@ -21,7 +21,7 @@ import sympy as sp
 from derive.derivation import Derivation
 from derive.emit import paper, texmath
 from derive.emit.texmath import ReportPrinter, pieces, rows, width
-from derive.spec import Model, ReportName
+from derive.spec import POSE, Model, Point, ReportName
 
 MATRIX_WIDTH = 70  # a matrix is shown whole when its estimated width fits this
 
@@ -586,11 +586,39 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
         "E_red": rp.shown("S^{T} E", dv.E_red),
         "energy": energy_rows(dv.M_red, rp),
         "families": fams,
+        "runtime": runtime_rows(rp),
         "agreement": [paper.tex_row(row, rp) for row in agreement],
         "agreement_counts": paper.counts(agreement),
         "summary": mdl.summary,
     }
     return data
+
+
+#: How the report prints the pose map's symbols (derive.spec.POSE): X_p, Y_p, Theta_p, v_p,
+#: omega_p.
+_POSE_TEX = dict(zip(POSE, sp.symbols("X_p Y_p Theta_p v_p omega_p", real=True), strict=True))
+
+
+def runtime_rows(rp: Report) -> dict[str, list[str]]:
+    """align* rows of what the runtime reads: every observable and point ('name = expr &&
+    (meaning)'), and the pose map [q; eta](pose) with the pose symbols of _POSE_TEX."""
+    mdl = rp.model
+    obs: list[str] = []
+    for ob in mdl.observables:
+        items = ([(f"{ob.name}_x", ob.x), (f"{ob.name}_y", ob.y)] if isinstance(ob, Point)
+                 else [(ob.name, ob.expr)])
+        for name, expr in items:
+            label = r"\mathrm{" + name.replace("_", r"\_") + "}"
+            eq = rows(label, pieces(sp.sympify(expr), rp.printer))
+            eq[-1] += rf" && \text{{{_text(ob.meaning)}}}"
+            obs.extend(eq)
+    pose: list[str] = []
+    if mdl.pose is not None:
+        names = [*mdl.coordinates, *mdl.speeds]
+        for v, expr in zip(names, [*mdl.pose.q, *mdl.pose.eta], strict=True):
+            pose.extend(rows(tex_name(v.name, mdl),
+                             pieces(sp.sympify(expr).subs(_POSE_TEX), rp.printer)))
+    return {"observables": obs, "pose": pose}
 
 
 def named_rows(names, rp: Report) -> list[str]:
