@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:37df45f78c2d4f299364dbf83a1d3c27e0a0331f4395a735b13c7ee3e2d5592e
+# inputs:   sha256:d24e5033de25c1bea13699e2ee9994e78fb271a8a54caf44d1a69f9f32fa0335
 # content:  sha256:3ea4b0ab6c555aa8bcdd58da286060f6cb3014e1a9eee053067de4644bd244f5
 """Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
