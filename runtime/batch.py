@@ -181,16 +181,16 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
         if record:
             rec.append((k, rows[ok], X[ok], U[ok]))
         if same_p:  # the plant's observables are the controller's
-            O = sample.obs
+            ob = sample.obs
         else:
-            O = obs(*(np.ascontiguousarray(v) for v in state.split(X)), P)
+            ob = obs(*(np.ascontiguousarray(v) for v in state.split(X)), P)
         proj = None
         if tracker.wants_projection(k):
-            _, tgx, tgy = project(mem.dk, mem.da, mem.db, mem.dc, mem.dd, *O.point("axle"))
-            phi = O["heading"]
+            _, tgx, tgy = project(mem.dk, mem.da, mem.db, mem.dc, mem.dd, *ob.point("axle"))
+            phi = ob["heading"]
             proj = tgx * np.cos(phi) + tgy * np.sin(phi)
         y1 = sample.y1
-        tracker.add(k, y1, O["forward_speed"] - y2d, U, proj)  # stopped rows: retired above
+        tracker.add(k, y1, ob["forward_speed"] - y2d, U, proj)  # stopped rows: retired above
         far = ok & ~(np.abs(y1) <= distance_max)
         if far.any():
             sel = np.flatnonzero(far)

@@ -56,13 +56,13 @@ def _meta(K: ModuleType, kernel: str) -> dict[str, Any]:
 
 
 def blocks(K: ModuleType, kernel: str) -> dict[str, Block]:
-    """Blocks of the fused kernel ``kernel``, by name."""
+    """Blocks of the fused kernel ``kernel``, by name, in their order in the result."""
     meta = _meta(K, kernel)
     if "blocks" not in meta:
         raise ScenarioError(f"kernel {kernel!r} has no block layout in its manifest "
                             "(run `make derive`)")
     return {k: Block(int(b["offset"]), tuple(int(s) for s in b["shape"]))
-            for k, b in meta["blocks"].items()}
+            for k, b in sorted(meta["blocks"].items(), key=lambda kb: kb[1]["offset"])}
 
 
 def entry(K: ModuleType, kernel: str, name: str) -> int:

@@ -75,8 +75,13 @@ from runtime.singularity import (
     rate_normalised,
     solve_rows,
 )
-from runtime.temporary_path import GeneratorOptions, TemporaryPath, arc_to, generate, \
-    trigger_threshold
+from runtime.temporary_path import (
+    GeneratorOptions,
+    TemporaryPath,
+    arc_to,
+    generate,
+    trigger_threshold,
+)
 
 __all__ = ["DIAG", "Gains", "Member", "Memory", "Options", "PathFollowing", "Sample", "SingleRun",
            "require"]
@@ -254,8 +259,12 @@ class _Family:
 def require(K: ModuleType) -> None:
     """Raise a :class:`ScenarioError` unless the model ``K`` declares what path following
     reads: the observables of :data:`OBSERVABLES`, ``heading_turn`` and the four families."""
-    layout.Observables(K).require(*OBSERVABLES)
     model = getattr(K, "MANIFEST", {}).get("model", "?")
+    if "observables" not in getattr(K, "KERNELS", {}):
+        raise ScenarioError(f"plant.model = {model!r}: declares no observables; path following "
+                            f"needs {', '.join(OBSERVABLES)} (docs/adding-a-robot.md, 'What "
+                            "the runtime reads')")
+    layout.Observables(K).require(*OBSERVABLES)
     for fam in FAMILIES.values():
         if fam not in layout.families(K):
             raise ScenarioError(f"plant.model = {model!r}: has no '{fam}' output family; path "
@@ -263,7 +272,8 @@ def require(K: ModuleType) -> None:
                                 "line_modified (docs/adding-a-robot.md)")
     if not hasattr(K, "heading_turn"):
         raise ScenarioError(f"plant.model = {model!r}: declares no pose map, so no "
-                            "heading_turn kernel (docs/adding-a-robot.md, 'What the runtime reads')")
+                            "heading_turn kernel (docs/adding-a-robot.md, 'What the runtime "
+                            "reads')")
 
 
 class PathFollowing:
@@ -373,9 +383,9 @@ class PathFollowing:
         observables at ``X``."""
         r = self.rows
         q, eta = self._split(X)
-        O = self.observables(q, eta)
-        phi = O["heading"]
-        px, py = O.point("lookahead")
+        ob = self.observables(q, eta)
+        phi = ob["heading"]
+        px, py = ob.point("lookahead")
         mem = mem.copy()
         switched = np.zeros(len(mem), bool)
         T = mem.temp == 1.0
@@ -420,7 +430,7 @@ class PathFollowing:
         if True in self._mod:
             ux, uy = np.cos(phi), np.sin(phi)
             active = self._active(mem)
-            ax, ay = O.point("axle")
+            ax, ay = ob.point("axle")
             # a1 from xi at the point closest to the wheel-axis centre, whose velocity is
             # along u: in steady state on the path xi0 = u, so a1 = 1 and y2 = v exactly.
             _, x0x, x0y = project(*active, ax, ay)
@@ -438,7 +448,7 @@ class PathFollowing:
                 mem.a2 = np.where(r.mod, a2, 1.0)
         if switched.any():
             mem.det_prev = np.where(switched, math.nan, mem.det_prev)
-        return mem, y1, O
+        return mem, y1, ob
 
     # ------------------------------------------------------------------ control law
     def _constants(self, mem: Memory) -> tuple[np.ndarray, np.ndarray]:
@@ -571,9 +581,9 @@ class PathFollowing:
         stops : dict
             Row -> event of the rows that stopped at this instant.
         """
-        new, y1, O = self.decide(t, X, mem)
+        new, y1, ob = self.decide(t, X, mem)
         tau, _code, sample, stops = self.law(t, X, new)
-        sample.y1, sample.obs = y1, O
+        sample.y1, sample.obs = y1, ob
         new.det_prev = sample.det
         if stops:
             rows = list(stops)
@@ -603,10 +613,10 @@ class PathFollowing:
         Phi = np.asarray(getattr(self.K, f"{fam}_decoupling")(q, eta, c, p)).reshape(1, -1)
         _, det, cond = solve_rows(Phi, np.zeros((1, 2)))
         dq = np.asarray(self._turn[0](q, p), dtype=float)
-        O = self.obs(q, eta, p)
+        ob = self.obs(q, eta, p)
         st = dict(zip(self.state.names, (float(v) for v in x), strict=True))
-        st["heading_deg"] = math.degrees(float(O["heading"]))
-        ax, ay = O.point("axle")
+        st["heading_deg"] = math.degrees(float(ob["heading"]))
+        ax, ay = ob.point("axle")
         ev = self.members[r.member[i]].options.monitor.event(
             t=t, q=q, eta=eta, factors=self._det_factors(fam, p), c=c,
             det=float(det[0]), cond=float(cond[0]), reason=reason, state=st, dq=dq,

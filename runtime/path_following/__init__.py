@@ -1,1 +1,4 @@
-"""Dynamic path following (paper 000): scenarios, runs and figures; the controller is runtime.controllers.path_following."""
+"""Dynamic path following (paper 000): scenarios, runs and figures.
+
+The controller is :mod:`runtime.controllers.path_following`.
+"""

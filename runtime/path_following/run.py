@@ -14,8 +14,8 @@ from runtime import layout, metrics
 from runtime.controllers.path_following import DIAG, PathFollowing, SingleRun
 from runtime.integrate import Progress, Result, simulate
 from runtime.output import RunOutput
-from runtime.paths import project
 from runtime.path_following.scenario import Setup, build
+from runtime.paths import project
 
 __all__ = ["Run", "columns", "execute", "run", "simulate_setup", "summarise"]
 
@@ -58,12 +58,12 @@ def columns(setup: Setup, res: Result) -> tuple[list[str], np.ndarray, dict[str,
     for j, name in enumerate(K.INPUTS):
         cols[name] = u[:, j]
     obs = layout.Observables(K)
-    O = obs(q, eta, setup.p_plant) if n else None
+    ob = obs(q, eta, setup.p_plant) if n else None
     for name, blk in obs.blocks.items():
         if blk.shape:
-            cols[f"{name}_x"], cols[f"{name}_y"] = (O.point(name) if n else (np.zeros(0),) * 2)
+            cols[f"{name}_x"], cols[f"{name}_y"] = (ob.point(name) if n else (np.zeros(0),) * 2)
         else:
-            cols[name] = np.broadcast_to(O[name], (n,)).copy() if n else np.zeros(0)
+            cols[name] = np.broadcast_to(ob[name], (n,)).copy() if n else np.zeros(0)
     cols["speed_error"] = cols["forward_speed"] - setup.member.options.speed
     for j, name in enumerate(DIAG):
         cols[name] = d[:, j]

@@ -20,8 +20,8 @@ from scipy.linalg import expm
 
 from runtime.config import ScenarioError
 from runtime.experiments import path_following as pf
-from runtime.path_following.run import controller
 from runtime.integrate import IntegratorConfig, StopRun, rk4_step, simulate
+from runtime.path_following.run import controller
 from runtime.paths import Circle, Line, parse_path
 from runtime.temporary_path import GeneratorOptions, generate, is_tangent, remaining_arc
 

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import pytest
 from conftest import BASIN, QUICK, run_cli, snapshot
 
@@ -77,3 +80,21 @@ def test_sweep_vary_errors_name_the_axis_and_value():
         SweepSpec(sc, [("x0", [0.0]), ("controller.k1", [1.0, -1.0])])
     with pytest.raises(ScenarioError, match=r"^--chunk 0: must be at least 1"):
         SweepSpec(sc, [("x0", [0.0])], chunk=0)
+
+
+@pytest.mark.parametrize("model, missing", [
+    ("tractor_trailer", "declares no observables; path following needs heading, axle, "
+                        "lookahead, forward_speed"),
+    ("ddmm", "declares no observable 'lookahead'"),
+])
+def test_path_following_on_a_model_without_its_observables_names_what_is_missing(model,
+                                                                                  missing):
+    """The runtime reads a robot only through its declared observables: a model that does
+    not declare what path following needs is a one-line error naming it, not a KeyError."""
+    from runtime.experiments import path_following as pf
+
+    sc = load_scenario(Path(__file__).resolve().parents[2] / "scenarios" / "paper000" /
+                       "fig5.toml")
+    sc["plant"]["model"] = model
+    with pytest.raises(ScenarioError, match=re.escape(f"plant.model = {model!r}: {missing}")):
+        pf.build(sc)

@@ -14,8 +14,8 @@ import pytest
 
 from runtime.config import load_scenario
 from runtime.experiments import path_following as pf
-from runtime.path_following.run import controller
 from runtime.integrate import StopRun
+from runtime.path_following.run import controller
 
 FIG4 = Path(__file__).resolve().parents[2] / "scenarios" / "paper000" / "fig4.toml"
 
