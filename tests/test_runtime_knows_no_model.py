@@ -3,7 +3,7 @@
 Two checks that fail on the mistakes this rules out. The physical one is
 tests/scenarios/test_reordered_model.py (paper 000 on a renamed, reordered copy of wmr).
 This one reads the source: no file under runtime/ looks up a model parameter by its name
-(``p["r"]``, ``pn["b"] * ...``) or names a model's coordinate as a string, and the pieces
+(``p["r"]``, ``pn.get("b")``, ``PARAMS.index("L")``) or names a model's coordinate as a string, and the pieces
 of logic that used to exist twice are defined once.
 """
 
@@ -39,6 +39,12 @@ def test_no_runtime_file_looks_up_a_model_parameter_by_name():
             if (isinstance(node, ast.Subscript) and isinstance(node.slice, ast.Constant)
                     and node.slice.value in params):
                 found.append(f"{path.relative_to(ROOT)}:{node.lineno}: [{node.slice.value!r}]")
+            # names.index("r"), pn.get("b")
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                    and node.func.attr in ("index", "get") and node.args
+                    and isinstance(node.args[0], ast.Constant) and node.args[0].value in params):
+                found.append(f"{path.relative_to(ROOT)}:{node.lineno}: "
+                             f".{node.func.attr}({node.args[0].value!r})")
     assert not found, "model parameters looked up by name:\n" + "\n".join(found)
 
 
@@ -46,16 +52,20 @@ def test_no_runtime_file_names_a_model_coordinate():
     """A coordinate or speed name as a string (``st["x0"]``, ``names = ("theta_r", ...)``)
     means the runtime assumes one model's state; names come from the manifest."""
     _, states = _model_names()
-    # sweep axes x0, y0 (the start's [initial] x, y), the sweep digest's version key "v", and
-    # the crack-sealing task outputs x_F, y_F (the task family's output names, the runtime
-    # contract of paper 001's models; ddmm's and clmm's first coordinates share them)
-    allowed = {"x0", "y0", "v", "x_F", "y_F"}
+    # Strings that are a model's names but mean something else where they appear: the sweep
+    # axes x0, y0 (the start's [initial] x, y), the sweep digest's version key "v", and the
+    # crack-sealing task outputs x_F, y_F (the task family's output names, the runtime's
+    # contract with paper 001's models, whose first coordinates share them).
+    allowed = {"runtime/sweep/spec.py": {"x0", "y0", "v"}, "runtime/sweep/figures.py": {"x0", "y0"},
+               "runtime/crack_sealing/planner.py": {"x_F", "y_F"},
+               "runtime/crack_sealing/scenario.py": {"x_F", "y_F"}}
     found = []
     for path, tree in _sources():
+        rel = str(path.relative_to(ROOT))
         for node in ast.walk(tree):
             if (isinstance(node, ast.Constant) and isinstance(node.value, str)
-                    and node.value in states - allowed):
-                found.append(f"{path.relative_to(ROOT)}:{node.lineno}: {node.value!r}")
+                    and node.value in states - allowed.get(rel, set())):
+                found.append(f"{rel}:{node.lineno}: {node.value!r}")
     assert not found, "model coordinates named in runtime/:\n" + "\n".join(found)
 
 

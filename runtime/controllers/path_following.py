@@ -165,6 +165,8 @@ class Member:
 _FIELDS = ("segment", "dk", "da", "db", "dc", "dd", "dthr",
            "temp", "tx", "ty", "tR", "ts", "t_angle", "case", "sigma",
            "a1", "a2", "det_prev", "n_temporary", "n_hand_back")
+_DESIRED = slice(_FIELDS.index("dk"), _FIELDS.index("dd") + 1)     # a primitive's row
+_TEMPORARY = slice(_FIELDS.index("temp"), _FIELDS.index("case") + 1)
 
 
 class Memory:
@@ -173,7 +175,7 @@ class Memory:
     ``temps`` holds each row's :class:`TemporaryPath` (None when on the desired path).
     """
 
-    __slots__ = ("a", "temps", "active")
+    __slots__ = ("a", "temps", "active")  # active: the instant's active primitive, once known
 
     def __init__(self, a: np.ndarray, temps: list[TemporaryPath | None]):
         self.a = a
@@ -270,6 +272,12 @@ def require(K: ModuleType) -> None:
             raise ScenarioError(f"plant.model = {model!r}: has no '{fam}' output family; path "
                                 "following needs circle, line, circle_modified and "
                                 "line_modified (docs/adding-a-robot.md)")
+    for (_, mod), fam in FAMILIES.items():
+        n = len(layout.family(K, fam).constants)
+        if n != (5 if mod else 3):
+            raise ScenarioError(f"plant.model = {model!r}: family '{fam}' takes {n} constants; "
+                                "path following passes [centre x, centre y, radius] or [A, B, "
+                                "C]" + (", then [a1, a2]" if mod else ""))
     if not hasattr(K, "heading_turn"):
         raise ScenarioError(f"plant.model = {model!r}: declares no pose map, so no "
                             "heading_turn kernel (docs/adding-a-robot.md, 'What the runtime "
@@ -354,7 +362,7 @@ class PathFollowing:
 
     @staticmethod
     def _set_segment(mem: Memory, i: int, prim: Primitive, gen: GeneratorOptions) -> None:
-        mem.a[1:6, i] = prim.row
+        mem.a[_DESIRED, i] = prim.row
         mem.dthr[i] = trigger_threshold(prim, gen)
 
     @staticmethod
@@ -421,7 +429,7 @@ class PathFollowing:
                     continue
                 circ = new.circle
                 mem.temps[i] = new
-                mem.a[7:14, i] = (1.0, circ.xf, circ.yf, circ.R, circ.sense,
+                mem.a[_TEMPORARY, i] = (1.0, circ.xf, circ.yf, circ.R, circ.sense,
                                   circ.angle_of(*new.tangent_point), new.case)
                 mem.sigma[i] = new.sigma0
                 mem.n_temporary[i] += 1
@@ -588,6 +596,7 @@ class PathFollowing:
         if stops:
             rows = list(stops)
             new.a[:, rows] = mem.a[:, rows]  # a stopped instant's decisions do not count
+            new.active = None
             for i in rows:
                 new.temps[i] = mem.temps[i]
         return tau, new, sample, stops
