@@ -169,6 +169,15 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
             for j, ev in zip(i, evs, strict=True):
                 events[j] = ev
 
+    def drop(keep: np.ndarray) -> Any:
+        """Keep only the rows ``keep`` of the controller, tracker and per-row arrays; returns
+        the memory of those rows."""
+        nonlocal rows, P, y2d
+        ctrl.keep(keep)
+        tracker.keep(keep)
+        rows, P, y2d = rows[keep], P[keep], y2d[keep]
+        return mem.keep(keep)
+
     k = -1
     for k in range(n):
         t = k * h
@@ -200,10 +209,8 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
             ok &= ~far
         if not ok.all():
             keep = np.flatnonzero(ok)
-            ctrl.keep(keep)
-            tracker.keep(keep)
-            mem = mem.keep(keep)
-            rows, X, P, U, y2d = rows[keep], X[keep], P[keep], U[keep], y2d[keep]
+            mem = drop(keep)
+            X, U = X[keep], U[keep]
         if not len(rows):
             break
         # Batched plant: RK4 with the torque held, all running members at once.
@@ -223,10 +230,8 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
             stop(sel, k + 1, t + h, [{"type": "integration_failure", "time": t + h,
                                       "message": "state became non-finite"} for _ in sel], mem)
             keep = np.flatnonzero(fin)
-            ctrl.keep(keep)
-            tracker.keep(keep)
-            mem = mem.keep(keep)
-            rows, P, xn, y2d = rows[keep], P[keep], xn[keep], y2d[keep]
+            mem = drop(keep)
+            xn = xn[keep]
         X = xn
     if len(rows):
         stop(np.arange(len(rows)), k + 1, (k + 1) * h, None, mem)

@@ -15,6 +15,7 @@ import sympy as sp
 from derive.derivation import Derivation
 from derive.errors import ModelError
 from derive.mechanics.outputs import FamilyAnalysis
+from derive.mechanics.planar import canon
 from derive.spec import POSE, Point, pose_heading, pose_speed, pose_yaw_rate, symbols
 
 OPS = ("solve", "transpose", "matvec", "add", "sub", "concat")
@@ -165,7 +166,7 @@ def _observable_specs(dv: Derivation, q: Arg, eta: Arg, p: Arg) -> list[KernelSp
                          "heading_turn needs it in the heading alone")
     specs.append(KernelSpec("heading_turn", "dq of a unit turn of the heading at fixed "
                             "position and zero speed, d q(pose) / d pose_heading", (q, p),
-                            {"out": sp.simplify(turn)}))
+                            {"out": turn.applyfunc(canon)}))
     return specs
 
 

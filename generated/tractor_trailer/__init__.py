@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d24e5033de25c1bea13699e2ee9994e78fb271a8a54caf44d1a69f9f32fa0335
-# content:  sha256:0ef2f2fed9427380153b4162cc2714dd68571f138561e76d7d1146049e6a2536
+# inputs:   sha256:ebc59f91aa5e08c8af23830f66cf482d0bce379d3f736fd4b1d8eaf75707e4cc
+# content:  sha256:09b1eea67785200fcd08374c8b6d8e0094aa5f3d6b914444df8546df210ea79d
 """Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "9854168e58a71197c993919ae7d146cf91875f6fa0995d7ea2de8548eaf24122"
+MANIFEST_SHA256 = "9b85059fdc247a88815172aa08b089a5661eb2c70204f6e343a1e79ec63880ea"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

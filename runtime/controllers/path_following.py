@@ -602,9 +602,6 @@ class PathFollowing:
         return tau, new, sample, stops
 
     # ------------------------------------------------------------------ events
-    def _det_factors(self, fam: str, p: np.ndarray) -> DetFactors:
-        return DetFactors(self.K, fam, p)
-
     def family(self, mem: Memory, i: int) -> str:
         """Output family row ``i`` of ``mem`` uses."""
         line = (mem.temp[i] == 0.0) and mem.dk[i] == 1.0
@@ -627,7 +624,7 @@ class PathFollowing:
         st["heading_deg"] = math.degrees(float(ob["heading"]))
         ax, ay = ob.point("axle")
         ev = self.members[r.member[i]].options.monitor.event(
-            t=t, q=q, eta=eta, factors=self._det_factors(fam, p), c=c,
+            t=t, q=q, eta=eta, factors=DetFactors(self.K, fam, p), c=c,
             det=float(det[0]), cond=float(cond[0]), reason=reason, state=st, dq=dq,
             point=(float(ax), float(ay)))
         if diverged:
