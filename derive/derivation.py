@@ -16,7 +16,7 @@ import jinja2
 import sympy as sp
 
 from derive import __version__
-from derive.mechanics import checks, constraints, lagrangian, outputs, reduced
+from derive.mechanics import checks, constraints, lagrangian, outputs, reduced, spatial
 from derive.mechanics.planar import canon
 from derive.spec import Model
 from runtime import integrity
@@ -42,6 +42,15 @@ class Derivation:
     E_red: sp.Matrix  # (m, m) S^T E
     kinetic_energy: sp.Expr  # 1/2 eta^T M' eta
     families: tuple[outputs.FamilyAnalysis, ...]
+    potential_energy: sp.Expr = sp.S.Zero  # U(q) = -sum m g . p
+    G: sp.Matrix | None = None  # (n,) generalized gravity forces dU/dq (None: no gravity)
+    G_red: sp.Matrix | None = None  # (m,) S^T G
+    constraints: constraints.Constraints | None = None  # where A's rows come from; f(q)
+
+    @property
+    def holonomic(self) -> sp.Matrix:
+        """f(q), the configuration constraints (0 rows when there are none)."""
+        return self.constraints.f if self.constraints is not None else sp.zeros(0, 1)
 
 
 def derive(model: Model, timings: dict | None = None) -> Derivation:
@@ -59,8 +68,9 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
         clock[0] = now
 
     checks.check_model(model)
-    A = constraints.constraint_matrix(model)
-    S = constraints.null_space(model, A)
+    rows = constraints.all_constraints(model)
+    A = rows.A
+    S = constraints.null_space(model, A, rows.dependent)
     gram_det = constraints.check_null_space(model, A, S)
     lap("checks")
     M = lagrangian.mass_matrix(model)
@@ -71,10 +81,16 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
     eta = list(model.eta)  # T = 1/2 eta^T M' eta by speed products, M' already canonical
     T = sp.factor_terms(sp.Add(*(M_red[j, k] * (sp.S.Half if j == k else 1) * eta[j] * eta[k]
                                  for j in range(len(eta)) for k in range(j, len(eta)))))
+    U, G, G_red = sp.S.Zero, None, None
+    if model.gravity is not None:
+        U = spatial.potential_energy(model)
+        G = spatial.gravity_forces(model, U)
+        G_red = (S.T * G).applyfunc(canon)
     lap("dynamics")
     families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
     lap("outputs")
-    return Derivation(model, M, V, E, A, S, gram_det, M_red, V_red, E_red, T, families)
+    return Derivation(model, M, V, E, A, S, gram_det, M_red, V_red, E_red, T, families,
+                      U, G, G_red, rows)
 
 
 def tool_versions() -> str:

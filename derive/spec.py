@@ -1,13 +1,20 @@
 """Model specification: what a robot model file declares, and nothing else.
 
-A model is planar: every body has a centre of mass moving in the horizontal plane and a list
-of rotations (inertia about an axis, angle of that axis) whose rates add to the kinetic energy
+A body is planar (a centre of mass moving in the horizontal plane and a list of rotations:
+inertia about a vertical axis, angle of that axis) or spatial (a 3-D centre of mass p(q), an
+orientation R(q) from the body frame to the world frame, z up, and an inertia tensor I about
+the centre of mass in the body frame). Their rates add to the kinetic energy
 
-    T = 1/2 sum_b ( m_b |p_b'|^2 + sum_k I_bk (dangle_bk/dt)^2 ).
+    T = 1/2 sum_b ( m_b |p_b'|^2 + sum_k I_bk (dangle_bk/dt)^2 )      (planar body)
+    T = 1/2 sum_b ( m_b |p_b'|^2 + w_b^T I_b w_b ),  skew(w_b) = R_b^T R_b'   (spatial body)
+
+and a declared gravity vector g to the potential U = -sum_b m_b g . p_b.
 
 Velocity constraints are expressions in the coordinates q and their rates q' that vanish;
-they must be linear in q' (A(q) q' = 0). Inputs are declared by the rates they do work on:
-input j delivers power tau_j * w_j(q, q'), which gives the input matrix E(q) = (dw/dq')^T.
+they must be linear in q' (A(q) q' = 0). Wheels rolling on the ground z = 0 add their own
+rows, and configuration (holonomic) constraints f(q) = 0 add df/dq q' = 0; each of those
+determines one declared dependent coordinate. Inputs are declared by the rates they do work
+on: input j delivers power tau_j * w_j(q, q'), which gives the input matrix E(q) = (dw/dq')^T.
 
 Output families are groups of outputs y(q, eta; c) with constants c (a path's centre and
 radius, say) that the runtime passes as the kernel argument ``c``.
@@ -62,14 +69,138 @@ class Var:
         return sp.Symbol(self.name, real=True)
 
 
+def rot_x(angle) -> sp.Matrix:
+    """Elementary rotation by ``angle`` about the x axis (right-handed), 3x3."""
+    c, s = sp.cos(angle), sp.sin(angle)
+    return sp.Matrix([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def rot_y(angle) -> sp.Matrix:
+    """Elementary rotation by ``angle`` about the y axis (right-handed), 3x3."""
+    c, s = sp.cos(angle), sp.sin(angle)
+    return sp.Matrix([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def rot_z(angle) -> sp.Matrix:
+    """Elementary rotation by ``angle`` about the z axis (right-handed, z up), 3x3."""
+    c, s = sp.cos(angle), sp.sin(angle)
+    return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+ROTATIONS = {"x": rot_x, "y": rot_y, "z": rot_z}
+#: Inertia tensor entries in URDF's order.
+INERTIA_ENTRIES = ("Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")
+
+
+def chain_matrix(chain) -> sp.Matrix:
+    """R of a chain of elementary rotations: (("z", a), ("y", b)) -> rot_z(a) rot_y(b).
+
+    A lower-case axis turns about the body's current axis (the factor multiplies on the
+    right); an upper-case one ("X", "Y", "Z") about the fixed world axis (on the left).
+    """
+    R = sp.eye(3)
+    for axis, angle in chain:
+        if axis in ROTATIONS:
+            R = R * ROTATIONS[axis](angle)
+        else:
+            R = ROTATIONS[axis.lower()](angle) * R
+    return R
+
+
 @dataclass(frozen=True)
 class Body:
-    """A rigid body: mass, planar centre-of-mass position p(q), rotations (inertia, angle(q))."""
+    """A rigid body: mass, centre-of-mass position p(q) and its rotations.
+
+    Planar: ``position`` (x, y) and ``rotations`` ((inertia, angle(q)), ...) about vertical
+    axes. Spatial: ``position`` (x, y, z) in the world frame (z up), ``orientation`` R(q) from
+    the body frame to the world frame (a 3x3 matrix or a chain (("z", a), ("y", b), ...)
+    meaning rot_z(a) rot_y(b) ...; see :func:`chain_matrix`), ``inertia`` about the centre of
+    mass in the body frame, (Ixx, Iyy, Izz, Ixy, Ixz, Iyz) as URDF orders them (checked
+    symmetric positive definite at the parameter defaults). A spatial body without
+    ``orientation`` is a point mass; one without ``inertia`` has none about its centre.
+    """
 
     name: str
     mass: sp.Expr
-    position: tuple[sp.Expr, sp.Expr]
+    position: tuple
     rotations: tuple[tuple[sp.Expr, sp.Expr], ...] = ()
+    orientation: sp.Matrix | tuple | None = None
+    inertia: tuple | None = None
+
+    def __post_init__(self) -> None:
+        where = f"body {self.name!r}"
+        if len(self.position) not in (2, 3):
+            raise ValueError(f"{where} position: {len(self.position)} entries; give (x, y) "
+                             "for a planar body or (x, y, z) for a spatial one")
+        if self.spatial and self.rotations:
+            raise ValueError(f"{where}: planar rotations and a spatial position/orientation/"
+                             "inertia together; give the orientation and inertia instead")
+        if self.inertia is not None and len(self.inertia) != 6:
+            raise ValueError(f"{where} inertia: {len(self.inertia)} entries; give six, "
+                             f"{INERTIA_ENTRIES}")
+        if self.orientation is not None and not isinstance(self.orientation, sp.MatrixBase):
+            for item in self.orientation:
+                if (not isinstance(item, tuple) or len(item) != 2
+                        or str(item[0]).lower() not in ROTATIONS):
+                    raise ValueError(f"{where} orientation: {item!r} is not an elementary "
+                                     "rotation (axis, angle) with axis one of x, y, z, X, Y, Z")
+        if isinstance(self.orientation, sp.MatrixBase) and self.orientation.shape != (3, 3):
+            raise ValueError(f"{where} orientation: a {self.orientation.shape} matrix; "
+                             "a rotation matrix is 3x3")
+
+    @property
+    def spatial(self) -> bool:
+        """A body with a 3-D position, an orientation or an inertia tensor."""
+        return len(self.position) == 3 or self.orientation is not None or \
+            self.inertia is not None
+
+    @property
+    def point(self) -> sp.Matrix:
+        """The centre of mass as a 3-vector (a planar body's z is 0)."""
+        return sp.Matrix([*self.position, *([0] * (3 - len(self.position)))])
+
+    @property
+    def rotation(self) -> sp.Matrix | None:
+        """R(q), body frame to world frame (None: no orientation)."""
+        if self.orientation is None:
+            return None
+        if isinstance(self.orientation, sp.MatrixBase):
+            return sp.Matrix(self.orientation)
+        return chain_matrix(self.orientation)
+
+    @property
+    def inertia_tensor(self) -> sp.Matrix | None:
+        """The symmetric 3x3 inertia tensor about the centre of mass, body frame."""
+        if self.inertia is None:
+            return None
+        ixx, iyy, izz, ixy, ixz, iyz = (sp.sympify(e) for e in self.inertia)
+        return sp.Matrix([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+
+
+@dataclass(frozen=True)
+class Wheel:
+    """A wheel rolling without slipping on the ground plane z = 0.
+
+    ``body`` names the Body that is the wheel (a spatial body with an orientation: its angular
+    velocity gives the contact point's velocity), ``centre`` (x, y, z)(q) the wheel centre in
+    the world frame, ``axis`` the spin-axis direction (x, y, z)(q) in the world frame (any
+    length, never vertical), ``radius`` the rim's radius. The contact point is the rim's
+    lowest point, P = centre + radius * d with d the unit downward direction in the wheel
+    plane; it has zero velocity along the wheel (longitudinal row) and across it (lateral
+    row), and its height P_z = 0 is a configuration constraint unless it holds identically.
+    """
+
+    name: str
+    body: str
+    centre: tuple
+    axis: tuple
+    radius: sp.Expr
+
+    def __post_init__(self) -> None:
+        for part in ("centre", "axis"):
+            if len(getattr(self, part)) != 3:
+                raise ValueError(f"wheel {self.name!r} {part}: {len(getattr(self, part))} "
+                                 "entries; give (x, y, z) in the world frame")
 
 
 @dataclass(frozen=True)
@@ -197,6 +328,10 @@ class Bundle:
 class Model:
     """A wheeled robot: coordinates, speeds, parameters, bodies, constraints, inputs, outputs.
 
+``constraints`` may be () when wheels (or nothing) constrain the robot: with no velocity
+constraint, wheel and configuration constraint at all (a fixed-base arm) S = I and the
+speeds are the coordinate rates.
+
     ``null_space`` is the paper's choice of S(q) (n x m, q' = S(q) eta); when it is None the
     engine computes a basis. ``frame_angle`` is the heading of the platform frame in which body
     velocities are expressed before squaring, which keeps the heading out of S^T M S.
@@ -237,6 +372,15 @@ class Model:
     pose: Pose | None = None
     #: Fused per-family kernels.
     bundles: tuple[Bundle, ...] = ()
+    #: Wheels rolling without slipping on the ground plane (rows of A derived by the engine).
+    wheels: tuple[Wheel, ...] = ()
+    #: World gravity vector, e.g. (0, 0, -g) with g a parameter: U = -sum m g . p.
+    gravity: tuple | None = None
+    #: Configuration constraints f(q) = 0 (each also gives the velocity row df/dq q' = 0).
+    holonomic: tuple[sp.Expr, ...] = ()
+    #: Coordinate names the configuration constraints (with the wheels' contact heights)
+    #: determine, one per constraint.
+    dependent: tuple[str, ...] = ()
 
     @property
     def q(self) -> sp.Matrix:

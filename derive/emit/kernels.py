@@ -102,14 +102,15 @@ def kernel_specs(dv: Derivation) -> list[KernelSpec]:
     u = Arg("u", _fresh("u", len(mdl.speeds), mdl), "commanded speed accelerations eta'")
     p = Arg("p", symbols(mdl.params), "model parameters")
     qdot = dv.S * mdl.eta
+    constrained = dv.A.rows > 0
     specs = [
         KernelSpec("mass_matrix", "mass matrix M(q)", (q, p), {"out": dv.M}),
         KernelSpec("bias", "velocity terms V(q, q') (Christoffel form)", (q, qd, p),
                    {"out": dv.V}),
         KernelSpec("input_matrix", "input matrix E(q)", (q, p), {"out": dv.E}),
-        KernelSpec("constraint_matrix", "constraint matrix A(q)", (q, p), {"out": dv.A}),
-        KernelSpec("constraint_residual", "constraint residual A(q) q'", (q, qd, p),
-                   {"out": dv.A * mdl.qd}),
+        *([KernelSpec("constraint_matrix", "constraint matrix A(q)", (q, p), {"out": dv.A}),
+           KernelSpec("constraint_residual", "constraint residual A(q) q'", (q, qd, p),
+                      {"out": dv.A * mdl.qd})] if constrained else []),
         KernelSpec("null_space", "null-space basis S(q), q' = S eta", (q, p), {"out": dv.S}),
         KernelSpec("reduced_mass_matrix", "reduced mass matrix S^T M S", (q, p),
                    {"out": dv.M_red}),
@@ -117,18 +118,53 @@ def kernel_specs(dv: Derivation) -> list[KernelSpec]:
                    {"out": dv.V_red}),
         KernelSpec("kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", (q, eta, p),
                    {"out": sp.Matrix([dv.kinetic_energy])}, scalar=True),
-        KernelSpec("forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]",
-                   (q, eta, tau, p), {"qdot": qdot, "Mr": dv.M_red, "Vr": dv.V_red},
-                   (Step("sub", "rhs", ("tau", "Vr")), Step("solve", "etad", ("Mr", "rhs")),
-                    Step("concat", "out", ("qdot", "etad")))),
+        _forward_dynamics(dv, q, eta, tau, p, qdot),
         KernelSpec("linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)",
                    (q, eta, u, p), {"Mr": dv.M_red, "Vr": dv.V_red},
                    (Step("matvec", "Mu", ("Mr", "u")), Step("add", "out", ("Mu", "Vr")))),
     ]
+    if dv.G is not None:
+        specs[-1] = KernelSpec("linearizing_torque", "tau = S^T M S u + V' + G'",
+                               (q, eta, u, p), {"Mr": dv.M_red, "Vr": dv.V_red + dv.G_red},
+                               (Step("matvec", "Mu", ("Mr", "u")),
+                                Step("add", "out", ("Mu", "Vr"))))
+        specs += [
+            KernelSpec("potential_energy", "potential energy U(q) = -sum m g . p", (q, p),
+                       {"out": sp.Matrix([dv.potential_energy])}, scalar=True),
+            KernelSpec("gravity", "generalized gravity forces G(q) = dU/dq", (q, p),
+                       {"out": dv.G}),
+            KernelSpec("reduced_gravity", "reduced gravity forces G' = S^T G", (q, p),
+                       {"out": dv.G_red}),
+        ]
+    if dv.holonomic.rows:
+        specs += [
+            KernelSpec("holonomic_residual", "configuration constraints f(q) (zero on the "
+                       "constraint manifold)", (q, p), {"out": dv.holonomic}),
+            KernelSpec("holonomic_jacobian", "df/dq of the configuration constraints", (q, p),
+                       {"out": dv.constraints.F}),
+        ]
     specs += _observable_specs(dv, q, eta, p)
     for fam in dv.families:
         specs.extend(_family_specs(dv, fam, q, eta, p))
     return specs
+
+
+def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
+                      qdot: sp.Matrix) -> KernelSpec:
+    """[q', eta'] = [S eta, M'^-1 (S^T E tau - V' - G')]; S^T E = I and no gravity (the
+    planar models) keep the plain tau - V'."""
+    blocks = {"qdot": qdot, "Mr": dv.M_red,
+              "Vr": dv.V_red if dv.G_red is None else dv.V_red + dv.G_red}
+    steps = [Step("sub", "rhs", ("tau", "Vr"))]
+    if dv.E_red != sp.eye(*dv.E_red.shape):
+        blocks["Er"] = dv.E_red
+        steps = [Step("matvec", "Et", ("Er", "tau")), Step("sub", "rhs", ("Et", "Vr"))]
+    meaning = ("[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]" if len(blocks) == 3
+               and dv.G_red is None else
+               "[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')]")
+    return KernelSpec("forward_dynamics", meaning, (q, eta, tau, p), blocks,
+                      (*steps, Step("solve", "etad", ("Mr", "rhs")),
+                       Step("concat", "out", ("qdot", "etad"))))
 
 
 def _observable_specs(dv: Derivation, q: Arg, eta: Arg, p: Arg) -> list[KernelSpec]:

@@ -575,7 +575,7 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
         "abbreviations": [rows(tex_name(s.name, mdl), pieces(v, rp.printer))
                           for s, v in mdl.abbreviations],
         "names": named_rows(mdl.report_names, rp),
-        "A": rp.shown("A(q)", dv.A), "S": rp.shown("S(q)", dv.S),
+        "A": rp.shown("A(q)", dv.A) if dv.A.rows else None, "S": rp.shown("S(q)", dv.S),
         "gram_det": rp.equation(r"\det(S^{T} S)", sp.factor(dv.gram_det)),
         "M": Mq,
         "V": rp.entries("V", dv.V, names, grouped=True, speeds=list(qd), repeated=True),
@@ -590,8 +590,51 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
         "agreement": [paper.tex_row(row, rp) for row in agreement],
         "agreement_counts": paper.counts(agreement),
         "summary": mdl.summary,
+        "spatial": spatial_rows(dv, rp),
     }
     return data
+
+
+def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
+    """The 3-D part of the report (None for a planar model): per spatial body its centre of
+    mass, rotation matrix R(q) and inertia tensor (matrices whole where they fit the line,
+    else their entries) and body-frame angular velocity w = J_w q'; per wheel the contact
+    offset r d; the configuration constraints f(q) = 0 with the dependent coordinates; the
+    gravity vector, U, G and G' = S^T G."""
+    from derive.mechanics.spatial import angular_jacobian
+    from derive.mechanics.wheels import wheel_geometry
+
+    mdl = dv.model
+    if not (any(b.spatial for b in mdl.bodies) or mdl.wheels or dv.holonomic.rows):
+        return None
+    bodies = []
+    for b in mdl.bodies:
+        if not b.spatial:
+            continue
+        R, inertia = b.rotation, b.inertia_tensor
+        bodies.append({
+            "name": b.name,
+            "p": rp.shown(r"p_{\mathrm{" + _text(b.name).replace(" ", "~") + "}}", b.point),
+            "R": None if R is None else rp.shown("R", R),
+            "w": None if R is None else rp.shown(r"J_{\omega}", angular_jacobian(mdl, R)),
+            "I": None if inertia is None else rp.shown("I", inertia),
+        })
+    wheels = [{"name": w.name, "body": w.body, "radius": rp.tex(sp.sympify(w.radius)),
+               "offset": rp.shown(r"r\,d", wheel_geometry(mdl, w)[0])} for w in mdl.wheels]
+    rows_of = dv.constraints.labels if dv.constraints is not None else ()
+    gravity = None
+    if dv.G is not None:
+        gravity = {"vector": rp.matrix(sp.Matrix([sp.sympify(e) for e in mdl.gravity])),
+                   "U": rp.equation("U", dv.potential_energy),
+                   "G": rp.shown("G(q)", dv.G), "G_red": rp.shown("G'", dv.G_red)}
+    return {
+        "bodies": bodies, "wheels": wheels,
+        "rows": [_text(lbl) for lbl in rows_of],
+        "dropped": [_text(lbl) for lbl in (dv.constraints.dropped if dv.constraints else ())],
+        "holonomic": [rp.equation(f"f_{{{i + 1}}}", e) for i, e in enumerate(dv.holonomic)],
+        "dependent": [tex_name(d, mdl) for d in mdl.dependent],
+        "gravity": gravity,
+    }
 
 
 #: How the report prints the pose map's symbols (derive.spec.POSE): X_p, Y_p, Theta_p, v_p,

@@ -199,14 +199,19 @@ def manifest(dv: Derivation, specs: list[KernelSpec], digest: str,
         "inputs_hash": digest,
         "sympy": sp.__version__,
         "paper_agreement": paper.manifest_rows(agreement or []),
+        **({"holonomic": {"dependent": list(mdl.dependent),
+                          "constraints": [sp.sstr(f) for f in dv.holonomic],
+                          "reference": list(dv.constraints.q_reference)}}
+           if dv.holonomic.rows else {}),
     }
 
 
 def mass_params(mdl) -> list[str]:
-    """Parameters in a body's mass or in an inertia of its rotations, in PARAMS order."""
+    """Parameters in a body's mass or in an inertia of its rotations or tensor, in PARAMS
+    order."""
     used = set()
     for b in mdl.bodies:
-        for e in (b.mass, *(inertia for inertia, _ in b.rotations)):
+        for e in (b.mass, *(inertia for inertia, _ in b.rotations), *(b.inertia or ())):
             used |= sp.sympify(e).free_symbols
     return [prm.name for prm in mdl.params if prm.symbol in used]
 

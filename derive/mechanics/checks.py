@@ -35,6 +35,50 @@ def check_model(model: Model) -> None:
     _check_defaults(model)
     _check_free_symbols(model)
     _check_declarations(model)
+    _check_spatial(model)
+
+
+def reference_point(model: Model) -> dict:
+    """{symbol: value} of the reference configuration: the parameters at their defaults and q
+    from ``configurations["reference"]`` if declared, else q = 0 (floats)."""
+    q0 = model.configurations.get("reference", (0.0,) * len(model.q))
+    pt = {s: float(v) for s, v in zip(model.q, q0, strict=True)}
+    pt.update({prm.symbol: float(prm.default) for prm in model.params})
+    return pt
+
+
+def _check_spatial(model: Model) -> None:
+    """Inertia tensors symmetric positive definite at the defaults, orientations rotation
+    matrices (R^T R = I, det R = 1 at random states), gravity a 3-vector."""
+    import numpy as np
+
+    defaults = {prm.symbol: float(prm.default) for prm in model.params}
+    for b in model.bodies:
+        inertia = b.inertia_tensor
+        if inertia is not None:
+            val = np.array(inertia.xreplace(defaults).evalf().tolist(), dtype=float)
+            eig = np.linalg.eigvalsh(val)
+            if not eig.min() > 1e-12 * max(abs(eig).max(), 1e-300):
+                raise ModelError(model.name, f"body {b.name!r} inertia",
+                                 f"not positive definite at the defaults (eigenvalues "
+                                 f"{', '.join(f'{e:.4g}' for e in eig)}); the six entries are "
+                                 "(Ixx, Iyy, Izz, Ixy, Ixz, Iyz) about the centre of mass")
+        R = b.rotation
+        if R is not None and not isinstance(b.orientation, tuple):
+            for pt in probe_points(model, 2):
+                val = np.array(model.expand_abbreviations(R).xreplace(pt).evalf().tolist(),
+                               dtype=float)
+                err = np.abs(val.T @ val - np.eye(3)).max()
+                if err > 1e-9 or np.linalg.det(val) < 0:
+                    raise ModelError(model.name, f"body {b.name!r} orientation",
+                                     f"not a rotation matrix (|R^T R - I| = {err:.3g}, det R = "
+                                     f"{np.linalg.det(val):.3g} at a random state)")
+    if model.gravity is not None and len(model.gravity) != 3:
+        raise ModelError(model.name, "gravity", f"{len(model.gravity)} entries; give the "
+                         "world vector (gx, gy, gz), e.g. (0, 0, -g)")
+    if model.gravity is not None and not any(b.spatial for b in model.bodies):
+        raise ModelError(model.name, "gravity", "no spatial body: planar bodies move in the "
+                         "horizontal plane, where gravity does no work")
 
 
 def _check_declarations(model: Model) -> None:
@@ -141,6 +185,20 @@ def _check_free_symbols(model: Model) -> None:
         for k, (inertia, angle) in enumerate(b.rotations):
             items.append((f"body {b.name!r} rotation {k} inertia", inertia, p))
             items.append((f"body {b.name!r} rotation {k} angle", angle, geometry))
+    for b in model.bodies:
+        if b.orientation is not None:
+            R = b.rotation
+            items += [(f"body {b.name!r} orientation", e, geometry) for e in R]
+        if b.inertia is not None:
+            items += [(f"body {b.name!r} inertia", e, p) for e in b.inertia]
+    for w in model.wheels:
+        items += [(f"wheel {w.name!r} {part}", e, geometry)
+                  for part in ("centre", "axis") for e in getattr(w, part)]
+        items.append((f"wheel {w.name!r} radius", w.radius, p))
+    if model.gravity is not None:
+        items += [("gravity", e, p) for e in model.gravity]
+    items += [(f"configuration constraint {i}", f, geometry)
+              for i, f in enumerate(model.holonomic)]
     items += [(f"constraint {i}", c, geometry | qd) for i, c in enumerate(model.constraints)]
     items += [(f"actuated rate {i}", w, geometry | qd)
               for i, w in enumerate(model.actuated_rates)]

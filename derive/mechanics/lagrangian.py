@@ -1,7 +1,9 @@
 """Unconstrained Lagrangian mechanics: M(q), V(q, q') in Christoffel form, E(q).
 
-    L = T = 1/2 q'^T M(q) q',   M(q) q'' + V(q, q') = E(q) tau - A^T(q) lambda
-(paper 000 eq. 5, paper 001 eq. 17-19). The bodies move in a horizontal plane: no potential.
+    L = T - U,  T = 1/2 q'^T M(q) q',   M(q) q'' + V(q, q') + G(q) = E(q) tau - A^T(q) lambda
+(paper 000 eq. 5, paper 001 eq. 17-19). Planar bodies add m J^T J per centre of mass and
+I j^T j per rotation; a spatial body adds m J_p^T J_p + J_w^T I J_w with J_w its body-frame
+angular velocity Jacobian (derive/mechanics/spatial.py); G = dU/dq comes from gravity.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ import sympy as sp
 from derive.errors import ModelError
 from derive.mechanics import checks
 from derive.mechanics.planar import canon, quadratic_form
+from derive.mechanics.spatial import body_kinematics
 from derive.spec import Model
 
 
@@ -24,6 +27,8 @@ def body_rows(model: Model) -> list[tuple[sp.Expr, sp.Matrix, sp.Matrix | None]]
     tidy = canon
     rows = []
     for body in model.bodies:
+        if body.spatial:
+            continue  # mass_matrix adds spatial bodies
         px, py = (model.jacobian(sp.Matrix([c])) for c in body.position)
         if model.frame_angle is not None:
             c, s = sp.cos(model.frame_angle), sp.sin(model.frame_angle)
@@ -35,9 +40,11 @@ def body_rows(model: Model) -> list[tuple[sp.Expr, sp.Matrix, sp.Matrix | None]]
 
 
 def mass_matrix(model: Model) -> sp.Matrix:
-    """M(q), shape (n, n): sum_b m_b J_b^T J_b + sum_k I_bk j_bk^T j_bk.
+    """M(q), shape (n, n): sum_b m_b J_b^T J_b + sum_k I_bk j_bk^T j_bk (planar bodies)
+    + sum_b m_b J_pb^T J_pb + J_wb^T I_b J_wb (spatial bodies).
 
-    J_b is the Jacobian of the body's centre of mass and j_bk the gradient of a rotation angle.
+    J_b is the Jacobian of the body's centre of mass and j_bk the gradient of a rotation angle;
+    J_wb is the body-frame angular velocity Jacobian and I_b the inertia tensor.
     Raises ModelError when M is singular (det M identically zero).
     """
     n = len(model.q)
@@ -46,6 +53,12 @@ def mass_matrix(model: Model) -> sp.Matrix:
         M += weight * (row_x.T * row_x)
         if row_y is not None:
             M += weight * (row_y.T * row_y)
+    for body in model.bodies:
+        if body.spatial:
+            Jp, Jw = body_kinematics(model, body)
+            M += sp.sympify(body.mass) * (Jp.T * Jp)
+            if Jw is not None and body.inertia_tensor is not None:
+                M += Jw.T * body.inertia_tensor * Jw
     M = M.applyfunc(canon)
     if checks.rank_everywhere(model, M) < n:
         raise ModelError(model.name, "mass matrix M", "singular for every state (det M = 0); "

@@ -9,7 +9,12 @@ the body's own heading where its position turns with it, else the model's frame 
     u_b = R(-psi) (dp_b/dq) S eta = G_b eta,   psi' = (dpsi/dq) S eta,
 and its acceleration in that frame at eta' = 0 is a_b = G_b' eta + psi' [-u_y, u_x]. Then
     M' = sum m_b G_b^T G_b + I_k g_k^T g_k,   V' = sum m_b G_b^T a_b + I_k g_k^T (g_k' eta),
-with g_k = (d angle_k/dq) S. Every entry of G_b, and every coefficient of the speed products
+with g_k = (d angle_k/dq) S. A spatial body adds its centre of mass the same way (3 rows,
+the x, y pair turned to the frame angle) and its rotation by Euler's equations in the body
+frame: with w = G_w eta, G_w = J_w S (derive/mechanics/spatial.py),
+    M' += G_w^T I G_w,   V' += G_w^T (I (G_w' eta) + w x I w),
+both quadratic forms in the speeds (Kane's generalized inertia forces of a rigid body).
+Every entry of G_b, and every coefficient of the speed products
 eta_j eta_k in V', is simplified on its own (small pieces, never a large sum); the tests check
 M' and V' against the Christoffel route S^T M S, S^T (M S' eta + V) and against
 sympy.physics.mechanics' KanesMethod.
@@ -20,6 +25,7 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.mechanics.planar import canon
+from derive.mechanics.spatial import angular_jacobian
 from derive.spec import Model
 
 
@@ -29,12 +35,14 @@ def tidy(e: sp.Expr) -> sp.Expr:
 
 
 def _frame_velocity(model: Model, S: sp.Matrix, position, psi) -> sp.Matrix:
-    """G (2, m): the centre-of-mass velocity rows of a body in the frame at angle psi."""
+    """G (2 or 3, m): the centre-of-mass velocity rows of a body in the frame at angle psi
+    (turned about the vertical; a spatial body's z row stays)."""
     J = model.jacobian(sp.Matrix(position)) * S
     if psi is None:
         return J.applyfunc(tidy)
     c, s = sp.cos(psi), sp.sin(psi)
-    return sp.Matrix.vstack(c * J[0, :] + s * J[1, :], -s * J[0, :] + c * J[1, :]).applyfunc(tidy)
+    return sp.Matrix.vstack(c * J[0, :] + s * J[1, :], -s * J[0, :] + c * J[1, :],
+                            J[2:, :]).applyfunc(tidy)
 
 
 def _body_frame(model: Model, S: sp.Matrix, body) -> tuple[sp.Expr | None, sp.Matrix]:
@@ -67,11 +75,33 @@ def reduced_mass_and_bias(model: Model, S: sp.Matrix) -> tuple[sp.Matrix, sp.Mat
                 a = dG[:, l_]
                 if G.rows == 2:
                     a = a + rates[l_] * sp.Matrix([-G[1, j], G[0, j]])
+                elif G.rows == 3 and psi is not None:
+                    a = a + rates[l_] * sp.Matrix([-G[1, j], G[0, j], 0])
                 for i in range(m):
                     C[i][j][l_] += weight * (G[:, i].T * a)[0]
 
+    def add_rotation(inertia, Gw):
+        for j in range(m):
+            dG = model.jacobian(Gw[:, j]) * S
+            for l_ in range(m):
+                a = inertia * dG[:, l_] + Gw[:, j].cross(inertia * Gw[:, l_])
+                for i in range(m):
+                    C[i][j][l_] += (Gw[:, i].T * a)[0]
+
     for body in model.bodies:
         weight = sp.sympify(body.mass)
+        if body.spatial:
+            if weight != 0:
+                psi = model.frame_angle
+                G = _frame_velocity(model, S, body.point, psi)
+                Mr += weight * (G.T * G)
+                add_rows(weight, G, psi)
+            R, inertia = body.rotation, body.inertia_tensor
+            if R is not None and inertia is not None:
+                Gw = (angular_jacobian(model, R) * S).applyfunc(tidy)
+                Mr += Gw.T * inertia * Gw
+                add_rotation(inertia, Gw)
+            continue
         if weight != 0:
             psi, G = _body_frame(model, S, body)
             Mr += weight * (G.T * G)

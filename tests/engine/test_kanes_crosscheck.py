@@ -1,6 +1,8 @@
 """An independent check of every model's dynamics: sympy.physics.mechanics' KanesMethod on the
 same bodies and velocity constraints (dependent speeds, bench/kanes.py) against the generated
-reduced_mass_matrix, reduced_bias and forward_dynamics kernels at random states."""
+reduced_mass_matrix, reduced_bias (+ reduced_gravity) and forward_dynamics kernels at random
+states; spatial bodies, gravity and wheels as bench/kanes.py builds them from mechanics' own
+frames and points."""
 
 from __future__ import annotations
 
@@ -29,6 +31,8 @@ def test_reduced_dynamics_match_kanes_method(case):
         p = K.DEFAULTS * rng.uniform(0.8, 1.2, len(K.DEFAULTS))
         MK, VK = kanes.reduced(kane, dv.S, q, eta, p)
         Mr, Vr = K.reduced_mass_matrix(q, p), K.reduced_bias(q, eta, p)
+        if "reduced_gravity" in K.KERNELS:  # KanesMethod's forcing holds the weights too
+            Vr = Vr + K.reduced_gravity(q, p)
         scale = np.abs(MK).max()
         assert np.abs(Mr - MK).max() <= 1e-12 * scale
         assert np.abs(Vr - VK).max() <= 1e-12 * max(scale * (eta @ eta), 1.0)
