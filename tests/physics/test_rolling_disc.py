@@ -149,3 +149,20 @@ def test_energy_is_conserved_over_five_seconds(gravity):
     assert worst <= 1e-9 * abs(E0)
     assert worst_row <= 1e-9  # rolling without slipping all along
     assert abs(x[3]) < 1.2  # it neither fell over nor blew up
+
+
+@pytest.mark.parametrize("factor, stable", [(0.97, False), (1.03, True), (2.0, True)])
+def test_upright_rolling_is_stable_above_the_textbook_critical_speed(factor, stable):
+    """Linearized about rolling straight and upright at spin s (a steady motion: x, y and phi
+    advance, and the dynamics do not depend on them or on the heading), the lean is stable
+    exactly when s^2 > g / (3 r), the thin disc's critical speed v^2 = g r / 3."""
+    from derive.derivation import stored
+    from derive.linearize import linearize
+
+    m, r, g = P
+    s = factor * np.sqrt(g / (3 * r))
+    lin = linearize(stored("rolling_disc"), np.zeros(5), [0.0, 0.0, s], keep=("theta",))
+    assert lin.states == ("theta", "psi_dot", "theta_dot", "phi_dot")
+    assert np.abs(lin.etad).max() < 1e-12  # a steady motion
+    growth = np.linalg.eigvals(lin.A).real.max()
+    assert (growth < 1e-9) if stable else (growth > 1e-2)
