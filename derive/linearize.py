@@ -26,6 +26,7 @@ coordinates the dynamics do not depend on (positions, headings, spins) can be le
 from __future__ import annotations
 
 from dataclasses import dataclass
+
 import numpy as np
 import sympy as sp
 
