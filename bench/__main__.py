@@ -40,6 +40,8 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 SEED = 12345
+#: Issue 18's derivation-speed targets (derivation + emission, report included), seconds.
+SPEED_LIMITS = {"rolling_disc": 3.0, "spatial_mm": 10.0}
 
 
 # ----------------------------------------------------------------------------------- timing
@@ -147,10 +149,29 @@ def engine_times(model: str) -> dict[str, Any]:
     files = render_model(dv, "bench")
     stages["emit"] = time.perf_counter() - t0
     stages["total"] = stages["derive"] + stages["emit"]
-    stages["kanes_s"] = min(kanes.build(dv.model, dv.S).seconds for _ in range(2))
+    builds = [kanes.build(dv.model, dv.S) for _ in range(2)]
+    stages["kanes_s"] = min(b.seconds for b in builds)
     man = json.loads(files["manifest.json"])
     stages["ops"] = {name: k["ops"] for name, k in man["kernels"].items()}
+    stages["kanes_ops"] = kanes.anchor_ops(builds[0])
     return stages
+
+
+def derive_cpu(model: str) -> dict[str, float]:
+    """Derivation and emission of one model in a fresh interpreter (``python -m derive
+    --force`` on it alone, into a scratch folder): wall and CPU seconds, so that a loaded
+    machine's wall time can be told from the work itself."""
+    code = ("import pickle, resource, sys, time\n"
+            "from derive.derivation import derive\n"
+            "from derive.emit.render import render_model\n"
+            "from derive.models import load\n"
+            "t0 = time.perf_counter(); c0 = time.process_time()\n"
+            f"dv = pickle.loads(pickle.dumps(derive(load({model!r}))))\n"
+            "render_model(dv, 'bench')\n"
+            "print(time.perf_counter() - t0, time.process_time() - c0)\n")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                         text=True, check=True).stdout.split()
+    return {"wall_s": float(out[0]), "cpu_s": float(out[1])}
 
 
 # --------------------------------------------------------------------------------- kernels
@@ -433,6 +454,23 @@ def markdown(res: dict[str, Any]) -> str:
         for m, r in e.items():
             lines.append(f"| {m} | " + " | ".join(str(r["ops"].get(k, "-")) for k in CORE_OPS)
                          + f" | {sum(r['ops'].values())} |")
+        lines += ["", "Operations beside the anchor, KanesMethod + sympy.cse of its mass matrix "
+                  "M_K and forcing f_K (same measure: count_ops of the CSE temporaries and "
+                  "entries; nhgen's V' + G' is two kernels, summed):", "",
+                  "| model | M' | Kane M_K | V' (+ G') | Kane f_K | forward_dynamics | "
+                  "Kane M_K + f_K |", "|---|---|---|---|---|---|---|"]
+        for m, r in e.items():
+            k, o = r["kanes_ops"], r["ops"]
+            lines.append(f"| {m} | {o['reduced_mass_matrix']} | {k['mass']} | "
+                         f"{o['reduced_bias'] + o.get('reduced_gravity', 0)} | {k['forcing']} "
+                         f"| {o['forward_dynamics']} | {k['both']} |")
+        lines.append("")
+    dc = res.get("derive_cpu")
+    if dc:
+        lines += ["Derivation + emission of one model in a fresh interpreter (wall and CPU "
+                  "seconds; on a shared machine the CPU time is the work):", "",
+                  "| model | wall [s] | CPU [s] |", "|---|---|---|"]
+        lines += [f"| {m} | {r['wall_s']:.2f} | {r['cpu_s']:.2f} |" for m, r in dc.items()]
         lines.append("")
     cl = res.get("compiled_loop")
     if cl and cl.get("available"):
@@ -488,6 +526,22 @@ def targets(res: dict[str, Any]) -> list[dict[str, Any]]:
                                 f"{sw['workers']} worker processes)",
                     "met": sw["runs"] >= 10000 and sw["wall_time"] < 60})
     for m, r in res.get("engine", {}).items():
+        k, o = r["kanes_ops"], r["ops"]
+        ours = (o["reduced_mass_matrix"], o["reduced_bias"] + o.get("reduced_gravity", 0),
+                o["forward_dynamics"])
+        out.append({"target": f"{m}: kernel ops <= KanesMethod + cse (M', V'+G', forward "
+                              "dynamics)",
+                    "measured": f"{ours[0]}/{k['mass']}, {ours[1]}/{k['forcing']}, "
+                                f"{ours[2]}/{k['both']}",
+                    "met": ours[0] <= k["mass"] and ours[1] <= k["forcing"]
+                    and ours[2] <= k["both"]})
+    for m, r in res.get("derive_cpu", {}).items():
+        limit = SPEED_LIMITS.get(m)
+        if limit is not None:
+            out.append({"target": f"{m}: derived and emitted (report included) <= {limit} s",
+                        "measured": f"{r['wall_s']:.2f} s wall, {r['cpu_s']:.2f} s CPU",
+                        "met": r["cpu_s"] <= limit})
+    for m, r in res.get("engine", {}).items():
         out.append({"target": f"{m}: derivation + emission <= 5 s (in-process)",
                     "measured": f"{r['total']:.2f} s", "met": r["total"] <= 5})
         out.append({"target": f"{m}: dynamics no slower than KanesMethod",
@@ -532,6 +586,11 @@ def main(argv: list[str] | None = None) -> int:
             res["derive"] = derivation_times(models, tmp)
             print(f"  cold {res['derive'].get('cold_total_s', 0):.1f} s, cached "
                   f"{res['derive'].get('cached_total_s', 0):.2f} s", flush=True)
+        res["derive_cpu"] = {}
+        for m in models:
+            res["derive_cpu"][m] = derive_cpu(m)
+            print(f"{m}: derive + emit (fresh interpreter) {res['derive_cpu'][m]['wall_s']:.2f}"
+                  f" s wall, {res['derive_cpu'][m]['cpu_s']:.2f} s CPU", flush=True)
         res["engine"] = {}
         for m in models:
             res["engine"][m] = engine_times(m)

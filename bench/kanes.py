@@ -40,6 +40,20 @@ class KaneSystem:
     mass: object  # f(q, u, p) -> M_K (m, m)
     forcing: object  # f(q, u, p) -> f_K (m,)
     seconds: float  # time KanesMethod took for kanes_equations, mass_matrix and forcing
+    mass_expr: sp.Matrix | None = None  # M_K in plain symbols (q, u, p)
+    forcing_expr: sp.Matrix | None = None  # f_K in plain symbols
+
+
+def anchor_ops(sys_: KaneSystem) -> dict[str, int]:
+    """Operations of KanesMethod's M_K, f_K and both after sympy.cse (count_ops of the
+    temporaries and the reduced entries: the measure nhgen's manifest gives per kernel)."""
+
+    def ops(exprs):
+        repl, red = sp.cse(list(exprs), symbols=sp.numbered_symbols("_k"), order="canonical")
+        return int(sp.count_ops([v for _, v in repl] + list(red)))
+
+    M, F = sys_.mass_expr, sys_.forcing_expr
+    return {"mass": ops(M), "forcing": ops(F), "both": ops([*M, *F])}
 
 
 def independent_rows(model, S: sp.Matrix) -> list[int]:
@@ -111,8 +125,10 @@ def build(model, S: sp.Matrix) -> KaneSystem:
     MM, F = kane.mass_matrix, kane.forcing
     seconds = time.perf_counter() - t0
     args = [*qs, *us, *model.p]
+    plain = {f: sp.Symbol(f"_{f.func.__name__}", real=True) for f in (*qs, *us)}
     return KaneSystem(model, rows, sp.lambdify(args, MM, "numpy"),
-                      sp.lambdify(args, F, "numpy"), seconds)
+                      sp.lambdify(args, F, "numpy"), seconds, MM.xreplace(plain),
+                      F.xreplace(plain))
 
 
 def _frame(name: str, body, N, in_q, to_speed):

@@ -601,7 +601,7 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
     else their entries) and body-frame angular velocity w = J_w q'; per wheel the contact
     offset r d; the configuration constraints f(q) = 0 with the dependent coordinates; the
     gravity vector, U, G and G' = S^T G."""
-    from derive.mechanics.spatial import angular_jacobian
+    from derive.mechanics.spatial import body_angular_jacobians
     from derive.mechanics.wheels import wheel_geometry
 
     mdl = dv.model
@@ -616,7 +616,8 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
             "name": b.name,
             "p": rp.shown(r"p_{\mathrm{" + _text(b.name).replace(" ", "~") + "}}", b.point),
             "R": None if R is None else rp.shown("R", R),
-            "w": None if R is None else rp.shown(r"J_{\omega}", angular_jacobian(mdl, R)),
+            "w": None if R is None else rp.shown(r"J_{\omega}",
+                                                  body_angular_jacobians(mdl, b)[0]),
             "I": None if inertia is None else rp.shown("I", inertia),
         })
     wheels = [{"name": w.name, "body": w.body, "radius": rp.tex(sp.sympify(w.radius)),

@@ -25,7 +25,7 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.mechanics.planar import canon
-from derive.mechanics.spatial import angular_jacobian
+from derive.mechanics.spatial import body_angular_jacobians
 from derive.spec import Model
 
 
@@ -98,7 +98,7 @@ def reduced_mass_and_bias(model: Model, S: sp.Matrix) -> tuple[sp.Matrix, sp.Mat
                 add_rows(weight, G, psi)
             R, inertia = body.rotation, body.inertia_tensor
             if R is not None and inertia is not None:
-                Gw = (angular_jacobian(model, R) * S).applyfunc(tidy)
+                Gw = (body_angular_jacobians(model, body)[0] * S).applyfunc(tidy)
                 Mr += Gw.T * inertia * Gw
                 add_rotation(inertia, Gw)
             continue

@@ -6,7 +6,12 @@ Algorithms, sec. 2.6); R' = sum_k dR/dq_k q'_k makes w linear in the rates,
 
     w = J_w(q) q',   column k of J_w = vee(R^T dR/dq_k),
 
-and the world-frame angular velocity is R w. Gravity g (a world vector) gives the potential
+and the world-frame angular velocity is Omega = R w = J_W(q) q'. For a chain of elementary
+rotations the same Jacobians build up factor by factor without forming R^T dR/dq (whose
+products of sines and cosines of every angle are what makes the canonical form expensive):
+a body-axis factor R <- R rot_e(a) gives w <- rot_e(a)^T w + e da and Omega <- Omega + R e da;
+a space-axis factor R <- rot_E(a) R gives w <- w + R^T e_E da and Omega <- rot_E(a) Omega
++ e_E da (da = (da/dq) q'). tests/engine/test_spatial_api.py checks both routes agree. Gravity g (a world vector) gives the potential
 U = -sum_b m_b g . p_b and the generalized gravity forces G = dU/dq (Lagrange's equations
 M q'' + V + G = E tau - A^T lambda).
 """
@@ -30,23 +35,51 @@ def skew(w) -> sp.Matrix:
 
 
 def angular_jacobian(model: Model, R: sp.Matrix) -> sp.Matrix:
-    """J_w (3, n): the body-frame angular velocity w = J_w q' of orientation R(q).
-
-    Each column vee(R^T dR/dq_k) is put in canonical trigonometric form; for a chain of
-    elementary rotations it is the familiar sum of the rotation axes seen from the body.
-    """
+    """J_w (3, n): the body-frame angular velocity w = J_w q' of orientation R(q), from
+    vee(R^T dR/dq_k) (module docstring), each entry in canonical trigonometric form."""
     n = len(model.q)
     dR = model.jacobian(R.reshape(9, 1))
     cols = [vee(R.T * dR[:, k].reshape(3, 3)).applyfunc(canon) for k in range(n)]
     return sp.Matrix.hstack(*cols) if cols else sp.zeros(3, 0)
 
 
+def chain_jacobians(model: Model, chain) -> tuple[sp.Matrix, sp.Matrix]:
+    """(J_w body frame, J_W world frame), both (3, n), of a chain of elementary rotations,
+    built factor by factor (module docstring)."""
+    from derive.spec import ROTATIONS
+
+    n = len(model.q)
+    R, w, W = sp.eye(3), sp.zeros(3, n), sp.zeros(3, n)
+    for axis, angle in chain:
+        e = sp.eye(3)[:, "xyz".index(axis.lower())]
+        da = model.jacobian(sp.Matrix([angle]))
+        turn = ROTATIONS[axis.lower()](angle)
+        if axis in ROTATIONS:  # about the body's current axis
+            w = turn.T * w + e * da
+            W = W + (R * e) * da
+            R = R * turn
+        else:  # about the world axis
+            w = w + (R.T * e) * da
+            W = turn * W + e * da
+            R = turn * R
+        w, W, R = (X.applyfunc(canon) for X in (w, W, R))
+    return w, W
+
+
+def body_angular_jacobians(model: Model, body: Body) -> tuple[sp.Matrix, sp.Matrix]:
+    """(J_w, J_W) of a body with an orientation: by the chain when it is one, else from R."""
+    if isinstance(body.orientation, tuple):
+        return chain_jacobians(model, body.orientation)
+    R = body.rotation
+    Jw = angular_jacobian(model, R)
+    return Jw, (R * Jw).applyfunc(canon)
+
+
 def body_kinematics(model: Model, body: Body) -> tuple[sp.Matrix, sp.Matrix | None]:
     """(J_p (3, n), J_w (3, n) or None): centre-of-mass and body-frame angular velocity
     Jacobians of a spatial body."""
     Jp = model.jacobian(body.point).applyfunc(canon)
-    R = body.rotation
-    return Jp, (None if R is None else angular_jacobian(model, R))
+    return Jp, (None if body.orientation is None else body_angular_jacobians(model, body)[0])
 
 
 def potential_energy(model: Model) -> sp.Expr:

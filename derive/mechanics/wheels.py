@@ -27,7 +27,7 @@ import sympy as sp
 from derive.errors import ModelError
 from derive.mechanics import checks
 from derive.mechanics.planar import canon
-from derive.mechanics.spatial import angular_jacobian, skew
+from derive.mechanics.spatial import body_angular_jacobians, skew
 from derive.spec import Model, Wheel
 
 
@@ -36,7 +36,10 @@ def _root(model: Model, square: sp.Expr) -> sp.Expr:
     which writes sin^2 psi cos^2 theta + cos^2 psi cos^2 theta as cos^2 theta; the canonical
     Fourier form would hide the square), with |x| resolved to the sign x has at the
     reference configuration."""
-    root = sp.sqrt(sp.factor(sp.trigsimp(sp.expand(square))))
+    square = canon(square)  # the Fourier form first: the heading cancels out of h^2
+    if square.free_symbols & set(model.q):
+        square = sp.trigsimp(square)
+    root = sp.sqrt(sp.factor(square))
     ref = checks.reference_point(model)
 
     def unabs(x):
@@ -67,9 +70,8 @@ def wheel_rows(model: Model, wheel: Wheel) -> sp.Matrix:
     body = next(b for b in model.bodies if b.name == wheel.body)
     a = sp.Matrix([sp.sympify(e) for e in wheel.axis])
     rd, _, _ = wheel_geometry(model, wheel)
-    R = body.rotation
     Jc = model.jacobian(sp.Matrix([sp.sympify(e) for e in wheel.centre]))
-    Jp = Jc - skew(rd) * R * angular_jacobian(model, R)
+    Jp = Jc - skew(rd) * body_angular_jacobians(model, body)[1]
     rows = []
     for e in (sp.Matrix([[a[1], -a[0], 0]]), sp.Matrix([[a[0], a[1], 0]])):
         row = (e * Jp).applyfunc(canon)

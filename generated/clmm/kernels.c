@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:31f442d7da671586ca65246f6567bdf0b68c075bbabeed344b0aafc5e5990861
+// inputs:   sha256:967aa0d7b90e2e143e0f04f7d37554e7f1862d371e45ef18b215012177093c27
 // content:  sha256:d3b3e356012a242ea452cf7ab3827c37303c8a72e57e86bb013cf723e9fff6de
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f549a5c2c2fede850c599cc4466f71f46c99bc6410ef6a0f31f5e25d64e339f6
-# content:  sha256:811305a661c506c37e271a217ed6d27241bd66b5a935b0d7d886f94f1bccbc94
+# inputs:   sha256:524ce8e2bac62bf7d50f66e7945cefc457637c0addae00b34179a70671178faa
+# content:  sha256:5a1ec0b78efe309251eadde9a67b472f1aeb2451bc00c233d42aec781c0e4abb
 """Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "df6b5f766a3cee35b28ccaac262b1c89f93c0b2043c1ba0e17ca0d178e1e7b06"
+MANIFEST_SHA256 = "ad434f357bcd8d4ef54543186b5bd7624c2cb6e2b3ea851c3e8fab161fa03329"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -108,3 +108,18 @@ def test_arm_derives_emits_and_hangs_under_gravity(tmp_path):
     assert qdd[0] == pytest.approx(0, abs=1e-12) and qdd[1] < 0
     tau = K.reduced_gravity(q, p)  # holding torque: at rest stays at rest
     np.testing.assert_allclose(K.forward_dynamics(q, np.zeros(2), tau, p)[2:], 0, atol=1e-12)
+
+
+def test_chain_and_matrix_routes_give_the_same_angular_velocity():
+    """The factor-by-factor Jacobians of a chain (body and space axes mixed) equal
+    vee(R^T dR/dq) of its matrix, in the body and in the world frame."""
+    from derive.mechanics.planar import canon
+    from derive.mechanics.spatial import angular_jacobian, chain_jacobians
+
+    mdl = load("rolling_disc")
+    psi, theta, phi = mdl.q[2:]
+    chain = (("z", psi), ("X", theta), ("y", phi), ("Z", 2 * psi + theta))
+    Jw, JW = chain_jacobians(mdl, chain)
+    R = chain_matrix(chain)
+    assert (Jw - angular_jacobian(mdl, R)).applyfunc(canon) == sp.zeros(3, 5)
+    assert (JW - R * Jw).applyfunc(canon) == sp.zeros(3, 5)
