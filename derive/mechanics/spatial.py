@@ -11,7 +11,9 @@ rotations the same Jacobians build up factor by factor without forming R^T dR/dq
 products of sines and cosines of every angle are what makes the canonical form expensive):
 a body-axis factor R <- R rot_e(a) gives w <- rot_e(a)^T w + e da and Omega <- Omega + R e da;
 a space-axis factor R <- rot_E(a) R gives w <- w + R^T e_E da and Omega <- rot_E(a) Omega
-+ e_E da (da = (da/dq) q'). tests/engine/test_spatial_api.py checks both routes agree. Gravity g (a world vector) gives the potential
++ e_E da (da = (da/dq) q'). tests/engine/test_spatial_api.py checks both routes agree.
+
+Gravity g (a world vector) gives the potential
 U = -sum_b m_b g . p_b and the generalized gravity forces G = dU/dq (Lagrange's equations
 M q'' + V + G = E tau - A^T lambda).
 """

@@ -1,8 +1,8 @@
 """wmr's hand-written constraints against its wheels declared as rolling contacts (issue 18,
 item 3): the rows the engine derives for two wheels (spatial bodies spinning about the axle,
-centres r above the ground) span the same space as A(q) of paper 000 eq. (4); the repeated
-rows of the second wheel are dropped. With the wheels as spatial bodies (inertia diag(I_m, I_w, I_m) in the
-wheel frame) the reduced dynamics are wmr's to rounding."""
+centres r above the ground) span the same space as A(q) of paper 000 eq. (4); the second
+wheel's rows repeat the first's and are dropped. With the wheels as spatial bodies (inertia
+diag(I_m, I_w, I_m) in the wheel frame) the reduced dynamics are exactly wmr's."""
 
 import dataclasses
 
