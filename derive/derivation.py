@@ -17,7 +17,8 @@ import sympy as sp
 
 from derive import __version__
 from derive.mechanics import checks, constraints, lagrangian, outputs, reduced, spatial
-from derive.mechanics.planar import canon
+from derive.mechanics import trigform
+from derive.mechanics.planar import canon, trig_form
 from derive.spec import Model
 from runtime import integrity
 
@@ -46,6 +47,7 @@ class Derivation:
     G: sp.Matrix | None = None  # (n,) generalized gravity forces dU/dq (None: no gravity)
     G_red: sp.Matrix | None = None  # (m,) S^T G
     constraints: constraints.Constraints | None = None  # where A's rows come from; f(q)
+    trig_form: str = "fourier"  # the trigonometric form of every result (trigform.choose)
 
     @property
     def holonomic(self) -> sp.Matrix:
@@ -68,29 +70,32 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
         clock[0] = now
 
     checks.check_model(model)
-    rows = constraints.all_constraints(model)
-    A = rows.A
-    S = constraints.null_space(model, A, rows.dependent)
-    gram_det = constraints.check_null_space(model, A, S)
-    lap("checks")
-    M = lagrangian.mass_matrix(model)
-    V = lagrangian.christoffel_bias(model, M)
-    E = lagrangian.input_matrix(model)
-    M_red, V_red = reduced.reduced_mass_and_bias(model, S)
-    E_red = (S.T * E).applyfunc(canon)
-    eta = list(model.eta)  # T = 1/2 eta^T M' eta by speed products, M' already canonical
-    T = sp.factor_terms(sp.Add(*(M_red[j, k] * (sp.S.Half if j == k else 1) * eta[j] * eta[k]
-                                 for j in range(len(eta)) for k in range(j, len(eta)))))
-    U, G, G_red = sp.S.Zero, None, None
-    if model.gravity is not None:
-        U = spatial.potential_energy(model)
-        G = spatial.gravity_forces(model, U)
-        G_red = (S.T * G).applyfunc(canon)
-    lap("dynamics")
-    families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
-    lap("outputs")
+    form = trigform.choose(model)
+    with trig_form(form):
+        rows = constraints.all_constraints(model)
+        A = rows.A
+        S = constraints.null_space(model, A, rows.dependent)
+        gram_det = constraints.check_null_space(model, A, S)
+        lap("checks")
+        M = lagrangian.mass_matrix(model)
+        V = lagrangian.christoffel_bias(model, M)
+        E = lagrangian.input_matrix(model)
+        M_red, V_red = reduced.reduced_mass_and_bias(model, S)
+        E_red = (S.T * E).applyfunc(canon)
+        eta = list(model.eta)  # T = 1/2 eta^T M' eta by speed products, M' already canonical
+        T = sp.factor_terms(sp.Add(*(M_red[j, k] * (sp.S.Half if j == k else 1) * eta[j]
+                                     * eta[k] for j in range(len(eta))
+                                     for k in range(j, len(eta)))))
+        U, G, G_red = sp.S.Zero, None, None
+        if model.gravity is not None:
+            U = spatial.potential_energy(model)
+            G = spatial.gravity_forces(model, U)
+            G_red = (S.T * G).applyfunc(canon)
+        lap("dynamics")
+        families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
+        lap("outputs")
     return Derivation(model, M, V, E, A, S, gram_det, M_red, V_red, E_red, T, families,
-                      U, G, G_red, rows)
+                      U, G, G_red, rows, form)
 
 
 def tool_versions() -> str:

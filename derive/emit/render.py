@@ -19,6 +19,7 @@ from derive.derivation import ROOT, Derivation, tool_versions
 from derive.emit import latex, paper
 from derive.emit.kernels import OPS, KernelSpec, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
+from derive.mechanics.planar import trig_form
 from derive.spec import Point
 from runtime import integrity
 
@@ -217,7 +218,13 @@ def mass_params(mdl) -> list[str]:
 
 
 def render_model(dv: Derivation, digest: str) -> dict[str, str]:
-    """All files of ``generated/<model>/`` as {file name: text}."""
+    """All files of ``generated/<model>/`` as {file name: text} (in the derivation's
+    trigonometric form, derive/mechanics/trigform.py)."""
+    with trig_form(getattr(dv, "trig_form", "fourier")):
+        return _render_model(dv, digest)
+
+
+def _render_model(dv: Derivation, digest: str) -> dict[str, str]:
     env = environment()
     specs = kernel_specs(dv)
     name = dv.model.name

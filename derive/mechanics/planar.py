@@ -15,6 +15,8 @@ symbols falls back to sympy's trigsimp for that expression.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import itertools
 
 import sympy as sp
@@ -79,8 +81,17 @@ def _coefficient(c: sp.Expr) -> sp.Expr:
 
 def canon(expr: sp.Expr) -> sp.Expr:
     """The canonical trigonometric-polynomial form of expr (module docstring); memoized, as
-    the same sub-expressions (a distance under a square root, say) recur."""
+    the same sub-expressions (a distance under a square root, say) recur. Inside
+    ``trig_form("product")`` it is the product form of derive/mechanics/trigform.py instead
+    (a spatial model with long rotation chains)."""
     expr = sp.sympify(expr)
+    if _FORM.get() == "product":
+        hit = _PRODUCT_MEMO.get(expr)
+        if hit is None:
+            from derive.mechanics.trigform import product_form
+
+            hit = _PRODUCT_MEMO[expr] = product_form(expr)
+        return hit
     hit = _MEMO.get(expr)
     if hit is None:
         hit = _MEMO[expr] = _canon_any(expr)
@@ -88,6 +99,18 @@ def canon(expr: sp.Expr) -> sp.Expr:
 
 
 _MEMO: dict = {}
+_PRODUCT_MEMO: dict = {}
+_FORM: contextvars.ContextVar[str] = contextvars.ContextVar("trig_form", default="fourier")
+
+
+@contextlib.contextmanager
+def trig_form(form: str):
+    """Within the block, :func:`canon` gives ``form`` ("fourier" or "product")."""
+    token = _FORM.set(form)
+    try:
+        yield
+    finally:
+        _FORM.reset(token)
 
 
 def _canon_any(expr: sp.Expr) -> sp.Expr:

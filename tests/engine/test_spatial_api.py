@@ -123,3 +123,42 @@ def test_chain_and_matrix_routes_give_the_same_angular_velocity():
     R = chain_matrix(chain)
     assert (Jw - angular_jacobian(mdl, R)).applyfunc(canon) == sp.zeros(3, 5)
     assert (JW - R * Jw).applyfunc(canon) == sp.zeros(3, 5)
+
+
+def test_the_product_form_is_a_normal_form():
+    from derive.mechanics.trigform import product_form
+
+    a, b = sp.symbols("a b", real=True)
+    assert product_form(sp.sin(a) ** 2 + sp.cos(a) ** 2 - 1) == 0
+    assert product_form(sp.cos(a + b) - sp.cos(a) * sp.cos(b) + sp.sin(a) * sp.sin(b)) == 0
+    assert product_form(sp.sin(2 * a)) == product_form(2 * sp.sin(a) * sp.cos(a))
+    assert product_form(sp.sin(a) ** 3) == product_form(sp.sin(a) - sp.sin(a) * sp.cos(a) ** 2)
+
+
+@pytest.mark.slow  # ~25 s of CPU (two derivations and a KanesMethod build)
+def test_long_alternating_chains_are_derived_in_the_product_form():
+    """tests/fixtures/spatial_models/wrist.py: five alternating axes; its M against finite
+    differences of p(q) and R(q) of both links."""
+    dv = derive(load("wrist", FIXTURES))
+    assert dv.trig_form == "product"
+    assert derive(load("rolling_disc")).trig_form == "fourier"
+    mdl = dv.model
+    p = [prm.default for prm in mdl.params]
+    Mf = sp.lambdify([list(mdl.q), list(mdl.p)], dv.M)
+    rng = np.random.default_rng(3)
+    for _ in range(2):
+        q, qd = rng.uniform(-1.5, 1.5, 5), rng.uniform(-1.5, 1.5, 5)
+        T = 0.5 * qd @ np.array(Mf(q, p), dtype=float) @ qd
+        assert T == pytest.approx(_numeric_T(mdl, q, qd, p), rel=1e-8)
+    assert dv.M_red == dv.M  # no constraint: S = I
+    # V' + G' (Euler's equations in the body frames, product form) against KanesMethod
+    from bench import kanes
+
+    kane = kanes.build(mdl, dv.S)
+    args = [list(mdl.q), list(mdl.eta), list(mdl.p)]
+    Vf = sp.lambdify(args, dv.V_red + dv.G_red)
+    for _ in range(2):
+        q, eta = rng.uniform(-1.5, 1.5, 5), rng.uniform(-1.5, 1.5, 5)
+        MK, VK = kanes.reduced(kane, dv.S, q, eta, np.array(p))
+        np.testing.assert_allclose(np.array(Vf(q, eta, p), dtype=float).ravel(), VK,
+                                   rtol=1e-10, atol=1e-10 * np.abs(VK).max())
