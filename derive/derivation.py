@@ -16,8 +16,7 @@ import jinja2
 import sympy as sp
 
 from derive import __version__
-from derive.mechanics import checks, constraints, lagrangian, outputs, reduced, spatial
-from derive.mechanics import trigform
+from derive.mechanics import checks, constraints, lagrangian, outputs, reduced, spatial, trigform
 from derive.mechanics.planar import canon, trig_form
 from derive.spec import Model
 from runtime import integrity
