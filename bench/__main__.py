@@ -10,7 +10,10 @@ measured in one run on this machine; writes ``out/bench/bench.md`` and ``bench.j
 2. Derivation: ``python -m derive`` for all models cold (``--force``) and cached (nothing
    changed), per model; the C build cold and cached (what ``make derive`` adds). In-process
    per stage (checks, dynamics, outputs, emission) beside sympy.physics.mechanics'
-   KanesMethod on the same model (bench/kanes.py), and the operation count of every kernel.
+   KanesMethod on the same model (bench/kanes.py), and the operation count of every kernel
+   beside KanesMethod + sympy.cse of its mass matrix and forcing; each model's derivation
+   and emission in a fresh interpreter (wall and CPU seconds) against issue 18's limits;
+   the canonical trig form's growth with the number of angles (bench/trig_form.py).
 3. Scenarios: wall time of every scenario under ``scenarios/`` per backend (numpy, c; the
    paper-000 path-following ones also on plain-lambdify kernels), through ``runtime.sim``.
 
@@ -465,6 +468,10 @@ def markdown(res: dict[str, Any]) -> str:
                          f"{o['reduced_bias'] + o.get('reduced_gravity', 0)} | {k['forcing']} "
                          f"| {o['forward_dynamics']} | {k['both']} |")
         lines.append("")
+    if res.get("trig_form"):
+        from bench import trig_form
+
+        lines += trig_form.markdown(res["trig_form"])
     dc = res.get("derive_cpu")
     if dc:
         lines += ["Derivation + emission of one model in a fresh interpreter (wall and CPU "
@@ -586,6 +593,10 @@ def main(argv: list[str] | None = None) -> int:
             res["derive"] = derivation_times(models, tmp)
             print(f"  cold {res['derive'].get('cold_total_s', 0):.1f} s, cached "
                   f"{res['derive'].get('cached_total_s', 0):.2f} s", flush=True)
+        from bench import trig_form
+
+        print("canonical trig form against the number of angles ...", flush=True)
+        res["trig_form"] = trig_form.measure()
         res["derive_cpu"] = {}
         for m in models:
             res["derive_cpu"][m] = derive_cpu(m)

@@ -115,7 +115,8 @@ def null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()) -> s
     # dependent coordinates first, so that they are pivots and the speeds are the others'
     order = [*dependent, *(i for i in range(n) if i not in dependent)]
     basis = [sp.Matrix([col[order.index(i)] for i in range(n)])
-             for col in A[:, order].nullspace(simplify=True)]
+             for col in A[:, order].nullspace(simplify=canon if model.wheels or dependent
+                                               else True)]
     if len(basis) != len(model.speeds):
         raise ModelError(model.name, "null space S",
                          f"ker A has dimension {len(basis)} but {len(model.speeds)} speeds are "

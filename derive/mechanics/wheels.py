@@ -66,17 +66,21 @@ def contact_height(model: Model, wheel: Wheel) -> sp.Expr:
 
 def wheel_rows(model: Model, wheel: Wheel) -> sp.Matrix:
     """(2, n): the longitudinal and lateral rows of the contact point's velocity (module
-    docstring), each multiplied by the denominators it has in the state."""
+    docstring) times |a| h (so that d's denominator never appears), each divided by the
+    common factor of its entries."""
     body = next(b for b in model.bodies if b.name == wheel.body)
     a = sp.Matrix([sp.sympify(e) for e in wheel.axis])
-    rd, _, _ = wheel_geometry(model, wheel)
+    r = sp.sympify(wheel.radius)
+    _, norm, h = wheel_geometry(model, wheel)
+    rd_scaled = (r * (a[2] * a - norm**2 * sp.Matrix([0, 0, 1]))).applyfunc(canon)
     Jc = model.jacobian(sp.Matrix([sp.sympify(e) for e in wheel.centre]))
-    Jp = Jc - skew(rd) * body_angular_jacobians(model, body)[1]
+    Jp = canon(norm * h) * Jc - skew(rd_scaled) * body_angular_jacobians(model, body)[1]
     rows = []
     for e in (sp.Matrix([[a[1], -a[0], 0]]), sp.Matrix([[a[0], a[1], 0]])):
         row = (e * Jp).applyfunc(canon)
         den = sp.lcm([sp.fraction(sp.together(x))[1] for x in row])
-        row = row.applyfunc(lambda x, den=den: canon(sp.cancel(sp.together(x * den))))
+        if den.free_symbols & set(model.q):
+            row = row.applyfunc(lambda x, den=den: canon(sp.cancel(sp.together(x * den))))
         rows.append(_without_common_factor(model, row))
     return sp.Matrix.vstack(*rows)
 
