@@ -354,7 +354,9 @@ speeds are the coordinate rates.
     abbreviations: tuple[tuple[sp.Symbol, sp.Expr], ...] = ()
     outputs: tuple[OutputFamily, ...] = ()
     conventions: str = ""
-    #: Named reference configurations q (e.g. the paper's initial posture).
+    #: Named reference configurations q (e.g. the paper's initial posture). One named
+    #: "reference" (default q = 0) is where a wheel's square roots take their sign and the
+    #: configuration constraints are first solved for the dependent coordinates.
     configurations: dict[str, tuple[float, ...]] = field(default_factory=dict)
     #: LaTeX names of symbols whose SymPy default reads wrongly (th1 -> \theta_1).
     tex_names: dict[str, str] = field(default_factory=dict)
