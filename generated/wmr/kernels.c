@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b9cc72bfde8a441493c5b18df20e4f8ecf3296e3df15b74eaa5c0f5cd12fabca
+// inputs:   sha256:c5aeb31c8abd1cf8c7b22343abae33d7b63c0c658e5407519750043196034941
 // content:  sha256:3aa065575c7c3c50064b8981ccf306b2acacae78a1cdca1ecd4353f307892597
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
