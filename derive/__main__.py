@@ -9,6 +9,19 @@ mechanics code); a template or printer change re-emits from the stored derivatio
     python -m derive --force         ignore the inputs hash and the stored derivations
     python -m derive --check         regenerate into a scratch folder, fail on any difference
     python -m derive --models DIR    model files from DIR instead of derive/models/
+    python -m derive --out DIR       write the packages into DIR (default generated/)
+
+``--out`` follows the rules of ``runtime.sim --out`` (runtime/output.py): a new folder, an
+empty one or an earlier output of ``python -m derive`` (a generated ``__init__.py`` and model
+packages with a ``manifest.json``); a symlink is followed, a dangling one, a file, the current
+folder or a folder of other files is refused in one line (exit 2) before anything is derived;
+an unwritable folder too. Two runs writing one folder: the second is refused. A write that
+fails on the way (disk full) is one line, exit 1, with the earlier packages intact.
+
+A model kept outside the repository (``--models DIR``) lands in ``--out`` like any other
+(default the repository's ``generated/``); its manifest records its model file
+(``model_file``), so the runtime's stale check, ``make derive MODELS=DIR`` and the error
+messages know where it lives. Its C kernels are built right after it is written.
 """
 
 from __future__ import annotations
@@ -16,7 +29,9 @@ from __future__ import annotations
 import argparse
 import filecmp
 import fnmatch
+import json
 import os
+import re
 import shutil
 import sys
 import tempfile
@@ -27,8 +42,9 @@ from pathlib import Path
 from derive.derivation import stored
 from derive.emit.render import ROOT, environment, header, inputs_hash, render_model
 from derive.errors import ModelError
-from derive.models import NAMES, discover
+from derive.models import FOLDER, NAMES, discover, source
 from runtime.integrity import up_to_date
+from runtime.output import OutputError, check_destination, claim, probe_writable, write_error
 
 
 def build_model(name: str, out: Path, force: bool,
@@ -38,40 +54,101 @@ def build_model(name: str, out: Path, force: bool,
     if not force and up_to_date(out / name, digest):  # same inputs, no file edited by hand
         return digest, None, "unchanged, skipped"
     t0 = time.perf_counter()
-    files = render_model(stored(name, refresh=force, folder=folder), digest)
+    origin = None if folder is None or Path(folder).resolve() == FOLDER else \
+        source(name, folder).resolve()
+    files = render_model(stored(name, refresh=force, folder=folder), digest, origin)
     took = time.perf_counter() - t0
     return digest, files, f"derived and emitted {len(files)} files in {took:.1f} s"
+
+
+def _clean_temporaries(out: Path) -> None:
+    """Temporary package folders of a killed ``python -m derive`` (``.<model>.tmp-<pid>-*``)."""
+    from runtime.output import _alive
+
+    for p in out.glob(".*.tmp-*"):
+        m = re.match(r"^\.[A-Za-z_]\w*\.tmp-(\d+)-", p.name)
+        if m and p.is_dir() and not _alive(int(m.group(1))):
+            shutil.rmtree(p, ignore_errors=True)
 
 
 def write_model(name: str, out: Path, files: dict[str, str]) -> bool:
     """Replace out/<name>/ atomically by ``files``, keeping a built C extension when kernels.c
     and kernels.h are unchanged; returns whether one was built but is now stale (to rebuild,
-    so that the model stays runnable)."""
+    so that the model stays runnable). A failed write removes its temporary folder and leaves
+    the earlier package as it was."""
     target = out / name
-    tmp = Path(tempfile.mkdtemp(prefix=f".{name}-", dir=out))
-    umask = os.umask(0)
-    os.umask(umask)
-    tmp.chmod(0o777 & ~umask)  # mkdtemp's 0700 would otherwise stay on the renamed package
-    for fname, text in sorted(files.items()):
-        (tmp / fname).write_text(text)
-    built = sorted(target.glob("_ckernels*")) if target.exists() else []
-    same_c = all((target / f).is_file() and (target / f).read_text() == files.get(f)
-                 for f in ("kernels.c", "kernels.h"))
-    if built and same_c:
-        for path in built:
-            os.replace(path, tmp / path.name)
-    if target.exists():
-        shutil.rmtree(target)
-    tmp.rename(target)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{name}.tmp-{os.getpid()}-", dir=out))
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        tmp.chmod(0o777 & ~umask)  # mkdtemp's 0700 would otherwise stay on the renamed package
+        for fname, text in sorted(files.items()):
+            (tmp / fname).write_text(text)
+        built = sorted(target.glob("_ckernels*")) if target.exists() else []
+        same_c = all((target / f).is_file() and (target / f).read_text() == files.get(f)
+                     for f in ("kernels.c", "kernels.h"))
+        if built and same_c:
+            for path in built:
+                shutil.copy2(path, tmp / path.name)
+        old = target.with_name(f".{name}.tmp-{os.getpid()}-old")
+        if target.exists():
+            os.replace(target, old)
+        os.replace(tmp, target)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    shutil.rmtree(old, ignore_errors=True)
     return bool(built) and not same_c
 
 
 def write_package_init(out: Path) -> None:
-    body = environment().get_template("package_init.py.jinja").render(models=NAMES)
+    """``out/__init__.py``: the repository's models in generated/ (a fixed list, so an external
+    package beside them does not change it), every package elsewhere."""
+    if out.resolve() == (ROOT / "generated").resolve():
+        models = [n for n in NAMES if (out / n / "manifest.json").is_file()] or list(NAMES)
+    else:
+        models = sorted(p.parent.name for p in out.glob("*/manifest.json"))
+    body = environment().get_template("package_init.py.jinja").render(models=models)
     text = header("#", "(all)", "package_init.py.jinja", "-", body) + body
     path = out / "__init__.py"
     if not path.exists() or path.read_text() != text:
-        path.write_text(text)
+        part = out / f".__init__.py.{os.getpid()}.tmp"
+        try:
+            part.write_text(text)
+            os.replace(part, path)
+        finally:
+            part.unlink(missing_ok=True)
+
+
+def is_generated_root(folder: Path) -> bool:
+    """True if ``folder`` holds only what ``python -m derive`` writes: a generated
+    ``__init__.py``, model packages (a ``manifest.json`` with an ``inputs_hash``), caches and
+    its own temporary folders."""
+    for p in Path(folder).iterdir():
+        if p.name == "__pycache__" or re.match(r"^\.[A-Za-z_]\w*\.tmp-\d+-", p.name):
+            continue
+        if p.name == "__init__.py" and p.is_file():
+            if not p.read_bytes().startswith(b"# GENERATED FILE - DO NOT EDIT."):
+                return False
+            continue
+        try:
+            if p.is_symlink() or not p.is_dir() or "inputs_hash" not in json.loads(
+                    (p / "manifest.json").read_text()):
+                return False
+        except (OSError, ValueError, TypeError):
+            return False
+    return True
+
+
+def check_out(out: Path) -> Path:
+    """The ``--out`` folder resolved, or a one-line OutputError (see the module docstring)."""
+    dest = check_destination(out, "--out") if not Path(out).is_dir() or not \
+        is_generated_root(out) else Path(out).expanduser().resolve()
+    if dest.is_dir() and not is_generated_root(dest):
+        raise OutputError(f"--out {out}: folder exists and is not an output of python -m derive "
+                          "(it holds other files); give a new folder or an earlier output")
+    probe_writable(dest if dest.is_dir() else dest.parent, f"--out {out}")
+    return dest
 
 
 #: Build artefacts next to the generated sources (the C extensions of runtime/cbuild.py):
@@ -124,17 +201,20 @@ def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = N
         print("\n".join(errors), file=sys.stderr)  # one line per failing model; none written
         return 2
     out.mkdir(parents=True, exist_ok=True)
-    rebuild = []
+    _clean_temporaries(out)
+    rebuild, fresh = [], []
     for name in names:
         _, files, what = results[name]
         if files is not None:
             print(f"{name}: {what}", flush=True)
             if write_model(name, out, files):
                 rebuild.append(name)
-    if rebuild:  # the runtime's builder (no SymPy), one process per core
+            elif folder is not None:  # an external model: its C build follows its derivation
+                fresh.append(name)
+    if rebuild or fresh:  # the runtime's builder (no SymPy), one process per core
         from runtime import cbuild
 
-        cbuild.build_all(out, names=rebuild, force=True)
+        cbuild.build_all(out, names=rebuild + fresh, force=True)
     return 0
 
 
@@ -178,10 +258,23 @@ def main(argv=None) -> int:
         print("generated/ is up to date")
         return 0
     t0 = time.perf_counter()
-    status = derive_all(names, args.out, args.force, args.models)
-    if status:
-        return status
-    write_package_init(args.out)
+    try:
+        out = check_out(args.out)
+        with claim(out, "--out"):
+            status = derive_all(names, out, args.force, args.models)
+            if status:
+                return status
+            write_package_init(out)
+    except OutputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # disk full, read-only on the way: the earlier packages are intact
+        print(f"error: {write_error(exc, out)}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("\ninterrupted: nothing more written (packages already replaced are complete)",
+              file=sys.stderr)
+        return 130
     print(f"done in {time.perf_counter() - t0:.1f} s")
     return 0
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import os
 import pickle
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -67,6 +68,7 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
     V = lagrangian.christoffel_bias(model, M)
     E = lagrangian.input_matrix(model)
     M_red, V_red = reduced.reduced_mass_and_bias(model, S)
+    checks.check_mass_at_defaults(model, M_red)
     E_red = (S.T * E).applyfunc(canon)
     eta = list(model.eta)  # T = 1/2 eta^T M' eta by speed products, M' already canonical
     T = sp.factor_terms(sp.Add(*(M_red[j, k] * (sp.S.Half if j == k else 1) * eta[j] * eta[k]
@@ -97,28 +99,56 @@ def stored(name: str, cache: Path | None = None, refresh: bool = False,
            folder: Path | None = None) -> Derivation:
     """The derivation of model ``name``: loaded from the cache when its inputs are unchanged
     (about a second for sympy's import and the unpickling), else (or with ``refresh``)
-    derived and stored.
+    derived and stored. Each entry records its model name and derivation hash; one that does
+    not match what is asked for (a file copied under another name) is derived again, with a
+    note on stderr.
+
+    ``folder`` is the models folder of a model kept outside the repository (what
+    ``python -m derive --models DIR`` was given): ``stored("my_robot", folder="~/robots")``.
 
         from derive.derivation import stored
         dv = stored("wmr"); dv.M_red, dv.families[0].decoupling, dv.families[0].det
     """
     from derive.models import load
 
+    folder = None if folder is None else Path(folder).expanduser()
     store = CACHE if cache is None else Path(cache)
-    path = store / f"{name}-{derivation_hash(name, folder)}.pickle"
+    digest = derivation_hash(name, folder)
+    path = store / f"{name}-{digest}.pickle"
     if path.is_file() and not refresh:
-        try:
-            return pickle.loads(path.read_bytes())
-        except Exception:  # noqa: BLE001 - a stale or truncated cache entry: derive again
-            pass
+        dv, why = _load_entry(path, name, digest)
+        if dv is not None:
+            return dv
+        print(f"derive: note: {path.name} in {store} {why}; deriving {name} again",
+              file=sys.stderr)
     dv = derive(load(name, folder))
     store.mkdir(parents=True, exist_ok=True)
     for old in store.glob(f"{name}-*.pickle"):
         old.unlink(missing_ok=True)
-    data = pickle.dumps(dv, protocol=pickle.HIGHEST_PROTOCOL)
+    data = pickle.dumps({"model": name, "derivation_hash": digest, "derivation": dv},
+                        protocol=pickle.HIGHEST_PROTOCOL)
     part = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    part.write_bytes(data)
-    os.replace(part, path)
+    try:
+        part.write_bytes(data)
+        os.replace(part, path)
+    except OSError:  # a full or read-only cache only costs the next run a derivation
+        part.unlink(missing_ok=True)
     # Unpickling re-evaluates (e.g. (r**2 + 2)/2 -> r**2/2 + 1): emit from the stored form
     # in both cases so a fresh and a cached derivation give the same bytes.
-    return pickle.loads(data)
+    return pickle.loads(data)["derivation"]
+
+
+def _load_entry(path: Path, name: str, digest: str) -> tuple[Derivation | None, str]:
+    """A cache entry's derivation if it says it is model ``name`` at ``digest`` (and is
+    one), else ``(None, why)``: an entry copied under another name or hash is never used."""
+    try:
+        entry = pickle.loads(path.read_bytes())
+    except Exception:  # noqa: BLE001 - a truncated or foreign file: derive again
+        return None, "is unreadable"
+    if not isinstance(entry, dict) or not isinstance(entry.get("derivation"), Derivation):
+        return None, "is not a stored derivation of this version"
+    if entry.get("model") != name or entry["derivation"].model.name != name:
+        return None, f"holds model {entry.get('model')!r}, not {name!r}"
+    if entry.get("derivation_hash") != digest:
+        return None, "was stored for other inputs (its hash differs)"
+    return entry["derivation"], ""

@@ -83,7 +83,9 @@ def available(model: str) -> tuple[bool, str]:
     if d is None:
         return False, f"generated/{model}/kernels.c not found"
     if not cbuild.artefact(d).is_file():
-        return False, "the C extension is not built (no C compiler at install time?)"
+        why = ("no C compiler found" if cbuild.compiler() is None
+               else f"build it with `python -m runtime.cbuild --model {model}`")
+        return False, f"the C extension is not built ({why})"
     try:
         ext = importlib.import_module(f"generated.{model}.{cbuild.MODULE}")
     except ImportError as exc:
@@ -101,8 +103,10 @@ def notice(model: str, reason: str) -> None:
     if model in _NOTICED:
         return
     _NOTICED.add(model)
+    how = ("install a C compiler, then " if cbuild.compiler() is None else "") + \
+        f"`python -m runtime.cbuild --model {model}` builds them"
     print(f"nhgen: C kernels for '{model}' unavailable: {reason}; using the NumPy kernels "
-          "(run `make derive` with a C compiler installed to build them)", file=sys.stderr)
+          f"({how})", file=sys.stderr)
 
 
 def _as_vectors(args: Sequence[Any], sizes: tuple[int, ...], names: tuple[str, ...],

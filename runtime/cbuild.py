@@ -169,8 +169,15 @@ def build(model_dir: Path, force: bool = False, target: Path | None = None,
     if os.name != "nt" and compiler() is None:
         cc = os.environ.get("CC") or sysconfig.get_config_var("CC") or "cc"
         return None, f"{NO_COMPILER}: {cc.split()[0] if cc.split() else cc!r} not found)"
+    if not name.isidentifier():
+        return None, (f"C build skipped: {name!r} is not a valid model name (a Python "
+                      "identifier); rename its model file and derive it again")
     ffi = cffi.FFI()
-    ffi.cdef(cdef((model_dir / "kernels.h").read_text()))
+    try:
+        ffi.cdef(cdef((model_dir / "kernels.h").read_text()))
+    except Exception as exc:  # noqa: BLE001 - one broken package never blocks the others
+        return None, (f"C build failed: kernels.h declarations unusable ({type(exc).__name__}: "
+                      f"{' '.join(str(exc).split())[:200]}); re-derive {name}")
     ffi.set_source(
         f"generated.{name}.{MODULE}",
         f'#include "kernels.h"\n'

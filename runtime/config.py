@@ -76,6 +76,12 @@ def load_scenario(path: str | Path) -> dict[str, Any]:
         UTF-16) or is not valid TOML; the message (one line) names the file.
     """
     p = Path(path)
+    if str(path) == "-":
+        raise ScenarioError("-: reading a scenario from standard input is not supported; give "
+                            "a .toml file (`python -m runtime.sim --list` lists them)")
+    if p.exists() and not p.is_dir() and not p.is_file():
+        raise ScenarioError(f"{p}: not a regular file (a pipe, socket or device); give a "
+                            ".toml scenario file")
     if p.is_dir():
         raise ScenarioError(f"{p}: is a folder, not a scenario file (give a .toml file; "
                             "`python -m runtime.sim --list` lists them)")

@@ -243,6 +243,32 @@ def _continuous(plant: Plant, controller: Any, mem: Any) -> Callable[[float, np.
     return rhs
 
 
+#: Right-hand-side evaluations one control period may take in solve_ivp before the run is
+#: stopped as stiff (a normal period takes tens; DOP853 spends 12 a step).
+MAX_RHS_PER_PERIOD = 20_000
+
+
+def stiffness_guard(rhs: Callable[[float, np.ndarray], np.ndarray], t0: float,
+                    method: str) -> Callable[[float, np.ndarray], np.ndarray]:
+    """``rhs`` counting its calls: past :data:`MAX_RHS_PER_PERIOD` in one control period the
+    step size has collapsed (a stiff blow-up: a gain or stiffness too large for an explicit
+    method), and the run stops with a one-line ``stiff`` event instead of hanging."""
+    calls = 0
+
+    def guarded(t: float, x: np.ndarray) -> np.ndarray:
+        nonlocal calls
+        calls += 1
+        if calls > MAX_RHS_PER_PERIOD:
+            raise StopRun({"type": "stiff", "time": t0, "state": x, "message":
+                           f"the integrator ({method}) needed over {MAX_RHS_PER_PERIOD:,} "
+                           f"right-hand-side evaluations in the control period at t = "
+                           f"{t0:.6g} s: the system is stiff or blowing up (lower the "
+                           "largest gain or stiffness, or use integrator.method = \"Radau\")"})
+        return rhs(t, x)
+
+    return guarded
+
+
 def _advance_ivp(rhs: Callable[[float, np.ndarray], np.ndarray], t0: float, x0: np.ndarray,
                  h: float, cfg: IntegratorConfig,
                  events: Sequence[Callable[[float, np.ndarray], float]]) -> tuple[Any, np.ndarray]:
@@ -250,8 +276,9 @@ def _advance_ivp(rhs: Callable[[float, np.ndarray], np.ndarray], t0: float, x0: 
 
     for ev in events:
         ev.terminal = True  # type: ignore[attr-defined]
-    sol = solve_ivp(rhs, (t0, t0 + h), x0, method=cfg.method, rtol=cfg.rtol, atol=cfg.atol,
-                    max_step=cfg.max_step, events=list(events) or None)
+    sol = solve_ivp(stiffness_guard(rhs, t0, cfg.method), (t0, t0 + h), x0, method=cfg.method,
+                    rtol=cfg.rtol, atol=cfg.atol, max_step=cfg.max_step,
+                    events=list(events) or None)
     return sol, sol.y[:, -1]
 
 

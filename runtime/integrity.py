@@ -22,8 +22,9 @@ import json
 import re
 from pathlib import Path
 
-__all__ = ["FILES", "derivation_hash", "file_problem", "inputs_hash", "model_sources", "problems",
-           "source_digest", "stale", "up_to_date"]
+__all__ = ["FILES", "derivation_hash", "file_problem", "inputs_hash", "model_file",
+           "model_sources", "problems", "rederive_command", "source_digest", "stale",
+           "up_to_date"]
 
 #: Files of a generated package checked by :func:`problems` (those present).
 FILES = ("__init__.py", "kernels.py", "kernels.c", "kernels.h", "equations.tex",
@@ -33,6 +34,8 @@ _INPUTS = re.compile(rb"^[#/%]+ inputs:   sha256:([0-9a-f]{64})\n", re.M)
 _TOOLS = re.compile(rb"^[#/%]+ tools:    (.*)\n", re.M)
 _MANIFEST_HASH = re.compile(rb'^MANIFEST_SHA256 = "([0-9a-f]{64})"', re.M)
 _HEADER_LINES = 6
+#: The source tree this runtime belongs to (it holds derive/ in a checkout).
+_TREE = Path(__file__).resolve().parent.parent
 
 
 def _rel(path: Path) -> str:
@@ -146,13 +149,40 @@ def inputs_hash(root: Path, model: str, tools: str, folder: Path | None = None) 
                          tools + derivation_hash(root, model, tools, folder))
 
 
+def model_file(model_dir: Path) -> Path | None:
+    """The model file of an external package (``manifest.json``'s ``model_file``, recorded by
+    ``python -m derive --models DIR``); None for the repository's own models."""
+    try:
+        recorded = json.loads((Path(model_dir) / "manifest.json").read_text()).get("model_file")
+    except (OSError, ValueError, AttributeError):
+        return None
+    return Path(recorded) if isinstance(recorded, str) else None
+
+
+def rederive_command(model_dir: Path) -> str:
+    """The command that derives this package again: ``make derive`` for the repository's
+    models, ``python -m derive --models DIR --model NAME`` for an external one."""
+    external = model_file(model_dir)
+    if external is None:
+        return "`make derive`"
+    return f"`python -m derive --models {external.parent} --model {Path(model_dir).name}`"
+
+
 def stale(model_dir: Path) -> bool:
     """True if ``model_dir`` (``<root>/generated/<model>``) was derived from other inputs
-    than ``<root>/derive`` holds now (False where there is no such source tree)."""
+    than ``<root>/derive`` holds now (False where there is no such source tree). An external
+    model's inputs are its recorded model file's (:func:`model_file`)."""
     model_dir = Path(model_dir)
     root = model_dir.parent.parent
     model = model_dir.name
-    if not (root / "derive" / "models" / f"{model}.py").is_file():
+    external = model_file(model_dir)
+    folder = None if external is None else external.parent
+    if external is not None and not (root / "derive" / "models").is_dir():
+        root = _TREE  # an external package written elsewhere: the engine beside this runtime
+    if not (root / "derive" / "models").is_dir():
+        return False
+    if not ((root / "derive" / "models" / f"{model}.py") if folder is None
+            else external).is_file():
         return False
     try:
         with (model_dir / "kernels.py").open("rb") as fh:
@@ -162,7 +192,8 @@ def stale(model_dir: Path) -> bool:
     recorded, tools = _INPUTS.search(head), _TOOLS.search(head)
     if recorded is None or tools is None:
         return False
-    return inputs_hash(root, model, tools.group(1).decode()) != recorded.group(1).decode()
+    return inputs_hash(root, model, tools.group(1).decode(), folder) != \
+        recorded.group(1).decode()
 
 
 def up_to_date(model_dir: Path, digest: str) -> bool:

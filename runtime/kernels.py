@@ -74,12 +74,14 @@ def _verified(model_dir: Path) -> None:
     bad = integrity.problems(model_dir)
     if bad:
         more = f" (and {len(bad) - 1} more)" if len(bad) > 1 else ""
-        raise ScenarioError(f"{bad[0]}{more}: run `make derive` to regenerate "
-                            f"generated/{model_dir.name}")
+        raise ScenarioError(f"{bad[0]}{more}: run {integrity.rederive_command(model_dir)} to "
+                            f"regenerate generated/{model_dir.name}")
     if integrity.stale(model_dir):
+        src = integrity.model_file(model_dir) or f"derive/models/{model_dir.name}.py"
         print(f"nhgen: warning: generated/{model_dir.name} was derived from other inputs than "
-              f"derive/ holds now (derive/models/{model_dir.name}.py or the engine changed): "
-              "run `make derive`; using the kernels as generated", file=sys.stderr)
+              f"those there now ({src} or the engine changed): run "
+              f"{integrity.rederive_command(model_dir)}; using the kernels as generated",
+              file=sys.stderr)
 
 
 def verify(model: str) -> None:

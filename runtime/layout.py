@@ -49,9 +49,23 @@ class Block:
 def _meta(K: ModuleType, kernel: str) -> dict[str, Any]:
     meta = getattr(K, "KERNELS", {}).get(kernel)
     if meta is None:
-        model = getattr(K, "MANIFEST", {}).get("model", "?")
+        man = getattr(K, "MANIFEST", {})
+        model = man.get("model", "?")
+        src = man.get("model_file")
+        fams = sorted((f for f in man.get("families", {}) if kernel.startswith(f + "_")),
+                      key=len)
+        part = kernel[len(fams[-1]) + 1:] if fams else ""
+        if part and part not in ("output", "decoupling", "drift", "det_factors",
+                                 "det_factors_D_q"):
+            what = (f"declare bundles=(Bundle({part!r}, (\"output\", \"decoupling\", "
+                    "\"drift\", \"det_factors\", \"det_factors_D_q\"), \"...\"),) in ")
+        else:
+            what = "declare it in "
+        where = src or f"derive/models/{model}.py"
+        cmd = (f"python -m derive --models {src.rsplit('/', 1)[0]} --model {model}" if src
+               else "make derive")
         raise ScenarioError(f"model {model!r}: the generated package has no {kernel!r} kernel "
-                            "(declare it in the model file and run `make derive`)")
+                            f"({what}{where} and re-derive: {cmd})")
     return meta
 
 

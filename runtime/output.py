@@ -14,7 +14,14 @@ Outputs never destroy what nhgen did not write (issue 13):
   singular decoupling matrix, ...) goes beside it, into ``<name>.partial/``
   (:func:`partial_dir`); with no complete result there, it goes to ``<name>/`` itself;
 * temporary and half-swapped folders left by a killed run (``.<name>.tmp-<pid>-*``,
-  ``.<name>.old-<pid>``) are cleaned, or the old result restored, by the next run.
+  ``.<name>.old-<pid>``) are cleaned, or the old result restored, by the next run;
+* a symlink given as the destination is followed (the result goes where it points, the link
+  stays); a dangling one is refused up front; a folder ``<name>.partial/`` that is not ours
+  is refused up front (:func:`check_run_destination`), never written into;
+* two writers of one destination are serialised: the second is refused in one line while
+  the first holds :func:`claim` (an ``flock`` on ``.<name>.lock`` beside it, removed after);
+* a write that fails (disk full, read-only) discards the temporary folder: the earlier
+  result stays as it was (:class:`OutputError` is raised by :meth:`RunOutput.commit`).
 
 Example::
 
@@ -27,13 +34,16 @@ Example::
 
 from __future__ import annotations
 
+import contextlib
+import errno
+import fcntl
 import json
 import math
 import os
 import re
 import shutil
 import tempfile
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 from types import TracebackType
 from typing import Any
@@ -42,8 +52,9 @@ import numpy as np
 
 from runtime.config import ScenarioError
 
-__all__ = ["MARKER", "OutputError", "RunOutput", "check_destination", "is_ours",
-           "partial_dir", "safe_name", "to_jsonable", "write_csv", "write_marker"]
+__all__ = ["MARKER", "OutputError", "RunOutput", "check_destination", "check_run_destination",
+           "claim", "is_ours", "partial_dir", "safe_name", "to_jsonable", "write_csv",
+           "write_error", "write_marker"]
 
 #: File that marks a folder as written by nhgen (a run, a sweep); JSON ``{"tool": "nhgen"}``.
 MARKER = ".nhgen-output"
@@ -147,7 +158,11 @@ def check_destination(out_dir: str | Path, what: str = "--out") -> Path:
     label = f"{what} {json.dumps(text) if not text or text.strip() != text else text}"
     if not text.strip():
         raise OutputError(f"{label}: empty path; give a folder such as out/run")
-    dest = Path(text).expanduser().resolve()
+    given = Path(text).expanduser()
+    if given.is_symlink() and not given.exists():
+        raise OutputError(f"{label}: is a dangling symlink (to {os.readlink(given)}); remove "
+                          "it or give another folder")
+    dest = given.resolve()
     cwd = Path.cwd().resolve()
     if dest == cwd or dest in cwd.parents:
         raise OutputError(f"{label}: is the current folder or one of its parents; give a "
@@ -159,6 +174,62 @@ def check_destination(out_dir: str | Path, what: str = "--out") -> Path:
                           f"{_listing(dest)}); give a new folder or an earlier run's")
     probe_writable(dest.parent, label)
     return dest
+
+
+def check_run_destination(out_dir: str | Path, what: str = "--out") -> Path:
+    """:func:`check_destination` of a run's folder and of its ``<name>.partial`` sibling (where
+    an interrupted run goes): a user's folder of that name is refused up front."""
+    dest = check_destination(out_dir, what)
+    part = partial_dir(dest)
+    usable = part.is_dir() and (is_ours(part) or not any(part.iterdir()))
+    if part.is_symlink() or (part.exists() and not usable):
+        raise OutputError(f"{what} {out_dir}: {part.name} beside it is not an nhgen output; "
+                          "an interrupted run is written there, so move it away or give "
+                          "another folder")
+    return dest
+
+
+@contextlib.contextmanager
+def claim(dest: str | Path, what: str = "--out") -> Iterator[Path]:
+    """Hold the write lock of output ``dest`` (resolved) for the duration; a second writer is
+    refused at once with an :class:`OutputError` naming the holder's pid. The lock file
+    ``.<name>.lock`` beside ``dest`` exists only while it is held."""
+    dest = Path(dest).expanduser().resolve()
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    lock = dest.with_name(f".{dest.name}.lock")
+    while True:
+        fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError as exc:
+            holder = os.pread(fd, 32, 0).decode(errors="replace").strip() or "?"
+            os.close(fd)
+            if exc.errno not in (errno.EAGAIN, errno.EACCES):
+                raise
+            raise OutputError(f"{what} {dest}: another nhgen run (pid {holder}) is writing "
+                              "it; wait for it to finish or give another folder") from None
+        try:
+            same = os.fstat(fd).st_ino == os.stat(lock).st_ino
+        except FileNotFoundError:
+            same = False
+        if same:  # not a file its last holder unlinked while we waited to lock it
+            break
+        os.close(fd)
+    try:
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        yield dest
+    finally:
+        with contextlib.suppress(OSError):
+            os.unlink(lock)
+        os.close(fd)
+
+
+def write_error(exc: OSError, where: str | Path) -> OutputError:
+    """The one line of a write that failed (disk full, read-only, permission)."""
+    why = exc.strerror or type(exc).__name__
+    return OutputError(f"cannot write in {where} ({why}); nothing was written and an earlier "
+                       "result there, if any, is unchanged")
 
 
 def probe_writable(folder: Path, label: str) -> None:
@@ -252,7 +323,9 @@ class RunOutput:
     """
 
     def __init__(self, out_dir: str | Path):
-        self.out_dir = Path(out_dir)
+        given = Path(out_dir).expanduser()
+        # a symlink is followed: the result goes where it points and the link stays
+        self.out_dir = given.resolve() if given.is_symlink() and given.exists() else given
         self._tmp: Path | None = None
         self.committed = False
         self.incomplete = False
@@ -269,7 +342,7 @@ class RunOutput:
     def path(self) -> Path:
         """The temporary folder files are written into (created on first use)."""
         if self._tmp is None:
-            check_destination(self.out_dir, "output folder")
+            check_run_destination(self.out_dir, "output folder")
             _clean_stale(self.out_dir)
             _clean_stale(partial_dir(self.out_dir))
             self.out_dir.parent.mkdir(parents=True, exist_ok=True)
@@ -318,17 +391,29 @@ class RunOutput:
         return dest
 
     def commit(self) -> Path:
-        """Rename the temporary folder into place (replacing an earlier run) and return it."""
+        """Rename the temporary folder into place (replacing an earlier run) and return it.
+
+        On any failure the temporary folder is removed and the earlier result is left (or put
+        back) where it was; an OSError (disk full, read-only) becomes one OutputError line.
+        """
         tmp = self.path
         dest = self.destination
-        check_destination(dest, "output folder")
         old: Path | None = None
-        if dest.exists():
-            old = dest.with_name(f".{dest.name}.old-{os.getpid()}")
-            if old.exists():
-                shutil.rmtree(old)
-            os.replace(dest, old)
-        os.replace(tmp, dest)
+        try:
+            check_destination(dest, "output folder")
+            if dest.exists():
+                old = dest.with_name(f".{dest.name}.old-{os.getpid()}")
+                if old.exists():
+                    shutil.rmtree(old)
+                os.replace(dest, old)
+            os.replace(tmp, dest)
+        except BaseException as exc:
+            if old is not None and old.exists() and not dest.exists():
+                os.replace(old, dest)
+            self.discard()
+            if isinstance(exc, OSError):
+                raise write_error(exc, dest.parent) from None
+            raise
         if old is not None:
             shutil.rmtree(old, ignore_errors=True)
         self._tmp = None
@@ -351,3 +436,5 @@ class RunOutput:
                 self.commit()
         else:
             self.discard()
+            if isinstance(exc, OSError):  # disk full, read-only: one line, nothing left
+                raise write_error(exc, self.out_dir.parent) from None

@@ -34,6 +34,7 @@ if __name__ == "__main__":  # Ctrl-C while NumPy and the kernels load: exit 130,
     signal.signal(signal.SIGINT, _interrupted_at_start)
 
 import argparse
+import contextlib
 import importlib
 import inspect
 from pathlib import Path
@@ -43,7 +44,7 @@ import numpy as np
 
 from runtime import estimate as cost
 from runtime.config import ScenarioError, load_scenario
-from runtime.output import check_destination
+from runtime.output import check_run_destination, claim
 
 __all__ = ["EXPERIMENTS", "SCENARIOS", "list_scenarios", "main", "run_scenario",
            "scenario_name"]
@@ -65,10 +66,10 @@ def scenario_name(path: str | Path) -> str:
     ``scenarios/paper000/fig5.toml`` -> ``paper000/fig5``.
     """
     p = Path(path).resolve()
-    try:
-        return p.relative_to(SCENARIOS).with_suffix("").as_posix()
-    except ValueError:
-        return p.stem
+    for root in (SCENARIOS, Path.cwd() / "scenarios"):
+        with contextlib.suppress(ValueError):
+            return p.relative_to(root.resolve()).with_suffix("").as_posix()
+    return p.stem
 
 
 def _experiment(kind: Any) -> Any:
@@ -125,8 +126,8 @@ def run_scenario(path: str | Path, out_dir: str | Path | None = None, backend: s
     module = _experiment(scenario["kind"])
     name = scenario_name(path)
     out = Path(out_dir) if out_dir is not None else Path("out") / name
-    check_destination(out_dir if out_dir is not None else out,
-                      "--out" if out_dir is not None else "output folder")
+    what = "--out" if out_dir is not None else "output folder"
+    check_run_destination(out_dir if out_dir is not None else out, what)
     est = cost.estimate_run(scenario)
     if est is not None:
         refusal = est.refusal("--force")
@@ -148,7 +149,8 @@ def run_scenario(path: str | Path, out_dir: str | Path | None = None, backend: s
     for key, value in (("progress", progress), ("name", name)):
         if var_kw or key in params:
             extra[key] = value
-    summary: dict[str, Any] = module.run(scenario, out, backend, animate, **extra)
+    with claim(out, what):  # a second run to the same folder is refused while this one runs
+        summary: dict[str, Any] = module.run(scenario, out, backend, animate, **extra)
     return summary
 
 
@@ -174,6 +176,15 @@ def list_scenarios(root: Path = SCENARIOS,
     return rows
 
 
+def scenarios_root() -> Path | None:
+    """The folder ``--list`` lists and scenario names are looked up in: the source tree's
+    ``scenarios/``, else ``./scenarios`` (an installed nhgen), else None."""
+    for root in (SCENARIOS, Path.cwd() / "scenarios"):
+        if root.is_dir():
+            return root
+    return None
+
+
 def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
         prog="python -m runtime.sim",
@@ -188,7 +199,8 @@ def _parser() -> argparse.ArgumentParser:
                 "130 interrupted (Ctrl-C): an earlier complete result is kept and the "
                 "partial one written beside it, in OUT.partial/."),
     )
-    ap.add_argument("scenario", nargs="?", help="scenario file, e.g. scenarios/paper000/fig5.toml")
+    ap.add_argument("scenario", nargs="?", help="scenario file, e.g. scenarios/paper000/fig5.toml, "
+                    "or a name --list prints (paper000/fig5)")
     ap.add_argument("--out", metavar="DIR",
                     help="output folder (default out/<scenario>); must be new, empty or an "
                          "earlier nhgen output")
@@ -210,9 +222,15 @@ def main(argv: list[str] | None = None) -> int:
     signal.signal(signal.SIGINT, signal.default_int_handler)  # the run handles Ctrl-C itself
     ap = _parser()
     args = ap.parse_args(argv)
+    root = scenarios_root()
     if args.list:
+        if root is None:
+            print(f"error: --list: no scenarios/ folder (looked in {SCENARIOS} and "
+                  f"{Path.cwd() / 'scenarios'}; an installed nhgen does not ship them): run "
+                  "it in an nhgen checkout, or give a scenario file", file=sys.stderr)
+            return 2
         skipped: list[str] = []
-        rows = list_scenarios(SCENARIOS, skipped)
+        rows = list_scenarios(root, skipped)
         for why in skipped:
             print(f"note: skipped {why}", file=sys.stderr)
         width = max((len(n) for n, _ in rows), default=0)
@@ -226,6 +244,10 @@ def main(argv: list[str] | None = None) -> int:
     if not args.max_memory > 0:
         print(f"error: --max-memory {args.max_memory:g}: must be positive", file=sys.stderr)
         return 2
+    if root is not None and not Path(args.scenario).exists():  # a name --list printed
+        named = root / f"{args.scenario}.toml"
+        if named.is_file():
+            args.scenario = str(named)
     try:
         summary = run_scenario(args.scenario, args.out, args.backend, args.animate,
                                progress=not args.quiet, force=args.force,
@@ -239,6 +261,11 @@ def main(argv: list[str] | None = None) -> int:
               f"({type(exc).__name__}: {detail}); nothing written: check the scenario's "
               "values", file=sys.stderr)
         return 2
+    except OSError as exc:  # outside the output folder's own handling: still one line
+        print(f"error: {scenario_name(args.scenario)}: {exc.strerror or exc} "
+              f"({getattr(exc, 'filename', None) or 'output'}); an earlier result, if any, "
+              "is unchanged", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("\ninterrupted before the run finished: nothing written (an earlier result, "
               "if any, is unchanged)", file=sys.stderr)

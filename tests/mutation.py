@@ -4,7 +4,10 @@ A fixed list of small mutations (each a 1 % change of a coefficient or a flipped
 derive/, generated/ and runtime/. Each one is applied in a scratch copy of the tree under
 /tmp (the worktree is never touched; ``.venv`` is symlinked), regenerated where the mutation
 is in derive/ (``python -m derive --model X --force``), and the tests relevant to it run
-there. A mutation *survives* when those tests still pass: the suite did not notice the bug.
+there. A generated file's content hash is rewritten after the edit (:func:`rehash`), so the
+mutant meets the physics tests rather than the tamper check; each line of the report names
+the test that caught the mutant. A mutation *survives* when those tests still pass: the
+suite did not notice the bug.
 
     python tests/mutation.py                 # all mutations (~20-40 min on 2 cores)
     python tests/mutation.py --only rk4_weight,factor_min_x100
@@ -18,6 +21,7 @@ the list). Results go to stdout and ``out/mutation.json``.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import os
 import re
@@ -218,6 +222,24 @@ def apply(mut: Mutation, tree: Path) -> int:
     return count
 
 
+_CONTENT = re.compile(r"^([#/%]+ content:  sha256:)[0-9a-f]{64}$", re.M)
+_HEADER_LINES = 6
+
+
+def rehash(path: Path) -> bool:
+    """Rewrite the content hash in the generated header of ``path`` to match its edited body
+    (as ``make derive`` would have written it), so that a generated-code mutant meets the
+    physics tests, not the tamper check (runtime/integrity.py). False if it has no header."""
+    text = path.read_text()
+    lines = text.split("\n", _HEADER_LINES)
+    if len(lines) <= _HEADER_LINES or not _CONTENT.search("\n".join(lines[:_HEADER_LINES])):
+        return False
+    digest = hashlib.sha256(lines[_HEADER_LINES].encode()).hexdigest()
+    head = _CONTENT.sub(lambda m: m.group(1) + digest, "\n".join(lines[:_HEADER_LINES]))
+    path.write_text(head + "\n" + lines[_HEADER_LINES])
+    return True
+
+
 def run_one(mut: Mutation, keep: bool = False) -> dict:
     t0 = time.perf_counter()
     tree = Path(tempfile.mkdtemp(prefix=f"nhgen-mut-{mut.id}-"))
@@ -230,6 +252,8 @@ def run_one(mut: Mutation, keep: bool = False) -> dict:
         if n == 0:
             res["status"] = "not applicable"
             return res
+        if mut.path.startswith("generated/"):
+            res["rehashed"] = rehash(tree / mut.path)
         env = dict(os.environ, PYTHONHASHSEED="0", MPLBACKEND="Agg", PYTHONDONTWRITEBYTECODE="1")
         py = str(tree / ".venv" / "bin" / "python")
         if mut.regen:

@@ -211,14 +211,17 @@ def mass_params(mdl) -> list[str]:
     return [prm.name for prm in mdl.params if prm.symbol in used]
 
 
-def render_model(dv: Derivation, digest: str) -> dict[str, str]:
-    """All files of ``generated/<model>/`` as {file name: text}."""
+def render_model(dv: Derivation, digest: str, origin: Path | None = None) -> dict[str, str]:
+    """All files of ``generated/<model>/`` as {file name: text}; ``origin``, the model file of
+    a model outside derive/models/, is recorded in the manifest (``model_file``)."""
     env = environment()
     specs = kernel_specs(dv)
     name = dv.model.name
     cses = [cse_kernel(s, dv) for s in specs]
     agreement = paper.check(dv)
     man = manifest(dv, specs, digest, [int(c[-1]) for c in cses], agreement)
+    if origin is not None:  # where the runtime's stale check and error messages find it
+        man["model_file"] = str(origin)
     py, single, c = ([kernel_code(s, cse, printer) for s, cse in zip(specs, cses, strict=True)]
                      for printer in (numpy_code, math_code, c_code))
     context = {"model": dv.model, "manifest": man, "kernels": py, "c_kernels": c,

@@ -9,6 +9,7 @@ Python or C keyword, and none of the module or C library names a kernel calls.
 from __future__ import annotations
 
 import keyword
+import math
 import re
 
 import sympy as sp
@@ -32,6 +33,7 @@ CALLED = frozenset(
 def check_model(model: Model) -> None:
     """Names, symbol declarations, parameter defaults: everything checkable before deriving."""
     _check_names(model)
+    _check_inputs(model)
     _check_defaults(model)
     _check_free_symbols(model)
     _check_declarations(model)
@@ -114,13 +116,50 @@ def _check_identifier(model: Model, what: str, name: str) -> None:
                          "generated kernels call; rename it (e.g. append '_')")
 
 
+def _check_inputs(model: Model) -> None:
+    if not model.inputs:
+        raise ModelError(model.name, "inputs", "none declared: a model needs at least one "
+                         "input (a torque or force, e.g. inputs=(Var('tau_r', 'N m', "
+                         "'right wheel torque'),)), one per actuated rate")
+
+
 def _check_defaults(model: Model) -> None:
     for prm in model.params:
+        if not isinstance(prm.default, int | float) or not math.isfinite(prm.default):
+            raise ModelError(model.name, f"parameter {prm.name}",
+                             f"default {prm.default!r} is not a finite number; give its "
+                             "nominal value in SI units")
         ok = {"positive": prm.default > 0, "nonnegative": prm.default >= 0}.get(prm.bound, True)
         if not ok:
             raise ModelError(model.name, f"parameter {prm.name}",
                              f"default {prm.default} is not {prm.bound} (its declared bound); "
                              "fix the default or declare bound='any'")
+
+
+def check_mass_at_defaults(model: Model, M_red: sp.Matrix) -> None:
+    """M' = S^T M S must be invertible at the default parameters (the runtime solves
+    M' eta' = ... with it): checked at a few coordinate points; singular at all of them is a
+    ModelError naming the mass and inertia parameters whose defaults are zero."""
+    import numpy as np
+
+    defaults = {prm.symbol: sp.Float(prm.default, 30) for prm in model.params}
+    M = model.expand_abbreviations(sp.Matrix(M_red))
+    free_eta = set(model.eta) | set(model.qd)
+    for pt in probe_points(model, 3):
+        pt = {s: v for s, v in pt.items() if s not in defaults and s not in free_eta}
+        arr = np.array(M.xreplace({**pt, **defaults}).evalf(30).tolist(), dtype=float)
+        scale = max(np.abs(arr).max(), 1e-300) if arr.size else 1.0
+        if arr.size and np.isfinite(arr).all() and np.linalg.matrix_rank(
+                arr / scale, tol=1e-12) == arr.shape[0]:
+            return
+    zero = [prm.name for prm in model.params if prm.default == 0
+            and any(prm.symbol in sp.sympify(e).free_symbols for b in model.bodies
+                    for e in (b.mass, *(i for i, _ in b.rotations)))]
+    which = (f"parameter {', '.join(zero)}" if zero else "parameters")
+    raise ModelError(model.name, which, "the reduced mass matrix M' is singular at the default "
+                     "values" + (f" ({', '.join(f'{n} = 0' for n in zero)})" if zero else "")
+                     + ": forward dynamics would divide by zero; give every body a positive "
+                     "mass and every rotation a positive inertia")
 
 
 def _check_free_symbols(model: Model) -> None:

@@ -4,6 +4,8 @@ is a new model (no list to edit). Shared parts live in ``derive/models/parts/``.
 
 import importlib
 import importlib.util
+import keyword
+import re
 from pathlib import Path
 
 from derive.errors import ModelError
@@ -36,6 +38,13 @@ def load(name: str, folder: Path | None = None):
         raise KeyError(f"unknown model '{name}'; known models: {', '.join(discover(folder))} "
                        f"(a model is a file derive/models/<name>.py defining MODEL)")
     path = source(name, folder)
+    if not name.isidentifier() or keyword.iskeyword(name):
+        fix = re.sub(r"\W", "_", name)
+        fix = fix if fix.isidentifier() and not keyword.iskeyword(fix) else f"model_{fix}"
+        raise ModelError(name, path.name, "a model name must be a Python identifier (letters, "
+                         "digits and '_', not starting with a digit): it names the generated "
+                         f"package generated/{name}/; rename the file to {fix}.py and set "
+                         f"name={fix!r}")
     try:
         if folder is None or Path(folder).resolve() == FOLDER:
             module = importlib.import_module(f"derive.models.{name}")

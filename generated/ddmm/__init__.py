@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ad0595b74f85ba999a288ae8a11965b5ccb74de7a91d52f84941512f6ff54ce2
-# content:  sha256:363a23a26a672ad0bd23b39f4087627d690504521b03a1665626ad5ac15687c3
+# inputs:   sha256:209cf30e2bbe2608af493ca1a61e3db045d23b873c57cd7fab5cfdf19c6aa3ed
+# content:  sha256:a619c7b788f01897eac403f8fad8caabc6f8325b98f4bd506a531478f3994918
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "610287494e6a28396215fe3c075fdfa2bd8f269f6f1e614534ecba9847131658"
+MANIFEST_SHA256 = "1dcde8a10c4334b044186f92cb4ed4498c0b013a64cd78f77a963e2a77506681"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ad0595b74f85ba999a288ae8a11965b5ccb74de7a91d52f84941512f6ff54ce2
+// inputs:   sha256:209cf30e2bbe2608af493ca1a61e3db045d23b873c57cd7fab5cfdf19c6aa3ed
 // content:  sha256:57efd947406095a003d11c389dea9bbbdda097f3a29d5bfab7fae41f78321a22
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

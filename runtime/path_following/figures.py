@@ -10,7 +10,7 @@ from runtime.output import RunOutput
 from runtime.path_following.run import Run
 from runtime.paths import Circle
 
-__all__ = ["animation", "figures"]
+__all__ = ["animation", "drawn_points", "figures"]
 
 
 def _temp_circles(res: Result) -> list[tuple[float, Circle, tuple[float, float]]]:
@@ -31,6 +31,17 @@ def _robot(cols: dict[str, np.ndarray], i: int) -> dict[str, float]:
     keys = {"half_track": "half_track", "wheel_radius": "wheel_radius",
             "lookahead": "lookahead_distance"}
     return {k: float(cols[c][i]) for k, c in keys.items() if c in cols}
+
+
+#: Points the path figure draws anyway (the platform and its look-ahead point).
+_PLATFORM = ("axle", "lookahead", "wheel_left", "wheel_right")
+
+
+def drawn_points(K) -> list[str]:
+    """The model's declared points beyond the platform's (a trailer's, an arm's joints), in
+    declaration order: each is traced, and marked where the robot is drawn."""
+    return [ob["name"] for ob in getattr(K, "MANIFEST", {}).get("observables", [])
+            if ob.get("kind") == "point" and ob["name"] not in _PLATFORM]
 
 
 def figures(r: Run, out: RunOutput) -> None:
@@ -59,9 +70,14 @@ def figures(r: Run, out: RunOutput) -> None:
         ax.plot(cols["axle_x"], cols["axle_y"], color="C0", lw=1.0, label="wheel-axis centre")
         ax.plot(cols["lookahead_x"], cols["lookahead_y"], color="C1", lw=0.8, ls=":",
                 label="look-ahead point")
-        for i in plots.robot_poses_at(t, setup.table["output"]["robot_every"]):
+        poses = plots.robot_poses_at(t, setup.table["output"]["robot_every"])
+        for i in poses:
             plots.draw_robot(ax, cols["axle_x"][i], cols["axle_y"][i], cols["heading"][i],
                              **_robot(cols, i), color="C0", alpha=0.7)
+        for k, name in enumerate(drawn_points(setup.K)):  # a trailer, an arm: every point
+            c = f"C{3 + k % 7}"
+            ax.plot(cols[f"{name}_x"], cols[f"{name}_y"], color=c, lw=0.6, label=name)
+            ax.plot(cols[f"{name}_x"][poses], cols[f"{name}_y"][poses], "o", color=c, ms=3)
     for e in res.events:
         if "point" in e:
             ax.plot(*e["point"], "r*", ms=12, label=e.get("type"))

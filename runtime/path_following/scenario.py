@@ -14,7 +14,10 @@ Scenario tables (every number in SI units unless the key says ``_deg``):
 ``[initial]``
     ``x``, ``y`` (wheel-axis centre [m]), ``heading_deg``, ``speed`` [m/s], ``yaw_rate``
     [rad/s]; the state is the model's ``state_from_pose`` of this pose and speed (for wmr
-    theta_r = phi0/(2c), theta_l = -phi0/(2c)).
+    theta_r = phi0/(2c), theta_l = -phi0/(2c)); then ``coordinates`` and ``speeds``, tables
+    ``{name = value}`` of the model's declared coordinates and speeds (its manifest's state
+    names), set any entry, e.g. a trailer bent at the start:
+    ``coordinates = { beta = 0.3 }`` (:func:`set_by_name`).
 ``[path]``
     see :func:`runtime.paths.parse_path`.
 ``[integrator]``
@@ -37,14 +40,14 @@ import numpy as np
 
 from runtime import kernels as kernel_loader
 from runtime import layout
-from runtime.config import Field, ScenarioError, check_params, check_table
+from runtime.config import Field, ScenarioError, check_params, check_table, check_value
 from runtime.controllers.path_following import Gains, Member, Options, require
 from runtime.integrate import INTEGRATOR_SCHEMA, IntegratorConfig
 from runtime.paths import Path, parse_path
 from runtime.singularity import SingularityMonitor
 from runtime.temporary_path import GeneratorOptions
 
-__all__ = ["SCHEMA", "Setup", "build"]
+__all__ = ["SCHEMA", "Setup", "build", "set_by_name"]
 
 _GEN = GeneratorOptions()
 
@@ -95,6 +98,10 @@ SCHEMA: dict[str, Field] = {
         "heading_deg": Field(float, doc="heading [deg]"),
         "speed": Field(float, required=False, default=0.0, doc="forward speed [m/s]"),
         "yaw_rate": Field(float, required=False, default=0.0, doc="[rad/s]"),
+        "coordinates": Field(dict, required=False, default=None,
+                             doc="coordinates set by name after the pose map"),
+        "speeds": Field(dict, required=False, default=None,
+                        doc="speeds set by name after the pose map"),
     }),
     "path": Field(dict),
     "integrator": Field(dict, schema=INTEGRATOR_SCHEMA),
@@ -158,6 +165,17 @@ class Setup:
         return out[-1] if len(out) == substeps else np.full_like(x, np.nan)
 
 
+def set_by_name(x: np.ndarray, part: slice, names: tuple[str, ...], values: dict | None,
+                where: str, kind: str) -> None:
+    """Set entries of ``x[part]`` (named ``names``) from ``{name: value}``; an unknown name or
+    a bad value is a one-line ScenarioError naming the key and the model's names."""
+    for key, value in (values or {}).items():
+        if key not in names:
+            raise ScenarioError(f"{where}.{key}: not a {kind} of this model (its {kind}s: "
+                                f"{', '.join(names)})")
+        x[part][names.index(key)] = check_value(f"{where}.{key}", value, Field(float))
+
+
 def build(scenario: dict[str, Any], backend: str = "numpy") -> Setup:
     """Validate a path-following scenario and build its objects.
 
@@ -190,7 +208,10 @@ def build(scenario: dict[str, Any], backend: str = "numpy") -> Setup:
     ini = t["initial"]
     pose = np.array([ini["x"], ini["y"], np.radians(ini["heading_deg"]), ini["speed"],
                      ini["yaw_rate"]])
-    x0 = np.asarray(K.state_from_pose(pose, p_plant), dtype=float)
+    x0 = np.asarray(K.state_from_pose(pose, p_plant), dtype=float).copy()
+    st = layout.state(K)
+    set_by_name(x0, st.q, st.q_names, ini["coordinates"], "initial.coordinates", "coordinate")
+    set_by_name(x0, st.eta, st.eta_names, ini["speeds"], "initial.speeds", "speed")
     integ = IntegratorConfig(**t["integrator"])
     if integ.n_steps < 1:
         raise ScenarioError(f"integrator.duration = {integ.duration!r}: shorter than one "

@@ -2,7 +2,8 @@
 
     python -m runtime.sweep SCENARIO --vary NAME=START:STOP:COUNT ... \
         [--controller baseline,generator,generator+modified] [--chunk N] [--out DIR] \
-        [--scheduler tcp://HOST:PORT | --workers N [--threads]] [--backend auto|c|numpy] \
+        [--scheduler tls://HOST:PORT [--tls-ca-file PEM --tls-cert PEM --tls-key PEM]
+         | --workers N [--threads]] [--backend auto|c|numpy] \
         [--duration S] [--control-rate HZ] [--name NAME] [--no-figures] [--quiet] [--force]
         [--worker-timeout S] [--stall-timeout S]
 
@@ -33,9 +34,9 @@ from pathlib import Path
 from runtime import estimate as cost
 from runtime.config import ScenarioError, load_scenario
 from runtime.output import safe_name
-from runtime.sweep.cluster import ClusterError, check_address
+from runtime.sweep.cluster import ClusterError, check_address, plain_tcp_warning, tls_security
 from runtime.sweep.runner import run_sweep
-from runtime.sweep.spec import CONTROLLERS, SweepSpec, parse_vary
+from runtime.sweep.spec import CONTROLLERS, SweepSpec, check_overrides, parse_vary
 
 __all__ = ["main"]
 
@@ -52,7 +53,16 @@ def main(argv: list[str] | None = None) -> int:
                     help="runs per chunk, each one batched simulation (default 1000)")
     ap.add_argument("--out", default="out", help="output root (default out/)")
     ap.add_argument("--name", default=None, help="sweep name (default: the scenario's stem)")
-    ap.add_argument("--scheduler", default=None, help="tcp://HOST:PORT of a Dask scheduler")
+    ap.add_argument("--scheduler", default=None,
+                    help="address of a Dask scheduler: tls://HOST:PORT (certificates: --tls-* "
+                         "or Dask's distributed.comm.tls config; docs/sweeps.md) or "
+                         "tcp://HOST:PORT (unencrypted: whoever reaches the scheduler runs code "
+                         "on its workers; only on a trusted network or 127.0.0.1)")
+    ap.add_argument("--tls-ca-file", default=None, metavar="PEM",
+                    help="CA certificate the scheduler's certificate must be signed by")
+    ap.add_argument("--tls-cert", default=None, metavar="PEM",
+                    help="this client's certificate (with its key, or give --tls-key)")
+    ap.add_argument("--tls-key", default=None, metavar="PEM", help="this client's private key")
     ap.add_argument("--workers", type=int, default=2, help="local cluster workers (default 2)")
     ap.add_argument("--threads", action="store_true",
                     help="local cluster workers as threads of this process (default: worker "
@@ -78,7 +88,7 @@ def main(argv: list[str] | None = None) -> int:
         sc = load_scenario(a.scenario)
         vary = [parse_vary(v) for v in a.vary]
         ctrls = [c.strip() for c in a.controller.split(",")] if a.controller else None
-        spec = SweepSpec(sc, vary, ctrls, a.chunk, a.duration, a.control_rate, a.backend)
+        check_overrides(a.duration, a.control_rate)
         if a.workers < 1:
             raise ScenarioError(f"--workers {a.workers}: must be at least 1")
         for flag, v in (("--connect-timeout", a.connect_timeout),
@@ -87,21 +97,37 @@ def main(argv: list[str] | None = None) -> int:
             if v is not None and not (math.isfinite(v) and v > 0):
                 raise ScenarioError(f"{flag} {v:g}: must be a positive number of seconds")
         name = safe_name(a.name) if a.name is not None else Path(a.scenario).stem
+        security = None
         if a.scheduler:
             check_address(a.scheduler)
-        est = cost.estimate_sweep(spec.scenario, spec.n_runs, 2 if a.scheduler else a.workers,
-                                  spec.chunk, spec.backend)
+            security = tls_security(a.scheduler, a.tls_ca_file, a.tls_cert, a.tls_key)
+            warning = plain_tcp_warning(a.scheduler)
+            if warning:
+                print(f"warning: {warning}", file=sys.stderr)
+        # Estimated before the axes are validated (a long axis is validated on a sample, but
+        # the estimate is what tells a user a sweep is too big: it comes first).
+        n_runs = (len(ctrls) if ctrls else 1) * math.prod(len(v) for _, v in vary)
+        integ = dict(sc.get("integrator") or {}) if isinstance(sc.get("integrator"), dict) \
+            else {}
+        integ.update({k: v for k, v in (("duration", a.duration),
+                                        ("control_rate", a.control_rate)) if v is not None})
+        est = cost.estimate_sweep({**sc, "integrator": integ}, n_runs,
+                                  2 if a.scheduler else a.workers, a.chunk, a.backend)
         if est is not None:
             refusal = est.refusal("--force")
             if refusal and not a.force:
-                raise ScenarioError(f"sweep {name}: {refusal}")
+                flagged = refusal.replace("integrator.duration", "--duration").replace(
+                    "integrator.control_rate", "--control-rate")
+                raise ScenarioError(f"sweep {name}: {flagged}")
             if not a.quiet:
-                print(f"sweep {name}: {est.line()}", file=sys.stderr)
+                print(f"sweep {name}: {est.line()}", file=sys.stderr, flush=True)
+        spec = SweepSpec(sc, vary, ctrls, a.chunk, a.duration, a.control_rate, a.backend)
     except ScenarioError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     try:
         summary = run_sweep(spec, Path(a.out), name, a.scheduler, progress=not a.quiet,
+                            security=security,
                             workers=a.workers, processes=not a.threads,
                             figures=not a.no_figures, connect_timeout=a.connect_timeout,
                             worker_timeout=a.worker_timeout, stall_timeout=a.stall_timeout)

@@ -2,6 +2,10 @@
 
 * :func:`check_address` -- ``--scheduler`` must be ``SCHEME://HOST:PORT`` with a known scheme
   and a port in 1..65535 (one line otherwise);
+* :func:`tls_security` -- ``tls://`` with certificates: ``--tls-ca-file``, ``--tls-cert``,
+  ``--tls-key`` (checked to be readable files), else Dask's own ``distributed.comm.tls``
+  configuration; :func:`plain_tcp_warning` -- a one-line warning for ``tcp://`` to a host that
+  is not this machine (whoever reaches such a scheduler runs code on its workers);
 * :func:`connect` -- a TCP address is first probed: a Dask scheduler sends its handshake as
   soon as a connection is accepted, so a server that says nothing (or something else)
   within the timeout is reported as "not a Dask scheduler"; the client itself is created
@@ -13,6 +17,8 @@
 
 from __future__ import annotations
 
+import ipaddress
+import os
 import socket
 import threading
 import time
@@ -21,7 +27,8 @@ from urllib.parse import urlsplit
 
 from runtime.config import ScenarioError
 
-__all__ = ["SCHEMES", "ClusterError", "Watchdog", "check_address", "connect"]
+__all__ = ["SCHEMES", "ClusterError", "Watchdog", "check_address", "connect", "is_loopback",
+           "plain_tcp_warning", "tls_security"]
 
 SCHEMES = ("tcp", "tls", "ws", "wss", "ucx", "inproc")
 
@@ -51,6 +58,56 @@ def check_address(address: str) -> tuple[str, str, int | None]:
     return parts.scheme, parts.hostname, port
 
 
+def is_loopback(host: str) -> bool:
+    """True for this machine's own addresses by name or number (localhost, 127.0.0.0/8,
+    ::1); no name is resolved (nothing is sent anywhere)."""
+    host = host.strip("[]").lower()
+    if host in ("localhost", "localhost.localdomain", "ip6-localhost"):
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
+def plain_tcp_warning(address: str) -> str | None:
+    """The warning for an unencrypted scheduler address off this machine (None otherwise)."""
+    scheme, host, _port = check_address(address)
+    if scheme != "tcp" or is_loopback(host):
+        return None
+    return (f"--scheduler {address}: plain tcp:// to another host is unencrypted and "
+            "unauthenticated (whoever reaches the scheduler runs code on its workers); use "
+            "tls:// with --tls-ca-file, --tls-cert and --tls-key (docs/sweeps.md, 'Remote "
+            "clusters over TLS')")
+
+
+def tls_security(address: str, ca_file: str | None, cert: str | None,
+                 key: str | None) -> Any:
+    """A ``distributed.Security`` for ``--tls-*`` (None: Dask's own configuration applies).
+
+    Raises a one-line ScenarioError for a flag given with a non-tls:// address, an unreadable
+    file, or a certificate without a CA (or the reverse)."""
+    given = {f: v for f, v in (("--tls-ca-file", ca_file), ("--tls-cert", cert),
+                               ("--tls-key", key)) if v is not None}
+    if not given:
+        return None
+    scheme = check_address(address)[0]
+    if scheme not in ("tls", "wss"):
+        raise ScenarioError(f"{', '.join(given)}: only with a tls:// scheduler address (not "
+                            f"{scheme}://)")
+    for flag, path in given.items():
+        if not os.path.isfile(path) or not os.access(path, os.R_OK):
+            raise ScenarioError(f"{flag} {path}: no such readable file (a PEM certificate or "
+                                "key)")
+    if ca_file is None or cert is None:
+        raise ScenarioError("--tls-ca-file and --tls-cert go together (the CA that signed the "
+                            "scheduler's certificate, and this client's certificate)")
+    from distributed.security import Security
+
+    return Security(tls_ca_file=ca_file, tls_client_cert=cert, tls_client_key=key,
+                    require_encryption=True)
+
+
 def _probe_tcp(host: str, port: int, timeout: float, flag: str) -> None:
     """A Dask scheduler's handshake (msgpack with 'compression' and 'python') must arrive."""
     deadline = time.monotonic() + timeout
@@ -77,9 +134,9 @@ def _probe_tcp(host: str, port: int, timeout: float, flag: str) -> None:
                         f"{timeout:g} s)")
 
 
-def connect(address: str, timeout: float = 10.0) -> Any:
+def connect(address: str, timeout: float = 10.0, security: Any = None) -> Any:
     """A ``dask.distributed.Client`` of ``address`` within ``timeout`` seconds, or a
-    one-line ScenarioError."""
+    one-line ScenarioError (``security``: :func:`tls_security`, None for Dask's config)."""
     from dask.distributed import Client
 
     scheme, host, port = check_address(address)
@@ -90,7 +147,8 @@ def connect(address: str, timeout: float = 10.0) -> Any:
 
     def make() -> None:
         try:
-            box["client"] = Client(address, timeout=timeout)
+            kw = {} if security is None else {"security": security}
+            box["client"] = Client(address, timeout=timeout, **kw)
         except Exception as exc:  # noqa: BLE001 - reported as one line below
             box["error"] = exc
 
@@ -101,6 +159,13 @@ def connect(address: str, timeout: float = 10.0) -> Any:
         return box["client"]
     why = box.get("error")
     detail = " ".join(str(why).split())[:200] if why is not None else "no answer"
+    if scheme == "tls":
+        hint = ("; a TLS scheduler needs this client's certificates: --tls-ca-file, "
+                "--tls-cert, --tls-key (or Dask's distributed.comm.tls config)"
+                if security is None else "; check that --tls-* are the certificates the "
+                "scheduler trusts")
+        raise ScenarioError(f"{flag}: TLS connection refused or failed within {timeout:g} s "
+                            f"({detail[:120]}){hint}")
     raise ScenarioError(f"{flag}: cannot connect to a Dask scheduler there within "
                         f"{timeout:g} s ({detail})")
 

@@ -18,10 +18,15 @@ At the end: ``results.parquet``, ``summary.json`` and the figures (runtime/sweep
 
 from __future__ import annotations
 
+import contextlib
 import json
+import logging
 import os
+import signal
 import sys
+import threading
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -61,11 +66,47 @@ def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
     return chunk_columns(index, runs, vals, res.members, [n for n, _ in vary], used)
 
 
+@contextlib.contextmanager
+def quiet_dask() -> Iterator[None]:
+    """Dask's loggers at CRITICAL for the duration (its shutdown chatter is not ours to show)."""
+    names = ("distributed", "distributed.nanny", "distributed.worker", "distributed.scheduler",
+             "distributed.core", "distributed.client", "tornado", "asyncio")
+    levels = {n: logging.getLogger(n).level for n in names}
+    for n in names:
+        logging.getLogger(n).setLevel(logging.CRITICAL)
+    try:
+        yield
+    finally:
+        for n, lv in levels.items():
+            logging.getLogger(n).setLevel(lv)
+
+
+def local_cluster(workers: int, processes: bool) -> tuple[Any, Any]:
+    """A quiet LocalCluster and its client: no dashboard (so no "port 8787 in use" warning),
+    Dask's logs at CRITICAL, and worker processes started with Ctrl-C ignored (they inherit
+    SIG_IGN), so a Ctrl-C reaches only this process, which stops the sweep and closes them:
+    no CancelledError or nanny traceback."""
+    from dask.distributed import Client, LocalCluster
+
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main and processes else None
+    try:
+        with quiet_dask():
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
+                                   processes=processes, dashboard_address=None,
+                                   silence_logs=logging.CRITICAL)
+            client = Client(cluster)
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
+    return cluster, client
+
+
 def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None = None,
               progress: bool = True, workers: int = 2, processes: bool = True,
               retries: int = 3, figures: bool = True, connect_timeout: float = 10.0,
               worker_timeout: float = 30.0, stall_timeout: float | None = None,
-              poll: float = 1.0) -> dict[str, Any]:
+              poll: float = 1.0, security: Any = None) -> dict[str, Any]:
     """Run (or resume) a sweep and write its table, summary and maps.
 
     Chunks already on disk are verified (runtime/sweep/store.py) and kept; any that fails
@@ -93,7 +134,7 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
     dict
         The summary (also ``summary.json``); ``summary["table"]`` is the Parquet file.
     """
-    from dask.distributed import Client, LocalCluster, wait
+    from dask.distributed import wait
 
     root = Path(out_dir) / "sweep" / safe_name(name)
     check_root(root)  # created once the cluster is up: nothing written on a bad address
@@ -143,11 +184,9 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
             break
         cluster = None
         if scheduler:
-            client = connect(scheduler, connect_timeout)
+            client = connect(scheduler, connect_timeout, security)
         else:
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
-                                   processes=processes, dashboard_address=None)
-            client = Client(cluster)
+            cluster, client = local_cluster(workers, processes)
         try:
             prepare_root(root)
             clean_temporaries(chunks_dir)
@@ -180,9 +219,10 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
                 if pending:
                     dog.check()
         finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+            with quiet_dask():  # closing on Ctrl-C: no CancelledError or nanny traceback
+                client.close()
+                if cluster is not None:
+                    cluster.close()
         todo = bad_chunks(notice=True)
     show(final=True)
     if todo:

@@ -28,7 +28,8 @@ import numpy as np
 from runtime.config import ScenarioError
 from runtime.sweep.tables import SCHEMA_VERSION
 
-__all__ = ["CONTROLLERS", "SweepSpec", "apply_values", "parse_vary"]
+__all__ = ["CONTROLLERS", "SweepSpec", "apply_values", "check_overrides", "checked_values",
+           "parse_vary"]
 
 #: Controller option presets of the controller axis: (temporary_path, modified_output).
 CONTROLLERS = {
@@ -47,6 +48,34 @@ _ALIASES = {
 }
 
 
+#: An axis longer than this is validated at its ends, extremes and this many evenly spaced
+#: values (each value costs a scenario build, ~1.6 ms: a 10^6-value axis would take minutes).
+SAMPLED = 64
+
+
+def checked_values(vals: list[Any]) -> list[Any]:
+    """The values of an axis that are validated before the sweep: all of a short axis; of a
+    long one its first, last, smallest and largest values and :data:`SAMPLED` between (a
+    value between two valid ones of a numeric axis is valid: every bound is an interval)."""
+    if len(vals) <= SAMPLED:
+        return list(vals)
+    idx = {0, len(vals) - 1, *np.linspace(0, len(vals) - 1, SAMPLED).astype(int).tolist()}
+    if all(isinstance(v, float) for v in vals):
+        idx |= {int(np.argmin(vals)), int(np.argmax(vals))}
+    return [vals[i] for i in sorted(idx)]
+
+
+def check_overrides(duration: float | None, control_rate: float | None) -> None:
+    """``--duration`` and ``--control-rate``: positive, finite, at most the scenario cap; a
+    one-line ScenarioError naming the flag."""
+    from runtime.config import MAX_MAGNITUDE
+
+    for flag, v in (("--duration", duration), ("--control-rate", control_rate)):
+        if v is not None and not (math.isfinite(v) and 0 < v <= MAX_MAGNITUDE):
+            raise ScenarioError(f"{flag} {v:g}: must be a positive finite number of at most "
+                                f"{MAX_MAGNITUDE:g}")
+
+
 def parse_vary(text: str) -> tuple[str, list[float]]:
     """``NAME=START:STOP:COUNT`` (linspace) or ``NAME=v1,v2,...`` -> (name, values)."""
     if "=" not in text:
@@ -61,6 +90,9 @@ def parse_vary(text: str) -> tuple[str, list[float]]:
             a, b, n = float(parts[0]), float(parts[1]), int(parts[2])
             if n < 1:
                 raise ValueError
+            if n == 1 and a != b:
+                raise ScenarioError(f"--vary {text!r}: COUNT 1 gives START alone (STOP would "
+                                    f"be dropped); give COUNT >= 2, or {name}={parts[0]}")
             vals = [float(v) for v in np.linspace(a, b, n)]
         else:
             vals = [float(v) for v in rhs.split(",") if v.strip()]
@@ -104,9 +136,7 @@ class SweepSpec:
             raise ScenarioError("--vary: an axis is given twice")
         if chunk < 1:
             raise ScenarioError(f"--chunk {chunk}: must be at least 1")
-        for flag, v in (("--duration", duration), ("--control-rate", control_rate)):
-            if v is not None and not (math.isfinite(v) and v > 0):
-                raise ScenarioError(f"{flag} {v:g}: must be a positive finite number")
+        check_overrides(duration, control_rate)
         sc = copy.deepcopy(scenario)
         sc.pop("expect", None)
         integ = sc.setdefault("integrator", {})
@@ -127,7 +157,7 @@ class SweepSpec:
         build(self.scenario, backend)
         first = {n: v[0] for n, v in self.axes()}
         for n, vals in self.axes():
-            for v in vals:
+            for v in checked_values(vals):
                 try:
                     build(apply_values(self.scenario, {**first, n: v}), backend)
                 except ScenarioError as e:

@@ -71,4 +71,6 @@ def summarise_table(table: Any, spec: SweepSpec) -> dict[str, Any]:
                   "median_convergence_time": float(np.median(ct)) if ct else None}
     return {"runs": table.num_rows, "chunks": spec.n_chunks,
             "axes": {n: v for n, v in spec.axes()}, "controllers": per,
-            "duration": spec.scenario["integrator"]["duration"]}
+            "duration": spec.scenario["integrator"]["duration"],
+            "backend": sorted(set(d["backend"])),  # the kernels the chunks actually ran on
+            "backend_requested": spec.backend}
