@@ -81,8 +81,9 @@ def main(argv: list[str] | None = None) -> int:
                     help="end the sweep when the cluster has had no worker this long "
                          "(default 30)")
     ap.add_argument("--stall-timeout", type=float, default=None, metavar="S",
-                    help="end the sweep when no chunk finished this long (default 60 s + "
-                         "10x the estimated chunk time)")
+                    help="end the sweep when no chunk finished this long (default: 60 s + "
+                         "10x the estimated chunk time, raised to 10x the measured mean chunk "
+                         "time as chunks finish)")
     a = ap.parse_args(argv)
     try:
         sc = load_scenario(a.scenario)
@@ -144,7 +145,7 @@ def main(argv: list[str] | None = None) -> int:
               "same command to compute the rest", file=sys.stderr)
         return 130
     except ScenarioError as e:
-        print(f"error: {e}", file=sys.stderr)
+        print(f"{'' if a.quiet else chr(10)}error: {e}", file=sys.stderr)  # after the progress
         return 2
     print(f"sweep {name}: {summary['runs']} runs in {summary['chunks']} chunks -> "
           f"{summary['table']}")

@@ -180,18 +180,38 @@ class Watchdog:
         Seconds with no worker before giving up.
     stall_timeout : float
         Seconds with workers but no finished chunk before giving up.
+    adaptive : bool
+        Scale the stall timeout with the measured chunk time (:attr:`timeout`): the default
+        of a sweep, so that machine load does not end it; an explicit ``--stall-timeout``
+        is kept as given.
     """
 
-    def __init__(self, client: Any, worker_timeout: float, stall_timeout: float):
+    #: With ``adaptive``, the stall timeout is at least this many times the measured mean
+    #: time per finished chunk (so a loaded machine, slow but progressing, is not a stall).
+    SCALE = 10.0
+
+    def __init__(self, client: Any, worker_timeout: float, stall_timeout: float,
+                 adaptive: bool = False):
         self.client = client
         self.worker_timeout = worker_timeout
         self.stall_timeout = stall_timeout
-        self._last = time.monotonic()
+        self.adaptive = adaptive
+        self._start = self._last = time.monotonic()
+        self._done = 0
         self._no_worker: float | None = None
 
     def progressed(self) -> None:
         """A chunk finished."""
         self._last = time.monotonic()
+        self._done += 1
+
+    @property
+    def timeout(self) -> float:
+        """The stall timeout now: the given one, or (adaptive) at least :data:`SCALE` times
+        the mean time per chunk measured so far."""
+        if not self.adaptive or not self._done:
+            return self.stall_timeout
+        return max(self.stall_timeout, self.SCALE * (self._last - self._start) / self._done)
 
     def check(self) -> None:
         """Raise :class:`ClusterError` if the cluster lost its workers or stalled."""
@@ -206,6 +226,5 @@ class Watchdog:
             self._no_worker = now
         elif now - self._no_worker > self.worker_timeout:
             raise ClusterError(f"no Dask worker for {self.worker_timeout:g} s (all lost?)")
-        if now - self._last > self.stall_timeout:
-            raise ClusterError(f"no chunk finished in {self.stall_timeout:g} s "
-                               "(--stall-timeout)")
+        if now - self._last > self.timeout:
+            raise ClusterError(f"no chunk finished in {self.timeout:.0f} s (--stall-timeout)")

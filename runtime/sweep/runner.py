@@ -22,9 +22,7 @@ import contextlib
 import json
 import logging
 import os
-import signal
 import sys
-import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -82,23 +80,22 @@ def quiet_dask() -> Iterator[None]:
 
 
 def local_cluster(workers: int, processes: bool) -> tuple[Any, Any]:
-    """A quiet LocalCluster and its client: no dashboard (so no "port 8787 in use" warning),
-    Dask's logs at CRITICAL, and worker processes started with Ctrl-C ignored (they inherit
-    SIG_IGN), so a Ctrl-C reaches only this process, which stops the sweep and closes them:
-    no CancelledError or nanny traceback."""
+    """A quiet LocalCluster and its client: no dashboard and its HTTP port a free one (no
+    "port 8787 in use" warning), Dask's logs at CRITICAL, and worker processes that ignore
+    SIGINT (runtime/sweep/quiet_worker.py), so a Ctrl-C stops only this process, which ends
+    the sweep and closes them: no CancelledError or nanny traceback."""
     from dask.distributed import Client, LocalCluster
 
-    main = threading.current_thread() is threading.main_thread()
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main and processes else None
-    try:
-        with quiet_dask():
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
-                                   processes=processes, dashboard_address=None,
-                                   silence_logs=logging.CRITICAL)
-            client = Client(cluster)
-    finally:
-        if previous is not None:
-            signal.signal(signal.SIGINT, previous)
+    with quiet_dask():
+        # dashboard off, and the scheduler's HTTP endpoints (health, metrics) on a free
+        # local port instead of 8787 (taken by another cluster: a 4-line warning)
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=processes,
+                               dashboard_address=None,
+                               scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+                               silence_logs=logging.CRITICAL,
+                               **({"preload": ["runtime.sweep.quiet_worker"]} if processes
+                                  else {}))
+        client = Client(cluster)
     return cluster, client
 
 
@@ -174,6 +171,7 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
                 sys.stderr.write("\n")
             sys.stderr.flush()
 
+    adaptive = stall_timeout is None
     if stall_timeout is None:
         est = cost.estimate_sweep(spec.scenario, min(spec.chunk, spec.n_runs), 1, spec.chunk,
                                   spec.backend)
@@ -193,7 +191,7 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
             pending = {client.submit(run_chunk, spec.scenario, spec.vary, spec.controllers,
                                      spec.chunk, i, spec.backend, key=f"sweep-{dg}-chunk-{i}",
                                      retries=retries, pure=False): i for i in todo}
-            dog = Watchdog(client, worker_timeout, stall_timeout)
+            dog = Watchdog(client, worker_timeout, stall_timeout, adaptive)
             while pending:
                 try:
                     # as_current: another Client opened in this process (a user's, a test's)

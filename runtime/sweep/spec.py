@@ -90,9 +90,6 @@ def parse_vary(text: str) -> tuple[str, list[float]]:
             a, b, n = float(parts[0]), float(parts[1]), int(parts[2])
             if n < 1:
                 raise ValueError
-            if n == 1 and a != b:
-                raise ScenarioError(f"--vary {text!r}: COUNT 1 gives START alone (STOP would "
-                                    f"be dropped); give COUNT >= 2, or {name}={parts[0]}")
             vals = [float(v) for v in np.linspace(a, b, n)]
         else:
             vals = [float(v) for v in rhs.split(",") if v.strip()]
@@ -101,6 +98,9 @@ def parse_vary(text: str) -> tuple[str, list[float]]:
     except ValueError:
         raise ScenarioError(f"--vary {text!r}: expected NAME=START:STOP:COUNT with COUNT >= 1 "
                             "or NAME=v1,v2,...") from None
+    if ":" in rhs and len(vals) == 1 and float(rhs.split(":")[1]) != vals[0]:
+        raise ScenarioError(f"--vary {text!r}: COUNT 1 gives START alone (STOP would be "
+                            f"dropped); give COUNT >= 2, or {name}={rhs.split(':')[0]}")
     return name, vals
 
 
