@@ -46,6 +46,7 @@ CONTROL = ["tests/scenarios/test_initial_state.py", "tests/scenarios/test_singul
            "tests/scenarios/test_paper000.py"]
 SWEEP = ["tests/sweep"]
 MM = ["tests/manipulators/test_mm_wheel_rates.py", "tests/manipulators"]
+WEAK = ["tests/robustness/test_mutant_weaknesses.py"]  # issue 22's audit: what had survived
 C = ["tests/ckernels/test_c_vs_numpy.py"]
 
 
@@ -182,6 +183,17 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("crack_wheel_rate_x1.01", "runtime/crack_sealing/planner.py",
       "omega = np.asarray(rate, float)", "omega = 1.01 * np.asarray(rate, float)", MM,
       note="issue 14: planner's wheel rate omega off by 1 %"),
+    # ---- issue 22's audit: the four survivors, each now met by tests/robustness
+    M("record_every_floor", "runtime/estimate.py", "int(math.ceil(estimate.memory / budget))",
+      "int(math.floor(estimate.memory / budget))", WEAK, note="issue 22: floor, not ceiling"),
+    M("pose_map_length_gt", "derive/mechanics/checks.py", "if got != n:", "if got > n:", WEAK,
+      note="issue 22: only a too-long pose map was refused"),
+    M("ddmm_forward_speed_x1.01", DDMM_PY, "(1/2)*r*(theta_l_dot + theta_r_dot)",
+      "(1.01/2)*r*(theta_l_dot + theta_r_dot)", WEAK, within="observables",
+      note="issue 22: a declared observable of a model other than wmr"),
+    M("content_hash_8_digits", "runtime/integrity.py",
+      "hexdigest() != m.group(1).decode():", "hexdigest()[:8] != m.group(1).decode()[:8]:",
+      WEAK, note="issue 22: a changed tail of a content hash"),
     M("mm_control_kv", "runtime/crack_sealing/control.py",
       "accel = xd_ddot + self.kv * (xd_dot - x_dot)", "accel = xd_ddot + 1.01 * self.kv * "
       "(xd_dot - x_dot)", MM),

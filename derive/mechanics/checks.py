@@ -18,6 +18,10 @@ from sympy.core.function import AppliedUndef
 from derive.errors import ModelError
 from derive.spec import BUNDLE_PARTS, POSE, Model, Point, rate
 
+#: The largest parameter default (the runtime refuses larger scenario values: SI units).
+MAX_DEFAULT = 1e12
+#: Inertial defaults below this are zero (M'^-1 would overflow a double).
+TINY = 1e-300
 IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 C_KEYWORDS = frozenset(
     "auto break case char const continue default do double else enum extern float for goto "
@@ -129,6 +133,14 @@ def _check_defaults(model: Model) -> None:
             raise ModelError(model.name, f"parameter {prm.name}",
                              f"default {prm.default!r} is not a finite number; give its "
                              "nominal value in SI units")
+        if 0 < abs(prm.default) < TINY:
+            raise ModelError(model.name, f"parameter {prm.name}",
+                             f"default {prm.default:g} is below {TINY:g} in magnitude (a "
+                             "denormal: its inverse overflows); give 0 or its nominal value")
+        if abs(prm.default) > MAX_DEFAULT:  # what a scenario may set (runtime/config.py)
+            raise ModelError(model.name, f"parameter {prm.name}",
+                             f"default {prm.default:g} is larger than {MAX_DEFAULT:g} in "
+                             "magnitude; give its nominal value in SI units")
         ok = {"positive": prm.default > 0, "nonnegative": prm.default >= 0}.get(prm.bound, True)
         if not ok:
             raise ModelError(model.name, f"parameter {prm.name}",
@@ -138,8 +150,10 @@ def _check_defaults(model: Model) -> None:
 
 def check_mass_at_defaults(model: Model, M_red: sp.Matrix) -> None:
     """M' = S^T M S must be invertible at the default parameters (the runtime solves
-    M' eta' = ... with it): checked at a few coordinate points; singular at all of them is a
-    ModelError naming the mass and inertia parameters whose defaults are zero."""
+    M' eta' = ... with it): checked at a few coordinate points (numerical rank relative to its
+    largest entry, 1e-12; an M' below :data:`TINY` throughout counts as zero); singular at
+    all of them is a ModelError naming the mass and inertia parameters whose defaults are
+    zero or negligible (below 1e-12 of the largest, or below TINY)."""
     import numpy as np
 
     defaults = {prm.symbol: sp.Float(prm.default, 30) for prm in model.params}
@@ -148,18 +162,21 @@ def check_mass_at_defaults(model: Model, M_red: sp.Matrix) -> None:
     for pt in probe_points(model, 3):
         pt = {s: v for s, v in pt.items() if s not in defaults and s not in free_eta}
         arr = np.array(M.xreplace({**pt, **defaults}).evalf(30).tolist(), dtype=float)
-        scale = max(np.abs(arr).max(), 1e-300) if arr.size else 1.0
-        if arr.size and np.isfinite(arr).all() and np.linalg.matrix_rank(
+        scale = np.abs(arr).max() if arr.size else 0.0
+        if np.isfinite(arr).all() and scale >= TINY and np.linalg.matrix_rank(
                 arr / scale, tol=1e-12) == arr.shape[0]:
             return
-    zero = [prm.name for prm in model.params if prm.default == 0
-            and any(prm.symbol in sp.sympify(e).free_symbols for b in model.bodies
-                    for e in (b.mass, *(i for i, _ in b.rotations)))]
-    which = (f"parameter {', '.join(zero)}" if zero else "parameters")
+    inertial = [prm for prm in model.params
+                if any(prm.symbol in sp.sympify(e).free_symbols for b in model.bodies
+                       for e in (b.mass, *(i for i, _ in b.rotations)))]
+    big = max((abs(prm.default) for prm in inertial), default=0.0)
+    zero = [prm for prm in inertial if abs(prm.default) <= max(1e-12 * big, TINY)]
+    which = (f"parameter {', '.join(prm.name for prm in zero)}" if zero else "parameters")
+    said = ", ".join(f"{prm.name} = {prm.default:g}" for prm in zero)
     raise ModelError(model.name, which, "the reduced mass matrix M' is singular at the default "
-                     "values" + (f" ({', '.join(f'{n} = 0' for n in zero)})" if zero else "")
-                     + ": forward dynamics would divide by zero; give every body a positive "
-                     "mass and every rotation a positive inertia")
+                     "values" + (f" ({said})" if zero else "") + ": forward dynamics would "
+                     "divide by zero; give every body a positive mass and every rotation a "
+                     "positive inertia")
 
 
 def _check_free_symbols(model: Model) -> None:
