@@ -125,8 +125,9 @@ def is_generated_root(folder: Path) -> bool:
     ``__init__.py``, model packages (a ``manifest.json`` with an ``inputs_hash``), caches and
     its own temporary folders."""
     for p in Path(folder).iterdir():
-        if p.name == "__pycache__" or re.match(r"^\.[A-Za-z_]\w*\.tmp-\d+-", p.name):
-            continue
+        if p.name == "__pycache__" or re.match(r"^\.[A-Za-z_]\w*(\.tmp-\d+-|-\w{8}$)",
+                                                 p.name):
+            continue  # our temporary folders (and those of versions before issue 22)
         if p.name == "__init__.py" and p.is_file():
             if not p.read_bytes().startswith(b"# GENERATED FILE - DO NOT EDIT."):
                 return False

@@ -23,8 +23,9 @@ from derive.spec import Model
 from runtime import integrity
 
 ROOT = Path(__file__).resolve().parents[1]
-#: Stored derivations, one pickle per model and derivation hash (git-ignored).
-CACHE = ROOT / ".cache" / "derive"
+#: Stored derivations, one pickle per model and derivation hash (git-ignored); the
+#: environment variable NHGEN_DERIVE_CACHE names another folder.
+CACHE = Path(os.environ.get("NHGEN_DERIVE_CACHE") or ROOT / ".cache" / "derive")
 
 
 @dataclass(frozen=True)

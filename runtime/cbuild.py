@@ -155,10 +155,12 @@ def build(model_dir: Path, force: bool = False, target: Path | None = None,
     name = model_dir.name
     dest = Path(target) if target is not None else artefact(model_dir)
     if not (model_dir / "kernels.c").is_file():
-        return None, f"{model_dir}/kernels.c not found (run `make derive`)"
+        return None, (f"{model_dir}/kernels.c not found (run "
+                      f"{integrity.rederive_command(model_dir)})")
     edited = integrity.problems(model_dir, ("kernels.c", "kernels.h"))
     if edited:
-        return None, f"C build refused: {edited[0]}; run `make derive` to regenerate it"
+        return None, (f"C build refused: {edited[0]}; run "
+                      f"{integrity.rederive_command(model_dir)} to regenerate it")
     digest = source_hash(model_dir)
     if not force and target is None and built_hash(model_dir) == digest:
         return dest, "up to date"

@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3dc6f26be957b45d081641516c6ded0e4bd2cd18b1289d7029e3a6a3383a7c2a
+// inputs:   sha256:48c6ec7afa536b647ae0de500176df4ade2a65d610743c28b4c50175e4b6ee3e
 // content:  sha256:18f2b1cbe81ec84b9c947a968a339177b93b49aa135952caab8a13f16cca80d0
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

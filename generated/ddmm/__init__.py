@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:209cf30e2bbe2608af493ca1a61e3db045d23b873c57cd7fab5cfdf19c6aa3ed
-# content:  sha256:a619c7b788f01897eac403f8fad8caabc6f8325b98f4bd506a531478f3994918
+# inputs:   sha256:7c93d8964f080daa3cc080d47fbcbbb230d39aed1ccad4cc365412995bb2ed17
+# content:  sha256:b889536896f4cb2446ae3db9089cf2bd222f7f84f1940fd061306a9f97a374dc
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "1dcde8a10c4334b044186f92cb4ed4498c0b013a64cd78f77a963e2a77506681"
+MANIFEST_SHA256 = "2f5e97f152f4869191d8dcf2d9451a9a83e23e43edf9452e212a2c9493652104"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:209cf30e2bbe2608af493ca1a61e3db045d23b873c57cd7fab5cfdf19c6aa3ed
+# inputs:   sha256:7c93d8964f080daa3cc080d47fbcbbb230d39aed1ccad4cc365412995bb2ed17
 # content:  sha256:c6c173e9d21aa1f6e8e40a5a11d7d249cb7edf99513a0bd6983736fe7c1fb8ed
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

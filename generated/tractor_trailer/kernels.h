@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:060ae43f8cf1fb1a5a8f4d6c48850501fb1b55e5ebfca113ff1b0877dbae6455
+// inputs:   sha256:73d4f1e35286b6aeed3ec1da10b9e90438f06a3243be9548f7ed4d93e299dbac
 // content:  sha256:ac161a7ff60804e53232cb3fb2b3fc3e97fc67f509e346500b76aaaa0104611b
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

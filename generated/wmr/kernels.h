@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1784be9b5d31ebfad27502c23c3cfdb665a15427c16575280dcce1cd1ae2479f
+// inputs:   sha256:cd97c143e3254f056a851c36d498d3cdf2a9cb6446c8e5ce43613c01b29a626f
 // content:  sha256:3c7b13bcae99e1c0078c09e33562f992c2d6a322094d33469fc33a48e6cfd7b6
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

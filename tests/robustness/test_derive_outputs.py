@@ -333,3 +333,27 @@ def test_stored_finds_an_external_model_by_folder(tmp_path, earlier):
     assert dv.model.name == "cart" and dv.M_red.shape == (2, 2)
     m, J = (p.symbol for p in dv.model.params)
     assert dv.M_red == __import__("sympy").diag(m, J)  # M' of a unicycle: diag(m, J)
+
+
+def test_a_cache_entry_under_another_models_name_is_not_emitted_through_the_cli(tmp_path):
+    """The trial: wmr's stored derivation copied as tractor_trailer's made ``python -m derive
+    --model tractor_trailer`` write wmr's kernels under that name, exit 0."""
+    from derive import derivation
+
+    src = sorted(derivation.CACHE.glob("wmr-*.pickle"))
+    if not src:
+        derivation.stored("wmr")
+        src = sorted(derivation.CACHE.glob("wmr-*.pickle"))
+    cache = tmp_path / "cache"
+    cache.mkdir()
+    digest = derivation.derivation_hash("tractor_trailer")
+    shutil.copy(src[0], cache / f"tractor_trailer-{digest}.pickle")
+    proc = run_cli("derive", ["--model", "tractor_trailer", "--out", str(tmp_path / "out")],
+                   tmp_path, NHGEN_DERIVE_CACHE=str(cache), CC="nhgen-test-no-such-cc")
+    assert proc.returncode == 0, proc.stderr
+    assert "holds model 'wmr', not 'tractor_trailer'; deriving tractor_trailer again" in \
+        proc.stderr
+    man = json.loads((tmp_path / "out" / "tractor_trailer" / "manifest.json").read_text())
+    assert man["model"] == "tractor_trailer"
+    assert man["coordinates"] == json.loads(
+        (ROOT / "generated" / "tractor_trailer" / "manifest.json").read_text())["coordinates"]

@@ -121,3 +121,36 @@ def test_a_stiff_blow_up_stops_with_a_one_line_event(tmp_path):
     summary = json.loads((tmp_path / "o" / "summary.json").read_text())
     assert summary["completed"] is False and summary["events"][-1]["type"] == "stiff"
     assert took < 300, took  # ~7 s of CPU; the unguarded run did not end in 60 s
+
+
+def test_the_figures_trace_every_declared_point_beyond_the_platform():
+    """A trailer's or an arm's points are drawn, not only the platform's (issue 22, item 6)."""
+    from runtime import kernels
+    from runtime.path_following.figures import drawn_points
+
+    assert drawn_points(kernels.load("wmr")) == []  # axle, look-ahead, wheels: the platform
+    assert drawn_points(kernels.load("ddmm")) == ["platform_com", "shoulder", "elbow", "tip"]
+    assert drawn_points(kernels.load("clmm")) == ["platform_com", "shoulder", "elbow", "tip",
+                                                  "front_wheel"]
+
+
+def test_a_run_draws_the_declared_points_in_its_path_figure(tmp_path, monkeypatch):
+    """path.png of a run on a model with one more declared point carries its trace."""
+    import matplotlib.axes
+
+    from runtime import sim
+    from runtime.path_following import figures
+
+    monkeypatch.setattr(figures, "drawn_points", lambda K: ["wheel_left"])
+    labels = []
+    real = matplotlib.axes.Axes.plot
+
+    def plot(self, *args, **kw):
+        labels.append(kw.get("label"))
+        return real(self, *args, **kw)
+
+    monkeypatch.setattr(matplotlib.axes.Axes, "plot", plot)
+    scen = tmp_path / "fig.toml"
+    scen.write_text(QUICK.replace("figures = false", "figures = true"))
+    assert sim.main([str(scen), "--out", str(tmp_path / "o"), "--quiet"]) == 0
+    assert "wheel_left" in labels and (tmp_path / "o" / "path.png").is_file()
