@@ -18,10 +18,13 @@ At the end: ``results.parquet``, ``summary.json`` and the figures (runtime/sweep
 
 from __future__ import annotations
 
+import contextlib
 import json
+import logging
 import os
 import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -61,11 +64,46 @@ def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
     return chunk_columns(index, runs, vals, res.members, [n for n, _ in vary], used)
 
 
+@contextlib.contextmanager
+def quiet_dask() -> Iterator[None]:
+    """Dask's loggers at CRITICAL for the duration (its shutdown chatter is not ours to show)."""
+    names = ("distributed", "distributed.nanny", "distributed.worker", "distributed.scheduler",
+             "distributed.core", "distributed.client", "tornado", "asyncio")
+    levels = {n: logging.getLogger(n).level for n in names}
+    for n in names:
+        logging.getLogger(n).setLevel(logging.CRITICAL)
+    try:
+        yield
+    finally:
+        for n, lv in levels.items():
+            logging.getLogger(n).setLevel(lv)
+
+
+def local_cluster(workers: int, processes: bool) -> tuple[Any, Any]:
+    """A quiet LocalCluster and its client: no dashboard and its HTTP port a free one (no
+    "port 8787 in use" warning), Dask's logs at CRITICAL, and worker processes that ignore
+    SIGINT (runtime/sweep/quiet_worker.py), so a Ctrl-C stops only this process, which ends
+    the sweep and closes them: no CancelledError or nanny traceback."""
+    from dask.distributed import Client, LocalCluster
+
+    with quiet_dask():
+        # dashboard off, and the scheduler's HTTP endpoints (health, metrics) on a free
+        # local port instead of 8787 (taken by another cluster: a 4-line warning)
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=processes,
+                               dashboard_address=None,
+                               scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+                               silence_logs=logging.CRITICAL,
+                               **({"preload": ["runtime.sweep.quiet_worker"]} if processes
+                                  else {}))
+        client = Client(cluster)
+    return cluster, client
+
+
 def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None = None,
               progress: bool = True, workers: int = 2, processes: bool = True,
               retries: int = 3, figures: bool = True, connect_timeout: float = 10.0,
               worker_timeout: float = 30.0, stall_timeout: float | None = None,
-              poll: float = 1.0) -> dict[str, Any]:
+              poll: float = 1.0, security: Any = None) -> dict[str, Any]:
     """Run (or resume) a sweep and write its table, summary and maps.
 
     Chunks already on disk are verified (runtime/sweep/store.py) and kept; any that fails
@@ -93,7 +131,7 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
     dict
         The summary (also ``summary.json``); ``summary["table"]`` is the Parquet file.
     """
-    from dask.distributed import Client, LocalCluster, wait
+    from dask.distributed import wait
 
     root = Path(out_dir) / "sweep" / safe_name(name)
     check_root(root)  # created once the cluster is up: nothing written on a bad address
@@ -133,6 +171,7 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
                 sys.stderr.write("\n")
             sys.stderr.flush()
 
+    adaptive = stall_timeout is None
     if stall_timeout is None:
         est = cost.estimate_sweep(spec.scenario, min(spec.chunk, spec.n_runs), 1, spec.chunk,
                                   spec.backend)
@@ -143,18 +182,16 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
             break
         cluster = None
         if scheduler:
-            client = connect(scheduler, connect_timeout)
+            client = connect(scheduler, connect_timeout, security)
         else:
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
-                                   processes=processes, dashboard_address=None)
-            client = Client(cluster)
+            cluster, client = local_cluster(workers, processes)
         try:
             prepare_root(root)
             clean_temporaries(chunks_dir)
             pending = {client.submit(run_chunk, spec.scenario, spec.vary, spec.controllers,
                                      spec.chunk, i, spec.backend, key=f"sweep-{dg}-chunk-{i}",
                                      retries=retries, pure=False): i for i in todo}
-            dog = Watchdog(client, worker_timeout, stall_timeout)
+            dog = Watchdog(client, worker_timeout, stall_timeout, adaptive)
             while pending:
                 try:
                     # as_current: another Client opened in this process (a user's, a test's)
@@ -180,9 +217,10 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
                 if pending:
                     dog.check()
         finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+            with quiet_dask():  # closing on Ctrl-C: no CancelledError or nanny traceback
+                client.close()
+                if cluster is not None:
+                    cluster.close()
         todo = bad_chunks(notice=True)
     show(final=True)
     if todo:
