@@ -265,7 +265,38 @@ def load(model: str) -> types.ModuleType:
     fd = dict(zip(py.KERNELS["forward_dynamics"]["args"], kernel_sizes["forward_dynamics"],
                   strict=True))
     _steppers(mod, model, ffi, lib, fd)
+    if hasattr(lib, f"{model}_path_following_run"):
+        _path_following(mod, model, ffi, lib)
     return mod
+
+
+def _path_following(mod: types.ModuleType, model: str, ffi: Any, lib: Any) -> None:
+    """Attach ``path_following_run`` and ``PATH_FOLLOWING_LAYOUT``: the compiled
+    path-following stepper (kernels.c, "Path-following stepper"; the runtime's driver is
+    runtime/controllers/stepper.py)."""
+    run = getattr(lib, f"{model}_path_following_run")
+    layout = getattr(lib, f"{model}_path_following_layout")
+    names = ("memory", "settings", "stops", "diag")
+    setattr(mod, "PATH_FOLLOWING_LAYOUT", {  # noqa: B010 - a module built here
+        n: tuple(ffi.string(layout(i)).decode().split(",")) for i, n in enumerate(names)})
+    fb = ffi.from_buffer
+
+    def path_following_run(x: np.ndarray, mem: np.ndarray, pc: np.ndarray, pp: np.ndarray,
+                           settings: np.ndarray, k: np.ndarray, kend: int, h: float,
+                           substeps: int, every: int, rec: np.ndarray, nrec: np.ndarray,
+                           last: np.ndarray, why: np.ndarray) -> int:
+        """Advance the rows of ``x`` (n, nx) in place from their instants ``k`` (n,) towards
+        ``kend``; ``mem`` (fields, n), ``nrec``, ``last`` and ``why`` are updated, records
+        appended to ``rec`` (n, cap, nrec_width). Every array C-contiguous of its dtype
+        (float64; k and nrec int64 ``long``; why int32). Returns the rows stopped early."""
+        n = x.shape[0]
+        return int(run(n, fb("double[]", x), fb("double[]", mem), fb("double[]", pc),
+                       fb("double[]", pp), fb("double[]", settings), fb("long[]", k),
+                       int(kend), float(h), int(substeps), int(every), fb("double[]", rec),
+                       int(rec.shape[1]), fb("long[]", nrec), fb("double[]", last),
+                       fb("int[]", why)))
+
+    setattr(mod, "path_following_run", path_following_run)  # noqa: B010
 
 
 def _steppers(mod: types.ModuleType, model: str, ffi: Any, lib: Any,

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from derive.derivation import Derivation
+from derive.emit import law
 from derive.errors import ModelError
 from derive.mechanics.outputs import FamilyAnalysis
 from derive.mechanics.planar import canon
@@ -156,6 +157,16 @@ def _observable_specs(dv: Derivation, q: Arg, eta: Arg, p: Arg) -> list[KernelSp
     pose = Arg("pose", POSE, "planar pose and speed: x, y, heading, forward speed, yaw rate")
     specs.append(KernelSpec("state_from_pose", "[q; eta] of a planar pose and speed",
                             (pose, p), {"out": sp.Matrix([*mdl.pose.q, *mdl.pose.eta])}))
+    specs.append(KernelSpec("heading_turn", "dq of a unit turn of the heading at fixed "
+                            "position and zero speed, d q(pose) / d pose_heading", (q, p),
+                            {"out": heading_turn(dv)}))
+    return specs
+
+
+def heading_turn(dv: Derivation) -> sp.Matrix:
+    """d q(pose) / d pose_heading at zero speed, in the model's heading observable (a model
+    with a pose map)."""
+    mdl = dv.model
     heading = next(ob.expr for ob in mdl.observables
                    if ob.name == "heading" and not isinstance(ob, Point))
     turn = sp.Matrix(mdl.pose.q).diff(pose_heading).subs({pose_speed: 0, pose_yaw_rate: 0})
@@ -164,10 +175,7 @@ def _observable_specs(dv: Derivation, q: Arg, eta: Arg, p: Arg) -> list[KernelSp
     if left:
         raise ModelError(mdl.name, "pose.q", f"d q / d pose_heading depends on {left}: "
                          "heading_turn needs it in the heading alone")
-    specs.append(KernelSpec("heading_turn", "dq of a unit turn of the heading at fixed "
-                            "position and zero speed, d q(pose) / d pose_heading", (q, p),
-                            {"out": turn.applyfunc(canon)}))
-    return specs
+    return turn.applyfunc(canon)
 
 
 def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
@@ -202,6 +210,8 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
     for bd in dv.model.bundles:
         if set(bd.parts) <= set(parts):
             yield _bundle(name, bd, parts, (q, eta, *c, p))
+    if law.is_path_following(dv, fa):
+        yield _law(dv, fa, q, eta, c, p)
     if fa.family.speeds:  # a velocity map over some speeds: no torque kernels
         return
     yield KernelSpec(f"{name}_linearizing_torque",
@@ -245,3 +255,19 @@ def _bundle(family: str, bd, parts: dict, args: tuple[Arg, ...]) -> KernelSpec:
     return KernelSpec(f"{family}_{bd.name}", f"{bd.meaning} ({family}; blocks "
                       f"{', '.join(bd.parts)})", args, {"out": sp.Matrix(exprs)},
                       entries=tuple(entries), layout=layout)
+
+
+def _law(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, c: tuple[Arg, ...],
+         p: Arg) -> KernelSpec:
+    """``<family>_law``: the continuous part of the path-following law (derive/emit/law.py)."""
+    g = Arg("g", law.gain_symbols(dv.model), "gains k1, k2, k3 and the desired speed y2d")
+    parts = law.law_parts(dv, fa, g.symbols, heading_turn(dv))
+    exprs, entries, layout = [], [], {}
+    for part, xs, names in parts:
+        layout[part] = (len(exprs), (len(xs),))
+        exprs += xs
+        entries += names
+    return KernelSpec(f"{fa.family.name}_law", f"path-following law ({fa.family.name}): "
+                      "outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised "
+                      "state factors, linearizing torque", (q, eta, *c, g, p),
+                      {"out": sp.Matrix(exprs)}, entries=tuple(entries), layout=layout)

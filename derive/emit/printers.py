@@ -50,6 +50,9 @@ class MathKernelPrinter(NumpyKernelPrinter):
     def _print_sign(self, expr):
         return f"_sign({self._print(expr.args[0])})"
 
+    def _print_Abs(self, expr):
+        return f"abs({self._print(expr.args[0])})"
+
 
 class CKernelPrinter(C99CodePrinter):
     """C99 code for the generated kernels.

@@ -16,7 +16,7 @@ import jinja2
 import sympy as sp
 
 from derive.derivation import ROOT, Derivation, tool_versions
-from derive.emit import latex, paper
+from derive.emit import latex, law, paper
 from derive.emit.kernels import OPS, KernelSpec, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
 from derive.spec import Point
@@ -224,7 +224,7 @@ def render_model(dv: Derivation, digest: str) -> dict[str, str]:
     context = {"model": dv.model, "manifest": man, "kernels": py, "c_kernels": c,
                "single_kernels": single,
                "manifest_json": json.dumps(man, indent=2, sort_keys=True),
-               "report": latex.report(dv, agreement)}
+               "report": latex.report(dv, agreement), "stepper": law.stepper_context(man)}
     files = {}
     for template, out in (("kernels.py.jinja", "kernels.py"), ("__init__.py.jinja", "__init__.py"),
                           ("kernels.c.jinja", "kernels.c"), ("kernels.h.jinja", "kernels.h"),

@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from runtime import layout, metrics
+from runtime.controllers import stepper
 from runtime.controllers.path_following import DIAG, PathFollowing, SingleRun
 from runtime.integrate import Progress, Result, simulate
 from runtime.output import RunOutput
@@ -28,6 +29,8 @@ def controller(setup: Setup) -> SingleRun:
 def simulate_setup(setup: Setup, progress: Any = None, keep_memory: bool = True) -> Result:
     """Run the closed loop of a :class:`Setup`."""
     ctrl = controller(setup)
+    if stepper.available(setup.K, setup.integrator):  # C: the law between decisions in C
+        return stepper.simulate(setup, ctrl.ctrl, progress=progress, keep_memory=keep_memory)
     return simulate(
         setup.plant, ctrl, setup.x0, ctrl.initial_memory(), setup.integrator,
         ivp_events=ctrl.det_event if setup.integrator.method != "rk4" else None,

@@ -41,12 +41,13 @@ def family_of(man: dict, kernel: str) -> str | None:
 
 def random_args(man: dict, kernel: str, n: int, rng: np.random.Generator) -> list[np.ndarray]:
     """Arguments of shape (n, size) for ``kernel``: coordinates and speeds in [-2, 2],
-    parameters within +-20 % of their defaults, family constants and inputs normal."""
+    parameters within +-20 % of their defaults, family constants and inputs normal, the law's
+    gains g (k1, k2, k3, y2d) in [-2, 2]."""
     spec = man["kernels"][kernel]
     fam = family_of(man, kernel)
     sizes = {"q": len(man["coordinates"]), "qd": len(man["coordinates"]),
              "eta": len(man["speeds"]), "tau": len(man["inputs"]), "u": len(man["speeds"]),
-             "pose": 5}
+             "pose": 5, "g": 4}
     defaults = np.array([p["default"] for p in man["params"]], dtype=float)
     out = []
     for a in spec["args"]:

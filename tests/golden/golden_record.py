@@ -4,8 +4,8 @@ and the outcomes of ``scenarios/paper000/sweep_basin.toml``.
 Recorded once from commit 04167d0 (the controller as one NumPy array law, before the law was
 generated) with::
 
-    .venv/bin/python tests/golden/record.py            # the scenarios (~1 min)
-    .venv/bin/python tests/golden/record.py --sweep    # also the 23,064-run sweep (~1 min)
+    .venv/bin/python tests/golden/golden_record.py            # the scenarios (~1 min)
+    .venv/bin/python tests/golden/golden_record.py --sweep    # also the 23,064-run sweep (~1 min)
 
 What is kept, compact enough to commit (``tests/golden/paper000/``):
 
