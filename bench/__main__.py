@@ -38,6 +38,8 @@ from typing import Any
 
 import numpy as np
 
+from bench import closed_loop
+
 ROOT = Path(__file__).resolve().parent.parent
 SEED = 12345
 
@@ -504,6 +506,27 @@ def targets(res: dict[str, Any]) -> list[dict[str, Any]]:
     return out
 
 
+def _closed_loop_only(out: Path) -> int:
+    """``python -m bench --closed-loop``: issue 20's Speed rows with the sweep, nothing else."""
+    from bench.sweep import sweep_throughput
+
+    cl = closed_loop.measure()
+    print("sweep throughput (10,000 runs, 20 s at 1 kHz, fig9 grid) ...", flush=True)
+    with tempfile.TemporaryDirectory(prefix="nhgen-bench-") as tmpdir:
+        sw = sweep_throughput(out_dir=Path(tmpdir) / "sweep")
+    rows = closed_loop.targets(cl, sw)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "closed_loop.json").write_text(json.dumps({"closed_loop": cl, "sweep": sw,
+                                                      "targets": rows}, indent=2, default=str))
+    lines = [f"load ratio (1-min load average / cores) {cl['load_ratio']:.2f}", "",
+             "| target | measured | met |", "|---|---|---|"]
+    lines += [f"| {r['target']} | {r['measured']} | "
+              f"{'yes' if r['met'] else 'no' if r['met'] is not None else '-'} |" for r in rows]
+    (out / "closed_loop.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -512,10 +535,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "bench")
     ap.add_argument("--quick", action="store_true",
                     help="skip the cold derivation subprocess and the scenario runs")
+    ap.add_argument("--closed-loop", action="store_true",
+                    help="only the closed-loop rows (issue 20's Speed table) and the estimates")
     ap.add_argument("--lambdify-all", action="store_true",
                     help="run every path-following scenario on lambdify kernels (not only fig5)")
     args = ap.parse_args(argv)
     os.environ.setdefault("MPLBACKEND", "Agg")
+    if args.closed_loop:
+        return _closed_loop_only(args.out)
     from derive.derivation import derive
     from derive.models import NAMES, load
 
@@ -553,7 +580,10 @@ def main(argv: list[str] | None = None) -> int:
             from bench.sweep import sweep_throughput
 
             res["sweep"] = sweep_throughput(out_dir=tmp / "sweep")
+            res["closed_loop"] = closed_loop.measure()
     res["targets"] = targets(res)
+    if "closed_loop" in res:
+        res["targets"] += closed_loop.targets(res["closed_loop"], res.get("sweep"))
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "bench.json").write_text(json.dumps(res, indent=2, sort_keys=True, default=str))
     md = markdown(res)

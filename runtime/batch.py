@@ -36,14 +36,21 @@ from typing import Any
 import numpy as np
 
 from runtime import layout
+from runtime.controllers import stepper
 from runtime.controllers.path_following import PathFollowing
 from runtime.integrate import rk4_step
 from runtime.metrics import Tracker
 from runtime.paths import project
 
-__all__ = ["OUTCOMES", "BatchResult", "MemberResult", "classify", "simulate_batch"]
+__all__ = ["OUTCOMES", "STEPPER_ROWS", "BatchResult", "MemberResult", "classify",
+           "simulate_batch"]
 
 OUTCOMES = ("converged", "singular_phi", "wrong_direction", "not_converged", "diverged")
+#: Batches up to this many members go through the compiled stepper (one row at a time in C,
+#: runtime/controllers/stepper.py); larger ones through the array law over all rows and the
+#: lane-blocked batch RK4, which is as fast per member there (measured on fig9's grid: 2.5 us
+#: against 2.0 us per member and instant at 2,500 members, machine loaded).
+STEPPER_ROWS = 256
 
 
 @dataclass
@@ -145,6 +152,10 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
     out = [s.table["output"] for s in setups]
     tracker = Tracker(np.array([o["settle_distance"] for o in out]),
                       np.array([o["settle_speed"] for o in out]), n, h)
+    if stepper.available(K, cfg) and N <= STEPPER_ROWS:  # C: rows between decisions in C
+        got = stepper.simulate_rows(ctrl, mem, X, P, y2d, tracker, cfg, distance_max, record,
+                                    same_p)
+        return _results(K, N, X.shape[1], got, tracker, record, wall0, n, h)
     completed = np.ones(N, bool)
     steps = np.zeros(N, int)
     t_final = np.zeros(N)
@@ -235,15 +246,26 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
         X = xn
     if len(rows):
         stop(np.arange(len(rows)), k + 1, (k + 1) * h, None, mem)
-    recs: dict[int, tuple[list[float], list[np.ndarray], list[np.ndarray]]] = {}
+    recs: list[tuple[list[float], list[np.ndarray], list[np.ndarray]]] | None = None
     if record:
-        recs = {i: ([], [], []) for i in range(N)}
+        recs = [([], [], []) for _ in range(N)]
         for kk, mk, xk, uk in rec:
             for j, i in enumerate(mk):
                 recs[i][0].append(kk * h)
                 recs[i][1].append(xk[j])
                 recs[i][2].append(uk[j])
-    nx, nu = X.shape[1], len(K.INPUTS)
+    got = {"completed": completed, "steps": steps, "t_final": t_final, "x_final": x_final,
+           "n_tmp": n_tmp, "events": events, "recs": recs}
+    return _results(K, N, X.shape[1], got, tracker, record, wall0, n, h)
+
+
+def _results(K: Any, N: int, nx: int, got: dict[str, Any], tracker: Tracker, record: bool,
+             wall0: float, n: int, h: float) -> BatchResult:
+    """The members' results from the run's per-member arrays and the retired metrics."""
+    completed, steps, t_final, x_final = (got[k] for k in ("completed", "steps", "t_final",
+                                                            "x_final"))
+    n_tmp, events, recs = got["n_tmp"], got["events"], got["recs"]
+    nu = len(K.INPUTS)
     results: list[MemberResult] = []
     for i in range(N):
         ev = events[i]

@@ -7,6 +7,13 @@ divided over the workers). A run whose estimate exceeds :data:`MAX_SECONDS` is r
 unless forced; memory is bounded by recording every k-th control instant
 (``integrator.record_every``, :func:`record_every`) rather than refused.
 
+A run's time is calibrated where the experiment can be probed (:func:`calibrate`, path
+following): two short timed runs of the scenario itself on the backend it will use (~0.2 s in
+all) give the fixed cost and the cost per control step on this machine, now; the estimate is
+their extrapolation to the whole horizon. On a loaded machine (load average above the core
+count) it is stated as a range, the probe's figure divided and multiplied by the square root
+of the load ratio (the probe ran under the same load, which may change while the run goes).
+
 Measured on the 2-core reference machine (fig5 at 200 s, 200,000 steps): 74 us per control
 step with the C kernels, 83 us with NumPy (the scalar controller dominates), 1.6 KB of memory
 per recorded sample; paper 001's DOP853 runs take <= 3 ms per control period; the batched
@@ -15,12 +22,16 @@ sweep ~300 ns per run and control step (docs/sweeps.md).
 
 from __future__ import annotations
 
+import copy
 import math
-from dataclasses import dataclass
+import os
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 from typing import Any
 
-__all__ = ["MAX_SECONDS", "MEMORY_BUDGET", "Estimate", "estimate_run", "estimate_sweep",
-           "record_every"]
+__all__ = ["MAX_SECONDS", "MEMORY_BUDGET", "Estimate", "calibrate", "estimate_run",
+           "estimate_sweep", "load_ratio", "record_every"]
 
 #: Wall-clock seconds of one control step (scalar runs), by integrator kind; rounded up.
 STEP_SECONDS = {"rk4": 1.0e-4, "solve_ivp": 3.0e-3}
@@ -44,12 +55,18 @@ class Estimate:
     memory: float
     seconds: float
     runs: int = 1
+    #: (low, high) seconds when the machine is loaded (:func:`calibrate`), else None
+    spread: tuple[float, float] | None = None
+    #: "probed" when the seconds come from timed probes on this machine
+    basis: str = "reference machine"
 
     def line(self) -> str:
         """One line: steps, memory and time."""
         runs = f"{self.runs:,} runs x " if self.runs > 1 else ""
+        when = (f"{_duration(self.spread[0])} to {_duration(self.spread[1])} estimated "
+                "(machine loaded)" if self.spread else f"~{_duration(self.seconds)} estimated")
         return (f"{runs}{_count(self.steps)} control steps, ~{_bytes(self.memory)} memory, "
-                f"~{_duration(self.seconds)} estimated")
+                f"{when}")
 
     def refusal(self, force_flag: str = "--force") -> str | None:
         """The message refusing this run, or None if it is within :data:`MAX_SECONDS`."""
@@ -127,3 +144,58 @@ def record_every(estimate: Estimate, budget: float = MEMORY_BUDGET) -> int:
     if estimate.memory <= budget:
         return 1
     return int(math.ceil(estimate.memory / budget))
+
+
+def load_ratio() -> float:
+    """One-minute load average over the core count (0 where the platform has none)."""
+    try:
+        return os.getloadavg()[0] / max(1, os.cpu_count() or 1)
+    except (AttributeError, OSError):
+        return 0.0
+
+
+def _shortened(scenario: dict[str, Any], steps: int, rate: float) -> dict[str, Any]:
+    sc = copy.deepcopy(scenario)
+    sc["integrator"]["duration"] = steps / rate
+    return sc
+
+
+def calibrate(estimate: Estimate, scenario: dict[str, Any],
+              probe: Callable[[dict[str, Any]], Any], budget: float = 0.2) -> Estimate:
+    """``estimate`` with its seconds measured on this machine: ``probe(scenario)`` (the
+    experiment's simulation, nothing written) timed, after one untimed step that loads the
+    kernels, over a short horizon of P1 control steps
+    and over one of P2 steps sized to take about ``budget`` seconds; the estimate is
+    fixed + n (t2 - t1) / (P2 - P1) with fixed = t1 - P1 (t2 - t1) / (P2 - P1), or the probe
+    itself when it covered the whole run. A probe that fails (bad input) leaves the estimate
+    as it was: the run reports the error itself."""
+    it = _integrator(scenario)
+    if it is None:
+        return estimate
+    dur, rate, _sub, _kind, _rec = it
+    n = int(round(dur * rate))
+
+    def timed(steps: int) -> float:
+        t0 = time.perf_counter()
+        probe(_shortened(scenario, steps, rate))
+        return time.perf_counter() - t0
+
+    try:
+        timed(1)  # loads the kernels and warms the caches: not counted
+        p1 = max(1, min(n, 50))
+        t1 = timed(p1)
+        if p1 >= n:
+            seconds = t1
+        else:
+            p2 = int(min(n, max(4 * p1, p1 * budget / max(t1, 1e-6))))
+            t2 = timed(p2)
+            if p2 >= n:
+                seconds = t2
+            else:
+                slope = max(t2 - t1, 0.0) / (p2 - p1)
+                seconds = max(t1 - slope * p1, 0.0) + slope * n
+    except Exception:  # noqa: BLE001 - the run itself reports a bad scenario in one line
+        return estimate
+    ratio = load_ratio()
+    spread = (seconds / math.sqrt(ratio), seconds * math.sqrt(ratio)) if ratio > 1.2 else None
+    return replace(estimate, seconds=seconds, spread=spread, basis="probed")

@@ -112,6 +112,26 @@ class Tracker:
             r["proj_sum"] = r["proj_sum"] + projection
             r["proj_cnt"] = r["proj_cnt"] + 1
 
+    def add_many(self, rows: np.ndarray, k: np.ndarray, y1: np.ndarray,
+                 speed_error: np.ndarray, peak: np.ndarray, projection: np.ndarray) -> None:
+        """Several instants of several rows at once, as :meth:`add` one instant at a time:
+        entry j is instant ``k[j]`` of row ``rows[j]`` (grouped by row, instants increasing
+        within a row) with its y1, speed error, largest |tau_j| and heading projection (used
+        where the instant is in the tail)."""
+        if not len(rows):
+            return
+        r = self.row
+        ok = settled(y1, speed_error, r["sd"][rows], r["ss"][rows])
+        last = np.r_[np.flatnonzero(rows[1:] != rows[:-1]), len(rows) - 1]
+        r["last_ok"][rows[last]] = ok[last]
+        r["last_y1"][rows[last]], r["last_ev"][rows[last]] = y1[last], speed_error[last]
+        np.maximum.at(r["last_bad"], rows[~ok], k[~ok])
+        np.maximum.at(r["peak"], rows, peak)
+        np.add.at(r["samples"], rows, 1)
+        tail = k >= self.tail_from
+        np.add.at(r["proj_sum"], rows[tail], projection[tail])
+        np.add.at(r["proj_cnt"], rows[tail], 1)
+
     def retire(self, sel: np.ndarray, members: np.ndarray) -> None:
         """The rows ``sel`` end: their metrics become those of ``members``."""
         for k, v in self.row.items():

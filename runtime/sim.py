@@ -128,6 +128,11 @@ def run_scenario(path: str | Path, out_dir: str | Path | None = None, backend: s
     check_destination(out_dir if out_dir is not None else out,
                       "--out" if out_dir is not None else "output folder")
     est = cost.estimate_run(scenario)
+    probe = getattr(module, "probe", None)
+    # timed probes (runtime.estimate.calibrate) where they are cheap, or the run may be long
+    if est is not None and probe is not None and (
+            est.seconds > 60.0 or (progress and getattr(probe, "cheap", False))):
+        est = cost.calibrate(est, scenario, lambda sc: probe(sc, backend))
     if est is not None:
         refusal = est.refusal("--force")
         if refusal and not force:

@@ -56,6 +56,7 @@ scalar :meth:`runtime.paths.Path.advance` and :func:`runtime.temporary_path.gene
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -334,6 +335,16 @@ class PathFollowing:
         """Drop the rows not in ``sel`` (indices; members that stopped)."""
         self.rows.keep(sel)
         self._modes()
+
+    def subset(self, sel: np.ndarray) -> PathFollowing:
+        """The controller of the rows ``sel`` only (this one unchanged): the rows the compiled
+        stepper hands back at one instant (runtime/controllers/stepper.py)."""
+        sub = copy.copy(self)
+        sub.rows = copy.copy(self.rows)
+        sub.rows.keep(sel)
+        sub._bufs = {}
+        sub._modes()
+        return sub
 
     def _modes(self) -> None:
         """Which outputs the rows use: all the modified one, none, or some."""

@@ -30,7 +30,7 @@ from runtime.controllers.path_following import _FIELDS, DIAG, Memory, PathFollow
 from runtime.integrate import IntegratorConfig, Progress, Result, StopRun
 from runtime.paths import TWO_PI, Circle, Line, Path
 
-__all__ = ["available", "settings", "simulate"]
+__all__ = ["available", "settings", "simulate", "simulate_rows"]
 
 
 def available(K: Any, cfg: IntegratorConfig) -> bool:
@@ -109,7 +109,7 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
     pp = np.ascontiguousarray(np.asarray(setup.p_plant, dtype=float)[None, :])
     x = np.array(setup.x0, dtype=float)[None, :].copy()
     mem = single.initial_memory()
-    ks: list[int] = []            # instant of every record
+    ks: list[np.ndarray] = []     # instants of the records, in runs
     mems: list[Memory] = []
     last: tuple[int, np.ndarray, Memory] | None = None  # latest applied instant not recorded
     events: list[dict[str, Any]] = []
@@ -131,7 +131,7 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
             if k1 > k:  # instants k .. k1 - 1 applied in C
                 mem = Memory(a, mem.temps)
                 first = -(-k // every) * every
-                ks.extend(range(first, k1, every))
+                ks.append(np.arange(first, k1, every))
                 mems.extend([mem] * (int(nrec[0]) - n0))
                 last = None if (k1 - 1) % every == 0 else (k1 - 1, last_buf[0].copy(), mem)
                 k = k1
@@ -147,7 +147,7 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
             if k % every == 0:
                 rec[0, nrec[0]] = row
                 nrec[0] += 1
-                ks.append(k)
+                ks.append(np.array([k]))
                 mems.append(mem)
                 last = None
             else:
@@ -171,10 +171,10 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
     data = rec[0, :m]
     if last is not None:  # the final instant is always recorded
         data = np.vstack([data, last[1][None, :]])
-        ks.append(last[0])
+        ks.append(np.array([last[0]]))
         mems.append(last[2])
     return Result(
-        t=np.array(ks, dtype=float) * h,
+        t=(np.concatenate(ks) if ks else np.zeros(0, int)).astype(float) * h,
         x=data[:, :nx].copy(),
         u=data[:, nx:nx + nu].copy(),
         diag=data[:, nx + nu:].copy() if len(data) else np.zeros((0, 0)),
@@ -185,3 +185,181 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
         mem=mems if keep_memory else [],
         wall_time=time.perf_counter() - wall0,
     )
+
+
+def simulate_rows(ctrl: PathFollowing, mem: Memory, X: np.ndarray, P: np.ndarray,
+                  y2d: np.ndarray, tracker: Any, cfg: IntegratorConfig, distance_max: float,
+                  record: bool, same_p: bool) -> dict[str, Any]:
+    """The batch of :func:`runtime.batch.simulate_batch` through the compiled stepper: every
+    row advanced in C between its decisions, each decision instant taken in Python for the
+    rows that meet it at that instant (:meth:`PathFollowing.step` on those rows, the batch's
+    monitor, distance and finiteness stops), the metrics accumulated on line in ``tracker``.
+
+    Returns per member: ``completed``, ``steps``, ``t_final``, ``x_final``, ``n_tmp``,
+    ``events`` and, with ``record``, ``recs`` (instants, states, torques).
+    """
+    from runtime.paths import project
+
+    K = ctrl.K
+    _check(K)
+    st = layout.state(K)
+    obs = layout.Observables(K)
+    h, n = cfg.control_dt, cfg.n_steps
+    hsub = h / cfg.substeps
+    N = len(X)
+    nx, nu = X.shape[1], len(K.INPUTS)
+    width = nx + nu + len(DIAG)
+    out: dict[str, Any] = {
+        "completed": np.ones(N, bool), "steps": np.zeros(N, int), "t_final": np.zeros(N),
+        "x_final": X.copy(), "n_tmp": np.zeros(N, int), "events": [None] * N,
+        "recs": [([], [], []) for _ in range(N)] if record else None}
+    rows = np.arange(N)
+    krow = np.zeros(N, dtype=np.int_)
+    X = np.ascontiguousarray(X, dtype=float)
+    P = np.ascontiguousarray(P, dtype=float)
+    W = int(max(16, min(512, 4_000_000 // max(1, N * width))))
+
+    def stop(sel: np.ndarray, n_steps: Any, t: Any, x: np.ndarray,
+             evs: list[dict[str, Any]] | None, ntmp: np.ndarray) -> None:
+        i = rows[sel]
+        out["steps"][i], out["t_final"][i], out["x_final"][i] = n_steps, t, x
+        out["n_tmp"][i] = ntmp
+        tracker.retire(sel, i)
+        if evs is not None:
+            out["completed"][i] = False
+            for j, ev in zip(i, evs, strict=True):
+                out["events"][j] = ev
+
+    def plant_obs(x: np.ndarray, p: np.ndarray) -> layout.Values:
+        q, eta = (np.ascontiguousarray(v) for v in st.split(x))
+        return obs(q, eta, p)
+
+    def projection(m: Memory, sel: np.ndarray, ob: layout.Values) -> np.ndarray:
+        _, tgx, tgy = project(m.dk[sel], m.da[sel], m.db[sel], m.dc[sel], m.dd[sel],
+                              *ob.point("axle"))
+        phi = ob["heading"]
+        return tgx * np.cos(phi) + tgy * np.sin(phi)
+
+    while len(rows):
+        nr = len(rows)
+        a = np.ascontiguousarray(mem.a).copy()
+        k0 = krow.copy()
+        rec = np.empty((nr, W, width))
+        nrec = np.zeros(nr, dtype=np.int_)
+        last = np.empty((nr, width))
+        why = np.zeros(nr, dtype=np.intc)
+        pc = np.ascontiguousarray(ctrl.rows.p, dtype=float)
+        K.path_following_run(X, a, pc, P, settings(ctrl, mem), krow, n, h, cfg.substeps, 1,
+                             rec, nrec, last, why)
+        mem = Memory(a, mem.temps)
+        done = np.zeros(nr, bool)   # rows that end in this pass
+        # -- the instants applied in C: metrics, the distance bound, the records
+        ri = np.repeat(np.arange(nr), nrec)
+        if len(ri):
+            flat = np.concatenate([rec[j, :nrec[j]] for j in np.flatnonzero(nrec)])
+            kk = np.concatenate([np.arange(k0[j], k0[j] + nrec[j]) for j in np.flatnonzero(nrec)])
+            xs, us, y1 = flat[:, :nx], flat[:, nx:nx + nu], flat[:, nx + nu]
+            far = ~(np.abs(y1) <= distance_max)
+            cut = np.full(nr, -1)
+            if far.any():  # a row ends at its first instant beyond the bound
+                for e in np.flatnonzero(far):
+                    if cut[ri[e]] < 0:
+                        cut[ri[e]] = kk[e]
+                keep_e = (cut[ri] < 0) | (kk <= cut[ri])
+                ri, kk, flat, xs, us, y1 = (v[keep_e] for v in (ri, kk, flat, xs, us, y1))
+            ob = plant_obs(xs, P[ri])
+            ev = ob["forward_speed"] - y2d[ri]
+            proj = np.zeros(len(ri))
+            tail = kk >= tracker.tail_from
+            if tail.any():
+                ob_t = plant_obs(xs[tail], P[ri[tail]])
+                proj[tail] = projection(mem, ri[tail], ob_t)
+            tracker.add_many(ri, kk, y1, ev, np.max(np.abs(us), axis=1), proj)
+            if record:
+                for e in range(len(ri)):
+                    r_ = out["recs"][rows[ri[e]]]
+                    r_[0].append(kk[e] * h)
+                    r_[1].append(xs[e])
+                    r_[2].append(us[e])
+            for j in np.flatnonzero(cut >= 0):
+                e = np.flatnonzero((ri == j) & (kk == cut[j]))[0]
+                t = cut[j] * h
+                stop(np.array([j]), cut[j] + 1, t, xs[e][None, :],
+                     [{"type": "diverged", "time": t, "message":
+                       f"diverged: |y1| = {abs(y1[e]):.3g} m > {distance_max} m"}],
+                     mem.n_temporary[[j]])
+                done[j] = True
+        end = ~done & (krow >= n)
+        if end.any():
+            sel = np.flatnonzero(end)
+            stop(sel, n, n * h, X[sel], None, mem.n_temporary[sel])
+            done |= end
+        # -- the instants Python takes, one group of rows per instant
+        pending = ~done & (why != K.PATH_FOLLOWING_LAYOUT["stops"].index("full"))
+        for k in np.unique(krow[pending]):
+            sel = np.flatnonzero(pending & (krow == k))
+            t = float(k) * h
+            sub = ctrl.subset(sel)
+            before = mem.keep(sel)
+            U, new, sample, stops = sub.step(t, X[sel], before)
+            ok = np.ones(len(sel), bool)
+            if stops:
+                loc = np.fromiter(stops, int, len(stops))
+                ok[loc] = False
+                stop(sel[loc], k, t, X[sel[loc]], [stops[i] for i in loc],
+                     new.n_temporary[loc])
+                done[sel[loc]] = True
+            ob = sample.obs if same_p else plant_obs(X[sel], P[sel])
+            proj = np.zeros(len(sel))
+            if tracker.wants_projection(k):
+                proj = projection(new, np.arange(len(sel)), ob)
+            y1 = sample.y1
+            g = sel[ok]
+            tracker.add_many(g, np.full(len(g), k), y1[ok],
+                             (ob["forward_speed"] - y2d[sel])[ok],
+                             np.max(np.abs(U), axis=1)[ok], proj[ok])
+            if record:
+                for jj in np.flatnonzero(ok):
+                    r_ = out["recs"][rows[sel[jj]]]
+                    r_[0].append(k * h)
+                    r_[1].append(X[sel[jj]].copy())
+                    r_[2].append(U[jj].copy())
+            far = ok & ~(np.abs(y1) <= distance_max)
+            if far.any():
+                loc = np.flatnonzero(far)
+                stop(sel[loc], k + 1, t, X[sel[loc]],
+                     [{"type": "diverged", "time": t, "message":
+                       f"diverged: |y1| = {abs(y1[i]):.3g} m > {distance_max} m"}
+                      for i in loc], new.n_temporary[loc])
+                done[sel[loc]] = True
+                ok &= ~far
+            mem.a[:, sel] = new.a
+            mem.active = None
+            for jj, i in enumerate(sel):
+                mem.temps[i] = new.temps[jj]
+            go = sel[ok]
+            if not len(go):
+                continue
+            xn = K.rk4_forward_dynamics_batch(X[go], U[ok], P[go], hsub, cfg.substeps)
+            fin = np.isfinite(xn).all(axis=1)
+            if not fin.all():
+                bad = go[~fin]
+                stop(bad, k + 1, t + h, X[bad],
+                     [{"type": "integration_failure", "time": t + h,
+                       "message": "state became non-finite"} for _ in bad],
+                     mem.n_temporary[bad])
+                done[bad] = True
+            X[go[fin]] = xn[fin]
+            krow[go[fin]] = k + 1
+            end_now = go[fin][krow[go[fin]] >= n]
+            if len(end_now):
+                stop(end_now, n, n * h, X[end_now], None, mem.n_temporary[end_now])
+                done[end_now] = True
+        if done.any():
+            keep = np.flatnonzero(~done)
+            ctrl.keep(keep)
+            tracker.keep(keep)
+            mem = mem.keep(keep)
+            rows, X, P, y2d, krow = rows[keep], X[keep], P[keep], y2d[keep], krow[keep]
+            X = np.ascontiguousarray(X)
+    return out

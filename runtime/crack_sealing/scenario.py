@@ -30,6 +30,7 @@ from runtime.crack_sealing.curves import (
     free_path,
 )
 from runtime.crack_sealing.planner import E, F, Task, TaskOutput, check_reach, reach_limits
+from runtime.integrate import INTEGRATOR_SCHEMA
 
 MODELS = ("ddmm", "clmm")
 
@@ -184,3 +185,60 @@ def _crack(table: Any, E0: tuple[float, float], endE: tuple[float, float]) -> Cu
         return SplineCrack(np.array(pts, float))
     except ValueError as exc:
         raise ScenarioError(f"crack.points: {exc}") from None
+
+
+# ----------------------------------------------------------------------------------------
+# The experiments' scenario tables: kind = "crack_sealing_plan" and "crack_sealing_control"
+# ----------------------------------------------------------------------------------------
+
+PLOT = {
+    "snapshots": Field(int, required=False, default=8, bound="positive",
+                       doc="postures drawn in snapshots.png"),
+    "frames": Field(int, required=False, default=60, bound="positive",
+                    doc="frames of animation.gif"),
+}
+PLAN_SCHEMA = {
+    "kind": Field(str, choices=("crack_sealing_plan",)),
+    "title": Field(str, required=False, default=""),
+    "description": Field(str, required=False, default=""),
+    "plant": Field(dict, schema=PLANT),
+    "initial": Field(dict, schema=INITIAL),
+    "task": Field(dict, schema=TASK),
+    "platform_path": Field(dict, schema=PLATFORM_PATH),
+    "crack": Field(dict, schema=CRACK),
+    "check": Field(dict, required=False, default={}, schema=CHECK),
+    "integrator": Field(dict, schema=INTEGRATOR_SCHEMA),
+    "plot": Field(dict, required=False, default={}, schema=PLOT),
+}
+
+OFFSET = {
+    "dx_F": Field(float, required=False, default=0.0, doc="[m]"),
+    "dy_F": Field(float, required=False, default=0.0, doc="[m]"),
+    "dphi_deg": Field(float, required=False, default=0.0, doc="[deg]"),
+    "dth1_deg": Field(float, required=False, default=0.0, doc="[deg]"),
+    "dth2_deg": Field(float, required=False, default=0.0, doc="[deg]"),
+}
+PLANT_CONTROL = dict(PLANT, initial_offset=Field(dict, required=False, default={},
+                                                 schema=OFFSET,
+                                                 doc="plant posture minus the planned one"))
+CONTROLLER = {
+    "kp": Field(float, bound="positive", doc="Kp [1/s^2] (eq. 26)"),
+    "kv": Field(float, bound="positive", doc="Kv [1/s] (eq. 26)"),
+    "params": Field(dict, required=False, default=None,
+                    doc="the controller's model parameters (default: the plant's)"),
+    "error_bound": Field(float, required=False, default=1e-4, bound="positive",
+                         doc="error bound for the reported settling time [m]"),
+}
+CONTROL_SCHEMA = {
+    "kind": Field(str, choices=("crack_sealing_control",)),
+    "title": Field(str, required=False, default=""),
+    "description": Field(str, required=False, default=""),
+    "plant": Field(dict, schema=PLANT_CONTROL),
+    "controller": Field(dict, schema=CONTROLLER),
+    "initial": Field(dict, schema=INITIAL),
+    "task": Field(dict, schema=TASK),
+    "platform_path": Field(dict, schema=PLATFORM_PATH),
+    "crack": Field(dict, schema=CRACK),
+    "check": Field(dict, required=False, default={}, schema=CHECK),
+    "integrator": Field(dict, schema=INTEGRATOR_SCHEMA),
+}

@@ -6,8 +6,16 @@ simulated and written by :mod:`runtime.path_following.run`, its figures drawn by
 :mod:`runtime.controllers.path_following`.
 """
 
-from runtime.path_following.run import Run, columns, execute, run, simulate_setup, summarise
+from runtime.path_following.run import (
+    Run,
+    columns,
+    execute,
+    probe,
+    run,
+    simulate_setup,
+    summarise,
+)
 from runtime.path_following.scenario import SCHEMA, Setup, build
 
-__all__ = ["SCHEMA", "Run", "Setup", "build", "columns", "execute", "run", "simulate_setup",
-           "summarise"]
+__all__ = ["SCHEMA", "Run", "Setup", "build", "columns", "execute", "probe", "run",
+           "simulate_setup", "summarise"]

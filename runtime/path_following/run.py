@@ -15,10 +15,11 @@ from runtime.controllers import stepper
 from runtime.controllers.path_following import DIAG, PathFollowing, SingleRun
 from runtime.integrate import Progress, Result, simulate
 from runtime.output import RunOutput
+from runtime.path_following import figures
 from runtime.path_following.scenario import Setup, build
 from runtime.paths import project
 
-__all__ = ["Run", "columns", "execute", "run", "simulate_setup", "summarise"]
+__all__ = ["Run", "columns", "execute", "probe", "run", "simulate_setup", "summarise"]
 
 
 def controller(setup: Setup) -> SingleRun:
@@ -198,6 +199,15 @@ def execute(scenario: dict[str, Any], backend: str = "numpy", progress: Any = No
     return Run(setup, res, names, data, cols, summary)
 
 
+def probe(scenario: dict[str, Any], backend: str = "numpy") -> None:
+    """Simulate a scenario and compute its columns and summary, writing nothing: what
+    :func:`runtime.estimate.calibrate` times."""
+    execute(scenario, backend)
+
+
+probe.cheap = True  # type: ignore[attr-defined]  # a fraction of a second: probed every run
+
+
 def run(scenario: dict[str, Any], out_dir: FsPath, backend: str = "numpy", animate: bool = False,
         progress: bool = False, name: str = "path_following",
         write: bool = True) -> dict[str, Any]:
@@ -224,8 +234,6 @@ def run(scenario: dict[str, Any], out_dir: FsPath, backend: str = "numpy", anima
     dict
         The summary; ``summary["out_dir"]`` is the folder written.
     """
-    from runtime.path_following import figures
-
     prog = Progress(name, enabled=progress)
     r = execute(scenario, backend, progress=prog)
     prog.close()

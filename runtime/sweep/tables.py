@@ -8,14 +8,11 @@ are written by :mod:`runtime.sweep.store`.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from runtime.batch import OUTCOMES
-
-if TYPE_CHECKING:
-    from runtime.sweep.spec import SweepSpec
 
 __all__ = ["COLUMNS", "SCHEMA_VERSION", "chunk_columns", "summarise_table", "to_table"]
 
@@ -56,8 +53,9 @@ def to_table(cols: dict[str, list[Any]]) -> Any:
     return pa.table(arrays)
 
 
-def summarise_table(table: Any, spec: SweepSpec) -> dict[str, Any]:
-    """Fraction converged and outcome counts per controller."""
+def summarise_table(table: Any, spec: Any) -> dict[str, Any]:
+    """Fraction converged and outcome counts per controller of ``table``, the runs of the
+    :class:`runtime.sweep.spec.SweepSpec` ``spec`` (which imports this module: not typed here)."""
     d = table.to_pydict()
     per: dict[str, Any] = {}
     names = spec.controllers or ["scenario"]
