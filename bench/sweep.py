@@ -18,7 +18,8 @@ from runtime.sweep.spec import SweepSpec
 def sweep_throughput(n_runs: int = 10_000, duration: float = 20.0,
                      control_rate: float = 1000.0, chunk: int = 2500, workers: int = 2,
                      processes: bool = True, backend: str = "auto",
-                     out_dir: str | Path | None = None) -> dict[str, Any]:
+                     out_dir: str | Path | None = None,
+                     stall_timeout: float = 1800.0) -> dict[str, Any]:
     """Wall time of a basin sweep, for the bench (issue 6: 10,000 runs of 20 s at 1 kHz).
 
     The fig9 scenario (generator + modified output, CW circle, 0.1 m/s) over a square grid
@@ -37,7 +38,8 @@ def sweep_throughput(n_runs: int = 10_000, duration: float = 20.0,
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
         summary = run_sweep(spec, Path(out_dir or tmp), "throughput", progress=False,
-                            workers=workers, processes=processes, figures=False)
+                            workers=workers, processes=processes, figures=False,
+                            stall_timeout=stall_timeout)  # a loaded machine is slow, not stalled
         wall = time.perf_counter() - t0
         used = sorted(set(pq.read_table(summary["table"], columns=["backend"])
                           ["backend"].to_pylist()))

@@ -73,7 +73,6 @@ from runtime.singularity import (
     TORQUE,
     DetFactors,
     SingularityMonitor,
-    rate_normalised,
     solve_rows,
 )
 from runtime.temporary_path import (
@@ -239,24 +238,21 @@ class _Rows:
 
 
 class _Family:
-    """An output family's ``<family>_terms`` bundle: kernel, batch entry, blocks, factors."""
+    """An output family's generated law ``<family>_law`` (derive/emit/law.py): kernel,
+    batch entry, and the columns of its blocks."""
 
-    def __init__(self, K: ModuleType, fam: str, nq: int):
-        name = f"{fam}_terms"
+    def __init__(self, K: ModuleType, fam: str):
+        name = f"{fam}_law"
         b = layout.blocks(K, name)
         self.name = fam
         self.fn = getattr(K, name)
         self.fb = getattr(K, name + "_batch", None)
-        meta = layout.family(K, fam)
         self.width = layout.width(K, name)
-        self.nc = len(meta.constants)
+        self.nc = len(layout.family(K, fam).constants)
         out = b["output"]
-        self.y = [out.offset + layout.entry(K, f"{fam}_output", n) for n in ("y1", "y2", "y1_dot")]
-        self.phi, self.drift = b["decoupling"].cols, b["drift"].cols
-        # (column of the factor, columns of its q-gradient) of every ``state`` factor
-        f0, g0 = b["det_factors"].offset, b["det_factors_D_q"].offset
-        self.state = [(f0 + j, slice(g0 + j * nq, g0 + (j + 1) * nq))
-                      for j, f in enumerate(meta.factors) if f["kind"] == "state"]
+        self.y = [out.offset + layout.entry(K, name, n) for n in ("y1", "y2", "y1_dot")]
+        self.v, self.factors, self.tau = b["v"].cols, b["factors"].cols, b["tau"].cols
+        self.det, self.cond = b["det"].offset, b["cond"].offset
 
 
 def require(K: ModuleType) -> None:
@@ -274,6 +270,9 @@ def require(K: ModuleType) -> None:
                                 "following needs circle, line, circle_modified and "
                                 "line_modified (docs/adding-a-robot.md)")
     for (_, mod), fam in FAMILIES.items():
+        if f"{fam}_law" not in getattr(K, "KERNELS", {}):
+            raise ScenarioError(f"plant.model = {model!r}: has no generated '{fam}_law' kernel "
+                                "(run `make derive`)")
         n = len(layout.family(K, fam).constants)
         if n != (5 if mod else 3):
             raise ScenarioError(f"plant.model = {model!r}: family '{fam}' takes {n} constants; "
@@ -302,15 +301,12 @@ class PathFollowing:
         self.members = list(members)
         self.state = layout.state(K)
         self.obs = layout.Observables(K)
-        nq = len(K.COORDINATES)
-        self._fam = {key: _Family(K, fam, nq) for key, fam in FAMILIES.items()}
+        self._fam = {key: _Family(K, fam) for key, fam in FAMILIES.items()}
         self._nc = {f.name: f.nc for f in self._fam.values()}
         self._turn = (K.heading_turn, getattr(K, "heading_turn_batch", None),
                       layout.width(K, "heading_turn"))
         self._obs = (K.observables, getattr(K, "observables_batch", None),
                      layout.width(K, "observables"))
-        self._torque = K.linearizing_torque
-        self._torque_b = getattr(K, "linearizing_torque_batch", None)
         ms = self.members
         r = self.rows = _Rows()
         r.member = np.arange(len(ms))
@@ -515,36 +511,28 @@ class PathFollowing:
                     out.append((self._fam[(base, m)], np.flatnonzero(sel)))
         return out
 
-    def terms(self, q: np.ndarray, eta: np.ndarray, mem: Memory,
-              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Outputs (y1, y2, y1_dot), Phi (row-major), drift and the smallest normalised
-        ``state`` factor of det Phi per row: one ``<family>_terms`` call per family in use.
-
-        A factor f is normalised against its rate along ``heading_turn`` (a unit turn of
-        the heading at fixed position; runtime/singularity.py, "Normalisation").
-        """
+    def evaluate(self, q: np.ndarray, eta: np.ndarray, mem: Memory) -> tuple[np.ndarray, ...]:
+        """The continuous part of the law per row: one generated ``<family>_law`` call per
+        family in use (derive/emit/law.py). Returns the outputs (y1, y2, y1_dot), v (v1, v2),
+        det Phi, cond Phi, the smallest normalised ``state`` factor (0 where it is 0/0;
+        runtime/singularity.py, "Normalisation") and the linearizing torque."""
         r = self.rows
         C, line = self._constants(mem)
+        g = np.stack([r.k1, r.k2, r.k3, r.speed], axis=1)
         n = len(q)
-        y, Phi, drift = np.empty((n, 3)), np.empty((n, 4)), np.empty((n, 2))
-        smin = np.full(n, math.inf)
-        turn = self._call("turn", *self._turn, q, r.p)
+        nu = len(self.K.INPUTS)
+        y, v, tau = np.empty((n, 3)), np.empty((n, 2)), np.empty((n, nu))
+        det, cond, smin = np.empty(n), np.empty(n), np.empty(n)
         for fam, sel in self._groups(line):
-            if sel is None:
-                args = (q, eta, np.ascontiguousarray(C[:, :fam.nc]), r.p)
-                tn = turn
-            else:
-                args = (q[sel], eta[sel], np.ascontiguousarray(C[sel, :fam.nc]), r.p[sel])
-                tn = turn[sel]
-            T = self._call(fam.name, fam.fn, fam.fb, fam.width, *args)
-            s = np.full(len(T), math.inf)
-            for f, g in fam.state:
-                rate = (T[:, g] * tn).sum(axis=1)
-                s = np.minimum(s, rate_normalised(T[:, f], rate * rate))
-            if sel is None:
-                return T[:, fam.y], T[:, fam.phi], T[:, fam.drift], s
-            y[sel], Phi[sel], drift[sel], smin[sel] = T[:, fam.y], T[:, fam.phi], T[:, fam.drift], s
-        return y, Phi, drift, smin
+            rows = slice(None) if sel is None else sel
+            with np.errstate(all="ignore"):  # det Phi = 0: inf and nan, which the monitor reads
+                T = self._call(fam.name, fam.fn, fam.fb, fam.width, q[rows], eta[rows],
+                               np.ascontiguousarray(C[rows, :fam.nc]), g[rows], r.p[rows])
+            f = T[:, fam.factors]
+            y[rows], v[rows], tau[rows] = T[:, fam.y], T[:, fam.v], T[:, fam.tau]
+            det[rows], cond[rows] = T[:, fam.det], T[:, fam.cond]
+            smin[rows] = np.min(np.where(np.isnan(f), 0.0, f), axis=1, initial=math.inf)
+        return y, v, det, cond, smin, tau
 
     def law(self, t: float, X: np.ndarray, mem: Memory, check: bool = True,
             ) -> tuple[np.ndarray, np.ndarray, Sample, dict[int, dict[str, Any]]]:
@@ -556,16 +544,13 @@ class PathFollowing:
         """
         r = self.rows
         q, eta = self._split(X)
-        y, Phi, drift, smin = self.terms(q, eta, mem)
-        v1 = -r.k1 * y[:, 2] - r.k2 * y[:, 0]
-        v2 = -r.k3 * (y[:, 1] - r.speed)
-        U, det, cond = solve_rows(Phi, np.stack([v1 - drift[:, 0], v2 - drift[:, 1]], axis=1))
+        y, v, det, cond, smin, tau = self.evaluate(q, eta, mem)
+        v1, v2 = v[:, 0], v[:, 1]
         code = (SingularityMonitor.codes(det, mem.det_prev, cond, smin, r.cond_max,
                                          r.factor_min) if check else np.zeros(len(q), int))
         bad = code != 0
-        if bad.any():
-            U[bad] = 0.0
-        tau = self._call("tau", self._torque, self._torque_b, U.shape[1], q, eta, U, r.p).copy()
+        if not check:
+            tau = np.where(np.isfinite(tau), tau, 0.0)  # continuous feedback: no stop
         if check:
             big = ~((np.abs(tau) <= r.torque_max[:, None]).all(axis=1)) & ~bad
             code = np.where(big, TORQUE, code)
