@@ -15,6 +15,11 @@ RK4 and zero-order hold of :func:`runtime.integrate.simulate` (``method = "rk4"`
   member with its own plant parameters; a member whose state becomes non-finite stops as
   ``integration_failure``.
 
+On the C backend a batch of up to :data:`STEPPER_ROWS` members goes through the compiled
+path-following stepper instead (runtime/controllers/stepper.py: each row in C between the
+instants at which the controller decides, those instants in Python as above, the same
+results to rounding).
+
 No trajectory is kept by default; the run metrics (runtime/metrics.py: convergence time,
 peak torque, direction, final errors) are accumulated on line. ``record=True`` also keeps
 every member's samples (t, x, u).

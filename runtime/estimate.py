@@ -13,6 +13,8 @@ all) give the fixed cost and the cost per control step on this machine, now; the
 their extrapolation to the whole horizon. On a loaded machine (load average above the core
 count) it is stated as a range, the probe's figure divided and multiplied by the square root
 of the load ratio (the probe ran under the same load, which may change while the run goes).
+Refusals (:meth:`Estimate.refusal`) use the reference machine's costs below: conservative,
+and known before anything runs.
 
 Measured on the 2-core reference machine (fig5 at 200 s, 200,000 steps): 74 us per control
 step with the C kernels, 83 us with NumPy (the scalar controller dominates), 1.6 KB of memory

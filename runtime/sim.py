@@ -128,17 +128,17 @@ def run_scenario(path: str | Path, out_dir: str | Path | None = None, backend: s
     check_destination(out_dir if out_dir is not None else out,
                       "--out" if out_dir is not None else "output folder")
     est = cost.estimate_run(scenario)
-    probe = getattr(module, "probe", None)
-    # timed probes (runtime.estimate.calibrate) where they are cheap, or the run may be long
-    if est is not None and probe is not None and (
-            est.seconds > 60.0 or (progress and getattr(probe, "cheap", False))):
-        est = cost.calibrate(est, scenario, lambda sc: probe(sc, backend))
     if est is not None:
+        # refused on the reference machine's (conservative) costs; the time shown is measured
+        # here by timed probes (runtime.estimate.calibrate) where they are cheap
         refusal = est.refusal("--force")
         if refusal and not force:
             raise ScenarioError(f"{name}: {refusal}")
+        probe = getattr(module, "probe", None)
+        shown = (cost.calibrate(est, scenario, lambda sc: probe(sc, backend))
+                 if progress and getattr(probe, "cheap", False) else est)
         if progress or refusal:
-            print(f"{name}: {est.line()}", file=sys.stderr)
+            print(f"{name}: {shown.line()}", file=sys.stderr)
         k = cost.record_every(est, max_memory)
         if k > 1:
             integ = scenario["integrator"]

@@ -3,8 +3,8 @@
 Two checks that fail on the mistakes this rules out. The physical one is
 tests/scenarios/test_reordered_model.py (paper 000 on a renamed, reordered copy of wmr).
 This one reads the source: no file under runtime/ looks up a model parameter by its name
-(``p["r"]``, ``pn.get("b")``, ``PARAMS.index("L")``) or names a model's coordinate as a string, and the pieces
-of logic that used to exist twice are defined once.
+(``p["r"]``, ``pn.get("b")``, ``PARAMS.index("L")``) or names a model's coordinate as a
+string, and the pieces of logic that used to exist twice are defined once.
 """
 
 from __future__ import annotations

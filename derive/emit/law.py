@@ -24,8 +24,10 @@ output) and the gains g = (k1, k2, k3, y2d) known (Sarkar, Yun & Kumar; paper 00
   ``state`` factor f of det Phi normalised along a unit heading turn dq (``heading_turn``):
   |f| / sqrt(f^2 + (df/dq . dq)^2).
 
-The result is one flat vector with the blocks ``output``, ``v``, ``u``, ``det``, ``cond``,
-``factors`` (the normalised state factors, in the singular_set's order) and ``tau``. The
+The result is one flat vector with the blocks ``output``, ``designed`` (v1, v2),
+``accelerations`` (u = eta'), ``det``, ``cond``, ``factors`` (the normalised state factors, in
+the singular_set's order) and ``tau`` (block names are no model's names: a model may call a
+speed ``v`` or ``u``). The
 runtime reads it through ``KERNELS["<family>_law"]["blocks"]`` (runtime/layout.py).
 
 A family gets a law kernel when it is a path-following family: two outputs of relative
@@ -91,8 +93,8 @@ def law_parts(dv, fa: FamilyAnalysis, gains: tuple[sp.Symbol, ...], turn: sp.Mat
     tau = dv.M_red * u + dv.V_red
     numbered = [f"{{}}{i + 1}" for i in range(max(len(normalised), len(tau), 2))]
     return [("output", [lower[n] for n in names], names),
-            ("v", list(v), ["v1", "v2"]),
-            ("u", list(u), ["u1", "u2"]),
+            ("designed", list(v), ["v1", "v2"]),
+            ("accelerations", list(u), ["u1", "u2"]),
             ("det", [det], ["det"]),
             ("cond", [cond], ["cond"]),
             ("factors", normalised, [n.format("factor") for n in numbered[:len(normalised)]]),
@@ -142,7 +144,8 @@ def stepper_context(manifest: dict) -> dict | None:
             "width": k["shape"][0],
             "y1": entries.index("y1"), "y2": entries.index("y2"),
             "y1_dot": entries.index("y1_dot"),
-            **{blk: b[blk]["offset"] for blk in ("v", "det", "cond", "factors", "tau")},
+            "v": b["designed"]["offset"],
+            **{blk: b[blk]["offset"] for blk in ("det", "cond", "factors", "tau")},
             "n_factors": b["factors"]["shape"][0],
         }
     return {"families": fams, "observables": {n: blocks[n]["offset"] for n in OBSERVED},

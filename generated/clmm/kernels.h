@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c02835cb1497afa9e44b9437923d55bad223f279c7404f0679aa82de9b49ac08
+// inputs:   sha256:5e13c79810770b452eba877dfb90795136da33f9ef6cba62ed3013217214e8b6
 // content:  sha256:18f2b1cbe81ec84b9c947a968a339177b93b49aa135952caab8a13f16cca80d0
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

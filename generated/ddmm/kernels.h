@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1b51195e72b649136409668a764f7df484a477c37b27ea44f9eb4116434bd368
+// inputs:   sha256:e852f2004eef0713ed0572f2cb1c5f82714048a548a862b1f8d8a653101b28a3
 // content:  sha256:57efd947406095a003d11c389dea9bbbdda097f3a29d5bfab7fae41f78321a22
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:1b51195e72b649136409668a764f7df484a477c37b27ea44f9eb4116434bd368
+# inputs:   sha256:e852f2004eef0713ed0572f2cb1c5f82714048a548a862b1f8d8a653101b28a3
 # content:  sha256:c6c173e9d21aa1f6e8e40a5a11d7d249cb7edf99513a0bd6983736fe7c1fb8ed
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

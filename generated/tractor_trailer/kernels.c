@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1ee512e6bbcf7cedb173fa21d3a2bb790e88798c7f7717a4fcd0ac86ff3a545c
+// inputs:   sha256:3446dec7ff7b08ed0c211dbaec94f029fb2707651aab32e9ff388a74c3b2f983
 // content:  sha256:51457ab0c37979e1adc31f70fe8ad30bd0b82cd6986e79254062e2e79ce1a8cf
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

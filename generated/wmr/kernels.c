@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:65a746d5c9fd19b9c2d94de1d478fa8fee196f7a2e5e22394aaed30ae534e499
+// inputs:   sha256:01ffcb4395285e3c95138d7e2e93f2b087a67ce35bde326819579ad56a85d314
 // content:  sha256:f63dbcfa896af52b6011526022e797a36987cef04b00c533ab62a0769b936153
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:65a746d5c9fd19b9c2d94de1d478fa8fee196f7a2e5e22394aaed30ae534e499
+// inputs:   sha256:01ffcb4395285e3c95138d7e2e93f2b087a67ce35bde326819579ad56a85d314
 // content:  sha256:aa889755cf0ad973fa4c67fa7e857b0bdcdd957aa65f5139c47d685e97f3b5c7
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

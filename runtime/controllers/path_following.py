@@ -251,7 +251,7 @@ class _Family:
         self.nc = len(layout.family(K, fam).constants)
         out = b["output"]
         self.y = [out.offset + layout.entry(K, name, n) for n in ("y1", "y2", "y1_dot")]
-        self.v, self.factors, self.tau = b["v"].cols, b["factors"].cols, b["tau"].cols
+        self.v, self.factors, self.tau = b["designed"].cols, b["factors"].cols, b["tau"].cols
         self.det, self.cond = b["det"].offset, b["cond"].offset
 
 

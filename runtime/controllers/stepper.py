@@ -30,7 +30,11 @@ from runtime.controllers.path_following import _FIELDS, DIAG, Memory, PathFollow
 from runtime.integrate import IntegratorConfig, Progress, Result, StopRun
 from runtime.paths import TWO_PI, Circle, Line, Path
 
-__all__ = ["available", "settings", "simulate", "simulate_rows"]
+__all__ = ["CALL_INSTANTS", "available", "settings", "simulate", "simulate_rows"]
+
+#: Control instants of a single run per call into C at most (a few ms: Ctrl-C and the
+#: progress line are seen between calls).
+CALL_INSTANTS = 20_000
 
 
 def available(K: Any, cfg: IntegratorConfig) -> bool:
@@ -96,6 +100,7 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
     hsub = h / cfg.substeps
     every = max(1, cfg.record_every)
     single = SingleRun(ctrl)
+    end = K.PATH_FOLLOWING_LAYOUT["stops"].index("end")
     st = layout.state(K)
     nx, nu = len(st.names), len(K.INPUTS)
     width = nx + nu + len(DIAG)
@@ -125,8 +130,8 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
             a = mem.a.copy()  # C writes the memory it applies: a new Memory
             kk[0] = k
             n0 = int(nrec[0])
-            K.path_following_run(x, a, pc, pp, sets, kk, n, h, cfg.substeps, every, rec, nrec,
-                                 last_buf, why)
+            K.path_following_run(x, a, pc, pp, sets, kk, min(n, k + CALL_INSTANTS), h,
+                                 cfg.substeps, every, rec, nrec, last_buf, why)
             k1 = int(kk[0])
             if k1 > k:  # instants k .. k1 - 1 applied in C
                 mem = Memory(a, mem.temps)
@@ -140,6 +145,8 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
                 progress(k / n)
             if k >= n:
                 break
+            if why[0] == end:  # the call's last instant, not the run's: Ctrl-C, progress
+                continue
             # instant k in Python: a decision, a stop, or a test too close to call
             xk = x[0].copy()
             u, mem, diag = single.step(t, xk, mem)

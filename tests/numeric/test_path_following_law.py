@@ -59,7 +59,7 @@ def _reference(K, fam: str, q, eta, c, g, p) -> dict[str, np.ndarray]:
     rate = np.einsum("nfj,nj->nf", df, dq)
     state = [i for i, k in enumerate(kinds) if k == "state"]
     factors = np.abs(f[:, state]) / np.sqrt(f[:, state] ** 2 + rate[:, state] ** 2)
-    return {"output": out, "v": v, "u": u, "det": np.linalg.det(Phi)[:, None],
+    return {"output": out, "designed": v, "accelerations": u, "det": np.linalg.det(Phi)[:, None],
             "cond": np.linalg.cond(Phi, 2)[:, None], "factors": factors, "tau": tau,
             "Phi": Phi, "drift": drift}
 
@@ -98,7 +98,7 @@ def test_law_linearizes_drift_plus_phi_u_is_v(cbuilt, fam):
         ref = _reference(K, fam, q, eta, c, g, p)
         blocks = layout.blocks(K, f"{fam}_law")
         T = np.asarray(getattr(K, f"{fam}_law")(q, eta, c, g, p))
-        u, v = blocks["u"].take(T), blocks["v"].take(T)
+        u, v = blocks["accelerations"].take(T), blocks["designed"].take(T)
         keep = ref["cond"][:, 0] < 1e4
         acc = ref["drift"] + np.einsum("nij,nj->ni", ref["Phi"], u)
         assert np.allclose(acc[keep], v[keep], rtol=1e-10, atol=1e-9)

@@ -149,7 +149,9 @@ def test_ctrl_c_keeps_the_complete_result_and_writes_the_partial_beside(tmp_path
     before = snapshot(out)
     long = tmp_path / "long.toml"
     long.write_text(quick.read_text().replace("duration = 0.05", "duration = 300.0"))
-    proc = subprocess.Popen([sys.executable, "-m", "runtime.sim", str(long), "--out", str(out)],
+    # NumPy: the C backend runs the 300 s in about a second, before the signal could land
+    proc = subprocess.Popen([sys.executable, "-m", "runtime.sim", str(long), "--out", str(out),
+                             "--backend", "numpy"],
                             cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True, env={**os.environ, "PYTHONPATH": str(ROOT)})
     deadline = time.time() + 60
