@@ -11,13 +11,15 @@ from typing import Any
 import numpy as np
 
 from runtime import layout, metrics
+from runtime.controllers import stepper
 from runtime.controllers.path_following import DIAG, PathFollowing, SingleRun
 from runtime.integrate import Progress, Result, simulate
 from runtime.output import RunOutput
+from runtime.path_following import figures
 from runtime.path_following.scenario import Setup, build
 from runtime.paths import project
 
-__all__ = ["Run", "columns", "execute", "run", "simulate_setup", "summarise"]
+__all__ = ["Run", "columns", "execute", "probe", "run", "simulate_setup", "summarise"]
 
 
 def controller(setup: Setup) -> SingleRun:
@@ -28,6 +30,8 @@ def controller(setup: Setup) -> SingleRun:
 def simulate_setup(setup: Setup, progress: Any = None, keep_memory: bool = True) -> Result:
     """Run the closed loop of a :class:`Setup`."""
     ctrl = controller(setup)
+    if stepper.available(setup.K, setup.integrator):  # C: the law between decisions in C
+        return stepper.simulate(setup, ctrl.ctrl, progress=progress, keep_memory=keep_memory)
     return simulate(
         setup.plant, ctrl, setup.x0, ctrl.initial_memory(), setup.integrator,
         ivp_events=ctrl.det_event if setup.integrator.method != "rk4" else None,
@@ -195,6 +199,15 @@ def execute(scenario: dict[str, Any], backend: str = "numpy", progress: Any = No
     return Run(setup, res, names, data, cols, summary)
 
 
+def probe(scenario: dict[str, Any], backend: str = "numpy") -> None:
+    """Simulate a scenario and compute its columns and summary, writing nothing: what
+    :func:`runtime.estimate.calibrate` times."""
+    execute(scenario, backend)
+
+
+probe.cheap = True  # type: ignore[attr-defined]  # a fraction of a second: probed every run
+
+
 def run(scenario: dict[str, Any], out_dir: FsPath, backend: str = "numpy", animate: bool = False,
         progress: bool = False, name: str = "path_following",
         write: bool = True) -> dict[str, Any]:
@@ -221,8 +234,6 @@ def run(scenario: dict[str, Any], out_dir: FsPath, backend: str = "numpy", anima
     dict
         The summary; ``summary["out_dir"]`` is the folder written.
     """
-    from runtime.path_following import figures
-
     prog = Progress(name, enabled=progress)
     r = execute(scenario, backend, progress=prog)
     prog.close()

@@ -1,0 +1,372 @@
+"""Path following at kernel speed: the compiled stepper between the decisions Python takes.
+
+The C backend of a model with the generated path-following law (derive/emit/law.py) has
+``path_following_run`` (kernels.c, "Path-following stepper"): it advances rows through
+control instants with the continuous part of the law, the plant's RK4 and the recording in
+C, and stops a row at the first instant at which :class:`PathFollowing` has, or might have,
+a decision to take -- a segment end, the temporary path's hand-back, the generator's trigger,
+a2's turning side, a monitor code other than "ok", the torque bound, a non-finite state --
+without applying it. :func:`simulate` then takes that instant in Python, exactly as
+:func:`runtime.integrate.simulate` does (``SingleRun.step``, the same stop events), and hands
+the row back to C. The C tests stop early by a relative margin (``PF_MARGIN``) so a decision
+is never missed for a rounding difference; an instant stopped early for nothing costs one
+Python instant. The records (every ``record_every``-th instant and the last) go into one
+caller-owned buffer, in instant order, whether C or Python took the instant.
+
+Used for ``method = "rk4"``, ``feedback = "sampled"`` on the C backend when the stepper is
+built (:func:`available`); the NumPy backend runs the Python loop.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from typing import Any
+
+import numpy as np
+
+from runtime import layout
+from runtime.controllers.path_following import _FIELDS, DIAG, Memory, PathFollowing, SingleRun
+from runtime.integrate import IntegratorConfig, Progress, Result, StopRun
+from runtime.paths import TWO_PI, Circle, Line, Path
+
+__all__ = ["CALL_INSTANTS", "available", "settings", "simulate", "simulate_rows"]
+
+#: Control instants of a single run per call into C at most (a few ms: Ctrl-C and the
+#: progress line are seen between calls).
+CALL_INSTANTS = 20_000
+
+
+def available(K: Any, cfg: IntegratorConfig) -> bool:
+    """Whether runs of ``cfg`` on kernels ``K`` go through the compiled stepper."""
+    return (hasattr(K, "path_following_run") and cfg.method == "rk4"
+            and cfg.feedback == "sampled")
+
+
+def _check(K: Any) -> None:
+    lay = K.PATH_FOLLOWING_LAYOUT
+    if lay["memory"] != _FIELDS or lay["diag"] != DIAG:
+        raise RuntimeError("the compiled path-following stepper does not match the runtime's "
+                           "memory fields or diagnostics (run `make derive`)")
+
+
+def segment_end(path: Path, segment: int) -> tuple[float, ...]:
+    """The stepper's end test of segment ``segment``: (kind, end1..end7) (derive/emit/law.py,
+    SETTINGS; runtime/paths.py:Segment.progress). Kind 0 when it never ends: the last
+    segment, or an arc of a whole turn or more."""
+    if segment >= len(path) - 1:
+        return (0.0,) * 8
+    seg = path.segments[segment]
+    prim = seg.primitive
+    if isinstance(prim, Line):
+        return (1.0, prim.x, prim.y, prim.dx, prim.dy, prim.abscissa(*seg.start), 0.0,
+                seg.length)
+    assert isinstance(prim, Circle)
+    sweep = seg.length / prim.R
+    if not math.isfinite(sweep) or sweep >= TWO_PI:
+        return (0.0,) * 8
+    return (2.0, prim.xf, prim.yf, prim.sense, prim.angle_of(*seg.start),
+            0.5 * (TWO_PI - sweep), prim.R, seg.length)
+
+
+def settings(ctrl: PathFollowing, mem: Memory) -> np.ndarray:
+    """The stepper's per-row settings (rows, len(SETTINGS)) for the rows of ``ctrl`` in the
+    order of the compiled layout."""
+    names = ctrl.K.PATH_FOLLOWING_LAYOUT["settings"]
+    r = ctrl.rows
+    n = len(ctrl)
+    cols = {"k1": r.k1, "k2": r.k2, "k3": r.k3, "y2d": r.speed, "a1_min": r.a1_min,
+            "gen": r.gen.astype(float), "mod": r.mod.astype(float), "hand_back": r.hand_back,
+            "cond_max": r.cond_max, "factor_min": r.factor_min, "torque_max": r.torque_max}
+    ends = np.zeros((n, 8))
+    for i in np.flatnonzero(r.multi):
+        ends[i] = segment_end(ctrl.members[r.member[i]].path, int(mem.segment[i]))
+    for j, name in enumerate(("end_kind", *(f"end{i}" for i in range(1, 8)))):
+        cols[name] = ends[:, j]
+    out = np.empty((n, len(names)))
+    for j, name in enumerate(names):
+        out[:, j] = cols[name]
+    return out
+
+
+def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
+             keep_memory: bool = True) -> Result:
+    """The closed loop of a one-member setup (:class:`runtime.path_following.scenario.Setup`)
+    through the compiled stepper, with the result :func:`runtime.integrate.simulate` gives."""
+    K = setup.K
+    _check(K)
+    cfg = setup.integrator
+    h, n = cfg.control_dt, cfg.n_steps
+    hsub = h / cfg.substeps
+    every = max(1, cfg.record_every)
+    single = SingleRun(ctrl)
+    end = K.PATH_FOLLOWING_LAYOUT["stops"].index("end")
+    st = layout.state(K)
+    nx, nu = len(st.names), len(K.INPUTS)
+    width = nx + nu + len(DIAG)
+    cap = n // every + 2
+    rec = np.empty((1, cap, width))
+    nrec = np.zeros(1, dtype=np.int_)
+    last_buf = np.empty((1, width))
+    why = np.zeros(1, dtype=np.intc)
+    kk = np.zeros(1, dtype=np.int_)
+    pc = np.ascontiguousarray(ctrl.rows.p, dtype=float)
+    pp = np.ascontiguousarray(np.asarray(setup.p_plant, dtype=float)[None, :])
+    x = np.array(setup.x0, dtype=float)[None, :].copy()
+    mem = single.initial_memory()
+    ks: list[np.ndarray] = []     # instants of the records, in runs
+    mems: list[Memory] = []
+    last: tuple[int, np.ndarray, Memory] | None = None  # latest applied instant not recorded
+    events: list[dict[str, Any]] = []
+    completed = True
+    k = 0
+    t = 0.0
+    wall0 = time.perf_counter()
+    if isinstance(progress, Progress) and progress.total is None:
+        progress.total = n
+    sets = settings(ctrl, mem)
+    try:
+        while k < n:
+            a = mem.a.copy()  # C writes the memory it applies: a new Memory
+            kk[0] = k
+            n0 = int(nrec[0])
+            K.path_following_run(x, a, pc, pp, sets, kk, min(n, k + CALL_INSTANTS), h,
+                                 cfg.substeps, every, rec, nrec, last_buf, why)
+            k1 = int(kk[0])
+            if k1 > k:  # instants k .. k1 - 1 applied in C
+                mem = Memory(a, mem.temps)
+                first = -(-k // every) * every
+                ks.append(np.arange(first, k1, every))
+                mems.extend([mem] * (int(nrec[0]) - n0))
+                last = None if (k1 - 1) % every == 0 else (k1 - 1, last_buf[0].copy(), mem)
+                k = k1
+            t = k * h
+            if progress is not None:
+                progress(k / n)
+            if k >= n:
+                break
+            if why[0] == end:  # the call's last instant, not the run's: Ctrl-C, progress
+                continue
+            # instant k in Python: a decision, a stop, or a test too close to call
+            xk = x[0].copy()
+            u, mem, diag = single.step(t, xk, mem)
+            row = np.concatenate([xk, u, diag])
+            if k % every == 0:
+                rec[0, nrec[0]] = row
+                nrec[0] += 1
+                ks.append(np.array([k]))
+                mems.append(mem)
+                last = None
+            else:
+                last = (k, row, mem)
+            xn = setup.advance(xk, u, hsub, cfg.substeps)
+            if not np.all(np.isfinite(xn)):
+                raise StopRun({"type": "integration_failure", "time": t + h, "state": xk,
+                               "message": "state became non-finite"})
+            x[0] = xn
+            k += 1
+            t = k * h
+            sets = settings(ctrl, mem)
+    except StopRun as stop:
+        completed = False
+        events.append(stop.event)
+    except KeyboardInterrupt:
+        completed = False
+        events.append({"type": "interrupted", "time": t, "state": x[0].copy(),
+                       "message": "interrupted by the user (Ctrl-C)"})
+    m = int(nrec[0])
+    data = rec[0, :m]
+    if last is not None:  # the final instant is always recorded
+        data = np.vstack([data, last[1][None, :]])
+        ks.append(np.array([last[0]]))
+        mems.append(last[2])
+    return Result(
+        t=(np.concatenate(ks) if ks else np.zeros(0, int)).astype(float) * h,
+        x=data[:, :nx].copy(),
+        u=data[:, nx:nx + nu].copy(),
+        diag=data[:, nx + nu:].copy() if len(data) else np.zeros((0, 0)),
+        x_final=x[0].copy(),
+        t_final=t,
+        completed=completed,
+        events=events,
+        mem=mems if keep_memory else [],
+        wall_time=time.perf_counter() - wall0,
+    )
+
+
+def simulate_rows(ctrl: PathFollowing, mem: Memory, X: np.ndarray, P: np.ndarray,
+                  y2d: np.ndarray, tracker: Any, cfg: IntegratorConfig, distance_max: float,
+                  record: bool, same_p: bool) -> dict[str, Any]:
+    """The batch of :func:`runtime.batch.simulate_batch` through the compiled stepper: every
+    row advanced in C between its decisions, each decision instant taken in Python for the
+    rows that meet it at that instant (:meth:`PathFollowing.step` on those rows, the batch's
+    monitor, distance and finiteness stops), the metrics accumulated on line in ``tracker``.
+
+    Returns per member: ``completed``, ``steps``, ``t_final``, ``x_final``, ``n_tmp``,
+    ``events`` and, with ``record``, ``recs`` (instants, states, torques).
+    """
+    from runtime.paths import project
+
+    K = ctrl.K
+    _check(K)
+    st = layout.state(K)
+    obs = layout.Observables(K)
+    h, n = cfg.control_dt, cfg.n_steps
+    hsub = h / cfg.substeps
+    N = len(X)
+    nx, nu = X.shape[1], len(K.INPUTS)
+    width = nx + nu + len(DIAG)
+    out: dict[str, Any] = {
+        "completed": np.ones(N, bool), "steps": np.zeros(N, int), "t_final": np.zeros(N),
+        "x_final": X.copy(), "n_tmp": np.zeros(N, int), "events": [None] * N,
+        "recs": [([], [], []) for _ in range(N)] if record else None}
+    rows = np.arange(N)
+    krow = np.zeros(N, dtype=np.int_)
+    X = np.ascontiguousarray(X, dtype=float)
+    P = np.ascontiguousarray(P, dtype=float)
+    W = int(max(16, min(512, 4_000_000 // max(1, N * width))))
+
+    def stop(sel: np.ndarray, n_steps: Any, t: Any, x: np.ndarray,
+             evs: list[dict[str, Any]] | None, ntmp: np.ndarray) -> None:
+        i = rows[sel]
+        out["steps"][i], out["t_final"][i], out["x_final"][i] = n_steps, t, x
+        out["n_tmp"][i] = ntmp
+        tracker.retire(sel, i)
+        if evs is not None:
+            out["completed"][i] = False
+            for j, ev in zip(i, evs, strict=True):
+                out["events"][j] = ev
+
+    def plant_obs(x: np.ndarray, p: np.ndarray) -> layout.Values:
+        q, eta = (np.ascontiguousarray(v) for v in st.split(x))
+        return obs(q, eta, p)
+
+    def projection(m: Memory, sel: np.ndarray, ob: layout.Values) -> np.ndarray:
+        _, tgx, tgy = project(m.dk[sel], m.da[sel], m.db[sel], m.dc[sel], m.dd[sel],
+                              *ob.point("axle"))
+        phi = ob["heading"]
+        return tgx * np.cos(phi) + tgy * np.sin(phi)
+
+    while len(rows):
+        nr = len(rows)
+        a = np.ascontiguousarray(mem.a).copy()
+        k0 = krow.copy()
+        rec = np.empty((nr, W, width))
+        nrec = np.zeros(nr, dtype=np.int_)
+        last = np.empty((nr, width))
+        why = np.zeros(nr, dtype=np.intc)
+        pc = np.ascontiguousarray(ctrl.rows.p, dtype=float)
+        K.path_following_run(X, a, pc, P, settings(ctrl, mem), krow, n, h, cfg.substeps, 1,
+                             rec, nrec, last, why)
+        mem = Memory(a, mem.temps)
+        done = np.zeros(nr, bool)   # rows that end in this pass
+        # -- the instants applied in C: metrics, the distance bound, the records
+        ri = np.repeat(np.arange(nr), nrec)
+        if len(ri):
+            flat = np.concatenate([rec[j, :nrec[j]] for j in np.flatnonzero(nrec)])
+            kk = np.concatenate([np.arange(k0[j], k0[j] + nrec[j]) for j in np.flatnonzero(nrec)])
+            xs, us, y1 = flat[:, :nx], flat[:, nx:nx + nu], flat[:, nx + nu]
+            far = ~(np.abs(y1) <= distance_max)
+            cut = np.full(nr, -1)
+            if far.any():  # a row ends at its first instant beyond the bound
+                for e in np.flatnonzero(far):
+                    if cut[ri[e]] < 0:
+                        cut[ri[e]] = kk[e]
+                keep_e = (cut[ri] < 0) | (kk <= cut[ri])
+                ri, kk, flat, xs, us, y1 = (v[keep_e] for v in (ri, kk, flat, xs, us, y1))
+            ob = plant_obs(xs, P[ri])
+            ev = ob["forward_speed"] - y2d[ri]
+            proj = np.zeros(len(ri))
+            tail = kk >= tracker.tail_from
+            if tail.any():
+                ob_t = plant_obs(xs[tail], P[ri[tail]])
+                proj[tail] = projection(mem, ri[tail], ob_t)
+            tracker.add_many(ri, kk, y1, ev, np.max(np.abs(us), axis=1), proj)
+            if record:
+                for e in range(len(ri)):
+                    r_ = out["recs"][rows[ri[e]]]
+                    r_[0].append(kk[e] * h)
+                    r_[1].append(xs[e])
+                    r_[2].append(us[e])
+            for j in np.flatnonzero(cut >= 0):
+                e = np.flatnonzero((ri == j) & (kk == cut[j]))[0]
+                t = cut[j] * h
+                stop(np.array([j]), cut[j] + 1, t, xs[e][None, :],
+                     [{"type": "diverged", "time": t, "message":
+                       f"diverged: |y1| = {abs(y1[e]):.3g} m > {distance_max} m"}],
+                     mem.n_temporary[[j]])
+                done[j] = True
+        end = ~done & (krow >= n)
+        if end.any():
+            sel = np.flatnonzero(end)
+            stop(sel, n, n * h, X[sel], None, mem.n_temporary[sel])
+            done |= end
+        # -- the instants Python takes, one group of rows per instant
+        pending = ~done & (why != K.PATH_FOLLOWING_LAYOUT["stops"].index("full"))
+        for k in np.unique(krow[pending]):
+            sel = np.flatnonzero(pending & (krow == k))
+            t = float(k) * h
+            sub = ctrl.subset(sel)
+            before = mem.keep(sel)
+            U, new, sample, stops = sub.step(t, X[sel], before)
+            ok = np.ones(len(sel), bool)
+            if stops:
+                loc = np.fromiter(stops, int, len(stops))
+                ok[loc] = False
+                stop(sel[loc], k, t, X[sel[loc]], [stops[i] for i in loc],
+                     new.n_temporary[loc])
+                done[sel[loc]] = True
+            ob = sample.obs if same_p else plant_obs(X[sel], P[sel])
+            proj = np.zeros(len(sel))
+            if tracker.wants_projection(k):
+                proj = projection(new, np.arange(len(sel)), ob)
+            y1 = sample.y1
+            g = sel[ok]
+            tracker.add_many(g, np.full(len(g), k), y1[ok],
+                             (ob["forward_speed"] - y2d[sel])[ok],
+                             np.max(np.abs(U), axis=1)[ok], proj[ok])
+            if record:
+                for jj in np.flatnonzero(ok):
+                    r_ = out["recs"][rows[sel[jj]]]
+                    r_[0].append(k * h)
+                    r_[1].append(X[sel[jj]].copy())
+                    r_[2].append(U[jj].copy())
+            far = ok & ~(np.abs(y1) <= distance_max)
+            if far.any():
+                loc = np.flatnonzero(far)
+                stop(sel[loc], k + 1, t, X[sel[loc]],
+                     [{"type": "diverged", "time": t, "message":
+                       f"diverged: |y1| = {abs(y1[i]):.3g} m > {distance_max} m"}
+                      for i in loc], new.n_temporary[loc])
+                done[sel[loc]] = True
+                ok &= ~far
+            mem.a[:, sel] = new.a
+            mem.active = None
+            for jj, i in enumerate(sel):
+                mem.temps[i] = new.temps[jj]
+            go = sel[ok]
+            if not len(go):
+                continue
+            xn = K.rk4_forward_dynamics_batch(X[go], U[ok], P[go], hsub, cfg.substeps)
+            fin = np.isfinite(xn).all(axis=1)
+            if not fin.all():
+                bad = go[~fin]
+                stop(bad, k + 1, t + h, X[bad],
+                     [{"type": "integration_failure", "time": t + h,
+                       "message": "state became non-finite"} for _ in bad],
+                     mem.n_temporary[bad])
+                done[bad] = True
+            X[go[fin]] = xn[fin]
+            krow[go[fin]] = k + 1
+            end_now = go[fin][krow[go[fin]] >= n]
+            if len(end_now):
+                stop(end_now, n, n * h, X[end_now], None, mem.n_temporary[end_now])
+                done[end_now] = True
+        if done.any():
+            keep = np.flatnonzero(~done)
+            ctrl.keep(keep)
+            tracker.keep(keep)
+            mem = mem.keep(keep)
+            rows, X, P, y2d, krow = rows[keep], X[keep], P[keep], y2d[keep], krow[keep]
+            X = np.ascontiguousarray(X)
+    return out
