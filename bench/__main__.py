@@ -143,6 +143,13 @@ def engine_times(model: str) -> dict[str, Any]:
     import pickle
 
     dv = pickle.loads(pickle.dumps(dv))  # the stored form generated/ is emitted from
+    from derive.emit import latex, paper
+
+    latex.forget()
+    t0 = time.perf_counter()
+    latex.report(dv, paper.check(dv))  # the report's share of the emission (issue 21)
+    stages["report"] = time.perf_counter() - t0
+    latex.forget()
     t0 = time.perf_counter()
     files = render_model(dv, "bench")
     stages["emit"] = time.perf_counter() - t0
@@ -421,12 +428,13 @@ def markdown(res: dict[str, Any]) -> str:
                   "constraints (dependent speeds), kanes_equations + mass matrix + forcing, "
                   "unsimplified (bench/kanes.py). nhgen's dynamics: M, V, E, M', V', T in "
                   "canonical planar form; checks: declarations, A, S.", "",
-                  "| model | checks | dynamics | KanesMethod | outputs | emission | total |",
-                  "|---|---|---|---|---|---|---|"]
+                  "| model | checks | dynamics | KanesMethod | outputs | emission | of which "
+                  "report | total |",
+                  "|---|---|---|---|---|---|---|---|"]
         for m, r in e.items():
             lines.append(f"| {m} | {r['checks']:.2f} | {r['dynamics']:.2f} | "
                          f"{r['kanes_s']:.2f} | {r['outputs']:.2f} | {r['emit']:.2f} | "
-                         f"{r['total']:.2f} |")
+                         f"{r['report']:.2f} | {r['total']:.2f} |")
         lines += ["", "Operations per kernel (sympy count_ops after CSE):", "",
                   "| model | " + " | ".join(CORE_OPS) + " | all kernels |",
                   "|---|" + "---|" * (len(CORE_OPS) + 1)]
@@ -536,7 +544,8 @@ def main(argv: list[str] | None = None) -> int:
         for m in models:
             res["engine"][m] = engine_times(m)
             print(f"{m}: derivation {res['engine'][m]['derive']:.2f} s, emission "
-                  f"{res['engine'][m]['emit']:.2f} s, KanesMethod "
+                  f"{res['engine'][m]['emit']:.2f} s (report "
+                  f"{res['engine'][m]['report']:.2f} s), KanesMethod "
                   f"{res['engine'][m]['kanes_s']:.2f} s", flush=True)
         dvs = {}
         res["kernels"] = {}

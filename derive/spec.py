@@ -150,6 +150,13 @@ class OutputFamily:
     special_cases: tuple[tuple[str, dict[str, float]], ...] = ()
     #: Named sub-expressions the report writes this family's results in (after the model's).
     report_names: tuple[ReportName, ...] = ()
+    #: Simplifications the derivation makes for this family (a constant held over a control
+    #: period, a branch chosen), one sentence each; the report states them beside the drift
+    #: and det Phi. Report prose: ``$...$`` is LaTeX math.
+    simplifications: tuple[str, ...] = ()
+    #: The physical meaning of singular sets: (a factor of det Phi, up to a constant; one
+    #: sentence), printed beside that factor in the report.
+    singular_meanings: tuple[tuple[sp.Expr, str], ...] = ()
 
 
 @dataclass(frozen=True)

@@ -20,7 +20,7 @@ import sympy as sp
 
 from derive.derivation import Derivation
 from derive.emit import paper, texmath
-from derive.emit.texmath import ReportPrinter, pieces, rows, width
+from derive.emit.texmath import ReportPrinter, markup, pieces, rows, width
 from derive.spec import POSE, Model, Point, ReportName
 
 MATRIX_WIDTH = 70  # a matrix is shown whole when its estimated width fits this
@@ -33,7 +33,7 @@ def tex_name(name: str, model: Model) -> str:
         return model.tex_names[name]
     if name.endswith("_dot"):
         return dotted(tex_name(name[: -len("_dot")], model))
-    return sp.latex(sp.Symbol(name))
+    return texmath.symbol_tex(name)
 
 
 def dotted(tex: str, mark: str = "dot") -> str:
@@ -82,6 +82,12 @@ class Names:
         (unless ``literal`` is False). A literal name is also found in the form its
         definition takes after later eliminations (d_k = sqrt(alpha^2 + beta^2))."""
         e = sp.sympify(e)
+        key = ("rewrite", self.names, e, literal)
+        if key not in _MEMO:
+            _MEMO[key] = self._rewrite(e, literal)
+        return _MEMO[key]
+
+    def _rewrite(self, e, literal: bool):
         blocks = self.blocks()
         for k, blk in enumerate(blocks):
             if isinstance(blk, tuple):
@@ -102,8 +108,9 @@ class Names:
         e = e.subs(sol)
         if any(v.is_Add for v in sol.values()):
             e = sp.expand(e)
-        return e.replace(lambda x: x.is_Pow and not x.exp.is_Integer,
-                         lambda x: sp.Pow(sp.factor(pythagoras(sp.expand(x.base))), x.exp))
+        roots = {x: sp.Pow(_tidy_radicand(x.base), x.exp) for x in e.atoms(sp.Pow)
+                 if not x.exp.is_Integer}
+        return e.xreplace(roots) if roots else e
 
     @property
     def outer(self) -> list[sp.Symbol]:
@@ -174,7 +181,7 @@ class Report:
             base, ex = f.as_base_exp()
             if base.is_Add:
                 base = sp.collect(sp.expand(base), outer) if outer else base
-                f = names.rewrite(base) ** ex
+                f = _inner_together(names.rewrite(base)) ** ex
             fs.append(f)
         return names.rewrite(sp.Mul(*fs))
 
@@ -311,8 +318,7 @@ class Report:
             return None
         if any(texmath.nested_fraction(cell) for row in cells for cell in row):
             return None  # nested fractions in a matrix cell print too small: entries instead
-        body = r" \\ ".join(" & ".join(r) for r in cells)
-        return rf"\begin{{bmatrix}} {body} \end{{bmatrix}}"
+        return texmath.bmatrix(cells)
 
     def entries(self, sym: str, X: sp.Matrix, names: Names | None = None, grouped=False,
                 symmetric=False, speeds=None, repeated=False) -> dict:
@@ -375,6 +381,22 @@ class Report:
         return self.entries(sym, X, names, grouped, symmetric, speeds)
 
 
+def _inner_together(e):
+    """e with every sum that stands inside a product over one denominator: m_1 (d_1^2 - e_1^2)
+    / (2 d_1^2), not m_1 (1 - e_1^2/d_1^2)/2, whose inner fraction prints at script size."""
+    def fractional(a):
+        return a.is_Add and any(sp.denom(t) != 1 for t in a.args)
+
+    if e.is_Add:
+        return sp.Add(*(_inner_together(t) for t in e.args))
+    if e.is_Mul:
+        return sp.Mul(*(sp.together(a) if fractional(a) else _inner_together(a)
+                        for a in e.args))
+    if e.is_Pow and fractional(e.base):
+        return sp.Pow(sp.together(e.base), e.exp)
+    return e
+
+
 def _literal(e, d, z):
     """e with the definition d replaced by the name z: a root also where its radicand
     occurs (d_k^2), a sum wherever k times it occurs, anything else by subs."""
@@ -403,9 +425,32 @@ def replace_sum(F, D, z):
                   k * z)
 
 
+#: Memo of the report's rewriting (the same sub-expressions recur across entries and
+#: families); ``forget`` empties it (benchmarks measure the cold cost).
+_MEMO: dict = {}
+
+
+def forget() -> None:
+    _MEMO.clear()
+
+
+def _tidy_radicand(base):
+    key = ("radicand", base)
+    if key not in _MEMO:
+        _MEMO[key] = sp.factor(pythagoras(sp.expand(base)))
+    return _MEMO[key]
+
+
 def pythagoras(e):
     """e with cos^2 + sin^2 = 1 used for every angle: the shorter of the remainders of e
     modulo cos^2 + sin^2 - 1 with sin or with cos leading."""
+    key = ("pythagoras", e)
+    if key not in _MEMO:
+        _MEMO[key] = _pythagoras(e)
+    return _MEMO[key]
+
+
+def _pythagoras(e):
     for arg in sorted({a.args[0] for a in e.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key):
         s_, c_ = sp.sin(arg), sp.cos(arg)
         if not (e.has(s_**2) or e.has(c_**2) or e.has(s_**3) or e.has(c_**3)):
@@ -481,15 +526,59 @@ def chain_drift(rp: Report, fa, names: Names):
     return lines, drift, names
 
 
+def output_rows(rp: Report, fa, names: Names) -> list[dict]:
+    """Each output as 'y_i = name' with its defining equation, which is left out when the
+    output is a coordinate itself (no 'x_F = x_F' rows); the shorter of the model's own form
+    and the expanded one is printed (a1 c b (eta1 + eta2) + ..., not six products)."""
+    mdl, out = rp.model, []
+    for k, (o, r) in enumerate(zip(fa.family.outputs, fa.relative_degrees, strict=True)):
+        lhs = tex_name(o.name, mdl)
+        expr = sp.sympify(o.expr)
+        identity = expr == sp.Symbol(o.name, real=True)
+        row = None
+        if not identity:
+            declared = rows(lhs, pieces(names.rewrite(expr), rp.printer))
+            expanded = rp.equation(lhs, expr, names)
+            row = min((declared, expanded), key=lambda x: (len(x), width(" ".join(x))))
+        out.append({"index": k + 1, "name": lhs, "row": row, "meaning": markup(o.meaning),
+                    "paper": markup(o.paper), "degree": r})
+    return out
+
+
+def _proportional(a, b) -> bool:
+    """a = k b for a nonzero constant k."""
+    ratio = sp.cancel(pythagoras(sp.expand(a)) / pythagoras(sp.expand(b)))
+    return ratio != 0 and not ratio.free_symbols
+
+
+def singular_meaning(fam, factor) -> str:
+    """The model's sentence for a factor of det Phi (declared up to a nonzero constant), or ''."""
+    for declared, sentence in fam.singular_meanings:
+        if _proportional(factor, declared):
+            return markup(sentence)
+    return ""
+
+
+def check_singular_meanings(fam, factors) -> None:
+    """Every declared singular meaning names a factor of det Phi (a misspelt one would
+    silently not print)."""
+    for declared, _ in fam.singular_meanings:
+        if not any(_proportional(f.factor, declared) for f in factors):
+            raise ValueError(f"output family {fam.name}: singular_meanings names "
+                             f"{sp.sstr(declared)}, which is no factor of det Phi")
+
+
 def family_report(rp: Report, fa) -> dict:
     mdl, fam = rp.model, fa.family
     names = Names(mdl, mdl.report_names + fam.report_names)
     tex = rp.tex
-    out = {"name": fam.name, "meaning": fam.meaning, "paper": fam.paper,
-           "constants": [(tex_name(v.name, mdl), v.unit, v.meaning) for v in fam.constants],
+    check_singular_meanings(fam, fa.factors)
+    out = {"name": fam.name, "meaning": markup(fam.meaning), "paper": markup(fam.paper),
+           "constants": [(tex_name(v.name, mdl), texmath.unit_tex(v.unit), markup(v.meaning))
+                         for v in fam.constants],
            "names": named_rows(fam.report_names, rp),
-           "outputs": [(rp.equation(tex_name(o.name, mdl), o.expr, names), o.meaning, o.paper, r)
-                       for o, r in zip(fam.outputs, fa.relative_degrees, strict=True)]}
+           "outputs": output_rows(rp, fa, names),
+           "simplifications": [markup(x) for x in fam.simplifications]}
     out["lower"] = [rp.equation(tex_name(n, mdl), e, names, grouped=True)
                     for n, e in fa.lower_derivatives if n.endswith("_dot")]
     Phi = fa.decoupling
@@ -524,17 +613,19 @@ def family_report(rp: Report, fa) -> dict:
                                                            key=sp.default_sort_key)
                     for v in sp.solve(f.factor, s)]
             lhs = r" \ \text{or}\ ".join(sols)
-            out["factors"].append({"rows": [lhs], "kind": f.kind, "what": cond})
+            out["factors"].append({"rows": [lhs], "kind": f.kind, "what": cond,
+                                   "meaning": singular_meaning(fam, f.factor)})
         else:
             fr = sp.factor(pythagoras(sp.expand(fr)))
             short = tex(fr) + " = 0"
             out["factors"].append({"rows": texmath.zero_rows(pieces(fr, rp.printer)),
                                    "kind": f.kind, "what": cond,
-                                   "short": short if width(short) < 40 else None})
-    out["special"] = [(label, tex(names.rewrite(d))) for label, d in fa.special_cases]
+                                   "short": short if width(short) < 40 else None,
+                                   "meaning": singular_meaning(fam, f.factor)})
+    out["special"] = [(markup(label), tex(names.rewrite(d))) for label, d in fa.special_cases]
     zd = fa.zero_dynamics
     out["zero"] = None if zd is None else {
-        "dim": zd["dimension"], "form": zd["form"],
+        "dim": zd["dimension"], "static": zd["qdot"] is not None and not any(zd["qdot"]),
         "eta": None if zd["eta"] is None else tex(zd["eta"].T)}
     return out
 
@@ -564,14 +655,16 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
     """Flat data for equations.tex, grouped by section; ``agreement`` from paper.check."""
     rp = Report(dv)
     mdl, names = rp.model, rp.names
-    var = lambda vs: [(tex_name(v.name, mdl), v.unit, v.meaning) for v in vs]  # noqa: E731
+    var = lambda vs: [(tex_name(v.name, mdl), texmath.unit_tex(v.unit), markup(v.meaning))  # noqa: E731
+                      for v in vs]
     fams = [family_report(rp, fa) for fa in dv.families]
     qd = sp.Matrix(mdl.qd)
     Mq = rp.shown("M", dv.M, names, grouped=True, symmetric=True, speeds=[])
     data = {
         "coordinates": var(mdl.coordinates), "speeds": var(mdl.speeds),
         "inputs": var(mdl.inputs),
-        "params": [(tex_name(p.name, mdl), p.default, p.unit, p.meaning) for p in mdl.params],
+        "params": [(tex_name(p.name, mdl), p.default, texmath.unit_tex(p.unit),
+                    markup(p.meaning)) for p in mdl.params],
         "abbreviations": [rows(tex_name(s.name, mdl), pieces(v, rp.printer))
                           for s, v in mdl.abbreviations],
         "names": named_rows(mdl.report_names, rp),
@@ -589,7 +682,11 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
         "runtime": runtime_rows(rp),
         "agreement": [paper.tex_row(row, rp) for row in agreement],
         "agreement_counts": paper.counts(agreement),
-        "summary": mdl.summary,
+        "summary": markup(mdl.summary),
+        "conventions": markup(mdl.conventions),
+        "title": markup(mdl.title),
+        "has_paper": bool(mdl.paper),
+        "frame": None if mdl.frame_angle is None else rp.tex(mdl.frame_angle),
     }
     return data
 
@@ -610,7 +707,7 @@ def runtime_rows(rp: Report) -> dict[str, list[str]]:
         for name, expr in items:
             label = r"\mathrm{" + name.replace("_", r"\_") + "}"
             eq = rows(label, pieces(sp.sympify(expr), rp.printer))
-            eq[-1] += rf" && \text{{{_text(ob.meaning)}}}"
+            eq[-1] += rf" && \text{{{markup(ob.meaning)}}}"
             obs.extend(eq)
     pose: list[str] = []
     if mdl.pose is not None:
@@ -626,15 +723,9 @@ def named_rows(names, rp: Report) -> list[str]:
     out = []
     for nm in names:
         eq = rows(nm.tex, pieces(nm.definition, rp.printer))
-        eq[-1] += rf" && \text{{{_text(nm.meaning)}}}"
+        eq[-1] += rf" && \text{{{markup(nm.meaning)}}}"
         out.extend(eq)
     return out
-
-
-def _text(s: str) -> str:
-    from derive.emit.render import tex_text
-
-    return tex_text(s)
 
 
 def energy_rows(Mr: sp.Matrix, rp: Report) -> list[str]:
@@ -646,7 +737,7 @@ def energy_rows(Mr: sp.Matrix, rp: Report) -> list[str]:
         for j in range(i, Mr.cols):
             if Mr[i, j] == 0:
                 continue
-            k = r"\tfrac12 " if i == j else ""
+            k = r"\frac{1}{2} " if i == j else ""
             mon = rp.tex(eta[i] ** 2 if i == j else eta[i] * eta[j])
             items.append(texmath.signed(rf"{k}M'_{{{i + 1}{j + 1}}}\, {mon}", not items))
     return rows("T", items)

@@ -7,8 +7,9 @@ mapped to the paper's conventions (``subs``) and written in the report names; th
     factor:        printed is, up to a nonzero constant, a factor of the derived quantity
     shape:         the derived matrix has the printed shape
 Zero is decided exactly (sp.simplify) for small expressions and, for the large ones (V'
-against S^T (M S' eta + V)), at 6 random points to 1e-9 relative; the row records which.
-Status: "agrees", "differs" (with the ratio or difference, simplified), "not derived".
+against S^T (M S' eta + V)), at 6 random points to 1e-9 relative; the status says which.
+Status (STATUSES): "agrees (exact)", "agrees (at random points)", "agrees (shape only)",
+"differs" (with the ratio or difference, simplified), "not derived" (the note says why).
 """
 
 from __future__ import annotations
@@ -22,7 +23,9 @@ from derive.derivation import Derivation
 from derive.mechanics.reduced import null_space_rate
 from derive.spec import PaperStatement
 
-STATUSES = ("agrees", "differs", "not derived")
+STATUSES = ("agrees (exact)", "agrees (at random points)", "agrees (shape only)", "differs",
+            "not derived")
+_AGREES = {"exact": STATUSES[0], "numeric": STATUSES[1], "shape": STATUSES[2]}
 EXACT_LIMIT = 400  # count_ops above which zero is decided numerically
 _SLICE = re.compile(r"^(.*)\[(\d+):(\d+),(\d+):(\d+)\]$")
 
@@ -78,8 +81,18 @@ def _quantity(dv: Derivation, key: str):
             return fa.decoupling
         if what.startswith("special:"):
             return fa.special_cases[int(what.split(":")[1])][1]
+        if what == "relative_degrees":
+            return sp.Matrix(fa.relative_degrees)
+        if what in ("zero_dimension", "zero_qdot") and fa.zero_dynamics is not None:
+            zd = fa.zero_dynamics
+            return sp.Integer(zd["dimension"]) if what == "zero_dimension" else zd["qdot"]
         raise KeyError(f"{mdl.name}: unknown family quantity {what!r}")
+    if key.startswith("damping_ratio:"):
+        # zeta = k_v / (2 sqrt(k_p)) of e'' + k_v e' + k_p e = 0, gains from the key
+        kv, kp = (sp.nsimplify(x) for x in key.split(":")[1].split(","))
+        return kv / (2 * sp.sqrt(kp))
     qd = sp.Matrix(mdl.qd)
+    u = sp.Matrix(sp.symbols(f"u1:{len(mdl.speeds) + 1}", real=True))
     simple = {"coordinates": lambda: mdl.q, "speeds": lambda: mdl.eta,
               "constraints": lambda: dv.A * qd, "A": lambda: dv.A, "S": lambda: dv.S,
               "E": lambda: dv.E, "M": lambda: dv.M, "V": lambda: dv.V,
@@ -88,9 +101,14 @@ def _quantity(dv: Derivation, key: str):
               "qdot": lambda: dv.S * mdl.eta,
               "energy_q": lambda: sp.expand((qd.T * dv.M * qd)[0] / 2),
               # S^T (M S' eta + V) on the constraint manifold: the second formulation (eq. 22)
-              "V_red_christoffel": lambda: dv.S.T * (
+              "V_red_christoffel": lambda: quantity(dv, "christoffel"),
+              "christoffel": lambda: dv.S.T * (
                   dv.M * null_space_rate(mdl, dv.S) * mdl.eta
-                  + dv.V.subs(dict(zip(mdl.qd, dv.S * mdl.eta, strict=True))))}
+                  + dv.V.subs(dict(zip(mdl.qd, dv.S * mdl.eta, strict=True)))),
+              # the linearizing feedback (S^T E)^-1 (M' u + V') (report section 4) and the
+              # paper's form S^T M S u + S^T M S' eta + S^T V, which assumes S^T E = I
+              "feedback": lambda: dv.E_red.inv() * (dv.M_red * u + dv.V_red),
+              "feedback_paper": lambda: dv.S.T * dv.M * dv.S * u + quantity(dv, "christoffel")}
     if key in simple:
         return simple[key]()
     raise KeyError(f"{mdl.name}: unknown paper quantity {key!r}")
@@ -143,7 +161,7 @@ def _names(dv: Derivation):
 
 def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
     row = {"paper": st.paper, "eq": st.eq, "quantity": st.quantity, "note": st.note,
-           "display": st.display, "scale": st.scale,
+           "display": st.display, "scale": st.scale, "subs": st.subs,
            "relation": st.relation, "printed": st.printed, "derived": None,
            "difference": None, "ratio": None, "method": ""}
     if st.printed is None:
@@ -157,7 +175,7 @@ def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
     printed = quantity(dv, st.printed) if isinstance(st.printed, str) else st.printed
     if st.relation == "shape":
         ok = tuple(derived.shape) == tuple(st.printed)
-        return {**row, "status": "agrees" if ok else "differs", "method": "shape"}
+        return {**row, "status": _AGREES["shape"] if ok else "differs", "method": "shape"}
     d_list = [names.expand(e) for e in _as_list(derived)]
     p_list = [names.expand(e) for e in _as_list(printed)]
     if len(d_list) != len(p_list):
@@ -169,7 +187,7 @@ def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
     zero, method = _is_zero(diffs, rng)
     row["method"] = method
     if zero:
-        return {**row, "status": "agrees"}
+        return {**row, "status": _AGREES[method]}
     # Differs: the ratio when it is one expression of the parameters, else the difference.
     state = set(dv.model.q) | set(dv.model.eta) | {s for s, _ in dv.model.abbreviations}
     from derive.emit.latex import pythagoras
@@ -202,7 +220,7 @@ def _factor(derived, printed, names, scale) -> dict:
     for f in factors:
         ratio = sp.cancel(f / target)
         if not ratio.free_symbols:
-            return {"status": "agrees", "method": "exact", "ratio": None}
+            return {"status": _AGREES["exact"], "method": "exact", "ratio": None}
     if not factors:
         return {"status": "differs", "method": "exact"}
     best = max(factors, key=sp.count_ops)
@@ -241,7 +259,7 @@ def tex_row(r: dict, rp) -> dict:
         if X is None:
             return None
         if isinstance(X, str):
-            return {"V_red_christoffel": r"S^{T}(M \dot S \eta + V)"}.get(X, r"\text{" + X + "}")
+            return _PRINTED_KEYS[X]
         if isinstance(X, tuple):
             return r"\text{shape } " + r"\times".join(str(k) for k in X)
         if isinstance(X, sp.MatrixBase):
@@ -259,5 +277,15 @@ def tex_row(r: dict, rp) -> dict:
         elif r["difference"] is not None:
             k = "" if r.get("scale", 1) == 1 else rf"{rp.tex(r['scale'])}\times"
             extra = rf"\text{{derived}} - {k}\text{{printed}} = {show(r['difference'])}"
+    from derive.emit.latex import tex_name
+    from derive.emit.texmath import markup
+
+    subs = ", ".join(f"{tex_name(k, rp.model)} = {rp.tex(rp.names.rewrite(v))}"
+                     for k, v in r["subs"])
     return {"paper": r["paper"], "eq": r["eq"], "status": r["status"], "printed": printed,
-            "extra": extra, "note": r["note"], "method": r["method"]}
+            "extra": extra, "note": markup(r["note"]), "method": r["method"], "subs": subs}
+
+
+#: LaTeX of the derived quantities a statement may name as its printed form.
+_PRINTED_KEYS = {"V_red_christoffel": r"S^{T}(M \dot S \eta + V)",
+                 "feedback_paper": r"\tau = S^{T} M S\, u + S^{T} M \dot S \eta + S^{T} V"}

@@ -21,7 +21,7 @@ class ReportPrinter(LatexPrinter):
     """LaTeX with the model's symbol names; cos/sin of declared angles as c_{..}, s_{..}."""
 
     def __init__(self, names: dict[sp.Symbol, str], angles: dict[sp.Symbol, str]):
-        super().__init__({"symbol_names": names})
+        super().__init__({"symbol_names": names, "fold_frac_powers": True})
         self.angles = angles
         self.angle_order = list(angles)
 
@@ -46,9 +46,18 @@ class ReportPrinter(LatexPrinter):
     def _print_sin(self, expr, exp=None):
         return self._trig("s", expr, exp)
 
+    def _print_MatrixBase(self, expr):
+        return bmatrix([[self._print(expr[i, j]) for j in range(expr.cols)]
+                        for i in range(expr.rows)])
+
     def tex(self, e) -> str:
         out = self.doprint(sp.sympify(e))
-        return out.replace(r"\left(", "(").replace(r"\right)", ")")
+        out = out.replace(r"\left(", "(").replace(r"\right)", ")")
+        # a thin space before c_{..}, s_{..} after another factor: b c\,c_{\phi}, not bcc_phi
+        return _TRIG_AFTER_FACTOR.sub(r"\\,", out)
+
+
+_TRIG_AFTER_FACTOR = re.compile(r"(?<=[\w}]) (?=[cs]_\{)")
 
 
 _CMD = re.compile(r"\\([a-zA-Z]+)")
@@ -201,3 +210,76 @@ def zero_rows(items: list[str]) -> list[str]:
     out = [f"& {lines[0]}"] + [rf"&\quad {ln}" for ln in lines[1:]]
     out[-1] += " = 0"
     return out
+
+
+# -- text of the model files ----------------------------------------------------------------
+
+_TEXT_SPECIAL = {"\\": r"\textbackslash{}", "_": r"\_", "^": r"\^{}", "&": r"\&", "%": r"\%",
+                 "#": r"\#", "{": r"\{", "}": r"\}", "~": r"\~{}"}
+
+
+def markup(text: str) -> str:
+    """A model file's prose (meanings, notes, conventions) as LaTeX: ``$...$`` is inline math
+    and is kept as written, everything else is text with LaTeX's special characters escaped.
+
+    Raises ValueError on an unbalanced ``$`` (the text names itself in the message)."""
+    parts = str(text).split("$")
+    if len(parts) % 2 == 0:
+        raise ValueError(f"unbalanced $ in report text: {text!r}")
+    out = []
+    for k, part in enumerate(parts):
+        out.append(f"${part}$" if k % 2 else "".join(_TEXT_SPECIAL.get(ch, ch) for ch in part))
+    return "".join(out)
+
+
+_UNIT_POWER = re.compile(r"^([A-Za-z]+)\^?(-?\d+)?$")
+
+
+def unit_tex(unit: str) -> str:
+    """A unit as the model file writes it ('kg m^2', 'N m', 'rad/s', '1') in upright LaTeX math:
+    '\\mathrm{kg}\\,\\mathrm{m}^{2}'; '1' (dimensionless) becomes '1'."""
+    out = []
+    for frac in str(unit).split("/"):
+        words = []
+        for tok in frac.split():
+            m = _UNIT_POWER.match(tok)
+            if not m:
+                words.append(tok)
+                continue
+            base, power = m.groups()
+            words.append(rf"\mathrm{{{base}}}" + (f"^{{{power}}}" if power else ""))
+        out.append(r"\,".join(words))
+    return "/".join(out)
+
+
+#: Greek letters SymPy prints as commands (a name made of one of them is one symbol).
+GREEK = ("alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
+         "lambda", "mu", "nu", "xi", "omicron", "pi", "rho", "sigma", "tau", "upsilon", "phi",
+         "chi", "psi", "omega")
+_NAME = re.compile(r"^([A-Za-z]+)(\d*)$")
+
+
+def symbol_tex(name: str) -> str:
+    """One symbol for a model name that SymPy would print as a product of letters: the first
+    letter with the rest as its subscript ('xL' -> 'x_{L}', 'lc1' -> 'l_{c1}'); a Greek name
+    with an index ('theta0' -> '\\theta_{0}'); anything else as SymPy prints it."""
+    m = _NAME.match(name)
+    if m:
+        head, digits = m.groups()
+        if head == "th" and digits:  # the usual abbreviation of theta
+            return rf"\theta_{{{digits}}}"
+        if head.lower() in GREEK or len(head) == 1:
+            return sp.latex(sp.Symbol(name))
+        return f"{head[0]}_{{{head[1:]}{digits}}}"
+    return sp.latex(sp.Symbol(name))
+
+
+def bmatrix(cells: list[list[str]]) -> str:
+    """A bmatrix whose entries are set in display style (a matrix sets its cells in text
+    style, where a fraction's numerator drops to 7 pt); rows with a fraction get more room."""
+    rows_tex = []
+    for row in cells:
+        rows_tex.append(" & ".join(rf"\displaystyle {c}" if r"\frac" in c else c for c in row))
+    tall = any(r"\frac" in c for row in cells for c in row)
+    body = (r" \\[1ex] " if tall else r" \\ ").join(rows_tex)
+    return rf"\begin{{bmatrix}} {body} \end{{bmatrix}}"

@@ -80,15 +80,22 @@ omega, gamma = sp.symbols("omega gamma", real=True)
 _u1, _u2 = sp.symbols("u1 u2", real=True)
 OBSERVABLES = (
     *ARM_OBSERVABLES,
-    Observable("forward_speed", _u1, "m/s", "forward speed of the rear axle centre G"),
-    Observable("yaw_rate", _u2 / l, "rad/s", "yaw rate phi' = u2 / l"),
+    Observable("forward_speed", _u1, "m/s", "forward speed of the rear axle centre $G$"),
+    Observable("yaw_rate", _u2 / l, "rad/s", r"yaw rate $\dot\phi = u_2/l$"),
     Observable("wheel_radius", r, "m", "front wheel radius"),
     Observable("front_wheel_rate", sp.sqrt(_u1**2 + _u2**2) / r, "rad/s",
-               "front wheel rate omega = hypot(u1, u2) / r (rolling forwards)"),
+               r"front wheel rate $\omega = \sqrt{u_1^2 + u_2^2}/r$ (rolling forwards)"),
     Observable("steering_angle", sp.atan2(_u2, _u1), "rad",
-               "steering angle gamma = atan2(u2, u1), in (-pi, pi]"),
-    Point("front_wheel", x_F, y_F, "front (drive and steering) wheel centre F"),
+               r"steering angle $\gamma$, the angle of $(u_1, u_2)$ in $(-\pi, \pi]$"),
+    Point("front_wheel", x_F, y_F, "front (drive and steering) wheel centre $F$"),
 )
+
+# The speeds (u1, u2) hide the steering angle's branch point.
+STANDSTILL = (r"$\Phi$ is regular at standstill because the speeds $u_1$, $u_2$ of eq. (11) "
+              r"replace $(\omega, \gamma)$; the steering angle the runtime recovers, "
+              r"$\gamma = \operatorname{atan2}(u_2, u_1)$, is undefined where $u_1 = u_2 = 0$ "
+              r"(the zero $\dot\gamma$ column of eq. 10): there the wheel must first be "
+              "steered, which the model does not resolve.")
 
 # What paper 001 prints for the CLMM, checked by derive/emit/paper.py.
 _Jc = sp.Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [1, J11 / l, J11, J12],
@@ -99,20 +106,24 @@ PAPER = (
     PaperStatement("001", "9", "qdot[0:3,0:1]",
                    sp.Matrix([omega * r * sp.cos(phi + gamma), omega * r * sp.sin(phi + gamma),
                               omega * r / l * sp.sin(gamma)]),
-                   "with eq. (11)'s speeds u1 = omega r cos(gamma), u2 = omega r sin(gamma)",
+                   r"with the speeds of eq. (11), $u_1 = \omega r\cos\gamma$, "
+                   r"$u_2 = \omega r\sin\gamma$",
                    subs=(("u1", omega * r * sp.cos(gamma)), ("u2", omega * r * sp.sin(gamma)))),
     PaperStatement("001", "10", "qdot", None,
-                   "the map from (omega, gamma') has a zero gamma' column; the model uses "
-                   "eq. (11)'s speeds, so (10) is (9) in matrix form and not a separate result"),
+                   r"the map from $(\omega, \dot\gamma)$ has a zero $\dot\gamma$ column; the "
+                   "model uses the speeds of eq. (11), so (10) is (9) in matrix form and not a "
+                   "separate result"),
     PaperStatement("001", "11", "family:platform:decoupling",
-                   sp.Matrix([[c, -s], [s, c]]), "[x_F', y_F'] = R(phi) [u1, u2]"),
+                   sp.Matrix([[c, -s], [s, c]]),
+                   r"$[\dot x_F, \dot y_F] = R(\phi)\,[u_1, u_2]$"),
     PaperStatement("001", "12", "family:task:J[2:4,0:4]", _Jc[2:4, :],
-                   "E' in the platform frame with phi' = u2/l (eq. 9c); our reading of the "
-                   "garbled matrix"),
-    PaperStatement("001", "13", "family:task:J", _Jc, "x' = R J_c w"),
+                   r"$\dot E$ in the platform frame with $\dot\phi = u_2/l$ (eq. 9c); our "
+                   "reading of the garbled matrix"),
+    PaperStatement("001", "13", "family:task:J", _Jc, r"$\dot x = R J_c w$"),
     PaperStatement("001", "15", "family:task:det", l1 * l2 * r**2 * sp.sin(th2),
-                   "the OCR reads det J_c = l1 l2 r^2 sin(th2): the paper's speeds carry the "
-                   "wheel radius; the model's u1, u2 are velocities of F, so no r^2"),
+                   r"the OCR reads $\det J_c = l_1 l_2 r^2\sin\theta_2$: the paper's speeds "
+                   "carry the wheel radius; the model's $u_1$, $u_2$ are velocities of $F$, so "
+                   "no $r^2$"),
 )
 
 MODEL = Model(
@@ -121,19 +132,21 @@ MODEL = Model(
     source="paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15)",
     coordinates=COORDINATES,
     speeds=(
-        Var("u1", "m/s", "velocity of F along the platform axis, omega r cos(gamma) (eq. 11)"),
-        Var("u2", "m/s", "velocity of F across the platform axis, omega r sin(gamma) (eq. 11)"),
+        Var("u1", "m/s", r"velocity of $F$ along the platform axis, $\omega r\cos\gamma$"),
+        Var("u2", "m/s", r"velocity of $F$ across the platform axis, $\omega r\sin\gamma$"),
         *JOINT_SPEEDS,
     ),
     inputs=(
-        Var("f_1", "N", "force at F along the platform axis"),
-        Var("f_2", "N", "force at F across the platform axis"),
+        Var("f_1", "N", "force at $F$ along the platform axis"),
+        Var("f_2", "N", "force at $F$ across the platform axis"),
         *JOINT_TORQUES,
     ),
     params=(
         *ARM_PARAMS,
-        Param("l", 0.30, "m", "front wheel F to the rear axle centre G (read as on the DDMM)"),
-        Param("r", 0.10, "m", "front wheel radius: omega = hypot(u1, u2) / r (runtime)"),
+        Param("l", 0.30, "m", "front wheel $F$ to the rear axle centre $G$ (read as on the "
+              "DDMM)"),
+        Param("r", 0.10, "m", r"front wheel radius: $\omega = \sqrt{u_1^2 + u_2^2}/r$ "
+              "(runtime)"),
         PLATFORM_COM,
     ),
     bodies=BODIES,
@@ -149,26 +162,38 @@ MODEL = Model(
     ]),
     frame_angle=phi,
     outputs=(
-        OutputFamily("platform", "platform map [x_F', y_F'] = R(phi) [u1, u2]",
-                     (Output("x_F", x_F, "mount point F, x", "eq. (11)"),
-                      Output("y_F", y_F, "mount point F, y", "eq. (11)")),
-                     paper="eq. (11)", speeds=("u1", "u2")),
-        OutputFamily("task", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]",
-                     task("eq. (12)-(13)"), paper="eq. (13), (15)"),
+        OutputFamily("platform", r"platform map $[\dot x_F, \dot y_F] = R(\phi)\,[u_1, u_2]$",
+                     (Output("x_F", x_F, "mount point $F$, $x$", "eq. (11)"),
+                      Output("y_F", y_F, "mount point $F$, $y$", "eq. (11)")),
+                     paper="eq. (11)", speeds=("u1", "u2"), simplifications=(STANDSTILL,)),
+        OutputFamily("task", "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$",
+                     task("eq. (12)-(13)"), paper="eq. (13), (15)",
+                     simplifications=(STANDSTILL,),
+                     singular_meanings=((sp.sin(th2), r"the arm is stretched or folded "
+                                         r"($\theta_2 = 0$ or $\pi$): the end effector cannot "
+                                         "move along the arm"),)),
     ),
-    conventions="Speeds w: u1, u2 are eq. (11)'s platform-frame velocity of F, then the joint "
-                "rates; omega r = hypot(u1, u2), gamma = atan2(u2, u1). Geometry (Fig. 2): "
-                "l1 = 0.30, l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of "
-                "mass is the rear axle centre G, d0 = 0 by default.",
+    conventions=r"Speeds $w$: $u_1$, $u_2$ are the platform-frame velocity of $F$ of eq. (11), "
+                r"then the joint rates; $\omega r = \sqrt{u_1^2 + u_2^2}$ and $\gamma$ is the "
+                r"angle of $(u_1, u_2)$. The inputs $f_1$, $f_2$ are the platform-frame "
+                r"components of the ground force on the front wheel at $F$: its drive force "
+                r"$f_w = \tau_\omega/r$ along the wheel plane and the lateral (no-slip) "
+                r"reaction $f_n$ across it, $f_1 = f_w\cos\gamma - f_n\sin\gamma$, "
+                r"$f_2 = f_w\sin\gamma + f_n\cos\gamma$; the steering servo, which keeps the "
+                r"wheel plane along $(u_1, u_2)$, is what makes the lateral reaction available "
+                "as $f_2$ (the steering dynamics are not modelled). Geometry (Fig. 2): "
+                r"$l_1 = 0.30$, $l_{c1} = 0.15$, $l_2 = 0.35$, $l_{c2} = 0.12$\,m; the "
+                "platform's centre of mass is the rear axle centre $G$, $d_0 = 0$ by default.",
     configurations=CONFIGURATIONS,
     tex_names=TEX_NAMES,
     angle_labels=ANGLE_LABELS,
     report_names=REPORT_NAMES,
     paper=PAPER,
-    summary="A car-like (tricycle) platform whose front wheel at F drives and steers, with a "
-            "planar two-link arm mounted at F, a distance l ahead of the rear axle centre G "
-            "(paper 001, section 2.2). One nonholonomic constraint (no side slip of the rear "
-            "axle); the speeds are eq. (11)'s platform-frame velocity of F and the joint "
-            "rates. Output: the task x = [x_F, y_F, x_E, y_E], decoupling matrix J_c (eq. 13).",
+    summary="A car-like (tricycle) platform whose front wheel at $F$ drives and steers, with a "
+            "planar two-link arm mounted at $F$, a distance $l$ ahead of the rear axle centre "
+            "$G$ (paper 001, section 2.2). One nonholonomic constraint (no side slip of the rear "
+            "axle); the speeds are the platform-frame velocity of $F$ of eq. (11) and the joint "
+            "rates. Output: the task $x = [x_F, y_F, x_E, y_E]$, decoupling matrix $J_c$ "
+            "(eq. 13).",
     observables=OBSERVABLES,
 )

@@ -84,15 +84,21 @@ _G = (ARM_OBSERVABLES[2].x, ARM_OBSERVABLES[2].y)
 OBSERVABLES = (
     *ARM_OBSERVABLES,
     Observable("forward_speed", r / 2 * (_tl_ + _tr_), "m/s", "forward speed of the axle "
-               "centre G"),
-    Observable("yaw_rate", r / b * (_tr_ - _tl_), "rad/s", "yaw rate phi'"),
+               "centre $G$"),
+    Observable("yaw_rate", r / b * (_tr_ - _tl_), "rad/s", r"yaw rate $\dot\phi$"),
     Observable("wheel_radius", r, "m", "wheel radius"),
-    Observable("half_track", b / 2, "m", "half the wheel track (b is the full track)"),
+    Observable("half_track", b / 2, "m", "half the wheel track ($b$ is the full track)"),
     Point("wheel_left", _G[0] - b / 2 * sp.sin(phi), _G[1] + b / 2 * sp.cos(phi),
           "left wheel centre"),
     Point("wheel_right", _G[0] + b / 2 * sp.sin(phi), _G[1] - b / 2 * sp.cos(phi),
           "right wheel centre"),
 )
+
+# What the singular sets mean.
+MOUNT_ON_AXLE = ("the mount point $F$ is the axle centre, which cannot move sideways: the "
+                 "platform loses a degree of freedom (eq. 4)")
+ARM_STRETCHED = (r"the arm is stretched or folded ($\theta_2 = 0$ or $\pi$): the end effector "
+                 "cannot move along the arm")
 
 # What paper 001 prints for the DDMM, checked by derive/emit/paper.py.
 _c, _s = sp.cos(phi), sp.sin(phi)
@@ -107,53 +113,74 @@ _vG = (xFd + l * _s * phid, yFd - l * _c * phid)  # G = F - l (cos phi, sin phi)
 _tl, _tr = sp.symbols("theta_l_dot theta_r_dot", real=True)
 PAPER = (
     PaperStatement("001", "1", "constraints", sp.Matrix([_vG[0] * _s - _vG[1] * _c]),
-                   "no side slip at G, x_G' sin phi - y_G' cos phi = 0, with G = F - l u"),
+                   r"no side slip at $G$, $\dot x_G\sin\phi - \dot y_G\cos\phi = 0$, with "
+                   r"$G = F - l(\cos\phi, \sin\phi)$"),
     PaperStatement("001", "2", "constraints", sp.Matrix([xFd * _s - yFd * _c + l * phid])),
     PaperStatement("001", "3", "S[0:3,0:2]", _S[0:3, 0:2],
-                   "[x_F', y_F', phi'] from the wheel rates [theta_l', theta_r']"),
+                   r"$[\dot x_F, \dot y_F, \dot\phi]$ from the wheel rates "
+                   r"$[\dot\theta_l, \dot\theta_r]$"),
     PaperStatement("001", "4", "family:platform:decoupling",
-                   sp.Matrix([[_c, -_s], [_s, _c]]) * _P, "R(phi) times the platform matrix"),
+                   sp.Matrix([[_c, -_s], [_s, _c]]) * _P, r"$R(\phi)$ times the platform matrix"),
     PaperStatement("001", "5", "family:task:J[2:4,2:4]",
                    sp.Matrix([[J11, J12], [J21, J22]]).subs(ARM_JACOBIAN),
-                   "the joint-rate block of E' in the platform frame; the phi' term of (5) "
-                   "enters the wheel columns of (7)"),
+                   r"the joint-rate block of $\dot E$ in the platform frame; the $\dot\phi$ term "
+                   "of (5) enters the wheel columns of (7)"),
     PaperStatement("001", "6", "family:task:J[2:4,2:4]",
                    sp.Matrix([[J11, J12], [J21, J22]]).subs(ARM_JACOBIAN),
-                   "J11 = -l1 s1 - l2 s12, J12 = -l2 s12, J21 = l1 c1 + l2 c12, J22 = l2 c12"),
+                   r"$J_{11} = -l_1 s_1 - l_2 s_{12}$, $J_{12} = -l_2 s_{12}$, "
+                   r"$J_{21} = l_1 c_1 + l_2 c_{12}$, $J_{22} = l_2 c_{12}$"),
     PaperStatement("001", "7", "family:task:J", _J,
-                   "x' = R J v; rows in the model's order [x_F, y_F, x_E, y_E] (the OCR "
-                   "prints the E rows first)"),
+                   r"$\dot x = R J v$; rows in the model's order $[x_F, y_F, x_E, y_E]$ (the OCR "
+                   "prints the $E$ rows first)"),
     PaperStatement("001", "14", "family:task:det", l1 * l2 * l * r**2 * sp.sin(th2),
-                   "the OCR reads det J = l l1 l2 r^2 sin(th2); J's wheel columns carry r/b "
-                   "twice and r/2 twice, so det J has a 1/b the OCR omits"),
+                   r"the OCR reads $\det J = l l_1 l_2 r^2\sin\theta_2$; the wheel columns of $J$ "
+                   r"carry $r/b$ twice and $r/2$ twice, so $\det J$ has a $1/b$ the OCR omits"),
     PaperStatement("001", "16", "A", sp.Matrix([[_s, -_c, l, 0, 0]])),
     PaperStatement("001", "17", "energy_q", platform_energy(_vG),
-                   "T with v_G (the platform's centre of mass at G) and the links' centre-of-"
-                   "mass velocities v_1, v_2 (planar_arm.platform_energy): compared at d0 = 0",
+                   "$T$ with $v_G$ (the platform's centre of mass at $G$) and the links' "
+                   "centre-of-mass velocities $v_1$, $v_2$",
                    subs=(("d0", sp.Integer(0)),),
-                   display=r"T = \tfrac12 m_0 |v_G|^2 + \tfrac12 J_0 \dot\phi^2 "
-                           r"+ \tfrac12 m_1 |v_1|^2 + \tfrac12 J_1 (\dot\phi + \dot\theta_1)^2 "
-                           r"+ \tfrac12 m_2 |v_2|^2 + \tfrac12 J_2 (\dot\phi + \dot\theta_1 "
-                           r"+ \dot\theta_2)^2"),
+                   display=r"T = \frac{1}{2}\bigl(m_0 |v_G|^2 + J_0 \dot\phi^2 + m_1 |v_1|^2 "
+                           r"+ J_1 (\dot\phi + \dot\theta_1)^2 + m_2 |v_2|^2 "
+                           r"+ J_2 (\dot\phi + \dot\theta_1 + \dot\theta_2)^2\bigr)"),
     PaperStatement("001", "18", "qdot", None,
-                   "Lagrange's equations with multipliers: the engine forms M and V of (19) "
+                   "Lagrange's equations with multipliers: the engine forms $M$ and $V$ of (19) "
                    "directly (Christoffel form), with no intermediate to compare"),
     PaperStatement("001", "19", "E", (5, 4),
-                   "M q'' + V = E tau - A^T lambda with M 5x5 and E 5x4; no entries printed",
+                   r"$M\ddot q + V = E\tau - A^{T}\lambda$ with $M$ of shape $5\times 5$ and $E$ "
+                   r"of shape $5\times 4$; no entries printed",
                    relation="shape"),
     PaperStatement("001", "20", "speeds", sp.Matrix([_tl, _tr, sp.Symbol("th1_dot", real=True),
                                                      sp.Symbol("th2_dot", real=True)]),
-                   "v = [theta_l', theta_r', th1', th2']"),
+                   r"$v = [\dot\theta_l, \dot\theta_r, \dot\theta_1, \dot\theta_2]$"),
     PaperStatement("001", "21", "S", _S),
     PaperStatement("001", "21", "gram_det", (1 + l**2) * r**2 / b**2,
-                   "det(S^T S) as printed; the derived r^4 (1 + l^2)/b^2 (every entry of the "
-                   "wheel columns carries r, so the 2x2 wheel block's Gram determinant has r^4)"),
+                   r"$\det(S^{T}S)$ as printed; the derived one is $r^4(1 + l^2)/b^2$ (every "
+                   "entry of the wheel columns carries $r$, so the Gram determinant of the "
+                   r"$2\times 2$ wheel block has $r^4$)"),
     PaperStatement("001", "22", "V_red", "V_red_christoffel",
-                   "S^T (M S v' + M S' v + V) = S^T E tau: V' against S^T (M S' v + V)"),
-    PaperStatement("001", "23", "E_red", sp.eye(4), "E' = S^T E = I"),
+                   r"$S^{T}(MS\dot v + M\dot S v + V) = S^{T}E\tau$: $V'$ against "
+                   r"$S^{T}(M\dot S v + V)$"),
+    PaperStatement("001", "23", "E_red", sp.eye(4), "$E' = S^{T}E = I$"),
     PaperStatement("001", "24", "qdot", None,
-                   "operational space Mbar = J^-T M' J^-1, Vbar: emitted as kernels only "
-                   "(their closed forms carry 1/det J and are not printed)"),
+                   r"operational space $\bar M = J^{-T}M'J^{-1}$ and $\bar V$: emitted as "
+                   r"kernels only (their closed forms carry $1/\det J$ and are not printed)"),
+    PaperStatement("001", "25", "qdot", None,
+                   r"$\tau = J^{T}(\bar M\ddot x^* + \bar V)$: the runtime's computed-torque "
+                   r"controller, through the emitted $\bar M$, $\bar V$ kernels; no closed "
+                   "form to compare"),
+    PaperStatement("001", "26", "qdot", None,
+                   r"$\ddot x^* = \ddot x_d + K_v(\dot x_d - \dot x) + K_p(x_d - x)$: the "
+                   "runtime's controller"),
+    PaperStatement("001", "27", "family:task:relative_degrees", sp.Matrix([2, 2, 2, 2]),
+                   r"$\ddot e_i + k_v\dot e_i + k_p e_i = 0$, $i = 1, \dots, 4$: uncoupled "
+                   "second-order error equations need relative degree 2 for each of the four "
+                   r"outputs and an invertible $\Phi = J$ (eq. 14); (25)-(26) then give "
+                   r"$\ddot x = \ddot x^*$"),
+    PaperStatement("001", "27", "damping_ratio:12,36", sp.Integer(1),
+                   r"the gains $K_v = \operatorname{diag}(12)$, $K_p = \operatorname{diag}(36)$: "
+                   r"damping ratio $k_v/(2\sqrt{k_p}) = 1$ (critical), a double pole at $-6$ "
+                   "and a 2% settling time of 0.97 s, the paper's 1 s"),
 )
 
 MODEL = Model(
@@ -173,7 +200,8 @@ MODEL = Model(
     ),
     params=(
         *ARM_PARAMS,
-        Param("l", 0.30, "m", "wheel axle centre G to the mount point F (Fig. 1)", bound="any"),
+        Param("l", 0.30, "m", "wheel axle centre $G$ to the mount point $F$ (Fig. 1)",
+              bound="any"),
         Param("b", 0.30, "m", "FULL wheel track (Fig. 1; paper 001 convention)"),
         Param("r", 0.10, "m", "wheel radius (Fig. 1)"),
         PLATFORM_COM,
@@ -192,27 +220,30 @@ MODEL = Model(
     ]),
     frame_angle=phi,
     outputs=(
-        OutputFamily("platform", "platform map [x_F', y_F'] from the wheel rates", TASK[:2],
-                     paper="eq. (3)-(4)", speeds=("theta_l_dot", "theta_r_dot"),
-                     special_cases=(("l = 0 (eq. 4)", {"l": 0.0}),)),
-        OutputFamily("task", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]",
+        OutputFamily("platform", r"platform map $[\dot x_F, \dot y_F]$ from the wheel rates",
+                     TASK[:2], paper="eq. (3)-(4)", speeds=("theta_l_dot", "theta_r_dot"),
+                     special_cases=(("$l = 0$ (eq. 4)", {"l": 0.0}),),
+                     singular_meanings=((l, MOUNT_ON_AXLE),)),
+        OutputFamily("task", "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$",
                      TASK, paper="eq. (7), (14); (24) as kernels", operational_space=True,
-                     special_cases=(("l = 0 (eq. 4)", {"l": 0.0}),)),
+                     special_cases=(("$l = 0$ (eq. 4)", {"l": 0.0}),),
+                     singular_meanings=((l, MOUNT_ON_AXLE), (sp.sin(th2), ARM_STRETCHED))),
     ),
-    conventions="Wheels ordered [left, right]; b is the FULL wheel track, "
-                "phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3). Geometry (Fig. 1): "
-                "l1 = 0.30, l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of "
-                "mass is the axle centre G (eq. 17), d0 = 0 by default.",
+    conventions=r"Wheels ordered [left, right]; $b$ is the full wheel track, "
+                r"$\dot\phi = (r/b)(\dot\theta_r - \dot\theta_l)$ (paper 001 eq. 3). "
+                r"Geometry (Fig. 1): $l_1 = 0.30$, $l_{c1} = 0.15$, $l_2 = 0.35$, "
+                r"$l_{c2} = 0.12$\,m; the platform's centre of mass is the axle centre $G$ "
+                "(eq. 17), $d_0 = 0$ by default.",
     configurations=CONFIGURATIONS,
     tex_names=TEX_NAMES,
     angle_labels=ANGLE_LABELS,
     report_names=REPORT_NAMES,
     paper=PAPER,
     summary="A differential-drive platform (two driven wheels on one axle, casters ignored) "
-            "carrying a planar two-link arm mounted at F, a distance l ahead of the axle "
-            "centre G (paper 001, section 2.1 and 4). One nonholonomic constraint (no side "
-            "slip at G) leaves four speeds: the two wheel rates and the two joint rates. "
-            "Output: the task x = [x_F, y_F, x_E, y_E] of the mount point and the end "
-            "effector, whose decoupling matrix is the system Jacobian J of eq. (7).",
+            "carrying a planar two-link arm mounted at $F$, a distance $l$ ahead of the axle "
+            "centre $G$ (paper 001, section 2.1 and 4). One nonholonomic constraint (no side "
+            "slip at $G$) leaves four speeds: the two wheel rates and the two joint rates. "
+            "Output: the task $x = [x_F, y_F, x_E, y_E]$ of the mount point and the end "
+            "effector, whose decoupling matrix is the system Jacobian $J$ of eq. (7).",
     observables=OBSERVABLES,
 )

@@ -31,13 +31,19 @@ m0, J0, d0, m1, J1, d1, e1, L = sp.symbols("m0 J0 d0 m1 J1 d1 e1 L", real=True)
 xd, yd, th0d, th1d = (rate(s) for s in (x0, y0, th0, th1))
 v, w = sp.symbols("v w", real=True)
 
+# What the headings family's singular set means.
+ALIGNED = (r"tractor and trailer aligned ($\theta_0 = \theta_1$: straight driving, the normal "
+           r"operating state) or folded back ($\theta_0 - \theta_1 = \pi$): accelerating then "
+           "does not turn the trailer, so its heading cannot be steered through this family "
+           "where the vehicle usually drives; steer it through a look-ahead point instead")
+
 MODEL = Model(
     name="tractor_trailer",
     title="Differential-drive tractor with one on-axle-hitched passive trailer",
     source="worked example of docs/adding-a-robot.md (not a paper model)",
     coordinates=(
-        Var("x0", "m", "tractor axle centre (hitch) x"),
-        Var("y0", "m", "tractor axle centre (hitch) y"),
+        Var("x0", "m", "tractor axle centre (hitch), $x$"),
+        Var("y0", "m", "tractor axle centre (hitch), $y$"),
         Var("theta0", "rad", "tractor heading"),
         Var("theta1", "rad", "trailer heading"),
     ),
@@ -72,14 +78,23 @@ MODEL = Model(
     ]),
     frame_angle=th0,
     outputs=(
-        OutputFamily("lookahead", "point L ahead of the tractor axle",
-                     (Output("xL", x0 + L * sp.cos(th0), "look-ahead point x"),
-                      Output("yL", y0 + L * sp.sin(th0), "look-ahead point y"))),
+        OutputFamily("lookahead", "point $L$ ahead of the tractor axle",
+                     (Output("xL", x0 + L * sp.cos(th0), "look-ahead point, $x$"),
+                      Output("yL", y0 + L * sp.sin(th0), "look-ahead point, $y$")),
+                     singular_meanings=((L, "the output point is the tractor's axle centre, "
+                                            "which cannot move sideways"),)),
         OutputFamily("headings", "trailer and tractor headings",
                      (Output("theta1", th1, "trailer heading"),
-                      Output("theta0", th0, "tractor heading"))),
+                      Output("theta0", th0, "tractor heading")),
+                     singular_meanings=((sp.sin(th0 - th1), ALIGNED),)),
     ),
-    conventions="Speeds [v, w]: forward speed and yaw rate of the tractor; the hitch is the "
-                "tractor axle centre.",
+    conventions="Speeds $[v, w]$: forward speed and yaw rate of the tractor; the hitch is the "
+                "tractor axle centre. The trailer follows "
+                r"$\dot\theta_1 = (v/d_1)\sin(\theta_0 - \theta_1)$.",
+    summary="A differential-drive tractor pulling one passive trailer hitched at the tractor's "
+            "axle centre (a worked example, not a paper model). Two nonholonomic constraints "
+            "(no side slip of either axle) leave two speeds, the tractor's forward speed $v$ "
+            "and yaw rate $w$; the inputs are the force along the tractor axis and the yaw "
+            "torque. Outputs: a point $L$ ahead of the tractor axle, and the two headings.",
     configurations={"aligned": (0.0, 0.0, 0.0, 0.0), "bent": (0.0, 0.0, 0.6, 0.0)},
 )

@@ -63,23 +63,37 @@ line_distance = (A * xL + B * yL + C) / sp.sqrt(A**2 + B**2)  # eq. (25)
 forward_speed = c * b * (eta1 + eta2)  # eq. (17)
 modified_speed = a1 * c * b * (eta1 + eta2) + a2 * (1 - a1) * c * b * (eta1 - eta2)  # eq. (29)
 
-CIRCLE = (Var("xf", "m", "circle centre x"), Var("yf", "m", "circle centre y"),
+CIRCLE = (Var("xf", "m", "circle centre, $x$"), Var("yf", "m", "circle centre, $y$"),
           Var("R", "m", "circle radius"))
-LINE = (Var("A", "1", "line coefficient A"), Var("B", "1", "line coefficient B"),
-        Var("C", "m", "line coefficient C"))
-DIRECTION = (Var("a1", "1", "alignment weight a1 in [a1_min, 1], eq. (30)"),
-             Var("a2", "1", "turning side a2 = +-1, eq. (31)"))
+LINE = (Var("A", "1", "line coefficient"), Var("B", "1", "line coefficient"),
+        Var("C", "m", "line coefficient, the line $A x + B y + C = 0$"))
+DIRECTION = (Var("a1", "1", r"alignment weight $a_1 \in [a_{1,\min}, 1]$, eq. (30)"),
+             Var("a2", "1", r"turning side $a_2 = \pm 1$, eq. (31)"))
 
 # Report names (paper 000's abbreviations): c = r/(2b); the look-ahead point's offset from the
 # circle centre and its distance d_k (eq. 18); alpha, beta of the singularity study (eq. 32-36),
 # our reading: beta = d_k (xi . u) with xi the counter-clockwise tangent, alpha = -(e . u).
 C_NAME = ReportName("c", "c", r / (2 * b), "wheel radius over the wheel track (eq. 3)", "r")
+# The line's names, in the pattern of the circle's: nu = |(A, B)|, e_n = nu times the signed
+# distance of the look-ahead point (eliminates C), and the heading's components along the
+# normal (A, B) and the direction (B, -A) of the line, times nu (eliminate A and B).
+nu, e_n, alpha_l, beta_l = sp.symbols("nu e_n alpha_l beta_l", real=True)
+LINE_NAMES = (
+    ReportName("nu", r"\nu", sp.sqrt(A**2 + B**2), "length of the line's normal $(A, B)$"),
+    ReportName("e_n", "e_n", A * (x0 + L * sp.cos(phi)) + B * (y0 + L * sp.sin(phi)) + C,
+               r"$\nu$ times the signed distance of the look-ahead point from the line", "C"),
+    ReportName("alpha_l", r"\alpha", A * sp.cos(phi) + B * sp.sin(phi),
+               r"$\nu$ times the heading's component along the normal $(A, B)$", "A"),
+    ReportName("beta_l", r"\beta", B * sp.cos(phi) - A * sp.sin(phi),
+               r"$\nu$ times the heading's component along the line direction $(B, -A)$",
+               "B"),
+)
 ex, ey, dk, alpha, beta = sp.symbols("e_x e_y d_k alpha beta", real=True)
 CIRCLE_NAMES = (
     ReportName("e_x", "e_x", x0 + L * sp.cos(phi) - xf,
-               "x offset of the look-ahead point from the centre", "x0"),
+               "$x$ offset of the look-ahead point from the centre", "x0"),
     ReportName("e_y", "e_y", y0 + L * sp.sin(phi) - yf,
-               "y offset of the look-ahead point from the centre", "y0"),
+               "$y$ offset of the look-ahead point from the centre", "y0"),
     ReportName("d_k", "d_k", sp.sqrt(ex**2 + ey**2),
                "distance of the look-ahead point from the centre (eq. 18)"),
 )
@@ -87,8 +101,25 @@ ALPHA_BETA = (
     ReportName("alpha", r"\alpha", -(ex * sp.cos(phi) + ey * sp.sin(phi)),
                "component along the heading of the way to the centre", "e_x"),
     ReportName("beta", r"\beta", ex * sp.sin(phi) - ey * sp.cos(phi),
-               "d_k times the cosine between the heading and the counter-clockwise tangent", "e_y"),
+               "$d_k$ times the cosine between the heading and the counter-clockwise tangent",
+               "e_y"),
 )
+
+# What the singular sets mean, and the modified families' simplification (issue 21).
+AXLE_POINT = (r"the output point is the axle centre, which cannot move sideways: $\Phi$ is "
+              "singular for every state (eq. 23-24)")
+CENTRE = "the look-ahead point at the circle's centre, where the distance has no direction"
+NO_LINE = "no line: $A = B = 0$"
+MODIFIED = ("driving (weight $a_1$) and turning (weight $a_2(1 - a_1)$) act on the distance's "
+            "acceleration in the same proportion as on the modified speed, so the two outputs "
+            r"cannot be set independently; $a_1$ is kept above $a_{1,\min}$ to stay off this set "
+            "(eq. 32-36)")
+HELD = (r"$a_1$ and $a_2$ are treated as constants, so the drift has no $\dot a_1$ terms, "
+        r"although $a_1 = \frac{1}{2}(1 + \xi\cdot u)$ depends on the state (eq. 30): the "
+        "control law is a sampled-data one, with $a_1$, $a_2$ computed from the path direction "
+        "at each control instant and held over one control period.")
+alpha_c = -((xL - xf) * sp.cos(phi) + (yL - yf) * sp.sin(phi))  # alpha in the model's symbols
+beta_c = (xL - xf) * sp.sin(phi) - (yL - yf) * sp.cos(phi)
 
 y_circle = Output("y1", circle_distance, "look-ahead distance to the circle", "eq. (14)")
 y_line = Output("y1", line_distance, "signed look-ahead distance to the line", "eq. (25)")
@@ -102,58 +133,65 @@ _xL, _yL = x0 + L * sp.cos(phi), y0 + L * sp.sin(phi)
 _Jh = sp.Matrix([[(_xL - xf) / dk, (_yL - yf) / dk,
                   (-L * c * (x0 - xf) * sp.sin(phi) + L * c * (y0 - yf) * sp.cos(phi)) / dk,
                   (L * c * (x0 - xf) * sp.sin(phi) - L * c * (y0 - yf) * sp.cos(phi)) / dk]])
-_NOT_DERIVED = "derived quantities only: the controller and the runtime hold this"
+_NOT_DERIVED = "the controller is the runtime's; the report derives no control law"
 PAPER = (
     PaperStatement("000", "1", "coordinates", sp.Matrix([x0, y0, th_r, th_l])),
     PaperStatement("000", "2", "constraints[0:1,0:1]",
                    sp.Matrix([xd * sp.sin(phi) - yd * sp.cos(phi)]),
-                   "the paper's sign; A's first row (eq. 4) is its negative",
+                   "the paper's sign; the first row of $A$ (eq. 4) is its negative",
                    relation="proportional", scale=sp.Integer(-1)),
     PaperStatement("000", "3", "constraints[1:2,0:1]",
                    sp.Matrix([xd * sp.cos(phi) + yd * sp.sin(phi) - _cb * (thrd + thld)]),
-                   "written as lhs - rhs; A's second row is its negative",
+                   "written as left minus right side; the second row of $A$ is its negative",
                    relation="proportional", scale=sp.Integer(-1)),
     PaperStatement("000", "4", "A", sp.Matrix([[-sp.sin(phi), sp.cos(phi), 0, 0],
                                                [-sp.cos(phi), -sp.sin(phi), _cb, _cb]])),
     PaperStatement("000", "5", "M", (4, 4),
-                   "M q'' + V = E tau - A^T lambda; the paper prints no entries of M, V, E: "
-                   "the shape is compared", relation="shape"),
+                   r"$M\ddot q + V = E\tau - A^{T}\lambda$; the paper prints no entries of $M$, "
+                   "$V$, $E$: the shape is compared", relation="shape"),
     PaperStatement("000", "6", "S", _S),
-    PaperStatement("000", "7", "speeds", sp.Matrix([thrd, thld]), "eta = [theta_r', theta_l']"),
+    PaperStatement("000", "7", "speeds", sp.Matrix([thrd, thld]),
+                   r"$\eta = [\dot\theta_r, \dot\theta_l]$"),
     PaperStatement("000", "8", "qdot", None,
-                   "q'' = S' eta + S eta' is used inside V' (eq. 9); S' is not printed"),
-    PaperStatement("000", "9", "E_red", sp.eye(2), "S^T E = I: the torques act on the wheels"),
+                   r"$\ddot q = \dot S\eta + S\dot\eta$ is used inside $V'$ (eq. 9); $\dot S$ is "
+                   "not printed"),
+    PaperStatement("000", "9", "E_red", sp.eye(2), "$S^{T}E = I$: the torques act on the wheels"),
     PaperStatement("000", "9", "V_red", "V_red_christoffel",
-                   "V' = S^T M S' eta + S^T V against the Christoffel route"),
-    PaperStatement("000", "10", "qdot", None, "state x = [q; eta]: a definition"),
+                   r"$V' = S^{T}M\dot S\eta + S^{T}V$ against the Christoffel route"),
+    PaperStatement("000", "10", "qdot", None, r"state $x = [q;\ \eta]$: a definition"),
     PaperStatement("000", "11", "qdot", None,
-                   "x' = f(x) + g(x) tau: printed in section 4 from S, M', V', no new expression"),
-    PaperStatement("000", "12", "qdot", None,
-                   "feedback tau = M' u + V': emitted as the torque kernel"),
-    PaperStatement("000", "13", "qdot", None, "x' = [S eta; u]: the linearized system used by "
-                   "the output analysis"),
+                   r"$\dot x = f(x) + g(x)\tau$: printed in section 4 from $S$, $M'$, $V'$, no "
+                   "new expression"),
+    PaperStatement("000", "12", "feedback", "feedback_paper",
+                   r"the feedback of section 4, $\tau = (S^{T}E)^{-1}(M'u + V')$, against the "
+                   r"paper's form, which takes $S^{T}E = I$"),
+    PaperStatement("000", "13", "qdot", None, r"$\dot x = [S\eta;\ u]$: the linearized system "
+                   "of section 4, a definition"),
     PaperStatement("000", "14", "family:circle:outputs[0:1,0:1]",
                    sp.Matrix([sp.sqrt((_xL - xf) ** 2 + (_yL - yf) ** 2) - R])),
     PaperStatement("000", "15", "family:lookahead:outputs[0:1,0:1]", sp.Matrix([_xL])),
     PaperStatement("000", "16", "family:lookahead:outputs[1:2,0:1]", sp.Matrix([_yL])),
     PaperStatement("000", "17", "family:circle:outputs[1:2,0:1]",
                    sp.Matrix([_cb * (thrd + thld)]),
-                   "y2 = x0' cos phi + y0' sin phi = c b (eta1 + eta2)"),
+                   r"$y_2 = \dot x_0 c_\phi + \dot y_0 s_\phi = c b(\eta_1 + \eta_2)$"),
     PaperStatement("000", "18", "family:circle:jacobian[0:1,0:4]", _Jh,
-                   "J_h = dh1/dq; the OCR writes x0 - xf where x_L - x_f would be expected in "
-                   "the last two entries, which is the same expression"),
-    PaperStatement("000", "19", "qdot", None, "v1 = -k1 y1' - k2 y1: " + _NOT_DERIVED),
-    PaperStatement("000", "20", "qdot", None, "v2 = y2d' - k3 (y2 - y2d): " + _NOT_DERIVED),
+                   r"$J_h = \partial h_1/\partial q$; the OCR writes $x_0 - x_f$ where "
+                   "$x_L - x_f$ would be expected in the last two entries, which is the same "
+                   "expression"),
+    PaperStatement("000", "19", "qdot", None, r"$v_1 = -k_1\dot y_1 - k_2 y_1$: " + _NOT_DERIVED),
+    PaperStatement("000", "20", "qdot", None,
+                   r"$v_2 = \dot y_{2d} - k_3(y_2 - y_{2d})$: " + _NOT_DERIVED),
     PaperStatement("000", "21", "family:circle:decoupling",
                    sp.Matrix.vstack(_Jh * _S, sp.Matrix([[_cb, _cb]])),
-                   "Phi = [J_h S; c b, c b] (the printed matrix is illegible; this is its "
+                   r"$\Phi = [J_h S;\ c b,\ c b]$ (the printed matrix is illegible; this is its "
                    "reading from eq. 17-18)"),
     PaperStatement("000", "22", "family:circle:det",
                    (y0 - yf) * sp.cos(phi) - (x0 - xf) * sp.sin(phi),
-                   "the factor in front is illegible in the OCR; the derived one is 2 L b c^2/d_k",
+                   "the factor in front is illegible in the OCR; the derived one is "
+                   "$2 L b c^2/d_k$",
                    relation="proportional", scale=2 * L * b * c**2 / dk),
     PaperStatement("000", "23-24", "family:circle:special:0", sp.Integer(0),
-                   "L = 0 (axle centre as output point): Phi singular for every state"),
+                   r"$L = 0$ (axle centre as output point): $\Phi$ singular for every state"),
     PaperStatement("000", "25", "family:line:outputs[0:1,0:1]",
                    sp.Matrix([(A * _xL + B * _yL + C) / sp.sqrt(A**2 + B**2)])),
     PaperStatement("000", "26", "family:line:outputs[1:2,0:1]", sp.Matrix([_cb * (thrd + thld)])),
@@ -164,35 +202,46 @@ PAPER = (
                    "singular set of the line output", relation="factor"),
     PaperStatement("000", "29", "family:circle_modified:outputs[1:2,0:1]",
                    sp.Matrix([a1 * _cb * (thrd + thld) + a2 * (1 - a1) * _cb * (thrd - thld)]),
-                   "the last factor (eta1 - eta2) is uncertain in the OCR"),
+                   r"the last factor $(\eta_1 - \eta_2)$ is uncertain in the OCR"),
     PaperStatement("000", "30", "qdot", None,
-                   "a1 = (1 + xi . u)/2: computed by the runtime from the path direction"),
-    PaperStatement("000", "31", "qdot", None, "a2 = sign((xi x u) . k): computed by the runtime"),
+                   r"$a_1 = \frac{1}{2}(1 + \xi\cdot u)$: computed by the runtime from the path "
+                   "direction at each control instant and held over the control period (the "
+                   "modified families' simplification)"),
+    PaperStatement("000", "31", "qdot", None,
+                   r"$a_2 = \operatorname{sign}((\xi\times u)\cdot k)$: computed by the runtime, "
+                   "held like $a_1$"),
     *(PaperStatement("000", k, "qdot", None,
                      "illegible in the OCR (the singularity study of the modified output); "
-                     "its det Phi is derived in the circle_modified section")
+                     r"its $\det\Phi$ is derived in the section of the family circle\_modified")
       for k in ("32", "33", "34", "35", "36a")),
     PaperStatement("000", "36b", "family:circle_modified:det",
                    beta**2 + (dk + alpha) * beta - dk * alpha,
-                   "singular condition for a2 = 1 with a1 = (1 + beta/d_k)/2 (eq. 30): the "
-                   "derived factor is L beta^2 + (L d_k + b alpha) beta - b d_k alpha, which is "
-                   "b times the printed one only when L = b",
+                   "singular condition for $a_2 = 1$ with $a_1 = (1 + \\beta/d_k)/2$ (eq. 30): "
+                   r"the derived factor is $L\beta^2 + (L d_k + b\alpha)\beta - b d_k\alpha$, "
+                   "which is $b$ times the printed one only when $L = b$",
                    relation="factor", scale=b,
                    subs=(("a2", sp.Integer(1)), ("a1", (1 + beta / dk) / 2))),
+    PaperStatement("000", "37", "family:circle:zero_dimension", sp.Integer(3),
+                   "$z = T(x)$, a diffeomorphism: the OCR shows $y_1$, $y_2$, $\\dot y_1$ and "
+                   "three more coordinates; the derived zero-output manifold has dimension "
+                   "$6 - 3 = 3$"),
+    PaperStatement("000", "38", "family:circle:zero_qdot", sp.zeros(4, 1),
+                   r"$\dot z_4 = \dot z_5 = \dot z_6 = 0$: on the zero-output manifold "
+                   r"$\dot q = S\eta^* = 0$, Lagrange stable but not asymptotically stable"),
 )
 
 # What the runtime reads of the state (kernel observables), and the state of a planar pose:
 # heading phi, forward speed v = c b (eta1 + eta2), yaw rate w = c (eta1 - eta2), so
 # theta_r = phi/(2c), theta_l = -phi/(2c), eta1 = (v/(c b) + w/c)/2, eta2 = (v/(c b) - w/c)/2.
 OBSERVABLES = (
-    Observable("heading", phi, "rad", "platform heading phi = c (theta_r - theta_l)"),
+    Observable("heading", phi, "rad", r"platform heading $\phi = c(\theta_r - \theta_l)$"),
     Observable("forward_speed", forward_speed, "m/s", "forward speed of the axle centre"),
-    Observable("yaw_rate", c * (eta1 - eta2), "rad/s", "yaw rate phi'"),
+    Observable("yaw_rate", c * (eta1 - eta2), "rad/s", r"yaw rate $\dot\phi$"),
     Observable("wheel_radius", r, "m", "wheel radius"),
     Observable("half_track", b, "m", "half the wheel track"),
     Observable("lookahead_distance", L, "m", "look-ahead distance"),
     Point("axle", x0, y0, "wheel-axis centre"),
-    Point("lookahead", xL, yL, "look-ahead point, L ahead of the axle centre"),
+    Point("lookahead", xL, yL, "look-ahead point, $L$ ahead of the axle centre"),
     Point("wheel_right", x0 + b * sp.sin(phi), y0 - b * sp.cos(phi), "right wheel centre"),
     Point("wheel_left", x0 - b * sp.sin(phi), y0 + b * sp.cos(phi), "left wheel centre"),
 )
@@ -220,8 +269,8 @@ MODEL = Model(
         Param("m_c", 9.6, "kg", "platform mass (Table 1 total 10.6 kg less two wheels)"),
         Param("m_w", 0.5, "kg", "mass of one wheel"),
         Param("I_c", 0.08, "kg m^2", "platform yaw inertia about its centre of mass (Table 1)"),
-        Param("I_w", 0.0016, "kg m^2", "wheel spin inertia about the axle (m_w r^2 / 2)"),
-        Param("I_m", 0.0008, "kg m^2", "wheel inertia about a diameter (m_w r^2 / 4)"),
+        Param("I_w", 0.0016, "kg m^2", "wheel spin inertia about the axle ($m_w r^2/2$)"),
+        Param("I_m", 0.0008, "kg m^2", "wheel inertia about a diameter ($m_w r^2/4$)"),
         Param("d", 0.05, "m", "centre of mass ahead of the wheel axle", bound="any"),
         Param("b", 0.3, "m", "half the wheel track (Table 1)"),
         Param("r", 0.08, "m", "wheel radius (Table 1)"),
@@ -248,33 +297,56 @@ MODEL = Model(
     frame_angle=phi,
     abbreviations=((phi, c * (th_r - th_l)),),
     outputs=(
-        OutputFamily("lookahead", "the look-ahead point, L ahead of the axle centre",
-                     (Output("xL", xL, "look-ahead point x", "eq. (15)"),
-                      Output("yL", yL, "look-ahead point y", "eq. (16)")),
-                     paper="eq. (15)-(16)", special_cases=(("L = 0", {"L": 0.0}),)),
+        OutputFamily("lookahead", "the look-ahead point, $L$ ahead of the axle centre",
+                     (Output("xL", xL, "look-ahead point, $x$", "eq. (15)"),
+                      Output("yL", yL, "look-ahead point, $y$", "eq. (16)")),
+                     paper="eq. (15)-(16)", special_cases=(("$L = 0$", {"L": 0.0}),),
+                     singular_meanings=((L, AXLE_POINT),)),
         OutputFamily("circle", "distance to a circle and forward speed", (y_circle, y_speed),
                      CIRCLE, paper="eq. (14), (17)-(22), (27)",
-                     special_cases=(("L = 0 (eq. 23-24)", {"L": 0.0}),),
-                     report_names=CIRCLE_NAMES),
+                     special_cases=(("$L = 0$ (eq. 23-24)", {"L": 0.0}),),
+                     report_names=CIRCLE_NAMES,
+                     singular_meanings=(
+                         (L, AXLE_POINT),
+                         ((x0 - xf) * sp.sin(phi) - (y0 - yf) * sp.cos(phi),
+                          "the heading points along the radius, at or away from the centre: "
+                          "the wheels can then change the distance only through the forward "
+                          "speed, which $y_2$ already fixes (eq. 27)"),
+                         ((xL - xf) ** 2 + (yL - yf) ** 2, CENTRE))),
         OutputFamily("line", "distance to a straight line and forward speed", (y_line, y_speed),
                      LINE, paper="eq. (25)-(26), (28)",
-                     special_cases=(("L = 0", {"L": 0.0}),)),
+                     special_cases=(("$L = 0$", {"L": 0.0}),), report_names=LINE_NAMES,
+                     singular_meanings=(
+                         (L, AXLE_POINT),
+                         (B * sp.cos(phi) - A * sp.sin(phi),
+                          "the heading is normal to the line: the wheels can then change the "
+                          "distance only through the forward speed, which $y_2$ already fixes "
+                          "(eq. 28)"),
+                         (A**2 + B**2, NO_LINE))),
         OutputFamily("circle_modified", "distance to a circle and modified speed",
                      (y_circle, y_modified), CIRCLE + DIRECTION, paper="eq. (14), (29), (36b)",
-                     report_names=CIRCLE_NAMES + ALPHA_BETA),
+                     report_names=CIRCLE_NAMES + ALPHA_BETA, simplifications=(HELD,),
+                     singular_meanings=(
+                         (a2 * b * (1 - a1) * alpha_c - L * a1 * beta_c, MODIFIED),
+                         ((xL - xf) ** 2 + (yL - yf) ** 2, CENTRE))),
         OutputFamily("line_modified", "distance to a line and modified speed",
-                     (y_line, y_modified), LINE + DIRECTION, paper="eq. (25), (29)"),
+                     (y_line, y_modified), LINE + DIRECTION, paper="eq. (25), (29)",
+                     report_names=LINE_NAMES, simplifications=(HELD,),
+                     singular_meanings=(
+                         (a1 * L * (B * sp.cos(phi) - A * sp.sin(phi))
+                          - a2 * (1 - a1) * b * (A * sp.cos(phi) + B * sp.sin(phi)), MODIFIED),
+                         (A**2 + B**2, NO_LINE))),
     ),
-    conventions="Wheels ordered [right, left]; b is half the wheel track, c = r/(2b).",
+    conventions="Wheels ordered [right, left]; $b$ is half the wheel track, $c = r/(2b)$.",
     configurations={"origin": (0.0, 0.0, 0.0, 0.0)},
     tex_names={"xf": "x_f", "yf": "y_f", "xL": "x_L", "yL": "y_L"},
     angle_labels={"phi": r"\phi"},
     report_names=(C_NAME,),
     paper=PAPER,
     summary="A differential-drive platform (paper 000, after Sarkar, Yun and Kumar): two driven "
-            "wheels on one axle, the platform's centre of mass a distance d ahead of the axle, "
+            "wheels on one axle, the platform's centre of mass a distance $d$ ahead of the axle, "
             "two nonholonomic constraints (no side slip, rolling). Outputs: a look-ahead point "
-            "L ahead of the axle, its distance to a circle or a line, and the forward speed or "
+            "$L$ ahead of the axle, its distance to a circle or a line, and the forward speed or "
             "the direction-aware modified speed.",
     observables=OBSERVABLES,
     pose=POSE,

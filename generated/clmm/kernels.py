@@ -2,12 +2,12 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:8072f3941fcf24b007a9e58b0a11bb4ee08ee84c231854fbcb25f817d38d2115
-# content:  sha256:5cb71cffa78bbd9b332e1049df907205e789a891609462fab613f9d8400aa459
+# inputs:   sha256:c983555564d515897986c2727e2ecb102a45dcaaab92fc7565b430aa65b4bde0
+# content:  sha256:4c604067f679c0856c16fe41dd36b3ecd967bd2e5426e76fe61aae9376b65cad
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
-Speeds w: u1, u2 are eq. (11)'s platform-frame velocity of F, then the joint rates; omega r = hypot(u1, u2), gamma = atan2(u2, u1). Geometry (Fig. 2): l1 = 0.30, l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of mass is the rear axle centre G, d0 = 0 by default.
+Speeds $w$: $u_1$, $u_2$ are the platform-frame velocity of $F$ of eq. (11), then the joint rates; $\omega r = \sqrt{u_1^2 + u_2^2}$ and $\gamma$ is the angle of $(u_1, u_2)$. The inputs $f_1$, $f_2$ are the platform-frame components of the ground force on the front wheel at $F$: its drive force $f_w = \tau_\omega/r$ along the wheel plane and the lateral (no-slip) reaction $f_n$ across it, $f_1 = f_w\cos\gamma - f_n\sin\gamma$, $f_2 = f_w\sin\gamma + f_n\cos\gamma$; the steering servo, which keeps the wheel plane along $(u_1, u_2)$, is what makes the lateral reaction available as $f_2$ (the steering dynamics are not modelled). Geometry (Fig. 2): $l_1 = 0.30$, $l_{c1} = 0.15$, $l_2 = 0.35$, $l_{c2} = 0.12$\,m; the platform's centre of mass is the rear axle centre $G$, $d_0 = 0$ by default.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
@@ -78,11 +78,11 @@ KERNELS = {
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 149},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 143},
     "observables": {"args": ["q", "eta", "p"], "shape": [19], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "wheel_base", "axle_x", "axle_y", "platform_com_x", "platform_com_y", "shoulder_x", "shoulder_y", "elbow_x", "elbow_y", "tip_x", "tip_y", "forward_speed", "yaw_rate", "wheel_radius", "front_wheel_rate", "steering_angle", "front_wheel_x", "front_wheel_y"], "blocks": {"axle": {"offset": 2, "shape": [2]}, "elbow": {"offset": 8, "shape": [2]}, "forward_speed": {"offset": 12, "shape": []}, "front_wheel": {"offset": 17, "shape": [2]}, "front_wheel_rate": {"offset": 15, "shape": []}, "heading": {"offset": 0, "shape": []}, "platform_com": {"offset": 4, "shape": [2]}, "shoulder": {"offset": 6, "shape": [2]}, "steering_angle": {"offset": 16, "shape": []}, "tip": {"offset": 10, "shape": [2]}, "wheel_base": {"offset": 1, "shape": []}, "wheel_radius": {"offset": 14, "shape": []}, "yaw_rate": {"offset": 13, "shape": []}}, "ops": 33},
-    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] = R(phi) [u1, u2]: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 8},
+    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map $[\\dot x_F, \\dot y_F] = R(\\phi)\\,[u_1, u_2]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 8},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)", "ops": 3},
     "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 14},
     "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)", "ops": 0},
-    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 35},
+    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 35},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)", "ops": 27},
     "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 49},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)", "ops": 3},
@@ -1195,7 +1195,7 @@ def _platform_output_single(_q, _eta, _p):
 
 
 def platform_output(q, eta, p):
-    """Platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r.
+    """Platform map $[\dot x_F, \dot y_F] = R(\phi)\,[u_1, u_2]$: outputs and derivatives below r.
 
     Returns shape (..., 4).
     """
@@ -1367,7 +1367,7 @@ def _task_output_single(_q, _eta, _p):
 
 
 def task_output(q, eta, p):
-    """Mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r.
+    """Mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r.
 
     Returns shape (..., 8).
     """

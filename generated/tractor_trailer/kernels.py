@@ -2,12 +2,12 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ebc59f91aa5e08c8af23830f66cf482d0bce379d3f736fd4b1d8eaf75707e4cc
-# content:  sha256:3ea4b0ab6c555aa8bcdd58da286060f6cb3014e1a9eee053067de4644bd244f5
+# inputs:   sha256:676f161a1eeffcb42193671af3d5f43905bbe897288f31f17e7f011b4ca56da3
+# content:  sha256:6286e657b9d7027b24d6eb386448241db2d34bc7601e7c4812b1e23680995351
 """Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
-Speeds [v, w]: forward speed and yaw rate of the tractor; the hitch is the tractor axle centre.
+Speeds $[v, w]$: forward speed and yaw rate of the tractor; the hitch is the tractor axle centre. The trailer follows $\dot\theta_1 = (v/d_1)\sin(\theta_0 - \theta_1)$.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
@@ -77,7 +77,7 @@ KERNELS = {
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 27},
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 57},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 49},
-    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "point L ahead of the tractor axle: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 12},
+    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "point $L$ ahead of the tractor axle: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 12},
     "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 5},
     "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 13},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 0},
@@ -645,7 +645,7 @@ def _lookahead_output_single(_q, _eta, _p):
 
 
 def lookahead_output(q, eta, p):
-    """Point L ahead of the tractor axle: outputs and derivatives below r.
+    """Point $L$ ahead of the tractor axle: outputs and derivatives below r.
 
     Returns shape (..., 4).
     """

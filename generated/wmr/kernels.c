@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2c2b272e4210ba470de2d50c14deaacb039b8067907a35ecf0c57675a7df1876
-// content:  sha256:3aa065575c7c3c50064b8981ccf306b2acacae78a1cdca1ecd4353f307892597
+// inputs:   sha256:dfa92b11d1d058fc12da3d2b14126964d38c2ca5beb4c63c15fc77a554523f21
+// content:  sha256:c6acc0a25fe6c372c84b6310571115731bccef8ab3e710f537661562b2d25add
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -1563,7 +1563,7 @@ const nhgen_kernel_meta *wmr_heading_turn_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * lookahead_output: the look-ahead point, L ahead of the axle centre: outputs and derivatives below r
+ * lookahead_output: the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_lookahead_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
@@ -1657,7 +1657,7 @@ static const nhgen_arg_meta lookahead_output_args_[] = {
 };
 
 static const nhgen_kernel_meta lookahead_output_meta_ = {
-    "lookahead_output", "the look-ahead point, L ahead of the axle centre: outputs and derivatives below r", 3, lookahead_output_args_,
+    "lookahead_output", "the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r", 3, lookahead_output_args_,
     1, {4, 1}, 4, 19,
 };
 

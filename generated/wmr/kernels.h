@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2c2b272e4210ba470de2d50c14deaacb039b8067907a35ecf0c57675a7df1876
-// content:  sha256:3c7b13bcae99e1c0078c09e33562f992c2d6a322094d33469fc33a48e6cfd7b6
+// inputs:   sha256:dfa92b11d1d058fc12da3d2b14126964d38c2ca5beb4c63c15fc77a554523f21
+// content:  sha256:7cc0a11ef6769372d4a3fb2b93004fbcf3116e3ec5c460f394d8be6ea9f9cca0
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -163,7 +163,7 @@ void wmr_heading_turn_packed(const double *restrict in, double *restrict out);
 void wmr_heading_turn_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_heading_turn_meta(void);
 
-/* the look-ahead point, L ahead of the axle centre: outputs and derivatives below r. Args: q[4], eta[2], p[9]; out[4]. */
+/* the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r. Args: q[4], eta[2], p[9]; out[4]. */
 void wmr_lookahead_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void wmr_lookahead_output_packed(const double *restrict in, double *restrict out);
 void wmr_lookahead_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);

@@ -2,12 +2,12 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2c2b272e4210ba470de2d50c14deaacb039b8067907a35ecf0c57675a7df1876
-# content:  sha256:f63d3b2b572d129886d93425ba405a2dadacd501e78b3eb18f1bffd85d57a767
+# inputs:   sha256:dfa92b11d1d058fc12da3d2b14126964d38c2ca5beb4c63c15fc77a554523f21
+# content:  sha256:6c8bc0b424b49840862ddece5e434f9bbc49402dcc790e5e513b2d519efd6815
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
-Wheels ordered [right, left]; b is half the wheel track, c = r/(2b).
+Wheels ordered [right, left]; $b$ is half the wheel track, $c = r/(2b)$.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
@@ -83,7 +83,7 @@ KERNELS = {
     "observables": {"args": ["q", "eta", "p"], "shape": [14], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "forward_speed", "yaw_rate", "wheel_radius", "half_track", "lookahead_distance", "axle_x", "axle_y", "lookahead_x", "lookahead_y", "wheel_right_x", "wheel_right_y", "wheel_left_x", "wheel_left_y"], "blocks": {"axle": {"offset": 6, "shape": [2]}, "forward_speed": {"offset": 1, "shape": []}, "half_track": {"offset": 4, "shape": []}, "heading": {"offset": 0, "shape": []}, "lookahead": {"offset": 8, "shape": [2]}, "lookahead_distance": {"offset": 5, "shape": []}, "wheel_left": {"offset": 12, "shape": [2]}, "wheel_radius": {"offset": 3, "shape": []}, "wheel_right": {"offset": 10, "shape": [2]}, "yaw_rate": {"offset": 2, "shape": []}}, "ops": 18},
     "state_from_pose": {"args": ["pose", "p"], "shape": [6], "meaning": "[q; eta] of a planar pose and speed", "ops": 9},
     "heading_turn": {"args": ["q", "p"], "shape": [4], "meaning": "dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading", "ops": 2},
-    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "the look-ahead point, L ahead of the axle centre: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 19},
+    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 19},
     "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 16},
     "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 24},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 5},
@@ -903,7 +903,7 @@ def _lookahead_output_single(_q, _eta, _p):
 
 
 def lookahead_output(q, eta, p):
-    """The look-ahead point, L ahead of the axle centre: outputs and derivatives below r.
+    """The look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r.
 
     Returns shape (..., 4).
     """

@@ -2,7 +2,7 @@
 numbered equations, and each "differs" is re-derived here from the model file alone (not from
 the engine) so that the stated difference is shown independently.
 
-Paper 000 eq. 1-36 are covered by wmr, paper 001 eq. 1-24 by ddmm and clmm together.
+Paper 000 eq. 1-38 are covered by wmr, paper 001 eq. 1-27 by ddmm and clmm together.
 """
 
 import json
@@ -15,26 +15,38 @@ from derive.models import load
 
 GENERATED = Path(__file__).resolve().parents[2] / "generated"
 
-# (paper, eq, quantity) -> status, per model; a change of any status fails the test.
+# (paper, eq) -> status, per model (eq. 21 of paper 001 and eq. 9 and 27 have two rows, keyed
+# by their quantity); a change of any status fails the test. The five statuses say how a row
+# was decided: exact, at random points, shape only, differs, not derived.
+EXACT, RANDOM, SHAPE = "agrees (exact)", "agrees (at random points)", "agrees (shape only)"
 EXPECTED = {
     "wmr": {
-        **{("000", eq): "agrees" for eq in
-           ("1", "2", "3", "4", "5", "6", "7", "9", "14", "15", "16", "17", "18", "21",
-            "22", "23-24", "25", "26", "27", "28", "29")},
+        **{("000", eq): EXACT for eq in
+           ("1", "2", "3", "4", "6", "7", "14", "15", "16", "17", "18", "23-24", "25", "26",
+            "27", "28", "29")},
+        ("000", "9", "E_red"): EXACT, ("000", "9", "V_red"): EXACT,
+        ("000", "5"): SHAPE,  # the paper prints no entries of M, V, E
+        ("000", "12"): EXACT,  # the feedback of section 4 against the paper's form
+        ("000", "21"): RANDOM, ("000", "22"): RANDOM,
+        ("000", "37"): EXACT, ("000", "38"): EXACT,  # zero dynamics: dimension 3, q' = 0
         **{("000", eq): "not derived" for eq in
-           ("8", "10", "11", "12", "13", "19", "20", "30", "31", "32", "33", "34", "35",
-            "36a")},
+           ("8", "10", "11", "13", "19", "20", "30", "31", "32", "33", "34", "35", "36a")},
         ("000", "36b"): "differs",
     },
     "ddmm": {
-        **{("001", eq): "agrees" for eq in
-           ("1", "2", "3", "4", "5", "6", "7", "16", "17", "19", "20", "22", "23")},
+        **{("001", eq): EXACT for eq in
+           ("1", "2", "3", "4", "5", "6", "7", "16", "20", "23")},
+        ("001", "21", "S"): EXACT, ("001", "21", "gram_det"): "differs",
+        ("001", "17"): RANDOM, ("001", "22"): RANDOM,
+        ("001", "19"): SHAPE,  # M q'' + V = E tau - A^T lambda: shapes only
         ("001", "14"): "differs",
-        ("001", "18"): "not derived",
-        ("001", "24"): "not derived",
+        **{("001", eq): "not derived" for eq in ("18", "24", "25", "26")},
+        # the error dynamics need relative degree 2 per output; the gains critical damping
+        ("001", "27", "family:task:relative_degrees"): EXACT,
+        ("001", "27", "damping_ratio:12,36"): EXACT,
     },
     "clmm": {
-        **{("001", eq): "agrees" for eq in ("8", "9", "11", "12", "13")},
+        **{("001", eq): EXACT for eq in ("8", "9", "11", "12", "13")},
         ("001", "10"): "not derived",
         ("001", "15"): "differs",
     },
@@ -48,23 +60,26 @@ def table(model: str) -> list[dict]:
 @pytest.mark.parametrize("model", sorted(EXPECTED))
 def test_every_status_is_as_recorded(model):
     rows = table(model)
+    keys = [(r["paper"], r["eq"]) for r in rows]
     got = {}
-    for r in rows:
-        key = (r["paper"], r["eq"])
-        # eq. 21 of paper 001 has two rows: S agrees, det(S^T S) differs (checked below)
-        if key == ("001", "21"):
-            got.setdefault(key, []).append((r["quantity"], r["status"]))
-            continue
-        assert key not in got or got[key] == r["status"], key
+    for r, key in zip(rows, keys, strict=True):
+        if keys.count(key) > 1:
+            key = (*key, r["quantity"])
+        assert key not in got, key
         got[key] = r["status"]
-    if model == "ddmm":
-        assert sorted(got.pop(("001", "21"))) == [("S", "agrees"), ("gram_det", "differs")]
     assert got == EXPECTED[model]
 
 
+def test_the_statuses_are_the_five_of_the_report():
+    from derive.emit.paper import STATUSES
+
+    assert STATUSES == (EXACT, RANDOM, SHAPE, "differs", "not derived")
+    assert {r["status"] for m in EXPECTED for r in table(m)} == set(STATUSES)
+
+
 def test_the_tables_cover_both_papers_numbered_equations():
-    """Paper 000 eq. 1-36 in wmr; paper 001 eq. 1-24 in ddmm and clmm together (eq. 15 and
-    8-13 are the CLMM's)."""
+    """Paper 000 eq. 1-38 in wmr (zero dynamics included); paper 001 eq. 1-27 in ddmm and clmm
+    together (controller and gains included; eq. 15 and 8-13 are the CLMM's)."""
     def numbers(rows):
         out = set()
         for r in rows:
@@ -74,8 +89,8 @@ def test_the_tables_cover_both_papers_numbered_equations():
                 a, b = (int(x) for x in r["eq"].split("-"))
                 out |= set(range(a, b + 1))
         return out
-    assert numbers(table("wmr")) >= set(range(1, 37))
-    assert numbers(table("ddmm")) | numbers(table("clmm")) >= set(range(1, 25))
+    assert numbers(table("wmr")) >= set(range(1, 39))
+    assert numbers(table("ddmm")) | numbers(table("clmm")) >= set(range(1, 28))
 
 
 def test_differences_are_stated_in_the_manifest():

@@ -39,8 +39,8 @@ x_E = x_F + l1 * sp.cos(a1) + l2 * sp.cos(a12)
 y_E = y_F + l1 * sp.sin(a1) + l2 * sp.sin(a12)
 
 COORDINATES = (
-    Var("x_F", "m", "arm mount point F, x"),
-    Var("y_F", "m", "arm mount point F, y"),
+    Var("x_F", "m", "arm mount point $F$, $x$"),
+    Var("y_F", "m", "arm mount point $F$, $y$"),
     Var("phi", "rad", "platform heading"),
     Var("th1", "rad", "joint 1 (upper arm relative to the platform axis)"),
     Var("th2", "rad", "joint 2 (forearm relative to the upper arm)"),
@@ -52,13 +52,13 @@ ARM_PARAMS = (
     Param("J1", 0.030, "kg m^2", "upper arm inertia about its centre of mass (Table 1)"),
     Param("m2", 3.5, "kg", "forearm mass (Table 1)"),
     Param("J2", 0.036, "kg m^2", "forearm inertia about its centre of mass (Table 1)"),
-    Param("l1", 0.30, "m", "upper arm length (J1 = m1 l1^2 / 12)"),
-    Param("l2", 0.35, "m", "forearm length (J2 = m2 l2^2 / 12)"),
-    Param("lc1", 0.15, "m", "joint 1 to the upper arm's centre of mass (Fig. 1-2: l_c1)"),
-    Param("lc2", 0.12, "m", "joint 2 to the forearm's centre of mass (Fig. 1-2: l_c2)"),
+    Param("l1", 0.30, "m", "upper arm length ($J_1 = m_1 l_1^2/12$)"),
+    Param("l2", 0.35, "m", "forearm length ($J_2 = m_2 l_2^2/12$)"),
+    Param("lc1", 0.15, "m", "joint 1 to the upper arm's centre of mass ($l_{c1}$, Fig. 1-2)"),
+    Param("lc2", 0.12, "m", "joint 2 to the forearm's centre of mass ($l_{c2}$, Fig. 1-2)"),
 )
-PLATFORM_COM = Param("d0", 0.0, "m", "platform centre of mass ahead of the axle centre G "
-                     "(0: G is the centre of mass, paper 001 eq. 17)", bound="any")
+PLATFORM_COM = Param("d0", 0.0, "m", "platform centre of mass ahead of the axle centre $G$ "
+                     "(0: $G$ is the centre of mass, paper 001 eq. 17)", bound="any")
 BODIES = (
     Body("platform", m0, (x_F - (l - d0) * c, y_F - (l - d0) * s), ((J0, phi),)),
     Body("upper arm", m1, (x_F + lc1 * sp.cos(a1), y_F + lc1 * sp.sin(a1)), ((J1, a1),)),
@@ -70,14 +70,14 @@ BODIES = (
 #: centre G = F - l u, the platform's centre of mass, the mount (shoulder) F, elbow and tip E.
 _elbow = (x_F + l1 * sp.cos(a1), y_F + l1 * sp.sin(a1))
 ARM_OBSERVABLES = (
-    Observable("heading", phi, "rad", "platform heading phi"),
-    Observable("wheel_base", l, "m", "axle centre G to the mount point F"),
-    Point("axle", x_F - l * c, y_F - l * s, "axle centre G = F - l (cos phi, sin phi)"),
+    Observable("heading", phi, "rad", r"platform heading $\phi$"),
+    Observable("wheel_base", l, "m", "axle centre $G$ to the mount point $F$"),
+    Point("axle", x_F - l * c, y_F - l * s, r"axle centre $G = F - l(\cos\phi, \sin\phi)$"),
     Point("platform_com", x_F - (l - d0) * c, y_F - (l - d0) * s,
-          "platform centre of mass, d0 ahead of G"),
-    Point("shoulder", x_F, y_F, "arm mount point F (joint 1)"),
+          "platform centre of mass, $d_0$ ahead of $G$"),
+    Point("shoulder", x_F, y_F, "arm mount point $F$ (joint 1)"),
     Point("elbow", *_elbow, "joint 2"),
-    Point("tip", x_E, y_E, "end effector E"),
+    Point("tip", x_E, y_E, "end effector $E$"),
 )
 #: No side slip of the axle centre G, written at F (eq. 2, 8, 16).
 NO_SIDE_SLIP = xFd * s - yFd * c + l * phid
@@ -101,7 +101,7 @@ REPORT_NAMES = (
     ReportName("mu1", r"\mu_1", m1 * lc1 + m2 * l1, "first moment of the arm about joint 1"),
     ReportName("mu2", r"\mu_2", m2 * lc2, "first moment of the forearm about joint 2"),
     ReportName("I_a", "I_a", J1 + J2 + m1 * lc1**2 + m2 * (l1**2 + lc2**2),
-               "arm inertia about joint 1 without the l1 lc2 cos(th2) term"),
+               r"arm inertia about joint 1 without the $l_1 l_{c2}\cos\theta_2$ term"),
     ReportName("I_2", "I_2", J2 + m2 * lc2**2, "forearm inertia about joint 2"),
 )
 #: Eq. (6a-d), used by the paper statements (printed forms in J_ij).
@@ -130,7 +130,7 @@ def platform_energy(vG: tuple[sp.Expr, sp.Expr]) -> sp.Expr:
 
 def task(eq: str) -> tuple[Output, ...]:
     """The task x = [x_F, y_F, x_E, y_E] (eq. 7 / 13), labelled with the paper's equation."""
-    return (Output("x_F", x_F, "mount point F, x", eq),
-            Output("y_F", y_F, "mount point F, y", eq),
-            Output("x_E", x_E, "end effector E, x", eq),
-            Output("y_E", y_E, "end effector E, y", eq))
+    return (Output("x_F", x_F, "mount point $F$, $x$", eq),
+            Output("y_F", y_F, "mount point $F$, $y$", eq),
+            Output("x_E", x_E, "end effector $E$, $x$", eq),
+            Output("y_E", y_E, "end effector $E$, $y$", eq))

@@ -1,0 +1,173 @@
+"""Checks of an emitted report (``generated/<model>/equations.tex``) that pdflatex cannot make:
+``make report`` fails on any of them.
+
+1. A matrix sets its cells in text style, where a fraction's numerator prints at 7 pt (5 pt
+   for a fraction inside one): every matrix cell with a fraction must be ``\\displaystyle``,
+   and no ``\\tfrac`` may stand in a matrix.
+2. No ASCII formula in the prose: a prime as a derivative (q', theta_r'), ``^``, ``*``, a
+   function call such as cos( or atan2(, a model symbol's code name (th1, x_F, lc2), a Greek
+   letter or lambda spelled as a word. The prose is the text outside math and inside
+   ``\\text{..}``; function calls and ``**`` are also caught inside math.
+3. No multi-letter symbol set as a product: a model name SymPy would print as letters side by
+   side (xL, lc1 -> lc_{1}) must not appear so in the math.
+
+    python -m derive.emit.texlint generated/wmr/equations.tex [...]
+
+The model's names come from the manifest.json beside the report.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import sys
+from pathlib import Path
+
+import sympy as sp
+
+from derive.emit.texmath import GREEK
+
+_ENVS = ("align*", "equation*")
+_PRIME = re.compile(r"(?<![A-Za-z\\])(?:[A-Za-z]|[A-Za-z]+(?:\\_|\d)[\w\\]*|\))'(?!s\b)")
+_CALL = re.compile(r"(?<![\\A-Za-z])(cos|sin|tan|hypot|atan2|atan|sqrt|sign|exp|log)\(")
+_GREEK_WORD = re.compile(r"(?<![\\A-Za-z])(" + "|".join(GREEK) + r")(?![A-Za-z])", re.I)
+
+
+def split(tex: str) -> tuple[list[str], list[str]]:
+    """(text pieces, math pieces) of a LaTeX body: math is $..$ and the display environments;
+    ``\\text{..}`` inside math is text again (and may hold $..$)."""
+    text, math = [], []
+    i, n, start = 0, len(tex), 0
+    while i < n:
+        if tex.startswith("\\$", i):
+            i += 2
+            continue
+        env = next((e for e in _ENVS if tex.startswith(rf"\begin{{{e}}}", i)), None)
+        if env or tex[i] == "$":
+            text.append(tex[start:i])
+            if env:
+                end = tex.find(rf"\end{{{env}}}", i)
+                end = n if end < 0 else end
+                body, i = tex[i + len(env) + 8:end], end + len(env) + 6
+            else:
+                end = _closing_dollar(tex, i + 1)
+                body, i = tex[i + 1:end], end + 1
+            t, m = _math(body)
+            text.extend(t)
+            math.extend(m)
+            start = i
+            continue
+        i += 1
+    text.append(tex[start:])
+    return text, math
+
+
+def _closing_dollar(tex: str, i: int) -> int:
+    while i < len(tex):
+        if tex.startswith("\\$", i):
+            i += 2
+            continue
+        if tex[i] == "$":
+            return i
+        i += 1
+    return len(tex)
+
+
+def _math(body: str) -> tuple[list[str], list[str]]:
+    """A math piece split at its \\text{..} groups (text, which may hold math again)."""
+    text, math = [], []
+    pos = 0
+    for m in re.finditer(r"\\text\{", body):
+        if m.start() < pos:
+            continue
+        depth, j = 1, m.end()
+        while j < len(body) and depth:
+            depth += {"{": 1, "}": -1}.get(body[j], 0)
+            j += 1
+        math.append(body[pos:m.start()])
+        t, mm = split(body[m.end():j - 1])
+        text.extend(t)
+        math.extend(mm)
+        pos = j
+    math.append(body[pos:])
+    return text, math
+
+
+def matrix_cells(math: str) -> list[str]:
+    """The cells of every bmatrix/matrix in a math piece."""
+    cells = []
+    for m in re.finditer(r"\\begin\{(b?matrix)\}(.*?)\\end\{\1\}", math, re.S):
+        for row in re.split(r"\\\\(?:\[[^\]]*\])?", m.group(2)):
+            cells.extend(c.strip() for c in row.split("&"))
+    return cells
+
+
+def product_forms(names) -> dict[str, str]:
+    """Model names SymPy prints as letters side by side, and that printed form."""
+    out = {}
+    for name in names:
+        tex = sp.latex(sp.Symbol(name))
+        head = re.match(r"[A-Za-z]+", tex)
+        if head and len(head.group()) >= 2 and not tex.startswith("\\"):
+            out[name] = tex
+    return out
+
+
+def code_names(names) -> list[str]:
+    """Names that read as code in prose: longer than one letter (a Greek name is caught as a
+    word anyway)."""
+    return [n for n in names if len(n) > 1 and n.lower() not in GREEK]
+
+
+def problems(tex: str, names) -> list[str]:
+    """Every violation of the checks above, one line each."""
+    body = tex.split(r"\begin{document}", 1)[-1]
+    text, math = split(body)
+    out = []
+    for m in math:
+        for cell in matrix_cells(m):
+            if r"\tfrac" in cell or (r"\frac" in cell and not cell.startswith(r"\displaystyle")):
+                out.append(f"text-style fraction in a matrix cell: {cell[:60]}")
+        for pat in (_CALL, re.compile(r"\*\*"), re.compile(r"(?<!\\)\blambda\b")):
+            for hit in pat.finditer(m):
+                out.append(f"ASCII formula in math: {m[max(0, hit.start() - 20):hit.end() + 20]}")
+        for name, form in product_forms(names).items():
+            if re.search(rf"(?<![\\A-Za-z{{]){re.escape(form)}(?![A-Za-z])", m):
+                out.append(f"multi-letter symbol {name} set as a product ({form}) in: "
+                           f"{m.strip()[:60]}")
+    words = [re.compile(r"(?<![\w\\])" + re.escape(n).replace("_", r"\\_") + r"(?!\w)")
+             for n in code_names(names)]
+    for t in text:
+        t = re.sub(r"\\(label|ref|texttt|url)\{[^}]*\}", "", t)
+        t = re.sub(r"\\[A-Za-z]+\*?", " ", t)  # commands are not prose
+        checks = [("a prime as a derivative", _PRIME), ("a power", re.compile(r"\^")),
+                  ("a product", re.compile(r"\*")), ("a function call", _CALL),
+                  ("a Greek letter spelled out", _GREEK_WORD), *(("a code name", w) for w in words)]
+        for what, pat in checks:
+            for hit in pat.finditer(t):
+                ctx = " ".join(t[max(0, hit.start() - 30):hit.end() + 30].split())
+                out.append(f"ASCII formula in text ({what}): ...{ctx}...")
+    return out
+
+
+def model_names(manifest: dict) -> list[str]:
+    """The symbol names a model declares (manifest.json)."""
+    names = [v["name"] for key in ("params", "coordinates", "speeds", "inputs")
+             for v in manifest[key]]
+    for fam in manifest["families"].values():
+        names += [c["name"] for c in fam["constants"]] + list(fam["outputs"])
+    return sorted(set(names))
+
+
+def main(argv: list[str]) -> int:
+    bad = 0
+    for path in map(Path, argv):
+        manifest = json.loads((path.parent / "manifest.json").read_text())
+        for line in problems(path.read_text(), model_names(manifest)):
+            print(f"{path}: {line}")
+            bad = 1
+    return bad
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
