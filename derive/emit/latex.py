@@ -13,7 +13,7 @@ lays these rows out.
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cached_property
 
 import sympy as sp
@@ -53,7 +53,6 @@ class Names:
 
     model: Model
     names: tuple[ReportName, ...]
-    _solved: dict = field(default_factory=dict)
 
     def blocks(self):
         """Consecutive eliminating names solved jointly, literal names one by one."""
@@ -71,11 +70,18 @@ class Names:
         return out
 
     def _solution(self, block):
-        if block not in self._solved:
+        """The eliminated symbols in the names of a block (linear as a rule; solved once per
+        block for every Names)."""
+        key = ("solution", block)
+        if key not in _MEMO:
             elim = [sp.Symbol(nm.eliminates, real=True) for nm in block]
-            sol = sp.solve([nm.definition - nm.symbol for nm in block], elim, dict=True)
-            self._solved[block] = sol[0]
-        return self._solved[block]
+            eqs = [nm.definition - nm.symbol for nm in block]
+            try:
+                (sol,) = sp.linsolve(eqs, elim)
+                _MEMO[key] = dict(zip(elim, sol, strict=True))
+            except (ValueError, sp.polys.polyerrors.PolyNonlinearError):
+                _MEMO[key] = sp.solve(eqs, elim, dict=True)[0]
+        return _MEMO[key]
 
     def rewrite(self, e, literal: bool = True):
         """e in the report names: eliminations substituted, literal definitions replaced
@@ -105,7 +111,7 @@ class Names:
         sol = self._solution(blk)
         if not e.has(*sol):
             return e
-        e = e.subs(sol)
+        e = e.xreplace(sol)
         if any(v.is_Add for v in sol.values()):
             e = sp.expand(e)
         roots = {x: sp.Pow(_tidy_radicand(x.base), x.exp) for x in e.atoms(sp.Pow)
@@ -121,7 +127,7 @@ class Names:
     def expand(self, e):
         """e in the model's own symbols (every report name substituted back)."""
         for nm in reversed(self.names):
-            e = sp.sympify(e).subs(nm.symbol, nm.definition)
+            e = sp.sympify(e).xreplace({nm.symbol: nm.definition})
         return e
 
 
@@ -183,7 +189,7 @@ class Report:
                 base = sp.collect(sp.expand(base), outer) if outer else base
                 f = _inner_together(names.rewrite(base)) ** ex
             fs.append(f)
-        return names.rewrite(sp.Mul(*fs))
+        return _inner_together(names.rewrite(sp.Mul(*fs)))
 
     def grouped(self, e, names: Names, speeds=None) -> list[str]:
         """Pieces of e: one coefficient per speed product."""
@@ -204,17 +210,14 @@ class Report:
             return self._groups[key]
         e = sp.expand(names.rewrite(e, literal=False))
         present = [s for s in speeds if e.has(s)]
-        try:
-            poly = sp.Poly(e, *present) if present else None
-        except sp.PolynomialError:
-            poly = None
+        terms = speed_terms(e, present) if present else None
         if e == 0:
             out = sp.Integer(0)
-        elif poly is None:
+        elif terms is None:
             out = self.coefficient(e, names)
         else:
             out = [(sp.Mul(*(s**k for s, k in zip(present, monom, strict=True))),
-                    self.coefficient(coeff, names)) for monom, coeff in poly.terms()]
+                    self.coefficient(coeff, names)) for monom, coeff in terms]
         self._groups[key] = out
         return out
 
@@ -381,6 +384,25 @@ class Report:
         return self.entries(sym, X, names, grouped, symmetric, speeds)
 
 
+def speed_terms(e, speeds):
+    """[(exponents, coefficient)] of an expanded e as a polynomial in the speeds, highest
+    monomial first (the order of sympy's Poly.terms), or None if e is not one."""
+    groups: dict = {}
+    for t in sp.Add.make_args(e):
+        coeff, dep = t.as_independent(*speeds, as_Add=False)
+        exps = [0] * len(speeds)
+        for f in sp.Mul.make_args(dep):
+            if f == 1:
+                continue
+            base, ex = f.as_base_exp()
+            if base not in speeds or not (ex.is_Integer and ex > 0):
+                return None
+            exps[speeds.index(base)] += int(ex)
+        key = tuple(exps)
+        groups[key] = groups.get(key, 0) + coeff
+    return sorted(((m, c) for m, c in groups.items() if c != 0), reverse=True)
+
+
 def _inner_together(e):
     """e with every sum that stands inside a product over one denominator: m_1 (d_1^2 - e_1^2)
     / (2 d_1^2), not m_1 (1 - e_1^2/d_1^2)/2, whose inner fraction prints at script size."""
@@ -457,7 +479,7 @@ def _pythagoras(e):
             continue
         S, C = sp.Dummy("s"), sp.Dummy("c")
         p = e.xreplace({s_: S, c_: C})
-        num, den = sp.fraction(sp.together(p))
+        num, den = (p, sp.Integer(1)) if p.is_polynomial(S, C) else sp.fraction(sp.together(p))
         best = e
         for gens in ((S, C), (C, S)):
             try:
@@ -539,16 +561,47 @@ def output_rows(rp: Report, fa, names: Names) -> list[dict]:
         if not identity:
             declared = rows(lhs, pieces(names.rewrite(expr), rp.printer))
             expanded = rp.equation(lhs, expr, names)
-            row = min((declared, expanded), key=lambda x: (len(x), width(" ".join(x))))
-        out.append({"index": k + 1, "name": lhs, "row": row, "meaning": markup(o.meaning),
+            row = declared if len(declared) <= len(expanded) else expanded
+        generic = lhs == f"y_{{{k + 1}}}"  # y_1 needs no '= y_1' in the list
+        out.append({"index": k + 1, "name": None if generic else lhs, "row": row,
+                    "meaning": markup(o.meaning),
                     "paper": markup(o.paper), "degree": r})
     return out
 
 
+def _collected(f, constants):
+    """A sum collected in the family's constants when that is shorter (a_2 (a_1 - 1) b alpha
+    + L a_1 beta, not three products); anything else as it is."""
+    present = [c for c in constants if f.has(c)]
+    if f.is_Add and present:
+        col = sp.collect(sp.expand(f), present[::-1], func=sp.factor)
+        if sp.count_ops(col) < sp.count_ops(f):
+            return col
+    return f
+
+
+def condition_form(f, constants):
+    """A factor as the condition 'f = 0' reads best: collected (``_collected``), with the
+    sign that makes its first term positive."""
+    f = _collected(f, constants)
+    return -f if f.could_extract_minus_sign() else f
+
+
 def _proportional(a, b) -> bool:
-    """a = k b for a nonzero constant k."""
-    ratio = sp.cancel(pythagoras(sp.expand(a)) / pythagoras(sp.expand(b)))
-    return ratio != 0 and not ratio.free_symbols
+    """a = k b for a nonzero constant k: the ratio is the same finite nonzero number at three
+    random points (a declared factor names an engine factor; no proof is needed to attach a
+    sentence to it)."""
+    syms = sorted((a.free_symbols | b.free_symbols), key=sp.default_sort_key)
+    rng = random.Random(13)
+    ratios = []
+    for _ in range(3):
+        pt = {x: sp.Float(rng.uniform(0.3, 1.7)) for x in syms}
+        den = complex(b.xreplace(pt).evalf())
+        if abs(den) < 1e-12:
+            return False
+        ratios.append(complex(a.xreplace(pt).evalf()) / den)
+    return abs(ratios[0]) > 1e-12 and all(abs(r - ratios[0]) < 1e-9 * abs(ratios[0])
+                                          for r in ratios)
 
 
 def singular_meaning(fam, factor) -> str:
@@ -597,6 +650,8 @@ def family_report(rp: Report, fa) -> dict:
         out["chain"] = []
         out["drift"] = rp.entries(r"\delta", fa.drift, names, grouped=True, repeated=True)
     det = sp.factor(pythagoras(sp.expand(names.rewrite(fa.det))))
+    consts = [v.symbol for v in fam.constants]
+    det = det.func(*(_collected(a, consts) for a in det.args)) if det.is_Mul else det
     out["det"] = rp.equation(r"\det\Phi", det, names)
     out["factors"] = []
     out["never"] = []
@@ -616,7 +671,8 @@ def family_report(rp: Report, fa) -> dict:
             out["factors"].append({"rows": [lhs], "kind": f.kind, "what": cond,
                                    "meaning": singular_meaning(fam, f.factor)})
         else:
-            fr = sp.factor(pythagoras(sp.expand(fr)))
+            fr = condition_form(sp.factor(pythagoras(sp.expand(fr))),
+                                [v.symbol for v in fam.constants])
             short = tex(fr) + " = 0"
             out["factors"].append({"rows": texmath.zero_rows(pieces(fr, rp.printer)),
                                    "kind": f.kind, "what": cond,

@@ -181,7 +181,8 @@ def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
     if len(d_list) != len(p_list):
         return {**row, "status": "differs", "method": "shape"}
     if st.relation == "factor":
-        return {**row, **_factor(d_list[0], p_list[0], names, st.scale)}
+        return {**row, **_factor(d_list[0], p_list[0], names, st.scale,
+                                 _det_factors(dv, st.quantity, subs))}
     scale = names.expand(st.scale)
     diffs = [sp.expand(d - scale * p) for d, p in zip(d_list, p_list, strict=True)]
     zero, method = _is_zero(diffs, rng)
@@ -208,15 +209,30 @@ def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
     return {**row, "status": "differs"}
 
 
-def _factor(derived, printed, names, scale) -> dict:
+def _det_factors(dv: Derivation, key: str, subs: dict):
+    """The engine's factors of det Phi (derive/mechanics/outputs.py) when ``key`` names a
+    family's det, with ``subs`` applied: factoring those is cheaper than factoring det Phi's
+    numerator again. None for any other quantity."""
+    if not (key.startswith("family:") and key.endswith(":det")):
+        return None
+    fa = _family(dv, key.split(":")[1])
+    return [f.factor.subs(subs) if subs else f.factor for f in fa.factors]
+
+
+def _factor(derived, printed, names, scale, engine_factors=None) -> dict:
     """Is ``printed`` (up to a constant) a factor of the derived numerator? Compared in the
     report names, where the factors are short; a miss reports the difference to scale x
-    printed of the largest factor."""
+    printed of the largest factor. ``engine_factors``: the derived quantity's factors, when
+    known (a family's det Phi), whose numerators are factored instead."""
     from derive.emit.latex import pythagoras
 
-    num = pythagoras(sp.expand(sp.numer(sp.together(names.rewrite(derived)))))
     target = pythagoras(sp.expand(names.rewrite(printed)))
-    factors = [f for f, _ in sp.factor_list(num)[1] if f.free_symbols]
+    if engine_factors is None:
+        engine_factors = [derived]
+    factors = []
+    for g in engine_factors:
+        num = pythagoras(sp.expand(sp.numer(sp.together(names.rewrite(names.expand(g))))))
+        factors += [f for f, _ in sp.factor_list(num)[1] if f.free_symbols]
     for f in factors:
         ratio = sp.cancel(f / target)
         if not ratio.free_symbols:
@@ -262,6 +278,8 @@ def tex_row(r: dict, rp) -> dict:
             return _PRINTED_KEYS[X]
         if isinstance(X, tuple):
             return r"\text{shape } " + r"\times".join(str(k) for k in X)
+        if isinstance(X, sp.MatrixBase) and not any(X):
+            return "0"
         if isinstance(X, sp.MatrixBase):
             mat = rp.matrix(X)
             if mat is not None:
@@ -282,7 +300,8 @@ def tex_row(r: dict, rp) -> dict:
 
     subs = ", ".join(f"{tex_name(k, rp.model)} = {rp.tex(rp.names.rewrite(v))}"
                      for k, v in r["subs"])
-    return {"paper": r["paper"], "eq": r["eq"], "status": r["status"], "printed": printed,
+    status = r["status"].replace(" (", r"\newline (")
+    return {"paper": r["paper"], "eq": r["eq"], "status": status, "printed": printed,
             "extra": extra, "note": markup(r["note"]), "method": r["method"], "subs": subs}
 
 

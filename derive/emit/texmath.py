@@ -51,10 +51,32 @@ class ReportPrinter(LatexPrinter):
                         for i in range(expr.rows)])
 
     def tex(self, e) -> str:
-        out = self.doprint(sp.sympify(e))
-        out = out.replace(r"\left(", "(").replace(r"\right)", ")")
+        out = _plain_parentheses(self.doprint(sp.sympify(e)))
         # a thin space before c_{..}, s_{..} after another factor: b c\,c_{\phi}, not bcc_phi
         return _TRIG_AFTER_FACTOR.sub(r"\\,", out)
+
+
+def _plain_parentheses(tex: str) -> str:
+    """\\left( .. \\right) as plain parentheses, except around a fraction (which they must
+    enclose at its height)."""
+    out, stack, i = [], [], 0
+    while i < len(tex):
+        if tex.startswith(r"\left(", i):
+            stack.append(len(out))
+            out.append(r"\left(")
+            i += 6
+        elif tex.startswith(r"\right)", i) and stack:
+            k = stack.pop()
+            if r"\frac" not in "".join(out[k + 1:]):
+                out[k] = "("
+                out.append(")")
+            else:
+                out.append(r"\right)")
+            i += 7
+        else:
+            out.append(tex[i])
+            i += 1
+    return "".join(out)
 
 
 _TRIG_AFTER_FACTOR = re.compile(r"(?<=[\w}]) (?=[cs]_\{)")

@@ -182,7 +182,7 @@ MODEL = Model(
                 r"$f_2 = f_w\sin\gamma + f_n\cos\gamma$; the steering servo, which keeps the "
                 r"wheel plane along $(u_1, u_2)$, is what makes the lateral reaction available "
                 "as $f_2$ (the steering dynamics are not modelled). Geometry (Fig. 2): "
-                r"$l_1 = 0.30$, $l_{c1} = 0.15$, $l_2 = 0.35$, $l_{c2} = 0.12$\,m; the "
+                r"$l_1 = 0.30$, $l_{c1} = 0.15$, $l_2 = 0.35$, $l_{c2} = 0.12\,\mathrm{m}$; the "
                 "platform's centre of mass is the rear axle centre $G$, $d_0 = 0$ by default.",
     configurations=CONFIGURATIONS,
     tex_names=TEX_NAMES,

@@ -173,11 +173,13 @@ PAPER = (
                    r"$\ddot x^* = \ddot x_d + K_v(\dot x_d - \dot x) + K_p(x_d - x)$: the "
                    "runtime's controller"),
     PaperStatement("001", "27", "family:task:relative_degrees", sp.Matrix([2, 2, 2, 2]),
+                   display=r"\rho_1 = \rho_2 = \rho_3 = \rho_4 = 2", note=
                    r"$\ddot e_i + k_v\dot e_i + k_p e_i = 0$, $i = 1, \dots, 4$: uncoupled "
                    "second-order error equations need relative degree 2 for each of the four "
                    r"outputs and an invertible $\Phi = J$ (eq. 14); (25)-(26) then give "
                    r"$\ddot x = \ddot x^*$"),
     PaperStatement("001", "27", "damping_ratio:12,36", sp.Integer(1),
+                   display=r"\zeta = \frac{k_v}{2\sqrt{k_p}} = 1", note=
                    r"the gains $K_v = \operatorname{diag}(12)$, $K_p = \operatorname{diag}(36)$: "
                    r"damping ratio $k_v/(2\sqrt{k_p}) = 1$ (critical), a double pole at $-6$ "
                    "and a 2% settling time of 0.97 s, the paper's 1 s"),
@@ -232,8 +234,8 @@ MODEL = Model(
     conventions=r"Wheels ordered [left, right]; $b$ is the full wheel track, "
                 r"$\dot\phi = (r/b)(\dot\theta_r - \dot\theta_l)$ (paper 001 eq. 3). "
                 r"Geometry (Fig. 1): $l_1 = 0.30$, $l_{c1} = 0.15$, $l_2 = 0.35$, "
-                r"$l_{c2} = 0.12$\,m; the platform's centre of mass is the axle centre $G$ "
-                "(eq. 17), $d_0 = 0$ by default.",
+                r"$l_{c2} = 0.12\,\mathrm{m}$; the platform's centre of mass is the axle centre "
+                "$G$ (eq. 17), $d_0 = 0$ by default.",
     configurations=CONFIGURATIONS,
     tex_names=TEX_NAMES,
     angle_labels=ANGLE_LABELS,

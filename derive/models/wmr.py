@@ -212,7 +212,7 @@ PAPER = (
                    "held like $a_1$"),
     *(PaperStatement("000", k, "qdot", None,
                      "illegible in the OCR (the singularity study of the modified output); "
-                     r"its $\det\Phi$ is derived in the section of the family circle\_modified")
+                     r"its $\det\Phi$ is derived in the section of the family circle_modified")
       for k in ("32", "33", "34", "35", "36a")),
     PaperStatement("000", "36b", "family:circle_modified:det",
                    beta**2 + (dk + alpha) * beta - dk * alpha,
@@ -257,8 +257,8 @@ MODEL = Model(
     title="Differential-drive platform (Sarkar-Yun-Kumar), paper 000",
     source="paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31)",
     coordinates=(
-        Var("x0", "m", "wheel-axis centre x"),
-        Var("y0", "m", "wheel-axis centre y"),
+        Var("x0", "m", "wheel-axis centre, $x$"),
+        Var("y0", "m", "wheel-axis centre, $y$"),
         Var("theta_r", "rad", "right wheel angle"),
         Var("theta_l", "rad", "left wheel angle"),
     ),

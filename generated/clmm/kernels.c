@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c983555564d515897986c2727e2ecb102a45dcaaab92fc7565b430aa65b4bde0
+// inputs:   sha256:69c0ca04ebd5baaab0318143ff7b527309e3b4862455773e11b3bb339cb6533b
 // content:  sha256:c145d99ee9a048df77b7e1bea704ef0e0f07a9a67df37638ff03651192abbc67
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

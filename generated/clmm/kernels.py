@@ -2,12 +2,12 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:c983555564d515897986c2727e2ecb102a45dcaaab92fc7565b430aa65b4bde0
-# content:  sha256:4c604067f679c0856c16fe41dd36b3ecd967bd2e5426e76fe61aae9376b65cad
+# inputs:   sha256:69c0ca04ebd5baaab0318143ff7b527309e3b4862455773e11b3bb339cb6533b
+# content:  sha256:a4666aba3d3c925acfbccf12699898bac4b34cec0ddd2e6fc0db8b07cacbde26
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
-Speeds $w$: $u_1$, $u_2$ are the platform-frame velocity of $F$ of eq. (11), then the joint rates; $\omega r = \sqrt{u_1^2 + u_2^2}$ and $\gamma$ is the angle of $(u_1, u_2)$. The inputs $f_1$, $f_2$ are the platform-frame components of the ground force on the front wheel at $F$: its drive force $f_w = \tau_\omega/r$ along the wheel plane and the lateral (no-slip) reaction $f_n$ across it, $f_1 = f_w\cos\gamma - f_n\sin\gamma$, $f_2 = f_w\sin\gamma + f_n\cos\gamma$; the steering servo, which keeps the wheel plane along $(u_1, u_2)$, is what makes the lateral reaction available as $f_2$ (the steering dynamics are not modelled). Geometry (Fig. 2): $l_1 = 0.30$, $l_{c1} = 0.15$, $l_2 = 0.35$, $l_{c2} = 0.12$\,m; the platform's centre of mass is the rear axle centre $G$, $d_0 = 0$ by default.
+Speeds $w$: $u_1$, $u_2$ are the platform-frame velocity of $F$ of eq. (11), then the joint rates; $\omega r = \sqrt{u_1^2 + u_2^2}$ and $\gamma$ is the angle of $(u_1, u_2)$. The inputs $f_1$, $f_2$ are the platform-frame components of the ground force on the front wheel at $F$: its drive force $f_w = \tau_\omega/r$ along the wheel plane and the lateral (no-slip) reaction $f_n$ across it, $f_1 = f_w\cos\gamma - f_n\sin\gamma$, $f_2 = f_w\sin\gamma + f_n\cos\gamma$; the steering servo, which keeps the wheel plane along $(u_1, u_2)$, is what makes the lateral reaction available as $f_2$ (the steering dynamics are not modelled). Geometry (Fig. 2): $l_1 = 0.30$, $l_{c1} = 0.15$, $l_2 = 0.35$, $l_{c2} = 0.12\,\mathrm{m}$; the platform's centre of mass is the rear axle centre $G$, $d_0 = 0$ by default.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """

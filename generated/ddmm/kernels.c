@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:35817e8048cd4ed89a5207c2d0ceef295333e70bc845a941b90d0575f060ad83
+// inputs:   sha256:faf9308d342448fc7d5b598ac5eb7cefa9c4167dbc6fe41d87580651282bdec8
 // content:  sha256:8cfef249cfb759789d6ae69f40ce73211eef1b6bf727197b35f4909ab31b7c52
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

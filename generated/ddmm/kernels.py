@@ -2,12 +2,12 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:35817e8048cd4ed89a5207c2d0ceef295333e70bc845a941b90d0575f060ad83
-# content:  sha256:c50366d9665db677ba923ebdf3f24f7c6fdc1e9885b77f66b8365d821da6ae3e
+# inputs:   sha256:faf9308d342448fc7d5b598ac5eb7cefa9c4167dbc6fe41d87580651282bdec8
+# content:  sha256:e124c064d2ebd308f32c9c2d72cbefa64cdeea92184d4a67b234d2fd222f48e5
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
-Wheels ordered [left, right]; $b$ is the full wheel track, $\dot\phi = (r/b)(\dot\theta_r - \dot\theta_l)$ (paper 001 eq. 3). Geometry (Fig. 1): $l_1 = 0.30$, $l_{c1} = 0.15$, $l_2 = 0.35$, $l_{c2} = 0.12$\,m; the platform's centre of mass is the axle centre $G$ (eq. 17), $d_0 = 0$ by default.
+Wheels ordered [left, right]; $b$ is the full wheel track, $\dot\phi = (r/b)(\dot\theta_r - \dot\theta_l)$ (paper 001 eq. 3). Geometry (Fig. 1): $l_1 = 0.30$, $l_{c1} = 0.15$, $l_2 = 0.35$, $l_{c2} = 0.12\,\mathrm{m}$; the platform's centre of mass is the axle centre $G$ (eq. 17), $d_0 = 0$ by default.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:676f161a1eeffcb42193671af3d5f43905bbe897288f31f17e7f011b4ca56da3
+// inputs:   sha256:ed16bfba3693d09c42c469b71299f66c2976db4e26e1aed63807a1eded622f28
 // content:  sha256:4a7f1c8338e500557ac5bdf62e48ca2785cd7fa202df4e10e7ac0d0951b65f53
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:dfa92b11d1d058fc12da3d2b14126964d38c2ca5beb4c63c15fc77a554523f21
+// inputs:   sha256:9f2cbf6ba703f738ee826e180c03ed30a867f6d73343b52c8db6f0870351066e
 // content:  sha256:c6acc0a25fe6c372c84b6310571115731bccef8ab3e710f537661562b2d25add
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

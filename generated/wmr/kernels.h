@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:dfa92b11d1d058fc12da3d2b14126964d38c2ca5beb4c63c15fc77a554523f21
+// inputs:   sha256:9f2cbf6ba703f738ee826e180c03ed30a867f6d73343b52c8db6f0870351066e
 // content:  sha256:7cc0a11ef6769372d4a3fb2b93004fbcf3116e3ec5c460f394d8be6ea9f9cca0
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

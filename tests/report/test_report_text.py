@@ -124,7 +124,7 @@ def test_clmm_states_the_steering_branch_point():
 
 def test_a_substitution_for_a_comparison_is_stated():
     row = _section(tex("ddmm"), "001 (17)", r"\\[2pt]")
-    assert "Compared with $d_{0} = 0$" in row
+    assert "compared with $d_{0} = 0$" in row
 
 
 @pytest.mark.parametrize("model, sentences", [
