@@ -111,8 +111,9 @@ class Names:
         sol = self._solution(blk)
         if not e.has(*sol):
             return e
+        added = any(v.is_Add for k, v in sol.items() if e.has(k))
         e = e.xreplace(sol)
-        if any(v.is_Add for v in sol.values()):
+        if added:
             e = sp.expand(e)
         roots = {x: sp.Pow(_tidy_radicand(x.base), x.exp) for x in e.atoms(sp.Pow)
                  if not x.exp.is_Integer}
@@ -472,6 +473,28 @@ def pythagoras(e):
     return _MEMO[key]
 
 
+def _remainder(p, lead, other):
+    """The remainder of the expanded polynomial p in (lead, other) modulo lead^2 + other^2 - 1
+    with lead first (what sp.reduced gives, without building a Poly over the other symbols):
+    lead^k = lead^(k mod 2) (1 - other^2)^(k // 2), term by term."""
+    out: dict = {}
+    for t in sp.Add.make_args(p):
+        powers = t.as_powers_dict()
+        i, j = powers.get(lead, 0), powers.get(other, 0)
+        if not (sp.Integer(i).is_nonnegative and sp.Integer(j).is_nonnegative
+                and float(i).is_integer() and float(j).is_integer()):
+            raise sp.PolynomialError(t)
+        i, j = int(i), int(j)
+        coeff = t / (lead**i * other**j)
+        if coeff.has(lead, other):
+            raise sp.PolynomialError(t)
+        n = i // 2
+        for k in range(n + 1):
+            key = (i % 2, j + 2 * k)
+            out[key] = out.get(key, 0) + coeff * sp.binomial(n, k) * (-1) ** k
+    return sp.Add(*(c * lead**a * other**b for (a, b), c in out.items()))
+
+
 def _pythagoras(e):
     for arg in sorted({a.args[0] for a in e.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key):
         s_, c_ = sp.sin(arg), sp.cos(arg)
@@ -481,10 +504,10 @@ def _pythagoras(e):
         p = e.xreplace({s_: S, c_: C})
         num, den = (p, sp.Integer(1)) if p.is_polynomial(S, C) else sp.fraction(sp.together(p))
         best = e
+        num, den = sp.expand(num), sp.expand(den)
         for gens in ((S, C), (C, S)):
             try:
-                rn, rd = (sp.reduced(sp.expand(x), [S**2 + C**2 - 1], *gens)[1]
-                          for x in (num, den))
+                rn, rd = (_remainder(x, *gens) for x in (num, den))
             except sp.PolynomialError:
                 continue
             back = {S: s_, C: c_}
@@ -559,9 +582,11 @@ def output_rows(rp: Report, fa, names: Names) -> list[dict]:
         identity = expr == sp.Symbol(o.name, real=True)
         row = None
         if not identity:
-            declared = rows(lhs, pieces(names.rewrite(expr), rp.printer))
+            declared = rows(lhs, pieces(pythagoras(names.rewrite(expr)), rp.printer))
             expanded = rp.equation(lhs, expr, names)
-            row = declared if len(declared) <= len(expanded) else expanded
+            shorter = (len(declared), width(" ".join(declared))) <= (
+                len(expanded), 1.25 * width(" ".join(expanded)))
+            row = declared if shorter else expanded
         generic = lhs == f"y_{{{k + 1}}}"  # y_1 needs no '= y_1' in the list
         out.append({"index": k + 1, "name": None if generic else lhs, "row": row,
                     "meaning": markup(o.meaning),

@@ -284,8 +284,10 @@ def tex_row(r: dict, rp) -> dict:
             mat = rp.matrix(X)
             if mat is not None:
                 return mat
-            return (r",\allowbreak\ ".join(rp.tex(rp.names.rewrite(e)) for e in X if e != 0)
-                    + r"\ (\text{nonzero entries})")
+            # too wide for a matrix: one nonzero entry per line, with its index
+            lines = [rf"({i + 1}, {j + 1})\colon\ {rp.tex(rp.names.rewrite(X[i, j]))}"
+                     for i in range(X.rows) for j in range(X.cols) if X[i, j] != 0]
+            return r"$\newline$\displaystyle ".join(lines)
         return rp.tex(rp.names.rewrite(X))
     printed = r["display"] or show(r["printed"])
     extra = None

@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:69c0ca04ebd5baaab0318143ff7b527309e3b4862455773e11b3bb339cb6533b
-# content:  sha256:4c8c37ea1f90af9477c2a34d207fd84cc659786c2a7d35c5799001ad25a10c24
+# inputs:   sha256:375baad4ade7d58b211c3cbcab6217641225133fb6de013266a57d1b2d3f7024
+# content:  sha256:f1cdd99a3979480dc1e53b4ce70487498b59a3135741c24a054392f9ccd7c34b
 """Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "fd52f23ffb136187bfcca41ac1d1234528a7ea900ddde942fe3b26681905bc8a"
+MANIFEST_SHA256 = "ff777e1b9b580bb89944c5a41e48845d2bd426de8fef27a81369bed9498515be"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
