@@ -13,14 +13,14 @@ lays these rows out.
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cached_property
 
 import sympy as sp
 
 from derive.derivation import Derivation
 from derive.emit import paper, texmath
-from derive.emit.texmath import ReportPrinter, pieces, rows, width
+from derive.emit.texmath import ReportPrinter, markup, pieces, rows, width
 from derive.spec import POSE, Model, Point, ReportName
 
 MATRIX_WIDTH = 70  # a matrix is shown whole when its estimated width fits this
@@ -33,7 +33,7 @@ def tex_name(name: str, model: Model) -> str:
         return model.tex_names[name]
     if name.endswith("_dot"):
         return dotted(tex_name(name[: -len("_dot")], model))
-    return sp.latex(sp.Symbol(name))
+    return texmath.symbol_tex(name)
 
 
 def dotted(tex: str, mark: str = "dot") -> str:
@@ -53,7 +53,6 @@ class Names:
 
     model: Model
     names: tuple[ReportName, ...]
-    _solved: dict = field(default_factory=dict)
 
     def blocks(self):
         """Consecutive eliminating names solved jointly, literal names one by one."""
@@ -71,17 +70,30 @@ class Names:
         return out
 
     def _solution(self, block):
-        if block not in self._solved:
+        """The eliminated symbols in the names of a block (linear as a rule; solved once per
+        block for every Names)."""
+        key = ("solution", block)
+        if key not in _MEMO:
             elim = [sp.Symbol(nm.eliminates, real=True) for nm in block]
-            sol = sp.solve([nm.definition - nm.symbol for nm in block], elim, dict=True)
-            self._solved[block] = sol[0]
-        return self._solved[block]
+            eqs = [nm.definition - nm.symbol for nm in block]
+            try:
+                (sol,) = sp.linsolve(eqs, elim)
+                _MEMO[key] = dict(zip(elim, sol, strict=True))
+            except (ValueError, sp.polys.polyerrors.PolyNonlinearError):
+                _MEMO[key] = sp.solve(eqs, elim, dict=True)[0]
+        return _MEMO[key]
 
     def rewrite(self, e, literal: bool = True):
         """e in the report names: eliminations substituted, literal definitions replaced
         (unless ``literal`` is False). A literal name is also found in the form its
         definition takes after later eliminations (d_k = sqrt(alpha^2 + beta^2))."""
         e = sp.sympify(e)
+        key = ("rewrite", self.names, e, literal)
+        if key not in _MEMO:
+            _MEMO[key] = self._rewrite(e, literal)
+        return _MEMO[key]
+
+    def _rewrite(self, e, literal: bool):
         blocks = self.blocks()
         for k, blk in enumerate(blocks):
             if isinstance(blk, tuple):
@@ -99,11 +111,13 @@ class Names:
         sol = self._solution(blk)
         if not e.has(*sol):
             return e
-        e = e.subs(sol)
-        if any(v.is_Add for v in sol.values()):
+        added = any(v.is_Add for k, v in sol.items() if e.has(k))
+        e = e.xreplace(sol)
+        if added:
             e = sp.expand(e)
-        return e.replace(lambda x: x.is_Pow and not x.exp.is_Integer,
-                         lambda x: sp.Pow(sp.factor(pythagoras(sp.expand(x.base))), x.exp))
+        roots = {x: sp.Pow(_tidy_radicand(x.base), x.exp) for x in e.atoms(sp.Pow)
+                 if not x.exp.is_Integer}
+        return e.xreplace(roots) if roots else e
 
     @property
     def outer(self) -> list[sp.Symbol]:
@@ -114,7 +128,7 @@ class Names:
     def expand(self, e):
         """e in the model's own symbols (every report name substituted back)."""
         for nm in reversed(self.names):
-            e = sp.sympify(e).subs(nm.symbol, nm.definition)
+            e = sp.sympify(e).xreplace({nm.symbol: nm.definition})
         return e
 
 
@@ -174,9 +188,9 @@ class Report:
             base, ex = f.as_base_exp()
             if base.is_Add:
                 base = sp.collect(sp.expand(base), outer) if outer else base
-                f = names.rewrite(base) ** ex
+                f = _inner_together(names.rewrite(base)) ** ex
             fs.append(f)
-        return names.rewrite(sp.Mul(*fs))
+        return _inner_together(names.rewrite(sp.Mul(*fs)))
 
     def grouped(self, e, names: Names, speeds=None) -> list[str]:
         """Pieces of e: one coefficient per speed product."""
@@ -197,17 +211,14 @@ class Report:
             return self._groups[key]
         e = sp.expand(names.rewrite(e, literal=False))
         present = [s for s in speeds if e.has(s)]
-        try:
-            poly = sp.Poly(e, *present) if present else None
-        except sp.PolynomialError:
-            poly = None
+        terms = speed_terms(e, present) if present else None
         if e == 0:
             out = sp.Integer(0)
-        elif poly is None:
+        elif terms is None:
             out = self.coefficient(e, names)
         else:
             out = [(sp.Mul(*(s**k for s, k in zip(present, monom, strict=True))),
-                    self.coefficient(coeff, names)) for monom, coeff in poly.terms()]
+                    self.coefficient(coeff, names)) for monom, coeff in terms]
         self._groups[key] = out
         return out
 
@@ -311,8 +322,7 @@ class Report:
             return None
         if any(texmath.nested_fraction(cell) for row in cells for cell in row):
             return None  # nested fractions in a matrix cell print too small: entries instead
-        body = r" \\ ".join(" & ".join(r) for r in cells)
-        return rf"\begin{{bmatrix}} {body} \end{{bmatrix}}"
+        return texmath.bmatrix(cells)
 
     def entries(self, sym: str, X: sp.Matrix, names: Names | None = None, grouped=False,
                 symmetric=False, speeds=None, repeated=False) -> dict:
@@ -375,6 +385,41 @@ class Report:
         return self.entries(sym, X, names, grouped, symmetric, speeds)
 
 
+def speed_terms(e, speeds):
+    """[(exponents, coefficient)] of an expanded e as a polynomial in the speeds, highest
+    monomial first (the order of sympy's Poly.terms), or None if e is not one."""
+    groups: dict = {}
+    for t in sp.Add.make_args(e):
+        coeff, dep = t.as_independent(*speeds, as_Add=False)
+        exps = [0] * len(speeds)
+        for f in sp.Mul.make_args(dep):
+            if f == 1:
+                continue
+            base, ex = f.as_base_exp()
+            if base not in speeds or not (ex.is_Integer and ex > 0):
+                return None
+            exps[speeds.index(base)] += int(ex)
+        key = tuple(exps)
+        groups[key] = groups.get(key, 0) + coeff
+    return sorted(((m, c) for m, c in groups.items() if c != 0), reverse=True)
+
+
+def _inner_together(e):
+    """e with every sum that stands inside a product over one denominator: m_1 (d_1^2 - e_1^2)
+    / (2 d_1^2), not m_1 (1 - e_1^2/d_1^2)/2, whose inner fraction prints at script size."""
+    def fractional(a):
+        return a.is_Add and any(sp.denom(t) != 1 for t in a.args)
+
+    if e.is_Add:
+        return sp.Add(*(_inner_together(t) for t in e.args))
+    if e.is_Mul:
+        return sp.Mul(*(sp.together(a) if fractional(a) else _inner_together(a)
+                        for a in e.args))
+    if e.is_Pow and fractional(e.base):
+        return sp.Pow(sp.together(e.base), e.exp)
+    return e
+
+
 def _literal(e, d, z):
     """e with the definition d replaced by the name z: a root also where its radicand
     occurs (d_k^2), a sum wherever k times it occurs, anything else by subs."""
@@ -403,21 +448,66 @@ def replace_sum(F, D, z):
                   k * z)
 
 
+#: Memo of the report's rewriting (the same sub-expressions recur across entries and
+#: families); ``forget`` empties it (benchmarks measure the cold cost).
+_MEMO: dict = {}
+
+
+def forget() -> None:
+    _MEMO.clear()
+
+
+def _tidy_radicand(base):
+    key = ("radicand", base)
+    if key not in _MEMO:
+        _MEMO[key] = sp.factor(pythagoras(sp.expand(base)))
+    return _MEMO[key]
+
+
 def pythagoras(e):
     """e with cos^2 + sin^2 = 1 used for every angle: the shorter of the remainders of e
     modulo cos^2 + sin^2 - 1 with sin or with cos leading."""
+    key = ("pythagoras", e)
+    if key not in _MEMO:
+        _MEMO[key] = _pythagoras(e)
+    return _MEMO[key]
+
+
+def _remainder(p, lead, other):
+    """The remainder of the expanded polynomial p in (lead, other) modulo lead^2 + other^2 - 1
+    with lead first (what sp.reduced gives, without building a Poly over the other symbols):
+    lead^k = lead^(k mod 2) (1 - other^2)^(k // 2), term by term."""
+    out: dict = {}
+    for t in sp.Add.make_args(p):
+        powers = t.as_powers_dict()
+        i, j = powers.get(lead, 0), powers.get(other, 0)
+        if not (sp.Integer(i).is_nonnegative and sp.Integer(j).is_nonnegative
+                and float(i).is_integer() and float(j).is_integer()):
+            raise sp.PolynomialError(t)
+        i, j = int(i), int(j)
+        coeff = t / (lead**i * other**j)
+        if coeff.has(lead, other):
+            raise sp.PolynomialError(t)
+        n = i // 2
+        for k in range(n + 1):
+            key = (i % 2, j + 2 * k)
+            out[key] = out.get(key, 0) + coeff * sp.binomial(n, k) * (-1) ** k
+    return sp.Add(*(c * lead**a * other**b for (a, b), c in out.items()))
+
+
+def _pythagoras(e):
     for arg in sorted({a.args[0] for a in e.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key):
         s_, c_ = sp.sin(arg), sp.cos(arg)
         if not (e.has(s_**2) or e.has(c_**2) or e.has(s_**3) or e.has(c_**3)):
             continue
         S, C = sp.Dummy("s"), sp.Dummy("c")
         p = e.xreplace({s_: S, c_: C})
-        num, den = sp.fraction(sp.together(p))
+        num, den = (p, sp.Integer(1)) if p.is_polynomial(S, C) else sp.fraction(sp.together(p))
         best = e
+        num, den = sp.expand(num), sp.expand(den)
         for gens in ((S, C), (C, S)):
             try:
-                rn, rd = (sp.reduced(sp.expand(x), [S**2 + C**2 - 1], *gens)[1]
-                          for x in (num, den))
+                rn, rd = (_remainder(x, *gens) for x in (num, den))
             except sp.PolynomialError:
                 continue
             back = {S: s_, C: c_}
@@ -481,15 +571,92 @@ def chain_drift(rp: Report, fa, names: Names):
     return lines, drift, names
 
 
+def output_rows(rp: Report, fa, names: Names) -> list[dict]:
+    """Each output as 'y_i = name' with its defining equation, which is left out when the
+    output is a coordinate itself (no 'x_F = x_F' rows); the shorter of the model's own form
+    and the expanded one is printed (a1 c b (eta1 + eta2) + ..., not six products)."""
+    mdl, out = rp.model, []
+    for k, (o, r) in enumerate(zip(fa.family.outputs, fa.relative_degrees, strict=True)):
+        lhs = tex_name(o.name, mdl)
+        expr = sp.sympify(o.expr)
+        identity = expr == sp.Symbol(o.name, real=True)
+        row = None
+        if not identity:
+            declared = rows(lhs, pieces(pythagoras(names.rewrite(expr)), rp.printer))
+            expanded = rp.equation(lhs, expr, names)
+            shorter = (len(declared), width(" ".join(declared))) <= (
+                len(expanded), 1.25 * width(" ".join(expanded)))
+            row = declared if shorter else expanded
+        generic = lhs == f"y_{{{k + 1}}}"  # y_1 needs no '= y_1' in the list
+        out.append({"index": k + 1, "name": None if generic else lhs, "row": row,
+                    "meaning": markup(o.meaning),
+                    "paper": markup(o.paper), "degree": r})
+    return out
+
+
+def _collected(f, constants):
+    """A sum collected in the family's constants when that is shorter (a_2 (a_1 - 1) b alpha
+    + L a_1 beta, not three products); anything else as it is."""
+    present = [c for c in constants if f.has(c)]
+    if f.is_Add and present:
+        col = sp.collect(sp.expand(f), present[::-1], func=sp.factor)
+        if sp.count_ops(col) < sp.count_ops(f):
+            return col
+    return f
+
+
+def condition_form(f, constants):
+    """A factor as the condition 'f = 0' reads best: collected (``_collected``), with the
+    sign that makes its first term positive."""
+    f = _collected(f, constants)
+    return -f if f.could_extract_minus_sign() else f
+
+
+def _proportional(a, b) -> bool:
+    """a = k b for a nonzero constant k: the ratio is the same finite nonzero number at three
+    random points (a declared factor names an engine factor; no proof is needed to attach a
+    sentence to it)."""
+    syms = sorted((a.free_symbols | b.free_symbols), key=sp.default_sort_key)
+    rng = random.Random(13)
+    ratios = []
+    for _ in range(3):
+        pt = {x: sp.Float(rng.uniform(0.3, 1.7)) for x in syms}
+        den = complex(b.xreplace(pt).evalf())
+        if abs(den) < 1e-12:
+            return False
+        ratios.append(complex(a.xreplace(pt).evalf()) / den)
+    return abs(ratios[0]) > 1e-12 and all(abs(r - ratios[0]) < 1e-9 * abs(ratios[0])
+                                          for r in ratios)
+
+
+def singular_meaning(fam, factor) -> str:
+    """The model's sentence for a factor of det Phi (declared up to a nonzero constant), or ''."""
+    for declared, sentence in fam.singular_meanings:
+        if _proportional(factor, declared):
+            return markup(sentence)
+    return ""
+
+
+def check_singular_meanings(fam, factors) -> None:
+    """Every declared singular meaning names a factor of det Phi (a misspelt one would
+    silently not print)."""
+    for declared, _ in fam.singular_meanings:
+        if not any(_proportional(f.factor, declared) for f in factors):
+            raise ValueError(f"output family {fam.name}: singular_meanings names "
+                             f"{sp.sstr(declared)}, which is no factor of det Phi")
+
+
 def family_report(rp: Report, fa) -> dict:
     mdl, fam = rp.model, fa.family
     names = Names(mdl, mdl.report_names + fam.report_names)
     tex = rp.tex
-    out = {"name": fam.name, "meaning": fam.meaning, "paper": fam.paper,
-           "constants": [(tex_name(v.name, mdl), v.unit, v.meaning) for v in fam.constants],
+    check_singular_meanings(fam, fa.factors)
+    out = {"name": fam.name, "meaning": markup(fam.meaning), "paper": markup(fam.paper),
+           "constants": [(tex_name(v.name, mdl), texmath.unit_tex(v.unit), markup(v.meaning))
+                         for v in fam.constants],
            "names": named_rows(fam.report_names, rp),
-           "outputs": [(rp.equation(tex_name(o.name, mdl), o.expr, names), o.meaning, o.paper, r)
-                       for o, r in zip(fam.outputs, fa.relative_degrees, strict=True)]}
+           "outputs": output_rows(rp, fa, names),
+           "simplifications": [markup(x) for x in fam.simplifications]}
     out["lower"] = [rp.equation(tex_name(n, mdl), e, names, grouped=True)
                     for n, e in fa.lower_derivatives if n.endswith("_dot")]
     Phi = fa.decoupling
@@ -508,6 +675,8 @@ def family_report(rp: Report, fa) -> dict:
         out["chain"] = []
         out["drift"] = rp.entries(r"\delta", fa.drift, names, grouped=True, repeated=True)
     det = sp.factor(pythagoras(sp.expand(names.rewrite(fa.det))))
+    consts = [v.symbol for v in fam.constants]
+    det = det.func(*(_collected(a, consts) for a in det.args)) if det.is_Mul else det
     out["det"] = rp.equation(r"\det\Phi", det, names)
     out["factors"] = []
     out["never"] = []
@@ -524,17 +693,20 @@ def family_report(rp: Report, fa) -> dict:
                                                            key=sp.default_sort_key)
                     for v in sp.solve(f.factor, s)]
             lhs = r" \ \text{or}\ ".join(sols)
-            out["factors"].append({"rows": [lhs], "kind": f.kind, "what": cond})
+            out["factors"].append({"rows": [lhs], "kind": f.kind, "what": cond,
+                                   "meaning": singular_meaning(fam, f.factor)})
         else:
-            fr = sp.factor(pythagoras(sp.expand(fr)))
+            fr = condition_form(sp.factor(pythagoras(sp.expand(fr))),
+                                [v.symbol for v in fam.constants])
             short = tex(fr) + " = 0"
             out["factors"].append({"rows": texmath.zero_rows(pieces(fr, rp.printer)),
                                    "kind": f.kind, "what": cond,
-                                   "short": short if width(short) < 40 else None})
-    out["special"] = [(label, tex(names.rewrite(d))) for label, d in fa.special_cases]
+                                   "short": short if width(short) < 40 else None,
+                                   "meaning": singular_meaning(fam, f.factor)})
+    out["special"] = [(markup(label), tex(names.rewrite(d))) for label, d in fa.special_cases]
     zd = fa.zero_dynamics
     out["zero"] = None if zd is None else {
-        "dim": zd["dimension"], "form": zd["form"],
+        "dim": zd["dimension"], "static": zd["qdot"] is not None and not any(zd["qdot"]),
         "eta": None if zd["eta"] is None else tex(zd["eta"].T)}
     return out
 
@@ -564,14 +736,16 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
     """Flat data for equations.tex, grouped by section; ``agreement`` from paper.check."""
     rp = Report(dv)
     mdl, names = rp.model, rp.names
-    var = lambda vs: [(tex_name(v.name, mdl), v.unit, v.meaning) for v in vs]  # noqa: E731
+    var = lambda vs: [(tex_name(v.name, mdl), texmath.unit_tex(v.unit), markup(v.meaning))  # noqa: E731
+                      for v in vs]
     fams = [family_report(rp, fa) for fa in dv.families]
     qd = sp.Matrix(mdl.qd)
     Mq = rp.shown("M", dv.M, names, grouped=True, symmetric=True, speeds=[])
     data = {
         "coordinates": var(mdl.coordinates), "speeds": var(mdl.speeds),
         "inputs": var(mdl.inputs),
-        "params": [(tex_name(p.name, mdl), p.default, p.unit, p.meaning) for p in mdl.params],
+        "params": [(tex_name(p.name, mdl), p.default, texmath.unit_tex(p.unit),
+                    markup(p.meaning)) for p in mdl.params],
         "abbreviations": [rows(tex_name(s.name, mdl), pieces(v, rp.printer))
                           for s, v in mdl.abbreviations],
         "names": named_rows(mdl.report_names, rp),
@@ -589,7 +763,11 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
         "runtime": runtime_rows(rp),
         "agreement": [paper.tex_row(row, rp) for row in agreement],
         "agreement_counts": paper.counts(agreement),
-        "summary": mdl.summary,
+        "summary": markup(mdl.summary),
+        "conventions": markup(mdl.conventions),
+        "title": markup(mdl.title),
+        "has_paper": bool(mdl.paper),
+        "frame": None if mdl.frame_angle is None else rp.tex(mdl.frame_angle),
         "spatial": spatial_rows(dv, rp),
     }
     return data
@@ -654,7 +832,7 @@ def runtime_rows(rp: Report) -> dict[str, list[str]]:
         for name, expr in items:
             label = r"\mathrm{" + name.replace("_", r"\_") + "}"
             eq = rows(label, pieces(sp.sympify(expr), rp.printer))
-            eq[-1] += rf" && \text{{{_text(ob.meaning)}}}"
+            eq[-1] += rf" && \text{{{markup(ob.meaning)}}}"
             obs.extend(eq)
     pose: list[str] = []
     if mdl.pose is not None:
@@ -670,15 +848,9 @@ def named_rows(names, rp: Report) -> list[str]:
     out = []
     for nm in names:
         eq = rows(nm.tex, pieces(nm.definition, rp.printer))
-        eq[-1] += rf" && \text{{{_text(nm.meaning)}}}"
+        eq[-1] += rf" && \text{{{markup(nm.meaning)}}}"
         out.extend(eq)
     return out
-
-
-def _text(s: str) -> str:
-    from derive.emit.render import tex_text
-
-    return tex_text(s)
 
 
 def energy_rows(Mr: sp.Matrix, rp: Report) -> list[str]:
@@ -690,7 +862,7 @@ def energy_rows(Mr: sp.Matrix, rp: Report) -> list[str]:
         for j in range(i, Mr.cols):
             if Mr[i, j] == 0:
                 continue
-            k = r"\tfrac12 " if i == j else ""
+            k = r"\frac{1}{2} " if i == j else ""
             mon = rp.tex(eta[i] ** 2 if i == j else eta[i] * eta[j])
             items.append(texmath.signed(rf"{k}M'_{{{i + 1}{j + 1}}}\, {mon}", not items))
     return rows("T", items)

@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:5e13c79810770b452eba877dfb90795136da33f9ef6cba62ed3013217214e8b6
-# content:  sha256:45cefafb891ef6d49de93711c5300917cee199c3c12d74b2d788eb70c0ca0bbb
+# inputs:   sha256:375baad4ade7d58b211c3cbcab6217641225133fb6de013266a57d1b2d3f7024
+# content:  sha256:f1cdd99a3979480dc1e53b4ce70487498b59a3135741c24a054392f9ccd7c34b
 """Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "bbe09db6990a1c5a4bc0e67b4bb29a3d8ad7fa69b84bb2f5baf49a4c857199d3"
+MANIFEST_SHA256 = "ff777e1b9b580bb89944c5a41e48845d2bd426de8fef27a81369bed9498515be"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
