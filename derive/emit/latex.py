@@ -792,7 +792,7 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
         R, inertia = b.rotation, b.inertia_tensor
         bodies.append({
             "name": b.name,
-            "p": rp.shown(r"p_{\mathrm{" + _text(b.name).replace(" ", "~") + "}}", b.point),
+            "p": rp.shown(r"p_{\mathrm{" + markup(b.name).replace(" ", "~") + "}}", b.point),
             "R": None if R is None else rp.shown("R", R),
             "w": None if R is None else rp.shown(r"J_{\omega}",
                                                   body_angular_jacobians(mdl, b)[0]),
@@ -808,8 +808,8 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
                    "G": rp.shown("G(q)", dv.G), "G_red": rp.shown("G'", dv.G_red)}
     return {
         "bodies": bodies, "wheels": wheels,
-        "rows": [_text(lbl) for lbl in rows_of],
-        "dropped": [_text(lbl) for lbl in (dv.constraints.dropped if dv.constraints else ())],
+        "rows": [markup(lbl) for lbl in rows_of],
+        "dropped": [markup(lbl) for lbl in (dv.constraints.dropped if dv.constraints else ())],
         "holonomic": [rp.equation(f"f_{{{i + 1}}}", e) for i, e in enumerate(dv.holonomic)],
         "dependent": [tex_name(d, mdl) for d in mdl.dependent],
         "gravity": gravity,

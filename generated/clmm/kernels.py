@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:375baad4ade7d58b211c3cbcab6217641225133fb6de013266a57d1b2d3f7024
+# inputs:   sha256:fbdd1fe94701792faead35353b84860b2a4c7fc1dd48a1d2e63f176f10df07b5
 # content:  sha256:a4666aba3d3c925acfbccf12699898bac4b34cec0ddd2e6fc0db8b07cacbde26
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

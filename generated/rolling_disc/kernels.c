@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:79ddd3c4ca2654a8061bdb56c2e535cdf3ea08ee67a3f98b0fb8a7d5f4ce4471
+// inputs:   sha256:d71dcacc566bffb9717257a7e36373ea58b7d50f56268e2d1a07a8823821d45a
 // content:  sha256:bd8f57356b432d4eabd62735ce8be91f4936eaa52f0c522c83aad248cf379b40
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *
