@@ -267,7 +267,8 @@ class Report:
         sign = ("- " if neg else ("" if first else "+ ")) + pre
         body = " ".join(inner)
         if width(body) + width(mon_tex) < texmath.WIDTH - 10:
-            return [rf"{sign}\bigl({body}\bigr)\,{mon_tex}"]
+            size = "B" if r"\frac" in body else "b"  # parentheses as tall as a fraction
+            return [rf"{sign}\{size}igl({body}\{size}igr)\,{mon_tex}"]
         return [rf"{sign}\Bigl({inner[0]}", *inner[1:-1], rf"{inner[-1]}\Bigr)\,{mon_tex}"]
 
     def _inner(self, coeff) -> list[str]:
@@ -676,8 +677,11 @@ def family_report(rp: Report, fa) -> dict:
         out["drift"] = rp.entries(r"\delta", fa.drift, names, grouped=True, repeated=True)
     det = sp.factor(pythagoras(sp.expand(names.rewrite(fa.det))))
     consts = [v.symbol for v in fam.constants]
-    det = det.func(*(_collected(a, consts) for a in det.args)) if det.is_Mul else det
-    out["det"] = rp.equation(r"\det\Phi", det, names)
+    if det.is_Mul:
+        det = det.func(*(_collected(a, consts) for a in det.args))
+        out["det"] = rows(r"\det\Phi", pieces(det, rp.printer))
+    else:
+        out["det"] = rp.equation(r"\det\Phi", det, names)
     out["factors"] = []
     out["never"] = []
     for f in fa.factors:

@@ -106,8 +106,7 @@ PAPER = (
     PaperStatement("001", "9", "qdot[0:3,0:1]",
                    sp.Matrix([omega * r * sp.cos(phi + gamma), omega * r * sp.sin(phi + gamma),
                               omega * r / l * sp.sin(gamma)]),
-                   r"with the speeds of eq. (11), $u_1 = \omega r\cos\gamma$, "
-                   r"$u_2 = \omega r\sin\gamma$",
+                   "written in the speeds of eq. (11)",
                    subs=(("u1", omega * r * sp.cos(gamma)), ("u2", omega * r * sp.sin(gamma)))),
     PaperStatement("001", "10", "qdot", None,
                    r"the map from $(\omega, \dot\gamma)$ has a zero $\dot\gamma$ column; the "
@@ -177,8 +176,9 @@ MODEL = Model(
                 r"then the joint rates; $\omega r = \sqrt{u_1^2 + u_2^2}$ and $\gamma$ is the "
                 r"angle of $(u_1, u_2)$. The inputs $f_1$, $f_2$ are the platform-frame "
                 r"components of the ground force on the front wheel at $F$: its drive force "
-                r"$f_w = \tau_\omega/r$ along the wheel plane and the lateral (no-slip) "
-                r"reaction $f_n$ across it, $f_1 = f_w\cos\gamma - f_n\sin\gamma$, "
+                r"$f_w = \tau_\omega/r$ (wheel torque $\tau_\omega$) along the wheel plane and "
+                r"the lateral (no-slip) reaction $f_n$ across it, "
+                r"$f_1 = f_w\cos\gamma - f_n\sin\gamma$, "
                 r"$f_2 = f_w\sin\gamma + f_n\cos\gamma$; the steering servo, which keeps the "
                 r"wheel plane along $(u_1, u_2)$, is what makes the lateral reaction available "
                 "as $f_2$ (the steering dynamics are not modelled). Geometry (Fig. 2): "

@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:375baad4ade7d58b211c3cbcab6217641225133fb6de013266a57d1b2d3f7024
+// inputs:   sha256:10776997c97adf02a143b2cd807a95064d48779ea2426c316c47aa6b06f7b1cc
 // content:  sha256:86f576a9729843a1ea0eed6cc4cf52d2e0ad0034db1c5e33a1b99fca8e0d44c3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

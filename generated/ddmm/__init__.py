@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:35bfcbe2e326a8e821f015236c811e68c3d4688a0b6acfbdfd4caedc271738e8
-# content:  sha256:7bdfd7daf98f19d72eef819c92079c80f81d14e3c9a16f33970ad5e5b4aa70d3
+# inputs:   sha256:971e87b927c8edf47cae15af33ae39281791a19a8a70039d79b8682393600ba0
+# content:  sha256:7c68976f2dc9354d569c650d1076d956509416ceba6efce90c5a071757044ccd
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "b0a5ae50d9896d4c137c1e05db5c3b4b7ab9f4a52d23f7b82bc6deb42ba369d3"
+MANIFEST_SHA256 = "e533a964446cad538f953fcd62feac30598603a36cf45d6a382fb3d4e07afdb0"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:35bfcbe2e326a8e821f015236c811e68c3d4688a0b6acfbdfd4caedc271738e8
+// inputs:   sha256:971e87b927c8edf47cae15af33ae39281791a19a8a70039d79b8682393600ba0
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d88537db5b6d0dab7294a839ccc1b30bb1c8c8bc5f972caf0902fcea81670d53
+// inputs:   sha256:74b1759ba31196e8afe9e59443b102c0392a00a600b0a34ae4fcfbfca5a723e8
 // content:  sha256:271499a9fbb7680a2271020a81e9602d2af7ec50501a6c34cc6d5df410e0a172
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

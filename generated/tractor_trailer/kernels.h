@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d88537db5b6d0dab7294a839ccc1b30bb1c8c8bc5f972caf0902fcea81670d53
+// inputs:   sha256:74b1759ba31196e8afe9e59443b102c0392a00a600b0a34ae4fcfbfca5a723e8
 // content:  sha256:4a7f1c8338e500557ac5bdf62e48ca2785cd7fa202df4e10e7ac0d0951b65f53
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:730f0200ef3b8d9781f2d4eb1f8517b294e106b104c56124149ae408aea693d5
+// inputs:   sha256:4436e1c09f8f7e59ccd2333329277532026f53c0f585310f1b926a93497d6d11
 // content:  sha256:7cc0a11ef6769372d4a3fb2b93004fbcf3116e3ec5c460f394d8be6ea9f9cca0
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

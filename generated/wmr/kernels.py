@@ -2,9 +2,9 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:730f0200ef3b8d9781f2d4eb1f8517b294e106b104c56124149ae408aea693d5
-# content:  sha256:6c8bc0b424b49840862ddece5e434f9bbc49402dcc790e5e513b2d519efd6815
-"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
+# inputs:   sha256:4436e1c09f8f7e59ccd2333329277532026f53c0f585310f1b926a93497d6d11
+# content:  sha256:04bb55beabaf2ce81137ad67709b493a6c9ec5494a9fd516c6c8423f5b30fd79
+r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
 Wheels ordered [right, left]; $b$ is half the wheel track, $c = r/(2b)$.
@@ -152,7 +152,7 @@ def _mass_matrix_single(_q, _p):
 
 
 def mass_matrix(q, p):
-    """Mass matrix M(q).
+    r"""Mass matrix M(q).
 
     Returns shape (..., 4, 4).
     """
@@ -220,7 +220,7 @@ def _bias_single(_q, _qd, _p):
 
 
 def bias(q, qd, p):
-    """Velocity terms V(q, q') (Christoffel form).
+    r"""Velocity terms V(q, q') (Christoffel form).
 
     Returns shape (..., 4).
     """
@@ -258,7 +258,7 @@ def _input_matrix_single(_q, _p):
 
 
 def input_matrix(q, p):
-    """Input matrix E(q).
+    r"""Input matrix E(q).
 
     Returns shape (..., 4, 2).
     """
@@ -295,7 +295,7 @@ def _constraint_matrix_single(_q, _p):
 
 
 def constraint_matrix(q, p):
-    """Constraint matrix A(q).
+    r"""Constraint matrix A(q).
 
     Returns shape (..., 2, 4).
     """
@@ -344,7 +344,7 @@ def _constraint_residual_single(_q, _qd, _p):
 
 
 def constraint_residual(q, qd, p):
-    """Constraint residual A(q) q'.
+    r"""Constraint residual A(q) q'.
 
     Returns shape (..., 2).
     """
@@ -390,7 +390,7 @@ def _null_space_single(_q, _p):
 
 
 def null_space(q, p):
-    """Null-space basis S(q), q' = S eta.
+    r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 4, 2).
     """
@@ -442,7 +442,7 @@ def _reduced_mass_matrix_single(_q, _p):
 
 
 def reduced_mass_matrix(q, p):
-    """Reduced mass matrix S^T M S.
+    r"""Reduced mass matrix S^T M S.
 
     Returns shape (..., 2, 2).
     """
@@ -489,7 +489,7 @@ def _reduced_bias_single(_q, _eta, _p):
 
 
 def reduced_bias(q, eta, p):
-    """Reduced velocity terms S^T M S' eta + S^T V.
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
     Returns shape (..., 2).
     """
@@ -534,7 +534,7 @@ def _kinetic_energy_single(_q, _eta, _p):
 
 
 def kinetic_energy(q, eta, p):
-    """Kinetic energy 1/2 eta^T S^T M S eta.
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
     Returns shape (...).
     """
@@ -605,7 +605,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
 
 
 def forward_dynamics(q, eta, tau, p):
-    """[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
     Returns shape (..., 6).
     """
@@ -693,7 +693,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
 
 
 def linearizing_torque(q, eta, u, p):
-    """Tau = S^T M S u + V' (paper 000 eq. 12).
+    r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
     Returns shape (..., 2).
     """
@@ -755,7 +755,7 @@ def _observables_single(_q, _eta, _p):
 
 
 def observables(q, eta, p):
-    """The model's observables and points (manifest observables), one flat vector.
+    r"""The model's observables and points (manifest observables), one flat vector.
 
     Returns shape (..., 14).
     """
@@ -815,7 +815,7 @@ def _state_from_pose_single(_pose, _p):
 
 
 def state_from_pose(pose, p):
-    """[q; eta] of a planar pose and speed.
+    r"""[q; eta] of a planar pose and speed.
 
     Returns shape (..., 6).
     """
@@ -858,7 +858,7 @@ def _heading_turn_single(_q, _p):
 
 
 def heading_turn(q, p):
-    """Dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading.
+    r"""Dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading.
 
     Returns shape (..., 4).
     """
@@ -903,7 +903,7 @@ def _lookahead_output_single(_q, _eta, _p):
 
 
 def lookahead_output(q, eta, p):
-    """The look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r.
+    r"""The look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r.
 
     Returns shape (..., 4).
     """
@@ -961,7 +961,7 @@ def _lookahead_decoupling_single(_q, _eta, _p):
 
 
 def lookahead_decoupling(q, eta, p):
-    """Decoupling matrix Phi (lookahead).
+    r"""Decoupling matrix Phi (lookahead).
 
     Returns shape (..., 2, 2).
     """
@@ -1019,7 +1019,7 @@ def _lookahead_drift_single(_q, _eta, _p):
 
 
 def lookahead_drift(q, eta, p):
-    """Drift of y^(r) = drift + Phi u (lookahead).
+    r"""Drift of y^(r) = drift + Phi u (lookahead).
 
     Returns shape (..., 2).
     """
@@ -1065,7 +1065,7 @@ def _lookahead_det_decoupling_single(_q, _eta, _p):
 
 
 def lookahead_det_decoupling(q, eta, p):
-    """Det Phi (lookahead).
+    r"""Det Phi (lookahead).
 
     Returns shape (...).
     """
@@ -1098,7 +1098,7 @@ def _lookahead_det_factors_single(_q, _eta, _p):
 
 
 def lookahead_det_factors(q, eta, p):
-    """Factors of det Phi (lookahead), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (lookahead), ordered as the manifest's singular_set.
 
     Returns shape (..., 3).
     """
@@ -1132,7 +1132,7 @@ def _lookahead_det_factors_D_q_single(_q, _eta, _p):
 
 
 def lookahead_det_factors_D_q(q, eta, p):
-    """Jacobian of the det Phi factors (lookahead) with respect to q.
+    r"""Jacobian of the det Phi factors (lookahead) with respect to q.
 
     Returns shape (..., 3, 4).
     """
@@ -1185,7 +1185,7 @@ def _lookahead_terms_single(_q, _eta, _p):
 
 
 def lookahead_terms(q, eta, p):
-    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q).
+    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 25).
     """
@@ -1296,7 +1296,7 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
 
 
 def lookahead_linearizing_torque(q, eta, v, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
 
     Returns shape (..., 2).
     """
@@ -1404,7 +1404,7 @@ def _circle_output_single(_q, _eta, _c, _p):
 
 
 def circle_output(q, eta, c, p):
-    """Distance to a circle and forward speed: outputs and derivatives below r.
+    r"""Distance to a circle and forward speed: outputs and derivatives below r.
 
     Returns shape (..., 3).
     """
@@ -1477,7 +1477,7 @@ def _circle_decoupling_single(_q, _eta, _c, _p):
 
 
 def circle_decoupling(q, eta, c, p):
-    """Decoupling matrix Phi (circle).
+    r"""Decoupling matrix Phi (circle).
 
     Returns shape (..., 2, 2).
     """
@@ -1568,7 +1568,7 @@ def _circle_drift_single(_q, _eta, _c, _p):
 
 
 def circle_drift(q, eta, c, p):
-    """Drift of y^(r) = drift + Phi u (circle).
+    r"""Drift of y^(r) = drift + Phi u (circle).
 
     Returns shape (..., 2).
     """
@@ -1649,7 +1649,7 @@ def _circle_det_decoupling_single(_q, _eta, _c, _p):
 
 
 def circle_det_decoupling(q, eta, c, p):
-    """Det Phi (circle).
+    r"""Det Phi (circle).
 
     Returns shape (...).
     """
@@ -1702,7 +1702,7 @@ def _circle_det_factors_single(_q, _eta, _c, _p):
 
 
 def circle_det_factors(q, eta, c, p):
-    """Factors of det Phi (circle), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (circle), ordered as the manifest's singular_set.
 
     Returns shape (..., 5).
     """
@@ -1761,7 +1761,7 @@ def _circle_det_factors_D_q_single(_q, _eta, _c, _p):
 
 
 def circle_det_factors_D_q(q, eta, c, p):
-    """Jacobian of the det Phi factors (circle) with respect to q.
+    r"""Jacobian of the det Phi factors (circle) with respect to q.
 
     Returns shape (..., 5, 4).
     """
@@ -1867,7 +1867,7 @@ def _circle_terms_single(_q, _eta, _c, _p):
 
 
 def circle_terms(q, eta, c, p):
-    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q).
+    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 34).
     """
@@ -2040,7 +2040,7 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
 
 
 def circle_linearizing_torque(q, eta, v, c, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle).
 
     Returns shape (..., 2).
     """
@@ -2164,7 +2164,7 @@ def _line_output_single(_q, _eta, _c, _p):
 
 
 def line_output(q, eta, c, p):
-    """Distance to a straight line and forward speed: outputs and derivatives below r.
+    r"""Distance to a straight line and forward speed: outputs and derivatives below r.
 
     Returns shape (..., 3).
     """
@@ -2225,7 +2225,7 @@ def _line_decoupling_single(_q, _eta, _c, _p):
 
 
 def line_decoupling(q, eta, c, p):
-    """Decoupling matrix Phi (line).
+    r"""Decoupling matrix Phi (line).
 
     Returns shape (..., 2, 2).
     """
@@ -2286,7 +2286,7 @@ def _line_drift_single(_q, _eta, _c, _p):
 
 
 def line_drift(q, eta, c, p):
-    """Drift of y^(r) = drift + Phi u (line).
+    r"""Drift of y^(r) = drift + Phi u (line).
 
     Returns shape (..., 2).
     """
@@ -2337,7 +2337,7 @@ def _line_det_decoupling_single(_q, _eta, _c, _p):
 
 
 def line_det_decoupling(q, eta, c, p):
-    """Det Phi (line).
+    r"""Det Phi (line).
 
     Returns shape (...).
     """
@@ -2378,7 +2378,7 @@ def _line_det_factors_single(_q, _eta, _c, _p):
 
 
 def line_det_factors(q, eta, c, p):
-    """Factors of det Phi (line), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (line), ordered as the manifest's singular_set.
 
     Returns shape (..., 5).
     """
@@ -2424,7 +2424,7 @@ def _line_det_factors_D_q_single(_q, _eta, _c, _p):
 
 
 def line_det_factors_D_q(q, eta, c, p):
-    """Jacobian of the det Phi factors (line) with respect to q.
+    r"""Jacobian of the det Phi factors (line) with respect to q.
 
     Returns shape (..., 5, 4).
     """
@@ -2489,7 +2489,7 @@ def _line_terms_single(_q, _eta, _c, _p):
 
 
 def line_terms(q, eta, c, p):
-    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q).
+    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 34).
     """
@@ -2608,7 +2608,7 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
 
 
 def line_linearizing_torque(q, eta, v, c, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line).
 
     Returns shape (..., 2).
     """
@@ -2718,7 +2718,7 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
 
 
 def circle_modified_output(q, eta, c, p):
-    """Distance to a circle and modified speed: outputs and derivatives below r.
+    r"""Distance to a circle and modified speed: outputs and derivatives below r.
 
     Returns shape (..., 3).
     """
@@ -2792,7 +2792,7 @@ def _circle_modified_decoupling_single(_q, _eta, _c, _p):
 
 
 def circle_modified_decoupling(q, eta, c, p):
-    """Decoupling matrix Phi (circle_modified).
+    r"""Decoupling matrix Phi (circle_modified).
 
     Returns shape (..., 2, 2).
     """
@@ -2884,7 +2884,7 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
 
 
 def circle_modified_drift(q, eta, c, p):
-    """Drift of y^(r) = drift + Phi u (circle_modified).
+    r"""Drift of y^(r) = drift + Phi u (circle_modified).
 
     Returns shape (..., 2).
     """
@@ -2975,7 +2975,7 @@ def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
 
 
 def circle_modified_det_decoupling(q, eta, c, p):
-    """Det Phi (circle_modified).
+    r"""Det Phi (circle_modified).
 
     Returns shape (...).
     """
@@ -3049,7 +3049,7 @@ def _circle_modified_det_factors_single(_q, _eta, _c, _p):
 
 
 def circle_modified_det_factors(q, eta, c, p):
-    """Factors of det Phi (circle_modified), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (circle_modified), ordered as the manifest's singular_set.
 
     Returns shape (..., 4).
     """
@@ -3125,7 +3125,7 @@ def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
 
 
 def circle_modified_det_factors_D_q(q, eta, c, p):
-    """Jacobian of the det Phi factors (circle_modified) with respect to q.
+    r"""Jacobian of the det Phi factors (circle_modified) with respect to q.
 
     Returns shape (..., 4, 4).
     """
@@ -3247,7 +3247,7 @@ def _circle_modified_terms_single(_q, _eta, _c, _p):
 
 
 def circle_modified_terms(q, eta, c, p):
-    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
+    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 29).
     """
@@ -3429,7 +3429,7 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
 
 
 def circle_modified_linearizing_torque(q, eta, v, c, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified).
 
     Returns shape (..., 2).
     """
@@ -3554,7 +3554,7 @@ def _line_modified_output_single(_q, _eta, _c, _p):
 
 
 def line_modified_output(q, eta, c, p):
-    """Distance to a line and modified speed: outputs and derivatives below r.
+    r"""Distance to a line and modified speed: outputs and derivatives below r.
 
     Returns shape (..., 3).
     """
@@ -3616,7 +3616,7 @@ def _line_modified_decoupling_single(_q, _eta, _c, _p):
 
 
 def line_modified_decoupling(q, eta, c, p):
-    """Decoupling matrix Phi (line_modified).
+    r"""Decoupling matrix Phi (line_modified).
 
     Returns shape (..., 2, 2).
     """
@@ -3678,7 +3678,7 @@ def _line_modified_drift_single(_q, _eta, _c, _p):
 
 
 def line_modified_drift(q, eta, c, p):
-    """Drift of y^(r) = drift + Phi u (line_modified).
+    r"""Drift of y^(r) = drift + Phi u (line_modified).
 
     Returns shape (..., 2).
     """
@@ -3732,7 +3732,7 @@ def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
 
 
 def line_modified_det_decoupling(q, eta, c, p):
-    """Det Phi (line_modified).
+    r"""Det Phi (line_modified).
 
     Returns shape (...).
     """
@@ -3779,7 +3779,7 @@ def _line_modified_det_factors_single(_q, _eta, _c, _p):
 
 
 def line_modified_det_factors(q, eta, c, p):
-    """Factors of det Phi (line_modified), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (line_modified), ordered as the manifest's singular_set.
 
     Returns shape (..., 4).
     """
@@ -3831,7 +3831,7 @@ def _line_modified_det_factors_D_q_single(_q, _eta, _c, _p):
 
 
 def line_modified_det_factors_D_q(q, eta, c, p):
-    """Jacobian of the det Phi factors (line_modified) with respect to q.
+    r"""Jacobian of the det Phi factors (line_modified) with respect to q.
 
     Returns shape (..., 4, 4).
     """
@@ -3906,7 +3906,7 @@ def _line_modified_terms_single(_q, _eta, _c, _p):
 
 
 def line_modified_terms(q, eta, c, p):
-    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
+    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 29).
     """
@@ -4031,7 +4031,7 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
 
 
 def line_modified_linearizing_torque(q, eta, v, c, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified).
 
     Returns shape (..., 2).
     """
