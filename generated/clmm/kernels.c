@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:fbdd1fe94701792faead35353b84860b2a4c7fc1dd48a1d2e63f176f10df07b5
+// inputs:   sha256:10776997c97adf02a143b2cd807a95064d48779ea2426c316c47aa6b06f7b1cc
 // content:  sha256:c145d99ee9a048df77b7e1bea704ef0e0f07a9a67df37638ff03651192abbc67
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

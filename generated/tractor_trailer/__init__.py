@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:8f40415ef65cffbd00f1ec535bae15fdf4457bfc1f17d607d9ed274b6b15e1b3
-# content:  sha256:58de11e99c963ef047300225fb9a696777ba0a56e1d8384aed1f81560a41a5c3
+# inputs:   sha256:74b1759ba31196e8afe9e59443b102c0392a00a600b0a34ae4fcfbfca5a723e8
+# content:  sha256:9470bf23e67e9fb30ea1065dde9e465c48cfbd688e5293a4b872fac91655e471
 """Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "e94d6bec0b61b93c96b5574d0894e9901ac82931fa4758b0c12f03919874511a"
+MANIFEST_SHA256 = "0b9710283a45e60c16a950453247eedb5bdfb57d5095c4dd2388da3e3d97749b"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

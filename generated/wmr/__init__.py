@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:438bcd91d120fea8bcb8c6c9746c7b1737bf5e8f7f93afd002d6fbb07a427b03
-# content:  sha256:5e8cf5243c50949086305ba183bae5c1c64dd4f58428d96b64b52d3afe7f0379
+# inputs:   sha256:4436e1c09f8f7e59ccd2333329277532026f53c0f585310f1b926a93497d6d11
+# content:  sha256:0c947ddccbeba0784a7af395cbe52a3d36118f1240ecc04d289696ff1df4de11
 """Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "5c05d437fa476e2110cca4db17cd2cd3343ccdf942bbfccf46e22c47efb0ef25"
+MANIFEST_SHA256 = "8f2561cba28f02c30c362b5310fc229a9440483cb0f5d668582859026f2134ca"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
