@@ -90,6 +90,14 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
             U = spatial.potential_energy(model)
             G = spatial.gravity_forces(model, U)
             G_red = (S.T * G).applyfunc(canon)
+        if form == "fourier" and any(b.spatial for b in model.bodies):
+            # each entry in its more compact exact form (derive/mechanics/trigform.py)
+            M, M_red, E_red = (X.applyfunc(trigform.compact) for X in (M, M_red, E_red))
+            V = trigform.compact_quadratic(V, list(model.qd))
+            V_red = trigform.compact_quadratic(V_red, eta)
+            T = sp.factor_terms(trigform.compact_quadratic(sp.Matrix([T]), eta)[0])
+            if G is not None:
+                G, G_red = G.applyfunc(trigform.compact), G_red.applyfunc(trigform.compact)
         lap("dynamics")
         families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
         lap("outputs")

@@ -3,7 +3,7 @@
 A model with configuration constraints (manifest ``holonomic``: the dependent coordinates)
 has kernels ``holonomic_residual(q, p)`` = f(q) and ``holonomic_jacobian(q, p)`` = df/dq.
 The integrated rates q' = S(q) eta satisfy df/dq q' = 0 exactly, so f drifts only by the
-integrator's error; after every step :meth:`Projection.project` removes it by Newton's method
+integrator's error; after every step :meth:`Projection.restore` removes it by Newton's method
 on the dependent coordinates q_d with the others held,
 
     q_d <- q_d - (df/dq_d)^-1 f(q),
@@ -46,7 +46,7 @@ class Projection:
             return 0.0
         return float(np.abs(self.kernels.holonomic_residual(q, p)).max())
 
-    def project(self, q: np.ndarray, p: np.ndarray) -> np.ndarray:
+    def restore(self, q: np.ndarray, p: np.ndarray) -> np.ndarray:
         """q with its dependent coordinates solved from f(q) = 0 (a copy)."""
         q = np.array(q, dtype=float)
         if not self.active:

@@ -17,6 +17,13 @@ is the more compact one. So the engine keeps the Fourier form while every chain 
 3 factors once consecutive same-axis factors are merged (the rolling disc, a base with a
 yaw-pitch-pitch arm), and switches the whole model to the product form beyond
 (:func:`choose`); planar models always use the Fourier form.
+
+Neither form is the more compact one everywhere: the Fourier form writes cos psi sin theta
+(5 operations) as (sin(psi + theta) - sin(psi - theta))/2 (11), the product form writes
+cos(q2 + q3) as cos q2 cos q3 - sin q2 sin q3. So the results of a spatial model in the
+Fourier form are finally written entry by entry (for V, V' coefficient by coefficient of the
+speed products) in whichever of the two forms counts fewer operations (:func:`compact`);
+both are exact, and every check (A S = 0, ranks, zero entries) has run before.
 """
 
 from __future__ import annotations
@@ -76,3 +83,28 @@ def product_form(expr: sp.Expr) -> sp.Expr:
         return 0 if top == 0 else top / product_form(den)
     e = sp.expand(_reduce_sines(sp.expand(sp.expand_trig(expr))))
     return sp.factor_terms(sp.expand(_reduce_sines(e)))
+
+
+def compact(expr: sp.Expr) -> sp.Expr:
+    """The Fourier or the product form of an expression in the Fourier form, whichever
+    counts fewer operations (module docstring); ties keep the Fourier form."""
+    if not expr.has(sp.sin, sp.cos):
+        return expr
+    other = product_form(expr)
+    return other if sp.count_ops(other) < sp.count_ops(expr) else expr
+
+
+def compact_quadratic(rows: sp.Matrix, speeds: list) -> sp.Matrix:
+    """Entries that are quadratic forms in the speeds, compacted coefficient by coefficient
+    of the speed products (the grouping the report prints)."""
+    import itertools
+
+    out = sp.zeros(rows.rows, 1)
+    for i, e in enumerate(rows):
+        terms = []
+        for j, k in itertools.combinations_with_replacement(range(len(speeds)), 2):
+            coeff = sp.diff(e, speeds[j], speeds[k]) / (2 if j == k else 1)
+            if coeff != 0:
+                terms.append(compact(coeff) * speeds[j] * speeds[k])
+        out[i] = sp.factor_terms(sp.Add(*terms))
+    return out

@@ -1,8 +1,8 @@
 """A thin rolling disc on a horizontal plane (the classical Chaplygin/Appell example).
 
 Coordinates:
-    q[0] x      contact point, x [m]
-    q[1] y      contact point, y [m]
+    q[0] x_c    contact point, x [m]
+    q[1] y_c    contact point, y [m]
     q[2] psi    heading: the disc's forward direction (cos psi, sin psi, 0) [rad]
     q[3] theta  lean: rotation about the forward direction, 0 upright [rad]
     q[4] phi    spin about the disc's axis [rad]
@@ -21,7 +21,7 @@ import sympy as sp
 
 from derive.spec import Body, Model, Param, Point, Var, Wheel, rate
 
-x, y, psi, theta, phi = sp.symbols("x y psi theta phi", real=True)
+x, y, psi, theta, phi = sp.symbols("x_c y_c psi theta phi", real=True)
 m, r, g = sp.symbols("m r g", real=True)
 
 centre = (x + r * sp.sin(psi) * sp.sin(theta), y - r * sp.cos(psi) * sp.sin(theta),
@@ -33,8 +33,8 @@ MODEL = Model(
     title="Thin disc rolling without slipping on a plane",
     source="reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod)",
     coordinates=(
-        Var("x", "m", "contact point x"),
-        Var("y", "m", "contact point y"),
+        Var("x_c", "m", "contact point x"),
+        Var("y_c", "m", "contact point y"),
         Var("psi", "rad", "heading"),
         Var("theta", "rad", "lean (0 upright)"),
         Var("phi", "rad", "spin"),
@@ -57,7 +57,7 @@ MODEL = Model(
     constraints=(),
     gravity=(0, 0, -g),
     actuated_rates=tuple(rate(s) for s in (psi, theta, phi)),
-    conventions="R = rot_z(psi) rot_x(theta) rot_y(phi); (x, y) is the contact point; the "
+    conventions="R = rot_z(psi) rot_x(theta) rot_y(phi); (x_c, y_c) is the contact point; the "
                 "disc's axis is its body y axis.",
     configurations={"upright": (0.0, 0.0, 0.0, 0.0, 0.0)},
     angle_labels={"psi": r"\psi", "theta": r"\theta", "phi": r"\phi"},

@@ -57,7 +57,7 @@ def test_projection_keeps_f_zero_and_energy_along_rk4(K):
     p = K.DEFAULTS
     proj = Projection(K, K.MANIFEST)
     assert proj.active
-    q = proj.project(np.array([0.0, 0.9, 0.0]), p)  # x solved from theta
+    q = proj.restore(np.array([0.0, 0.9, 0.0]), p)  # x solved from theta
     assert abs(q[2] - p[2] * np.sin(0.9)) < 1e-13
     x = np.concatenate([q, [0.3, 0.0]])
 
@@ -75,7 +75,7 @@ def test_projection_keeps_f_zero_and_energy_along_rk4(K):
         k3 = f(x + dt / 2 * k2)
         k4 = f(x + dt * k3)
         x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        x[:3] = proj.project(x[:3], p)
+        x[:3] = proj.restore(x[:3], p)
         worst = max(worst, proj.residual(x[:3], p))
         drift = max(drift, abs(energy(x) - E0))
     assert worst <= 1e-9 and proj.summary()["max_residual"] <= 1e-9

@@ -17,7 +17,7 @@ import pytest
 
 from derive.derivation import derive
 from derive.errors import ModelError
-from derive.models import load
+from derive.models import NAMES, load
 from derive.models.tractor_trailer import MODEL
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -138,7 +138,8 @@ def test_trap_through_the_cli(bad_folder, tmp_path, name):
 def test_unknown_model_lists_the_known_ones(tmp_path):
     res = run_cli(ROOT / "derive" / "models", tmp_path, "nosuch")
     assert res.returncode == 2 and "Traceback" not in res.stderr
-    assert "unknown model(s) nosuch; known: clmm, ddmm, tractor_trailer, wmr" in res.stderr
+    assert f"unknown model(s) nosuch; known: {', '.join(NAMES)}" in res.stderr
+    assert {"clmm", "ddmm", "rolling_disc", "tractor_trailer", "wmr"} <= set(NAMES)
 
 
 def test_computed_null_space_has_no_poles():
