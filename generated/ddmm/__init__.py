@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:65e5c397282b6ae03427346a0ce2b4c59016b251e008c2775cde6bf621645f31
-# content:  sha256:67a7939761e4c8de30238a61a9d7d39b6d513c8fe48ac509c5aa92a45ef924a8
+# inputs:   sha256:d423bd79d1944895fb233eb95925a17ef88ff8012a9259adc4e3085d0e5a1044
+# content:  sha256:4f671443862309efc439c0b45a04d5972e235cda14a165f39eea9070c8e70fe7
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "33efcfd7ba1e74e8722a256fa1d3f2b95bb38dfed9e7c7975458e82299527890"
+MANIFEST_SHA256 = "3c8457516a85f9f0c7114e4fe032b366860c7416ba871a77370bb8eca3b3df0b"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

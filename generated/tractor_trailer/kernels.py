@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e1f41dfaf7e6ac30d9b392fad137b4389cdd7e1980f25016c28e0f6e9100edd9
+# inputs:   sha256:e02278081b53a63d708bc5cdc90f7cf9941a2883e4cba73fb04e9fc17415e099
 # content:  sha256:3ea4b0ab6c555aa8bcdd58da286060f6cb3014e1a9eee053067de4644bd244f5
 """Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
