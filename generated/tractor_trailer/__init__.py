@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:74b1759ba31196e8afe9e59443b102c0392a00a600b0a34ae4fcfbfca5a723e8
-# content:  sha256:9470bf23e67e9fb30ea1065dde9e465c48cfbd688e5293a4b872fac91655e471
+# inputs:   sha256:e02278081b53a63d708bc5cdc90f7cf9941a2883e4cba73fb04e9fc17415e099
+# content:  sha256:b0e8847e4b626291fba727c83e25281985b3ce94d1db28723e67f53faf40775a
 """Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "0b9710283a45e60c16a950453247eedb5bdfb57d5095c4dd2388da3e3d97749b"
+MANIFEST_SHA256 = "82eca62e075639019edd08452e26ebf3835e627f307aaff3ce464926a9d6e909"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:4436e1c09f8f7e59ccd2333329277532026f53c0f585310f1b926a93497d6d11
-// content:  sha256:7cc0a11ef6769372d4a3fb2b93004fbcf3116e3ec5c460f394d8be6ea9f9cca0
+// inputs:   sha256:c9d68d0773459792be21da2be424d1afffcc6b24bdb7f6c094073d2854a6315b
+// content:  sha256:3c7b13bcae99e1c0078c09e33562f992c2d6a322094d33469fc33a48e6cfd7b6
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -163,7 +163,7 @@ void wmr_heading_turn_packed(const double *restrict in, double *restrict out);
 void wmr_heading_turn_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_heading_turn_meta(void);
 
-/* the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r. Args: q[4], eta[2], p[9]; out[4]. */
+/* the look-ahead point, L ahead of the axle centre: outputs and derivatives below r. Args: q[4], eta[2], p[9]; out[4]. */
 void wmr_lookahead_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void wmr_lookahead_output_packed(const double *restrict in, double *restrict out);
 void wmr_lookahead_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
