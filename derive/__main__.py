@@ -62,13 +62,17 @@ def build_model(name: str, out: Path, force: bool,
 
 
 def _clean_temporaries(out: Path) -> None:
-    """Temporary package folders of a killed ``python -m derive`` (``.<model>.tmp-<pid>-*``)."""
+    """Temporary package folders of a killed ``python -m derive`` (``.<model>.tmp-<pid>-*``)
+    are removed; a package set aside (``...-old``) with none in its place is put back."""
     from runtime.output import _alive
 
     for p in out.glob(".*.tmp-*"):
-        m = re.match(r"^\.[A-Za-z_]\w*\.tmp-(\d+)-", p.name)
-        if m and p.is_dir() and not _alive(int(m.group(1))):
-            shutil.rmtree(p, ignore_errors=True)
+        m = re.match(r"^\.([A-Za-z_]\w*)\.tmp-(\d+)-(old)?", p.name)
+        if m and p.is_dir() and not _alive(int(m.group(2))):
+            if m.group(3) and not (out / m.group(1)).exists():  # killed between two renames
+                os.replace(p, out / m.group(1))
+            else:
+                shutil.rmtree(p, ignore_errors=True)
 
 
 def write_model(name: str, out: Path, files: dict[str, str]) -> bool:
@@ -77,6 +81,7 @@ def write_model(name: str, out: Path, files: dict[str, str]) -> bool:
     so that the model stays runnable). A failed write removes its temporary folder and leaves
     the earlier package as it was."""
     target = out / name
+    old = target.with_name(f".{name}.tmp-{os.getpid()}-old")
     tmp = Path(tempfile.mkdtemp(prefix=f".{name}.tmp-{os.getpid()}-", dir=out))
     try:
         umask = os.umask(0)
@@ -90,11 +95,12 @@ def write_model(name: str, out: Path, files: dict[str, str]) -> bool:
         if built and same_c:
             for path in built:
                 shutil.copy2(path, tmp / path.name)
-        old = target.with_name(f".{name}.tmp-{os.getpid()}-old")
         if target.exists():
             os.replace(target, old)
         os.replace(tmp, target)
     except BaseException:
+        if old.exists() and not target.exists():  # failed between the two renames
+            os.replace(old, target)
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     shutil.rmtree(old, ignore_errors=True)
@@ -270,7 +276,7 @@ def main(argv=None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except OSError as exc:  # disk full, read-only on the way: the earlier packages are intact
-        print(f"error: {write_error(exc, out)}", file=sys.stderr)
+        print(f"error: {write_error(exc, args.out)}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         print("\ninterrupted: nothing more written (packages already replaced are complete)",

@@ -36,7 +36,6 @@ from __future__ import annotations
 
 import contextlib
 import errno
-import fcntl
 import json
 import math
 import os
@@ -51,6 +50,11 @@ from typing import Any
 import numpy as np
 
 from runtime.config import ScenarioError
+
+try:
+    import fcntl
+except ImportError:  # not POSIX (Windows): outputs are not locked there
+    fcntl = None
 
 __all__ = ["MARKER", "OutputError", "RunOutput", "check_destination", "check_run_destination",
            "claim", "is_ours", "partial_dir", "safe_name", "to_jsonable", "write_csv",
@@ -195,6 +199,9 @@ def claim(dest: str | Path, what: str = "--out") -> Iterator[Path]:
     refused at once with an :class:`OutputError` naming the holder's pid. The lock file
     ``.<name>.lock`` beside ``dest`` exists only while it is held."""
     dest = Path(dest).expanduser().resolve()
+    if fcntl is None:
+        yield dest
+        return
     dest.parent.mkdir(parents=True, exist_ok=True)
     lock = dest.with_name(f".{dest.name}.lock")
     while True:

@@ -81,7 +81,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="end the sweep when the cluster has had no worker this long "
                          "(default 30)")
     ap.add_argument("--stall-timeout", type=float, default=None, metavar="S",
-                    help="end the sweep when no chunk finished this long (default: 60 s + "
+                    help="end the sweep when no chunk finished or ran this long (default: 60 s + "
                          "10x the estimated chunk time, raised to 10x the measured mean chunk "
                          "time as chunks finish)")
     a = ap.parse_args(argv)
@@ -147,6 +147,11 @@ def main(argv: list[str] | None = None) -> int:
     except ScenarioError as e:
         print(f"{'' if a.quiet else chr(10)}error: {e}", file=sys.stderr)  # after the progress
         return 2
+    except OSError as e:  # disk full, read-only: the chunks written so far are kept
+        print(f"{'' if a.quiet else chr(10)}error: sweep {name}: cannot write in {a.out} "
+              f"({e.strerror or e}); the chunks on disk are kept: free space and rerun the "
+              "same command to resume", file=sys.stderr)
+        return 1
     print(f"sweep {name}: {summary['runs']} runs in {summary['chunks']} chunks -> "
           f"{summary['table']}")
     for c, s in summary["controllers"].items():

@@ -11,7 +11,8 @@
   within the timeout is reported as "not a Dask scheduler"; the client itself is created
   in a thread joined with the same timeout, so no address hangs the sweep;
 * :class:`Watchdog` -- while chunks are pending: no worker for ``worker_timeout`` seconds,
-  or no chunk finished for ``stall_timeout`` seconds, ends the sweep with a
+  or for ``stall_timeout`` seconds no chunk finished and none was being computed (an event,
+  not a time: a loaded machine is slow, not stalled), ends the sweep with a
   :class:`ClusterError` saying what was kept and how to resume.
 """
 
@@ -222,9 +223,19 @@ class Watchdog:
             raise ClusterError(f"lost the Dask scheduler ({type(exc).__name__})") from None
         if workers:
             self._no_worker = None
+            if self._running():  # slow is not stalled: a chunk is being computed
+                self._last = now
         elif self._no_worker is None:
             self._no_worker = now
         elif now - self._no_worker > self.worker_timeout:
             raise ClusterError(f"no Dask worker for {self.worker_timeout:g} s (all lost?)")
         if now - self._last > self.timeout:
-            raise ClusterError(f"no chunk finished in {self.timeout:.0f} s (--stall-timeout)")
+            raise ClusterError(f"no chunk finished or running for {self.timeout:.0f} s "
+                               "(--stall-timeout)")
+
+    def _running(self) -> bool:
+        """True if a worker is processing a task now (the scheduler's own record)."""
+        try:
+            return any(self.client.processing().values())
+        except Exception:  # noqa: BLE001 - no answer is no evidence of progress
+            return False

@@ -11,7 +11,7 @@ identifies the sweep specification; rerunning the same command skips the chunks 
 verify (resume: runtime/sweep/store.py; a chunk that does not is recomputed, with a notice).
 Tasks are submitted with ``retries`` so a chunk whose worker died is recomputed; as files are
 keyed by chunk index a recomputed chunk replaces, never duplicates. A cluster with no worker
-for ``--worker-timeout`` seconds, or with no chunk finished for ``--stall-timeout`` seconds,
+for ``--worker-timeout`` seconds, or with no chunk finished or running for ``--stall-timeout`` s,
 ends the sweep (:class:`~runtime.sweep.cluster.ClusterError`) keeping the finished chunks.
 At the end: ``results.parquet``, ``summary.json`` and the figures (runtime/sweep/figures.py).
 """

@@ -39,7 +39,10 @@ def test_stored_derivation_round_trips(tmp_path):
     dv = stored("tractor_trailer", cache=tmp_path)
     files = list(tmp_path.glob("tractor_trailer-*.pickle"))
     assert len(files) == 1 and derivation_hash("tractor_trailer") in files[0].name
-    again = pickle.loads(files[0].read_bytes())
+    entry = pickle.loads(files[0].read_bytes())  # what it is for, checked on load (issue 22)
+    assert entry["model"] == "tractor_trailer"
+    assert entry["derivation_hash"] == derivation_hash("tractor_trailer")
+    again = entry["derivation"]
     assert again.M_red == dv.M_red and again.families[1].det == dv.families[1].det
     assert stored("tractor_trailer", cache=tmp_path).V_red == dv.V_red  # loaded, same
     d1, th0, th1 = sp.symbols("d1 theta0 theta1", real=True)

@@ -151,8 +151,13 @@ def test_the_default_stall_timeout_follows_the_measured_chunk_time(monkeypatch):
     monkeypatch.setattr(cluster.time, "monotonic", lambda: clock[0])
 
     class Client:
+        busy: list = []
+
         def scheduler_info(self):
             return {"workers": {"w1": {}}}
+
+        def processing(self):
+            return {"w1": list(self.busy)}
 
     dog = cluster.Watchdog(Client(), worker_timeout=30, stall_timeout=60, adaptive=True)
     fixed = cluster.Watchdog(Client(), worker_timeout=30, stall_timeout=60)
@@ -163,8 +168,36 @@ def test_the_default_stall_timeout_follows_the_measured_chunk_time(monkeypatch):
     assert dog.timeout == 300.0 and fixed.timeout == 60
     clock[0] += 200.0
     dog.check()  # 200 s without a chunk: within 10 x 30 s
-    with pytest.raises(cluster.ClusterError, match="no chunk finished in 60 s"):
+    with pytest.raises(cluster.ClusterError, match="no chunk finished or running for 60 s"):
         fixed.check()
     clock[0] += 101.0
-    with pytest.raises(cluster.ClusterError, match="no chunk finished in 300 s"):
+    with pytest.raises(cluster.ClusterError, match="no chunk finished or running for 300 s"):
+        dog.check()
+
+
+def test_a_chunk_being_computed_is_progress_however_long_it_takes(monkeypatch):
+    """The stall is an event (no chunk finished and none running), not a time: the
+    worker-kill test no longer fails on a loaded machine."""
+    from runtime.sweep import cluster
+
+    clock = [0.0]
+    monkeypatch.setattr(cluster.time, "monotonic", lambda: clock[0])
+
+    class Client:
+        busy = ["sweep-x-chunk-3"]
+
+        def scheduler_info(self):
+            return {"workers": {"w1": {}}}
+
+        def processing(self):
+            return {"w1": list(self.busy)}
+
+    client = Client()
+    dog = cluster.Watchdog(client, worker_timeout=30, stall_timeout=60)
+    for _ in range(10):  # ten minutes on one slow chunk
+        clock[0] += 60.0
+        dog.check()
+    client.busy = []  # the worker went idle with chunks pending: that is a stall
+    clock[0] += 61.0
+    with pytest.raises(cluster.ClusterError, match="no chunk finished or running"):
         dog.check()

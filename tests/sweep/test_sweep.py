@@ -162,17 +162,18 @@ def test_killing_a_worker_mid_sweep_still_gives_the_full_table(tmp_path):
                       host="127.0.0.1", dashboard_address=None) as cluster:
         import threading
 
-        def killer() -> None:
+        with Client(cluster.scheduler_address) as c:  # asked while the workers are idle
+            pids = c.run(os.getpid)
+
+        def killer() -> None:  # waits for an event (a chunk on disk), not for a time
             chunks = tmp_path / "sweep" / "w" / "chunks"
-            deadline = time.time() + 60
+            deadline = time.time() + 600
             while time.time() < deadline and not list(chunks.glob("chunk-*.parquet")):
-                time.sleep(0.05)
-            with Client(cluster.scheduler_address) as c:
-                pids = c.run(os.getpid)
+                time.sleep(0.01)
             seen["done_at_kill"] = len(list(chunks.glob("chunk-*.parquet")))
             os.kill(next(iter(pids.values())), 9)   # one worker process dies mid-sweep
 
-        th = threading.Thread(target=killer)
+        th = threading.Thread(target=killer, daemon=True)
         th.start()
         s = run_sweep(spec, tmp_path, "w", scheduler=cluster.scheduler_address,
                       progress=False, figures=False)
