@@ -198,7 +198,8 @@ def test_a_sweep_whose_workers_all_die_reports_and_resumes(tmp_path):
         out = tmp_path / "o"
         args = [str(BASIN), "--vary", "x0=-2:2:4", "--vary", "y0=-2:2:2", "--controller",
                 "generator+modified", "--duration", "4.0", "--control-rate", "1000",
-                "--chunk", "2", "--out", str(out), "--name", "k", "--quiet", "--no-figures"]
+                "--chunk", "2", "--out", str(out), "--name", "k", "--quiet", "--no-figures",
+                "--backend", "numpy"]  # C would finish every chunk before the kill lands
         chunks = out / "sweep" / "k" / "chunks"
         sweep = subprocess.Popen([sys.executable, "-m", "runtime.sweep", *args, "--scheduler",
                                   f"tcp://127.0.0.1:{port}", "--worker-timeout", "3"],
