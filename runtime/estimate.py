@@ -169,8 +169,9 @@ def calibrate(estimate: Estimate, scenario: dict[str, Any],
     kernels, over a short horizon of P1 control steps
     and over one of P2 steps sized to take about ``budget`` seconds; the estimate is
     fixed + n (t2 - t1) / (P2 - P1) with fixed = t1 - P1 (t2 - t1) / (P2 - P1), or the probe
-    itself when it covered the whole run. A probe that fails (bad input) leaves the estimate
-    as it was: the run reports the error itself."""
+    itself when it covered the whole run; a run extrapolated under ``budget`` is timed whole
+    (milliseconds of C: the fixed costs and the load's noise would dominate a fit). A probe
+    that fails (bad input) leaves the estimate as it was: the run reports the error itself."""
     it = _integrator(scenario)
     if it is None:
         return estimate
@@ -196,6 +197,8 @@ def calibrate(estimate: Estimate, scenario: dict[str, Any],
             else:
                 slope = max(t2 - t1, 0.0) / (p2 - p1)
                 seconds = max(t1 - slope * p1, 0.0) + slope * n
+                if seconds < budget:  # a run this short: the probe is the run itself
+                    seconds = timed(n)
     except Exception:  # noqa: BLE001 - the run itself reports a bad scenario in one line
         return estimate
     ratio = load_ratio()
