@@ -2,9 +2,9 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a1a157645b2a4cab16617147bfa153d45e8b8d64cbdba348d8bfc41bf5e8e9d4
-# content:  sha256:2da493bd62b6869f8e7ffb04f3a2e498d2e75f423e01381bdf652c4c20c26213
-"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
+# inputs:   sha256:53b6536c0ccb8ef26e1069d4c65a0232064c0baeecd4a0474d585e74ae43536d
+# content:  sha256:a3e5e31fd142888366028682f48230cbefc669d3bdc3006c7be8b399def654a3
+r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
 from pathlib import Path as _Path
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "c09010e7066822a1b3d0c268bec894602e2ac3d39a0097a6b524c0799709f656"
+MANIFEST_SHA256 = "2edb366cd6db324a8c0a8394f5be4be877391a193a8969c576a39bdff9b3509b"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,9 +2,9 @@
 # model:    derive/models/rolling_disc.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2a90710810e459aa72386c5a86af71c81231d094c16d7f91203d1e4908cb744d
-# content:  sha256:7e6f7fb128b490df3b9a0feb27fefd23771b9814f968c1122ee8f8bc3ff5940a
-"""Generated kernels of the `rolling_disc` model (Thin disc rolling without slipping on a plane); see manifest.json."""
+# inputs:   sha256:ea453cb4fab184e085578c71098d2ca994d9117c2d6a80997ffcbd420c9c74df
+# content:  sha256:61d914dae4552aea551094a2770b9bb6c0dc6f726b313aa5fd711f87f6a852b1
+r"""Generated kernels of the `rolling_disc` model (Thin disc rolling without slipping on a plane); see manifest.json."""
 
 import json as _json
 from pathlib import Path as _Path
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "472a467e95abb8b8bc3768089d12e70ca96da578bdf4838f86870a3aa84fd22e"
+MANIFEST_SHA256 = "632e492fcda43953220890190eeb485c684d743541d0a9c034e62d1851705905"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,9 +2,9 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2a90710810e459aa72386c5a86af71c81231d094c16d7f91203d1e4908cb744d
-# content:  sha256:78ec7b3815af78a3446b4afeae04f60f45b658da962554242790a448db5da51d
-"""Thin disc rolling without slipping on a plane: NumPy kernels.
+# inputs:   sha256:ea453cb4fab184e085578c71098d2ca994d9117c2d6a80997ffcbd420c9c74df
+# content:  sha256:2889fa33ffb9d2bbf36ecc59db2bbddd1eac7c7f1b34a77e045e758fa23e5c99
+r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
 Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
 R = rot_z(psi) rot_x(theta) rot_y(phi); (x_c, y_c) is the contact point; the disc's axis is its body y axis.
@@ -105,7 +105,7 @@ def _mass_matrix_single(_q, _p):
 
 
 def mass_matrix(q, p):
-    """Mass matrix M(q).
+    r"""Mass matrix M(q).
 
     Returns shape (..., 5, 5).
     """
@@ -181,7 +181,7 @@ def _bias_single(_q, _qd, _p):
 
 
 def bias(q, qd, p):
-    """Velocity terms V(q, q') (Christoffel form).
+    r"""Velocity terms V(q, q') (Christoffel form).
 
     Returns shape (..., 5).
     """
@@ -232,7 +232,7 @@ def _input_matrix_single(_q, _p):
 
 
 def input_matrix(q, p):
-    """Input matrix E(q).
+    r"""Input matrix E(q).
 
     Returns shape (..., 5, 3).
     """
@@ -268,7 +268,7 @@ def _constraint_matrix_single(_q, _p):
 
 
 def constraint_matrix(q, p):
-    """Constraint matrix A(q).
+    r"""Constraint matrix A(q).
 
     Returns shape (..., 2, 5).
     """
@@ -311,7 +311,7 @@ def _constraint_residual_single(_q, _qd, _p):
 
 
 def constraint_residual(q, qd, p):
-    """Constraint residual A(q) q'.
+    r"""Constraint residual A(q) q'.
 
     Returns shape (..., 2).
     """
@@ -350,7 +350,7 @@ def _null_space_single(_q, _p):
 
 
 def null_space(q, p):
-    """Null-space basis S(q), q' = S eta.
+    r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 5, 3).
     """
@@ -391,7 +391,7 @@ def _reduced_mass_matrix_single(_q, _p):
 
 
 def reduced_mass_matrix(q, p):
-    """Reduced mass matrix S^T M S.
+    r"""Reduced mass matrix S^T M S.
 
     Returns shape (..., 3, 3).
     """
@@ -438,7 +438,7 @@ def _reduced_bias_single(_q, _eta, _p):
 
 
 def reduced_bias(q, eta, p):
-    """Reduced velocity terms S^T M S' eta + S^T V.
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
     Returns shape (..., 3).
     """
@@ -482,7 +482,7 @@ def _kinetic_energy_single(_q, _eta, _p):
 
 
 def kinetic_energy(q, eta, p):
-    """Kinetic energy 1/2 eta^T S^T M S eta.
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
     Returns shape (...).
     """
@@ -551,7 +551,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
 
 
 def forward_dynamics(q, eta, tau, p):
-    """[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
     Returns shape (..., 8).
     """
@@ -639,7 +639,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
 
 
 def linearizing_torque(q, eta, u, p):
-    """Tau = S^T M S u + V' + G'.
+    r"""Tau = S^T M S u + V' + G'.
 
     Returns shape (..., 3).
     """
@@ -695,7 +695,7 @@ def _potential_energy_single(_q, _p):
 
 
 def potential_energy(q, p):
-    """Potential energy U(q) = -sum m g . p.
+    r"""Potential energy U(q) = -sum m g . p.
 
     Returns shape (...).
     """
@@ -729,7 +729,7 @@ def _gravity_single(_q, _p):
 
 
 def gravity(q, p):
-    """Generalized gravity forces G(q) = dU/dq.
+    r"""Generalized gravity forces G(q) = dU/dq.
 
     Returns shape (..., 5).
     """
@@ -763,7 +763,7 @@ def _reduced_gravity_single(_q, _p):
 
 
 def reduced_gravity(q, p):
-    """Reduced gravity forces G' = S^T G.
+    r"""Reduced gravity forces G' = S^T G.
 
     Returns shape (..., 3).
     """
@@ -798,7 +798,7 @@ def _observables_single(_q, _eta, _p):
 
 
 def observables(q, eta, p):
-    """The model's observables and points (manifest observables), one flat vector.
+    r"""The model's observables and points (manifest observables), one flat vector.
 
     Returns shape (..., 4).
     """
