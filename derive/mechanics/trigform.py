@@ -88,8 +88,8 @@ def product_form(expr: sp.Expr) -> sp.Expr:
 def compact(expr: sp.Expr) -> sp.Expr:
     """The Fourier or the product form of an expression in the Fourier form, whichever
     counts fewer operations (module docstring); ties keep the Fourier form."""
-    if not expr.has(sp.sin, sp.cos):
-        return expr
+    if not any(len(f.args[0].free_symbols) > 1 for f in expr.atoms(sp.sin, sp.cos)):
+        return expr  # no argument combines angles: the Fourier form has no product to undo
     other = product_form(expr)
     return other if sp.count_ops(other) < sp.count_ops(expr) else expr
 
