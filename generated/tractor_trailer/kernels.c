@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e02278081b53a63d708bc5cdc90f7cf9941a2883e4cba73fb04e9fc17415e099
+// inputs:   sha256:904cb451b4b3aa78ee8d3cdd3f49154a98e12046c1442d261e9c6ffac4c74fc5
 // content:  sha256:51457ab0c37979e1adc31f70fe8ad30bd0b82cd6986e79254062e2e79ce1a8cf
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e02278081b53a63d708bc5cdc90f7cf9941a2883e4cba73fb04e9fc17415e099
+// inputs:   sha256:904cb451b4b3aa78ee8d3cdd3f49154a98e12046c1442d261e9c6ffac4c74fc5
 // content:  sha256:ac161a7ff60804e53232cb3fb2b3fc3e97fc67f509e346500b76aaaa0104611b
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *
