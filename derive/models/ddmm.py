@@ -38,6 +38,16 @@ paper's text supports the reading above.) Reach: |l1 - l2| = 0.05 m <= |E - F| <
 
 import sympy as sp
 
+from derive.models.parts.differential_drive import (
+    DRIVE_PARAMS,
+    WHEEL_RATES,
+    WHEEL_SPEEDS,
+    WHEEL_TORQUES,
+    b,
+    drive_observables,
+    null_space,
+    r,
+)
 from derive.models.parts.planar_arm import (
     ANGLE_LABELS,
     ARM_JACOBIAN,
@@ -68,31 +78,12 @@ from derive.models.parts.planar_arm import (
     xFd,
     yFd,
 )
-from derive.spec import Model, Observable, OutputFamily, PaperStatement, Param, Point, Var
+from derive.spec import Model, OutputFamily, PaperStatement
 
-b, r = sp.symbols("b r", real=True)
-
-# Wheel rates written in q' (inverse of eq. 3): forward speed of G and the turning rate.
-forward = (xFd * sp.cos(phi) + yFd * sp.sin(phi)) / r
-theta_l_rate = forward - b * phid / (2 * r)
-theta_r_rate = forward + b * phid / (2 * r)
 TASK = task("eq. (5)-(7)")
-# Observables (the arm's, then the platform's): forward speed of G (r/2)(theta_l' + theta_r')
-# and yaw rate (r/b)(theta_r' - theta_l') (eq. 3), the wheel centres b/2 to either side of G.
-_tl_, _tr_ = sp.symbols("theta_l_dot theta_r_dot", real=True)
-_G = (ARM_OBSERVABLES[2].x, ARM_OBSERVABLES[2].y)
-OBSERVABLES = (
-    *ARM_OBSERVABLES,
-    Observable("forward_speed", r / 2 * (_tl_ + _tr_), "m/s", "forward speed of the axle "
-               "centre G"),
-    Observable("yaw_rate", r / b * (_tr_ - _tl_), "rad/s", "yaw rate phi'"),
-    Observable("wheel_radius", r, "m", "wheel radius"),
-    Observable("half_track", b / 2, "m", "half the wheel track (b is the full track)"),
-    Point("wheel_left", _G[0] - b / 2 * sp.sin(phi), _G[1] + b / 2 * sp.cos(phi),
-          "left wheel centre"),
-    Point("wheel_right", _G[0] + b / 2 * sp.sin(phi), _G[1] - b / 2 * sp.cos(phi),
-          "right wheel centre"),
-)
+# Observables: the arm's, then the platform's (parts/differential_drive.py).
+OBSERVABLES = (*ARM_OBSERVABLES,
+               *drive_observables((ARM_OBSERVABLES[2].x, ARM_OBSERVABLES[2].y)))
 
 # What paper 001 prints for the DDMM, checked by derive/emit/paper.py.
 _c, _s = sp.cos(phi), sp.sin(phi)
@@ -162,34 +153,22 @@ MODEL = Model(
     source="paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27)",
     coordinates=COORDINATES,
     speeds=(
-        Var("theta_l_dot", "rad/s", "left wheel rate"),
-        Var("theta_r_dot", "rad/s", "right wheel rate"),
+        *WHEEL_SPEEDS,
         *JOINT_SPEEDS,
     ),
     inputs=(
-        Var("tau_l", "N m", "left wheel torque"),
-        Var("tau_r", "N m", "right wheel torque"),
+        *WHEEL_TORQUES,
         *JOINT_TORQUES,
     ),
     params=(
         *ARM_PARAMS,
-        Param("l", 0.30, "m", "wheel axle centre G to the mount point F (Fig. 1)", bound="any"),
-        Param("b", 0.30, "m", "FULL wheel track (Fig. 1; paper 001 convention)"),
-        Param("r", 0.10, "m", "wheel radius (Fig. 1)"),
+        *DRIVE_PARAMS,
         PLATFORM_COM,
     ),
     bodies=BODIES,
     constraints=(NO_SIDE_SLIP,),  # eq. (2), (16)
-    actuated_rates=(theta_l_rate, theta_r_rate, *JOINT_RATES),
-    null_space=sp.Matrix([  # eq. (21)
-        [r / 2 * sp.cos(phi) + l * r / b * sp.sin(phi),
-         r / 2 * sp.cos(phi) - l * r / b * sp.sin(phi), 0, 0],
-        [r / 2 * sp.sin(phi) - l * r / b * sp.cos(phi),
-         r / 2 * sp.sin(phi) + l * r / b * sp.cos(phi), 0, 0],
-        [-r / b, r / b, 0, 0],
-        [0, 0, 1, 0],
-        [0, 0, 0, 1],
-    ]),
+    actuated_rates=(*WHEEL_RATES, *JOINT_RATES),
+    null_space=null_space(joints=2),  # eq. (21)
     frame_angle=phi,
     outputs=(
         OutputFamily("platform", "platform map [x_F', y_F'] from the wheel rates", TASK[:2],

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ad0595b74f85ba999a288ae8a11965b5ccb74de7a91d52f84941512f6ff54ce2
+# inputs:   sha256:5d1ff20afc79b61793b3d891ed4975d06bbd4aea54769b4de5a0540750495405
 # content:  sha256:c6c173e9d21aa1f6e8e40a5a11d7d249cb7edf99513a0bd6983736fe7c1fb8ed
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -49,24 +49,29 @@ class Task:
 
 
 class TaskOutput:
-    """x and x' (each in :data:`TASK` order) from the generated ``task_output`` kernel.
+    """x and x' of an output family from its generated ``<family>_output`` kernel.
 
-    Its entries are read by name (runtime/layout.py); the task family's outputs must be
-    :data:`TASK` in this order, the rows of its decoupling matrix J.
+    Its entries are read by name (runtime/layout.py), in the family's output order (the
+    rows of its decoupling matrix J). ``expected`` (default :data:`TASK`, the crack-sealing
+    task) are the outputs the caller needs, in this order; None takes the family's own.
     """
 
-    def __init__(self, K: Any):
-        outputs = layout.family(K, "task").outputs
-        if outputs != TASK:
-            raise ScenarioError(f"plant.model = {K.MODEL!r}: task family outputs "
-                                f"{list(outputs)}, the crack-sealing task needs {list(TASK)}")
-        self.K = K
-        self.x = [layout.entry(K, "task_output", n) for n in TASK]
-        self.x_dot = [layout.entry(K, "task_output", f"{n}_dot") for n in TASK]
+    def __init__(self, K: Any, family: str = "task",
+                 expected: tuple[str, ...] | None = TASK):
+        outputs = layout.family(K, family).outputs
+        if expected is not None and outputs != expected:
+            raise ScenarioError(f"plant.model = {K.MODEL!r}: {family} family outputs "
+                                f"{list(outputs)}, the crack-sealing task needs "
+                                f"{list(expected)}")
+        self.K, self.names = K, outputs
+        self._fn = getattr(K, f"{family}_output")
+        kernel = f"{family}_output"
+        self.x = [layout.entry(K, kernel, n) for n in outputs]
+        self.x_dot = [layout.entry(K, kernel, f"{n}_dot") for n in outputs]
 
     def __call__(self, q: np.ndarray, eta: np.ndarray, p: np.ndarray
                  ) -> tuple[np.ndarray, np.ndarray]:
-        y = np.asarray(self.K.task_output(q, eta, p))
+        y = np.asarray(self._fn(q, eta, p))
         return y[..., self.x], y[..., self.x_dot]
 
 
