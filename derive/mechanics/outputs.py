@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from derive.errors import ModelError
-from derive.mechanics import checks
+from derive.mechanics import checks, trig_factors
 from derive.mechanics.planar import canon
 from derive.spec import Model, OutputFamily, symbols
 
@@ -98,7 +98,8 @@ def classify_factors(model: Model, det: sp.Expr) -> tuple[SingularFactor, ...]:
     out = []
     for part, kind_if_state in ((num, "state"), (den, "pole")):
         _, factors = sp.factor_list(part)
-        for f, _mult in factors:
+        # the sin/cos factors factor_list cannot see (trig_factors.py), each listed once
+        for f in dict.fromkeys(g for h, _mult in factors for g in trig_factors.split(h)):
             if f.xreplace(positive).is_zero is False and f.xreplace(positive).is_positive:
                 out.append(SingularFactor(f, "never", "cannot vanish for positive parameters"))
             elif f.free_symbols <= params:

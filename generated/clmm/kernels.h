@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:8072f3941fcf24b007a9e58b0a11bb4ee08ee84c231854fbcb25f817d38d2115
+// inputs:   sha256:704e5b6ff83e77d32509541531b091fe523bb9dfb448ee367944e51a8192d35e
 // content:  sha256:18f2b1cbe81ec84b9c947a968a339177b93b49aa135952caab8a13f16cca80d0
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

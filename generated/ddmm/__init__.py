@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:5d1ff20afc79b61793b3d891ed4975d06bbd4aea54769b4de5a0540750495405
-# content:  sha256:2bf3f1dc69845c0b2847d82746281057d92e30584d49a7d5e2c95db3b2528ae2
+# inputs:   sha256:90270cfb586b1f1ee959226f8c262430d414684ddb8671ba8fb08a1f94ee3395
+# content:  sha256:d10bf26a09060a1ceac9ec6586a328d507a700f37f1d0acb619cf02b2218da93
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "91d8b9d2ed6576bedadb28ca9b4093c887a1ca7d7557bbb2ffaa765b405d7797"
+MANIFEST_SHA256 = "d81481c4a862a15347a661824cdc9377c6382be535d468a5a9eb8760b0321c04"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:5d1ff20afc79b61793b3d891ed4975d06bbd4aea54769b4de5a0540750495405
+// inputs:   sha256:90270cfb586b1f1ee959226f8c262430d414684ddb8671ba8fb08a1f94ee3395
 // content:  sha256:52145ac321c41d45654eb457e612a0c6aaf73cc7d5973e608851686bfce52e56
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

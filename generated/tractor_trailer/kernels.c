@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ebc59f91aa5e08c8af23830f66cf482d0bce379d3f736fd4b1d8eaf75707e4cc
+// inputs:   sha256:d8506a78257cd80abecb3d1033dce2bbecc6fad80980f10a4518804c2c290f12
 // content:  sha256:51457ab0c37979e1adc31f70fe8ad30bd0b82cd6986e79254062e2e79ce1a8cf
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2c2b272e4210ba470de2d50c14deaacb039b8067907a35ecf0c57675a7df1876
+// inputs:   sha256:70a932d783cc9be768750eadb99b5981c6911c6dc95d691c21bac7afc401344c
 // content:  sha256:3aa065575c7c3c50064b8981ccf306b2acacae78a1cdca1ecd4353f307892597
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

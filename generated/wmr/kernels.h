@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2c2b272e4210ba470de2d50c14deaacb039b8067907a35ecf0c57675a7df1876
+// inputs:   sha256:70a932d783cc9be768750eadb99b5981c6911c6dc95d691c21bac7afc401344c
 // content:  sha256:3c7b13bcae99e1c0078c09e33562f992c2d6a322094d33469fc33a48e6cfd7b6
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2c2b272e4210ba470de2d50c14deaacb039b8067907a35ecf0c57675a7df1876
+# inputs:   sha256:70a932d783cc9be768750eadb99b5981c6911c6dc95d691c21bac7afc401344c
 # content:  sha256:f63d3b2b572d129886d93425ba405a2dadacd501e78b3eb18f1bffd85d57a767
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
