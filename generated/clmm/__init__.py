@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:704e5b6ff83e77d32509541531b091fe523bb9dfb448ee367944e51a8192d35e
-# content:  sha256:b1a76302c0677476418a08bc1a83fdd6e5fbaaa415c1244b3dec803a77c77746
+# inputs:   sha256:31f442d7da671586ca65246f6567bdf0b68c075bbabeed344b0aafc5e5990861
+# content:  sha256:c418056bf4f4d91cf262026f99a9d8ccbca5ebdcffb669c51e83cdf61d215412
 """Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "8671fd486b743033a31ccbff3c4716d19b701ea70701cf52aab88e79acc6190a"
+MANIFEST_SHA256 = "5b74a07da1904e9fffdb776b01668d8de95165a847a62bd06100b53caa6c4b75"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
