@@ -53,6 +53,7 @@ EXPERIMENTS: dict[str, str] = {
     "path_following": "runtime.experiments.path_following",
     "crack_sealing_plan": "runtime.experiments.crack_sealing_plan",
     "crack_sealing_control": "runtime.experiments.crack_sealing_control",
+    "task_line_control": "runtime.experiments.task_line_control",
 }
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -188,7 +188,7 @@ def analyse_family(model: Model, family: OutputFamily, S: sp.Matrix) -> FamilyAn
         raise ModelError(model.name, f"output family {family.name}",
                          f"Phi is singular at every state (rank {rank} < {Phi.rows}): the outputs "
                          "are not independent; drop or change one of them")
-    det = sp.factor(_simplify(Phi.det()))
+    det = trig_factors.factored(sp.factor(_simplify(Phi.det())))  # singular sets apart
     special = tuple((label, sp.simplify(det.subs({sp.Symbol(k, real=True): v
                                                   for k, v in subs.items()})))
                     for label, subs in family.special_cases)

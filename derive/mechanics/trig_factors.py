@@ -46,11 +46,12 @@ def _quotient(f: sp.Expr, a: sp.Symbol, fn) -> sp.Expr | None:
     return canon(q.subs({s: sp.sin(a), c: sp.cos(a)}))
 
 
-def split(f: sp.Expr) -> list[sp.Expr]:
-    """The factors sin(a), cos(a) of f (one per multiplicity, a the angles of f in sorted
-    order) and what remains; [f] itself when it has none or is one."""
+def _split(f: sp.Expr) -> tuple[sp.Expr, list[sp.Expr]]:
+    """(c, pieces) with f = c * prod(pieces) exactly: the factors sin(a), cos(a) of f (one
+    per multiplicity, a the angles of f in sorted order) and what remains; (1, [f]) when f
+    has none or is one."""
     if not f.has(sp.sin, sp.cos) or not _polynomial(f):
-        return [f]
+        return sp.Integer(1), [f]
     angles = sorted({s for g in f.atoms(sp.sin, sp.cos) for s in g.args[0].free_symbols},
                     key=sp.default_sort_key)
     found, rest = [], f
@@ -63,6 +64,31 @@ def split(f: sp.Expr) -> list[sp.Expr]:
                 found.append(fn(a))
                 rest = q
     if not found or (len(found) == 1 and not rest.free_symbols):
-        return [f]
-    pieces = [g for g, _ in sp.factor_list(rest)[1]] if rest.free_symbols else []
-    return found + pieces
+        return sp.Integer(1), [f]
+    if not rest.free_symbols:
+        return rest, found
+    coeff, pieces = sp.factor_list(rest)
+    return coeff, found + [g**k for g, k in pieces]
+
+
+def split(f: sp.Expr) -> list[sp.Expr]:
+    """The factors of f: its sine and cosine factors and what remains, factored (module
+    docstring); [f] itself when it has none or is one."""
+    pieces = _split(f)[1]
+    if pieces == [f]:
+        return pieces
+    return [p.base if p.is_Pow and p.exp.is_Integer else p for p in pieces]
+
+
+def factored(expr: sp.Expr) -> sp.Expr:
+    """expr (a factored det Phi) with the sine and cosine factors of its numerator's factors
+    written out, so that it prints as the product of its singular sets; expr itself when
+    there are none."""
+    num, den = sp.fraction(expr)
+    coeff, factors = sp.factor_list(num)
+    out, changed = coeff, False
+    for f, k in factors:
+        c, pieces = _split(f)
+        changed |= pieces != [f]
+        out *= (c * sp.Mul(*pieces)) ** k
+    return out / den if changed else expr

@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:31f442d7da671586ca65246f6567bdf0b68c075bbabeed344b0aafc5e5990861
+// inputs:   sha256:a2216317580b4e7be95e8157ca312c2795ebf0f672b86a4807609a40aec29260
 // content:  sha256:d3b3e356012a242ea452cf7ab3827c37303c8a72e57e86bb013cf723e9fff6de
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

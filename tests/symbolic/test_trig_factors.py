@@ -4,7 +4,7 @@ polynomial that sympy.factor_list cannot see, checked by multiplying the pieces 
 import sympy as sp
 
 from derive.mechanics.planar import canon
-from derive.mechanics.trig_factors import split
+from derive.mechanics.trig_factors import factored, split
 
 th1, th2, th3, phi, l1, l2, x0, y0, xf, yf = sp.symbols(
     "th1 th2 th3 phi l1 l2 x0 y0 xf yf", real=True)
@@ -38,3 +38,12 @@ def test_a_factor_without_sine_or_cosine_factors_is_kept_as_it_is():
               canon(l1 * sp.cos(th2) + l2 * sp.cos(th2 + th3)),
               sp.sqrt(x0**2 + sp.sin(phi) ** 2), x0 + y0):
         assert split(f) == [f]
+
+
+def test_factored_det_prints_as_the_product_of_its_singular_sets():
+    l, r, b = sp.symbols("l r b", real=True)  # noqa: E741
+    det = sp.factor(canon(-l * l1 * l2 * r**2 / b * sp.sin(th3)
+                          * (l1 * sp.cos(th2) + l2 * sp.cos(th2 + th3))))
+    out = factored(det)
+    assert out.has(sp.sin(th3)) and sp.expand(canon(out - det)) == 0
+    assert factored(l * sp.sin(th2) / b) == l * sp.sin(th2) / b  # nothing to split: as is

@@ -1,0 +1,173 @@
+"""Scenario tables of task-space tracking along a straight line (kind = "task_line_control").
+
+    [plant]        model, params = {name = value} (SI units), initial_offset = {coordinate =
+                   value}: the plant's posture minus the planned one at t = 0 (at rest)
+    [initial]      the planned posture at t = 0 by the model's coordinate names: a length in
+                   [m] as ``<name>``, an angle in degrees as ``<name>_deg`` (or [rad] as ``<name>``)
+    [task]         family (default "task"): the output family tracked; duration [s] of the
+                   cubic rest-to-rest time law; end = {output = value}: where the task ends
+                   (it starts at x(q0), so every output moves on one straight line in task
+                   space); tip = [output, ...]: the two or three outputs that are the tip
+                   point, whose path is drawn and measured against its line
+    [controller]   kp [1/s^2], kv [1/s], params (the controller's model), error_bound [m]
+    [check]        cond_max, factor_min: the singularity monitor's bounds (runtime/singularity.py)
+    [integrator]   as every experiment (runtime/integrate.py)
+
+A straight line in task space is a straight line in space for the tip and a straight path of
+the platform point for the base: x_d(t) = x0 + sigma(t) (x_end - x0), sigma the time law.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from runtime import kernels as kernel_packages
+from runtime import layout
+from runtime.config import Field, ScenarioError, check_params, check_table
+from runtime.crack_sealing.curves import TimeLaw
+from runtime.crack_sealing.planner import TaskOutput
+from runtime.integrate import INTEGRATOR_SCHEMA, IntegratorConfig, parse_integrator
+from runtime.singularity import SingularityMonitor
+
+PLANT = {
+    "model": Field(str, doc="generated model"),
+    "params": Field(dict, required=False, default={}, doc="model parameter overrides"),
+    "initial_offset": Field(dict, required=False, default={},
+                            doc="plant posture minus the planned one, by coordinate"),
+}
+TASK = {
+    "family": Field(str, required=False, default="task", doc="output family tracked"),
+    "duration": Field(float, bound="positive", doc="time of the straight-line motion [s]"),
+    "end": Field(dict, doc="the task's end, {output = value}"),
+    "tip": Field(list, item=Field(str), doc="the outputs that are the tip point"),
+}
+CONTROLLER = {
+    "kp": Field(float, bound="positive", doc="Kp [1/s^2]"),
+    "kv": Field(float, bound="positive", doc="Kv [1/s]"),
+    "params": Field(dict, required=False, default=None,
+                    doc="the controller's model parameters (default: the plant's)"),
+    "error_bound": Field(float, required=False, default=1e-4, bound="positive",
+                         doc="tip error bound for the reported settling time [m]"),
+}
+CHECK = {
+    "cond_max": Field(float, required=False, default=1e4, bound="positive",
+                      doc="stop when cond J exceeds this"),
+    "factor_min": Field(float, required=False, default=1e-3, bound="positive",
+                        doc="stop when a normalised state factor of det J falls below this"),
+}
+SCHEMA = {
+    "kind": Field(str, choices=("task_line_control",)),
+    "title": Field(str, required=False, default=""),
+    "description": Field(str, required=False, default=""),
+    "plant": Field(dict, schema=PLANT),
+    "initial": Field(dict),
+    "task": Field(dict, schema=TASK),
+    "controller": Field(dict, schema=CONTROLLER),
+    "check": Field(dict, required=False, default={}, schema=CHECK),
+    "integrator": Field(dict, schema=INTEGRATOR_SCHEMA),
+}
+
+
+@dataclass(frozen=True)
+class TaskLine:
+    """x_d(t) = x0 + sigma(t) (x1 - x0) on a rest-to-rest time law."""
+
+    x0: np.ndarray
+    x1: np.ndarray
+    law: TimeLaw
+
+    def at(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """x_d, x_d', x_d'' at time t."""
+        s, sd, sdd = self.law(t)
+        d = self.x1 - self.x0
+        return self.x0 + s * d, sd * d, sdd * d
+
+
+@dataclass
+class Setup:
+    """Everything a run needs, validated."""
+
+    model: str
+    kernels: Any
+    p: np.ndarray
+    p_ctl: np.ndarray
+    params: dict[str, float]
+    family: str
+    output: TaskOutput
+    q0: np.ndarray  # the plant's initial posture
+    task: TaskLine
+    tip: list[int]  # indices of the tip outputs in the family's outputs
+    controller: dict[str, Any]
+    monitor: SingularityMonitor
+    integrator: IntegratorConfig
+
+
+def posture(K: Any, table: Any, where: str, default: float | None = None) -> np.ndarray:
+    """q from a table keyed by the model's coordinate names (``<name>_deg`` for an angle in
+    degrees); a coordinate not set is ``default`` or an error naming it."""
+    if not isinstance(table, dict):
+        raise ScenarioError(f"{where}: must be a table of the model's coordinates")
+    coords = {c["name"]: c.get("unit", "") for c in K.MANIFEST["coordinates"]}
+    allowed = [*coords, *(f"{n}_deg" for n, u in coords.items() if u == "rad")]
+    values: dict[str, float] = {}
+    for key, value in table.items():
+        if key not in allowed:
+            raise ScenarioError(f"{where}.{key}: not a coordinate of plant.model = "
+                                f"{K.MODEL!r} (allowed: {', '.join(allowed)})")
+        v = check_table({key: value}, {key: Field(float)}, where)[key]
+        name = key.removesuffix("_deg") if key not in coords else key
+        if name in values:
+            raise ScenarioError(f"{where}.{key}: {name} is set twice")
+        values[name] = np.radians(v) if key != name else v
+    missing = [n for n in coords if n not in values]
+    if missing and default is None:
+        raise ScenarioError(f"{where}: plant.model = {K.MODEL!r} has the coordinates "
+                            f"{', '.join(missing)}, which this table does not set")
+    return np.array([values.get(n, default) for n in coords], float)
+
+
+def build(scenario: dict[str, Any], backend: str) -> Setup:
+    """Validate the scenario against its model's manifest and set the run up."""
+    sc = check_table(scenario, SCHEMA)
+    plant, task_t, ctl = sc["plant"], sc["task"], sc["controller"]
+    if plant["model"] not in kernel_packages.known_models():
+        raise ScenarioError(f"plant.model = {plant['model']!r}: no generated model of that "
+                            f"name (known: {', '.join(kernel_packages.known_models())})")
+    k = kernel_packages.load(plant["model"], backend)
+    man = kernel_packages.manifest(plant["model"])
+    p = check_params(plant["params"], k, "plant.params", man)
+    p_ctl = p.copy() if ctl["params"] is None else check_params(ctl["params"], k,
+                                                                 "controller.params", man)
+    fam = layout.family(k, task_t["family"])
+    for kernel in ("decoupling", "drift", "det_decoupling", "output"):
+        if not hasattr(k, f"{fam.name}_{kernel}"):
+            raise ScenarioError(f"task.family = {fam.name!r}: the model has no "
+                                f"{fam.name}_{kernel} kernel (a family with speeds= is a "
+                                "velocity map; track one that maps all the speeds)")
+    if len(fam.outputs) != len(layout.state(k).eta_names):
+        raise ScenarioError(f"task.family = {fam.name!r}: {len(fam.outputs)} outputs for "
+                            f"{len(layout.state(k).eta_names)} speeds; computed torque needs "
+                            "a square J")
+    end = check_table(task_t["end"], {n: Field(float, doc=f"final {n}") for n in fam.outputs},
+                      "task.end")
+    unknown = [n for n in task_t["tip"] if n not in fam.outputs]
+    if unknown:
+        raise ScenarioError(f"task.tip: {', '.join(map(repr, unknown))} not among the "
+                            f"{fam.name} family's outputs {list(fam.outputs)}")
+    if len(task_t["tip"]) not in (2, 3) or len(set(task_t["tip"])) != len(task_t["tip"]):
+        raise ScenarioError(f"task.tip = {task_t['tip']}: name two or three different outputs "
+                            "(the tip's x, y and, in space, z)")
+    output = TaskOutput(k, fam.name, expected=None)
+    q_plan = posture(k, sc["initial"], "initial")
+    dq = posture(k, plant["initial_offset"], "plant.initial_offset", default=0.0)
+    x0 = output(q_plan, np.zeros(len(layout.state(k).eta_names)), p)[0]
+    x1 = np.array([end[n] for n in fam.outputs])
+    check = sc["check"]
+    return Setup(plant["model"], k, p, p_ctl, dict(zip(k.PARAMS, p.tolist(), strict=True)),
+                 fam.name, output, q_plan + dq, TaskLine(x0, x1, TimeLaw(task_t["duration"])),
+                 [fam.outputs.index(n) for n in task_t["tip"]], ctl,
+                 SingularityMonitor(cond_max=check["cond_max"], factor_min=check["factor_min"]),
+                 parse_integrator(scenario["integrator"]))
