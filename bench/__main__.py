@@ -147,7 +147,9 @@ def engine_times(model: str) -> dict[str, Any]:
     files = render_model(dv, "bench")
     stages["emit"] = time.perf_counter() - t0
     stages["total"] = stages["derive"] + stages["emit"]
-    stages["kanes_s"] = min(kanes.build(dv.model, dv.S).seconds for _ in range(2))
+    systems = [kanes.build(dv.model, dv.S) for _ in range(2)]
+    stages["kanes_s"] = min(k.seconds for k in systems)
+    stages["kanes_cse_ops"] = kanes.anchor_ops(systems[0])
     man = json.loads(files["manifest.json"])
     stages["ops"] = {name: k["ops"] for name, k in man["kernels"].items()}
     return stages
@@ -427,12 +429,13 @@ def markdown(res: dict[str, Any]) -> str:
             lines.append(f"| {m} | {r['checks']:.2f} | {r['dynamics']:.2f} | "
                          f"{r['kanes_s']:.2f} | {r['outputs']:.2f} | {r['emit']:.2f} | "
                          f"{r['total']:.2f} |")
-        lines += ["", "Operations per kernel (sympy count_ops after CSE):", "",
-                  "| model | " + " | ".join(CORE_OPS) + " | all kernels |",
-                  "|---|" + "---|" * (len(CORE_OPS) + 1)]
+        lines += ["", "Operations per kernel (sympy count_ops after CSE), and KanesMethod's mass "
+                  "matrix and forcing after one sympy.cse (the anchor):", "",
+                  "| model | " + " | ".join(CORE_OPS) + " | all kernels | KanesMethod + cse |",
+                  "|---|" + "---|" * (len(CORE_OPS) + 2)]
         for m, r in e.items():
             lines.append(f"| {m} | " + " | ".join(str(r["ops"].get(k, "-")) for k in CORE_OPS)
-                         + f" | {sum(r['ops'].values())} |")
+                         + f" | {sum(r['ops'].values())} | {r.get('kanes_cse_ops', '-')} |")
         lines.append("")
     cl = res.get("compiled_loop")
     if cl and cl.get("available"):
@@ -447,6 +450,12 @@ def markdown(res: dict[str, Any]) -> str:
                          f"{'yes' if row['met'] else 'no' if row['met'] is not None else '-'} |")
         lines.append("")
     return "\n".join(lines) + "\n"
+
+
+#: Derivation + emission budgets [s] of the spatial models (issue 18); the others: 5 s.
+DERIVE_BUDGET_S = {"rolling_disc": 3.0, "spatial_mm": 10.0}
+#: The kernels that hold what KanesMethod's mass matrix and forcing hold.
+DYNAMICS_KERNELS = ("reduced_mass_matrix", "reduced_bias", "reduced_gravity")
 
 
 def targets(res: dict[str, Any]) -> list[dict[str, Any]]:
@@ -488,8 +497,15 @@ def targets(res: dict[str, Any]) -> list[dict[str, Any]]:
                                 f"{sw['workers']} worker processes)",
                     "met": sw["runs"] >= 10000 and sw["wall_time"] < 60})
     for m, r in res.get("engine", {}).items():
-        out.append({"target": f"{m}: derivation + emission <= 5 s (in-process)",
-                    "measured": f"{r['total']:.2f} s", "met": r["total"] <= 5})
+        budget = DERIVE_BUDGET_S.get(m, 5.0)
+        out.append({"target": f"{m}: derivation + emission <= {budget:g} s (in-process)",
+                    "measured": f"{r['total']:.2f} s", "met": r["total"] <= budget})
+        if "kanes_cse_ops" in r:
+            ops = sum(r["ops"].get(k, 0) for k in DYNAMICS_KERNELS)
+            out.append({"target": f"{m}: M', V', G' kernels no more operations than "
+                                  "KanesMethod + cse",
+                        "measured": f"{ops} vs {r['kanes_cse_ops']}",
+                        "met": ops <= r["kanes_cse_ops"]})
         out.append({"target": f"{m}: dynamics no slower than KanesMethod",
                     "measured": f"{r['dynamics']:.2f} s vs {r['kanes_s']:.2f} s",
                     "met": r["dynamics"] <= r["kanes_s"]})

@@ -40,6 +40,7 @@ class KaneSystem:
     mass: object  # f(q, u, p) -> M_K (m, m)
     forcing: object  # f(q, u, p) -> f_K (m,)
     seconds: float  # time KanesMethod took for kanes_equations, mass_matrix and forcing
+    matrices: tuple = ()  # (mass_matrix, forcing) as KanesMethod gives them
 
 
 def independent_rows(model, S: sp.Matrix) -> list[int]:
@@ -112,7 +113,15 @@ def build(model, S: sp.Matrix) -> KaneSystem:
     seconds = time.perf_counter() - t0
     args = [*qs, *us, *model.p]
     return KaneSystem(model, rows, sp.lambdify(args, MM, "numpy"),
-                      sp.lambdify(args, F, "numpy"), seconds)
+                      sp.lambdify(args, F, "numpy"), seconds, (MM, F))
+
+
+def anchor_ops(sys_: KaneSystem) -> int:
+    """Operations (sympy count_ops) of KanesMethod's mass matrix and forcing after one
+    sympy.cse over both: the anchor the generated dynamics kernels are counted against."""
+    replacements, reduced = sp.cse(list(sys_.matrices))
+    return int(sum(sp.count_ops(e) for _, e in replacements)
+               + sum(sp.count_ops(m) for m in reduced))
 
 
 def _frame(name: str, body, N, in_q, to_speed):
