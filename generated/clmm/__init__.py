@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a2216317580b4e7be95e8157ca312c2795ebf0f672b86a4807609a40aec29260
-# content:  sha256:637273a6bea6a2133c80cb348f29d6a39bd2230ea415c84c19aa76ac12fc4d74
+# inputs:   sha256:967aa0d7b90e2e143e0f04f7d37554e7f1862d371e45ef18b215012177093c27
+# content:  sha256:b1e666be4709740f91ab07ada9971d4e05a25d6197b40a0028385fb5a6a87063
 """Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "f277ed9b9b9d21e98314eac0e4a5b0623742e32ffe5f1f3d1765438ff198eb2f"
+MANIFEST_SHA256 = "cec589dbd8f5a82ec14fb24b3449d658ae5ef25e72d1c557b27a67bbcebd312a"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

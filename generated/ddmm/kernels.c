@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:fd980ccb3bfda727fb21ae2b9af1d127dcaafb288526ea8879effcab5db3e760
+// inputs:   sha256:50a928ac0ce75efeedbe43e32170959b5bf1402745e328d1d11e99f188a87887
 // content:  sha256:52145ac321c41d45654eb457e612a0c6aaf73cc7d5973e608851686bfce52e56
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
