@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:967aa0d7b90e2e143e0f04f7d37554e7f1862d371e45ef18b215012177093c27
+# inputs:   sha256:9efddda5076a342fad0e3059168769b5e78be7b9902246f8da944c1f558a07b0
 # content:  sha256:5cb71cffa78bbd9b332e1049df907205e789a891609462fab613f9d8400aa459
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:50a928ac0ce75efeedbe43e32170959b5bf1402745e328d1d11e99f188a87887
+// inputs:   sha256:8c8ad6799e269b88938af2dbd5c4ba9a5168c48950d663a8db3b173d4df51477
 // content:  sha256:57efd947406095a003d11c389dea9bbbdda097f3a29d5bfab7fae41f78321a22
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:cff0417101f27bf710515d86a4e420e0d37e4b1a71d6312d4fb389df2267b7c7
+// inputs:   sha256:bd7ebf0fcc303fbd2869eba501e5b34b6009a5f0e69eb5d977125e7e5a59eb54
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

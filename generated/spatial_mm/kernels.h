@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c31891bb1cbb454b783b78114011a4a8d40db3e2e682565992062aa80a9094ab
+// inputs:   sha256:461bd74047aad8a83062e29926bff1716d18bf46a23e490afde9f1ac1bcc60fe
 // content:  sha256:706235131b0d5bc03324aa03be4f604f441d337f33eebf296480eb0e73906f03
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f5309046e7ee686501da9d4772002939922bbae4d7e15360318f0d93139ae4d8
+// inputs:   sha256:bc8f5600e192e7feb7cbebfc76e41aae61972adaaedb52dde01f2036d6a8b929
 // content:  sha256:ac161a7ff60804e53232cb3fb2b3fc3e97fc67f509e346500b76aaaa0104611b
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

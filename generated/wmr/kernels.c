@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:524ce8e2bac62bf7d50f66e7945cefc457637c0addae00b34179a70671178faa
+// inputs:   sha256:70ce25adde7cab05586435fa8793bd7008675746429b9b59cd00ec8c8b9dfc37
 // content:  sha256:3aa065575c7c3c50064b8981ccf306b2acacae78a1cdca1ecd4353f307892597
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:524ce8e2bac62bf7d50f66e7945cefc457637c0addae00b34179a70671178faa
+// inputs:   sha256:70ce25adde7cab05586435fa8793bd7008675746429b9b59cd00ec8c8b9dfc37
 // content:  sha256:3c7b13bcae99e1c0078c09e33562f992c2d6a322094d33469fc33a48e6cfd7b6
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:524ce8e2bac62bf7d50f66e7945cefc457637c0addae00b34179a70671178faa
+# inputs:   sha256:70ce25adde7cab05586435fa8793bd7008675746429b9b59cd00ec8c8b9dfc37
 # content:  sha256:f63d3b2b572d129886d93425ba405a2dadacd501e78b3eb18f1bffd85d57a767
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
