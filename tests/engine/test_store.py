@@ -13,7 +13,7 @@ from derive.emit.render import inputs_hash
 
 def test_a_model_hash_covers_its_file_and_parts_only(tmp_path):
     names = {p.name for p in model_sources("ddmm")}
-    assert names == {"ddmm.py", "planar_arm.py"}
+    assert names == {"ddmm.py", "differential_drive.py", "planar_arm.py"}
     assert {p.name for p in model_sources("tractor_trailer")} == {"tractor_trailer.py"}
     # another model file in the folder does not enter the hash (adding a model derives it only)
     folder = tmp_path / "models"
