@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a1a157645b2a4cab16617147bfa153d45e8b8d64cbdba348d8bfc41bf5e8e9d4
+# inputs:   sha256:ef5a39da674d202fb2a1ce20b163add8a88085ecaa72896e52ec8cff81f35e26
 # content:  sha256:5cb71cffa78bbd9b332e1049df907205e789a891609462fab613f9d8400aa459
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d423bd79d1944895fb233eb95925a17ef88ff8012a9259adc4e3085d0e5a1044
+// inputs:   sha256:a824618cbff53e54c8d207aacef7eb48ffc0f5e724db86412949e0686ecb7435
 // content:  sha256:52145ac321c41d45654eb457e612a0c6aaf73cc7d5973e608851686bfce52e56
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

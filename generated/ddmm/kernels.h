@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d423bd79d1944895fb233eb95925a17ef88ff8012a9259adc4e3085d0e5a1044
+// inputs:   sha256:a824618cbff53e54c8d207aacef7eb48ffc0f5e724db86412949e0686ecb7435
 // content:  sha256:57efd947406095a003d11c389dea9bbbdda097f3a29d5bfab7fae41f78321a22
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

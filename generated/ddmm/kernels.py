@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d423bd79d1944895fb233eb95925a17ef88ff8012a9259adc4e3085d0e5a1044
+# inputs:   sha256:a824618cbff53e54c8d207aacef7eb48ffc0f5e724db86412949e0686ecb7435
 # content:  sha256:c6c173e9d21aa1f6e8e40a5a11d7d249cb7edf99513a0bd6983736fe7c1fb8ed
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

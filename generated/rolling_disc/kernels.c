@@ -2,8 +2,8 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2a90710810e459aa72386c5a86af71c81231d094c16d7f91203d1e4908cb744d
-// content:  sha256:71a392b88eb17c8772146c5ada544743a95beadd6cd276e2cca6b12b421f69e1
+// inputs:   sha256:94621a869dd2933e259abf3d9610b232589a23091135f7a637d98bfbc7986052
+// content:  sha256:177003ded30b3c33ecd63de2653f0d2a867b4fd25995f331661db4390b3ce4bf
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *
  * Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -125,32 +125,32 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double _tmp3 = _tmp1*_tmp2;
     const double _tmp4 = _tmp0*_tmp3;
     const double _tmp5 = nhgen_sin(psi);
-    const double _tmp6 = nhgen_cos(theta);
-    const double _tmp7 = _tmp2*_tmp6;
-    const double _tmp8 = _tmp5*_tmp7;
-    const double _tmp9 = _tmp3*_tmp5;
-    const double _tmp10 = -_tmp0*_tmp7;
-    const double _tmp11 = m*(r*r);
+    const double _tmp6 = _tmp2*nhgen_cos(theta);
+    const double _tmp7 = _tmp5*_tmp6;
+    const double _tmp8 = _tmp3*_tmp5;
+    const double _tmp9 = -_tmp0*_tmp6;
+    const double _tmp10 = (r*r);
+    const double _tmp11 = _tmp10*m;
     const double _tmp12 = (1.0/2.0)*_tmp11;
     const double _tmp13 = _tmp1*_tmp12;
     /* Outputs */
     double _blk_out[25] = {0.0};
     _blk_out[0] = m;
     _blk_out[2] = _tmp4;
-    _blk_out[3] = _tmp8;
+    _blk_out[3] = _tmp7;
     _blk_out[6] = m;
-    _blk_out[7] = _tmp9;
-    _blk_out[8] = _tmp10;
+    _blk_out[7] = _tmp8;
+    _blk_out[8] = _tmp9;
     _blk_out[10] = _tmp4;
-    _blk_out[11] = _tmp9;
-    _blk_out[12] = (1.0/4.0)*_tmp11*(6 - 5*(_tmp6*_tmp6));
+    _blk_out[11] = _tmp8;
+    _blk_out[12] = (7.0/8.0)*_tmp10*m - 5.0/8.0*_tmp11*nhgen_cos(2*theta);
     _blk_out[14] = _tmp13;
-    _blk_out[15] = _tmp8;
-    _blk_out[16] = _tmp10;
+    _blk_out[15] = _tmp7;
+    _blk_out[16] = _tmp9;
     _blk_out[18] = (5.0/4.0)*_tmp11;
     _blk_out[22] = _tmp13;
     _blk_out[24] = _tmp12;
-    /* Total ops: 23 */
+    /* Total ops: 27 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -231,7 +231,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {5, 5}, 25, 23,
+    2, {5, 5}, 25, 27,
 };
 
 const nhgen_kernel_meta *rolling_disc_mass_matrix_meta(void)
@@ -723,18 +723,19 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double theta = _q[3 * _ld];
     const double m = _p[0 * _ld];
     const double r = _p[1 * _ld];
-    /* Intermediate terms (3) */
-    const double _tmp0 = m*(r*r);
-    const double _tmp1 = (3.0/2.0)*_tmp0;
-    const double _tmp2 = _tmp1*nhgen_sin(theta);
+    /* Intermediate terms (4) */
+    const double _tmp0 = (r*r);
+    const double _tmp1 = _tmp0*m;
+    const double _tmp2 = (3.0/2.0)*_tmp1;
+    const double _tmp3 = _tmp2*nhgen_sin(theta);
     /* Outputs */
     double _blk_out[9] = {0.0};
-    _blk_out[0] = (1.0/4.0)*_tmp0*(6 - 5*((nhgen_cos(theta))*(nhgen_cos(theta))));
-    _blk_out[2] = _tmp2;
-    _blk_out[4] = (5.0/4.0)*_tmp0;
-    _blk_out[6] = _tmp2;
-    _blk_out[8] = _tmp1;
-    /* Total ops: 14 */
+    _blk_out[0] = (7.0/8.0)*_tmp0*m - 5.0/8.0*_tmp1*nhgen_cos(2*theta);
+    _blk_out[2] = _tmp3;
+    _blk_out[4] = (5.0/4.0)*_tmp1;
+    _blk_out[6] = _tmp3;
+    _blk_out[8] = _tmp2;
+    /* Total ops: 17 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -799,7 +800,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {3, 3}, 9, 14,
+    2, {3, 3}, 9, 17,
 };
 
 const nhgen_kernel_meta *rolling_disc_reduced_mass_matrix_meta(void)
@@ -916,7 +917,7 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     /* Intermediate terms (0) */
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/8.0)*m*(r*r)*(6*(phi_dot*phi_dot) + 12*phi_dot*psi_dot*nhgen_sin(theta) + (psi_dot*psi_dot)*(6 - 5*((nhgen_cos(theta))*(nhgen_cos(theta)))) + 5*(theta_dot*theta_dot));
+    _blk_out[0] = (1.0/16.0)*m*(r*r)*(12*(phi_dot*phi_dot) + 24*phi_dot*psi_dot*nhgen_sin(theta) - (psi_dot*psi_dot)*(5*nhgen_cos(2*theta) - 7) + 10*(theta_dot*theta_dot));
     /* Total ops: 21 */
     _out[0 * _ld] = _blk_out[0];
 }
@@ -1000,17 +1001,18 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double m = _p[0 * _ld];
     const double r = _p[1 * _ld];
     const double g = _p[2 * _ld];
-    /* Intermediate terms (10) */
+    /* Intermediate terms (11) */
     const double _tmp0 = phi_dot*r;
-    const double _tmp1 = nhgen_cos(theta);
-    const double _tmp2 = m*(r*r);
-    const double _tmp3 = (1.0/4.0)*_tmp2;
+    const double _tmp1 = (r*r);
+    const double _tmp2 = 2*theta;
+    const double _tmp3 = _tmp1*m;
     const double _tmp4 = nhgen_sin(theta);
-    const double _tmp5 = (3.0/2.0)*_tmp2;
+    const double _tmp5 = (3.0/2.0)*_tmp3;
     const double _tmp6 = _tmp4*_tmp5;
-    const double _tmp7 = _tmp1*phi_dot;
-    const double _tmp8 = 5*psi_dot*nhgen_sin(2*theta);
-    const double _tmp9 = _tmp2*psi_dot;
+    const double _tmp7 = nhgen_cos(theta);
+    const double _tmp8 = _tmp7*phi_dot;
+    const double _tmp9 = 5*psi_dot*nhgen_sin(_tmp2);
+    const double _tmp10 = _tmp3*theta_dot;
     /* Outputs */
     double _blk_qdot[5] = {0.0};
     _blk_qdot[0] = _tmp0*nhgen_cos(psi);
@@ -1019,15 +1021,15 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_qdot[3] = theta_dot;
     _blk_qdot[4] = phi_dot;
     double _blk_Mr[9] = {0.0};
-    _blk_Mr[0] = _tmp3*(6 - 5*(_tmp1*_tmp1));
+    _blk_Mr[0] = (7.0/8.0)*_tmp1*m - 5.0/8.0*_tmp3*nhgen_cos(_tmp2);
     _blk_Mr[2] = _tmp6;
-    _blk_Mr[4] = (5.0/4.0)*_tmp2;
+    _blk_Mr[4] = (5.0/4.0)*_tmp3;
     _blk_Mr[6] = _tmp6;
     _blk_Mr[8] = _tmp5;
     double _blk_Vr[3] = {0.0};
-    _blk_Vr[0] = _tmp3*theta_dot*(2*_tmp7 + _tmp8);
-    _blk_Vr[1] = -_tmp4*g*m*r - 1.0/8.0*_tmp9*(12*_tmp7 + _tmp8);
-    _blk_Vr[2] = (5.0/2.0)*_tmp1*_tmp9*theta_dot;
+    _blk_Vr[0] = (1.0/4.0)*_tmp10*(2*_tmp8 + _tmp9);
+    _blk_Vr[1] = -1.0/8.0*_tmp3*psi_dot*(12*_tmp8 + _tmp9) - _tmp4*g*m*r;
+    _blk_Vr[2] = (5.0/2.0)*_tmp10*_tmp7*psi_dot;
     double _blk_rhs[3];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1069,7 +1071,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[5] = _blk_etad[0];
     _blk_out[6] = _blk_etad[1];
     _blk_out[7] = _blk_etad[2];
-    /* Total ops: 42 */
+    /* Total ops: 46 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1141,7 +1143,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')]", 4, forward_dynamics_args_,
-    1, {8, 1}, 8, 42,
+    1, {8, 1}, 8, 46,
 };
 
 const nhgen_kernel_meta *rolling_disc_forward_dynamics_meta(void)
@@ -1162,27 +1164,28 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double m = _p[0 * _ld];
     const double r = _p[1 * _ld];
     const double g = _p[2 * _ld];
-    /* Intermediate terms (9) */
-    const double _tmp0 = nhgen_cos(theta);
-    const double _tmp1 = m*(r*r);
-    const double _tmp2 = (1.0/4.0)*_tmp1;
+    /* Intermediate terms (10) */
+    const double _tmp0 = (r*r);
+    const double _tmp1 = 2*theta;
+    const double _tmp2 = _tmp0*m;
     const double _tmp3 = nhgen_sin(theta);
-    const double _tmp4 = (3.0/2.0)*_tmp1;
+    const double _tmp4 = (3.0/2.0)*_tmp2;
     const double _tmp5 = _tmp3*_tmp4;
-    const double _tmp6 = _tmp0*phi_dot;
-    const double _tmp7 = 5*psi_dot*nhgen_sin(2*theta);
-    const double _tmp8 = _tmp1*psi_dot;
+    const double _tmp6 = nhgen_cos(theta);
+    const double _tmp7 = _tmp6*phi_dot;
+    const double _tmp8 = 5*psi_dot*nhgen_sin(_tmp1);
+    const double _tmp9 = _tmp2*theta_dot;
     /* Outputs */
     double _blk_Mr[9] = {0.0};
-    _blk_Mr[0] = _tmp2*(6 - 5*(_tmp0*_tmp0));
+    _blk_Mr[0] = (7.0/8.0)*_tmp0*m - 5.0/8.0*_tmp2*nhgen_cos(_tmp1);
     _blk_Mr[2] = _tmp5;
-    _blk_Mr[4] = (5.0/4.0)*_tmp1;
+    _blk_Mr[4] = (5.0/4.0)*_tmp2;
     _blk_Mr[6] = _tmp5;
     _blk_Mr[8] = _tmp4;
     double _blk_Vr[3] = {0.0};
-    _blk_Vr[0] = _tmp2*theta_dot*(2*_tmp6 + _tmp7);
-    _blk_Vr[1] = -_tmp3*g*m*r - 1.0/8.0*_tmp8*(12*_tmp6 + _tmp7);
-    _blk_Vr[2] = (5.0/2.0)*_tmp0*_tmp8*theta_dot;
+    _blk_Vr[0] = (1.0/4.0)*_tmp9*(2*_tmp7 + _tmp8);
+    _blk_Vr[1] = -1.0/8.0*_tmp2*psi_dot*(12*_tmp7 + _tmp8) - _tmp3*g*m*r;
+    _blk_Vr[2] = (5.0/2.0)*_tmp6*_tmp9*psi_dot;
     double _blk_Mu[3];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld];
     _blk_Mu[1] = _blk_Mr[3]*_u[0 * _ld] + _blk_Mr[4]*_u[1 * _ld] + _blk_Mr[5]*_u[2 * _ld];
@@ -1191,7 +1194,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
-    /* Total ops: 37 */
+    /* Total ops: 41 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1258,7 +1261,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' + G'", 4, linearizing_torque_args_,
-    1, {3, 1}, 3, 37,
+    1, {3, 1}, 3, 41,
 };
 
 const nhgen_kernel_meta *rolling_disc_linearizing_torque_meta(void)

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2a90710810e459aa72386c5a86af71c81231d094c16d7f91203d1e4908cb744d
+// inputs:   sha256:94621a869dd2933e259abf3d9610b232589a23091135f7a637d98bfbc7986052
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2a90710810e459aa72386c5a86af71c81231d094c16d7f91203d1e4908cb744d
-# content:  sha256:78ec7b3815af78a3446b4afeae04f60f45b658da962554242790a448db5da51d
+# inputs:   sha256:94621a869dd2933e259abf3d9610b232589a23091135f7a637d98bfbc7986052
+# content:  sha256:000859a9cb86ae94d7de5937be08a1cfc825a78777a9e12b3c4c4cb0bcd22b55
 """Thin disc rolling without slipping on a plane: NumPy kernels.
 
 Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -64,17 +64,17 @@ def _matvec(a, x):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 23},
+    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 27},
     "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 47},
     "input_matrix": {"args": ["q", "p"], "shape": [5, 3], "meaning": "input matrix E(q)", "ops": 0},
     "constraint_matrix": {"args": ["q", "p"], "shape": [2, 5], "meaning": "constraint matrix A(q)", "ops": 4},
     "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027", "ops": 10},
     "null_space": {"args": ["q", "p"], "shape": [5, 3], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 4},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [3, 3], "meaning": "reduced mass matrix S^T M S", "ops": 14},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [3, 3], "meaning": "reduced mass matrix S^T M S", "ops": 17},
     "reduced_bias": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 23},
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 21},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [8], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 42},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [3], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 37},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [8], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 46},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [3], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 41},
     "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 4},
     "gravity": {"args": ["q", "p"], "shape": [5], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 5},
     "reduced_gravity": {"args": ["q", "p"], "shape": [3], "meaning": "reduced gravity forces G\u0027 = S^T G", "ops": 5},
@@ -92,15 +92,15 @@ def _mass_matrix_single(_q, _p):
     _tmp3 = _tmp1*_tmp2
     _tmp4 = _tmp0*_tmp3
     _tmp5 = math.sin(psi)
-    _tmp6 = math.cos(theta)
-    _tmp7 = _tmp2*_tmp6
-    _tmp8 = _tmp5*_tmp7
-    _tmp9 = _tmp3*_tmp5
-    _tmp10 = -_tmp0*_tmp7
-    _tmp11 = m*r**2
+    _tmp6 = _tmp2*math.cos(theta)
+    _tmp7 = _tmp5*_tmp6
+    _tmp8 = _tmp3*_tmp5
+    _tmp9 = -_tmp0*_tmp6
+    _tmp10 = r**2
+    _tmp11 = _tmp10*m
     _tmp12 = (1/2)*_tmp11
     _tmp13 = _tmp1*_tmp12
-    _out = [[m, 0, _tmp4, _tmp8, 0, ], [0, m, _tmp9, _tmp10, 0, ], [_tmp4, _tmp9, (1/4)*_tmp11*(6 - 5*_tmp6**2), 0, _tmp13, ], [_tmp8, _tmp10, 0, (5/4)*_tmp11, 0, ], [0, 0, _tmp13, 0, _tmp12, ], ]
+    _out = [[m, 0, _tmp4, _tmp7, 0, ], [0, m, _tmp8, _tmp9, 0, ], [_tmp4, _tmp8, (7/8)*_tmp10*m - 5/8*_tmp11*math.cos(2*theta), 0, _tmp13, ], [_tmp7, _tmp9, 0, (5/4)*_tmp11, 0, ], [0, 0, _tmp13, 0, _tmp12, ], ]
     return _out
 
 
@@ -129,32 +129,32 @@ def mass_matrix(q, p):
     _tmp3 = _tmp1*_tmp2
     _tmp4 = _tmp0*_tmp3
     _tmp5 = np.sin(psi)
-    _tmp6 = np.cos(theta)
-    _tmp7 = _tmp2*_tmp6
-    _tmp8 = _tmp5*_tmp7
-    _tmp9 = _tmp3*_tmp5
-    _tmp10 = -_tmp0*_tmp7
-    _tmp11 = m*r**2
+    _tmp6 = _tmp2*np.cos(theta)
+    _tmp7 = _tmp5*_tmp6
+    _tmp8 = _tmp3*_tmp5
+    _tmp9 = -_tmp0*_tmp6
+    _tmp10 = r**2
+    _tmp11 = _tmp10*m
     _tmp12 = (1/2)*_tmp11
     _tmp13 = _tmp1*_tmp12
     # Outputs
     _out = np.zeros(_batch + (5, 5))
     _out[..., 0, 0] = m
     _out[..., 0, 2] = _tmp4
-    _out[..., 0, 3] = _tmp8
+    _out[..., 0, 3] = _tmp7
     _out[..., 1, 1] = m
-    _out[..., 1, 2] = _tmp9
-    _out[..., 1, 3] = _tmp10
+    _out[..., 1, 2] = _tmp8
+    _out[..., 1, 3] = _tmp9
     _out[..., 2, 0] = _tmp4
-    _out[..., 2, 1] = _tmp9
-    _out[..., 2, 2] = (1/4)*_tmp11*(6 - 5*_tmp6**2)
+    _out[..., 2, 1] = _tmp8
+    _out[..., 2, 2] = (7/8)*_tmp10*m - 5/8*_tmp11*np.cos(2*theta)
     _out[..., 2, 4] = _tmp13
-    _out[..., 3, 0] = _tmp8
-    _out[..., 3, 1] = _tmp10
+    _out[..., 3, 0] = _tmp7
+    _out[..., 3, 1] = _tmp9
     _out[..., 3, 3] = (5/4)*_tmp11
     _out[..., 4, 2] = _tmp13
     _out[..., 4, 4] = _tmp12
-    # Total ops: 23
+    # Total ops: 27
     return _out
 
 
@@ -383,10 +383,11 @@ def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
     _, _, _, theta, _, = _q
     m, r, _, = _p
-    _tmp0 = m*r**2
-    _tmp1 = (3/2)*_tmp0
-    _tmp2 = _tmp1*math.sin(theta)
-    _out = [[(1/4)*_tmp0*(6 - 5*math.cos(theta)**2), 0, _tmp2, ], [0, (5/4)*_tmp0, 0, ], [_tmp2, 0, _tmp1, ], ]
+    _tmp0 = r**2
+    _tmp1 = _tmp0*m
+    _tmp2 = (3/2)*_tmp1
+    _tmp3 = _tmp2*math.sin(theta)
+    _out = [[(7/8)*_tmp0*m - 5/8*_tmp1*math.cos(2*theta), 0, _tmp3, ], [0, (5/4)*_tmp1, 0, ], [_tmp3, 0, _tmp2, ], ]
     return _out
 
 
@@ -408,18 +409,19 @@ def reduced_mass_matrix(q, p):
     _batch = _batch_shape(_q, _p)
     _, _, _, theta, _, = _split(_q)
     m, r, _, = _split(_p)
-    # Intermediate terms (3)
-    _tmp0 = m*r**2
-    _tmp1 = (3/2)*_tmp0
-    _tmp2 = _tmp1*np.sin(theta)
+    # Intermediate terms (4)
+    _tmp0 = r**2
+    _tmp1 = _tmp0*m
+    _tmp2 = (3/2)*_tmp1
+    _tmp3 = _tmp2*np.sin(theta)
     # Outputs
     _out = np.zeros(_batch + (3, 3))
-    _out[..., 0, 0] = (1/4)*_tmp0*(6 - 5*np.cos(theta)**2)
-    _out[..., 0, 2] = _tmp2
-    _out[..., 1, 1] = (5/4)*_tmp0
-    _out[..., 2, 0] = _tmp2
-    _out[..., 2, 2] = _tmp1
-    # Total ops: 14
+    _out[..., 0, 0] = (7/8)*_tmp0*m - 5/8*_tmp1*np.cos(2*theta)
+    _out[..., 0, 2] = _tmp3
+    _out[..., 1, 1] = (5/4)*_tmp1
+    _out[..., 2, 0] = _tmp3
+    _out[..., 2, 2] = _tmp2
+    # Total ops: 17
     return _out
 
 
@@ -477,7 +479,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _, _, _, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, _, = _p
-    _out = [(1/8)*m*r**2*(6*phi_dot**2 + 12*phi_dot*psi_dot*math.sin(theta) + psi_dot**2*(6 - 5*math.cos(theta)**2) + 5*theta_dot**2), ]
+    _out = [(1/16)*m*r**2*(12*phi_dot**2 + 24*phi_dot*psi_dot*math.sin(theta) - psi_dot**2*(5*math.cos(2*theta) - 7) + 10*theta_dot**2), ]
     return _out
 
 
@@ -504,7 +506,7 @@ def kinetic_energy(q, eta, p):
     # Intermediate terms (0)
     # Outputs
     _out = np.zeros(_batch + (1,))
-    _out[..., 0] = (1/8)*m*r**2*(6*phi_dot**2 + 12*phi_dot*psi_dot*np.sin(theta) + psi_dot**2*(6 - 5*np.cos(theta)**2) + 5*theta_dot**2)
+    _out[..., 0] = (1/16)*m*r**2*(12*phi_dot**2 + 24*phi_dot*psi_dot*np.sin(theta) - psi_dot**2*(5*np.cos(2*theta) - 7) + 10*theta_dot**2)
     # Total ops: 21
     return _out[..., 0]
 
@@ -515,18 +517,19 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, g, = _p
     _tmp0 = phi_dot*r
-    _tmp1 = math.cos(theta)
-    _tmp2 = m*r**2
-    _tmp3 = (1/4)*_tmp2
+    _tmp1 = r**2
+    _tmp2 = 2*theta
+    _tmp3 = _tmp1*m
     _tmp4 = math.sin(theta)
-    _tmp5 = (3/2)*_tmp2
+    _tmp5 = (3/2)*_tmp3
     _tmp6 = _tmp4*_tmp5
-    _tmp7 = _tmp1*phi_dot
-    _tmp8 = 5*psi_dot*math.sin(2*theta)
-    _tmp9 = _tmp2*psi_dot
+    _tmp7 = math.cos(theta)
+    _tmp8 = _tmp7*phi_dot
+    _tmp9 = 5*psi_dot*math.sin(_tmp2)
+    _tmp10 = _tmp3*theta_dot
     _qdot = [_tmp0*math.cos(psi), _tmp0*math.sin(psi), psi_dot, theta_dot, phi_dot, ]
-    _Mr = [[_tmp3*(6 - 5*_tmp1**2), 0, _tmp6, ], [0, (5/4)*_tmp2, 0, ], [_tmp6, 0, _tmp5, ], ]
-    _Vr = [_tmp3*theta_dot*(2*_tmp7 + _tmp8), -_tmp4*g*m*r - 1/8*_tmp9*(12*_tmp7 + _tmp8), (5/2)*_tmp1*_tmp9*theta_dot, ]
+    _Mr = [[(7/8)*_tmp1*m - 5/8*_tmp3*math.cos(_tmp2), 0, _tmp6, ], [0, (5/4)*_tmp3, 0, ], [_tmp6, 0, _tmp5, ], ]
+    _Vr = [(1/4)*_tmp10*(2*_tmp8 + _tmp9), -1/8*_tmp3*psi_dot*(12*_tmp8 + _tmp9) - _tmp4*g*m*r, (5/2)*_tmp10*_tmp7*psi_dot, ]
     _rhs = _sub(_tau, _Vr)
     _a0_0 = _Mr[0][0]
     _a0_1 = _Mr[0][1]
@@ -571,17 +574,18 @@ def forward_dynamics(q, eta, tau, p):
     _, _, psi, theta, _, = _split(_q)
     psi_dot, theta_dot, phi_dot, = _split(_eta)
     m, r, g, = _split(_p)
-    # Intermediate terms (10)
+    # Intermediate terms (11)
     _tmp0 = phi_dot*r
-    _tmp1 = np.cos(theta)
-    _tmp2 = m*r**2
-    _tmp3 = (1/4)*_tmp2
+    _tmp1 = r**2
+    _tmp2 = 2*theta
+    _tmp3 = _tmp1*m
     _tmp4 = np.sin(theta)
-    _tmp5 = (3/2)*_tmp2
+    _tmp5 = (3/2)*_tmp3
     _tmp6 = _tmp4*_tmp5
-    _tmp7 = _tmp1*phi_dot
-    _tmp8 = 5*psi_dot*np.sin(2*theta)
-    _tmp9 = _tmp2*psi_dot
+    _tmp7 = np.cos(theta)
+    _tmp8 = _tmp7*phi_dot
+    _tmp9 = 5*psi_dot*np.sin(_tmp2)
+    _tmp10 = _tmp3*theta_dot
     # Outputs
     _qdot = np.zeros(_batch + (5,))
     _qdot[..., 0] = _tmp0*np.cos(psi)
@@ -590,15 +594,15 @@ def forward_dynamics(q, eta, tau, p):
     _qdot[..., 3] = theta_dot
     _qdot[..., 4] = phi_dot
     _Mr = np.zeros(_batch + (3, 3))
-    _Mr[..., 0, 0] = _tmp3*(6 - 5*_tmp1**2)
+    _Mr[..., 0, 0] = (7/8)*_tmp1*m - 5/8*_tmp3*np.cos(_tmp2)
     _Mr[..., 0, 2] = _tmp6
-    _Mr[..., 1, 1] = (5/4)*_tmp2
+    _Mr[..., 1, 1] = (5/4)*_tmp3
     _Mr[..., 2, 0] = _tmp6
     _Mr[..., 2, 2] = _tmp5
     _Vr = np.zeros(_batch + (3,))
-    _Vr[..., 0] = _tmp3*theta_dot*(2*_tmp7 + _tmp8)
-    _Vr[..., 1] = -_tmp4*g*m*r - 1/8*_tmp9*(12*_tmp7 + _tmp8)
-    _Vr[..., 2] = (5/2)*_tmp1*_tmp9*theta_dot
+    _Vr[..., 0] = (1/4)*_tmp10*(2*_tmp8 + _tmp9)
+    _Vr[..., 1] = -1/8*_tmp3*psi_dot*(12*_tmp8 + _tmp9) - _tmp4*g*m*r
+    _Vr[..., 2] = (5/2)*_tmp10*_tmp7*psi_dot
     _rhs = _tau - _Vr
     # _etad = _Mr^-1 _rhs (adjugate over determinant)
     _a0_0, _a0_1, _a0_2, _a1_0, _a1_1, _a1_2, _a2_0, _a2_1, _a2_2, = _split(_Mr.reshape(_batch + (9,)))
@@ -613,7 +617,7 @@ def forward_dynamics(q, eta, tau, p):
     _etad[..., 1] = _inv*(_b0_0*_s1 + _b1_0*(_a0_0*_a2_2 - _a0_2*_a2_0) + _b2_0*(-_a0_0*_a1_2 + _a0_2*_a1_0))
     _etad[..., 2] = _inv*(_b0_0*_s2 + _b1_0*(-_a0_0*_a2_1 + _a0_1*_a2_0) + _b2_0*(_a0_0*_a1_1 - _a0_1*_a1_0))
     _out = np.concatenate([_qdot, _etad], axis=-1)
-    # Total ops: 42
+    # Total ops: 46
     return _out
 
 
@@ -622,17 +626,18 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _, _, _, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, g, = _p
-    _tmp0 = math.cos(theta)
-    _tmp1 = m*r**2
-    _tmp2 = (1/4)*_tmp1
+    _tmp0 = r**2
+    _tmp1 = 2*theta
+    _tmp2 = _tmp0*m
     _tmp3 = math.sin(theta)
-    _tmp4 = (3/2)*_tmp1
+    _tmp4 = (3/2)*_tmp2
     _tmp5 = _tmp3*_tmp4
-    _tmp6 = _tmp0*phi_dot
-    _tmp7 = 5*psi_dot*math.sin(2*theta)
-    _tmp8 = _tmp1*psi_dot
-    _Mr = [[_tmp2*(6 - 5*_tmp0**2), 0, _tmp5, ], [0, (5/4)*_tmp1, 0, ], [_tmp5, 0, _tmp4, ], ]
-    _Vr = [_tmp2*theta_dot*(2*_tmp6 + _tmp7), -_tmp3*g*m*r - 1/8*_tmp8*(12*_tmp6 + _tmp7), (5/2)*_tmp0*_tmp8*theta_dot, ]
+    _tmp6 = math.cos(theta)
+    _tmp7 = _tmp6*phi_dot
+    _tmp8 = 5*psi_dot*math.sin(_tmp1)
+    _tmp9 = _tmp2*theta_dot
+    _Mr = [[(7/8)*_tmp0*m - 5/8*_tmp2*math.cos(_tmp1), 0, _tmp5, ], [0, (5/4)*_tmp2, 0, ], [_tmp5, 0, _tmp4, ], ]
+    _Vr = [(1/4)*_tmp9*(2*_tmp7 + _tmp8), -1/8*_tmp2*psi_dot*(12*_tmp7 + _tmp8) - _tmp3*g*m*r, (5/2)*_tmp6*_tmp9*psi_dot, ]
     _Mu = _matvec(_Mr, _u)
     _out = _add(_Mu, _Vr)
     return _out
@@ -659,30 +664,31 @@ def linearizing_torque(q, eta, u, p):
     _, _, _, theta, _, = _split(_q)
     psi_dot, theta_dot, phi_dot, = _split(_eta)
     m, r, g, = _split(_p)
-    # Intermediate terms (9)
-    _tmp0 = np.cos(theta)
-    _tmp1 = m*r**2
-    _tmp2 = (1/4)*_tmp1
+    # Intermediate terms (10)
+    _tmp0 = r**2
+    _tmp1 = 2*theta
+    _tmp2 = _tmp0*m
     _tmp3 = np.sin(theta)
-    _tmp4 = (3/2)*_tmp1
+    _tmp4 = (3/2)*_tmp2
     _tmp5 = _tmp3*_tmp4
-    _tmp6 = _tmp0*phi_dot
-    _tmp7 = 5*psi_dot*np.sin(2*theta)
-    _tmp8 = _tmp1*psi_dot
+    _tmp6 = np.cos(theta)
+    _tmp7 = _tmp6*phi_dot
+    _tmp8 = 5*psi_dot*np.sin(_tmp1)
+    _tmp9 = _tmp2*theta_dot
     # Outputs
     _Mr = np.zeros(_batch + (3, 3))
-    _Mr[..., 0, 0] = _tmp2*(6 - 5*_tmp0**2)
+    _Mr[..., 0, 0] = (7/8)*_tmp0*m - 5/8*_tmp2*np.cos(_tmp1)
     _Mr[..., 0, 2] = _tmp5
-    _Mr[..., 1, 1] = (5/4)*_tmp1
+    _Mr[..., 1, 1] = (5/4)*_tmp2
     _Mr[..., 2, 0] = _tmp5
     _Mr[..., 2, 2] = _tmp4
     _Vr = np.zeros(_batch + (3,))
-    _Vr[..., 0] = _tmp2*theta_dot*(2*_tmp6 + _tmp7)
-    _Vr[..., 1] = -_tmp3*g*m*r - 1/8*_tmp8*(12*_tmp6 + _tmp7)
-    _Vr[..., 2] = (5/2)*_tmp0*_tmp8*theta_dot
+    _Vr[..., 0] = (1/4)*_tmp9*(2*_tmp7 + _tmp8)
+    _Vr[..., 1] = -1/8*_tmp2*psi_dot*(12*_tmp7 + _tmp8) - _tmp3*g*m*r
+    _Vr[..., 2] = (5/2)*_tmp6*_tmp9*psi_dot
     _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
     _out = _Mu + _Vr
-    # Total ops: 37
+    # Total ops: 41
     return _out
 
 

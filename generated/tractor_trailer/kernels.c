@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e02278081b53a63d708bc5cdc90f7cf9941a2883e4cba73fb04e9fc17415e099
+// inputs:   sha256:859856a93d386ced315f333e8ee0c2fce790402fabcd52dcd9fee79e37249776
 // content:  sha256:51457ab0c37979e1adc31f70fe8ad30bd0b82cd6986e79254062e2e79ce1a8cf
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e02278081b53a63d708bc5cdc90f7cf9941a2883e4cba73fb04e9fc17415e099
+// inputs:   sha256:859856a93d386ced315f333e8ee0c2fce790402fabcd52dcd9fee79e37249776
 // content:  sha256:ac161a7ff60804e53232cb3fb2b3fc3e97fc67f509e346500b76aaaa0104611b
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

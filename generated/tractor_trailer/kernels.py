@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e02278081b53a63d708bc5cdc90f7cf9941a2883e4cba73fb04e9fc17415e099
+# inputs:   sha256:859856a93d386ced315f333e8ee0c2fce790402fabcd52dcd9fee79e37249776
 # content:  sha256:3ea4b0ab6c555aa8bcdd58da286060f6cb3014e1a9eee053067de4644bd244f5
 """Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c9d68d0773459792be21da2be424d1afffcc6b24bdb7f6c094073d2854a6315b
+// inputs:   sha256:66a18b4691c380c2f8bdda2aaa962cfbbe8ea8497ed793fc2dc82b512fb4f7b7
 // content:  sha256:3aa065575c7c3c50064b8981ccf306b2acacae78a1cdca1ecd4353f307892597
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c9d68d0773459792be21da2be424d1afffcc6b24bdb7f6c094073d2854a6315b
+// inputs:   sha256:66a18b4691c380c2f8bdda2aaa962cfbbe8ea8497ed793fc2dc82b512fb4f7b7
 // content:  sha256:3c7b13bcae99e1c0078c09e33562f992c2d6a322094d33469fc33a48e6cfd7b6
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
