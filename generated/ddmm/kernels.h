@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b258695be3721aeee1fda895944e5da56f3c54fd8c54bfce9a53f82204a3f08c
+// inputs:   sha256:a824618cbff53e54c8d207aacef7eb48ffc0f5e724db86412949e0686ecb7435
 // content:  sha256:57efd947406095a003d11c389dea9bbbdda097f3a29d5bfab7fae41f78321a22
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

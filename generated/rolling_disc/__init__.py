@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:33ffcf788823cf8be68a8ac3279bc9c5d81eb49f6a2557c53f31f0c03ec70810
-# content:  sha256:873421c8b630f448389afb909a43095e8bef977176619e8f36f5435f80d0c6a1
+# inputs:   sha256:94621a869dd2933e259abf3d9610b232589a23091135f7a637d98bfbc7986052
+# content:  sha256:7616e0ff1c71bf7b26a057a115e7a7f02712ce23b360fcb4d22543cdc6ebe9d5
 """Generated kernels of the `rolling_disc` model (Thin disc rolling without slipping on a plane); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "e03f0d2efa3e6ec8bdb568cc883fc2102c9c85146e6e77e47ee8eb3a2f139dca"
+MANIFEST_SHA256 = "afd7c135b4bb5a74b0d8af1cac4c98f46a1330318b977edef54c40a09bf4b79b"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

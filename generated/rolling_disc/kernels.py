@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:33ffcf788823cf8be68a8ac3279bc9c5d81eb49f6a2557c53f31f0c03ec70810
+# inputs:   sha256:94621a869dd2933e259abf3d9610b232589a23091135f7a637d98bfbc7986052
 # content:  sha256:000859a9cb86ae94d7de5937be08a1cfc825a78777a9e12b3c4c4cb0bcd22b55
 """Thin disc rolling without slipping on a plane: NumPy kernels.
 
