@@ -2,9 +2,9 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:94621a869dd2933e259abf3d9610b232589a23091135f7a637d98bfbc7986052
-# content:  sha256:000859a9cb86ae94d7de5937be08a1cfc825a78777a9e12b3c4c4cb0bcd22b55
-"""Thin disc rolling without slipping on a plane: NumPy kernels.
+# inputs:   sha256:82572105e7cebc9fb6c1cd7fcc5bc8edf3daf58fc33db6996e10449ec0d8d469
+# content:  sha256:0281c1fdc6a26bc53b85c4cf61f615df1da8317d47643e010f39c3bf8b68a53f
+r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
 Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
 R = rot_z(psi) rot_x(theta) rot_y(phi); (x_c, y_c) is the contact point; the disc's axis is its body y axis.
@@ -105,7 +105,7 @@ def _mass_matrix_single(_q, _p):
 
 
 def mass_matrix(q, p):
-    """Mass matrix M(q).
+    r"""Mass matrix M(q).
 
     Returns shape (..., 5, 5).
     """
@@ -181,7 +181,7 @@ def _bias_single(_q, _qd, _p):
 
 
 def bias(q, qd, p):
-    """Velocity terms V(q, q') (Christoffel form).
+    r"""Velocity terms V(q, q') (Christoffel form).
 
     Returns shape (..., 5).
     """
@@ -232,7 +232,7 @@ def _input_matrix_single(_q, _p):
 
 
 def input_matrix(q, p):
-    """Input matrix E(q).
+    r"""Input matrix E(q).
 
     Returns shape (..., 5, 3).
     """
@@ -268,7 +268,7 @@ def _constraint_matrix_single(_q, _p):
 
 
 def constraint_matrix(q, p):
-    """Constraint matrix A(q).
+    r"""Constraint matrix A(q).
 
     Returns shape (..., 2, 5).
     """
@@ -311,7 +311,7 @@ def _constraint_residual_single(_q, _qd, _p):
 
 
 def constraint_residual(q, qd, p):
-    """Constraint residual A(q) q'.
+    r"""Constraint residual A(q) q'.
 
     Returns shape (..., 2).
     """
@@ -350,7 +350,7 @@ def _null_space_single(_q, _p):
 
 
 def null_space(q, p):
-    """Null-space basis S(q), q' = S eta.
+    r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 5, 3).
     """
@@ -392,7 +392,7 @@ def _reduced_mass_matrix_single(_q, _p):
 
 
 def reduced_mass_matrix(q, p):
-    """Reduced mass matrix S^T M S.
+    r"""Reduced mass matrix S^T M S.
 
     Returns shape (..., 3, 3).
     """
@@ -440,7 +440,7 @@ def _reduced_bias_single(_q, _eta, _p):
 
 
 def reduced_bias(q, eta, p):
-    """Reduced velocity terms S^T M S' eta + S^T V.
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
     Returns shape (..., 3).
     """
@@ -484,7 +484,7 @@ def _kinetic_energy_single(_q, _eta, _p):
 
 
 def kinetic_energy(q, eta, p):
-    """Kinetic energy 1/2 eta^T S^T M S eta.
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
     Returns shape (...).
     """
@@ -554,7 +554,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
 
 
 def forward_dynamics(q, eta, tau, p):
-    """[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
     Returns shape (..., 8).
     """
@@ -644,7 +644,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
 
 
 def linearizing_torque(q, eta, u, p):
-    """Tau = S^T M S u + V' + G'.
+    r"""Tau = S^T M S u + V' + G'.
 
     Returns shape (..., 3).
     """
@@ -701,7 +701,7 @@ def _potential_energy_single(_q, _p):
 
 
 def potential_energy(q, p):
-    """Potential energy U(q) = -sum m g . p.
+    r"""Potential energy U(q) = -sum m g . p.
 
     Returns shape (...).
     """
@@ -735,7 +735,7 @@ def _gravity_single(_q, _p):
 
 
 def gravity(q, p):
-    """Generalized gravity forces G(q) = dU/dq.
+    r"""Generalized gravity forces G(q) = dU/dq.
 
     Returns shape (..., 5).
     """
@@ -769,7 +769,7 @@ def _reduced_gravity_single(_q, _p):
 
 
 def reduced_gravity(q, p):
-    """Reduced gravity forces G' = S^T G.
+    r"""Reduced gravity forces G' = S^T G.
 
     Returns shape (..., 3).
     """
@@ -804,7 +804,7 @@ def _observables_single(_q, _eta, _p):
 
 
 def observables(q, eta, p):
-    """The model's observables and points (manifest observables), one flat vector.
+    r"""The model's observables and points (manifest observables), one flat vector.
 
     Returns shape (..., 4).
     """

@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ee9fed1b28ae1f0a6eb207b9dbeb6f74cf8857cbac05fc17124c05a08b20f50a
+// inputs:   sha256:e7be6383ced854fcbaa01ba1ba61cabb71ce3dda0a87b0456d53a159a70cc5ac
 // content:  sha256:706235131b0d5bc03324aa03be4f604f441d337f33eebf296480eb0e73906f03
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

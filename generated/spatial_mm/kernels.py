@@ -2,9 +2,9 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ee9fed1b28ae1f0a6eb207b9dbeb6f74cf8857cbac05fc17124c05a08b20f50a
-# content:  sha256:68b20059bf31ef5bbbd2f8cfb840585730abef4a5b2cff4166774bbea9bb8166
-"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
+# inputs:   sha256:e7be6383ced854fcbaa01ba1ba61cabb71ce3dda0a87b0456d53a159a70cc5ac
+# content:  sha256:2eb1874769ae03ec5ffdc505198b51c0e7e2538a95d1c7703ccdfc2b0fb6b58c
+r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 
 Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
 z up, gravity along -z; wheels ordered [left, right], b is the FULL wheel track, phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3); R = R_z(a) R_y(-beta) turns a link's body x axis to its direction at azimuth a = phi + th1 and elevation beta; inertia tensors in URDF order (xx, yy, zz, xy, xz, yz), about the centre of mass in the body frame.
@@ -158,7 +158,7 @@ def _mass_matrix_single(_q, _p):
 
 
 def mass_matrix(q, p):
-    """Mass matrix M(q).
+    r"""Mass matrix M(q).
 
     Returns shape (..., 6, 6).
     """
@@ -321,7 +321,7 @@ def _bias_single(_q, _qd, _p):
 
 
 def bias(q, qd, p):
-    """Velocity terms V(q, q') (Christoffel form).
+    r"""Velocity terms V(q, q') (Christoffel form).
 
     Returns shape (..., 6).
     """
@@ -418,7 +418,7 @@ def _input_matrix_single(_q, _p):
 
 
 def input_matrix(q, p):
-    """Input matrix E(q).
+    r"""Input matrix E(q).
 
     Returns shape (..., 6, 5).
     """
@@ -464,7 +464,7 @@ def _constraint_matrix_single(_q, _p):
 
 
 def constraint_matrix(q, p):
-    """Constraint matrix A(q).
+    r"""Constraint matrix A(q).
 
     Returns shape (..., 1, 6).
     """
@@ -501,7 +501,7 @@ def _constraint_residual_single(_q, _qd, _p):
 
 
 def constraint_residual(q, qd, p):
-    """Constraint residual A(q) q'.
+    r"""Constraint residual A(q) q'.
 
     Returns shape (..., 1).
     """
@@ -546,7 +546,7 @@ def _null_space_single(_q, _p):
 
 
 def null_space(q, p):
-    """Null-space basis S(q), q' = S eta.
+    r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 6, 5).
     """
@@ -698,7 +698,7 @@ def _reduced_mass_matrix_single(_q, _p):
 
 
 def reduced_mass_matrix(q, p):
-    """Reduced mass matrix S^T M S.
+    r"""Reduced mass matrix S^T M S.
 
     Returns shape (..., 5, 5).
     """
@@ -964,7 +964,7 @@ def _reduced_bias_single(_q, _eta, _p):
 
 
 def reduced_bias(q, eta, p):
-    """Reduced velocity terms S^T M S' eta + S^T V.
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
     Returns shape (..., 5).
     """
@@ -1190,7 +1190,7 @@ def _kinetic_energy_single(_q, _eta, _p):
 
 
 def kinetic_energy(q, eta, p):
-    """Kinetic energy 1/2 eta^T S^T M S eta.
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
     Returns shape (...).
     """
@@ -1814,7 +1814,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
 
 
 def forward_dynamics(q, eta, tau, p):
-    """[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
     Returns shape (..., 11).
     """
@@ -2563,7 +2563,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
 
 
 def linearizing_torque(q, eta, u, p):
-    """Tau = S^T M S u + V' + G'.
+    r"""Tau = S^T M S u + V' + G'.
 
     Returns shape (..., 5).
     """
@@ -2819,7 +2819,7 @@ def _potential_energy_single(_q, _p):
 
 
 def potential_energy(q, p):
-    """Potential energy U(q) = -sum m g . p.
+    r"""Potential energy U(q) = -sum m g . p.
 
     Returns shape (...).
     """
@@ -2854,7 +2854,7 @@ def _gravity_single(_q, _p):
 
 
 def gravity(q, p):
-    """Generalized gravity forces G(q) = dU/dq.
+    r"""Generalized gravity forces G(q) = dU/dq.
 
     Returns shape (..., 6).
     """
@@ -2891,7 +2891,7 @@ def _reduced_gravity_single(_q, _p):
 
 
 def reduced_gravity(q, p):
-    """Reduced gravity forces G' = S^T G.
+    r"""Reduced gravity forces G' = S^T G.
 
     Returns shape (..., 5).
     """
@@ -2946,7 +2946,7 @@ def _observables_single(_q, _eta, _p):
 
 
 def observables(q, eta, p):
-    """The model's observables and points (manifest observables), one flat vector.
+    r"""The model's observables and points (manifest observables), one flat vector.
 
     Returns shape (..., 23).
     """
@@ -3028,7 +3028,7 @@ def _platform_output_single(_q, _eta, _p):
 
 
 def platform_output(q, eta, p):
-    """Platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r.
+    r"""Platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r.
 
     Returns shape (..., 4).
     """
@@ -3080,7 +3080,7 @@ def _platform_decoupling_single(_q, _eta, _p):
 
 
 def platform_decoupling(q, eta, p):
-    """Decoupling matrix Phi (platform).
+    r"""Decoupling matrix Phi (platform).
 
     Returns shape (..., 2, 2).
     """
@@ -3135,7 +3135,7 @@ def _platform_drift_single(_q, _eta, _p):
 
 
 def platform_drift(q, eta, p):
-    """Drift of y^(r) = drift + Phi u (platform).
+    r"""Drift of y^(r) = drift + Phi u (platform).
 
     Returns shape (..., 2).
     """
@@ -3179,7 +3179,7 @@ def _platform_det_decoupling_single(_q, _eta, _p):
 
 
 def platform_det_decoupling(q, eta, p):
-    """Det Phi (platform).
+    r"""Det Phi (platform).
 
     Returns shape (...).
     """
@@ -3212,7 +3212,7 @@ def _platform_det_factors_single(_q, _eta, _p):
 
 
 def platform_det_factors(q, eta, p):
-    """Factors of det Phi (platform), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (platform), ordered as the manifest's singular_set.
 
     Returns shape (..., 3).
     """
@@ -3246,7 +3246,7 @@ def _platform_det_factors_D_q_single(_q, _eta, _p):
 
 
 def platform_det_factors_D_q(q, eta, p):
-    """Jacobian of the det Phi factors (platform) with respect to q.
+    r"""Jacobian of the det Phi factors (platform) with respect to q.
 
     Returns shape (..., 3, 6).
     """
@@ -3304,7 +3304,7 @@ def _arm_output_single(_q, _eta, _p):
 
 
 def arm_output(q, eta, p):
-    """Tip E from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r.
+    r"""Tip E from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r.
 
     Returns shape (..., 6).
     """
@@ -3389,7 +3389,7 @@ def _arm_decoupling_single(_q, _eta, _p):
 
 
 def arm_decoupling(q, eta, p):
-    """Decoupling matrix Phi (arm).
+    r"""Decoupling matrix Phi (arm).
 
     Returns shape (..., 3, 3).
     """
@@ -3489,7 +3489,7 @@ def _arm_drift_single(_q, _eta, _p):
 
 
 def arm_drift(q, eta, p):
-    """Drift of y^(r) = drift + Phi u (arm).
+    r"""Drift of y^(r) = drift + Phi u (arm).
 
     Returns shape (..., 3).
     """
@@ -3565,7 +3565,7 @@ def _arm_det_decoupling_single(_q, _eta, _p):
 
 
 def arm_det_decoupling(q, eta, p):
-    """Det Phi (arm).
+    r"""Det Phi (arm).
 
     Returns shape (...).
     """
@@ -3600,7 +3600,7 @@ def _arm_det_factors_single(_q, _eta, _p):
 
 
 def arm_det_factors(q, eta, p):
-    """Factors of det Phi (arm), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (arm), ordered as the manifest's singular_set.
 
     Returns shape (..., 4).
     """
@@ -3639,7 +3639,7 @@ def _arm_det_factors_D_q_single(_q, _eta, _p):
 
 
 def arm_det_factors_D_q(q, eta, p):
-    """Jacobian of the det Phi factors (arm) with respect to q.
+    r"""Jacobian of the det Phi factors (arm) with respect to q.
 
     Returns shape (..., 4, 6).
     """
@@ -3705,7 +3705,7 @@ def _task_output_single(_q, _eta, _p):
 
 
 def task_output(q, eta, p):
-    """Mount point F and tip E, x = [x_F, y_F, x_E, y_E, z_E]: outputs and derivatives below r.
+    r"""Mount point F and tip E, x = [x_F, y_F, x_E, y_E, z_E]: outputs and derivatives below r.
 
     Returns shape (..., 10).
     """
@@ -3818,7 +3818,7 @@ def _task_decoupling_single(_q, _eta, _p):
 
 
 def task_decoupling(q, eta, p):
-    """Decoupling matrix Phi (task).
+    r"""Decoupling matrix Phi (task).
 
     Returns shape (..., 5, 5).
     """
@@ -3950,7 +3950,7 @@ def _task_drift_single(_q, _eta, _p):
 
 
 def task_drift(q, eta, p):
-    """Drift of y^(r) = drift + Phi u (task).
+    r"""Drift of y^(r) = drift + Phi u (task).
 
     Returns shape (..., 5).
     """
@@ -4030,7 +4030,7 @@ def _task_det_decoupling_single(_q, _eta, _p):
 
 
 def task_det_decoupling(q, eta, p):
-    """Det Phi (task).
+    r"""Det Phi (task).
 
     Returns shape (...).
     """
@@ -4065,7 +4065,7 @@ def _task_det_factors_single(_q, _eta, _p):
 
 
 def task_det_factors(q, eta, p):
-    """Factors of det Phi (task), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (task), ordered as the manifest's singular_set.
 
     Returns shape (..., 7).
     """
@@ -4107,7 +4107,7 @@ def _task_det_factors_D_q_single(_q, _eta, _p):
 
 
 def task_det_factors_D_q(q, eta, p):
-    """Jacobian of the det Phi factors (task) with respect to q.
+    r"""Jacobian of the det Phi factors (task) with respect to q.
 
     Returns shape (..., 7, 6).
     """
@@ -4701,7 +4701,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
 
 
 def task_linearizing_torque(q, eta, v, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
 
     Returns shape (..., 5).
     """
@@ -6160,7 +6160,7 @@ def _task_operational_mass_single(_q, _p):
 
 
 def task_operational_mass(q, p):
-    """Mbar = J^-T M' J^-1 (task, eq. 24).
+    r"""Mbar = J^-T M' J^-1 (task, eq. 24).
 
     Returns shape (..., 5, 5).
     """
@@ -8280,7 +8280,7 @@ def _task_operational_bias_single(_q, _eta, _p):
 
 
 def task_operational_bias(q, eta, p):
-    """Vbar = J^-T V' - Mbar J' eta (task, eq. 24).
+    r"""Vbar = J^-T V' - Mbar J' eta (task, eq. 24).
 
     Returns shape (..., 5).
     """
