@@ -57,13 +57,13 @@ MODEL = Model(
     constraints=(),
     gravity=(0, 0, -g),
     actuated_rates=tuple(rate(s) for s in (psi, theta, phi)),
-    conventions="R = rot_z(psi) rot_x(theta) rot_y(phi); (x_c, y_c) is the contact point; the "
-                "disc's axis is its body y axis.",
+    conventions=r"$R = R_z(\psi)\,R_x(\theta)\,R_y(\phi)$; $(x_c, y_c)$ is the contact point; "
+                "the disc's axis is its body $y$ axis.",
     configurations={"upright": (0.0, 0.0, 0.0, 0.0, 0.0)},
     angle_labels={"psi": r"\psi", "theta": r"\theta", "phi": r"\phi"},
     observables=(Point("contact", x, y, "contact point"),
                  Point("centre", centre[0], centre[1], "disc centre (ground projection)")),
-    summary="A thin uniform disc of mass m and radius r rolling without slipping on a "
+    summary="A thin uniform disc of mass $m$ and radius $r$ rolling without slipping on a "
             "horizontal plane under gravity: three nonholonomic speeds (heading, lean and spin "
             "rates) from the two rolling rows of its declared wheel.",
 )

@@ -72,7 +72,7 @@ def tensor(body: str, entries: str = "xx yy zz xy xz yz") -> tuple[sp.Symbol, ..
 
 def tensor_params(body: str, meaning: str, values: dict[str, float]) -> tuple[Param, ...]:
     """The parameters of :func:`tensor` (diagonal entries positive, products any sign)."""
-    return tuple(Param(f"I{body}_{e}", v, "kg m^2", f"{meaning} inertia, {e} entry "
+    return tuple(Param(f"I{body}_{e}", v, "kg m^2", f"{meaning} inertia, $I_{{{e}}}$ entry "
                        "(body frame, about the centre of mass)",
                        bound="positive" if e[0] == e[1] else "any")
                  for e, v in values.items())
@@ -106,22 +106,29 @@ BODIES = (
 ARM_SPEEDS = (Var("th1_dot", "rad/s", "base yaw rate"),
               Var("th2_dot", "rad/s", "shoulder pitch rate"),
               Var("th3_dot", "rad/s", "elbow pitch rate"))
-TASK = (Output("x_F", x_F, "mount point F, x"), Output("y_F", y_F, "mount point F, y"),
-        Output("x_E", x_E, "tip E, x"), Output("y_E", y_E, "tip E, y"),
-        Output("z_E", z_E, "tip E, height"))
+TASK = (Output("x_F", x_F, "mount point $F$, $x$"), Output("y_F", y_F, "mount point $F$, $y$"),
+        Output("x_E", x_E, "tip $E$, $x$"), Output("y_E", y_E, "tip $E$, $y$"),
+        Output("z_E", z_E, "tip $E$, height"))
 OBSERVABLES = (
-    Observable("heading", phi, "rad", "platform heading phi"),
-    Observable("wheel_base", l, "m", "axle centre G to the mount point F"),
-    Point("axle", *_G, "axle centre G = F - l (cos phi, sin phi)"),
-    Point("platform_com", *_G, "platform centre of mass (above G)"),
-    Point("shoulder", x_F, y_F, "mount point F, below the shoulder on the yaw axis"),
+    Observable("heading", phi, "rad", r"platform heading $\phi$"),
+    Observable("wheel_base", l, "m", "axle centre $G$ to the mount point $F$"),
+    Point("axle", *_G, r"axle centre $G = F - l\,(\cos\phi, \sin\phi)$"),
+    Point("platform_com", *_G, "platform centre of mass (above $G$)"),
+    Point("shoulder", x_F, y_F, "mount point $F$, below the shoulder on the yaw axis"),
     Point("elbow", *elbow[:2], "elbow, ground projection"),
-    Point("tip", x_E, y_E, "tip E, ground projection"),
+    Point("tip", x_E, y_E, "tip $E$, ground projection"),
     Observable("shoulder_height", h, "m", "shoulder height above the ground"),
     Observable("elbow_height", elbow[2], "m", "elbow height above the ground"),
     Observable("tip_height", z_E, "m", "tip height above the ground"),
     *drive_observables(_G),
 )
+# What the singular sets mean (the report prints them beside det J).
+MOUNT_ON_AXLE = ("the mount point $F$ is the axle centre, which cannot move sideways: the "
+                 "platform loses a degree of freedom")
+ARM_STRETCHED = (r"the arm is stretched or folded ($\theta_3 = 0$ or $\pi$): the tip cannot "
+                 "move along the arm")
+OVER_SHOULDER = ("the tip is on the vertical through the shoulder: turning the base yaw does "
+                 "not move it")
 _over = 1.2  # shoulder pitch of the configuration "over_shoulder" [rad]
 _L1, _L2 = 0.40, 0.35
 
@@ -130,8 +137,8 @@ MODEL = Model(
     title="Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm",
     source="derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM",
     coordinates=(
-        Var("x_F", "m", "arm mount point F, x"),
-        Var("y_F", "m", "arm mount point F, y"),
+        Var("x_F", "m", "arm mount point $F$, $x$"),
+        Var("y_F", "m", "arm mount point $F$, $y$"),
         Var("phi", "rad", "platform heading"),
         Var("th1", "rad", "base yaw (turret relative to the platform)"),
         Var("th2", "rad", "shoulder pitch (upper arm above the horizontal)"),
@@ -159,7 +166,7 @@ MODEL = Model(
         Param("l2", _L2, "m", "forearm length, elbow to tip"),
         Param("lc2", 0.15, "m", "elbow to the forearm's centre of mass", bound="any"),
         *DRIVE_PARAMS,
-        Param("g", 9.81, "m/s^2", "gravitational acceleration (along -z)"),
+        Param("g", 9.81, "m/s^2", "gravitational acceleration (along $-z$)"),
     ),
     bodies=BODIES,
     constraints=(NO_SIDE_SLIP,),  # no side slip at G
@@ -168,19 +175,24 @@ MODEL = Model(
     frame_angle=phi,
     gravity=(0, 0, -g),
     outputs=(
-        OutputFamily("platform", "platform map [x_F', y_F'] from the wheel rates", TASK[:2],
+        OutputFamily("platform", r"platform map $[\dot x_F, \dot y_F]$ from the wheel rates", TASK[:2],
                      speeds=("theta_l_dot", "theta_r_dot"),
-                     special_cases=(("l = 0", {"l": 0.0}),)),
-        OutputFamily("arm", "tip E from the joint rates (the fixed-base arm Jacobian)",
-                     TASK[2:], speeds=("th1_dot", "th2_dot", "th3_dot")),
-        OutputFamily("task", "mount point F and tip E, x = [x_F, y_F, x_E, y_E, z_E]", TASK,
-                     operational_space=True, special_cases=(("l = 0", {"l": 0.0}),)),
+                     special_cases=(("$l = 0$", {"l": 0.0}),),
+                     singular_meanings=((l, MOUNT_ON_AXLE),)),
+        OutputFamily("arm", "tip $E$ from the joint rates (the fixed-base arm Jacobian)",
+                     TASK[2:], speeds=("th1_dot", "th2_dot", "th3_dot"),
+                     singular_meanings=((sp.sin(th3), ARM_STRETCHED), (reach, OVER_SHOULDER))),
+        OutputFamily("task", "mount point $F$ and tip $E$, $x = [x_F, y_F, x_E, y_E, z_E]$", TASK,
+                     operational_space=True, special_cases=(("$l = 0$", {"l": 0.0}),),
+                     singular_meanings=((l, MOUNT_ON_AXLE), (sp.sin(th3), ARM_STRETCHED),
+                                        (reach, OVER_SHOULDER))),
     ),
-    conventions="z up, gravity along -z; wheels ordered [left, right], b is the FULL wheel "
-                "track, phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3); R = R_z(a) "
-                "R_y(-beta) turns a link's body x axis to its direction at azimuth a = phi + "
-                "th1 and elevation beta; inertia tensors in URDF order (xx, yy, zz, xy, xz, "
-                "yz), about the centre of mass in the body frame.",
+    conventions=r"$z$ up, gravity along $-z$; wheels ordered [left, right], $b$ is the full "
+                r"wheel track, $\dot\phi = (r/b)(\dot\theta_r - \dot\theta_l)$ (paper 001 eq. 3); "
+                r"$R = R_z(a)\,R_y(-\beta)$ turns a link's body $x$ axis to its direction at "
+                r"azimuth $a = \phi + \theta_1$ and elevation $\beta$; inertia tensors in URDF "
+                r"order ($I_{xx}, I_{yy}, I_{zz}, I_{xy}, I_{xz}, I_{yz}$), about the centre of "
+                "mass in the body frame.",
     configurations={
         "home": (0.0, 0.0, 0.0, 0.0, 0.6, -1.2),
         "stretched": (0.0, 0.0, 0.0, 0.0, 0.5, 0.0),
@@ -194,13 +206,13 @@ MODEL = Model(
                   for e in ("xx", "yy", "zz", "xy", "xz", "yz")}},
     angle_labels={"phi": r"\phi", "th1": "1", "th2": "2", "th3": "3"},
     summary="A differential-drive platform (paper 001's DDMM platform: two driven wheels on "
-            "one axle, no side slip at the axle centre G) carrying a three-joint arm at F, a "
-            "distance l ahead of G: a turret yawing about the vertical through F, an upper "
-            "arm pitching at the shoulder (height h) and a forearm pitching at the elbow, "
-            "each link a rigid body with a full inertia tensor, under gravity. Six "
+            "one axle, no side slip at the axle centre $G$) carrying a three-joint arm at $F$, "
+            "a distance $l$ ahead of $G$: a turret yawing about the vertical through $F$, an "
+            "upper arm pitching at the shoulder (height $h$) and a forearm pitching at the "
+            "elbow, each link a rigid body with a full inertia tensor, under gravity. Six "
             "coordinates, one constraint, five speeds (two wheel rates, three joint rates). "
-            "Output: the task [x_F, y_F, x_E, y_E, z_E] of the mount point and the tip, with "
-            "its square Jacobian J and det J, singular where the arm is stretched or folded, "
-            "where the tip is over the shoulder axis, and for l = 0.",
+            "Output: the task $[x_F, y_F, x_E, y_E, z_E]$ of the mount point and the tip, with "
+            "its square Jacobian $J$ and $\\det J$, singular where the arm is stretched or "
+            "folded, where the tip is over the shoulder axis, and for $l = 0$.",
     observables=OBSERVABLES,
 )

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:82572105e7cebc9fb6c1cd7fcc5bc8edf3daf58fc33db6996e10449ec0d8d469
+// inputs:   sha256:7ea52ca345133c504dcdbcff2028d865de7f7fe3adcc179bca98b2ab938972ca
 // content:  sha256:177003ded30b3c33ecd63de2653f0d2a867b4fd25995f331661db4390b3ce4bf
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:82572105e7cebc9fb6c1cd7fcc5bc8edf3daf58fc33db6996e10449ec0d8d469
+// inputs:   sha256:7ea52ca345133c504dcdbcff2028d865de7f7fe3adcc179bca98b2ab938972ca
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

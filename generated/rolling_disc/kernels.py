@@ -2,12 +2,12 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:82572105e7cebc9fb6c1cd7fcc5bc8edf3daf58fc33db6996e10449ec0d8d469
-# content:  sha256:0281c1fdc6a26bc53b85c4cf61f615df1da8317d47643e010f39c3bf8b68a53f
+# inputs:   sha256:7ea52ca345133c504dcdbcff2028d865de7f7fe3adcc179bca98b2ab938972ca
+# content:  sha256:63b40f6598fcbb4a6dff7f4dc0a49439692ffed1d4652fc7beadc4d77b007907
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
 Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
-R = rot_z(psi) rot_x(theta) rot_y(phi); (x_c, y_c) is the contact point; the disc's axis is its body y axis.
+$R = R_z(\psi)\,R_x(\theta)\,R_y(\phi)$; $(x_c, y_c)$ is the contact point; the disc's axis is its body $y$ axis.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """

@@ -2,8 +2,8 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e7be6383ced854fcbaa01ba1ba61cabb71ce3dda0a87b0456d53a159a70cc5ac
-// content:  sha256:bc91c80ccbaa07965ace46647c2a0fc90807c540253360ced63cd9b3a563dff2
+// inputs:   sha256:98aede0d1c661448ffe1b4626c52c5257d42ea8fd8499b28ec89540710123899
+// content:  sha256:13aa7f215eaf39ade5607c37570985ea21a6a6c6b61f0aaac05c73ec77291ee2
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *
  * Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
@@ -3031,7 +3031,7 @@ const nhgen_kernel_meta *spatial_mm_observables_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * platform_output: platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r
+ * platform_output: platform map $[\dot x_F, \dot y_F]$ from the wheel rates: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_platform_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
@@ -3119,7 +3119,7 @@ static const nhgen_arg_meta platform_output_args_[] = {
 };
 
 static const nhgen_kernel_meta platform_output_meta_ = {
-    "platform_output", "platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r", 3, platform_output_args_,
+    "platform_output", "platform map $[\\dot x_F, \\dot y_F]$ from the wheel rates: outputs and derivatives below r", 3, platform_output_args_,
     1, {4, 1}, 4, 17,
 };
 
@@ -3592,7 +3592,7 @@ const nhgen_kernel_meta *spatial_mm_platform_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * arm_output: tip E from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r
+ * arm_output: tip $E$ from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_arm_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
@@ -3713,7 +3713,7 @@ static const nhgen_arg_meta arm_output_args_[] = {
 };
 
 static const nhgen_kernel_meta arm_output_meta_ = {
-    "arm_output", "tip E from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r", 3, arm_output_args_,
+    "arm_output", "tip $E$ from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r", 3, arm_output_args_,
     1, {6, 1}, 6, 87,
 };
 
@@ -4262,7 +4262,7 @@ const nhgen_kernel_meta *spatial_mm_arm_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * task_output: mount point F and tip E, x = [x_F, y_F, x_E, y_E, z_E]: outputs and derivatives below r
+ * task_output: mount point $F$ and tip $E$, $x = [x_F, y_F, x_E, y_E, z_E]$: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
@@ -4393,7 +4393,7 @@ static const nhgen_arg_meta task_output_args_[] = {
 };
 
 static const nhgen_kernel_meta task_output_meta_ = {
-    "task_output", "mount point F and tip E, x = [x_F, y_F, x_E, y_E, z_E]: outputs and derivatives below r", 3, task_output_args_,
+    "task_output", "mount point $F$ and tip $E$, $x = [x_F, y_F, x_E, y_E, z_E]$: outputs and derivatives below r", 3, task_output_args_,
     1, {10, 1}, 10, 87,
 };
 

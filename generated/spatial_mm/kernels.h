@@ -2,8 +2,8 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e7be6383ced854fcbaa01ba1ba61cabb71ce3dda0a87b0456d53a159a70cc5ac
-// content:  sha256:706235131b0d5bc03324aa03be4f604f441d337f33eebf296480eb0e73906f03
+// inputs:   sha256:98aede0d1c661448ffe1b4626c52c5257d42ea8fd8499b28ec89540710123899
+// content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -169,7 +169,7 @@ void spatial_mm_observables_packed(const double *restrict in, double *restrict o
 void spatial_mm_observables_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *spatial_mm_observables_meta(void);
 
-/* platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r. Args: q[6], eta[5], p[33]; out[4]. */
+/* platform map $[\dot x_F, \dot y_F]$ from the wheel rates: outputs and derivatives below r. Args: q[6], eta[5], p[33]; out[4]. */
 void spatial_mm_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void spatial_mm_platform_output_packed(const double *restrict in, double *restrict out);
 void spatial_mm_platform_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
@@ -205,7 +205,7 @@ void spatial_mm_platform_det_factors_D_q_packed(const double *restrict in, doubl
 void spatial_mm_platform_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *spatial_mm_platform_det_factors_D_q_meta(void);
 
-/* tip E from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r. Args: q[6], eta[5], p[33]; out[6]. */
+/* tip $E$ from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r. Args: q[6], eta[5], p[33]; out[6]. */
 void spatial_mm_arm_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void spatial_mm_arm_output_packed(const double *restrict in, double *restrict out);
 void spatial_mm_arm_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
@@ -241,7 +241,7 @@ void spatial_mm_arm_det_factors_D_q_packed(const double *restrict in, double *re
 void spatial_mm_arm_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *spatial_mm_arm_det_factors_D_q_meta(void);
 
-/* mount point F and tip E, x = [x_F, y_F, x_E, y_E, z_E]: outputs and derivatives below r. Args: q[6], eta[5], p[33]; out[10]. */
+/* mount point $F$ and tip $E$, $x = [x_F, y_F, x_E, y_E, z_E]$: outputs and derivatives below r. Args: q[6], eta[5], p[33]; out[10]. */
 void spatial_mm_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void spatial_mm_task_output_packed(const double *restrict in, double *restrict out);
 void spatial_mm_task_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);

@@ -2,12 +2,12 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e7be6383ced854fcbaa01ba1ba61cabb71ce3dda0a87b0456d53a159a70cc5ac
-# content:  sha256:2eb1874769ae03ec5ffdc505198b51c0e7e2538a95d1c7703ccdfc2b0fb6b58c
+# inputs:   sha256:98aede0d1c661448ffe1b4626c52c5257d42ea8fd8499b28ec89540710123899
+# content:  sha256:a5a2a46fe11def2aeea5dc069cca2fbfc963cd6b86afe6968e2506dd50f3b980
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 
 Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
-z up, gravity along -z; wheels ordered [left, right], b is the FULL wheel track, phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3); R = R_z(a) R_y(-beta) turns a link's body x axis to its direction at azimuth a = phi + th1 and elevation beta; inertia tensors in URDF order (xx, yy, zz, xy, xz, yz), about the centre of mass in the body frame.
+$z$ up, gravity along $-z$; wheels ordered [left, right], $b$ is the full wheel track, $\dot\phi = (r/b)(\dot\theta_r - \dot\theta_l)$ (paper 001 eq. 3); $R = R_z(a)\,R_y(-\beta)$ turns a link's body $x$ axis to its direction at azimuth $a = \phi + \theta_1$ and elevation $\beta$; inertia tensors in URDF order ($I_{xx}, I_{yy}, I_{zz}, I_{xy}, I_{xz}, I_{yz}$), about the centre of mass in the body frame.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
@@ -82,19 +82,19 @@ KERNELS = {
     "gravity": {"args": ["q", "p"], "shape": [6], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 12},
     "reduced_gravity": {"args": ["q", "p"], "shape": [5], "meaning": "reduced gravity forces G\u0027 = S^T G", "ops": 12},
     "observables": {"args": ["q", "eta", "p"], "shape": [23], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "wheel_base", "axle_x", "axle_y", "platform_com_x", "platform_com_y", "shoulder_x", "shoulder_y", "elbow_x", "elbow_y", "tip_x", "tip_y", "shoulder_height", "elbow_height", "tip_height", "forward_speed", "yaw_rate", "wheel_radius", "half_track", "wheel_left_x", "wheel_left_y", "wheel_right_x", "wheel_right_y"], "blocks": {"axle": {"offset": 2, "shape": [2]}, "elbow": {"offset": 8, "shape": [2]}, "elbow_height": {"offset": 13, "shape": []}, "forward_speed": {"offset": 15, "shape": []}, "half_track": {"offset": 18, "shape": []}, "heading": {"offset": 0, "shape": []}, "platform_com": {"offset": 4, "shape": [2]}, "shoulder": {"offset": 6, "shape": [2]}, "shoulder_height": {"offset": 12, "shape": []}, "tip": {"offset": 10, "shape": [2]}, "tip_height": {"offset": 14, "shape": []}, "wheel_base": {"offset": 1, "shape": []}, "wheel_left": {"offset": 19, "shape": [2]}, "wheel_radius": {"offset": 17, "shape": []}, "wheel_right": {"offset": 21, "shape": [2]}, "yaw_rate": {"offset": 16, "shape": []}}, "ops": 48},
-    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] from the wheel rates: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 17},
+    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map $[\\dot x_F, \\dot y_F]$ from the wheel rates: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 17},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)", "ops": 13},
     "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 25},
     "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)", "ops": 3},
     "platform_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (platform), ordered as the manifest\u0027s singular_set", "ops": 0},
     "platform_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 6], "meaning": "Jacobian of the det Phi factors (platform) with respect to q", "ops": 0},
-    "arm_output": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "tip E from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r", "entries": ["x_E", "y_E", "z_E", "x_E_dot", "y_E_dot", "z_E_dot"], "ops": 87},
+    "arm_output": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "tip $E$ from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r", "entries": ["x_E", "y_E", "z_E", "x_E_dot", "y_E_dot", "z_E_dot"], "ops": 87},
     "arm_decoupling": {"args": ["q", "eta", "p"], "shape": [3, 3], "meaning": "decoupling matrix Phi (arm)", "ops": 47},
     "arm_drift": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "drift of y^(r) = drift + Phi u (arm)", "ops": 121},
     "arm_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (arm)", "ops": 11},
     "arm_det_factors": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "factors of det Phi (arm), ordered as the manifest\u0027s singular_set", "ops": 7},
     "arm_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [4, 6], "meaning": "Jacobian of the det Phi factors (arm) with respect to q", "ops": 9},
-    "task_output": {"args": ["q", "eta", "p"], "shape": [10], "meaning": "mount point F and tip E, x = [x_F, y_F, x_E, y_E, z_E]: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "z_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot", "z_E_dot"], "ops": 87},
+    "task_output": {"args": ["q", "eta", "p"], "shape": [10], "meaning": "mount point $F$ and tip $E$, $x = [x_F, y_F, x_E, y_E, z_E]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "z_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot", "z_E_dot"], "ops": 87},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [5, 5], "meaning": "decoupling matrix Phi (task)", "ops": 88},
     "task_drift": {"args": ["q", "eta", "p"], "shape": [5], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 121},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)", "ops": 15},
@@ -3028,7 +3028,7 @@ def _platform_output_single(_q, _eta, _p):
 
 
 def platform_output(q, eta, p):
-    r"""Platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r.
+    r"""Platform map $[\dot x_F, \dot y_F]$ from the wheel rates: outputs and derivatives below r.
 
     Returns shape (..., 4).
     """
@@ -3304,7 +3304,7 @@ def _arm_output_single(_q, _eta, _p):
 
 
 def arm_output(q, eta, p):
-    r"""Tip E from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r.
+    r"""Tip $E$ from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r.
 
     Returns shape (..., 6).
     """
@@ -3705,7 +3705,7 @@ def _task_output_single(_q, _eta, _p):
 
 
 def task_output(q, eta, p):
-    r"""Mount point F and tip E, x = [x_F, y_F, x_E, y_E, z_E]: outputs and derivatives below r.
+    r"""Mount point $F$ and tip $E$, $x = [x_F, y_F, x_E, y_E, z_E]$: outputs and derivatives below r.
 
     Returns shape (..., 10).
     """
