@@ -96,22 +96,42 @@ def problems(model_dir: Path, files: tuple[str, ...] = FILES) -> list[str]:
 
 
 def source_digest(root: Path, paths, extra: str = "") -> str:
-    """sha256 of ``extra`` and the files' paths (relative to ``root`` where inside it) and
-    bytes, in sorted order."""
+    """sha256 of ``extra`` and the files' paths (relative to ``root`` where inside it, else
+    the file name alone, so that a packaged URDF hashes alike on every machine) and bytes,
+    in sorted order."""
     root = Path(root).resolve()
     h = hashlib.sha256(extra.encode())
     for path in sorted({Path(p).resolve() for p in paths}):
-        rel = path.relative_to(root) if path.is_relative_to(root) else path
+        rel = path.relative_to(root) if path.is_relative_to(root) else Path(path.name)
         h.update(rel.as_posix().encode())
         h.update(path.read_bytes())
     return h.hexdigest()
 
 
+def _urdf_files(models: Path, name: str) -> list[Path]:
+    """A URDF file a model names by a string ending in .urdf: derive/models/urdf/<name>, or
+    robots/<name> of the example-robot-data package (derive/urdf, packaged)."""
+    local = models / "urdf" / Path(name).name
+    if local.is_file():
+        return [local]
+    try:
+        import importlib.metadata
+
+        dist = importlib.metadata.distribution("example-robot-data")
+    except importlib.metadata.PackageNotFoundError:
+        return []
+    return [Path(dist.locate_file(f)) for f in dist.files or ()
+            if str(f).endswith(f"/robots/{name}")]
+
+
 def model_sources(root: Path, model: str, folder: Path | None = None) -> list[Path]:
-    """The model file (``<root>/derive/models/<model>.py`` or ``<folder>/<model>.py``) and the
-    files of derive/models/parts/ it imports, transitively, read from its import statements."""
+    """The model file (``<root>/derive/models/<model>.py`` or ``<folder>/<model>.py``), the
+    files of derive/models/parts/ it imports, transitively, read from its import statements,
+    and for a model imported from a URDF (it imports derive.urdf) the importer's code and
+    the URDF files it names."""
     models = Path(root) / "derive" / "models"
     todo, seen = [(models if folder is None else Path(folder)) / f"{model}.py"], []
+    extra: list[Path] = []
     while todo:
         path = todo.pop()
         if path in seen or not path.is_file():
@@ -126,7 +146,12 @@ def model_sources(root: Path, model: str, folder: Path | None = None) -> list[Pa
                     else [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
             todo += [models / "parts" / (mod.rsplit(".", 1)[1] + ".py") for mod in mods
                      if mod.startswith("derive.models.parts.")]
-    return seen
+            if any(mod == "derive.urdf" or mod.startswith("derive.urdf.") for mod in mods):
+                extra += sorted((Path(root) / "derive" / "urdf").glob("*.py"))
+            if isinstance(node, ast.Constant) and isinstance(node.value, str) \
+                    and node.value.endswith(".urdf"):
+                extra += _urdf_files(models, node.value)
+    return seen + [p for p in dict.fromkeys(extra) if p not in seen]
 
 
 def derivation_hash(root: Path, model: str, tools: str, folder: Path | None = None) -> str:

@@ -57,9 +57,10 @@ class CKernelPrinter(C99CodePrinter):
     Small integer and half-integer powers become products and ``sqrt`` (no ``pow`` call,
     so loops over states vectorize);
     floats are printed round-trippably (``repr``, always with a '.' or an exponent so they
-    are double literals); ``sin``/``cos`` go through ``nhgen_sin``/``nhgen_cos``, the
-    branch-free, vectorizable implementations defined at the top of every ``kernels.c``
-    (``c_macros.jinja``), so a single call and a batched call give the same bits.
+    are double literals), and so are integers past 2^53;
+    ``sin``/``cos`` go through ``nhgen_sin``/``nhgen_cos``, the branch-free, vectorizable
+    implementations defined at the top of every ``kernels.c`` (``c_macros.jinja``), so a
+    single call and a batched call give the same bits.
     """
 
     MAX_PRODUCT_POWER = 8
@@ -93,6 +94,11 @@ class CKernelPrinter(C99CodePrinter):
 
     def _print_Float(self, expr):
         return repr(float(expr))
+
+    def _print_Integer(self, expr):
+        # beyond 2^53 a double literal (as NumPy converts a Python int): a C integer literal
+        # past 2^63 does not exist (exact URDF decimals give such coefficients)
+        return repr(float(expr)) if abs(int(expr)) > 2**53 else super()._print_Integer(expr)
 
 
 def numpy_code(expr: sp.Expr) -> str:

@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:31f442d7da671586ca65246f6567bdf0b68c075bbabeed344b0aafc5e5990861
+# inputs:   sha256:6b2767e576bc56d8ebe141934a6bb6260fb4ab666cbd729c29b971256d431447
 # content:  sha256:5cb71cffa78bbd9b332e1049df907205e789a891609462fab613f9d8400aa459
 """Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f06da2dd70e2ab6fe5e1b5f9d21e1b58a5b789aa8e6d8b80e361584642e3018c
+// inputs:   sha256:8f54db66a225b520072db301305b57c2aaf53823a403404f350c5f73766a3e54
 // content:  sha256:52145ac321c41d45654eb457e612a0c6aaf73cc7d5973e608851686bfce52e56
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f06da2dd70e2ab6fe5e1b5f9d21e1b58a5b789aa8e6d8b80e361584642e3018c
+// inputs:   sha256:8f54db66a225b520072db301305b57c2aaf53823a403404f350c5f73766a3e54
 // content:  sha256:57efd947406095a003d11c389dea9bbbdda097f3a29d5bfab7fae41f78321a22
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f06da2dd70e2ab6fe5e1b5f9d21e1b58a5b789aa8e6d8b80e361584642e3018c
+# inputs:   sha256:8f54db66a225b520072db301305b57c2aaf53823a403404f350c5f73766a3e54
 # content:  sha256:c6c173e9d21aa1f6e8e40a5a11d7d249cb7edf99513a0bd6983736fe7c1fb8ed
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:415badca322eeedf2879eb27ca43b01f1e40dd2d62127887925b984485c9c662
+# inputs:   sha256:c2360a5437b1b0559b3fefbb034f84b14ccf82de4a7386a54738e0a46fed8129
 # content:  sha256:ce819eb9b81348d0b1da7ee7c56db36d3e2c4c909ce76a72d2ceb670a2bc9470
 """Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:4c09c62ef18395483df11d78c2e648f2b127307bc936cd6624696b079607668c
+# inputs:   sha256:f8b2d3a0e5d99295f2348d97547223b679619918bc1914a9e5b9c4470b636461
 # content:  sha256:3ea4b0ab6c555aa8bcdd58da286060f6cb3014e1a9eee053067de4644bd244f5
 """Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

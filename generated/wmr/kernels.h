@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f549a5c2c2fede850c599cc4466f71f46c99bc6410ef6a0f31f5e25d64e339f6
+// inputs:   sha256:ddabdcc46dc163581c6661b6ee85e0067c1527791328cc071424b7e04e311f96
 // content:  sha256:3c7b13bcae99e1c0078c09e33562f992c2d6a322094d33469fc33a48e6cfd7b6
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

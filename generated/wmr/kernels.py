@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f549a5c2c2fede850c599cc4466f71f46c99bc6410ef6a0f31f5e25d64e339f6
+# inputs:   sha256:ddabdcc46dc163581c6661b6ee85e0067c1527791328cc071424b7e04e311f96
 # content:  sha256:f63d3b2b572d129886d93425ba405a2dadacd501e78b3eb18f1bffd85d57a767
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 

@@ -1,0 +1,57 @@
+"""Robots from their URDF files: ``from_urdf(path, name=..., ...)`` returns a Model.
+
+    from derive.urdf import from_urdf, packaged
+    MODEL = from_urdf(packaged("ur_description/urdf/ur5_robot.urdf"), name="ur5",
+                      base="fixed")
+
+Options (every joint named must be a joint of the file; each mistake is one error line):
+    base       "floor" (default): the root link moves on the floor, coordinates x, y, yaw;
+               "fixed": the root link is the world frame.
+    wheels     joints that roll without slipping on the floor: names (the radius is the
+               child link's cylinder or sphere radius) or {joint: radius_m}. Continuous or
+               revolute, on the root link, spin axis horizontal; the base frame then sits at
+               the height that puts the wheels on the floor.
+    massless   joints whose child link and everything below are left out (passive casters).
+    locked     {joint: value} (rad or m): the joint is held at the value, its child welded on.
+    actuated   joints with an input (default: every moving joint); torque tau_<q> for a
+               revolute joint, force f_<q> for a prismatic one.
+    symbolic   parameters kept symbolic (names or fnmatch patterns, e.g. ("m_wrist_3_link",
+               "x_elbow_joint")); every other number of the file is an exact rational.
+               Names: m_<link>, cx_/cy_/cz_<link>, Ixx_ ... Iyz_<link>, x_/y_/z_<joint>,
+               r_<wheel joint> (derive/urdf/read.py, Values); g (9.81 m/s^2) always is one.
+    names      {joint: coordinate name}; by default the joint's name without "_joint".
+and any other Model field (title, outputs, observables, configurations, summary, ...).
+Fixed joints weld their links to the parent with the parallel-axis theorem; mimic joints
+are refused (lock them). ``urdf_robot(...)`` gives the same import before the Model is made,
+with ``point(link, xyz)``, the world position of a point of a link, for outputs.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from derive.urdf.model import UrdfRobot, urdf_robot
+
+IMPORT_OPTIONS = ("base", "wheels", "massless", "locked", "actuated", "symbolic", "names",
+                  "text")
+
+
+def from_urdf(path: Path | str, *, name: str, **options):
+    """The Model of the URDF file ``path`` (module docstring for the options)."""
+    imported = {k: options.pop(k) for k in IMPORT_OPTIONS if k in options}
+    return urdf_robot(path, name=name, **imported).model(**options)
+
+
+def packaged(relative: str) -> Path:
+    """A URDF file shipped by the ``example-robot-data`` package (PyPI), by its path under
+    ``robots/``, e.g. ``"ur_description/urdf/ur5_robot.urdf"``."""
+    import importlib.metadata
+
+    dist = importlib.metadata.distribution("example-robot-data")
+    for f in dist.files or ():
+        if str(f).endswith(f"share/example-robot-data/robots/{relative}"):
+            return Path(dist.locate_file(f))
+    raise FileNotFoundError(f"example-robot-data has no robots/{relative}")
+
+
+__all__ = ["UrdfRobot", "from_urdf", "packaged", "urdf_robot"]

@@ -1,0 +1,281 @@
+"""A URDF robot as an nhgen Model: bodies and coordinates from the file, the base, the wheels.
+
+Coordinates q: the base's (x, y, yaw) on the floor (none when the base is fixed), then one per
+moving joint of the tree (revolute, continuous: rad; prismatic: m), parents first. Each body's
+frame in the world is the chain of its joints,
+
+    R_child = R_parent R_origin Rot(axis, q_j),   p_child = p_parent + R_parent p_origin
+
+(a prismatic joint adds R_parent R_origin axis q_j), and its Body the centre of mass
+p + R c, the orientation R and the inertia about c in the body frame.
+
+Wheels (joints named in ``wheels``) roll without slipping on the floor z = 0: the engine
+derives their rows of A from the declared Wheel. The speeds are the rates of the joint
+coordinates (wheels included); the base's rates follow from the wheel rates by the same
+rolling condition written in the base frame, for a wheel at c = (c_x, c_y) with horizontal
+unit spin axis a and radius r (contact point at rest, omega = yaw' e_z + theta' a):
+
+    u - yaw' c_y - r a_y theta' = 0,    v + yaw' c_x + r a_x theta' = 0,
+
+with (u, v) = R(yaw)^T (x', y'). Solved for (u, v, yaw') this gives S(q) (q' = S eta); the
+engine proves A S = 0, so the two formulations check each other.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import sympy as sp
+
+from derive.errors import ModelError
+from derive.spec import Body, Model, Param, Var, Wheel, rate, rot_z
+from derive.urdf.read import Values, error, identifier, read
+from derive.urdf.tree import Frame, Tree, build, check_names, joint_motion
+
+BASES = ("floor", "fixed")
+BASE_COORDINATES = (("x", "m", "base x on the floor"), ("y", "m", "base y on the floor"),
+                    ("yaw", "rad", "base heading about the vertical"))
+
+
+def _tex(name: str) -> str:
+    return r"\mathrm{" + name.replace("_", r"\_") + "}"
+
+
+@dataclass(frozen=True)
+class UrdfRobot:
+    """A URDF file read for nhgen: the tree, the coordinates and the world frame of every
+    body; :meth:`model` makes the Model, :meth:`point` a point of a link in the world."""
+
+    name: str
+    tree: Tree
+    base: str
+    coordinates: tuple[Var, ...]
+    joint_coordinates: dict[str, sp.Symbol]  # joint name -> coordinate
+    world: dict[str, Frame]  # body -> its frame in the world
+    wheels: tuple[Wheel, ...]
+    wheel_joints: tuple[str, ...]
+    null_space: sp.Matrix | None
+    params: tuple[Param, ...]
+    inputs: tuple[Var, ...]
+    actuated_rates: tuple[sp.Expr, ...]
+
+    def point(self, link: str, xyz=(0, 0, 0)) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+        """World position (x, y, z)(q) of the point ``xyz`` (m) fixed in ``link``'s frame."""
+        if link not in self.tree.frames:
+            raise ModelError(self.name, "point", f"'{link}' is not a link of the model "
+                             f"(links: {', '.join(self.tree.frames)})")
+        body, frame = self.tree.frames[link]
+        W = self.world[body].then(frame)
+        p = W.p + W.R * sp.Matrix([sp.nsimplify(v) for v in xyz])
+        return tuple(p)
+
+    def rotation(self, link: str) -> sp.Matrix:
+        """R(q) of ``link``'s frame (link axes to world axes)."""
+        body, frame = self.tree.frames[link]
+        return self.world[body].R * frame.R
+
+    def model(self, **fields) -> Model:
+        """The Model; ``fields`` sets or overrides any other Model field (title, outputs,
+        observables, configurations, summary, ...)."""
+        bodies = []
+        for name, rb in self.tree.bodies.items():
+            if rb.mass == 0 or (self.base == "fixed" and name == self.tree.root):
+                continue  # a massless link, or the fixed base: no energy
+            W = self.world[name]
+            com = W.p + W.R * rb.com
+            J = rb.inertia
+            bodies.append(Body(identifier(name), rb.mass, tuple(com), orientation=W.R,
+                               inertia=(J[0, 0], J[1, 1], J[2, 2], J[0, 1], J[0, 2], J[1, 2])))
+        urdf = self.tree.urdf
+        speeds = tuple(Var(rate(v.symbol).name, f"{v.unit}/s", f"rate of {v.meaning}")
+                       for v in self.coordinates[3 if self.wheels else 0:])
+        tex = {v.name: _tex(v.name) for v in self.coordinates if "_" in v.name}
+        tex.update({p.name: _tex(p.name) for p in self.params if "_" in p.name})
+        base = {"floor": "moves on the floor (x, y, yaw)", "fixed": "is fixed"}[self.base]
+        wheels = (f"; wheels {', '.join(self.wheel_joints)} roll without slipping"
+                  if self.wheel_joints else "")
+        defaults = dict(
+            name=self.name,
+            title=f"{urdf.robot} from {urdf.path.name}",
+            source=f"URDF {urdf.path.name} (robot '{urdf.robot}'), imported by derive/urdf",
+            coordinates=self.coordinates,
+            speeds=speeds,
+            inputs=self.inputs,
+            params=self.params,
+            bodies=tuple(bodies),
+            constraints=(),
+            actuated_rates=self.actuated_rates,
+            null_space=self.null_space,
+            frame_angle=self.coordinates[2].symbol if self.base == "floor" else None,
+            wheels=self.wheels,
+            gravity=(0, 0, -sp.Symbol("g", real=True)),
+            configurations={"zero": tuple(0.0 for _ in self.coordinates)},
+            tex_names=tex,
+            summary=f"Imported from the URDF file {urdf.path.name} (robot '{urdf.robot}'): "
+                    f"{len(bodies)} rigid bodies, {len(self.tree.joints)} moving joints; the "
+                    f"base {base}{wheels}. The numbers of the file not kept as parameters "
+                    "are exact rationals in the equations.",
+        )
+        defaults.update(fields)
+        return Model(**defaults)
+
+
+def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
+               massless: tuple[str, ...] = (), locked: dict[str, float] | None = None,
+               actuated: tuple[str, ...] | None = None, symbolic: tuple[str, ...] = (),
+               names: dict[str, str] | None = None, text: str | None = None) -> UrdfRobot:
+    """Read a URDF file for nhgen (see :func:`derive.urdf.from_urdf` for the options)."""
+    locked = dict(locked or {})
+    names = dict(names or {})
+    if base not in BASES:
+        raise ModelError(name, "base", f"{base!r} is not one of {', '.join(BASES)}")
+    radii = dict(wheels) if isinstance(wheels, dict) else {w: None for w in wheels}
+    values = Values(tuple(symbolic))
+    urdf = read(path, name, values, text)
+    for option, given in (("wheels", radii), ("massless", massless), ("locked", locked),
+                          ("names", names), ("actuated", actuated or ())):
+        check_names(urdf, name, option, given)
+    tree = build(urdf, name, locked, tuple(massless))
+    moving = {j.name for j in tree.joints}
+    for option, given in (("wheels", radii), ("actuated", actuated or ()), ("names", names)):
+        for joint in given:
+            if joint not in moving:
+                why = ("locked" if joint in locked else "a fixed joint"
+                       if urdf.joints[joint].kind == "fixed" else "dropped as massless")
+                raise error(name, urdf.where("joint", joint), f"listed in {option} but {why}; "
+                            "only a moving joint (revolute, continuous, prismatic) can be")
+    coordinates: list[Var] = []
+    if base == "floor":
+        coordinates += [Var(n, u, m) for n, u, m in BASE_COORDINATES]
+    joint_q: dict[str, sp.Symbol] = {}
+    for jt in tree.joints:
+        qname = names.get(jt.name) or identifier(jt.name).removesuffix("_joint")
+        unit = "m" if jt.kind == "prismatic" else "rad"
+        coordinates.append(Var(qname, unit, f"joint {jt.name} ({jt.kind})"))
+        joint_q[jt.name] = sp.Symbol(qname, real=True)
+
+    # Wheels: spin joints on the base, axis horizontal; they set the base's height.
+    wheel_specs = []
+    height = None
+    for joint, given in radii.items():
+        jt = next(j for j in tree.joints if j.name == joint)
+        where = urdf.where("joint", joint)
+        if base != "floor":
+            raise error(name, where, "a wheel needs base='floor' (a fixed base has no "
+                        "wheels); drop wheels or set base='floor'")
+        if jt.kind not in ("revolute", "continuous"):
+            raise error(name, where, f"a wheel joint must be continuous or revolute, not "
+                        f"{jt.kind}; fix its type or do not list it in wheels")
+        if jt.parent != tree.root:
+            raise error(name, where, f"a wheel must turn on the base '{tree.root}', not on "
+                        f"'{jt.parent}'; mount it on the base (a fixed joint is fine)")
+        axis = jt.origin.R * jt.axis
+        if axis[2] != 0:
+            raise error(name, where, f"spin axis {tuple(float(a) for a in axis)} is not "
+                        "horizontal in the base frame; a wheel rolling on the floor spins "
+                        "about a horizontal axis: fix <axis> or the joint's rpy")
+        child = urdf.links[urdf.joints[joint].child]
+        if isinstance(given, str):  # a parameter name: the radius kept symbolic
+            if child.radius is None:
+                raise error(name, where, f"no default for radius '{given}': link "
+                            f"'{child.name}' has no cylinder or sphere geometry; give the "
+                            f"radius in metres, wheels={{'{joint}': 0.1}}")
+            values.symbolic += (given,)
+            radius = values(given, child.radius, "m", "wheel radius", bound="positive")
+        else:
+            radius_value = given if given is not None else child.radius
+            if radius_value is None:
+                raise error(name, where, f"no wheel radius: link '{child.name}' has no "
+                            f"cylinder or sphere geometry; give it, wheels={{'{joint}': r}}")
+            radius = values(f"r_{identifier(joint)}", float(radius_value), "m",
+                            f"radius of wheel {joint}", bound="positive")
+        z0 = sp.nsimplify(radius - jt.origin.p[2])
+        if height is None:
+            height = z0
+        elif sp.simplify(height - z0) != 0:
+            raise error(name, where, f"its centre is {float(jt.origin.p[2]):g} m above the "
+                        f"base frame and its radius {radius}: it would not touch the floor "
+                        "with the other wheels; fix its origin z or radius (symbolic radii: "
+                        "one parameter for all, wheels={'left': 'r', 'right': 'r'})")
+        wheel_specs.append((jt, axis, radius))
+
+    # World frames of the bodies.
+    if base == "floor":
+        x, y, yaw = (v.symbol for v in coordinates[:3])
+        root = Frame(rot_z(yaw), sp.Matrix([x, y, height if height is not None else 0]))
+    else:
+        root = Frame(sp.eye(3), sp.zeros(3, 1))
+    world = {tree.root: root}
+    for jt in tree.joints:
+        world[jt.child] = world[jt.parent].then(jt.origin).then(
+            joint_motion(jt, joint_q[jt.name]))
+
+    wheels_out = []
+    for jt, axis, radius in wheel_specs:
+        W = world[tree.root]
+        wheels_out.append(Wheel(identifier(jt.name), identifier(jt.child),
+                                tuple(W.p + W.R * jt.origin.p), tuple(W.R * axis), radius))
+    S = _null_space(name, urdf, coordinates, joint_q, wheel_specs) if wheel_specs else None
+
+    # Inputs: every moving joint unless ``actuated`` names them; a floor base without wheels
+    # is pushed by forces along x, y and a torque about the vertical.
+    inputs, rates = [], []
+    if base == "floor" and not wheel_specs:
+        for v, what in zip(coordinates[:3], ("force along x", "force along y",
+                                             "torque about the vertical"), strict=True):
+            inputs.append(Var(f"f_{v.name}" if v.unit == "m" else f"tau_{v.name}",
+                              "N" if v.unit == "m" else "N m", f"base {what}"))
+            rates.append(rate(v.symbol))
+    for jt in tree.joints:
+        if actuated is None or jt.name in actuated:
+            qj = joint_q[jt.name]
+            prismatic = jt.kind == "prismatic"
+            inputs.append(Var(f"{'f' if prismatic else 'tau'}_{qj.name}",
+                              "N" if prismatic else "N m",
+                              f"{'force' if prismatic else 'torque'} at joint {jt.name}"))
+            rates.append(rate(qj))
+    unused = [pat for pat in symbolic if pat not in values.used]
+    if unused:
+        raise ModelError(name, "symbolic", f"{unused[0]!r} matches no value of "
+                         f"{urdf.path.name}; names are m_<link>, cx_<link>, Ixx_<link>, "
+                         "x_<joint>, r_<wheel joint>, ... (derive/urdf/read.py, Values)")
+    params = (*values.params.values(), Param("g", 9.81, "m/s^2", "gravity along -z"))
+    return UrdfRobot(name, tree, base, tuple(coordinates), joint_q, world, tuple(wheels_out),
+                     tuple(j.name for j, _, _ in wheel_specs), S, params, tuple(inputs),
+                     tuple(rates))
+
+
+def _null_space(name, urdf, coordinates, joint_q, wheel_specs) -> sp.Matrix:
+    """S (n, n - 3): the base rates from the wheel rates (module docstring), joints free."""
+    u, v, w = sp.symbols("_u _v _w", real=True)
+    theta = [sp.Symbol(f"_t{k}", real=True) for k in range(len(wheel_specs))]
+    rows = []
+    for (jt, a, r), th in zip(wheel_specs, theta, strict=True):
+        c = jt.origin.p
+        rows += [u - w * c[1] - r * a[1] * th, v + w * c[0] + r * a[0] * th]
+    B = sp.Matrix(rows).jacobian([u, v, w])
+    C = -sp.Matrix(rows).jacobian(theta)
+    wheels = ", ".join(j.name for j, _, _ in wheel_specs)
+    if B.rank(simplify=True) < 3:
+        raise ModelError(name, f"{urdf.path.name}: wheels {wheels}",
+                         "do not determine the base's motion (one wheel, or wheels whose "
+                         "rolling leaves the base a free direction); add the robot's other "
+                         "driven wheels to wheels")
+    K = (B.T * B).LUsolve(B.T * C).applyfunc(sp.cancel)  # exact: B has full column rank
+    if (B * K - C).applyfunc(sp.cancel) != sp.zeros(*C.shape):
+        raise ModelError(name, f"{urdf.path.name}: wheels {wheels}",
+                         "roll in conflicting directions (the base cannot move without some "
+                         "wheel slipping, e.g. four fixed wheels); declare only the driven "
+                         "axle's wheels and make the others massless or locked casters")
+    n = len(coordinates)
+    yaw = coordinates[2].symbol
+    index = {q: 3 + k for k, q in enumerate(joint_q.values())}
+    S = sp.zeros(n, n - 3)
+    S[3:, :] = sp.eye(n - 3)
+    for k, (jt, _, _) in enumerate(wheel_specs):
+        col = index[joint_q[jt.name]] - 3
+        S[0, col] = sp.cos(yaw) * K[0, k] - sp.sin(yaw) * K[1, k]
+        S[1, col] = sp.sin(yaw) * K[0, k] + sp.cos(yaw) * K[1, k]
+        S[2, col] = K[2, k]
+    return S

@@ -1,0 +1,278 @@
+"""A URDF file read into links and joints with exact values, every bad file a one-line error.
+
+yourdfpy parses the file (no meshes are loaded); lxml, which yourdfpy parses with, gives the
+line of a syntax error and of every <link> and <joint>, so that each error names
+``file:line: link 'name'`` and says how to fix it. Every number of the file becomes an exact
+rational (its decimal text, recovered from the float by ``repr``), or the symbol of a
+parameter the user keeps symbolic (see :class:`Values`).
+
+Conventions (URDF's): a joint's <origin> places the joint frame in the parent link's frame,
+R = rot_z(yaw) rot_y(pitch) rot_x(roll); the child link's frame is the joint frame moved by
+the joint (a rotation about <axis> by q, or a translation q along it). A link's <inertial>
+places its centre of mass at <origin> xyz in the link frame and gives the inertia tensor
+about it in the axes rotated by <origin> rpy.
+"""
+
+from __future__ import annotations
+
+import fnmatch
+import io
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import sympy as sp
+
+from derive.errors import ModelError
+from derive.spec import Param
+
+#: Rotation entries within this of -1, 0 or 1 are read as exactly that: URDF exporters write
+#: pi/2 as 1.5707963267..., whose cosine 5e-12 would otherwise keep every term it touches.
+SNAP = 1e-9
+JOINT_KINDS = ("revolute", "continuous", "prismatic", "fixed")
+#: Joint kinds that move their child (one coordinate each).
+MOVING = ("revolute", "continuous", "prismatic")
+
+
+def identifier(name: str) -> str:
+    """A URDF name as a symbol name: every character other than a letter, digit or _ -> _."""
+    out = re.sub(r"\W", "_", name)
+    return out if out[:1].isalpha() else f"n_{out}"
+
+
+@dataclass
+class Values:
+    """The file's numbers as exact values or as parameters kept symbolic.
+
+    ``symbolic`` holds parameter names or fnmatch patterns (``"m_*"``: every mass); a matching
+    value becomes the parameter's symbol, with the file's number as its default, every other
+    value an exact rational. Parameter names: ``m_<link>`` (kg), ``cx_<link>``, ``cy_<link>``,
+    ``cz_<link>`` (m, centre of mass in the link frame), ``Ixx_<link>`` ... ``Iyz_<link>``
+    (kg m^2, about the centre of mass), ``x_<joint>``, ``y_<joint>``, ``z_<joint>`` (m, the
+    joint's origin in its parent's frame), ``r_<joint>`` (m, a wheel's radius).
+    """
+
+    symbolic: tuple[str, ...] = ()
+    params: dict[str, Param] = field(default_factory=dict)
+    used: set[str] = field(default_factory=set)
+
+    def __call__(self, name: str, number: float, unit: str, meaning: str,
+                 bound: str = "any") -> sp.Expr:
+        exact = exact_number(number)
+        if not any(fnmatch.fnmatchcase(name, pat) for pat in self.symbolic):
+            return exact
+        for pat in self.symbolic:
+            if fnmatch.fnmatchcase(name, pat):
+                self.used.add(pat)
+        if bound == "positive" and number <= 0:
+            bound = "any"
+        self.params[name] = Param(name, float(number), unit, meaning, bound)
+        return sp.Symbol(name, real=True)
+
+
+def exact_number(number: float) -> sp.Rational:
+    """The float's shortest decimal text as an exact rational (0.089159 -> 89159/1000000)."""
+    return sp.Rational(repr(float(number)))
+
+
+def snap(value: float) -> float:
+    for target in (-1.0, 0.0, 1.0):
+        if abs(value - target) <= SNAP:
+            return target
+    return float(value)
+
+
+@dataclass(frozen=True)
+class Link:
+    """One <link>: its inertial values in the link frame (mass None: a massless frame)."""
+
+    name: str
+    line: int
+    mass: sp.Expr | None
+    com: sp.Matrix  # (3, 1) centre of mass in the link frame
+    inertia: sp.Matrix  # (3, 3) about the centre of mass, link axes
+    has_geometry: bool
+    #: Radius of the link's first <collision> (else <visual>) cylinder or sphere, if any.
+    radius: float | None = None
+
+
+@dataclass(frozen=True)
+class Joint:
+    """One <joint>: the joint frame in the parent link's frame, the unit axis in it."""
+
+    name: str
+    line: int
+    kind: str
+    parent: str
+    child: str
+    rotation: sp.Matrix  # (3, 3) exact, joint frame -> parent link frame
+    offset: sp.Matrix  # (3, 1) joint origin in the parent link frame
+    axis: sp.Matrix  # (3, 1) unit axis in the joint frame
+    mimic: str | None = None
+
+
+@dataclass(frozen=True)
+class Urdf:
+    """A parsed file: its robot name, links and joints in file order, and where they are."""
+
+    path: Path
+    robot: str
+    links: dict[str, Link]
+    joints: dict[str, Joint]
+
+    def where(self, kind: str, name: str) -> str:
+        """``file:line: link 'name'`` for an error message."""
+        item = (self.links if kind == "link" else self.joints).get(name)
+        line = f":{item.line}" if item is not None else ""
+        return f"{self.path.name}{line}: {kind} '{name}'"
+
+
+def error(model: str, where: str, problem: str) -> ModelError:
+    """The ModelError of a bad file: ``model 'm': file.urdf:12: joint 'j': problem; fix``."""
+    return ModelError(model, where, problem)
+
+
+def read(path: Path | str, model: str, values: Values, text: str | None = None) -> Urdf:
+    """Parse the URDF file ``path`` (or ``text``, shown as ``path``) with yourdfpy.
+
+    Raises ModelError (one line: the file, the line, the link or joint, the fix) for a file
+    that does not parse, a joint of an unknown kind or with a missing link, a floating or
+    planar joint, and an <inertial> without a usable <mass> or <inertia>.
+    """
+    import yourdfpy
+    from lxml import etree
+
+    path = Path(path)
+    if text is None:
+        if not path.is_file():
+            raise error(model, str(path), "no such URDF file")
+        data = path.read_bytes()
+    else:
+        data = text.encode()
+    try:
+        root = etree.fromstring(data, parser=etree.XMLParser(remove_blank_text=True))
+    except etree.XMLSyntaxError as exc:
+        raise error(model, f"{path.name}:{exc.lineno}",
+                    f"not well-formed XML ({exc.msg}); fix the file at that line") from None
+    if root.tag != "robot":
+        raise error(model, f"{path.name}:{root.sourceline}",
+                    f"the root element is <{root.tag}>, not <robot>; this is not a URDF file")
+    lines = {}
+    for element in root:
+        if element.tag in ("link", "joint"):
+            name = element.get("name")
+            if not name:
+                raise error(model, f"{path.name}:{element.sourceline}",
+                            f"a <{element.tag}> without a name attribute; name it")
+            if (element.tag, name) in lines:
+                raise error(model, f"{path.name}:{element.sourceline}: {element.tag} '{name}'",
+                            f"declared twice (first at line {lines[element.tag, name]}); "
+                            "give each a unique name")
+            lines[element.tag, name] = element.sourceline
+            if element.tag == "joint":
+                for part in ("parent", "child"):
+                    tag = element.find(part)
+                    if tag is None or not tag.get("link"):
+                        raise error(model, f"{path.name}:{element.sourceline}: joint '{name}'",
+                                    f"no <{part} link=\"...\"/>; name the joint's {part} link")
+    try:
+        parsed = yourdfpy.URDF.load(io.BytesIO(data), build_scene_graph=False,
+                                    load_meshes=False, build_collision_scene_graph=False)
+    except Exception as exc:  # noqa: BLE001 - yourdfpy's own message, in one line
+        raise error(model, path.name, f"yourdfpy cannot read it: {type(exc).__name__}: "
+                    f"{exc}") from None
+    urdf = Urdf(path, parsed.robot.name, {}, {})
+    for ln in parsed.robot.links:
+        urdf.links[ln.name] = _link(urdf, ln, lines["link", ln.name], model, values)
+    for jt in parsed.robot.joints:
+        urdf.joints[jt.name] = _joint(urdf, jt, lines["joint", jt.name], model, values)
+    return urdf
+
+
+def _rotation(T: np.ndarray) -> sp.Matrix:
+    return sp.Matrix(3, 3, [exact_number(snap(v)) for v in np.asarray(T)[:3, :3].ravel()])
+
+
+def _link(urdf: Urdf, ln, line: int, model: str, values: Values) -> Link:
+    where = f"{urdf.path.name}:{line}: link '{ln.name}'"
+    key = identifier(ln.name)
+    geometry = bool(ln.visuals or ln.collisions)
+    radius = None
+    for item in (*ln.collisions, *ln.visuals):
+        shape = item.geometry.cylinder or item.geometry.sphere if item.geometry else None
+        if shape is not None:
+            radius = float(shape.radius)
+            break
+    zero3 = sp.zeros(3, 1)
+    inertial = ln.inertial
+    if inertial is None:
+        if geometry:
+            raise error(model, where, "has visual/collision geometry but no <inertial> "
+                        "block; add <inertial> with <mass>, <origin> and <inertia>, or drop "
+                        "the link with massless=(its joint,)")
+        return Link(ln.name, line, None, zero3, sp.zeros(3, 3), False, radius)
+    if inertial.mass is None:
+        raise error(model, where, "<inertial> has no <mass>; add <mass value=\"...\"/> (kg)")
+    mass = float(inertial.mass)
+    if inertial.inertia is None:
+        raise error(model, where, "<inertial> has no <inertia>; add <inertia ixx=... iyy=... "
+                    "izz=... ixy=... ixz=... iyz=.../> (kg m^2, about the centre of mass)")
+    tensor_file = np.asarray(inertial.inertia, dtype=float)
+    if mass < 0 or (mass == 0 and np.any(tensor_file != 0)):
+        raise error(model, where, f"mass {mass:g} kg is not positive; give the link's mass "
+                    "(a massless frame has mass 0 and inertia 0)")
+    if mass == 0:  # a massless frame (e.g. a tool flange): nothing to carry
+        return Link(ln.name, line, None, zero3, sp.zeros(3, 3), geometry, radius)
+    eig = np.linalg.eigvalsh(tensor_file)
+    if eig.min() <= 0:
+        raise error(model, where, f"inertia tensor is not positive definite (eigenvalues "
+                    f"{', '.join(f'{e:.4g}' for e in eig)} kg m^2); fix ixx..iyz of <inertia>")
+    origin = np.eye(4) if inertial.origin is None else np.asarray(inertial.origin)
+    m = values(f"m_{key}", mass, "kg", f"mass of link {ln.name}", bound="positive")
+    com = sp.Matrix([values(f"c{ax}_{key}", origin[i, 3], "m",
+                            f"centre of mass of link {ln.name}, {ax} in its frame")
+                     for i, ax in enumerate("xyz")])
+    names = ("Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")
+    index = ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))
+    entries = {nm: values(f"{nm}_{key}", tensor_file[ij], "kg m^2",
+                          f"inertia {nm} of link {ln.name} about its centre of mass",
+                          bound="positive" if nm in ("Ixx", "Iyy", "Izz") else "any")
+               for nm, ij in zip(names, index, strict=True)}
+    tensor = sp.Matrix([[entries["Ixx"], entries["Ixy"], entries["Ixz"]],
+                        [entries["Ixy"], entries["Iyy"], entries["Iyz"]],
+                        [entries["Ixz"], entries["Iyz"], entries["Izz"]]])
+    R = _rotation(origin)
+    if R != sp.eye(3):  # the tensor's axes turned into the link frame: R I R^T
+        tensor = R * tensor * R.T
+    return Link(ln.name, line, m, com, tensor, geometry, radius)
+
+
+def _joint(urdf: Urdf, jt, line: int, model: str, values: Values) -> Joint:
+    where = f"{urdf.path.name}:{line}: joint '{jt.name}'"
+    if jt.type in ("floating", "planar"):
+        raise error(model, where, f"a {jt.type} joint inside the tree; nhgen gives the base "
+                    "its own motion (from_urdf(base='floor' or 'fixed')): remove the joint "
+                    "and let its child be the root, or make it fixed")
+    if jt.type not in JOINT_KINDS:
+        raise error(model, where, f"type {jt.type!r} is not one of {', '.join(JOINT_KINDS)}; "
+                    "fix the joint's type attribute")
+    for part in ("parent", "child"):
+        name = getattr(jt, part)
+        if name not in urdf.links:
+            raise error(model, where, f"{part} link '{name}' is not a <link> of the file; "
+                        "declare it or fix the name")
+    key = identifier(jt.name)
+    origin = np.eye(4) if jt.origin is None else np.asarray(jt.origin)
+    offset = sp.Matrix([values(f"{ax}_{key}", origin[i, 3], "m",
+                               f"origin of joint {jt.name}, {ax} in link {jt.parent}'s frame")
+                        for i, ax in enumerate("xyz")])
+    axis = sp.Matrix([exact_number(snap(v)) for v in np.asarray(jt.axis, dtype=float)])
+    norm2 = sp.nsimplify(axis.dot(axis))
+    if jt.type in MOVING and norm2 == 0:
+        raise error(model, where, "axis is the zero vector; give <axis xyz=\"...\"/>")
+    if norm2 not in (0, 1):
+        axis = axis / sp.sqrt(norm2)
+    mimic = jt.mimic.joint if jt.mimic is not None else None
+    return Joint(jt.name, line, jt.type, jt.parent, jt.child, _rotation(origin), offset,
+                 axis, mimic)
