@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:6b2767e576bc56d8ebe141934a6bb6260fb4ab666cbd729c29b971256d431447
-# content:  sha256:6ac78cdb2b5467c5ffbab03b5460e9c7343f7a59147283526b394369879d8723
+# inputs:   sha256:c13b6e7c3e86cca53e52a752e70b77d435ab3ce3aaebca7537652c7e833053c6
+# content:  sha256:e35060e43dc01ea4dfa6ba873d2f2b36ff99d5dcd8d1da501e0877146cf198a6
 """Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "769ecb5df14b43bce0f3632297477ff47c9c1dc51daf982d4e411728e088636b"
+MANIFEST_SHA256 = "4ccc5b5ef72b8de93dff0c837b25e26cf6ac811fd8113b824840438295498a7e"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

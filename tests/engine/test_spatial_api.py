@@ -108,3 +108,57 @@ def test_arm_derives_emits_and_hangs_under_gravity(tmp_path):
     assert qdd[0] == pytest.approx(0, abs=1e-12) and qdd[1] < 0
     tau = K.reduced_gravity(q, p)  # holding torque: at rest stays at rest
     np.testing.assert_allclose(K.forward_dynamics(q, np.zeros(2), tau, p)[2:], 0, atol=1e-12)
+
+
+def test_chain_and_matrix_routes_give_the_same_angular_velocity():
+    """The factor-by-factor Jacobians of a chain (body and space axes mixed) equal
+    vee(R^T dR/dq) of its matrix, in the body and in the world frame."""
+    from derive.mechanics.planar import canon
+    from derive.mechanics.spatial import angular_jacobian, chain_jacobians
+
+    mdl = load("rolling_disc")
+    psi, theta, phi = mdl.q[2:]
+    chain = (("z", psi), ("X", theta), ("y", phi), ("Z", 2 * psi + theta))
+    Jw, JW = chain_jacobians(mdl, chain)
+    R = chain_matrix(chain)
+    assert (Jw - angular_jacobian(mdl, R)).applyfunc(canon) == sp.zeros(3, 5)
+    assert (JW - R * Jw).applyfunc(canon) == sp.zeros(3, 5)
+
+
+def test_the_product_form_is_a_normal_form():
+    from derive.mechanics.trigform import product_form
+
+    a, b = sp.symbols("a b", real=True)
+    assert product_form(sp.sin(a) ** 2 + sp.cos(a) ** 2 - 1) == 0
+    assert product_form(sp.cos(a + b) - sp.cos(a) * sp.cos(b) + sp.sin(a) * sp.sin(b)) == 0
+    assert product_form(sp.sin(2 * a)) == product_form(2 * sp.sin(a) * sp.cos(a))
+    assert product_form(sp.sin(a) ** 3) == product_form(sp.sin(a) - sp.sin(a) * sp.cos(a) ** 2)
+
+
+@pytest.mark.slow  # ~25 s of CPU (two derivations and a KanesMethod build)
+def test_long_alternating_chains_are_derived_in_the_product_form():
+    """tests/fixtures/spatial_models/wrist.py: five alternating axes; its M against finite
+    differences of p(q) and R(q) of both links."""
+    dv = derive(load("wrist", FIXTURES))
+    assert dv.trig_form == "product"
+    assert derive(load("rolling_disc")).trig_form == "fourier"
+    mdl = dv.model
+    p = [prm.default for prm in mdl.params]
+    Mf = sp.lambdify([list(mdl.q), list(mdl.p)], dv.M)
+    rng = np.random.default_rng(3)
+    for _ in range(2):
+        q, qd = rng.uniform(-1.5, 1.5, 5), rng.uniform(-1.5, 1.5, 5)
+        T = 0.5 * qd @ np.array(Mf(q, p), dtype=float) @ qd
+        assert T == pytest.approx(_numeric_T(mdl, q, qd, p), rel=1e-8)
+    assert dv.M_red == dv.M  # no constraint: S = I
+    # V' + G' (Euler's equations in the body frames, product form) against KanesMethod
+    from bench import kanes
+
+    kane = kanes.build(mdl, dv.S)
+    args = [list(mdl.q), list(mdl.eta), list(mdl.p)]
+    Vf = sp.lambdify(args, dv.V_red + dv.G_red)
+    for _ in range(2):
+        q, eta = rng.uniform(-1.5, 1.5, 5), rng.uniform(-1.5, 1.5, 5)
+        MK, VK = kanes.reduced(kane, dv.S, q, eta, np.array(p))
+        np.testing.assert_allclose(np.array(Vf(q, eta, p), dtype=float).ravel(), VK,
+                                   rtol=1e-10, atol=1e-10 * np.abs(VK).max())
