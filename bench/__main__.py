@@ -14,7 +14,9 @@ measured in one run on this machine; writes ``out/bench/bench.md`` and ``bench.j
    beside KanesMethod + sympy.cse of its mass matrix and forcing; each model's derivation
    and emission in a fresh interpreter (wall and CPU seconds) against issue 18's limits;
    the canonical trig form's growth with the number of angles (bench/trig_form.py).
-3. Scenarios: wall time of every scenario under ``scenarios/`` per backend (numpy, c; the
+3. The URDF robot (bench/urdf.py): the UR5 on the differential-drive base imported, derived
+   and emitted cold, and its C forward dynamics beside Pinocchio's ABA on the same URDF.
+4. Scenarios: wall time of every scenario under ``scenarios/`` per backend (numpy, c; the
    paper-000 path-following ones also on plain-lambdify kernels), through ``runtime.sim``.
 
 A peer that is not installed or does not build is listed as "unavailable (reason)".
@@ -572,15 +574,19 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--n", type=int, default=100_000, help="batch size (default 100000)")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "bench")
     ap.add_argument("--quick", action="store_true",
-                    help="skip the cold derivation subprocess and the scenario runs")
+                    help="skip the cold derivation subprocess, the scenario runs and "
+                         "KanesMethod on the URDF robot")
     ap.add_argument("--lambdify-all", action="store_true",
                     help="run every path-following scenario on lambdify kernels (not only fig5)")
     args = ap.parse_args(argv)
     os.environ.setdefault("MPLBACKEND", "Agg")
+    from bench import urdf
     from derive.derivation import derive
     from derive.models import NAMES, load
 
-    models = args.models or [m for m in NAMES if (ROOT / "generated" / m / "kernels.py").is_file()]
+    # the URDF mobile manipulator has its own section (4.), derived once there
+    models = args.models or [m for m in NAMES if (ROOT / "generated" / m / "kernels.py").is_file()
+                             and m != urdf.MODEL]
     res: dict[str, Any] = {"environment": environment(), "n_batch": args.n, "models": models}
     from runtime import cbuild
 
@@ -616,6 +622,9 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{m}: derived in-process in {time.perf_counter() - t0:.1f} s", flush=True)
             res["kernels"][m] = kernel_times(m, dvs[m], args.n)
         res["compiled_loop"] = compiled_loop()
+        print(f"URDF robot {urdf.MODEL}: import, derivation, emission, C vs Pinocchio ...",
+              flush=True)
+        res["urdf"] = urdf.urdf_times(per_call, with_kanes=not args.quick)
         if not args.quick:
             print("scenarios ...", flush=True)
             res["scenarios"] = scenario_times(dvs, tmp, args.lambdify_all)
@@ -623,10 +632,10 @@ def main(argv: list[str] | None = None) -> int:
             from bench.sweep import sweep_throughput
 
             res["sweep"] = sweep_throughput(out_dir=tmp / "sweep")
-    res["targets"] = targets(res)
+    res["targets"] = targets(res) + urdf.targets(res["urdf"])
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "bench.json").write_text(json.dumps(res, indent=2, sort_keys=True, default=str))
-    md = markdown(res)
+    md = markdown(res) + "\n".join(urdf.markdown(res["urdf"]))
     (args.out / "bench.md").write_text(md)
     print(md)
     print(f"wrote {args.out / 'bench.md'} and {args.out / 'bench.json'}")

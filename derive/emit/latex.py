@@ -37,9 +37,14 @@ def tex_name(name: str, model: Model) -> str:
 
 
 def dotted(tex: str, mark: str = "dot") -> str:
-    """\\dot over the kernel of a name only: \\dot{\\theta}_{l}, not \\dot{\\theta_{l}}."""
-    head, sep, sub = tex.partition("_")
-    return rf"\{mark}{{{head}}}{sep}{sub}" if sep and head else rf"\{mark}{{{tex}}}"
+    """\\dot over the kernel of a name only: \\dot{\\theta}_{l}, not \\dot{\\theta_{l}}
+    (the first subscript outside braces: \\mathrm{wrist\\_1} is a kernel whole)."""
+    depth = 0
+    for i, ch in enumerate(tex):
+        depth += {"{": 1, "}": -1}.get(ch, 0)
+        if ch == "_" and depth == 0 and i > 0 and tex[i - 1] != "\\":
+            return rf"\{mark}{{{tex[:i]}}}{tex[i:]}"
+    return rf"\{mark}{{{tex}}}"
 
 
 #: Operations above which an expression is not expanded and grouped by speed products (that
@@ -132,7 +137,7 @@ class Report:
         self._groups: dict = {}
         self.counting: dict | None = None  # coefficient sum -> occurrences (first pass)
         self.repeated: dict = {}  # coefficient sum -> its name kappa_k
-        self.kappa = [sp.Symbol(f"kappa{k}") for k in range(1, 500)]
+        self.kappa = [sp.Symbol(f"kappa{k}") for k in range(1, 5000)]  # URDF arms need more
         for k, s in enumerate(self.kappa):
             names[s] = rf"\kappa_{{{k + 1}}}"
         for nm in self.all_names:
@@ -342,7 +347,7 @@ class Report:
                     zeros += 1
                     continue
                 idx = f"{i + 1}" if X.cols == 1 else f"{i + 1}{j + 1}"
-                eqs.append(self.equation(f"{sym}_{{{idx}}}", X[i, j], names, grouped, speeds))
+                eqs.append(self.equation(entry(sym, idx), X[i, j], names, grouped, speeds))
         return {"matrix": None, "rows": eqs, "zeros": zeros, "total": total,
                 "symmetric": symmetric, "where": where}
 
@@ -360,7 +365,7 @@ class Report:
         for z, expr in subs:
             self.repeated[expr] = z
             where.append(rows(self.tex(z), pieces(expr, self.printer)))
-        eqs = [rows(f"{sym}_{{{i + 1}}}" if X.cols == 1 else f"{sym}_{{{i + 1}{j + 1}}}",
+        eqs = [rows(entry(sym, f"{i + 1}" if X.cols == 1 else f"{i + 1}{j + 1}"),
                     pieces(e, self.printer)) for (i, j), e in zip(nonzero, reduced, strict=True)]
         return {"matrix": None, "rows": eqs, "zeros": len(cells) - len(nonzero),
                 "total": len(cells), "symmetric": symmetric, "where": where,
@@ -373,6 +378,12 @@ class Report:
         if mat is not None:
             return {"matrix": f"{sym} = {mat}", "rows": [], "zeros": 0, "where": []}
         return self.entries(sym, X, names, grouped, symmetric, speeds)
+
+
+def entry(sym: str, idx: str) -> str:
+    """The name of entry ``idx`` of the matrix ``sym``: M_{12}; {p_{link}}_{1} when the name
+    has its own subscript (a double subscript is a LaTeX error)."""
+    return f"{{{sym}}}_{{{idx}}}" if "_" in sym else f"{sym}_{{{idx}}}"
 
 
 def _literal(e, d, z):

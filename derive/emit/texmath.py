@@ -17,6 +17,21 @@ from sympy.printing.latex import LatexPrinter
 WIDTH = 66  # units per display line after the left-hand side
 
 
+#: Exact rationals with more digits than this (a URDF file's decimals, and what they multiply
+#: into) are shown as 6-digit decimals in the report; the kernels keep them exact.
+REPORT_DIGITS = 6
+
+
+def decimals(e):
+    """``e`` with every rational of more than REPORT_DIGITS digits (numerator or denominator)
+    as a 6-digit float: 4318113954352434291830391117779/5e32 reads 8.63623e-3."""
+    if not isinstance(e, sp.Basic):
+        return e
+    big = {r: sp.Float(r, REPORT_DIGITS) for r in e.atoms(sp.Rational)
+           if max(abs(r.p), r.q) >= 10 ** REPORT_DIGITS}
+    return e.xreplace(big) if big else e
+
+
 class ReportPrinter(LatexPrinter):
     """LaTeX with the model's symbol names; cos/sin of declared angles as c_{..}, s_{..}."""
 
@@ -45,6 +60,9 @@ class ReportPrinter(LatexPrinter):
 
     def _print_sin(self, expr, exp=None):
         return self._trig("s", expr, exp)
+
+    def doprint(self, expr):
+        return super().doprint(decimals(sp.sympify(expr)))
 
     def tex(self, e) -> str:
         out = self.doprint(sp.sympify(e))

@@ -20,6 +20,8 @@ Options (every joint named must be a joint of the file; each mistake is one erro
                Names: m_<link>, cx_/cy_/cz_<link>, Ixx_ ... Iyz_<link>, x_/y_/z_<joint>,
                r_<wheel joint> (derive/urdf/read.py, Values); g (9.81 m/s^2) always is one.
     names      {joint: coordinate name}; by default the joint's name without "_joint".
+    text       the URDF itself as a string (``path`` then only names it in messages), e.g.
+               what derive.urdf.assemble.mount returns.
 and any other Model field (title, outputs, observables, configurations, summary, ...).
 Fixed joints weld their links to the parent with the parallel-axis theorem; mimic joints
 are refused (lock them). ``urdf_robot(...)`` gives the same import before the Model is made,

@@ -7,7 +7,10 @@ frame in the world is the chain of its joints,
     R_child = R_parent R_origin Rot(axis, q_j),   p_child = p_parent + R_parent p_origin
 
 (a prismatic joint adds R_parent R_origin axis q_j), and its Body the centre of mass
-p + R c, the orientation R and the inertia about c in the body frame.
+p + R c, the orientation R and the inertia about c in the body frame. Where every factor is
+an elementary rotation (origins at right angles, axes along x, y or z: the UR5, the double
+pendulum, the wheels) the orientation is given as that chain, (("z", yaw), ("z", q1),
+("y", pi/2), ("y", q2), ...), which the engine differentiates factor by factor.
 
 Wheels (joints named in ``wheels``) roll without slipping on the floor z = 0: the engine
 derives their rows of A from the declared Wheel. The speeds are the rates of the joint
@@ -29,7 +32,7 @@ from pathlib import Path
 import sympy as sp
 
 from derive.errors import ModelError
-from derive.spec import Body, Model, Param, Var, Wheel, rate, rot_z
+from derive.spec import Body, Model, Param, Var, Wheel, chain_matrix, rate, rot_z
 from derive.urdf.read import Values, error, identifier, read
 from derive.urdf.tree import Frame, Tree, build, check_names, joint_motion
 
@@ -53,6 +56,7 @@ class UrdfRobot:
     coordinates: tuple[Var, ...]
     joint_coordinates: dict[str, sp.Symbol]  # joint name -> coordinate
     world: dict[str, Frame]  # body -> its frame in the world
+    chains: dict[str, tuple | None]  # body -> its orientation as elementary rotations, if one
     wheels: tuple[Wheel, ...]
     wheel_joints: tuple[str, ...]
     null_space: sp.Matrix | None
@@ -85,7 +89,9 @@ class UrdfRobot:
             W = self.world[name]
             com = W.p + W.R * rb.com
             J = rb.inertia
-            bodies.append(Body(identifier(name), rb.mass, tuple(com), orientation=W.R,
+            chain = self.chains[name]
+            bodies.append(Body(identifier(name), rb.mass, tuple(com),
+                               orientation=W.R if chain is None else chain,
                                inertia=(J[0, 0], J[1, 1], J[2, 2], J[0, 1], J[0, 2], J[1, 2])))
         urdf = self.tree.urdf
         speeds = tuple(Var(rate(v.symbol).name, f"{v.unit}/s", f"rate of {v.meaning}")
@@ -115,7 +121,7 @@ class UrdfRobot:
             summary=f"Imported from the URDF file {urdf.path.name} (robot '{urdf.robot}'): "
                     f"{len(bodies)} rigid bodies, {len(self.tree.joints)} moving joints; the "
                     f"base {base}{wheels}. The numbers of the file not kept as parameters "
-                    "are exact rationals in the equations.",
+                    "are exact rationals in the kernels (shown to 6 digits in the report).",
         )
         defaults.update(fields)
         return Model(**defaults)
@@ -201,16 +207,24 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
         wheel_specs.append((jt, axis, radius))
 
     # World frames of the bodies.
+    x_yaw = coordinates[2].symbol if base == "floor" else None
     if base == "floor":
         x, y, yaw = (v.symbol for v in coordinates[:3])
         root = Frame(rot_z(yaw), sp.Matrix([x, y, height if height is not None else 0]))
     else:
         root = Frame(sp.eye(3), sp.zeros(3, 1))
     world = {tree.root: root}
+    # Orientations also as chains of elementary rotations where every factor is one (right-
+    # angle origins, axes along x, y or z): the engine builds a chain's angular velocity
+    # factor by factor instead of from R^T R'.
+    chains: dict[str, tuple | None] = {tree.root: (("z", x_yaw),) if base == "floor" else ()}
     for jt in tree.joints:
         world[jt.child] = world[jt.parent].then(jt.origin).then(
             joint_motion(jt, joint_q[jt.name]))
-
+        parent = chains[jt.parent]
+        origin, turn = right_angles(jt.origin.R), axis_factor(jt, joint_q[jt.name])
+        chains[jt.child] = (None if parent is None or origin is None or turn is None
+                            else (*parent, *origin, *turn))
     wheels_out = []
     for jt, axis, radius in wheel_specs:
         W = world[tree.root]
@@ -241,9 +255,41 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                          f"{urdf.path.name}; names are m_<link>, cx_<link>, Ixx_<link>, "
                          "x_<joint>, r_<wheel joint>, ... (derive/urdf/read.py, Values)")
     params = (*values.params.values(), Param("g", 9.81, "m/s^2", "gravity along -z"))
-    return UrdfRobot(name, tree, base, tuple(coordinates), joint_q, world, tuple(wheels_out),
+    return UrdfRobot(name, tree, base, tuple(coordinates), joint_q, world, chains,
+                     tuple(wheels_out),
                      tuple(j.name for j, _, _ in wheel_specs), S, params, tuple(inputs),
                      tuple(rates))
+
+
+def right_angles(R: sp.Matrix) -> tuple | None:
+    """R as elementary rotations by multiples of pi/2, (("z", a), ("y", b), ("x", c)) with
+    R = rot_z(a) rot_y(b) rot_x(c) (URDF's rpy order), zero factors left out; None when R
+    is not a signed permutation."""
+    if any(v not in (-1, 0, 1) for v in R):
+        return None
+    pitch = sp.atan2(-R[2, 0], sp.sqrt(R[0, 0] ** 2 + R[1, 0] ** 2))
+    if R[0, 0] == 0 and R[1, 0] == 0:  # pitch = +-pi/2: the yaw alone takes the rest
+        yaw, roll = sp.atan2(-R[0, 1], R[1, 1]), sp.Integer(0)
+    else:
+        yaw, roll = sp.atan2(R[1, 0], R[0, 0]), sp.atan2(R[2, 1], R[2, 2])
+    chain = tuple((a, v) for a, v in (("z", yaw), ("y", pitch), ("x", roll)) if v != 0)
+    assert chain_matrix(chain) == R, (R, chain)
+    return chain
+
+
+def axis_factor(jt, q: sp.Symbol) -> tuple | None:
+    """The joint's own rotation as one elementary factor ((), for a prismatic joint), or
+    None for an axis that is not +-x, +-y or +-z."""
+    if jt.kind == "prismatic":
+        return ()
+    for k, axis in enumerate("xyz"):
+        unit = sp.zeros(3, 1)
+        unit[k] = 1
+        if jt.axis == unit:
+            return ((axis, q),)
+        if jt.axis == -unit:
+            return ((axis, -q),)
+    return None
 
 
 def _null_space(name, urdf, coordinates, joint_q, wheel_specs) -> sp.Matrix:

@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c13b6e7c3e86cca53e52a752e70b77d435ab3ce3aaebca7537652c7e833053c6
+// inputs:   sha256:ebcbdec93c043647b44b79aacdd632bbeecc0622bbfd8217fbcbb6bf6926910c
 // content:  sha256:18f2b1cbe81ec84b9c947a968a339177b93b49aa135952caab8a13f16cca80d0
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:65e5c397282b6ae03427346a0ce2b4c59016b251e008c2775cde6bf621645f31
-# content:  sha256:67a7939761e4c8de30238a61a9d7d39b6d513c8fe48ac509c5aa92a45ef924a8
+# inputs:   sha256:be12611965ffb0cda4b07d1431451e1f737f81407eb916b461d8a41149d607d5
+# content:  sha256:a16379b429b48d3514dcd646204e7cfeea2af09f70ed4e95a7954966162589cc
 """Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "33efcfd7ba1e74e8722a256fa1d3f2b95bb38dfed9e7c7975458e82299527890"
+MANIFEST_SHA256 = "1f9be6e72c3f93d986297d8a9a2d9d8f49a565b6c39699c29177f8d4c68b3217"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:65e5c397282b6ae03427346a0ce2b4c59016b251e008c2775cde6bf621645f31
+// inputs:   sha256:be12611965ffb0cda4b07d1431451e1f737f81407eb916b461d8a41149d607d5
 // content:  sha256:52145ac321c41d45654eb457e612a0c6aaf73cc7d5973e608851686bfce52e56
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

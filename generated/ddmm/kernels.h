@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:65e5c397282b6ae03427346a0ce2b4c59016b251e008c2775cde6bf621645f31
+// inputs:   sha256:be12611965ffb0cda4b07d1431451e1f737f81407eb916b461d8a41149d607d5
 // content:  sha256:57efd947406095a003d11c389dea9bbbdda097f3a29d5bfab7fae41f78321a22
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

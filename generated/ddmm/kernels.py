@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:65e5c397282b6ae03427346a0ce2b4c59016b251e008c2775cde6bf621645f31
+# inputs:   sha256:be12611965ffb0cda4b07d1431451e1f737f81407eb916b461d8a41149d607d5
 # content:  sha256:c6c173e9d21aa1f6e8e40a5a11d7d249cb7edf99513a0bd6983736fe7c1fb8ed
 """Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:79ddd3c4ca2654a8061bdb56c2e535cdf3ea08ee67a3f98b0fb8a7d5f4ce4471
+// inputs:   sha256:3aa52aee37c1b4057e9443c654f587361368d0f4f1acb28bb2c60df8c1f68577
 // content:  sha256:bd8f57356b432d4eabd62735ce8be91f4936eaa52f0c522c83aad248cf379b40
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

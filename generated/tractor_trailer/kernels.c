@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e1f41dfaf7e6ac30d9b392fad137b4389cdd7e1980f25016c28e0f6e9100edd9
+// inputs:   sha256:84c098640b365f0ed9d48079bfaa9126371a8fb208be978390b984696285faf5
 // content:  sha256:51457ab0c37979e1adc31f70fe8ad30bd0b82cd6986e79254062e2e79ce1a8cf
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e1f41dfaf7e6ac30d9b392fad137b4389cdd7e1980f25016c28e0f6e9100edd9
+# inputs:   sha256:84c098640b365f0ed9d48079bfaa9126371a8fb208be978390b984696285faf5
 # content:  sha256:3ea4b0ab6c555aa8bcdd58da286060f6cb3014e1a9eee053067de4644bd244f5
 """Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c5aeb31c8abd1cf8c7b22343abae33d7b63c0c658e5407519750043196034941
+// inputs:   sha256:b1dccc5a196cdfb2dc01d4aee246aa459fa02e57dbcd960f1ef10e29447f6f9a
 // content:  sha256:3aa065575c7c3c50064b8981ccf306b2acacae78a1cdca1ecd4353f307892597
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

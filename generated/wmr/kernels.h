@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c5aeb31c8abd1cf8c7b22343abae33d7b63c0c658e5407519750043196034941
+// inputs:   sha256:b1dccc5a196cdfb2dc01d4aee246aa459fa02e57dbcd960f1ef10e29447f6f9a
 // content:  sha256:3c7b13bcae99e1c0078c09e33562f992c2d6a322094d33469fc33a48e6cfd7b6
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:c5aeb31c8abd1cf8c7b22343abae33d7b63c0c658e5407519750043196034941
+# inputs:   sha256:b1dccc5a196cdfb2dc01d4aee246aa459fa02e57dbcd960f1ef10e29447f6f9a
 # content:  sha256:f63d3b2b572d129886d93425ba405a2dadacd501e78b3eb18f1bffd85d57a767
 """Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 

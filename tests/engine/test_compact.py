@@ -14,7 +14,8 @@ from derive.models import NAMES
 from .conftest import stored
 
 LIMIT = 80
-SLOW = ("ddmm", "clmm")  # trigsimp of their arm entries takes ~10 s each: `make test-all`
+SLOW = ("ddmm", "clmm",  # trigsimp of their arm entries takes ~10 s each: `make test-all`
+        "ur5", "mobile_ur5")  # six-joint URDF arms: minutes
 
 
 def quantities(dv):

@@ -15,8 +15,13 @@ from runtime.kernels import load
 
 from .conftest import stored
 
+#: KanesMethod on a six-joint URDF arm takes minutes: `make test-all` (tests/urdf/ checks
+#: them against Pinocchio in `make test`).
+SLOW = ("ur5", "mobile_ur5")
 
-@pytest.fixture(scope="module", params=NAMES)
+
+@pytest.fixture(scope="module", params=[pytest.param(n, marks=pytest.mark.slow) if n in SLOW
+                                        else n for n in NAMES])
 def case(request):
     dv = stored(request.param)
     return dv, kanes.build(dv.model, dv.S), load(request.param)

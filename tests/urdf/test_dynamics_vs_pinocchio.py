@@ -10,10 +10,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import sympy as sp
 
 pin = pytest.importorskip("pinocchio")
 
-from urdf_kernels import kernels  # noqa: E402
+import pin_reference  # noqa: E402
+from urdf_kernels import derived, kernels  # noqa: E402
 from urdf_robots import imported, reference  # noqa: E402
 
 TOL = 1e-9
@@ -26,7 +28,7 @@ def close(a, b, what):
         f"{np.linalg.norm(b):.3g}")
 
 
-@pytest.mark.parametrize("key", ["double_pendulum"])
+@pytest.mark.parametrize("key", ["double_pendulum", "ur5"])
 def test_fixed_base_crba_and_rnea(key):
     k, p = kernels(key)
     pm, mp = reference(key)
@@ -44,3 +46,32 @@ def test_fixed_base_crba_and_rnea(key):
         close(k.bias(q, qd, p), pin.nonLinearEffects(pm, data, qp, qd) - g, "V")
         close(k.reduced_mass_matrix(q, p), M, "M'")
         close(k.reduced_gravity(q, p), g, "G'")
+
+
+@pytest.mark.skipif(not derived("mobile_ur5"), reason="generated/mobile_ur5 not derived "
+                    "(make derive)")
+@pytest.mark.parametrize("key", ["mobile_ur5"])
+def test_wheeled_base_projected_through_S(key):
+    k, p = kernels(key)
+    robot = imported(key)
+    pm, mp = reference(key)
+    q_sym = [v.symbol for v in robot.coordinates]
+    S_sym = robot.null_space
+    n, m = S_sym.shape
+    qd_sym = sp.symbols(f"_qd0:{n}", real=True)
+    S_dot = sp.lambdify([q_sym, qd_sym], sum(
+        (S_sym.diff(qi) * qdi for qi, qdi in zip(q_sym, qd_sym, strict=True)), sp.zeros(n, m)))
+    rng = np.random.default_rng(1901)
+    for _ in range(20):
+        q, eta = rng.uniform(-np.pi, np.pi, n), rng.uniform(-2, 2, m)
+        S = np.asarray(k.null_space(q, p), float)
+        Sd = np.asarray(S_dot(q, S @ eta), float)
+        M_red, V_red, G_red = pin_reference.reduced(pm, mp, q, eta, S, Sd)
+        close(k.reduced_mass_matrix(q, p), M_red, "S^T M S")
+        close(k.reduced_bias(q, eta, p), V_red, "S^T (M S' eta + V)")
+        close(k.reduced_gravity(q, p), G_red, "S^T G")
+        # the unreduced terms agree too, through T: M = T^T M_pin T
+        T = mp.T(q)
+        M_pin = pin.crba(pm, pm.createData(), mp.q(q))
+        M_pin = np.triu(M_pin) + np.triu(M_pin, 1).T
+        close(k.mass_matrix(q, p), T.T @ M_pin @ T, "M = T^T M_pin T")

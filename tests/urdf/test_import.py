@@ -109,7 +109,7 @@ def test_wheels_put_the_base_on_the_floor_and_roll():
     rng = np.random.default_rng(7)
     for wheel in model.wheels:
         body = next(b for b in model.bodies if b.name == wheel.body)
-        R = body.orientation
+        R = body.rotation
         Rdot = sum((R.diff(qi) * qdi for qi, qdi in zip(q, qd, strict=True)), sp.zeros(3, 3))
         W = Rdot * R.T
         omega = sp.Matrix([W[2, 1], W[0, 2], W[1, 0]])

@@ -27,6 +27,11 @@ def _scratch() -> Path:
     return SCRATCH
 
 
+def derived(model: str) -> bool:
+    """Whether generated/<model>/ exists (a registry model derived by `make derive`)."""
+    return (ROOT / "generated" / model / "kernels.py").is_file()
+
+
 @functools.cache
 def kernels(model: str):
     """(kernel module, default parameter vector) of ``model``."""
