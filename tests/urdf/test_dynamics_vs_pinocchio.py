@@ -1,7 +1,7 @@
 """The generated kernels of every imported robot against Pinocchio on the same URDF text, at
 20 random states each, to 1e-9 relative (pin_reference.py gives the projection):
 
-    fixed base:  M = CRBA,  V = RNEA(q, q', 0) - g,  G = g (RNEA at rest);
+    fixed base:  M = CRBA,  V = RNEA(q, q', 0) - g,  G = g (RNEA at rest), q'' = ABA;
     on wheels:   M' = S_pin^T M_pin S_pin,  V' = S_pin^T (M_pin S_pin' eta + b_pin),
                  G' = S_pin^T g_pin,  S_pin = T S (nhgen's S, Pinocchio's planar root joint).
 """
@@ -46,6 +46,8 @@ def test_fixed_base_crba_and_rnea(key):
         close(k.bias(q, qd, p), pin.nonLinearEffects(pm, data, qp, qd) - g, "V")
         close(k.reduced_mass_matrix(q, p), M, "M'")
         close(k.reduced_gravity(q, p), g, "G'")
+        tau = rng.uniform(-5, 5, n)  # and the forward dynamics is Pinocchio's ABA
+        close(k.forward_dynamics(q, qd, tau, p)[n:], pin.aba(pm, data, qp, qd, tau), "ABA")
 
 
 @pytest.mark.skipif(not derived("mobile_ur5"), reason="generated/mobile_ur5 not derived "
