@@ -138,7 +138,10 @@ def test_trap_through_the_cli(bad_folder, tmp_path, name):
 def test_unknown_model_lists_the_known_ones(tmp_path):
     res = run_cli(ROOT / "derive" / "models", tmp_path, "nosuch")
     assert res.returncode == 2 and "Traceback" not in res.stderr
-    assert "unknown model(s) nosuch; known: clmm, ddmm, tractor_trailer, wmr" in res.stderr
+    from derive.models import discover
+
+    known = ", ".join(discover(ROOT / "derive" / "models"))
+    assert "wmr" in known and f"unknown model(s) nosuch; known: {known} " in res.stderr
 
 
 def test_computed_null_space_has_no_poles():
