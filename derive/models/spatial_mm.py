@@ -175,7 +175,8 @@ MODEL = Model(
     frame_angle=phi,
     gravity=(0, 0, -g),
     outputs=(
-        OutputFamily("platform", r"platform map $[\dot x_F, \dot y_F]$ from the wheel rates", TASK[:2],
+        OutputFamily("platform", r"platform map $[\dot x_F, \dot y_F]$ from the wheel rates",
+                     TASK[:2],
                      speeds=("theta_l_dot", "theta_r_dot"),
                      special_cases=(("$l = 0$", {"l": 0.0}),),
                      singular_meanings=((l, MOUNT_ON_AXLE),)),
