@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ebcbdec93c043647b44b79aacdd632bbeecc0622bbfd8217fbcbb6bf6926910c
-// content:  sha256:d3b3e356012a242ea452cf7ab3827c37303c8a72e57e86bb013cf723e9fff6de
+// inputs:   sha256:05aa34668180592d4cb34580dbb90a69d3f554ff1155a984b611b71bc326b7f2
+// content:  sha256:c145d99ee9a048df77b7e1bea704ef0e0f07a9a67df37638ff03651192abbc67
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -1722,7 +1722,7 @@ const nhgen_kernel_meta *clmm_observables_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * platform_output: platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r
+ * platform_output: platform map $[\dot x_F, \dot y_F] = R(\phi)\,[u_1, u_2]$: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_platform_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
@@ -1805,7 +1805,7 @@ static const nhgen_arg_meta platform_output_args_[] = {
 };
 
 static const nhgen_kernel_meta platform_output_meta_ = {
-    "platform_output", "platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r", 3, platform_output_args_,
+    "platform_output", "platform map $[\\dot x_F, \\dot y_F] = R(\\phi)\\,[u_1, u_2]$: outputs and derivatives below r", 3, platform_output_args_,
     1, {4, 1}, 4, 8,
 };
 
@@ -2077,7 +2077,7 @@ const nhgen_kernel_meta *clmm_platform_det_decoupling_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * task_output: mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r
+ * task_output: mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
@@ -2184,7 +2184,7 @@ static const nhgen_arg_meta task_output_args_[] = {
 };
 
 static const nhgen_kernel_meta task_output_meta_ = {
-    "task_output", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", 3, task_output_args_,
+    "task_output", "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", 3, task_output_args_,
     1, {8, 1}, 8, 35,
 };
 

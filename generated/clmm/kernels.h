@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ebcbdec93c043647b44b79aacdd632bbeecc0622bbfd8217fbcbb6bf6926910c
-// content:  sha256:18f2b1cbe81ec84b9c947a968a339177b93b49aa135952caab8a13f16cca80d0
+// inputs:   sha256:05aa34668180592d4cb34580dbb90a69d3f554ff1155a984b611b71bc326b7f2
+// content:  sha256:86f576a9729843a1ea0eed6cc4cf52d2e0ad0034db1c5e33a1b99fca8e0d44c3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -151,7 +151,7 @@ void clmm_observables_packed(const double *restrict in, double *restrict out);
 void clmm_observables_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *clmm_observables_meta(void);
 
-/* platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r. Args: q[5], eta[4], p[13]; out[4]. */
+/* platform map $[\dot x_F, \dot y_F] = R(\phi)\,[u_1, u_2]$: outputs and derivatives below r. Args: q[5], eta[4], p[13]; out[4]. */
 void clmm_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void clmm_platform_output_packed(const double *restrict in, double *restrict out);
 void clmm_platform_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
@@ -175,7 +175,7 @@ void clmm_platform_det_decoupling_packed(const double *restrict in, double *rest
 void clmm_platform_det_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *clmm_platform_det_decoupling_meta(void);
 
-/* mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r. Args: q[5], eta[4], p[13]; out[8]. */
+/* mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r. Args: q[5], eta[4], p[13]; out[8]. */
 void clmm_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void clmm_task_output_packed(const double *restrict in, double *restrict out);
 void clmm_task_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);

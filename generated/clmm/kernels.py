@@ -2,12 +2,12 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ebcbdec93c043647b44b79aacdd632bbeecc0622bbfd8217fbcbb6bf6926910c
-# content:  sha256:5cb71cffa78bbd9b332e1049df907205e789a891609462fab613f9d8400aa459
-"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
+# inputs:   sha256:05aa34668180592d4cb34580dbb90a69d3f554ff1155a984b611b71bc326b7f2
+# content:  sha256:1e79b4e0e983a91858cbc3ad5d4a2eb33daa64402204544a1f7c4f03bf234006
+r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
-Speeds w: u1, u2 are eq. (11)'s platform-frame velocity of F, then the joint rates; omega r = hypot(u1, u2), gamma = atan2(u2, u1). Geometry (Fig. 2): l1 = 0.30, l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of mass is the rear axle centre G, d0 = 0 by default.
+Speeds $w$: $u_1$, $u_2$ are the platform-frame velocity of $F$ of eq. (11), then the joint rates; $\omega r = \sqrt{u_1^2 + u_2^2}$ and $\gamma$ is the angle of $(u_1, u_2)$. The inputs $f_1$, $f_2$ are the platform-frame components of the ground force on the front wheel at $F$: its drive force $f_w = \tau_\omega/r$ (wheel torque $\tau_\omega$) along the wheel plane and the lateral (no-slip) reaction $f_n$ across it, $f_1 = f_w\cos\gamma - f_n\sin\gamma$, $f_2 = f_w\sin\gamma + f_n\cos\gamma$; the steering servo, which keeps the wheel plane along $(u_1, u_2)$, is what makes the lateral reaction available as $f_2$ (the steering dynamics are not modelled). Geometry (Fig. 2): $l_1 = 0.30$, $l_{c1} = 0.15$, $l_2 = 0.35$, $l_{c2} = 0.12\,\mathrm{m}$; the platform's centre of mass is the rear axle centre $G$, $d_0 = 0$ by default.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
@@ -78,11 +78,11 @@ KERNELS = {
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 149},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 143},
     "observables": {"args": ["q", "eta", "p"], "shape": [19], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "wheel_base", "axle_x", "axle_y", "platform_com_x", "platform_com_y", "shoulder_x", "shoulder_y", "elbow_x", "elbow_y", "tip_x", "tip_y", "forward_speed", "yaw_rate", "wheel_radius", "front_wheel_rate", "steering_angle", "front_wheel_x", "front_wheel_y"], "blocks": {"axle": {"offset": 2, "shape": [2]}, "elbow": {"offset": 8, "shape": [2]}, "forward_speed": {"offset": 12, "shape": []}, "front_wheel": {"offset": 17, "shape": [2]}, "front_wheel_rate": {"offset": 15, "shape": []}, "heading": {"offset": 0, "shape": []}, "platform_com": {"offset": 4, "shape": [2]}, "shoulder": {"offset": 6, "shape": [2]}, "steering_angle": {"offset": 16, "shape": []}, "tip": {"offset": 10, "shape": [2]}, "wheel_base": {"offset": 1, "shape": []}, "wheel_radius": {"offset": 14, "shape": []}, "yaw_rate": {"offset": 13, "shape": []}}, "ops": 33},
-    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] = R(phi) [u1, u2]: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 8},
+    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map $[\\dot x_F, \\dot y_F] = R(\\phi)\\,[u_1, u_2]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 8},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)", "ops": 3},
     "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 14},
     "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)", "ops": 0},
-    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 35},
+    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 35},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)", "ops": 27},
     "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 49},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)", "ops": 3},
@@ -120,7 +120,7 @@ def _mass_matrix_single(_q, _p):
 
 
 def mass_matrix(q, p):
-    """Mass matrix M(q).
+    r"""Mass matrix M(q).
 
     Returns shape (..., 5, 5).
     """
@@ -216,7 +216,7 @@ def _bias_single(_q, _qd, _p):
 
 
 def bias(q, qd, p):
-    """Velocity terms V(q, q') (Christoffel form).
+    r"""Velocity terms V(q, q') (Christoffel form).
 
     Returns shape (..., 5).
     """
@@ -277,7 +277,7 @@ def _input_matrix_single(_q, _p):
 
 
 def input_matrix(q, p):
-    """Input matrix E(q).
+    r"""Input matrix E(q).
 
     Returns shape (..., 5, 4).
     """
@@ -317,7 +317,7 @@ def _constraint_matrix_single(_q, _p):
 
 
 def constraint_matrix(q, p):
-    """Constraint matrix A(q).
+    r"""Constraint matrix A(q).
 
     Returns shape (..., 1, 5).
     """
@@ -354,7 +354,7 @@ def _constraint_residual_single(_q, _qd, _p):
 
 
 def constraint_residual(q, qd, p):
-    """Constraint residual A(q) q'.
+    r"""Constraint residual A(q) q'.
 
     Returns shape (..., 1).
     """
@@ -392,7 +392,7 @@ def _null_space_single(_q, _p):
 
 
 def null_space(q, p):
-    """Null-space basis S(q), q' = S eta.
+    r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 5, 4).
     """
@@ -459,7 +459,7 @@ def _reduced_mass_matrix_single(_q, _p):
 
 
 def reduced_mass_matrix(q, p):
-    """Reduced mass matrix S^T M S.
+    r"""Reduced mass matrix S^T M S.
 
     Returns shape (..., 4, 4).
     """
@@ -563,7 +563,7 @@ def _reduced_bias_single(_q, _eta, _p):
 
 
 def reduced_bias(q, eta, p):
-    """Reduced velocity terms S^T M S' eta + S^T V.
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
     Returns shape (..., 4).
     """
@@ -651,7 +651,7 @@ def _kinetic_energy_single(_q, _eta, _p):
 
 
 def kinetic_energy(q, eta, p):
-    """Kinetic energy 1/2 eta^T S^T M S eta.
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
     Returns shape (...).
     """
@@ -811,7 +811,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
 
 
 def forward_dynamics(q, eta, tau, p):
-    """[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
     Returns shape (..., 9).
     """
@@ -1016,7 +1016,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
 
 
 def linearizing_torque(q, eta, u, p):
-    """Tau = S^T M S u + V' (paper 000 eq. 12).
+    r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
     Returns shape (..., 4).
     """
@@ -1132,7 +1132,7 @@ def _observables_single(_q, _eta, _p):
 
 
 def observables(q, eta, p):
-    """The model's observables and points (manifest observables), one flat vector.
+    r"""The model's observables and points (manifest observables), one flat vector.
 
     Returns shape (..., 19).
     """
@@ -1195,7 +1195,7 @@ def _platform_output_single(_q, _eta, _p):
 
 
 def platform_output(q, eta, p):
-    """Platform map [x_F', y_F'] = R(phi) [u1, u2]: outputs and derivatives below r.
+    r"""Platform map $[\dot x_F, \dot y_F] = R(\phi)\,[u_1, u_2]$: outputs and derivatives below r.
 
     Returns shape (..., 4).
     """
@@ -1236,7 +1236,7 @@ def _platform_decoupling_single(_q, _eta, _p):
 
 
 def platform_decoupling(q, eta, p):
-    """Decoupling matrix Phi (platform).
+    r"""Decoupling matrix Phi (platform).
 
     Returns shape (..., 2, 2).
     """
@@ -1281,7 +1281,7 @@ def _platform_drift_single(_q, _eta, _p):
 
 
 def platform_drift(q, eta, p):
-    """Drift of y^(r) = drift + Phi u (platform).
+    r"""Drift of y^(r) = drift + Phi u (platform).
 
     Returns shape (..., 2).
     """
@@ -1321,7 +1321,7 @@ def _platform_det_decoupling_single(_q, _eta, _p):
 
 
 def platform_det_decoupling(q, eta, p):
-    """Det Phi (platform).
+    r"""Det Phi (platform).
 
     Returns shape (...).
     """
@@ -1367,7 +1367,7 @@ def _task_output_single(_q, _eta, _p):
 
 
 def task_output(q, eta, p):
-    """Mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r.
+    r"""Mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r.
 
     Returns shape (..., 8).
     """
@@ -1431,7 +1431,7 @@ def _task_decoupling_single(_q, _eta, _p):
 
 
 def task_decoupling(q, eta, p):
-    """Decoupling matrix Phi (task).
+    r"""Decoupling matrix Phi (task).
 
     Returns shape (..., 4, 4).
     """
@@ -1502,7 +1502,7 @@ def _task_drift_single(_q, _eta, _p):
 
 
 def task_drift(q, eta, p):
-    """Drift of y^(r) = drift + Phi u (task).
+    r"""Drift of y^(r) = drift + Phi u (task).
 
     Returns shape (..., 4).
     """
@@ -1556,7 +1556,7 @@ def _task_det_decoupling_single(_q, _eta, _p):
 
 
 def task_det_decoupling(q, eta, p):
-    """Det Phi (task).
+    r"""Det Phi (task).
 
     Returns shape (...).
     """
@@ -1591,7 +1591,7 @@ def _task_det_factors_single(_q, _eta, _p):
 
 
 def task_det_factors(q, eta, p):
-    """Factors of det Phi (task), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (task), ordered as the manifest's singular_set.
 
     Returns shape (..., 3).
     """
@@ -1627,7 +1627,7 @@ def _task_det_factors_D_q_single(_q, _eta, _p):
 
 
 def task_det_factors_D_q(q, eta, p):
-    """Jacobian of the det Phi factors (task) with respect to q.
+    r"""Jacobian of the det Phi factors (task) with respect to q.
 
     Returns shape (..., 3, 5).
     """
@@ -1780,7 +1780,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
 
 
 def task_linearizing_torque(q, eta, v, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
 
     Returns shape (..., 4).
     """

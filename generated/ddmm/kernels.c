@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:be12611965ffb0cda4b07d1431451e1f737f81407eb916b461d8a41149d607d5
-// content:  sha256:52145ac321c41d45654eb457e612a0c6aaf73cc7d5973e608851686bfce52e56
+// inputs:   sha256:dd8c58b1090d823b690632e47d778c6bb24b394ac3334c32b0d70bc8abf0c755
+// content:  sha256:8cfef249cfb759789d6ae69f40ce73211eef1b6bf727197b35f4909ab31b7c52
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -1882,7 +1882,7 @@ const nhgen_kernel_meta *ddmm_observables_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * platform_output: platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r
+ * platform_output: platform map $[\dot x_F, \dot y_F]$ from the wheel rates: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_platform_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
@@ -1970,7 +1970,7 @@ static const nhgen_arg_meta platform_output_args_[] = {
 };
 
 static const nhgen_kernel_meta platform_output_meta_ = {
-    "platform_output", "platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r", 3, platform_output_args_,
+    "platform_output", "platform map $[\\dot x_F, \\dot y_F]$ from the wheel rates: outputs and derivatives below r", 3, platform_output_args_,
     1, {4, 1}, 4, 17,
 };
 
@@ -2440,7 +2440,7 @@ const nhgen_kernel_meta *ddmm_platform_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * task_output: mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r
+ * task_output: mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
@@ -2554,7 +2554,7 @@ static const nhgen_arg_meta task_output_args_[] = {
 };
 
 static const nhgen_kernel_meta task_output_meta_ = {
-    "task_output", "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", 3, task_output_args_,
+    "task_output", "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", 3, task_output_args_,
     1, {8, 1}, 8, 45,
 };
 

@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:be12611965ffb0cda4b07d1431451e1f737f81407eb916b461d8a41149d607d5
-// content:  sha256:57efd947406095a003d11c389dea9bbbdda097f3a29d5bfab7fae41f78321a22
+// inputs:   sha256:dd8c58b1090d823b690632e47d778c6bb24b394ac3334c32b0d70bc8abf0c755
+// content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -151,7 +151,7 @@ void ddmm_observables_packed(const double *restrict in, double *restrict out);
 void ddmm_observables_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *ddmm_observables_meta(void);
 
-/* platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r. Args: q[5], eta[4], p[14]; out[4]. */
+/* platform map $[\dot x_F, \dot y_F]$ from the wheel rates: outputs and derivatives below r. Args: q[5], eta[4], p[14]; out[4]. */
 void ddmm_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void ddmm_platform_output_packed(const double *restrict in, double *restrict out);
 void ddmm_platform_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
@@ -187,7 +187,7 @@ void ddmm_platform_det_factors_D_q_packed(const double *restrict in, double *res
 void ddmm_platform_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *ddmm_platform_det_factors_D_q_meta(void);
 
-/* mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r. Args: q[5], eta[4], p[14]; out[8]. */
+/* mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r. Args: q[5], eta[4], p[14]; out[8]. */
 void ddmm_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void ddmm_task_output_packed(const double *restrict in, double *restrict out);
 void ddmm_task_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);

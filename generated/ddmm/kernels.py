@@ -2,12 +2,12 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:be12611965ffb0cda4b07d1431451e1f737f81407eb916b461d8a41149d607d5
-# content:  sha256:c6c173e9d21aa1f6e8e40a5a11d7d249cb7edf99513a0bd6983736fe7c1fb8ed
-"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
+# inputs:   sha256:dd8c58b1090d823b690632e47d778c6bb24b394ac3334c32b0d70bc8abf0c755
+# content:  sha256:4bb79ce6f9431d7eaf934dd3f2da147514bbdcb65b6e3c4885944b240d72ae65
+r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
-Wheels ordered [left, right]; b is the FULL wheel track, phi' = (r/b)(theta_r' - theta_l') (paper 001 eq. 3). Geometry (Fig. 1): l1 = 0.30, l_c1 = 0.15, l2 = 0.35, l_c2 = 0.12 m; the platform's centre of mass is the axle centre G (eq. 17), d0 = 0 by default.
+Wheels ordered [left, right]; $b$ is the full wheel track, $\dot\phi = (r/b)(\dot\theta_r - \dot\theta_l)$ (paper 001 eq. 3). Geometry (Fig. 1): $l_1 = 0.30$, $l_{c1} = 0.15$, $l_2 = 0.35$, $l_{c2} = 0.12\,\mathrm{m}$; the platform's centre of mass is the axle centre $G$ (eq. 17), $d_0 = 0$ by default.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
@@ -78,13 +78,13 @@ KERNELS = {
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 277},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 257},
     "observables": {"args": ["q", "eta", "p"], "shape": [20], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "wheel_base", "axle_x", "axle_y", "platform_com_x", "platform_com_y", "shoulder_x", "shoulder_y", "elbow_x", "elbow_y", "tip_x", "tip_y", "forward_speed", "yaw_rate", "wheel_radius", "half_track", "wheel_left_x", "wheel_left_y", "wheel_right_x", "wheel_right_y"], "blocks": {"axle": {"offset": 2, "shape": [2]}, "elbow": {"offset": 8, "shape": [2]}, "forward_speed": {"offset": 12, "shape": []}, "half_track": {"offset": 15, "shape": []}, "heading": {"offset": 0, "shape": []}, "platform_com": {"offset": 4, "shape": [2]}, "shoulder": {"offset": 6, "shape": [2]}, "tip": {"offset": 10, "shape": [2]}, "wheel_base": {"offset": 1, "shape": []}, "wheel_left": {"offset": 16, "shape": [2]}, "wheel_radius": {"offset": 14, "shape": []}, "wheel_right": {"offset": 18, "shape": [2]}, "yaw_rate": {"offset": 13, "shape": []}}, "ops": 44},
-    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map [x_F\u0027, y_F\u0027] from the wheel rates: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 17},
+    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map $[\\dot x_F, \\dot y_F]$ from the wheel rates: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 17},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)", "ops": 13},
     "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 25},
     "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)", "ops": 3},
     "platform_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (platform), ordered as the manifest\u0027s singular_set", "ops": 0},
     "platform_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 5], "meaning": "Jacobian of the det Phi factors (platform) with respect to q", "ops": 0},
-    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 45},
+    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 45},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)", "ops": 43},
     "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 75},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)", "ops": 7},
@@ -124,7 +124,7 @@ def _mass_matrix_single(_q, _p):
 
 
 def mass_matrix(q, p):
-    """Mass matrix M(q).
+    r"""Mass matrix M(q).
 
     Returns shape (..., 5, 5).
     """
@@ -220,7 +220,7 @@ def _bias_single(_q, _qd, _p):
 
 
 def bias(q, qd, p):
-    """Velocity terms V(q, q') (Christoffel form).
+    r"""Velocity terms V(q, q') (Christoffel form).
 
     Returns shape (..., 5).
     """
@@ -284,7 +284,7 @@ def _input_matrix_single(_q, _p):
 
 
 def input_matrix(q, p):
-    """Input matrix E(q).
+    r"""Input matrix E(q).
 
     Returns shape (..., 5, 4).
     """
@@ -329,7 +329,7 @@ def _constraint_matrix_single(_q, _p):
 
 
 def constraint_matrix(q, p):
-    """Constraint matrix A(q).
+    r"""Constraint matrix A(q).
 
     Returns shape (..., 1, 5).
     """
@@ -366,7 +366,7 @@ def _constraint_residual_single(_q, _qd, _p):
 
 
 def constraint_residual(q, qd, p):
-    """Constraint residual A(q) q'.
+    r"""Constraint residual A(q) q'.
 
     Returns shape (..., 1).
     """
@@ -411,7 +411,7 @@ def _null_space_single(_q, _p):
 
 
 def null_space(q, p):
-    """Null-space basis S(q), q' = S eta.
+    r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 5, 4).
     """
@@ -504,7 +504,7 @@ def _reduced_mass_matrix_single(_q, _p):
 
 
 def reduced_mass_matrix(q, p):
-    """Reduced mass matrix S^T M S.
+    r"""Reduced mass matrix S^T M S.
 
     Returns shape (..., 4, 4).
     """
@@ -645,7 +645,7 @@ def _reduced_bias_single(_q, _eta, _p):
 
 
 def reduced_bias(q, eta, p):
-    """Reduced velocity terms S^T M S' eta + S^T V.
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
     Returns shape (..., 4).
     """
@@ -768,7 +768,7 @@ def _kinetic_energy_single(_q, _eta, _p):
 
 
 def kinetic_energy(q, eta, p):
-    """Kinetic energy 1/2 eta^T S^T M S eta.
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
     Returns shape (...).
     """
@@ -983,7 +983,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
 
 
 def forward_dynamics(q, eta, tau, p):
-    """[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
     Returns shape (..., 9).
     """
@@ -1260,7 +1260,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
 
 
 def linearizing_torque(q, eta, u, p):
-    """Tau = S^T M S u + V' (paper 000 eq. 12).
+    r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
     Returns shape (..., 4).
     """
@@ -1416,7 +1416,7 @@ def _observables_single(_q, _eta, _p):
 
 
 def observables(q, eta, p):
-    """The model's observables and points (manifest observables), one flat vector.
+    r"""The model's observables and points (manifest observables), one flat vector.
 
     Returns shape (..., 20).
     """
@@ -1491,7 +1491,7 @@ def _platform_output_single(_q, _eta, _p):
 
 
 def platform_output(q, eta, p):
-    """Platform map [x_F', y_F'] from the wheel rates: outputs and derivatives below r.
+    r"""Platform map $[\dot x_F, \dot y_F]$ from the wheel rates: outputs and derivatives below r.
 
     Returns shape (..., 4).
     """
@@ -1543,7 +1543,7 @@ def _platform_decoupling_single(_q, _eta, _p):
 
 
 def platform_decoupling(q, eta, p):
-    """Decoupling matrix Phi (platform).
+    r"""Decoupling matrix Phi (platform).
 
     Returns shape (..., 2, 2).
     """
@@ -1598,7 +1598,7 @@ def _platform_drift_single(_q, _eta, _p):
 
 
 def platform_drift(q, eta, p):
-    """Drift of y^(r) = drift + Phi u (platform).
+    r"""Drift of y^(r) = drift + Phi u (platform).
 
     Returns shape (..., 2).
     """
@@ -1642,7 +1642,7 @@ def _platform_det_decoupling_single(_q, _eta, _p):
 
 
 def platform_det_decoupling(q, eta, p):
-    """Det Phi (platform).
+    r"""Det Phi (platform).
 
     Returns shape (...).
     """
@@ -1675,7 +1675,7 @@ def _platform_det_factors_single(_q, _eta, _p):
 
 
 def platform_det_factors(q, eta, p):
-    """Factors of det Phi (platform), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (platform), ordered as the manifest's singular_set.
 
     Returns shape (..., 3).
     """
@@ -1709,7 +1709,7 @@ def _platform_det_factors_D_q_single(_q, _eta, _p):
 
 
 def platform_det_factors_D_q(q, eta, p):
-    """Jacobian of the det Phi factors (platform) with respect to q.
+    r"""Jacobian of the det Phi factors (platform) with respect to q.
 
     Returns shape (..., 3, 5).
     """
@@ -1759,7 +1759,7 @@ def _task_output_single(_q, _eta, _p):
 
 
 def task_output(q, eta, p):
-    """Mount point F and end effector E, x = [x_F, y_F, x_E, y_E]: outputs and derivatives below r.
+    r"""Mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r.
 
     Returns shape (..., 8).
     """
@@ -1838,7 +1838,7 @@ def _task_decoupling_single(_q, _eta, _p):
 
 
 def task_decoupling(q, eta, p):
-    """Decoupling matrix Phi (task).
+    r"""Decoupling matrix Phi (task).
 
     Returns shape (..., 4, 4).
     """
@@ -1923,7 +1923,7 @@ def _task_drift_single(_q, _eta, _p):
 
 
 def task_drift(q, eta, p):
-    """Drift of y^(r) = drift + Phi u (task).
+    r"""Drift of y^(r) = drift + Phi u (task).
 
     Returns shape (..., 4).
     """
@@ -1981,7 +1981,7 @@ def _task_det_decoupling_single(_q, _eta, _p):
 
 
 def task_det_decoupling(q, eta, p):
-    """Det Phi (task).
+    r"""Det Phi (task).
 
     Returns shape (...).
     """
@@ -2016,7 +2016,7 @@ def _task_det_factors_single(_q, _eta, _p):
 
 
 def task_det_factors(q, eta, p):
-    """Factors of det Phi (task), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (task), ordered as the manifest's singular_set.
 
     Returns shape (..., 6).
     """
@@ -2055,7 +2055,7 @@ def _task_det_factors_D_q_single(_q, _eta, _p):
 
 
 def task_det_factors_D_q(q, eta, p):
-    """Jacobian of the det Phi factors (task) with respect to q.
+    r"""Jacobian of the det Phi factors (task) with respect to q.
 
     Returns shape (..., 6, 5).
     """
@@ -2255,7 +2255,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
 
 
 def task_linearizing_torque(q, eta, v, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
 
     Returns shape (..., 4).
     """
@@ -2690,7 +2690,7 @@ def _task_operational_mass_single(_q, _p):
 
 
 def task_operational_mass(q, p):
-    """Mbar = J^-T M' J^-1 (task, eq. 24).
+    r"""Mbar = J^-T M' J^-1 (task, eq. 24).
 
     Returns shape (..., 4, 4).
     """
@@ -3251,7 +3251,7 @@ def _task_operational_bias_single(_q, _eta, _p):
 
 
 def task_operational_bias(q, eta, p):
-    """Vbar = J^-T V' - Mbar J' eta (task, eq. 24).
+    r"""Vbar = J^-T V' - Mbar J' eta (task, eq. 24).
 
     Returns shape (..., 4).
     """

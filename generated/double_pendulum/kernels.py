@@ -2,9 +2,9 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:5c694bf1a9ade910593c84d00f3ed7c666a8e01ffe6365233374da4534c53cc7
-# content:  sha256:9222f0b9c966a7bcb09d7fe0ea951f6271d2ffb52357d1422af697206214c69f
-"""Double pendulum (example-robot-data URDF): NumPy kernels.
+# inputs:   sha256:575e1498bb8f20ddf786171b1e9132099a76de08b6344d91741d885cf540bcee
+# content:  sha256:d02c5856b468ff1602603e46ba9953286865fc0c4d471290a458ccacc623e9ac
+r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 
 Source: URDF double_pendulum.urdf (robot '2dof_planar'), imported by derive/urdf.
 
@@ -90,7 +90,7 @@ def _mass_matrix_single(_q, _p):
 
 
 def mass_matrix(q, p):
-    """Mass matrix M(q).
+    r"""Mass matrix M(q).
 
     Returns shape (..., 2, 2).
     """
@@ -130,7 +130,7 @@ def _bias_single(_q, _qd, _p):
 
 
 def bias(q, qd, p):
-    """Velocity terms V(q, q') (Christoffel form).
+    r"""Velocity terms V(q, q') (Christoffel form).
 
     Returns shape (..., 2).
     """
@@ -165,7 +165,7 @@ def _input_matrix_single(_q, _p):
 
 
 def input_matrix(q, p):
-    """Input matrix E(q).
+    r"""Input matrix E(q).
 
     Returns shape (..., 2, 2).
     """
@@ -196,7 +196,7 @@ def _null_space_single(_q, _p):
 
 
 def null_space(q, p):
-    """Null-space basis S(q), q' = S eta.
+    r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 2, 2).
     """
@@ -231,7 +231,7 @@ def _reduced_mass_matrix_single(_q, _p):
 
 
 def reduced_mass_matrix(q, p):
-    """Reduced mass matrix S^T M S.
+    r"""Reduced mass matrix S^T M S.
 
     Returns shape (..., 2, 2).
     """
@@ -271,7 +271,7 @@ def _reduced_bias_single(_q, _eta, _p):
 
 
 def reduced_bias(q, eta, p):
-    """Reduced velocity terms S^T M S' eta + S^T V.
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
     Returns shape (..., 2).
     """
@@ -310,7 +310,7 @@ def _kinetic_energy_single(_q, _eta, _p):
 
 
 def kinetic_energy(q, eta, p):
-    """Kinetic energy 1/2 eta^T S^T M S eta.
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
     Returns shape (...).
     """
@@ -367,7 +367,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
 
 
 def forward_dynamics(q, eta, tau, p):
-    """[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
     Returns shape (..., 4).
     """
@@ -439,7 +439,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
 
 
 def linearizing_torque(q, eta, u, p):
-    """Tau = S^T M S u + V' + G'.
+    r"""Tau = S^T M S u + V' + G'.
 
     Returns shape (..., 2).
     """
@@ -491,7 +491,7 @@ def _potential_energy_single(_q, _p):
 
 
 def potential_energy(q, p):
-    """Potential energy U(q) = -sum m g . p.
+    r"""Potential energy U(q) = -sum m g . p.
 
     Returns shape (...).
     """
@@ -528,7 +528,7 @@ def _gravity_single(_q, _p):
 
 
 def gravity(q, p):
-    """Generalized gravity forces G(q) = dU/dq.
+    r"""Generalized gravity forces G(q) = dU/dq.
 
     Returns shape (..., 2).
     """
@@ -567,7 +567,7 @@ def _reduced_gravity_single(_q, _p):
 
 
 def reduced_gravity(q, p):
-    """Reduced gravity forces G' = S^T G.
+    r"""Reduced gravity forces G' = S^T G.
 
     Returns shape (..., 2).
     """

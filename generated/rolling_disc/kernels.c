@@ -2,8 +2,8 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3aa52aee37c1b4057e9443c654f587361368d0f4f1acb28bb2c60df8c1f68577
-// content:  sha256:bd8f57356b432d4eabd62735ce8be91f4936eaa52f0c522c83aad248cf379b40
+// inputs:   sha256:96cbf55779e17605226cc9d1a159fa52ccc26af3e2659a29429a4c12443766bd
+// content:  sha256:177003ded30b3c33ecd63de2653f0d2a867b4fd25995f331661db4390b3ce4bf
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *
  * Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -118,40 +118,39 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double theta = _q[3 * _ld];
     const double m = _p[0 * _ld];
     const double r = _p[1 * _ld];
-    /* Intermediate terms (15) */
-    const double _tmp0 = psi + theta;
-    const double _tmp1 = nhgen_sin(_tmp0);
-    const double _tmp2 = psi - theta;
-    const double _tmp3 = (1.0/2.0)*m*r;
-    const double _tmp4 = _tmp3*nhgen_sin(_tmp2);
-    const double _tmp5 = (1.0/2.0)*_tmp1*m*r - _tmp4;
-    const double _tmp6 = _tmp1*_tmp3 + _tmp4;
-    const double _tmp7 = _tmp3*nhgen_cos(_tmp0);
-    const double _tmp8 = _tmp3*nhgen_cos(_tmp2);
-    const double _tmp9 = -_tmp7 + _tmp8;
-    const double _tmp10 = -_tmp7 - _tmp8;
-    const double _tmp11 = (r*r);
-    const double _tmp12 = _tmp11*m;
-    const double _tmp13 = (1.0/2.0)*_tmp12;
-    const double _tmp14 = _tmp13*nhgen_sin(theta);
+    /* Intermediate terms (14) */
+    const double _tmp0 = nhgen_cos(psi);
+    const double _tmp1 = nhgen_sin(theta);
+    const double _tmp2 = m*r;
+    const double _tmp3 = _tmp1*_tmp2;
+    const double _tmp4 = _tmp0*_tmp3;
+    const double _tmp5 = nhgen_sin(psi);
+    const double _tmp6 = _tmp2*nhgen_cos(theta);
+    const double _tmp7 = _tmp5*_tmp6;
+    const double _tmp8 = _tmp3*_tmp5;
+    const double _tmp9 = -_tmp0*_tmp6;
+    const double _tmp10 = (r*r);
+    const double _tmp11 = _tmp10*m;
+    const double _tmp12 = (1.0/2.0)*_tmp11;
+    const double _tmp13 = _tmp1*_tmp12;
     /* Outputs */
     double _blk_out[25] = {0.0};
     _blk_out[0] = m;
-    _blk_out[2] = _tmp5;
-    _blk_out[3] = _tmp6;
+    _blk_out[2] = _tmp4;
+    _blk_out[3] = _tmp7;
     _blk_out[6] = m;
-    _blk_out[7] = _tmp9;
-    _blk_out[8] = _tmp10;
-    _blk_out[10] = _tmp5;
-    _blk_out[11] = _tmp9;
-    _blk_out[12] = (7.0/8.0)*_tmp11*m - 5.0/8.0*_tmp12*nhgen_cos(2*theta);
-    _blk_out[14] = _tmp14;
-    _blk_out[15] = _tmp6;
-    _blk_out[16] = _tmp10;
-    _blk_out[18] = (5.0/4.0)*_tmp12;
-    _blk_out[22] = _tmp14;
-    _blk_out[24] = _tmp13;
-    /* Total ops: 36 */
+    _blk_out[7] = _tmp8;
+    _blk_out[8] = _tmp9;
+    _blk_out[10] = _tmp4;
+    _blk_out[11] = _tmp8;
+    _blk_out[12] = (7.0/8.0)*_tmp10*m - 5.0/8.0*_tmp11*nhgen_cos(2*theta);
+    _blk_out[14] = _tmp13;
+    _blk_out[15] = _tmp7;
+    _blk_out[16] = _tmp9;
+    _blk_out[18] = (5.0/4.0)*_tmp11;
+    _blk_out[22] = _tmp13;
+    _blk_out[24] = _tmp12;
+    /* Total ops: 27 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -226,13 +225,13 @@ void rolling_disc_mass_matrix_batch(size_t n, const double *restrict q, ptrdiff_
 }
 
 static const nhgen_arg_meta mass_matrix_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"p", 3, "m,r,g", "model parameters"},
 };
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {5, 5}, 25, 36,
+    2, {5, 5}, 25, 27,
 };
 
 const nhgen_kernel_meta *rolling_disc_mass_matrix_meta(void)
@@ -253,31 +252,28 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double phi_dot = _qd[4 * _ld];
     const double m = _p[0 * _ld];
     const double r = _p[1 * _ld];
-    /* Intermediate terms (16) */
-    const double _tmp0 = psi + theta;
-    const double _tmp1 = nhgen_cos(_tmp0);
-    const double _tmp2 = psi - theta;
-    const double _tmp3 = nhgen_cos(_tmp2);
-    const double _tmp4 = psi_dot*theta_dot;
-    const double _tmp5 = (psi_dot*psi_dot);
-    const double _tmp6 = (1.0/2.0)*_tmp1 - 1.0/2.0*_tmp3;
-    const double _tmp7 = (theta_dot*theta_dot);
-    const double _tmp8 = m*r;
-    const double _tmp9 = nhgen_sin(_tmp0);
-    const double _tmp10 = nhgen_sin(_tmp2);
-    const double _tmp11 = -1.0/2.0*_tmp10 + (1.0/2.0)*_tmp9;
-    const double _tmp12 = nhgen_cos(theta);
-    const double _tmp13 = _tmp12*phi_dot;
-    const double _tmp14 = 5*psi_dot*nhgen_sin(2*theta);
-    const double _tmp15 = m*(r*r);
+    /* Intermediate terms (13) */
+    const double _tmp0 = (psi_dot*psi_dot);
+    const double _tmp1 = nhgen_sin(psi);
+    const double _tmp2 = nhgen_sin(theta);
+    const double _tmp3 = _tmp1*_tmp2;
+    const double _tmp4 = (theta_dot*theta_dot);
+    const double _tmp5 = nhgen_cos(psi);
+    const double _tmp6 = nhgen_cos(theta);
+    const double _tmp7 = m*r;
+    const double _tmp8 = _tmp2*_tmp5;
+    const double _tmp9 = _tmp6*psi_dot*theta_dot;
+    const double _tmp10 = _tmp6*phi_dot;
+    const double _tmp11 = 5*psi_dot*nhgen_sin(2*theta);
+    const double _tmp12 = m*(r*r);
     /* Outputs */
     double _blk_out[5] = {0.0};
-    _blk_out[0] = _tmp8*(_tmp4*(_tmp1 + _tmp3) + _tmp5*_tmp6 + _tmp6*_tmp7);
-    _blk_out[1] = _tmp8*(_tmp11*_tmp5 + _tmp11*_tmp7 + _tmp4*(_tmp10 + _tmp9));
-    _blk_out[2] = (1.0/4.0)*_tmp15*theta_dot*(2*_tmp13 + _tmp14);
-    _blk_out[3] = -1.0/8.0*_tmp15*psi_dot*(4*_tmp13 + _tmp14);
-    _blk_out[4] = (1.0/2.0)*_tmp12*_tmp15*_tmp4;
-    /* Total ops: 52 */
+    _blk_out[0] = _tmp7*(-_tmp0*_tmp3 - _tmp3*_tmp4 + 2*_tmp5*_tmp6*psi_dot*theta_dot);
+    _blk_out[1] = _tmp7*(_tmp0*_tmp8 + 2*_tmp1*_tmp9 + _tmp4*_tmp8);
+    _blk_out[2] = (1.0/4.0)*_tmp12*theta_dot*(2*_tmp10 + _tmp11);
+    _blk_out[3] = -1.0/8.0*_tmp12*psi_dot*(4*_tmp10 + _tmp11);
+    _blk_out[4] = (1.0/2.0)*_tmp12*_tmp9;
+    /* Total ops: 47 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -335,14 +331,14 @@ void rolling_disc_bias_batch(size_t n, const double *restrict q, ptrdiff_t q_str
 }
 
 static const nhgen_arg_meta bias_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
-    {"qd", 5, "x_dot,y_dot,psi_dot,theta_dot,phi_dot", "generalized velocities"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
+    {"qd", 5, "x_c_dot,y_c_dot,psi_dot,theta_dot,phi_dot", "generalized velocities"},
     {"p", 3, "m,r,g", "model parameters"},
 };
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {5, 1}, 5, 52,
+    1, {5, 1}, 5, 47,
 };
 
 const nhgen_kernel_meta *rolling_disc_bias_meta(void)
@@ -429,7 +425,7 @@ void rolling_disc_input_matrix_batch(size_t n, const double *restrict q, ptrdiff
 }
 
 static const nhgen_arg_meta input_matrix_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"p", 3, "m,r,g", "model parameters"},
 };
 
@@ -521,7 +517,7 @@ void rolling_disc_constraint_matrix_batch(size_t n, const double *restrict q, pt
 }
 
 static const nhgen_arg_meta constraint_matrix_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"p", 3, "m,r,g", "model parameters"},
 };
 
@@ -542,8 +538,8 @@ NHGEN_INLINE void eval_constraint_residual(const double *_q, const double *_qd, 
 {
     /* Inputs */
     const double psi = _q[2 * _ld];
-    const double x_dot = _qd[0 * _ld];
-    const double y_dot = _qd[1 * _ld];
+    const double x_c_dot = _qd[0 * _ld];
+    const double y_c_dot = _qd[1 * _ld];
     const double phi_dot = _qd[4 * _ld];
     const double r = _p[1 * _ld];
     /* Intermediate terms (2) */
@@ -551,8 +547,8 @@ NHGEN_INLINE void eval_constraint_residual(const double *_q, const double *_qd, 
     const double _tmp1 = nhgen_sin(psi);
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp0*x_dot + _tmp1*y_dot - phi_dot*r;
-    _blk_out[1] = _tmp0*y_dot - _tmp1*x_dot;
+    _blk_out[0] = _tmp0*x_c_dot + _tmp1*y_c_dot - phi_dot*r;
+    _blk_out[1] = _tmp0*y_c_dot - _tmp1*x_c_dot;
     /* Total ops: 10 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
@@ -608,8 +604,8 @@ void rolling_disc_constraint_residual_batch(size_t n, const double *restrict q, 
 }
 
 static const nhgen_arg_meta constraint_residual_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
-    {"qd", 5, "x_dot,y_dot,psi_dot,theta_dot,phi_dot", "generalized velocities"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
+    {"qd", 5, "x_c_dot,y_c_dot,psi_dot,theta_dot,phi_dot", "generalized velocities"},
     {"p", 3, "m,r,g", "model parameters"},
 };
 
@@ -704,7 +700,7 @@ void rolling_disc_null_space_batch(size_t n, const double *restrict q, ptrdiff_t
 }
 
 static const nhgen_arg_meta null_space_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"p", 3, "m,r,g", "model parameters"},
 };
 
@@ -798,7 +794,7 @@ void rolling_disc_reduced_mass_matrix_batch(size_t n, const double *restrict q, 
 }
 
 static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"p", 3, "m,r,g", "model parameters"},
 };
 
@@ -891,7 +887,7 @@ void rolling_disc_reduced_bias_batch(size_t n, const double *restrict q, ptrdiff
 }
 
 static const nhgen_arg_meta reduced_bias_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"eta", 3, "psi_dot,theta_dot,phi_dot", "independent speeds, q' = S(q) eta"},
     {"p", 3, "m,r,g", "model parameters"},
 };
@@ -921,7 +917,7 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     /* Intermediate terms (0) */
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/16.0)*m*(r*r)*(12*(phi_dot*phi_dot) + 24*phi_dot*psi_dot*nhgen_sin(theta) + (psi_dot*psi_dot)*(7 - 5*nhgen_cos(2*theta)) + 10*(theta_dot*theta_dot));
+    _blk_out[0] = (1.0/16.0)*m*(r*r)*(12*(phi_dot*phi_dot) + 24*phi_dot*psi_dot*nhgen_sin(theta) - (psi_dot*psi_dot)*(5*nhgen_cos(2*theta) - 7) + 10*(theta_dot*theta_dot));
     /* Total ops: 21 */
     _out[0 * _ld] = _blk_out[0];
 }
@@ -976,7 +972,7 @@ void rolling_disc_kinetic_energy_batch(size_t n, const double *restrict q, ptrdi
 }
 
 static const nhgen_arg_meta kinetic_energy_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"eta", 3, "psi_dot,theta_dot,phi_dot", "independent speeds, q' = S(q) eta"},
     {"p", 3, "m,r,g", "model parameters"},
 };
@@ -1139,7 +1135,7 @@ void rolling_disc_forward_dynamics_batch(size_t n, const double *restrict q, ptr
 }
 
 static const nhgen_arg_meta forward_dynamics_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"eta", 3, "psi_dot,theta_dot,phi_dot", "independent speeds, q' = S(q) eta"},
     {"tau", 3, "tau_psi,tau_theta,tau_phi", "input torques / forces"},
     {"p", 3, "m,r,g", "model parameters"},
@@ -1257,7 +1253,7 @@ void rolling_disc_linearizing_torque_batch(size_t n, const double *restrict q, p
 }
 
 static const nhgen_arg_meta linearizing_torque_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"eta", 3, "psi_dot,theta_dot,phi_dot", "independent speeds, q' = S(q) eta"},
     {"u", 3, "u1,u2,u3", "commanded speed accelerations eta'"},
     {"p", 3, "m,r,g", "model parameters"},
@@ -1338,7 +1334,7 @@ void rolling_disc_potential_energy_batch(size_t n, const double *restrict q, ptr
 }
 
 static const nhgen_arg_meta potential_energy_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"p", 3, "m,r,g", "model parameters"},
 };
 
@@ -1421,7 +1417,7 @@ void rolling_disc_gravity_batch(size_t n, const double *restrict q, ptrdiff_t q_
 }
 
 static const nhgen_arg_meta gravity_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"p", 3, "m,r,g", "model parameters"},
 };
 
@@ -1502,7 +1498,7 @@ void rolling_disc_reduced_gravity_batch(size_t n, const double *restrict q, ptrd
 }
 
 static const nhgen_arg_meta reduced_gravity_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"p", 3, "m,r,g", "model parameters"},
 };
 
@@ -1523,8 +1519,8 @@ NHGEN_INLINE void eval_observables(const double *_q, const double *_eta, const d
 {
     /* Inputs */
     (void)_eta;
-    const double x = _q[0 * _ld];
-    const double y = _q[1 * _ld];
+    const double x_c = _q[0 * _ld];
+    const double y_c = _q[1 * _ld];
     const double psi = _q[2 * _ld];
     const double theta = _q[3 * _ld];
     const double r = _p[1 * _ld];
@@ -1532,10 +1528,10 @@ NHGEN_INLINE void eval_observables(const double *_q, const double *_eta, const d
     const double _tmp0 = r*nhgen_sin(theta);
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = x;
-    _blk_out[1] = y;
-    _blk_out[2] = _tmp0*nhgen_sin(psi) + x;
-    _blk_out[3] = -_tmp0*nhgen_cos(psi) + y;
+    _blk_out[0] = x_c;
+    _blk_out[1] = y_c;
+    _blk_out[2] = _tmp0*nhgen_sin(psi) + x_c;
+    _blk_out[3] = -_tmp0*nhgen_cos(psi) + y_c;
     /* Total ops: 8 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
@@ -1593,7 +1589,7 @@ void rolling_disc_observables_batch(size_t n, const double *restrict q, ptrdiff_
 }
 
 static const nhgen_arg_meta observables_args_[] = {
-    {"q", 5, "x,y,psi,theta,phi", "generalized coordinates"},
+    {"q", 5, "x_c,y_c,psi,theta,phi", "generalized coordinates"},
     {"eta", 3, "psi_dot,theta_dot,phi_dot", "independent speeds, q' = S(q) eta"},
     {"p", 3, "m,r,g", "model parameters"},
 };
@@ -1642,7 +1638,7 @@ static const double defaults_[ROLLING_DISC_NP] = {
 
 static const nhgen_model_meta model_meta_ = {
     "rolling_disc", ROLLING_DISC_NQ, ROLLING_DISC_NETA, ROLLING_DISC_NTAU, ROLLING_DISC_NP, ROLLING_DISC_N_KERNELS,
-    "x,y,psi,theta,phi",
+    "x_c,y_c,psi,theta,phi",
     "psi_dot,theta_dot,phi_dot",
     "tau_psi,tau_theta,tau_phi",
     "m,r,g",

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3aa52aee37c1b4057e9443c654f587361368d0f4f1acb28bb2c60df8c1f68577
+// inputs:   sha256:96cbf55779e17605226cc9d1a159fa52ccc26af3e2659a29429a4c12443766bd
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

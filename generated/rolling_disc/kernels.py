@@ -2,12 +2,12 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:3aa52aee37c1b4057e9443c654f587361368d0f4f1acb28bb2c60df8c1f68577
-# content:  sha256:ce819eb9b81348d0b1da7ee7c56db36d3e2c4c909ce76a72d2ceb670a2bc9470
-"""Thin disc rolling without slipping on a plane: NumPy kernels.
+# inputs:   sha256:96cbf55779e17605226cc9d1a159fa52ccc26af3e2659a29429a4c12443766bd
+# content:  sha256:63b40f6598fcbb4a6dff7f4dc0a49439692ffed1d4652fc7beadc4d77b007907
+r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
 Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
-R = rot_z(psi) rot_x(theta) rot_y(phi); (x, y) is the contact point; the disc's axis is its body y axis.
+$R = R_z(\psi)\,R_x(\theta)\,R_y(\phi)$; $(x_c, y_c)$ is the contact point; the disc's axis is its body $y$ axis.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
@@ -20,7 +20,7 @@ import numpy as np
 MODEL = "rolling_disc"
 PARAMS = ("m", "r", "g", )
 DEFAULTS = np.array([2.0, 0.3, 9.81, ])
-COORDINATES = ("x", "y", "psi", "theta", "phi", )
+COORDINATES = ("x_c", "y_c", "psi", "theta", "phi", )
 SPEEDS = ("psi_dot", "theta_dot", "phi_dot", )
 INPUTS = ("tau_psi", "tau_theta", "tau_phi", )
 FAMILIES = {
@@ -64,8 +64,8 @@ def _matvec(a, x):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 36},
-    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 52},
+    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 27},
+    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 47},
     "input_matrix": {"args": ["q", "p"], "shape": [5, 3], "meaning": "input matrix E(q)", "ops": 0},
     "constraint_matrix": {"args": ["q", "p"], "shape": [2, 5], "meaning": "constraint matrix A(q)", "ops": 4},
     "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027", "ops": 10},
@@ -86,27 +86,26 @@ def _mass_matrix_single(_q, _p):
     """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
     _, _, psi, theta, _, = _q
     m, r, _, = _p
-    _tmp0 = psi + theta
-    _tmp1 = math.sin(_tmp0)
-    _tmp2 = psi - theta
-    _tmp3 = (1/2)*m*r
-    _tmp4 = _tmp3*math.sin(_tmp2)
-    _tmp5 = (1/2)*_tmp1*m*r - _tmp4
-    _tmp6 = _tmp1*_tmp3 + _tmp4
-    _tmp7 = _tmp3*math.cos(_tmp0)
-    _tmp8 = _tmp3*math.cos(_tmp2)
-    _tmp9 = -_tmp7 + _tmp8
-    _tmp10 = -_tmp7 - _tmp8
-    _tmp11 = r**2
-    _tmp12 = _tmp11*m
-    _tmp13 = (1/2)*_tmp12
-    _tmp14 = _tmp13*math.sin(theta)
-    _out = [[m, 0, _tmp5, _tmp6, 0, ], [0, m, _tmp9, _tmp10, 0, ], [_tmp5, _tmp9, (7/8)*_tmp11*m - 5/8*_tmp12*math.cos(2*theta), 0, _tmp14, ], [_tmp6, _tmp10, 0, (5/4)*_tmp12, 0, ], [0, 0, _tmp14, 0, _tmp13, ], ]
+    _tmp0 = math.cos(psi)
+    _tmp1 = math.sin(theta)
+    _tmp2 = m*r
+    _tmp3 = _tmp1*_tmp2
+    _tmp4 = _tmp0*_tmp3
+    _tmp5 = math.sin(psi)
+    _tmp6 = _tmp2*math.cos(theta)
+    _tmp7 = _tmp5*_tmp6
+    _tmp8 = _tmp3*_tmp5
+    _tmp9 = -_tmp0*_tmp6
+    _tmp10 = r**2
+    _tmp11 = _tmp10*m
+    _tmp12 = (1/2)*_tmp11
+    _tmp13 = _tmp1*_tmp12
+    _out = [[m, 0, _tmp4, _tmp7, 0, ], [0, m, _tmp8, _tmp9, 0, ], [_tmp4, _tmp8, (7/8)*_tmp10*m - 5/8*_tmp11*math.cos(2*theta), 0, _tmp13, ], [_tmp7, _tmp9, 0, (5/4)*_tmp11, 0, ], [0, 0, _tmp13, 0, _tmp12, ], ]
     return _out
 
 
 def mass_matrix(q, p):
-    """Mass matrix M(q).
+    r"""Mass matrix M(q).
 
     Returns shape (..., 5, 5).
     """
@@ -123,40 +122,39 @@ def mass_matrix(q, p):
     _batch = _batch_shape(_q, _p)
     _, _, psi, theta, _, = _split(_q)
     m, r, _, = _split(_p)
-    # Intermediate terms (15)
-    _tmp0 = psi + theta
-    _tmp1 = np.sin(_tmp0)
-    _tmp2 = psi - theta
-    _tmp3 = (1/2)*m*r
-    _tmp4 = _tmp3*np.sin(_tmp2)
-    _tmp5 = (1/2)*_tmp1*m*r - _tmp4
-    _tmp6 = _tmp1*_tmp3 + _tmp4
-    _tmp7 = _tmp3*np.cos(_tmp0)
-    _tmp8 = _tmp3*np.cos(_tmp2)
-    _tmp9 = -_tmp7 + _tmp8
-    _tmp10 = -_tmp7 - _tmp8
-    _tmp11 = r**2
-    _tmp12 = _tmp11*m
-    _tmp13 = (1/2)*_tmp12
-    _tmp14 = _tmp13*np.sin(theta)
+    # Intermediate terms (14)
+    _tmp0 = np.cos(psi)
+    _tmp1 = np.sin(theta)
+    _tmp2 = m*r
+    _tmp3 = _tmp1*_tmp2
+    _tmp4 = _tmp0*_tmp3
+    _tmp5 = np.sin(psi)
+    _tmp6 = _tmp2*np.cos(theta)
+    _tmp7 = _tmp5*_tmp6
+    _tmp8 = _tmp3*_tmp5
+    _tmp9 = -_tmp0*_tmp6
+    _tmp10 = r**2
+    _tmp11 = _tmp10*m
+    _tmp12 = (1/2)*_tmp11
+    _tmp13 = _tmp1*_tmp12
     # Outputs
     _out = np.zeros(_batch + (5, 5))
     _out[..., 0, 0] = m
-    _out[..., 0, 2] = _tmp5
-    _out[..., 0, 3] = _tmp6
+    _out[..., 0, 2] = _tmp4
+    _out[..., 0, 3] = _tmp7
     _out[..., 1, 1] = m
-    _out[..., 1, 2] = _tmp9
-    _out[..., 1, 3] = _tmp10
-    _out[..., 2, 0] = _tmp5
-    _out[..., 2, 1] = _tmp9
-    _out[..., 2, 2] = (7/8)*_tmp11*m - 5/8*_tmp12*np.cos(2*theta)
-    _out[..., 2, 4] = _tmp14
-    _out[..., 3, 0] = _tmp6
-    _out[..., 3, 1] = _tmp10
-    _out[..., 3, 3] = (5/4)*_tmp12
-    _out[..., 4, 2] = _tmp14
-    _out[..., 4, 4] = _tmp13
-    # Total ops: 36
+    _out[..., 1, 2] = _tmp8
+    _out[..., 1, 3] = _tmp9
+    _out[..., 2, 0] = _tmp4
+    _out[..., 2, 1] = _tmp8
+    _out[..., 2, 2] = (7/8)*_tmp10*m - 5/8*_tmp11*np.cos(2*theta)
+    _out[..., 2, 4] = _tmp13
+    _out[..., 3, 0] = _tmp7
+    _out[..., 3, 1] = _tmp9
+    _out[..., 3, 3] = (5/4)*_tmp11
+    _out[..., 4, 2] = _tmp13
+    _out[..., 4, 4] = _tmp12
+    # Total ops: 27
     return _out
 
 
@@ -165,28 +163,25 @@ def _bias_single(_q, _qd, _p):
     _, _, psi, theta, _, = _q
     _, _, psi_dot, theta_dot, phi_dot, = _qd
     m, r, _, = _p
-    _tmp0 = psi + theta
-    _tmp1 = math.cos(_tmp0)
-    _tmp2 = psi - theta
-    _tmp3 = math.cos(_tmp2)
-    _tmp4 = psi_dot*theta_dot
-    _tmp5 = psi_dot**2
-    _tmp6 = (1/2)*_tmp1 - 1/2*_tmp3
-    _tmp7 = theta_dot**2
-    _tmp8 = m*r
-    _tmp9 = math.sin(_tmp0)
-    _tmp10 = math.sin(_tmp2)
-    _tmp11 = -1/2*_tmp10 + (1/2)*_tmp9
-    _tmp12 = math.cos(theta)
-    _tmp13 = _tmp12*phi_dot
-    _tmp14 = 5*psi_dot*math.sin(2*theta)
-    _tmp15 = m*r**2
-    _out = [_tmp8*(_tmp4*(_tmp1 + _tmp3) + _tmp5*_tmp6 + _tmp6*_tmp7), _tmp8*(_tmp11*_tmp5 + _tmp11*_tmp7 + _tmp4*(_tmp10 + _tmp9)), (1/4)*_tmp15*theta_dot*(2*_tmp13 + _tmp14), -1/8*_tmp15*psi_dot*(4*_tmp13 + _tmp14), (1/2)*_tmp12*_tmp15*_tmp4, ]
+    _tmp0 = psi_dot**2
+    _tmp1 = math.sin(psi)
+    _tmp2 = math.sin(theta)
+    _tmp3 = _tmp1*_tmp2
+    _tmp4 = theta_dot**2
+    _tmp5 = math.cos(psi)
+    _tmp6 = math.cos(theta)
+    _tmp7 = m*r
+    _tmp8 = _tmp2*_tmp5
+    _tmp9 = _tmp6*psi_dot*theta_dot
+    _tmp10 = _tmp6*phi_dot
+    _tmp11 = 5*psi_dot*math.sin(2*theta)
+    _tmp12 = m*r**2
+    _out = [_tmp7*(-_tmp0*_tmp3 - _tmp3*_tmp4 + 2*_tmp5*_tmp6*psi_dot*theta_dot), _tmp7*(_tmp0*_tmp8 + 2*_tmp1*_tmp9 + _tmp4*_tmp8), (1/4)*_tmp12*theta_dot*(2*_tmp10 + _tmp11), -1/8*_tmp12*psi_dot*(4*_tmp10 + _tmp11), (1/2)*_tmp12*_tmp9, ]
     return _out
 
 
 def bias(q, qd, p):
-    """Velocity terms V(q, q') (Christoffel form).
+    r"""Velocity terms V(q, q') (Christoffel form).
 
     Returns shape (..., 5).
     """
@@ -205,31 +200,28 @@ def bias(q, qd, p):
     _, _, psi, theta, _, = _split(_q)
     _, _, psi_dot, theta_dot, phi_dot, = _split(_qd)
     m, r, _, = _split(_p)
-    # Intermediate terms (16)
-    _tmp0 = psi + theta
-    _tmp1 = np.cos(_tmp0)
-    _tmp2 = psi - theta
-    _tmp3 = np.cos(_tmp2)
-    _tmp4 = psi_dot*theta_dot
-    _tmp5 = psi_dot**2
-    _tmp6 = (1/2)*_tmp1 - 1/2*_tmp3
-    _tmp7 = theta_dot**2
-    _tmp8 = m*r
-    _tmp9 = np.sin(_tmp0)
-    _tmp10 = np.sin(_tmp2)
-    _tmp11 = -1/2*_tmp10 + (1/2)*_tmp9
-    _tmp12 = np.cos(theta)
-    _tmp13 = _tmp12*phi_dot
-    _tmp14 = 5*psi_dot*np.sin(2*theta)
-    _tmp15 = m*r**2
+    # Intermediate terms (13)
+    _tmp0 = psi_dot**2
+    _tmp1 = np.sin(psi)
+    _tmp2 = np.sin(theta)
+    _tmp3 = _tmp1*_tmp2
+    _tmp4 = theta_dot**2
+    _tmp5 = np.cos(psi)
+    _tmp6 = np.cos(theta)
+    _tmp7 = m*r
+    _tmp8 = _tmp2*_tmp5
+    _tmp9 = _tmp6*psi_dot*theta_dot
+    _tmp10 = _tmp6*phi_dot
+    _tmp11 = 5*psi_dot*np.sin(2*theta)
+    _tmp12 = m*r**2
     # Outputs
     _out = np.zeros(_batch + (5,))
-    _out[..., 0] = _tmp8*(_tmp4*(_tmp1 + _tmp3) + _tmp5*_tmp6 + _tmp6*_tmp7)
-    _out[..., 1] = _tmp8*(_tmp11*_tmp5 + _tmp11*_tmp7 + _tmp4*(_tmp10 + _tmp9))
-    _out[..., 2] = (1/4)*_tmp15*theta_dot*(2*_tmp13 + _tmp14)
-    _out[..., 3] = -1/8*_tmp15*psi_dot*(4*_tmp13 + _tmp14)
-    _out[..., 4] = (1/2)*_tmp12*_tmp15*_tmp4
-    # Total ops: 52
+    _out[..., 0] = _tmp7*(-_tmp0*_tmp3 - _tmp3*_tmp4 + 2*_tmp5*_tmp6*psi_dot*theta_dot)
+    _out[..., 1] = _tmp7*(_tmp0*_tmp8 + 2*_tmp1*_tmp9 + _tmp4*_tmp8)
+    _out[..., 2] = (1/4)*_tmp12*theta_dot*(2*_tmp10 + _tmp11)
+    _out[..., 3] = -1/8*_tmp12*psi_dot*(4*_tmp10 + _tmp11)
+    _out[..., 4] = (1/2)*_tmp12*_tmp9
+    # Total ops: 47
     return _out
 
 
@@ -240,7 +232,7 @@ def _input_matrix_single(_q, _p):
 
 
 def input_matrix(q, p):
-    """Input matrix E(q).
+    r"""Input matrix E(q).
 
     Returns shape (..., 5, 3).
     """
@@ -276,7 +268,7 @@ def _constraint_matrix_single(_q, _p):
 
 
 def constraint_matrix(q, p):
-    """Constraint matrix A(q).
+    r"""Constraint matrix A(q).
 
     Returns shape (..., 2, 5).
     """
@@ -310,16 +302,16 @@ def constraint_matrix(q, p):
 def _constraint_residual_single(_q, _qd, _p):
     """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
     _, _, psi, _, _, = _q
-    x_dot, y_dot, _, _, phi_dot, = _qd
+    x_c_dot, y_c_dot, _, _, phi_dot, = _qd
     _, r, _, = _p
     _tmp0 = math.cos(psi)
     _tmp1 = math.sin(psi)
-    _out = [_tmp0*x_dot + _tmp1*y_dot - phi_dot*r, _tmp0*y_dot - _tmp1*x_dot, ]
+    _out = [_tmp0*x_c_dot + _tmp1*y_c_dot - phi_dot*r, _tmp0*y_c_dot - _tmp1*x_c_dot, ]
     return _out
 
 
 def constraint_residual(q, qd, p):
-    """Constraint residual A(q) q'.
+    r"""Constraint residual A(q) q'.
 
     Returns shape (..., 2).
     """
@@ -336,15 +328,15 @@ def constraint_residual(q, qd, p):
             pass  # the array path below returns inf or nan there, as NumPy does
     _batch = _batch_shape(_q, _qd, _p)
     _, _, psi, _, _, = _split(_q)
-    x_dot, y_dot, _, _, phi_dot, = _split(_qd)
+    x_c_dot, y_c_dot, _, _, phi_dot, = _split(_qd)
     _, r, _, = _split(_p)
     # Intermediate terms (2)
     _tmp0 = np.cos(psi)
     _tmp1 = np.sin(psi)
     # Outputs
     _out = np.zeros(_batch + (2,))
-    _out[..., 0] = _tmp0*x_dot + _tmp1*y_dot - phi_dot*r
-    _out[..., 1] = _tmp0*y_dot - _tmp1*x_dot
+    _out[..., 0] = _tmp0*x_c_dot + _tmp1*y_c_dot - phi_dot*r
+    _out[..., 1] = _tmp0*y_c_dot - _tmp1*x_c_dot
     # Total ops: 10
     return _out
 
@@ -358,7 +350,7 @@ def _null_space_single(_q, _p):
 
 
 def null_space(q, p):
-    """Null-space basis S(q), q' = S eta.
+    r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 5, 3).
     """
@@ -400,7 +392,7 @@ def _reduced_mass_matrix_single(_q, _p):
 
 
 def reduced_mass_matrix(q, p):
-    """Reduced mass matrix S^T M S.
+    r"""Reduced mass matrix S^T M S.
 
     Returns shape (..., 3, 3).
     """
@@ -448,7 +440,7 @@ def _reduced_bias_single(_q, _eta, _p):
 
 
 def reduced_bias(q, eta, p):
-    """Reduced velocity terms S^T M S' eta + S^T V.
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
     Returns shape (..., 3).
     """
@@ -487,12 +479,12 @@ def _kinetic_energy_single(_q, _eta, _p):
     _, _, _, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, _, = _p
-    _out = [(1/16)*m*r**2*(12*phi_dot**2 + 24*phi_dot*psi_dot*math.sin(theta) + psi_dot**2*(7 - 5*math.cos(2*theta)) + 10*theta_dot**2), ]
+    _out = [(1/16)*m*r**2*(12*phi_dot**2 + 24*phi_dot*psi_dot*math.sin(theta) - psi_dot**2*(5*math.cos(2*theta) - 7) + 10*theta_dot**2), ]
     return _out
 
 
 def kinetic_energy(q, eta, p):
-    """Kinetic energy 1/2 eta^T S^T M S eta.
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
     Returns shape (...).
     """
@@ -514,7 +506,7 @@ def kinetic_energy(q, eta, p):
     # Intermediate terms (0)
     # Outputs
     _out = np.zeros(_batch + (1,))
-    _out[..., 0] = (1/16)*m*r**2*(12*phi_dot**2 + 24*phi_dot*psi_dot*np.sin(theta) + psi_dot**2*(7 - 5*np.cos(2*theta)) + 10*theta_dot**2)
+    _out[..., 0] = (1/16)*m*r**2*(12*phi_dot**2 + 24*phi_dot*psi_dot*np.sin(theta) - psi_dot**2*(5*np.cos(2*theta) - 7) + 10*theta_dot**2)
     # Total ops: 21
     return _out[..., 0]
 
@@ -562,7 +554,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
 
 
 def forward_dynamics(q, eta, tau, p):
-    """[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
     Returns shape (..., 8).
     """
@@ -652,7 +644,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
 
 
 def linearizing_torque(q, eta, u, p):
-    """Tau = S^T M S u + V' + G'.
+    r"""Tau = S^T M S u + V' + G'.
 
     Returns shape (..., 3).
     """
@@ -709,7 +701,7 @@ def _potential_energy_single(_q, _p):
 
 
 def potential_energy(q, p):
-    """Potential energy U(q) = -sum m g . p.
+    r"""Potential energy U(q) = -sum m g . p.
 
     Returns shape (...).
     """
@@ -743,7 +735,7 @@ def _gravity_single(_q, _p):
 
 
 def gravity(q, p):
-    """Generalized gravity forces G(q) = dU/dq.
+    r"""Generalized gravity forces G(q) = dU/dq.
 
     Returns shape (..., 5).
     """
@@ -777,7 +769,7 @@ def _reduced_gravity_single(_q, _p):
 
 
 def reduced_gravity(q, p):
-    """Reduced gravity forces G' = S^T G.
+    r"""Reduced gravity forces G' = S^T G.
 
     Returns shape (..., 3).
     """
@@ -804,15 +796,15 @@ def reduced_gravity(q, p):
 
 def _observables_single(_q, _eta, _p):
     """observables for one state, arguments as lists of floats (same CSE as below)."""
-    x, y, psi, theta, _, = _q
+    x_c, y_c, psi, theta, _, = _q
     _, r, _, = _p
     _tmp0 = r*math.sin(theta)
-    _out = [x, y, _tmp0*math.sin(psi) + x, -_tmp0*math.cos(psi) + y, ]
+    _out = [x_c, y_c, _tmp0*math.sin(psi) + x_c, -_tmp0*math.cos(psi) + y_c, ]
     return _out
 
 
 def observables(q, eta, p):
-    """The model's observables and points (manifest observables), one flat vector.
+    r"""The model's observables and points (manifest observables), one flat vector.
 
     Returns shape (..., 4).
     """
@@ -828,15 +820,15 @@ def observables(q, eta, p):
         except (ZeroDivisionError, ValueError, OverflowError):
             pass  # the array path below returns inf or nan there, as NumPy does
     _batch = _batch_shape(_q, _eta, _p)
-    x, y, psi, theta, _, = _split(_q)
+    x_c, y_c, psi, theta, _, = _split(_q)
     _, r, _, = _split(_p)
     # Intermediate terms (1)
     _tmp0 = r*np.sin(theta)
     # Outputs
     _out = np.zeros(_batch + (4,))
-    _out[..., 0] = x
-    _out[..., 1] = y
-    _out[..., 2] = _tmp0*np.sin(psi) + x
-    _out[..., 3] = -_tmp0*np.cos(psi) + y
+    _out[..., 0] = x_c
+    _out[..., 1] = y_c
+    _out[..., 2] = _tmp0*np.sin(psi) + x_c
+    _out[..., 3] = -_tmp0*np.cos(psi) + y_c
     # Total ops: 8
     return _out

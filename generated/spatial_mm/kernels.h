@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:98aede0d1c661448ffe1b4626c52c5257d42ea8fd8499b28ec89540710123899
+// inputs:   sha256:cd079c6ff3ecfe856515640cea6dd094b4d532fc730143acfcbc96eba3c45baa
 // content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

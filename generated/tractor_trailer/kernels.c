@@ -2,8 +2,8 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:84c098640b365f0ed9d48079bfaa9126371a8fb208be978390b984696285faf5
-// content:  sha256:51457ab0c37979e1adc31f70fe8ad30bd0b82cd6986e79254062e2e79ce1a8cf
+// inputs:   sha256:27c6d0f4e5a0c67ca987683eef3b59f6400b0e8fcc702bd88ccabde4c412d2ce
+// content:  sha256:271499a9fbb7680a2271020a81e9602d2af7ec50501a6c34cc6d5df410e0a172
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *
  * Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -1210,7 +1210,7 @@ const nhgen_kernel_meta *tractor_trailer_linearizing_torque_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * lookahead_output: point L ahead of the tractor axle: outputs and derivatives below r
+ * lookahead_output: point $L$ ahead of the tractor axle: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_lookahead_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
@@ -1295,7 +1295,7 @@ static const nhgen_arg_meta lookahead_output_args_[] = {
 };
 
 static const nhgen_kernel_meta lookahead_output_meta_ = {
-    "lookahead_output", "point L ahead of the tractor axle: outputs and derivatives below r", 3, lookahead_output_args_,
+    "lookahead_output", "point $L$ ahead of the tractor axle: outputs and derivatives below r", 3, lookahead_output_args_,
     1, {4, 1}, 4, 12,
 };
 

@@ -2,8 +2,8 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:84c098640b365f0ed9d48079bfaa9126371a8fb208be978390b984696285faf5
-// content:  sha256:ac161a7ff60804e53232cb3fb2b3fc3e97fc67f509e346500b76aaaa0104611b
+// inputs:   sha256:27c6d0f4e5a0c67ca987683eef3b59f6400b0e8fcc702bd88ccabde4c412d2ce
+// content:  sha256:4a7f1c8338e500557ac5bdf62e48ca2785cd7fa202df4e10e7ac0d0951b65f53
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -145,7 +145,7 @@ void tractor_trailer_linearizing_torque_packed(const double *restrict in, double
 void tractor_trailer_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict u, ptrdiff_t u_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *tractor_trailer_linearizing_torque_meta(void);
 
-/* point L ahead of the tractor axle: outputs and derivatives below r. Args: q[4], eta[2], p[8]; out[4]. */
+/* point $L$ ahead of the tractor axle: outputs and derivatives below r. Args: q[4], eta[2], p[8]; out[4]. */
 void tractor_trailer_lookahead_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void tractor_trailer_lookahead_output_packed(const double *restrict in, double *restrict out);
 void tractor_trailer_lookahead_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);

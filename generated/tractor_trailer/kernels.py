@@ -2,12 +2,12 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:84c098640b365f0ed9d48079bfaa9126371a8fb208be978390b984696285faf5
-# content:  sha256:3ea4b0ab6c555aa8bcdd58da286060f6cb3014e1a9eee053067de4644bd244f5
-"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
+# inputs:   sha256:27c6d0f4e5a0c67ca987683eef3b59f6400b0e8fcc702bd88ccabde4c412d2ce
+# content:  sha256:e8f0d5e3b2442252f4db961c262622fa710b9317df9fee244045adeabd8ef32b
+r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
-Speeds [v, w]: forward speed and yaw rate of the tractor; the hitch is the tractor axle centre.
+Speeds $[v, w]$: forward speed and yaw rate of the tractor; the hitch is the tractor axle centre. The trailer follows $\dot\theta_1 = (v/d_1)\sin(\theta_0 - \theta_1)$.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
@@ -77,7 +77,7 @@ KERNELS = {
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 27},
     "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 57},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 49},
-    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "point L ahead of the tractor axle: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 12},
+    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "point $L$ ahead of the tractor axle: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 12},
     "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 5},
     "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 13},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 0},
@@ -110,7 +110,7 @@ def _mass_matrix_single(_q, _p):
 
 
 def mass_matrix(q, p):
-    """Mass matrix M(q).
+    r"""Mass matrix M(q).
 
     Returns shape (..., 4, 4).
     """
@@ -166,7 +166,7 @@ def _bias_single(_q, _qd, _p):
 
 
 def bias(q, qd, p):
-    """Velocity terms V(q, q') (Christoffel form).
+    r"""Velocity terms V(q, q') (Christoffel form).
 
     Returns shape (..., 4).
     """
@@ -205,7 +205,7 @@ def _input_matrix_single(_q, _p):
 
 
 def input_matrix(q, p):
-    """Input matrix E(q).
+    r"""Input matrix E(q).
 
     Returns shape (..., 4, 2).
     """
@@ -240,7 +240,7 @@ def _constraint_matrix_single(_q, _p):
 
 
 def constraint_matrix(q, p):
-    """Constraint matrix A(q).
+    r"""Constraint matrix A(q).
 
     Returns shape (..., 2, 4).
     """
@@ -279,7 +279,7 @@ def _constraint_residual_single(_q, _qd, _p):
 
 
 def constraint_residual(q, qd, p):
-    """Constraint residual A(q) q'.
+    r"""Constraint residual A(q) q'.
 
     Returns shape (..., 2).
     """
@@ -316,7 +316,7 @@ def _null_space_single(_q, _p):
 
 
 def null_space(q, p):
-    """Null-space basis S(q), q' = S eta.
+    r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 4, 2).
     """
@@ -357,7 +357,7 @@ def _reduced_mass_matrix_single(_q, _p):
 
 
 def reduced_mass_matrix(q, p):
-    """Reduced mass matrix S^T M S.
+    r"""Reduced mass matrix S^T M S.
 
     Returns shape (..., 2, 2).
     """
@@ -401,7 +401,7 @@ def _reduced_bias_single(_q, _eta, _p):
 
 
 def reduced_bias(q, eta, p):
-    """Reduced velocity terms S^T M S' eta + S^T V.
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
     Returns shape (..., 2).
     """
@@ -445,7 +445,7 @@ def _kinetic_energy_single(_q, _eta, _p):
 
 
 def kinetic_energy(q, eta, p):
-    """Kinetic energy 1/2 eta^T S^T M S eta.
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
     Returns shape (...).
     """
@@ -508,7 +508,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
 
 
 def forward_dynamics(q, eta, tau, p):
-    """[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
     Returns shape (..., 6).
     """
@@ -588,7 +588,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
 
 
 def linearizing_torque(q, eta, u, p):
-    """Tau = S^T M S u + V' (paper 000 eq. 12).
+    r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
     Returns shape (..., 2).
     """
@@ -645,7 +645,7 @@ def _lookahead_output_single(_q, _eta, _p):
 
 
 def lookahead_output(q, eta, p):
-    """Point L ahead of the tractor axle: outputs and derivatives below r.
+    r"""Point $L$ ahead of the tractor axle: outputs and derivatives below r.
 
     Returns shape (..., 4).
     """
@@ -690,7 +690,7 @@ def _lookahead_decoupling_single(_q, _eta, _p):
 
 
 def lookahead_decoupling(q, eta, p):
-    """Decoupling matrix Phi (lookahead).
+    r"""Decoupling matrix Phi (lookahead).
 
     Returns shape (..., 2, 2).
     """
@@ -734,7 +734,7 @@ def _lookahead_drift_single(_q, _eta, _p):
 
 
 def lookahead_drift(q, eta, p):
-    """Drift of y^(r) = drift + Phi u (lookahead).
+    r"""Drift of y^(r) = drift + Phi u (lookahead).
 
     Returns shape (..., 2).
     """
@@ -773,7 +773,7 @@ def _lookahead_det_decoupling_single(_q, _eta, _p):
 
 
 def lookahead_det_decoupling(q, eta, p):
-    """Det Phi (lookahead).
+    r"""Det Phi (lookahead).
 
     Returns shape (...).
     """
@@ -806,7 +806,7 @@ def _lookahead_det_factors_single(_q, _eta, _p):
 
 
 def lookahead_det_factors(q, eta, p):
-    """Factors of det Phi (lookahead), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (lookahead), ordered as the manifest's singular_set.
 
     Returns shape (..., 1).
     """
@@ -838,7 +838,7 @@ def _lookahead_det_factors_D_q_single(_q, _eta, _p):
 
 
 def lookahead_det_factors_D_q(q, eta, p):
-    """Jacobian of the det Phi factors (lookahead) with respect to q.
+    r"""Jacobian of the det Phi factors (lookahead) with respect to q.
 
     Returns shape (..., 1, 4).
     """
@@ -900,7 +900,7 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
 
 
 def lookahead_linearizing_torque(q, eta, v, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
 
     Returns shape (..., 2).
     """
@@ -975,7 +975,7 @@ def _headings_output_single(_q, _eta, _p):
 
 
 def headings_output(q, eta, p):
-    """Trailer and tractor headings: outputs and derivatives below r.
+    r"""Trailer and tractor headings: outputs and derivatives below r.
 
     Returns shape (..., 4).
     """
@@ -1014,7 +1014,7 @@ def _headings_decoupling_single(_q, _eta, _p):
 
 
 def headings_decoupling(q, eta, p):
-    """Decoupling matrix Phi (headings).
+    r"""Decoupling matrix Phi (headings).
 
     Returns shape (..., 2, 2).
     """
@@ -1051,7 +1051,7 @@ def _headings_drift_single(_q, _eta, _p):
 
 
 def headings_drift(q, eta, p):
-    """Drift of y^(r) = drift + Phi u (headings).
+    r"""Drift of y^(r) = drift + Phi u (headings).
 
     Returns shape (..., 2).
     """
@@ -1087,7 +1087,7 @@ def _headings_det_decoupling_single(_q, _eta, _p):
 
 
 def headings_det_decoupling(q, eta, p):
-    """Det Phi (headings).
+    r"""Det Phi (headings).
 
     Returns shape (...).
     """
@@ -1122,7 +1122,7 @@ def _headings_det_factors_single(_q, _eta, _p):
 
 
 def headings_det_factors(q, eta, p):
-    """Factors of det Phi (headings), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (headings), ordered as the manifest's singular_set.
 
     Returns shape (..., 2).
     """
@@ -1158,7 +1158,7 @@ def _headings_det_factors_D_q_single(_q, _eta, _p):
 
 
 def headings_det_factors_D_q(q, eta, p):
-    """Jacobian of the det Phi factors (headings) with respect to q.
+    r"""Jacobian of the det Phi factors (headings) with respect to q.
 
     Returns shape (..., 2, 4).
     """
@@ -1224,7 +1224,7 @@ def _headings_linearizing_torque_single(_q, _eta, _v, _p):
 
 
 def headings_linearizing_torque(q, eta, v, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings).
 
     Returns shape (..., 2).
     """

@@ -2,9 +2,9 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:c1e8819565e4d8b712802f7d069ff809d59a7af59b3e99ab5367929433317d1b
-# content:  sha256:ca4598721c76d96af8eda38b7629bef8c709e0277f1a2cc3cd67140658f62c06
-"""UR5 arm (example-robot-data URDF): NumPy kernels.
+# inputs:   sha256:7bd138095ad6b96c6333442c1b4d738ecfb78a9628ddec15108808a4030fa29f
+# content:  sha256:a79e8d475790e14af88159ba2b1b907ac3ead082534b3f1c3f01860bde27f3c0
+r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 
 Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
 
@@ -189,7 +189,7 @@ def _mass_matrix_single(_q, _p):
 
 
 def mass_matrix(q, p):
-    """Mass matrix M(q).
+    r"""Mass matrix M(q).
 
     Returns shape (..., 6, 6).
     """
@@ -583,7 +583,7 @@ def _bias_single(_q, _qd, _p):
 
 
 def bias(q, qd, p):
-    """Velocity terms V(q, q') (Christoffel form).
+    r"""Velocity terms V(q, q') (Christoffel form).
 
     Returns shape (..., 6).
     """
@@ -847,7 +847,7 @@ def _input_matrix_single(_q, _p):
 
 
 def input_matrix(q, p):
-    """Input matrix E(q).
+    r"""Input matrix E(q).
 
     Returns shape (..., 6, 6).
     """
@@ -882,7 +882,7 @@ def _null_space_single(_q, _p):
 
 
 def null_space(q, p):
-    """Null-space basis S(q), q' = S eta.
+    r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 6, 6).
     """
@@ -1020,7 +1020,7 @@ def _reduced_mass_matrix_single(_q, _p):
 
 
 def reduced_mass_matrix(q, p):
-    """Reduced mass matrix S^T M S.
+    r"""Reduced mass matrix S^T M S.
 
     Returns shape (..., 6, 6).
     """
@@ -1414,7 +1414,7 @@ def _reduced_bias_single(_q, _eta, _p):
 
 
 def reduced_bias(q, eta, p):
-    """Reduced velocity terms S^T M S' eta + S^T V.
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
     Returns shape (..., 6).
     """
@@ -1780,7 +1780,7 @@ def _kinetic_energy_single(_q, _eta, _p):
 
 
 def kinetic_energy(q, eta, p):
-    """Kinetic energy 1/2 eta^T S^T M S eta.
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
     Returns shape (...).
     """
@@ -3142,7 +3142,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
 
 
 def forward_dynamics(q, eta, tau, p):
-    """[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
     Returns shape (..., 12).
     """
@@ -4717,7 +4717,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
 
 
 def linearizing_torque(q, eta, u, p):
-    """Tau = S^T M S u + V' + G'.
+    r"""Tau = S^T M S u + V' + G'.
 
     Returns shape (..., 6).
     """
@@ -5100,7 +5100,7 @@ def _potential_energy_single(_q, _p):
 
 
 def potential_energy(q, p):
-    """Potential energy U(q) = -sum m g . p.
+    r"""Potential energy U(q) = -sum m g . p.
 
     Returns shape (...).
     """
@@ -5156,7 +5156,7 @@ def _gravity_single(_q, _p):
 
 
 def gravity(q, p):
-    """Generalized gravity forces G(q) = dU/dq.
+    r"""Generalized gravity forces G(q) = dU/dq.
 
     Returns shape (..., 6).
     """
@@ -5220,7 +5220,7 @@ def _reduced_gravity_single(_q, _p):
 
 
 def reduced_gravity(q, p):
-    """Reduced gravity forces G' = S^T G.
+    r"""Reduced gravity forces G' = S^T G.
 
     Returns shape (..., 6).
     """

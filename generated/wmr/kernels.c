@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b1dccc5a196cdfb2dc01d4aee246aa459fa02e57dbcd960f1ef10e29447f6f9a
-// content:  sha256:3aa065575c7c3c50064b8981ccf306b2acacae78a1cdca1ecd4353f307892597
+// inputs:   sha256:c7e934d8f86b61cb087526fd1b8b93f8496b75bdefc3bd4db1698df80772afe1
+// content:  sha256:2cf6aebded09aec85e393803caa4af6fe56a9f44c5345d7c39fe264d8280c037
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -1563,7 +1563,7 @@ const nhgen_kernel_meta *wmr_heading_turn_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * lookahead_output: the look-ahead point, L ahead of the axle centre: outputs and derivatives below r
+ * lookahead_output: the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_lookahead_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
 {
@@ -1657,7 +1657,7 @@ static const nhgen_arg_meta lookahead_output_args_[] = {
 };
 
 static const nhgen_kernel_meta lookahead_output_meta_ = {
-    "lookahead_output", "the look-ahead point, L ahead of the axle centre: outputs and derivatives below r", 3, lookahead_output_args_,
+    "lookahead_output", "the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r", 3, lookahead_output_args_,
     1, {4, 1}, 4, 19,
 };
 
@@ -3338,6 +3338,203 @@ const nhgen_kernel_meta *wmr_circle_terms_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * circle_law: path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_law(const double *_q, const double *_eta, const double *_c, const double *_g, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double R = _c[2 * _ld];
+    const double k1 = _g[0 * _ld];
+    const double k2 = _g[1 * _ld];
+    const double k3 = _g[2 * _ld];
+    const double y2d = _g[3 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (64) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = y0 - yf;
+    const double _tmp3 = _tmp1 + _tmp2;
+    const double _tmp4 = nhgen_cos(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = x0 - xf;
+    const double _tmp7 = _tmp5 + _tmp6;
+    const double _tmp8 = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
+    const double _tmp9 = (1.0/2.0)*r;
+    const double _tmp10 = _tmp9*(theta_l_dot + theta_r_dot);
+    const double _tmp11 = (L*L) + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp12 = (1.0/sqrt(_tmp11));
+    const double _tmp13 = L*_tmp12;
+    const double _tmp14 = theta_l_dot*y0;
+    const double _tmp15 = theta_r_dot*yf;
+    const double _tmp16 = (1.0/b);
+    const double _tmp17 = L*_tmp16;
+    const double _tmp18 = theta_r_dot*xf;
+    const double _tmp19 = theta_l_dot*xf;
+    const double _tmp20 = _tmp14 - _tmp15 + _tmp17*_tmp18 - _tmp17*_tmp19 + _tmp17*theta_l_dot*x0 - _tmp17*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp21 = _tmp0*_tmp9;
+    const double _tmp22 = _tmp12*_tmp21;
+    const double _tmp23 = L*_tmp16*theta_l_dot*yf + L*_tmp16*theta_r_dot*y0 - _tmp14*_tmp17 - _tmp15*_tmp17 - _tmp18 - _tmp19 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp24 = _tmp4*_tmp9;
+    const double _tmp25 = _tmp12*_tmp24;
+    const double _tmp26 = _tmp10*_tmp13 + _tmp20*_tmp22 + _tmp23*_tmp25;
+    const double _tmp27 = _tmp26*k1 + _tmp8*k2;
+    const double _tmp28 = k3*(_tmp10 - y2d);
+    const double _tmp29 = _tmp13*_tmp9;
+    const double _tmp30 = _tmp17*x0 - _tmp17*xf;
+    const double _tmp31 = _tmp17*y0 - _tmp17*yf;
+    const double _tmp32 = _tmp22*(-_tmp30 + y0 - yf) + _tmp25*(_tmp31 + _tmp6) + _tmp29;
+    const double _tmp33 = _tmp22*(_tmp2 + _tmp30) + _tmp25*(-_tmp31 + x0 - xf) + _tmp29;
+    const double _tmp34 = _tmp32*_tmp9 - _tmp33*_tmp9;
+    const double _tmp35 = (1.0/_tmp34);
+    const double _tmp36 = L*_tmp10;
+    const double _tmp37 = (1.0/(_tmp11*sqrt(_tmp11)));
+    const double _tmp38 = _tmp37*(_tmp1*_tmp6 - _tmp2*_tmp5);
+    const double _tmp39 = _tmp20*_tmp21;
+    const double _tmp40 = _tmp23*_tmp24;
+    const double _tmp41 = _tmp16*_tmp9*(_tmp20*_tmp25 - _tmp22*_tmp23 + _tmp36*_tmp38 + _tmp38*_tmp39 + _tmp38*_tmp40);
+    const double _tmp42 = _tmp10*_tmp12;
+    const double _tmp43 = -_tmp37*_tmp7;
+    const double _tmp44 = _tmp17*theta_l_dot - _tmp17*theta_r_dot;
+    const double _tmp45 = -_tmp3*_tmp37;
+    const double _tmp46 = _tmp21*(_tmp0*_tmp42 - _tmp25*_tmp44 + _tmp36*_tmp45 + _tmp39*_tmp45 + _tmp40*_tmp45) + _tmp24*(_tmp22*_tmp44 + _tmp36*_tmp43 + _tmp39*_tmp43 + _tmp4*_tmp42 + _tmp40*_tmp43);
+    const double _tmp47 = _tmp9*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46));
+    const double _tmp48 = _tmp35*(_tmp28*_tmp33 + _tmp47);
+    const double _tmp49 = _tmp35*(-_tmp28*_tmp32 - _tmp47);
+    const double _tmp50 = (r*r);
+    const double _tmp51 = (1.0/2.0)*_tmp50;
+    const double _tmp52 = -_tmp9;
+    const double _tmp53 = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf;
+    const double _tmp54 = theta_l_dot - theta_r_dot;
+    const double _tmp55 = (1.0/(b*b));
+    const double _tmp56 = (1.0/4.0)*_tmp55*d*m_c*(r*r*r);
+    const double _tmp57 = I_c*_tmp55;
+    const double _tmp58 = I_m*_tmp55;
+    const double _tmp59 = _tmp55*(d*d);
+    const double _tmp60 = (1.0/4.0)*_tmp50;
+    const double _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 - _tmp59*m_c + m_c);
+    const double _tmp62 = _tmp60*m_c;
+    const double _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp59*_tmp62 + _tmp62;
+    /* Outputs */
+    double _blk_out[12] = {0.0};
+    _blk_out[0] = _tmp8;
+    _blk_out[1] = _tmp10;
+    _blk_out[2] = _tmp26;
+    _blk_out[3] = -_tmp27;
+    _blk_out[4] = -_tmp28;
+    _blk_out[5] = _tmp48;
+    _blk_out[6] = _tmp49;
+    _blk_out[7] = _tmp34;
+    _blk_out[8] = (1.0/2.0)*((_tmp32*_tmp32) + (_tmp33*_tmp33) + _tmp51 + sqrt((((_tmp32 + _tmp52)*(_tmp32 + _tmp52)) + ((_tmp33 + _tmp9)*(_tmp33 + _tmp9)))*(((_tmp32 + _tmp9)*(_tmp32 + _tmp9)) + ((_tmp33 + _tmp52)*(_tmp33 + _tmp52)))))/fabs(_tmp34);
+    _blk_out[9] = fabs(_tmp53)/sqrt((_tmp53*_tmp53) + ((_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)*(_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)));
+    _blk_out[10] = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp54*_tmp56*theta_l_dot;
+    _blk_out[11] = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp54*_tmp56*theta_r_dot;
+    /* Total ops: 272 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out)
+{
+    eval_circle_law(q, eta, c, g, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_law(q + l, eta + l, c + l, g + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_circle_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out)
+{
+    one_circle_law(q, eta, c, g, p, out);
+}
+
+void wmr_circle_law_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_law(in + 0, in + 4, in + 6, in + 9, in + 13, out);
+}
+
+void wmr_circle_law_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict g, ptrdiff_t g_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_g[4 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[12 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_g[j * NHGEN_LANES + (ptrdiff_t)l] = g[i * g_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_circle_law(b_q, b_eta, b_c, b_g, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 12; ++j)
+                out[(i0 + l) * 12 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_law_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "xf,yf,R", "constants of the circle outputs"},
+    {"g", 4, "k1,k2,k3,y2d", "gains k1, k2, k3 and the desired speed y2d"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_law_meta_ = {
+    "circle_law", "path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", 5, circle_law_args_,
+    1, {12, 1}, 12, 272,
+};
+
+const nhgen_kernel_meta *wmr_circle_law_meta(void)
+{
+    return &circle_law_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * circle_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -4320,6 +4517,186 @@ static const nhgen_kernel_meta line_terms_meta_ = {
 const nhgen_kernel_meta *wmr_line_terms_meta(void)
 {
     return &line_terms_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_law: path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_law(const double *_q, const double *_eta, const double *_c, const double *_g, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double C = _c[2 * _ld];
+    const double k1 = _g[0 * _ld];
+    const double k2 = _g[1 * _ld];
+    const double k3 = _g[2 * _ld];
+    const double y2d = _g[3 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (47) */
+    const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = _tmp4*(theta_l_dot + theta_r_dot);
+    const double _tmp6 = A*theta_l_dot;
+    const double _tmp7 = A*theta_r_dot;
+    const double _tmp8 = B*theta_r_dot;
+    const double _tmp9 = (1.0/b);
+    const double _tmp10 = L*_tmp9;
+    const double _tmp11 = B*theta_l_dot;
+    const double _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 + _tmp6 + _tmp7;
+    const double _tmp13 = _tmp0*_tmp4;
+    const double _tmp14 = _tmp1*_tmp13;
+    const double _tmp15 = _tmp10*_tmp6 - _tmp10*_tmp7 + _tmp11 + _tmp8;
+    const double _tmp16 = _tmp13*_tmp2;
+    const double _tmp17 = _tmp12*_tmp14 + _tmp15*_tmp16;
+    const double _tmp18 = _tmp17*k1 + _tmp3*k2;
+    const double _tmp19 = k3*(_tmp5 - y2d);
+    const double _tmp20 = A*_tmp10;
+    const double _tmp21 = B*_tmp10;
+    const double _tmp22 = _tmp14*(A - _tmp21) + _tmp16*(B + _tmp20);
+    const double _tmp23 = _tmp22*_tmp4;
+    const double _tmp24 = _tmp14*(A + _tmp21);
+    const double _tmp25 = -B + _tmp20;
+    const double _tmp26 = -_tmp16*_tmp25 + _tmp24;
+    const double _tmp27 = -_tmp23 + (1.0/2.0)*_tmp26*r;
+    const double _tmp28 = (1.0/_tmp27);
+    const double _tmp29 = (1.0/2.0)*_tmp0*_tmp1*_tmp15*r - _tmp12*_tmp16;
+    const double _tmp30 = _tmp4*(-_tmp18 - _tmp29*_tmp4*_tmp9*theta_r_dot + (1.0/2.0)*_tmp29*_tmp9*r*theta_l_dot);
+    const double _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30);
+    const double _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30);
+    const double _tmp33 = (r*r);
+    const double _tmp34 = (1.0/2.0)*_tmp33;
+    const double _tmp35 = -_tmp4;
+    const double _tmp36 = A*_tmp2 - B*_tmp1;
+    const double _tmp37 = theta_l_dot - theta_r_dot;
+    const double _tmp38 = (1.0/(b*b));
+    const double _tmp39 = (1.0/4.0)*_tmp38*d*m_c*(r*r*r);
+    const double _tmp40 = I_c*_tmp38;
+    const double _tmp41 = I_m*_tmp38;
+    const double _tmp42 = _tmp38*(d*d);
+    const double _tmp43 = (1.0/4.0)*_tmp33;
+    const double _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c);
+    const double _tmp45 = _tmp43*m_c;
+    const double _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp42*_tmp45 + _tmp45;
+    /* Outputs */
+    double _blk_out[12] = {0.0};
+    _blk_out[0] = _tmp3;
+    _blk_out[1] = _tmp5;
+    _blk_out[2] = _tmp17;
+    _blk_out[3] = -_tmp18;
+    _blk_out[4] = -_tmp19;
+    _blk_out[5] = _tmp31;
+    _blk_out[6] = _tmp32;
+    _blk_out[7] = _tmp27;
+    _blk_out[8] = (1.0/2.0)*((_tmp22*_tmp22) + (_tmp26*_tmp26) + _tmp34 + sqrt((((_tmp22 + _tmp35)*(_tmp22 + _tmp35)) + ((_tmp26 + _tmp4)*(_tmp26 + _tmp4)))*(((_tmp22 + _tmp4)*(_tmp22 + _tmp4)) + ((_tmp26 + _tmp35)*(_tmp26 + _tmp35)))))/fabs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24));
+    _blk_out[9] = fabs(_tmp36)/sqrt((_tmp36*_tmp36) + ((A*_tmp1 + B*_tmp2)*(A*_tmp1 + B*_tmp2)));
+    _blk_out[10] = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp37*_tmp39*theta_l_dot;
+    _blk_out[11] = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp37*_tmp39*theta_r_dot;
+    /* Total ops: 171 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out)
+{
+    eval_line_law(q, eta, c, g, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_law(q + l, eta + l, c + l, g + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_line_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out)
+{
+    one_line_law(q, eta, c, g, p, out);
+}
+
+void wmr_line_law_packed(const double *restrict in, double *restrict out)
+{
+    one_line_law(in + 0, in + 4, in + 6, in + 9, in + 13, out);
+}
+
+void wmr_line_law_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict g, ptrdiff_t g_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_g[4 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[12 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_g[j * NHGEN_LANES + (ptrdiff_t)l] = g[i * g_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_line_law(b_q, b_eta, b_c, b_g, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 12; ++j)
+                out[(i0 + l) * 12 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_law_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "A,B,C", "constants of the line outputs"},
+    {"g", 4, "k1,k2,k3,y2d", "gains k1, k2, k3 and the desired speed y2d"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_law_meta_ = {
+    "line_law", "path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", 5, line_law_args_,
+    1, {12, 1}, 12, 171,
+};
+
+const nhgen_kernel_meta *wmr_line_law_meta(void)
+{
+    return &line_law_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -5430,6 +5807,222 @@ const nhgen_kernel_meta *wmr_circle_modified_terms_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * circle_modified_law: path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_modified_law(const double *_q, const double *_eta, const double *_c, const double *_g, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double R = _c[2 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double k1 = _g[0 * _ld];
+    const double k2 = _g[1 * _ld];
+    const double k3 = _g[2 * _ld];
+    const double y2d = _g[3 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (81) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = y0 - yf;
+    const double _tmp3 = _tmp1 + _tmp2;
+    const double _tmp4 = nhgen_cos(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = x0 - xf;
+    const double _tmp7 = _tmp5 + _tmp6;
+    const double _tmp8 = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
+    const double _tmp9 = (1.0/2.0)*r;
+    const double _tmp10 = _tmp9*(theta_l_dot + theta_r_dot);
+    const double _tmp11 = theta_l_dot - theta_r_dot;
+    const double _tmp12 = -_tmp11;
+    const double _tmp13 = _tmp10*a1 + _tmp12*_tmp9*a2*(1 - a1);
+    const double _tmp14 = (L*L) + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp15 = (1.0/sqrt(_tmp14));
+    const double _tmp16 = L*_tmp15;
+    const double _tmp17 = theta_l_dot*y0;
+    const double _tmp18 = theta_r_dot*yf;
+    const double _tmp19 = (1.0/b);
+    const double _tmp20 = L*_tmp19;
+    const double _tmp21 = theta_r_dot*xf;
+    const double _tmp22 = theta_l_dot*xf;
+    const double _tmp23 = _tmp17 - _tmp18 + _tmp20*_tmp21 - _tmp20*_tmp22 + _tmp20*theta_l_dot*x0 - _tmp20*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp24 = _tmp0*_tmp9;
+    const double _tmp25 = _tmp15*_tmp24;
+    const double _tmp26 = L*_tmp19*theta_l_dot*yf + L*_tmp19*theta_r_dot*y0 - _tmp17*_tmp20 - _tmp18*_tmp20 - _tmp21 - _tmp22 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp27 = _tmp4*_tmp9;
+    const double _tmp28 = _tmp15*_tmp27;
+    const double _tmp29 = _tmp10*_tmp16 + _tmp23*_tmp25 + _tmp26*_tmp28;
+    const double _tmp30 = _tmp29*k1 + _tmp8*k2;
+    const double _tmp31 = k3*(_tmp13 - y2d);
+    const double _tmp32 = _tmp20*y0 - _tmp20*yf;
+    const double _tmp33 = _tmp32 - x0 + xf;
+    const double _tmp34 = _tmp16*_tmp9;
+    const double _tmp35 = _tmp20*x0 - _tmp20*xf;
+    const double _tmp36 = _tmp25*(_tmp2 + _tmp35) + _tmp34;
+    const double _tmp37 = -_tmp28*_tmp33 + _tmp36;
+    const double _tmp38 = a1*a2;
+    const double _tmp39 = -_tmp38 + a1 + a2;
+    const double _tmp40 = _tmp39*_tmp9;
+    const double _tmp41 = _tmp38 + a1 - a2;
+    const double _tmp42 = _tmp35 - y0 + yf;
+    const double _tmp43 = _tmp28*(_tmp32 + _tmp6) + _tmp34;
+    const double _tmp44 = -_tmp25*_tmp42 + _tmp43;
+    const double _tmp45 = -_tmp37*_tmp40 + (1.0/2.0)*_tmp41*_tmp44*r;
+    const double _tmp46 = (1.0/_tmp45);
+    const double _tmp47 = L*_tmp10;
+    const double _tmp48 = (1.0/(_tmp14*sqrt(_tmp14)));
+    const double _tmp49 = _tmp48*(_tmp1*_tmp6 - _tmp2*_tmp5);
+    const double _tmp50 = _tmp23*_tmp24;
+    const double _tmp51 = _tmp26*_tmp27;
+    const double _tmp52 = _tmp19*_tmp9*(_tmp23*_tmp28 - _tmp25*_tmp26 + _tmp47*_tmp49 + _tmp49*_tmp50 + _tmp49*_tmp51);
+    const double _tmp53 = _tmp10*_tmp15;
+    const double _tmp54 = -_tmp48*_tmp7;
+    const double _tmp55 = _tmp20*theta_l_dot - _tmp20*theta_r_dot;
+    const double _tmp56 = -_tmp3*_tmp48;
+    const double _tmp57 = _tmp24*(_tmp0*_tmp53 - _tmp28*_tmp55 + _tmp47*_tmp56 + _tmp50*_tmp56 + _tmp51*_tmp56) + _tmp27*(_tmp25*_tmp55 + _tmp4*_tmp53 + _tmp47*_tmp54 + _tmp50*_tmp54 + _tmp51*_tmp54);
+    const double _tmp58 = -_tmp30 - theta_l_dot*(-_tmp52 + _tmp57) - theta_r_dot*(_tmp52 + _tmp57);
+    const double _tmp59 = _tmp41*_tmp9;
+    const double _tmp60 = _tmp46*(_tmp31*_tmp37 + _tmp58*_tmp59);
+    const double _tmp61 = _tmp46*(-_tmp31*_tmp44 - _tmp40*_tmp58);
+    const double _tmp62 = (r*r);
+    const double _tmp63 = (1.0/4.0)*_tmp62;
+    const double _tmp64 = a2*b;
+    const double _tmp65 = _tmp38*b;
+    const double _tmp66 = _tmp1*a1;
+    const double _tmp67 = _tmp5*a1;
+    const double _tmp68 = _tmp4*_tmp64;
+    const double _tmp69 = _tmp0*_tmp64;
+    const double _tmp70 = _tmp4*_tmp65;
+    const double _tmp71 = _tmp0*_tmp65;
+    const double _tmp72 = -L*_tmp64 + L*_tmp65 - _tmp66*x0 + _tmp66*xf + _tmp67*y0 - _tmp67*yf - _tmp68*x0 + _tmp68*xf - _tmp69*y0 + _tmp69*yf + _tmp70*x0 - _tmp70*xf + _tmp71*y0 - _tmp71*yf;
+    const double _tmp73 = (1.0/(b*b));
+    const double _tmp74 = (1.0/4.0)*_tmp73*d*m_c*(r*r*r);
+    const double _tmp75 = I_c*_tmp73;
+    const double _tmp76 = I_m*_tmp73;
+    const double _tmp77 = _tmp73*(d*d);
+    const double _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 - _tmp77*m_c + m_c);
+    const double _tmp79 = _tmp63*m_c;
+    const double _tmp80 = I_w + (1.0/2.0)*_tmp62*_tmp76 + _tmp62*m_w + _tmp63*_tmp75 + _tmp77*_tmp79 + _tmp79;
+    /* Outputs */
+    double _blk_out[12] = {0.0};
+    _blk_out[0] = _tmp8;
+    _blk_out[1] = _tmp13;
+    _blk_out[2] = _tmp29;
+    _blk_out[3] = -_tmp30;
+    _blk_out[4] = -_tmp31;
+    _blk_out[5] = _tmp60;
+    _blk_out[6] = _tmp61;
+    _blk_out[7] = _tmp45;
+    _blk_out[8] = (1.0/2.0)*((_tmp37*_tmp37) + (_tmp39*_tmp39)*_tmp63 + (_tmp41*_tmp41)*_tmp63 + (_tmp44*_tmp44) + sqrt((((_tmp37 - _tmp40)*(_tmp37 - _tmp40)) + ((_tmp44 + _tmp59)*(_tmp44 + _tmp59)))*(((_tmp37 + _tmp40)*(_tmp37 + _tmp40)) + ((_tmp44 - _tmp59)*(_tmp44 - _tmp59)))))/fabs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43));
+    _blk_out[9] = fabs(_tmp72)/sqrt((_tmp72*_tmp72) + ((L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)*(L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)));
+    _blk_out[10] = _tmp12*_tmp74*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78;
+    _blk_out[11] = _tmp11*_tmp74*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80;
+    /* Total ops: 358 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_modified_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out)
+{
+    eval_circle_modified_law(q, eta, c, g, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_modified_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_modified_law(q + l, eta + l, c + l, g + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_circle_modified_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out)
+{
+    one_circle_modified_law(q, eta, c, g, p, out);
+}
+
+void wmr_circle_modified_law_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_modified_law(in + 0, in + 4, in + 6, in + 11, in + 15, out);
+}
+
+void wmr_circle_modified_law_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict g, ptrdiff_t g_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_g[4 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[12 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_g[j * NHGEN_LANES + (ptrdiff_t)l] = g[i * g_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_circle_modified_law(b_q, b_eta, b_c, b_g, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 12; ++j)
+                out[(i0 + l) * 12 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_modified_law_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "xf,yf,R,a1,a2", "constants of the circle_modified outputs"},
+    {"g", 4, "k1,k2,k3,y2d", "gains k1, k2, k3 and the desired speed y2d"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_modified_law_meta_ = {
+    "circle_modified_law", "path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", 5, circle_modified_law_args_,
+    1, {12, 1}, 12, 358,
+};
+
+const nhgen_kernel_meta *wmr_circle_modified_law_meta(void)
+{
+    return &circle_modified_law_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * circle_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -6436,6 +7029,197 @@ const nhgen_kernel_meta *wmr_line_modified_terms_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * line_modified_law: path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_modified_law(const double *_q, const double *_eta, const double *_c, const double *_g, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double C = _c[2 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double k1 = _g[0 * _ld];
+    const double k2 = _g[1 * _ld];
+    const double k3 = _g[2 * _ld];
+    const double y2d = _g[3 * _ld];
+    const double m_c = _p[0 * _ld];
+    const double m_w = _p[1 * _ld];
+    const double I_c = _p[2 * _ld];
+    const double I_w = _p[3 * _ld];
+    const double I_m = _p[4 * _ld];
+    const double d = _p[5 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (56) */
+    const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
+    const double _tmp1 = nhgen_cos(phi);
+    const double _tmp2 = L*_tmp1;
+    const double _tmp3 = nhgen_sin(phi);
+    const double _tmp4 = L*_tmp3;
+    const double _tmp5 = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C);
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = theta_l_dot - theta_r_dot;
+    const double _tmp8 = -_tmp7;
+    const double _tmp9 = _tmp6*_tmp8*a2*(1 - a1) + _tmp6*a1*(theta_l_dot + theta_r_dot);
+    const double _tmp10 = A*theta_l_dot;
+    const double _tmp11 = A*theta_r_dot;
+    const double _tmp12 = B*theta_r_dot;
+    const double _tmp13 = (1.0/b);
+    const double _tmp14 = L*_tmp13;
+    const double _tmp15 = B*theta_l_dot;
+    const double _tmp16 = _tmp10 + _tmp11 + _tmp12*_tmp14 - _tmp14*_tmp15;
+    const double _tmp17 = _tmp0*_tmp6;
+    const double _tmp18 = _tmp1*_tmp17;
+    const double _tmp19 = _tmp10*_tmp14 - _tmp11*_tmp14 + _tmp12 + _tmp15;
+    const double _tmp20 = _tmp17*_tmp3;
+    const double _tmp21 = _tmp16*_tmp18 + _tmp19*_tmp20;
+    const double _tmp22 = _tmp21*k1 + _tmp5*k2;
+    const double _tmp23 = k3*(_tmp9 - y2d);
+    const double _tmp24 = A*_tmp14;
+    const double _tmp25 = B*_tmp14;
+    const double _tmp26 = _tmp18*(A - _tmp25) + _tmp20*(B + _tmp24);
+    const double _tmp27 = a1*a2;
+    const double _tmp28 = -_tmp27 + a1 + a2;
+    const double _tmp29 = _tmp28*_tmp6;
+    const double _tmp30 = _tmp26*_tmp29;
+    const double _tmp31 = _tmp27 + a1 - a2;
+    const double _tmp32 = _tmp18*(A + _tmp25);
+    const double _tmp33 = -B + _tmp24;
+    const double _tmp34 = -_tmp20*_tmp33 + _tmp32;
+    const double _tmp35 = -_tmp30 + (1.0/2.0)*_tmp31*_tmp34*r;
+    const double _tmp36 = (1.0/_tmp35);
+    const double _tmp37 = (1.0/2.0)*_tmp0*_tmp1*_tmp19*r - _tmp16*_tmp20;
+    const double _tmp38 = -_tmp13*_tmp37*_tmp6*theta_r_dot + (1.0/2.0)*_tmp13*_tmp37*r*theta_l_dot - _tmp22;
+    const double _tmp39 = _tmp31*_tmp6;
+    const double _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp39);
+    const double _tmp41 = _tmp36*(-_tmp23*_tmp34 - _tmp29*_tmp38);
+    const double _tmp42 = (r*r);
+    const double _tmp43 = (1.0/4.0)*_tmp42;
+    const double _tmp44 = _tmp4*a1;
+    const double _tmp45 = a2*b;
+    const double _tmp46 = B*_tmp45;
+    const double _tmp47 = A*_tmp1*_tmp45 - A*_tmp1*a1*a2*b + A*_tmp44 - B*L*_tmp1*a1 - B*_tmp3*a1*a2*b + _tmp3*_tmp46;
+    const double _tmp48 = (1.0/(b*b));
+    const double _tmp49 = (1.0/4.0)*_tmp48*d*m_c*(r*r*r);
+    const double _tmp50 = I_c*_tmp48;
+    const double _tmp51 = I_m*_tmp48;
+    const double _tmp52 = _tmp48*(d*d);
+    const double _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 - _tmp52*m_c + m_c);
+    const double _tmp54 = _tmp43*m_c;
+    const double _tmp55 = I_w + (1.0/2.0)*_tmp42*_tmp51 + _tmp42*m_w + _tmp43*_tmp50 + _tmp52*_tmp54 + _tmp54;
+    /* Outputs */
+    double _blk_out[12] = {0.0};
+    _blk_out[0] = _tmp5;
+    _blk_out[1] = _tmp9;
+    _blk_out[2] = _tmp21;
+    _blk_out[3] = -_tmp22;
+    _blk_out[4] = -_tmp23;
+    _blk_out[5] = _tmp40;
+    _blk_out[6] = _tmp41;
+    _blk_out[7] = _tmp35;
+    _blk_out[8] = (1.0/2.0)*((_tmp26*_tmp26) + (_tmp28*_tmp28)*_tmp43 + (_tmp31*_tmp31)*_tmp43 + (_tmp34*_tmp34) + sqrt((((_tmp26 - _tmp29)*(_tmp26 - _tmp29)) + ((_tmp34 + _tmp39)*(_tmp34 + _tmp39)))*(((_tmp26 + _tmp29)*(_tmp26 + _tmp29)) + ((_tmp34 - _tmp39)*(_tmp34 - _tmp39)))))/fabs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32));
+    _blk_out[9] = fabs(_tmp47)/sqrt((_tmp47*_tmp47) + ((-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)*(-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)));
+    _blk_out[10] = _tmp40*_tmp55 + _tmp41*_tmp53 + _tmp49*_tmp8*theta_l_dot;
+    _blk_out[11] = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot;
+    /* Total ops: 227 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_modified_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out)
+{
+    eval_line_modified_law(q, eta, c, g, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_modified_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_modified_law(q + l, eta + l, c + l, g + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_line_modified_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out)
+{
+    one_line_modified_law(q, eta, c, g, p, out);
+}
+
+void wmr_line_modified_law_packed(const double *restrict in, double *restrict out)
+{
+    one_line_modified_law(in + 0, in + 4, in + 6, in + 11, in + 15, out);
+}
+
+void wmr_line_modified_law_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict g, ptrdiff_t g_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_g[4 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[12 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_g[j * NHGEN_LANES + (ptrdiff_t)l] = g[i * g_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_line_modified_law(b_q, b_eta, b_c, b_g, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 12; ++j)
+                out[(i0 + l) * 12 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_modified_law_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "A,B,C,a1,a2", "constants of the line_modified outputs"},
+    {"g", 4, "k1,k2,k3,y2d", "gains k1, k2, k3 and the desired speed y2d"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_modified_law_meta_ = {
+    "line_modified_law", "path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", 5, line_modified_law_args_,
+    1, {12, 1}, 12, 227,
+};
+
+const nhgen_kernel_meta *wmr_line_modified_law_meta(void)
+{
+    return &line_modified_law_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * line_modified_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -6641,6 +7425,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &circle_det_factors_meta_,
     &circle_det_factors_D_q_meta_,
     &circle_terms_meta_,
+    &circle_law_meta_,
     &circle_linearizing_torque_meta_,
     &line_output_meta_,
     &line_decoupling_meta_,
@@ -6649,6 +7434,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &line_det_factors_meta_,
     &line_det_factors_D_q_meta_,
     &line_terms_meta_,
+    &line_law_meta_,
     &line_linearizing_torque_meta_,
     &circle_modified_output_meta_,
     &circle_modified_decoupling_meta_,
@@ -6657,6 +7443,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &circle_modified_det_factors_meta_,
     &circle_modified_det_factors_D_q_meta_,
     &circle_modified_terms_meta_,
+    &circle_modified_law_meta_,
     &circle_modified_linearizing_torque_meta_,
     &line_modified_output_meta_,
     &line_modified_decoupling_meta_,
@@ -6665,6 +7452,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &line_modified_det_factors_meta_,
     &line_modified_det_factors_D_q_meta_,
     &line_modified_terms_meta_,
+    &line_modified_law_meta_,
     &line_modified_linearizing_torque_meta_,
 };
 
@@ -6804,5 +7592,329 @@ void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff
         for (size_t l = 0; l < nb; ++l)
             for (size_t j = 0; j < WMR_NX; ++j)
                 x_final[(i0 + l) * WMR_NX + j] = b_x[j * NHGEN_LANES + l];
+    }
+}
+
+/* ---------------------------------------------------------------------------------------
+ * Path-following stepper: rows through control instants with the law held in C
+ *
+ * Each row advances from its instant k[i] towards kend, one control instant at a time:
+ * observables; the hand-back test of a temporary path (remaining arc); the segment-end test;
+ * y1 to the desired path and the generator's trigger; a1, a2 of the modified output; the
+ * generated <family>_law (outputs, v, u, tau, det/cond Phi, normalised factors); the
+ * monitor's tests and the torque bound; RK4 of the plant over the period with tau held.
+ * An instant at which Python has a decision to take, or might have one (a test within
+ * PF_MARGIN of its threshold), is not applied: the row stops there with why[i] saying
+ * which test (PF_STOP_*), and the runtime takes that instant itself, exactly as without the
+ * stepper (runtime/controllers/stepper.py). Every `every`-th instant is recorded as
+ * [x, tau, diagnostics] in rec (n, cap, PF_NREC); `last` holds the latest instant applied.
+ * Memory is field-major (PF_NF, n), fields PF_M_*; settings (n, PF_NS), PF_S_*.
+ * ------------------------------------------------------------------------------------- */
+enum {
+    PF_M_segment = 0,
+    PF_M_dk = 1,
+    PF_M_da = 2,
+    PF_M_db = 3,
+    PF_M_dc = 4,
+    PF_M_dd = 5,
+    PF_M_dthr = 6,
+    PF_M_temp = 7,
+    PF_M_tx = 8,
+    PF_M_ty = 9,
+    PF_M_tR = 10,
+    PF_M_ts = 11,
+    PF_M_t_angle = 12,
+    PF_M_case = 13,
+    PF_M_sigma = 14,
+    PF_M_a1 = 15,
+    PF_M_a2 = 16,
+    PF_M_det_prev = 17,
+    PF_M_n_temporary = 18,
+    PF_M_n_hand_back = 19,
+    PF_NF = 20
+};
+enum {
+    PF_S_k1 = 0,
+    PF_S_k2 = 1,
+    PF_S_k3 = 2,
+    PF_S_y2d = 3,
+    PF_S_a1_min = 4,
+    PF_S_gen = 5,
+    PF_S_mod = 6,
+    PF_S_hand_back = 7,
+    PF_S_cond_max = 8,
+    PF_S_factor_min = 9,
+    PF_S_torque_max = 10,
+    PF_S_end_kind = 11,
+    PF_S_end1 = 12,
+    PF_S_end2 = 13,
+    PF_S_end3 = 14,
+    PF_S_end4 = 15,
+    PF_S_end5 = 16,
+    PF_S_end6 = 17,
+    PF_S_end7 = 18,
+    PF_NS = 19
+};
+enum {
+    PF_STOP_end = 0,
+    PF_STOP_segment = 1,
+    PF_STOP_hand_back = 2,
+    PF_STOP_trigger = 3,
+    PF_STOP_turn_side = 4,
+    PF_STOP_monitor = 5,
+    PF_STOP_torque = 6,
+    PF_STOP_non_finite = 7,
+    PF_STOP_full = 8,
+    PF_NREC = 21
+};
+
+#define PF_PI 3.141592653589793
+#define PF_TWO_PI 6.283185307179586
+/* a test closer than this (relative) to its threshold goes to Python */
+#define PF_MARGIN 1e-9
+
+/* x mod 2 pi with the sign of 2 pi, as Python's % and numpy.mod */
+static double pf_mod2pi(const double x)
+{
+    double r = fmod(x, PF_TWO_PI);
+    if (r != 0.0) {
+        if (r < 0.0)
+            r += PF_TWO_PI;
+    } else {
+        r = 0.0;
+    }
+    return r;
+}
+
+/* runtime/paths.py:project for one primitive pr = (kind, a, b, c, d) */
+static void pf_project(const double *pr, const double px, const double py, double *dist,
+                       double *tx, double *ty)
+{
+    if (pr[0] == 1.0) {
+        *dist = -(px - pr[1]) * pr[4] + (py - pr[2]) * pr[3];
+        *tx = pr[3];
+        *ty = pr[4];
+        return;
+    }
+    const double ex = px - pr[1], ey = py - pr[2];
+    const double rho = hypot(ex, ey);
+    const int pos = rho > 0.0;
+    const double safe = pos ? rho : 1.0;
+    const double erx = pos ? ex / safe : 1.0, ery = ey / safe;
+    *dist = rho - pr[3];
+    *tx = -pr[4] * ery;
+    *ty = pr[4] * erx;
+}
+
+/* Progress along the active segment minus its length (>= 0: the end is reached), as
+   runtime/paths.py:Segment.progress (settings end_kind, end1..end7). */
+static double pf_past_end(const double *s, const double px, const double py)
+{
+    if (s[PF_S_end_kind] == 1.0)  /* line: point, direction, start abscissa; length end7 */
+        return (((px - s[PF_S_end1]) * s[PF_S_end3] + (py - s[PF_S_end2]) * s[PF_S_end4])
+                - s[PF_S_end5]) - s[PF_S_end7];
+    /* arc: centre, sense, start angle, gap, radius; length end7 */
+    const double da = s[PF_S_end3] * (atan2(py - s[PF_S_end2], px - s[PF_S_end1]) - s[PF_S_end4]);
+    const double gap = s[PF_S_end5];
+    double m = fmod(da + gap, PF_TWO_PI);
+    if (m != 0.0 && m < 0.0)
+        m += PF_TWO_PI;
+    return (m - gap) * s[PF_S_end6] - s[PF_S_end7];
+}
+
+typedef void (*pf_law_fn)(const double *restrict, const double *restrict, const double *restrict,
+                          const double *restrict, const double *restrict, double *restrict);
+
+size_t wmr_path_following_run(size_t n, double *restrict x, double *restrict mem,
+                                  const double *restrict pc, const double *restrict pp,
+                                  const double *restrict set, long *restrict k, long kend,
+                                  double h, long substeps, long every, double *restrict rec,
+                                  long cap, long *restrict nrec, double *restrict last,
+                                  int *restrict why)
+{
+    size_t stopped = 0;
+    const double hsub = h / (double)substeps;
+    for (size_t i = 0; i < n; ++i) {
+        double *xi = x + i * WMR_NX;
+        const double *pci = pc + i * WMR_NP, *ppi = pp + i * WMR_NP;
+        const double *s = set + i * PF_NS;
+        const double g[4] = {s[PF_S_k1], s[PF_S_k2], s[PF_S_k3], s[PF_S_y2d]};
+        const int gen = s[PF_S_gen] != 0.0, mod = s[PF_S_mod] != 0.0;
+        double m[PF_NF];
+        for (ptrdiff_t f = 0; f < PF_NF; ++f)
+            m[f] = mem[f * (ptrdiff_t)n + (ptrdiff_t)i];
+        int stop = PF_STOP_end;
+        for (; k[i] < kend; ++k[i]) {
+            const int keep = (k[i] % every) == 0;
+            if (keep && nrec[i] >= cap) {
+                stop = PF_STOP_full;
+                break;
+            }
+            const double *q = xi, *eta = xi + WMR_NQ;
+            double ob[14];
+            one_observables(q, eta, pci, ob);
+            const double phi = ob[0];
+            const double px = ob[8], py = ob[8 + 1];
+            const int T = m[PF_M_temp] == 1.0;
+            double sigma = m[PF_M_sigma];
+            if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
+                const double s_new = pf_mod2pi(m[PF_M_ts] * (m[PF_M_t_angle]
+                                                - atan2(py - m[PF_M_ty], px - m[PF_M_tx])));
+                if (s_new <= s[PF_S_hand_back] + PF_MARGIN || s_new - sigma > PF_PI - PF_MARGIN) {
+                    stop = PF_STOP_hand_back;
+                    break;
+                }
+                sigma = s_new;
+            } else if (s[PF_S_end_kind] != 0.0
+                       && pf_past_end(s, px, py) >= -PF_MARGIN * (1.0 + s[PF_S_end7])) {
+                stop = PF_STOP_segment;
+                break;
+            }
+            const double desired[5] = {m[PF_M_dk], m[PF_M_da], m[PF_M_db], m[PF_M_dc], m[PF_M_dd]};
+            double y1d, xix, xiy;
+            pf_project(desired, px, py, &y1d, &xix, &xiy);
+            if (!T && gen && !(fabs(y1d) <= m[PF_M_dthr] * (1.0 - PF_MARGIN))) {
+                stop = PF_STOP_trigger;
+                break;
+            }
+            const double active[5] = {T ? 0.0 : m[PF_M_dk], T ? m[PF_M_tx] : m[PF_M_da],
+                                      T ? m[PF_M_ty] : m[PF_M_db], T ? m[PF_M_tR] : m[PF_M_dc],
+                                      T ? m[PF_M_ts] : m[PF_M_dd]};
+            double a1 = m[PF_M_a1], a2 = m[PF_M_a2];
+            if (mod) {  /* a1 at the axle's closest point, a2 at the look-ahead point's */
+                const double ux = cos(phi), uy = sin(phi);
+                double d0, x0x, x0y;
+                pf_project(active, ob[6], ob[6 + 1], &d0, &x0x, &x0y);
+                a1 = 0.5 * (1.0 + x0x * ux + x0y * uy);
+                if (a1 < s[PF_S_a1_min])
+                    a1 = s[PF_S_a1_min];
+                if (T)
+                    pf_project(active, px, py, &d0, &xix, &xiy);
+                const double cross = ux * xiy - uy * xix;
+                if (fabs(cross) < PF_MARGIN) {
+                    stop = PF_STOP_turn_side;
+                    break;
+                }
+                a2 = cross >= 0.0 ? 1.0 : -1.0;
+            }
+            const int line = !T && m[PF_M_dk] == 1.0;
+            /* runtime/paths.py:kernel_constants, then a1, a2 */
+            const double c[5] = {line ? -active[4] : active[1], line ? active[3] : active[2],
+                                 line ? active[4] * active[1] - active[3] * active[2] : active[3],
+                                 a1, a2};
+            double out[12];
+            int fam = (line ? 2 : 0) + (mod ? 1 : 0);
+            switch (fam) {
+            case 0:
+                one_circle_law(q, eta, c, g, pci, out);
+                break;
+            case 1:
+                one_circle_modified_law(q, eta, c, g, pci, out);
+                break;
+            case 2:
+                one_line_law(q, eta, c, g, pci, out);
+                break;
+            case 3:
+                one_line_modified_law(q, eta, c, g, pci, out);
+                break;
+            }
+            static const int Y1[4] = {0, 0, 0, 0};
+            static const int Y2[4] = {1, 1, 1, 1};
+            static const int Y1D[4] = {2, 2, 2, 2};
+            static const int V[4] = {3, 3, 3, 3};
+            static const int DET[4] = {7, 7, 7, 7};
+            static const int COND[4] = {8, 8, 8, 8};
+            static const int FAC[4] = {9, 9, 9, 9};
+            static const int NFAC[4] = {1, 1, 1, 1};
+            static const int TAU[4] = {10, 10, 10, 10};
+            const double det = out[DET[fam]], cond = out[COND[fam]];
+            double smin = INFINITY;
+            for (int j = 0; j < NFAC[fam]; ++j) {
+                double f = out[FAC[fam] + j];
+                if (f != f)
+                    f = 0.0;  /* 0/0 and inf/inf: vanished (runtime/singularity.py) */
+                if (f < smin)
+                    smin = f;
+            }
+            /* runtime/singularity.py:SingularityMonitor.codes, with the margin */
+            const double dp = m[PF_M_det_prev];
+            const int crossed = dp == dp && dp != 0.0 && ((det > 0.0) != (dp > 0.0));
+            if (!(det - det == 0.0) || det == 0.0 || crossed
+                || !(cond <= s[PF_S_cond_max] * (1.0 - PF_MARGIN))
+                || !(smin >= s[PF_S_factor_min] * (1.0 + PF_MARGIN))) {
+                stop = PF_STOP_monitor;
+                break;
+            }
+            const double *tau = out + TAU[fam];
+            int big = 0;
+            for (int j = 0; j < WMR_NTAU; ++j)
+                big |= !(fabs(tau[j]) <= s[PF_S_torque_max] * (1.0 - PF_MARGIN));
+            if (big) {
+                stop = PF_STOP_torque;
+                break;
+            }
+            double xn[WMR_NX];
+            for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+                xn[j] = xi[j];
+            for (long j = 0; j < substeps; ++j)
+                rk4_one(xn, tau, ppi, hsub);
+            if (!all_finite(xn, WMR_NX)) {
+                stop = PF_STOP_non_finite;
+                break;
+            }
+            /* the instant is applied: record it, then commit memory and state */
+            m[PF_M_sigma] = sigma;
+            m[PF_M_a1] = a1;
+            m[PF_M_a2] = a2;
+            double *r = last + i * PF_NREC;
+            for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+                r[j] = xi[j];
+            for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
+                r[WMR_NX + j] = tau[j];
+            double *dg = r + WMR_NX + WMR_NTAU;
+            dg[0] = y1d;
+            dg[1] = out[Y1[fam]];
+            dg[2] = out[Y1D[fam]];
+            dg[3] = out[Y2[fam]];
+            dg[4] = det;
+            dg[5] = cond;
+            dg[6] = m[PF_M_temp];
+            dg[7] = m[PF_M_segment];
+            dg[8] = m[PF_M_case];
+            dg[9] = a1;
+            dg[10] = a2;
+            dg[11] = out[V[fam]];
+            dg[12] = out[V[fam] + 1];
+            if (keep) {
+                double *dst = rec + ((ptrdiff_t)i * cap + nrec[i]) * PF_NREC;
+                for (ptrdiff_t j = 0; j < PF_NREC; ++j)
+                    dst[j] = r[j];
+                nrec[i] += 1;
+            }
+            m[PF_M_det_prev] = det;
+            for (ptrdiff_t j = 0; j < WMR_NX; ++j)
+                xi[j] = xn[j];
+        }
+        for (ptrdiff_t f = 0; f < PF_NF; ++f)
+            mem[f * (ptrdiff_t)n + (ptrdiff_t)i] = m[f];
+        why[i] = stop;
+        stopped += stop != PF_STOP_end;
+    }
+    return stopped;
+}
+
+const char *wmr_path_following_layout(int what)
+{
+    switch (what) {
+    case 0:
+        return "segment,dk,da,db,dc,dd,dthr,temp,tx,ty,tR,ts,t_angle,case,sigma,a1,a2,det_prev,n_temporary,n_hand_back";
+    case 1:
+        return "k1,k2,k3,y2d,a1_min,gen,mod,hand_back,cond_max,factor_min,torque_max,end_kind,end1,end2,end3,end4,end5,end6,end7";
+    case 2:
+        return "end,segment,hand_back,trigger,turn_side,monitor,torque,non_finite,full";
+    case 3:
+        return "y1,y1_active,y1_dot_active,y2_active,det_phi,cond_phi,mode,segment,case,a1,a2,v1,v2";
+    default:
+        return "";
     }
 }

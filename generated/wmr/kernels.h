@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b1dccc5a196cdfb2dc01d4aee246aa459fa02e57dbcd960f1ef10e29447f6f9a
-// content:  sha256:3c7b13bcae99e1c0078c09e33562f992c2d6a322094d33469fc33a48e6cfd7b6
+// inputs:   sha256:c7e934d8f86b61cb087526fd1b8b93f8496b75bdefc3bd4db1698df80772afe1
+// content:  sha256:a430c656a8a1d0b40dce3a06ae0ca928f526154bfe17c26bf524c2dba65e6e98
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -37,7 +37,7 @@ extern "C" {
 #define WMR_NTAU 2
 #define WMR_NP 9
 #define WMR_NX (WMR_NQ + WMR_NETA)
-#define WMR_N_KERNELS 54
+#define WMR_N_KERNELS 58
 
 /* nhgen-cdef-begin: the declarations below are also the cffi cdef (no preprocessor lines
    between the markers other than the include guards of the shared types). */
@@ -163,7 +163,7 @@ void wmr_heading_turn_packed(const double *restrict in, double *restrict out);
 void wmr_heading_turn_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_heading_turn_meta(void);
 
-/* the look-ahead point, L ahead of the axle centre: outputs and derivatives below r. Args: q[4], eta[2], p[9]; out[4]. */
+/* the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r. Args: q[4], eta[2], p[9]; out[4]. */
 void wmr_lookahead_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
 void wmr_lookahead_output_packed(const double *restrict in, double *restrict out);
 void wmr_lookahead_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
@@ -253,6 +253,12 @@ void wmr_circle_terms_packed(const double *restrict in, double *restrict out);
 void wmr_circle_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_circle_terms_meta(void);
 
+/* path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque. Args: q[4], eta[2], c[3], g[4], p[9]; out[12]. */
+void wmr_circle_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out);
+void wmr_circle_law_packed(const double *restrict in, double *restrict out);
+void wmr_circle_law_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict g, ptrdiff_t g_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_circle_law_meta(void);
+
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle). Args: q[4], eta[2], v[2], c[3], p[9]; out[2]. */
 void wmr_circle_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
 void wmr_circle_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -300,6 +306,12 @@ void wmr_line_terms(const double *restrict q, const double *restrict eta, const 
 void wmr_line_terms_packed(const double *restrict in, double *restrict out);
 void wmr_line_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_line_terms_meta(void);
+
+/* path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque. Args: q[4], eta[2], c[3], g[4], p[9]; out[12]. */
+void wmr_line_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out);
+void wmr_line_law_packed(const double *restrict in, double *restrict out);
+void wmr_line_law_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict g, ptrdiff_t g_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_line_law_meta(void);
 
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line). Args: q[4], eta[2], v[2], c[3], p[9]; out[2]. */
 void wmr_line_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
@@ -349,6 +361,12 @@ void wmr_circle_modified_terms_packed(const double *restrict in, double *restric
 void wmr_circle_modified_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_circle_modified_terms_meta(void);
 
+/* path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque. Args: q[4], eta[2], c[5], g[4], p[9]; out[12]. */
+void wmr_circle_modified_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out);
+void wmr_circle_modified_law_packed(const double *restrict in, double *restrict out);
+void wmr_circle_modified_law_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict g, ptrdiff_t g_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_circle_modified_law_meta(void);
+
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified). Args: q[4], eta[2], v[2], c[5], p[9]; out[2]. */
 void wmr_circle_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
 void wmr_circle_modified_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -397,6 +415,12 @@ void wmr_line_modified_terms_packed(const double *restrict in, double *restrict 
 void wmr_line_modified_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_line_modified_terms_meta(void);
 
+/* path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque. Args: q[4], eta[2], c[5], g[4], p[9]; out[12]. */
+void wmr_line_modified_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out);
+void wmr_line_modified_law_packed(const double *restrict in, double *restrict out);
+void wmr_line_modified_law_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict g, ptrdiff_t g_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *wmr_line_modified_law_meta(void);
+
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified). Args: q[4], eta[2], v[2], c[5], p[9]; out[2]. */
 void wmr_line_modified_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict c, const double *restrict p, double *restrict out);
 void wmr_line_modified_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -419,6 +443,16 @@ void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff
                                        ptrdiff_t tau_step_stride, const double *restrict p,
                                        ptrdiff_t p_stride, double dt, size_t nsteps,
                                        double *restrict x_final, double *restrict traj);
+/* The path-following stepper (kernels.c, "Path-following stepper"): n rows, row i from
+   instant k[i] until kend or an instant Python decides; returns the rows stopped early. */
+size_t wmr_path_following_run(size_t n, double *restrict x, double *restrict mem,
+                                  const double *restrict pc, const double *restrict pp,
+                                  const double *restrict set, long *restrict k, long kend,
+                                  double h, long substeps, long every, double *restrict rec,
+                                  long cap, long *restrict nrec, double *restrict last,
+                                  int *restrict why);
+/* Its layouts as comma-separated names: 0 memory fields, 1 settings, 2 stops, 3 diagnostics. */
+const char *wmr_path_following_layout(int what);
 /* nhgen-cdef-end */
 
 #ifdef __cplusplus

@@ -2,12 +2,12 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b1dccc5a196cdfb2dc01d4aee246aa459fa02e57dbcd960f1ef10e29447f6f9a
-# content:  sha256:f63d3b2b572d129886d93425ba405a2dadacd501e78b3eb18f1bffd85d57a767
-"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
+# inputs:   sha256:c7e934d8f86b61cb087526fd1b8b93f8496b75bdefc3bd4db1698df80772afe1
+# content:  sha256:1edad5350bd314920784474c86d104806b6417a391912651de86b2a81e3d6a49
+r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
-Wheels ordered [right, left]; b is half the wheel track, c = r/(2b).
+Wheels ordered [right, left]; $b$ is half the wheel track, $c = r/(2b)$.
 Arguments are arrays whose last axis is the vector; leading axes are a batch and broadcast.
 The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 """
@@ -83,7 +83,7 @@ KERNELS = {
     "observables": {"args": ["q", "eta", "p"], "shape": [14], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "forward_speed", "yaw_rate", "wheel_radius", "half_track", "lookahead_distance", "axle_x", "axle_y", "lookahead_x", "lookahead_y", "wheel_right_x", "wheel_right_y", "wheel_left_x", "wheel_left_y"], "blocks": {"axle": {"offset": 6, "shape": [2]}, "forward_speed": {"offset": 1, "shape": []}, "half_track": {"offset": 4, "shape": []}, "heading": {"offset": 0, "shape": []}, "lookahead": {"offset": 8, "shape": [2]}, "lookahead_distance": {"offset": 5, "shape": []}, "wheel_left": {"offset": 12, "shape": [2]}, "wheel_radius": {"offset": 3, "shape": []}, "wheel_right": {"offset": 10, "shape": [2]}, "yaw_rate": {"offset": 2, "shape": []}}, "ops": 18},
     "state_from_pose": {"args": ["pose", "p"], "shape": [6], "meaning": "[q; eta] of a planar pose and speed", "ops": 9},
     "heading_turn": {"args": ["q", "p"], "shape": [4], "meaning": "dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading", "ops": 2},
-    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "the look-ahead point, L ahead of the axle centre: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 19},
+    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 19},
     "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 16},
     "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 24},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 5},
@@ -98,6 +98,7 @@ KERNELS = {
     "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set", "ops": 36},
     "circle_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (circle) with respect to q", "ops": 40},
     "circle_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [5]}, "det_factors_D_q": {"offset": 14, "shape": [5, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 209},
+    "circle_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 272},
     "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)", "ops": 188},
     "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 41},
     "line_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line)", "ops": 24},
@@ -106,6 +107,7 @@ KERNELS = {
     "line_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (line), ordered as the manifest\u0027s singular_set", "ops": 8},
     "line_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (line) with respect to q", "ops": 9},
     "line_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [5]}, "det_factors_D_q": {"offset": 14, "shape": [5, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 76},
+    "line_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 171},
     "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)", "ops": 90},
     "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 95},
     "circle_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle_modified)", "ops": 61},
@@ -114,6 +116,7 @@ KERNELS = {
     "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set", "ops": 62},
     "circle_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (circle_modified) with respect to q", "ops": 84},
     "circle_modified_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [4]}, "det_factors_D_q": {"offset": 13, "shape": [4, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 287},
+    "circle_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 358},
     "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)", "ops": 195},
     "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 48},
     "line_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line_modified)", "ops": 31},
@@ -122,6 +125,7 @@ KERNELS = {
     "line_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (line_modified), ordered as the manifest\u0027s singular_set", "ops": 29},
     "line_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (line_modified) with respect to q", "ops": 29},
     "line_modified_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [4]}, "det_factors_D_q": {"offset": 13, "shape": [4, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 126},
+    "line_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 227},
     "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)", "ops": 97},
 }
 
@@ -152,7 +156,7 @@ def _mass_matrix_single(_q, _p):
 
 
 def mass_matrix(q, p):
-    """Mass matrix M(q).
+    r"""Mass matrix M(q).
 
     Returns shape (..., 4, 4).
     """
@@ -220,7 +224,7 @@ def _bias_single(_q, _qd, _p):
 
 
 def bias(q, qd, p):
-    """Velocity terms V(q, q') (Christoffel form).
+    r"""Velocity terms V(q, q') (Christoffel form).
 
     Returns shape (..., 4).
     """
@@ -258,7 +262,7 @@ def _input_matrix_single(_q, _p):
 
 
 def input_matrix(q, p):
-    """Input matrix E(q).
+    r"""Input matrix E(q).
 
     Returns shape (..., 4, 2).
     """
@@ -295,7 +299,7 @@ def _constraint_matrix_single(_q, _p):
 
 
 def constraint_matrix(q, p):
-    """Constraint matrix A(q).
+    r"""Constraint matrix A(q).
 
     Returns shape (..., 2, 4).
     """
@@ -344,7 +348,7 @@ def _constraint_residual_single(_q, _qd, _p):
 
 
 def constraint_residual(q, qd, p):
-    """Constraint residual A(q) q'.
+    r"""Constraint residual A(q) q'.
 
     Returns shape (..., 2).
     """
@@ -390,7 +394,7 @@ def _null_space_single(_q, _p):
 
 
 def null_space(q, p):
-    """Null-space basis S(q), q' = S eta.
+    r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 4, 2).
     """
@@ -442,7 +446,7 @@ def _reduced_mass_matrix_single(_q, _p):
 
 
 def reduced_mass_matrix(q, p):
-    """Reduced mass matrix S^T M S.
+    r"""Reduced mass matrix S^T M S.
 
     Returns shape (..., 2, 2).
     """
@@ -489,7 +493,7 @@ def _reduced_bias_single(_q, _eta, _p):
 
 
 def reduced_bias(q, eta, p):
-    """Reduced velocity terms S^T M S' eta + S^T V.
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
     Returns shape (..., 2).
     """
@@ -534,7 +538,7 @@ def _kinetic_energy_single(_q, _eta, _p):
 
 
 def kinetic_energy(q, eta, p):
-    """Kinetic energy 1/2 eta^T S^T M S eta.
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
     Returns shape (...).
     """
@@ -605,7 +609,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
 
 
 def forward_dynamics(q, eta, tau, p):
-    """[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
     Returns shape (..., 6).
     """
@@ -693,7 +697,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
 
 
 def linearizing_torque(q, eta, u, p):
-    """Tau = S^T M S u + V' (paper 000 eq. 12).
+    r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
     Returns shape (..., 2).
     """
@@ -755,7 +759,7 @@ def _observables_single(_q, _eta, _p):
 
 
 def observables(q, eta, p):
-    """The model's observables and points (manifest observables), one flat vector.
+    r"""The model's observables and points (manifest observables), one flat vector.
 
     Returns shape (..., 14).
     """
@@ -815,7 +819,7 @@ def _state_from_pose_single(_pose, _p):
 
 
 def state_from_pose(pose, p):
-    """[q; eta] of a planar pose and speed.
+    r"""[q; eta] of a planar pose and speed.
 
     Returns shape (..., 6).
     """
@@ -858,7 +862,7 @@ def _heading_turn_single(_q, _p):
 
 
 def heading_turn(q, p):
-    """Dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading.
+    r"""Dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading.
 
     Returns shape (..., 4).
     """
@@ -903,7 +907,7 @@ def _lookahead_output_single(_q, _eta, _p):
 
 
 def lookahead_output(q, eta, p):
-    """The look-ahead point, L ahead of the axle centre: outputs and derivatives below r.
+    r"""The look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r.
 
     Returns shape (..., 4).
     """
@@ -961,7 +965,7 @@ def _lookahead_decoupling_single(_q, _eta, _p):
 
 
 def lookahead_decoupling(q, eta, p):
-    """Decoupling matrix Phi (lookahead).
+    r"""Decoupling matrix Phi (lookahead).
 
     Returns shape (..., 2, 2).
     """
@@ -1019,7 +1023,7 @@ def _lookahead_drift_single(_q, _eta, _p):
 
 
 def lookahead_drift(q, eta, p):
-    """Drift of y^(r) = drift + Phi u (lookahead).
+    r"""Drift of y^(r) = drift + Phi u (lookahead).
 
     Returns shape (..., 2).
     """
@@ -1065,7 +1069,7 @@ def _lookahead_det_decoupling_single(_q, _eta, _p):
 
 
 def lookahead_det_decoupling(q, eta, p):
-    """Det Phi (lookahead).
+    r"""Det Phi (lookahead).
 
     Returns shape (...).
     """
@@ -1098,7 +1102,7 @@ def _lookahead_det_factors_single(_q, _eta, _p):
 
 
 def lookahead_det_factors(q, eta, p):
-    """Factors of det Phi (lookahead), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (lookahead), ordered as the manifest's singular_set.
 
     Returns shape (..., 3).
     """
@@ -1132,7 +1136,7 @@ def _lookahead_det_factors_D_q_single(_q, _eta, _p):
 
 
 def lookahead_det_factors_D_q(q, eta, p):
-    """Jacobian of the det Phi factors (lookahead) with respect to q.
+    r"""Jacobian of the det Phi factors (lookahead) with respect to q.
 
     Returns shape (..., 3, 4).
     """
@@ -1185,7 +1189,7 @@ def _lookahead_terms_single(_q, _eta, _p):
 
 
 def lookahead_terms(q, eta, p):
-    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q).
+    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 25).
     """
@@ -1296,7 +1300,7 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
 
 
 def lookahead_linearizing_torque(q, eta, v, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
 
     Returns shape (..., 2).
     """
@@ -1404,7 +1408,7 @@ def _circle_output_single(_q, _eta, _c, _p):
 
 
 def circle_output(q, eta, c, p):
-    """Distance to a circle and forward speed: outputs and derivatives below r.
+    r"""Distance to a circle and forward speed: outputs and derivatives below r.
 
     Returns shape (..., 3).
     """
@@ -1477,7 +1481,7 @@ def _circle_decoupling_single(_q, _eta, _c, _p):
 
 
 def circle_decoupling(q, eta, c, p):
-    """Decoupling matrix Phi (circle).
+    r"""Decoupling matrix Phi (circle).
 
     Returns shape (..., 2, 2).
     """
@@ -1568,7 +1572,7 @@ def _circle_drift_single(_q, _eta, _c, _p):
 
 
 def circle_drift(q, eta, c, p):
-    """Drift of y^(r) = drift + Phi u (circle).
+    r"""Drift of y^(r) = drift + Phi u (circle).
 
     Returns shape (..., 2).
     """
@@ -1649,7 +1653,7 @@ def _circle_det_decoupling_single(_q, _eta, _c, _p):
 
 
 def circle_det_decoupling(q, eta, c, p):
-    """Det Phi (circle).
+    r"""Det Phi (circle).
 
     Returns shape (...).
     """
@@ -1702,7 +1706,7 @@ def _circle_det_factors_single(_q, _eta, _c, _p):
 
 
 def circle_det_factors(q, eta, c, p):
-    """Factors of det Phi (circle), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (circle), ordered as the manifest's singular_set.
 
     Returns shape (..., 5).
     """
@@ -1761,7 +1765,7 @@ def _circle_det_factors_D_q_single(_q, _eta, _c, _p):
 
 
 def circle_det_factors_D_q(q, eta, c, p):
-    """Jacobian of the det Phi factors (circle) with respect to q.
+    r"""Jacobian of the det Phi factors (circle) with respect to q.
 
     Returns shape (..., 5, 4).
     """
@@ -1867,7 +1871,7 @@ def _circle_terms_single(_q, _eta, _c, _p):
 
 
 def circle_terms(q, eta, c, p):
-    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q).
+    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 34).
     """
@@ -1967,6 +1971,191 @@ def circle_terms(q, eta, c, p):
     return _out
 
 
+def _circle_law_single(_q, _eta, _c, _g, _p):
+    """circle_law for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, R, = _c
+    k1, k2, k3, y2d, = _g
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = y0 - yf
+    _tmp3 = _tmp1 + _tmp2
+    _tmp4 = math.cos(phi)
+    _tmp5 = L*_tmp4
+    _tmp6 = x0 - xf
+    _tmp7 = _tmp5 + _tmp6
+    _tmp8 = -R + math.sqrt(_tmp3**2 + _tmp7**2)
+    _tmp9 = (1/2)*r
+    _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
+    _tmp11 = L**2 + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp12 = 1/math.sqrt(_tmp11)
+    _tmp13 = L*_tmp12
+    _tmp14 = theta_l_dot*y0
+    _tmp15 = theta_r_dot*yf
+    _tmp16 = 1/b
+    _tmp17 = L*_tmp16
+    _tmp18 = theta_r_dot*xf
+    _tmp19 = theta_l_dot*xf
+    _tmp20 = _tmp14 - _tmp15 + _tmp17*_tmp18 - _tmp17*_tmp19 + _tmp17*theta_l_dot*x0 - _tmp17*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
+    _tmp21 = _tmp0*_tmp9
+    _tmp22 = _tmp12*_tmp21
+    _tmp23 = L*_tmp16*theta_l_dot*yf + L*_tmp16*theta_r_dot*y0 - _tmp14*_tmp17 - _tmp15*_tmp17 - _tmp18 - _tmp19 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp24 = _tmp4*_tmp9
+    _tmp25 = _tmp12*_tmp24
+    _tmp26 = _tmp10*_tmp13 + _tmp20*_tmp22 + _tmp23*_tmp25
+    _tmp27 = _tmp26*k1 + _tmp8*k2
+    _tmp28 = k3*(_tmp10 - y2d)
+    _tmp29 = _tmp13*_tmp9
+    _tmp30 = _tmp17*x0 - _tmp17*xf
+    _tmp31 = _tmp17*y0 - _tmp17*yf
+    _tmp32 = _tmp22*(-_tmp30 + y0 - yf) + _tmp25*(_tmp31 + _tmp6) + _tmp29
+    _tmp33 = _tmp22*(_tmp2 + _tmp30) + _tmp25*(-_tmp31 + x0 - xf) + _tmp29
+    _tmp34 = _tmp32*_tmp9 - _tmp33*_tmp9
+    _tmp35 = 1/_tmp34
+    _tmp36 = L*_tmp10
+    _tmp37 = _tmp11**(-3/2)
+    _tmp38 = _tmp37*(_tmp1*_tmp6 - _tmp2*_tmp5)
+    _tmp39 = _tmp20*_tmp21
+    _tmp40 = _tmp23*_tmp24
+    _tmp41 = _tmp16*_tmp9*(_tmp20*_tmp25 - _tmp22*_tmp23 + _tmp36*_tmp38 + _tmp38*_tmp39 + _tmp38*_tmp40)
+    _tmp42 = _tmp10*_tmp12
+    _tmp43 = -_tmp37*_tmp7
+    _tmp44 = _tmp17*theta_l_dot - _tmp17*theta_r_dot
+    _tmp45 = -_tmp3*_tmp37
+    _tmp46 = _tmp21*(_tmp0*_tmp42 - _tmp25*_tmp44 + _tmp36*_tmp45 + _tmp39*_tmp45 + _tmp40*_tmp45) + _tmp24*(_tmp22*_tmp44 + _tmp36*_tmp43 + _tmp39*_tmp43 + _tmp4*_tmp42 + _tmp40*_tmp43)
+    _tmp47 = _tmp9*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46))
+    _tmp48 = _tmp35*(_tmp28*_tmp33 + _tmp47)
+    _tmp49 = _tmp35*(-_tmp28*_tmp32 - _tmp47)
+    _tmp50 = r**2
+    _tmp51 = (1/2)*_tmp50
+    _tmp52 = -_tmp9
+    _tmp53 = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf
+    _tmp54 = theta_l_dot - theta_r_dot
+    _tmp55 = 1/b**2
+    _tmp56 = (1/4)*_tmp55*d*m_c*r**3
+    _tmp57 = I_c*_tmp55
+    _tmp58 = I_m*_tmp55
+    _tmp59 = _tmp55*d**2
+    _tmp60 = (1/4)*_tmp50
+    _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 - _tmp59*m_c + m_c)
+    _tmp62 = _tmp60*m_c
+    _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp59*_tmp62 + _tmp62
+    _out = [_tmp8, _tmp10, _tmp26, -_tmp27, -_tmp28, _tmp48, _tmp49, _tmp34, (1/2)*(_tmp32**2 + _tmp33**2 + _tmp51 + math.sqrt(((_tmp32 + _tmp52)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 + _tmp52)**2)))/abs(_tmp34), abs(_tmp53)/math.sqrt(_tmp53**2 + (_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)**2), _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp54*_tmp56*theta_l_dot, _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp54*_tmp56*theta_r_dot, ]
+    return _out
+
+
+def circle_law(q, eta, c, g, p):
+    r"""Path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
+
+    Returns shape (..., 12).
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _g = np.asarray(g, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(_q, _eta, _c, _g, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    xf, yf, R, = _split(_c)
+    k1, k2, k3, y2d, = _split(_g)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (64)
+    _tmp0 = np.sin(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = y0 - yf
+    _tmp3 = _tmp1 + _tmp2
+    _tmp4 = np.cos(phi)
+    _tmp5 = L*_tmp4
+    _tmp6 = x0 - xf
+    _tmp7 = _tmp5 + _tmp6
+    _tmp8 = -R + np.sqrt(_tmp3**2 + _tmp7**2)
+    _tmp9 = (1/2)*r
+    _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
+    _tmp11 = L**2 + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp12 = 1/np.sqrt(_tmp11)
+    _tmp13 = L*_tmp12
+    _tmp14 = theta_l_dot*y0
+    _tmp15 = theta_r_dot*yf
+    _tmp16 = 1/b
+    _tmp17 = L*_tmp16
+    _tmp18 = theta_r_dot*xf
+    _tmp19 = theta_l_dot*xf
+    _tmp20 = _tmp14 - _tmp15 + _tmp17*_tmp18 - _tmp17*_tmp19 + _tmp17*theta_l_dot*x0 - _tmp17*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
+    _tmp21 = _tmp0*_tmp9
+    _tmp22 = _tmp12*_tmp21
+    _tmp23 = L*_tmp16*theta_l_dot*yf + L*_tmp16*theta_r_dot*y0 - _tmp14*_tmp17 - _tmp15*_tmp17 - _tmp18 - _tmp19 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp24 = _tmp4*_tmp9
+    _tmp25 = _tmp12*_tmp24
+    _tmp26 = _tmp10*_tmp13 + _tmp20*_tmp22 + _tmp23*_tmp25
+    _tmp27 = _tmp26*k1 + _tmp8*k2
+    _tmp28 = k3*(_tmp10 - y2d)
+    _tmp29 = _tmp13*_tmp9
+    _tmp30 = _tmp17*x0 - _tmp17*xf
+    _tmp31 = _tmp17*y0 - _tmp17*yf
+    _tmp32 = _tmp22*(-_tmp30 + y0 - yf) + _tmp25*(_tmp31 + _tmp6) + _tmp29
+    _tmp33 = _tmp22*(_tmp2 + _tmp30) + _tmp25*(-_tmp31 + x0 - xf) + _tmp29
+    _tmp34 = _tmp32*_tmp9 - _tmp33*_tmp9
+    _tmp35 = 1/_tmp34
+    _tmp36 = L*_tmp10
+    _tmp37 = _tmp11**(-3/2)
+    _tmp38 = _tmp37*(_tmp1*_tmp6 - _tmp2*_tmp5)
+    _tmp39 = _tmp20*_tmp21
+    _tmp40 = _tmp23*_tmp24
+    _tmp41 = _tmp16*_tmp9*(_tmp20*_tmp25 - _tmp22*_tmp23 + _tmp36*_tmp38 + _tmp38*_tmp39 + _tmp38*_tmp40)
+    _tmp42 = _tmp10*_tmp12
+    _tmp43 = -_tmp37*_tmp7
+    _tmp44 = _tmp17*theta_l_dot - _tmp17*theta_r_dot
+    _tmp45 = -_tmp3*_tmp37
+    _tmp46 = _tmp21*(_tmp0*_tmp42 - _tmp25*_tmp44 + _tmp36*_tmp45 + _tmp39*_tmp45 + _tmp40*_tmp45) + _tmp24*(_tmp22*_tmp44 + _tmp36*_tmp43 + _tmp39*_tmp43 + _tmp4*_tmp42 + _tmp40*_tmp43)
+    _tmp47 = _tmp9*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46))
+    _tmp48 = _tmp35*(_tmp28*_tmp33 + _tmp47)
+    _tmp49 = _tmp35*(-_tmp28*_tmp32 - _tmp47)
+    _tmp50 = r**2
+    _tmp51 = (1/2)*_tmp50
+    _tmp52 = -_tmp9
+    _tmp53 = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf
+    _tmp54 = theta_l_dot - theta_r_dot
+    _tmp55 = 1/b**2
+    _tmp56 = (1/4)*_tmp55*d*m_c*r**3
+    _tmp57 = I_c*_tmp55
+    _tmp58 = I_m*_tmp55
+    _tmp59 = _tmp55*d**2
+    _tmp60 = (1/4)*_tmp50
+    _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 - _tmp59*m_c + m_c)
+    _tmp62 = _tmp60*m_c
+    _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp59*_tmp62 + _tmp62
+    # Outputs
+    _out = np.zeros(_batch + (12,))
+    _out[..., 0] = _tmp8
+    _out[..., 1] = _tmp10
+    _out[..., 2] = _tmp26
+    _out[..., 3] = -_tmp27
+    _out[..., 4] = -_tmp28
+    _out[..., 5] = _tmp48
+    _out[..., 6] = _tmp49
+    _out[..., 7] = _tmp34
+    _out[..., 8] = (1/2)*(_tmp32**2 + _tmp33**2 + _tmp51 + np.sqrt(((_tmp32 + _tmp52)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 + _tmp52)**2)))/abs(_tmp34)
+    _out[..., 9] = abs(_tmp53)/np.sqrt(_tmp53**2 + (_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)**2)
+    _out[..., 10] = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp54*_tmp56*theta_l_dot
+    _out[..., 11] = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp54*_tmp56*theta_r_dot
+    # Total ops: 272
+    return _out
+
+
 def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     """circle_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
     x0, y0, theta_r, theta_l, = _q
@@ -2040,7 +2229,7 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
 
 
 def circle_linearizing_torque(q, eta, v, c, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle).
 
     Returns shape (..., 2).
     """
@@ -2164,7 +2353,7 @@ def _line_output_single(_q, _eta, _c, _p):
 
 
 def line_output(q, eta, c, p):
-    """Distance to a straight line and forward speed: outputs and derivatives below r.
+    r"""Distance to a straight line and forward speed: outputs and derivatives below r.
 
     Returns shape (..., 3).
     """
@@ -2225,7 +2414,7 @@ def _line_decoupling_single(_q, _eta, _c, _p):
 
 
 def line_decoupling(q, eta, c, p):
-    """Decoupling matrix Phi (line).
+    r"""Decoupling matrix Phi (line).
 
     Returns shape (..., 2, 2).
     """
@@ -2286,7 +2475,7 @@ def _line_drift_single(_q, _eta, _c, _p):
 
 
 def line_drift(q, eta, c, p):
-    """Drift of y^(r) = drift + Phi u (line).
+    r"""Drift of y^(r) = drift + Phi u (line).
 
     Returns shape (..., 2).
     """
@@ -2337,7 +2526,7 @@ def _line_det_decoupling_single(_q, _eta, _c, _p):
 
 
 def line_det_decoupling(q, eta, c, p):
-    """Det Phi (line).
+    r"""Det Phi (line).
 
     Returns shape (...).
     """
@@ -2378,7 +2567,7 @@ def _line_det_factors_single(_q, _eta, _c, _p):
 
 
 def line_det_factors(q, eta, c, p):
-    """Factors of det Phi (line), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (line), ordered as the manifest's singular_set.
 
     Returns shape (..., 5).
     """
@@ -2424,7 +2613,7 @@ def _line_det_factors_D_q_single(_q, _eta, _c, _p):
 
 
 def line_det_factors_D_q(q, eta, c, p):
-    """Jacobian of the det Phi factors (line) with respect to q.
+    r"""Jacobian of the det Phi factors (line) with respect to q.
 
     Returns shape (..., 5, 4).
     """
@@ -2489,7 +2678,7 @@ def _line_terms_single(_q, _eta, _c, _p):
 
 
 def line_terms(q, eta, c, p):
-    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q).
+    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 34).
     """
@@ -2555,6 +2744,157 @@ def line_terms(q, eta, c, p):
     return _out
 
 
+def _line_law_single(_q, _eta, _c, _g, _p):
+    """line_law for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, C, = _c
+    k1, k2, k3, y2d, = _g
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp1 = math.cos(phi)
+    _tmp2 = math.sin(phi)
+    _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
+    _tmp4 = (1/2)*r
+    _tmp5 = _tmp4*(theta_l_dot + theta_r_dot)
+    _tmp6 = A*theta_l_dot
+    _tmp7 = A*theta_r_dot
+    _tmp8 = B*theta_r_dot
+    _tmp9 = 1/b
+    _tmp10 = L*_tmp9
+    _tmp11 = B*theta_l_dot
+    _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 + _tmp6 + _tmp7
+    _tmp13 = _tmp0*_tmp4
+    _tmp14 = _tmp1*_tmp13
+    _tmp15 = _tmp10*_tmp6 - _tmp10*_tmp7 + _tmp11 + _tmp8
+    _tmp16 = _tmp13*_tmp2
+    _tmp17 = _tmp12*_tmp14 + _tmp15*_tmp16
+    _tmp18 = _tmp17*k1 + _tmp3*k2
+    _tmp19 = k3*(_tmp5 - y2d)
+    _tmp20 = A*_tmp10
+    _tmp21 = B*_tmp10
+    _tmp22 = _tmp14*(A - _tmp21) + _tmp16*(B + _tmp20)
+    _tmp23 = _tmp22*_tmp4
+    _tmp24 = _tmp14*(A + _tmp21)
+    _tmp25 = -B + _tmp20
+    _tmp26 = -_tmp16*_tmp25 + _tmp24
+    _tmp27 = -_tmp23 + (1/2)*_tmp26*r
+    _tmp28 = 1/_tmp27
+    _tmp29 = (1/2)*_tmp0*_tmp1*_tmp15*r - _tmp12*_tmp16
+    _tmp30 = _tmp4*(-_tmp18 - _tmp29*_tmp4*_tmp9*theta_r_dot + (1/2)*_tmp29*_tmp9*r*theta_l_dot)
+    _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30)
+    _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30)
+    _tmp33 = r**2
+    _tmp34 = (1/2)*_tmp33
+    _tmp35 = -_tmp4
+    _tmp36 = A*_tmp2 - B*_tmp1
+    _tmp37 = theta_l_dot - theta_r_dot
+    _tmp38 = 1/b**2
+    _tmp39 = (1/4)*_tmp38*d*m_c*r**3
+    _tmp40 = I_c*_tmp38
+    _tmp41 = I_m*_tmp38
+    _tmp42 = _tmp38*d**2
+    _tmp43 = (1/4)*_tmp33
+    _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
+    _tmp45 = _tmp43*m_c
+    _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp42*_tmp45 + _tmp45
+    _out = [_tmp3, _tmp5, _tmp17, -_tmp18, -_tmp19, _tmp31, _tmp32, _tmp27, (1/2)*(_tmp22**2 + _tmp26**2 + _tmp34 + math.sqrt(((_tmp22 + _tmp35)**2 + (_tmp26 + _tmp4)**2)*((_tmp22 + _tmp4)**2 + (_tmp26 + _tmp35)**2)))/abs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24)), abs(_tmp36)/math.sqrt(_tmp36**2 + (A*_tmp1 + B*_tmp2)**2), _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp37*_tmp39*theta_l_dot, _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp37*_tmp39*theta_r_dot, ]
+    return _out
+
+
+def line_law(q, eta, c, g, p):
+    r"""Path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
+
+    Returns shape (..., 12).
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _g = np.asarray(g, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(_q, _eta, _c, _g, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    A, B, C, = _split(_c)
+    k1, k2, k3, y2d, = _split(_g)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (47)
+    _tmp0 = 1/np.sqrt(A**2 + B**2)
+    _tmp1 = np.cos(phi)
+    _tmp2 = np.sin(phi)
+    _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
+    _tmp4 = (1/2)*r
+    _tmp5 = _tmp4*(theta_l_dot + theta_r_dot)
+    _tmp6 = A*theta_l_dot
+    _tmp7 = A*theta_r_dot
+    _tmp8 = B*theta_r_dot
+    _tmp9 = 1/b
+    _tmp10 = L*_tmp9
+    _tmp11 = B*theta_l_dot
+    _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 + _tmp6 + _tmp7
+    _tmp13 = _tmp0*_tmp4
+    _tmp14 = _tmp1*_tmp13
+    _tmp15 = _tmp10*_tmp6 - _tmp10*_tmp7 + _tmp11 + _tmp8
+    _tmp16 = _tmp13*_tmp2
+    _tmp17 = _tmp12*_tmp14 + _tmp15*_tmp16
+    _tmp18 = _tmp17*k1 + _tmp3*k2
+    _tmp19 = k3*(_tmp5 - y2d)
+    _tmp20 = A*_tmp10
+    _tmp21 = B*_tmp10
+    _tmp22 = _tmp14*(A - _tmp21) + _tmp16*(B + _tmp20)
+    _tmp23 = _tmp22*_tmp4
+    _tmp24 = _tmp14*(A + _tmp21)
+    _tmp25 = -B + _tmp20
+    _tmp26 = -_tmp16*_tmp25 + _tmp24
+    _tmp27 = -_tmp23 + (1/2)*_tmp26*r
+    _tmp28 = 1/_tmp27
+    _tmp29 = (1/2)*_tmp0*_tmp1*_tmp15*r - _tmp12*_tmp16
+    _tmp30 = _tmp4*(-_tmp18 - _tmp29*_tmp4*_tmp9*theta_r_dot + (1/2)*_tmp29*_tmp9*r*theta_l_dot)
+    _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30)
+    _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30)
+    _tmp33 = r**2
+    _tmp34 = (1/2)*_tmp33
+    _tmp35 = -_tmp4
+    _tmp36 = A*_tmp2 - B*_tmp1
+    _tmp37 = theta_l_dot - theta_r_dot
+    _tmp38 = 1/b**2
+    _tmp39 = (1/4)*_tmp38*d*m_c*r**3
+    _tmp40 = I_c*_tmp38
+    _tmp41 = I_m*_tmp38
+    _tmp42 = _tmp38*d**2
+    _tmp43 = (1/4)*_tmp33
+    _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
+    _tmp45 = _tmp43*m_c
+    _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp42*_tmp45 + _tmp45
+    # Outputs
+    _out = np.zeros(_batch + (12,))
+    _out[..., 0] = _tmp3
+    _out[..., 1] = _tmp5
+    _out[..., 2] = _tmp17
+    _out[..., 3] = -_tmp18
+    _out[..., 4] = -_tmp19
+    _out[..., 5] = _tmp31
+    _out[..., 6] = _tmp32
+    _out[..., 7] = _tmp27
+    _out[..., 8] = (1/2)*(_tmp22**2 + _tmp26**2 + _tmp34 + np.sqrt(((_tmp22 + _tmp35)**2 + (_tmp26 + _tmp4)**2)*((_tmp22 + _tmp4)**2 + (_tmp26 + _tmp35)**2)))/abs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24))
+    _out[..., 9] = abs(_tmp36)/np.sqrt(_tmp36**2 + (A*_tmp1 + B*_tmp2)**2)
+    _out[..., 10] = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp37*_tmp39*theta_l_dot
+    _out[..., 11] = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp37*_tmp39*theta_r_dot
+    # Total ops: 171
+    return _out
+
+
 def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     """line_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
     _, _, theta_r, theta_l, = _q
@@ -2608,7 +2948,7 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
 
 
 def line_linearizing_torque(q, eta, v, c, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line).
 
     Returns shape (..., 2).
     """
@@ -2718,7 +3058,7 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
 
 
 def circle_modified_output(q, eta, c, p):
-    """Distance to a circle and modified speed: outputs and derivatives below r.
+    r"""Distance to a circle and modified speed: outputs and derivatives below r.
 
     Returns shape (..., 3).
     """
@@ -2792,7 +3132,7 @@ def _circle_modified_decoupling_single(_q, _eta, _c, _p):
 
 
 def circle_modified_decoupling(q, eta, c, p):
-    """Decoupling matrix Phi (circle_modified).
+    r"""Decoupling matrix Phi (circle_modified).
 
     Returns shape (..., 2, 2).
     """
@@ -2884,7 +3224,7 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
 
 
 def circle_modified_drift(q, eta, c, p):
-    """Drift of y^(r) = drift + Phi u (circle_modified).
+    r"""Drift of y^(r) = drift + Phi u (circle_modified).
 
     Returns shape (..., 2).
     """
@@ -2975,7 +3315,7 @@ def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
 
 
 def circle_modified_det_decoupling(q, eta, c, p):
-    """Det Phi (circle_modified).
+    r"""Det Phi (circle_modified).
 
     Returns shape (...).
     """
@@ -3049,7 +3389,7 @@ def _circle_modified_det_factors_single(_q, _eta, _c, _p):
 
 
 def circle_modified_det_factors(q, eta, c, p):
-    """Factors of det Phi (circle_modified), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (circle_modified), ordered as the manifest's singular_set.
 
     Returns shape (..., 4).
     """
@@ -3125,7 +3465,7 @@ def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
 
 
 def circle_modified_det_factors_D_q(q, eta, c, p):
-    """Jacobian of the det Phi factors (circle_modified) with respect to q.
+    r"""Jacobian of the det Phi factors (circle_modified) with respect to q.
 
     Returns shape (..., 4, 4).
     """
@@ -3247,7 +3587,7 @@ def _circle_modified_terms_single(_q, _eta, _c, _p):
 
 
 def circle_modified_terms(q, eta, c, p):
-    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
+    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 29).
     """
@@ -3355,6 +3695,225 @@ def circle_modified_terms(q, eta, c, p):
     return _out
 
 
+def _circle_modified_law_single(_q, _eta, _c, _g, _p):
+    """circle_modified_law for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, R, a1, a2, = _c
+    k1, k2, k3, y2d, = _g
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = math.sin(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = y0 - yf
+    _tmp3 = _tmp1 + _tmp2
+    _tmp4 = math.cos(phi)
+    _tmp5 = L*_tmp4
+    _tmp6 = x0 - xf
+    _tmp7 = _tmp5 + _tmp6
+    _tmp8 = -R + math.sqrt(_tmp3**2 + _tmp7**2)
+    _tmp9 = (1/2)*r
+    _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
+    _tmp11 = theta_l_dot - theta_r_dot
+    _tmp12 = -_tmp11
+    _tmp13 = _tmp10*a1 + _tmp12*_tmp9*a2*(1 - a1)
+    _tmp14 = L**2 + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp15 = 1/math.sqrt(_tmp14)
+    _tmp16 = L*_tmp15
+    _tmp17 = theta_l_dot*y0
+    _tmp18 = theta_r_dot*yf
+    _tmp19 = 1/b
+    _tmp20 = L*_tmp19
+    _tmp21 = theta_r_dot*xf
+    _tmp22 = theta_l_dot*xf
+    _tmp23 = _tmp17 - _tmp18 + _tmp20*_tmp21 - _tmp20*_tmp22 + _tmp20*theta_l_dot*x0 - _tmp20*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
+    _tmp24 = _tmp0*_tmp9
+    _tmp25 = _tmp15*_tmp24
+    _tmp26 = L*_tmp19*theta_l_dot*yf + L*_tmp19*theta_r_dot*y0 - _tmp17*_tmp20 - _tmp18*_tmp20 - _tmp21 - _tmp22 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp27 = _tmp4*_tmp9
+    _tmp28 = _tmp15*_tmp27
+    _tmp29 = _tmp10*_tmp16 + _tmp23*_tmp25 + _tmp26*_tmp28
+    _tmp30 = _tmp29*k1 + _tmp8*k2
+    _tmp31 = k3*(_tmp13 - y2d)
+    _tmp32 = _tmp20*y0 - _tmp20*yf
+    _tmp33 = _tmp32 - x0 + xf
+    _tmp34 = _tmp16*_tmp9
+    _tmp35 = _tmp20*x0 - _tmp20*xf
+    _tmp36 = _tmp25*(_tmp2 + _tmp35) + _tmp34
+    _tmp37 = -_tmp28*_tmp33 + _tmp36
+    _tmp38 = a1*a2
+    _tmp39 = -_tmp38 + a1 + a2
+    _tmp40 = _tmp39*_tmp9
+    _tmp41 = _tmp38 + a1 - a2
+    _tmp42 = _tmp35 - y0 + yf
+    _tmp43 = _tmp28*(_tmp32 + _tmp6) + _tmp34
+    _tmp44 = -_tmp25*_tmp42 + _tmp43
+    _tmp45 = -_tmp37*_tmp40 + (1/2)*_tmp41*_tmp44*r
+    _tmp46 = 1/_tmp45
+    _tmp47 = L*_tmp10
+    _tmp48 = _tmp14**(-3/2)
+    _tmp49 = _tmp48*(_tmp1*_tmp6 - _tmp2*_tmp5)
+    _tmp50 = _tmp23*_tmp24
+    _tmp51 = _tmp26*_tmp27
+    _tmp52 = _tmp19*_tmp9*(_tmp23*_tmp28 - _tmp25*_tmp26 + _tmp47*_tmp49 + _tmp49*_tmp50 + _tmp49*_tmp51)
+    _tmp53 = _tmp10*_tmp15
+    _tmp54 = -_tmp48*_tmp7
+    _tmp55 = _tmp20*theta_l_dot - _tmp20*theta_r_dot
+    _tmp56 = -_tmp3*_tmp48
+    _tmp57 = _tmp24*(_tmp0*_tmp53 - _tmp28*_tmp55 + _tmp47*_tmp56 + _tmp50*_tmp56 + _tmp51*_tmp56) + _tmp27*(_tmp25*_tmp55 + _tmp4*_tmp53 + _tmp47*_tmp54 + _tmp50*_tmp54 + _tmp51*_tmp54)
+    _tmp58 = -_tmp30 - theta_l_dot*(-_tmp52 + _tmp57) - theta_r_dot*(_tmp52 + _tmp57)
+    _tmp59 = _tmp41*_tmp9
+    _tmp60 = _tmp46*(_tmp31*_tmp37 + _tmp58*_tmp59)
+    _tmp61 = _tmp46*(-_tmp31*_tmp44 - _tmp40*_tmp58)
+    _tmp62 = r**2
+    _tmp63 = (1/4)*_tmp62
+    _tmp64 = a2*b
+    _tmp65 = _tmp38*b
+    _tmp66 = _tmp1*a1
+    _tmp67 = _tmp5*a1
+    _tmp68 = _tmp4*_tmp64
+    _tmp69 = _tmp0*_tmp64
+    _tmp70 = _tmp4*_tmp65
+    _tmp71 = _tmp0*_tmp65
+    _tmp72 = -L*_tmp64 + L*_tmp65 - _tmp66*x0 + _tmp66*xf + _tmp67*y0 - _tmp67*yf - _tmp68*x0 + _tmp68*xf - _tmp69*y0 + _tmp69*yf + _tmp70*x0 - _tmp70*xf + _tmp71*y0 - _tmp71*yf
+    _tmp73 = 1/b**2
+    _tmp74 = (1/4)*_tmp73*d*m_c*r**3
+    _tmp75 = I_c*_tmp73
+    _tmp76 = I_m*_tmp73
+    _tmp77 = _tmp73*d**2
+    _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 - _tmp77*m_c + m_c)
+    _tmp79 = _tmp63*m_c
+    _tmp80 = I_w + (1/2)*_tmp62*_tmp76 + _tmp62*m_w + _tmp63*_tmp75 + _tmp77*_tmp79 + _tmp79
+    _out = [_tmp8, _tmp13, _tmp29, -_tmp30, -_tmp31, _tmp60, _tmp61, _tmp45, (1/2)*(_tmp37**2 + _tmp39**2*_tmp63 + _tmp41**2*_tmp63 + _tmp44**2 + math.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43)), abs(_tmp72)/math.sqrt(_tmp72**2 + (L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)**2), _tmp12*_tmp74*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78, _tmp11*_tmp74*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80, ]
+    return _out
+
+
+def circle_modified_law(q, eta, c, g, p):
+    r"""Path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
+
+    Returns shape (..., 12).
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _g = np.asarray(g, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(_q, _eta, _c, _g, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    xf, yf, R, a1, a2, = _split(_c)
+    k1, k2, k3, y2d, = _split(_g)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (81)
+    _tmp0 = np.sin(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = y0 - yf
+    _tmp3 = _tmp1 + _tmp2
+    _tmp4 = np.cos(phi)
+    _tmp5 = L*_tmp4
+    _tmp6 = x0 - xf
+    _tmp7 = _tmp5 + _tmp6
+    _tmp8 = -R + np.sqrt(_tmp3**2 + _tmp7**2)
+    _tmp9 = (1/2)*r
+    _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
+    _tmp11 = theta_l_dot - theta_r_dot
+    _tmp12 = -_tmp11
+    _tmp13 = _tmp10*a1 + _tmp12*_tmp9*a2*(1 - a1)
+    _tmp14 = L**2 + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp15 = 1/np.sqrt(_tmp14)
+    _tmp16 = L*_tmp15
+    _tmp17 = theta_l_dot*y0
+    _tmp18 = theta_r_dot*yf
+    _tmp19 = 1/b
+    _tmp20 = L*_tmp19
+    _tmp21 = theta_r_dot*xf
+    _tmp22 = theta_l_dot*xf
+    _tmp23 = _tmp17 - _tmp18 + _tmp20*_tmp21 - _tmp20*_tmp22 + _tmp20*theta_l_dot*x0 - _tmp20*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
+    _tmp24 = _tmp0*_tmp9
+    _tmp25 = _tmp15*_tmp24
+    _tmp26 = L*_tmp19*theta_l_dot*yf + L*_tmp19*theta_r_dot*y0 - _tmp17*_tmp20 - _tmp18*_tmp20 - _tmp21 - _tmp22 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp27 = _tmp4*_tmp9
+    _tmp28 = _tmp15*_tmp27
+    _tmp29 = _tmp10*_tmp16 + _tmp23*_tmp25 + _tmp26*_tmp28
+    _tmp30 = _tmp29*k1 + _tmp8*k2
+    _tmp31 = k3*(_tmp13 - y2d)
+    _tmp32 = _tmp20*y0 - _tmp20*yf
+    _tmp33 = _tmp32 - x0 + xf
+    _tmp34 = _tmp16*_tmp9
+    _tmp35 = _tmp20*x0 - _tmp20*xf
+    _tmp36 = _tmp25*(_tmp2 + _tmp35) + _tmp34
+    _tmp37 = -_tmp28*_tmp33 + _tmp36
+    _tmp38 = a1*a2
+    _tmp39 = -_tmp38 + a1 + a2
+    _tmp40 = _tmp39*_tmp9
+    _tmp41 = _tmp38 + a1 - a2
+    _tmp42 = _tmp35 - y0 + yf
+    _tmp43 = _tmp28*(_tmp32 + _tmp6) + _tmp34
+    _tmp44 = -_tmp25*_tmp42 + _tmp43
+    _tmp45 = -_tmp37*_tmp40 + (1/2)*_tmp41*_tmp44*r
+    _tmp46 = 1/_tmp45
+    _tmp47 = L*_tmp10
+    _tmp48 = _tmp14**(-3/2)
+    _tmp49 = _tmp48*(_tmp1*_tmp6 - _tmp2*_tmp5)
+    _tmp50 = _tmp23*_tmp24
+    _tmp51 = _tmp26*_tmp27
+    _tmp52 = _tmp19*_tmp9*(_tmp23*_tmp28 - _tmp25*_tmp26 + _tmp47*_tmp49 + _tmp49*_tmp50 + _tmp49*_tmp51)
+    _tmp53 = _tmp10*_tmp15
+    _tmp54 = -_tmp48*_tmp7
+    _tmp55 = _tmp20*theta_l_dot - _tmp20*theta_r_dot
+    _tmp56 = -_tmp3*_tmp48
+    _tmp57 = _tmp24*(_tmp0*_tmp53 - _tmp28*_tmp55 + _tmp47*_tmp56 + _tmp50*_tmp56 + _tmp51*_tmp56) + _tmp27*(_tmp25*_tmp55 + _tmp4*_tmp53 + _tmp47*_tmp54 + _tmp50*_tmp54 + _tmp51*_tmp54)
+    _tmp58 = -_tmp30 - theta_l_dot*(-_tmp52 + _tmp57) - theta_r_dot*(_tmp52 + _tmp57)
+    _tmp59 = _tmp41*_tmp9
+    _tmp60 = _tmp46*(_tmp31*_tmp37 + _tmp58*_tmp59)
+    _tmp61 = _tmp46*(-_tmp31*_tmp44 - _tmp40*_tmp58)
+    _tmp62 = r**2
+    _tmp63 = (1/4)*_tmp62
+    _tmp64 = a2*b
+    _tmp65 = _tmp38*b
+    _tmp66 = _tmp1*a1
+    _tmp67 = _tmp5*a1
+    _tmp68 = _tmp4*_tmp64
+    _tmp69 = _tmp0*_tmp64
+    _tmp70 = _tmp4*_tmp65
+    _tmp71 = _tmp0*_tmp65
+    _tmp72 = -L*_tmp64 + L*_tmp65 - _tmp66*x0 + _tmp66*xf + _tmp67*y0 - _tmp67*yf - _tmp68*x0 + _tmp68*xf - _tmp69*y0 + _tmp69*yf + _tmp70*x0 - _tmp70*xf + _tmp71*y0 - _tmp71*yf
+    _tmp73 = 1/b**2
+    _tmp74 = (1/4)*_tmp73*d*m_c*r**3
+    _tmp75 = I_c*_tmp73
+    _tmp76 = I_m*_tmp73
+    _tmp77 = _tmp73*d**2
+    _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 - _tmp77*m_c + m_c)
+    _tmp79 = _tmp63*m_c
+    _tmp80 = I_w + (1/2)*_tmp62*_tmp76 + _tmp62*m_w + _tmp63*_tmp75 + _tmp77*_tmp79 + _tmp79
+    # Outputs
+    _out = np.zeros(_batch + (12,))
+    _out[..., 0] = _tmp8
+    _out[..., 1] = _tmp13
+    _out[..., 2] = _tmp29
+    _out[..., 3] = -_tmp30
+    _out[..., 4] = -_tmp31
+    _out[..., 5] = _tmp60
+    _out[..., 6] = _tmp61
+    _out[..., 7] = _tmp45
+    _out[..., 8] = (1/2)*(_tmp37**2 + _tmp39**2*_tmp63 + _tmp41**2*_tmp63 + _tmp44**2 + np.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43))
+    _out[..., 9] = abs(_tmp72)/np.sqrt(_tmp72**2 + (L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)**2)
+    _out[..., 10] = _tmp12*_tmp74*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78
+    _out[..., 11] = _tmp11*_tmp74*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80
+    # Total ops: 358
+    return _out
+
+
 def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     """circle_modified_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
     x0, y0, theta_r, theta_l, = _q
@@ -3429,7 +3988,7 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
 
 
 def circle_modified_linearizing_torque(q, eta, v, c, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified).
 
     Returns shape (..., 2).
     """
@@ -3554,7 +4113,7 @@ def _line_modified_output_single(_q, _eta, _c, _p):
 
 
 def line_modified_output(q, eta, c, p):
-    """Distance to a line and modified speed: outputs and derivatives below r.
+    r"""Distance to a line and modified speed: outputs and derivatives below r.
 
     Returns shape (..., 3).
     """
@@ -3616,7 +4175,7 @@ def _line_modified_decoupling_single(_q, _eta, _c, _p):
 
 
 def line_modified_decoupling(q, eta, c, p):
-    """Decoupling matrix Phi (line_modified).
+    r"""Decoupling matrix Phi (line_modified).
 
     Returns shape (..., 2, 2).
     """
@@ -3678,7 +4237,7 @@ def _line_modified_drift_single(_q, _eta, _c, _p):
 
 
 def line_modified_drift(q, eta, c, p):
-    """Drift of y^(r) = drift + Phi u (line_modified).
+    r"""Drift of y^(r) = drift + Phi u (line_modified).
 
     Returns shape (..., 2).
     """
@@ -3732,7 +4291,7 @@ def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
 
 
 def line_modified_det_decoupling(q, eta, c, p):
-    """Det Phi (line_modified).
+    r"""Det Phi (line_modified).
 
     Returns shape (...).
     """
@@ -3779,7 +4338,7 @@ def _line_modified_det_factors_single(_q, _eta, _c, _p):
 
 
 def line_modified_det_factors(q, eta, c, p):
-    """Factors of det Phi (line_modified), ordered as the manifest's singular_set.
+    r"""Factors of det Phi (line_modified), ordered as the manifest's singular_set.
 
     Returns shape (..., 4).
     """
@@ -3831,7 +4390,7 @@ def _line_modified_det_factors_D_q_single(_q, _eta, _c, _p):
 
 
 def line_modified_det_factors_D_q(q, eta, c, p):
-    """Jacobian of the det Phi factors (line_modified) with respect to q.
+    r"""Jacobian of the det Phi factors (line_modified) with respect to q.
 
     Returns shape (..., 4, 4).
     """
@@ -3906,7 +4465,7 @@ def _line_modified_terms_single(_q, _eta, _c, _p):
 
 
 def line_modified_terms(q, eta, c, p):
-    """What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
+    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
 
     Returns shape (..., 29).
     """
@@ -3977,6 +4536,175 @@ def line_modified_terms(q, eta, c, p):
     return _out
 
 
+def _line_modified_law_single(_q, _eta, _c, _g, _p):
+    """line_modified_law for one state, arguments as lists of floats (same CSE as below)."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, C, a1, a2, = _c
+    k1, k2, k3, y2d, = _g
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp1 = math.cos(phi)
+    _tmp2 = L*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp4 = L*_tmp3
+    _tmp5 = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
+    _tmp6 = (1/2)*r
+    _tmp7 = theta_l_dot - theta_r_dot
+    _tmp8 = -_tmp7
+    _tmp9 = _tmp6*_tmp8*a2*(1 - a1) + _tmp6*a1*(theta_l_dot + theta_r_dot)
+    _tmp10 = A*theta_l_dot
+    _tmp11 = A*theta_r_dot
+    _tmp12 = B*theta_r_dot
+    _tmp13 = 1/b
+    _tmp14 = L*_tmp13
+    _tmp15 = B*theta_l_dot
+    _tmp16 = _tmp10 + _tmp11 + _tmp12*_tmp14 - _tmp14*_tmp15
+    _tmp17 = _tmp0*_tmp6
+    _tmp18 = _tmp1*_tmp17
+    _tmp19 = _tmp10*_tmp14 - _tmp11*_tmp14 + _tmp12 + _tmp15
+    _tmp20 = _tmp17*_tmp3
+    _tmp21 = _tmp16*_tmp18 + _tmp19*_tmp20
+    _tmp22 = _tmp21*k1 + _tmp5*k2
+    _tmp23 = k3*(_tmp9 - y2d)
+    _tmp24 = A*_tmp14
+    _tmp25 = B*_tmp14
+    _tmp26 = _tmp18*(A - _tmp25) + _tmp20*(B + _tmp24)
+    _tmp27 = a1*a2
+    _tmp28 = -_tmp27 + a1 + a2
+    _tmp29 = _tmp28*_tmp6
+    _tmp30 = _tmp26*_tmp29
+    _tmp31 = _tmp27 + a1 - a2
+    _tmp32 = _tmp18*(A + _tmp25)
+    _tmp33 = -B + _tmp24
+    _tmp34 = -_tmp20*_tmp33 + _tmp32
+    _tmp35 = -_tmp30 + (1/2)*_tmp31*_tmp34*r
+    _tmp36 = 1/_tmp35
+    _tmp37 = (1/2)*_tmp0*_tmp1*_tmp19*r - _tmp16*_tmp20
+    _tmp38 = -_tmp13*_tmp37*_tmp6*theta_r_dot + (1/2)*_tmp13*_tmp37*r*theta_l_dot - _tmp22
+    _tmp39 = _tmp31*_tmp6
+    _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp39)
+    _tmp41 = _tmp36*(-_tmp23*_tmp34 - _tmp29*_tmp38)
+    _tmp42 = r**2
+    _tmp43 = (1/4)*_tmp42
+    _tmp44 = _tmp4*a1
+    _tmp45 = a2*b
+    _tmp46 = B*_tmp45
+    _tmp47 = A*_tmp1*_tmp45 - A*_tmp1*a1*a2*b + A*_tmp44 - B*L*_tmp1*a1 - B*_tmp3*a1*a2*b + _tmp3*_tmp46
+    _tmp48 = 1/b**2
+    _tmp49 = (1/4)*_tmp48*d*m_c*r**3
+    _tmp50 = I_c*_tmp48
+    _tmp51 = I_m*_tmp48
+    _tmp52 = _tmp48*d**2
+    _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 - _tmp52*m_c + m_c)
+    _tmp54 = _tmp43*m_c
+    _tmp55 = I_w + (1/2)*_tmp42*_tmp51 + _tmp42*m_w + _tmp43*_tmp50 + _tmp52*_tmp54 + _tmp54
+    _out = [_tmp5, _tmp9, _tmp21, -_tmp22, -_tmp23, _tmp40, _tmp41, _tmp35, (1/2)*(_tmp26**2 + _tmp28**2*_tmp43 + _tmp31**2*_tmp43 + _tmp34**2 + math.sqrt(((_tmp26 - _tmp29)**2 + (_tmp34 + _tmp39)**2)*((_tmp26 + _tmp29)**2 + (_tmp34 - _tmp39)**2)))/abs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32)), abs(_tmp47)/math.sqrt(_tmp47**2 + (-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)**2), _tmp40*_tmp55 + _tmp41*_tmp53 + _tmp49*_tmp8*theta_l_dot, _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot, ]
+    return _out
+
+
+def line_modified_law(q, eta, c, g, p):
+    r"""Path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
+
+    Returns shape (..., 12).
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _g = np.asarray(g, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+            return np.asarray(_res, dtype=float)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            pass  # the array path below returns inf or nan there, as NumPy does
+    _batch = _batch_shape(_q, _eta, _c, _g, _p)
+    x0, y0, theta_r, theta_l, = _split(_q)
+    theta_r_dot, theta_l_dot, = _split(_eta)
+    A, B, C, a1, a2, = _split(_c)
+    k1, k2, k3, y2d, = _split(_g)
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
+    # Abbreviations
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    # Intermediate terms (56)
+    _tmp0 = 1/np.sqrt(A**2 + B**2)
+    _tmp1 = np.cos(phi)
+    _tmp2 = L*_tmp1
+    _tmp3 = np.sin(phi)
+    _tmp4 = L*_tmp3
+    _tmp5 = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
+    _tmp6 = (1/2)*r
+    _tmp7 = theta_l_dot - theta_r_dot
+    _tmp8 = -_tmp7
+    _tmp9 = _tmp6*_tmp8*a2*(1 - a1) + _tmp6*a1*(theta_l_dot + theta_r_dot)
+    _tmp10 = A*theta_l_dot
+    _tmp11 = A*theta_r_dot
+    _tmp12 = B*theta_r_dot
+    _tmp13 = 1/b
+    _tmp14 = L*_tmp13
+    _tmp15 = B*theta_l_dot
+    _tmp16 = _tmp10 + _tmp11 + _tmp12*_tmp14 - _tmp14*_tmp15
+    _tmp17 = _tmp0*_tmp6
+    _tmp18 = _tmp1*_tmp17
+    _tmp19 = _tmp10*_tmp14 - _tmp11*_tmp14 + _tmp12 + _tmp15
+    _tmp20 = _tmp17*_tmp3
+    _tmp21 = _tmp16*_tmp18 + _tmp19*_tmp20
+    _tmp22 = _tmp21*k1 + _tmp5*k2
+    _tmp23 = k3*(_tmp9 - y2d)
+    _tmp24 = A*_tmp14
+    _tmp25 = B*_tmp14
+    _tmp26 = _tmp18*(A - _tmp25) + _tmp20*(B + _tmp24)
+    _tmp27 = a1*a2
+    _tmp28 = -_tmp27 + a1 + a2
+    _tmp29 = _tmp28*_tmp6
+    _tmp30 = _tmp26*_tmp29
+    _tmp31 = _tmp27 + a1 - a2
+    _tmp32 = _tmp18*(A + _tmp25)
+    _tmp33 = -B + _tmp24
+    _tmp34 = -_tmp20*_tmp33 + _tmp32
+    _tmp35 = -_tmp30 + (1/2)*_tmp31*_tmp34*r
+    _tmp36 = 1/_tmp35
+    _tmp37 = (1/2)*_tmp0*_tmp1*_tmp19*r - _tmp16*_tmp20
+    _tmp38 = -_tmp13*_tmp37*_tmp6*theta_r_dot + (1/2)*_tmp13*_tmp37*r*theta_l_dot - _tmp22
+    _tmp39 = _tmp31*_tmp6
+    _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp39)
+    _tmp41 = _tmp36*(-_tmp23*_tmp34 - _tmp29*_tmp38)
+    _tmp42 = r**2
+    _tmp43 = (1/4)*_tmp42
+    _tmp44 = _tmp4*a1
+    _tmp45 = a2*b
+    _tmp46 = B*_tmp45
+    _tmp47 = A*_tmp1*_tmp45 - A*_tmp1*a1*a2*b + A*_tmp44 - B*L*_tmp1*a1 - B*_tmp3*a1*a2*b + _tmp3*_tmp46
+    _tmp48 = 1/b**2
+    _tmp49 = (1/4)*_tmp48*d*m_c*r**3
+    _tmp50 = I_c*_tmp48
+    _tmp51 = I_m*_tmp48
+    _tmp52 = _tmp48*d**2
+    _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 - _tmp52*m_c + m_c)
+    _tmp54 = _tmp43*m_c
+    _tmp55 = I_w + (1/2)*_tmp42*_tmp51 + _tmp42*m_w + _tmp43*_tmp50 + _tmp52*_tmp54 + _tmp54
+    # Outputs
+    _out = np.zeros(_batch + (12,))
+    _out[..., 0] = _tmp5
+    _out[..., 1] = _tmp9
+    _out[..., 2] = _tmp21
+    _out[..., 3] = -_tmp22
+    _out[..., 4] = -_tmp23
+    _out[..., 5] = _tmp40
+    _out[..., 6] = _tmp41
+    _out[..., 7] = _tmp35
+    _out[..., 8] = (1/2)*(_tmp26**2 + _tmp28**2*_tmp43 + _tmp31**2*_tmp43 + _tmp34**2 + np.sqrt(((_tmp26 - _tmp29)**2 + (_tmp34 + _tmp39)**2)*((_tmp26 + _tmp29)**2 + (_tmp34 - _tmp39)**2)))/abs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32))
+    _out[..., 9] = abs(_tmp47)/np.sqrt(_tmp47**2 + (-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)**2)
+    _out[..., 10] = _tmp40*_tmp55 + _tmp41*_tmp53 + _tmp49*_tmp8*theta_l_dot
+    _out[..., 11] = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot
+    # Total ops: 227
+    return _out
+
+
 def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     """line_modified_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
     _, _, theta_r, theta_l, = _q
@@ -4031,7 +4759,7 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
 
 
 def line_modified_linearizing_torque(q, eta, v, c, p):
-    """Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified).
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified).
 
     Returns shape (..., 2).
     """
