@@ -33,11 +33,11 @@ import sympy as sp
 
 from derive.errors import ModelError
 from derive.spec import Body, Model, Param, Var, Wheel, chain_matrix, rate, rot_z
-from derive.urdf.read import Values, error, identifier, read
+from derive.urdf.read import Values, code, error, identifier, read
 from derive.urdf.tree import Frame, Tree, build, check_names, joint_motion
 
 BASES = ("floor", "fixed")
-BASE_COORDINATES = (("x", "m", "base x on the floor"), ("y", "m", "base y on the floor"),
+BASE_COORDINATES = (("x", "m", "base $x$ on the floor"), ("y", "m", "base $y$ on the floor"),
                     ("yaw", "rad", "base heading about the vertical"))
 
 
@@ -98,8 +98,9 @@ class UrdfRobot:
                        for v in self.coordinates[3 if self.wheels else 0:])
         tex = {v.name: _tex(v.name) for v in self.coordinates if "_" in v.name}
         tex.update({p.name: _tex(p.name) for p in self.params if "_" in p.name})
-        base = {"floor": "moves on the floor (x, y, yaw)", "fixed": "is fixed"}[self.base]
-        wheels = (f"; wheels {', '.join(self.wheel_joints)} roll without slipping"
+        base = {"floor": "moves on the floor (position $x$, $y$ and heading)",
+                "fixed": "is fixed"}[self.base]
+        wheels = (f"; wheels {', '.join(map(code, self.wheel_joints))} roll without slipping"
                   if self.wheel_joints else "")
         defaults = dict(
             name=self.name,
@@ -118,7 +119,8 @@ class UrdfRobot:
             gravity=(0, 0, -sp.Symbol("g", real=True)),
             configurations={"zero": tuple(0.0 for _ in self.coordinates)},
             tex_names=tex,
-            summary=f"Imported from the URDF file {urdf.path.name} (robot '{urdf.robot}'): "
+            summary=f"Imported from the URDF file {code(urdf.path.name)} "
+                    f"(robot {code(urdf.robot)}): "
                     f"{len(bodies)} rigid bodies, {len(self.tree.joints)} moving joints; the "
                     f"base {base}{wheels}. The numbers of the file not kept as parameters "
                     "are exact rationals in the kernels (shown to 6 digits in the report).",
@@ -158,7 +160,7 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
     for jt in tree.joints:
         qname = names.get(jt.name) or identifier(jt.name).removesuffix("_joint")
         unit = "m" if jt.kind == "prismatic" else "rad"
-        coordinates.append(Var(qname, unit, f"joint {jt.name} ({jt.kind})"))
+        coordinates.append(Var(qname, unit, f"joint {code(jt.name)} ({jt.kind})"))
         joint_q[jt.name] = sp.Symbol(qname, real=True)
 
     # Wheels: spin joints on the base, axis horizontal; they set the base's height.
@@ -195,7 +197,7 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                 raise error(name, where, f"no wheel radius: link '{child.name}' has no "
                             f"cylinder or sphere geometry; give it, wheels={{'{joint}': r}}")
             radius = values(f"r_{identifier(joint)}", float(radius_value), "m",
-                            f"radius of wheel {joint}", bound="positive")
+                            f"radius of wheel {code(joint)}", bound="positive")
         z0 = sp.nsimplify(radius - jt.origin.p[2])
         if height is None:
             height = z0
@@ -247,14 +249,14 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
             prismatic = jt.kind == "prismatic"
             inputs.append(Var(f"{'f' if prismatic else 'tau'}_{qj.name}",
                               "N" if prismatic else "N m",
-                              f"{'force' if prismatic else 'torque'} at joint {jt.name}"))
+                              f"{'force' if prismatic else 'torque'} at joint {code(jt.name)}"))
             rates.append(rate(qj))
     unused = [pat for pat in symbolic if pat not in values.used]
     if unused:
         raise ModelError(name, "symbolic", f"{unused[0]!r} matches no value of "
                          f"{urdf.path.name}; names are m_<link>, cx_<link>, Ixx_<link>, "
                          "x_<joint>, r_<wheel joint>, ... (derive/urdf/read.py, Values)")
-    params = (*values.params.values(), Param("g", 9.81, "m/s^2", "gravity along -z"))
+    params = (*values.params.values(), Param("g", 9.81, "m/s^2", "gravity along $-z$"))
     return UrdfRobot(name, tree, base, tuple(coordinates), joint_q, world, chains,
                      tuple(wheels_out),
                      tuple(j.name for j, _, _ in wheel_specs), S, params, tuple(inputs),

@@ -71,6 +71,11 @@ class Values:
         return sp.Symbol(name, real=True)
 
 
+def code(name: str) -> str:
+    """A URDF name (link, joint, robot) in the report's markup: typewriter, not a formula."""
+    return "$\\texttt{" + name.replace("_", "\\_") + "}$"
+
+
 def exact_number(number: float) -> sp.Rational:
     """The float's shortest decimal text as an exact rational (0.089159 -> 89159/1000000)."""
     return sp.Rational(repr(float(number)))
@@ -229,14 +234,15 @@ def _link(urdf: Urdf, ln, line: int, model: str, values: Values) -> Link:
         raise error(model, where, f"inertia tensor is not positive definite (eigenvalues "
                     f"{', '.join(f'{e:.4g}' for e in eig)} kg m^2); fix ixx..iyz of <inertia>")
     origin = np.eye(4) if inertial.origin is None else np.asarray(inertial.origin)
-    m = values(f"m_{key}", mass, "kg", f"mass of link {ln.name}", bound="positive")
+    m = values(f"m_{key}", mass, "kg", f"mass of link {code(ln.name)}", bound="positive")
     com = sp.Matrix([values(f"c{ax}_{key}", origin[i, 3], "m",
-                            f"centre of mass of link {ln.name}, {ax} in its frame")
+                            f"centre of mass of link {code(ln.name)}, ${ax}$ in its frame")
                      for i, ax in enumerate("xyz")])
     names = ("Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")
     index = ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))
     entries = {nm: values(f"{nm}_{key}", tensor_file[ij], "kg m^2",
-                          f"inertia {nm} of link {ln.name} about its centre of mass",
+                          f"inertia $I_{{{nm[1:]}}}$ of link {code(ln.name)} about its "
+                          "centre of mass",
                           bound="positive" if nm in ("Ixx", "Iyy", "Izz") else "any")
                for nm, ij in zip(names, index, strict=True)}
     tensor = sp.Matrix([[entries["Ixx"], entries["Ixy"], entries["Ixz"]],
@@ -265,7 +271,8 @@ def _joint(urdf: Urdf, jt, line: int, model: str, values: Values) -> Joint:
     key = identifier(jt.name)
     origin = np.eye(4) if jt.origin is None else np.asarray(jt.origin)
     offset = sp.Matrix([values(f"{ax}_{key}", origin[i, 3], "m",
-                               f"origin of joint {jt.name}, {ax} in link {jt.parent}'s frame")
+                               f"origin of joint {code(jt.name)}, ${ax}$ in the frame of "
+                               f"link {code(jt.parent)}")
                         for i, ax in enumerate("xyz")])
     axis = sp.Matrix([exact_number(snap(v)) for v in np.asarray(jt.axis, dtype=float)])
     norm2 = sp.nsimplify(axis.dot(axis))

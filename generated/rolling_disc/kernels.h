@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:96cbf55779e17605226cc9d1a159fa52ccc26af3e2659a29429a4c12443766bd
+// inputs:   sha256:86bbbb162ff307dc1e492776a20d79824aa4cea2aacc642e8f341e62cad04c9a
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

@@ -74,6 +74,7 @@ def test_symbols_from_the_models_names():
     assert symbol_tex("xL") == "x_{L}" and symbol_tex("lc1") == "l_{c1}"
     assert symbol_tex("th2") == r"\theta_{2}" and symbol_tex("theta0") == r"\theta_{0}"
     assert symbol_tex("m0") == sp.latex(sp.Symbol("m0"))
+    assert symbol_tex("elbow") == r"\mathrm{elbow}"  # a word stays a word
     assert unit_tex("kg m^2") == r"\mathrm{kg}\,\mathrm{m}^{2}"
     assert unit_tex("rad/s") == r"\mathrm{rad}/\mathrm{s}"
 
