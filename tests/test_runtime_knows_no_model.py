@@ -55,9 +55,11 @@ def test_no_runtime_file_names_a_model_coordinate():
     # Strings that are a model's names but mean something else where they appear: the sweep
     # axes x0, y0 (the start's [initial] x, y), the sweep digest's version key "v", and the
     # crack-sealing task outputs x_F, y_F (the task family's output names, the runtime's
-    # contract with paper 001's models, whose first coordinates share them).
+    # contract with paper 001's models, whose first coordinates share them), and the declared
+    # point "elbow" of those models, which the UR5's elbow coordinate shares by name.
     allowed = {"runtime/sweep/spec.py": {"x0", "y0", "v"}, "runtime/sweep/figures.py": {"x0", "y0"},
-               "runtime/crack_sealing/planner.py": {"x_F", "y_F"},
+               "runtime/crack_sealing/planner.py": {"x_F", "y_F", "elbow"},
+               "runtime/crack_sealing/figures.py": {"elbow"},
                "runtime/crack_sealing/scenario.py": {"x_F", "y_F"}}
     found = []
     for path, tree in _sources():
