@@ -60,7 +60,9 @@ def test_two_runs_to_one_folder_the_second_is_refused_while_the_first_runs(tmp_p
     assert sim([str(quick), "--out", str(out)], tmp_path).returncode == 0
     long = tmp_path / "long.toml"
     long.write_text(quick.read_text().replace("duration = 0.05", "duration = 300.0"))
-    first = subprocess.Popen([sys.executable, "-m", "runtime.sim", str(long), "--out", str(out)],
+    # NumPy: a 300 s run on C's stepper can end before the second writer starts
+    first = subprocess.Popen([sys.executable, "-m", "runtime.sim", str(long), "--out", str(out),
+                              "--backend", "numpy"],
                              cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                              text=True, env={**os.environ, "PYTHONPATH": str(ROOT)})
     try:

@@ -5,14 +5,14 @@ bad file and runs ``python -m derive --models DIR`` on a model file that imports
 from __future__ import annotations
 
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
-import derive.urdf.read  # noqa: F401 - yourdfpy imported once, before the workers fork
-from derive.__main__ import main
-
-BASE = Path(__file__).resolve().parents[2] / "derive" / "models" / "urdf" / "diff_drive_base.urdf"
+ROOT = Path(__file__).resolve().parents[2]
+BASE = ROOT / "derive" / "models" / "urdf" / "diff_drive_base.urdf"
 WHEELS = "wheels=('left_wheel_joint', 'right_wheel_joint'), massless=('caster_swivel_joint',)"
 LEFT_WHEEL_INERTIAL = """    <inertial>
       <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
@@ -89,7 +89,7 @@ CASES = [
 
 @pytest.mark.parametrize(("edit", "options", "expected"), [c[1:] for c in CASES],
                          ids=[c[0] for c in CASES])
-def test_bad_file_one_line_exit_2_nothing_written(tmp_path, capsys, edit, options, expected):
+def test_bad_file_one_line_exit_2_nothing_written(tmp_path, edit, options, expected):
     models = tmp_path / "models"
     models.mkdir()
     text = edit(BASE.read_text())
@@ -100,8 +100,10 @@ def test_bad_file_one_line_exit_2_nothing_written(tmp_path, capsys, edit, option
         "from derive.urdf import from_urdf\n"
         f"MODEL = from_urdf(Path(__file__).parent / 'robot.urdf', name='bad', {options})\n")
     out = tmp_path / "out"
-    status = main(["--models", str(models), "--out", str(out)])
-    err = capsys.readouterr().err.strip()
+    # through the CLI in its own process (a forked pool worker of pytest's process died here)
+    res = subprocess.run([sys.executable, "-m", "derive", "--models", str(models), "--out",
+                          str(out)], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    status, err = res.returncode, res.stderr.strip()
     assert status == 2
     assert len(err.splitlines()) == 1, err
     assert err.startswith("error: model 'bad': robot.urdf"), err
