@@ -10,9 +10,12 @@ Each finished chunk is written (by the client, atomically: temp file + rename) t
 identifies the sweep specification; rerunning the same command skips the chunks on disk that
 verify (resume: runtime/sweep/store.py; a chunk that does not is recomputed, with a notice).
 Tasks are submitted with ``retries`` so a chunk whose worker died is recomputed; as files are
-keyed by chunk index a recomputed chunk replaces, never duplicates. A cluster with no worker
-for ``--worker-timeout`` seconds, or with no chunk finished or running for ``--stall-timeout`` s,
-ends the sweep (:class:`~runtime.sweep.cluster.ClusterError`) keeping the finished chunks.
+keyed by chunk index a recomputed chunk replaces, never duplicates. A finished chunk's result
+is asked of the scheduler with a timeout (:func:`fetch`), never waited on without one: a
+result lost with its worker makes the chunk pending again, under the watchdog. A cluster with
+no worker for ``--worker-timeout`` seconds, or with no chunk finished or running for
+``--stall-timeout`` s, ends the sweep (:class:`~runtime.sweep.cluster.ClusterError`) keeping
+the finished chunks.
 At the end: ``results.parquet``, ``summary.json`` and the figures (runtime/sweep/figures.py).
 """
 
@@ -97,6 +100,45 @@ def local_cluster(workers: int, processes: bool) -> tuple[Any, Any]:
                                   else {}))
         client = Client(cluster)
     return cluster, client
+
+
+#: Seconds a finished chunk's result may take to reach the client before the fetch is given
+#: up and the chunk waited on again (a result is ~100 kB: milliseconds from a live worker);
+#: doubled for that chunk at each timeout, so a slow link is slow, never a fetch loop.
+FETCH_TIMEOUT = 2.0
+
+
+def fetch(client: Any, fut: Any, idx: int, timeout: float) -> dict[str, list[Any]] | None:
+    """The result of finished chunk ``idx``, or None if it is lost or late (``timeout`` s).
+
+    Not ``fut.result()``: that can block for ever. When the worker holding a finished result
+    dies before the result is fetched, the client's gather resets the future to pending and
+    waits for the scheduler to recompute it -- which never happens when that was the last
+    worker (dask/distributed#1110: gather waits on the computation, not on the worker); and
+    a timeout on it leaves an orphaned task that logs a traceback at exit. The scheduler's
+    own ``gather`` (the one call the client's makes) answers at once, "error" for a lost
+    key; the scheduler then tells the client the data is lost, the future is pending again,
+    and the caller's watchdog (:class:`~runtime.sweep.cluster.Watchdog`) sees the lost
+    workers and ends the sweep, or a live worker recomputes the chunk.
+
+    Raises
+    ------
+    ClusterError
+        If the chunk failed for good on the cluster (its retries exhausted) or was cancelled.
+    """
+    if fut.status in ("error", "cancelled"):  # result() raises at once, no gather
+        try:
+            fut.result()
+        except Exception as exc:  # noqa: BLE001 - a task that failed for good
+            raise ClusterError(f"chunk {idx} failed on the cluster ({type(exc).__name__}: "
+                               f"{' '.join(str(exc).split())[:160]})") from None
+    if fut.status != "finished":  # lost since it was seen finished: pending again
+        return None
+    try:
+        reply = client.sync(client.scheduler.gather, keys=[fut.key], callback_timeout=timeout)
+    except (TimeoutError, OSError):  # late, or a connection that broke: asked again
+        return None
+    return reply["data"][fut.key] if reply.get("status") == "OK" else None
 
 
 def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None = None,
@@ -192,6 +234,7 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
                                      spec.chunk, i, spec.backend, key=f"sweep-{dg}-chunk-{i}",
                                      retries=retries, pure=False): i for i in todo}
             dog = Watchdog(client, worker_timeout, stall_timeout, adaptive)
+            fetch_timeout: dict[int, float] = {}  # doubled per chunk at each timeout
             while pending:
                 try:
                     # as_current: another Client opened in this process (a user's, a test's)
@@ -202,12 +245,11 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
                     done = set()
                 for fut in done:
                     idx = pending.pop(fut)
-                    try:
-                        cols = fut.result()
-                    except Exception as exc:  # noqa: BLE001 - a task that failed for good
-                        raise ClusterError(f"chunk {idx} failed on the cluster "
-                                           f"({type(exc).__name__}: "
-                                           f"{' '.join(str(exc).split())[:160]})") from None
+                    cols = fetch(client, fut, idx, fetch_timeout.get(idx, FETCH_TIMEOUT))
+                    if cols is None:  # lost with its worker, or slow: watched, waited again
+                        pending[fut] = idx
+                        fetch_timeout[idx] = 2.0 * fetch_timeout.get(idx, FETCH_TIMEOUT)
+                        continue
                     write_chunk(to_table(cols), chunks_dir, idx, dg)
                     done_chunks += 1
                     done_runs += len(cols["run"])

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import socket
 import subprocess
@@ -177,12 +178,18 @@ def _wait_port(port: int, timeout: float = 30.0) -> None:
     raise RuntimeError("scheduler did not start")
 
 
-@pytest.mark.slow  # known hang: runner.py's fut.result() can block when the only worker dies
-# after finishing a chunk (seen after the C stepper landed); `make test-all` still runs it
-def test_a_sweep_whose_workers_all_die_reports_and_resumes(tmp_path):
-    """A scheduler and one worker as separate processes on 127.0.0.1; the worker is killed
-    after the first chunk: the sweep ends with a message within --worker-timeout (+ poll)
-    instead of waiting forever, and the same command on a local cluster resumes it."""
+DYING_WORKER = Path(__file__).with_name("dying_worker.py")
+
+
+@pytest.mark.parametrize("die_on", [
+    "start:1",  # lost while computing a chunk (after one chunk reached the client)
+    "fetch:1",  # lost after finishing a chunk, before its result is fetched: hung before
+])
+def test_a_sweep_whose_workers_all_die_reports_and_resumes(tmp_path, die_on):
+    """A scheduler and one worker as separate processes on 127.0.0.1; the worker dies at a
+    set point (tests/robustness/dying_worker.py), never at a timed kill. The sweep ends with
+    exit 1 and the no-worker message (--worker-timeout 3 s) instead of waiting forever, keeps
+    the chunks that reached it, and the same command on a local cluster resumes it."""
     with socket.socket() as sk:
         sk.bind(("127.0.0.1", 0))
         port = sk.getsockname()[1]
@@ -190,44 +197,39 @@ def test_a_sweep_whose_workers_all_die_reports_and_resumes(tmp_path):
     sched = subprocess.Popen([*dask, "--host", "127.0.0.1", "--port", str(port),
                               "--no-dashboard"], stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL)
-    worker = None
+    worker = sweep = None
+    out = tmp_path / "o"
+    args = [str(BASIN), "--vary", "x0=-2:2:4", "--vary", "y0=-2:2:2", "--controller",
+            "generator+modified", "--duration", "0.5", "--chunk", "2", "--out", str(out),
+            "--name", "k", "--quiet", "--no-figures"]
+    chunks = out / "sweep" / "k" / "chunks"
     try:
         _wait_port(port)
         worker = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker",
                                    f"tcp://127.0.0.1:{port}", "--nthreads", "1", "--no-nanny",
-                                   "--no-dashboard", "--host", "127.0.0.1"], cwd=ROOT,
+                                   "--no-dashboard", "--host", "127.0.0.1", "--preload",
+                                   str(DYING_WORKER)], cwd=ROOT,
+                                  env={**os.environ, "NHGEN_DIE_ON": die_on},
                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        out = tmp_path / "o"
-        args = [str(BASIN), "--vary", "x0=-2:2:4", "--vary", "y0=-2:2:2", "--controller",
-                "generator+modified", "--duration", "4.0", "--control-rate", "1000",
-                "--chunk", "2", "--out", str(out), "--name", "k", "--quiet", "--no-figures",
-                "--backend", "numpy"]  # C would finish every chunk before the kill lands
-        chunks = out / "sweep" / "k" / "chunks"
         sweep = subprocess.Popen([sys.executable, "-m", "runtime.sweep", *args, "--scheduler",
                                   f"tcp://127.0.0.1:{port}", "--worker-timeout", "3"],
                                  cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                  text=True)
-        deadline = time.time() + 90
-        while time.time() < deadline and not list(chunks.glob("chunk-*.parquet")):
-            assert sweep.poll() is None, sweep.communicate()
-            time.sleep(0.05)
-        worker.kill()
-        t_kill = time.perf_counter()
-        _, err = sweep.communicate(timeout=60)
-        waited = time.perf_counter() - t_kill
+        # the bound on a hang (the old runner's fetch waited for ever): start-up, a chunk,
+        # 3 s without a worker, polled each second: ~10 s measured; a hang fails here
+        _, err = sweep.communicate(timeout=120)
+        assert worker.wait(timeout=10) == 1  # it died where it was told to (os._exit(1))
     finally:
-        for p in (worker, sched):
-            if p is not None:
+        for p in (sweep, worker, sched):
+            if p is not None and p.poll() is None:
                 p.kill()
                 p.wait()
     assert sweep.returncode == 1, err
     assert "no Dask worker for 3 s" in err and "rerun the same command to resume" in err
     assert "Traceback" not in err
-    # 3 s without a worker, polled each second; the dead worker is noticed by the scheduler
-    # at once (closed connection), so ~4 s; 12 s is a factor 3 for a loaded machine
-    assert waited < 12.0, waited
     kept = {p.name: p.read_bytes() for p in chunks.glob("chunk-*.parquet")}
-    assert 0 < len(kept) < 4
+    # the chunk fetched before the death; "start" may also have fetched the one running then
+    assert len(kept) == 1 if die_on.startswith("fetch") else 1 <= len(kept) <= 2
     assert main(args) == 0
     t = pq.read_table(out / "sweep" / "k" / "results.parquet").to_pydict()
     assert t["run"] == list(range(8))
