@@ -162,6 +162,18 @@ class Field:
 
 Table = Mapping[str, Field]
 
+#: The [controller] table of the task-space computed-torque experiments (crack sealing,
+#: task lines): x''* = x_d'' + Kv (x_d' - x') + Kp (x_d - x) (paper 001, eq. 26) on the
+#: controller's model, and the error bound of the reported settling time.
+TASK_CONTROLLER: Table = {
+    "kp": Field(float, bound="positive", doc="Kp [1/s^2] (eq. 26)"),
+    "kv": Field(float, bound="positive", doc="Kv [1/s] (eq. 26)"),
+    "params": Field(dict, required=False, default=None,
+                    doc="the controller's model parameters (default: the plant's)"),
+    "error_bound": Field(float, required=False, default=1e-4, bound="positive",
+                         doc="error bound for the reported settling time [m]"),
+}
+
 
 def _fmt(value: Any) -> str:
     """Render a value as the TOML-ish literal a user wrote."""

@@ -20,7 +20,7 @@ import numpy as np
 
 from runtime import kernels as kernel_packages
 from runtime import layout
-from runtime.config import Field, ScenarioError, check_params, check_table
+from runtime.config import TASK_CONTROLLER, Field, ScenarioError, check_params, check_table
 from runtime.crack_sealing.curves import (
     Curve,
     QuadraticPath,
@@ -197,19 +197,26 @@ PLOT = {
     "frames": Field(int, required=False, default=60, bound="positive",
                     doc="frames of animation.gif"),
 }
-PLAN_SCHEMA = {
-    "kind": Field(str, choices=("crack_sealing_plan",)),
-    "title": Field(str, required=False, default=""),
-    "description": Field(str, required=False, default=""),
-    "plant": Field(dict, schema=PLANT),
-    "initial": Field(dict, schema=INITIAL),
-    "task": Field(dict, schema=TASK),
-    "platform_path": Field(dict, schema=PLATFORM_PATH),
-    "crack": Field(dict, schema=CRACK),
-    "check": Field(dict, required=False, default={}, schema=CHECK),
-    "integrator": Field(dict, schema=INTEGRATOR_SCHEMA),
-    "plot": Field(dict, required=False, default={}, schema=PLOT),
-}
+def _schema(kind: str, plant: dict, **between: Field) -> dict[str, Field]:
+    """The top-level table of a crack-sealing experiment: ``kind``, its plant table, the
+    tables ``between`` (in order), then the tables both experiments share."""
+    return {
+        "kind": Field(str, choices=(kind,)),
+        "title": Field(str, required=False, default=""),
+        "description": Field(str, required=False, default=""),
+        "plant": Field(dict, schema=plant),
+        **between,
+        "initial": Field(dict, schema=INITIAL),
+        "task": Field(dict, schema=TASK),
+        "platform_path": Field(dict, schema=PLATFORM_PATH),
+        "crack": Field(dict, schema=CRACK),
+        "check": Field(dict, required=False, default={}, schema=CHECK),
+        "integrator": Field(dict, schema=INTEGRATOR_SCHEMA),
+    }
+
+
+PLAN_SCHEMA = {**_schema("crack_sealing_plan", PLANT),
+               "plot": Field(dict, required=False, default={}, schema=PLOT)}
 
 OFFSET = {
     "dx_F": Field(float, required=False, default=0.0, doc="[m]"),
@@ -221,24 +228,5 @@ OFFSET = {
 PLANT_CONTROL = dict(PLANT, initial_offset=Field(dict, required=False, default={},
                                                  schema=OFFSET,
                                                  doc="plant posture minus the planned one"))
-CONTROLLER = {
-    "kp": Field(float, bound="positive", doc="Kp [1/s^2] (eq. 26)"),
-    "kv": Field(float, bound="positive", doc="Kv [1/s] (eq. 26)"),
-    "params": Field(dict, required=False, default=None,
-                    doc="the controller's model parameters (default: the plant's)"),
-    "error_bound": Field(float, required=False, default=1e-4, bound="positive",
-                         doc="error bound for the reported settling time [m]"),
-}
-CONTROL_SCHEMA = {
-    "kind": Field(str, choices=("crack_sealing_control",)),
-    "title": Field(str, required=False, default=""),
-    "description": Field(str, required=False, default=""),
-    "plant": Field(dict, schema=PLANT_CONTROL),
-    "controller": Field(dict, schema=CONTROLLER),
-    "initial": Field(dict, schema=INITIAL),
-    "task": Field(dict, schema=TASK),
-    "platform_path": Field(dict, schema=PLATFORM_PATH),
-    "crack": Field(dict, schema=CRACK),
-    "check": Field(dict, required=False, default={}, schema=CHECK),
-    "integrator": Field(dict, schema=INTEGRATOR_SCHEMA),
-}
+CONTROL_SCHEMA = _schema("crack_sealing_control", PLANT_CONTROL,
+                         controller=Field(dict, schema=TASK_CONTROLLER))

@@ -26,7 +26,7 @@ import numpy as np
 
 from runtime import kernels as kernel_packages
 from runtime import layout
-from runtime.config import Field, ScenarioError, check_params, check_table
+from runtime.config import TASK_CONTROLLER, Field, ScenarioError, check_params, check_table
 from runtime.crack_sealing.curves import TimeLaw
 from runtime.crack_sealing.planner import TaskOutput
 from runtime.integrate import INTEGRATOR_SCHEMA, IntegratorConfig, parse_integrator
@@ -44,14 +44,6 @@ TASK = {
     "end": Field(dict, doc="the task's end, {output = value}"),
     "tip": Field(list, item=Field(str), doc="the outputs that are the tip point"),
 }
-CONTROLLER = {
-    "kp": Field(float, bound="positive", doc="Kp [1/s^2]"),
-    "kv": Field(float, bound="positive", doc="Kv [1/s]"),
-    "params": Field(dict, required=False, default=None,
-                    doc="the controller's model parameters (default: the plant's)"),
-    "error_bound": Field(float, required=False, default=1e-4, bound="positive",
-                         doc="tip error bound for the reported settling time [m]"),
-}
 CHECK = {
     "cond_max": Field(float, required=False, default=1e4, bound="positive",
                       doc="stop when cond J exceeds this"),
@@ -65,7 +57,7 @@ SCHEMA = {
     "plant": Field(dict, schema=PLANT),
     "initial": Field(dict),
     "task": Field(dict, schema=TASK),
-    "controller": Field(dict, schema=CONTROLLER),
+    "controller": Field(dict, schema=TASK_CONTROLLER),
     "check": Field(dict, required=False, default={}, schema=CHECK),
     "integrator": Field(dict, schema=INTEGRATOR_SCHEMA),
 }
