@@ -36,29 +36,13 @@ import shutil
 import sys
 import tempfile
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
-from derive.derivation import stored
-from derive.emit.render import ROOT, environment, header, inputs_hash, render_model
+from derive.build import build_all
+from derive.emit.render import ROOT, environment, header
 from derive.errors import ModelError
-from derive.models import FOLDER, NAMES, discover, source
-from runtime.integrity import up_to_date
+from derive.models import NAMES, discover
 from runtime.output import OutputError, check_destination, claim, probe_writable, write_error
-
-
-def build_model(name: str, out: Path, force: bool,
-                folder: Path | None = None) -> tuple[str, dict | None, str]:
-    """Derive and render one model (no writing): (digest, files or None if unchanged, note)."""
-    digest = inputs_hash(name, folder)
-    if not force and up_to_date(out / name, digest):  # same inputs, no file edited by hand
-        return digest, None, "unchanged, skipped"
-    t0 = time.perf_counter()
-    origin = None if folder is None or Path(folder).resolve() == FOLDER else \
-        source(name, folder).resolve()
-    files = render_model(stored(name, refresh=force, folder=folder), digest, origin)
-    took = time.perf_counter() - t0
-    return digest, files, f"derived and emitted {len(files)} files in {took:.1f} s"
 
 
 def _clean_temporaries(out: Path) -> None:
@@ -183,27 +167,20 @@ def compare(a: Path, b: Path) -> list[str]:
 
 
 def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = None) -> int:
-    """Derive models in parallel processes (one per core), then write them all: a model error
+    """Derive models (:func:`derive.build.build_all`), then write them all: a model error
     leaves out/ untouched (exit 2, its one-line message)."""
     results: dict[str, tuple[str, dict | None, str]] = {}
     errors: list[str] = []
-    workers = max(1, min(len(names), os.cpu_count() or 1))
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        futures = {pool.submit(build_model, name, out, force, folder): name for name in names}
-        for fut in as_completed(futures):
-            name = futures[fut]
-            try:
-                results[name] = fut.result()
-            except ModelError as exc:
-                errors.append(f"error: {exc}")
-                for other in futures:
-                    other.cancel()
-            except Exception as exc:  # noqa: BLE001 - an engine bug: one line, not a traceback
-                errors.append(f"error: model '{name}': derivation failed: "
-                              f"{type(exc).__name__}: {exc}")
-            else:
-                if results[name][1] is None:
-                    print(f"{name}: {results[name][2]}", flush=True)
+    for name, result, exc in build_all(names, out, force, folder):
+        if isinstance(exc, ModelError):
+            errors.append(f"error: {exc}")
+        elif exc is not None:  # an engine bug: one line, not a traceback
+            errors.append(f"error: model '{name}': derivation failed: "
+                          f"{type(exc).__name__}: {exc}")
+        else:
+            results[name] = result
+            if result[1] is None:
+                print(f"{name}: {result[2]}", flush=True)
     if errors:
         print("\n".join(errors), file=sys.stderr)  # one line per failing model; none written
         return 2
