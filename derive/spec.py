@@ -33,8 +33,6 @@ BOUNDS = ("positive", "nonnegative", "any")
 pose_x, pose_y, pose_heading, pose_speed, pose_yaw_rate = sp.symbols(
     "pose_x pose_y pose_heading pose_speed pose_yaw_rate", real=True)
 POSE = (pose_x, pose_y, pose_heading, pose_speed, pose_yaw_rate)
-#: Kernel suffixes of an output family that a Bundle may fuse, in the order they are emitted.
-BUNDLE_PARTS = ("output", "decoupling", "drift", "det_factors", "det_factors_D_q")
 
 
 @dataclass(frozen=True)
@@ -322,16 +320,6 @@ class Pose:
 
 
 @dataclass(frozen=True)
-class Bundle:
-    """A fused kernel ``<family>_<name>``: the kernels ``<family>_<part>`` (parts from
-    BUNDLE_PARTS) in one flat vector and one CSE, for every family that has all the parts."""
-
-    name: str
-    parts: tuple[str, ...]
-    meaning: str
-
-
-@dataclass(frozen=True)
 class Model:
     """A wheeled robot: coordinates, speeds, parameters, bodies, constraints, inputs, outputs.
 
@@ -379,8 +367,6 @@ speeds are the coordinate rates.
     observables: tuple[Observable | Point, ...] = ()
     #: The state of a planar pose and speed (kernels state_from_pose, heading_turn).
     pose: Pose | None = None
-    #: Fused per-family kernels.
-    bundles: tuple[Bundle, ...] = ()
     #: Wheels rolling without slipping on the ground plane (rows of A derived by the engine).
     wheels: tuple[Wheel, ...] = ()
     #: World gravity vector, e.g. (0, 0, -g) with g a parameter: U = -sum m g . p.

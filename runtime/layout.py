@@ -4,8 +4,8 @@ The engine writes them into ``manifest.json`` (docs/kernels.md, "Layouts"); the 
 never slices a state or a kernel result by a literal index or parses an entry name:
 
 * ``MANIFEST["state"]``: where q and eta sit in the state vector x = [q; eta];
-* ``KERNELS[name]["blocks"]``: offset and shape of every block of a fused kernel (the
-  model's bundles, e.g. ``<family>_terms``, and ``observables``);
+* ``KERNELS[name]["blocks"]``: offset and shape of every block of a fused kernel (a
+  path-following family's ``<family>_law`` and ``observables``);
 * ``KERNELS[name]["entries"]``: the names of a vector kernel's entries;
 * ``MANIFEST["families"][family]["speeds"]``: the speeds (entries of eta) a family maps.
 """
@@ -52,20 +52,11 @@ def _meta(K: ModuleType, kernel: str) -> dict[str, Any]:
         man = getattr(K, "MANIFEST", {})
         model = man.get("model", "?")
         src = man.get("model_file")
-        fams = sorted((f for f in man.get("families", {}) if kernel.startswith(f + "_")),
-                      key=len)
-        part = kernel[len(fams[-1]) + 1:] if fams else ""
-        if part and part not in ("output", "decoupling", "drift", "det_factors",
-                                 "det_factors_D_q"):
-            what = (f"declare bundles=(Bundle({part!r}, (\"output\", \"decoupling\", "
-                    "\"drift\", \"det_factors\", \"det_factors_D_q\"), \"...\"),) in ")
-        else:
-            what = "declare it in "
         where = src or f"derive/models/{model}.py"
         cmd = (f"python -m derive --models {src.rsplit('/', 1)[0]} --model {model}" if src
                else "make derive")
         raise ScenarioError(f"model {model!r}: the generated package has no {kernel!r} kernel "
-                            f"({what}{where} and re-derive: {cmd})")
+                            f"(declare it in {where} and re-derive: {cmd})")
     return meta
 
 

@@ -238,14 +238,6 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
         yield KernelSpec(f"{name}_det_factors_D_q",
                          f"Jacobian of the det Phi factors ({name}) with respect to q",
                          (q, eta, *c, p), {"out": d_factors})
-    parts = {"output": (lower, names), "decoupling": (fa.decoupling, None),
-             "drift": (fa.drift, None)}
-    if fa.factors:
-        parts["det_factors"] = (factors, None)
-        parts["det_factors_D_q"] = (d_factors, None)
-    for bd in dv.model.bundles:
-        if set(bd.parts) <= set(parts):
-            yield _bundle(name, bd, parts, (q, eta, *c, p))
     if law.is_path_following(dv, fa):
         yield _law(dv, fa, q, eta, c, p)
     if fa.family.speeds:  # a velocity map over some speeds: no torque kernels
@@ -267,30 +259,6 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
                          {"JT": jt, "Mr": dv.M_red, "Vr": dv.V_red, "Jdv": fa.drift},
                          (*mbar, Step("solve", "a", ("JT", "Vr")),
                           Step("matvec", "b", ("Mbar", "Jdv")), Step("sub", "out", ("a", "b"))))
-
-
-ENTRY_BASE = {"decoupling": "Phi", "drift": "drift", "det_factors": "factor"}
-MATRIX_PARTS = ("decoupling", "det_factors_D_q")  # [k, k] and [factors, n], row-major
-
-
-def _bundle(family: str, bd, parts: dict, args: tuple[Arg, ...]) -> KernelSpec:
-    """``<family>_<bundle>``: the parts' matrices flattened row-major into one vector."""
-    exprs, entries, layout = [], [], {}
-    for part in bd.parts:
-        X, names = parts[part]
-        layout[part] = (len(exprs), (X.rows, X.cols) if part in MATRIX_PARTS else (X.rows,))
-        exprs += list(X)
-        if names is not None:
-            entries += list(names)
-        elif part == "det_factors_D_q":
-            entries += [f"dfactor{i + 1}_d{s.name}" for i in range(X.rows)
-                        for s in args[0].symbols]
-        else:  # Phi11, Phi12, ..; drift1, ..; factor1, ..
-            entries += [f"{ENTRY_BASE[part]}{i + 1}{j + 1 if part in MATRIX_PARTS else ''}"
-                        for i in range(X.rows) for j in range(X.cols)]
-    return KernelSpec(f"{family}_{bd.name}", f"{bd.meaning} ({family}; blocks "
-                      f"{', '.join(bd.parts)})", args, {"out": sp.Matrix(exprs)},
-                      entries=tuple(entries), layout=layout)
 
 
 def _law(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, c: tuple[Arg, ...],

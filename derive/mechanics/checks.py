@@ -16,7 +16,7 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from derive.errors import ModelError
-from derive.spec import BUNDLE_PARTS, POSE, Model, Point, rate
+from derive.spec import POSE, Model, Point, rate
 
 #: The largest parameter default (the runtime refuses larger scenario values: SI units).
 MAX_DEFAULT = 1e12
@@ -88,7 +88,7 @@ def _check_spatial(model: Model) -> None:
 
 
 def _check_declarations(model: Model) -> None:
-    """Observables, points, the pose map and bundles: names, lengths, parts."""
+    """Observables, points and the pose map: names and lengths."""
     entries: list[str] = []
     for ob in model.observables:
         _check_identifier(model, f"observable {ob.name!r}", ob.name)
@@ -105,15 +105,6 @@ def _check_declarations(model: Model) -> None:
                    for ob in model.observables):
             raise ModelError(model.name, "pose", "a model with a pose map declares a scalar "
                              "observable named 'heading' (heading_turn is expressed in it)")
-    names = [bd.name for bd in model.bundles]
-    if len(set(names)) != len(names):
-        raise ModelError(model.name, "bundles", f"bundle names repeat: {names}")
-    for bd in model.bundles:
-        _check_identifier(model, f"bundle {bd.name!r}", bd.name)
-        bad = [pt for pt in bd.parts if pt not in BUNDLE_PARTS]
-        if bad or not bd.parts or len(set(bd.parts)) != len(bd.parts):
-            raise ModelError(model.name, f"bundle {bd.name} parts", f"{list(bd.parts)}: each "
-                             f"part once, from {list(BUNDLE_PARTS)}")
 
 
 def _check_names(model: Model) -> None:

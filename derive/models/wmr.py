@@ -27,7 +27,6 @@ import sympy as sp
 
 from derive.spec import (
     Body,
-    Bundle,
     Model,
     Observable,
     Output,
@@ -248,9 +247,6 @@ OBSERVABLES = (
 POSE = Pose(q=(pose_x, pose_y, pose_heading / (2 * c), -pose_heading / (2 * c)),
             eta=((pose_speed / (c * b) + pose_yaw_rate / c) / 2,
                  (pose_speed / (c * b) - pose_yaw_rate / c) / 2))
-TERMS = Bundle("terms", ("output", "decoupling", "drift", "det_factors", "det_factors_D_q"),
-               "what a tracking controller needs at a control instant: outputs, Phi "
-               "(row-major), drift, det Phi factors, their q-Jacobian (row-major)")
 
 MODEL = Model(
     name="wmr",
@@ -350,5 +346,4 @@ MODEL = Model(
             "the direction-aware modified speed.",
     observables=OBSERVABLES,
     pose=POSE,
-    bundles=(TERMS,),
 )

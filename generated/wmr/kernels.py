@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:bf3039cae7c5731bcc4424264ed6b7e223c55a275371b27212877d885842dbf3
-# content:  sha256:1edad5350bd314920784474c86d104806b6417a391912651de86b2a81e3d6a49
+# inputs:   sha256:93026be083fab2d41d31499e88dc961d337ecb3444983a90832fe36fd3612a4d
+# content:  sha256:727db727662c142d9cd87de6d757fad7ebd54b7681dbae17eb4c51ab09709966
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -89,7 +89,6 @@ KERNELS = {
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 5},
     "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set", "ops": 0},
     "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q", "ops": 0},
-    "lookahead_terms": {"args": ["q", "eta", "p"], "shape": [25], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["xL", "yL", "xL_dot", "yL_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l"], "blocks": {"decoupling": {"offset": 4, "shape": [2, 2]}, "det_factors": {"offset": 10, "shape": [3]}, "det_factors_D_q": {"offset": 13, "shape": [3, 4]}, "drift": {"offset": 8, "shape": [2]}, "output": {"offset": 0, "shape": [4]}}, "ops": 50},
     "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 72},
     "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 88},
     "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)", "ops": 54},
@@ -97,7 +96,6 @@ KERNELS = {
     "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)", "ops": 45},
     "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set", "ops": 36},
     "circle_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (circle) with respect to q", "ops": 40},
-    "circle_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [5]}, "det_factors_D_q": {"offset": 14, "shape": [5, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 209},
     "circle_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 272},
     "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)", "ops": 188},
     "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 41},
@@ -106,7 +104,6 @@ KERNELS = {
     "line_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line)", "ops": 17},
     "line_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (line), ordered as the manifest\u0027s singular_set", "ops": 8},
     "line_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (line) with respect to q", "ops": 9},
-    "line_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [5]}, "det_factors_D_q": {"offset": 14, "shape": [5, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 76},
     "line_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 171},
     "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)", "ops": 90},
     "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 95},
@@ -115,7 +112,6 @@ KERNELS = {
     "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)", "ops": 68},
     "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set", "ops": 62},
     "circle_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (circle_modified) with respect to q", "ops": 84},
-    "circle_modified_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [4]}, "det_factors_D_q": {"offset": 13, "shape": [4, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 287},
     "circle_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 358},
     "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)", "ops": 195},
     "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 48},
@@ -124,7 +120,6 @@ KERNELS = {
     "line_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line_modified)", "ops": 36},
     "line_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (line_modified), ordered as the manifest\u0027s singular_set", "ops": 29},
     "line_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (line_modified) with respect to q", "ops": 29},
-    "line_modified_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [4]}, "det_factors_D_q": {"offset": 13, "shape": [4, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 126},
     "line_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 227},
     "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)", "ops": 97},
 }
@@ -1159,96 +1154,6 @@ def lookahead_det_factors_D_q(q, eta, p):
     return _out
 
 
-def _lookahead_terms_single(_q, _eta, _p):
-    """lookahead_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.cos(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = math.sin(phi)
-    _tmp3 = L*_tmp2
-    _tmp4 = theta_l_dot + theta_r_dot
-    _tmp5 = (1/2)*r
-    _tmp6 = _tmp0*_tmp5
-    _tmp7 = theta_l_dot - theta_r_dot
-    _tmp8 = 1/b
-    _tmp9 = _tmp5*_tmp8
-    _tmp10 = _tmp3*_tmp9
-    _tmp11 = _tmp2*_tmp5
-    _tmp12 = _tmp1*_tmp9
-    _tmp13 = theta_l_dot**2
-    _tmp14 = theta_r_dot**2
-    _tmp15 = _tmp13 - _tmp14
-    _tmp16 = (1/4)*r**2
-    _tmp17 = _tmp16*_tmp8
-    _tmp18 = _tmp16*(-_tmp13 - _tmp14 + 2*theta_l_dot*theta_r_dot)/b**2
-    _out = [_tmp1 + x0, _tmp3 + y0, _tmp10*_tmp7 + _tmp4*_tmp6, _tmp11*_tmp4 - _tmp12*_tmp7, (1/2)*_tmp0*r - _tmp10, _tmp10 + _tmp6, _tmp11 + _tmp12, -_tmp12 + (1/2)*_tmp2*r, _tmp1*_tmp18 + _tmp15*_tmp17*_tmp2, -_tmp0*_tmp15*_tmp17 + _tmp18*_tmp3, L, r, b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, ]
-    return _out
-
-
-def lookahead_terms(q, eta, p):
-    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q).
-
-    Returns shape (..., 25).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _lookahead_terms_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (19)
-    _tmp0 = np.cos(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = np.sin(phi)
-    _tmp3 = L*_tmp2
-    _tmp4 = theta_l_dot + theta_r_dot
-    _tmp5 = (1/2)*r
-    _tmp6 = _tmp0*_tmp5
-    _tmp7 = theta_l_dot - theta_r_dot
-    _tmp8 = 1/b
-    _tmp9 = _tmp5*_tmp8
-    _tmp10 = _tmp3*_tmp9
-    _tmp11 = _tmp2*_tmp5
-    _tmp12 = _tmp1*_tmp9
-    _tmp13 = theta_l_dot**2
-    _tmp14 = theta_r_dot**2
-    _tmp15 = _tmp13 - _tmp14
-    _tmp16 = (1/4)*r**2
-    _tmp17 = _tmp16*_tmp8
-    _tmp18 = _tmp16*(-_tmp13 - _tmp14 + 2*theta_l_dot*theta_r_dot)/b**2
-    # Outputs
-    _out = np.zeros(_batch + (25,))
-    _out[..., 0] = _tmp1 + x0
-    _out[..., 1] = _tmp3 + y0
-    _out[..., 2] = _tmp10*_tmp7 + _tmp4*_tmp6
-    _out[..., 3] = _tmp11*_tmp4 - _tmp12*_tmp7
-    _out[..., 4] = (1/2)*_tmp0*r - _tmp10
-    _out[..., 5] = _tmp10 + _tmp6
-    _out[..., 6] = _tmp11 + _tmp12
-    _out[..., 7] = -_tmp12 + (1/2)*_tmp2*r
-    _out[..., 8] = _tmp1*_tmp18 + _tmp15*_tmp17*_tmp2
-    _out[..., 9] = -_tmp0*_tmp15*_tmp17 + _tmp18*_tmp3
-    _out[..., 10] = L
-    _out[..., 11] = r
-    _out[..., 12] = b
-    # Total ops: 50
-    return _out
-
-
 def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     """lookahead_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
     _, _, theta_r, theta_l, = _q
@@ -1807,167 +1712,6 @@ def circle_det_factors_D_q(q, eta, c, p):
     _out[..., 4, 2] = _tmp7
     _out[..., 4, 3] = -_tmp7
     # Total ops: 40
-    return _out
-
-
-def _circle_terms_single(_q, _eta, _c, _p):
-    """circle_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    xf, yf, R, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.sin(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
-    _tmp3 = _tmp1 + _tmp2
-    _tmp4 = math.cos(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = x0 - xf
-    _tmp7 = _tmp5 + _tmp6
-    _tmp8 = (1/2)*r
-    _tmp9 = _tmp8*(theta_l_dot + theta_r_dot)
-    _tmp10 = 2*_tmp5
-    _tmp11 = 2*_tmp1
-    _tmp12 = 2*xf
-    _tmp13 = 2*yf
-    _tmp14 = L**2 - _tmp12*x0 - _tmp13*y0 + x0**2 + xf**2 + y0**2 + yf**2
-    _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14
-    _tmp16 = 1/math.sqrt(_tmp15)
-    _tmp17 = L*_tmp16
-    _tmp18 = theta_l_dot*y0
-    _tmp19 = theta_r_dot*yf
-    _tmp20 = 1/b
-    _tmp21 = L*_tmp20
-    _tmp22 = theta_r_dot*xf
-    _tmp23 = theta_l_dot*xf
-    _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp25 = _tmp0*_tmp8
-    _tmp26 = _tmp16*_tmp25
-    _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
-    _tmp28 = _tmp4*_tmp8
-    _tmp29 = _tmp16*_tmp28
-    _tmp30 = _tmp17*_tmp8
-    _tmp31 = _tmp21*x0 - _tmp21*xf
-    _tmp32 = _tmp21*y0 - _tmp21*yf
-    _tmp33 = L*_tmp9
-    _tmp34 = _tmp15**(-3/2)
-    _tmp35 = _tmp34*(_tmp1*_tmp6 - _tmp2*_tmp5)
-    _tmp36 = _tmp24*_tmp25
-    _tmp37 = _tmp27*_tmp28
-    _tmp38 = _tmp20*_tmp8
-    _tmp39 = _tmp38*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp33*_tmp35 + _tmp35*_tmp36 + _tmp35*_tmp37)
-    _tmp40 = _tmp16*_tmp9
-    _tmp41 = -_tmp34*_tmp7
-    _tmp42 = _tmp21*theta_l_dot - _tmp21*theta_r_dot
-    _tmp43 = -_tmp3*_tmp34
-    _tmp44 = _tmp25*(_tmp0*_tmp40 - _tmp29*_tmp42 + _tmp33*_tmp43 + _tmp36*_tmp43 + _tmp37*_tmp43) + _tmp28*(_tmp26*_tmp42 + _tmp33*_tmp41 + _tmp36*_tmp41 + _tmp37*_tmp41 + _tmp4*_tmp40)
-    _tmp45 = 2*x0
-    _tmp46 = 2*y0
-    _tmp47 = _tmp38*(_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)
-    _tmp48 = _tmp38*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp45 - _tmp13*_tmp5)
-    _out = [-R + math.sqrt(_tmp3**2 + _tmp7**2), _tmp9, _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29, _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30, _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30, _tmp8, _tmp8, theta_l_dot*(-_tmp39 + _tmp44) + theta_r_dot*(_tmp39 + _tmp44), 0, L, r, _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf, b, -_tmp1*_tmp13 + _tmp1*_tmp46 - _tmp12*_tmp5 + _tmp14 + _tmp45*_tmp5, 0, 0, 0, 0, 0, 0, 0, 0, _tmp0, -_tmp4, _tmp47, -_tmp47, 0, 0, 0, 0, _tmp10 - _tmp12 + _tmp45, _tmp11 - _tmp13 + _tmp46, _tmp48, -_tmp48, ]
-    return _out
-
-
-def circle_terms(q, eta, c, p):
-    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q).
-
-    Returns shape (..., 34).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _circle_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    xf, yf, R, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (49)
-    _tmp0 = np.sin(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
-    _tmp3 = _tmp1 + _tmp2
-    _tmp4 = np.cos(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = x0 - xf
-    _tmp7 = _tmp5 + _tmp6
-    _tmp8 = (1/2)*r
-    _tmp9 = _tmp8*(theta_l_dot + theta_r_dot)
-    _tmp10 = 2*_tmp5
-    _tmp11 = 2*_tmp1
-    _tmp12 = 2*xf
-    _tmp13 = 2*yf
-    _tmp14 = L**2 - _tmp12*x0 - _tmp13*y0 + x0**2 + xf**2 + y0**2 + yf**2
-    _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14
-    _tmp16 = 1/np.sqrt(_tmp15)
-    _tmp17 = L*_tmp16
-    _tmp18 = theta_l_dot*y0
-    _tmp19 = theta_r_dot*yf
-    _tmp20 = 1/b
-    _tmp21 = L*_tmp20
-    _tmp22 = theta_r_dot*xf
-    _tmp23 = theta_l_dot*xf
-    _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp25 = _tmp0*_tmp8
-    _tmp26 = _tmp16*_tmp25
-    _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
-    _tmp28 = _tmp4*_tmp8
-    _tmp29 = _tmp16*_tmp28
-    _tmp30 = _tmp17*_tmp8
-    _tmp31 = _tmp21*x0 - _tmp21*xf
-    _tmp32 = _tmp21*y0 - _tmp21*yf
-    _tmp33 = L*_tmp9
-    _tmp34 = _tmp15**(-3/2)
-    _tmp35 = _tmp34*(_tmp1*_tmp6 - _tmp2*_tmp5)
-    _tmp36 = _tmp24*_tmp25
-    _tmp37 = _tmp27*_tmp28
-    _tmp38 = _tmp20*_tmp8
-    _tmp39 = _tmp38*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp33*_tmp35 + _tmp35*_tmp36 + _tmp35*_tmp37)
-    _tmp40 = _tmp16*_tmp9
-    _tmp41 = -_tmp34*_tmp7
-    _tmp42 = _tmp21*theta_l_dot - _tmp21*theta_r_dot
-    _tmp43 = -_tmp3*_tmp34
-    _tmp44 = _tmp25*(_tmp0*_tmp40 - _tmp29*_tmp42 + _tmp33*_tmp43 + _tmp36*_tmp43 + _tmp37*_tmp43) + _tmp28*(_tmp26*_tmp42 + _tmp33*_tmp41 + _tmp36*_tmp41 + _tmp37*_tmp41 + _tmp4*_tmp40)
-    _tmp45 = 2*x0
-    _tmp46 = 2*y0
-    _tmp47 = _tmp38*(_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)
-    _tmp48 = _tmp38*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp45 - _tmp13*_tmp5)
-    # Outputs
-    _out = np.zeros(_batch + (34,))
-    _out[..., 0] = -R + np.sqrt(_tmp3**2 + _tmp7**2)
-    _out[..., 1] = _tmp9
-    _out[..., 2] = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29
-    _out[..., 3] = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30
-    _out[..., 4] = _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30
-    _out[..., 5] = _tmp8
-    _out[..., 6] = _tmp8
-    _out[..., 7] = theta_l_dot*(-_tmp39 + _tmp44) + theta_r_dot*(_tmp39 + _tmp44)
-    _out[..., 9] = L
-    _out[..., 10] = r
-    _out[..., 11] = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf
-    _out[..., 12] = b
-    _out[..., 13] = -_tmp1*_tmp13 + _tmp1*_tmp46 - _tmp12*_tmp5 + _tmp14 + _tmp45*_tmp5
-    _out[..., 22] = _tmp0
-    _out[..., 23] = -_tmp4
-    _out[..., 24] = _tmp47
-    _out[..., 25] = -_tmp47
-    _out[..., 30] = _tmp10 - _tmp12 + _tmp45
-    _out[..., 31] = _tmp11 - _tmp13 + _tmp46
-    _out[..., 32] = _tmp48
-    _out[..., 33] = -_tmp48
-    # Total ops: 209
     return _out
 
 
@@ -2642,105 +2386,6 @@ def line_det_factors_D_q(q, eta, c, p):
     _out[..., 2, 2] = _tmp0
     _out[..., 2, 3] = -_tmp0
     # Total ops: 9
-    return _out
-
-
-def _line_terms_single(_q, _eta, _c, _p):
-    """line_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    A, B, C, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = A**2 + B**2
-    _tmp1 = 1/math.sqrt(_tmp0)
-    _tmp2 = math.cos(phi)
-    _tmp3 = math.sin(phi)
-    _tmp4 = (1/2)*r
-    _tmp5 = A*theta_l_dot
-    _tmp6 = A*theta_r_dot
-    _tmp7 = B*theta_r_dot
-    _tmp8 = 1/b
-    _tmp9 = L*_tmp8
-    _tmp10 = B*theta_l_dot
-    _tmp11 = -_tmp10*_tmp9 + _tmp5 + _tmp6 + _tmp7*_tmp9
-    _tmp12 = _tmp1*_tmp4
-    _tmp13 = _tmp12*_tmp2
-    _tmp14 = _tmp10 + _tmp5*_tmp9 - _tmp6*_tmp9 + _tmp7
-    _tmp15 = _tmp12*_tmp3
-    _tmp16 = B*_tmp9
-    _tmp17 = A*_tmp9
-    _tmp18 = (1/2)*_tmp1*_tmp14*_tmp2*r - _tmp11*_tmp15
-    _tmp19 = _tmp4*_tmp8
-    _tmp20 = _tmp19*(A*_tmp2 + B*_tmp3)
-    _out = [_tmp1*(A*(L*_tmp2 + x0) + B*(L*_tmp3 + y0) + C), _tmp4*(theta_l_dot + theta_r_dot), _tmp11*_tmp13 + _tmp14*_tmp15, _tmp13*(A + _tmp16) + _tmp15*(B - _tmp17), _tmp13*(A - _tmp16) + _tmp15*(B + _tmp17), _tmp4, _tmp4, -_tmp18*_tmp19*theta_l_dot + (1/2)*_tmp18*_tmp8*r*theta_r_dot, 0, L, r, A*_tmp3 - B*_tmp2, b, _tmp0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _tmp20, -_tmp20, 0, 0, 0, 0, 0, 0, 0, 0, ]
-    return _out
-
-
-def line_terms(q, eta, c, p):
-    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q).
-
-    Returns shape (..., 34).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _line_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    A, B, C, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (21)
-    _tmp0 = A**2 + B**2
-    _tmp1 = 1/np.sqrt(_tmp0)
-    _tmp2 = np.cos(phi)
-    _tmp3 = np.sin(phi)
-    _tmp4 = (1/2)*r
-    _tmp5 = A*theta_l_dot
-    _tmp6 = A*theta_r_dot
-    _tmp7 = B*theta_r_dot
-    _tmp8 = 1/b
-    _tmp9 = L*_tmp8
-    _tmp10 = B*theta_l_dot
-    _tmp11 = -_tmp10*_tmp9 + _tmp5 + _tmp6 + _tmp7*_tmp9
-    _tmp12 = _tmp1*_tmp4
-    _tmp13 = _tmp12*_tmp2
-    _tmp14 = _tmp10 + _tmp5*_tmp9 - _tmp6*_tmp9 + _tmp7
-    _tmp15 = _tmp12*_tmp3
-    _tmp16 = B*_tmp9
-    _tmp17 = A*_tmp9
-    _tmp18 = (1/2)*_tmp1*_tmp14*_tmp2*r - _tmp11*_tmp15
-    _tmp19 = _tmp4*_tmp8
-    _tmp20 = _tmp19*(A*_tmp2 + B*_tmp3)
-    # Outputs
-    _out = np.zeros(_batch + (34,))
-    _out[..., 0] = _tmp1*(A*(L*_tmp2 + x0) + B*(L*_tmp3 + y0) + C)
-    _out[..., 1] = _tmp4*(theta_l_dot + theta_r_dot)
-    _out[..., 2] = _tmp11*_tmp13 + _tmp14*_tmp15
-    _out[..., 3] = _tmp13*(A + _tmp16) + _tmp15*(B - _tmp17)
-    _out[..., 4] = _tmp13*(A - _tmp16) + _tmp15*(B + _tmp17)
-    _out[..., 5] = _tmp4
-    _out[..., 6] = _tmp4
-    _out[..., 7] = -_tmp18*_tmp19*theta_l_dot + (1/2)*_tmp18*_tmp8*r*theta_r_dot
-    _out[..., 9] = L
-    _out[..., 10] = r
-    _out[..., 11] = A*_tmp3 - B*_tmp2
-    _out[..., 12] = b
-    _out[..., 13] = _tmp0
-    _out[..., 24] = _tmp20
-    _out[..., 25] = -_tmp20
-    # Total ops: 76
     return _out
 
 
@@ -3517,184 +3162,6 @@ def circle_modified_det_factors_D_q(q, eta, c, p):
     return _out
 
 
-def _circle_modified_terms_single(_q, _eta, _c, _p):
-    """circle_modified_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    xf, yf, R, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.sin(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
-    _tmp3 = _tmp1 + _tmp2
-    _tmp4 = math.cos(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = x0 - xf
-    _tmp7 = _tmp5 + _tmp6
-    _tmp8 = (1/2)*r
-    _tmp9 = _tmp8*(theta_l_dot + theta_r_dot)
-    _tmp10 = 2*_tmp5
-    _tmp11 = 2*_tmp1
-    _tmp12 = 2*xf
-    _tmp13 = 2*yf
-    _tmp14 = L**2 - _tmp12*x0 - _tmp13*y0 + x0**2 + xf**2 + y0**2 + yf**2
-    _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14
-    _tmp16 = 1/math.sqrt(_tmp15)
-    _tmp17 = L*_tmp16
-    _tmp18 = theta_l_dot*y0
-    _tmp19 = theta_r_dot*yf
-    _tmp20 = 1/b
-    _tmp21 = L*_tmp20
-    _tmp22 = theta_r_dot*xf
-    _tmp23 = theta_l_dot*xf
-    _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp25 = _tmp0*_tmp8
-    _tmp26 = _tmp16*_tmp25
-    _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
-    _tmp28 = _tmp4*_tmp8
-    _tmp29 = _tmp16*_tmp28
-    _tmp30 = _tmp17*_tmp8
-    _tmp31 = _tmp21*x0 - _tmp21*xf
-    _tmp32 = _tmp21*y0 - _tmp21*yf
-    _tmp33 = a1*a2
-    _tmp34 = L*_tmp9
-    _tmp35 = _tmp15**(-3/2)
-    _tmp36 = _tmp35*(_tmp1*_tmp6 - _tmp2*_tmp5)
-    _tmp37 = _tmp24*_tmp25
-    _tmp38 = _tmp27*_tmp28
-    _tmp39 = _tmp20*_tmp8
-    _tmp40 = _tmp39*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp34*_tmp36 + _tmp36*_tmp37 + _tmp36*_tmp38)
-    _tmp41 = _tmp16*_tmp9
-    _tmp42 = -_tmp35*_tmp7
-    _tmp43 = _tmp21*theta_l_dot - _tmp21*theta_r_dot
-    _tmp44 = -_tmp3*_tmp35
-    _tmp45 = _tmp25*(_tmp0*_tmp41 - _tmp29*_tmp43 + _tmp34*_tmp44 + _tmp37*_tmp44 + _tmp38*_tmp44) + _tmp28*(_tmp26*_tmp43 + _tmp34*_tmp42 + _tmp37*_tmp42 + _tmp38*_tmp42 + _tmp4*_tmp41)
-    _tmp46 = a2*b
-    _tmp47 = _tmp33*b
-    _tmp48 = _tmp1*a1
-    _tmp49 = _tmp5*a1
-    _tmp50 = _tmp4*_tmp46
-    _tmp51 = _tmp0*_tmp46
-    _tmp52 = _tmp4*_tmp47
-    _tmp53 = _tmp0*_tmp47
-    _tmp54 = 2*x0
-    _tmp55 = 2*y0
-    _tmp56 = _tmp39*(L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp48*y0 - _tmp49*x0 - _tmp50*y0 - _tmp51*xf - _tmp52*yf - _tmp53*x0)
-    _tmp57 = _tmp39*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp54 - _tmp13*_tmp5)
-    _out = [-R + math.sqrt(_tmp3**2 + _tmp7**2), _tmp8*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp9*a1, _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29, _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30, _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30, _tmp8*(-_tmp33 + a1 + a2), _tmp8*(_tmp33 + a1 - a2), theta_l_dot*(-_tmp40 + _tmp45) + theta_r_dot*(_tmp40 + _tmp45), 0, r, -L*_tmp46 + L*_tmp47 - _tmp48*x0 + _tmp48*xf + _tmp49*y0 - _tmp49*yf - _tmp50*x0 + _tmp50*xf - _tmp51*y0 + _tmp51*yf + _tmp52*x0 - _tmp52*xf + _tmp53*y0 - _tmp53*yf, b, -_tmp1*_tmp13 + _tmp1*_tmp55 - _tmp12*_tmp5 + _tmp14 + _tmp5*_tmp54, 0, 0, 0, 0, _tmp4*a1*a2*b - _tmp48 - _tmp50, _tmp49 - _tmp51 + _tmp53, _tmp56, -_tmp56, 0, 0, 0, 0, _tmp10 - _tmp12 + _tmp54, _tmp11 - _tmp13 + _tmp55, _tmp57, -_tmp57, ]
-    return _out
-
-
-def circle_modified_terms(q, eta, c, p):
-    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
-
-    Returns shape (..., 29).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _circle_modified_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    xf, yf, R, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (58)
-    _tmp0 = np.sin(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
-    _tmp3 = _tmp1 + _tmp2
-    _tmp4 = np.cos(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = x0 - xf
-    _tmp7 = _tmp5 + _tmp6
-    _tmp8 = (1/2)*r
-    _tmp9 = _tmp8*(theta_l_dot + theta_r_dot)
-    _tmp10 = 2*_tmp5
-    _tmp11 = 2*_tmp1
-    _tmp12 = 2*xf
-    _tmp13 = 2*yf
-    _tmp14 = L**2 - _tmp12*x0 - _tmp13*y0 + x0**2 + xf**2 + y0**2 + yf**2
-    _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14
-    _tmp16 = 1/np.sqrt(_tmp15)
-    _tmp17 = L*_tmp16
-    _tmp18 = theta_l_dot*y0
-    _tmp19 = theta_r_dot*yf
-    _tmp20 = 1/b
-    _tmp21 = L*_tmp20
-    _tmp22 = theta_r_dot*xf
-    _tmp23 = theta_l_dot*xf
-    _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp25 = _tmp0*_tmp8
-    _tmp26 = _tmp16*_tmp25
-    _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
-    _tmp28 = _tmp4*_tmp8
-    _tmp29 = _tmp16*_tmp28
-    _tmp30 = _tmp17*_tmp8
-    _tmp31 = _tmp21*x0 - _tmp21*xf
-    _tmp32 = _tmp21*y0 - _tmp21*yf
-    _tmp33 = a1*a2
-    _tmp34 = L*_tmp9
-    _tmp35 = _tmp15**(-3/2)
-    _tmp36 = _tmp35*(_tmp1*_tmp6 - _tmp2*_tmp5)
-    _tmp37 = _tmp24*_tmp25
-    _tmp38 = _tmp27*_tmp28
-    _tmp39 = _tmp20*_tmp8
-    _tmp40 = _tmp39*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp34*_tmp36 + _tmp36*_tmp37 + _tmp36*_tmp38)
-    _tmp41 = _tmp16*_tmp9
-    _tmp42 = -_tmp35*_tmp7
-    _tmp43 = _tmp21*theta_l_dot - _tmp21*theta_r_dot
-    _tmp44 = -_tmp3*_tmp35
-    _tmp45 = _tmp25*(_tmp0*_tmp41 - _tmp29*_tmp43 + _tmp34*_tmp44 + _tmp37*_tmp44 + _tmp38*_tmp44) + _tmp28*(_tmp26*_tmp43 + _tmp34*_tmp42 + _tmp37*_tmp42 + _tmp38*_tmp42 + _tmp4*_tmp41)
-    _tmp46 = a2*b
-    _tmp47 = _tmp33*b
-    _tmp48 = _tmp1*a1
-    _tmp49 = _tmp5*a1
-    _tmp50 = _tmp4*_tmp46
-    _tmp51 = _tmp0*_tmp46
-    _tmp52 = _tmp4*_tmp47
-    _tmp53 = _tmp0*_tmp47
-    _tmp54 = 2*x0
-    _tmp55 = 2*y0
-    _tmp56 = _tmp39*(L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp48*y0 - _tmp49*x0 - _tmp50*y0 - _tmp51*xf - _tmp52*yf - _tmp53*x0)
-    _tmp57 = _tmp39*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp54 - _tmp13*_tmp5)
-    # Outputs
-    _out = np.zeros(_batch + (29,))
-    _out[..., 0] = -R + np.sqrt(_tmp3**2 + _tmp7**2)
-    _out[..., 1] = _tmp8*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp9*a1
-    _out[..., 2] = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29
-    _out[..., 3] = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30
-    _out[..., 4] = _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30
-    _out[..., 5] = _tmp8*(-_tmp33 + a1 + a2)
-    _out[..., 6] = _tmp8*(_tmp33 + a1 - a2)
-    _out[..., 7] = theta_l_dot*(-_tmp40 + _tmp45) + theta_r_dot*(_tmp40 + _tmp45)
-    _out[..., 9] = r
-    _out[..., 10] = -L*_tmp46 + L*_tmp47 - _tmp48*x0 + _tmp48*xf + _tmp49*y0 - _tmp49*yf - _tmp50*x0 + _tmp50*xf - _tmp51*y0 + _tmp51*yf + _tmp52*x0 - _tmp52*xf + _tmp53*y0 - _tmp53*yf
-    _out[..., 11] = b
-    _out[..., 12] = -_tmp1*_tmp13 + _tmp1*_tmp55 - _tmp12*_tmp5 + _tmp14 + _tmp5*_tmp54
-    _out[..., 17] = _tmp4*a1*a2*b - _tmp48 - _tmp50
-    _out[..., 18] = _tmp49 - _tmp51 + _tmp53
-    _out[..., 19] = _tmp56
-    _out[..., 20] = -_tmp56
-    _out[..., 25] = _tmp10 - _tmp12 + _tmp54
-    _out[..., 26] = _tmp11 - _tmp13 + _tmp55
-    _out[..., 27] = _tmp57
-    _out[..., 28] = -_tmp57
-    # Total ops: 287
-    return _out
-
-
 def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     """circle_modified_law for one state, arguments as lists of floats (same CSE as below)."""
     x0, y0, theta_r, theta_l, = _q
@@ -4423,116 +3890,6 @@ def line_modified_det_factors_D_q(q, eta, c, p):
     _out[..., 1, 2] = _tmp4
     _out[..., 1, 3] = -_tmp4
     # Total ops: 29
-    return _out
-
-
-def _line_modified_terms_single(_q, _eta, _c, _p):
-    """line_modified_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    A, B, C, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = A**2 + B**2
-    _tmp1 = 1/math.sqrt(_tmp0)
-    _tmp2 = math.cos(phi)
-    _tmp3 = L*_tmp2
-    _tmp4 = math.sin(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = (1/2)*r
-    _tmp7 = A*theta_l_dot
-    _tmp8 = A*theta_r_dot
-    _tmp9 = B*theta_r_dot
-    _tmp10 = 1/b
-    _tmp11 = L*_tmp10
-    _tmp12 = B*theta_l_dot
-    _tmp13 = -_tmp11*_tmp12 + _tmp11*_tmp9 + _tmp7 + _tmp8
-    _tmp14 = _tmp1*_tmp6
-    _tmp15 = _tmp14*_tmp2
-    _tmp16 = _tmp11*_tmp7 - _tmp11*_tmp8 + _tmp12 + _tmp9
-    _tmp17 = _tmp14*_tmp4
-    _tmp18 = B*_tmp11
-    _tmp19 = A*_tmp11
-    _tmp20 = a1*a2
-    _tmp21 = (1/2)*_tmp1*_tmp16*_tmp2*r - _tmp13*_tmp17
-    _tmp22 = _tmp10*_tmp6
-    _tmp23 = _tmp5*a1
-    _tmp24 = a2*b
-    _tmp25 = B*_tmp24
-    _tmp26 = _tmp22*(-A*_tmp20*_tmp4*b - A*_tmp3*a1 + A*_tmp4*a2*b + B*_tmp2*a1*a2*b - B*_tmp23 - _tmp2*_tmp25)
-    _out = [_tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C), _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp13*_tmp15 + _tmp16*_tmp17, _tmp15*(A + _tmp18) + _tmp17*(B - _tmp19), _tmp15*(A - _tmp18) + _tmp17*(B + _tmp19), _tmp6*(-_tmp20 + a1 + a2), _tmp6*(_tmp20 + a1 - a2), (1/2)*_tmp10*_tmp21*r*theta_r_dot - _tmp21*_tmp22*theta_l_dot, 0, r, -A*_tmp2*_tmp24 + A*_tmp2*a1*a2*b - A*_tmp23 + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp25*_tmp4, b, _tmp0, 0, 0, 0, 0, 0, 0, _tmp26, -_tmp26, 0, 0, 0, 0, 0, 0, 0, 0, ]
-    return _out
-
-
-def line_modified_terms(q, eta, c, p):
-    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
-
-    Returns shape (..., 29).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _line_modified_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    A, B, C, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (27)
-    _tmp0 = A**2 + B**2
-    _tmp1 = 1/np.sqrt(_tmp0)
-    _tmp2 = np.cos(phi)
-    _tmp3 = L*_tmp2
-    _tmp4 = np.sin(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = (1/2)*r
-    _tmp7 = A*theta_l_dot
-    _tmp8 = A*theta_r_dot
-    _tmp9 = B*theta_r_dot
-    _tmp10 = 1/b
-    _tmp11 = L*_tmp10
-    _tmp12 = B*theta_l_dot
-    _tmp13 = -_tmp11*_tmp12 + _tmp11*_tmp9 + _tmp7 + _tmp8
-    _tmp14 = _tmp1*_tmp6
-    _tmp15 = _tmp14*_tmp2
-    _tmp16 = _tmp11*_tmp7 - _tmp11*_tmp8 + _tmp12 + _tmp9
-    _tmp17 = _tmp14*_tmp4
-    _tmp18 = B*_tmp11
-    _tmp19 = A*_tmp11
-    _tmp20 = a1*a2
-    _tmp21 = (1/2)*_tmp1*_tmp16*_tmp2*r - _tmp13*_tmp17
-    _tmp22 = _tmp10*_tmp6
-    _tmp23 = _tmp5*a1
-    _tmp24 = a2*b
-    _tmp25 = B*_tmp24
-    _tmp26 = _tmp22*(-A*_tmp20*_tmp4*b - A*_tmp3*a1 + A*_tmp4*a2*b + B*_tmp2*a1*a2*b - B*_tmp23 - _tmp2*_tmp25)
-    # Outputs
-    _out = np.zeros(_batch + (29,))
-    _out[..., 0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C)
-    _out[..., 1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
-    _out[..., 2] = _tmp13*_tmp15 + _tmp16*_tmp17
-    _out[..., 3] = _tmp15*(A + _tmp18) + _tmp17*(B - _tmp19)
-    _out[..., 4] = _tmp15*(A - _tmp18) + _tmp17*(B + _tmp19)
-    _out[..., 5] = _tmp6*(-_tmp20 + a1 + a2)
-    _out[..., 6] = _tmp6*(_tmp20 + a1 - a2)
-    _out[..., 7] = (1/2)*_tmp10*_tmp21*r*theta_r_dot - _tmp21*_tmp22*theta_l_dot
-    _out[..., 9] = r
-    _out[..., 10] = -A*_tmp2*_tmp24 + A*_tmp2*a1*a2*b - A*_tmp23 + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp25*_tmp4
-    _out[..., 11] = b
-    _out[..., 12] = _tmp0
-    _out[..., 19] = _tmp26
-    _out[..., 20] = -_tmp26
-    # Total ops: 126
     return _out
 
 

@@ -3,12 +3,12 @@
 One controller for one member or ten thousand: :class:`PathFollowing` evaluates a control
 instant for N >= 1 members at once (one row each; a single run is a batch of one).
 
-Outputs (generated bundle ``<family>_terms``, block ``output``): the look-ahead distance to
+Outputs (generated kernel ``<family>_law``, block ``output``): the look-ahead distance to
 the path y1 (eq. 14 or 25) and a speed output y2 (eq. 17, or the modified eq. 29).
-Input-output linearization through the decoupling matrix Phi (blocks ``decoupling``,
-``drift``):
+Input-output linearization through the decoupling matrix Phi (the law's blocks
+``designed``, ``accelerations``, ``tau``; derive/emit/law.py):
 
-    [y1'', y2'] = drift + Phi u,   u = eta',    tau = M' u + V'   (``linearizing_torque``)
+    [y1'', y2'] = drift + Phi u,   u = eta',    tau = M' u + V'
 
 with the designed error dynamics (eq. 20-21; Table 1: k1 = 40, k2 = 400, k3 = 4)
 

@@ -1,7 +1,7 @@
 """The batched C entry point gives exactly the results of N single calls.
 
 The batch loop is one template for every kernel, so a representative subset is tested: per
-model one kernel of each emitted shape (a matrix block, a fused bundle, a Jacobian block, a
+model one kernel of each emitted shape (a matrix block, a fused law, a Jacobian block, a
 kernel with a linear solve, a scalar); what each kernel computes is checked against NumPy
 in test_c_vs_numpy.py and against physics in tests/physics.
 """
@@ -15,7 +15,7 @@ import pytest
 from ck_helpers import SEED, kernel_cases, manifest, random_args
 
 #: One kernel per emitted shape (suffixes of kernel names; the first match per model).
-SHAPES = ("mass_matrix", "forward_dynamics", "kinetic_energy", "_terms",
+SHAPES = ("mass_matrix", "forward_dynamics", "kinetic_energy", "_law",
           "_det_factors_D_q", "_linearizing_torque")
 
 

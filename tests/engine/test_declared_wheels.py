@@ -29,7 +29,7 @@ def wheel(side, sign, angle):
 def wheeled():
     (rb, rw), (lb, lw) = wheel("right", 1, W.th_r), wheel("left", -1, W.th_l)
     model = dataclasses.replace(W.MODEL, bodies=(W.MODEL.bodies[0], rb, lb), wheels=(rw, lw),
-                                constraints=(), outputs=(), paper=(), bundles=(),
+                                constraints=(), outputs=(), paper=(),
                                 observables=(), pose=None)
     return derive(model)
 

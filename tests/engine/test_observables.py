@@ -1,4 +1,4 @@
-"""Model-declared observables, points, pose map and bundles (issue 12).
+"""Model-declared observables, points and pose map (issue 12).
 
 diffdrive (tests/fixtures/models) is wmr with every symbol renamed and the coordinates,
 speeds and parameters reordered: at the same physical state, mapped by names through the
@@ -119,10 +119,10 @@ def test_terms_agree(pair, family):
     consts = RNG.normal(size=len(W.FAMILIES[family]["constants"]))
     if family.endswith("modified"):
         consts[-2:] = (0.6, -1.0)
-    name = f"{family}_terms"
-    got = _blocks(D, name, D.__dict__[name](qd, etad, consts, pd))
-    want = _blocks(W, name, W.__dict__[name](q, eta, consts, p))
-    assert W.KERNELS[name]["blocks"]["output"] == {"offset": 0, "shape": [3]}
+    parts = ("output", "decoupling", "drift", "det_factors", "det_factors_D_q")
+    got = {k: np.asarray(getattr(D, f"{family}_{k}")(qd, etad, consts, pd)) for k in parts}
+    want = {k: np.asarray(getattr(W, f"{family}_{k}")(q, eta, consts, p)) for k in parts}
+    assert want["output"].shape == (3,)
     tol = {"rtol": 1e-12, "atol": 1e-12}
     np.testing.assert_allclose(got["output"], want["output"], **tol)
     cols = [list(W.SPEEDS).index(next(k for k, n in NAMES.items() if n == s)) for s in D.SPEEDS]
@@ -150,7 +150,7 @@ def test_declaration_errors_name_the_field():
 
     from derive.errors import ModelError
     from derive.models.wmr import MODEL, POSE
-    from derive.spec import Bundle, Observable, Point, Pose
+    from derive.spec import Observable, Point, Pose
 
     a = sp.Symbol("a", real=True)
     cases = [
@@ -163,7 +163,6 @@ def test_declaration_errors_name_the_field():
         ({"pose": Pose(POSE.q[:3], POSE.eta)}, r"pose.q: 3 expressions for 4 coordinates"),
         ({"pose": Pose((a, *POSE.q[1:]), POSE.eta)}, r"pose.q\[0\]: uses undeclared"),
         ({"observables": MODEL.observables[1:]}, "named 'heading'"),
-        ({"bundles": (Bundle("terms", ("output", "torque"), "x"),)}, "bundle terms parts"),
     ]
     for changes, message in cases:
         with pytest.raises(ModelError, match=message):

@@ -283,7 +283,7 @@ def test_an_external_package_records_its_model_file_and_goes_stale_when_edited(
         == 2.5
 
 
-def test_a_missing_bundle_names_the_bundle_to_declare_and_the_command(earlier):
+def test_a_missing_kernel_names_the_model_file_and_the_command(earlier):
     import types
 
     from runtime import layout
@@ -294,9 +294,9 @@ def test_a_missing_bundle_names_the_bundle_to_declare_and_the_command(earlier):
     man["families"] = {"circle": {}}
     K = types.SimpleNamespace(KERNELS={}, MANIFEST=man)
     with pytest.raises(ScenarioError) as exc:
-        layout.blocks(K, "circle_terms")
+        layout.blocks(K, "circle_law")
     msg = str(exc.value)
-    assert "declare bundles=(Bundle('terms', (" in msg
+    assert "model 'cart': the generated package has no 'circle_law' kernel (declare it" in msg
     assert f"in {models.resolve() / 'cart.py'} and re-derive: python -m derive --models " \
            f"{models.resolve()} --model cart" in msg
     assert "make derive" not in msg
