@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:466d1a9e5a4da3b76e6648f0ea32d79a3160c2de62be05945c48cc43daa9b4ba
-# content:  sha256:9169096284aed7d0821e88133289bed5db1d330378b63b573924ba1b9adedf51
+# inputs:   sha256:85ee9721b98ddad7b3e82366581e21fa50f08cf2ed36155f7c966567f1b556a4
+# content:  sha256:52e158755f9fe13bf1e8a3f2613c52a8bfc3f2e1db568c0143151402617bb79c
 r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "e7c27952e3696c4473fb4994e14ec5739746601ca5e035095b10bd0a1e6b287f"
+MANIFEST_SHA256 = "1c6f2fc40122b971b99459f7783dd62a21ecac4edffbcabe37df1b8aee9d0432"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

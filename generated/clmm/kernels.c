@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:466d1a9e5a4da3b76e6648f0ea32d79a3160c2de62be05945c48cc43daa9b4ba
+// inputs:   sha256:85ee9721b98ddad7b3e82366581e21fa50f08cf2ed36155f7c966567f1b556a4
 // content:  sha256:c145d99ee9a048df77b7e1bea704ef0e0f07a9a67df37638ff03651192abbc67
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

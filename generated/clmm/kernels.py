@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:466d1a9e5a4da3b76e6648f0ea32d79a3160c2de62be05945c48cc43daa9b4ba
+# inputs:   sha256:85ee9721b98ddad7b3e82366581e21fa50f08cf2ed36155f7c966567f1b556a4
 # content:  sha256:1e79b4e0e983a91858cbc3ad5d4a2eb33daa64402204544a1f7c4f03bf234006
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:890b612b1c3cf872c3e732ae1955d7f7d3ffaaba7447ce911250056422a02a13
+// inputs:   sha256:068a2394ec59236ae42efec6a7f352e60543d22e93c124cd83d84e5632623d46
 // content:  sha256:8cfef249cfb759789d6ae69f40ce73211eef1b6bf727197b35f4909ab31b7c52
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

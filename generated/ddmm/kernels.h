@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:890b612b1c3cf872c3e732ae1955d7f7d3ffaaba7447ce911250056422a02a13
+// inputs:   sha256:068a2394ec59236ae42efec6a7f352e60543d22e93c124cd83d84e5632623d46
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d75b6a418407ee5ab1dcd115143f02e3d7583295e0f93ec2f05a438bdcd0c425
+// inputs:   sha256:9c3ae8215a8572ed2e9786f39def204bad126dfc38d2857749c1a6c7497af8da
 // content:  sha256:955c13fa313007c7a4c24476ee676791624cc87a4e72efddd77a0edb57fc4623
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

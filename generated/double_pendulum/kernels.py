@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d75b6a418407ee5ab1dcd115143f02e3d7583295e0f93ec2f05a438bdcd0c425
+# inputs:   sha256:9c3ae8215a8572ed2e9786f39def204bad126dfc38d2857749c1a6c7497af8da
 # content:  sha256:d02c5856b468ff1602603e46ba9953286865fc0c4d471290a458ccacc623e9ac
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ced767c3f98c1a93cb18d5faf41c118621eb0b1681a45c0e7afd440f9f6d2ee3
-# content:  sha256:b64dc4c0c7dde0d844ef7c12e88e3f7ba40705dd396ec0e0c27d2984dc713b70
+# inputs:   sha256:1fed34ffb6c623e3d269a3a1ba5acc1dc585468221b6e5140853fdd730ab524b
+# content:  sha256:8bb523fc824719beef2ede1c91004b79e251ea75c8994ae6a169e7810364e10e
 r"""Generated kernels of the `rolling_disc` model (Thin disc rolling without slipping on a plane); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "01032a4e203dc3b35b62ab9d8c70d622bc139d1e27a112b23a9021815c847497"
+MANIFEST_SHA256 = "f21cf49a19bc97949fe0780e16e0ada5837386864914e4930f8dccd2c65e50e3"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

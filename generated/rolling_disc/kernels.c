@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ced767c3f98c1a93cb18d5faf41c118621eb0b1681a45c0e7afd440f9f6d2ee3
+// inputs:   sha256:1fed34ffb6c623e3d269a3a1ba5acc1dc585468221b6e5140853fdd730ab524b
 // content:  sha256:177003ded30b3c33ecd63de2653f0d2a867b4fd25995f331661db4390b3ce4bf
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:aeb722b1b8607e54c95caf8ac7fea339950b68c2359f1382fde734f17668d107
+// inputs:   sha256:39a3cc80548a3c0429c3ea876f2b7830e94dae0df8a61f11b7d633047ec57eb5
 // content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

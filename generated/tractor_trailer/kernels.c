@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:4672cd2b48fa400f07b457d2d35f469ebcebb6c89a0789ce22d4a2d1ca3aa803
+// inputs:   sha256:32f0198723c5130720c90ea30c80d57a5165627fd1434386f6f70a25d2c00140
 // content:  sha256:271499a9fbb7680a2271020a81e9602d2af7ec50501a6c34cc6d5df410e0a172
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:4672cd2b48fa400f07b457d2d35f469ebcebb6c89a0789ce22d4a2d1ca3aa803
+# inputs:   sha256:32f0198723c5130720c90ea30c80d57a5165627fd1434386f6f70a25d2c00140
 # content:  sha256:e8f0d5e3b2442252f4db961c262622fa710b9317df9fee244045adeabd8ef32b
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

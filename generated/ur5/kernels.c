@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d50e54dceb74d1140b73f5b412fe91f0fa5589a776c35897c037b016d3bc278d
+// inputs:   sha256:c07afd18e5e96b52c6b0064067c32030f18848d5385fb78a13e2fd4ef9d6153f
 // content:  sha256:3a41672936d53833d6998d3f340c8cb58bd351d4c6d7d14f452bccd1749ee6ab
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d50e54dceb74d1140b73f5b412fe91f0fa5589a776c35897c037b016d3bc278d
+# inputs:   sha256:c07afd18e5e96b52c6b0064067c32030f18848d5385fb78a13e2fd4ef9d6153f
 # content:  sha256:a79e8d475790e14af88159ba2b1b907ac3ead082534b3f1c3f01860bde27f3c0
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:93026be083fab2d41d31499e88dc961d337ecb3444983a90832fe36fd3612a4d
+// inputs:   sha256:1a231512e5a8cd1d6a8c73df50f8183cd37a7bf368da7931ccf6709fcf0cb7ea
 // content:  sha256:b7dfb9511d24a0222d8b0eaae94f4153fe18e776712de16ecc9c34204ae27ed1
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

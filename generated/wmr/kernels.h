@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:93026be083fab2d41d31499e88dc961d337ecb3444983a90832fe36fd3612a4d
+// inputs:   sha256:1a231512e5a8cd1d6a8c73df50f8183cd37a7bf368da7931ccf6709fcf0cb7ea
 // content:  sha256:d302f896d030c761859d92e7640a4f348e1bb2eb80b49bb0e12bad3fc36ece76
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

@@ -9,6 +9,7 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
+from derive.mechanics.trigform import compact, mixed_form
 from derive.models import NAMES
 
 from .conftest import stored
@@ -28,16 +29,8 @@ def quantities(dv):
         yield f"drift {fa.family.name}", fa.drift
 
 
-#: Known gap, kept visible: spatial_mm's M and M' entries such as sin(a - b) + sin(a + b) stay in
-#: the Fourier form, because trigform.compact chooses between the Fourier and the fully expanded
-#: product form and neither is 2 sin a cos b (34 ops against trigsimp's 16). Strict: the test
-#: fails once the engine folds them, so the mark must then go.
-GAPS = {"spatial_mm": pytest.mark.xfail(strict=True, reason="mixed trig form not found")}
-
-
 def _param(n):
-    marks = [pytest.mark.slow] if n in SLOW else []
-    return pytest.param(n, marks=[*marks, *([GAPS[n]] if n in GAPS else [])])
+    return pytest.param(n, marks=[pytest.mark.slow] if n in SLOW else [])
 
 
 @pytest.mark.parametrize("name", [_param(n) for n in NAMES])
@@ -54,3 +47,32 @@ def test_no_cancelling_terms(name):
             assert ops <= 1.5 * ref, f"{name} {label}[{idx}]: {ops} ops, trigsimp {ref}: {e}"
             checked += 1
     assert checked >= 10
+
+
+a, b, c, m, k = sp.symbols("a b c m k", real=True)
+
+
+@pytest.mark.parametrize(("fourier", "mixed"), [
+    (sp.sin(a - b) + sp.sin(a + b), 2 * sp.sin(a) * sp.cos(b)),
+    (sp.sin(a + b) - sp.sin(a - b), 2 * sp.cos(a) * sp.sin(b)),
+    (m * sp.cos(a - b) / 2 + m * sp.cos(a + b) / 2, m * sp.cos(a) * sp.cos(b)),
+    ((m + k) * (sp.cos(a - b) - sp.cos(a + b)), 2 * sp.sin(a) * sp.sin(b) * (m + k)),
+    # spatial_mm's M[3]: a heading-shoulder angle times the cosine of the elbow (+ wrist)
+    (-m * sp.sin(a + b - c) / 2 - m * sp.sin(a + b + c) / 2, -m * sp.sin(a + b) * sp.cos(c)),
+])
+def test_sum_to_product_pairs(fourier, mixed):
+    """sin u + sin v = 2 sin x cos y etc. with x = (u + v)/2, y = (u - v)/2, for two terms
+    whose coefficients are equal or opposite; and compact picks it, having fewer ops."""
+    got = mixed_form(fourier)
+    assert sp.expand(got - mixed) == 0 and sp.count_ops(got) == sp.count_ops(mixed)
+    assert sp.expand(sp.expand_trig(got - fourier)) == 0  # exact
+    assert sp.count_ops(compact(fourier)) == sp.count_ops(mixed) < sp.count_ops(fourier)
+
+
+@pytest.mark.parametrize("fourier", [
+    sp.cos(a) + sp.cos(b),  # x = (a + b)/2: half angles, never
+    m * sp.sin(a - b) + k * sp.sin(a + b),  # coefficients neither equal nor opposite
+    sp.sin(a - b) + sp.cos(a + b),  # a sine and a cosine
+])
+def test_no_pair_without_whole_angles_and_matching_coefficients(fourier):
+    assert mixed_form(fourier) == fourier
