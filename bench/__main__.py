@@ -43,7 +43,7 @@ from typing import Any
 
 import numpy as np
 
-from bench import closed_loop
+from bench import closed_loop, numpy_kernels
 
 ROOT = Path(__file__).resolve().parent.parent
 SEED = 12345
@@ -524,11 +524,7 @@ def targets(res: dict[str, Any]) -> list[dict[str, Any]]:
     v = get(m, "nhgen_c_batch_all", "batch_ns_per_state")
     out.append({"target": f"C batched <= 80 ns/state, all cores ({m})",
                 "measured": f"{v:.1f} ns" if v else "-", "met": v is not None and v <= 80})
-    for mm in k:
-        a, b = get(mm, "lambdify_cse", "single_us"), get(mm, "nhgen_numpy", "single_us")
-        if a and b:
-            out.append({"target": f"NumPy backend >= 5x faster than lambdify(cse=True) ({mm})",
-                        "measured": f"{a / b:.1f}x", "met": a / b >= 5})
+    out += numpy_kernels.targets(k)
     s = res.get("scenarios", {}).get("paper000/fig5")
     if s:
         c, lam = s.get("c", {}).get("loop_s"), s.get("lambdify", {}).get("loop_s")
@@ -598,6 +594,27 @@ def _closed_loop_only(out: Path) -> int:
     return 0
 
 
+def _numpy_kernels_only(models: list[str] | None, n_batch: int, out: Path) -> int:
+    """``python -m bench --numpy-kernels``: issue 20 item 5's rows, nothing else."""
+    from runtime.estimate import load_ratio
+    from runtime.kernels import known_models
+
+    models = models or [m for m in known_models() if m != "mobile_ur5"]
+    print(f"NumPy kernels vs lambdify(cse=True), {n_batch} states per batch ...", flush=True)
+    k = numpy_kernels.measure(models, n_batch, per_call, best_of)
+    rows = numpy_kernels.targets(k)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "numpy_kernels.json").write_text(json.dumps({"kernels": k, "targets": rows},
+                                                       indent=2, default=str))
+    lines = [f"load ratio (1-min load average / cores) {load_ratio():.2f}", "",
+             "| target | measured | met |", "|---|---|---|"]
+    lines += [f"| {r['target']} | {r['measured']} | {'yes' if r['met'] else 'no'} |"
+              for r in rows]
+    (out / "numpy_kernels.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -609,12 +626,16 @@ def main(argv: list[str] | None = None) -> int:
                          "KanesMethod on the URDF robot")
     ap.add_argument("--closed-loop", action="store_true",
                     help="only the closed-loop rows (issue 20's Speed table) and the estimates")
+    ap.add_argument("--numpy-kernels", action="store_true",
+                    help="only the NumPy kernels against lambdify(cse=True) (issue 20 item 5)")
     ap.add_argument("--lambdify-all", action="store_true",
                     help="run every path-following scenario on lambdify kernels (not only fig5)")
     args = ap.parse_args(argv)
     os.environ.setdefault("MPLBACKEND", "Agg")
     if args.closed_loop:
         return _closed_loop_only(args.out)
+    if args.numpy_kernels:
+        return _numpy_kernels_only(args.models, args.n, args.out)
     from bench import urdf
     from derive.derivation import derive
     from derive.models import NAMES, load

@@ -54,7 +54,8 @@ C = ["tests/ckernels/test_c_vs_numpy.py"]
 @dataclass(frozen=True)
 class Mutation:
     """Replace ``old`` by ``new`` in ``path`` (a regex if ``regex``), only inside the bodies of
-    the generated kernel ``within`` (its ``_<name>_single`` and ``<name>`` functions) if given;
+    the generated kernel ``within`` (its ``_<name>_single``, ``_<name>_constants``,
+    ``_<name>_rows`` and ``<name>`` functions) if given;
     every occurrence there. ``regen``: model to regenerate after a derive/ mutation."""
 
     id: str
@@ -210,7 +211,8 @@ def _copy_tree(dst: Path) -> None:
 
 def _kernel_spans(text: str, name: str) -> list[tuple[int, int]]:
     spans = []
-    for m in re.finditer(rf"^def (_{name}_single|{name})\(", text, flags=re.M):
+    heads = rf"^def (_{name}_single|_{name}_constants|_{name}_rows|{name})\("
+    for m in re.finditer(heads, text, flags=re.M):
         end = text.find("\ndef ", m.end())
         spans.append((m.start(), len(text) if end < 0 else end))
     return spans

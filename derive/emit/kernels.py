@@ -20,6 +20,10 @@ from derive.mechanics.planar import canon
 from derive.spec import POSE, Point, pose_heading, pose_speed, pose_yaw_rate, symbols
 
 OPS = ("solve", "transpose", "matvec", "add", "sub", "concat")
+#: Blocks symmetric positive definite by construction, whatever the state: the reduced mass
+#: matrix S^T M S (twice the kinetic energy as a quadratic form in eta). The Python kernels
+#: solve with them by LDL^T (derive/emit/pybody.py).
+POSITIVE_DEFINITE = frozenset({"Mr"})
 
 
 @dataclass(frozen=True)

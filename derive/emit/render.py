@@ -19,6 +19,7 @@ from derive.derivation import ROOT, Derivation, tool_versions
 from derive.emit import latex, law, paper
 from derive.emit.kernels import OPS, KernelSpec, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
+from derive.emit.pybody import python_body
 from derive.mechanics.planar import trig_form
 from derive.spec import Point
 from runtime import integrity
@@ -237,7 +238,8 @@ def _render_model(dv: Derivation, digest: str, origin: Path | None = None) -> di
     py, single, c = ([kernel_code(s, cse, printer) for s, cse in zip(specs, cses, strict=True)]
                      for printer in (numpy_code, math_code, c_code))
     context = {"model": dv.model, "manifest": man, "kernels": py, "c_kernels": c,
-               "single_kernels": single,
+               "single_kernels": single, "bodies": [python_body(k) for k in py],
+               "single_bodies": [python_body(k, hoist=True) for k in single],
                "manifest_json": json.dumps(man, indent=2, sort_keys=True),
                "report": latex.report(dv, agreement), "stepper": law.stepper_context(man)}
     files = {}

@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:269e28666b75657e44620a9cad449f175465f5e9cb228a7a96d29145b764e268
-# content:  sha256:a5a2a46fe11def2aeea5dc069cca2fbfc963cd6b86afe6968e2506dd50f3b980
+# inputs:   sha256:e2ded38bbf6b91b1a664efb562a69233e0887251a9d93c4eecabbdb9c82723b5
+# content:  sha256:84f59b67adca8bb9d43b257a78590d1bf0c60fcec7f2b0eb31707fb7b10c4269
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 
 Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
@@ -30,40 +30,33 @@ FAMILIES = {
 }
 
 
-def _batch_shape(*arrays):
-    """Broadcast shape of the leading (batch) axes; the common case of equal shapes is quick."""
-    shapes = [a.shape[:-1] for a in arrays]
-    if all(s == shapes[0] for s in shapes):
-        return shapes[0]
-    return np.broadcast_shapes(*shapes)
-
-
-def _split(a):
-    """The entries of the last axis, each with the batch shape (a 1-D array iterates directly)."""
-    return a if a.ndim == 1 else np.moveaxis(a, -1, 0)
+#: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
+#: length) stay in the cache.
+CHUNK = 2048
 
 
 def _sign(x):
     return float((x > 0) - (x < 0))
 
 
-def _add(a, b):
-    return [x + y for x, y in zip(a, b)]
-
-
-def _sub(a, b):
-    return [x - y for x, y in zip(a, b)]
-
-
-def _transpose(a):
-    return [list(row) for row in zip(*a)]
-
-
-def _matvec(a, x):
-    """a x for a list-of-rows matrix and a vector, or a matrix (a list of rows)."""
-    if x and isinstance(x[0], list):
-        return [[sum(r * c for r, c in zip(row, col)) for col in zip(*x)] for row in a]
-    return [sum(r * c for r, c in zip(row, x)) for row in a]
+def _batched(rows, args, shape):
+    """``rows`` (a kernel body over one array per entry) over the broadcast batch of ``args``,
+    CHUNK states per pass; returns shape batch + ``shape``. A 1-D argument is the same for
+    every state (its entries enter as NumPy scalars)."""
+    batch = np.broadcast_shapes(*(a.shape[:-1] for a in args))
+    n = math.prod(batch)
+    flat = [list(a) if a.ndim == 1 else
+            np.broadcast_to(a, batch + a.shape[-1:]).reshape(n, a.shape[-1]) for a in args]
+    width = math.prod(shape)
+    out = np.empty((n, width))
+    buf = np.empty((width, min(n, CHUNK)))
+    for s in range(0, n, CHUNK):
+        e = min(n, s + CHUNK)
+        res = rows(*(a if isinstance(a, list) else list(a[s:e].T.copy()) for a in flat))
+        for i, v in enumerate(res):
+            buf[i, :e - s] = v
+        out[s:e] = buf[:, :e - s].T
+    return out.reshape(batch + shape)
 
 
 KERNELS = {
@@ -106,20 +99,40 @@ KERNELS = {
 }
 
 
-def _mass_matrix_single(_q, _p):
-    """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, th3, = _q
+def _mass_matrix_constants(_p):
+    """The terms of mass_matrix that read the parameters alone."""
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, _, = _p
     _tmp0 = m0 + m1 + m2 + mt
-    _tmp1 = th2 + th3
-    _tmp2 = phi + th1
-    _tmp3 = _tmp1 + _tmp2
     _tmp4 = (1/2)*lc2*m2
-    _tmp5 = _tmp4*math.sin(_tmp3)
-    _tmp6 = _tmp2 + th2
     _tmp7 = l1*m2
     _tmp8 = _tmp7 + lc1*m1
     _tmp9 = (1/2)*_tmp8
+    _tmp30 = l1**2*m2
+    _tmp31 = lc1**2*m1
+    _tmp32 = lc2**2*m2
+    _tmp33 = _tmp7*lc2
+    _tmp36 = _tmp30 + _tmp31
+    _tmp41 = I2_yy + _tmp32
+    return (_tmp0, _tmp4, _tmp7, _tmp8, _tmp9, _tmp30, _tmp31, _tmp32, _tmp33, _tmp36, _tmp41,)
+
+
+#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, ())]
+
+
+def _mass_matrix_single(_q, _p):
+    """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _, _, phi, th1, th2, th3, = _q
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, _, = _p
+    _c = _MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    _tmp0, _tmp4, _tmp7, _tmp8, _tmp9, _tmp30, _tmp31, _tmp32, _tmp33, _tmp36, _tmp41, = _c[1]
+    _tmp1 = th2 + th3
+    _tmp2 = phi + th1
+    _tmp3 = _tmp1 + _tmp2
+    _tmp5 = _tmp4*math.sin(_tmp3)
+    _tmp6 = _tmp2 + th2
     _tmp10 = _tmp9*math.sin(_tmp6)
     _tmp11 = _tmp2 - th2
     _tmp12 = _tmp11 - th3
@@ -140,42 +153,22 @@ def _mass_matrix_single(_q, _p):
     _tmp27 = (1/2)*_tmp21*_tmp8 - _tmp23 - _tmp26
     _tmp28 = -_tmp26
     _tmp29 = 2*th2
-    _tmp30 = l1**2*m2
-    _tmp31 = lc1**2*m1
-    _tmp32 = lc2**2*m2
-    _tmp33 = _tmp7*lc2
     _tmp34 = _tmp33*math.cos(th3)
     _tmp35 = _tmp29 + 2*th3
-    _tmp36 = _tmp30 + _tmp31
     _tmp37 = (1/2)*I1_xx + I1_xz*math.sin(_tmp29) + (1/2)*I1_zz + (1/2)*I2_xx + I2_xz*math.sin(_tmp35) + (1/2)*I2_zz + It_zz + (1/2)*_tmp30 + (1/2)*_tmp31 + (1/2)*_tmp32 + _tmp33*math.cos(_tmp29 + th3) + _tmp34 + (1/2)*(-I1_xx + I1_zz + _tmp36)*math.cos(_tmp29) + (1/2)*(-I2_xx + I2_zz + _tmp32)*math.cos(_tmp35)
     _tmp38 = I2_xy*math.sin(_tmp1) + I2_yz*math.cos(_tmp1)
     _tmp39 = -I1_xy*math.sin(th2) - I1_yz*math.cos(th2) - _tmp38
     _tmp40 = -_tmp38
-    _tmp41 = I2_yy + _tmp32
     _tmp42 = _tmp34 + _tmp41
-    _out = [[_tmp0, 0, _tmp16, _tmp17, _tmp19, _tmp18, ], [0, _tmp0, _tmp25, _tmp24, _tmp27, _tmp28, ], [_tmp16, _tmp25, I0_zz + _tmp37 + l**2*m0, _tmp37, _tmp39, _tmp40, ], [_tmp17, _tmp24, _tmp37, _tmp37, _tmp39, _tmp40, ], [_tmp19, _tmp27, _tmp39, _tmp39, I1_yy + 2*_tmp34 + _tmp36 + _tmp41, _tmp42, ], [_tmp18, _tmp28, _tmp40, _tmp40, _tmp42, _tmp41, ], ]
-    return _out
+    _out_2_2 = I0_zz + _tmp37 + l**2*m0
+    _out_4_4 = I1_yy + 2*_tmp34 + _tmp36 + _tmp41
+    return [_tmp0, 0, _tmp16, _tmp17, _tmp19, _tmp18, 0, _tmp0, _tmp25, _tmp24, _tmp27, _tmp28, _tmp16, _tmp25, _out_2_2, _tmp37, _tmp39, _tmp40, _tmp17, _tmp24, _tmp37, _tmp37, _tmp39, _tmp40, _tmp19, _tmp27, _tmp39, _tmp39, _out_4_4, _tmp42, _tmp18, _tmp28, _tmp40, _tmp40, _tmp42, _tmp41]
 
 
-def mass_matrix(q, p):
-    r"""Mass matrix M(q).
-
-    Returns shape (..., 6, 6).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, phi, th1, th2, th3, = _split(_q)
-    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, _, = _split(_p)
-    # Intermediate terms (43)
+def _mass_matrix_rows(_q, _p):
+    """mass_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, th3, = _q
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, _, = _p
     _tmp0 = m0 + m1 + m2 + mt
     _tmp1 = th2 + th3
     _tmp2 = phi + th1
@@ -219,51 +212,52 @@ def mass_matrix(q, p):
     _tmp40 = -_tmp38
     _tmp41 = I2_yy + _tmp32
     _tmp42 = _tmp34 + _tmp41
-    # Outputs
-    _out = np.zeros(_batch + (6, 6))
-    _out[..., 0, 0] = _tmp0
-    _out[..., 0, 2] = _tmp16
-    _out[..., 0, 3] = _tmp17
-    _out[..., 0, 4] = _tmp19
-    _out[..., 0, 5] = _tmp18
-    _out[..., 1, 1] = _tmp0
-    _out[..., 1, 2] = _tmp25
-    _out[..., 1, 3] = _tmp24
-    _out[..., 1, 4] = _tmp27
-    _out[..., 1, 5] = _tmp28
-    _out[..., 2, 0] = _tmp16
-    _out[..., 2, 1] = _tmp25
-    _out[..., 2, 2] = I0_zz + _tmp37 + l**2*m0
-    _out[..., 2, 3] = _tmp37
-    _out[..., 2, 4] = _tmp39
-    _out[..., 2, 5] = _tmp40
-    _out[..., 3, 0] = _tmp17
-    _out[..., 3, 1] = _tmp24
-    _out[..., 3, 2] = _tmp37
-    _out[..., 3, 3] = _tmp37
-    _out[..., 3, 4] = _tmp39
-    _out[..., 3, 5] = _tmp40
-    _out[..., 4, 0] = _tmp19
-    _out[..., 4, 1] = _tmp27
-    _out[..., 4, 2] = _tmp39
-    _out[..., 4, 3] = _tmp39
-    _out[..., 4, 4] = I1_yy + 2*_tmp34 + _tmp36 + _tmp41
-    _out[..., 4, 5] = _tmp42
-    _out[..., 5, 0] = _tmp18
-    _out[..., 5, 1] = _tmp28
-    _out[..., 5, 2] = _tmp40
-    _out[..., 5, 3] = _tmp40
-    _out[..., 5, 4] = _tmp42
-    _out[..., 5, 5] = _tmp41
-    # Total ops: 131
-    return _out
+    _out_2_2 = I0_zz + _tmp37 + l**2*m0
+    _out_4_4 = I1_yy + 2*_tmp34 + _tmp36 + _tmp41
+    return [_tmp0, 0, _tmp16, _tmp17, _tmp19, _tmp18, 0, _tmp0, _tmp25, _tmp24, _tmp27, _tmp28, _tmp16, _tmp25, _out_2_2, _tmp37, _tmp39, _tmp40, _tmp17, _tmp24, _tmp37, _tmp37, _tmp39, _tmp40, _tmp19, _tmp27, _tmp39, _tmp39, _out_4_4, _tmp42, _tmp18, _tmp28, _tmp40, _tmp40, _tmp42, _tmp41]
+
+
+def mass_matrix(q, p):
+    r"""Mass matrix M(q).
+
+    Returns shape (..., 6, 6). Operations after CSE: 131.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+        return np.array(_res, dtype=float).reshape((6, 6))
+    return _batched(_mass_matrix_rows, (_q, _p,), (6, 6))
+
+
+def _bias_constants(_p):
+    """The terms of bias that read the parameters alone."""
+    m0, _, _, _, _, _, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, _, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, _, = _p
+    _tmp8 = lc2*m2
+    _tmp15 = l1*m2
+    _tmp16 = _tmp15 + lc1*m1
+    _tmp40 = _tmp15*lc2
+    return (_tmp8, _tmp15, _tmp16, _tmp40,)
+
+
+#: (p, _bias_constants(p)) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, ())]
 
 
 def _bias_single(_q, _qd, _p):
-    """bias for one state, arguments as lists of floats (same CSE as below)."""
+    """bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, th3, = _q
     _, _, phi_dot, th1_dot, th2_dot, th3_dot, = _qd
     m0, _, _, _, _, _, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, _, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, _, = _p
+    _c = _BIAS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    _tmp8, _tmp15, _tmp16, _tmp40, = _c[1]
     _tmp0 = th2_dot*th3_dot
     _tmp1 = th2 + th3
     _tmp2 = phi + th1
@@ -272,15 +266,12 @@ def _bias_single(_q, _qd, _p):
     _tmp5 = _tmp2 - th2
     _tmp6 = _tmp5 - th3
     _tmp7 = math.cos(_tmp6)
-    _tmp8 = lc2*m2
     _tmp9 = _tmp8*(_tmp4 + _tmp7)
     _tmp10 = th3_dot**2
     _tmp11 = (1/2)*_tmp10
     _tmp12 = _tmp8*th3_dot
     _tmp13 = _tmp12*(-_tmp4 + _tmp7)
     _tmp14 = _tmp2 + th2
-    _tmp15 = l1*m2
-    _tmp16 = _tmp15 + lc1*m1
     _tmp17 = _tmp16*math.cos(_tmp14)
     _tmp18 = _tmp4*_tmp8
     _tmp19 = _tmp16*math.cos(_tmp5) + _tmp7*_tmp8
@@ -304,7 +295,6 @@ def _bias_single(_q, _qd, _p):
     _tmp37 = I2_xy*math.cos(_tmp1) - I2_yz*math.sin(_tmp1)
     _tmp38 = -_tmp37
     _tmp39 = 2*_tmp0
-    _tmp40 = _tmp15*lc2
     _tmp41 = _tmp40*math.sin(th3)
     _tmp42 = 2*th2
     _tmp43 = _tmp40*math.sin(_tmp42 + th3)
@@ -316,31 +306,18 @@ def _bias_single(_q, _qd, _p):
     _tmp49 = -_tmp48*th2_dot
     _tmp50 = _tmp10*_tmp38 + _tmp24*(-I1_xy*math.cos(th2) + I1_yz*math.sin(th2) - _tmp37) + _tmp38*_tmp39 + _tmp47*phi_dot + _tmp47*th1_dot + _tmp49*phi_dot + _tmp49*th1_dot
     _tmp51 = (1/2)*_tmp22
-    _out = [-_tmp0*_tmp9 - _tmp11*_tmp9 + _tmp13*phi_dot + _tmp13*th1_dot - _tmp20*_tmp21 - _tmp22*_tmp23 - _tmp23*_tmp24 + _tmp25*phi_dot + _tmp25*th1_dot + _tmp26*(-_tmp20 + 2*l*m0*math.cos(phi)), -_tmp0*_tmp29 - _tmp11*_tmp29 - _tmp21*_tmp34 - _tmp22*_tmp35 - _tmp24*_tmp35 + _tmp26*(-_tmp34 + 2*l*m0*math.sin(phi)) + _tmp30*phi_dot + _tmp30*th1_dot + _tmp36*phi_dot + _tmp36*th1_dot, _tmp50, _tmp50, -_tmp10*_tmp41 + _tmp21*_tmp48 + _tmp26*_tmp48 - _tmp39*_tmp41 + _tmp48*_tmp51, _tmp21*_tmp46 + _tmp24*_tmp41 + _tmp26*_tmp46 + _tmp46*_tmp51, ]
-    return _out
+    _out_0_0 = -_tmp0*_tmp9 - _tmp11*_tmp9 + _tmp13*phi_dot + _tmp13*th1_dot - _tmp20*_tmp21 - _tmp22*_tmp23 - _tmp23*_tmp24 + _tmp25*phi_dot + _tmp25*th1_dot + _tmp26*(-_tmp20 + 2*l*m0*math.cos(phi))
+    _out_1_0 = -_tmp0*_tmp29 - _tmp11*_tmp29 - _tmp21*_tmp34 - _tmp22*_tmp35 - _tmp24*_tmp35 + _tmp26*(-_tmp34 + 2*l*m0*math.sin(phi)) + _tmp30*phi_dot + _tmp30*th1_dot + _tmp36*phi_dot + _tmp36*th1_dot
+    _out_4_0 = -_tmp10*_tmp41 + _tmp21*_tmp48 + _tmp26*_tmp48 - _tmp39*_tmp41 + _tmp48*_tmp51
+    _out_5_0 = _tmp21*_tmp46 + _tmp24*_tmp41 + _tmp26*_tmp46 + _tmp46*_tmp51
+    return [_out_0_0, _out_1_0, _tmp50, _tmp50, _out_4_0, _out_5_0]
 
 
-def bias(q, qd, p):
-    r"""Velocity terms V(q, q') (Christoffel form).
-
-    Returns shape (..., 6).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _qd, _p)
-    _, _, phi, th1, th2, th3, = _split(_q)
-    _, _, phi_dot, th1_dot, th2_dot, th3_dot, = _split(_qd)
-    m0, _, _, _, _, _, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, _, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, _, = _split(_p)
-    # Intermediate terms (52)
+def _bias_rows(_q, _qd, _p):
+    """bias over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, th3, = _q
+    _, _, phi_dot, th1_dot, th2_dot, th3_dot, = _qd
+    m0, _, _, _, _, _, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, _, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, _, = _p
     _tmp0 = th2_dot*th3_dot
     _tmp1 = th2 + th3
     _tmp2 = phi + th1
@@ -393,34 +370,80 @@ def bias(q, qd, p):
     _tmp49 = -_tmp48*th2_dot
     _tmp50 = _tmp10*_tmp38 + _tmp24*(-I1_xy*np.cos(th2) + I1_yz*np.sin(th2) - _tmp37) + _tmp38*_tmp39 + _tmp47*phi_dot + _tmp47*th1_dot + _tmp49*phi_dot + _tmp49*th1_dot
     _tmp51 = (1/2)*_tmp22
-    # Outputs
-    _out = np.zeros(_batch + (6,))
-    _out[..., 0] = -_tmp0*_tmp9 - _tmp11*_tmp9 + _tmp13*phi_dot + _tmp13*th1_dot - _tmp20*_tmp21 - _tmp22*_tmp23 - _tmp23*_tmp24 + _tmp25*phi_dot + _tmp25*th1_dot + _tmp26*(-_tmp20 + 2*l*m0*np.cos(phi))
-    _out[..., 1] = -_tmp0*_tmp29 - _tmp11*_tmp29 - _tmp21*_tmp34 - _tmp22*_tmp35 - _tmp24*_tmp35 + _tmp26*(-_tmp34 + 2*l*m0*np.sin(phi)) + _tmp30*phi_dot + _tmp30*th1_dot + _tmp36*phi_dot + _tmp36*th1_dot
-    _out[..., 2] = _tmp50
-    _out[..., 3] = _tmp50
-    _out[..., 4] = -_tmp10*_tmp41 + _tmp21*_tmp48 + _tmp26*_tmp48 - _tmp39*_tmp41 + _tmp48*_tmp51
-    _out[..., 5] = _tmp21*_tmp46 + _tmp24*_tmp41 + _tmp26*_tmp46 + _tmp46*_tmp51
-    # Total ops: 189
-    return _out
+    _out_0_0 = -_tmp0*_tmp9 - _tmp11*_tmp9 + _tmp13*phi_dot + _tmp13*th1_dot - _tmp20*_tmp21 - _tmp22*_tmp23 - _tmp23*_tmp24 + _tmp25*phi_dot + _tmp25*th1_dot + _tmp26*(-_tmp20 + 2*l*m0*np.cos(phi))
+    _out_1_0 = -_tmp0*_tmp29 - _tmp11*_tmp29 - _tmp21*_tmp34 - _tmp22*_tmp35 - _tmp24*_tmp35 + _tmp26*(-_tmp34 + 2*l*m0*np.sin(phi)) + _tmp30*phi_dot + _tmp30*th1_dot + _tmp36*phi_dot + _tmp36*th1_dot
+    _out_4_0 = -_tmp10*_tmp41 + _tmp21*_tmp48 + _tmp26*_tmp48 - _tmp39*_tmp41 + _tmp48*_tmp51
+    _out_5_0 = _tmp21*_tmp46 + _tmp24*_tmp41 + _tmp26*_tmp46 + _tmp46*_tmp51
+    return [_out_0_0, _out_1_0, _tmp50, _tmp50, _out_4_0, _out_5_0]
+
+
+def bias(q, qd, p):
+    r"""Velocity terms V(q, q') (Christoffel form).
+
+    Returns shape (..., 6). Operations after CSE: 189.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _qd = np.asarray(qd, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (6,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_bias_rows, (_q, _qd, _p,), (6,))
+
+
+def _input_matrix_constants(_p):
+    """The terms of input_matrix that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
+    _tmp0 = 1/r
+    _tmp3 = (1/2)*_tmp0*b
+    _out_2_0 = -_tmp3
+    _out_3_2 = 1
+    _out_4_3 = 1
+    _out_5_4 = 1
+    return (_tmp0, _tmp3, _out_2_0, _out_3_2, _out_4_3, _out_5_4,)
+
+
+#: (p, _input_matrix_constants(p)) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _input_matrix_single(_q, _p):
-    """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """input_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _, _, phi, _, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
+    _c = _INPUT_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    _tmp0, _tmp3, _out_2_0, _out_3_2, _out_4_3, _out_5_4, = _c[1]
+    _tmp1 = _tmp0*math.cos(phi)
+    _tmp2 = _tmp0*math.sin(phi)
+    return [_tmp1, _tmp1, 0, 0, 0, _tmp2, _tmp2, 0, 0, 0, _out_2_0, _tmp3, 0, 0, 0, 0, 0, _out_3_2, 0, 0, 0, 0, 0, _out_4_3, 0, 0, 0, 0, 0, _out_5_4]
+
+
+def _input_matrix_rows(_q, _p):
+    """input_matrix over states: each argument a list of one array (or scalar) per entry."""
     _, _, phi, _, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
     _tmp0 = 1/r
-    _tmp1 = _tmp0*math.cos(phi)
-    _tmp2 = _tmp0*math.sin(phi)
+    _tmp1 = _tmp0*np.cos(phi)
+    _tmp2 = _tmp0*np.sin(phi)
     _tmp3 = (1/2)*_tmp0*b
-    _out = [[_tmp1, _tmp1, 0, 0, 0, ], [_tmp2, _tmp2, 0, 0, 0, ], [-_tmp3, _tmp3, 0, 0, 0, ], [0, 0, 1, 0, 0, ], [0, 0, 0, 1, 0, ], [0, 0, 0, 0, 1, ], ]
-    return _out
+    _out_2_0 = -_tmp3
+    _out_3_2 = 1
+    _out_4_3 = 1
+    _out_5_4 = 1
+    return [_tmp1, _tmp1, 0, 0, 0, _tmp2, _tmp2, 0, 0, 0, _out_2_0, _tmp3, 0, 0, 0, 0, 0, _out_3_2, 0, 0, 0, 0, 0, _out_4_3, 0, 0, 0, 0, 0, _out_5_4]
 
 
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
-    Returns shape (..., 6, 5).
+    Returns shape (..., 6, 5). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -429,44 +452,34 @@ def input_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, phi, _, _, _, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _split(_p)
-    # Intermediate terms (4)
-    _tmp0 = 1/r
-    _tmp1 = _tmp0*np.cos(phi)
-    _tmp2 = _tmp0*np.sin(phi)
-    _tmp3 = (1/2)*_tmp0*b
-    # Outputs
-    _out = np.zeros(_batch + (6, 5))
-    _out[..., 0, 0] = _tmp1
-    _out[..., 0, 1] = _tmp1
-    _out[..., 1, 0] = _tmp2
-    _out[..., 1, 1] = _tmp2
-    _out[..., 2, 0] = -_tmp3
-    _out[..., 2, 1] = _tmp3
-    _out[..., 3, 2] = 1
-    _out[..., 4, 3] = 1
-    _out[..., 5, 4] = 1
-    # Total ops: 8
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (6, 5))[0]
+        return np.array(_res, dtype=float).reshape((6, 5))
+    return _batched(_input_matrix_rows, (_q, _p,), (6, 5))
 
 
 def _constraint_matrix_single(_q, _p):
-    """constraint_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """constraint_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _p
-    _out = [[math.sin(phi), -math.cos(phi), l, 0, 0, 0, ], ]
-    return _out
+    _out_0_0 = math.sin(phi)
+    _out_0_1 = -math.cos(phi)
+    return [_out_0_0, _out_0_1, l, 0, 0, 0]
+
+
+def _constraint_matrix_rows(_q, _p):
+    """constraint_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, _, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _p
+    _out_0_0 = np.sin(phi)
+    _out_0_1 = -np.cos(phi)
+    return [_out_0_0, _out_0_1, l, 0, 0, 0]
 
 
 def constraint_matrix(q, p):
     r"""Constraint matrix A(q).
 
-    Returns shape (..., 1, 6).
+    Returns shape (..., 1, 6). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -475,35 +488,34 @@ def constraint_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, phi, _, _, _, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1, 6))
-    _out[..., 0, 0] = np.sin(phi)
-    _out[..., 0, 1] = -np.cos(phi)
-    _out[..., 0, 2] = l
-    # Total ops: 3
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (1, 6))[0]
+        return np.array(_res, dtype=float).reshape((1, 6))
+    return _batched(_constraint_matrix_rows, (_q, _p,), (1, 6))
 
 
 def _constraint_residual_single(_q, _qd, _p):
-    """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
+    """constraint_residual for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, _, = _q
     x_F_dot, y_F_dot, phi_dot, _, _, _, = _qd
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _p
-    _out = [l*phi_dot + x_F_dot*math.sin(phi) - y_F_dot*math.cos(phi), ]
-    return _out
+    _out_0_0 = l*phi_dot + x_F_dot*math.sin(phi) - y_F_dot*math.cos(phi)
+    return [_out_0_0]
+
+
+def _constraint_residual_rows(_q, _qd, _p):
+    """constraint_residual over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, _, _, _, = _q
+    x_F_dot, y_F_dot, phi_dot, _, _, _, = _qd
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _p
+    _out_0_0 = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
+    return [_out_0_0]
 
 
 def constraint_residual(q, qd, p):
     r"""Constraint residual A(q) q'.
 
-    Returns shape (..., 1).
+    Returns shape (..., 1). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -513,57 +525,54 @@ def constraint_residual(q, qd, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _qd, _p)
-    _, _, phi, _, _, _, = _split(_q)
-    x_F_dot, y_F_dot, phi_dot, _, _, _, = _split(_qd)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
-    # Total ops: 7
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (1,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_constraint_residual_rows, (_q, _qd, _p,), (1,))
+
+
+def _null_space_constants(_p):
+    """The terms of null_space that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _tmp1 = (1/2)*r
+    _tmp4 = r/b
+    _tmp5 = _tmp4*l
+    _out_2_0 = -_tmp4
+    _out_3_2 = 1
+    _out_4_3 = 1
+    _out_5_4 = 1
+    return (_tmp1, _tmp4, _tmp5, _out_2_0, _out_3_2, _out_4_3, _out_5_4,)
+
+
+#: (p, _null_space_constants(p)) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, ())]
 
 
 def _null_space_single(_q, _p):
-    """null_space for one state, arguments as lists of floats (same CSE as below)."""
+    """null_space for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _c = _NULL_SPACE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    _tmp1, _tmp4, _tmp5, _out_2_0, _out_3_2, _out_4_3, _out_5_4, = _c[1]
     _tmp0 = math.cos(phi)
-    _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
-    _tmp4 = r/b
-    _tmp5 = _tmp4*l
     _tmp6 = _tmp3*_tmp5
     _tmp7 = _tmp1*_tmp3
     _tmp8 = _tmp0*_tmp5
-    _out = [[_tmp2 + _tmp6, _tmp2 - _tmp6, 0, 0, 0, ], [_tmp7 - _tmp8, _tmp7 + _tmp8, 0, 0, 0, ], [-_tmp4, _tmp4, 0, 0, 0, ], [0, 0, 1, 0, 0, ], [0, 0, 0, 1, 0, ], [0, 0, 0, 0, 1, ], ]
-    return _out
+    _out_0_0 = _tmp2 + _tmp6
+    _out_0_1 = _tmp2 - _tmp6
+    _out_1_0 = _tmp7 - _tmp8
+    _out_1_1 = _tmp7 + _tmp8
+    return [_out_0_0, _out_0_1, 0, 0, 0, _out_1_0, _out_1_1, 0, 0, 0, _out_2_0, _tmp4, 0, 0, 0, 0, 0, _out_3_2, 0, 0, 0, 0, 0, _out_4_3, 0, 0, 0, 0, 0, _out_5_4]
 
 
-def null_space(q, p):
-    r"""Null-space basis S(q), q' = S eta.
-
-    Returns shape (..., 6, 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, phi, _, _, _, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (9)
+def _null_space_rows(_q, _p):
+    """null_space over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, _, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
@@ -573,44 +582,44 @@ def null_space(q, p):
     _tmp6 = _tmp3*_tmp5
     _tmp7 = _tmp1*_tmp3
     _tmp8 = _tmp0*_tmp5
-    # Outputs
-    _out = np.zeros(_batch + (6, 5))
-    _out[..., 0, 0] = _tmp2 + _tmp6
-    _out[..., 0, 1] = _tmp2 - _tmp6
-    _out[..., 1, 0] = _tmp7 - _tmp8
-    _out[..., 1, 1] = _tmp7 + _tmp8
-    _out[..., 2, 0] = -_tmp4
-    _out[..., 2, 1] = _tmp4
-    _out[..., 3, 2] = 1
-    _out[..., 4, 3] = 1
-    _out[..., 5, 4] = 1
-    # Total ops: 14
-    return _out
+    _out_0_0 = _tmp2 + _tmp6
+    _out_0_1 = _tmp2 - _tmp6
+    _out_1_0 = _tmp7 - _tmp8
+    _out_1_1 = _tmp7 + _tmp8
+    _out_2_0 = -_tmp4
+    _out_3_2 = 1
+    _out_4_3 = 1
+    _out_5_4 = 1
+    return [_out_0_0, _out_0_1, 0, 0, 0, _out_1_0, _out_1_1, 0, 0, 0, _out_2_0, _tmp4, 0, 0, 0, 0, 0, _out_3_2, 0, 0, 0, 0, 0, _out_4_3, 0, 0, 0, 0, 0, _out_5_4]
 
 
-def _reduced_mass_matrix_single(_q, _p):
-    """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, th3, = _q
+def null_space(q, p):
+    r"""Null-space basis S(q), q' = S eta.
+
+    Returns shape (..., 6, 5). Operations after CSE: 14.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _null_space_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (6, 5))[0]
+        return np.array(_res, dtype=float).reshape((6, 5))
+    return _batched(_null_space_rows, (_q, _p,), (6, 5))
+
+
+def _reduced_mass_matrix_constants(_p):
+    """The terms of reduced_mass_matrix that read the parameters alone."""
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _tmp0 = l1*m2
     _tmp1 = _tmp0 + lc1*m1
-    _tmp2 = th1 + th2
-    _tmp3 = _tmp1*math.sin(_tmp2)
     _tmp4 = r**2
     _tmp5 = 1/b
     _tmp6 = (1/2)*_tmp4*_tmp5
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = th1 - th2
-    _tmp9 = _tmp1*math.sin(_tmp8)
-    _tmp10 = _tmp6*_tmp9
-    _tmp11 = _tmp2 + th3
-    _tmp12 = lc2*math.sin(_tmp11)
     _tmp13 = _tmp6*m2
-    _tmp14 = _tmp12*_tmp13
-    _tmp15 = th2 + th3
-    _tmp16 = _tmp15 - th1
-    _tmp17 = lc2*math.sin(_tmp16)
-    _tmp18 = _tmp13*_tmp17
     _tmp19 = (1/4)*m2
     _tmp20 = 1/b**2
     _tmp21 = (1/2)*I1_xx
@@ -626,48 +635,77 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp31 = (1/2)*_tmp30
     _tmp32 = I0_zz*_tmp20 + It_zz*_tmp20 + _tmp20*_tmp21 + _tmp20*_tmp22 + _tmp20*_tmp23 + _tmp20*_tmp24 + _tmp20*_tmp27 + _tmp20*_tmp29 + _tmp20*_tmp31 + _tmp25*m1 + _tmp25*m2 + _tmp25*mt
     _tmp33 = -I2_xx + I2_zz + _tmp30
+    _tmp38 = _tmp20*_tmp4
+    _tmp39 = _tmp26 + _tmp28
+    _tmp40 = -I1_xx + I1_zz + _tmp39
+    _tmp46 = _tmp38*l
+    _tmp47 = _tmp1*_tmp46
+    _tmp50 = lc2*m2
+    _tmp51 = _tmp46*_tmp50
+    _tmp53 = _tmp0*lc2
+    _tmp58 = -_tmp33
+    _tmp59 = -_tmp40
+    _tmp61 = _tmp19*r
+    _tmp63 = (1/4)*r
+    _tmp66 = _tmp5*r
+    _tmp67 = (1/2)*_tmp66*l
+    _tmp68 = _tmp50*_tmp67
+    _tmp72 = _tmp1*_tmp67
+    _tmp75 = It_zz + _tmp21 + _tmp22 + _tmp23 + _tmp24 + _tmp27 + _tmp29 + _tmp31
+    _tmp99 = I2_yy + _tmp30
+    return (_tmp0, _tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _tmp38, _tmp39, _tmp40, _tmp46, _tmp47, _tmp50, _tmp51, _tmp53, _tmp58, _tmp59, _tmp61, _tmp63, _tmp66, _tmp67, _tmp68, _tmp72, _tmp75, _tmp99,)
+
+
+#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+
+
+def _reduced_mass_matrix_single(_q, _p):
+    """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _, _, _, th1, th2, th3, = _q
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
+    _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    _tmp0, _tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _tmp38, _tmp39, _tmp40, _tmp46, _tmp47, _tmp50, _tmp51, _tmp53, _tmp58, _tmp59, _tmp61, _tmp63, _tmp66, _tmp67, _tmp68, _tmp72, _tmp75, _tmp99, = _c[1]
+    _tmp2 = th1 + th2
+    _tmp3 = _tmp1*math.sin(_tmp2)
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = th1 - th2
+    _tmp9 = _tmp1*math.sin(_tmp8)
+    _tmp10 = _tmp6*_tmp9
+    _tmp11 = _tmp2 + th3
+    _tmp12 = lc2*math.sin(_tmp11)
+    _tmp14 = _tmp12*_tmp13
+    _tmp15 = th2 + th3
+    _tmp16 = _tmp15 - th1
+    _tmp17 = lc2*math.sin(_tmp16)
+    _tmp18 = _tmp13*_tmp17
     _tmp34 = 2*th2
     _tmp35 = _tmp34 + 2*th3
     _tmp36 = math.cos(_tmp35)
     _tmp37 = (1/2)*_tmp33*_tmp36
-    _tmp38 = _tmp20*_tmp4
-    _tmp39 = _tmp26 + _tmp28
-    _tmp40 = -I1_xx + I1_zz + _tmp39
     _tmp41 = math.cos(_tmp34)
     _tmp42 = (1/2)*_tmp40*_tmp41
     _tmp43 = I1_xz*math.sin(_tmp34)
     _tmp44 = I2_xz*math.sin(_tmp35)
     _tmp45 = math.cos(_tmp2)
-    _tmp46 = _tmp38*l
-    _tmp47 = _tmp1*_tmp46
     _tmp48 = math.cos(_tmp8)
     _tmp49 = math.cos(_tmp11)
-    _tmp50 = lc2*m2
-    _tmp51 = _tmp46*_tmp50
     _tmp52 = math.cos(_tmp16)
-    _tmp53 = _tmp0*lc2
     _tmp54 = _tmp53*math.cos(th3)
     _tmp55 = _tmp53*math.cos(_tmp34 + th3)
     _tmp56 = _tmp38*_tmp43 + _tmp38*_tmp44 + _tmp38*_tmp54 + _tmp38*_tmp55 + _tmp45*_tmp47 + _tmp47*_tmp48 + _tmp49*_tmp51 + _tmp51*_tmp52
     _tmp57 = _tmp37*_tmp38 + _tmp38*_tmp42 + _tmp4*(_tmp19 + _tmp32 + (1/4)*m0 + (1/4)*m1 + (1/4)*mt) + _tmp56
-    _tmp58 = -_tmp33
-    _tmp59 = -_tmp40
     _tmp60 = (1/2)*_tmp20*_tmp36*_tmp4*_tmp58 + (1/2)*_tmp20*_tmp4*_tmp41*_tmp59 + _tmp4*(-_tmp32 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) - _tmp56
-    _tmp61 = _tmp19*r
     _tmp62 = _tmp12*_tmp61
-    _tmp63 = (1/4)*r
     _tmp64 = _tmp3*_tmp63
     _tmp65 = _tmp17*_tmp61
-    _tmp66 = _tmp5*r
-    _tmp67 = (1/2)*_tmp66*l
-    _tmp68 = _tmp50*_tmp67
     _tmp69 = _tmp52*_tmp68
     _tmp70 = -_tmp65 + _tmp69
     _tmp71 = _tmp63*_tmp9
-    _tmp72 = _tmp1*_tmp67
     _tmp73 = _tmp48*_tmp72
     _tmp74 = _tmp71 + _tmp73
-    _tmp75 = It_zz + _tmp21 + _tmp22 + _tmp23 + _tmp24 + _tmp27 + _tmp29 + _tmp31
     _tmp76 = _tmp45*_tmp72
     _tmp77 = _tmp49*_tmp68
     _tmp78 = _tmp43*_tmp66 + _tmp44*_tmp66 + _tmp54*_tmp66 + _tmp55*_tmp66 + _tmp66*_tmp75 + _tmp76 + _tmp77
@@ -691,31 +729,18 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp96 = _tmp82 + _tmp83
     _tmp97 = -_tmp86 - _tmp87 - _tmp96
     _tmp98 = -_tmp96
-    _tmp99 = I2_yy + _tmp30
     _tmp100 = _tmp54 + _tmp99
-    _out = [[_tmp10 + _tmp14 - _tmp18 + _tmp57 + _tmp7, _tmp60, _tmp79, _tmp89, _tmp85, ], [_tmp60, -_tmp10 - _tmp14 + _tmp18 + _tmp57 - _tmp7, _tmp92, _tmp94, _tmp95, ], [_tmp79, _tmp92, _tmp37 + _tmp42 + _tmp43 + _tmp44 + _tmp54 + _tmp55 + _tmp75, _tmp97, _tmp98, ], [_tmp89, _tmp94, _tmp97, I1_yy + _tmp39 + 2*_tmp54 + _tmp99, _tmp100, ], [_tmp85, _tmp95, _tmp98, _tmp100, _tmp99, ], ]
-    return _out
+    _out_0_0 = _tmp10 + _tmp14 - _tmp18 + _tmp57 + _tmp7
+    _out_1_1 = -_tmp10 - _tmp14 + _tmp18 + _tmp57 - _tmp7
+    _out_2_2 = _tmp37 + _tmp42 + _tmp43 + _tmp44 + _tmp54 + _tmp55 + _tmp75
+    _out_3_3 = I1_yy + _tmp39 + 2*_tmp54 + _tmp99
+    return [_out_0_0, _tmp60, _tmp79, _tmp89, _tmp85, _tmp60, _out_1_1, _tmp92, _tmp94, _tmp95, _tmp79, _tmp92, _out_2_2, _tmp97, _tmp98, _tmp89, _tmp94, _tmp97, _out_3_3, _tmp100, _tmp85, _tmp95, _tmp98, _tmp100, _tmp99]
 
 
-def reduced_mass_matrix(q, p):
-    r"""Reduced mass matrix S^T M S.
-
-    Returns shape (..., 5, 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, _, th1, th2, th3, = _split(_q)
-    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _split(_p)
-    # Intermediate terms (101)
+def _reduced_mass_matrix_rows(_q, _p):
+    """reduced_mass_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, th1, th2, th3, = _q
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _tmp0 = l1*m2
     _tmp1 = _tmp0 + lc1*m1
     _tmp2 = th1 + th2
@@ -817,54 +842,75 @@ def reduced_mass_matrix(q, p):
     _tmp98 = -_tmp96
     _tmp99 = I2_yy + _tmp30
     _tmp100 = _tmp54 + _tmp99
-    # Outputs
-    _out = np.zeros(_batch + (5, 5))
-    _out[..., 0, 0] = _tmp10 + _tmp14 - _tmp18 + _tmp57 + _tmp7
-    _out[..., 0, 1] = _tmp60
-    _out[..., 0, 2] = _tmp79
-    _out[..., 0, 3] = _tmp89
-    _out[..., 0, 4] = _tmp85
-    _out[..., 1, 0] = _tmp60
-    _out[..., 1, 1] = -_tmp10 - _tmp14 + _tmp18 + _tmp57 - _tmp7
-    _out[..., 1, 2] = _tmp92
-    _out[..., 1, 3] = _tmp94
-    _out[..., 1, 4] = _tmp95
-    _out[..., 2, 0] = _tmp79
-    _out[..., 2, 1] = _tmp92
-    _out[..., 2, 2] = _tmp37 + _tmp42 + _tmp43 + _tmp44 + _tmp54 + _tmp55 + _tmp75
-    _out[..., 2, 3] = _tmp97
-    _out[..., 2, 4] = _tmp98
-    _out[..., 3, 0] = _tmp89
-    _out[..., 3, 1] = _tmp94
-    _out[..., 3, 2] = _tmp97
-    _out[..., 3, 3] = I1_yy + _tmp39 + 2*_tmp54 + _tmp99
-    _out[..., 3, 4] = _tmp100
-    _out[..., 4, 0] = _tmp85
-    _out[..., 4, 1] = _tmp95
-    _out[..., 4, 2] = _tmp98
-    _out[..., 4, 3] = _tmp100
-    _out[..., 4, 4] = _tmp99
-    # Total ops: 263
-    return _out
+    _out_0_0 = _tmp10 + _tmp14 - _tmp18 + _tmp57 + _tmp7
+    _out_1_1 = -_tmp10 - _tmp14 + _tmp18 + _tmp57 - _tmp7
+    _out_2_2 = _tmp37 + _tmp42 + _tmp43 + _tmp44 + _tmp54 + _tmp55 + _tmp75
+    _out_3_3 = I1_yy + _tmp39 + 2*_tmp54 + _tmp99
+    return [_out_0_0, _tmp60, _tmp79, _tmp89, _tmp85, _tmp60, _out_1_1, _tmp92, _tmp94, _tmp95, _tmp79, _tmp92, _out_2_2, _tmp97, _tmp98, _tmp89, _tmp94, _tmp97, _out_3_3, _tmp100, _tmp85, _tmp95, _tmp98, _tmp100, _tmp99]
 
 
-def _reduced_bias_single(_q, _eta, _p):
-    """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, th3, = _q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+def reduced_mass_matrix(q, p):
+    r"""Reduced mass matrix S^T M S.
+
+    Returns shape (..., 5, 5). Operations after CSE: 263.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
+        return np.array(_res, dtype=float).reshape((5, 5))
+    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (5, 5))
+
+
+def _reduced_bias_constants(_p):
+    """The terms of reduced_bias that read the parameters alone."""
     _, _, _, _, _, mt, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, _, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _tmp0 = 1/b**2
     _tmp1 = r**2
     _tmp2 = 2*l
-    _tmp3 = th1 + th2
     _tmp4 = l1*m2
     _tmp5 = lc1*m1
     _tmp6 = _tmp4 + _tmp5
+    _tmp11 = lc2*m2
+    _tmp25 = 1/b
+    _tmp26 = 4*_tmp25
+    _tmp31 = _tmp2*_tmp25
+    _tmp32 = _tmp11*_tmp31
+    _tmp43 = _tmp31*_tmp6
+    _tmp50 = 2*_tmp25
+    _tmp52 = _tmp4*lc2
+    _tmp63 = _tmp50*r
+    _tmp75 = _tmp25*r
+    _tmp77 = (1/4)*r
+    _tmp99 = (1/4)*_tmp25
+    _tmp102 = _tmp6*l
+    _tmp103 = _tmp11*l
+    return (_tmp0, _tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp11, _tmp25, _tmp26, _tmp31, _tmp32, _tmp43, _tmp50, _tmp52, _tmp63, _tmp75, _tmp77, _tmp99, _tmp102, _tmp103,)
+
+
+#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, ())]
+
+
+def _reduced_bias_single(_q, _eta, _p):
+    """reduced_bias for one state: arguments lists of floats, a list of floats returned."""
+    _, _, _, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    _, _, _, _, _, mt, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, _, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
+    _c = _REDUCED_BIAS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    _tmp0, _tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp11, _tmp25, _tmp26, _tmp31, _tmp32, _tmp43, _tmp50, _tmp52, _tmp63, _tmp75, _tmp77, _tmp99, _tmp102, _tmp103, = _c[1]
+    _tmp3 = th1 + th2
     _tmp7 = _tmp6*math.cos(_tmp3)
     _tmp8 = th1 - th2
     _tmp9 = _tmp6*math.cos(_tmp8)
     _tmp10 = _tmp3 + th3
-    _tmp11 = lc2*m2
     _tmp12 = _tmp11*math.cos(_tmp10)
     _tmp13 = th2 + th3
     _tmp14 = _tmp13 - th1
@@ -878,14 +924,10 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp22 = 2*_tmp0*_tmp18
     _tmp23 = th3_dot**2
     _tmp24 = I2_xy*math.cos(_tmp13)
-    _tmp25 = 1/b
-    _tmp26 = 4*_tmp25
     _tmp27 = _tmp24*_tmp26
     _tmp28 = math.sin(_tmp13)
     _tmp29 = I2_yz*_tmp26*_tmp28
     _tmp30 = math.sin(_tmp10)
-    _tmp31 = _tmp2*_tmp25
-    _tmp32 = _tmp11*_tmp31
     _tmp33 = _tmp30*_tmp32
     _tmp34 = math.sin(_tmp14)
     _tmp35 = _tmp32*_tmp34
@@ -896,16 +938,13 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp40 = _tmp39*th3_dot
     _tmp41 = th1_dot**2
     _tmp42 = math.sin(_tmp3)
-    _tmp43 = _tmp31*_tmp6
     _tmp44 = _tmp42*_tmp43
     _tmp45 = math.sin(_tmp8)
     _tmp46 = _tmp43*_tmp45
     _tmp47 = -_tmp46
     _tmp48 = _tmp17 - _tmp44 + _tmp47
     _tmp49 = _tmp36 + _tmp48
-    _tmp50 = 2*_tmp25
     _tmp51 = math.sin(th3)
-    _tmp52 = _tmp4*lc2
     _tmp53 = _tmp51*_tmp52
     _tmp54 = 2*th2
     _tmp55 = _tmp52*math.sin(_tmp54 + th3)
@@ -916,7 +955,6 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp60 = _tmp50*_tmp53 + _tmp50*_tmp55 + _tmp59
     _tmp61 = -_tmp12 + _tmp15
     _tmp62 = _tmp60 + _tmp61
-    _tmp63 = _tmp50*r
     _tmp64 = _tmp63*theta_r_dot
     _tmp65 = th2_dot**2
     _tmp66 = math.cos(th2)
@@ -928,9 +966,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp72 = (-I1_xx + I1_zz + l1**2*m2 + lc1**2*m1)*math.sin(_tmp54)
     _tmp73 = _tmp26*_tmp55 - _tmp26*_tmp71 + _tmp44 + _tmp47 + _tmp50*_tmp72 + _tmp59
     _tmp74 = _tmp61 - _tmp7 + _tmp73 + _tmp9
-    _tmp75 = _tmp25*r
     _tmp76 = _tmp75*theta_l_dot
-    _tmp77 = (1/4)*r
     _tmp78 = theta_l_dot**2
     _tmp79 = _tmp1*_tmp78
     _tmp80 = _tmp33 - _tmp35
@@ -952,38 +988,23 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp96 = _tmp95*th3_dot
     _tmp97 = 2*_tmp55 - 2*_tmp71 + _tmp72 + _tmp94
     _tmp98 = _tmp97*th2_dot
-    _tmp99 = (1/4)*_tmp25
     _tmp100 = _tmp79*_tmp99
     _tmp101 = _tmp21*_tmp99
-    _tmp102 = _tmp6*l
-    _tmp103 = _tmp11*l
     _tmp104 = _tmp103*_tmp30 + _tmp103*_tmp34
     _tmp105 = _tmp95*th1_dot
-    _out = [_tmp77*(-_tmp19 - _tmp21*_tmp22 - _tmp23*_tmp38 + 2*_tmp25*_tmp49*r*th1_dot*theta_l_dot + 2*_tmp25*_tmp62*r*th3_dot*theta_r_dot + 2*_tmp25*_tmp74*r*th2_dot*theta_r_dot - _tmp38*_tmp40 - _tmp39*_tmp74*_tmp76 - _tmp41*_tmp49 - _tmp49*_tmp64*th1_dot - _tmp62*_tmp63*th3_dot*theta_l_dot + 2*_tmp62*th1_dot*th3_dot - _tmp65*(_tmp37 + _tmp48 - _tmp68 + _tmp70) + 2*_tmp74*th1_dot*th2_dot), _tmp77*(-_tmp19 - _tmp22*_tmp79 - _tmp23*_tmp82 + 2*_tmp25*_tmp84*r*th1_dot*theta_l_dot + 2*_tmp25*_tmp86*r*th3_dot*theta_l_dot + 2*_tmp25*_tmp88*r*th2_dot*theta_l_dot - _tmp39*_tmp88*_tmp90 - _tmp40*_tmp82 - _tmp41*_tmp84 - _tmp64*_tmp84*th1_dot - _tmp64*_tmp86*th3_dot - _tmp65*(_tmp68 - _tmp70 + _tmp81 + _tmp83) - 2*_tmp86*_tmp87 - 2*_tmp88*_tmp89), -_tmp100*_tmp49 + _tmp101*_tmp84 + _tmp2*_tmp93*(-_tmp11*_tmp66*math.cos(th3) - _tmp4*_tmp66 - _tmp5*_tmp66 + _tmp51*_tmp69*lc2*m2)*math.sin(th1) + _tmp23*_tmp92 + _tmp40*_tmp92 + _tmp65*(I1_yz*_tmp69 - _tmp67 - _tmp91) + _tmp76*_tmp96 + _tmp76*_tmp98 - _tmp87*_tmp95 - _tmp89*_tmp97 - _tmp90*_tmp96 - _tmp90*_tmp98, (1/4)*_tmp1*_tmp20*_tmp25*_tmp88 + (1/4)*_tmp1*_tmp25*_tmp74*_tmp78 - _tmp23*_tmp53 + _tmp25*_tmp97*r*th1_dot*theta_r_dot - _tmp40*_tmp53 + (1/2)*_tmp41*_tmp97 - _tmp76*_tmp97*th1_dot - _tmp93*(_tmp102*_tmp42 - _tmp102*_tmp45 + _tmp104 + _tmp97), _tmp100*_tmp62 + _tmp101*_tmp86 - _tmp105*_tmp76 + _tmp105*_tmp90 + (1/2)*_tmp41*_tmp95 + _tmp53*_tmp65 - _tmp93*(_tmp104 + _tmp95), ]
-    return _out
+    _out_0_0 = _tmp77*(-_tmp19 - _tmp21*_tmp22 - _tmp23*_tmp38 + 2*_tmp25*_tmp49*r*th1_dot*theta_l_dot + 2*_tmp25*_tmp62*r*th3_dot*theta_r_dot + 2*_tmp25*_tmp74*r*th2_dot*theta_r_dot - _tmp38*_tmp40 - _tmp39*_tmp74*_tmp76 - _tmp41*_tmp49 - _tmp49*_tmp64*th1_dot - _tmp62*_tmp63*th3_dot*theta_l_dot + 2*_tmp62*th1_dot*th3_dot - _tmp65*(_tmp37 + _tmp48 - _tmp68 + _tmp70) + 2*_tmp74*th1_dot*th2_dot)
+    _out_1_0 = _tmp77*(-_tmp19 - _tmp22*_tmp79 - _tmp23*_tmp82 + 2*_tmp25*_tmp84*r*th1_dot*theta_l_dot + 2*_tmp25*_tmp86*r*th3_dot*theta_l_dot + 2*_tmp25*_tmp88*r*th2_dot*theta_l_dot - _tmp39*_tmp88*_tmp90 - _tmp40*_tmp82 - _tmp41*_tmp84 - _tmp64*_tmp84*th1_dot - _tmp64*_tmp86*th3_dot - _tmp65*(_tmp68 - _tmp70 + _tmp81 + _tmp83) - 2*_tmp86*_tmp87 - 2*_tmp88*_tmp89)
+    _out_2_0 = -_tmp100*_tmp49 + _tmp101*_tmp84 + _tmp2*_tmp93*(-_tmp11*_tmp66*math.cos(th3) - _tmp4*_tmp66 - _tmp5*_tmp66 + _tmp51*_tmp69*lc2*m2)*math.sin(th1) + _tmp23*_tmp92 + _tmp40*_tmp92 + _tmp65*(I1_yz*_tmp69 - _tmp67 - _tmp91) + _tmp76*_tmp96 + _tmp76*_tmp98 - _tmp87*_tmp95 - _tmp89*_tmp97 - _tmp90*_tmp96 - _tmp90*_tmp98
+    _out_3_0 = (1/4)*_tmp1*_tmp20*_tmp25*_tmp88 + (1/4)*_tmp1*_tmp25*_tmp74*_tmp78 - _tmp23*_tmp53 + _tmp25*_tmp97*r*th1_dot*theta_r_dot - _tmp40*_tmp53 + (1/2)*_tmp41*_tmp97 - _tmp76*_tmp97*th1_dot - _tmp93*(_tmp102*_tmp42 - _tmp102*_tmp45 + _tmp104 + _tmp97)
+    _out_4_0 = _tmp100*_tmp62 + _tmp101*_tmp86 - _tmp105*_tmp76 + _tmp105*_tmp90 + (1/2)*_tmp41*_tmp95 + _tmp53*_tmp65 - _tmp93*(_tmp104 + _tmp95)
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
 
-def reduced_bias(q, eta, p):
-    r"""Reduced velocity terms S^T M S' eta + S^T V.
-
-    Returns shape (..., 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, th1, th2, th3, = _split(_q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _split(_eta)
-    _, _, _, _, _, mt, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, _, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _split(_p)
-    # Intermediate terms (106)
+def _reduced_bias_rows(_q, _eta, _p):
+    """reduced_bias over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    _, _, _, _, _, mt, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, _, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _tmp0 = 1/b**2
     _tmp1 = r**2
     _tmp2 = 2*l
@@ -1090,109 +1111,18 @@ def reduced_bias(q, eta, p):
     _tmp103 = _tmp11*l
     _tmp104 = _tmp103*_tmp30 + _tmp103*_tmp34
     _tmp105 = _tmp95*th1_dot
-    # Outputs
-    _out = np.zeros(_batch + (5,))
-    _out[..., 0] = _tmp77*(-_tmp19 - _tmp21*_tmp22 - _tmp23*_tmp38 + 2*_tmp25*_tmp49*r*th1_dot*theta_l_dot + 2*_tmp25*_tmp62*r*th3_dot*theta_r_dot + 2*_tmp25*_tmp74*r*th2_dot*theta_r_dot - _tmp38*_tmp40 - _tmp39*_tmp74*_tmp76 - _tmp41*_tmp49 - _tmp49*_tmp64*th1_dot - _tmp62*_tmp63*th3_dot*theta_l_dot + 2*_tmp62*th1_dot*th3_dot - _tmp65*(_tmp37 + _tmp48 - _tmp68 + _tmp70) + 2*_tmp74*th1_dot*th2_dot)
-    _out[..., 1] = _tmp77*(-_tmp19 - _tmp22*_tmp79 - _tmp23*_tmp82 + 2*_tmp25*_tmp84*r*th1_dot*theta_l_dot + 2*_tmp25*_tmp86*r*th3_dot*theta_l_dot + 2*_tmp25*_tmp88*r*th2_dot*theta_l_dot - _tmp39*_tmp88*_tmp90 - _tmp40*_tmp82 - _tmp41*_tmp84 - _tmp64*_tmp84*th1_dot - _tmp64*_tmp86*th3_dot - _tmp65*(_tmp68 - _tmp70 + _tmp81 + _tmp83) - 2*_tmp86*_tmp87 - 2*_tmp88*_tmp89)
-    _out[..., 2] = -_tmp100*_tmp49 + _tmp101*_tmp84 + _tmp2*_tmp93*(-_tmp11*_tmp66*np.cos(th3) - _tmp4*_tmp66 - _tmp5*_tmp66 + _tmp51*_tmp69*lc2*m2)*np.sin(th1) + _tmp23*_tmp92 + _tmp40*_tmp92 + _tmp65*(I1_yz*_tmp69 - _tmp67 - _tmp91) + _tmp76*_tmp96 + _tmp76*_tmp98 - _tmp87*_tmp95 - _tmp89*_tmp97 - _tmp90*_tmp96 - _tmp90*_tmp98
-    _out[..., 3] = (1/4)*_tmp1*_tmp20*_tmp25*_tmp88 + (1/4)*_tmp1*_tmp25*_tmp74*_tmp78 - _tmp23*_tmp53 + _tmp25*_tmp97*r*th1_dot*theta_r_dot - _tmp40*_tmp53 + (1/2)*_tmp41*_tmp97 - _tmp76*_tmp97*th1_dot - _tmp93*(_tmp102*_tmp42 - _tmp102*_tmp45 + _tmp104 + _tmp97)
-    _out[..., 4] = _tmp100*_tmp62 + _tmp101*_tmp86 - _tmp105*_tmp76 + _tmp105*_tmp90 + (1/2)*_tmp41*_tmp95 + _tmp53*_tmp65 - _tmp93*(_tmp104 + _tmp95)
-    # Total ops: 358
-    return _out
+    _out_0_0 = _tmp77*(-_tmp19 - _tmp21*_tmp22 - _tmp23*_tmp38 + 2*_tmp25*_tmp49*r*th1_dot*theta_l_dot + 2*_tmp25*_tmp62*r*th3_dot*theta_r_dot + 2*_tmp25*_tmp74*r*th2_dot*theta_r_dot - _tmp38*_tmp40 - _tmp39*_tmp74*_tmp76 - _tmp41*_tmp49 - _tmp49*_tmp64*th1_dot - _tmp62*_tmp63*th3_dot*theta_l_dot + 2*_tmp62*th1_dot*th3_dot - _tmp65*(_tmp37 + _tmp48 - _tmp68 + _tmp70) + 2*_tmp74*th1_dot*th2_dot)
+    _out_1_0 = _tmp77*(-_tmp19 - _tmp22*_tmp79 - _tmp23*_tmp82 + 2*_tmp25*_tmp84*r*th1_dot*theta_l_dot + 2*_tmp25*_tmp86*r*th3_dot*theta_l_dot + 2*_tmp25*_tmp88*r*th2_dot*theta_l_dot - _tmp39*_tmp88*_tmp90 - _tmp40*_tmp82 - _tmp41*_tmp84 - _tmp64*_tmp84*th1_dot - _tmp64*_tmp86*th3_dot - _tmp65*(_tmp68 - _tmp70 + _tmp81 + _tmp83) - 2*_tmp86*_tmp87 - 2*_tmp88*_tmp89)
+    _out_2_0 = -_tmp100*_tmp49 + _tmp101*_tmp84 + _tmp2*_tmp93*(-_tmp11*_tmp66*np.cos(th3) - _tmp4*_tmp66 - _tmp5*_tmp66 + _tmp51*_tmp69*lc2*m2)*np.sin(th1) + _tmp23*_tmp92 + _tmp40*_tmp92 + _tmp65*(I1_yz*_tmp69 - _tmp67 - _tmp91) + _tmp76*_tmp96 + _tmp76*_tmp98 - _tmp87*_tmp95 - _tmp89*_tmp97 - _tmp90*_tmp96 - _tmp90*_tmp98
+    _out_3_0 = (1/4)*_tmp1*_tmp20*_tmp25*_tmp88 + (1/4)*_tmp1*_tmp25*_tmp74*_tmp78 - _tmp23*_tmp53 + _tmp25*_tmp97*r*th1_dot*theta_r_dot - _tmp40*_tmp53 + (1/2)*_tmp41*_tmp97 - _tmp76*_tmp97*th1_dot - _tmp93*(_tmp102*_tmp42 - _tmp102*_tmp45 + _tmp104 + _tmp97)
+    _out_4_0 = _tmp100*_tmp62 + _tmp101*_tmp86 - _tmp105*_tmp76 + _tmp105*_tmp90 + (1/2)*_tmp41*_tmp95 + _tmp53*_tmp65 - _tmp93*(_tmp104 + _tmp95)
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
 
-def _kinetic_energy_single(_q, _eta, _p):
-    """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, th3, = _q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
-    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
-    _tmp0 = lc2**2*m2
-    _tmp1 = I2_yy + _tmp0
-    _tmp2 = l1*m2
-    _tmp3 = _tmp2*lc2
-    _tmp4 = _tmp3*math.cos(th3)
-    _tmp5 = th2 + th3
-    _tmp6 = I2_xy*math.sin(_tmp5)
-    _tmp7 = I2_yz*math.cos(_tmp5)
-    _tmp8 = _tmp6 + _tmp7
-    _tmp9 = I1_xy*math.sin(th2)
-    _tmp10 = I1_yz*math.cos(th2)
-    _tmp11 = 2*_tmp4
-    _tmp12 = lc1**2*m1
-    _tmp13 = l1**2*m2
-    _tmp14 = _tmp12 + _tmp13
-    _tmp15 = _tmp5 - th1
-    _tmp16 = lc2*m2
-    _tmp17 = _tmp16*math.sin(_tmp15)
-    _tmp18 = _tmp5 + th1
-    _tmp19 = _tmp16*math.sin(_tmp18)
-    _tmp20 = math.cos(_tmp15)
-    _tmp21 = 1/b
-    _tmp22 = 2*_tmp21
-    _tmp23 = _tmp16*l
-    _tmp24 = _tmp22*_tmp23
-    _tmp25 = _tmp20*_tmp24
-    _tmp26 = _tmp19 + _tmp25
-    _tmp27 = 4*_tmp21
-    _tmp28 = math.cos(_tmp18)
-    _tmp29 = _tmp24*_tmp28
-    _tmp30 = _tmp27*_tmp6 + _tmp27*_tmp7 - _tmp29
-    _tmp31 = _tmp17 + _tmp26 + _tmp30
-    _tmp32 = (1/4)*r
-    _tmp33 = _tmp32*theta_r_dot
-    _tmp34 = -_tmp17
-    _tmp35 = -_tmp19 + _tmp25
-    _tmp36 = _tmp30 + _tmp34 + _tmp35
-    _tmp37 = _tmp32*theta_l_dot
-    _tmp38 = 2*th2
-    _tmp39 = _tmp38 + 2*th3
-    _tmp40 = I2_zz + _tmp0
-    _tmp41 = (-I2_xx + _tmp40)*math.cos(_tmp39)
-    _tmp42 = I1_zz + _tmp14
-    _tmp43 = (-I1_xx + _tmp42)*math.cos(_tmp38)
-    _tmp44 = I1_xz*math.sin(_tmp38)
-    _tmp45 = I2_xz*math.sin(_tmp39)
-    _tmp46 = _tmp3*math.cos(_tmp38 + th3)
-    _tmp47 = I1_xx + I2_xx + 2*It_zz + _tmp40 + _tmp42
-    _tmp48 = th1 - th2
-    _tmp49 = _tmp2 + lc1*m1
-    _tmp50 = _tmp49*math.sin(_tmp48)
-    _tmp51 = -_tmp50
-    _tmp52 = th1 + th2
-    _tmp53 = _tmp49*math.sin(_tmp52)
-    _tmp54 = math.cos(_tmp48)
-    _tmp55 = _tmp49*l
-    _tmp56 = _tmp22*_tmp55
-    _tmp57 = _tmp54*_tmp56
-    _tmp58 = _tmp53 + _tmp57
-    _tmp59 = math.cos(_tmp52)
-    _tmp60 = _tmp56*_tmp59
-    _tmp61 = _tmp10*_tmp27 + _tmp27*_tmp9 - _tmp60
-    _tmp62 = -_tmp53 + _tmp57
-    _tmp63 = _tmp22*_tmp41 + _tmp22*_tmp43 + _tmp22*_tmp47 + _tmp27*_tmp4 + _tmp27*_tmp44 + _tmp27*_tmp45 + _tmp27*_tmp46 + _tmp29 + _tmp60
-    _tmp64 = _tmp32*th1_dot
-    _tmp65 = r**2
-    _tmp66 = 1/b**2
-    _tmp67 = 2*_tmp66
-    _tmp68 = 4*_tmp66
-    _tmp69 = _tmp68*l**2
-    _tmp70 = _tmp55*_tmp68
-    _tmp71 = _tmp23*_tmp68
-    _tmp72 = I0_zz*_tmp68 + I1_xx*_tmp67 + I1_zz*_tmp67 + I2_xx*_tmp67 + I2_zz*_tmp67 + It_zz*_tmp68 + _tmp0*_tmp67 + _tmp12*_tmp67 + _tmp13*_tmp67 + _tmp20*_tmp71 + _tmp28*_tmp71 + _tmp4*_tmp68 + _tmp41*_tmp67 + _tmp43*_tmp67 + _tmp44*_tmp68 + _tmp45*_tmp68 + _tmp46*_tmp68 + _tmp54*_tmp70 + _tmp59*_tmp70 + _tmp69*m1 + _tmp69*m2 + _tmp69*mt
-    _tmp73 = _tmp22*_tmp53
-    _tmp74 = _tmp22*_tmp50
-    _tmp75 = _tmp17*_tmp22
-    _tmp76 = _tmp19*_tmp22
-    _tmp77 = _tmp72 + m0 + m1 + m2 + mt
-    _tmp78 = (1/8)*_tmp65
-    _out = [(1/2)*_tmp1*th3_dot**2 - _tmp31*_tmp33*th3_dot - _tmp33*th2_dot*(_tmp31 + _tmp51 + _tmp58 + _tmp61) + _tmp36*_tmp37*th3_dot + _tmp37*th2_dot*(_tmp36 + _tmp50 + _tmp61 + _tmp62) - _tmp64*theta_l_dot*(_tmp26 + _tmp34 + _tmp50 + _tmp58 + _tmp63) + _tmp64*theta_r_dot*(_tmp17 + _tmp35 + _tmp51 + _tmp62 + _tmp63) - 1/4*_tmp65*theta_l_dot*theta_r_dot*(_tmp72 - m0 - m1 - m2 - mt) + _tmp78*theta_l_dot**2*(_tmp73 + _tmp74 - _tmp75 + _tmp76 + _tmp77) + _tmp78*theta_r_dot**2*(-_tmp73 - _tmp74 + _tmp75 - _tmp76 + _tmp77) - _tmp8*th1_dot*th3_dot + (1/4)*th1_dot**2*(_tmp11 + _tmp41 + _tmp43 + 2*_tmp44 + 2*_tmp45 + 2*_tmp46 + _tmp47) - th1_dot*th2_dot*(_tmp10 + _tmp8 + _tmp9) + (1/2)*th2_dot**2*(I1_yy + _tmp1 + _tmp11 + _tmp14) + th2_dot*th3_dot*(_tmp1 + _tmp4), ]
-    return _out
+def reduced_bias(q, eta, p):
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-
-def kinetic_energy(q, eta, p):
-    r"""Kinetic energy 1/2 eta^T S^T M S eta.
-
-    Returns shape (...).
+    Returns shape (..., 5). Operations after CSE: 358.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1201,15 +1131,120 @@ def kinetic_energy(q, eta, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, th1, th2, th3, = _split(_q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _split(_eta)
-    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _split(_p)
-    # Intermediate terms (79)
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (5,))
+
+
+def _kinetic_energy_constants(_p):
+    """The terms of kinetic_energy that read the parameters alone."""
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
+    _tmp0 = lc2**2*m2
+    _tmp1 = I2_yy + _tmp0
+    _tmp2 = l1*m2
+    _tmp3 = _tmp2*lc2
+    _tmp12 = lc1**2*m1
+    _tmp13 = l1**2*m2
+    _tmp14 = _tmp12 + _tmp13
+    _tmp16 = lc2*m2
+    _tmp21 = 1/b
+    _tmp22 = 2*_tmp21
+    _tmp23 = _tmp16*l
+    _tmp24 = _tmp22*_tmp23
+    _tmp27 = 4*_tmp21
+    _tmp32 = (1/4)*r
+    _tmp40 = I2_zz + _tmp0
+    _tmp42 = I1_zz + _tmp14
+    _tmp47 = I1_xx + I2_xx + 2*It_zz + _tmp40 + _tmp42
+    _tmp49 = _tmp2 + lc1*m1
+    _tmp55 = _tmp49*l
+    _tmp56 = _tmp22*_tmp55
+    _tmp65 = r**2
+    _tmp66 = 1/b**2
+    _tmp67 = 2*_tmp66
+    _tmp68 = 4*_tmp66
+    _tmp69 = _tmp68*l**2
+    _tmp70 = _tmp55*_tmp68
+    _tmp71 = _tmp23*_tmp68
+    _tmp78 = (1/8)*_tmp65
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp12, _tmp13, _tmp14, _tmp16, _tmp21, _tmp22, _tmp23, _tmp24, _tmp27, _tmp32, _tmp40, _tmp42, _tmp47, _tmp49, _tmp55, _tmp56, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp78,)
+
+
+#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+
+
+def _kinetic_energy_single(_q, _eta, _p):
+    """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
+    _, _, _, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
+    _c = _KINETIC_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    _tmp0, _tmp1, _tmp2, _tmp3, _tmp12, _tmp13, _tmp14, _tmp16, _tmp21, _tmp22, _tmp23, _tmp24, _tmp27, _tmp32, _tmp40, _tmp42, _tmp47, _tmp49, _tmp55, _tmp56, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp78, = _c[1]
+    _tmp4 = _tmp3*math.cos(th3)
+    _tmp5 = th2 + th3
+    _tmp6 = I2_xy*math.sin(_tmp5)
+    _tmp7 = I2_yz*math.cos(_tmp5)
+    _tmp8 = _tmp6 + _tmp7
+    _tmp9 = I1_xy*math.sin(th2)
+    _tmp10 = I1_yz*math.cos(th2)
+    _tmp11 = 2*_tmp4
+    _tmp15 = _tmp5 - th1
+    _tmp17 = _tmp16*math.sin(_tmp15)
+    _tmp18 = _tmp5 + th1
+    _tmp19 = _tmp16*math.sin(_tmp18)
+    _tmp20 = math.cos(_tmp15)
+    _tmp25 = _tmp20*_tmp24
+    _tmp26 = _tmp19 + _tmp25
+    _tmp28 = math.cos(_tmp18)
+    _tmp29 = _tmp24*_tmp28
+    _tmp30 = _tmp27*_tmp6 + _tmp27*_tmp7 - _tmp29
+    _tmp31 = _tmp17 + _tmp26 + _tmp30
+    _tmp33 = _tmp32*theta_r_dot
+    _tmp34 = -_tmp17
+    _tmp35 = -_tmp19 + _tmp25
+    _tmp36 = _tmp30 + _tmp34 + _tmp35
+    _tmp37 = _tmp32*theta_l_dot
+    _tmp38 = 2*th2
+    _tmp39 = _tmp38 + 2*th3
+    _tmp41 = (-I2_xx + _tmp40)*math.cos(_tmp39)
+    _tmp43 = (-I1_xx + _tmp42)*math.cos(_tmp38)
+    _tmp44 = I1_xz*math.sin(_tmp38)
+    _tmp45 = I2_xz*math.sin(_tmp39)
+    _tmp46 = _tmp3*math.cos(_tmp38 + th3)
+    _tmp48 = th1 - th2
+    _tmp50 = _tmp49*math.sin(_tmp48)
+    _tmp51 = -_tmp50
+    _tmp52 = th1 + th2
+    _tmp53 = _tmp49*math.sin(_tmp52)
+    _tmp54 = math.cos(_tmp48)
+    _tmp57 = _tmp54*_tmp56
+    _tmp58 = _tmp53 + _tmp57
+    _tmp59 = math.cos(_tmp52)
+    _tmp60 = _tmp56*_tmp59
+    _tmp61 = _tmp10*_tmp27 + _tmp27*_tmp9 - _tmp60
+    _tmp62 = -_tmp53 + _tmp57
+    _tmp63 = _tmp22*_tmp41 + _tmp22*_tmp43 + _tmp22*_tmp47 + _tmp27*_tmp4 + _tmp27*_tmp44 + _tmp27*_tmp45 + _tmp27*_tmp46 + _tmp29 + _tmp60
+    _tmp64 = _tmp32*th1_dot
+    _tmp72 = I0_zz*_tmp68 + I1_xx*_tmp67 + I1_zz*_tmp67 + I2_xx*_tmp67 + I2_zz*_tmp67 + It_zz*_tmp68 + _tmp0*_tmp67 + _tmp12*_tmp67 + _tmp13*_tmp67 + _tmp20*_tmp71 + _tmp28*_tmp71 + _tmp4*_tmp68 + _tmp41*_tmp67 + _tmp43*_tmp67 + _tmp44*_tmp68 + _tmp45*_tmp68 + _tmp46*_tmp68 + _tmp54*_tmp70 + _tmp59*_tmp70 + _tmp69*m1 + _tmp69*m2 + _tmp69*mt
+    _tmp73 = _tmp22*_tmp53
+    _tmp74 = _tmp22*_tmp50
+    _tmp75 = _tmp17*_tmp22
+    _tmp76 = _tmp19*_tmp22
+    _tmp77 = _tmp72 + m0 + m1 + m2 + mt
+    _out_0_0 = (1/2)*_tmp1*th3_dot**2 - _tmp31*_tmp33*th3_dot - _tmp33*th2_dot*(_tmp31 + _tmp51 + _tmp58 + _tmp61) + _tmp36*_tmp37*th3_dot + _tmp37*th2_dot*(_tmp36 + _tmp50 + _tmp61 + _tmp62) - _tmp64*theta_l_dot*(_tmp26 + _tmp34 + _tmp50 + _tmp58 + _tmp63) + _tmp64*theta_r_dot*(_tmp17 + _tmp35 + _tmp51 + _tmp62 + _tmp63) - 1/4*_tmp65*theta_l_dot*theta_r_dot*(_tmp72 - m0 - m1 - m2 - mt) + _tmp78*theta_l_dot**2*(_tmp73 + _tmp74 - _tmp75 + _tmp76 + _tmp77) + _tmp78*theta_r_dot**2*(-_tmp73 - _tmp74 + _tmp75 - _tmp76 + _tmp77) - _tmp8*th1_dot*th3_dot + (1/4)*th1_dot**2*(_tmp11 + _tmp41 + _tmp43 + 2*_tmp44 + 2*_tmp45 + 2*_tmp46 + _tmp47) - th1_dot*th2_dot*(_tmp10 + _tmp8 + _tmp9) + (1/2)*th2_dot**2*(I1_yy + _tmp1 + _tmp11 + _tmp14) + th2_dot*th3_dot*(_tmp1 + _tmp4)
+    return [_out_0_0]
+
+
+def _kinetic_energy_rows(_q, _eta, _p):
+    """kinetic_energy over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _tmp0 = lc2**2*m2
     _tmp1 = I2_yy + _tmp0
     _tmp2 = l1*m2
@@ -1289,53 +1324,45 @@ def kinetic_energy(q, eta, p):
     _tmp76 = _tmp19*_tmp22
     _tmp77 = _tmp72 + m0 + m1 + m2 + mt
     _tmp78 = (1/8)*_tmp65
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = (1/2)*_tmp1*th3_dot**2 - _tmp31*_tmp33*th3_dot - _tmp33*th2_dot*(_tmp31 + _tmp51 + _tmp58 + _tmp61) + _tmp36*_tmp37*th3_dot + _tmp37*th2_dot*(_tmp36 + _tmp50 + _tmp61 + _tmp62) - _tmp64*theta_l_dot*(_tmp26 + _tmp34 + _tmp50 + _tmp58 + _tmp63) + _tmp64*theta_r_dot*(_tmp17 + _tmp35 + _tmp51 + _tmp62 + _tmp63) - 1/4*_tmp65*theta_l_dot*theta_r_dot*(_tmp72 - m0 - m1 - m2 - mt) + _tmp78*theta_l_dot**2*(_tmp73 + _tmp74 - _tmp75 + _tmp76 + _tmp77) + _tmp78*theta_r_dot**2*(-_tmp73 - _tmp74 + _tmp75 - _tmp76 + _tmp77) - _tmp8*th1_dot*th3_dot + (1/4)*th1_dot**2*(_tmp11 + _tmp41 + _tmp43 + 2*_tmp44 + 2*_tmp45 + 2*_tmp46 + _tmp47) - th1_dot*th2_dot*(_tmp10 + _tmp8 + _tmp9) + (1/2)*th2_dot**2*(I1_yy + _tmp1 + _tmp11 + _tmp14) + th2_dot*th3_dot*(_tmp1 + _tmp4)
-    # Total ops: 266
-    return _out[..., 0]
+    _out_0_0 = (1/2)*_tmp1*th3_dot**2 - _tmp31*_tmp33*th3_dot - _tmp33*th2_dot*(_tmp31 + _tmp51 + _tmp58 + _tmp61) + _tmp36*_tmp37*th3_dot + _tmp37*th2_dot*(_tmp36 + _tmp50 + _tmp61 + _tmp62) - _tmp64*theta_l_dot*(_tmp26 + _tmp34 + _tmp50 + _tmp58 + _tmp63) + _tmp64*theta_r_dot*(_tmp17 + _tmp35 + _tmp51 + _tmp62 + _tmp63) - 1/4*_tmp65*theta_l_dot*theta_r_dot*(_tmp72 - m0 - m1 - m2 - mt) + _tmp78*theta_l_dot**2*(_tmp73 + _tmp74 - _tmp75 + _tmp76 + _tmp77) + _tmp78*theta_r_dot**2*(-_tmp73 - _tmp74 + _tmp75 - _tmp76 + _tmp77) - _tmp8*th1_dot*th3_dot + (1/4)*th1_dot**2*(_tmp11 + _tmp41 + _tmp43 + 2*_tmp44 + 2*_tmp45 + 2*_tmp46 + _tmp47) - th1_dot*th2_dot*(_tmp10 + _tmp8 + _tmp9) + (1/2)*th2_dot**2*(I1_yy + _tmp1 + _tmp11 + _tmp14) + th2_dot*th3_dot*(_tmp1 + _tmp4)
+    return [_out_0_0]
 
 
-def _forward_dynamics_single(_q, _eta, _tau, _p):
-    """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, th3, = _q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+def kinetic_energy(q, eta, p):
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
+
+    Returns shape (...). Operations after CSE: 266.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+
+
+def _forward_dynamics_constants(_p):
+    """The terms of forward_dynamics that read the parameters alone."""
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
-    _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*r
-    _tmp2 = _tmp0*_tmp1
-    _tmp3 = math.sin(phi)
     _tmp4 = 1/b
     _tmp5 = _tmp4*r
     _tmp6 = _tmp5*l
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp1*_tmp3
-    _tmp9 = _tmp0*_tmp6
-    _tmp10 = _tmp5*theta_l_dot
-    _tmp11 = th1 + th2
-    _tmp12 = math.sin(_tmp11)
     _tmp13 = l1*m2
     _tmp14 = lc1*m1
     _tmp15 = _tmp13 + _tmp14
     _tmp16 = _tmp15*_tmp4
-    _tmp17 = _tmp12*_tmp16
     _tmp18 = r**2
     _tmp19 = (1/2)*_tmp18
-    _tmp20 = _tmp17*_tmp19
-    _tmp21 = th1 - th2
-    _tmp22 = math.sin(_tmp21)
-    _tmp23 = _tmp16*_tmp22
-    _tmp24 = _tmp19*_tmp23
-    _tmp25 = _tmp11 + th3
-    _tmp26 = math.sin(_tmp25)
     _tmp27 = lc2*m2
     _tmp28 = _tmp27*_tmp4
     _tmp29 = _tmp19*_tmp28
-    _tmp30 = _tmp26*_tmp29
-    _tmp31 = th2 + th3
-    _tmp32 = _tmp31 - th1
-    _tmp33 = math.sin(_tmp32)
-    _tmp34 = _tmp29*_tmp33
     _tmp35 = (1/4)*m2
     _tmp36 = 1/b**2
     _tmp37 = (1/2)*I1_xx
@@ -1351,13 +1378,69 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp47 = (1/2)*_tmp46
     _tmp48 = I0_zz*_tmp36 + It_zz*_tmp36 + _tmp36*_tmp37 + _tmp36*_tmp38 + _tmp36*_tmp39 + _tmp36*_tmp40 + _tmp36*_tmp43 + _tmp36*_tmp45 + _tmp36*_tmp47 + _tmp41*m1 + _tmp41*m2 + _tmp41*mt
     _tmp49 = -I2_xx + I2_zz + _tmp46
+    _tmp54 = _tmp18*_tmp36
+    _tmp55 = _tmp42 + _tmp44
+    _tmp56 = -I1_xx + I1_zz + _tmp55
+    _tmp64 = _tmp54*l
+    _tmp69 = _tmp13*lc2
+    _tmp75 = -_tmp49
+    _tmp76 = -_tmp56
+    _tmp78 = _tmp35*lc2*r
+    _tmp80 = (1/4)*r
+    _tmp81 = _tmp15*_tmp80
+    _tmp84 = _tmp1*_tmp4
+    _tmp85 = _tmp84*l
+    _tmp91 = It_zz + _tmp37 + _tmp38 + _tmp39 + _tmp40 + _tmp43 + _tmp45 + _tmp47
+    _tmp119 = I2_yy + _tmp46
+    _tmp121 = 2*l
+    _tmp130 = 4*_tmp4
+    _tmp133 = _tmp121*_tmp28
+    _tmp147 = 2*_tmp4
+    _tmp186 = (1/4)*_tmp18*_tmp4
+    _tmp192 = _tmp15*l
+    _tmp193 = _tmp27*l
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _tmp27, _tmp28, _tmp29, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, _tmp47, _tmp48, _tmp49, _tmp54, _tmp55, _tmp56, _tmp64, _tmp69, _tmp75, _tmp76, _tmp78, _tmp80, _tmp81, _tmp84, _tmp85, _tmp91, _tmp119, _tmp121, _tmp130, _tmp133, _tmp147, _tmp186, _tmp192, _tmp193,)
+
+
+#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+
+
+def _forward_dynamics_single(_q, _eta, _tau, _p):
+    """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
+    _, _, phi, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
+    _c = _FORWARD_DYNAMICS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _tmp27, _tmp28, _tmp29, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, _tmp47, _tmp48, _tmp49, _tmp54, _tmp55, _tmp56, _tmp64, _tmp69, _tmp75, _tmp76, _tmp78, _tmp80, _tmp81, _tmp84, _tmp85, _tmp91, _tmp119, _tmp121, _tmp130, _tmp133, _tmp147, _tmp186, _tmp192, _tmp193, = _c[1]
+    _tmp0 = math.cos(phi)
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = _tmp1*_tmp3
+    _tmp9 = _tmp0*_tmp6
+    _tmp10 = _tmp5*theta_l_dot
+    _tmp11 = th1 + th2
+    _tmp12 = math.sin(_tmp11)
+    _tmp17 = _tmp12*_tmp16
+    _tmp20 = _tmp17*_tmp19
+    _tmp21 = th1 - th2
+    _tmp22 = math.sin(_tmp21)
+    _tmp23 = _tmp16*_tmp22
+    _tmp24 = _tmp19*_tmp23
+    _tmp25 = _tmp11 + th3
+    _tmp26 = math.sin(_tmp25)
+    _tmp30 = _tmp26*_tmp29
+    _tmp31 = th2 + th3
+    _tmp32 = _tmp31 - th1
+    _tmp33 = math.sin(_tmp32)
+    _tmp34 = _tmp29*_tmp33
     _tmp50 = 2*th2
     _tmp51 = _tmp50 + 2*th3
     _tmp52 = math.cos(_tmp51)
     _tmp53 = (1/2)*_tmp49*_tmp52
-    _tmp54 = _tmp18*_tmp36
-    _tmp55 = _tmp42 + _tmp44
-    _tmp56 = -I1_xx + I1_zz + _tmp55
     _tmp57 = math.cos(_tmp50)
     _tmp58 = (1/2)*_tmp56*_tmp57
     _tmp59 = math.sin(_tmp50)
@@ -1365,34 +1448,24 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp61 = math.sin(_tmp51)
     _tmp62 = I2_xz*_tmp61
     _tmp63 = _tmp15*math.cos(_tmp11)
-    _tmp64 = _tmp54*l
     _tmp65 = _tmp15*math.cos(_tmp21)
     _tmp66 = _tmp27*math.cos(_tmp25)
     _tmp67 = _tmp27*math.cos(_tmp32)
     _tmp68 = math.cos(th3)
-    _tmp69 = _tmp13*lc2
     _tmp70 = _tmp68*_tmp69
     _tmp71 = _tmp50 + th3
     _tmp72 = _tmp69*math.cos(_tmp71)
     _tmp73 = _tmp54*_tmp60 + _tmp54*_tmp62 + _tmp54*_tmp70 + _tmp54*_tmp72 + _tmp63*_tmp64 + _tmp64*_tmp65 + _tmp64*_tmp66 + _tmp64*_tmp67
     _tmp74 = _tmp18*(_tmp35 + _tmp48 + (1/4)*m0 + (1/4)*m1 + (1/4)*mt) + _tmp53*_tmp54 + _tmp54*_tmp58 + _tmp73
-    _tmp75 = -_tmp49
-    _tmp76 = -_tmp56
     _tmp77 = (1/2)*_tmp18*_tmp36*_tmp52*_tmp75 + (1/2)*_tmp18*_tmp36*_tmp57*_tmp76 + _tmp18*(-_tmp48 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) - _tmp73
-    _tmp78 = _tmp35*lc2*r
     _tmp79 = _tmp26*_tmp78
-    _tmp80 = (1/4)*r
-    _tmp81 = _tmp15*_tmp80
     _tmp82 = _tmp12*_tmp81
     _tmp83 = _tmp33*_tmp78
-    _tmp84 = _tmp1*_tmp4
-    _tmp85 = _tmp84*l
     _tmp86 = _tmp67*_tmp85
     _tmp87 = -_tmp83 + _tmp86
     _tmp88 = _tmp22*_tmp81
     _tmp89 = _tmp65*_tmp85
     _tmp90 = _tmp88 + _tmp89
-    _tmp91 = It_zz + _tmp37 + _tmp38 + _tmp39 + _tmp40 + _tmp43 + _tmp45 + _tmp47
     _tmp92 = _tmp63*_tmp85
     _tmp93 = _tmp66*_tmp85
     _tmp94 = _tmp5*_tmp60 + _tmp5*_tmp62 + _tmp5*_tmp70 + _tmp5*_tmp72 + _tmp5*_tmp91 + _tmp92 + _tmp93
@@ -1420,9 +1493,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp116 = _tmp101 + _tmp99
     _tmp117 = -_tmp105 - _tmp107 - _tmp116
     _tmp118 = -_tmp116
-    _tmp119 = I2_yy + _tmp46
     _tmp120 = _tmp119 + _tmp70
-    _tmp121 = 2*l
     _tmp122 = _tmp66 + _tmp67
     _tmp123 = _tmp122 + _tmp63 + _tmp65
     _tmp124 = _tmp121*(m1 + m2 + mt) + _tmp123
@@ -1431,10 +1502,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp127 = 2*_tmp124*_tmp54
     _tmp128 = th3_dot**2
     _tmp129 = I2_xy*_tmp100
-    _tmp130 = 4*_tmp4
     _tmp131 = _tmp129*_tmp130
     _tmp132 = I2_yz*_tmp130*_tmp98
-    _tmp133 = _tmp121*_tmp28
     _tmp134 = _tmp133*_tmp26
     _tmp135 = _tmp133*_tmp33
     _tmp136 = -_tmp134 + _tmp135
@@ -1448,7 +1517,6 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp144 = -_tmp143
     _tmp145 = _tmp123 - _tmp142 + _tmp144
     _tmp146 = _tmp136 + _tmp145
-    _tmp147 = 2*_tmp4
     _tmp148 = math.sin(th3)
     _tmp149 = _tmp148*_tmp69
     _tmp150 = _tmp69*math.sin(_tmp71)
@@ -1487,354 +1555,76 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp183 = _tmp182*th3_dot
     _tmp184 = 2*_tmp150 - 2*_tmp163 + _tmp164 + _tmp181
     _tmp185 = _tmp184*th2_dot
-    _tmp186 = (1/4)*_tmp18*_tmp4
     _tmp187 = _tmp167*_tmp186
     _tmp188 = _tmp126*_tmp186
     _tmp189 = _tmp100*_tmp27*g
     _tmp190 = (1/2)*_tmp141
     _tmp191 = _tmp184*th1_dot
-    _tmp192 = _tmp15*l
-    _tmp193 = _tmp27*l
     _tmp194 = _tmp193*_tmp26 + _tmp193*_tmp33
     _tmp195 = _tmp182*th1_dot
-    _qdot = [theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7), theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9), -_tmp10 + _tmp4*r*theta_r_dot, th1_dot, th2_dot, th3_dot, ]
-    _Mr = [[_tmp20 + _tmp24 + _tmp30 - _tmp34 + _tmp74, _tmp77, _tmp95, _tmp109, _tmp103, ], [_tmp77, -_tmp20 - _tmp24 - _tmp30 + _tmp34 + _tmp74, _tmp112, _tmp114, _tmp115, ], [_tmp95, _tmp112, _tmp53 + _tmp58 + _tmp60 + _tmp62 + _tmp70 + _tmp72 + _tmp91, _tmp117, _tmp118, ], [_tmp109, _tmp114, _tmp117, I1_yy + _tmp119 + _tmp55 + 2*_tmp70, _tmp120, ], [_tmp103, _tmp115, _tmp118, _tmp120, _tmp119, ], ]
-    _Vr = [_tmp80*(-_tmp10*_tmp139*_tmp166 - 2*_tmp10*_tmp156*th3_dot - _tmp125 - _tmp126*_tmp127 - _tmp128*_tmp138 - _tmp138*_tmp140 - _tmp141*_tmp146 - _tmp146*_tmp158*th1_dot + 2*_tmp146*_tmp4*r*th1_dot*theta_l_dot + 2*_tmp156*_tmp4*r*th3_dot*theta_r_dot + 2*_tmp156*th1_dot*th3_dot - _tmp159*(_tmp137 + _tmp145 - _tmp161 + _tmp162) + 2*_tmp166*_tmp4*r*th2_dot*theta_r_dot + 2*_tmp166*th1_dot*th2_dot), _tmp80*(-_tmp125 - _tmp127*_tmp167 - _tmp128*_tmp170 - _tmp139*_tmp157*_tmp176 - _tmp140*_tmp170 - _tmp141*_tmp172 - _tmp158*_tmp172*th1_dot - _tmp158*_tmp174*th3_dot - _tmp159*(_tmp161 - _tmp162 + _tmp169 + _tmp171) + 2*_tmp172*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp174*_tmp175 + 2*_tmp174*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp176*_tmp177 + 2*_tmp176*_tmp4*r*th2_dot*theta_l_dot), _tmp10*_tmp183 + _tmp10*_tmp185 + _tmp121*_tmp180*(_tmp104*_tmp148*lc2*m2 - _tmp106*_tmp13 - _tmp106*_tmp14 - _tmp106*_tmp27*_tmp68)*math.sin(th1) + _tmp128*_tmp179 + _tmp140*_tmp179 - _tmp146*_tmp187 - _tmp157*_tmp183 - _tmp157*_tmp185 + _tmp159*(I1_yz*_tmp104 - _tmp160 - _tmp178) + _tmp172*_tmp188 - _tmp175*_tmp182 - _tmp177*_tmp184, -_tmp10*_tmp191 + _tmp106*_tmp15*g - _tmp128*_tmp149 - _tmp140*_tmp149 + _tmp157*_tmp191 + _tmp166*_tmp187 + _tmp176*_tmp188 - _tmp180*(_tmp12*_tmp192 + _tmp184 - _tmp192*_tmp22 + _tmp194) + _tmp184*_tmp190 + _tmp189, -_tmp10*_tmp195 + _tmp149*_tmp159 + _tmp156*_tmp187 + _tmp157*_tmp195 + _tmp174*_tmp188 - _tmp180*(_tmp182 + _tmp194) + _tmp182*_tmp190 + _tmp189, ]
-    _rhs = _sub(_tau, _Vr)
-    _a0_0 = _Mr[0][0]
-    _a0_1 = _Mr[0][1]
-    _a0_2 = _Mr[0][2]
-    _a0_3 = _Mr[0][3]
-    _a0_4 = _Mr[0][4]
-    _b0_0 = _rhs[0]
-    _a1_0 = _Mr[1][0]
-    _a1_1 = _Mr[1][1]
-    _a1_2 = _Mr[1][2]
-    _a1_3 = _Mr[1][3]
-    _a1_4 = _Mr[1][4]
-    _b1_0 = _rhs[1]
-    _a2_0 = _Mr[2][0]
-    _a2_1 = _Mr[2][1]
-    _a2_2 = _Mr[2][2]
-    _a2_3 = _Mr[2][3]
-    _a2_4 = _Mr[2][4]
-    _b2_0 = _rhs[2]
-    _a3_0 = _Mr[3][0]
-    _a3_1 = _Mr[3][1]
-    _a3_2 = _Mr[3][2]
-    _a3_3 = _Mr[3][3]
-    _a3_4 = _Mr[3][4]
-    _b3_0 = _rhs[3]
-    _a4_0 = _Mr[4][0]
-    _a4_1 = _Mr[4][1]
-    _a4_2 = _Mr[4][2]
-    _a4_3 = _Mr[4][3]
-    _a4_4 = _Mr[4][4]
-    _b4_0 = _rhs[4]
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
-    _s3 = _s1 + _s2
-    _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
-    _s8 = _s6 + _s7
-    _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
-    _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
-    _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
-    _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
-    _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
-    _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
-    _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
-    _s43 = _s41 + _s42
-    _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
-    _s47 = _s45 + _s46
-    _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
-    _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
-    _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
-    _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
-    _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
-    _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
-    _s74 = _s58 + _s73
-    _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
-    _s78 = _s63 + _s77
-    _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
-    _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
-    _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
-    _s91 = _s3 + _s38
-    _s92 = _s41 + _s8
-    _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
-    _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
-    _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
-    _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
-    _s112 = -_s111
-    _s113 = _a2_3*_a4_1
-    _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
-    _s120 = _s119 + _s65
-    _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a1_1*_a1_2
-    _s128 = _a1_3*_a2_1
-    _s129 = _s128 + _s88
-    _s130 = _s127 + _s129
-    _s131 = _a1_1*_a2_2
-    _s132 = _a2_1*_a2_3
-    _s133 = _s132 + _s58
-    _s134 = _s131 + _s133
-    _s135 = _a1_1*_a4_2
-    _s136 = _a2_1*_a4_3 + _s66
-    _s137 = _s135 + _s136
-    _s138 = _a0_2*_a1_1
-    _s139 = _a0_3*_a2_1 + _s138
-    _s140 = _a2_3 + _a4_4
-    _s141 = -_s140
-    _s142 = _a1_3*_a2_2
-    _s143 = _a1_4*_a4_2
-    _s144 = _s142 + _s143
-    _s145 = _a2_4*_a4_3
-    _s146 = -_a2_3*_a4_4 + _s145
-    _s147 = -_a1_2*_s141 - _s144 - _s146
-    _s148 = _a2_2*_a2_3
-    _s149 = _a2_2*_a4_3
-    _s150 = _a2_3*_a4_4 - _s145
-    _s151 = -_a1_2*_s150 - _a1_3*(_s148 + _s24) - _a1_4*(_s149 + _s32) - _s141*_s144
-    _s152 = -_a1_2 - _s140
-    _s153 = _s127 + _s89
-    _s154 = _a1_1*_a3_2
-    _s155 = _s154 + _s78
-    _s156 = _s135 + _s81
-    _s157 = _a1_3*_a3_2 + _s143
-    _s158 = -_a1_2*_s22 - _s157 - _s27
-    _s159 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s157*_s22
-    _s160 = -_a1_2 - _s21
-    _s161 = _a1_4*_a3_1
-    _s162 = _s128 + _s161
-    _s163 = _s127 + _s162
-    _s164 = _a2_4*_a3_1
-    _s165 = _s132 + _s164
-    _s166 = _s131 + _s165
-    _s167 = _a3_1*_a3_4
-    _s168 = _a2_1*_a3_3 + _s167
-    _s169 = _s154 + _s168
-    _s170 = _a2_3 + _a3_4
-    _s171 = -_s170
-    _s172 = _a1_4*_a3_2 + _s142
-    _s173 = _a2_4*_a3_3
-    _s174 = -_a2_3*_a3_4 + _s173
-    _s175 = -_a1_2*_s171 - _s172 - _s174
-    _s176 = _a2_4*_a3_2
-    _s177 = _a2_2*_a3_3
-    _s178 = _a2_3*_a3_4 - _s173
-    _s179 = -_a1_2*_s178 - _a1_3*(_s148 + _s176) - _a1_4*(_a3_2*_a3_4 + _s177) - _s171*_s172
-    _s180 = -_a1_2 - _s170
-    _s181 = _a1_0*_a1_2
-    _s182 = _s181 + _s20
-    _s183 = _a1_0*_a3_2
-    _s184 = _s183 + _s8
-    _s185 = _a1_0*_a4_2
-    _s186 = _s12 + _s185
-    _s187 = _a0_2*_a1_0
-    _s188 = _a0_3*_a3_0
-    _s189 = _a0_4*_a4_0
-    _s190 = _s188 + _s189
-    _s191 = _a1_4*_a3_0
-    _s192 = _a1_3*_a2_0
-    _s193 = _s181 + _s192
-    _s194 = _s191 + _s193
-    _s195 = _a2_4*_a3_0
-    _s196 = _a2_0*_a2_3
-    _s197 = _a1_0*_a2_2 + _s196
-    _s198 = _s195 + _s197
-    _s199 = _a3_0*_a3_4
-    _s200 = _a2_0*_a3_3 + _s199
-    _s201 = _s183 + _s200
-    _s202 = _a0_4*_a3_0
-    _s203 = _a0_3*_a2_0
-    _s204 = _s187 + _s203
-    _s205 = _a0_2*_a2_0
-    _s206 = _s19 + _s193
-    _s207 = _s197 + _s2
-    _s208 = _a2_0*_a4_3 + _s11
-    _s209 = _s185 + _s208
-    _s210 = _a0_1*_a2_0
-    _s211 = _a1_0*_a1_1
-    _s212 = _s192 + _s211
-    _s213 = _s19 + _s212
-    _s214 = _a1_0*_a2_1
-    _s215 = _s196 + _s214
-    _s216 = _s2 + _s215
-    _s217 = _a1_0*_a4_1
-    _s218 = _s208 + _s217
-    _s219 = _a0_1*_a1_0
-    _s220 = _s203 + _s219
-    _s221 = _s20 + _s211
-    _s222 = _a1_0*_a3_1
-    _s223 = _s222 + _s8
-    _s224 = _s12 + _s217
-    _s225 = _s191 + _s212
-    _s226 = _s195 + _s215
-    _s227 = _s200 + _s222
-    _s228 = _s19 + _s211
-    _s229 = _s228 + _s53
-    _s230 = _s222 + _s42
-    _s231 = _s230 + _s7
-    _s232 = _s11 + _s217
-    _s233 = _s232 + _s46
-    _s234 = _a0_2*_a3_0
-    _s235 = _s189 + _s234
-    _s236 = _a1_2*_a3_1
-    _s237 = _s236 + _s88
-    _s238 = _s17 + _s211
-    _s239 = _s191 + _s238
-    _s240 = _s0 + _s214
-    _s241 = _s195 + _s240
-    _s242 = _s222 + _s5
-    _s243 = _s199 + _s242
-    _s244 = _s205 + _s219
-    _s245 = _a2_2 + _a3_4
-    _s246 = -_s245
-    _s247 = _s161 + _s86
-    _s248 = _s17 + _s228
-    _s249 = _s2 + _s240
-    _s250 = _s10 + _s232
-    _s251 = _a2_2 + _a4_4
-    _s252 = -_s251
-    _s253 = _s86 + _s88
-    _s254 = _a0_3*_a4_0
-    _s255 = _s234 + _s254
-    _s256 = _s110 + _s238
-    _s257 = _s101 + _s240
-    _s258 = _s105 + _s217
-    _s259 = _s10 + _s258
-    _s260 = _a2_2 + _a4_3
-    _s261 = -_s260
-    _s262 = _a2_3*_a4_2
-    _s263 = _a1_3*_a4_1
-    _s264 = _s263 + _s86
-    _s265 = _s110 + _s211 + _s53
-    _s266 = _s103 + _s230
-    _s267 = _s258 + _s46
-    _s268 = _s236 + _s263
-    _s269 = _s18 + _s238
-    _s270 = _s1 + _s240
-    _s271 = _s242 + _s6
-    _s272 = _a2_2 + _a3_3
-    _s273 = -_s272
-    _s274 = _s86 + _s87
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
-    _inv = 1/_det
-    _etad = [_inv*(_b0_0*_s90 + _b1_0*(_a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)) + _b2_0*(-_a0_1*_s159 - _a0_2*(_a1_2*_s153 + _a1_3*_s155 + _a1_4*_s156) - _a0_3*(_a3_2*_s153 + _a3_3*_s155 + _a3_4*_s156) - _a0_4*(_a4_2*_s153 + _a4_3*_s155 + _a4_4*_s156) + _s158*(-_s126 - _s138) + _s160*(-_a0_2*_s153 - _a0_3*_s155 - _a0_4*_s156)) + _b3_0*(_a0_1*_s151 + _a0_2*(_a1_2*_s130 + _a1_3*_s134 + _a1_4*_s137) + _a0_3*(_a2_2*_s130 + _a2_3*_s134 + _a2_4*_s137) + _a0_4*(_a4_2*_s130 + _a4_3*_s134 + _a4_4*_s137) - _s147*(-_s125 - _s139) - _s152*(-_a0_2*_s130 - _a0_3*_s134 - _a0_4*_s137)) + _b4_0*(-_a0_1*_s179 - _a0_2*(_a1_2*_s163 + _a1_3*_s166 + _a1_4*_s169) - _a0_3*(_a2_2*_s163 + _a2_3*_s166 + _a2_4*_s169) - _a0_4*(_a3_2*_s163 + _a3_3*_s166 + _a3_4*_s169) + _s175*(-_a0_4*_a3_1 - _s139) + _s180*(-_a0_2*_s163 - _a0_3*_s166 - _a0_4*_s169))), _inv*(_b0_0*_s37 + _b1_0*(-_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s190 - _s205) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)) + _b2_0*(_a0_0*_s159 + _a0_2*(_a1_2*_s182 + _a1_3*_s184 + _a1_4*_s186) + _a0_3*(_a3_2*_s182 + _a3_3*_s184 + _a3_4*_s186) + _a0_4*(_a4_2*_s182 + _a4_3*_s184 + _a4_4*_s186) - _s158*(-_s187 - _s190) - _s160*(-_a0_2*_s182 - _a0_3*_s184 - _a0_4*_s186)) + _b3_0*(-_a0_0*_s151 - _a0_2*(_a1_2*_s206 + _a1_3*_s207 + _a1_4*_s209) - _a0_3*(_a2_2*_s206 + _a2_3*_s207 + _a2_4*_s209) - _a0_4*(_a4_2*_s206 + _a4_3*_s207 + _a4_4*_s209) + _s147*(-_s189 - _s204) + _s152*(-_a0_2*_s206 - _a0_3*_s207 - _a0_4*_s209)) + _b4_0*(_a0_0*_s179 + _a0_2*(_a1_2*_s194 + _a1_3*_s198 + _a1_4*_s201) + _a0_3*(_a2_2*_s194 + _a2_3*_s198 + _a2_4*_s201) + _a0_4*(_a3_2*_s194 + _a3_3*_s198 + _a3_4*_s201) - _s175*(-_s202 - _s204) - _s180*(-_a0_2*_s194 - _a0_3*_s198 - _a0_4*_s201))), _inv*(_b0_0*_s100 + _b1_0*(_a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s190 - _s210) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)) + _b2_0*(-_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s221 + _a1_3*_s223 + _a1_4*_s224) - _a0_3*(_a3_1*_s221 + _a3_3*_s223 + _a3_4*_s224) - _a0_4*(_a4_1*_s221 + _a4_3*_s223 + _a4_4*_s224) + (-_a1_1 - _s21)*(-_a0_1*_s221 - _a0_3*_s223 - _a0_4*_s224) + (-_s190 - _s219)*(-_a1_1*_s22 - _s27 - _s89)) + _b3_0*(_a0_0*(-_a1_1*_s150 - _a1_3*_s133 - _a1_4*_s136 - _s129*_s141) + _a0_1*(_a1_1*_s213 + _a1_3*_s216 + _a1_4*_s218) + _a0_3*(_a2_1*_s213 + _a2_3*_s216 + _a2_4*_s218) + _a0_4*(_a4_1*_s213 + _a4_3*_s216 + _a4_4*_s218) - (-_a1_1 - _s140)*(-_a0_1*_s213 - _a0_3*_s216 - _a0_4*_s218) - (-_s189 - _s220)*(-_a1_1*_s141 - _s129 - _s146)) + _b4_0*(-_a0_0*(-_a1_1*_s178 - _a1_3*_s165 - _a1_4*_s168 - _s162*_s171) - _a0_1*(_a1_1*_s225 + _a1_3*_s226 + _a1_4*_s227) - _a0_3*(_a2_1*_s225 + _a2_3*_s226 + _a2_4*_s227) - _a0_4*(_a3_1*_s225 + _a3_3*_s226 + _a3_4*_s227) + (-_a1_1 - _s170)*(-_a0_1*_s225 - _a0_3*_s226 - _a0_4*_s227) + (-_s202 - _s220)*(-_a1_1*_s171 - _s162 - _s174))), _inv*(_b0_0*_s71 + _b1_0*(-_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s210 - _s235) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)) + _b2_0*(_a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s237*_s56) + _a0_1*(_a1_1*_s229 + _a1_2*_s231 + _a1_4*_s233) + _a0_2*(_a3_1*_s229 + _a3_2*_s231 + _a3_4*_s233) + _a0_4*(_a4_1*_s229 + _a4_2*_s231 + _a4_4*_s233) - (-_a1_1 - _s55)*(-_a0_1*_s229 - _a0_2*_s231 - _a0_4*_s233) - (-_s219 - _s235)*(-_a1_1*_s56 - _s237 - _s60)) + _b3_0*(-_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s252*_s253) - _a0_1*(_a1_1*_s248 + _a1_2*_s249 + _a1_4*_s250) - _a0_2*(_a2_1*_s248 + _a2_2*_s249 + _a2_4*_s250) - _a0_4*(_a4_1*_s248 + _a4_2*_s249 + _a4_4*_s250) + (-_a1_1 - _s251)*(-_a0_1*_s248 - _a0_2*_s249 - _a0_4*_s250) + (-_s189 - _s244)*(-_a1_1*_s252 + _a2_2*_a4_4 - _s24 - _s253)) + _b4_0*(_a0_0*(-_a1_1*(_a2_2*_a3_4 - _s176) - _a1_2*(_s164 + _s72) - _a1_4*(_s167 + _s76) - _s246*_s247) + _a0_1*(_a1_1*_s239 + _a1_2*_s241 + _a1_4*_s243) + _a0_2*(_a2_1*_s239 + _a2_2*_s241 + _a2_4*_s243) + _a0_4*(_a3_1*_s239 + _a3_2*_s241 + _a3_4*_s243) - (-_a1_1 - _s245)*(-_a0_1*_s239 - _a0_2*_s241 - _a0_4*_s243) - (-_s202 - _s244)*(-_a1_1*_s246 + _a2_2*_a3_4 - _s176 - _s247))), _inv*(_b0_0*_s124 + _b1_0*(_a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s210 - _s255) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)) + _b2_0*(-_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s268) - _a0_1*(_a1_1*_s265 + _a1_2*_s266 + _a1_3*_s267) - _a0_2*(_a3_1*_s265 + _a3_2*_s266 + _a3_3*_s267) - _a0_3*(_a4_1*_s265 + _a4_2*_s266 + _a4_3*_s267) + (-_a1_1 - _s111)*(-_a0_1*_s265 - _a0_2*_s266 - _a0_3*_s267) + (-_s219 - _s255)*(-_a1_1*_s112 - _s116 - _s268)) + _b3_0*(_a0_0*(-_a1_1*(_s149 - _s262) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s261*_s264) + _a0_1*(_a1_1*_s256 + _a1_2*_s257 + _a1_3*_s259) + _a0_2*(_a2_1*_s256 + _a2_2*_s257 + _a2_3*_s259) + _a0_3*(_a4_1*_s256 + _a4_2*_s257 + _a4_3*_s259) - (-_a1_1 - _s260)*(-_a0_1*_s256 - _a0_2*_s257 - _a0_3*_s259) - (-_s244 - _s254)*(-_a1_1*_s261 + _a2_2*_a4_3 - _s262 - _s264)) + _b4_0*(-_a0_0*(-_a1_1*(_s177 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s273*_s274) - _a0_1*(_a1_1*_s269 + _a1_2*_s270 + _a1_3*_s271) - _a0_2*(_a2_1*_s269 + _a2_2*_s270 + _a2_3*_s271) - _a0_3*(_a3_1*_s269 + _a3_2*_s270 + _a3_3*_s271) + (-_a1_1 - _s272)*(-_a0_1*_s269 - _a0_2*_s270 - _a0_3*_s271) + (-_s188 - _s244)*(-_a1_1*_s273 + _a2_2*_a3_3 - _s23 - _s274))), ]
-    _out = _qdot + _etad
-    return _out
+    _qdot_0_0 = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
+    _qdot_1_0 = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
+    _qdot_2_0 = -_tmp10 + _tmp4*r*theta_r_dot
+    _Mr_0_0 = _tmp20 + _tmp24 + _tmp30 - _tmp34 + _tmp74
+    _Mr_1_1 = -_tmp20 - _tmp24 - _tmp30 + _tmp34 + _tmp74
+    _Mr_2_2 = _tmp53 + _tmp58 + _tmp60 + _tmp62 + _tmp70 + _tmp72 + _tmp91
+    _Mr_3_3 = I1_yy + _tmp119 + _tmp55 + 2*_tmp70
+    _Vr_0_0 = _tmp80*(-_tmp10*_tmp139*_tmp166 - 2*_tmp10*_tmp156*th3_dot - _tmp125 - _tmp126*_tmp127 - _tmp128*_tmp138 - _tmp138*_tmp140 - _tmp141*_tmp146 - _tmp146*_tmp158*th1_dot + 2*_tmp146*_tmp4*r*th1_dot*theta_l_dot + 2*_tmp156*_tmp4*r*th3_dot*theta_r_dot + 2*_tmp156*th1_dot*th3_dot - _tmp159*(_tmp137 + _tmp145 - _tmp161 + _tmp162) + 2*_tmp166*_tmp4*r*th2_dot*theta_r_dot + 2*_tmp166*th1_dot*th2_dot)
+    _Vr_1_0 = _tmp80*(-_tmp125 - _tmp127*_tmp167 - _tmp128*_tmp170 - _tmp139*_tmp157*_tmp176 - _tmp140*_tmp170 - _tmp141*_tmp172 - _tmp158*_tmp172*th1_dot - _tmp158*_tmp174*th3_dot - _tmp159*(_tmp161 - _tmp162 + _tmp169 + _tmp171) + 2*_tmp172*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp174*_tmp175 + 2*_tmp174*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp176*_tmp177 + 2*_tmp176*_tmp4*r*th2_dot*theta_l_dot)
+    _Vr_2_0 = _tmp10*_tmp183 + _tmp10*_tmp185 + _tmp121*_tmp180*(_tmp104*_tmp148*lc2*m2 - _tmp106*_tmp13 - _tmp106*_tmp14 - _tmp106*_tmp27*_tmp68)*math.sin(th1) + _tmp128*_tmp179 + _tmp140*_tmp179 - _tmp146*_tmp187 - _tmp157*_tmp183 - _tmp157*_tmp185 + _tmp159*(I1_yz*_tmp104 - _tmp160 - _tmp178) + _tmp172*_tmp188 - _tmp175*_tmp182 - _tmp177*_tmp184
+    _Vr_3_0 = -_tmp10*_tmp191 + _tmp106*_tmp15*g - _tmp128*_tmp149 - _tmp140*_tmp149 + _tmp157*_tmp191 + _tmp166*_tmp187 + _tmp176*_tmp188 - _tmp180*(_tmp12*_tmp192 + _tmp184 - _tmp192*_tmp22 + _tmp194) + _tmp184*_tmp190 + _tmp189
+    _Vr_4_0 = -_tmp10*_tmp195 + _tmp149*_tmp159 + _tmp156*_tmp187 + _tmp157*_tmp195 + _tmp174*_tmp188 - _tmp180*(_tmp182 + _tmp194) + _tmp182*_tmp190 + _tmp189
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _rhs_2_0 = _tau[2] - _Vr_2_0
+    _rhs_3_0 = _tau[3] - _Vr_3_0
+    _rhs_4_0 = _tau[4] - _Vr_4_0
+    _id0 = 1/_Mr_0_0
+    _l1_0 = _tmp77*_id0
+    _l2_0 = _tmp95*_id0
+    _l3_0 = _tmp109*_id0
+    _l4_0 = _tmp103*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp77
+    _id1 = 1/_d1
+    _w2_1 = _tmp112 - _l2_0*_tmp77
+    _l2_1 = _w2_1*_id1
+    _w3_1 = _tmp114 - _l3_0*_tmp77
+    _l3_1 = _w3_1*_id1
+    _w4_1 = _tmp115 - _l4_0*_tmp77
+    _l4_1 = _w4_1*_id1
+    _d2 = _Mr_2_2 - _l2_0*_tmp95 - _l2_1*_w2_1
+    _id2 = 1/_d2
+    _w3_2 = _tmp117 - _l3_0*_tmp95 - _l3_1*_w2_1
+    _l3_2 = _w3_2*_id2
+    _w4_2 = _tmp118 - _l4_0*_tmp95 - _l4_1*_w2_1
+    _l4_2 = _w4_2*_id2
+    _d3 = _Mr_3_3 - _l3_0*_tmp109 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _id3 = 1/_d3
+    _w4_3 = _tmp120 - _l4_0*_tmp109 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _l4_3 = _w4_3*_id3
+    _d4 = _tmp119 - _l4_0*_tmp103 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _id4 = 1/_d4
+    _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
+    _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
+    _y3_0 = _rhs_3_0 - _l3_0*_rhs_0_0 - _l3_1*_y1_0 - _l3_2*_y2_0
+    _y4_0 = _rhs_4_0 - _l4_0*_rhs_0_0 - _l4_1*_y1_0 - _l4_2*_y2_0 - _l4_3*_y3_0
+    _z0_0 = _rhs_0_0*_id0
+    _z1_0 = _y1_0*_id1
+    _z2_0 = _y2_0*_id2
+    _z3_0 = _y3_0*_id3
+    _z4_0 = _y4_0*_id4
+    _etad_3_0 = _z3_0 - _l4_3*_z4_0
+    _etad_2_0 = _z2_0 - _l3_2*_etad_3_0 - _l4_2*_z4_0
+    _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_etad_3_0 - _l4_1*_z4_0
+    _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_etad_3_0 - _l4_0*_z4_0
+    return [_qdot_0_0, _qdot_1_0, _qdot_2_0, th1_dot, th2_dot, th3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _z4_0]
 
 
-def forward_dynamics(q, eta, tau, p):
-    r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
-
-    Returns shape (..., 11).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _tau, _p)
-    _, _, phi, th1, th2, th3, = _split(_q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _split(_eta)
-    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _split(_p)
-    # Intermediate terms (196)
+def _forward_dynamics_rows(_q, _eta, _tau, _p):
+    """forward_dynamics over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
@@ -2031,368 +1821,97 @@ def forward_dynamics(q, eta, tau, p):
     _tmp193 = _tmp27*l
     _tmp194 = _tmp193*_tmp26 + _tmp193*_tmp33
     _tmp195 = _tmp182*th1_dot
-    # Outputs
-    _qdot = np.zeros(_batch + (6,))
-    _qdot[..., 0] = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
-    _qdot[..., 1] = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
-    _qdot[..., 2] = -_tmp10 + _tmp4*r*theta_r_dot
-    _qdot[..., 3] = th1_dot
-    _qdot[..., 4] = th2_dot
-    _qdot[..., 5] = th3_dot
-    _Mr = np.zeros(_batch + (5, 5))
-    _Mr[..., 0, 0] = _tmp20 + _tmp24 + _tmp30 - _tmp34 + _tmp74
-    _Mr[..., 0, 1] = _tmp77
-    _Mr[..., 0, 2] = _tmp95
-    _Mr[..., 0, 3] = _tmp109
-    _Mr[..., 0, 4] = _tmp103
-    _Mr[..., 1, 0] = _tmp77
-    _Mr[..., 1, 1] = -_tmp20 - _tmp24 - _tmp30 + _tmp34 + _tmp74
-    _Mr[..., 1, 2] = _tmp112
-    _Mr[..., 1, 3] = _tmp114
-    _Mr[..., 1, 4] = _tmp115
-    _Mr[..., 2, 0] = _tmp95
-    _Mr[..., 2, 1] = _tmp112
-    _Mr[..., 2, 2] = _tmp53 + _tmp58 + _tmp60 + _tmp62 + _tmp70 + _tmp72 + _tmp91
-    _Mr[..., 2, 3] = _tmp117
-    _Mr[..., 2, 4] = _tmp118
-    _Mr[..., 3, 0] = _tmp109
-    _Mr[..., 3, 1] = _tmp114
-    _Mr[..., 3, 2] = _tmp117
-    _Mr[..., 3, 3] = I1_yy + _tmp119 + _tmp55 + 2*_tmp70
-    _Mr[..., 3, 4] = _tmp120
-    _Mr[..., 4, 0] = _tmp103
-    _Mr[..., 4, 1] = _tmp115
-    _Mr[..., 4, 2] = _tmp118
-    _Mr[..., 4, 3] = _tmp120
-    _Mr[..., 4, 4] = _tmp119
-    _Vr = np.zeros(_batch + (5,))
-    _Vr[..., 0] = _tmp80*(-_tmp10*_tmp139*_tmp166 - 2*_tmp10*_tmp156*th3_dot - _tmp125 - _tmp126*_tmp127 - _tmp128*_tmp138 - _tmp138*_tmp140 - _tmp141*_tmp146 - _tmp146*_tmp158*th1_dot + 2*_tmp146*_tmp4*r*th1_dot*theta_l_dot + 2*_tmp156*_tmp4*r*th3_dot*theta_r_dot + 2*_tmp156*th1_dot*th3_dot - _tmp159*(_tmp137 + _tmp145 - _tmp161 + _tmp162) + 2*_tmp166*_tmp4*r*th2_dot*theta_r_dot + 2*_tmp166*th1_dot*th2_dot)
-    _Vr[..., 1] = _tmp80*(-_tmp125 - _tmp127*_tmp167 - _tmp128*_tmp170 - _tmp139*_tmp157*_tmp176 - _tmp140*_tmp170 - _tmp141*_tmp172 - _tmp158*_tmp172*th1_dot - _tmp158*_tmp174*th3_dot - _tmp159*(_tmp161 - _tmp162 + _tmp169 + _tmp171) + 2*_tmp172*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp174*_tmp175 + 2*_tmp174*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp176*_tmp177 + 2*_tmp176*_tmp4*r*th2_dot*theta_l_dot)
-    _Vr[..., 2] = _tmp10*_tmp183 + _tmp10*_tmp185 + _tmp121*_tmp180*(_tmp104*_tmp148*lc2*m2 - _tmp106*_tmp13 - _tmp106*_tmp14 - _tmp106*_tmp27*_tmp68)*np.sin(th1) + _tmp128*_tmp179 + _tmp140*_tmp179 - _tmp146*_tmp187 - _tmp157*_tmp183 - _tmp157*_tmp185 + _tmp159*(I1_yz*_tmp104 - _tmp160 - _tmp178) + _tmp172*_tmp188 - _tmp175*_tmp182 - _tmp177*_tmp184
-    _Vr[..., 3] = -_tmp10*_tmp191 + _tmp106*_tmp15*g - _tmp128*_tmp149 - _tmp140*_tmp149 + _tmp157*_tmp191 + _tmp166*_tmp187 + _tmp176*_tmp188 - _tmp180*(_tmp12*_tmp192 + _tmp184 - _tmp192*_tmp22 + _tmp194) + _tmp184*_tmp190 + _tmp189
-    _Vr[..., 4] = -_tmp10*_tmp195 + _tmp149*_tmp159 + _tmp156*_tmp187 + _tmp157*_tmp195 + _tmp174*_tmp188 - _tmp180*(_tmp182 + _tmp194) + _tmp182*_tmp190 + _tmp189
-    _rhs = _tau - _Vr
-    # _etad = _Mr^-1 _rhs (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a0_4, _a1_0, _a1_1, _a1_2, _a1_3, _a1_4, _a2_0, _a2_1, _a2_2, _a2_3, _a2_4, _a3_0, _a3_1, _a3_2, _a3_3, _a3_4, _a4_0, _a4_1, _a4_2, _a4_3, _a4_4, = _split(_Mr.reshape(_batch + (25,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, _b4_0, = _split(_rhs.reshape(_batch + (5,)))
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
-    _s3 = _s1 + _s2
-    _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
-    _s8 = _s6 + _s7
-    _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
-    _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
-    _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
-    _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
-    _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
-    _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
-    _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
-    _s43 = _s41 + _s42
-    _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
-    _s47 = _s45 + _s46
-    _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
-    _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
-    _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
-    _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
-    _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
-    _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
-    _s74 = _s58 + _s73
-    _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
-    _s78 = _s63 + _s77
-    _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
-    _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
-    _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
-    _s91 = _s3 + _s38
-    _s92 = _s41 + _s8
-    _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
-    _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
-    _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
-    _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
-    _s112 = -_s111
-    _s113 = _a2_3*_a4_1
-    _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
-    _s120 = _s119 + _s65
-    _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a1_1*_a1_2
-    _s128 = _a1_3*_a2_1
-    _s129 = _s128 + _s88
-    _s130 = _s127 + _s129
-    _s131 = _a1_1*_a2_2
-    _s132 = _a2_1*_a2_3
-    _s133 = _s132 + _s58
-    _s134 = _s131 + _s133
-    _s135 = _a1_1*_a4_2
-    _s136 = _a2_1*_a4_3 + _s66
-    _s137 = _s135 + _s136
-    _s138 = _a0_2*_a1_1
-    _s139 = _a0_3*_a2_1 + _s138
-    _s140 = _a2_3 + _a4_4
-    _s141 = -_s140
-    _s142 = _a1_3*_a2_2
-    _s143 = _a1_4*_a4_2
-    _s144 = _s142 + _s143
-    _s145 = _a2_4*_a4_3
-    _s146 = -_a2_3*_a4_4 + _s145
-    _s147 = -_a1_2*_s141 - _s144 - _s146
-    _s148 = _a2_2*_a2_3
-    _s149 = _a2_2*_a4_3
-    _s150 = _a2_3*_a4_4 - _s145
-    _s151 = -_a1_2*_s150 - _a1_3*(_s148 + _s24) - _a1_4*(_s149 + _s32) - _s141*_s144
-    _s152 = -_a1_2 - _s140
-    _s153 = _s127 + _s89
-    _s154 = _a1_1*_a3_2
-    _s155 = _s154 + _s78
-    _s156 = _s135 + _s81
-    _s157 = _a1_3*_a3_2 + _s143
-    _s158 = -_a1_2*_s22 - _s157 - _s27
-    _s159 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s157*_s22
-    _s160 = -_a1_2 - _s21
-    _s161 = _a1_4*_a3_1
-    _s162 = _s128 + _s161
-    _s163 = _s127 + _s162
-    _s164 = _a2_4*_a3_1
-    _s165 = _s132 + _s164
-    _s166 = _s131 + _s165
-    _s167 = _a3_1*_a3_4
-    _s168 = _a2_1*_a3_3 + _s167
-    _s169 = _s154 + _s168
-    _s170 = _a2_3 + _a3_4
-    _s171 = -_s170
-    _s172 = _a1_4*_a3_2 + _s142
-    _s173 = _a2_4*_a3_3
-    _s174 = -_a2_3*_a3_4 + _s173
-    _s175 = -_a1_2*_s171 - _s172 - _s174
-    _s176 = _a2_4*_a3_2
-    _s177 = _a2_2*_a3_3
-    _s178 = _a2_3*_a3_4 - _s173
-    _s179 = -_a1_2*_s178 - _a1_3*(_s148 + _s176) - _a1_4*(_a3_2*_a3_4 + _s177) - _s171*_s172
-    _s180 = -_a1_2 - _s170
-    _s181 = _a1_0*_a1_2
-    _s182 = _s181 + _s20
-    _s183 = _a1_0*_a3_2
-    _s184 = _s183 + _s8
-    _s185 = _a1_0*_a4_2
-    _s186 = _s12 + _s185
-    _s187 = _a0_2*_a1_0
-    _s188 = _a0_3*_a3_0
-    _s189 = _a0_4*_a4_0
-    _s190 = _s188 + _s189
-    _s191 = _a1_4*_a3_0
-    _s192 = _a1_3*_a2_0
-    _s193 = _s181 + _s192
-    _s194 = _s191 + _s193
-    _s195 = _a2_4*_a3_0
-    _s196 = _a2_0*_a2_3
-    _s197 = _a1_0*_a2_2 + _s196
-    _s198 = _s195 + _s197
-    _s199 = _a3_0*_a3_4
-    _s200 = _a2_0*_a3_3 + _s199
-    _s201 = _s183 + _s200
-    _s202 = _a0_4*_a3_0
-    _s203 = _a0_3*_a2_0
-    _s204 = _s187 + _s203
-    _s205 = _a0_2*_a2_0
-    _s206 = _s19 + _s193
-    _s207 = _s197 + _s2
-    _s208 = _a2_0*_a4_3 + _s11
-    _s209 = _s185 + _s208
-    _s210 = _a0_1*_a2_0
-    _s211 = _a1_0*_a1_1
-    _s212 = _s192 + _s211
-    _s213 = _s19 + _s212
-    _s214 = _a1_0*_a2_1
-    _s215 = _s196 + _s214
-    _s216 = _s2 + _s215
-    _s217 = _a1_0*_a4_1
-    _s218 = _s208 + _s217
-    _s219 = _a0_1*_a1_0
-    _s220 = _s203 + _s219
-    _s221 = _s20 + _s211
-    _s222 = _a1_0*_a3_1
-    _s223 = _s222 + _s8
-    _s224 = _s12 + _s217
-    _s225 = _s191 + _s212
-    _s226 = _s195 + _s215
-    _s227 = _s200 + _s222
-    _s228 = _s19 + _s211
-    _s229 = _s228 + _s53
-    _s230 = _s222 + _s42
-    _s231 = _s230 + _s7
-    _s232 = _s11 + _s217
-    _s233 = _s232 + _s46
-    _s234 = _a0_2*_a3_0
-    _s235 = _s189 + _s234
-    _s236 = _a1_2*_a3_1
-    _s237 = _s236 + _s88
-    _s238 = _s17 + _s211
-    _s239 = _s191 + _s238
-    _s240 = _s0 + _s214
-    _s241 = _s195 + _s240
-    _s242 = _s222 + _s5
-    _s243 = _s199 + _s242
-    _s244 = _s205 + _s219
-    _s245 = _a2_2 + _a3_4
-    _s246 = -_s245
-    _s247 = _s161 + _s86
-    _s248 = _s17 + _s228
-    _s249 = _s2 + _s240
-    _s250 = _s10 + _s232
-    _s251 = _a2_2 + _a4_4
-    _s252 = -_s251
-    _s253 = _s86 + _s88
-    _s254 = _a0_3*_a4_0
-    _s255 = _s234 + _s254
-    _s256 = _s110 + _s238
-    _s257 = _s101 + _s240
-    _s258 = _s105 + _s217
-    _s259 = _s10 + _s258
-    _s260 = _a2_2 + _a4_3
-    _s261 = -_s260
-    _s262 = _a2_3*_a4_2
-    _s263 = _a1_3*_a4_1
-    _s264 = _s263 + _s86
-    _s265 = _s110 + _s211 + _s53
-    _s266 = _s103 + _s230
-    _s267 = _s258 + _s46
-    _s268 = _s236 + _s263
-    _s269 = _s18 + _s238
-    _s270 = _s1 + _s240
-    _s271 = _s242 + _s6
-    _s272 = _a2_2 + _a3_3
-    _s273 = -_s272
-    _s274 = _s86 + _s87
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
-    _inv = 1/_det
-    _etad = np.zeros(_batch + (5,))
-    _etad[..., 0] = _inv*(_b0_0*_s90 + _b1_0*(_a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)) + _b2_0*(-_a0_1*_s159 - _a0_2*(_a1_2*_s153 + _a1_3*_s155 + _a1_4*_s156) - _a0_3*(_a3_2*_s153 + _a3_3*_s155 + _a3_4*_s156) - _a0_4*(_a4_2*_s153 + _a4_3*_s155 + _a4_4*_s156) + _s158*(-_s126 - _s138) + _s160*(-_a0_2*_s153 - _a0_3*_s155 - _a0_4*_s156)) + _b3_0*(_a0_1*_s151 + _a0_2*(_a1_2*_s130 + _a1_3*_s134 + _a1_4*_s137) + _a0_3*(_a2_2*_s130 + _a2_3*_s134 + _a2_4*_s137) + _a0_4*(_a4_2*_s130 + _a4_3*_s134 + _a4_4*_s137) - _s147*(-_s125 - _s139) - _s152*(-_a0_2*_s130 - _a0_3*_s134 - _a0_4*_s137)) + _b4_0*(-_a0_1*_s179 - _a0_2*(_a1_2*_s163 + _a1_3*_s166 + _a1_4*_s169) - _a0_3*(_a2_2*_s163 + _a2_3*_s166 + _a2_4*_s169) - _a0_4*(_a3_2*_s163 + _a3_3*_s166 + _a3_4*_s169) + _s175*(-_a0_4*_a3_1 - _s139) + _s180*(-_a0_2*_s163 - _a0_3*_s166 - _a0_4*_s169)))
-    _etad[..., 1] = _inv*(_b0_0*_s37 + _b1_0*(-_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s190 - _s205) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)) + _b2_0*(_a0_0*_s159 + _a0_2*(_a1_2*_s182 + _a1_3*_s184 + _a1_4*_s186) + _a0_3*(_a3_2*_s182 + _a3_3*_s184 + _a3_4*_s186) + _a0_4*(_a4_2*_s182 + _a4_3*_s184 + _a4_4*_s186) - _s158*(-_s187 - _s190) - _s160*(-_a0_2*_s182 - _a0_3*_s184 - _a0_4*_s186)) + _b3_0*(-_a0_0*_s151 - _a0_2*(_a1_2*_s206 + _a1_3*_s207 + _a1_4*_s209) - _a0_3*(_a2_2*_s206 + _a2_3*_s207 + _a2_4*_s209) - _a0_4*(_a4_2*_s206 + _a4_3*_s207 + _a4_4*_s209) + _s147*(-_s189 - _s204) + _s152*(-_a0_2*_s206 - _a0_3*_s207 - _a0_4*_s209)) + _b4_0*(_a0_0*_s179 + _a0_2*(_a1_2*_s194 + _a1_3*_s198 + _a1_4*_s201) + _a0_3*(_a2_2*_s194 + _a2_3*_s198 + _a2_4*_s201) + _a0_4*(_a3_2*_s194 + _a3_3*_s198 + _a3_4*_s201) - _s175*(-_s202 - _s204) - _s180*(-_a0_2*_s194 - _a0_3*_s198 - _a0_4*_s201)))
-    _etad[..., 2] = _inv*(_b0_0*_s100 + _b1_0*(_a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s190 - _s210) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)) + _b2_0*(-_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s221 + _a1_3*_s223 + _a1_4*_s224) - _a0_3*(_a3_1*_s221 + _a3_3*_s223 + _a3_4*_s224) - _a0_4*(_a4_1*_s221 + _a4_3*_s223 + _a4_4*_s224) + (-_a1_1 - _s21)*(-_a0_1*_s221 - _a0_3*_s223 - _a0_4*_s224) + (-_s190 - _s219)*(-_a1_1*_s22 - _s27 - _s89)) + _b3_0*(_a0_0*(-_a1_1*_s150 - _a1_3*_s133 - _a1_4*_s136 - _s129*_s141) + _a0_1*(_a1_1*_s213 + _a1_3*_s216 + _a1_4*_s218) + _a0_3*(_a2_1*_s213 + _a2_3*_s216 + _a2_4*_s218) + _a0_4*(_a4_1*_s213 + _a4_3*_s216 + _a4_4*_s218) - (-_a1_1 - _s140)*(-_a0_1*_s213 - _a0_3*_s216 - _a0_4*_s218) - (-_s189 - _s220)*(-_a1_1*_s141 - _s129 - _s146)) + _b4_0*(-_a0_0*(-_a1_1*_s178 - _a1_3*_s165 - _a1_4*_s168 - _s162*_s171) - _a0_1*(_a1_1*_s225 + _a1_3*_s226 + _a1_4*_s227) - _a0_3*(_a2_1*_s225 + _a2_3*_s226 + _a2_4*_s227) - _a0_4*(_a3_1*_s225 + _a3_3*_s226 + _a3_4*_s227) + (-_a1_1 - _s170)*(-_a0_1*_s225 - _a0_3*_s226 - _a0_4*_s227) + (-_s202 - _s220)*(-_a1_1*_s171 - _s162 - _s174)))
-    _etad[..., 3] = _inv*(_b0_0*_s71 + _b1_0*(-_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s210 - _s235) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)) + _b2_0*(_a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s237*_s56) + _a0_1*(_a1_1*_s229 + _a1_2*_s231 + _a1_4*_s233) + _a0_2*(_a3_1*_s229 + _a3_2*_s231 + _a3_4*_s233) + _a0_4*(_a4_1*_s229 + _a4_2*_s231 + _a4_4*_s233) - (-_a1_1 - _s55)*(-_a0_1*_s229 - _a0_2*_s231 - _a0_4*_s233) - (-_s219 - _s235)*(-_a1_1*_s56 - _s237 - _s60)) + _b3_0*(-_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s252*_s253) - _a0_1*(_a1_1*_s248 + _a1_2*_s249 + _a1_4*_s250) - _a0_2*(_a2_1*_s248 + _a2_2*_s249 + _a2_4*_s250) - _a0_4*(_a4_1*_s248 + _a4_2*_s249 + _a4_4*_s250) + (-_a1_1 - _s251)*(-_a0_1*_s248 - _a0_2*_s249 - _a0_4*_s250) + (-_s189 - _s244)*(-_a1_1*_s252 + _a2_2*_a4_4 - _s24 - _s253)) + _b4_0*(_a0_0*(-_a1_1*(_a2_2*_a3_4 - _s176) - _a1_2*(_s164 + _s72) - _a1_4*(_s167 + _s76) - _s246*_s247) + _a0_1*(_a1_1*_s239 + _a1_2*_s241 + _a1_4*_s243) + _a0_2*(_a2_1*_s239 + _a2_2*_s241 + _a2_4*_s243) + _a0_4*(_a3_1*_s239 + _a3_2*_s241 + _a3_4*_s243) - (-_a1_1 - _s245)*(-_a0_1*_s239 - _a0_2*_s241 - _a0_4*_s243) - (-_s202 - _s244)*(-_a1_1*_s246 + _a2_2*_a3_4 - _s176 - _s247)))
-    _etad[..., 4] = _inv*(_b0_0*_s124 + _b1_0*(_a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s210 - _s255) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)) + _b2_0*(-_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s268) - _a0_1*(_a1_1*_s265 + _a1_2*_s266 + _a1_3*_s267) - _a0_2*(_a3_1*_s265 + _a3_2*_s266 + _a3_3*_s267) - _a0_3*(_a4_1*_s265 + _a4_2*_s266 + _a4_3*_s267) + (-_a1_1 - _s111)*(-_a0_1*_s265 - _a0_2*_s266 - _a0_3*_s267) + (-_s219 - _s255)*(-_a1_1*_s112 - _s116 - _s268)) + _b3_0*(_a0_0*(-_a1_1*(_s149 - _s262) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s261*_s264) + _a0_1*(_a1_1*_s256 + _a1_2*_s257 + _a1_3*_s259) + _a0_2*(_a2_1*_s256 + _a2_2*_s257 + _a2_3*_s259) + _a0_3*(_a4_1*_s256 + _a4_2*_s257 + _a4_3*_s259) - (-_a1_1 - _s260)*(-_a0_1*_s256 - _a0_2*_s257 - _a0_3*_s259) - (-_s244 - _s254)*(-_a1_1*_s261 + _a2_2*_a4_3 - _s262 - _s264)) + _b4_0*(-_a0_0*(-_a1_1*(_s177 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s273*_s274) - _a0_1*(_a1_1*_s269 + _a1_2*_s270 + _a1_3*_s271) - _a0_2*(_a2_1*_s269 + _a2_2*_s270 + _a2_3*_s271) - _a0_3*(_a3_1*_s269 + _a3_2*_s270 + _a3_3*_s271) + (-_a1_1 - _s272)*(-_a0_1*_s269 - _a0_2*_s270 - _a0_3*_s271) + (-_s188 - _s244)*(-_a1_1*_s273 + _a2_2*_a3_3 - _s23 - _s274)))
-    _out = np.concatenate([_qdot, _etad], axis=-1)
-    # Total ops: 585
-    return _out
+    _qdot_0_0 = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
+    _qdot_1_0 = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
+    _qdot_2_0 = -_tmp10 + _tmp4*r*theta_r_dot
+    _Mr_0_0 = _tmp20 + _tmp24 + _tmp30 - _tmp34 + _tmp74
+    _Mr_1_1 = -_tmp20 - _tmp24 - _tmp30 + _tmp34 + _tmp74
+    _Mr_2_2 = _tmp53 + _tmp58 + _tmp60 + _tmp62 + _tmp70 + _tmp72 + _tmp91
+    _Mr_3_3 = I1_yy + _tmp119 + _tmp55 + 2*_tmp70
+    _Vr_0_0 = _tmp80*(-_tmp10*_tmp139*_tmp166 - 2*_tmp10*_tmp156*th3_dot - _tmp125 - _tmp126*_tmp127 - _tmp128*_tmp138 - _tmp138*_tmp140 - _tmp141*_tmp146 - _tmp146*_tmp158*th1_dot + 2*_tmp146*_tmp4*r*th1_dot*theta_l_dot + 2*_tmp156*_tmp4*r*th3_dot*theta_r_dot + 2*_tmp156*th1_dot*th3_dot - _tmp159*(_tmp137 + _tmp145 - _tmp161 + _tmp162) + 2*_tmp166*_tmp4*r*th2_dot*theta_r_dot + 2*_tmp166*th1_dot*th2_dot)
+    _Vr_1_0 = _tmp80*(-_tmp125 - _tmp127*_tmp167 - _tmp128*_tmp170 - _tmp139*_tmp157*_tmp176 - _tmp140*_tmp170 - _tmp141*_tmp172 - _tmp158*_tmp172*th1_dot - _tmp158*_tmp174*th3_dot - _tmp159*(_tmp161 - _tmp162 + _tmp169 + _tmp171) + 2*_tmp172*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp174*_tmp175 + 2*_tmp174*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp176*_tmp177 + 2*_tmp176*_tmp4*r*th2_dot*theta_l_dot)
+    _Vr_2_0 = _tmp10*_tmp183 + _tmp10*_tmp185 + _tmp121*_tmp180*(_tmp104*_tmp148*lc2*m2 - _tmp106*_tmp13 - _tmp106*_tmp14 - _tmp106*_tmp27*_tmp68)*np.sin(th1) + _tmp128*_tmp179 + _tmp140*_tmp179 - _tmp146*_tmp187 - _tmp157*_tmp183 - _tmp157*_tmp185 + _tmp159*(I1_yz*_tmp104 - _tmp160 - _tmp178) + _tmp172*_tmp188 - _tmp175*_tmp182 - _tmp177*_tmp184
+    _Vr_3_0 = -_tmp10*_tmp191 + _tmp106*_tmp15*g - _tmp128*_tmp149 - _tmp140*_tmp149 + _tmp157*_tmp191 + _tmp166*_tmp187 + _tmp176*_tmp188 - _tmp180*(_tmp12*_tmp192 + _tmp184 - _tmp192*_tmp22 + _tmp194) + _tmp184*_tmp190 + _tmp189
+    _Vr_4_0 = -_tmp10*_tmp195 + _tmp149*_tmp159 + _tmp156*_tmp187 + _tmp157*_tmp195 + _tmp174*_tmp188 - _tmp180*(_tmp182 + _tmp194) + _tmp182*_tmp190 + _tmp189
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _rhs_2_0 = _tau[2] - _Vr_2_0
+    _rhs_3_0 = _tau[3] - _Vr_3_0
+    _rhs_4_0 = _tau[4] - _Vr_4_0
+    _id0 = 1/_Mr_0_0
+    _l1_0 = _tmp77*_id0
+    _l2_0 = _tmp95*_id0
+    _l3_0 = _tmp109*_id0
+    _l4_0 = _tmp103*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp77
+    _id1 = 1/_d1
+    _w2_1 = _tmp112 - _l2_0*_tmp77
+    _l2_1 = _w2_1*_id1
+    _w3_1 = _tmp114 - _l3_0*_tmp77
+    _l3_1 = _w3_1*_id1
+    _w4_1 = _tmp115 - _l4_0*_tmp77
+    _l4_1 = _w4_1*_id1
+    _d2 = _Mr_2_2 - _l2_0*_tmp95 - _l2_1*_w2_1
+    _id2 = 1/_d2
+    _w3_2 = _tmp117 - _l3_0*_tmp95 - _l3_1*_w2_1
+    _l3_2 = _w3_2*_id2
+    _w4_2 = _tmp118 - _l4_0*_tmp95 - _l4_1*_w2_1
+    _l4_2 = _w4_2*_id2
+    _d3 = _Mr_3_3 - _l3_0*_tmp109 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _id3 = 1/_d3
+    _w4_3 = _tmp120 - _l4_0*_tmp109 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _l4_3 = _w4_3*_id3
+    _d4 = _tmp119 - _l4_0*_tmp103 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _id4 = 1/_d4
+    _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
+    _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
+    _y3_0 = _rhs_3_0 - _l3_0*_rhs_0_0 - _l3_1*_y1_0 - _l3_2*_y2_0
+    _y4_0 = _rhs_4_0 - _l4_0*_rhs_0_0 - _l4_1*_y1_0 - _l4_2*_y2_0 - _l4_3*_y3_0
+    _z0_0 = _rhs_0_0*_id0
+    _z1_0 = _y1_0*_id1
+    _z2_0 = _y2_0*_id2
+    _z3_0 = _y3_0*_id3
+    _z4_0 = _y4_0*_id4
+    _etad_3_0 = _z3_0 - _l4_3*_z4_0
+    _etad_2_0 = _z2_0 - _l3_2*_etad_3_0 - _l4_2*_z4_0
+    _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_etad_3_0 - _l4_1*_z4_0
+    _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_etad_3_0 - _l4_0*_z4_0
+    return [_qdot_0_0, _qdot_1_0, _qdot_2_0, th1_dot, th2_dot, th3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _z4_0]
 
 
-def _linearizing_torque_single(_q, _eta, _u, _p):
-    """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, th3, = _q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+def forward_dynamics(q, eta, tau, p):
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
+
+    Returns shape (..., 11). Operations after CSE: 585.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _tau = np.asarray(tau, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (11,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (11,))
+
+
+def _linearizing_torque_constants(_p):
+    """The terms of linearizing_torque that read the parameters alone."""
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
-    _tmp0 = th1 + th2
-    _tmp1 = math.sin(_tmp0)
     _tmp2 = l1*m2
     _tmp3 = lc1*m1
     _tmp4 = _tmp2 + _tmp3
     _tmp5 = 1/b
     _tmp6 = _tmp4*_tmp5
-    _tmp7 = _tmp1*_tmp6
     _tmp8 = r**2
     _tmp9 = (1/2)*_tmp8
-    _tmp10 = _tmp7*_tmp9
-    _tmp11 = th1 - th2
-    _tmp12 = math.sin(_tmp11)
-    _tmp13 = _tmp12*_tmp6
-    _tmp14 = _tmp13*_tmp9
-    _tmp15 = _tmp0 + th3
-    _tmp16 = math.sin(_tmp15)
     _tmp17 = lc2*m2
     _tmp18 = _tmp17*_tmp5
     _tmp19 = _tmp18*_tmp9
-    _tmp20 = _tmp16*_tmp19
-    _tmp21 = th2 + th3
-    _tmp22 = _tmp21 - th1
-    _tmp23 = math.sin(_tmp22)
-    _tmp24 = _tmp19*_tmp23
     _tmp25 = (1/4)*m2
     _tmp26 = 1/b**2
     _tmp27 = (1/2)*I1_xx
@@ -2408,13 +1927,62 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp37 = (1/2)*_tmp36
     _tmp38 = I0_zz*_tmp26 + It_zz*_tmp26 + _tmp26*_tmp27 + _tmp26*_tmp28 + _tmp26*_tmp29 + _tmp26*_tmp30 + _tmp26*_tmp33 + _tmp26*_tmp35 + _tmp26*_tmp37 + _tmp31*m1 + _tmp31*m2 + _tmp31*mt
     _tmp39 = -I2_xx + I2_zz + _tmp36
+    _tmp44 = _tmp26*_tmp8
+    _tmp45 = _tmp32 + _tmp34
+    _tmp46 = -I1_xx + I1_zz + _tmp45
+    _tmp54 = _tmp44*l
+    _tmp59 = _tmp2*lc2
+    _tmp65 = -_tmp39
+    _tmp66 = -_tmp46
+    _tmp68 = _tmp25*lc2*r
+    _tmp70 = (1/4)*r
+    _tmp71 = _tmp4*_tmp70
+    _tmp74 = _tmp5*r
+    _tmp75 = (1/2)*_tmp74*l
+    _tmp81 = It_zz + _tmp27 + _tmp28 + _tmp29 + _tmp30 + _tmp33 + _tmp35 + _tmp37
+    _tmp109 = I2_yy + _tmp36
+    _tmp111 = 2*l
+    _tmp120 = 4*_tmp5
+    _tmp123 = _tmp111*_tmp18
+    _tmp137 = 2*_tmp5
+    _tmp177 = (1/4)*_tmp5*_tmp8
+    _tmp183 = _tmp4*l
+    _tmp184 = _tmp17*l
+    return (_tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp17, _tmp18, _tmp19, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp44, _tmp45, _tmp46, _tmp54, _tmp59, _tmp65, _tmp66, _tmp68, _tmp70, _tmp71, _tmp74, _tmp75, _tmp81, _tmp109, _tmp111, _tmp120, _tmp123, _tmp137, _tmp177, _tmp183, _tmp184,)
+
+
+#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+
+
+def _linearizing_torque_single(_q, _eta, _u, _p):
+    """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
+    _, _, _, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
+    _c = _LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp17, _tmp18, _tmp19, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp44, _tmp45, _tmp46, _tmp54, _tmp59, _tmp65, _tmp66, _tmp68, _tmp70, _tmp71, _tmp74, _tmp75, _tmp81, _tmp109, _tmp111, _tmp120, _tmp123, _tmp137, _tmp177, _tmp183, _tmp184, = _c[1]
+    _tmp0 = th1 + th2
+    _tmp1 = math.sin(_tmp0)
+    _tmp7 = _tmp1*_tmp6
+    _tmp10 = _tmp7*_tmp9
+    _tmp11 = th1 - th2
+    _tmp12 = math.sin(_tmp11)
+    _tmp13 = _tmp12*_tmp6
+    _tmp14 = _tmp13*_tmp9
+    _tmp15 = _tmp0 + th3
+    _tmp16 = math.sin(_tmp15)
+    _tmp20 = _tmp16*_tmp19
+    _tmp21 = th2 + th3
+    _tmp22 = _tmp21 - th1
+    _tmp23 = math.sin(_tmp22)
+    _tmp24 = _tmp19*_tmp23
     _tmp40 = 2*th2
     _tmp41 = _tmp40 + 2*th3
     _tmp42 = math.cos(_tmp41)
     _tmp43 = (1/2)*_tmp39*_tmp42
-    _tmp44 = _tmp26*_tmp8
-    _tmp45 = _tmp32 + _tmp34
-    _tmp46 = -I1_xx + I1_zz + _tmp45
     _tmp47 = math.cos(_tmp40)
     _tmp48 = (1/2)*_tmp46*_tmp47
     _tmp49 = math.sin(_tmp40)
@@ -2422,34 +1990,24 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp51 = math.sin(_tmp41)
     _tmp52 = I2_xz*_tmp51
     _tmp53 = _tmp4*math.cos(_tmp0)
-    _tmp54 = _tmp44*l
     _tmp55 = _tmp4*math.cos(_tmp11)
     _tmp56 = _tmp17*math.cos(_tmp15)
     _tmp57 = _tmp17*math.cos(_tmp22)
     _tmp58 = math.cos(th3)
-    _tmp59 = _tmp2*lc2
     _tmp60 = _tmp58*_tmp59
     _tmp61 = _tmp40 + th3
     _tmp62 = _tmp59*math.cos(_tmp61)
     _tmp63 = _tmp44*_tmp50 + _tmp44*_tmp52 + _tmp44*_tmp60 + _tmp44*_tmp62 + _tmp53*_tmp54 + _tmp54*_tmp55 + _tmp54*_tmp56 + _tmp54*_tmp57
     _tmp64 = _tmp43*_tmp44 + _tmp44*_tmp48 + _tmp63 + _tmp8*(_tmp25 + _tmp38 + (1/4)*m0 + (1/4)*m1 + (1/4)*mt)
-    _tmp65 = -_tmp39
-    _tmp66 = -_tmp46
     _tmp67 = (1/2)*_tmp26*_tmp42*_tmp65*_tmp8 + (1/2)*_tmp26*_tmp47*_tmp66*_tmp8 - _tmp63 + _tmp8*(-_tmp38 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt)
-    _tmp68 = _tmp25*lc2*r
     _tmp69 = _tmp16*_tmp68
-    _tmp70 = (1/4)*r
-    _tmp71 = _tmp4*_tmp70
     _tmp72 = _tmp1*_tmp71
     _tmp73 = _tmp23*_tmp68
-    _tmp74 = _tmp5*r
-    _tmp75 = (1/2)*_tmp74*l
     _tmp76 = _tmp57*_tmp75
     _tmp77 = -_tmp73 + _tmp76
     _tmp78 = _tmp12*_tmp71
     _tmp79 = _tmp55*_tmp75
     _tmp80 = _tmp78 + _tmp79
-    _tmp81 = It_zz + _tmp27 + _tmp28 + _tmp29 + _tmp30 + _tmp33 + _tmp35 + _tmp37
     _tmp82 = _tmp53*_tmp75
     _tmp83 = _tmp56*_tmp75
     _tmp84 = _tmp50*_tmp74 + _tmp52*_tmp74 + _tmp60*_tmp74 + _tmp62*_tmp74 + _tmp74*_tmp81 + _tmp82 + _tmp83
@@ -2477,9 +2035,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp106 = _tmp89 + _tmp91
     _tmp107 = -_tmp106 - _tmp95 - _tmp97
     _tmp108 = -_tmp106
-    _tmp109 = I2_yy + _tmp36
     _tmp110 = _tmp109 + _tmp60
-    _tmp111 = 2*l
     _tmp112 = _tmp56 + _tmp57
     _tmp113 = _tmp112 + _tmp53 + _tmp55
     _tmp114 = _tmp111*(m1 + m2 + mt) + _tmp113
@@ -2488,10 +2044,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp117 = 2*_tmp114*_tmp44
     _tmp118 = th3_dot**2
     _tmp119 = I2_xy*_tmp90
-    _tmp120 = 4*_tmp5
     _tmp121 = _tmp119*_tmp120
     _tmp122 = I2_yz*_tmp120*_tmp88
-    _tmp123 = _tmp111*_tmp18
     _tmp124 = _tmp123*_tmp16
     _tmp125 = _tmp123*_tmp23
     _tmp126 = -_tmp124 + _tmp125
@@ -2505,7 +2059,6 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp134 = -_tmp133
     _tmp135 = _tmp113 - _tmp132 + _tmp134
     _tmp136 = _tmp126 + _tmp135
-    _tmp137 = 2*_tmp5
     _tmp138 = math.sin(th3)
     _tmp139 = _tmp138*_tmp59
     _tmp140 = _tmp59*math.sin(_tmp61)
@@ -2545,45 +2098,40 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp174 = _tmp173*th3_dot
     _tmp175 = 2*_tmp140 - 2*_tmp154 + _tmp155 + _tmp172
     _tmp176 = _tmp175*th2_dot
-    _tmp177 = (1/4)*_tmp5*_tmp8
     _tmp178 = _tmp158*_tmp177
     _tmp179 = _tmp116*_tmp177
     _tmp180 = _tmp17*_tmp90*g
     _tmp181 = (1/2)*_tmp131
     _tmp182 = _tmp175*th1_dot
-    _tmp183 = _tmp4*l
-    _tmp184 = _tmp17*l
     _tmp185 = _tmp16*_tmp184 + _tmp184*_tmp23
     _tmp186 = _tmp173*th1_dot
-    _Mr = [[_tmp10 + _tmp14 + _tmp20 - _tmp24 + _tmp64, _tmp67, _tmp85, _tmp99, _tmp93, ], [_tmp67, -_tmp10 - _tmp14 - _tmp20 + _tmp24 + _tmp64, _tmp102, _tmp104, _tmp105, ], [_tmp85, _tmp102, _tmp43 + _tmp48 + _tmp50 + _tmp52 + _tmp60 + _tmp62 + _tmp81, _tmp107, _tmp108, ], [_tmp99, _tmp104, _tmp107, I1_yy + _tmp109 + _tmp45 + 2*_tmp60, _tmp110, ], [_tmp93, _tmp105, _tmp108, _tmp110, _tmp109, ], ]
-    _Vr = [_tmp70*(-_tmp115 - _tmp116*_tmp117 - _tmp118*_tmp128 - _tmp128*_tmp130 - _tmp129*_tmp149*_tmp157 - _tmp131*_tmp136 - _tmp136*_tmp148*th1_dot + 2*_tmp136*_tmp5*r*th1_dot*theta_l_dot - 2*_tmp146*_tmp149*th3_dot + 2*_tmp146*_tmp5*r*th3_dot*theta_r_dot + 2*_tmp146*th1_dot*th3_dot - _tmp150*(_tmp127 + _tmp135 - _tmp152 + _tmp153) + 2*_tmp157*_tmp5*r*th2_dot*theta_r_dot + 2*_tmp157*th1_dot*th2_dot), _tmp70*(-_tmp115 - _tmp117*_tmp158 - _tmp118*_tmp161 - _tmp129*_tmp147*_tmp167 - _tmp130*_tmp161 - _tmp131*_tmp163 - _tmp148*_tmp163*th1_dot - _tmp148*_tmp165*th3_dot - _tmp150*(_tmp152 - _tmp153 + _tmp160 + _tmp162) + 2*_tmp163*_tmp5*r*th1_dot*theta_l_dot - 2*_tmp165*_tmp166 + 2*_tmp165*_tmp5*r*th3_dot*theta_l_dot - 2*_tmp167*_tmp168 + 2*_tmp167*_tmp5*r*th2_dot*theta_l_dot), _tmp111*_tmp171*(_tmp138*_tmp94*lc2*m2 - _tmp17*_tmp58*_tmp96 - _tmp2*_tmp96 - _tmp3*_tmp96)*math.sin(th1) + _tmp118*_tmp170 + _tmp130*_tmp170 - _tmp136*_tmp178 - _tmp147*_tmp174 - _tmp147*_tmp176 + _tmp149*_tmp174 + _tmp149*_tmp176 + _tmp150*(I1_yz*_tmp94 - _tmp151 - _tmp169) + _tmp163*_tmp179 - _tmp166*_tmp173 - _tmp168*_tmp175, -_tmp118*_tmp139 - _tmp130*_tmp139 + _tmp147*_tmp182 - _tmp149*_tmp182 + _tmp157*_tmp178 + _tmp167*_tmp179 - _tmp171*(_tmp1*_tmp183 - _tmp12*_tmp183 + _tmp175 + _tmp185) + _tmp175*_tmp181 + _tmp180 + _tmp4*_tmp96*g, _tmp139*_tmp150 + _tmp146*_tmp178 + _tmp147*_tmp186 - _tmp149*_tmp186 + _tmp165*_tmp179 - _tmp171*(_tmp173 + _tmp185) + _tmp173*_tmp181 + _tmp180, ]
-    _Mu = _matvec(_Mr, _u)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _Mr_0_0 = _tmp10 + _tmp14 + _tmp20 - _tmp24 + _tmp64
+    _Mr_1_1 = -_tmp10 - _tmp14 - _tmp20 + _tmp24 + _tmp64
+    _Mr_2_2 = _tmp43 + _tmp48 + _tmp50 + _tmp52 + _tmp60 + _tmp62 + _tmp81
+    _Mr_3_3 = I1_yy + _tmp109 + _tmp45 + 2*_tmp60
+    _Vr_0_0 = _tmp70*(-_tmp115 - _tmp116*_tmp117 - _tmp118*_tmp128 - _tmp128*_tmp130 - _tmp129*_tmp149*_tmp157 - _tmp131*_tmp136 - _tmp136*_tmp148*th1_dot + 2*_tmp136*_tmp5*r*th1_dot*theta_l_dot - 2*_tmp146*_tmp149*th3_dot + 2*_tmp146*_tmp5*r*th3_dot*theta_r_dot + 2*_tmp146*th1_dot*th3_dot - _tmp150*(_tmp127 + _tmp135 - _tmp152 + _tmp153) + 2*_tmp157*_tmp5*r*th2_dot*theta_r_dot + 2*_tmp157*th1_dot*th2_dot)
+    _Vr_1_0 = _tmp70*(-_tmp115 - _tmp117*_tmp158 - _tmp118*_tmp161 - _tmp129*_tmp147*_tmp167 - _tmp130*_tmp161 - _tmp131*_tmp163 - _tmp148*_tmp163*th1_dot - _tmp148*_tmp165*th3_dot - _tmp150*(_tmp152 - _tmp153 + _tmp160 + _tmp162) + 2*_tmp163*_tmp5*r*th1_dot*theta_l_dot - 2*_tmp165*_tmp166 + 2*_tmp165*_tmp5*r*th3_dot*theta_l_dot - 2*_tmp167*_tmp168 + 2*_tmp167*_tmp5*r*th2_dot*theta_l_dot)
+    _Vr_2_0 = _tmp111*_tmp171*(_tmp138*_tmp94*lc2*m2 - _tmp17*_tmp58*_tmp96 - _tmp2*_tmp96 - _tmp3*_tmp96)*math.sin(th1) + _tmp118*_tmp170 + _tmp130*_tmp170 - _tmp136*_tmp178 - _tmp147*_tmp174 - _tmp147*_tmp176 + _tmp149*_tmp174 + _tmp149*_tmp176 + _tmp150*(I1_yz*_tmp94 - _tmp151 - _tmp169) + _tmp163*_tmp179 - _tmp166*_tmp173 - _tmp168*_tmp175
+    _Vr_3_0 = -_tmp118*_tmp139 - _tmp130*_tmp139 + _tmp147*_tmp182 - _tmp149*_tmp182 + _tmp157*_tmp178 + _tmp167*_tmp179 - _tmp171*(_tmp1*_tmp183 - _tmp12*_tmp183 + _tmp175 + _tmp185) + _tmp175*_tmp181 + _tmp180 + _tmp4*_tmp96*g
+    _Vr_4_0 = _tmp139*_tmp150 + _tmp146*_tmp178 + _tmp147*_tmp186 - _tmp149*_tmp186 + _tmp165*_tmp179 - _tmp171*(_tmp173 + _tmp185) + _tmp173*_tmp181 + _tmp180
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp67*_u[1] + _tmp85*_u[2] + _tmp99*_u[3] + _tmp93*_u[4]
+    _Mu_1_0 = _tmp67*_u[0] + _Mr_1_1*_u[1] + _tmp102*_u[2] + _tmp104*_u[3] + _tmp105*_u[4]
+    _Mu_2_0 = _tmp85*_u[0] + _tmp102*_u[1] + _Mr_2_2*_u[2] + _tmp107*_u[3] + _tmp108*_u[4]
+    _Mu_3_0 = _tmp99*_u[0] + _tmp104*_u[1] + _tmp107*_u[2] + _Mr_3_3*_u[3] + _tmp110*_u[4]
+    _Mu_4_0 = _tmp93*_u[0] + _tmp105*_u[1] + _tmp108*_u[2] + _tmp110*_u[3] + _tmp109*_u[4]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    _out_2_0 = _Mu_2_0 + _Vr_2_0
+    _out_3_0 = _Mu_3_0 + _Vr_3_0
+    _out_4_0 = _Mu_4_0 + _Vr_4_0
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
 
-def linearizing_torque(q, eta, u, p):
-    r"""Tau = S^T M S u + V' + G'.
-
-    Returns shape (..., 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _u, _p)
-    _, _, _, th1, th2, th3, = _split(_q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _split(_eta)
-    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _split(_p)
-    # Intermediate terms (187)
+def _linearizing_torque_rows(_q, _eta, _u, _p):
+    """linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
     _tmp0 = th1 + th2
     _tmp1 = np.sin(_tmp0)
     _tmp2 = l1*m2
@@ -2771,57 +2319,68 @@ def linearizing_torque(q, eta, u, p):
     _tmp184 = _tmp17*l
     _tmp185 = _tmp16*_tmp184 + _tmp184*_tmp23
     _tmp186 = _tmp173*th1_dot
-    # Outputs
-    _Mr = np.zeros(_batch + (5, 5))
-    _Mr[..., 0, 0] = _tmp10 + _tmp14 + _tmp20 - _tmp24 + _tmp64
-    _Mr[..., 0, 1] = _tmp67
-    _Mr[..., 0, 2] = _tmp85
-    _Mr[..., 0, 3] = _tmp99
-    _Mr[..., 0, 4] = _tmp93
-    _Mr[..., 1, 0] = _tmp67
-    _Mr[..., 1, 1] = -_tmp10 - _tmp14 - _tmp20 + _tmp24 + _tmp64
-    _Mr[..., 1, 2] = _tmp102
-    _Mr[..., 1, 3] = _tmp104
-    _Mr[..., 1, 4] = _tmp105
-    _Mr[..., 2, 0] = _tmp85
-    _Mr[..., 2, 1] = _tmp102
-    _Mr[..., 2, 2] = _tmp43 + _tmp48 + _tmp50 + _tmp52 + _tmp60 + _tmp62 + _tmp81
-    _Mr[..., 2, 3] = _tmp107
-    _Mr[..., 2, 4] = _tmp108
-    _Mr[..., 3, 0] = _tmp99
-    _Mr[..., 3, 1] = _tmp104
-    _Mr[..., 3, 2] = _tmp107
-    _Mr[..., 3, 3] = I1_yy + _tmp109 + _tmp45 + 2*_tmp60
-    _Mr[..., 3, 4] = _tmp110
-    _Mr[..., 4, 0] = _tmp93
-    _Mr[..., 4, 1] = _tmp105
-    _Mr[..., 4, 2] = _tmp108
-    _Mr[..., 4, 3] = _tmp110
-    _Mr[..., 4, 4] = _tmp109
-    _Vr = np.zeros(_batch + (5,))
-    _Vr[..., 0] = _tmp70*(-_tmp115 - _tmp116*_tmp117 - _tmp118*_tmp128 - _tmp128*_tmp130 - _tmp129*_tmp149*_tmp157 - _tmp131*_tmp136 - _tmp136*_tmp148*th1_dot + 2*_tmp136*_tmp5*r*th1_dot*theta_l_dot - 2*_tmp146*_tmp149*th3_dot + 2*_tmp146*_tmp5*r*th3_dot*theta_r_dot + 2*_tmp146*th1_dot*th3_dot - _tmp150*(_tmp127 + _tmp135 - _tmp152 + _tmp153) + 2*_tmp157*_tmp5*r*th2_dot*theta_r_dot + 2*_tmp157*th1_dot*th2_dot)
-    _Vr[..., 1] = _tmp70*(-_tmp115 - _tmp117*_tmp158 - _tmp118*_tmp161 - _tmp129*_tmp147*_tmp167 - _tmp130*_tmp161 - _tmp131*_tmp163 - _tmp148*_tmp163*th1_dot - _tmp148*_tmp165*th3_dot - _tmp150*(_tmp152 - _tmp153 + _tmp160 + _tmp162) + 2*_tmp163*_tmp5*r*th1_dot*theta_l_dot - 2*_tmp165*_tmp166 + 2*_tmp165*_tmp5*r*th3_dot*theta_l_dot - 2*_tmp167*_tmp168 + 2*_tmp167*_tmp5*r*th2_dot*theta_l_dot)
-    _Vr[..., 2] = _tmp111*_tmp171*(_tmp138*_tmp94*lc2*m2 - _tmp17*_tmp58*_tmp96 - _tmp2*_tmp96 - _tmp3*_tmp96)*np.sin(th1) + _tmp118*_tmp170 + _tmp130*_tmp170 - _tmp136*_tmp178 - _tmp147*_tmp174 - _tmp147*_tmp176 + _tmp149*_tmp174 + _tmp149*_tmp176 + _tmp150*(I1_yz*_tmp94 - _tmp151 - _tmp169) + _tmp163*_tmp179 - _tmp166*_tmp173 - _tmp168*_tmp175
-    _Vr[..., 3] = -_tmp118*_tmp139 - _tmp130*_tmp139 + _tmp147*_tmp182 - _tmp149*_tmp182 + _tmp157*_tmp178 + _tmp167*_tmp179 - _tmp171*(_tmp1*_tmp183 - _tmp12*_tmp183 + _tmp175 + _tmp185) + _tmp175*_tmp181 + _tmp180 + _tmp4*_tmp96*g
-    _Vr[..., 4] = _tmp139*_tmp150 + _tmp146*_tmp178 + _tmp147*_tmp186 - _tmp149*_tmp186 + _tmp165*_tmp179 - _tmp171*(_tmp173 + _tmp185) + _tmp173*_tmp181 + _tmp180
-    _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 562
-    return _out
+    _Mr_0_0 = _tmp10 + _tmp14 + _tmp20 - _tmp24 + _tmp64
+    _Mr_1_1 = -_tmp10 - _tmp14 - _tmp20 + _tmp24 + _tmp64
+    _Mr_2_2 = _tmp43 + _tmp48 + _tmp50 + _tmp52 + _tmp60 + _tmp62 + _tmp81
+    _Mr_3_3 = I1_yy + _tmp109 + _tmp45 + 2*_tmp60
+    _Vr_0_0 = _tmp70*(-_tmp115 - _tmp116*_tmp117 - _tmp118*_tmp128 - _tmp128*_tmp130 - _tmp129*_tmp149*_tmp157 - _tmp131*_tmp136 - _tmp136*_tmp148*th1_dot + 2*_tmp136*_tmp5*r*th1_dot*theta_l_dot - 2*_tmp146*_tmp149*th3_dot + 2*_tmp146*_tmp5*r*th3_dot*theta_r_dot + 2*_tmp146*th1_dot*th3_dot - _tmp150*(_tmp127 + _tmp135 - _tmp152 + _tmp153) + 2*_tmp157*_tmp5*r*th2_dot*theta_r_dot + 2*_tmp157*th1_dot*th2_dot)
+    _Vr_1_0 = _tmp70*(-_tmp115 - _tmp117*_tmp158 - _tmp118*_tmp161 - _tmp129*_tmp147*_tmp167 - _tmp130*_tmp161 - _tmp131*_tmp163 - _tmp148*_tmp163*th1_dot - _tmp148*_tmp165*th3_dot - _tmp150*(_tmp152 - _tmp153 + _tmp160 + _tmp162) + 2*_tmp163*_tmp5*r*th1_dot*theta_l_dot - 2*_tmp165*_tmp166 + 2*_tmp165*_tmp5*r*th3_dot*theta_l_dot - 2*_tmp167*_tmp168 + 2*_tmp167*_tmp5*r*th2_dot*theta_l_dot)
+    _Vr_2_0 = _tmp111*_tmp171*(_tmp138*_tmp94*lc2*m2 - _tmp17*_tmp58*_tmp96 - _tmp2*_tmp96 - _tmp3*_tmp96)*np.sin(th1) + _tmp118*_tmp170 + _tmp130*_tmp170 - _tmp136*_tmp178 - _tmp147*_tmp174 - _tmp147*_tmp176 + _tmp149*_tmp174 + _tmp149*_tmp176 + _tmp150*(I1_yz*_tmp94 - _tmp151 - _tmp169) + _tmp163*_tmp179 - _tmp166*_tmp173 - _tmp168*_tmp175
+    _Vr_3_0 = -_tmp118*_tmp139 - _tmp130*_tmp139 + _tmp147*_tmp182 - _tmp149*_tmp182 + _tmp157*_tmp178 + _tmp167*_tmp179 - _tmp171*(_tmp1*_tmp183 - _tmp12*_tmp183 + _tmp175 + _tmp185) + _tmp175*_tmp181 + _tmp180 + _tmp4*_tmp96*g
+    _Vr_4_0 = _tmp139*_tmp150 + _tmp146*_tmp178 + _tmp147*_tmp186 - _tmp149*_tmp186 + _tmp165*_tmp179 - _tmp171*(_tmp173 + _tmp185) + _tmp173*_tmp181 + _tmp180
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp67*_u[1] + _tmp85*_u[2] + _tmp99*_u[3] + _tmp93*_u[4]
+    _Mu_1_0 = _tmp67*_u[0] + _Mr_1_1*_u[1] + _tmp102*_u[2] + _tmp104*_u[3] + _tmp105*_u[4]
+    _Mu_2_0 = _tmp85*_u[0] + _tmp102*_u[1] + _Mr_2_2*_u[2] + _tmp107*_u[3] + _tmp108*_u[4]
+    _Mu_3_0 = _tmp99*_u[0] + _tmp104*_u[1] + _tmp107*_u[2] + _Mr_3_3*_u[3] + _tmp110*_u[4]
+    _Mu_4_0 = _tmp93*_u[0] + _tmp105*_u[1] + _tmp108*_u[2] + _tmp110*_u[3] + _tmp109*_u[4]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    _out_2_0 = _Mu_2_0 + _Vr_2_0
+    _out_3_0 = _Mu_3_0 + _Vr_3_0
+    _out_4_0 = _Mu_4_0 + _Vr_4_0
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
+
+
+def linearizing_torque(q, eta, u, p):
+    r"""Tau = S^T M S u + V' + G'.
+
+    Returns shape (..., 5). Operations after CSE: 562.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _u = np.asarray(u, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (5,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (5,))
 
 
 def _potential_energy_single(_q, _p):
-    """potential_energy for one state, arguments as lists of floats (same CSE as below)."""
+    """potential_energy for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     m0, _, _, _, h0, mt, _, _, _, ht, h, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
-    _out = [g*lc2*m2*math.sin(th2 + th3) + g*(l1*m2 + lc1*m1)*math.sin(th2) + g*(h*m1 + h*m2 + h0*m0 + ht*mt), ]
-    return _out
+    _out_0_0 = g*lc2*m2*math.sin(th2 + th3) + g*(l1*m2 + lc1*m1)*math.sin(th2) + g*(h*m1 + h*m2 + h0*m0 + ht*mt)
+    return [_out_0_0]
+
+
+def _potential_energy_rows(_q, _p):
+    """potential_energy over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, th2, th3, = _q
+    m0, _, _, _, h0, mt, _, _, _, ht, h, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
+    _out_0_0 = g*lc2*m2*np.sin(th2 + th3) + g*(l1*m2 + lc1*m1)*np.sin(th2) + g*(h*m1 + h*m2 + h0*m0 + ht*mt)
+    return [_out_0_0]
 
 
 def potential_energy(q, p):
     r"""Potential energy U(q) = -sum m g . p.
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -2830,33 +2389,34 @@ def potential_energy(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _potential_energy_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, _, _, th2, th3, = _split(_q)
-    m0, _, _, _, h0, mt, _, _, _, ht, h, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = g*lc2*m2*np.sin(th2 + th3) + g*(l1*m2 + lc1*m1)*np.sin(th2) + g*(h*m1 + h*m2 + h0*m0 + ht*mt)
-    # Total ops: 21
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_potential_energy_rows, (_q, _p,), ())
 
 
 def _gravity_single(_q, _p):
-    """gravity for one state, arguments as lists of floats (same CSE as below)."""
+    """gravity for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
     _tmp0 = g*lc2*m2*math.cos(th2 + th3)
-    _out = [0, 0, 0, 0, _tmp0 + g*(l1*m2 + lc1*m1)*math.cos(th2), _tmp0, ]
-    return _out
+    _out_4_0 = _tmp0 + g*(l1*m2 + lc1*m1)*math.cos(th2)
+    return [0, 0, 0, 0, _out_4_0, _tmp0]
+
+
+def _gravity_rows(_q, _p):
+    """gravity over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, th2, th3, = _q
+    _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
+    _tmp0 = g*lc2*m2*np.cos(th2 + th3)
+    _out_4_0 = _tmp0 + g*(l1*m2 + lc1*m1)*np.cos(th2)
+    return [0, 0, 0, 0, _out_4_0, _tmp0]
 
 
 def gravity(q, p):
     r"""Generalized gravity forces G(q) = dU/dq.
 
-    Returns shape (..., 6).
+    Returns shape (..., 6). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -2865,35 +2425,34 @@ def gravity(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _gravity_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, _, _, th2, th3, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _split(_p)
-    # Intermediate terms (1)
-    _tmp0 = g*lc2*m2*np.cos(th2 + th3)
-    # Outputs
-    _out = np.zeros(_batch + (6,))
-    _out[..., 4] = _tmp0 + g*(l1*m2 + lc1*m1)*np.cos(th2)
-    _out[..., 5] = _tmp0
-    # Total ops: 12
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_gravity_rows, (_q, _p,), (6,))
 
 
 def _reduced_gravity_single(_q, _p):
-    """reduced_gravity for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_gravity for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
     _tmp0 = g*lc2*m2*math.cos(th2 + th3)
-    _out = [0, 0, 0, _tmp0 + g*(l1*m2 + lc1*m1)*math.cos(th2), _tmp0, ]
-    return _out
+    _out_3_0 = _tmp0 + g*(l1*m2 + lc1*m1)*math.cos(th2)
+    return [0, 0, 0, _out_3_0, _tmp0]
+
+
+def _reduced_gravity_rows(_q, _p):
+    """reduced_gravity over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, th2, th3, = _q
+    _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
+    _tmp0 = g*lc2*m2*np.cos(th2 + th3)
+    _out_3_0 = _tmp0 + g*(l1*m2 + lc1*m1)*np.cos(th2)
+    return [0, 0, 0, _out_3_0, _tmp0]
 
 
 def reduced_gravity(q, p):
     r"""Reduced gravity forces G' = S^T G.
 
-    Returns shape (..., 5).
+    Returns shape (..., 5). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -2902,27 +2461,32 @@ def reduced_gravity(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, _, _, th2, th3, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _split(_p)
-    # Intermediate terms (1)
-    _tmp0 = g*lc2*m2*np.cos(th2 + th3)
-    # Outputs
-    _out = np.zeros(_batch + (5,))
-    _out[..., 3] = _tmp0 + g*(l1*m2 + lc1*m1)*np.cos(th2)
-    _out[..., 4] = _tmp0
-    # Total ops: 12
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (5,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_reduced_gravity_rows, (_q, _p,), (5,))
+
+
+def _observables_constants(_p):
+    """The terms of observables that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _tmp15 = (1/2)*b
+    return (_tmp15,)
+
+
+#: (p, _observables_constants(p)) of the latest parameter vector.
+_OBSERVABLES_CONSTANTS = [(None, ())]
 
 
 def _observables_single(_q, _eta, _p):
-    """observables for one state, arguments as lists of floats (same CSE as below)."""
+    """observables for one state: arguments lists of floats, a list of floats returned."""
     x_F, y_F, phi, th1, th2, th3, = _q
     theta_l_dot, theta_r_dot, _, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _c = _OBSERVABLES_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
+    _tmp15, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = _tmp0*l
     _tmp2 = _tmp1 - x_F
@@ -2938,34 +2502,27 @@ def _observables_single(_q, _eta, _p):
     _tmp12 = th2 + th3
     _tmp13 = _tmp10 + l2*math.cos(_tmp12)
     _tmp14 = h + l1*math.sin(th2)
-    _tmp15 = (1/2)*b
     _tmp16 = _tmp15*_tmp4
     _tmp17 = _tmp0*_tmp15
-    _out = [phi, l, _tmp3, _tmp7, _tmp3, _tmp7, x_F, y_F, _tmp10*_tmp9 + x_F, _tmp10*_tmp11 + y_F, _tmp13*_tmp9 + x_F, _tmp11*_tmp13 + y_F, h, _tmp14, _tmp14 + l2*math.sin(_tmp12), (1/2)*r*(theta_l_dot + theta_r_dot), r*(-theta_l_dot + theta_r_dot)/b, r, _tmp15, -_tmp16 - _tmp2, _tmp17 - _tmp5 + y_F, -_tmp1 + _tmp16 + x_F, -_tmp17 - _tmp6, ]
-    return _out
+    _out_8_0 = _tmp10*_tmp9 + x_F
+    _out_9_0 = _tmp10*_tmp11 + y_F
+    _out_10_0 = _tmp13*_tmp9 + x_F
+    _out_11_0 = _tmp11*_tmp13 + y_F
+    _out_14_0 = _tmp14 + l2*math.sin(_tmp12)
+    _out_15_0 = (1/2)*r*(theta_l_dot + theta_r_dot)
+    _out_16_0 = r*(-theta_l_dot + theta_r_dot)/b
+    _out_19_0 = -_tmp16 - _tmp2
+    _out_20_0 = _tmp17 - _tmp5 + y_F
+    _out_21_0 = -_tmp1 + _tmp16 + x_F
+    _out_22_0 = -_tmp17 - _tmp6
+    return [phi, l, _tmp3, _tmp7, _tmp3, _tmp7, x_F, y_F, _out_8_0, _out_9_0, _out_10_0, _out_11_0, h, _tmp14, _out_14_0, _out_15_0, _out_16_0, r, _tmp15, _out_19_0, _out_20_0, _out_21_0, _out_22_0]
 
 
-def observables(q, eta, p):
-    r"""The model's observables and points (manifest observables), one flat vector.
-
-    Returns shape (..., 23).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x_F, y_F, phi, th1, th2, th3, = _split(_q)
-    theta_l_dot, theta_r_dot, _, _, _, = _split(_eta)
-    _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (18)
+def _observables_rows(_q, _eta, _p):
+    """observables over states: each argument a list of one array (or scalar) per entry."""
+    x_F, y_F, phi, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, _, _, _, = _eta
+    _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _tmp0 = np.cos(phi)
     _tmp1 = _tmp0*l
     _tmp2 = _tmp1 - x_F
@@ -2984,53 +2541,87 @@ def observables(q, eta, p):
     _tmp15 = (1/2)*b
     _tmp16 = _tmp15*_tmp4
     _tmp17 = _tmp0*_tmp15
-    # Outputs
-    _out = np.zeros(_batch + (23,))
-    _out[..., 0] = phi
-    _out[..., 1] = l
-    _out[..., 2] = _tmp3
-    _out[..., 3] = _tmp7
-    _out[..., 4] = _tmp3
-    _out[..., 5] = _tmp7
-    _out[..., 6] = x_F
-    _out[..., 7] = y_F
-    _out[..., 8] = _tmp10*_tmp9 + x_F
-    _out[..., 9] = _tmp10*_tmp11 + y_F
-    _out[..., 10] = _tmp13*_tmp9 + x_F
-    _out[..., 11] = _tmp11*_tmp13 + y_F
-    _out[..., 12] = h
-    _out[..., 13] = _tmp14
-    _out[..., 14] = _tmp14 + l2*np.sin(_tmp12)
-    _out[..., 15] = (1/2)*r*(theta_l_dot + theta_r_dot)
-    _out[..., 16] = r*(-theta_l_dot + theta_r_dot)/b
-    _out[..., 17] = r
-    _out[..., 18] = _tmp15
-    _out[..., 19] = -_tmp16 - _tmp2
-    _out[..., 20] = _tmp17 - _tmp5 + y_F
-    _out[..., 21] = -_tmp1 + _tmp16 + x_F
-    _out[..., 22] = -_tmp17 - _tmp6
-    # Total ops: 48
-    return _out
+    _out_8_0 = _tmp10*_tmp9 + x_F
+    _out_9_0 = _tmp10*_tmp11 + y_F
+    _out_10_0 = _tmp13*_tmp9 + x_F
+    _out_11_0 = _tmp11*_tmp13 + y_F
+    _out_14_0 = _tmp14 + l2*np.sin(_tmp12)
+    _out_15_0 = (1/2)*r*(theta_l_dot + theta_r_dot)
+    _out_16_0 = r*(-theta_l_dot + theta_r_dot)/b
+    _out_19_0 = -_tmp16 - _tmp2
+    _out_20_0 = _tmp17 - _tmp5 + y_F
+    _out_21_0 = -_tmp1 + _tmp16 + x_F
+    _out_22_0 = -_tmp17 - _tmp6
+    return [phi, l, _tmp3, _tmp7, _tmp3, _tmp7, x_F, y_F, _out_8_0, _out_9_0, _out_10_0, _out_11_0, h, _tmp14, _out_14_0, _out_15_0, _out_16_0, r, _tmp15, _out_19_0, _out_20_0, _out_21_0, _out_22_0]
+
+
+def observables(q, eta, p):
+    r"""The model's observables and points (manifest observables), one flat vector.
+
+    Returns shape (..., 23). Operations after CSE: 48.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (23,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_observables_rows, (_q, _eta, _p,), (23,))
+
+
+def _platform_output_constants(_p):
+    """The terms of platform_output that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _tmp4 = l/b
+    return (_tmp4,)
+
+
+#: (p, _platform_output_constants(p)) of the latest parameter vector.
+_PLATFORM_OUTPUT_CONSTANTS = [(None, ())]
 
 
 def _platform_output_single(_q, _eta, _p):
-    """platform_output for one state, arguments as lists of floats (same CSE as below)."""
+    """platform_output for one state: arguments lists of floats, a list of floats returned."""
     x_F, y_F, phi, _, _, _, = _q
     theta_l_dot, theta_r_dot, _, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _c = _PLATFORM_OUTPUT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _PLATFORM_OUTPUT_CONSTANTS[0] = (_p[:], _platform_output_constants(_p))
+    _tmp4, = _c[1]
     _tmp0 = r*math.cos(phi)
     _tmp1 = (1/2)*theta_l_dot + (1/2)*theta_r_dot
     _tmp2 = theta_l_dot - theta_r_dot
     _tmp3 = r*math.sin(phi)
+    _out_2_0 = _tmp0*_tmp1 + _tmp2*_tmp3*_tmp4
+    _out_3_0 = -_tmp0*_tmp2*_tmp4 + _tmp1*_tmp3
+    return [x_F, y_F, _out_2_0, _out_3_0]
+
+
+def _platform_output_rows(_q, _eta, _p):
+    """platform_output over states: each argument a list of one array (or scalar) per entry."""
+    x_F, y_F, phi, _, _, _, = _q
+    theta_l_dot, theta_r_dot, _, _, _, = _eta
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _tmp0 = r*np.cos(phi)
+    _tmp1 = (1/2)*theta_l_dot + (1/2)*theta_r_dot
+    _tmp2 = theta_l_dot - theta_r_dot
+    _tmp3 = r*np.sin(phi)
     _tmp4 = l/b
-    _out = [x_F, y_F, _tmp0*_tmp1 + _tmp2*_tmp3*_tmp4, -_tmp0*_tmp2*_tmp4 + _tmp1*_tmp3, ]
-    return _out
+    _out_2_0 = _tmp0*_tmp1 + _tmp2*_tmp3*_tmp4
+    _out_3_0 = -_tmp0*_tmp2*_tmp4 + _tmp1*_tmp3
+    return [x_F, y_F, _out_2_0, _out_3_0]
 
 
 def platform_output(q, eta, p):
     r"""Platform map $[\dot x_F, \dot y_F]$ from the wheel rates: outputs and derivatives below r.
 
-    Returns shape (..., 4).
+    Returns shape (..., 4). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3040,49 +2631,68 @@ def platform_output(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x_F, y_F, phi, _, _, _, = _split(_q)
-    theta_l_dot, theta_r_dot, _, _, _, = _split(_eta)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (5)
-    _tmp0 = r*np.cos(phi)
-    _tmp1 = (1/2)*theta_l_dot + (1/2)*theta_r_dot
-    _tmp2 = theta_l_dot - theta_r_dot
-    _tmp3 = r*np.sin(phi)
-    _tmp4 = l/b
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = x_F
-    _out[..., 1] = y_F
-    _out[..., 2] = _tmp0*_tmp1 + _tmp2*_tmp3*_tmp4
-    _out[..., 3] = -_tmp0*_tmp2*_tmp4 + _tmp1*_tmp3
-    # Total ops: 17
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
+
+
+def _platform_decoupling_constants(_p):
+    """The terms of platform_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _tmp1 = (1/2)*r
+    _tmp4 = l*r/b
+    return (_tmp1, _tmp4,)
+
+
+#: (p, _platform_decoupling_constants(p)) of the latest parameter vector.
+_PLATFORM_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _platform_decoupling_single(_q, _eta, _p):
-    """platform_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """platform_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _c = _PLATFORM_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _PLATFORM_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_decoupling_constants(_p))
+    _tmp1, _tmp4, = _c[1]
     _tmp0 = math.cos(phi)
-    _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = _tmp1*_tmp3
+    _tmp7 = _tmp0*_tmp4
+    _out_0_0 = _tmp2 + _tmp5
+    _out_0_1 = _tmp2 - _tmp5
+    _out_1_0 = _tmp6 - _tmp7
+    _out_1_1 = _tmp6 + _tmp7
+    return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
+
+
+def _platform_decoupling_rows(_q, _eta, _p):
+    """platform_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, _, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _tmp0 = np.cos(phi)
+    _tmp1 = (1/2)*r
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = np.sin(phi)
     _tmp4 = l*r/b
     _tmp5 = _tmp3*_tmp4
     _tmp6 = _tmp1*_tmp3
     _tmp7 = _tmp0*_tmp4
-    _out = [[_tmp2 + _tmp5, _tmp2 - _tmp5, ], [_tmp6 - _tmp7, _tmp6 + _tmp7, ], ]
-    return _out
+    _out_0_0 = _tmp2 + _tmp5
+    _out_0_1 = _tmp2 - _tmp5
+    _out_1_0 = _tmp6 - _tmp7
+    _out_1_1 = _tmp6 + _tmp7
+    return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
 
 def platform_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (platform).
 
-    Returns shape (..., 2, 2).
+    Returns shape (..., 2, 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3092,33 +2702,46 @@ def platform_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, phi, _, _, _, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (8)
-    _tmp0 = np.cos(phi)
-    _tmp1 = (1/2)*r
-    _tmp2 = _tmp0*_tmp1
-    _tmp3 = np.sin(phi)
-    _tmp4 = l*r/b
-    _tmp5 = _tmp3*_tmp4
-    _tmp6 = _tmp1*_tmp3
-    _tmp7 = _tmp0*_tmp4
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = _tmp2 + _tmp5
-    _out[..., 0, 1] = _tmp2 - _tmp5
-    _out[..., 1, 0] = _tmp6 - _tmp7
-    _out[..., 1, 1] = _tmp6 + _tmp7
-    # Total ops: 13
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
+
+
+def _platform_drift_constants(_p):
+    """The terms of platform_drift that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _tmp3 = r**2
+    _tmp5 = (1/2)/b
+    return (_tmp3, _tmp5,)
+
+
+#: (p, _platform_drift_constants(p)) of the latest parameter vector.
+_PLATFORM_DRIFT_CONSTANTS = [(None, ())]
 
 
 def _platform_drift_single(_q, _eta, _p):
-    """platform_drift for one state, arguments as lists of floats (same CSE as below)."""
+    """platform_drift for one state: arguments lists of floats, a list of floats returned."""
+    _, _, phi, _, _, _, = _q
+    theta_l_dot, theta_r_dot, _, _, _, = _eta
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _c = _PLATFORM_DRIFT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p))
+    _tmp3, _tmp5, = _c[1]
+    _tmp0 = theta_l_dot**2
+    _tmp1 = theta_r_dot**2
+    _tmp2 = _tmp0 - _tmp1
+    _tmp4 = _tmp3*math.sin(phi)
+    _tmp6 = _tmp3*math.cos(phi)
+    _tmp7 = l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/b**2
+    _out_0_0 = _tmp2*_tmp4*_tmp5 + _tmp6*_tmp7
+    _out_1_0 = -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp7
+    return [_out_0_0, _out_1_0]
+
+
+def _platform_drift_rows(_q, _eta, _p):
+    """platform_drift over states: each argument a list of one array (or scalar) per entry."""
     _, _, phi, _, _, _, = _q
     theta_l_dot, theta_r_dot, _, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
@@ -3126,18 +2749,19 @@ def _platform_drift_single(_q, _eta, _p):
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = r**2
-    _tmp4 = _tmp3*math.sin(phi)
+    _tmp4 = _tmp3*np.sin(phi)
     _tmp5 = (1/2)/b
-    _tmp6 = _tmp3*math.cos(phi)
+    _tmp6 = _tmp3*np.cos(phi)
     _tmp7 = l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/b**2
-    _out = [_tmp2*_tmp4*_tmp5 + _tmp6*_tmp7, -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp7, ]
-    return _out
+    _out_0_0 = _tmp2*_tmp4*_tmp5 + _tmp6*_tmp7
+    _out_1_0 = -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp7
+    return [_out_0_0, _out_1_0]
 
 
 def platform_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (platform).
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 25.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3147,41 +2771,44 @@ def platform_drift(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, phi, _, _, _, = _split(_q)
-    theta_l_dot, theta_r_dot, _, _, _, = _split(_eta)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (8)
-    _tmp0 = theta_l_dot**2
-    _tmp1 = theta_r_dot**2
-    _tmp2 = _tmp0 - _tmp1
-    _tmp3 = r**2
-    _tmp4 = _tmp3*np.sin(phi)
-    _tmp5 = (1/2)/b
-    _tmp6 = _tmp3*np.cos(phi)
-    _tmp7 = l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/b**2
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = _tmp2*_tmp4*_tmp5 + _tmp6*_tmp7
-    _out[..., 1] = -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp7
-    # Total ops: 25
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
+
+
+def _platform_det_decoupling_constants(_p):
+    """The terms of platform_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _out_0_0 = l*r**2/b
+    return (_out_0_0,)
+
+
+#: (p, _platform_det_decoupling_constants(p)) of the latest parameter vector.
+_PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _platform_det_decoupling_single(_q, _eta, _p):
-    """platform_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """platform_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
-    _out = [l*r**2/b, ]
-    return _out
+    _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p))
+    _out_0_0, = _c[1]
+    return [_out_0_0]
+
+
+def _platform_det_decoupling_rows(_q, _eta, _p):
+    """platform_det_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _out_0_0 = l*r**2/b
+    return [_out_0_0]
 
 
 def platform_det_decoupling(q, eta, p):
     r"""Det Phi (platform).
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3191,30 +2818,28 @@ def platform_det_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = l*r**2/b
-    # Total ops: 3
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
 def _platform_det_factors_single(_q, _eta, _p):
-    """platform_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    """platform_det_factors for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
-    _out = [l, r, b, ]
-    return _out
+    return [l, r, b]
+
+
+def _platform_det_factors_rows(_q, _eta, _p):
+    """platform_det_factors over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    return [l, r, b]
 
 
 def platform_det_factors(q, eta, p):
     r"""Factors of det Phi (platform), ordered as the manifest's singular_set.
 
-    Returns shape (..., 3).
+    Returns shape (..., 3). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3224,31 +2849,26 @@ def platform_det_factors(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (3,))
-    _out[..., 0] = l
-    _out[..., 1] = r
-    _out[..., 2] = b
-    # Total ops: 0
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_platform_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_platform_det_factors_rows, (_q, _eta, _p,), (3,))
 
 
 def _platform_det_factors_D_q_single(_q, _eta, _p):
-    """platform_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    _out = [[0, 0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, 0, ], ]
-    return _out
+    """platform_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
+    return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+
+
+def _platform_det_factors_D_q_rows(_q, _eta, _p):
+    """platform_det_factors_D_q over states: each argument a list of one array (or scalar) per entry."""
+    return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
 
 
 def platform_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (platform) with respect to q.
 
-    Returns shape (..., 3, 6).
+    Returns shape (..., 3, 6). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3258,22 +2878,35 @@ def platform_det_factors_D_q(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (3, 6))
-    # Total ops: 0
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_platform_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 6))[0]
+        return np.array(_res, dtype=float).reshape((3, 6))
+    return _batched(_platform_det_factors_D_q_rows, (_q, _eta, _p,), (3, 6))
+
+
+def _arm_output_constants(_p):
+    """The terms of arm_output that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _tmp9 = r/b
+    _tmp10 = _tmp9*l
+    _tmp16 = (1/2)*l1
+    _tmp22 = (1/2)*l2
+    return (_tmp9, _tmp10, _tmp16, _tmp22,)
+
+
+#: (p, _arm_output_constants(p)) of the latest parameter vector.
+_ARM_OUTPUT_CONSTANTS = [(None, ())]
 
 
 def _arm_output_single(_q, _eta, _p):
-    """arm_output for one state, arguments as lists of floats (same CSE as below)."""
+    """arm_output for one state: arguments lists of floats, a list of floats returned."""
     x_F, y_F, phi, th1, th2, th3, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _c = _ARM_OUTPUT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _ARM_OUTPUT_CONSTANTS[0] = (_p[:], _arm_output_constants(_p))
+    _tmp9, _tmp10, _tmp16, _tmp22, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(th2)
     _tmp2 = th2 + th3
@@ -3283,47 +2916,32 @@ def _arm_output_single(_q, _eta, _p):
     _tmp6 = (1/2)*r*(theta_l_dot + theta_r_dot)
     _tmp7 = math.sin(phi)
     _tmp8 = theta_l_dot - theta_r_dot
-    _tmp9 = r/b
-    _tmp10 = _tmp9*l
     _tmp11 = _tmp9*theta_r_dot
     _tmp12 = _tmp9*theta_l_dot
     _tmp13 = _tmp11 - _tmp12 + th1_dot
     _tmp14 = _tmp13 + th2_dot
     _tmp15 = _tmp0 + th2
-    _tmp16 = (1/2)*l1
     _tmp17 = _tmp13 - th2_dot
     _tmp18 = _tmp0 - th2
     _tmp19 = th2_dot + th3_dot
     _tmp20 = _tmp13 + _tmp19
     _tmp21 = _tmp0 + _tmp2
-    _tmp22 = (1/2)*l2
     _tmp23 = -_tmp11 + _tmp12 + _tmp19 - th1_dot
     _tmp24 = _tmp18 - th3
-    _out = [_tmp4*math.cos(_tmp0) + x_F, _tmp4*math.sin(_tmp0) + y_F, h + l1*math.sin(th2) + l2*math.sin(_tmp2), _tmp10*_tmp7*_tmp8 - _tmp14*_tmp16*math.sin(_tmp15) - _tmp16*_tmp17*math.sin(_tmp18) - _tmp20*_tmp22*math.sin(_tmp21) + _tmp22*_tmp23*math.sin(_tmp24) + _tmp5*_tmp6, -_tmp10*_tmp5*_tmp8 + _tmp14*_tmp16*math.cos(_tmp15) + _tmp16*_tmp17*math.cos(_tmp18) + _tmp20*_tmp22*math.cos(_tmp21) - _tmp22*_tmp23*math.cos(_tmp24) + _tmp6*_tmp7, _tmp1*th2_dot + _tmp19*_tmp3, ]
-    return _out
+    _out_0_0 = _tmp4*math.cos(_tmp0) + x_F
+    _out_1_0 = _tmp4*math.sin(_tmp0) + y_F
+    _out_2_0 = h + l1*math.sin(th2) + l2*math.sin(_tmp2)
+    _out_3_0 = _tmp10*_tmp7*_tmp8 - _tmp14*_tmp16*math.sin(_tmp15) - _tmp16*_tmp17*math.sin(_tmp18) - _tmp20*_tmp22*math.sin(_tmp21) + _tmp22*_tmp23*math.sin(_tmp24) + _tmp5*_tmp6
+    _out_4_0 = -_tmp10*_tmp5*_tmp8 + _tmp14*_tmp16*math.cos(_tmp15) + _tmp16*_tmp17*math.cos(_tmp18) + _tmp20*_tmp22*math.cos(_tmp21) - _tmp22*_tmp23*math.cos(_tmp24) + _tmp6*_tmp7
+    _out_5_0 = _tmp1*th2_dot + _tmp19*_tmp3
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
 
 
-def arm_output(q, eta, p):
-    r"""Tip $E$ from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r.
-
-    Returns shape (..., 6).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _arm_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x_F, y_F, phi, th1, th2, th3, = _split(_q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _split(_eta)
-    _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (25)
+def _arm_output_rows(_q, _eta, _p):
+    """arm_output over states: each argument a list of one array (or scalar) per entry."""
+    x_F, y_F, phi, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _tmp0 = phi + th1
     _tmp1 = l1*np.cos(th2)
     _tmp2 = th2 + th3
@@ -3349,29 +2967,59 @@ def arm_output(q, eta, p):
     _tmp22 = (1/2)*l2
     _tmp23 = -_tmp11 + _tmp12 + _tmp19 - th1_dot
     _tmp24 = _tmp18 - th3
-    # Outputs
-    _out = np.zeros(_batch + (6,))
-    _out[..., 0] = _tmp4*np.cos(_tmp0) + x_F
-    _out[..., 1] = _tmp4*np.sin(_tmp0) + y_F
-    _out[..., 2] = h + l1*np.sin(th2) + l2*np.sin(_tmp2)
-    _out[..., 3] = _tmp10*_tmp7*_tmp8 - _tmp14*_tmp16*np.sin(_tmp15) - _tmp16*_tmp17*np.sin(_tmp18) - _tmp20*_tmp22*np.sin(_tmp21) + _tmp22*_tmp23*np.sin(_tmp24) + _tmp5*_tmp6
-    _out[..., 4] = -_tmp10*_tmp5*_tmp8 + _tmp14*_tmp16*np.cos(_tmp15) + _tmp16*_tmp17*np.cos(_tmp18) + _tmp20*_tmp22*np.cos(_tmp21) - _tmp22*_tmp23*np.cos(_tmp24) + _tmp6*_tmp7
-    _out[..., 5] = _tmp1*th2_dot + _tmp19*_tmp3
-    # Total ops: 87
-    return _out
+    _out_0_0 = _tmp4*np.cos(_tmp0) + x_F
+    _out_1_0 = _tmp4*np.sin(_tmp0) + y_F
+    _out_2_0 = h + l1*np.sin(th2) + l2*np.sin(_tmp2)
+    _out_3_0 = _tmp10*_tmp7*_tmp8 - _tmp14*_tmp16*np.sin(_tmp15) - _tmp16*_tmp17*np.sin(_tmp18) - _tmp20*_tmp22*np.sin(_tmp21) + _tmp22*_tmp23*np.sin(_tmp24) + _tmp5*_tmp6
+    _out_4_0 = -_tmp10*_tmp5*_tmp8 + _tmp14*_tmp16*np.cos(_tmp15) + _tmp16*_tmp17*np.cos(_tmp18) + _tmp20*_tmp22*np.cos(_tmp21) - _tmp22*_tmp23*np.cos(_tmp24) + _tmp6*_tmp7
+    _out_5_0 = _tmp1*th2_dot + _tmp19*_tmp3
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
+
+
+def arm_output(q, eta, p):
+    r"""Tip $E$ from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r.
+
+    Returns shape (..., 6). Operations after CSE: 87.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _arm_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_arm_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_arm_output_rows, (_q, _eta, _p,), (6,))
+
+
+def _arm_decoupling_constants(_p):
+    """The terms of arm_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
+    _tmp2 = (1/2)*l1
+    _tmp6 = (1/2)*l2
+    return (_tmp2, _tmp6,)
+
+
+#: (p, _arm_decoupling_constants(p)) of the latest parameter vector.
+_ARM_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _arm_decoupling_single(_q, _eta, _p):
-    """arm_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """arm_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
+    _c = _ARM_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _ARM_DECOUPLING_CONSTANTS[0] = (_p[:], _arm_decoupling_constants(_p))
+    _tmp2, _tmp6, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = _tmp0 + th2
-    _tmp2 = (1/2)*l1
     _tmp3 = _tmp2*math.sin(_tmp1)
     _tmp4 = th2 + th3
     _tmp5 = _tmp0 + _tmp4
-    _tmp6 = (1/2)*l2
     _tmp7 = _tmp6*math.sin(_tmp5)
     _tmp8 = _tmp0 - th2
     _tmp9 = _tmp2*math.sin(_tmp8)
@@ -3384,30 +3032,19 @@ def _arm_decoupling_single(_q, _eta, _p):
     _tmp16 = _tmp6*math.cos(_tmp10)
     _tmp17 = -1/2*_tmp14*l2 + _tmp16
     _tmp18 = l2*math.cos(_tmp4)
-    _out = [[-_tmp11 - _tmp3 - _tmp7 - _tmp9, _tmp12 - _tmp3 + _tmp9, _tmp12, ], [_tmp13*_tmp2 + _tmp14*_tmp6 + _tmp15 + _tmp16, (1/2)*_tmp13*l1 - _tmp15 - _tmp17, -_tmp17, ], [0, _tmp18 + l1*math.cos(th2), _tmp18, ], ]
-    return _out
+    _out_0_0 = -_tmp11 - _tmp3 - _tmp7 - _tmp9
+    _out_0_1 = _tmp12 - _tmp3 + _tmp9
+    _out_1_0 = _tmp13*_tmp2 + _tmp14*_tmp6 + _tmp15 + _tmp16
+    _out_1_1 = (1/2)*_tmp13*l1 - _tmp15 - _tmp17
+    _out_1_2 = -_tmp17
+    _out_2_1 = _tmp18 + l1*math.cos(th2)
+    return [_out_0_0, _out_0_1, _tmp12, _out_1_0, _out_1_1, _out_1_2, 0, _out_2_1, _tmp18]
 
 
-def arm_decoupling(q, eta, p):
-    r"""Decoupling matrix Phi (arm).
-
-    Returns shape (..., 3, 3).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _arm_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, phi, th1, th2, th3, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _split(_p)
-    # Intermediate terms (19)
+def _arm_decoupling_rows(_q, _eta, _p):
+    """arm_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, th3, = _q
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
     _tmp0 = phi + th1
     _tmp1 = _tmp0 + th2
     _tmp2 = (1/2)*l1
@@ -3427,45 +3064,73 @@ def arm_decoupling(q, eta, p):
     _tmp16 = _tmp6*np.cos(_tmp10)
     _tmp17 = -1/2*_tmp14*l2 + _tmp16
     _tmp18 = l2*np.cos(_tmp4)
-    # Outputs
-    _out = np.zeros(_batch + (3, 3))
-    _out[..., 0, 0] = -_tmp11 - _tmp3 - _tmp7 - _tmp9
-    _out[..., 0, 1] = _tmp12 - _tmp3 + _tmp9
-    _out[..., 0, 2] = _tmp12
-    _out[..., 1, 0] = _tmp13*_tmp2 + _tmp14*_tmp6 + _tmp15 + _tmp16
-    _out[..., 1, 1] = (1/2)*_tmp13*l1 - _tmp15 - _tmp17
-    _out[..., 1, 2] = -_tmp17
-    _out[..., 2, 1] = _tmp18 + l1*np.cos(th2)
-    _out[..., 2, 2] = _tmp18
-    # Total ops: 47
-    return _out
+    _out_0_0 = -_tmp11 - _tmp3 - _tmp7 - _tmp9
+    _out_0_1 = _tmp12 - _tmp3 + _tmp9
+    _out_1_0 = _tmp13*_tmp2 + _tmp14*_tmp6 + _tmp15 + _tmp16
+    _out_1_1 = (1/2)*_tmp13*l1 - _tmp15 - _tmp17
+    _out_1_2 = -_tmp17
+    _out_2_1 = _tmp18 + l1*np.cos(th2)
+    return [_out_0_0, _out_0_1, _tmp12, _out_1_0, _out_1_1, _out_1_2, 0, _out_2_1, _tmp18]
+
+
+def arm_decoupling(q, eta, p):
+    r"""Decoupling matrix Phi (arm).
+
+    Returns shape (..., 3, 3). Operations after CSE: 47.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _arm_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_arm_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 3))[0]
+        return np.array(_res, dtype=float).reshape((3, 3))
+    return _batched(_arm_decoupling_rows, (_q, _eta, _p,), (3, 3))
+
+
+def _arm_drift_constants(_p):
+    """The terms of arm_drift that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _tmp4 = r**2
+    _tmp5 = 1/b
+    _tmp6 = (1/2)*_tmp4*_tmp5
+    _tmp8 = 1/b**2
+    _tmp9 = _tmp4*_tmp8
+    _tmp14 = _tmp5*r
+    _tmp19 = (1/2)*_tmp9
+    return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp14, _tmp19,)
+
+
+#: (p, _arm_drift_constants(p)) of the latest parameter vector.
+_ARM_DRIFT_CONSTANTS = [(None, ())]
 
 
 def _arm_drift_single(_q, _eta, _p):
-    """arm_drift for one state, arguments as lists of floats (same CSE as below)."""
+    """arm_drift for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, th3, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _c = _ARM_DRIFT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _ARM_DRIFT_CONSTANTS[0] = (_p[:], _arm_drift_constants(_p))
+    _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp14, _tmp19, = _c[1]
     _tmp0 = theta_l_dot**2
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
-    _tmp4 = r**2
-    _tmp5 = 1/b
-    _tmp6 = (1/2)*_tmp4*_tmp5
     _tmp7 = math.cos(phi)
-    _tmp8 = 1/b**2
-    _tmp9 = _tmp4*_tmp8
     _tmp10 = _tmp9*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)
     _tmp11 = phi + th1
     _tmp12 = _tmp11 + th2
     _tmp13 = th1_dot*th2_dot
-    _tmp14 = _tmp5*r
     _tmp15 = _tmp14*th2_dot
     _tmp16 = _tmp15*theta_r_dot
     _tmp17 = _tmp15*theta_l_dot
     _tmp18 = th2_dot**2
-    _tmp19 = (1/2)*_tmp9
     _tmp20 = _tmp0*_tmp19 + _tmp1*_tmp19 + _tmp14*th1_dot*theta_r_dot + (1/2)*_tmp18 - _tmp4*_tmp8*theta_l_dot*theta_r_dot - _tmp5*r*th1_dot*theta_l_dot + (1/2)*th1_dot**2
     _tmp21 = _tmp13 + _tmp16 - _tmp17 + _tmp20
     _tmp22 = -_tmp21*l1
@@ -3484,31 +3149,17 @@ def _arm_drift_single(_q, _eta, _p):
     _tmp35 = l2*(-_tmp21 - _tmp28 - _tmp30 + _tmp31 - _tmp34)
     _tmp36 = _tmp23 - th3
     _tmp37 = l2*(-_tmp24 + _tmp28 + _tmp30 - _tmp31 - _tmp34)
-    _out = [_tmp10*_tmp7 + _tmp2*_tmp3*_tmp6 + _tmp22*math.cos(_tmp12) + _tmp25*math.cos(_tmp23) + _tmp35*math.cos(_tmp27) + _tmp37*math.cos(_tmp36), _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7 + _tmp22*math.sin(_tmp12) + _tmp25*math.sin(_tmp23) + _tmp35*math.sin(_tmp27) + _tmp37*math.sin(_tmp36), -_tmp18*l1*math.sin(th2) - l2*(_tmp18 + _tmp32 + 2*_tmp33)*math.sin(_tmp26), ]
-    return _out
+    _out_0_0 = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6 + _tmp22*math.cos(_tmp12) + _tmp25*math.cos(_tmp23) + _tmp35*math.cos(_tmp27) + _tmp37*math.cos(_tmp36)
+    _out_1_0 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7 + _tmp22*math.sin(_tmp12) + _tmp25*math.sin(_tmp23) + _tmp35*math.sin(_tmp27) + _tmp37*math.sin(_tmp36)
+    _out_2_0 = -_tmp18*l1*math.sin(th2) - l2*(_tmp18 + _tmp32 + 2*_tmp33)*math.sin(_tmp26)
+    return [_out_0_0, _out_1_0, _out_2_0]
 
 
-def arm_drift(q, eta, p):
-    r"""Drift of y^(r) = drift + Phi u (arm).
-
-    Returns shape (..., 3).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _arm_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, phi, th1, th2, th3, = _split(_q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _split(_eta)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (38)
+def _arm_drift_rows(_q, _eta, _p):
+    """arm_drift over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _tmp0 = theta_l_dot**2
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
@@ -3547,27 +3198,51 @@ def arm_drift(q, eta, p):
     _tmp35 = l2*(-_tmp21 - _tmp28 - _tmp30 + _tmp31 - _tmp34)
     _tmp36 = _tmp23 - th3
     _tmp37 = l2*(-_tmp24 + _tmp28 + _tmp30 - _tmp31 - _tmp34)
-    # Outputs
-    _out = np.zeros(_batch + (3,))
-    _out[..., 0] = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6 + _tmp22*np.cos(_tmp12) + _tmp25*np.cos(_tmp23) + _tmp35*np.cos(_tmp27) + _tmp37*np.cos(_tmp36)
-    _out[..., 1] = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7 + _tmp22*np.sin(_tmp12) + _tmp25*np.sin(_tmp23) + _tmp35*np.sin(_tmp27) + _tmp37*np.sin(_tmp36)
-    _out[..., 2] = -_tmp18*l1*np.sin(th2) - l2*(_tmp18 + _tmp32 + 2*_tmp33)*np.sin(_tmp26)
-    # Total ops: 121
-    return _out
+    _out_0_0 = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6 + _tmp22*np.cos(_tmp12) + _tmp25*np.cos(_tmp23) + _tmp35*np.cos(_tmp27) + _tmp37*np.cos(_tmp36)
+    _out_1_0 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7 + _tmp22*np.sin(_tmp12) + _tmp25*np.sin(_tmp23) + _tmp35*np.sin(_tmp27) + _tmp37*np.sin(_tmp36)
+    _out_2_0 = -_tmp18*l1*np.sin(th2) - l2*(_tmp18 + _tmp32 + 2*_tmp33)*np.sin(_tmp26)
+    return [_out_0_0, _out_1_0, _out_2_0]
+
+
+def arm_drift(q, eta, p):
+    r"""Drift of y^(r) = drift + Phi u (arm).
+
+    Returns shape (..., 3). Operations after CSE: 121.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _arm_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_arm_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_arm_drift_rows, (_q, _eta, _p,), (3,))
 
 
 def _arm_det_decoupling_single(_q, _eta, _p):
-    """arm_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """arm_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
-    _out = [-l1*l2*(l1*math.cos(th2) + l2*math.cos(th2 + th3))*math.sin(th3), ]
-    return _out
+    _out_0_0 = -l1*l2*(l1*math.cos(th2) + l2*math.cos(th2 + th3))*math.sin(th3)
+    return [_out_0_0]
+
+
+def _arm_det_decoupling_rows(_q, _eta, _p):
+    """arm_det_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, th2, th3, = _q
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
+    _out_0_0 = -l1*l2*(l1*np.cos(th2) + l2*np.cos(th2 + th3))*np.sin(th3)
+    return [_out_0_0]
 
 
 def arm_det_decoupling(q, eta, p):
     r"""Det Phi (arm).
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 11.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3577,32 +3252,34 @@ def arm_det_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _arm_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, th2, th3, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = -l1*l2*(l1*np.cos(th2) + l2*np.cos(th2 + th3))*np.sin(th3)
-    # Total ops: 11
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_arm_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_arm_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
 def _arm_det_factors_single(_q, _eta, _p):
-    """arm_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    """arm_det_factors for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
-    _out = [l1, l2, math.sin(th3), l1*math.cos(th2) + l2*math.cos(th2 + th3), ]
-    return _out
+    _out_2_0 = math.sin(th3)
+    _out_3_0 = l1*math.cos(th2) + l2*math.cos(th2 + th3)
+    return [l1, l2, _out_2_0, _out_3_0]
+
+
+def _arm_det_factors_rows(_q, _eta, _p):
+    """arm_det_factors over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, th2, th3, = _q
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
+    _out_2_0 = np.sin(th3)
+    _out_3_0 = l1*np.cos(th2) + l2*np.cos(th2 + th3)
+    return [l1, l2, _out_2_0, _out_3_0]
 
 
 def arm_det_factors(q, eta, p):
     r"""Factors of det Phi (arm), ordered as the manifest's singular_set.
 
-    Returns shape (..., 4).
+    Returns shape (..., 4). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3612,36 +3289,38 @@ def arm_det_factors(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _arm_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, th2, th3, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = l1
-    _out[..., 1] = l2
-    _out[..., 2] = np.sin(th3)
-    _out[..., 3] = l1*np.cos(th2) + l2*np.cos(th2 + th3)
-    # Total ops: 7
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_arm_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_arm_det_factors_rows, (_q, _eta, _p,), (4,))
 
 
 def _arm_det_factors_D_q_single(_q, _eta, _p):
-    """arm_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    """arm_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
     _tmp0 = l2*math.sin(th2 + th3)
-    _out = [[0, 0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, math.cos(th3), ], [0, 0, 0, 0, -_tmp0 - l1*math.sin(th2), -_tmp0, ], ]
-    return _out
+    _out_2_5 = math.cos(th3)
+    _out_3_4 = -_tmp0 - l1*math.sin(th2)
+    _out_3_5 = -_tmp0
+    return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _out_2_5, 0, 0, 0, 0, _out_3_4, _out_3_5]
+
+
+def _arm_det_factors_D_q_rows(_q, _eta, _p):
+    """arm_det_factors_D_q over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, th2, th3, = _q
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
+    _tmp0 = l2*np.sin(th2 + th3)
+    _out_2_5 = np.cos(th3)
+    _out_3_4 = -_tmp0 - l1*np.sin(th2)
+    _out_3_5 = -_tmp0
+    return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _out_2_5, 0, 0, 0, 0, _out_3_4, _out_3_5]
 
 
 def arm_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (arm) with respect to q.
 
-    Returns shape (..., 4, 6).
+    Returns shape (..., 4, 6). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3651,28 +3330,35 @@ def arm_det_factors_D_q(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _arm_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, th2, th3, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _split(_p)
-    # Intermediate terms (1)
-    _tmp0 = l2*np.sin(th2 + th3)
-    # Outputs
-    _out = np.zeros(_batch + (4, 6))
-    _out[..., 2, 5] = np.cos(th3)
-    _out[..., 3, 4] = -_tmp0 - l1*np.sin(th2)
-    _out[..., 3, 5] = -_tmp0
-    # Total ops: 9
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_arm_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 6))[0]
+        return np.array(_res, dtype=float).reshape((4, 6))
+    return _batched(_arm_det_factors_D_q_rows, (_q, _eta, _p,), (4, 6))
+
+
+def _task_output_constants(_p):
+    """The terms of task_output that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _tmp9 = r/b
+    _tmp10 = _tmp9*l
+    _tmp18 = (1/2)*l1
+    _tmp24 = (1/2)*l2
+    return (_tmp9, _tmp10, _tmp18, _tmp24,)
+
+
+#: (p, _task_output_constants(p)) of the latest parameter vector.
+_TASK_OUTPUT_CONSTANTS = [(None, ())]
 
 
 def _task_output_single(_q, _eta, _p):
-    """task_output for one state, arguments as lists of floats (same CSE as below)."""
+    """task_output for one state: arguments lists of floats, a list of floats returned."""
     x_F, y_F, phi, th1, th2, th3, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _c = _TASK_OUTPUT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_OUTPUT_CONSTANTS[0] = (_p[:], _task_output_constants(_p))
+    _tmp9, _tmp10, _tmp18, _tmp24, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(th2)
     _tmp2 = th2 + th3
@@ -3682,8 +3368,6 @@ def _task_output_single(_q, _eta, _p):
     _tmp6 = (1/2)*r*(theta_l_dot + theta_r_dot)
     _tmp7 = math.sin(phi)
     _tmp8 = theta_l_dot - theta_r_dot
-    _tmp9 = r/b
-    _tmp10 = _tmp9*l
     _tmp11 = _tmp10*_tmp7*_tmp8 + _tmp5*_tmp6
     _tmp12 = -_tmp10*_tmp5*_tmp8 + _tmp6*_tmp7
     _tmp13 = _tmp9*theta_r_dot
@@ -3691,40 +3375,27 @@ def _task_output_single(_q, _eta, _p):
     _tmp15 = _tmp13 - _tmp14 + th1_dot
     _tmp16 = _tmp15 - th2_dot
     _tmp17 = _tmp0 - th2
-    _tmp18 = (1/2)*l1
     _tmp19 = _tmp15 + th2_dot
     _tmp20 = _tmp0 + th2
     _tmp21 = th2_dot + th3_dot
     _tmp22 = -_tmp13 + _tmp14 + _tmp21 - th1_dot
     _tmp23 = _tmp17 - th3
-    _tmp24 = (1/2)*l2
     _tmp25 = _tmp15 + _tmp21
     _tmp26 = _tmp0 + _tmp2
-    _out = [x_F, y_F, _tmp4*math.cos(_tmp0) + x_F, _tmp4*math.sin(_tmp0) + y_F, h + l1*math.sin(th2) + l2*math.sin(_tmp2), _tmp11, _tmp12, _tmp11 - _tmp16*_tmp18*math.sin(_tmp17) - _tmp18*_tmp19*math.sin(_tmp20) + _tmp22*_tmp24*math.sin(_tmp23) - _tmp24*_tmp25*math.sin(_tmp26), _tmp12 + _tmp16*_tmp18*math.cos(_tmp17) + _tmp18*_tmp19*math.cos(_tmp20) - _tmp22*_tmp24*math.cos(_tmp23) + _tmp24*_tmp25*math.cos(_tmp26), _tmp1*th2_dot + _tmp21*_tmp3, ]
-    return _out
+    _out_2_0 = _tmp4*math.cos(_tmp0) + x_F
+    _out_3_0 = _tmp4*math.sin(_tmp0) + y_F
+    _out_4_0 = h + l1*math.sin(th2) + l2*math.sin(_tmp2)
+    _out_7_0 = _tmp11 - _tmp16*_tmp18*math.sin(_tmp17) - _tmp18*_tmp19*math.sin(_tmp20) + _tmp22*_tmp24*math.sin(_tmp23) - _tmp24*_tmp25*math.sin(_tmp26)
+    _out_8_0 = _tmp12 + _tmp16*_tmp18*math.cos(_tmp17) + _tmp18*_tmp19*math.cos(_tmp20) - _tmp22*_tmp24*math.cos(_tmp23) + _tmp24*_tmp25*math.cos(_tmp26)
+    _out_9_0 = _tmp1*th2_dot + _tmp21*_tmp3
+    return [x_F, y_F, _out_2_0, _out_3_0, _out_4_0, _tmp11, _tmp12, _out_7_0, _out_8_0, _out_9_0]
 
 
-def task_output(q, eta, p):
-    r"""Mount point $F$ and tip $E$, $x = [x_F, y_F, x_E, y_E, z_E]$: outputs and derivatives below r.
-
-    Returns shape (..., 10).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x_F, y_F, phi, th1, th2, th3, = _split(_q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _split(_eta)
-    _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (27)
+def _task_output_rows(_q, _eta, _p):
+    """task_output over states: each argument a list of one array (or scalar) per entry."""
+    x_F, y_F, phi, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _tmp0 = phi + th1
     _tmp1 = l1*np.cos(th2)
     _tmp2 = th2 + th3
@@ -3752,32 +3423,63 @@ def task_output(q, eta, p):
     _tmp24 = (1/2)*l2
     _tmp25 = _tmp15 + _tmp21
     _tmp26 = _tmp0 + _tmp2
-    # Outputs
-    _out = np.zeros(_batch + (10,))
-    _out[..., 0] = x_F
-    _out[..., 1] = y_F
-    _out[..., 2] = _tmp4*np.cos(_tmp0) + x_F
-    _out[..., 3] = _tmp4*np.sin(_tmp0) + y_F
-    _out[..., 4] = h + l1*np.sin(th2) + l2*np.sin(_tmp2)
-    _out[..., 5] = _tmp11
-    _out[..., 6] = _tmp12
-    _out[..., 7] = _tmp11 - _tmp16*_tmp18*np.sin(_tmp17) - _tmp18*_tmp19*np.sin(_tmp20) + _tmp22*_tmp24*np.sin(_tmp23) - _tmp24*_tmp25*np.sin(_tmp26)
-    _out[..., 8] = _tmp12 + _tmp16*_tmp18*np.cos(_tmp17) + _tmp18*_tmp19*np.cos(_tmp20) - _tmp22*_tmp24*np.cos(_tmp23) + _tmp24*_tmp25*np.cos(_tmp26)
-    _out[..., 9] = _tmp1*th2_dot + _tmp21*_tmp3
-    # Total ops: 87
-    return _out
+    _out_2_0 = _tmp4*np.cos(_tmp0) + x_F
+    _out_3_0 = _tmp4*np.sin(_tmp0) + y_F
+    _out_4_0 = h + l1*np.sin(th2) + l2*np.sin(_tmp2)
+    _out_7_0 = _tmp11 - _tmp16*_tmp18*np.sin(_tmp17) - _tmp18*_tmp19*np.sin(_tmp20) + _tmp22*_tmp24*np.sin(_tmp23) - _tmp24*_tmp25*np.sin(_tmp26)
+    _out_8_0 = _tmp12 + _tmp16*_tmp18*np.cos(_tmp17) + _tmp18*_tmp19*np.cos(_tmp20) - _tmp22*_tmp24*np.cos(_tmp23) + _tmp24*_tmp25*np.cos(_tmp26)
+    _out_9_0 = _tmp1*th2_dot + _tmp21*_tmp3
+    return [x_F, y_F, _out_2_0, _out_3_0, _out_4_0, _tmp11, _tmp12, _out_7_0, _out_8_0, _out_9_0]
+
+
+def task_output(q, eta, p):
+    r"""Mount point $F$ and tip $E$, $x = [x_F, y_F, x_E, y_E, z_E]$: outputs and derivatives below r.
+
+    Returns shape (..., 10). Operations after CSE: 87.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (10,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_task_output_rows, (_q, _eta, _p,), (10,))
+
+
+def _task_decoupling_constants(_p):
+    """The terms of task_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _tmp1 = (1/2)*r
+    _tmp4 = 1/b
+    _tmp5 = _tmp4*l*r
+    _tmp14 = _tmp1*_tmp4
+    _tmp15 = _tmp14*l1
+    _tmp21 = _tmp14*l2
+    _tmp25 = (1/2)*l1
+    _tmp27 = (1/2)*l2
+    return (_tmp1, _tmp4, _tmp5, _tmp14, _tmp15, _tmp21, _tmp25, _tmp27,)
+
+
+#: (p, _task_decoupling_constants(p)) of the latest parameter vector.
+_TASK_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _task_decoupling_single(_q, _eta, _p):
-    """task_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """task_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _c = _TASK_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p))
+    _tmp1, _tmp4, _tmp5, _tmp14, _tmp15, _tmp21, _tmp25, _tmp27, = _c[1]
     _tmp0 = math.cos(phi)
-    _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
-    _tmp4 = 1/b
-    _tmp5 = _tmp4*l*r
     _tmp6 = _tmp3*_tmp5
     _tmp7 = _tmp2 + _tmp6
     _tmp8 = _tmp1*_tmp3
@@ -3786,20 +3488,15 @@ def _task_decoupling_single(_q, _eta, _p):
     _tmp11 = phi + th1
     _tmp12 = _tmp11 + th2
     _tmp13 = math.sin(_tmp12)
-    _tmp14 = _tmp1*_tmp4
-    _tmp15 = _tmp14*l1
     _tmp16 = _tmp11 - th2
     _tmp17 = math.sin(_tmp16)
     _tmp18 = th2 + th3
     _tmp19 = _tmp11 + _tmp18
     _tmp20 = math.sin(_tmp19)
-    _tmp21 = _tmp14*l2
     _tmp22 = _tmp16 - th3
     _tmp23 = math.sin(_tmp22)
     _tmp24 = _tmp13*_tmp15 + _tmp15*_tmp17 + _tmp20*_tmp21 + _tmp21*_tmp23
-    _tmp25 = (1/2)*l1
     _tmp26 = _tmp13*_tmp25
-    _tmp27 = (1/2)*l2
     _tmp28 = _tmp20*_tmp27
     _tmp29 = _tmp17*_tmp25
     _tmp30 = _tmp23*_tmp27
@@ -3813,30 +3510,25 @@ def _task_decoupling_single(_q, _eta, _p):
     _tmp38 = _tmp27*_tmp35
     _tmp39 = -1/2*_tmp34*l2 + _tmp38
     _tmp40 = l2*math.cos(_tmp18)
-    _out = [[_tmp7, _tmp2 - _tmp6, 0, 0, 0, ], [_tmp8 - _tmp9, _tmp10, 0, 0, 0, ], [_tmp24 + _tmp7, (1/2)*_tmp0*r - _tmp24 - _tmp6, -_tmp26 - _tmp28 - _tmp29 - _tmp30, -_tmp26 + _tmp29 + _tmp31, _tmp31, ], [(1/2)*_tmp3*r - _tmp36 - _tmp9, _tmp10 + _tmp36, _tmp25*_tmp32 + _tmp27*_tmp34 + _tmp37 + _tmp38, (1/2)*_tmp32*l1 - _tmp37 - _tmp39, -_tmp39, ], [0, 0, 0, _tmp40 + l1*math.cos(th2), _tmp40, ], ]
-    return _out
+    _out_0_1 = _tmp2 - _tmp6
+    _out_1_0 = _tmp8 - _tmp9
+    _out_2_0 = _tmp24 + _tmp7
+    _out_2_1 = (1/2)*_tmp0*r - _tmp24 - _tmp6
+    _out_2_2 = -_tmp26 - _tmp28 - _tmp29 - _tmp30
+    _out_2_3 = -_tmp26 + _tmp29 + _tmp31
+    _out_3_0 = (1/2)*_tmp3*r - _tmp36 - _tmp9
+    _out_3_1 = _tmp10 + _tmp36
+    _out_3_2 = _tmp25*_tmp32 + _tmp27*_tmp34 + _tmp37 + _tmp38
+    _out_3_3 = (1/2)*_tmp32*l1 - _tmp37 - _tmp39
+    _out_3_4 = -_tmp39
+    _out_4_3 = _tmp40 + l1*math.cos(th2)
+    return [_tmp7, _out_0_1, 0, 0, 0, _out_1_0, _tmp10, 0, 0, 0, _out_2_0, _out_2_1, _out_2_2, _out_2_3, _tmp31, _out_3_0, _out_3_1, _out_3_2, _out_3_3, _out_3_4, 0, 0, 0, _out_4_3, _tmp40]
 
 
-def task_decoupling(q, eta, p):
-    r"""Decoupling matrix Phi (task).
-
-    Returns shape (..., 5, 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, phi, th1, th2, th3, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (41)
+def _task_decoupling_rows(_q, _eta, _p):
+    """task_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, th3, = _q
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
@@ -3878,55 +3570,81 @@ def task_decoupling(q, eta, p):
     _tmp38 = _tmp27*_tmp35
     _tmp39 = -1/2*_tmp34*l2 + _tmp38
     _tmp40 = l2*np.cos(_tmp18)
-    # Outputs
-    _out = np.zeros(_batch + (5, 5))
-    _out[..., 0, 0] = _tmp7
-    _out[..., 0, 1] = _tmp2 - _tmp6
-    _out[..., 1, 0] = _tmp8 - _tmp9
-    _out[..., 1, 1] = _tmp10
-    _out[..., 2, 0] = _tmp24 + _tmp7
-    _out[..., 2, 1] = (1/2)*_tmp0*r - _tmp24 - _tmp6
-    _out[..., 2, 2] = -_tmp26 - _tmp28 - _tmp29 - _tmp30
-    _out[..., 2, 3] = -_tmp26 + _tmp29 + _tmp31
-    _out[..., 2, 4] = _tmp31
-    _out[..., 3, 0] = (1/2)*_tmp3*r - _tmp36 - _tmp9
-    _out[..., 3, 1] = _tmp10 + _tmp36
-    _out[..., 3, 2] = _tmp25*_tmp32 + _tmp27*_tmp34 + _tmp37 + _tmp38
-    _out[..., 3, 3] = (1/2)*_tmp32*l1 - _tmp37 - _tmp39
-    _out[..., 3, 4] = -_tmp39
-    _out[..., 4, 3] = _tmp40 + l1*np.cos(th2)
-    _out[..., 4, 4] = _tmp40
-    # Total ops: 88
-    return _out
+    _out_0_1 = _tmp2 - _tmp6
+    _out_1_0 = _tmp8 - _tmp9
+    _out_2_0 = _tmp24 + _tmp7
+    _out_2_1 = (1/2)*_tmp0*r - _tmp24 - _tmp6
+    _out_2_2 = -_tmp26 - _tmp28 - _tmp29 - _tmp30
+    _out_2_3 = -_tmp26 + _tmp29 + _tmp31
+    _out_3_0 = (1/2)*_tmp3*r - _tmp36 - _tmp9
+    _out_3_1 = _tmp10 + _tmp36
+    _out_3_2 = _tmp25*_tmp32 + _tmp27*_tmp34 + _tmp37 + _tmp38
+    _out_3_3 = (1/2)*_tmp32*l1 - _tmp37 - _tmp39
+    _out_3_4 = -_tmp39
+    _out_4_3 = _tmp40 + l1*np.cos(th2)
+    return [_tmp7, _out_0_1, 0, 0, 0, _out_1_0, _tmp10, 0, 0, 0, _out_2_0, _out_2_1, _out_2_2, _out_2_3, _tmp31, _out_3_0, _out_3_1, _out_3_2, _out_3_3, _out_3_4, 0, 0, 0, _out_4_3, _tmp40]
+
+
+def task_decoupling(q, eta, p):
+    r"""Decoupling matrix Phi (task).
+
+    Returns shape (..., 5, 5). Operations after CSE: 88.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5, 5))[0]
+        return np.array(_res, dtype=float).reshape((5, 5))
+    return _batched(_task_decoupling_rows, (_q, _eta, _p,), (5, 5))
+
+
+def _task_drift_constants(_p):
+    """The terms of task_drift that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _tmp4 = r**2
+    _tmp5 = 1/b
+    _tmp6 = (1/2)*_tmp4*_tmp5
+    _tmp8 = 1/b**2
+    _tmp9 = _tmp4*_tmp8
+    _tmp16 = _tmp5*r
+    _tmp21 = (1/2)*_tmp9
+    return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp16, _tmp21,)
+
+
+#: (p, _task_drift_constants(p)) of the latest parameter vector.
+_TASK_DRIFT_CONSTANTS = [(None, ())]
 
 
 def _task_drift_single(_q, _eta, _p):
-    """task_drift for one state, arguments as lists of floats (same CSE as below)."""
+    """task_drift for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, th3, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _c = _TASK_DRIFT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p))
+    _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp16, _tmp21, = _c[1]
     _tmp0 = theta_l_dot**2
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
-    _tmp4 = r**2
-    _tmp5 = 1/b
-    _tmp6 = (1/2)*_tmp4*_tmp5
     _tmp7 = math.cos(phi)
-    _tmp8 = 1/b**2
-    _tmp9 = _tmp4*_tmp8
     _tmp10 = _tmp9*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)
     _tmp11 = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6
     _tmp12 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7
     _tmp13 = phi + th1
     _tmp14 = _tmp13 - th2
     _tmp15 = th1_dot*th2_dot
-    _tmp16 = _tmp5*r
     _tmp17 = _tmp16*th2_dot
     _tmp18 = _tmp17*theta_l_dot
     _tmp19 = _tmp17*theta_r_dot
     _tmp20 = th2_dot**2
-    _tmp21 = (1/2)*_tmp9
     _tmp22 = _tmp0*_tmp21 + _tmp1*_tmp21 + _tmp16*th1_dot*theta_r_dot + (1/2)*_tmp20 - _tmp4*_tmp8*theta_l_dot*theta_r_dot - _tmp5*r*th1_dot*theta_l_dot + (1/2)*th1_dot**2
     _tmp23 = -_tmp15 + _tmp18 - _tmp19 + _tmp22
     _tmp24 = -_tmp23*l1
@@ -3945,31 +3663,17 @@ def _task_drift_single(_q, _eta, _p):
     _tmp37 = th2 + th3
     _tmp38 = _tmp13 + _tmp37
     _tmp39 = l2*(-_tmp26 - _tmp29 + _tmp31 - _tmp32 - _tmp35)
-    _out = [_tmp11, _tmp12, _tmp11 + _tmp24*math.cos(_tmp14) + _tmp27*math.cos(_tmp25) + _tmp36*math.cos(_tmp28) + _tmp39*math.cos(_tmp38), _tmp12 + _tmp24*math.sin(_tmp14) + _tmp27*math.sin(_tmp25) + _tmp36*math.sin(_tmp28) + _tmp39*math.sin(_tmp38), -_tmp20*l1*math.sin(th2) - l2*(_tmp20 + _tmp33 + 2*_tmp34)*math.sin(_tmp37), ]
-    return _out
+    _out_2_0 = _tmp11 + _tmp24*math.cos(_tmp14) + _tmp27*math.cos(_tmp25) + _tmp36*math.cos(_tmp28) + _tmp39*math.cos(_tmp38)
+    _out_3_0 = _tmp12 + _tmp24*math.sin(_tmp14) + _tmp27*math.sin(_tmp25) + _tmp36*math.sin(_tmp28) + _tmp39*math.sin(_tmp38)
+    _out_4_0 = -_tmp20*l1*math.sin(th2) - l2*(_tmp20 + _tmp33 + 2*_tmp34)*math.sin(_tmp37)
+    return [_tmp11, _tmp12, _out_2_0, _out_3_0, _out_4_0]
 
 
-def task_drift(q, eta, p):
-    r"""Drift of y^(r) = drift + Phi u (task).
-
-    Returns shape (..., 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, phi, th1, th2, th3, = _split(_q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _split(_eta)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (40)
+def _task_drift_rows(_q, _eta, _p):
+    """task_drift over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _tmp0 = theta_l_dot**2
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
@@ -4010,29 +3714,51 @@ def task_drift(q, eta, p):
     _tmp37 = th2 + th3
     _tmp38 = _tmp13 + _tmp37
     _tmp39 = l2*(-_tmp26 - _tmp29 + _tmp31 - _tmp32 - _tmp35)
-    # Outputs
-    _out = np.zeros(_batch + (5,))
-    _out[..., 0] = _tmp11
-    _out[..., 1] = _tmp12
-    _out[..., 2] = _tmp11 + _tmp24*np.cos(_tmp14) + _tmp27*np.cos(_tmp25) + _tmp36*np.cos(_tmp28) + _tmp39*np.cos(_tmp38)
-    _out[..., 3] = _tmp12 + _tmp24*np.sin(_tmp14) + _tmp27*np.sin(_tmp25) + _tmp36*np.sin(_tmp28) + _tmp39*np.sin(_tmp38)
-    _out[..., 4] = -_tmp20*l1*np.sin(th2) - l2*(_tmp20 + _tmp33 + 2*_tmp34)*np.sin(_tmp37)
-    # Total ops: 121
-    return _out
+    _out_2_0 = _tmp11 + _tmp24*np.cos(_tmp14) + _tmp27*np.cos(_tmp25) + _tmp36*np.cos(_tmp28) + _tmp39*np.cos(_tmp38)
+    _out_3_0 = _tmp12 + _tmp24*np.sin(_tmp14) + _tmp27*np.sin(_tmp25) + _tmp36*np.sin(_tmp28) + _tmp39*np.sin(_tmp38)
+    _out_4_0 = -_tmp20*l1*np.sin(th2) - l2*(_tmp20 + _tmp33 + 2*_tmp34)*np.sin(_tmp37)
+    return [_tmp11, _tmp12, _out_2_0, _out_3_0, _out_4_0]
+
+
+def task_drift(q, eta, p):
+    r"""Drift of y^(r) = drift + Phi u (task).
+
+    Returns shape (..., 5). Operations after CSE: 121.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_task_drift_rows, (_q, _eta, _p,), (5,))
 
 
 def _task_det_decoupling_single(_q, _eta, _p):
-    """task_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """task_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
-    _out = [-l*l1*l2*r**2*(l1*math.cos(th2) + l2*math.cos(th2 + th3))*math.sin(th3)/b, ]
-    return _out
+    _out_0_0 = -l*l1*l2*r**2*(l1*math.cos(th2) + l2*math.cos(th2 + th3))*math.sin(th3)/b
+    return [_out_0_0]
+
+
+def _task_det_decoupling_rows(_q, _eta, _p):
+    """task_det_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, th2, th3, = _q
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _out_0_0 = -l*l1*l2*r**2*(l1*np.cos(th2) + l2*np.cos(th2 + th3))*np.sin(th3)/b
+    return [_out_0_0]
 
 
 def task_det_decoupling(q, eta, p):
     r"""Det Phi (task).
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 15.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -4042,32 +3768,34 @@ def task_det_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, th2, th3, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = -l*l1*l2*r**2*(l1*np.cos(th2) + l2*np.cos(th2 + th3))*np.sin(th3)/b
-    # Total ops: 15
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
 def _task_det_factors_single(_q, _eta, _p):
-    """task_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    """task_det_factors for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
-    _out = [l, l1, l2, math.sin(th3), r, l1*math.cos(th2) + l2*math.cos(th2 + th3), b, ]
-    return _out
+    _out_3_0 = math.sin(th3)
+    _out_5_0 = l1*math.cos(th2) + l2*math.cos(th2 + th3)
+    return [l, l1, l2, _out_3_0, r, _out_5_0, b]
+
+
+def _task_det_factors_rows(_q, _eta, _p):
+    """task_det_factors over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, th2, th3, = _q
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _out_3_0 = np.sin(th3)
+    _out_5_0 = l1*np.cos(th2) + l2*np.cos(th2 + th3)
+    return [l, l1, l2, _out_3_0, r, _out_5_0, b]
 
 
 def task_det_factors(q, eta, p):
     r"""Factors of det Phi (task), ordered as the manifest's singular_set.
 
-    Returns shape (..., 7).
+    Returns shape (..., 7). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -4077,39 +3805,38 @@ def task_det_factors(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, th2, th3, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (7,))
-    _out[..., 0] = l
-    _out[..., 1] = l1
-    _out[..., 2] = l2
-    _out[..., 3] = np.sin(th3)
-    _out[..., 4] = r
-    _out[..., 5] = l1*np.cos(th2) + l2*np.cos(th2 + th3)
-    _out[..., 6] = b
-    # Total ops: 7
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (7,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_task_det_factors_rows, (_q, _eta, _p,), (7,))
 
 
 def _task_det_factors_D_q_single(_q, _eta, _p):
-    """task_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    """task_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
     _tmp0 = l2*math.sin(th2 + th3)
-    _out = [[0, 0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, math.cos(th3), ], [0, 0, 0, 0, 0, 0, ], [0, 0, 0, 0, -_tmp0 - l1*math.sin(th2), -_tmp0, ], [0, 0, 0, 0, 0, 0, ], ]
-    return _out
+    _out_3_5 = math.cos(th3)
+    _out_5_4 = -_tmp0 - l1*math.sin(th2)
+    _out_5_5 = -_tmp0
+    return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _out_3_5, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _out_5_4, _out_5_5, 0, 0, 0, 0, 0, 0]
+
+
+def _task_det_factors_D_q_rows(_q, _eta, _p):
+    """task_det_factors_D_q over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, th2, th3, = _q
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
+    _tmp0 = l2*np.sin(th2 + th3)
+    _out_3_5 = np.cos(th3)
+    _out_5_4 = -_tmp0 - l1*np.sin(th2)
+    _out_5_5 = -_tmp0
+    return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _out_3_5, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _out_5_4, _out_5_5, 0, 0, 0, 0, 0, 0]
 
 
 def task_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (task) with respect to q.
 
-    Returns shape (..., 7, 6).
+    Returns shape (..., 7, 6). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -4119,35 +3846,98 @@ def task_det_factors_D_q(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, th2, th3, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _split(_p)
-    # Intermediate terms (1)
-    _tmp0 = l2*np.sin(th2 + th3)
-    # Outputs
-    _out = np.zeros(_batch + (7, 6))
-    _out[..., 3, 5] = np.cos(th3)
-    _out[..., 5, 4] = -_tmp0 - l1*np.sin(th2)
-    _out[..., 5, 5] = -_tmp0
-    # Total ops: 9
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (7, 6))[0]
+        return np.array(_res, dtype=float).reshape((7, 6))
+    return _batched(_task_det_factors_D_q_rows, (_q, _eta, _p,), (7, 6))
 
 
-def _task_linearizing_torque_single(_q, _eta, _v, _p):
-    """task_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, th3, = _q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+def _task_linearizing_torque_constants(_p):
+    """The terms of task_linearizing_torque that read the parameters alone."""
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
-    _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*r
-    _tmp2 = _tmp0*_tmp1
-    _tmp3 = math.sin(phi)
     _tmp4 = 1/b
     _tmp5 = _tmp4*r
     _tmp6 = _tmp5*l
+    _tmp15 = _tmp1*_tmp4
+    _tmp16 = _tmp15*l1
+    _tmp24 = _tmp15*l2
+    _tmp28 = (1/2)*l1
+    _tmp30 = (1/2)*l2
+    _tmp50 = r**2
+    _tmp51 = _tmp4*_tmp50
+    _tmp52 = (1/2)*_tmp51
+    _tmp53 = 1/b**2
+    _tmp54 = _tmp50*_tmp53
+    _tmp55 = _tmp54*l
+    _tmp66 = (1/2)*_tmp54
+    _tmp87 = l1*m2
+    _tmp88 = lc1*m1
+    _tmp89 = _tmp87 + _tmp88
+    _tmp90 = _tmp52*_tmp89
+    _tmp95 = lc2*m2
+    _tmp96 = _tmp52*_tmp95
+    _tmp101 = (1/4)*m2
+    _tmp102 = (1/2)*I1_xx
+    _tmp103 = (1/2)*I1_zz
+    _tmp104 = (1/2)*I2_xx
+    _tmp105 = (1/2)*I2_zz
+    _tmp106 = _tmp53*l**2
+    _tmp107 = lc1**2*m1
+    _tmp108 = (1/2)*_tmp107
+    _tmp109 = l1**2*m2
+    _tmp110 = (1/2)*_tmp109
+    _tmp111 = lc2**2*m2
+    _tmp112 = (1/2)*_tmp111
+    _tmp113 = I0_zz*_tmp53 + It_zz*_tmp53 + _tmp102*_tmp53 + _tmp103*_tmp53 + _tmp104*_tmp53 + _tmp105*_tmp53 + _tmp106*m1 + _tmp106*m2 + _tmp106*mt + _tmp108*_tmp53 + _tmp110*_tmp53 + _tmp112*_tmp53
+    _tmp114 = -I2_xx + I2_zz + _tmp111
+    _tmp119 = _tmp107 + _tmp109
+    _tmp120 = -I1_xx + I1_zz + _tmp119
+    _tmp132 = _tmp87*lc2
+    _tmp138 = -_tmp114
+    _tmp139 = -_tmp120
+    _tmp141 = _tmp101*lc2*r
+    _tmp143 = (1/4)*r
+    _tmp144 = _tmp143*_tmp89
+    _tmp147 = _tmp15*l
+    _tmp153 = It_zz + _tmp102 + _tmp103 + _tmp104 + _tmp105 + _tmp108 + _tmp110 + _tmp112
+    _tmp177 = I2_yy + _tmp111
+    _tmp179 = 2*l
+    _tmp186 = 4*_tmp4
+    _tmp189 = _tmp179*_tmp4
+    _tmp190 = _tmp189*_tmp95
+    _tmp196 = _tmp189*_tmp89
+    _tmp202 = 2*_tmp4
+    _tmp233 = (1/4)*_tmp51
+    _tmp237 = _tmp89*l
+    _tmp238 = _tmp95*l
+    _s19 = 0*0
+    _s88 = 0*0
+    _s110 = 0*0
+    _s125 = 0*0
+    _s143 = 0*0
+    _s189 = 0*0
+    _s254 = 0*0
+    _s263 = 0*0
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp15, _tmp16, _tmp24, _tmp28, _tmp30, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, _tmp66, _tmp87, _tmp88, _tmp89, _tmp90, _tmp95, _tmp96, _tmp101, _tmp102, _tmp103, _tmp104, _tmp105, _tmp106, _tmp107, _tmp108, _tmp109, _tmp110, _tmp111, _tmp112, _tmp113, _tmp114, _tmp119, _tmp120, _tmp132, _tmp138, _tmp139, _tmp141, _tmp143, _tmp144, _tmp147, _tmp153, _tmp177, _tmp179, _tmp186, _tmp189, _tmp190, _tmp196, _tmp202, _tmp233, _tmp237, _tmp238, _s19, _s88, _s110, _s125, _s143, _s189, _s254, _s263,)
+
+
+#: (p, _task_linearizing_torque_constants(p)) of the latest parameter vector.
+_TASK_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+
+
+def _task_linearizing_torque_single(_q, _eta, _v, _p):
+    """task_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
+    _, _, phi, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
+    _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p))
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp15, _tmp16, _tmp24, _tmp28, _tmp30, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, _tmp66, _tmp87, _tmp88, _tmp89, _tmp90, _tmp95, _tmp96, _tmp101, _tmp102, _tmp103, _tmp104, _tmp105, _tmp106, _tmp107, _tmp108, _tmp109, _tmp110, _tmp111, _tmp112, _tmp113, _tmp114, _tmp119, _tmp120, _tmp132, _tmp138, _tmp139, _tmp141, _tmp143, _tmp144, _tmp147, _tmp153, _tmp177, _tmp179, _tmp186, _tmp189, _tmp190, _tmp196, _tmp202, _tmp233, _tmp237, _tmp238, _s19, _s88, _s110, _s125, _s143, _s189, _s254, _s263, = _c[1]
+    _tmp0 = math.cos(phi)
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.sin(phi)
     _tmp7 = _tmp3*_tmp6
     _tmp8 = _tmp2 + _tmp7
     _tmp9 = _tmp1*_tmp3
@@ -4156,8 +3946,6 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp12 = th1 + th2
     _tmp13 = _tmp12 + phi
     _tmp14 = math.sin(_tmp13)
-    _tmp15 = _tmp1*_tmp4
-    _tmp16 = _tmp15*l1
     _tmp17 = th1 - th2
     _tmp18 = _tmp17 + phi
     _tmp19 = math.sin(_tmp18)
@@ -4165,13 +3953,10 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp21 = _tmp20 + th1
     _tmp22 = _tmp21 + phi
     _tmp23 = math.sin(_tmp22)
-    _tmp24 = _tmp15*l2
     _tmp25 = _tmp18 - th3
     _tmp26 = math.sin(_tmp25)
     _tmp27 = _tmp14*_tmp16 + _tmp16*_tmp19 + _tmp23*_tmp24 + _tmp24*_tmp26
-    _tmp28 = (1/2)*l1
     _tmp29 = _tmp14*_tmp28
-    _tmp30 = (1/2)*l2
     _tmp31 = _tmp23*_tmp30
     _tmp32 = _tmp19*_tmp28
     _tmp33 = _tmp26*_tmp30
@@ -4191,12 +3976,6 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp47 = theta_l_dot**2
     _tmp48 = theta_r_dot**2
     _tmp49 = _tmp47 - _tmp48
-    _tmp50 = r**2
-    _tmp51 = _tmp4*_tmp50
-    _tmp52 = (1/2)*_tmp51
-    _tmp53 = 1/b**2
-    _tmp54 = _tmp50*_tmp53
-    _tmp55 = _tmp54*l
     _tmp56 = _tmp55*(-_tmp47 - _tmp48 + 2*theta_l_dot*theta_r_dot)
     _tmp57 = _tmp0*_tmp56 + _tmp3*_tmp49*_tmp52
     _tmp58 = -_tmp0*_tmp49*_tmp52 + _tmp3*_tmp56
@@ -4207,7 +3986,6 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp63 = th1_dot**2
     _tmp64 = (1/2)*_tmp63
     _tmp65 = th2_dot**2
-    _tmp66 = (1/2)*_tmp54
     _tmp67 = _tmp5*th1_dot
     _tmp68 = _tmp67*theta_r_dot
     _tmp69 = -_tmp4*r*th1_dot*theta_l_dot + _tmp47*_tmp66 + _tmp48*_tmp66 - _tmp50*_tmp53*theta_l_dot*theta_r_dot + _tmp64 + (1/2)*_tmp65 + _tmp68
@@ -4228,40 +4006,18 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp84 = math.sin(_tmp20)
     _tmp85 = 2*_tmp79
     _tmp86 = math.sin(_tmp12)
-    _tmp87 = l1*m2
-    _tmp88 = lc1*m1
-    _tmp89 = _tmp87 + _tmp88
-    _tmp90 = _tmp52*_tmp89
     _tmp91 = _tmp86*_tmp90
     _tmp92 = math.sin(_tmp17)
     _tmp93 = _tmp90*_tmp92
     _tmp94 = math.sin(_tmp21)
-    _tmp95 = lc2*m2
-    _tmp96 = _tmp52*_tmp95
     _tmp97 = _tmp94*_tmp96
     _tmp98 = _tmp20 - th1
     _tmp99 = math.sin(_tmp98)
     _tmp100 = _tmp96*_tmp99
-    _tmp101 = (1/4)*m2
-    _tmp102 = (1/2)*I1_xx
-    _tmp103 = (1/2)*I1_zz
-    _tmp104 = (1/2)*I2_xx
-    _tmp105 = (1/2)*I2_zz
-    _tmp106 = _tmp53*l**2
-    _tmp107 = lc1**2*m1
-    _tmp108 = (1/2)*_tmp107
-    _tmp109 = l1**2*m2
-    _tmp110 = (1/2)*_tmp109
-    _tmp111 = lc2**2*m2
-    _tmp112 = (1/2)*_tmp111
-    _tmp113 = I0_zz*_tmp53 + It_zz*_tmp53 + _tmp102*_tmp53 + _tmp103*_tmp53 + _tmp104*_tmp53 + _tmp105*_tmp53 + _tmp106*m1 + _tmp106*m2 + _tmp106*mt + _tmp108*_tmp53 + _tmp110*_tmp53 + _tmp112*_tmp53
-    _tmp114 = -I2_xx + I2_zz + _tmp111
     _tmp115 = 2*th2
     _tmp116 = _tmp115 + 2*th3
     _tmp117 = math.cos(_tmp116)
     _tmp118 = (1/2)*_tmp114*_tmp117
-    _tmp119 = _tmp107 + _tmp109
-    _tmp120 = -I1_xx + I1_zz + _tmp119
     _tmp121 = math.cos(_tmp115)
     _tmp122 = (1/2)*_tmp120*_tmp121
     _tmp123 = math.sin(_tmp115)
@@ -4273,28 +4029,20 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp129 = _tmp95*math.cos(_tmp21)
     _tmp130 = _tmp95*math.cos(_tmp98)
     _tmp131 = math.cos(th3)
-    _tmp132 = _tmp87*lc2
     _tmp133 = _tmp131*_tmp132
     _tmp134 = _tmp115 + th3
     _tmp135 = _tmp132*math.cos(_tmp134)
     _tmp136 = _tmp124*_tmp54 + _tmp126*_tmp54 + _tmp127*_tmp55 + _tmp128*_tmp55 + _tmp129*_tmp55 + _tmp130*_tmp55 + _tmp133*_tmp54 + _tmp135*_tmp54
     _tmp137 = _tmp118*_tmp54 + _tmp122*_tmp54 + _tmp136 + _tmp50*(_tmp101 + _tmp113 + (1/4)*m0 + (1/4)*m1 + (1/4)*mt)
-    _tmp138 = -_tmp114
-    _tmp139 = -_tmp120
     _tmp140 = (1/2)*_tmp117*_tmp138*_tmp50*_tmp53 + (1/2)*_tmp121*_tmp139*_tmp50*_tmp53 - _tmp136 + _tmp50*(-_tmp113 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt)
-    _tmp141 = _tmp101*lc2*r
     _tmp142 = _tmp141*_tmp94
-    _tmp143 = (1/4)*r
-    _tmp144 = _tmp143*_tmp89
     _tmp145 = _tmp144*_tmp86
     _tmp146 = _tmp141*_tmp99
-    _tmp147 = _tmp15*l
     _tmp148 = _tmp130*_tmp147
     _tmp149 = -_tmp146 + _tmp148
     _tmp150 = _tmp144*_tmp92
     _tmp151 = _tmp128*_tmp147
     _tmp152 = _tmp150 + _tmp151
-    _tmp153 = It_zz + _tmp102 + _tmp103 + _tmp104 + _tmp105 + _tmp108 + _tmp110 + _tmp112
     _tmp154 = _tmp127*_tmp147
     _tmp155 = _tmp129*_tmp147
     _tmp156 = _tmp124*_tmp5 + _tmp126*_tmp5 + _tmp133*_tmp5 + _tmp135*_tmp5 + _tmp153*_tmp5 + _tmp154 + _tmp155
@@ -4318,32 +4066,25 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp174 = _tmp160 + _tmp161
     _tmp175 = -_tmp164 - _tmp165 - _tmp174
     _tmp176 = -_tmp174
-    _tmp177 = I2_yy + _tmp111
     _tmp178 = _tmp133 + _tmp177
-    _tmp179 = 2*l
     _tmp180 = _tmp129 + _tmp130
     _tmp181 = _tmp127 + _tmp128 + _tmp180
     _tmp182 = _tmp179*(m1 + m2 + mt) + _tmp181
     _tmp183 = -2*_tmp182*_tmp50*_tmp53*theta_l_dot*theta_r_dot
     _tmp184 = 2*_tmp182*_tmp54
     _tmp185 = I2_xy*_tmp45
-    _tmp186 = 4*_tmp4
     _tmp187 = _tmp185*_tmp186
     _tmp188 = I2_yz*_tmp186*_tmp84
-    _tmp189 = _tmp179*_tmp4
-    _tmp190 = _tmp189*_tmp95
     _tmp191 = _tmp190*_tmp94
     _tmp192 = _tmp190*_tmp99
     _tmp193 = -_tmp191 + _tmp192
     _tmp194 = -_tmp187 + _tmp188 + _tmp193
     _tmp195 = _tmp180 + _tmp194
-    _tmp196 = _tmp189*_tmp89
     _tmp197 = _tmp196*_tmp86
     _tmp198 = _tmp196*_tmp92
     _tmp199 = -_tmp198
     _tmp200 = _tmp181 - _tmp197 + _tmp199
     _tmp201 = _tmp193 + _tmp200
-    _tmp202 = 2*_tmp4
     _tmp203 = math.sin(th3)
     _tmp204 = _tmp132*_tmp203
     _tmp205 = _tmp132*math.sin(_tmp134)
@@ -4374,272 +4115,257 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp230 = -2*_tmp206 + _tmp207
     _tmp231 = _tmp204 + _tmp205 + _tmp230
     _tmp232 = 2*_tmp205 - 2*_tmp215 + _tmp216 + _tmp230
-    _tmp233 = (1/4)*_tmp51
     _tmp234 = _tmp233*_tmp47
     _tmp235 = _tmp233*_tmp48
     _tmp236 = _tmp67*theta_l_dot
-    _tmp237 = _tmp89*l
-    _tmp238 = _tmp95*l
     _tmp239 = _tmp238*_tmp94 + _tmp238*_tmp99
     _tmp240 = _tmp229*_tmp54
-    _Phi = [[_tmp8, _tmp2 - _tmp7, 0, 0, 0, ], [-_tmp10 + _tmp9, _tmp11, 0, 0, 0, ], [_tmp27 + _tmp8, (1/2)*_tmp0*r - _tmp27 - _tmp7, -_tmp29 - _tmp31 - _tmp32 - _tmp33, -_tmp29 + _tmp32 + _tmp34, _tmp34, ], [-_tmp10 + (1/2)*_tmp3*r - _tmp39, _tmp11 + _tmp39, _tmp28*_tmp35 + _tmp30*_tmp37 + _tmp40 + _tmp41, (1/2)*_tmp35*l1 - _tmp40 - _tmp42, -_tmp42, ], [0, 0, 0, _tmp44 + _tmp46, _tmp46, ], ]
-    _drift = [_tmp57, _tmp58, _tmp35*_tmp73 + _tmp36*_tmp71 + _tmp37*_tmp82 + _tmp38*_tmp81 + _tmp57, _tmp14*_tmp73 + _tmp19*_tmp71 + _tmp23*_tmp82 + _tmp26*_tmp81 + _tmp58, -_tmp65*_tmp83*l1 - _tmp84*l2*(_tmp65 + _tmp78 + _tmp85), ]
-    _Mr = [[-_tmp100 + _tmp137 + _tmp91 + _tmp93 + _tmp97, _tmp140, _tmp157, _tmp167, _tmp163, ], [_tmp140, _tmp100 + _tmp137 - _tmp91 - _tmp93 - _tmp97, _tmp170, _tmp172, _tmp173, ], [_tmp157, _tmp170, _tmp118 + _tmp122 + _tmp124 + _tmp126 + _tmp133 + _tmp135 + _tmp153, _tmp175, _tmp176, ], [_tmp167, _tmp172, _tmp175, I1_yy + _tmp119 + 2*_tmp133 + _tmp177, _tmp178, ], [_tmp163, _tmp173, _tmp176, _tmp178, _tmp177, ], ]
-    _Vr = [_tmp143*(-_tmp183 - _tmp184*_tmp48 - _tmp195*_tmp78 - _tmp195*_tmp85 + 2*_tmp201*_tmp4*r*th1_dot*theta_l_dot - _tmp201*_tmp63 - 2*_tmp201*_tmp68 + 2*_tmp211*_tmp4*r*th3_dot*theta_r_dot - 2*_tmp211*_tmp76 + 2*_tmp211*th1_dot*th3_dot + 2*_tmp218*_tmp4*r*th2_dot*theta_r_dot - 2*_tmp218*_tmp61 + 2*_tmp218*th1_dot*th2_dot - _tmp65*(_tmp194 + _tmp200 - _tmp213 + _tmp214)), _tmp143*(-_tmp183 - _tmp184*_tmp47 - _tmp221*_tmp78 - _tmp221*_tmp85 + 2*_tmp223*_tmp4*r*th1_dot*theta_l_dot - _tmp223*_tmp63 - 2*_tmp223*_tmp68 + 2*_tmp225*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp225*_tmp74 - 2*_tmp225*_tmp77 + 2*_tmp226*_tmp4*r*th2_dot*theta_l_dot - 2*_tmp226*_tmp59 - 2*_tmp226*_tmp62 - _tmp65*(_tmp213 - _tmp214 + _tmp220 + _tmp222)), -_tmp201*_tmp234 + _tmp223*_tmp235 + _tmp228*_tmp78 + _tmp228*_tmp85 + 2*_tmp229*_tmp55*(-_tmp131*_tmp43*_tmp95 + _tmp203*_tmp83*lc2*m2 - _tmp43*_tmp88 - _tmp44*m2)*math.sin(th1) - _tmp231*_tmp74 + _tmp231*_tmp76 - _tmp231*_tmp77 - _tmp232*_tmp59 + _tmp232*_tmp61 - _tmp232*_tmp62 + _tmp65*(I1_yz*_tmp83 - _tmp212 - _tmp227), -_tmp204*_tmp78 - _tmp204*_tmp85 + (1/4)*_tmp218*_tmp4*_tmp47*_tmp50 + (1/4)*_tmp226*_tmp4*_tmp48*_tmp50 - _tmp232*_tmp236 + _tmp232*_tmp4*r*th1_dot*theta_r_dot + (1/2)*_tmp232*_tmp63 - _tmp240*(_tmp232 + _tmp237*_tmp86 - _tmp237*_tmp92 + _tmp239), _tmp204*_tmp65 + _tmp211*_tmp234 + _tmp225*_tmp235 - _tmp231*_tmp236 + _tmp231*_tmp64 + _tmp231*_tmp68 - _tmp240*(_tmp231 + _tmp239), ]
-    _e = _sub(_v, _drift)
-    _a0_0 = _Phi[0][0]
-    _a0_1 = _Phi[0][1]
-    _a0_2 = _Phi[0][2]
-    _a0_3 = _Phi[0][3]
-    _a0_4 = _Phi[0][4]
-    _b0_0 = _e[0]
-    _a1_0 = _Phi[1][0]
-    _a1_1 = _Phi[1][1]
-    _a1_2 = _Phi[1][2]
-    _a1_3 = _Phi[1][3]
-    _a1_4 = _Phi[1][4]
-    _b1_0 = _e[1]
-    _a2_0 = _Phi[2][0]
-    _a2_1 = _Phi[2][1]
-    _a2_2 = _Phi[2][2]
-    _a2_3 = _Phi[2][3]
-    _a2_4 = _Phi[2][4]
-    _b2_0 = _e[2]
-    _a3_0 = _Phi[3][0]
-    _a3_1 = _Phi[3][1]
-    _a3_2 = _Phi[3][2]
-    _a3_3 = _Phi[3][3]
-    _a3_4 = _Phi[3][4]
-    _b3_0 = _e[3]
-    _a4_0 = _Phi[4][0]
-    _a4_1 = _Phi[4][1]
-    _a4_2 = _Phi[4][2]
-    _a4_3 = _Phi[4][3]
-    _a4_4 = _Phi[4][4]
-    _b4_0 = _e[4]
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
+    _Phi_0_1 = _tmp2 - _tmp7
+    _Phi_1_0 = -_tmp10 + _tmp9
+    _Phi_2_0 = _tmp27 + _tmp8
+    _Phi_2_1 = (1/2)*_tmp0*r - _tmp27 - _tmp7
+    _Phi_2_2 = -_tmp29 - _tmp31 - _tmp32 - _tmp33
+    _Phi_2_3 = -_tmp29 + _tmp32 + _tmp34
+    _Phi_3_0 = -_tmp10 + (1/2)*_tmp3*r - _tmp39
+    _Phi_3_1 = _tmp11 + _tmp39
+    _Phi_3_2 = _tmp28*_tmp35 + _tmp30*_tmp37 + _tmp40 + _tmp41
+    _Phi_3_3 = (1/2)*_tmp35*l1 - _tmp40 - _tmp42
+    _Phi_3_4 = -_tmp42
+    _Phi_4_3 = _tmp44 + _tmp46
+    _drift_2_0 = _tmp35*_tmp73 + _tmp36*_tmp71 + _tmp37*_tmp82 + _tmp38*_tmp81 + _tmp57
+    _drift_3_0 = _tmp14*_tmp73 + _tmp19*_tmp71 + _tmp23*_tmp82 + _tmp26*_tmp81 + _tmp58
+    _drift_4_0 = -_tmp65*_tmp83*l1 - _tmp84*l2*(_tmp65 + _tmp78 + _tmp85)
+    _Mr_0_0 = -_tmp100 + _tmp137 + _tmp91 + _tmp93 + _tmp97
+    _Mr_1_1 = _tmp100 + _tmp137 - _tmp91 - _tmp93 - _tmp97
+    _Mr_2_2 = _tmp118 + _tmp122 + _tmp124 + _tmp126 + _tmp133 + _tmp135 + _tmp153
+    _Mr_3_3 = I1_yy + _tmp119 + 2*_tmp133 + _tmp177
+    _Vr_0_0 = _tmp143*(-_tmp183 - _tmp184*_tmp48 - _tmp195*_tmp78 - _tmp195*_tmp85 + 2*_tmp201*_tmp4*r*th1_dot*theta_l_dot - _tmp201*_tmp63 - 2*_tmp201*_tmp68 + 2*_tmp211*_tmp4*r*th3_dot*theta_r_dot - 2*_tmp211*_tmp76 + 2*_tmp211*th1_dot*th3_dot + 2*_tmp218*_tmp4*r*th2_dot*theta_r_dot - 2*_tmp218*_tmp61 + 2*_tmp218*th1_dot*th2_dot - _tmp65*(_tmp194 + _tmp200 - _tmp213 + _tmp214))
+    _Vr_1_0 = _tmp143*(-_tmp183 - _tmp184*_tmp47 - _tmp221*_tmp78 - _tmp221*_tmp85 + 2*_tmp223*_tmp4*r*th1_dot*theta_l_dot - _tmp223*_tmp63 - 2*_tmp223*_tmp68 + 2*_tmp225*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp225*_tmp74 - 2*_tmp225*_tmp77 + 2*_tmp226*_tmp4*r*th2_dot*theta_l_dot - 2*_tmp226*_tmp59 - 2*_tmp226*_tmp62 - _tmp65*(_tmp213 - _tmp214 + _tmp220 + _tmp222))
+    _Vr_2_0 = -_tmp201*_tmp234 + _tmp223*_tmp235 + _tmp228*_tmp78 + _tmp228*_tmp85 + 2*_tmp229*_tmp55*(-_tmp131*_tmp43*_tmp95 + _tmp203*_tmp83*lc2*m2 - _tmp43*_tmp88 - _tmp44*m2)*math.sin(th1) - _tmp231*_tmp74 + _tmp231*_tmp76 - _tmp231*_tmp77 - _tmp232*_tmp59 + _tmp232*_tmp61 - _tmp232*_tmp62 + _tmp65*(I1_yz*_tmp83 - _tmp212 - _tmp227)
+    _Vr_3_0 = -_tmp204*_tmp78 - _tmp204*_tmp85 + (1/4)*_tmp218*_tmp4*_tmp47*_tmp50 + (1/4)*_tmp226*_tmp4*_tmp48*_tmp50 - _tmp232*_tmp236 + _tmp232*_tmp4*r*th1_dot*theta_r_dot + (1/2)*_tmp232*_tmp63 - _tmp240*(_tmp232 + _tmp237*_tmp86 - _tmp237*_tmp92 + _tmp239)
+    _Vr_4_0 = _tmp204*_tmp65 + _tmp211*_tmp234 + _tmp225*_tmp235 - _tmp231*_tmp236 + _tmp231*_tmp64 + _tmp231*_tmp68 - _tmp240*(_tmp231 + _tmp239)
+    _e_0_0 = _v[0] - _tmp57
+    _e_1_0 = _v[1] - _tmp58
+    _e_2_0 = _v[2] - _drift_2_0
+    _e_3_0 = _v[3] - _drift_3_0
+    _e_4_0 = _v[4] - _drift_4_0
+    _s0 = _Phi_2_0*_Phi_2_2
+    _s1 = _Phi_2_3*_Phi_3_0
+    _s2 = _tmp34*0
     _s3 = _s1 + _s2
     _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
+    _s5 = _Phi_2_0*_Phi_3_2
+    _s6 = _Phi_3_0*_Phi_3_3
+    _s7 = _Phi_3_4*0
     _s8 = _s6 + _s7
     _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
+    _s10 = _Phi_2_0*0
+    _s11 = 0*_tmp46
+    _s12 = _Phi_3_0*_Phi_4_3 + _s11
     _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
+    _s14 = _Phi_2_2*_s4 + _Phi_2_3*_s9 + _tmp34*_s13
+    _s15 = _Phi_3_2*_s4 + _Phi_3_3*_s9 + _Phi_3_4*_s13
+    _s16 = 0*_s4 + _Phi_4_3*_s9 + _tmp46*_s13
+    _s17 = 0*_Phi_2_0
+    _s18 = 0*_Phi_3_0
     _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
+    _s21 = _Phi_3_3 + _tmp46
     _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
+    _s23 = _Phi_2_3*_Phi_3_2
+    _s24 = _tmp34*0
     _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
+    _s26 = _Phi_3_4*_Phi_4_3
+    _s27 = -_Phi_3_3*_tmp46 + _s26
+    _s28 = -_Phi_2_2*_s22 - _s25 - _s27
+    _s29 = _Phi_3_4*0
+    _s30 = _Phi_3_2*_Phi_3_3 + _s29
+    _s31 = _Phi_3_2*_Phi_4_3
+    _s32 = 0*_tmp46
     _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
+    _s34 = _Phi_3_3*_tmp46 - _s26
+    _s35 = -_Phi_2_2*_s34 - _Phi_2_3*_s30 - _tmp34*_s33 - _s22*_s25
+    _s36 = -_Phi_2_2 - _s21
+    _s37 = _Phi_1_0*_s35 + 0*_s14 + 0*_s15 + 0*_s16 - _s28*(-_s17 - _s20) - _s36*(-0*_s4 - 0*_s9 - 0*_s13)
+    _s38 = _Phi_2_0*_Phi_2_1
+    _s39 = _Phi_2_2*_Phi_3_0 + _s38
     _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
+    _s41 = _Phi_2_0*_Phi_3_1
+    _s42 = _Phi_3_0*_Phi_3_2
     _s43 = _s41 + _s42
     _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
+    _s45 = _Phi_2_0*0
+    _s46 = _Phi_3_0*0
     _s47 = _s45 + _s46
     _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
+    _s49 = _Phi_2_1*_s40 + _Phi_2_2*_s44 + _tmp34*_s48
+    _s50 = _Phi_3_1*_s40 + _Phi_3_2*_s44 + _Phi_3_4*_s48
+    _s51 = 0*_s40 + 0*_s44 + _tmp46*_s48
+    _s52 = _tmp11*_Phi_2_0
+    _s53 = 0*_Phi_3_0
     _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
+    _s55 = _Phi_3_2 + _tmp46
     _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
+    _s57 = _Phi_2_2*_Phi_3_1
+    _s58 = _tmp34*0
     _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
+    _s60 = -_Phi_3_2*_tmp46 + _s29
+    _s61 = -_Phi_2_1*_s56 - _s59 - _s60
+    _s62 = _Phi_3_1*_Phi_3_2
+    _s63 = _Phi_3_4*0
     _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
+    _s65 = _Phi_3_1*0
+    _s66 = 0*_tmp46
     _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
+    _s68 = _Phi_3_2*_tmp46 - _s29
+    _s69 = -_Phi_2_1*_s68 - _Phi_2_2*_s64 - _tmp34*_s67 - _s56*_s59
+    _s70 = -_Phi_2_1 - _s55
+    _s71 = _Phi_1_0*_s69 + _tmp11*_s49 + 0*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp11*_s40 - 0*_s44 - 0*_s48)
+    _s72 = _Phi_2_1*_Phi_2_2
+    _s73 = _Phi_2_3*_Phi_3_1
     _s74 = _s58 + _s73
     _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
+    _s76 = _Phi_2_1*_Phi_3_2
+    _s77 = _Phi_3_1*_Phi_3_3
     _s78 = _s63 + _s77
     _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
+    _s80 = _Phi_2_1*0
+    _s81 = _Phi_3_1*_Phi_4_3 + _s66
     _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
+    _s83 = _Phi_2_2*_s75 + _Phi_2_3*_s79 + _tmp34*_s82
+    _s84 = _Phi_3_2*_s75 + _Phi_3_3*_s79 + _Phi_3_4*_s82
+    _s85 = 0*_s75 + _Phi_4_3*_s79 + _tmp46*_s82
+    _s86 = 0*_Phi_2_1
+    _s87 = 0*_Phi_3_1
     _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
+    _s90 = -_tmp11*_s35 - 0*_s83 - 0*_s84 - 0*_s85 + _s28*(-_s86 - _s89) + _s36*(-0*_s75 - 0*_s79 - 0*_s82)
     _s91 = _s3 + _s38
     _s92 = _s41 + _s8
     _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
+    _s94 = _Phi_2_1*_s91 + _Phi_2_3*_s92 + _tmp34*_s93
+    _s95 = _Phi_3_1*_s91 + _Phi_3_3*_s92 + _Phi_3_4*_s93
+    _s96 = 0*_s91 + _Phi_4_3*_s92 + _tmp46*_s93
+    _s97 = -_Phi_2_1*_s22 - _s27 - _s74
+    _s98 = -_Phi_2_1*_s34 - _Phi_2_3*_s78 - _tmp34*_s81 - _s22*_s74
+    _s99 = -_Phi_2_1 - _s21
+    _s100 = -_Phi_1_0*_s98 - _tmp11*_s94 - 0*_s95 - 0*_s96 + _s97*(-_s20 - _s52) + _s99*(-_tmp11*_s91 - 0*_s92 - 0*_s93)
+    _s101 = _Phi_2_3*0
     _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
+    _s103 = _Phi_3_3*0
     _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
+    _s105 = 0*_Phi_4_3
     _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
+    _s107 = _Phi_2_1*_s102 + _Phi_2_2*_s104 + _Phi_2_3*_s106
+    _s108 = _Phi_3_1*_s102 + _Phi_3_2*_s104 + _Phi_3_3*_s106
+    _s109 = 0*_s102 + 0*_s104 + _Phi_4_3*_s106
+    _s111 = _Phi_3_2 + _Phi_4_3
     _s112 = -_s111
-    _s113 = _a2_3*_a4_1
+    _s113 = _Phi_2_3*0
     _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
+    _s115 = _Phi_3_3*0
+    _s116 = -_Phi_3_2*_Phi_4_3 + _s115
+    _s117 = -_Phi_2_1*_s112 - _s114 - _s116
+    _s118 = _Phi_3_3*0 + _s62
+    _s119 = 0*_Phi_4_3
     _s120 = _s119 + _s65
     _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a1_1*_a1_2
-    _s128 = _a1_3*_a2_1
+    _s122 = -_Phi_2_1*_s121 - _Phi_2_2*_s118 - _Phi_2_3*_s120 - _s112*_s114
+    _s123 = -_Phi_2_1 - _s111
+    _s124 = -_Phi_1_0*_s122 - _tmp11*_s107 - 0*_s108 - 0*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp11*_s102 - 0*_s104 - 0*_s106)
+    _s126 = 0*_Phi_3_1 + _s125
+    _s127 = _tmp11*0
+    _s128 = 0*_Phi_2_1
     _s129 = _s128 + _s88
     _s130 = _s127 + _s129
-    _s131 = _a1_1*_a2_2
-    _s132 = _a2_1*_a2_3
+    _s131 = _tmp11*_Phi_2_2
+    _s132 = _Phi_2_1*_Phi_2_3
     _s133 = _s132 + _s58
     _s134 = _s131 + _s133
-    _s135 = _a1_1*_a4_2
-    _s136 = _a2_1*_a4_3 + _s66
+    _s135 = _tmp11*0
+    _s136 = _Phi_2_1*_Phi_4_3 + _s66
     _s137 = _s135 + _s136
-    _s138 = _a0_2*_a1_1
-    _s139 = _a0_3*_a2_1 + _s138
-    _s140 = _a2_3 + _a4_4
+    _s138 = 0*_tmp11
+    _s139 = 0*_Phi_2_1 + _s138
+    _s140 = _Phi_2_3 + _tmp46
     _s141 = -_s140
-    _s142 = _a1_3*_a2_2
-    _s143 = _a1_4*_a4_2
+    _s142 = 0*_Phi_2_2
     _s144 = _s142 + _s143
-    _s145 = _a2_4*_a4_3
-    _s146 = -_a2_3*_a4_4 + _s145
-    _s147 = -_a1_2*_s141 - _s144 - _s146
-    _s148 = _a2_2*_a2_3
-    _s149 = _a2_2*_a4_3
-    _s150 = _a2_3*_a4_4 - _s145
-    _s151 = -_a1_2*_s150 - _a1_3*(_s148 + _s24) - _a1_4*(_s149 + _s32) - _s141*_s144
-    _s152 = -_a1_2 - _s140
+    _s145 = _tmp34*_Phi_4_3
+    _s146 = -_Phi_2_3*_tmp46 + _s145
+    _s147 = -0*_s141 - _s144 - _s146
+    _s148 = _Phi_2_2*_Phi_2_3
+    _s149 = _Phi_2_2*_Phi_4_3
+    _s150 = _Phi_2_3*_tmp46 - _s145
+    _s151 = -0*_s150 - 0*(_s148 + _s24) - 0*(_s149 + _s32) - _s141*_s144
+    _s152 = -0 - _s140
     _s153 = _s127 + _s89
-    _s154 = _a1_1*_a3_2
+    _s154 = _tmp11*_Phi_3_2
     _s155 = _s154 + _s78
     _s156 = _s135 + _s81
-    _s157 = _a1_3*_a3_2 + _s143
-    _s158 = -_a1_2*_s22 - _s157 - _s27
-    _s159 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s157*_s22
-    _s160 = -_a1_2 - _s21
-    _s161 = _a1_4*_a3_1
+    _s157 = 0*_Phi_3_2 + _s143
+    _s158 = -0*_s22 - _s157 - _s27
+    _s159 = -0*_s34 - 0*_s30 - 0*_s33 - _s157*_s22
+    _s160 = -0 - _s21
+    _s161 = 0*_Phi_3_1
     _s162 = _s128 + _s161
     _s163 = _s127 + _s162
-    _s164 = _a2_4*_a3_1
+    _s164 = _tmp34*_Phi_3_1
     _s165 = _s132 + _s164
     _s166 = _s131 + _s165
-    _s167 = _a3_1*_a3_4
-    _s168 = _a2_1*_a3_3 + _s167
+    _s167 = _Phi_3_1*_Phi_3_4
+    _s168 = _Phi_2_1*_Phi_3_3 + _s167
     _s169 = _s154 + _s168
-    _s170 = _a2_3 + _a3_4
+    _s170 = _Phi_2_3 + _Phi_3_4
     _s171 = -_s170
-    _s172 = _a1_4*_a3_2 + _s142
-    _s173 = _a2_4*_a3_3
-    _s174 = -_a2_3*_a3_4 + _s173
-    _s175 = -_a1_2*_s171 - _s172 - _s174
-    _s176 = _a2_4*_a3_2
-    _s177 = _a2_2*_a3_3
-    _s178 = _a2_3*_a3_4 - _s173
-    _s179 = -_a1_2*_s178 - _a1_3*(_s148 + _s176) - _a1_4*(_a3_2*_a3_4 + _s177) - _s171*_s172
-    _s180 = -_a1_2 - _s170
-    _s181 = _a1_0*_a1_2
+    _s172 = 0*_Phi_3_2 + _s142
+    _s173 = _tmp34*_Phi_3_3
+    _s174 = -_Phi_2_3*_Phi_3_4 + _s173
+    _s175 = -0*_s171 - _s172 - _s174
+    _s176 = _tmp34*_Phi_3_2
+    _s177 = _Phi_2_2*_Phi_3_3
+    _s178 = _Phi_2_3*_Phi_3_4 - _s173
+    _s179 = -0*_s178 - 0*(_s148 + _s176) - 0*(_Phi_3_2*_Phi_3_4 + _s177) - _s171*_s172
+    _s180 = -0 - _s170
+    _s181 = _Phi_1_0*0
     _s182 = _s181 + _s20
-    _s183 = _a1_0*_a3_2
+    _s183 = _Phi_1_0*_Phi_3_2
     _s184 = _s183 + _s8
-    _s185 = _a1_0*_a4_2
+    _s185 = _Phi_1_0*0
     _s186 = _s12 + _s185
-    _s187 = _a0_2*_a1_0
-    _s188 = _a0_3*_a3_0
-    _s189 = _a0_4*_a4_0
+    _s187 = 0*_Phi_1_0
+    _s188 = 0*_Phi_3_0
     _s190 = _s188 + _s189
-    _s191 = _a1_4*_a3_0
-    _s192 = _a1_3*_a2_0
+    _s191 = 0*_Phi_3_0
+    _s192 = 0*_Phi_2_0
     _s193 = _s181 + _s192
     _s194 = _s191 + _s193
-    _s195 = _a2_4*_a3_0
-    _s196 = _a2_0*_a2_3
-    _s197 = _a1_0*_a2_2 + _s196
+    _s195 = _tmp34*_Phi_3_0
+    _s196 = _Phi_2_0*_Phi_2_3
+    _s197 = _Phi_1_0*_Phi_2_2 + _s196
     _s198 = _s195 + _s197
-    _s199 = _a3_0*_a3_4
-    _s200 = _a2_0*_a3_3 + _s199
+    _s199 = _Phi_3_0*_Phi_3_4
+    _s200 = _Phi_2_0*_Phi_3_3 + _s199
     _s201 = _s183 + _s200
-    _s202 = _a0_4*_a3_0
-    _s203 = _a0_3*_a2_0
+    _s202 = 0*_Phi_3_0
+    _s203 = 0*_Phi_2_0
     _s204 = _s187 + _s203
-    _s205 = _a0_2*_a2_0
+    _s205 = 0*_Phi_2_0
     _s206 = _s19 + _s193
     _s207 = _s197 + _s2
-    _s208 = _a2_0*_a4_3 + _s11
+    _s208 = _Phi_2_0*_Phi_4_3 + _s11
     _s209 = _s185 + _s208
-    _s210 = _a0_1*_a2_0
-    _s211 = _a1_0*_a1_1
+    _s210 = _Phi_0_1*_Phi_2_0
+    _s211 = _Phi_1_0*_tmp11
     _s212 = _s192 + _s211
     _s213 = _s19 + _s212
-    _s214 = _a1_0*_a2_1
+    _s214 = _Phi_1_0*_Phi_2_1
     _s215 = _s196 + _s214
     _s216 = _s2 + _s215
-    _s217 = _a1_0*_a4_1
+    _s217 = _Phi_1_0*0
     _s218 = _s208 + _s217
-    _s219 = _a0_1*_a1_0
+    _s219 = _Phi_0_1*_Phi_1_0
     _s220 = _s203 + _s219
     _s221 = _s20 + _s211
-    _s222 = _a1_0*_a3_1
+    _s222 = _Phi_1_0*_Phi_3_1
     _s223 = _s222 + _s8
     _s224 = _s12 + _s217
     _s225 = _s191 + _s212
@@ -4651,9 +4377,9 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _s231 = _s230 + _s7
     _s232 = _s11 + _s217
     _s233 = _s232 + _s46
-    _s234 = _a0_2*_a3_0
+    _s234 = 0*_Phi_3_0
     _s235 = _s189 + _s234
-    _s236 = _a1_2*_a3_1
+    _s236 = 0*_Phi_3_1
     _s237 = _s236 + _s88
     _s238 = _s17 + _s211
     _s239 = _s191 + _s238
@@ -4662,25 +4388,23 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _s242 = _s222 + _s5
     _s243 = _s199 + _s242
     _s244 = _s205 + _s219
-    _s245 = _a2_2 + _a3_4
+    _s245 = _Phi_2_2 + _Phi_3_4
     _s246 = -_s245
     _s247 = _s161 + _s86
     _s248 = _s17 + _s228
     _s249 = _s2 + _s240
     _s250 = _s10 + _s232
-    _s251 = _a2_2 + _a4_4
+    _s251 = _Phi_2_2 + _tmp46
     _s252 = -_s251
     _s253 = _s86 + _s88
-    _s254 = _a0_3*_a4_0
     _s255 = _s234 + _s254
     _s256 = _s110 + _s238
     _s257 = _s101 + _s240
     _s258 = _s105 + _s217
     _s259 = _s10 + _s258
-    _s260 = _a2_2 + _a4_3
+    _s260 = _Phi_2_2 + _Phi_4_3
     _s261 = -_s260
-    _s262 = _a2_3*_a4_2
-    _s263 = _a1_3*_a4_1
+    _s262 = _Phi_2_3*0
     _s264 = _s263 + _s86
     _s265 = _s110 + _s211 + _s53
     _s266 = _s103 + _s230
@@ -4689,39 +4413,34 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _s269 = _s18 + _s238
     _s270 = _s1 + _s240
     _s271 = _s242 + _s6
-    _s272 = _a2_2 + _a3_3
+    _s272 = _Phi_2_2 + _Phi_3_3
     _s273 = -_s272
     _s274 = _s86 + _s87
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
+    _det = _tmp8*_s90 + _Phi_0_1*_s37 + 0*_s100 + 0*_s71 + 0*_s124
     _inv = 1/_det
-    _uu = [_inv*(_b0_0*_s90 + _b1_0*(_a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)) + _b2_0*(-_a0_1*_s159 - _a0_2*(_a1_2*_s153 + _a1_3*_s155 + _a1_4*_s156) - _a0_3*(_a3_2*_s153 + _a3_3*_s155 + _a3_4*_s156) - _a0_4*(_a4_2*_s153 + _a4_3*_s155 + _a4_4*_s156) + _s158*(-_s126 - _s138) + _s160*(-_a0_2*_s153 - _a0_3*_s155 - _a0_4*_s156)) + _b3_0*(_a0_1*_s151 + _a0_2*(_a1_2*_s130 + _a1_3*_s134 + _a1_4*_s137) + _a0_3*(_a2_2*_s130 + _a2_3*_s134 + _a2_4*_s137) + _a0_4*(_a4_2*_s130 + _a4_3*_s134 + _a4_4*_s137) - _s147*(-_s125 - _s139) - _s152*(-_a0_2*_s130 - _a0_3*_s134 - _a0_4*_s137)) + _b4_0*(-_a0_1*_s179 - _a0_2*(_a1_2*_s163 + _a1_3*_s166 + _a1_4*_s169) - _a0_3*(_a2_2*_s163 + _a2_3*_s166 + _a2_4*_s169) - _a0_4*(_a3_2*_s163 + _a3_3*_s166 + _a3_4*_s169) + _s175*(-_a0_4*_a3_1 - _s139) + _s180*(-_a0_2*_s163 - _a0_3*_s166 - _a0_4*_s169))), _inv*(_b0_0*_s37 + _b1_0*(-_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s190 - _s205) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)) + _b2_0*(_a0_0*_s159 + _a0_2*(_a1_2*_s182 + _a1_3*_s184 + _a1_4*_s186) + _a0_3*(_a3_2*_s182 + _a3_3*_s184 + _a3_4*_s186) + _a0_4*(_a4_2*_s182 + _a4_3*_s184 + _a4_4*_s186) - _s158*(-_s187 - _s190) - _s160*(-_a0_2*_s182 - _a0_3*_s184 - _a0_4*_s186)) + _b3_0*(-_a0_0*_s151 - _a0_2*(_a1_2*_s206 + _a1_3*_s207 + _a1_4*_s209) - _a0_3*(_a2_2*_s206 + _a2_3*_s207 + _a2_4*_s209) - _a0_4*(_a4_2*_s206 + _a4_3*_s207 + _a4_4*_s209) + _s147*(-_s189 - _s204) + _s152*(-_a0_2*_s206 - _a0_3*_s207 - _a0_4*_s209)) + _b4_0*(_a0_0*_s179 + _a0_2*(_a1_2*_s194 + _a1_3*_s198 + _a1_4*_s201) + _a0_3*(_a2_2*_s194 + _a2_3*_s198 + _a2_4*_s201) + _a0_4*(_a3_2*_s194 + _a3_3*_s198 + _a3_4*_s201) - _s175*(-_s202 - _s204) - _s180*(-_a0_2*_s194 - _a0_3*_s198 - _a0_4*_s201))), _inv*(_b0_0*_s100 + _b1_0*(_a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s190 - _s210) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)) + _b2_0*(-_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s221 + _a1_3*_s223 + _a1_4*_s224) - _a0_3*(_a3_1*_s221 + _a3_3*_s223 + _a3_4*_s224) - _a0_4*(_a4_1*_s221 + _a4_3*_s223 + _a4_4*_s224) + (-_a1_1 - _s21)*(-_a0_1*_s221 - _a0_3*_s223 - _a0_4*_s224) + (-_s190 - _s219)*(-_a1_1*_s22 - _s27 - _s89)) + _b3_0*(_a0_0*(-_a1_1*_s150 - _a1_3*_s133 - _a1_4*_s136 - _s129*_s141) + _a0_1*(_a1_1*_s213 + _a1_3*_s216 + _a1_4*_s218) + _a0_3*(_a2_1*_s213 + _a2_3*_s216 + _a2_4*_s218) + _a0_4*(_a4_1*_s213 + _a4_3*_s216 + _a4_4*_s218) - (-_a1_1 - _s140)*(-_a0_1*_s213 - _a0_3*_s216 - _a0_4*_s218) - (-_s189 - _s220)*(-_a1_1*_s141 - _s129 - _s146)) + _b4_0*(-_a0_0*(-_a1_1*_s178 - _a1_3*_s165 - _a1_4*_s168 - _s162*_s171) - _a0_1*(_a1_1*_s225 + _a1_3*_s226 + _a1_4*_s227) - _a0_3*(_a2_1*_s225 + _a2_3*_s226 + _a2_4*_s227) - _a0_4*(_a3_1*_s225 + _a3_3*_s226 + _a3_4*_s227) + (-_a1_1 - _s170)*(-_a0_1*_s225 - _a0_3*_s226 - _a0_4*_s227) + (-_s202 - _s220)*(-_a1_1*_s171 - _s162 - _s174))), _inv*(_b0_0*_s71 + _b1_0*(-_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s210 - _s235) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)) + _b2_0*(_a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s237*_s56) + _a0_1*(_a1_1*_s229 + _a1_2*_s231 + _a1_4*_s233) + _a0_2*(_a3_1*_s229 + _a3_2*_s231 + _a3_4*_s233) + _a0_4*(_a4_1*_s229 + _a4_2*_s231 + _a4_4*_s233) - (-_a1_1 - _s55)*(-_a0_1*_s229 - _a0_2*_s231 - _a0_4*_s233) - (-_s219 - _s235)*(-_a1_1*_s56 - _s237 - _s60)) + _b3_0*(-_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s252*_s253) - _a0_1*(_a1_1*_s248 + _a1_2*_s249 + _a1_4*_s250) - _a0_2*(_a2_1*_s248 + _a2_2*_s249 + _a2_4*_s250) - _a0_4*(_a4_1*_s248 + _a4_2*_s249 + _a4_4*_s250) + (-_a1_1 - _s251)*(-_a0_1*_s248 - _a0_2*_s249 - _a0_4*_s250) + (-_s189 - _s244)*(-_a1_1*_s252 + _a2_2*_a4_4 - _s24 - _s253)) + _b4_0*(_a0_0*(-_a1_1*(_a2_2*_a3_4 - _s176) - _a1_2*(_s164 + _s72) - _a1_4*(_s167 + _s76) - _s246*_s247) + _a0_1*(_a1_1*_s239 + _a1_2*_s241 + _a1_4*_s243) + _a0_2*(_a2_1*_s239 + _a2_2*_s241 + _a2_4*_s243) + _a0_4*(_a3_1*_s239 + _a3_2*_s241 + _a3_4*_s243) - (-_a1_1 - _s245)*(-_a0_1*_s239 - _a0_2*_s241 - _a0_4*_s243) - (-_s202 - _s244)*(-_a1_1*_s246 + _a2_2*_a3_4 - _s176 - _s247))), _inv*(_b0_0*_s124 + _b1_0*(_a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s210 - _s255) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)) + _b2_0*(-_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s268) - _a0_1*(_a1_1*_s265 + _a1_2*_s266 + _a1_3*_s267) - _a0_2*(_a3_1*_s265 + _a3_2*_s266 + _a3_3*_s267) - _a0_3*(_a4_1*_s265 + _a4_2*_s266 + _a4_3*_s267) + (-_a1_1 - _s111)*(-_a0_1*_s265 - _a0_2*_s266 - _a0_3*_s267) + (-_s219 - _s255)*(-_a1_1*_s112 - _s116 - _s268)) + _b3_0*(_a0_0*(-_a1_1*(_s149 - _s262) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s261*_s264) + _a0_1*(_a1_1*_s256 + _a1_2*_s257 + _a1_3*_s259) + _a0_2*(_a2_1*_s256 + _a2_2*_s257 + _a2_3*_s259) + _a0_3*(_a4_1*_s256 + _a4_2*_s257 + _a4_3*_s259) - (-_a1_1 - _s260)*(-_a0_1*_s256 - _a0_2*_s257 - _a0_3*_s259) - (-_s244 - _s254)*(-_a1_1*_s261 + _a2_2*_a4_3 - _s262 - _s264)) + _b4_0*(-_a0_0*(-_a1_1*(_s177 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s273*_s274) - _a0_1*(_a1_1*_s269 + _a1_2*_s270 + _a1_3*_s271) - _a0_2*(_a2_1*_s269 + _a2_2*_s270 + _a2_3*_s271) - _a0_3*(_a3_1*_s269 + _a3_2*_s270 + _a3_3*_s271) + (-_a1_1 - _s272)*(-_a0_1*_s269 - _a0_2*_s270 - _a0_3*_s271) + (-_s188 - _s244)*(-_a1_1*_s273 + _a2_2*_a3_3 - _s23 - _s274))), ]
-    _Mu = _matvec(_Mr, _uu)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _uu_0_0 = _inv*(_e_0_0*_s90 + _e_1_0*(_Phi_0_1*_s35 + 0*_s83 + 0*_s84 + 0*_s85 - _s28*(-0*_Phi_2_1 - _s126) - _s36*(-0*_s75 - 0*_s79 - 0*_s82)) + _e_2_0*(-_Phi_0_1*_s159 - 0*(0*_s153 + 0*_s155 + 0*_s156) - 0*(_Phi_3_2*_s153 + _Phi_3_3*_s155 + _Phi_3_4*_s156) - 0*(0*_s153 + _Phi_4_3*_s155 + _tmp46*_s156) + _s158*(-_s126 - _s138) + _s160*(-0*_s153 - 0*_s155 - 0*_s156)) + _e_3_0*(_Phi_0_1*_s151 + 0*(0*_s130 + 0*_s134 + 0*_s137) + 0*(_Phi_2_2*_s130 + _Phi_2_3*_s134 + _tmp34*_s137) + 0*(0*_s130 + _Phi_4_3*_s134 + _tmp46*_s137) - _s147*(-_s125 - _s139) - _s152*(-0*_s130 - 0*_s134 - 0*_s137)) + _e_4_0*(-_Phi_0_1*_s179 - 0*(0*_s163 + 0*_s166 + 0*_s169) - 0*(_Phi_2_2*_s163 + _Phi_2_3*_s166 + _tmp34*_s169) - 0*(_Phi_3_2*_s163 + _Phi_3_3*_s166 + _Phi_3_4*_s169) + _s175*(-0*_Phi_3_1 - _s139) + _s180*(-0*_s163 - 0*_s166 - 0*_s169)))
+    _uu_1_0 = _inv*(_e_0_0*_s37 + _e_1_0*(-_tmp8*_s35 - 0*_s14 - 0*_s15 - 0*_s16 + _s28*(-_s190 - _s205) + _s36*(-0*_s4 - 0*_s9 - 0*_s13)) + _e_2_0*(_tmp8*_s159 + 0*(0*_s182 + 0*_s184 + 0*_s186) + 0*(_Phi_3_2*_s182 + _Phi_3_3*_s184 + _Phi_3_4*_s186) + 0*(0*_s182 + _Phi_4_3*_s184 + _tmp46*_s186) - _s158*(-_s187 - _s190) - _s160*(-0*_s182 - 0*_s184 - 0*_s186)) + _e_3_0*(-_tmp8*_s151 - 0*(0*_s206 + 0*_s207 + 0*_s209) - 0*(_Phi_2_2*_s206 + _Phi_2_3*_s207 + _tmp34*_s209) - 0*(0*_s206 + _Phi_4_3*_s207 + _tmp46*_s209) + _s147*(-_s189 - _s204) + _s152*(-0*_s206 - 0*_s207 - 0*_s209)) + _e_4_0*(_tmp8*_s179 + 0*(0*_s194 + 0*_s198 + 0*_s201) + 0*(_Phi_2_2*_s194 + _Phi_2_3*_s198 + _tmp34*_s201) + 0*(_Phi_3_2*_s194 + _Phi_3_3*_s198 + _Phi_3_4*_s201) - _s175*(-_s202 - _s204) - _s180*(-0*_s194 - 0*_s198 - 0*_s201)))
+    _uu_2_0 = _inv*(_e_0_0*_s100 + _e_1_0*(_tmp8*_s98 + _Phi_0_1*_s94 + 0*_s95 + 0*_s96 - _s97*(-_s190 - _s210) - _s99*(-_Phi_0_1*_s91 - 0*_s92 - 0*_s93)) + _e_2_0*(-_tmp8*(-_tmp11*_s34 - 0*_s78 - 0*_s81 - _s22*_s89) - _Phi_0_1*(_tmp11*_s221 + 0*_s223 + 0*_s224) - 0*(_Phi_3_1*_s221 + _Phi_3_3*_s223 + _Phi_3_4*_s224) - 0*(0*_s221 + _Phi_4_3*_s223 + _tmp46*_s224) + (-_tmp11 - _s21)*(-_Phi_0_1*_s221 - 0*_s223 - 0*_s224) + (-_s190 - _s219)*(-_tmp11*_s22 - _s27 - _s89)) + _e_3_0*(_tmp8*(-_tmp11*_s150 - 0*_s133 - 0*_s136 - _s129*_s141) + _Phi_0_1*(_tmp11*_s213 + 0*_s216 + 0*_s218) + 0*(_Phi_2_1*_s213 + _Phi_2_3*_s216 + _tmp34*_s218) + 0*(0*_s213 + _Phi_4_3*_s216 + _tmp46*_s218) - (-_tmp11 - _s140)*(-_Phi_0_1*_s213 - 0*_s216 - 0*_s218) - (-_s189 - _s220)*(-_tmp11*_s141 - _s129 - _s146)) + _e_4_0*(-_tmp8*(-_tmp11*_s178 - 0*_s165 - 0*_s168 - _s162*_s171) - _Phi_0_1*(_tmp11*_s225 + 0*_s226 + 0*_s227) - 0*(_Phi_2_1*_s225 + _Phi_2_3*_s226 + _tmp34*_s227) - 0*(_Phi_3_1*_s225 + _Phi_3_3*_s226 + _Phi_3_4*_s227) + (-_tmp11 - _s170)*(-_Phi_0_1*_s225 - 0*_s226 - 0*_s227) + (-_s202 - _s220)*(-_tmp11*_s171 - _s162 - _s174)))
+    _uu_3_0 = _inv*(_e_0_0*_s71 + _e_1_0*(-_tmp8*_s69 - _Phi_0_1*_s49 - 0*_s50 - 0*_s51 + _s61*(-_s210 - _s235) + _s70*(-_Phi_0_1*_s40 - 0*_s44 - 0*_s48)) + _e_2_0*(_tmp8*(-_tmp11*_s68 - 0*_s64 - 0*_s67 - _s237*_s56) + _Phi_0_1*(_tmp11*_s229 + 0*_s231 + 0*_s233) + 0*(_Phi_3_1*_s229 + _Phi_3_2*_s231 + _Phi_3_4*_s233) + 0*(0*_s229 + 0*_s231 + _tmp46*_s233) - (-_tmp11 - _s55)*(-_Phi_0_1*_s229 - 0*_s231 - 0*_s233) - (-_s219 - _s235)*(-_tmp11*_s56 - _s237 - _s60)) + _e_3_0*(-_tmp8*(-_tmp11*(_Phi_2_2*_tmp46 - _s24) - 0*(_s58 + _s72) - 0*(_s66 + _s80) - _s252*_s253) - _Phi_0_1*(_tmp11*_s248 + 0*_s249 + 0*_s250) - 0*(_Phi_2_1*_s248 + _Phi_2_2*_s249 + _tmp34*_s250) - 0*(0*_s248 + 0*_s249 + _tmp46*_s250) + (-_tmp11 - _s251)*(-_Phi_0_1*_s248 - 0*_s249 - 0*_s250) + (-_s189 - _s244)*(-_tmp11*_s252 + _Phi_2_2*_tmp46 - _s24 - _s253)) + _e_4_0*(_tmp8*(-_tmp11*(_Phi_2_2*_Phi_3_4 - _s176) - 0*(_s164 + _s72) - 0*(_s167 + _s76) - _s246*_s247) + _Phi_0_1*(_tmp11*_s239 + 0*_s241 + 0*_s243) + 0*(_Phi_2_1*_s239 + _Phi_2_2*_s241 + _tmp34*_s243) + 0*(_Phi_3_1*_s239 + _Phi_3_2*_s241 + _Phi_3_4*_s243) - (-_tmp11 - _s245)*(-_Phi_0_1*_s239 - 0*_s241 - 0*_s243) - (-_s202 - _s244)*(-_tmp11*_s246 + _Phi_2_2*_Phi_3_4 - _s176 - _s247)))
+    _uu_4_0 = _inv*(_e_0_0*_s124 + _e_1_0*(_tmp8*_s122 + _Phi_0_1*_s107 + 0*_s108 + 0*_s109 - _s117*(-_s210 - _s255) - _s123*(-_Phi_0_1*_s102 - 0*_s104 - 0*_s106)) + _e_2_0*(-_tmp8*(-_tmp11*_s121 - 0*_s118 - 0*_s120 - _s112*_s268) - _Phi_0_1*(_tmp11*_s265 + 0*_s266 + 0*_s267) - 0*(_Phi_3_1*_s265 + _Phi_3_2*_s266 + _Phi_3_3*_s267) - 0*(0*_s265 + 0*_s266 + _Phi_4_3*_s267) + (-_tmp11 - _s111)*(-_Phi_0_1*_s265 - 0*_s266 - 0*_s267) + (-_s219 - _s255)*(-_tmp11*_s112 - _s116 - _s268)) + _e_3_0*(_tmp8*(-_tmp11*(_s149 - _s262) - 0*(_s113 + _s72) - 0*(_s119 + _s80) - _s261*_s264) + _Phi_0_1*(_tmp11*_s256 + 0*_s257 + 0*_s259) + 0*(_Phi_2_1*_s256 + _Phi_2_2*_s257 + _Phi_2_3*_s259) + 0*(0*_s256 + 0*_s257 + _Phi_4_3*_s259) - (-_tmp11 - _s260)*(-_Phi_0_1*_s256 - 0*_s257 - 0*_s259) - (-_s244 - _s254)*(-_tmp11*_s261 + _Phi_2_2*_Phi_4_3 - _s262 - _s264)) + _e_4_0*(-_tmp8*(-_tmp11*(_s177 - _s23) - 0*(_s72 + _s73) - 0*(_s76 + _s77) - _s273*_s274) - _Phi_0_1*(_tmp11*_s269 + 0*_s270 + 0*_s271) - 0*(_Phi_2_1*_s269 + _Phi_2_2*_s270 + _Phi_2_3*_s271) - 0*(_Phi_3_1*_s269 + _Phi_3_2*_s270 + _Phi_3_3*_s271) + (-_tmp11 - _s272)*(-_Phi_0_1*_s269 - 0*_s270 - 0*_s271) + (-_s188 - _s244)*(-_tmp11*_s273 + _Phi_2_2*_Phi_3_3 - _s23 - _s274)))
+    _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp140*_uu_1_0 + _tmp157*_uu_2_0 + _tmp167*_uu_3_0 + _tmp163*_uu_4_0
+    _Mu_1_0 = _tmp140*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp170*_uu_2_0 + _tmp172*_uu_3_0 + _tmp173*_uu_4_0
+    _Mu_2_0 = _tmp157*_uu_0_0 + _tmp170*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp175*_uu_3_0 + _tmp176*_uu_4_0
+    _Mu_3_0 = _tmp167*_uu_0_0 + _tmp172*_uu_1_0 + _tmp175*_uu_2_0 + _Mr_3_3*_uu_3_0 + _tmp178*_uu_4_0
+    _Mu_4_0 = _tmp163*_uu_0_0 + _tmp173*_uu_1_0 + _tmp176*_uu_2_0 + _tmp178*_uu_3_0 + _tmp177*_uu_4_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    _out_2_0 = _Mu_2_0 + _Vr_2_0
+    _out_3_0 = _Mu_3_0 + _Vr_3_0
+    _out_4_0 = _Mu_4_0 + _Vr_4_0
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
 
-def task_linearizing_torque(q, eta, v, p):
-    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
-
-    Returns shape (..., 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _v, _p)
-    _, _, phi, th1, th2, th3, = _split(_q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _split(_eta)
-    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _split(_p)
-    # Intermediate terms (241)
+def _task_linearizing_torque_rows(_q, _eta, _v, _p):
+    """task_linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
@@ -4963,289 +4682,258 @@ def task_linearizing_torque(q, eta, v, p):
     _tmp238 = _tmp95*l
     _tmp239 = _tmp238*_tmp94 + _tmp238*_tmp99
     _tmp240 = _tmp229*_tmp54
-    # Outputs
-    _Phi = np.zeros(_batch + (5, 5))
-    _Phi[..., 0, 0] = _tmp8
-    _Phi[..., 0, 1] = _tmp2 - _tmp7
-    _Phi[..., 1, 0] = -_tmp10 + _tmp9
-    _Phi[..., 1, 1] = _tmp11
-    _Phi[..., 2, 0] = _tmp27 + _tmp8
-    _Phi[..., 2, 1] = (1/2)*_tmp0*r - _tmp27 - _tmp7
-    _Phi[..., 2, 2] = -_tmp29 - _tmp31 - _tmp32 - _tmp33
-    _Phi[..., 2, 3] = -_tmp29 + _tmp32 + _tmp34
-    _Phi[..., 2, 4] = _tmp34
-    _Phi[..., 3, 0] = -_tmp10 + (1/2)*_tmp3*r - _tmp39
-    _Phi[..., 3, 1] = _tmp11 + _tmp39
-    _Phi[..., 3, 2] = _tmp28*_tmp35 + _tmp30*_tmp37 + _tmp40 + _tmp41
-    _Phi[..., 3, 3] = (1/2)*_tmp35*l1 - _tmp40 - _tmp42
-    _Phi[..., 3, 4] = -_tmp42
-    _Phi[..., 4, 3] = _tmp44 + _tmp46
-    _Phi[..., 4, 4] = _tmp46
-    _drift = np.zeros(_batch + (5,))
-    _drift[..., 0] = _tmp57
-    _drift[..., 1] = _tmp58
-    _drift[..., 2] = _tmp35*_tmp73 + _tmp36*_tmp71 + _tmp37*_tmp82 + _tmp38*_tmp81 + _tmp57
-    _drift[..., 3] = _tmp14*_tmp73 + _tmp19*_tmp71 + _tmp23*_tmp82 + _tmp26*_tmp81 + _tmp58
-    _drift[..., 4] = -_tmp65*_tmp83*l1 - _tmp84*l2*(_tmp65 + _tmp78 + _tmp85)
-    _Mr = np.zeros(_batch + (5, 5))
-    _Mr[..., 0, 0] = -_tmp100 + _tmp137 + _tmp91 + _tmp93 + _tmp97
-    _Mr[..., 0, 1] = _tmp140
-    _Mr[..., 0, 2] = _tmp157
-    _Mr[..., 0, 3] = _tmp167
-    _Mr[..., 0, 4] = _tmp163
-    _Mr[..., 1, 0] = _tmp140
-    _Mr[..., 1, 1] = _tmp100 + _tmp137 - _tmp91 - _tmp93 - _tmp97
-    _Mr[..., 1, 2] = _tmp170
-    _Mr[..., 1, 3] = _tmp172
-    _Mr[..., 1, 4] = _tmp173
-    _Mr[..., 2, 0] = _tmp157
-    _Mr[..., 2, 1] = _tmp170
-    _Mr[..., 2, 2] = _tmp118 + _tmp122 + _tmp124 + _tmp126 + _tmp133 + _tmp135 + _tmp153
-    _Mr[..., 2, 3] = _tmp175
-    _Mr[..., 2, 4] = _tmp176
-    _Mr[..., 3, 0] = _tmp167
-    _Mr[..., 3, 1] = _tmp172
-    _Mr[..., 3, 2] = _tmp175
-    _Mr[..., 3, 3] = I1_yy + _tmp119 + 2*_tmp133 + _tmp177
-    _Mr[..., 3, 4] = _tmp178
-    _Mr[..., 4, 0] = _tmp163
-    _Mr[..., 4, 1] = _tmp173
-    _Mr[..., 4, 2] = _tmp176
-    _Mr[..., 4, 3] = _tmp178
-    _Mr[..., 4, 4] = _tmp177
-    _Vr = np.zeros(_batch + (5,))
-    _Vr[..., 0] = _tmp143*(-_tmp183 - _tmp184*_tmp48 - _tmp195*_tmp78 - _tmp195*_tmp85 + 2*_tmp201*_tmp4*r*th1_dot*theta_l_dot - _tmp201*_tmp63 - 2*_tmp201*_tmp68 + 2*_tmp211*_tmp4*r*th3_dot*theta_r_dot - 2*_tmp211*_tmp76 + 2*_tmp211*th1_dot*th3_dot + 2*_tmp218*_tmp4*r*th2_dot*theta_r_dot - 2*_tmp218*_tmp61 + 2*_tmp218*th1_dot*th2_dot - _tmp65*(_tmp194 + _tmp200 - _tmp213 + _tmp214))
-    _Vr[..., 1] = _tmp143*(-_tmp183 - _tmp184*_tmp47 - _tmp221*_tmp78 - _tmp221*_tmp85 + 2*_tmp223*_tmp4*r*th1_dot*theta_l_dot - _tmp223*_tmp63 - 2*_tmp223*_tmp68 + 2*_tmp225*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp225*_tmp74 - 2*_tmp225*_tmp77 + 2*_tmp226*_tmp4*r*th2_dot*theta_l_dot - 2*_tmp226*_tmp59 - 2*_tmp226*_tmp62 - _tmp65*(_tmp213 - _tmp214 + _tmp220 + _tmp222))
-    _Vr[..., 2] = -_tmp201*_tmp234 + _tmp223*_tmp235 + _tmp228*_tmp78 + _tmp228*_tmp85 + 2*_tmp229*_tmp55*(-_tmp131*_tmp43*_tmp95 + _tmp203*_tmp83*lc2*m2 - _tmp43*_tmp88 - _tmp44*m2)*np.sin(th1) - _tmp231*_tmp74 + _tmp231*_tmp76 - _tmp231*_tmp77 - _tmp232*_tmp59 + _tmp232*_tmp61 - _tmp232*_tmp62 + _tmp65*(I1_yz*_tmp83 - _tmp212 - _tmp227)
-    _Vr[..., 3] = -_tmp204*_tmp78 - _tmp204*_tmp85 + (1/4)*_tmp218*_tmp4*_tmp47*_tmp50 + (1/4)*_tmp226*_tmp4*_tmp48*_tmp50 - _tmp232*_tmp236 + _tmp232*_tmp4*r*th1_dot*theta_r_dot + (1/2)*_tmp232*_tmp63 - _tmp240*(_tmp232 + _tmp237*_tmp86 - _tmp237*_tmp92 + _tmp239)
-    _Vr[..., 4] = _tmp204*_tmp65 + _tmp211*_tmp234 + _tmp225*_tmp235 - _tmp231*_tmp236 + _tmp231*_tmp64 + _tmp231*_tmp68 - _tmp240*(_tmp231 + _tmp239)
-    _e = _v - _drift
-    # _uu = _Phi^-1 _e (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a0_4, _a1_0, _a1_1, _a1_2, _a1_3, _a1_4, _a2_0, _a2_1, _a2_2, _a2_3, _a2_4, _a3_0, _a3_1, _a3_2, _a3_3, _a3_4, _a4_0, _a4_1, _a4_2, _a4_3, _a4_4, = _split(_Phi.reshape(_batch + (25,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, _b4_0, = _split(_e.reshape(_batch + (5,)))
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
+    _Phi_0_1 = _tmp2 - _tmp7
+    _Phi_1_0 = -_tmp10 + _tmp9
+    _Phi_2_0 = _tmp27 + _tmp8
+    _Phi_2_1 = (1/2)*_tmp0*r - _tmp27 - _tmp7
+    _Phi_2_2 = -_tmp29 - _tmp31 - _tmp32 - _tmp33
+    _Phi_2_3 = -_tmp29 + _tmp32 + _tmp34
+    _Phi_3_0 = -_tmp10 + (1/2)*_tmp3*r - _tmp39
+    _Phi_3_1 = _tmp11 + _tmp39
+    _Phi_3_2 = _tmp28*_tmp35 + _tmp30*_tmp37 + _tmp40 + _tmp41
+    _Phi_3_3 = (1/2)*_tmp35*l1 - _tmp40 - _tmp42
+    _Phi_3_4 = -_tmp42
+    _Phi_4_3 = _tmp44 + _tmp46
+    _drift_2_0 = _tmp35*_tmp73 + _tmp36*_tmp71 + _tmp37*_tmp82 + _tmp38*_tmp81 + _tmp57
+    _drift_3_0 = _tmp14*_tmp73 + _tmp19*_tmp71 + _tmp23*_tmp82 + _tmp26*_tmp81 + _tmp58
+    _drift_4_0 = -_tmp65*_tmp83*l1 - _tmp84*l2*(_tmp65 + _tmp78 + _tmp85)
+    _Mr_0_0 = -_tmp100 + _tmp137 + _tmp91 + _tmp93 + _tmp97
+    _Mr_1_1 = _tmp100 + _tmp137 - _tmp91 - _tmp93 - _tmp97
+    _Mr_2_2 = _tmp118 + _tmp122 + _tmp124 + _tmp126 + _tmp133 + _tmp135 + _tmp153
+    _Mr_3_3 = I1_yy + _tmp119 + 2*_tmp133 + _tmp177
+    _Vr_0_0 = _tmp143*(-_tmp183 - _tmp184*_tmp48 - _tmp195*_tmp78 - _tmp195*_tmp85 + 2*_tmp201*_tmp4*r*th1_dot*theta_l_dot - _tmp201*_tmp63 - 2*_tmp201*_tmp68 + 2*_tmp211*_tmp4*r*th3_dot*theta_r_dot - 2*_tmp211*_tmp76 + 2*_tmp211*th1_dot*th3_dot + 2*_tmp218*_tmp4*r*th2_dot*theta_r_dot - 2*_tmp218*_tmp61 + 2*_tmp218*th1_dot*th2_dot - _tmp65*(_tmp194 + _tmp200 - _tmp213 + _tmp214))
+    _Vr_1_0 = _tmp143*(-_tmp183 - _tmp184*_tmp47 - _tmp221*_tmp78 - _tmp221*_tmp85 + 2*_tmp223*_tmp4*r*th1_dot*theta_l_dot - _tmp223*_tmp63 - 2*_tmp223*_tmp68 + 2*_tmp225*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp225*_tmp74 - 2*_tmp225*_tmp77 + 2*_tmp226*_tmp4*r*th2_dot*theta_l_dot - 2*_tmp226*_tmp59 - 2*_tmp226*_tmp62 - _tmp65*(_tmp213 - _tmp214 + _tmp220 + _tmp222))
+    _Vr_2_0 = -_tmp201*_tmp234 + _tmp223*_tmp235 + _tmp228*_tmp78 + _tmp228*_tmp85 + 2*_tmp229*_tmp55*(-_tmp131*_tmp43*_tmp95 + _tmp203*_tmp83*lc2*m2 - _tmp43*_tmp88 - _tmp44*m2)*np.sin(th1) - _tmp231*_tmp74 + _tmp231*_tmp76 - _tmp231*_tmp77 - _tmp232*_tmp59 + _tmp232*_tmp61 - _tmp232*_tmp62 + _tmp65*(I1_yz*_tmp83 - _tmp212 - _tmp227)
+    _Vr_3_0 = -_tmp204*_tmp78 - _tmp204*_tmp85 + (1/4)*_tmp218*_tmp4*_tmp47*_tmp50 + (1/4)*_tmp226*_tmp4*_tmp48*_tmp50 - _tmp232*_tmp236 + _tmp232*_tmp4*r*th1_dot*theta_r_dot + (1/2)*_tmp232*_tmp63 - _tmp240*(_tmp232 + _tmp237*_tmp86 - _tmp237*_tmp92 + _tmp239)
+    _Vr_4_0 = _tmp204*_tmp65 + _tmp211*_tmp234 + _tmp225*_tmp235 - _tmp231*_tmp236 + _tmp231*_tmp64 + _tmp231*_tmp68 - _tmp240*(_tmp231 + _tmp239)
+    _e_0_0 = _v[0] - _tmp57
+    _e_1_0 = _v[1] - _tmp58
+    _e_2_0 = _v[2] - _drift_2_0
+    _e_3_0 = _v[3] - _drift_3_0
+    _e_4_0 = _v[4] - _drift_4_0
+    _s0 = _Phi_2_0*_Phi_2_2
+    _s1 = _Phi_2_3*_Phi_3_0
+    _s2 = _tmp34*0
     _s3 = _s1 + _s2
     _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
+    _s5 = _Phi_2_0*_Phi_3_2
+    _s6 = _Phi_3_0*_Phi_3_3
+    _s7 = _Phi_3_4*0
     _s8 = _s6 + _s7
     _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
+    _s10 = _Phi_2_0*0
+    _s11 = 0*_tmp46
+    _s12 = _Phi_3_0*_Phi_4_3 + _s11
     _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
+    _s14 = _Phi_2_2*_s4 + _Phi_2_3*_s9 + _tmp34*_s13
+    _s15 = _Phi_3_2*_s4 + _Phi_3_3*_s9 + _Phi_3_4*_s13
+    _s16 = 0*_s4 + _Phi_4_3*_s9 + _tmp46*_s13
+    _s17 = 0*_Phi_2_0
+    _s18 = 0*_Phi_3_0
+    _s19 = 0*0
     _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
+    _s21 = _Phi_3_3 + _tmp46
     _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
+    _s23 = _Phi_2_3*_Phi_3_2
+    _s24 = _tmp34*0
     _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
+    _s26 = _Phi_3_4*_Phi_4_3
+    _s27 = -_Phi_3_3*_tmp46 + _s26
+    _s28 = -_Phi_2_2*_s22 - _s25 - _s27
+    _s29 = _Phi_3_4*0
+    _s30 = _Phi_3_2*_Phi_3_3 + _s29
+    _s31 = _Phi_3_2*_Phi_4_3
+    _s32 = 0*_tmp46
     _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
+    _s34 = _Phi_3_3*_tmp46 - _s26
+    _s35 = -_Phi_2_2*_s34 - _Phi_2_3*_s30 - _tmp34*_s33 - _s22*_s25
+    _s36 = -_Phi_2_2 - _s21
+    _s37 = _Phi_1_0*_s35 + 0*_s14 + 0*_s15 + 0*_s16 - _s28*(-_s17 - _s20) - _s36*(-0*_s4 - 0*_s9 - 0*_s13)
+    _s38 = _Phi_2_0*_Phi_2_1
+    _s39 = _Phi_2_2*_Phi_3_0 + _s38
     _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
+    _s41 = _Phi_2_0*_Phi_3_1
+    _s42 = _Phi_3_0*_Phi_3_2
     _s43 = _s41 + _s42
     _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
+    _s45 = _Phi_2_0*0
+    _s46 = _Phi_3_0*0
     _s47 = _s45 + _s46
     _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
+    _s49 = _Phi_2_1*_s40 + _Phi_2_2*_s44 + _tmp34*_s48
+    _s50 = _Phi_3_1*_s40 + _Phi_3_2*_s44 + _Phi_3_4*_s48
+    _s51 = 0*_s40 + 0*_s44 + _tmp46*_s48
+    _s52 = _tmp11*_Phi_2_0
+    _s53 = 0*_Phi_3_0
     _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
+    _s55 = _Phi_3_2 + _tmp46
     _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
+    _s57 = _Phi_2_2*_Phi_3_1
+    _s58 = _tmp34*0
     _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
+    _s60 = -_Phi_3_2*_tmp46 + _s29
+    _s61 = -_Phi_2_1*_s56 - _s59 - _s60
+    _s62 = _Phi_3_1*_Phi_3_2
+    _s63 = _Phi_3_4*0
     _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
+    _s65 = _Phi_3_1*0
+    _s66 = 0*_tmp46
     _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
+    _s68 = _Phi_3_2*_tmp46 - _s29
+    _s69 = -_Phi_2_1*_s68 - _Phi_2_2*_s64 - _tmp34*_s67 - _s56*_s59
+    _s70 = -_Phi_2_1 - _s55
+    _s71 = _Phi_1_0*_s69 + _tmp11*_s49 + 0*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp11*_s40 - 0*_s44 - 0*_s48)
+    _s72 = _Phi_2_1*_Phi_2_2
+    _s73 = _Phi_2_3*_Phi_3_1
     _s74 = _s58 + _s73
     _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
+    _s76 = _Phi_2_1*_Phi_3_2
+    _s77 = _Phi_3_1*_Phi_3_3
     _s78 = _s63 + _s77
     _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
+    _s80 = _Phi_2_1*0
+    _s81 = _Phi_3_1*_Phi_4_3 + _s66
     _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
+    _s83 = _Phi_2_2*_s75 + _Phi_2_3*_s79 + _tmp34*_s82
+    _s84 = _Phi_3_2*_s75 + _Phi_3_3*_s79 + _Phi_3_4*_s82
+    _s85 = 0*_s75 + _Phi_4_3*_s79 + _tmp46*_s82
+    _s86 = 0*_Phi_2_1
+    _s87 = 0*_Phi_3_1
+    _s88 = 0*0
     _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
+    _s90 = -_tmp11*_s35 - 0*_s83 - 0*_s84 - 0*_s85 + _s28*(-_s86 - _s89) + _s36*(-0*_s75 - 0*_s79 - 0*_s82)
     _s91 = _s3 + _s38
     _s92 = _s41 + _s8
     _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
+    _s94 = _Phi_2_1*_s91 + _Phi_2_3*_s92 + _tmp34*_s93
+    _s95 = _Phi_3_1*_s91 + _Phi_3_3*_s92 + _Phi_3_4*_s93
+    _s96 = 0*_s91 + _Phi_4_3*_s92 + _tmp46*_s93
+    _s97 = -_Phi_2_1*_s22 - _s27 - _s74
+    _s98 = -_Phi_2_1*_s34 - _Phi_2_3*_s78 - _tmp34*_s81 - _s22*_s74
+    _s99 = -_Phi_2_1 - _s21
+    _s100 = -_Phi_1_0*_s98 - _tmp11*_s94 - 0*_s95 - 0*_s96 + _s97*(-_s20 - _s52) + _s99*(-_tmp11*_s91 - 0*_s92 - 0*_s93)
+    _s101 = _Phi_2_3*0
     _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
+    _s103 = _Phi_3_3*0
     _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
+    _s105 = 0*_Phi_4_3
     _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
+    _s107 = _Phi_2_1*_s102 + _Phi_2_2*_s104 + _Phi_2_3*_s106
+    _s108 = _Phi_3_1*_s102 + _Phi_3_2*_s104 + _Phi_3_3*_s106
+    _s109 = 0*_s102 + 0*_s104 + _Phi_4_3*_s106
+    _s110 = 0*0
+    _s111 = _Phi_3_2 + _Phi_4_3
     _s112 = -_s111
-    _s113 = _a2_3*_a4_1
+    _s113 = _Phi_2_3*0
     _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
+    _s115 = _Phi_3_3*0
+    _s116 = -_Phi_3_2*_Phi_4_3 + _s115
+    _s117 = -_Phi_2_1*_s112 - _s114 - _s116
+    _s118 = _Phi_3_3*0 + _s62
+    _s119 = 0*_Phi_4_3
     _s120 = _s119 + _s65
     _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a1_1*_a1_2
-    _s128 = _a1_3*_a2_1
+    _s122 = -_Phi_2_1*_s121 - _Phi_2_2*_s118 - _Phi_2_3*_s120 - _s112*_s114
+    _s123 = -_Phi_2_1 - _s111
+    _s124 = -_Phi_1_0*_s122 - _tmp11*_s107 - 0*_s108 - 0*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp11*_s102 - 0*_s104 - 0*_s106)
+    _s125 = 0*0
+    _s126 = 0*_Phi_3_1 + _s125
+    _s127 = _tmp11*0
+    _s128 = 0*_Phi_2_1
     _s129 = _s128 + _s88
     _s130 = _s127 + _s129
-    _s131 = _a1_1*_a2_2
-    _s132 = _a2_1*_a2_3
+    _s131 = _tmp11*_Phi_2_2
+    _s132 = _Phi_2_1*_Phi_2_3
     _s133 = _s132 + _s58
     _s134 = _s131 + _s133
-    _s135 = _a1_1*_a4_2
-    _s136 = _a2_1*_a4_3 + _s66
+    _s135 = _tmp11*0
+    _s136 = _Phi_2_1*_Phi_4_3 + _s66
     _s137 = _s135 + _s136
-    _s138 = _a0_2*_a1_1
-    _s139 = _a0_3*_a2_1 + _s138
-    _s140 = _a2_3 + _a4_4
+    _s138 = 0*_tmp11
+    _s139 = 0*_Phi_2_1 + _s138
+    _s140 = _Phi_2_3 + _tmp46
     _s141 = -_s140
-    _s142 = _a1_3*_a2_2
-    _s143 = _a1_4*_a4_2
+    _s142 = 0*_Phi_2_2
+    _s143 = 0*0
     _s144 = _s142 + _s143
-    _s145 = _a2_4*_a4_3
-    _s146 = -_a2_3*_a4_4 + _s145
-    _s147 = -_a1_2*_s141 - _s144 - _s146
-    _s148 = _a2_2*_a2_3
-    _s149 = _a2_2*_a4_3
-    _s150 = _a2_3*_a4_4 - _s145
-    _s151 = -_a1_2*_s150 - _a1_3*(_s148 + _s24) - _a1_4*(_s149 + _s32) - _s141*_s144
-    _s152 = -_a1_2 - _s140
+    _s145 = _tmp34*_Phi_4_3
+    _s146 = -_Phi_2_3*_tmp46 + _s145
+    _s147 = -0*_s141 - _s144 - _s146
+    _s148 = _Phi_2_2*_Phi_2_3
+    _s149 = _Phi_2_2*_Phi_4_3
+    _s150 = _Phi_2_3*_tmp46 - _s145
+    _s151 = -0*_s150 - 0*(_s148 + _s24) - 0*(_s149 + _s32) - _s141*_s144
+    _s152 = -0 - _s140
     _s153 = _s127 + _s89
-    _s154 = _a1_1*_a3_2
+    _s154 = _tmp11*_Phi_3_2
     _s155 = _s154 + _s78
     _s156 = _s135 + _s81
-    _s157 = _a1_3*_a3_2 + _s143
-    _s158 = -_a1_2*_s22 - _s157 - _s27
-    _s159 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s157*_s22
-    _s160 = -_a1_2 - _s21
-    _s161 = _a1_4*_a3_1
+    _s157 = 0*_Phi_3_2 + _s143
+    _s158 = -0*_s22 - _s157 - _s27
+    _s159 = -0*_s34 - 0*_s30 - 0*_s33 - _s157*_s22
+    _s160 = -0 - _s21
+    _s161 = 0*_Phi_3_1
     _s162 = _s128 + _s161
     _s163 = _s127 + _s162
-    _s164 = _a2_4*_a3_1
+    _s164 = _tmp34*_Phi_3_1
     _s165 = _s132 + _s164
     _s166 = _s131 + _s165
-    _s167 = _a3_1*_a3_4
-    _s168 = _a2_1*_a3_3 + _s167
+    _s167 = _Phi_3_1*_Phi_3_4
+    _s168 = _Phi_2_1*_Phi_3_3 + _s167
     _s169 = _s154 + _s168
-    _s170 = _a2_3 + _a3_4
+    _s170 = _Phi_2_3 + _Phi_3_4
     _s171 = -_s170
-    _s172 = _a1_4*_a3_2 + _s142
-    _s173 = _a2_4*_a3_3
-    _s174 = -_a2_3*_a3_4 + _s173
-    _s175 = -_a1_2*_s171 - _s172 - _s174
-    _s176 = _a2_4*_a3_2
-    _s177 = _a2_2*_a3_3
-    _s178 = _a2_3*_a3_4 - _s173
-    _s179 = -_a1_2*_s178 - _a1_3*(_s148 + _s176) - _a1_4*(_a3_2*_a3_4 + _s177) - _s171*_s172
-    _s180 = -_a1_2 - _s170
-    _s181 = _a1_0*_a1_2
+    _s172 = 0*_Phi_3_2 + _s142
+    _s173 = _tmp34*_Phi_3_3
+    _s174 = -_Phi_2_3*_Phi_3_4 + _s173
+    _s175 = -0*_s171 - _s172 - _s174
+    _s176 = _tmp34*_Phi_3_2
+    _s177 = _Phi_2_2*_Phi_3_3
+    _s178 = _Phi_2_3*_Phi_3_4 - _s173
+    _s179 = -0*_s178 - 0*(_s148 + _s176) - 0*(_Phi_3_2*_Phi_3_4 + _s177) - _s171*_s172
+    _s180 = -0 - _s170
+    _s181 = _Phi_1_0*0
     _s182 = _s181 + _s20
-    _s183 = _a1_0*_a3_2
+    _s183 = _Phi_1_0*_Phi_3_2
     _s184 = _s183 + _s8
-    _s185 = _a1_0*_a4_2
+    _s185 = _Phi_1_0*0
     _s186 = _s12 + _s185
-    _s187 = _a0_2*_a1_0
-    _s188 = _a0_3*_a3_0
-    _s189 = _a0_4*_a4_0
+    _s187 = 0*_Phi_1_0
+    _s188 = 0*_Phi_3_0
+    _s189 = 0*0
     _s190 = _s188 + _s189
-    _s191 = _a1_4*_a3_0
-    _s192 = _a1_3*_a2_0
+    _s191 = 0*_Phi_3_0
+    _s192 = 0*_Phi_2_0
     _s193 = _s181 + _s192
     _s194 = _s191 + _s193
-    _s195 = _a2_4*_a3_0
-    _s196 = _a2_0*_a2_3
-    _s197 = _a1_0*_a2_2 + _s196
+    _s195 = _tmp34*_Phi_3_0
+    _s196 = _Phi_2_0*_Phi_2_3
+    _s197 = _Phi_1_0*_Phi_2_2 + _s196
     _s198 = _s195 + _s197
-    _s199 = _a3_0*_a3_4
-    _s200 = _a2_0*_a3_3 + _s199
+    _s199 = _Phi_3_0*_Phi_3_4
+    _s200 = _Phi_2_0*_Phi_3_3 + _s199
     _s201 = _s183 + _s200
-    _s202 = _a0_4*_a3_0
-    _s203 = _a0_3*_a2_0
+    _s202 = 0*_Phi_3_0
+    _s203 = 0*_Phi_2_0
     _s204 = _s187 + _s203
-    _s205 = _a0_2*_a2_0
+    _s205 = 0*_Phi_2_0
     _s206 = _s19 + _s193
     _s207 = _s197 + _s2
-    _s208 = _a2_0*_a4_3 + _s11
+    _s208 = _Phi_2_0*_Phi_4_3 + _s11
     _s209 = _s185 + _s208
-    _s210 = _a0_1*_a2_0
-    _s211 = _a1_0*_a1_1
+    _s210 = _Phi_0_1*_Phi_2_0
+    _s211 = _Phi_1_0*_tmp11
     _s212 = _s192 + _s211
     _s213 = _s19 + _s212
-    _s214 = _a1_0*_a2_1
+    _s214 = _Phi_1_0*_Phi_2_1
     _s215 = _s196 + _s214
     _s216 = _s2 + _s215
-    _s217 = _a1_0*_a4_1
+    _s217 = _Phi_1_0*0
     _s218 = _s208 + _s217
-    _s219 = _a0_1*_a1_0
+    _s219 = _Phi_0_1*_Phi_1_0
     _s220 = _s203 + _s219
     _s221 = _s20 + _s211
-    _s222 = _a1_0*_a3_1
+    _s222 = _Phi_1_0*_Phi_3_1
     _s223 = _s222 + _s8
     _s224 = _s12 + _s217
     _s225 = _s191 + _s212
@@ -5257,9 +4945,9 @@ def task_linearizing_torque(q, eta, v, p):
     _s231 = _s230 + _s7
     _s232 = _s11 + _s217
     _s233 = _s232 + _s46
-    _s234 = _a0_2*_a3_0
+    _s234 = 0*_Phi_3_0
     _s235 = _s189 + _s234
-    _s236 = _a1_2*_a3_1
+    _s236 = 0*_Phi_3_1
     _s237 = _s236 + _s88
     _s238 = _s17 + _s211
     _s239 = _s191 + _s238
@@ -5268,25 +4956,25 @@ def task_linearizing_torque(q, eta, v, p):
     _s242 = _s222 + _s5
     _s243 = _s199 + _s242
     _s244 = _s205 + _s219
-    _s245 = _a2_2 + _a3_4
+    _s245 = _Phi_2_2 + _Phi_3_4
     _s246 = -_s245
     _s247 = _s161 + _s86
     _s248 = _s17 + _s228
     _s249 = _s2 + _s240
     _s250 = _s10 + _s232
-    _s251 = _a2_2 + _a4_4
+    _s251 = _Phi_2_2 + _tmp46
     _s252 = -_s251
     _s253 = _s86 + _s88
-    _s254 = _a0_3*_a4_0
+    _s254 = 0*0
     _s255 = _s234 + _s254
     _s256 = _s110 + _s238
     _s257 = _s101 + _s240
     _s258 = _s105 + _s217
     _s259 = _s10 + _s258
-    _s260 = _a2_2 + _a4_3
+    _s260 = _Phi_2_2 + _Phi_4_3
     _s261 = -_s260
-    _s262 = _a2_3*_a4_2
-    _s263 = _a1_3*_a4_1
+    _s262 = _Phi_2_3*0
+    _s263 = 0*0
     _s264 = _s263 + _s86
     _s265 = _s110 + _s211 + _s53
     _s266 = _s103 + _s230
@@ -5295,87 +4983,66 @@ def task_linearizing_torque(q, eta, v, p):
     _s269 = _s18 + _s238
     _s270 = _s1 + _s240
     _s271 = _s242 + _s6
-    _s272 = _a2_2 + _a3_3
+    _s272 = _Phi_2_2 + _Phi_3_3
     _s273 = -_s272
     _s274 = _s86 + _s87
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
+    _det = _tmp8*_s90 + _Phi_0_1*_s37 + 0*_s100 + 0*_s71 + 0*_s124
     _inv = 1/_det
-    _uu = np.zeros(_batch + (5,))
-    _uu[..., 0] = _inv*(_b0_0*_s90 + _b1_0*(_a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)) + _b2_0*(-_a0_1*_s159 - _a0_2*(_a1_2*_s153 + _a1_3*_s155 + _a1_4*_s156) - _a0_3*(_a3_2*_s153 + _a3_3*_s155 + _a3_4*_s156) - _a0_4*(_a4_2*_s153 + _a4_3*_s155 + _a4_4*_s156) + _s158*(-_s126 - _s138) + _s160*(-_a0_2*_s153 - _a0_3*_s155 - _a0_4*_s156)) + _b3_0*(_a0_1*_s151 + _a0_2*(_a1_2*_s130 + _a1_3*_s134 + _a1_4*_s137) + _a0_3*(_a2_2*_s130 + _a2_3*_s134 + _a2_4*_s137) + _a0_4*(_a4_2*_s130 + _a4_3*_s134 + _a4_4*_s137) - _s147*(-_s125 - _s139) - _s152*(-_a0_2*_s130 - _a0_3*_s134 - _a0_4*_s137)) + _b4_0*(-_a0_1*_s179 - _a0_2*(_a1_2*_s163 + _a1_3*_s166 + _a1_4*_s169) - _a0_3*(_a2_2*_s163 + _a2_3*_s166 + _a2_4*_s169) - _a0_4*(_a3_2*_s163 + _a3_3*_s166 + _a3_4*_s169) + _s175*(-_a0_4*_a3_1 - _s139) + _s180*(-_a0_2*_s163 - _a0_3*_s166 - _a0_4*_s169)))
-    _uu[..., 1] = _inv*(_b0_0*_s37 + _b1_0*(-_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s190 - _s205) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)) + _b2_0*(_a0_0*_s159 + _a0_2*(_a1_2*_s182 + _a1_3*_s184 + _a1_4*_s186) + _a0_3*(_a3_2*_s182 + _a3_3*_s184 + _a3_4*_s186) + _a0_4*(_a4_2*_s182 + _a4_3*_s184 + _a4_4*_s186) - _s158*(-_s187 - _s190) - _s160*(-_a0_2*_s182 - _a0_3*_s184 - _a0_4*_s186)) + _b3_0*(-_a0_0*_s151 - _a0_2*(_a1_2*_s206 + _a1_3*_s207 + _a1_4*_s209) - _a0_3*(_a2_2*_s206 + _a2_3*_s207 + _a2_4*_s209) - _a0_4*(_a4_2*_s206 + _a4_3*_s207 + _a4_4*_s209) + _s147*(-_s189 - _s204) + _s152*(-_a0_2*_s206 - _a0_3*_s207 - _a0_4*_s209)) + _b4_0*(_a0_0*_s179 + _a0_2*(_a1_2*_s194 + _a1_3*_s198 + _a1_4*_s201) + _a0_3*(_a2_2*_s194 + _a2_3*_s198 + _a2_4*_s201) + _a0_4*(_a3_2*_s194 + _a3_3*_s198 + _a3_4*_s201) - _s175*(-_s202 - _s204) - _s180*(-_a0_2*_s194 - _a0_3*_s198 - _a0_4*_s201)))
-    _uu[..., 2] = _inv*(_b0_0*_s100 + _b1_0*(_a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s190 - _s210) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)) + _b2_0*(-_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s221 + _a1_3*_s223 + _a1_4*_s224) - _a0_3*(_a3_1*_s221 + _a3_3*_s223 + _a3_4*_s224) - _a0_4*(_a4_1*_s221 + _a4_3*_s223 + _a4_4*_s224) + (-_a1_1 - _s21)*(-_a0_1*_s221 - _a0_3*_s223 - _a0_4*_s224) + (-_s190 - _s219)*(-_a1_1*_s22 - _s27 - _s89)) + _b3_0*(_a0_0*(-_a1_1*_s150 - _a1_3*_s133 - _a1_4*_s136 - _s129*_s141) + _a0_1*(_a1_1*_s213 + _a1_3*_s216 + _a1_4*_s218) + _a0_3*(_a2_1*_s213 + _a2_3*_s216 + _a2_4*_s218) + _a0_4*(_a4_1*_s213 + _a4_3*_s216 + _a4_4*_s218) - (-_a1_1 - _s140)*(-_a0_1*_s213 - _a0_3*_s216 - _a0_4*_s218) - (-_s189 - _s220)*(-_a1_1*_s141 - _s129 - _s146)) + _b4_0*(-_a0_0*(-_a1_1*_s178 - _a1_3*_s165 - _a1_4*_s168 - _s162*_s171) - _a0_1*(_a1_1*_s225 + _a1_3*_s226 + _a1_4*_s227) - _a0_3*(_a2_1*_s225 + _a2_3*_s226 + _a2_4*_s227) - _a0_4*(_a3_1*_s225 + _a3_3*_s226 + _a3_4*_s227) + (-_a1_1 - _s170)*(-_a0_1*_s225 - _a0_3*_s226 - _a0_4*_s227) + (-_s202 - _s220)*(-_a1_1*_s171 - _s162 - _s174)))
-    _uu[..., 3] = _inv*(_b0_0*_s71 + _b1_0*(-_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s210 - _s235) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)) + _b2_0*(_a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s237*_s56) + _a0_1*(_a1_1*_s229 + _a1_2*_s231 + _a1_4*_s233) + _a0_2*(_a3_1*_s229 + _a3_2*_s231 + _a3_4*_s233) + _a0_4*(_a4_1*_s229 + _a4_2*_s231 + _a4_4*_s233) - (-_a1_1 - _s55)*(-_a0_1*_s229 - _a0_2*_s231 - _a0_4*_s233) - (-_s219 - _s235)*(-_a1_1*_s56 - _s237 - _s60)) + _b3_0*(-_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s252*_s253) - _a0_1*(_a1_1*_s248 + _a1_2*_s249 + _a1_4*_s250) - _a0_2*(_a2_1*_s248 + _a2_2*_s249 + _a2_4*_s250) - _a0_4*(_a4_1*_s248 + _a4_2*_s249 + _a4_4*_s250) + (-_a1_1 - _s251)*(-_a0_1*_s248 - _a0_2*_s249 - _a0_4*_s250) + (-_s189 - _s244)*(-_a1_1*_s252 + _a2_2*_a4_4 - _s24 - _s253)) + _b4_0*(_a0_0*(-_a1_1*(_a2_2*_a3_4 - _s176) - _a1_2*(_s164 + _s72) - _a1_4*(_s167 + _s76) - _s246*_s247) + _a0_1*(_a1_1*_s239 + _a1_2*_s241 + _a1_4*_s243) + _a0_2*(_a2_1*_s239 + _a2_2*_s241 + _a2_4*_s243) + _a0_4*(_a3_1*_s239 + _a3_2*_s241 + _a3_4*_s243) - (-_a1_1 - _s245)*(-_a0_1*_s239 - _a0_2*_s241 - _a0_4*_s243) - (-_s202 - _s244)*(-_a1_1*_s246 + _a2_2*_a3_4 - _s176 - _s247)))
-    _uu[..., 4] = _inv*(_b0_0*_s124 + _b1_0*(_a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s210 - _s255) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)) + _b2_0*(-_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s268) - _a0_1*(_a1_1*_s265 + _a1_2*_s266 + _a1_3*_s267) - _a0_2*(_a3_1*_s265 + _a3_2*_s266 + _a3_3*_s267) - _a0_3*(_a4_1*_s265 + _a4_2*_s266 + _a4_3*_s267) + (-_a1_1 - _s111)*(-_a0_1*_s265 - _a0_2*_s266 - _a0_3*_s267) + (-_s219 - _s255)*(-_a1_1*_s112 - _s116 - _s268)) + _b3_0*(_a0_0*(-_a1_1*(_s149 - _s262) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s261*_s264) + _a0_1*(_a1_1*_s256 + _a1_2*_s257 + _a1_3*_s259) + _a0_2*(_a2_1*_s256 + _a2_2*_s257 + _a2_3*_s259) + _a0_3*(_a4_1*_s256 + _a4_2*_s257 + _a4_3*_s259) - (-_a1_1 - _s260)*(-_a0_1*_s256 - _a0_2*_s257 - _a0_3*_s259) - (-_s244 - _s254)*(-_a1_1*_s261 + _a2_2*_a4_3 - _s262 - _s264)) + _b4_0*(-_a0_0*(-_a1_1*(_s177 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s273*_s274) - _a0_1*(_a1_1*_s269 + _a1_2*_s270 + _a1_3*_s271) - _a0_2*(_a2_1*_s269 + _a2_2*_s270 + _a2_3*_s271) - _a0_3*(_a3_1*_s269 + _a3_2*_s270 + _a3_3*_s271) + (-_a1_1 - _s272)*(-_a0_1*_s269 - _a0_2*_s270 - _a0_3*_s271) + (-_s188 - _s244)*(-_a1_1*_s273 + _a2_2*_a3_3 - _s23 - _s274)))
-    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 725
-    return _out
+    _uu_0_0 = _inv*(_e_0_0*_s90 + _e_1_0*(_Phi_0_1*_s35 + 0*_s83 + 0*_s84 + 0*_s85 - _s28*(-0*_Phi_2_1 - _s126) - _s36*(-0*_s75 - 0*_s79 - 0*_s82)) + _e_2_0*(-_Phi_0_1*_s159 - 0*(0*_s153 + 0*_s155 + 0*_s156) - 0*(_Phi_3_2*_s153 + _Phi_3_3*_s155 + _Phi_3_4*_s156) - 0*(0*_s153 + _Phi_4_3*_s155 + _tmp46*_s156) + _s158*(-_s126 - _s138) + _s160*(-0*_s153 - 0*_s155 - 0*_s156)) + _e_3_0*(_Phi_0_1*_s151 + 0*(0*_s130 + 0*_s134 + 0*_s137) + 0*(_Phi_2_2*_s130 + _Phi_2_3*_s134 + _tmp34*_s137) + 0*(0*_s130 + _Phi_4_3*_s134 + _tmp46*_s137) - _s147*(-_s125 - _s139) - _s152*(-0*_s130 - 0*_s134 - 0*_s137)) + _e_4_0*(-_Phi_0_1*_s179 - 0*(0*_s163 + 0*_s166 + 0*_s169) - 0*(_Phi_2_2*_s163 + _Phi_2_3*_s166 + _tmp34*_s169) - 0*(_Phi_3_2*_s163 + _Phi_3_3*_s166 + _Phi_3_4*_s169) + _s175*(-0*_Phi_3_1 - _s139) + _s180*(-0*_s163 - 0*_s166 - 0*_s169)))
+    _uu_1_0 = _inv*(_e_0_0*_s37 + _e_1_0*(-_tmp8*_s35 - 0*_s14 - 0*_s15 - 0*_s16 + _s28*(-_s190 - _s205) + _s36*(-0*_s4 - 0*_s9 - 0*_s13)) + _e_2_0*(_tmp8*_s159 + 0*(0*_s182 + 0*_s184 + 0*_s186) + 0*(_Phi_3_2*_s182 + _Phi_3_3*_s184 + _Phi_3_4*_s186) + 0*(0*_s182 + _Phi_4_3*_s184 + _tmp46*_s186) - _s158*(-_s187 - _s190) - _s160*(-0*_s182 - 0*_s184 - 0*_s186)) + _e_3_0*(-_tmp8*_s151 - 0*(0*_s206 + 0*_s207 + 0*_s209) - 0*(_Phi_2_2*_s206 + _Phi_2_3*_s207 + _tmp34*_s209) - 0*(0*_s206 + _Phi_4_3*_s207 + _tmp46*_s209) + _s147*(-_s189 - _s204) + _s152*(-0*_s206 - 0*_s207 - 0*_s209)) + _e_4_0*(_tmp8*_s179 + 0*(0*_s194 + 0*_s198 + 0*_s201) + 0*(_Phi_2_2*_s194 + _Phi_2_3*_s198 + _tmp34*_s201) + 0*(_Phi_3_2*_s194 + _Phi_3_3*_s198 + _Phi_3_4*_s201) - _s175*(-_s202 - _s204) - _s180*(-0*_s194 - 0*_s198 - 0*_s201)))
+    _uu_2_0 = _inv*(_e_0_0*_s100 + _e_1_0*(_tmp8*_s98 + _Phi_0_1*_s94 + 0*_s95 + 0*_s96 - _s97*(-_s190 - _s210) - _s99*(-_Phi_0_1*_s91 - 0*_s92 - 0*_s93)) + _e_2_0*(-_tmp8*(-_tmp11*_s34 - 0*_s78 - 0*_s81 - _s22*_s89) - _Phi_0_1*(_tmp11*_s221 + 0*_s223 + 0*_s224) - 0*(_Phi_3_1*_s221 + _Phi_3_3*_s223 + _Phi_3_4*_s224) - 0*(0*_s221 + _Phi_4_3*_s223 + _tmp46*_s224) + (-_tmp11 - _s21)*(-_Phi_0_1*_s221 - 0*_s223 - 0*_s224) + (-_s190 - _s219)*(-_tmp11*_s22 - _s27 - _s89)) + _e_3_0*(_tmp8*(-_tmp11*_s150 - 0*_s133 - 0*_s136 - _s129*_s141) + _Phi_0_1*(_tmp11*_s213 + 0*_s216 + 0*_s218) + 0*(_Phi_2_1*_s213 + _Phi_2_3*_s216 + _tmp34*_s218) + 0*(0*_s213 + _Phi_4_3*_s216 + _tmp46*_s218) - (-_tmp11 - _s140)*(-_Phi_0_1*_s213 - 0*_s216 - 0*_s218) - (-_s189 - _s220)*(-_tmp11*_s141 - _s129 - _s146)) + _e_4_0*(-_tmp8*(-_tmp11*_s178 - 0*_s165 - 0*_s168 - _s162*_s171) - _Phi_0_1*(_tmp11*_s225 + 0*_s226 + 0*_s227) - 0*(_Phi_2_1*_s225 + _Phi_2_3*_s226 + _tmp34*_s227) - 0*(_Phi_3_1*_s225 + _Phi_3_3*_s226 + _Phi_3_4*_s227) + (-_tmp11 - _s170)*(-_Phi_0_1*_s225 - 0*_s226 - 0*_s227) + (-_s202 - _s220)*(-_tmp11*_s171 - _s162 - _s174)))
+    _uu_3_0 = _inv*(_e_0_0*_s71 + _e_1_0*(-_tmp8*_s69 - _Phi_0_1*_s49 - 0*_s50 - 0*_s51 + _s61*(-_s210 - _s235) + _s70*(-_Phi_0_1*_s40 - 0*_s44 - 0*_s48)) + _e_2_0*(_tmp8*(-_tmp11*_s68 - 0*_s64 - 0*_s67 - _s237*_s56) + _Phi_0_1*(_tmp11*_s229 + 0*_s231 + 0*_s233) + 0*(_Phi_3_1*_s229 + _Phi_3_2*_s231 + _Phi_3_4*_s233) + 0*(0*_s229 + 0*_s231 + _tmp46*_s233) - (-_tmp11 - _s55)*(-_Phi_0_1*_s229 - 0*_s231 - 0*_s233) - (-_s219 - _s235)*(-_tmp11*_s56 - _s237 - _s60)) + _e_3_0*(-_tmp8*(-_tmp11*(_Phi_2_2*_tmp46 - _s24) - 0*(_s58 + _s72) - 0*(_s66 + _s80) - _s252*_s253) - _Phi_0_1*(_tmp11*_s248 + 0*_s249 + 0*_s250) - 0*(_Phi_2_1*_s248 + _Phi_2_2*_s249 + _tmp34*_s250) - 0*(0*_s248 + 0*_s249 + _tmp46*_s250) + (-_tmp11 - _s251)*(-_Phi_0_1*_s248 - 0*_s249 - 0*_s250) + (-_s189 - _s244)*(-_tmp11*_s252 + _Phi_2_2*_tmp46 - _s24 - _s253)) + _e_4_0*(_tmp8*(-_tmp11*(_Phi_2_2*_Phi_3_4 - _s176) - 0*(_s164 + _s72) - 0*(_s167 + _s76) - _s246*_s247) + _Phi_0_1*(_tmp11*_s239 + 0*_s241 + 0*_s243) + 0*(_Phi_2_1*_s239 + _Phi_2_2*_s241 + _tmp34*_s243) + 0*(_Phi_3_1*_s239 + _Phi_3_2*_s241 + _Phi_3_4*_s243) - (-_tmp11 - _s245)*(-_Phi_0_1*_s239 - 0*_s241 - 0*_s243) - (-_s202 - _s244)*(-_tmp11*_s246 + _Phi_2_2*_Phi_3_4 - _s176 - _s247)))
+    _uu_4_0 = _inv*(_e_0_0*_s124 + _e_1_0*(_tmp8*_s122 + _Phi_0_1*_s107 + 0*_s108 + 0*_s109 - _s117*(-_s210 - _s255) - _s123*(-_Phi_0_1*_s102 - 0*_s104 - 0*_s106)) + _e_2_0*(-_tmp8*(-_tmp11*_s121 - 0*_s118 - 0*_s120 - _s112*_s268) - _Phi_0_1*(_tmp11*_s265 + 0*_s266 + 0*_s267) - 0*(_Phi_3_1*_s265 + _Phi_3_2*_s266 + _Phi_3_3*_s267) - 0*(0*_s265 + 0*_s266 + _Phi_4_3*_s267) + (-_tmp11 - _s111)*(-_Phi_0_1*_s265 - 0*_s266 - 0*_s267) + (-_s219 - _s255)*(-_tmp11*_s112 - _s116 - _s268)) + _e_3_0*(_tmp8*(-_tmp11*(_s149 - _s262) - 0*(_s113 + _s72) - 0*(_s119 + _s80) - _s261*_s264) + _Phi_0_1*(_tmp11*_s256 + 0*_s257 + 0*_s259) + 0*(_Phi_2_1*_s256 + _Phi_2_2*_s257 + _Phi_2_3*_s259) + 0*(0*_s256 + 0*_s257 + _Phi_4_3*_s259) - (-_tmp11 - _s260)*(-_Phi_0_1*_s256 - 0*_s257 - 0*_s259) - (-_s244 - _s254)*(-_tmp11*_s261 + _Phi_2_2*_Phi_4_3 - _s262 - _s264)) + _e_4_0*(-_tmp8*(-_tmp11*(_s177 - _s23) - 0*(_s72 + _s73) - 0*(_s76 + _s77) - _s273*_s274) - _Phi_0_1*(_tmp11*_s269 + 0*_s270 + 0*_s271) - 0*(_Phi_2_1*_s269 + _Phi_2_2*_s270 + _Phi_2_3*_s271) - 0*(_Phi_3_1*_s269 + _Phi_3_2*_s270 + _Phi_3_3*_s271) + (-_tmp11 - _s272)*(-_Phi_0_1*_s269 - 0*_s270 - 0*_s271) + (-_s188 - _s244)*(-_tmp11*_s273 + _Phi_2_2*_Phi_3_3 - _s23 - _s274)))
+    _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp140*_uu_1_0 + _tmp157*_uu_2_0 + _tmp167*_uu_3_0 + _tmp163*_uu_4_0
+    _Mu_1_0 = _tmp140*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp170*_uu_2_0 + _tmp172*_uu_3_0 + _tmp173*_uu_4_0
+    _Mu_2_0 = _tmp157*_uu_0_0 + _tmp170*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp175*_uu_3_0 + _tmp176*_uu_4_0
+    _Mu_3_0 = _tmp167*_uu_0_0 + _tmp172*_uu_1_0 + _tmp175*_uu_2_0 + _Mr_3_3*_uu_3_0 + _tmp178*_uu_4_0
+    _Mu_4_0 = _tmp163*_uu_0_0 + _tmp173*_uu_1_0 + _tmp176*_uu_2_0 + _tmp178*_uu_3_0 + _tmp177*_uu_4_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    _out_2_0 = _Mu_2_0 + _Vr_2_0
+    _out_3_0 = _Mu_3_0 + _Vr_3_0
+    _out_4_0 = _Mu_4_0 + _Vr_4_0
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
 
-def _task_operational_mass_single(_q, _p):
-    """task_operational_mass for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, th3, = _q
+def task_linearizing_torque(q, eta, v, p):
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
+
+    Returns shape (..., 5). Operations after CSE: 725.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (5,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (5,))
+
+
+def _task_operational_mass_constants(_p):
+    """The terms of task_operational_mass that read the parameters alone."""
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
-    _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*r
-    _tmp2 = _tmp0*_tmp1
-    _tmp3 = math.sin(phi)
     _tmp4 = 1/b
     _tmp5 = _tmp4*r
     _tmp6 = _tmp5*l
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp2 + _tmp7
-    _tmp9 = _tmp1*_tmp3
-    _tmp10 = _tmp0*_tmp6
-    _tmp11 = th1 + th2
-    _tmp12 = _tmp11 + phi
-    _tmp13 = math.sin(_tmp12)
     _tmp14 = _tmp1*_tmp4
     _tmp15 = _tmp14*l1
-    _tmp16 = th1 - th2
-    _tmp17 = _tmp16 + phi
-    _tmp18 = math.sin(_tmp17)
-    _tmp19 = th2 + th3
-    _tmp20 = _tmp19 + th1
-    _tmp21 = _tmp20 + phi
-    _tmp22 = math.sin(_tmp21)
     _tmp23 = _tmp14*l2
-    _tmp24 = _tmp17 - th3
-    _tmp25 = math.sin(_tmp24)
-    _tmp26 = _tmp13*_tmp15 + _tmp15*_tmp18 + _tmp22*_tmp23 + _tmp23*_tmp25
-    _tmp27 = math.cos(_tmp12)
-    _tmp28 = math.cos(_tmp17)
-    _tmp29 = math.cos(_tmp21)
-    _tmp30 = math.cos(_tmp24)
-    _tmp31 = _tmp15*_tmp27 + _tmp15*_tmp28 + _tmp23*_tmp29 + _tmp23*_tmp30
-    _tmp32 = _tmp10 + _tmp9
     _tmp33 = (1/2)*l1
-    _tmp34 = _tmp13*_tmp33
     _tmp35 = (1/2)*l2
-    _tmp36 = _tmp22*_tmp35
-    _tmp37 = _tmp18*_tmp33
-    _tmp38 = _tmp25*_tmp35
-    _tmp39 = _tmp28*_tmp33
-    _tmp40 = _tmp30*_tmp35
-    _tmp41 = -_tmp36 + _tmp38
-    _tmp42 = -1/2*_tmp29*l2 + _tmp40
-    _tmp43 = math.cos(th2)
-    _tmp44 = math.cos(_tmp19)
-    _tmp45 = _tmp44*l2
     _tmp46 = l1*m2
     _tmp47 = _tmp46 + lc1*m1
-    _tmp48 = _tmp47*math.sin(_tmp11)
     _tmp49 = r**2
     _tmp50 = (1/2)*_tmp4*_tmp49
-    _tmp51 = _tmp48*_tmp50
-    _tmp52 = _tmp47*math.sin(_tmp16)
-    _tmp53 = _tmp50*_tmp52
-    _tmp54 = lc2*math.sin(_tmp20)
     _tmp55 = _tmp50*m2
-    _tmp56 = _tmp54*_tmp55
-    _tmp57 = _tmp19 - th1
-    _tmp58 = lc2*math.sin(_tmp57)
-    _tmp59 = _tmp55*_tmp58
     _tmp60 = (1/4)*m2
     _tmp61 = 1/b**2
     _tmp62 = (1/2)*I1_xx
@@ -5391,47 +5058,109 @@ def _task_operational_mass_single(_q, _p):
     _tmp72 = (1/2)*_tmp71
     _tmp73 = I0_zz*_tmp61 + It_zz*_tmp61 + _tmp61*_tmp62 + _tmp61*_tmp63 + _tmp61*_tmp64 + _tmp61*_tmp65 + _tmp61*_tmp68 + _tmp61*_tmp70 + _tmp61*_tmp72 + _tmp66*m1 + _tmp66*m2 + _tmp66*mt
     _tmp74 = -I2_xx + I2_zz + _tmp71
+    _tmp79 = _tmp49*_tmp61
+    _tmp80 = _tmp67 + _tmp69
+    _tmp81 = -I1_xx + I1_zz + _tmp80
+    _tmp87 = _tmp79*l
+    _tmp88 = _tmp47*_tmp87
+    _tmp91 = lc2*m2
+    _tmp92 = _tmp87*_tmp91
+    _tmp94 = _tmp46*lc2
+    _tmp99 = -_tmp74
+    _tmp100 = -_tmp81
+    _tmp102 = _tmp60*r
+    _tmp104 = (1/4)*r
+    _tmp107 = _tmp14*l
+    _tmp108 = _tmp107*_tmp91
+    _tmp112 = _tmp107*_tmp47
+    _tmp115 = It_zz + _tmp62 + _tmp63 + _tmp64 + _tmp65 + _tmp68 + _tmp70 + _tmp72
+    _tmp139 = I2_yy + _tmp71
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp46, _tmp47, _tmp49, _tmp50, _tmp55, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _tmp74, _tmp79, _tmp80, _tmp81, _tmp87, _tmp88, _tmp91, _tmp92, _tmp94, _tmp99, _tmp100, _tmp102, _tmp104, _tmp107, _tmp108, _tmp112, _tmp115, _tmp139,)
+
+
+#: (p, _task_operational_mass_constants(p)) of the latest parameter vector.
+_TASK_OPERATIONAL_MASS_CONSTANTS = [(None, ())]
+
+
+def _task_operational_mass_single(_q, _p):
+    """task_operational_mass for one state: arguments lists of floats, a list of floats returned."""
+    _, _, phi, th1, th2, th3, = _q
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
+    _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_p[:], _task_operational_mass_constants(_p))
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp46, _tmp47, _tmp49, _tmp50, _tmp55, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _tmp74, _tmp79, _tmp80, _tmp81, _tmp87, _tmp88, _tmp91, _tmp92, _tmp94, _tmp99, _tmp100, _tmp102, _tmp104, _tmp107, _tmp108, _tmp112, _tmp115, _tmp139, = _c[1]
+    _tmp0 = math.cos(phi)
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = _tmp2 + _tmp7
+    _tmp9 = _tmp1*_tmp3
+    _tmp10 = _tmp0*_tmp6
+    _tmp11 = th1 + th2
+    _tmp12 = _tmp11 + phi
+    _tmp13 = math.sin(_tmp12)
+    _tmp16 = th1 - th2
+    _tmp17 = _tmp16 + phi
+    _tmp18 = math.sin(_tmp17)
+    _tmp19 = th2 + th3
+    _tmp20 = _tmp19 + th1
+    _tmp21 = _tmp20 + phi
+    _tmp22 = math.sin(_tmp21)
+    _tmp24 = _tmp17 - th3
+    _tmp25 = math.sin(_tmp24)
+    _tmp26 = _tmp13*_tmp15 + _tmp15*_tmp18 + _tmp22*_tmp23 + _tmp23*_tmp25
+    _tmp27 = math.cos(_tmp12)
+    _tmp28 = math.cos(_tmp17)
+    _tmp29 = math.cos(_tmp21)
+    _tmp30 = math.cos(_tmp24)
+    _tmp31 = _tmp15*_tmp27 + _tmp15*_tmp28 + _tmp23*_tmp29 + _tmp23*_tmp30
+    _tmp32 = _tmp10 + _tmp9
+    _tmp34 = _tmp13*_tmp33
+    _tmp36 = _tmp22*_tmp35
+    _tmp37 = _tmp18*_tmp33
+    _tmp38 = _tmp25*_tmp35
+    _tmp39 = _tmp28*_tmp33
+    _tmp40 = _tmp30*_tmp35
+    _tmp41 = -_tmp36 + _tmp38
+    _tmp42 = -1/2*_tmp29*l2 + _tmp40
+    _tmp43 = math.cos(th2)
+    _tmp44 = math.cos(_tmp19)
+    _tmp45 = _tmp44*l2
+    _tmp48 = _tmp47*math.sin(_tmp11)
+    _tmp51 = _tmp48*_tmp50
+    _tmp52 = _tmp47*math.sin(_tmp16)
+    _tmp53 = _tmp50*_tmp52
+    _tmp54 = lc2*math.sin(_tmp20)
+    _tmp56 = _tmp54*_tmp55
+    _tmp57 = _tmp19 - th1
+    _tmp58 = lc2*math.sin(_tmp57)
+    _tmp59 = _tmp55*_tmp58
     _tmp75 = 2*th2
     _tmp76 = _tmp75 + 2*th3
     _tmp77 = math.cos(_tmp76)
     _tmp78 = (1/2)*_tmp74*_tmp77
-    _tmp79 = _tmp49*_tmp61
-    _tmp80 = _tmp67 + _tmp69
-    _tmp81 = -I1_xx + I1_zz + _tmp80
     _tmp82 = math.cos(_tmp75)
     _tmp83 = (1/2)*_tmp81*_tmp82
     _tmp84 = I1_xz*math.sin(_tmp75)
     _tmp85 = I2_xz*math.sin(_tmp76)
     _tmp86 = math.cos(_tmp11)
-    _tmp87 = _tmp79*l
-    _tmp88 = _tmp47*_tmp87
     _tmp89 = math.cos(_tmp16)
     _tmp90 = math.cos(_tmp20)
-    _tmp91 = lc2*m2
-    _tmp92 = _tmp87*_tmp91
     _tmp93 = math.cos(_tmp57)
-    _tmp94 = _tmp46*lc2
     _tmp95 = _tmp94*math.cos(th3)
     _tmp96 = _tmp94*math.cos(_tmp75 + th3)
     _tmp97 = _tmp79*_tmp84 + _tmp79*_tmp85 + _tmp79*_tmp95 + _tmp79*_tmp96 + _tmp86*_tmp88 + _tmp88*_tmp89 + _tmp90*_tmp92 + _tmp92*_tmp93
     _tmp98 = _tmp49*(_tmp60 + _tmp73 + (1/4)*m0 + (1/4)*m1 + (1/4)*mt) + _tmp78*_tmp79 + _tmp79*_tmp83 + _tmp97
-    _tmp99 = -_tmp74
-    _tmp100 = -_tmp81
     _tmp101 = (1/2)*_tmp100*_tmp49*_tmp61*_tmp82 + (1/2)*_tmp49*_tmp61*_tmp77*_tmp99 + _tmp49*(-_tmp73 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) - _tmp97
-    _tmp102 = _tmp60*r
     _tmp103 = _tmp102*_tmp54
-    _tmp104 = (1/4)*r
     _tmp105 = _tmp104*_tmp48
     _tmp106 = _tmp102*_tmp58
-    _tmp107 = _tmp14*l
-    _tmp108 = _tmp107*_tmp91
     _tmp109 = _tmp108*_tmp93
     _tmp110 = -_tmp106 + _tmp109
     _tmp111 = _tmp104*_tmp52
-    _tmp112 = _tmp107*_tmp47
     _tmp113 = _tmp112*_tmp89
     _tmp114 = _tmp111 + _tmp113
-    _tmp115 = It_zz + _tmp62 + _tmp63 + _tmp64 + _tmp65 + _tmp68 + _tmp70 + _tmp72
     _tmp116 = _tmp112*_tmp86
     _tmp117 = _tmp108*_tmp90
     _tmp118 = _tmp115*_tmp5 + _tmp116 + _tmp117 + _tmp5*_tmp84 + _tmp5*_tmp85 + _tmp5*_tmp95 + _tmp5*_tmp96
@@ -5455,311 +5184,274 @@ def _task_operational_mass_single(_q, _p):
     _tmp136 = _tmp122 + _tmp123
     _tmp137 = -_tmp126 - _tmp127 - _tmp136
     _tmp138 = -_tmp136
-    _tmp139 = I2_yy + _tmp71
     _tmp140 = _tmp139 + _tmp95
-    _JT = [[_tmp8, -_tmp10 + _tmp9, _tmp26 + _tmp8, -_tmp10 + (1/2)*_tmp3*r - _tmp31, 0, ], [_tmp2 - _tmp7, _tmp32, (1/2)*_tmp0*r - _tmp26 - _tmp7, _tmp31 + _tmp32, 0, ], [0, 0, -_tmp34 - _tmp36 - _tmp37 - _tmp38, _tmp27*_tmp33 + _tmp29*_tmp35 + _tmp39 + _tmp40, 0, ], [0, 0, -_tmp34 + _tmp37 + _tmp41, (1/2)*_tmp27*l1 - _tmp39 - _tmp42, _tmp43*l1 + _tmp45, ], [0, 0, _tmp41, -_tmp42, _tmp45, ], ]
-    _Mr = [[_tmp51 + _tmp53 + _tmp56 - _tmp59 + _tmp98, _tmp101, _tmp119, _tmp129, _tmp125, ], [_tmp101, -_tmp51 - _tmp53 - _tmp56 + _tmp59 + _tmp98, _tmp132, _tmp134, _tmp135, ], [_tmp119, _tmp132, _tmp115 + _tmp78 + _tmp83 + _tmp84 + _tmp85 + _tmp95 + _tmp96, _tmp137, _tmp138, ], [_tmp129, _tmp134, _tmp137, I1_yy + _tmp139 + _tmp80 + 2*_tmp95, _tmp140, ], [_tmp125, _tmp135, _tmp138, _tmp140, _tmp139, ], ]
-    _a0_0 = _JT[0][0]
-    _a0_1 = _JT[0][1]
-    _a0_2 = _JT[0][2]
-    _a0_3 = _JT[0][3]
-    _a0_4 = _JT[0][4]
-    _b0_0 = _Mr[0][0]
-    _b0_1 = _Mr[0][1]
-    _b0_2 = _Mr[0][2]
-    _b0_3 = _Mr[0][3]
-    _b0_4 = _Mr[0][4]
-    _a1_0 = _JT[1][0]
-    _a1_1 = _JT[1][1]
-    _a1_2 = _JT[1][2]
-    _a1_3 = _JT[1][3]
-    _a1_4 = _JT[1][4]
-    _b1_0 = _Mr[1][0]
-    _b1_1 = _Mr[1][1]
-    _b1_2 = _Mr[1][2]
-    _b1_3 = _Mr[1][3]
-    _b1_4 = _Mr[1][4]
-    _a2_0 = _JT[2][0]
-    _a2_1 = _JT[2][1]
-    _a2_2 = _JT[2][2]
-    _a2_3 = _JT[2][3]
-    _a2_4 = _JT[2][4]
-    _b2_0 = _Mr[2][0]
-    _b2_1 = _Mr[2][1]
-    _b2_2 = _Mr[2][2]
-    _b2_3 = _Mr[2][3]
-    _b2_4 = _Mr[2][4]
-    _a3_0 = _JT[3][0]
-    _a3_1 = _JT[3][1]
-    _a3_2 = _JT[3][2]
-    _a3_3 = _JT[3][3]
-    _a3_4 = _JT[3][4]
-    _b3_0 = _Mr[3][0]
-    _b3_1 = _Mr[3][1]
-    _b3_2 = _Mr[3][2]
-    _b3_3 = _Mr[3][3]
-    _b3_4 = _Mr[3][4]
-    _a4_0 = _JT[4][0]
-    _a4_1 = _JT[4][1]
-    _a4_2 = _JT[4][2]
-    _a4_3 = _JT[4][3]
-    _a4_4 = _JT[4][4]
-    _b4_0 = _Mr[4][0]
-    _b4_1 = _Mr[4][1]
-    _b4_2 = _Mr[4][2]
-    _b4_3 = _Mr[4][3]
-    _b4_4 = _Mr[4][4]
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
+    _JT_0_1 = -_tmp10 + _tmp9
+    _JT_0_2 = _tmp26 + _tmp8
+    _JT_0_3 = -_tmp10 + (1/2)*_tmp3*r - _tmp31
+    _JT_1_0 = _tmp2 - _tmp7
+    _JT_1_2 = (1/2)*_tmp0*r - _tmp26 - _tmp7
+    _JT_1_3 = _tmp31 + _tmp32
+    _JT_2_2 = -_tmp34 - _tmp36 - _tmp37 - _tmp38
+    _JT_2_3 = _tmp27*_tmp33 + _tmp29*_tmp35 + _tmp39 + _tmp40
+    _JT_3_2 = -_tmp34 + _tmp37 + _tmp41
+    _JT_3_3 = (1/2)*_tmp27*l1 - _tmp39 - _tmp42
+    _JT_3_4 = _tmp43*l1 + _tmp45
+    _JT_4_3 = -_tmp42
+    _Mr_0_0 = _tmp51 + _tmp53 + _tmp56 - _tmp59 + _tmp98
+    _Mr_1_1 = -_tmp51 - _tmp53 - _tmp56 + _tmp59 + _tmp98
+    _Mr_2_2 = _tmp115 + _tmp78 + _tmp83 + _tmp84 + _tmp85 + _tmp95 + _tmp96
+    _Mr_3_3 = I1_yy + _tmp139 + _tmp80 + 2*_tmp95
+    _s0 = 0*_JT_2_2
+    _s1 = _JT_2_3*0
+    _s2 = 0*0
     _s3 = _s1 + _s2
     _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
+    _s5 = 0*_JT_3_2
+    _s6 = 0*_JT_3_3
+    _s7 = _JT_3_4*0
     _s8 = _s6 + _s7
     _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
+    _s10 = 0*_tmp41
+    _s11 = 0*_tmp45
+    _s12 = 0*_JT_4_3 + _s11
     _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
+    _s14 = _JT_2_2*_s4 + _JT_2_3*_s9 + 0*_s13
+    _s15 = _JT_3_2*_s4 + _JT_3_3*_s9 + _JT_3_4*_s13
+    _s16 = _tmp41*_s4 + _JT_4_3*_s9 + _tmp45*_s13
+    _s17 = _JT_1_2*0
+    _s18 = _JT_1_3*0
+    _s19 = 0*0
     _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
+    _s21 = _JT_3_3 + _tmp45
     _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
+    _s23 = _JT_2_3*_JT_3_2
+    _s24 = 0*_tmp41
     _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
+    _s26 = _JT_3_4*_JT_4_3
+    _s27 = -_JT_3_3*_tmp45 + _s26
+    _s28 = -_JT_2_2*_s22 - _s25 - _s27
+    _s29 = _JT_3_4*_tmp41
+    _s30 = _JT_3_2*_JT_3_3 + _s29
+    _s31 = _JT_3_2*_JT_4_3
+    _s32 = _tmp41*_tmp45
     _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
+    _s34 = _JT_3_3*_tmp45 - _s26
+    _s35 = -_JT_2_2*_s34 - _JT_2_3*_s30 - 0*_s33 - _s22*_s25
+    _s36 = -_JT_2_2 - _s21
+    _s37 = _JT_1_0*_s35 + _JT_1_2*_s14 + _JT_1_3*_s15 + 0*_s16 - _s28*(-_s17 - _s20) - _s36*(-_JT_1_2*_s4 - _JT_1_3*_s9 - 0*_s13)
+    _s38 = 0*0
+    _s39 = _JT_2_2*0 + _s38
     _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
+    _s41 = 0*0
+    _s42 = 0*_JT_3_2
     _s43 = _s41 + _s42
     _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
+    _s45 = 0*0
+    _s46 = 0*_tmp41
     _s47 = _s45 + _s46
     _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
+    _s49 = 0*_s40 + _JT_2_2*_s44 + 0*_s48
+    _s50 = 0*_s40 + _JT_3_2*_s44 + _JT_3_4*_s48
+    _s51 = 0*_s40 + _tmp41*_s44 + _tmp45*_s48
+    _s52 = _tmp32*0
+    _s53 = _JT_1_2*0
     _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
+    _s55 = _JT_3_2 + _tmp45
     _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
+    _s57 = _JT_2_2*0
+    _s58 = 0*0
     _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
+    _s60 = -_JT_3_2*_tmp45 + _s29
+    _s61 = -0*_s56 - _s59 - _s60
+    _s62 = 0*_JT_3_2
+    _s63 = _JT_3_4*0
     _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
+    _s65 = 0*_tmp41
+    _s66 = 0*_tmp45
     _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
+    _s68 = _JT_3_2*_tmp45 - _s29
+    _s69 = -0*_s68 - _JT_2_2*_s64 - 0*_s67 - _s56*_s59
+    _s70 = -0 - _s55
+    _s71 = _JT_1_0*_s69 + _tmp32*_s49 + _JT_1_2*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp32*_s40 - _JT_1_2*_s44 - 0*_s48)
+    _s72 = 0*_JT_2_2
+    _s73 = _JT_2_3*0
     _s74 = _s58 + _s73
     _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
+    _s76 = 0*_JT_3_2
+    _s77 = 0*_JT_3_3
     _s78 = _s63 + _s77
     _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
+    _s80 = 0*_tmp41
+    _s81 = 0*_JT_4_3 + _s66
     _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
+    _s83 = _JT_2_2*_s75 + _JT_2_3*_s79 + 0*_s82
+    _s84 = _JT_3_2*_s75 + _JT_3_3*_s79 + _JT_3_4*_s82
+    _s85 = _tmp41*_s75 + _JT_4_3*_s79 + _tmp45*_s82
+    _s86 = _JT_1_2*0
+    _s87 = _JT_1_3*0
+    _s88 = 0*0
     _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
+    _s90 = -_tmp32*_s35 - _JT_1_2*_s83 - _JT_1_3*_s84 - 0*_s85 + _s28*(-_s86 - _s89) + _s36*(-_JT_1_2*_s75 - _JT_1_3*_s79 - 0*_s82)
     _s91 = _s3 + _s38
     _s92 = _s41 + _s8
     _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
+    _s94 = 0*_s91 + _JT_2_3*_s92 + 0*_s93
+    _s95 = 0*_s91 + _JT_3_3*_s92 + _JT_3_4*_s93
+    _s96 = 0*_s91 + _JT_4_3*_s92 + _tmp45*_s93
+    _s97 = -0*_s22 - _s27 - _s74
+    _s98 = -0*_s34 - _JT_2_3*_s78 - 0*_s81 - _s22*_s74
+    _s99 = -0 - _s21
+    _s100 = -_JT_1_0*_s98 - _tmp32*_s94 - _JT_1_3*_s95 - 0*_s96 + _s97*(-_s20 - _s52) + _s99*(-_tmp32*_s91 - _JT_1_3*_s92 - 0*_s93)
+    _s101 = _JT_2_3*0
     _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
+    _s103 = _JT_3_3*0
     _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
+    _s105 = 0*_JT_4_3
     _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
+    _s107 = 0*_s102 + _JT_2_2*_s104 + _JT_2_3*_s106
+    _s108 = 0*_s102 + _JT_3_2*_s104 + _JT_3_3*_s106
+    _s109 = 0*_s102 + _tmp41*_s104 + _JT_4_3*_s106
+    _s110 = _JT_1_3*0
+    _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
-    _s113 = _a2_3*_a4_1
+    _s113 = _JT_2_3*0
     _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
+    _s115 = _JT_3_3*_tmp41
+    _s116 = -_JT_3_2*_JT_4_3 + _s115
+    _s117 = -0*_s112 - _s114 - _s116
+    _s118 = _JT_3_3*0 + _s62
+    _s119 = 0*_JT_4_3
     _s120 = _s119 + _s65
     _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)
-    _s128 = _a1_1*_a1_2
-    _s129 = _a1_3*_a2_1
+    _s122 = -0*_s121 - _JT_2_2*_s118 - _JT_2_3*_s120 - _s112*_s114
+    _s123 = -0 - _s111
+    _s124 = -_JT_1_0*_s122 - _tmp32*_s107 - _JT_1_2*_s108 - _JT_1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp32*_s102 - _JT_1_2*_s104 - _JT_1_3*_s106)
+    _s125 = 0*0
+    _s126 = _JT_0_3*0 + _s125
+    _s127 = _JT_0_1*_s35 + _JT_0_2*_s83 + _JT_0_3*_s84 + 0*_s85 - _s28*(-_JT_0_2*0 - _s126) - _s36*(-_JT_0_2*_s75 - _JT_0_3*_s79 - 0*_s82)
+    _s128 = _tmp32*_JT_1_2
+    _s129 = _JT_1_3*0
     _s130 = _s129 + _s88
     _s131 = _s128 + _s130
-    _s132 = _a1_1*_a2_2
-    _s133 = _a2_1*_a2_3
+    _s132 = _tmp32*_JT_2_2
+    _s133 = 0*_JT_2_3
     _s134 = _s133 + _s58
     _s135 = _s132 + _s134
-    _s136 = _a1_1*_a4_2
-    _s137 = _a2_1*_a4_3 + _s66
+    _s136 = _tmp32*_tmp41
+    _s137 = 0*_JT_4_3 + _s66
     _s138 = _s136 + _s137
-    _s139 = _a0_2*_a1_1
-    _s140 = _a0_3*_a2_1 + _s139
-    _s141 = _a2_3 + _a4_4
+    _s139 = _JT_0_2*_tmp32
+    _s140 = _JT_0_3*0 + _s139
+    _s141 = _JT_2_3 + _tmp45
     _s142 = -_s141
-    _s143 = _a1_3*_a2_2
-    _s144 = _a1_4*_a4_2
+    _s143 = _JT_1_3*_JT_2_2
+    _s144 = 0*_tmp41
     _s145 = _s143 + _s144
-    _s146 = _a2_4*_a4_3
-    _s147 = -_a2_3*_a4_4 + _s146
-    _s148 = -_a1_2*_s142 - _s145 - _s147
-    _s149 = _a2_2*_a2_3
-    _s150 = _a2_2*_a4_3
-    _s151 = _a2_3*_a4_4 - _s146
-    _s152 = -_a1_2*_s151 - _a1_3*(_s149 + _s24) - _a1_4*(_s150 + _s32) - _s142*_s145
-    _s153 = -_a1_2 - _s141
-    _s154 = _a0_1*_s152 + _a0_2*(_a1_2*_s131 + _a1_3*_s135 + _a1_4*_s138) + _a0_3*(_a2_2*_s131 + _a2_3*_s135 + _a2_4*_s138) + _a0_4*(_a4_2*_s131 + _a4_3*_s135 + _a4_4*_s138) - _s148*(-_s125 - _s140) - _s153*(-_a0_2*_s131 - _a0_3*_s135 - _a0_4*_s138)
+    _s146 = 0*_JT_4_3
+    _s147 = -_JT_2_3*_tmp45 + _s146
+    _s148 = -_JT_1_2*_s142 - _s145 - _s147
+    _s149 = _JT_2_2*_JT_2_3
+    _s150 = _JT_2_2*_JT_4_3
+    _s151 = _JT_2_3*_tmp45 - _s146
+    _s152 = -_JT_1_2*_s151 - _JT_1_3*(_s149 + _s24) - 0*(_s150 + _s32) - _s142*_s145
+    _s153 = -_JT_1_2 - _s141
+    _s154 = _JT_0_1*_s152 + _JT_0_2*(_JT_1_2*_s131 + _JT_1_3*_s135 + 0*_s138) + _JT_0_3*(_JT_2_2*_s131 + _JT_2_3*_s135 + 0*_s138) + 0*(_tmp41*_s131 + _JT_4_3*_s135 + _tmp45*_s138) - _s148*(-_s125 - _s140) - _s153*(-_JT_0_2*_s131 - _JT_0_3*_s135 - 0*_s138)
     _s155 = _s128 + _s89
-    _s156 = _a1_1*_a3_2
+    _s156 = _tmp32*_JT_3_2
     _s157 = _s156 + _s78
     _s158 = _s136 + _s81
-    _s159 = _a1_3*_a3_2 + _s144
-    _s160 = -_a1_2*_s22 - _s159 - _s27
-    _s161 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s159*_s22
-    _s162 = -_a1_2 - _s21
-    _s163 = -_a0_1*_s161 - _a0_2*(_a1_2*_s155 + _a1_3*_s157 + _a1_4*_s158) - _a0_3*(_a3_2*_s155 + _a3_3*_s157 + _a3_4*_s158) - _a0_4*(_a4_2*_s155 + _a4_3*_s157 + _a4_4*_s158) + _s160*(-_s126 - _s139) + _s162*(-_a0_2*_s155 - _a0_3*_s157 - _a0_4*_s158)
-    _s164 = _a1_4*_a3_1
+    _s159 = _JT_1_3*_JT_3_2 + _s144
+    _s160 = -_JT_1_2*_s22 - _s159 - _s27
+    _s161 = -_JT_1_2*_s34 - _JT_1_3*_s30 - 0*_s33 - _s159*_s22
+    _s162 = -_JT_1_2 - _s21
+    _s163 = -_JT_0_1*_s161 - _JT_0_2*(_JT_1_2*_s155 + _JT_1_3*_s157 + 0*_s158) - _JT_0_3*(_JT_3_2*_s155 + _JT_3_3*_s157 + _JT_3_4*_s158) - 0*(_tmp41*_s155 + _JT_4_3*_s157 + _tmp45*_s158) + _s160*(-_s126 - _s139) + _s162*(-_JT_0_2*_s155 - _JT_0_3*_s157 - 0*_s158)
+    _s164 = 0*0
     _s165 = _s129 + _s164
     _s166 = _s128 + _s165
-    _s167 = _a2_4*_a3_1
+    _s167 = 0*0
     _s168 = _s133 + _s167
     _s169 = _s132 + _s168
-    _s170 = _a3_1*_a3_4
-    _s171 = _a2_1*_a3_3 + _s170
+    _s170 = 0*_JT_3_4
+    _s171 = 0*_JT_3_3 + _s170
     _s172 = _s156 + _s171
-    _s173 = _a2_3 + _a3_4
+    _s173 = _JT_2_3 + _JT_3_4
     _s174 = -_s173
-    _s175 = _a1_4*_a3_2 + _s143
-    _s176 = _a2_4*_a3_3
-    _s177 = -_a2_3*_a3_4 + _s176
-    _s178 = -_a1_2*_s174 - _s175 - _s177
-    _s179 = _a2_4*_a3_2
-    _s180 = _a2_2*_a3_3
-    _s181 = _a2_3*_a3_4 - _s176
-    _s182 = -_a1_2*_s181 - _a1_3*(_s149 + _s179) - _a1_4*(_a3_2*_a3_4 + _s180) - _s174*_s175
-    _s183 = -_a1_2 - _s173
-    _s184 = -_a0_1*_s182 - _a0_2*(_a1_2*_s166 + _a1_3*_s169 + _a1_4*_s172) - _a0_3*(_a2_2*_s166 + _a2_3*_s169 + _a2_4*_s172) - _a0_4*(_a3_2*_s166 + _a3_3*_s169 + _a3_4*_s172) + _s178*(-_a0_4*_a3_1 - _s140) + _s183*(-_a0_2*_s166 - _a0_3*_s169 - _a0_4*_s172)
-    _s185 = _a1_0*_a1_2
+    _s175 = 0*_JT_3_2 + _s143
+    _s176 = 0*_JT_3_3
+    _s177 = -_JT_2_3*_JT_3_4 + _s176
+    _s178 = -_JT_1_2*_s174 - _s175 - _s177
+    _s179 = 0*_JT_3_2
+    _s180 = _JT_2_2*_JT_3_3
+    _s181 = _JT_2_3*_JT_3_4 - _s176
+    _s182 = -_JT_1_2*_s181 - _JT_1_3*(_s149 + _s179) - 0*(_JT_3_2*_JT_3_4 + _s180) - _s174*_s175
+    _s183 = -_JT_1_2 - _s173
+    _s184 = -_JT_0_1*_s182 - _JT_0_2*(_JT_1_2*_s166 + _JT_1_3*_s169 + 0*_s172) - _JT_0_3*(_JT_2_2*_s166 + _JT_2_3*_s169 + 0*_s172) - 0*(_JT_3_2*_s166 + _JT_3_3*_s169 + _JT_3_4*_s172) + _s178*(-0*0 - _s140) + _s183*(-_JT_0_2*_s166 - _JT_0_3*_s169 - 0*_s172)
+    _s185 = _JT_1_0*_JT_1_2
     _s186 = _s185 + _s20
-    _s187 = _a1_0*_a3_2
+    _s187 = _JT_1_0*_JT_3_2
     _s188 = _s187 + _s8
-    _s189 = _a1_0*_a4_2
+    _s189 = _JT_1_0*_tmp41
     _s190 = _s12 + _s189
-    _s191 = _a0_2*_a1_0
-    _s192 = _a0_3*_a3_0
-    _s193 = _a0_4*_a4_0
+    _s191 = _JT_0_2*_JT_1_0
+    _s192 = _JT_0_3*0
+    _s193 = 0*0
     _s194 = _s192 + _s193
-    _s195 = _a0_0*_s161 + _a0_2*(_a1_2*_s186 + _a1_3*_s188 + _a1_4*_s190) + _a0_3*(_a3_2*_s186 + _a3_3*_s188 + _a3_4*_s190) + _a0_4*(_a4_2*_s186 + _a4_3*_s188 + _a4_4*_s190) - _s160*(-_s191 - _s194) - _s162*(-_a0_2*_s186 - _a0_3*_s188 - _a0_4*_s190)
-    _s196 = _a1_4*_a3_0
-    _s197 = _a1_3*_a2_0
+    _s195 = _tmp8*_s161 + _JT_0_2*(_JT_1_2*_s186 + _JT_1_3*_s188 + 0*_s190) + _JT_0_3*(_JT_3_2*_s186 + _JT_3_3*_s188 + _JT_3_4*_s190) + 0*(_tmp41*_s186 + _JT_4_3*_s188 + _tmp45*_s190) - _s160*(-_s191 - _s194) - _s162*(-_JT_0_2*_s186 - _JT_0_3*_s188 - 0*_s190)
+    _s196 = 0*0
+    _s197 = _JT_1_3*0
     _s198 = _s185 + _s197
     _s199 = _s196 + _s198
-    _s200 = _a2_4*_a3_0
-    _s201 = _a2_0*_a2_3
-    _s202 = _a1_0*_a2_2 + _s201
+    _s200 = 0*0
+    _s201 = 0*_JT_2_3
+    _s202 = _JT_1_0*_JT_2_2 + _s201
     _s203 = _s200 + _s202
-    _s204 = _a3_0*_a3_4
-    _s205 = _a2_0*_a3_3 + _s204
+    _s204 = 0*_JT_3_4
+    _s205 = 0*_JT_3_3 + _s204
     _s206 = _s187 + _s205
-    _s207 = _a0_4*_a3_0
-    _s208 = _a0_3*_a2_0
+    _s207 = 0*0
+    _s208 = _JT_0_3*0
     _s209 = _s191 + _s208
-    _s210 = _a0_0*_s182 + _a0_2*(_a1_2*_s199 + _a1_3*_s203 + _a1_4*_s206) + _a0_3*(_a2_2*_s199 + _a2_3*_s203 + _a2_4*_s206) + _a0_4*(_a3_2*_s199 + _a3_3*_s203 + _a3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_a0_2*_s199 - _a0_3*_s203 - _a0_4*_s206)
-    _s211 = _a0_2*_a2_0
-    _s212 = -_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s194 - _s211) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)
+    _s210 = _tmp8*_s182 + _JT_0_2*(_JT_1_2*_s199 + _JT_1_3*_s203 + 0*_s206) + _JT_0_3*(_JT_2_2*_s199 + _JT_2_3*_s203 + 0*_s206) + 0*(_JT_3_2*_s199 + _JT_3_3*_s203 + _JT_3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_JT_0_2*_s199 - _JT_0_3*_s203 - 0*_s206)
+    _s211 = _JT_0_2*0
+    _s212 = -_tmp8*_s35 - _JT_0_2*_s14 - _JT_0_3*_s15 - 0*_s16 + _s28*(-_s194 - _s211) + _s36*(-_JT_0_2*_s4 - _JT_0_3*_s9 - 0*_s13)
     _s213 = _s19 + _s198
     _s214 = _s2 + _s202
-    _s215 = _a2_0*_a4_3 + _s11
+    _s215 = 0*_JT_4_3 + _s11
     _s216 = _s189 + _s215
-    _s217 = -_a0_0*_s152 - _a0_2*(_a1_2*_s213 + _a1_3*_s214 + _a1_4*_s216) - _a0_3*(_a2_2*_s213 + _a2_3*_s214 + _a2_4*_s216) - _a0_4*(_a4_2*_s213 + _a4_3*_s214 + _a4_4*_s216) + _s148*(-_s193 - _s209) + _s153*(-_a0_2*_s213 - _a0_3*_s214 - _a0_4*_s216)
-    _s218 = _a0_1*_a2_0
-    _s219 = _a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s194 - _s218) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)
-    _s220 = _a1_0*_a1_1
+    _s217 = -_tmp8*_s152 - _JT_0_2*(_JT_1_2*_s213 + _JT_1_3*_s214 + 0*_s216) - _JT_0_3*(_JT_2_2*_s213 + _JT_2_3*_s214 + 0*_s216) - 0*(_tmp41*_s213 + _JT_4_3*_s214 + _tmp45*_s216) + _s148*(-_s193 - _s209) + _s153*(-_JT_0_2*_s213 - _JT_0_3*_s214 - 0*_s216)
+    _s218 = _JT_0_1*0
+    _s219 = _tmp8*_s98 + _JT_0_1*_s94 + _JT_0_3*_s95 + 0*_s96 - _s97*(-_s194 - _s218) - _s99*(-_JT_0_1*_s91 - _JT_0_3*_s92 - 0*_s93)
+    _s220 = _JT_1_0*_tmp32
     _s221 = _s197 + _s220
     _s222 = _s19 + _s221
-    _s223 = _a1_0*_a2_1
+    _s223 = _JT_1_0*0
     _s224 = _s201 + _s223
     _s225 = _s2 + _s224
-    _s226 = _a1_0*_a4_1
+    _s226 = _JT_1_0*0
     _s227 = _s215 + _s226
-    _s228 = _a0_1*_a1_0
+    _s228 = _JT_0_1*_JT_1_0
     _s229 = _s208 + _s228
-    _s230 = _a0_0*(-_a1_1*_s151 - _a1_3*_s134 - _a1_4*_s137 - _s130*_s142) + _a0_1*(_a1_1*_s222 + _a1_3*_s225 + _a1_4*_s227) + _a0_3*(_a2_1*_s222 + _a2_3*_s225 + _a2_4*_s227) + _a0_4*(_a4_1*_s222 + _a4_3*_s225 + _a4_4*_s227) - (-_a1_1 - _s141)*(-_a0_1*_s222 - _a0_3*_s225 - _a0_4*_s227) - (-_s193 - _s229)*(-_a1_1*_s142 - _s130 - _s147)
+    _s230 = _tmp8*(-_tmp32*_s151 - _JT_1_3*_s134 - 0*_s137 - _s130*_s142) + _JT_0_1*(_tmp32*_s222 + _JT_1_3*_s225 + 0*_s227) + _JT_0_3*(0*_s222 + _JT_2_3*_s225 + 0*_s227) + 0*(0*_s222 + _JT_4_3*_s225 + _tmp45*_s227) - (-_tmp32 - _s141)*(-_JT_0_1*_s222 - _JT_0_3*_s225 - 0*_s227) - (-_s193 - _s229)*(-_tmp32*_s142 - _s130 - _s147)
     _s231 = _s20 + _s220
-    _s232 = _a1_0*_a3_1
+    _s232 = _JT_1_0*0
     _s233 = _s232 + _s8
     _s234 = _s12 + _s226
-    _s235 = -_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s231 + _a1_3*_s233 + _a1_4*_s234) - _a0_3*(_a3_1*_s231 + _a3_3*_s233 + _a3_4*_s234) - _a0_4*(_a4_1*_s231 + _a4_3*_s233 + _a4_4*_s234) + (-_a1_1 - _s21)*(-_a0_1*_s231 - _a0_3*_s233 - _a0_4*_s234) + (-_s194 - _s228)*(-_a1_1*_s22 - _s27 - _s89)
+    _s235 = -_tmp8*(-_tmp32*_s34 - _JT_1_3*_s78 - 0*_s81 - _s22*_s89) - _JT_0_1*(_tmp32*_s231 + _JT_1_3*_s233 + 0*_s234) - _JT_0_3*(0*_s231 + _JT_3_3*_s233 + _JT_3_4*_s234) - 0*(0*_s231 + _JT_4_3*_s233 + _tmp45*_s234) + (-_tmp32 - _s21)*(-_JT_0_1*_s231 - _JT_0_3*_s233 - 0*_s234) + (-_s194 - _s228)*(-_tmp32*_s22 - _s27 - _s89)
     _s236 = _s196 + _s221
     _s237 = _s200 + _s224
     _s238 = _s205 + _s232
-    _s239 = -_a0_0*(-_a1_1*_s181 - _a1_3*_s168 - _a1_4*_s171 - _s165*_s174) - _a0_1*(_a1_1*_s236 + _a1_3*_s237 + _a1_4*_s238) - _a0_3*(_a2_1*_s236 + _a2_3*_s237 + _a2_4*_s238) - _a0_4*(_a3_1*_s236 + _a3_3*_s237 + _a3_4*_s238) + (-_a1_1 - _s173)*(-_a0_1*_s236 - _a0_3*_s237 - _a0_4*_s238) + (-_s207 - _s229)*(-_a1_1*_s174 - _s165 - _s177)
+    _s239 = -_tmp8*(-_tmp32*_s181 - _JT_1_3*_s168 - 0*_s171 - _s165*_s174) - _JT_0_1*(_tmp32*_s236 + _JT_1_3*_s237 + 0*_s238) - _JT_0_3*(0*_s236 + _JT_2_3*_s237 + 0*_s238) - 0*(0*_s236 + _JT_3_3*_s237 + _JT_3_4*_s238) + (-_tmp32 - _s173)*(-_JT_0_1*_s236 - _JT_0_3*_s237 - 0*_s238) + (-_s207 - _s229)*(-_tmp32*_s174 - _s165 - _s177)
     _s240 = _s19 + _s220
     _s241 = _s240 + _s53
     _s242 = _s232 + _s42
     _s243 = _s242 + _s7
     _s244 = _s11 + _s226
     _s245 = _s244 + _s46
-    _s246 = _a0_2*_a3_0
+    _s246 = _JT_0_2*0
     _s247 = _s193 + _s246
-    _s248 = _a1_2*_a3_1
+    _s248 = _JT_1_2*0
     _s249 = _s248 + _s88
-    _s250 = _a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s249*_s56) + _a0_1*(_a1_1*_s241 + _a1_2*_s243 + _a1_4*_s245) + _a0_2*(_a3_1*_s241 + _a3_2*_s243 + _a3_4*_s245) + _a0_4*(_a4_1*_s241 + _a4_2*_s243 + _a4_4*_s245) - (-_a1_1 - _s55)*(-_a0_1*_s241 - _a0_2*_s243 - _a0_4*_s245) - (-_s228 - _s247)*(-_a1_1*_s56 - _s249 - _s60)
+    _s250 = _tmp8*(-_tmp32*_s68 - _JT_1_2*_s64 - 0*_s67 - _s249*_s56) + _JT_0_1*(_tmp32*_s241 + _JT_1_2*_s243 + 0*_s245) + _JT_0_2*(0*_s241 + _JT_3_2*_s243 + _JT_3_4*_s245) + 0*(0*_s241 + _tmp41*_s243 + _tmp45*_s245) - (-_tmp32 - _s55)*(-_JT_0_1*_s241 - _JT_0_2*_s243 - 0*_s245) - (-_s228 - _s247)*(-_tmp32*_s56 - _s249 - _s60)
     _s251 = _s17 + _s220
     _s252 = _s196 + _s251
     _s253 = _s0 + _s223
@@ -5767,348 +5459,321 @@ def _task_operational_mass_single(_q, _p):
     _s255 = _s232 + _s5
     _s256 = _s204 + _s255
     _s257 = _s211 + _s228
-    _s258 = _a2_2 + _a3_4
+    _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
     _s260 = _s164 + _s86
-    _s261 = _a0_0*(-_a1_1*(_a2_2*_a3_4 - _s179) - _a1_2*(_s167 + _s72) - _a1_4*(_s170 + _s76) - _s259*_s260) + _a0_1*(_a1_1*_s252 + _a1_2*_s254 + _a1_4*_s256) + _a0_2*(_a2_1*_s252 + _a2_2*_s254 + _a2_4*_s256) + _a0_4*(_a3_1*_s252 + _a3_2*_s254 + _a3_4*_s256) - (-_a1_1 - _s258)*(-_a0_1*_s252 - _a0_2*_s254 - _a0_4*_s256) - (-_s207 - _s257)*(-_a1_1*_s259 + _a2_2*_a3_4 - _s179 - _s260)
-    _s262 = -_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s218 - _s247) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)
+    _s261 = _tmp8*(-_tmp32*(_JT_2_2*_JT_3_4 - _s179) - _JT_1_2*(_s167 + _s72) - 0*(_s170 + _s76) - _s259*_s260) + _JT_0_1*(_tmp32*_s252 + _JT_1_2*_s254 + 0*_s256) + _JT_0_2*(0*_s252 + _JT_2_2*_s254 + 0*_s256) + 0*(0*_s252 + _JT_3_2*_s254 + _JT_3_4*_s256) - (-_tmp32 - _s258)*(-_JT_0_1*_s252 - _JT_0_2*_s254 - 0*_s256) - (-_s207 - _s257)*(-_tmp32*_s259 + _JT_2_2*_JT_3_4 - _s179 - _s260)
+    _s262 = -_tmp8*_s69 - _JT_0_1*_s49 - _JT_0_2*_s50 - 0*_s51 + _s61*(-_s218 - _s247) + _s70*(-_JT_0_1*_s40 - _JT_0_2*_s44 - 0*_s48)
     _s263 = _s17 + _s240
     _s264 = _s2 + _s253
     _s265 = _s10 + _s244
-    _s266 = _a2_2 + _a4_4
+    _s266 = _JT_2_2 + _tmp45
     _s267 = -_s266
     _s268 = _s86 + _s88
-    _s269 = -_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s267*_s268) - _a0_1*(_a1_1*_s263 + _a1_2*_s264 + _a1_4*_s265) - _a0_2*(_a2_1*_s263 + _a2_2*_s264 + _a2_4*_s265) - _a0_4*(_a4_1*_s263 + _a4_2*_s264 + _a4_4*_s265) + (-_a1_1 - _s266)*(-_a0_1*_s263 - _a0_2*_s264 - _a0_4*_s265) + (-_s193 - _s257)*(-_a1_1*_s267 + _a2_2*_a4_4 - _s24 - _s268)
-    _s270 = _a0_3*_a4_0
+    _s269 = -_tmp8*(-_tmp32*(_JT_2_2*_tmp45 - _s24) - _JT_1_2*(_s58 + _s72) - 0*(_s66 + _s80) - _s267*_s268) - _JT_0_1*(_tmp32*_s263 + _JT_1_2*_s264 + 0*_s265) - _JT_0_2*(0*_s263 + _JT_2_2*_s264 + 0*_s265) - 0*(0*_s263 + _tmp41*_s264 + _tmp45*_s265) + (-_tmp32 - _s266)*(-_JT_0_1*_s263 - _JT_0_2*_s264 - 0*_s265) + (-_s193 - _s257)*(-_tmp32*_s267 + _JT_2_2*_tmp45 - _s24 - _s268)
+    _s270 = _JT_0_3*0
     _s271 = _s246 + _s270
-    _s272 = _a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)
+    _s272 = _tmp8*_s122 + _JT_0_1*_s107 + _JT_0_2*_s108 + _JT_0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_JT_0_1*_s102 - _JT_0_2*_s104 - _JT_0_3*_s106)
     _s273 = _s110 + _s251
     _s274 = _s101 + _s253
     _s275 = _s105 + _s226
     _s276 = _s10 + _s275
-    _s277 = _a2_2 + _a4_3
+    _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
-    _s279 = _a2_3*_a4_2
-    _s280 = _a1_3*_a4_1
+    _s279 = _JT_2_3*_tmp41
+    _s280 = _JT_1_3*0
     _s281 = _s280 + _s86
-    _s282 = _a0_0*(-_a1_1*(_s150 - _s279) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s278*_s281) + _a0_1*(_a1_1*_s273 + _a1_2*_s274 + _a1_3*_s276) + _a0_2*(_a2_1*_s273 + _a2_2*_s274 + _a2_3*_s276) + _a0_3*(_a4_1*_s273 + _a4_2*_s274 + _a4_3*_s276) - (-_a1_1 - _s277)*(-_a0_1*_s273 - _a0_2*_s274 - _a0_3*_s276) - (-_s257 - _s270)*(-_a1_1*_s278 + _a2_2*_a4_3 - _s279 - _s281)
+    _s282 = _tmp8*(-_tmp32*(_s150 - _s279) - _JT_1_2*(_s113 + _s72) - _JT_1_3*(_s119 + _s80) - _s278*_s281) + _JT_0_1*(_tmp32*_s273 + _JT_1_2*_s274 + _JT_1_3*_s276) + _JT_0_2*(0*_s273 + _JT_2_2*_s274 + _JT_2_3*_s276) + _JT_0_3*(0*_s273 + _tmp41*_s274 + _JT_4_3*_s276) - (-_tmp32 - _s277)*(-_JT_0_1*_s273 - _JT_0_2*_s274 - _JT_0_3*_s276) - (-_s257 - _s270)*(-_tmp32*_s278 + _JT_2_2*_JT_4_3 - _s279 - _s281)
     _s283 = _s110 + _s220 + _s53
     _s284 = _s103 + _s242
     _s285 = _s275 + _s46
     _s286 = _s248 + _s280
-    _s287 = -_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s286) - _a0_1*(_a1_1*_s283 + _a1_2*_s284 + _a1_3*_s285) - _a0_2*(_a3_1*_s283 + _a3_2*_s284 + _a3_3*_s285) - _a0_3*(_a4_1*_s283 + _a4_2*_s284 + _a4_3*_s285) + (-_a1_1 - _s111)*(-_a0_1*_s283 - _a0_2*_s284 - _a0_3*_s285) + (-_s228 - _s271)*(-_a1_1*_s112 - _s116 - _s286)
+    _s287 = -_tmp8*(-_tmp32*_s121 - _JT_1_2*_s118 - _JT_1_3*_s120 - _s112*_s286) - _JT_0_1*(_tmp32*_s283 + _JT_1_2*_s284 + _JT_1_3*_s285) - _JT_0_2*(0*_s283 + _JT_3_2*_s284 + _JT_3_3*_s285) - _JT_0_3*(0*_s283 + _tmp41*_s284 + _JT_4_3*_s285) + (-_tmp32 - _s111)*(-_JT_0_1*_s283 - _JT_0_2*_s284 - _JT_0_3*_s285) + (-_s228 - _s271)*(-_tmp32*_s112 - _s116 - _s286)
     _s288 = _s18 + _s251
     _s289 = _s1 + _s253
     _s290 = _s255 + _s6
-    _s291 = _a2_2 + _a3_3
+    _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
     _s293 = _s86 + _s87
-    _s294 = -_a0_0*(-_a1_1*(_s180 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s292*_s293) - _a0_1*(_a1_1*_s288 + _a1_2*_s289 + _a1_3*_s290) - _a0_2*(_a2_1*_s288 + _a2_2*_s289 + _a2_3*_s290) - _a0_3*(_a3_1*_s288 + _a3_2*_s289 + _a3_3*_s290) + (-_a1_1 - _s291)*(-_a0_1*_s288 - _a0_2*_s289 - _a0_3*_s290) + (-_s192 - _s257)*(-_a1_1*_s292 + _a2_2*_a3_3 - _s23 - _s293)
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
+    _s294 = -_tmp8*(-_tmp32*(_s180 - _s23) - _JT_1_2*(_s72 + _s73) - _JT_1_3*(_s76 + _s77) - _s292*_s293) - _JT_0_1*(_tmp32*_s288 + _JT_1_2*_s289 + _JT_1_3*_s290) - _JT_0_2*(0*_s288 + _JT_2_2*_s289 + _JT_2_3*_s290) - _JT_0_3*(0*_s288 + _JT_3_2*_s289 + _JT_3_3*_s290) + (-_tmp32 - _s291)*(-_JT_0_1*_s288 - _JT_0_2*_s289 - _JT_0_3*_s290) + (-_s192 - _s257)*(-_tmp32*_s292 + _JT_2_2*_JT_3_3 - _s23 - _s293)
+    _det = _tmp8*_s90 + _JT_0_1*_s37 + _JT_0_2*_s100 + _JT_0_3*_s71 + 0*_s124
     _inv = 1/_det
-    _Z = [[_inv*(_b0_0*_s90 + _b1_0*_s127 + _b2_0*_s163 + _b3_0*_s154 + _b4_0*_s184), _inv*(_b0_1*_s90 + _b1_1*_s127 + _b2_1*_s163 + _b3_1*_s154 + _b4_1*_s184), _inv*(_b0_2*_s90 + _b1_2*_s127 + _b2_2*_s163 + _b3_2*_s154 + _b4_2*_s184), _inv*(_b0_3*_s90 + _b1_3*_s127 + _b2_3*_s163 + _b3_3*_s154 + _b4_3*_s184), _inv*(_b0_4*_s90 + _b1_4*_s127 + _b2_4*_s163 + _b3_4*_s154 + _b4_4*_s184), ], [_inv*(_b0_0*_s37 + _b1_0*_s212 + _b2_0*_s195 + _b3_0*_s217 + _b4_0*_s210), _inv*(_b0_1*_s37 + _b1_1*_s212 + _b2_1*_s195 + _b3_1*_s217 + _b4_1*_s210), _inv*(_b0_2*_s37 + _b1_2*_s212 + _b2_2*_s195 + _b3_2*_s217 + _b4_2*_s210), _inv*(_b0_3*_s37 + _b1_3*_s212 + _b2_3*_s195 + _b3_3*_s217 + _b4_3*_s210), _inv*(_b0_4*_s37 + _b1_4*_s212 + _b2_4*_s195 + _b3_4*_s217 + _b4_4*_s210), ], [_inv*(_b0_0*_s100 + _b1_0*_s219 + _b2_0*_s235 + _b3_0*_s230 + _b4_0*_s239), _inv*(_b0_1*_s100 + _b1_1*_s219 + _b2_1*_s235 + _b3_1*_s230 + _b4_1*_s239), _inv*(_b0_2*_s100 + _b1_2*_s219 + _b2_2*_s235 + _b3_2*_s230 + _b4_2*_s239), _inv*(_b0_3*_s100 + _b1_3*_s219 + _b2_3*_s235 + _b3_3*_s230 + _b4_3*_s239), _inv*(_b0_4*_s100 + _b1_4*_s219 + _b2_4*_s235 + _b3_4*_s230 + _b4_4*_s239), ], [_inv*(_b0_0*_s71 + _b1_0*_s262 + _b2_0*_s250 + _b3_0*_s269 + _b4_0*_s261), _inv*(_b0_1*_s71 + _b1_1*_s262 + _b2_1*_s250 + _b3_1*_s269 + _b4_1*_s261), _inv*(_b0_2*_s71 + _b1_2*_s262 + _b2_2*_s250 + _b3_2*_s269 + _b4_2*_s261), _inv*(_b0_3*_s71 + _b1_3*_s262 + _b2_3*_s250 + _b3_3*_s269 + _b4_3*_s261), _inv*(_b0_4*_s71 + _b1_4*_s262 + _b2_4*_s250 + _b3_4*_s269 + _b4_4*_s261), ], [_inv*(_b0_0*_s124 + _b1_0*_s272 + _b2_0*_s287 + _b3_0*_s282 + _b4_0*_s294), _inv*(_b0_1*_s124 + _b1_1*_s272 + _b2_1*_s287 + _b3_1*_s282 + _b4_1*_s294), _inv*(_b0_2*_s124 + _b1_2*_s272 + _b2_2*_s287 + _b3_2*_s282 + _b4_2*_s294), _inv*(_b0_3*_s124 + _b1_3*_s272 + _b2_3*_s287 + _b3_3*_s282 + _b4_3*_s294), _inv*(_b0_4*_s124 + _b1_4*_s272 + _b2_4*_s287 + _b3_4*_s282 + _b4_4*_s294), ], ]
-    _ZT = _transpose(_Z)
-    _a0_0 = _JT[0][0]
-    _a0_1 = _JT[0][1]
-    _a0_2 = _JT[0][2]
-    _a0_3 = _JT[0][3]
-    _a0_4 = _JT[0][4]
-    _b0_0 = _ZT[0][0]
-    _b0_1 = _ZT[0][1]
-    _b0_2 = _ZT[0][2]
-    _b0_3 = _ZT[0][3]
-    _b0_4 = _ZT[0][4]
-    _a1_0 = _JT[1][0]
-    _a1_1 = _JT[1][1]
-    _a1_2 = _JT[1][2]
-    _a1_3 = _JT[1][3]
-    _a1_4 = _JT[1][4]
-    _b1_0 = _ZT[1][0]
-    _b1_1 = _ZT[1][1]
-    _b1_2 = _ZT[1][2]
-    _b1_3 = _ZT[1][3]
-    _b1_4 = _ZT[1][4]
-    _a2_0 = _JT[2][0]
-    _a2_1 = _JT[2][1]
-    _a2_2 = _JT[2][2]
-    _a2_3 = _JT[2][3]
-    _a2_4 = _JT[2][4]
-    _b2_0 = _ZT[2][0]
-    _b2_1 = _ZT[2][1]
-    _b2_2 = _ZT[2][2]
-    _b2_3 = _ZT[2][3]
-    _b2_4 = _ZT[2][4]
-    _a3_0 = _JT[3][0]
-    _a3_1 = _JT[3][1]
-    _a3_2 = _JT[3][2]
-    _a3_3 = _JT[3][3]
-    _a3_4 = _JT[3][4]
-    _b3_0 = _ZT[3][0]
-    _b3_1 = _ZT[3][1]
-    _b3_2 = _ZT[3][2]
-    _b3_3 = _ZT[3][3]
-    _b3_4 = _ZT[3][4]
-    _a4_0 = _JT[4][0]
-    _a4_1 = _JT[4][1]
-    _a4_2 = _JT[4][2]
-    _a4_3 = _JT[4][3]
-    _a4_4 = _JT[4][4]
-    _b4_0 = _ZT[4][0]
-    _b4_1 = _ZT[4][1]
-    _b4_2 = _ZT[4][2]
-    _b4_3 = _ZT[4][3]
-    _b4_4 = _ZT[4][4]
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
+    _Z_0_0 = _inv*(_Mr_0_0*_s90 + _tmp101*_s127 + _tmp119*_s163 + _tmp129*_s154 + _tmp125*_s184)
+    _Z_0_1 = _inv*(_tmp101*_s90 + _Mr_1_1*_s127 + _tmp132*_s163 + _tmp134*_s154 + _tmp135*_s184)
+    _Z_0_2 = _inv*(_tmp119*_s90 + _tmp132*_s127 + _Mr_2_2*_s163 + _tmp137*_s154 + _tmp138*_s184)
+    _Z_0_3 = _inv*(_tmp129*_s90 + _tmp134*_s127 + _tmp137*_s163 + _Mr_3_3*_s154 + _tmp140*_s184)
+    _Z_0_4 = _inv*(_tmp125*_s90 + _tmp135*_s127 + _tmp138*_s163 + _tmp140*_s154 + _tmp139*_s184)
+    _Z_1_0 = _inv*(_Mr_0_0*_s37 + _tmp101*_s212 + _tmp119*_s195 + _tmp129*_s217 + _tmp125*_s210)
+    _Z_1_1 = _inv*(_tmp101*_s37 + _Mr_1_1*_s212 + _tmp132*_s195 + _tmp134*_s217 + _tmp135*_s210)
+    _Z_1_2 = _inv*(_tmp119*_s37 + _tmp132*_s212 + _Mr_2_2*_s195 + _tmp137*_s217 + _tmp138*_s210)
+    _Z_1_3 = _inv*(_tmp129*_s37 + _tmp134*_s212 + _tmp137*_s195 + _Mr_3_3*_s217 + _tmp140*_s210)
+    _Z_1_4 = _inv*(_tmp125*_s37 + _tmp135*_s212 + _tmp138*_s195 + _tmp140*_s217 + _tmp139*_s210)
+    _Z_2_0 = _inv*(_Mr_0_0*_s100 + _tmp101*_s219 + _tmp119*_s235 + _tmp129*_s230 + _tmp125*_s239)
+    _Z_2_1 = _inv*(_tmp101*_s100 + _Mr_1_1*_s219 + _tmp132*_s235 + _tmp134*_s230 + _tmp135*_s239)
+    _Z_2_2 = _inv*(_tmp119*_s100 + _tmp132*_s219 + _Mr_2_2*_s235 + _tmp137*_s230 + _tmp138*_s239)
+    _Z_2_3 = _inv*(_tmp129*_s100 + _tmp134*_s219 + _tmp137*_s235 + _Mr_3_3*_s230 + _tmp140*_s239)
+    _Z_2_4 = _inv*(_tmp125*_s100 + _tmp135*_s219 + _tmp138*_s235 + _tmp140*_s230 + _tmp139*_s239)
+    _Z_3_0 = _inv*(_Mr_0_0*_s71 + _tmp101*_s262 + _tmp119*_s250 + _tmp129*_s269 + _tmp125*_s261)
+    _Z_3_1 = _inv*(_tmp101*_s71 + _Mr_1_1*_s262 + _tmp132*_s250 + _tmp134*_s269 + _tmp135*_s261)
+    _Z_3_2 = _inv*(_tmp119*_s71 + _tmp132*_s262 + _Mr_2_2*_s250 + _tmp137*_s269 + _tmp138*_s261)
+    _Z_3_3 = _inv*(_tmp129*_s71 + _tmp134*_s262 + _tmp137*_s250 + _Mr_3_3*_s269 + _tmp140*_s261)
+    _Z_3_4 = _inv*(_tmp125*_s71 + _tmp135*_s262 + _tmp138*_s250 + _tmp140*_s269 + _tmp139*_s261)
+    _Z_4_0 = _inv*(_Mr_0_0*_s124 + _tmp101*_s272 + _tmp119*_s287 + _tmp129*_s282 + _tmp125*_s294)
+    _Z_4_1 = _inv*(_tmp101*_s124 + _Mr_1_1*_s272 + _tmp132*_s287 + _tmp134*_s282 + _tmp135*_s294)
+    _Z_4_2 = _inv*(_tmp119*_s124 + _tmp132*_s272 + _Mr_2_2*_s287 + _tmp137*_s282 + _tmp138*_s294)
+    _Z_4_3 = _inv*(_tmp129*_s124 + _tmp134*_s272 + _tmp137*_s287 + _Mr_3_3*_s282 + _tmp140*_s294)
+    _Z_4_4 = _inv*(_tmp125*_s124 + _tmp135*_s272 + _tmp138*_s287 + _tmp140*_s282 + _tmp139*_s294)
+    _s0 = 0*_JT_2_2
+    _s1 = _JT_2_3*0
+    _s2 = 0*0
     _s3 = _s1 + _s2
     _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
+    _s5 = 0*_JT_3_2
+    _s6 = 0*_JT_3_3
+    _s7 = _JT_3_4*0
     _s8 = _s6 + _s7
     _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
+    _s10 = 0*_tmp41
+    _s11 = 0*_tmp45
+    _s12 = 0*_JT_4_3 + _s11
     _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
+    _s14 = _JT_2_2*_s4 + _JT_2_3*_s9 + 0*_s13
+    _s15 = _JT_3_2*_s4 + _JT_3_3*_s9 + _JT_3_4*_s13
+    _s16 = _tmp41*_s4 + _JT_4_3*_s9 + _tmp45*_s13
+    _s17 = _JT_1_2*0
+    _s18 = _JT_1_3*0
+    _s19 = 0*0
     _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
+    _s21 = _JT_3_3 + _tmp45
     _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
+    _s23 = _JT_2_3*_JT_3_2
+    _s24 = 0*_tmp41
     _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
+    _s26 = _JT_3_4*_JT_4_3
+    _s27 = -_JT_3_3*_tmp45 + _s26
+    _s28 = -_JT_2_2*_s22 - _s25 - _s27
+    _s29 = _JT_3_4*_tmp41
+    _s30 = _JT_3_2*_JT_3_3 + _s29
+    _s31 = _JT_3_2*_JT_4_3
+    _s32 = _tmp41*_tmp45
     _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
+    _s34 = _JT_3_3*_tmp45 - _s26
+    _s35 = -_JT_2_2*_s34 - _JT_2_3*_s30 - 0*_s33 - _s22*_s25
+    _s36 = -_JT_2_2 - _s21
+    _s37 = _JT_1_0*_s35 + _JT_1_2*_s14 + _JT_1_3*_s15 + 0*_s16 - _s28*(-_s17 - _s20) - _s36*(-_JT_1_2*_s4 - _JT_1_3*_s9 - 0*_s13)
+    _s38 = 0*0
+    _s39 = _JT_2_2*0 + _s38
     _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
+    _s41 = 0*0
+    _s42 = 0*_JT_3_2
     _s43 = _s41 + _s42
     _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
+    _s45 = 0*0
+    _s46 = 0*_tmp41
     _s47 = _s45 + _s46
     _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
+    _s49 = 0*_s40 + _JT_2_2*_s44 + 0*_s48
+    _s50 = 0*_s40 + _JT_3_2*_s44 + _JT_3_4*_s48
+    _s51 = 0*_s40 + _tmp41*_s44 + _tmp45*_s48
+    _s52 = _tmp32*0
+    _s53 = _JT_1_2*0
     _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
+    _s55 = _JT_3_2 + _tmp45
     _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
+    _s57 = _JT_2_2*0
+    _s58 = 0*0
     _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
+    _s60 = -_JT_3_2*_tmp45 + _s29
+    _s61 = -0*_s56 - _s59 - _s60
+    _s62 = 0*_JT_3_2
+    _s63 = _JT_3_4*0
     _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
+    _s65 = 0*_tmp41
+    _s66 = 0*_tmp45
     _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
+    _s68 = _JT_3_2*_tmp45 - _s29
+    _s69 = -0*_s68 - _JT_2_2*_s64 - 0*_s67 - _s56*_s59
+    _s70 = -0 - _s55
+    _s71 = _JT_1_0*_s69 + _tmp32*_s49 + _JT_1_2*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp32*_s40 - _JT_1_2*_s44 - 0*_s48)
+    _s72 = 0*_JT_2_2
+    _s73 = _JT_2_3*0
     _s74 = _s58 + _s73
     _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
+    _s76 = 0*_JT_3_2
+    _s77 = 0*_JT_3_3
     _s78 = _s63 + _s77
     _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
+    _s80 = 0*_tmp41
+    _s81 = 0*_JT_4_3 + _s66
     _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
+    _s83 = _JT_2_2*_s75 + _JT_2_3*_s79 + 0*_s82
+    _s84 = _JT_3_2*_s75 + _JT_3_3*_s79 + _JT_3_4*_s82
+    _s85 = _tmp41*_s75 + _JT_4_3*_s79 + _tmp45*_s82
+    _s86 = _JT_1_2*0
+    _s87 = _JT_1_3*0
+    _s88 = 0*0
     _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
+    _s90 = -_tmp32*_s35 - _JT_1_2*_s83 - _JT_1_3*_s84 - 0*_s85 + _s28*(-_s86 - _s89) + _s36*(-_JT_1_2*_s75 - _JT_1_3*_s79 - 0*_s82)
     _s91 = _s3 + _s38
     _s92 = _s41 + _s8
     _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
+    _s94 = 0*_s91 + _JT_2_3*_s92 + 0*_s93
+    _s95 = 0*_s91 + _JT_3_3*_s92 + _JT_3_4*_s93
+    _s96 = 0*_s91 + _JT_4_3*_s92 + _tmp45*_s93
+    _s97 = -0*_s22 - _s27 - _s74
+    _s98 = -0*_s34 - _JT_2_3*_s78 - 0*_s81 - _s22*_s74
+    _s99 = -0 - _s21
+    _s100 = -_JT_1_0*_s98 - _tmp32*_s94 - _JT_1_3*_s95 - 0*_s96 + _s97*(-_s20 - _s52) + _s99*(-_tmp32*_s91 - _JT_1_3*_s92 - 0*_s93)
+    _s101 = _JT_2_3*0
     _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
+    _s103 = _JT_3_3*0
     _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
+    _s105 = 0*_JT_4_3
     _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
+    _s107 = 0*_s102 + _JT_2_2*_s104 + _JT_2_3*_s106
+    _s108 = 0*_s102 + _JT_3_2*_s104 + _JT_3_3*_s106
+    _s109 = 0*_s102 + _tmp41*_s104 + _JT_4_3*_s106
+    _s110 = _JT_1_3*0
+    _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
-    _s113 = _a2_3*_a4_1
+    _s113 = _JT_2_3*0
     _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
+    _s115 = _JT_3_3*_tmp41
+    _s116 = -_JT_3_2*_JT_4_3 + _s115
+    _s117 = -0*_s112 - _s114 - _s116
+    _s118 = _JT_3_3*0 + _s62
+    _s119 = 0*_JT_4_3
     _s120 = _s119 + _s65
     _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)
-    _s128 = _a1_1*_a1_2
-    _s129 = _a1_3*_a2_1
+    _s122 = -0*_s121 - _JT_2_2*_s118 - _JT_2_3*_s120 - _s112*_s114
+    _s123 = -0 - _s111
+    _s124 = -_JT_1_0*_s122 - _tmp32*_s107 - _JT_1_2*_s108 - _JT_1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp32*_s102 - _JT_1_2*_s104 - _JT_1_3*_s106)
+    _s125 = 0*0
+    _s126 = _JT_0_3*0 + _s125
+    _s127 = _JT_0_1*_s35 + _JT_0_2*_s83 + _JT_0_3*_s84 + 0*_s85 - _s28*(-_JT_0_2*0 - _s126) - _s36*(-_JT_0_2*_s75 - _JT_0_3*_s79 - 0*_s82)
+    _s128 = _tmp32*_JT_1_2
+    _s129 = _JT_1_3*0
     _s130 = _s129 + _s88
     _s131 = _s128 + _s130
-    _s132 = _a1_1*_a2_2
-    _s133 = _a2_1*_a2_3
+    _s132 = _tmp32*_JT_2_2
+    _s133 = 0*_JT_2_3
     _s134 = _s133 + _s58
     _s135 = _s132 + _s134
-    _s136 = _a1_1*_a4_2
-    _s137 = _a2_1*_a4_3 + _s66
+    _s136 = _tmp32*_tmp41
+    _s137 = 0*_JT_4_3 + _s66
     _s138 = _s136 + _s137
-    _s139 = _a0_2*_a1_1
-    _s140 = _a0_3*_a2_1 + _s139
-    _s141 = _a2_3 + _a4_4
+    _s139 = _JT_0_2*_tmp32
+    _s140 = _JT_0_3*0 + _s139
+    _s141 = _JT_2_3 + _tmp45
     _s142 = -_s141
-    _s143 = _a1_3*_a2_2
-    _s144 = _a1_4*_a4_2
+    _s143 = _JT_1_3*_JT_2_2
+    _s144 = 0*_tmp41
     _s145 = _s143 + _s144
-    _s146 = _a2_4*_a4_3
-    _s147 = -_a2_3*_a4_4 + _s146
-    _s148 = -_a1_2*_s142 - _s145 - _s147
-    _s149 = _a2_2*_a2_3
-    _s150 = _a2_2*_a4_3
-    _s151 = _a2_3*_a4_4 - _s146
-    _s152 = -_a1_2*_s151 - _a1_3*(_s149 + _s24) - _a1_4*(_s150 + _s32) - _s142*_s145
-    _s153 = -_a1_2 - _s141
-    _s154 = _a0_1*_s152 + _a0_2*(_a1_2*_s131 + _a1_3*_s135 + _a1_4*_s138) + _a0_3*(_a2_2*_s131 + _a2_3*_s135 + _a2_4*_s138) + _a0_4*(_a4_2*_s131 + _a4_3*_s135 + _a4_4*_s138) - _s148*(-_s125 - _s140) - _s153*(-_a0_2*_s131 - _a0_3*_s135 - _a0_4*_s138)
+    _s146 = 0*_JT_4_3
+    _s147 = -_JT_2_3*_tmp45 + _s146
+    _s148 = -_JT_1_2*_s142 - _s145 - _s147
+    _s149 = _JT_2_2*_JT_2_3
+    _s150 = _JT_2_2*_JT_4_3
+    _s151 = _JT_2_3*_tmp45 - _s146
+    _s152 = -_JT_1_2*_s151 - _JT_1_3*(_s149 + _s24) - 0*(_s150 + _s32) - _s142*_s145
+    _s153 = -_JT_1_2 - _s141
+    _s154 = _JT_0_1*_s152 + _JT_0_2*(_JT_1_2*_s131 + _JT_1_3*_s135 + 0*_s138) + _JT_0_3*(_JT_2_2*_s131 + _JT_2_3*_s135 + 0*_s138) + 0*(_tmp41*_s131 + _JT_4_3*_s135 + _tmp45*_s138) - _s148*(-_s125 - _s140) - _s153*(-_JT_0_2*_s131 - _JT_0_3*_s135 - 0*_s138)
     _s155 = _s128 + _s89
-    _s156 = _a1_1*_a3_2
+    _s156 = _tmp32*_JT_3_2
     _s157 = _s156 + _s78
     _s158 = _s136 + _s81
-    _s159 = _a1_3*_a3_2 + _s144
-    _s160 = -_a1_2*_s22 - _s159 - _s27
-    _s161 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s159*_s22
-    _s162 = -_a1_2 - _s21
-    _s163 = -_a0_1*_s161 - _a0_2*(_a1_2*_s155 + _a1_3*_s157 + _a1_4*_s158) - _a0_3*(_a3_2*_s155 + _a3_3*_s157 + _a3_4*_s158) - _a0_4*(_a4_2*_s155 + _a4_3*_s157 + _a4_4*_s158) + _s160*(-_s126 - _s139) + _s162*(-_a0_2*_s155 - _a0_3*_s157 - _a0_4*_s158)
-    _s164 = _a1_4*_a3_1
+    _s159 = _JT_1_3*_JT_3_2 + _s144
+    _s160 = -_JT_1_2*_s22 - _s159 - _s27
+    _s161 = -_JT_1_2*_s34 - _JT_1_3*_s30 - 0*_s33 - _s159*_s22
+    _s162 = -_JT_1_2 - _s21
+    _s163 = -_JT_0_1*_s161 - _JT_0_2*(_JT_1_2*_s155 + _JT_1_3*_s157 + 0*_s158) - _JT_0_3*(_JT_3_2*_s155 + _JT_3_3*_s157 + _JT_3_4*_s158) - 0*(_tmp41*_s155 + _JT_4_3*_s157 + _tmp45*_s158) + _s160*(-_s126 - _s139) + _s162*(-_JT_0_2*_s155 - _JT_0_3*_s157 - 0*_s158)
+    _s164 = 0*0
     _s165 = _s129 + _s164
     _s166 = _s128 + _s165
-    _s167 = _a2_4*_a3_1
+    _s167 = 0*0
     _s168 = _s133 + _s167
     _s169 = _s132 + _s168
-    _s170 = _a3_1*_a3_4
-    _s171 = _a2_1*_a3_3 + _s170
+    _s170 = 0*_JT_3_4
+    _s171 = 0*_JT_3_3 + _s170
     _s172 = _s156 + _s171
-    _s173 = _a2_3 + _a3_4
+    _s173 = _JT_2_3 + _JT_3_4
     _s174 = -_s173
-    _s175 = _a1_4*_a3_2 + _s143
-    _s176 = _a2_4*_a3_3
-    _s177 = -_a2_3*_a3_4 + _s176
-    _s178 = -_a1_2*_s174 - _s175 - _s177
-    _s179 = _a2_4*_a3_2
-    _s180 = _a2_2*_a3_3
-    _s181 = _a2_3*_a3_4 - _s176
-    _s182 = -_a1_2*_s181 - _a1_3*(_s149 + _s179) - _a1_4*(_a3_2*_a3_4 + _s180) - _s174*_s175
-    _s183 = -_a1_2 - _s173
-    _s184 = -_a0_1*_s182 - _a0_2*(_a1_2*_s166 + _a1_3*_s169 + _a1_4*_s172) - _a0_3*(_a2_2*_s166 + _a2_3*_s169 + _a2_4*_s172) - _a0_4*(_a3_2*_s166 + _a3_3*_s169 + _a3_4*_s172) + _s178*(-_a0_4*_a3_1 - _s140) + _s183*(-_a0_2*_s166 - _a0_3*_s169 - _a0_4*_s172)
-    _s185 = _a1_0*_a1_2
+    _s175 = 0*_JT_3_2 + _s143
+    _s176 = 0*_JT_3_3
+    _s177 = -_JT_2_3*_JT_3_4 + _s176
+    _s178 = -_JT_1_2*_s174 - _s175 - _s177
+    _s179 = 0*_JT_3_2
+    _s180 = _JT_2_2*_JT_3_3
+    _s181 = _JT_2_3*_JT_3_4 - _s176
+    _s182 = -_JT_1_2*_s181 - _JT_1_3*(_s149 + _s179) - 0*(_JT_3_2*_JT_3_4 + _s180) - _s174*_s175
+    _s183 = -_JT_1_2 - _s173
+    _s184 = -_JT_0_1*_s182 - _JT_0_2*(_JT_1_2*_s166 + _JT_1_3*_s169 + 0*_s172) - _JT_0_3*(_JT_2_2*_s166 + _JT_2_3*_s169 + 0*_s172) - 0*(_JT_3_2*_s166 + _JT_3_3*_s169 + _JT_3_4*_s172) + _s178*(-0*0 - _s140) + _s183*(-_JT_0_2*_s166 - _JT_0_3*_s169 - 0*_s172)
+    _s185 = _JT_1_0*_JT_1_2
     _s186 = _s185 + _s20
-    _s187 = _a1_0*_a3_2
+    _s187 = _JT_1_0*_JT_3_2
     _s188 = _s187 + _s8
-    _s189 = _a1_0*_a4_2
+    _s189 = _JT_1_0*_tmp41
     _s190 = _s12 + _s189
-    _s191 = _a0_2*_a1_0
-    _s192 = _a0_3*_a3_0
-    _s193 = _a0_4*_a4_0
+    _s191 = _JT_0_2*_JT_1_0
+    _s192 = _JT_0_3*0
+    _s193 = 0*0
     _s194 = _s192 + _s193
-    _s195 = _a0_0*_s161 + _a0_2*(_a1_2*_s186 + _a1_3*_s188 + _a1_4*_s190) + _a0_3*(_a3_2*_s186 + _a3_3*_s188 + _a3_4*_s190) + _a0_4*(_a4_2*_s186 + _a4_3*_s188 + _a4_4*_s190) - _s160*(-_s191 - _s194) - _s162*(-_a0_2*_s186 - _a0_3*_s188 - _a0_4*_s190)
-    _s196 = _a1_4*_a3_0
-    _s197 = _a1_3*_a2_0
+    _s195 = _tmp8*_s161 + _JT_0_2*(_JT_1_2*_s186 + _JT_1_3*_s188 + 0*_s190) + _JT_0_3*(_JT_3_2*_s186 + _JT_3_3*_s188 + _JT_3_4*_s190) + 0*(_tmp41*_s186 + _JT_4_3*_s188 + _tmp45*_s190) - _s160*(-_s191 - _s194) - _s162*(-_JT_0_2*_s186 - _JT_0_3*_s188 - 0*_s190)
+    _s196 = 0*0
+    _s197 = _JT_1_3*0
     _s198 = _s185 + _s197
     _s199 = _s196 + _s198
-    _s200 = _a2_4*_a3_0
-    _s201 = _a2_0*_a2_3
-    _s202 = _a1_0*_a2_2 + _s201
+    _s200 = 0*0
+    _s201 = 0*_JT_2_3
+    _s202 = _JT_1_0*_JT_2_2 + _s201
     _s203 = _s200 + _s202
-    _s204 = _a3_0*_a3_4
-    _s205 = _a2_0*_a3_3 + _s204
+    _s204 = 0*_JT_3_4
+    _s205 = 0*_JT_3_3 + _s204
     _s206 = _s187 + _s205
-    _s207 = _a0_4*_a3_0
-    _s208 = _a0_3*_a2_0
+    _s207 = 0*0
+    _s208 = _JT_0_3*0
     _s209 = _s191 + _s208
-    _s210 = _a0_0*_s182 + _a0_2*(_a1_2*_s199 + _a1_3*_s203 + _a1_4*_s206) + _a0_3*(_a2_2*_s199 + _a2_3*_s203 + _a2_4*_s206) + _a0_4*(_a3_2*_s199 + _a3_3*_s203 + _a3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_a0_2*_s199 - _a0_3*_s203 - _a0_4*_s206)
-    _s211 = _a0_2*_a2_0
-    _s212 = -_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s194 - _s211) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)
+    _s210 = _tmp8*_s182 + _JT_0_2*(_JT_1_2*_s199 + _JT_1_3*_s203 + 0*_s206) + _JT_0_3*(_JT_2_2*_s199 + _JT_2_3*_s203 + 0*_s206) + 0*(_JT_3_2*_s199 + _JT_3_3*_s203 + _JT_3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_JT_0_2*_s199 - _JT_0_3*_s203 - 0*_s206)
+    _s211 = _JT_0_2*0
+    _s212 = -_tmp8*_s35 - _JT_0_2*_s14 - _JT_0_3*_s15 - 0*_s16 + _s28*(-_s194 - _s211) + _s36*(-_JT_0_2*_s4 - _JT_0_3*_s9 - 0*_s13)
     _s213 = _s19 + _s198
     _s214 = _s2 + _s202
-    _s215 = _a2_0*_a4_3 + _s11
+    _s215 = 0*_JT_4_3 + _s11
     _s216 = _s189 + _s215
-    _s217 = -_a0_0*_s152 - _a0_2*(_a1_2*_s213 + _a1_3*_s214 + _a1_4*_s216) - _a0_3*(_a2_2*_s213 + _a2_3*_s214 + _a2_4*_s216) - _a0_4*(_a4_2*_s213 + _a4_3*_s214 + _a4_4*_s216) + _s148*(-_s193 - _s209) + _s153*(-_a0_2*_s213 - _a0_3*_s214 - _a0_4*_s216)
-    _s218 = _a0_1*_a2_0
-    _s219 = _a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s194 - _s218) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)
-    _s220 = _a1_0*_a1_1
+    _s217 = -_tmp8*_s152 - _JT_0_2*(_JT_1_2*_s213 + _JT_1_3*_s214 + 0*_s216) - _JT_0_3*(_JT_2_2*_s213 + _JT_2_3*_s214 + 0*_s216) - 0*(_tmp41*_s213 + _JT_4_3*_s214 + _tmp45*_s216) + _s148*(-_s193 - _s209) + _s153*(-_JT_0_2*_s213 - _JT_0_3*_s214 - 0*_s216)
+    _s218 = _JT_0_1*0
+    _s219 = _tmp8*_s98 + _JT_0_1*_s94 + _JT_0_3*_s95 + 0*_s96 - _s97*(-_s194 - _s218) - _s99*(-_JT_0_1*_s91 - _JT_0_3*_s92 - 0*_s93)
+    _s220 = _JT_1_0*_tmp32
     _s221 = _s197 + _s220
     _s222 = _s19 + _s221
-    _s223 = _a1_0*_a2_1
+    _s223 = _JT_1_0*0
     _s224 = _s201 + _s223
     _s225 = _s2 + _s224
-    _s226 = _a1_0*_a4_1
+    _s226 = _JT_1_0*0
     _s227 = _s215 + _s226
-    _s228 = _a0_1*_a1_0
+    _s228 = _JT_0_1*_JT_1_0
     _s229 = _s208 + _s228
-    _s230 = _a0_0*(-_a1_1*_s151 - _a1_3*_s134 - _a1_4*_s137 - _s130*_s142) + _a0_1*(_a1_1*_s222 + _a1_3*_s225 + _a1_4*_s227) + _a0_3*(_a2_1*_s222 + _a2_3*_s225 + _a2_4*_s227) + _a0_4*(_a4_1*_s222 + _a4_3*_s225 + _a4_4*_s227) - (-_a1_1 - _s141)*(-_a0_1*_s222 - _a0_3*_s225 - _a0_4*_s227) - (-_s193 - _s229)*(-_a1_1*_s142 - _s130 - _s147)
+    _s230 = _tmp8*(-_tmp32*_s151 - _JT_1_3*_s134 - 0*_s137 - _s130*_s142) + _JT_0_1*(_tmp32*_s222 + _JT_1_3*_s225 + 0*_s227) + _JT_0_3*(0*_s222 + _JT_2_3*_s225 + 0*_s227) + 0*(0*_s222 + _JT_4_3*_s225 + _tmp45*_s227) - (-_tmp32 - _s141)*(-_JT_0_1*_s222 - _JT_0_3*_s225 - 0*_s227) - (-_s193 - _s229)*(-_tmp32*_s142 - _s130 - _s147)
     _s231 = _s20 + _s220
-    _s232 = _a1_0*_a3_1
+    _s232 = _JT_1_0*0
     _s233 = _s232 + _s8
     _s234 = _s12 + _s226
-    _s235 = -_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s231 + _a1_3*_s233 + _a1_4*_s234) - _a0_3*(_a3_1*_s231 + _a3_3*_s233 + _a3_4*_s234) - _a0_4*(_a4_1*_s231 + _a4_3*_s233 + _a4_4*_s234) + (-_a1_1 - _s21)*(-_a0_1*_s231 - _a0_3*_s233 - _a0_4*_s234) + (-_s194 - _s228)*(-_a1_1*_s22 - _s27 - _s89)
+    _s235 = -_tmp8*(-_tmp32*_s34 - _JT_1_3*_s78 - 0*_s81 - _s22*_s89) - _JT_0_1*(_tmp32*_s231 + _JT_1_3*_s233 + 0*_s234) - _JT_0_3*(0*_s231 + _JT_3_3*_s233 + _JT_3_4*_s234) - 0*(0*_s231 + _JT_4_3*_s233 + _tmp45*_s234) + (-_tmp32 - _s21)*(-_JT_0_1*_s231 - _JT_0_3*_s233 - 0*_s234) + (-_s194 - _s228)*(-_tmp32*_s22 - _s27 - _s89)
     _s236 = _s196 + _s221
     _s237 = _s200 + _s224
     _s238 = _s205 + _s232
-    _s239 = -_a0_0*(-_a1_1*_s181 - _a1_3*_s168 - _a1_4*_s171 - _s165*_s174) - _a0_1*(_a1_1*_s236 + _a1_3*_s237 + _a1_4*_s238) - _a0_3*(_a2_1*_s236 + _a2_3*_s237 + _a2_4*_s238) - _a0_4*(_a3_1*_s236 + _a3_3*_s237 + _a3_4*_s238) + (-_a1_1 - _s173)*(-_a0_1*_s236 - _a0_3*_s237 - _a0_4*_s238) + (-_s207 - _s229)*(-_a1_1*_s174 - _s165 - _s177)
+    _s239 = -_tmp8*(-_tmp32*_s181 - _JT_1_3*_s168 - 0*_s171 - _s165*_s174) - _JT_0_1*(_tmp32*_s236 + _JT_1_3*_s237 + 0*_s238) - _JT_0_3*(0*_s236 + _JT_2_3*_s237 + 0*_s238) - 0*(0*_s236 + _JT_3_3*_s237 + _JT_3_4*_s238) + (-_tmp32 - _s173)*(-_JT_0_1*_s236 - _JT_0_3*_s237 - 0*_s238) + (-_s207 - _s229)*(-_tmp32*_s174 - _s165 - _s177)
     _s240 = _s19 + _s220
     _s241 = _s240 + _s53
     _s242 = _s232 + _s42
     _s243 = _s242 + _s7
     _s244 = _s11 + _s226
     _s245 = _s244 + _s46
-    _s246 = _a0_2*_a3_0
+    _s246 = _JT_0_2*0
     _s247 = _s193 + _s246
-    _s248 = _a1_2*_a3_1
+    _s248 = _JT_1_2*0
     _s249 = _s248 + _s88
-    _s250 = _a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s249*_s56) + _a0_1*(_a1_1*_s241 + _a1_2*_s243 + _a1_4*_s245) + _a0_2*(_a3_1*_s241 + _a3_2*_s243 + _a3_4*_s245) + _a0_4*(_a4_1*_s241 + _a4_2*_s243 + _a4_4*_s245) - (-_a1_1 - _s55)*(-_a0_1*_s241 - _a0_2*_s243 - _a0_4*_s245) - (-_s228 - _s247)*(-_a1_1*_s56 - _s249 - _s60)
+    _s250 = _tmp8*(-_tmp32*_s68 - _JT_1_2*_s64 - 0*_s67 - _s249*_s56) + _JT_0_1*(_tmp32*_s241 + _JT_1_2*_s243 + 0*_s245) + _JT_0_2*(0*_s241 + _JT_3_2*_s243 + _JT_3_4*_s245) + 0*(0*_s241 + _tmp41*_s243 + _tmp45*_s245) - (-_tmp32 - _s55)*(-_JT_0_1*_s241 - _JT_0_2*_s243 - 0*_s245) - (-_s228 - _s247)*(-_tmp32*_s56 - _s249 - _s60)
     _s251 = _s17 + _s220
     _s252 = _s196 + _s251
     _s253 = _s0 + _s223
@@ -6116,68 +5781,77 @@ def _task_operational_mass_single(_q, _p):
     _s255 = _s232 + _s5
     _s256 = _s204 + _s255
     _s257 = _s211 + _s228
-    _s258 = _a2_2 + _a3_4
+    _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
     _s260 = _s164 + _s86
-    _s261 = _a0_0*(-_a1_1*(_a2_2*_a3_4 - _s179) - _a1_2*(_s167 + _s72) - _a1_4*(_s170 + _s76) - _s259*_s260) + _a0_1*(_a1_1*_s252 + _a1_2*_s254 + _a1_4*_s256) + _a0_2*(_a2_1*_s252 + _a2_2*_s254 + _a2_4*_s256) + _a0_4*(_a3_1*_s252 + _a3_2*_s254 + _a3_4*_s256) - (-_a1_1 - _s258)*(-_a0_1*_s252 - _a0_2*_s254 - _a0_4*_s256) - (-_s207 - _s257)*(-_a1_1*_s259 + _a2_2*_a3_4 - _s179 - _s260)
-    _s262 = -_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s218 - _s247) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)
+    _s261 = _tmp8*(-_tmp32*(_JT_2_2*_JT_3_4 - _s179) - _JT_1_2*(_s167 + _s72) - 0*(_s170 + _s76) - _s259*_s260) + _JT_0_1*(_tmp32*_s252 + _JT_1_2*_s254 + 0*_s256) + _JT_0_2*(0*_s252 + _JT_2_2*_s254 + 0*_s256) + 0*(0*_s252 + _JT_3_2*_s254 + _JT_3_4*_s256) - (-_tmp32 - _s258)*(-_JT_0_1*_s252 - _JT_0_2*_s254 - 0*_s256) - (-_s207 - _s257)*(-_tmp32*_s259 + _JT_2_2*_JT_3_4 - _s179 - _s260)
+    _s262 = -_tmp8*_s69 - _JT_0_1*_s49 - _JT_0_2*_s50 - 0*_s51 + _s61*(-_s218 - _s247) + _s70*(-_JT_0_1*_s40 - _JT_0_2*_s44 - 0*_s48)
     _s263 = _s17 + _s240
     _s264 = _s2 + _s253
     _s265 = _s10 + _s244
-    _s266 = _a2_2 + _a4_4
+    _s266 = _JT_2_2 + _tmp45
     _s267 = -_s266
     _s268 = _s86 + _s88
-    _s269 = -_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s267*_s268) - _a0_1*(_a1_1*_s263 + _a1_2*_s264 + _a1_4*_s265) - _a0_2*(_a2_1*_s263 + _a2_2*_s264 + _a2_4*_s265) - _a0_4*(_a4_1*_s263 + _a4_2*_s264 + _a4_4*_s265) + (-_a1_1 - _s266)*(-_a0_1*_s263 - _a0_2*_s264 - _a0_4*_s265) + (-_s193 - _s257)*(-_a1_1*_s267 + _a2_2*_a4_4 - _s24 - _s268)
-    _s270 = _a0_3*_a4_0
+    _s269 = -_tmp8*(-_tmp32*(_JT_2_2*_tmp45 - _s24) - _JT_1_2*(_s58 + _s72) - 0*(_s66 + _s80) - _s267*_s268) - _JT_0_1*(_tmp32*_s263 + _JT_1_2*_s264 + 0*_s265) - _JT_0_2*(0*_s263 + _JT_2_2*_s264 + 0*_s265) - 0*(0*_s263 + _tmp41*_s264 + _tmp45*_s265) + (-_tmp32 - _s266)*(-_JT_0_1*_s263 - _JT_0_2*_s264 - 0*_s265) + (-_s193 - _s257)*(-_tmp32*_s267 + _JT_2_2*_tmp45 - _s24 - _s268)
+    _s270 = _JT_0_3*0
     _s271 = _s246 + _s270
-    _s272 = _a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)
+    _s272 = _tmp8*_s122 + _JT_0_1*_s107 + _JT_0_2*_s108 + _JT_0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_JT_0_1*_s102 - _JT_0_2*_s104 - _JT_0_3*_s106)
     _s273 = _s110 + _s251
     _s274 = _s101 + _s253
     _s275 = _s105 + _s226
     _s276 = _s10 + _s275
-    _s277 = _a2_2 + _a4_3
+    _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
-    _s279 = _a2_3*_a4_2
-    _s280 = _a1_3*_a4_1
+    _s279 = _JT_2_3*_tmp41
+    _s280 = _JT_1_3*0
     _s281 = _s280 + _s86
-    _s282 = _a0_0*(-_a1_1*(_s150 - _s279) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s278*_s281) + _a0_1*(_a1_1*_s273 + _a1_2*_s274 + _a1_3*_s276) + _a0_2*(_a2_1*_s273 + _a2_2*_s274 + _a2_3*_s276) + _a0_3*(_a4_1*_s273 + _a4_2*_s274 + _a4_3*_s276) - (-_a1_1 - _s277)*(-_a0_1*_s273 - _a0_2*_s274 - _a0_3*_s276) - (-_s257 - _s270)*(-_a1_1*_s278 + _a2_2*_a4_3 - _s279 - _s281)
+    _s282 = _tmp8*(-_tmp32*(_s150 - _s279) - _JT_1_2*(_s113 + _s72) - _JT_1_3*(_s119 + _s80) - _s278*_s281) + _JT_0_1*(_tmp32*_s273 + _JT_1_2*_s274 + _JT_1_3*_s276) + _JT_0_2*(0*_s273 + _JT_2_2*_s274 + _JT_2_3*_s276) + _JT_0_3*(0*_s273 + _tmp41*_s274 + _JT_4_3*_s276) - (-_tmp32 - _s277)*(-_JT_0_1*_s273 - _JT_0_2*_s274 - _JT_0_3*_s276) - (-_s257 - _s270)*(-_tmp32*_s278 + _JT_2_2*_JT_4_3 - _s279 - _s281)
     _s283 = _s110 + _s220 + _s53
     _s284 = _s103 + _s242
     _s285 = _s275 + _s46
     _s286 = _s248 + _s280
-    _s287 = -_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s286) - _a0_1*(_a1_1*_s283 + _a1_2*_s284 + _a1_3*_s285) - _a0_2*(_a3_1*_s283 + _a3_2*_s284 + _a3_3*_s285) - _a0_3*(_a4_1*_s283 + _a4_2*_s284 + _a4_3*_s285) + (-_a1_1 - _s111)*(-_a0_1*_s283 - _a0_2*_s284 - _a0_3*_s285) + (-_s228 - _s271)*(-_a1_1*_s112 - _s116 - _s286)
+    _s287 = -_tmp8*(-_tmp32*_s121 - _JT_1_2*_s118 - _JT_1_3*_s120 - _s112*_s286) - _JT_0_1*(_tmp32*_s283 + _JT_1_2*_s284 + _JT_1_3*_s285) - _JT_0_2*(0*_s283 + _JT_3_2*_s284 + _JT_3_3*_s285) - _JT_0_3*(0*_s283 + _tmp41*_s284 + _JT_4_3*_s285) + (-_tmp32 - _s111)*(-_JT_0_1*_s283 - _JT_0_2*_s284 - _JT_0_3*_s285) + (-_s228 - _s271)*(-_tmp32*_s112 - _s116 - _s286)
     _s288 = _s18 + _s251
     _s289 = _s1 + _s253
     _s290 = _s255 + _s6
-    _s291 = _a2_2 + _a3_3
+    _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
     _s293 = _s86 + _s87
-    _s294 = -_a0_0*(-_a1_1*(_s180 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s292*_s293) - _a0_1*(_a1_1*_s288 + _a1_2*_s289 + _a1_3*_s290) - _a0_2*(_a2_1*_s288 + _a2_2*_s289 + _a2_3*_s290) - _a0_3*(_a3_1*_s288 + _a3_2*_s289 + _a3_3*_s290) + (-_a1_1 - _s291)*(-_a0_1*_s288 - _a0_2*_s289 - _a0_3*_s290) + (-_s192 - _s257)*(-_a1_1*_s292 + _a2_2*_a3_3 - _s23 - _s293)
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
+    _s294 = -_tmp8*(-_tmp32*(_s180 - _s23) - _JT_1_2*(_s72 + _s73) - _JT_1_3*(_s76 + _s77) - _s292*_s293) - _JT_0_1*(_tmp32*_s288 + _JT_1_2*_s289 + _JT_1_3*_s290) - _JT_0_2*(0*_s288 + _JT_2_2*_s289 + _JT_2_3*_s290) - _JT_0_3*(0*_s288 + _JT_3_2*_s289 + _JT_3_3*_s290) + (-_tmp32 - _s291)*(-_JT_0_1*_s288 - _JT_0_2*_s289 - _JT_0_3*_s290) + (-_s192 - _s257)*(-_tmp32*_s292 + _JT_2_2*_JT_3_3 - _s23 - _s293)
+    _det = _tmp8*_s90 + _JT_0_1*_s37 + _JT_0_2*_s100 + _JT_0_3*_s71 + 0*_s124
     _inv = 1/_det
-    _Mbar = [[_inv*(_b0_0*_s90 + _b1_0*_s127 + _b2_0*_s163 + _b3_0*_s154 + _b4_0*_s184), _inv*(_b0_1*_s90 + _b1_1*_s127 + _b2_1*_s163 + _b3_1*_s154 + _b4_1*_s184), _inv*(_b0_2*_s90 + _b1_2*_s127 + _b2_2*_s163 + _b3_2*_s154 + _b4_2*_s184), _inv*(_b0_3*_s90 + _b1_3*_s127 + _b2_3*_s163 + _b3_3*_s154 + _b4_3*_s184), _inv*(_b0_4*_s90 + _b1_4*_s127 + _b2_4*_s163 + _b3_4*_s154 + _b4_4*_s184), ], [_inv*(_b0_0*_s37 + _b1_0*_s212 + _b2_0*_s195 + _b3_0*_s217 + _b4_0*_s210), _inv*(_b0_1*_s37 + _b1_1*_s212 + _b2_1*_s195 + _b3_1*_s217 + _b4_1*_s210), _inv*(_b0_2*_s37 + _b1_2*_s212 + _b2_2*_s195 + _b3_2*_s217 + _b4_2*_s210), _inv*(_b0_3*_s37 + _b1_3*_s212 + _b2_3*_s195 + _b3_3*_s217 + _b4_3*_s210), _inv*(_b0_4*_s37 + _b1_4*_s212 + _b2_4*_s195 + _b3_4*_s217 + _b4_4*_s210), ], [_inv*(_b0_0*_s100 + _b1_0*_s219 + _b2_0*_s235 + _b3_0*_s230 + _b4_0*_s239), _inv*(_b0_1*_s100 + _b1_1*_s219 + _b2_1*_s235 + _b3_1*_s230 + _b4_1*_s239), _inv*(_b0_2*_s100 + _b1_2*_s219 + _b2_2*_s235 + _b3_2*_s230 + _b4_2*_s239), _inv*(_b0_3*_s100 + _b1_3*_s219 + _b2_3*_s235 + _b3_3*_s230 + _b4_3*_s239), _inv*(_b0_4*_s100 + _b1_4*_s219 + _b2_4*_s235 + _b3_4*_s230 + _b4_4*_s239), ], [_inv*(_b0_0*_s71 + _b1_0*_s262 + _b2_0*_s250 + _b3_0*_s269 + _b4_0*_s261), _inv*(_b0_1*_s71 + _b1_1*_s262 + _b2_1*_s250 + _b3_1*_s269 + _b4_1*_s261), _inv*(_b0_2*_s71 + _b1_2*_s262 + _b2_2*_s250 + _b3_2*_s269 + _b4_2*_s261), _inv*(_b0_3*_s71 + _b1_3*_s262 + _b2_3*_s250 + _b3_3*_s269 + _b4_3*_s261), _inv*(_b0_4*_s71 + _b1_4*_s262 + _b2_4*_s250 + _b3_4*_s269 + _b4_4*_s261), ], [_inv*(_b0_0*_s124 + _b1_0*_s272 + _b2_0*_s287 + _b3_0*_s282 + _b4_0*_s294), _inv*(_b0_1*_s124 + _b1_1*_s272 + _b2_1*_s287 + _b3_1*_s282 + _b4_1*_s294), _inv*(_b0_2*_s124 + _b1_2*_s272 + _b2_2*_s287 + _b3_2*_s282 + _b4_2*_s294), _inv*(_b0_3*_s124 + _b1_3*_s272 + _b2_3*_s287 + _b3_3*_s282 + _b4_3*_s294), _inv*(_b0_4*_s124 + _b1_4*_s272 + _b2_4*_s287 + _b3_4*_s282 + _b4_4*_s294), ], ]
-    return _Mbar
+    _Mbar_0_0 = _inv*(_Z_0_0*_s90 + _Z_0_1*_s127 + _Z_0_2*_s163 + _Z_0_3*_s154 + _Z_0_4*_s184)
+    _Mbar_0_1 = _inv*(_Z_1_0*_s90 + _Z_1_1*_s127 + _Z_1_2*_s163 + _Z_1_3*_s154 + _Z_1_4*_s184)
+    _Mbar_0_2 = _inv*(_Z_2_0*_s90 + _Z_2_1*_s127 + _Z_2_2*_s163 + _Z_2_3*_s154 + _Z_2_4*_s184)
+    _Mbar_0_3 = _inv*(_Z_3_0*_s90 + _Z_3_1*_s127 + _Z_3_2*_s163 + _Z_3_3*_s154 + _Z_3_4*_s184)
+    _Mbar_0_4 = _inv*(_Z_4_0*_s90 + _Z_4_1*_s127 + _Z_4_2*_s163 + _Z_4_3*_s154 + _Z_4_4*_s184)
+    _Mbar_1_0 = _inv*(_Z_0_0*_s37 + _Z_0_1*_s212 + _Z_0_2*_s195 + _Z_0_3*_s217 + _Z_0_4*_s210)
+    _Mbar_1_1 = _inv*(_Z_1_0*_s37 + _Z_1_1*_s212 + _Z_1_2*_s195 + _Z_1_3*_s217 + _Z_1_4*_s210)
+    _Mbar_1_2 = _inv*(_Z_2_0*_s37 + _Z_2_1*_s212 + _Z_2_2*_s195 + _Z_2_3*_s217 + _Z_2_4*_s210)
+    _Mbar_1_3 = _inv*(_Z_3_0*_s37 + _Z_3_1*_s212 + _Z_3_2*_s195 + _Z_3_3*_s217 + _Z_3_4*_s210)
+    _Mbar_1_4 = _inv*(_Z_4_0*_s37 + _Z_4_1*_s212 + _Z_4_2*_s195 + _Z_4_3*_s217 + _Z_4_4*_s210)
+    _Mbar_2_0 = _inv*(_Z_0_0*_s100 + _Z_0_1*_s219 + _Z_0_2*_s235 + _Z_0_3*_s230 + _Z_0_4*_s239)
+    _Mbar_2_1 = _inv*(_Z_1_0*_s100 + _Z_1_1*_s219 + _Z_1_2*_s235 + _Z_1_3*_s230 + _Z_1_4*_s239)
+    _Mbar_2_2 = _inv*(_Z_2_0*_s100 + _Z_2_1*_s219 + _Z_2_2*_s235 + _Z_2_3*_s230 + _Z_2_4*_s239)
+    _Mbar_2_3 = _inv*(_Z_3_0*_s100 + _Z_3_1*_s219 + _Z_3_2*_s235 + _Z_3_3*_s230 + _Z_3_4*_s239)
+    _Mbar_2_4 = _inv*(_Z_4_0*_s100 + _Z_4_1*_s219 + _Z_4_2*_s235 + _Z_4_3*_s230 + _Z_4_4*_s239)
+    _Mbar_3_0 = _inv*(_Z_0_0*_s71 + _Z_0_1*_s262 + _Z_0_2*_s250 + _Z_0_3*_s269 + _Z_0_4*_s261)
+    _Mbar_3_1 = _inv*(_Z_1_0*_s71 + _Z_1_1*_s262 + _Z_1_2*_s250 + _Z_1_3*_s269 + _Z_1_4*_s261)
+    _Mbar_3_2 = _inv*(_Z_2_0*_s71 + _Z_2_1*_s262 + _Z_2_2*_s250 + _Z_2_3*_s269 + _Z_2_4*_s261)
+    _Mbar_3_3 = _inv*(_Z_3_0*_s71 + _Z_3_1*_s262 + _Z_3_2*_s250 + _Z_3_3*_s269 + _Z_3_4*_s261)
+    _Mbar_3_4 = _inv*(_Z_4_0*_s71 + _Z_4_1*_s262 + _Z_4_2*_s250 + _Z_4_3*_s269 + _Z_4_4*_s261)
+    _Mbar_4_0 = _inv*(_Z_0_0*_s124 + _Z_0_1*_s272 + _Z_0_2*_s287 + _Z_0_3*_s282 + _Z_0_4*_s294)
+    _Mbar_4_1 = _inv*(_Z_1_0*_s124 + _Z_1_1*_s272 + _Z_1_2*_s287 + _Z_1_3*_s282 + _Z_1_4*_s294)
+    _Mbar_4_2 = _inv*(_Z_2_0*_s124 + _Z_2_1*_s272 + _Z_2_2*_s287 + _Z_2_3*_s282 + _Z_2_4*_s294)
+    _Mbar_4_3 = _inv*(_Z_3_0*_s124 + _Z_3_1*_s272 + _Z_3_2*_s287 + _Z_3_3*_s282 + _Z_3_4*_s294)
+    _Mbar_4_4 = _inv*(_Z_4_0*_s124 + _Z_4_1*_s272 + _Z_4_2*_s287 + _Z_4_3*_s282 + _Z_4_4*_s294)
+    return [_Mbar_0_0, _Mbar_0_1, _Mbar_0_2, _Mbar_0_3, _Mbar_0_4, _Mbar_1_0, _Mbar_1_1, _Mbar_1_2, _Mbar_1_3, _Mbar_1_4, _Mbar_2_0, _Mbar_2_1, _Mbar_2_2, _Mbar_2_3, _Mbar_2_4, _Mbar_3_0, _Mbar_3_1, _Mbar_3_2, _Mbar_3_3, _Mbar_3_4, _Mbar_4_0, _Mbar_4_1, _Mbar_4_2, _Mbar_4_3, _Mbar_4_4]
 
 
-def task_operational_mass(q, p):
-    r"""Mbar = J^-T M' J^-1 (task, eq. 24).
-
-    Returns shape (..., 5, 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_operational_mass_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, phi, th1, th2, th3, = _split(_q)
-    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _split(_p)
-    # Intermediate terms (141)
+def _task_operational_mass_rows(_q, _p):
+    """task_operational_mass over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, th3, = _q
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
@@ -6319,304 +5993,273 @@ def task_operational_mass(q, p):
     _tmp138 = -_tmp136
     _tmp139 = I2_yy + _tmp71
     _tmp140 = _tmp139 + _tmp95
-    # Outputs
-    _JT = np.zeros(_batch + (5, 5))
-    _JT[..., 0, 0] = _tmp8
-    _JT[..., 0, 1] = -_tmp10 + _tmp9
-    _JT[..., 0, 2] = _tmp26 + _tmp8
-    _JT[..., 0, 3] = -_tmp10 + (1/2)*_tmp3*r - _tmp31
-    _JT[..., 1, 0] = _tmp2 - _tmp7
-    _JT[..., 1, 1] = _tmp32
-    _JT[..., 1, 2] = (1/2)*_tmp0*r - _tmp26 - _tmp7
-    _JT[..., 1, 3] = _tmp31 + _tmp32
-    _JT[..., 2, 2] = -_tmp34 - _tmp36 - _tmp37 - _tmp38
-    _JT[..., 2, 3] = _tmp27*_tmp33 + _tmp29*_tmp35 + _tmp39 + _tmp40
-    _JT[..., 3, 2] = -_tmp34 + _tmp37 + _tmp41
-    _JT[..., 3, 3] = (1/2)*_tmp27*l1 - _tmp39 - _tmp42
-    _JT[..., 3, 4] = _tmp43*l1 + _tmp45
-    _JT[..., 4, 2] = _tmp41
-    _JT[..., 4, 3] = -_tmp42
-    _JT[..., 4, 4] = _tmp45
-    _Mr = np.zeros(_batch + (5, 5))
-    _Mr[..., 0, 0] = _tmp51 + _tmp53 + _tmp56 - _tmp59 + _tmp98
-    _Mr[..., 0, 1] = _tmp101
-    _Mr[..., 0, 2] = _tmp119
-    _Mr[..., 0, 3] = _tmp129
-    _Mr[..., 0, 4] = _tmp125
-    _Mr[..., 1, 0] = _tmp101
-    _Mr[..., 1, 1] = -_tmp51 - _tmp53 - _tmp56 + _tmp59 + _tmp98
-    _Mr[..., 1, 2] = _tmp132
-    _Mr[..., 1, 3] = _tmp134
-    _Mr[..., 1, 4] = _tmp135
-    _Mr[..., 2, 0] = _tmp119
-    _Mr[..., 2, 1] = _tmp132
-    _Mr[..., 2, 2] = _tmp115 + _tmp78 + _tmp83 + _tmp84 + _tmp85 + _tmp95 + _tmp96
-    _Mr[..., 2, 3] = _tmp137
-    _Mr[..., 2, 4] = _tmp138
-    _Mr[..., 3, 0] = _tmp129
-    _Mr[..., 3, 1] = _tmp134
-    _Mr[..., 3, 2] = _tmp137
-    _Mr[..., 3, 3] = I1_yy + _tmp139 + _tmp80 + 2*_tmp95
-    _Mr[..., 3, 4] = _tmp140
-    _Mr[..., 4, 0] = _tmp125
-    _Mr[..., 4, 1] = _tmp135
-    _Mr[..., 4, 2] = _tmp138
-    _Mr[..., 4, 3] = _tmp140
-    _Mr[..., 4, 4] = _tmp139
-    # _Z = _JT^-1 _Mr (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a0_4, _a1_0, _a1_1, _a1_2, _a1_3, _a1_4, _a2_0, _a2_1, _a2_2, _a2_3, _a2_4, _a3_0, _a3_1, _a3_2, _a3_3, _a3_4, _a4_0, _a4_1, _a4_2, _a4_3, _a4_4, = _split(_JT.reshape(_batch + (25,)))
-    _b0_0, _b0_1, _b0_2, _b0_3, _b0_4, _b1_0, _b1_1, _b1_2, _b1_3, _b1_4, _b2_0, _b2_1, _b2_2, _b2_3, _b2_4, _b3_0, _b3_1, _b3_2, _b3_3, _b3_4, _b4_0, _b4_1, _b4_2, _b4_3, _b4_4, = _split(_Mr.reshape(_batch + (25,)))
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
+    _JT_0_1 = -_tmp10 + _tmp9
+    _JT_0_2 = _tmp26 + _tmp8
+    _JT_0_3 = -_tmp10 + (1/2)*_tmp3*r - _tmp31
+    _JT_1_0 = _tmp2 - _tmp7
+    _JT_1_2 = (1/2)*_tmp0*r - _tmp26 - _tmp7
+    _JT_1_3 = _tmp31 + _tmp32
+    _JT_2_2 = -_tmp34 - _tmp36 - _tmp37 - _tmp38
+    _JT_2_3 = _tmp27*_tmp33 + _tmp29*_tmp35 + _tmp39 + _tmp40
+    _JT_3_2 = -_tmp34 + _tmp37 + _tmp41
+    _JT_3_3 = (1/2)*_tmp27*l1 - _tmp39 - _tmp42
+    _JT_3_4 = _tmp43*l1 + _tmp45
+    _JT_4_3 = -_tmp42
+    _Mr_0_0 = _tmp51 + _tmp53 + _tmp56 - _tmp59 + _tmp98
+    _Mr_1_1 = -_tmp51 - _tmp53 - _tmp56 + _tmp59 + _tmp98
+    _Mr_2_2 = _tmp115 + _tmp78 + _tmp83 + _tmp84 + _tmp85 + _tmp95 + _tmp96
+    _Mr_3_3 = I1_yy + _tmp139 + _tmp80 + 2*_tmp95
+    _s0 = 0*_JT_2_2
+    _s1 = _JT_2_3*0
+    _s2 = 0*0
     _s3 = _s1 + _s2
     _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
+    _s5 = 0*_JT_3_2
+    _s6 = 0*_JT_3_3
+    _s7 = _JT_3_4*0
     _s8 = _s6 + _s7
     _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
+    _s10 = 0*_tmp41
+    _s11 = 0*_tmp45
+    _s12 = 0*_JT_4_3 + _s11
     _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
+    _s14 = _JT_2_2*_s4 + _JT_2_3*_s9 + 0*_s13
+    _s15 = _JT_3_2*_s4 + _JT_3_3*_s9 + _JT_3_4*_s13
+    _s16 = _tmp41*_s4 + _JT_4_3*_s9 + _tmp45*_s13
+    _s17 = _JT_1_2*0
+    _s18 = _JT_1_3*0
+    _s19 = 0*0
     _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
+    _s21 = _JT_3_3 + _tmp45
     _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
+    _s23 = _JT_2_3*_JT_3_2
+    _s24 = 0*_tmp41
     _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
+    _s26 = _JT_3_4*_JT_4_3
+    _s27 = -_JT_3_3*_tmp45 + _s26
+    _s28 = -_JT_2_2*_s22 - _s25 - _s27
+    _s29 = _JT_3_4*_tmp41
+    _s30 = _JT_3_2*_JT_3_3 + _s29
+    _s31 = _JT_3_2*_JT_4_3
+    _s32 = _tmp41*_tmp45
     _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
+    _s34 = _JT_3_3*_tmp45 - _s26
+    _s35 = -_JT_2_2*_s34 - _JT_2_3*_s30 - 0*_s33 - _s22*_s25
+    _s36 = -_JT_2_2 - _s21
+    _s37 = _JT_1_0*_s35 + _JT_1_2*_s14 + _JT_1_3*_s15 + 0*_s16 - _s28*(-_s17 - _s20) - _s36*(-_JT_1_2*_s4 - _JT_1_3*_s9 - 0*_s13)
+    _s38 = 0*0
+    _s39 = _JT_2_2*0 + _s38
     _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
+    _s41 = 0*0
+    _s42 = 0*_JT_3_2
     _s43 = _s41 + _s42
     _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
+    _s45 = 0*0
+    _s46 = 0*_tmp41
     _s47 = _s45 + _s46
     _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
+    _s49 = 0*_s40 + _JT_2_2*_s44 + 0*_s48
+    _s50 = 0*_s40 + _JT_3_2*_s44 + _JT_3_4*_s48
+    _s51 = 0*_s40 + _tmp41*_s44 + _tmp45*_s48
+    _s52 = _tmp32*0
+    _s53 = _JT_1_2*0
     _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
+    _s55 = _JT_3_2 + _tmp45
     _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
+    _s57 = _JT_2_2*0
+    _s58 = 0*0
     _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
+    _s60 = -_JT_3_2*_tmp45 + _s29
+    _s61 = -0*_s56 - _s59 - _s60
+    _s62 = 0*_JT_3_2
+    _s63 = _JT_3_4*0
     _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
+    _s65 = 0*_tmp41
+    _s66 = 0*_tmp45
     _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
+    _s68 = _JT_3_2*_tmp45 - _s29
+    _s69 = -0*_s68 - _JT_2_2*_s64 - 0*_s67 - _s56*_s59
+    _s70 = -0 - _s55
+    _s71 = _JT_1_0*_s69 + _tmp32*_s49 + _JT_1_2*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp32*_s40 - _JT_1_2*_s44 - 0*_s48)
+    _s72 = 0*_JT_2_2
+    _s73 = _JT_2_3*0
     _s74 = _s58 + _s73
     _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
+    _s76 = 0*_JT_3_2
+    _s77 = 0*_JT_3_3
     _s78 = _s63 + _s77
     _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
+    _s80 = 0*_tmp41
+    _s81 = 0*_JT_4_3 + _s66
     _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
+    _s83 = _JT_2_2*_s75 + _JT_2_3*_s79 + 0*_s82
+    _s84 = _JT_3_2*_s75 + _JT_3_3*_s79 + _JT_3_4*_s82
+    _s85 = _tmp41*_s75 + _JT_4_3*_s79 + _tmp45*_s82
+    _s86 = _JT_1_2*0
+    _s87 = _JT_1_3*0
+    _s88 = 0*0
     _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
+    _s90 = -_tmp32*_s35 - _JT_1_2*_s83 - _JT_1_3*_s84 - 0*_s85 + _s28*(-_s86 - _s89) + _s36*(-_JT_1_2*_s75 - _JT_1_3*_s79 - 0*_s82)
     _s91 = _s3 + _s38
     _s92 = _s41 + _s8
     _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
+    _s94 = 0*_s91 + _JT_2_3*_s92 + 0*_s93
+    _s95 = 0*_s91 + _JT_3_3*_s92 + _JT_3_4*_s93
+    _s96 = 0*_s91 + _JT_4_3*_s92 + _tmp45*_s93
+    _s97 = -0*_s22 - _s27 - _s74
+    _s98 = -0*_s34 - _JT_2_3*_s78 - 0*_s81 - _s22*_s74
+    _s99 = -0 - _s21
+    _s100 = -_JT_1_0*_s98 - _tmp32*_s94 - _JT_1_3*_s95 - 0*_s96 + _s97*(-_s20 - _s52) + _s99*(-_tmp32*_s91 - _JT_1_3*_s92 - 0*_s93)
+    _s101 = _JT_2_3*0
     _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
+    _s103 = _JT_3_3*0
     _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
+    _s105 = 0*_JT_4_3
     _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
+    _s107 = 0*_s102 + _JT_2_2*_s104 + _JT_2_3*_s106
+    _s108 = 0*_s102 + _JT_3_2*_s104 + _JT_3_3*_s106
+    _s109 = 0*_s102 + _tmp41*_s104 + _JT_4_3*_s106
+    _s110 = _JT_1_3*0
+    _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
-    _s113 = _a2_3*_a4_1
+    _s113 = _JT_2_3*0
     _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
+    _s115 = _JT_3_3*_tmp41
+    _s116 = -_JT_3_2*_JT_4_3 + _s115
+    _s117 = -0*_s112 - _s114 - _s116
+    _s118 = _JT_3_3*0 + _s62
+    _s119 = 0*_JT_4_3
     _s120 = _s119 + _s65
     _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)
-    _s128 = _a1_1*_a1_2
-    _s129 = _a1_3*_a2_1
+    _s122 = -0*_s121 - _JT_2_2*_s118 - _JT_2_3*_s120 - _s112*_s114
+    _s123 = -0 - _s111
+    _s124 = -_JT_1_0*_s122 - _tmp32*_s107 - _JT_1_2*_s108 - _JT_1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp32*_s102 - _JT_1_2*_s104 - _JT_1_3*_s106)
+    _s125 = 0*0
+    _s126 = _JT_0_3*0 + _s125
+    _s127 = _JT_0_1*_s35 + _JT_0_2*_s83 + _JT_0_3*_s84 + 0*_s85 - _s28*(-_JT_0_2*0 - _s126) - _s36*(-_JT_0_2*_s75 - _JT_0_3*_s79 - 0*_s82)
+    _s128 = _tmp32*_JT_1_2
+    _s129 = _JT_1_3*0
     _s130 = _s129 + _s88
     _s131 = _s128 + _s130
-    _s132 = _a1_1*_a2_2
-    _s133 = _a2_1*_a2_3
+    _s132 = _tmp32*_JT_2_2
+    _s133 = 0*_JT_2_3
     _s134 = _s133 + _s58
     _s135 = _s132 + _s134
-    _s136 = _a1_1*_a4_2
-    _s137 = _a2_1*_a4_3 + _s66
+    _s136 = _tmp32*_tmp41
+    _s137 = 0*_JT_4_3 + _s66
     _s138 = _s136 + _s137
-    _s139 = _a0_2*_a1_1
-    _s140 = _a0_3*_a2_1 + _s139
-    _s141 = _a2_3 + _a4_4
+    _s139 = _JT_0_2*_tmp32
+    _s140 = _JT_0_3*0 + _s139
+    _s141 = _JT_2_3 + _tmp45
     _s142 = -_s141
-    _s143 = _a1_3*_a2_2
-    _s144 = _a1_4*_a4_2
+    _s143 = _JT_1_3*_JT_2_2
+    _s144 = 0*_tmp41
     _s145 = _s143 + _s144
-    _s146 = _a2_4*_a4_3
-    _s147 = -_a2_3*_a4_4 + _s146
-    _s148 = -_a1_2*_s142 - _s145 - _s147
-    _s149 = _a2_2*_a2_3
-    _s150 = _a2_2*_a4_3
-    _s151 = _a2_3*_a4_4 - _s146
-    _s152 = -_a1_2*_s151 - _a1_3*(_s149 + _s24) - _a1_4*(_s150 + _s32) - _s142*_s145
-    _s153 = -_a1_2 - _s141
-    _s154 = _a0_1*_s152 + _a0_2*(_a1_2*_s131 + _a1_3*_s135 + _a1_4*_s138) + _a0_3*(_a2_2*_s131 + _a2_3*_s135 + _a2_4*_s138) + _a0_4*(_a4_2*_s131 + _a4_3*_s135 + _a4_4*_s138) - _s148*(-_s125 - _s140) - _s153*(-_a0_2*_s131 - _a0_3*_s135 - _a0_4*_s138)
+    _s146 = 0*_JT_4_3
+    _s147 = -_JT_2_3*_tmp45 + _s146
+    _s148 = -_JT_1_2*_s142 - _s145 - _s147
+    _s149 = _JT_2_2*_JT_2_3
+    _s150 = _JT_2_2*_JT_4_3
+    _s151 = _JT_2_3*_tmp45 - _s146
+    _s152 = -_JT_1_2*_s151 - _JT_1_3*(_s149 + _s24) - 0*(_s150 + _s32) - _s142*_s145
+    _s153 = -_JT_1_2 - _s141
+    _s154 = _JT_0_1*_s152 + _JT_0_2*(_JT_1_2*_s131 + _JT_1_3*_s135 + 0*_s138) + _JT_0_3*(_JT_2_2*_s131 + _JT_2_3*_s135 + 0*_s138) + 0*(_tmp41*_s131 + _JT_4_3*_s135 + _tmp45*_s138) - _s148*(-_s125 - _s140) - _s153*(-_JT_0_2*_s131 - _JT_0_3*_s135 - 0*_s138)
     _s155 = _s128 + _s89
-    _s156 = _a1_1*_a3_2
+    _s156 = _tmp32*_JT_3_2
     _s157 = _s156 + _s78
     _s158 = _s136 + _s81
-    _s159 = _a1_3*_a3_2 + _s144
-    _s160 = -_a1_2*_s22 - _s159 - _s27
-    _s161 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s159*_s22
-    _s162 = -_a1_2 - _s21
-    _s163 = -_a0_1*_s161 - _a0_2*(_a1_2*_s155 + _a1_3*_s157 + _a1_4*_s158) - _a0_3*(_a3_2*_s155 + _a3_3*_s157 + _a3_4*_s158) - _a0_4*(_a4_2*_s155 + _a4_3*_s157 + _a4_4*_s158) + _s160*(-_s126 - _s139) + _s162*(-_a0_2*_s155 - _a0_3*_s157 - _a0_4*_s158)
-    _s164 = _a1_4*_a3_1
+    _s159 = _JT_1_3*_JT_3_2 + _s144
+    _s160 = -_JT_1_2*_s22 - _s159 - _s27
+    _s161 = -_JT_1_2*_s34 - _JT_1_3*_s30 - 0*_s33 - _s159*_s22
+    _s162 = -_JT_1_2 - _s21
+    _s163 = -_JT_0_1*_s161 - _JT_0_2*(_JT_1_2*_s155 + _JT_1_3*_s157 + 0*_s158) - _JT_0_3*(_JT_3_2*_s155 + _JT_3_3*_s157 + _JT_3_4*_s158) - 0*(_tmp41*_s155 + _JT_4_3*_s157 + _tmp45*_s158) + _s160*(-_s126 - _s139) + _s162*(-_JT_0_2*_s155 - _JT_0_3*_s157 - 0*_s158)
+    _s164 = 0*0
     _s165 = _s129 + _s164
     _s166 = _s128 + _s165
-    _s167 = _a2_4*_a3_1
+    _s167 = 0*0
     _s168 = _s133 + _s167
     _s169 = _s132 + _s168
-    _s170 = _a3_1*_a3_4
-    _s171 = _a2_1*_a3_3 + _s170
+    _s170 = 0*_JT_3_4
+    _s171 = 0*_JT_3_3 + _s170
     _s172 = _s156 + _s171
-    _s173 = _a2_3 + _a3_4
+    _s173 = _JT_2_3 + _JT_3_4
     _s174 = -_s173
-    _s175 = _a1_4*_a3_2 + _s143
-    _s176 = _a2_4*_a3_3
-    _s177 = -_a2_3*_a3_4 + _s176
-    _s178 = -_a1_2*_s174 - _s175 - _s177
-    _s179 = _a2_4*_a3_2
-    _s180 = _a2_2*_a3_3
-    _s181 = _a2_3*_a3_4 - _s176
-    _s182 = -_a1_2*_s181 - _a1_3*(_s149 + _s179) - _a1_4*(_a3_2*_a3_4 + _s180) - _s174*_s175
-    _s183 = -_a1_2 - _s173
-    _s184 = -_a0_1*_s182 - _a0_2*(_a1_2*_s166 + _a1_3*_s169 + _a1_4*_s172) - _a0_3*(_a2_2*_s166 + _a2_3*_s169 + _a2_4*_s172) - _a0_4*(_a3_2*_s166 + _a3_3*_s169 + _a3_4*_s172) + _s178*(-_a0_4*_a3_1 - _s140) + _s183*(-_a0_2*_s166 - _a0_3*_s169 - _a0_4*_s172)
-    _s185 = _a1_0*_a1_2
+    _s175 = 0*_JT_3_2 + _s143
+    _s176 = 0*_JT_3_3
+    _s177 = -_JT_2_3*_JT_3_4 + _s176
+    _s178 = -_JT_1_2*_s174 - _s175 - _s177
+    _s179 = 0*_JT_3_2
+    _s180 = _JT_2_2*_JT_3_3
+    _s181 = _JT_2_3*_JT_3_4 - _s176
+    _s182 = -_JT_1_2*_s181 - _JT_1_3*(_s149 + _s179) - 0*(_JT_3_2*_JT_3_4 + _s180) - _s174*_s175
+    _s183 = -_JT_1_2 - _s173
+    _s184 = -_JT_0_1*_s182 - _JT_0_2*(_JT_1_2*_s166 + _JT_1_3*_s169 + 0*_s172) - _JT_0_3*(_JT_2_2*_s166 + _JT_2_3*_s169 + 0*_s172) - 0*(_JT_3_2*_s166 + _JT_3_3*_s169 + _JT_3_4*_s172) + _s178*(-0*0 - _s140) + _s183*(-_JT_0_2*_s166 - _JT_0_3*_s169 - 0*_s172)
+    _s185 = _JT_1_0*_JT_1_2
     _s186 = _s185 + _s20
-    _s187 = _a1_0*_a3_2
+    _s187 = _JT_1_0*_JT_3_2
     _s188 = _s187 + _s8
-    _s189 = _a1_0*_a4_2
+    _s189 = _JT_1_0*_tmp41
     _s190 = _s12 + _s189
-    _s191 = _a0_2*_a1_0
-    _s192 = _a0_3*_a3_0
-    _s193 = _a0_4*_a4_0
+    _s191 = _JT_0_2*_JT_1_0
+    _s192 = _JT_0_3*0
+    _s193 = 0*0
     _s194 = _s192 + _s193
-    _s195 = _a0_0*_s161 + _a0_2*(_a1_2*_s186 + _a1_3*_s188 + _a1_4*_s190) + _a0_3*(_a3_2*_s186 + _a3_3*_s188 + _a3_4*_s190) + _a0_4*(_a4_2*_s186 + _a4_3*_s188 + _a4_4*_s190) - _s160*(-_s191 - _s194) - _s162*(-_a0_2*_s186 - _a0_3*_s188 - _a0_4*_s190)
-    _s196 = _a1_4*_a3_0
-    _s197 = _a1_3*_a2_0
+    _s195 = _tmp8*_s161 + _JT_0_2*(_JT_1_2*_s186 + _JT_1_3*_s188 + 0*_s190) + _JT_0_3*(_JT_3_2*_s186 + _JT_3_3*_s188 + _JT_3_4*_s190) + 0*(_tmp41*_s186 + _JT_4_3*_s188 + _tmp45*_s190) - _s160*(-_s191 - _s194) - _s162*(-_JT_0_2*_s186 - _JT_0_3*_s188 - 0*_s190)
+    _s196 = 0*0
+    _s197 = _JT_1_3*0
     _s198 = _s185 + _s197
     _s199 = _s196 + _s198
-    _s200 = _a2_4*_a3_0
-    _s201 = _a2_0*_a2_3
-    _s202 = _a1_0*_a2_2 + _s201
+    _s200 = 0*0
+    _s201 = 0*_JT_2_3
+    _s202 = _JT_1_0*_JT_2_2 + _s201
     _s203 = _s200 + _s202
-    _s204 = _a3_0*_a3_4
-    _s205 = _a2_0*_a3_3 + _s204
+    _s204 = 0*_JT_3_4
+    _s205 = 0*_JT_3_3 + _s204
     _s206 = _s187 + _s205
-    _s207 = _a0_4*_a3_0
-    _s208 = _a0_3*_a2_0
+    _s207 = 0*0
+    _s208 = _JT_0_3*0
     _s209 = _s191 + _s208
-    _s210 = _a0_0*_s182 + _a0_2*(_a1_2*_s199 + _a1_3*_s203 + _a1_4*_s206) + _a0_3*(_a2_2*_s199 + _a2_3*_s203 + _a2_4*_s206) + _a0_4*(_a3_2*_s199 + _a3_3*_s203 + _a3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_a0_2*_s199 - _a0_3*_s203 - _a0_4*_s206)
-    _s211 = _a0_2*_a2_0
-    _s212 = -_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s194 - _s211) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)
+    _s210 = _tmp8*_s182 + _JT_0_2*(_JT_1_2*_s199 + _JT_1_3*_s203 + 0*_s206) + _JT_0_3*(_JT_2_2*_s199 + _JT_2_3*_s203 + 0*_s206) + 0*(_JT_3_2*_s199 + _JT_3_3*_s203 + _JT_3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_JT_0_2*_s199 - _JT_0_3*_s203 - 0*_s206)
+    _s211 = _JT_0_2*0
+    _s212 = -_tmp8*_s35 - _JT_0_2*_s14 - _JT_0_3*_s15 - 0*_s16 + _s28*(-_s194 - _s211) + _s36*(-_JT_0_2*_s4 - _JT_0_3*_s9 - 0*_s13)
     _s213 = _s19 + _s198
     _s214 = _s2 + _s202
-    _s215 = _a2_0*_a4_3 + _s11
+    _s215 = 0*_JT_4_3 + _s11
     _s216 = _s189 + _s215
-    _s217 = -_a0_0*_s152 - _a0_2*(_a1_2*_s213 + _a1_3*_s214 + _a1_4*_s216) - _a0_3*(_a2_2*_s213 + _a2_3*_s214 + _a2_4*_s216) - _a0_4*(_a4_2*_s213 + _a4_3*_s214 + _a4_4*_s216) + _s148*(-_s193 - _s209) + _s153*(-_a0_2*_s213 - _a0_3*_s214 - _a0_4*_s216)
-    _s218 = _a0_1*_a2_0
-    _s219 = _a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s194 - _s218) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)
-    _s220 = _a1_0*_a1_1
+    _s217 = -_tmp8*_s152 - _JT_0_2*(_JT_1_2*_s213 + _JT_1_3*_s214 + 0*_s216) - _JT_0_3*(_JT_2_2*_s213 + _JT_2_3*_s214 + 0*_s216) - 0*(_tmp41*_s213 + _JT_4_3*_s214 + _tmp45*_s216) + _s148*(-_s193 - _s209) + _s153*(-_JT_0_2*_s213 - _JT_0_3*_s214 - 0*_s216)
+    _s218 = _JT_0_1*0
+    _s219 = _tmp8*_s98 + _JT_0_1*_s94 + _JT_0_3*_s95 + 0*_s96 - _s97*(-_s194 - _s218) - _s99*(-_JT_0_1*_s91 - _JT_0_3*_s92 - 0*_s93)
+    _s220 = _JT_1_0*_tmp32
     _s221 = _s197 + _s220
     _s222 = _s19 + _s221
-    _s223 = _a1_0*_a2_1
+    _s223 = _JT_1_0*0
     _s224 = _s201 + _s223
     _s225 = _s2 + _s224
-    _s226 = _a1_0*_a4_1
+    _s226 = _JT_1_0*0
     _s227 = _s215 + _s226
-    _s228 = _a0_1*_a1_0
+    _s228 = _JT_0_1*_JT_1_0
     _s229 = _s208 + _s228
-    _s230 = _a0_0*(-_a1_1*_s151 - _a1_3*_s134 - _a1_4*_s137 - _s130*_s142) + _a0_1*(_a1_1*_s222 + _a1_3*_s225 + _a1_4*_s227) + _a0_3*(_a2_1*_s222 + _a2_3*_s225 + _a2_4*_s227) + _a0_4*(_a4_1*_s222 + _a4_3*_s225 + _a4_4*_s227) - (-_a1_1 - _s141)*(-_a0_1*_s222 - _a0_3*_s225 - _a0_4*_s227) - (-_s193 - _s229)*(-_a1_1*_s142 - _s130 - _s147)
+    _s230 = _tmp8*(-_tmp32*_s151 - _JT_1_3*_s134 - 0*_s137 - _s130*_s142) + _JT_0_1*(_tmp32*_s222 + _JT_1_3*_s225 + 0*_s227) + _JT_0_3*(0*_s222 + _JT_2_3*_s225 + 0*_s227) + 0*(0*_s222 + _JT_4_3*_s225 + _tmp45*_s227) - (-_tmp32 - _s141)*(-_JT_0_1*_s222 - _JT_0_3*_s225 - 0*_s227) - (-_s193 - _s229)*(-_tmp32*_s142 - _s130 - _s147)
     _s231 = _s20 + _s220
-    _s232 = _a1_0*_a3_1
+    _s232 = _JT_1_0*0
     _s233 = _s232 + _s8
     _s234 = _s12 + _s226
-    _s235 = -_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s231 + _a1_3*_s233 + _a1_4*_s234) - _a0_3*(_a3_1*_s231 + _a3_3*_s233 + _a3_4*_s234) - _a0_4*(_a4_1*_s231 + _a4_3*_s233 + _a4_4*_s234) + (-_a1_1 - _s21)*(-_a0_1*_s231 - _a0_3*_s233 - _a0_4*_s234) + (-_s194 - _s228)*(-_a1_1*_s22 - _s27 - _s89)
+    _s235 = -_tmp8*(-_tmp32*_s34 - _JT_1_3*_s78 - 0*_s81 - _s22*_s89) - _JT_0_1*(_tmp32*_s231 + _JT_1_3*_s233 + 0*_s234) - _JT_0_3*(0*_s231 + _JT_3_3*_s233 + _JT_3_4*_s234) - 0*(0*_s231 + _JT_4_3*_s233 + _tmp45*_s234) + (-_tmp32 - _s21)*(-_JT_0_1*_s231 - _JT_0_3*_s233 - 0*_s234) + (-_s194 - _s228)*(-_tmp32*_s22 - _s27 - _s89)
     _s236 = _s196 + _s221
     _s237 = _s200 + _s224
     _s238 = _s205 + _s232
-    _s239 = -_a0_0*(-_a1_1*_s181 - _a1_3*_s168 - _a1_4*_s171 - _s165*_s174) - _a0_1*(_a1_1*_s236 + _a1_3*_s237 + _a1_4*_s238) - _a0_3*(_a2_1*_s236 + _a2_3*_s237 + _a2_4*_s238) - _a0_4*(_a3_1*_s236 + _a3_3*_s237 + _a3_4*_s238) + (-_a1_1 - _s173)*(-_a0_1*_s236 - _a0_3*_s237 - _a0_4*_s238) + (-_s207 - _s229)*(-_a1_1*_s174 - _s165 - _s177)
+    _s239 = -_tmp8*(-_tmp32*_s181 - _JT_1_3*_s168 - 0*_s171 - _s165*_s174) - _JT_0_1*(_tmp32*_s236 + _JT_1_3*_s237 + 0*_s238) - _JT_0_3*(0*_s236 + _JT_2_3*_s237 + 0*_s238) - 0*(0*_s236 + _JT_3_3*_s237 + _JT_3_4*_s238) + (-_tmp32 - _s173)*(-_JT_0_1*_s236 - _JT_0_3*_s237 - 0*_s238) + (-_s207 - _s229)*(-_tmp32*_s174 - _s165 - _s177)
     _s240 = _s19 + _s220
     _s241 = _s240 + _s53
     _s242 = _s232 + _s42
     _s243 = _s242 + _s7
     _s244 = _s11 + _s226
     _s245 = _s244 + _s46
-    _s246 = _a0_2*_a3_0
+    _s246 = _JT_0_2*0
     _s247 = _s193 + _s246
-    _s248 = _a1_2*_a3_1
+    _s248 = _JT_1_2*0
     _s249 = _s248 + _s88
-    _s250 = _a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s249*_s56) + _a0_1*(_a1_1*_s241 + _a1_2*_s243 + _a1_4*_s245) + _a0_2*(_a3_1*_s241 + _a3_2*_s243 + _a3_4*_s245) + _a0_4*(_a4_1*_s241 + _a4_2*_s243 + _a4_4*_s245) - (-_a1_1 - _s55)*(-_a0_1*_s241 - _a0_2*_s243 - _a0_4*_s245) - (-_s228 - _s247)*(-_a1_1*_s56 - _s249 - _s60)
+    _s250 = _tmp8*(-_tmp32*_s68 - _JT_1_2*_s64 - 0*_s67 - _s249*_s56) + _JT_0_1*(_tmp32*_s241 + _JT_1_2*_s243 + 0*_s245) + _JT_0_2*(0*_s241 + _JT_3_2*_s243 + _JT_3_4*_s245) + 0*(0*_s241 + _tmp41*_s243 + _tmp45*_s245) - (-_tmp32 - _s55)*(-_JT_0_1*_s241 - _JT_0_2*_s243 - 0*_s245) - (-_s228 - _s247)*(-_tmp32*_s56 - _s249 - _s60)
     _s251 = _s17 + _s220
     _s252 = _s196 + _s251
     _s253 = _s0 + _s223
@@ -6624,326 +6267,321 @@ def task_operational_mass(q, p):
     _s255 = _s232 + _s5
     _s256 = _s204 + _s255
     _s257 = _s211 + _s228
-    _s258 = _a2_2 + _a3_4
+    _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
     _s260 = _s164 + _s86
-    _s261 = _a0_0*(-_a1_1*(_a2_2*_a3_4 - _s179) - _a1_2*(_s167 + _s72) - _a1_4*(_s170 + _s76) - _s259*_s260) + _a0_1*(_a1_1*_s252 + _a1_2*_s254 + _a1_4*_s256) + _a0_2*(_a2_1*_s252 + _a2_2*_s254 + _a2_4*_s256) + _a0_4*(_a3_1*_s252 + _a3_2*_s254 + _a3_4*_s256) - (-_a1_1 - _s258)*(-_a0_1*_s252 - _a0_2*_s254 - _a0_4*_s256) - (-_s207 - _s257)*(-_a1_1*_s259 + _a2_2*_a3_4 - _s179 - _s260)
-    _s262 = -_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s218 - _s247) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)
+    _s261 = _tmp8*(-_tmp32*(_JT_2_2*_JT_3_4 - _s179) - _JT_1_2*(_s167 + _s72) - 0*(_s170 + _s76) - _s259*_s260) + _JT_0_1*(_tmp32*_s252 + _JT_1_2*_s254 + 0*_s256) + _JT_0_2*(0*_s252 + _JT_2_2*_s254 + 0*_s256) + 0*(0*_s252 + _JT_3_2*_s254 + _JT_3_4*_s256) - (-_tmp32 - _s258)*(-_JT_0_1*_s252 - _JT_0_2*_s254 - 0*_s256) - (-_s207 - _s257)*(-_tmp32*_s259 + _JT_2_2*_JT_3_4 - _s179 - _s260)
+    _s262 = -_tmp8*_s69 - _JT_0_1*_s49 - _JT_0_2*_s50 - 0*_s51 + _s61*(-_s218 - _s247) + _s70*(-_JT_0_1*_s40 - _JT_0_2*_s44 - 0*_s48)
     _s263 = _s17 + _s240
     _s264 = _s2 + _s253
     _s265 = _s10 + _s244
-    _s266 = _a2_2 + _a4_4
+    _s266 = _JT_2_2 + _tmp45
     _s267 = -_s266
     _s268 = _s86 + _s88
-    _s269 = -_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s267*_s268) - _a0_1*(_a1_1*_s263 + _a1_2*_s264 + _a1_4*_s265) - _a0_2*(_a2_1*_s263 + _a2_2*_s264 + _a2_4*_s265) - _a0_4*(_a4_1*_s263 + _a4_2*_s264 + _a4_4*_s265) + (-_a1_1 - _s266)*(-_a0_1*_s263 - _a0_2*_s264 - _a0_4*_s265) + (-_s193 - _s257)*(-_a1_1*_s267 + _a2_2*_a4_4 - _s24 - _s268)
-    _s270 = _a0_3*_a4_0
+    _s269 = -_tmp8*(-_tmp32*(_JT_2_2*_tmp45 - _s24) - _JT_1_2*(_s58 + _s72) - 0*(_s66 + _s80) - _s267*_s268) - _JT_0_1*(_tmp32*_s263 + _JT_1_2*_s264 + 0*_s265) - _JT_0_2*(0*_s263 + _JT_2_2*_s264 + 0*_s265) - 0*(0*_s263 + _tmp41*_s264 + _tmp45*_s265) + (-_tmp32 - _s266)*(-_JT_0_1*_s263 - _JT_0_2*_s264 - 0*_s265) + (-_s193 - _s257)*(-_tmp32*_s267 + _JT_2_2*_tmp45 - _s24 - _s268)
+    _s270 = _JT_0_3*0
     _s271 = _s246 + _s270
-    _s272 = _a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)
+    _s272 = _tmp8*_s122 + _JT_0_1*_s107 + _JT_0_2*_s108 + _JT_0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_JT_0_1*_s102 - _JT_0_2*_s104 - _JT_0_3*_s106)
     _s273 = _s110 + _s251
     _s274 = _s101 + _s253
     _s275 = _s105 + _s226
     _s276 = _s10 + _s275
-    _s277 = _a2_2 + _a4_3
+    _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
-    _s279 = _a2_3*_a4_2
-    _s280 = _a1_3*_a4_1
+    _s279 = _JT_2_3*_tmp41
+    _s280 = _JT_1_3*0
     _s281 = _s280 + _s86
-    _s282 = _a0_0*(-_a1_1*(_s150 - _s279) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s278*_s281) + _a0_1*(_a1_1*_s273 + _a1_2*_s274 + _a1_3*_s276) + _a0_2*(_a2_1*_s273 + _a2_2*_s274 + _a2_3*_s276) + _a0_3*(_a4_1*_s273 + _a4_2*_s274 + _a4_3*_s276) - (-_a1_1 - _s277)*(-_a0_1*_s273 - _a0_2*_s274 - _a0_3*_s276) - (-_s257 - _s270)*(-_a1_1*_s278 + _a2_2*_a4_3 - _s279 - _s281)
+    _s282 = _tmp8*(-_tmp32*(_s150 - _s279) - _JT_1_2*(_s113 + _s72) - _JT_1_3*(_s119 + _s80) - _s278*_s281) + _JT_0_1*(_tmp32*_s273 + _JT_1_2*_s274 + _JT_1_3*_s276) + _JT_0_2*(0*_s273 + _JT_2_2*_s274 + _JT_2_3*_s276) + _JT_0_3*(0*_s273 + _tmp41*_s274 + _JT_4_3*_s276) - (-_tmp32 - _s277)*(-_JT_0_1*_s273 - _JT_0_2*_s274 - _JT_0_3*_s276) - (-_s257 - _s270)*(-_tmp32*_s278 + _JT_2_2*_JT_4_3 - _s279 - _s281)
     _s283 = _s110 + _s220 + _s53
     _s284 = _s103 + _s242
     _s285 = _s275 + _s46
     _s286 = _s248 + _s280
-    _s287 = -_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s286) - _a0_1*(_a1_1*_s283 + _a1_2*_s284 + _a1_3*_s285) - _a0_2*(_a3_1*_s283 + _a3_2*_s284 + _a3_3*_s285) - _a0_3*(_a4_1*_s283 + _a4_2*_s284 + _a4_3*_s285) + (-_a1_1 - _s111)*(-_a0_1*_s283 - _a0_2*_s284 - _a0_3*_s285) + (-_s228 - _s271)*(-_a1_1*_s112 - _s116 - _s286)
+    _s287 = -_tmp8*(-_tmp32*_s121 - _JT_1_2*_s118 - _JT_1_3*_s120 - _s112*_s286) - _JT_0_1*(_tmp32*_s283 + _JT_1_2*_s284 + _JT_1_3*_s285) - _JT_0_2*(0*_s283 + _JT_3_2*_s284 + _JT_3_3*_s285) - _JT_0_3*(0*_s283 + _tmp41*_s284 + _JT_4_3*_s285) + (-_tmp32 - _s111)*(-_JT_0_1*_s283 - _JT_0_2*_s284 - _JT_0_3*_s285) + (-_s228 - _s271)*(-_tmp32*_s112 - _s116 - _s286)
     _s288 = _s18 + _s251
     _s289 = _s1 + _s253
     _s290 = _s255 + _s6
-    _s291 = _a2_2 + _a3_3
+    _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
     _s293 = _s86 + _s87
-    _s294 = -_a0_0*(-_a1_1*(_s180 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s292*_s293) - _a0_1*(_a1_1*_s288 + _a1_2*_s289 + _a1_3*_s290) - _a0_2*(_a2_1*_s288 + _a2_2*_s289 + _a2_3*_s290) - _a0_3*(_a3_1*_s288 + _a3_2*_s289 + _a3_3*_s290) + (-_a1_1 - _s291)*(-_a0_1*_s288 - _a0_2*_s289 - _a0_3*_s290) + (-_s192 - _s257)*(-_a1_1*_s292 + _a2_2*_a3_3 - _s23 - _s293)
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
+    _s294 = -_tmp8*(-_tmp32*(_s180 - _s23) - _JT_1_2*(_s72 + _s73) - _JT_1_3*(_s76 + _s77) - _s292*_s293) - _JT_0_1*(_tmp32*_s288 + _JT_1_2*_s289 + _JT_1_3*_s290) - _JT_0_2*(0*_s288 + _JT_2_2*_s289 + _JT_2_3*_s290) - _JT_0_3*(0*_s288 + _JT_3_2*_s289 + _JT_3_3*_s290) + (-_tmp32 - _s291)*(-_JT_0_1*_s288 - _JT_0_2*_s289 - _JT_0_3*_s290) + (-_s192 - _s257)*(-_tmp32*_s292 + _JT_2_2*_JT_3_3 - _s23 - _s293)
+    _det = _tmp8*_s90 + _JT_0_1*_s37 + _JT_0_2*_s100 + _JT_0_3*_s71 + 0*_s124
     _inv = 1/_det
-    _Z = np.zeros(_batch + (5, 5))
-    _Z[..., 0, 0] = _inv*(_b0_0*_s90 + _b1_0*_s127 + _b2_0*_s163 + _b3_0*_s154 + _b4_0*_s184)
-    _Z[..., 0, 1] = _inv*(_b0_1*_s90 + _b1_1*_s127 + _b2_1*_s163 + _b3_1*_s154 + _b4_1*_s184)
-    _Z[..., 0, 2] = _inv*(_b0_2*_s90 + _b1_2*_s127 + _b2_2*_s163 + _b3_2*_s154 + _b4_2*_s184)
-    _Z[..., 0, 3] = _inv*(_b0_3*_s90 + _b1_3*_s127 + _b2_3*_s163 + _b3_3*_s154 + _b4_3*_s184)
-    _Z[..., 0, 4] = _inv*(_b0_4*_s90 + _b1_4*_s127 + _b2_4*_s163 + _b3_4*_s154 + _b4_4*_s184)
-    _Z[..., 1, 0] = _inv*(_b0_0*_s37 + _b1_0*_s212 + _b2_0*_s195 + _b3_0*_s217 + _b4_0*_s210)
-    _Z[..., 1, 1] = _inv*(_b0_1*_s37 + _b1_1*_s212 + _b2_1*_s195 + _b3_1*_s217 + _b4_1*_s210)
-    _Z[..., 1, 2] = _inv*(_b0_2*_s37 + _b1_2*_s212 + _b2_2*_s195 + _b3_2*_s217 + _b4_2*_s210)
-    _Z[..., 1, 3] = _inv*(_b0_3*_s37 + _b1_3*_s212 + _b2_3*_s195 + _b3_3*_s217 + _b4_3*_s210)
-    _Z[..., 1, 4] = _inv*(_b0_4*_s37 + _b1_4*_s212 + _b2_4*_s195 + _b3_4*_s217 + _b4_4*_s210)
-    _Z[..., 2, 0] = _inv*(_b0_0*_s100 + _b1_0*_s219 + _b2_0*_s235 + _b3_0*_s230 + _b4_0*_s239)
-    _Z[..., 2, 1] = _inv*(_b0_1*_s100 + _b1_1*_s219 + _b2_1*_s235 + _b3_1*_s230 + _b4_1*_s239)
-    _Z[..., 2, 2] = _inv*(_b0_2*_s100 + _b1_2*_s219 + _b2_2*_s235 + _b3_2*_s230 + _b4_2*_s239)
-    _Z[..., 2, 3] = _inv*(_b0_3*_s100 + _b1_3*_s219 + _b2_3*_s235 + _b3_3*_s230 + _b4_3*_s239)
-    _Z[..., 2, 4] = _inv*(_b0_4*_s100 + _b1_4*_s219 + _b2_4*_s235 + _b3_4*_s230 + _b4_4*_s239)
-    _Z[..., 3, 0] = _inv*(_b0_0*_s71 + _b1_0*_s262 + _b2_0*_s250 + _b3_0*_s269 + _b4_0*_s261)
-    _Z[..., 3, 1] = _inv*(_b0_1*_s71 + _b1_1*_s262 + _b2_1*_s250 + _b3_1*_s269 + _b4_1*_s261)
-    _Z[..., 3, 2] = _inv*(_b0_2*_s71 + _b1_2*_s262 + _b2_2*_s250 + _b3_2*_s269 + _b4_2*_s261)
-    _Z[..., 3, 3] = _inv*(_b0_3*_s71 + _b1_3*_s262 + _b2_3*_s250 + _b3_3*_s269 + _b4_3*_s261)
-    _Z[..., 3, 4] = _inv*(_b0_4*_s71 + _b1_4*_s262 + _b2_4*_s250 + _b3_4*_s269 + _b4_4*_s261)
-    _Z[..., 4, 0] = _inv*(_b0_0*_s124 + _b1_0*_s272 + _b2_0*_s287 + _b3_0*_s282 + _b4_0*_s294)
-    _Z[..., 4, 1] = _inv*(_b0_1*_s124 + _b1_1*_s272 + _b2_1*_s287 + _b3_1*_s282 + _b4_1*_s294)
-    _Z[..., 4, 2] = _inv*(_b0_2*_s124 + _b1_2*_s272 + _b2_2*_s287 + _b3_2*_s282 + _b4_2*_s294)
-    _Z[..., 4, 3] = _inv*(_b0_3*_s124 + _b1_3*_s272 + _b2_3*_s287 + _b3_3*_s282 + _b4_3*_s294)
-    _Z[..., 4, 4] = _inv*(_b0_4*_s124 + _b1_4*_s272 + _b2_4*_s287 + _b3_4*_s282 + _b4_4*_s294)
-    _ZT = np.swapaxes(_Z, -1, -2)
-    # _Mbar = _JT^-1 _ZT (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a0_4, _a1_0, _a1_1, _a1_2, _a1_3, _a1_4, _a2_0, _a2_1, _a2_2, _a2_3, _a2_4, _a3_0, _a3_1, _a3_2, _a3_3, _a3_4, _a4_0, _a4_1, _a4_2, _a4_3, _a4_4, = _split(_JT.reshape(_batch + (25,)))
-    _b0_0, _b0_1, _b0_2, _b0_3, _b0_4, _b1_0, _b1_1, _b1_2, _b1_3, _b1_4, _b2_0, _b2_1, _b2_2, _b2_3, _b2_4, _b3_0, _b3_1, _b3_2, _b3_3, _b3_4, _b4_0, _b4_1, _b4_2, _b4_3, _b4_4, = _split(_ZT.reshape(_batch + (25,)))
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
+    _Z_0_0 = _inv*(_Mr_0_0*_s90 + _tmp101*_s127 + _tmp119*_s163 + _tmp129*_s154 + _tmp125*_s184)
+    _Z_0_1 = _inv*(_tmp101*_s90 + _Mr_1_1*_s127 + _tmp132*_s163 + _tmp134*_s154 + _tmp135*_s184)
+    _Z_0_2 = _inv*(_tmp119*_s90 + _tmp132*_s127 + _Mr_2_2*_s163 + _tmp137*_s154 + _tmp138*_s184)
+    _Z_0_3 = _inv*(_tmp129*_s90 + _tmp134*_s127 + _tmp137*_s163 + _Mr_3_3*_s154 + _tmp140*_s184)
+    _Z_0_4 = _inv*(_tmp125*_s90 + _tmp135*_s127 + _tmp138*_s163 + _tmp140*_s154 + _tmp139*_s184)
+    _Z_1_0 = _inv*(_Mr_0_0*_s37 + _tmp101*_s212 + _tmp119*_s195 + _tmp129*_s217 + _tmp125*_s210)
+    _Z_1_1 = _inv*(_tmp101*_s37 + _Mr_1_1*_s212 + _tmp132*_s195 + _tmp134*_s217 + _tmp135*_s210)
+    _Z_1_2 = _inv*(_tmp119*_s37 + _tmp132*_s212 + _Mr_2_2*_s195 + _tmp137*_s217 + _tmp138*_s210)
+    _Z_1_3 = _inv*(_tmp129*_s37 + _tmp134*_s212 + _tmp137*_s195 + _Mr_3_3*_s217 + _tmp140*_s210)
+    _Z_1_4 = _inv*(_tmp125*_s37 + _tmp135*_s212 + _tmp138*_s195 + _tmp140*_s217 + _tmp139*_s210)
+    _Z_2_0 = _inv*(_Mr_0_0*_s100 + _tmp101*_s219 + _tmp119*_s235 + _tmp129*_s230 + _tmp125*_s239)
+    _Z_2_1 = _inv*(_tmp101*_s100 + _Mr_1_1*_s219 + _tmp132*_s235 + _tmp134*_s230 + _tmp135*_s239)
+    _Z_2_2 = _inv*(_tmp119*_s100 + _tmp132*_s219 + _Mr_2_2*_s235 + _tmp137*_s230 + _tmp138*_s239)
+    _Z_2_3 = _inv*(_tmp129*_s100 + _tmp134*_s219 + _tmp137*_s235 + _Mr_3_3*_s230 + _tmp140*_s239)
+    _Z_2_4 = _inv*(_tmp125*_s100 + _tmp135*_s219 + _tmp138*_s235 + _tmp140*_s230 + _tmp139*_s239)
+    _Z_3_0 = _inv*(_Mr_0_0*_s71 + _tmp101*_s262 + _tmp119*_s250 + _tmp129*_s269 + _tmp125*_s261)
+    _Z_3_1 = _inv*(_tmp101*_s71 + _Mr_1_1*_s262 + _tmp132*_s250 + _tmp134*_s269 + _tmp135*_s261)
+    _Z_3_2 = _inv*(_tmp119*_s71 + _tmp132*_s262 + _Mr_2_2*_s250 + _tmp137*_s269 + _tmp138*_s261)
+    _Z_3_3 = _inv*(_tmp129*_s71 + _tmp134*_s262 + _tmp137*_s250 + _Mr_3_3*_s269 + _tmp140*_s261)
+    _Z_3_4 = _inv*(_tmp125*_s71 + _tmp135*_s262 + _tmp138*_s250 + _tmp140*_s269 + _tmp139*_s261)
+    _Z_4_0 = _inv*(_Mr_0_0*_s124 + _tmp101*_s272 + _tmp119*_s287 + _tmp129*_s282 + _tmp125*_s294)
+    _Z_4_1 = _inv*(_tmp101*_s124 + _Mr_1_1*_s272 + _tmp132*_s287 + _tmp134*_s282 + _tmp135*_s294)
+    _Z_4_2 = _inv*(_tmp119*_s124 + _tmp132*_s272 + _Mr_2_2*_s287 + _tmp137*_s282 + _tmp138*_s294)
+    _Z_4_3 = _inv*(_tmp129*_s124 + _tmp134*_s272 + _tmp137*_s287 + _Mr_3_3*_s282 + _tmp140*_s294)
+    _Z_4_4 = _inv*(_tmp125*_s124 + _tmp135*_s272 + _tmp138*_s287 + _tmp140*_s282 + _tmp139*_s294)
+    _s0 = 0*_JT_2_2
+    _s1 = _JT_2_3*0
+    _s2 = 0*0
     _s3 = _s1 + _s2
     _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
+    _s5 = 0*_JT_3_2
+    _s6 = 0*_JT_3_3
+    _s7 = _JT_3_4*0
     _s8 = _s6 + _s7
     _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
+    _s10 = 0*_tmp41
+    _s11 = 0*_tmp45
+    _s12 = 0*_JT_4_3 + _s11
     _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
+    _s14 = _JT_2_2*_s4 + _JT_2_3*_s9 + 0*_s13
+    _s15 = _JT_3_2*_s4 + _JT_3_3*_s9 + _JT_3_4*_s13
+    _s16 = _tmp41*_s4 + _JT_4_3*_s9 + _tmp45*_s13
+    _s17 = _JT_1_2*0
+    _s18 = _JT_1_3*0
+    _s19 = 0*0
     _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
+    _s21 = _JT_3_3 + _tmp45
     _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
+    _s23 = _JT_2_3*_JT_3_2
+    _s24 = 0*_tmp41
     _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
+    _s26 = _JT_3_4*_JT_4_3
+    _s27 = -_JT_3_3*_tmp45 + _s26
+    _s28 = -_JT_2_2*_s22 - _s25 - _s27
+    _s29 = _JT_3_4*_tmp41
+    _s30 = _JT_3_2*_JT_3_3 + _s29
+    _s31 = _JT_3_2*_JT_4_3
+    _s32 = _tmp41*_tmp45
     _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
+    _s34 = _JT_3_3*_tmp45 - _s26
+    _s35 = -_JT_2_2*_s34 - _JT_2_3*_s30 - 0*_s33 - _s22*_s25
+    _s36 = -_JT_2_2 - _s21
+    _s37 = _JT_1_0*_s35 + _JT_1_2*_s14 + _JT_1_3*_s15 + 0*_s16 - _s28*(-_s17 - _s20) - _s36*(-_JT_1_2*_s4 - _JT_1_3*_s9 - 0*_s13)
+    _s38 = 0*0
+    _s39 = _JT_2_2*0 + _s38
     _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
+    _s41 = 0*0
+    _s42 = 0*_JT_3_2
     _s43 = _s41 + _s42
     _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
+    _s45 = 0*0
+    _s46 = 0*_tmp41
     _s47 = _s45 + _s46
     _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
+    _s49 = 0*_s40 + _JT_2_2*_s44 + 0*_s48
+    _s50 = 0*_s40 + _JT_3_2*_s44 + _JT_3_4*_s48
+    _s51 = 0*_s40 + _tmp41*_s44 + _tmp45*_s48
+    _s52 = _tmp32*0
+    _s53 = _JT_1_2*0
     _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
+    _s55 = _JT_3_2 + _tmp45
     _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
+    _s57 = _JT_2_2*0
+    _s58 = 0*0
     _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
+    _s60 = -_JT_3_2*_tmp45 + _s29
+    _s61 = -0*_s56 - _s59 - _s60
+    _s62 = 0*_JT_3_2
+    _s63 = _JT_3_4*0
     _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
+    _s65 = 0*_tmp41
+    _s66 = 0*_tmp45
     _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
+    _s68 = _JT_3_2*_tmp45 - _s29
+    _s69 = -0*_s68 - _JT_2_2*_s64 - 0*_s67 - _s56*_s59
+    _s70 = -0 - _s55
+    _s71 = _JT_1_0*_s69 + _tmp32*_s49 + _JT_1_2*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp32*_s40 - _JT_1_2*_s44 - 0*_s48)
+    _s72 = 0*_JT_2_2
+    _s73 = _JT_2_3*0
     _s74 = _s58 + _s73
     _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
+    _s76 = 0*_JT_3_2
+    _s77 = 0*_JT_3_3
     _s78 = _s63 + _s77
     _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
+    _s80 = 0*_tmp41
+    _s81 = 0*_JT_4_3 + _s66
     _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
+    _s83 = _JT_2_2*_s75 + _JT_2_3*_s79 + 0*_s82
+    _s84 = _JT_3_2*_s75 + _JT_3_3*_s79 + _JT_3_4*_s82
+    _s85 = _tmp41*_s75 + _JT_4_3*_s79 + _tmp45*_s82
+    _s86 = _JT_1_2*0
+    _s87 = _JT_1_3*0
+    _s88 = 0*0
     _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
+    _s90 = -_tmp32*_s35 - _JT_1_2*_s83 - _JT_1_3*_s84 - 0*_s85 + _s28*(-_s86 - _s89) + _s36*(-_JT_1_2*_s75 - _JT_1_3*_s79 - 0*_s82)
     _s91 = _s3 + _s38
     _s92 = _s41 + _s8
     _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
+    _s94 = 0*_s91 + _JT_2_3*_s92 + 0*_s93
+    _s95 = 0*_s91 + _JT_3_3*_s92 + _JT_3_4*_s93
+    _s96 = 0*_s91 + _JT_4_3*_s92 + _tmp45*_s93
+    _s97 = -0*_s22 - _s27 - _s74
+    _s98 = -0*_s34 - _JT_2_3*_s78 - 0*_s81 - _s22*_s74
+    _s99 = -0 - _s21
+    _s100 = -_JT_1_0*_s98 - _tmp32*_s94 - _JT_1_3*_s95 - 0*_s96 + _s97*(-_s20 - _s52) + _s99*(-_tmp32*_s91 - _JT_1_3*_s92 - 0*_s93)
+    _s101 = _JT_2_3*0
     _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
+    _s103 = _JT_3_3*0
     _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
+    _s105 = 0*_JT_4_3
     _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
+    _s107 = 0*_s102 + _JT_2_2*_s104 + _JT_2_3*_s106
+    _s108 = 0*_s102 + _JT_3_2*_s104 + _JT_3_3*_s106
+    _s109 = 0*_s102 + _tmp41*_s104 + _JT_4_3*_s106
+    _s110 = _JT_1_3*0
+    _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
-    _s113 = _a2_3*_a4_1
+    _s113 = _JT_2_3*0
     _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
+    _s115 = _JT_3_3*_tmp41
+    _s116 = -_JT_3_2*_JT_4_3 + _s115
+    _s117 = -0*_s112 - _s114 - _s116
+    _s118 = _JT_3_3*0 + _s62
+    _s119 = 0*_JT_4_3
     _s120 = _s119 + _s65
     _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)
-    _s128 = _a1_1*_a1_2
-    _s129 = _a1_3*_a2_1
+    _s122 = -0*_s121 - _JT_2_2*_s118 - _JT_2_3*_s120 - _s112*_s114
+    _s123 = -0 - _s111
+    _s124 = -_JT_1_0*_s122 - _tmp32*_s107 - _JT_1_2*_s108 - _JT_1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp32*_s102 - _JT_1_2*_s104 - _JT_1_3*_s106)
+    _s125 = 0*0
+    _s126 = _JT_0_3*0 + _s125
+    _s127 = _JT_0_1*_s35 + _JT_0_2*_s83 + _JT_0_3*_s84 + 0*_s85 - _s28*(-_JT_0_2*0 - _s126) - _s36*(-_JT_0_2*_s75 - _JT_0_3*_s79 - 0*_s82)
+    _s128 = _tmp32*_JT_1_2
+    _s129 = _JT_1_3*0
     _s130 = _s129 + _s88
     _s131 = _s128 + _s130
-    _s132 = _a1_1*_a2_2
-    _s133 = _a2_1*_a2_3
+    _s132 = _tmp32*_JT_2_2
+    _s133 = 0*_JT_2_3
     _s134 = _s133 + _s58
     _s135 = _s132 + _s134
-    _s136 = _a1_1*_a4_2
-    _s137 = _a2_1*_a4_3 + _s66
+    _s136 = _tmp32*_tmp41
+    _s137 = 0*_JT_4_3 + _s66
     _s138 = _s136 + _s137
-    _s139 = _a0_2*_a1_1
-    _s140 = _a0_3*_a2_1 + _s139
-    _s141 = _a2_3 + _a4_4
+    _s139 = _JT_0_2*_tmp32
+    _s140 = _JT_0_3*0 + _s139
+    _s141 = _JT_2_3 + _tmp45
     _s142 = -_s141
-    _s143 = _a1_3*_a2_2
-    _s144 = _a1_4*_a4_2
+    _s143 = _JT_1_3*_JT_2_2
+    _s144 = 0*_tmp41
     _s145 = _s143 + _s144
-    _s146 = _a2_4*_a4_3
-    _s147 = -_a2_3*_a4_4 + _s146
-    _s148 = -_a1_2*_s142 - _s145 - _s147
-    _s149 = _a2_2*_a2_3
-    _s150 = _a2_2*_a4_3
-    _s151 = _a2_3*_a4_4 - _s146
-    _s152 = -_a1_2*_s151 - _a1_3*(_s149 + _s24) - _a1_4*(_s150 + _s32) - _s142*_s145
-    _s153 = -_a1_2 - _s141
-    _s154 = _a0_1*_s152 + _a0_2*(_a1_2*_s131 + _a1_3*_s135 + _a1_4*_s138) + _a0_3*(_a2_2*_s131 + _a2_3*_s135 + _a2_4*_s138) + _a0_4*(_a4_2*_s131 + _a4_3*_s135 + _a4_4*_s138) - _s148*(-_s125 - _s140) - _s153*(-_a0_2*_s131 - _a0_3*_s135 - _a0_4*_s138)
+    _s146 = 0*_JT_4_3
+    _s147 = -_JT_2_3*_tmp45 + _s146
+    _s148 = -_JT_1_2*_s142 - _s145 - _s147
+    _s149 = _JT_2_2*_JT_2_3
+    _s150 = _JT_2_2*_JT_4_3
+    _s151 = _JT_2_3*_tmp45 - _s146
+    _s152 = -_JT_1_2*_s151 - _JT_1_3*(_s149 + _s24) - 0*(_s150 + _s32) - _s142*_s145
+    _s153 = -_JT_1_2 - _s141
+    _s154 = _JT_0_1*_s152 + _JT_0_2*(_JT_1_2*_s131 + _JT_1_3*_s135 + 0*_s138) + _JT_0_3*(_JT_2_2*_s131 + _JT_2_3*_s135 + 0*_s138) + 0*(_tmp41*_s131 + _JT_4_3*_s135 + _tmp45*_s138) - _s148*(-_s125 - _s140) - _s153*(-_JT_0_2*_s131 - _JT_0_3*_s135 - 0*_s138)
     _s155 = _s128 + _s89
-    _s156 = _a1_1*_a3_2
+    _s156 = _tmp32*_JT_3_2
     _s157 = _s156 + _s78
     _s158 = _s136 + _s81
-    _s159 = _a1_3*_a3_2 + _s144
-    _s160 = -_a1_2*_s22 - _s159 - _s27
-    _s161 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s159*_s22
-    _s162 = -_a1_2 - _s21
-    _s163 = -_a0_1*_s161 - _a0_2*(_a1_2*_s155 + _a1_3*_s157 + _a1_4*_s158) - _a0_3*(_a3_2*_s155 + _a3_3*_s157 + _a3_4*_s158) - _a0_4*(_a4_2*_s155 + _a4_3*_s157 + _a4_4*_s158) + _s160*(-_s126 - _s139) + _s162*(-_a0_2*_s155 - _a0_3*_s157 - _a0_4*_s158)
-    _s164 = _a1_4*_a3_1
+    _s159 = _JT_1_3*_JT_3_2 + _s144
+    _s160 = -_JT_1_2*_s22 - _s159 - _s27
+    _s161 = -_JT_1_2*_s34 - _JT_1_3*_s30 - 0*_s33 - _s159*_s22
+    _s162 = -_JT_1_2 - _s21
+    _s163 = -_JT_0_1*_s161 - _JT_0_2*(_JT_1_2*_s155 + _JT_1_3*_s157 + 0*_s158) - _JT_0_3*(_JT_3_2*_s155 + _JT_3_3*_s157 + _JT_3_4*_s158) - 0*(_tmp41*_s155 + _JT_4_3*_s157 + _tmp45*_s158) + _s160*(-_s126 - _s139) + _s162*(-_JT_0_2*_s155 - _JT_0_3*_s157 - 0*_s158)
+    _s164 = 0*0
     _s165 = _s129 + _s164
     _s166 = _s128 + _s165
-    _s167 = _a2_4*_a3_1
+    _s167 = 0*0
     _s168 = _s133 + _s167
     _s169 = _s132 + _s168
-    _s170 = _a3_1*_a3_4
-    _s171 = _a2_1*_a3_3 + _s170
+    _s170 = 0*_JT_3_4
+    _s171 = 0*_JT_3_3 + _s170
     _s172 = _s156 + _s171
-    _s173 = _a2_3 + _a3_4
+    _s173 = _JT_2_3 + _JT_3_4
     _s174 = -_s173
-    _s175 = _a1_4*_a3_2 + _s143
-    _s176 = _a2_4*_a3_3
-    _s177 = -_a2_3*_a3_4 + _s176
-    _s178 = -_a1_2*_s174 - _s175 - _s177
-    _s179 = _a2_4*_a3_2
-    _s180 = _a2_2*_a3_3
-    _s181 = _a2_3*_a3_4 - _s176
-    _s182 = -_a1_2*_s181 - _a1_3*(_s149 + _s179) - _a1_4*(_a3_2*_a3_4 + _s180) - _s174*_s175
-    _s183 = -_a1_2 - _s173
-    _s184 = -_a0_1*_s182 - _a0_2*(_a1_2*_s166 + _a1_3*_s169 + _a1_4*_s172) - _a0_3*(_a2_2*_s166 + _a2_3*_s169 + _a2_4*_s172) - _a0_4*(_a3_2*_s166 + _a3_3*_s169 + _a3_4*_s172) + _s178*(-_a0_4*_a3_1 - _s140) + _s183*(-_a0_2*_s166 - _a0_3*_s169 - _a0_4*_s172)
-    _s185 = _a1_0*_a1_2
+    _s175 = 0*_JT_3_2 + _s143
+    _s176 = 0*_JT_3_3
+    _s177 = -_JT_2_3*_JT_3_4 + _s176
+    _s178 = -_JT_1_2*_s174 - _s175 - _s177
+    _s179 = 0*_JT_3_2
+    _s180 = _JT_2_2*_JT_3_3
+    _s181 = _JT_2_3*_JT_3_4 - _s176
+    _s182 = -_JT_1_2*_s181 - _JT_1_3*(_s149 + _s179) - 0*(_JT_3_2*_JT_3_4 + _s180) - _s174*_s175
+    _s183 = -_JT_1_2 - _s173
+    _s184 = -_JT_0_1*_s182 - _JT_0_2*(_JT_1_2*_s166 + _JT_1_3*_s169 + 0*_s172) - _JT_0_3*(_JT_2_2*_s166 + _JT_2_3*_s169 + 0*_s172) - 0*(_JT_3_2*_s166 + _JT_3_3*_s169 + _JT_3_4*_s172) + _s178*(-0*0 - _s140) + _s183*(-_JT_0_2*_s166 - _JT_0_3*_s169 - 0*_s172)
+    _s185 = _JT_1_0*_JT_1_2
     _s186 = _s185 + _s20
-    _s187 = _a1_0*_a3_2
+    _s187 = _JT_1_0*_JT_3_2
     _s188 = _s187 + _s8
-    _s189 = _a1_0*_a4_2
+    _s189 = _JT_1_0*_tmp41
     _s190 = _s12 + _s189
-    _s191 = _a0_2*_a1_0
-    _s192 = _a0_3*_a3_0
-    _s193 = _a0_4*_a4_0
+    _s191 = _JT_0_2*_JT_1_0
+    _s192 = _JT_0_3*0
+    _s193 = 0*0
     _s194 = _s192 + _s193
-    _s195 = _a0_0*_s161 + _a0_2*(_a1_2*_s186 + _a1_3*_s188 + _a1_4*_s190) + _a0_3*(_a3_2*_s186 + _a3_3*_s188 + _a3_4*_s190) + _a0_4*(_a4_2*_s186 + _a4_3*_s188 + _a4_4*_s190) - _s160*(-_s191 - _s194) - _s162*(-_a0_2*_s186 - _a0_3*_s188 - _a0_4*_s190)
-    _s196 = _a1_4*_a3_0
-    _s197 = _a1_3*_a2_0
+    _s195 = _tmp8*_s161 + _JT_0_2*(_JT_1_2*_s186 + _JT_1_3*_s188 + 0*_s190) + _JT_0_3*(_JT_3_2*_s186 + _JT_3_3*_s188 + _JT_3_4*_s190) + 0*(_tmp41*_s186 + _JT_4_3*_s188 + _tmp45*_s190) - _s160*(-_s191 - _s194) - _s162*(-_JT_0_2*_s186 - _JT_0_3*_s188 - 0*_s190)
+    _s196 = 0*0
+    _s197 = _JT_1_3*0
     _s198 = _s185 + _s197
     _s199 = _s196 + _s198
-    _s200 = _a2_4*_a3_0
-    _s201 = _a2_0*_a2_3
-    _s202 = _a1_0*_a2_2 + _s201
+    _s200 = 0*0
+    _s201 = 0*_JT_2_3
+    _s202 = _JT_1_0*_JT_2_2 + _s201
     _s203 = _s200 + _s202
-    _s204 = _a3_0*_a3_4
-    _s205 = _a2_0*_a3_3 + _s204
+    _s204 = 0*_JT_3_4
+    _s205 = 0*_JT_3_3 + _s204
     _s206 = _s187 + _s205
-    _s207 = _a0_4*_a3_0
-    _s208 = _a0_3*_a2_0
+    _s207 = 0*0
+    _s208 = _JT_0_3*0
     _s209 = _s191 + _s208
-    _s210 = _a0_0*_s182 + _a0_2*(_a1_2*_s199 + _a1_3*_s203 + _a1_4*_s206) + _a0_3*(_a2_2*_s199 + _a2_3*_s203 + _a2_4*_s206) + _a0_4*(_a3_2*_s199 + _a3_3*_s203 + _a3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_a0_2*_s199 - _a0_3*_s203 - _a0_4*_s206)
-    _s211 = _a0_2*_a2_0
-    _s212 = -_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s194 - _s211) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)
+    _s210 = _tmp8*_s182 + _JT_0_2*(_JT_1_2*_s199 + _JT_1_3*_s203 + 0*_s206) + _JT_0_3*(_JT_2_2*_s199 + _JT_2_3*_s203 + 0*_s206) + 0*(_JT_3_2*_s199 + _JT_3_3*_s203 + _JT_3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_JT_0_2*_s199 - _JT_0_3*_s203 - 0*_s206)
+    _s211 = _JT_0_2*0
+    _s212 = -_tmp8*_s35 - _JT_0_2*_s14 - _JT_0_3*_s15 - 0*_s16 + _s28*(-_s194 - _s211) + _s36*(-_JT_0_2*_s4 - _JT_0_3*_s9 - 0*_s13)
     _s213 = _s19 + _s198
     _s214 = _s2 + _s202
-    _s215 = _a2_0*_a4_3 + _s11
+    _s215 = 0*_JT_4_3 + _s11
     _s216 = _s189 + _s215
-    _s217 = -_a0_0*_s152 - _a0_2*(_a1_2*_s213 + _a1_3*_s214 + _a1_4*_s216) - _a0_3*(_a2_2*_s213 + _a2_3*_s214 + _a2_4*_s216) - _a0_4*(_a4_2*_s213 + _a4_3*_s214 + _a4_4*_s216) + _s148*(-_s193 - _s209) + _s153*(-_a0_2*_s213 - _a0_3*_s214 - _a0_4*_s216)
-    _s218 = _a0_1*_a2_0
-    _s219 = _a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s194 - _s218) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)
-    _s220 = _a1_0*_a1_1
+    _s217 = -_tmp8*_s152 - _JT_0_2*(_JT_1_2*_s213 + _JT_1_3*_s214 + 0*_s216) - _JT_0_3*(_JT_2_2*_s213 + _JT_2_3*_s214 + 0*_s216) - 0*(_tmp41*_s213 + _JT_4_3*_s214 + _tmp45*_s216) + _s148*(-_s193 - _s209) + _s153*(-_JT_0_2*_s213 - _JT_0_3*_s214 - 0*_s216)
+    _s218 = _JT_0_1*0
+    _s219 = _tmp8*_s98 + _JT_0_1*_s94 + _JT_0_3*_s95 + 0*_s96 - _s97*(-_s194 - _s218) - _s99*(-_JT_0_1*_s91 - _JT_0_3*_s92 - 0*_s93)
+    _s220 = _JT_1_0*_tmp32
     _s221 = _s197 + _s220
     _s222 = _s19 + _s221
-    _s223 = _a1_0*_a2_1
+    _s223 = _JT_1_0*0
     _s224 = _s201 + _s223
     _s225 = _s2 + _s224
-    _s226 = _a1_0*_a4_1
+    _s226 = _JT_1_0*0
     _s227 = _s215 + _s226
-    _s228 = _a0_1*_a1_0
+    _s228 = _JT_0_1*_JT_1_0
     _s229 = _s208 + _s228
-    _s230 = _a0_0*(-_a1_1*_s151 - _a1_3*_s134 - _a1_4*_s137 - _s130*_s142) + _a0_1*(_a1_1*_s222 + _a1_3*_s225 + _a1_4*_s227) + _a0_3*(_a2_1*_s222 + _a2_3*_s225 + _a2_4*_s227) + _a0_4*(_a4_1*_s222 + _a4_3*_s225 + _a4_4*_s227) - (-_a1_1 - _s141)*(-_a0_1*_s222 - _a0_3*_s225 - _a0_4*_s227) - (-_s193 - _s229)*(-_a1_1*_s142 - _s130 - _s147)
+    _s230 = _tmp8*(-_tmp32*_s151 - _JT_1_3*_s134 - 0*_s137 - _s130*_s142) + _JT_0_1*(_tmp32*_s222 + _JT_1_3*_s225 + 0*_s227) + _JT_0_3*(0*_s222 + _JT_2_3*_s225 + 0*_s227) + 0*(0*_s222 + _JT_4_3*_s225 + _tmp45*_s227) - (-_tmp32 - _s141)*(-_JT_0_1*_s222 - _JT_0_3*_s225 - 0*_s227) - (-_s193 - _s229)*(-_tmp32*_s142 - _s130 - _s147)
     _s231 = _s20 + _s220
-    _s232 = _a1_0*_a3_1
+    _s232 = _JT_1_0*0
     _s233 = _s232 + _s8
     _s234 = _s12 + _s226
-    _s235 = -_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s231 + _a1_3*_s233 + _a1_4*_s234) - _a0_3*(_a3_1*_s231 + _a3_3*_s233 + _a3_4*_s234) - _a0_4*(_a4_1*_s231 + _a4_3*_s233 + _a4_4*_s234) + (-_a1_1 - _s21)*(-_a0_1*_s231 - _a0_3*_s233 - _a0_4*_s234) + (-_s194 - _s228)*(-_a1_1*_s22 - _s27 - _s89)
+    _s235 = -_tmp8*(-_tmp32*_s34 - _JT_1_3*_s78 - 0*_s81 - _s22*_s89) - _JT_0_1*(_tmp32*_s231 + _JT_1_3*_s233 + 0*_s234) - _JT_0_3*(0*_s231 + _JT_3_3*_s233 + _JT_3_4*_s234) - 0*(0*_s231 + _JT_4_3*_s233 + _tmp45*_s234) + (-_tmp32 - _s21)*(-_JT_0_1*_s231 - _JT_0_3*_s233 - 0*_s234) + (-_s194 - _s228)*(-_tmp32*_s22 - _s27 - _s89)
     _s236 = _s196 + _s221
     _s237 = _s200 + _s224
     _s238 = _s205 + _s232
-    _s239 = -_a0_0*(-_a1_1*_s181 - _a1_3*_s168 - _a1_4*_s171 - _s165*_s174) - _a0_1*(_a1_1*_s236 + _a1_3*_s237 + _a1_4*_s238) - _a0_3*(_a2_1*_s236 + _a2_3*_s237 + _a2_4*_s238) - _a0_4*(_a3_1*_s236 + _a3_3*_s237 + _a3_4*_s238) + (-_a1_1 - _s173)*(-_a0_1*_s236 - _a0_3*_s237 - _a0_4*_s238) + (-_s207 - _s229)*(-_a1_1*_s174 - _s165 - _s177)
+    _s239 = -_tmp8*(-_tmp32*_s181 - _JT_1_3*_s168 - 0*_s171 - _s165*_s174) - _JT_0_1*(_tmp32*_s236 + _JT_1_3*_s237 + 0*_s238) - _JT_0_3*(0*_s236 + _JT_2_3*_s237 + 0*_s238) - 0*(0*_s236 + _JT_3_3*_s237 + _JT_3_4*_s238) + (-_tmp32 - _s173)*(-_JT_0_1*_s236 - _JT_0_3*_s237 - 0*_s238) + (-_s207 - _s229)*(-_tmp32*_s174 - _s165 - _s177)
     _s240 = _s19 + _s220
     _s241 = _s240 + _s53
     _s242 = _s232 + _s42
     _s243 = _s242 + _s7
     _s244 = _s11 + _s226
     _s245 = _s244 + _s46
-    _s246 = _a0_2*_a3_0
+    _s246 = _JT_0_2*0
     _s247 = _s193 + _s246
-    _s248 = _a1_2*_a3_1
+    _s248 = _JT_1_2*0
     _s249 = _s248 + _s88
-    _s250 = _a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s249*_s56) + _a0_1*(_a1_1*_s241 + _a1_2*_s243 + _a1_4*_s245) + _a0_2*(_a3_1*_s241 + _a3_2*_s243 + _a3_4*_s245) + _a0_4*(_a4_1*_s241 + _a4_2*_s243 + _a4_4*_s245) - (-_a1_1 - _s55)*(-_a0_1*_s241 - _a0_2*_s243 - _a0_4*_s245) - (-_s228 - _s247)*(-_a1_1*_s56 - _s249 - _s60)
+    _s250 = _tmp8*(-_tmp32*_s68 - _JT_1_2*_s64 - 0*_s67 - _s249*_s56) + _JT_0_1*(_tmp32*_s241 + _JT_1_2*_s243 + 0*_s245) + _JT_0_2*(0*_s241 + _JT_3_2*_s243 + _JT_3_4*_s245) + 0*(0*_s241 + _tmp41*_s243 + _tmp45*_s245) - (-_tmp32 - _s55)*(-_JT_0_1*_s241 - _JT_0_2*_s243 - 0*_s245) - (-_s228 - _s247)*(-_tmp32*_s56 - _s249 - _s60)
     _s251 = _s17 + _s220
     _s252 = _s196 + _s251
     _s253 = _s0 + _s223
@@ -6951,147 +6589,112 @@ def task_operational_mass(q, p):
     _s255 = _s232 + _s5
     _s256 = _s204 + _s255
     _s257 = _s211 + _s228
-    _s258 = _a2_2 + _a3_4
+    _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
     _s260 = _s164 + _s86
-    _s261 = _a0_0*(-_a1_1*(_a2_2*_a3_4 - _s179) - _a1_2*(_s167 + _s72) - _a1_4*(_s170 + _s76) - _s259*_s260) + _a0_1*(_a1_1*_s252 + _a1_2*_s254 + _a1_4*_s256) + _a0_2*(_a2_1*_s252 + _a2_2*_s254 + _a2_4*_s256) + _a0_4*(_a3_1*_s252 + _a3_2*_s254 + _a3_4*_s256) - (-_a1_1 - _s258)*(-_a0_1*_s252 - _a0_2*_s254 - _a0_4*_s256) - (-_s207 - _s257)*(-_a1_1*_s259 + _a2_2*_a3_4 - _s179 - _s260)
-    _s262 = -_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s218 - _s247) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)
+    _s261 = _tmp8*(-_tmp32*(_JT_2_2*_JT_3_4 - _s179) - _JT_1_2*(_s167 + _s72) - 0*(_s170 + _s76) - _s259*_s260) + _JT_0_1*(_tmp32*_s252 + _JT_1_2*_s254 + 0*_s256) + _JT_0_2*(0*_s252 + _JT_2_2*_s254 + 0*_s256) + 0*(0*_s252 + _JT_3_2*_s254 + _JT_3_4*_s256) - (-_tmp32 - _s258)*(-_JT_0_1*_s252 - _JT_0_2*_s254 - 0*_s256) - (-_s207 - _s257)*(-_tmp32*_s259 + _JT_2_2*_JT_3_4 - _s179 - _s260)
+    _s262 = -_tmp8*_s69 - _JT_0_1*_s49 - _JT_0_2*_s50 - 0*_s51 + _s61*(-_s218 - _s247) + _s70*(-_JT_0_1*_s40 - _JT_0_2*_s44 - 0*_s48)
     _s263 = _s17 + _s240
     _s264 = _s2 + _s253
     _s265 = _s10 + _s244
-    _s266 = _a2_2 + _a4_4
+    _s266 = _JT_2_2 + _tmp45
     _s267 = -_s266
     _s268 = _s86 + _s88
-    _s269 = -_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s267*_s268) - _a0_1*(_a1_1*_s263 + _a1_2*_s264 + _a1_4*_s265) - _a0_2*(_a2_1*_s263 + _a2_2*_s264 + _a2_4*_s265) - _a0_4*(_a4_1*_s263 + _a4_2*_s264 + _a4_4*_s265) + (-_a1_1 - _s266)*(-_a0_1*_s263 - _a0_2*_s264 - _a0_4*_s265) + (-_s193 - _s257)*(-_a1_1*_s267 + _a2_2*_a4_4 - _s24 - _s268)
-    _s270 = _a0_3*_a4_0
+    _s269 = -_tmp8*(-_tmp32*(_JT_2_2*_tmp45 - _s24) - _JT_1_2*(_s58 + _s72) - 0*(_s66 + _s80) - _s267*_s268) - _JT_0_1*(_tmp32*_s263 + _JT_1_2*_s264 + 0*_s265) - _JT_0_2*(0*_s263 + _JT_2_2*_s264 + 0*_s265) - 0*(0*_s263 + _tmp41*_s264 + _tmp45*_s265) + (-_tmp32 - _s266)*(-_JT_0_1*_s263 - _JT_0_2*_s264 - 0*_s265) + (-_s193 - _s257)*(-_tmp32*_s267 + _JT_2_2*_tmp45 - _s24 - _s268)
+    _s270 = _JT_0_3*0
     _s271 = _s246 + _s270
-    _s272 = _a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)
+    _s272 = _tmp8*_s122 + _JT_0_1*_s107 + _JT_0_2*_s108 + _JT_0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_JT_0_1*_s102 - _JT_0_2*_s104 - _JT_0_3*_s106)
     _s273 = _s110 + _s251
     _s274 = _s101 + _s253
     _s275 = _s105 + _s226
     _s276 = _s10 + _s275
-    _s277 = _a2_2 + _a4_3
+    _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
-    _s279 = _a2_3*_a4_2
-    _s280 = _a1_3*_a4_1
+    _s279 = _JT_2_3*_tmp41
+    _s280 = _JT_1_3*0
     _s281 = _s280 + _s86
-    _s282 = _a0_0*(-_a1_1*(_s150 - _s279) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s278*_s281) + _a0_1*(_a1_1*_s273 + _a1_2*_s274 + _a1_3*_s276) + _a0_2*(_a2_1*_s273 + _a2_2*_s274 + _a2_3*_s276) + _a0_3*(_a4_1*_s273 + _a4_2*_s274 + _a4_3*_s276) - (-_a1_1 - _s277)*(-_a0_1*_s273 - _a0_2*_s274 - _a0_3*_s276) - (-_s257 - _s270)*(-_a1_1*_s278 + _a2_2*_a4_3 - _s279 - _s281)
+    _s282 = _tmp8*(-_tmp32*(_s150 - _s279) - _JT_1_2*(_s113 + _s72) - _JT_1_3*(_s119 + _s80) - _s278*_s281) + _JT_0_1*(_tmp32*_s273 + _JT_1_2*_s274 + _JT_1_3*_s276) + _JT_0_2*(0*_s273 + _JT_2_2*_s274 + _JT_2_3*_s276) + _JT_0_3*(0*_s273 + _tmp41*_s274 + _JT_4_3*_s276) - (-_tmp32 - _s277)*(-_JT_0_1*_s273 - _JT_0_2*_s274 - _JT_0_3*_s276) - (-_s257 - _s270)*(-_tmp32*_s278 + _JT_2_2*_JT_4_3 - _s279 - _s281)
     _s283 = _s110 + _s220 + _s53
     _s284 = _s103 + _s242
     _s285 = _s275 + _s46
     _s286 = _s248 + _s280
-    _s287 = -_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s286) - _a0_1*(_a1_1*_s283 + _a1_2*_s284 + _a1_3*_s285) - _a0_2*(_a3_1*_s283 + _a3_2*_s284 + _a3_3*_s285) - _a0_3*(_a4_1*_s283 + _a4_2*_s284 + _a4_3*_s285) + (-_a1_1 - _s111)*(-_a0_1*_s283 - _a0_2*_s284 - _a0_3*_s285) + (-_s228 - _s271)*(-_a1_1*_s112 - _s116 - _s286)
+    _s287 = -_tmp8*(-_tmp32*_s121 - _JT_1_2*_s118 - _JT_1_3*_s120 - _s112*_s286) - _JT_0_1*(_tmp32*_s283 + _JT_1_2*_s284 + _JT_1_3*_s285) - _JT_0_2*(0*_s283 + _JT_3_2*_s284 + _JT_3_3*_s285) - _JT_0_3*(0*_s283 + _tmp41*_s284 + _JT_4_3*_s285) + (-_tmp32 - _s111)*(-_JT_0_1*_s283 - _JT_0_2*_s284 - _JT_0_3*_s285) + (-_s228 - _s271)*(-_tmp32*_s112 - _s116 - _s286)
     _s288 = _s18 + _s251
     _s289 = _s1 + _s253
     _s290 = _s255 + _s6
-    _s291 = _a2_2 + _a3_3
+    _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
     _s293 = _s86 + _s87
-    _s294 = -_a0_0*(-_a1_1*(_s180 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s292*_s293) - _a0_1*(_a1_1*_s288 + _a1_2*_s289 + _a1_3*_s290) - _a0_2*(_a2_1*_s288 + _a2_2*_s289 + _a2_3*_s290) - _a0_3*(_a3_1*_s288 + _a3_2*_s289 + _a3_3*_s290) + (-_a1_1 - _s291)*(-_a0_1*_s288 - _a0_2*_s289 - _a0_3*_s290) + (-_s192 - _s257)*(-_a1_1*_s292 + _a2_2*_a3_3 - _s23 - _s293)
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
+    _s294 = -_tmp8*(-_tmp32*(_s180 - _s23) - _JT_1_2*(_s72 + _s73) - _JT_1_3*(_s76 + _s77) - _s292*_s293) - _JT_0_1*(_tmp32*_s288 + _JT_1_2*_s289 + _JT_1_3*_s290) - _JT_0_2*(0*_s288 + _JT_2_2*_s289 + _JT_2_3*_s290) - _JT_0_3*(0*_s288 + _JT_3_2*_s289 + _JT_3_3*_s290) + (-_tmp32 - _s291)*(-_JT_0_1*_s288 - _JT_0_2*_s289 - _JT_0_3*_s290) + (-_s192 - _s257)*(-_tmp32*_s292 + _JT_2_2*_JT_3_3 - _s23 - _s293)
+    _det = _tmp8*_s90 + _JT_0_1*_s37 + _JT_0_2*_s100 + _JT_0_3*_s71 + 0*_s124
     _inv = 1/_det
-    _Mbar = np.zeros(_batch + (5, 5))
-    _Mbar[..., 0, 0] = _inv*(_b0_0*_s90 + _b1_0*_s127 + _b2_0*_s163 + _b3_0*_s154 + _b4_0*_s184)
-    _Mbar[..., 0, 1] = _inv*(_b0_1*_s90 + _b1_1*_s127 + _b2_1*_s163 + _b3_1*_s154 + _b4_1*_s184)
-    _Mbar[..., 0, 2] = _inv*(_b0_2*_s90 + _b1_2*_s127 + _b2_2*_s163 + _b3_2*_s154 + _b4_2*_s184)
-    _Mbar[..., 0, 3] = _inv*(_b0_3*_s90 + _b1_3*_s127 + _b2_3*_s163 + _b3_3*_s154 + _b4_3*_s184)
-    _Mbar[..., 0, 4] = _inv*(_b0_4*_s90 + _b1_4*_s127 + _b2_4*_s163 + _b3_4*_s154 + _b4_4*_s184)
-    _Mbar[..., 1, 0] = _inv*(_b0_0*_s37 + _b1_0*_s212 + _b2_0*_s195 + _b3_0*_s217 + _b4_0*_s210)
-    _Mbar[..., 1, 1] = _inv*(_b0_1*_s37 + _b1_1*_s212 + _b2_1*_s195 + _b3_1*_s217 + _b4_1*_s210)
-    _Mbar[..., 1, 2] = _inv*(_b0_2*_s37 + _b1_2*_s212 + _b2_2*_s195 + _b3_2*_s217 + _b4_2*_s210)
-    _Mbar[..., 1, 3] = _inv*(_b0_3*_s37 + _b1_3*_s212 + _b2_3*_s195 + _b3_3*_s217 + _b4_3*_s210)
-    _Mbar[..., 1, 4] = _inv*(_b0_4*_s37 + _b1_4*_s212 + _b2_4*_s195 + _b3_4*_s217 + _b4_4*_s210)
-    _Mbar[..., 2, 0] = _inv*(_b0_0*_s100 + _b1_0*_s219 + _b2_0*_s235 + _b3_0*_s230 + _b4_0*_s239)
-    _Mbar[..., 2, 1] = _inv*(_b0_1*_s100 + _b1_1*_s219 + _b2_1*_s235 + _b3_1*_s230 + _b4_1*_s239)
-    _Mbar[..., 2, 2] = _inv*(_b0_2*_s100 + _b1_2*_s219 + _b2_2*_s235 + _b3_2*_s230 + _b4_2*_s239)
-    _Mbar[..., 2, 3] = _inv*(_b0_3*_s100 + _b1_3*_s219 + _b2_3*_s235 + _b3_3*_s230 + _b4_3*_s239)
-    _Mbar[..., 2, 4] = _inv*(_b0_4*_s100 + _b1_4*_s219 + _b2_4*_s235 + _b3_4*_s230 + _b4_4*_s239)
-    _Mbar[..., 3, 0] = _inv*(_b0_0*_s71 + _b1_0*_s262 + _b2_0*_s250 + _b3_0*_s269 + _b4_0*_s261)
-    _Mbar[..., 3, 1] = _inv*(_b0_1*_s71 + _b1_1*_s262 + _b2_1*_s250 + _b3_1*_s269 + _b4_1*_s261)
-    _Mbar[..., 3, 2] = _inv*(_b0_2*_s71 + _b1_2*_s262 + _b2_2*_s250 + _b3_2*_s269 + _b4_2*_s261)
-    _Mbar[..., 3, 3] = _inv*(_b0_3*_s71 + _b1_3*_s262 + _b2_3*_s250 + _b3_3*_s269 + _b4_3*_s261)
-    _Mbar[..., 3, 4] = _inv*(_b0_4*_s71 + _b1_4*_s262 + _b2_4*_s250 + _b3_4*_s269 + _b4_4*_s261)
-    _Mbar[..., 4, 0] = _inv*(_b0_0*_s124 + _b1_0*_s272 + _b2_0*_s287 + _b3_0*_s282 + _b4_0*_s294)
-    _Mbar[..., 4, 1] = _inv*(_b0_1*_s124 + _b1_1*_s272 + _b2_1*_s287 + _b3_1*_s282 + _b4_1*_s294)
-    _Mbar[..., 4, 2] = _inv*(_b0_2*_s124 + _b1_2*_s272 + _b2_2*_s287 + _b3_2*_s282 + _b4_2*_s294)
-    _Mbar[..., 4, 3] = _inv*(_b0_3*_s124 + _b1_3*_s272 + _b2_3*_s287 + _b3_3*_s282 + _b4_3*_s294)
-    _Mbar[..., 4, 4] = _inv*(_b0_4*_s124 + _b1_4*_s272 + _b2_4*_s287 + _b3_4*_s282 + _b4_4*_s294)
-    # Total ops: 346
-    return _Mbar
+    _Mbar_0_0 = _inv*(_Z_0_0*_s90 + _Z_0_1*_s127 + _Z_0_2*_s163 + _Z_0_3*_s154 + _Z_0_4*_s184)
+    _Mbar_0_1 = _inv*(_Z_1_0*_s90 + _Z_1_1*_s127 + _Z_1_2*_s163 + _Z_1_3*_s154 + _Z_1_4*_s184)
+    _Mbar_0_2 = _inv*(_Z_2_0*_s90 + _Z_2_1*_s127 + _Z_2_2*_s163 + _Z_2_3*_s154 + _Z_2_4*_s184)
+    _Mbar_0_3 = _inv*(_Z_3_0*_s90 + _Z_3_1*_s127 + _Z_3_2*_s163 + _Z_3_3*_s154 + _Z_3_4*_s184)
+    _Mbar_0_4 = _inv*(_Z_4_0*_s90 + _Z_4_1*_s127 + _Z_4_2*_s163 + _Z_4_3*_s154 + _Z_4_4*_s184)
+    _Mbar_1_0 = _inv*(_Z_0_0*_s37 + _Z_0_1*_s212 + _Z_0_2*_s195 + _Z_0_3*_s217 + _Z_0_4*_s210)
+    _Mbar_1_1 = _inv*(_Z_1_0*_s37 + _Z_1_1*_s212 + _Z_1_2*_s195 + _Z_1_3*_s217 + _Z_1_4*_s210)
+    _Mbar_1_2 = _inv*(_Z_2_0*_s37 + _Z_2_1*_s212 + _Z_2_2*_s195 + _Z_2_3*_s217 + _Z_2_4*_s210)
+    _Mbar_1_3 = _inv*(_Z_3_0*_s37 + _Z_3_1*_s212 + _Z_3_2*_s195 + _Z_3_3*_s217 + _Z_3_4*_s210)
+    _Mbar_1_4 = _inv*(_Z_4_0*_s37 + _Z_4_1*_s212 + _Z_4_2*_s195 + _Z_4_3*_s217 + _Z_4_4*_s210)
+    _Mbar_2_0 = _inv*(_Z_0_0*_s100 + _Z_0_1*_s219 + _Z_0_2*_s235 + _Z_0_3*_s230 + _Z_0_4*_s239)
+    _Mbar_2_1 = _inv*(_Z_1_0*_s100 + _Z_1_1*_s219 + _Z_1_2*_s235 + _Z_1_3*_s230 + _Z_1_4*_s239)
+    _Mbar_2_2 = _inv*(_Z_2_0*_s100 + _Z_2_1*_s219 + _Z_2_2*_s235 + _Z_2_3*_s230 + _Z_2_4*_s239)
+    _Mbar_2_3 = _inv*(_Z_3_0*_s100 + _Z_3_1*_s219 + _Z_3_2*_s235 + _Z_3_3*_s230 + _Z_3_4*_s239)
+    _Mbar_2_4 = _inv*(_Z_4_0*_s100 + _Z_4_1*_s219 + _Z_4_2*_s235 + _Z_4_3*_s230 + _Z_4_4*_s239)
+    _Mbar_3_0 = _inv*(_Z_0_0*_s71 + _Z_0_1*_s262 + _Z_0_2*_s250 + _Z_0_3*_s269 + _Z_0_4*_s261)
+    _Mbar_3_1 = _inv*(_Z_1_0*_s71 + _Z_1_1*_s262 + _Z_1_2*_s250 + _Z_1_3*_s269 + _Z_1_4*_s261)
+    _Mbar_3_2 = _inv*(_Z_2_0*_s71 + _Z_2_1*_s262 + _Z_2_2*_s250 + _Z_2_3*_s269 + _Z_2_4*_s261)
+    _Mbar_3_3 = _inv*(_Z_3_0*_s71 + _Z_3_1*_s262 + _Z_3_2*_s250 + _Z_3_3*_s269 + _Z_3_4*_s261)
+    _Mbar_3_4 = _inv*(_Z_4_0*_s71 + _Z_4_1*_s262 + _Z_4_2*_s250 + _Z_4_3*_s269 + _Z_4_4*_s261)
+    _Mbar_4_0 = _inv*(_Z_0_0*_s124 + _Z_0_1*_s272 + _Z_0_2*_s287 + _Z_0_3*_s282 + _Z_0_4*_s294)
+    _Mbar_4_1 = _inv*(_Z_1_0*_s124 + _Z_1_1*_s272 + _Z_1_2*_s287 + _Z_1_3*_s282 + _Z_1_4*_s294)
+    _Mbar_4_2 = _inv*(_Z_2_0*_s124 + _Z_2_1*_s272 + _Z_2_2*_s287 + _Z_2_3*_s282 + _Z_2_4*_s294)
+    _Mbar_4_3 = _inv*(_Z_3_0*_s124 + _Z_3_1*_s272 + _Z_3_2*_s287 + _Z_3_3*_s282 + _Z_3_4*_s294)
+    _Mbar_4_4 = _inv*(_Z_4_0*_s124 + _Z_4_1*_s272 + _Z_4_2*_s287 + _Z_4_3*_s282 + _Z_4_4*_s294)
+    return [_Mbar_0_0, _Mbar_0_1, _Mbar_0_2, _Mbar_0_3, _Mbar_0_4, _Mbar_1_0, _Mbar_1_1, _Mbar_1_2, _Mbar_1_3, _Mbar_1_4, _Mbar_2_0, _Mbar_2_1, _Mbar_2_2, _Mbar_2_3, _Mbar_2_4, _Mbar_3_0, _Mbar_3_1, _Mbar_3_2, _Mbar_3_3, _Mbar_3_4, _Mbar_4_0, _Mbar_4_1, _Mbar_4_2, _Mbar_4_3, _Mbar_4_4]
 
 
-def _task_operational_bias_single(_q, _eta, _p):
-    """task_operational_bias for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, th3, = _q
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+def task_operational_mass(q, p):
+    r"""Mbar = J^-T M' J^-1 (task, eq. 24).
+
+    Returns shape (..., 5, 5). Operations after CSE: 346.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_operational_mass_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_operational_mass_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
+        return np.array(_res, dtype=float).reshape((5, 5))
+    return _batched(_task_operational_mass_rows, (_q, _p,), (5, 5))
+
+
+def _task_operational_bias_constants(_p):
+    """The terms of task_operational_bias that read the parameters alone."""
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
-    _tmp0 = math.cos(phi)
     _tmp1 = (1/2)*r
-    _tmp2 = _tmp0*_tmp1
-    _tmp3 = math.sin(phi)
     _tmp4 = 1/b
     _tmp5 = _tmp4*r
     _tmp6 = _tmp5*l
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp2 + _tmp7
-    _tmp9 = _tmp1*_tmp3
-    _tmp10 = _tmp0*_tmp6
-    _tmp11 = th1 + th2
-    _tmp12 = _tmp11 + phi
-    _tmp13 = math.sin(_tmp12)
     _tmp14 = _tmp1*_tmp4
     _tmp15 = _tmp14*l1
-    _tmp16 = th1 - th2
-    _tmp17 = _tmp16 + phi
-    _tmp18 = math.sin(_tmp17)
-    _tmp19 = th2 + th3
-    _tmp20 = _tmp19 + th1
-    _tmp21 = _tmp20 + phi
-    _tmp22 = math.sin(_tmp21)
     _tmp23 = _tmp14*l2
-    _tmp24 = _tmp17 - th3
-    _tmp25 = math.sin(_tmp24)
-    _tmp26 = _tmp13*_tmp15 + _tmp15*_tmp18 + _tmp22*_tmp23 + _tmp23*_tmp25
-    _tmp27 = math.cos(_tmp12)
-    _tmp28 = math.cos(_tmp17)
-    _tmp29 = math.cos(_tmp21)
-    _tmp30 = math.cos(_tmp24)
-    _tmp31 = _tmp15*_tmp27 + _tmp15*_tmp28 + _tmp23*_tmp29 + _tmp23*_tmp30
-    _tmp32 = _tmp10 + _tmp9
     _tmp33 = (1/2)*l1
-    _tmp34 = _tmp13*_tmp33
     _tmp35 = (1/2)*l2
-    _tmp36 = _tmp22*_tmp35
-    _tmp37 = _tmp18*_tmp33
-    _tmp38 = _tmp25*_tmp35
-    _tmp39 = _tmp28*_tmp33
-    _tmp40 = _tmp30*_tmp35
-    _tmp41 = -_tmp36 + _tmp38
-    _tmp42 = -1/2*_tmp29*l2 + _tmp40
-    _tmp43 = math.cos(th2)
-    _tmp44 = _tmp43*l1
-    _tmp45 = math.cos(_tmp19)
-    _tmp46 = _tmp45*l2
-    _tmp47 = math.sin(_tmp11)
     _tmp48 = l1*m2
     _tmp49 = lc1*m1
     _tmp50 = _tmp48 + _tmp49
     _tmp51 = _tmp4*_tmp50
-    _tmp52 = _tmp47*_tmp51
     _tmp53 = r**2
     _tmp54 = (1/2)*_tmp53
-    _tmp55 = _tmp52*_tmp54
-    _tmp56 = math.sin(_tmp16)
-    _tmp57 = _tmp51*_tmp56
-    _tmp58 = _tmp54*_tmp57
-    _tmp59 = math.sin(_tmp20)
     _tmp60 = lc2*m2
     _tmp61 = _tmp4*_tmp54
     _tmp62 = _tmp60*_tmp61
-    _tmp63 = _tmp59*_tmp62
-    _tmp64 = _tmp19 - th1
-    _tmp65 = math.sin(_tmp64)
-    _tmp66 = _tmp62*_tmp65
     _tmp67 = (1/4)*m2
     _tmp68 = 1/b**2
     _tmp69 = (1/2)*I1_xx
@@ -7107,13 +6710,96 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp79 = (1/2)*_tmp78
     _tmp80 = I0_zz*_tmp68 + It_zz*_tmp68 + _tmp68*_tmp69 + _tmp68*_tmp70 + _tmp68*_tmp71 + _tmp68*_tmp72 + _tmp68*_tmp75 + _tmp68*_tmp77 + _tmp68*_tmp79 + _tmp73*m1 + _tmp73*m2 + _tmp73*mt
     _tmp81 = -I2_xx + I2_zz + _tmp78
+    _tmp86 = _tmp53*_tmp68
+    _tmp87 = _tmp74 + _tmp76
+    _tmp88 = -I1_xx + I1_zz + _tmp87
+    _tmp96 = _tmp86*l
+    _tmp101 = _tmp48*lc2
+    _tmp107 = -_tmp81
+    _tmp108 = -_tmp88
+    _tmp110 = _tmp67*lc2*r
+    _tmp112 = (1/4)*r
+    _tmp113 = _tmp112*_tmp50
+    _tmp116 = _tmp14*l
+    _tmp122 = It_zz + _tmp69 + _tmp70 + _tmp71 + _tmp72 + _tmp75 + _tmp77 + _tmp79
+    _tmp148 = I2_yy + _tmp78
+    _tmp150 = 2*l
+    _tmp159 = 4*_tmp4
+    _tmp162 = _tmp150*_tmp4*_tmp60
+    _tmp176 = 2*_tmp4
+    _tmp219 = (1/4)*_tmp4*_tmp53
+    _tmp223 = _tmp50*l
+    _tmp224 = _tmp60*l
+    _tmp231 = (1/2)*_tmp86
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp48, _tmp49, _tmp50, _tmp51, _tmp53, _tmp54, _tmp60, _tmp61, _tmp62, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, _tmp81, _tmp86, _tmp87, _tmp88, _tmp96, _tmp101, _tmp107, _tmp108, _tmp110, _tmp112, _tmp113, _tmp116, _tmp122, _tmp148, _tmp150, _tmp159, _tmp162, _tmp176, _tmp219, _tmp223, _tmp224, _tmp231,)
+
+
+#: (p, _task_operational_bias_constants(p)) of the latest parameter vector.
+_TASK_OPERATIONAL_BIAS_CONSTANTS = [(None, ())]
+
+
+def _task_operational_bias_single(_q, _eta, _p):
+    """task_operational_bias for one state: arguments lists of floats, a list of floats returned."""
+    _, _, phi, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
+    _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_p[:], _task_operational_bias_constants(_p))
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp48, _tmp49, _tmp50, _tmp51, _tmp53, _tmp54, _tmp60, _tmp61, _tmp62, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, _tmp81, _tmp86, _tmp87, _tmp88, _tmp96, _tmp101, _tmp107, _tmp108, _tmp110, _tmp112, _tmp113, _tmp116, _tmp122, _tmp148, _tmp150, _tmp159, _tmp162, _tmp176, _tmp219, _tmp223, _tmp224, _tmp231, = _c[1]
+    _tmp0 = math.cos(phi)
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.sin(phi)
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = _tmp2 + _tmp7
+    _tmp9 = _tmp1*_tmp3
+    _tmp10 = _tmp0*_tmp6
+    _tmp11 = th1 + th2
+    _tmp12 = _tmp11 + phi
+    _tmp13 = math.sin(_tmp12)
+    _tmp16 = th1 - th2
+    _tmp17 = _tmp16 + phi
+    _tmp18 = math.sin(_tmp17)
+    _tmp19 = th2 + th3
+    _tmp20 = _tmp19 + th1
+    _tmp21 = _tmp20 + phi
+    _tmp22 = math.sin(_tmp21)
+    _tmp24 = _tmp17 - th3
+    _tmp25 = math.sin(_tmp24)
+    _tmp26 = _tmp13*_tmp15 + _tmp15*_tmp18 + _tmp22*_tmp23 + _tmp23*_tmp25
+    _tmp27 = math.cos(_tmp12)
+    _tmp28 = math.cos(_tmp17)
+    _tmp29 = math.cos(_tmp21)
+    _tmp30 = math.cos(_tmp24)
+    _tmp31 = _tmp15*_tmp27 + _tmp15*_tmp28 + _tmp23*_tmp29 + _tmp23*_tmp30
+    _tmp32 = _tmp10 + _tmp9
+    _tmp34 = _tmp13*_tmp33
+    _tmp36 = _tmp22*_tmp35
+    _tmp37 = _tmp18*_tmp33
+    _tmp38 = _tmp25*_tmp35
+    _tmp39 = _tmp28*_tmp33
+    _tmp40 = _tmp30*_tmp35
+    _tmp41 = -_tmp36 + _tmp38
+    _tmp42 = -1/2*_tmp29*l2 + _tmp40
+    _tmp43 = math.cos(th2)
+    _tmp44 = _tmp43*l1
+    _tmp45 = math.cos(_tmp19)
+    _tmp46 = _tmp45*l2
+    _tmp47 = math.sin(_tmp11)
+    _tmp52 = _tmp47*_tmp51
+    _tmp55 = _tmp52*_tmp54
+    _tmp56 = math.sin(_tmp16)
+    _tmp57 = _tmp51*_tmp56
+    _tmp58 = _tmp54*_tmp57
+    _tmp59 = math.sin(_tmp20)
+    _tmp63 = _tmp59*_tmp62
+    _tmp64 = _tmp19 - th1
+    _tmp65 = math.sin(_tmp64)
+    _tmp66 = _tmp62*_tmp65
     _tmp82 = 2*th2
     _tmp83 = _tmp82 + 2*th3
     _tmp84 = math.cos(_tmp83)
     _tmp85 = (1/2)*_tmp81*_tmp84
-    _tmp86 = _tmp53*_tmp68
-    _tmp87 = _tmp74 + _tmp76
-    _tmp88 = -I1_xx + I1_zz + _tmp87
     _tmp89 = math.cos(_tmp82)
     _tmp90 = (1/2)*_tmp88*_tmp89
     _tmp91 = math.sin(_tmp82)
@@ -7121,33 +6807,24 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp93 = math.sin(_tmp83)
     _tmp94 = I2_xz*_tmp93
     _tmp95 = _tmp50*math.cos(_tmp11)
-    _tmp96 = _tmp86*l
     _tmp97 = _tmp50*math.cos(_tmp16)
     _tmp98 = _tmp60*math.cos(_tmp20)
     _tmp99 = _tmp60*math.cos(_tmp64)
     _tmp100 = math.cos(th3)
-    _tmp101 = _tmp48*lc2
     _tmp102 = _tmp100*_tmp101
     _tmp103 = _tmp82 + th3
     _tmp104 = _tmp101*math.cos(_tmp103)
     _tmp105 = _tmp102*_tmp86 + _tmp104*_tmp86 + _tmp86*_tmp92 + _tmp86*_tmp94 + _tmp95*_tmp96 + _tmp96*_tmp97 + _tmp96*_tmp98 + _tmp96*_tmp99
     _tmp106 = _tmp105 + _tmp53*(_tmp67 + _tmp80 + (1/4)*m0 + (1/4)*m1 + (1/4)*mt) + _tmp85*_tmp86 + _tmp86*_tmp90
-    _tmp107 = -_tmp81
-    _tmp108 = -_tmp88
     _tmp109 = -_tmp105 + (1/2)*_tmp107*_tmp53*_tmp68*_tmp84 + (1/2)*_tmp108*_tmp53*_tmp68*_tmp89 + _tmp53*(-_tmp80 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt)
-    _tmp110 = _tmp67*lc2*r
     _tmp111 = _tmp110*_tmp59
-    _tmp112 = (1/4)*r
-    _tmp113 = _tmp112*_tmp50
     _tmp114 = _tmp113*_tmp47
     _tmp115 = _tmp110*_tmp65
-    _tmp116 = _tmp14*l
     _tmp117 = _tmp116*_tmp99
     _tmp118 = -_tmp115 + _tmp117
     _tmp119 = _tmp113*_tmp56
     _tmp120 = _tmp116*_tmp97
     _tmp121 = _tmp119 + _tmp120
-    _tmp122 = It_zz + _tmp69 + _tmp70 + _tmp71 + _tmp72 + _tmp75 + _tmp77 + _tmp79
     _tmp123 = _tmp116*_tmp95
     _tmp124 = _tmp116*_tmp98
     _tmp125 = _tmp102*_tmp5 + _tmp104*_tmp5 + _tmp122*_tmp5 + _tmp123 + _tmp124 + _tmp5*_tmp92 + _tmp5*_tmp94
@@ -7173,9 +6850,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp145 = _tmp130 + _tmp131
     _tmp146 = -_tmp135 - _tmp136 - _tmp145
     _tmp147 = -_tmp145
-    _tmp148 = I2_yy + _tmp78
     _tmp149 = _tmp102 + _tmp148
-    _tmp150 = 2*l
     _tmp151 = _tmp98 + _tmp99
     _tmp152 = _tmp151 + _tmp95 + _tmp97
     _tmp153 = _tmp150*(m1 + m2 + mt) + _tmp152
@@ -7184,10 +6859,8 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp156 = 2*_tmp153*_tmp86
     _tmp157 = th3_dot**2
     _tmp158 = I2_xy*_tmp45
-    _tmp159 = 4*_tmp4
     _tmp160 = _tmp158*_tmp159
     _tmp161 = I2_yz*_tmp129*_tmp159
-    _tmp162 = _tmp150*_tmp4*_tmp60
     _tmp163 = _tmp162*_tmp59
     _tmp164 = _tmp162*_tmp65
     _tmp165 = -_tmp163 + _tmp164
@@ -7201,7 +6874,6 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp173 = -_tmp172
     _tmp174 = _tmp152 - _tmp171 + _tmp173
     _tmp175 = _tmp165 + _tmp174
-    _tmp176 = 2*_tmp4
     _tmp177 = math.sin(th3)
     _tmp178 = _tmp101*_tmp177
     _tmp179 = _tmp101*math.sin(_tmp103)
@@ -7244,19 +6916,15 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp216 = -2*_tmp180 + _tmp181
     _tmp217 = _tmp178 + _tmp179 + _tmp216
     _tmp218 = 2*_tmp179 - 2*_tmp194 + _tmp195 + _tmp216
-    _tmp219 = (1/4)*_tmp4*_tmp53
     _tmp220 = _tmp200*_tmp219
     _tmp221 = _tmp155*_tmp219
     _tmp222 = _tmp186*theta_l_dot
-    _tmp223 = _tmp50*l
-    _tmp224 = _tmp60*l
     _tmp225 = _tmp224*_tmp59 + _tmp224*_tmp65
     _tmp226 = (1/2)*_tmp170
     _tmp227 = -_tmp155 + _tmp200
     _tmp228 = _tmp96*(-_tmp155 - _tmp200 + 2*theta_l_dot*theta_r_dot)
     _tmp229 = _tmp0*_tmp228 + _tmp227*_tmp3*_tmp61
     _tmp230 = -_tmp0*_tmp227*_tmp61 + _tmp228*_tmp3
-    _tmp231 = (1/2)*_tmp86
     _tmp232 = _tmp155*_tmp231 + _tmp187 + (1/2)*_tmp190 + _tmp200*_tmp231 + _tmp226 - _tmp4*r*th1_dot*theta_l_dot - _tmp53*_tmp68*theta_l_dot*theta_r_dot
     _tmp233 = _tmp199 - _tmp211 - _tmp212 + _tmp232
     _tmp234 = -_tmp233*l1
@@ -7265,311 +6933,281 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp237 = (1/2)*_tmp157 + _tmp168
     _tmp238 = l2*(-_tmp189 + _tmp208 + _tmp209 - _tmp233 - _tmp237)
     _tmp239 = l2*(_tmp189 - _tmp208 - _tmp209 - _tmp235 - _tmp237)
-    _JT = [[_tmp8, -_tmp10 + _tmp9, _tmp26 + _tmp8, -_tmp10 + (1/2)*_tmp3*r - _tmp31, 0, ], [_tmp2 - _tmp7, _tmp32, (1/2)*_tmp0*r - _tmp26 - _tmp7, _tmp31 + _tmp32, 0, ], [0, 0, -_tmp34 - _tmp36 - _tmp37 - _tmp38, _tmp27*_tmp33 + _tmp29*_tmp35 + _tmp39 + _tmp40, 0, ], [0, 0, -_tmp34 + _tmp37 + _tmp41, (1/2)*_tmp27*l1 - _tmp39 - _tmp42, _tmp44 + _tmp46, ], [0, 0, _tmp41, -_tmp42, _tmp46, ], ]
-    _Mr = [[_tmp106 + _tmp55 + _tmp58 + _tmp63 - _tmp66, _tmp109, _tmp126, _tmp138, _tmp133, ], [_tmp109, _tmp106 - _tmp55 - _tmp58 - _tmp63 + _tmp66, _tmp141, _tmp143, _tmp144, ], [_tmp126, _tmp141, _tmp102 + _tmp104 + _tmp122 + _tmp85 + _tmp90 + _tmp92 + _tmp94, _tmp146, _tmp147, ], [_tmp138, _tmp143, _tmp146, I1_yy + 2*_tmp102 + _tmp148 + _tmp87, _tmp149, ], [_tmp133, _tmp144, _tmp147, _tmp149, _tmp148, ], ]
-    _Vr = [_tmp112*(-_tmp154 - _tmp155*_tmp156 - _tmp157*_tmp167 - _tmp167*_tmp169 - _tmp170*_tmp175 - 2*_tmp175*_tmp187 + 2*_tmp175*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp185*_tmp189 + 2*_tmp185*_tmp4*r*th3_dot*theta_r_dot + 2*_tmp185*th1_dot*th3_dot - _tmp190*(_tmp166 + _tmp174 - _tmp192 + _tmp193) - 2*_tmp197*_tmp199 + 2*_tmp197*_tmp4*r*th2_dot*theta_r_dot + 2*_tmp197*th1_dot*th2_dot), _tmp112*(-_tmp154 - _tmp156*_tmp200 - _tmp157*_tmp203 - _tmp169*_tmp203 - _tmp170*_tmp205 - 2*_tmp187*_tmp205 - _tmp190*(_tmp192 - _tmp193 + _tmp202 + _tmp204) + 2*_tmp205*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp207*_tmp208 - 2*_tmp207*_tmp209 + 2*_tmp207*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp210*_tmp211 - 2*_tmp210*_tmp212 + 2*_tmp210*_tmp4*r*th2_dot*theta_l_dot), _tmp150*_tmp215*(-_tmp100*_tmp43*_tmp60 + _tmp134*_tmp177*lc2*m2 - _tmp43*_tmp49 - _tmp44*m2)*math.sin(th1) + _tmp157*_tmp214 + _tmp169*_tmp214 - _tmp175*_tmp220 + _tmp189*_tmp217 + _tmp190*(I1_yz*_tmp134 - _tmp191 - _tmp213) + _tmp199*_tmp218 + _tmp205*_tmp221 - _tmp208*_tmp217 - _tmp209*_tmp217 - _tmp211*_tmp218 - _tmp212*_tmp218, (1/4)*_tmp155*_tmp210*_tmp4*_tmp53 - _tmp157*_tmp178 - _tmp169*_tmp178 + (1/2)*_tmp170*_tmp218 + (1/4)*_tmp197*_tmp200*_tmp4*_tmp53 - _tmp215*(_tmp218 + _tmp223*_tmp47 - _tmp223*_tmp56 + _tmp225) - _tmp218*_tmp222 + _tmp218*_tmp4*r*th1_dot*theta_r_dot, _tmp178*_tmp190 + _tmp185*_tmp220 + _tmp187*_tmp217 + _tmp207*_tmp221 - _tmp215*(_tmp217 + _tmp225) - _tmp217*_tmp222 + _tmp217*_tmp226, ]
-    _Jdv = [_tmp229, _tmp230, _tmp229 + _tmp234*_tmp28 + _tmp236*_tmp27 + _tmp238*_tmp30 + _tmp239*_tmp29, _tmp13*_tmp236 + _tmp18*_tmp234 + _tmp22*_tmp239 + _tmp230 + _tmp238*_tmp25, -_tmp129*l2*(_tmp157 + _tmp169 + _tmp190) - _tmp134*_tmp190*l1, ]
-    _a0_0 = _JT[0][0]
-    _a0_1 = _JT[0][1]
-    _a0_2 = _JT[0][2]
-    _a0_3 = _JT[0][3]
-    _a0_4 = _JT[0][4]
-    _b0_0 = _Mr[0][0]
-    _b0_1 = _Mr[0][1]
-    _b0_2 = _Mr[0][2]
-    _b0_3 = _Mr[0][3]
-    _b0_4 = _Mr[0][4]
-    _a1_0 = _JT[1][0]
-    _a1_1 = _JT[1][1]
-    _a1_2 = _JT[1][2]
-    _a1_3 = _JT[1][3]
-    _a1_4 = _JT[1][4]
-    _b1_0 = _Mr[1][0]
-    _b1_1 = _Mr[1][1]
-    _b1_2 = _Mr[1][2]
-    _b1_3 = _Mr[1][3]
-    _b1_4 = _Mr[1][4]
-    _a2_0 = _JT[2][0]
-    _a2_1 = _JT[2][1]
-    _a2_2 = _JT[2][2]
-    _a2_3 = _JT[2][3]
-    _a2_4 = _JT[2][4]
-    _b2_0 = _Mr[2][0]
-    _b2_1 = _Mr[2][1]
-    _b2_2 = _Mr[2][2]
-    _b2_3 = _Mr[2][3]
-    _b2_4 = _Mr[2][4]
-    _a3_0 = _JT[3][0]
-    _a3_1 = _JT[3][1]
-    _a3_2 = _JT[3][2]
-    _a3_3 = _JT[3][3]
-    _a3_4 = _JT[3][4]
-    _b3_0 = _Mr[3][0]
-    _b3_1 = _Mr[3][1]
-    _b3_2 = _Mr[3][2]
-    _b3_3 = _Mr[3][3]
-    _b3_4 = _Mr[3][4]
-    _a4_0 = _JT[4][0]
-    _a4_1 = _JT[4][1]
-    _a4_2 = _JT[4][2]
-    _a4_3 = _JT[4][3]
-    _a4_4 = _JT[4][4]
-    _b4_0 = _Mr[4][0]
-    _b4_1 = _Mr[4][1]
-    _b4_2 = _Mr[4][2]
-    _b4_3 = _Mr[4][3]
-    _b4_4 = _Mr[4][4]
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
+    _JT_0_1 = -_tmp10 + _tmp9
+    _JT_0_2 = _tmp26 + _tmp8
+    _JT_0_3 = -_tmp10 + (1/2)*_tmp3*r - _tmp31
+    _JT_1_0 = _tmp2 - _tmp7
+    _JT_1_2 = (1/2)*_tmp0*r - _tmp26 - _tmp7
+    _JT_1_3 = _tmp31 + _tmp32
+    _JT_2_2 = -_tmp34 - _tmp36 - _tmp37 - _tmp38
+    _JT_2_3 = _tmp27*_tmp33 + _tmp29*_tmp35 + _tmp39 + _tmp40
+    _JT_3_2 = -_tmp34 + _tmp37 + _tmp41
+    _JT_3_3 = (1/2)*_tmp27*l1 - _tmp39 - _tmp42
+    _JT_3_4 = _tmp44 + _tmp46
+    _JT_4_3 = -_tmp42
+    _Mr_0_0 = _tmp106 + _tmp55 + _tmp58 + _tmp63 - _tmp66
+    _Mr_1_1 = _tmp106 - _tmp55 - _tmp58 - _tmp63 + _tmp66
+    _Mr_2_2 = _tmp102 + _tmp104 + _tmp122 + _tmp85 + _tmp90 + _tmp92 + _tmp94
+    _Mr_3_3 = I1_yy + 2*_tmp102 + _tmp148 + _tmp87
+    _Vr_0_0 = _tmp112*(-_tmp154 - _tmp155*_tmp156 - _tmp157*_tmp167 - _tmp167*_tmp169 - _tmp170*_tmp175 - 2*_tmp175*_tmp187 + 2*_tmp175*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp185*_tmp189 + 2*_tmp185*_tmp4*r*th3_dot*theta_r_dot + 2*_tmp185*th1_dot*th3_dot - _tmp190*(_tmp166 + _tmp174 - _tmp192 + _tmp193) - 2*_tmp197*_tmp199 + 2*_tmp197*_tmp4*r*th2_dot*theta_r_dot + 2*_tmp197*th1_dot*th2_dot)
+    _Vr_1_0 = _tmp112*(-_tmp154 - _tmp156*_tmp200 - _tmp157*_tmp203 - _tmp169*_tmp203 - _tmp170*_tmp205 - 2*_tmp187*_tmp205 - _tmp190*(_tmp192 - _tmp193 + _tmp202 + _tmp204) + 2*_tmp205*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp207*_tmp208 - 2*_tmp207*_tmp209 + 2*_tmp207*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp210*_tmp211 - 2*_tmp210*_tmp212 + 2*_tmp210*_tmp4*r*th2_dot*theta_l_dot)
+    _Vr_2_0 = _tmp150*_tmp215*(-_tmp100*_tmp43*_tmp60 + _tmp134*_tmp177*lc2*m2 - _tmp43*_tmp49 - _tmp44*m2)*math.sin(th1) + _tmp157*_tmp214 + _tmp169*_tmp214 - _tmp175*_tmp220 + _tmp189*_tmp217 + _tmp190*(I1_yz*_tmp134 - _tmp191 - _tmp213) + _tmp199*_tmp218 + _tmp205*_tmp221 - _tmp208*_tmp217 - _tmp209*_tmp217 - _tmp211*_tmp218 - _tmp212*_tmp218
+    _Vr_3_0 = (1/4)*_tmp155*_tmp210*_tmp4*_tmp53 - _tmp157*_tmp178 - _tmp169*_tmp178 + (1/2)*_tmp170*_tmp218 + (1/4)*_tmp197*_tmp200*_tmp4*_tmp53 - _tmp215*(_tmp218 + _tmp223*_tmp47 - _tmp223*_tmp56 + _tmp225) - _tmp218*_tmp222 + _tmp218*_tmp4*r*th1_dot*theta_r_dot
+    _Vr_4_0 = _tmp178*_tmp190 + _tmp185*_tmp220 + _tmp187*_tmp217 + _tmp207*_tmp221 - _tmp215*(_tmp217 + _tmp225) - _tmp217*_tmp222 + _tmp217*_tmp226
+    _Jdv_2_0 = _tmp229 + _tmp234*_tmp28 + _tmp236*_tmp27 + _tmp238*_tmp30 + _tmp239*_tmp29
+    _Jdv_3_0 = _tmp13*_tmp236 + _tmp18*_tmp234 + _tmp22*_tmp239 + _tmp230 + _tmp238*_tmp25
+    _Jdv_4_0 = -_tmp129*l2*(_tmp157 + _tmp169 + _tmp190) - _tmp134*_tmp190*l1
+    _s0 = 0*_JT_2_2
+    _s1 = _JT_2_3*0
+    _s2 = 0*0
     _s3 = _s1 + _s2
     _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
+    _s5 = 0*_JT_3_2
+    _s6 = 0*_JT_3_3
+    _s7 = _JT_3_4*0
     _s8 = _s6 + _s7
     _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
+    _s10 = 0*_tmp41
+    _s11 = 0*_tmp46
+    _s12 = 0*_JT_4_3 + _s11
     _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
+    _s14 = _JT_2_2*_s4 + _JT_2_3*_s9 + 0*_s13
+    _s15 = _JT_3_2*_s4 + _JT_3_3*_s9 + _JT_3_4*_s13
+    _s16 = _tmp41*_s4 + _JT_4_3*_s9 + _tmp46*_s13
+    _s17 = _JT_1_2*0
+    _s18 = _JT_1_3*0
+    _s19 = 0*0
     _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
+    _s21 = _JT_3_3 + _tmp46
     _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
+    _s23 = _JT_2_3*_JT_3_2
+    _s24 = 0*_tmp41
     _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
+    _s26 = _JT_3_4*_JT_4_3
+    _s27 = -_JT_3_3*_tmp46 + _s26
+    _s28 = -_JT_2_2*_s22 - _s25 - _s27
+    _s29 = _JT_3_4*_tmp41
+    _s30 = _JT_3_2*_JT_3_3 + _s29
+    _s31 = _JT_3_2*_JT_4_3
+    _s32 = _tmp41*_tmp46
     _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
+    _s34 = _JT_3_3*_tmp46 - _s26
+    _s35 = -_JT_2_2*_s34 - _JT_2_3*_s30 - 0*_s33 - _s22*_s25
+    _s36 = -_JT_2_2 - _s21
+    _s37 = _JT_1_0*_s35 + _JT_1_2*_s14 + _JT_1_3*_s15 + 0*_s16 - _s28*(-_s17 - _s20) - _s36*(-_JT_1_2*_s4 - _JT_1_3*_s9 - 0*_s13)
+    _s38 = 0*0
+    _s39 = _JT_2_2*0 + _s38
     _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
+    _s41 = 0*0
+    _s42 = 0*_JT_3_2
     _s43 = _s41 + _s42
     _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
+    _s45 = 0*0
+    _s46 = 0*_tmp41
     _s47 = _s45 + _s46
     _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
+    _s49 = 0*_s40 + _JT_2_2*_s44 + 0*_s48
+    _s50 = 0*_s40 + _JT_3_2*_s44 + _JT_3_4*_s48
+    _s51 = 0*_s40 + _tmp41*_s44 + _tmp46*_s48
+    _s52 = _tmp32*0
+    _s53 = _JT_1_2*0
     _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
+    _s55 = _JT_3_2 + _tmp46
     _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
+    _s57 = _JT_2_2*0
+    _s58 = 0*0
     _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
+    _s60 = -_JT_3_2*_tmp46 + _s29
+    _s61 = -0*_s56 - _s59 - _s60
+    _s62 = 0*_JT_3_2
+    _s63 = _JT_3_4*0
     _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
+    _s65 = 0*_tmp41
+    _s66 = 0*_tmp46
     _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
+    _s68 = _JT_3_2*_tmp46 - _s29
+    _s69 = -0*_s68 - _JT_2_2*_s64 - 0*_s67 - _s56*_s59
+    _s70 = -0 - _s55
+    _s71 = _JT_1_0*_s69 + _tmp32*_s49 + _JT_1_2*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp32*_s40 - _JT_1_2*_s44 - 0*_s48)
+    _s72 = 0*_JT_2_2
+    _s73 = _JT_2_3*0
     _s74 = _s58 + _s73
     _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
+    _s76 = 0*_JT_3_2
+    _s77 = 0*_JT_3_3
     _s78 = _s63 + _s77
     _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
+    _s80 = 0*_tmp41
+    _s81 = 0*_JT_4_3 + _s66
     _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
+    _s83 = _JT_2_2*_s75 + _JT_2_3*_s79 + 0*_s82
+    _s84 = _JT_3_2*_s75 + _JT_3_3*_s79 + _JT_3_4*_s82
+    _s85 = _tmp41*_s75 + _JT_4_3*_s79 + _tmp46*_s82
+    _s86 = _JT_1_2*0
+    _s87 = _JT_1_3*0
+    _s88 = 0*0
     _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
+    _s90 = -_tmp32*_s35 - _JT_1_2*_s83 - _JT_1_3*_s84 - 0*_s85 + _s28*(-_s86 - _s89) + _s36*(-_JT_1_2*_s75 - _JT_1_3*_s79 - 0*_s82)
     _s91 = _s3 + _s38
     _s92 = _s41 + _s8
     _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
+    _s94 = 0*_s91 + _JT_2_3*_s92 + 0*_s93
+    _s95 = 0*_s91 + _JT_3_3*_s92 + _JT_3_4*_s93
+    _s96 = 0*_s91 + _JT_4_3*_s92 + _tmp46*_s93
+    _s97 = -0*_s22 - _s27 - _s74
+    _s98 = -0*_s34 - _JT_2_3*_s78 - 0*_s81 - _s22*_s74
+    _s99 = -0 - _s21
+    _s100 = -_JT_1_0*_s98 - _tmp32*_s94 - _JT_1_3*_s95 - 0*_s96 + _s97*(-_s20 - _s52) + _s99*(-_tmp32*_s91 - _JT_1_3*_s92 - 0*_s93)
+    _s101 = _JT_2_3*0
     _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
+    _s103 = _JT_3_3*0
     _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
+    _s105 = 0*_JT_4_3
     _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
+    _s107 = 0*_s102 + _JT_2_2*_s104 + _JT_2_3*_s106
+    _s108 = 0*_s102 + _JT_3_2*_s104 + _JT_3_3*_s106
+    _s109 = 0*_s102 + _tmp41*_s104 + _JT_4_3*_s106
+    _s110 = _JT_1_3*0
+    _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
-    _s113 = _a2_3*_a4_1
+    _s113 = _JT_2_3*0
     _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
+    _s115 = _JT_3_3*_tmp41
+    _s116 = -_JT_3_2*_JT_4_3 + _s115
+    _s117 = -0*_s112 - _s114 - _s116
+    _s118 = _JT_3_3*0 + _s62
+    _s119 = 0*_JT_4_3
     _s120 = _s119 + _s65
     _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)
-    _s128 = _a1_1*_a1_2
-    _s129 = _a1_3*_a2_1
+    _s122 = -0*_s121 - _JT_2_2*_s118 - _JT_2_3*_s120 - _s112*_s114
+    _s123 = -0 - _s111
+    _s124 = -_JT_1_0*_s122 - _tmp32*_s107 - _JT_1_2*_s108 - _JT_1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp32*_s102 - _JT_1_2*_s104 - _JT_1_3*_s106)
+    _s125 = 0*0
+    _s126 = _JT_0_3*0 + _s125
+    _s127 = _JT_0_1*_s35 + _JT_0_2*_s83 + _JT_0_3*_s84 + 0*_s85 - _s28*(-_JT_0_2*0 - _s126) - _s36*(-_JT_0_2*_s75 - _JT_0_3*_s79 - 0*_s82)
+    _s128 = _tmp32*_JT_1_2
+    _s129 = _JT_1_3*0
     _s130 = _s129 + _s88
     _s131 = _s128 + _s130
-    _s132 = _a1_1*_a2_2
-    _s133 = _a2_1*_a2_3
+    _s132 = _tmp32*_JT_2_2
+    _s133 = 0*_JT_2_3
     _s134 = _s133 + _s58
     _s135 = _s132 + _s134
-    _s136 = _a1_1*_a4_2
-    _s137 = _a2_1*_a4_3 + _s66
+    _s136 = _tmp32*_tmp41
+    _s137 = 0*_JT_4_3 + _s66
     _s138 = _s136 + _s137
-    _s139 = _a0_2*_a1_1
-    _s140 = _a0_3*_a2_1 + _s139
-    _s141 = _a2_3 + _a4_4
+    _s139 = _JT_0_2*_tmp32
+    _s140 = _JT_0_3*0 + _s139
+    _s141 = _JT_2_3 + _tmp46
     _s142 = -_s141
-    _s143 = _a1_3*_a2_2
-    _s144 = _a1_4*_a4_2
+    _s143 = _JT_1_3*_JT_2_2
+    _s144 = 0*_tmp41
     _s145 = _s143 + _s144
-    _s146 = _a2_4*_a4_3
-    _s147 = -_a2_3*_a4_4 + _s146
-    _s148 = -_a1_2*_s142 - _s145 - _s147
-    _s149 = _a2_2*_a2_3
-    _s150 = _a2_2*_a4_3
-    _s151 = _a2_3*_a4_4 - _s146
-    _s152 = -_a1_2*_s151 - _a1_3*(_s149 + _s24) - _a1_4*(_s150 + _s32) - _s142*_s145
-    _s153 = -_a1_2 - _s141
-    _s154 = _a0_1*_s152 + _a0_2*(_a1_2*_s131 + _a1_3*_s135 + _a1_4*_s138) + _a0_3*(_a2_2*_s131 + _a2_3*_s135 + _a2_4*_s138) + _a0_4*(_a4_2*_s131 + _a4_3*_s135 + _a4_4*_s138) - _s148*(-_s125 - _s140) - _s153*(-_a0_2*_s131 - _a0_3*_s135 - _a0_4*_s138)
+    _s146 = 0*_JT_4_3
+    _s147 = -_JT_2_3*_tmp46 + _s146
+    _s148 = -_JT_1_2*_s142 - _s145 - _s147
+    _s149 = _JT_2_2*_JT_2_3
+    _s150 = _JT_2_2*_JT_4_3
+    _s151 = _JT_2_3*_tmp46 - _s146
+    _s152 = -_JT_1_2*_s151 - _JT_1_3*(_s149 + _s24) - 0*(_s150 + _s32) - _s142*_s145
+    _s153 = -_JT_1_2 - _s141
+    _s154 = _JT_0_1*_s152 + _JT_0_2*(_JT_1_2*_s131 + _JT_1_3*_s135 + 0*_s138) + _JT_0_3*(_JT_2_2*_s131 + _JT_2_3*_s135 + 0*_s138) + 0*(_tmp41*_s131 + _JT_4_3*_s135 + _tmp46*_s138) - _s148*(-_s125 - _s140) - _s153*(-_JT_0_2*_s131 - _JT_0_3*_s135 - 0*_s138)
     _s155 = _s128 + _s89
-    _s156 = _a1_1*_a3_2
+    _s156 = _tmp32*_JT_3_2
     _s157 = _s156 + _s78
     _s158 = _s136 + _s81
-    _s159 = _a1_3*_a3_2 + _s144
-    _s160 = -_a1_2*_s22 - _s159 - _s27
-    _s161 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s159*_s22
-    _s162 = -_a1_2 - _s21
-    _s163 = -_a0_1*_s161 - _a0_2*(_a1_2*_s155 + _a1_3*_s157 + _a1_4*_s158) - _a0_3*(_a3_2*_s155 + _a3_3*_s157 + _a3_4*_s158) - _a0_4*(_a4_2*_s155 + _a4_3*_s157 + _a4_4*_s158) + _s160*(-_s126 - _s139) + _s162*(-_a0_2*_s155 - _a0_3*_s157 - _a0_4*_s158)
-    _s164 = _a1_4*_a3_1
+    _s159 = _JT_1_3*_JT_3_2 + _s144
+    _s160 = -_JT_1_2*_s22 - _s159 - _s27
+    _s161 = -_JT_1_2*_s34 - _JT_1_3*_s30 - 0*_s33 - _s159*_s22
+    _s162 = -_JT_1_2 - _s21
+    _s163 = -_JT_0_1*_s161 - _JT_0_2*(_JT_1_2*_s155 + _JT_1_3*_s157 + 0*_s158) - _JT_0_3*(_JT_3_2*_s155 + _JT_3_3*_s157 + _JT_3_4*_s158) - 0*(_tmp41*_s155 + _JT_4_3*_s157 + _tmp46*_s158) + _s160*(-_s126 - _s139) + _s162*(-_JT_0_2*_s155 - _JT_0_3*_s157 - 0*_s158)
+    _s164 = 0*0
     _s165 = _s129 + _s164
     _s166 = _s128 + _s165
-    _s167 = _a2_4*_a3_1
+    _s167 = 0*0
     _s168 = _s133 + _s167
     _s169 = _s132 + _s168
-    _s170 = _a3_1*_a3_4
-    _s171 = _a2_1*_a3_3 + _s170
+    _s170 = 0*_JT_3_4
+    _s171 = 0*_JT_3_3 + _s170
     _s172 = _s156 + _s171
-    _s173 = _a2_3 + _a3_4
+    _s173 = _JT_2_3 + _JT_3_4
     _s174 = -_s173
-    _s175 = _a1_4*_a3_2 + _s143
-    _s176 = _a2_4*_a3_3
-    _s177 = -_a2_3*_a3_4 + _s176
-    _s178 = -_a1_2*_s174 - _s175 - _s177
-    _s179 = _a2_4*_a3_2
-    _s180 = _a2_2*_a3_3
-    _s181 = _a2_3*_a3_4 - _s176
-    _s182 = -_a1_2*_s181 - _a1_3*(_s149 + _s179) - _a1_4*(_a3_2*_a3_4 + _s180) - _s174*_s175
-    _s183 = -_a1_2 - _s173
-    _s184 = -_a0_1*_s182 - _a0_2*(_a1_2*_s166 + _a1_3*_s169 + _a1_4*_s172) - _a0_3*(_a2_2*_s166 + _a2_3*_s169 + _a2_4*_s172) - _a0_4*(_a3_2*_s166 + _a3_3*_s169 + _a3_4*_s172) + _s178*(-_a0_4*_a3_1 - _s140) + _s183*(-_a0_2*_s166 - _a0_3*_s169 - _a0_4*_s172)
-    _s185 = _a1_0*_a1_2
+    _s175 = 0*_JT_3_2 + _s143
+    _s176 = 0*_JT_3_3
+    _s177 = -_JT_2_3*_JT_3_4 + _s176
+    _s178 = -_JT_1_2*_s174 - _s175 - _s177
+    _s179 = 0*_JT_3_2
+    _s180 = _JT_2_2*_JT_3_3
+    _s181 = _JT_2_3*_JT_3_4 - _s176
+    _s182 = -_JT_1_2*_s181 - _JT_1_3*(_s149 + _s179) - 0*(_JT_3_2*_JT_3_4 + _s180) - _s174*_s175
+    _s183 = -_JT_1_2 - _s173
+    _s184 = -_JT_0_1*_s182 - _JT_0_2*(_JT_1_2*_s166 + _JT_1_3*_s169 + 0*_s172) - _JT_0_3*(_JT_2_2*_s166 + _JT_2_3*_s169 + 0*_s172) - 0*(_JT_3_2*_s166 + _JT_3_3*_s169 + _JT_3_4*_s172) + _s178*(-0*0 - _s140) + _s183*(-_JT_0_2*_s166 - _JT_0_3*_s169 - 0*_s172)
+    _s185 = _JT_1_0*_JT_1_2
     _s186 = _s185 + _s20
-    _s187 = _a1_0*_a3_2
+    _s187 = _JT_1_0*_JT_3_2
     _s188 = _s187 + _s8
-    _s189 = _a1_0*_a4_2
+    _s189 = _JT_1_0*_tmp41
     _s190 = _s12 + _s189
-    _s191 = _a0_2*_a1_0
-    _s192 = _a0_3*_a3_0
-    _s193 = _a0_4*_a4_0
+    _s191 = _JT_0_2*_JT_1_0
+    _s192 = _JT_0_3*0
+    _s193 = 0*0
     _s194 = _s192 + _s193
-    _s195 = _a0_0*_s161 + _a0_2*(_a1_2*_s186 + _a1_3*_s188 + _a1_4*_s190) + _a0_3*(_a3_2*_s186 + _a3_3*_s188 + _a3_4*_s190) + _a0_4*(_a4_2*_s186 + _a4_3*_s188 + _a4_4*_s190) - _s160*(-_s191 - _s194) - _s162*(-_a0_2*_s186 - _a0_3*_s188 - _a0_4*_s190)
-    _s196 = _a1_4*_a3_0
-    _s197 = _a1_3*_a2_0
+    _s195 = _tmp8*_s161 + _JT_0_2*(_JT_1_2*_s186 + _JT_1_3*_s188 + 0*_s190) + _JT_0_3*(_JT_3_2*_s186 + _JT_3_3*_s188 + _JT_3_4*_s190) + 0*(_tmp41*_s186 + _JT_4_3*_s188 + _tmp46*_s190) - _s160*(-_s191 - _s194) - _s162*(-_JT_0_2*_s186 - _JT_0_3*_s188 - 0*_s190)
+    _s196 = 0*0
+    _s197 = _JT_1_3*0
     _s198 = _s185 + _s197
     _s199 = _s196 + _s198
-    _s200 = _a2_4*_a3_0
-    _s201 = _a2_0*_a2_3
-    _s202 = _a1_0*_a2_2 + _s201
+    _s200 = 0*0
+    _s201 = 0*_JT_2_3
+    _s202 = _JT_1_0*_JT_2_2 + _s201
     _s203 = _s200 + _s202
-    _s204 = _a3_0*_a3_4
-    _s205 = _a2_0*_a3_3 + _s204
+    _s204 = 0*_JT_3_4
+    _s205 = 0*_JT_3_3 + _s204
     _s206 = _s187 + _s205
-    _s207 = _a0_4*_a3_0
-    _s208 = _a0_3*_a2_0
+    _s207 = 0*0
+    _s208 = _JT_0_3*0
     _s209 = _s191 + _s208
-    _s210 = _a0_0*_s182 + _a0_2*(_a1_2*_s199 + _a1_3*_s203 + _a1_4*_s206) + _a0_3*(_a2_2*_s199 + _a2_3*_s203 + _a2_4*_s206) + _a0_4*(_a3_2*_s199 + _a3_3*_s203 + _a3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_a0_2*_s199 - _a0_3*_s203 - _a0_4*_s206)
-    _s211 = _a0_2*_a2_0
-    _s212 = -_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s194 - _s211) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)
+    _s210 = _tmp8*_s182 + _JT_0_2*(_JT_1_2*_s199 + _JT_1_3*_s203 + 0*_s206) + _JT_0_3*(_JT_2_2*_s199 + _JT_2_3*_s203 + 0*_s206) + 0*(_JT_3_2*_s199 + _JT_3_3*_s203 + _JT_3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_JT_0_2*_s199 - _JT_0_3*_s203 - 0*_s206)
+    _s211 = _JT_0_2*0
+    _s212 = -_tmp8*_s35 - _JT_0_2*_s14 - _JT_0_3*_s15 - 0*_s16 + _s28*(-_s194 - _s211) + _s36*(-_JT_0_2*_s4 - _JT_0_3*_s9 - 0*_s13)
     _s213 = _s19 + _s198
     _s214 = _s2 + _s202
-    _s215 = _a2_0*_a4_3 + _s11
+    _s215 = 0*_JT_4_3 + _s11
     _s216 = _s189 + _s215
-    _s217 = -_a0_0*_s152 - _a0_2*(_a1_2*_s213 + _a1_3*_s214 + _a1_4*_s216) - _a0_3*(_a2_2*_s213 + _a2_3*_s214 + _a2_4*_s216) - _a0_4*(_a4_2*_s213 + _a4_3*_s214 + _a4_4*_s216) + _s148*(-_s193 - _s209) + _s153*(-_a0_2*_s213 - _a0_3*_s214 - _a0_4*_s216)
-    _s218 = _a0_1*_a2_0
-    _s219 = _a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s194 - _s218) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)
-    _s220 = _a1_0*_a1_1
+    _s217 = -_tmp8*_s152 - _JT_0_2*(_JT_1_2*_s213 + _JT_1_3*_s214 + 0*_s216) - _JT_0_3*(_JT_2_2*_s213 + _JT_2_3*_s214 + 0*_s216) - 0*(_tmp41*_s213 + _JT_4_3*_s214 + _tmp46*_s216) + _s148*(-_s193 - _s209) + _s153*(-_JT_0_2*_s213 - _JT_0_3*_s214 - 0*_s216)
+    _s218 = _JT_0_1*0
+    _s219 = _tmp8*_s98 + _JT_0_1*_s94 + _JT_0_3*_s95 + 0*_s96 - _s97*(-_s194 - _s218) - _s99*(-_JT_0_1*_s91 - _JT_0_3*_s92 - 0*_s93)
+    _s220 = _JT_1_0*_tmp32
     _s221 = _s197 + _s220
     _s222 = _s19 + _s221
-    _s223 = _a1_0*_a2_1
+    _s223 = _JT_1_0*0
     _s224 = _s201 + _s223
     _s225 = _s2 + _s224
-    _s226 = _a1_0*_a4_1
+    _s226 = _JT_1_0*0
     _s227 = _s215 + _s226
-    _s228 = _a0_1*_a1_0
+    _s228 = _JT_0_1*_JT_1_0
     _s229 = _s208 + _s228
-    _s230 = _a0_0*(-_a1_1*_s151 - _a1_3*_s134 - _a1_4*_s137 - _s130*_s142) + _a0_1*(_a1_1*_s222 + _a1_3*_s225 + _a1_4*_s227) + _a0_3*(_a2_1*_s222 + _a2_3*_s225 + _a2_4*_s227) + _a0_4*(_a4_1*_s222 + _a4_3*_s225 + _a4_4*_s227) - (-_a1_1 - _s141)*(-_a0_1*_s222 - _a0_3*_s225 - _a0_4*_s227) - (-_s193 - _s229)*(-_a1_1*_s142 - _s130 - _s147)
+    _s230 = _tmp8*(-_tmp32*_s151 - _JT_1_3*_s134 - 0*_s137 - _s130*_s142) + _JT_0_1*(_tmp32*_s222 + _JT_1_3*_s225 + 0*_s227) + _JT_0_3*(0*_s222 + _JT_2_3*_s225 + 0*_s227) + 0*(0*_s222 + _JT_4_3*_s225 + _tmp46*_s227) - (-_tmp32 - _s141)*(-_JT_0_1*_s222 - _JT_0_3*_s225 - 0*_s227) - (-_s193 - _s229)*(-_tmp32*_s142 - _s130 - _s147)
     _s231 = _s20 + _s220
-    _s232 = _a1_0*_a3_1
+    _s232 = _JT_1_0*0
     _s233 = _s232 + _s8
     _s234 = _s12 + _s226
-    _s235 = -_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s231 + _a1_3*_s233 + _a1_4*_s234) - _a0_3*(_a3_1*_s231 + _a3_3*_s233 + _a3_4*_s234) - _a0_4*(_a4_1*_s231 + _a4_3*_s233 + _a4_4*_s234) + (-_a1_1 - _s21)*(-_a0_1*_s231 - _a0_3*_s233 - _a0_4*_s234) + (-_s194 - _s228)*(-_a1_1*_s22 - _s27 - _s89)
+    _s235 = -_tmp8*(-_tmp32*_s34 - _JT_1_3*_s78 - 0*_s81 - _s22*_s89) - _JT_0_1*(_tmp32*_s231 + _JT_1_3*_s233 + 0*_s234) - _JT_0_3*(0*_s231 + _JT_3_3*_s233 + _JT_3_4*_s234) - 0*(0*_s231 + _JT_4_3*_s233 + _tmp46*_s234) + (-_tmp32 - _s21)*(-_JT_0_1*_s231 - _JT_0_3*_s233 - 0*_s234) + (-_s194 - _s228)*(-_tmp32*_s22 - _s27 - _s89)
     _s236 = _s196 + _s221
     _s237 = _s200 + _s224
     _s238 = _s205 + _s232
-    _s239 = -_a0_0*(-_a1_1*_s181 - _a1_3*_s168 - _a1_4*_s171 - _s165*_s174) - _a0_1*(_a1_1*_s236 + _a1_3*_s237 + _a1_4*_s238) - _a0_3*(_a2_1*_s236 + _a2_3*_s237 + _a2_4*_s238) - _a0_4*(_a3_1*_s236 + _a3_3*_s237 + _a3_4*_s238) + (-_a1_1 - _s173)*(-_a0_1*_s236 - _a0_3*_s237 - _a0_4*_s238) + (-_s207 - _s229)*(-_a1_1*_s174 - _s165 - _s177)
+    _s239 = -_tmp8*(-_tmp32*_s181 - _JT_1_3*_s168 - 0*_s171 - _s165*_s174) - _JT_0_1*(_tmp32*_s236 + _JT_1_3*_s237 + 0*_s238) - _JT_0_3*(0*_s236 + _JT_2_3*_s237 + 0*_s238) - 0*(0*_s236 + _JT_3_3*_s237 + _JT_3_4*_s238) + (-_tmp32 - _s173)*(-_JT_0_1*_s236 - _JT_0_3*_s237 - 0*_s238) + (-_s207 - _s229)*(-_tmp32*_s174 - _s165 - _s177)
     _s240 = _s19 + _s220
     _s241 = _s240 + _s53
     _s242 = _s232 + _s42
     _s243 = _s242 + _s7
     _s244 = _s11 + _s226
     _s245 = _s244 + _s46
-    _s246 = _a0_2*_a3_0
+    _s246 = _JT_0_2*0
     _s247 = _s193 + _s246
-    _s248 = _a1_2*_a3_1
+    _s248 = _JT_1_2*0
     _s249 = _s248 + _s88
-    _s250 = _a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s249*_s56) + _a0_1*(_a1_1*_s241 + _a1_2*_s243 + _a1_4*_s245) + _a0_2*(_a3_1*_s241 + _a3_2*_s243 + _a3_4*_s245) + _a0_4*(_a4_1*_s241 + _a4_2*_s243 + _a4_4*_s245) - (-_a1_1 - _s55)*(-_a0_1*_s241 - _a0_2*_s243 - _a0_4*_s245) - (-_s228 - _s247)*(-_a1_1*_s56 - _s249 - _s60)
+    _s250 = _tmp8*(-_tmp32*_s68 - _JT_1_2*_s64 - 0*_s67 - _s249*_s56) + _JT_0_1*(_tmp32*_s241 + _JT_1_2*_s243 + 0*_s245) + _JT_0_2*(0*_s241 + _JT_3_2*_s243 + _JT_3_4*_s245) + 0*(0*_s241 + _tmp41*_s243 + _tmp46*_s245) - (-_tmp32 - _s55)*(-_JT_0_1*_s241 - _JT_0_2*_s243 - 0*_s245) - (-_s228 - _s247)*(-_tmp32*_s56 - _s249 - _s60)
     _s251 = _s17 + _s220
     _s252 = _s196 + _s251
     _s253 = _s0 + _s223
@@ -7577,348 +7215,321 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s255 = _s232 + _s5
     _s256 = _s204 + _s255
     _s257 = _s211 + _s228
-    _s258 = _a2_2 + _a3_4
+    _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
     _s260 = _s164 + _s86
-    _s261 = _a0_0*(-_a1_1*(_a2_2*_a3_4 - _s179) - _a1_2*(_s167 + _s72) - _a1_4*(_s170 + _s76) - _s259*_s260) + _a0_1*(_a1_1*_s252 + _a1_2*_s254 + _a1_4*_s256) + _a0_2*(_a2_1*_s252 + _a2_2*_s254 + _a2_4*_s256) + _a0_4*(_a3_1*_s252 + _a3_2*_s254 + _a3_4*_s256) - (-_a1_1 - _s258)*(-_a0_1*_s252 - _a0_2*_s254 - _a0_4*_s256) - (-_s207 - _s257)*(-_a1_1*_s259 + _a2_2*_a3_4 - _s179 - _s260)
-    _s262 = -_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s218 - _s247) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)
+    _s261 = _tmp8*(-_tmp32*(_JT_2_2*_JT_3_4 - _s179) - _JT_1_2*(_s167 + _s72) - 0*(_s170 + _s76) - _s259*_s260) + _JT_0_1*(_tmp32*_s252 + _JT_1_2*_s254 + 0*_s256) + _JT_0_2*(0*_s252 + _JT_2_2*_s254 + 0*_s256) + 0*(0*_s252 + _JT_3_2*_s254 + _JT_3_4*_s256) - (-_tmp32 - _s258)*(-_JT_0_1*_s252 - _JT_0_2*_s254 - 0*_s256) - (-_s207 - _s257)*(-_tmp32*_s259 + _JT_2_2*_JT_3_4 - _s179 - _s260)
+    _s262 = -_tmp8*_s69 - _JT_0_1*_s49 - _JT_0_2*_s50 - 0*_s51 + _s61*(-_s218 - _s247) + _s70*(-_JT_0_1*_s40 - _JT_0_2*_s44 - 0*_s48)
     _s263 = _s17 + _s240
     _s264 = _s2 + _s253
     _s265 = _s10 + _s244
-    _s266 = _a2_2 + _a4_4
+    _s266 = _JT_2_2 + _tmp46
     _s267 = -_s266
     _s268 = _s86 + _s88
-    _s269 = -_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s267*_s268) - _a0_1*(_a1_1*_s263 + _a1_2*_s264 + _a1_4*_s265) - _a0_2*(_a2_1*_s263 + _a2_2*_s264 + _a2_4*_s265) - _a0_4*(_a4_1*_s263 + _a4_2*_s264 + _a4_4*_s265) + (-_a1_1 - _s266)*(-_a0_1*_s263 - _a0_2*_s264 - _a0_4*_s265) + (-_s193 - _s257)*(-_a1_1*_s267 + _a2_2*_a4_4 - _s24 - _s268)
-    _s270 = _a0_3*_a4_0
+    _s269 = -_tmp8*(-_tmp32*(_JT_2_2*_tmp46 - _s24) - _JT_1_2*(_s58 + _s72) - 0*(_s66 + _s80) - _s267*_s268) - _JT_0_1*(_tmp32*_s263 + _JT_1_2*_s264 + 0*_s265) - _JT_0_2*(0*_s263 + _JT_2_2*_s264 + 0*_s265) - 0*(0*_s263 + _tmp41*_s264 + _tmp46*_s265) + (-_tmp32 - _s266)*(-_JT_0_1*_s263 - _JT_0_2*_s264 - 0*_s265) + (-_s193 - _s257)*(-_tmp32*_s267 + _JT_2_2*_tmp46 - _s24 - _s268)
+    _s270 = _JT_0_3*0
     _s271 = _s246 + _s270
-    _s272 = _a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)
+    _s272 = _tmp8*_s122 + _JT_0_1*_s107 + _JT_0_2*_s108 + _JT_0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_JT_0_1*_s102 - _JT_0_2*_s104 - _JT_0_3*_s106)
     _s273 = _s110 + _s251
     _s274 = _s101 + _s253
     _s275 = _s105 + _s226
     _s276 = _s10 + _s275
-    _s277 = _a2_2 + _a4_3
+    _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
-    _s279 = _a2_3*_a4_2
-    _s280 = _a1_3*_a4_1
+    _s279 = _JT_2_3*_tmp41
+    _s280 = _JT_1_3*0
     _s281 = _s280 + _s86
-    _s282 = _a0_0*(-_a1_1*(_s150 - _s279) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s278*_s281) + _a0_1*(_a1_1*_s273 + _a1_2*_s274 + _a1_3*_s276) + _a0_2*(_a2_1*_s273 + _a2_2*_s274 + _a2_3*_s276) + _a0_3*(_a4_1*_s273 + _a4_2*_s274 + _a4_3*_s276) - (-_a1_1 - _s277)*(-_a0_1*_s273 - _a0_2*_s274 - _a0_3*_s276) - (-_s257 - _s270)*(-_a1_1*_s278 + _a2_2*_a4_3 - _s279 - _s281)
+    _s282 = _tmp8*(-_tmp32*(_s150 - _s279) - _JT_1_2*(_s113 + _s72) - _JT_1_3*(_s119 + _s80) - _s278*_s281) + _JT_0_1*(_tmp32*_s273 + _JT_1_2*_s274 + _JT_1_3*_s276) + _JT_0_2*(0*_s273 + _JT_2_2*_s274 + _JT_2_3*_s276) + _JT_0_3*(0*_s273 + _tmp41*_s274 + _JT_4_3*_s276) - (-_tmp32 - _s277)*(-_JT_0_1*_s273 - _JT_0_2*_s274 - _JT_0_3*_s276) - (-_s257 - _s270)*(-_tmp32*_s278 + _JT_2_2*_JT_4_3 - _s279 - _s281)
     _s283 = _s110 + _s220 + _s53
     _s284 = _s103 + _s242
     _s285 = _s275 + _s46
     _s286 = _s248 + _s280
-    _s287 = -_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s286) - _a0_1*(_a1_1*_s283 + _a1_2*_s284 + _a1_3*_s285) - _a0_2*(_a3_1*_s283 + _a3_2*_s284 + _a3_3*_s285) - _a0_3*(_a4_1*_s283 + _a4_2*_s284 + _a4_3*_s285) + (-_a1_1 - _s111)*(-_a0_1*_s283 - _a0_2*_s284 - _a0_3*_s285) + (-_s228 - _s271)*(-_a1_1*_s112 - _s116 - _s286)
+    _s287 = -_tmp8*(-_tmp32*_s121 - _JT_1_2*_s118 - _JT_1_3*_s120 - _s112*_s286) - _JT_0_1*(_tmp32*_s283 + _JT_1_2*_s284 + _JT_1_3*_s285) - _JT_0_2*(0*_s283 + _JT_3_2*_s284 + _JT_3_3*_s285) - _JT_0_3*(0*_s283 + _tmp41*_s284 + _JT_4_3*_s285) + (-_tmp32 - _s111)*(-_JT_0_1*_s283 - _JT_0_2*_s284 - _JT_0_3*_s285) + (-_s228 - _s271)*(-_tmp32*_s112 - _s116 - _s286)
     _s288 = _s18 + _s251
     _s289 = _s1 + _s253
     _s290 = _s255 + _s6
-    _s291 = _a2_2 + _a3_3
+    _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
     _s293 = _s86 + _s87
-    _s294 = -_a0_0*(-_a1_1*(_s180 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s292*_s293) - _a0_1*(_a1_1*_s288 + _a1_2*_s289 + _a1_3*_s290) - _a0_2*(_a2_1*_s288 + _a2_2*_s289 + _a2_3*_s290) - _a0_3*(_a3_1*_s288 + _a3_2*_s289 + _a3_3*_s290) + (-_a1_1 - _s291)*(-_a0_1*_s288 - _a0_2*_s289 - _a0_3*_s290) + (-_s192 - _s257)*(-_a1_1*_s292 + _a2_2*_a3_3 - _s23 - _s293)
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
+    _s294 = -_tmp8*(-_tmp32*(_s180 - _s23) - _JT_1_2*(_s72 + _s73) - _JT_1_3*(_s76 + _s77) - _s292*_s293) - _JT_0_1*(_tmp32*_s288 + _JT_1_2*_s289 + _JT_1_3*_s290) - _JT_0_2*(0*_s288 + _JT_2_2*_s289 + _JT_2_3*_s290) - _JT_0_3*(0*_s288 + _JT_3_2*_s289 + _JT_3_3*_s290) + (-_tmp32 - _s291)*(-_JT_0_1*_s288 - _JT_0_2*_s289 - _JT_0_3*_s290) + (-_s192 - _s257)*(-_tmp32*_s292 + _JT_2_2*_JT_3_3 - _s23 - _s293)
+    _det = _tmp8*_s90 + _JT_0_1*_s37 + _JT_0_2*_s100 + _JT_0_3*_s71 + 0*_s124
     _inv = 1/_det
-    _Z = [[_inv*(_b0_0*_s90 + _b1_0*_s127 + _b2_0*_s163 + _b3_0*_s154 + _b4_0*_s184), _inv*(_b0_1*_s90 + _b1_1*_s127 + _b2_1*_s163 + _b3_1*_s154 + _b4_1*_s184), _inv*(_b0_2*_s90 + _b1_2*_s127 + _b2_2*_s163 + _b3_2*_s154 + _b4_2*_s184), _inv*(_b0_3*_s90 + _b1_3*_s127 + _b2_3*_s163 + _b3_3*_s154 + _b4_3*_s184), _inv*(_b0_4*_s90 + _b1_4*_s127 + _b2_4*_s163 + _b3_4*_s154 + _b4_4*_s184), ], [_inv*(_b0_0*_s37 + _b1_0*_s212 + _b2_0*_s195 + _b3_0*_s217 + _b4_0*_s210), _inv*(_b0_1*_s37 + _b1_1*_s212 + _b2_1*_s195 + _b3_1*_s217 + _b4_1*_s210), _inv*(_b0_2*_s37 + _b1_2*_s212 + _b2_2*_s195 + _b3_2*_s217 + _b4_2*_s210), _inv*(_b0_3*_s37 + _b1_3*_s212 + _b2_3*_s195 + _b3_3*_s217 + _b4_3*_s210), _inv*(_b0_4*_s37 + _b1_4*_s212 + _b2_4*_s195 + _b3_4*_s217 + _b4_4*_s210), ], [_inv*(_b0_0*_s100 + _b1_0*_s219 + _b2_0*_s235 + _b3_0*_s230 + _b4_0*_s239), _inv*(_b0_1*_s100 + _b1_1*_s219 + _b2_1*_s235 + _b3_1*_s230 + _b4_1*_s239), _inv*(_b0_2*_s100 + _b1_2*_s219 + _b2_2*_s235 + _b3_2*_s230 + _b4_2*_s239), _inv*(_b0_3*_s100 + _b1_3*_s219 + _b2_3*_s235 + _b3_3*_s230 + _b4_3*_s239), _inv*(_b0_4*_s100 + _b1_4*_s219 + _b2_4*_s235 + _b3_4*_s230 + _b4_4*_s239), ], [_inv*(_b0_0*_s71 + _b1_0*_s262 + _b2_0*_s250 + _b3_0*_s269 + _b4_0*_s261), _inv*(_b0_1*_s71 + _b1_1*_s262 + _b2_1*_s250 + _b3_1*_s269 + _b4_1*_s261), _inv*(_b0_2*_s71 + _b1_2*_s262 + _b2_2*_s250 + _b3_2*_s269 + _b4_2*_s261), _inv*(_b0_3*_s71 + _b1_3*_s262 + _b2_3*_s250 + _b3_3*_s269 + _b4_3*_s261), _inv*(_b0_4*_s71 + _b1_4*_s262 + _b2_4*_s250 + _b3_4*_s269 + _b4_4*_s261), ], [_inv*(_b0_0*_s124 + _b1_0*_s272 + _b2_0*_s287 + _b3_0*_s282 + _b4_0*_s294), _inv*(_b0_1*_s124 + _b1_1*_s272 + _b2_1*_s287 + _b3_1*_s282 + _b4_1*_s294), _inv*(_b0_2*_s124 + _b1_2*_s272 + _b2_2*_s287 + _b3_2*_s282 + _b4_2*_s294), _inv*(_b0_3*_s124 + _b1_3*_s272 + _b2_3*_s287 + _b3_3*_s282 + _b4_3*_s294), _inv*(_b0_4*_s124 + _b1_4*_s272 + _b2_4*_s287 + _b3_4*_s282 + _b4_4*_s294), ], ]
-    _ZT = _transpose(_Z)
-    _a0_0 = _JT[0][0]
-    _a0_1 = _JT[0][1]
-    _a0_2 = _JT[0][2]
-    _a0_3 = _JT[0][3]
-    _a0_4 = _JT[0][4]
-    _b0_0 = _ZT[0][0]
-    _b0_1 = _ZT[0][1]
-    _b0_2 = _ZT[0][2]
-    _b0_3 = _ZT[0][3]
-    _b0_4 = _ZT[0][4]
-    _a1_0 = _JT[1][0]
-    _a1_1 = _JT[1][1]
-    _a1_2 = _JT[1][2]
-    _a1_3 = _JT[1][3]
-    _a1_4 = _JT[1][4]
-    _b1_0 = _ZT[1][0]
-    _b1_1 = _ZT[1][1]
-    _b1_2 = _ZT[1][2]
-    _b1_3 = _ZT[1][3]
-    _b1_4 = _ZT[1][4]
-    _a2_0 = _JT[2][0]
-    _a2_1 = _JT[2][1]
-    _a2_2 = _JT[2][2]
-    _a2_3 = _JT[2][3]
-    _a2_4 = _JT[2][4]
-    _b2_0 = _ZT[2][0]
-    _b2_1 = _ZT[2][1]
-    _b2_2 = _ZT[2][2]
-    _b2_3 = _ZT[2][3]
-    _b2_4 = _ZT[2][4]
-    _a3_0 = _JT[3][0]
-    _a3_1 = _JT[3][1]
-    _a3_2 = _JT[3][2]
-    _a3_3 = _JT[3][3]
-    _a3_4 = _JT[3][4]
-    _b3_0 = _ZT[3][0]
-    _b3_1 = _ZT[3][1]
-    _b3_2 = _ZT[3][2]
-    _b3_3 = _ZT[3][3]
-    _b3_4 = _ZT[3][4]
-    _a4_0 = _JT[4][0]
-    _a4_1 = _JT[4][1]
-    _a4_2 = _JT[4][2]
-    _a4_3 = _JT[4][3]
-    _a4_4 = _JT[4][4]
-    _b4_0 = _ZT[4][0]
-    _b4_1 = _ZT[4][1]
-    _b4_2 = _ZT[4][2]
-    _b4_3 = _ZT[4][3]
-    _b4_4 = _ZT[4][4]
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
+    _Z_0_0 = _inv*(_Mr_0_0*_s90 + _tmp109*_s127 + _tmp126*_s163 + _tmp138*_s154 + _tmp133*_s184)
+    _Z_0_1 = _inv*(_tmp109*_s90 + _Mr_1_1*_s127 + _tmp141*_s163 + _tmp143*_s154 + _tmp144*_s184)
+    _Z_0_2 = _inv*(_tmp126*_s90 + _tmp141*_s127 + _Mr_2_2*_s163 + _tmp146*_s154 + _tmp147*_s184)
+    _Z_0_3 = _inv*(_tmp138*_s90 + _tmp143*_s127 + _tmp146*_s163 + _Mr_3_3*_s154 + _tmp149*_s184)
+    _Z_0_4 = _inv*(_tmp133*_s90 + _tmp144*_s127 + _tmp147*_s163 + _tmp149*_s154 + _tmp148*_s184)
+    _Z_1_0 = _inv*(_Mr_0_0*_s37 + _tmp109*_s212 + _tmp126*_s195 + _tmp138*_s217 + _tmp133*_s210)
+    _Z_1_1 = _inv*(_tmp109*_s37 + _Mr_1_1*_s212 + _tmp141*_s195 + _tmp143*_s217 + _tmp144*_s210)
+    _Z_1_2 = _inv*(_tmp126*_s37 + _tmp141*_s212 + _Mr_2_2*_s195 + _tmp146*_s217 + _tmp147*_s210)
+    _Z_1_3 = _inv*(_tmp138*_s37 + _tmp143*_s212 + _tmp146*_s195 + _Mr_3_3*_s217 + _tmp149*_s210)
+    _Z_1_4 = _inv*(_tmp133*_s37 + _tmp144*_s212 + _tmp147*_s195 + _tmp149*_s217 + _tmp148*_s210)
+    _Z_2_0 = _inv*(_Mr_0_0*_s100 + _tmp109*_s219 + _tmp126*_s235 + _tmp138*_s230 + _tmp133*_s239)
+    _Z_2_1 = _inv*(_tmp109*_s100 + _Mr_1_1*_s219 + _tmp141*_s235 + _tmp143*_s230 + _tmp144*_s239)
+    _Z_2_2 = _inv*(_tmp126*_s100 + _tmp141*_s219 + _Mr_2_2*_s235 + _tmp146*_s230 + _tmp147*_s239)
+    _Z_2_3 = _inv*(_tmp138*_s100 + _tmp143*_s219 + _tmp146*_s235 + _Mr_3_3*_s230 + _tmp149*_s239)
+    _Z_2_4 = _inv*(_tmp133*_s100 + _tmp144*_s219 + _tmp147*_s235 + _tmp149*_s230 + _tmp148*_s239)
+    _Z_3_0 = _inv*(_Mr_0_0*_s71 + _tmp109*_s262 + _tmp126*_s250 + _tmp138*_s269 + _tmp133*_s261)
+    _Z_3_1 = _inv*(_tmp109*_s71 + _Mr_1_1*_s262 + _tmp141*_s250 + _tmp143*_s269 + _tmp144*_s261)
+    _Z_3_2 = _inv*(_tmp126*_s71 + _tmp141*_s262 + _Mr_2_2*_s250 + _tmp146*_s269 + _tmp147*_s261)
+    _Z_3_3 = _inv*(_tmp138*_s71 + _tmp143*_s262 + _tmp146*_s250 + _Mr_3_3*_s269 + _tmp149*_s261)
+    _Z_3_4 = _inv*(_tmp133*_s71 + _tmp144*_s262 + _tmp147*_s250 + _tmp149*_s269 + _tmp148*_s261)
+    _Z_4_0 = _inv*(_Mr_0_0*_s124 + _tmp109*_s272 + _tmp126*_s287 + _tmp138*_s282 + _tmp133*_s294)
+    _Z_4_1 = _inv*(_tmp109*_s124 + _Mr_1_1*_s272 + _tmp141*_s287 + _tmp143*_s282 + _tmp144*_s294)
+    _Z_4_2 = _inv*(_tmp126*_s124 + _tmp141*_s272 + _Mr_2_2*_s287 + _tmp146*_s282 + _tmp147*_s294)
+    _Z_4_3 = _inv*(_tmp138*_s124 + _tmp143*_s272 + _tmp146*_s287 + _Mr_3_3*_s282 + _tmp149*_s294)
+    _Z_4_4 = _inv*(_tmp133*_s124 + _tmp144*_s272 + _tmp147*_s287 + _tmp149*_s282 + _tmp148*_s294)
+    _s0 = 0*_JT_2_2
+    _s1 = _JT_2_3*0
+    _s2 = 0*0
     _s3 = _s1 + _s2
     _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
+    _s5 = 0*_JT_3_2
+    _s6 = 0*_JT_3_3
+    _s7 = _JT_3_4*0
     _s8 = _s6 + _s7
     _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
+    _s10 = 0*_tmp41
+    _s11 = 0*_tmp46
+    _s12 = 0*_JT_4_3 + _s11
     _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
+    _s14 = _JT_2_2*_s4 + _JT_2_3*_s9 + 0*_s13
+    _s15 = _JT_3_2*_s4 + _JT_3_3*_s9 + _JT_3_4*_s13
+    _s16 = _tmp41*_s4 + _JT_4_3*_s9 + _tmp46*_s13
+    _s17 = _JT_1_2*0
+    _s18 = _JT_1_3*0
+    _s19 = 0*0
     _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
+    _s21 = _JT_3_3 + _tmp46
     _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
+    _s23 = _JT_2_3*_JT_3_2
+    _s24 = 0*_tmp41
     _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
+    _s26 = _JT_3_4*_JT_4_3
+    _s27 = -_JT_3_3*_tmp46 + _s26
+    _s28 = -_JT_2_2*_s22 - _s25 - _s27
+    _s29 = _JT_3_4*_tmp41
+    _s30 = _JT_3_2*_JT_3_3 + _s29
+    _s31 = _JT_3_2*_JT_4_3
+    _s32 = _tmp41*_tmp46
     _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
+    _s34 = _JT_3_3*_tmp46 - _s26
+    _s35 = -_JT_2_2*_s34 - _JT_2_3*_s30 - 0*_s33 - _s22*_s25
+    _s36 = -_JT_2_2 - _s21
+    _s37 = _JT_1_0*_s35 + _JT_1_2*_s14 + _JT_1_3*_s15 + 0*_s16 - _s28*(-_s17 - _s20) - _s36*(-_JT_1_2*_s4 - _JT_1_3*_s9 - 0*_s13)
+    _s38 = 0*0
+    _s39 = _JT_2_2*0 + _s38
     _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
+    _s41 = 0*0
+    _s42 = 0*_JT_3_2
     _s43 = _s41 + _s42
     _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
+    _s45 = 0*0
+    _s46 = 0*_tmp41
     _s47 = _s45 + _s46
     _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
+    _s49 = 0*_s40 + _JT_2_2*_s44 + 0*_s48
+    _s50 = 0*_s40 + _JT_3_2*_s44 + _JT_3_4*_s48
+    _s51 = 0*_s40 + _tmp41*_s44 + _tmp46*_s48
+    _s52 = _tmp32*0
+    _s53 = _JT_1_2*0
     _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
+    _s55 = _JT_3_2 + _tmp46
     _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
+    _s57 = _JT_2_2*0
+    _s58 = 0*0
     _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
+    _s60 = -_JT_3_2*_tmp46 + _s29
+    _s61 = -0*_s56 - _s59 - _s60
+    _s62 = 0*_JT_3_2
+    _s63 = _JT_3_4*0
     _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
+    _s65 = 0*_tmp41
+    _s66 = 0*_tmp46
     _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
+    _s68 = _JT_3_2*_tmp46 - _s29
+    _s69 = -0*_s68 - _JT_2_2*_s64 - 0*_s67 - _s56*_s59
+    _s70 = -0 - _s55
+    _s71 = _JT_1_0*_s69 + _tmp32*_s49 + _JT_1_2*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp32*_s40 - _JT_1_2*_s44 - 0*_s48)
+    _s72 = 0*_JT_2_2
+    _s73 = _JT_2_3*0
     _s74 = _s58 + _s73
     _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
+    _s76 = 0*_JT_3_2
+    _s77 = 0*_JT_3_3
     _s78 = _s63 + _s77
     _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
+    _s80 = 0*_tmp41
+    _s81 = 0*_JT_4_3 + _s66
     _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
+    _s83 = _JT_2_2*_s75 + _JT_2_3*_s79 + 0*_s82
+    _s84 = _JT_3_2*_s75 + _JT_3_3*_s79 + _JT_3_4*_s82
+    _s85 = _tmp41*_s75 + _JT_4_3*_s79 + _tmp46*_s82
+    _s86 = _JT_1_2*0
+    _s87 = _JT_1_3*0
+    _s88 = 0*0
     _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
+    _s90 = -_tmp32*_s35 - _JT_1_2*_s83 - _JT_1_3*_s84 - 0*_s85 + _s28*(-_s86 - _s89) + _s36*(-_JT_1_2*_s75 - _JT_1_3*_s79 - 0*_s82)
     _s91 = _s3 + _s38
     _s92 = _s41 + _s8
     _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
+    _s94 = 0*_s91 + _JT_2_3*_s92 + 0*_s93
+    _s95 = 0*_s91 + _JT_3_3*_s92 + _JT_3_4*_s93
+    _s96 = 0*_s91 + _JT_4_3*_s92 + _tmp46*_s93
+    _s97 = -0*_s22 - _s27 - _s74
+    _s98 = -0*_s34 - _JT_2_3*_s78 - 0*_s81 - _s22*_s74
+    _s99 = -0 - _s21
+    _s100 = -_JT_1_0*_s98 - _tmp32*_s94 - _JT_1_3*_s95 - 0*_s96 + _s97*(-_s20 - _s52) + _s99*(-_tmp32*_s91 - _JT_1_3*_s92 - 0*_s93)
+    _s101 = _JT_2_3*0
     _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
+    _s103 = _JT_3_3*0
     _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
+    _s105 = 0*_JT_4_3
     _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
+    _s107 = 0*_s102 + _JT_2_2*_s104 + _JT_2_3*_s106
+    _s108 = 0*_s102 + _JT_3_2*_s104 + _JT_3_3*_s106
+    _s109 = 0*_s102 + _tmp41*_s104 + _JT_4_3*_s106
+    _s110 = _JT_1_3*0
+    _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
-    _s113 = _a2_3*_a4_1
+    _s113 = _JT_2_3*0
     _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
+    _s115 = _JT_3_3*_tmp41
+    _s116 = -_JT_3_2*_JT_4_3 + _s115
+    _s117 = -0*_s112 - _s114 - _s116
+    _s118 = _JT_3_3*0 + _s62
+    _s119 = 0*_JT_4_3
     _s120 = _s119 + _s65
     _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)
-    _s128 = _a1_1*_a1_2
-    _s129 = _a1_3*_a2_1
+    _s122 = -0*_s121 - _JT_2_2*_s118 - _JT_2_3*_s120 - _s112*_s114
+    _s123 = -0 - _s111
+    _s124 = -_JT_1_0*_s122 - _tmp32*_s107 - _JT_1_2*_s108 - _JT_1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp32*_s102 - _JT_1_2*_s104 - _JT_1_3*_s106)
+    _s125 = 0*0
+    _s126 = _JT_0_3*0 + _s125
+    _s127 = _JT_0_1*_s35 + _JT_0_2*_s83 + _JT_0_3*_s84 + 0*_s85 - _s28*(-_JT_0_2*0 - _s126) - _s36*(-_JT_0_2*_s75 - _JT_0_3*_s79 - 0*_s82)
+    _s128 = _tmp32*_JT_1_2
+    _s129 = _JT_1_3*0
     _s130 = _s129 + _s88
     _s131 = _s128 + _s130
-    _s132 = _a1_1*_a2_2
-    _s133 = _a2_1*_a2_3
+    _s132 = _tmp32*_JT_2_2
+    _s133 = 0*_JT_2_3
     _s134 = _s133 + _s58
     _s135 = _s132 + _s134
-    _s136 = _a1_1*_a4_2
-    _s137 = _a2_1*_a4_3 + _s66
+    _s136 = _tmp32*_tmp41
+    _s137 = 0*_JT_4_3 + _s66
     _s138 = _s136 + _s137
-    _s139 = _a0_2*_a1_1
-    _s140 = _a0_3*_a2_1 + _s139
-    _s141 = _a2_3 + _a4_4
+    _s139 = _JT_0_2*_tmp32
+    _s140 = _JT_0_3*0 + _s139
+    _s141 = _JT_2_3 + _tmp46
     _s142 = -_s141
-    _s143 = _a1_3*_a2_2
-    _s144 = _a1_4*_a4_2
+    _s143 = _JT_1_3*_JT_2_2
+    _s144 = 0*_tmp41
     _s145 = _s143 + _s144
-    _s146 = _a2_4*_a4_3
-    _s147 = -_a2_3*_a4_4 + _s146
-    _s148 = -_a1_2*_s142 - _s145 - _s147
-    _s149 = _a2_2*_a2_3
-    _s150 = _a2_2*_a4_3
-    _s151 = _a2_3*_a4_4 - _s146
-    _s152 = -_a1_2*_s151 - _a1_3*(_s149 + _s24) - _a1_4*(_s150 + _s32) - _s142*_s145
-    _s153 = -_a1_2 - _s141
-    _s154 = _a0_1*_s152 + _a0_2*(_a1_2*_s131 + _a1_3*_s135 + _a1_4*_s138) + _a0_3*(_a2_2*_s131 + _a2_3*_s135 + _a2_4*_s138) + _a0_4*(_a4_2*_s131 + _a4_3*_s135 + _a4_4*_s138) - _s148*(-_s125 - _s140) - _s153*(-_a0_2*_s131 - _a0_3*_s135 - _a0_4*_s138)
+    _s146 = 0*_JT_4_3
+    _s147 = -_JT_2_3*_tmp46 + _s146
+    _s148 = -_JT_1_2*_s142 - _s145 - _s147
+    _s149 = _JT_2_2*_JT_2_3
+    _s150 = _JT_2_2*_JT_4_3
+    _s151 = _JT_2_3*_tmp46 - _s146
+    _s152 = -_JT_1_2*_s151 - _JT_1_3*(_s149 + _s24) - 0*(_s150 + _s32) - _s142*_s145
+    _s153 = -_JT_1_2 - _s141
+    _s154 = _JT_0_1*_s152 + _JT_0_2*(_JT_1_2*_s131 + _JT_1_3*_s135 + 0*_s138) + _JT_0_3*(_JT_2_2*_s131 + _JT_2_3*_s135 + 0*_s138) + 0*(_tmp41*_s131 + _JT_4_3*_s135 + _tmp46*_s138) - _s148*(-_s125 - _s140) - _s153*(-_JT_0_2*_s131 - _JT_0_3*_s135 - 0*_s138)
     _s155 = _s128 + _s89
-    _s156 = _a1_1*_a3_2
+    _s156 = _tmp32*_JT_3_2
     _s157 = _s156 + _s78
     _s158 = _s136 + _s81
-    _s159 = _a1_3*_a3_2 + _s144
-    _s160 = -_a1_2*_s22 - _s159 - _s27
-    _s161 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s159*_s22
-    _s162 = -_a1_2 - _s21
-    _s163 = -_a0_1*_s161 - _a0_2*(_a1_2*_s155 + _a1_3*_s157 + _a1_4*_s158) - _a0_3*(_a3_2*_s155 + _a3_3*_s157 + _a3_4*_s158) - _a0_4*(_a4_2*_s155 + _a4_3*_s157 + _a4_4*_s158) + _s160*(-_s126 - _s139) + _s162*(-_a0_2*_s155 - _a0_3*_s157 - _a0_4*_s158)
-    _s164 = _a1_4*_a3_1
+    _s159 = _JT_1_3*_JT_3_2 + _s144
+    _s160 = -_JT_1_2*_s22 - _s159 - _s27
+    _s161 = -_JT_1_2*_s34 - _JT_1_3*_s30 - 0*_s33 - _s159*_s22
+    _s162 = -_JT_1_2 - _s21
+    _s163 = -_JT_0_1*_s161 - _JT_0_2*(_JT_1_2*_s155 + _JT_1_3*_s157 + 0*_s158) - _JT_0_3*(_JT_3_2*_s155 + _JT_3_3*_s157 + _JT_3_4*_s158) - 0*(_tmp41*_s155 + _JT_4_3*_s157 + _tmp46*_s158) + _s160*(-_s126 - _s139) + _s162*(-_JT_0_2*_s155 - _JT_0_3*_s157 - 0*_s158)
+    _s164 = 0*0
     _s165 = _s129 + _s164
     _s166 = _s128 + _s165
-    _s167 = _a2_4*_a3_1
+    _s167 = 0*0
     _s168 = _s133 + _s167
     _s169 = _s132 + _s168
-    _s170 = _a3_1*_a3_4
-    _s171 = _a2_1*_a3_3 + _s170
+    _s170 = 0*_JT_3_4
+    _s171 = 0*_JT_3_3 + _s170
     _s172 = _s156 + _s171
-    _s173 = _a2_3 + _a3_4
+    _s173 = _JT_2_3 + _JT_3_4
     _s174 = -_s173
-    _s175 = _a1_4*_a3_2 + _s143
-    _s176 = _a2_4*_a3_3
-    _s177 = -_a2_3*_a3_4 + _s176
-    _s178 = -_a1_2*_s174 - _s175 - _s177
-    _s179 = _a2_4*_a3_2
-    _s180 = _a2_2*_a3_3
-    _s181 = _a2_3*_a3_4 - _s176
-    _s182 = -_a1_2*_s181 - _a1_3*(_s149 + _s179) - _a1_4*(_a3_2*_a3_4 + _s180) - _s174*_s175
-    _s183 = -_a1_2 - _s173
-    _s184 = -_a0_1*_s182 - _a0_2*(_a1_2*_s166 + _a1_3*_s169 + _a1_4*_s172) - _a0_3*(_a2_2*_s166 + _a2_3*_s169 + _a2_4*_s172) - _a0_4*(_a3_2*_s166 + _a3_3*_s169 + _a3_4*_s172) + _s178*(-_a0_4*_a3_1 - _s140) + _s183*(-_a0_2*_s166 - _a0_3*_s169 - _a0_4*_s172)
-    _s185 = _a1_0*_a1_2
+    _s175 = 0*_JT_3_2 + _s143
+    _s176 = 0*_JT_3_3
+    _s177 = -_JT_2_3*_JT_3_4 + _s176
+    _s178 = -_JT_1_2*_s174 - _s175 - _s177
+    _s179 = 0*_JT_3_2
+    _s180 = _JT_2_2*_JT_3_3
+    _s181 = _JT_2_3*_JT_3_4 - _s176
+    _s182 = -_JT_1_2*_s181 - _JT_1_3*(_s149 + _s179) - 0*(_JT_3_2*_JT_3_4 + _s180) - _s174*_s175
+    _s183 = -_JT_1_2 - _s173
+    _s184 = -_JT_0_1*_s182 - _JT_0_2*(_JT_1_2*_s166 + _JT_1_3*_s169 + 0*_s172) - _JT_0_3*(_JT_2_2*_s166 + _JT_2_3*_s169 + 0*_s172) - 0*(_JT_3_2*_s166 + _JT_3_3*_s169 + _JT_3_4*_s172) + _s178*(-0*0 - _s140) + _s183*(-_JT_0_2*_s166 - _JT_0_3*_s169 - 0*_s172)
+    _s185 = _JT_1_0*_JT_1_2
     _s186 = _s185 + _s20
-    _s187 = _a1_0*_a3_2
+    _s187 = _JT_1_0*_JT_3_2
     _s188 = _s187 + _s8
-    _s189 = _a1_0*_a4_2
+    _s189 = _JT_1_0*_tmp41
     _s190 = _s12 + _s189
-    _s191 = _a0_2*_a1_0
-    _s192 = _a0_3*_a3_0
-    _s193 = _a0_4*_a4_0
+    _s191 = _JT_0_2*_JT_1_0
+    _s192 = _JT_0_3*0
+    _s193 = 0*0
     _s194 = _s192 + _s193
-    _s195 = _a0_0*_s161 + _a0_2*(_a1_2*_s186 + _a1_3*_s188 + _a1_4*_s190) + _a0_3*(_a3_2*_s186 + _a3_3*_s188 + _a3_4*_s190) + _a0_4*(_a4_2*_s186 + _a4_3*_s188 + _a4_4*_s190) - _s160*(-_s191 - _s194) - _s162*(-_a0_2*_s186 - _a0_3*_s188 - _a0_4*_s190)
-    _s196 = _a1_4*_a3_0
-    _s197 = _a1_3*_a2_0
+    _s195 = _tmp8*_s161 + _JT_0_2*(_JT_1_2*_s186 + _JT_1_3*_s188 + 0*_s190) + _JT_0_3*(_JT_3_2*_s186 + _JT_3_3*_s188 + _JT_3_4*_s190) + 0*(_tmp41*_s186 + _JT_4_3*_s188 + _tmp46*_s190) - _s160*(-_s191 - _s194) - _s162*(-_JT_0_2*_s186 - _JT_0_3*_s188 - 0*_s190)
+    _s196 = 0*0
+    _s197 = _JT_1_3*0
     _s198 = _s185 + _s197
     _s199 = _s196 + _s198
-    _s200 = _a2_4*_a3_0
-    _s201 = _a2_0*_a2_3
-    _s202 = _a1_0*_a2_2 + _s201
+    _s200 = 0*0
+    _s201 = 0*_JT_2_3
+    _s202 = _JT_1_0*_JT_2_2 + _s201
     _s203 = _s200 + _s202
-    _s204 = _a3_0*_a3_4
-    _s205 = _a2_0*_a3_3 + _s204
+    _s204 = 0*_JT_3_4
+    _s205 = 0*_JT_3_3 + _s204
     _s206 = _s187 + _s205
-    _s207 = _a0_4*_a3_0
-    _s208 = _a0_3*_a2_0
+    _s207 = 0*0
+    _s208 = _JT_0_3*0
     _s209 = _s191 + _s208
-    _s210 = _a0_0*_s182 + _a0_2*(_a1_2*_s199 + _a1_3*_s203 + _a1_4*_s206) + _a0_3*(_a2_2*_s199 + _a2_3*_s203 + _a2_4*_s206) + _a0_4*(_a3_2*_s199 + _a3_3*_s203 + _a3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_a0_2*_s199 - _a0_3*_s203 - _a0_4*_s206)
-    _s211 = _a0_2*_a2_0
-    _s212 = -_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s194 - _s211) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)
+    _s210 = _tmp8*_s182 + _JT_0_2*(_JT_1_2*_s199 + _JT_1_3*_s203 + 0*_s206) + _JT_0_3*(_JT_2_2*_s199 + _JT_2_3*_s203 + 0*_s206) + 0*(_JT_3_2*_s199 + _JT_3_3*_s203 + _JT_3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_JT_0_2*_s199 - _JT_0_3*_s203 - 0*_s206)
+    _s211 = _JT_0_2*0
+    _s212 = -_tmp8*_s35 - _JT_0_2*_s14 - _JT_0_3*_s15 - 0*_s16 + _s28*(-_s194 - _s211) + _s36*(-_JT_0_2*_s4 - _JT_0_3*_s9 - 0*_s13)
     _s213 = _s19 + _s198
     _s214 = _s2 + _s202
-    _s215 = _a2_0*_a4_3 + _s11
+    _s215 = 0*_JT_4_3 + _s11
     _s216 = _s189 + _s215
-    _s217 = -_a0_0*_s152 - _a0_2*(_a1_2*_s213 + _a1_3*_s214 + _a1_4*_s216) - _a0_3*(_a2_2*_s213 + _a2_3*_s214 + _a2_4*_s216) - _a0_4*(_a4_2*_s213 + _a4_3*_s214 + _a4_4*_s216) + _s148*(-_s193 - _s209) + _s153*(-_a0_2*_s213 - _a0_3*_s214 - _a0_4*_s216)
-    _s218 = _a0_1*_a2_0
-    _s219 = _a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s194 - _s218) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)
-    _s220 = _a1_0*_a1_1
+    _s217 = -_tmp8*_s152 - _JT_0_2*(_JT_1_2*_s213 + _JT_1_3*_s214 + 0*_s216) - _JT_0_3*(_JT_2_2*_s213 + _JT_2_3*_s214 + 0*_s216) - 0*(_tmp41*_s213 + _JT_4_3*_s214 + _tmp46*_s216) + _s148*(-_s193 - _s209) + _s153*(-_JT_0_2*_s213 - _JT_0_3*_s214 - 0*_s216)
+    _s218 = _JT_0_1*0
+    _s219 = _tmp8*_s98 + _JT_0_1*_s94 + _JT_0_3*_s95 + 0*_s96 - _s97*(-_s194 - _s218) - _s99*(-_JT_0_1*_s91 - _JT_0_3*_s92 - 0*_s93)
+    _s220 = _JT_1_0*_tmp32
     _s221 = _s197 + _s220
     _s222 = _s19 + _s221
-    _s223 = _a1_0*_a2_1
+    _s223 = _JT_1_0*0
     _s224 = _s201 + _s223
     _s225 = _s2 + _s224
-    _s226 = _a1_0*_a4_1
+    _s226 = _JT_1_0*0
     _s227 = _s215 + _s226
-    _s228 = _a0_1*_a1_0
+    _s228 = _JT_0_1*_JT_1_0
     _s229 = _s208 + _s228
-    _s230 = _a0_0*(-_a1_1*_s151 - _a1_3*_s134 - _a1_4*_s137 - _s130*_s142) + _a0_1*(_a1_1*_s222 + _a1_3*_s225 + _a1_4*_s227) + _a0_3*(_a2_1*_s222 + _a2_3*_s225 + _a2_4*_s227) + _a0_4*(_a4_1*_s222 + _a4_3*_s225 + _a4_4*_s227) - (-_a1_1 - _s141)*(-_a0_1*_s222 - _a0_3*_s225 - _a0_4*_s227) - (-_s193 - _s229)*(-_a1_1*_s142 - _s130 - _s147)
+    _s230 = _tmp8*(-_tmp32*_s151 - _JT_1_3*_s134 - 0*_s137 - _s130*_s142) + _JT_0_1*(_tmp32*_s222 + _JT_1_3*_s225 + 0*_s227) + _JT_0_3*(0*_s222 + _JT_2_3*_s225 + 0*_s227) + 0*(0*_s222 + _JT_4_3*_s225 + _tmp46*_s227) - (-_tmp32 - _s141)*(-_JT_0_1*_s222 - _JT_0_3*_s225 - 0*_s227) - (-_s193 - _s229)*(-_tmp32*_s142 - _s130 - _s147)
     _s231 = _s20 + _s220
-    _s232 = _a1_0*_a3_1
+    _s232 = _JT_1_0*0
     _s233 = _s232 + _s8
     _s234 = _s12 + _s226
-    _s235 = -_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s231 + _a1_3*_s233 + _a1_4*_s234) - _a0_3*(_a3_1*_s231 + _a3_3*_s233 + _a3_4*_s234) - _a0_4*(_a4_1*_s231 + _a4_3*_s233 + _a4_4*_s234) + (-_a1_1 - _s21)*(-_a0_1*_s231 - _a0_3*_s233 - _a0_4*_s234) + (-_s194 - _s228)*(-_a1_1*_s22 - _s27 - _s89)
+    _s235 = -_tmp8*(-_tmp32*_s34 - _JT_1_3*_s78 - 0*_s81 - _s22*_s89) - _JT_0_1*(_tmp32*_s231 + _JT_1_3*_s233 + 0*_s234) - _JT_0_3*(0*_s231 + _JT_3_3*_s233 + _JT_3_4*_s234) - 0*(0*_s231 + _JT_4_3*_s233 + _tmp46*_s234) + (-_tmp32 - _s21)*(-_JT_0_1*_s231 - _JT_0_3*_s233 - 0*_s234) + (-_s194 - _s228)*(-_tmp32*_s22 - _s27 - _s89)
     _s236 = _s196 + _s221
     _s237 = _s200 + _s224
     _s238 = _s205 + _s232
-    _s239 = -_a0_0*(-_a1_1*_s181 - _a1_3*_s168 - _a1_4*_s171 - _s165*_s174) - _a0_1*(_a1_1*_s236 + _a1_3*_s237 + _a1_4*_s238) - _a0_3*(_a2_1*_s236 + _a2_3*_s237 + _a2_4*_s238) - _a0_4*(_a3_1*_s236 + _a3_3*_s237 + _a3_4*_s238) + (-_a1_1 - _s173)*(-_a0_1*_s236 - _a0_3*_s237 - _a0_4*_s238) + (-_s207 - _s229)*(-_a1_1*_s174 - _s165 - _s177)
+    _s239 = -_tmp8*(-_tmp32*_s181 - _JT_1_3*_s168 - 0*_s171 - _s165*_s174) - _JT_0_1*(_tmp32*_s236 + _JT_1_3*_s237 + 0*_s238) - _JT_0_3*(0*_s236 + _JT_2_3*_s237 + 0*_s238) - 0*(0*_s236 + _JT_3_3*_s237 + _JT_3_4*_s238) + (-_tmp32 - _s173)*(-_JT_0_1*_s236 - _JT_0_3*_s237 - 0*_s238) + (-_s207 - _s229)*(-_tmp32*_s174 - _s165 - _s177)
     _s240 = _s19 + _s220
     _s241 = _s240 + _s53
     _s242 = _s232 + _s42
     _s243 = _s242 + _s7
     _s244 = _s11 + _s226
     _s245 = _s244 + _s46
-    _s246 = _a0_2*_a3_0
+    _s246 = _JT_0_2*0
     _s247 = _s193 + _s246
-    _s248 = _a1_2*_a3_1
+    _s248 = _JT_1_2*0
     _s249 = _s248 + _s88
-    _s250 = _a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s249*_s56) + _a0_1*(_a1_1*_s241 + _a1_2*_s243 + _a1_4*_s245) + _a0_2*(_a3_1*_s241 + _a3_2*_s243 + _a3_4*_s245) + _a0_4*(_a4_1*_s241 + _a4_2*_s243 + _a4_4*_s245) - (-_a1_1 - _s55)*(-_a0_1*_s241 - _a0_2*_s243 - _a0_4*_s245) - (-_s228 - _s247)*(-_a1_1*_s56 - _s249 - _s60)
+    _s250 = _tmp8*(-_tmp32*_s68 - _JT_1_2*_s64 - 0*_s67 - _s249*_s56) + _JT_0_1*(_tmp32*_s241 + _JT_1_2*_s243 + 0*_s245) + _JT_0_2*(0*_s241 + _JT_3_2*_s243 + _JT_3_4*_s245) + 0*(0*_s241 + _tmp41*_s243 + _tmp46*_s245) - (-_tmp32 - _s55)*(-_JT_0_1*_s241 - _JT_0_2*_s243 - 0*_s245) - (-_s228 - _s247)*(-_tmp32*_s56 - _s249 - _s60)
     _s251 = _s17 + _s220
     _s252 = _s196 + _s251
     _s253 = _s0 + _s223
@@ -7926,299 +7537,293 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s255 = _s232 + _s5
     _s256 = _s204 + _s255
     _s257 = _s211 + _s228
-    _s258 = _a2_2 + _a3_4
+    _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
     _s260 = _s164 + _s86
-    _s261 = _a0_0*(-_a1_1*(_a2_2*_a3_4 - _s179) - _a1_2*(_s167 + _s72) - _a1_4*(_s170 + _s76) - _s259*_s260) + _a0_1*(_a1_1*_s252 + _a1_2*_s254 + _a1_4*_s256) + _a0_2*(_a2_1*_s252 + _a2_2*_s254 + _a2_4*_s256) + _a0_4*(_a3_1*_s252 + _a3_2*_s254 + _a3_4*_s256) - (-_a1_1 - _s258)*(-_a0_1*_s252 - _a0_2*_s254 - _a0_4*_s256) - (-_s207 - _s257)*(-_a1_1*_s259 + _a2_2*_a3_4 - _s179 - _s260)
-    _s262 = -_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s218 - _s247) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)
+    _s261 = _tmp8*(-_tmp32*(_JT_2_2*_JT_3_4 - _s179) - _JT_1_2*(_s167 + _s72) - 0*(_s170 + _s76) - _s259*_s260) + _JT_0_1*(_tmp32*_s252 + _JT_1_2*_s254 + 0*_s256) + _JT_0_2*(0*_s252 + _JT_2_2*_s254 + 0*_s256) + 0*(0*_s252 + _JT_3_2*_s254 + _JT_3_4*_s256) - (-_tmp32 - _s258)*(-_JT_0_1*_s252 - _JT_0_2*_s254 - 0*_s256) - (-_s207 - _s257)*(-_tmp32*_s259 + _JT_2_2*_JT_3_4 - _s179 - _s260)
+    _s262 = -_tmp8*_s69 - _JT_0_1*_s49 - _JT_0_2*_s50 - 0*_s51 + _s61*(-_s218 - _s247) + _s70*(-_JT_0_1*_s40 - _JT_0_2*_s44 - 0*_s48)
     _s263 = _s17 + _s240
     _s264 = _s2 + _s253
     _s265 = _s10 + _s244
-    _s266 = _a2_2 + _a4_4
+    _s266 = _JT_2_2 + _tmp46
     _s267 = -_s266
     _s268 = _s86 + _s88
-    _s269 = -_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s267*_s268) - _a0_1*(_a1_1*_s263 + _a1_2*_s264 + _a1_4*_s265) - _a0_2*(_a2_1*_s263 + _a2_2*_s264 + _a2_4*_s265) - _a0_4*(_a4_1*_s263 + _a4_2*_s264 + _a4_4*_s265) + (-_a1_1 - _s266)*(-_a0_1*_s263 - _a0_2*_s264 - _a0_4*_s265) + (-_s193 - _s257)*(-_a1_1*_s267 + _a2_2*_a4_4 - _s24 - _s268)
-    _s270 = _a0_3*_a4_0
+    _s269 = -_tmp8*(-_tmp32*(_JT_2_2*_tmp46 - _s24) - _JT_1_2*(_s58 + _s72) - 0*(_s66 + _s80) - _s267*_s268) - _JT_0_1*(_tmp32*_s263 + _JT_1_2*_s264 + 0*_s265) - _JT_0_2*(0*_s263 + _JT_2_2*_s264 + 0*_s265) - 0*(0*_s263 + _tmp41*_s264 + _tmp46*_s265) + (-_tmp32 - _s266)*(-_JT_0_1*_s263 - _JT_0_2*_s264 - 0*_s265) + (-_s193 - _s257)*(-_tmp32*_s267 + _JT_2_2*_tmp46 - _s24 - _s268)
+    _s270 = _JT_0_3*0
     _s271 = _s246 + _s270
-    _s272 = _a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)
+    _s272 = _tmp8*_s122 + _JT_0_1*_s107 + _JT_0_2*_s108 + _JT_0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_JT_0_1*_s102 - _JT_0_2*_s104 - _JT_0_3*_s106)
     _s273 = _s110 + _s251
     _s274 = _s101 + _s253
     _s275 = _s105 + _s226
     _s276 = _s10 + _s275
-    _s277 = _a2_2 + _a4_3
+    _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
-    _s279 = _a2_3*_a4_2
-    _s280 = _a1_3*_a4_1
+    _s279 = _JT_2_3*_tmp41
+    _s280 = _JT_1_3*0
     _s281 = _s280 + _s86
-    _s282 = _a0_0*(-_a1_1*(_s150 - _s279) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s278*_s281) + _a0_1*(_a1_1*_s273 + _a1_2*_s274 + _a1_3*_s276) + _a0_2*(_a2_1*_s273 + _a2_2*_s274 + _a2_3*_s276) + _a0_3*(_a4_1*_s273 + _a4_2*_s274 + _a4_3*_s276) - (-_a1_1 - _s277)*(-_a0_1*_s273 - _a0_2*_s274 - _a0_3*_s276) - (-_s257 - _s270)*(-_a1_1*_s278 + _a2_2*_a4_3 - _s279 - _s281)
+    _s282 = _tmp8*(-_tmp32*(_s150 - _s279) - _JT_1_2*(_s113 + _s72) - _JT_1_3*(_s119 + _s80) - _s278*_s281) + _JT_0_1*(_tmp32*_s273 + _JT_1_2*_s274 + _JT_1_3*_s276) + _JT_0_2*(0*_s273 + _JT_2_2*_s274 + _JT_2_3*_s276) + _JT_0_3*(0*_s273 + _tmp41*_s274 + _JT_4_3*_s276) - (-_tmp32 - _s277)*(-_JT_0_1*_s273 - _JT_0_2*_s274 - _JT_0_3*_s276) - (-_s257 - _s270)*(-_tmp32*_s278 + _JT_2_2*_JT_4_3 - _s279 - _s281)
     _s283 = _s110 + _s220 + _s53
     _s284 = _s103 + _s242
     _s285 = _s275 + _s46
     _s286 = _s248 + _s280
-    _s287 = -_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s286) - _a0_1*(_a1_1*_s283 + _a1_2*_s284 + _a1_3*_s285) - _a0_2*(_a3_1*_s283 + _a3_2*_s284 + _a3_3*_s285) - _a0_3*(_a4_1*_s283 + _a4_2*_s284 + _a4_3*_s285) + (-_a1_1 - _s111)*(-_a0_1*_s283 - _a0_2*_s284 - _a0_3*_s285) + (-_s228 - _s271)*(-_a1_1*_s112 - _s116 - _s286)
+    _s287 = -_tmp8*(-_tmp32*_s121 - _JT_1_2*_s118 - _JT_1_3*_s120 - _s112*_s286) - _JT_0_1*(_tmp32*_s283 + _JT_1_2*_s284 + _JT_1_3*_s285) - _JT_0_2*(0*_s283 + _JT_3_2*_s284 + _JT_3_3*_s285) - _JT_0_3*(0*_s283 + _tmp41*_s284 + _JT_4_3*_s285) + (-_tmp32 - _s111)*(-_JT_0_1*_s283 - _JT_0_2*_s284 - _JT_0_3*_s285) + (-_s228 - _s271)*(-_tmp32*_s112 - _s116 - _s286)
     _s288 = _s18 + _s251
     _s289 = _s1 + _s253
     _s290 = _s255 + _s6
-    _s291 = _a2_2 + _a3_3
+    _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
     _s293 = _s86 + _s87
-    _s294 = -_a0_0*(-_a1_1*(_s180 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s292*_s293) - _a0_1*(_a1_1*_s288 + _a1_2*_s289 + _a1_3*_s290) - _a0_2*(_a2_1*_s288 + _a2_2*_s289 + _a2_3*_s290) - _a0_3*(_a3_1*_s288 + _a3_2*_s289 + _a3_3*_s290) + (-_a1_1 - _s291)*(-_a0_1*_s288 - _a0_2*_s289 - _a0_3*_s290) + (-_s192 - _s257)*(-_a1_1*_s292 + _a2_2*_a3_3 - _s23 - _s293)
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
+    _s294 = -_tmp8*(-_tmp32*(_s180 - _s23) - _JT_1_2*(_s72 + _s73) - _JT_1_3*(_s76 + _s77) - _s292*_s293) - _JT_0_1*(_tmp32*_s288 + _JT_1_2*_s289 + _JT_1_3*_s290) - _JT_0_2*(0*_s288 + _JT_2_2*_s289 + _JT_2_3*_s290) - _JT_0_3*(0*_s288 + _JT_3_2*_s289 + _JT_3_3*_s290) + (-_tmp32 - _s291)*(-_JT_0_1*_s288 - _JT_0_2*_s289 - _JT_0_3*_s290) + (-_s192 - _s257)*(-_tmp32*_s292 + _JT_2_2*_JT_3_3 - _s23 - _s293)
+    _det = _tmp8*_s90 + _JT_0_1*_s37 + _JT_0_2*_s100 + _JT_0_3*_s71 + 0*_s124
     _inv = 1/_det
-    _Mbar = [[_inv*(_b0_0*_s90 + _b1_0*_s127 + _b2_0*_s163 + _b3_0*_s154 + _b4_0*_s184), _inv*(_b0_1*_s90 + _b1_1*_s127 + _b2_1*_s163 + _b3_1*_s154 + _b4_1*_s184), _inv*(_b0_2*_s90 + _b1_2*_s127 + _b2_2*_s163 + _b3_2*_s154 + _b4_2*_s184), _inv*(_b0_3*_s90 + _b1_3*_s127 + _b2_3*_s163 + _b3_3*_s154 + _b4_3*_s184), _inv*(_b0_4*_s90 + _b1_4*_s127 + _b2_4*_s163 + _b3_4*_s154 + _b4_4*_s184), ], [_inv*(_b0_0*_s37 + _b1_0*_s212 + _b2_0*_s195 + _b3_0*_s217 + _b4_0*_s210), _inv*(_b0_1*_s37 + _b1_1*_s212 + _b2_1*_s195 + _b3_1*_s217 + _b4_1*_s210), _inv*(_b0_2*_s37 + _b1_2*_s212 + _b2_2*_s195 + _b3_2*_s217 + _b4_2*_s210), _inv*(_b0_3*_s37 + _b1_3*_s212 + _b2_3*_s195 + _b3_3*_s217 + _b4_3*_s210), _inv*(_b0_4*_s37 + _b1_4*_s212 + _b2_4*_s195 + _b3_4*_s217 + _b4_4*_s210), ], [_inv*(_b0_0*_s100 + _b1_0*_s219 + _b2_0*_s235 + _b3_0*_s230 + _b4_0*_s239), _inv*(_b0_1*_s100 + _b1_1*_s219 + _b2_1*_s235 + _b3_1*_s230 + _b4_1*_s239), _inv*(_b0_2*_s100 + _b1_2*_s219 + _b2_2*_s235 + _b3_2*_s230 + _b4_2*_s239), _inv*(_b0_3*_s100 + _b1_3*_s219 + _b2_3*_s235 + _b3_3*_s230 + _b4_3*_s239), _inv*(_b0_4*_s100 + _b1_4*_s219 + _b2_4*_s235 + _b3_4*_s230 + _b4_4*_s239), ], [_inv*(_b0_0*_s71 + _b1_0*_s262 + _b2_0*_s250 + _b3_0*_s269 + _b4_0*_s261), _inv*(_b0_1*_s71 + _b1_1*_s262 + _b2_1*_s250 + _b3_1*_s269 + _b4_1*_s261), _inv*(_b0_2*_s71 + _b1_2*_s262 + _b2_2*_s250 + _b3_2*_s269 + _b4_2*_s261), _inv*(_b0_3*_s71 + _b1_3*_s262 + _b2_3*_s250 + _b3_3*_s269 + _b4_3*_s261), _inv*(_b0_4*_s71 + _b1_4*_s262 + _b2_4*_s250 + _b3_4*_s269 + _b4_4*_s261), ], [_inv*(_b0_0*_s124 + _b1_0*_s272 + _b2_0*_s287 + _b3_0*_s282 + _b4_0*_s294), _inv*(_b0_1*_s124 + _b1_1*_s272 + _b2_1*_s287 + _b3_1*_s282 + _b4_1*_s294), _inv*(_b0_2*_s124 + _b1_2*_s272 + _b2_2*_s287 + _b3_2*_s282 + _b4_2*_s294), _inv*(_b0_3*_s124 + _b1_3*_s272 + _b2_3*_s287 + _b3_3*_s282 + _b4_3*_s294), _inv*(_b0_4*_s124 + _b1_4*_s272 + _b2_4*_s287 + _b3_4*_s282 + _b4_4*_s294), ], ]
-    _a0_0 = _JT[0][0]
-    _a0_1 = _JT[0][1]
-    _a0_2 = _JT[0][2]
-    _a0_3 = _JT[0][3]
-    _a0_4 = _JT[0][4]
-    _b0_0 = _Vr[0]
-    _a1_0 = _JT[1][0]
-    _a1_1 = _JT[1][1]
-    _a1_2 = _JT[1][2]
-    _a1_3 = _JT[1][3]
-    _a1_4 = _JT[1][4]
-    _b1_0 = _Vr[1]
-    _a2_0 = _JT[2][0]
-    _a2_1 = _JT[2][1]
-    _a2_2 = _JT[2][2]
-    _a2_3 = _JT[2][3]
-    _a2_4 = _JT[2][4]
-    _b2_0 = _Vr[2]
-    _a3_0 = _JT[3][0]
-    _a3_1 = _JT[3][1]
-    _a3_2 = _JT[3][2]
-    _a3_3 = _JT[3][3]
-    _a3_4 = _JT[3][4]
-    _b3_0 = _Vr[3]
-    _a4_0 = _JT[4][0]
-    _a4_1 = _JT[4][1]
-    _a4_2 = _JT[4][2]
-    _a4_3 = _JT[4][3]
-    _a4_4 = _JT[4][4]
-    _b4_0 = _Vr[4]
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
+    _Mbar_0_0 = _inv*(_Z_0_0*_s90 + _Z_0_1*_s127 + _Z_0_2*_s163 + _Z_0_3*_s154 + _Z_0_4*_s184)
+    _Mbar_0_1 = _inv*(_Z_1_0*_s90 + _Z_1_1*_s127 + _Z_1_2*_s163 + _Z_1_3*_s154 + _Z_1_4*_s184)
+    _Mbar_0_2 = _inv*(_Z_2_0*_s90 + _Z_2_1*_s127 + _Z_2_2*_s163 + _Z_2_3*_s154 + _Z_2_4*_s184)
+    _Mbar_0_3 = _inv*(_Z_3_0*_s90 + _Z_3_1*_s127 + _Z_3_2*_s163 + _Z_3_3*_s154 + _Z_3_4*_s184)
+    _Mbar_0_4 = _inv*(_Z_4_0*_s90 + _Z_4_1*_s127 + _Z_4_2*_s163 + _Z_4_3*_s154 + _Z_4_4*_s184)
+    _Mbar_1_0 = _inv*(_Z_0_0*_s37 + _Z_0_1*_s212 + _Z_0_2*_s195 + _Z_0_3*_s217 + _Z_0_4*_s210)
+    _Mbar_1_1 = _inv*(_Z_1_0*_s37 + _Z_1_1*_s212 + _Z_1_2*_s195 + _Z_1_3*_s217 + _Z_1_4*_s210)
+    _Mbar_1_2 = _inv*(_Z_2_0*_s37 + _Z_2_1*_s212 + _Z_2_2*_s195 + _Z_2_3*_s217 + _Z_2_4*_s210)
+    _Mbar_1_3 = _inv*(_Z_3_0*_s37 + _Z_3_1*_s212 + _Z_3_2*_s195 + _Z_3_3*_s217 + _Z_3_4*_s210)
+    _Mbar_1_4 = _inv*(_Z_4_0*_s37 + _Z_4_1*_s212 + _Z_4_2*_s195 + _Z_4_3*_s217 + _Z_4_4*_s210)
+    _Mbar_2_0 = _inv*(_Z_0_0*_s100 + _Z_0_1*_s219 + _Z_0_2*_s235 + _Z_0_3*_s230 + _Z_0_4*_s239)
+    _Mbar_2_1 = _inv*(_Z_1_0*_s100 + _Z_1_1*_s219 + _Z_1_2*_s235 + _Z_1_3*_s230 + _Z_1_4*_s239)
+    _Mbar_2_2 = _inv*(_Z_2_0*_s100 + _Z_2_1*_s219 + _Z_2_2*_s235 + _Z_2_3*_s230 + _Z_2_4*_s239)
+    _Mbar_2_3 = _inv*(_Z_3_0*_s100 + _Z_3_1*_s219 + _Z_3_2*_s235 + _Z_3_3*_s230 + _Z_3_4*_s239)
+    _Mbar_2_4 = _inv*(_Z_4_0*_s100 + _Z_4_1*_s219 + _Z_4_2*_s235 + _Z_4_3*_s230 + _Z_4_4*_s239)
+    _Mbar_3_0 = _inv*(_Z_0_0*_s71 + _Z_0_1*_s262 + _Z_0_2*_s250 + _Z_0_3*_s269 + _Z_0_4*_s261)
+    _Mbar_3_1 = _inv*(_Z_1_0*_s71 + _Z_1_1*_s262 + _Z_1_2*_s250 + _Z_1_3*_s269 + _Z_1_4*_s261)
+    _Mbar_3_2 = _inv*(_Z_2_0*_s71 + _Z_2_1*_s262 + _Z_2_2*_s250 + _Z_2_3*_s269 + _Z_2_4*_s261)
+    _Mbar_3_3 = _inv*(_Z_3_0*_s71 + _Z_3_1*_s262 + _Z_3_2*_s250 + _Z_3_3*_s269 + _Z_3_4*_s261)
+    _Mbar_3_4 = _inv*(_Z_4_0*_s71 + _Z_4_1*_s262 + _Z_4_2*_s250 + _Z_4_3*_s269 + _Z_4_4*_s261)
+    _Mbar_4_0 = _inv*(_Z_0_0*_s124 + _Z_0_1*_s272 + _Z_0_2*_s287 + _Z_0_3*_s282 + _Z_0_4*_s294)
+    _Mbar_4_1 = _inv*(_Z_1_0*_s124 + _Z_1_1*_s272 + _Z_1_2*_s287 + _Z_1_3*_s282 + _Z_1_4*_s294)
+    _Mbar_4_2 = _inv*(_Z_2_0*_s124 + _Z_2_1*_s272 + _Z_2_2*_s287 + _Z_2_3*_s282 + _Z_2_4*_s294)
+    _Mbar_4_3 = _inv*(_Z_3_0*_s124 + _Z_3_1*_s272 + _Z_3_2*_s287 + _Z_3_3*_s282 + _Z_3_4*_s294)
+    _Mbar_4_4 = _inv*(_Z_4_0*_s124 + _Z_4_1*_s272 + _Z_4_2*_s287 + _Z_4_3*_s282 + _Z_4_4*_s294)
+    _s0 = 0*_JT_2_2
+    _s1 = _JT_2_3*0
+    _s2 = 0*0
     _s3 = _s1 + _s2
     _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
+    _s5 = 0*_JT_3_2
+    _s6 = 0*_JT_3_3
+    _s7 = _JT_3_4*0
     _s8 = _s6 + _s7
     _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
+    _s10 = 0*_tmp41
+    _s11 = 0*_tmp46
+    _s12 = 0*_JT_4_3 + _s11
     _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
+    _s14 = _JT_2_2*_s4 + _JT_2_3*_s9 + 0*_s13
+    _s15 = _JT_3_2*_s4 + _JT_3_3*_s9 + _JT_3_4*_s13
+    _s16 = _tmp41*_s4 + _JT_4_3*_s9 + _tmp46*_s13
+    _s17 = _JT_1_2*0
+    _s18 = _JT_1_3*0
+    _s19 = 0*0
     _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
+    _s21 = _JT_3_3 + _tmp46
     _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
+    _s23 = _JT_2_3*_JT_3_2
+    _s24 = 0*_tmp41
     _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
+    _s26 = _JT_3_4*_JT_4_3
+    _s27 = -_JT_3_3*_tmp46 + _s26
+    _s28 = -_JT_2_2*_s22 - _s25 - _s27
+    _s29 = _JT_3_4*_tmp41
+    _s30 = _JT_3_2*_JT_3_3 + _s29
+    _s31 = _JT_3_2*_JT_4_3
+    _s32 = _tmp41*_tmp46
     _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
+    _s34 = _JT_3_3*_tmp46 - _s26
+    _s35 = -_JT_2_2*_s34 - _JT_2_3*_s30 - 0*_s33 - _s22*_s25
+    _s36 = -_JT_2_2 - _s21
+    _s37 = _JT_1_0*_s35 + _JT_1_2*_s14 + _JT_1_3*_s15 + 0*_s16 - _s28*(-_s17 - _s20) - _s36*(-_JT_1_2*_s4 - _JT_1_3*_s9 - 0*_s13)
+    _s38 = 0*0
+    _s39 = _JT_2_2*0 + _s38
     _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
+    _s41 = 0*0
+    _s42 = 0*_JT_3_2
     _s43 = _s41 + _s42
     _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
+    _s45 = 0*0
+    _s46 = 0*_tmp41
     _s47 = _s45 + _s46
     _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
+    _s49 = 0*_s40 + _JT_2_2*_s44 + 0*_s48
+    _s50 = 0*_s40 + _JT_3_2*_s44 + _JT_3_4*_s48
+    _s51 = 0*_s40 + _tmp41*_s44 + _tmp46*_s48
+    _s52 = _tmp32*0
+    _s53 = _JT_1_2*0
     _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
+    _s55 = _JT_3_2 + _tmp46
     _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
+    _s57 = _JT_2_2*0
+    _s58 = 0*0
     _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
+    _s60 = -_JT_3_2*_tmp46 + _s29
+    _s61 = -0*_s56 - _s59 - _s60
+    _s62 = 0*_JT_3_2
+    _s63 = _JT_3_4*0
     _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
+    _s65 = 0*_tmp41
+    _s66 = 0*_tmp46
     _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
+    _s68 = _JT_3_2*_tmp46 - _s29
+    _s69 = -0*_s68 - _JT_2_2*_s64 - 0*_s67 - _s56*_s59
+    _s70 = -0 - _s55
+    _s71 = _JT_1_0*_s69 + _tmp32*_s49 + _JT_1_2*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp32*_s40 - _JT_1_2*_s44 - 0*_s48)
+    _s72 = 0*_JT_2_2
+    _s73 = _JT_2_3*0
     _s74 = _s58 + _s73
     _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
+    _s76 = 0*_JT_3_2
+    _s77 = 0*_JT_3_3
     _s78 = _s63 + _s77
     _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
+    _s80 = 0*_tmp41
+    _s81 = 0*_JT_4_3 + _s66
     _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
+    _s83 = _JT_2_2*_s75 + _JT_2_3*_s79 + 0*_s82
+    _s84 = _JT_3_2*_s75 + _JT_3_3*_s79 + _JT_3_4*_s82
+    _s85 = _tmp41*_s75 + _JT_4_3*_s79 + _tmp46*_s82
+    _s86 = _JT_1_2*0
+    _s87 = _JT_1_3*0
+    _s88 = 0*0
     _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
+    _s90 = -_tmp32*_s35 - _JT_1_2*_s83 - _JT_1_3*_s84 - 0*_s85 + _s28*(-_s86 - _s89) + _s36*(-_JT_1_2*_s75 - _JT_1_3*_s79 - 0*_s82)
     _s91 = _s3 + _s38
     _s92 = _s41 + _s8
     _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
+    _s94 = 0*_s91 + _JT_2_3*_s92 + 0*_s93
+    _s95 = 0*_s91 + _JT_3_3*_s92 + _JT_3_4*_s93
+    _s96 = 0*_s91 + _JT_4_3*_s92 + _tmp46*_s93
+    _s97 = -0*_s22 - _s27 - _s74
+    _s98 = -0*_s34 - _JT_2_3*_s78 - 0*_s81 - _s22*_s74
+    _s99 = -0 - _s21
+    _s100 = -_JT_1_0*_s98 - _tmp32*_s94 - _JT_1_3*_s95 - 0*_s96 + _s97*(-_s20 - _s52) + _s99*(-_tmp32*_s91 - _JT_1_3*_s92 - 0*_s93)
+    _s101 = _JT_2_3*0
     _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
+    _s103 = _JT_3_3*0
     _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
+    _s105 = 0*_JT_4_3
     _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
+    _s107 = 0*_s102 + _JT_2_2*_s104 + _JT_2_3*_s106
+    _s108 = 0*_s102 + _JT_3_2*_s104 + _JT_3_3*_s106
+    _s109 = 0*_s102 + _tmp41*_s104 + _JT_4_3*_s106
+    _s110 = _JT_1_3*0
+    _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
-    _s113 = _a2_3*_a4_1
+    _s113 = _JT_2_3*0
     _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
+    _s115 = _JT_3_3*_tmp41
+    _s116 = -_JT_3_2*_JT_4_3 + _s115
+    _s117 = -0*_s112 - _s114 - _s116
+    _s118 = _JT_3_3*0 + _s62
+    _s119 = 0*_JT_4_3
     _s120 = _s119 + _s65
     _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a1_1*_a1_2
-    _s128 = _a1_3*_a2_1
+    _s122 = -0*_s121 - _JT_2_2*_s118 - _JT_2_3*_s120 - _s112*_s114
+    _s123 = -0 - _s111
+    _s124 = -_JT_1_0*_s122 - _tmp32*_s107 - _JT_1_2*_s108 - _JT_1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp32*_s102 - _JT_1_2*_s104 - _JT_1_3*_s106)
+    _s125 = 0*0
+    _s126 = _JT_0_3*0 + _s125
+    _s127 = _tmp32*_JT_1_2
+    _s128 = _JT_1_3*0
     _s129 = _s128 + _s88
     _s130 = _s127 + _s129
-    _s131 = _a1_1*_a2_2
-    _s132 = _a2_1*_a2_3
+    _s131 = _tmp32*_JT_2_2
+    _s132 = 0*_JT_2_3
     _s133 = _s132 + _s58
     _s134 = _s131 + _s133
-    _s135 = _a1_1*_a4_2
-    _s136 = _a2_1*_a4_3 + _s66
+    _s135 = _tmp32*_tmp41
+    _s136 = 0*_JT_4_3 + _s66
     _s137 = _s135 + _s136
-    _s138 = _a0_2*_a1_1
-    _s139 = _a0_3*_a2_1 + _s138
-    _s140 = _a2_3 + _a4_4
+    _s138 = _JT_0_2*_tmp32
+    _s139 = _JT_0_3*0 + _s138
+    _s140 = _JT_2_3 + _tmp46
     _s141 = -_s140
-    _s142 = _a1_3*_a2_2
-    _s143 = _a1_4*_a4_2
+    _s142 = _JT_1_3*_JT_2_2
+    _s143 = 0*_tmp41
     _s144 = _s142 + _s143
-    _s145 = _a2_4*_a4_3
-    _s146 = -_a2_3*_a4_4 + _s145
-    _s147 = -_a1_2*_s141 - _s144 - _s146
-    _s148 = _a2_2*_a2_3
-    _s149 = _a2_2*_a4_3
-    _s150 = _a2_3*_a4_4 - _s145
-    _s151 = -_a1_2*_s150 - _a1_3*(_s148 + _s24) - _a1_4*(_s149 + _s32) - _s141*_s144
-    _s152 = -_a1_2 - _s140
+    _s145 = 0*_JT_4_3
+    _s146 = -_JT_2_3*_tmp46 + _s145
+    _s147 = -_JT_1_2*_s141 - _s144 - _s146
+    _s148 = _JT_2_2*_JT_2_3
+    _s149 = _JT_2_2*_JT_4_3
+    _s150 = _JT_2_3*_tmp46 - _s145
+    _s151 = -_JT_1_2*_s150 - _JT_1_3*(_s148 + _s24) - 0*(_s149 + _s32) - _s141*_s144
+    _s152 = -_JT_1_2 - _s140
     _s153 = _s127 + _s89
-    _s154 = _a1_1*_a3_2
+    _s154 = _tmp32*_JT_3_2
     _s155 = _s154 + _s78
     _s156 = _s135 + _s81
-    _s157 = _a1_3*_a3_2 + _s143
-    _s158 = -_a1_2*_s22 - _s157 - _s27
-    _s159 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s157*_s22
-    _s160 = -_a1_2 - _s21
-    _s161 = _a1_4*_a3_1
+    _s157 = _JT_1_3*_JT_3_2 + _s143
+    _s158 = -_JT_1_2*_s22 - _s157 - _s27
+    _s159 = -_JT_1_2*_s34 - _JT_1_3*_s30 - 0*_s33 - _s157*_s22
+    _s160 = -_JT_1_2 - _s21
+    _s161 = 0*0
     _s162 = _s128 + _s161
     _s163 = _s127 + _s162
-    _s164 = _a2_4*_a3_1
+    _s164 = 0*0
     _s165 = _s132 + _s164
     _s166 = _s131 + _s165
-    _s167 = _a3_1*_a3_4
-    _s168 = _a2_1*_a3_3 + _s167
+    _s167 = 0*_JT_3_4
+    _s168 = 0*_JT_3_3 + _s167
     _s169 = _s154 + _s168
-    _s170 = _a2_3 + _a3_4
+    _s170 = _JT_2_3 + _JT_3_4
     _s171 = -_s170
-    _s172 = _a1_4*_a3_2 + _s142
-    _s173 = _a2_4*_a3_3
-    _s174 = -_a2_3*_a3_4 + _s173
-    _s175 = -_a1_2*_s171 - _s172 - _s174
-    _s176 = _a2_4*_a3_2
-    _s177 = _a2_2*_a3_3
-    _s178 = _a2_3*_a3_4 - _s173
-    _s179 = -_a1_2*_s178 - _a1_3*(_s148 + _s176) - _a1_4*(_a3_2*_a3_4 + _s177) - _s171*_s172
-    _s180 = -_a1_2 - _s170
-    _s181 = _a1_0*_a1_2
+    _s172 = 0*_JT_3_2 + _s142
+    _s173 = 0*_JT_3_3
+    _s174 = -_JT_2_3*_JT_3_4 + _s173
+    _s175 = -_JT_1_2*_s171 - _s172 - _s174
+    _s176 = 0*_JT_3_2
+    _s177 = _JT_2_2*_JT_3_3
+    _s178 = _JT_2_3*_JT_3_4 - _s173
+    _s179 = -_JT_1_2*_s178 - _JT_1_3*(_s148 + _s176) - 0*(_JT_3_2*_JT_3_4 + _s177) - _s171*_s172
+    _s180 = -_JT_1_2 - _s170
+    _s181 = _JT_1_0*_JT_1_2
     _s182 = _s181 + _s20
-    _s183 = _a1_0*_a3_2
+    _s183 = _JT_1_0*_JT_3_2
     _s184 = _s183 + _s8
-    _s185 = _a1_0*_a4_2
+    _s185 = _JT_1_0*_tmp41
     _s186 = _s12 + _s185
-    _s187 = _a0_2*_a1_0
-    _s188 = _a0_3*_a3_0
-    _s189 = _a0_4*_a4_0
+    _s187 = _JT_0_2*_JT_1_0
+    _s188 = _JT_0_3*0
+    _s189 = 0*0
     _s190 = _s188 + _s189
-    _s191 = _a1_4*_a3_0
-    _s192 = _a1_3*_a2_0
+    _s191 = 0*0
+    _s192 = _JT_1_3*0
     _s193 = _s181 + _s192
     _s194 = _s191 + _s193
-    _s195 = _a2_4*_a3_0
-    _s196 = _a2_0*_a2_3
-    _s197 = _a1_0*_a2_2 + _s196
+    _s195 = 0*0
+    _s196 = 0*_JT_2_3
+    _s197 = _JT_1_0*_JT_2_2 + _s196
     _s198 = _s195 + _s197
-    _s199 = _a3_0*_a3_4
-    _s200 = _a2_0*_a3_3 + _s199
+    _s199 = 0*_JT_3_4
+    _s200 = 0*_JT_3_3 + _s199
     _s201 = _s183 + _s200
-    _s202 = _a0_4*_a3_0
-    _s203 = _a0_3*_a2_0
+    _s202 = 0*0
+    _s203 = _JT_0_3*0
     _s204 = _s187 + _s203
-    _s205 = _a0_2*_a2_0
+    _s205 = _JT_0_2*0
     _s206 = _s19 + _s193
     _s207 = _s197 + _s2
-    _s208 = _a2_0*_a4_3 + _s11
+    _s208 = 0*_JT_4_3 + _s11
     _s209 = _s185 + _s208
-    _s210 = _a0_1*_a2_0
-    _s211 = _a1_0*_a1_1
+    _s210 = _JT_0_1*0
+    _s211 = _JT_1_0*_tmp32
     _s212 = _s192 + _s211
     _s213 = _s19 + _s212
-    _s214 = _a1_0*_a2_1
+    _s214 = _JT_1_0*0
     _s215 = _s196 + _s214
     _s216 = _s2 + _s215
-    _s217 = _a1_0*_a4_1
+    _s217 = _JT_1_0*0
     _s218 = _s208 + _s217
-    _s219 = _a0_1*_a1_0
+    _s219 = _JT_0_1*_JT_1_0
     _s220 = _s203 + _s219
     _s221 = _s20 + _s211
-    _s222 = _a1_0*_a3_1
+    _s222 = _JT_1_0*0
     _s223 = _s222 + _s8
     _s224 = _s12 + _s217
     _s225 = _s191 + _s212
@@ -8230,9 +7835,9 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s231 = _s230 + _s7
     _s232 = _s11 + _s217
     _s233 = _s232 + _s46
-    _s234 = _a0_2*_a3_0
+    _s234 = _JT_0_2*0
     _s235 = _s189 + _s234
-    _s236 = _a1_2*_a3_1
+    _s236 = _JT_1_2*0
     _s237 = _s236 + _s88
     _s238 = _s17 + _s211
     _s239 = _s191 + _s238
@@ -8241,25 +7846,25 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s242 = _s222 + _s5
     _s243 = _s199 + _s242
     _s244 = _s205 + _s219
-    _s245 = _a2_2 + _a3_4
+    _s245 = _JT_2_2 + _JT_3_4
     _s246 = -_s245
     _s247 = _s161 + _s86
     _s248 = _s17 + _s228
     _s249 = _s2 + _s240
     _s250 = _s10 + _s232
-    _s251 = _a2_2 + _a4_4
+    _s251 = _JT_2_2 + _tmp46
     _s252 = -_s251
     _s253 = _s86 + _s88
-    _s254 = _a0_3*_a4_0
+    _s254 = _JT_0_3*0
     _s255 = _s234 + _s254
     _s256 = _s110 + _s238
     _s257 = _s101 + _s240
     _s258 = _s105 + _s217
     _s259 = _s10 + _s258
-    _s260 = _a2_2 + _a4_3
+    _s260 = _JT_2_2 + _JT_4_3
     _s261 = -_s260
-    _s262 = _a2_3*_a4_2
-    _s263 = _a1_3*_a4_1
+    _s262 = _JT_2_3*_tmp41
+    _s263 = _JT_1_3*0
     _s264 = _s263 + _s86
     _s265 = _s110 + _s211 + _s53
     _s266 = _s103 + _s230
@@ -8268,38 +7873,34 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s269 = _s18 + _s238
     _s270 = _s1 + _s240
     _s271 = _s242 + _s6
-    _s272 = _a2_2 + _a3_3
+    _s272 = _JT_2_2 + _JT_3_3
     _s273 = -_s272
     _s274 = _s86 + _s87
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
+    _det = _tmp8*_s90 + _JT_0_1*_s37 + _JT_0_2*_s100 + _JT_0_3*_s71 + 0*_s124
     _inv = 1/_det
-    _a = [_inv*(_b0_0*_s90 + _b1_0*(_a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)) + _b2_0*(-_a0_1*_s159 - _a0_2*(_a1_2*_s153 + _a1_3*_s155 + _a1_4*_s156) - _a0_3*(_a3_2*_s153 + _a3_3*_s155 + _a3_4*_s156) - _a0_4*(_a4_2*_s153 + _a4_3*_s155 + _a4_4*_s156) + _s158*(-_s126 - _s138) + _s160*(-_a0_2*_s153 - _a0_3*_s155 - _a0_4*_s156)) + _b3_0*(_a0_1*_s151 + _a0_2*(_a1_2*_s130 + _a1_3*_s134 + _a1_4*_s137) + _a0_3*(_a2_2*_s130 + _a2_3*_s134 + _a2_4*_s137) + _a0_4*(_a4_2*_s130 + _a4_3*_s134 + _a4_4*_s137) - _s147*(-_s125 - _s139) - _s152*(-_a0_2*_s130 - _a0_3*_s134 - _a0_4*_s137)) + _b4_0*(-_a0_1*_s179 - _a0_2*(_a1_2*_s163 + _a1_3*_s166 + _a1_4*_s169) - _a0_3*(_a2_2*_s163 + _a2_3*_s166 + _a2_4*_s169) - _a0_4*(_a3_2*_s163 + _a3_3*_s166 + _a3_4*_s169) + _s175*(-_a0_4*_a3_1 - _s139) + _s180*(-_a0_2*_s163 - _a0_3*_s166 - _a0_4*_s169))), _inv*(_b0_0*_s37 + _b1_0*(-_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s190 - _s205) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)) + _b2_0*(_a0_0*_s159 + _a0_2*(_a1_2*_s182 + _a1_3*_s184 + _a1_4*_s186) + _a0_3*(_a3_2*_s182 + _a3_3*_s184 + _a3_4*_s186) + _a0_4*(_a4_2*_s182 + _a4_3*_s184 + _a4_4*_s186) - _s158*(-_s187 - _s190) - _s160*(-_a0_2*_s182 - _a0_3*_s184 - _a0_4*_s186)) + _b3_0*(-_a0_0*_s151 - _a0_2*(_a1_2*_s206 + _a1_3*_s207 + _a1_4*_s209) - _a0_3*(_a2_2*_s206 + _a2_3*_s207 + _a2_4*_s209) - _a0_4*(_a4_2*_s206 + _a4_3*_s207 + _a4_4*_s209) + _s147*(-_s189 - _s204) + _s152*(-_a0_2*_s206 - _a0_3*_s207 - _a0_4*_s209)) + _b4_0*(_a0_0*_s179 + _a0_2*(_a1_2*_s194 + _a1_3*_s198 + _a1_4*_s201) + _a0_3*(_a2_2*_s194 + _a2_3*_s198 + _a2_4*_s201) + _a0_4*(_a3_2*_s194 + _a3_3*_s198 + _a3_4*_s201) - _s175*(-_s202 - _s204) - _s180*(-_a0_2*_s194 - _a0_3*_s198 - _a0_4*_s201))), _inv*(_b0_0*_s100 + _b1_0*(_a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s190 - _s210) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)) + _b2_0*(-_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s221 + _a1_3*_s223 + _a1_4*_s224) - _a0_3*(_a3_1*_s221 + _a3_3*_s223 + _a3_4*_s224) - _a0_4*(_a4_1*_s221 + _a4_3*_s223 + _a4_4*_s224) + (-_a1_1 - _s21)*(-_a0_1*_s221 - _a0_3*_s223 - _a0_4*_s224) + (-_s190 - _s219)*(-_a1_1*_s22 - _s27 - _s89)) + _b3_0*(_a0_0*(-_a1_1*_s150 - _a1_3*_s133 - _a1_4*_s136 - _s129*_s141) + _a0_1*(_a1_1*_s213 + _a1_3*_s216 + _a1_4*_s218) + _a0_3*(_a2_1*_s213 + _a2_3*_s216 + _a2_4*_s218) + _a0_4*(_a4_1*_s213 + _a4_3*_s216 + _a4_4*_s218) - (-_a1_1 - _s140)*(-_a0_1*_s213 - _a0_3*_s216 - _a0_4*_s218) - (-_s189 - _s220)*(-_a1_1*_s141 - _s129 - _s146)) + _b4_0*(-_a0_0*(-_a1_1*_s178 - _a1_3*_s165 - _a1_4*_s168 - _s162*_s171) - _a0_1*(_a1_1*_s225 + _a1_3*_s226 + _a1_4*_s227) - _a0_3*(_a2_1*_s225 + _a2_3*_s226 + _a2_4*_s227) - _a0_4*(_a3_1*_s225 + _a3_3*_s226 + _a3_4*_s227) + (-_a1_1 - _s170)*(-_a0_1*_s225 - _a0_3*_s226 - _a0_4*_s227) + (-_s202 - _s220)*(-_a1_1*_s171 - _s162 - _s174))), _inv*(_b0_0*_s71 + _b1_0*(-_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s210 - _s235) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)) + _b2_0*(_a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s237*_s56) + _a0_1*(_a1_1*_s229 + _a1_2*_s231 + _a1_4*_s233) + _a0_2*(_a3_1*_s229 + _a3_2*_s231 + _a3_4*_s233) + _a0_4*(_a4_1*_s229 + _a4_2*_s231 + _a4_4*_s233) - (-_a1_1 - _s55)*(-_a0_1*_s229 - _a0_2*_s231 - _a0_4*_s233) - (-_s219 - _s235)*(-_a1_1*_s56 - _s237 - _s60)) + _b3_0*(-_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s252*_s253) - _a0_1*(_a1_1*_s248 + _a1_2*_s249 + _a1_4*_s250) - _a0_2*(_a2_1*_s248 + _a2_2*_s249 + _a2_4*_s250) - _a0_4*(_a4_1*_s248 + _a4_2*_s249 + _a4_4*_s250) + (-_a1_1 - _s251)*(-_a0_1*_s248 - _a0_2*_s249 - _a0_4*_s250) + (-_s189 - _s244)*(-_a1_1*_s252 + _a2_2*_a4_4 - _s24 - _s253)) + _b4_0*(_a0_0*(-_a1_1*(_a2_2*_a3_4 - _s176) - _a1_2*(_s164 + _s72) - _a1_4*(_s167 + _s76) - _s246*_s247) + _a0_1*(_a1_1*_s239 + _a1_2*_s241 + _a1_4*_s243) + _a0_2*(_a2_1*_s239 + _a2_2*_s241 + _a2_4*_s243) + _a0_4*(_a3_1*_s239 + _a3_2*_s241 + _a3_4*_s243) - (-_a1_1 - _s245)*(-_a0_1*_s239 - _a0_2*_s241 - _a0_4*_s243) - (-_s202 - _s244)*(-_a1_1*_s246 + _a2_2*_a3_4 - _s176 - _s247))), _inv*(_b0_0*_s124 + _b1_0*(_a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s210 - _s255) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)) + _b2_0*(-_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s268) - _a0_1*(_a1_1*_s265 + _a1_2*_s266 + _a1_3*_s267) - _a0_2*(_a3_1*_s265 + _a3_2*_s266 + _a3_3*_s267) - _a0_3*(_a4_1*_s265 + _a4_2*_s266 + _a4_3*_s267) + (-_a1_1 - _s111)*(-_a0_1*_s265 - _a0_2*_s266 - _a0_3*_s267) + (-_s219 - _s255)*(-_a1_1*_s112 - _s116 - _s268)) + _b3_0*(_a0_0*(-_a1_1*(_s149 - _s262) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s261*_s264) + _a0_1*(_a1_1*_s256 + _a1_2*_s257 + _a1_3*_s259) + _a0_2*(_a2_1*_s256 + _a2_2*_s257 + _a2_3*_s259) + _a0_3*(_a4_1*_s256 + _a4_2*_s257 + _a4_3*_s259) - (-_a1_1 - _s260)*(-_a0_1*_s256 - _a0_2*_s257 - _a0_3*_s259) - (-_s244 - _s254)*(-_a1_1*_s261 + _a2_2*_a4_3 - _s262 - _s264)) + _b4_0*(-_a0_0*(-_a1_1*(_s177 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s273*_s274) - _a0_1*(_a1_1*_s269 + _a1_2*_s270 + _a1_3*_s271) - _a0_2*(_a2_1*_s269 + _a2_2*_s270 + _a2_3*_s271) - _a0_3*(_a3_1*_s269 + _a3_2*_s270 + _a3_3*_s271) + (-_a1_1 - _s272)*(-_a0_1*_s269 - _a0_2*_s270 - _a0_3*_s271) + (-_s188 - _s244)*(-_a1_1*_s273 + _a2_2*_a3_3 - _s23 - _s274))), ]
-    _b = _matvec(_Mbar, _Jdv)
-    _out = _sub(_a, _b)
-    return _out
+    _a_0_0 = _inv*(_Vr_0_0*_s90 + _Vr_1_0*(_JT_0_1*_s35 + _JT_0_2*_s83 + _JT_0_3*_s84 + 0*_s85 - _s28*(-_JT_0_2*0 - _s126) - _s36*(-_JT_0_2*_s75 - _JT_0_3*_s79 - 0*_s82)) + _Vr_2_0*(-_JT_0_1*_s159 - _JT_0_2*(_JT_1_2*_s153 + _JT_1_3*_s155 + 0*_s156) - _JT_0_3*(_JT_3_2*_s153 + _JT_3_3*_s155 + _JT_3_4*_s156) - 0*(_tmp41*_s153 + _JT_4_3*_s155 + _tmp46*_s156) + _s158*(-_s126 - _s138) + _s160*(-_JT_0_2*_s153 - _JT_0_3*_s155 - 0*_s156)) + _Vr_3_0*(_JT_0_1*_s151 + _JT_0_2*(_JT_1_2*_s130 + _JT_1_3*_s134 + 0*_s137) + _JT_0_3*(_JT_2_2*_s130 + _JT_2_3*_s134 + 0*_s137) + 0*(_tmp41*_s130 + _JT_4_3*_s134 + _tmp46*_s137) - _s147*(-_s125 - _s139) - _s152*(-_JT_0_2*_s130 - _JT_0_3*_s134 - 0*_s137)) + _Vr_4_0*(-_JT_0_1*_s179 - _JT_0_2*(_JT_1_2*_s163 + _JT_1_3*_s166 + 0*_s169) - _JT_0_3*(_JT_2_2*_s163 + _JT_2_3*_s166 + 0*_s169) - 0*(_JT_3_2*_s163 + _JT_3_3*_s166 + _JT_3_4*_s169) + _s175*(-0*0 - _s139) + _s180*(-_JT_0_2*_s163 - _JT_0_3*_s166 - 0*_s169)))
+    _a_1_0 = _inv*(_Vr_0_0*_s37 + _Vr_1_0*(-_tmp8*_s35 - _JT_0_2*_s14 - _JT_0_3*_s15 - 0*_s16 + _s28*(-_s190 - _s205) + _s36*(-_JT_0_2*_s4 - _JT_0_3*_s9 - 0*_s13)) + _Vr_2_0*(_tmp8*_s159 + _JT_0_2*(_JT_1_2*_s182 + _JT_1_3*_s184 + 0*_s186) + _JT_0_3*(_JT_3_2*_s182 + _JT_3_3*_s184 + _JT_3_4*_s186) + 0*(_tmp41*_s182 + _JT_4_3*_s184 + _tmp46*_s186) - _s158*(-_s187 - _s190) - _s160*(-_JT_0_2*_s182 - _JT_0_3*_s184 - 0*_s186)) + _Vr_3_0*(-_tmp8*_s151 - _JT_0_2*(_JT_1_2*_s206 + _JT_1_3*_s207 + 0*_s209) - _JT_0_3*(_JT_2_2*_s206 + _JT_2_3*_s207 + 0*_s209) - 0*(_tmp41*_s206 + _JT_4_3*_s207 + _tmp46*_s209) + _s147*(-_s189 - _s204) + _s152*(-_JT_0_2*_s206 - _JT_0_3*_s207 - 0*_s209)) + _Vr_4_0*(_tmp8*_s179 + _JT_0_2*(_JT_1_2*_s194 + _JT_1_3*_s198 + 0*_s201) + _JT_0_3*(_JT_2_2*_s194 + _JT_2_3*_s198 + 0*_s201) + 0*(_JT_3_2*_s194 + _JT_3_3*_s198 + _JT_3_4*_s201) - _s175*(-_s202 - _s204) - _s180*(-_JT_0_2*_s194 - _JT_0_3*_s198 - 0*_s201)))
+    _a_2_0 = _inv*(_Vr_0_0*_s100 + _Vr_1_0*(_tmp8*_s98 + _JT_0_1*_s94 + _JT_0_3*_s95 + 0*_s96 - _s97*(-_s190 - _s210) - _s99*(-_JT_0_1*_s91 - _JT_0_3*_s92 - 0*_s93)) + _Vr_2_0*(-_tmp8*(-_tmp32*_s34 - _JT_1_3*_s78 - 0*_s81 - _s22*_s89) - _JT_0_1*(_tmp32*_s221 + _JT_1_3*_s223 + 0*_s224) - _JT_0_3*(0*_s221 + _JT_3_3*_s223 + _JT_3_4*_s224) - 0*(0*_s221 + _JT_4_3*_s223 + _tmp46*_s224) + (-_tmp32 - _s21)*(-_JT_0_1*_s221 - _JT_0_3*_s223 - 0*_s224) + (-_s190 - _s219)*(-_tmp32*_s22 - _s27 - _s89)) + _Vr_3_0*(_tmp8*(-_tmp32*_s150 - _JT_1_3*_s133 - 0*_s136 - _s129*_s141) + _JT_0_1*(_tmp32*_s213 + _JT_1_3*_s216 + 0*_s218) + _JT_0_3*(0*_s213 + _JT_2_3*_s216 + 0*_s218) + 0*(0*_s213 + _JT_4_3*_s216 + _tmp46*_s218) - (-_tmp32 - _s140)*(-_JT_0_1*_s213 - _JT_0_3*_s216 - 0*_s218) - (-_s189 - _s220)*(-_tmp32*_s141 - _s129 - _s146)) + _Vr_4_0*(-_tmp8*(-_tmp32*_s178 - _JT_1_3*_s165 - 0*_s168 - _s162*_s171) - _JT_0_1*(_tmp32*_s225 + _JT_1_3*_s226 + 0*_s227) - _JT_0_3*(0*_s225 + _JT_2_3*_s226 + 0*_s227) - 0*(0*_s225 + _JT_3_3*_s226 + _JT_3_4*_s227) + (-_tmp32 - _s170)*(-_JT_0_1*_s225 - _JT_0_3*_s226 - 0*_s227) + (-_s202 - _s220)*(-_tmp32*_s171 - _s162 - _s174)))
+    _a_3_0 = _inv*(_Vr_0_0*_s71 + _Vr_1_0*(-_tmp8*_s69 - _JT_0_1*_s49 - _JT_0_2*_s50 - 0*_s51 + _s61*(-_s210 - _s235) + _s70*(-_JT_0_1*_s40 - _JT_0_2*_s44 - 0*_s48)) + _Vr_2_0*(_tmp8*(-_tmp32*_s68 - _JT_1_2*_s64 - 0*_s67 - _s237*_s56) + _JT_0_1*(_tmp32*_s229 + _JT_1_2*_s231 + 0*_s233) + _JT_0_2*(0*_s229 + _JT_3_2*_s231 + _JT_3_4*_s233) + 0*(0*_s229 + _tmp41*_s231 + _tmp46*_s233) - (-_tmp32 - _s55)*(-_JT_0_1*_s229 - _JT_0_2*_s231 - 0*_s233) - (-_s219 - _s235)*(-_tmp32*_s56 - _s237 - _s60)) + _Vr_3_0*(-_tmp8*(-_tmp32*(_JT_2_2*_tmp46 - _s24) - _JT_1_2*(_s58 + _s72) - 0*(_s66 + _s80) - _s252*_s253) - _JT_0_1*(_tmp32*_s248 + _JT_1_2*_s249 + 0*_s250) - _JT_0_2*(0*_s248 + _JT_2_2*_s249 + 0*_s250) - 0*(0*_s248 + _tmp41*_s249 + _tmp46*_s250) + (-_tmp32 - _s251)*(-_JT_0_1*_s248 - _JT_0_2*_s249 - 0*_s250) + (-_s189 - _s244)*(-_tmp32*_s252 + _JT_2_2*_tmp46 - _s24 - _s253)) + _Vr_4_0*(_tmp8*(-_tmp32*(_JT_2_2*_JT_3_4 - _s176) - _JT_1_2*(_s164 + _s72) - 0*(_s167 + _s76) - _s246*_s247) + _JT_0_1*(_tmp32*_s239 + _JT_1_2*_s241 + 0*_s243) + _JT_0_2*(0*_s239 + _JT_2_2*_s241 + 0*_s243) + 0*(0*_s239 + _JT_3_2*_s241 + _JT_3_4*_s243) - (-_tmp32 - _s245)*(-_JT_0_1*_s239 - _JT_0_2*_s241 - 0*_s243) - (-_s202 - _s244)*(-_tmp32*_s246 + _JT_2_2*_JT_3_4 - _s176 - _s247)))
+    _a_4_0 = _inv*(_Vr_0_0*_s124 + _Vr_1_0*(_tmp8*_s122 + _JT_0_1*_s107 + _JT_0_2*_s108 + _JT_0_3*_s109 - _s117*(-_s210 - _s255) - _s123*(-_JT_0_1*_s102 - _JT_0_2*_s104 - _JT_0_3*_s106)) + _Vr_2_0*(-_tmp8*(-_tmp32*_s121 - _JT_1_2*_s118 - _JT_1_3*_s120 - _s112*_s268) - _JT_0_1*(_tmp32*_s265 + _JT_1_2*_s266 + _JT_1_3*_s267) - _JT_0_2*(0*_s265 + _JT_3_2*_s266 + _JT_3_3*_s267) - _JT_0_3*(0*_s265 + _tmp41*_s266 + _JT_4_3*_s267) + (-_tmp32 - _s111)*(-_JT_0_1*_s265 - _JT_0_2*_s266 - _JT_0_3*_s267) + (-_s219 - _s255)*(-_tmp32*_s112 - _s116 - _s268)) + _Vr_3_0*(_tmp8*(-_tmp32*(_s149 - _s262) - _JT_1_2*(_s113 + _s72) - _JT_1_3*(_s119 + _s80) - _s261*_s264) + _JT_0_1*(_tmp32*_s256 + _JT_1_2*_s257 + _JT_1_3*_s259) + _JT_0_2*(0*_s256 + _JT_2_2*_s257 + _JT_2_3*_s259) + _JT_0_3*(0*_s256 + _tmp41*_s257 + _JT_4_3*_s259) - (-_tmp32 - _s260)*(-_JT_0_1*_s256 - _JT_0_2*_s257 - _JT_0_3*_s259) - (-_s244 - _s254)*(-_tmp32*_s261 + _JT_2_2*_JT_4_3 - _s262 - _s264)) + _Vr_4_0*(-_tmp8*(-_tmp32*(_s177 - _s23) - _JT_1_2*(_s72 + _s73) - _JT_1_3*(_s76 + _s77) - _s273*_s274) - _JT_0_1*(_tmp32*_s269 + _JT_1_2*_s270 + _JT_1_3*_s271) - _JT_0_2*(0*_s269 + _JT_2_2*_s270 + _JT_2_3*_s271) - _JT_0_3*(0*_s269 + _JT_3_2*_s270 + _JT_3_3*_s271) + (-_tmp32 - _s272)*(-_JT_0_1*_s269 - _JT_0_2*_s270 - _JT_0_3*_s271) + (-_s188 - _s244)*(-_tmp32*_s273 + _JT_2_2*_JT_3_3 - _s23 - _s274)))
+    _b_0_0 = _Mbar_0_0*_tmp229 + _Mbar_0_1*_tmp230 + _Mbar_0_2*_Jdv_2_0 + _Mbar_0_3*_Jdv_3_0 + _Mbar_0_4*_Jdv_4_0
+    _b_1_0 = _Mbar_1_0*_tmp229 + _Mbar_1_1*_tmp230 + _Mbar_1_2*_Jdv_2_0 + _Mbar_1_3*_Jdv_3_0 + _Mbar_1_4*_Jdv_4_0
+    _b_2_0 = _Mbar_2_0*_tmp229 + _Mbar_2_1*_tmp230 + _Mbar_2_2*_Jdv_2_0 + _Mbar_2_3*_Jdv_3_0 + _Mbar_2_4*_Jdv_4_0
+    _b_3_0 = _Mbar_3_0*_tmp229 + _Mbar_3_1*_tmp230 + _Mbar_3_2*_Jdv_2_0 + _Mbar_3_3*_Jdv_3_0 + _Mbar_3_4*_Jdv_4_0
+    _b_4_0 = _Mbar_4_0*_tmp229 + _Mbar_4_1*_tmp230 + _Mbar_4_2*_Jdv_2_0 + _Mbar_4_3*_Jdv_3_0 + _Mbar_4_4*_Jdv_4_0
+    _out_0_0 = _a_0_0 - _b_0_0
+    _out_1_0 = _a_1_0 - _b_1_0
+    _out_2_0 = _a_2_0 - _b_2_0
+    _out_3_0 = _a_3_0 - _b_3_0
+    _out_4_0 = _a_4_0 - _b_4_0
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
 
-def task_operational_bias(q, eta, p):
-    r"""Vbar = J^-T V' - Mbar J' eta (task, eq. 24).
-
-    Returns shape (..., 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, phi, th1, th2, th3, = _split(_q)
-    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _split(_eta)
-    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _split(_p)
-    # Intermediate terms (240)
+def _task_operational_bias_rows(_q, _eta, _p):
+    """task_operational_bias over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, th3, = _q
+    theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
+    m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
     _tmp0 = np.cos(phi)
     _tmp1 = (1/2)*r
     _tmp2 = _tmp0*_tmp1
@@ -8540,316 +8141,281 @@ def task_operational_bias(q, eta, p):
     _tmp237 = (1/2)*_tmp157 + _tmp168
     _tmp238 = l2*(-_tmp189 + _tmp208 + _tmp209 - _tmp233 - _tmp237)
     _tmp239 = l2*(_tmp189 - _tmp208 - _tmp209 - _tmp235 - _tmp237)
-    # Outputs
-    _JT = np.zeros(_batch + (5, 5))
-    _JT[..., 0, 0] = _tmp8
-    _JT[..., 0, 1] = -_tmp10 + _tmp9
-    _JT[..., 0, 2] = _tmp26 + _tmp8
-    _JT[..., 0, 3] = -_tmp10 + (1/2)*_tmp3*r - _tmp31
-    _JT[..., 1, 0] = _tmp2 - _tmp7
-    _JT[..., 1, 1] = _tmp32
-    _JT[..., 1, 2] = (1/2)*_tmp0*r - _tmp26 - _tmp7
-    _JT[..., 1, 3] = _tmp31 + _tmp32
-    _JT[..., 2, 2] = -_tmp34 - _tmp36 - _tmp37 - _tmp38
-    _JT[..., 2, 3] = _tmp27*_tmp33 + _tmp29*_tmp35 + _tmp39 + _tmp40
-    _JT[..., 3, 2] = -_tmp34 + _tmp37 + _tmp41
-    _JT[..., 3, 3] = (1/2)*_tmp27*l1 - _tmp39 - _tmp42
-    _JT[..., 3, 4] = _tmp44 + _tmp46
-    _JT[..., 4, 2] = _tmp41
-    _JT[..., 4, 3] = -_tmp42
-    _JT[..., 4, 4] = _tmp46
-    _Mr = np.zeros(_batch + (5, 5))
-    _Mr[..., 0, 0] = _tmp106 + _tmp55 + _tmp58 + _tmp63 - _tmp66
-    _Mr[..., 0, 1] = _tmp109
-    _Mr[..., 0, 2] = _tmp126
-    _Mr[..., 0, 3] = _tmp138
-    _Mr[..., 0, 4] = _tmp133
-    _Mr[..., 1, 0] = _tmp109
-    _Mr[..., 1, 1] = _tmp106 - _tmp55 - _tmp58 - _tmp63 + _tmp66
-    _Mr[..., 1, 2] = _tmp141
-    _Mr[..., 1, 3] = _tmp143
-    _Mr[..., 1, 4] = _tmp144
-    _Mr[..., 2, 0] = _tmp126
-    _Mr[..., 2, 1] = _tmp141
-    _Mr[..., 2, 2] = _tmp102 + _tmp104 + _tmp122 + _tmp85 + _tmp90 + _tmp92 + _tmp94
-    _Mr[..., 2, 3] = _tmp146
-    _Mr[..., 2, 4] = _tmp147
-    _Mr[..., 3, 0] = _tmp138
-    _Mr[..., 3, 1] = _tmp143
-    _Mr[..., 3, 2] = _tmp146
-    _Mr[..., 3, 3] = I1_yy + 2*_tmp102 + _tmp148 + _tmp87
-    _Mr[..., 3, 4] = _tmp149
-    _Mr[..., 4, 0] = _tmp133
-    _Mr[..., 4, 1] = _tmp144
-    _Mr[..., 4, 2] = _tmp147
-    _Mr[..., 4, 3] = _tmp149
-    _Mr[..., 4, 4] = _tmp148
-    _Vr = np.zeros(_batch + (5,))
-    _Vr[..., 0] = _tmp112*(-_tmp154 - _tmp155*_tmp156 - _tmp157*_tmp167 - _tmp167*_tmp169 - _tmp170*_tmp175 - 2*_tmp175*_tmp187 + 2*_tmp175*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp185*_tmp189 + 2*_tmp185*_tmp4*r*th3_dot*theta_r_dot + 2*_tmp185*th1_dot*th3_dot - _tmp190*(_tmp166 + _tmp174 - _tmp192 + _tmp193) - 2*_tmp197*_tmp199 + 2*_tmp197*_tmp4*r*th2_dot*theta_r_dot + 2*_tmp197*th1_dot*th2_dot)
-    _Vr[..., 1] = _tmp112*(-_tmp154 - _tmp156*_tmp200 - _tmp157*_tmp203 - _tmp169*_tmp203 - _tmp170*_tmp205 - 2*_tmp187*_tmp205 - _tmp190*(_tmp192 - _tmp193 + _tmp202 + _tmp204) + 2*_tmp205*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp207*_tmp208 - 2*_tmp207*_tmp209 + 2*_tmp207*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp210*_tmp211 - 2*_tmp210*_tmp212 + 2*_tmp210*_tmp4*r*th2_dot*theta_l_dot)
-    _Vr[..., 2] = _tmp150*_tmp215*(-_tmp100*_tmp43*_tmp60 + _tmp134*_tmp177*lc2*m2 - _tmp43*_tmp49 - _tmp44*m2)*np.sin(th1) + _tmp157*_tmp214 + _tmp169*_tmp214 - _tmp175*_tmp220 + _tmp189*_tmp217 + _tmp190*(I1_yz*_tmp134 - _tmp191 - _tmp213) + _tmp199*_tmp218 + _tmp205*_tmp221 - _tmp208*_tmp217 - _tmp209*_tmp217 - _tmp211*_tmp218 - _tmp212*_tmp218
-    _Vr[..., 3] = (1/4)*_tmp155*_tmp210*_tmp4*_tmp53 - _tmp157*_tmp178 - _tmp169*_tmp178 + (1/2)*_tmp170*_tmp218 + (1/4)*_tmp197*_tmp200*_tmp4*_tmp53 - _tmp215*(_tmp218 + _tmp223*_tmp47 - _tmp223*_tmp56 + _tmp225) - _tmp218*_tmp222 + _tmp218*_tmp4*r*th1_dot*theta_r_dot
-    _Vr[..., 4] = _tmp178*_tmp190 + _tmp185*_tmp220 + _tmp187*_tmp217 + _tmp207*_tmp221 - _tmp215*(_tmp217 + _tmp225) - _tmp217*_tmp222 + _tmp217*_tmp226
-    _Jdv = np.zeros(_batch + (5,))
-    _Jdv[..., 0] = _tmp229
-    _Jdv[..., 1] = _tmp230
-    _Jdv[..., 2] = _tmp229 + _tmp234*_tmp28 + _tmp236*_tmp27 + _tmp238*_tmp30 + _tmp239*_tmp29
-    _Jdv[..., 3] = _tmp13*_tmp236 + _tmp18*_tmp234 + _tmp22*_tmp239 + _tmp230 + _tmp238*_tmp25
-    _Jdv[..., 4] = -_tmp129*l2*(_tmp157 + _tmp169 + _tmp190) - _tmp134*_tmp190*l1
-    # _Z = _JT^-1 _Mr (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a0_4, _a1_0, _a1_1, _a1_2, _a1_3, _a1_4, _a2_0, _a2_1, _a2_2, _a2_3, _a2_4, _a3_0, _a3_1, _a3_2, _a3_3, _a3_4, _a4_0, _a4_1, _a4_2, _a4_3, _a4_4, = _split(_JT.reshape(_batch + (25,)))
-    _b0_0, _b0_1, _b0_2, _b0_3, _b0_4, _b1_0, _b1_1, _b1_2, _b1_3, _b1_4, _b2_0, _b2_1, _b2_2, _b2_3, _b2_4, _b3_0, _b3_1, _b3_2, _b3_3, _b3_4, _b4_0, _b4_1, _b4_2, _b4_3, _b4_4, = _split(_Mr.reshape(_batch + (25,)))
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
+    _JT_0_1 = -_tmp10 + _tmp9
+    _JT_0_2 = _tmp26 + _tmp8
+    _JT_0_3 = -_tmp10 + (1/2)*_tmp3*r - _tmp31
+    _JT_1_0 = _tmp2 - _tmp7
+    _JT_1_2 = (1/2)*_tmp0*r - _tmp26 - _tmp7
+    _JT_1_3 = _tmp31 + _tmp32
+    _JT_2_2 = -_tmp34 - _tmp36 - _tmp37 - _tmp38
+    _JT_2_3 = _tmp27*_tmp33 + _tmp29*_tmp35 + _tmp39 + _tmp40
+    _JT_3_2 = -_tmp34 + _tmp37 + _tmp41
+    _JT_3_3 = (1/2)*_tmp27*l1 - _tmp39 - _tmp42
+    _JT_3_4 = _tmp44 + _tmp46
+    _JT_4_3 = -_tmp42
+    _Mr_0_0 = _tmp106 + _tmp55 + _tmp58 + _tmp63 - _tmp66
+    _Mr_1_1 = _tmp106 - _tmp55 - _tmp58 - _tmp63 + _tmp66
+    _Mr_2_2 = _tmp102 + _tmp104 + _tmp122 + _tmp85 + _tmp90 + _tmp92 + _tmp94
+    _Mr_3_3 = I1_yy + 2*_tmp102 + _tmp148 + _tmp87
+    _Vr_0_0 = _tmp112*(-_tmp154 - _tmp155*_tmp156 - _tmp157*_tmp167 - _tmp167*_tmp169 - _tmp170*_tmp175 - 2*_tmp175*_tmp187 + 2*_tmp175*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp185*_tmp189 + 2*_tmp185*_tmp4*r*th3_dot*theta_r_dot + 2*_tmp185*th1_dot*th3_dot - _tmp190*(_tmp166 + _tmp174 - _tmp192 + _tmp193) - 2*_tmp197*_tmp199 + 2*_tmp197*_tmp4*r*th2_dot*theta_r_dot + 2*_tmp197*th1_dot*th2_dot)
+    _Vr_1_0 = _tmp112*(-_tmp154 - _tmp156*_tmp200 - _tmp157*_tmp203 - _tmp169*_tmp203 - _tmp170*_tmp205 - 2*_tmp187*_tmp205 - _tmp190*(_tmp192 - _tmp193 + _tmp202 + _tmp204) + 2*_tmp205*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp207*_tmp208 - 2*_tmp207*_tmp209 + 2*_tmp207*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp210*_tmp211 - 2*_tmp210*_tmp212 + 2*_tmp210*_tmp4*r*th2_dot*theta_l_dot)
+    _Vr_2_0 = _tmp150*_tmp215*(-_tmp100*_tmp43*_tmp60 + _tmp134*_tmp177*lc2*m2 - _tmp43*_tmp49 - _tmp44*m2)*np.sin(th1) + _tmp157*_tmp214 + _tmp169*_tmp214 - _tmp175*_tmp220 + _tmp189*_tmp217 + _tmp190*(I1_yz*_tmp134 - _tmp191 - _tmp213) + _tmp199*_tmp218 + _tmp205*_tmp221 - _tmp208*_tmp217 - _tmp209*_tmp217 - _tmp211*_tmp218 - _tmp212*_tmp218
+    _Vr_3_0 = (1/4)*_tmp155*_tmp210*_tmp4*_tmp53 - _tmp157*_tmp178 - _tmp169*_tmp178 + (1/2)*_tmp170*_tmp218 + (1/4)*_tmp197*_tmp200*_tmp4*_tmp53 - _tmp215*(_tmp218 + _tmp223*_tmp47 - _tmp223*_tmp56 + _tmp225) - _tmp218*_tmp222 + _tmp218*_tmp4*r*th1_dot*theta_r_dot
+    _Vr_4_0 = _tmp178*_tmp190 + _tmp185*_tmp220 + _tmp187*_tmp217 + _tmp207*_tmp221 - _tmp215*(_tmp217 + _tmp225) - _tmp217*_tmp222 + _tmp217*_tmp226
+    _Jdv_2_0 = _tmp229 + _tmp234*_tmp28 + _tmp236*_tmp27 + _tmp238*_tmp30 + _tmp239*_tmp29
+    _Jdv_3_0 = _tmp13*_tmp236 + _tmp18*_tmp234 + _tmp22*_tmp239 + _tmp230 + _tmp238*_tmp25
+    _Jdv_4_0 = -_tmp129*l2*(_tmp157 + _tmp169 + _tmp190) - _tmp134*_tmp190*l1
+    _s0 = 0*_JT_2_2
+    _s1 = _JT_2_3*0
+    _s2 = 0*0
     _s3 = _s1 + _s2
     _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
+    _s5 = 0*_JT_3_2
+    _s6 = 0*_JT_3_3
+    _s7 = _JT_3_4*0
     _s8 = _s6 + _s7
     _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
+    _s10 = 0*_tmp41
+    _s11 = 0*_tmp46
+    _s12 = 0*_JT_4_3 + _s11
     _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
+    _s14 = _JT_2_2*_s4 + _JT_2_3*_s9 + 0*_s13
+    _s15 = _JT_3_2*_s4 + _JT_3_3*_s9 + _JT_3_4*_s13
+    _s16 = _tmp41*_s4 + _JT_4_3*_s9 + _tmp46*_s13
+    _s17 = _JT_1_2*0
+    _s18 = _JT_1_3*0
+    _s19 = 0*0
     _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
+    _s21 = _JT_3_3 + _tmp46
     _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
+    _s23 = _JT_2_3*_JT_3_2
+    _s24 = 0*_tmp41
     _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
+    _s26 = _JT_3_4*_JT_4_3
+    _s27 = -_JT_3_3*_tmp46 + _s26
+    _s28 = -_JT_2_2*_s22 - _s25 - _s27
+    _s29 = _JT_3_4*_tmp41
+    _s30 = _JT_3_2*_JT_3_3 + _s29
+    _s31 = _JT_3_2*_JT_4_3
+    _s32 = _tmp41*_tmp46
     _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
+    _s34 = _JT_3_3*_tmp46 - _s26
+    _s35 = -_JT_2_2*_s34 - _JT_2_3*_s30 - 0*_s33 - _s22*_s25
+    _s36 = -_JT_2_2 - _s21
+    _s37 = _JT_1_0*_s35 + _JT_1_2*_s14 + _JT_1_3*_s15 + 0*_s16 - _s28*(-_s17 - _s20) - _s36*(-_JT_1_2*_s4 - _JT_1_3*_s9 - 0*_s13)
+    _s38 = 0*0
+    _s39 = _JT_2_2*0 + _s38
     _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
+    _s41 = 0*0
+    _s42 = 0*_JT_3_2
     _s43 = _s41 + _s42
     _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
+    _s45 = 0*0
+    _s46 = 0*_tmp41
     _s47 = _s45 + _s46
     _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
+    _s49 = 0*_s40 + _JT_2_2*_s44 + 0*_s48
+    _s50 = 0*_s40 + _JT_3_2*_s44 + _JT_3_4*_s48
+    _s51 = 0*_s40 + _tmp41*_s44 + _tmp46*_s48
+    _s52 = _tmp32*0
+    _s53 = _JT_1_2*0
     _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
+    _s55 = _JT_3_2 + _tmp46
     _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
+    _s57 = _JT_2_2*0
+    _s58 = 0*0
     _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
+    _s60 = -_JT_3_2*_tmp46 + _s29
+    _s61 = -0*_s56 - _s59 - _s60
+    _s62 = 0*_JT_3_2
+    _s63 = _JT_3_4*0
     _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
+    _s65 = 0*_tmp41
+    _s66 = 0*_tmp46
     _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
+    _s68 = _JT_3_2*_tmp46 - _s29
+    _s69 = -0*_s68 - _JT_2_2*_s64 - 0*_s67 - _s56*_s59
+    _s70 = -0 - _s55
+    _s71 = _JT_1_0*_s69 + _tmp32*_s49 + _JT_1_2*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp32*_s40 - _JT_1_2*_s44 - 0*_s48)
+    _s72 = 0*_JT_2_2
+    _s73 = _JT_2_3*0
     _s74 = _s58 + _s73
     _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
+    _s76 = 0*_JT_3_2
+    _s77 = 0*_JT_3_3
     _s78 = _s63 + _s77
     _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
+    _s80 = 0*_tmp41
+    _s81 = 0*_JT_4_3 + _s66
     _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
+    _s83 = _JT_2_2*_s75 + _JT_2_3*_s79 + 0*_s82
+    _s84 = _JT_3_2*_s75 + _JT_3_3*_s79 + _JT_3_4*_s82
+    _s85 = _tmp41*_s75 + _JT_4_3*_s79 + _tmp46*_s82
+    _s86 = _JT_1_2*0
+    _s87 = _JT_1_3*0
+    _s88 = 0*0
     _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
+    _s90 = -_tmp32*_s35 - _JT_1_2*_s83 - _JT_1_3*_s84 - 0*_s85 + _s28*(-_s86 - _s89) + _s36*(-_JT_1_2*_s75 - _JT_1_3*_s79 - 0*_s82)
     _s91 = _s3 + _s38
     _s92 = _s41 + _s8
     _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
+    _s94 = 0*_s91 + _JT_2_3*_s92 + 0*_s93
+    _s95 = 0*_s91 + _JT_3_3*_s92 + _JT_3_4*_s93
+    _s96 = 0*_s91 + _JT_4_3*_s92 + _tmp46*_s93
+    _s97 = -0*_s22 - _s27 - _s74
+    _s98 = -0*_s34 - _JT_2_3*_s78 - 0*_s81 - _s22*_s74
+    _s99 = -0 - _s21
+    _s100 = -_JT_1_0*_s98 - _tmp32*_s94 - _JT_1_3*_s95 - 0*_s96 + _s97*(-_s20 - _s52) + _s99*(-_tmp32*_s91 - _JT_1_3*_s92 - 0*_s93)
+    _s101 = _JT_2_3*0
     _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
+    _s103 = _JT_3_3*0
     _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
+    _s105 = 0*_JT_4_3
     _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
+    _s107 = 0*_s102 + _JT_2_2*_s104 + _JT_2_3*_s106
+    _s108 = 0*_s102 + _JT_3_2*_s104 + _JT_3_3*_s106
+    _s109 = 0*_s102 + _tmp41*_s104 + _JT_4_3*_s106
+    _s110 = _JT_1_3*0
+    _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
-    _s113 = _a2_3*_a4_1
+    _s113 = _JT_2_3*0
     _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
+    _s115 = _JT_3_3*_tmp41
+    _s116 = -_JT_3_2*_JT_4_3 + _s115
+    _s117 = -0*_s112 - _s114 - _s116
+    _s118 = _JT_3_3*0 + _s62
+    _s119 = 0*_JT_4_3
     _s120 = _s119 + _s65
     _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)
-    _s128 = _a1_1*_a1_2
-    _s129 = _a1_3*_a2_1
+    _s122 = -0*_s121 - _JT_2_2*_s118 - _JT_2_3*_s120 - _s112*_s114
+    _s123 = -0 - _s111
+    _s124 = -_JT_1_0*_s122 - _tmp32*_s107 - _JT_1_2*_s108 - _JT_1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp32*_s102 - _JT_1_2*_s104 - _JT_1_3*_s106)
+    _s125 = 0*0
+    _s126 = _JT_0_3*0 + _s125
+    _s127 = _JT_0_1*_s35 + _JT_0_2*_s83 + _JT_0_3*_s84 + 0*_s85 - _s28*(-_JT_0_2*0 - _s126) - _s36*(-_JT_0_2*_s75 - _JT_0_3*_s79 - 0*_s82)
+    _s128 = _tmp32*_JT_1_2
+    _s129 = _JT_1_3*0
     _s130 = _s129 + _s88
     _s131 = _s128 + _s130
-    _s132 = _a1_1*_a2_2
-    _s133 = _a2_1*_a2_3
+    _s132 = _tmp32*_JT_2_2
+    _s133 = 0*_JT_2_3
     _s134 = _s133 + _s58
     _s135 = _s132 + _s134
-    _s136 = _a1_1*_a4_2
-    _s137 = _a2_1*_a4_3 + _s66
+    _s136 = _tmp32*_tmp41
+    _s137 = 0*_JT_4_3 + _s66
     _s138 = _s136 + _s137
-    _s139 = _a0_2*_a1_1
-    _s140 = _a0_3*_a2_1 + _s139
-    _s141 = _a2_3 + _a4_4
+    _s139 = _JT_0_2*_tmp32
+    _s140 = _JT_0_3*0 + _s139
+    _s141 = _JT_2_3 + _tmp46
     _s142 = -_s141
-    _s143 = _a1_3*_a2_2
-    _s144 = _a1_4*_a4_2
+    _s143 = _JT_1_3*_JT_2_2
+    _s144 = 0*_tmp41
     _s145 = _s143 + _s144
-    _s146 = _a2_4*_a4_3
-    _s147 = -_a2_3*_a4_4 + _s146
-    _s148 = -_a1_2*_s142 - _s145 - _s147
-    _s149 = _a2_2*_a2_3
-    _s150 = _a2_2*_a4_3
-    _s151 = _a2_3*_a4_4 - _s146
-    _s152 = -_a1_2*_s151 - _a1_3*(_s149 + _s24) - _a1_4*(_s150 + _s32) - _s142*_s145
-    _s153 = -_a1_2 - _s141
-    _s154 = _a0_1*_s152 + _a0_2*(_a1_2*_s131 + _a1_3*_s135 + _a1_4*_s138) + _a0_3*(_a2_2*_s131 + _a2_3*_s135 + _a2_4*_s138) + _a0_4*(_a4_2*_s131 + _a4_3*_s135 + _a4_4*_s138) - _s148*(-_s125 - _s140) - _s153*(-_a0_2*_s131 - _a0_3*_s135 - _a0_4*_s138)
+    _s146 = 0*_JT_4_3
+    _s147 = -_JT_2_3*_tmp46 + _s146
+    _s148 = -_JT_1_2*_s142 - _s145 - _s147
+    _s149 = _JT_2_2*_JT_2_3
+    _s150 = _JT_2_2*_JT_4_3
+    _s151 = _JT_2_3*_tmp46 - _s146
+    _s152 = -_JT_1_2*_s151 - _JT_1_3*(_s149 + _s24) - 0*(_s150 + _s32) - _s142*_s145
+    _s153 = -_JT_1_2 - _s141
+    _s154 = _JT_0_1*_s152 + _JT_0_2*(_JT_1_2*_s131 + _JT_1_3*_s135 + 0*_s138) + _JT_0_3*(_JT_2_2*_s131 + _JT_2_3*_s135 + 0*_s138) + 0*(_tmp41*_s131 + _JT_4_3*_s135 + _tmp46*_s138) - _s148*(-_s125 - _s140) - _s153*(-_JT_0_2*_s131 - _JT_0_3*_s135 - 0*_s138)
     _s155 = _s128 + _s89
-    _s156 = _a1_1*_a3_2
+    _s156 = _tmp32*_JT_3_2
     _s157 = _s156 + _s78
     _s158 = _s136 + _s81
-    _s159 = _a1_3*_a3_2 + _s144
-    _s160 = -_a1_2*_s22 - _s159 - _s27
-    _s161 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s159*_s22
-    _s162 = -_a1_2 - _s21
-    _s163 = -_a0_1*_s161 - _a0_2*(_a1_2*_s155 + _a1_3*_s157 + _a1_4*_s158) - _a0_3*(_a3_2*_s155 + _a3_3*_s157 + _a3_4*_s158) - _a0_4*(_a4_2*_s155 + _a4_3*_s157 + _a4_4*_s158) + _s160*(-_s126 - _s139) + _s162*(-_a0_2*_s155 - _a0_3*_s157 - _a0_4*_s158)
-    _s164 = _a1_4*_a3_1
+    _s159 = _JT_1_3*_JT_3_2 + _s144
+    _s160 = -_JT_1_2*_s22 - _s159 - _s27
+    _s161 = -_JT_1_2*_s34 - _JT_1_3*_s30 - 0*_s33 - _s159*_s22
+    _s162 = -_JT_1_2 - _s21
+    _s163 = -_JT_0_1*_s161 - _JT_0_2*(_JT_1_2*_s155 + _JT_1_3*_s157 + 0*_s158) - _JT_0_3*(_JT_3_2*_s155 + _JT_3_3*_s157 + _JT_3_4*_s158) - 0*(_tmp41*_s155 + _JT_4_3*_s157 + _tmp46*_s158) + _s160*(-_s126 - _s139) + _s162*(-_JT_0_2*_s155 - _JT_0_3*_s157 - 0*_s158)
+    _s164 = 0*0
     _s165 = _s129 + _s164
     _s166 = _s128 + _s165
-    _s167 = _a2_4*_a3_1
+    _s167 = 0*0
     _s168 = _s133 + _s167
     _s169 = _s132 + _s168
-    _s170 = _a3_1*_a3_4
-    _s171 = _a2_1*_a3_3 + _s170
+    _s170 = 0*_JT_3_4
+    _s171 = 0*_JT_3_3 + _s170
     _s172 = _s156 + _s171
-    _s173 = _a2_3 + _a3_4
+    _s173 = _JT_2_3 + _JT_3_4
     _s174 = -_s173
-    _s175 = _a1_4*_a3_2 + _s143
-    _s176 = _a2_4*_a3_3
-    _s177 = -_a2_3*_a3_4 + _s176
-    _s178 = -_a1_2*_s174 - _s175 - _s177
-    _s179 = _a2_4*_a3_2
-    _s180 = _a2_2*_a3_3
-    _s181 = _a2_3*_a3_4 - _s176
-    _s182 = -_a1_2*_s181 - _a1_3*(_s149 + _s179) - _a1_4*(_a3_2*_a3_4 + _s180) - _s174*_s175
-    _s183 = -_a1_2 - _s173
-    _s184 = -_a0_1*_s182 - _a0_2*(_a1_2*_s166 + _a1_3*_s169 + _a1_4*_s172) - _a0_3*(_a2_2*_s166 + _a2_3*_s169 + _a2_4*_s172) - _a0_4*(_a3_2*_s166 + _a3_3*_s169 + _a3_4*_s172) + _s178*(-_a0_4*_a3_1 - _s140) + _s183*(-_a0_2*_s166 - _a0_3*_s169 - _a0_4*_s172)
-    _s185 = _a1_0*_a1_2
+    _s175 = 0*_JT_3_2 + _s143
+    _s176 = 0*_JT_3_3
+    _s177 = -_JT_2_3*_JT_3_4 + _s176
+    _s178 = -_JT_1_2*_s174 - _s175 - _s177
+    _s179 = 0*_JT_3_2
+    _s180 = _JT_2_2*_JT_3_3
+    _s181 = _JT_2_3*_JT_3_4 - _s176
+    _s182 = -_JT_1_2*_s181 - _JT_1_3*(_s149 + _s179) - 0*(_JT_3_2*_JT_3_4 + _s180) - _s174*_s175
+    _s183 = -_JT_1_2 - _s173
+    _s184 = -_JT_0_1*_s182 - _JT_0_2*(_JT_1_2*_s166 + _JT_1_3*_s169 + 0*_s172) - _JT_0_3*(_JT_2_2*_s166 + _JT_2_3*_s169 + 0*_s172) - 0*(_JT_3_2*_s166 + _JT_3_3*_s169 + _JT_3_4*_s172) + _s178*(-0*0 - _s140) + _s183*(-_JT_0_2*_s166 - _JT_0_3*_s169 - 0*_s172)
+    _s185 = _JT_1_0*_JT_1_2
     _s186 = _s185 + _s20
-    _s187 = _a1_0*_a3_2
+    _s187 = _JT_1_0*_JT_3_2
     _s188 = _s187 + _s8
-    _s189 = _a1_0*_a4_2
+    _s189 = _JT_1_0*_tmp41
     _s190 = _s12 + _s189
-    _s191 = _a0_2*_a1_0
-    _s192 = _a0_3*_a3_0
-    _s193 = _a0_4*_a4_0
+    _s191 = _JT_0_2*_JT_1_0
+    _s192 = _JT_0_3*0
+    _s193 = 0*0
     _s194 = _s192 + _s193
-    _s195 = _a0_0*_s161 + _a0_2*(_a1_2*_s186 + _a1_3*_s188 + _a1_4*_s190) + _a0_3*(_a3_2*_s186 + _a3_3*_s188 + _a3_4*_s190) + _a0_4*(_a4_2*_s186 + _a4_3*_s188 + _a4_4*_s190) - _s160*(-_s191 - _s194) - _s162*(-_a0_2*_s186 - _a0_3*_s188 - _a0_4*_s190)
-    _s196 = _a1_4*_a3_0
-    _s197 = _a1_3*_a2_0
+    _s195 = _tmp8*_s161 + _JT_0_2*(_JT_1_2*_s186 + _JT_1_3*_s188 + 0*_s190) + _JT_0_3*(_JT_3_2*_s186 + _JT_3_3*_s188 + _JT_3_4*_s190) + 0*(_tmp41*_s186 + _JT_4_3*_s188 + _tmp46*_s190) - _s160*(-_s191 - _s194) - _s162*(-_JT_0_2*_s186 - _JT_0_3*_s188 - 0*_s190)
+    _s196 = 0*0
+    _s197 = _JT_1_3*0
     _s198 = _s185 + _s197
     _s199 = _s196 + _s198
-    _s200 = _a2_4*_a3_0
-    _s201 = _a2_0*_a2_3
-    _s202 = _a1_0*_a2_2 + _s201
+    _s200 = 0*0
+    _s201 = 0*_JT_2_3
+    _s202 = _JT_1_0*_JT_2_2 + _s201
     _s203 = _s200 + _s202
-    _s204 = _a3_0*_a3_4
-    _s205 = _a2_0*_a3_3 + _s204
+    _s204 = 0*_JT_3_4
+    _s205 = 0*_JT_3_3 + _s204
     _s206 = _s187 + _s205
-    _s207 = _a0_4*_a3_0
-    _s208 = _a0_3*_a2_0
+    _s207 = 0*0
+    _s208 = _JT_0_3*0
     _s209 = _s191 + _s208
-    _s210 = _a0_0*_s182 + _a0_2*(_a1_2*_s199 + _a1_3*_s203 + _a1_4*_s206) + _a0_3*(_a2_2*_s199 + _a2_3*_s203 + _a2_4*_s206) + _a0_4*(_a3_2*_s199 + _a3_3*_s203 + _a3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_a0_2*_s199 - _a0_3*_s203 - _a0_4*_s206)
-    _s211 = _a0_2*_a2_0
-    _s212 = -_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s194 - _s211) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)
+    _s210 = _tmp8*_s182 + _JT_0_2*(_JT_1_2*_s199 + _JT_1_3*_s203 + 0*_s206) + _JT_0_3*(_JT_2_2*_s199 + _JT_2_3*_s203 + 0*_s206) + 0*(_JT_3_2*_s199 + _JT_3_3*_s203 + _JT_3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_JT_0_2*_s199 - _JT_0_3*_s203 - 0*_s206)
+    _s211 = _JT_0_2*0
+    _s212 = -_tmp8*_s35 - _JT_0_2*_s14 - _JT_0_3*_s15 - 0*_s16 + _s28*(-_s194 - _s211) + _s36*(-_JT_0_2*_s4 - _JT_0_3*_s9 - 0*_s13)
     _s213 = _s19 + _s198
     _s214 = _s2 + _s202
-    _s215 = _a2_0*_a4_3 + _s11
+    _s215 = 0*_JT_4_3 + _s11
     _s216 = _s189 + _s215
-    _s217 = -_a0_0*_s152 - _a0_2*(_a1_2*_s213 + _a1_3*_s214 + _a1_4*_s216) - _a0_3*(_a2_2*_s213 + _a2_3*_s214 + _a2_4*_s216) - _a0_4*(_a4_2*_s213 + _a4_3*_s214 + _a4_4*_s216) + _s148*(-_s193 - _s209) + _s153*(-_a0_2*_s213 - _a0_3*_s214 - _a0_4*_s216)
-    _s218 = _a0_1*_a2_0
-    _s219 = _a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s194 - _s218) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)
-    _s220 = _a1_0*_a1_1
+    _s217 = -_tmp8*_s152 - _JT_0_2*(_JT_1_2*_s213 + _JT_1_3*_s214 + 0*_s216) - _JT_0_3*(_JT_2_2*_s213 + _JT_2_3*_s214 + 0*_s216) - 0*(_tmp41*_s213 + _JT_4_3*_s214 + _tmp46*_s216) + _s148*(-_s193 - _s209) + _s153*(-_JT_0_2*_s213 - _JT_0_3*_s214 - 0*_s216)
+    _s218 = _JT_0_1*0
+    _s219 = _tmp8*_s98 + _JT_0_1*_s94 + _JT_0_3*_s95 + 0*_s96 - _s97*(-_s194 - _s218) - _s99*(-_JT_0_1*_s91 - _JT_0_3*_s92 - 0*_s93)
+    _s220 = _JT_1_0*_tmp32
     _s221 = _s197 + _s220
     _s222 = _s19 + _s221
-    _s223 = _a1_0*_a2_1
+    _s223 = _JT_1_0*0
     _s224 = _s201 + _s223
     _s225 = _s2 + _s224
-    _s226 = _a1_0*_a4_1
+    _s226 = _JT_1_0*0
     _s227 = _s215 + _s226
-    _s228 = _a0_1*_a1_0
+    _s228 = _JT_0_1*_JT_1_0
     _s229 = _s208 + _s228
-    _s230 = _a0_0*(-_a1_1*_s151 - _a1_3*_s134 - _a1_4*_s137 - _s130*_s142) + _a0_1*(_a1_1*_s222 + _a1_3*_s225 + _a1_4*_s227) + _a0_3*(_a2_1*_s222 + _a2_3*_s225 + _a2_4*_s227) + _a0_4*(_a4_1*_s222 + _a4_3*_s225 + _a4_4*_s227) - (-_a1_1 - _s141)*(-_a0_1*_s222 - _a0_3*_s225 - _a0_4*_s227) - (-_s193 - _s229)*(-_a1_1*_s142 - _s130 - _s147)
+    _s230 = _tmp8*(-_tmp32*_s151 - _JT_1_3*_s134 - 0*_s137 - _s130*_s142) + _JT_0_1*(_tmp32*_s222 + _JT_1_3*_s225 + 0*_s227) + _JT_0_3*(0*_s222 + _JT_2_3*_s225 + 0*_s227) + 0*(0*_s222 + _JT_4_3*_s225 + _tmp46*_s227) - (-_tmp32 - _s141)*(-_JT_0_1*_s222 - _JT_0_3*_s225 - 0*_s227) - (-_s193 - _s229)*(-_tmp32*_s142 - _s130 - _s147)
     _s231 = _s20 + _s220
-    _s232 = _a1_0*_a3_1
+    _s232 = _JT_1_0*0
     _s233 = _s232 + _s8
     _s234 = _s12 + _s226
-    _s235 = -_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s231 + _a1_3*_s233 + _a1_4*_s234) - _a0_3*(_a3_1*_s231 + _a3_3*_s233 + _a3_4*_s234) - _a0_4*(_a4_1*_s231 + _a4_3*_s233 + _a4_4*_s234) + (-_a1_1 - _s21)*(-_a0_1*_s231 - _a0_3*_s233 - _a0_4*_s234) + (-_s194 - _s228)*(-_a1_1*_s22 - _s27 - _s89)
+    _s235 = -_tmp8*(-_tmp32*_s34 - _JT_1_3*_s78 - 0*_s81 - _s22*_s89) - _JT_0_1*(_tmp32*_s231 + _JT_1_3*_s233 + 0*_s234) - _JT_0_3*(0*_s231 + _JT_3_3*_s233 + _JT_3_4*_s234) - 0*(0*_s231 + _JT_4_3*_s233 + _tmp46*_s234) + (-_tmp32 - _s21)*(-_JT_0_1*_s231 - _JT_0_3*_s233 - 0*_s234) + (-_s194 - _s228)*(-_tmp32*_s22 - _s27 - _s89)
     _s236 = _s196 + _s221
     _s237 = _s200 + _s224
     _s238 = _s205 + _s232
-    _s239 = -_a0_0*(-_a1_1*_s181 - _a1_3*_s168 - _a1_4*_s171 - _s165*_s174) - _a0_1*(_a1_1*_s236 + _a1_3*_s237 + _a1_4*_s238) - _a0_3*(_a2_1*_s236 + _a2_3*_s237 + _a2_4*_s238) - _a0_4*(_a3_1*_s236 + _a3_3*_s237 + _a3_4*_s238) + (-_a1_1 - _s173)*(-_a0_1*_s236 - _a0_3*_s237 - _a0_4*_s238) + (-_s207 - _s229)*(-_a1_1*_s174 - _s165 - _s177)
+    _s239 = -_tmp8*(-_tmp32*_s181 - _JT_1_3*_s168 - 0*_s171 - _s165*_s174) - _JT_0_1*(_tmp32*_s236 + _JT_1_3*_s237 + 0*_s238) - _JT_0_3*(0*_s236 + _JT_2_3*_s237 + 0*_s238) - 0*(0*_s236 + _JT_3_3*_s237 + _JT_3_4*_s238) + (-_tmp32 - _s173)*(-_JT_0_1*_s236 - _JT_0_3*_s237 - 0*_s238) + (-_s207 - _s229)*(-_tmp32*_s174 - _s165 - _s177)
     _s240 = _s19 + _s220
     _s241 = _s240 + _s53
     _s242 = _s232 + _s42
     _s243 = _s242 + _s7
     _s244 = _s11 + _s226
     _s245 = _s244 + _s46
-    _s246 = _a0_2*_a3_0
+    _s246 = _JT_0_2*0
     _s247 = _s193 + _s246
-    _s248 = _a1_2*_a3_1
+    _s248 = _JT_1_2*0
     _s249 = _s248 + _s88
-    _s250 = _a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s249*_s56) + _a0_1*(_a1_1*_s241 + _a1_2*_s243 + _a1_4*_s245) + _a0_2*(_a3_1*_s241 + _a3_2*_s243 + _a3_4*_s245) + _a0_4*(_a4_1*_s241 + _a4_2*_s243 + _a4_4*_s245) - (-_a1_1 - _s55)*(-_a0_1*_s241 - _a0_2*_s243 - _a0_4*_s245) - (-_s228 - _s247)*(-_a1_1*_s56 - _s249 - _s60)
+    _s250 = _tmp8*(-_tmp32*_s68 - _JT_1_2*_s64 - 0*_s67 - _s249*_s56) + _JT_0_1*(_tmp32*_s241 + _JT_1_2*_s243 + 0*_s245) + _JT_0_2*(0*_s241 + _JT_3_2*_s243 + _JT_3_4*_s245) + 0*(0*_s241 + _tmp41*_s243 + _tmp46*_s245) - (-_tmp32 - _s55)*(-_JT_0_1*_s241 - _JT_0_2*_s243 - 0*_s245) - (-_s228 - _s247)*(-_tmp32*_s56 - _s249 - _s60)
     _s251 = _s17 + _s220
     _s252 = _s196 + _s251
     _s253 = _s0 + _s223
@@ -8857,326 +8423,321 @@ def task_operational_bias(q, eta, p):
     _s255 = _s232 + _s5
     _s256 = _s204 + _s255
     _s257 = _s211 + _s228
-    _s258 = _a2_2 + _a3_4
+    _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
     _s260 = _s164 + _s86
-    _s261 = _a0_0*(-_a1_1*(_a2_2*_a3_4 - _s179) - _a1_2*(_s167 + _s72) - _a1_4*(_s170 + _s76) - _s259*_s260) + _a0_1*(_a1_1*_s252 + _a1_2*_s254 + _a1_4*_s256) + _a0_2*(_a2_1*_s252 + _a2_2*_s254 + _a2_4*_s256) + _a0_4*(_a3_1*_s252 + _a3_2*_s254 + _a3_4*_s256) - (-_a1_1 - _s258)*(-_a0_1*_s252 - _a0_2*_s254 - _a0_4*_s256) - (-_s207 - _s257)*(-_a1_1*_s259 + _a2_2*_a3_4 - _s179 - _s260)
-    _s262 = -_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s218 - _s247) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)
+    _s261 = _tmp8*(-_tmp32*(_JT_2_2*_JT_3_4 - _s179) - _JT_1_2*(_s167 + _s72) - 0*(_s170 + _s76) - _s259*_s260) + _JT_0_1*(_tmp32*_s252 + _JT_1_2*_s254 + 0*_s256) + _JT_0_2*(0*_s252 + _JT_2_2*_s254 + 0*_s256) + 0*(0*_s252 + _JT_3_2*_s254 + _JT_3_4*_s256) - (-_tmp32 - _s258)*(-_JT_0_1*_s252 - _JT_0_2*_s254 - 0*_s256) - (-_s207 - _s257)*(-_tmp32*_s259 + _JT_2_2*_JT_3_4 - _s179 - _s260)
+    _s262 = -_tmp8*_s69 - _JT_0_1*_s49 - _JT_0_2*_s50 - 0*_s51 + _s61*(-_s218 - _s247) + _s70*(-_JT_0_1*_s40 - _JT_0_2*_s44 - 0*_s48)
     _s263 = _s17 + _s240
     _s264 = _s2 + _s253
     _s265 = _s10 + _s244
-    _s266 = _a2_2 + _a4_4
+    _s266 = _JT_2_2 + _tmp46
     _s267 = -_s266
     _s268 = _s86 + _s88
-    _s269 = -_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s267*_s268) - _a0_1*(_a1_1*_s263 + _a1_2*_s264 + _a1_4*_s265) - _a0_2*(_a2_1*_s263 + _a2_2*_s264 + _a2_4*_s265) - _a0_4*(_a4_1*_s263 + _a4_2*_s264 + _a4_4*_s265) + (-_a1_1 - _s266)*(-_a0_1*_s263 - _a0_2*_s264 - _a0_4*_s265) + (-_s193 - _s257)*(-_a1_1*_s267 + _a2_2*_a4_4 - _s24 - _s268)
-    _s270 = _a0_3*_a4_0
+    _s269 = -_tmp8*(-_tmp32*(_JT_2_2*_tmp46 - _s24) - _JT_1_2*(_s58 + _s72) - 0*(_s66 + _s80) - _s267*_s268) - _JT_0_1*(_tmp32*_s263 + _JT_1_2*_s264 + 0*_s265) - _JT_0_2*(0*_s263 + _JT_2_2*_s264 + 0*_s265) - 0*(0*_s263 + _tmp41*_s264 + _tmp46*_s265) + (-_tmp32 - _s266)*(-_JT_0_1*_s263 - _JT_0_2*_s264 - 0*_s265) + (-_s193 - _s257)*(-_tmp32*_s267 + _JT_2_2*_tmp46 - _s24 - _s268)
+    _s270 = _JT_0_3*0
     _s271 = _s246 + _s270
-    _s272 = _a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)
+    _s272 = _tmp8*_s122 + _JT_0_1*_s107 + _JT_0_2*_s108 + _JT_0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_JT_0_1*_s102 - _JT_0_2*_s104 - _JT_0_3*_s106)
     _s273 = _s110 + _s251
     _s274 = _s101 + _s253
     _s275 = _s105 + _s226
     _s276 = _s10 + _s275
-    _s277 = _a2_2 + _a4_3
+    _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
-    _s279 = _a2_3*_a4_2
-    _s280 = _a1_3*_a4_1
+    _s279 = _JT_2_3*_tmp41
+    _s280 = _JT_1_3*0
     _s281 = _s280 + _s86
-    _s282 = _a0_0*(-_a1_1*(_s150 - _s279) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s278*_s281) + _a0_1*(_a1_1*_s273 + _a1_2*_s274 + _a1_3*_s276) + _a0_2*(_a2_1*_s273 + _a2_2*_s274 + _a2_3*_s276) + _a0_3*(_a4_1*_s273 + _a4_2*_s274 + _a4_3*_s276) - (-_a1_1 - _s277)*(-_a0_1*_s273 - _a0_2*_s274 - _a0_3*_s276) - (-_s257 - _s270)*(-_a1_1*_s278 + _a2_2*_a4_3 - _s279 - _s281)
+    _s282 = _tmp8*(-_tmp32*(_s150 - _s279) - _JT_1_2*(_s113 + _s72) - _JT_1_3*(_s119 + _s80) - _s278*_s281) + _JT_0_1*(_tmp32*_s273 + _JT_1_2*_s274 + _JT_1_3*_s276) + _JT_0_2*(0*_s273 + _JT_2_2*_s274 + _JT_2_3*_s276) + _JT_0_3*(0*_s273 + _tmp41*_s274 + _JT_4_3*_s276) - (-_tmp32 - _s277)*(-_JT_0_1*_s273 - _JT_0_2*_s274 - _JT_0_3*_s276) - (-_s257 - _s270)*(-_tmp32*_s278 + _JT_2_2*_JT_4_3 - _s279 - _s281)
     _s283 = _s110 + _s220 + _s53
     _s284 = _s103 + _s242
     _s285 = _s275 + _s46
     _s286 = _s248 + _s280
-    _s287 = -_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s286) - _a0_1*(_a1_1*_s283 + _a1_2*_s284 + _a1_3*_s285) - _a0_2*(_a3_1*_s283 + _a3_2*_s284 + _a3_3*_s285) - _a0_3*(_a4_1*_s283 + _a4_2*_s284 + _a4_3*_s285) + (-_a1_1 - _s111)*(-_a0_1*_s283 - _a0_2*_s284 - _a0_3*_s285) + (-_s228 - _s271)*(-_a1_1*_s112 - _s116 - _s286)
+    _s287 = -_tmp8*(-_tmp32*_s121 - _JT_1_2*_s118 - _JT_1_3*_s120 - _s112*_s286) - _JT_0_1*(_tmp32*_s283 + _JT_1_2*_s284 + _JT_1_3*_s285) - _JT_0_2*(0*_s283 + _JT_3_2*_s284 + _JT_3_3*_s285) - _JT_0_3*(0*_s283 + _tmp41*_s284 + _JT_4_3*_s285) + (-_tmp32 - _s111)*(-_JT_0_1*_s283 - _JT_0_2*_s284 - _JT_0_3*_s285) + (-_s228 - _s271)*(-_tmp32*_s112 - _s116 - _s286)
     _s288 = _s18 + _s251
     _s289 = _s1 + _s253
     _s290 = _s255 + _s6
-    _s291 = _a2_2 + _a3_3
+    _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
     _s293 = _s86 + _s87
-    _s294 = -_a0_0*(-_a1_1*(_s180 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s292*_s293) - _a0_1*(_a1_1*_s288 + _a1_2*_s289 + _a1_3*_s290) - _a0_2*(_a2_1*_s288 + _a2_2*_s289 + _a2_3*_s290) - _a0_3*(_a3_1*_s288 + _a3_2*_s289 + _a3_3*_s290) + (-_a1_1 - _s291)*(-_a0_1*_s288 - _a0_2*_s289 - _a0_3*_s290) + (-_s192 - _s257)*(-_a1_1*_s292 + _a2_2*_a3_3 - _s23 - _s293)
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
+    _s294 = -_tmp8*(-_tmp32*(_s180 - _s23) - _JT_1_2*(_s72 + _s73) - _JT_1_3*(_s76 + _s77) - _s292*_s293) - _JT_0_1*(_tmp32*_s288 + _JT_1_2*_s289 + _JT_1_3*_s290) - _JT_0_2*(0*_s288 + _JT_2_2*_s289 + _JT_2_3*_s290) - _JT_0_3*(0*_s288 + _JT_3_2*_s289 + _JT_3_3*_s290) + (-_tmp32 - _s291)*(-_JT_0_1*_s288 - _JT_0_2*_s289 - _JT_0_3*_s290) + (-_s192 - _s257)*(-_tmp32*_s292 + _JT_2_2*_JT_3_3 - _s23 - _s293)
+    _det = _tmp8*_s90 + _JT_0_1*_s37 + _JT_0_2*_s100 + _JT_0_3*_s71 + 0*_s124
     _inv = 1/_det
-    _Z = np.zeros(_batch + (5, 5))
-    _Z[..., 0, 0] = _inv*(_b0_0*_s90 + _b1_0*_s127 + _b2_0*_s163 + _b3_0*_s154 + _b4_0*_s184)
-    _Z[..., 0, 1] = _inv*(_b0_1*_s90 + _b1_1*_s127 + _b2_1*_s163 + _b3_1*_s154 + _b4_1*_s184)
-    _Z[..., 0, 2] = _inv*(_b0_2*_s90 + _b1_2*_s127 + _b2_2*_s163 + _b3_2*_s154 + _b4_2*_s184)
-    _Z[..., 0, 3] = _inv*(_b0_3*_s90 + _b1_3*_s127 + _b2_3*_s163 + _b3_3*_s154 + _b4_3*_s184)
-    _Z[..., 0, 4] = _inv*(_b0_4*_s90 + _b1_4*_s127 + _b2_4*_s163 + _b3_4*_s154 + _b4_4*_s184)
-    _Z[..., 1, 0] = _inv*(_b0_0*_s37 + _b1_0*_s212 + _b2_0*_s195 + _b3_0*_s217 + _b4_0*_s210)
-    _Z[..., 1, 1] = _inv*(_b0_1*_s37 + _b1_1*_s212 + _b2_1*_s195 + _b3_1*_s217 + _b4_1*_s210)
-    _Z[..., 1, 2] = _inv*(_b0_2*_s37 + _b1_2*_s212 + _b2_2*_s195 + _b3_2*_s217 + _b4_2*_s210)
-    _Z[..., 1, 3] = _inv*(_b0_3*_s37 + _b1_3*_s212 + _b2_3*_s195 + _b3_3*_s217 + _b4_3*_s210)
-    _Z[..., 1, 4] = _inv*(_b0_4*_s37 + _b1_4*_s212 + _b2_4*_s195 + _b3_4*_s217 + _b4_4*_s210)
-    _Z[..., 2, 0] = _inv*(_b0_0*_s100 + _b1_0*_s219 + _b2_0*_s235 + _b3_0*_s230 + _b4_0*_s239)
-    _Z[..., 2, 1] = _inv*(_b0_1*_s100 + _b1_1*_s219 + _b2_1*_s235 + _b3_1*_s230 + _b4_1*_s239)
-    _Z[..., 2, 2] = _inv*(_b0_2*_s100 + _b1_2*_s219 + _b2_2*_s235 + _b3_2*_s230 + _b4_2*_s239)
-    _Z[..., 2, 3] = _inv*(_b0_3*_s100 + _b1_3*_s219 + _b2_3*_s235 + _b3_3*_s230 + _b4_3*_s239)
-    _Z[..., 2, 4] = _inv*(_b0_4*_s100 + _b1_4*_s219 + _b2_4*_s235 + _b3_4*_s230 + _b4_4*_s239)
-    _Z[..., 3, 0] = _inv*(_b0_0*_s71 + _b1_0*_s262 + _b2_0*_s250 + _b3_0*_s269 + _b4_0*_s261)
-    _Z[..., 3, 1] = _inv*(_b0_1*_s71 + _b1_1*_s262 + _b2_1*_s250 + _b3_1*_s269 + _b4_1*_s261)
-    _Z[..., 3, 2] = _inv*(_b0_2*_s71 + _b1_2*_s262 + _b2_2*_s250 + _b3_2*_s269 + _b4_2*_s261)
-    _Z[..., 3, 3] = _inv*(_b0_3*_s71 + _b1_3*_s262 + _b2_3*_s250 + _b3_3*_s269 + _b4_3*_s261)
-    _Z[..., 3, 4] = _inv*(_b0_4*_s71 + _b1_4*_s262 + _b2_4*_s250 + _b3_4*_s269 + _b4_4*_s261)
-    _Z[..., 4, 0] = _inv*(_b0_0*_s124 + _b1_0*_s272 + _b2_0*_s287 + _b3_0*_s282 + _b4_0*_s294)
-    _Z[..., 4, 1] = _inv*(_b0_1*_s124 + _b1_1*_s272 + _b2_1*_s287 + _b3_1*_s282 + _b4_1*_s294)
-    _Z[..., 4, 2] = _inv*(_b0_2*_s124 + _b1_2*_s272 + _b2_2*_s287 + _b3_2*_s282 + _b4_2*_s294)
-    _Z[..., 4, 3] = _inv*(_b0_3*_s124 + _b1_3*_s272 + _b2_3*_s287 + _b3_3*_s282 + _b4_3*_s294)
-    _Z[..., 4, 4] = _inv*(_b0_4*_s124 + _b1_4*_s272 + _b2_4*_s287 + _b3_4*_s282 + _b4_4*_s294)
-    _ZT = np.swapaxes(_Z, -1, -2)
-    # _Mbar = _JT^-1 _ZT (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a0_4, _a1_0, _a1_1, _a1_2, _a1_3, _a1_4, _a2_0, _a2_1, _a2_2, _a2_3, _a2_4, _a3_0, _a3_1, _a3_2, _a3_3, _a3_4, _a4_0, _a4_1, _a4_2, _a4_3, _a4_4, = _split(_JT.reshape(_batch + (25,)))
-    _b0_0, _b0_1, _b0_2, _b0_3, _b0_4, _b1_0, _b1_1, _b1_2, _b1_3, _b1_4, _b2_0, _b2_1, _b2_2, _b2_3, _b2_4, _b3_0, _b3_1, _b3_2, _b3_3, _b3_4, _b4_0, _b4_1, _b4_2, _b4_3, _b4_4, = _split(_ZT.reshape(_batch + (25,)))
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
+    _Z_0_0 = _inv*(_Mr_0_0*_s90 + _tmp109*_s127 + _tmp126*_s163 + _tmp138*_s154 + _tmp133*_s184)
+    _Z_0_1 = _inv*(_tmp109*_s90 + _Mr_1_1*_s127 + _tmp141*_s163 + _tmp143*_s154 + _tmp144*_s184)
+    _Z_0_2 = _inv*(_tmp126*_s90 + _tmp141*_s127 + _Mr_2_2*_s163 + _tmp146*_s154 + _tmp147*_s184)
+    _Z_0_3 = _inv*(_tmp138*_s90 + _tmp143*_s127 + _tmp146*_s163 + _Mr_3_3*_s154 + _tmp149*_s184)
+    _Z_0_4 = _inv*(_tmp133*_s90 + _tmp144*_s127 + _tmp147*_s163 + _tmp149*_s154 + _tmp148*_s184)
+    _Z_1_0 = _inv*(_Mr_0_0*_s37 + _tmp109*_s212 + _tmp126*_s195 + _tmp138*_s217 + _tmp133*_s210)
+    _Z_1_1 = _inv*(_tmp109*_s37 + _Mr_1_1*_s212 + _tmp141*_s195 + _tmp143*_s217 + _tmp144*_s210)
+    _Z_1_2 = _inv*(_tmp126*_s37 + _tmp141*_s212 + _Mr_2_2*_s195 + _tmp146*_s217 + _tmp147*_s210)
+    _Z_1_3 = _inv*(_tmp138*_s37 + _tmp143*_s212 + _tmp146*_s195 + _Mr_3_3*_s217 + _tmp149*_s210)
+    _Z_1_4 = _inv*(_tmp133*_s37 + _tmp144*_s212 + _tmp147*_s195 + _tmp149*_s217 + _tmp148*_s210)
+    _Z_2_0 = _inv*(_Mr_0_0*_s100 + _tmp109*_s219 + _tmp126*_s235 + _tmp138*_s230 + _tmp133*_s239)
+    _Z_2_1 = _inv*(_tmp109*_s100 + _Mr_1_1*_s219 + _tmp141*_s235 + _tmp143*_s230 + _tmp144*_s239)
+    _Z_2_2 = _inv*(_tmp126*_s100 + _tmp141*_s219 + _Mr_2_2*_s235 + _tmp146*_s230 + _tmp147*_s239)
+    _Z_2_3 = _inv*(_tmp138*_s100 + _tmp143*_s219 + _tmp146*_s235 + _Mr_3_3*_s230 + _tmp149*_s239)
+    _Z_2_4 = _inv*(_tmp133*_s100 + _tmp144*_s219 + _tmp147*_s235 + _tmp149*_s230 + _tmp148*_s239)
+    _Z_3_0 = _inv*(_Mr_0_0*_s71 + _tmp109*_s262 + _tmp126*_s250 + _tmp138*_s269 + _tmp133*_s261)
+    _Z_3_1 = _inv*(_tmp109*_s71 + _Mr_1_1*_s262 + _tmp141*_s250 + _tmp143*_s269 + _tmp144*_s261)
+    _Z_3_2 = _inv*(_tmp126*_s71 + _tmp141*_s262 + _Mr_2_2*_s250 + _tmp146*_s269 + _tmp147*_s261)
+    _Z_3_3 = _inv*(_tmp138*_s71 + _tmp143*_s262 + _tmp146*_s250 + _Mr_3_3*_s269 + _tmp149*_s261)
+    _Z_3_4 = _inv*(_tmp133*_s71 + _tmp144*_s262 + _tmp147*_s250 + _tmp149*_s269 + _tmp148*_s261)
+    _Z_4_0 = _inv*(_Mr_0_0*_s124 + _tmp109*_s272 + _tmp126*_s287 + _tmp138*_s282 + _tmp133*_s294)
+    _Z_4_1 = _inv*(_tmp109*_s124 + _Mr_1_1*_s272 + _tmp141*_s287 + _tmp143*_s282 + _tmp144*_s294)
+    _Z_4_2 = _inv*(_tmp126*_s124 + _tmp141*_s272 + _Mr_2_2*_s287 + _tmp146*_s282 + _tmp147*_s294)
+    _Z_4_3 = _inv*(_tmp138*_s124 + _tmp143*_s272 + _tmp146*_s287 + _Mr_3_3*_s282 + _tmp149*_s294)
+    _Z_4_4 = _inv*(_tmp133*_s124 + _tmp144*_s272 + _tmp147*_s287 + _tmp149*_s282 + _tmp148*_s294)
+    _s0 = 0*_JT_2_2
+    _s1 = _JT_2_3*0
+    _s2 = 0*0
     _s3 = _s1 + _s2
     _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
+    _s5 = 0*_JT_3_2
+    _s6 = 0*_JT_3_3
+    _s7 = _JT_3_4*0
     _s8 = _s6 + _s7
     _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
+    _s10 = 0*_tmp41
+    _s11 = 0*_tmp46
+    _s12 = 0*_JT_4_3 + _s11
     _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
+    _s14 = _JT_2_2*_s4 + _JT_2_3*_s9 + 0*_s13
+    _s15 = _JT_3_2*_s4 + _JT_3_3*_s9 + _JT_3_4*_s13
+    _s16 = _tmp41*_s4 + _JT_4_3*_s9 + _tmp46*_s13
+    _s17 = _JT_1_2*0
+    _s18 = _JT_1_3*0
+    _s19 = 0*0
     _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
+    _s21 = _JT_3_3 + _tmp46
     _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
+    _s23 = _JT_2_3*_JT_3_2
+    _s24 = 0*_tmp41
     _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
+    _s26 = _JT_3_4*_JT_4_3
+    _s27 = -_JT_3_3*_tmp46 + _s26
+    _s28 = -_JT_2_2*_s22 - _s25 - _s27
+    _s29 = _JT_3_4*_tmp41
+    _s30 = _JT_3_2*_JT_3_3 + _s29
+    _s31 = _JT_3_2*_JT_4_3
+    _s32 = _tmp41*_tmp46
     _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
+    _s34 = _JT_3_3*_tmp46 - _s26
+    _s35 = -_JT_2_2*_s34 - _JT_2_3*_s30 - 0*_s33 - _s22*_s25
+    _s36 = -_JT_2_2 - _s21
+    _s37 = _JT_1_0*_s35 + _JT_1_2*_s14 + _JT_1_3*_s15 + 0*_s16 - _s28*(-_s17 - _s20) - _s36*(-_JT_1_2*_s4 - _JT_1_3*_s9 - 0*_s13)
+    _s38 = 0*0
+    _s39 = _JT_2_2*0 + _s38
     _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
+    _s41 = 0*0
+    _s42 = 0*_JT_3_2
     _s43 = _s41 + _s42
     _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
+    _s45 = 0*0
+    _s46 = 0*_tmp41
     _s47 = _s45 + _s46
     _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
+    _s49 = 0*_s40 + _JT_2_2*_s44 + 0*_s48
+    _s50 = 0*_s40 + _JT_3_2*_s44 + _JT_3_4*_s48
+    _s51 = 0*_s40 + _tmp41*_s44 + _tmp46*_s48
+    _s52 = _tmp32*0
+    _s53 = _JT_1_2*0
     _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
+    _s55 = _JT_3_2 + _tmp46
     _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
+    _s57 = _JT_2_2*0
+    _s58 = 0*0
     _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
+    _s60 = -_JT_3_2*_tmp46 + _s29
+    _s61 = -0*_s56 - _s59 - _s60
+    _s62 = 0*_JT_3_2
+    _s63 = _JT_3_4*0
     _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
+    _s65 = 0*_tmp41
+    _s66 = 0*_tmp46
     _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
+    _s68 = _JT_3_2*_tmp46 - _s29
+    _s69 = -0*_s68 - _JT_2_2*_s64 - 0*_s67 - _s56*_s59
+    _s70 = -0 - _s55
+    _s71 = _JT_1_0*_s69 + _tmp32*_s49 + _JT_1_2*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp32*_s40 - _JT_1_2*_s44 - 0*_s48)
+    _s72 = 0*_JT_2_2
+    _s73 = _JT_2_3*0
     _s74 = _s58 + _s73
     _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
+    _s76 = 0*_JT_3_2
+    _s77 = 0*_JT_3_3
     _s78 = _s63 + _s77
     _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
+    _s80 = 0*_tmp41
+    _s81 = 0*_JT_4_3 + _s66
     _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
+    _s83 = _JT_2_2*_s75 + _JT_2_3*_s79 + 0*_s82
+    _s84 = _JT_3_2*_s75 + _JT_3_3*_s79 + _JT_3_4*_s82
+    _s85 = _tmp41*_s75 + _JT_4_3*_s79 + _tmp46*_s82
+    _s86 = _JT_1_2*0
+    _s87 = _JT_1_3*0
+    _s88 = 0*0
     _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
+    _s90 = -_tmp32*_s35 - _JT_1_2*_s83 - _JT_1_3*_s84 - 0*_s85 + _s28*(-_s86 - _s89) + _s36*(-_JT_1_2*_s75 - _JT_1_3*_s79 - 0*_s82)
     _s91 = _s3 + _s38
     _s92 = _s41 + _s8
     _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
+    _s94 = 0*_s91 + _JT_2_3*_s92 + 0*_s93
+    _s95 = 0*_s91 + _JT_3_3*_s92 + _JT_3_4*_s93
+    _s96 = 0*_s91 + _JT_4_3*_s92 + _tmp46*_s93
+    _s97 = -0*_s22 - _s27 - _s74
+    _s98 = -0*_s34 - _JT_2_3*_s78 - 0*_s81 - _s22*_s74
+    _s99 = -0 - _s21
+    _s100 = -_JT_1_0*_s98 - _tmp32*_s94 - _JT_1_3*_s95 - 0*_s96 + _s97*(-_s20 - _s52) + _s99*(-_tmp32*_s91 - _JT_1_3*_s92 - 0*_s93)
+    _s101 = _JT_2_3*0
     _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
+    _s103 = _JT_3_3*0
     _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
+    _s105 = 0*_JT_4_3
     _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
+    _s107 = 0*_s102 + _JT_2_2*_s104 + _JT_2_3*_s106
+    _s108 = 0*_s102 + _JT_3_2*_s104 + _JT_3_3*_s106
+    _s109 = 0*_s102 + _tmp41*_s104 + _JT_4_3*_s106
+    _s110 = _JT_1_3*0
+    _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
-    _s113 = _a2_3*_a4_1
+    _s113 = _JT_2_3*0
     _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
+    _s115 = _JT_3_3*_tmp41
+    _s116 = -_JT_3_2*_JT_4_3 + _s115
+    _s117 = -0*_s112 - _s114 - _s116
+    _s118 = _JT_3_3*0 + _s62
+    _s119 = 0*_JT_4_3
     _s120 = _s119 + _s65
     _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)
-    _s128 = _a1_1*_a1_2
-    _s129 = _a1_3*_a2_1
+    _s122 = -0*_s121 - _JT_2_2*_s118 - _JT_2_3*_s120 - _s112*_s114
+    _s123 = -0 - _s111
+    _s124 = -_JT_1_0*_s122 - _tmp32*_s107 - _JT_1_2*_s108 - _JT_1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp32*_s102 - _JT_1_2*_s104 - _JT_1_3*_s106)
+    _s125 = 0*0
+    _s126 = _JT_0_3*0 + _s125
+    _s127 = _JT_0_1*_s35 + _JT_0_2*_s83 + _JT_0_3*_s84 + 0*_s85 - _s28*(-_JT_0_2*0 - _s126) - _s36*(-_JT_0_2*_s75 - _JT_0_3*_s79 - 0*_s82)
+    _s128 = _tmp32*_JT_1_2
+    _s129 = _JT_1_3*0
     _s130 = _s129 + _s88
     _s131 = _s128 + _s130
-    _s132 = _a1_1*_a2_2
-    _s133 = _a2_1*_a2_3
+    _s132 = _tmp32*_JT_2_2
+    _s133 = 0*_JT_2_3
     _s134 = _s133 + _s58
     _s135 = _s132 + _s134
-    _s136 = _a1_1*_a4_2
-    _s137 = _a2_1*_a4_3 + _s66
+    _s136 = _tmp32*_tmp41
+    _s137 = 0*_JT_4_3 + _s66
     _s138 = _s136 + _s137
-    _s139 = _a0_2*_a1_1
-    _s140 = _a0_3*_a2_1 + _s139
-    _s141 = _a2_3 + _a4_4
+    _s139 = _JT_0_2*_tmp32
+    _s140 = _JT_0_3*0 + _s139
+    _s141 = _JT_2_3 + _tmp46
     _s142 = -_s141
-    _s143 = _a1_3*_a2_2
-    _s144 = _a1_4*_a4_2
+    _s143 = _JT_1_3*_JT_2_2
+    _s144 = 0*_tmp41
     _s145 = _s143 + _s144
-    _s146 = _a2_4*_a4_3
-    _s147 = -_a2_3*_a4_4 + _s146
-    _s148 = -_a1_2*_s142 - _s145 - _s147
-    _s149 = _a2_2*_a2_3
-    _s150 = _a2_2*_a4_3
-    _s151 = _a2_3*_a4_4 - _s146
-    _s152 = -_a1_2*_s151 - _a1_3*(_s149 + _s24) - _a1_4*(_s150 + _s32) - _s142*_s145
-    _s153 = -_a1_2 - _s141
-    _s154 = _a0_1*_s152 + _a0_2*(_a1_2*_s131 + _a1_3*_s135 + _a1_4*_s138) + _a0_3*(_a2_2*_s131 + _a2_3*_s135 + _a2_4*_s138) + _a0_4*(_a4_2*_s131 + _a4_3*_s135 + _a4_4*_s138) - _s148*(-_s125 - _s140) - _s153*(-_a0_2*_s131 - _a0_3*_s135 - _a0_4*_s138)
+    _s146 = 0*_JT_4_3
+    _s147 = -_JT_2_3*_tmp46 + _s146
+    _s148 = -_JT_1_2*_s142 - _s145 - _s147
+    _s149 = _JT_2_2*_JT_2_3
+    _s150 = _JT_2_2*_JT_4_3
+    _s151 = _JT_2_3*_tmp46 - _s146
+    _s152 = -_JT_1_2*_s151 - _JT_1_3*(_s149 + _s24) - 0*(_s150 + _s32) - _s142*_s145
+    _s153 = -_JT_1_2 - _s141
+    _s154 = _JT_0_1*_s152 + _JT_0_2*(_JT_1_2*_s131 + _JT_1_3*_s135 + 0*_s138) + _JT_0_3*(_JT_2_2*_s131 + _JT_2_3*_s135 + 0*_s138) + 0*(_tmp41*_s131 + _JT_4_3*_s135 + _tmp46*_s138) - _s148*(-_s125 - _s140) - _s153*(-_JT_0_2*_s131 - _JT_0_3*_s135 - 0*_s138)
     _s155 = _s128 + _s89
-    _s156 = _a1_1*_a3_2
+    _s156 = _tmp32*_JT_3_2
     _s157 = _s156 + _s78
     _s158 = _s136 + _s81
-    _s159 = _a1_3*_a3_2 + _s144
-    _s160 = -_a1_2*_s22 - _s159 - _s27
-    _s161 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s159*_s22
-    _s162 = -_a1_2 - _s21
-    _s163 = -_a0_1*_s161 - _a0_2*(_a1_2*_s155 + _a1_3*_s157 + _a1_4*_s158) - _a0_3*(_a3_2*_s155 + _a3_3*_s157 + _a3_4*_s158) - _a0_4*(_a4_2*_s155 + _a4_3*_s157 + _a4_4*_s158) + _s160*(-_s126 - _s139) + _s162*(-_a0_2*_s155 - _a0_3*_s157 - _a0_4*_s158)
-    _s164 = _a1_4*_a3_1
+    _s159 = _JT_1_3*_JT_3_2 + _s144
+    _s160 = -_JT_1_2*_s22 - _s159 - _s27
+    _s161 = -_JT_1_2*_s34 - _JT_1_3*_s30 - 0*_s33 - _s159*_s22
+    _s162 = -_JT_1_2 - _s21
+    _s163 = -_JT_0_1*_s161 - _JT_0_2*(_JT_1_2*_s155 + _JT_1_3*_s157 + 0*_s158) - _JT_0_3*(_JT_3_2*_s155 + _JT_3_3*_s157 + _JT_3_4*_s158) - 0*(_tmp41*_s155 + _JT_4_3*_s157 + _tmp46*_s158) + _s160*(-_s126 - _s139) + _s162*(-_JT_0_2*_s155 - _JT_0_3*_s157 - 0*_s158)
+    _s164 = 0*0
     _s165 = _s129 + _s164
     _s166 = _s128 + _s165
-    _s167 = _a2_4*_a3_1
+    _s167 = 0*0
     _s168 = _s133 + _s167
     _s169 = _s132 + _s168
-    _s170 = _a3_1*_a3_4
-    _s171 = _a2_1*_a3_3 + _s170
+    _s170 = 0*_JT_3_4
+    _s171 = 0*_JT_3_3 + _s170
     _s172 = _s156 + _s171
-    _s173 = _a2_3 + _a3_4
+    _s173 = _JT_2_3 + _JT_3_4
     _s174 = -_s173
-    _s175 = _a1_4*_a3_2 + _s143
-    _s176 = _a2_4*_a3_3
-    _s177 = -_a2_3*_a3_4 + _s176
-    _s178 = -_a1_2*_s174 - _s175 - _s177
-    _s179 = _a2_4*_a3_2
-    _s180 = _a2_2*_a3_3
-    _s181 = _a2_3*_a3_4 - _s176
-    _s182 = -_a1_2*_s181 - _a1_3*(_s149 + _s179) - _a1_4*(_a3_2*_a3_4 + _s180) - _s174*_s175
-    _s183 = -_a1_2 - _s173
-    _s184 = -_a0_1*_s182 - _a0_2*(_a1_2*_s166 + _a1_3*_s169 + _a1_4*_s172) - _a0_3*(_a2_2*_s166 + _a2_3*_s169 + _a2_4*_s172) - _a0_4*(_a3_2*_s166 + _a3_3*_s169 + _a3_4*_s172) + _s178*(-_a0_4*_a3_1 - _s140) + _s183*(-_a0_2*_s166 - _a0_3*_s169 - _a0_4*_s172)
-    _s185 = _a1_0*_a1_2
+    _s175 = 0*_JT_3_2 + _s143
+    _s176 = 0*_JT_3_3
+    _s177 = -_JT_2_3*_JT_3_4 + _s176
+    _s178 = -_JT_1_2*_s174 - _s175 - _s177
+    _s179 = 0*_JT_3_2
+    _s180 = _JT_2_2*_JT_3_3
+    _s181 = _JT_2_3*_JT_3_4 - _s176
+    _s182 = -_JT_1_2*_s181 - _JT_1_3*(_s149 + _s179) - 0*(_JT_3_2*_JT_3_4 + _s180) - _s174*_s175
+    _s183 = -_JT_1_2 - _s173
+    _s184 = -_JT_0_1*_s182 - _JT_0_2*(_JT_1_2*_s166 + _JT_1_3*_s169 + 0*_s172) - _JT_0_3*(_JT_2_2*_s166 + _JT_2_3*_s169 + 0*_s172) - 0*(_JT_3_2*_s166 + _JT_3_3*_s169 + _JT_3_4*_s172) + _s178*(-0*0 - _s140) + _s183*(-_JT_0_2*_s166 - _JT_0_3*_s169 - 0*_s172)
+    _s185 = _JT_1_0*_JT_1_2
     _s186 = _s185 + _s20
-    _s187 = _a1_0*_a3_2
+    _s187 = _JT_1_0*_JT_3_2
     _s188 = _s187 + _s8
-    _s189 = _a1_0*_a4_2
+    _s189 = _JT_1_0*_tmp41
     _s190 = _s12 + _s189
-    _s191 = _a0_2*_a1_0
-    _s192 = _a0_3*_a3_0
-    _s193 = _a0_4*_a4_0
+    _s191 = _JT_0_2*_JT_1_0
+    _s192 = _JT_0_3*0
+    _s193 = 0*0
     _s194 = _s192 + _s193
-    _s195 = _a0_0*_s161 + _a0_2*(_a1_2*_s186 + _a1_3*_s188 + _a1_4*_s190) + _a0_3*(_a3_2*_s186 + _a3_3*_s188 + _a3_4*_s190) + _a0_4*(_a4_2*_s186 + _a4_3*_s188 + _a4_4*_s190) - _s160*(-_s191 - _s194) - _s162*(-_a0_2*_s186 - _a0_3*_s188 - _a0_4*_s190)
-    _s196 = _a1_4*_a3_0
-    _s197 = _a1_3*_a2_0
+    _s195 = _tmp8*_s161 + _JT_0_2*(_JT_1_2*_s186 + _JT_1_3*_s188 + 0*_s190) + _JT_0_3*(_JT_3_2*_s186 + _JT_3_3*_s188 + _JT_3_4*_s190) + 0*(_tmp41*_s186 + _JT_4_3*_s188 + _tmp46*_s190) - _s160*(-_s191 - _s194) - _s162*(-_JT_0_2*_s186 - _JT_0_3*_s188 - 0*_s190)
+    _s196 = 0*0
+    _s197 = _JT_1_3*0
     _s198 = _s185 + _s197
     _s199 = _s196 + _s198
-    _s200 = _a2_4*_a3_0
-    _s201 = _a2_0*_a2_3
-    _s202 = _a1_0*_a2_2 + _s201
+    _s200 = 0*0
+    _s201 = 0*_JT_2_3
+    _s202 = _JT_1_0*_JT_2_2 + _s201
     _s203 = _s200 + _s202
-    _s204 = _a3_0*_a3_4
-    _s205 = _a2_0*_a3_3 + _s204
+    _s204 = 0*_JT_3_4
+    _s205 = 0*_JT_3_3 + _s204
     _s206 = _s187 + _s205
-    _s207 = _a0_4*_a3_0
-    _s208 = _a0_3*_a2_0
+    _s207 = 0*0
+    _s208 = _JT_0_3*0
     _s209 = _s191 + _s208
-    _s210 = _a0_0*_s182 + _a0_2*(_a1_2*_s199 + _a1_3*_s203 + _a1_4*_s206) + _a0_3*(_a2_2*_s199 + _a2_3*_s203 + _a2_4*_s206) + _a0_4*(_a3_2*_s199 + _a3_3*_s203 + _a3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_a0_2*_s199 - _a0_3*_s203 - _a0_4*_s206)
-    _s211 = _a0_2*_a2_0
-    _s212 = -_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s194 - _s211) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)
+    _s210 = _tmp8*_s182 + _JT_0_2*(_JT_1_2*_s199 + _JT_1_3*_s203 + 0*_s206) + _JT_0_3*(_JT_2_2*_s199 + _JT_2_3*_s203 + 0*_s206) + 0*(_JT_3_2*_s199 + _JT_3_3*_s203 + _JT_3_4*_s206) - _s178*(-_s207 - _s209) - _s183*(-_JT_0_2*_s199 - _JT_0_3*_s203 - 0*_s206)
+    _s211 = _JT_0_2*0
+    _s212 = -_tmp8*_s35 - _JT_0_2*_s14 - _JT_0_3*_s15 - 0*_s16 + _s28*(-_s194 - _s211) + _s36*(-_JT_0_2*_s4 - _JT_0_3*_s9 - 0*_s13)
     _s213 = _s19 + _s198
     _s214 = _s2 + _s202
-    _s215 = _a2_0*_a4_3 + _s11
+    _s215 = 0*_JT_4_3 + _s11
     _s216 = _s189 + _s215
-    _s217 = -_a0_0*_s152 - _a0_2*(_a1_2*_s213 + _a1_3*_s214 + _a1_4*_s216) - _a0_3*(_a2_2*_s213 + _a2_3*_s214 + _a2_4*_s216) - _a0_4*(_a4_2*_s213 + _a4_3*_s214 + _a4_4*_s216) + _s148*(-_s193 - _s209) + _s153*(-_a0_2*_s213 - _a0_3*_s214 - _a0_4*_s216)
-    _s218 = _a0_1*_a2_0
-    _s219 = _a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s194 - _s218) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)
-    _s220 = _a1_0*_a1_1
+    _s217 = -_tmp8*_s152 - _JT_0_2*(_JT_1_2*_s213 + _JT_1_3*_s214 + 0*_s216) - _JT_0_3*(_JT_2_2*_s213 + _JT_2_3*_s214 + 0*_s216) - 0*(_tmp41*_s213 + _JT_4_3*_s214 + _tmp46*_s216) + _s148*(-_s193 - _s209) + _s153*(-_JT_0_2*_s213 - _JT_0_3*_s214 - 0*_s216)
+    _s218 = _JT_0_1*0
+    _s219 = _tmp8*_s98 + _JT_0_1*_s94 + _JT_0_3*_s95 + 0*_s96 - _s97*(-_s194 - _s218) - _s99*(-_JT_0_1*_s91 - _JT_0_3*_s92 - 0*_s93)
+    _s220 = _JT_1_0*_tmp32
     _s221 = _s197 + _s220
     _s222 = _s19 + _s221
-    _s223 = _a1_0*_a2_1
+    _s223 = _JT_1_0*0
     _s224 = _s201 + _s223
     _s225 = _s2 + _s224
-    _s226 = _a1_0*_a4_1
+    _s226 = _JT_1_0*0
     _s227 = _s215 + _s226
-    _s228 = _a0_1*_a1_0
+    _s228 = _JT_0_1*_JT_1_0
     _s229 = _s208 + _s228
-    _s230 = _a0_0*(-_a1_1*_s151 - _a1_3*_s134 - _a1_4*_s137 - _s130*_s142) + _a0_1*(_a1_1*_s222 + _a1_3*_s225 + _a1_4*_s227) + _a0_3*(_a2_1*_s222 + _a2_3*_s225 + _a2_4*_s227) + _a0_4*(_a4_1*_s222 + _a4_3*_s225 + _a4_4*_s227) - (-_a1_1 - _s141)*(-_a0_1*_s222 - _a0_3*_s225 - _a0_4*_s227) - (-_s193 - _s229)*(-_a1_1*_s142 - _s130 - _s147)
+    _s230 = _tmp8*(-_tmp32*_s151 - _JT_1_3*_s134 - 0*_s137 - _s130*_s142) + _JT_0_1*(_tmp32*_s222 + _JT_1_3*_s225 + 0*_s227) + _JT_0_3*(0*_s222 + _JT_2_3*_s225 + 0*_s227) + 0*(0*_s222 + _JT_4_3*_s225 + _tmp46*_s227) - (-_tmp32 - _s141)*(-_JT_0_1*_s222 - _JT_0_3*_s225 - 0*_s227) - (-_s193 - _s229)*(-_tmp32*_s142 - _s130 - _s147)
     _s231 = _s20 + _s220
-    _s232 = _a1_0*_a3_1
+    _s232 = _JT_1_0*0
     _s233 = _s232 + _s8
     _s234 = _s12 + _s226
-    _s235 = -_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s231 + _a1_3*_s233 + _a1_4*_s234) - _a0_3*(_a3_1*_s231 + _a3_3*_s233 + _a3_4*_s234) - _a0_4*(_a4_1*_s231 + _a4_3*_s233 + _a4_4*_s234) + (-_a1_1 - _s21)*(-_a0_1*_s231 - _a0_3*_s233 - _a0_4*_s234) + (-_s194 - _s228)*(-_a1_1*_s22 - _s27 - _s89)
+    _s235 = -_tmp8*(-_tmp32*_s34 - _JT_1_3*_s78 - 0*_s81 - _s22*_s89) - _JT_0_1*(_tmp32*_s231 + _JT_1_3*_s233 + 0*_s234) - _JT_0_3*(0*_s231 + _JT_3_3*_s233 + _JT_3_4*_s234) - 0*(0*_s231 + _JT_4_3*_s233 + _tmp46*_s234) + (-_tmp32 - _s21)*(-_JT_0_1*_s231 - _JT_0_3*_s233 - 0*_s234) + (-_s194 - _s228)*(-_tmp32*_s22 - _s27 - _s89)
     _s236 = _s196 + _s221
     _s237 = _s200 + _s224
     _s238 = _s205 + _s232
-    _s239 = -_a0_0*(-_a1_1*_s181 - _a1_3*_s168 - _a1_4*_s171 - _s165*_s174) - _a0_1*(_a1_1*_s236 + _a1_3*_s237 + _a1_4*_s238) - _a0_3*(_a2_1*_s236 + _a2_3*_s237 + _a2_4*_s238) - _a0_4*(_a3_1*_s236 + _a3_3*_s237 + _a3_4*_s238) + (-_a1_1 - _s173)*(-_a0_1*_s236 - _a0_3*_s237 - _a0_4*_s238) + (-_s207 - _s229)*(-_a1_1*_s174 - _s165 - _s177)
+    _s239 = -_tmp8*(-_tmp32*_s181 - _JT_1_3*_s168 - 0*_s171 - _s165*_s174) - _JT_0_1*(_tmp32*_s236 + _JT_1_3*_s237 + 0*_s238) - _JT_0_3*(0*_s236 + _JT_2_3*_s237 + 0*_s238) - 0*(0*_s236 + _JT_3_3*_s237 + _JT_3_4*_s238) + (-_tmp32 - _s173)*(-_JT_0_1*_s236 - _JT_0_3*_s237 - 0*_s238) + (-_s207 - _s229)*(-_tmp32*_s174 - _s165 - _s177)
     _s240 = _s19 + _s220
     _s241 = _s240 + _s53
     _s242 = _s232 + _s42
     _s243 = _s242 + _s7
     _s244 = _s11 + _s226
     _s245 = _s244 + _s46
-    _s246 = _a0_2*_a3_0
+    _s246 = _JT_0_2*0
     _s247 = _s193 + _s246
-    _s248 = _a1_2*_a3_1
+    _s248 = _JT_1_2*0
     _s249 = _s248 + _s88
-    _s250 = _a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s249*_s56) + _a0_1*(_a1_1*_s241 + _a1_2*_s243 + _a1_4*_s245) + _a0_2*(_a3_1*_s241 + _a3_2*_s243 + _a3_4*_s245) + _a0_4*(_a4_1*_s241 + _a4_2*_s243 + _a4_4*_s245) - (-_a1_1 - _s55)*(-_a0_1*_s241 - _a0_2*_s243 - _a0_4*_s245) - (-_s228 - _s247)*(-_a1_1*_s56 - _s249 - _s60)
+    _s250 = _tmp8*(-_tmp32*_s68 - _JT_1_2*_s64 - 0*_s67 - _s249*_s56) + _JT_0_1*(_tmp32*_s241 + _JT_1_2*_s243 + 0*_s245) + _JT_0_2*(0*_s241 + _JT_3_2*_s243 + _JT_3_4*_s245) + 0*(0*_s241 + _tmp41*_s243 + _tmp46*_s245) - (-_tmp32 - _s55)*(-_JT_0_1*_s241 - _JT_0_2*_s243 - 0*_s245) - (-_s228 - _s247)*(-_tmp32*_s56 - _s249 - _s60)
     _s251 = _s17 + _s220
     _s252 = _s196 + _s251
     _s253 = _s0 + _s223
@@ -9184,297 +8745,293 @@ def task_operational_bias(q, eta, p):
     _s255 = _s232 + _s5
     _s256 = _s204 + _s255
     _s257 = _s211 + _s228
-    _s258 = _a2_2 + _a3_4
+    _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
     _s260 = _s164 + _s86
-    _s261 = _a0_0*(-_a1_1*(_a2_2*_a3_4 - _s179) - _a1_2*(_s167 + _s72) - _a1_4*(_s170 + _s76) - _s259*_s260) + _a0_1*(_a1_1*_s252 + _a1_2*_s254 + _a1_4*_s256) + _a0_2*(_a2_1*_s252 + _a2_2*_s254 + _a2_4*_s256) + _a0_4*(_a3_1*_s252 + _a3_2*_s254 + _a3_4*_s256) - (-_a1_1 - _s258)*(-_a0_1*_s252 - _a0_2*_s254 - _a0_4*_s256) - (-_s207 - _s257)*(-_a1_1*_s259 + _a2_2*_a3_4 - _s179 - _s260)
-    _s262 = -_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s218 - _s247) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)
+    _s261 = _tmp8*(-_tmp32*(_JT_2_2*_JT_3_4 - _s179) - _JT_1_2*(_s167 + _s72) - 0*(_s170 + _s76) - _s259*_s260) + _JT_0_1*(_tmp32*_s252 + _JT_1_2*_s254 + 0*_s256) + _JT_0_2*(0*_s252 + _JT_2_2*_s254 + 0*_s256) + 0*(0*_s252 + _JT_3_2*_s254 + _JT_3_4*_s256) - (-_tmp32 - _s258)*(-_JT_0_1*_s252 - _JT_0_2*_s254 - 0*_s256) - (-_s207 - _s257)*(-_tmp32*_s259 + _JT_2_2*_JT_3_4 - _s179 - _s260)
+    _s262 = -_tmp8*_s69 - _JT_0_1*_s49 - _JT_0_2*_s50 - 0*_s51 + _s61*(-_s218 - _s247) + _s70*(-_JT_0_1*_s40 - _JT_0_2*_s44 - 0*_s48)
     _s263 = _s17 + _s240
     _s264 = _s2 + _s253
     _s265 = _s10 + _s244
-    _s266 = _a2_2 + _a4_4
+    _s266 = _JT_2_2 + _tmp46
     _s267 = -_s266
     _s268 = _s86 + _s88
-    _s269 = -_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s267*_s268) - _a0_1*(_a1_1*_s263 + _a1_2*_s264 + _a1_4*_s265) - _a0_2*(_a2_1*_s263 + _a2_2*_s264 + _a2_4*_s265) - _a0_4*(_a4_1*_s263 + _a4_2*_s264 + _a4_4*_s265) + (-_a1_1 - _s266)*(-_a0_1*_s263 - _a0_2*_s264 - _a0_4*_s265) + (-_s193 - _s257)*(-_a1_1*_s267 + _a2_2*_a4_4 - _s24 - _s268)
-    _s270 = _a0_3*_a4_0
+    _s269 = -_tmp8*(-_tmp32*(_JT_2_2*_tmp46 - _s24) - _JT_1_2*(_s58 + _s72) - 0*(_s66 + _s80) - _s267*_s268) - _JT_0_1*(_tmp32*_s263 + _JT_1_2*_s264 + 0*_s265) - _JT_0_2*(0*_s263 + _JT_2_2*_s264 + 0*_s265) - 0*(0*_s263 + _tmp41*_s264 + _tmp46*_s265) + (-_tmp32 - _s266)*(-_JT_0_1*_s263 - _JT_0_2*_s264 - 0*_s265) + (-_s193 - _s257)*(-_tmp32*_s267 + _JT_2_2*_tmp46 - _s24 - _s268)
+    _s270 = _JT_0_3*0
     _s271 = _s246 + _s270
-    _s272 = _a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)
+    _s272 = _tmp8*_s122 + _JT_0_1*_s107 + _JT_0_2*_s108 + _JT_0_3*_s109 - _s117*(-_s218 - _s271) - _s123*(-_JT_0_1*_s102 - _JT_0_2*_s104 - _JT_0_3*_s106)
     _s273 = _s110 + _s251
     _s274 = _s101 + _s253
     _s275 = _s105 + _s226
     _s276 = _s10 + _s275
-    _s277 = _a2_2 + _a4_3
+    _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
-    _s279 = _a2_3*_a4_2
-    _s280 = _a1_3*_a4_1
+    _s279 = _JT_2_3*_tmp41
+    _s280 = _JT_1_3*0
     _s281 = _s280 + _s86
-    _s282 = _a0_0*(-_a1_1*(_s150 - _s279) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s278*_s281) + _a0_1*(_a1_1*_s273 + _a1_2*_s274 + _a1_3*_s276) + _a0_2*(_a2_1*_s273 + _a2_2*_s274 + _a2_3*_s276) + _a0_3*(_a4_1*_s273 + _a4_2*_s274 + _a4_3*_s276) - (-_a1_1 - _s277)*(-_a0_1*_s273 - _a0_2*_s274 - _a0_3*_s276) - (-_s257 - _s270)*(-_a1_1*_s278 + _a2_2*_a4_3 - _s279 - _s281)
+    _s282 = _tmp8*(-_tmp32*(_s150 - _s279) - _JT_1_2*(_s113 + _s72) - _JT_1_3*(_s119 + _s80) - _s278*_s281) + _JT_0_1*(_tmp32*_s273 + _JT_1_2*_s274 + _JT_1_3*_s276) + _JT_0_2*(0*_s273 + _JT_2_2*_s274 + _JT_2_3*_s276) + _JT_0_3*(0*_s273 + _tmp41*_s274 + _JT_4_3*_s276) - (-_tmp32 - _s277)*(-_JT_0_1*_s273 - _JT_0_2*_s274 - _JT_0_3*_s276) - (-_s257 - _s270)*(-_tmp32*_s278 + _JT_2_2*_JT_4_3 - _s279 - _s281)
     _s283 = _s110 + _s220 + _s53
     _s284 = _s103 + _s242
     _s285 = _s275 + _s46
     _s286 = _s248 + _s280
-    _s287 = -_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s286) - _a0_1*(_a1_1*_s283 + _a1_2*_s284 + _a1_3*_s285) - _a0_2*(_a3_1*_s283 + _a3_2*_s284 + _a3_3*_s285) - _a0_3*(_a4_1*_s283 + _a4_2*_s284 + _a4_3*_s285) + (-_a1_1 - _s111)*(-_a0_1*_s283 - _a0_2*_s284 - _a0_3*_s285) + (-_s228 - _s271)*(-_a1_1*_s112 - _s116 - _s286)
+    _s287 = -_tmp8*(-_tmp32*_s121 - _JT_1_2*_s118 - _JT_1_3*_s120 - _s112*_s286) - _JT_0_1*(_tmp32*_s283 + _JT_1_2*_s284 + _JT_1_3*_s285) - _JT_0_2*(0*_s283 + _JT_3_2*_s284 + _JT_3_3*_s285) - _JT_0_3*(0*_s283 + _tmp41*_s284 + _JT_4_3*_s285) + (-_tmp32 - _s111)*(-_JT_0_1*_s283 - _JT_0_2*_s284 - _JT_0_3*_s285) + (-_s228 - _s271)*(-_tmp32*_s112 - _s116 - _s286)
     _s288 = _s18 + _s251
     _s289 = _s1 + _s253
     _s290 = _s255 + _s6
-    _s291 = _a2_2 + _a3_3
+    _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
     _s293 = _s86 + _s87
-    _s294 = -_a0_0*(-_a1_1*(_s180 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s292*_s293) - _a0_1*(_a1_1*_s288 + _a1_2*_s289 + _a1_3*_s290) - _a0_2*(_a2_1*_s288 + _a2_2*_s289 + _a2_3*_s290) - _a0_3*(_a3_1*_s288 + _a3_2*_s289 + _a3_3*_s290) + (-_a1_1 - _s291)*(-_a0_1*_s288 - _a0_2*_s289 - _a0_3*_s290) + (-_s192 - _s257)*(-_a1_1*_s292 + _a2_2*_a3_3 - _s23 - _s293)
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
+    _s294 = -_tmp8*(-_tmp32*(_s180 - _s23) - _JT_1_2*(_s72 + _s73) - _JT_1_3*(_s76 + _s77) - _s292*_s293) - _JT_0_1*(_tmp32*_s288 + _JT_1_2*_s289 + _JT_1_3*_s290) - _JT_0_2*(0*_s288 + _JT_2_2*_s289 + _JT_2_3*_s290) - _JT_0_3*(0*_s288 + _JT_3_2*_s289 + _JT_3_3*_s290) + (-_tmp32 - _s291)*(-_JT_0_1*_s288 - _JT_0_2*_s289 - _JT_0_3*_s290) + (-_s192 - _s257)*(-_tmp32*_s292 + _JT_2_2*_JT_3_3 - _s23 - _s293)
+    _det = _tmp8*_s90 + _JT_0_1*_s37 + _JT_0_2*_s100 + _JT_0_3*_s71 + 0*_s124
     _inv = 1/_det
-    _Mbar = np.zeros(_batch + (5, 5))
-    _Mbar[..., 0, 0] = _inv*(_b0_0*_s90 + _b1_0*_s127 + _b2_0*_s163 + _b3_0*_s154 + _b4_0*_s184)
-    _Mbar[..., 0, 1] = _inv*(_b0_1*_s90 + _b1_1*_s127 + _b2_1*_s163 + _b3_1*_s154 + _b4_1*_s184)
-    _Mbar[..., 0, 2] = _inv*(_b0_2*_s90 + _b1_2*_s127 + _b2_2*_s163 + _b3_2*_s154 + _b4_2*_s184)
-    _Mbar[..., 0, 3] = _inv*(_b0_3*_s90 + _b1_3*_s127 + _b2_3*_s163 + _b3_3*_s154 + _b4_3*_s184)
-    _Mbar[..., 0, 4] = _inv*(_b0_4*_s90 + _b1_4*_s127 + _b2_4*_s163 + _b3_4*_s154 + _b4_4*_s184)
-    _Mbar[..., 1, 0] = _inv*(_b0_0*_s37 + _b1_0*_s212 + _b2_0*_s195 + _b3_0*_s217 + _b4_0*_s210)
-    _Mbar[..., 1, 1] = _inv*(_b0_1*_s37 + _b1_1*_s212 + _b2_1*_s195 + _b3_1*_s217 + _b4_1*_s210)
-    _Mbar[..., 1, 2] = _inv*(_b0_2*_s37 + _b1_2*_s212 + _b2_2*_s195 + _b3_2*_s217 + _b4_2*_s210)
-    _Mbar[..., 1, 3] = _inv*(_b0_3*_s37 + _b1_3*_s212 + _b2_3*_s195 + _b3_3*_s217 + _b4_3*_s210)
-    _Mbar[..., 1, 4] = _inv*(_b0_4*_s37 + _b1_4*_s212 + _b2_4*_s195 + _b3_4*_s217 + _b4_4*_s210)
-    _Mbar[..., 2, 0] = _inv*(_b0_0*_s100 + _b1_0*_s219 + _b2_0*_s235 + _b3_0*_s230 + _b4_0*_s239)
-    _Mbar[..., 2, 1] = _inv*(_b0_1*_s100 + _b1_1*_s219 + _b2_1*_s235 + _b3_1*_s230 + _b4_1*_s239)
-    _Mbar[..., 2, 2] = _inv*(_b0_2*_s100 + _b1_2*_s219 + _b2_2*_s235 + _b3_2*_s230 + _b4_2*_s239)
-    _Mbar[..., 2, 3] = _inv*(_b0_3*_s100 + _b1_3*_s219 + _b2_3*_s235 + _b3_3*_s230 + _b4_3*_s239)
-    _Mbar[..., 2, 4] = _inv*(_b0_4*_s100 + _b1_4*_s219 + _b2_4*_s235 + _b3_4*_s230 + _b4_4*_s239)
-    _Mbar[..., 3, 0] = _inv*(_b0_0*_s71 + _b1_0*_s262 + _b2_0*_s250 + _b3_0*_s269 + _b4_0*_s261)
-    _Mbar[..., 3, 1] = _inv*(_b0_1*_s71 + _b1_1*_s262 + _b2_1*_s250 + _b3_1*_s269 + _b4_1*_s261)
-    _Mbar[..., 3, 2] = _inv*(_b0_2*_s71 + _b1_2*_s262 + _b2_2*_s250 + _b3_2*_s269 + _b4_2*_s261)
-    _Mbar[..., 3, 3] = _inv*(_b0_3*_s71 + _b1_3*_s262 + _b2_3*_s250 + _b3_3*_s269 + _b4_3*_s261)
-    _Mbar[..., 3, 4] = _inv*(_b0_4*_s71 + _b1_4*_s262 + _b2_4*_s250 + _b3_4*_s269 + _b4_4*_s261)
-    _Mbar[..., 4, 0] = _inv*(_b0_0*_s124 + _b1_0*_s272 + _b2_0*_s287 + _b3_0*_s282 + _b4_0*_s294)
-    _Mbar[..., 4, 1] = _inv*(_b0_1*_s124 + _b1_1*_s272 + _b2_1*_s287 + _b3_1*_s282 + _b4_1*_s294)
-    _Mbar[..., 4, 2] = _inv*(_b0_2*_s124 + _b1_2*_s272 + _b2_2*_s287 + _b3_2*_s282 + _b4_2*_s294)
-    _Mbar[..., 4, 3] = _inv*(_b0_3*_s124 + _b1_3*_s272 + _b2_3*_s287 + _b3_3*_s282 + _b4_3*_s294)
-    _Mbar[..., 4, 4] = _inv*(_b0_4*_s124 + _b1_4*_s272 + _b2_4*_s287 + _b3_4*_s282 + _b4_4*_s294)
-    # _a = _JT^-1 _Vr (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a0_4, _a1_0, _a1_1, _a1_2, _a1_3, _a1_4, _a2_0, _a2_1, _a2_2, _a2_3, _a2_4, _a3_0, _a3_1, _a3_2, _a3_3, _a3_4, _a4_0, _a4_1, _a4_2, _a4_3, _a4_4, = _split(_JT.reshape(_batch + (25,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, _b4_0, = _split(_Vr.reshape(_batch + (5,)))
-    _s0 = _a2_0*_a2_2
-    _s1 = _a2_3*_a3_0
-    _s2 = _a2_4*_a4_0
+    _Mbar_0_0 = _inv*(_Z_0_0*_s90 + _Z_0_1*_s127 + _Z_0_2*_s163 + _Z_0_3*_s154 + _Z_0_4*_s184)
+    _Mbar_0_1 = _inv*(_Z_1_0*_s90 + _Z_1_1*_s127 + _Z_1_2*_s163 + _Z_1_3*_s154 + _Z_1_4*_s184)
+    _Mbar_0_2 = _inv*(_Z_2_0*_s90 + _Z_2_1*_s127 + _Z_2_2*_s163 + _Z_2_3*_s154 + _Z_2_4*_s184)
+    _Mbar_0_3 = _inv*(_Z_3_0*_s90 + _Z_3_1*_s127 + _Z_3_2*_s163 + _Z_3_3*_s154 + _Z_3_4*_s184)
+    _Mbar_0_4 = _inv*(_Z_4_0*_s90 + _Z_4_1*_s127 + _Z_4_2*_s163 + _Z_4_3*_s154 + _Z_4_4*_s184)
+    _Mbar_1_0 = _inv*(_Z_0_0*_s37 + _Z_0_1*_s212 + _Z_0_2*_s195 + _Z_0_3*_s217 + _Z_0_4*_s210)
+    _Mbar_1_1 = _inv*(_Z_1_0*_s37 + _Z_1_1*_s212 + _Z_1_2*_s195 + _Z_1_3*_s217 + _Z_1_4*_s210)
+    _Mbar_1_2 = _inv*(_Z_2_0*_s37 + _Z_2_1*_s212 + _Z_2_2*_s195 + _Z_2_3*_s217 + _Z_2_4*_s210)
+    _Mbar_1_3 = _inv*(_Z_3_0*_s37 + _Z_3_1*_s212 + _Z_3_2*_s195 + _Z_3_3*_s217 + _Z_3_4*_s210)
+    _Mbar_1_4 = _inv*(_Z_4_0*_s37 + _Z_4_1*_s212 + _Z_4_2*_s195 + _Z_4_3*_s217 + _Z_4_4*_s210)
+    _Mbar_2_0 = _inv*(_Z_0_0*_s100 + _Z_0_1*_s219 + _Z_0_2*_s235 + _Z_0_3*_s230 + _Z_0_4*_s239)
+    _Mbar_2_1 = _inv*(_Z_1_0*_s100 + _Z_1_1*_s219 + _Z_1_2*_s235 + _Z_1_3*_s230 + _Z_1_4*_s239)
+    _Mbar_2_2 = _inv*(_Z_2_0*_s100 + _Z_2_1*_s219 + _Z_2_2*_s235 + _Z_2_3*_s230 + _Z_2_4*_s239)
+    _Mbar_2_3 = _inv*(_Z_3_0*_s100 + _Z_3_1*_s219 + _Z_3_2*_s235 + _Z_3_3*_s230 + _Z_3_4*_s239)
+    _Mbar_2_4 = _inv*(_Z_4_0*_s100 + _Z_4_1*_s219 + _Z_4_2*_s235 + _Z_4_3*_s230 + _Z_4_4*_s239)
+    _Mbar_3_0 = _inv*(_Z_0_0*_s71 + _Z_0_1*_s262 + _Z_0_2*_s250 + _Z_0_3*_s269 + _Z_0_4*_s261)
+    _Mbar_3_1 = _inv*(_Z_1_0*_s71 + _Z_1_1*_s262 + _Z_1_2*_s250 + _Z_1_3*_s269 + _Z_1_4*_s261)
+    _Mbar_3_2 = _inv*(_Z_2_0*_s71 + _Z_2_1*_s262 + _Z_2_2*_s250 + _Z_2_3*_s269 + _Z_2_4*_s261)
+    _Mbar_3_3 = _inv*(_Z_3_0*_s71 + _Z_3_1*_s262 + _Z_3_2*_s250 + _Z_3_3*_s269 + _Z_3_4*_s261)
+    _Mbar_3_4 = _inv*(_Z_4_0*_s71 + _Z_4_1*_s262 + _Z_4_2*_s250 + _Z_4_3*_s269 + _Z_4_4*_s261)
+    _Mbar_4_0 = _inv*(_Z_0_0*_s124 + _Z_0_1*_s272 + _Z_0_2*_s287 + _Z_0_3*_s282 + _Z_0_4*_s294)
+    _Mbar_4_1 = _inv*(_Z_1_0*_s124 + _Z_1_1*_s272 + _Z_1_2*_s287 + _Z_1_3*_s282 + _Z_1_4*_s294)
+    _Mbar_4_2 = _inv*(_Z_2_0*_s124 + _Z_2_1*_s272 + _Z_2_2*_s287 + _Z_2_3*_s282 + _Z_2_4*_s294)
+    _Mbar_4_3 = _inv*(_Z_3_0*_s124 + _Z_3_1*_s272 + _Z_3_2*_s287 + _Z_3_3*_s282 + _Z_3_4*_s294)
+    _Mbar_4_4 = _inv*(_Z_4_0*_s124 + _Z_4_1*_s272 + _Z_4_2*_s287 + _Z_4_3*_s282 + _Z_4_4*_s294)
+    _s0 = 0*_JT_2_2
+    _s1 = _JT_2_3*0
+    _s2 = 0*0
     _s3 = _s1 + _s2
     _s4 = _s0 + _s3
-    _s5 = _a2_0*_a3_2
-    _s6 = _a3_0*_a3_3
-    _s7 = _a3_4*_a4_0
+    _s5 = 0*_JT_3_2
+    _s6 = 0*_JT_3_3
+    _s7 = _JT_3_4*0
     _s8 = _s6 + _s7
     _s9 = _s5 + _s8
-    _s10 = _a2_0*_a4_2
-    _s11 = _a4_0*_a4_4
-    _s12 = _a3_0*_a4_3 + _s11
+    _s10 = 0*_tmp41
+    _s11 = 0*_tmp46
+    _s12 = 0*_JT_4_3 + _s11
     _s13 = _s10 + _s12
-    _s14 = _a2_2*_s4 + _a2_3*_s9 + _a2_4*_s13
-    _s15 = _a3_2*_s4 + _a3_3*_s9 + _a3_4*_s13
-    _s16 = _a4_2*_s4 + _a4_3*_s9 + _a4_4*_s13
-    _s17 = _a1_2*_a2_0
-    _s18 = _a1_3*_a3_0
-    _s19 = _a1_4*_a4_0
+    _s14 = _JT_2_2*_s4 + _JT_2_3*_s9 + 0*_s13
+    _s15 = _JT_3_2*_s4 + _JT_3_3*_s9 + _JT_3_4*_s13
+    _s16 = _tmp41*_s4 + _JT_4_3*_s9 + _tmp46*_s13
+    _s17 = _JT_1_2*0
+    _s18 = _JT_1_3*0
+    _s19 = 0*0
     _s20 = _s18 + _s19
-    _s21 = _a3_3 + _a4_4
+    _s21 = _JT_3_3 + _tmp46
     _s22 = -_s21
-    _s23 = _a2_3*_a3_2
-    _s24 = _a2_4*_a4_2
+    _s23 = _JT_2_3*_JT_3_2
+    _s24 = 0*_tmp41
     _s25 = _s23 + _s24
-    _s26 = _a3_4*_a4_3
-    _s27 = -_a3_3*_a4_4 + _s26
-    _s28 = -_a2_2*_s22 - _s25 - _s27
-    _s29 = _a3_4*_a4_2
-    _s30 = _a3_2*_a3_3 + _s29
-    _s31 = _a3_2*_a4_3
-    _s32 = _a4_2*_a4_4
+    _s26 = _JT_3_4*_JT_4_3
+    _s27 = -_JT_3_3*_tmp46 + _s26
+    _s28 = -_JT_2_2*_s22 - _s25 - _s27
+    _s29 = _JT_3_4*_tmp41
+    _s30 = _JT_3_2*_JT_3_3 + _s29
+    _s31 = _JT_3_2*_JT_4_3
+    _s32 = _tmp41*_tmp46
     _s33 = _s31 + _s32
-    _s34 = _a3_3*_a4_4 - _s26
-    _s35 = -_a2_2*_s34 - _a2_3*_s30 - _a2_4*_s33 - _s22*_s25
-    _s36 = -_a2_2 - _s21
-    _s37 = _a1_0*_s35 + _a1_2*_s14 + _a1_3*_s15 + _a1_4*_s16 - _s28*(-_s17 - _s20) - _s36*(-_a1_2*_s4 - _a1_3*_s9 - _a1_4*_s13)
-    _s38 = _a2_0*_a2_1
-    _s39 = _a2_2*_a3_0 + _s38
+    _s34 = _JT_3_3*_tmp46 - _s26
+    _s35 = -_JT_2_2*_s34 - _JT_2_3*_s30 - 0*_s33 - _s22*_s25
+    _s36 = -_JT_2_2 - _s21
+    _s37 = _JT_1_0*_s35 + _JT_1_2*_s14 + _JT_1_3*_s15 + 0*_s16 - _s28*(-_s17 - _s20) - _s36*(-_JT_1_2*_s4 - _JT_1_3*_s9 - 0*_s13)
+    _s38 = 0*0
+    _s39 = _JT_2_2*0 + _s38
     _s40 = _s2 + _s39
-    _s41 = _a2_0*_a3_1
-    _s42 = _a3_0*_a3_2
+    _s41 = 0*0
+    _s42 = 0*_JT_3_2
     _s43 = _s41 + _s42
     _s44 = _s43 + _s7
-    _s45 = _a2_0*_a4_1
-    _s46 = _a3_0*_a4_2
+    _s45 = 0*0
+    _s46 = 0*_tmp41
     _s47 = _s45 + _s46
     _s48 = _s11 + _s47
-    _s49 = _a2_1*_s40 + _a2_2*_s44 + _a2_4*_s48
-    _s50 = _a3_1*_s40 + _a3_2*_s44 + _a3_4*_s48
-    _s51 = _a4_1*_s40 + _a4_2*_s44 + _a4_4*_s48
-    _s52 = _a1_1*_a2_0
-    _s53 = _a1_2*_a3_0
+    _s49 = 0*_s40 + _JT_2_2*_s44 + 0*_s48
+    _s50 = 0*_s40 + _JT_3_2*_s44 + _JT_3_4*_s48
+    _s51 = 0*_s40 + _tmp41*_s44 + _tmp46*_s48
+    _s52 = _tmp32*0
+    _s53 = _JT_1_2*0
     _s54 = _s52 + _s53
-    _s55 = _a3_2 + _a4_4
+    _s55 = _JT_3_2 + _tmp46
     _s56 = -_s55
-    _s57 = _a2_2*_a3_1
-    _s58 = _a2_4*_a4_1
+    _s57 = _JT_2_2*0
+    _s58 = 0*0
     _s59 = _s57 + _s58
-    _s60 = -_a3_2*_a4_4 + _s29
-    _s61 = -_a2_1*_s56 - _s59 - _s60
-    _s62 = _a3_1*_a3_2
-    _s63 = _a3_4*_a4_1
+    _s60 = -_JT_3_2*_tmp46 + _s29
+    _s61 = -0*_s56 - _s59 - _s60
+    _s62 = 0*_JT_3_2
+    _s63 = _JT_3_4*0
     _s64 = _s62 + _s63
-    _s65 = _a3_1*_a4_2
-    _s66 = _a4_1*_a4_4
+    _s65 = 0*_tmp41
+    _s66 = 0*_tmp46
     _s67 = _s65 + _s66
-    _s68 = _a3_2*_a4_4 - _s29
-    _s69 = -_a2_1*_s68 - _a2_2*_s64 - _a2_4*_s67 - _s56*_s59
-    _s70 = -_a2_1 - _s55
-    _s71 = _a1_0*_s69 + _a1_1*_s49 + _a1_2*_s50 + _a1_4*_s51 - _s61*(-_s19 - _s54) - _s70*(-_a1_1*_s40 - _a1_2*_s44 - _a1_4*_s48)
-    _s72 = _a2_1*_a2_2
-    _s73 = _a2_3*_a3_1
+    _s68 = _JT_3_2*_tmp46 - _s29
+    _s69 = -0*_s68 - _JT_2_2*_s64 - 0*_s67 - _s56*_s59
+    _s70 = -0 - _s55
+    _s71 = _JT_1_0*_s69 + _tmp32*_s49 + _JT_1_2*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp32*_s40 - _JT_1_2*_s44 - 0*_s48)
+    _s72 = 0*_JT_2_2
+    _s73 = _JT_2_3*0
     _s74 = _s58 + _s73
     _s75 = _s72 + _s74
-    _s76 = _a2_1*_a3_2
-    _s77 = _a3_1*_a3_3
+    _s76 = 0*_JT_3_2
+    _s77 = 0*_JT_3_3
     _s78 = _s63 + _s77
     _s79 = _s76 + _s78
-    _s80 = _a2_1*_a4_2
-    _s81 = _a3_1*_a4_3 + _s66
+    _s80 = 0*_tmp41
+    _s81 = 0*_JT_4_3 + _s66
     _s82 = _s80 + _s81
-    _s83 = _a2_2*_s75 + _a2_3*_s79 + _a2_4*_s82
-    _s84 = _a3_2*_s75 + _a3_3*_s79 + _a3_4*_s82
-    _s85 = _a4_2*_s75 + _a4_3*_s79 + _a4_4*_s82
-    _s86 = _a1_2*_a2_1
-    _s87 = _a1_3*_a3_1
-    _s88 = _a1_4*_a4_1
+    _s83 = _JT_2_2*_s75 + _JT_2_3*_s79 + 0*_s82
+    _s84 = _JT_3_2*_s75 + _JT_3_3*_s79 + _JT_3_4*_s82
+    _s85 = _tmp41*_s75 + _JT_4_3*_s79 + _tmp46*_s82
+    _s86 = _JT_1_2*0
+    _s87 = _JT_1_3*0
+    _s88 = 0*0
     _s89 = _s87 + _s88
-    _s90 = -_a1_1*_s35 - _a1_2*_s83 - _a1_3*_s84 - _a1_4*_s85 + _s28*(-_s86 - _s89) + _s36*(-_a1_2*_s75 - _a1_3*_s79 - _a1_4*_s82)
+    _s90 = -_tmp32*_s35 - _JT_1_2*_s83 - _JT_1_3*_s84 - 0*_s85 + _s28*(-_s86 - _s89) + _s36*(-_JT_1_2*_s75 - _JT_1_3*_s79 - 0*_s82)
     _s91 = _s3 + _s38
     _s92 = _s41 + _s8
     _s93 = _s12 + _s45
-    _s94 = _a2_1*_s91 + _a2_3*_s92 + _a2_4*_s93
-    _s95 = _a3_1*_s91 + _a3_3*_s92 + _a3_4*_s93
-    _s96 = _a4_1*_s91 + _a4_3*_s92 + _a4_4*_s93
-    _s97 = -_a2_1*_s22 - _s27 - _s74
-    _s98 = -_a2_1*_s34 - _a2_3*_s78 - _a2_4*_s81 - _s22*_s74
-    _s99 = -_a2_1 - _s21
-    _s100 = -_a1_0*_s98 - _a1_1*_s94 - _a1_3*_s95 - _a1_4*_s96 + _s97*(-_s20 - _s52) + _s99*(-_a1_1*_s91 - _a1_3*_s92 - _a1_4*_s93)
-    _s101 = _a2_3*_a4_0
+    _s94 = 0*_s91 + _JT_2_3*_s92 + 0*_s93
+    _s95 = 0*_s91 + _JT_3_3*_s92 + _JT_3_4*_s93
+    _s96 = 0*_s91 + _JT_4_3*_s92 + _tmp46*_s93
+    _s97 = -0*_s22 - _s27 - _s74
+    _s98 = -0*_s34 - _JT_2_3*_s78 - 0*_s81 - _s22*_s74
+    _s99 = -0 - _s21
+    _s100 = -_JT_1_0*_s98 - _tmp32*_s94 - _JT_1_3*_s95 - 0*_s96 + _s97*(-_s20 - _s52) + _s99*(-_tmp32*_s91 - _JT_1_3*_s92 - 0*_s93)
+    _s101 = _JT_2_3*0
     _s102 = _s101 + _s39
-    _s103 = _a3_3*_a4_0
+    _s103 = _JT_3_3*0
     _s104 = _s103 + _s43
-    _s105 = _a4_0*_a4_3
+    _s105 = 0*_JT_4_3
     _s106 = _s105 + _s47
-    _s107 = _a2_1*_s102 + _a2_2*_s104 + _a2_3*_s106
-    _s108 = _a3_1*_s102 + _a3_2*_s104 + _a3_3*_s106
-    _s109 = _a4_1*_s102 + _a4_2*_s104 + _a4_3*_s106
-    _s110 = _a1_3*_a4_0
-    _s111 = _a3_2 + _a4_3
+    _s107 = 0*_s102 + _JT_2_2*_s104 + _JT_2_3*_s106
+    _s108 = 0*_s102 + _JT_3_2*_s104 + _JT_3_3*_s106
+    _s109 = 0*_s102 + _tmp41*_s104 + _JT_4_3*_s106
+    _s110 = _JT_1_3*0
+    _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
-    _s113 = _a2_3*_a4_1
+    _s113 = _JT_2_3*0
     _s114 = _s113 + _s57
-    _s115 = _a3_3*_a4_2
-    _s116 = -_a3_2*_a4_3 + _s115
-    _s117 = -_a2_1*_s112 - _s114 - _s116
-    _s118 = _a3_3*_a4_1 + _s62
-    _s119 = _a4_1*_a4_3
+    _s115 = _JT_3_3*_tmp41
+    _s116 = -_JT_3_2*_JT_4_3 + _s115
+    _s117 = -0*_s112 - _s114 - _s116
+    _s118 = _JT_3_3*0 + _s62
+    _s119 = 0*_JT_4_3
     _s120 = _s119 + _s65
     _s121 = -_s115 + _s31
-    _s122 = -_a2_1*_s121 - _a2_2*_s118 - _a2_3*_s120 - _s112*_s114
-    _s123 = -_a2_1 - _s111
-    _s124 = -_a1_0*_s122 - _a1_1*_s107 - _a1_2*_s108 - _a1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_a1_1*_s102 - _a1_2*_s104 - _a1_3*_s106)
-    _s125 = _a0_4*_a4_1
-    _s126 = _a0_3*_a3_1 + _s125
-    _s127 = _a1_1*_a1_2
-    _s128 = _a1_3*_a2_1
+    _s122 = -0*_s121 - _JT_2_2*_s118 - _JT_2_3*_s120 - _s112*_s114
+    _s123 = -0 - _s111
+    _s124 = -_JT_1_0*_s122 - _tmp32*_s107 - _JT_1_2*_s108 - _JT_1_3*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp32*_s102 - _JT_1_2*_s104 - _JT_1_3*_s106)
+    _s125 = 0*0
+    _s126 = _JT_0_3*0 + _s125
+    _s127 = _tmp32*_JT_1_2
+    _s128 = _JT_1_3*0
     _s129 = _s128 + _s88
     _s130 = _s127 + _s129
-    _s131 = _a1_1*_a2_2
-    _s132 = _a2_1*_a2_3
+    _s131 = _tmp32*_JT_2_2
+    _s132 = 0*_JT_2_3
     _s133 = _s132 + _s58
     _s134 = _s131 + _s133
-    _s135 = _a1_1*_a4_2
-    _s136 = _a2_1*_a4_3 + _s66
+    _s135 = _tmp32*_tmp41
+    _s136 = 0*_JT_4_3 + _s66
     _s137 = _s135 + _s136
-    _s138 = _a0_2*_a1_1
-    _s139 = _a0_3*_a2_1 + _s138
-    _s140 = _a2_3 + _a4_4
+    _s138 = _JT_0_2*_tmp32
+    _s139 = _JT_0_3*0 + _s138
+    _s140 = _JT_2_3 + _tmp46
     _s141 = -_s140
-    _s142 = _a1_3*_a2_2
-    _s143 = _a1_4*_a4_2
+    _s142 = _JT_1_3*_JT_2_2
+    _s143 = 0*_tmp41
     _s144 = _s142 + _s143
-    _s145 = _a2_4*_a4_3
-    _s146 = -_a2_3*_a4_4 + _s145
-    _s147 = -_a1_2*_s141 - _s144 - _s146
-    _s148 = _a2_2*_a2_3
-    _s149 = _a2_2*_a4_3
-    _s150 = _a2_3*_a4_4 - _s145
-    _s151 = -_a1_2*_s150 - _a1_3*(_s148 + _s24) - _a1_4*(_s149 + _s32) - _s141*_s144
-    _s152 = -_a1_2 - _s140
+    _s145 = 0*_JT_4_3
+    _s146 = -_JT_2_3*_tmp46 + _s145
+    _s147 = -_JT_1_2*_s141 - _s144 - _s146
+    _s148 = _JT_2_2*_JT_2_3
+    _s149 = _JT_2_2*_JT_4_3
+    _s150 = _JT_2_3*_tmp46 - _s145
+    _s151 = -_JT_1_2*_s150 - _JT_1_3*(_s148 + _s24) - 0*(_s149 + _s32) - _s141*_s144
+    _s152 = -_JT_1_2 - _s140
     _s153 = _s127 + _s89
-    _s154 = _a1_1*_a3_2
+    _s154 = _tmp32*_JT_3_2
     _s155 = _s154 + _s78
     _s156 = _s135 + _s81
-    _s157 = _a1_3*_a3_2 + _s143
-    _s158 = -_a1_2*_s22 - _s157 - _s27
-    _s159 = -_a1_2*_s34 - _a1_3*_s30 - _a1_4*_s33 - _s157*_s22
-    _s160 = -_a1_2 - _s21
-    _s161 = _a1_4*_a3_1
+    _s157 = _JT_1_3*_JT_3_2 + _s143
+    _s158 = -_JT_1_2*_s22 - _s157 - _s27
+    _s159 = -_JT_1_2*_s34 - _JT_1_3*_s30 - 0*_s33 - _s157*_s22
+    _s160 = -_JT_1_2 - _s21
+    _s161 = 0*0
     _s162 = _s128 + _s161
     _s163 = _s127 + _s162
-    _s164 = _a2_4*_a3_1
+    _s164 = 0*0
     _s165 = _s132 + _s164
     _s166 = _s131 + _s165
-    _s167 = _a3_1*_a3_4
-    _s168 = _a2_1*_a3_3 + _s167
+    _s167 = 0*_JT_3_4
+    _s168 = 0*_JT_3_3 + _s167
     _s169 = _s154 + _s168
-    _s170 = _a2_3 + _a3_4
+    _s170 = _JT_2_3 + _JT_3_4
     _s171 = -_s170
-    _s172 = _a1_4*_a3_2 + _s142
-    _s173 = _a2_4*_a3_3
-    _s174 = -_a2_3*_a3_4 + _s173
-    _s175 = -_a1_2*_s171 - _s172 - _s174
-    _s176 = _a2_4*_a3_2
-    _s177 = _a2_2*_a3_3
-    _s178 = _a2_3*_a3_4 - _s173
-    _s179 = -_a1_2*_s178 - _a1_3*(_s148 + _s176) - _a1_4*(_a3_2*_a3_4 + _s177) - _s171*_s172
-    _s180 = -_a1_2 - _s170
-    _s181 = _a1_0*_a1_2
+    _s172 = 0*_JT_3_2 + _s142
+    _s173 = 0*_JT_3_3
+    _s174 = -_JT_2_3*_JT_3_4 + _s173
+    _s175 = -_JT_1_2*_s171 - _s172 - _s174
+    _s176 = 0*_JT_3_2
+    _s177 = _JT_2_2*_JT_3_3
+    _s178 = _JT_2_3*_JT_3_4 - _s173
+    _s179 = -_JT_1_2*_s178 - _JT_1_3*(_s148 + _s176) - 0*(_JT_3_2*_JT_3_4 + _s177) - _s171*_s172
+    _s180 = -_JT_1_2 - _s170
+    _s181 = _JT_1_0*_JT_1_2
     _s182 = _s181 + _s20
-    _s183 = _a1_0*_a3_2
+    _s183 = _JT_1_0*_JT_3_2
     _s184 = _s183 + _s8
-    _s185 = _a1_0*_a4_2
+    _s185 = _JT_1_0*_tmp41
     _s186 = _s12 + _s185
-    _s187 = _a0_2*_a1_0
-    _s188 = _a0_3*_a3_0
-    _s189 = _a0_4*_a4_0
+    _s187 = _JT_0_2*_JT_1_0
+    _s188 = _JT_0_3*0
+    _s189 = 0*0
     _s190 = _s188 + _s189
-    _s191 = _a1_4*_a3_0
-    _s192 = _a1_3*_a2_0
+    _s191 = 0*0
+    _s192 = _JT_1_3*0
     _s193 = _s181 + _s192
     _s194 = _s191 + _s193
-    _s195 = _a2_4*_a3_0
-    _s196 = _a2_0*_a2_3
-    _s197 = _a1_0*_a2_2 + _s196
+    _s195 = 0*0
+    _s196 = 0*_JT_2_3
+    _s197 = _JT_1_0*_JT_2_2 + _s196
     _s198 = _s195 + _s197
-    _s199 = _a3_0*_a3_4
-    _s200 = _a2_0*_a3_3 + _s199
+    _s199 = 0*_JT_3_4
+    _s200 = 0*_JT_3_3 + _s199
     _s201 = _s183 + _s200
-    _s202 = _a0_4*_a3_0
-    _s203 = _a0_3*_a2_0
+    _s202 = 0*0
+    _s203 = _JT_0_3*0
     _s204 = _s187 + _s203
-    _s205 = _a0_2*_a2_0
+    _s205 = _JT_0_2*0
     _s206 = _s19 + _s193
     _s207 = _s197 + _s2
-    _s208 = _a2_0*_a4_3 + _s11
+    _s208 = 0*_JT_4_3 + _s11
     _s209 = _s185 + _s208
-    _s210 = _a0_1*_a2_0
-    _s211 = _a1_0*_a1_1
+    _s210 = _JT_0_1*0
+    _s211 = _JT_1_0*_tmp32
     _s212 = _s192 + _s211
     _s213 = _s19 + _s212
-    _s214 = _a1_0*_a2_1
+    _s214 = _JT_1_0*0
     _s215 = _s196 + _s214
     _s216 = _s2 + _s215
-    _s217 = _a1_0*_a4_1
+    _s217 = _JT_1_0*0
     _s218 = _s208 + _s217
-    _s219 = _a0_1*_a1_0
+    _s219 = _JT_0_1*_JT_1_0
     _s220 = _s203 + _s219
     _s221 = _s20 + _s211
-    _s222 = _a1_0*_a3_1
+    _s222 = _JT_1_0*0
     _s223 = _s222 + _s8
     _s224 = _s12 + _s217
     _s225 = _s191 + _s212
@@ -9486,9 +9043,9 @@ def task_operational_bias(q, eta, p):
     _s231 = _s230 + _s7
     _s232 = _s11 + _s217
     _s233 = _s232 + _s46
-    _s234 = _a0_2*_a3_0
+    _s234 = _JT_0_2*0
     _s235 = _s189 + _s234
-    _s236 = _a1_2*_a3_1
+    _s236 = _JT_1_2*0
     _s237 = _s236 + _s88
     _s238 = _s17 + _s211
     _s239 = _s191 + _s238
@@ -9497,25 +9054,25 @@ def task_operational_bias(q, eta, p):
     _s242 = _s222 + _s5
     _s243 = _s199 + _s242
     _s244 = _s205 + _s219
-    _s245 = _a2_2 + _a3_4
+    _s245 = _JT_2_2 + _JT_3_4
     _s246 = -_s245
     _s247 = _s161 + _s86
     _s248 = _s17 + _s228
     _s249 = _s2 + _s240
     _s250 = _s10 + _s232
-    _s251 = _a2_2 + _a4_4
+    _s251 = _JT_2_2 + _tmp46
     _s252 = -_s251
     _s253 = _s86 + _s88
-    _s254 = _a0_3*_a4_0
+    _s254 = _JT_0_3*0
     _s255 = _s234 + _s254
     _s256 = _s110 + _s238
     _s257 = _s101 + _s240
     _s258 = _s105 + _s217
     _s259 = _s10 + _s258
-    _s260 = _a2_2 + _a4_3
+    _s260 = _JT_2_2 + _JT_4_3
     _s261 = -_s260
-    _s262 = _a2_3*_a4_2
-    _s263 = _a1_3*_a4_1
+    _s262 = _JT_2_3*_tmp41
+    _s263 = _JT_1_3*0
     _s264 = _s263 + _s86
     _s265 = _s110 + _s211 + _s53
     _s266 = _s103 + _s230
@@ -9524,18 +9081,79 @@ def task_operational_bias(q, eta, p):
     _s269 = _s18 + _s238
     _s270 = _s1 + _s240
     _s271 = _s242 + _s6
-    _s272 = _a2_2 + _a3_3
+    _s272 = _JT_2_2 + _JT_3_3
     _s273 = -_s272
     _s274 = _s86 + _s87
-    _det = _a0_0*_s90 + _a0_1*_s37 + _a0_2*_s100 + _a0_3*_s71 + _a0_4*_s124
+    _det = _tmp8*_s90 + _JT_0_1*_s37 + _JT_0_2*_s100 + _JT_0_3*_s71 + 0*_s124
     _inv = 1/_det
-    _a = np.zeros(_batch + (5,))
-    _a[..., 0] = _inv*(_b0_0*_s90 + _b1_0*(_a0_1*_s35 + _a0_2*_s83 + _a0_3*_s84 + _a0_4*_s85 - _s28*(-_a0_2*_a2_1 - _s126) - _s36*(-_a0_2*_s75 - _a0_3*_s79 - _a0_4*_s82)) + _b2_0*(-_a0_1*_s159 - _a0_2*(_a1_2*_s153 + _a1_3*_s155 + _a1_4*_s156) - _a0_3*(_a3_2*_s153 + _a3_3*_s155 + _a3_4*_s156) - _a0_4*(_a4_2*_s153 + _a4_3*_s155 + _a4_4*_s156) + _s158*(-_s126 - _s138) + _s160*(-_a0_2*_s153 - _a0_3*_s155 - _a0_4*_s156)) + _b3_0*(_a0_1*_s151 + _a0_2*(_a1_2*_s130 + _a1_3*_s134 + _a1_4*_s137) + _a0_3*(_a2_2*_s130 + _a2_3*_s134 + _a2_4*_s137) + _a0_4*(_a4_2*_s130 + _a4_3*_s134 + _a4_4*_s137) - _s147*(-_s125 - _s139) - _s152*(-_a0_2*_s130 - _a0_3*_s134 - _a0_4*_s137)) + _b4_0*(-_a0_1*_s179 - _a0_2*(_a1_2*_s163 + _a1_3*_s166 + _a1_4*_s169) - _a0_3*(_a2_2*_s163 + _a2_3*_s166 + _a2_4*_s169) - _a0_4*(_a3_2*_s163 + _a3_3*_s166 + _a3_4*_s169) + _s175*(-_a0_4*_a3_1 - _s139) + _s180*(-_a0_2*_s163 - _a0_3*_s166 - _a0_4*_s169)))
-    _a[..., 1] = _inv*(_b0_0*_s37 + _b1_0*(-_a0_0*_s35 - _a0_2*_s14 - _a0_3*_s15 - _a0_4*_s16 + _s28*(-_s190 - _s205) + _s36*(-_a0_2*_s4 - _a0_3*_s9 - _a0_4*_s13)) + _b2_0*(_a0_0*_s159 + _a0_2*(_a1_2*_s182 + _a1_3*_s184 + _a1_4*_s186) + _a0_3*(_a3_2*_s182 + _a3_3*_s184 + _a3_4*_s186) + _a0_4*(_a4_2*_s182 + _a4_3*_s184 + _a4_4*_s186) - _s158*(-_s187 - _s190) - _s160*(-_a0_2*_s182 - _a0_3*_s184 - _a0_4*_s186)) + _b3_0*(-_a0_0*_s151 - _a0_2*(_a1_2*_s206 + _a1_3*_s207 + _a1_4*_s209) - _a0_3*(_a2_2*_s206 + _a2_3*_s207 + _a2_4*_s209) - _a0_4*(_a4_2*_s206 + _a4_3*_s207 + _a4_4*_s209) + _s147*(-_s189 - _s204) + _s152*(-_a0_2*_s206 - _a0_3*_s207 - _a0_4*_s209)) + _b4_0*(_a0_0*_s179 + _a0_2*(_a1_2*_s194 + _a1_3*_s198 + _a1_4*_s201) + _a0_3*(_a2_2*_s194 + _a2_3*_s198 + _a2_4*_s201) + _a0_4*(_a3_2*_s194 + _a3_3*_s198 + _a3_4*_s201) - _s175*(-_s202 - _s204) - _s180*(-_a0_2*_s194 - _a0_3*_s198 - _a0_4*_s201)))
-    _a[..., 2] = _inv*(_b0_0*_s100 + _b1_0*(_a0_0*_s98 + _a0_1*_s94 + _a0_3*_s95 + _a0_4*_s96 - _s97*(-_s190 - _s210) - _s99*(-_a0_1*_s91 - _a0_3*_s92 - _a0_4*_s93)) + _b2_0*(-_a0_0*(-_a1_1*_s34 - _a1_3*_s78 - _a1_4*_s81 - _s22*_s89) - _a0_1*(_a1_1*_s221 + _a1_3*_s223 + _a1_4*_s224) - _a0_3*(_a3_1*_s221 + _a3_3*_s223 + _a3_4*_s224) - _a0_4*(_a4_1*_s221 + _a4_3*_s223 + _a4_4*_s224) + (-_a1_1 - _s21)*(-_a0_1*_s221 - _a0_3*_s223 - _a0_4*_s224) + (-_s190 - _s219)*(-_a1_1*_s22 - _s27 - _s89)) + _b3_0*(_a0_0*(-_a1_1*_s150 - _a1_3*_s133 - _a1_4*_s136 - _s129*_s141) + _a0_1*(_a1_1*_s213 + _a1_3*_s216 + _a1_4*_s218) + _a0_3*(_a2_1*_s213 + _a2_3*_s216 + _a2_4*_s218) + _a0_4*(_a4_1*_s213 + _a4_3*_s216 + _a4_4*_s218) - (-_a1_1 - _s140)*(-_a0_1*_s213 - _a0_3*_s216 - _a0_4*_s218) - (-_s189 - _s220)*(-_a1_1*_s141 - _s129 - _s146)) + _b4_0*(-_a0_0*(-_a1_1*_s178 - _a1_3*_s165 - _a1_4*_s168 - _s162*_s171) - _a0_1*(_a1_1*_s225 + _a1_3*_s226 + _a1_4*_s227) - _a0_3*(_a2_1*_s225 + _a2_3*_s226 + _a2_4*_s227) - _a0_4*(_a3_1*_s225 + _a3_3*_s226 + _a3_4*_s227) + (-_a1_1 - _s170)*(-_a0_1*_s225 - _a0_3*_s226 - _a0_4*_s227) + (-_s202 - _s220)*(-_a1_1*_s171 - _s162 - _s174)))
-    _a[..., 3] = _inv*(_b0_0*_s71 + _b1_0*(-_a0_0*_s69 - _a0_1*_s49 - _a0_2*_s50 - _a0_4*_s51 + _s61*(-_s210 - _s235) + _s70*(-_a0_1*_s40 - _a0_2*_s44 - _a0_4*_s48)) + _b2_0*(_a0_0*(-_a1_1*_s68 - _a1_2*_s64 - _a1_4*_s67 - _s237*_s56) + _a0_1*(_a1_1*_s229 + _a1_2*_s231 + _a1_4*_s233) + _a0_2*(_a3_1*_s229 + _a3_2*_s231 + _a3_4*_s233) + _a0_4*(_a4_1*_s229 + _a4_2*_s231 + _a4_4*_s233) - (-_a1_1 - _s55)*(-_a0_1*_s229 - _a0_2*_s231 - _a0_4*_s233) - (-_s219 - _s235)*(-_a1_1*_s56 - _s237 - _s60)) + _b3_0*(-_a0_0*(-_a1_1*(_a2_2*_a4_4 - _s24) - _a1_2*(_s58 + _s72) - _a1_4*(_s66 + _s80) - _s252*_s253) - _a0_1*(_a1_1*_s248 + _a1_2*_s249 + _a1_4*_s250) - _a0_2*(_a2_1*_s248 + _a2_2*_s249 + _a2_4*_s250) - _a0_4*(_a4_1*_s248 + _a4_2*_s249 + _a4_4*_s250) + (-_a1_1 - _s251)*(-_a0_1*_s248 - _a0_2*_s249 - _a0_4*_s250) + (-_s189 - _s244)*(-_a1_1*_s252 + _a2_2*_a4_4 - _s24 - _s253)) + _b4_0*(_a0_0*(-_a1_1*(_a2_2*_a3_4 - _s176) - _a1_2*(_s164 + _s72) - _a1_4*(_s167 + _s76) - _s246*_s247) + _a0_1*(_a1_1*_s239 + _a1_2*_s241 + _a1_4*_s243) + _a0_2*(_a2_1*_s239 + _a2_2*_s241 + _a2_4*_s243) + _a0_4*(_a3_1*_s239 + _a3_2*_s241 + _a3_4*_s243) - (-_a1_1 - _s245)*(-_a0_1*_s239 - _a0_2*_s241 - _a0_4*_s243) - (-_s202 - _s244)*(-_a1_1*_s246 + _a2_2*_a3_4 - _s176 - _s247)))
-    _a[..., 4] = _inv*(_b0_0*_s124 + _b1_0*(_a0_0*_s122 + _a0_1*_s107 + _a0_2*_s108 + _a0_3*_s109 - _s117*(-_s210 - _s255) - _s123*(-_a0_1*_s102 - _a0_2*_s104 - _a0_3*_s106)) + _b2_0*(-_a0_0*(-_a1_1*_s121 - _a1_2*_s118 - _a1_3*_s120 - _s112*_s268) - _a0_1*(_a1_1*_s265 + _a1_2*_s266 + _a1_3*_s267) - _a0_2*(_a3_1*_s265 + _a3_2*_s266 + _a3_3*_s267) - _a0_3*(_a4_1*_s265 + _a4_2*_s266 + _a4_3*_s267) + (-_a1_1 - _s111)*(-_a0_1*_s265 - _a0_2*_s266 - _a0_3*_s267) + (-_s219 - _s255)*(-_a1_1*_s112 - _s116 - _s268)) + _b3_0*(_a0_0*(-_a1_1*(_s149 - _s262) - _a1_2*(_s113 + _s72) - _a1_3*(_s119 + _s80) - _s261*_s264) + _a0_1*(_a1_1*_s256 + _a1_2*_s257 + _a1_3*_s259) + _a0_2*(_a2_1*_s256 + _a2_2*_s257 + _a2_3*_s259) + _a0_3*(_a4_1*_s256 + _a4_2*_s257 + _a4_3*_s259) - (-_a1_1 - _s260)*(-_a0_1*_s256 - _a0_2*_s257 - _a0_3*_s259) - (-_s244 - _s254)*(-_a1_1*_s261 + _a2_2*_a4_3 - _s262 - _s264)) + _b4_0*(-_a0_0*(-_a1_1*(_s177 - _s23) - _a1_2*(_s72 + _s73) - _a1_3*(_s76 + _s77) - _s273*_s274) - _a0_1*(_a1_1*_s269 + _a1_2*_s270 + _a1_3*_s271) - _a0_2*(_a2_1*_s269 + _a2_2*_s270 + _a2_3*_s271) - _a0_3*(_a3_1*_s269 + _a3_2*_s270 + _a3_3*_s271) + (-_a1_1 - _s272)*(-_a0_1*_s269 - _a0_2*_s270 - _a0_3*_s271) + (-_s188 - _s244)*(-_a1_1*_s273 + _a2_2*_a3_3 - _s23 - _s274)))
-    _b = np.matmul(_Mbar, _Jdv[..., None])[..., 0]
-    _out = _a - _b
-    # Total ops: 726
+    _a_0_0 = _inv*(_Vr_0_0*_s90 + _Vr_1_0*(_JT_0_1*_s35 + _JT_0_2*_s83 + _JT_0_3*_s84 + 0*_s85 - _s28*(-_JT_0_2*0 - _s126) - _s36*(-_JT_0_2*_s75 - _JT_0_3*_s79 - 0*_s82)) + _Vr_2_0*(-_JT_0_1*_s159 - _JT_0_2*(_JT_1_2*_s153 + _JT_1_3*_s155 + 0*_s156) - _JT_0_3*(_JT_3_2*_s153 + _JT_3_3*_s155 + _JT_3_4*_s156) - 0*(_tmp41*_s153 + _JT_4_3*_s155 + _tmp46*_s156) + _s158*(-_s126 - _s138) + _s160*(-_JT_0_2*_s153 - _JT_0_3*_s155 - 0*_s156)) + _Vr_3_0*(_JT_0_1*_s151 + _JT_0_2*(_JT_1_2*_s130 + _JT_1_3*_s134 + 0*_s137) + _JT_0_3*(_JT_2_2*_s130 + _JT_2_3*_s134 + 0*_s137) + 0*(_tmp41*_s130 + _JT_4_3*_s134 + _tmp46*_s137) - _s147*(-_s125 - _s139) - _s152*(-_JT_0_2*_s130 - _JT_0_3*_s134 - 0*_s137)) + _Vr_4_0*(-_JT_0_1*_s179 - _JT_0_2*(_JT_1_2*_s163 + _JT_1_3*_s166 + 0*_s169) - _JT_0_3*(_JT_2_2*_s163 + _JT_2_3*_s166 + 0*_s169) - 0*(_JT_3_2*_s163 + _JT_3_3*_s166 + _JT_3_4*_s169) + _s175*(-0*0 - _s139) + _s180*(-_JT_0_2*_s163 - _JT_0_3*_s166 - 0*_s169)))
+    _a_1_0 = _inv*(_Vr_0_0*_s37 + _Vr_1_0*(-_tmp8*_s35 - _JT_0_2*_s14 - _JT_0_3*_s15 - 0*_s16 + _s28*(-_s190 - _s205) + _s36*(-_JT_0_2*_s4 - _JT_0_3*_s9 - 0*_s13)) + _Vr_2_0*(_tmp8*_s159 + _JT_0_2*(_JT_1_2*_s182 + _JT_1_3*_s184 + 0*_s186) + _JT_0_3*(_JT_3_2*_s182 + _JT_3_3*_s184 + _JT_3_4*_s186) + 0*(_tmp41*_s182 + _JT_4_3*_s184 + _tmp46*_s186) - _s158*(-_s187 - _s190) - _s160*(-_JT_0_2*_s182 - _JT_0_3*_s184 - 0*_s186)) + _Vr_3_0*(-_tmp8*_s151 - _JT_0_2*(_JT_1_2*_s206 + _JT_1_3*_s207 + 0*_s209) - _JT_0_3*(_JT_2_2*_s206 + _JT_2_3*_s207 + 0*_s209) - 0*(_tmp41*_s206 + _JT_4_3*_s207 + _tmp46*_s209) + _s147*(-_s189 - _s204) + _s152*(-_JT_0_2*_s206 - _JT_0_3*_s207 - 0*_s209)) + _Vr_4_0*(_tmp8*_s179 + _JT_0_2*(_JT_1_2*_s194 + _JT_1_3*_s198 + 0*_s201) + _JT_0_3*(_JT_2_2*_s194 + _JT_2_3*_s198 + 0*_s201) + 0*(_JT_3_2*_s194 + _JT_3_3*_s198 + _JT_3_4*_s201) - _s175*(-_s202 - _s204) - _s180*(-_JT_0_2*_s194 - _JT_0_3*_s198 - 0*_s201)))
+    _a_2_0 = _inv*(_Vr_0_0*_s100 + _Vr_1_0*(_tmp8*_s98 + _JT_0_1*_s94 + _JT_0_3*_s95 + 0*_s96 - _s97*(-_s190 - _s210) - _s99*(-_JT_0_1*_s91 - _JT_0_3*_s92 - 0*_s93)) + _Vr_2_0*(-_tmp8*(-_tmp32*_s34 - _JT_1_3*_s78 - 0*_s81 - _s22*_s89) - _JT_0_1*(_tmp32*_s221 + _JT_1_3*_s223 + 0*_s224) - _JT_0_3*(0*_s221 + _JT_3_3*_s223 + _JT_3_4*_s224) - 0*(0*_s221 + _JT_4_3*_s223 + _tmp46*_s224) + (-_tmp32 - _s21)*(-_JT_0_1*_s221 - _JT_0_3*_s223 - 0*_s224) + (-_s190 - _s219)*(-_tmp32*_s22 - _s27 - _s89)) + _Vr_3_0*(_tmp8*(-_tmp32*_s150 - _JT_1_3*_s133 - 0*_s136 - _s129*_s141) + _JT_0_1*(_tmp32*_s213 + _JT_1_3*_s216 + 0*_s218) + _JT_0_3*(0*_s213 + _JT_2_3*_s216 + 0*_s218) + 0*(0*_s213 + _JT_4_3*_s216 + _tmp46*_s218) - (-_tmp32 - _s140)*(-_JT_0_1*_s213 - _JT_0_3*_s216 - 0*_s218) - (-_s189 - _s220)*(-_tmp32*_s141 - _s129 - _s146)) + _Vr_4_0*(-_tmp8*(-_tmp32*_s178 - _JT_1_3*_s165 - 0*_s168 - _s162*_s171) - _JT_0_1*(_tmp32*_s225 + _JT_1_3*_s226 + 0*_s227) - _JT_0_3*(0*_s225 + _JT_2_3*_s226 + 0*_s227) - 0*(0*_s225 + _JT_3_3*_s226 + _JT_3_4*_s227) + (-_tmp32 - _s170)*(-_JT_0_1*_s225 - _JT_0_3*_s226 - 0*_s227) + (-_s202 - _s220)*(-_tmp32*_s171 - _s162 - _s174)))
+    _a_3_0 = _inv*(_Vr_0_0*_s71 + _Vr_1_0*(-_tmp8*_s69 - _JT_0_1*_s49 - _JT_0_2*_s50 - 0*_s51 + _s61*(-_s210 - _s235) + _s70*(-_JT_0_1*_s40 - _JT_0_2*_s44 - 0*_s48)) + _Vr_2_0*(_tmp8*(-_tmp32*_s68 - _JT_1_2*_s64 - 0*_s67 - _s237*_s56) + _JT_0_1*(_tmp32*_s229 + _JT_1_2*_s231 + 0*_s233) + _JT_0_2*(0*_s229 + _JT_3_2*_s231 + _JT_3_4*_s233) + 0*(0*_s229 + _tmp41*_s231 + _tmp46*_s233) - (-_tmp32 - _s55)*(-_JT_0_1*_s229 - _JT_0_2*_s231 - 0*_s233) - (-_s219 - _s235)*(-_tmp32*_s56 - _s237 - _s60)) + _Vr_3_0*(-_tmp8*(-_tmp32*(_JT_2_2*_tmp46 - _s24) - _JT_1_2*(_s58 + _s72) - 0*(_s66 + _s80) - _s252*_s253) - _JT_0_1*(_tmp32*_s248 + _JT_1_2*_s249 + 0*_s250) - _JT_0_2*(0*_s248 + _JT_2_2*_s249 + 0*_s250) - 0*(0*_s248 + _tmp41*_s249 + _tmp46*_s250) + (-_tmp32 - _s251)*(-_JT_0_1*_s248 - _JT_0_2*_s249 - 0*_s250) + (-_s189 - _s244)*(-_tmp32*_s252 + _JT_2_2*_tmp46 - _s24 - _s253)) + _Vr_4_0*(_tmp8*(-_tmp32*(_JT_2_2*_JT_3_4 - _s176) - _JT_1_2*(_s164 + _s72) - 0*(_s167 + _s76) - _s246*_s247) + _JT_0_1*(_tmp32*_s239 + _JT_1_2*_s241 + 0*_s243) + _JT_0_2*(0*_s239 + _JT_2_2*_s241 + 0*_s243) + 0*(0*_s239 + _JT_3_2*_s241 + _JT_3_4*_s243) - (-_tmp32 - _s245)*(-_JT_0_1*_s239 - _JT_0_2*_s241 - 0*_s243) - (-_s202 - _s244)*(-_tmp32*_s246 + _JT_2_2*_JT_3_4 - _s176 - _s247)))
+    _a_4_0 = _inv*(_Vr_0_0*_s124 + _Vr_1_0*(_tmp8*_s122 + _JT_0_1*_s107 + _JT_0_2*_s108 + _JT_0_3*_s109 - _s117*(-_s210 - _s255) - _s123*(-_JT_0_1*_s102 - _JT_0_2*_s104 - _JT_0_3*_s106)) + _Vr_2_0*(-_tmp8*(-_tmp32*_s121 - _JT_1_2*_s118 - _JT_1_3*_s120 - _s112*_s268) - _JT_0_1*(_tmp32*_s265 + _JT_1_2*_s266 + _JT_1_3*_s267) - _JT_0_2*(0*_s265 + _JT_3_2*_s266 + _JT_3_3*_s267) - _JT_0_3*(0*_s265 + _tmp41*_s266 + _JT_4_3*_s267) + (-_tmp32 - _s111)*(-_JT_0_1*_s265 - _JT_0_2*_s266 - _JT_0_3*_s267) + (-_s219 - _s255)*(-_tmp32*_s112 - _s116 - _s268)) + _Vr_3_0*(_tmp8*(-_tmp32*(_s149 - _s262) - _JT_1_2*(_s113 + _s72) - _JT_1_3*(_s119 + _s80) - _s261*_s264) + _JT_0_1*(_tmp32*_s256 + _JT_1_2*_s257 + _JT_1_3*_s259) + _JT_0_2*(0*_s256 + _JT_2_2*_s257 + _JT_2_3*_s259) + _JT_0_3*(0*_s256 + _tmp41*_s257 + _JT_4_3*_s259) - (-_tmp32 - _s260)*(-_JT_0_1*_s256 - _JT_0_2*_s257 - _JT_0_3*_s259) - (-_s244 - _s254)*(-_tmp32*_s261 + _JT_2_2*_JT_4_3 - _s262 - _s264)) + _Vr_4_0*(-_tmp8*(-_tmp32*(_s177 - _s23) - _JT_1_2*(_s72 + _s73) - _JT_1_3*(_s76 + _s77) - _s273*_s274) - _JT_0_1*(_tmp32*_s269 + _JT_1_2*_s270 + _JT_1_3*_s271) - _JT_0_2*(0*_s269 + _JT_2_2*_s270 + _JT_2_3*_s271) - _JT_0_3*(0*_s269 + _JT_3_2*_s270 + _JT_3_3*_s271) + (-_tmp32 - _s272)*(-_JT_0_1*_s269 - _JT_0_2*_s270 - _JT_0_3*_s271) + (-_s188 - _s244)*(-_tmp32*_s273 + _JT_2_2*_JT_3_3 - _s23 - _s274)))
+    _b_0_0 = _Mbar_0_0*_tmp229 + _Mbar_0_1*_tmp230 + _Mbar_0_2*_Jdv_2_0 + _Mbar_0_3*_Jdv_3_0 + _Mbar_0_4*_Jdv_4_0
+    _b_1_0 = _Mbar_1_0*_tmp229 + _Mbar_1_1*_tmp230 + _Mbar_1_2*_Jdv_2_0 + _Mbar_1_3*_Jdv_3_0 + _Mbar_1_4*_Jdv_4_0
+    _b_2_0 = _Mbar_2_0*_tmp229 + _Mbar_2_1*_tmp230 + _Mbar_2_2*_Jdv_2_0 + _Mbar_2_3*_Jdv_3_0 + _Mbar_2_4*_Jdv_4_0
+    _b_3_0 = _Mbar_3_0*_tmp229 + _Mbar_3_1*_tmp230 + _Mbar_3_2*_Jdv_2_0 + _Mbar_3_3*_Jdv_3_0 + _Mbar_3_4*_Jdv_4_0
+    _b_4_0 = _Mbar_4_0*_tmp229 + _Mbar_4_1*_tmp230 + _Mbar_4_2*_Jdv_2_0 + _Mbar_4_3*_Jdv_3_0 + _Mbar_4_4*_Jdv_4_0
+    _out_0_0 = _a_0_0 - _b_0_0
+    _out_1_0 = _a_1_0 - _b_1_0
+    _out_2_0 = _a_2_0 - _b_2_0
+    _out_3_0 = _a_3_0 - _b_3_0
+    _out_4_0 = _a_4_0 - _b_4_0
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
+
+
+def task_operational_bias(q, eta, p):
+    r"""Vbar = J^-T V' - Mbar J' eta (task, eq. 24).
+
+    Returns shape (..., 5). Operations after CSE: 726.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_operational_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_task_operational_bias_rows, (_q, _eta, _p,), (5,))
+
+
+def _rk4_step(_x, _tau, _p, _h):
+    """One classical RK4 step of h of [q', eta'] = forward_dynamics(q, eta, tau, p), tau held:
+    k1 = f(x), k2 = f(x + h/2 k1), k3 = f(x + h/2 k2), k4 = f(x + h k3),
+    x + h/6 (k1 + 2 k2 + 2 k3 + k4), in runtime/integrate.py:rk4_step's order of operations."""
+    _x0, _x1, _x2, _x3, _x4, _x5, _x6, _x7, _x8, _x9, _x10, = _x
+    _h2 = 0.5 * _h
+    _h6 = _h / 6.0
+    _a0, _a1, _a2, _a3, _a4, _a5, _a6, _a7, _a8, _a9, _a10, = _forward_dynamics_single(_x[:6], _x[6:], _tau, _p)
+    _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, = _forward_dynamics_single([_x0 + _h2 * _a0, _x1 + _h2 * _a1, _x2 + _h2 * _a2, _x3 + _h2 * _a3, _x4 + _h2 * _a4, _x5 + _h2 * _a5, ], [_x6 + _h2 * _a6, _x7 + _h2 * _a7, _x8 + _h2 * _a8, _x9 + _h2 * _a9, _x10 + _h2 * _a10, ], _tau, _p)
+    _c0, _c1, _c2, _c3, _c4, _c5, _c6, _c7, _c8, _c9, _c10, = _forward_dynamics_single([_x0 + _h2 * _b0, _x1 + _h2 * _b1, _x2 + _h2 * _b2, _x3 + _h2 * _b3, _x4 + _h2 * _b4, _x5 + _h2 * _b5, ], [_x6 + _h2 * _b6, _x7 + _h2 * _b7, _x8 + _h2 * _b8, _x9 + _h2 * _b9, _x10 + _h2 * _b10, ], _tau, _p)
+    _d0, _d1, _d2, _d3, _d4, _d5, _d6, _d7, _d8, _d9, _d10, = _forward_dynamics_single([_x0 + _h * _c0, _x1 + _h * _c1, _x2 + _h * _c2, _x3 + _h * _c3, _x4 + _h * _c4, _x5 + _h * _c5, ], [_x6 + _h * _c6, _x7 + _h * _c7, _x8 + _h * _c8, _x9 + _h * _c9, _x10 + _h * _c10, ], _tau, _p)
+    return [_x0 + _h6 * (_a0 + 2.0 * _b0 + 2.0 * _c0 + _d0), _x1 + _h6 * (_a1 + 2.0 * _b1 + 2.0 * _c1 + _d1), _x2 + _h6 * (_a2 + 2.0 * _b2 + 2.0 * _c2 + _d2), _x3 + _h6 * (_a3 + 2.0 * _b3 + 2.0 * _c3 + _d3), _x4 + _h6 * (_a4 + 2.0 * _b4 + 2.0 * _c4 + _d4), _x5 + _h6 * (_a5 + 2.0 * _b5 + 2.0 * _c5 + _d5), _x6 + _h6 * (_a6 + 2.0 * _b6 + 2.0 * _c6 + _d6), _x7 + _h6 * (_a7 + 2.0 * _b7 + 2.0 * _c7 + _d7), _x8 + _h6 * (_a8 + 2.0 * _b8 + 2.0 * _c8 + _d8), _x9 + _h6 * (_a9 + 2.0 * _b9 + 2.0 * _c9 + _d9), _x10 + _h6 * (_a10 + 2.0 * _b10 + 2.0 * _c10 + _d10), ]
+
+
+def rk4_forward_dynamics(q, eta, tau, p, dt, nsteps):
+    """States after each of ``nsteps`` RK4 steps of ``dt``, shape (k, 11), as the C
+    backend's: ``tau`` is (5,) (held over the whole horizon) or (nsteps, 5) (held per
+    step); ``k`` is ``nsteps`` unless the state became non-finite (then the finite rows only).
+    """
+    _x = np.concatenate([np.asarray(q, dtype=float), np.asarray(eta, dtype=float)]).tolist()
+    _tau = np.asarray(tau, dtype=float)
+    _taus = [_tau.tolist()] * nsteps if _tau.ndim == 1 else _tau.tolist()
+    _p = np.asarray(p, dtype=float).tolist()
+    _out = np.empty((nsteps, 11))
+    for _k in range(nsteps):
+        try:
+            _x = _rk4_step(_x, _taus[_k], _p, dt)
+        except (ZeroDivisionError, ValueError, OverflowError):  # inf or nan on NumPy's path
+            return _out[:_k]
+        _s = sum(_x)
+        if _s - _s != 0.0 and not all(math.isfinite(v) for v in _x):
+            return _out[:_k]
+        _out[_k] = _x
     return _out

@@ -37,10 +37,12 @@ __all__ = ["CALL_INSTANTS", "available", "settings", "simulate", "simulate_rows"
 CALL_INSTANTS = 20_000
 
 
-def available(K: Any, cfg: IntegratorConfig) -> bool:
-    """Whether runs of ``cfg`` on kernels ``K`` go through the compiled stepper."""
+def available(K: Any, cfg: IntegratorConfig, single: bool = False) -> bool:
+    """Whether runs of ``cfg`` on kernels ``K`` go through the generated stepper: a single run
+    (``single``) on either backend, a batch only on C (the Python stepper takes one row at a
+    time, where the array law over all rows is faster)."""
     return (hasattr(K, "path_following_run") and cfg.method == "rk4"
-            and cfg.feedback == "sampled")
+            and cfg.feedback == "sampled" and (single or getattr(K, "BACKEND", "") == "c"))
 
 
 def _check(K: Any) -> None:

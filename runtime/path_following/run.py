@@ -30,7 +30,7 @@ def controller(setup: Setup) -> SingleRun:
 def simulate_setup(setup: Setup, progress: Any = None, keep_memory: bool = True) -> Result:
     """Run the closed loop of a :class:`Setup`."""
     ctrl = controller(setup)
-    if stepper.available(setup.K, setup.integrator):  # C: the law between decisions in C
+    if stepper.available(setup.K, setup.integrator, single=True):  # the law between decisions
         return stepper.simulate(setup, ctrl.ctrl, progress=progress, keep_memory=keep_memory)
     return simulate(
         setup.plant, ctrl, setup.x0, ctrl.initial_memory(), setup.integrator,

@@ -1,0 +1,182 @@
+"""The body of a NumPy-backend kernel (kernels.py): every block entry and every linear-algebra
+step unrolled into named values, printed once per kind of value.
+
+kernels.py runs one body two ways: on plain floats for one state (``_<kernel>_single``,
+printed with the ``math`` module, several times faster than NumPy scalars) and on one
+contiguous array per entry for a batch (``_<kernel>_rows``, printed with NumPy ufuncs, a few
+thousand states per pass so the temporaries stay in the cache). Both are the same statements
+in the same order: only the functions called differ.
+
+The steps (derive/emit/kernels.py, ``Step``) are unrolled here, entry by entry, with the
+zero entries of the blocks dropped:
+
+* ``matvec``: out_ij = sum_l A_il B_lj, left to right;
+* ``add``, ``sub``, ``transpose``, ``concat``: entry by entry;
+* ``solve`` X = A^-1 B: of a matrix known symmetric positive definite (``POSITIVE_DEFINITE``,
+  the reduced mass matrix S^T M S) and n >= 3, by the unrolled LDL^T factorisation
+  A = L D L^T (Golub & Van Loan, Matrix Computations, sec. 4.1; no pivoting is needed for a
+  positive definite matrix): d_j = a_jj - sum_{k<j} l_jk w_jk, w_ij = a_ij - sum_{k<j} l_ik w_jk,
+  l_ij = w_ij / d_j (w_ij = l_ij d_j), then L y = b, z = D^-1 y, L^T x = z -- about n^3/3 + 2 n^2
+  operations, against the adjugate's n! growth; otherwise (2 x 2, any other matrix) the
+  adjugate over the determinant printed by render.py (``solve_temps``, ``det``,
+  ``solve_entries``).
+"""
+
+from __future__ import annotations
+
+import re
+from collections import Counter
+
+from derive.emit.kernels import POSITIVE_DEFINITE
+
+__all__ = ["python_body"]
+
+ZERO = "0"
+
+
+def _sum(terms: list[tuple[str, str]], first: str = ZERO, sign: str = "+") -> str:
+    """``first sign a1*b1 sign a2*b2 ...`` without the zero factors (``0`` if nothing is left)."""
+    parts = [f"{a}*{b}" for a, b in terms if ZERO not in (a, b)]
+    if first == ZERO:
+        if not parts:
+            return ZERO
+        head, parts = (parts[0] if sign == "+" else f"-{parts[0]}"), parts[1:]
+    else:
+        head = first
+    return "".join([head, *(f" {sign} {p}" for p in parts)])
+
+
+class _Body:
+    def __init__(self, kc):
+        self.lines: list[tuple[str, str]] = [*kc.abbreviations, *kc.temporaries]
+        self.values: dict[str, list[list[str]]] = {}
+        for a, name in zip(kc.spec.args, kc.argnames, strict=True):
+            self.values[name] = [[f"{name}[{i}]"] for i in range(len(a.symbols))]
+
+    def bind(self, name: str, code: str) -> str:
+        """``name = code`` unless the code is a name already or zero; returns the operand."""
+        if code == ZERO or code.isidentifier():
+            return code
+        self.lines.append((name, code))
+        return name
+
+    def matrix(self, out: str, rows: list[list[str]]) -> None:
+        self.values[out] = [[self.bind(f"{out}_{i}_{j}", c) for j, c in enumerate(row)]
+                            for i, row in enumerate(rows)]
+
+
+NAME = re.compile(r"(?<![\w.])[A-Za-z_]\w*")
+ENTRY = re.compile(r"\b_[ab]\d+_\d+\b")
+
+
+def python_body(kc, hoist: bool = False) -> dict:
+    """Statements and result of a printed kernel (render.py ``KernelCode``): ``lines`` a list
+    of (name, code), ``result`` the returned entries in row-major order, and with ``hoist``
+    ``constants``: the statements that read the parameters ``p`` alone, taken out of
+    ``lines`` (kernels.py computes them once per parameter vector; the same operations, so
+    the same values)."""
+    b = _Body(kc)
+    for blk in kc.blocks:
+        rows = [["0"] * blk["cols"] for _ in range(blk["rows"])]
+        for i, j, code in blk["all_entries"]:
+            rows[i][j] = code
+        b.matrix(blk["name"], rows)
+    for st in kc.steps:
+        op, out, args = st["op"], st["out"], st["args"]
+        A = b.values[args[0]]
+        if op == "transpose":
+            b.values[out] = [list(col) for col in zip(*A, strict=True)]
+        elif op == "concat":
+            b.values[out] = A + b.values[args[1]]
+        elif op in ("add", "sub"):
+            B = b.values[args[1]]
+            rows = []
+            for ra, rb in zip(A, B, strict=True):
+                row = []
+                for x, y in zip(ra, rb, strict=True):
+                    if y == ZERO:
+                        row.append(x)
+                    elif x == ZERO:
+                        row.append(y if op == "add" else f"-{y}")
+                    else:
+                        row.append(f"{x} {'+' if op == 'add' else '-'} {y}")
+                rows.append(row)
+            b.matrix(out, rows)
+        elif op == "matvec":
+            B = b.values[args[1]]
+            b.matrix(out, [[_sum(list(zip(ra, col, strict=True))) for col in zip(*B, strict=True)]
+                           for ra in A])
+        elif op == "solve":
+            B = b.values[args[1]]
+            n = len(A)
+            if args[0][1:] in POSITIVE_DEFINITE and n >= 3:
+                b.values[out] = _ldlt(b, out, A, B)
+            else:
+                _adjugate(b, st, out, A, B)
+        else:  # pragma: no cover - kernels.py's OPS
+            raise ValueError(op)
+    res = b.values[kc.result]
+    out = {"lines": b.lines, "result": [c for row in res for c in row], "constants": []}
+    if hoist:
+        out["lines"], out["constants"] = _hoist(kc, b.lines)
+    return out
+
+
+def _hoist(kc, lines: list[tuple[str, str]]) -> tuple[list, list]:
+    """(lines that read the state, lines that read the parameters alone), each in order."""
+    varying = {name for name, arg in zip(kc.argnames, kc.spec.args, strict=True)
+               if arg.name != "p"}
+    varying |= {n for names, arg in kc.unpack if arg != "_p" for n in names}
+    bound = Counter(name for name, _ in lines)
+    varying |= {n for n, k in bound.items() if k > 1}  # rebound (the solves' _det, _inv)
+    state, constants = [], []
+    for name, code in lines:
+        if name in varying or varying & set(NAME.findall(code)):
+            varying.add(name)
+            state.append((name, code))
+        else:
+            constants.append((name, code))
+    return state, constants
+
+
+def _adjugate(b: _Body, st: dict, out: str, A: list[list[str]], B: list[list[str]]) -> None:
+    """X = A^-1 B as render.py printed it, its entry symbols _a{i}_{j}, _b{i}_{j} replaced by
+    the operands."""
+    n, cols = st["n"], st["cols"]
+    operand = {f"_a{i}_{j}": A[i][j] for i in range(n) for j in range(n)}
+    operand |= {f"_b{i}_{j}": B[i][j] for i in range(n) for j in range(cols)}
+
+    def sub(code: str) -> str:
+        return ENTRY.sub(lambda m: operand[m.group(0)], code)
+
+    b.lines += [(name, sub(code)) for name, code in st["solve_temps"]]
+    b.lines += [("_det", sub(st["det"])), ("_inv", "1/_det")]
+    rows = [[ZERO] * cols for _ in range(n)]
+    for i, j, code in st["solve_entries"]:
+        rows[i][j] = sub(code)
+    b.matrix(out, rows)
+
+
+def _ldlt(b: _Body, out: str, A: list[list[str]], B: list[list[str]]) -> list[list[str]]:
+    """X = A^-1 B by A = L D L^T (module docstring); A's lower triangle is read."""
+    n, cols = len(A), len(B[0])
+    L = [[ZERO] * n for _ in range(n)]
+    W = [[ZERO] * n for _ in range(n)]
+    inv = []
+    for j in range(n):
+        d = b.bind(f"_d{j}", _sum([(L[j][k], W[j][k]) for k in range(j)], A[j][j], "-"))
+        inv.append(b.bind(f"_id{j}", f"1/{d}"))
+        for i in range(j + 1, n):
+            W[i][j] = b.bind(f"_w{i}_{j}",
+                             _sum([(L[i][k], W[j][k]) for k in range(j)], A[i][j], "-"))
+            L[i][j] = ZERO if W[i][j] == ZERO else b.bind(f"_l{i}_{j}", f"{W[i][j]}*{inv[j]}")
+    X = [[ZERO] * cols for _ in range(n)]
+    for c in range(cols):
+        y = []
+        for i in range(n):
+            y.append(b.bind(f"_y{i}_{c}", _sum([(L[i][k], y[k]) for k in range(i)], B[i][c], "-")))
+        z = [ZERO if y[i] == ZERO else b.bind(f"_z{i}_{c}", f"{y[i]}*{inv[i]}") for i in range(n)]
+        for i in reversed(range(n)):
+            X[i][c] = b.bind(f"{out}_{i}_{c}",
+                             _sum([(L[k][i], X[k][c]) for k in range(i + 1, n)], z[i], "-"))
+    return X
