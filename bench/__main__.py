@@ -601,7 +601,7 @@ def _numpy_kernels_only(models: list[str] | None, n_batch: int, out: Path) -> in
 
     models = models or [m for m in known_models() if m != "mobile_ur5"]
     print(f"NumPy kernels vs lambdify(cse=True), {n_batch} states per batch ...", flush=True)
-    k = numpy_kernels.measure(models, n_batch, per_call, best_of)
+    k = numpy_kernels.measure(models, n_batch, best_of=best_of)
     rows = numpy_kernels.targets(k)
     out.mkdir(parents=True, exist_ok=True)
     (out / "numpy_kernels.json").write_text(json.dumps({"kernels": k, "targets": rows},

@@ -8,6 +8,7 @@ the stored derivations (derive/derivation.py:stored), in a minute.
 from __future__ import annotations
 
 import importlib
+import time
 from typing import Any
 
 import numpy as np
@@ -16,9 +17,33 @@ SINGLE_TARGET = 5.0  # lambdify(cse=True) / nhgen NumPy, one state
 BATCH_TARGET = 1.0   # the same ratio per state over a batch
 
 
-def measure(models: list[str], n_batch: int, per_call: Any, best_of: Any) -> dict[str, Any]:
+def fastest(fn: Any, *args: Any, rounds: int = 200, round_s: float = 5e-4) -> float:
+    """Seconds per call: the best of ``rounds`` short rounds (about ``round_s`` each), so that
+    on a shared machine some rounds run undisturbed (both sides are timed the same way)."""
+    number = 1
+    while True:
+        t0 = time.perf_counter()
+        for _ in range(number):
+            fn(*args)
+        if time.perf_counter() - t0 >= round_s:
+            break
+        number *= 2
+    best = float("inf")
+    for _ in range(rounds):
+        t0 = time.perf_counter()
+        for _ in range(number):
+            fn(*args)
+        best = min(best, (time.perf_counter() - t0) / number)
+    return best
+
+
+def measure(models: list[str], n_batch: int, per_call: Any = None,
+            best_of: Any = None) -> dict[str, Any]:
     """{model: {"lambdify_cse": row, "nhgen_numpy": row}} with ``single_us`` and
-    ``batch_ns_per_state``, the rows of bench/__main__.py:kernel_times."""
+    ``batch_ns_per_state``, the rows of bench/__main__.py:kernel_times (one state timed by
+    :func:`fastest` unless ``per_call`` is given)."""
+    per_call = per_call or fastest
+    best_of = best_of or (lambda fn, repeat: min(fastest(fn, rounds=1) for _ in range(repeat)))
     from bench import peers
     from derive.derivation import stored
 

@@ -13,17 +13,19 @@ zero entries of the blocks dropped:
 * ``matvec``: out_ij = sum_l A_il B_lj, left to right;
 * ``add``, ``sub``, ``transpose``, ``concat``: entry by entry;
 * ``solve`` X = A^-1 B: of a matrix known symmetric positive definite (``POSITIVE_DEFINITE``,
-  the reduced mass matrix S^T M S) and n >= 3, by the unrolled LDL^T factorisation
+  the reduced mass matrix S^T M S) and n >= 4, by the unrolled LDL^T factorisation
   A = L D L^T (Golub & Van Loan, Matrix Computations, sec. 4.1; no pivoting is needed for a
   positive definite matrix): d_j = a_jj - sum_{k<j} l_jk w_jk, w_ij = a_ij - sum_{k<j} l_ik w_jk,
   l_ij = w_ij / d_j (w_ij = l_ij d_j), then L y = b, z = D^-1 y, L^T x = z -- about n^3/3 + 2 n^2
-  operations, against the adjugate's n! growth; otherwise (2 x 2, any other matrix) the
-  adjugate over the determinant printed by render.py (``solve_temps``, ``det``,
+  operations, against the adjugate's n! growth; otherwise (up to 3 x 3, where the adjugate is
+  as cheap and the C kernels' arithmetic is kept, and any other matrix) the adjugate over the
+  determinant printed by render.py (``solve_temps``, ``det``,
   ``solve_entries``).
 """
 
 from __future__ import annotations
 
+import ast
 import re
 from collections import Counter
 
@@ -109,7 +111,7 @@ def python_body(kc, hoist: bool = False) -> dict:
         elif op == "solve":
             B = b.values[args[1]]
             n = len(A)
-            if args[0][1:] in POSITIVE_DEFINITE and n >= 3:
+            if args[0][1:] in POSITIVE_DEFINITE and n >= 4:
                 b.values[out] = _ldlt(b, out, A, B)
             else:
                 _adjugate(b, st, out, A, B)
@@ -123,20 +125,52 @@ def python_body(kc, hoist: bool = False) -> dict:
 
 
 def _hoist(kc, lines: list[tuple[str, str]]) -> tuple[list, list]:
-    """(lines that read the state, lines that read the parameters alone), each in order."""
+    """(lines that read the state, lines that read the parameters alone), each in order; the
+    state lines' own parameter-only parts (the leading factors of a product, the leading
+    terms of a sum, as Python groups them: (a*b)*x) become constants ``_k<i>`` too."""
     varying = {name for name, arg in zip(kc.argnames, kc.spec.args, strict=True)
                if arg.name != "p"}
     varying |= {n for names, arg in kc.unpack if arg != "_p" for n in names}
     bound = Counter(name for name, _ in lines)
     varying |= {n for n, k in bound.items() if k > 1}  # rebound (the solves' _det, _inv)
     state, constants = [], []
+    folded: dict[str, str] = {}
     for name, code in lines:
         if name in varying or varying & set(NAME.findall(code)):
             varying.add(name)
-            state.append((name, code))
+            state.append((name, _fold(code, varying, folded, constants)))
         else:
             constants.append((name, code))
     return state, constants
+
+
+def _fold(code: str, varying: set[str], folded: dict[str, str],
+          constants: list[tuple[str, str]]) -> str:
+    """``code`` with its largest parameter-only subexpressions named (``folded``: code ->
+    name, new ones appended to ``constants``); the same operations on the same operands."""
+    changed = False
+
+    def visit(node: ast.AST) -> ast.AST:
+        nonlocal changed
+        names = {n.id for n in ast.walk(node) if isinstance(n, ast.Name)}
+        if (isinstance(node, ast.BinOp | ast.UnaryOp | ast.Call) and names
+                and not names & varying):
+            key = ast.unparse(node)
+            if key not in folded:
+                folded[key] = f"_k{len(folded)}"
+                constants.append((folded[key], key))
+            changed = True
+            return ast.Name(folded[key], ast.Load())
+        for field, value in ast.iter_fields(node):
+            if isinstance(value, ast.expr):
+                setattr(node, field, visit(value))
+            elif isinstance(value, list):
+                setattr(node, field, [visit(v) if isinstance(v, ast.expr) else v
+                                      for v in value])
+        return node
+
+    tree = visit(ast.parse(code, mode="eval").body)
+    return ast.unparse(tree) if changed else code
 
 
 def _adjugate(b: _Body, st: dict, out: str, A: list[list[str]], B: list[list[str]]) -> None:

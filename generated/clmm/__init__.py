@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b95bfc7a61934ae29e52fc46d99eb157ee8483585ea0af5062bcce555e8c9553
-# content:  sha256:af91bcc47e6c1e457daa959402e44b870de6000ebccf245526a42e65811f6f30
+# inputs:   sha256:7332375a586b981f4ddabd02ba22357a83e8a981f2def4d9a6089b031a3e3af0
+# content:  sha256:9b3e61ccc381c8fabb6e2560390e0f32d5e2168f48e984730d24a7b9c8e6caad
 r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "587fbd71bc523c545aef444cc2bb8763f8b501579f0f266d593b00d3ea9882d3"
+MANIFEST_SHA256 = "b03da7a7c345d9982630bafafe2f65830fa28fe260eb42f40ec09f0ef1d0ee7e"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b95bfc7a61934ae29e52fc46d99eb157ee8483585ea0af5062bcce555e8c9553
+// inputs:   sha256:7332375a586b981f4ddabd02ba22357a83e8a981f2def4d9a6089b031a3e3af0
 // content:  sha256:c145d99ee9a048df77b7e1bea704ef0e0f07a9a67df37638ff03651192abbc67
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b95bfc7a61934ae29e52fc46d99eb157ee8483585ea0af5062bcce555e8c9553
+// inputs:   sha256:7332375a586b981f4ddabd02ba22357a83e8a981f2def4d9a6089b031a3e3af0
 // content:  sha256:86f576a9729843a1ea0eed6cc4cf52d2e0ad0034db1c5e33a1b99fca8e0d44c3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

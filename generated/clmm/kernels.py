@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b95bfc7a61934ae29e52fc46d99eb157ee8483585ea0af5062bcce555e8c9553
-# content:  sha256:2409d95e9230af26d65257b9c54ac1095377b9577362ef97a53cb07aeaa55d44
+# inputs:   sha256:7332375a586b981f4ddabd02ba22357a83e8a981f2def4d9a6089b031a3e3af0
+# content:  sha256:c224d25b88fe2703a8de0b2af80ea59c295d7d50a92fd9d0f21e05732a3be1a5
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -93,8 +93,16 @@ def _mass_matrix_constants(_p):
     _tmp4 = lc2*m2
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
+    _k0 = -_tmp1 * m0
+    _k1 = _tmp1 * m0
+    _k2 = _tmp6 * lc2
     _tmp16 = J2 + lc2**2*m2
-    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp16,)
+    _k3 = l1 ** 2 * m2
+    _k4 = lc1 ** 2 * m1
+    _k5 = d0 ** 2 * m0
+    _k6 = 2 * d0 * l * m0
+    _k7 = l ** 2 * m0
+    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7,)
 
 
 #: (p, _mass_matrix_constants(p)) of the latest parameter vector.
@@ -108,21 +116,21 @@ def _mass_matrix_single(_q, _p):
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
-    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp16, = _c[1]
+    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7, = _c[1]
     _tmp2 = phi + th1
     _tmp3 = _tmp2 + th2
     _tmp5 = _tmp4*math.sin(_tmp3)
     _tmp8 = _tmp5 + _tmp7*math.sin(_tmp2)
-    _tmp9 = -_tmp1*m0*math.sin(phi) - _tmp8
+    _tmp9 = _k0 * math.sin(phi) - _tmp8
     _tmp10 = -_tmp8
     _tmp11 = -_tmp5
     _tmp12 = _tmp4*math.cos(_tmp3)
     _tmp13 = _tmp12 + _tmp7*math.cos(_tmp2)
-    _tmp14 = _tmp1*m0*math.cos(phi) + _tmp13
-    _tmp15 = _tmp6*lc2*math.cos(th2)
-    _tmp17 = J1 + 2*_tmp15 + _tmp16 + l1**2*m2 + lc1**2*m1
+    _tmp14 = _k1 * math.cos(phi) + _tmp13
+    _tmp15 = _k2 * math.cos(th2)
+    _tmp17 = J1 + 2 * _tmp15 + _tmp16 + _k3 + _k4
     _tmp18 = _tmp15 + _tmp16
-    _out_2_2 = J0 + _tmp17 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
+    _out_2_2 = J0 + _tmp17 + _k5 - _k6 + _k7
     return [_tmp0, 0, _tmp9, _tmp10, _tmp11, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _tmp10, _tmp13, _tmp17, _tmp17, _tmp18, _tmp11, _tmp12, _tmp18, _tmp18, _tmp16]
 
 
@@ -178,7 +186,9 @@ def _bias_constants(_p):
     _tmp9 = l1*m2
     _tmp10 = _tmp9 + lc1*m1
     _tmp14 = -d0 + l
-    return (_tmp3, _tmp9, _tmp10, _tmp14,)
+    _k0 = _tmp9 * lc2
+    _k1 = _tmp14 * m0
+    return (_tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1,)
 
 
 #: (p, _bias_constants(p)) of the latest parameter vector.
@@ -193,7 +203,7 @@ def _bias_single(_q, _qd, _p):
     _c = _BIAS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
-    _tmp3, _tmp9, _tmp10, _tmp14, = _c[1]
+    _tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1, = _c[1]
     _tmp0 = th2_dot**2
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
@@ -208,10 +218,10 @@ def _bias_single(_q, _qd, _p):
     _tmp15 = _tmp3*math.sin(_tmp2)
     _tmp16 = _tmp15*th2_dot
     _tmp17 = _tmp10*math.sin(_tmp1) + _tmp15
-    _tmp18 = _tmp9*lc2*math.sin(th2)
+    _tmp18 = _k0 * math.sin(th2)
     _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot)
-    _out_0_0 = -_tmp0*_tmp4 - _tmp11*_tmp12 - _tmp11*_tmp8 + _tmp13*(-_tmp11 + _tmp14*m0*math.cos(phi)) - _tmp5*_tmp6 - _tmp6*_tmp7
-    _out_1_0 = -_tmp0*_tmp15 - _tmp12*_tmp17 + _tmp13*(_tmp14*m0*math.sin(phi) - _tmp17) - _tmp16*_tmp5 - _tmp16*_tmp7 - _tmp17*_tmp8
+    _out_0_0 = -_tmp0 * _tmp4 - _tmp11 * _tmp12 - _tmp11 * _tmp8 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp5 * _tmp6 - _tmp6 * _tmp7
+    _out_1_0 = -_tmp0 * _tmp15 - _tmp12 * _tmp17 + _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp16 * _tmp5 - _tmp16 * _tmp7 - _tmp17 * _tmp8
     _out_4_0 = _tmp18*(_tmp12 + _tmp13 + _tmp8)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
 
@@ -458,15 +468,21 @@ def _reduced_mass_matrix_constants(_p):
     _tmp3 = lc2*m2
     _tmp5 = l1*m2
     _tmp6 = _tmp5 + lc1*m1
+    _k0 = -_tmp1
     _tmp11 = 1/l**2
     _tmp12 = lc1**2*m1
     _tmp13 = l1**2*m2
     _tmp14 = lc2**2*m2
     _tmp16 = 2*_tmp1
+    _k1 = _tmp5 * lc2
     _tmp20 = J2 + _tmp14
     _tmp21 = J1 + _tmp12 + _tmp13 + _tmp20
+    _k2 = _tmp1 * _tmp21
+    _k3 = _tmp1 * _tmp20
     _out_0_0 = _tmp0 + m0
-    return (_tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _tmp20, _tmp21, _out_0_0,)
+    _k4 = J0 * _tmp11 + J1 * _tmp11 + J2 * _tmp11 + _tmp0 + _tmp11 * _tmp12 + _tmp11 * _tmp13 + _tmp11 * _tmp14
+    _k5 = _tmp11 * d0 ** 2 * m0
+    return (_tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp20, _tmp21, _k2, _k3, _out_0_0, _k4, _k5,)
 
 
 #: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
@@ -480,21 +496,21 @@ def _reduced_mass_matrix_single(_q, _p):
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
-    _tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _tmp20, _tmp21, _out_0_0, = _c[1]
+    _tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp20, _tmp21, _k2, _k3, _out_0_0, _k4, _k5, = _c[1]
     _tmp2 = th1 + th2
     _tmp4 = _tmp3*math.sin(_tmp2)
     _tmp7 = _tmp6*math.sin(th1)
-    _tmp8 = -_tmp1*_tmp4 - _tmp1*_tmp7
+    _tmp8 = _k0 * _tmp4 - _tmp1 * _tmp7
     _tmp9 = -_tmp4 - _tmp7
     _tmp10 = -_tmp4
     _tmp15 = _tmp6*math.cos(th1)
     _tmp17 = _tmp3*math.cos(_tmp2)
-    _tmp18 = _tmp5*lc2*math.cos(th2)
+    _tmp18 = _k1 * math.cos(th2)
     _tmp19 = 2*_tmp18
-    _tmp22 = _tmp1*_tmp21 + _tmp15 + _tmp16*_tmp18 + _tmp17
-    _tmp23 = _tmp1*_tmp18 + _tmp1*_tmp20 + _tmp17
+    _tmp22 = _k2 + _tmp15 + _tmp16 * _tmp18 + _tmp17
+    _tmp23 = _tmp1 * _tmp18 + _k3 + _tmp17
     _tmp24 = _tmp18 + _tmp20
-    _out_1_1 = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp0 + _tmp11*_tmp12 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp19 + _tmp11*d0**2*m0 + _tmp15*_tmp16 + _tmp16*_tmp17
+    _out_1_1 = _k4 + _tmp11 * _tmp19 + _k5 + _tmp15 * _tmp16 + _tmp16 * _tmp17
     _out_2_2 = _tmp19 + _tmp21
     return [_out_0_0, _tmp8, _tmp9, _tmp10, _tmp8, _out_1_1, _tmp22, _tmp23, _tmp9, _tmp22, _out_2_2, _tmp24, _tmp10, _tmp23, _tmp24, _tmp20]
 
@@ -559,7 +575,8 @@ def _reduced_bias_constants(_p):
     _tmp7 = 1/l
     _tmp11 = l1*m2
     _tmp12 = _tmp11 + lc1*m1
-    return (_tmp3, _tmp7, _tmp11, _tmp12,)
+    _k0 = _tmp7 * d0 * m0
+    return (_tmp3, _tmp7, _tmp11, _tmp12, _k0,)
 
 
 #: (p, _reduced_bias_constants(p)) of the latest parameter vector.
@@ -574,7 +591,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
-    _tmp3, _tmp7, _tmp11, _tmp12, = _c[1]
+    _tmp3, _tmp7, _tmp11, _tmp12, _k0, = _c[1]
     _tmp0 = th2_dot**2
     _tmp1 = th1 + th2
     _tmp2 = math.cos(_tmp1)
@@ -588,7 +605,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp14 = _tmp13 + _tmp4
     _tmp15 = _tmp7*u2
     _tmp16 = _tmp15*_tmp5
-    _tmp17 = _tmp13*_tmp7 + _tmp7*d0*m0 + _tmp8 + m1 + m2
+    _tmp17 = _tmp13 * _tmp7 + _k0 + _tmp8 + m1 + m2
     _tmp18 = u2**2
     _tmp19 = _tmp18*_tmp7
     _tmp20 = math.sin(_tmp1)
@@ -675,6 +692,7 @@ def _kinetic_energy_constants(_p):
     _tmp4 = lc2**2*m2
     _tmp5 = J2 + _tmp4
     _tmp6 = l1*m2
+    _k0 = _tmp6 * lc2
     _tmp8 = _tmp6 + lc1*m1
     _tmp10 = 1/l
     _tmp12 = lc1**2*m1
@@ -682,7 +700,17 @@ def _kinetic_energy_constants(_p):
     _tmp14 = J1 + _tmp12 + _tmp13 + _tmp5
     _tmp17 = 2*_tmp10
     _tmp18 = 1/l**2
-    return (_tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18,)
+    _k1 = -_tmp10
+    _k2 = 1 / 2 * _tmp5
+    _k3 = _tmp10 * _tmp14
+    _k4 = _tmp10 * _tmp5
+    _k5 = _tmp0 + m0
+    _k6 = J0 * _tmp18 + J1 * _tmp18 + J2 * _tmp18 + _tmp0
+    _k7 = _tmp12 * _tmp18
+    _k8 = _tmp13 * _tmp18
+    _k9 = _tmp18 * _tmp4
+    _k10 = _tmp18 * d0 ** 2 * m0
+    return (_tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10,)
 
 
 #: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
@@ -697,15 +725,15 @@ def _kinetic_energy_single(_q, _eta, _p):
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
-    _tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18, = _c[1]
+    _tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10, = _c[1]
     _tmp1 = th1 + th2
     _tmp3 = _tmp2*math.sin(_tmp1)
-    _tmp7 = _tmp6*lc2*math.cos(th2)
+    _tmp7 = _k0 * math.cos(th2)
     _tmp9 = u1*(_tmp3 + _tmp8*math.sin(th1))
     _tmp11 = 2*_tmp7
     _tmp15 = _tmp2*math.cos(_tmp1)
     _tmp16 = _tmp8*math.cos(th1)
-    _out_0_0 = -_tmp10*_tmp9*u2 - _tmp3*th2_dot*u1 + (1/2)*_tmp5*th2_dot**2 - _tmp9*th1_dot + (1/2)*th1_dot**2*(_tmp11 + _tmp14) + th1_dot*th2_dot*(_tmp5 + _tmp7) + th1_dot*u2*(_tmp10*_tmp14 + _tmp15 + _tmp16 + _tmp17*_tmp7) + th2_dot*u2*(_tmp10*_tmp5 + _tmp10*_tmp7 + _tmp15) + (1/2)*u1**2*(_tmp0 + m0) + (1/2)*u2**2*(J0*_tmp18 + J1*_tmp18 + J2*_tmp18 + _tmp0 + _tmp11*_tmp18 + _tmp12*_tmp18 + _tmp13*_tmp18 + _tmp15*_tmp17 + _tmp16*_tmp17 + _tmp18*_tmp4 + _tmp18*d0**2*m0)
+    _out_0_0 = _k1 * _tmp9 * u2 - _tmp3 * th2_dot * u1 + _k2 * th2_dot ** 2 - _tmp9 * th1_dot + 1 / 2 * th1_dot ** 2 * (_tmp11 + _tmp14) + th1_dot * th2_dot * (_tmp5 + _tmp7) + th1_dot * u2 * (_k3 + _tmp15 + _tmp16 + _tmp17 * _tmp7) + th2_dot * u2 * (_k4 + _tmp10 * _tmp7 + _tmp15) + 1 / 2 * u1 ** 2 * _k5 + 1 / 2 * u2 ** 2 * (_k6 + _tmp11 * _tmp18 + _k7 + _k8 + _tmp15 * _tmp17 + _tmp16 * _tmp17 + _k9 + _k10)
     return [_out_0_0]
 
 
@@ -771,9 +799,14 @@ def _forward_dynamics_constants(_p):
     _tmp25 = _tmp9*lc2
     _tmp28 = J2 + _tmp19
     _tmp29 = J1 + _tmp17 + _tmp18 + _tmp28
+    _k0 = _tmp2 * _tmp29
+    _k1 = _tmp2 * _tmp28
+    _k2 = _tmp2 * d0 * m0
     _Mr_0_0 = _tmp4 + m0
+    _k3 = J0 * _tmp16 + J1 * _tmp16 + J2 * _tmp16 + _tmp16 * _tmp17 + _tmp16 * _tmp18 + _tmp16 * _tmp19
+    _k4 = _tmp16 * d0 ** 2 * m0
     _id0 = 1/_Mr_0_0
-    return (_tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _Mr_0_0, _id0,)
+    return (_tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _k0, _k1, _k2, _Mr_0_0, _k3, _k4, _id0,)
 
 
 #: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
@@ -788,7 +821,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _Mr_0_0, _id0, = _c[1]
+    _tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _k0, _k1, _k2, _Mr_0_0, _k3, _k4, _id0, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
     _tmp3 = _tmp2*u2
@@ -809,8 +842,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp27 = 2*_tmp26
     _tmp30 = _tmp2*_tmp26
     _tmp31 = _tmp20 + _tmp23
-    _tmp32 = _tmp2*_tmp29 + 2*_tmp30 + _tmp31
-    _tmp33 = _tmp2*_tmp28 + _tmp23 + _tmp30
+    _tmp32 = _k0 + 2 * _tmp30 + _tmp31
+    _tmp33 = _k1 + _tmp23 + _tmp30
     _tmp34 = _tmp26 + _tmp28
     _tmp35 = th2_dot**2
     _tmp36 = 2*th1_dot
@@ -818,7 +851,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp38 = 2*_tmp3*th2_dot
     _tmp39 = th1_dot**2
     _tmp40 = _tmp3*_tmp36
-    _tmp41 = _tmp2*d0*m0 + _tmp21 + _tmp24 + _tmp4
+    _tmp41 = _k2 + _tmp21 + _tmp24 + _tmp4
     _tmp42 = u2**2
     _tmp43 = _tmp2*_tmp42
     _tmp44 = math.sin(th2)
@@ -828,7 +861,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp48 = _tmp25*_tmp44
     _qdot_0_0 = _tmp0*u1 - _tmp1*u2
     _qdot_1_0 = _tmp0*u2 + _tmp1*u1
-    _Mr_1_1 = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp27 + _tmp16*d0**2*m0 + 2*_tmp21 + 2*_tmp24 + _tmp4
+    _Mr_1_1 = _k3 + _tmp16 * _tmp27 + _k4 + 2 * _tmp21 + 2 * _tmp24 + _tmp4
     _Mr_2_2 = _tmp27 + _tmp29
     _Vr_0_0 = -_tmp23*_tmp35 - _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp31*_tmp39 - _tmp31*_tmp40 - _tmp41*_tmp43
     _Vr_1_0 = -_tmp13*_tmp39 - _tmp13*_tmp40 + _tmp2*_tmp41*u1*u2 - _tmp35*_tmp47 - _tmp37*_tmp47 - _tmp38*_tmp47
@@ -990,6 +1023,7 @@ def _linearizing_torque_constants(_p):
     _tmp4 = lc2*m2
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
+    _k0 = -_tmp1
     _tmp13 = 1/l**2
     _tmp14 = lc1**2*m1
     _tmp15 = l1**2*m2
@@ -997,8 +1031,13 @@ def _linearizing_torque_constants(_p):
     _tmp23 = _tmp6*lc2
     _tmp26 = J2 + _tmp16
     _tmp27 = J1 + _tmp14 + _tmp15 + _tmp26
+    _k1 = _tmp1 * _tmp27
+    _k2 = _tmp1 * _tmp26
+    _k3 = _tmp0 + _tmp1 * d0 * m0
     _Mr_0_0 = _tmp0 + m0
-    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _Mr_0_0,)
+    _k4 = J0 * _tmp13 + J1 * _tmp13 + J2 * _tmp13 + _tmp0 + _tmp13 * _tmp14 + _tmp13 * _tmp15 + _tmp13 * _tmp16
+    _k5 = _tmp13 * d0 ** 2 * m0
+    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, _k5,)
 
 
 #: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
@@ -1013,12 +1052,12 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
-    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _Mr_0_0, = _c[1]
+    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, = _c[1]
     _tmp2 = th1 + th2
     _tmp3 = math.sin(_tmp2)
     _tmp5 = _tmp3*_tmp4
     _tmp8 = _tmp7*math.sin(th1)
-    _tmp9 = -_tmp1*_tmp5 - _tmp1*_tmp8
+    _tmp9 = _k0 * _tmp5 - _tmp1 * _tmp8
     _tmp10 = _tmp5 + _tmp8
     _tmp11 = -_tmp10
     _tmp12 = -_tmp5
@@ -1032,8 +1071,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp25 = 2*_tmp24
     _tmp28 = _tmp1*_tmp24
     _tmp29 = _tmp17 + _tmp20
-    _tmp30 = _tmp1*_tmp27 + 2*_tmp28 + _tmp29
-    _tmp31 = _tmp1*_tmp26 + _tmp20 + _tmp28
+    _tmp30 = _k1 + 2 * _tmp28 + _tmp29
+    _tmp31 = _k2 + _tmp20 + _tmp28
     _tmp32 = _tmp24 + _tmp26
     _tmp33 = th2_dot**2
     _tmp34 = 2*th1_dot
@@ -1041,7 +1080,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp36 = th1_dot**2
     _tmp37 = _tmp1*u2
     _tmp38 = _tmp34*_tmp37
-    _tmp39 = _tmp0 + _tmp1*d0*m0 + _tmp18 + _tmp21
+    _tmp39 = _k3 + _tmp18 + _tmp21
     _tmp40 = u2**2
     _tmp41 = _tmp1*_tmp40
     _tmp42 = math.sin(th2)
@@ -1051,7 +1090,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp46 = _tmp4*_tmp45
     _tmp47 = 2*_tmp37*th2_dot
     _tmp48 = _tmp23*_tmp42
-    _Mr_1_1 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp14 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp25 + _tmp13*d0**2*m0 + 2*_tmp18 + _tmp22
+    _Mr_1_1 = _k4 + _tmp13 * _tmp25 + _k5 + 2 * _tmp18 + _tmp22
     _Mr_2_2 = _tmp25 + _tmp27
     _Vr_0_0 = -_tmp20*_tmp33 - _tmp20*_tmp35 - _tmp22*th2_dot*u2 - _tmp29*_tmp36 - _tmp29*_tmp38 - _tmp39*_tmp41
     _Vr_1_0 = _tmp1*_tmp39*u1*u2 - _tmp10*_tmp36 - _tmp10*_tmp38 - _tmp33*_tmp46 - _tmp35*_tmp46 - _tmp46*_tmp47
@@ -1576,7 +1615,8 @@ def _task_drift_constants(_p):
     """The terms of task_drift that read the parameters alone."""
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _tmp1 = 1/l
-    return (_tmp1,)
+    _k0 = l ** 2
+    return (_tmp1, _k0,)
 
 
 #: (p, _task_drift_constants(p)) of the latest parameter vector.
@@ -1591,7 +1631,7 @@ def _task_drift_single(_q, _eta, _p):
     _c = _TASK_DRIFT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p))
-    _tmp1, = _c[1]
+    _tmp1, _k0, = _c[1]
     _tmp0 = math.sin(phi)
     _tmp2 = _tmp1*u2
     _tmp3 = _tmp2*u1
@@ -1602,7 +1642,7 @@ def _task_drift_single(_q, _eta, _p):
     _tmp8 = _tmp0*_tmp6
     _tmp9 = phi + th1
     _tmp10 = 2*th1_dot
-    _tmp11 = _tmp10*_tmp2 + _tmp5/l**2 + th1_dot**2
+    _tmp11 = _tmp10 * _tmp2 + _tmp5 / _k0 + th1_dot ** 2
     _tmp12 = _tmp11*l1
     _tmp13 = _tmp9 + th2
     _tmp14 = l2*(_tmp10*th2_dot + _tmp11 + 2*_tmp2*th2_dot + th2_dot**2)
@@ -1659,11 +1699,26 @@ def task_drift(q, eta, p):
     return _batched(_task_drift_rows, (_q, _eta, _p,), (4,))
 
 
+def _task_det_decoupling_constants(_p):
+    """The terms of task_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
+    _k0 = l1 * l2
+    return (_k0,)
+
+
+#: (p, _task_det_decoupling_constants(p)) of the latest parameter vector.
+_TASK_DET_DECOUPLING_CONSTANTS = [(None, ())]
+
+
 def _task_det_decoupling_single(_q, _eta, _p):
     """task_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, = _q
     _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
-    _out_0_0 = l1*l2*math.sin(th2)
+    _c = _TASK_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p))
+    _k0, = _c[1]
+    _out_0_0 = _k0 * math.sin(th2)
     return [_out_0_0]
 
 
@@ -1771,15 +1826,21 @@ def _task_linearizing_torque_constants(_p):
     _tmp27 = lc2*m2
     _tmp29 = l1*m2
     _tmp30 = _tmp29 + lc1*m1
+    _k0 = -_tmp2
     _tmp36 = lc1**2*m1
     _tmp37 = l1**2*m2
     _tmp38 = lc2**2*m2
     _tmp44 = _tmp29*lc2
     _tmp47 = J2 + _tmp38
     _tmp48 = J1 + _tmp36 + _tmp37 + _tmp47
+    _k1 = _tmp2 * _tmp48
+    _k2 = _tmp2 * _tmp47
+    _k3 = _tmp2 * d0 * m0 + _tmp24
     _Mr_0_0 = _tmp24 + m0
+    _k4 = J0 * _tmp16 + J1 * _tmp16 + J2 * _tmp16 + _tmp16 * _tmp36 + _tmp16 * _tmp37 + _tmp16 * _tmp38
+    _k5 = _tmp16 * d0 ** 2 * m0
     _s19 = 0*0
-    return (_tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _Mr_0_0, _s19,)
+    return (_tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, _s19,)
 
 
 #: (p, _task_linearizing_torque_constants(p)) of the latest parameter vector.
@@ -1794,7 +1855,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p))
-    _tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _Mr_0_0, _s19, = _c[1]
+    _tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, _s19, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
     _tmp3 = phi + th1
@@ -1821,7 +1882,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp26 = math.sin(_tmp25)
     _tmp28 = _tmp26*_tmp27
     _tmp31 = _tmp30*math.sin(th1)
-    _tmp32 = -_tmp2*_tmp28 - _tmp2*_tmp31
+    _tmp32 = _k0 * _tmp28 - _tmp2 * _tmp31
     _tmp33 = _tmp28 + _tmp31
     _tmp34 = -_tmp33
     _tmp35 = -_tmp28
@@ -1834,10 +1895,10 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp46 = 2*_tmp45
     _tmp49 = _tmp2*_tmp45
     _tmp50 = _tmp39 + _tmp42
-    _tmp51 = _tmp2*_tmp48 + 2*_tmp49 + _tmp50
-    _tmp52 = _tmp2*_tmp47 + _tmp42 + _tmp49
+    _tmp51 = _k1 + 2 * _tmp49 + _tmp50
+    _tmp52 = _k2 + _tmp42 + _tmp49
     _tmp53 = _tmp45 + _tmp47
-    _tmp54 = _tmp2*d0*m0 + _tmp24 + _tmp40 + _tmp43
+    _tmp54 = _k3 + _tmp40 + _tmp43
     _tmp55 = math.sin(th2)
     _tmp56 = _tmp55*l1
     _tmp57 = _tmp2*_tmp56
@@ -1854,7 +1915,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _drift_1_0 = _tmp0*_tmp10 - _tmp14
     _drift_2_0 = -_tmp13 - _tmp19*_tmp7 - _tmp23*_tmp8
     _drift_3_0 = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp19*_tmp4 - _tmp23*_tmp6
-    _Mr_1_1 = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp36 + _tmp16*_tmp37 + _tmp16*_tmp38 + _tmp16*_tmp46 + _tmp16*d0**2*m0 + _tmp24 + 2*_tmp40 + 2*_tmp43
+    _Mr_1_1 = _k4 + _tmp16 * _tmp46 + _k5 + _tmp24 + 2 * _tmp40 + 2 * _tmp43
     _Mr_2_2 = _tmp46 + _tmp48
     _Vr_0_0 = -_tmp12*_tmp54 - _tmp15*_tmp50 - _tmp18*_tmp50 - _tmp20*_tmp42 - _tmp21*_tmp42 - _tmp22*_tmp42
     _Vr_1_0 = -_tmp15*_tmp33 - _tmp18*_tmp33 + _tmp2*_tmp54*u1*u2 - _tmp20*_tmp59 - _tmp21*_tmp59 - _tmp22*_tmp59

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:46bc6607e15c1191e11d09090161b344c582bc64a271ab2e8a0f3ad48d2f7309
+// inputs:   sha256:f2b1cbd608b55c905e946f970dcbb0077ead69b14aa0e41587b3a95795389436
 // content:  sha256:8cfef249cfb759789d6ae69f40ce73211eef1b6bf727197b35f4909ab31b7c52
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:46bc6607e15c1191e11d09090161b344c582bc64a271ab2e8a0f3ad48d2f7309
-# content:  sha256:6a0415d1db76c49f9cda65bc013c4edfc389a28b180d6fd86ee7f6520c6d9c4a
+# inputs:   sha256:f2b1cbd608b55c905e946f970dcbb0077ead69b14aa0e41587b3a95795389436
+# content:  sha256:bfb34e928bc5b982841a82704209871167f541a1bdd606cd36de5c15e1402737
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -97,8 +97,16 @@ def _mass_matrix_constants(_p):
     _tmp4 = lc2*m2
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
+    _k0 = -_tmp1 * m0
+    _k1 = _tmp1 * m0
+    _k2 = _tmp6 * lc2
     _tmp16 = J2 + lc2**2*m2
-    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp16,)
+    _k3 = l1 ** 2 * m2
+    _k4 = lc1 ** 2 * m1
+    _k5 = d0 ** 2 * m0
+    _k6 = 2 * d0 * l * m0
+    _k7 = l ** 2 * m0
+    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7,)
 
 
 #: (p, _mass_matrix_constants(p)) of the latest parameter vector.
@@ -112,21 +120,21 @@ def _mass_matrix_single(_q, _p):
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
-    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp16, = _c[1]
+    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7, = _c[1]
     _tmp2 = phi + th1
     _tmp3 = _tmp2 + th2
     _tmp5 = _tmp4*math.sin(_tmp3)
     _tmp8 = _tmp5 + _tmp7*math.sin(_tmp2)
-    _tmp9 = -_tmp1*m0*math.sin(phi) - _tmp8
+    _tmp9 = _k0 * math.sin(phi) - _tmp8
     _tmp10 = -_tmp8
     _tmp11 = -_tmp5
     _tmp12 = _tmp4*math.cos(_tmp3)
     _tmp13 = _tmp12 + _tmp7*math.cos(_tmp2)
-    _tmp14 = _tmp1*m0*math.cos(phi) + _tmp13
-    _tmp15 = _tmp6*lc2*math.cos(th2)
-    _tmp17 = J1 + 2*_tmp15 + _tmp16 + l1**2*m2 + lc1**2*m1
+    _tmp14 = _k1 * math.cos(phi) + _tmp13
+    _tmp15 = _k2 * math.cos(th2)
+    _tmp17 = J1 + 2 * _tmp15 + _tmp16 + _k3 + _k4
     _tmp18 = _tmp15 + _tmp16
-    _out_2_2 = J0 + _tmp17 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
+    _out_2_2 = J0 + _tmp17 + _k5 - _k6 + _k7
     return [_tmp0, 0, _tmp9, _tmp10, _tmp11, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _tmp10, _tmp13, _tmp17, _tmp17, _tmp18, _tmp11, _tmp12, _tmp18, _tmp18, _tmp16]
 
 
@@ -182,7 +190,9 @@ def _bias_constants(_p):
     _tmp9 = l1*m2
     _tmp10 = _tmp9 + lc1*m1
     _tmp14 = -d0 + l
-    return (_tmp3, _tmp9, _tmp10, _tmp14,)
+    _k0 = _tmp9 * lc2
+    _k1 = _tmp14 * m0
+    return (_tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1,)
 
 
 #: (p, _bias_constants(p)) of the latest parameter vector.
@@ -197,7 +207,7 @@ def _bias_single(_q, _qd, _p):
     _c = _BIAS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
-    _tmp3, _tmp9, _tmp10, _tmp14, = _c[1]
+    _tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1, = _c[1]
     _tmp0 = th2_dot**2
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
@@ -212,10 +222,10 @@ def _bias_single(_q, _qd, _p):
     _tmp15 = _tmp3*math.sin(_tmp2)
     _tmp16 = _tmp15*th2_dot
     _tmp17 = _tmp10*math.sin(_tmp1) + _tmp15
-    _tmp18 = _tmp9*lc2*math.sin(th2)
+    _tmp18 = _k0 * math.sin(th2)
     _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot)
-    _out_0_0 = -_tmp0*_tmp4 - _tmp11*_tmp12 - _tmp11*_tmp8 + _tmp13*(-_tmp11 + _tmp14*m0*math.cos(phi)) - _tmp5*_tmp6 - _tmp6*_tmp7
-    _out_1_0 = -_tmp0*_tmp15 - _tmp12*_tmp17 + _tmp13*(_tmp14*m0*math.sin(phi) - _tmp17) - _tmp16*_tmp5 - _tmp16*_tmp7 - _tmp17*_tmp8
+    _out_0_0 = -_tmp0 * _tmp4 - _tmp11 * _tmp12 - _tmp11 * _tmp8 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp5 * _tmp6 - _tmp6 * _tmp7
+    _out_1_0 = -_tmp0 * _tmp15 - _tmp12 * _tmp17 + _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp16 * _tmp5 - _tmp16 * _tmp7 - _tmp17 * _tmp8
     _out_4_0 = _tmp18*(_tmp12 + _tmp13 + _tmp8)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
 
@@ -498,12 +508,17 @@ def _reduced_mass_matrix_constants(_p):
     _tmp16 = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp15 + _tmp11*d0**2*m0 + _tmp12*m1 + _tmp12*m2
     _tmp18 = _tmp11*_tmp3
     _tmp19 = 2*_tmp18*l
+    _k0 = _tmp0 * lc2
+    _k1 = _tmp3 * (_tmp16 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
+    _k2 = _tmp3 * (-_tmp16 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
     _tmp26 = (1/2)*r
     _tmp29 = _tmp4*r
     _tmp30 = _tmp29*l
     _tmp33 = J2 + _tmp15
     _tmp34 = J1 + _tmp13 + _tmp14 + _tmp33
-    return (_tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _tmp26, _tmp29, _tmp30, _tmp33, _tmp34,)
+    _k3 = _tmp29 * _tmp34
+    _k4 = _tmp29 * _tmp33
+    return (_tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _k0, _k1, _k2, _tmp26, _tmp29, _tmp30, _tmp33, _tmp34, _k3, _k4,)
 
 
 #: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
@@ -517,7 +532,7 @@ def _reduced_mass_matrix_single(_q, _p):
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
-    _tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _tmp26, _tmp29, _tmp30, _tmp33, _tmp34, = _c[1]
+    _tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _k0, _k1, _k2, _tmp26, _tmp29, _tmp30, _tmp33, _tmp34, _k3, _k4, = _c[1]
     _tmp2 = _tmp1*math.sin(th1)
     _tmp6 = _tmp2*_tmp5
     _tmp7 = th1 + th2
@@ -525,18 +540,18 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp10 = _tmp5*_tmp9
     _tmp17 = _tmp1*math.cos(th1)
     _tmp20 = _tmp8*math.cos(_tmp7)
-    _tmp21 = _tmp0*lc2*math.cos(th2)
+    _tmp21 = _k0 * math.cos(th2)
     _tmp22 = 2*_tmp21
     _tmp23 = _tmp17*_tmp19 + _tmp18*_tmp22 + _tmp19*_tmp20
-    _tmp24 = _tmp23 + _tmp3*(_tmp16 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp25 = -_tmp23 + _tmp3*(-_tmp16 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp24 = _tmp23 + _k1
+    _tmp25 = -_tmp23 + _k2
     _tmp27 = _tmp2*_tmp26
     _tmp28 = _tmp26*_tmp9
     _tmp31 = _tmp20*_tmp30
     _tmp32 = _tmp28 + _tmp31
-    _tmp35 = _tmp17*_tmp30 + _tmp22*_tmp29 + _tmp29*_tmp34
+    _tmp35 = _tmp17 * _tmp30 + _tmp22 * _tmp29 + _k3
     _tmp36 = -_tmp27 - _tmp32 - _tmp35
-    _tmp37 = _tmp21*_tmp29 + _tmp29*_tmp33
+    _tmp37 = _tmp21 * _tmp29 + _k4
     _tmp38 = -_tmp32 - _tmp37
     _tmp39 = -_tmp28 + _tmp31
     _tmp40 = -_tmp27 + _tmp35 + _tmp39
@@ -631,8 +646,15 @@ def _reduced_bias_constants(_p):
     _tmp21 = l*m2
     _tmp22 = l1*m2
     _tmp23 = _tmp22 + lc1*m1
+    _k0 = d0 * m0
+    _k1 = l * m1
+    _k2 = 2 * _tmp23
+    _k3 = 2 * _tmp19 * _tmp20
     _tmp47 = (1/2)*_tmp4
-    return (_tmp4, _tmp5, _tmp11, _tmp16, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp47,)
+    _k4 = _tmp19 * _tmp20
+    _k5 = 1 / 2 * _tmp19
+    _k6 = 2 * _tmp4
+    return (_tmp4, _tmp5, _tmp11, _tmp16, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _k0, _k1, _k2, _k3, _tmp47, _k4, _k5, _k6,)
 
 
 #: (p, _reduced_bias_constants(p)) of the latest parameter vector.
@@ -647,7 +669,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
-    _tmp4, _tmp5, _tmp11, _tmp16, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp47, = _c[1]
+    _tmp4, _tmp5, _tmp11, _tmp16, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _k0, _k1, _k2, _k3, _tmp47, _k4, _k5, _k6, = _c[1]
     _tmp0 = th1 + th2
     _tmp1 = math.cos(_tmp0)
     _tmp2 = math.sin(_tmp0)
@@ -664,14 +686,14 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp17 = _tmp16*th2_dot
     _tmp18 = _tmp17*theta_r_dot
     _tmp24 = _tmp1*_tmp11 + _tmp23*math.cos(th1)
-    _tmp25 = _tmp21 + _tmp24 + d0*m0 + l*m1
+    _tmp25 = _tmp21 + _tmp24 + _k0 + _k1
     _tmp26 = _tmp20*_tmp25
     _tmp27 = _tmp19*_tmp26
     _tmp28 = theta_l_dot*theta_r_dot
     _tmp29 = theta_r_dot**2
     _tmp30 = _tmp19*_tmp29
     _tmp31 = math.sin(th1)
-    _tmp32 = -2*_tmp2*_tmp4*l*lc2*m2 - 2*_tmp23*_tmp31*_tmp4*l + _tmp24
+    _tmp32 = -2 * _tmp2 * _tmp4 * l * lc2 * m2 - _k2 * _tmp31 * _tmp4 * l + _tmp24
     _tmp33 = -_tmp32
     _tmp34 = th1_dot**2
     _tmp35 = (1/2)*_tmp34
@@ -684,11 +706,11 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp42 = _tmp2*_tmp21*_tmp5*lc2 + _tmp24 + _tmp41*_tmp5*l
     _tmp43 = _tmp22*_tmp6*lc2
     _tmp44 = r*theta_r_dot
-    _tmp45 = 2*_tmp19*_tmp20*_tmp28
+    _tmp45 = _k3 * _tmp28
     _tmp46 = _tmp8*th1_dot
     _out_0_0 = r*(-_tmp10*_tmp11*_tmp17*theta_l_dot + _tmp12*_tmp13 + _tmp12*_tmp15 + _tmp12*_tmp18 - _tmp26*_tmp30 + _tmp27*_tmp28 + _tmp32*_tmp36*theta_l_dot + _tmp33*_tmp35 + _tmp33*_tmp37)
-    _out_1_0 = r*(-_tmp13*_tmp39 - _tmp15*_tmp39 - _tmp18*_tmp39 + _tmp19*_tmp20*_tmp25*theta_l_dot*theta_r_dot - _tmp27*_tmp40 - _tmp35*_tmp42 - _tmp37*_tmp42 + _tmp38*_tmp4*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp42*r*th1_dot*theta_l_dot)
-    _out_2_0 = -2*_tmp13*_tmp43 - _tmp14*_tmp43 + (1/2)*_tmp19*_tmp29*_tmp4*_tmp42 + (1/2)*_tmp19*_tmp33*_tmp4*_tmp40 + 2*_tmp4*_tmp6*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp43*_tmp44*_tmp5*th2_dot - _tmp45*l*(_tmp11*_tmp2 + _tmp41)
+    _out_1_0 = r * (-_tmp13 * _tmp39 - _tmp15 * _tmp39 - _tmp18 * _tmp39 + _k4 * _tmp25 * theta_l_dot * theta_r_dot - _tmp27 * _tmp40 - _tmp35 * _tmp42 - _tmp37 * _tmp42 + _tmp38 * _tmp4 * lc2 * m2 * r * th2_dot * theta_l_dot + _tmp4 * _tmp42 * r * th1_dot * theta_l_dot)
+    _out_2_0 = -2 * _tmp13 * _tmp43 - _tmp14 * _tmp43 + _k5 * _tmp29 * _tmp4 * _tmp42 + _k5 * _tmp33 * _tmp4 * _tmp40 + _k6 * _tmp6 * l1 * lc2 * m2 * r * th2_dot * theta_l_dot - _tmp43 * _tmp44 * _tmp5 * th2_dot - _tmp45 * l * (_tmp11 * _tmp2 + _tmp41)
     _out_3_0 = _tmp11*(_tmp10*_tmp19*_tmp40*_tmp47 + _tmp30*_tmp38*_tmp47 + _tmp34*_tmp7 + _tmp44*_tmp46 - _tmp45*(_tmp3 + _tmp7) - _tmp46*r*theta_l_dot)
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
@@ -778,22 +800,35 @@ def _kinetic_energy_constants(_p):
     _tmp0 = lc2**2*m2
     _tmp1 = J2 + _tmp0
     _tmp2 = l1*m2
+    _k0 = _tmp2 * lc2
     _tmp4 = lc1**2*m1
     _tmp5 = l1**2*m2
     _tmp6 = J1 + _tmp1 + _tmp4 + _tmp5
     _tmp7 = 1/b
     _tmp8 = 2*_tmp7
+    _k1 = _tmp1 * _tmp8
     _tmp11 = lc2*m2
+    _k2 = _tmp11 * l
     _tmp16 = (1/2)*r
     _tmp20 = _tmp2 + lc1*m1
+    _k3 = _tmp20 * l
     _tmp23 = 4*_tmp7
+    _k4 = _tmp6 * _tmp8
     _tmp25 = r**2
     _tmp26 = 1/b**2
     _tmp27 = 4*_tmp26
     _tmp28 = _tmp27*l**2
     _tmp29 = 8*_tmp26
+    _k5 = J0 * _tmp27 + J1 * _tmp27 + J2 * _tmp27 + _tmp0 * _tmp27
+    _k6 = _tmp27 * _tmp4
+    _k7 = _tmp27 * _tmp5
+    _k8 = _tmp27 * d0 ** 2 * m0
+    _k9 = _tmp28 * m1
+    _k10 = _tmp28 * m2
     _tmp34 = (1/8)*_tmp25
-    return (_tmp0, _tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp11, _tmp16, _tmp20, _tmp23, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp34,)
+    _k11 = 1 / 2 * _tmp1
+    _k12 = 1 / 4 * _tmp25
+    return (_tmp0, _tmp1, _tmp2, _k0, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _k1, _tmp11, _k2, _tmp16, _tmp20, _k3, _tmp23, _k4, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k5, _k6, _k7, _k8, _k9, _k10, _tmp34, _k11, _k12,)
 
 
 #: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
@@ -808,11 +843,11 @@ def _kinetic_energy_single(_q, _eta, _p):
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
-    _tmp0, _tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp11, _tmp16, _tmp20, _tmp23, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp34, = _c[1]
-    _tmp3 = _tmp2*lc2*math.cos(th2)
-    _tmp9 = _tmp1*_tmp8 + _tmp3*_tmp8
+    _tmp0, _tmp1, _tmp2, _k0, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _k1, _tmp11, _k2, _tmp16, _tmp20, _k3, _tmp23, _k4, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k5, _k6, _k7, _k8, _k9, _k10, _tmp34, _k11, _k12, = _c[1]
+    _tmp3 = _k0 * math.cos(th2)
+    _tmp9 = _k1 + _tmp3 * _tmp8
     _tmp10 = th1 + th2
-    _tmp12 = _tmp11*l*math.cos(_tmp10)
+    _tmp12 = _k2 * math.cos(_tmp10)
     _tmp13 = _tmp12*_tmp8
     _tmp14 = _tmp11*math.sin(_tmp10)
     _tmp15 = _tmp13 + _tmp14
@@ -820,13 +855,13 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp18 = _tmp13 - _tmp14
     _tmp19 = _tmp16*theta_r_dot
     _tmp21 = _tmp20*math.sin(th1)
-    _tmp22 = _tmp20*l*math.cos(th1)
-    _tmp24 = _tmp22*_tmp8 + _tmp23*_tmp3 + _tmp6*_tmp8
-    _tmp30 = J0*_tmp27 + J1*_tmp27 + J2*_tmp27 + _tmp0*_tmp27 + _tmp12*_tmp29 + _tmp22*_tmp29 + _tmp27*_tmp4 + _tmp27*_tmp5 + _tmp27*d0**2*m0 + _tmp28*m1 + _tmp28*m2 + _tmp29*_tmp3
+    _tmp22 = _k3 * math.cos(th1)
+    _tmp24 = _tmp22 * _tmp8 + _tmp23 * _tmp3 + _k4
+    _tmp30 = _k5 + _tmp12 * _tmp29 + _tmp22 * _tmp29 + _k6 + _k7 + _k8 + _k9 + _k10 + _tmp29 * _tmp3
     _tmp31 = _tmp21*_tmp23
     _tmp32 = _tmp14*_tmp23
     _tmp33 = _tmp30 + m0 + m1 + m2
-    _out_0_0 = (1/2)*_tmp1*th2_dot**2 - _tmp17*th1_dot*(_tmp15 + _tmp21 + _tmp24) - _tmp17*th2_dot*(_tmp15 + _tmp9) + _tmp19*th1_dot*(_tmp18 - _tmp21 + _tmp24) + _tmp19*th2_dot*(_tmp18 + _tmp9) + (1/4)*_tmp25*theta_l_dot*theta_r_dot*(-_tmp30 + m0 + m1 + m2) + _tmp34*theta_l_dot**2*(_tmp31 + _tmp32 + _tmp33) + _tmp34*theta_r_dot**2*(-_tmp31 - _tmp32 + _tmp33) + (1/2)*th1_dot**2*(2*_tmp3 + _tmp6) + th1_dot*th2_dot*(_tmp1 + _tmp3)
+    _out_0_0 = _k11 * th2_dot ** 2 - _tmp17 * th1_dot * (_tmp15 + _tmp21 + _tmp24) - _tmp17 * th2_dot * (_tmp15 + _tmp9) + _tmp19 * th1_dot * (_tmp18 - _tmp21 + _tmp24) + _tmp19 * th2_dot * (_tmp18 + _tmp9) + _k12 * theta_l_dot * theta_r_dot * (-_tmp30 + m0 + m1 + m2) + _tmp34 * theta_l_dot ** 2 * (_tmp31 + _tmp32 + _tmp33) + _tmp34 * theta_r_dot ** 2 * (-_tmp31 - _tmp32 + _tmp33) + 1 / 2 * th1_dot ** 2 * (2 * _tmp3 + _tmp6) + th1_dot * th2_dot * (_tmp1 + _tmp3)
     return [_out_0_0]
 
 
@@ -917,11 +952,22 @@ def _forward_dynamics_constants(_p):
     _tmp34 = l*m2
     _tmp35 = _tmp34*lc2
     _tmp37 = _tmp12*lc2
+    _k0 = _tmp15 * (_tmp28 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
+    _k1 = _tmp15 * (-_tmp28 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
     _tmp47 = J2 + _tmp27
     _tmp48 = J1 + _tmp25 + _tmp26 + _tmp47
+    _k2 = _tmp48 * _tmp5
+    _k3 = _tmp47 * _tmp5
     _tmp58 = 2*_tmp4
+    _k4 = d0 * m0
+    _k5 = l * m1
     _tmp87 = (1/2)*_tmp16
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp12, _tmp13, _tmp15, _tmp16, _tmp20, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp30, _tmp31, _tmp32, _tmp34, _tmp35, _tmp37, _tmp47, _tmp48, _tmp58, _tmp87,)
+    _k6 = _tmp4 * r
+    _k7 = _tmp15 * _tmp23
+    _k8 = 1 / 2 * _tmp15 * _tmp4
+    _k9 = 2 * _tmp4
+    _k10 = -_tmp31
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp12, _tmp13, _tmp15, _tmp16, _tmp20, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp30, _tmp31, _tmp32, _tmp34, _tmp35, _tmp37, _k0, _k1, _tmp47, _tmp48, _k2, _k3, _tmp58, _k4, _k5, _tmp87, _k6, _k7, _k8, _k9, _k10,)
 
 
 #: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
@@ -936,7 +982,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp12, _tmp13, _tmp15, _tmp16, _tmp20, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp30, _tmp31, _tmp32, _tmp34, _tmp35, _tmp37, _tmp47, _tmp48, _tmp58, _tmp87, = _c[1]
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp12, _tmp13, _tmp15, _tmp16, _tmp20, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp30, _tmp31, _tmp32, _tmp34, _tmp35, _tmp37, _k0, _k1, _tmp47, _tmp48, _k2, _k3, _tmp58, _k4, _k5, _tmp87, _k6, _k7, _k8, _k9, _k10, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -957,15 +1003,15 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp38 = _tmp37*math.cos(th2)
     _tmp39 = 2*_tmp38
     _tmp40 = _tmp29*_tmp32 + _tmp30*_tmp39 + _tmp31*_tmp36
-    _tmp41 = _tmp15*(_tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp40
-    _tmp42 = _tmp15*(-_tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp40
+    _tmp41 = _k0 + _tmp40
+    _tmp42 = _k1 - _tmp40
     _tmp43 = _tmp1*_tmp14
     _tmp44 = _tmp1*_tmp21
     _tmp45 = _tmp36*_tmp5
     _tmp46 = _tmp44 + _tmp45
-    _tmp49 = _tmp29*_tmp6 + _tmp39*_tmp5 + _tmp48*_tmp5
+    _tmp49 = _tmp29 * _tmp6 + _tmp39 * _tmp5 + _k2
     _tmp50 = -_tmp43 - _tmp46 - _tmp49
-    _tmp51 = _tmp38*_tmp5 + _tmp47*_tmp5
+    _tmp51 = _tmp38 * _tmp5 + _k3
     _tmp52 = -_tmp46 - _tmp51
     _tmp53 = -_tmp44 + _tmp45
     _tmp54 = -_tmp43 + _tmp49 + _tmp53
@@ -983,7 +1029,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp67 = _tmp5*theta_r_dot
     _tmp68 = _tmp67*th2_dot
     _tmp69 = _tmp20*_tmp33 + _tmp29
-    _tmp70 = _tmp34 + _tmp69 + d0*m0 + l*m1
+    _tmp70 = _tmp34 + _tmp69 + _k4 + _k5
     _tmp71 = _tmp30*_tmp70
     _tmp72 = theta_l_dot*theta_r_dot
     _tmp73 = theta_r_dot**2
@@ -1002,14 +1048,14 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp86 = 2*_tmp60
     _qdot_0_0 = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
     _qdot_1_0 = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
-    _qdot_2_0 = -_tmp10 + _tmp4*r*theta_r_dot
+    _qdot_2_0 = -_tmp10 + _k6 * theta_r_dot
     _Mr_0_0 = _tmp17 + _tmp22 + _tmp41
     _Mr_1_1 = -_tmp17 - _tmp22 + _tmp41
     _Mr_2_2 = _tmp39 + _tmp48
     _Vr_0_0 = r*(-_tmp10*_tmp20*_tmp62*th2_dot + _tmp63*_tmp64 + _tmp63*_tmp66 + _tmp63*_tmp68 + _tmp71*_tmp72 - _tmp71*_tmp73 + _tmp74*_tmp78 + _tmp75*_tmp77 + _tmp75*_tmp79)
-    _Vr_1_0 = r*(_tmp15*_tmp23*_tmp70*theta_l_dot*theta_r_dot + _tmp4*_tmp80*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp83*r*th1_dot*theta_l_dot - _tmp64*_tmp81 - _tmp66*_tmp81 - _tmp68*_tmp81 - _tmp71*_tmp82 - _tmp77*_tmp83 - _tmp79*_tmp83)
-    _Vr_2_0 = (1/2)*_tmp15*_tmp4*_tmp73*_tmp83 + (1/2)*_tmp15*_tmp4*_tmp75*_tmp82 - _tmp32*_tmp72*(_tmp14 + _tmp21) + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp64*_tmp85 - _tmp65*_tmp84 - _tmp68*_tmp85
-    _Vr_3_0 = _tmp20*(-_tmp31*_tmp72*(_tmp57 + _tmp60) + _tmp60*_tmp76 + _tmp62*_tmp82*_tmp87 + _tmp73*_tmp80*_tmp87 - _tmp78*_tmp86 + _tmp79*_tmp86)
+    _Vr_1_0 = r * (_k7 * _tmp70 * theta_l_dot * theta_r_dot + _tmp4 * _tmp80 * lc2 * m2 * r * th2_dot * theta_l_dot + _tmp4 * _tmp83 * r * th1_dot * theta_l_dot - _tmp64 * _tmp81 - _tmp66 * _tmp81 - _tmp68 * _tmp81 - _tmp71 * _tmp82 - _tmp77 * _tmp83 - _tmp79 * _tmp83)
+    _Vr_2_0 = _k8 * _tmp73 * _tmp83 + _k8 * _tmp75 * _tmp82 - _tmp32 * _tmp72 * (_tmp14 + _tmp21) + _k9 * _tmp59 * l1 * lc2 * m2 * r * th2_dot * theta_l_dot - _tmp64 * _tmp85 - _tmp65 * _tmp84 - _tmp68 * _tmp85
+    _Vr_3_0 = _tmp20 * (_k10 * _tmp72 * (_tmp57 + _tmp60) + _tmp60 * _tmp76 + _tmp62 * _tmp82 * _tmp87 + _tmp73 * _tmp80 * _tmp87 - _tmp78 * _tmp86 + _tmp79 * _tmp86)
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
@@ -1219,13 +1265,24 @@ def _linearizing_torque_constants(_p):
     _tmp24 = l*m2
     _tmp25 = _tmp24*lc2
     _tmp27 = _tmp1*lc2
+    _k0 = _tmp4 * (_tmp18 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
+    _k1 = _tmp4 * (-_tmp18 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
     _tmp33 = (1/2)*r
     _tmp36 = _tmp5*r
     _tmp39 = J2 + _tmp17
     _tmp40 = J1 + _tmp15 + _tmp16 + _tmp39
+    _k2 = _tmp36 * _tmp40
+    _k3 = _tmp36 * _tmp39
     _tmp50 = 2*_tmp5
+    _k4 = d0 * m0
+    _k5 = l * m1
+    _k6 = 2 * _tmp5
+    _k7 = _tmp25 * _tmp50
     _tmp81 = (1/2)*_tmp6
-    return (_tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp10, _tmp13, _tmp14, _tmp15, _tmp16, _tmp17, _tmp18, _tmp21, _tmp22, _tmp24, _tmp25, _tmp27, _tmp33, _tmp36, _tmp39, _tmp40, _tmp50, _tmp81,)
+    _k8 = -_tmp10
+    _k9 = _tmp13 * _tmp4
+    _k10 = 1 / 2 * _tmp4 * _tmp5
+    return (_tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp10, _tmp13, _tmp14, _tmp15, _tmp16, _tmp17, _tmp18, _tmp21, _tmp22, _tmp24, _tmp25, _tmp27, _k0, _k1, _tmp33, _tmp36, _tmp39, _tmp40, _k2, _k3, _tmp50, _k4, _k5, _k6, _k7, _tmp81, _k8, _k9, _k10,)
 
 
 #: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
@@ -1240,7 +1297,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
-    _tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp10, _tmp13, _tmp14, _tmp15, _tmp16, _tmp17, _tmp18, _tmp21, _tmp22, _tmp24, _tmp25, _tmp27, _tmp33, _tmp36, _tmp39, _tmp40, _tmp50, _tmp81, = _c[1]
+    _tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp10, _tmp13, _tmp14, _tmp15, _tmp16, _tmp17, _tmp18, _tmp21, _tmp22, _tmp24, _tmp25, _tmp27, _k0, _k1, _tmp33, _tmp36, _tmp39, _tmp40, _k2, _k3, _tmp50, _k4, _k5, _k6, _k7, _tmp81, _k8, _k9, _k10, = _c[1]
     _tmp0 = math.sin(th1)
     _tmp3 = _tmp0*_tmp2
     _tmp7 = _tmp3*_tmp6
@@ -1255,15 +1312,15 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp28 = _tmp27*math.cos(th2)
     _tmp29 = 2*_tmp28
     _tmp30 = _tmp20*_tmp22 + _tmp21*_tmp29 + _tmp22*_tmp26
-    _tmp31 = _tmp30 + _tmp4*(_tmp18 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp32 = -_tmp30 + _tmp4*(-_tmp18 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp31 = _tmp30 + _k0
+    _tmp32 = -_tmp30 + _k1
     _tmp34 = _tmp3*_tmp33
     _tmp35 = _tmp11*_tmp33
     _tmp37 = _tmp26*_tmp36
     _tmp38 = _tmp35 + _tmp37
-    _tmp41 = _tmp20*_tmp36 + _tmp29*_tmp36 + _tmp36*_tmp40
+    _tmp41 = _tmp20 * _tmp36 + _tmp29 * _tmp36 + _k2
     _tmp42 = -_tmp34 - _tmp38 - _tmp41
-    _tmp43 = _tmp28*_tmp36 + _tmp36*_tmp39
+    _tmp43 = _tmp28 * _tmp36 + _k3
     _tmp44 = -_tmp38 - _tmp43
     _tmp45 = -_tmp35 + _tmp37
     _tmp46 = -_tmp34 + _tmp41 + _tmp45
@@ -1281,11 +1338,11 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp59 = _tmp36*th2_dot
     _tmp60 = _tmp59*theta_r_dot
     _tmp61 = _tmp10*_tmp23 + _tmp19
-    _tmp62 = _tmp24 + _tmp61 + d0*m0 + l*m1
+    _tmp62 = _tmp24 + _tmp61 + _k4 + _k5
     _tmp63 = _tmp21*_tmp62
     _tmp64 = theta_l_dot*theta_r_dot
     _tmp65 = theta_r_dot**2
-    _tmp66 = -2*_tmp0*_tmp2*_tmp5*l - 2*_tmp5*_tmp9*l*lc2*m2 + _tmp61
+    _tmp66 = -2 * _tmp0 * _tmp2 * _tmp5 * l - _k6 * _tmp9 * l * lc2 * m2 + _tmp61
     _tmp67 = -_tmp66
     _tmp68 = th1_dot**2
     _tmp69 = (1/2)*_tmp68
@@ -1295,7 +1352,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp73 = _tmp23 + _tmp53
     _tmp74 = _tmp10*_tmp73
     _tmp75 = theta_l_dot**2
-    _tmp76 = _tmp25*_tmp50*_tmp9 + _tmp3*_tmp50*l + _tmp61
+    _tmp76 = _k7 * _tmp9 + _tmp3 * _tmp50 * l + _tmp61
     _tmp77 = _tmp27*_tmp51
     _tmp78 = 2*_tmp77
     _tmp79 = _tmp22*_tmp64
@@ -1303,9 +1360,9 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _Mr_0_0 = _tmp12 + _tmp31 + _tmp7
     _Mr_1_1 = -_tmp12 + _tmp31 - _tmp7
     _Mr_2_2 = _tmp29 + _tmp40
-    _Vr_0_0 = r*(-_tmp10*_tmp54*_tmp59*theta_l_dot + _tmp55*_tmp56 + _tmp55*_tmp58 + _tmp55*_tmp60 + _tmp63*_tmp64 - _tmp63*_tmp65 + _tmp66*_tmp71 + _tmp67*_tmp69 + _tmp67*_tmp72)
-    _Vr_1_0 = r*(_tmp13*_tmp4*_tmp62*theta_l_dot*theta_r_dot + _tmp5*_tmp73*lc2*m2*r*th2_dot*theta_l_dot + _tmp5*_tmp76*r*th1_dot*theta_l_dot - _tmp56*_tmp74 - _tmp58*_tmp74 - _tmp60*_tmp74 - _tmp63*_tmp75 - _tmp69*_tmp76 - _tmp72*_tmp76)
-    _Vr_2_0 = (1/2)*_tmp4*_tmp5*_tmp65*_tmp76 + (1/2)*_tmp4*_tmp5*_tmp67*_tmp75 + 2*_tmp5*_tmp51*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp56*_tmp78 - _tmp57*_tmp77 - _tmp60*_tmp78 - _tmp79*l*(_tmp11 + _tmp3)
+    _Vr_0_0 = r * (_k8 * _tmp54 * _tmp59 * theta_l_dot + _tmp55 * _tmp56 + _tmp55 * _tmp58 + _tmp55 * _tmp60 + _tmp63 * _tmp64 - _tmp63 * _tmp65 + _tmp66 * _tmp71 + _tmp67 * _tmp69 + _tmp67 * _tmp72)
+    _Vr_1_0 = r * (_k9 * _tmp62 * theta_l_dot * theta_r_dot + _tmp5 * _tmp73 * lc2 * m2 * r * th2_dot * theta_l_dot + _tmp5 * _tmp76 * r * th1_dot * theta_l_dot - _tmp56 * _tmp74 - _tmp58 * _tmp74 - _tmp60 * _tmp74 - _tmp63 * _tmp75 - _tmp69 * _tmp76 - _tmp72 * _tmp76)
+    _Vr_2_0 = _k10 * _tmp65 * _tmp76 + _k10 * _tmp67 * _tmp75 + _k6 * _tmp51 * l1 * lc2 * m2 * r * th2_dot * theta_l_dot - _tmp56 * _tmp78 - _tmp57 * _tmp77 - _tmp60 * _tmp78 - _tmp79 * l * (_tmp11 + _tmp3)
     _Vr_3_0 = _tmp10*(_tmp52*_tmp68 + _tmp54*_tmp75*_tmp81 + _tmp65*_tmp73*_tmp81 - _tmp71*_tmp80 + _tmp72*_tmp80 - _tmp79*(_tmp49 + _tmp52))
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp32*_u[1] + _tmp42*_u[2] + _tmp44*_u[3]
     _Mu_1_0 = _tmp32*_u[0] + _Mr_1_1*_u[1] + _tmp46*_u[2] + _tmp47*_u[3]
@@ -1448,7 +1505,8 @@ def _observables_constants(_p):
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, d0, = _p
     _tmp6 = -d0 + l
     _tmp11 = (1/2)*b
-    return (_tmp6, _tmp11,)
+    _k0 = 1 / 2 * r
+    return (_tmp6, _tmp11, _k0,)
 
 
 #: (p, _observables_constants(p)) of the latest parameter vector.
@@ -1463,7 +1521,7 @@ def _observables_single(_q, _eta, _p):
     _c = _OBSERVABLES_CONSTANTS[0]
     if _p != _c[0]:
         _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
-    _tmp6, _tmp11, = _c[1]
+    _tmp6, _tmp11, _k0, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = _tmp0*l
     _tmp2 = _tmp1 - x_F
@@ -1482,7 +1540,7 @@ def _observables_single(_q, _eta, _p):
     _out_5_0 = -_tmp3*_tmp6 + y_F
     _out_10_0 = _tmp8 + l2*math.cos(_tmp10)
     _out_11_0 = _tmp9 + l2*math.sin(_tmp10)
-    _out_12_0 = (1/2)*r*(theta_l_dot + theta_r_dot)
+    _out_12_0 = _k0 * (theta_l_dot + theta_r_dot)
     _out_13_0 = r*(-theta_l_dot + theta_r_dot)/b
     _out_16_0 = -_tmp12 - _tmp2
     _out_17_0 = _tmp13 - _tmp4 + y_F
@@ -1683,7 +1741,8 @@ def _platform_drift_constants(_p):
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _tmp3 = r**2
     _tmp5 = (1/2)/b
-    return (_tmp3, _tmp5,)
+    _k0 = b ** 2
+    return (_tmp3, _tmp5, _k0,)
 
 
 #: (p, _platform_drift_constants(p)) of the latest parameter vector.
@@ -1698,13 +1757,13 @@ def _platform_drift_single(_q, _eta, _p):
     _c = _PLATFORM_DRIFT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p))
-    _tmp3, _tmp5, = _c[1]
+    _tmp3, _tmp5, _k0, = _c[1]
     _tmp0 = theta_l_dot**2
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
     _tmp4 = _tmp3*math.sin(phi)
     _tmp6 = _tmp3*math.cos(phi)
-    _tmp7 = l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/b**2
+    _tmp7 = l * (-_tmp0 - _tmp1 + 2 * theta_l_dot * theta_r_dot) / _k0
     _out_0_0 = _tmp2*_tmp4*_tmp5 + _tmp6*_tmp7
     _out_1_0 = -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp7
     return [_out_0_0, _out_1_0]
@@ -1857,10 +1916,13 @@ def platform_det_factors_D_q(q, eta, p):
 def _task_output_constants(_p):
     """The terms of task_output that read the parameters alone."""
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _k0 = 1 / 2 * r
     _tmp10 = 1/b
     _tmp11 = _tmp10*r
     _tmp12 = _tmp11*l
-    return (_tmp10, _tmp11, _tmp12,)
+    _k1 = -_tmp12
+    _k2 = -_tmp10 * r
+    return (_k0, _tmp10, _tmp11, _tmp12, _k1, _k2,)
 
 
 #: (p, _task_output_constants(p)) of the latest parameter vector.
@@ -1875,7 +1937,7 @@ def _task_output_single(_q, _eta, _p):
     _c = _TASK_OUTPUT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _TASK_OUTPUT_CONSTANTS[0] = (_p[:], _task_output_constants(_p))
-    _tmp10, _tmp11, _tmp12, = _c[1]
+    _k0, _tmp10, _tmp11, _tmp12, _k1, _k2, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(_tmp0)
     _tmp2 = _tmp0 + th2
@@ -1883,12 +1945,12 @@ def _task_output_single(_q, _eta, _p):
     _tmp4 = l1*math.sin(_tmp0)
     _tmp5 = l2*math.sin(_tmp2)
     _tmp6 = math.cos(phi)
-    _tmp7 = (1/2)*r*(theta_l_dot + theta_r_dot)
+    _tmp7 = _k0 * (theta_l_dot + theta_r_dot)
     _tmp8 = math.sin(phi)
     _tmp9 = theta_l_dot - theta_r_dot
     _tmp13 = _tmp12*_tmp8*_tmp9 + _tmp6*_tmp7
-    _tmp14 = -_tmp12*_tmp6*_tmp9 + _tmp7*_tmp8
-    _tmp15 = -_tmp10*r*theta_l_dot + _tmp11*theta_r_dot + th1_dot
+    _tmp14 = _k1 * _tmp6 * _tmp9 + _tmp7 * _tmp8
+    _tmp15 = _k2 * theta_l_dot + _tmp11 * theta_r_dot + th1_dot
     _tmp16 = _tmp15 + th2_dot
     _out_2_0 = _tmp1 + _tmp3 + x_F
     _out_3_0 = _tmp4 + _tmp5 + y_F
@@ -2056,7 +2118,10 @@ def _task_drift_constants(_p):
     _tmp6 = (1/2)*_tmp4*_tmp5
     _tmp8 = 1/b**2
     _tmp9 = _tmp4*_tmp8
-    return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9,)
+    _k0 = _tmp9 * l
+    _k1 = 2 * _tmp5 * r
+    _k2 = 2 * _tmp4 * _tmp8
+    return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _k1, _k2,)
 
 
 #: (p, _task_drift_constants(p)) of the latest parameter vector.
@@ -2071,21 +2136,21 @@ def _task_drift_single(_q, _eta, _p):
     _c = _TASK_DRIFT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p))
-    _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, = _c[1]
+    _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _k1, _k2, = _c[1]
     _tmp0 = theta_l_dot**2
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp7 = math.cos(phi)
-    _tmp10 = _tmp9*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)
+    _tmp10 = _k0 * (-_tmp0 - _tmp1 + 2 * theta_l_dot * theta_r_dot)
     _tmp11 = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6
     _tmp12 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7
     _tmp13 = phi + th1
-    _tmp14 = 2*_tmp5*r*theta_r_dot
-    _tmp15 = _tmp0*_tmp9 + _tmp1*_tmp9 + _tmp14*th1_dot - 2*_tmp4*_tmp8*theta_l_dot*theta_r_dot - 2*_tmp5*r*th1_dot*theta_l_dot + th1_dot**2
+    _tmp14 = _k1 * theta_r_dot
+    _tmp15 = _tmp0 * _tmp9 + _tmp1 * _tmp9 + _tmp14 * th1_dot - _k2 * theta_l_dot * theta_r_dot - _k1 * th1_dot * theta_l_dot + th1_dot ** 2
     _tmp16 = -_tmp15*l1
     _tmp17 = _tmp13 + th2
-    _tmp18 = l2*(-_tmp14*th2_dot - _tmp15 + 2*_tmp5*r*th2_dot*theta_l_dot - 2*th1_dot*th2_dot - th2_dot**2)
+    _tmp18 = l2 * (-_tmp14 * th2_dot - _tmp15 + _k1 * th2_dot * theta_l_dot - 2 * th1_dot * th2_dot - th2_dot ** 2)
     _out_2_0 = _tmp11 + _tmp16*math.cos(_tmp13) + _tmp18*math.cos(_tmp17)
     _out_3_0 = _tmp12 + _tmp16*math.sin(_tmp13) + _tmp18*math.sin(_tmp17)
     return [_tmp11, _tmp12, _out_2_0, _out_3_0]
@@ -2139,11 +2204,26 @@ def task_drift(q, eta, p):
     return _batched(_task_drift_rows, (_q, _eta, _p,), (4,))
 
 
+def _task_det_decoupling_constants(_p):
+    """The terms of task_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _k0 = l * l1 * l2 * r ** 2
+    return (_k0,)
+
+
+#: (p, _task_det_decoupling_constants(p)) of the latest parameter vector.
+_TASK_DET_DECOUPLING_CONSTANTS = [(None, ())]
+
+
 def _task_det_decoupling_single(_q, _eta, _p):
     """task_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, = _q
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
-    _out_0_0 = l*l1*l2*r**2*math.sin(th2)/b
+    _c = _TASK_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p))
+    _k0, = _c[1]
+    _out_0_0 = _k0 * math.sin(th2) / b
     return [_out_0_0]
 
 
@@ -2255,6 +2335,8 @@ def _task_linearizing_torque_constants(_p):
     _tmp26 = 1/b**2
     _tmp27 = _tmp23*_tmp26
     _tmp28 = _tmp27*l
+    _k0 = -2 * _tmp23 * _tmp26
+    _k1 = 2 * _tmp4 * r
     _tmp46 = l1*m2
     _tmp47 = _tmp46 + lc1*m1
     _tmp52 = lc2*m2
@@ -2266,11 +2348,22 @@ def _task_linearizing_torque_constants(_p):
     _tmp62 = l*m2
     _tmp63 = _tmp62*lc2
     _tmp65 = _tmp46*lc2
+    _k2 = 2 * _tmp27
+    _k3 = 2 * _tmp28
+    _k4 = _tmp23 * (_tmp59 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
+    _k5 = _tmp23 * (-_tmp59 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
     _tmp75 = J2 + _tmp58
     _tmp76 = J1 + _tmp56 + _tmp57 + _tmp75
+    _k6 = _tmp5 * _tmp76
+    _k7 = _tmp5 * _tmp75
     _tmp86 = 2*_tmp4
+    _k8 = d0 * m0
+    _k9 = l * m1
+    _k10 = -2 * _tmp4
+    _k11 = 2 * _tmp4
+    _k12 = _tmp23 * _tmp26
     _s19 = 0*0
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp46, _tmp47, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp62, _tmp63, _tmp65, _tmp75, _tmp76, _tmp86, _s19,)
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _k0, _k1, _tmp46, _tmp47, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp62, _tmp63, _tmp65, _k2, _k3, _k4, _k5, _tmp75, _tmp76, _k6, _k7, _tmp86, _k8, _k9, _k10, _k11, _k12, _s19,)
 
 
 #: (p, _task_linearizing_torque_constants(p)) of the latest parameter vector.
@@ -2285,7 +2378,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p))
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp46, _tmp47, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp62, _tmp63, _tmp65, _tmp75, _tmp76, _tmp86, _s19, = _c[1]
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _k0, _k1, _tmp46, _tmp47, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp62, _tmp63, _tmp65, _k2, _k3, _k4, _k5, _tmp75, _tmp76, _k6, _k7, _tmp86, _k8, _k9, _k10, _k11, _k12, _s19, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -2314,13 +2407,13 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp35 = _tmp34*th1_dot
     _tmp36 = _tmp20*_tmp27
     _tmp37 = _tmp21*_tmp27
-    _tmp38 = -2*_tmp23*_tmp26*theta_l_dot*theta_r_dot + _tmp32 + _tmp35 + _tmp36 + _tmp37 - 2*_tmp4*r*th1_dot*theta_l_dot
+    _tmp38 = _k0 * theta_l_dot * theta_r_dot + _tmp32 + _tmp35 + _tmp36 + _tmp37 - _k1 * th1_dot * theta_l_dot
     _tmp39 = -_tmp38
     _tmp40 = th2_dot**2
     _tmp41 = 2*th1_dot
     _tmp42 = _tmp41*th2_dot
     _tmp43 = _tmp34*th2_dot
-    _tmp44 = -_tmp38 + 2*_tmp4*r*th2_dot*theta_l_dot - _tmp40 - _tmp42 - _tmp43
+    _tmp44 = -_tmp38 + _k1 * th2_dot * theta_l_dot - _tmp40 - _tmp42 - _tmp43
     _tmp45 = math.sin(th1)
     _tmp48 = _tmp45*_tmp47
     _tmp49 = _tmp24*_tmp48
@@ -2333,16 +2426,16 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp64 = _tmp61*_tmp63
     _tmp66 = _tmp65*math.cos(th2)
     _tmp67 = 2*_tmp66
-    _tmp68 = 2*_tmp27*_tmp64 + _tmp27*_tmp67 + 2*_tmp28*_tmp60
-    _tmp69 = _tmp23*(_tmp59 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp68
-    _tmp70 = _tmp23*(-_tmp59 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp68
+    _tmp68 = _k2 * _tmp64 + _tmp27 * _tmp67 + _k3 * _tmp60
+    _tmp69 = _k4 + _tmp68
+    _tmp70 = _k5 - _tmp68
     _tmp71 = _tmp1*_tmp48
     _tmp72 = _tmp1*_tmp53
     _tmp73 = _tmp5*_tmp64
     _tmp74 = _tmp72 + _tmp73
-    _tmp77 = _tmp5*_tmp67 + _tmp5*_tmp76 + _tmp6*_tmp60
+    _tmp77 = _tmp5 * _tmp67 + _k6 + _tmp6 * _tmp60
     _tmp78 = -_tmp71 - _tmp74 - _tmp77
-    _tmp79 = _tmp5*_tmp66 + _tmp5*_tmp75
+    _tmp79 = _tmp5 * _tmp66 + _k7
     _tmp80 = -_tmp74 - _tmp79
     _tmp81 = -_tmp72 + _tmp73
     _tmp82 = -_tmp71 + _tmp77 + _tmp81
@@ -2360,8 +2453,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp95 = _tmp5*theta_r_dot
     _tmp96 = _tmp95*th2_dot
     _tmp97 = _tmp52*_tmp61 + _tmp60
-    _tmp98 = _tmp62 + _tmp97 + d0*m0 + l*m1
-    _tmp99 = -2*_tmp4*_tmp45*_tmp47*l - 2*_tmp4*_tmp51*l*lc2*m2 + _tmp97
+    _tmp98 = _tmp62 + _tmp97 + _k8 + _k9
+    _tmp99 = _k10 * _tmp45 * _tmp47 * l - _k11 * _tmp51 * l * lc2 * m2 + _tmp97
     _tmp100 = -_tmp99
     _tmp101 = (1/2)*_tmp32
     _tmp102 = _tmp95*th1_dot
@@ -2385,8 +2478,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _Mr_1_1 = -_tmp49 - _tmp54 + _tmp69
     _Mr_2_2 = _tmp67 + _tmp76
     _Vr_0_0 = r*(_tmp100*_tmp101 + _tmp100*_tmp102 + _tmp27*_tmp98*theta_l_dot*theta_r_dot - _tmp37*_tmp98 - _tmp52*_tmp90*_tmp94*th2_dot + _tmp91*_tmp92 + _tmp91*_tmp93 + _tmp91*_tmp96 + _tmp94*_tmp99*th1_dot)
-    _Vr_1_0 = r*(-_tmp101*_tmp105 - _tmp102*_tmp105 + _tmp103*_tmp4*lc2*m2*r*th2_dot*theta_l_dot - _tmp104*_tmp92 - _tmp104*_tmp93 - _tmp104*_tmp96 + _tmp105*_tmp4*r*th1_dot*theta_l_dot + _tmp23*_tmp26*_tmp98*theta_l_dot*theta_r_dot - _tmp36*_tmp98)
-    _Vr_2_0 = (1/2)*_tmp100*_tmp20*_tmp23*_tmp4 + (1/2)*_tmp105*_tmp21*_tmp23*_tmp4 - _tmp106*_tmp40 - _tmp106*_tmp42 - _tmp106*_tmp43 - _tmp107*_tmp28*(_tmp48 + _tmp53) + 2*_tmp4*_tmp87*l1*lc2*m2*r*th2_dot*theta_l_dot
+    _Vr_1_0 = r * (-_tmp101 * _tmp105 - _tmp102 * _tmp105 + _tmp103 * _tmp4 * lc2 * m2 * r * th2_dot * theta_l_dot - _tmp104 * _tmp92 - _tmp104 * _tmp93 - _tmp104 * _tmp96 + _tmp105 * _tmp4 * r * th1_dot * theta_l_dot + _k12 * _tmp98 * theta_l_dot * theta_r_dot - _tmp36 * _tmp98)
+    _Vr_2_0 = 1 / 2 * _tmp100 * _tmp20 * _tmp23 * _tmp4 + 1 / 2 * _tmp105 * _tmp21 * _tmp23 * _tmp4 - _tmp106 * _tmp40 - _tmp106 * _tmp42 - _tmp106 * _tmp43 - _tmp107 * _tmp28 * (_tmp48 + _tmp53) + _k11 * _tmp87 * l1 * lc2 * m2 * r * th2_dot * theta_l_dot
     _Vr_3_0 = _tmp52*(_tmp103*_tmp21*_tmp25 - _tmp107*_tmp27*(_tmp85 + _tmp88) + _tmp20*_tmp25*_tmp90 + _tmp32*_tmp88 + _tmp35*_tmp88 - _tmp41*_tmp88*_tmp94)
     _e_0_0 = _v[0] - _tmp30
     _e_1_0 = _v[1] - _tmp31
@@ -2656,9 +2749,14 @@ def _task_operational_mass_constants(_p):
     _tmp35 = J0*_tmp30 + J1*_tmp30 + J2*_tmp30 + _tmp30*_tmp32 + _tmp30*_tmp33 + _tmp30*_tmp34 + _tmp30*d0**2*m0 + _tmp31*m1 + _tmp31*m2
     _tmp37 = _tmp23*_tmp30
     _tmp38 = 2*_tmp37*l
+    _k0 = _tmp20 * lc2
+    _k1 = _tmp23 * (_tmp35 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
+    _k2 = _tmp23 * (-_tmp35 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
     _tmp49 = J2 + _tmp34
     _tmp50 = J1 + _tmp32 + _tmp33 + _tmp49
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp37, _tmp38, _tmp49, _tmp50,)
+    _k3 = _tmp5 * _tmp50
+    _k4 = _tmp49 * _tmp5
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp37, _tmp38, _k0, _k1, _k2, _tmp49, _tmp50, _k3, _k4,)
 
 
 #: (p, _task_operational_mass_constants(p)) of the latest parameter vector.
@@ -2672,7 +2770,7 @@ def _task_operational_mass_single(_q, _p):
     _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_p[:], _task_operational_mass_constants(_p))
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp37, _tmp38, _tmp49, _tmp50, = _c[1]
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp37, _tmp38, _k0, _k1, _k2, _tmp49, _tmp50, _k3, _k4, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -2696,18 +2794,18 @@ def _task_operational_mass_single(_q, _p):
     _tmp29 = _tmp24*_tmp28
     _tmp36 = _tmp21*math.cos(th1)
     _tmp39 = _tmp27*math.cos(_tmp26)
-    _tmp40 = _tmp20*lc2*math.cos(th2)
+    _tmp40 = _k0 * math.cos(th2)
     _tmp41 = 2*_tmp40
     _tmp42 = _tmp36*_tmp38 + _tmp37*_tmp41 + _tmp38*_tmp39
-    _tmp43 = _tmp23*(_tmp35 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp42
-    _tmp44 = _tmp23*(-_tmp35 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp42
+    _tmp43 = _k1 + _tmp42
+    _tmp44 = _k2 - _tmp42
     _tmp45 = _tmp1*_tmp22
     _tmp46 = _tmp1*_tmp28
     _tmp47 = _tmp39*_tmp6
     _tmp48 = _tmp46 + _tmp47
-    _tmp51 = _tmp36*_tmp6 + _tmp41*_tmp5 + _tmp5*_tmp50
+    _tmp51 = _tmp36 * _tmp6 + _tmp41 * _tmp5 + _k3
     _tmp52 = -_tmp45 - _tmp48 - _tmp51
-    _tmp53 = _tmp40*_tmp5 + _tmp49*_tmp5
+    _tmp53 = _tmp40 * _tmp5 + _k4
     _tmp54 = -_tmp48 - _tmp53
     _tmp55 = -_tmp46 + _tmp47
     _tmp56 = -_tmp45 + _tmp51 + _tmp55
@@ -3079,11 +3177,25 @@ def _task_operational_bias_constants(_p):
     _tmp42 = l*m2
     _tmp43 = _tmp42*lc2
     _tmp45 = _tmp21*lc2
+    _k0 = 2 * _tmp39
+    _k1 = _tmp24 * (_tmp37 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
+    _k2 = _tmp24 * (-_tmp37 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
     _tmp55 = J2 + _tmp36
     _tmp56 = J1 + _tmp34 + _tmp35 + _tmp55
+    _k3 = _tmp5 * _tmp56
+    _k4 = _tmp5 * _tmp55
     _tmp67 = 2*_tmp4
+    _k5 = d0 * m0
+    _k6 = l * m1
     _tmp99 = (1/2)*_tmp25
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp21, _tmp22, _tmp24, _tmp25, _tmp29, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp39, _tmp40, _tmp42, _tmp43, _tmp45, _tmp55, _tmp56, _tmp67, _tmp99,)
+    _k7 = -2 * _tmp24 * _tmp32
+    _k8 = 2 * _tmp4 * r
+    _k9 = -_tmp29
+    _k10 = _tmp24 * _tmp32
+    _k11 = 1 / 2 * _tmp24 * _tmp4
+    _k12 = 2 * _tmp4
+    _k13 = -_tmp39
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp21, _tmp22, _tmp24, _tmp25, _tmp29, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp39, _tmp40, _tmp42, _tmp43, _tmp45, _k0, _k1, _k2, _tmp55, _tmp56, _k3, _k4, _tmp67, _k5, _k6, _tmp99, _k7, _k8, _k9, _k10, _k11, _k12, _k13,)
 
 
 #: (p, _task_operational_bias_constants(p)) of the latest parameter vector.
@@ -3098,7 +3210,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_p[:], _task_operational_bias_constants(_p))
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp21, _tmp22, _tmp24, _tmp25, _tmp29, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp39, _tmp40, _tmp42, _tmp43, _tmp45, _tmp55, _tmp56, _tmp67, _tmp99, = _c[1]
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp21, _tmp22, _tmp24, _tmp25, _tmp29, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp39, _tmp40, _tmp42, _tmp43, _tmp45, _k0, _k1, _k2, _tmp55, _tmp56, _k3, _k4, _tmp67, _k5, _k6, _tmp99, _k7, _k8, _k9, _k10, _k11, _k12, _k13, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -3127,16 +3239,16 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp44 = _tmp41*_tmp43
     _tmp46 = _tmp45*math.cos(th2)
     _tmp47 = 2*_tmp46
-    _tmp48 = 2*_tmp38*_tmp40 + 2*_tmp39*_tmp44 + _tmp39*_tmp47
-    _tmp49 = _tmp24*(_tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp48
-    _tmp50 = _tmp24*(-_tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp48
+    _tmp48 = 2 * _tmp38 * _tmp40 + _k0 * _tmp44 + _tmp39 * _tmp47
+    _tmp49 = _k1 + _tmp48
+    _tmp50 = _k2 - _tmp48
     _tmp51 = _tmp1*_tmp23
     _tmp52 = _tmp1*_tmp30
     _tmp53 = _tmp44*_tmp5
     _tmp54 = _tmp52 + _tmp53
-    _tmp57 = _tmp38*_tmp6 + _tmp47*_tmp5 + _tmp5*_tmp56
+    _tmp57 = _tmp38 * _tmp6 + _tmp47 * _tmp5 + _k3
     _tmp58 = -_tmp51 - _tmp54 - _tmp57
-    _tmp59 = _tmp46*_tmp5 + _tmp5*_tmp55
+    _tmp59 = _tmp46 * _tmp5 + _k4
     _tmp60 = -_tmp54 - _tmp59
     _tmp61 = -_tmp52 + _tmp53
     _tmp62 = -_tmp51 + _tmp57 + _tmp61
@@ -3154,7 +3266,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp75 = _tmp5*th2_dot
     _tmp76 = _tmp75*theta_r_dot
     _tmp77 = _tmp29*_tmp41 + _tmp38
-    _tmp78 = _tmp42 + _tmp77 + d0*m0 + l*m1
+    _tmp78 = _tmp42 + _tmp77 + _k5 + _k6
     _tmp79 = theta_l_dot*theta_r_dot
     _tmp80 = theta_r_dot**2
     _tmp81 = _tmp39*_tmp80
@@ -3179,9 +3291,9 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp101 = _tmp40*(-_tmp80 - _tmp91 + 2*theta_l_dot*theta_r_dot)
     _tmp102 = _tmp0*_tmp101 + _tmp100*_tmp3*_tmp99
     _tmp103 = -_tmp0*_tmp100*_tmp99 + _tmp101*_tmp3
-    _tmp104 = -2*_tmp24*_tmp32*theta_l_dot*theta_r_dot - 2*_tmp4*r*th1_dot*theta_l_dot + _tmp81 + _tmp84 + _tmp92 + _tmp98
+    _tmp104 = _k7 * theta_l_dot * theta_r_dot - _k8 * th1_dot * theta_l_dot + _tmp81 + _tmp84 + _tmp92 + _tmp98
     _tmp105 = -_tmp104
-    _tmp106 = -_tmp104 + 2*_tmp4*r*th2_dot*theta_l_dot - _tmp73 - _tmp95 - _tmp96
+    _tmp106 = -_tmp104 + _k8 * th2_dot * theta_l_dot - _tmp73 - _tmp95 - _tmp96
     _JT_0_1 = -_tmp10 + _tmp9
     _JT_0_2 = _tmp15 + _tmp8
     _JT_0_3 = -_tmp10 - _tmp18 + (1/2)*_tmp3*r
@@ -3194,10 +3306,10 @@ def _task_operational_bias_single(_q, _eta, _p):
     _Mr_0_0 = _tmp26 + _tmp31 + _tmp49
     _Mr_1_1 = -_tmp26 - _tmp31 + _tmp49
     _Mr_2_2 = _tmp47 + _tmp56
-    _Vr_0_0 = r*(-_tmp29*_tmp71*_tmp75*theta_l_dot + _tmp39*_tmp78*_tmp79 + _tmp65*_tmp72 + _tmp72*_tmp74 + _tmp72*_tmp76 - _tmp78*_tmp81 + _tmp82*_tmp87 + _tmp83*_tmp85 + _tmp83*_tmp88)
-    _Vr_1_0 = r*(_tmp24*_tmp32*_tmp78*theta_l_dot*theta_r_dot + _tmp4*_tmp89*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp93*r*th1_dot*theta_l_dot - _tmp65*_tmp90 - _tmp74*_tmp90 - _tmp76*_tmp90 - _tmp78*_tmp92 - _tmp85*_tmp93 - _tmp88*_tmp93)
-    _Vr_2_0 = (1/2)*_tmp24*_tmp4*_tmp80*_tmp93 + (1/2)*_tmp24*_tmp4*_tmp83*_tmp91 + 2*_tmp4*_tmp68*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp40*_tmp97*(_tmp23 + _tmp30) - _tmp73*_tmp94 - _tmp94*_tmp95 - _tmp94*_tmp96
-    _Vr_3_0 = _tmp29*(-_tmp39*_tmp97*(_tmp66 + _tmp69) + _tmp69*_tmp84 - 2*_tmp69*_tmp87 + _tmp69*_tmp98 + _tmp71*_tmp91*_tmp99 + _tmp80*_tmp89*_tmp99)
+    _Vr_0_0 = r * (_k9 * _tmp71 * _tmp75 * theta_l_dot + _tmp39 * _tmp78 * _tmp79 + _tmp65 * _tmp72 + _tmp72 * _tmp74 + _tmp72 * _tmp76 - _tmp78 * _tmp81 + _tmp82 * _tmp87 + _tmp83 * _tmp85 + _tmp83 * _tmp88)
+    _Vr_1_0 = r * (_k10 * _tmp78 * theta_l_dot * theta_r_dot + _tmp4 * _tmp89 * lc2 * m2 * r * th2_dot * theta_l_dot + _tmp4 * _tmp93 * r * th1_dot * theta_l_dot - _tmp65 * _tmp90 - _tmp74 * _tmp90 - _tmp76 * _tmp90 - _tmp78 * _tmp92 - _tmp85 * _tmp93 - _tmp88 * _tmp93)
+    _Vr_2_0 = _k11 * _tmp80 * _tmp93 + _k11 * _tmp83 * _tmp91 + _k12 * _tmp68 * l1 * lc2 * m2 * r * th2_dot * theta_l_dot - _tmp40 * _tmp97 * (_tmp23 + _tmp30) - _tmp73 * _tmp94 - _tmp94 * _tmp95 - _tmp94 * _tmp96
+    _Vr_3_0 = _tmp29 * (_k13 * _tmp97 * (_tmp66 + _tmp69) + _tmp69 * _tmp84 - 2 * _tmp69 * _tmp87 + _tmp69 * _tmp98 + _tmp71 * _tmp91 * _tmp99 + _tmp80 * _tmp89 * _tmp99)
     _Jdv_2_0 = _tmp102 + _tmp105*_tmp16 + _tmp106*_tmp17
     _Jdv_3_0 = _tmp103 + _tmp105*_tmp12 + _tmp106*_tmp14
     _s0 = _JT_2_2*_tmp17

@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:4926921948f845d98792632c8621cab97686b69cc214e8c91a234b184b917bf9
+// inputs:   sha256:e5706ff4fbc01a8e4536bcd29790ed5f362be038eead3d6b259c9825f428d871
 // content:  sha256:ff931cb87a962b202d5480d5d8f1dfd5289043c61e423c14437fd70c2e6053fe
 /* Double pendulum (example-robot-data URDF): C99 kernels (declarations).
  *

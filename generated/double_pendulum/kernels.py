@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:4926921948f845d98792632c8621cab97686b69cc214e8c91a234b184b917bf9
-# content:  sha256:e0df597d944477c22ab7e66485365824ebab6d6044566c3820cee432f95c9f0f
+# inputs:   sha256:e5706ff4fbc01a8e4536bcd29790ed5f362be038eead3d6b259c9825f428d871
+# content:  sha256:93bb31ecbbaf757933fd0bc1129ccc5310582172c4e32dad642f401d5931d98f
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 
 Source: URDF double_pendulum.urdf (robot '2dof_planar'), imported by derive/urdf.
@@ -388,8 +388,12 @@ def kinetic_energy(q, eta, p):
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     g, = _p
+    _k0 = -20956559 / 625000000 * g
+    _k1 = 321926649 / 5000000000000000000 * g
     _Mr_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
-    return (_Mr_1_1,)
+    _k2 = 1071357109 / 25000000000 * g
+    _k3 = 580176081 / 1000000000000000 * g
+    return (_k0, _k1, _Mr_1_1, _k2, _k3,)
 
 
 #: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
@@ -404,15 +408,15 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _Mr_1_1, = _c[1]
+    _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
     _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
     _tmp3 = 10088000000000*_tmp0 - 19371*_tmp1
     _tmp4 = joint1 + joint2
-    _tmp5 = -20956559/625000000*g*math.sin(_tmp4) + (321926649/5000000000000000000)*g*math.cos(_tmp4)
+    _tmp5 = _k0 * math.sin(_tmp4) + _k1 * math.cos(_tmp4)
     _Mr_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
-    _Vr_0_0 = -16619/50000000000000000000*_tmp3*joint2_dot*(2*joint1_dot + joint2_dot) + _tmp5 - 1071357109/25000000000*g*math.sin(joint1) + (580176081/1000000000000000)*g*math.cos(joint1)
+    _Vr_0_0 = -16619 / 50000000000000000000 * _tmp3 * joint2_dot * (2 * joint1_dot + joint2_dot) + _tmp5 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
     _Vr_1_0 = (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
@@ -470,8 +474,12 @@ def forward_dynamics(q, eta, tau, p):
 def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     g, = _p
+    _k0 = -20956559 / 625000000 * g
+    _k1 = 321926649 / 5000000000000000000 * g
     _Mr_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
-    return (_Mr_1_1,)
+    _k2 = 1071357109 / 25000000000 * g
+    _k3 = 580176081 / 1000000000000000 * g
+    return (_k0, _k1, _Mr_1_1, _k2, _k3,)
 
 
 #: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
@@ -486,15 +494,15 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
-    _Mr_1_1, = _c[1]
+    _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
     _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
     _tmp3 = 10088000000000*_tmp0 - 19371*_tmp1
     _tmp4 = joint1 + joint2
-    _tmp5 = -20956559/625000000*g*math.sin(_tmp4) + (321926649/5000000000000000000)*g*math.cos(_tmp4)
+    _tmp5 = _k0 * math.sin(_tmp4) + _k1 * math.cos(_tmp4)
     _Mr_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
-    _Vr_0_0 = -16619/50000000000000000000*_tmp3*joint2_dot*(2*joint1_dot + joint2_dot) + _tmp5 - 1071357109/25000000000*g*math.sin(joint1) + (580176081/1000000000000000)*g*math.cos(joint1)
+    _Vr_0_0 = -16619 / 50000000000000000000 * _tmp3 * joint2_dot * (2 * joint1_dot + joint2_dot) + _tmp5 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
     _Vr_1_0 = (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp2*_u[1]
     _Mu_1_0 = _tmp2*_u[0] + _Mr_1_1*_u[1]
@@ -545,12 +553,31 @@ def linearizing_torque(q, eta, u, p):
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
 
 
+def _potential_energy_constants(_p):
+    """The terms of potential_energy that read the parameters alone."""
+    g, = _p
+    _k0 = 321926649 / 5000000000000000000 * g
+    _k1 = 580176081 / 1000000000000000 * g
+    _k2 = 20956559 / 625000000 * g
+    _k3 = 1071357109 / 25000000000 * g
+    _k4 = 419587 / 20000000 * g
+    return (_k0, _k1, _k2, _k3, _k4,)
+
+
+#: (p, _potential_energy_constants(p)) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
+
+
 def _potential_energy_single(_q, _p):
     """potential_energy for one state: arguments lists of floats, a list of floats returned."""
     joint1, joint2, = _q
     g, = _p
+    _c = _POTENTIAL_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    _k0, _k1, _k2, _k3, _k4, = _c[1]
     _tmp0 = joint1 + joint2
-    _out_0_0 = (321926649/5000000000000000000)*g*math.sin(_tmp0) + (580176081/1000000000000000)*g*math.sin(joint1) + (20956559/625000000)*g*math.cos(_tmp0) + (1071357109/25000000000)*g*math.cos(joint1) + (419587/20000000)*g
+    _out_0_0 = _k0 * math.sin(_tmp0) + _k1 * math.sin(joint1) + _k2 * math.cos(_tmp0) + _k3 * math.cos(joint1) + _k4
     return [_out_0_0]
 
 
@@ -581,13 +608,31 @@ def potential_energy(q, p):
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
 
+def _gravity_constants(_p):
+    """The terms of gravity that read the parameters alone."""
+    g, = _p
+    _k0 = 20956559 / 625000000 * g
+    _k1 = 321926649 / 5000000000000000000 * g
+    _k2 = 1071357109 / 25000000000 * g
+    _k3 = 580176081 / 1000000000000000 * g
+    return (_k0, _k1, _k2, _k3,)
+
+
+#: (p, _gravity_constants(p)) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, ())]
+
+
 def _gravity_single(_q, _p):
     """gravity for one state: arguments lists of floats, a list of floats returned."""
     joint1, joint2, = _q
     g, = _p
+    _c = _GRAVITY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    _k0, _k1, _k2, _k3, = _c[1]
     _tmp0 = joint1 + joint2
-    _tmp1 = (20956559/625000000)*g*math.sin(_tmp0) - 321926649/5000000000000000000*g*math.cos(_tmp0)
-    _out_0_0 = -_tmp1 - 1071357109/25000000000*g*math.sin(joint1) + (580176081/1000000000000000)*g*math.cos(joint1)
+    _tmp1 = _k0 * math.sin(_tmp0) - _k1 * math.cos(_tmp0)
+    _out_0_0 = -_tmp1 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
     _out_1_0 = -_tmp1
     return [_out_0_0, _out_1_0]
 
@@ -621,13 +666,31 @@ def gravity(q, p):
     return _batched(_gravity_rows, (_q, _p,), (2,))
 
 
+def _reduced_gravity_constants(_p):
+    """The terms of reduced_gravity that read the parameters alone."""
+    g, = _p
+    _k0 = 20956559 / 625000000 * g
+    _k1 = 321926649 / 5000000000000000000 * g
+    _k2 = 1071357109 / 25000000000 * g
+    _k3 = 580176081 / 1000000000000000 * g
+    return (_k0, _k1, _k2, _k3,)
+
+
+#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
+
+
 def _reduced_gravity_single(_q, _p):
     """reduced_gravity for one state: arguments lists of floats, a list of floats returned."""
     joint1, joint2, = _q
     g, = _p
+    _c = _REDUCED_GRAVITY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    _k0, _k1, _k2, _k3, = _c[1]
     _tmp0 = joint1 + joint2
-    _tmp1 = (20956559/625000000)*g*math.sin(_tmp0) - 321926649/5000000000000000000*g*math.cos(_tmp0)
-    _out_0_0 = -_tmp1 - 1071357109/25000000000*g*math.sin(joint1) + (580176081/1000000000000000)*g*math.cos(joint1)
+    _tmp1 = _k0 * math.sin(_tmp0) - _k1 * math.cos(_tmp0)
+    _out_0_0 = -_tmp1 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
     _out_1_0 = -_tmp1
     return [_out_0_0, _out_1_0]
 

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:49775267bbe85cfe998a975328c98bb3eb932c9a44a452db4a4cb1ca9e351d34
+// inputs:   sha256:34f284c3ccc6493a58230e230f5eed3242ee58ce008c9dd70f4898e30f5852f0
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

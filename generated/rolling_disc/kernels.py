@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:49775267bbe85cfe998a975328c98bb3eb932c9a44a452db4a4cb1ca9e351d34
-# content:  sha256:c3ade5eaba09e79463b401c0c5470aa3629f7788ea6e71ef8c86a9bfb4699f04
+# inputs:   sha256:34f284c3ccc6493a58230e230f5eed3242ee58ce008c9dd70f4898e30f5852f0
+# content:  sha256:e2df28b3bdf0e0278693d58330240526437f46d6ad4cbb77ca23433b64e24b56
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
 Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -82,8 +82,10 @@ def _mass_matrix_constants(_p):
     _tmp10 = r**2
     _tmp11 = _tmp10*m
     _tmp12 = (1/2)*_tmp11
+    _k0 = 7 / 8 * _tmp10 * m
+    _k1 = 5 / 8 * _tmp11
     _out_3_3 = (5/4)*_tmp11
-    return (_tmp2, _tmp10, _tmp11, _tmp12, _out_3_3,)
+    return (_tmp2, _tmp10, _tmp11, _tmp12, _k0, _k1, _out_3_3,)
 
 
 #: (p, _mass_matrix_constants(p)) of the latest parameter vector.
@@ -97,7 +99,7 @@ def _mass_matrix_single(_q, _p):
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
-    _tmp2, _tmp10, _tmp11, _tmp12, _out_3_3, = _c[1]
+    _tmp2, _tmp10, _tmp11, _tmp12, _k0, _k1, _out_3_3, = _c[1]
     _tmp0 = math.cos(psi)
     _tmp1 = math.sin(theta)
     _tmp3 = _tmp1*_tmp2
@@ -108,7 +110,7 @@ def _mass_matrix_single(_q, _p):
     _tmp8 = _tmp3*_tmp5
     _tmp9 = -_tmp0*_tmp6
     _tmp13 = _tmp1*_tmp12
-    _out_2_2 = (7/8)*_tmp10*m - 5/8*_tmp11*math.cos(2*theta)
+    _out_2_2 = _k0 - _k1 * math.cos(2 * theta)
     return [m, 0, _tmp4, _tmp7, 0, 0, m, _tmp8, _tmp9, 0, _tmp4, _tmp8, _out_2_2, 0, _tmp13, _tmp7, _tmp9, 0, _out_3_3, 0, 0, 0, _tmp13, 0, _tmp12]
 
 
@@ -158,7 +160,10 @@ def _bias_constants(_p):
     m, r, _, = _p
     _tmp7 = m*r
     _tmp12 = m*r**2
-    return (_tmp7, _tmp12,)
+    _k0 = 1 / 4 * _tmp12
+    _k1 = -1 / 8 * _tmp12
+    _k2 = 1 / 2 * _tmp12
+    return (_tmp7, _tmp12, _k0, _k1, _k2,)
 
 
 #: (p, _bias_constants(p)) of the latest parameter vector.
@@ -173,7 +178,7 @@ def _bias_single(_q, _qd, _p):
     _c = _BIAS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
-    _tmp7, _tmp12, = _c[1]
+    _tmp7, _tmp12, _k0, _k1, _k2, = _c[1]
     _tmp0 = psi_dot**2
     _tmp1 = math.sin(psi)
     _tmp2 = math.sin(theta)
@@ -187,9 +192,9 @@ def _bias_single(_q, _qd, _p):
     _tmp11 = 5*psi_dot*math.sin(2*theta)
     _out_0_0 = _tmp7*(-_tmp0*_tmp3 - _tmp3*_tmp4 + 2*_tmp5*_tmp6*psi_dot*theta_dot)
     _out_1_0 = _tmp7*(_tmp0*_tmp8 + 2*_tmp1*_tmp9 + _tmp4*_tmp8)
-    _out_2_0 = (1/4)*_tmp12*theta_dot*(2*_tmp10 + _tmp11)
-    _out_3_0 = -1/8*_tmp12*psi_dot*(4*_tmp10 + _tmp11)
-    _out_4_0 = (1/2)*_tmp12*_tmp9
+    _out_2_0 = _k0 * theta_dot * (2 * _tmp10 + _tmp11)
+    _out_3_0 = _k1 * psi_dot * (4 * _tmp10 + _tmp11)
+    _out_4_0 = _k2 * _tmp9
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
 
@@ -444,8 +449,10 @@ def _reduced_mass_matrix_constants(_p):
     _tmp0 = r**2
     _tmp1 = _tmp0*m
     _tmp2 = (3/2)*_tmp1
+    _k0 = 7 / 8 * _tmp0 * m
+    _k1 = 5 / 8 * _tmp1
     _out_1_1 = (5/4)*_tmp1
-    return (_tmp0, _tmp1, _tmp2, _out_1_1,)
+    return (_tmp0, _tmp1, _tmp2, _k0, _k1, _out_1_1,)
 
 
 #: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
@@ -459,9 +466,9 @@ def _reduced_mass_matrix_single(_q, _p):
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
-    _tmp0, _tmp1, _tmp2, _out_1_1, = _c[1]
+    _tmp0, _tmp1, _tmp2, _k0, _k1, _out_1_1, = _c[1]
     _tmp3 = _tmp2*math.sin(theta)
-    _out_0_0 = (7/8)*_tmp0*m - 5/8*_tmp1*math.cos(2*theta)
+    _out_0_0 = _k0 - _k1 * math.cos(2 * theta)
     return [_out_0_0, 0, _tmp3, 0, _out_1_1, 0, _tmp3, 0, _tmp2]
 
 
@@ -500,7 +507,8 @@ def _reduced_bias_constants(_p):
     """The terms of reduced_bias that read the parameters alone."""
     m, r, _, = _p
     _tmp3 = m*r**2
-    return (_tmp3,)
+    _k0 = -1 / 8 * _tmp3
+    return (_tmp3, _k0,)
 
 
 #: (p, _reduced_bias_constants(p)) of the latest parameter vector.
@@ -515,13 +523,13 @@ def _reduced_bias_single(_q, _eta, _p):
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
-    _tmp3, = _c[1]
+    _tmp3, _k0, = _c[1]
     _tmp0 = math.cos(theta)
     _tmp1 = _tmp0*phi_dot
     _tmp2 = 5*psi_dot*math.sin(2*theta)
     _tmp4 = _tmp3*theta_dot
     _out_0_0 = (1/4)*_tmp4*(2*_tmp1 + _tmp2)
-    _out_1_0 = -1/8*_tmp3*psi_dot*(12*_tmp1 + _tmp2)
+    _out_1_0 = _k0 * psi_dot * (12 * _tmp1 + _tmp2)
     _out_2_0 = (5/2)*_tmp0*_tmp4*psi_dot
     return [_out_0_0, _out_1_0, _out_2_0]
 
@@ -561,12 +569,27 @@ def reduced_bias(q, eta, p):
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (3,))
 
 
+def _kinetic_energy_constants(_p):
+    """The terms of kinetic_energy that read the parameters alone."""
+    m, r, _, = _p
+    _k0 = 1 / 16 * m * r ** 2
+    return (_k0,)
+
+
+#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+
+
 def _kinetic_energy_single(_q, _eta, _p):
     """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, _, = _p
-    _out_0_0 = (1/16)*m*r**2*(12*phi_dot**2 + 24*phi_dot*psi_dot*math.sin(theta) - psi_dot**2*(5*math.cos(2*theta) - 7) + 10*theta_dot**2)
+    _c = _KINETIC_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    _k0, = _c[1]
+    _out_0_0 = _k0 * (12 * phi_dot ** 2 + 24 * phi_dot * psi_dot * math.sin(theta) - psi_dot ** 2 * (5 * math.cos(2 * theta) - 7) + 10 * theta_dot ** 2)
     return [_out_0_0]
 
 
@@ -604,9 +627,13 @@ def _forward_dynamics_constants(_p):
     _tmp1 = r**2
     _tmp3 = _tmp1*m
     _tmp5 = (3/2)*_tmp3
+    _k0 = 7 / 8 * _tmp1 * m
+    _k1 = 5 / 8 * _tmp3
     _Mr_1_1 = (5/4)*_tmp3
-    _id1 = 1/_Mr_1_1
-    return (_tmp1, _tmp3, _tmp5, _Mr_1_1, _id1,)
+    _k2 = -1 / 8 * _tmp3
+    _s0 = _Mr_1_1*_tmp5 - 0*0
+    _k3 = -0 * _tmp5
+    return (_tmp1, _tmp3, _tmp5, _k0, _k1, _Mr_1_1, _k2, _s0, _k3,)
 
 
 #: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
@@ -621,7 +648,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _tmp1, _tmp3, _tmp5, _Mr_1_1, _id1, = _c[1]
+    _tmp1, _tmp3, _tmp5, _k0, _k1, _Mr_1_1, _k2, _s0, _k3, = _c[1]
     _tmp0 = phi_dot*r
     _tmp2 = 2*theta
     _tmp4 = math.sin(theta)
@@ -632,23 +659,21 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp10 = _tmp3*theta_dot
     _qdot_0_0 = _tmp0*math.cos(psi)
     _qdot_1_0 = _tmp0*math.sin(psi)
-    _Mr_0_0 = (7/8)*_tmp1*m - 5/8*_tmp3*math.cos(_tmp2)
+    _Mr_0_0 = _k0 - _k1 * math.cos(_tmp2)
     _Vr_0_0 = (1/4)*_tmp10*(2*_tmp8 + _tmp9)
-    _Vr_1_0 = -1/8*_tmp3*psi_dot*(12*_tmp8 + _tmp9) - _tmp4*g*m*r
+    _Vr_1_0 = _k2 * psi_dot * (12 * _tmp8 + _tmp9) - _tmp4 * g * m * r
     _Vr_2_0 = (5/2)*_tmp10*_tmp7*psi_dot
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
-    _id0 = 1/_Mr_0_0
-    _l2_0 = _tmp6*_id0
-    _d2 = _tmp5 - _l2_0*_tmp6
-    _id2 = 1/_d2
-    _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0
-    _z0_0 = _rhs_0_0*_id0
-    _z1_0 = _rhs_1_0*_id1
-    _z2_0 = _y2_0*_id2
-    _etad_0_0 = _z0_0 - _l2_0*_z2_0
-    return [_qdot_0_0, _qdot_1_0, psi_dot, theta_dot, phi_dot, _etad_0_0, _z1_0, _z2_0]
+    _s1 = _k3 + 0 * _tmp6
+    _s2 = 0*0 - _Mr_1_1*_tmp6
+    _det = _Mr_0_0*_s0 + 0*_s1 + _tmp6*_s2
+    _inv = 1/_det
+    _etad_0_0 = _inv * (_rhs_0_0 * _s0 + _rhs_1_0 * (_k3 + _tmp6 * 0) + _rhs_2_0 * (0 * 0 - _tmp6 * _Mr_1_1))
+    _etad_1_0 = _inv*(_rhs_0_0*_s1 + _rhs_1_0*(_Mr_0_0*_tmp5 - _tmp6*_tmp6) + _rhs_2_0*(-_Mr_0_0*0 + _tmp6*0))
+    _etad_2_0 = _inv*(_rhs_0_0*_s2 + _rhs_1_0*(-_Mr_0_0*0 + 0*_tmp6) + _rhs_2_0*(_Mr_0_0*_Mr_1_1 - 0*0))
+    return [_qdot_0_0, _qdot_1_0, psi_dot, theta_dot, phi_dot, _etad_0_0, _etad_1_0, _etad_2_0]
 
 
 def _forward_dynamics_rows(_q, _eta, _tau, _p):
@@ -677,17 +702,15 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
-    _id0 = 1/_Mr_0_0
-    _l2_0 = _tmp6*_id0
-    _id1 = 1/_Mr_1_1
-    _d2 = _tmp5 - _l2_0*_tmp6
-    _id2 = 1/_d2
-    _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0
-    _z0_0 = _rhs_0_0*_id0
-    _z1_0 = _rhs_1_0*_id1
-    _z2_0 = _y2_0*_id2
-    _etad_0_0 = _z0_0 - _l2_0*_z2_0
-    return [_qdot_0_0, _qdot_1_0, psi_dot, theta_dot, phi_dot, _etad_0_0, _z1_0, _z2_0]
+    _s0 = _Mr_1_1*_tmp5 - 0*0
+    _s1 = -0*_tmp5 + 0*_tmp6
+    _s2 = 0*0 - _Mr_1_1*_tmp6
+    _det = _Mr_0_0*_s0 + 0*_s1 + _tmp6*_s2
+    _inv = 1/_det
+    _etad_0_0 = _inv*(_rhs_0_0*_s0 + _rhs_1_0*(-0*_tmp5 + _tmp6*0) + _rhs_2_0*(0*0 - _tmp6*_Mr_1_1))
+    _etad_1_0 = _inv*(_rhs_0_0*_s1 + _rhs_1_0*(_Mr_0_0*_tmp5 - _tmp6*_tmp6) + _rhs_2_0*(-_Mr_0_0*0 + _tmp6*0))
+    _etad_2_0 = _inv*(_rhs_0_0*_s2 + _rhs_1_0*(-_Mr_0_0*0 + 0*_tmp6) + _rhs_2_0*(_Mr_0_0*_Mr_1_1 - 0*0))
+    return [_qdot_0_0, _qdot_1_0, psi_dot, theta_dot, phi_dot, _etad_0_0, _etad_1_0, _etad_2_0]
 
 
 def forward_dynamics(q, eta, tau, p):
@@ -716,8 +739,11 @@ def _linearizing_torque_constants(_p):
     _tmp0 = r**2
     _tmp2 = _tmp0*m
     _tmp4 = (3/2)*_tmp2
+    _k0 = 7 / 8 * _tmp0 * m
+    _k1 = 5 / 8 * _tmp2
     _Mr_1_1 = (5/4)*_tmp2
-    return (_tmp0, _tmp2, _tmp4, _Mr_1_1,)
+    _k2 = -1 / 8 * _tmp2
+    return (_tmp0, _tmp2, _tmp4, _k0, _k1, _Mr_1_1, _k2,)
 
 
 #: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
@@ -732,7 +758,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
-    _tmp0, _tmp2, _tmp4, _Mr_1_1, = _c[1]
+    _tmp0, _tmp2, _tmp4, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp1 = 2*theta
     _tmp3 = math.sin(theta)
     _tmp5 = _tmp3*_tmp4
@@ -740,9 +766,9 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp7 = _tmp6*phi_dot
     _tmp8 = 5*psi_dot*math.sin(_tmp1)
     _tmp9 = _tmp2*theta_dot
-    _Mr_0_0 = (7/8)*_tmp0*m - 5/8*_tmp2*math.cos(_tmp1)
+    _Mr_0_0 = _k0 - _k1 * math.cos(_tmp1)
     _Vr_0_0 = (1/4)*_tmp9*(2*_tmp7 + _tmp8)
-    _Vr_1_0 = -1/8*_tmp2*psi_dot*(12*_tmp7 + _tmp8) - _tmp3*g*m*r
+    _Vr_1_0 = _k2 * psi_dot * (12 * _tmp7 + _tmp8) - _tmp3 * g * m * r
     _Vr_2_0 = (5/2)*_tmp6*_tmp9*psi_dot
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp5*_u[2]
     _Mu_1_0 = _Mr_1_1*_u[1]
@@ -802,11 +828,26 @@ def linearizing_torque(q, eta, u, p):
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (3,))
 
 
+def _potential_energy_constants(_p):
+    """The terms of potential_energy that read the parameters alone."""
+    m, r, g, = _p
+    _k0 = g * m * r
+    return (_k0,)
+
+
+#: (p, _potential_energy_constants(p)) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
+
+
 def _potential_energy_single(_q, _p):
     """potential_energy for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     m, r, g, = _p
-    _out_0_0 = g*m*r*math.cos(theta)
+    _c = _POTENTIAL_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    _k0, = _c[1]
+    _out_0_0 = _k0 * math.cos(theta)
     return [_out_0_0]
 
 
@@ -836,11 +877,26 @@ def potential_energy(q, p):
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
 
+def _gravity_constants(_p):
+    """The terms of gravity that read the parameters alone."""
+    m, r, g, = _p
+    _k0 = -g * m * r
+    return (_k0,)
+
+
+#: (p, _gravity_constants(p)) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, ())]
+
+
 def _gravity_single(_q, _p):
     """gravity for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     m, r, g, = _p
-    _out_3_0 = -g*m*r*math.sin(theta)
+    _c = _GRAVITY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    _k0, = _c[1]
+    _out_3_0 = _k0 * math.sin(theta)
     return [0, 0, 0, _out_3_0, 0]
 
 
@@ -870,11 +926,26 @@ def gravity(q, p):
     return _batched(_gravity_rows, (_q, _p,), (5,))
 
 
+def _reduced_gravity_constants(_p):
+    """The terms of reduced_gravity that read the parameters alone."""
+    m, r, g, = _p
+    _k0 = -g * m * r
+    return (_k0,)
+
+
+#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
+
+
 def _reduced_gravity_single(_q, _p):
     """reduced_gravity for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     m, r, g, = _p
-    _out_1_0 = -g*m*r*math.sin(theta)
+    _c = _REDUCED_GRAVITY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    _k0, = _c[1]
+    _out_1_0 = _k0 * math.sin(theta)
     return [0, _out_1_0, 0]
 
 

@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e2ded38bbf6b91b1a664efb562a69233e0887251a9d93c4eecabbdb9c82723b5
+// inputs:   sha256:be6db77a9e5eee5a3adb3ac066102405385c8e223a8fccf2e3fe18ef87025e9c
 // content:  sha256:13aa7f215eaf39ade5607c37570985ea21a6a6c6b61f0aaac05c73ec77291ee2
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e2ded38bbf6b91b1a664efb562a69233e0887251a9d93c4eecabbdb9c82723b5
-# content:  sha256:84f59b67adca8bb9d43b257a78590d1bf0c60fcec7f2b0eb31707fb7b10c4269
+# inputs:   sha256:be6db77a9e5eee5a3adb3ac066102405385c8e223a8fccf2e3fe18ef87025e9c
+# content:  sha256:f6c4cd3fb7147041065b7ec4eb0e958c1eaabc06fc99c3573ba184cce4814b3c
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 
 Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
@@ -107,13 +107,25 @@ def _mass_matrix_constants(_p):
     _tmp7 = l1*m2
     _tmp8 = _tmp7 + lc1*m1
     _tmp9 = (1/2)*_tmp8
+    _k0 = l * m0
     _tmp30 = l1**2*m2
     _tmp31 = lc1**2*m1
     _tmp32 = lc2**2*m2
     _tmp33 = _tmp7*lc2
     _tmp36 = _tmp30 + _tmp31
+    _k1 = 1 / 2 * I1_xx
+    _k2 = 1 / 2 * I1_zz
+    _k3 = 1 / 2 * I2_xx
+    _k4 = 1 / 2 * I2_zz
+    _k5 = 1 / 2 * _tmp30
+    _k6 = 1 / 2 * _tmp31
+    _k7 = 1 / 2 * _tmp32
+    _k8 = 1 / 2 * (-I1_xx + I1_zz + _tmp36)
+    _k9 = 1 / 2 * (-I2_xx + I2_zz + _tmp32)
+    _k10 = -I1_xy
     _tmp41 = I2_yy + _tmp32
-    return (_tmp0, _tmp4, _tmp7, _tmp8, _tmp9, _tmp30, _tmp31, _tmp32, _tmp33, _tmp36, _tmp41,)
+    _k11 = l ** 2 * m0
+    return (_tmp0, _tmp4, _tmp7, _tmp8, _tmp9, _k0, _tmp30, _tmp31, _tmp32, _tmp33, _tmp36, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10, _tmp41, _k11,)
 
 
 #: (p, _mass_matrix_constants(p)) of the latest parameter vector.
@@ -127,7 +139,7 @@ def _mass_matrix_single(_q, _p):
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
-    _tmp0, _tmp4, _tmp7, _tmp8, _tmp9, _tmp30, _tmp31, _tmp32, _tmp33, _tmp36, _tmp41, = _c[1]
+    _tmp0, _tmp4, _tmp7, _tmp8, _tmp9, _k0, _tmp30, _tmp31, _tmp32, _tmp33, _tmp36, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10, _tmp41, _k11, = _c[1]
     _tmp1 = th2 + th3
     _tmp2 = phi + th1
     _tmp3 = _tmp1 + _tmp2
@@ -139,7 +151,7 @@ def _mass_matrix_single(_q, _p):
     _tmp13 = _tmp4*math.sin(_tmp12)
     _tmp14 = _tmp9*math.sin(_tmp11)
     _tmp15 = _tmp10 + _tmp13 + _tmp14 + _tmp5
-    _tmp16 = -_tmp15 + l*m0*math.sin(phi)
+    _tmp16 = -_tmp15 + _k0 * math.sin(phi)
     _tmp17 = -_tmp15
     _tmp18 = _tmp13 - _tmp5
     _tmp19 = -_tmp10 + _tmp14 + _tmp18
@@ -148,19 +160,19 @@ def _mass_matrix_single(_q, _p):
     _tmp22 = _tmp4*math.cos(_tmp12)
     _tmp23 = _tmp9*math.cos(_tmp11)
     _tmp24 = _tmp20*_tmp4 + _tmp21*_tmp9 + _tmp22 + _tmp23
-    _tmp25 = _tmp24 - l*m0*math.cos(phi)
+    _tmp25 = _tmp24 - _k0 * math.cos(phi)
     _tmp26 = -1/2*_tmp20*lc2*m2 + _tmp22
     _tmp27 = (1/2)*_tmp21*_tmp8 - _tmp23 - _tmp26
     _tmp28 = -_tmp26
     _tmp29 = 2*th2
     _tmp34 = _tmp33*math.cos(th3)
     _tmp35 = _tmp29 + 2*th3
-    _tmp37 = (1/2)*I1_xx + I1_xz*math.sin(_tmp29) + (1/2)*I1_zz + (1/2)*I2_xx + I2_xz*math.sin(_tmp35) + (1/2)*I2_zz + It_zz + (1/2)*_tmp30 + (1/2)*_tmp31 + (1/2)*_tmp32 + _tmp33*math.cos(_tmp29 + th3) + _tmp34 + (1/2)*(-I1_xx + I1_zz + _tmp36)*math.cos(_tmp29) + (1/2)*(-I2_xx + I2_zz + _tmp32)*math.cos(_tmp35)
+    _tmp37 = _k1 + I1_xz * math.sin(_tmp29) + _k2 + _k3 + I2_xz * math.sin(_tmp35) + _k4 + It_zz + _k5 + _k6 + _k7 + _tmp33 * math.cos(_tmp29 + th3) + _tmp34 + _k8 * math.cos(_tmp29) + _k9 * math.cos(_tmp35)
     _tmp38 = I2_xy*math.sin(_tmp1) + I2_yz*math.cos(_tmp1)
-    _tmp39 = -I1_xy*math.sin(th2) - I1_yz*math.cos(th2) - _tmp38
+    _tmp39 = _k10 * math.sin(th2) - I1_yz * math.cos(th2) - _tmp38
     _tmp40 = -_tmp38
     _tmp42 = _tmp34 + _tmp41
-    _out_2_2 = I0_zz + _tmp37 + l**2*m0
+    _out_2_2 = I0_zz + _tmp37 + _k11
     _out_4_4 = I1_yy + 2*_tmp34 + _tmp36 + _tmp41
     return [_tmp0, 0, _tmp16, _tmp17, _tmp19, _tmp18, 0, _tmp0, _tmp25, _tmp24, _tmp27, _tmp28, _tmp16, _tmp25, _out_2_2, _tmp37, _tmp39, _tmp40, _tmp17, _tmp24, _tmp37, _tmp37, _tmp39, _tmp40, _tmp19, _tmp27, _tmp39, _tmp39, _out_4_4, _tmp42, _tmp18, _tmp28, _tmp40, _tmp40, _tmp42, _tmp41]
 
@@ -242,7 +254,13 @@ def _bias_constants(_p):
     _tmp15 = l1*m2
     _tmp16 = _tmp15 + lc1*m1
     _tmp40 = _tmp15*lc2
-    return (_tmp8, _tmp15, _tmp16, _tmp40,)
+    _k0 = -2 * I2_xz
+    _k1 = -I2_xx + I2_zz + lc2 ** 2 * m2
+    _k2 = -2 * I1_xz
+    _k3 = -I1_xx + I1_zz + l1 ** 2 * m2 + lc1 ** 2 * m1
+    _k4 = -I1_xy
+    _k5 = 2 * l * m0
+    return (_tmp8, _tmp15, _tmp16, _tmp40, _k0, _k1, _k2, _k3, _k4, _k5,)
 
 
 #: (p, _bias_constants(p)) of the latest parameter vector.
@@ -257,7 +275,7 @@ def _bias_single(_q, _qd, _p):
     _c = _BIAS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
-    _tmp8, _tmp15, _tmp16, _tmp40, = _c[1]
+    _tmp8, _tmp15, _tmp16, _tmp40, _k0, _k1, _k2, _k3, _k4, _k5, = _c[1]
     _tmp0 = th2_dot*th3_dot
     _tmp1 = th2 + th3
     _tmp2 = phi + th1
@@ -299,15 +317,15 @@ def _bias_single(_q, _qd, _p):
     _tmp42 = 2*th2
     _tmp43 = _tmp40*math.sin(_tmp42 + th3)
     _tmp44 = _tmp42 + 2*th3
-    _tmp45 = -2*I2_xz*math.cos(_tmp44) + (-I2_xx + I2_zz + lc2**2*m2)*math.sin(_tmp44)
+    _tmp45 = _k0 * math.cos(_tmp44) + _k1 * math.sin(_tmp44)
     _tmp46 = _tmp41 + _tmp43 + _tmp45
     _tmp47 = -_tmp46*th3_dot
-    _tmp48 = -2*I1_xz*math.cos(_tmp42) + 2*_tmp43 + _tmp45 + (-I1_xx + I1_zz + l1**2*m2 + lc1**2*m1)*math.sin(_tmp42)
+    _tmp48 = _k2 * math.cos(_tmp42) + 2 * _tmp43 + _tmp45 + _k3 * math.sin(_tmp42)
     _tmp49 = -_tmp48*th2_dot
-    _tmp50 = _tmp10*_tmp38 + _tmp24*(-I1_xy*math.cos(th2) + I1_yz*math.sin(th2) - _tmp37) + _tmp38*_tmp39 + _tmp47*phi_dot + _tmp47*th1_dot + _tmp49*phi_dot + _tmp49*th1_dot
+    _tmp50 = _tmp10 * _tmp38 + _tmp24 * (_k4 * math.cos(th2) + I1_yz * math.sin(th2) - _tmp37) + _tmp38 * _tmp39 + _tmp47 * phi_dot + _tmp47 * th1_dot + _tmp49 * phi_dot + _tmp49 * th1_dot
     _tmp51 = (1/2)*_tmp22
-    _out_0_0 = -_tmp0*_tmp9 - _tmp11*_tmp9 + _tmp13*phi_dot + _tmp13*th1_dot - _tmp20*_tmp21 - _tmp22*_tmp23 - _tmp23*_tmp24 + _tmp25*phi_dot + _tmp25*th1_dot + _tmp26*(-_tmp20 + 2*l*m0*math.cos(phi))
-    _out_1_0 = -_tmp0*_tmp29 - _tmp11*_tmp29 - _tmp21*_tmp34 - _tmp22*_tmp35 - _tmp24*_tmp35 + _tmp26*(-_tmp34 + 2*l*m0*math.sin(phi)) + _tmp30*phi_dot + _tmp30*th1_dot + _tmp36*phi_dot + _tmp36*th1_dot
+    _out_0_0 = -_tmp0 * _tmp9 - _tmp11 * _tmp9 + _tmp13 * phi_dot + _tmp13 * th1_dot - _tmp20 * _tmp21 - _tmp22 * _tmp23 - _tmp23 * _tmp24 + _tmp25 * phi_dot + _tmp25 * th1_dot + _tmp26 * (-_tmp20 + _k5 * math.cos(phi))
+    _out_1_0 = -_tmp0 * _tmp29 - _tmp11 * _tmp29 - _tmp21 * _tmp34 - _tmp22 * _tmp35 - _tmp24 * _tmp35 + _tmp26 * (-_tmp34 + _k5 * math.sin(phi)) + _tmp30 * phi_dot + _tmp30 * th1_dot + _tmp36 * phi_dot + _tmp36 * th1_dot
     _out_4_0 = -_tmp10*_tmp41 + _tmp21*_tmp48 + _tmp26*_tmp48 - _tmp39*_tmp41 + _tmp48*_tmp51
     _out_5_0 = _tmp21*_tmp46 + _tmp24*_tmp41 + _tmp26*_tmp46 + _tmp46*_tmp51
     return [_out_0_0, _out_1_0, _tmp50, _tmp50, _out_4_0, _out_5_0]
@@ -635,16 +653,22 @@ def _reduced_mass_matrix_constants(_p):
     _tmp31 = (1/2)*_tmp30
     _tmp32 = I0_zz*_tmp20 + It_zz*_tmp20 + _tmp20*_tmp21 + _tmp20*_tmp22 + _tmp20*_tmp23 + _tmp20*_tmp24 + _tmp20*_tmp27 + _tmp20*_tmp29 + _tmp20*_tmp31 + _tmp25*m1 + _tmp25*m2 + _tmp25*mt
     _tmp33 = -I2_xx + I2_zz + _tmp30
+    _k0 = 1 / 2 * _tmp33
     _tmp38 = _tmp20*_tmp4
     _tmp39 = _tmp26 + _tmp28
     _tmp40 = -I1_xx + I1_zz + _tmp39
+    _k1 = 1 / 2 * _tmp40
     _tmp46 = _tmp38*l
     _tmp47 = _tmp1*_tmp46
     _tmp50 = lc2*m2
     _tmp51 = _tmp46*_tmp50
     _tmp53 = _tmp0*lc2
+    _k2 = _tmp4 * (_tmp19 + _tmp32 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * mt)
     _tmp58 = -_tmp33
     _tmp59 = -_tmp40
+    _k3 = 1 / 2 * _tmp20
+    _k4 = 1 / 2 * _tmp20 * _tmp4
+    _k5 = _tmp4 * (-_tmp32 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
     _tmp61 = _tmp19*r
     _tmp63 = (1/4)*r
     _tmp66 = _tmp5*r
@@ -652,8 +676,10 @@ def _reduced_mass_matrix_constants(_p):
     _tmp68 = _tmp50*_tmp67
     _tmp72 = _tmp1*_tmp67
     _tmp75 = It_zz + _tmp21 + _tmp22 + _tmp23 + _tmp24 + _tmp27 + _tmp29 + _tmp31
+    _k6 = _tmp66 * _tmp75
     _tmp99 = I2_yy + _tmp30
-    return (_tmp0, _tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _tmp38, _tmp39, _tmp40, _tmp46, _tmp47, _tmp50, _tmp51, _tmp53, _tmp58, _tmp59, _tmp61, _tmp63, _tmp66, _tmp67, _tmp68, _tmp72, _tmp75, _tmp99,)
+    _k7 = I1_yy + _tmp39
+    return (_tmp0, _tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _k0, _tmp38, _tmp39, _tmp40, _k1, _tmp46, _tmp47, _tmp50, _tmp51, _tmp53, _k2, _tmp58, _tmp59, _k3, _k4, _k5, _tmp61, _tmp63, _tmp66, _tmp67, _tmp68, _tmp72, _tmp75, _k6, _tmp99, _k7,)
 
 
 #: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
@@ -667,7 +693,7 @@ def _reduced_mass_matrix_single(_q, _p):
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
-    _tmp0, _tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _tmp38, _tmp39, _tmp40, _tmp46, _tmp47, _tmp50, _tmp51, _tmp53, _tmp58, _tmp59, _tmp61, _tmp63, _tmp66, _tmp67, _tmp68, _tmp72, _tmp75, _tmp99, = _c[1]
+    _tmp0, _tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _k0, _tmp38, _tmp39, _tmp40, _k1, _tmp46, _tmp47, _tmp50, _tmp51, _tmp53, _k2, _tmp58, _tmp59, _k3, _k4, _k5, _tmp61, _tmp63, _tmp66, _tmp67, _tmp68, _tmp72, _tmp75, _k6, _tmp99, _k7, = _c[1]
     _tmp2 = th1 + th2
     _tmp3 = _tmp1*math.sin(_tmp2)
     _tmp7 = _tmp3*_tmp6
@@ -684,9 +710,9 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp34 = 2*th2
     _tmp35 = _tmp34 + 2*th3
     _tmp36 = math.cos(_tmp35)
-    _tmp37 = (1/2)*_tmp33*_tmp36
+    _tmp37 = _k0 * _tmp36
     _tmp41 = math.cos(_tmp34)
-    _tmp42 = (1/2)*_tmp40*_tmp41
+    _tmp42 = _k1 * _tmp41
     _tmp43 = I1_xz*math.sin(_tmp34)
     _tmp44 = I2_xz*math.sin(_tmp35)
     _tmp45 = math.cos(_tmp2)
@@ -696,8 +722,8 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp54 = _tmp53*math.cos(th3)
     _tmp55 = _tmp53*math.cos(_tmp34 + th3)
     _tmp56 = _tmp38*_tmp43 + _tmp38*_tmp44 + _tmp38*_tmp54 + _tmp38*_tmp55 + _tmp45*_tmp47 + _tmp47*_tmp48 + _tmp49*_tmp51 + _tmp51*_tmp52
-    _tmp57 = _tmp37*_tmp38 + _tmp38*_tmp42 + _tmp4*(_tmp19 + _tmp32 + (1/4)*m0 + (1/4)*m1 + (1/4)*mt) + _tmp56
-    _tmp60 = (1/2)*_tmp20*_tmp36*_tmp4*_tmp58 + (1/2)*_tmp20*_tmp4*_tmp41*_tmp59 + _tmp4*(-_tmp32 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) - _tmp56
+    _tmp57 = _tmp37 * _tmp38 + _tmp38 * _tmp42 + _k2 + _tmp56
+    _tmp60 = _k3 * _tmp36 * _tmp4 * _tmp58 + _k4 * _tmp41 * _tmp59 + _k5 - _tmp56
     _tmp62 = _tmp12*_tmp61
     _tmp64 = _tmp3*_tmp63
     _tmp65 = _tmp17*_tmp61
@@ -708,7 +734,7 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp74 = _tmp71 + _tmp73
     _tmp76 = _tmp45*_tmp72
     _tmp77 = _tmp49*_tmp68
-    _tmp78 = _tmp43*_tmp66 + _tmp44*_tmp66 + _tmp54*_tmp66 + _tmp55*_tmp66 + _tmp66*_tmp75 + _tmp76 + _tmp77
+    _tmp78 = _tmp43 * _tmp66 + _tmp44 * _tmp66 + _tmp54 * _tmp66 + _tmp55 * _tmp66 + _k6 + _tmp76 + _tmp77
     _tmp79 = (1/2)*_tmp36*_tmp5*_tmp58*r + (1/2)*_tmp41*_tmp5*_tmp59*r - _tmp62 - _tmp64 - _tmp70 - _tmp74 - _tmp78
     _tmp80 = -_tmp64
     _tmp81 = -_tmp62
@@ -733,7 +759,7 @@ def _reduced_mass_matrix_single(_q, _p):
     _out_0_0 = _tmp10 + _tmp14 - _tmp18 + _tmp57 + _tmp7
     _out_1_1 = -_tmp10 - _tmp14 + _tmp18 + _tmp57 - _tmp7
     _out_2_2 = _tmp37 + _tmp42 + _tmp43 + _tmp44 + _tmp54 + _tmp55 + _tmp75
-    _out_3_3 = I1_yy + _tmp39 + 2*_tmp54 + _tmp99
+    _out_3_3 = _k7 + 2 * _tmp54 + _tmp99
     return [_out_0_0, _tmp60, _tmp79, _tmp89, _tmp85, _tmp60, _out_1_1, _tmp92, _tmp94, _tmp95, _tmp79, _tmp92, _out_2_2, _tmp97, _tmp98, _tmp89, _tmp94, _tmp97, _out_3_3, _tmp100, _tmp85, _tmp95, _tmp98, _tmp100, _tmp99]
 
 
@@ -877,20 +903,34 @@ def _reduced_bias_constants(_p):
     _tmp5 = lc1*m1
     _tmp6 = _tmp4 + _tmp5
     _tmp11 = lc2*m2
+    _k0 = _tmp2 * (m1 + m2 + mt)
+    _k1 = -2 * _tmp0 * _tmp1
+    _k2 = 2 * _tmp0
     _tmp25 = 1/b
     _tmp26 = 4*_tmp25
+    _k3 = I2_yz * _tmp26
     _tmp31 = _tmp2*_tmp25
     _tmp32 = _tmp11*_tmp31
     _tmp43 = _tmp31*_tmp6
     _tmp50 = 2*_tmp25
     _tmp52 = _tmp4*lc2
+    _k4 = -I2_xx + I2_zz + lc2 ** 2 * m2
+    _k5 = -_tmp26
     _tmp63 = _tmp50*r
+    _k6 = I1_yz * _tmp26
+    _k7 = -I1_xx + I1_zz + l1 ** 2 * m2 + lc1 ** 2 * m1
     _tmp75 = _tmp25*r
     _tmp77 = (1/4)*r
+    _k8 = -I2_yz
+    _k9 = _tmp0 * _tmp1
     _tmp99 = (1/4)*_tmp25
     _tmp102 = _tmp6*l
     _tmp103 = _tmp11*l
-    return (_tmp0, _tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp11, _tmp25, _tmp26, _tmp31, _tmp32, _tmp43, _tmp50, _tmp52, _tmp63, _tmp75, _tmp77, _tmp99, _tmp102, _tmp103,)
+    _k10 = 2 * _tmp25
+    _k11 = -_tmp11
+    _k12 = 1 / 4 * _tmp1
+    _k13 = 1 / 4 * _tmp1 * _tmp25
+    return (_tmp0, _tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp11, _k0, _k1, _k2, _tmp25, _tmp26, _k3, _tmp31, _tmp32, _tmp43, _tmp50, _tmp52, _k4, _k5, _tmp63, _k6, _k7, _tmp75, _tmp77, _k8, _k9, _tmp99, _tmp102, _tmp103, _k10, _k11, _k12, _k13,)
 
 
 #: (p, _reduced_bias_constants(p)) of the latest parameter vector.
@@ -905,7 +945,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
-    _tmp0, _tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp11, _tmp25, _tmp26, _tmp31, _tmp32, _tmp43, _tmp50, _tmp52, _tmp63, _tmp75, _tmp77, _tmp99, _tmp102, _tmp103, = _c[1]
+    _tmp0, _tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp11, _k0, _k1, _k2, _tmp25, _tmp26, _k3, _tmp31, _tmp32, _tmp43, _tmp50, _tmp52, _k4, _k5, _tmp63, _k6, _k7, _tmp75, _tmp77, _k8, _k9, _tmp99, _tmp102, _tmp103, _k10, _k11, _k12, _k13, = _c[1]
     _tmp3 = th1 + th2
     _tmp7 = _tmp6*math.cos(_tmp3)
     _tmp8 = th1 - th2
@@ -917,16 +957,16 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp15 = _tmp11*math.cos(_tmp14)
     _tmp16 = _tmp12 + _tmp15
     _tmp17 = _tmp16 + _tmp7 + _tmp9
-    _tmp18 = _tmp17 + _tmp2*(m1 + m2 + mt)
-    _tmp19 = -2*_tmp0*_tmp1*_tmp18*theta_l_dot*theta_r_dot
+    _tmp18 = _tmp17 + _k0
+    _tmp19 = _k1 * _tmp18 * theta_l_dot * theta_r_dot
     _tmp20 = theta_r_dot**2
     _tmp21 = _tmp1*_tmp20
-    _tmp22 = 2*_tmp0*_tmp18
+    _tmp22 = _k2 * _tmp18
     _tmp23 = th3_dot**2
     _tmp24 = I2_xy*math.cos(_tmp13)
     _tmp27 = _tmp24*_tmp26
     _tmp28 = math.sin(_tmp13)
-    _tmp29 = I2_yz*_tmp26*_tmp28
+    _tmp29 = _k3 * _tmp28
     _tmp30 = math.sin(_tmp10)
     _tmp33 = _tmp30*_tmp32
     _tmp34 = math.sin(_tmp14)
@@ -950,8 +990,8 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp55 = _tmp52*math.sin(_tmp54 + th3)
     _tmp56 = _tmp54 + 2*th3
     _tmp57 = I2_xz*math.cos(_tmp56)
-    _tmp58 = (-I2_xx + I2_zz + lc2**2*m2)*math.sin(_tmp56)
-    _tmp59 = -_tmp26*_tmp57 + _tmp33 + _tmp35 + _tmp50*_tmp58
+    _tmp58 = _k4 * math.sin(_tmp56)
+    _tmp59 = _k5 * _tmp57 + _tmp33 + _tmp35 + _tmp50 * _tmp58
     _tmp60 = _tmp50*_tmp53 + _tmp50*_tmp55 + _tmp59
     _tmp61 = -_tmp12 + _tmp15
     _tmp62 = _tmp60 + _tmp61
@@ -961,9 +1001,9 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp67 = I1_xy*_tmp66
     _tmp68 = _tmp26*_tmp67
     _tmp69 = math.sin(th2)
-    _tmp70 = I1_yz*_tmp26*_tmp69
+    _tmp70 = _k6 * _tmp69
     _tmp71 = I1_xz*math.cos(_tmp54)
-    _tmp72 = (-I1_xx + I1_zz + l1**2*m2 + lc1**2*m1)*math.sin(_tmp54)
+    _tmp72 = _k7 * math.sin(_tmp54)
     _tmp73 = _tmp26*_tmp55 - _tmp26*_tmp71 + _tmp44 + _tmp47 + _tmp50*_tmp72 + _tmp59
     _tmp74 = _tmp61 - _tmp7 + _tmp73 + _tmp9
     _tmp76 = _tmp75*theta_l_dot
@@ -980,9 +1020,9 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp88 = _tmp7 + _tmp73 + _tmp85 - _tmp9
     _tmp89 = th1_dot*th2_dot
     _tmp90 = _tmp75*theta_r_dot
-    _tmp91 = -I2_yz*_tmp28 + _tmp24
+    _tmp91 = _k8 * _tmp28 + _tmp24
     _tmp92 = -_tmp91
-    _tmp93 = _tmp0*_tmp1*theta_l_dot*theta_r_dot
+    _tmp93 = _k9 * theta_l_dot * theta_r_dot
     _tmp94 = -2*_tmp57 + _tmp58
     _tmp95 = _tmp53 + _tmp55 + _tmp94
     _tmp96 = _tmp95*th3_dot
@@ -992,10 +1032,10 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp101 = _tmp21*_tmp99
     _tmp104 = _tmp103*_tmp30 + _tmp103*_tmp34
     _tmp105 = _tmp95*th1_dot
-    _out_0_0 = _tmp77*(-_tmp19 - _tmp21*_tmp22 - _tmp23*_tmp38 + 2*_tmp25*_tmp49*r*th1_dot*theta_l_dot + 2*_tmp25*_tmp62*r*th3_dot*theta_r_dot + 2*_tmp25*_tmp74*r*th2_dot*theta_r_dot - _tmp38*_tmp40 - _tmp39*_tmp74*_tmp76 - _tmp41*_tmp49 - _tmp49*_tmp64*th1_dot - _tmp62*_tmp63*th3_dot*theta_l_dot + 2*_tmp62*th1_dot*th3_dot - _tmp65*(_tmp37 + _tmp48 - _tmp68 + _tmp70) + 2*_tmp74*th1_dot*th2_dot)
-    _out_1_0 = _tmp77*(-_tmp19 - _tmp22*_tmp79 - _tmp23*_tmp82 + 2*_tmp25*_tmp84*r*th1_dot*theta_l_dot + 2*_tmp25*_tmp86*r*th3_dot*theta_l_dot + 2*_tmp25*_tmp88*r*th2_dot*theta_l_dot - _tmp39*_tmp88*_tmp90 - _tmp40*_tmp82 - _tmp41*_tmp84 - _tmp64*_tmp84*th1_dot - _tmp64*_tmp86*th3_dot - _tmp65*(_tmp68 - _tmp70 + _tmp81 + _tmp83) - 2*_tmp86*_tmp87 - 2*_tmp88*_tmp89)
-    _out_2_0 = -_tmp100*_tmp49 + _tmp101*_tmp84 + _tmp2*_tmp93*(-_tmp11*_tmp66*math.cos(th3) - _tmp4*_tmp66 - _tmp5*_tmp66 + _tmp51*_tmp69*lc2*m2)*math.sin(th1) + _tmp23*_tmp92 + _tmp40*_tmp92 + _tmp65*(I1_yz*_tmp69 - _tmp67 - _tmp91) + _tmp76*_tmp96 + _tmp76*_tmp98 - _tmp87*_tmp95 - _tmp89*_tmp97 - _tmp90*_tmp96 - _tmp90*_tmp98
-    _out_3_0 = (1/4)*_tmp1*_tmp20*_tmp25*_tmp88 + (1/4)*_tmp1*_tmp25*_tmp74*_tmp78 - _tmp23*_tmp53 + _tmp25*_tmp97*r*th1_dot*theta_r_dot - _tmp40*_tmp53 + (1/2)*_tmp41*_tmp97 - _tmp76*_tmp97*th1_dot - _tmp93*(_tmp102*_tmp42 - _tmp102*_tmp45 + _tmp104 + _tmp97)
+    _out_0_0 = _tmp77 * (-_tmp19 - _tmp21 * _tmp22 - _tmp23 * _tmp38 + _k10 * _tmp49 * r * th1_dot * theta_l_dot + _k10 * _tmp62 * r * th3_dot * theta_r_dot + _k10 * _tmp74 * r * th2_dot * theta_r_dot - _tmp38 * _tmp40 - _tmp39 * _tmp74 * _tmp76 - _tmp41 * _tmp49 - _tmp49 * _tmp64 * th1_dot - _tmp62 * _tmp63 * th3_dot * theta_l_dot + 2 * _tmp62 * th1_dot * th3_dot - _tmp65 * (_tmp37 + _tmp48 - _tmp68 + _tmp70) + 2 * _tmp74 * th1_dot * th2_dot)
+    _out_1_0 = _tmp77 * (-_tmp19 - _tmp22 * _tmp79 - _tmp23 * _tmp82 + _k10 * _tmp84 * r * th1_dot * theta_l_dot + _k10 * _tmp86 * r * th3_dot * theta_l_dot + _k10 * _tmp88 * r * th2_dot * theta_l_dot - _tmp39 * _tmp88 * _tmp90 - _tmp40 * _tmp82 - _tmp41 * _tmp84 - _tmp64 * _tmp84 * th1_dot - _tmp64 * _tmp86 * th3_dot - _tmp65 * (_tmp68 - _tmp70 + _tmp81 + _tmp83) - 2 * _tmp86 * _tmp87 - 2 * _tmp88 * _tmp89)
+    _out_2_0 = -_tmp100 * _tmp49 + _tmp101 * _tmp84 + _tmp2 * _tmp93 * (_k11 * _tmp66 * math.cos(th3) - _tmp4 * _tmp66 - _tmp5 * _tmp66 + _tmp51 * _tmp69 * lc2 * m2) * math.sin(th1) + _tmp23 * _tmp92 + _tmp40 * _tmp92 + _tmp65 * (I1_yz * _tmp69 - _tmp67 - _tmp91) + _tmp76 * _tmp96 + _tmp76 * _tmp98 - _tmp87 * _tmp95 - _tmp89 * _tmp97 - _tmp90 * _tmp96 - _tmp90 * _tmp98
+    _out_3_0 = _k12 * _tmp20 * _tmp25 * _tmp88 + _k13 * _tmp74 * _tmp78 - _tmp23 * _tmp53 + _tmp25 * _tmp97 * r * th1_dot * theta_r_dot - _tmp40 * _tmp53 + 1 / 2 * _tmp41 * _tmp97 - _tmp76 * _tmp97 * th1_dot - _tmp93 * (_tmp102 * _tmp42 - _tmp102 * _tmp45 + _tmp104 + _tmp97)
     _out_4_0 = _tmp100*_tmp62 + _tmp101*_tmp86 - _tmp105*_tmp76 + _tmp105*_tmp90 + (1/2)*_tmp41*_tmp95 + _tmp53*_tmp65 - _tmp93*(_tmp104 + _tmp95)
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
@@ -1156,11 +1196,14 @@ def _kinetic_energy_constants(_p):
     _tmp27 = 4*_tmp21
     _tmp32 = (1/4)*r
     _tmp40 = I2_zz + _tmp0
+    _k0 = -I2_xx + _tmp40
     _tmp42 = I1_zz + _tmp14
+    _k1 = -I1_xx + _tmp42
     _tmp47 = I1_xx + I2_xx + 2*It_zz + _tmp40 + _tmp42
     _tmp49 = _tmp2 + lc1*m1
     _tmp55 = _tmp49*l
     _tmp56 = _tmp22*_tmp55
+    _k2 = _tmp22 * _tmp47
     _tmp65 = r**2
     _tmp66 = 1/b**2
     _tmp67 = 2*_tmp66
@@ -1168,8 +1211,15 @@ def _kinetic_energy_constants(_p):
     _tmp69 = _tmp68*l**2
     _tmp70 = _tmp55*_tmp68
     _tmp71 = _tmp23*_tmp68
+    _k3 = I0_zz * _tmp68 + I1_xx * _tmp67 + I1_zz * _tmp67 + I2_xx * _tmp67 + I2_zz * _tmp67 + It_zz * _tmp68 + _tmp0 * _tmp67 + _tmp12 * _tmp67 + _tmp13 * _tmp67
+    _k4 = _tmp69 * m1
+    _k5 = _tmp69 * m2
+    _k6 = _tmp69 * mt
     _tmp78 = (1/8)*_tmp65
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp12, _tmp13, _tmp14, _tmp16, _tmp21, _tmp22, _tmp23, _tmp24, _tmp27, _tmp32, _tmp40, _tmp42, _tmp47, _tmp49, _tmp55, _tmp56, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp78,)
+    _k7 = 1 / 2 * _tmp1
+    _k8 = 1 / 4 * _tmp65
+    _k9 = I1_yy + _tmp1
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp12, _tmp13, _tmp14, _tmp16, _tmp21, _tmp22, _tmp23, _tmp24, _tmp27, _tmp32, _tmp40, _k0, _tmp42, _k1, _tmp47, _tmp49, _tmp55, _tmp56, _k2, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _k3, _k4, _k5, _k6, _tmp78, _k7, _k8, _k9,)
 
 
 #: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
@@ -1184,7 +1234,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
-    _tmp0, _tmp1, _tmp2, _tmp3, _tmp12, _tmp13, _tmp14, _tmp16, _tmp21, _tmp22, _tmp23, _tmp24, _tmp27, _tmp32, _tmp40, _tmp42, _tmp47, _tmp49, _tmp55, _tmp56, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp78, = _c[1]
+    _tmp0, _tmp1, _tmp2, _tmp3, _tmp12, _tmp13, _tmp14, _tmp16, _tmp21, _tmp22, _tmp23, _tmp24, _tmp27, _tmp32, _tmp40, _k0, _tmp42, _k1, _tmp47, _tmp49, _tmp55, _tmp56, _k2, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _k3, _k4, _k5, _k6, _tmp78, _k7, _k8, _k9, = _c[1]
     _tmp4 = _tmp3*math.cos(th3)
     _tmp5 = th2 + th3
     _tmp6 = I2_xy*math.sin(_tmp5)
@@ -1211,8 +1261,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp37 = _tmp32*theta_l_dot
     _tmp38 = 2*th2
     _tmp39 = _tmp38 + 2*th3
-    _tmp41 = (-I2_xx + _tmp40)*math.cos(_tmp39)
-    _tmp43 = (-I1_xx + _tmp42)*math.cos(_tmp38)
+    _tmp41 = _k0 * math.cos(_tmp39)
+    _tmp43 = _k1 * math.cos(_tmp38)
     _tmp44 = I1_xz*math.sin(_tmp38)
     _tmp45 = I2_xz*math.sin(_tmp39)
     _tmp46 = _tmp3*math.cos(_tmp38 + th3)
@@ -1228,15 +1278,15 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp60 = _tmp56*_tmp59
     _tmp61 = _tmp10*_tmp27 + _tmp27*_tmp9 - _tmp60
     _tmp62 = -_tmp53 + _tmp57
-    _tmp63 = _tmp22*_tmp41 + _tmp22*_tmp43 + _tmp22*_tmp47 + _tmp27*_tmp4 + _tmp27*_tmp44 + _tmp27*_tmp45 + _tmp27*_tmp46 + _tmp29 + _tmp60
+    _tmp63 = _tmp22 * _tmp41 + _tmp22 * _tmp43 + _k2 + _tmp27 * _tmp4 + _tmp27 * _tmp44 + _tmp27 * _tmp45 + _tmp27 * _tmp46 + _tmp29 + _tmp60
     _tmp64 = _tmp32*th1_dot
-    _tmp72 = I0_zz*_tmp68 + I1_xx*_tmp67 + I1_zz*_tmp67 + I2_xx*_tmp67 + I2_zz*_tmp67 + It_zz*_tmp68 + _tmp0*_tmp67 + _tmp12*_tmp67 + _tmp13*_tmp67 + _tmp20*_tmp71 + _tmp28*_tmp71 + _tmp4*_tmp68 + _tmp41*_tmp67 + _tmp43*_tmp67 + _tmp44*_tmp68 + _tmp45*_tmp68 + _tmp46*_tmp68 + _tmp54*_tmp70 + _tmp59*_tmp70 + _tmp69*m1 + _tmp69*m2 + _tmp69*mt
+    _tmp72 = _k3 + _tmp20 * _tmp71 + _tmp28 * _tmp71 + _tmp4 * _tmp68 + _tmp41 * _tmp67 + _tmp43 * _tmp67 + _tmp44 * _tmp68 + _tmp45 * _tmp68 + _tmp46 * _tmp68 + _tmp54 * _tmp70 + _tmp59 * _tmp70 + _k4 + _k5 + _k6
     _tmp73 = _tmp22*_tmp53
     _tmp74 = _tmp22*_tmp50
     _tmp75 = _tmp17*_tmp22
     _tmp76 = _tmp19*_tmp22
     _tmp77 = _tmp72 + m0 + m1 + m2 + mt
-    _out_0_0 = (1/2)*_tmp1*th3_dot**2 - _tmp31*_tmp33*th3_dot - _tmp33*th2_dot*(_tmp31 + _tmp51 + _tmp58 + _tmp61) + _tmp36*_tmp37*th3_dot + _tmp37*th2_dot*(_tmp36 + _tmp50 + _tmp61 + _tmp62) - _tmp64*theta_l_dot*(_tmp26 + _tmp34 + _tmp50 + _tmp58 + _tmp63) + _tmp64*theta_r_dot*(_tmp17 + _tmp35 + _tmp51 + _tmp62 + _tmp63) - 1/4*_tmp65*theta_l_dot*theta_r_dot*(_tmp72 - m0 - m1 - m2 - mt) + _tmp78*theta_l_dot**2*(_tmp73 + _tmp74 - _tmp75 + _tmp76 + _tmp77) + _tmp78*theta_r_dot**2*(-_tmp73 - _tmp74 + _tmp75 - _tmp76 + _tmp77) - _tmp8*th1_dot*th3_dot + (1/4)*th1_dot**2*(_tmp11 + _tmp41 + _tmp43 + 2*_tmp44 + 2*_tmp45 + 2*_tmp46 + _tmp47) - th1_dot*th2_dot*(_tmp10 + _tmp8 + _tmp9) + (1/2)*th2_dot**2*(I1_yy + _tmp1 + _tmp11 + _tmp14) + th2_dot*th3_dot*(_tmp1 + _tmp4)
+    _out_0_0 = _k7 * th3_dot ** 2 - _tmp31 * _tmp33 * th3_dot - _tmp33 * th2_dot * (_tmp31 + _tmp51 + _tmp58 + _tmp61) + _tmp36 * _tmp37 * th3_dot + _tmp37 * th2_dot * (_tmp36 + _tmp50 + _tmp61 + _tmp62) - _tmp64 * theta_l_dot * (_tmp26 + _tmp34 + _tmp50 + _tmp58 + _tmp63) + _tmp64 * theta_r_dot * (_tmp17 + _tmp35 + _tmp51 + _tmp62 + _tmp63) - _k8 * theta_l_dot * theta_r_dot * (_tmp72 - m0 - m1 - m2 - mt) + _tmp78 * theta_l_dot ** 2 * (_tmp73 + _tmp74 - _tmp75 + _tmp76 + _tmp77) + _tmp78 * theta_r_dot ** 2 * (-_tmp73 - _tmp74 + _tmp75 - _tmp76 + _tmp77) - _tmp8 * th1_dot * th3_dot + 1 / 4 * th1_dot ** 2 * (_tmp11 + _tmp41 + _tmp43 + 2 * _tmp44 + 2 * _tmp45 + 2 * _tmp46 + _tmp47) - th1_dot * th2_dot * (_tmp10 + _tmp8 + _tmp9) + 1 / 2 * th2_dot ** 2 * (_k9 + _tmp11 + _tmp14) + th2_dot * th3_dot * (_tmp1 + _tmp4)
     return [_out_0_0]
 
 
@@ -1378,28 +1428,41 @@ def _forward_dynamics_constants(_p):
     _tmp47 = (1/2)*_tmp46
     _tmp48 = I0_zz*_tmp36 + It_zz*_tmp36 + _tmp36*_tmp37 + _tmp36*_tmp38 + _tmp36*_tmp39 + _tmp36*_tmp40 + _tmp36*_tmp43 + _tmp36*_tmp45 + _tmp36*_tmp47 + _tmp41*m1 + _tmp41*m2 + _tmp41*mt
     _tmp49 = -I2_xx + I2_zz + _tmp46
+    _k0 = 1 / 2 * _tmp49
     _tmp54 = _tmp18*_tmp36
     _tmp55 = _tmp42 + _tmp44
     _tmp56 = -I1_xx + I1_zz + _tmp55
+    _k1 = 1 / 2 * _tmp56
     _tmp64 = _tmp54*l
     _tmp69 = _tmp13*lc2
+    _k2 = _tmp18 * (_tmp35 + _tmp48 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * mt)
     _tmp75 = -_tmp49
     _tmp76 = -_tmp56
+    _k3 = 1 / 2 * _tmp18 * _tmp36
+    _k4 = _tmp18 * (-_tmp48 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
     _tmp78 = _tmp35*lc2*r
     _tmp80 = (1/4)*r
     _tmp81 = _tmp15*_tmp80
     _tmp84 = _tmp1*_tmp4
     _tmp85 = _tmp84*l
     _tmp91 = It_zz + _tmp37 + _tmp38 + _tmp39 + _tmp40 + _tmp43 + _tmp45 + _tmp47
+    _k5 = _tmp5 * _tmp91
+    _k6 = 1 / 2 * _tmp4
     _tmp119 = I2_yy + _tmp46
     _tmp121 = 2*l
+    _k7 = _tmp121 * (m1 + m2 + mt)
     _tmp130 = 4*_tmp4
+    _k8 = I2_yz * _tmp130
     _tmp133 = _tmp121*_tmp28
     _tmp147 = 2*_tmp4
+    _k9 = -_tmp130
+    _k10 = -I2_yz
     _tmp186 = (1/4)*_tmp18*_tmp4
     _tmp192 = _tmp15*l
     _tmp193 = _tmp27*l
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _tmp27, _tmp28, _tmp29, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, _tmp47, _tmp48, _tmp49, _tmp54, _tmp55, _tmp56, _tmp64, _tmp69, _tmp75, _tmp76, _tmp78, _tmp80, _tmp81, _tmp84, _tmp85, _tmp91, _tmp119, _tmp121, _tmp130, _tmp133, _tmp147, _tmp186, _tmp192, _tmp193,)
+    _k11 = _tmp4 * r
+    _k12 = I1_yy + _tmp119 + _tmp55
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _tmp27, _tmp28, _tmp29, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, _tmp47, _tmp48, _tmp49, _k0, _tmp54, _tmp55, _tmp56, _k1, _tmp64, _tmp69, _k2, _tmp75, _tmp76, _k3, _k4, _tmp78, _tmp80, _tmp81, _tmp84, _tmp85, _tmp91, _k5, _k6, _tmp119, _tmp121, _k7, _tmp130, _k8, _tmp133, _tmp147, _k9, _k10, _tmp186, _tmp192, _tmp193, _k11, _k12,)
 
 
 #: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
@@ -1414,7 +1477,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _tmp27, _tmp28, _tmp29, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, _tmp47, _tmp48, _tmp49, _tmp54, _tmp55, _tmp56, _tmp64, _tmp69, _tmp75, _tmp76, _tmp78, _tmp80, _tmp81, _tmp84, _tmp85, _tmp91, _tmp119, _tmp121, _tmp130, _tmp133, _tmp147, _tmp186, _tmp192, _tmp193, = _c[1]
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _tmp27, _tmp28, _tmp29, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, _tmp47, _tmp48, _tmp49, _k0, _tmp54, _tmp55, _tmp56, _k1, _tmp64, _tmp69, _k2, _tmp75, _tmp76, _k3, _k4, _tmp78, _tmp80, _tmp81, _tmp84, _tmp85, _tmp91, _k5, _k6, _tmp119, _tmp121, _k7, _tmp130, _k8, _tmp133, _tmp147, _k9, _k10, _tmp186, _tmp192, _tmp193, _k11, _k12, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -1440,9 +1503,9 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp50 = 2*th2
     _tmp51 = _tmp50 + 2*th3
     _tmp52 = math.cos(_tmp51)
-    _tmp53 = (1/2)*_tmp49*_tmp52
+    _tmp53 = _k0 * _tmp52
     _tmp57 = math.cos(_tmp50)
-    _tmp58 = (1/2)*_tmp56*_tmp57
+    _tmp58 = _k1 * _tmp57
     _tmp59 = math.sin(_tmp50)
     _tmp60 = I1_xz*_tmp59
     _tmp61 = math.sin(_tmp51)
@@ -1456,8 +1519,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp71 = _tmp50 + th3
     _tmp72 = _tmp69*math.cos(_tmp71)
     _tmp73 = _tmp54*_tmp60 + _tmp54*_tmp62 + _tmp54*_tmp70 + _tmp54*_tmp72 + _tmp63*_tmp64 + _tmp64*_tmp65 + _tmp64*_tmp66 + _tmp64*_tmp67
-    _tmp74 = _tmp18*(_tmp35 + _tmp48 + (1/4)*m0 + (1/4)*m1 + (1/4)*mt) + _tmp53*_tmp54 + _tmp54*_tmp58 + _tmp73
-    _tmp77 = (1/2)*_tmp18*_tmp36*_tmp52*_tmp75 + (1/2)*_tmp18*_tmp36*_tmp57*_tmp76 + _tmp18*(-_tmp48 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) - _tmp73
+    _tmp74 = _k2 + _tmp53 * _tmp54 + _tmp54 * _tmp58 + _tmp73
+    _tmp77 = _k3 * _tmp52 * _tmp75 + _k3 * _tmp57 * _tmp76 + _k4 - _tmp73
     _tmp79 = _tmp26*_tmp78
     _tmp82 = _tmp12*_tmp81
     _tmp83 = _tmp33*_tmp78
@@ -1468,8 +1531,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp90 = _tmp88 + _tmp89
     _tmp92 = _tmp63*_tmp85
     _tmp93 = _tmp66*_tmp85
-    _tmp94 = _tmp5*_tmp60 + _tmp5*_tmp62 + _tmp5*_tmp70 + _tmp5*_tmp72 + _tmp5*_tmp91 + _tmp92 + _tmp93
-    _tmp95 = (1/2)*_tmp4*_tmp52*_tmp75*r + (1/2)*_tmp4*_tmp57*_tmp76*r - _tmp79 - _tmp82 - _tmp87 - _tmp90 - _tmp94
+    _tmp94 = _tmp5 * _tmp60 + _tmp5 * _tmp62 + _tmp5 * _tmp70 + _tmp5 * _tmp72 + _k5 + _tmp92 + _tmp93
+    _tmp95 = _k6 * _tmp52 * _tmp75 * r + _k6 * _tmp57 * _tmp76 * r - _tmp79 - _tmp82 - _tmp87 - _tmp90 - _tmp94
     _tmp96 = -_tmp82
     _tmp97 = -_tmp79
     _tmp98 = math.sin(_tmp31)
@@ -1496,14 +1559,14 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp120 = _tmp119 + _tmp70
     _tmp122 = _tmp66 + _tmp67
     _tmp123 = _tmp122 + _tmp63 + _tmp65
-    _tmp124 = _tmp121*(m1 + m2 + mt) + _tmp123
+    _tmp124 = _k7 + _tmp123
     _tmp125 = -2*_tmp124*_tmp18*_tmp36*theta_l_dot*theta_r_dot
     _tmp126 = theta_r_dot**2
     _tmp127 = 2*_tmp124*_tmp54
     _tmp128 = th3_dot**2
     _tmp129 = I2_xy*_tmp100
     _tmp131 = _tmp129*_tmp130
-    _tmp132 = I2_yz*_tmp130*_tmp98
+    _tmp132 = _k8 * _tmp98
     _tmp134 = _tmp133*_tmp26
     _tmp135 = _tmp133*_tmp33
     _tmp136 = -_tmp134 + _tmp135
@@ -1522,7 +1585,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp150 = _tmp69*math.sin(_tmp71)
     _tmp151 = I2_xz*_tmp52
     _tmp152 = _tmp49*_tmp61
-    _tmp153 = -_tmp130*_tmp151 + _tmp134 + _tmp135 + _tmp147*_tmp152
+    _tmp153 = _k9 * _tmp151 + _tmp134 + _tmp135 + _tmp147 * _tmp152
     _tmp154 = _tmp147*_tmp149 + _tmp147*_tmp150 + _tmp153
     _tmp155 = -_tmp66 + _tmp67
     _tmp156 = _tmp154 + _tmp155
@@ -1547,7 +1610,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp175 = th1_dot*th3_dot
     _tmp176 = _tmp165 + _tmp173 + _tmp63 - _tmp65
     _tmp177 = th1_dot*th2_dot
-    _tmp178 = -I2_yz*_tmp98 + _tmp129
+    _tmp178 = _k10 * _tmp98 + _tmp129
     _tmp179 = -_tmp178
     _tmp180 = _tmp54*theta_l_dot*theta_r_dot
     _tmp181 = -2*_tmp151 + _tmp152
@@ -1564,11 +1627,11 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp195 = _tmp182*th1_dot
     _qdot_0_0 = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
     _qdot_1_0 = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
-    _qdot_2_0 = -_tmp10 + _tmp4*r*theta_r_dot
+    _qdot_2_0 = -_tmp10 + _k11 * theta_r_dot
     _Mr_0_0 = _tmp20 + _tmp24 + _tmp30 - _tmp34 + _tmp74
     _Mr_1_1 = -_tmp20 - _tmp24 - _tmp30 + _tmp34 + _tmp74
     _Mr_2_2 = _tmp53 + _tmp58 + _tmp60 + _tmp62 + _tmp70 + _tmp72 + _tmp91
-    _Mr_3_3 = I1_yy + _tmp119 + _tmp55 + 2*_tmp70
+    _Mr_3_3 = _k12 + 2 * _tmp70
     _Vr_0_0 = _tmp80*(-_tmp10*_tmp139*_tmp166 - 2*_tmp10*_tmp156*th3_dot - _tmp125 - _tmp126*_tmp127 - _tmp128*_tmp138 - _tmp138*_tmp140 - _tmp141*_tmp146 - _tmp146*_tmp158*th1_dot + 2*_tmp146*_tmp4*r*th1_dot*theta_l_dot + 2*_tmp156*_tmp4*r*th3_dot*theta_r_dot + 2*_tmp156*th1_dot*th3_dot - _tmp159*(_tmp137 + _tmp145 - _tmp161 + _tmp162) + 2*_tmp166*_tmp4*r*th2_dot*theta_r_dot + 2*_tmp166*th1_dot*th2_dot)
     _Vr_1_0 = _tmp80*(-_tmp125 - _tmp127*_tmp167 - _tmp128*_tmp170 - _tmp139*_tmp157*_tmp176 - _tmp140*_tmp170 - _tmp141*_tmp172 - _tmp158*_tmp172*th1_dot - _tmp158*_tmp174*th3_dot - _tmp159*(_tmp161 - _tmp162 + _tmp169 + _tmp171) + 2*_tmp172*_tmp4*r*th1_dot*theta_l_dot - 2*_tmp174*_tmp175 + 2*_tmp174*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp176*_tmp177 + 2*_tmp176*_tmp4*r*th2_dot*theta_l_dot)
     _Vr_2_0 = _tmp10*_tmp183 + _tmp10*_tmp185 + _tmp121*_tmp180*(_tmp104*_tmp148*lc2*m2 - _tmp106*_tmp13 - _tmp106*_tmp14 - _tmp106*_tmp27*_tmp68)*math.sin(th1) + _tmp128*_tmp179 + _tmp140*_tmp179 - _tmp146*_tmp187 - _tmp157*_tmp183 - _tmp157*_tmp185 + _tmp159*(I1_yz*_tmp104 - _tmp160 - _tmp178) + _tmp172*_tmp188 - _tmp175*_tmp182 - _tmp177*_tmp184
@@ -1927,28 +1990,40 @@ def _linearizing_torque_constants(_p):
     _tmp37 = (1/2)*_tmp36
     _tmp38 = I0_zz*_tmp26 + It_zz*_tmp26 + _tmp26*_tmp27 + _tmp26*_tmp28 + _tmp26*_tmp29 + _tmp26*_tmp30 + _tmp26*_tmp33 + _tmp26*_tmp35 + _tmp26*_tmp37 + _tmp31*m1 + _tmp31*m2 + _tmp31*mt
     _tmp39 = -I2_xx + I2_zz + _tmp36
+    _k0 = 1 / 2 * _tmp39
     _tmp44 = _tmp26*_tmp8
     _tmp45 = _tmp32 + _tmp34
     _tmp46 = -I1_xx + I1_zz + _tmp45
+    _k1 = 1 / 2 * _tmp46
     _tmp54 = _tmp44*l
     _tmp59 = _tmp2*lc2
+    _k2 = _tmp8 * (_tmp25 + _tmp38 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * mt)
     _tmp65 = -_tmp39
     _tmp66 = -_tmp46
+    _k3 = 1 / 2 * _tmp26
+    _k4 = _tmp8 * (-_tmp38 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
     _tmp68 = _tmp25*lc2*r
     _tmp70 = (1/4)*r
     _tmp71 = _tmp4*_tmp70
     _tmp74 = _tmp5*r
     _tmp75 = (1/2)*_tmp74*l
     _tmp81 = It_zz + _tmp27 + _tmp28 + _tmp29 + _tmp30 + _tmp33 + _tmp35 + _tmp37
+    _k5 = _tmp74 * _tmp81
     _tmp109 = I2_yy + _tmp36
     _tmp111 = 2*l
+    _k6 = _tmp111 * (m1 + m2 + mt)
     _tmp120 = 4*_tmp5
+    _k7 = I2_yz * _tmp120
     _tmp123 = _tmp111*_tmp18
     _tmp137 = 2*_tmp5
+    _k8 = -_tmp120
+    _k9 = I1_yz * _tmp120
+    _k10 = -I2_yz
     _tmp177 = (1/4)*_tmp5*_tmp8
     _tmp183 = _tmp4*l
     _tmp184 = _tmp17*l
-    return (_tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp17, _tmp18, _tmp19, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp44, _tmp45, _tmp46, _tmp54, _tmp59, _tmp65, _tmp66, _tmp68, _tmp70, _tmp71, _tmp74, _tmp75, _tmp81, _tmp109, _tmp111, _tmp120, _tmp123, _tmp137, _tmp177, _tmp183, _tmp184,)
+    _k11 = I1_yy + _tmp109 + _tmp45
+    return (_tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp17, _tmp18, _tmp19, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _k0, _tmp44, _tmp45, _tmp46, _k1, _tmp54, _tmp59, _k2, _tmp65, _tmp66, _k3, _k4, _tmp68, _tmp70, _tmp71, _tmp74, _tmp75, _tmp81, _k5, _tmp109, _tmp111, _k6, _tmp120, _k7, _tmp123, _tmp137, _k8, _k9, _k10, _tmp177, _tmp183, _tmp184, _k11,)
 
 
 #: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
@@ -1963,7 +2038,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
-    _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp17, _tmp18, _tmp19, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp44, _tmp45, _tmp46, _tmp54, _tmp59, _tmp65, _tmp66, _tmp68, _tmp70, _tmp71, _tmp74, _tmp75, _tmp81, _tmp109, _tmp111, _tmp120, _tmp123, _tmp137, _tmp177, _tmp183, _tmp184, = _c[1]
+    _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp17, _tmp18, _tmp19, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _k0, _tmp44, _tmp45, _tmp46, _k1, _tmp54, _tmp59, _k2, _tmp65, _tmp66, _k3, _k4, _tmp68, _tmp70, _tmp71, _tmp74, _tmp75, _tmp81, _k5, _tmp109, _tmp111, _k6, _tmp120, _k7, _tmp123, _tmp137, _k8, _k9, _k10, _tmp177, _tmp183, _tmp184, _k11, = _c[1]
     _tmp0 = th1 + th2
     _tmp1 = math.sin(_tmp0)
     _tmp7 = _tmp1*_tmp6
@@ -1982,9 +2057,9 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp40 = 2*th2
     _tmp41 = _tmp40 + 2*th3
     _tmp42 = math.cos(_tmp41)
-    _tmp43 = (1/2)*_tmp39*_tmp42
+    _tmp43 = _k0 * _tmp42
     _tmp47 = math.cos(_tmp40)
-    _tmp48 = (1/2)*_tmp46*_tmp47
+    _tmp48 = _k1 * _tmp47
     _tmp49 = math.sin(_tmp40)
     _tmp50 = I1_xz*_tmp49
     _tmp51 = math.sin(_tmp41)
@@ -1998,8 +2073,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp61 = _tmp40 + th3
     _tmp62 = _tmp59*math.cos(_tmp61)
     _tmp63 = _tmp44*_tmp50 + _tmp44*_tmp52 + _tmp44*_tmp60 + _tmp44*_tmp62 + _tmp53*_tmp54 + _tmp54*_tmp55 + _tmp54*_tmp56 + _tmp54*_tmp57
-    _tmp64 = _tmp43*_tmp44 + _tmp44*_tmp48 + _tmp63 + _tmp8*(_tmp25 + _tmp38 + (1/4)*m0 + (1/4)*m1 + (1/4)*mt)
-    _tmp67 = (1/2)*_tmp26*_tmp42*_tmp65*_tmp8 + (1/2)*_tmp26*_tmp47*_tmp66*_tmp8 - _tmp63 + _tmp8*(-_tmp38 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt)
+    _tmp64 = _tmp43 * _tmp44 + _tmp44 * _tmp48 + _tmp63 + _k2
+    _tmp67 = _k3 * _tmp42 * _tmp65 * _tmp8 + _k3 * _tmp47 * _tmp66 * _tmp8 - _tmp63 + _k4
     _tmp69 = _tmp16*_tmp68
     _tmp72 = _tmp1*_tmp71
     _tmp73 = _tmp23*_tmp68
@@ -2010,7 +2085,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp80 = _tmp78 + _tmp79
     _tmp82 = _tmp53*_tmp75
     _tmp83 = _tmp56*_tmp75
-    _tmp84 = _tmp50*_tmp74 + _tmp52*_tmp74 + _tmp60*_tmp74 + _tmp62*_tmp74 + _tmp74*_tmp81 + _tmp82 + _tmp83
+    _tmp84 = _tmp50 * _tmp74 + _tmp52 * _tmp74 + _tmp60 * _tmp74 + _tmp62 * _tmp74 + _k5 + _tmp82 + _tmp83
     _tmp85 = (1/2)*_tmp42*_tmp5*_tmp65*r + (1/2)*_tmp47*_tmp5*_tmp66*r - _tmp69 - _tmp72 - _tmp77 - _tmp80 - _tmp84
     _tmp86 = -_tmp72
     _tmp87 = -_tmp69
@@ -2038,14 +2113,14 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp110 = _tmp109 + _tmp60
     _tmp112 = _tmp56 + _tmp57
     _tmp113 = _tmp112 + _tmp53 + _tmp55
-    _tmp114 = _tmp111*(m1 + m2 + mt) + _tmp113
+    _tmp114 = _k6 + _tmp113
     _tmp115 = -2*_tmp114*_tmp26*_tmp8*theta_l_dot*theta_r_dot
     _tmp116 = theta_r_dot**2
     _tmp117 = 2*_tmp114*_tmp44
     _tmp118 = th3_dot**2
     _tmp119 = I2_xy*_tmp90
     _tmp121 = _tmp119*_tmp120
-    _tmp122 = I2_yz*_tmp120*_tmp88
+    _tmp122 = _k7 * _tmp88
     _tmp124 = _tmp123*_tmp16
     _tmp125 = _tmp123*_tmp23
     _tmp126 = -_tmp124 + _tmp125
@@ -2064,7 +2139,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp140 = _tmp59*math.sin(_tmp61)
     _tmp141 = I2_xz*_tmp42
     _tmp142 = _tmp39*_tmp51
-    _tmp143 = -_tmp120*_tmp141 + _tmp124 + _tmp125 + _tmp137*_tmp142
+    _tmp143 = _k8 * _tmp141 + _tmp124 + _tmp125 + _tmp137 * _tmp142
     _tmp144 = _tmp137*_tmp139 + _tmp137*_tmp140 + _tmp143
     _tmp145 = -_tmp56 + _tmp57
     _tmp146 = _tmp144 + _tmp145
@@ -2074,7 +2149,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp150 = th2_dot**2
     _tmp151 = I1_xy*_tmp96
     _tmp152 = _tmp120*_tmp151
-    _tmp153 = I1_yz*_tmp120*_tmp94
+    _tmp153 = _k9 * _tmp94
     _tmp154 = I1_xz*_tmp47
     _tmp155 = _tmp46*_tmp49
     _tmp156 = _tmp120*_tmp140 - _tmp120*_tmp154 + _tmp132 + _tmp134 + _tmp137*_tmp155 + _tmp143
@@ -2090,7 +2165,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp166 = th1_dot*th3_dot
     _tmp167 = _tmp156 + _tmp164 + _tmp53 - _tmp55
     _tmp168 = th1_dot*th2_dot
-    _tmp169 = -I2_yz*_tmp88 + _tmp119
+    _tmp169 = _k10 * _tmp88 + _tmp119
     _tmp170 = -_tmp169
     _tmp171 = _tmp44*theta_l_dot*theta_r_dot
     _tmp172 = -2*_tmp141 + _tmp142
@@ -2108,7 +2183,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _Mr_0_0 = _tmp10 + _tmp14 + _tmp20 - _tmp24 + _tmp64
     _Mr_1_1 = -_tmp10 - _tmp14 - _tmp20 + _tmp24 + _tmp64
     _Mr_2_2 = _tmp43 + _tmp48 + _tmp50 + _tmp52 + _tmp60 + _tmp62 + _tmp81
-    _Mr_3_3 = I1_yy + _tmp109 + _tmp45 + 2*_tmp60
+    _Mr_3_3 = _k11 + 2 * _tmp60
     _Vr_0_0 = _tmp70*(-_tmp115 - _tmp116*_tmp117 - _tmp118*_tmp128 - _tmp128*_tmp130 - _tmp129*_tmp149*_tmp157 - _tmp131*_tmp136 - _tmp136*_tmp148*th1_dot + 2*_tmp136*_tmp5*r*th1_dot*theta_l_dot - 2*_tmp146*_tmp149*th3_dot + 2*_tmp146*_tmp5*r*th3_dot*theta_r_dot + 2*_tmp146*th1_dot*th3_dot - _tmp150*(_tmp127 + _tmp135 - _tmp152 + _tmp153) + 2*_tmp157*_tmp5*r*th2_dot*theta_r_dot + 2*_tmp157*th1_dot*th2_dot)
     _Vr_1_0 = _tmp70*(-_tmp115 - _tmp117*_tmp158 - _tmp118*_tmp161 - _tmp129*_tmp147*_tmp167 - _tmp130*_tmp161 - _tmp131*_tmp163 - _tmp148*_tmp163*th1_dot - _tmp148*_tmp165*th3_dot - _tmp150*(_tmp152 - _tmp153 + _tmp160 + _tmp162) + 2*_tmp163*_tmp5*r*th1_dot*theta_l_dot - 2*_tmp165*_tmp166 + 2*_tmp165*_tmp5*r*th3_dot*theta_l_dot - 2*_tmp167*_tmp168 + 2*_tmp167*_tmp5*r*th2_dot*theta_l_dot)
     _Vr_2_0 = _tmp111*_tmp171*(_tmp138*_tmp94*lc2*m2 - _tmp17*_tmp58*_tmp96 - _tmp2*_tmp96 - _tmp3*_tmp96)*math.sin(th1) + _tmp118*_tmp170 + _tmp130*_tmp170 - _tmp136*_tmp178 - _tmp147*_tmp174 - _tmp147*_tmp176 + _tmp149*_tmp174 + _tmp149*_tmp176 + _tmp150*(I1_yz*_tmp94 - _tmp151 - _tmp169) + _tmp163*_tmp179 - _tmp166*_tmp173 - _tmp168*_tmp175
@@ -2361,11 +2436,28 @@ def linearizing_torque(q, eta, u, p):
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (5,))
 
 
+def _potential_energy_constants(_p):
+    """The terms of potential_energy that read the parameters alone."""
+    m0, _, _, _, h0, mt, _, _, _, ht, h, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
+    _k0 = g * lc2 * m2
+    _k1 = g * (l1 * m2 + lc1 * m1)
+    _k2 = g * (h * m1 + h * m2 + h0 * m0 + ht * mt)
+    return (_k0, _k1, _k2,)
+
+
+#: (p, _potential_energy_constants(p)) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
+
+
 def _potential_energy_single(_q, _p):
     """potential_energy for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     m0, _, _, _, h0, mt, _, _, _, ht, h, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
-    _out_0_0 = g*lc2*m2*math.sin(th2 + th3) + g*(l1*m2 + lc1*m1)*math.sin(th2) + g*(h*m1 + h*m2 + h0*m0 + ht*mt)
+    _c = _POTENTIAL_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    _k0, _k1, _k2, = _c[1]
+    _out_0_0 = _k0 * math.sin(th2 + th3) + _k1 * math.sin(th2) + _k2
     return [_out_0_0]
 
 
@@ -2395,12 +2487,28 @@ def potential_energy(q, p):
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
 
+def _gravity_constants(_p):
+    """The terms of gravity that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
+    _k0 = g * lc2 * m2
+    _k1 = g * (l1 * m2 + lc1 * m1)
+    return (_k0, _k1,)
+
+
+#: (p, _gravity_constants(p)) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, ())]
+
+
 def _gravity_single(_q, _p):
     """gravity for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
-    _tmp0 = g*lc2*m2*math.cos(th2 + th3)
-    _out_4_0 = _tmp0 + g*(l1*m2 + lc1*m1)*math.cos(th2)
+    _c = _GRAVITY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    _k0, _k1, = _c[1]
+    _tmp0 = _k0 * math.cos(th2 + th3)
+    _out_4_0 = _tmp0 + _k1 * math.cos(th2)
     return [0, 0, 0, 0, _out_4_0, _tmp0]
 
 
@@ -2431,12 +2539,28 @@ def gravity(q, p):
     return _batched(_gravity_rows, (_q, _p,), (6,))
 
 
+def _reduced_gravity_constants(_p):
+    """The terms of reduced_gravity that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
+    _k0 = g * lc2 * m2
+    _k1 = g * (l1 * m2 + lc1 * m1)
+    return (_k0, _k1,)
+
+
+#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
+
+
 def _reduced_gravity_single(_q, _p):
     """reduced_gravity for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
-    _tmp0 = g*lc2*m2*math.cos(th2 + th3)
-    _out_3_0 = _tmp0 + g*(l1*m2 + lc1*m1)*math.cos(th2)
+    _c = _REDUCED_GRAVITY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    _k0, _k1, = _c[1]
+    _tmp0 = _k0 * math.cos(th2 + th3)
+    _out_3_0 = _tmp0 + _k1 * math.cos(th2)
     return [0, 0, 0, _out_3_0, _tmp0]
 
 
@@ -2471,7 +2595,8 @@ def _observables_constants(_p):
     """The terms of observables that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _tmp15 = (1/2)*b
-    return (_tmp15,)
+    _k0 = 1 / 2 * r
+    return (_tmp15, _k0,)
 
 
 #: (p, _observables_constants(p)) of the latest parameter vector.
@@ -2486,7 +2611,7 @@ def _observables_single(_q, _eta, _p):
     _c = _OBSERVABLES_CONSTANTS[0]
     if _p != _c[0]:
         _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
-    _tmp15, = _c[1]
+    _tmp15, _k0, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = _tmp0*l
     _tmp2 = _tmp1 - x_F
@@ -2509,7 +2634,7 @@ def _observables_single(_q, _eta, _p):
     _out_10_0 = _tmp13*_tmp9 + x_F
     _out_11_0 = _tmp11*_tmp13 + y_F
     _out_14_0 = _tmp14 + l2*math.sin(_tmp12)
-    _out_15_0 = (1/2)*r*(theta_l_dot + theta_r_dot)
+    _out_15_0 = _k0 * (theta_l_dot + theta_r_dot)
     _out_16_0 = r*(-theta_l_dot + theta_r_dot)/b
     _out_19_0 = -_tmp16 - _tmp2
     _out_20_0 = _tmp17 - _tmp5 + y_F
@@ -2713,7 +2838,8 @@ def _platform_drift_constants(_p):
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _tmp3 = r**2
     _tmp5 = (1/2)/b
-    return (_tmp3, _tmp5,)
+    _k0 = b ** 2
+    return (_tmp3, _tmp5, _k0,)
 
 
 #: (p, _platform_drift_constants(p)) of the latest parameter vector.
@@ -2728,13 +2854,13 @@ def _platform_drift_single(_q, _eta, _p):
     _c = _PLATFORM_DRIFT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p))
-    _tmp3, _tmp5, = _c[1]
+    _tmp3, _tmp5, _k0, = _c[1]
     _tmp0 = theta_l_dot**2
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
     _tmp4 = _tmp3*math.sin(phi)
     _tmp6 = _tmp3*math.cos(phi)
-    _tmp7 = l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/b**2
+    _tmp7 = l * (-_tmp0 - _tmp1 + 2 * theta_l_dot * theta_r_dot) / _k0
     _out_0_0 = _tmp2*_tmp4*_tmp5 + _tmp6*_tmp7
     _out_1_0 = -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp7
     return [_out_0_0, _out_1_0]
@@ -2887,11 +3013,13 @@ def platform_det_factors_D_q(q, eta, p):
 def _arm_output_constants(_p):
     """The terms of arm_output that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _k0 = 1 / 2 * r
     _tmp9 = r/b
     _tmp10 = _tmp9*l
     _tmp16 = (1/2)*l1
     _tmp22 = (1/2)*l2
-    return (_tmp9, _tmp10, _tmp16, _tmp22,)
+    _k1 = -_tmp10
+    return (_k0, _tmp9, _tmp10, _tmp16, _tmp22, _k1,)
 
 
 #: (p, _arm_output_constants(p)) of the latest parameter vector.
@@ -2906,14 +3034,14 @@ def _arm_output_single(_q, _eta, _p):
     _c = _ARM_OUTPUT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _ARM_OUTPUT_CONSTANTS[0] = (_p[:], _arm_output_constants(_p))
-    _tmp9, _tmp10, _tmp16, _tmp22, = _c[1]
+    _k0, _tmp9, _tmp10, _tmp16, _tmp22, _k1, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(th2)
     _tmp2 = th2 + th3
     _tmp3 = l2*math.cos(_tmp2)
     _tmp4 = _tmp1 + _tmp3
     _tmp5 = math.cos(phi)
-    _tmp6 = (1/2)*r*(theta_l_dot + theta_r_dot)
+    _tmp6 = _k0 * (theta_l_dot + theta_r_dot)
     _tmp7 = math.sin(phi)
     _tmp8 = theta_l_dot - theta_r_dot
     _tmp11 = _tmp9*theta_r_dot
@@ -2932,7 +3060,7 @@ def _arm_output_single(_q, _eta, _p):
     _out_1_0 = _tmp4*math.sin(_tmp0) + y_F
     _out_2_0 = h + l1*math.sin(th2) + l2*math.sin(_tmp2)
     _out_3_0 = _tmp10*_tmp7*_tmp8 - _tmp14*_tmp16*math.sin(_tmp15) - _tmp16*_tmp17*math.sin(_tmp18) - _tmp20*_tmp22*math.sin(_tmp21) + _tmp22*_tmp23*math.sin(_tmp24) + _tmp5*_tmp6
-    _out_4_0 = -_tmp10*_tmp5*_tmp8 + _tmp14*_tmp16*math.cos(_tmp15) + _tmp16*_tmp17*math.cos(_tmp18) + _tmp20*_tmp22*math.cos(_tmp21) - _tmp22*_tmp23*math.cos(_tmp24) + _tmp6*_tmp7
+    _out_4_0 = _k1 * _tmp5 * _tmp8 + _tmp14 * _tmp16 * math.cos(_tmp15) + _tmp16 * _tmp17 * math.cos(_tmp18) + _tmp20 * _tmp22 * math.cos(_tmp21) - _tmp22 * _tmp23 * math.cos(_tmp24) + _tmp6 * _tmp7
     _out_5_0 = _tmp1*th2_dot + _tmp19*_tmp3
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
 
@@ -3100,9 +3228,12 @@ def _arm_drift_constants(_p):
     _tmp6 = (1/2)*_tmp4*_tmp5
     _tmp8 = 1/b**2
     _tmp9 = _tmp4*_tmp8
+    _k0 = _tmp9 * l
     _tmp14 = _tmp5*r
     _tmp19 = (1/2)*_tmp9
-    return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp14, _tmp19,)
+    _k1 = _tmp4 * _tmp8
+    _k2 = _tmp5 * r
+    return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp14, _tmp19, _k1, _k2,)
 
 
 #: (p, _arm_drift_constants(p)) of the latest parameter vector.
@@ -3117,13 +3248,13 @@ def _arm_drift_single(_q, _eta, _p):
     _c = _ARM_DRIFT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _ARM_DRIFT_CONSTANTS[0] = (_p[:], _arm_drift_constants(_p))
-    _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp14, _tmp19, = _c[1]
+    _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp14, _tmp19, _k1, _k2, = _c[1]
     _tmp0 = theta_l_dot**2
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp7 = math.cos(phi)
-    _tmp10 = _tmp9*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)
+    _tmp10 = _k0 * (-_tmp0 - _tmp1 + 2 * theta_l_dot * theta_r_dot)
     _tmp11 = phi + th1
     _tmp12 = _tmp11 + th2
     _tmp13 = th1_dot*th2_dot
@@ -3131,7 +3262,7 @@ def _arm_drift_single(_q, _eta, _p):
     _tmp16 = _tmp15*theta_r_dot
     _tmp17 = _tmp15*theta_l_dot
     _tmp18 = th2_dot**2
-    _tmp20 = _tmp0*_tmp19 + _tmp1*_tmp19 + _tmp14*th1_dot*theta_r_dot + (1/2)*_tmp18 - _tmp4*_tmp8*theta_l_dot*theta_r_dot - _tmp5*r*th1_dot*theta_l_dot + (1/2)*th1_dot**2
+    _tmp20 = _tmp0 * _tmp19 + _tmp1 * _tmp19 + _tmp14 * th1_dot * theta_r_dot + 1 / 2 * _tmp18 - _k1 * theta_l_dot * theta_r_dot - _k2 * th1_dot * theta_l_dot + 1 / 2 * th1_dot ** 2
     _tmp21 = _tmp13 + _tmp16 - _tmp17 + _tmp20
     _tmp22 = -_tmp21*l1
     _tmp23 = _tmp11 - th2
@@ -3223,11 +3354,26 @@ def arm_drift(q, eta, p):
     return _batched(_arm_drift_rows, (_q, _eta, _p,), (3,))
 
 
+def _arm_det_decoupling_constants(_p):
+    """The terms of arm_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
+    _k0 = -l1 * l2
+    return (_k0,)
+
+
+#: (p, _arm_det_decoupling_constants(p)) of the latest parameter vector.
+_ARM_DET_DECOUPLING_CONSTANTS = [(None, ())]
+
+
 def _arm_det_decoupling_single(_q, _eta, _p):
     """arm_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
-    _out_0_0 = -l1*l2*(l1*math.cos(th2) + l2*math.cos(th2 + th3))*math.sin(th3)
+    _c = _ARM_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _ARM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _arm_det_decoupling_constants(_p))
+    _k0, = _c[1]
+    _out_0_0 = _k0 * (l1 * math.cos(th2) + l2 * math.cos(th2 + th3)) * math.sin(th3)
     return [_out_0_0]
 
 
@@ -3339,11 +3485,13 @@ def arm_det_factors_D_q(q, eta, p):
 def _task_output_constants(_p):
     """The terms of task_output that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _k0 = 1 / 2 * r
     _tmp9 = r/b
     _tmp10 = _tmp9*l
+    _k1 = -_tmp10
     _tmp18 = (1/2)*l1
     _tmp24 = (1/2)*l2
-    return (_tmp9, _tmp10, _tmp18, _tmp24,)
+    return (_k0, _tmp9, _tmp10, _k1, _tmp18, _tmp24,)
 
 
 #: (p, _task_output_constants(p)) of the latest parameter vector.
@@ -3358,18 +3506,18 @@ def _task_output_single(_q, _eta, _p):
     _c = _TASK_OUTPUT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _TASK_OUTPUT_CONSTANTS[0] = (_p[:], _task_output_constants(_p))
-    _tmp9, _tmp10, _tmp18, _tmp24, = _c[1]
+    _k0, _tmp9, _tmp10, _k1, _tmp18, _tmp24, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(th2)
     _tmp2 = th2 + th3
     _tmp3 = l2*math.cos(_tmp2)
     _tmp4 = _tmp1 + _tmp3
     _tmp5 = math.cos(phi)
-    _tmp6 = (1/2)*r*(theta_l_dot + theta_r_dot)
+    _tmp6 = _k0 * (theta_l_dot + theta_r_dot)
     _tmp7 = math.sin(phi)
     _tmp8 = theta_l_dot - theta_r_dot
     _tmp11 = _tmp10*_tmp7*_tmp8 + _tmp5*_tmp6
-    _tmp12 = -_tmp10*_tmp5*_tmp8 + _tmp6*_tmp7
+    _tmp12 = _k1 * _tmp5 * _tmp8 + _tmp6 * _tmp7
     _tmp13 = _tmp9*theta_r_dot
     _tmp14 = _tmp9*theta_l_dot
     _tmp15 = _tmp13 - _tmp14 + th1_dot
@@ -3612,9 +3760,12 @@ def _task_drift_constants(_p):
     _tmp6 = (1/2)*_tmp4*_tmp5
     _tmp8 = 1/b**2
     _tmp9 = _tmp4*_tmp8
+    _k0 = _tmp9 * l
     _tmp16 = _tmp5*r
     _tmp21 = (1/2)*_tmp9
-    return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp16, _tmp21,)
+    _k1 = _tmp4 * _tmp8
+    _k2 = _tmp5 * r
+    return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp16, _tmp21, _k1, _k2,)
 
 
 #: (p, _task_drift_constants(p)) of the latest parameter vector.
@@ -3629,13 +3780,13 @@ def _task_drift_single(_q, _eta, _p):
     _c = _TASK_DRIFT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p))
-    _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _tmp16, _tmp21, = _c[1]
+    _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp16, _tmp21, _k1, _k2, = _c[1]
     _tmp0 = theta_l_dot**2
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp7 = math.cos(phi)
-    _tmp10 = _tmp9*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)
+    _tmp10 = _k0 * (-_tmp0 - _tmp1 + 2 * theta_l_dot * theta_r_dot)
     _tmp11 = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6
     _tmp12 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7
     _tmp13 = phi + th1
@@ -3645,7 +3796,7 @@ def _task_drift_single(_q, _eta, _p):
     _tmp18 = _tmp17*theta_l_dot
     _tmp19 = _tmp17*theta_r_dot
     _tmp20 = th2_dot**2
-    _tmp22 = _tmp0*_tmp21 + _tmp1*_tmp21 + _tmp16*th1_dot*theta_r_dot + (1/2)*_tmp20 - _tmp4*_tmp8*theta_l_dot*theta_r_dot - _tmp5*r*th1_dot*theta_l_dot + (1/2)*th1_dot**2
+    _tmp22 = _tmp0 * _tmp21 + _tmp1 * _tmp21 + _tmp16 * th1_dot * theta_r_dot + 1 / 2 * _tmp20 - _k1 * theta_l_dot * theta_r_dot - _k2 * th1_dot * theta_l_dot + 1 / 2 * th1_dot ** 2
     _tmp23 = -_tmp15 + _tmp18 - _tmp19 + _tmp22
     _tmp24 = -_tmp23*l1
     _tmp25 = _tmp13 + th2
@@ -3739,11 +3890,26 @@ def task_drift(q, eta, p):
     return _batched(_task_drift_rows, (_q, _eta, _p,), (5,))
 
 
+def _task_det_decoupling_constants(_p):
+    """The terms of task_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
+    _k0 = -l * l1 * l2 * r ** 2
+    return (_k0,)
+
+
+#: (p, _task_det_decoupling_constants(p)) of the latest parameter vector.
+_TASK_DET_DECOUPLING_CONSTANTS = [(None, ())]
+
+
 def _task_det_decoupling_single(_q, _eta, _p):
     """task_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
-    _out_0_0 = -l*l1*l2*r**2*(l1*math.cos(th2) + l2*math.cos(th2 + th3))*math.sin(th3)/b
+    _c = _TASK_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p))
+    _k0, = _c[1]
+    _out_0_0 = _k0 * (l1 * math.cos(th2) + l2 * math.cos(th2 + th3)) * math.sin(th3) / b
     return [_out_0_0]
 
 
@@ -3871,6 +4037,8 @@ def _task_linearizing_torque_constants(_p):
     _tmp54 = _tmp50*_tmp53
     _tmp55 = _tmp54*l
     _tmp66 = (1/2)*_tmp54
+    _k0 = -_tmp4 * r
+    _k1 = _tmp50 * _tmp53
     _tmp87 = l1*m2
     _tmp88 = lc1*m1
     _tmp89 = _tmp87 + _tmp88
@@ -3891,35 +4059,50 @@ def _task_linearizing_torque_constants(_p):
     _tmp112 = (1/2)*_tmp111
     _tmp113 = I0_zz*_tmp53 + It_zz*_tmp53 + _tmp102*_tmp53 + _tmp103*_tmp53 + _tmp104*_tmp53 + _tmp105*_tmp53 + _tmp106*m1 + _tmp106*m2 + _tmp106*mt + _tmp108*_tmp53 + _tmp110*_tmp53 + _tmp112*_tmp53
     _tmp114 = -I2_xx + I2_zz + _tmp111
+    _k2 = 1 / 2 * _tmp114
     _tmp119 = _tmp107 + _tmp109
     _tmp120 = -I1_xx + I1_zz + _tmp119
+    _k3 = 1 / 2 * _tmp120
     _tmp132 = _tmp87*lc2
+    _k4 = _tmp50 * (_tmp101 + _tmp113 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * mt)
     _tmp138 = -_tmp114
     _tmp139 = -_tmp120
+    _k5 = _tmp50 * (-_tmp113 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
     _tmp141 = _tmp101*lc2*r
     _tmp143 = (1/4)*r
     _tmp144 = _tmp143*_tmp89
     _tmp147 = _tmp15*l
     _tmp153 = It_zz + _tmp102 + _tmp103 + _tmp104 + _tmp105 + _tmp108 + _tmp110 + _tmp112
+    _k6 = _tmp153 * _tmp5
     _tmp177 = I2_yy + _tmp111
     _tmp179 = 2*l
+    _k7 = _tmp179 * (m1 + m2 + mt)
     _tmp186 = 4*_tmp4
+    _k8 = I2_yz * _tmp186
     _tmp189 = _tmp179*_tmp4
     _tmp190 = _tmp189*_tmp95
     _tmp196 = _tmp189*_tmp89
     _tmp202 = 2*_tmp4
+    _k9 = -_tmp186
+    _k10 = I1_yz * _tmp186
+    _k11 = -I2_yz
     _tmp233 = (1/4)*_tmp51
     _tmp237 = _tmp89*l
     _tmp238 = _tmp95*l
+    _k12 = I1_yy + _tmp119
     _s19 = 0*0
+    _k13 = -_s19
     _s88 = 0*0
     _s110 = 0*0
+    _k14 = -_s110
     _s125 = 0*0
     _s143 = 0*0
     _s189 = 0*0
     _s254 = 0*0
     _s263 = 0*0
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp15, _tmp16, _tmp24, _tmp28, _tmp30, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, _tmp66, _tmp87, _tmp88, _tmp89, _tmp90, _tmp95, _tmp96, _tmp101, _tmp102, _tmp103, _tmp104, _tmp105, _tmp106, _tmp107, _tmp108, _tmp109, _tmp110, _tmp111, _tmp112, _tmp113, _tmp114, _tmp119, _tmp120, _tmp132, _tmp138, _tmp139, _tmp141, _tmp143, _tmp144, _tmp147, _tmp153, _tmp177, _tmp179, _tmp186, _tmp189, _tmp190, _tmp196, _tmp202, _tmp233, _tmp237, _tmp238, _s19, _s88, _s110, _s125, _s143, _s189, _s254, _s263,)
+    _k15 = -_s125
+    _k16 = -_s189
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp15, _tmp16, _tmp24, _tmp28, _tmp30, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, _tmp66, _k0, _k1, _tmp87, _tmp88, _tmp89, _tmp90, _tmp95, _tmp96, _tmp101, _tmp102, _tmp103, _tmp104, _tmp105, _tmp106, _tmp107, _tmp108, _tmp109, _tmp110, _tmp111, _tmp112, _tmp113, _tmp114, _k2, _tmp119, _tmp120, _k3, _tmp132, _k4, _tmp138, _tmp139, _k5, _tmp141, _tmp143, _tmp144, _tmp147, _tmp153, _k6, _tmp177, _tmp179, _k7, _tmp186, _k8, _tmp189, _tmp190, _tmp196, _tmp202, _k9, _k10, _k11, _tmp233, _tmp237, _tmp238, _k12, _s19, _k13, _s88, _s110, _k14, _s125, _s143, _s189, _s254, _s263, _k15, _k16,)
 
 
 #: (p, _task_linearizing_torque_constants(p)) of the latest parameter vector.
@@ -3934,7 +4117,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p))
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp15, _tmp16, _tmp24, _tmp28, _tmp30, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, _tmp66, _tmp87, _tmp88, _tmp89, _tmp90, _tmp95, _tmp96, _tmp101, _tmp102, _tmp103, _tmp104, _tmp105, _tmp106, _tmp107, _tmp108, _tmp109, _tmp110, _tmp111, _tmp112, _tmp113, _tmp114, _tmp119, _tmp120, _tmp132, _tmp138, _tmp139, _tmp141, _tmp143, _tmp144, _tmp147, _tmp153, _tmp177, _tmp179, _tmp186, _tmp189, _tmp190, _tmp196, _tmp202, _tmp233, _tmp237, _tmp238, _s19, _s88, _s110, _s125, _s143, _s189, _s254, _s263, = _c[1]
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp15, _tmp16, _tmp24, _tmp28, _tmp30, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, _tmp66, _k0, _k1, _tmp87, _tmp88, _tmp89, _tmp90, _tmp95, _tmp96, _tmp101, _tmp102, _tmp103, _tmp104, _tmp105, _tmp106, _tmp107, _tmp108, _tmp109, _tmp110, _tmp111, _tmp112, _tmp113, _tmp114, _k2, _tmp119, _tmp120, _k3, _tmp132, _k4, _tmp138, _tmp139, _k5, _tmp141, _tmp143, _tmp144, _tmp147, _tmp153, _k6, _tmp177, _tmp179, _k7, _tmp186, _k8, _tmp189, _tmp190, _tmp196, _tmp202, _k9, _k10, _k11, _tmp233, _tmp237, _tmp238, _k12, _s19, _k13, _s88, _s110, _k14, _s125, _s143, _s189, _s254, _s263, _k15, _k16, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -3988,7 +4171,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp65 = th2_dot**2
     _tmp67 = _tmp5*th1_dot
     _tmp68 = _tmp67*theta_r_dot
-    _tmp69 = -_tmp4*r*th1_dot*theta_l_dot + _tmp47*_tmp66 + _tmp48*_tmp66 - _tmp50*_tmp53*theta_l_dot*theta_r_dot + _tmp64 + (1/2)*_tmp65 + _tmp68
+    _tmp69 = _k0 * th1_dot * theta_l_dot + _tmp47 * _tmp66 + _tmp48 * _tmp66 - _k1 * theta_l_dot * theta_r_dot + _tmp64 + 1 / 2 * _tmp65 + _tmp68
     _tmp70 = -_tmp59 + _tmp61 - _tmp62 + _tmp69
     _tmp71 = -_tmp70*l1
     _tmp72 = _tmp59 - _tmp61 + _tmp62 + _tmp69
@@ -4017,9 +4200,9 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp115 = 2*th2
     _tmp116 = _tmp115 + 2*th3
     _tmp117 = math.cos(_tmp116)
-    _tmp118 = (1/2)*_tmp114*_tmp117
+    _tmp118 = _k2 * _tmp117
     _tmp121 = math.cos(_tmp115)
-    _tmp122 = (1/2)*_tmp120*_tmp121
+    _tmp122 = _k3 * _tmp121
     _tmp123 = math.sin(_tmp115)
     _tmp124 = I1_xz*_tmp123
     _tmp125 = math.sin(_tmp116)
@@ -4033,8 +4216,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp134 = _tmp115 + th3
     _tmp135 = _tmp132*math.cos(_tmp134)
     _tmp136 = _tmp124*_tmp54 + _tmp126*_tmp54 + _tmp127*_tmp55 + _tmp128*_tmp55 + _tmp129*_tmp55 + _tmp130*_tmp55 + _tmp133*_tmp54 + _tmp135*_tmp54
-    _tmp137 = _tmp118*_tmp54 + _tmp122*_tmp54 + _tmp136 + _tmp50*(_tmp101 + _tmp113 + (1/4)*m0 + (1/4)*m1 + (1/4)*mt)
-    _tmp140 = (1/2)*_tmp117*_tmp138*_tmp50*_tmp53 + (1/2)*_tmp121*_tmp139*_tmp50*_tmp53 - _tmp136 + _tmp50*(-_tmp113 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt)
+    _tmp137 = _tmp118 * _tmp54 + _tmp122 * _tmp54 + _tmp136 + _k4
+    _tmp140 = 1 / 2 * _tmp117 * _tmp138 * _tmp50 * _tmp53 + 1 / 2 * _tmp121 * _tmp139 * _tmp50 * _tmp53 - _tmp136 + _k5
     _tmp142 = _tmp141*_tmp94
     _tmp145 = _tmp144*_tmp86
     _tmp146 = _tmp141*_tmp99
@@ -4045,7 +4228,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp152 = _tmp150 + _tmp151
     _tmp154 = _tmp127*_tmp147
     _tmp155 = _tmp129*_tmp147
-    _tmp156 = _tmp124*_tmp5 + _tmp126*_tmp5 + _tmp133*_tmp5 + _tmp135*_tmp5 + _tmp153*_tmp5 + _tmp154 + _tmp155
+    _tmp156 = _tmp124 * _tmp5 + _tmp126 * _tmp5 + _tmp133 * _tmp5 + _tmp135 * _tmp5 + _k6 + _tmp154 + _tmp155
     _tmp157 = (1/2)*_tmp117*_tmp138*_tmp4*r + (1/2)*_tmp121*_tmp139*_tmp4*r - _tmp142 - _tmp145 - _tmp149 - _tmp152 - _tmp156
     _tmp158 = -_tmp145
     _tmp159 = -_tmp142
@@ -4069,12 +4252,12 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp178 = _tmp133 + _tmp177
     _tmp180 = _tmp129 + _tmp130
     _tmp181 = _tmp127 + _tmp128 + _tmp180
-    _tmp182 = _tmp179*(m1 + m2 + mt) + _tmp181
+    _tmp182 = _k7 + _tmp181
     _tmp183 = -2*_tmp182*_tmp50*_tmp53*theta_l_dot*theta_r_dot
     _tmp184 = 2*_tmp182*_tmp54
     _tmp185 = I2_xy*_tmp45
     _tmp187 = _tmp185*_tmp186
-    _tmp188 = I2_yz*_tmp186*_tmp84
+    _tmp188 = _k8 * _tmp84
     _tmp191 = _tmp190*_tmp94
     _tmp192 = _tmp190*_tmp99
     _tmp193 = -_tmp191 + _tmp192
@@ -4090,13 +4273,13 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp205 = _tmp132*math.sin(_tmp134)
     _tmp206 = I2_xz*_tmp117
     _tmp207 = _tmp114*_tmp125
-    _tmp208 = -_tmp186*_tmp206 + _tmp191 + _tmp192 + _tmp202*_tmp207
+    _tmp208 = _k9 * _tmp206 + _tmp191 + _tmp192 + _tmp202 * _tmp207
     _tmp209 = _tmp202*_tmp204 + _tmp202*_tmp205 + _tmp208
     _tmp210 = -_tmp129 + _tmp130
     _tmp211 = _tmp209 + _tmp210
     _tmp212 = I1_xy*_tmp43
     _tmp213 = _tmp186*_tmp212
-    _tmp214 = I1_yz*_tmp186*_tmp83
+    _tmp214 = _k10 * _tmp83
     _tmp215 = I1_xz*_tmp121
     _tmp216 = _tmp120*_tmp123
     _tmp217 = _tmp186*_tmp205 - _tmp186*_tmp215 + _tmp197 + _tmp199 + _tmp202*_tmp216 + _tmp208
@@ -4109,7 +4292,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp224 = _tmp129 - _tmp130
     _tmp225 = _tmp209 + _tmp224
     _tmp226 = _tmp127 - _tmp128 + _tmp217 + _tmp224
-    _tmp227 = -I2_yz*_tmp84 + _tmp185
+    _tmp227 = _k11 * _tmp84 + _tmp185
     _tmp228 = -_tmp227
     _tmp229 = theta_l_dot*theta_r_dot
     _tmp230 = -2*_tmp206 + _tmp207
@@ -4138,7 +4321,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _Mr_0_0 = -_tmp100 + _tmp137 + _tmp91 + _tmp93 + _tmp97
     _Mr_1_1 = _tmp100 + _tmp137 - _tmp91 - _tmp93 - _tmp97
     _Mr_2_2 = _tmp118 + _tmp122 + _tmp124 + _tmp126 + _tmp133 + _tmp135 + _tmp153
-    _Mr_3_3 = I1_yy + _tmp119 + 2*_tmp133 + _tmp177
+    _Mr_3_3 = _k12 + 2 * _tmp133 + _tmp177
     _Vr_0_0 = _tmp143*(-_tmp183 - _tmp184*_tmp48 - _tmp195*_tmp78 - _tmp195*_tmp85 + 2*_tmp201*_tmp4*r*th1_dot*theta_l_dot - _tmp201*_tmp63 - 2*_tmp201*_tmp68 + 2*_tmp211*_tmp4*r*th3_dot*theta_r_dot - 2*_tmp211*_tmp76 + 2*_tmp211*th1_dot*th3_dot + 2*_tmp218*_tmp4*r*th2_dot*theta_r_dot - 2*_tmp218*_tmp61 + 2*_tmp218*th1_dot*th2_dot - _tmp65*(_tmp194 + _tmp200 - _tmp213 + _tmp214))
     _Vr_1_0 = _tmp143*(-_tmp183 - _tmp184*_tmp47 - _tmp221*_tmp78 - _tmp221*_tmp85 + 2*_tmp223*_tmp4*r*th1_dot*theta_l_dot - _tmp223*_tmp63 - 2*_tmp223*_tmp68 + 2*_tmp225*_tmp4*r*th3_dot*theta_l_dot - 2*_tmp225*_tmp74 - 2*_tmp225*_tmp77 + 2*_tmp226*_tmp4*r*th2_dot*theta_l_dot - 2*_tmp226*_tmp59 - 2*_tmp226*_tmp62 - _tmp65*(_tmp213 - _tmp214 + _tmp220 + _tmp222))
     _Vr_2_0 = -_tmp201*_tmp234 + _tmp223*_tmp235 + _tmp228*_tmp78 + _tmp228*_tmp85 + 2*_tmp229*_tmp55*(-_tmp131*_tmp43*_tmp95 + _tmp203*_tmp83*lc2*m2 - _tmp43*_tmp88 - _tmp44*m2)*math.sin(th1) - _tmp231*_tmp74 + _tmp231*_tmp76 - _tmp231*_tmp77 - _tmp232*_tmp59 + _tmp232*_tmp61 - _tmp232*_tmp62 + _tmp65*(I1_yz*_tmp83 - _tmp212 - _tmp227)
@@ -4219,7 +4402,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _s68 = _Phi_3_2*_tmp46 - _s29
     _s69 = -_Phi_2_1*_s68 - _Phi_2_2*_s64 - _tmp34*_s67 - _s56*_s59
     _s70 = -_Phi_2_1 - _s55
-    _s71 = _Phi_1_0*_s69 + _tmp11*_s49 + 0*_s50 + 0*_s51 - _s61*(-_s19 - _s54) - _s70*(-_tmp11*_s40 - 0*_s44 - 0*_s48)
+    _s71 = _Phi_1_0 * _s69 + _tmp11 * _s49 + 0 * _s50 + 0 * _s51 - _s61 * (_k13 - _s54) - _s70 * (-_tmp11 * _s40 - 0 * _s44 - 0 * _s48)
     _s72 = _Phi_2_1*_Phi_2_2
     _s73 = _Phi_2_3*_Phi_3_1
     _s74 = _s58 + _s73
@@ -4270,7 +4453,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _s121 = -_s115 + _s31
     _s122 = -_Phi_2_1*_s121 - _Phi_2_2*_s118 - _Phi_2_3*_s120 - _s112*_s114
     _s123 = -_Phi_2_1 - _s111
-    _s124 = -_Phi_1_0*_s122 - _tmp11*_s107 - 0*_s108 - 0*_s109 + _s117*(-_s110 - _s54) + _s123*(-_tmp11*_s102 - 0*_s104 - 0*_s106)
+    _s124 = -_Phi_1_0 * _s122 - _tmp11 * _s107 - 0 * _s108 - 0 * _s109 + _s117 * (_k14 - _s54) + _s123 * (-_tmp11 * _s102 - 0 * _s104 - 0 * _s106)
     _s126 = 0*_Phi_3_1 + _s125
     _s127 = _tmp11*0
     _s128 = 0*_Phi_2_1
@@ -4418,10 +4601,10 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _s274 = _s86 + _s87
     _det = _tmp8*_s90 + _Phi_0_1*_s37 + 0*_s100 + 0*_s71 + 0*_s124
     _inv = 1/_det
-    _uu_0_0 = _inv*(_e_0_0*_s90 + _e_1_0*(_Phi_0_1*_s35 + 0*_s83 + 0*_s84 + 0*_s85 - _s28*(-0*_Phi_2_1 - _s126) - _s36*(-0*_s75 - 0*_s79 - 0*_s82)) + _e_2_0*(-_Phi_0_1*_s159 - 0*(0*_s153 + 0*_s155 + 0*_s156) - 0*(_Phi_3_2*_s153 + _Phi_3_3*_s155 + _Phi_3_4*_s156) - 0*(0*_s153 + _Phi_4_3*_s155 + _tmp46*_s156) + _s158*(-_s126 - _s138) + _s160*(-0*_s153 - 0*_s155 - 0*_s156)) + _e_3_0*(_Phi_0_1*_s151 + 0*(0*_s130 + 0*_s134 + 0*_s137) + 0*(_Phi_2_2*_s130 + _Phi_2_3*_s134 + _tmp34*_s137) + 0*(0*_s130 + _Phi_4_3*_s134 + _tmp46*_s137) - _s147*(-_s125 - _s139) - _s152*(-0*_s130 - 0*_s134 - 0*_s137)) + _e_4_0*(-_Phi_0_1*_s179 - 0*(0*_s163 + 0*_s166 + 0*_s169) - 0*(_Phi_2_2*_s163 + _Phi_2_3*_s166 + _tmp34*_s169) - 0*(_Phi_3_2*_s163 + _Phi_3_3*_s166 + _Phi_3_4*_s169) + _s175*(-0*_Phi_3_1 - _s139) + _s180*(-0*_s163 - 0*_s166 - 0*_s169)))
-    _uu_1_0 = _inv*(_e_0_0*_s37 + _e_1_0*(-_tmp8*_s35 - 0*_s14 - 0*_s15 - 0*_s16 + _s28*(-_s190 - _s205) + _s36*(-0*_s4 - 0*_s9 - 0*_s13)) + _e_2_0*(_tmp8*_s159 + 0*(0*_s182 + 0*_s184 + 0*_s186) + 0*(_Phi_3_2*_s182 + _Phi_3_3*_s184 + _Phi_3_4*_s186) + 0*(0*_s182 + _Phi_4_3*_s184 + _tmp46*_s186) - _s158*(-_s187 - _s190) - _s160*(-0*_s182 - 0*_s184 - 0*_s186)) + _e_3_0*(-_tmp8*_s151 - 0*(0*_s206 + 0*_s207 + 0*_s209) - 0*(_Phi_2_2*_s206 + _Phi_2_3*_s207 + _tmp34*_s209) - 0*(0*_s206 + _Phi_4_3*_s207 + _tmp46*_s209) + _s147*(-_s189 - _s204) + _s152*(-0*_s206 - 0*_s207 - 0*_s209)) + _e_4_0*(_tmp8*_s179 + 0*(0*_s194 + 0*_s198 + 0*_s201) + 0*(_Phi_2_2*_s194 + _Phi_2_3*_s198 + _tmp34*_s201) + 0*(_Phi_3_2*_s194 + _Phi_3_3*_s198 + _Phi_3_4*_s201) - _s175*(-_s202 - _s204) - _s180*(-0*_s194 - 0*_s198 - 0*_s201)))
-    _uu_2_0 = _inv*(_e_0_0*_s100 + _e_1_0*(_tmp8*_s98 + _Phi_0_1*_s94 + 0*_s95 + 0*_s96 - _s97*(-_s190 - _s210) - _s99*(-_Phi_0_1*_s91 - 0*_s92 - 0*_s93)) + _e_2_0*(-_tmp8*(-_tmp11*_s34 - 0*_s78 - 0*_s81 - _s22*_s89) - _Phi_0_1*(_tmp11*_s221 + 0*_s223 + 0*_s224) - 0*(_Phi_3_1*_s221 + _Phi_3_3*_s223 + _Phi_3_4*_s224) - 0*(0*_s221 + _Phi_4_3*_s223 + _tmp46*_s224) + (-_tmp11 - _s21)*(-_Phi_0_1*_s221 - 0*_s223 - 0*_s224) + (-_s190 - _s219)*(-_tmp11*_s22 - _s27 - _s89)) + _e_3_0*(_tmp8*(-_tmp11*_s150 - 0*_s133 - 0*_s136 - _s129*_s141) + _Phi_0_1*(_tmp11*_s213 + 0*_s216 + 0*_s218) + 0*(_Phi_2_1*_s213 + _Phi_2_3*_s216 + _tmp34*_s218) + 0*(0*_s213 + _Phi_4_3*_s216 + _tmp46*_s218) - (-_tmp11 - _s140)*(-_Phi_0_1*_s213 - 0*_s216 - 0*_s218) - (-_s189 - _s220)*(-_tmp11*_s141 - _s129 - _s146)) + _e_4_0*(-_tmp8*(-_tmp11*_s178 - 0*_s165 - 0*_s168 - _s162*_s171) - _Phi_0_1*(_tmp11*_s225 + 0*_s226 + 0*_s227) - 0*(_Phi_2_1*_s225 + _Phi_2_3*_s226 + _tmp34*_s227) - 0*(_Phi_3_1*_s225 + _Phi_3_3*_s226 + _Phi_3_4*_s227) + (-_tmp11 - _s170)*(-_Phi_0_1*_s225 - 0*_s226 - 0*_s227) + (-_s202 - _s220)*(-_tmp11*_s171 - _s162 - _s174)))
-    _uu_3_0 = _inv*(_e_0_0*_s71 + _e_1_0*(-_tmp8*_s69 - _Phi_0_1*_s49 - 0*_s50 - 0*_s51 + _s61*(-_s210 - _s235) + _s70*(-_Phi_0_1*_s40 - 0*_s44 - 0*_s48)) + _e_2_0*(_tmp8*(-_tmp11*_s68 - 0*_s64 - 0*_s67 - _s237*_s56) + _Phi_0_1*(_tmp11*_s229 + 0*_s231 + 0*_s233) + 0*(_Phi_3_1*_s229 + _Phi_3_2*_s231 + _Phi_3_4*_s233) + 0*(0*_s229 + 0*_s231 + _tmp46*_s233) - (-_tmp11 - _s55)*(-_Phi_0_1*_s229 - 0*_s231 - 0*_s233) - (-_s219 - _s235)*(-_tmp11*_s56 - _s237 - _s60)) + _e_3_0*(-_tmp8*(-_tmp11*(_Phi_2_2*_tmp46 - _s24) - 0*(_s58 + _s72) - 0*(_s66 + _s80) - _s252*_s253) - _Phi_0_1*(_tmp11*_s248 + 0*_s249 + 0*_s250) - 0*(_Phi_2_1*_s248 + _Phi_2_2*_s249 + _tmp34*_s250) - 0*(0*_s248 + 0*_s249 + _tmp46*_s250) + (-_tmp11 - _s251)*(-_Phi_0_1*_s248 - 0*_s249 - 0*_s250) + (-_s189 - _s244)*(-_tmp11*_s252 + _Phi_2_2*_tmp46 - _s24 - _s253)) + _e_4_0*(_tmp8*(-_tmp11*(_Phi_2_2*_Phi_3_4 - _s176) - 0*(_s164 + _s72) - 0*(_s167 + _s76) - _s246*_s247) + _Phi_0_1*(_tmp11*_s239 + 0*_s241 + 0*_s243) + 0*(_Phi_2_1*_s239 + _Phi_2_2*_s241 + _tmp34*_s243) + 0*(_Phi_3_1*_s239 + _Phi_3_2*_s241 + _Phi_3_4*_s243) - (-_tmp11 - _s245)*(-_Phi_0_1*_s239 - 0*_s241 - 0*_s243) - (-_s202 - _s244)*(-_tmp11*_s246 + _Phi_2_2*_Phi_3_4 - _s176 - _s247)))
+    _uu_0_0 = _inv * (_e_0_0 * _s90 + _e_1_0 * (_Phi_0_1 * _s35 + 0 * _s83 + 0 * _s84 + 0 * _s85 - _s28 * (-0 * _Phi_2_1 - _s126) - _s36 * (-0 * _s75 - 0 * _s79 - 0 * _s82)) + _e_2_0 * (-_Phi_0_1 * _s159 - 0 * (0 * _s153 + 0 * _s155 + 0 * _s156) - 0 * (_Phi_3_2 * _s153 + _Phi_3_3 * _s155 + _Phi_3_4 * _s156) - 0 * (0 * _s153 + _Phi_4_3 * _s155 + _tmp46 * _s156) + _s158 * (-_s126 - _s138) + _s160 * (-0 * _s153 - 0 * _s155 - 0 * _s156)) + _e_3_0 * (_Phi_0_1 * _s151 + 0 * (0 * _s130 + 0 * _s134 + 0 * _s137) + 0 * (_Phi_2_2 * _s130 + _Phi_2_3 * _s134 + _tmp34 * _s137) + 0 * (0 * _s130 + _Phi_4_3 * _s134 + _tmp46 * _s137) - _s147 * (_k15 - _s139) - _s152 * (-0 * _s130 - 0 * _s134 - 0 * _s137)) + _e_4_0 * (-_Phi_0_1 * _s179 - 0 * (0 * _s163 + 0 * _s166 + 0 * _s169) - 0 * (_Phi_2_2 * _s163 + _Phi_2_3 * _s166 + _tmp34 * _s169) - 0 * (_Phi_3_2 * _s163 + _Phi_3_3 * _s166 + _Phi_3_4 * _s169) + _s175 * (-0 * _Phi_3_1 - _s139) + _s180 * (-0 * _s163 - 0 * _s166 - 0 * _s169)))
+    _uu_1_0 = _inv * (_e_0_0 * _s37 + _e_1_0 * (-_tmp8 * _s35 - 0 * _s14 - 0 * _s15 - 0 * _s16 + _s28 * (-_s190 - _s205) + _s36 * (-0 * _s4 - 0 * _s9 - 0 * _s13)) + _e_2_0 * (_tmp8 * _s159 + 0 * (0 * _s182 + 0 * _s184 + 0 * _s186) + 0 * (_Phi_3_2 * _s182 + _Phi_3_3 * _s184 + _Phi_3_4 * _s186) + 0 * (0 * _s182 + _Phi_4_3 * _s184 + _tmp46 * _s186) - _s158 * (-_s187 - _s190) - _s160 * (-0 * _s182 - 0 * _s184 - 0 * _s186)) + _e_3_0 * (-_tmp8 * _s151 - 0 * (0 * _s206 + 0 * _s207 + 0 * _s209) - 0 * (_Phi_2_2 * _s206 + _Phi_2_3 * _s207 + _tmp34 * _s209) - 0 * (0 * _s206 + _Phi_4_3 * _s207 + _tmp46 * _s209) + _s147 * (_k16 - _s204) + _s152 * (-0 * _s206 - 0 * _s207 - 0 * _s209)) + _e_4_0 * (_tmp8 * _s179 + 0 * (0 * _s194 + 0 * _s198 + 0 * _s201) + 0 * (_Phi_2_2 * _s194 + _Phi_2_3 * _s198 + _tmp34 * _s201) + 0 * (_Phi_3_2 * _s194 + _Phi_3_3 * _s198 + _Phi_3_4 * _s201) - _s175 * (-_s202 - _s204) - _s180 * (-0 * _s194 - 0 * _s198 - 0 * _s201)))
+    _uu_2_0 = _inv * (_e_0_0 * _s100 + _e_1_0 * (_tmp8 * _s98 + _Phi_0_1 * _s94 + 0 * _s95 + 0 * _s96 - _s97 * (-_s190 - _s210) - _s99 * (-_Phi_0_1 * _s91 - 0 * _s92 - 0 * _s93)) + _e_2_0 * (-_tmp8 * (-_tmp11 * _s34 - 0 * _s78 - 0 * _s81 - _s22 * _s89) - _Phi_0_1 * (_tmp11 * _s221 + 0 * _s223 + 0 * _s224) - 0 * (_Phi_3_1 * _s221 + _Phi_3_3 * _s223 + _Phi_3_4 * _s224) - 0 * (0 * _s221 + _Phi_4_3 * _s223 + _tmp46 * _s224) + (-_tmp11 - _s21) * (-_Phi_0_1 * _s221 - 0 * _s223 - 0 * _s224) + (-_s190 - _s219) * (-_tmp11 * _s22 - _s27 - _s89)) + _e_3_0 * (_tmp8 * (-_tmp11 * _s150 - 0 * _s133 - 0 * _s136 - _s129 * _s141) + _Phi_0_1 * (_tmp11 * _s213 + 0 * _s216 + 0 * _s218) + 0 * (_Phi_2_1 * _s213 + _Phi_2_3 * _s216 + _tmp34 * _s218) + 0 * (0 * _s213 + _Phi_4_3 * _s216 + _tmp46 * _s218) - (-_tmp11 - _s140) * (-_Phi_0_1 * _s213 - 0 * _s216 - 0 * _s218) - (_k16 - _s220) * (-_tmp11 * _s141 - _s129 - _s146)) + _e_4_0 * (-_tmp8 * (-_tmp11 * _s178 - 0 * _s165 - 0 * _s168 - _s162 * _s171) - _Phi_0_1 * (_tmp11 * _s225 + 0 * _s226 + 0 * _s227) - 0 * (_Phi_2_1 * _s225 + _Phi_2_3 * _s226 + _tmp34 * _s227) - 0 * (_Phi_3_1 * _s225 + _Phi_3_3 * _s226 + _Phi_3_4 * _s227) + (-_tmp11 - _s170) * (-_Phi_0_1 * _s225 - 0 * _s226 - 0 * _s227) + (-_s202 - _s220) * (-_tmp11 * _s171 - _s162 - _s174)))
+    _uu_3_0 = _inv * (_e_0_0 * _s71 + _e_1_0 * (-_tmp8 * _s69 - _Phi_0_1 * _s49 - 0 * _s50 - 0 * _s51 + _s61 * (-_s210 - _s235) + _s70 * (-_Phi_0_1 * _s40 - 0 * _s44 - 0 * _s48)) + _e_2_0 * (_tmp8 * (-_tmp11 * _s68 - 0 * _s64 - 0 * _s67 - _s237 * _s56) + _Phi_0_1 * (_tmp11 * _s229 + 0 * _s231 + 0 * _s233) + 0 * (_Phi_3_1 * _s229 + _Phi_3_2 * _s231 + _Phi_3_4 * _s233) + 0 * (0 * _s229 + 0 * _s231 + _tmp46 * _s233) - (-_tmp11 - _s55) * (-_Phi_0_1 * _s229 - 0 * _s231 - 0 * _s233) - (-_s219 - _s235) * (-_tmp11 * _s56 - _s237 - _s60)) + _e_3_0 * (-_tmp8 * (-_tmp11 * (_Phi_2_2 * _tmp46 - _s24) - 0 * (_s58 + _s72) - 0 * (_s66 + _s80) - _s252 * _s253) - _Phi_0_1 * (_tmp11 * _s248 + 0 * _s249 + 0 * _s250) - 0 * (_Phi_2_1 * _s248 + _Phi_2_2 * _s249 + _tmp34 * _s250) - 0 * (0 * _s248 + 0 * _s249 + _tmp46 * _s250) + (-_tmp11 - _s251) * (-_Phi_0_1 * _s248 - 0 * _s249 - 0 * _s250) + (_k16 - _s244) * (-_tmp11 * _s252 + _Phi_2_2 * _tmp46 - _s24 - _s253)) + _e_4_0 * (_tmp8 * (-_tmp11 * (_Phi_2_2 * _Phi_3_4 - _s176) - 0 * (_s164 + _s72) - 0 * (_s167 + _s76) - _s246 * _s247) + _Phi_0_1 * (_tmp11 * _s239 + 0 * _s241 + 0 * _s243) + 0 * (_Phi_2_1 * _s239 + _Phi_2_2 * _s241 + _tmp34 * _s243) + 0 * (_Phi_3_1 * _s239 + _Phi_3_2 * _s241 + _Phi_3_4 * _s243) - (-_tmp11 - _s245) * (-_Phi_0_1 * _s239 - 0 * _s241 - 0 * _s243) - (-_s202 - _s244) * (-_tmp11 * _s246 + _Phi_2_2 * _Phi_3_4 - _s176 - _s247)))
     _uu_4_0 = _inv*(_e_0_0*_s124 + _e_1_0*(_tmp8*_s122 + _Phi_0_1*_s107 + 0*_s108 + 0*_s109 - _s117*(-_s210 - _s255) - _s123*(-_Phi_0_1*_s102 - 0*_s104 - 0*_s106)) + _e_2_0*(-_tmp8*(-_tmp11*_s121 - 0*_s118 - 0*_s120 - _s112*_s268) - _Phi_0_1*(_tmp11*_s265 + 0*_s266 + 0*_s267) - 0*(_Phi_3_1*_s265 + _Phi_3_2*_s266 + _Phi_3_3*_s267) - 0*(0*_s265 + 0*_s266 + _Phi_4_3*_s267) + (-_tmp11 - _s111)*(-_Phi_0_1*_s265 - 0*_s266 - 0*_s267) + (-_s219 - _s255)*(-_tmp11*_s112 - _s116 - _s268)) + _e_3_0*(_tmp8*(-_tmp11*(_s149 - _s262) - 0*(_s113 + _s72) - 0*(_s119 + _s80) - _s261*_s264) + _Phi_0_1*(_tmp11*_s256 + 0*_s257 + 0*_s259) + 0*(_Phi_2_1*_s256 + _Phi_2_2*_s257 + _Phi_2_3*_s259) + 0*(0*_s256 + 0*_s257 + _Phi_4_3*_s259) - (-_tmp11 - _s260)*(-_Phi_0_1*_s256 - 0*_s257 - 0*_s259) - (-_s244 - _s254)*(-_tmp11*_s261 + _Phi_2_2*_Phi_4_3 - _s262 - _s264)) + _e_4_0*(-_tmp8*(-_tmp11*(_s177 - _s23) - 0*(_s72 + _s73) - 0*(_s76 + _s77) - _s273*_s274) - _Phi_0_1*(_tmp11*_s269 + 0*_s270 + 0*_s271) - 0*(_Phi_2_1*_s269 + _Phi_2_2*_s270 + _Phi_2_3*_s271) - 0*(_Phi_3_1*_s269 + _Phi_3_2*_s270 + _Phi_3_3*_s271) + (-_tmp11 - _s272)*(-_Phi_0_1*_s269 - 0*_s270 - 0*_s271) + (-_s188 - _s244)*(-_tmp11*_s273 + _Phi_2_2*_Phi_3_3 - _s23 - _s274)))
     _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp140*_uu_1_0 + _tmp157*_uu_2_0 + _tmp167*_uu_3_0 + _tmp163*_uu_4_0
     _Mu_1_0 = _tmp140*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp170*_uu_2_0 + _tmp172*_uu_3_0 + _tmp173*_uu_4_0
@@ -5058,24 +5241,36 @@ def _task_operational_mass_constants(_p):
     _tmp72 = (1/2)*_tmp71
     _tmp73 = I0_zz*_tmp61 + It_zz*_tmp61 + _tmp61*_tmp62 + _tmp61*_tmp63 + _tmp61*_tmp64 + _tmp61*_tmp65 + _tmp61*_tmp68 + _tmp61*_tmp70 + _tmp61*_tmp72 + _tmp66*m1 + _tmp66*m2 + _tmp66*mt
     _tmp74 = -I2_xx + I2_zz + _tmp71
+    _k0 = 1 / 2 * _tmp74
     _tmp79 = _tmp49*_tmp61
     _tmp80 = _tmp67 + _tmp69
     _tmp81 = -I1_xx + I1_zz + _tmp80
+    _k1 = 1 / 2 * _tmp81
     _tmp87 = _tmp79*l
     _tmp88 = _tmp47*_tmp87
     _tmp91 = lc2*m2
     _tmp92 = _tmp87*_tmp91
     _tmp94 = _tmp46*lc2
+    _k2 = _tmp49 * (_tmp60 + _tmp73 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * mt)
     _tmp99 = -_tmp74
     _tmp100 = -_tmp81
+    _k3 = 1 / 2 * _tmp100 * _tmp49 * _tmp61
+    _k4 = 1 / 2 * _tmp49 * _tmp61
+    _k5 = _tmp49 * (-_tmp73 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
     _tmp102 = _tmp60*r
     _tmp104 = (1/4)*r
     _tmp107 = _tmp14*l
     _tmp108 = _tmp107*_tmp91
     _tmp112 = _tmp107*_tmp47
     _tmp115 = It_zz + _tmp62 + _tmp63 + _tmp64 + _tmp65 + _tmp68 + _tmp70 + _tmp72
+    _k6 = _tmp115 * _tmp5
+    _k7 = 1 / 2 * _tmp100 * _tmp4
+    _k8 = 1 / 2 * _tmp4
+    _k9 = _tmp14 * _tmp74
+    _k10 = _tmp14 * _tmp81
     _tmp139 = I2_yy + _tmp71
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp46, _tmp47, _tmp49, _tmp50, _tmp55, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _tmp74, _tmp79, _tmp80, _tmp81, _tmp87, _tmp88, _tmp91, _tmp92, _tmp94, _tmp99, _tmp100, _tmp102, _tmp104, _tmp107, _tmp108, _tmp112, _tmp115, _tmp139,)
+    _k11 = I1_yy + _tmp139 + _tmp80
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp46, _tmp47, _tmp49, _tmp50, _tmp55, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _tmp74, _k0, _tmp79, _tmp80, _tmp81, _k1, _tmp87, _tmp88, _tmp91, _tmp92, _tmp94, _k2, _tmp99, _tmp100, _k3, _k4, _k5, _tmp102, _tmp104, _tmp107, _tmp108, _tmp112, _tmp115, _k6, _k7, _k8, _k9, _k10, _tmp139, _k11,)
 
 
 #: (p, _task_operational_mass_constants(p)) of the latest parameter vector.
@@ -5089,7 +5284,7 @@ def _task_operational_mass_single(_q, _p):
     _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_p[:], _task_operational_mass_constants(_p))
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp46, _tmp47, _tmp49, _tmp50, _tmp55, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _tmp74, _tmp79, _tmp80, _tmp81, _tmp87, _tmp88, _tmp91, _tmp92, _tmp94, _tmp99, _tmp100, _tmp102, _tmp104, _tmp107, _tmp108, _tmp112, _tmp115, _tmp139, = _c[1]
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp46, _tmp47, _tmp49, _tmp50, _tmp55, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _tmp74, _k0, _tmp79, _tmp80, _tmp81, _k1, _tmp87, _tmp88, _tmp91, _tmp92, _tmp94, _k2, _tmp99, _tmp100, _k3, _k4, _k5, _tmp102, _tmp104, _tmp107, _tmp108, _tmp112, _tmp115, _k6, _k7, _k8, _k9, _k10, _tmp139, _k11, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -5139,9 +5334,9 @@ def _task_operational_mass_single(_q, _p):
     _tmp75 = 2*th2
     _tmp76 = _tmp75 + 2*th3
     _tmp77 = math.cos(_tmp76)
-    _tmp78 = (1/2)*_tmp74*_tmp77
+    _tmp78 = _k0 * _tmp77
     _tmp82 = math.cos(_tmp75)
-    _tmp83 = (1/2)*_tmp81*_tmp82
+    _tmp83 = _k1 * _tmp82
     _tmp84 = I1_xz*math.sin(_tmp75)
     _tmp85 = I2_xz*math.sin(_tmp76)
     _tmp86 = math.cos(_tmp11)
@@ -5151,8 +5346,8 @@ def _task_operational_mass_single(_q, _p):
     _tmp95 = _tmp94*math.cos(th3)
     _tmp96 = _tmp94*math.cos(_tmp75 + th3)
     _tmp97 = _tmp79*_tmp84 + _tmp79*_tmp85 + _tmp79*_tmp95 + _tmp79*_tmp96 + _tmp86*_tmp88 + _tmp88*_tmp89 + _tmp90*_tmp92 + _tmp92*_tmp93
-    _tmp98 = _tmp49*(_tmp60 + _tmp73 + (1/4)*m0 + (1/4)*m1 + (1/4)*mt) + _tmp78*_tmp79 + _tmp79*_tmp83 + _tmp97
-    _tmp101 = (1/2)*_tmp100*_tmp49*_tmp61*_tmp82 + (1/2)*_tmp49*_tmp61*_tmp77*_tmp99 + _tmp49*(-_tmp73 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) - _tmp97
+    _tmp98 = _k2 + _tmp78 * _tmp79 + _tmp79 * _tmp83 + _tmp97
+    _tmp101 = _k3 * _tmp82 + _k4 * _tmp77 * _tmp99 + _k5 - _tmp97
     _tmp103 = _tmp102*_tmp54
     _tmp105 = _tmp104*_tmp48
     _tmp106 = _tmp102*_tmp58
@@ -5163,8 +5358,8 @@ def _task_operational_mass_single(_q, _p):
     _tmp114 = _tmp111 + _tmp113
     _tmp116 = _tmp112*_tmp86
     _tmp117 = _tmp108*_tmp90
-    _tmp118 = _tmp115*_tmp5 + _tmp116 + _tmp117 + _tmp5*_tmp84 + _tmp5*_tmp85 + _tmp5*_tmp95 + _tmp5*_tmp96
-    _tmp119 = (1/2)*_tmp100*_tmp4*_tmp82*r - _tmp103 - _tmp105 - _tmp110 - _tmp114 - _tmp118 + (1/2)*_tmp4*_tmp77*_tmp99*r
+    _tmp118 = _k6 + _tmp116 + _tmp117 + _tmp5 * _tmp84 + _tmp5 * _tmp85 + _tmp5 * _tmp95 + _tmp5 * _tmp96
+    _tmp119 = _k7 * _tmp82 * r - _tmp103 - _tmp105 - _tmp110 - _tmp114 - _tmp118 + _k8 * _tmp77 * _tmp99 * r
     _tmp120 = -_tmp105
     _tmp121 = -_tmp103
     _tmp122 = I2_xy*math.sin(_tmp19)
@@ -5177,7 +5372,7 @@ def _task_operational_mass_single(_q, _p):
     _tmp129 = _tmp114 + _tmp120 + _tmp125 + _tmp128
     _tmp130 = _tmp106 + _tmp109
     _tmp131 = -_tmp111 + _tmp113
-    _tmp132 = _tmp118 + _tmp120 + _tmp121 + _tmp130 + _tmp131 + _tmp14*_tmp74*_tmp77 + _tmp14*_tmp81*_tmp82
+    _tmp132 = _tmp118 + _tmp120 + _tmp121 + _tmp130 + _tmp131 + _k9 * _tmp77 + _k10 * _tmp82
     _tmp133 = _tmp103 + _tmp124 + _tmp130
     _tmp134 = -_tmp105 - _tmp128 - _tmp131 - _tmp133
     _tmp135 = -_tmp133
@@ -5200,7 +5395,7 @@ def _task_operational_mass_single(_q, _p):
     _Mr_0_0 = _tmp51 + _tmp53 + _tmp56 - _tmp59 + _tmp98
     _Mr_1_1 = -_tmp51 - _tmp53 - _tmp56 + _tmp59 + _tmp98
     _Mr_2_2 = _tmp115 + _tmp78 + _tmp83 + _tmp84 + _tmp85 + _tmp95 + _tmp96
-    _Mr_3_3 = I1_yy + _tmp139 + _tmp80 + 2*_tmp95
+    _Mr_3_3 = _k11 + 2 * _tmp95
     _s0 = 0*_JT_2_2
     _s1 = _JT_2_3*0
     _s2 = 0*0
@@ -6710,28 +6905,44 @@ def _task_operational_bias_constants(_p):
     _tmp79 = (1/2)*_tmp78
     _tmp80 = I0_zz*_tmp68 + It_zz*_tmp68 + _tmp68*_tmp69 + _tmp68*_tmp70 + _tmp68*_tmp71 + _tmp68*_tmp72 + _tmp68*_tmp75 + _tmp68*_tmp77 + _tmp68*_tmp79 + _tmp73*m1 + _tmp73*m2 + _tmp73*mt
     _tmp81 = -I2_xx + I2_zz + _tmp78
+    _k0 = 1 / 2 * _tmp81
     _tmp86 = _tmp53*_tmp68
     _tmp87 = _tmp74 + _tmp76
     _tmp88 = -I1_xx + I1_zz + _tmp87
+    _k1 = 1 / 2 * _tmp88
     _tmp96 = _tmp86*l
     _tmp101 = _tmp48*lc2
+    _k2 = _tmp53 * (_tmp67 + _tmp80 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * mt)
     _tmp107 = -_tmp81
     _tmp108 = -_tmp88
+    _k3 = 1 / 2 * _tmp107 * _tmp53 * _tmp68
+    _k4 = 1 / 2 * _tmp108 * _tmp53 * _tmp68
+    _k5 = _tmp53 * (-_tmp80 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
     _tmp110 = _tmp67*lc2*r
     _tmp112 = (1/4)*r
     _tmp113 = _tmp112*_tmp50
     _tmp116 = _tmp14*l
     _tmp122 = It_zz + _tmp69 + _tmp70 + _tmp71 + _tmp72 + _tmp75 + _tmp77 + _tmp79
+    _k6 = _tmp122 * _tmp5
+    _k7 = 1 / 2 * _tmp107 * _tmp4
+    _k8 = 1 / 2 * _tmp108 * _tmp4
+    _k9 = _tmp14 * _tmp81
+    _k10 = _tmp14 * _tmp88
     _tmp148 = I2_yy + _tmp78
     _tmp150 = 2*l
+    _k11 = _tmp150 * (m1 + m2 + mt)
     _tmp159 = 4*_tmp4
     _tmp162 = _tmp150*_tmp4*_tmp60
     _tmp176 = 2*_tmp4
+    _k12 = -_tmp159
+    _k13 = -I2_yz
     _tmp219 = (1/4)*_tmp4*_tmp53
     _tmp223 = _tmp50*l
     _tmp224 = _tmp60*l
     _tmp231 = (1/2)*_tmp86
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp48, _tmp49, _tmp50, _tmp51, _tmp53, _tmp54, _tmp60, _tmp61, _tmp62, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, _tmp81, _tmp86, _tmp87, _tmp88, _tmp96, _tmp101, _tmp107, _tmp108, _tmp110, _tmp112, _tmp113, _tmp116, _tmp122, _tmp148, _tmp150, _tmp159, _tmp162, _tmp176, _tmp219, _tmp223, _tmp224, _tmp231,)
+    _k14 = _tmp4 * r
+    _k15 = _tmp53 * _tmp68
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp48, _tmp49, _tmp50, _tmp51, _tmp53, _tmp54, _tmp60, _tmp61, _tmp62, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, _tmp81, _k0, _tmp86, _tmp87, _tmp88, _k1, _tmp96, _tmp101, _k2, _tmp107, _tmp108, _k3, _k4, _k5, _tmp110, _tmp112, _tmp113, _tmp116, _tmp122, _k6, _k7, _k8, _k9, _k10, _tmp148, _tmp150, _k11, _tmp159, _tmp162, _tmp176, _k12, _k13, _tmp219, _tmp223, _tmp224, _tmp231, _k14, _k15,)
 
 
 #: (p, _task_operational_bias_constants(p)) of the latest parameter vector.
@@ -6746,7 +6957,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_p[:], _task_operational_bias_constants(_p))
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp48, _tmp49, _tmp50, _tmp51, _tmp53, _tmp54, _tmp60, _tmp61, _tmp62, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, _tmp81, _tmp86, _tmp87, _tmp88, _tmp96, _tmp101, _tmp107, _tmp108, _tmp110, _tmp112, _tmp113, _tmp116, _tmp122, _tmp148, _tmp150, _tmp159, _tmp162, _tmp176, _tmp219, _tmp223, _tmp224, _tmp231, = _c[1]
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp48, _tmp49, _tmp50, _tmp51, _tmp53, _tmp54, _tmp60, _tmp61, _tmp62, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, _tmp81, _k0, _tmp86, _tmp87, _tmp88, _k1, _tmp96, _tmp101, _k2, _tmp107, _tmp108, _k3, _k4, _k5, _tmp110, _tmp112, _tmp113, _tmp116, _tmp122, _k6, _k7, _k8, _k9, _k10, _tmp148, _tmp150, _k11, _tmp159, _tmp162, _tmp176, _k12, _k13, _tmp219, _tmp223, _tmp224, _tmp231, _k14, _k15, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -6799,9 +7010,9 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp82 = 2*th2
     _tmp83 = _tmp82 + 2*th3
     _tmp84 = math.cos(_tmp83)
-    _tmp85 = (1/2)*_tmp81*_tmp84
+    _tmp85 = _k0 * _tmp84
     _tmp89 = math.cos(_tmp82)
-    _tmp90 = (1/2)*_tmp88*_tmp89
+    _tmp90 = _k1 * _tmp89
     _tmp91 = math.sin(_tmp82)
     _tmp92 = I1_xz*_tmp91
     _tmp93 = math.sin(_tmp83)
@@ -6815,8 +7026,8 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp103 = _tmp82 + th3
     _tmp104 = _tmp101*math.cos(_tmp103)
     _tmp105 = _tmp102*_tmp86 + _tmp104*_tmp86 + _tmp86*_tmp92 + _tmp86*_tmp94 + _tmp95*_tmp96 + _tmp96*_tmp97 + _tmp96*_tmp98 + _tmp96*_tmp99
-    _tmp106 = _tmp105 + _tmp53*(_tmp67 + _tmp80 + (1/4)*m0 + (1/4)*m1 + (1/4)*mt) + _tmp85*_tmp86 + _tmp86*_tmp90
-    _tmp109 = -_tmp105 + (1/2)*_tmp107*_tmp53*_tmp68*_tmp84 + (1/2)*_tmp108*_tmp53*_tmp68*_tmp89 + _tmp53*(-_tmp80 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt)
+    _tmp106 = _tmp105 + _k2 + _tmp85 * _tmp86 + _tmp86 * _tmp90
+    _tmp109 = -_tmp105 + _k3 * _tmp84 + _k4 * _tmp89 + _k5
     _tmp111 = _tmp110*_tmp59
     _tmp114 = _tmp113*_tmp47
     _tmp115 = _tmp110*_tmp65
@@ -6827,8 +7038,8 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp121 = _tmp119 + _tmp120
     _tmp123 = _tmp116*_tmp95
     _tmp124 = _tmp116*_tmp98
-    _tmp125 = _tmp102*_tmp5 + _tmp104*_tmp5 + _tmp122*_tmp5 + _tmp123 + _tmp124 + _tmp5*_tmp92 + _tmp5*_tmp94
-    _tmp126 = (1/2)*_tmp107*_tmp4*_tmp84*r + (1/2)*_tmp108*_tmp4*_tmp89*r - _tmp111 - _tmp114 - _tmp118 - _tmp121 - _tmp125
+    _tmp125 = _tmp102 * _tmp5 + _tmp104 * _tmp5 + _k6 + _tmp123 + _tmp124 + _tmp5 * _tmp92 + _tmp5 * _tmp94
+    _tmp126 = _k7 * _tmp84 * r + _k8 * _tmp89 * r - _tmp111 - _tmp114 - _tmp118 - _tmp121 - _tmp125
     _tmp127 = -_tmp114
     _tmp128 = -_tmp111
     _tmp129 = math.sin(_tmp19)
@@ -6843,7 +7054,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp138 = _tmp121 + _tmp127 + _tmp133 + _tmp137
     _tmp139 = _tmp115 + _tmp117
     _tmp140 = -_tmp119 + _tmp120
-    _tmp141 = _tmp125 + _tmp127 + _tmp128 + _tmp139 + _tmp14*_tmp81*_tmp84 + _tmp14*_tmp88*_tmp89 + _tmp140
+    _tmp141 = _tmp125 + _tmp127 + _tmp128 + _tmp139 + _k9 * _tmp84 + _k10 * _tmp89 + _tmp140
     _tmp142 = _tmp111 + _tmp132 + _tmp139
     _tmp143 = -_tmp114 - _tmp137 - _tmp140 - _tmp142
     _tmp144 = -_tmp142
@@ -6853,7 +7064,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp149 = _tmp102 + _tmp148
     _tmp151 = _tmp98 + _tmp99
     _tmp152 = _tmp151 + _tmp95 + _tmp97
-    _tmp153 = _tmp150*(m1 + m2 + mt) + _tmp152
+    _tmp153 = _k11 + _tmp152
     _tmp154 = -2*_tmp153*_tmp53*_tmp68*theta_l_dot*theta_r_dot
     _tmp155 = theta_r_dot**2
     _tmp156 = 2*_tmp153*_tmp86
@@ -6879,7 +7090,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp179 = _tmp101*math.sin(_tmp103)
     _tmp180 = I2_xz*_tmp84
     _tmp181 = _tmp81*_tmp93
-    _tmp182 = -_tmp159*_tmp180 + _tmp163 + _tmp164 + _tmp176*_tmp181
+    _tmp182 = _k12 * _tmp180 + _tmp163 + _tmp164 + _tmp176 * _tmp181
     _tmp183 = _tmp176*_tmp178 + _tmp176*_tmp179 + _tmp182
     _tmp184 = -_tmp98 + _tmp99
     _tmp185 = _tmp183 + _tmp184
@@ -6910,7 +7121,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp210 = _tmp196 + _tmp206 + _tmp95 - _tmp97
     _tmp211 = th1_dot*th2_dot
     _tmp212 = _tmp198*theta_r_dot
-    _tmp213 = -I2_yz*_tmp129 + _tmp158
+    _tmp213 = _k13 * _tmp129 + _tmp158
     _tmp214 = -_tmp213
     _tmp215 = _tmp86*theta_l_dot*theta_r_dot
     _tmp216 = -2*_tmp180 + _tmp181
@@ -6925,7 +7136,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp228 = _tmp96*(-_tmp155 - _tmp200 + 2*theta_l_dot*theta_r_dot)
     _tmp229 = _tmp0*_tmp228 + _tmp227*_tmp3*_tmp61
     _tmp230 = -_tmp0*_tmp227*_tmp61 + _tmp228*_tmp3
-    _tmp232 = _tmp155*_tmp231 + _tmp187 + (1/2)*_tmp190 + _tmp200*_tmp231 + _tmp226 - _tmp4*r*th1_dot*theta_l_dot - _tmp53*_tmp68*theta_l_dot*theta_r_dot
+    _tmp232 = _tmp155 * _tmp231 + _tmp187 + 1 / 2 * _tmp190 + _tmp200 * _tmp231 + _tmp226 - _k14 * th1_dot * theta_l_dot - _k15 * theta_l_dot * theta_r_dot
     _tmp233 = _tmp199 - _tmp211 - _tmp212 + _tmp232
     _tmp234 = -_tmp233*l1
     _tmp235 = -_tmp199 + _tmp211 + _tmp212 + _tmp232

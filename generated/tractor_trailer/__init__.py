@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:11c3bd3ca7449a5da57ceec1b82a2cad0c9c092afcac4c3233a012f1d754791d
-# content:  sha256:8d9ee67dd3d1d0bba394f3be45486dc94e704b97d62cca00f16ee9bb9a982e6d
+# inputs:   sha256:518c45feb4a410932478204deebae130309c91cc6724df80ef26837fae067e96
+# content:  sha256:ae54a655b40296a7e0cfdfa3c638a0d719c4196f72aa0ce1831082038c83aafb
 r"""Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "e16d25e8a46eb2427fec9c19001b4ea9929b9bb2500336e3b06740cfb11214f0"
+MANIFEST_SHA256 = "3d51c9f2e56f971ff7efe4e2755f5603239f7bdea4ffeaf462b7d2dfbbe8044f"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:11c3bd3ca7449a5da57ceec1b82a2cad0c9c092afcac4c3233a012f1d754791d
+// inputs:   sha256:518c45feb4a410932478204deebae130309c91cc6724df80ef26837fae067e96
 // content:  sha256:271499a9fbb7680a2271020a81e9602d2af7ec50501a6c34cc6d5df410e0a172
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

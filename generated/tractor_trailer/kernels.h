@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:11c3bd3ca7449a5da57ceec1b82a2cad0c9c092afcac4c3233a012f1d754791d
+// inputs:   sha256:518c45feb4a410932478204deebae130309c91cc6724df80ef26837fae067e96
 // content:  sha256:4a7f1c8338e500557ac5bdf62e48ca2785cd7fa202df4e10e7ac0d0951b65f53
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

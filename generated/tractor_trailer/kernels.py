@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:11c3bd3ca7449a5da57ceec1b82a2cad0c9c092afcac4c3233a012f1d754791d
-# content:  sha256:281be128c2a5cd168f89d090a3281079377fe7034668d348a7db022a03f77df5
+# inputs:   sha256:518c45feb4a410932478204deebae130309c91cc6724df80ef26837fae067e96
+# content:  sha256:439a9279efc647eac0991285bf5e691afacdec04acf53dd655c8049abd660d95
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -92,10 +92,13 @@ def _mass_matrix_constants(_p):
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = m0 + m1
     _tmp1 = d0*m0
+    _k0 = -_tmp1
     _tmp3 = d1 - e1
+    _k1 = _tmp3 * m1
+    _k2 = -_tmp3 * m1
     _out_2_2 = J0 + d0**2*m0
     _out_3_3 = J1 + d1**2*m1 - 2*d1*e1*m1 + e1**2*m1
-    return (_tmp0, _tmp1, _tmp3, _out_2_2, _out_3_3,)
+    return (_tmp0, _tmp1, _k0, _tmp3, _k1, _k2, _out_2_2, _out_3_3,)
 
 
 #: (p, _mass_matrix_constants(p)) of the latest parameter vector.
@@ -109,11 +112,11 @@ def _mass_matrix_single(_q, _p):
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
-    _tmp0, _tmp1, _tmp3, _out_2_2, _out_3_3, = _c[1]
-    _tmp2 = -_tmp1*math.sin(theta0)
-    _tmp4 = _tmp3*m1*math.sin(theta1)
+    _tmp0, _tmp1, _k0, _tmp3, _k1, _k2, _out_2_2, _out_3_3, = _c[1]
+    _tmp2 = _k0 * math.sin(theta0)
+    _tmp4 = _k1 * math.sin(theta1)
     _tmp5 = _tmp1*math.cos(theta0)
-    _tmp6 = -_tmp3*m1*math.cos(theta1)
+    _tmp6 = _k2 * math.cos(theta1)
     return [_tmp0, 0, _tmp2, _tmp4, 0, _tmp0, _tmp5, _tmp6, _tmp2, _tmp5, _out_2_2, 0, _tmp4, _tmp6, 0, _out_3_3]
 
 
@@ -154,8 +157,9 @@ def mass_matrix(q, p):
 def _bias_constants(_p):
     """The terms of bias that read the parameters alone."""
     m0, _, d0, m1, _, d1, e1, _, = _p
+    _k0 = d0 * m0
     _tmp2 = d1 - e1
-    return (_tmp2,)
+    return (_k0, _tmp2,)
 
 
 #: (p, _bias_constants(p)) of the latest parameter vector.
@@ -170,8 +174,8 @@ def _bias_single(_q, _qd, _p):
     _c = _BIAS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
-    _tmp2, = _c[1]
-    _tmp0 = d0*m0*theta0_dot**2
+    _k0, _tmp2, = _c[1]
+    _tmp0 = _k0 * theta0_dot ** 2
     _tmp1 = theta1_dot**2
     _out_0_0 = -_tmp0*math.cos(theta0) + _tmp1*_tmp2*m1*math.cos(theta1)
     _out_1_0 = -_tmp0*math.sin(theta0) + _tmp1*_tmp2*m1*math.sin(theta1)
@@ -315,13 +319,28 @@ def constraint_matrix(q, p):
     return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
 
 
+def _constraint_residual_constants(_p):
+    """The terms of constraint_residual that read the parameters alone."""
+    _, _, _, _, _, d1, _, _, = _p
+    _k0 = -d1
+    return (_k0,)
+
+
+#: (p, _constraint_residual_constants(p)) of the latest parameter vector.
+_CONSTRAINT_RESIDUAL_CONSTANTS = [(None, ())]
+
+
 def _constraint_residual_single(_q, _qd, _p):
     """constraint_residual for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     x0_dot, y0_dot, _, theta1_dot, = _qd
     _, _, _, _, _, d1, _, _, = _p
+    _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p))
+    _k0, = _c[1]
     _out_0_0 = -x0_dot*math.sin(theta0) + y0_dot*math.cos(theta0)
-    _out_1_0 = -d1*theta1_dot - x0_dot*math.sin(theta1) + y0_dot*math.cos(theta1)
+    _out_1_0 = _k0 * theta1_dot - x0_dot * math.sin(theta1) + y0_dot * math.cos(theta1)
     return [_out_0_0, _out_1_0]
 
 
@@ -415,8 +434,10 @@ def _reduced_mass_matrix_constants(_p):
     _tmp1 = 1/d1**2
     _tmp2 = J1*_tmp1
     _tmp3 = _tmp1*e1**2
+    _k0 = _tmp0 * _tmp3 + _tmp0 + 1 / 2 * _tmp2 + m0
+    _k1 = 1 / 2 * (-_tmp2 - _tmp3 * m1 + m1)
     _out_1_1 = J0 + d0**2*m0
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _out_1_1,)
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _k0, _k1, _out_1_1,)
 
 
 #: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
@@ -430,8 +451,8 @@ def _reduced_mass_matrix_single(_q, _p):
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
-    _tmp0, _tmp1, _tmp2, _tmp3, _out_1_1, = _c[1]
-    _out_0_0 = _tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + m0 + (1/2)*(-_tmp2 - _tmp3*m1 + m1)*math.cos(2*theta0 - 2*theta1)
+    _tmp0, _tmp1, _tmp2, _tmp3, _k0, _k1, _out_1_1, = _c[1]
+    _out_0_0 = _k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)
     return [_out_0_0, 0, 0, _out_1_1]
 
 
@@ -472,7 +493,10 @@ def _reduced_bias_constants(_p):
     _tmp0 = d0*m0
     _tmp1 = 1/d1**2
     _tmp2 = J1*_tmp1 + _tmp1*e1**2*m1 - m1
-    return (_tmp0, _tmp1, _tmp2,)
+    _k0 = -_tmp0
+    _k1 = 1 / 2 * _tmp2
+    _k2 = -_tmp2
+    return (_tmp0, _tmp1, _tmp2, _k0, _k1, _k2,)
 
 
 #: (p, _reduced_bias_constants(p)) of the latest parameter vector.
@@ -487,9 +511,9 @@ def _reduced_bias_single(_q, _eta, _p):
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
-    _tmp0, _tmp1, _tmp2, = _c[1]
+    _tmp0, _tmp1, _tmp2, _k0, _k1, _k2, = _c[1]
     _tmp3 = v*w
-    _out_0_0 = -_tmp0*w**2 + (1/2)*_tmp2*_tmp3*math.sin(2*theta0 - 2*theta1) + (1/4)*v**2*(-_tmp2*math.cos(theta0 - theta1) + _tmp2*math.cos(3*theta0 - 3*theta1))/d1
+    _out_0_0 = _k0 * w ** 2 + _k1 * _tmp3 * math.sin(2 * theta0 - 2 * theta1) + 1 / 4 * v ** 2 * (_k2 * math.cos(theta0 - theta1) + _tmp2 * math.cos(3 * theta0 - 3 * theta1)) / d1
     _out_1_0 = _tmp0*_tmp3
     return [_out_0_0, _out_1_0]
 
@@ -532,7 +556,10 @@ def _kinetic_energy_constants(_p):
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1**2
     _tmp1 = J1*_tmp0 + _tmp0*e1**2*m1
-    return (_tmp0, _tmp1,)
+    _k0 = _tmp1 + 2 * m0 + m1
+    _k1 = -_tmp1 + m1
+    _k2 = J0 + d0 ** 2 * m0
+    return (_tmp0, _tmp1, _k0, _k1, _k2,)
 
 
 #: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
@@ -547,8 +574,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
-    _tmp0, _tmp1, = _c[1]
-    _out_0_0 = (1/4)*v**2*(_tmp1 + 2*m0 + m1 + (-_tmp1 + m1)*math.cos(2*theta0 - 2*theta1)) + (1/2)*w**2*(J0 + d0**2*m0)
+    _tmp0, _tmp1, _k0, _k1, _k2, = _c[1]
+    _out_0_0 = 1 / 4 * v ** 2 * (_k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)) + 1 / 2 * w ** 2 * _k2
     return [_out_0_0]
 
 
@@ -593,8 +620,11 @@ def _forward_dynamics_constants(_p):
     _tmp7 = _tmp4 + _tmp5*m1 - m1
     _tmp8 = -_tmp7
     _tmp9 = d0*m0
+    _k0 = _tmp2 * _tmp5 + _tmp2 + 1 / 2 * _tmp4
+    _k1 = 1 / 2 * _tmp8
     _Mr_1_1 = J0 + d0**2*m0
-    return (_tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _Mr_1_1,)
+    _k2 = 1 / 4 * _tmp0
+    return (_tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _k0, _k1, _Mr_1_1, _k2,)
 
 
 #: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
@@ -609,15 +639,15 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _Mr_1_1, = _c[1]
+    _tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp1 = theta0 - theta1
     _tmp6 = 2*theta0 - 2*theta1
     _tmp10 = v*w
     _qdot_0_0 = v*math.cos(theta0)
     _qdot_1_0 = v*math.sin(theta0)
     _qdot_3_0 = _tmp0*v*math.sin(_tmp1)
-    _Mr_0_0 = _tmp2*_tmp5 + _tmp2 + (1/2)*_tmp4 + (1/2)*_tmp8*math.cos(_tmp6) + m0
-    _Vr_0_0 = (1/4)*_tmp0*v**2*(_tmp7*math.cos(3*theta0 - 3*theta1) + _tmp8*math.cos(_tmp1)) + (1/2)*_tmp10*_tmp7*math.sin(_tmp6) - _tmp9*w**2
+    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6) + m0
+    _Vr_0_0 = _k2 * v ** 2 * (_tmp7 * math.cos(3 * theta0 - 3 * theta1) + _tmp8 * math.cos(_tmp1)) + 1 / 2 * _tmp10 * _tmp7 * math.sin(_tmp6) - _tmp9 * w ** 2
     _Vr_1_0 = _tmp10*_tmp9
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
@@ -690,8 +720,11 @@ def _linearizing_torque_constants(_p):
     _tmp5 = _tmp2 + _tmp3*m1 - m1
     _tmp6 = -_tmp5
     _tmp7 = d0*m0
+    _k0 = _tmp0 * _tmp3 + _tmp0 + 1 / 2 * _tmp2
+    _k1 = 1 / 2 * _tmp6
     _Mr_1_1 = J0 + d0**2*m0
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _Mr_1_1,)
+    _k2 = 1 / 2 * _tmp5
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _k0, _k1, _Mr_1_1, _k2,)
 
 
 #: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
@@ -706,11 +739,11 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
-    _tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _Mr_1_1, = _c[1]
+    _tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp4 = 2*theta0 - 2*theta1
     _tmp8 = v*w
-    _Mr_0_0 = _tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + (1/2)*_tmp6*math.cos(_tmp4) + m0
-    _Vr_0_0 = (1/2)*_tmp5*_tmp8*math.sin(_tmp4) - _tmp7*w**2 + (1/4)*v**2*(_tmp5*math.cos(3*theta0 - 3*theta1) + _tmp6*math.cos(theta0 - theta1))/d1
+    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp4) + m0
+    _Vr_0_0 = _k2 * _tmp8 * math.sin(_tmp4) - _tmp7 * w ** 2 + 1 / 4 * v ** 2 * (_tmp5 * math.cos(3 * theta0 - 3 * theta1) + _tmp6 * math.cos(theta0 - theta1)) / d1
     _Vr_1_0 = _tmp7*_tmp8
     _Mu_0_0 = _Mr_0_0*_u[0]
     _Mu_1_0 = _Mr_1_1*_u[1]
@@ -815,13 +848,28 @@ def lookahead_output(q, eta, p):
     return _batched(_lookahead_output_rows, (_q, _eta, _p,), (4,))
 
 
+def _lookahead_decoupling_constants(_p):
+    """The terms of lookahead_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, _, L, = _p
+    _k0 = -L
+    return (_k0,)
+
+
+#: (p, _lookahead_decoupling_constants(p)) of the latest parameter vector.
+_LOOKAHEAD_DECOUPLING_CONSTANTS = [(None, ())]
+
+
 def _lookahead_decoupling_single(_q, _eta, _p):
     """lookahead_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, _, = _q
     _, _, _, _, _, _, _, L, = _p
+    _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p))
+    _k0, = _c[1]
     _tmp0 = math.cos(theta0)
     _tmp1 = math.sin(theta0)
-    _out_0_1 = -L*_tmp1
+    _out_0_1 = _k0 * _tmp1
     _out_1_1 = L*_tmp0
     return [_tmp0, _out_0_1, _tmp1, _out_1_1]
 
@@ -1002,8 +1050,12 @@ def _lookahead_linearizing_torque_constants(_p):
     _tmp11 = _tmp8 + _tmp9*m1 - m1
     _tmp12 = -_tmp11
     _tmp13 = d0*m0
+    _k0 = 1 / 2 * _tmp12
+    _k1 = _tmp6 * _tmp9
+    _k2 = 1 / 2 * _tmp8
     _Mr_1_1 = J0 + d0**2*m0
-    return (_tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _Mr_1_1,)
+    _k3 = 1 / 2 * _tmp11
+    return (_tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _k0, _k1, _k2, _Mr_1_1, _k3,)
 
 
 #: (p, _lookahead_linearizing_torque_constants(p)) of the latest parameter vector.
@@ -1018,7 +1070,7 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p))
-    _tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _Mr_1_1, = _c[1]
+    _tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _k0, _k1, _k2, _Mr_1_1, _k3, = _c[1]
     _tmp0 = math.cos(theta0)
     _tmp1 = math.sin(theta0)
     _tmp2 = L*_tmp1
@@ -1029,8 +1081,8 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _Phi_0_1 = -_tmp2
     _drift_0_0 = -_tmp1*_tmp4 - _tmp3*_tmp5
     _drift_1_0 = _tmp0*v*w - _tmp2*_tmp5
-    _Mr_0_0 = (1/2)*_tmp12*math.cos(_tmp10) + _tmp6*_tmp9 + _tmp6 + (1/2)*_tmp8 + m0
-    _Vr_0_0 = (1/2)*_tmp11*_tmp4*math.sin(_tmp10) - _tmp13*_tmp5 + (1/4)*v**2*(_tmp11*math.cos(3*theta0 - 3*theta1) + _tmp12*math.cos(theta0 - theta1))/d1
+    _Mr_0_0 = _k0 * math.cos(_tmp10) + _k1 + _tmp6 + _k2 + m0
+    _Vr_0_0 = _k3 * _tmp4 * math.sin(_tmp10) - _tmp13 * _tmp5 + 1 / 4 * v ** 2 * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * math.cos(theta0 - theta1)) / d1
     _Vr_1_0 = _tmp13*_tmp4
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
@@ -1192,12 +1244,27 @@ def headings_decoupling(q, eta, p):
     return _batched(_headings_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
+def _headings_drift_constants(_p):
+    """The terms of headings_drift that read the parameters alone."""
+    _, _, _, _, _, d1, _, _, = _p
+    _k0 = d1 ** 2
+    return (_k0,)
+
+
+#: (p, _headings_drift_constants(p)) of the latest parameter vector.
+_HEADINGS_DRIFT_CONSTANTS = [(None, ())]
+
+
 def _headings_drift_single(_q, _eta, _p):
     """headings_drift for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
     _, _, _, _, _, d1, _, _, = _p
-    _out_0_0 = v*w*math.cos(theta0 - theta1)/d1 - 1/2*v**2*math.sin(2*theta0 - 2*theta1)/d1**2
+    _c = _HEADINGS_DRIFT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _HEADINGS_DRIFT_CONSTANTS[0] = (_p[:], _headings_drift_constants(_p))
+    _k0, = _c[1]
+    _out_0_0 = v * w * math.cos(theta0 - theta1) / d1 - 1 / 2 * v ** 2 * math.sin(2 * theta0 - 2 * theta1) / _k0
     return [_out_0_0, 0]
 
 
@@ -1346,8 +1413,12 @@ def _headings_linearizing_torque_constants(_p):
     _tmp12 = -_tmp11
     _tmp13 = d0*m0
     _Phi_1_1 = 1
+    _k0 = _tmp10 * _tmp8
+    _k1 = 1 / 2 * _tmp12
+    _k2 = 1 / 2 * _tmp9
     _Mr_1_1 = J0 + d0**2*m0
-    return (_tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _Mr_1_1,)
+    _k3 = 1 / 4 * _tmp0
+    return (_tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3,)
 
 
 #: (p, _headings_linearizing_torque_constants(p)) of the latest parameter vector.
@@ -1362,7 +1433,7 @@ def _headings_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _headings_linearizing_torque_constants(_p))
-    _tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _Mr_1_1, = _c[1]
+    _tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3, = _c[1]
     _tmp1 = theta0 - theta1
     _tmp2 = math.cos(_tmp1)
     _tmp3 = v*w
@@ -1371,8 +1442,8 @@ def _headings_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp7 = (1/2)*math.sin(_tmp6)
     _Phi_0_0 = _tmp0*math.sin(_tmp1)
     _drift_0_0 = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
-    _Mr_0_0 = _tmp10*_tmp8 + (1/2)*_tmp12*math.cos(_tmp6) + _tmp8 + (1/2)*_tmp9 + m0
-    _Vr_0_0 = (1/4)*_tmp0*_tmp5*(_tmp11*math.cos(3*theta0 - 3*theta1) + _tmp12*_tmp2) + _tmp11*_tmp3*_tmp7 - _tmp13*w**2
+    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6) + _tmp8 + _k2 + m0
+    _Vr_0_0 = _k3 * _tmp5 * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * _tmp2) + _tmp11 * _tmp3 * _tmp7 - _tmp13 * w ** 2
     _Vr_1_0 = _tmp13*_tmp3
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]

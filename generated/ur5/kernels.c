@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7a28a20e1fb978c21f2ae33d0c03f706e2765eceab55bafafd259f9f0919a65f
+// inputs:   sha256:367ee514b754ae1fe1e1c488ffade005f0ace47f2cc64358d9b74d03ae98b59f
 // content:  sha256:3a41672936d53833d6998d3f340c8cb58bd351d4c6d7d14f452bccd1749ee6ab
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

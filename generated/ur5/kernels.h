@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7a28a20e1fb978c21f2ae33d0c03f706e2765eceab55bafafd259f9f0919a65f
+// inputs:   sha256:367ee514b754ae1fe1e1c488ffade005f0ace47f2cc64358d9b74d03ae98b59f
 // content:  sha256:e3234ba444e9db31554eff6e556770ab57acbb54baf11beb746bfd797031486a
 /* UR5 arm (example-robot-data URDF): C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:7a28a20e1fb978c21f2ae33d0c03f706e2765eceab55bafafd259f9f0919a65f
-# content:  sha256:c7e4ebd26ae1fab2e745ad5acc369cce75ee0b4d68c82ab9a7032c1ad97ecbde
+# inputs:   sha256:367ee514b754ae1fe1e1c488ffade005f0ace47f2cc64358d9b74d03ae98b59f
+# content:  sha256:faf891589759354559ae44c7843083c909b96aaf526660f7f1c03cccabfbee53
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 
 Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
@@ -3397,10 +3397,25 @@ def linearizing_torque(q, eta, u, p):
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (6,))
 
 
+def _potential_energy_constants(_p):
+    """The terms of potential_energy that read the parameters alone."""
+    g, = _p
+    _k0 = 1 / 10000000000 * g
+    return (_k0,)
+
+
+#: (p, _potential_energy_constants(p)) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
+
+
 def _potential_energy_single(_q, _p):
     """potential_energy for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
     g, = _p
+    _c = _POTENTIAL_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    _k0, = _c[1]
     _tmp0 = math.sin(shoulder_lift)
     _tmp1 = math.cos(shoulder_lift)
     _tmp2 = math.sin(elbow)
@@ -3409,7 +3424,7 @@ def _potential_energy_single(_q, _p):
     _tmp5 = _tmp0*_tmp4
     _tmp6 = 177847350*math.cos(wrist_1)
     _tmp7 = 177847350*math.sin(wrist_1)
-    _out_0_0 = (1/10000000000)*g*(_tmp0*_tmp2*_tmp6 - 44329225000*_tmp0 - _tmp1*_tmp4*_tmp6 + _tmp3*_tmp7 - 15987592750*_tmp3 + _tmp5*_tmp7 - 15987592750*_tmp5 + 15151591301)
+    _out_0_0 = _k0 * (_tmp0 * _tmp2 * _tmp6 - 44329225000 * _tmp0 - _tmp1 * _tmp4 * _tmp6 + _tmp3 * _tmp7 - 15987592750 * _tmp3 + _tmp5 * _tmp7 - 15987592750 * _tmp5 + 15151591301)
     return [_out_0_0]
 
 
@@ -3451,7 +3466,8 @@ def _gravity_constants(_p):
     """The terms of gravity that read the parameters alone."""
     g, = _p
     _tmp13 = (1/200000000)*g
-    return (_tmp13,)
+    _k0 = 3556947 / 200000000 * g
+    return (_tmp13, _k0,)
 
 
 #: (p, _gravity_constants(p)) of the latest parameter vector.
@@ -3465,7 +3481,7 @@ def _gravity_single(_q, _p):
     _c = _GRAVITY_CONSTANTS[0]
     if _p != _c[0]:
         _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
-    _tmp13, = _c[1]
+    _tmp13, _k0, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = math.sin(elbow)
     _tmp2 = math.sin(shoulder_lift)
@@ -3481,7 +3497,7 @@ def _gravity_single(_q, _p):
     _tmp12 = 3556947*_tmp10 + 3556947*_tmp11 + 319751855*_tmp3 - 319751855*_tmp5 - 3556947*_tmp7 + 3556947*_tmp9
     _out_1_0 = _tmp13*(-886584500*_tmp0 + _tmp12)
     _out_2_0 = _tmp12*_tmp13
-    _out_3_0 = (3556947/200000000)*g*(_tmp10 + _tmp11 - _tmp7 + _tmp9)
+    _out_3_0 = _k0 * (_tmp10 + _tmp11 - _tmp7 + _tmp9)
     return [0, _out_1_0, _out_2_0, _out_3_0, 0, 0]
 
 
@@ -3531,7 +3547,8 @@ def _reduced_gravity_constants(_p):
     """The terms of reduced_gravity that read the parameters alone."""
     g, = _p
     _tmp13 = (1/200000000)*g
-    return (_tmp13,)
+    _k0 = 3556947 / 200000000 * g
+    return (_tmp13, _k0,)
 
 
 #: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
@@ -3545,7 +3562,7 @@ def _reduced_gravity_single(_q, _p):
     _c = _REDUCED_GRAVITY_CONSTANTS[0]
     if _p != _c[0]:
         _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
-    _tmp13, = _c[1]
+    _tmp13, _k0, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = math.sin(elbow)
     _tmp2 = math.sin(shoulder_lift)
@@ -3561,7 +3578,7 @@ def _reduced_gravity_single(_q, _p):
     _tmp12 = 3556947*_tmp10 + 3556947*_tmp11 + 319751855*_tmp3 - 319751855*_tmp5 - 3556947*_tmp7 + 3556947*_tmp9
     _out_1_0 = _tmp13*(-886584500*_tmp0 + _tmp12)
     _out_2_0 = _tmp12*_tmp13
-    _out_3_0 = (3556947/200000000)*g*(_tmp10 + _tmp11 - _tmp7 + _tmp9)
+    _out_3_0 = _k0 * (_tmp10 + _tmp11 - _tmp7 + _tmp9)
     return [0, _out_1_0, _out_2_0, _out_3_0, 0, 0]
 
 

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:604a89cfd60cf8f984f962bbbd20292863cf9a91d1bf9addc169ba32d33d38e2
+// inputs:   sha256:841818f87e1aa0ab6a0035e124e27d28cc6b892a8dec60685e7e0bb2ecdb4d94
 // content:  sha256:2cf6aebded09aec85e393803caa4af6fe56a9f44c5345d7c39fe264d8280c037
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

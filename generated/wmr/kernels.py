@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:604a89cfd60cf8f984f962bbbd20292863cf9a91d1bf9addc169ba32d33d38e2
-# content:  sha256:eff0598dc30efa9c2831dab0c0744db7a158fcd620b4d1919dcdb1067d4d4edb
+# inputs:   sha256:841818f87e1aa0ab6a0035e124e27d28cc6b892a8dec60685e7e0bb2ecdb4d94
+# content:  sha256:faf9ab6143bf9c6c01a9c4d273735d47ea2df5eac131b6b40b4a81d7ff45009d
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -126,6 +126,7 @@ KERNELS = {
 def _mass_matrix_constants(_p):
     """The terms of mass_matrix that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
+    _k0 = 1 / 2 * r
     _tmp0 = 2*m_w
     _tmp1 = _tmp0 + m_c
     _tmp2 = (1/2)*d*m_c*r/b
@@ -138,7 +139,7 @@ def _mass_matrix_constants(_p):
     _tmp13 = _tmp9*d**2*m_c
     _tmp14 = I_w + _tmp10*_tmp11 + _tmp11*_tmp13 + _tmp12*_tmp8 + _tmp8*m_w
     _tmp15 = -_tmp11*(_tmp0 + _tmp10 + 2*_tmp12 + _tmp13)
-    return (_tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15,)
+    return (_k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15,)
 
 
 #: (p, _mass_matrix_constants(p)) of the latest parameter vector.
@@ -152,8 +153,8 @@ def _mass_matrix_single(_q, _p):
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
-    _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp3 = _tmp2*math.sin(phi)
     _tmp4 = -_tmp3
     _tmp5 = _tmp2*math.cos(phi)
@@ -203,13 +204,30 @@ def mass_matrix(q, p):
     return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
 
 
+def _bias_constants(_p):
+    """The terms of bias that read the parameters alone."""
+    m_c, _, _, _, _, d, b, r, _, = _p
+    _k0 = 1 / 2 * r
+    _k1 = 1 / 4 * d * m_c * r ** 2
+    _k2 = b ** 2
+    return (_k0, _k1, _k2,)
+
+
+#: (p, _bias_constants(p)) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, ())]
+
+
 def _bias_single(_q, _qd, _p):
     """bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     _, _, theta_r_dot, theta_l_dot, = _qd
     m_c, _, _, _, _, d, b, r, _, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = (1/4)*d*m_c*r**2*(-theta_l_dot**2 + 2*theta_l_dot*theta_r_dot - theta_r_dot**2)/b**2
+    _c = _BIAS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    _k0, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = _k1 * (-theta_l_dot ** 2 + 2 * theta_l_dot * theta_r_dot - theta_r_dot ** 2) / _k2
     _out_0_0 = _tmp0*math.cos(phi)
     _out_1_0 = _tmp0*math.sin(phi)
     return [_out_0_0, _out_1_0, 0, 0]
@@ -294,8 +312,9 @@ def input_matrix(q, p):
 def _constraint_matrix_constants(_p):
     """The terms of constraint_matrix that read the parameters alone."""
     _, _, _, _, _, _, b, r, _, = _p
+    _k0 = 1 / 2 * r
     _tmp2 = (1/2)*r
-    return (_tmp2,)
+    return (_k0, _tmp2,)
 
 
 #: (p, _constraint_matrix_constants(p)) of the latest parameter vector.
@@ -309,8 +328,8 @@ def _constraint_matrix_single(_q, _p):
     _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p))
-    _tmp2, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = -math.sin(phi)
     _tmp1 = math.cos(phi)
     _out_1_0 = -_tmp1
@@ -350,8 +369,9 @@ def constraint_matrix(q, p):
 def _constraint_residual_constants(_p):
     """The terms of constraint_residual that read the parameters alone."""
     _, _, _, _, _, _, b, r, _, = _p
+    _k0 = 1 / 2 * r
     _tmp2 = (1/2)*r
-    return (_tmp2,)
+    return (_k0, _tmp2,)
 
 
 #: (p, _constraint_residual_constants(p)) of the latest parameter vector.
@@ -366,8 +386,8 @@ def _constraint_residual_single(_q, _qd, _p):
     _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p))
-    _tmp2, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _out_0_0 = -_tmp0*x0_dot + _tmp1*y0_dot
@@ -411,10 +431,11 @@ def constraint_residual(q, qd, p):
 def _null_space_constants(_p):
     """The terms of null_space that read the parameters alone."""
     _, _, _, _, _, _, b, r, _, = _p
+    _k0 = 1 / 2 * r
     _tmp0 = (1/2)*r
     _out_2_0 = 1
     _out_3_1 = 1
-    return (_tmp0, _out_2_0, _out_3_1,)
+    return (_k0, _tmp0, _out_2_0, _out_3_1,)
 
 
 #: (p, _null_space_constants(p)) of the latest parameter vector.
@@ -428,8 +449,8 @@ def _null_space_single(_q, _p):
     _c = _NULL_SPACE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
-    _tmp0, _out_2_0, _out_3_1, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp0, _out_2_0, _out_3_1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = _tmp0*math.cos(phi)
     _tmp2 = _tmp0*math.sin(phi)
     return [_tmp1, _tmp1, _tmp2, _tmp2, _out_2_0, 0, 0, _out_3_1]
@@ -593,7 +614,9 @@ def _kinetic_energy_constants(_p):
     _tmp4 = _tmp1*d**2
     _tmp5 = _tmp0*m_c
     _tmp6 = (1/2)*I_w + (1/8)*_tmp0*_tmp2 + (1/8)*_tmp0*_tmp3 + (1/2)*_tmp0*m_w + (1/8)*_tmp4*_tmp5 + (1/8)*_tmp5
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6,)
+    _k0 = 1 / 4 * _tmp0
+    _k1 = -_tmp2 - _tmp3 - _tmp4 * m_c + m_c
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, _k1,)
 
 
 #: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
@@ -607,8 +630,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
-    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, = _c[1]
-    _out_0_0 = (1/4)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp2 - _tmp3 - _tmp4*m_c + m_c) + _tmp6*theta_l_dot**2 + _tmp6*theta_r_dot**2
+    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, _k1, = _c[1]
+    _out_0_0 = _k0 * theta_l_dot * theta_r_dot * _k1 + _tmp6 * theta_l_dot ** 2 + _tmp6 * theta_r_dot ** 2
     return [_out_0_0]
 
 
@@ -649,6 +672,7 @@ def kinetic_energy(q, eta, p):
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
+    _k0 = 1 / 2 * r
     _tmp0 = (1/2)*r
     _tmp3 = r**2
     _tmp4 = (1/4)*_tmp3
@@ -662,7 +686,8 @@ def _forward_dynamics_constants(_p):
     _tmp13 = (1/4)*_tmp6*d*m_c*r**3
     _det = _tmp10*_tmp10 - _tmp11*_tmp11
     _inv = 1/_det
-    return (_tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv,)
+    _k1 = -_tmp11
+    return (_k0, _tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv, _k1,)
 
 
 #: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
@@ -677,8 +702,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv, _k1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = _tmp0*math.cos(phi)
     _tmp2 = _tmp0*math.sin(phi)
     _tmp12 = theta_l_dot - theta_r_dot
@@ -688,7 +713,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _Vr_1_0 = _tmp12*_tmp13*theta_r_dot
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
-    _etad_0_0 = _inv*(-_tmp11*_rhs_1_0 + _tmp10*_rhs_0_0)
+    _etad_0_0 = _inv * (_k1 * _rhs_1_0 + _tmp10 * _rhs_0_0)
     _etad_1_0 = _inv*(_tmp10*_rhs_1_0 - _tmp11*_rhs_0_0)
     return [_qdot_0_0, _qdot_1_0, theta_r_dot, theta_l_dot, _etad_0_0, _etad_1_0]
 
@@ -759,7 +784,8 @@ def _linearizing_torque_constants(_p):
     _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
     _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
     _tmp10 = (1/4)*_tmp3*d*m_c*r**3
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10,)
+    _k0 = -_tmp10
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, _k0,)
 
 
 #: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
@@ -773,9 +799,9 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
-    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, = _c[1]
+    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, _k0, = _c[1]
     _tmp9 = theta_l_dot - theta_r_dot
-    _Vr_0_0 = -_tmp10*_tmp9*theta_l_dot
+    _Vr_0_0 = _k0 * _tmp9 * theta_l_dot
     _Vr_1_0 = _tmp10*_tmp9*theta_r_dot
     _Mu_0_0 = _tmp7*_u[0] + _tmp8*_u[1]
     _Mu_1_0 = _tmp8*_u[0] + _tmp7*_u[1]
@@ -831,8 +857,9 @@ def linearizing_torque(q, eta, u, p):
 def _observables_constants(_p):
     """The terms of observables that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp0 = (1/2)*r
-    return (_tmp0,)
+    return (_k0, _tmp0,)
 
 
 #: (p, _observables_constants(p)) of the latest parameter vector.
@@ -847,8 +874,8 @@ def _observables_single(_q, _eta, _p):
     _c = _OBSERVABLES_CONSTANTS[0]
     if _p != _c[0]:
         _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
-    _tmp0, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp0, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp3 = _tmp2*b
@@ -1016,9 +1043,10 @@ def heading_turn(q, p):
 def _lookahead_output_constants(_p):
     """The terms of lookahead_output that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp4 = (1/2)*r
     _tmp7 = _tmp4/b
-    return (_tmp4, _tmp7,)
+    return (_k0, _tmp4, _tmp7,)
 
 
 #: (p, _lookahead_output_constants(p)) of the latest parameter vector.
@@ -1033,8 +1061,8 @@ def _lookahead_output_single(_q, _eta, _p):
     _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0] = (_p[:], _lookahead_output_constants(_p))
-    _tmp4, _tmp7, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp4, _tmp7, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
     _tmp1 = L*_tmp0
     _tmp2 = math.sin(phi)
@@ -1091,9 +1119,10 @@ def lookahead_output(q, eta, p):
 def _lookahead_decoupling_constants(_p):
     """The terms of lookahead_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp2 = (1/2)*r
     _tmp4 = L/b
-    return (_tmp2, _tmp4,)
+    return (_k0, _tmp2, _tmp4,)
 
 
 #: (p, _lookahead_decoupling_constants(p)) of the latest parameter vector.
@@ -1107,8 +1136,8 @@ def _lookahead_decoupling_single(_q, _eta, _p):
     _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p))
-    _tmp2, _tmp4, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp2, _tmp4, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
     _tmp3 = _tmp1*_tmp2
@@ -1164,9 +1193,12 @@ def lookahead_decoupling(q, eta, p):
 def _lookahead_drift_constants(_p):
     """The terms of lookahead_drift that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp4 = (1/4)*r**2
     _tmp5 = _tmp4/b
-    return (_tmp4, _tmp5,)
+    _k1 = L * _tmp4
+    _k2 = b ** 2
+    return (_k0, _tmp4, _tmp5, _k1, _k2,)
 
 
 #: (p, _lookahead_drift_constants(p)) of the latest parameter vector.
@@ -1181,14 +1213,14 @@ def _lookahead_drift_single(_q, _eta, _p):
     _c = _LOOKAHEAD_DRIFT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_p[:], _lookahead_drift_constants(_p))
-    _tmp4, _tmp5, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp4, _tmp5, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = theta_l_dot**2
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp6 = math.cos(phi)
-    _tmp7 = L*_tmp4*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/b**2
+    _tmp7 = _k1 * (-_tmp0 - _tmp1 + 2 * theta_l_dot * theta_r_dot) / _k2
     _out_0_0 = _tmp2*_tmp3*_tmp5 + _tmp6*_tmp7
     _out_1_0 = -_tmp2*_tmp5*_tmp6 + _tmp3*_tmp7
     return [_out_0_0, _out_1_0]
@@ -1342,12 +1374,14 @@ def lookahead_det_factors_D_q(q, eta, p):
 def _lookahead_terms_constants(_p):
     """The terms of lookahead_terms that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp5 = (1/2)*r
     _tmp8 = 1/b
     _tmp9 = _tmp5*_tmp8
     _tmp16 = (1/4)*r**2
     _tmp17 = _tmp16*_tmp8
-    return (_tmp5, _tmp8, _tmp9, _tmp16, _tmp17,)
+    _k1 = b ** 2
+    return (_k0, _tmp5, _tmp8, _tmp9, _tmp16, _tmp17, _k1,)
 
 
 #: (p, _lookahead_terms_constants(p)) of the latest parameter vector.
@@ -1362,8 +1396,8 @@ def _lookahead_terms_single(_q, _eta, _p):
     _c = _LOOKAHEAD_TERMS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LOOKAHEAD_TERMS_CONSTANTS[0] = (_p[:], _lookahead_terms_constants(_p))
-    _tmp5, _tmp8, _tmp9, _tmp16, _tmp17, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp5, _tmp8, _tmp9, _tmp16, _tmp17, _k1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
     _tmp1 = L*_tmp0
     _tmp2 = math.sin(phi)
@@ -1377,7 +1411,7 @@ def _lookahead_terms_single(_q, _eta, _p):
     _tmp13 = theta_l_dot**2
     _tmp14 = theta_r_dot**2
     _tmp15 = _tmp13 - _tmp14
-    _tmp18 = _tmp16*(-_tmp13 - _tmp14 + 2*theta_l_dot*theta_r_dot)/b**2
+    _tmp18 = _tmp16 * (-_tmp13 - _tmp14 + 2 * theta_l_dot * theta_r_dot) / _k1
     _out_0_0 = _tmp1 + x0
     _out_1_0 = _tmp3 + y0
     _out_2_0 = _tmp10*_tmp7 + _tmp4*_tmp6
@@ -1451,6 +1485,7 @@ def lookahead_terms(q, eta, p):
 def _lookahead_linearizing_torque_constants(_p):
     """The terms of lookahead_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp2 = (1/2)*r
     _tmp4 = 1/b
     _tmp5 = L*_tmp4
@@ -1458,6 +1493,7 @@ def _lookahead_linearizing_torque_constants(_p):
     _tmp13 = (1/4)*_tmp12
     _tmp14 = _tmp13*_tmp4
     _tmp15 = 1/b**2
+    _k1 = L * _tmp13 * _tmp15
     _tmp17 = _tmp13*m_c
     _tmp18 = I_c*_tmp15
     _tmp19 = I_m*_tmp15
@@ -1465,7 +1501,7 @@ def _lookahead_linearizing_torque_constants(_p):
     _tmp21 = I_w + (1/2)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17
     _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c)
     _tmp24 = (1/4)*_tmp15*d*m_c*r**3
-    return (_tmp2, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24,)
+    return (_k0, _tmp2, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24,)
 
 
 #: (p, _lookahead_linearizing_torque_constants(p)) of the latest parameter vector.
@@ -1480,8 +1516,8 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p))
-    _tmp2, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp2, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
     _tmp3 = _tmp1*_tmp2
@@ -1491,7 +1527,7 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp9 = theta_l_dot**2
     _tmp10 = theta_r_dot**2
     _tmp11 = -_tmp10 + _tmp9
-    _tmp16 = L*_tmp13*_tmp15*(-_tmp10 - _tmp9 + 2*theta_l_dot*theta_r_dot)
+    _tmp16 = _k1 * (-_tmp10 - _tmp9 + 2 * theta_l_dot * theta_r_dot)
     _tmp23 = theta_l_dot - theta_r_dot
     _Phi_0_0 = (1/2)*_tmp0*r - _tmp6
     _Phi_0_1 = _tmp6 + _tmp7
@@ -1589,10 +1625,13 @@ def lookahead_linearizing_torque(q, eta, v, p):
 def _circle_output_constants(_p):
     """The terms of circle_output that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp6 = (1/2)*r
+    _k1 = L ** 2
     _tmp11 = 1/b
     _tmp12 = L*_tmp11
-    return (_tmp6, _tmp11, _tmp12,)
+    _k2 = L * _tmp11
+    return (_k0, _tmp6, _k1, _tmp11, _tmp12, _k2,)
 
 
 #: (p, _circle_output_constants(p)) of the latest parameter vector.
@@ -1608,8 +1647,8 @@ def _circle_output_single(_q, _eta, _c, _p):
     _c = _CIRCLE_OUTPUT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_OUTPUT_CONSTANTS[0] = (_p[:], _circle_output_constants(_p))
-    _tmp6, _tmp11, _tmp12, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp6, _k1, _tmp11, _tmp12, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
@@ -1617,14 +1656,14 @@ def _circle_output_single(_q, _eta, _c, _p):
     _tmp4 = L*_tmp3
     _tmp5 = x0 - xf
     _tmp7 = _tmp6*(theta_l_dot + theta_r_dot)
-    _tmp8 = 1/math.sqrt(L**2 + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
     _tmp9 = theta_l_dot*y0
     _tmp10 = theta_r_dot*yf
     _tmp13 = theta_r_dot*xf
     _tmp14 = theta_l_dot*xf
     _tmp15 = _tmp6*_tmp8
     _out_0_0 = -R + math.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
-    _out_2_0 = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0)
+    _out_2_0 = L * _tmp7 * _tmp8 + _tmp0 * _tmp15 * (-_tmp10 + _tmp12 * _tmp13 - _tmp12 * _tmp14 + _tmp12 * theta_l_dot * x0 - _tmp12 * theta_r_dot * x0 + _tmp9 - theta_l_dot * yf + theta_r_dot * y0) + _tmp15 * _tmp3 * (_k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp10 * _tmp12 - _tmp12 * _tmp9 - _tmp13 - _tmp14 + theta_l_dot * x0 + theta_r_dot * x0)
     return [_out_0_0, _tmp7, _out_2_0]
 
 
@@ -1679,10 +1718,12 @@ def circle_output(q, eta, c, p):
 def _circle_decoupling_constants(_p):
     """The terms of circle_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp2 = 2*L
     _tmp5 = (1/2)*r
+    _k1 = L ** 2
     _tmp8 = L/b
-    return (_tmp2, _tmp5, _tmp8,)
+    return (_k0, _tmp2, _tmp5, _k1, _tmp8,)
 
 
 #: (p, _circle_decoupling_constants(p)) of the latest parameter vector.
@@ -1697,13 +1738,13 @@ def _circle_decoupling_single(_q, _eta, _c, _p):
     _c = _CIRCLE_DECOUPLING_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_decoupling_constants(_p))
-    _tmp2, _tmp5, _tmp8, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp2, _tmp5, _k1, _tmp8, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
-    _tmp6 = _tmp5/math.sqrt(L**2 + _tmp0*_tmp1*_tmp2 + _tmp2*_tmp3*_tmp4 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
     _tmp7 = L*_tmp6
     _tmp9 = _tmp8*x0 - _tmp8*xf
     _tmp10 = _tmp4*_tmp6
@@ -1761,10 +1802,14 @@ def circle_decoupling(q, eta, c, p):
 def _circle_drift_constants(_p):
     """The terms of circle_drift that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp0 = 1/b
     _tmp2 = (1/2)*r
+    _k1 = L ** 2
     _tmp15 = L*_tmp0
-    return (_tmp0, _tmp2, _tmp15,)
+    _k2 = L * _tmp0
+    _k3 = _tmp0 * _tmp2
+    return (_k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3,)
 
 
 #: (p, _circle_drift_constants(p)) of the latest parameter vector.
@@ -1780,8 +1825,8 @@ def _circle_drift_single(_q, _eta, _c, _p):
     _c = _CIRCLE_DRIFT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_DRIFT_CONSTANTS[0] = (_p[:], _circle_drift_constants(_p))
-    _tmp0, _tmp2, _tmp15, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = theta_l_dot + theta_r_dot
     _tmp3 = L*_tmp1*_tmp2
     _tmp4 = x0 - xf
@@ -1790,7 +1835,7 @@ def _circle_drift_single(_q, _eta, _c, _p):
     _tmp7 = y0 - yf
     _tmp8 = math.sin(phi)
     _tmp9 = L*_tmp8
-    _tmp10 = L**2 + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
     _tmp11 = _tmp10**(-3/2)
     _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
     _tmp13 = theta_l_dot*y0
@@ -1801,12 +1846,12 @@ def _circle_drift_single(_q, _eta, _c, _p):
     _tmp19 = 1/math.sqrt(_tmp10)
     _tmp20 = _tmp2*_tmp5
     _tmp21 = _tmp19*_tmp20
-    _tmp22 = L*_tmp0*theta_l_dot*yf + L*_tmp0*theta_r_dot*y0 - _tmp13*_tmp15 - _tmp14*_tmp15 - _tmp16 - _tmp17 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp22 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp13 * _tmp15 - _tmp14 * _tmp15 - _tmp16 - _tmp17 + theta_l_dot * x0 + theta_r_dot * x0
     _tmp23 = _tmp2*_tmp8
     _tmp24 = _tmp19*_tmp23
     _tmp25 = _tmp18*_tmp23
     _tmp26 = _tmp20*_tmp22
-    _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp25 + _tmp12*_tmp26 + _tmp12*_tmp3 + _tmp18*_tmp21 - _tmp22*_tmp24)
+    _tmp27 = _k3 * (_tmp12 * _tmp25 + _tmp12 * _tmp26 + _tmp12 * _tmp3 + _tmp18 * _tmp21 - _tmp22 * _tmp24)
     _tmp28 = _tmp1*_tmp19
     _tmp29 = _tmp11*(-_tmp4 - _tmp6)
     _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot
@@ -1880,19 +1925,36 @@ def circle_drift(q, eta, c, p):
     return _batched(_circle_drift_rows, (_q, _eta, _c, _p,), (2,))
 
 
+def _circle_det_decoupling_constants(_p):
+    """The terms of circle_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = -1 / 2 * L * r ** 2
+    _k2 = L ** 2
+    return (_k0, _k1, _k2,)
+
+
+#: (p, _circle_det_decoupling_constants(p)) of the latest parameter vector.
+_CIRCLE_DET_DECOUPLING_CONSTANTS = [(None, ())]
+
+
 def _circle_det_decoupling_single(_q, _eta, _c, _p):
     """circle_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_det_decoupling_constants(_p))
+    _k0, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = 2*xf
     _tmp3 = 2*yf
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
-    _out_0_0 = -1/2*L*r**2*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*math.sqrt(L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
+    _out_0_0 = _k1 * (_tmp0 * x0 - _tmp0 * xf - _tmp1 * y0 + _tmp1 * yf) / (b * math.sqrt(_k2 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2))
     return [_out_0_0]
 
 
@@ -1932,12 +1994,28 @@ def circle_det_decoupling(q, eta, c, p):
     return _batched(_circle_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
 
+def _circle_det_factors_constants(_p):
+    """The terms of circle_det_factors that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = L ** 2
+    return (_k0, _k1,)
+
+
+#: (p, _circle_det_factors_constants(p)) of the latest parameter vector.
+_CIRCLE_DET_FACTORS_CONSTANTS = [(None, ())]
+
+
 def _circle_det_factors_single(_q, _eta, _c, _p):
     """circle_det_factors for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_DET_FACTORS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_det_factors_constants(_p))
+    _k0, _k1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = 2*xf
@@ -1945,7 +2023,7 @@ def _circle_det_factors_single(_q, _eta, _c, _p):
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
     _out_2_0 = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf
-    _out_4_0 = L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    _out_4_0 = _k1 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2
     return [L, r, _out_2_0, b, _out_4_0]
 
 
@@ -1989,9 +2067,12 @@ def circle_det_factors(q, eta, c, p):
 def _circle_det_factors_D_q_constants(_p):
     """The terms of circle_det_factors_D_q that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp2 = (1/2)*r/b
     _tmp5 = 2*L
-    return (_tmp2, _tmp5,)
+    _k1 = -L
+    _k2 = 2 * L
+    return (_k0, _tmp2, _tmp5, _k1, _k2,)
 
 
 #: (p, _circle_det_factors_D_q_constants(p)) of the latest parameter vector.
@@ -2006,14 +2087,14 @@ def _circle_det_factors_D_q_single(_q, _eta, _c, _p):
     _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_det_factors_D_q_constants(_p))
-    _tmp2, _tmp5, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp2, _tmp5, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp3 = _tmp2*(_tmp0*y0 - _tmp0*yf + _tmp1*x0 - _tmp1*xf)
     _tmp4 = 2*x0
     _tmp6 = 2*yf
-    _tmp7 = _tmp2*(-L*_tmp0*_tmp4 + 2*L*_tmp0*xf - L*_tmp1*_tmp6 + 2*L*_tmp1*y0)
+    _tmp7 = _tmp2 * (_k1 * _tmp0 * _tmp4 + _k2 * _tmp0 * xf - L * _tmp1 * _tmp6 + _k2 * _tmp1 * y0)
     _out_2_1 = -_tmp1
     _out_2_3 = -_tmp3
     _out_4_0 = _tmp1*_tmp5 + _tmp4 - 2*xf
@@ -2067,11 +2148,15 @@ def circle_det_factors_D_q(q, eta, c, p):
 def _circle_terms_constants(_p):
     """The terms of circle_terms that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp8 = (1/2)*r
+    _k1 = L ** 2
     _tmp20 = 1/b
     _tmp21 = L*_tmp20
+    _k2 = L * _tmp20
     _tmp38 = _tmp20*_tmp8
-    return (_tmp8, _tmp20, _tmp21, _tmp38,)
+    _k3 = 2 * L
+    return (_k0, _tmp8, _k1, _tmp20, _tmp21, _k2, _tmp38, _k3,)
 
 
 #: (p, _circle_terms_constants(p)) of the latest parameter vector.
@@ -2087,8 +2172,8 @@ def _circle_terms_single(_q, _eta, _c, _p):
     _c = _CIRCLE_TERMS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_TERMS_CONSTANTS[0] = (_p[:], _circle_terms_constants(_p))
-    _tmp8, _tmp20, _tmp21, _tmp38, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp8, _k1, _tmp20, _tmp21, _k2, _tmp38, _k3, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
@@ -2102,7 +2187,7 @@ def _circle_terms_single(_q, _eta, _c, _p):
     _tmp11 = 2*_tmp1
     _tmp12 = 2*xf
     _tmp13 = 2*yf
-    _tmp14 = L**2 - _tmp12*x0 - _tmp13*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    _tmp14 = _k1 - _tmp12 * x0 - _tmp13 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2
     _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14
     _tmp16 = 1/math.sqrt(_tmp15)
     _tmp17 = L*_tmp16
@@ -2113,7 +2198,7 @@ def _circle_terms_single(_q, _eta, _c, _p):
     _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
     _tmp25 = _tmp0*_tmp8
     _tmp26 = _tmp16*_tmp25
-    _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp27 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp18 * _tmp21 - _tmp19 * _tmp21 - _tmp22 - _tmp23 + theta_l_dot * x0 + theta_r_dot * x0
     _tmp28 = _tmp4*_tmp8
     _tmp29 = _tmp16*_tmp28
     _tmp30 = _tmp17*_tmp8
@@ -2133,7 +2218,7 @@ def _circle_terms_single(_q, _eta, _c, _p):
     _tmp45 = 2*x0
     _tmp46 = 2*y0
     _tmp47 = _tmp38*(_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)
-    _tmp48 = _tmp38*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp45 - _tmp13*_tmp5)
+    _tmp48 = _tmp38 * (_k3 * _tmp0 * xf + _k3 * _tmp4 * y0 - _tmp1 * _tmp45 - _tmp13 * _tmp5)
     _out_0_0 = -R + math.sqrt(_tmp3**2 + _tmp7**2)
     _out_2_0 = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29
     _out_3_0 = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30
@@ -2243,9 +2328,13 @@ def circle_terms(q, eta, c, p):
 def _circle_law_constants(_p):
     """The terms of circle_law that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp9 = (1/2)*r
+    _k1 = L ** 2
     _tmp16 = 1/b
     _tmp17 = L*_tmp16
+    _k2 = L * _tmp16
+    _k3 = _tmp16 * _tmp9
     _tmp50 = r**2
     _tmp51 = (1/2)*_tmp50
     _tmp52 = -_tmp9
@@ -2258,7 +2347,7 @@ def _circle_law_constants(_p):
     _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 - _tmp59*m_c + m_c)
     _tmp62 = _tmp60*m_c
     _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp59*_tmp62 + _tmp62
-    return (_tmp9, _tmp16, _tmp17, _tmp50, _tmp51, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63,)
+    return (_k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63,)
 
 
 #: (p, _circle_law_constants(p)) of the latest parameter vector.
@@ -2275,8 +2364,8 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _c = _CIRCLE_LAW_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_LAW_CONSTANTS[0] = (_p[:], _circle_law_constants(_p))
-    _tmp9, _tmp16, _tmp17, _tmp50, _tmp51, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
@@ -2287,7 +2376,7 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp7 = _tmp5 + _tmp6
     _tmp8 = -R + math.sqrt(_tmp3**2 + _tmp7**2)
     _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
-    _tmp11 = L**2 + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp11 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
     _tmp12 = 1/math.sqrt(_tmp11)
     _tmp13 = L*_tmp12
     _tmp14 = theta_l_dot*y0
@@ -2297,7 +2386,7 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp20 = _tmp14 - _tmp15 + _tmp17*_tmp18 - _tmp17*_tmp19 + _tmp17*theta_l_dot*x0 - _tmp17*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
     _tmp21 = _tmp0*_tmp9
     _tmp22 = _tmp12*_tmp21
-    _tmp23 = L*_tmp16*theta_l_dot*yf + L*_tmp16*theta_r_dot*y0 - _tmp14*_tmp17 - _tmp15*_tmp17 - _tmp18 - _tmp19 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp23 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp14 * _tmp17 - _tmp15 * _tmp17 - _tmp18 - _tmp19 + theta_l_dot * x0 + theta_r_dot * x0
     _tmp24 = _tmp4*_tmp9
     _tmp25 = _tmp12*_tmp24
     _tmp26 = _tmp10*_tmp13 + _tmp20*_tmp22 + _tmp23*_tmp25
@@ -2315,7 +2404,7 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp38 = _tmp37*(_tmp1*_tmp6 - _tmp2*_tmp5)
     _tmp39 = _tmp20*_tmp21
     _tmp40 = _tmp23*_tmp24
-    _tmp41 = _tmp16*_tmp9*(_tmp20*_tmp25 - _tmp22*_tmp23 + _tmp36*_tmp38 + _tmp38*_tmp39 + _tmp38*_tmp40)
+    _tmp41 = _k3 * (_tmp20 * _tmp25 - _tmp22 * _tmp23 + _tmp36 * _tmp38 + _tmp38 * _tmp39 + _tmp38 * _tmp40)
     _tmp42 = _tmp10*_tmp12
     _tmp43 = -_tmp37*_tmp7
     _tmp44 = _tmp17*theta_l_dot - _tmp17*theta_r_dot
@@ -2440,9 +2529,13 @@ def circle_law(q, eta, c, g, p):
 def _circle_linearizing_torque_constants(_p):
     """The terms of circle_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = L ** 2
     _tmp7 = (1/2)*r
     _tmp10 = 1/b
     _tmp11 = L*_tmp10
+    _k2 = L * _tmp10
+    _k3 = _tmp10 * _tmp7
     _tmp35 = r**2
     _tmp36 = (1/4)*_tmp35
     _tmp37 = _tmp36*m_c
@@ -2453,7 +2546,7 @@ def _circle_linearizing_torque_constants(_p):
     _tmp42 = I_w + (1/2)*_tmp35*_tmp40 + _tmp35*m_w + _tmp36*_tmp39 + _tmp37*_tmp41 + _tmp37
     _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 - _tmp41*m_c + m_c)
     _tmp45 = (1/4)*_tmp38*d*m_c*r**3
-    return (_tmp7, _tmp10, _tmp11, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45,)
+    return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45,)
 
 
 #: (p, _circle_linearizing_torque_constants(p)) of the latest parameter vector.
@@ -2469,15 +2562,15 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_linearizing_torque_constants(_p))
-    _tmp7, _tmp10, _tmp11, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp2 = L*_tmp1
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = L**2 + 2*_tmp0*_tmp2 + 2*_tmp3*_tmp5 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
     _tmp8 = _tmp7/math.sqrt(_tmp6)
     _tmp9 = L*_tmp8
     _tmp12 = _tmp11*x0 - _tmp11*xf
@@ -2493,12 +2586,12 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp22 = theta_r_dot*xf
     _tmp23 = theta_l_dot*xf
     _tmp24 = _tmp11*_tmp22 - _tmp11*_tmp23 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp20 - _tmp21 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp25 = L*_tmp10*theta_l_dot*yf + L*_tmp10*theta_r_dot*y0 - _tmp11*_tmp20 - _tmp11*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp25 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp11 * _tmp20 - _tmp11 * _tmp21 - _tmp22 - _tmp23 + theta_l_dot * x0 + theta_r_dot * x0
     _tmp26 = _tmp4*_tmp7
     _tmp27 = _tmp24*_tmp26
     _tmp28 = _tmp1*_tmp7
     _tmp29 = _tmp25*_tmp28
-    _tmp30 = _tmp10*_tmp7*(-_tmp13*_tmp25 + _tmp15*_tmp24 + _tmp17*_tmp19 + _tmp19*_tmp27 + _tmp19*_tmp29)
+    _tmp30 = _k3 * (-_tmp13 * _tmp25 + _tmp15 * _tmp24 + _tmp17 * _tmp19 + _tmp19 * _tmp27 + _tmp19 * _tmp29)
     _tmp31 = _tmp18*(-_tmp0 - _tmp2)
     _tmp32 = _tmp11*theta_l_dot - _tmp11*theta_r_dot
     _tmp33 = _tmp18*(-_tmp3 - _tmp5)
@@ -2617,9 +2710,10 @@ def circle_linearizing_torque(q, eta, v, c, p):
 def _line_output_constants(_p):
     """The terms of line_output that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp3 = (1/2)*r
     _tmp7 = L/b
-    return (_tmp3, _tmp7,)
+    return (_k0, _tmp3, _tmp7,)
 
 
 #: (p, _line_output_constants(p)) of the latest parameter vector.
@@ -2635,8 +2729,8 @@ def _line_output_single(_q, _eta, _c, _p):
     _c = _LINE_OUTPUT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINE_OUTPUT_CONSTANTS[0] = (_p[:], _line_output_constants(_p))
-    _tmp3, _tmp7, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp3, _tmp7, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1/math.sqrt(A**2 + B**2)
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
@@ -2697,9 +2791,10 @@ def line_output(q, eta, c, p):
 def _line_decoupling_constants(_p):
     """The terms of line_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp0 = L/b
     _tmp2 = (1/2)*r
-    return (_tmp0, _tmp2,)
+    return (_k0, _tmp0, _tmp2,)
 
 
 #: (p, _line_decoupling_constants(p)) of the latest parameter vector.
@@ -2714,8 +2809,8 @@ def _line_decoupling_single(_q, _eta, _c, _p):
     _c = _LINE_DECOUPLING_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINE_DECOUPLING_CONSTANTS[0] = (_p[:], _line_decoupling_constants(_p))
-    _tmp0, _tmp2, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp0, _tmp2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = B*_tmp0
     _tmp3 = _tmp2/math.sqrt(A**2 + B**2)
     _tmp4 = _tmp3*math.cos(phi)
@@ -2767,10 +2862,13 @@ def line_decoupling(q, eta, c, p):
 def _line_drift_constants(_p):
     """The terms of line_drift that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp0 = 1/b
     _tmp4 = L*_tmp0
     _tmp7 = (1/2)*r
-    return (_tmp0, _tmp4, _tmp7,)
+    _k1 = -_tmp0 * _tmp7
+    _k2 = 1 / 2 * _tmp0
+    return (_k0, _tmp0, _tmp4, _tmp7, _k1, _k2,)
 
 
 #: (p, _line_drift_constants(p)) of the latest parameter vector.
@@ -2786,15 +2884,15 @@ def _line_drift_single(_q, _eta, _c, _p):
     _c = _LINE_DRIFT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINE_DRIFT_CONSTANTS[0] = (_p[:], _line_drift_constants(_p))
-    _tmp0, _tmp4, _tmp7, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp0, _tmp4, _tmp7, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = A*theta_l_dot
     _tmp2 = A*theta_r_dot
     _tmp3 = B*theta_r_dot
     _tmp5 = B*theta_l_dot
     _tmp6 = 1/math.sqrt(A**2 + B**2)
     _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*math.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*math.cos(phi)
-    _out_0_0 = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1/2)*_tmp0*_tmp8*r*theta_r_dot
+    _out_0_0 = _k1 * _tmp8 * theta_l_dot + _k2 * _tmp8 * r * theta_r_dot
     return [_out_0_0, 0]
 
 
@@ -2838,13 +2936,29 @@ def line_drift(q, eta, c, p):
     return _batched(_line_drift_rows, (_q, _eta, _c, _p,), (2,))
 
 
+def _line_det_decoupling_constants(_p):
+    """The terms of line_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = -1 / 2 * L * r ** 2
+    return (_k0, _k1,)
+
+
+#: (p, _line_det_decoupling_constants(p)) of the latest parameter vector.
+_LINE_DET_DECOUPLING_CONSTANTS = [(None, ())]
+
+
 def _line_det_decoupling_single(_q, _eta, _c, _p):
     """line_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _out_0_0 = -1/2*L*r**2*(A*math.sin(phi) - B*math.cos(phi))/(b*math.sqrt(A**2 + B**2))
+    _c = _LINE_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_det_decoupling_constants(_p))
+    _k0, _k1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _out_0_0 = _k1 * (A * math.sin(phi) - B * math.cos(phi)) / (b * math.sqrt(A ** 2 + B ** 2))
     return [_out_0_0]
 
 
@@ -2878,12 +2992,27 @@ def line_det_decoupling(q, eta, c, p):
     return _batched(_line_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
 
+def _line_det_factors_constants(_p):
+    """The terms of line_det_factors that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    return (_k0,)
+
+
+#: (p, _line_det_factors_constants(p)) of the latest parameter vector.
+_LINE_DET_FACTORS_CONSTANTS = [(None, ())]
+
+
 def _line_det_factors_single(_q, _eta, _c, _p):
     """line_det_factors for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _LINE_DET_FACTORS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_det_factors_constants(_p))
+    _k0, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _out_2_0 = A*math.sin(phi) - B*math.cos(phi)
     _out_4_0 = A**2 + B**2
     return [L, r, _out_2_0, b, _out_4_0]
@@ -2920,13 +3049,28 @@ def line_det_factors(q, eta, c, p):
     return _batched(_line_det_factors_rows, (_q, _eta, _c, _p,), (5,))
 
 
+def _line_det_factors_D_q_constants(_p):
+    """The terms of line_det_factors_D_q that read the parameters alone."""
+    _, _, _, _, _, _, b, r, _, = _p
+    _k0 = 1 / 2 * r
+    return (_k0,)
+
+
+#: (p, _line_det_factors_D_q_constants(p)) of the latest parameter vector.
+_LINE_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
+
+
 def _line_det_factors_D_q_single(_q, _eta, _c, _p):
     """line_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
     _, _, _, _, _, _, b, r, _, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = (1/2)*r*(A*math.cos(phi) + B*math.sin(phi))/b
+    _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_det_factors_D_q_constants(_p))
+    _k0, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = _k0 * (A * math.cos(phi) + B * math.sin(phi)) / b
     _out_2_3 = -_tmp0
     return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _tmp0, _out_2_3, 0, 0, 0, 0, 0, 0, 0, 0]
 
@@ -2965,11 +3109,12 @@ def line_det_factors_D_q(q, eta, c, p):
 def _line_terms_constants(_p):
     """The terms of line_terms that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp4 = (1/2)*r
     _tmp8 = 1/b
     _tmp9 = L*_tmp8
     _tmp19 = _tmp4*_tmp8
-    return (_tmp4, _tmp8, _tmp9, _tmp19,)
+    return (_k0, _tmp4, _tmp8, _tmp9, _tmp19,)
 
 
 #: (p, _line_terms_constants(p)) of the latest parameter vector.
@@ -2985,8 +3130,8 @@ def _line_terms_single(_q, _eta, _c, _p):
     _c = _LINE_TERMS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINE_TERMS_CONSTANTS[0] = (_p[:], _line_terms_constants(_p))
-    _tmp4, _tmp8, _tmp9, _tmp19, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp4, _tmp8, _tmp9, _tmp19, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = A**2 + B**2
     _tmp1 = 1/math.sqrt(_tmp0)
     _tmp2 = math.cos(phi)
@@ -3077,9 +3222,11 @@ def line_terms(q, eta, c, p):
 def _line_law_constants(_p):
     """The terms of line_law that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp4 = (1/2)*r
     _tmp9 = 1/b
     _tmp10 = L*_tmp9
+    _k1 = -_tmp10
     _tmp33 = r**2
     _tmp34 = (1/2)*_tmp33
     _tmp35 = -_tmp4
@@ -3092,7 +3239,7 @@ def _line_law_constants(_p):
     _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
     _tmp45 = _tmp43*m_c
     _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp42*_tmp45 + _tmp45
-    return (_tmp4, _tmp9, _tmp10, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46,)
+    return (_k0, _tmp4, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46,)
 
 
 #: (p, _line_law_constants(p)) of the latest parameter vector.
@@ -3109,8 +3256,8 @@ def _line_law_single(_q, _eta, _c, _g, _p):
     _c = _LINE_LAW_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINE_LAW_CONSTANTS[0] = (_p[:], _line_law_constants(_p))
-    _tmp4, _tmp9, _tmp10, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp4, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1/math.sqrt(A**2 + B**2)
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
@@ -3120,7 +3267,7 @@ def _line_law_single(_q, _eta, _c, _g, _p):
     _tmp7 = A*theta_r_dot
     _tmp8 = B*theta_r_dot
     _tmp11 = B*theta_l_dot
-    _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 + _tmp6 + _tmp7
+    _tmp12 = _k1 * _tmp11 + _tmp10 * _tmp8 + _tmp6 + _tmp7
     _tmp13 = _tmp0*_tmp4
     _tmp14 = _tmp1*_tmp13
     _tmp15 = _tmp10*_tmp6 - _tmp10*_tmp7 + _tmp11 + _tmp8
@@ -3240,6 +3387,7 @@ def line_law(q, eta, c, g, p):
 def _line_linearizing_torque_constants(_p):
     """The terms of line_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp0 = 1/b
     _tmp1 = L*_tmp0
     _tmp5 = (1/2)*r
@@ -3253,7 +3401,9 @@ def _line_linearizing_torque_constants(_p):
     _tmp22 = I_w + (1/2)*_tmp15*_tmp20 + _tmp15*m_w + _tmp16*_tmp19 + _tmp17*_tmp21 + _tmp17
     _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 - _tmp21*m_c + m_c)
     _tmp25 = (1/4)*_tmp18*d*m_c*r**3
-    return (_tmp0, _tmp1, _tmp5, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25,)
+    _k1 = -_tmp0
+    _k2 = 1 / 2 * _tmp0
+    return (_k0, _tmp0, _tmp1, _tmp5, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1, _k2,)
 
 
 #: (p, _line_linearizing_torque_constants(p)) of the latest parameter vector.
@@ -3269,8 +3419,8 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_linearizing_torque_constants(_p))
-    _tmp0, _tmp1, _tmp5, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp0, _tmp1, _tmp5, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp2 = B*_tmp1
     _tmp3 = math.cos(phi)
     _tmp4 = 1/math.sqrt(A**2 + B**2)
@@ -3286,7 +3436,7 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp24 = theta_l_dot - theta_r_dot
     _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
     _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
-    _drift_0_0 = -_tmp0*_tmp14*_tmp5*theta_l_dot + (1/2)*_tmp0*_tmp14*r*theta_r_dot
+    _drift_0_0 = _k1 * _tmp14 * _tmp5 * theta_l_dot + _k2 * _tmp14 * r * theta_r_dot
     _Vr_0_0 = -_tmp24*_tmp25*theta_l_dot
     _Vr_1_0 = _tmp24*_tmp25*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
@@ -3377,10 +3527,13 @@ def line_linearizing_torque(q, eta, v, c, p):
 def _circle_modified_output_constants(_p):
     """The terms of circle_modified_output that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp6 = (1/2)*r
+    _k1 = L ** 2
     _tmp11 = 1/b
     _tmp12 = L*_tmp11
-    return (_tmp6, _tmp11, _tmp12,)
+    _k2 = L * _tmp11
+    return (_k0, _tmp6, _k1, _tmp11, _tmp12, _k2,)
 
 
 #: (p, _circle_modified_output_constants(p)) of the latest parameter vector.
@@ -3396,8 +3549,8 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
     _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _circle_modified_output_constants(_p))
-    _tmp6, _tmp11, _tmp12, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp6, _k1, _tmp11, _tmp12, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
@@ -3405,7 +3558,7 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
     _tmp4 = L*_tmp3
     _tmp5 = x0 - xf
     _tmp7 = _tmp6*(theta_l_dot + theta_r_dot)
-    _tmp8 = 1/math.sqrt(L**2 + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
     _tmp9 = theta_l_dot*y0
     _tmp10 = theta_r_dot*yf
     _tmp13 = theta_r_dot*xf
@@ -3413,7 +3566,7 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
     _tmp15 = _tmp6*_tmp8
     _out_0_0 = -R + math.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
     _out_1_0 = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1
-    _out_2_0 = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0)
+    _out_2_0 = L * _tmp7 * _tmp8 + _tmp0 * _tmp15 * (-_tmp10 + _tmp12 * _tmp13 - _tmp12 * _tmp14 + _tmp12 * theta_l_dot * x0 - _tmp12 * theta_r_dot * x0 + _tmp9 - theta_l_dot * yf + theta_r_dot * y0) + _tmp15 * _tmp3 * (_k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp10 * _tmp12 - _tmp12 * _tmp9 - _tmp13 - _tmp14 + theta_l_dot * x0 + theta_r_dot * x0)
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -3469,10 +3622,12 @@ def circle_modified_output(q, eta, c, p):
 def _circle_modified_decoupling_constants(_p):
     """The terms of circle_modified_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp2 = 2*L
     _tmp5 = (1/2)*r
+    _k1 = L ** 2
     _tmp8 = L/b
-    return (_tmp2, _tmp5, _tmp8,)
+    return (_k0, _tmp2, _tmp5, _k1, _tmp8,)
 
 
 #: (p, _circle_modified_decoupling_constants(p)) of the latest parameter vector.
@@ -3487,13 +3642,13 @@ def _circle_modified_decoupling_single(_q, _eta, _c, _p):
     _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_decoupling_constants(_p))
-    _tmp2, _tmp5, _tmp8, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp2, _tmp5, _k1, _tmp8, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
-    _tmp6 = _tmp5/math.sqrt(L**2 + _tmp0*_tmp1*_tmp2 + _tmp2*_tmp3*_tmp4 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
     _tmp7 = L*_tmp6
     _tmp9 = _tmp8*x0 - _tmp8*xf
     _tmp10 = _tmp4*_tmp6
@@ -3557,10 +3712,14 @@ def circle_modified_decoupling(q, eta, c, p):
 def _circle_modified_drift_constants(_p):
     """The terms of circle_modified_drift that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp0 = 1/b
     _tmp2 = (1/2)*r
+    _k1 = L ** 2
     _tmp15 = L*_tmp0
-    return (_tmp0, _tmp2, _tmp15,)
+    _k2 = L * _tmp0
+    _k3 = _tmp0 * _tmp2
+    return (_k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3,)
 
 
 #: (p, _circle_modified_drift_constants(p)) of the latest parameter vector.
@@ -3576,8 +3735,8 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
     _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _circle_modified_drift_constants(_p))
-    _tmp0, _tmp2, _tmp15, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = theta_l_dot + theta_r_dot
     _tmp3 = L*_tmp1*_tmp2
     _tmp4 = x0 - xf
@@ -3586,7 +3745,7 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
     _tmp7 = y0 - yf
     _tmp8 = math.sin(phi)
     _tmp9 = L*_tmp8
-    _tmp10 = L**2 + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
     _tmp11 = _tmp10**(-3/2)
     _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
     _tmp13 = theta_l_dot*y0
@@ -3597,12 +3756,12 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
     _tmp19 = 1/math.sqrt(_tmp10)
     _tmp20 = _tmp2*_tmp5
     _tmp21 = _tmp19*_tmp20
-    _tmp22 = L*_tmp0*theta_l_dot*yf + L*_tmp0*theta_r_dot*y0 - _tmp13*_tmp15 - _tmp14*_tmp15 - _tmp16 - _tmp17 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp22 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp13 * _tmp15 - _tmp14 * _tmp15 - _tmp16 - _tmp17 + theta_l_dot * x0 + theta_r_dot * x0
     _tmp23 = _tmp2*_tmp8
     _tmp24 = _tmp19*_tmp23
     _tmp25 = _tmp18*_tmp23
     _tmp26 = _tmp20*_tmp22
-    _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp25 + _tmp12*_tmp26 + _tmp12*_tmp3 + _tmp18*_tmp21 - _tmp22*_tmp24)
+    _tmp27 = _k3 * (_tmp12 * _tmp25 + _tmp12 * _tmp26 + _tmp12 * _tmp3 + _tmp18 * _tmp21 - _tmp22 * _tmp24)
     _tmp28 = _tmp1*_tmp19
     _tmp29 = _tmp11*(-_tmp4 - _tmp6)
     _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot
@@ -3676,12 +3835,29 @@ def circle_modified_drift(q, eta, c, p):
     return _batched(_circle_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
 
 
+def _circle_modified_det_decoupling_constants(_p):
+    """The terms of circle_modified_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = 1 / 2 * r ** 2
+    _k2 = L ** 2
+    return (_k0, _k1, _k2,)
+
+
+#: (p, _circle_modified_det_decoupling_constants(p)) of the latest parameter vector.
+_CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS = [(None, ())]
+
+
 def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
     """circle_modified_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_det_decoupling_constants(_p))
+    _k0, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 2*xf
     _tmp1 = 2*yf
     _tmp2 = math.cos(phi)
@@ -3698,7 +3874,7 @@ def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
     _tmp13 = _tmp12*yf
     _tmp14 = _tmp10*x0
     _tmp15 = _tmp12*y0
-    _out_0_0 = (1/2)*r**2*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*math.sqrt(L**2 - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
+    _out_0_0 = _k1 * (-_tmp11 * a1 + _tmp11 - _tmp13 * a1 + _tmp13 + _tmp14 * a1 - _tmp14 + _tmp15 * a1 - _tmp15 + _tmp7 * a1 - _tmp7 - _tmp8 * x0 + _tmp8 * xf + _tmp9 * y0 - _tmp9 * yf) / (b * math.sqrt(_k2 - _tmp0 * _tmp3 - _tmp0 * x0 - _tmp1 * _tmp5 - _tmp1 * y0 + 2 * _tmp3 * x0 + 2 * _tmp5 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2))
     return [_out_0_0]
 
 
@@ -3748,12 +3924,28 @@ def circle_modified_det_decoupling(q, eta, c, p):
     return _batched(_circle_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
 
+def _circle_modified_det_factors_constants(_p):
+    """The terms of circle_modified_det_factors that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = L ** 2
+    return (_k0, _k1,)
+
+
+#: (p, _circle_modified_det_factors_constants(p)) of the latest parameter vector.
+_CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS = [(None, ())]
+
+
 def _circle_modified_det_factors_single(_q, _eta, _c, _p):
     """circle_modified_det_factors for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_constants(_p))
+    _k0, _k1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = a2*b
     _tmp1 = L*_tmp0
     _tmp2 = math.sin(phi)
@@ -3772,7 +3964,7 @@ def _circle_modified_det_factors_single(_q, _eta, _c, _p):
     _tmp15 = L*_tmp5
     _tmp16 = L*_tmp2
     _out_1_0 = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8
-    _out_3_0 = L**2 - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    _out_3_0 = _k1 - _tmp13 * _tmp15 - _tmp13 * x0 - _tmp14 * _tmp16 - _tmp14 * y0 + 2 * _tmp15 * x0 + 2 * _tmp16 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2
     return [r, _out_1_0, b, _out_3_0]
 
 
@@ -3827,9 +4019,12 @@ def circle_modified_det_factors(q, eta, c, p):
 def _circle_modified_det_factors_D_q_constants(_p):
     """The terms of circle_modified_det_factors_D_q that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp9 = (1/2)*r/b
     _tmp12 = 2*L
-    return (_tmp9, _tmp12,)
+    _k1 = -L
+    _k2 = 2 * L
+    return (_k0, _tmp9, _tmp12, _k1, _k2,)
 
 
 #: (p, _circle_modified_det_factors_D_q_constants(p)) of the latest parameter vector.
@@ -3844,8 +4039,8 @@ def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_D_q_constants(_p))
-    _tmp9, _tmp12, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp9, _tmp12, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*a1
     _tmp2 = _tmp0*_tmp1
@@ -3858,7 +4053,7 @@ def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     _tmp10 = _tmp9*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp2*y0 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp5*a1*yf - _tmp5*y0 - _tmp6*x0 - _tmp7*xf - _tmp8*x0)
     _tmp11 = 2*x0
     _tmp13 = 2*yf
-    _tmp14 = _tmp9*(-L*_tmp0*_tmp11 + 2*L*_tmp0*xf - L*_tmp13*_tmp3 + 2*L*_tmp3*y0)
+    _tmp14 = _tmp9 * (_k1 * _tmp0 * _tmp11 + _k2 * _tmp0 * xf - L * _tmp13 * _tmp3 + _k2 * _tmp3 * y0)
     _out_1_0 = -_tmp2 + _tmp3*a1*a2*b - _tmp5
     _out_1_1 = _tmp6 - _tmp7 + _tmp8
     _out_1_3 = -_tmp10
@@ -3921,11 +4116,16 @@ def circle_modified_det_factors_D_q(q, eta, c, p):
 def _circle_modified_terms_constants(_p):
     """The terms of circle_modified_terms that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp8 = (1/2)*r
+    _k1 = L ** 2
     _tmp20 = 1/b
     _tmp21 = L*_tmp20
+    _k2 = L * _tmp20
     _tmp39 = _tmp20*_tmp8
-    return (_tmp8, _tmp20, _tmp21, _tmp39,)
+    _k3 = 2 * L
+    _k4 = -L
+    return (_k0, _tmp8, _k1, _tmp20, _tmp21, _k2, _tmp39, _k3, _k4,)
 
 
 #: (p, _circle_modified_terms_constants(p)) of the latest parameter vector.
@@ -3941,8 +4141,8 @@ def _circle_modified_terms_single(_q, _eta, _c, _p):
     _c = _CIRCLE_MODIFIED_TERMS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_MODIFIED_TERMS_CONSTANTS[0] = (_p[:], _circle_modified_terms_constants(_p))
-    _tmp8, _tmp20, _tmp21, _tmp39, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp8, _k1, _tmp20, _tmp21, _k2, _tmp39, _k3, _k4, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
@@ -3956,7 +4156,7 @@ def _circle_modified_terms_single(_q, _eta, _c, _p):
     _tmp11 = 2*_tmp1
     _tmp12 = 2*xf
     _tmp13 = 2*yf
-    _tmp14 = L**2 - _tmp12*x0 - _tmp13*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    _tmp14 = _k1 - _tmp12 * x0 - _tmp13 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2
     _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14
     _tmp16 = 1/math.sqrt(_tmp15)
     _tmp17 = L*_tmp16
@@ -3967,7 +4167,7 @@ def _circle_modified_terms_single(_q, _eta, _c, _p):
     _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
     _tmp25 = _tmp0*_tmp8
     _tmp26 = _tmp16*_tmp25
-    _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp27 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp18 * _tmp21 - _tmp19 * _tmp21 - _tmp22 - _tmp23 + theta_l_dot * x0 + theta_r_dot * x0
     _tmp28 = _tmp4*_tmp8
     _tmp29 = _tmp16*_tmp28
     _tmp30 = _tmp17*_tmp8
@@ -3996,7 +4196,7 @@ def _circle_modified_terms_single(_q, _eta, _c, _p):
     _tmp54 = 2*x0
     _tmp55 = 2*y0
     _tmp56 = _tmp39*(L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp48*y0 - _tmp49*x0 - _tmp50*y0 - _tmp51*xf - _tmp52*yf - _tmp53*x0)
-    _tmp57 = _tmp39*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp54 - _tmp13*_tmp5)
+    _tmp57 = _tmp39 * (_k3 * _tmp0 * xf + _k3 * _tmp4 * y0 - _tmp1 * _tmp54 - _tmp13 * _tmp5)
     _out_0_0 = -R + math.sqrt(_tmp3**2 + _tmp7**2)
     _out_1_0 = _tmp8*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp9*a1
     _out_2_0 = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29
@@ -4005,7 +4205,7 @@ def _circle_modified_terms_single(_q, _eta, _c, _p):
     _out_5_0 = _tmp8*(-_tmp33 + a1 + a2)
     _out_6_0 = _tmp8*(_tmp33 + a1 - a2)
     _out_7_0 = theta_l_dot*(-_tmp40 + _tmp45) + theta_r_dot*(_tmp40 + _tmp45)
-    _out_10_0 = -L*_tmp46 + L*_tmp47 - _tmp48*x0 + _tmp48*xf + _tmp49*y0 - _tmp49*yf - _tmp50*x0 + _tmp50*xf - _tmp51*y0 + _tmp51*yf + _tmp52*x0 - _tmp52*xf + _tmp53*y0 - _tmp53*yf
+    _out_10_0 = _k4 * _tmp46 + L * _tmp47 - _tmp48 * x0 + _tmp48 * xf + _tmp49 * y0 - _tmp49 * yf - _tmp50 * x0 + _tmp50 * xf - _tmp51 * y0 + _tmp51 * yf + _tmp52 * x0 - _tmp52 * xf + _tmp53 * y0 - _tmp53 * yf
     _out_12_0 = -_tmp1*_tmp13 + _tmp1*_tmp55 - _tmp12*_tmp5 + _tmp14 + _tmp5*_tmp54
     _out_17_0 = _tmp4*a1*a2*b - _tmp48 - _tmp50
     _out_18_0 = _tmp49 - _tmp51 + _tmp53
@@ -4123,11 +4323,16 @@ def circle_modified_terms(q, eta, c, p):
 def _circle_modified_law_constants(_p):
     """The terms of circle_modified_law that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp9 = (1/2)*r
+    _k1 = L ** 2
     _tmp19 = 1/b
     _tmp20 = L*_tmp19
+    _k2 = L * _tmp19
+    _k3 = _tmp19 * _tmp9
     _tmp62 = r**2
     _tmp63 = (1/4)*_tmp62
+    _k4 = -L
     _tmp73 = 1/b**2
     _tmp74 = (1/4)*_tmp73*d*m_c*r**3
     _tmp75 = I_c*_tmp73
@@ -4136,7 +4341,7 @@ def _circle_modified_law_constants(_p):
     _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 - _tmp77*m_c + m_c)
     _tmp79 = _tmp63*m_c
     _tmp80 = I_w + (1/2)*_tmp62*_tmp76 + _tmp62*m_w + _tmp63*_tmp75 + _tmp77*_tmp79 + _tmp79
-    return (_tmp9, _tmp19, _tmp20, _tmp62, _tmp63, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80,)
+    return (_k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _k4, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80,)
 
 
 #: (p, _circle_modified_law_constants(p)) of the latest parameter vector.
@@ -4153,8 +4358,8 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _circle_modified_law_constants(_p))
-    _tmp9, _tmp19, _tmp20, _tmp62, _tmp63, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _k4, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
@@ -4168,7 +4373,7 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp11 = theta_l_dot - theta_r_dot
     _tmp12 = -_tmp11
     _tmp13 = _tmp10*a1 + _tmp12*_tmp9*a2*(1 - a1)
-    _tmp14 = L**2 + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp14 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
     _tmp15 = 1/math.sqrt(_tmp14)
     _tmp16 = L*_tmp15
     _tmp17 = theta_l_dot*y0
@@ -4178,7 +4383,7 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp23 = _tmp17 - _tmp18 + _tmp20*_tmp21 - _tmp20*_tmp22 + _tmp20*theta_l_dot*x0 - _tmp20*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
     _tmp24 = _tmp0*_tmp9
     _tmp25 = _tmp15*_tmp24
-    _tmp26 = L*_tmp19*theta_l_dot*yf + L*_tmp19*theta_r_dot*y0 - _tmp17*_tmp20 - _tmp18*_tmp20 - _tmp21 - _tmp22 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp26 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp17 * _tmp20 - _tmp18 * _tmp20 - _tmp21 - _tmp22 + theta_l_dot * x0 + theta_r_dot * x0
     _tmp27 = _tmp4*_tmp9
     _tmp28 = _tmp15*_tmp27
     _tmp29 = _tmp10*_tmp16 + _tmp23*_tmp25 + _tmp26*_tmp28
@@ -4204,7 +4409,7 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp49 = _tmp48*(_tmp1*_tmp6 - _tmp2*_tmp5)
     _tmp50 = _tmp23*_tmp24
     _tmp51 = _tmp26*_tmp27
-    _tmp52 = _tmp19*_tmp9*(_tmp23*_tmp28 - _tmp25*_tmp26 + _tmp47*_tmp49 + _tmp49*_tmp50 + _tmp49*_tmp51)
+    _tmp52 = _k3 * (_tmp23 * _tmp28 - _tmp25 * _tmp26 + _tmp47 * _tmp49 + _tmp49 * _tmp50 + _tmp49 * _tmp51)
     _tmp53 = _tmp10*_tmp15
     _tmp54 = -_tmp48*_tmp7
     _tmp55 = _tmp20*theta_l_dot - _tmp20*theta_r_dot
@@ -4222,7 +4427,7 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp69 = _tmp0*_tmp64
     _tmp70 = _tmp4*_tmp65
     _tmp71 = _tmp0*_tmp65
-    _tmp72 = -L*_tmp64 + L*_tmp65 - _tmp66*x0 + _tmp66*xf + _tmp67*y0 - _tmp67*yf - _tmp68*x0 + _tmp68*xf - _tmp69*y0 + _tmp69*yf + _tmp70*x0 - _tmp70*xf + _tmp71*y0 - _tmp71*yf
+    _tmp72 = _k4 * _tmp64 + L * _tmp65 - _tmp66 * x0 + _tmp66 * xf + _tmp67 * y0 - _tmp67 * yf - _tmp68 * x0 + _tmp68 * xf - _tmp69 * y0 + _tmp69 * yf + _tmp70 * x0 - _tmp70 * xf + _tmp71 * y0 - _tmp71 * yf
     _out_3_0 = -_tmp30
     _out_4_0 = -_tmp31
     _out_8_0 = (1/2)*(_tmp37**2 + _tmp39**2*_tmp63 + _tmp41**2*_tmp63 + _tmp44**2 + math.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43))
@@ -4354,9 +4559,13 @@ def circle_modified_law(q, eta, c, g, p):
 def _circle_modified_linearizing_torque_constants(_p):
     """The terms of circle_modified_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = L ** 2
     _tmp7 = (1/2)*r
     _tmp10 = 1/b
     _tmp11 = L*_tmp10
+    _k2 = L * _tmp10
+    _k3 = _tmp10 * _tmp7
     _tmp36 = r**2
     _tmp37 = (1/4)*_tmp36
     _tmp38 = _tmp37*m_c
@@ -4367,7 +4576,7 @@ def _circle_modified_linearizing_torque_constants(_p):
     _tmp43 = I_w + (1/2)*_tmp36*_tmp41 + _tmp36*m_w + _tmp37*_tmp40 + _tmp38*_tmp42 + _tmp38
     _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
     _tmp46 = (1/4)*_tmp39*d*m_c*r**3
-    return (_tmp7, _tmp10, _tmp11, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46,)
+    return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46,)
 
 
 #: (p, _circle_modified_linearizing_torque_constants(p)) of the latest parameter vector.
@@ -4383,15 +4592,15 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_modified_linearizing_torque_constants(_p))
-    _tmp7, _tmp10, _tmp11, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp2 = L*_tmp1
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = L**2 + 2*_tmp0*_tmp2 + 2*_tmp3*_tmp5 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
     _tmp8 = _tmp7/math.sqrt(_tmp6)
     _tmp9 = L*_tmp8
     _tmp12 = _tmp11*x0 - _tmp11*xf
@@ -4408,12 +4617,12 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp23 = theta_r_dot*xf
     _tmp24 = theta_l_dot*xf
     _tmp25 = _tmp11*_tmp23 - _tmp11*_tmp24 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp21 - _tmp22 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp26 = L*_tmp10*theta_l_dot*yf + L*_tmp10*theta_r_dot*y0 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp23 - _tmp24 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp26 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp11 * _tmp21 - _tmp11 * _tmp22 - _tmp23 - _tmp24 + theta_l_dot * x0 + theta_r_dot * x0
     _tmp27 = _tmp4*_tmp7
     _tmp28 = _tmp25*_tmp27
     _tmp29 = _tmp1*_tmp7
     _tmp30 = _tmp26*_tmp29
-    _tmp31 = _tmp10*_tmp7*(-_tmp13*_tmp26 + _tmp15*_tmp25 + _tmp18*_tmp20 + _tmp20*_tmp28 + _tmp20*_tmp30)
+    _tmp31 = _k3 * (-_tmp13 * _tmp26 + _tmp15 * _tmp25 + _tmp18 * _tmp20 + _tmp20 * _tmp28 + _tmp20 * _tmp30)
     _tmp32 = _tmp19*(-_tmp0 - _tmp2)
     _tmp33 = _tmp11*theta_l_dot - _tmp11*theta_r_dot
     _tmp34 = _tmp19*(-_tmp3 - _tmp5)
@@ -4537,9 +4746,10 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
 def _line_modified_output_constants(_p):
     """The terms of line_modified_output that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp3 = (1/2)*r
     _tmp7 = L/b
-    return (_tmp3, _tmp7,)
+    return (_k0, _tmp3, _tmp7,)
 
 
 #: (p, _line_modified_output_constants(p)) of the latest parameter vector.
@@ -4555,8 +4765,8 @@ def _line_modified_output_single(_q, _eta, _c, _p):
     _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _line_modified_output_constants(_p))
-    _tmp3, _tmp7, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp3, _tmp7, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1/math.sqrt(A**2 + B**2)
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
@@ -4617,9 +4827,10 @@ def line_modified_output(q, eta, c, p):
 def _line_modified_decoupling_constants(_p):
     """The terms of line_modified_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp0 = L/b
     _tmp2 = (1/2)*r
-    return (_tmp0, _tmp2,)
+    return (_k0, _tmp0, _tmp2,)
 
 
 #: (p, _line_modified_decoupling_constants(p)) of the latest parameter vector.
@@ -4634,8 +4845,8 @@ def _line_modified_decoupling_single(_q, _eta, _c, _p):
     _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_decoupling_constants(_p))
-    _tmp0, _tmp2, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp0, _tmp2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = B*_tmp0
     _tmp3 = _tmp2/math.sqrt(A**2 + B**2)
     _tmp4 = _tmp3*math.cos(phi)
@@ -4693,10 +4904,13 @@ def line_modified_decoupling(q, eta, c, p):
 def _line_modified_drift_constants(_p):
     """The terms of line_modified_drift that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp0 = 1/b
     _tmp4 = L*_tmp0
     _tmp7 = (1/2)*r
-    return (_tmp0, _tmp4, _tmp7,)
+    _k1 = -_tmp0 * _tmp7
+    _k2 = 1 / 2 * _tmp0
+    return (_k0, _tmp0, _tmp4, _tmp7, _k1, _k2,)
 
 
 #: (p, _line_modified_drift_constants(p)) of the latest parameter vector.
@@ -4712,15 +4926,15 @@ def _line_modified_drift_single(_q, _eta, _c, _p):
     _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _line_modified_drift_constants(_p))
-    _tmp0, _tmp4, _tmp7, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp0, _tmp4, _tmp7, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = A*theta_l_dot
     _tmp2 = A*theta_r_dot
     _tmp3 = B*theta_r_dot
     _tmp5 = B*theta_l_dot
     _tmp6 = 1/math.sqrt(A**2 + B**2)
     _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*math.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*math.cos(phi)
-    _out_0_0 = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1/2)*_tmp0*_tmp8*r*theta_r_dot
+    _out_0_0 = _k1 * _tmp8 * theta_l_dot + _k2 * _tmp8 * r * theta_r_dot
     return [_out_0_0, 0]
 
 
@@ -4764,16 +4978,32 @@ def line_modified_drift(q, eta, c, p):
     return _batched(_line_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
 
 
+def _line_modified_det_decoupling_constants(_p):
+    """The terms of line_modified_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = 1 / 2 * r ** 2
+    return (_k0, _k1,)
+
+
+#: (p, _line_modified_det_decoupling_constants(p)) of the latest parameter vector.
+_LINE_MODIFIED_DET_DECOUPLING_CONSTANTS = [(None, ())]
+
+
 def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
     """line_modified_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_det_decoupling_constants(_p))
+    _k0, _k1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = a2*b
-    _out_0_0 = (1/2)*r**2*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*math.sqrt(A**2 + B**2))
+    _out_0_0 = _k1 * (-A * L * _tmp0 * a1 - A * _tmp1 * _tmp2 + A * _tmp1 * a1 * a2 * b + B * L * _tmp1 * a1 - B * _tmp0 * _tmp2 + B * _tmp0 * a1 * a2 * b) / (b * math.sqrt(A ** 2 + B ** 2))
     return [_out_0_0]
 
 
@@ -4810,12 +5040,27 @@ def line_modified_det_decoupling(q, eta, c, p):
     return _batched(_line_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
 
+def _line_modified_det_factors_constants(_p):
+    """The terms of line_modified_det_factors that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    return (_k0,)
+
+
+#: (p, _line_modified_det_factors_constants(p)) of the latest parameter vector.
+_LINE_MODIFIED_DET_FACTORS_CONSTANTS = [(None, ())]
+
+
 def _line_modified_det_factors_single(_q, _eta, _c, _p):
     """line_modified_det_factors for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_modified_det_factors_constants(_p))
+    _k0, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = a2*b
@@ -4858,17 +5103,32 @@ def line_modified_det_factors(q, eta, c, p):
     return _batched(_line_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
 
 
+def _line_modified_det_factors_D_q_constants(_p):
+    """The terms of line_modified_det_factors_D_q that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    return (_k0,)
+
+
+#: (p, _line_modified_det_factors_D_q_constants(p)) of the latest parameter vector.
+_LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
+
+
 def _line_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     """line_modified_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_modified_det_factors_D_q_constants(_p))
+    _k0, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
     _tmp1 = L*a1
     _tmp2 = math.sin(phi)
     _tmp3 = a2*b
-    _tmp4 = (1/2)*r*(-A*_tmp0*_tmp1 - A*_tmp2*_tmp3*a1 + A*_tmp2*a2*b - B*_tmp0*_tmp3 + B*_tmp0*a1*a2*b - B*_tmp1*_tmp2)/b
+    _tmp4 = _k0 * (-A * _tmp0 * _tmp1 - A * _tmp2 * _tmp3 * a1 + A * _tmp2 * a2 * b - B * _tmp0 * _tmp3 + B * _tmp0 * a1 * a2 * b - B * _tmp1 * _tmp2) / b
     _out_1_3 = -_tmp4
     return [0, 0, 0, 0, 0, 0, _tmp4, _out_1_3, 0, 0, 0, 0, 0, 0, 0, 0]
 
@@ -4911,11 +5171,14 @@ def line_modified_det_factors_D_q(q, eta, c, p):
 def _line_modified_terms_constants(_p):
     """The terms of line_modified_terms that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp6 = (1/2)*r
     _tmp10 = 1/b
     _tmp11 = L*_tmp10
+    _k1 = -_tmp11
     _tmp22 = _tmp10*_tmp6
-    return (_tmp6, _tmp10, _tmp11, _tmp22,)
+    _k2 = 1 / 2 * _tmp10
+    return (_k0, _tmp6, _tmp10, _tmp11, _k1, _tmp22, _k2,)
 
 
 #: (p, _line_modified_terms_constants(p)) of the latest parameter vector.
@@ -4931,8 +5194,8 @@ def _line_modified_terms_single(_q, _eta, _c, _p):
     _c = _LINE_MODIFIED_TERMS_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINE_MODIFIED_TERMS_CONSTANTS[0] = (_p[:], _line_modified_terms_constants(_p))
-    _tmp6, _tmp10, _tmp11, _tmp22, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp6, _tmp10, _tmp11, _k1, _tmp22, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = A**2 + B**2
     _tmp1 = 1/math.sqrt(_tmp0)
     _tmp2 = math.cos(phi)
@@ -4943,7 +5206,7 @@ def _line_modified_terms_single(_q, _eta, _c, _p):
     _tmp8 = A*theta_r_dot
     _tmp9 = B*theta_r_dot
     _tmp12 = B*theta_l_dot
-    _tmp13 = -_tmp11*_tmp12 + _tmp11*_tmp9 + _tmp7 + _tmp8
+    _tmp13 = _k1 * _tmp12 + _tmp11 * _tmp9 + _tmp7 + _tmp8
     _tmp14 = _tmp1*_tmp6
     _tmp15 = _tmp14*_tmp2
     _tmp16 = _tmp11*_tmp7 - _tmp11*_tmp8 + _tmp12 + _tmp9
@@ -4963,7 +5226,7 @@ def _line_modified_terms_single(_q, _eta, _c, _p):
     _out_4_0 = _tmp15*(A - _tmp18) + _tmp17*(B + _tmp19)
     _out_5_0 = _tmp6*(-_tmp20 + a1 + a2)
     _out_6_0 = _tmp6*(_tmp20 + a1 - a2)
-    _out_7_0 = (1/2)*_tmp10*_tmp21*r*theta_r_dot - _tmp21*_tmp22*theta_l_dot
+    _out_7_0 = _k2 * _tmp21 * r * theta_r_dot - _tmp21 * _tmp22 * theta_l_dot
     _out_10_0 = -A*_tmp2*_tmp24 + A*_tmp2*a1*a2*b - A*_tmp23 + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp25*_tmp4
     _out_20_0 = -_tmp26
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0, _out_6_0, _out_7_0, 0, r, _out_10_0, b, _tmp0, 0, 0, 0, 0, 0, 0, _tmp26, _out_20_0, 0, 0, 0, 0, 0, 0, 0, 0]
@@ -5039,9 +5302,12 @@ def line_modified_terms(q, eta, c, p):
 def _line_modified_law_constants(_p):
     """The terms of line_modified_law that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp6 = (1/2)*r
     _tmp13 = 1/b
     _tmp14 = L*_tmp13
+    _k1 = -_tmp13
+    _k2 = 1 / 2 * _tmp13
     _tmp42 = r**2
     _tmp43 = (1/4)*_tmp42
     _tmp48 = 1/b**2
@@ -5052,7 +5318,7 @@ def _line_modified_law_constants(_p):
     _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 - _tmp52*m_c + m_c)
     _tmp54 = _tmp43*m_c
     _tmp55 = I_w + (1/2)*_tmp42*_tmp51 + _tmp42*m_w + _tmp43*_tmp50 + _tmp52*_tmp54 + _tmp54
-    return (_tmp6, _tmp13, _tmp14, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55,)
+    return (_k0, _tmp6, _tmp13, _tmp14, _k1, _k2, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55,)
 
 
 #: (p, _line_modified_law_constants(p)) of the latest parameter vector.
@@ -5069,8 +5335,8 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     _c = _LINE_MODIFIED_LAW_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _line_modified_law_constants(_p))
-    _tmp6, _tmp13, _tmp14, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp6, _tmp13, _tmp14, _k1, _k2, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1/math.sqrt(A**2 + B**2)
     _tmp1 = math.cos(phi)
     _tmp2 = L*_tmp1
@@ -5106,7 +5372,7 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp35 = -_tmp30 + (1/2)*_tmp31*_tmp34*r
     _tmp36 = 1/_tmp35
     _tmp37 = (1/2)*_tmp0*_tmp1*_tmp19*r - _tmp16*_tmp20
-    _tmp38 = -_tmp13*_tmp37*_tmp6*theta_r_dot + (1/2)*_tmp13*_tmp37*r*theta_l_dot - _tmp22
+    _tmp38 = _k1 * _tmp37 * _tmp6 * theta_r_dot + _k2 * _tmp37 * r * theta_l_dot - _tmp22
     _tmp39 = _tmp31*_tmp6
     _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp39)
     _tmp41 = _tmp36*(-_tmp23*_tmp34 - _tmp29*_tmp38)
@@ -5220,6 +5486,7 @@ def line_modified_law(q, eta, c, g, p):
 def _line_modified_linearizing_torque_constants(_p):
     """The terms of line_modified_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp0 = 1/b
     _tmp1 = L*_tmp0
     _tmp5 = (1/2)*r
@@ -5233,7 +5500,9 @@ def _line_modified_linearizing_torque_constants(_p):
     _tmp23 = I_w + (1/2)*_tmp16*_tmp21 + _tmp16*m_w + _tmp17*_tmp20 + _tmp18*_tmp22 + _tmp18
     _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c)
     _tmp26 = (1/4)*_tmp19*d*m_c*r**3
-    return (_tmp0, _tmp1, _tmp5, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26,)
+    _k1 = -_tmp0
+    _k2 = 1 / 2 * _tmp0
+    return (_k0, _tmp0, _tmp1, _tmp5, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1, _k2,)
 
 
 #: (p, _line_modified_linearizing_torque_constants(p)) of the latest parameter vector.
@@ -5249,8 +5518,8 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p != _c[0]:
         _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_modified_linearizing_torque_constants(_p))
-    _tmp0, _tmp1, _tmp5, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, = _c[1]
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0, _tmp0, _tmp1, _tmp5, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp2 = B*_tmp1
     _tmp3 = math.cos(phi)
     _tmp4 = 1/math.sqrt(A**2 + B**2)
@@ -5269,7 +5538,7 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
     _Phi_1_0 = _tmp5*(-_tmp10 + a1 + a2)
     _Phi_1_1 = _tmp5*(_tmp10 + a1 - a2)
-    _drift_0_0 = -_tmp0*_tmp15*_tmp5*theta_l_dot + (1/2)*_tmp0*_tmp15*r*theta_r_dot
+    _drift_0_0 = _k1 * _tmp15 * _tmp5 * theta_l_dot + _k2 * _tmp15 * r * theta_r_dot
     _Vr_0_0 = -_tmp25*_tmp26*theta_l_dot
     _Vr_1_0 = _tmp25*_tmp26*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0

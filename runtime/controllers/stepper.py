@@ -1,4 +1,4 @@
-"""Path following at kernel speed: the compiled stepper between the decisions Python takes.
+"""Path following at kernel speed: the generated stepper between the decisions Python takes.
 
 The C backend of a model with the generated path-following law (derive/emit/law.py) has
 ``path_following_run`` (kernels.c, "Path-following stepper"): it advances rows through
@@ -13,8 +13,12 @@ is never missed for a rounding difference; an instant stopped early for nothing 
 Python instant. The records (every ``record_every``-th instant and the last) go into one
 caller-owned buffer, in instant order, whether C or Python took the instant.
 
-Used for ``method = "rk4"``, ``feedback = "sampled"`` on the C backend when the stepper is
-built (:func:`available`); the NumPy backend runs the Python loop.
+The NumPy backend's kernels.py has the same stepper in Python (``path_following_run``,
+rendered from the same law description by templates/path_following.py.jinja): a single run
+goes through it the same way, about 30 us an instant against the controller's 0.5 ms.
+
+Used for ``method = "rk4"``, ``feedback = "sampled"`` when the stepper is generated
+(:func:`available`): single runs on both backends, batches on C.
 """
 
 from __future__ import annotations
