@@ -24,11 +24,16 @@ def test_c_matches_numpy(cbuilt, model, kernel):
     # relative to each entry, with a floor at 1e-12 of the kernel's largest value (an entry
     # that cancels to ~0 has no relative accuracy left in either backend)
     scale = np.max(np.abs(want[finite]), initial=0.0)
-    np.testing.assert_allclose(got[finite], want[finite], rtol=1e-12, atol=1e-12 * scale,
+    # from four speeds the backends solve by S^T M S differently (C: the adjugate; NumPy:
+    # LDL^T, derive/emit/pybody.py, whose residual tests/numeric/test_numpy_kernels.py checks):
+    # they agree to the adjugate's accuracy, ~1e-11 at the UR5's worst random state
+    rtol = 1e-10 if kernel == "forward_dynamics" and len(manifest(model)["speeds"]) >= 4 \
+        else 1e-12
+    np.testing.assert_allclose(got[finite], want[finite], rtol=rtol, atol=rtol * scale,
                                err_msg=f"{model}.{kernel} (seed {SEED})")
     # one state (the single-call path) agrees as well
     one = getattr(C, kernel)(*[a[0] for a in args])
-    np.testing.assert_allclose(one, want[0], rtol=1e-12, atol=1e-12 * scale)
+    np.testing.assert_allclose(one, want[0], rtol=rtol, atol=rtol * scale)
     assert np.shape(one) == np.shape(getattr(N, kernel)(*[a[0] for a in args]))
 
 
