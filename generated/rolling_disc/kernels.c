@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1fed34ffb6c623e3d269a3a1ba5acc1dc585468221b6e5140853fdd730ab524b
+// inputs:   sha256:34f284c3ccc6493a58230e230f5eed3242ee58ce008c9dd70f4898e30f5852f0
 // content:  sha256:177003ded30b3c33ecd63de2653f0d2a867b4fd25995f331661db4390b3ce4bf
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:c07afd18e5e96b52c6b0064067c32030f18848d5385fb78a13e2fd4ef9d6153f
-# content:  sha256:54a34b86d06c5805d1ad50c6c21f4a6341555b1b5990bed300a4c4fc16efbb39
+# inputs:   sha256:367ee514b754ae1fe1e1c488ffade005f0ace47f2cc64358d9b74d03ae98b59f
+# content:  sha256:ce26811215cbebef22e97af6211a41d472d275f5d12d3ba55170044510194a62
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "02887c90ac13db7c68f4a0ff84615d2e3a9caf715add874e5be670b2e844084b"
+MANIFEST_SHA256 = "b47ee8562f9195acf823367c120ee8104093e4192643abe2009555c1394b8665"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

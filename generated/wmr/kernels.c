@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1a231512e5a8cd1d6a8c73df50f8183cd37a7bf368da7931ccf6709fcf0cb7ea
-// content:  sha256:b7dfb9511d24a0222d8b0eaae94f4153fe18e776712de16ecc9c34204ae27ed1
+// inputs:   sha256:841818f87e1aa0ab6a0035e124e27d28cc6b892a8dec60685e7e0bb2ecdb4d94
+// content:  sha256:2cf6aebded09aec85e393803caa4af6fe56a9f44c5345d7c39fe264d8280c037
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -2130,6 +2130,151 @@ const nhgen_kernel_meta *wmr_lookahead_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * lookahead_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_lookahead_terms(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (19) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp3 = L*_tmp2;
+    const double _tmp4 = theta_l_dot + theta_r_dot;
+    const double _tmp5 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp0*_tmp5;
+    const double _tmp7 = theta_l_dot - theta_r_dot;
+    const double _tmp8 = (1.0/b);
+    const double _tmp9 = _tmp5*_tmp8;
+    const double _tmp10 = _tmp3*_tmp9;
+    const double _tmp11 = _tmp2*_tmp5;
+    const double _tmp12 = _tmp1*_tmp9;
+    const double _tmp13 = (theta_l_dot*theta_l_dot);
+    const double _tmp14 = (theta_r_dot*theta_r_dot);
+    const double _tmp15 = _tmp13 - _tmp14;
+    const double _tmp16 = (1.0/4.0)*(r*r);
+    const double _tmp17 = _tmp16*_tmp8;
+    const double _tmp18 = _tmp16*(-_tmp13 - _tmp14 + 2*theta_l_dot*theta_r_dot)/(b*b);
+    /* Outputs */
+    double _blk_out[25] = {0.0};
+    _blk_out[0] = _tmp1 + x0;
+    _blk_out[1] = _tmp3 + y0;
+    _blk_out[2] = _tmp10*_tmp7 + _tmp4*_tmp6;
+    _blk_out[3] = _tmp11*_tmp4 - _tmp12*_tmp7;
+    _blk_out[4] = (1.0/2.0)*_tmp0*r - _tmp10;
+    _blk_out[5] = _tmp10 + _tmp6;
+    _blk_out[6] = _tmp11 + _tmp12;
+    _blk_out[7] = -_tmp12 + (1.0/2.0)*_tmp2*r;
+    _blk_out[8] = _tmp1*_tmp18 + _tmp15*_tmp17*_tmp2;
+    _blk_out[9] = -_tmp0*_tmp15*_tmp17 + _tmp18*_tmp3;
+    _blk_out[10] = L;
+    _blk_out[11] = r;
+    _blk_out[12] = b;
+    /* Total ops: 50 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_lookahead_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_lookahead_terms(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_lookahead_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_lookahead_terms(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_lookahead_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_lookahead_terms(q, eta, p, out);
+}
+
+void wmr_lookahead_terms_packed(const double *restrict in, double *restrict out)
+{
+    one_lookahead_terms(in + 0, in + 4, in + 6, out);
+}
+
+void wmr_lookahead_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[25 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_lookahead_terms(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 25; ++j)
+                out[(i0 + l) * 25 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta lookahead_terms_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta lookahead_terms_meta_ = {
+    "lookahead_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 3, lookahead_terms_args_,
+    1, {25, 1}, 25, 50,
+};
+
+const nhgen_kernel_meta *wmr_lookahead_terms_meta(void)
+{
+    return &lookahead_terms_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * lookahead_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -2991,6 +3136,205 @@ static const nhgen_kernel_meta circle_det_factors_D_q_meta_ = {
 const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void)
 {
     return &circle_det_factors_D_q_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * circle_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double R = _c[2 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (49) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = y0 - yf;
+    const double _tmp3 = _tmp1 + _tmp2;
+    const double _tmp4 = nhgen_cos(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = x0 - xf;
+    const double _tmp7 = _tmp5 + _tmp6;
+    const double _tmp8 = (1.0/2.0)*r;
+    const double _tmp9 = _tmp8*(theta_l_dot + theta_r_dot);
+    const double _tmp10 = 2*_tmp5;
+    const double _tmp11 = 2*_tmp1;
+    const double _tmp12 = 2*xf;
+    const double _tmp13 = 2*yf;
+    const double _tmp14 = (L*L) - _tmp12*x0 - _tmp13*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    const double _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14;
+    const double _tmp16 = (1.0/sqrt(_tmp15));
+    const double _tmp17 = L*_tmp16;
+    const double _tmp18 = theta_l_dot*y0;
+    const double _tmp19 = theta_r_dot*yf;
+    const double _tmp20 = (1.0/b);
+    const double _tmp21 = L*_tmp20;
+    const double _tmp22 = theta_r_dot*xf;
+    const double _tmp23 = theta_l_dot*xf;
+    const double _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp25 = _tmp0*_tmp8;
+    const double _tmp26 = _tmp16*_tmp25;
+    const double _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp28 = _tmp4*_tmp8;
+    const double _tmp29 = _tmp16*_tmp28;
+    const double _tmp30 = _tmp17*_tmp8;
+    const double _tmp31 = _tmp21*x0 - _tmp21*xf;
+    const double _tmp32 = _tmp21*y0 - _tmp21*yf;
+    const double _tmp33 = L*_tmp9;
+    const double _tmp34 = (1.0/(_tmp15*sqrt(_tmp15)));
+    const double _tmp35 = _tmp34*(_tmp1*_tmp6 - _tmp2*_tmp5);
+    const double _tmp36 = _tmp24*_tmp25;
+    const double _tmp37 = _tmp27*_tmp28;
+    const double _tmp38 = _tmp20*_tmp8;
+    const double _tmp39 = _tmp38*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp33*_tmp35 + _tmp35*_tmp36 + _tmp35*_tmp37);
+    const double _tmp40 = _tmp16*_tmp9;
+    const double _tmp41 = -_tmp34*_tmp7;
+    const double _tmp42 = _tmp21*theta_l_dot - _tmp21*theta_r_dot;
+    const double _tmp43 = -_tmp3*_tmp34;
+    const double _tmp44 = _tmp25*(_tmp0*_tmp40 - _tmp29*_tmp42 + _tmp33*_tmp43 + _tmp36*_tmp43 + _tmp37*_tmp43) + _tmp28*(_tmp26*_tmp42 + _tmp33*_tmp41 + _tmp36*_tmp41 + _tmp37*_tmp41 + _tmp4*_tmp40);
+    const double _tmp45 = 2*x0;
+    const double _tmp46 = 2*y0;
+    const double _tmp47 = _tmp38*(_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf);
+    const double _tmp48 = _tmp38*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp45 - _tmp13*_tmp5);
+    /* Outputs */
+    double _blk_out[34] = {0.0};
+    _blk_out[0] = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
+    _blk_out[1] = _tmp9;
+    _blk_out[2] = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29;
+    _blk_out[3] = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30;
+    _blk_out[4] = _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30;
+    _blk_out[5] = _tmp8;
+    _blk_out[6] = _tmp8;
+    _blk_out[7] = theta_l_dot*(-_tmp39 + _tmp44) + theta_r_dot*(_tmp39 + _tmp44);
+    _blk_out[9] = L;
+    _blk_out[10] = r;
+    _blk_out[11] = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf;
+    _blk_out[12] = b;
+    _blk_out[13] = -_tmp1*_tmp13 + _tmp1*_tmp46 - _tmp12*_tmp5 + _tmp14 + _tmp45*_tmp5;
+    _blk_out[22] = _tmp0;
+    _blk_out[23] = -_tmp4;
+    _blk_out[24] = _tmp47;
+    _blk_out[25] = -_tmp47;
+    _blk_out[30] = _tmp10 - _tmp12 + _tmp45;
+    _blk_out[31] = _tmp11 - _tmp13 + _tmp46;
+    _blk_out[32] = _tmp48;
+    _blk_out[33] = -_tmp48;
+    /* Total ops: 209 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_terms(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_circle_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_terms(q, eta, c, p, out);
+}
+
+void wmr_circle_terms_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_terms(in + 0, in + 4, in + 6, in + 9, out);
+}
+
+void wmr_circle_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[34 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_circle_terms(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 34; ++j)
+                out[(i0 + l) * 34 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_terms_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "xf,yf,R", "constants of the circle outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_terms_meta_ = {
+    "circle_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 4, circle_terms_args_,
+    1, {34, 1}, 34, 209,
+};
+
+const nhgen_kernel_meta *wmr_circle_terms_meta(void)
+{
+    return &circle_terms_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -4008,6 +4352,171 @@ static const nhgen_kernel_meta line_det_factors_D_q_meta_ = {
 const nhgen_kernel_meta *wmr_line_det_factors_D_q_meta(void)
 {
     return &line_det_factors_D_q_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * line_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double C = _c[2 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (21) */
+    const double _tmp0 = (A*A) + (B*B);
+    const double _tmp1 = (1.0/sqrt(_tmp0));
+    const double _tmp2 = nhgen_cos(phi);
+    const double _tmp3 = nhgen_sin(phi);
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = A*theta_l_dot;
+    const double _tmp6 = A*theta_r_dot;
+    const double _tmp7 = B*theta_r_dot;
+    const double _tmp8 = (1.0/b);
+    const double _tmp9 = L*_tmp8;
+    const double _tmp10 = B*theta_l_dot;
+    const double _tmp11 = -_tmp10*_tmp9 + _tmp5 + _tmp6 + _tmp7*_tmp9;
+    const double _tmp12 = _tmp1*_tmp4;
+    const double _tmp13 = _tmp12*_tmp2;
+    const double _tmp14 = _tmp10 + _tmp5*_tmp9 - _tmp6*_tmp9 + _tmp7;
+    const double _tmp15 = _tmp12*_tmp3;
+    const double _tmp16 = B*_tmp9;
+    const double _tmp17 = A*_tmp9;
+    const double _tmp18 = (1.0/2.0)*_tmp1*_tmp14*_tmp2*r - _tmp11*_tmp15;
+    const double _tmp19 = _tmp4*_tmp8;
+    const double _tmp20 = _tmp19*(A*_tmp2 + B*_tmp3);
+    /* Outputs */
+    double _blk_out[34] = {0.0};
+    _blk_out[0] = _tmp1*(A*(L*_tmp2 + x0) + B*(L*_tmp3 + y0) + C);
+    _blk_out[1] = _tmp4*(theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp11*_tmp13 + _tmp14*_tmp15;
+    _blk_out[3] = _tmp13*(A + _tmp16) + _tmp15*(B - _tmp17);
+    _blk_out[4] = _tmp13*(A - _tmp16) + _tmp15*(B + _tmp17);
+    _blk_out[5] = _tmp4;
+    _blk_out[6] = _tmp4;
+    _blk_out[7] = -_tmp18*_tmp19*theta_l_dot + (1.0/2.0)*_tmp18*_tmp8*r*theta_r_dot;
+    _blk_out[9] = L;
+    _blk_out[10] = r;
+    _blk_out[11] = A*_tmp3 - B*_tmp2;
+    _blk_out[12] = b;
+    _blk_out[13] = _tmp0;
+    _blk_out[24] = _tmp20;
+    _blk_out[25] = -_tmp20;
+    /* Total ops: 76 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_terms(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_line_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_terms(q, eta, c, p, out);
+}
+
+void wmr_line_terms_packed(const double *restrict in, double *restrict out)
+{
+    one_line_terms(in + 0, in + 4, in + 6, in + 9, out);
+}
+
+void wmr_line_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[3 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[34 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 3; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_line_terms(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 34; ++j)
+                out[(i0 + l) * 34 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_terms_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 3, "A,B,C", "constants of the line outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_terms_meta_ = {
+    "line_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 4, line_terms_args_,
+    1, {34, 1}, 34, 76,
+};
+
+const nhgen_kernel_meta *wmr_line_terms_meta(void)
+{
+    return &line_terms_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -5094,6 +5603,210 @@ const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * circle_modified_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_circle_modified_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double xf = _c[0 * _ld];
+    const double yf = _c[1 * _ld];
+    const double R = _c[2 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (58) */
+    const double _tmp0 = nhgen_sin(phi);
+    const double _tmp1 = L*_tmp0;
+    const double _tmp2 = y0 - yf;
+    const double _tmp3 = _tmp1 + _tmp2;
+    const double _tmp4 = nhgen_cos(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = x0 - xf;
+    const double _tmp7 = _tmp5 + _tmp6;
+    const double _tmp8 = (1.0/2.0)*r;
+    const double _tmp9 = _tmp8*(theta_l_dot + theta_r_dot);
+    const double _tmp10 = 2*_tmp5;
+    const double _tmp11 = 2*_tmp1;
+    const double _tmp12 = 2*xf;
+    const double _tmp13 = 2*yf;
+    const double _tmp14 = (L*L) - _tmp12*x0 - _tmp13*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
+    const double _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14;
+    const double _tmp16 = (1.0/sqrt(_tmp15));
+    const double _tmp17 = L*_tmp16;
+    const double _tmp18 = theta_l_dot*y0;
+    const double _tmp19 = theta_r_dot*yf;
+    const double _tmp20 = (1.0/b);
+    const double _tmp21 = L*_tmp20;
+    const double _tmp22 = theta_r_dot*xf;
+    const double _tmp23 = theta_l_dot*xf;
+    const double _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp25 = _tmp0*_tmp8;
+    const double _tmp26 = _tmp16*_tmp25;
+    const double _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp28 = _tmp4*_tmp8;
+    const double _tmp29 = _tmp16*_tmp28;
+    const double _tmp30 = _tmp17*_tmp8;
+    const double _tmp31 = _tmp21*x0 - _tmp21*xf;
+    const double _tmp32 = _tmp21*y0 - _tmp21*yf;
+    const double _tmp33 = a1*a2;
+    const double _tmp34 = L*_tmp9;
+    const double _tmp35 = (1.0/(_tmp15*sqrt(_tmp15)));
+    const double _tmp36 = _tmp35*(_tmp1*_tmp6 - _tmp2*_tmp5);
+    const double _tmp37 = _tmp24*_tmp25;
+    const double _tmp38 = _tmp27*_tmp28;
+    const double _tmp39 = _tmp20*_tmp8;
+    const double _tmp40 = _tmp39*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp34*_tmp36 + _tmp36*_tmp37 + _tmp36*_tmp38);
+    const double _tmp41 = _tmp16*_tmp9;
+    const double _tmp42 = -_tmp35*_tmp7;
+    const double _tmp43 = _tmp21*theta_l_dot - _tmp21*theta_r_dot;
+    const double _tmp44 = -_tmp3*_tmp35;
+    const double _tmp45 = _tmp25*(_tmp0*_tmp41 - _tmp29*_tmp43 + _tmp34*_tmp44 + _tmp37*_tmp44 + _tmp38*_tmp44) + _tmp28*(_tmp26*_tmp43 + _tmp34*_tmp42 + _tmp37*_tmp42 + _tmp38*_tmp42 + _tmp4*_tmp41);
+    const double _tmp46 = a2*b;
+    const double _tmp47 = _tmp33*b;
+    const double _tmp48 = _tmp1*a1;
+    const double _tmp49 = _tmp5*a1;
+    const double _tmp50 = _tmp4*_tmp46;
+    const double _tmp51 = _tmp0*_tmp46;
+    const double _tmp52 = _tmp4*_tmp47;
+    const double _tmp53 = _tmp0*_tmp47;
+    const double _tmp54 = 2*x0;
+    const double _tmp55 = 2*y0;
+    const double _tmp56 = _tmp39*(L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp48*y0 - _tmp49*x0 - _tmp50*y0 - _tmp51*xf - _tmp52*yf - _tmp53*x0);
+    const double _tmp57 = _tmp39*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp54 - _tmp13*_tmp5);
+    /* Outputs */
+    double _blk_out[29] = {0.0};
+    _blk_out[0] = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
+    _blk_out[1] = _tmp8*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp9*a1;
+    _blk_out[2] = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29;
+    _blk_out[3] = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30;
+    _blk_out[4] = _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30;
+    _blk_out[5] = _tmp8*(-_tmp33 + a1 + a2);
+    _blk_out[6] = _tmp8*(_tmp33 + a1 - a2);
+    _blk_out[7] = theta_l_dot*(-_tmp40 + _tmp45) + theta_r_dot*(_tmp40 + _tmp45);
+    _blk_out[9] = r;
+    _blk_out[10] = -L*_tmp46 + L*_tmp47 - _tmp48*x0 + _tmp48*xf + _tmp49*y0 - _tmp49*yf - _tmp50*x0 + _tmp50*xf - _tmp51*y0 + _tmp51*yf + _tmp52*x0 - _tmp52*xf + _tmp53*y0 - _tmp53*yf;
+    _blk_out[11] = b;
+    _blk_out[12] = -_tmp1*_tmp13 + _tmp1*_tmp55 - _tmp12*_tmp5 + _tmp14 + _tmp5*_tmp54;
+    _blk_out[17] = _tmp4*a1*a2*b - _tmp48 - _tmp50;
+    _blk_out[18] = _tmp49 - _tmp51 + _tmp53;
+    _blk_out[19] = _tmp56;
+    _blk_out[20] = -_tmp56;
+    _blk_out[25] = _tmp10 - _tmp12 + _tmp54;
+    _blk_out[26] = _tmp11 - _tmp13 + _tmp55;
+    _blk_out[27] = _tmp57;
+    _blk_out[28] = -_tmp57;
+    /* Total ops: 287 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_circle_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_circle_modified_terms(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_circle_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_circle_modified_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_circle_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_circle_modified_terms(q, eta, c, p, out);
+}
+
+void wmr_circle_modified_terms_packed(const double *restrict in, double *restrict out)
+{
+    one_circle_modified_terms(in + 0, in + 4, in + 6, in + 11, out);
+}
+
+void wmr_circle_modified_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[29 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_circle_modified_terms(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 29; ++j)
+                out[(i0 + l) * 29 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta circle_modified_terms_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "xf,yf,R,a1,a2", "constants of the circle_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta circle_modified_terms_meta_ = {
+    "circle_modified_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 4, circle_modified_terms_args_,
+    1, {29, 1}, 29, 287,
+};
+
+const nhgen_kernel_meta *wmr_circle_modified_terms_meta(void)
+{
+    return &circle_modified_terms_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * circle_modified_law: path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_circle_modified_law(const double *_q, const double *_eta, const double *_c, const double *_g, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -6149,6 +6862,173 @@ const nhgen_kernel_meta *wmr_line_modified_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * line_modified_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_line_modified_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x0 = _q[0 * _ld];
+    const double y0 = _q[1 * _ld];
+    const double theta_r = _q[2 * _ld];
+    const double theta_l = _q[3 * _ld];
+    const double theta_r_dot = _eta[0 * _ld];
+    const double theta_l_dot = _eta[1 * _ld];
+    const double A = _c[0 * _ld];
+    const double B = _c[1 * _ld];
+    const double C = _c[2 * _ld];
+    const double a1 = _c[3 * _ld];
+    const double a2 = _c[4 * _ld];
+    const double b = _p[6 * _ld];
+    const double r = _p[7 * _ld];
+    const double L = _p[8 * _ld];
+    /* Abbreviations */
+    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
+    /* Intermediate terms (27) */
+    const double _tmp0 = (A*A) + (B*B);
+    const double _tmp1 = (1.0/sqrt(_tmp0));
+    const double _tmp2 = nhgen_cos(phi);
+    const double _tmp3 = L*_tmp2;
+    const double _tmp4 = nhgen_sin(phi);
+    const double _tmp5 = L*_tmp4;
+    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp7 = A*theta_l_dot;
+    const double _tmp8 = A*theta_r_dot;
+    const double _tmp9 = B*theta_r_dot;
+    const double _tmp10 = (1.0/b);
+    const double _tmp11 = L*_tmp10;
+    const double _tmp12 = B*theta_l_dot;
+    const double _tmp13 = -_tmp11*_tmp12 + _tmp11*_tmp9 + _tmp7 + _tmp8;
+    const double _tmp14 = _tmp1*_tmp6;
+    const double _tmp15 = _tmp14*_tmp2;
+    const double _tmp16 = _tmp11*_tmp7 - _tmp11*_tmp8 + _tmp12 + _tmp9;
+    const double _tmp17 = _tmp14*_tmp4;
+    const double _tmp18 = B*_tmp11;
+    const double _tmp19 = A*_tmp11;
+    const double _tmp20 = a1*a2;
+    const double _tmp21 = (1.0/2.0)*_tmp1*_tmp16*_tmp2*r - _tmp13*_tmp17;
+    const double _tmp22 = _tmp10*_tmp6;
+    const double _tmp23 = _tmp5*a1;
+    const double _tmp24 = a2*b;
+    const double _tmp25 = B*_tmp24;
+    const double _tmp26 = _tmp22*(-A*_tmp20*_tmp4*b - A*_tmp3*a1 + A*_tmp4*a2*b + B*_tmp2*a1*a2*b - B*_tmp23 - _tmp2*_tmp25);
+    /* Outputs */
+    double _blk_out[29] = {0.0};
+    _blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
+    _blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
+    _blk_out[2] = _tmp13*_tmp15 + _tmp16*_tmp17;
+    _blk_out[3] = _tmp15*(A + _tmp18) + _tmp17*(B - _tmp19);
+    _blk_out[4] = _tmp15*(A - _tmp18) + _tmp17*(B + _tmp19);
+    _blk_out[5] = _tmp6*(-_tmp20 + a1 + a2);
+    _blk_out[6] = _tmp6*(_tmp20 + a1 - a2);
+    _blk_out[7] = (1.0/2.0)*_tmp10*_tmp21*r*theta_r_dot - _tmp21*_tmp22*theta_l_dot;
+    _blk_out[9] = r;
+    _blk_out[10] = -A*_tmp2*_tmp24 + A*_tmp2*a1*a2*b - A*_tmp23 + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp25*_tmp4;
+    _blk_out[11] = b;
+    _blk_out[12] = _tmp0;
+    _blk_out[19] = _tmp26;
+    _blk_out[20] = -_tmp26;
+    /* Total ops: 126 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_line_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    eval_line_modified_terms(q, eta, c, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_line_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_line_modified_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
+}
+
+void wmr_line_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
+{
+    one_line_modified_terms(q, eta, c, p, out);
+}
+
+void wmr_line_modified_terms_packed(const double *restrict in, double *restrict out)
+{
+    one_line_modified_terms(in + 0, in + 4, in + 6, in + 11, out);
+}
+
+void wmr_line_modified_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[4 * NHGEN_LANES];
+    double b_eta[2 * NHGEN_LANES];
+    double b_c[5 * NHGEN_LANES];
+    double b_p[9 * NHGEN_LANES];
+    double b_out[29 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 4; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 5; ++j)
+                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
+            for (ptrdiff_t j = 0; j < 9; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_line_modified_terms(b_q, b_eta, b_c, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 29; ++j)
+                out[(i0 + l) * 29 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta line_modified_terms_args_[] = {
+    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
+    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
+    {"c", 5, "A,B,C,a1,a2", "constants of the line_modified outputs"},
+    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
+};
+
+static const nhgen_kernel_meta line_modified_terms_meta_ = {
+    "line_modified_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 4, line_modified_terms_args_,
+    1, {29, 1}, 29, 126,
+};
+
+const nhgen_kernel_meta *wmr_line_modified_terms_meta(void)
+{
+    return &line_modified_terms_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * line_modified_law: path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_line_modified_law(const double *_q, const double *_eta, const double *_c, const double *_g, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -6536,6 +7416,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &lookahead_det_decoupling_meta_,
     &lookahead_det_factors_meta_,
     &lookahead_det_factors_D_q_meta_,
+    &lookahead_terms_meta_,
     &lookahead_linearizing_torque_meta_,
     &circle_output_meta_,
     &circle_decoupling_meta_,
@@ -6543,6 +7424,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &circle_det_decoupling_meta_,
     &circle_det_factors_meta_,
     &circle_det_factors_D_q_meta_,
+    &circle_terms_meta_,
     &circle_law_meta_,
     &circle_linearizing_torque_meta_,
     &line_output_meta_,
@@ -6551,6 +7433,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &line_det_decoupling_meta_,
     &line_det_factors_meta_,
     &line_det_factors_D_q_meta_,
+    &line_terms_meta_,
     &line_law_meta_,
     &line_linearizing_torque_meta_,
     &circle_modified_output_meta_,
@@ -6559,6 +7442,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &circle_modified_det_decoupling_meta_,
     &circle_modified_det_factors_meta_,
     &circle_modified_det_factors_D_q_meta_,
+    &circle_modified_terms_meta_,
     &circle_modified_law_meta_,
     &circle_modified_linearizing_torque_meta_,
     &line_modified_output_meta_,
@@ -6567,6 +7451,7 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &line_modified_det_decoupling_meta_,
     &line_modified_det_factors_meta_,
     &line_modified_det_factors_D_q_meta_,
+    &line_modified_terms_meta_,
     &line_modified_law_meta_,
     &line_modified_linearizing_torque_meta_,
 };
