@@ -15,10 +15,11 @@ RK4 and zero-order hold of :func:`runtime.integrate.simulate` (``method = "rk4"`
   member with its own plant parameters; a member whose state becomes non-finite stops as
   ``integration_failure``.
 
-On the C backend a batch of up to :data:`STEPPER_ROWS` members goes through the compiled
-path-following stepper instead (runtime/controllers/stepper.py: each row in C between the
-instants at which the controller decides, those instants in Python as above, the same
-results to rounding).
+On the C backend with the compiled path-following stepper the batch goes through it instead
+(runtime/controllers/stepper.py: the rows advanced in C in lane blocks -- the law, the plant's
+RK4 and the metrics for a block of rows at a time, vectorized across the rows, and the rows
+split over threads -- between the instants at which the controller decides, those instants
+in Python as above; the same results to rounding).
 
 No trajectory is kept by default; the run metrics (runtime/metrics.py: convergence time,
 peak torque, direction, final errors) are accumulated on line. ``record=True`` also keeps
@@ -47,15 +48,10 @@ from runtime.integrate import rk4_step
 from runtime.metrics import Tracker
 from runtime.paths import project
 
-__all__ = ["OUTCOMES", "STEPPER_ROWS", "BatchResult", "MemberResult", "classify",
+__all__ = ["OUTCOMES", "BatchResult", "MemberResult", "classify",
            "simulate_batch"]
 
 OUTCOMES = ("converged", "singular_phi", "wrong_direction", "not_converged", "diverged")
-#: Batches up to this many members go through the compiled stepper (one row at a time in C,
-#: runtime/controllers/stepper.py); larger ones through the array law over all rows and the
-#: lane-blocked batch RK4, which is as fast per member there (measured on fig9's grid: 2.5 us
-#: against 2.0 us per member and instant at 2,500 members, machine loaded).
-STEPPER_ROWS = 256
 
 
 @dataclass
@@ -105,7 +101,7 @@ def classify(completed: bool, event_type: str | None, settled: bool,
 
 
 def simulate_batch(setups: Sequence[Any], record: bool = False,
-                   distance_max: float = 1e3) -> BatchResult:
+                   distance_max: float = 1e3, threads: int | None = None) -> BatchResult:
     """Simulate N path-following setups together.
 
     Parameters
@@ -119,6 +115,9 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
     distance_max : float
         A completed step with the look-ahead point farther than this from the desired path
         [m] stops the member as ``diverged``.
+    threads : int, optional
+        Threads the compiled stepper splits the rows over (default: every core; a sweep's
+        workers use 1).
 
     Returns
     -------
@@ -157,9 +156,9 @@ def simulate_batch(setups: Sequence[Any], record: bool = False,
     out = [s.table["output"] for s in setups]
     tracker = Tracker(np.array([o["settle_distance"] for o in out]),
                       np.array([o["settle_speed"] for o in out]), n, h)
-    if stepper.available(K, cfg) and N <= STEPPER_ROWS:  # C: rows between decisions in C
+    if stepper.available(K, cfg):  # C: rows between decisions in C
         got = stepper.simulate_rows(ctrl, mem, X, P, y2d, tracker, cfg, distance_max, record,
-                                    same_p)
+                                    same_p, threads)
         return _results(K, N, X.shape[1], got, tracker, record, wall0, n, h)
     completed = np.ones(N, bool)
     steps = np.zeros(N, int)

@@ -34,10 +34,15 @@ import numpy as np
 
 from runtime import cbuild, integrity
 
-__all__ = ["PARALLEL_MIN", "available", "load", "notice", "set_threads"]
+__all__ = ["PARALLEL_MIN", "STEPPER_PARALLEL_MIN", "available", "load", "notice", "set_threads"]
 
 #: Batches at least this large are split over the worker threads.
 PARALLEL_MIN = 16384
+#: The path-following stepper splits at least this many rows over the worker threads (each
+#: row is thousands of control instants: worth a thread from a few lane blocks on).
+STEPPER_PARALLEL_MIN = 32
+#: Rows per lane block of the stepper (NHGEN_LANES of kernels.c): the threads' shares.
+_LANES = 8
 _THREADS = max(1, int(os.environ.get("NHGEN_THREADS", os.cpu_count() or 1)))
 _POOL: concurrent.futures.ThreadPoolExecutor | None = None
 _NOTICED: set[str] = set()
@@ -280,25 +285,48 @@ def _path_following(mod: types.ModuleType, model: str, ffi: Any, lib: Any) -> No
     runtime/controllers/stepper.py)."""
     run = getattr(lib, f"{model}_path_following_run")
     layout = getattr(lib, f"{model}_path_following_layout")
-    names = ("memory", "settings", "stops", "diag")
+    names = ("memory", "settings", "stops", "diag", "track")
     setattr(mod, "PATH_FOLLOWING_LAYOUT", {  # noqa: B010 - a module built here
         n: tuple(ffi.string(layout(i)).decode().split(",")) for i, n in enumerate(names)})
     fb = ffi.from_buffer
+    null = ffi.NULL
 
     def path_following_run(x: np.ndarray, mem: np.ndarray, pc: np.ndarray, pp: np.ndarray,
                            settings: np.ndarray, k: np.ndarray, kend: int, h: float,
-                           substeps: int, every: int, rec: np.ndarray, nrec: np.ndarray,
-                           last: np.ndarray, why: np.ndarray) -> int:
+                           substeps: int, every: int, rec: np.ndarray | None,
+                           nrec: np.ndarray, last: np.ndarray | None, why: np.ndarray,
+                           track: np.ndarray | None = None, tail_from: int = 0,
+                           threads: int | None = None) -> int:
         """Advance the rows of ``x`` (n, nx) in place from their instants ``k`` (n,) towards
-        ``kend``; ``mem`` (fields, n), ``nrec``, ``last`` and ``why`` are updated, records
-        appended to ``rec`` (n, cap, nrec_width). Every array C-contiguous of its dtype
-        (float64; k and nrec int64 ``long``; why int32). Returns the rows stopped early."""
+        ``kend``; ``mem`` (fields, n), ``nrec``, ``last`` (the latest instant taken; None: not
+        kept) and ``why`` are updated, records appended to ``rec`` (n, cap, nrec_width;
+        None: none kept), the metrics of the
+        instants applied accumulated in ``track`` (n, len(layout["track"]); None: none).
+        Every array C-contiguous of its dtype (float64; k and nrec int64 ``long``; why
+        int32). Rows are split over ``threads`` (default: every core) when there are at
+        least :data:`STEPPER_PARALLEL_MIN` of them. Returns the rows stopped early."""
         n = x.shape[0]
-        return int(run(n, fb("double[]", x), fb("double[]", mem), fb("double[]", pc),
-                       fb("double[]", pp), fb("double[]", settings), fb("long[]", k),
-                       int(kend), float(h), int(substeps), int(every), fb("double[]", rec),
-                       int(rec.shape[1]), fb("long[]", nrec), fb("double[]", last),
-                       fb("int[]", why)))
+        cap = 0 if rec is None else int(rec.shape[1])
+        nthreads = _THREADS if threads is None else max(1, int(threads))
+        pm = fb("double[]", mem)
+
+        def part(i0: int, i1: int) -> int:
+            def rows(a: np.ndarray | None, ctype: str = "double[]") -> Any:
+                return null if a is None else fb(ctype, a[i0:i1])
+
+            return int(run(i1 - i0, rows(x), pm + i0, n, rows(pc), rows(pp), rows(settings),
+                           rows(k, "long[]"), int(kend), float(h), int(substeps), int(every),
+                           rows(rec), cap, rows(nrec, "long[]"), rows(last),
+                           rows(why, "int[]"), rows(track), int(tail_from)))
+
+        if nthreads == 1 or n < STEPPER_PARALLEL_MIN:
+            return part(0, n)
+        # whole lane blocks per thread
+        bounds = np.linspace(0, n // _LANES, nthreads + 1).astype(int) * _LANES
+        bounds[-1] = n
+        futs = [_pool().submit(part, int(a), int(b))
+                for a, b in zip(bounds[:-1], bounds[1:], strict=True) if b > a]
+        return sum(f.result() for f in futs)
 
     setattr(mod, "path_following_run", path_following_run)  # noqa: B010
 

@@ -115,7 +115,12 @@ SETTINGS = ("k1", "k2", "k3", "y2d", "a1_min", "gen", "mod", "hand_back", "cond_
 #: Why a row stopped (the stepper's ``why``): the run's end, a decision Python takes, or a
 #: full record buffer.
 STOPS = ("end", "segment", "hand_back", "trigger", "turn_side", "monitor", "torque",
-         "non_finite", "full")
+         "non_finite", "full", "far")
+#: The per-row metrics a batch's stepper accumulates (``track``; runtime/metrics.py:Tracker's
+#: row fields, after the inputs: settle distance and speed, y2d, the distance bound). A row
+#: whose look-ahead distance exceeds the bound stops as ``far`` after that instant's metrics.
+TRACK = ("sd", "ss", "y2d", "dmax", "last_bad", "last_ok", "peak", "last_y1", "last_ev",
+         "proj_sum", "proj_cnt", "samples")
 #: Path-following families the stepper selects among: (line?, modified?) -> family.
 FAMILIES = {(0, 0): "circle", (0, 1): "circle_modified", (1, 0): "line",
             (1, 1): "line_modified"}
@@ -152,5 +157,6 @@ def stepper_context(manifest: dict) -> dict | None:
             "n_observables": kernels["observables"]["shape"][0],
             "width": max(f["width"] for f in fams.values()),
             "memory": MEMORY, "settings": SETTINGS, "stops": STOPS, "diag": DIAG,
+            "track": TRACK,
             "n_record": len(manifest["coordinates"]) + len(manifest["speeds"])
             + len(manifest["inputs"]) + len(DIAG)}

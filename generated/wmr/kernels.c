@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bf3039cae7c5731bcc4424264ed6b7e223c55a275371b27212877d885842dbf3
-// content:  sha256:2cf6aebded09aec85e393803caa4af6fe56a9f44c5345d7c39fe264d8280c037
+// inputs:   sha256:3587261bf248916069e3adbed4baaed9400a4fd126fe9f9266f60029ab5d1aaf
+// content:  sha256:4abd79e5d2b6326150f78557455cd0252d2ee18ca82aa7a2067f6eb8887db48c
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -7607,8 +7607,17 @@ void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff
  * PF_MARGIN of its threshold), is not applied: the row stops there with why[i] saying
  * which test (PF_STOP_*), and the runtime takes that instant itself, exactly as without the
  * stepper (runtime/controllers/stepper.py). Every `every`-th instant is recorded as
- * [x, tau, diagnostics] in rec (n, cap, PF_NREC); `last` holds the latest instant applied.
- * Memory is field-major (PF_NF, n), fields PF_M_*; settings (n, PF_NS), PF_S_*.
+ * [x, tau, diagnostics] in rec (n, cap, PF_NREC; rec NULL: none); `last` (NULL: not kept)
+ * holds the latest instant applied. With `track` the metrics of runtime/metrics.py:Tracker
+ * are accumulated per row (PF_T_*), and a row beyond the batch's distance bound stops (far).
+ * Memory is field-major (PF_NF, mem_ld), fields PF_M_*; settings (n, PF_NS), PF_S_*.
+ *
+ * Eight rows or more go through a lane block (pf_run_block): NHGEN_LANES rows stored
+ * entry-major, the generated kernels (observables, <family>_law, RK4 of forward_dynamics)
+ * called once per instant for the whole block -- the loops the compiler vectorizes across
+ * the rows, with the same bits as the one-row call (same operations, no FMA contraction) --
+ * and the tests taken lane by lane; a lane whose row stops takes the next row. Fewer rows
+ * go one at a time (pf_run_one, the same code with one lane).
  * ------------------------------------------------------------------------------------- */
 enum {
     PF_M_segment = 0,
@@ -7665,6 +7674,7 @@ enum {
     PF_STOP_torque = 6,
     PF_STOP_non_finite = 7,
     PF_STOP_full = 8,
+    PF_STOP_far = 9,
     PF_NREC = 21
 };
 
@@ -7722,185 +7732,605 @@ static double pf_past_end(const double *s, const double px, const double py)
     return (m - gap) * s[PF_S_end6] - s[PF_S_end7];
 }
 
-typedef void (*pf_law_fn)(const double *restrict, const double *restrict, const double *restrict,
-                          const double *restrict, const double *restrict, double *restrict);
+/* Where each family's law kernel puts its blocks (family index: 2 line? + modified?). */
+static const int PF_Y1[4] = {0, 0, 0, 0};
+static const int PF_Y2[4] = {1, 1, 1, 1};
+static const int PF_Y1D[4] = {2, 2, 2, 2};
+static const int PF_V[4] = {3, 3, 3, 3};
+static const int PF_DET[4] = {7, 7, 7, 7};
+static const int PF_COND[4] = {8, 8, 8, 8};
+static const int PF_FAC[4] = {9, 9, 9, 9};
+static const int PF_NFAC[4] = {1, 1, 1, 1};
+static const int PF_TAU[4] = {10, 10, 10, 10};
 
-size_t wmr_path_following_run(size_t n, double *restrict x, double *restrict mem,
-                                  const double *restrict pc, const double *restrict pp,
-                                  const double *restrict set, long *restrict k, long kend,
-                                  double h, long substeps, long every, double *restrict rec,
-                                  long cap, long *restrict nrec, double *restrict last,
-                                  int *restrict why)
+/* The metrics of runtime/metrics.py:Tracker accumulated over the instants applied, per row
+   (track, (n, PF_NT)): inputs sd, ss (settle distance and speed), y2d, dmax (the batch's
+   distance bound), then the tracker's row fields. */
+enum {
+    PF_T_sd = 0,
+    PF_T_ss = 1,
+    PF_T_y2d = 2,
+    PF_T_dmax = 3,
+    PF_T_last_bad = 4,
+    PF_T_last_ok = 5,
+    PF_T_peak = 6,
+    PF_T_last_y1 = 7,
+    PF_T_last_ev = 8,
+    PF_T_proj_sum = 9,
+    PF_T_proj_cnt = 10,
+    PF_T_samples = 11,
+    PF_NT = 12
+};
+/* runtime/metrics.py:Tracker.add_many for one instant kk of one row: settled, the last
+   unsettled instant, peak |tau|, the last errors, the samples and, in the tail, the heading
+   projection. */
+static void pf_track(double *restrict tr, const long kk, const long tail_from, const double y1,
+                     const double ev, const double peak, const double proj)
 {
-    size_t stopped = 0;
+    const int ok = fabs(y1) < tr[PF_T_sd] && fabs(ev) < tr[PF_T_ss];
+    tr[PF_T_last_ok] = ok ? 1.0 : 0.0;
+    if (!ok && (double)kk > tr[PF_T_last_bad])
+        tr[PF_T_last_bad] = (double)kk;
+    if (peak > tr[PF_T_peak])
+        tr[PF_T_peak] = peak;
+    tr[PF_T_last_y1] = y1;
+    tr[PF_T_last_ev] = ev;
+    tr[PF_T_samples] += 1.0;
+    if (kk >= tail_from) {
+        tr[PF_T_proj_sum] += proj;
+        tr[PF_T_proj_cnt] += 1.0;
+    }
+}
+
+static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
+        double *restrict x, double *restrict mem, const double *restrict pc,
+        const double *restrict pp, const double *restrict set, long *restrict k,
+        const long kend, const double h, const long substeps, const long every,
+        double *restrict rec, const long cap, long *restrict nrec, double *restrict last,
+        int *restrict why, double *restrict track, const long tail_from)
+{
+    enum { L = 1, NX = WMR_NX, NQ = WMR_NQ, NP = WMR_NP,
+           NTAU = WMR_NTAU, NOB = 14, W = 12 };
     const double hsub = h / (double)substeps;
-    for (size_t i = 0; i < n; ++i) {
-        double *xi = x + i * WMR_NX;
-        const double *pci = pc + i * WMR_NP, *ppi = pp + i * WMR_NP;
-        const double *s = set + i * PF_NS;
-        const double g[4] = {s[PF_S_k1], s[PF_S_k2], s[PF_S_k3], s[PF_S_y2d]};
-        const int gen = s[PF_S_gen] != 0.0, mod = s[PF_S_mod] != 0.0;
-        double m[PF_NF];
-        for (ptrdiff_t f = 0; f < PF_NF; ++f)
-            m[f] = mem[f * (ptrdiff_t)n + (ptrdiff_t)i];
-        int stop = PF_STOP_end;
-        for (; k[i] < kend; ++k[i]) {
-            const int keep = (k[i] % every) == 0;
-            if (keep && nrec[i] >= cap) {
-                stop = PF_STOP_full;
-                break;
+    double bx[NX * L], bxn[NX * L], bpc[NP * L], bpp[NP * L], bg[4 * L], bc[5 * L] = {0.0};
+    double btau[NTAU * L] = {0.0}, ob[NOB * L], obp[NOB * L], law[4][W * L];
+    double m[PF_NF * L], sigma[L] = {0.0}, a1[L] = {0.0}, a2[L] = {0.0}, y1d[L] = {0.0};
+    double mt[3 * L] = {0.0};
+    const double *s[L];
+    size_t row[L], next = i0, stopped = 0;
+    long kk[L];
+    int act[L], stop[L], fam[L];
+#define PF_LOAD(l_, i_)                                                             \
+    do {                                                                            \
+        const ptrdiff_t ln = (l_);                                                  \
+        const size_t in = (i_);                                                     \
+        row[ln] = in;                                                               \
+        s[ln] = set + in * PF_NS;                                                   \
+        for (ptrdiff_t j = 0; j < NX; ++j)                                          \
+            bx[j * L + ln] = x[in * NX + j];                                        \
+        for (ptrdiff_t j = 0; j < NP; ++j) {                                        \
+            bpc[j * L + ln] = pc[in * NP + j];                                      \
+            bpp[j * L + ln] = pp[in * NP + j];                                      \
+        }                                                                           \
+        for (ptrdiff_t j = 0; j < 4; ++j)                                           \
+            bg[j * L + ln] = s[ln][PF_S_k1 + j]; /* k1, k2, k3, y2d */              \
+        for (ptrdiff_t f = 0; f < PF_NF; ++f)                                       \
+            m[f * L + ln] = mem[f * ld + (ptrdiff_t)in];                            \
+        kk[ln] = k[in];                                                             \
+        stop[ln] = PF_STOP_end;                                                     \
+        fam[ln] = 0;                                                                \
+    } while (0)
+    for (ptrdiff_t l = 0; l < L; ++l) {  /* a copy of the first row until a lane takes one */
+        PF_LOAD(l, i0);
+        act[l] = 0;
+    }
+    int held[L] = {0};
+    for (;;) {
+        /* a lane whose row stopped hands it back and takes the next row that has instants
+           left (a row at kend already is left as it is, why = end) */
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (act[l])
+                continue;
+            if (held[l]) {
+                const size_t i = row[l];
+                for (ptrdiff_t j = 0; j < NX; ++j)
+                    x[i * NX + j] = bx[j * L + l];
+                for (ptrdiff_t f = 0; f < PF_NF; ++f)
+                    mem[f * ld + (ptrdiff_t)i] = m[f * L + l];
+                k[i] = kk[l];
+                why[i] = stop[l];
+                stopped += stop[l] != PF_STOP_end;
+                held[l] = 0;
             }
-            const double *q = xi, *eta = xi + WMR_NQ;
-            double ob[14];
-            one_observables(q, eta, pci, ob);
-            const double phi = ob[0];
-            const double px = ob[8], py = ob[8 + 1];
-            const int T = m[PF_M_temp] == 1.0;
-            double sigma = m[PF_M_sigma];
-            if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
-                const double s_new = pf_mod2pi(m[PF_M_ts] * (m[PF_M_t_angle]
-                                                - atan2(py - m[PF_M_ty], px - m[PF_M_tx])));
-                if (s_new <= s[PF_S_hand_back] + PF_MARGIN || s_new - sigma > PF_PI - PF_MARGIN) {
-                    stop = PF_STOP_hand_back;
-                    break;
+            for (; next < i1 && !held[l]; ++next) {
+                if (k[next] >= kend) {
+                    why[next] = PF_STOP_end;
+                    continue;
                 }
-                sigma = s_new;
-            } else if (s[PF_S_end_kind] != 0.0
-                       && pf_past_end(s, px, py) >= -PF_MARGIN * (1.0 + s[PF_S_end7])) {
-                stop = PF_STOP_segment;
-                break;
+                PF_LOAD(l, next);
+                held[l] = act[l] = 1;
             }
-            const double desired[5] = {m[PF_M_dk], m[PF_M_da], m[PF_M_db], m[PF_M_dc], m[PF_M_dd]};
-            double y1d, xix, xiy;
-            pf_project(desired, px, py, &y1d, &xix, &xiy);
-            if (!T && gen && !(fabs(y1d) <= m[PF_M_dthr] * (1.0 - PF_MARGIN))) {
-                stop = PF_STOP_trigger;
-                break;
+        }
+#undef PF_LOAD
+        int live = 0, present = 0;
+        for (ptrdiff_t l = 0; l < L; ++l)
+            live |= act[l];
+        if (!live)
+            break;
+        one_observables(bx, bx + NQ * L, bpc, ob);
+        if (track)
+            one_observables(bx, bx + NQ * L, bpp, obp);
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+#define PF_HALT(code) { stop[l] = (code); act[l] = 0; continue; }
+#define PF_M(f) m[PF_M_##f * L + l]
+#define PF_OB(j) ob[(j) * L + l]
+            const double *sl = s[l];
+            if (rec && (kk[l] % every) == 0 && nrec[row[l]] >= cap)
+                PF_HALT(PF_STOP_full)
+            const double phi = PF_OB(0);
+            const double px = PF_OB(8), py = PF_OB(8 + 1);
+            const int T = PF_M(temp) == 1.0;
+            sigma[l] = PF_M(sigma);
+            if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
+                const double s_new = pf_mod2pi(PF_M(ts) * (PF_M(t_angle)
+                                                - atan2(py - PF_M(ty), px - PF_M(tx))));
+                if (s_new <= sl[PF_S_hand_back] + PF_MARGIN || s_new - sigma[l] > PF_PI - PF_MARGIN)
+                    PF_HALT(PF_STOP_hand_back)
+                sigma[l] = s_new;
+            } else if (sl[PF_S_end_kind] != 0.0
+                       && pf_past_end(sl, px, py) >= -PF_MARGIN * (1.0 + sl[PF_S_end7])) {
+                PF_HALT(PF_STOP_segment)
             }
-            const double active[5] = {T ? 0.0 : m[PF_M_dk], T ? m[PF_M_tx] : m[PF_M_da],
-                                      T ? m[PF_M_ty] : m[PF_M_db], T ? m[PF_M_tR] : m[PF_M_dc],
-                                      T ? m[PF_M_ts] : m[PF_M_dd]};
-            double a1 = m[PF_M_a1], a2 = m[PF_M_a2];
+            const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
+            double xix, xiy;
+            pf_project(desired, px, py, &y1d[l], &xix, &xiy);
+            if (!T && sl[PF_S_gen] != 0.0 && !(fabs(y1d[l]) <= PF_M(dthr) * (1.0 - PF_MARGIN)))
+                PF_HALT(PF_STOP_trigger)
+            const double active[5] = {T ? 0.0 : PF_M(dk), T ? PF_M(tx) : PF_M(da),
+                                      T ? PF_M(ty) : PF_M(db), T ? PF_M(tR) : PF_M(dc),
+                                      T ? PF_M(ts) : PF_M(dd)};
+            const int mod = sl[PF_S_mod] != 0.0;
+            a1[l] = PF_M(a1);
+            a2[l] = PF_M(a2);
             if (mod) {  /* a1 at the axle's closest point, a2 at the look-ahead point's */
                 const double ux = cos(phi), uy = sin(phi);
                 double d0, x0x, x0y;
-                pf_project(active, ob[6], ob[6 + 1], &d0, &x0x, &x0y);
-                a1 = 0.5 * (1.0 + x0x * ux + x0y * uy);
-                if (a1 < s[PF_S_a1_min])
-                    a1 = s[PF_S_a1_min];
+                pf_project(active, PF_OB(6), PF_OB(6 + 1), &d0, &x0x, &x0y);
+                a1[l] = 0.5 * (1.0 + x0x * ux + x0y * uy);
+                if (a1[l] < sl[PF_S_a1_min])
+                    a1[l] = sl[PF_S_a1_min];
                 if (T)
                     pf_project(active, px, py, &d0, &xix, &xiy);
                 const double cross = ux * xiy - uy * xix;
-                if (fabs(cross) < PF_MARGIN) {
-                    stop = PF_STOP_turn_side;
-                    break;
-                }
-                a2 = cross >= 0.0 ? 1.0 : -1.0;
+                if (fabs(cross) < PF_MARGIN)
+                    PF_HALT(PF_STOP_turn_side)
+                a2[l] = cross >= 0.0 ? 1.0 : -1.0;
             }
-            const int line = !T && m[PF_M_dk] == 1.0;
+            const int line = !T && PF_M(dk) == 1.0;
             /* runtime/paths.py:kernel_constants, then a1, a2 */
-            const double c[5] = {line ? -active[4] : active[1], line ? active[3] : active[2],
-                                 line ? active[4] * active[1] - active[3] * active[2] : active[3],
-                                 a1, a2};
-            double out[12];
-            int fam = (line ? 2 : 0) + (mod ? 1 : 0);
-            switch (fam) {
-            case 0:
-                one_circle_law(q, eta, c, g, pci, out);
-                break;
-            case 1:
-                one_circle_modified_law(q, eta, c, g, pci, out);
-                break;
-            case 2:
-                one_line_law(q, eta, c, g, pci, out);
-                break;
-            case 3:
-                one_line_modified_law(q, eta, c, g, pci, out);
-                break;
-            }
-            static const int Y1[4] = {0, 0, 0, 0};
-            static const int Y2[4] = {1, 1, 1, 1};
-            static const int Y1D[4] = {2, 2, 2, 2};
-            static const int V[4] = {3, 3, 3, 3};
-            static const int DET[4] = {7, 7, 7, 7};
-            static const int COND[4] = {8, 8, 8, 8};
-            static const int FAC[4] = {9, 9, 9, 9};
-            static const int NFAC[4] = {1, 1, 1, 1};
-            static const int TAU[4] = {10, 10, 10, 10};
-            const double det = out[DET[fam]], cond = out[COND[fam]];
+            bc[0 * L + l] = line ? -active[4] : active[1];
+            bc[1 * L + l] = line ? active[3] : active[2];
+            bc[2 * L + l] = line ? active[4] * active[1] - active[3] * active[2] : active[3];
+            bc[3 * L + l] = a1[l];
+            bc[4 * L + l] = a2[l];
+            fam[l] = (line ? 2 : 0) + (mod ? 1 : 0);
+            present |= 1 << fam[l];
+#undef PF_OB
+        }
+        if (present & (1 << 0))
+            one_circle_law(bx, bx + NQ * L, bc, bg, bpc, law[0]);
+        if (present & (1 << 1))
+            one_circle_modified_law(bx, bx + NQ * L, bc, bg, bpc, law[1]);
+        if (present & (1 << 2))
+            one_line_law(bx, bx + NQ * L, bc, bg, bpc, law[2]);
+        if (present & (1 << 3))
+            one_line_modified_law(bx, bx + NQ * L, bc, bg, bpc, law[3]);
+        live = 0;
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+            const double *sl = s[l];
+            const double *out = law[fam[l]];
+#define PF_OUT(j) out[(j) * L + l]
+            const double det = PF_OUT(PF_DET[fam[l]]), cond = PF_OUT(PF_COND[fam[l]]);
             double smin = INFINITY;
-            for (int j = 0; j < NFAC[fam]; ++j) {
-                double f = out[FAC[fam] + j];
+            for (int j = 0; j < PF_NFAC[fam[l]]; ++j) {
+                double f = PF_OUT(PF_FAC[fam[l]] + j);
                 if (f != f)
                     f = 0.0;  /* 0/0 and inf/inf: vanished (runtime/singularity.py) */
                 if (f < smin)
                     smin = f;
             }
             /* runtime/singularity.py:SingularityMonitor.codes, with the margin */
-            const double dp = m[PF_M_det_prev];
+            const double dp = PF_M(det_prev);
             const int crossed = dp == dp && dp != 0.0 && ((det > 0.0) != (dp > 0.0));
             if (!(det - det == 0.0) || det == 0.0 || crossed
-                || !(cond <= s[PF_S_cond_max] * (1.0 - PF_MARGIN))
-                || !(smin >= s[PF_S_factor_min] * (1.0 + PF_MARGIN))) {
-                stop = PF_STOP_monitor;
-                break;
-            }
-            const double *tau = out + TAU[fam];
+                || !(cond <= sl[PF_S_cond_max] * (1.0 - PF_MARGIN))
+                || !(smin >= sl[PF_S_factor_min] * (1.0 + PF_MARGIN)))
+                PF_HALT(PF_STOP_monitor)
             int big = 0;
-            for (int j = 0; j < WMR_NTAU; ++j)
-                big |= !(fabs(tau[j]) <= s[PF_S_torque_max] * (1.0 - PF_MARGIN));
-            if (big) {
-                stop = PF_STOP_torque;
-                break;
+            double peak = 0.0;
+            for (ptrdiff_t j = 0; j < NTAU; ++j) {
+                const double tj = PF_OUT(PF_TAU[fam[l]] + j);
+                btau[j * L + l] = tj;
+                big |= !(fabs(tj) <= sl[PF_S_torque_max] * (1.0 - PF_MARGIN));
+                peak = fabs(tj) > peak ? fabs(tj) : peak;
             }
-            double xn[WMR_NX];
-            for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-                xn[j] = xi[j];
-            for (long j = 0; j < substeps; ++j)
-                rk4_one(xn, tau, ppi, hsub);
-            if (!all_finite(xn, WMR_NX)) {
-                stop = PF_STOP_non_finite;
-                break;
+            if (big)
+                PF_HALT(PF_STOP_torque)
+#undef PF_OUT
+            if (track) {  /* runtime/metrics.py:Tracker.add, with the plant's observables */
+                const double *tr = track + row[l] * PF_NT;
+                const double ev = obp[1 * L + l] - tr[PF_T_y2d];
+                double proj = 0.0;
+                if (kk[l] >= tail_from) {  /* heading on the desired path's tangent at the axle */
+                    const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
+                    const double php = obp[0 * L + l];
+                    double d0, tgx, tgy;
+                    pf_project(desired, obp[6 * L + l], obp[(6 + 1) * L + l],
+                               &d0, &tgx, &tgy);
+                    proj = tgx * cos(php) + tgy * sin(php);
+                }
+                mt[0 * L + l] = ev;
+                mt[1 * L + l] = peak;
+                mt[2 * L + l] = proj;
             }
-            /* the instant is applied: record it, then commit memory and state */
-            m[PF_M_sigma] = sigma;
-            m[PF_M_a1] = a1;
-            m[PF_M_a2] = a2;
-            double *r = last + i * PF_NREC;
-            for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-                r[j] = xi[j];
-            for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
-                r[WMR_NX + j] = tau[j];
-            double *dg = r + WMR_NX + WMR_NTAU;
-            dg[0] = y1d;
-            dg[1] = out[Y1[fam]];
-            dg[2] = out[Y1D[fam]];
-            dg[3] = out[Y2[fam]];
-            dg[4] = det;
-            dg[5] = cond;
-            dg[6] = m[PF_M_temp];
-            dg[7] = m[PF_M_segment];
-            dg[8] = m[PF_M_case];
-            dg[9] = a1;
-            dg[10] = a2;
-            dg[11] = out[V[fam]];
-            dg[12] = out[V[fam] + 1];
-            if (keep) {
-                double *dst = rec + ((ptrdiff_t)i * cap + nrec[i]) * PF_NREC;
+            live = 1;
+        }
+        if (!live)
+            continue;
+        for (ptrdiff_t j = 0; j < NX * L; ++j)
+            bxn[j] = bx[j];
+        for (long j = 0; j < substeps; ++j)
+            rk4_one(bxn, btau, bpp, hsub);
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+            int finite = 1;
+            for (ptrdiff_t j = 0; j < NX; ++j)
+                finite &= bxn[j * L + l] - bxn[j * L + l] == 0.0;
+            if (!finite)
+                PF_HALT(PF_STOP_non_finite)
+            /* the instant is taken: record it and its metrics, then (unless the row went
+               beyond the distance bound) commit memory and state */
+            const double *out = law[fam[l]];
+            const int fa = fam[l];
+            PF_M(sigma) = sigma[l];
+            PF_M(a1) = a1[l];
+            PF_M(a2) = a2[l];
+            double r[PF_NREC];
+            for (ptrdiff_t j = 0; j < NX; ++j)
+                r[j] = bx[j * L + l];
+            for (ptrdiff_t j = 0; j < NTAU; ++j)
+                r[NX + j] = btau[j * L + l];
+            double *dg = r + NX + NTAU;
+            dg[0] = y1d[l];
+            dg[1] = out[PF_Y1[fa] * L + l];
+            dg[2] = out[PF_Y1D[fa] * L + l];
+            dg[3] = out[PF_Y2[fa] * L + l];
+            dg[4] = out[PF_DET[fa] * L + l];
+            dg[5] = out[PF_COND[fa] * L + l];
+            dg[6] = PF_M(temp);
+            dg[7] = PF_M(segment);
+            dg[8] = PF_M(case);
+            dg[9] = a1[l];
+            dg[10] = a2[l];
+            dg[11] = out[PF_V[fa] * L + l];
+            dg[12] = out[(PF_V[fa] + 1) * L + l];
+            if (last)
+                for (ptrdiff_t j = 0; j < PF_NREC; ++j)
+                    last[row[l] * PF_NREC + j] = r[j];
+            if (rec && (kk[l] % every) == 0) {
+                double *dst = rec + ((ptrdiff_t)row[l] * cap + nrec[row[l]]) * PF_NREC;
                 for (ptrdiff_t j = 0; j < PF_NREC; ++j)
                     dst[j] = r[j];
-                nrec[i] += 1;
+                nrec[row[l]] += 1;
             }
-            m[PF_M_det_prev] = det;
-            for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-                xi[j] = xn[j];
+            if (track) {
+                double *tr = track + row[l] * PF_NT;
+                pf_track(tr, kk[l], tail_from, y1d[l], mt[0 * L + l], mt[1 * L + l],
+                         mt[2 * L + l]);
+                if (!(fabs(y1d[l]) <= tr[PF_T_dmax]))  /* diverged: counted, not applied */
+                    PF_HALT(PF_STOP_far)
+            }
+            PF_M(det_prev) = dg[4];
+            for (ptrdiff_t j = 0; j < NX; ++j)
+                bx[j * L + l] = bxn[j * L + l];
+            kk[l] += 1;
+            if (kk[l] >= kend)
+                act[l] = 0;  /* stop stays PF_STOP_end */
         }
-        for (ptrdiff_t f = 0; f < PF_NF; ++f)
-            mem[f * (ptrdiff_t)n + (ptrdiff_t)i] = m[f];
-        why[i] = stop;
-        stopped += stop != PF_STOP_end;
+#undef PF_M
+#undef PF_HALT
     }
     return stopped;
+}
+
+static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
+        double *restrict x, double *restrict mem, const double *restrict pc,
+        const double *restrict pp, const double *restrict set, long *restrict k,
+        const long kend, const double h, const long substeps, const long every,
+        double *restrict rec, const long cap, long *restrict nrec, double *restrict last,
+        int *restrict why, double *restrict track, const long tail_from)
+{
+    enum { L = NHGEN_LANES, NX = WMR_NX, NQ = WMR_NQ, NP = WMR_NP,
+           NTAU = WMR_NTAU, NOB = 14, W = 12 };
+    const double hsub = h / (double)substeps;
+    double bx[NX * L], bxn[NX * L], bpc[NP * L], bpp[NP * L], bg[4 * L], bc[5 * L] = {0.0};
+    double btau[NTAU * L] = {0.0}, ob[NOB * L], obp[NOB * L], law[4][W * L];
+    double m[PF_NF * L], sigma[L] = {0.0}, a1[L] = {0.0}, a2[L] = {0.0}, y1d[L] = {0.0};
+    double mt[3 * L] = {0.0};
+    const double *s[L];
+    size_t row[L], next = i0, stopped = 0;
+    long kk[L];
+    int act[L], stop[L], fam[L];
+#define PF_LOAD(l_, i_)                                                             \
+    do {                                                                            \
+        const ptrdiff_t ln = (l_);                                                  \
+        const size_t in = (i_);                                                     \
+        row[ln] = in;                                                               \
+        s[ln] = set + in * PF_NS;                                                   \
+        for (ptrdiff_t j = 0; j < NX; ++j)                                          \
+            bx[j * L + ln] = x[in * NX + j];                                        \
+        for (ptrdiff_t j = 0; j < NP; ++j) {                                        \
+            bpc[j * L + ln] = pc[in * NP + j];                                      \
+            bpp[j * L + ln] = pp[in * NP + j];                                      \
+        }                                                                           \
+        for (ptrdiff_t j = 0; j < 4; ++j)                                           \
+            bg[j * L + ln] = s[ln][PF_S_k1 + j]; /* k1, k2, k3, y2d */              \
+        for (ptrdiff_t f = 0; f < PF_NF; ++f)                                       \
+            m[f * L + ln] = mem[f * ld + (ptrdiff_t)in];                            \
+        kk[ln] = k[in];                                                             \
+        stop[ln] = PF_STOP_end;                                                     \
+        fam[ln] = 0;                                                                \
+    } while (0)
+    for (ptrdiff_t l = 0; l < L; ++l) {  /* a copy of the first row until a lane takes one */
+        PF_LOAD(l, i0);
+        act[l] = 0;
+    }
+    int held[L] = {0};
+    for (;;) {
+        /* a lane whose row stopped hands it back and takes the next row that has instants
+           left (a row at kend already is left as it is, why = end) */
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (act[l])
+                continue;
+            if (held[l]) {
+                const size_t i = row[l];
+                for (ptrdiff_t j = 0; j < NX; ++j)
+                    x[i * NX + j] = bx[j * L + l];
+                for (ptrdiff_t f = 0; f < PF_NF; ++f)
+                    mem[f * ld + (ptrdiff_t)i] = m[f * L + l];
+                k[i] = kk[l];
+                why[i] = stop[l];
+                stopped += stop[l] != PF_STOP_end;
+                held[l] = 0;
+            }
+            for (; next < i1 && !held[l]; ++next) {
+                if (k[next] >= kend) {
+                    why[next] = PF_STOP_end;
+                    continue;
+                }
+                PF_LOAD(l, next);
+                held[l] = act[l] = 1;
+            }
+        }
+#undef PF_LOAD
+        int live = 0, present = 0;
+        for (ptrdiff_t l = 0; l < L; ++l)
+            live |= act[l];
+        if (!live)
+            break;
+        block_observables(bx, bx + NQ * L, bpc, ob);
+        if (track)
+            block_observables(bx, bx + NQ * L, bpp, obp);
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+#define PF_HALT(code) { stop[l] = (code); act[l] = 0; continue; }
+#define PF_M(f) m[PF_M_##f * L + l]
+#define PF_OB(j) ob[(j) * L + l]
+            const double *sl = s[l];
+            if (rec && (kk[l] % every) == 0 && nrec[row[l]] >= cap)
+                PF_HALT(PF_STOP_full)
+            const double phi = PF_OB(0);
+            const double px = PF_OB(8), py = PF_OB(8 + 1);
+            const int T = PF_M(temp) == 1.0;
+            sigma[l] = PF_M(sigma);
+            if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
+                const double s_new = pf_mod2pi(PF_M(ts) * (PF_M(t_angle)
+                                                - atan2(py - PF_M(ty), px - PF_M(tx))));
+                if (s_new <= sl[PF_S_hand_back] + PF_MARGIN || s_new - sigma[l] > PF_PI - PF_MARGIN)
+                    PF_HALT(PF_STOP_hand_back)
+                sigma[l] = s_new;
+            } else if (sl[PF_S_end_kind] != 0.0
+                       && pf_past_end(sl, px, py) >= -PF_MARGIN * (1.0 + sl[PF_S_end7])) {
+                PF_HALT(PF_STOP_segment)
+            }
+            const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
+            double xix, xiy;
+            pf_project(desired, px, py, &y1d[l], &xix, &xiy);
+            if (!T && sl[PF_S_gen] != 0.0 && !(fabs(y1d[l]) <= PF_M(dthr) * (1.0 - PF_MARGIN)))
+                PF_HALT(PF_STOP_trigger)
+            const double active[5] = {T ? 0.0 : PF_M(dk), T ? PF_M(tx) : PF_M(da),
+                                      T ? PF_M(ty) : PF_M(db), T ? PF_M(tR) : PF_M(dc),
+                                      T ? PF_M(ts) : PF_M(dd)};
+            const int mod = sl[PF_S_mod] != 0.0;
+            a1[l] = PF_M(a1);
+            a2[l] = PF_M(a2);
+            if (mod) {  /* a1 at the axle's closest point, a2 at the look-ahead point's */
+                const double ux = cos(phi), uy = sin(phi);
+                double d0, x0x, x0y;
+                pf_project(active, PF_OB(6), PF_OB(6 + 1), &d0, &x0x, &x0y);
+                a1[l] = 0.5 * (1.0 + x0x * ux + x0y * uy);
+                if (a1[l] < sl[PF_S_a1_min])
+                    a1[l] = sl[PF_S_a1_min];
+                if (T)
+                    pf_project(active, px, py, &d0, &xix, &xiy);
+                const double cross = ux * xiy - uy * xix;
+                if (fabs(cross) < PF_MARGIN)
+                    PF_HALT(PF_STOP_turn_side)
+                a2[l] = cross >= 0.0 ? 1.0 : -1.0;
+            }
+            const int line = !T && PF_M(dk) == 1.0;
+            /* runtime/paths.py:kernel_constants, then a1, a2 */
+            bc[0 * L + l] = line ? -active[4] : active[1];
+            bc[1 * L + l] = line ? active[3] : active[2];
+            bc[2 * L + l] = line ? active[4] * active[1] - active[3] * active[2] : active[3];
+            bc[3 * L + l] = a1[l];
+            bc[4 * L + l] = a2[l];
+            fam[l] = (line ? 2 : 0) + (mod ? 1 : 0);
+            present |= 1 << fam[l];
+#undef PF_OB
+        }
+        if (present & (1 << 0))
+            block_circle_law(bx, bx + NQ * L, bc, bg, bpc, law[0]);
+        if (present & (1 << 1))
+            block_circle_modified_law(bx, bx + NQ * L, bc, bg, bpc, law[1]);
+        if (present & (1 << 2))
+            block_line_law(bx, bx + NQ * L, bc, bg, bpc, law[2]);
+        if (present & (1 << 3))
+            block_line_modified_law(bx, bx + NQ * L, bc, bg, bpc, law[3]);
+        live = 0;
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+            const double *sl = s[l];
+            const double *out = law[fam[l]];
+#define PF_OUT(j) out[(j) * L + l]
+            const double det = PF_OUT(PF_DET[fam[l]]), cond = PF_OUT(PF_COND[fam[l]]);
+            double smin = INFINITY;
+            for (int j = 0; j < PF_NFAC[fam[l]]; ++j) {
+                double f = PF_OUT(PF_FAC[fam[l]] + j);
+                if (f != f)
+                    f = 0.0;  /* 0/0 and inf/inf: vanished (runtime/singularity.py) */
+                if (f < smin)
+                    smin = f;
+            }
+            /* runtime/singularity.py:SingularityMonitor.codes, with the margin */
+            const double dp = PF_M(det_prev);
+            const int crossed = dp == dp && dp != 0.0 && ((det > 0.0) != (dp > 0.0));
+            if (!(det - det == 0.0) || det == 0.0 || crossed
+                || !(cond <= sl[PF_S_cond_max] * (1.0 - PF_MARGIN))
+                || !(smin >= sl[PF_S_factor_min] * (1.0 + PF_MARGIN)))
+                PF_HALT(PF_STOP_monitor)
+            int big = 0;
+            double peak = 0.0;
+            for (ptrdiff_t j = 0; j < NTAU; ++j) {
+                const double tj = PF_OUT(PF_TAU[fam[l]] + j);
+                btau[j * L + l] = tj;
+                big |= !(fabs(tj) <= sl[PF_S_torque_max] * (1.0 - PF_MARGIN));
+                peak = fabs(tj) > peak ? fabs(tj) : peak;
+            }
+            if (big)
+                PF_HALT(PF_STOP_torque)
+#undef PF_OUT
+            if (track) {  /* runtime/metrics.py:Tracker.add, with the plant's observables */
+                const double *tr = track + row[l] * PF_NT;
+                const double ev = obp[1 * L + l] - tr[PF_T_y2d];
+                double proj = 0.0;
+                if (kk[l] >= tail_from) {  /* heading on the desired path's tangent at the axle */
+                    const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
+                    const double php = obp[0 * L + l];
+                    double d0, tgx, tgy;
+                    pf_project(desired, obp[6 * L + l], obp[(6 + 1) * L + l],
+                               &d0, &tgx, &tgy);
+                    proj = tgx * cos(php) + tgy * sin(php);
+                }
+                mt[0 * L + l] = ev;
+                mt[1 * L + l] = peak;
+                mt[2 * L + l] = proj;
+            }
+            live = 1;
+        }
+        if (!live)
+            continue;
+        for (ptrdiff_t j = 0; j < NX * L; ++j)
+            bxn[j] = bx[j];
+        for (long j = 0; j < substeps; ++j)
+            rk4_block(bxn, btau, bpp, hsub);
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+            int finite = 1;
+            for (ptrdiff_t j = 0; j < NX; ++j)
+                finite &= bxn[j * L + l] - bxn[j * L + l] == 0.0;
+            if (!finite)
+                PF_HALT(PF_STOP_non_finite)
+            /* the instant is taken: record it and its metrics, then (unless the row went
+               beyond the distance bound) commit memory and state */
+            const double *out = law[fam[l]];
+            const int fa = fam[l];
+            PF_M(sigma) = sigma[l];
+            PF_M(a1) = a1[l];
+            PF_M(a2) = a2[l];
+            double r[PF_NREC];
+            for (ptrdiff_t j = 0; j < NX; ++j)
+                r[j] = bx[j * L + l];
+            for (ptrdiff_t j = 0; j < NTAU; ++j)
+                r[NX + j] = btau[j * L + l];
+            double *dg = r + NX + NTAU;
+            dg[0] = y1d[l];
+            dg[1] = out[PF_Y1[fa] * L + l];
+            dg[2] = out[PF_Y1D[fa] * L + l];
+            dg[3] = out[PF_Y2[fa] * L + l];
+            dg[4] = out[PF_DET[fa] * L + l];
+            dg[5] = out[PF_COND[fa] * L + l];
+            dg[6] = PF_M(temp);
+            dg[7] = PF_M(segment);
+            dg[8] = PF_M(case);
+            dg[9] = a1[l];
+            dg[10] = a2[l];
+            dg[11] = out[PF_V[fa] * L + l];
+            dg[12] = out[(PF_V[fa] + 1) * L + l];
+            if (last)
+                for (ptrdiff_t j = 0; j < PF_NREC; ++j)
+                    last[row[l] * PF_NREC + j] = r[j];
+            if (rec && (kk[l] % every) == 0) {
+                double *dst = rec + ((ptrdiff_t)row[l] * cap + nrec[row[l]]) * PF_NREC;
+                for (ptrdiff_t j = 0; j < PF_NREC; ++j)
+                    dst[j] = r[j];
+                nrec[row[l]] += 1;
+            }
+            if (track) {
+                double *tr = track + row[l] * PF_NT;
+                pf_track(tr, kk[l], tail_from, y1d[l], mt[0 * L + l], mt[1 * L + l],
+                         mt[2 * L + l]);
+                if (!(fabs(y1d[l]) <= tr[PF_T_dmax]))  /* diverged: counted, not applied */
+                    PF_HALT(PF_STOP_far)
+            }
+            PF_M(det_prev) = dg[4];
+            for (ptrdiff_t j = 0; j < NX; ++j)
+                bx[j * L + l] = bxn[j * L + l];
+            kk[l] += 1;
+            if (kk[l] >= kend)
+                act[l] = 0;  /* stop stays PF_STOP_end */
+        }
+#undef PF_M
+#undef PF_HALT
+    }
+    return stopped;
+}
+
+size_t wmr_path_following_run(size_t n, double *restrict x, double *restrict mem,
+                                  ptrdiff_t mem_ld, const double *restrict pc,
+                                  const double *restrict pp, const double *restrict set,
+                                  long *restrict k, long kend, double h, long substeps,
+                                  long every, double *restrict rec, long cap,
+                                  long *restrict nrec, double *restrict last,
+                                  int *restrict why, double *restrict track, long tail_from)
+{
+    /* a lane block for many rows (a lane takes the next row when its row stops), one row
+       at a time for fewer rows than a block */
+    if (n == 0)
+        return 0;
+    if (n >= NHGEN_LANES)
+        return pf_run_block(0, n, mem_ld, x, mem, pc, pp, set, k, kend, h, substeps, every, rec,
+                            cap, nrec, last, why, track, tail_from);
+    return pf_run_one(0, n, mem_ld, x, mem, pc, pp, set, k, kend, h, substeps, every, rec, cap,
+                      nrec, last, why, track, tail_from);
 }
 
 const char *wmr_path_following_layout(int what)
@@ -7911,9 +8341,11 @@ const char *wmr_path_following_layout(int what)
     case 1:
         return "k1,k2,k3,y2d,a1_min,gen,mod,hand_back,cond_max,factor_min,torque_max,end_kind,end1,end2,end3,end4,end5,end6,end7";
     case 2:
-        return "end,segment,hand_back,trigger,turn_side,monitor,torque,non_finite,full";
+        return "end,segment,hand_back,trigger,turn_side,monitor,torque,non_finite,full,far";
     case 3:
         return "y1,y1_active,y1_dot_active,y2_active,det_phi,cond_phi,mode,segment,case,a1,a2,v1,v2";
+    case 4:
+        return "sd,ss,y2d,dmax,last_bad,last_ok,peak,last_y1,last_ev,proj_sum,proj_cnt,samples";
     default:
         return "";
     }

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bf3039cae7c5731bcc4424264ed6b7e223c55a275371b27212877d885842dbf3
-// content:  sha256:a430c656a8a1d0b40dce3a06ae0ca928f526154bfe17c26bf524c2dba65e6e98
+// inputs:   sha256:3587261bf248916069e3adbed4baaed9400a4fd126fe9f9266f60029ab5d1aaf
+// content:  sha256:a5d10fe7858af85798be7d79e5c3b620c8d3f04c1aabbd0ca1b36e9cb0e9257e
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -444,14 +444,17 @@ void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff
                                        ptrdiff_t p_stride, double dt, size_t nsteps,
                                        double *restrict x_final, double *restrict traj);
 /* The path-following stepper (kernels.c, "Path-following stepper"): n rows, row i from
-   instant k[i] until kend or an instant Python decides; returns the rows stopped early. */
+   instant k[i] until kend or an instant Python decides; mem is (fields, mem_ld), rec NULL
+   records nothing, track NULL accumulates no metrics; returns the rows stopped early. */
 size_t wmr_path_following_run(size_t n, double *restrict x, double *restrict mem,
-                                  const double *restrict pc, const double *restrict pp,
-                                  const double *restrict set, long *restrict k, long kend,
-                                  double h, long substeps, long every, double *restrict rec,
-                                  long cap, long *restrict nrec, double *restrict last,
-                                  int *restrict why);
-/* Its layouts as comma-separated names: 0 memory fields, 1 settings, 2 stops, 3 diagnostics. */
+                                  ptrdiff_t mem_ld, const double *restrict pc,
+                                  const double *restrict pp, const double *restrict set,
+                                  long *restrict k, long kend, double h, long substeps,
+                                  long every, double *restrict rec, long cap,
+                                  long *restrict nrec, double *restrict last,
+                                  int *restrict why, double *restrict track, long tail_from);
+/* Its layouts as comma-separated names: 0 memory fields, 1 settings, 2 stops, 3 diagnostics,
+   4 the metrics of track. */
 const char *wmr_path_following_layout(int what);
 /* nhgen-cdef-end */
 

@@ -194,13 +194,34 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
     )
 
 
+def _track(K: Any, tracker: Any, y2d: np.ndarray, distance_max: float) -> np.ndarray:
+    """The stepper's per-row metrics (rows, len(layout["track"])) from ``tracker``'s rows."""
+    r = tracker.row
+    cols = {"sd": r["sd"], "ss": r["ss"], "y2d": y2d, "dmax": np.full(len(y2d), distance_max),
+            **{f: r[f] for f in ("last_bad", "last_ok", "peak", "last_y1", "last_ev",
+                                 "proj_sum", "proj_cnt", "samples")}}
+    return np.ascontiguousarray(np.stack([np.asarray(cols[f], dtype=float)
+                                          for f in K.PATH_FOLLOWING_LAYOUT["track"]], axis=1))
+
+
+def _untrack(K: Any, tracker: Any, tr: np.ndarray) -> None:
+    """Write the stepper's metrics back into ``tracker``'s rows (their own dtypes)."""
+    r = tracker.row
+    for j, f in enumerate(K.PATH_FOLLOWING_LAYOUT["track"]):
+        if f in r and f not in ("sd", "ss"):
+            r[f] = tr[:, j].astype(r[f].dtype)
+
+
 def simulate_rows(ctrl: PathFollowing, mem: Memory, X: np.ndarray, P: np.ndarray,
                   y2d: np.ndarray, tracker: Any, cfg: IntegratorConfig, distance_max: float,
-                  record: bool, same_p: bool) -> dict[str, Any]:
+                  record: bool, same_p: bool, threads: int | None = None) -> dict[str, Any]:
     """The batch of :func:`runtime.batch.simulate_batch` through the compiled stepper: every
-    row advanced in C between its decisions, each decision instant taken in Python for the
-    rows that meet it at that instant (:meth:`PathFollowing.step` on those rows, the batch's
-    monitor, distance and finiteness stops), the metrics accumulated on line in ``tracker``.
+    row advanced in C between its decisions (lane blocks of rows, split over ``threads``),
+    each decision instant taken in Python for the rows that meet it at that instant
+    (:meth:`PathFollowing.step` on those rows, the batch's monitor, distance and finiteness
+    stops). The metrics of the instants C applies are accumulated in C (the stepper's
+    ``track``, runtime/metrics.py:Tracker's rules, and its distance bound: a row beyond
+    ``distance_max`` stops as ``far``), those of the instants Python takes in ``tracker``.
 
     Returns per member: ``completed``, ``steps``, ``t_final``, ``x_final``, ``n_tmp``,
     ``events`` and, with ``record``, ``recs`` (instants, states, torques).
@@ -209,6 +230,8 @@ def simulate_rows(ctrl: PathFollowing, mem: Memory, X: np.ndarray, P: np.ndarray
 
     K = ctrl.K
     _check(K)
+    stops_of = K.PATH_FOLLOWING_LAYOUT["stops"]
+    FULL, FAR = stops_of.index("full"), stops_of.index("far")
     st = layout.state(K)
     obs = layout.Observables(K)
     h, n = cfg.control_dt, cfg.n_steps
@@ -224,7 +247,7 @@ def simulate_rows(ctrl: PathFollowing, mem: Memory, X: np.ndarray, P: np.ndarray
     krow = np.zeros(N, dtype=np.int_)
     X = np.ascontiguousarray(X, dtype=float)
     P = np.ascontiguousarray(P, dtype=float)
-    W = int(max(16, min(512, 4_000_000 // max(1, N * width))))
+    W = int(max(16, min(4096, 4_000_000 // max(1, N * width))))
 
     def stop(sel: np.ndarray, n_steps: Any, t: Any, x: np.ndarray,
              evs: list[dict[str, Any]] | None, ntmp: np.ndarray) -> None:
@@ -236,6 +259,10 @@ def simulate_rows(ctrl: PathFollowing, mem: Memory, X: np.ndarray, P: np.ndarray
             out["completed"][i] = False
             for j, ev in zip(i, evs, strict=True):
                 out["events"][j] = ev
+
+    def diverged(t: float, y1: float) -> dict[str, Any]:
+        return {"type": "diverged", "time": t,
+                "message": f"diverged: |y1| = {abs(y1):.3g} m > {distance_max} m"}
 
     def plant_obs(x: np.ndarray, p: np.ndarray) -> layout.Values:
         q, eta = (np.ascontiguousarray(v) for v in st.split(x))
@@ -251,58 +278,38 @@ def simulate_rows(ctrl: PathFollowing, mem: Memory, X: np.ndarray, P: np.ndarray
         nr = len(rows)
         a = np.ascontiguousarray(mem.a).copy()
         k0 = krow.copy()
-        rec = np.empty((nr, W, width))
+        rec = np.empty((nr, W, width)) if record else None
         nrec = np.zeros(nr, dtype=np.int_)
-        last = np.empty((nr, width))
         why = np.zeros(nr, dtype=np.intc)
         pc = np.ascontiguousarray(ctrl.rows.p, dtype=float)
+        tr = _track(K, tracker, y2d, distance_max)
         K.path_following_run(X, a, pc, P, settings(ctrl, mem), krow, n, h, cfg.substeps, 1,
-                             rec, nrec, last, why)
+                             rec, nrec, None, why, track=tr, tail_from=tracker.tail_from,
+                             threads=threads)
+        _untrack(K, tracker, tr)
         mem = Memory(a, mem.temps)
+        if record:  # the instants applied in C
+            for j in np.flatnonzero(nrec):
+                r_ = out["recs"][rows[j]]
+                r_[0].extend((np.arange(k0[j], k0[j] + nrec[j]) * h).tolist())
+                r_[1].extend(rec[j, :nrec[j], :nx].copy())
+                r_[2].extend(rec[j, :nrec[j], nx:nx + nu].copy())
         done = np.zeros(nr, bool)   # rows that end in this pass
-        # -- the instants applied in C: metrics, the distance bound, the records
-        ri = np.repeat(np.arange(nr), nrec)
-        if len(ri):
-            flat = np.concatenate([rec[j, :nrec[j]] for j in np.flatnonzero(nrec)])
-            kk = np.concatenate([np.arange(k0[j], k0[j] + nrec[j]) for j in np.flatnonzero(nrec)])
-            xs, us, y1 = flat[:, :nx], flat[:, nx:nx + nu], flat[:, nx + nu]
-            far = ~(np.abs(y1) <= distance_max)
-            cut = np.full(nr, -1)
-            if far.any():  # a row ends at its first instant beyond the bound
-                for e in np.flatnonzero(far):
-                    if cut[ri[e]] < 0:
-                        cut[ri[e]] = kk[e]
-                keep_e = (cut[ri] < 0) | (kk <= cut[ri])
-                ri, kk, flat, xs, us, y1 = (v[keep_e] for v in (ri, kk, flat, xs, us, y1))
-            ob = plant_obs(xs, P[ri])
-            ev = ob["forward_speed"] - y2d[ri]
-            proj = np.zeros(len(ri))
-            tail = kk >= tracker.tail_from
-            if tail.any():
-                ob_t = plant_obs(xs[tail], P[ri[tail]])
-                proj[tail] = projection(mem, ri[tail], ob_t)
-            tracker.add_many(ri, kk, y1, ev, np.max(np.abs(us), axis=1), proj)
-            if record:
-                for e in range(len(ri)):
-                    r_ = out["recs"][rows[ri[e]]]
-                    r_[0].append(kk[e] * h)
-                    r_[1].append(xs[e])
-                    r_[2].append(us[e])
-            for j in np.flatnonzero(cut >= 0):
-                e = np.flatnonzero((ri == j) & (kk == cut[j]))[0]
-                t = cut[j] * h
-                stop(np.array([j]), cut[j] + 1, t, xs[e][None, :],
-                     [{"type": "diverged", "time": t, "message":
-                       f"diverged: |y1| = {abs(y1[e]):.3g} m > {distance_max} m"}],
-                     mem.n_temporary[[j]])
-                done[j] = True
+        far = np.flatnonzero(why == FAR)  # counted and recorded at krow, not applied
+        if len(far):
+            t_far = krow[far] * h
+            y1_far = tr[far, K.PATH_FOLLOWING_LAYOUT["track"].index("last_y1")]
+            stop(far, krow[far] + 1, t_far, X[far],
+                 [diverged(float(t), float(y)) for t, y in zip(t_far, y1_far, strict=True)],
+                 mem.n_temporary[far])
+            done[far] = True
         end = ~done & (krow >= n)
         if end.any():
             sel = np.flatnonzero(end)
             stop(sel, n, n * h, X[sel], None, mem.n_temporary[sel])
             done |= end
         # -- the instants Python takes, one group of rows per instant
-        pending = ~done & (why != K.PATH_FOLLOWING_LAYOUT["stops"].index("full"))
+        pending = ~done & (why != FULL)
         for k in np.unique(krow[pending]):
             sel = np.flatnonzero(pending & (krow == k))
             t = float(k) * h
@@ -331,15 +338,13 @@ def simulate_rows(ctrl: PathFollowing, mem: Memory, X: np.ndarray, P: np.ndarray
                     r_[0].append(k * h)
                     r_[1].append(X[sel[jj]].copy())
                     r_[2].append(U[jj].copy())
-            far = ok & ~(np.abs(y1) <= distance_max)
-            if far.any():
-                loc = np.flatnonzero(far)
-                stop(sel[loc], k + 1, t, X[sel[loc]],
-                     [{"type": "diverged", "time": t, "message":
-                       f"diverged: |y1| = {abs(y1[i]):.3g} m > {distance_max} m"}
-                      for i in loc], new.n_temporary[loc])
+            far_k = ok & ~(np.abs(y1) <= distance_max)
+            if far_k.any():
+                loc = np.flatnonzero(far_k)
+                stop(sel[loc], k + 1, t, X[sel[loc]], [diverged(t, y1[i]) for i in loc],
+                     new.n_temporary[loc])
                 done[sel[loc]] = True
-                ok &= ~far
+                ok &= ~far_k
             mem.a[:, sel] = new.a
             mem.active = None
             for jj, i in enumerate(sel):

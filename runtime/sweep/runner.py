@@ -59,7 +59,7 @@ def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
     runs = spec.chunk_runs(index)
     vals = [spec.values(r) for r in runs]
     setups = [build(apply_values(scenario, v), backend) for v in vals]
-    res = simulate_batch(setups)
+    res = simulate_batch(setups, threads=1)  # a sweep's parallelism is its workers
     used = getattr(setups[0].K, "BACKEND", "numpy")
     return chunk_columns(index, runs, vals, res.members, [n for n, _ in vary], used)
 
