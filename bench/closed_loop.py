@@ -7,7 +7,8 @@ loaded machine better than the seconds do):
   (no columns, summary or figures), and the plant-only limit: the compiled RK4 of the plant
   over the same 20,000 periods with one torque held per period (``rk4_forward_dynamics``);
 * Fig. 5 simulation only, NumPy, and the C / NumPy ratio;
-* 2,500 members x 1 s of the fig9 grid in one batch on C (``runtime.batch.simulate_batch``);
+* 2,500 members x 1 s of the fig9 grid in one batch on C (``runtime.batch.simulate_batch``),
+  and its plant-only limit: the lane-blocked compiled RK4 of the same members and periods;
 * the 10,000-run sweep is :func:`bench.sweep.sweep_throughput` (its own row);
 * the up-front estimate of every paper scenario (``runtime.estimate.calibrate``, two timed
   probes) against the measured simulation (``execute``: the run, its columns and summary, no
@@ -81,6 +82,26 @@ def fig9_grid(members: int = 2500, duration: float = 1.0, repeat: int = 2) -> fl
     return _best(lambda: simulate_batch(setups), repeat)
 
 
+def grid_plant_rk4(members: int = 2500, duration: float = 1.0, repeat: int = 2) -> float | None:
+    """The plant-only limit of :func:`fig9_grid`: the lane-blocked compiled RK4 of the same
+    members over the same periods, one torque held per member (no law, no decisions)."""
+    from runtime import cbackend
+    from runtime.config import load_scenario
+    from runtime.path_following.scenario import build
+
+    if not cbackend.available("wmr")[0]:
+        return None
+    sc = load_scenario(SCEN / "fig9.toml")
+    sc["integrator"]["duration"] = duration
+    setup = build(sc, "c")
+    K, n = setup.K, setup.integrator.n_steps
+    x0 = np.tile(setup.x0, (members, 1))
+    tau = np.tile([0.05, -0.05], (members, 1))
+    p = np.asarray(setup.p_plant, dtype=float)
+    return _best(lambda: K.rk4_forward_dynamics_batch(x0, tau, p, setup.integrator.control_dt,
+                                                      n), repeat)
+
+
 def estimates() -> list[dict[str, Any]]:
     """Calibrated estimate against the measured simulation, every paper scenario."""
     from runtime import cbackend, sim
@@ -129,7 +150,9 @@ def measure() -> dict[str, Any]:
     print(f"  fig5 C {res.get('c')}, NumPy {res.get('numpy')}, plant RK4 "
           f"{res.get('plant_rk4')} s", flush=True)
     res["fig9_grid_s"] = fig9_grid()
-    print(f"  fig9 grid 2,500 x 1 s: {res['fig9_grid_s']} s", flush=True)
+    res["grid_plant_rk4"] = grid_plant_rk4()
+    print(f"  fig9 grid 2,500 x 1 s: {res['fig9_grid_s']} s (plant-only lane-blocked RK4 "
+          f"{res['grid_plant_rk4']} s)", flush=True)
     res["estimates"] = estimates()
     return res
 
@@ -156,7 +179,11 @@ def targets(cl: dict[str, Any], sweep: dict[str, Any] | None) -> list[dict[str, 
     if sweep:
         out.append({"target": "10,000-run sweep (20 s at 1 kHz, 2 workers, C) <= 15 s",
                     "measured": f"{sweep['wall_time']:.1f} s", "met": sweep["wall_time"] <= 15})
-    g = cl.get("fig9_grid_s")
+    g, gp = cl.get("fig9_grid_s"), cl.get("grid_plant_rk4")
+    if gp:
+        out.append({"target": "plant-only lane-blocked C RK4, 2,500 members x 1,000 periods "
+                              "(the grid's and, x 80, the sweep's limit on one core)",
+                    "measured": f"{gp:.3f} s", "met": None})
     if g:
         out.append({"target": "2,500 members x 1 s (fig9 grid, C) <= 0.3 s",
                     "measured": f"{g:.2f} s", "met": g <= 0.3})

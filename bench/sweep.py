@@ -1,4 +1,4 @@
-"""Sweep throughput for ``make bench``: a basin sweep's wall time (issue 6's 60 s target)."""
+"""Sweep throughput for ``make bench``: a basin sweep's wall time (issue 20's 15 s target)."""
 
 from __future__ import annotations
 
@@ -20,7 +20,8 @@ def sweep_throughput(n_runs: int = 10_000, duration: float = 20.0,
                      processes: bool = True, backend: str = "auto",
                      out_dir: str | Path | None = None,
                      stall_timeout: float = 1800.0) -> dict[str, Any]:
-    """Wall time of a basin sweep, for the bench (issue 6: 10,000 runs of 20 s at 1 kHz).
+    """Wall time of a basin sweep, for the bench (issues 6 and 20: 10,000 runs of 20 s at
+    1 kHz on 2 workers, each chunk one batch through the compiled path-following stepper).
 
     The fig9 scenario (generator + modified output, CW circle, 0.1 m/s) over a square grid
     of starts x0, y0 in [-2, 2] m. Returns ``runs``, ``wall_time`` [s], ``runs_per_second``,
@@ -46,4 +47,4 @@ def sweep_throughput(n_runs: int = 10_000, duration: float = 20.0,
     return {"runs": spec.n_runs, "duration": duration, "control_rate": control_rate,
             "chunk": chunk, "workers": workers, "processes": processes,
             "backend": ",".join(used), "wall_time": wall, "runs_per_second": spec.n_runs / wall,
-            "target_s": 60.0, "outcomes": summary["controllers"]["scenario"]["outcomes"]}
+            "target_s": 15.0, "outcomes": summary["controllers"]["scenario"]["outcomes"]}

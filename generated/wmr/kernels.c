@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3587261bf248916069e3adbed4baaed9400a4fd126fe9f9266f60029ab5d1aaf
-// content:  sha256:4abd79e5d2b6326150f78557455cd0252d2ee18ca82aa7a2067f6eb8887db48c
+// inputs:   sha256:035855db1f16d6d360ebcf4fcfdeac11e115c5dff0940e6cf20bedc45abb7ab6
+// content:  sha256:b925582d11b166053e2156a2d26cf4d37703629550c31b351de61ccbed06d767
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -15,6 +15,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 /* Block of states processed together by the batched entry points: inputs are transposed
    into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel
@@ -7795,11 +7796,11 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
     double bx[NX * L], bxn[NX * L], bpc[NP * L], bpp[NP * L], bg[4 * L], bc[5 * L] = {0.0};
     double btau[NTAU * L] = {0.0}, ob[NOB * L], obp[NOB * L], law[4][W * L];
     double m[PF_NF * L], sigma[L] = {0.0}, a1[L] = {0.0}, a2[L] = {0.0}, y1d[L] = {0.0};
-    double mt[3 * L] = {0.0};
+    double mt[3 * L] = {0.0}, tg[4 * L] = {0.0};
     const double *s[L];
     size_t row[L], next = i0, stopped = 0;
     long kk[L];
-    int act[L], stop[L], fam[L];
+    int act[L], stop[L], fam[L], same[L], tg_ok[L];
 #define PF_LOAD(l_, i_)                                                             \
     do {                                                                            \
         const ptrdiff_t ln = (l_);                                                  \
@@ -7817,8 +7818,10 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
         for (ptrdiff_t f = 0; f < PF_NF; ++f)                                       \
             m[f * L + ln] = mem[f * ld + (ptrdiff_t)in];                            \
         kk[ln] = k[in];                                                             \
+        same[ln] = memcmp(pc + in * NP, pp + in * NP, NP * sizeof(double)) == 0;    \
         stop[ln] = PF_STOP_end;                                                     \
         fam[ln] = 0;                                                                \
+        tg_ok[ln] = 0;                                                              \
     } while (0)
     for (ptrdiff_t l = 0; l < L; ++l) {  /* a copy of the first row until a lane takes one */
         PF_LOAD(l, i0);
@@ -7852,13 +7855,15 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
             }
         }
 #undef PF_LOAD
-        int live = 0, present = 0;
-        for (ptrdiff_t l = 0; l < L; ++l)
+        int live = 0, present = 0, other = 0;
+        for (ptrdiff_t l = 0; l < L; ++l) {
             live |= act[l];
+            other |= act[l] && !same[l];
+        }
         if (!live)
             break;
         one_observables(bx, bx + NQ * L, bpc, ob);
-        if (track)
+        if (track && other)  /* the plant's observables, where its parameters differ */
             one_observables(bx, bx + NQ * L, bpp, obp);
         for (ptrdiff_t l = 0; l < L; ++l) {
             if (!act[l])
@@ -7894,11 +7899,19 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
             const int mod = sl[PF_S_mod] != 0.0;
             a1[l] = PF_M(a1);
             a2[l] = PF_M(a2);
+            tg_ok[l] = 0;
             if (mod) {  /* a1 at the axle's closest point, a2 at the look-ahead point's */
                 const double ux = cos(phi), uy = sin(phi);
                 double d0, x0x, x0y;
                 pf_project(active, PF_OB(6), PF_OB(6 + 1), &d0, &x0x, &x0y);
                 a1[l] = 0.5 * (1.0 + x0x * ux + x0y * uy);
+                /* on the desired path, the tangent at the axle and the heading the tracker's
+                   projection takes (below) */
+                tg_ok[l] = !T;
+                tg[0 * L + l] = x0x;
+                tg[1 * L + l] = x0y;
+                tg[2 * L + l] = ux;
+                tg[3 * L + l] = uy;
                 if (a1[l] < sl[PF_S_a1_min])
                     a1[l] = sl[PF_S_a1_min];
                 if (T)
@@ -7963,13 +7976,17 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
 #undef PF_OUT
             if (track) {  /* runtime/metrics.py:Tracker.add, with the plant's observables */
                 const double *tr = track + row[l] * PF_NT;
-                const double ev = obp[1 * L + l] - tr[PF_T_y2d];
+                const double *po = same[l] ? ob : obp;
+                const double ev = po[1 * L + l] - tr[PF_T_y2d];
                 double proj = 0.0;
-                if (kk[l] >= tail_from) {  /* heading on the desired path's tangent at the axle */
+                if (kk[l] >= tail_from && same[l] && tg_ok[l]) {  /* as computed for a1 */
+                    proj = tg[0 * L + l] * tg[2 * L + l] + tg[1 * L + l] * tg[3 * L + l];
+                } else if (kk[l] >= tail_from) {  /* heading on the desired path's tangent at
+                                                      the axle */
                     const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
-                    const double php = obp[0 * L + l];
+                    const double php = po[0 * L + l];
                     double d0, tgx, tgy;
-                    pf_project(desired, obp[6 * L + l], obp[(6 + 1) * L + l],
+                    pf_project(desired, po[6 * L + l], po[(6 + 1) * L + l],
                                &d0, &tgx, &tgy);
                     proj = tgx * cos(php) + tgy * sin(php);
                 }
@@ -8061,11 +8078,11 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
     double bx[NX * L], bxn[NX * L], bpc[NP * L], bpp[NP * L], bg[4 * L], bc[5 * L] = {0.0};
     double btau[NTAU * L] = {0.0}, ob[NOB * L], obp[NOB * L], law[4][W * L];
     double m[PF_NF * L], sigma[L] = {0.0}, a1[L] = {0.0}, a2[L] = {0.0}, y1d[L] = {0.0};
-    double mt[3 * L] = {0.0};
+    double mt[3 * L] = {0.0}, tg[4 * L] = {0.0};
     const double *s[L];
     size_t row[L], next = i0, stopped = 0;
     long kk[L];
-    int act[L], stop[L], fam[L];
+    int act[L], stop[L], fam[L], same[L], tg_ok[L];
 #define PF_LOAD(l_, i_)                                                             \
     do {                                                                            \
         const ptrdiff_t ln = (l_);                                                  \
@@ -8083,8 +8100,10 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
         for (ptrdiff_t f = 0; f < PF_NF; ++f)                                       \
             m[f * L + ln] = mem[f * ld + (ptrdiff_t)in];                            \
         kk[ln] = k[in];                                                             \
+        same[ln] = memcmp(pc + in * NP, pp + in * NP, NP * sizeof(double)) == 0;    \
         stop[ln] = PF_STOP_end;                                                     \
         fam[ln] = 0;                                                                \
+        tg_ok[ln] = 0;                                                              \
     } while (0)
     for (ptrdiff_t l = 0; l < L; ++l) {  /* a copy of the first row until a lane takes one */
         PF_LOAD(l, i0);
@@ -8118,13 +8137,15 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
             }
         }
 #undef PF_LOAD
-        int live = 0, present = 0;
-        for (ptrdiff_t l = 0; l < L; ++l)
+        int live = 0, present = 0, other = 0;
+        for (ptrdiff_t l = 0; l < L; ++l) {
             live |= act[l];
+            other |= act[l] && !same[l];
+        }
         if (!live)
             break;
         block_observables(bx, bx + NQ * L, bpc, ob);
-        if (track)
+        if (track && other)  /* the plant's observables, where its parameters differ */
             block_observables(bx, bx + NQ * L, bpp, obp);
         for (ptrdiff_t l = 0; l < L; ++l) {
             if (!act[l])
@@ -8160,11 +8181,19 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
             const int mod = sl[PF_S_mod] != 0.0;
             a1[l] = PF_M(a1);
             a2[l] = PF_M(a2);
+            tg_ok[l] = 0;
             if (mod) {  /* a1 at the axle's closest point, a2 at the look-ahead point's */
                 const double ux = cos(phi), uy = sin(phi);
                 double d0, x0x, x0y;
                 pf_project(active, PF_OB(6), PF_OB(6 + 1), &d0, &x0x, &x0y);
                 a1[l] = 0.5 * (1.0 + x0x * ux + x0y * uy);
+                /* on the desired path, the tangent at the axle and the heading the tracker's
+                   projection takes (below) */
+                tg_ok[l] = !T;
+                tg[0 * L + l] = x0x;
+                tg[1 * L + l] = x0y;
+                tg[2 * L + l] = ux;
+                tg[3 * L + l] = uy;
                 if (a1[l] < sl[PF_S_a1_min])
                     a1[l] = sl[PF_S_a1_min];
                 if (T)
@@ -8229,13 +8258,17 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
 #undef PF_OUT
             if (track) {  /* runtime/metrics.py:Tracker.add, with the plant's observables */
                 const double *tr = track + row[l] * PF_NT;
-                const double ev = obp[1 * L + l] - tr[PF_T_y2d];
+                const double *po = same[l] ? ob : obp;
+                const double ev = po[1 * L + l] - tr[PF_T_y2d];
                 double proj = 0.0;
-                if (kk[l] >= tail_from) {  /* heading on the desired path's tangent at the axle */
+                if (kk[l] >= tail_from && same[l] && tg_ok[l]) {  /* as computed for a1 */
+                    proj = tg[0 * L + l] * tg[2 * L + l] + tg[1 * L + l] * tg[3 * L + l];
+                } else if (kk[l] >= tail_from) {  /* heading on the desired path's tangent at
+                                                      the axle */
                     const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
-                    const double php = obp[0 * L + l];
+                    const double php = po[0 * L + l];
                     double d0, tgx, tgy;
-                    pf_project(desired, obp[6 * L + l], obp[(6 + 1) * L + l],
+                    pf_project(desired, po[6 * L + l], po[(6 + 1) * L + l],
                                &d0, &tgx, &tgy);
                     proj = tgx * cos(php) + tgy * sin(php);
                 }

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3587261bf248916069e3adbed4baaed9400a4fd126fe9f9266f60029ab5d1aaf
+// inputs:   sha256:035855db1f16d6d360ebcf4fcfdeac11e115c5dff0940e6cf20bedc45abb7ab6
 // content:  sha256:a5d10fe7858af85798be7d79e5c3b620c8d3f04c1aabbd0ca1b36e9cb0e9257e
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
