@@ -534,9 +534,10 @@ class PathFollowing:
             smin[rows] = np.min(np.where(np.isnan(f), 0.0, f), axis=1, initial=math.inf)
         return y, v, det, cond, smin, tau
 
-    def law(self, t: float, X: np.ndarray, mem: Memory, check: bool = True,
+    def law(self, t: float | np.ndarray, X: np.ndarray, mem: Memory, check: bool = True,
             ) -> tuple[np.ndarray, np.ndarray, Sample, dict[int, dict[str, Any]]]:
-        """Torques for the rows ``X`` with the decisions in ``mem`` held.
+        """Torques for the rows ``X`` with the decisions in ``mem`` held (``t``: the time, or
+        each row's, for the events: nothing else depends on it).
 
         Returns the torques (zeros on stopped rows), the monitor code per row (0 regular,
         see :data:`runtime.singularity.REASONS`), the :class:`Sample` (its ``y1`` is left to
@@ -561,17 +562,20 @@ class PathFollowing:
             m = self.members[r.member[i]].options.monitor
             reason = m.reason(int(code[i]), float(cond[i]), float(smin[i]),
                               float(np.max(np.abs(tau[i]))))
-            stops[int(i)] = self.event(t, X[i], mem, int(i), reason, diverged=code[i] == TORQUE)
+            ti = float(t[i]) if np.ndim(t) else t
+            stops[int(i)] = self.event(ti, X[i], mem, int(i), reason, diverged=code[i] == TORQUE)
             tau[i] = 0.0
         return tau, code, sample, stops
 
-    def step(self, t: float, X: np.ndarray, mem: Memory,
+    def step(self, t: float | np.ndarray, X: np.ndarray, mem: Memory,
              ) -> tuple[np.ndarray, Memory, Sample, dict[int, dict[str, Any]]]:
         """One control instant for every row: decide, torque, remember det Phi.
 
         Parameters
         ----------
-        t : float
+        t : float or ndarray, shape (rows,)
+            The instant's time, or each row's (rows at different instants: the decisions
+            and torques do not depend on it, the stop events carry it).
         X : ndarray, shape (rows, n)
         mem : Memory
 

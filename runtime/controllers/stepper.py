@@ -308,41 +308,41 @@ def simulate_rows(ctrl: PathFollowing, mem: Memory, X: np.ndarray, P: np.ndarray
             sel = np.flatnonzero(end)
             stop(sel, n, n * h, X[sel], None, mem.n_temporary[sel])
             done |= end
-        # -- the instants Python takes, one group of rows per instant
-        pending = ~done & (why != FULL)
-        for k in np.unique(krow[pending]):
-            sel = np.flatnonzero(pending & (krow == k))
-            t = float(k) * h
+        # -- the instants Python takes: every pending row at its own instant, in one call
+        # (the controller's decisions and torques do not depend on t, its events take each
+        # row's)
+        sel = np.flatnonzero(~done & (why != FULL))
+        if len(sel):
+            ks = krow[sel]
+            ts = ks * h
             sub = ctrl.subset(sel)
             before = mem.keep(sel)
-            U, new, sample, stops = sub.step(t, X[sel], before)
+            U, new, sample, stops = sub.step(ts, X[sel], before)
             ok = np.ones(len(sel), bool)
             if stops:
                 loc = np.fromiter(stops, int, len(stops))
                 ok[loc] = False
-                stop(sel[loc], k, t, X[sel[loc]], [stops[i] for i in loc],
+                stop(sel[loc], ks[loc], ts[loc], X[sel[loc]], [stops[i] for i in loc],
                      new.n_temporary[loc])
                 done[sel[loc]] = True
             ob = sample.obs if same_p else plant_obs(X[sel], P[sel])
-            proj = np.zeros(len(sel))
-            if tracker.wants_projection(k):
+            proj = np.zeros(len(sel))  # used where the instant is in the tail (add_many)
+            if (ks >= tracker.tail_from).any():
                 proj = projection(new, np.arange(len(sel)), ob)
             y1 = sample.y1
-            g = sel[ok]
-            tracker.add_many(g, np.full(len(g), k), y1[ok],
-                             (ob["forward_speed"] - y2d[sel])[ok],
+            tracker.add_many(sel[ok], ks[ok], y1[ok], (ob["forward_speed"] - y2d[sel])[ok],
                              np.max(np.abs(U), axis=1)[ok], proj[ok])
             if record:
                 for jj in np.flatnonzero(ok):
                     r_ = out["recs"][rows[sel[jj]]]
-                    r_[0].append(k * h)
+                    r_[0].append(ks[jj] * h)
                     r_[1].append(X[sel[jj]].copy())
                     r_[2].append(U[jj].copy())
             far_k = ok & ~(np.abs(y1) <= distance_max)
             if far_k.any():
                 loc = np.flatnonzero(far_k)
-                stop(sel[loc], k + 1, t, X[sel[loc]], [diverged(t, y1[i]) for i in loc],
-                     new.n_temporary[loc])
+                stop(sel[loc], ks[loc] + 1, ts[loc], X[sel[loc]],
+                     [diverged(float(ts[i]), y1[i]) for i in loc], new.n_temporary[loc])
                 done[sel[loc]] = True
                 ok &= ~far_k
             mem.a[:, sel] = new.a
@@ -350,23 +350,23 @@ def simulate_rows(ctrl: PathFollowing, mem: Memory, X: np.ndarray, P: np.ndarray
             for jj, i in enumerate(sel):
                 mem.temps[i] = new.temps[jj]
             go = sel[ok]
-            if not len(go):
-                continue
-            xn = K.rk4_forward_dynamics_batch(X[go], U[ok], P[go], hsub, cfg.substeps)
-            fin = np.isfinite(xn).all(axis=1)
-            if not fin.all():
-                bad = go[~fin]
-                stop(bad, k + 1, t + h, X[bad],
-                     [{"type": "integration_failure", "time": t + h,
-                       "message": "state became non-finite"} for _ in bad],
-                     mem.n_temporary[bad])
-                done[bad] = True
-            X[go[fin]] = xn[fin]
-            krow[go[fin]] = k + 1
-            end_now = go[fin][krow[go[fin]] >= n]
-            if len(end_now):
-                stop(end_now, n, n * h, X[end_now], None, mem.n_temporary[end_now])
-                done[end_now] = True
+            if len(go):
+                xn = K.rk4_forward_dynamics_batch(X[go], U[ok], P[go], hsub, cfg.substeps)
+                fin = np.isfinite(xn).all(axis=1)
+                if not fin.all():
+                    bad = go[~fin]
+                    tb = krow[bad] * h + h
+                    stop(bad, krow[bad] + 1, tb, X[bad],
+                         [{"type": "integration_failure", "time": float(t),
+                           "message": "state became non-finite"} for t in tb],
+                         mem.n_temporary[bad])
+                    done[bad] = True
+                X[go[fin]] = xn[fin]
+                krow[go[fin]] += 1
+                end_now = go[fin][krow[go[fin]] >= n]
+                if len(end_now):
+                    stop(end_now, n, n * h, X[end_now], None, mem.n_temporary[end_now])
+                    done[end_now] = True
         if done.any():
             keep = np.flatnonzero(~done)
             ctrl.keep(keep)
