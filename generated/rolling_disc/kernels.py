@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:86bbbb162ff307dc1e492776a20d79824aa4cea2aacc642e8f341e62cad04c9a
+# inputs:   sha256:b2bb1cc0bf6a7a78a34373c3ba08ce41967c17e0ea97245317c7662d6d944a89
 # content:  sha256:63b40f6598fcbb4a6dff7f4dc0a49439692ffed1d4652fc7beadc4d77b007907
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -2,8 +2,8 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:269e28666b75657e44620a9cad449f175465f5e9cb228a7a96d29145b764e268
-// content:  sha256:13aa7f215eaf39ade5607c37570985ea21a6a6c6b61f0aaac05c73ec77291ee2
+// inputs:   sha256:c21e763079592854573bdba8d3ebe73c38995b69d98274f7367bdbb1c989ec43
+// content:  sha256:767c100c989df7ac3e779b4c7c3aecfaa736c9151e896c924b49301f797ddcb2
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *
  * Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
@@ -15,6 +15,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 /* Block of states processed together by the batched entry points: inputs are transposed
    into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel

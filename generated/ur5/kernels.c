@@ -2,8 +2,8 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6ab25631ca9e042cd485d9971c65d9a1b42214ed1b55219da72e2bd8f1002cd3
-// content:  sha256:3a41672936d53833d6998d3f340c8cb58bd351d4c6d7d14f452bccd1749ee6ab
+// inputs:   sha256:456f3abf17eeb681873657f6778766aa98ec625016f448767cabd85f3ea8f414
+// content:  sha256:9d1e4adf3914865fabba956886675f990bc6bea6856f0c5e3e5da3c1e7f84dda
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *
  * Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
@@ -15,6 +15,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 /* Block of states processed together by the batched entry points: inputs are transposed
    into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel
