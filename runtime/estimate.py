@@ -19,7 +19,8 @@ and known before anything runs.
 Measured on the 2-core reference machine (fig5 at 200 s, 200,000 steps): 74 us per control
 step with the C kernels, 83 us with NumPy (the scalar controller dominates), 1.6 KB of memory
 per recorded sample; paper 001's DOP853 runs take <= 3 ms per control period; the batched
-sweep ~300 ns per run and control step (docs/sweeps.md).
+sweep, through the compiled stepper, 150-200 ns of CPU per run and control step (fig9's
+basin, 20 s at 1 kHz; :data:`RUN_STEP_SECONDS` keeps 400 ns, conservative, docs/sweeps.md).
 """
 
 from __future__ import annotations
