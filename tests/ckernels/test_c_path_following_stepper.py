@@ -168,7 +168,7 @@ def _block_setups():
     return [build(sc, "c") for sc in order]
 
 
-def _run(K, setups, rows):
+def _run(K, setups, rows, threads=1):
     """path_following_run over ``rows`` of ``setups`` in one call, from instant 0."""
     ctrls = [PathFollowing(K, [setups[i].member]) for i in rows]
     mems = [c.initial_memory() for c in ctrls]
@@ -185,7 +185,7 @@ def _run(K, setups, rows):
     K.path_following_run(x, mem, np.array([setups[i].p_ctrl for i in rows]),
                          np.array([setups[i].p_plant for i in rows]), sets, k, kend,
                          setups[0].integrator.control_dt, 1, 1, rec, nrec, None, why,
-                         threads=1)
+                         threads=threads)
     return {"x": x, "mem": mem, "k": k, "why": why, "nrec": nrec, "rec": rec, "kend": kend}
 
 
@@ -228,3 +228,16 @@ def test_a_row_in_a_lane_block_has_the_bits_of_the_row_alone(block):
         assert np.array_equal(alone["x"][0], block["x"][i])
         n = alone["nrec"][0]
         assert np.array_equal(alone["rec"][0, :n], block["rec"][i, :n])
+
+
+def test_rows_split_over_threads_give_the_same_bits(block):
+    """Forty-four rows (four copies of the eleven) over two threads, as on one."""
+    from runtime.cbackend import STEPPER_PARALLEL_MIN
+
+    K, setups = block["K"], block["setups"]
+    rows = list(range(len(setups))) * 4
+    assert len(rows) >= STEPPER_PARALLEL_MIN
+    one, two = _run(K, setups, rows, threads=1), _run(K, setups, rows, threads=2)
+    for key in ("x", "mem", "k", "why", "nrec", "rec"):
+        assert np.array_equal(one[key], two[key], equal_nan=key in ("mem", "rec")), key
+    assert np.array_equal(one["k"][:len(setups)], block["k"])
