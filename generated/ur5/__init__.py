@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:367ee514b754ae1fe1e1c488ffade005f0ace47f2cc64358d9b74d03ae98b59f
-# content:  sha256:ce26811215cbebef22e97af6211a41d472d275f5d12d3ba55170044510194a62
+# inputs:   sha256:456f3abf17eeb681873657f6778766aa98ec625016f448767cabd85f3ea8f414
+# content:  sha256:e205eda147c6bbf204e53b665ce4fa1170162b4e186740b869bccd8198428c3d
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "b47ee8562f9195acf823367c120ee8104093e4192643abe2009555c1394b8665"
+MANIFEST_SHA256 = "020f829bd3a43542fe1817226af3ced8e660eae6b9d48ef8b4c302947d94f6cf"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
