@@ -33,11 +33,14 @@ class Arg:
 
 @dataclass(frozen=True)
 class Step:
-    """out = op(*args) on named blocks or arguments; op is one of OPS."""
+    """out = op(*args) on named blocks or arguments; op is one of OPS. ``spd``: the matrix
+    of a solve is symmetric positive definite (a mass matrix), so a large one is solved by
+    an unrolled LDL^T factorization instead of the closed form (render.py)."""
 
     op: str
     out: str
     args: tuple[str, ...]
+    spd: bool = False
 
 
 @dataclass
@@ -164,7 +167,7 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
                and dv.G_red is None else
                "[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')]")
     return KernelSpec("forward_dynamics", meaning, (q, eta, tau, p), blocks,
-                      (*steps, Step("solve", "etad", ("Mr", "rhs")),
+                      (*steps, Step("solve", "etad", ("Mr", "rhs"), spd=True),
                        Step("concat", "out", ("qdot", "etad"))))
 
 

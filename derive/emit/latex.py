@@ -13,6 +13,7 @@ lays these rows out.
 from __future__ import annotations
 
 import random
+import re
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -50,6 +51,24 @@ def dotted(tex: str, mark: str = "dot") -> str:
 #: Operations above which an expression is not expanded and grouped by speed products (that
 #: costs minutes for a look-ahead drift under a square root); it is shown through sub-expressions.
 LARGE = 300
+
+#: Operations above which an entry of a matrix that is also a kernel is not printed: it cannot
+#: be grouped (LARGE), and printed through repeated-coefficient names it would take pages that
+#: nobody reads. Such an entry (a URDF arm's M_11, every V_i of a six-joint arm) is listed with
+#: what it depends on and, where it is free of the speeds, its value at the model's first
+#: named configuration; the kernel computes it exactly.
+OMIT = LARGE
+
+#: Display lines above which a grouped entry of a kernel's matrix is not printed either.
+MAX_LINES = 12
+
+
+def ops(e) -> int:
+    """sympy's count_ops of e, memoized (the report asks for the same large entries often)."""
+    key = ("ops", e)
+    if key not in _MEMO:
+        _MEMO[key] = sp.count_ops(e)
+    return _MEMO[key]
 
 
 @dataclass
@@ -289,11 +308,11 @@ class Report:
     def equation(self, lhs: str, e, names: Names | None = None, grouped=False,
                  speeds=None) -> list[str]:
         names = names or self.names
-        if grouped and sp.count_ops(e) <= LARGE:
+        if grouped and ops(e) <= LARGE:
             items = self.grouped(e, names, speeds)
         else:
             e = names.rewrite(e)
-            if sp.count_ops(e) < 400:
+            if ops(e) < 400:
                 e = sp.factor_terms(pythagoras(sp.expand(e)))
             items = pieces(e, self.printer)
             if max(width(t) for t in items) > texmath.WIDTH:
@@ -317,6 +336,8 @@ class Report:
     def matrix(self, X: sp.Matrix, names: Names | None = None, grouped=False) -> str | None:
         """bmatrix of X if it fits the line, else None."""
         names = names or self.names
+        if any(ops(e) > MATRIX_WIDTH for e in X):
+            return None  # an entry of more operations than the line has units cannot fit
         if grouped:
             cells = [[" ".join(self.grouped(X[i, j], names, [])) for j in range(X.cols)]
                      for i in range(X.rows)]
@@ -331,13 +352,17 @@ class Report:
         return texmath.bmatrix(cells)
 
     def entries(self, sym: str, X: sp.Matrix, names: Names | None = None, grouped=False,
-                symmetric=False, speeds=None, repeated=False) -> dict:
+                symmetric=False, speeds=None, repeated=False, kernel: str | None = None) -> dict:
         """Nonzero entries as equations; zeros (and the lower triangle if symmetric) omitted.
 
         ``repeated``: coefficient sums of three or more terms that occur twice or more over
-        the entries get a name kappa_k and a line of their own (a human-sized CSE)."""
+        the entries get a name kappa_k and a line of their own (a human-sized CSE).
+        ``kernel``: the kernel that returns X; entries too long to read are then listed, not
+        printed (``omitted``, see :meth:`unreadable` and :meth:`omitted`)."""
+        if kernel is not None:
+            return self._readable(sym, X, names, grouped, symmetric, speeds, repeated, kernel)
         where = []
-        if grouped and any(sp.count_ops(e) > LARGE for e in X):
+        if grouped and any(ops(e) > LARGE for e in X):
             return self._cse_entries(sym, X, names, symmetric)
         if repeated and grouped:
             self.counting = {}
@@ -348,7 +373,7 @@ class Report:
                     z = self.kappa[len(self.repeated)]
                     self.repeated[key] = z
                     where.append(rows(self.tex(z), self._inner(key)))
-        eqs, zeros, total = [], 0, 0
+        eqs, cells, zeros, total = [], [], 0, 0
         for i in range(X.rows):
             for j in range(X.cols):
                 if symmetric and j < i:
@@ -357,10 +382,69 @@ class Report:
                 if X[i, j] == 0:
                     zeros += 1
                     continue
-                idx = f"{i + 1}" if X.cols == 1 else f"{i + 1}{j + 1}"
+                idx = index(X, i, j)
                 eqs.append(self.equation(entry(sym, idx), X[i, j], names, grouped, speeds))
-        return {"matrix": None, "rows": eqs, "zeros": zeros, "total": total,
-                "symmetric": symmetric, "where": where}
+                cells.append((i, j))
+        return {"matrix": None, "rows": eqs, "cells": cells, "zeros": zeros, "total": total,
+                "symmetric": symmetric, "where": where, "omitted": None}
+
+    def _readable(self, sym: str, X: sp.Matrix, names, grouped, symmetric, speeds, repeated,
+                  kernel: str) -> dict:
+        """:meth:`entries` of a kernel's matrix: an entry above OMIT operations is not even
+        grouped (that would cost minutes), one printed in more than MAX_LINES display lines
+        is dropped after printing; both are listed (:meth:`omitted`), not printed."""
+        long = [(i, j) for i in range(X.rows) for j in range(X.cols)
+                if not (symmetric and j < i) and ops(X[i, j]) > OMIT]
+        rest = X.copy()
+        for i, j in long:
+            rest[i, j] = 0
+            if symmetric:
+                rest[j, i] = 0
+        out = self.entries(sym, rest, names, grouped, symmetric, speeds, repeated)
+        out["zeros"] -= len(long)  # zero in rest, not in X
+        shown = [(eq, cell) for eq, cell in zip(out["rows"], out["cells"], strict=True)
+                 if len(eq) <= MAX_LINES]
+        long += [cell for eq, cell in zip(out["rows"], out["cells"], strict=True)
+                 if len(eq) > MAX_LINES]
+        out["rows"], out["cells"] = [eq for eq, _ in shown], [cell for _, cell in shown]
+        if long:
+            out["omitted"] = self.omitted(sym, X, sorted(long), kernel)
+        return out
+
+    def omitted(self, sym: str, X: sp.Matrix, cells: list[tuple[int, int]], kernel: str) -> dict:
+        """The entries of X at ``cells`` that are not printed: per entry its name, the
+        coordinates and parameters it depends on (model order) and, for an entry free of the
+        speeds, its value at the model's first named configuration (parameters at their
+        defaults), with the kernel that computes it exactly."""
+        mdl = self.model
+        config = sorted(mdl.configurations)[0] if mdl.configurations else None
+        point = {}
+        if config is not None:
+            point = {q: sp.Float(v) for q, v in zip(mdl.q, mdl.configurations[config],
+                                                       strict=True)}
+            point.update({prm.symbol: sp.Float(prm.default) for prm in mdl.params
+                          if prm.default is not None})
+        speeds = set(mdl.qd) | set(mdl.eta)
+        rows_ = []
+        for i, j in cells:
+            e = X[i, j]
+            free = e.free_symbols
+            deps = [self.tex(s) for s in (*mdl.q, *mdl.p) if s in free]
+            value = None
+            if point and not free & speeds and free <= set(point):
+                value = float(e.xreplace(point))
+            rows_.append({"entry": entry(sym, index(X, i, j)),
+                          "deps": ", ".join(f"${d}$" for d in deps) or "constant",
+                          "value": value})
+        scale = max((abs(r["value"]) for r in rows_ if r["value"] is not None), default=0.0)
+        for r in rows_:  # rounding left by a cancellation at the configuration reads 0
+            if r["value"] is not None:
+                r["value"] = number_tex(0.0 if abs(r["value"]) < 1e-12 * scale
+                                        else r["value"])
+        return {"kernel": kernel, "configuration": config, "rows": rows_,
+                "with_values": any(r["value"] is not None for r in rows_),
+                "pattern": entry(sym, "i" if X.cols == 1 else "ij"),
+                "element": "[i-1]" if X.cols == 1 else "[i-1, j-1]"}
 
     def _cse_entries(self, sym: str, X: sp.Matrix, names: Names, symmetric: bool) -> dict:
         """Entries too large to expand and group (a model that declares no report names for
@@ -376,19 +460,20 @@ class Report:
         for z, expr in subs:
             self.repeated[expr] = z
             where.append(rows(self.tex(z), pieces(expr, self.printer)))
-        eqs = [rows(entry(sym, f"{i + 1}" if X.cols == 1 else f"{i + 1}{j + 1}"),
+        eqs = [rows(entry(sym, index(X, i, j)),
                     pieces(e, self.printer)) for (i, j), e in zip(nonzero, reduced, strict=True)]
-        return {"matrix": None, "rows": eqs, "zeros": len(cells) - len(nonzero),
-                "total": len(cells), "symmetric": symmetric, "where": where,
+        return {"matrix": None, "rows": eqs, "cells": nonzero, "zeros": len(cells) - len(nonzero),
+                "total": len(cells), "symmetric": symmetric, "where": where, "omitted": None,
                 "cse": (subs, dict(zip(nonzero, reduced, strict=True)))}
 
     def shown(self, sym: str, X: sp.Matrix, names: Names | None = None, grouped=False,
-              symmetric=False, speeds=None) -> dict:
+              symmetric=False, speeds=None, kernel: str | None = None) -> dict:
         """A matrix whole if it fits, else its entries."""
         mat = None if grouped else self.matrix(X, names)
         if mat is not None:
-            return {"matrix": f"{sym} = {mat}", "rows": [], "zeros": 0, "where": []}
-        return self.entries(sym, X, names, grouped, symmetric, speeds)
+            return {"matrix": f"{sym} = {mat}", "rows": [], "zeros": 0, "where": [],
+                    "omitted": None}
+        return self.entries(sym, X, names, grouped, symmetric, speeds, kernel=kernel)
 
 
 def speed_terms(e, speeds):
@@ -426,10 +511,26 @@ def _inner_together(e):
     return e
 
 
+def index(X: sp.Matrix, i: int, j: int) -> str:
+    """The subscript of entry (i, j) of X, counted from 1: 3 in a vector, 12 in a matrix, 1,11
+    when a row or column number has two digits (M_{111} would not say which)."""
+    if X.cols == 1:
+        return f"{i + 1}"
+    return f"{i + 1}{j + 1}" if max(X.shape) <= 9 else f"{i + 1},{j + 1}"
+
+
 def entry(sym: str, idx: str) -> str:
     """The name of entry ``idx`` of the matrix ``sym``: M_{12}; {p_{link}}_{1} when the name
     has its own subscript (a double subscript is a LaTeX error)."""
     return f"{{{sym}}}_{{{idx}}}" if "_" in sym else f"{sym}_{{{idx}}}"
+
+
+def number_tex(x: float) -> str:
+    """A value to four significant digits, a power of ten as LaTeX: -1.234, 5.6 \\cdot 10^{-5}."""
+    if x == 0:
+        return "0"
+    mant, _, exp = f"{x:.4g}".partition("e")
+    return mant if not exp else rf"{mant} \cdot 10^{{{int(exp)}}}"
 
 
 def _literal(e, d, z):
@@ -755,7 +856,8 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
                       for v in vs]
     fams = [family_report(rp, fa) for fa in dv.families]
     qd = sp.Matrix(mdl.qd)
-    Mq = rp.shown("M", dv.M, names, grouped=True, symmetric=True, speeds=[])
+    Mq = rp.shown("M", dv.M, names, grouped=True, symmetric=True, speeds=[],
+                  kernel="mass_matrix")
     data = {
         "coordinates": var(mdl.coordinates), "speeds": var(mdl.speeds),
         "inputs": var(mdl.inputs),
@@ -767,11 +869,14 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
         "A": rp.shown("A(q)", dv.A) if dv.A.rows else None, "S": rp.shown("S(q)", dv.S),
         "gram_det": rp.equation(r"\det(S^{T} S)", sp.factor(dv.gram_det)),
         "M": Mq,
-        "V": rp.entries("V", dv.V, names, grouped=True, speeds=list(qd), repeated=True),
+        "V": rp.entries("V", dv.V, names, grouped=True, speeds=list(qd), repeated=True,
+                        kernel="bias"),
         "E": rp.shown("E(q)", dv.E),
-        "M_red": rp.shown("M'", dv.M_red, names, grouped=True, symmetric=True, speeds=[]),
+        "M_red": rp.shown("M'", dv.M_red, names, grouped=True, symmetric=True, speeds=[],
+                          kernel="reduced_mass_matrix"),
         "M_red_matrix": rp.matrix(dv.M_red, grouped=True),
-        "V_red": rp.entries("V'", dv.V_red, names, grouped=True, repeated=True),
+        "V_red": rp.entries("V'", dv.V_red, names, grouped=True, repeated=True,
+                            kernel="reduced_bias"),
         "E_red": rp.shown("S^{T} E", dv.E_red),
         "energy": energy_rows(dv.M_red, rp),
         "families": fams,
@@ -820,15 +925,24 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
     if dv.G is not None:
         gravity = {"vector": rp.matrix(sp.Matrix([sp.sympify(e) for e in mdl.gravity])),
                    "U": rp.equation("U", dv.potential_energy),
-                   "G": rp.shown("G(q)", dv.G), "G_red": rp.shown("G'", dv.G_red)}
+                   "G": rp.shown("G(q)", dv.G, kernel="gravity"),
+                   "G_red": rp.shown("G'", dv.G_red, kernel="reduced_gravity")}
     return {
         "bodies": bodies, "wheels": wheels,
-        "rows": [markup(lbl) for lbl in rows_of],
-        "dropped": [markup(lbl) for lbl in (dv.constraints.dropped if dv.constraints else ())],
+        "rows": [label_tex(lbl) for lbl in rows_of],
+        "dropped": [label_tex(lbl) for lbl in (dv.constraints.dropped if dv.constraints else ())],
         "holonomic": [rp.equation(f"f_{{{i + 1}}}", e) for i, e in enumerate(dv.holonomic)],
         "dependent": [tex_name(d, mdl) for d in mdl.dependent],
         "gravity": gravity,
     }
+
+
+def label_tex(label: str) -> str:
+    """An engine's row label (``wheel 'left_wheel_joint' lateral``) as text, the quoted name
+    in typewriter: a model's own name is code, not prose."""
+    parts = re.split(r"'([^'$]*)'", label)
+    return "".join(rf"$\texttt{{{markup(p)}}}$" if k % 2 else markup(p)
+                   for k, p in enumerate(parts))
 
 
 #: How the report prints the pose map's symbols (derive.spec.POSE): X_p, Y_p, Theta_p, v_p,
@@ -838,7 +952,8 @@ _POSE_TEX = dict(zip(POSE, sp.symbols("X_p Y_p Theta_p v_p omega_p", real=True),
 
 def runtime_rows(rp: Report) -> dict[str, list[str]]:
     """align* rows of what the runtime reads: every observable and point ('name = expr &&
-    (meaning)'), and the pose map [q; eta](pose) with the pose symbols of _POSE_TEX."""
+    (meaning)', the meaning above a formula of several lines), and the pose map [q; eta](pose)
+    with the pose symbols of _POSE_TEX."""
     mdl = rp.model
     obs: list[str] = []
     for ob in mdl.observables:
@@ -847,7 +962,10 @@ def runtime_rows(rp: Report) -> dict[str, list[str]]:
         for name, expr in items:
             label = r"\mathrm{" + name.replace("_", r"\_") + "}"
             eq = rows(label, pieces(sp.sympify(expr), rp.printer))
-            eq[-1] += rf" && \text{{{markup(ob.meaning)}}}"
+            if len(eq) == 1:
+                eq[-1] += rf" && \text{{{markup(ob.meaning)}}}"
+            else:  # a column of text beside a formula of several full lines would overflow
+                eq[0] = rf"\intertext{{{markup(ob.meaning)}:}}" + "\n" + eq[0]
             obs.extend(eq)
     pose: list[str] = []
     if mdl.pose is not None:
@@ -879,5 +997,5 @@ def energy_rows(Mr: sp.Matrix, rp: Report) -> list[str]:
                 continue
             k = r"\frac{1}{2} " if i == j else ""
             mon = rp.tex(eta[i] ** 2 if i == j else eta[i] * eta[j])
-            items.append(texmath.signed(rf"{k}M'_{{{i + 1}{j + 1}}}\, {mon}", not items))
+            items.append(texmath.signed(rf"{k}M'_{{{index(Mr, i, j)}}}\, {mon}", not items))
     return rows("T", items)

@@ -125,18 +125,35 @@ def kernel_code(spec: KernelSpec, cse, printer) -> KernelCode:
                 "dims": [shape[a] for a in st.args], "out_dims": shape[st.out],
                 "vector": shape[st.args[-1]][1] == 1}
         if st.op == "solve":
-            step.update(_solve_code(shape[st.args[0]][0], shape[st.args[1]][1], printer))
+            step.update(_solve_code(shape[st.args[0]][0], shape[st.args[1]][1], printer,
+                                    st.spd))
         steps.append(step)
     return KernelCode(spec, [local(a.name) for a in spec.args], local(spec.result), unpack,
                       [(s.name, printer(v)) for s, v in abbrevs],
                       [(s.name, printer(v)) for s, v in replacements], blocks, steps, ops)
 
 
-def _solve_code(n: int, cols: int, printer) -> dict:
+#: From this size on a symmetric positive definite solve (a Step with ``spd``, the forward
+#: dynamics' M') is an unrolled LDL^T factorization; below it the closed form is as cheap, and
+#: the planar models of the papers keep the code they always had.
+LDLT_FROM = 5
+
+
+def _solve_code(n: int, cols: int, printer, spd: bool = False) -> dict:
+    """X = A^-1 B as straight-line code over the entry symbols ``_a{i}_{j}``, ``_b{i}_{j}``
+    that the templates bind: :func:`_ldlt_code` for a large symmetric positive definite A,
+    else :func:`_adjugate_code`. ``solve_temps`` are assignments in order, ``solve_entries``
+    the entries of X; ``det`` (closed form only) is bound as ``_det``, with ``_inv = 1/_det``."""
+    if spd and n >= LDLT_FROM:
+        return _ldlt_code(n, cols, printer)
+    return _adjugate_code(n, cols, printer)
+
+
+def _adjugate_code(n: int, cols: int, printer) -> dict:
     """X = A^-1 B in closed form (adjugate over determinant), CSE'd over entry symbols.
 
-    The template binds ``_a{i}_{j}`` and ``_b{i}_{j}`` to the entries of A and B; no pivoting is
-    needed and the only failure is det A = 0, which the runtime monitors before solving.
+    No pivoting is needed and the only failure is det A = 0, which the runtime monitors before
+    solving. Its size grows like n! (an 8 x 8 adjugate takes minutes to CSE): small A only.
     """
     A = sp.Matrix(n, n, lambda i, j: sp.Symbol(f"_a{i}_{j}"))
     B = sp.Matrix(n, cols, lambda i, j: sp.Symbol(f"_b{i}_{j}"))
@@ -145,10 +162,49 @@ def _solve_code(n: int, cols: int, printer) -> dict:
     repl, (det_expr, *entries) = sp.cse([det_expr, *(adj * B)],
                                         symbols=sp.numbered_symbols("_s"), order="canonical")
     # the template binds _det = det, _inv = 1/_det after the temporaries; X = (adj B) _inv
-    return {"n": n, "cols": cols, "det": printer(det_expr),
+    return {"n": n, "cols": cols, "method": "adjugate over determinant",
+            "det": printer(det_expr),
             "solve_temps": [(s.name, printer(v)) for s, v in repl],
             "solve_entries": [(i, j, printer(entries[i * cols + j] * sp.Symbol("_inv")))
                               for i in range(n) for j in range(cols)]}
+
+
+def _ldlt_code(n: int, cols: int, printer) -> dict:
+    """X = A^-1 B for a symmetric positive definite A, by A = L D L^T unrolled (Golub and Van
+    Loan, Matrix Computations, 4th ed., Sec. 4.1.2), reading A's lower triangle only:
+
+        w_ij = a_ij - sum_{k<j} w_ik l_jk   (i > j; w_ij = l_ij d_j)
+        d_j  = a_jj - sum_{k<j} w_jk l_jk,   e_j = 1/d_j,   l_ij = w_ij e_j
+        L y = b (forward),   z_i = e_i y_i,   L^T x = z (backward).
+
+    n^3/6 multiply-adds for the factorization, n^2 for the two triangular solves per column
+    of B, and n divisions; no square root and no pivoting (A is positive definite: every
+    d_j > 0). det A = d_0 d_1 ... d_(n-1); where it vanishes a d_j is zero and 1/d_j fails
+    as 1/det does in the closed form (inf in NumPy and C, ZeroDivisionError on floats).
+    """
+    def sym(base, i, j=None):
+        return sp.Symbol(f"_{base}{i}" if j is None else f"_{base}{i}_{j}")
+
+    temps: list[tuple[sp.Symbol, sp.Expr]] = []
+    for j in range(n):
+        temps.append((sym("d", j), sym("a", j, j) - sp.Add(*(sym("w", j, k) * sym("l", j, k)
+                                                             for k in range(j)))))
+        temps.append((sym("e", j), 1 / sym("d", j)))
+        for i in range(j + 1, n):
+            temps.append((sym("w", i, j), sym("a", i, j) - sp.Add(
+                *(sym("w", i, k) * sym("l", j, k) for k in range(j)))))
+            temps.append((sym("l", i, j), sym("w", i, j) * sym("e", j)))
+    for c in range(cols):
+        for i in range(n):  # L y = b
+            temps.append((sym("y", i, c), sym("b", i, c) - sp.Add(
+                *(sym("l", i, k) * sym("y", k, c) for k in range(i)))))
+        for i in reversed(range(n)):  # L^T x = D^-1 y
+            temps.append((sym("x", i, c), sym("e", i) * sym("y", i, c) - sp.Add(
+                *(sym("l", k, i) * sym("x", k, c) for k in range(i + 1, n)))))
+    return {"n": n, "cols": cols, "method": "unrolled LDL^T factorization", "det": None,
+            "solve_temps": [(s.name, printer(v)) for s, v in temps],
+            "solve_entries": [(i, c, printer(sym("x", i, c))) for i in range(n)
+                              for c in range(cols)]}
 
 
 def manifest(dv: Derivation, specs: list[KernelSpec], digest: str,

@@ -302,8 +302,9 @@ _NAME = re.compile(r"^([A-Za-z]+)(\d*)$")
 def symbol_tex(name: str) -> str:
     """One symbol for a model name that SymPy would print as a product of letters: the first
     letter with the rest as its subscript ('xL' -> 'x_{L}', 'lc1' -> 'l_{c1}'); a Greek name
-    with an index ('theta0' -> '\\theta_{0}'); a word of four or more letters upright
-    ('elbow' -> '\\mathrm{elbow}'); anything else as SymPy prints it."""
+    with an index ('theta0' -> '\\theta_{0}'); a word of four or more letters, or of three
+    lower-case ones, upright ('elbow' -> '\\mathrm{elbow}', 'yaw' -> '\\mathrm{yaw}');
+    anything else as SymPy prints it."""
     m = _NAME.match(name)
     if m:
         head, digits = m.groups()
@@ -311,7 +312,8 @@ def symbol_tex(name: str) -> str:
             return rf"\theta_{{{digits}}}"
         if head.lower() in GREEK or len(head) == 1:
             return sp.latex(sp.Symbol(name))
-        if len(head) > 3:  # a word such as elbow: upright, not e_{lbow}
+        if len(head) > 3 or (len(head) == 3 and not digits and head.islower()):
+            # a word such as elbow or yaw: upright, not e_{lbow}, y_{aw}
             return rf"\mathrm{{{head}}}" + (f"_{{{digits}}}" if digits else "")
         return f"{head[0]}_{{{head[1:]}{digits}}}"
     return sp.latex(sp.Symbol(name))

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e21acaac0c3311217a4c60da45c439efe4bae96eb93109349dc38cf5e5b8038f
-# content:  sha256:c08601c1f9920916ba81cc82416abaa84aacad855940ccab7c2001e08429dcbe
+# inputs:   sha256:61ac8f1400d450be230a02e6556ef88e918959095166dd0366991bc3d2cc1839
+# content:  sha256:a4da07354c7557bd70f91e654f9a16b657d3f1726d52e283456a0e63bdad65a2
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "fd68f91ee331d07d01c8ce9b7dc170d668eed7b48cd568c26bb775a8c6c9fd61"
+MANIFEST_SHA256 = "81a5f931b9abab82a048494013d944437d38ba152a127e1458c50ee1c08b596d"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

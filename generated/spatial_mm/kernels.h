@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:269e28666b75657e44620a9cad449f175465f5e9cb228a7a96d29145b764e268
+// inputs:   sha256:46f70d62fc1e26708edc09adc5b481f479e74bb10499533d62768cba7ec5e71a
 // content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *
