@@ -20,10 +20,6 @@ from derive.mechanics.planar import canon
 from derive.spec import POSE, Point, pose_heading, pose_speed, pose_yaw_rate, symbols
 
 OPS = ("solve", "transpose", "matvec", "add", "sub", "concat")
-#: Blocks symmetric positive definite by construction, whatever the state: the reduced mass
-#: matrix S^T M S (twice the kinetic energy as a quadratic form in eta). The Python kernels
-#: solve with them by LDL^T (derive/emit/pybody.py).
-POSITIVE_DEFINITE = frozenset({"Mr"})
 
 
 @dataclass(frozen=True)
@@ -37,11 +33,15 @@ class Arg:
 
 @dataclass(frozen=True)
 class Step:
-    """out = op(*args) on named blocks or arguments; op is one of OPS."""
+    """out = op(*args) on named blocks or arguments; op is one of OPS. ``spd``: the matrix
+    of a solve is symmetric positive definite (a mass matrix), so a large one is solved by
+    an unrolled LDL^T factorization instead of the closed form (render.py for C,
+    pybody.py for Python, each from its own measured size)."""
 
     op: str
     out: str
     args: tuple[str, ...]
+    spd: bool = False
 
 
 @dataclass
@@ -168,7 +168,7 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
                and dv.G_red is None else
                "[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')]")
     return KernelSpec("forward_dynamics", meaning, (q, eta, tau, p), blocks,
-                      (*steps, Step("solve", "etad", ("Mr", "rhs")),
+                      (*steps, Step("solve", "etad", ("Mr", "rhs"), spd=True),
                        Step("concat", "out", ("qdot", "etad"))))
 
 

@@ -12,7 +12,7 @@ zero entries of the blocks dropped:
 
 * ``matvec``: out_ij = sum_l A_il B_lj, left to right;
 * ``add``, ``sub``, ``transpose``, ``concat``: entry by entry;
-* ``solve`` X = A^-1 B: of a matrix known symmetric positive definite (``POSITIVE_DEFINITE``,
+* ``solve`` X = A^-1 B: of a matrix known symmetric positive definite (a ``Step`` with ``spd``,
   the reduced mass matrix S^T M S) and n >= 4, by the unrolled LDL^T factorisation
   A = L D L^T (Golub & Van Loan, Matrix Computations, sec. 4.1; no pivoting is needed for a
   positive definite matrix): d_j = a_jj - sum_{k<j} l_jk w_jk, w_ij = a_ij - sum_{k<j} l_ik w_jk,
@@ -29,11 +29,12 @@ import ast
 import re
 from collections import Counter
 
-from derive.emit.kernels import POSITIVE_DEFINITE
-
 __all__ = ["python_body"]
 
 ZERO = "0"
+#: From this size on a ``spd`` solve is unrolled LDL^T in the Python kernels (measured: from
+#: 4 x 4 it is cheaper there than the adjugate; the C kernels switch at render.LDLT_FROM).
+LDLT_FROM = 4
 
 
 def _sum(terms: list[tuple[str, str]], first: str = ZERO, sign: str = "+") -> str:
@@ -111,7 +112,7 @@ def python_body(kc, hoist: bool = False) -> dict:
         elif op == "solve":
             B = b.values[args[1]]
             n = len(A)
-            if args[0][1:] in POSITIVE_DEFINITE and n >= 4:
+            if st["spd"] and n >= LDLT_FROM:
                 b.values[out] = _ldlt(b, out, A, B)
             else:
                 _adjugate(b, st, out, A, B)

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:bf544e6cea8fc7f738333756b13a35f7211cb511fe4395300df90d1a472f880d
-# content:  sha256:dcc8d42917d29bfd07602f317a0f0531b391041be4bfcc5f48e52e36f3cd0d9a
+# inputs:   sha256:61ac8f1400d450be230a02e6556ef88e918959095166dd0366991bc3d2cc1839
+# content:  sha256:a4da07354c7557bd70f91e654f9a16b657d3f1726d52e283456a0e63bdad65a2
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "7c8721882402a70f65d55f8e97a00a5a91ad879089a9a420cf65f39943085806"
+MANIFEST_SHA256 = "81a5f931b9abab82a048494013d944437d38ba152a127e1458c50ee1c08b596d"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:8e1c6cfc3323de62ce6724402918f1f9369bf6febcdb870ea8e2f8a8b11e20c1
+# inputs:   sha256:15acac207b8b44defe3078f808b4e79993e55d49e455bd7f3a5ddf0c1884e225
 # content:  sha256:e8f0d5e3b2442252f4db961c262622fa710b9317df9fee244045adeabd8ef32b
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

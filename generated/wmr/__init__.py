@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:035855db1f16d6d360ebcf4fcfdeac11e115c5dff0940e6cf20bedc45abb7ab6
-# content:  sha256:b5ddb5dda9936a914fa0b2211817beb3f565ef235dee114375e99146d4b2a480
+# inputs:   sha256:be71a0ac66f1522adbabc07c5640d9318fc05796bc5a9207b66224a55b414b22
+# content:  sha256:aefa0452e676c11c87b857672ada307fda1aaeb9b72c082e5a018b8d1c848a16
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "df8d0378bced9632ba93ce8535a73d5ebb3d7f12fddb158aebdd4778f043c678"
+MANIFEST_SHA256 = "172af237105b6e9a2fad772f4aa86c19d1574e1a0ce1576aae86024f5b96f178"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
