@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:61ac8f1400d450be230a02e6556ef88e918959095166dd0366991bc3d2cc1839
+// inputs:   sha256:adc207dac5e9aeea3657d67c9674b5d0ecbca0997cfe76a8a69f6a6432007884
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:46f70d62fc1e26708edc09adc5b481f479e74bb10499533d62768cba7ec5e71a
-# content:  sha256:eaef6441bbbb342654ace7a55169c99b602a969c6131e2e146bce7e284d18bac
+# inputs:   sha256:1a2c738b4864bda240d4f32baaa5d211bb61a7bc8796d4ab9883615b91252ce1
+# content:  sha256:9961305a3d88177011f350333b0badd0d9624adcf2670834eca69dad611ccf1b
 r"""Generated kernels of the `spatial_mm` model (Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "b066013998fb1a5a9f2c9db67f7a2722a70815e11b3017f15a3c29b09593041e"
+MANIFEST_SHA256 = "795058a020ed87145e01be7a4b63d21149e5810d7f899a0779285d5888f018ff"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

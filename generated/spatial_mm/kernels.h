@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:46f70d62fc1e26708edc09adc5b481f479e74bb10499533d62768cba7ec5e71a
+// inputs:   sha256:1a2c738b4864bda240d4f32baaa5d211bb61a7bc8796d4ab9883615b91252ce1
 // content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:15acac207b8b44defe3078f808b4e79993e55d49e455bd7f3a5ddf0c1884e225
-// content:  sha256:271499a9fbb7680a2271020a81e9602d2af7ec50501a6c34cc6d5df410e0a172
+// inputs:   sha256:8892c56ce1b3cc4f9c4340d4c686dd918000b7b718b20b8ddbfe46aa77b35f3b
+// content:  sha256:7db0d89c99d8bfe1a05611fd4e61dfedfc1334b859043938a0d9ff1fee5a4637
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *
  * Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -15,6 +15,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 /* Block of states processed together by the batched entry points: inputs are transposed
    into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel

@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0309084e65dab6e1198176fa86939a4668519d54957b422c5ecde630cfd8a037
-# content:  sha256:92a82a6d30c6852e688f57aae9060dfae2e1abb2d5f5bf40518b4e1679bc988c
+# inputs:   sha256:f38cbf9bcefd4a9ac2442d965244b42f87f74a387817dacf3a1fbd23556becf8
+# content:  sha256:27ce04d43ed3b5e571f43e0250a06a6b55a9da74c5dff8906ec2917c94ce0963
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "a9712e0867bae08616df95ad9cde1ff55e79f463bd7436a17b2a6df63c4c50c4"
+MANIFEST_SHA256 = "da9ad0fcc14c17c20dd95436028be0ded5d2b85c765387b00707fe0a1bb399ec"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

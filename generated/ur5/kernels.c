@@ -2,8 +2,8 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0309084e65dab6e1198176fa86939a4668519d54957b422c5ecde630cfd8a037
-// content:  sha256:125653b4c2c7c2253620e93f323cf531ca0938df136f741fd2e3abd7f9a100c4
+// inputs:   sha256:f38cbf9bcefd4a9ac2442d965244b42f87f74a387817dacf3a1fbd23556becf8
+// content:  sha256:39303da790f49372717d46acdc505d1bd2856b3f022daa18b797196ba305b66b
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *
  * Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
@@ -15,6 +15,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 /* Block of states processed together by the batched entry points: inputs are transposed
    into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel
