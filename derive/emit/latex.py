@@ -358,7 +358,7 @@ class Report:
         ``repeated``: coefficient sums of three or more terms that occur twice or more over
         the entries get a name kappa_k and a line of their own (a human-sized CSE).
         ``kernel``: the kernel that returns X; entries too long to read are then listed, not
-        printed (``omitted``, see :meth:`unreadable` and :meth:`omitted`)."""
+        printed (``omitted``, see :meth:`_readable` and :meth:`omitted`)."""
         if kernel is not None:
             return self._readable(sym, X, names, grouped, symmetric, speeds, repeated, kernel)
         where = []
@@ -434,7 +434,7 @@ class Report:
             if point and not free & speeds and free <= set(point):
                 value = float(e.xreplace(point))
             rows_.append({"entry": entry(sym, index(X, i, j)),
-                          "deps": ", ".join(f"${d}$" for d in deps) or "constant",
+                          "deps": ", ".join(f"${d}$" for d in deps),
                           "value": value})
         scale = max((abs(r["value"]) for r in rows_ if r["value"] is not None), default=0.0)
         for r in rows_:  # rounding left by a cancellation at the configuration reads 0

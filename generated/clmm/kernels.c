@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:5fdd6460a302fd01f114939f3d5203c7622aba7b20a3947e05fb761c32bda640
+// inputs:   sha256:d95100c726ec6d17395449b7b1ee70893e18b16977ccf4cbcbad2059d4bc98e3
 // content:  sha256:c145d99ee9a048df77b7e1bea704ef0e0f07a9a67df37638ff03651192abbc67
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:5fdd6460a302fd01f114939f3d5203c7622aba7b20a3947e05fb761c32bda640
+// inputs:   sha256:d95100c726ec6d17395449b7b1ee70893e18b16977ccf4cbcbad2059d4bc98e3
 // content:  sha256:86f576a9729843a1ea0eed6cc4cf52d2e0ad0034db1c5e33a1b99fca8e0d44c3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

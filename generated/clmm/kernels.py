@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:5fdd6460a302fd01f114939f3d5203c7622aba7b20a3947e05fb761c32bda640
+# inputs:   sha256:d95100c726ec6d17395449b7b1ee70893e18b16977ccf4cbcbad2059d4bc98e3
 # content:  sha256:1e79b4e0e983a91858cbc3ad5d4a2eb33daa64402204544a1f7c4f03bf234006
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

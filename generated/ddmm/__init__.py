@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:61ac8f1400d450be230a02e6556ef88e918959095166dd0366991bc3d2cc1839
-# content:  sha256:a4da07354c7557bd70f91e654f9a16b657d3f1726d52e283456a0e63bdad65a2
+# inputs:   sha256:7e4ae84f819ca8981177af94aef21e2e81a8d74c40a92c1399d3471f3abc761f
+# content:  sha256:276cf5f3cbc4b5fa4b09ad6763daaf48b3636ce054dc7f669bc2bb4370a702df
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "81a5f931b9abab82a048494013d944437d38ba152a127e1458c50ee1c08b596d"
+MANIFEST_SHA256 = "64b9a0516129e48348908129553c515238e4b1696c84de683477e312eecf8dfd"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:61ac8f1400d450be230a02e6556ef88e918959095166dd0366991bc3d2cc1839
+// inputs:   sha256:7e4ae84f819ca8981177af94aef21e2e81a8d74c40a92c1399d3471f3abc761f
 // content:  sha256:8cfef249cfb759789d6ae69f40ce73211eef1b6bf727197b35f4909ab31b7c52
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

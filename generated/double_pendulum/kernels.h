@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:58d2cdf695083f6307fc2c2a153f01d76d24f03f93d67ac11d7c3ec53c798ccf
+// inputs:   sha256:4c0f5b6888c12e68b37bc2cc9659646de4a29e1b318eaa2210e9242ca151c693
 // content:  sha256:ff931cb87a962b202d5480d5d8f1dfd5289043c61e423c14437fd70c2e6053fe
 /* Double pendulum (example-robot-data URDF): C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d75a4f3070eebf0d1416c1ec6224c6df540ebecbe3c34c5fd3421a595595042b
+# inputs:   sha256:00a7c3e12763c33c5c3c8b41a08cfd8842d73affa4805bd735ca09747f10a2ee
 # content:  sha256:63b40f6598fcbb4a6dff7f4dc0a49439692ffed1d4652fc7beadc4d77b007907
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:46f70d62fc1e26708edc09adc5b481f479e74bb10499533d62768cba7ec5e71a
+# inputs:   sha256:d69613b49fa245dfa83a97bfa41c3a0c860c8fefb1a1c17c12772a8bede78cec
 # content:  sha256:ab828a90ad1bae8b5a8eef9e2d758d50521a0bf036baf9b20d64e40f0a46cf91
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:15acac207b8b44defe3078f808b4e79993e55d49e455bd7f3a5ddf0c1884e225
+// inputs:   sha256:fe0d52c80f2458897d5bde5b0531649503e95d33f9c6734a3626f8c715570415
 // content:  sha256:4a7f1c8338e500557ac5bdf62e48ca2785cd7fa202df4e10e7ac0d0951b65f53
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

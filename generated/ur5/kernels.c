@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0309084e65dab6e1198176fa86939a4668519d54957b422c5ecde630cfd8a037
+// inputs:   sha256:9d54b10a94642e75b883df1e6f3a2cd9bc2bf3e921584d1acb6b88226b3ec443
 // content:  sha256:125653b4c2c7c2253620e93f323cf531ca0938df136f741fd2e3abd7f9a100c4
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

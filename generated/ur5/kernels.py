@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0309084e65dab6e1198176fa86939a4668519d54957b422c5ecde630cfd8a037
+# inputs:   sha256:9d54b10a94642e75b883df1e6f3a2cd9bc2bf3e921584d1acb6b88226b3ec443
 # content:  sha256:45b1b82f490eff778d95445a0c4d5449fd728c6fbd86de3eed8e6fd7bcfb9f1e
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 

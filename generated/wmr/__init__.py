@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:be71a0ac66f1522adbabc07c5640d9318fc05796bc5a9207b66224a55b414b22
-# content:  sha256:aefa0452e676c11c87b857672ada307fda1aaeb9b72c082e5a018b8d1c848a16
+# inputs:   sha256:c70e1df8f9a9ac5b63f8e5d72317acb4ca71b205707033ab1a0da4c94c264d2e
+# content:  sha256:4d87f68aebf5c7d73c20a1069d7dea8d6290f649cebfe0c7a69c5a34ab261f72
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "172af237105b6e9a2fad772f4aa86c19d1574e1a0ce1576aae86024f5b96f178"
+MANIFEST_SHA256 = "551472734269adf29119a3b27a5742fe96f26f114963ac18850e620fbf9b3c15"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:be71a0ac66f1522adbabc07c5640d9318fc05796bc5a9207b66224a55b414b22
+// inputs:   sha256:c70e1df8f9a9ac5b63f8e5d72317acb4ca71b205707033ab1a0da4c94c264d2e
 // content:  sha256:2cf6aebded09aec85e393803caa4af6fe56a9f44c5345d7c39fe264d8280c037
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
