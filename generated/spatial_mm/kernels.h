@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1a2c738b4864bda240d4f32baaa5d211bb61a7bc8796d4ab9883615b91252ce1
+// inputs:   sha256:d69613b49fa245dfa83a97bfa41c3a0c860c8fefb1a1c17c12772a8bede78cec
 // content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:8892c56ce1b3cc4f9c4340d4c686dd918000b7b718b20b8ddbfe46aa77b35f3b
-# content:  sha256:60ab92ef4bbd77d9dbc1e9ddd21d384dbf243b53031eb986706f20f9f140ff8c
+# inputs:   sha256:fe0d52c80f2458897d5bde5b0531649503e95d33f9c6734a3626f8c715570415
+# content:  sha256:8cef905a0df76e0d69cb46eae0a7a958b5718051eee4565aba9ced65ea626d91
 r"""Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "dee132f01f42e11c12bfd80b4cedc700bc44ff992c1170622019f70e9cce50bd"
+MANIFEST_SHA256 = "990fa6e562feb7a07c3a1fae5ffa4e657f91eb700cfe51a3d68fb3853bba014d"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
