@@ -17,7 +17,16 @@ import jinja2
 import sympy as sp
 
 from derive import __version__
-from derive.mechanics import checks, constraints, lagrangian, outputs, reduced, spatial, trigform
+from derive.mechanics import (
+    checks,
+    constraints,
+    lagrangian,
+    outputs,
+    polynomial_dynamics,
+    reduced,
+    spatial,
+    trigform,
+)
 from derive.mechanics.planar import canon, trig_form
 from derive.spec import Model
 from runtime import integrity
@@ -49,6 +58,8 @@ class Derivation:
     G_red: sp.Matrix | None = None  # (m,) S^T G
     constraints: constraints.Constraints | None = None  # where A's rows come from; f(q)
     trig_form: str = "fourier"  # the trigonometric form of every result (trigform.choose)
+    #: {body name: J_w (3, n)}, the body-frame angular velocity Jacobians (the report's)
+    angular_jacobians: dict | None = None
 
     @property
     def holonomic(self) -> sp.Matrix:
@@ -61,6 +72,12 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
 
     ``timings``, if given, receives the seconds of each stage: "checks" (declarations, A, S),
     "dynamics" (M, V, E, M', V', T) and "outputs" (every family).
+
+    M, V, M', V' come from polynomial arithmetic where the model is in the product form
+    (derive/mechanics/polynomial_dynamics.py; a six-joint arm on wheels in seconds), else
+    from expressions: lagrangian.py (M, Christoffel V) and reduced.py (M', V' body by
+    body), or M' = M, V' = V when q' = eta (S = I). Both routes are checked against each
+    other (tests/engine/test_polynomial_dynamics.py).
     """
     clock = [time.perf_counter()]
 
@@ -78,10 +95,20 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
         S = constraints.null_space(model, A, rows.dependent)
         gram_det = constraints.check_null_space(model, A, S)
         lap("checks")
-        M = lagrangian.mass_matrix(model)
-        V = lagrangian.christoffel_bias(model, M)
+        angular = spatial.angular_jacobians(model)
+        ring = (polynomial_dynamics.dynamics(model, S, angular)
+                if form == "product" and polynomial_dynamics.applies(model) else None)
+        if ring is not None:  # long rotation chains: exact polynomial arithmetic
+            M, V, M_red, V_red = ring
+            lagrangian.check_regular(model, M)
+        else:
+            M = lagrangian.mass_matrix(model, angular)
+            V = lagrangian.christoffel_bias(model, M)
+            if S == sp.eye(len(model.q)):  # q' = eta: M' is M, V' is V in the speeds
+                M_red, V_red = M, V.xreplace(dict(zip(model.qd, model.eta, strict=True)))
+            else:
+                M_red, V_red = reduced.reduced_mass_and_bias(model, S, angular)
         E = lagrangian.input_matrix(model)
-        M_red, V_red = reduced.reduced_mass_and_bias(model, S)
         checks.check_mass_at_defaults(model, M_red)
         E_red = (S.T * E).applyfunc(canon)
         eta = list(model.eta)  # T = 1/2 eta^T M' eta by speed products, M' already canonical
@@ -105,7 +132,7 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
         families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
         lap("outputs")
     return Derivation(model, M, V, E, A, S, gram_det, M_red, V_red, E_red, T, families,
-                      U, G, G_red, rows, form)
+                      U, G, G_red, rows, form, angular)
 
 
 def tool_versions() -> str:

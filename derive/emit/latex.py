@@ -794,7 +794,6 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
     else their entries) and body-frame angular velocity w = J_w q'; per wheel the contact
     offset r d; the configuration constraints f(q) = 0 with the dependent coordinates; the
     gravity vector, U, G and G' = S^T G."""
-    from derive.mechanics.spatial import body_angular_jacobians
     from derive.mechanics.wheels import wheel_geometry
 
     mdl = dv.model
@@ -809,8 +808,7 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
             "name": b.name,
             "p": rp.shown(r"p_{\mathrm{" + markup(b.name).replace(" ", "~") + "}}", b.point),
             "R": None if R is None else rp.shown("R", R),
-            "w": None if R is None else rp.shown(r"J_{\omega}",
-                                                  body_angular_jacobians(mdl, b)[0]),
+            "w": None if R is None else rp.shown(r"J_{\omega}", dv.angular_jacobians[b.name]),
             "I": None if inertia is None else rp.shown("I", inertia),
         })
     wheels = [{"name": w.name, "body": w.body, "radius": rp.tex(sp.sympify(w.radius)),

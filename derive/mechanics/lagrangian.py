@@ -39,13 +39,14 @@ def body_rows(model: Model) -> list[tuple[sp.Expr, sp.Matrix, sp.Matrix | None]]
     return rows
 
 
-def mass_matrix(model: Model) -> sp.Matrix:
+def mass_matrix(model: Model, angular: dict | None = None) -> sp.Matrix:
     """M(q), shape (n, n): sum_b m_b J_b^T J_b + sum_k I_bk j_bk^T j_bk (planar bodies)
     + sum_b m_b J_pb^T J_pb + J_wb^T I_b J_wb (spatial bodies).
 
     J_b is the Jacobian of the body's centre of mass and j_bk the gradient of a rotation angle;
     J_wb is the body-frame angular velocity Jacobian and I_b the inertia tensor.
-    Raises ModelError when M is singular (det M identically zero).
+    ``angular`` holds the J_wb already computed (spatial.angular_jacobians). Raises
+    ModelError when M is singular (det M identically zero).
     """
     n = len(model.q)
     M = sp.zeros(n, n)
@@ -55,15 +56,20 @@ def mass_matrix(model: Model) -> sp.Matrix:
             M += weight * (row_y.T * row_y)
     for body in model.bodies:
         if body.spatial:
-            Jp, Jw = body_kinematics(model, body)
+            Jp, Jw = body_kinematics(model, body, angular)
             M += sp.sympify(body.mass) * (Jp.T * Jp)
             if Jw is not None and body.inertia_tensor is not None:
                 M += Jw.T * body.inertia_tensor * Jw
     M = M.applyfunc(canon)
-    if checks.rank_everywhere(model, M) < n:
+    check_regular(model, M)
+    return M
+
+
+def check_regular(model: Model, M: sp.Matrix) -> None:
+    """A ModelError when M is singular for every state (its generic rank below n)."""
+    if checks.rank_everywhere(model, M) < M.rows:
         raise ModelError(model.name, "mass matrix M", "singular for every state (det M = 0); "
                          "does every coordinate carry mass or inertia?")
-    return M
 
 
 def christoffel_bias(model: Model, M: sp.Matrix) -> sp.Matrix:

@@ -88,9 +88,7 @@ def canon(expr: sp.Expr) -> sp.Expr:
     if _FORM.get() == "product":
         hit = _PRODUCT_MEMO.get(expr)
         if hit is None:
-            from derive.mechanics.trigform import product_form
-
-            hit = _PRODUCT_MEMO[expr] = product_form(expr)
+            hit = _PRODUCT_MEMO[expr] = _product(expr)
         return hit
     hit = _MEMO.get(expr)
     if hit is None:
@@ -111,6 +109,20 @@ def trig_form(form: str):
         yield
     finally:
         _FORM.reset(token)
+
+
+def _product(expr: sp.Expr) -> sp.Expr:
+    """The product form: by the polynomial ring where expr is a trigonometric polynomial
+    with rational coefficients (derive/mechanics/trigpoly.py, the same result faster), else
+    by expression rewriting (derive/mechanics/trigform.py)."""
+    from derive.mechanics import trigform, trigpoly
+
+    if expr.has(sp.sin, sp.cos):
+        try:
+            return trigpoly.product_normal_form(expr)
+        except trigpoly.NotTrigPolynomial:
+            pass
+    return trigform.product_form(expr)
 
 
 def _canon_any(expr: sp.Expr) -> sp.Expr:

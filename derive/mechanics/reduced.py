@@ -55,8 +55,10 @@ def _body_frame(model: Model, S: sp.Matrix, body) -> tuple[sp.Expr | None, sp.Ma
     return psi, _frame_velocity(model, S, body.position, psi)
 
 
-def reduced_mass_and_bias(model: Model, S: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:
-    """M' (m, m) and V' (m,) from the bodies' frame velocities (module docstring).
+def reduced_mass_and_bias(model: Model, S: sp.Matrix, angular: dict | None = None
+                          ) -> tuple[sp.Matrix, sp.Matrix]:
+    """M' (m, m) and V' (m,) from the bodies' frame velocities (module docstring); the
+    spatial bodies' J_w from ``angular`` (spatial.angular_jacobians) when given.
 
     V' is assembled by speed products: with a_b = sum_jl a_b^(jl) eta_j eta_l,
     a^(jl) = (dG[:, j]/dq) S[:, l] + psi_l [-G[1, j], G[0, j]], the coefficient of
@@ -98,7 +100,9 @@ def reduced_mass_and_bias(model: Model, S: sp.Matrix) -> tuple[sp.Matrix, sp.Mat
                 add_rows(weight, G, psi)
             R, inertia = body.rotation, body.inertia_tensor
             if R is not None and inertia is not None:
-                Gw = (body_angular_jacobians(model, body)[0] * S).applyfunc(tidy)
+                Jw = (angular[body.name] if angular is not None
+                      else body_angular_jacobians(model, body)[0])
+                Gw = (Jw * S).applyfunc(tidy)
                 Mr += Gw.T * inertia * Gw
                 add_rotation(inertia, Gw)
             continue

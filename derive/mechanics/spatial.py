@@ -77,11 +77,23 @@ def body_angular_jacobians(model: Model, body: Body) -> tuple[sp.Matrix, sp.Matr
     return Jw, (R * Jw).applyfunc(canon)
 
 
-def body_kinematics(model: Model, body: Body) -> tuple[sp.Matrix, sp.Matrix | None]:
+def angular_jacobians(model: Model) -> dict[str, sp.Matrix]:
+    """{body name: J_w (3, n)} of every spatial body with an orientation, computed once per
+    derivation (the mass matrix, the reduced dynamics and the report use them)."""
+    return {b.name: body_angular_jacobians(model, b)[0] for b in model.bodies
+            if b.spatial and b.orientation is not None}
+
+
+def body_kinematics(model: Model, body: Body, angular: dict | None = None
+                    ) -> tuple[sp.Matrix, sp.Matrix | None]:
     """(J_p (3, n), J_w (3, n) or None): centre-of-mass and body-frame angular velocity
-    Jacobians of a spatial body."""
+    Jacobians of a spatial body (J_w from ``angular`` when given)."""
     Jp = model.jacobian(body.point).applyfunc(canon)
-    return Jp, (None if body.orientation is None else body_angular_jacobians(model, body)[0])
+    if body.orientation is None:
+        return Jp, None
+    if angular is not None:
+        return Jp, angular[body.name]
+    return Jp, body_angular_jacobians(model, body)[0]
 
 
 def potential_energy(model: Model) -> sp.Expr:
