@@ -144,7 +144,7 @@ def engine_times(model: str) -> dict[str, Any]:
     from derive.mechanics import planar
     from derive.models import load
 
-    planar._MEMO.clear()
+    planar.clear_memos()
     stages: dict[str, float] = {}
     t0 = time.perf_counter()
     dv = derive(load(model), stages)

@@ -34,7 +34,7 @@ def urdf_times(per_call, with_kanes: bool = True) -> dict[str, Any]:
         return {"available": False, "reason": f"no derive/models/{MODEL}.py (parked as "
                 f"_{MODEL}.py: rename it and run make derive)"}
     res: dict[str, Any] = {"available": True}
-    planar._MEMO.clear()  # cold: the canonical-form memo starts empty
+    planar.clear_memos()  # cold: the canonical-form memo starts empty
     t0 = time.perf_counter()
     model = load(MODEL)  # the URDF files read, assembled and imported
     res["import_s"] = time.perf_counter() - t0

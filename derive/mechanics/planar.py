@@ -88,7 +88,9 @@ def canon(expr: sp.Expr) -> sp.Expr:
     if _FORM.get() == "product":
         hit = _PRODUCT_MEMO.get(expr)
         if hit is None:
-            hit = _PRODUCT_MEMO[expr] = _product(expr)
+            from derive.mechanics.trigform import product_form
+
+            hit = _PRODUCT_MEMO[expr] = product_form(expr)
         return hit
     hit = _MEMO.get(expr)
     if hit is None:
@@ -101,6 +103,15 @@ _PRODUCT_MEMO: dict = {}
 _FORM: contextvars.ContextVar[str] = contextvars.ContextVar("trig_form", default="fourier")
 
 
+def clear_memos() -> None:
+    """Forget every memoized canonical form (a cold start, for the bench)."""
+    from derive.mechanics import trigpoly
+
+    _MEMO.clear()
+    _PRODUCT_MEMO.clear()
+    trigpoly._RINGS.clear()
+
+
 @contextlib.contextmanager
 def trig_form(form: str):
     """Within the block, :func:`canon` gives ``form`` ("fourier" or "product")."""
@@ -109,20 +120,6 @@ def trig_form(form: str):
         yield
     finally:
         _FORM.reset(token)
-
-
-def _product(expr: sp.Expr) -> sp.Expr:
-    """The product form: by the polynomial ring where expr is a trigonometric polynomial
-    with rational coefficients (derive/mechanics/trigpoly.py, the same result faster), else
-    by expression rewriting (derive/mechanics/trigform.py)."""
-    from derive.mechanics import trigform, trigpoly
-
-    if expr.has(sp.sin, sp.cos):
-        try:
-            return trigpoly.product_normal_form(expr)
-        except trigpoly.NotTrigPolynomial:
-            pass
-    return trigform.product_form(expr)
 
 
 def _canon_any(expr: sp.Expr) -> sp.Expr:
@@ -141,6 +138,17 @@ def _canon_any(expr: sp.Expr) -> sp.Expr:
 
 
 def _canon(expr: sp.Expr) -> sp.Expr:
+    """The Fourier form: by the polynomial ring where expr is a trigonometric polynomial
+    (derive/mechanics/trigpoly.py, the same result faster), else by expansion in the z."""
+    from derive.mechanics import trigpoly
+
+    try:
+        return trigpoly.fourier_normal_form(expr, _coefficient)
+    except trigpoly.NotTrigPolynomial:
+        return _canon_by_expansion(expr)
+
+
+def _canon_by_expansion(expr: sp.Expr) -> sp.Expr:
     expr = expr.replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
     angles = _angle_symbols(expr)
     table: dict = {}

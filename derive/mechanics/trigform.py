@@ -76,6 +76,12 @@ def product_form(expr: sp.Expr) -> sp.Expr:
     expr = sp.sympify(expr)
     if not expr.has(sp.sin, sp.cos, sp.tan):
         return sp.factor_terms(sp.expand(expr)) if expr.free_symbols else expr
+    from derive.mechanics import trigpoly
+
+    try:  # the same result by polynomial arithmetic, where expr is a polynomial
+        return trigpoly.product_normal_form(expr)
+    except trigpoly.NotTrigPolynomial:
+        pass
     expr = expr.replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
     num, den = sp.fraction(sp.together(expr))
     if den.has(sp.sin, sp.cos):

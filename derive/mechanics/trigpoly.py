@@ -22,7 +22,7 @@ import functools
 import math
 
 import sympy as sp
-from sympy import QQ
+from sympy import QQ, QQ_I
 from sympy.core.mul import _keep_coeff
 from sympy.polys.rings import PolyElement, ring
 
@@ -41,6 +41,14 @@ def angles_of(*exprs) -> list[sp.Symbol]:
     return sorted(found, key=sp.default_sort_key)
 
 
+def inverted_symbols(*exprs) -> tuple[sp.Symbol, ...]:
+    """The symbols that appear with negative powers (the ring takes them as Laurent
+    generators), sorted."""
+    found = {p.base for e in exprs for p in sp.sympify(e).atoms(sp.Pow)
+             if p.base.is_Symbol and p.exp.is_Integer and p.exp < 0}
+    return tuple(sorted(found, key=sp.default_sort_key))
+
+
 class TrigPolys:
     """The ring of trigonometric polynomials in ``angles`` with the other ``symbols``.
 
@@ -49,16 +57,22 @@ class TrigPolys:
     a reduced product.
     """
 
-    def __init__(self, angles, symbols):
+    def __init__(self, angles, symbols, inverted=()):
         self.angles = tuple(angles)
         self.symbols = tuple(s for s in dict.fromkeys(symbols))
+        self.inverted = tuple(s for s in dict.fromkeys(inverted) if s in self.symbols)
         k = len(self.angles)
-        self.ring, *gens = ring([f"_g{i}" for i in range(2 * k + len(self.symbols))], QQ)
+        count = 2 * k + len(self.symbols) + len(self.inverted)
+        self.ring, *gens = ring([f"_g{i}" for i in range(count)], QQ)
         self.cos = dict(zip(self.angles, gens[:k], strict=True))
         self.sin = dict(zip(self.angles, gens[k:2 * k], strict=True))
-        self.sym = dict(zip(self.symbols, gens[2 * k:], strict=True))
+        j = 2 * k + len(self.symbols)
+        self.sym = dict(zip(self.symbols, gens[2 * k:j], strict=True))
+        self.inv = dict(zip(self.inverted, gens[j:], strict=True))  # 1/x: Laurent in x
+        self._pairs = tuple((gens.index(self.sym[x]), gens.index(g))
+                            for x, g in self.inv.items())
         self._exprs = ([sp.cos(a) for a in self.angles] + [sp.sin(a) for a in self.angles]
-                       + list(self.symbols))
+                       + list(self.symbols) + [1 / x for x in self.inverted])
         self._sin_index = tuple(range(k, 2 * k))
         self._cos_squared = [1 - c**2 for c in gens[:k]]  # 1 - c_i^2 = s_i^2
         self._memo: dict = {}
@@ -90,6 +104,8 @@ class TrigPolys:
             for a in e.args:
                 out = self.reduce(out * self._convert(a))
             return out
+        if e.is_Pow and e.exp.is_Integer and e.exp < 0 and e.base in self.inv:
+            return self.inv[e.base] ** int(-e.exp)
         if e.is_Pow and e.exp.is_Integer and e.exp >= 0:
             base, out = self.reduce(self._convert(e.base)), R.one
             for _ in range(int(e.exp)):
@@ -144,6 +160,8 @@ class TrigPolys:
     # -- arithmetic ---------------------------------------------------------------------
     def reduce(self, p: PolyElement) -> PolyElement:
         """The normal form of p: each s_i^e, e >= 2, written s_i^(e mod 2) (1 - c_i^2)^(e//2)."""
+        if self._pairs:
+            p = self._cancel_inverses(p)
         idx = self._sin_index
         if not any(m[i] > 1 for m in p for i in idx):
             return p
@@ -160,6 +178,22 @@ class TrigPolys:
             out += factor.mul_monom(tuple(base))
         return out
 
+    def _cancel_inverses(self, p: PolyElement) -> PolyElement:
+        """x^i (1/x)^j -> x^(i-j) or (1/x)^(j-i)."""
+        pairs = self._pairs
+        if not any(m[i] and m[j] for m in p for i, j in pairs):
+            return p
+        out: dict = {}
+        for m, coeff in p.items():
+            m = list(m)
+            for i, j in pairs:
+                low = min(m[i], m[j])
+                m[i] -= low
+                m[j] -= low
+            key = tuple(m)
+            out[key] = out.get(key, 0) + coeff
+        return self.ring({m: c for m, c in out.items() if c})
+
     def mul(self, a: PolyElement, b: PolyElement) -> PolyElement:
         return self.reduce(a * b)
 
@@ -168,6 +202,8 @@ class TrigPolys:
         out = self.ring.zero
         if x in self.sym:
             out += p.diff(self.sym[x])
+        if x in self.inv:  # d(1/x)/dx = -(1/x)^2
+            out -= p.diff(self.inv[x]) * self.inv[x] ** 2
         if x in self.cos:
             c, s = self.cos[x], self.sin[x]
             out += c * p.diff(s) - s * p.diff(c)
@@ -213,8 +249,133 @@ def product_normal_form(expr: sp.Expr) -> sp.Expr:
     NotTrigPolynomial when expr is none."""
     angles = angles_of(expr)
     symbols = sorted(expr.free_symbols, key=sp.default_sort_key)
-    key = (tuple(angles), tuple(symbols))
+    inverted = inverted_symbols(expr)
+    key = (tuple(angles), tuple(symbols), inverted)
     P = _RINGS.get(key)
     if P is None:
-        P = _RINGS[key] = TrigPolys(angles, symbols)
+        P = _RINGS[key] = TrigPolys(angles, symbols, inverted)
     return P.expr(P(expr))
+
+
+class FourierPolys:
+    """The Fourier form in the same arithmetic: cos(n.a) = (z^n + z^-n)/2, sin(n.a) =
+    (z^n - z^-n)/(2i) make a trigonometric polynomial a Laurent polynomial in the z_i with
+    Gaussian rational coefficients (planar.py's construction, on dictionaries): z_i and
+    1/z_i are generators whose products cancel."""
+
+    def __init__(self, angles, symbols, inverted=()):
+        self.angles = tuple(angles)
+        self.symbols = tuple(dict.fromkeys(symbols))
+        self.inverted = tuple(s for s in dict.fromkeys(inverted) if s in self.symbols)
+        k, ns = len(self.angles), len(self.symbols)
+        self.ring, *gens = ring([f"_g{i}" for i in range(2 * k + ns + len(self.inverted))],
+                                QQ_I)
+        self.z, self.w = gens[:k], gens[k:2 * k]
+        self.sym = dict(zip(self.symbols, gens[2 * k:2 * k + ns], strict=True))
+        self.inv = dict(zip(self.inverted, gens[2 * k + ns:], strict=True))
+        self._pairs = [(i, k + i) for i in range(k)] + [
+            (gens.index(self.sym[x]), gens.index(g)) for x, g in self.inv.items()]
+        self._exprs = list(self.symbols) + [1 / x for x in self.inverted]
+        self._half = QQ_I(QQ(1, 2), 0)
+        self._half_i = QQ_I(0, QQ(-1, 2))  # 1/(2i)
+
+    def _cancel(self, p: PolyElement) -> PolyElement:
+        if not any(m[i] and m[j] for m in p for i, j in self._pairs):
+            return p
+        out: dict = {}
+        for m, coeff in p.items():
+            m = list(m)
+            for i, j in self._pairs:
+                low = min(m[i], m[j])
+                m[i] -= low
+                m[j] -= low
+            key = tuple(m)
+            out[key] = out.get(key, 0) + coeff
+        return self.ring({m: c for m, c in out.items() if c})
+
+    def __call__(self, e: sp.Expr) -> PolyElement:
+        R = self.ring
+        if e.is_Rational:
+            return R(QQ_I(QQ(int(e.p), int(e.q)), 0))
+        if e.is_Symbol:
+            if e not in self.sym:
+                raise NotTrigPolynomial(f"symbol {e} is not a generator")
+            return self.sym[e]
+        if e.is_Add:
+            out = R.zero
+            for a in e.args:
+                out += self(a)
+            return out
+        if e.is_Mul:
+            out = R.one
+            for a in e.args:
+                out = self._cancel(out * self(a))
+            return out
+        if e.is_Pow and e.exp.is_Integer and e.exp < 0 and e.base in self.inv:
+            return self.inv[e.base] ** int(-e.exp)
+        if e.is_Pow and e.exp.is_Integer and e.exp >= 0:
+            return self._cancel(self(e.base) ** int(e.exp))
+        if isinstance(e, sp.sin | sp.cos):
+            up, down = R.one, R.one
+            for sym, k in sp.expand(e.args[0]).as_coefficients_dict().items():
+                if sym not in self.angles or not k.is_Integer:
+                    raise NotTrigPolynomial(f"angle {e.args[0]}")
+                i = self.angles.index(sym)
+                zi, wi = (self.z[i], self.w[i]) if k > 0 else (self.w[i], self.z[i])
+                up, down = up * zi ** abs(int(k)), down * wi ** abs(int(k))
+            if isinstance(e, sp.cos):
+                return (up + down) * self._half
+            return (up - down) * self._half_i
+        raise NotTrigPolynomial(f"{type(e).__name__} {e}")
+
+    def _real_expr(self, p: PolyElement) -> sp.Expr:
+        """The expression of a polynomial in the symbols with real coefficients."""
+        k = 2 * len(self.angles)
+        terms = []
+        for m, c in p.items():
+            if c.y:
+                raise NotTrigPolynomial("complex coefficient")
+            terms.append(sp.Rational(int(c.x.numerator), int(c.x.denominator)) * sp.Mul(
+                *(x**e for x, e in zip(self._exprs, m[k:], strict=True) if e)))
+        return sp.Add(*terms)
+
+    def expr(self, p: PolyElement, coefficient) -> sp.Expr:
+        """a_0 + sum_n (a_n cos(n.a) + b_n sin(n.a)), n's first nonzero entry positive,
+        each coefficient written by ``coefficient`` (planar._coefficient)."""
+        k = len(self.angles)
+        groups: dict[tuple, dict] = {}
+        for m, c in self._cancel(p).items():
+            n = tuple(m[i] - m[k + i] for i in range(k))
+            rest = (0,) * (2 * k) + m[2 * k:]
+            groups.setdefault(n, {})[rest] = c
+        out, done = [], set()
+        for n in sorted(groups, key=lambda n: (sum(map(abs, n)), n)):
+            if n in done:
+                continue
+            neg = tuple(-x for x in n)
+            done |= {n, neg}
+            c = self.ring(groups[n])
+            if not any(n):
+                out.append(coefficient(self._real_expr(c)))
+                continue
+            d = self.ring(groups.get(neg, {}))
+            if next(x for x in n if x) < 0:
+                n, c, d = neg, d, c
+            a = coefficient(self._real_expr(c + d))
+            b = coefficient(self._real_expr((c - d) * QQ_I(0, 1)))
+            arg = sum(x * s for x, s in zip(n, self.angles, strict=True))
+            out += [a * sp.cos(arg), b * sp.sin(arg)]
+        return sp.Add(*out)
+
+
+def fourier_normal_form(expr: sp.Expr, coefficient) -> sp.Expr:
+    """planar.canon's Fourier form of a trigonometric polynomial by the ring;
+    NotTrigPolynomial when expr is none."""
+    angles = angles_of(expr)
+    symbols = sorted(expr.free_symbols, key=sp.default_sort_key)
+    inverted = inverted_symbols(expr)
+    key = ("fourier", tuple(angles), tuple(symbols), inverted)
+    F = _RINGS.get(key)
+    if F is None:
+        F = _RINGS[key] = FourierPolys(angles, symbols, inverted)
+    return F.expr(F(expr), coefficient)

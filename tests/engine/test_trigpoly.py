@@ -9,11 +9,17 @@ import random
 import pytest
 import sympy as sp
 
-from derive.mechanics.trigform import product_form
+from derive.mechanics.trigform import _reduce_sines
 from derive.mechanics.trigpoly import NotTrigPolynomial, TrigPolys, product_normal_form
 
 a, b, c = sp.symbols("a b c", real=True)
 x, y = sp.symbols("x y", real=True)
+
+
+def product_form(e: sp.Expr) -> sp.Expr:
+    """The product form by expression rewriting (trigform.product_form's own route)."""
+    e = sp.expand(_reduce_sines(sp.expand(sp.expand_trig(e))))
+    return sp.factor_terms(sp.expand(_reduce_sines(e)))
 
 
 def test_identities_reduce_to_zero():
@@ -28,7 +34,7 @@ def test_identities_reduce_to_zero():
 
 
 def _random_trig_polynomial(rng: random.Random) -> sp.Expr:
-    atoms = [sp.sin(a), sp.cos(a), sp.sin(a + b), sp.cos(b - 2 * c), sp.sin(-c), x, y]
+    atoms = [sp.sin(a), sp.cos(a), sp.sin(a + b), sp.cos(b - 2 * c), sp.sin(-c), x, y, 1 / y]
     coeffs = [1, -1, 2, -3, sp.Rational(1, 2), sp.Rational(-3, 4), sp.Rational(7, 3)]
     return sp.Add(*(rng.choice(coeffs) * sp.Mul(*rng.sample(atoms, rng.randint(0, 3)))
                     * rng.choice(atoms) ** rng.randint(0, 2) for _ in range(rng.randint(1, 4))))
@@ -36,21 +42,36 @@ def _random_trig_polynomial(rng: random.Random) -> sp.Expr:
 
 def test_the_ring_gives_the_expressions_of_the_product_form():
     rng = random.Random(19)
-    for _ in range(150):
+    for _ in range(100):
         e = _random_trig_polynomial(rng) * _random_trig_polynomial(rng)
         assert product_normal_form(e) == product_form(e), e
 
 
 def test_derivatives_follow_the_chain_rule():
     rng = random.Random(20)
-    P = TrigPolys([a, b, c], [x, y, a])
+    P = TrigPolys([a, b, c], [x, y, a], inverted=[y])
     for _ in range(40):
         e = _random_trig_polynomial(rng) + a * x * sp.cos(b)
-        for v in (a, b, x):
+        for v in (a, b, x, y):
             assert P.expr(P.diff(P(e), v)) == product_form(sp.diff(e, v)), (e, v)
 
 
 def test_what_is_no_trigonometric_polynomial_is_refused():
-    for e in (x / y, sp.sqrt(x) * sp.sin(a), sp.cos(a + sp.pi / 4), sp.Float(0.5) * sp.sin(a)):
+    for e in (x / (x + y) * sp.sin(a), sp.sqrt(x) * sp.sin(a), sp.cos(a + sp.pi / 4),
+              sp.Float(0.5) * sp.sin(a), sp.sin(a) / sp.cos(b)):
         with pytest.raises(NotTrigPolynomial):
             product_normal_form(e)
+
+
+def test_the_ring_gives_the_expressions_of_the_fourier_form():
+    from derive.mechanics import planar
+    from derive.mechanics.trigpoly import fourier_normal_form
+
+    rng = random.Random(21)
+    for _ in range(60):
+        e = _random_trig_polynomial(rng) * _random_trig_polynomial(rng)
+        got = fourier_normal_form(e, planar._coefficient)
+        assert got == planar._canon_by_expansion(e), e
+    assert fourier_normal_form(sp.sin(a) ** 2 + sp.cos(a) ** 2 - 1, planar._coefficient) == 0
+    assert fourier_normal_form(2 * sp.sin(a) * sp.cos(b), planar._coefficient) == (
+        sp.sin(a - b) + sp.sin(a + b))

@@ -1,8 +1,9 @@
 """A UR5 arm on a differential-drive base, assembled in URDF and imported.
 
-Parked (the leading _ keeps it out of the registry): rename it mobile_ur5.py to derive it.
-Its derivation and emission take ~25 min of wall time on the shared 2-core machine, and its
-report needs the MaxMatrixCols counter raised to 20 in equations.tex.jinja (A(q) has 11 columns).
+Its dynamics are derived by polynomial arithmetic in the product trigonometric form
+(derive/mechanics/polynomial_dynamics.py): ~5 s of CPU for 11 coordinates and 8 speeds
+(bench/urdf.py measures import, derivation and emission); its report needs the
+MaxMatrixCols counter raised to 20 in equations.tex.jinja (A(q) has 11 columns).
 
 The base is derive/models/urdf/diff_drive_base.urdf (a 20 kg box chassis, two 0.1 m driven
 wheels on one axle 0.46 m apart, a passive caster behind); the arm is example-robot-data's
