@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e51afc68b215db10e01c862714c2727f64c2083bfa60f550f2cfe9505c2701d3
-# content:  sha256:78b2cc323996fc02cdfdbc2b4999627b83d90863d2bf86a55da853be24944c16
+# inputs:   sha256:2c2e797c4eff458c8e93e46b9f2afd0f42f2e3f271f92d7c9e212de38fe6c257
+# content:  sha256:9afbb6181ed86fdaac3bf7a6679584bf7acb4271b5faad56473ca1071c47a794
 r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "241b6d8f3b59e89dbd0c277339288d39b58a1cf505679983c32b44c0ea0ea4c3"
+MANIFEST_SHA256 = "6d9387485dd6467a1923e3551ac45903b49815bc5df3fb36ea13b5cbcc2b2ff3"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

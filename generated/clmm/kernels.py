@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e51afc68b215db10e01c862714c2727f64c2083bfa60f550f2cfe9505c2701d3
+# inputs:   sha256:2c2e797c4eff458c8e93e46b9f2afd0f42f2e3f271f92d7c9e212de38fe6c257
 # content:  sha256:1e79b4e0e983a91858cbc3ad5d4a2eb33daa64402204544a1f7c4f03bf234006
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

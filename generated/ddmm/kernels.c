@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e21acaac0c3311217a4c60da45c439efe4bae96eb93109349dc38cf5e5b8038f
+// inputs:   sha256:88b2d999950553bc4311a0631c2b3d27818af82feacc18da1d55ecb8c2bdec19
 // content:  sha256:8cfef249cfb759789d6ae69f40ce73211eef1b6bf727197b35f4909ab31b7c52
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

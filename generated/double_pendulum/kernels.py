@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:df6c8b73c9c70cc073f4611b74957ae4aab1d73ef5db6aa88e3d3c3e186c56ec
+# inputs:   sha256:c0698c92b69afbb85bfdd370fe2c53e1b05776993bd72aa485f0ab293aa86f66
 # content:  sha256:d02c5856b468ff1602603e46ba9953286865fc0c4d471290a458ccacc623e9ac
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:86bbbb162ff307dc1e492776a20d79824aa4cea2aacc642e8f341e62cad04c9a
+# inputs:   sha256:b10506bdf341da4ac116fed0abe1a5834128d6440cdb2f3e2fd3232d85731c69
 # content:  sha256:63b40f6598fcbb4a6dff7f4dc0a49439692ffed1d4652fc7beadc4d77b007907
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

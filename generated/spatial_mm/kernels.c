@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:269e28666b75657e44620a9cad449f175465f5e9cb228a7a96d29145b764e268
+// inputs:   sha256:8fe52eabfdb8ff4d69fb0d052e17bb1eaa84ebd9a37360c7744228a9bb555176
 // content:  sha256:13aa7f215eaf39ade5607c37570985ea21a6a6c6b61f0aaac05c73ec77291ee2
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:92b4f659da5e835190783b6fa373346ab7bdcf6f9169dc5970972e6e0287d109
+// inputs:   sha256:891f51e2163f51b7b7e78518c18a39e7c0ffeed0b6d2ebb92bd7d2ca02c276cd
 // content:  sha256:271499a9fbb7680a2271020a81e9602d2af7ec50501a6c34cc6d5df410e0a172
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

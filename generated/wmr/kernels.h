@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bf3039cae7c5731bcc4424264ed6b7e223c55a275371b27212877d885842dbf3
+// inputs:   sha256:92cc3d93fd224c6c55102008d28eb01e63298df5787f305f78d59b2af916c44e
 // content:  sha256:a430c656a8a1d0b40dce3a06ae0ca928f526154bfe17c26bf524c2dba65e6e98
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
