@@ -103,6 +103,15 @@ _PRODUCT_MEMO: dict = {}
 _FORM: contextvars.ContextVar[str] = contextvars.ContextVar("trig_form", default="fourier")
 
 
+def clear_memos() -> None:
+    """Forget every memoized canonical form (a cold start, for the bench)."""
+    from derive.mechanics import trigpoly
+
+    _MEMO.clear()
+    _PRODUCT_MEMO.clear()
+    trigpoly._RINGS.clear()
+
+
 @contextlib.contextmanager
 def trig_form(form: str):
     """Within the block, :func:`canon` gives ``form`` ("fourier" or "product")."""
@@ -129,6 +138,17 @@ def _canon_any(expr: sp.Expr) -> sp.Expr:
 
 
 def _canon(expr: sp.Expr) -> sp.Expr:
+    """The Fourier form: by the polynomial ring where expr is a trigonometric polynomial
+    (derive/mechanics/trigpoly.py, the same result faster), else by expansion in the z."""
+    from derive.mechanics import trigpoly
+
+    try:
+        return trigpoly.fourier_normal_form(expr, _coefficient)
+    except trigpoly.NotTrigPolynomial:
+        return _canon_by_expansion(expr)
+
+
+def _canon_by_expansion(expr: sp.Expr) -> sp.Expr:
     expr = expr.replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
     angles = _angle_symbols(expr)
     table: dict = {}

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:7e4ae84f819ca8981177af94aef21e2e81a8d74c40a92c1399d3471f3abc761f
-# content:  sha256:276cf5f3cbc4b5fa4b09ad6763daaf48b3636ce054dc7f669bc2bb4370a702df
+# inputs:   sha256:88b2d999950553bc4311a0631c2b3d27818af82feacc18da1d55ecb8c2bdec19
+# content:  sha256:77e80283726a5305cb2fd3c69a9d55c4d0a8dc49e5185cd65dd81db28189c351
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "64b9a0516129e48348908129553c515238e4b1696c84de683477e312eecf8dfd"
+MANIFEST_SHA256 = "fd40046700bff4e7894a4ec1b9000d94bb719be319ce00538d6a578c2af43f04"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:4c0f5b6888c12e68b37bc2cc9659646de4a29e1b318eaa2210e9242ca151c693
-# content:  sha256:c91c825c28f390d1892ab6dc05d40f636a698af506c2417e98b003f6757db477
+# inputs:   sha256:c0698c92b69afbb85bfdd370fe2c53e1b05776993bd72aa485f0ab293aa86f66
+# content:  sha256:8ca68f60cf35d1f6fb31e9ef56a7bcf365d16bdc044d6a203ca0d82055b0fe16
 r"""Generated kernels of the `double_pendulum` model (Double pendulum (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "d2c482b14a13cc1243da8d5d3a76fd50af97daed775527cf95bd2803520eb19e"
+MANIFEST_SHA256 = "c9b620e04c1bad5df57d4e4a87c599d568558500c49c89ba21dae171b6a2cc78"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
