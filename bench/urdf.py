@@ -31,8 +31,7 @@ def urdf_times(per_call, with_kanes: bool = True) -> dict[str, Any]:
     from derive.models import NAMES, load
 
     if MODEL not in NAMES:
-        return {"available": False, "reason": f"no derive/models/{MODEL}.py (parked as "
-                f"_{MODEL}.py: rename it and run make derive)"}
+        return {"available": False, "reason": f"no derive/models/{MODEL}.py"}
     res: dict[str, Any] = {"available": True}
     planar.clear_memos()  # cold: the canonical-form memo starts empty
     t0 = time.perf_counter()

@@ -2,8 +2,7 @@
 
 Its dynamics are derived by polynomial arithmetic in the product trigonometric form
 (derive/mechanics/polynomial_dynamics.py): ~5 s of CPU for 11 coordinates and 8 speeds
-(bench/urdf.py measures import, derivation and emission); its report needs the
-MaxMatrixCols counter raised to 20 in equations.tex.jinja (A(q) has 11 columns).
+(bench/urdf.py measures import, derivation and emission).
 
 The base is derive/models/urdf/diff_drive_base.urdf (a 20 kg box chassis, two 0.1 m driven
 wheels on one axle 0.46 m apart, a passive caster behind); the arm is example-robot-data's

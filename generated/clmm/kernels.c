@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2c2e797c4eff458c8e93e46b9f2afd0f42f2e3f271f92d7c9e212de38fe6c257
-// content:  sha256:c145d99ee9a048df77b7e1bea704ef0e0f07a9a67df37638ff03651192abbc67
+// inputs:   sha256:1ce4a2e017bd1f9f4a791f099b1fc85b7c8aa091b80763095b72d5a2b3c4138c
+// content:  sha256:91d1b6a8c80acad9b0de5577783e22d5e67c127a0dde31f046677f66acb8f1d4
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -15,6 +15,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 /* Block of states processed together by the batched entry points: inputs are transposed
    into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel

@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2c2e797c4eff458c8e93e46b9f2afd0f42f2e3f271f92d7c9e212de38fe6c257
-# content:  sha256:1e79b4e0e983a91858cbc3ad5d4a2eb33daa64402204544a1f7c4f03bf234006
+# inputs:   sha256:1ce4a2e017bd1f9f4a791f099b1fc85b7c8aa091b80763095b72d5a2b3c4138c
+# content:  sha256:c224d25b88fe2703a8de0b2af80ea59c295d7d50a92fd9d0f21e05732a3be1a5
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -29,40 +29,33 @@ FAMILIES = {
 }
 
 
-def _batch_shape(*arrays):
-    """Broadcast shape of the leading (batch) axes; the common case of equal shapes is quick."""
-    shapes = [a.shape[:-1] for a in arrays]
-    if all(s == shapes[0] for s in shapes):
-        return shapes[0]
-    return np.broadcast_shapes(*shapes)
-
-
-def _split(a):
-    """The entries of the last axis, each with the batch shape (a 1-D array iterates directly)."""
-    return a if a.ndim == 1 else np.moveaxis(a, -1, 0)
+#: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
+#: length) stay in the cache.
+CHUNK = 2048
 
 
 def _sign(x):
     return float((x > 0) - (x < 0))
 
 
-def _add(a, b):
-    return [x + y for x, y in zip(a, b)]
-
-
-def _sub(a, b):
-    return [x - y for x, y in zip(a, b)]
-
-
-def _transpose(a):
-    return [list(row) for row in zip(*a)]
-
-
-def _matvec(a, x):
-    """a x for a list-of-rows matrix and a vector, or a matrix (a list of rows)."""
-    if x and isinstance(x[0], list):
-        return [[sum(r * c for r, c in zip(row, col)) for col in zip(*x)] for row in a]
-    return [sum(r * c for r, c in zip(row, x)) for row in a]
+def _batched(rows, args, shape):
+    """``rows`` (a kernel body over one array per entry) over the broadcast batch of ``args``,
+    CHUNK states per pass; returns shape batch + ``shape``. A 1-D argument is the same for
+    every state (its entries enter as NumPy scalars)."""
+    batch = np.broadcast_shapes(*(a.shape[:-1] for a in args))
+    n = math.prod(batch)
+    flat = [list(a) if a.ndim == 1 else
+            np.broadcast_to(a, batch + a.shape[-1:]).reshape(n, a.shape[-1]) for a in args]
+    width = math.prod(shape)
+    out = np.empty((n, width))
+    buf = np.empty((width, min(n, CHUNK)))
+    for s in range(0, n, CHUNK):
+        e = min(n, s + CHUNK)
+        res = rows(*(a if isinstance(a, list) else list(a[s:e].T.copy()) for a in flat))
+        for i, v in enumerate(res):
+            buf[i, :e - s] = v
+        out[s:e] = buf[:, :e - s].T
+    return out.reshape(batch + shape)
 
 
 KERNELS = {
@@ -92,52 +85,59 @@ KERNELS = {
 }
 
 
-def _mass_matrix_single(_q, _p):
-    """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = _q
+def _mass_matrix_constants(_p):
+    """The terms of mass_matrix that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m0 + m1 + m2
     _tmp1 = d0 - l
-    _tmp2 = phi + th1
-    _tmp3 = _tmp2 + th2
     _tmp4 = lc2*m2
-    _tmp5 = _tmp4*math.sin(_tmp3)
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
+    _k0 = -_tmp1 * m0
+    _k1 = _tmp1 * m0
+    _k2 = _tmp6 * lc2
+    _tmp16 = J2 + lc2**2*m2
+    _k3 = l1 ** 2 * m2
+    _k4 = lc1 ** 2 * m1
+    _k5 = d0 ** 2 * m0
+    _k6 = 2 * d0 * l * m0
+    _k7 = l ** 2 * m0
+    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7,)
+
+
+#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, ())]
+
+
+def _mass_matrix_single(_q, _p):
+    """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _, _, phi, th1, th2, = _q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
+    _c = _MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7, = _c[1]
+    _tmp2 = phi + th1
+    _tmp3 = _tmp2 + th2
+    _tmp5 = _tmp4*math.sin(_tmp3)
     _tmp8 = _tmp5 + _tmp7*math.sin(_tmp2)
-    _tmp9 = -_tmp1*m0*math.sin(phi) - _tmp8
+    _tmp9 = _k0 * math.sin(phi) - _tmp8
     _tmp10 = -_tmp8
     _tmp11 = -_tmp5
     _tmp12 = _tmp4*math.cos(_tmp3)
     _tmp13 = _tmp12 + _tmp7*math.cos(_tmp2)
-    _tmp14 = _tmp1*m0*math.cos(phi) + _tmp13
-    _tmp15 = _tmp6*lc2*math.cos(th2)
-    _tmp16 = J2 + lc2**2*m2
-    _tmp17 = J1 + 2*_tmp15 + _tmp16 + l1**2*m2 + lc1**2*m1
+    _tmp14 = _k1 * math.cos(phi) + _tmp13
+    _tmp15 = _k2 * math.cos(th2)
+    _tmp17 = J1 + 2 * _tmp15 + _tmp16 + _k3 + _k4
     _tmp18 = _tmp15 + _tmp16
-    _out = [[_tmp0, 0, _tmp9, _tmp10, _tmp11, ], [0, _tmp0, _tmp14, _tmp13, _tmp12, ], [_tmp9, _tmp14, J0 + _tmp17 + d0**2*m0 - 2*d0*l*m0 + l**2*m0, _tmp17, _tmp18, ], [_tmp10, _tmp13, _tmp17, _tmp17, _tmp18, ], [_tmp11, _tmp12, _tmp18, _tmp18, _tmp16, ], ]
-    return _out
+    _out_2_2 = J0 + _tmp17 + _k5 - _k6 + _k7
+    return [_tmp0, 0, _tmp9, _tmp10, _tmp11, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _tmp10, _tmp13, _tmp17, _tmp17, _tmp18, _tmp11, _tmp12, _tmp18, _tmp18, _tmp16]
 
 
-def mass_matrix(q, p):
-    r"""Mass matrix M(q).
-
-    Returns shape (..., 5, 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, phi, th1, th2, = _split(_q)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(_p)
-    # Intermediate terms (19)
+def _mass_matrix_rows(_q, _p):
+    """mass_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, = _q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m0 + m1 + m2
     _tmp1 = d0 - l
     _tmp2 = phi + th1
@@ -157,85 +157,80 @@ def mass_matrix(q, p):
     _tmp16 = J2 + lc2**2*m2
     _tmp17 = J1 + 2*_tmp15 + _tmp16 + l1**2*m2 + lc1**2*m1
     _tmp18 = _tmp15 + _tmp16
-    # Outputs
-    _out = np.zeros(_batch + (5, 5))
-    _out[..., 0, 0] = _tmp0
-    _out[..., 0, 2] = _tmp9
-    _out[..., 0, 3] = _tmp10
-    _out[..., 0, 4] = _tmp11
-    _out[..., 1, 1] = _tmp0
-    _out[..., 1, 2] = _tmp14
-    _out[..., 1, 3] = _tmp13
-    _out[..., 1, 4] = _tmp12
-    _out[..., 2, 0] = _tmp9
-    _out[..., 2, 1] = _tmp14
-    _out[..., 2, 2] = J0 + _tmp17 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
-    _out[..., 2, 3] = _tmp17
-    _out[..., 2, 4] = _tmp18
-    _out[..., 3, 0] = _tmp10
-    _out[..., 3, 1] = _tmp13
-    _out[..., 3, 2] = _tmp17
-    _out[..., 3, 3] = _tmp17
-    _out[..., 3, 4] = _tmp18
-    _out[..., 4, 0] = _tmp11
-    _out[..., 4, 1] = _tmp12
-    _out[..., 4, 2] = _tmp18
-    _out[..., 4, 3] = _tmp18
-    _out[..., 4, 4] = _tmp16
-    # Total ops: 57
-    return _out
+    _out_2_2 = J0 + _tmp17 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
+    return [_tmp0, 0, _tmp9, _tmp10, _tmp11, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _tmp10, _tmp13, _tmp17, _tmp17, _tmp18, _tmp11, _tmp12, _tmp18, _tmp18, _tmp16]
+
+
+def mass_matrix(q, p):
+    r"""Mass matrix M(q).
+
+    Returns shape (..., 5, 5). Operations after CSE: 57.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
+        return np.array(_res, dtype=float).reshape((5, 5))
+    return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
+
+
+def _bias_constants(_p):
+    """The terms of bias that read the parameters alone."""
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
+    _tmp3 = lc2*m2
+    _tmp9 = l1*m2
+    _tmp10 = _tmp9 + lc1*m1
+    _tmp14 = -d0 + l
+    _k0 = _tmp9 * lc2
+    _k1 = _tmp14 * m0
+    return (_tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1,)
+
+
+#: (p, _bias_constants(p)) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, ())]
 
 
 def _bias_single(_q, _qd, _p):
-    """bias for one state, arguments as lists of floats (same CSE as below)."""
+    """bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     _, _, phi_dot, th1_dot, th2_dot, = _qd
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
+    _c = _BIAS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    _tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1, = _c[1]
     _tmp0 = th2_dot**2
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
-    _tmp3 = lc2*m2
     _tmp4 = _tmp3*math.cos(_tmp2)
     _tmp5 = 2*phi_dot
     _tmp6 = _tmp4*th2_dot
     _tmp7 = 2*th1_dot
     _tmp8 = th1_dot**2
-    _tmp9 = l1*m2
-    _tmp10 = _tmp9 + lc1*m1
     _tmp11 = _tmp10*math.cos(_tmp1) + _tmp4
     _tmp12 = _tmp5*th1_dot
     _tmp13 = phi_dot**2
-    _tmp14 = -d0 + l
     _tmp15 = _tmp3*math.sin(_tmp2)
     _tmp16 = _tmp15*th2_dot
     _tmp17 = _tmp10*math.sin(_tmp1) + _tmp15
-    _tmp18 = _tmp9*lc2*math.sin(th2)
+    _tmp18 = _k0 * math.sin(th2)
     _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot)
-    _out = [-_tmp0*_tmp4 - _tmp11*_tmp12 - _tmp11*_tmp8 + _tmp13*(-_tmp11 + _tmp14*m0*math.cos(phi)) - _tmp5*_tmp6 - _tmp6*_tmp7, -_tmp0*_tmp15 - _tmp12*_tmp17 + _tmp13*(_tmp14*m0*math.sin(phi) - _tmp17) - _tmp16*_tmp5 - _tmp16*_tmp7 - _tmp17*_tmp8, _tmp19, _tmp19, _tmp18*(_tmp12 + _tmp13 + _tmp8), ]
-    return _out
+    _out_0_0 = -_tmp0 * _tmp4 - _tmp11 * _tmp12 - _tmp11 * _tmp8 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp5 * _tmp6 - _tmp6 * _tmp7
+    _out_1_0 = -_tmp0 * _tmp15 - _tmp12 * _tmp17 + _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp16 * _tmp5 - _tmp16 * _tmp7 - _tmp17 * _tmp8
+    _out_4_0 = _tmp18*(_tmp12 + _tmp13 + _tmp8)
+    return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
 
 
-def bias(q, qd, p):
-    r"""Velocity terms V(q, q') (Christoffel form).
-
-    Returns shape (..., 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _qd, _p)
-    _, _, phi, th1, th2, = _split(_q)
-    _, _, phi_dot, th1_dot, th2_dot, = _split(_qd)
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _split(_p)
-    # Intermediate terms (20)
+def _bias_rows(_q, _qd, _p):
+    """bias over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, = _q
+    _, _, phi_dot, th1_dot, th2_dot, = _qd
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = th2_dot**2
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
@@ -256,30 +251,70 @@ def bias(q, qd, p):
     _tmp17 = _tmp10*np.sin(_tmp1) + _tmp15
     _tmp18 = _tmp9*lc2*np.sin(th2)
     _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot)
-    # Outputs
-    _out = np.zeros(_batch + (5,))
-    _out[..., 0] = -_tmp0*_tmp4 - _tmp11*_tmp12 - _tmp11*_tmp8 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp5*_tmp6 - _tmp6*_tmp7
-    _out[..., 1] = -_tmp0*_tmp15 - _tmp12*_tmp17 + _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp16*_tmp5 - _tmp16*_tmp7 - _tmp17*_tmp8
-    _out[..., 2] = _tmp19
-    _out[..., 3] = _tmp19
-    _out[..., 4] = _tmp18*(_tmp12 + _tmp13 + _tmp8)
-    # Total ops: 66
-    return _out
+    _out_0_0 = -_tmp0*_tmp4 - _tmp11*_tmp12 - _tmp11*_tmp8 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp5*_tmp6 - _tmp6*_tmp7
+    _out_1_0 = -_tmp0*_tmp15 - _tmp12*_tmp17 + _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp16*_tmp5 - _tmp16*_tmp7 - _tmp17*_tmp8
+    _out_4_0 = _tmp18*(_tmp12 + _tmp13 + _tmp8)
+    return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
+
+
+def bias(q, qd, p):
+    r"""Velocity terms V(q, q') (Christoffel form).
+
+    Returns shape (..., 5). Operations after CSE: 66.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _qd = np.asarray(qd, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_bias_rows, (_q, _qd, _p,), (5,))
+
+
+def _input_matrix_constants(_p):
+    """The terms of input_matrix that read the parameters alone."""
+    _out_3_2 = 1
+    _out_4_3 = 1
+    return (_out_3_2, _out_4_3,)
+
+
+#: (p, _input_matrix_constants(p)) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _input_matrix_single(_q, _p):
-    """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
+    _c = _INPUT_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    _out_3_2, _out_4_3, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    _out = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [0, 0, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
-    return _out
+    _out_0_1 = -_tmp1
+    return [_tmp0, _out_0_1, 0, 0, _tmp1, _tmp0, 0, 0, 0, 0, 0, 0, 0, 0, _out_3_2, 0, 0, 0, 0, _out_4_3]
+
+
+def _input_matrix_rows(_q, _p):
+    """input_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, _, _, = _q
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    _out_0_1 = -_tmp1
+    _out_3_2 = 1
+    _out_4_3 = 1
+    return [_tmp0, _out_0_1, 0, 0, _tmp1, _tmp0, 0, 0, 0, 0, 0, 0, 0, 0, _out_3_2, 0, 0, 0, 0, _out_4_3]
 
 
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
-    Returns shape (..., 5, 4).
+    Returns shape (..., 5, 4). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -288,38 +323,34 @@ def input_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, phi, _, _, = _split(_q)
-    # Intermediate terms (2)
-    _tmp0 = np.cos(phi)
-    _tmp1 = np.sin(phi)
-    # Outputs
-    _out = np.zeros(_batch + (5, 4))
-    _out[..., 0, 0] = _tmp0
-    _out[..., 0, 1] = -_tmp1
-    _out[..., 1, 0] = _tmp1
-    _out[..., 1, 1] = _tmp0
-    _out[..., 3, 2] = 1
-    _out[..., 4, 3] = 1
-    # Total ops: 3
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
+        return np.array(_res, dtype=float).reshape((5, 4))
+    return _batched(_input_matrix_rows, (_q, _p,), (5, 4))
 
 
 def _constraint_matrix_single(_q, _p):
-    """constraint_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """constraint_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
-    _out = [[math.sin(phi), -math.cos(phi), l, 0, 0, ], ]
-    return _out
+    _out_0_0 = math.sin(phi)
+    _out_0_1 = -math.cos(phi)
+    return [_out_0_0, _out_0_1, l, 0, 0]
+
+
+def _constraint_matrix_rows(_q, _p):
+    """constraint_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
+    _out_0_0 = np.sin(phi)
+    _out_0_1 = -np.cos(phi)
+    return [_out_0_0, _out_0_1, l, 0, 0]
 
 
 def constraint_matrix(q, p):
     r"""Constraint matrix A(q).
 
-    Returns shape (..., 1, 5).
+    Returns shape (..., 1, 5). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -328,35 +359,34 @@ def constraint_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, phi, _, _, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1, 5))
-    _out[..., 0, 0] = np.sin(phi)
-    _out[..., 0, 1] = -np.cos(phi)
-    _out[..., 0, 2] = l
-    # Total ops: 3
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (1, 5))[0]
+        return np.array(_res, dtype=float).reshape((1, 5))
+    return _batched(_constraint_matrix_rows, (_q, _p,), (1, 5))
 
 
 def _constraint_residual_single(_q, _qd, _p):
-    """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
+    """constraint_residual for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
     x_F_dot, y_F_dot, phi_dot, _, _, = _qd
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
-    _out = [l*phi_dot + x_F_dot*math.sin(phi) - y_F_dot*math.cos(phi), ]
-    return _out
+    _out_0_0 = l*phi_dot + x_F_dot*math.sin(phi) - y_F_dot*math.cos(phi)
+    return [_out_0_0]
+
+
+def _constraint_residual_rows(_q, _qd, _p):
+    """constraint_residual over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, _, _, = _q
+    x_F_dot, y_F_dot, phi_dot, _, _, = _qd
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
+    _out_0_0 = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
+    return [_out_0_0]
 
 
 def constraint_residual(q, qd, p):
     r"""Constraint residual A(q) q'.
 
-    Returns shape (..., 1).
+    Returns shape (..., 1). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -366,35 +396,56 @@ def constraint_residual(q, qd, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _qd, _p)
-    _, _, phi, _, _, = _split(_q)
-    x_F_dot, y_F_dot, phi_dot, _, _, = _split(_qd)
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = l*phi_dot + x_F_dot*np.sin(phi) - y_F_dot*np.cos(phi)
-    # Total ops: 7
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (1,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_constraint_residual_rows, (_q, _qd, _p,), (1,))
+
+
+def _null_space_constants(_p):
+    """The terms of null_space that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
+    _out_2_1 = 1/l
+    _out_3_2 = 1
+    _out_4_3 = 1
+    return (_out_2_1, _out_3_2, _out_4_3,)
+
+
+#: (p, _null_space_constants(p)) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, ())]
 
 
 def _null_space_single(_q, _p):
-    """null_space for one state, arguments as lists of floats (same CSE as below)."""
+    """null_space for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
+    _c = _NULL_SPACE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    _out_2_1, _out_3_2, _out_4_3, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    _out = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [0, 1/l, 0, 0, ], [0, 0, 1, 0, ], [0, 0, 0, 1, ], ]
-    return _out
+    _out_0_1 = -_tmp1
+    return [_tmp0, _out_0_1, 0, 0, _tmp1, _tmp0, 0, 0, 0, _out_2_1, 0, 0, 0, 0, _out_3_2, 0, 0, 0, 0, _out_4_3]
+
+
+def _null_space_rows(_q, _p):
+    """null_space over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, _, _, = _q
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    _out_0_1 = -_tmp1
+    _out_2_1 = 1/l
+    _out_3_2 = 1
+    _out_4_3 = 1
+    return [_tmp0, _out_0_1, 0, 0, _tmp1, _tmp0, 0, 0, 0, _out_2_1, 0, 0, 0, 0, _out_3_2, 0, 0, 0, 0, _out_4_3]
 
 
 def null_space(q, p):
     r"""Null-space basis S(q), q' = S eta.
 
-    Returns shape (..., 5, 4).
+    Returns shape (..., 5, 4). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -403,80 +454,71 @@ def null_space(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, phi, _, _, = _split(_q)
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(_p)
-    # Intermediate terms (2)
-    _tmp0 = np.cos(phi)
-    _tmp1 = np.sin(phi)
-    # Outputs
-    _out = np.zeros(_batch + (5, 4))
-    _out[..., 0, 0] = _tmp0
-    _out[..., 0, 1] = -_tmp1
-    _out[..., 1, 0] = _tmp1
-    _out[..., 1, 1] = _tmp0
-    _out[..., 2, 1] = 1/l
-    _out[..., 3, 2] = 1
-    _out[..., 4, 3] = 1
-    # Total ops: 4
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
+        return np.array(_res, dtype=float).reshape((5, 4))
+    return _batched(_null_space_rows, (_q, _p,), (5, 4))
 
 
-def _reduced_mass_matrix_single(_q, _p):
-    """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = _q
+def _reduced_mass_matrix_constants(_p):
+    """The terms of reduced_mass_matrix that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
     _tmp1 = 1/l
-    _tmp2 = th1 + th2
     _tmp3 = lc2*m2
-    _tmp4 = _tmp3*math.sin(_tmp2)
     _tmp5 = l1*m2
     _tmp6 = _tmp5 + lc1*m1
-    _tmp7 = _tmp6*math.sin(th1)
-    _tmp8 = -_tmp1*_tmp4 - _tmp1*_tmp7
-    _tmp9 = -_tmp4 - _tmp7
-    _tmp10 = -_tmp4
+    _k0 = -_tmp1
     _tmp11 = 1/l**2
     _tmp12 = lc1**2*m1
     _tmp13 = l1**2*m2
     _tmp14 = lc2**2*m2
-    _tmp15 = _tmp6*math.cos(th1)
     _tmp16 = 2*_tmp1
-    _tmp17 = _tmp3*math.cos(_tmp2)
-    _tmp18 = _tmp5*lc2*math.cos(th2)
-    _tmp19 = 2*_tmp18
+    _k1 = _tmp5 * lc2
     _tmp20 = J2 + _tmp14
     _tmp21 = J1 + _tmp12 + _tmp13 + _tmp20
-    _tmp22 = _tmp1*_tmp21 + _tmp15 + _tmp16*_tmp18 + _tmp17
-    _tmp23 = _tmp1*_tmp18 + _tmp1*_tmp20 + _tmp17
+    _k2 = _tmp1 * _tmp21
+    _k3 = _tmp1 * _tmp20
+    _out_0_0 = _tmp0 + m0
+    _k4 = J0 * _tmp11 + J1 * _tmp11 + J2 * _tmp11 + _tmp0 + _tmp11 * _tmp12 + _tmp11 * _tmp13 + _tmp11 * _tmp14
+    _k5 = _tmp11 * d0 ** 2 * m0
+    return (_tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp20, _tmp21, _k2, _k3, _out_0_0, _k4, _k5,)
+
+
+#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+
+
+def _reduced_mass_matrix_single(_q, _p):
+    """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _, _, _, th1, th2, = _q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
+    _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    _tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp20, _tmp21, _k2, _k3, _out_0_0, _k4, _k5, = _c[1]
+    _tmp2 = th1 + th2
+    _tmp4 = _tmp3*math.sin(_tmp2)
+    _tmp7 = _tmp6*math.sin(th1)
+    _tmp8 = _k0 * _tmp4 - _tmp1 * _tmp7
+    _tmp9 = -_tmp4 - _tmp7
+    _tmp10 = -_tmp4
+    _tmp15 = _tmp6*math.cos(th1)
+    _tmp17 = _tmp3*math.cos(_tmp2)
+    _tmp18 = _k1 * math.cos(th2)
+    _tmp19 = 2*_tmp18
+    _tmp22 = _k2 + _tmp15 + _tmp16 * _tmp18 + _tmp17
+    _tmp23 = _tmp1 * _tmp18 + _k3 + _tmp17
     _tmp24 = _tmp18 + _tmp20
-    _out = [[_tmp0 + m0, _tmp8, _tmp9, _tmp10, ], [_tmp8, J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp0 + _tmp11*_tmp12 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp19 + _tmp11*d0**2*m0 + _tmp15*_tmp16 + _tmp16*_tmp17, _tmp22, _tmp23, ], [_tmp9, _tmp22, _tmp19 + _tmp21, _tmp24, ], [_tmp10, _tmp23, _tmp24, _tmp20, ], ]
-    return _out
+    _out_1_1 = _k4 + _tmp11 * _tmp19 + _k5 + _tmp15 * _tmp16 + _tmp16 * _tmp17
+    _out_2_2 = _tmp19 + _tmp21
+    return [_out_0_0, _tmp8, _tmp9, _tmp10, _tmp8, _out_1_1, _tmp22, _tmp23, _tmp9, _tmp22, _out_2_2, _tmp24, _tmp10, _tmp23, _tmp24, _tmp20]
 
 
-def reduced_mass_matrix(q, p):
-    r"""Reduced mass matrix S^T M S.
-
-    Returns shape (..., 4, 4).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, _, th1, th2, = _split(_q)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(_p)
-    # Intermediate terms (25)
+def _reduced_mass_matrix_rows(_q, _p):
+    """reduced_mass_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, th1, th2, = _q
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
     _tmp1 = 1/l
     _tmp2 = th1 + th2
@@ -502,51 +544,68 @@ def reduced_mass_matrix(q, p):
     _tmp22 = _tmp1*_tmp21 + _tmp15 + _tmp16*_tmp18 + _tmp17
     _tmp23 = _tmp1*_tmp18 + _tmp1*_tmp20 + _tmp17
     _tmp24 = _tmp18 + _tmp20
-    # Outputs
-    _out = np.zeros(_batch + (4, 4))
-    _out[..., 0, 0] = _tmp0 + m0
-    _out[..., 0, 1] = _tmp8
-    _out[..., 0, 2] = _tmp9
-    _out[..., 0, 3] = _tmp10
-    _out[..., 1, 0] = _tmp8
-    _out[..., 1, 1] = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp0 + _tmp11*_tmp12 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp19 + _tmp11*d0**2*m0 + _tmp15*_tmp16 + _tmp16*_tmp17
-    _out[..., 1, 2] = _tmp22
-    _out[..., 1, 3] = _tmp23
-    _out[..., 2, 0] = _tmp9
-    _out[..., 2, 1] = _tmp22
-    _out[..., 2, 2] = _tmp19 + _tmp21
-    _out[..., 2, 3] = _tmp24
-    _out[..., 3, 0] = _tmp10
-    _out[..., 3, 1] = _tmp23
-    _out[..., 3, 2] = _tmp24
-    _out[..., 3, 3] = _tmp20
-    # Total ops: 73
-    return _out
+    _out_0_0 = _tmp0 + m0
+    _out_1_1 = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp0 + _tmp11*_tmp12 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp19 + _tmp11*d0**2*m0 + _tmp15*_tmp16 + _tmp16*_tmp17
+    _out_2_2 = _tmp19 + _tmp21
+    return [_out_0_0, _tmp8, _tmp9, _tmp10, _tmp8, _out_1_1, _tmp22, _tmp23, _tmp9, _tmp22, _out_2_2, _tmp24, _tmp10, _tmp23, _tmp24, _tmp20]
+
+
+def reduced_mass_matrix(q, p):
+    r"""Reduced mass matrix S^T M S.
+
+    Returns shape (..., 4, 4). Operations after CSE: 73.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+        return np.array(_res, dtype=float).reshape((4, 4))
+    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (4, 4))
+
+
+def _reduced_bias_constants(_p):
+    """The terms of reduced_bias that read the parameters alone."""
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
+    _tmp3 = lc2*m2
+    _tmp7 = 1/l
+    _tmp11 = l1*m2
+    _tmp12 = _tmp11 + lc1*m1
+    _k0 = _tmp7 * d0 * m0
+    return (_tmp3, _tmp7, _tmp11, _tmp12, _k0,)
+
+
+#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, ())]
 
 
 def _reduced_bias_single(_q, _eta, _p):
-    """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, th1, th2, = _q
     u1, u2, th1_dot, th2_dot, = _eta
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
+    _c = _REDUCED_BIAS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    _tmp3, _tmp7, _tmp11, _tmp12, _k0, = _c[1]
     _tmp0 = th2_dot**2
     _tmp1 = th1 + th2
     _tmp2 = math.cos(_tmp1)
-    _tmp3 = lc2*m2
     _tmp4 = _tmp2*_tmp3
     _tmp5 = 2*th1_dot
     _tmp6 = _tmp5*th2_dot
-    _tmp7 = 1/l
     _tmp8 = _tmp4*_tmp7
     _tmp9 = 2*th2_dot
     _tmp10 = th1_dot**2
-    _tmp11 = l1*m2
-    _tmp12 = _tmp11 + lc1*m1
     _tmp13 = _tmp12*math.cos(th1)
     _tmp14 = _tmp13 + _tmp4
     _tmp15 = _tmp7*u2
     _tmp16 = _tmp15*_tmp5
-    _tmp17 = _tmp13*_tmp7 + _tmp7*d0*m0 + _tmp8 + m1 + m2
+    _tmp17 = _tmp13 * _tmp7 + _k0 + _tmp8 + m1 + m2
     _tmp18 = u2**2
     _tmp19 = _tmp18*_tmp7
     _tmp20 = math.sin(_tmp1)
@@ -558,31 +617,18 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp26 = _tmp15*_tmp9
     _tmp27 = _tmp12*math.sin(th1) + _tmp20*_tmp3
     _tmp28 = _tmp11*_tmp21*lc2
-    _out = [-_tmp0*_tmp4 - _tmp10*_tmp14 - _tmp14*_tmp16 - _tmp17*_tmp19 - _tmp4*_tmp6 - _tmp8*_tmp9*u2, -_tmp0*_tmp25 - _tmp10*_tmp27 - _tmp16*_tmp27 + _tmp17*_tmp7*u1*u2 - _tmp25*_tmp26 - _tmp25*_tmp6, -_tmp0*_tmp28 + _tmp14*_tmp7*u1*u2 + _tmp18*_tmp27*_tmp7 - _tmp26*_tmp28 - _tmp28*_tmp6, _tmp3*(_tmp10*_tmp22 + _tmp15*_tmp2*u1 + _tmp19*_tmp24 + _tmp23*_tmp5*u2), ]
-    return _out
+    _out_0_0 = -_tmp0*_tmp4 - _tmp10*_tmp14 - _tmp14*_tmp16 - _tmp17*_tmp19 - _tmp4*_tmp6 - _tmp8*_tmp9*u2
+    _out_1_0 = -_tmp0*_tmp25 - _tmp10*_tmp27 - _tmp16*_tmp27 + _tmp17*_tmp7*u1*u2 - _tmp25*_tmp26 - _tmp25*_tmp6
+    _out_2_0 = -_tmp0*_tmp28 + _tmp14*_tmp7*u1*u2 + _tmp18*_tmp27*_tmp7 - _tmp26*_tmp28 - _tmp28*_tmp6
+    _out_3_0 = _tmp3*(_tmp10*_tmp22 + _tmp15*_tmp2*u1 + _tmp19*_tmp24 + _tmp23*_tmp5*u2)
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
-def reduced_bias(q, eta, p):
-    r"""Reduced velocity terms S^T M S' eta + S^T V.
-
-    Returns shape (..., 4).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, th1, th2, = _split(_q)
-    u1, u2, th1_dot, th2_dot, = _split(_eta)
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _split(_p)
-    # Intermediate terms (29)
+def _reduced_bias_rows(_q, _eta, _p):
+    """reduced_bias over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = th2_dot**2
     _tmp1 = th1 + th2
     _tmp2 = np.cos(_tmp1)
@@ -612,48 +658,17 @@ def reduced_bias(q, eta, p):
     _tmp26 = _tmp15*_tmp9
     _tmp27 = _tmp12*np.sin(th1) + _tmp20*_tmp3
     _tmp28 = _tmp11*_tmp21*lc2
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = -_tmp0*_tmp4 - _tmp10*_tmp14 - _tmp14*_tmp16 - _tmp17*_tmp19 - _tmp4*_tmp6 - _tmp8*_tmp9*u2
-    _out[..., 1] = -_tmp0*_tmp25 - _tmp10*_tmp27 - _tmp16*_tmp27 + _tmp17*_tmp7*u1*u2 - _tmp25*_tmp26 - _tmp25*_tmp6
-    _out[..., 2] = -_tmp0*_tmp28 + _tmp14*_tmp7*u1*u2 + _tmp18*_tmp27*_tmp7 - _tmp26*_tmp28 - _tmp28*_tmp6
-    _out[..., 3] = _tmp3*(_tmp10*_tmp22 + _tmp15*_tmp2*u1 + _tmp19*_tmp24 + _tmp23*_tmp5*u2)
-    # Total ops: 89
-    return _out
+    _out_0_0 = -_tmp0*_tmp4 - _tmp10*_tmp14 - _tmp14*_tmp16 - _tmp17*_tmp19 - _tmp4*_tmp6 - _tmp8*_tmp9*u2
+    _out_1_0 = -_tmp0*_tmp25 - _tmp10*_tmp27 - _tmp16*_tmp27 + _tmp17*_tmp7*u1*u2 - _tmp25*_tmp26 - _tmp25*_tmp6
+    _out_2_0 = -_tmp0*_tmp28 + _tmp14*_tmp7*u1*u2 + _tmp18*_tmp27*_tmp7 - _tmp26*_tmp28 - _tmp28*_tmp6
+    _out_3_0 = _tmp3*(_tmp10*_tmp22 + _tmp15*_tmp2*u1 + _tmp19*_tmp24 + _tmp23*_tmp5*u2)
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
-def _kinetic_energy_single(_q, _eta, _p):
-    """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = _q
-    u1, u2, th1_dot, th2_dot, = _eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
-    _tmp0 = m1 + m2
-    _tmp1 = th1 + th2
-    _tmp2 = lc2*m2
-    _tmp3 = _tmp2*math.sin(_tmp1)
-    _tmp4 = lc2**2*m2
-    _tmp5 = J2 + _tmp4
-    _tmp6 = l1*m2
-    _tmp7 = _tmp6*lc2*math.cos(th2)
-    _tmp8 = _tmp6 + lc1*m1
-    _tmp9 = u1*(_tmp3 + _tmp8*math.sin(th1))
-    _tmp10 = 1/l
-    _tmp11 = 2*_tmp7
-    _tmp12 = lc1**2*m1
-    _tmp13 = l1**2*m2
-    _tmp14 = J1 + _tmp12 + _tmp13 + _tmp5
-    _tmp15 = _tmp2*math.cos(_tmp1)
-    _tmp16 = _tmp8*math.cos(th1)
-    _tmp17 = 2*_tmp10
-    _tmp18 = 1/l**2
-    _out = [-_tmp10*_tmp9*u2 - _tmp3*th2_dot*u1 + (1/2)*_tmp5*th2_dot**2 - _tmp9*th1_dot + (1/2)*th1_dot**2*(_tmp11 + _tmp14) + th1_dot*th2_dot*(_tmp5 + _tmp7) + th1_dot*u2*(_tmp10*_tmp14 + _tmp15 + _tmp16 + _tmp17*_tmp7) + th2_dot*u2*(_tmp10*_tmp5 + _tmp10*_tmp7 + _tmp15) + (1/2)*u1**2*(_tmp0 + m0) + (1/2)*u2**2*(J0*_tmp18 + J1*_tmp18 + J2*_tmp18 + _tmp0 + _tmp11*_tmp18 + _tmp12*_tmp18 + _tmp13*_tmp18 + _tmp15*_tmp17 + _tmp16*_tmp17 + _tmp18*_tmp4 + _tmp18*d0**2*m0), ]
-    return _out
+def reduced_bias(q, eta, p):
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-
-def kinetic_energy(q, eta, p):
-    r"""Kinetic energy 1/2 eta^T S^T M S eta.
-
-    Returns shape (...).
+    Returns shape (..., 4). Operations after CSE: 89.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -662,15 +677,71 @@ def kinetic_energy(q, eta, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, th1, th2, = _split(_q)
-    u1, u2, th1_dot, th2_dot, = _split(_eta)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(_p)
-    # Intermediate terms (19)
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (4,))
+
+
+def _kinetic_energy_constants(_p):
+    """The terms of kinetic_energy that read the parameters alone."""
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
+    _tmp0 = m1 + m2
+    _tmp2 = lc2*m2
+    _tmp4 = lc2**2*m2
+    _tmp5 = J2 + _tmp4
+    _tmp6 = l1*m2
+    _k0 = _tmp6 * lc2
+    _tmp8 = _tmp6 + lc1*m1
+    _tmp10 = 1/l
+    _tmp12 = lc1**2*m1
+    _tmp13 = l1**2*m2
+    _tmp14 = J1 + _tmp12 + _tmp13 + _tmp5
+    _tmp17 = 2*_tmp10
+    _tmp18 = 1/l**2
+    _k1 = -_tmp10
+    _k2 = 1 / 2 * _tmp5
+    _k3 = _tmp10 * _tmp14
+    _k4 = _tmp10 * _tmp5
+    _k5 = _tmp0 + m0
+    _k6 = J0 * _tmp18 + J1 * _tmp18 + J2 * _tmp18 + _tmp0
+    _k7 = _tmp12 * _tmp18
+    _k8 = _tmp13 * _tmp18
+    _k9 = _tmp18 * _tmp4
+    _k10 = _tmp18 * d0 ** 2 * m0
+    return (_tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10,)
+
+
+#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+
+
+def _kinetic_energy_single(_q, _eta, _p):
+    """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
+    _, _, _, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
+    _c = _KINETIC_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    _tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10, = _c[1]
+    _tmp1 = th1 + th2
+    _tmp3 = _tmp2*math.sin(_tmp1)
+    _tmp7 = _k0 * math.cos(th2)
+    _tmp9 = u1*(_tmp3 + _tmp8*math.sin(th1))
+    _tmp11 = 2*_tmp7
+    _tmp15 = _tmp2*math.cos(_tmp1)
+    _tmp16 = _tmp8*math.cos(th1)
+    _out_0_0 = _k1 * _tmp9 * u2 - _tmp3 * th2_dot * u1 + _k2 * th2_dot ** 2 - _tmp9 * th1_dot + 1 / 2 * th1_dot ** 2 * (_tmp11 + _tmp14) + th1_dot * th2_dot * (_tmp5 + _tmp7) + th1_dot * u2 * (_k3 + _tmp15 + _tmp16 + _tmp17 * _tmp7) + th2_dot * u2 * (_k4 + _tmp10 * _tmp7 + _tmp15) + 1 / 2 * u1 ** 2 * _k5 + 1 / 2 * u2 ** 2 * (_k6 + _tmp11 * _tmp18 + _k7 + _k8 + _tmp15 * _tmp17 + _tmp16 * _tmp17 + _k9 + _k10)
+    return [_out_0_0]
+
+
+def _kinetic_energy_rows(_q, _eta, _p):
+    """kinetic_energy over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
     _tmp1 = th1 + th2
     _tmp2 = lc2*m2
@@ -690,52 +761,89 @@ def kinetic_energy(q, eta, p):
     _tmp16 = _tmp8*np.cos(th1)
     _tmp17 = 2*_tmp10
     _tmp18 = 1/l**2
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = -_tmp10*_tmp9*u2 - _tmp3*th2_dot*u1 + (1/2)*_tmp5*th2_dot**2 - _tmp9*th1_dot + (1/2)*th1_dot**2*(_tmp11 + _tmp14) + th1_dot*th2_dot*(_tmp5 + _tmp7) + th1_dot*u2*(_tmp10*_tmp14 + _tmp15 + _tmp16 + _tmp17*_tmp7) + th2_dot*u2*(_tmp10*_tmp5 + _tmp10*_tmp7 + _tmp15) + (1/2)*u1**2*(_tmp0 + m0) + (1/2)*u2**2*(J0*_tmp18 + J1*_tmp18 + J2*_tmp18 + _tmp0 + _tmp11*_tmp18 + _tmp12*_tmp18 + _tmp13*_tmp18 + _tmp15*_tmp17 + _tmp16*_tmp17 + _tmp18*_tmp4 + _tmp18*d0**2*m0)
-    # Total ops: 100
-    return _out[..., 0]
+    _out_0_0 = -_tmp10*_tmp9*u2 - _tmp3*th2_dot*u1 + (1/2)*_tmp5*th2_dot**2 - _tmp9*th1_dot + (1/2)*th1_dot**2*(_tmp11 + _tmp14) + th1_dot*th2_dot*(_tmp5 + _tmp7) + th1_dot*u2*(_tmp10*_tmp14 + _tmp15 + _tmp16 + _tmp17*_tmp7) + th2_dot*u2*(_tmp10*_tmp5 + _tmp10*_tmp7 + _tmp15) + (1/2)*u1**2*(_tmp0 + m0) + (1/2)*u2**2*(J0*_tmp18 + J1*_tmp18 + J2*_tmp18 + _tmp0 + _tmp11*_tmp18 + _tmp12*_tmp18 + _tmp13*_tmp18 + _tmp15*_tmp17 + _tmp16*_tmp17 + _tmp18*_tmp4 + _tmp18*d0**2*m0)
+    return [_out_0_0]
+
+
+def kinetic_energy(q, eta, p):
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
+
+    Returns shape (...). Operations after CSE: 100.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+
+
+def _forward_dynamics_constants(_p):
+    """The terms of forward_dynamics that read the parameters alone."""
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
+    _tmp2 = 1/l
+    _tmp4 = m1 + m2
+    _tmp7 = lc2*m2
+    _tmp9 = l1*m2
+    _tmp10 = _tmp9 + lc1*m1
+    _tmp16 = 1/l**2
+    _tmp17 = lc1**2*m1
+    _tmp18 = l1**2*m2
+    _tmp19 = lc2**2*m2
+    _tmp25 = _tmp9*lc2
+    _tmp28 = J2 + _tmp19
+    _tmp29 = J1 + _tmp17 + _tmp18 + _tmp28
+    _k0 = _tmp2 * _tmp29
+    _k1 = _tmp2 * _tmp28
+    _k2 = _tmp2 * d0 * m0
+    _Mr_0_0 = _tmp4 + m0
+    _k3 = J0 * _tmp16 + J1 * _tmp16 + J2 * _tmp16 + _tmp16 * _tmp17 + _tmp16 * _tmp18 + _tmp16 * _tmp19
+    _k4 = _tmp16 * d0 ** 2 * m0
+    _id0 = 1/_Mr_0_0
+    return (_tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _k0, _k1, _k2, _Mr_0_0, _k3, _k4, _id0,)
+
+
+#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
-    """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
+    """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     u1, u2, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
+    _c = _FORWARD_DYNAMICS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    _tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _k0, _k1, _k2, _Mr_0_0, _k3, _k4, _id0, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    _tmp2 = 1/l
     _tmp3 = _tmp2*u2
-    _tmp4 = m1 + m2
     _tmp5 = th1 + th2
     _tmp6 = math.sin(_tmp5)
-    _tmp7 = lc2*m2
     _tmp8 = _tmp6*_tmp7
-    _tmp9 = l1*m2
-    _tmp10 = _tmp9 + lc1*m1
     _tmp11 = _tmp10*math.sin(th1)
     _tmp12 = -_tmp11*_tmp2 - _tmp2*_tmp8
     _tmp13 = _tmp11 + _tmp8
     _tmp14 = -_tmp13
     _tmp15 = -_tmp8
-    _tmp16 = 1/l**2
-    _tmp17 = lc1**2*m1
-    _tmp18 = l1**2*m2
-    _tmp19 = lc2**2*m2
     _tmp20 = _tmp10*math.cos(th1)
     _tmp21 = _tmp2*_tmp20
     _tmp22 = math.cos(_tmp5)
     _tmp23 = _tmp22*_tmp7
     _tmp24 = _tmp2*_tmp23
-    _tmp25 = _tmp9*lc2
     _tmp26 = _tmp25*math.cos(th2)
     _tmp27 = 2*_tmp26
-    _tmp28 = J2 + _tmp19
-    _tmp29 = J1 + _tmp17 + _tmp18 + _tmp28
     _tmp30 = _tmp2*_tmp26
     _tmp31 = _tmp20 + _tmp23
-    _tmp32 = _tmp2*_tmp29 + 2*_tmp30 + _tmp31
-    _tmp33 = _tmp2*_tmp28 + _tmp23 + _tmp30
+    _tmp32 = _k0 + 2 * _tmp30 + _tmp31
+    _tmp33 = _k1 + _tmp23 + _tmp30
     _tmp34 = _tmp26 + _tmp28
     _tmp35 = th2_dot**2
     _tmp36 = 2*th1_dot
@@ -743,7 +851,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp38 = 2*_tmp3*th2_dot
     _tmp39 = th1_dot**2
     _tmp40 = _tmp3*_tmp36
-    _tmp41 = _tmp2*d0*m0 + _tmp21 + _tmp24 + _tmp4
+    _tmp41 = _k2 + _tmp21 + _tmp24 + _tmp4
     _tmp42 = u2**2
     _tmp43 = _tmp2*_tmp42
     _tmp44 = math.sin(th2)
@@ -751,87 +859,51 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp46 = _tmp2*_tmp45 + _tmp6
     _tmp47 = _tmp46*_tmp7
     _tmp48 = _tmp25*_tmp44
-    _qdot = [_tmp0*u1 - _tmp1*u2, _tmp0*u2 + _tmp1*u1, _tmp3, th1_dot, th2_dot, ]
-    _Mr = [[_tmp4 + m0, _tmp12, _tmp14, _tmp15, ], [_tmp12, J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp27 + _tmp16*d0**2*m0 + 2*_tmp21 + 2*_tmp24 + _tmp4, _tmp32, _tmp33, ], [_tmp14, _tmp32, _tmp27 + _tmp29, _tmp34, ], [_tmp15, _tmp33, _tmp34, _tmp28, ], ]
-    _Vr = [-_tmp23*_tmp35 - _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp31*_tmp39 - _tmp31*_tmp40 - _tmp41*_tmp43, -_tmp13*_tmp39 - _tmp13*_tmp40 + _tmp2*_tmp41*u1*u2 - _tmp35*_tmp47 - _tmp37*_tmp47 - _tmp38*_tmp47, _tmp13*_tmp2*_tmp42 + _tmp2*_tmp31*u1*u2 - _tmp35*_tmp48 - _tmp37*_tmp48 - _tmp38*_tmp48, _tmp7*(_tmp22*_tmp3*u1 + _tmp39*_tmp45 + _tmp40*_tmp45 + _tmp43*_tmp46), ]
-    _rhs = _sub(_tau, _Vr)
-    _a0_0 = _Mr[0][0]
-    _a0_1 = _Mr[0][1]
-    _a0_2 = _Mr[0][2]
-    _a0_3 = _Mr[0][3]
-    _b0_0 = _rhs[0]
-    _a1_0 = _Mr[1][0]
-    _a1_1 = _Mr[1][1]
-    _a1_2 = _Mr[1][2]
-    _a1_3 = _Mr[1][3]
-    _b1_0 = _rhs[1]
-    _a2_0 = _Mr[2][0]
-    _a2_1 = _Mr[2][1]
-    _a2_2 = _Mr[2][2]
-    _a2_3 = _Mr[2][3]
-    _b2_0 = _rhs[2]
-    _a3_0 = _Mr[3][0]
-    _a3_1 = _Mr[3][1]
-    _a3_2 = _Mr[3][2]
-    _a3_3 = _Mr[3][3]
-    _b3_0 = _rhs[3]
-    _s0 = _a2_2*_a3_3
-    _s1 = _a1_2*_a2_3
-    _s2 = _a1_3*_a3_2
-    _s3 = _a2_3*_a3_2
-    _s4 = _a1_2*_a3_3
-    _s5 = _a1_3*_a2_2
-    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
-    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
-    _s8 = _a1_0*_a2_1
-    _s9 = _a1_1*_a3_0
-    _s10 = _a2_0*_a3_1
-    _s11 = _a1_0*_a3_1
-    _s12 = _a1_1*_a2_0
-    _s13 = _a2_1*_a3_0
-    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
-    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
-    _s16 = _a0_2*_a3_1
-    _s17 = _a0_3*_a3_2
-    _s18 = _a0_2*_a3_3
-    _s19 = _a0_2*_a1_3
-    _s20 = _a0_3*_a2_2
-    _s21 = _a0_2*_a2_3
-    _s22 = _a0_0*_a3_3
-    _s23 = _a0_1*_a3_0
-    _s24 = _a0_0*_a3_1
-    _s25 = _a0_0*_a1_1
-    _s26 = _a0_1*_a2_0
-    _s27 = _a0_0*_a2_1
-    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
-    _inv = 1/_det
-    _etad = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
-    _out = _qdot + _etad
-    return _out
+    _qdot_0_0 = _tmp0*u1 - _tmp1*u2
+    _qdot_1_0 = _tmp0*u2 + _tmp1*u1
+    _Mr_1_1 = _k3 + _tmp16 * _tmp27 + _k4 + 2 * _tmp21 + 2 * _tmp24 + _tmp4
+    _Mr_2_2 = _tmp27 + _tmp29
+    _Vr_0_0 = -_tmp23*_tmp35 - _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp31*_tmp39 - _tmp31*_tmp40 - _tmp41*_tmp43
+    _Vr_1_0 = -_tmp13*_tmp39 - _tmp13*_tmp40 + _tmp2*_tmp41*u1*u2 - _tmp35*_tmp47 - _tmp37*_tmp47 - _tmp38*_tmp47
+    _Vr_2_0 = _tmp13*_tmp2*_tmp42 + _tmp2*_tmp31*u1*u2 - _tmp35*_tmp48 - _tmp37*_tmp48 - _tmp38*_tmp48
+    _Vr_3_0 = _tmp7*(_tmp22*_tmp3*u1 + _tmp39*_tmp45 + _tmp40*_tmp45 + _tmp43*_tmp46)
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _rhs_2_0 = _tau[2] - _Vr_2_0
+    _rhs_3_0 = _tau[3] - _Vr_3_0
+    _l1_0 = _tmp12*_id0
+    _l2_0 = _tmp14*_id0
+    _l3_0 = _tmp15*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp12
+    _id1 = 1/_d1
+    _w2_1 = _tmp32 - _l2_0*_tmp12
+    _l2_1 = _w2_1*_id1
+    _w3_1 = _tmp33 - _l3_0*_tmp12
+    _l3_1 = _w3_1*_id1
+    _d2 = _Mr_2_2 - _l2_0*_tmp14 - _l2_1*_w2_1
+    _id2 = 1/_d2
+    _w3_2 = _tmp34 - _l3_0*_tmp14 - _l3_1*_w2_1
+    _l3_2 = _w3_2*_id2
+    _d3 = _tmp28 - _l3_0*_tmp15 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _id3 = 1/_d3
+    _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
+    _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
+    _y3_0 = _rhs_3_0 - _l3_0*_rhs_0_0 - _l3_1*_y1_0 - _l3_2*_y2_0
+    _z0_0 = _rhs_0_0*_id0
+    _z1_0 = _y1_0*_id1
+    _z2_0 = _y2_0*_id2
+    _z3_0 = _y3_0*_id3
+    _etad_2_0 = _z2_0 - _l3_2*_z3_0
+    _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_z3_0
+    _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_z3_0
+    return [_qdot_0_0, _qdot_1_0, _tmp3, th1_dot, th2_dot, _etad_0_0, _etad_1_0, _etad_2_0, _z3_0]
 
 
-def forward_dynamics(q, eta, tau, p):
-    r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
-
-    Returns shape (..., 9).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _tau, _p)
-    _, _, phi, th1, th2, = _split(_q)
-    u1, u2, th1_dot, th2_dot, = _split(_eta)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(_p)
-    # Intermediate terms (49)
+def _forward_dynamics_rows(_q, _eta, _tau, _p):
+    """forward_dynamics over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
     _tmp2 = 1/l
@@ -881,116 +953,126 @@ def forward_dynamics(q, eta, tau, p):
     _tmp46 = _tmp2*_tmp45 + _tmp6
     _tmp47 = _tmp46*_tmp7
     _tmp48 = _tmp25*_tmp44
-    # Outputs
-    _qdot = np.zeros(_batch + (5,))
-    _qdot[..., 0] = _tmp0*u1 - _tmp1*u2
-    _qdot[..., 1] = _tmp0*u2 + _tmp1*u1
-    _qdot[..., 2] = _tmp3
-    _qdot[..., 3] = th1_dot
-    _qdot[..., 4] = th2_dot
-    _Mr = np.zeros(_batch + (4, 4))
-    _Mr[..., 0, 0] = _tmp4 + m0
-    _Mr[..., 0, 1] = _tmp12
-    _Mr[..., 0, 2] = _tmp14
-    _Mr[..., 0, 3] = _tmp15
-    _Mr[..., 1, 0] = _tmp12
-    _Mr[..., 1, 1] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp27 + _tmp16*d0**2*m0 + 2*_tmp21 + 2*_tmp24 + _tmp4
-    _Mr[..., 1, 2] = _tmp32
-    _Mr[..., 1, 3] = _tmp33
-    _Mr[..., 2, 0] = _tmp14
-    _Mr[..., 2, 1] = _tmp32
-    _Mr[..., 2, 2] = _tmp27 + _tmp29
-    _Mr[..., 2, 3] = _tmp34
-    _Mr[..., 3, 0] = _tmp15
-    _Mr[..., 3, 1] = _tmp33
-    _Mr[..., 3, 2] = _tmp34
-    _Mr[..., 3, 3] = _tmp28
-    _Vr = np.zeros(_batch + (4,))
-    _Vr[..., 0] = -_tmp23*_tmp35 - _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp31*_tmp39 - _tmp31*_tmp40 - _tmp41*_tmp43
-    _Vr[..., 1] = -_tmp13*_tmp39 - _tmp13*_tmp40 + _tmp2*_tmp41*u1*u2 - _tmp35*_tmp47 - _tmp37*_tmp47 - _tmp38*_tmp47
-    _Vr[..., 2] = _tmp13*_tmp2*_tmp42 + _tmp2*_tmp31*u1*u2 - _tmp35*_tmp48 - _tmp37*_tmp48 - _tmp38*_tmp48
-    _Vr[..., 3] = _tmp7*(_tmp22*_tmp3*u1 + _tmp39*_tmp45 + _tmp40*_tmp45 + _tmp43*_tmp46)
-    _rhs = _tau - _Vr
-    # _etad = _Mr^-1 _rhs (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_Mr.reshape(_batch + (16,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, = _split(_rhs.reshape(_batch + (4,)))
-    _s0 = _a2_2*_a3_3
-    _s1 = _a1_2*_a2_3
-    _s2 = _a1_3*_a3_2
-    _s3 = _a2_3*_a3_2
-    _s4 = _a1_2*_a3_3
-    _s5 = _a1_3*_a2_2
-    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
-    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
-    _s8 = _a1_0*_a2_1
-    _s9 = _a1_1*_a3_0
-    _s10 = _a2_0*_a3_1
-    _s11 = _a1_0*_a3_1
-    _s12 = _a1_1*_a2_0
-    _s13 = _a2_1*_a3_0
-    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
-    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
-    _s16 = _a0_2*_a3_1
-    _s17 = _a0_3*_a3_2
-    _s18 = _a0_2*_a3_3
-    _s19 = _a0_2*_a1_3
-    _s20 = _a0_3*_a2_2
-    _s21 = _a0_2*_a2_3
-    _s22 = _a0_0*_a3_3
-    _s23 = _a0_1*_a3_0
-    _s24 = _a0_0*_a3_1
-    _s25 = _a0_0*_a1_1
-    _s26 = _a0_1*_a2_0
-    _s27 = _a0_0*_a2_1
-    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
-    _inv = 1/_det
-    _etad = np.zeros(_batch + (4,))
-    _etad[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
-    _etad[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
-    _etad[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
-    _etad[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
-    _out = np.concatenate([_qdot, _etad], axis=-1)
-    # Total ops: 149
-    return _out
+    _qdot_0_0 = _tmp0*u1 - _tmp1*u2
+    _qdot_1_0 = _tmp0*u2 + _tmp1*u1
+    _Mr_0_0 = _tmp4 + m0
+    _Mr_1_1 = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp27 + _tmp16*d0**2*m0 + 2*_tmp21 + 2*_tmp24 + _tmp4
+    _Mr_2_2 = _tmp27 + _tmp29
+    _Vr_0_0 = -_tmp23*_tmp35 - _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp31*_tmp39 - _tmp31*_tmp40 - _tmp41*_tmp43
+    _Vr_1_0 = -_tmp13*_tmp39 - _tmp13*_tmp40 + _tmp2*_tmp41*u1*u2 - _tmp35*_tmp47 - _tmp37*_tmp47 - _tmp38*_tmp47
+    _Vr_2_0 = _tmp13*_tmp2*_tmp42 + _tmp2*_tmp31*u1*u2 - _tmp35*_tmp48 - _tmp37*_tmp48 - _tmp38*_tmp48
+    _Vr_3_0 = _tmp7*(_tmp22*_tmp3*u1 + _tmp39*_tmp45 + _tmp40*_tmp45 + _tmp43*_tmp46)
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _rhs_2_0 = _tau[2] - _Vr_2_0
+    _rhs_3_0 = _tau[3] - _Vr_3_0
+    _id0 = 1/_Mr_0_0
+    _l1_0 = _tmp12*_id0
+    _l2_0 = _tmp14*_id0
+    _l3_0 = _tmp15*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp12
+    _id1 = 1/_d1
+    _w2_1 = _tmp32 - _l2_0*_tmp12
+    _l2_1 = _w2_1*_id1
+    _w3_1 = _tmp33 - _l3_0*_tmp12
+    _l3_1 = _w3_1*_id1
+    _d2 = _Mr_2_2 - _l2_0*_tmp14 - _l2_1*_w2_1
+    _id2 = 1/_d2
+    _w3_2 = _tmp34 - _l3_0*_tmp14 - _l3_1*_w2_1
+    _l3_2 = _w3_2*_id2
+    _d3 = _tmp28 - _l3_0*_tmp15 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _id3 = 1/_d3
+    _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
+    _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
+    _y3_0 = _rhs_3_0 - _l3_0*_rhs_0_0 - _l3_1*_y1_0 - _l3_2*_y2_0
+    _z0_0 = _rhs_0_0*_id0
+    _z1_0 = _y1_0*_id1
+    _z2_0 = _y2_0*_id2
+    _z3_0 = _y3_0*_id3
+    _etad_2_0 = _z2_0 - _l3_2*_z3_0
+    _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_z3_0
+    _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_z3_0
+    return [_qdot_0_0, _qdot_1_0, _tmp3, th1_dot, th2_dot, _etad_0_0, _etad_1_0, _etad_2_0, _z3_0]
 
 
-def _linearizing_torque_single(_q, _eta, _u, _p):
-    """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, _, th1, th2, = _q
-    u1, u2, th1_dot, th2_dot, = _eta
+def forward_dynamics(q, eta, tau, p):
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
+
+    Returns shape (..., 9). Operations after CSE: 149.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _tau = np.asarray(tau, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (9,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (9,))
+
+
+def _linearizing_torque_constants(_p):
+    """The terms of linearizing_torque that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
     _tmp1 = 1/l
-    _tmp2 = th1 + th2
-    _tmp3 = math.sin(_tmp2)
     _tmp4 = lc2*m2
-    _tmp5 = _tmp3*_tmp4
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
-    _tmp8 = _tmp7*math.sin(th1)
-    _tmp9 = -_tmp1*_tmp5 - _tmp1*_tmp8
-    _tmp10 = _tmp5 + _tmp8
-    _tmp11 = -_tmp10
-    _tmp12 = -_tmp5
+    _k0 = -_tmp1
     _tmp13 = 1/l**2
     _tmp14 = lc1**2*m1
     _tmp15 = l1**2*m2
     _tmp16 = lc2**2*m2
+    _tmp23 = _tmp6*lc2
+    _tmp26 = J2 + _tmp16
+    _tmp27 = J1 + _tmp14 + _tmp15 + _tmp26
+    _k1 = _tmp1 * _tmp27
+    _k2 = _tmp1 * _tmp26
+    _k3 = _tmp0 + _tmp1 * d0 * m0
+    _Mr_0_0 = _tmp0 + m0
+    _k4 = J0 * _tmp13 + J1 * _tmp13 + J2 * _tmp13 + _tmp0 + _tmp13 * _tmp14 + _tmp13 * _tmp15 + _tmp13 * _tmp16
+    _k5 = _tmp13 * d0 ** 2 * m0
+    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, _k5,)
+
+
+#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+
+
+def _linearizing_torque_single(_q, _eta, _u, _p):
+    """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
+    _, _, _, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
+    _c = _LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, = _c[1]
+    _tmp2 = th1 + th2
+    _tmp3 = math.sin(_tmp2)
+    _tmp5 = _tmp3*_tmp4
+    _tmp8 = _tmp7*math.sin(th1)
+    _tmp9 = _k0 * _tmp5 - _tmp1 * _tmp8
+    _tmp10 = _tmp5 + _tmp8
+    _tmp11 = -_tmp10
+    _tmp12 = -_tmp5
     _tmp17 = _tmp7*math.cos(th1)
     _tmp18 = _tmp1*_tmp17
     _tmp19 = math.cos(_tmp2)
     _tmp20 = _tmp19*_tmp4
     _tmp21 = _tmp1*_tmp20
     _tmp22 = 2*_tmp21
-    _tmp23 = _tmp6*lc2
     _tmp24 = _tmp23*math.cos(th2)
     _tmp25 = 2*_tmp24
-    _tmp26 = J2 + _tmp16
-    _tmp27 = J1 + _tmp14 + _tmp15 + _tmp26
     _tmp28 = _tmp1*_tmp24
     _tmp29 = _tmp17 + _tmp20
-    _tmp30 = _tmp1*_tmp27 + 2*_tmp28 + _tmp29
-    _tmp31 = _tmp1*_tmp26 + _tmp20 + _tmp28
+    _tmp30 = _k1 + 2 * _tmp28 + _tmp29
+    _tmp31 = _k2 + _tmp20 + _tmp28
     _tmp32 = _tmp24 + _tmp26
     _tmp33 = th2_dot**2
     _tmp34 = 2*th1_dot
@@ -998,7 +1080,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp36 = th1_dot**2
     _tmp37 = _tmp1*u2
     _tmp38 = _tmp34*_tmp37
-    _tmp39 = _tmp0 + _tmp1*d0*m0 + _tmp18 + _tmp21
+    _tmp39 = _k3 + _tmp18 + _tmp21
     _tmp40 = u2**2
     _tmp41 = _tmp1*_tmp40
     _tmp42 = math.sin(th2)
@@ -1008,35 +1090,28 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp46 = _tmp4*_tmp45
     _tmp47 = 2*_tmp37*th2_dot
     _tmp48 = _tmp23*_tmp42
-    _Mr = [[_tmp0 + m0, _tmp9, _tmp11, _tmp12, ], [_tmp9, J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp14 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp25 + _tmp13*d0**2*m0 + 2*_tmp18 + _tmp22, _tmp30, _tmp31, ], [_tmp11, _tmp30, _tmp25 + _tmp27, _tmp32, ], [_tmp12, _tmp31, _tmp32, _tmp26, ], ]
-    _Vr = [-_tmp20*_tmp33 - _tmp20*_tmp35 - _tmp22*th2_dot*u2 - _tmp29*_tmp36 - _tmp29*_tmp38 - _tmp39*_tmp41, _tmp1*_tmp39*u1*u2 - _tmp10*_tmp36 - _tmp10*_tmp38 - _tmp33*_tmp46 - _tmp35*_tmp46 - _tmp46*_tmp47, _tmp1*_tmp10*_tmp40 + _tmp1*_tmp29*u1*u2 - _tmp33*_tmp48 - _tmp35*_tmp48 - _tmp47*_tmp48, _tmp4*(_tmp19*_tmp37*u1 + _tmp34*_tmp44*u2 + _tmp36*_tmp43 + _tmp41*_tmp45), ]
-    _Mu = _matvec(_Mr, _u)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _Mr_1_1 = _k4 + _tmp13 * _tmp25 + _k5 + 2 * _tmp18 + _tmp22
+    _Mr_2_2 = _tmp25 + _tmp27
+    _Vr_0_0 = -_tmp20*_tmp33 - _tmp20*_tmp35 - _tmp22*th2_dot*u2 - _tmp29*_tmp36 - _tmp29*_tmp38 - _tmp39*_tmp41
+    _Vr_1_0 = _tmp1*_tmp39*u1*u2 - _tmp10*_tmp36 - _tmp10*_tmp38 - _tmp33*_tmp46 - _tmp35*_tmp46 - _tmp46*_tmp47
+    _Vr_2_0 = _tmp1*_tmp10*_tmp40 + _tmp1*_tmp29*u1*u2 - _tmp33*_tmp48 - _tmp35*_tmp48 - _tmp47*_tmp48
+    _Vr_3_0 = _tmp4*(_tmp19*_tmp37*u1 + _tmp34*_tmp44*u2 + _tmp36*_tmp43 + _tmp41*_tmp45)
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp9*_u[1] + _tmp11*_u[2] + _tmp12*_u[3]
+    _Mu_1_0 = _tmp9*_u[0] + _Mr_1_1*_u[1] + _tmp30*_u[2] + _tmp31*_u[3]
+    _Mu_2_0 = _tmp11*_u[0] + _tmp30*_u[1] + _Mr_2_2*_u[2] + _tmp32*_u[3]
+    _Mu_3_0 = _tmp12*_u[0] + _tmp31*_u[1] + _tmp32*_u[2] + _tmp26*_u[3]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    _out_2_0 = _Mu_2_0 + _Vr_2_0
+    _out_3_0 = _Mu_3_0 + _Vr_3_0
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
-def linearizing_torque(q, eta, u, p):
-    r"""Tau = S^T M S u + V' (paper 000 eq. 12).
-
-    Returns shape (..., 4).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _u, _p)
-    _, _, _, th1, th2, = _split(_q)
-    u1, u2, th1_dot, th2_dot, = _split(_eta)
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _split(_p)
-    # Intermediate terms (49)
+def _linearizing_torque_rows(_q, _eta, _u, _p):
+    """linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
     _tmp1 = 1/l
     _tmp2 = th1 + th2
@@ -1086,55 +1161,110 @@ def linearizing_torque(q, eta, u, p):
     _tmp46 = _tmp4*_tmp45
     _tmp47 = 2*_tmp37*th2_dot
     _tmp48 = _tmp23*_tmp42
-    # Outputs
-    _Mr = np.zeros(_batch + (4, 4))
-    _Mr[..., 0, 0] = _tmp0 + m0
-    _Mr[..., 0, 1] = _tmp9
-    _Mr[..., 0, 2] = _tmp11
-    _Mr[..., 0, 3] = _tmp12
-    _Mr[..., 1, 0] = _tmp9
-    _Mr[..., 1, 1] = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp14 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp25 + _tmp13*d0**2*m0 + 2*_tmp18 + _tmp22
-    _Mr[..., 1, 2] = _tmp30
-    _Mr[..., 1, 3] = _tmp31
-    _Mr[..., 2, 0] = _tmp11
-    _Mr[..., 2, 1] = _tmp30
-    _Mr[..., 2, 2] = _tmp25 + _tmp27
-    _Mr[..., 2, 3] = _tmp32
-    _Mr[..., 3, 0] = _tmp12
-    _Mr[..., 3, 1] = _tmp31
-    _Mr[..., 3, 2] = _tmp32
-    _Mr[..., 3, 3] = _tmp26
-    _Vr = np.zeros(_batch + (4,))
-    _Vr[..., 0] = -_tmp20*_tmp33 - _tmp20*_tmp35 - _tmp22*th2_dot*u2 - _tmp29*_tmp36 - _tmp29*_tmp38 - _tmp39*_tmp41
-    _Vr[..., 1] = _tmp1*_tmp39*u1*u2 - _tmp10*_tmp36 - _tmp10*_tmp38 - _tmp33*_tmp46 - _tmp35*_tmp46 - _tmp46*_tmp47
-    _Vr[..., 2] = _tmp1*_tmp10*_tmp40 + _tmp1*_tmp29*u1*u2 - _tmp33*_tmp48 - _tmp35*_tmp48 - _tmp47*_tmp48
-    _Vr[..., 3] = _tmp4*(_tmp19*_tmp37*u1 + _tmp34*_tmp44*u2 + _tmp36*_tmp43 + _tmp41*_tmp45)
-    _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 143
-    return _out
+    _Mr_0_0 = _tmp0 + m0
+    _Mr_1_1 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp14 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp25 + _tmp13*d0**2*m0 + 2*_tmp18 + _tmp22
+    _Mr_2_2 = _tmp25 + _tmp27
+    _Vr_0_0 = -_tmp20*_tmp33 - _tmp20*_tmp35 - _tmp22*th2_dot*u2 - _tmp29*_tmp36 - _tmp29*_tmp38 - _tmp39*_tmp41
+    _Vr_1_0 = _tmp1*_tmp39*u1*u2 - _tmp10*_tmp36 - _tmp10*_tmp38 - _tmp33*_tmp46 - _tmp35*_tmp46 - _tmp46*_tmp47
+    _Vr_2_0 = _tmp1*_tmp10*_tmp40 + _tmp1*_tmp29*u1*u2 - _tmp33*_tmp48 - _tmp35*_tmp48 - _tmp47*_tmp48
+    _Vr_3_0 = _tmp4*(_tmp19*_tmp37*u1 + _tmp34*_tmp44*u2 + _tmp36*_tmp43 + _tmp41*_tmp45)
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp9*_u[1] + _tmp11*_u[2] + _tmp12*_u[3]
+    _Mu_1_0 = _tmp9*_u[0] + _Mr_1_1*_u[1] + _tmp30*_u[2] + _tmp31*_u[3]
+    _Mu_2_0 = _tmp11*_u[0] + _tmp30*_u[1] + _Mr_2_2*_u[2] + _tmp32*_u[3]
+    _Mu_3_0 = _tmp12*_u[0] + _tmp31*_u[1] + _tmp32*_u[2] + _tmp26*_u[3]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    _out_2_0 = _Mu_2_0 + _Vr_2_0
+    _out_3_0 = _Mu_3_0 + _Vr_3_0
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
+
+
+def linearizing_torque(q, eta, u, p):
+    r"""Tau = S^T M S u + V' (paper 000 eq. 12).
+
+    Returns shape (..., 4). Operations after CSE: 143.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _u = np.asarray(u, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (4,))
+
+
+def _observables_constants(_p):
+    """The terms of observables that read the parameters alone."""
+    _, _, _, _, _, _, l1, l2, _, _, l, r, d0, = _p
+    _tmp2 = -d0 + l
+    return (_tmp2,)
+
+
+#: (p, _observables_constants(p)) of the latest parameter vector.
+_OBSERVABLES_CONSTANTS = [(None, ())]
 
 
 def _observables_single(_q, _eta, _p):
-    """observables for one state, arguments as lists of floats (same CSE as below)."""
+    """observables for one state: arguments lists of floats, a list of floats returned."""
     x_F, y_F, phi, th1, th2, = _q
     u1, u2, _, _, = _eta
     _, _, _, _, _, _, l1, l2, _, _, l, r, d0, = _p
+    _c = _OBSERVABLES_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
+    _tmp2, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    _tmp2 = -d0 + l
     _tmp3 = phi + th1
     _tmp4 = l1*math.cos(_tmp3) + x_F
     _tmp5 = l1*math.sin(_tmp3) + y_F
     _tmp6 = _tmp3 + th2
-    _out = [phi, l, -_tmp0*l + x_F, -_tmp1*l + y_F, -_tmp0*_tmp2 + x_F, -_tmp1*_tmp2 + y_F, x_F, y_F, _tmp4, _tmp5, _tmp4 + l2*math.cos(_tmp6), _tmp5 + l2*math.sin(_tmp6), u1, u2/l, r, math.sqrt(u1**2 + u2**2)/r, math.atan2(u2, u1), x_F, y_F, ]
-    return _out
+    _out_2_0 = -_tmp0*l + x_F
+    _out_3_0 = -_tmp1*l + y_F
+    _out_4_0 = -_tmp0*_tmp2 + x_F
+    _out_5_0 = -_tmp1*_tmp2 + y_F
+    _out_10_0 = _tmp4 + l2*math.cos(_tmp6)
+    _out_11_0 = _tmp5 + l2*math.sin(_tmp6)
+    _out_13_0 = u2/l
+    _out_15_0 = math.sqrt(u1**2 + u2**2)/r
+    _out_16_0 = math.atan2(u2, u1)
+    return [phi, l, _out_2_0, _out_3_0, _out_4_0, _out_5_0, x_F, y_F, _tmp4, _tmp5, _out_10_0, _out_11_0, u1, _out_13_0, r, _out_15_0, _out_16_0, x_F, y_F]
+
+
+def _observables_rows(_q, _eta, _p):
+    """observables over states: each argument a list of one array (or scalar) per entry."""
+    x_F, y_F, phi, th1, th2, = _q
+    u1, u2, _, _, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, r, d0, = _p
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    _tmp2 = -d0 + l
+    _tmp3 = phi + th1
+    _tmp4 = l1*np.cos(_tmp3) + x_F
+    _tmp5 = l1*np.sin(_tmp3) + y_F
+    _tmp6 = _tmp3 + th2
+    _out_2_0 = -_tmp0*l + x_F
+    _out_3_0 = -_tmp1*l + y_F
+    _out_4_0 = -_tmp0*_tmp2 + x_F
+    _out_5_0 = -_tmp1*_tmp2 + y_F
+    _out_10_0 = _tmp4 + l2*np.cos(_tmp6)
+    _out_11_0 = _tmp5 + l2*np.sin(_tmp6)
+    _out_13_0 = u2/l
+    _out_15_0 = np.sqrt(u1**2 + u2**2)/r
+    _out_16_0 = np.arctan2(u2, u1)
+    return [phi, l, _out_2_0, _out_3_0, _out_4_0, _out_5_0, x_F, y_F, _tmp4, _tmp5, _out_10_0, _out_11_0, u1, _out_13_0, r, _out_15_0, _out_16_0, x_F, y_F]
 
 
 def observables(q, eta, p):
     r"""The model's observables and points (manifest observables), one flat vector.
 
-    Returns shape (..., 19).
+    Returns shape (..., 19). Operations after CSE: 33.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1144,60 +1274,38 @@ def observables(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x_F, y_F, phi, th1, th2, = _split(_q)
-    u1, u2, _, _, = _split(_eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, r, d0, = _split(_p)
-    # Intermediate terms (7)
-    _tmp0 = np.cos(phi)
-    _tmp1 = np.sin(phi)
-    _tmp2 = -d0 + l
-    _tmp3 = phi + th1
-    _tmp4 = l1*np.cos(_tmp3) + x_F
-    _tmp5 = l1*np.sin(_tmp3) + y_F
-    _tmp6 = _tmp3 + th2
-    # Outputs
-    _out = np.zeros(_batch + (19,))
-    _out[..., 0] = phi
-    _out[..., 1] = l
-    _out[..., 2] = -_tmp0*l + x_F
-    _out[..., 3] = -_tmp1*l + y_F
-    _out[..., 4] = -_tmp0*_tmp2 + x_F
-    _out[..., 5] = -_tmp1*_tmp2 + y_F
-    _out[..., 6] = x_F
-    _out[..., 7] = y_F
-    _out[..., 8] = _tmp4
-    _out[..., 9] = _tmp5
-    _out[..., 10] = _tmp4 + l2*np.cos(_tmp6)
-    _out[..., 11] = _tmp5 + l2*np.sin(_tmp6)
-    _out[..., 12] = u1
-    _out[..., 13] = u2/l
-    _out[..., 14] = r
-    _out[..., 15] = np.sqrt(u1**2 + u2**2)/r
-    _out[..., 16] = np.arctan2(u2, u1)
-    _out[..., 17] = x_F
-    _out[..., 18] = y_F
-    # Total ops: 33
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (19,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_observables_rows, (_q, _eta, _p,), (19,))
 
 
 def _platform_output_single(_q, _eta, _p):
-    """platform_output for one state, arguments as lists of floats (same CSE as below)."""
+    """platform_output for one state: arguments lists of floats, a list of floats returned."""
     x_F, y_F, phi, _, _, = _q
     u1, u2, _, _, = _eta
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    _out = [x_F, y_F, _tmp0*u1 - _tmp1*u2, _tmp0*u2 + _tmp1*u1, ]
-    return _out
+    _out_2_0 = _tmp0*u1 - _tmp1*u2
+    _out_3_0 = _tmp0*u2 + _tmp1*u1
+    return [x_F, y_F, _out_2_0, _out_3_0]
+
+
+def _platform_output_rows(_q, _eta, _p):
+    """platform_output over states: each argument a list of one array (or scalar) per entry."""
+    x_F, y_F, phi, _, _, = _q
+    u1, u2, _, _, = _eta
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    _out_2_0 = _tmp0*u1 - _tmp1*u2
+    _out_3_0 = _tmp0*u2 + _tmp1*u1
+    return [x_F, y_F, _out_2_0, _out_3_0]
 
 
 def platform_output(q, eta, p):
     r"""Platform map $[\dot x_F, \dot y_F] = R(\phi)\,[u_1, u_2]$: outputs and derivatives below r.
 
-    Returns shape (..., 4).
+    Returns shape (..., 4). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1207,38 +1315,34 @@ def platform_output(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x_F, y_F, phi, _, _, = _split(_q)
-    u1, u2, _, _, = _split(_eta)
-    # Intermediate terms (2)
-    _tmp0 = np.cos(phi)
-    _tmp1 = np.sin(phi)
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = x_F
-    _out[..., 1] = y_F
-    _out[..., 2] = _tmp0*u1 - _tmp1*u2
-    _out[..., 3] = _tmp0*u2 + _tmp1*u1
-    # Total ops: 8
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
 
 
 def _platform_decoupling_single(_q, _eta, _p):
-    """platform_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """platform_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    _out = [[_tmp0, -_tmp1, ], [_tmp1, _tmp0, ], ]
-    return _out
+    _out_0_1 = -_tmp1
+    return [_tmp0, _out_0_1, _tmp1, _tmp0]
+
+
+def _platform_decoupling_rows(_q, _eta, _p):
+    """platform_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, _, _, = _q
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
+    _out_0_1 = -_tmp1
+    return [_tmp0, _out_0_1, _tmp1, _tmp0]
 
 
 def platform_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (platform).
 
-    Returns shape (..., 2, 2).
+    Returns shape (..., 2, 2). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1248,42 +1352,60 @@ def platform_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, phi, _, _, = _split(_q)
-    # Intermediate terms (2)
-    _tmp0 = np.cos(phi)
-    _tmp1 = np.sin(phi)
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = _tmp0
-    _out[..., 0, 1] = -_tmp1
-    _out[..., 1, 0] = _tmp1
-    _out[..., 1, 1] = _tmp0
-    # Total ops: 3
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
+
+
+def _platform_drift_constants(_p):
+    """The terms of platform_drift that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
+    _tmp1 = 1/l
+    return (_tmp1,)
+
+
+#: (p, _platform_drift_constants(p)) of the latest parameter vector.
+_PLATFORM_DRIFT_CONSTANTS = [(None, ())]
 
 
 def _platform_drift_single(_q, _eta, _p):
-    """platform_drift for one state, arguments as lists of floats (same CSE as below)."""
+    """platform_drift for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
     u1, u2, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
+    _c = _PLATFORM_DRIFT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p))
+    _tmp1, = _c[1]
     _tmp0 = math.sin(phi)
-    _tmp1 = 1/l
     _tmp2 = _tmp1*u1*u2
     _tmp3 = math.cos(phi)
     _tmp4 = _tmp1*u2**2
-    _out = [-_tmp0*_tmp2 - _tmp3*_tmp4, -_tmp0*_tmp4 + _tmp2*_tmp3, ]
-    return _out
+    _out_0_0 = -_tmp0*_tmp2 - _tmp3*_tmp4
+    _out_1_0 = -_tmp0*_tmp4 + _tmp2*_tmp3
+    return [_out_0_0, _out_1_0]
+
+
+def _platform_drift_rows(_q, _eta, _p):
+    """platform_drift over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, _, _, = _q
+    u1, u2, _, _, = _eta
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
+    _tmp0 = np.sin(phi)
+    _tmp1 = 1/l
+    _tmp2 = _tmp1*u1*u2
+    _tmp3 = np.cos(phi)
+    _tmp4 = _tmp1*u2**2
+    _out_0_0 = -_tmp0*_tmp2 - _tmp3*_tmp4
+    _out_1_0 = -_tmp0*_tmp4 + _tmp2*_tmp3
+    return [_out_0_0, _out_1_0]
 
 
 def platform_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (platform).
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 14.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1293,37 +1415,41 @@ def platform_drift(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, phi, _, _, = _split(_q)
-    u1, u2, _, _, = _split(_eta)
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = _split(_p)
-    # Intermediate terms (5)
-    _tmp0 = np.sin(phi)
-    _tmp1 = 1/l
-    _tmp2 = _tmp1*u1*u2
-    _tmp3 = np.cos(phi)
-    _tmp4 = _tmp1*u2**2
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -_tmp0*_tmp2 - _tmp3*_tmp4
-    _out[..., 1] = -_tmp0*_tmp4 + _tmp2*_tmp3
-    # Total ops: 14
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
+
+
+def _platform_det_decoupling_constants(_p):
+    """The terms of platform_det_decoupling that read the parameters alone."""
+    _out_0_0 = 1
+    return (_out_0_0,)
+
+
+#: (p, _platform_det_decoupling_constants(p)) of the latest parameter vector.
+_PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _platform_det_decoupling_single(_q, _eta, _p):
-    """platform_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _out = [1, ]
-    return _out
+    """platform_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
+    _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p))
+    _out_0_0, = _c[1]
+    return [_out_0_0]
+
+
+def _platform_det_decoupling_rows(_q, _eta, _p):
+    """platform_det_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _out_0_0 = 1
+    return [_out_0_0]
 
 
 def platform_det_decoupling(q, eta, p):
     r"""Det Phi (platform).
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1333,20 +1459,14 @@ def platform_det_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = 1
-    # Total ops: 0
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
 def _task_output_single(_q, _eta, _p):
-    """task_output for one state, arguments as lists of floats (same CSE as below)."""
+    """task_output for one state: arguments lists of floats, a list of floats returned."""
     x_F, y_F, phi, th1, th2, = _q
     u1, u2, th1_dot, th2_dot, = _eta
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
@@ -1362,31 +1482,19 @@ def _task_output_single(_q, _eta, _p):
     _tmp9 = _tmp6*u2 + _tmp7*u1
     _tmp10 = th1_dot + u2/l
     _tmp11 = _tmp10 + th2_dot
-    _out = [x_F, y_F, _tmp1 + _tmp3 + x_F, _tmp4 + _tmp5 + y_F, _tmp6*u1 - _tmp8, _tmp9, -_tmp10*_tmp4 - _tmp11*_tmp5 + _tmp6*u1 - _tmp8, _tmp1*_tmp10 + _tmp11*_tmp3 + _tmp9, ]
-    return _out
+    _out_2_0 = _tmp1 + _tmp3 + x_F
+    _out_3_0 = _tmp4 + _tmp5 + y_F
+    _out_4_0 = _tmp6*u1 - _tmp8
+    _out_6_0 = -_tmp10*_tmp4 - _tmp11*_tmp5 + _tmp6*u1 - _tmp8
+    _out_7_0 = _tmp1*_tmp10 + _tmp11*_tmp3 + _tmp9
+    return [x_F, y_F, _out_2_0, _out_3_0, _out_4_0, _tmp9, _out_6_0, _out_7_0]
 
 
-def task_output(q, eta, p):
-    r"""Mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r.
-
-    Returns shape (..., 8).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x_F, y_F, phi, th1, th2, = _split(_q)
-    u1, u2, th1_dot, th2_dot, = _split(_eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(_p)
-    # Intermediate terms (12)
+def _task_output_rows(_q, _eta, _p):
+    """task_output over states: each argument a list of one array (or scalar) per entry."""
+    x_F, y_F, phi, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _tmp0 = phi + th1
     _tmp1 = l1*np.cos(_tmp0)
     _tmp2 = _tmp0 + th2
@@ -1399,41 +1507,18 @@ def task_output(q, eta, p):
     _tmp9 = _tmp6*u2 + _tmp7*u1
     _tmp10 = th1_dot + u2/l
     _tmp11 = _tmp10 + th2_dot
-    # Outputs
-    _out = np.zeros(_batch + (8,))
-    _out[..., 0] = x_F
-    _out[..., 1] = y_F
-    _out[..., 2] = _tmp1 + _tmp3 + x_F
-    _out[..., 3] = _tmp4 + _tmp5 + y_F
-    _out[..., 4] = _tmp6*u1 - _tmp8
-    _out[..., 5] = _tmp9
-    _out[..., 6] = -_tmp10*_tmp4 - _tmp11*_tmp5 + _tmp6*u1 - _tmp8
-    _out[..., 7] = _tmp1*_tmp10 + _tmp11*_tmp3 + _tmp9
-    # Total ops: 35
-    return _out
+    _out_2_0 = _tmp1 + _tmp3 + x_F
+    _out_3_0 = _tmp4 + _tmp5 + y_F
+    _out_4_0 = _tmp6*u1 - _tmp8
+    _out_6_0 = -_tmp10*_tmp4 - _tmp11*_tmp5 + _tmp6*u1 - _tmp8
+    _out_7_0 = _tmp1*_tmp10 + _tmp11*_tmp3 + _tmp9
+    return [x_F, y_F, _out_2_0, _out_3_0, _out_4_0, _tmp9, _out_6_0, _out_7_0]
 
 
-def _task_decoupling_single(_q, _eta, _p):
-    """task_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, phi, th1, th2, = _q
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
-    _tmp0 = math.cos(phi)
-    _tmp1 = math.sin(phi)
-    _tmp2 = 1/l
-    _tmp3 = phi + th1
-    _tmp4 = l1*math.sin(_tmp3)
-    _tmp5 = _tmp3 + th2
-    _tmp6 = l2*math.sin(_tmp5)
-    _tmp7 = l1*math.cos(_tmp3)
-    _tmp8 = l2*math.cos(_tmp5)
-    _out = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [_tmp0, -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6, -_tmp4 - _tmp6, -_tmp6, ], [_tmp1, _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8, _tmp7 + _tmp8, _tmp8, ], ]
-    return _out
+def task_output(q, eta, p):
+    r"""Mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r.
 
-
-def task_decoupling(q, eta, p):
-    r"""Decoupling matrix Phi (task).
-
-    Returns shape (..., 4, 4).
+    Returns shape (..., 8). Operations after CSE: 35.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1442,14 +1527,53 @@ def task_decoupling(q, eta, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, phi, th1, th2, = _split(_q)
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(_p)
-    # Intermediate terms (9)
+            _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (8,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_task_output_rows, (_q, _eta, _p,), (8,))
+
+
+def _task_decoupling_constants(_p):
+    """The terms of task_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
+    _tmp2 = 1/l
+    return (_tmp2,)
+
+
+#: (p, _task_decoupling_constants(p)) of the latest parameter vector.
+_TASK_DECOUPLING_CONSTANTS = [(None, ())]
+
+
+def _task_decoupling_single(_q, _eta, _p):
+    """task_decoupling for one state: arguments lists of floats, a list of floats returned."""
+    _, _, phi, th1, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
+    _c = _TASK_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p))
+    _tmp2, = _c[1]
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    _tmp3 = phi + th1
+    _tmp4 = l1*math.sin(_tmp3)
+    _tmp5 = _tmp3 + th2
+    _tmp6 = l2*math.sin(_tmp5)
+    _tmp7 = l1*math.cos(_tmp3)
+    _tmp8 = l2*math.cos(_tmp5)
+    _out_0_1 = -_tmp1
+    _out_2_1 = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
+    _out_2_2 = -_tmp4 - _tmp6
+    _out_2_3 = -_tmp6
+    _out_3_1 = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
+    _out_3_2 = _tmp7 + _tmp8
+    return [_tmp0, _out_0_1, 0, 0, _tmp1, _tmp0, 0, 0, _tmp0, _out_2_1, _out_2_2, _out_2_3, _tmp1, _out_3_1, _out_3_2, _tmp8]
+
+
+def _task_decoupling_rows(_q, _eta, _p):
+    """task_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
     _tmp2 = 1/l
@@ -1459,31 +1583,56 @@ def task_decoupling(q, eta, p):
     _tmp6 = l2*np.sin(_tmp5)
     _tmp7 = l1*np.cos(_tmp3)
     _tmp8 = l2*np.cos(_tmp5)
-    # Outputs
-    _out = np.zeros(_batch + (4, 4))
-    _out[..., 0, 0] = _tmp0
-    _out[..., 0, 1] = -_tmp1
-    _out[..., 1, 0] = _tmp1
-    _out[..., 1, 1] = _tmp0
-    _out[..., 2, 0] = _tmp0
-    _out[..., 2, 1] = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
-    _out[..., 2, 2] = -_tmp4 - _tmp6
-    _out[..., 2, 3] = -_tmp6
-    _out[..., 3, 0] = _tmp1
-    _out[..., 3, 1] = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
-    _out[..., 3, 2] = _tmp7 + _tmp8
-    _out[..., 3, 3] = _tmp8
-    # Total ops: 27
-    return _out
+    _out_0_1 = -_tmp1
+    _out_2_1 = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
+    _out_2_2 = -_tmp4 - _tmp6
+    _out_2_3 = -_tmp6
+    _out_3_1 = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
+    _out_3_2 = _tmp7 + _tmp8
+    return [_tmp0, _out_0_1, 0, 0, _tmp1, _tmp0, 0, 0, _tmp0, _out_2_1, _out_2_2, _out_2_3, _tmp1, _out_3_1, _out_3_2, _tmp8]
+
+
+def task_decoupling(q, eta, p):
+    r"""Decoupling matrix Phi (task).
+
+    Returns shape (..., 4, 4). Operations after CSE: 27.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 4))[0]
+        return np.array(_res, dtype=float).reshape((4, 4))
+    return _batched(_task_decoupling_rows, (_q, _eta, _p,), (4, 4))
+
+
+def _task_drift_constants(_p):
+    """The terms of task_drift that read the parameters alone."""
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
+    _tmp1 = 1/l
+    _k0 = l ** 2
+    return (_tmp1, _k0,)
+
+
+#: (p, _task_drift_constants(p)) of the latest parameter vector.
+_TASK_DRIFT_CONSTANTS = [(None, ())]
 
 
 def _task_drift_single(_q, _eta, _p):
-    """task_drift for one state, arguments as lists of floats (same CSE as below)."""
+    """task_drift for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     u1, u2, th1_dot, th2_dot, = _eta
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
+    _c = _TASK_DRIFT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p))
+    _tmp1, _k0, = _c[1]
     _tmp0 = math.sin(phi)
-    _tmp1 = 1/l
     _tmp2 = _tmp1*u2
     _tmp3 = _tmp2*u1
     _tmp4 = math.cos(phi)
@@ -1493,35 +1642,22 @@ def _task_drift_single(_q, _eta, _p):
     _tmp8 = _tmp0*_tmp6
     _tmp9 = phi + th1
     _tmp10 = 2*th1_dot
-    _tmp11 = _tmp10*_tmp2 + _tmp5/l**2 + th1_dot**2
+    _tmp11 = _tmp10 * _tmp2 + _tmp5 / _k0 + th1_dot ** 2
     _tmp12 = _tmp11*l1
     _tmp13 = _tmp9 + th2
     _tmp14 = l2*(_tmp10*th2_dot + _tmp11 + 2*_tmp2*th2_dot + th2_dot**2)
-    _out = [-_tmp7, _tmp3*_tmp4 - _tmp8, -_tmp12*math.cos(_tmp9) - _tmp14*math.cos(_tmp13) - _tmp7, _tmp1*_tmp4*u1*u2 - _tmp12*math.sin(_tmp9) - _tmp14*math.sin(_tmp13) - _tmp8, ]
-    return _out
+    _out_0_0 = -_tmp7
+    _out_1_0 = _tmp3*_tmp4 - _tmp8
+    _out_2_0 = -_tmp12*math.cos(_tmp9) - _tmp14*math.cos(_tmp13) - _tmp7
+    _out_3_0 = _tmp1*_tmp4*u1*u2 - _tmp12*math.sin(_tmp9) - _tmp14*math.sin(_tmp13) - _tmp8
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
-def task_drift(q, eta, p):
-    r"""Drift of y^(r) = drift + Phi u (task).
-
-    Returns shape (..., 4).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, phi, th1, th2, = _split(_q)
-    u1, u2, th1_dot, th2_dot, = _split(_eta)
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _split(_p)
-    # Intermediate terms (15)
+def _task_drift_rows(_q, _eta, _p):
+    """task_drift over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _tmp0 = np.sin(phi)
     _tmp1 = 1/l
     _tmp2 = _tmp1*u2
@@ -1537,28 +1673,67 @@ def task_drift(q, eta, p):
     _tmp12 = _tmp11*l1
     _tmp13 = _tmp9 + th2
     _tmp14 = l2*(_tmp10*th2_dot + _tmp11 + 2*_tmp2*th2_dot + th2_dot**2)
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = -_tmp7
-    _out[..., 1] = _tmp3*_tmp4 - _tmp8
-    _out[..., 2] = -_tmp12*np.cos(_tmp9) - _tmp14*np.cos(_tmp13) - _tmp7
-    _out[..., 3] = _tmp1*_tmp4*u1*u2 - _tmp12*np.sin(_tmp9) - _tmp14*np.sin(_tmp13) - _tmp8
-    # Total ops: 49
-    return _out
+    _out_0_0 = -_tmp7
+    _out_1_0 = _tmp3*_tmp4 - _tmp8
+    _out_2_0 = -_tmp12*np.cos(_tmp9) - _tmp14*np.cos(_tmp13) - _tmp7
+    _out_3_0 = _tmp1*_tmp4*u1*u2 - _tmp12*np.sin(_tmp9) - _tmp14*np.sin(_tmp13) - _tmp8
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
+
+
+def task_drift(q, eta, p):
+    r"""Drift of y^(r) = drift + Phi u (task).
+
+    Returns shape (..., 4). Operations after CSE: 49.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_task_drift_rows, (_q, _eta, _p,), (4,))
+
+
+def _task_det_decoupling_constants(_p):
+    """The terms of task_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
+    _k0 = l1 * l2
+    return (_k0,)
+
+
+#: (p, _task_det_decoupling_constants(p)) of the latest parameter vector.
+_TASK_DET_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _task_det_decoupling_single(_q, _eta, _p):
-    """task_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """task_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, = _q
     _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
-    _out = [l1*l2*math.sin(th2), ]
-    return _out
+    _c = _TASK_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p))
+    _k0, = _c[1]
+    _out_0_0 = _k0 * math.sin(th2)
+    return [_out_0_0]
+
+
+def _task_det_decoupling_rows(_q, _eta, _p):
+    """task_det_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
+    _out_0_0 = l1*l2*np.sin(th2)
+    return [_out_0_0]
 
 
 def task_det_decoupling(q, eta, p):
     r"""Det Phi (task).
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1568,32 +1743,32 @@ def task_det_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, th2, = _split(_q)
-    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = l1*l2*np.sin(th2)
-    # Total ops: 3
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
 def _task_det_factors_single(_q, _eta, _p):
-    """task_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    """task_det_factors for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, = _q
     _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
-    _out = [l1, l2, math.sin(th2), ]
-    return _out
+    _out_2_0 = math.sin(th2)
+    return [l1, l2, _out_2_0]
+
+
+def _task_det_factors_rows(_q, _eta, _p):
+    """task_det_factors over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, th2, = _q
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
+    _out_2_0 = np.sin(th2)
+    return [l1, l2, _out_2_0]
 
 
 def task_det_factors(q, eta, p):
     r"""Factors of det Phi (task), ordered as the manifest's singular_set.
 
-    Returns shape (..., 3).
+    Returns shape (..., 3). Operations after CSE: 1.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1603,33 +1778,30 @@ def task_det_factors(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, th2, = _split(_q)
-    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (3,))
-    _out[..., 0] = l1
-    _out[..., 1] = l2
-    _out[..., 2] = np.sin(th2)
-    # Total ops: 1
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_task_det_factors_rows, (_q, _eta, _p,), (3,))
 
 
 def _task_det_factors_D_q_single(_q, _eta, _p):
-    """task_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    """task_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, = _q
-    _out = [[0, 0, 0, 0, 0, ], [0, 0, 0, 0, 0, ], [0, 0, 0, 0, math.cos(th2), ], ]
-    return _out
+    _out_2_4 = math.cos(th2)
+    return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _out_2_4]
+
+
+def _task_det_factors_D_q_rows(_q, _eta, _p):
+    """task_det_factors_D_q over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, th2, = _q
+    _out_2_4 = np.cos(th2)
+    return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _out_2_4]
 
 
 def task_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (task) with respect to q.
 
-    Returns shape (..., 3, 5).
+    Returns shape (..., 3, 5). Operations after CSE: 1.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1639,27 +1811,53 @@ def task_det_factors_D_q(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, th2, = _split(_q)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (3, 5))
-    _out[..., 2, 4] = np.cos(th2)
-    # Total ops: 1
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 5))[0]
+        return np.array(_res, dtype=float).reshape((3, 5))
+    return _batched(_task_det_factors_D_q_rows, (_q, _eta, _p,), (3, 5))
+
+
+def _task_linearizing_torque_constants(_p):
+    """The terms of task_linearizing_torque that read the parameters alone."""
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _p
+    _tmp2 = 1/l
+    _tmp16 = 1/l**2
+    _tmp24 = m1 + m2
+    _tmp27 = lc2*m2
+    _tmp29 = l1*m2
+    _tmp30 = _tmp29 + lc1*m1
+    _k0 = -_tmp2
+    _tmp36 = lc1**2*m1
+    _tmp37 = l1**2*m2
+    _tmp38 = lc2**2*m2
+    _tmp44 = _tmp29*lc2
+    _tmp47 = J2 + _tmp38
+    _tmp48 = J1 + _tmp36 + _tmp37 + _tmp47
+    _k1 = _tmp2 * _tmp48
+    _k2 = _tmp2 * _tmp47
+    _k3 = _tmp2 * d0 * m0 + _tmp24
+    _Mr_0_0 = _tmp24 + m0
+    _k4 = J0 * _tmp16 + J1 * _tmp16 + J2 * _tmp16 + _tmp16 * _tmp36 + _tmp16 * _tmp37 + _tmp16 * _tmp38
+    _k5 = _tmp16 * d0 ** 2 * m0
+    _s19 = 0*0
+    return (_tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, _s19,)
+
+
+#: (p, _task_linearizing_torque_constants(p)) of the latest parameter vector.
+_TASK_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
 
 
 def _task_linearizing_torque_single(_q, _eta, _v, _p):
-    """task_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    """task_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     u1, u2, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _p
+    _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p))
+    _tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, _s19, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    _tmp2 = 1/l
     _tmp3 = phi + th1
     _tmp4 = l1*math.sin(_tmp3)
     _tmp5 = _tmp3 + th2
@@ -1673,7 +1871,6 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp13 = _tmp0*_tmp12 + _tmp1*_tmp10
     _tmp14 = _tmp1*_tmp12
     _tmp15 = th1_dot**2
-    _tmp16 = 1/l**2
     _tmp17 = 2*th1_dot
     _tmp18 = _tmp17*_tmp9
     _tmp19 = _tmp11*_tmp16 + _tmp15 + _tmp18
@@ -1681,126 +1878,102 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp21 = _tmp17*th2_dot
     _tmp22 = 2*_tmp9*th2_dot
     _tmp23 = _tmp19 + _tmp20 + _tmp21 + _tmp22
-    _tmp24 = m1 + m2
     _tmp25 = th1 + th2
     _tmp26 = math.sin(_tmp25)
-    _tmp27 = lc2*m2
     _tmp28 = _tmp26*_tmp27
-    _tmp29 = l1*m2
-    _tmp30 = _tmp29 + lc1*m1
     _tmp31 = _tmp30*math.sin(th1)
-    _tmp32 = -_tmp2*_tmp28 - _tmp2*_tmp31
+    _tmp32 = _k0 * _tmp28 - _tmp2 * _tmp31
     _tmp33 = _tmp28 + _tmp31
     _tmp34 = -_tmp33
     _tmp35 = -_tmp28
-    _tmp36 = lc1**2*m1
-    _tmp37 = l1**2*m2
-    _tmp38 = lc2**2*m2
     _tmp39 = _tmp30*math.cos(th1)
     _tmp40 = _tmp2*_tmp39
     _tmp41 = math.cos(_tmp25)
     _tmp42 = _tmp27*_tmp41
     _tmp43 = _tmp2*_tmp42
-    _tmp44 = _tmp29*lc2
     _tmp45 = _tmp44*math.cos(th2)
     _tmp46 = 2*_tmp45
-    _tmp47 = J2 + _tmp38
-    _tmp48 = J1 + _tmp36 + _tmp37 + _tmp47
     _tmp49 = _tmp2*_tmp45
     _tmp50 = _tmp39 + _tmp42
-    _tmp51 = _tmp2*_tmp48 + 2*_tmp49 + _tmp50
-    _tmp52 = _tmp2*_tmp47 + _tmp42 + _tmp49
+    _tmp51 = _k1 + 2 * _tmp49 + _tmp50
+    _tmp52 = _k2 + _tmp42 + _tmp49
     _tmp53 = _tmp45 + _tmp47
-    _tmp54 = _tmp2*d0*m0 + _tmp24 + _tmp40 + _tmp43
+    _tmp54 = _k3 + _tmp40 + _tmp43
     _tmp55 = math.sin(th2)
     _tmp56 = _tmp55*l1
     _tmp57 = _tmp2*_tmp56
     _tmp58 = _tmp26 + _tmp57
     _tmp59 = _tmp27*_tmp58
     _tmp60 = _tmp44*_tmp55
-    _Phi = [[_tmp0, -_tmp1, 0, 0, ], [_tmp1, _tmp0, 0, 0, ], [_tmp0, -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6, -_tmp4 - _tmp6, -_tmp6, ], [_tmp1, _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8, _tmp7 + _tmp8, _tmp8, ], ]
-    _drift = [-_tmp13, _tmp0*_tmp10 - _tmp14, -_tmp13 - _tmp19*_tmp7 - _tmp23*_tmp8, _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp19*_tmp4 - _tmp23*_tmp6, ]
-    _Mr = [[_tmp24 + m0, _tmp32, _tmp34, _tmp35, ], [_tmp32, J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp36 + _tmp16*_tmp37 + _tmp16*_tmp38 + _tmp16*_tmp46 + _tmp16*d0**2*m0 + _tmp24 + 2*_tmp40 + 2*_tmp43, _tmp51, _tmp52, ], [_tmp34, _tmp51, _tmp46 + _tmp48, _tmp53, ], [_tmp35, _tmp52, _tmp53, _tmp47, ], ]
-    _Vr = [-_tmp12*_tmp54 - _tmp15*_tmp50 - _tmp18*_tmp50 - _tmp20*_tmp42 - _tmp21*_tmp42 - _tmp22*_tmp42, -_tmp15*_tmp33 - _tmp18*_tmp33 + _tmp2*_tmp54*u1*u2 - _tmp20*_tmp59 - _tmp21*_tmp59 - _tmp22*_tmp59, _tmp11*_tmp2*_tmp33 + _tmp2*_tmp50*u1*u2 - _tmp20*_tmp60 - _tmp21*_tmp60 - _tmp22*_tmp60, _tmp27*(_tmp10*_tmp41 + _tmp12*_tmp58 + _tmp15*_tmp56 + _tmp17*_tmp57*u2), ]
-    _e = _sub(_v, _drift)
-    _a0_0 = _Phi[0][0]
-    _a0_1 = _Phi[0][1]
-    _a0_2 = _Phi[0][2]
-    _a0_3 = _Phi[0][3]
-    _b0_0 = _e[0]
-    _a1_0 = _Phi[1][0]
-    _a1_1 = _Phi[1][1]
-    _a1_2 = _Phi[1][2]
-    _a1_3 = _Phi[1][3]
-    _b1_0 = _e[1]
-    _a2_0 = _Phi[2][0]
-    _a2_1 = _Phi[2][1]
-    _a2_2 = _Phi[2][2]
-    _a2_3 = _Phi[2][3]
-    _b2_0 = _e[2]
-    _a3_0 = _Phi[3][0]
-    _a3_1 = _Phi[3][1]
-    _a3_2 = _Phi[3][2]
-    _a3_3 = _Phi[3][3]
-    _b3_0 = _e[3]
-    _s0 = _a2_2*_a3_3
-    _s1 = _a1_2*_a2_3
-    _s2 = _a1_3*_a3_2
-    _s3 = _a2_3*_a3_2
-    _s4 = _a1_2*_a3_3
-    _s5 = _a1_3*_a2_2
-    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
-    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
-    _s8 = _a1_0*_a2_1
-    _s9 = _a1_1*_a3_0
-    _s10 = _a2_0*_a3_1
-    _s11 = _a1_0*_a3_1
-    _s12 = _a1_1*_a2_0
-    _s13 = _a2_1*_a3_0
-    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
-    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
-    _s16 = _a0_2*_a3_1
-    _s17 = _a0_3*_a3_2
-    _s18 = _a0_2*_a3_3
-    _s19 = _a0_2*_a1_3
-    _s20 = _a0_3*_a2_2
-    _s21 = _a0_2*_a2_3
-    _s22 = _a0_0*_a3_3
-    _s23 = _a0_1*_a3_0
-    _s24 = _a0_0*_a3_1
-    _s25 = _a0_0*_a1_1
-    _s26 = _a0_1*_a2_0
-    _s27 = _a0_0*_a2_1
-    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _Phi_0_1 = -_tmp1
+    _Phi_2_1 = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
+    _Phi_2_2 = -_tmp4 - _tmp6
+    _Phi_2_3 = -_tmp6
+    _Phi_3_1 = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
+    _Phi_3_2 = _tmp7 + _tmp8
+    _drift_0_0 = -_tmp13
+    _drift_1_0 = _tmp0*_tmp10 - _tmp14
+    _drift_2_0 = -_tmp13 - _tmp19*_tmp7 - _tmp23*_tmp8
+    _drift_3_0 = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp19*_tmp4 - _tmp23*_tmp6
+    _Mr_1_1 = _k4 + _tmp16 * _tmp46 + _k5 + _tmp24 + 2 * _tmp40 + 2 * _tmp43
+    _Mr_2_2 = _tmp46 + _tmp48
+    _Vr_0_0 = -_tmp12*_tmp54 - _tmp15*_tmp50 - _tmp18*_tmp50 - _tmp20*_tmp42 - _tmp21*_tmp42 - _tmp22*_tmp42
+    _Vr_1_0 = -_tmp15*_tmp33 - _tmp18*_tmp33 + _tmp2*_tmp54*u1*u2 - _tmp20*_tmp59 - _tmp21*_tmp59 - _tmp22*_tmp59
+    _Vr_2_0 = _tmp11*_tmp2*_tmp33 + _tmp2*_tmp50*u1*u2 - _tmp20*_tmp60 - _tmp21*_tmp60 - _tmp22*_tmp60
+    _Vr_3_0 = _tmp27*(_tmp10*_tmp41 + _tmp12*_tmp58 + _tmp15*_tmp56 + _tmp17*_tmp57*u2)
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1] - _drift_1_0
+    _e_2_0 = _v[2] - _drift_2_0
+    _e_3_0 = _v[3] - _drift_3_0
+    _s0 = _Phi_2_2*_tmp8
+    _s1 = 0*_Phi_2_3
+    _s2 = 0*_Phi_3_2
+    _s3 = _Phi_2_3*_Phi_3_2
+    _s4 = 0*_tmp8
+    _s5 = 0*_Phi_2_2
+    _s6 = _tmp0*_s0 - _tmp0*_s3 + _Phi_2_1*_s2 - _Phi_2_1*_s4 + _Phi_3_1*_s1 - _Phi_3_1*_s5
+    _s7 = _tmp1*_Phi_2_3*_Phi_3_2 - _tmp1*_s0 + 0*_tmp0*_tmp8 + 0*_Phi_2_2*_tmp1 - _tmp0*_s2 - _tmp1*_s1
+    _s8 = _tmp1*_Phi_2_1
+    _s9 = _tmp0*_tmp1
+    _s10 = _tmp0*_Phi_3_1
+    _s11 = _tmp1*_Phi_3_1
+    _s12 = _tmp0*_tmp0
+    _s13 = _Phi_2_1*_tmp1
+    _s14 = 0*_s10 - 0*_s13 - _Phi_2_3*_s11 + _Phi_2_3*_s9 - _tmp8*_s12 + _tmp8*_s8
+    _s15 = _tmp1*_Phi_2_2*_Phi_3_1 + _tmp0*_tmp0*_Phi_3_2 + 0*_Phi_2_1*_tmp1 - 0*_s10 - _Phi_2_2*_s9 - _Phi_3_2*_s8
+    _s16 = 0*_Phi_3_1
+    _s17 = 0*_Phi_3_2
+    _s18 = 0*_tmp8
+    _s20 = 0*_Phi_2_2
+    _s21 = 0*_Phi_2_3
+    _s22 = _tmp0*_tmp8
+    _s23 = _Phi_0_1*_tmp1
+    _s24 = _tmp0*_Phi_3_1
+    _s25 = _tmp0*_tmp0
+    _s26 = _Phi_0_1*_tmp0
+    _s27 = _tmp0*_Phi_2_1
+    _det = _tmp0*_s6 + _Phi_0_1*_s7 + 0*_s14 + 0*_s15
     _inv = 1/_det
-    _uu = [_inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19)), _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19)), _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25)), _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25)), ]
-    _Mu = _matvec(_Mr, _uu)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _uu_0_0 = _inv*(_e_0_0*_s6 + _e_1_0*(_Phi_0_1*_Phi_2_3*_Phi_3_2 - _Phi_0_1*_s0 + 0*_Phi_2_1*_tmp8 + 0*_Phi_2_2*_Phi_3_1 - _Phi_2_1*_s17 - _Phi_2_3*_s16) + _e_2_0*(-_Phi_0_1*_s2 + _Phi_0_1*_s4 - 0*0*_Phi_3_1 + _tmp0*_s17 - _tmp0*_s18 + 0*_s16) + _e_3_0*(_Phi_0_1*0*_Phi_2_2 - _Phi_0_1*_s1 + 0*_tmp0*_Phi_2_3 + 0*0*_Phi_2_1 - _tmp0*_s20 - _Phi_2_1*_s19))
+    _uu_1_0 = _inv*(_e_0_0*_s7 + _e_1_0*(_tmp0*_s0 - _tmp0*_s3 + _tmp0*_s17 - _tmp0*_s18 - _tmp1*_s20 + _tmp1*_s21) + _e_2_0*(_tmp0*0*_Phi_3_2 - _tmp0*_s4 + 0*_tmp1*_tmp8 + 0*0*_tmp1 - _tmp1*_s17 - _tmp1*_s19) + _e_3_0*(_tmp0*_s1 - _tmp0*_s5 - 0*0*_tmp0 + _tmp1*_s20 - _tmp1*_s21 + _tmp0*_s19))
+    _uu_2_0 = _inv*(_e_0_0*_s14 + _e_1_0*(_tmp0*_Phi_2_3*_Phi_3_1 + _Phi_0_1*_tmp0*_tmp8 + 0*_Phi_2_1*_tmp1 - 0*_s10 - _Phi_2_1*_s22 - _Phi_2_3*_s23) + _e_2_0*(-_Phi_0_1*_tmp1*_tmp8 + 0*_s11 - 0*_s9 + _tmp0*_s22 + 0*_s23 - 0*_s24) + _e_3_0*(_tmp0*0*_Phi_2_1 + _Phi_0_1*_tmp1*_Phi_2_3 + 0*_tmp0*_tmp0 - 0*_s8 - 0*_s26 - _Phi_2_3*_s25))
+    _uu_3_0 = _inv*(_e_0_0*_s15 + _e_1_0*(0*_s10 - 0*_s13 + _Phi_2_2*_s23 - _Phi_2_2*_s24 - _Phi_3_2*_s26 + _Phi_3_2*_s27) + _e_2_0*(_tmp0*0*_Phi_3_1 + _Phi_0_1*_tmp1*_Phi_3_2 + 0*_tmp0*_tmp1 - 0*_s11 - 0*_s23 - _Phi_3_2*_s25) + _e_3_0*(-_Phi_0_1*_tmp1*_Phi_2_2 - 0*_s12 + 0*_s8 + 0*_s26 - 0*_s27 + _Phi_2_2*_s25))
+    _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp32*_uu_1_0 + _tmp34*_uu_2_0 + _tmp35*_uu_3_0
+    _Mu_1_0 = _tmp32*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp51*_uu_2_0 + _tmp52*_uu_3_0
+    _Mu_2_0 = _tmp34*_uu_0_0 + _tmp51*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp53*_uu_3_0
+    _Mu_3_0 = _tmp35*_uu_0_0 + _tmp52*_uu_1_0 + _tmp53*_uu_2_0 + _tmp47*_uu_3_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    _out_2_0 = _Mu_2_0 + _Vr_2_0
+    _out_3_0 = _Mu_3_0 + _Vr_3_0
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
-def task_linearizing_torque(q, eta, v, p):
-    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
-
-    Returns shape (..., 4).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _v, _p)
-    _, _, phi, th1, th2, = _split(_q)
-    u1, u2, th1_dot, th2_dot, = _split(_eta)
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _split(_p)
-    # Intermediate terms (61)
+def _task_linearizing_torque_rows(_q, _eta, _v, _p):
+    """task_linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    _, _, phi, th1, th2, = _q
+    u1, u2, th1_dot, th2_dot, = _eta
+    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _p
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
     _tmp2 = 1/l
@@ -1862,87 +2035,123 @@ def task_linearizing_torque(q, eta, v, p):
     _tmp58 = _tmp26 + _tmp57
     _tmp59 = _tmp27*_tmp58
     _tmp60 = _tmp44*_tmp55
-    # Outputs
-    _Phi = np.zeros(_batch + (4, 4))
-    _Phi[..., 0, 0] = _tmp0
-    _Phi[..., 0, 1] = -_tmp1
-    _Phi[..., 1, 0] = _tmp1
-    _Phi[..., 1, 1] = _tmp0
-    _Phi[..., 2, 0] = _tmp0
-    _Phi[..., 2, 1] = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
-    _Phi[..., 2, 2] = -_tmp4 - _tmp6
-    _Phi[..., 2, 3] = -_tmp6
-    _Phi[..., 3, 0] = _tmp1
-    _Phi[..., 3, 1] = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
-    _Phi[..., 3, 2] = _tmp7 + _tmp8
-    _Phi[..., 3, 3] = _tmp8
-    _drift = np.zeros(_batch + (4,))
-    _drift[..., 0] = -_tmp13
-    _drift[..., 1] = _tmp0*_tmp10 - _tmp14
-    _drift[..., 2] = -_tmp13 - _tmp19*_tmp7 - _tmp23*_tmp8
-    _drift[..., 3] = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp19*_tmp4 - _tmp23*_tmp6
-    _Mr = np.zeros(_batch + (4, 4))
-    _Mr[..., 0, 0] = _tmp24 + m0
-    _Mr[..., 0, 1] = _tmp32
-    _Mr[..., 0, 2] = _tmp34
-    _Mr[..., 0, 3] = _tmp35
-    _Mr[..., 1, 0] = _tmp32
-    _Mr[..., 1, 1] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp36 + _tmp16*_tmp37 + _tmp16*_tmp38 + _tmp16*_tmp46 + _tmp16*d0**2*m0 + _tmp24 + 2*_tmp40 + 2*_tmp43
-    _Mr[..., 1, 2] = _tmp51
-    _Mr[..., 1, 3] = _tmp52
-    _Mr[..., 2, 0] = _tmp34
-    _Mr[..., 2, 1] = _tmp51
-    _Mr[..., 2, 2] = _tmp46 + _tmp48
-    _Mr[..., 2, 3] = _tmp53
-    _Mr[..., 3, 0] = _tmp35
-    _Mr[..., 3, 1] = _tmp52
-    _Mr[..., 3, 2] = _tmp53
-    _Mr[..., 3, 3] = _tmp47
-    _Vr = np.zeros(_batch + (4,))
-    _Vr[..., 0] = -_tmp12*_tmp54 - _tmp15*_tmp50 - _tmp18*_tmp50 - _tmp20*_tmp42 - _tmp21*_tmp42 - _tmp22*_tmp42
-    _Vr[..., 1] = -_tmp15*_tmp33 - _tmp18*_tmp33 + _tmp2*_tmp54*u1*u2 - _tmp20*_tmp59 - _tmp21*_tmp59 - _tmp22*_tmp59
-    _Vr[..., 2] = _tmp11*_tmp2*_tmp33 + _tmp2*_tmp50*u1*u2 - _tmp20*_tmp60 - _tmp21*_tmp60 - _tmp22*_tmp60
-    _Vr[..., 3] = _tmp27*(_tmp10*_tmp41 + _tmp12*_tmp58 + _tmp15*_tmp56 + _tmp17*_tmp57*u2)
-    _e = _v - _drift
-    # _uu = _Phi^-1 _e (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a1_0, _a1_1, _a1_2, _a1_3, _a2_0, _a2_1, _a2_2, _a2_3, _a3_0, _a3_1, _a3_2, _a3_3, = _split(_Phi.reshape(_batch + (16,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, = _split(_e.reshape(_batch + (4,)))
-    _s0 = _a2_2*_a3_3
-    _s1 = _a1_2*_a2_3
-    _s2 = _a1_3*_a3_2
-    _s3 = _a2_3*_a3_2
-    _s4 = _a1_2*_a3_3
-    _s5 = _a1_3*_a2_2
-    _s6 = _a1_1*_s0 - _a1_1*_s3 + _a2_1*_s2 - _a2_1*_s4 + _a3_1*_s1 - _a3_1*_s5
-    _s7 = _a1_0*_a2_3*_a3_2 - _a1_0*_s0 + _a1_2*_a2_0*_a3_3 + _a1_3*_a2_2*_a3_0 - _a2_0*_s2 - _a3_0*_s1
-    _s8 = _a1_0*_a2_1
-    _s9 = _a1_1*_a3_0
-    _s10 = _a2_0*_a3_1
-    _s11 = _a1_0*_a3_1
-    _s12 = _a1_1*_a2_0
-    _s13 = _a2_1*_a3_0
-    _s14 = _a1_3*_s10 - _a1_3*_s13 - _a2_3*_s11 + _a2_3*_s9 - _a3_3*_s12 + _a3_3*_s8
-    _s15 = _a1_0*_a2_2*_a3_1 + _a1_1*_a2_0*_a3_2 + _a1_2*_a2_1*_a3_0 - _a1_2*_s10 - _a2_2*_s9 - _a3_2*_s8
-    _s16 = _a0_2*_a3_1
-    _s17 = _a0_3*_a3_2
-    _s18 = _a0_2*_a3_3
-    _s19 = _a0_2*_a1_3
-    _s20 = _a0_3*_a2_2
-    _s21 = _a0_2*_a2_3
-    _s22 = _a0_0*_a3_3
-    _s23 = _a0_1*_a3_0
-    _s24 = _a0_0*_a3_1
-    _s25 = _a0_0*_a1_1
-    _s26 = _a0_1*_a2_0
-    _s27 = _a0_0*_a2_1
-    _det = _a0_0*_s6 + _a0_1*_s7 + _a0_2*_s14 + _a0_3*_s15
+    _Phi_0_1 = -_tmp1
+    _Phi_2_1 = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
+    _Phi_2_2 = -_tmp4 - _tmp6
+    _Phi_2_3 = -_tmp6
+    _Phi_3_1 = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
+    _Phi_3_2 = _tmp7 + _tmp8
+    _drift_0_0 = -_tmp13
+    _drift_1_0 = _tmp0*_tmp10 - _tmp14
+    _drift_2_0 = -_tmp13 - _tmp19*_tmp7 - _tmp23*_tmp8
+    _drift_3_0 = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp19*_tmp4 - _tmp23*_tmp6
+    _Mr_0_0 = _tmp24 + m0
+    _Mr_1_1 = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp36 + _tmp16*_tmp37 + _tmp16*_tmp38 + _tmp16*_tmp46 + _tmp16*d0**2*m0 + _tmp24 + 2*_tmp40 + 2*_tmp43
+    _Mr_2_2 = _tmp46 + _tmp48
+    _Vr_0_0 = -_tmp12*_tmp54 - _tmp15*_tmp50 - _tmp18*_tmp50 - _tmp20*_tmp42 - _tmp21*_tmp42 - _tmp22*_tmp42
+    _Vr_1_0 = -_tmp15*_tmp33 - _tmp18*_tmp33 + _tmp2*_tmp54*u1*u2 - _tmp20*_tmp59 - _tmp21*_tmp59 - _tmp22*_tmp59
+    _Vr_2_0 = _tmp11*_tmp2*_tmp33 + _tmp2*_tmp50*u1*u2 - _tmp20*_tmp60 - _tmp21*_tmp60 - _tmp22*_tmp60
+    _Vr_3_0 = _tmp27*(_tmp10*_tmp41 + _tmp12*_tmp58 + _tmp15*_tmp56 + _tmp17*_tmp57*u2)
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1] - _drift_1_0
+    _e_2_0 = _v[2] - _drift_2_0
+    _e_3_0 = _v[3] - _drift_3_0
+    _s0 = _Phi_2_2*_tmp8
+    _s1 = 0*_Phi_2_3
+    _s2 = 0*_Phi_3_2
+    _s3 = _Phi_2_3*_Phi_3_2
+    _s4 = 0*_tmp8
+    _s5 = 0*_Phi_2_2
+    _s6 = _tmp0*_s0 - _tmp0*_s3 + _Phi_2_1*_s2 - _Phi_2_1*_s4 + _Phi_3_1*_s1 - _Phi_3_1*_s5
+    _s7 = _tmp1*_Phi_2_3*_Phi_3_2 - _tmp1*_s0 + 0*_tmp0*_tmp8 + 0*_Phi_2_2*_tmp1 - _tmp0*_s2 - _tmp1*_s1
+    _s8 = _tmp1*_Phi_2_1
+    _s9 = _tmp0*_tmp1
+    _s10 = _tmp0*_Phi_3_1
+    _s11 = _tmp1*_Phi_3_1
+    _s12 = _tmp0*_tmp0
+    _s13 = _Phi_2_1*_tmp1
+    _s14 = 0*_s10 - 0*_s13 - _Phi_2_3*_s11 + _Phi_2_3*_s9 - _tmp8*_s12 + _tmp8*_s8
+    _s15 = _tmp1*_Phi_2_2*_Phi_3_1 + _tmp0*_tmp0*_Phi_3_2 + 0*_Phi_2_1*_tmp1 - 0*_s10 - _Phi_2_2*_s9 - _Phi_3_2*_s8
+    _s16 = 0*_Phi_3_1
+    _s17 = 0*_Phi_3_2
+    _s18 = 0*_tmp8
+    _s19 = 0*0
+    _s20 = 0*_Phi_2_2
+    _s21 = 0*_Phi_2_3
+    _s22 = _tmp0*_tmp8
+    _s23 = _Phi_0_1*_tmp1
+    _s24 = _tmp0*_Phi_3_1
+    _s25 = _tmp0*_tmp0
+    _s26 = _Phi_0_1*_tmp0
+    _s27 = _tmp0*_Phi_2_1
+    _det = _tmp0*_s6 + _Phi_0_1*_s7 + 0*_s14 + 0*_s15
     _inv = 1/_det
-    _uu = np.zeros(_batch + (4,))
-    _uu[..., 0] = _inv*(_b0_0*_s6 + _b1_0*(_a0_1*_a2_3*_a3_2 - _a0_1*_s0 + _a0_2*_a2_1*_a3_3 + _a0_3*_a2_2*_a3_1 - _a2_1*_s17 - _a2_3*_s16) + _b2_0*(-_a0_1*_s2 + _a0_1*_s4 - _a0_3*_a1_2*_a3_1 + _a1_1*_s17 - _a1_1*_s18 + _a1_3*_s16) + _b3_0*(_a0_1*_a1_3*_a2_2 - _a0_1*_s1 + _a0_2*_a1_1*_a2_3 + _a0_3*_a1_2*_a2_1 - _a1_1*_s20 - _a2_1*_s19))
-    _uu[..., 1] = _inv*(_b0_0*_s7 + _b1_0*(_a0_0*_s0 - _a0_0*_s3 + _a2_0*_s17 - _a2_0*_s18 - _a3_0*_s20 + _a3_0*_s21) + _b2_0*(_a0_0*_a1_3*_a3_2 - _a0_0*_s4 + _a0_2*_a1_0*_a3_3 + _a0_3*_a1_2*_a3_0 - _a1_0*_s17 - _a3_0*_s19) + _b3_0*(_a0_0*_s1 - _a0_0*_s5 - _a0_3*_a1_2*_a2_0 + _a1_0*_s20 - _a1_0*_s21 + _a2_0*_s19))
-    _uu[..., 2] = _inv*(_b0_0*_s14 + _b1_0*(_a0_0*_a2_3*_a3_1 + _a0_1*_a2_0*_a3_3 + _a0_3*_a2_1*_a3_0 - _a0_3*_s10 - _a2_1*_s22 - _a2_3*_s23) + _b2_0*(-_a0_1*_a1_0*_a3_3 + _a0_3*_s11 - _a0_3*_s9 + _a1_1*_s22 + _a1_3*_s23 - _a1_3*_s24) + _b3_0*(_a0_0*_a1_3*_a2_1 + _a0_1*_a1_0*_a2_3 + _a0_3*_a1_1*_a2_0 - _a0_3*_s8 - _a1_3*_s26 - _a2_3*_s25))
-    _uu[..., 3] = _inv*(_b0_0*_s15 + _b1_0*(_a0_2*_s10 - _a0_2*_s13 + _a2_2*_s23 - _a2_2*_s24 - _a3_2*_s26 + _a3_2*_s27) + _b2_0*(_a0_0*_a1_2*_a3_1 + _a0_1*_a1_0*_a3_2 + _a0_2*_a1_1*_a3_0 - _a0_2*_s11 - _a1_2*_s23 - _a3_2*_s25) + _b3_0*(-_a0_1*_a1_0*_a2_2 - _a0_2*_s12 + _a0_2*_s8 + _a1_2*_s26 - _a1_2*_s27 + _a2_2*_s25))
-    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 194
+    _uu_0_0 = _inv*(_e_0_0*_s6 + _e_1_0*(_Phi_0_1*_Phi_2_3*_Phi_3_2 - _Phi_0_1*_s0 + 0*_Phi_2_1*_tmp8 + 0*_Phi_2_2*_Phi_3_1 - _Phi_2_1*_s17 - _Phi_2_3*_s16) + _e_2_0*(-_Phi_0_1*_s2 + _Phi_0_1*_s4 - 0*0*_Phi_3_1 + _tmp0*_s17 - _tmp0*_s18 + 0*_s16) + _e_3_0*(_Phi_0_1*0*_Phi_2_2 - _Phi_0_1*_s1 + 0*_tmp0*_Phi_2_3 + 0*0*_Phi_2_1 - _tmp0*_s20 - _Phi_2_1*_s19))
+    _uu_1_0 = _inv*(_e_0_0*_s7 + _e_1_0*(_tmp0*_s0 - _tmp0*_s3 + _tmp0*_s17 - _tmp0*_s18 - _tmp1*_s20 + _tmp1*_s21) + _e_2_0*(_tmp0*0*_Phi_3_2 - _tmp0*_s4 + 0*_tmp1*_tmp8 + 0*0*_tmp1 - _tmp1*_s17 - _tmp1*_s19) + _e_3_0*(_tmp0*_s1 - _tmp0*_s5 - 0*0*_tmp0 + _tmp1*_s20 - _tmp1*_s21 + _tmp0*_s19))
+    _uu_2_0 = _inv*(_e_0_0*_s14 + _e_1_0*(_tmp0*_Phi_2_3*_Phi_3_1 + _Phi_0_1*_tmp0*_tmp8 + 0*_Phi_2_1*_tmp1 - 0*_s10 - _Phi_2_1*_s22 - _Phi_2_3*_s23) + _e_2_0*(-_Phi_0_1*_tmp1*_tmp8 + 0*_s11 - 0*_s9 + _tmp0*_s22 + 0*_s23 - 0*_s24) + _e_3_0*(_tmp0*0*_Phi_2_1 + _Phi_0_1*_tmp1*_Phi_2_3 + 0*_tmp0*_tmp0 - 0*_s8 - 0*_s26 - _Phi_2_3*_s25))
+    _uu_3_0 = _inv*(_e_0_0*_s15 + _e_1_0*(0*_s10 - 0*_s13 + _Phi_2_2*_s23 - _Phi_2_2*_s24 - _Phi_3_2*_s26 + _Phi_3_2*_s27) + _e_2_0*(_tmp0*0*_Phi_3_1 + _Phi_0_1*_tmp1*_Phi_3_2 + 0*_tmp0*_tmp1 - 0*_s11 - 0*_s23 - _Phi_3_2*_s25) + _e_3_0*(-_Phi_0_1*_tmp1*_Phi_2_2 - 0*_s12 + 0*_s8 + 0*_s26 - 0*_s27 + _Phi_2_2*_s25))
+    _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp32*_uu_1_0 + _tmp34*_uu_2_0 + _tmp35*_uu_3_0
+    _Mu_1_0 = _tmp32*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp51*_uu_2_0 + _tmp52*_uu_3_0
+    _Mu_2_0 = _tmp34*_uu_0_0 + _tmp51*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp53*_uu_3_0
+    _Mu_3_0 = _tmp35*_uu_0_0 + _tmp52*_uu_1_0 + _tmp53*_uu_2_0 + _tmp47*_uu_3_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    _out_2_0 = _Mu_2_0 + _Vr_2_0
+    _out_3_0 = _Mu_3_0 + _Vr_3_0
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
+
+
+def task_linearizing_torque(q, eta, v, p):
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
+
+    Returns shape (..., 4). Operations after CSE: 194.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (4,))
+
+
+def _rk4_step(_x, _tau, _p, _h):
+    """One classical RK4 step of h of [q', eta'] = forward_dynamics(q, eta, tau, p), tau held:
+    k1 = f(x), k2 = f(x + h/2 k1), k3 = f(x + h/2 k2), k4 = f(x + h k3),
+    x + h/6 (k1 + 2 k2 + 2 k3 + k4), in runtime/integrate.py:rk4_step's order of operations."""
+    _x0, _x1, _x2, _x3, _x4, _x5, _x6, _x7, _x8, = _x
+    _h2 = 0.5 * _h
+    _h6 = _h / 6.0
+    _a0, _a1, _a2, _a3, _a4, _a5, _a6, _a7, _a8, = _forward_dynamics_single(_x[:5], _x[5:], _tau, _p)
+    _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, = _forward_dynamics_single([_x0 + _h2 * _a0, _x1 + _h2 * _a1, _x2 + _h2 * _a2, _x3 + _h2 * _a3, _x4 + _h2 * _a4, ], [_x5 + _h2 * _a5, _x6 + _h2 * _a6, _x7 + _h2 * _a7, _x8 + _h2 * _a8, ], _tau, _p)
+    _c0, _c1, _c2, _c3, _c4, _c5, _c6, _c7, _c8, = _forward_dynamics_single([_x0 + _h2 * _b0, _x1 + _h2 * _b1, _x2 + _h2 * _b2, _x3 + _h2 * _b3, _x4 + _h2 * _b4, ], [_x5 + _h2 * _b5, _x6 + _h2 * _b6, _x7 + _h2 * _b7, _x8 + _h2 * _b8, ], _tau, _p)
+    _d0, _d1, _d2, _d3, _d4, _d5, _d6, _d7, _d8, = _forward_dynamics_single([_x0 + _h * _c0, _x1 + _h * _c1, _x2 + _h * _c2, _x3 + _h * _c3, _x4 + _h * _c4, ], [_x5 + _h * _c5, _x6 + _h * _c6, _x7 + _h * _c7, _x8 + _h * _c8, ], _tau, _p)
+    return [_x0 + _h6 * (_a0 + 2.0 * _b0 + 2.0 * _c0 + _d0), _x1 + _h6 * (_a1 + 2.0 * _b1 + 2.0 * _c1 + _d1), _x2 + _h6 * (_a2 + 2.0 * _b2 + 2.0 * _c2 + _d2), _x3 + _h6 * (_a3 + 2.0 * _b3 + 2.0 * _c3 + _d3), _x4 + _h6 * (_a4 + 2.0 * _b4 + 2.0 * _c4 + _d4), _x5 + _h6 * (_a5 + 2.0 * _b5 + 2.0 * _c5 + _d5), _x6 + _h6 * (_a6 + 2.0 * _b6 + 2.0 * _c6 + _d6), _x7 + _h6 * (_a7 + 2.0 * _b7 + 2.0 * _c7 + _d7), _x8 + _h6 * (_a8 + 2.0 * _b8 + 2.0 * _c8 + _d8), ]
+
+
+def rk4_forward_dynamics(q, eta, tau, p, dt, nsteps):
+    """States after each of ``nsteps`` RK4 steps of ``dt``, shape (k, 9), as the C
+    backend's: ``tau`` is (4,) (held over the whole horizon) or (nsteps, 4) (held per
+    step); ``k`` is ``nsteps`` unless the state became non-finite (then the finite rows only).
+    """
+    _x = np.concatenate([np.asarray(q, dtype=float), np.asarray(eta, dtype=float)]).tolist()
+    _tau = np.asarray(tau, dtype=float)
+    _taus = [_tau.tolist()] * nsteps if _tau.ndim == 1 else _tau.tolist()
+    _p = np.asarray(p, dtype=float).tolist()
+    _out = np.empty((nsteps, 9))
+    for _k in range(nsteps):
+        try:
+            _x = _rk4_step(_x, _taus[_k], _p, dt)
+        except (ZeroDivisionError, ValueError, OverflowError):  # inf or nan on NumPy's path
+            return _out[:_k]
+        _s = sum(_x)
+        if _s - _s != 0.0 and not all(math.isfinite(v) for v in _x):
+            return _out[:_k]
+        _out[_k] = _x
     return _out

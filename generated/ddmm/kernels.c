@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:88b2d999950553bc4311a0631c2b3d27818af82feacc18da1d55ecb8c2bdec19
-// content:  sha256:8cfef249cfb759789d6ae69f40ce73211eef1b6bf727197b35f4909ab31b7c52
+// inputs:   sha256:682982e8f827ab717e9c775fe9fe7ad236d08c5ea3b96056e6610625d7c3d133
+// content:  sha256:d4004fd3b41a51e19abc6f3179659ccb76a5639afaabb64cd722a2102b2d980d
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -15,6 +15,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 /* Block of states processed together by the batched entry points: inputs are transposed
    into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel

@@ -2,8 +2,8 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c0698c92b69afbb85bfdd370fe2c53e1b05776993bd72aa485f0ab293aa86f66
-// content:  sha256:955c13fa313007c7a4c24476ee676791624cc87a4e72efddd77a0edb57fc4623
+// inputs:   sha256:5351e8c42916e7fdad9257110d2c51da781f0fcebe7f80461c5ebe5852252ac6
+// content:  sha256:58e65dea72d3fd9854a1536f4d13d12f63f212ddce247a7cb46f5c58516b6577
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *
  * Source: URDF double_pendulum.urdf (robot '2dof_planar'), imported by derive/urdf.
@@ -15,6 +15,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 /* Block of states processed together by the batched entry points: inputs are transposed
    into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel

@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:c0698c92b69afbb85bfdd370fe2c53e1b05776993bd72aa485f0ab293aa86f66
-# content:  sha256:d02c5856b468ff1602603e46ba9953286865fc0c4d471290a458ccacc623e9ac
+# inputs:   sha256:5351e8c42916e7fdad9257110d2c51da781f0fcebe7f80461c5ebe5852252ac6
+# content:  sha256:93bb31ecbbaf757933fd0bc1129ccc5310582172c4e32dad642f401d5931d98f
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 
 Source: URDF double_pendulum.urdf (robot '2dof_planar'), imported by derive/urdf.
@@ -27,40 +27,33 @@ FAMILIES = {
 }
 
 
-def _batch_shape(*arrays):
-    """Broadcast shape of the leading (batch) axes; the common case of equal shapes is quick."""
-    shapes = [a.shape[:-1] for a in arrays]
-    if all(s == shapes[0] for s in shapes):
-        return shapes[0]
-    return np.broadcast_shapes(*shapes)
-
-
-def _split(a):
-    """The entries of the last axis, each with the batch shape (a 1-D array iterates directly)."""
-    return a if a.ndim == 1 else np.moveaxis(a, -1, 0)
+#: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
+#: length) stay in the cache.
+CHUNK = 2048
 
 
 def _sign(x):
     return float((x > 0) - (x < 0))
 
 
-def _add(a, b):
-    return [x + y for x, y in zip(a, b)]
-
-
-def _sub(a, b):
-    return [x - y for x, y in zip(a, b)]
-
-
-def _transpose(a):
-    return [list(row) for row in zip(*a)]
-
-
-def _matvec(a, x):
-    """a x for a list-of-rows matrix and a vector, or a matrix (a list of rows)."""
-    if x and isinstance(x[0], list):
-        return [[sum(r * c for r, c in zip(row, col)) for col in zip(*x)] for row in a]
-    return [sum(r * c for r, c in zip(row, x)) for row in a]
+def _batched(rows, args, shape):
+    """``rows`` (a kernel body over one array per entry) over the broadcast batch of ``args``,
+    CHUNK states per pass; returns shape batch + ``shape``. A 1-D argument is the same for
+    every state (its entries enter as NumPy scalars)."""
+    batch = np.broadcast_shapes(*(a.shape[:-1] for a in args))
+    n = math.prod(batch)
+    flat = [list(a) if a.ndim == 1 else
+            np.broadcast_to(a, batch + a.shape[-1:]).reshape(n, a.shape[-1]) for a in args]
+    width = math.prod(shape)
+    out = np.empty((n, width))
+    buf = np.empty((width, min(n, CHUNK)))
+    for s in range(0, n, CHUNK):
+        e = min(n, s + CHUNK)
+        res = rows(*(a if isinstance(a, list) else list(a[s:e].T.copy()) for a in flat))
+        for i, v in enumerate(res):
+            buf[i, :e - s] = v
+        out[s:e] = buf[:, :e - s].T
+    return out.reshape(batch + shape)
 
 
 KERNELS = {
@@ -79,20 +72,45 @@ KERNELS = {
 }
 
 
+def _mass_matrix_constants(_p):
+    """The terms of mass_matrix that read the parameters alone."""
+    _out_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
+    return (_out_1_1,)
+
+
+#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, ())]
+
+
 def _mass_matrix_single(_q, _p):
-    """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, joint2, = _q
+    _c = _MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    _out_1_1, = _c[1]
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
     _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
-    _out = [[(321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000, _tmp2, ], [_tmp2, 2278928137536000006236041117779/500000000000000000000000000000000, ], ]
-    return _out
+    _out_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
+    return [_out_0_0, _tmp2, _tmp2, _out_1_1]
+
+
+def _mass_matrix_rows(_q, _p):
+    """mass_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, joint2, = _q
+    _tmp0 = np.sin(joint2)
+    _tmp1 = np.cos(joint2)
+    _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
+    _out_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
+    _out_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
+    return [_out_0_0, _tmp2, _tmp2, _out_1_1]
 
 
 def mass_matrix(q, p):
     r"""Mass matrix M(q).
 
-    Returns shape (..., 2, 2).
+    Returns shape (..., 2, 2). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -101,38 +119,36 @@ def mass_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, joint2, = _split(_q)
-    # Intermediate terms (3)
-    _tmp0 = np.sin(joint2)
-    _tmp1 = np.cos(joint2)
-    _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
-    _out[..., 0, 1] = _tmp2
-    _out[..., 1, 0] = _tmp2
-    _out[..., 1, 1] = 2278928137536000006236041117779/500000000000000000000000000000000
-    # Total ops: 17
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_mass_matrix_rows, (_q, _p,), (2, 2))
 
 
 def _bias_single(_q, _qd, _p):
-    """bias for one state, arguments as lists of floats (same CSE as below)."""
+    """bias for one state: arguments lists of floats, a list of floats returned."""
     _, joint2, = _q
     joint1_dot, joint2_dot, = _qd
     _tmp0 = 10088000000000*math.sin(joint2) - 19371*math.cos(joint2)
-    _out = [-16619/50000000000000000000*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot), (16619/50000000000000000000)*_tmp0*joint1_dot**2, ]
-    return _out
+    _out_0_0 = -16619/50000000000000000000*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot)
+    _out_1_0 = (16619/50000000000000000000)*_tmp0*joint1_dot**2
+    return [_out_0_0, _out_1_0]
+
+
+def _bias_rows(_q, _qd, _p):
+    """bias over states: each argument a list of one array (or scalar) per entry."""
+    _, joint2, = _q
+    joint1_dot, joint2_dot, = _qd
+    _tmp0 = 10088000000000*np.sin(joint2) - 19371*np.cos(joint2)
+    _out_0_0 = -16619/50000000000000000000*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot)
+    _out_1_0 = (16619/50000000000000000000)*_tmp0*joint1_dot**2
+    return [_out_0_0, _out_1_0]
 
 
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 16.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -142,32 +158,43 @@ def bias(q, qd, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _qd, _p)
-    _, joint2, = _split(_q)
-    joint1_dot, joint2_dot, = _split(_qd)
-    # Intermediate terms (1)
-    _tmp0 = 10088000000000*np.sin(joint2) - 19371*np.cos(joint2)
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -16619/50000000000000000000*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot)
-    _out[..., 1] = (16619/50000000000000000000)*_tmp0*joint1_dot**2
-    # Total ops: 16
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_bias_rows, (_q, _qd, _p,), (2,))
+
+
+def _input_matrix_constants(_p):
+    """The terms of input_matrix that read the parameters alone."""
+    _out_0_0 = 1
+    _out_1_1 = 1
+    return (_out_0_0, _out_1_1,)
+
+
+#: (p, _input_matrix_constants(p)) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _input_matrix_single(_q, _p):
-    """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _out = [[1, 0, ], [0, 1, ], ]
-    return _out
+    """input_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _c = _INPUT_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    _out_0_0, _out_1_1, = _c[1]
+    return [_out_0_0, 0, 0, _out_1_1]
+
+
+def _input_matrix_rows(_q, _p):
+    """input_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _out_0_0 = 1
+    _out_1_1 = 1
+    return [_out_0_0, 0, 0, _out_1_1]
 
 
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
-    Returns shape (..., 2, 2).
+    Returns shape (..., 2, 2). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -176,29 +203,43 @@ def input_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = 1
-    _out[..., 1, 1] = 1
-    # Total ops: 0
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_input_matrix_rows, (_q, _p,), (2, 2))
+
+
+def _null_space_constants(_p):
+    """The terms of null_space that read the parameters alone."""
+    _out_0_0 = 1
+    _out_1_1 = 1
+    return (_out_0_0, _out_1_1,)
+
+
+#: (p, _null_space_constants(p)) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, ())]
 
 
 def _null_space_single(_q, _p):
-    """null_space for one state, arguments as lists of floats (same CSE as below)."""
-    _out = [[1, 0, ], [0, 1, ], ]
-    return _out
+    """null_space for one state: arguments lists of floats, a list of floats returned."""
+    _c = _NULL_SPACE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    _out_0_0, _out_1_1, = _c[1]
+    return [_out_0_0, 0, 0, _out_1_1]
+
+
+def _null_space_rows(_q, _p):
+    """null_space over states: each argument a list of one array (or scalar) per entry."""
+    _out_0_0 = 1
+    _out_1_1 = 1
+    return [_out_0_0, 0, 0, _out_1_1]
 
 
 def null_space(q, p):
     r"""Null-space basis S(q), q' = S eta.
 
-    Returns shape (..., 2, 2).
+    Returns shape (..., 2, 2). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -207,33 +248,51 @@ def null_space(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = 1
-    _out[..., 1, 1] = 1
-    # Total ops: 0
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_null_space_rows, (_q, _p,), (2, 2))
+
+
+def _reduced_mass_matrix_constants(_p):
+    """The terms of reduced_mass_matrix that read the parameters alone."""
+    _out_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
+    return (_out_1_1,)
+
+
+#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _reduced_mass_matrix_single(_q, _p):
-    """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, joint2, = _q
+    _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    _out_1_1, = _c[1]
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
     _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
-    _out = [[(321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000, _tmp2, ], [_tmp2, 2278928137536000006236041117779/500000000000000000000000000000000, ], ]
-    return _out
+    _out_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
+    return [_out_0_0, _tmp2, _tmp2, _out_1_1]
+
+
+def _reduced_mass_matrix_rows(_q, _p):
+    """reduced_mass_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, joint2, = _q
+    _tmp0 = np.sin(joint2)
+    _tmp1 = np.cos(joint2)
+    _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
+    _out_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
+    _out_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
+    return [_out_0_0, _tmp2, _tmp2, _out_1_1]
 
 
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
-    Returns shape (..., 2, 2).
+    Returns shape (..., 2, 2). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -242,38 +301,36 @@ def reduced_mass_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, joint2, = _split(_q)
-    # Intermediate terms (3)
-    _tmp0 = np.sin(joint2)
-    _tmp1 = np.cos(joint2)
-    _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
-    _out[..., 0, 1] = _tmp2
-    _out[..., 1, 0] = _tmp2
-    _out[..., 1, 1] = 2278928137536000006236041117779/500000000000000000000000000000000
-    # Total ops: 17
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
 
 
 def _reduced_bias_single(_q, _eta, _p):
-    """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_bias for one state: arguments lists of floats, a list of floats returned."""
     _, joint2, = _q
     joint1_dot, joint2_dot, = _eta
     _tmp0 = 10088000000000*math.sin(joint2) - 19371*math.cos(joint2)
-    _out = [-16619/50000000000000000000*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot), (16619/50000000000000000000)*_tmp0*joint1_dot**2, ]
-    return _out
+    _out_0_0 = -16619/50000000000000000000*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot)
+    _out_1_0 = (16619/50000000000000000000)*_tmp0*joint1_dot**2
+    return [_out_0_0, _out_1_0]
+
+
+def _reduced_bias_rows(_q, _eta, _p):
+    """reduced_bias over states: each argument a list of one array (or scalar) per entry."""
+    _, joint2, = _q
+    joint1_dot, joint2_dot, = _eta
+    _tmp0 = 10088000000000*np.sin(joint2) - 19371*np.cos(joint2)
+    _out_0_0 = -16619/50000000000000000000*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot)
+    _out_1_0 = (16619/50000000000000000000)*_tmp0*joint1_dot**2
+    return [_out_0_0, _out_1_0]
 
 
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 16.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -283,36 +340,36 @@ def reduced_bias(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, joint2, = _split(_q)
-    joint1_dot, joint2_dot, = _split(_eta)
-    # Intermediate terms (1)
-    _tmp0 = 10088000000000*np.sin(joint2) - 19371*np.cos(joint2)
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -16619/50000000000000000000*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot)
-    _out[..., 1] = (16619/50000000000000000000)*_tmp0*joint1_dot**2
-    # Total ops: 16
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
 
 
 def _kinetic_energy_single(_q, _eta, _p):
-    """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
+    """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
     _, joint2, = _q
     joint1_dot, joint2_dot, = _eta
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
-    _out = [(1/1000000000000000000000000000000000)*joint1_dot**2*(6438532980000000000000*_tmp0 + 3353049440000000000000000000000*_tmp1 + 4318113954352434291830391117779) + (1/500000000000000000000000000000000)*joint1_dot*joint2_dot*(3219266490000000000000*_tmp0 + 1676524720000000000000000000000*_tmp1 + 2278928137536000006236041117779) + (2278928137536000006236041117779/1000000000000000000000000000000000)*joint2_dot**2, ]
-    return _out
+    _out_0_0 = (1/1000000000000000000000000000000000)*joint1_dot**2*(6438532980000000000000*_tmp0 + 3353049440000000000000000000000*_tmp1 + 4318113954352434291830391117779) + (1/500000000000000000000000000000000)*joint1_dot*joint2_dot*(3219266490000000000000*_tmp0 + 1676524720000000000000000000000*_tmp1 + 2278928137536000006236041117779) + (2278928137536000006236041117779/1000000000000000000000000000000000)*joint2_dot**2
+    return [_out_0_0]
+
+
+def _kinetic_energy_rows(_q, _eta, _p):
+    """kinetic_energy over states: each argument a list of one array (or scalar) per entry."""
+    _, joint2, = _q
+    joint1_dot, joint2_dot, = _eta
+    _tmp0 = np.sin(joint2)
+    _tmp1 = np.cos(joint2)
+    _out_0_0 = (1/1000000000000000000000000000000000)*joint1_dot**2*(6438532980000000000000*_tmp0 + 3353049440000000000000000000000*_tmp1 + 4318113954352434291830391117779) + (1/500000000000000000000000000000000)*joint1_dot*joint2_dot*(3219266490000000000000*_tmp0 + 1676524720000000000000000000000*_tmp1 + 2278928137536000006236041117779) + (2278928137536000006236041117779/1000000000000000000000000000000000)*joint2_dot**2
+    return [_out_0_0]
 
 
 def kinetic_energy(q, eta, p):
     r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -322,54 +379,82 @@ def kinetic_energy(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, joint2, = _split(_q)
-    joint1_dot, joint2_dot, = _split(_eta)
-    # Intermediate terms (2)
-    _tmp0 = np.sin(joint2)
-    _tmp1 = np.cos(joint2)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = (1/1000000000000000000000000000000000)*joint1_dot**2*(6438532980000000000000*_tmp0 + 3353049440000000000000000000000*_tmp1 + 4318113954352434291830391117779) + (1/500000000000000000000000000000000)*joint1_dot*joint2_dot*(3219266490000000000000*_tmp0 + 1676524720000000000000000000000*_tmp1 + 2278928137536000006236041117779) + (2278928137536000006236041117779/1000000000000000000000000000000000)*joint2_dot**2
-    # Total ops: 21
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+
+
+def _forward_dynamics_constants(_p):
+    """The terms of forward_dynamics that read the parameters alone."""
+    g, = _p
+    _k0 = -20956559 / 625000000 * g
+    _k1 = 321926649 / 5000000000000000000 * g
+    _Mr_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
+    _k2 = 1071357109 / 25000000000 * g
+    _k3 = 580176081 / 1000000000000000 * g
+    return (_k0, _k1, _Mr_1_1, _k2, _k3,)
+
+
+#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
-    """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
+    """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
     joint1, joint2, = _q
     joint1_dot, joint2_dot, = _eta
     g, = _p
+    _c = _FORWARD_DYNAMICS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
     _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
     _tmp3 = 10088000000000*_tmp0 - 19371*_tmp1
     _tmp4 = joint1 + joint2
-    _tmp5 = -20956559/625000000*g*math.sin(_tmp4) + (321926649/5000000000000000000)*g*math.cos(_tmp4)
-    _qdot = [joint1_dot, joint2_dot, ]
-    _Mr = [[(321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000, _tmp2, ], [_tmp2, 2278928137536000006236041117779/500000000000000000000000000000000, ], ]
-    _Vr = [-16619/50000000000000000000*_tmp3*joint2_dot*(2*joint1_dot + joint2_dot) + _tmp5 - 1071357109/25000000000*g*math.sin(joint1) + (580176081/1000000000000000)*g*math.cos(joint1), (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5, ]
-    _rhs = _sub(_tau, _Vr)
-    _a0_0 = _Mr[0][0]
-    _a0_1 = _Mr[0][1]
-    _b0_0 = _rhs[0]
-    _a1_0 = _Mr[1][0]
-    _a1_1 = _Mr[1][1]
-    _b1_0 = _rhs[1]
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _tmp5 = _k0 * math.sin(_tmp4) + _k1 * math.cos(_tmp4)
+    _Mr_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
+    _Vr_0_0 = -16619 / 50000000000000000000 * _tmp3 * joint2_dot * (2 * joint1_dot + joint2_dot) + _tmp5 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
+    _Vr_1_0 = (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _det = _Mr_0_0*_Mr_1_1 - _tmp2*_tmp2
     _inv = 1/_det
-    _etad = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    _out = _qdot + _etad
-    return _out
+    _etad_0_0 = _inv*(-_tmp2*_rhs_1_0 + _Mr_1_1*_rhs_0_0)
+    _etad_1_0 = _inv*(_Mr_0_0*_rhs_1_0 - _tmp2*_rhs_0_0)
+    return [joint1_dot, joint2_dot, _etad_0_0, _etad_1_0]
+
+
+def _forward_dynamics_rows(_q, _eta, _tau, _p):
+    """forward_dynamics over states: each argument a list of one array (or scalar) per entry."""
+    joint1, joint2, = _q
+    joint1_dot, joint2_dot, = _eta
+    g, = _p
+    _tmp0 = np.sin(joint2)
+    _tmp1 = np.cos(joint2)
+    _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
+    _tmp3 = 10088000000000*_tmp0 - 19371*_tmp1
+    _tmp4 = joint1 + joint2
+    _tmp5 = -20956559/625000000*g*np.sin(_tmp4) + (321926649/5000000000000000000)*g*np.cos(_tmp4)
+    _Mr_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
+    _Mr_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
+    _Vr_0_0 = -16619/50000000000000000000*_tmp3*joint2_dot*(2*joint1_dot + joint2_dot) + _tmp5 - 1071357109/25000000000*g*np.sin(joint1) + (580176081/1000000000000000)*g*np.cos(joint1)
+    _Vr_1_0 = (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _det = _Mr_0_0*_Mr_1_1 - _tmp2*_tmp2
+    _inv = 1/_det
+    _etad_0_0 = _inv*(-_tmp2*_rhs_1_0 + _Mr_1_1*_rhs_0_0)
+    _etad_1_0 = _inv*(_Mr_0_0*_rhs_1_0 - _tmp2*_rhs_0_0)
+    return [joint1_dot, joint2_dot, _etad_0_0, _etad_1_0]
 
 
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
-    Returns shape (..., 4).
+    Returns shape (..., 4). Operations after CSE: 52.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -380,68 +465,78 @@ def forward_dynamics(q, eta, tau, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _tau, _p)
-    joint1, joint2, = _split(_q)
-    joint1_dot, joint2_dot, = _split(_eta)
-    g, = _split(_p)
-    # Intermediate terms (6)
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (4,))
+
+
+def _linearizing_torque_constants(_p):
+    """The terms of linearizing_torque that read the parameters alone."""
+    g, = _p
+    _k0 = -20956559 / 625000000 * g
+    _k1 = 321926649 / 5000000000000000000 * g
+    _Mr_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
+    _k2 = 1071357109 / 25000000000 * g
+    _k3 = 580176081 / 1000000000000000 * g
+    return (_k0, _k1, _Mr_1_1, _k2, _k3,)
+
+
+#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+
+
+def _linearizing_torque_single(_q, _eta, _u, _p):
+    """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
+    joint1, joint2, = _q
+    joint1_dot, joint2_dot, = _eta
+    g, = _p
+    _c = _LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
+    _tmp0 = math.sin(joint2)
+    _tmp1 = math.cos(joint2)
+    _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
+    _tmp3 = 10088000000000*_tmp0 - 19371*_tmp1
+    _tmp4 = joint1 + joint2
+    _tmp5 = _k0 * math.sin(_tmp4) + _k1 * math.cos(_tmp4)
+    _Mr_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
+    _Vr_0_0 = -16619 / 50000000000000000000 * _tmp3 * joint2_dot * (2 * joint1_dot + joint2_dot) + _tmp5 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
+    _Vr_1_0 = (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp2*_u[1]
+    _Mu_1_0 = _tmp2*_u[0] + _Mr_1_1*_u[1]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
+
+
+def _linearizing_torque_rows(_q, _eta, _u, _p):
+    """linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    joint1, joint2, = _q
+    joint1_dot, joint2_dot, = _eta
+    g, = _p
     _tmp0 = np.sin(joint2)
     _tmp1 = np.cos(joint2)
     _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
     _tmp3 = 10088000000000*_tmp0 - 19371*_tmp1
     _tmp4 = joint1 + joint2
     _tmp5 = -20956559/625000000*g*np.sin(_tmp4) + (321926649/5000000000000000000)*g*np.cos(_tmp4)
-    # Outputs
-    _qdot = np.zeros(_batch + (2,))
-    _qdot[..., 0] = joint1_dot
-    _qdot[..., 1] = joint2_dot
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
-    _Mr[..., 0, 1] = _tmp2
-    _Mr[..., 1, 0] = _tmp2
-    _Mr[..., 1, 1] = 2278928137536000006236041117779/500000000000000000000000000000000
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -16619/50000000000000000000*_tmp3*joint2_dot*(2*joint1_dot + joint2_dot) + _tmp5 - 1071357109/25000000000*g*np.sin(joint1) + (580176081/1000000000000000)*g*np.cos(joint1)
-    _Vr[..., 1] = (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5
-    _rhs = _tau - _Vr
-    # _etad = _Mr^-1 _rhs (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Mr.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(_rhs.reshape(_batch + (2,)))
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
-    _inv = 1/_det
-    _etad = np.zeros(_batch + (2,))
-    _etad[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    _etad[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    _out = np.concatenate([_qdot, _etad], axis=-1)
-    # Total ops: 52
-    return _out
-
-
-def _linearizing_torque_single(_q, _eta, _u, _p):
-    """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    joint1, joint2, = _q
-    joint1_dot, joint2_dot, = _eta
-    g, = _p
-    _tmp0 = math.sin(joint2)
-    _tmp1 = math.cos(joint2)
-    _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
-    _tmp3 = 10088000000000*_tmp0 - 19371*_tmp1
-    _tmp4 = joint1 + joint2
-    _tmp5 = -20956559/625000000*g*math.sin(_tmp4) + (321926649/5000000000000000000)*g*math.cos(_tmp4)
-    _Mr = [[(321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000, _tmp2, ], [_tmp2, 2278928137536000006236041117779/500000000000000000000000000000000, ], ]
-    _Vr = [-16619/50000000000000000000*_tmp3*joint2_dot*(2*joint1_dot + joint2_dot) + _tmp5 - 1071357109/25000000000*g*math.sin(joint1) + (580176081/1000000000000000)*g*math.cos(joint1), (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5, ]
-    _Mu = _matvec(_Mr, _u)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _Mr_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
+    _Mr_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
+    _Vr_0_0 = -16619/50000000000000000000*_tmp3*joint2_dot*(2*joint1_dot + joint2_dot) + _tmp5 - 1071357109/25000000000*g*np.sin(joint1) + (580176081/1000000000000000)*g*np.cos(joint1)
+    _Vr_1_0 = (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp2*_u[1]
+    _Mu_1_0 = _tmp2*_u[0] + _Mr_1_1*_u[1]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
 
 
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' + G'.
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 52.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -452,48 +547,53 @@ def linearizing_torque(q, eta, u, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _u, _p)
-    joint1, joint2, = _split(_q)
-    joint1_dot, joint2_dot, = _split(_eta)
-    g, = _split(_p)
-    # Intermediate terms (6)
-    _tmp0 = np.sin(joint2)
-    _tmp1 = np.cos(joint2)
-    _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
-    _tmp3 = 10088000000000*_tmp0 - 19371*_tmp1
-    _tmp4 = joint1 + joint2
-    _tmp5 = -20956559/625000000*g*np.sin(_tmp4) + (321926649/5000000000000000000)*g*np.cos(_tmp4)
-    # Outputs
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
-    _Mr[..., 0, 1] = _tmp2
-    _Mr[..., 1, 0] = _tmp2
-    _Mr[..., 1, 1] = 2278928137536000006236041117779/500000000000000000000000000000000
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -16619/50000000000000000000*_tmp3*joint2_dot*(2*joint1_dot + joint2_dot) + _tmp5 - 1071357109/25000000000*g*np.sin(joint1) + (580176081/1000000000000000)*g*np.cos(joint1)
-    _Vr[..., 1] = (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5
-    _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 52
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
+
+
+def _potential_energy_constants(_p):
+    """The terms of potential_energy that read the parameters alone."""
+    g, = _p
+    _k0 = 321926649 / 5000000000000000000 * g
+    _k1 = 580176081 / 1000000000000000 * g
+    _k2 = 20956559 / 625000000 * g
+    _k3 = 1071357109 / 25000000000 * g
+    _k4 = 419587 / 20000000 * g
+    return (_k0, _k1, _k2, _k3, _k4,)
+
+
+#: (p, _potential_energy_constants(p)) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
 
 
 def _potential_energy_single(_q, _p):
-    """potential_energy for one state, arguments as lists of floats (same CSE as below)."""
+    """potential_energy for one state: arguments lists of floats, a list of floats returned."""
+    joint1, joint2, = _q
+    g, = _p
+    _c = _POTENTIAL_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    _k0, _k1, _k2, _k3, _k4, = _c[1]
+    _tmp0 = joint1 + joint2
+    _out_0_0 = _k0 * math.sin(_tmp0) + _k1 * math.sin(joint1) + _k2 * math.cos(_tmp0) + _k3 * math.cos(joint1) + _k4
+    return [_out_0_0]
+
+
+def _potential_energy_rows(_q, _p):
+    """potential_energy over states: each argument a list of one array (or scalar) per entry."""
     joint1, joint2, = _q
     g, = _p
     _tmp0 = joint1 + joint2
-    _out = [(321926649/5000000000000000000)*g*math.sin(_tmp0) + (580176081/1000000000000000)*g*math.sin(joint1) + (20956559/625000000)*g*math.cos(_tmp0) + (1071357109/25000000000)*g*math.cos(joint1) + (419587/20000000)*g, ]
-    return _out
+    _out_0_0 = (321926649/5000000000000000000)*g*np.sin(_tmp0) + (580176081/1000000000000000)*g*np.sin(joint1) + (20956559/625000000)*g*np.cos(_tmp0) + (1071357109/25000000000)*g*np.cos(joint1) + (419587/20000000)*g
+    return [_out_0_0]
 
 
 def potential_energy(q, p):
     r"""Potential energy U(q) = -sum m g . p.
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 23.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -502,35 +602,56 @@ def potential_energy(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _potential_energy_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    joint1, joint2, = _split(_q)
-    g, = _split(_p)
-    # Intermediate terms (1)
-    _tmp0 = joint1 + joint2
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = (321926649/5000000000000000000)*g*np.sin(_tmp0) + (580176081/1000000000000000)*g*np.sin(joint1) + (20956559/625000000)*g*np.cos(_tmp0) + (1071357109/25000000000)*g*np.cos(joint1) + (419587/20000000)*g
-    # Total ops: 23
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_potential_energy_rows, (_q, _p,), ())
+
+
+def _gravity_constants(_p):
+    """The terms of gravity that read the parameters alone."""
+    g, = _p
+    _k0 = 20956559 / 625000000 * g
+    _k1 = 321926649 / 5000000000000000000 * g
+    _k2 = 1071357109 / 25000000000 * g
+    _k3 = 580176081 / 1000000000000000 * g
+    return (_k0, _k1, _k2, _k3,)
+
+
+#: (p, _gravity_constants(p)) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, ())]
 
 
 def _gravity_single(_q, _p):
-    """gravity for one state, arguments as lists of floats (same CSE as below)."""
+    """gravity for one state: arguments lists of floats, a list of floats returned."""
+    joint1, joint2, = _q
+    g, = _p
+    _c = _GRAVITY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    _k0, _k1, _k2, _k3, = _c[1]
+    _tmp0 = joint1 + joint2
+    _tmp1 = _k0 * math.sin(_tmp0) - _k1 * math.cos(_tmp0)
+    _out_0_0 = -_tmp1 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
+    _out_1_0 = -_tmp1
+    return [_out_0_0, _out_1_0]
+
+
+def _gravity_rows(_q, _p):
+    """gravity over states: each argument a list of one array (or scalar) per entry."""
     joint1, joint2, = _q
     g, = _p
     _tmp0 = joint1 + joint2
-    _tmp1 = (20956559/625000000)*g*math.sin(_tmp0) - 321926649/5000000000000000000*g*math.cos(_tmp0)
-    _out = [-_tmp1 - 1071357109/25000000000*g*math.sin(joint1) + (580176081/1000000000000000)*g*math.cos(joint1), -_tmp1, ]
-    return _out
+    _tmp1 = (20956559/625000000)*g*np.sin(_tmp0) - 321926649/5000000000000000000*g*np.cos(_tmp0)
+    _out_0_0 = -_tmp1 - 1071357109/25000000000*g*np.sin(joint1) + (580176081/1000000000000000)*g*np.cos(joint1)
+    _out_1_0 = -_tmp1
+    return [_out_0_0, _out_1_0]
 
 
 def gravity(q, p):
     r"""Generalized gravity forces G(q) = dU/dq.
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -539,37 +660,56 @@ def gravity(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _gravity_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    joint1, joint2, = _split(_q)
-    g, = _split(_p)
-    # Intermediate terms (2)
-    _tmp0 = joint1 + joint2
-    _tmp1 = (20956559/625000000)*g*np.sin(_tmp0) - 321926649/5000000000000000000*g*np.cos(_tmp0)
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -_tmp1 - 1071357109/25000000000*g*np.sin(joint1) + (580176081/1000000000000000)*g*np.cos(joint1)
-    _out[..., 1] = -_tmp1
-    # Total ops: 21
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_gravity_rows, (_q, _p,), (2,))
+
+
+def _reduced_gravity_constants(_p):
+    """The terms of reduced_gravity that read the parameters alone."""
+    g, = _p
+    _k0 = 20956559 / 625000000 * g
+    _k1 = 321926649 / 5000000000000000000 * g
+    _k2 = 1071357109 / 25000000000 * g
+    _k3 = 580176081 / 1000000000000000 * g
+    return (_k0, _k1, _k2, _k3,)
+
+
+#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
 
 
 def _reduced_gravity_single(_q, _p):
-    """reduced_gravity for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_gravity for one state: arguments lists of floats, a list of floats returned."""
+    joint1, joint2, = _q
+    g, = _p
+    _c = _REDUCED_GRAVITY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    _k0, _k1, _k2, _k3, = _c[1]
+    _tmp0 = joint1 + joint2
+    _tmp1 = _k0 * math.sin(_tmp0) - _k1 * math.cos(_tmp0)
+    _out_0_0 = -_tmp1 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
+    _out_1_0 = -_tmp1
+    return [_out_0_0, _out_1_0]
+
+
+def _reduced_gravity_rows(_q, _p):
+    """reduced_gravity over states: each argument a list of one array (or scalar) per entry."""
     joint1, joint2, = _q
     g, = _p
     _tmp0 = joint1 + joint2
-    _tmp1 = (20956559/625000000)*g*math.sin(_tmp0) - 321926649/5000000000000000000*g*math.cos(_tmp0)
-    _out = [-_tmp1 - 1071357109/25000000000*g*math.sin(joint1) + (580176081/1000000000000000)*g*math.cos(joint1), -_tmp1, ]
-    return _out
+    _tmp1 = (20956559/625000000)*g*np.sin(_tmp0) - 321926649/5000000000000000000*g*np.cos(_tmp0)
+    _out_0_0 = -_tmp1 - 1071357109/25000000000*g*np.sin(joint1) + (580176081/1000000000000000)*g*np.cos(joint1)
+    _out_1_0 = -_tmp1
+    return [_out_0_0, _out_1_0]
 
 
 def reduced_gravity(q, p):
     r"""Reduced gravity forces G' = S^T G.
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -578,18 +718,43 @@ def reduced_gravity(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    joint1, joint2, = _split(_q)
-    g, = _split(_p)
-    # Intermediate terms (2)
-    _tmp0 = joint1 + joint2
-    _tmp1 = (20956559/625000000)*g*np.sin(_tmp0) - 321926649/5000000000000000000*g*np.cos(_tmp0)
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -_tmp1 - 1071357109/25000000000*g*np.sin(joint1) + (580176081/1000000000000000)*g*np.cos(joint1)
-    _out[..., 1] = -_tmp1
-    # Total ops: 21
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_reduced_gravity_rows, (_q, _p,), (2,))
+
+
+def _rk4_step(_x, _tau, _p, _h):
+    """One classical RK4 step of h of [q', eta'] = forward_dynamics(q, eta, tau, p), tau held:
+    k1 = f(x), k2 = f(x + h/2 k1), k3 = f(x + h/2 k2), k4 = f(x + h k3),
+    x + h/6 (k1 + 2 k2 + 2 k3 + k4), in runtime/integrate.py:rk4_step's order of operations."""
+    _x0, _x1, _x2, _x3, = _x
+    _h2 = 0.5 * _h
+    _h6 = _h / 6.0
+    _a0, _a1, _a2, _a3, = _forward_dynamics_single(_x[:2], _x[2:], _tau, _p)
+    _b0, _b1, _b2, _b3, = _forward_dynamics_single([_x0 + _h2 * _a0, _x1 + _h2 * _a1, ], [_x2 + _h2 * _a2, _x3 + _h2 * _a3, ], _tau, _p)
+    _c0, _c1, _c2, _c3, = _forward_dynamics_single([_x0 + _h2 * _b0, _x1 + _h2 * _b1, ], [_x2 + _h2 * _b2, _x3 + _h2 * _b3, ], _tau, _p)
+    _d0, _d1, _d2, _d3, = _forward_dynamics_single([_x0 + _h * _c0, _x1 + _h * _c1, ], [_x2 + _h * _c2, _x3 + _h * _c3, ], _tau, _p)
+    return [_x0 + _h6 * (_a0 + 2.0 * _b0 + 2.0 * _c0 + _d0), _x1 + _h6 * (_a1 + 2.0 * _b1 + 2.0 * _c1 + _d1), _x2 + _h6 * (_a2 + 2.0 * _b2 + 2.0 * _c2 + _d2), _x3 + _h6 * (_a3 + 2.0 * _b3 + 2.0 * _c3 + _d3), ]
+
+
+def rk4_forward_dynamics(q, eta, tau, p, dt, nsteps):
+    """States after each of ``nsteps`` RK4 steps of ``dt``, shape (k, 4), as the C
+    backend's: ``tau`` is (2,) (held over the whole horizon) or (nsteps, 2) (held per
+    step); ``k`` is ``nsteps`` unless the state became non-finite (then the finite rows only).
+    """
+    _x = np.concatenate([np.asarray(q, dtype=float), np.asarray(eta, dtype=float)]).tolist()
+    _tau = np.asarray(tau, dtype=float)
+    _taus = [_tau.tolist()] * nsteps if _tau.ndim == 1 else _tau.tolist()
+    _p = np.asarray(p, dtype=float).tolist()
+    _out = np.empty((nsteps, 4))
+    for _k in range(nsteps):
+        try:
+            _x = _rk4_step(_x, _taus[_k], _p, dt)
+        except (ZeroDivisionError, ValueError, OverflowError):  # inf or nan on NumPy's path
+            return _out[:_k]
+        _s = sum(_x)
+        if _s - _s != 0.0 and not all(math.isfinite(v) for v in _x):
+            return _out[:_k]
+        _out[_k] = _x
     return _out

@@ -2,8 +2,8 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b10506bdf341da4ac116fed0abe1a5834128d6440cdb2f3e2fd3232d85731c69
-// content:  sha256:177003ded30b3c33ecd63de2653f0d2a867b4fd25995f331661db4390b3ce4bf
+// inputs:   sha256:0bb15e85547f46fa94706f8e15db62fd17f2c4b5176af92c805e78ba118277a7
+// content:  sha256:046a8f9e297fb7e1ceeeebe08a5b97618e52f1077d95505287d52163cbecc24d
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *
  * Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -15,6 +15,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 /* Block of states processed together by the batched entry points: inputs are transposed
    into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel

@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b10506bdf341da4ac116fed0abe1a5834128d6440cdb2f3e2fd3232d85731c69
-# content:  sha256:63b40f6598fcbb4a6dff7f4dc0a49439692ffed1d4652fc7beadc4d77b007907
+# inputs:   sha256:0bb15e85547f46fa94706f8e15db62fd17f2c4b5176af92c805e78ba118277a7
+# content:  sha256:e2df28b3bdf0e0278693d58330240526437f46d6ad4cbb77ca23433b64e24b56
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
 Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -27,40 +27,33 @@ FAMILIES = {
 }
 
 
-def _batch_shape(*arrays):
-    """Broadcast shape of the leading (batch) axes; the common case of equal shapes is quick."""
-    shapes = [a.shape[:-1] for a in arrays]
-    if all(s == shapes[0] for s in shapes):
-        return shapes[0]
-    return np.broadcast_shapes(*shapes)
-
-
-def _split(a):
-    """The entries of the last axis, each with the batch shape (a 1-D array iterates directly)."""
-    return a if a.ndim == 1 else np.moveaxis(a, -1, 0)
+#: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
+#: length) stay in the cache.
+CHUNK = 2048
 
 
 def _sign(x):
     return float((x > 0) - (x < 0))
 
 
-def _add(a, b):
-    return [x + y for x, y in zip(a, b)]
-
-
-def _sub(a, b):
-    return [x - y for x, y in zip(a, b)]
-
-
-def _transpose(a):
-    return [list(row) for row in zip(*a)]
-
-
-def _matvec(a, x):
-    """a x for a list-of-rows matrix and a vector, or a matrix (a list of rows)."""
-    if x and isinstance(x[0], list):
-        return [[sum(r * c for r, c in zip(row, col)) for col in zip(*x)] for row in a]
-    return [sum(r * c for r, c in zip(row, x)) for row in a]
+def _batched(rows, args, shape):
+    """``rows`` (a kernel body over one array per entry) over the broadcast batch of ``args``,
+    CHUNK states per pass; returns shape batch + ``shape``. A 1-D argument is the same for
+    every state (its entries enter as NumPy scalars)."""
+    batch = np.broadcast_shapes(*(a.shape[:-1] for a in args))
+    n = math.prod(batch)
+    flat = [list(a) if a.ndim == 1 else
+            np.broadcast_to(a, batch + a.shape[-1:]).reshape(n, a.shape[-1]) for a in args]
+    width = math.prod(shape)
+    out = np.empty((n, width))
+    buf = np.empty((width, min(n, CHUNK)))
+    for s in range(0, n, CHUNK):
+        e = min(n, s + CHUNK)
+        res = rows(*(a if isinstance(a, list) else list(a[s:e].T.copy()) for a in flat))
+        for i, v in enumerate(res):
+            buf[i, :e - s] = v
+        out[s:e] = buf[:, :e - s].T
+    return out.reshape(batch + shape)
 
 
 KERNELS = {
@@ -82,13 +75,33 @@ KERNELS = {
 }
 
 
+def _mass_matrix_constants(_p):
+    """The terms of mass_matrix that read the parameters alone."""
+    m, r, _, = _p
+    _tmp2 = m*r
+    _tmp10 = r**2
+    _tmp11 = _tmp10*m
+    _tmp12 = (1/2)*_tmp11
+    _k0 = 7 / 8 * _tmp10 * m
+    _k1 = 5 / 8 * _tmp11
+    _out_3_3 = (5/4)*_tmp11
+    return (_tmp2, _tmp10, _tmp11, _tmp12, _k0, _k1, _out_3_3,)
+
+
+#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, ())]
+
+
 def _mass_matrix_single(_q, _p):
-    """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, psi, theta, _, = _q
     m, r, _, = _p
+    _c = _MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    _tmp2, _tmp10, _tmp11, _tmp12, _k0, _k1, _out_3_3, = _c[1]
     _tmp0 = math.cos(psi)
     _tmp1 = math.sin(theta)
-    _tmp2 = m*r
     _tmp3 = _tmp1*_tmp2
     _tmp4 = _tmp0*_tmp3
     _tmp5 = math.sin(psi)
@@ -96,33 +109,15 @@ def _mass_matrix_single(_q, _p):
     _tmp7 = _tmp5*_tmp6
     _tmp8 = _tmp3*_tmp5
     _tmp9 = -_tmp0*_tmp6
-    _tmp10 = r**2
-    _tmp11 = _tmp10*m
-    _tmp12 = (1/2)*_tmp11
     _tmp13 = _tmp1*_tmp12
-    _out = [[m, 0, _tmp4, _tmp7, 0, ], [0, m, _tmp8, _tmp9, 0, ], [_tmp4, _tmp8, (7/8)*_tmp10*m - 5/8*_tmp11*math.cos(2*theta), 0, _tmp13, ], [_tmp7, _tmp9, 0, (5/4)*_tmp11, 0, ], [0, 0, _tmp13, 0, _tmp12, ], ]
-    return _out
+    _out_2_2 = _k0 - _k1 * math.cos(2 * theta)
+    return [m, 0, _tmp4, _tmp7, 0, 0, m, _tmp8, _tmp9, 0, _tmp4, _tmp8, _out_2_2, 0, _tmp13, _tmp7, _tmp9, 0, _out_3_3, 0, 0, 0, _tmp13, 0, _tmp12]
 
 
-def mass_matrix(q, p):
-    r"""Mass matrix M(q).
-
-    Returns shape (..., 5, 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, psi, theta, _, = _split(_q)
-    m, r, _, = _split(_p)
-    # Intermediate terms (14)
+def _mass_matrix_rows(_q, _p):
+    """mass_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, _, psi, theta, _, = _q
+    m, r, _, = _p
     _tmp0 = np.cos(psi)
     _tmp1 = np.sin(theta)
     _tmp2 = m*r
@@ -137,32 +132,53 @@ def mass_matrix(q, p):
     _tmp11 = _tmp10*m
     _tmp12 = (1/2)*_tmp11
     _tmp13 = _tmp1*_tmp12
-    # Outputs
-    _out = np.zeros(_batch + (5, 5))
-    _out[..., 0, 0] = m
-    _out[..., 0, 2] = _tmp4
-    _out[..., 0, 3] = _tmp7
-    _out[..., 1, 1] = m
-    _out[..., 1, 2] = _tmp8
-    _out[..., 1, 3] = _tmp9
-    _out[..., 2, 0] = _tmp4
-    _out[..., 2, 1] = _tmp8
-    _out[..., 2, 2] = (7/8)*_tmp10*m - 5/8*_tmp11*np.cos(2*theta)
-    _out[..., 2, 4] = _tmp13
-    _out[..., 3, 0] = _tmp7
-    _out[..., 3, 1] = _tmp9
-    _out[..., 3, 3] = (5/4)*_tmp11
-    _out[..., 4, 2] = _tmp13
-    _out[..., 4, 4] = _tmp12
-    # Total ops: 27
-    return _out
+    _out_2_2 = (7/8)*_tmp10*m - 5/8*_tmp11*np.cos(2*theta)
+    _out_3_3 = (5/4)*_tmp11
+    return [m, 0, _tmp4, _tmp7, 0, 0, m, _tmp8, _tmp9, 0, _tmp4, _tmp8, _out_2_2, 0, _tmp13, _tmp7, _tmp9, 0, _out_3_3, 0, 0, 0, _tmp13, 0, _tmp12]
+
+
+def mass_matrix(q, p):
+    r"""Mass matrix M(q).
+
+    Returns shape (..., 5, 5). Operations after CSE: 27.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
+        return np.array(_res, dtype=float).reshape((5, 5))
+    return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
+
+
+def _bias_constants(_p):
+    """The terms of bias that read the parameters alone."""
+    m, r, _, = _p
+    _tmp7 = m*r
+    _tmp12 = m*r**2
+    _k0 = 1 / 4 * _tmp12
+    _k1 = -1 / 8 * _tmp12
+    _k2 = 1 / 2 * _tmp12
+    return (_tmp7, _tmp12, _k0, _k1, _k2,)
+
+
+#: (p, _bias_constants(p)) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, ())]
 
 
 def _bias_single(_q, _qd, _p):
-    """bias for one state, arguments as lists of floats (same CSE as below)."""
+    """bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, psi, theta, _, = _q
     _, _, psi_dot, theta_dot, phi_dot, = _qd
     m, r, _, = _p
+    _c = _BIAS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    _tmp7, _tmp12, _k0, _k1, _k2, = _c[1]
     _tmp0 = psi_dot**2
     _tmp1 = math.sin(psi)
     _tmp2 = math.sin(theta)
@@ -170,37 +186,23 @@ def _bias_single(_q, _qd, _p):
     _tmp4 = theta_dot**2
     _tmp5 = math.cos(psi)
     _tmp6 = math.cos(theta)
-    _tmp7 = m*r
     _tmp8 = _tmp2*_tmp5
     _tmp9 = _tmp6*psi_dot*theta_dot
     _tmp10 = _tmp6*phi_dot
     _tmp11 = 5*psi_dot*math.sin(2*theta)
-    _tmp12 = m*r**2
-    _out = [_tmp7*(-_tmp0*_tmp3 - _tmp3*_tmp4 + 2*_tmp5*_tmp6*psi_dot*theta_dot), _tmp7*(_tmp0*_tmp8 + 2*_tmp1*_tmp9 + _tmp4*_tmp8), (1/4)*_tmp12*theta_dot*(2*_tmp10 + _tmp11), -1/8*_tmp12*psi_dot*(4*_tmp10 + _tmp11), (1/2)*_tmp12*_tmp9, ]
-    return _out
+    _out_0_0 = _tmp7*(-_tmp0*_tmp3 - _tmp3*_tmp4 + 2*_tmp5*_tmp6*psi_dot*theta_dot)
+    _out_1_0 = _tmp7*(_tmp0*_tmp8 + 2*_tmp1*_tmp9 + _tmp4*_tmp8)
+    _out_2_0 = _k0 * theta_dot * (2 * _tmp10 + _tmp11)
+    _out_3_0 = _k1 * psi_dot * (4 * _tmp10 + _tmp11)
+    _out_4_0 = _k2 * _tmp9
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
 
-def bias(q, qd, p):
-    r"""Velocity terms V(q, q') (Christoffel form).
-
-    Returns shape (..., 5).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _qd, _p)
-    _, _, psi, theta, _, = _split(_q)
-    _, _, psi_dot, theta_dot, phi_dot, = _split(_qd)
-    m, r, _, = _split(_p)
-    # Intermediate terms (13)
+def _bias_rows(_q, _qd, _p):
+    """bias over states: each argument a list of one array (or scalar) per entry."""
+    _, _, psi, theta, _, = _q
+    _, _, psi_dot, theta_dot, phi_dot, = _qd
+    m, r, _, = _p
     _tmp0 = psi_dot**2
     _tmp1 = np.sin(psi)
     _tmp2 = np.sin(theta)
@@ -214,27 +216,66 @@ def bias(q, qd, p):
     _tmp10 = _tmp6*phi_dot
     _tmp11 = 5*psi_dot*np.sin(2*theta)
     _tmp12 = m*r**2
-    # Outputs
-    _out = np.zeros(_batch + (5,))
-    _out[..., 0] = _tmp7*(-_tmp0*_tmp3 - _tmp3*_tmp4 + 2*_tmp5*_tmp6*psi_dot*theta_dot)
-    _out[..., 1] = _tmp7*(_tmp0*_tmp8 + 2*_tmp1*_tmp9 + _tmp4*_tmp8)
-    _out[..., 2] = (1/4)*_tmp12*theta_dot*(2*_tmp10 + _tmp11)
-    _out[..., 3] = -1/8*_tmp12*psi_dot*(4*_tmp10 + _tmp11)
-    _out[..., 4] = (1/2)*_tmp12*_tmp9
-    # Total ops: 47
-    return _out
+    _out_0_0 = _tmp7*(-_tmp0*_tmp3 - _tmp3*_tmp4 + 2*_tmp5*_tmp6*psi_dot*theta_dot)
+    _out_1_0 = _tmp7*(_tmp0*_tmp8 + 2*_tmp1*_tmp9 + _tmp4*_tmp8)
+    _out_2_0 = (1/4)*_tmp12*theta_dot*(2*_tmp10 + _tmp11)
+    _out_3_0 = -1/8*_tmp12*psi_dot*(4*_tmp10 + _tmp11)
+    _out_4_0 = (1/2)*_tmp12*_tmp9
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
+
+
+def bias(q, qd, p):
+    r"""Velocity terms V(q, q') (Christoffel form).
+
+    Returns shape (..., 5). Operations after CSE: 47.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _qd = np.asarray(qd, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_bias_rows, (_q, _qd, _p,), (5,))
+
+
+def _input_matrix_constants(_p):
+    """The terms of input_matrix that read the parameters alone."""
+    _out_2_0 = 1
+    _out_3_1 = 1
+    _out_4_2 = 1
+    return (_out_2_0, _out_3_1, _out_4_2,)
+
+
+#: (p, _input_matrix_constants(p)) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _input_matrix_single(_q, _p):
-    """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _out = [[0, 0, 0, ], [0, 0, 0, ], [1, 0, 0, ], [0, 1, 0, ], [0, 0, 1, ], ]
-    return _out
+    """input_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _c = _INPUT_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    _out_2_0, _out_3_1, _out_4_2, = _c[1]
+    return [0, 0, 0, 0, 0, 0, _out_2_0, 0, 0, 0, _out_3_1, 0, 0, 0, _out_4_2]
+
+
+def _input_matrix_rows(_q, _p):
+    """input_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _out_2_0 = 1
+    _out_3_1 = 1
+    _out_4_2 = 1
+    return [0, 0, 0, 0, 0, 0, _out_2_0, 0, 0, 0, _out_3_1, 0, 0, 0, _out_4_2]
 
 
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
-    Returns shape (..., 5, 3).
+    Returns shape (..., 5, 3). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -243,34 +284,52 @@ def input_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (5, 3))
-    _out[..., 2, 0] = 1
-    _out[..., 3, 1] = 1
-    _out[..., 4, 2] = 1
-    # Total ops: 0
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 3))[0]
+        return np.array(_res, dtype=float).reshape((5, 3))
+    return _batched(_input_matrix_rows, (_q, _p,), (5, 3))
+
+
+def _constraint_matrix_constants(_p):
+    """The terms of constraint_matrix that read the parameters alone."""
+    _, r, _, = _p
+    _out_0_4 = -r
+    return (_out_0_4,)
+
+
+#: (p, _constraint_matrix_constants(p)) of the latest parameter vector.
+_CONSTRAINT_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _constraint_matrix_single(_q, _p):
-    """constraint_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """constraint_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, psi, _, _, = _q
     _, r, _, = _p
+    _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p))
+    _out_0_4, = _c[1]
     _tmp0 = math.cos(psi)
     _tmp1 = math.sin(psi)
-    _out = [[_tmp0, _tmp1, 0, 0, -r, ], [-_tmp1, _tmp0, 0, 0, 0, ], ]
-    return _out
+    _out_1_0 = -_tmp1
+    return [_tmp0, _tmp1, 0, 0, _out_0_4, _out_1_0, _tmp0, 0, 0, 0]
+
+
+def _constraint_matrix_rows(_q, _p):
+    """constraint_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, _, psi, _, _, = _q
+    _, r, _, = _p
+    _tmp0 = np.cos(psi)
+    _tmp1 = np.sin(psi)
+    _out_0_4 = -r
+    _out_1_0 = -_tmp1
+    return [_tmp0, _tmp1, 0, 0, _out_0_4, _out_1_0, _tmp0, 0, 0, 0]
 
 
 def constraint_matrix(q, p):
     r"""Constraint matrix A(q).
 
-    Returns shape (..., 2, 5).
+    Returns shape (..., 2, 5). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -279,41 +338,40 @@ def constraint_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, psi, _, _, = _split(_q)
-    _, r, _, = _split(_p)
-    # Intermediate terms (2)
-    _tmp0 = np.cos(psi)
-    _tmp1 = np.sin(psi)
-    # Outputs
-    _out = np.zeros(_batch + (2, 5))
-    _out[..., 0, 0] = _tmp0
-    _out[..., 0, 1] = _tmp1
-    _out[..., 0, 4] = -r
-    _out[..., 1, 0] = -_tmp1
-    _out[..., 1, 1] = _tmp0
-    # Total ops: 4
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 5))[0]
+        return np.array(_res, dtype=float).reshape((2, 5))
+    return _batched(_constraint_matrix_rows, (_q, _p,), (2, 5))
 
 
 def _constraint_residual_single(_q, _qd, _p):
-    """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
+    """constraint_residual for one state: arguments lists of floats, a list of floats returned."""
     _, _, psi, _, _, = _q
     x_c_dot, y_c_dot, _, _, phi_dot, = _qd
     _, r, _, = _p
     _tmp0 = math.cos(psi)
     _tmp1 = math.sin(psi)
-    _out = [_tmp0*x_c_dot + _tmp1*y_c_dot - phi_dot*r, _tmp0*y_c_dot - _tmp1*x_c_dot, ]
-    return _out
+    _out_0_0 = _tmp0*x_c_dot + _tmp1*y_c_dot - phi_dot*r
+    _out_1_0 = _tmp0*y_c_dot - _tmp1*x_c_dot
+    return [_out_0_0, _out_1_0]
+
+
+def _constraint_residual_rows(_q, _qd, _p):
+    """constraint_residual over states: each argument a list of one array (or scalar) per entry."""
+    _, _, psi, _, _, = _q
+    x_c_dot, y_c_dot, _, _, phi_dot, = _qd
+    _, r, _, = _p
+    _tmp0 = np.cos(psi)
+    _tmp1 = np.sin(psi)
+    _out_0_0 = _tmp0*x_c_dot + _tmp1*y_c_dot - phi_dot*r
+    _out_1_0 = _tmp0*y_c_dot - _tmp1*x_c_dot
+    return [_out_0_0, _out_1_0]
 
 
 def constraint_residual(q, qd, p):
     r"""Constraint residual A(q) q'.
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 10.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -323,36 +381,54 @@ def constraint_residual(q, qd, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _qd, _p)
-    _, _, psi, _, _, = _split(_q)
-    x_c_dot, y_c_dot, _, _, phi_dot, = _split(_qd)
-    _, r, _, = _split(_p)
-    # Intermediate terms (2)
-    _tmp0 = np.cos(psi)
-    _tmp1 = np.sin(psi)
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = _tmp0*x_c_dot + _tmp1*y_c_dot - phi_dot*r
-    _out[..., 1] = _tmp0*y_c_dot - _tmp1*x_c_dot
-    # Total ops: 10
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
+
+
+def _null_space_constants(_p):
+    """The terms of null_space that read the parameters alone."""
+    _, r, _, = _p
+    _out_2_0 = 1
+    _out_3_1 = 1
+    _out_4_2 = 1
+    return (_out_2_0, _out_3_1, _out_4_2,)
+
+
+#: (p, _null_space_constants(p)) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, ())]
 
 
 def _null_space_single(_q, _p):
-    """null_space for one state, arguments as lists of floats (same CSE as below)."""
+    """null_space for one state: arguments lists of floats, a list of floats returned."""
     _, _, psi, _, _, = _q
     _, r, _, = _p
-    _out = [[0, 0, r*math.cos(psi), ], [0, 0, r*math.sin(psi), ], [1, 0, 0, ], [0, 1, 0, ], [0, 0, 1, ], ]
-    return _out
+    _c = _NULL_SPACE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    _out_2_0, _out_3_1, _out_4_2, = _c[1]
+    _out_0_2 = r*math.cos(psi)
+    _out_1_2 = r*math.sin(psi)
+    return [0, 0, _out_0_2, 0, 0, _out_1_2, _out_2_0, 0, 0, 0, _out_3_1, 0, 0, 0, _out_4_2]
+
+
+def _null_space_rows(_q, _p):
+    """null_space over states: each argument a list of one array (or scalar) per entry."""
+    _, _, psi, _, _, = _q
+    _, r, _, = _p
+    _out_0_2 = r*np.cos(psi)
+    _out_1_2 = r*np.sin(psi)
+    _out_2_0 = 1
+    _out_3_1 = 1
+    _out_4_2 = 1
+    return [0, 0, _out_0_2, 0, 0, _out_1_2, _out_2_0, 0, 0, 0, _out_3_1, 0, 0, 0, _out_4_2]
 
 
 def null_space(q, p):
     r"""Null-space basis S(q), q' = S eta.
 
-    Returns shape (..., 5, 3).
+    Returns shape (..., 5, 3). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -361,40 +437,58 @@ def null_space(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, psi, _, _, = _split(_q)
-    _, r, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (5, 3))
-    _out[..., 0, 2] = r*np.cos(psi)
-    _out[..., 1, 2] = r*np.sin(psi)
-    _out[..., 2, 0] = 1
-    _out[..., 3, 1] = 1
-    _out[..., 4, 2] = 1
-    # Total ops: 4
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 3))[0]
+        return np.array(_res, dtype=float).reshape((5, 3))
+    return _batched(_null_space_rows, (_q, _p,), (5, 3))
+
+
+def _reduced_mass_matrix_constants(_p):
+    """The terms of reduced_mass_matrix that read the parameters alone."""
+    m, r, _, = _p
+    _tmp0 = r**2
+    _tmp1 = _tmp0*m
+    _tmp2 = (3/2)*_tmp1
+    _k0 = 7 / 8 * _tmp0 * m
+    _k1 = 5 / 8 * _tmp1
+    _out_1_1 = (5/4)*_tmp1
+    return (_tmp0, _tmp1, _tmp2, _k0, _k1, _out_1_1,)
+
+
+#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _reduced_mass_matrix_single(_q, _p):
-    """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _, _, _, theta, _, = _q
+    m, r, _, = _p
+    _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    _tmp0, _tmp1, _tmp2, _k0, _k1, _out_1_1, = _c[1]
+    _tmp3 = _tmp2*math.sin(theta)
+    _out_0_0 = _k0 - _k1 * math.cos(2 * theta)
+    return [_out_0_0, 0, _tmp3, 0, _out_1_1, 0, _tmp3, 0, _tmp2]
+
+
+def _reduced_mass_matrix_rows(_q, _p):
+    """reduced_mass_matrix over states: each argument a list of one array (or scalar) per entry."""
     _, _, _, theta, _, = _q
     m, r, _, = _p
     _tmp0 = r**2
     _tmp1 = _tmp0*m
     _tmp2 = (3/2)*_tmp1
-    _tmp3 = _tmp2*math.sin(theta)
-    _out = [[(7/8)*_tmp0*m - 5/8*_tmp1*math.cos(2*theta), 0, _tmp3, ], [0, (5/4)*_tmp1, 0, ], [_tmp3, 0, _tmp2, ], ]
-    return _out
+    _tmp3 = _tmp2*np.sin(theta)
+    _out_0_0 = (7/8)*_tmp0*m - 5/8*_tmp1*np.cos(2*theta)
+    _out_1_1 = (5/4)*_tmp1
+    return [_out_0_0, 0, _tmp3, 0, _out_1_1, 0, _tmp3, 0, _tmp2]
 
 
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
-    Returns shape (..., 3, 3).
+    Returns shape (..., 3, 3). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -403,46 +497,63 @@ def reduced_mass_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, _, theta, _, = _split(_q)
-    m, r, _, = _split(_p)
-    # Intermediate terms (4)
-    _tmp0 = r**2
-    _tmp1 = _tmp0*m
-    _tmp2 = (3/2)*_tmp1
-    _tmp3 = _tmp2*np.sin(theta)
-    # Outputs
-    _out = np.zeros(_batch + (3, 3))
-    _out[..., 0, 0] = (7/8)*_tmp0*m - 5/8*_tmp1*np.cos(2*theta)
-    _out[..., 0, 2] = _tmp3
-    _out[..., 1, 1] = (5/4)*_tmp1
-    _out[..., 2, 0] = _tmp3
-    _out[..., 2, 2] = _tmp2
-    # Total ops: 17
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (3, 3))[0]
+        return np.array(_res, dtype=float).reshape((3, 3))
+    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (3, 3))
+
+
+def _reduced_bias_constants(_p):
+    """The terms of reduced_bias that read the parameters alone."""
+    m, r, _, = _p
+    _tmp3 = m*r**2
+    _k0 = -1 / 8 * _tmp3
+    return (_tmp3, _k0,)
+
+
+#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, ())]
 
 
 def _reduced_bias_single(_q, _eta, _p):
-    """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, _, = _p
+    _c = _REDUCED_BIAS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    _tmp3, _k0, = _c[1]
     _tmp0 = math.cos(theta)
     _tmp1 = _tmp0*phi_dot
     _tmp2 = 5*psi_dot*math.sin(2*theta)
+    _tmp4 = _tmp3*theta_dot
+    _out_0_0 = (1/4)*_tmp4*(2*_tmp1 + _tmp2)
+    _out_1_0 = _k0 * psi_dot * (12 * _tmp1 + _tmp2)
+    _out_2_0 = (5/2)*_tmp0*_tmp4*psi_dot
+    return [_out_0_0, _out_1_0, _out_2_0]
+
+
+def _reduced_bias_rows(_q, _eta, _p):
+    """reduced_bias over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, theta, _, = _q
+    psi_dot, theta_dot, phi_dot, = _eta
+    m, r, _, = _p
+    _tmp0 = np.cos(theta)
+    _tmp1 = _tmp0*phi_dot
+    _tmp2 = 5*psi_dot*np.sin(2*theta)
     _tmp3 = m*r**2
     _tmp4 = _tmp3*theta_dot
-    _out = [(1/4)*_tmp4*(2*_tmp1 + _tmp2), -1/8*_tmp3*psi_dot*(12*_tmp1 + _tmp2), (5/2)*_tmp0*_tmp4*psi_dot, ]
-    return _out
+    _out_0_0 = (1/4)*_tmp4*(2*_tmp1 + _tmp2)
+    _out_1_0 = -1/8*_tmp3*psi_dot*(12*_tmp1 + _tmp2)
+    _out_2_0 = (5/2)*_tmp0*_tmp4*psi_dot
+    return [_out_0_0, _out_1_0, _out_2_0]
 
 
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-    Returns shape (..., 3).
+    Returns shape (..., 3). Operations after CSE: 23.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -452,41 +563,49 @@ def reduced_bias(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, theta, _, = _split(_q)
-    psi_dot, theta_dot, phi_dot, = _split(_eta)
-    m, r, _, = _split(_p)
-    # Intermediate terms (5)
-    _tmp0 = np.cos(theta)
-    _tmp1 = _tmp0*phi_dot
-    _tmp2 = 5*psi_dot*np.sin(2*theta)
-    _tmp3 = m*r**2
-    _tmp4 = _tmp3*theta_dot
-    # Outputs
-    _out = np.zeros(_batch + (3,))
-    _out[..., 0] = (1/4)*_tmp4*(2*_tmp1 + _tmp2)
-    _out[..., 1] = -1/8*_tmp3*psi_dot*(12*_tmp1 + _tmp2)
-    _out[..., 2] = (5/2)*_tmp0*_tmp4*psi_dot
-    # Total ops: 23
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (3,))
+
+
+def _kinetic_energy_constants(_p):
+    """The terms of kinetic_energy that read the parameters alone."""
+    m, r, _, = _p
+    _k0 = 1 / 16 * m * r ** 2
+    return (_k0,)
+
+
+#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, ())]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
-    """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
+    """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, _, = _p
-    _out = [(1/16)*m*r**2*(12*phi_dot**2 + 24*phi_dot*psi_dot*math.sin(theta) - psi_dot**2*(5*math.cos(2*theta) - 7) + 10*theta_dot**2), ]
-    return _out
+    _c = _KINETIC_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    _k0, = _c[1]
+    _out_0_0 = _k0 * (12 * phi_dot ** 2 + 24 * phi_dot * psi_dot * math.sin(theta) - psi_dot ** 2 * (5 * math.cos(2 * theta) - 7) + 10 * theta_dot ** 2)
+    return [_out_0_0]
+
+
+def _kinetic_energy_rows(_q, _eta, _p):
+    """kinetic_energy over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, theta, _, = _q
+    psi_dot, theta_dot, phi_dot, = _eta
+    m, r, _, = _p
+    _out_0_0 = (1/16)*m*r**2*(12*phi_dot**2 + 24*phi_dot*psi_dot*np.sin(theta) - psi_dot**2*(5*np.cos(2*theta) - 7) + 10*theta_dot**2)
+    return [_out_0_0]
 
 
 def kinetic_energy(q, eta, p):
     r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -496,85 +615,72 @@ def kinetic_energy(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, theta, _, = _split(_q)
-    psi_dot, theta_dot, phi_dot, = _split(_eta)
-    m, r, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = (1/16)*m*r**2*(12*phi_dot**2 + 24*phi_dot*psi_dot*np.sin(theta) - psi_dot**2*(5*np.cos(2*theta) - 7) + 10*theta_dot**2)
-    # Total ops: 21
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+
+
+def _forward_dynamics_constants(_p):
+    """The terms of forward_dynamics that read the parameters alone."""
+    m, r, g, = _p
+    _tmp1 = r**2
+    _tmp3 = _tmp1*m
+    _tmp5 = (3/2)*_tmp3
+    _k0 = 7 / 8 * _tmp1 * m
+    _k1 = 5 / 8 * _tmp3
+    _Mr_1_1 = (5/4)*_tmp3
+    _k2 = -1 / 8 * _tmp3
+    _s0 = _Mr_1_1*_tmp5 - 0*0
+    _k3 = -0 * _tmp5
+    return (_tmp1, _tmp3, _tmp5, _k0, _k1, _Mr_1_1, _k2, _s0, _k3,)
+
+
+#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
-    """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
+    """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
     _, _, psi, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, g, = _p
+    _c = _FORWARD_DYNAMICS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    _tmp1, _tmp3, _tmp5, _k0, _k1, _Mr_1_1, _k2, _s0, _k3, = _c[1]
     _tmp0 = phi_dot*r
-    _tmp1 = r**2
     _tmp2 = 2*theta
-    _tmp3 = _tmp1*m
     _tmp4 = math.sin(theta)
-    _tmp5 = (3/2)*_tmp3
     _tmp6 = _tmp4*_tmp5
     _tmp7 = math.cos(theta)
     _tmp8 = _tmp7*phi_dot
     _tmp9 = 5*psi_dot*math.sin(_tmp2)
     _tmp10 = _tmp3*theta_dot
-    _qdot = [_tmp0*math.cos(psi), _tmp0*math.sin(psi), psi_dot, theta_dot, phi_dot, ]
-    _Mr = [[(7/8)*_tmp1*m - 5/8*_tmp3*math.cos(_tmp2), 0, _tmp6, ], [0, (5/4)*_tmp3, 0, ], [_tmp6, 0, _tmp5, ], ]
-    _Vr = [(1/4)*_tmp10*(2*_tmp8 + _tmp9), -1/8*_tmp3*psi_dot*(12*_tmp8 + _tmp9) - _tmp4*g*m*r, (5/2)*_tmp10*_tmp7*psi_dot, ]
-    _rhs = _sub(_tau, _Vr)
-    _a0_0 = _Mr[0][0]
-    _a0_1 = _Mr[0][1]
-    _a0_2 = _Mr[0][2]
-    _b0_0 = _rhs[0]
-    _a1_0 = _Mr[1][0]
-    _a1_1 = _Mr[1][1]
-    _a1_2 = _Mr[1][2]
-    _b1_0 = _rhs[1]
-    _a2_0 = _Mr[2][0]
-    _a2_1 = _Mr[2][1]
-    _a2_2 = _Mr[2][2]
-    _b2_0 = _rhs[2]
-    _s0 = _a1_1*_a2_2 - _a1_2*_a2_1
-    _s1 = -_a1_0*_a2_2 + _a1_2*_a2_0
-    _s2 = _a1_0*_a2_1 - _a1_1*_a2_0
-    _det = _a0_0*_s0 + _a0_1*_s1 + _a0_2*_s2
+    _qdot_0_0 = _tmp0*math.cos(psi)
+    _qdot_1_0 = _tmp0*math.sin(psi)
+    _Mr_0_0 = _k0 - _k1 * math.cos(_tmp2)
+    _Vr_0_0 = (1/4)*_tmp10*(2*_tmp8 + _tmp9)
+    _Vr_1_0 = _k2 * psi_dot * (12 * _tmp8 + _tmp9) - _tmp4 * g * m * r
+    _Vr_2_0 = (5/2)*_tmp10*_tmp7*psi_dot
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _rhs_2_0 = _tau[2] - _Vr_2_0
+    _s1 = _k3 + 0 * _tmp6
+    _s2 = 0*0 - _Mr_1_1*_tmp6
+    _det = _Mr_0_0*_s0 + 0*_s1 + _tmp6*_s2
     _inv = 1/_det
-    _etad = [_inv*(_b0_0*_s0 + _b1_0*(-_a0_1*_a2_2 + _a0_2*_a2_1) + _b2_0*(_a0_1*_a1_2 - _a0_2*_a1_1)), _inv*(_b0_0*_s1 + _b1_0*(_a0_0*_a2_2 - _a0_2*_a2_0) + _b2_0*(-_a0_0*_a1_2 + _a0_2*_a1_0)), _inv*(_b0_0*_s2 + _b1_0*(-_a0_0*_a2_1 + _a0_1*_a2_0) + _b2_0*(_a0_0*_a1_1 - _a0_1*_a1_0)), ]
-    _out = _qdot + _etad
-    return _out
+    _etad_0_0 = _inv * (_rhs_0_0 * _s0 + _rhs_1_0 * (_k3 + _tmp6 * 0) + _rhs_2_0 * (0 * 0 - _tmp6 * _Mr_1_1))
+    _etad_1_0 = _inv*(_rhs_0_0*_s1 + _rhs_1_0*(_Mr_0_0*_tmp5 - _tmp6*_tmp6) + _rhs_2_0*(-_Mr_0_0*0 + _tmp6*0))
+    _etad_2_0 = _inv*(_rhs_0_0*_s2 + _rhs_1_0*(-_Mr_0_0*0 + 0*_tmp6) + _rhs_2_0*(_Mr_0_0*_Mr_1_1 - 0*0))
+    return [_qdot_0_0, _qdot_1_0, psi_dot, theta_dot, phi_dot, _etad_0_0, _etad_1_0, _etad_2_0]
 
 
-def forward_dynamics(q, eta, tau, p):
-    r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
-
-    Returns shape (..., 8).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _tau, _p)
-    _, _, psi, theta, _, = _split(_q)
-    psi_dot, theta_dot, phi_dot, = _split(_eta)
-    m, r, g, = _split(_p)
-    # Intermediate terms (11)
+def _forward_dynamics_rows(_q, _eta, _tau, _p):
+    """forward_dynamics over states: each argument a list of one array (or scalar) per entry."""
+    _, _, psi, theta, _, = _q
+    psi_dot, theta_dot, phi_dot, = _eta
+    m, r, g, = _p
     _tmp0 = phi_dot*r
     _tmp1 = r**2
     _tmp2 = 2*theta
@@ -586,85 +692,98 @@ def forward_dynamics(q, eta, tau, p):
     _tmp8 = _tmp7*phi_dot
     _tmp9 = 5*psi_dot*np.sin(_tmp2)
     _tmp10 = _tmp3*theta_dot
-    # Outputs
-    _qdot = np.zeros(_batch + (5,))
-    _qdot[..., 0] = _tmp0*np.cos(psi)
-    _qdot[..., 1] = _tmp0*np.sin(psi)
-    _qdot[..., 2] = psi_dot
-    _qdot[..., 3] = theta_dot
-    _qdot[..., 4] = phi_dot
-    _Mr = np.zeros(_batch + (3, 3))
-    _Mr[..., 0, 0] = (7/8)*_tmp1*m - 5/8*_tmp3*np.cos(_tmp2)
-    _Mr[..., 0, 2] = _tmp6
-    _Mr[..., 1, 1] = (5/4)*_tmp3
-    _Mr[..., 2, 0] = _tmp6
-    _Mr[..., 2, 2] = _tmp5
-    _Vr = np.zeros(_batch + (3,))
-    _Vr[..., 0] = (1/4)*_tmp10*(2*_tmp8 + _tmp9)
-    _Vr[..., 1] = -1/8*_tmp3*psi_dot*(12*_tmp8 + _tmp9) - _tmp4*g*m*r
-    _Vr[..., 2] = (5/2)*_tmp10*_tmp7*psi_dot
-    _rhs = _tau - _Vr
-    # _etad = _Mr^-1 _rhs (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a1_0, _a1_1, _a1_2, _a2_0, _a2_1, _a2_2, = _split(_Mr.reshape(_batch + (9,)))
-    _b0_0, _b1_0, _b2_0, = _split(_rhs.reshape(_batch + (3,)))
-    _s0 = _a1_1*_a2_2 - _a1_2*_a2_1
-    _s1 = -_a1_0*_a2_2 + _a1_2*_a2_0
-    _s2 = _a1_0*_a2_1 - _a1_1*_a2_0
-    _det = _a0_0*_s0 + _a0_1*_s1 + _a0_2*_s2
+    _qdot_0_0 = _tmp0*np.cos(psi)
+    _qdot_1_0 = _tmp0*np.sin(psi)
+    _Mr_0_0 = (7/8)*_tmp1*m - 5/8*_tmp3*np.cos(_tmp2)
+    _Mr_1_1 = (5/4)*_tmp3
+    _Vr_0_0 = (1/4)*_tmp10*(2*_tmp8 + _tmp9)
+    _Vr_1_0 = -1/8*_tmp3*psi_dot*(12*_tmp8 + _tmp9) - _tmp4*g*m*r
+    _Vr_2_0 = (5/2)*_tmp10*_tmp7*psi_dot
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _rhs_2_0 = _tau[2] - _Vr_2_0
+    _s0 = _Mr_1_1*_tmp5 - 0*0
+    _s1 = -0*_tmp5 + 0*_tmp6
+    _s2 = 0*0 - _Mr_1_1*_tmp6
+    _det = _Mr_0_0*_s0 + 0*_s1 + _tmp6*_s2
     _inv = 1/_det
-    _etad = np.zeros(_batch + (3,))
-    _etad[..., 0] = _inv*(_b0_0*_s0 + _b1_0*(-_a0_1*_a2_2 + _a0_2*_a2_1) + _b2_0*(_a0_1*_a1_2 - _a0_2*_a1_1))
-    _etad[..., 1] = _inv*(_b0_0*_s1 + _b1_0*(_a0_0*_a2_2 - _a0_2*_a2_0) + _b2_0*(-_a0_0*_a1_2 + _a0_2*_a1_0))
-    _etad[..., 2] = _inv*(_b0_0*_s2 + _b1_0*(-_a0_0*_a2_1 + _a0_1*_a2_0) + _b2_0*(_a0_0*_a1_1 - _a0_1*_a1_0))
-    _out = np.concatenate([_qdot, _etad], axis=-1)
-    # Total ops: 46
-    return _out
+    _etad_0_0 = _inv*(_rhs_0_0*_s0 + _rhs_1_0*(-0*_tmp5 + _tmp6*0) + _rhs_2_0*(0*0 - _tmp6*_Mr_1_1))
+    _etad_1_0 = _inv*(_rhs_0_0*_s1 + _rhs_1_0*(_Mr_0_0*_tmp5 - _tmp6*_tmp6) + _rhs_2_0*(-_Mr_0_0*0 + _tmp6*0))
+    _etad_2_0 = _inv*(_rhs_0_0*_s2 + _rhs_1_0*(-_Mr_0_0*0 + 0*_tmp6) + _rhs_2_0*(_Mr_0_0*_Mr_1_1 - 0*0))
+    return [_qdot_0_0, _qdot_1_0, psi_dot, theta_dot, phi_dot, _etad_0_0, _etad_1_0, _etad_2_0]
+
+
+def forward_dynamics(q, eta, tau, p):
+    r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
+
+    Returns shape (..., 8). Operations after CSE: 46.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _tau = np.asarray(tau, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (8,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (8,))
+
+
+def _linearizing_torque_constants(_p):
+    """The terms of linearizing_torque that read the parameters alone."""
+    m, r, g, = _p
+    _tmp0 = r**2
+    _tmp2 = _tmp0*m
+    _tmp4 = (3/2)*_tmp2
+    _k0 = 7 / 8 * _tmp0 * m
+    _k1 = 5 / 8 * _tmp2
+    _Mr_1_1 = (5/4)*_tmp2
+    _k2 = -1 / 8 * _tmp2
+    return (_tmp0, _tmp2, _tmp4, _k0, _k1, _Mr_1_1, _k2,)
+
+
+#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
-    """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, g, = _p
-    _tmp0 = r**2
+    _c = _LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    _tmp0, _tmp2, _tmp4, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp1 = 2*theta
-    _tmp2 = _tmp0*m
     _tmp3 = math.sin(theta)
-    _tmp4 = (3/2)*_tmp2
     _tmp5 = _tmp3*_tmp4
     _tmp6 = math.cos(theta)
     _tmp7 = _tmp6*phi_dot
     _tmp8 = 5*psi_dot*math.sin(_tmp1)
     _tmp9 = _tmp2*theta_dot
-    _Mr = [[(7/8)*_tmp0*m - 5/8*_tmp2*math.cos(_tmp1), 0, _tmp5, ], [0, (5/4)*_tmp2, 0, ], [_tmp5, 0, _tmp4, ], ]
-    _Vr = [(1/4)*_tmp9*(2*_tmp7 + _tmp8), -1/8*_tmp2*psi_dot*(12*_tmp7 + _tmp8) - _tmp3*g*m*r, (5/2)*_tmp6*_tmp9*psi_dot, ]
-    _Mu = _matvec(_Mr, _u)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _Mr_0_0 = _k0 - _k1 * math.cos(_tmp1)
+    _Vr_0_0 = (1/4)*_tmp9*(2*_tmp7 + _tmp8)
+    _Vr_1_0 = _k2 * psi_dot * (12 * _tmp7 + _tmp8) - _tmp3 * g * m * r
+    _Vr_2_0 = (5/2)*_tmp6*_tmp9*psi_dot
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp5*_u[2]
+    _Mu_1_0 = _Mr_1_1*_u[1]
+    _Mu_2_0 = _tmp5*_u[0] + _tmp4*_u[2]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    _out_2_0 = _Mu_2_0 + _Vr_2_0
+    return [_out_0_0, _out_1_0, _out_2_0]
 
 
-def linearizing_torque(q, eta, u, p):
-    r"""Tau = S^T M S u + V' + G'.
-
-    Returns shape (..., 3).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _u, _p)
-    _, _, _, theta, _, = _split(_q)
-    psi_dot, theta_dot, phi_dot, = _split(_eta)
-    m, r, g, = _split(_p)
-    # Intermediate terms (10)
+def _linearizing_torque_rows(_q, _eta, _u, _p):
+    """linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, theta, _, = _q
+    psi_dot, theta_dot, phi_dot, = _eta
+    m, r, g, = _p
     _tmp0 = r**2
     _tmp1 = 2*theta
     _tmp2 = _tmp0*m
@@ -675,35 +794,75 @@ def linearizing_torque(q, eta, u, p):
     _tmp7 = _tmp6*phi_dot
     _tmp8 = 5*psi_dot*np.sin(_tmp1)
     _tmp9 = _tmp2*theta_dot
-    # Outputs
-    _Mr = np.zeros(_batch + (3, 3))
-    _Mr[..., 0, 0] = (7/8)*_tmp0*m - 5/8*_tmp2*np.cos(_tmp1)
-    _Mr[..., 0, 2] = _tmp5
-    _Mr[..., 1, 1] = (5/4)*_tmp2
-    _Mr[..., 2, 0] = _tmp5
-    _Mr[..., 2, 2] = _tmp4
-    _Vr = np.zeros(_batch + (3,))
-    _Vr[..., 0] = (1/4)*_tmp9*(2*_tmp7 + _tmp8)
-    _Vr[..., 1] = -1/8*_tmp2*psi_dot*(12*_tmp7 + _tmp8) - _tmp3*g*m*r
-    _Vr[..., 2] = (5/2)*_tmp6*_tmp9*psi_dot
-    _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 41
-    return _out
+    _Mr_0_0 = (7/8)*_tmp0*m - 5/8*_tmp2*np.cos(_tmp1)
+    _Mr_1_1 = (5/4)*_tmp2
+    _Vr_0_0 = (1/4)*_tmp9*(2*_tmp7 + _tmp8)
+    _Vr_1_0 = -1/8*_tmp2*psi_dot*(12*_tmp7 + _tmp8) - _tmp3*g*m*r
+    _Vr_2_0 = (5/2)*_tmp6*_tmp9*psi_dot
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp5*_u[2]
+    _Mu_1_0 = _Mr_1_1*_u[1]
+    _Mu_2_0 = _tmp5*_u[0] + _tmp4*_u[2]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    _out_2_0 = _Mu_2_0 + _Vr_2_0
+    return [_out_0_0, _out_1_0, _out_2_0]
+
+
+def linearizing_torque(q, eta, u, p):
+    r"""Tau = S^T M S u + V' + G'.
+
+    Returns shape (..., 3). Operations after CSE: 41.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _u = np.asarray(u, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (3,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (3,))
+
+
+def _potential_energy_constants(_p):
+    """The terms of potential_energy that read the parameters alone."""
+    m, r, g, = _p
+    _k0 = g * m * r
+    return (_k0,)
+
+
+#: (p, _potential_energy_constants(p)) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
 
 
 def _potential_energy_single(_q, _p):
-    """potential_energy for one state, arguments as lists of floats (same CSE as below)."""
+    """potential_energy for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     m, r, g, = _p
-    _out = [g*m*r*math.cos(theta), ]
-    return _out
+    _c = _POTENTIAL_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    _k0, = _c[1]
+    _out_0_0 = _k0 * math.cos(theta)
+    return [_out_0_0]
+
+
+def _potential_energy_rows(_q, _p):
+    """potential_energy over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, theta, _, = _q
+    m, r, g, = _p
+    _out_0_0 = g*m*r*np.cos(theta)
+    return [_out_0_0]
 
 
 def potential_energy(q, p):
     r"""Potential energy U(q) = -sum m g . p.
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -712,32 +871,47 @@ def potential_energy(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _potential_energy_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, _, theta, _, = _split(_q)
-    m, r, g, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = g*m*r*np.cos(theta)
-    # Total ops: 4
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_potential_energy_rows, (_q, _p,), ())
+
+
+def _gravity_constants(_p):
+    """The terms of gravity that read the parameters alone."""
+    m, r, g, = _p
+    _k0 = -g * m * r
+    return (_k0,)
+
+
+#: (p, _gravity_constants(p)) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, ())]
 
 
 def _gravity_single(_q, _p):
-    """gravity for one state, arguments as lists of floats (same CSE as below)."""
+    """gravity for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     m, r, g, = _p
-    _out = [0, 0, 0, -g*m*r*math.sin(theta), 0, ]
-    return _out
+    _c = _GRAVITY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    _k0, = _c[1]
+    _out_3_0 = _k0 * math.sin(theta)
+    return [0, 0, 0, _out_3_0, 0]
+
+
+def _gravity_rows(_q, _p):
+    """gravity over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, theta, _, = _q
+    m, r, g, = _p
+    _out_3_0 = -g*m*r*np.sin(theta)
+    return [0, 0, 0, _out_3_0, 0]
 
 
 def gravity(q, p):
     r"""Generalized gravity forces G(q) = dU/dq.
 
-    Returns shape (..., 5).
+    Returns shape (..., 5). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -746,32 +920,47 @@ def gravity(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _gravity_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, _, theta, _, = _split(_q)
-    m, r, g, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (5,))
-    _out[..., 3] = -g*m*r*np.sin(theta)
-    # Total ops: 5
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (5,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_gravity_rows, (_q, _p,), (5,))
+
+
+def _reduced_gravity_constants(_p):
+    """The terms of reduced_gravity that read the parameters alone."""
+    m, r, g, = _p
+    _k0 = -g * m * r
+    return (_k0,)
+
+
+#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
 
 
 def _reduced_gravity_single(_q, _p):
-    """reduced_gravity for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_gravity for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     m, r, g, = _p
-    _out = [0, -g*m*r*math.sin(theta), 0, ]
-    return _out
+    _c = _REDUCED_GRAVITY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    _k0, = _c[1]
+    _out_1_0 = _k0 * math.sin(theta)
+    return [0, _out_1_0, 0]
+
+
+def _reduced_gravity_rows(_q, _p):
+    """reduced_gravity over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, theta, _, = _q
+    m, r, g, = _p
+    _out_1_0 = -g*m*r*np.sin(theta)
+    return [0, _out_1_0, 0]
 
 
 def reduced_gravity(q, p):
     r"""Reduced gravity forces G' = S^T G.
 
-    Returns shape (..., 3).
+    Returns shape (..., 3). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -780,33 +969,36 @@ def reduced_gravity(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, _, theta, _, = _split(_q)
-    m, r, g, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (3,))
-    _out[..., 1] = -g*m*r*np.sin(theta)
-    # Total ops: 5
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (3,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_reduced_gravity_rows, (_q, _p,), (3,))
 
 
 def _observables_single(_q, _eta, _p):
-    """observables for one state, arguments as lists of floats (same CSE as below)."""
+    """observables for one state: arguments lists of floats, a list of floats returned."""
     x_c, y_c, psi, theta, _, = _q
     _, r, _, = _p
     _tmp0 = r*math.sin(theta)
-    _out = [x_c, y_c, _tmp0*math.sin(psi) + x_c, -_tmp0*math.cos(psi) + y_c, ]
-    return _out
+    _out_2_0 = _tmp0*math.sin(psi) + x_c
+    _out_3_0 = -_tmp0*math.cos(psi) + y_c
+    return [x_c, y_c, _out_2_0, _out_3_0]
+
+
+def _observables_rows(_q, _eta, _p):
+    """observables over states: each argument a list of one array (or scalar) per entry."""
+    x_c, y_c, psi, theta, _, = _q
+    _, r, _, = _p
+    _tmp0 = r*np.sin(theta)
+    _out_2_0 = _tmp0*np.sin(psi) + x_c
+    _out_3_0 = -_tmp0*np.cos(psi) + y_c
+    return [x_c, y_c, _out_2_0, _out_3_0]
 
 
 def observables(q, eta, p):
     r"""The model's observables and points (manifest observables), one flat vector.
 
-    Returns shape (..., 4).
+    Returns shape (..., 4). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -816,19 +1008,43 @@ def observables(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x_c, y_c, psi, theta, _, = _split(_q)
-    _, r, _, = _split(_p)
-    # Intermediate terms (1)
-    _tmp0 = r*np.sin(theta)
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = x_c
-    _out[..., 1] = y_c
-    _out[..., 2] = _tmp0*np.sin(psi) + x_c
-    _out[..., 3] = -_tmp0*np.cos(psi) + y_c
-    # Total ops: 8
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_observables_rows, (_q, _eta, _p,), (4,))
+
+
+def _rk4_step(_x, _tau, _p, _h):
+    """One classical RK4 step of h of [q', eta'] = forward_dynamics(q, eta, tau, p), tau held:
+    k1 = f(x), k2 = f(x + h/2 k1), k3 = f(x + h/2 k2), k4 = f(x + h k3),
+    x + h/6 (k1 + 2 k2 + 2 k3 + k4), in runtime/integrate.py:rk4_step's order of operations."""
+    _x0, _x1, _x2, _x3, _x4, _x5, _x6, _x7, = _x
+    _h2 = 0.5 * _h
+    _h6 = _h / 6.0
+    _a0, _a1, _a2, _a3, _a4, _a5, _a6, _a7, = _forward_dynamics_single(_x[:5], _x[5:], _tau, _p)
+    _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, = _forward_dynamics_single([_x0 + _h2 * _a0, _x1 + _h2 * _a1, _x2 + _h2 * _a2, _x3 + _h2 * _a3, _x4 + _h2 * _a4, ], [_x5 + _h2 * _a5, _x6 + _h2 * _a6, _x7 + _h2 * _a7, ], _tau, _p)
+    _c0, _c1, _c2, _c3, _c4, _c5, _c6, _c7, = _forward_dynamics_single([_x0 + _h2 * _b0, _x1 + _h2 * _b1, _x2 + _h2 * _b2, _x3 + _h2 * _b3, _x4 + _h2 * _b4, ], [_x5 + _h2 * _b5, _x6 + _h2 * _b6, _x7 + _h2 * _b7, ], _tau, _p)
+    _d0, _d1, _d2, _d3, _d4, _d5, _d6, _d7, = _forward_dynamics_single([_x0 + _h * _c0, _x1 + _h * _c1, _x2 + _h * _c2, _x3 + _h * _c3, _x4 + _h * _c4, ], [_x5 + _h * _c5, _x6 + _h * _c6, _x7 + _h * _c7, ], _tau, _p)
+    return [_x0 + _h6 * (_a0 + 2.0 * _b0 + 2.0 * _c0 + _d0), _x1 + _h6 * (_a1 + 2.0 * _b1 + 2.0 * _c1 + _d1), _x2 + _h6 * (_a2 + 2.0 * _b2 + 2.0 * _c2 + _d2), _x3 + _h6 * (_a3 + 2.0 * _b3 + 2.0 * _c3 + _d3), _x4 + _h6 * (_a4 + 2.0 * _b4 + 2.0 * _c4 + _d4), _x5 + _h6 * (_a5 + 2.0 * _b5 + 2.0 * _c5 + _d5), _x6 + _h6 * (_a6 + 2.0 * _b6 + 2.0 * _c6 + _d6), _x7 + _h6 * (_a7 + 2.0 * _b7 + 2.0 * _c7 + _d7), ]
+
+
+def rk4_forward_dynamics(q, eta, tau, p, dt, nsteps):
+    """States after each of ``nsteps`` RK4 steps of ``dt``, shape (k, 8), as the C
+    backend's: ``tau`` is (3,) (held over the whole horizon) or (nsteps, 3) (held per
+    step); ``k`` is ``nsteps`` unless the state became non-finite (then the finite rows only).
+    """
+    _x = np.concatenate([np.asarray(q, dtype=float), np.asarray(eta, dtype=float)]).tolist()
+    _tau = np.asarray(tau, dtype=float)
+    _taus = [_tau.tolist()] * nsteps if _tau.ndim == 1 else _tau.tolist()
+    _p = np.asarray(p, dtype=float).tolist()
+    _out = np.empty((nsteps, 8))
+    for _k in range(nsteps):
+        try:
+            _x = _rk4_step(_x, _taus[_k], _p, dt)
+        except (ZeroDivisionError, ValueError, OverflowError):  # inf or nan on NumPy's path
+            return _out[:_k]
+        _s = sum(_x)
+        if _s - _s != 0.0 and not all(math.isfinite(v) for v in _x):
+            return _out[:_k]
+        _out[_k] = _x
     return _out

@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:8fe52eabfdb8ff4d69fb0d052e17bb1eaa84ebd9a37360c7744228a9bb555176
+// inputs:   sha256:167afb86adfa53ffc3fdb066b0d931efc2c62edd63081b46e13c874f30a63d22
 // content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

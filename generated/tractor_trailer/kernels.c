@@ -2,8 +2,8 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:891f51e2163f51b7b7e78518c18a39e7c0ffeed0b6d2ebb92bd7d2ca02c276cd
-// content:  sha256:271499a9fbb7680a2271020a81e9602d2af7ec50501a6c34cc6d5df410e0a172
+// inputs:   sha256:6823c70ee86c3097899ade85d5573d685305e4633f9caa1db2f637bc6fcc4f7c
+// content:  sha256:7db0d89c99d8bfe1a05611fd4e61dfedfc1334b859043938a0d9ff1fee5a4637
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *
  * Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -15,6 +15,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 /* Block of states processed together by the batched entry points: inputs are transposed
    into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel

@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:891f51e2163f51b7b7e78518c18a39e7c0ffeed0b6d2ebb92bd7d2ca02c276cd
-# content:  sha256:e8f0d5e3b2442252f4db961c262622fa710b9317df9fee244045adeabd8ef32b
+# inputs:   sha256:6823c70ee86c3097899ade85d5573d685305e4633f9caa1db2f637bc6fcc4f7c
+# content:  sha256:439a9279efc647eac0991285bf5e691afacdec04acf53dd655c8049abd660d95
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -29,40 +29,33 @@ FAMILIES = {
 }
 
 
-def _batch_shape(*arrays):
-    """Broadcast shape of the leading (batch) axes; the common case of equal shapes is quick."""
-    shapes = [a.shape[:-1] for a in arrays]
-    if all(s == shapes[0] for s in shapes):
-        return shapes[0]
-    return np.broadcast_shapes(*shapes)
-
-
-def _split(a):
-    """The entries of the last axis, each with the batch shape (a 1-D array iterates directly)."""
-    return a if a.ndim == 1 else np.moveaxis(a, -1, 0)
+#: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
+#: length) stay in the cache.
+CHUNK = 2048
 
 
 def _sign(x):
     return float((x > 0) - (x < 0))
 
 
-def _add(a, b):
-    return [x + y for x, y in zip(a, b)]
-
-
-def _sub(a, b):
-    return [x - y for x, y in zip(a, b)]
-
-
-def _transpose(a):
-    return [list(row) for row in zip(*a)]
-
-
-def _matvec(a, x):
-    """a x for a list-of-rows matrix and a vector, or a matrix (a list of rows)."""
-    if x and isinstance(x[0], list):
-        return [[sum(r * c for r, c in zip(row, col)) for col in zip(*x)] for row in a]
-    return [sum(r * c for r, c in zip(row, x)) for row in a]
+def _batched(rows, args, shape):
+    """``rows`` (a kernel body over one array per entry) over the broadcast batch of ``args``,
+    CHUNK states per pass; returns shape batch + ``shape``. A 1-D argument is the same for
+    every state (its entries enter as NumPy scalars)."""
+    batch = np.broadcast_shapes(*(a.shape[:-1] for a in args))
+    n = math.prod(batch)
+    flat = [list(a) if a.ndim == 1 else
+            np.broadcast_to(a, batch + a.shape[-1:]).reshape(n, a.shape[-1]) for a in args]
+    width = math.prod(shape)
+    out = np.empty((n, width))
+    buf = np.empty((width, min(n, CHUNK)))
+    for s in range(0, n, CHUNK):
+        e = min(n, s + CHUNK)
+        res = rows(*(a if isinstance(a, list) else list(a[s:e].T.copy()) for a in flat))
+        for i, v in enumerate(res):
+            buf[i, :e - s] = v
+        out[s:e] = buf[:, :e - s].T
+    return out.reshape(batch + shape)
 
 
 KERNELS = {
@@ -94,25 +87,59 @@ KERNELS = {
 }
 
 
+def _mass_matrix_constants(_p):
+    """The terms of mass_matrix that read the parameters alone."""
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
+    _tmp0 = m0 + m1
+    _tmp1 = d0*m0
+    _k0 = -_tmp1
+    _tmp3 = d1 - e1
+    _k1 = _tmp3 * m1
+    _k2 = -_tmp3 * m1
+    _out_2_2 = J0 + d0**2*m0
+    _out_3_3 = J1 + d1**2*m1 - 2*d1*e1*m1 + e1**2*m1
+    return (_tmp0, _tmp1, _k0, _tmp3, _k1, _k2, _out_2_2, _out_3_3,)
+
+
+#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, ())]
+
+
 def _mass_matrix_single(_q, _p):
-    """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta0, theta1, = _q
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
+    _c = _MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    _tmp0, _tmp1, _k0, _tmp3, _k1, _k2, _out_2_2, _out_3_3, = _c[1]
+    _tmp2 = _k0 * math.sin(theta0)
+    _tmp4 = _k1 * math.sin(theta1)
+    _tmp5 = _tmp1*math.cos(theta0)
+    _tmp6 = _k2 * math.cos(theta1)
+    return [_tmp0, 0, _tmp2, _tmp4, 0, _tmp0, _tmp5, _tmp6, _tmp2, _tmp5, _out_2_2, 0, _tmp4, _tmp6, 0, _out_3_3]
+
+
+def _mass_matrix_rows(_q, _p):
+    """mass_matrix over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta0, theta1, = _q
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = m0 + m1
     _tmp1 = d0*m0
-    _tmp2 = -_tmp1*math.sin(theta0)
+    _tmp2 = -_tmp1*np.sin(theta0)
     _tmp3 = d1 - e1
-    _tmp4 = _tmp3*m1*math.sin(theta1)
-    _tmp5 = _tmp1*math.cos(theta0)
-    _tmp6 = -_tmp3*m1*math.cos(theta1)
-    _out = [[_tmp0, 0, _tmp2, _tmp4, ], [0, _tmp0, _tmp5, _tmp6, ], [_tmp2, _tmp5, J0 + d0**2*m0, 0, ], [_tmp4, _tmp6, 0, J1 + d1**2*m1 - 2*d1*e1*m1 + e1**2*m1, ], ]
-    return _out
+    _tmp4 = _tmp3*m1*np.sin(theta1)
+    _tmp5 = _tmp1*np.cos(theta0)
+    _tmp6 = -_tmp3*m1*np.cos(theta1)
+    _out_2_2 = J0 + d0**2*m0
+    _out_3_3 = J1 + d1**2*m1 - 2*d1*e1*m1 + e1**2*m1
+    return [_tmp0, 0, _tmp2, _tmp4, 0, _tmp0, _tmp5, _tmp6, _tmp2, _tmp5, _out_2_2, 0, _tmp4, _tmp6, 0, _out_3_3]
 
 
 def mass_matrix(q, p):
     r"""Mass matrix M(q).
 
-    Returns shape (..., 4, 4).
+    Returns shape (..., 4, 4). Operations after CSE: 28.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -121,54 +148,57 @@ def mass_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, theta0, theta1, = _split(_q)
-    m0, J0, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (7)
-    _tmp0 = m0 + m1
-    _tmp1 = d0*m0
-    _tmp2 = -_tmp1*np.sin(theta0)
-    _tmp3 = d1 - e1
-    _tmp4 = _tmp3*m1*np.sin(theta1)
-    _tmp5 = _tmp1*np.cos(theta0)
-    _tmp6 = -_tmp3*m1*np.cos(theta1)
-    # Outputs
-    _out = np.zeros(_batch + (4, 4))
-    _out[..., 0, 0] = _tmp0
-    _out[..., 0, 2] = _tmp2
-    _out[..., 0, 3] = _tmp4
-    _out[..., 1, 1] = _tmp0
-    _out[..., 1, 2] = _tmp5
-    _out[..., 1, 3] = _tmp6
-    _out[..., 2, 0] = _tmp2
-    _out[..., 2, 1] = _tmp5
-    _out[..., 2, 2] = J0 + d0**2*m0
-    _out[..., 3, 0] = _tmp4
-    _out[..., 3, 1] = _tmp6
-    _out[..., 3, 3] = J1 + d1**2*m1 - 2*d1*e1*m1 + e1**2*m1
-    # Total ops: 28
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+        return np.array(_res, dtype=float).reshape((4, 4))
+    return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
+
+
+def _bias_constants(_p):
+    """The terms of bias that read the parameters alone."""
+    m0, _, d0, m1, _, d1, e1, _, = _p
+    _k0 = d0 * m0
+    _tmp2 = d1 - e1
+    return (_k0, _tmp2,)
+
+
+#: (p, _bias_constants(p)) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, ())]
 
 
 def _bias_single(_q, _qd, _p):
-    """bias for one state, arguments as lists of floats (same CSE as below)."""
+    """bias for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta0, theta1, = _q
+    _, _, theta0_dot, theta1_dot, = _qd
+    m0, _, d0, m1, _, d1, e1, _, = _p
+    _c = _BIAS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    _k0, _tmp2, = _c[1]
+    _tmp0 = _k0 * theta0_dot ** 2
+    _tmp1 = theta1_dot**2
+    _out_0_0 = -_tmp0*math.cos(theta0) + _tmp1*_tmp2*m1*math.cos(theta1)
+    _out_1_0 = -_tmp0*math.sin(theta0) + _tmp1*_tmp2*m1*math.sin(theta1)
+    return [_out_0_0, _out_1_0, 0, 0]
+
+
+def _bias_rows(_q, _qd, _p):
+    """bias over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta0, theta1, = _q
     _, _, theta0_dot, theta1_dot, = _qd
     m0, _, d0, m1, _, d1, e1, _, = _p
     _tmp0 = d0*m0*theta0_dot**2
     _tmp1 = theta1_dot**2
     _tmp2 = d1 - e1
-    _out = [-_tmp0*math.cos(theta0) + _tmp1*_tmp2*m1*math.cos(theta1), -_tmp0*math.sin(theta0) + _tmp1*_tmp2*m1*math.sin(theta1), 0, 0, ]
-    return _out
+    _out_0_0 = -_tmp0*np.cos(theta0) + _tmp1*_tmp2*m1*np.cos(theta1)
+    _out_1_0 = -_tmp0*np.sin(theta0) + _tmp1*_tmp2*m1*np.sin(theta1)
+    return [_out_0_0, _out_1_0, 0, 0]
 
 
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 4).
+    Returns shape (..., 4). Operations after CSE: 19.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -178,36 +208,47 @@ def bias(q, qd, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _qd, _p)
-    _, _, theta0, theta1, = _split(_q)
-    _, _, theta0_dot, theta1_dot, = _split(_qd)
-    m0, _, d0, m1, _, d1, e1, _, = _split(_p)
-    # Intermediate terms (3)
-    _tmp0 = d0*m0*theta0_dot**2
-    _tmp1 = theta1_dot**2
-    _tmp2 = d1 - e1
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = -_tmp0*np.cos(theta0) + _tmp1*_tmp2*m1*np.cos(theta1)
-    _out[..., 1] = -_tmp0*np.sin(theta0) + _tmp1*_tmp2*m1*np.sin(theta1)
-    # Total ops: 19
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_bias_rows, (_q, _qd, _p,), (4,))
+
+
+def _input_matrix_constants(_p):
+    """The terms of input_matrix that read the parameters alone."""
+    _out_2_1 = 1
+    return (_out_2_1,)
+
+
+#: (p, _input_matrix_constants(p)) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _input_matrix_single(_q, _p):
-    """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, _, = _q
-    _out = [[math.cos(theta0), 0, ], [math.sin(theta0), 0, ], [0, 1, ], [0, 0, ], ]
-    return _out
+    _c = _INPUT_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    _out_2_1, = _c[1]
+    _out_0_0 = math.cos(theta0)
+    _out_1_0 = math.sin(theta0)
+    return [_out_0_0, 0, _out_1_0, 0, 0, _out_2_1, 0, 0]
+
+
+def _input_matrix_rows(_q, _p):
+    """input_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, _, = _q
+    _out_0_0 = np.cos(theta0)
+    _out_1_0 = np.sin(theta0)
+    _out_2_1 = 1
+    return [_out_0_0, 0, _out_1_0, 0, 0, _out_2_1, 0, 0]
 
 
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
-    Returns shape (..., 4, 2).
+    Returns shape (..., 4, 2). Operations after CSE: 2.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -216,33 +257,54 @@ def input_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, theta0, _, = _split(_q)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (4, 2))
-    _out[..., 0, 0] = np.cos(theta0)
-    _out[..., 1, 0] = np.sin(theta0)
-    _out[..., 2, 1] = 1
-    # Total ops: 2
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
+        return np.array(_res, dtype=float).reshape((4, 2))
+    return _batched(_input_matrix_rows, (_q, _p,), (4, 2))
+
+
+def _constraint_matrix_constants(_p):
+    """The terms of constraint_matrix that read the parameters alone."""
+    _, _, _, _, _, d1, _, _, = _p
+    _out_1_3 = -d1
+    return (_out_1_3,)
+
+
+#: (p, _constraint_matrix_constants(p)) of the latest parameter vector.
+_CONSTRAINT_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _constraint_matrix_single(_q, _p):
-    """constraint_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """constraint_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     _, _, _, _, _, d1, _, _, = _p
-    _out = [[-math.sin(theta0), math.cos(theta0), 0, 0, ], [-math.sin(theta1), math.cos(theta1), 0, -d1, ], ]
-    return _out
+    _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p))
+    _out_1_3, = _c[1]
+    _out_0_0 = -math.sin(theta0)
+    _out_0_1 = math.cos(theta0)
+    _out_1_0 = -math.sin(theta1)
+    _out_1_1 = math.cos(theta1)
+    return [_out_0_0, _out_0_1, 0, 0, _out_1_0, _out_1_1, 0, _out_1_3]
+
+
+def _constraint_matrix_rows(_q, _p):
+    """constraint_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, theta1, = _q
+    _, _, _, _, _, d1, _, _, = _p
+    _out_0_0 = -np.sin(theta0)
+    _out_0_1 = np.cos(theta0)
+    _out_1_0 = -np.sin(theta1)
+    _out_1_1 = np.cos(theta1)
+    _out_1_3 = -d1
+    return [_out_0_0, _out_0_1, 0, 0, _out_1_0, _out_1_1, 0, _out_1_3]
 
 
 def constraint_matrix(q, p):
     r"""Constraint matrix A(q).
 
-    Returns shape (..., 2, 4).
+    Returns shape (..., 2, 4). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -251,37 +313,51 @@ def constraint_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, theta0, theta1, = _split(_q)
-    _, _, _, _, _, d1, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (2, 4))
-    _out[..., 0, 0] = -np.sin(theta0)
-    _out[..., 0, 1] = np.cos(theta0)
-    _out[..., 1, 0] = -np.sin(theta1)
-    _out[..., 1, 1] = np.cos(theta1)
-    _out[..., 1, 3] = -d1
-    # Total ops: 7
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 4))[0]
+        return np.array(_res, dtype=float).reshape((2, 4))
+    return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
+
+
+def _constraint_residual_constants(_p):
+    """The terms of constraint_residual that read the parameters alone."""
+    _, _, _, _, _, d1, _, _, = _p
+    _k0 = -d1
+    return (_k0,)
+
+
+#: (p, _constraint_residual_constants(p)) of the latest parameter vector.
+_CONSTRAINT_RESIDUAL_CONSTANTS = [(None, ())]
 
 
 def _constraint_residual_single(_q, _qd, _p):
-    """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
+    """constraint_residual for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     x0_dot, y0_dot, _, theta1_dot, = _qd
     _, _, _, _, _, d1, _, _, = _p
-    _out = [-x0_dot*math.sin(theta0) + y0_dot*math.cos(theta0), -d1*theta1_dot - x0_dot*math.sin(theta1) + y0_dot*math.cos(theta1), ]
-    return _out
+    _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p))
+    _k0, = _c[1]
+    _out_0_0 = -x0_dot*math.sin(theta0) + y0_dot*math.cos(theta0)
+    _out_1_0 = _k0 * theta1_dot - x0_dot * math.sin(theta1) + y0_dot * math.cos(theta1)
+    return [_out_0_0, _out_1_0]
+
+
+def _constraint_residual_rows(_q, _qd, _p):
+    """constraint_residual over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, theta1, = _q
+    x0_dot, y0_dot, _, theta1_dot, = _qd
+    _, _, _, _, _, d1, _, _, = _p
+    _out_0_0 = -x0_dot*np.sin(theta0) + y0_dot*np.cos(theta0)
+    _out_1_0 = -d1*theta1_dot - x0_dot*np.sin(theta1) + y0_dot*np.cos(theta1)
+    return [_out_0_0, _out_1_0]
 
 
 def constraint_residual(q, qd, p):
     r"""Constraint residual A(q) q'.
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -291,34 +367,52 @@ def constraint_residual(q, qd, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _qd, _p)
-    _, _, theta0, theta1, = _split(_q)
-    x0_dot, y0_dot, _, theta1_dot, = _split(_qd)
-    _, _, _, _, _, d1, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -x0_dot*np.sin(theta0) + y0_dot*np.cos(theta0)
-    _out[..., 1] = -d1*theta1_dot - x0_dot*np.sin(theta1) + y0_dot*np.cos(theta1)
-    # Total ops: 12
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
+
+
+def _null_space_constants(_p):
+    """The terms of null_space that read the parameters alone."""
+    _, _, _, _, _, d1, _, _, = _p
+    _out_2_1 = 1
+    return (_out_2_1,)
+
+
+#: (p, _null_space_constants(p)) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, ())]
 
 
 def _null_space_single(_q, _p):
-    """null_space for one state, arguments as lists of floats (same CSE as below)."""
+    """null_space for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     _, _, _, _, _, d1, _, _, = _p
-    _out = [[math.cos(theta0), 0, ], [math.sin(theta0), 0, ], [0, 1, ], [math.sin(theta0 - theta1)/d1, 0, ], ]
-    return _out
+    _c = _NULL_SPACE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    _out_2_1, = _c[1]
+    _out_0_0 = math.cos(theta0)
+    _out_1_0 = math.sin(theta0)
+    _out_3_0 = math.sin(theta0 - theta1)/d1
+    return [_out_0_0, 0, _out_1_0, 0, 0, _out_2_1, _out_3_0, 0]
+
+
+def _null_space_rows(_q, _p):
+    """null_space over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, theta1, = _q
+    _, _, _, _, _, d1, _, _, = _p
+    _out_0_0 = np.cos(theta0)
+    _out_1_0 = np.sin(theta0)
+    _out_2_1 = 1
+    _out_3_0 = np.sin(theta0 - theta1)/d1
+    return [_out_0_0, 0, _out_1_0, 0, 0, _out_2_1, _out_3_0, 0]
 
 
 def null_space(q, p):
     r"""Null-space basis S(q), q' = S eta.
 
-    Returns shape (..., 4, 2).
+    Returns shape (..., 4, 2). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -327,39 +421,58 @@ def null_space(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, theta0, theta1, = _split(_q)
-    _, _, _, _, _, d1, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (4, 2))
-    _out[..., 0, 0] = np.cos(theta0)
-    _out[..., 1, 0] = np.sin(theta0)
-    _out[..., 2, 1] = 1
-    _out[..., 3, 0] = np.sin(theta0 - theta1)/d1
-    # Total ops: 5
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
+        return np.array(_res, dtype=float).reshape((4, 2))
+    return _batched(_null_space_rows, (_q, _p,), (4, 2))
+
+
+def _reduced_mass_matrix_constants(_p):
+    """The terms of reduced_mass_matrix that read the parameters alone."""
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
+    _tmp0 = (1/2)*m1
+    _tmp1 = 1/d1**2
+    _tmp2 = J1*_tmp1
+    _tmp3 = _tmp1*e1**2
+    _k0 = _tmp0 * _tmp3 + _tmp0 + 1 / 2 * _tmp2 + m0
+    _k1 = 1 / 2 * (-_tmp2 - _tmp3 * m1 + m1)
+    _out_1_1 = J0 + d0**2*m0
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _k0, _k1, _out_1_1,)
+
+
+#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _reduced_mass_matrix_single(_q, _p):
-    """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta0, theta1, = _q
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
+    _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    _tmp0, _tmp1, _tmp2, _tmp3, _k0, _k1, _out_1_1, = _c[1]
+    _out_0_0 = _k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)
+    return [_out_0_0, 0, 0, _out_1_1]
+
+
+def _reduced_mass_matrix_rows(_q, _p):
+    """reduced_mass_matrix over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta0, theta1, = _q
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = (1/2)*m1
     _tmp1 = 1/d1**2
     _tmp2 = J1*_tmp1
     _tmp3 = _tmp1*e1**2
-    _out = [[_tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + m0 + (1/2)*(-_tmp2 - _tmp3*m1 + m1)*math.cos(2*theta0 - 2*theta1), 0, ], [0, J0 + d0**2*m0, ], ]
-    return _out
+    _out_0_0 = _tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + m0 + (1/2)*(-_tmp2 - _tmp3*m1 + m1)*np.cos(2*theta0 - 2*theta1)
+    _out_1_1 = J0 + d0**2*m0
+    return [_out_0_0, 0, 0, _out_1_1]
 
 
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
-    Returns shape (..., 2, 2).
+    Returns shape (..., 2, 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -368,27 +481,45 @@ def reduced_mass_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, theta0, theta1, = _split(_q)
-    m0, J0, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (4)
-    _tmp0 = (1/2)*m1
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
+
+
+def _reduced_bias_constants(_p):
+    """The terms of reduced_bias that read the parameters alone."""
+    m0, _, d0, m1, J1, d1, e1, _, = _p
+    _tmp0 = d0*m0
     _tmp1 = 1/d1**2
-    _tmp2 = J1*_tmp1
-    _tmp3 = _tmp1*e1**2
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = _tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + m0 + (1/2)*(-_tmp2 - _tmp3*m1 + m1)*np.cos(2*theta0 - 2*theta1)
-    _out[..., 1, 1] = J0 + d0**2*m0
-    # Total ops: 24
-    return _out
+    _tmp2 = J1*_tmp1 + _tmp1*e1**2*m1 - m1
+    _k0 = -_tmp0
+    _k1 = 1 / 2 * _tmp2
+    _k2 = -_tmp2
+    return (_tmp0, _tmp1, _tmp2, _k0, _k1, _k2,)
+
+
+#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, ())]
 
 
 def _reduced_bias_single(_q, _eta, _p):
-    """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_bias for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta0, theta1, = _q
+    v, w, = _eta
+    m0, _, d0, m1, J1, d1, e1, _, = _p
+    _c = _REDUCED_BIAS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    _tmp0, _tmp1, _tmp2, _k0, _k1, _k2, = _c[1]
+    _tmp3 = v*w
+    _out_0_0 = _k0 * w ** 2 + _k1 * _tmp3 * math.sin(2 * theta0 - 2 * theta1) + 1 / 4 * v ** 2 * (_k2 * math.cos(theta0 - theta1) + _tmp2 * math.cos(3 * theta0 - 3 * theta1)) / d1
+    _out_1_0 = _tmp0*_tmp3
+    return [_out_0_0, _out_1_0]
+
+
+def _reduced_bias_rows(_q, _eta, _p):
+    """reduced_bias over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
     m0, _, d0, m1, J1, d1, e1, _, = _p
@@ -396,14 +527,15 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp1 = 1/d1**2
     _tmp2 = J1*_tmp1 + _tmp1*e1**2*m1 - m1
     _tmp3 = v*w
-    _out = [-_tmp0*w**2 + (1/2)*_tmp2*_tmp3*math.sin(2*theta0 - 2*theta1) + (1/4)*v**2*(-_tmp2*math.cos(theta0 - theta1) + _tmp2*math.cos(3*theta0 - 3*theta1))/d1, _tmp0*_tmp3, ]
-    return _out
+    _out_0_0 = -_tmp0*w**2 + (1/2)*_tmp2*_tmp3*np.sin(2*theta0 - 2*theta1) + (1/4)*v**2*(-_tmp2*np.cos(theta0 - theta1) + _tmp2*np.cos(3*theta0 - 3*theta1))/d1
+    _out_1_0 = _tmp0*_tmp3
+    return [_out_0_0, _out_1_0]
 
 
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 35.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -413,41 +545,55 @@ def reduced_bias(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta0, theta1, = _split(_q)
-    v, w, = _split(_eta)
-    m0, _, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (4)
-    _tmp0 = d0*m0
-    _tmp1 = 1/d1**2
-    _tmp2 = J1*_tmp1 + _tmp1*e1**2*m1 - m1
-    _tmp3 = v*w
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -_tmp0*w**2 + (1/2)*_tmp2*_tmp3*np.sin(2*theta0 - 2*theta1) + (1/4)*v**2*(-_tmp2*np.cos(theta0 - theta1) + _tmp2*np.cos(3*theta0 - 3*theta1))/d1
-    _out[..., 1] = _tmp0*_tmp3
-    # Total ops: 35
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
+
+
+def _kinetic_energy_constants(_p):
+    """The terms of kinetic_energy that read the parameters alone."""
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
+    _tmp0 = 1/d1**2
+    _tmp1 = J1*_tmp0 + _tmp0*e1**2*m1
+    _k0 = _tmp1 + 2 * m0 + m1
+    _k1 = -_tmp1 + m1
+    _k2 = J0 + d0 ** 2 * m0
+    return (_tmp0, _tmp1, _k0, _k1, _k2,)
+
+
+#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, ())]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
-    """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
+    """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta0, theta1, = _q
+    v, w, = _eta
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
+    _c = _KINETIC_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    _tmp0, _tmp1, _k0, _k1, _k2, = _c[1]
+    _out_0_0 = 1 / 4 * v ** 2 * (_k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)) + 1 / 2 * w ** 2 * _k2
+    return [_out_0_0]
+
+
+def _kinetic_energy_rows(_q, _eta, _p):
+    """kinetic_energy over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1**2
     _tmp1 = J1*_tmp0 + _tmp0*e1**2*m1
-    _out = [(1/4)*v**2*(_tmp1 + 2*m0 + m1 + (-_tmp1 + m1)*math.cos(2*theta0 - 2*theta1)) + (1/2)*w**2*(J0 + d0**2*m0), ]
-    return _out
+    _out_0_0 = (1/4)*v**2*(_tmp1 + 2*m0 + m1 + (-_tmp1 + m1)*np.cos(2*theta0 - 2*theta1)) + (1/2)*w**2*(J0 + d0**2*m0)
+    return [_out_0_0]
 
 
 def kinetic_energy(q, eta, p):
     r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 27.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -457,25 +603,63 @@ def kinetic_energy(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta0, theta1, = _split(_q)
-    v, w, = _split(_eta)
-    m0, J0, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (2)
-    _tmp0 = 1/d1**2
-    _tmp1 = J1*_tmp0 + _tmp0*e1**2*m1
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = (1/4)*v**2*(_tmp1 + 2*m0 + m1 + (-_tmp1 + m1)*np.cos(2*theta0 - 2*theta1)) + (1/2)*w**2*(J0 + d0**2*m0)
-    # Total ops: 27
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+
+
+def _forward_dynamics_constants(_p):
+    """The terms of forward_dynamics that read the parameters alone."""
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
+    _tmp0 = 1/d1
+    _tmp2 = (1/2)*m1
+    _tmp3 = 1/d1**2
+    _tmp4 = J1*_tmp3
+    _tmp5 = _tmp3*e1**2
+    _tmp7 = _tmp4 + _tmp5*m1 - m1
+    _tmp8 = -_tmp7
+    _tmp9 = d0*m0
+    _k0 = _tmp2 * _tmp5 + _tmp2 + 1 / 2 * _tmp4
+    _k1 = 1 / 2 * _tmp8
+    _Mr_1_1 = J0 + d0**2*m0
+    _k2 = 1 / 4 * _tmp0
+    return (_tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _k0, _k1, _Mr_1_1, _k2,)
+
+
+#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
-    """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
+    """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta0, theta1, = _q
+    v, w, = _eta
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
+    _c = _FORWARD_DYNAMICS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    _tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _k0, _k1, _Mr_1_1, _k2, = _c[1]
+    _tmp1 = theta0 - theta1
+    _tmp6 = 2*theta0 - 2*theta1
+    _tmp10 = v*w
+    _qdot_0_0 = v*math.cos(theta0)
+    _qdot_1_0 = v*math.sin(theta0)
+    _qdot_3_0 = _tmp0*v*math.sin(_tmp1)
+    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6) + m0
+    _Vr_0_0 = _k2 * v ** 2 * (_tmp7 * math.cos(3 * theta0 - 3 * theta1) + _tmp8 * math.cos(_tmp1)) + 1 / 2 * _tmp10 * _tmp7 * math.sin(_tmp6) - _tmp9 * w ** 2
+    _Vr_1_0 = _tmp10*_tmp9
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _det = _Mr_0_0*_Mr_1_1 - 0*0
+    _inv = 1/_det
+    _etad_0_0 = _inv*(-0*_rhs_1_0 + _Mr_1_1*_rhs_0_0)
+    _etad_1_0 = _inv*(_Mr_0_0*_rhs_1_0 - 0*_rhs_0_0)
+    return [_qdot_0_0, _qdot_1_0, w, _qdot_3_0, _etad_0_0, _etad_1_0]
+
+
+def _forward_dynamics_rows(_q, _eta, _tau, _p):
+    """forward_dynamics over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
@@ -490,27 +674,26 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp8 = -_tmp7
     _tmp9 = d0*m0
     _tmp10 = v*w
-    _qdot = [v*math.cos(theta0), v*math.sin(theta0), w, _tmp0*v*math.sin(_tmp1), ]
-    _Mr = [[_tmp2*_tmp5 + _tmp2 + (1/2)*_tmp4 + (1/2)*_tmp8*math.cos(_tmp6) + m0, 0, ], [0, J0 + d0**2*m0, ], ]
-    _Vr = [(1/4)*_tmp0*v**2*(_tmp7*math.cos(3*theta0 - 3*theta1) + _tmp8*math.cos(_tmp1)) + (1/2)*_tmp10*_tmp7*math.sin(_tmp6) - _tmp9*w**2, _tmp10*_tmp9, ]
-    _rhs = _sub(_tau, _Vr)
-    _a0_0 = _Mr[0][0]
-    _a0_1 = _Mr[0][1]
-    _b0_0 = _rhs[0]
-    _a1_0 = _Mr[1][0]
-    _a1_1 = _Mr[1][1]
-    _b1_0 = _rhs[1]
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _qdot_0_0 = v*np.cos(theta0)
+    _qdot_1_0 = v*np.sin(theta0)
+    _qdot_3_0 = _tmp0*v*np.sin(_tmp1)
+    _Mr_0_0 = _tmp2*_tmp5 + _tmp2 + (1/2)*_tmp4 + (1/2)*_tmp8*np.cos(_tmp6) + m0
+    _Mr_1_1 = J0 + d0**2*m0
+    _Vr_0_0 = (1/4)*_tmp0*v**2*(_tmp7*np.cos(3*theta0 - 3*theta1) + _tmp8*np.cos(_tmp1)) + (1/2)*_tmp10*_tmp7*np.sin(_tmp6) - _tmp9*w**2
+    _Vr_1_0 = _tmp10*_tmp9
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _det = _Mr_0_0*_Mr_1_1 - 0*0
     _inv = 1/_det
-    _etad = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    _out = _qdot + _etad
-    return _out
+    _etad_0_0 = _inv*(-0*_rhs_1_0 + _Mr_1_1*_rhs_0_0)
+    _etad_1_0 = _inv*(_Mr_0_0*_rhs_1_0 - 0*_rhs_0_0)
+    return [_qdot_0_0, _qdot_1_0, w, _qdot_3_0, _etad_0_0, _etad_1_0]
 
 
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
-    Returns shape (..., 6).
+    Returns shape (..., 6). Operations after CSE: 57.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -521,53 +704,56 @@ def forward_dynamics(q, eta, tau, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _tau, _p)
-    _, _, theta0, theta1, = _split(_q)
-    v, w, = _split(_eta)
-    m0, J0, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (11)
-    _tmp0 = 1/d1
-    _tmp1 = theta0 - theta1
-    _tmp2 = (1/2)*m1
-    _tmp3 = 1/d1**2
-    _tmp4 = J1*_tmp3
-    _tmp5 = _tmp3*e1**2
-    _tmp6 = 2*theta0 - 2*theta1
-    _tmp7 = _tmp4 + _tmp5*m1 - m1
-    _tmp8 = -_tmp7
-    _tmp9 = d0*m0
-    _tmp10 = v*w
-    # Outputs
-    _qdot = np.zeros(_batch + (4,))
-    _qdot[..., 0] = v*np.cos(theta0)
-    _qdot[..., 1] = v*np.sin(theta0)
-    _qdot[..., 2] = w
-    _qdot[..., 3] = _tmp0*v*np.sin(_tmp1)
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp2*_tmp5 + _tmp2 + (1/2)*_tmp4 + (1/2)*_tmp8*np.cos(_tmp6) + m0
-    _Mr[..., 1, 1] = J0 + d0**2*m0
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = (1/4)*_tmp0*v**2*(_tmp7*np.cos(3*theta0 - 3*theta1) + _tmp8*np.cos(_tmp1)) + (1/2)*_tmp10*_tmp7*np.sin(_tmp6) - _tmp9*w**2
-    _Vr[..., 1] = _tmp10*_tmp9
-    _rhs = _tau - _Vr
-    # _etad = _Mr^-1 _rhs (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Mr.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(_rhs.reshape(_batch + (2,)))
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
-    _inv = 1/_det
-    _etad = np.zeros(_batch + (2,))
-    _etad[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    _etad[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    _out = np.concatenate([_qdot, _etad], axis=-1)
-    # Total ops: 57
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (6,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (6,))
+
+
+def _linearizing_torque_constants(_p):
+    """The terms of linearizing_torque that read the parameters alone."""
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
+    _tmp0 = (1/2)*m1
+    _tmp1 = 1/d1**2
+    _tmp2 = J1*_tmp1
+    _tmp3 = _tmp1*e1**2
+    _tmp5 = _tmp2 + _tmp3*m1 - m1
+    _tmp6 = -_tmp5
+    _tmp7 = d0*m0
+    _k0 = _tmp0 * _tmp3 + _tmp0 + 1 / 2 * _tmp2
+    _k1 = 1 / 2 * _tmp6
+    _Mr_1_1 = J0 + d0**2*m0
+    _k2 = 1 / 2 * _tmp5
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _k0, _k1, _Mr_1_1, _k2,)
+
+
+#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
-    """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta0, theta1, = _q
+    v, w, = _eta
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
+    _c = _LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    _tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _k0, _k1, _Mr_1_1, _k2, = _c[1]
+    _tmp4 = 2*theta0 - 2*theta1
+    _tmp8 = v*w
+    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp4) + m0
+    _Vr_0_0 = _k2 * _tmp8 * math.sin(_tmp4) - _tmp7 * w ** 2 + 1 / 4 * v ** 2 * (_tmp5 * math.cos(3 * theta0 - 3 * theta1) + _tmp6 * math.cos(theta0 - theta1)) / d1
+    _Vr_1_0 = _tmp7*_tmp8
+    _Mu_0_0 = _Mr_0_0*_u[0]
+    _Mu_1_0 = _Mr_1_1*_u[1]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
+
+
+def _linearizing_torque_rows(_q, _eta, _u, _p):
+    """linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
@@ -580,17 +766,21 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp6 = -_tmp5
     _tmp7 = d0*m0
     _tmp8 = v*w
-    _Mr = [[_tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + (1/2)*_tmp6*math.cos(_tmp4) + m0, 0, ], [0, J0 + d0**2*m0, ], ]
-    _Vr = [(1/2)*_tmp5*_tmp8*math.sin(_tmp4) - _tmp7*w**2 + (1/4)*v**2*(_tmp5*math.cos(3*theta0 - 3*theta1) + _tmp6*math.cos(theta0 - theta1))/d1, _tmp7*_tmp8, ]
-    _Mu = _matvec(_Mr, _u)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _Mr_0_0 = _tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + (1/2)*_tmp6*np.cos(_tmp4) + m0
+    _Mr_1_1 = J0 + d0**2*m0
+    _Vr_0_0 = (1/2)*_tmp5*_tmp8*np.sin(_tmp4) - _tmp7*w**2 + (1/4)*v**2*(_tmp5*np.cos(3*theta0 - 3*theta1) + _tmp6*np.cos(theta0 - theta1))/d1
+    _Vr_1_0 = _tmp7*_tmp8
+    _Mu_0_0 = _Mr_0_0*_u[0]
+    _Mu_1_0 = _Mr_1_1*_u[1]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
 
 
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 49.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -601,38 +791,14 @@ def linearizing_torque(q, eta, u, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _u, _p)
-    _, _, theta0, theta1, = _split(_q)
-    v, w, = _split(_eta)
-    m0, J0, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (9)
-    _tmp0 = (1/2)*m1
-    _tmp1 = 1/d1**2
-    _tmp2 = J1*_tmp1
-    _tmp3 = _tmp1*e1**2
-    _tmp4 = 2*theta0 - 2*theta1
-    _tmp5 = _tmp2 + _tmp3*m1 - m1
-    _tmp6 = -_tmp5
-    _tmp7 = d0*m0
-    _tmp8 = v*w
-    # Outputs
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + (1/2)*_tmp6*np.cos(_tmp4) + m0
-    _Mr[..., 1, 1] = J0 + d0**2*m0
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = (1/2)*_tmp5*_tmp8*np.sin(_tmp4) - _tmp7*w**2 + (1/4)*v**2*(_tmp5*np.cos(3*theta0 - 3*theta1) + _tmp6*np.cos(theta0 - theta1))/d1
-    _Vr[..., 1] = _tmp7*_tmp8
-    _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 49
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
 
 
 def _lookahead_output_single(_q, _eta, _p):
-    """lookahead_output for one state, arguments as lists of floats (same CSE as below)."""
+    """lookahead_output for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta0, _, = _q
     v, w, = _eta
     _, _, _, _, _, _, _, L, = _p
@@ -640,14 +806,33 @@ def _lookahead_output_single(_q, _eta, _p):
     _tmp1 = L*_tmp0
     _tmp2 = math.sin(theta0)
     _tmp3 = L*_tmp2
-    _out = [_tmp1 + x0, _tmp3 + y0, _tmp0*v - _tmp3*w, _tmp1*w + _tmp2*v, ]
-    return _out
+    _out_0_0 = _tmp1 + x0
+    _out_1_0 = _tmp3 + y0
+    _out_2_0 = _tmp0*v - _tmp3*w
+    _out_3_0 = _tmp1*w + _tmp2*v
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
+
+
+def _lookahead_output_rows(_q, _eta, _p):
+    """lookahead_output over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta0, _, = _q
+    v, w, = _eta
+    _, _, _, _, _, _, _, L, = _p
+    _tmp0 = np.cos(theta0)
+    _tmp1 = L*_tmp0
+    _tmp2 = np.sin(theta0)
+    _tmp3 = L*_tmp2
+    _out_0_0 = _tmp1 + x0
+    _out_1_0 = _tmp3 + y0
+    _out_2_0 = _tmp0*v - _tmp3*w
+    _out_3_0 = _tmp1*w + _tmp2*v
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
 def lookahead_output(q, eta, p):
     r"""Point $L$ ahead of the tractor axle: outputs and derivatives below r.
 
-    Returns shape (..., 4).
+    Returns shape (..., 4). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -657,42 +842,53 @@ def lookahead_output(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x0, y0, theta0, _, = _split(_q)
-    v, w, = _split(_eta)
-    _, _, _, _, _, _, _, L, = _split(_p)
-    # Intermediate terms (4)
-    _tmp0 = np.cos(theta0)
-    _tmp1 = L*_tmp0
-    _tmp2 = np.sin(theta0)
-    _tmp3 = L*_tmp2
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = _tmp1 + x0
-    _out[..., 1] = _tmp3 + y0
-    _out[..., 2] = _tmp0*v - _tmp3*w
-    _out[..., 3] = _tmp1*w + _tmp2*v
-    # Total ops: 12
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_lookahead_output_rows, (_q, _eta, _p,), (4,))
+
+
+def _lookahead_decoupling_constants(_p):
+    """The terms of lookahead_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, _, L, = _p
+    _k0 = -L
+    return (_k0,)
+
+
+#: (p, _lookahead_decoupling_constants(p)) of the latest parameter vector.
+_LOOKAHEAD_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _lookahead_decoupling_single(_q, _eta, _p):
-    """lookahead_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """lookahead_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, _, = _q
     _, _, _, _, _, _, _, L, = _p
+    _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p))
+    _k0, = _c[1]
     _tmp0 = math.cos(theta0)
     _tmp1 = math.sin(theta0)
-    _out = [[_tmp0, -L*_tmp1, ], [_tmp1, L*_tmp0, ], ]
-    return _out
+    _out_0_1 = _k0 * _tmp1
+    _out_1_1 = L*_tmp0
+    return [_tmp0, _out_0_1, _tmp1, _out_1_1]
+
+
+def _lookahead_decoupling_rows(_q, _eta, _p):
+    """lookahead_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, _, = _q
+    _, _, _, _, _, _, _, L, = _p
+    _tmp0 = np.cos(theta0)
+    _tmp1 = np.sin(theta0)
+    _out_0_1 = -L*_tmp1
+    _out_1_1 = L*_tmp0
+    return [_tmp0, _out_0_1, _tmp1, _out_1_1]
 
 
 def lookahead_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (lookahead).
 
-    Returns shape (..., 2, 2).
+    Returns shape (..., 2, 2). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -702,41 +898,42 @@ def lookahead_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta0, _, = _split(_q)
-    _, _, _, _, _, _, _, L, = _split(_p)
-    # Intermediate terms (2)
-    _tmp0 = np.cos(theta0)
-    _tmp1 = np.sin(theta0)
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = _tmp0
-    _out[..., 0, 1] = -L*_tmp1
-    _out[..., 1, 0] = _tmp1
-    _out[..., 1, 1] = L*_tmp0
-    # Total ops: 5
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_lookahead_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
 def _lookahead_drift_single(_q, _eta, _p):
-    """lookahead_drift for one state, arguments as lists of floats (same CSE as below)."""
+    """lookahead_drift for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, _, = _q
     v, w, = _eta
     _, _, _, _, _, _, _, L, = _p
     _tmp0 = math.sin(theta0)
     _tmp1 = math.cos(theta0)
     _tmp2 = L*w**2
-    _out = [-_tmp0*v*w - _tmp1*_tmp2, -_tmp0*_tmp2 + _tmp1*v*w, ]
-    return _out
+    _out_0_0 = -_tmp0*v*w - _tmp1*_tmp2
+    _out_1_0 = -_tmp0*_tmp2 + _tmp1*v*w
+    return [_out_0_0, _out_1_0]
+
+
+def _lookahead_drift_rows(_q, _eta, _p):
+    """lookahead_drift over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, _, = _q
+    v, w, = _eta
+    _, _, _, _, _, _, _, L, = _p
+    _tmp0 = np.sin(theta0)
+    _tmp1 = np.cos(theta0)
+    _tmp2 = L*w**2
+    _out_0_0 = -_tmp0*v*w - _tmp1*_tmp2
+    _out_1_0 = -_tmp0*_tmp2 + _tmp1*v*w
+    return [_out_0_0, _out_1_0]
 
 
 def lookahead_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (lookahead).
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -746,36 +943,28 @@ def lookahead_drift(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta0, _, = _split(_q)
-    v, w, = _split(_eta)
-    _, _, _, _, _, _, _, L, = _split(_p)
-    # Intermediate terms (3)
-    _tmp0 = np.sin(theta0)
-    _tmp1 = np.cos(theta0)
-    _tmp2 = L*w**2
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -_tmp0*v*w - _tmp1*_tmp2
-    _out[..., 1] = -_tmp0*_tmp2 + _tmp1*v*w
-    # Total ops: 13
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_lookahead_drift_rows, (_q, _eta, _p,), (2,))
 
 
 def _lookahead_det_decoupling_single(_q, _eta, _p):
-    """lookahead_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """lookahead_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, _, L, = _p
-    _out = [L, ]
-    return _out
+    return [L]
+
+
+def _lookahead_det_decoupling_rows(_q, _eta, _p):
+    """lookahead_det_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, _, _, _, L, = _p
+    return [L]
 
 
 def lookahead_det_decoupling(q, eta, p):
     r"""Det Phi (lookahead).
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -785,30 +974,28 @@ def lookahead_det_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, _, _, _, L, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = L
-    # Total ops: 0
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_lookahead_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
 def _lookahead_det_factors_single(_q, _eta, _p):
-    """lookahead_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    """lookahead_det_factors for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, _, L, = _p
-    _out = [L, ]
-    return _out
+    return [L]
+
+
+def _lookahead_det_factors_rows(_q, _eta, _p):
+    """lookahead_det_factors over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, _, _, _, L, = _p
+    return [L]
 
 
 def lookahead_det_factors(q, eta, p):
     r"""Factors of det Phi (lookahead), ordered as the manifest's singular_set.
 
-    Returns shape (..., 1).
+    Returns shape (..., 1). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -818,29 +1005,26 @@ def lookahead_det_factors(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, _, _, _, L, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = L
-    # Total ops: 0
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (1,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_lookahead_det_factors_rows, (_q, _eta, _p,), (1,))
 
 
 def _lookahead_det_factors_D_q_single(_q, _eta, _p):
-    """lookahead_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    _out = [[0, 0, 0, 0, ], ]
-    return _out
+    """lookahead_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
+    return [0, 0, 0, 0]
+
+
+def _lookahead_det_factors_D_q_rows(_q, _eta, _p):
+    """lookahead_det_factors_D_q over states: each argument a list of one array (or scalar) per entry."""
+    return [0, 0, 0, 0]
 
 
 def lookahead_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (lookahead) with respect to q.
 
-    Returns shape (..., 1, 4).
+    Returns shape (..., 1, 4). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -850,24 +1034,76 @@ def lookahead_det_factors_D_q(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1, 4))
-    # Total ops: 0
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (1, 4))[0]
+        return np.array(_res, dtype=float).reshape((1, 4))
+    return _batched(_lookahead_det_factors_D_q_rows, (_q, _eta, _p,), (1, 4))
+
+
+def _lookahead_linearizing_torque_constants(_p):
+    """The terms of lookahead_linearizing_torque that read the parameters alone."""
+    m0, J0, d0, m1, J1, d1, e1, L, = _p
+    _tmp6 = (1/2)*m1
+    _tmp7 = 1/d1**2
+    _tmp8 = J1*_tmp7
+    _tmp9 = _tmp7*e1**2
+    _tmp11 = _tmp8 + _tmp9*m1 - m1
+    _tmp12 = -_tmp11
+    _tmp13 = d0*m0
+    _k0 = 1 / 2 * _tmp12
+    _k1 = _tmp6 * _tmp9
+    _k2 = 1 / 2 * _tmp8
+    _Mr_1_1 = J0 + d0**2*m0
+    _k3 = 1 / 2 * _tmp11
+    return (_tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _k0, _k1, _k2, _Mr_1_1, _k3,)
+
+
+#: (p, _lookahead_linearizing_torque_constants(p)) of the latest parameter vector.
+_LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
 
 
 def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
-    """lookahead_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    """lookahead_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, L, = _p
+    _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p))
+    _tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _k0, _k1, _k2, _Mr_1_1, _k3, = _c[1]
     _tmp0 = math.cos(theta0)
     _tmp1 = math.sin(theta0)
+    _tmp2 = L*_tmp1
+    _tmp3 = L*_tmp0
+    _tmp4 = v*w
+    _tmp5 = w**2
+    _tmp10 = 2*theta0 - 2*theta1
+    _Phi_0_1 = -_tmp2
+    _drift_0_0 = -_tmp1*_tmp4 - _tmp3*_tmp5
+    _drift_1_0 = _tmp0*v*w - _tmp2*_tmp5
+    _Mr_0_0 = _k0 * math.cos(_tmp10) + _k1 + _tmp6 + _k2 + m0
+    _Vr_0_0 = _k3 * _tmp4 * math.sin(_tmp10) - _tmp13 * _tmp5 + 1 / 4 * v ** 2 * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * math.cos(theta0 - theta1)) / d1
+    _Vr_1_0 = _tmp13*_tmp4
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1] - _drift_1_0
+    _det = _tmp0*_tmp3 - _Phi_0_1*_tmp1
+    _inv = 1/_det
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp3*_e_0_0)
+    _uu_1_0 = _inv*(_tmp0*_e_1_0 - _tmp1*_e_0_0)
+    _Mu_0_0 = _Mr_0_0*_uu_0_0
+    _Mu_1_0 = _Mr_1_1*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
+
+
+def _lookahead_linearizing_torque_rows(_q, _eta, _v, _p):
+    """lookahead_linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, theta1, = _q
+    v, w, = _eta
+    m0, J0, d0, m1, J1, d1, e1, L, = _p
+    _tmp0 = np.cos(theta0)
+    _tmp1 = np.sin(theta0)
     _tmp2 = L*_tmp1
     _tmp3 = L*_tmp0
     _tmp4 = v*w
@@ -880,29 +1116,30 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp11 = _tmp8 + _tmp9*m1 - m1
     _tmp12 = -_tmp11
     _tmp13 = d0*m0
-    _Phi = [[_tmp0, -_tmp2, ], [_tmp1, _tmp3, ], ]
-    _drift = [-_tmp1*_tmp4 - _tmp3*_tmp5, _tmp0*v*w - _tmp2*_tmp5, ]
-    _Mr = [[(1/2)*_tmp12*math.cos(_tmp10) + _tmp6*_tmp9 + _tmp6 + (1/2)*_tmp8 + m0, 0, ], [0, J0 + d0**2*m0, ], ]
-    _Vr = [(1/2)*_tmp11*_tmp4*math.sin(_tmp10) - _tmp13*_tmp5 + (1/4)*v**2*(_tmp11*math.cos(3*theta0 - 3*theta1) + _tmp12*math.cos(theta0 - theta1))/d1, _tmp13*_tmp4, ]
-    _e = _sub(_v, _drift)
-    _a0_0 = _Phi[0][0]
-    _a0_1 = _Phi[0][1]
-    _b0_0 = _e[0]
-    _a1_0 = _Phi[1][0]
-    _a1_1 = _Phi[1][1]
-    _b1_0 = _e[1]
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _Phi_0_1 = -_tmp2
+    _drift_0_0 = -_tmp1*_tmp4 - _tmp3*_tmp5
+    _drift_1_0 = _tmp0*v*w - _tmp2*_tmp5
+    _Mr_0_0 = (1/2)*_tmp12*np.cos(_tmp10) + _tmp6*_tmp9 + _tmp6 + (1/2)*_tmp8 + m0
+    _Mr_1_1 = J0 + d0**2*m0
+    _Vr_0_0 = (1/2)*_tmp11*_tmp4*np.sin(_tmp10) - _tmp13*_tmp5 + (1/4)*v**2*(_tmp11*np.cos(3*theta0 - 3*theta1) + _tmp12*np.cos(theta0 - theta1))/d1
+    _Vr_1_0 = _tmp13*_tmp4
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1] - _drift_1_0
+    _det = _tmp0*_tmp3 - _Phi_0_1*_tmp1
     _inv = 1/_det
-    _uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    _Mu = _matvec(_Mr, _uu)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp3*_e_0_0)
+    _uu_1_0 = _inv*(_tmp0*_e_1_0 - _tmp1*_e_0_0)
+    _Mu_0_0 = _Mr_0_0*_uu_0_0
+    _Mu_1_0 = _Mr_1_1*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
 
 
 def lookahead_linearizing_torque(q, eta, v, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 62.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -913,71 +1150,34 @@ def lookahead_linearizing_torque(q, eta, v, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _v, _p)
-    _, _, theta0, theta1, = _split(_q)
-    v, w, = _split(_eta)
-    m0, J0, d0, m1, J1, d1, e1, L, = _split(_p)
-    # Intermediate terms (14)
-    _tmp0 = np.cos(theta0)
-    _tmp1 = np.sin(theta0)
-    _tmp2 = L*_tmp1
-    _tmp3 = L*_tmp0
-    _tmp4 = v*w
-    _tmp5 = w**2
-    _tmp6 = (1/2)*m1
-    _tmp7 = 1/d1**2
-    _tmp8 = J1*_tmp7
-    _tmp9 = _tmp7*e1**2
-    _tmp10 = 2*theta0 - 2*theta1
-    _tmp11 = _tmp8 + _tmp9*m1 - m1
-    _tmp12 = -_tmp11
-    _tmp13 = d0*m0
-    # Outputs
-    _Phi = np.zeros(_batch + (2, 2))
-    _Phi[..., 0, 0] = _tmp0
-    _Phi[..., 0, 1] = -_tmp2
-    _Phi[..., 1, 0] = _tmp1
-    _Phi[..., 1, 1] = _tmp3
-    _drift = np.zeros(_batch + (2,))
-    _drift[..., 0] = -_tmp1*_tmp4 - _tmp3*_tmp5
-    _drift[..., 1] = _tmp0*v*w - _tmp2*_tmp5
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = (1/2)*_tmp12*np.cos(_tmp10) + _tmp6*_tmp9 + _tmp6 + (1/2)*_tmp8 + m0
-    _Mr[..., 1, 1] = J0 + d0**2*m0
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = (1/2)*_tmp11*_tmp4*np.sin(_tmp10) - _tmp13*_tmp5 + (1/4)*v**2*(_tmp11*np.cos(3*theta0 - 3*theta1) + _tmp12*np.cos(theta0 - theta1))/d1
-    _Vr[..., 1] = _tmp13*_tmp4
-    _e = _v - _drift
-    # _uu = _Phi^-1 _e (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(_e.reshape(_batch + (2,)))
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
-    _inv = 1/_det
-    _uu = np.zeros(_batch + (2,))
-    _uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 62
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_lookahead_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
 
 
 def _headings_output_single(_q, _eta, _p):
-    """headings_output for one state, arguments as lists of floats (same CSE as below)."""
+    """headings_output for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
     _, _, _, _, _, d1, _, _, = _p
-    _out = [theta1, theta0, v*math.sin(theta0 - theta1)/d1, w, ]
-    return _out
+    _out_2_0 = v*math.sin(theta0 - theta1)/d1
+    return [theta1, theta0, _out_2_0, w]
+
+
+def _headings_output_rows(_q, _eta, _p):
+    """headings_output over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, theta1, = _q
+    v, w, = _eta
+    _, _, _, _, _, d1, _, _, = _p
+    _out_2_0 = v*np.sin(theta0 - theta1)/d1
+    return [theta1, theta0, _out_2_0, w]
 
 
 def headings_output(q, eta, p):
     r"""Trailer and tractor headings: outputs and derivatives below r.
 
-    Returns shape (..., 4).
+    Returns shape (..., 4). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -987,36 +1187,48 @@ def headings_output(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta0, theta1, = _split(_q)
-    v, w, = _split(_eta)
-    _, _, _, _, _, d1, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = theta1
-    _out[..., 1] = theta0
-    _out[..., 2] = v*np.sin(theta0 - theta1)/d1
-    _out[..., 3] = w
-    # Total ops: 4
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_headings_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_headings_output_rows, (_q, _eta, _p,), (4,))
+
+
+def _headings_decoupling_constants(_p):
+    """The terms of headings_decoupling that read the parameters alone."""
+    _, _, _, _, _, d1, _, _, = _p
+    _out_1_1 = 1
+    return (_out_1_1,)
+
+
+#: (p, _headings_decoupling_constants(p)) of the latest parameter vector.
+_HEADINGS_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _headings_decoupling_single(_q, _eta, _p):
-    """headings_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """headings_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     _, _, _, _, _, d1, _, _, = _p
-    _out = [[math.sin(theta0 - theta1)/d1, 0, ], [0, 1, ], ]
-    return _out
+    _c = _HEADINGS_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _HEADINGS_DECOUPLING_CONSTANTS[0] = (_p[:], _headings_decoupling_constants(_p))
+    _out_1_1, = _c[1]
+    _out_0_0 = math.sin(theta0 - theta1)/d1
+    return [_out_0_0, 0, 0, _out_1_1]
+
+
+def _headings_decoupling_rows(_q, _eta, _p):
+    """headings_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, theta1, = _q
+    _, _, _, _, _, d1, _, _, = _p
+    _out_0_0 = np.sin(theta0 - theta1)/d1
+    _out_1_1 = 1
+    return [_out_0_0, 0, 0, _out_1_1]
 
 
 def headings_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (headings).
 
-    Returns shape (..., 2, 2).
+    Returns shape (..., 2, 2). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1026,34 +1238,49 @@ def headings_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta0, theta1, = _split(_q)
-    _, _, _, _, _, d1, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = np.sin(theta0 - theta1)/d1
-    _out[..., 1, 1] = 1
-    # Total ops: 3
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_headings_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_headings_decoupling_rows, (_q, _eta, _p,), (2, 2))
+
+
+def _headings_drift_constants(_p):
+    """The terms of headings_drift that read the parameters alone."""
+    _, _, _, _, _, d1, _, _, = _p
+    _k0 = d1 ** 2
+    return (_k0,)
+
+
+#: (p, _headings_drift_constants(p)) of the latest parameter vector.
+_HEADINGS_DRIFT_CONSTANTS = [(None, ())]
 
 
 def _headings_drift_single(_q, _eta, _p):
-    """headings_drift for one state, arguments as lists of floats (same CSE as below)."""
+    """headings_drift for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
     _, _, _, _, _, d1, _, _, = _p
-    _out = [v*w*math.cos(theta0 - theta1)/d1 - 1/2*v**2*math.sin(2*theta0 - 2*theta1)/d1**2, 0, ]
-    return _out
+    _c = _HEADINGS_DRIFT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _HEADINGS_DRIFT_CONSTANTS[0] = (_p[:], _headings_drift_constants(_p))
+    _k0, = _c[1]
+    _out_0_0 = v * w * math.cos(theta0 - theta1) / d1 - 1 / 2 * v ** 2 * math.sin(2 * theta0 - 2 * theta1) / _k0
+    return [_out_0_0, 0]
+
+
+def _headings_drift_rows(_q, _eta, _p):
+    """headings_drift over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, theta1, = _q
+    v, w, = _eta
+    _, _, _, _, _, d1, _, _, = _p
+    _out_0_0 = v*w*np.cos(theta0 - theta1)/d1 - 1/2*v**2*np.sin(2*theta0 - 2*theta1)/d1**2
+    return [_out_0_0, 0]
 
 
 def headings_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (headings).
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 15.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1063,33 +1290,32 @@ def headings_drift(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta0, theta1, = _split(_q)
-    v, w, = _split(_eta)
-    _, _, _, _, _, d1, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = v*w*np.cos(theta0 - theta1)/d1 - 1/2*v**2*np.sin(2*theta0 - 2*theta1)/d1**2
-    # Total ops: 15
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_headings_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_headings_drift_rows, (_q, _eta, _p,), (2,))
 
 
 def _headings_det_decoupling_single(_q, _eta, _p):
-    """headings_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """headings_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     _, _, _, _, _, d1, _, _, = _p
-    _out = [math.sin(theta0 - theta1)/d1, ]
-    return _out
+    _out_0_0 = math.sin(theta0 - theta1)/d1
+    return [_out_0_0]
+
+
+def _headings_det_decoupling_rows(_q, _eta, _p):
+    """headings_det_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, theta1, = _q
+    _, _, _, _, _, d1, _, _, = _p
+    _out_0_0 = np.sin(theta0 - theta1)/d1
+    return [_out_0_0]
 
 
 def headings_det_decoupling(q, eta, p):
     r"""Det Phi (headings).
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1099,32 +1325,32 @@ def headings_det_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta0, theta1, = _split(_q)
-    _, _, _, _, _, d1, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = np.sin(theta0 - theta1)/d1
-    # Total ops: 3
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_headings_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_headings_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
 def _headings_det_factors_single(_q, _eta, _p):
-    """headings_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    """headings_det_factors for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     _, _, _, _, _, d1, _, _, = _p
-    _out = [math.sin(theta0 - theta1), d1, ]
-    return _out
+    _out_0_0 = math.sin(theta0 - theta1)
+    return [_out_0_0, d1]
+
+
+def _headings_det_factors_rows(_q, _eta, _p):
+    """headings_det_factors over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, theta1, = _q
+    _, _, _, _, _, d1, _, _, = _p
+    _out_0_0 = np.sin(theta0 - theta1)
+    return [_out_0_0, d1]
 
 
 def headings_det_factors(q, eta, p):
     r"""Factors of det Phi (headings), ordered as the manifest's singular_set.
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 2.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1134,33 +1360,32 @@ def headings_det_factors(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta0, theta1, = _split(_q)
-    _, _, _, _, _, d1, _, _, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = np.sin(theta0 - theta1)
-    _out[..., 1] = d1
-    # Total ops: 2
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_headings_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_headings_det_factors_rows, (_q, _eta, _p,), (2,))
 
 
 def _headings_det_factors_D_q_single(_q, _eta, _p):
-    """headings_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    """headings_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     _tmp0 = math.cos(theta0 - theta1)
-    _out = [[0, 0, _tmp0, -_tmp0, ], [0, 0, 0, 0, ], ]
-    return _out
+    _out_0_3 = -_tmp0
+    return [0, 0, _tmp0, _out_0_3, 0, 0, 0, 0]
+
+
+def _headings_det_factors_D_q_rows(_q, _eta, _p):
+    """headings_det_factors_D_q over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, theta1, = _q
+    _tmp0 = np.cos(theta0 - theta1)
+    _out_0_3 = -_tmp0
+    return [0, 0, _tmp0, _out_0_3, 0, 0, 0, 0]
 
 
 def headings_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (headings) with respect to q.
 
-    Returns shape (..., 2, 4).
+    Returns shape (..., 2, 4). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1170,81 +1395,74 @@ def headings_det_factors_D_q(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta0, theta1, = _split(_q)
-    # Intermediate terms (1)
-    _tmp0 = np.cos(theta0 - theta1)
-    # Outputs
-    _out = np.zeros(_batch + (2, 4))
-    _out[..., 0, 2] = _tmp0
-    _out[..., 0, 3] = -_tmp0
-    # Total ops: 3
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_headings_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 4))[0]
+        return np.array(_res, dtype=float).reshape((2, 4))
+    return _batched(_headings_det_factors_D_q_rows, (_q, _eta, _p,), (2, 4))
 
 
-def _headings_linearizing_torque_single(_q, _eta, _v, _p):
-    """headings_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta0, theta1, = _q
-    v, w, = _eta
+def _headings_linearizing_torque_constants(_p):
+    """The terms of headings_linearizing_torque that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1
-    _tmp1 = theta0 - theta1
-    _tmp2 = math.cos(_tmp1)
-    _tmp3 = v*w
     _tmp4 = 1/d1**2
-    _tmp5 = v**2
-    _tmp6 = 2*theta0 - 2*theta1
-    _tmp7 = (1/2)*math.sin(_tmp6)
     _tmp8 = (1/2)*m1
     _tmp9 = J1*_tmp4
     _tmp10 = _tmp4*e1**2
     _tmp11 = _tmp10*m1 + _tmp9 - m1
     _tmp12 = -_tmp11
     _tmp13 = d0*m0
-    _Phi = [[_tmp0*math.sin(_tmp1), 0, ], [0, 1, ], ]
-    _drift = [_tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7, 0, ]
-    _Mr = [[_tmp10*_tmp8 + (1/2)*_tmp12*math.cos(_tmp6) + _tmp8 + (1/2)*_tmp9 + m0, 0, ], [0, J0 + d0**2*m0, ], ]
-    _Vr = [(1/4)*_tmp0*_tmp5*(_tmp11*math.cos(3*theta0 - 3*theta1) + _tmp12*_tmp2) + _tmp11*_tmp3*_tmp7 - _tmp13*w**2, _tmp13*_tmp3, ]
-    _e = _sub(_v, _drift)
-    _a0_0 = _Phi[0][0]
-    _a0_1 = _Phi[0][1]
-    _b0_0 = _e[0]
-    _a1_0 = _Phi[1][0]
-    _a1_1 = _Phi[1][1]
-    _b1_0 = _e[1]
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _Phi_1_1 = 1
+    _k0 = _tmp10 * _tmp8
+    _k1 = 1 / 2 * _tmp12
+    _k2 = 1 / 2 * _tmp9
+    _Mr_1_1 = J0 + d0**2*m0
+    _k3 = 1 / 4 * _tmp0
+    return (_tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3,)
+
+
+#: (p, _headings_linearizing_torque_constants(p)) of the latest parameter vector.
+_HEADINGS_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+
+
+def _headings_linearizing_torque_single(_q, _eta, _v, _p):
+    """headings_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta0, theta1, = _q
+    v, w, = _eta
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
+    _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _headings_linearizing_torque_constants(_p))
+    _tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3, = _c[1]
+    _tmp1 = theta0 - theta1
+    _tmp2 = math.cos(_tmp1)
+    _tmp3 = v*w
+    _tmp5 = v**2
+    _tmp6 = 2*theta0 - 2*theta1
+    _tmp7 = (1/2)*math.sin(_tmp6)
+    _Phi_0_0 = _tmp0*math.sin(_tmp1)
+    _drift_0_0 = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
+    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6) + _tmp8 + _k2 + m0
+    _Vr_0_0 = _k3 * _tmp5 * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * _tmp2) + _tmp11 * _tmp3 * _tmp7 - _tmp13 * w ** 2
+    _Vr_1_0 = _tmp13*_tmp3
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1]
+    _det = _Phi_0_0*_Phi_1_1 - 0*0
     _inv = 1/_det
-    _uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    _Mu = _matvec(_Mr, _uu)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _uu_0_0 = _inv*(-0*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - 0*_e_0_0)
+    _Mu_0_0 = _Mr_0_0*_uu_0_0
+    _Mu_1_0 = _Mr_1_1*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
 
 
-def headings_linearizing_torque(q, eta, v, p):
-    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings).
-
-    Returns shape (..., 2).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _headings_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _v, _p)
-    _, _, theta0, theta1, = _split(_q)
-    v, w, = _split(_eta)
-    m0, J0, d0, m1, J1, d1, e1, _, = _split(_p)
-    # Intermediate terms (14)
+def _headings_linearizing_torque_rows(_q, _eta, _v, _p):
+    """headings_linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta0, theta1, = _q
+    v, w, = _eta
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1
     _tmp1 = theta0 - theta1
     _tmp2 = np.cos(_tmp1)
@@ -1259,28 +1477,77 @@ def headings_linearizing_torque(q, eta, v, p):
     _tmp11 = _tmp10*m1 + _tmp9 - m1
     _tmp12 = -_tmp11
     _tmp13 = d0*m0
-    # Outputs
-    _Phi = np.zeros(_batch + (2, 2))
-    _Phi[..., 0, 0] = _tmp0*np.sin(_tmp1)
-    _Phi[..., 1, 1] = 1
-    _drift = np.zeros(_batch + (2,))
-    _drift[..., 0] = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp10*_tmp8 + (1/2)*_tmp12*np.cos(_tmp6) + _tmp8 + (1/2)*_tmp9 + m0
-    _Mr[..., 1, 1] = J0 + d0**2*m0
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = (1/4)*_tmp0*_tmp5*(_tmp11*np.cos(3*theta0 - 3*theta1) + _tmp12*_tmp2) + _tmp11*_tmp3*_tmp7 - _tmp13*w**2
-    _Vr[..., 1] = _tmp13*_tmp3
-    _e = _v - _drift
-    # _uu = _Phi^-1 _e (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(_e.reshape(_batch + (2,)))
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _Phi_0_0 = _tmp0*np.sin(_tmp1)
+    _Phi_1_1 = 1
+    _drift_0_0 = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
+    _Mr_0_0 = _tmp10*_tmp8 + (1/2)*_tmp12*np.cos(_tmp6) + _tmp8 + (1/2)*_tmp9 + m0
+    _Mr_1_1 = J0 + d0**2*m0
+    _Vr_0_0 = (1/4)*_tmp0*_tmp5*(_tmp11*np.cos(3*theta0 - 3*theta1) + _tmp12*_tmp2) + _tmp11*_tmp3*_tmp7 - _tmp13*w**2
+    _Vr_1_0 = _tmp13*_tmp3
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1]
+    _det = _Phi_0_0*_Phi_1_1 - 0*0
     _inv = 1/_det
-    _uu = np.zeros(_batch + (2,))
-    _uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 57
+    _uu_0_0 = _inv*(-0*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - 0*_e_0_0)
+    _Mu_0_0 = _Mr_0_0*_uu_0_0
+    _Mu_1_0 = _Mr_1_1*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
+
+
+def headings_linearizing_torque(q, eta, v, p):
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings).
+
+    Returns shape (..., 2). Operations after CSE: 57.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _headings_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_headings_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_headings_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
+
+
+def _rk4_step(_x, _tau, _p, _h):
+    """One classical RK4 step of h of [q', eta'] = forward_dynamics(q, eta, tau, p), tau held:
+    k1 = f(x), k2 = f(x + h/2 k1), k3 = f(x + h/2 k2), k4 = f(x + h k3),
+    x + h/6 (k1 + 2 k2 + 2 k3 + k4), in runtime/integrate.py:rk4_step's order of operations."""
+    _x0, _x1, _x2, _x3, _x4, _x5, = _x
+    _h2 = 0.5 * _h
+    _h6 = _h / 6.0
+    _a0, _a1, _a2, _a3, _a4, _a5, = _forward_dynamics_single(_x[:4], _x[4:], _tau, _p)
+    _b0, _b1, _b2, _b3, _b4, _b5, = _forward_dynamics_single([_x0 + _h2 * _a0, _x1 + _h2 * _a1, _x2 + _h2 * _a2, _x3 + _h2 * _a3, ], [_x4 + _h2 * _a4, _x5 + _h2 * _a5, ], _tau, _p)
+    _c0, _c1, _c2, _c3, _c4, _c5, = _forward_dynamics_single([_x0 + _h2 * _b0, _x1 + _h2 * _b1, _x2 + _h2 * _b2, _x3 + _h2 * _b3, ], [_x4 + _h2 * _b4, _x5 + _h2 * _b5, ], _tau, _p)
+    _d0, _d1, _d2, _d3, _d4, _d5, = _forward_dynamics_single([_x0 + _h * _c0, _x1 + _h * _c1, _x2 + _h * _c2, _x3 + _h * _c3, ], [_x4 + _h * _c4, _x5 + _h * _c5, ], _tau, _p)
+    return [_x0 + _h6 * (_a0 + 2.0 * _b0 + 2.0 * _c0 + _d0), _x1 + _h6 * (_a1 + 2.0 * _b1 + 2.0 * _c1 + _d1), _x2 + _h6 * (_a2 + 2.0 * _b2 + 2.0 * _c2 + _d2), _x3 + _h6 * (_a3 + 2.0 * _b3 + 2.0 * _c3 + _d3), _x4 + _h6 * (_a4 + 2.0 * _b4 + 2.0 * _c4 + _d4), _x5 + _h6 * (_a5 + 2.0 * _b5 + 2.0 * _c5 + _d5), ]
+
+
+def rk4_forward_dynamics(q, eta, tau, p, dt, nsteps):
+    """States after each of ``nsteps`` RK4 steps of ``dt``, shape (k, 6), as the C
+    backend's: ``tau`` is (2,) (held over the whole horizon) or (nsteps, 2) (held per
+    step); ``k`` is ``nsteps`` unless the state became non-finite (then the finite rows only).
+    """
+    _x = np.concatenate([np.asarray(q, dtype=float), np.asarray(eta, dtype=float)]).tolist()
+    _tau = np.asarray(tau, dtype=float)
+    _taus = [_tau.tolist()] * nsteps if _tau.ndim == 1 else _tau.tolist()
+    _p = np.asarray(p, dtype=float).tolist()
+    _out = np.empty((nsteps, 6))
+    for _k in range(nsteps):
+        try:
+            _x = _rk4_step(_x, _taus[_k], _p, dt)
+        except (ZeroDivisionError, ValueError, OverflowError):  # inf or nan on NumPy's path
+            return _out[:_k]
+        _s = sum(_x)
+        if _s - _s != 0.0 and not all(math.isfinite(v) for v in _x):
+            return _out[:_k]
+        _out[_k] = _x
     return _out

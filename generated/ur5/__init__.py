@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0f15a02308855c8fe4355409fae27833e60f9d1c5914a1cb004a6e4fd2469317
-# content:  sha256:78fd76bbd30db90033d35ae8ad10ecd4b5ec328bdd4d832f879e5315c685f13d
+# inputs:   sha256:9fc7049c5dd347c71186749bec24dae164ed1e8bc38024b58d0a5b008708380f
+# content:  sha256:a4e12e3d3ca0016850500e13c090ea08e5837f3935959ee8b69c023e9c6f5c0a
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "ed5b8feeea4f4de8df00b5f5cce7e0d8d722a19e9c269c9a41028dcdd1034625"
+MANIFEST_SHA256 = "5b25c4882465600c2b7aff64ca4f9707a4f66757dec7e7fcf3c9c8e16e42775b"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

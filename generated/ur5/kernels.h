@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0f15a02308855c8fe4355409fae27833e60f9d1c5914a1cb004a6e4fd2469317
+// inputs:   sha256:9fc7049c5dd347c71186749bec24dae164ed1e8bc38024b58d0a5b008708380f
 // content:  sha256:e3234ba444e9db31554eff6e556770ab57acbb54baf11beb746bfd797031486a
 /* UR5 arm (example-robot-data URDF): C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0f15a02308855c8fe4355409fae27833e60f9d1c5914a1cb004a6e4fd2469317
-# content:  sha256:a79e8d475790e14af88159ba2b1b907ac3ead082534b3f1c3f01860bde27f3c0
+# inputs:   sha256:9fc7049c5dd347c71186749bec24dae164ed1e8bc38024b58d0a5b008708380f
+# content:  sha256:faf891589759354559ae44c7843083c909b96aaf526660f7f1c03cccabfbee53
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 
 Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
@@ -27,40 +27,33 @@ FAMILIES = {
 }
 
 
-def _batch_shape(*arrays):
-    """Broadcast shape of the leading (batch) axes; the common case of equal shapes is quick."""
-    shapes = [a.shape[:-1] for a in arrays]
-    if all(s == shapes[0] for s in shapes):
-        return shapes[0]
-    return np.broadcast_shapes(*shapes)
-
-
-def _split(a):
-    """The entries of the last axis, each with the batch shape (a 1-D array iterates directly)."""
-    return a if a.ndim == 1 else np.moveaxis(a, -1, 0)
+#: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
+#: length) stay in the cache.
+CHUNK = 2048
 
 
 def _sign(x):
     return float((x > 0) - (x < 0))
 
 
-def _add(a, b):
-    return [x + y for x, y in zip(a, b)]
-
-
-def _sub(a, b):
-    return [x - y for x, y in zip(a, b)]
-
-
-def _transpose(a):
-    return [list(row) for row in zip(*a)]
-
-
-def _matvec(a, x):
-    """a x for a list-of-rows matrix and a vector, or a matrix (a list of rows)."""
-    if x and isinstance(x[0], list):
-        return [[sum(r * c for r, c in zip(row, col)) for col in zip(*x)] for row in a]
-    return [sum(r * c for r, c in zip(row, x)) for row in a]
+def _batched(rows, args, shape):
+    """``rows`` (a kernel body over one array per entry) over the broadcast batch of ``args``,
+    CHUNK states per pass; returns shape batch + ``shape``. A 1-D argument is the same for
+    every state (its entries enter as NumPy scalars)."""
+    batch = np.broadcast_shapes(*(a.shape[:-1] for a in args))
+    n = math.prod(batch)
+    flat = [list(a) if a.ndim == 1 else
+            np.broadcast_to(a, batch + a.shape[-1:]).reshape(n, a.shape[-1]) for a in args]
+    width = math.prod(shape)
+    out = np.empty((n, width))
+    buf = np.empty((width, min(n, CHUNK)))
+    for s in range(0, n, CHUNK):
+        e = min(n, s + CHUNK)
+        res = rows(*(a if isinstance(a, list) else list(a[s:e].T.copy()) for a in flat))
+        for i, v in enumerate(res):
+            buf[i, :e - s] = v
+        out[s:e] = buf[:, :e - s].T
+    return out.reshape(batch + shape)
 
 
 KERNELS = {
@@ -79,9 +72,23 @@ KERNELS = {
 }
 
 
+def _mass_matrix_constants(_p):
+    """The terms of mass_matrix that read the parameters alone."""
+    _out_5_5 = 85682365727/5000000000000
+    return (_out_5_5,)
+
+
+#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, ())]
+
+
 def _mass_matrix_single(_q, _p):
-    """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
+    _c = _MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    _out_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
     _tmp1 = _tmp0**2
     _tmp2 = math.sin(wrist_1)
@@ -184,28 +191,17 @@ def _mass_matrix_single(_q, _p):
     _tmp99 = -_tmp96 - _tmp98
     _tmp100 = (85682365727/5000000000000)*_tmp9
     _tmp101 = -_tmp98
-    _out = [[(1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809/1000000000000)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + (5580849843/400000000000)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 753491575809/1000000000000*_tmp40 - _tmp42 - 5580849843/200000000000*_tmp43 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 + (859244655081/2000000000000)*_tmp46 + _tmp47*_tmp63 - 859244655081/1000000000000*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp71 + 20623041469853/20000000000000, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, ], [_tmp87, (1087156307/800000000)*_tmp0 - _tmp30 - _tmp32 - _tmp94 + 5247259452629/2000000000000, _tmp97, _tmp99, _tmp82, _tmp100, ], [_tmp86, _tmp97, -_tmp95, _tmp101, _tmp82, _tmp100, ], [_tmp85, _tmp99, _tmp101, -_tmp11 - _tmp17 + _tmp70 + 1031403344919/4000000000000, _tmp82, _tmp100, ], [_tmp91, _tmp82, _tmp82, _tmp82, _tmp17 + 1182782365727/5000000000000, 0, ], [_tmp92, _tmp100, _tmp100, _tmp100, 0, 85682365727/5000000000000, ], ]
-    return _out
+    _out_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809/1000000000000)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + (5580849843/400000000000)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 753491575809/1000000000000*_tmp40 - _tmp42 - 5580849843/200000000000*_tmp43 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 + (859244655081/2000000000000)*_tmp46 + _tmp47*_tmp63 - 859244655081/1000000000000*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp71 + 20623041469853/20000000000000
+    _out_1_1 = (1087156307/800000000)*_tmp0 - _tmp30 - _tmp32 - _tmp94 + 5247259452629/2000000000000
+    _out_2_2 = -_tmp95
+    _out_3_3 = -_tmp11 - _tmp17 + _tmp70 + 1031403344919/4000000000000
+    _out_4_4 = _tmp17 + 1182782365727/5000000000000
+    return [_out_0_0, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, _tmp87, _out_1_1, _tmp97, _tmp99, _tmp82, _tmp100, _tmp86, _tmp97, _out_2_2, _tmp101, _tmp82, _tmp100, _tmp85, _tmp99, _tmp101, _out_3_3, _tmp82, _tmp100, _tmp91, _tmp82, _tmp82, _tmp82, _out_4_4, 0, _tmp92, _tmp100, _tmp100, _tmp100, 0, _out_5_5]
 
 
-def mass_matrix(q, p):
-    r"""Mass matrix M(q).
-
-    Returns shape (..., 6, 6).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _split(_q)
-    # Intermediate terms (102)
+def _mass_matrix_rows(_q, _p):
+    """mass_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     _tmp0 = np.cos(elbow)
     _tmp1 = _tmp0**2
     _tmp2 = np.sin(wrist_1)
@@ -308,48 +304,35 @@ def mass_matrix(q, p):
     _tmp99 = -_tmp96 - _tmp98
     _tmp100 = (85682365727/5000000000000)*_tmp9
     _tmp101 = -_tmp98
-    # Outputs
-    _out = np.zeros(_batch + (6, 6))
-    _out[..., 0, 0] = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809/1000000000000)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + (5580849843/400000000000)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 753491575809/1000000000000*_tmp40 - _tmp42 - 5580849843/200000000000*_tmp43 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 + (859244655081/2000000000000)*_tmp46 + _tmp47*_tmp63 - 859244655081/1000000000000*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp71 + 20623041469853/20000000000000
-    _out[..., 0, 1] = _tmp87
-    _out[..., 0, 2] = _tmp86
-    _out[..., 0, 3] = _tmp85
-    _out[..., 0, 4] = _tmp91
-    _out[..., 0, 5] = _tmp92
-    _out[..., 1, 0] = _tmp87
-    _out[..., 1, 1] = (1087156307/800000000)*_tmp0 - _tmp30 - _tmp32 - _tmp94 + 5247259452629/2000000000000
-    _out[..., 1, 2] = _tmp97
-    _out[..., 1, 3] = _tmp99
-    _out[..., 1, 4] = _tmp82
-    _out[..., 1, 5] = _tmp100
-    _out[..., 2, 0] = _tmp86
-    _out[..., 2, 1] = _tmp97
-    _out[..., 2, 2] = -_tmp95
-    _out[..., 2, 3] = _tmp101
-    _out[..., 2, 4] = _tmp82
-    _out[..., 2, 5] = _tmp100
-    _out[..., 3, 0] = _tmp85
-    _out[..., 3, 1] = _tmp99
-    _out[..., 3, 2] = _tmp101
-    _out[..., 3, 3] = -_tmp11 - _tmp17 + _tmp70 + 1031403344919/4000000000000
-    _out[..., 3, 4] = _tmp82
-    _out[..., 3, 5] = _tmp100
-    _out[..., 4, 0] = _tmp91
-    _out[..., 4, 1] = _tmp82
-    _out[..., 4, 2] = _tmp82
-    _out[..., 4, 3] = _tmp82
-    _out[..., 4, 4] = _tmp17 + 1182782365727/5000000000000
-    _out[..., 5, 0] = _tmp92
-    _out[..., 5, 1] = _tmp100
-    _out[..., 5, 2] = _tmp100
-    _out[..., 5, 3] = _tmp100
-    _out[..., 5, 5] = 85682365727/5000000000000
-    # Total ops: 398
-    return _out
+    _out_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809/1000000000000)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + (5580849843/400000000000)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 753491575809/1000000000000*_tmp40 - _tmp42 - 5580849843/200000000000*_tmp43 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 + (859244655081/2000000000000)*_tmp46 + _tmp47*_tmp63 - 859244655081/1000000000000*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp71 + 20623041469853/20000000000000
+    _out_1_1 = (1087156307/800000000)*_tmp0 - _tmp30 - _tmp32 - _tmp94 + 5247259452629/2000000000000
+    _out_2_2 = -_tmp95
+    _out_3_3 = -_tmp11 - _tmp17 + _tmp70 + 1031403344919/4000000000000
+    _out_4_4 = _tmp17 + 1182782365727/5000000000000
+    _out_5_5 = 85682365727/5000000000000
+    return [_out_0_0, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, _tmp87, _out_1_1, _tmp97, _tmp99, _tmp82, _tmp100, _tmp86, _tmp97, _out_2_2, _tmp101, _tmp82, _tmp100, _tmp85, _tmp99, _tmp101, _out_3_3, _tmp82, _tmp100, _tmp91, _tmp82, _tmp82, _tmp82, _out_4_4, 0, _tmp92, _tmp100, _tmp100, _tmp100, 0, _out_5_5]
+
+
+def mass_matrix(q, p):
+    r"""Mass matrix M(q).
+
+    Returns shape (..., 6, 6). Operations after CSE: 398.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+        return np.array(_res, dtype=float).reshape((6, 6))
+    return _batched(_mass_matrix_rows, (_q, _p,), (6, 6))
 
 
 def _bias_single(_q, _qd, _p):
-    """bias for one state, arguments as lists of floats (same CSE as below)."""
+    """bias for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _qd
     _tmp0 = math.sin(wrist_2)
@@ -578,30 +561,19 @@ def _bias_single(_q, _qd, _p):
     _tmp223 = (83427634273/2500000000000)*_tmp222
     _tmp224 = (83427634273/5000000000000)*_tmp222
     _tmp225 = -1/2500000000000*_tmp197
-    _out = [_tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273/2500000000000*_tmp125*_tmp126 + (1/10000000000000)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1/20000000000000)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79), -_tmp183*_tmp185 + (17/4000000000)*_tmp187*_tmp190 + (17/8000000000)*_tmp187*_tmp81 + (3556947/800000000000)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205, -_tmp182*_tmp185 + (17/8000000000)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78, -_tmp175*_tmp185 + (3556947/800000000000)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81, _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot, _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82, ]
-    return _out
+    _out_0_0 = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273/2500000000000*_tmp125*_tmp126 + (1/10000000000000)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1/20000000000000)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79)
+    _out_1_0 = -_tmp183*_tmp185 + (17/4000000000)*_tmp187*_tmp190 + (17/8000000000)*_tmp187*_tmp81 + (3556947/800000000000)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205
+    _out_2_0 = -_tmp182*_tmp185 + (17/8000000000)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78
+    _out_3_0 = -_tmp175*_tmp185 + (3556947/800000000000)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81
+    _out_4_0 = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot
+    _out_5_0 = _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
 
 
-def bias(q, qd, p):
-    r"""Velocity terms V(q, q') (Christoffel form).
-
-    Returns shape (..., 6).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _qd, _p)
-    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _split(_q)
-    shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _split(_qd)
-    # Intermediate terms (226)
+def _bias_rows(_q, _qd, _p):
+    """bias over states: each argument a list of one array (or scalar) per entry."""
+    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
+    shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _qd
     _tmp0 = np.sin(wrist_2)
     _tmp1 = np.sin(elbow)
     _tmp2 = np.cos(shoulder_lift)
@@ -828,28 +800,73 @@ def bias(q, qd, p):
     _tmp223 = (83427634273/2500000000000)*_tmp222
     _tmp224 = (83427634273/5000000000000)*_tmp222
     _tmp225 = -1/2500000000000*_tmp197
-    # Outputs
-    _out = np.zeros(_batch + (6,))
-    _out[..., 0] = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273/2500000000000*_tmp125*_tmp126 + (1/10000000000000)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1/20000000000000)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79)
-    _out[..., 1] = -_tmp183*_tmp185 + (17/4000000000)*_tmp187*_tmp190 + (17/8000000000)*_tmp187*_tmp81 + (3556947/800000000000)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205
-    _out[..., 2] = -_tmp182*_tmp185 + (17/8000000000)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78
-    _out[..., 3] = -_tmp175*_tmp185 + (3556947/800000000000)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81
-    _out[..., 4] = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot
-    _out[..., 5] = _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82
-    # Total ops: 1170
-    return _out
+    _out_0_0 = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273/2500000000000*_tmp125*_tmp126 + (1/10000000000000)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1/20000000000000)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79)
+    _out_1_0 = -_tmp183*_tmp185 + (17/4000000000)*_tmp187*_tmp190 + (17/8000000000)*_tmp187*_tmp81 + (3556947/800000000000)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205
+    _out_2_0 = -_tmp182*_tmp185 + (17/8000000000)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78
+    _out_3_0 = -_tmp175*_tmp185 + (3556947/800000000000)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81
+    _out_4_0 = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot
+    _out_5_0 = _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
+
+
+def bias(q, qd, p):
+    r"""Velocity terms V(q, q') (Christoffel form).
+
+    Returns shape (..., 6). Operations after CSE: 1170.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _qd = np.asarray(qd, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (6,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_bias_rows, (_q, _qd, _p,), (6,))
+
+
+def _input_matrix_constants(_p):
+    """The terms of input_matrix that read the parameters alone."""
+    _out_0_0 = 1
+    _out_1_1 = 1
+    _out_2_2 = 1
+    _out_3_3 = 1
+    _out_4_4 = 1
+    _out_5_5 = 1
+    return (_out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5,)
+
+
+#: (p, _input_matrix_constants(p)) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _input_matrix_single(_q, _p):
-    """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _out = [[1, 0, 0, 0, 0, 0, ], [0, 1, 0, 0, 0, 0, ], [0, 0, 1, 0, 0, 0, ], [0, 0, 0, 1, 0, 0, ], [0, 0, 0, 0, 1, 0, ], [0, 0, 0, 0, 0, 1, ], ]
-    return _out
+    """input_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _c = _INPUT_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    _out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5, = _c[1]
+    return [_out_0_0, 0, 0, 0, 0, 0, 0, _out_1_1, 0, 0, 0, 0, 0, 0, _out_2_2, 0, 0, 0, 0, 0, 0, _out_3_3, 0, 0, 0, 0, 0, 0, _out_4_4, 0, 0, 0, 0, 0, 0, _out_5_5]
+
+
+def _input_matrix_rows(_q, _p):
+    """input_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _out_0_0 = 1
+    _out_1_1 = 1
+    _out_2_2 = 1
+    _out_3_3 = 1
+    _out_4_4 = 1
+    _out_5_5 = 1
+    return [_out_0_0, 0, 0, 0, 0, 0, 0, _out_1_1, 0, 0, 0, 0, 0, 0, _out_2_2, 0, 0, 0, 0, 0, 0, _out_3_3, 0, 0, 0, 0, 0, 0, _out_4_4, 0, 0, 0, 0, 0, 0, _out_5_5]
 
 
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
-    Returns shape (..., 6, 6).
+    Returns shape (..., 6, 6). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -858,33 +875,51 @@ def input_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (6, 6))
-    _out[..., 0, 0] = 1
-    _out[..., 1, 1] = 1
-    _out[..., 2, 2] = 1
-    _out[..., 3, 3] = 1
-    _out[..., 4, 4] = 1
-    _out[..., 5, 5] = 1
-    # Total ops: 0
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+        return np.array(_res, dtype=float).reshape((6, 6))
+    return _batched(_input_matrix_rows, (_q, _p,), (6, 6))
+
+
+def _null_space_constants(_p):
+    """The terms of null_space that read the parameters alone."""
+    _out_0_0 = 1
+    _out_1_1 = 1
+    _out_2_2 = 1
+    _out_3_3 = 1
+    _out_4_4 = 1
+    _out_5_5 = 1
+    return (_out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5,)
+
+
+#: (p, _null_space_constants(p)) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, ())]
 
 
 def _null_space_single(_q, _p):
-    """null_space for one state, arguments as lists of floats (same CSE as below)."""
-    _out = [[1, 0, 0, 0, 0, 0, ], [0, 1, 0, 0, 0, 0, ], [0, 0, 1, 0, 0, 0, ], [0, 0, 0, 1, 0, 0, ], [0, 0, 0, 0, 1, 0, ], [0, 0, 0, 0, 0, 1, ], ]
-    return _out
+    """null_space for one state: arguments lists of floats, a list of floats returned."""
+    _c = _NULL_SPACE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    _out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5, = _c[1]
+    return [_out_0_0, 0, 0, 0, 0, 0, 0, _out_1_1, 0, 0, 0, 0, 0, 0, _out_2_2, 0, 0, 0, 0, 0, 0, _out_3_3, 0, 0, 0, 0, 0, 0, _out_4_4, 0, 0, 0, 0, 0, 0, _out_5_5]
+
+
+def _null_space_rows(_q, _p):
+    """null_space over states: each argument a list of one array (or scalar) per entry."""
+    _out_0_0 = 1
+    _out_1_1 = 1
+    _out_2_2 = 1
+    _out_3_3 = 1
+    _out_4_4 = 1
+    _out_5_5 = 1
+    return [_out_0_0, 0, 0, 0, 0, 0, 0, _out_1_1, 0, 0, 0, 0, 0, 0, _out_2_2, 0, 0, 0, 0, 0, 0, _out_3_3, 0, 0, 0, 0, 0, 0, _out_4_4, 0, 0, 0, 0, 0, 0, _out_5_5]
 
 
 def null_space(q, p):
     r"""Null-space basis S(q), q' = S eta.
 
-    Returns shape (..., 6, 6).
+    Returns shape (..., 6, 6). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -893,26 +928,29 @@ def null_space(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (6, 6))
-    _out[..., 0, 0] = 1
-    _out[..., 1, 1] = 1
-    _out[..., 2, 2] = 1
-    _out[..., 3, 3] = 1
-    _out[..., 4, 4] = 1
-    _out[..., 5, 5] = 1
-    # Total ops: 0
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+        return np.array(_res, dtype=float).reshape((6, 6))
+    return _batched(_null_space_rows, (_q, _p,), (6, 6))
+
+
+def _reduced_mass_matrix_constants(_p):
+    """The terms of reduced_mass_matrix that read the parameters alone."""
+    _out_5_5 = 85682365727/5000000000000
+    return (_out_5_5,)
+
+
+#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _reduced_mass_matrix_single(_q, _p):
-    """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
+    _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    _out_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
     _tmp1 = _tmp0**2
     _tmp2 = math.sin(wrist_1)
@@ -1015,28 +1053,17 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp99 = -_tmp96 - _tmp98
     _tmp100 = (85682365727/5000000000000)*_tmp9
     _tmp101 = -_tmp98
-    _out = [[(1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809/1000000000000)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + (5580849843/400000000000)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 753491575809/1000000000000*_tmp40 - _tmp42 - 5580849843/200000000000*_tmp43 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 + (859244655081/2000000000000)*_tmp46 + _tmp47*_tmp63 - 859244655081/1000000000000*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp71 + 20623041469853/20000000000000, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, ], [_tmp87, (1087156307/800000000)*_tmp0 - _tmp30 - _tmp32 - _tmp94 + 5247259452629/2000000000000, _tmp97, _tmp99, _tmp82, _tmp100, ], [_tmp86, _tmp97, -_tmp95, _tmp101, _tmp82, _tmp100, ], [_tmp85, _tmp99, _tmp101, -_tmp11 - _tmp17 + _tmp70 + 1031403344919/4000000000000, _tmp82, _tmp100, ], [_tmp91, _tmp82, _tmp82, _tmp82, _tmp17 + 1182782365727/5000000000000, 0, ], [_tmp92, _tmp100, _tmp100, _tmp100, 0, 85682365727/5000000000000, ], ]
-    return _out
+    _out_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809/1000000000000)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + (5580849843/400000000000)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 753491575809/1000000000000*_tmp40 - _tmp42 - 5580849843/200000000000*_tmp43 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 + (859244655081/2000000000000)*_tmp46 + _tmp47*_tmp63 - 859244655081/1000000000000*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp71 + 20623041469853/20000000000000
+    _out_1_1 = (1087156307/800000000)*_tmp0 - _tmp30 - _tmp32 - _tmp94 + 5247259452629/2000000000000
+    _out_2_2 = -_tmp95
+    _out_3_3 = -_tmp11 - _tmp17 + _tmp70 + 1031403344919/4000000000000
+    _out_4_4 = _tmp17 + 1182782365727/5000000000000
+    return [_out_0_0, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, _tmp87, _out_1_1, _tmp97, _tmp99, _tmp82, _tmp100, _tmp86, _tmp97, _out_2_2, _tmp101, _tmp82, _tmp100, _tmp85, _tmp99, _tmp101, _out_3_3, _tmp82, _tmp100, _tmp91, _tmp82, _tmp82, _tmp82, _out_4_4, 0, _tmp92, _tmp100, _tmp100, _tmp100, 0, _out_5_5]
 
 
-def reduced_mass_matrix(q, p):
-    r"""Reduced mass matrix S^T M S.
-
-    Returns shape (..., 6, 6).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _split(_q)
-    # Intermediate terms (102)
+def _reduced_mass_matrix_rows(_q, _p):
+    """reduced_mass_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     _tmp0 = np.cos(elbow)
     _tmp1 = _tmp0**2
     _tmp2 = np.sin(wrist_1)
@@ -1139,48 +1166,35 @@ def reduced_mass_matrix(q, p):
     _tmp99 = -_tmp96 - _tmp98
     _tmp100 = (85682365727/5000000000000)*_tmp9
     _tmp101 = -_tmp98
-    # Outputs
-    _out = np.zeros(_batch + (6, 6))
-    _out[..., 0, 0] = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809/1000000000000)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + (5580849843/400000000000)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 753491575809/1000000000000*_tmp40 - _tmp42 - 5580849843/200000000000*_tmp43 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 + (859244655081/2000000000000)*_tmp46 + _tmp47*_tmp63 - 859244655081/1000000000000*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp71 + 20623041469853/20000000000000
-    _out[..., 0, 1] = _tmp87
-    _out[..., 0, 2] = _tmp86
-    _out[..., 0, 3] = _tmp85
-    _out[..., 0, 4] = _tmp91
-    _out[..., 0, 5] = _tmp92
-    _out[..., 1, 0] = _tmp87
-    _out[..., 1, 1] = (1087156307/800000000)*_tmp0 - _tmp30 - _tmp32 - _tmp94 + 5247259452629/2000000000000
-    _out[..., 1, 2] = _tmp97
-    _out[..., 1, 3] = _tmp99
-    _out[..., 1, 4] = _tmp82
-    _out[..., 1, 5] = _tmp100
-    _out[..., 2, 0] = _tmp86
-    _out[..., 2, 1] = _tmp97
-    _out[..., 2, 2] = -_tmp95
-    _out[..., 2, 3] = _tmp101
-    _out[..., 2, 4] = _tmp82
-    _out[..., 2, 5] = _tmp100
-    _out[..., 3, 0] = _tmp85
-    _out[..., 3, 1] = _tmp99
-    _out[..., 3, 2] = _tmp101
-    _out[..., 3, 3] = -_tmp11 - _tmp17 + _tmp70 + 1031403344919/4000000000000
-    _out[..., 3, 4] = _tmp82
-    _out[..., 3, 5] = _tmp100
-    _out[..., 4, 0] = _tmp91
-    _out[..., 4, 1] = _tmp82
-    _out[..., 4, 2] = _tmp82
-    _out[..., 4, 3] = _tmp82
-    _out[..., 4, 4] = _tmp17 + 1182782365727/5000000000000
-    _out[..., 5, 0] = _tmp92
-    _out[..., 5, 1] = _tmp100
-    _out[..., 5, 2] = _tmp100
-    _out[..., 5, 3] = _tmp100
-    _out[..., 5, 5] = 85682365727/5000000000000
-    # Total ops: 398
-    return _out
+    _out_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809/1000000000000)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + (5580849843/400000000000)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 753491575809/1000000000000*_tmp40 - _tmp42 - 5580849843/200000000000*_tmp43 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 + (859244655081/2000000000000)*_tmp46 + _tmp47*_tmp63 - 859244655081/1000000000000*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp71 + 20623041469853/20000000000000
+    _out_1_1 = (1087156307/800000000)*_tmp0 - _tmp30 - _tmp32 - _tmp94 + 5247259452629/2000000000000
+    _out_2_2 = -_tmp95
+    _out_3_3 = -_tmp11 - _tmp17 + _tmp70 + 1031403344919/4000000000000
+    _out_4_4 = _tmp17 + 1182782365727/5000000000000
+    _out_5_5 = 85682365727/5000000000000
+    return [_out_0_0, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, _tmp87, _out_1_1, _tmp97, _tmp99, _tmp82, _tmp100, _tmp86, _tmp97, _out_2_2, _tmp101, _tmp82, _tmp100, _tmp85, _tmp99, _tmp101, _out_3_3, _tmp82, _tmp100, _tmp91, _tmp82, _tmp82, _tmp82, _out_4_4, 0, _tmp92, _tmp100, _tmp100, _tmp100, 0, _out_5_5]
+
+
+def reduced_mass_matrix(q, p):
+    r"""Reduced mass matrix S^T M S.
+
+    Returns shape (..., 6, 6). Operations after CSE: 398.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+        return np.array(_res, dtype=float).reshape((6, 6))
+    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (6, 6))
 
 
 def _reduced_bias_single(_q, _eta, _p):
-    """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_bias for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     _tmp0 = math.sin(wrist_2)
@@ -1409,30 +1423,19 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp223 = (83427634273/2500000000000)*_tmp222
     _tmp224 = (83427634273/5000000000000)*_tmp222
     _tmp225 = -1/2500000000000*_tmp197
-    _out = [_tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273/2500000000000*_tmp125*_tmp126 + (1/10000000000000)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1/20000000000000)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79), -_tmp183*_tmp185 + (17/4000000000)*_tmp187*_tmp190 + (17/8000000000)*_tmp187*_tmp81 + (3556947/800000000000)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205, -_tmp182*_tmp185 + (17/8000000000)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78, -_tmp175*_tmp185 + (3556947/800000000000)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81, _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot, _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82, ]
-    return _out
+    _out_0_0 = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273/2500000000000*_tmp125*_tmp126 + (1/10000000000000)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1/20000000000000)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79)
+    _out_1_0 = -_tmp183*_tmp185 + (17/4000000000)*_tmp187*_tmp190 + (17/8000000000)*_tmp187*_tmp81 + (3556947/800000000000)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205
+    _out_2_0 = -_tmp182*_tmp185 + (17/8000000000)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78
+    _out_3_0 = -_tmp175*_tmp185 + (3556947/800000000000)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81
+    _out_4_0 = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot
+    _out_5_0 = _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
 
 
-def reduced_bias(q, eta, p):
-    r"""Reduced velocity terms S^T M S' eta + S^T V.
-
-    Returns shape (..., 6).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _split(_q)
-    shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _split(_eta)
-    # Intermediate terms (226)
+def _reduced_bias_rows(_q, _eta, _p):
+    """reduced_bias over states: each argument a list of one array (or scalar) per entry."""
+    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
+    shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     _tmp0 = np.sin(wrist_2)
     _tmp1 = np.sin(elbow)
     _tmp2 = np.cos(shoulder_lift)
@@ -1659,20 +1662,36 @@ def reduced_bias(q, eta, p):
     _tmp223 = (83427634273/2500000000000)*_tmp222
     _tmp224 = (83427634273/5000000000000)*_tmp222
     _tmp225 = -1/2500000000000*_tmp197
-    # Outputs
-    _out = np.zeros(_batch + (6,))
-    _out[..., 0] = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273/2500000000000*_tmp125*_tmp126 + (1/10000000000000)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1/20000000000000)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79)
-    _out[..., 1] = -_tmp183*_tmp185 + (17/4000000000)*_tmp187*_tmp190 + (17/8000000000)*_tmp187*_tmp81 + (3556947/800000000000)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205
-    _out[..., 2] = -_tmp182*_tmp185 + (17/8000000000)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78
-    _out[..., 3] = -_tmp175*_tmp185 + (3556947/800000000000)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81
-    _out[..., 4] = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot
-    _out[..., 5] = _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82
-    # Total ops: 1170
-    return _out
+    _out_0_0 = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273/2500000000000*_tmp125*_tmp126 + (1/10000000000000)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1/20000000000000)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79)
+    _out_1_0 = -_tmp183*_tmp185 + (17/4000000000)*_tmp187*_tmp190 + (17/8000000000)*_tmp187*_tmp81 + (3556947/800000000000)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205
+    _out_2_0 = -_tmp182*_tmp185 + (17/8000000000)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78
+    _out_3_0 = -_tmp175*_tmp185 + (3556947/800000000000)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81
+    _out_4_0 = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot
+    _out_5_0 = _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
+
+
+def reduced_bias(q, eta, p):
+    r"""Reduced velocity terms S^T M S' eta + S^T V.
+
+    Returns shape (..., 6). Operations after CSE: 1170.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (6,))
 
 
 def _kinetic_energy_single(_q, _eta, _p):
-    """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
+    """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     _tmp0 = math.cos(wrist_2)
@@ -1775,30 +1794,14 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp97 = _tmp54*_tmp94
     _tmp98 = 2669684296736*_tmp42
     _tmp99 = _tmp54*_tmp98
-    _out = [_tmp1*_tmp3*shoulder_pan_dot*(_tmp14*_tmp23*_tmp27 - _tmp25 - _tmp29 - _tmp31) - _tmp17*_tmp18*wrist_1_dot + _tmp18*_tmp51*shoulder_pan_dot + _tmp2*elbow_dot + _tmp2*shoulder_lift_dot + _tmp2*wrist_1_dot - 1/20000000000000*_tmp20*elbow_dot**2 + _tmp33*shoulder_pan_dot*(8169984177500*_tmp27 + _tmp51) + _tmp33*wrist_1_dot*(-_tmp17 - _tmp32) + (1/20000000000000)*_tmp50*shoulder_pan_dot*wrist_1_dot + _tmp7*elbow_dot + _tmp7*shoulder_lift_dot + _tmp7*wrist_1_dot + (1/10000000000000)*elbow_dot*shoulder_lift_dot*(-_tmp20 - 75585123750*_tmp24 + 6794726918750*_tmp26 - 75585123750*_tmp30) + (1/20000000000000)*shoulder_lift_dot**2*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + (1/40000000000000)*shoulder_pan_dot**2*(-_tmp10*_tmp64 - _tmp10*_tmp66 - _tmp10*_tmp67 + _tmp10*_tmp86 + _tmp10*_tmp87 + _tmp10*_tmp88 - _tmp10*_tmp90 - _tmp10*_tmp91 - _tmp10*_tmp92 + _tmp12*_tmp52 + _tmp12*_tmp54 + _tmp12*_tmp55 + _tmp16 - 302340495000*_tmp21*_tmp29 - _tmp22*_tmp68*_tmp98 + 279042492150*_tmp24*_tmp26 + _tmp24*_tmp27*_tmp31*_tmp98 - 558084984300*_tmp24*_tmp61 - _tmp24*_tmp69 + 558084984300*_tmp30*_tmp62 - _tmp30*_tmp69 + 302340495000*_tmp35*_tmp40 + _tmp52*_tmp53 - _tmp52*_tmp56 - 558084984300*_tmp52*_tmp70 + _tmp52*_tmp72 - _tmp52*_tmp84*_tmp99 - 7534915758090*_tmp52 + _tmp53*_tmp55 - _tmp53 + 4296223275405*_tmp54 - _tmp55*_tmp56 + _tmp55*_tmp72 + _tmp55*_tmp85*_tmp94 + 27565475010110*_tmp55 + _tmp57*_tmp8 - _tmp57 + _tmp58*_tmp8 - _tmp58 + _tmp59*_tmp8 - _tmp59 + _tmp60*_tmp71 + 15069831516180*_tmp60 + 27178907675000*_tmp61 - 27178907675000*_tmp62 - _tmp64 - _tmp66 - _tmp67 - 558084984300*_tmp68 + 279042492150*_tmp70 - _tmp71*_tmp74 - _tmp71*_tmp77 - _tmp71*_tmp78 + 17184893101620*_tmp73 - 15069831516180*_tmp74 + _tmp75*_tmp8 + _tmp76*_tmp8 - _tmp76 + 8592446550810*_tmp77 + 8592446550810*_tmp78 + _tmp79*_tmp93 - 17184893101620*_tmp79 + _tmp80*_tmp93 - 17184893101620*_tmp80 + _tmp81*_tmp93 - 17184893101620*_tmp81 - _tmp82*_tmp83 - _tmp82*_tmp84 - _tmp82*_tmp85 + _tmp83*_tmp97 + _tmp84*_tmp95 + _tmp84*_tmp97 + _tmp85*_tmp95 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92 + _tmp94*_tmp96 - _tmp96*_tmp99 + 20623041469853) + (1/5000000000000)*shoulder_pan_dot*wrist_2_dot*(_tmp24*_tmp34 + _tmp24*_tmp39 + _tmp25*_tmp43 + _tmp29*_tmp43 + _tmp30*_tmp34 + _tmp30*_tmp39 + _tmp31*_tmp43 + _tmp36*_tmp9 + 1182782365727*_tmp36 - _tmp38*_tmp9 - 1182782365727*_tmp38 - _tmp41*_tmp43) + (1/40000000000000)*wrist_1_dot**2*(-_tmp11 - _tmp12 + _tmp13 + 5157016724595) + (1/10000000000000)*wrist_2_dot**2*(_tmp9 + 1182782365727) + (85682365727/10000000000000)*wrist_3_dot**2, ]
-    return _out
+    _out_0_0 = _tmp1*_tmp3*shoulder_pan_dot*(_tmp14*_tmp23*_tmp27 - _tmp25 - _tmp29 - _tmp31) - _tmp17*_tmp18*wrist_1_dot + _tmp18*_tmp51*shoulder_pan_dot + _tmp2*elbow_dot + _tmp2*shoulder_lift_dot + _tmp2*wrist_1_dot - 1/20000000000000*_tmp20*elbow_dot**2 + _tmp33*shoulder_pan_dot*(8169984177500*_tmp27 + _tmp51) + _tmp33*wrist_1_dot*(-_tmp17 - _tmp32) + (1/20000000000000)*_tmp50*shoulder_pan_dot*wrist_1_dot + _tmp7*elbow_dot + _tmp7*shoulder_lift_dot + _tmp7*wrist_1_dot + (1/10000000000000)*elbow_dot*shoulder_lift_dot*(-_tmp20 - 75585123750*_tmp24 + 6794726918750*_tmp26 - 75585123750*_tmp30) + (1/20000000000000)*shoulder_lift_dot**2*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + (1/40000000000000)*shoulder_pan_dot**2*(-_tmp10*_tmp64 - _tmp10*_tmp66 - _tmp10*_tmp67 + _tmp10*_tmp86 + _tmp10*_tmp87 + _tmp10*_tmp88 - _tmp10*_tmp90 - _tmp10*_tmp91 - _tmp10*_tmp92 + _tmp12*_tmp52 + _tmp12*_tmp54 + _tmp12*_tmp55 + _tmp16 - 302340495000*_tmp21*_tmp29 - _tmp22*_tmp68*_tmp98 + 279042492150*_tmp24*_tmp26 + _tmp24*_tmp27*_tmp31*_tmp98 - 558084984300*_tmp24*_tmp61 - _tmp24*_tmp69 + 558084984300*_tmp30*_tmp62 - _tmp30*_tmp69 + 302340495000*_tmp35*_tmp40 + _tmp52*_tmp53 - _tmp52*_tmp56 - 558084984300*_tmp52*_tmp70 + _tmp52*_tmp72 - _tmp52*_tmp84*_tmp99 - 7534915758090*_tmp52 + _tmp53*_tmp55 - _tmp53 + 4296223275405*_tmp54 - _tmp55*_tmp56 + _tmp55*_tmp72 + _tmp55*_tmp85*_tmp94 + 27565475010110*_tmp55 + _tmp57*_tmp8 - _tmp57 + _tmp58*_tmp8 - _tmp58 + _tmp59*_tmp8 - _tmp59 + _tmp60*_tmp71 + 15069831516180*_tmp60 + 27178907675000*_tmp61 - 27178907675000*_tmp62 - _tmp64 - _tmp66 - _tmp67 - 558084984300*_tmp68 + 279042492150*_tmp70 - _tmp71*_tmp74 - _tmp71*_tmp77 - _tmp71*_tmp78 + 17184893101620*_tmp73 - 15069831516180*_tmp74 + _tmp75*_tmp8 + _tmp76*_tmp8 - _tmp76 + 8592446550810*_tmp77 + 8592446550810*_tmp78 + _tmp79*_tmp93 - 17184893101620*_tmp79 + _tmp80*_tmp93 - 17184893101620*_tmp80 + _tmp81*_tmp93 - 17184893101620*_tmp81 - _tmp82*_tmp83 - _tmp82*_tmp84 - _tmp82*_tmp85 + _tmp83*_tmp97 + _tmp84*_tmp95 + _tmp84*_tmp97 + _tmp85*_tmp95 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92 + _tmp94*_tmp96 - _tmp96*_tmp99 + 20623041469853) + (1/5000000000000)*shoulder_pan_dot*wrist_2_dot*(_tmp24*_tmp34 + _tmp24*_tmp39 + _tmp25*_tmp43 + _tmp29*_tmp43 + _tmp30*_tmp34 + _tmp30*_tmp39 + _tmp31*_tmp43 + _tmp36*_tmp9 + 1182782365727*_tmp36 - _tmp38*_tmp9 - 1182782365727*_tmp38 - _tmp41*_tmp43) + (1/40000000000000)*wrist_1_dot**2*(-_tmp11 - _tmp12 + _tmp13 + 5157016724595) + (1/10000000000000)*wrist_2_dot**2*(_tmp9 + 1182782365727) + (85682365727/10000000000000)*wrist_3_dot**2
+    return [_out_0_0]
 
 
-def kinetic_energy(q, eta, p):
-    r"""Kinetic energy 1/2 eta^T S^T M S eta.
-
-    Returns shape (...).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _split(_q)
-    shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _split(_eta)
-    # Intermediate terms (100)
+def _kinetic_energy_rows(_q, _eta, _p):
+    """kinetic_energy over states: each argument a list of one array (or scalar) per entry."""
+    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
+    shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     _tmp0 = np.cos(wrist_2)
     _tmp1 = (85682365727/5000000000000)*wrist_3_dot
     _tmp2 = _tmp0*_tmp1
@@ -1899,18 +1902,50 @@ def kinetic_energy(q, eta, p):
     _tmp97 = _tmp54*_tmp94
     _tmp98 = 2669684296736*_tmp42
     _tmp99 = _tmp54*_tmp98
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = _tmp1*_tmp3*shoulder_pan_dot*(_tmp14*_tmp23*_tmp27 - _tmp25 - _tmp29 - _tmp31) - _tmp17*_tmp18*wrist_1_dot + _tmp18*_tmp51*shoulder_pan_dot + _tmp2*elbow_dot + _tmp2*shoulder_lift_dot + _tmp2*wrist_1_dot - 1/20000000000000*_tmp20*elbow_dot**2 + _tmp33*shoulder_pan_dot*(8169984177500*_tmp27 + _tmp51) + _tmp33*wrist_1_dot*(-_tmp17 - _tmp32) + (1/20000000000000)*_tmp50*shoulder_pan_dot*wrist_1_dot + _tmp7*elbow_dot + _tmp7*shoulder_lift_dot + _tmp7*wrist_1_dot + (1/10000000000000)*elbow_dot*shoulder_lift_dot*(-_tmp20 - 75585123750*_tmp24 + 6794726918750*_tmp26 - 75585123750*_tmp30) + (1/20000000000000)*shoulder_lift_dot**2*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + (1/40000000000000)*shoulder_pan_dot**2*(-_tmp10*_tmp64 - _tmp10*_tmp66 - _tmp10*_tmp67 + _tmp10*_tmp86 + _tmp10*_tmp87 + _tmp10*_tmp88 - _tmp10*_tmp90 - _tmp10*_tmp91 - _tmp10*_tmp92 + _tmp12*_tmp52 + _tmp12*_tmp54 + _tmp12*_tmp55 + _tmp16 - 302340495000*_tmp21*_tmp29 - _tmp22*_tmp68*_tmp98 + 279042492150*_tmp24*_tmp26 + _tmp24*_tmp27*_tmp31*_tmp98 - 558084984300*_tmp24*_tmp61 - _tmp24*_tmp69 + 558084984300*_tmp30*_tmp62 - _tmp30*_tmp69 + 302340495000*_tmp35*_tmp40 + _tmp52*_tmp53 - _tmp52*_tmp56 - 558084984300*_tmp52*_tmp70 + _tmp52*_tmp72 - _tmp52*_tmp84*_tmp99 - 7534915758090*_tmp52 + _tmp53*_tmp55 - _tmp53 + 4296223275405*_tmp54 - _tmp55*_tmp56 + _tmp55*_tmp72 + _tmp55*_tmp85*_tmp94 + 27565475010110*_tmp55 + _tmp57*_tmp8 - _tmp57 + _tmp58*_tmp8 - _tmp58 + _tmp59*_tmp8 - _tmp59 + _tmp60*_tmp71 + 15069831516180*_tmp60 + 27178907675000*_tmp61 - 27178907675000*_tmp62 - _tmp64 - _tmp66 - _tmp67 - 558084984300*_tmp68 + 279042492150*_tmp70 - _tmp71*_tmp74 - _tmp71*_tmp77 - _tmp71*_tmp78 + 17184893101620*_tmp73 - 15069831516180*_tmp74 + _tmp75*_tmp8 + _tmp76*_tmp8 - _tmp76 + 8592446550810*_tmp77 + 8592446550810*_tmp78 + _tmp79*_tmp93 - 17184893101620*_tmp79 + _tmp80*_tmp93 - 17184893101620*_tmp80 + _tmp81*_tmp93 - 17184893101620*_tmp81 - _tmp82*_tmp83 - _tmp82*_tmp84 - _tmp82*_tmp85 + _tmp83*_tmp97 + _tmp84*_tmp95 + _tmp84*_tmp97 + _tmp85*_tmp95 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92 + _tmp94*_tmp96 - _tmp96*_tmp99 + 20623041469853) + (1/5000000000000)*shoulder_pan_dot*wrist_2_dot*(_tmp24*_tmp34 + _tmp24*_tmp39 + _tmp25*_tmp43 + _tmp29*_tmp43 + _tmp30*_tmp34 + _tmp30*_tmp39 + _tmp31*_tmp43 + _tmp36*_tmp9 + 1182782365727*_tmp36 - _tmp38*_tmp9 - 1182782365727*_tmp38 - _tmp41*_tmp43) + (1/40000000000000)*wrist_1_dot**2*(-_tmp11 - _tmp12 + _tmp13 + 5157016724595) + (1/10000000000000)*wrist_2_dot**2*(_tmp9 + 1182782365727) + (85682365727/10000000000000)*wrist_3_dot**2
-    # Total ops: 414
-    return _out[..., 0]
+    _out_0_0 = _tmp1*_tmp3*shoulder_pan_dot*(_tmp14*_tmp23*_tmp27 - _tmp25 - _tmp29 - _tmp31) - _tmp17*_tmp18*wrist_1_dot + _tmp18*_tmp51*shoulder_pan_dot + _tmp2*elbow_dot + _tmp2*shoulder_lift_dot + _tmp2*wrist_1_dot - 1/20000000000000*_tmp20*elbow_dot**2 + _tmp33*shoulder_pan_dot*(8169984177500*_tmp27 + _tmp51) + _tmp33*wrist_1_dot*(-_tmp17 - _tmp32) + (1/20000000000000)*_tmp50*shoulder_pan_dot*wrist_1_dot + _tmp7*elbow_dot + _tmp7*shoulder_lift_dot + _tmp7*wrist_1_dot + (1/10000000000000)*elbow_dot*shoulder_lift_dot*(-_tmp20 - 75585123750*_tmp24 + 6794726918750*_tmp26 - 75585123750*_tmp30) + (1/20000000000000)*shoulder_lift_dot**2*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + (1/40000000000000)*shoulder_pan_dot**2*(-_tmp10*_tmp64 - _tmp10*_tmp66 - _tmp10*_tmp67 + _tmp10*_tmp86 + _tmp10*_tmp87 + _tmp10*_tmp88 - _tmp10*_tmp90 - _tmp10*_tmp91 - _tmp10*_tmp92 + _tmp12*_tmp52 + _tmp12*_tmp54 + _tmp12*_tmp55 + _tmp16 - 302340495000*_tmp21*_tmp29 - _tmp22*_tmp68*_tmp98 + 279042492150*_tmp24*_tmp26 + _tmp24*_tmp27*_tmp31*_tmp98 - 558084984300*_tmp24*_tmp61 - _tmp24*_tmp69 + 558084984300*_tmp30*_tmp62 - _tmp30*_tmp69 + 302340495000*_tmp35*_tmp40 + _tmp52*_tmp53 - _tmp52*_tmp56 - 558084984300*_tmp52*_tmp70 + _tmp52*_tmp72 - _tmp52*_tmp84*_tmp99 - 7534915758090*_tmp52 + _tmp53*_tmp55 - _tmp53 + 4296223275405*_tmp54 - _tmp55*_tmp56 + _tmp55*_tmp72 + _tmp55*_tmp85*_tmp94 + 27565475010110*_tmp55 + _tmp57*_tmp8 - _tmp57 + _tmp58*_tmp8 - _tmp58 + _tmp59*_tmp8 - _tmp59 + _tmp60*_tmp71 + 15069831516180*_tmp60 + 27178907675000*_tmp61 - 27178907675000*_tmp62 - _tmp64 - _tmp66 - _tmp67 - 558084984300*_tmp68 + 279042492150*_tmp70 - _tmp71*_tmp74 - _tmp71*_tmp77 - _tmp71*_tmp78 + 17184893101620*_tmp73 - 15069831516180*_tmp74 + _tmp75*_tmp8 + _tmp76*_tmp8 - _tmp76 + 8592446550810*_tmp77 + 8592446550810*_tmp78 + _tmp79*_tmp93 - 17184893101620*_tmp79 + _tmp80*_tmp93 - 17184893101620*_tmp80 + _tmp81*_tmp93 - 17184893101620*_tmp81 - _tmp82*_tmp83 - _tmp82*_tmp84 - _tmp82*_tmp85 + _tmp83*_tmp97 + _tmp84*_tmp95 + _tmp84*_tmp97 + _tmp85*_tmp95 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92 + _tmp94*_tmp96 - _tmp96*_tmp99 + 20623041469853) + (1/5000000000000)*shoulder_pan_dot*wrist_2_dot*(_tmp24*_tmp34 + _tmp24*_tmp39 + _tmp25*_tmp43 + _tmp29*_tmp43 + _tmp30*_tmp34 + _tmp30*_tmp39 + _tmp31*_tmp43 + _tmp36*_tmp9 + 1182782365727*_tmp36 - _tmp38*_tmp9 - 1182782365727*_tmp38 - _tmp41*_tmp43) + (1/40000000000000)*wrist_1_dot**2*(-_tmp11 - _tmp12 + _tmp13 + 5157016724595) + (1/10000000000000)*wrist_2_dot**2*(_tmp9 + 1182782365727) + (85682365727/10000000000000)*wrist_3_dot**2
+    return [_out_0_0]
+
+
+def kinetic_energy(q, eta, p):
+    r"""Kinetic energy 1/2 eta^T S^T M S eta.
+
+    Returns shape (...). Operations after CSE: 414.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+
+
+def _forward_dynamics_constants(_p):
+    """The terms of forward_dynamics that read the parameters alone."""
+    g, = _p
+    _tmp256 = (1/200000000)*g
+    _Mr_5_5 = 85682365727/5000000000000
+    return (_tmp256, _Mr_5_5,)
+
+
+#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
-    """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
+    """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     g, = _p
+    _c = _FORWARD_DYNAMICS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    _tmp256, _Mr_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
     _tmp1 = _tmp0**2
     _tmp2 = math.sin(wrist_1)
@@ -2167,6 +2202,378 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp253 = -151170247500*_tmp2*_tmp26 - 27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp34
     _tmp254 = 319751855*_tmp26
     _tmp255 = _tmp25*_tmp254 + 3556947*_tmp44 - 319751855*_tmp84 - 3556947*_tmp85 + 3556947*_tmp89 + 3556947*_tmp90
+    _tmp257 = shoulder_pan_dot**2
+    _tmp258 = (1/20000000000000)*_tmp257
+    _tmp259 = -3556947*_tmp2*_tmp26 + 3556947*_tmp206 + _tmp254
+    _tmp260 = -_tmp259
+    _tmp261 = -1700*_tmp2*_tmp26 + 1700*_tmp206 + 1569*_tmp4
+    _tmp262 = -_tmp261
+    _tmp263 = elbow_dot*shoulder_lift_dot
+    _tmp264 = elbow_dot*wrist_1_dot
+    _tmp265 = (3556947/400000000000)*_tmp262
+    _tmp266 = shoulder_lift_dot*wrist_1_dot
+    _tmp267 = _tmp132*_tmp9 + _tmp133*_tmp9 + _tmp134*_tmp9 - _tmp135*_tmp9 + _tmp149 - 633105000000*_tmp44 + 633105000000*_tmp85 - 633105000000*_tmp89 - 633105000000*_tmp90
+    _tmp268 = _tmp142*shoulder_pan_dot
+    _tmp269 = 84555000000*_tmp2
+    _tmp270 = 84555000000*_tmp4
+    _tmp271 = _tmp126 - _tmp269*_tmp27 - _tmp269*_tmp39 - _tmp270*_tmp81 + _tmp270*_tmp84
+    _tmp272 = (1/2500000000000)*_tmp196
+    _tmp273 = _tmp16 - 1
+    _tmp274 = -_tmp188*_tmp273
+    _tmp275 = _tmp10 - 1
+    _tmp276 = _tmp53*wrist_3_dot
+    _tmp277 = -83427634273/2500000000000*_tmp275*_tmp276
+    _tmp278 = _tmp274*_tmp87
+    _tmp279 = _tmp117*_tmp9 + _tmp118*_tmp274*_tmp9 + _tmp143*_tmp86*(_tmp121 - 84555000000) + _tmp267*_tmp268 + _tmp271*_tmp272*_tmp86 + _tmp277*elbow_dot + _tmp277*shoulder_lift_dot + _tmp277*wrist_1_dot + _tmp278*shoulder_lift_dot + _tmp278*wrist_1_dot
+    _tmp280 = (5580849843/800000000000)*_tmp4
+    _tmp281 = _tmp121 + 1127365727
+    _tmp282 = _tmp127*_tmp281
+    _tmp283 = _tmp282*_tmp86
+    _tmp284 = (83427634273/2500000000000)*_tmp273*_tmp87
+    _tmp285 = _tmp273*_tmp88
+    _tmp286 = 1127365727*_tmp9
+    _tmp287 = -_tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + _tmp286*_tmp44 - _tmp286*_tmp85 + _tmp286*_tmp89 + _tmp286*_tmp90
+    _tmp288 = -1/2500000000000*_tmp267
+    _tmp289 = _tmp288*shoulder_pan_dot
+    _tmp290 = (83427634273/5000000000000)*_tmp257
+    _tmp291 = _tmp142*_tmp281
+    _tmp292 = _tmp291*_tmp86
+    _tmp293 = _tmp275*_tmp54
+    _tmp294 = _tmp275*_tmp91
+    _tmp295 = -1/2500000000000*_tmp271
+    _Mr_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809/1000000000000)*_tmp18 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + _tmp34*_tmp35 - 83427634273/625000000000*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 5580849843/200000000000*_tmp4*_tmp43 - 753491575809/1000000000000*_tmp40 - _tmp42 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273/625000000000*_tmp46*_tmp74 + (859244655081/2000000000000)*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 + _tmp50*_tmp63 - 859244655081/1000000000000*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273/625000000000*_tmp51*_tmp76 + (83427634273/625000000000)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp80 + 20623041469853/20000000000000
+    _Mr_1_1 = (1087156307/800000000)*_tmp0 - _tmp109 - _tmp30 - _tmp32 + 5247259452629/2000000000000
+    _Mr_2_2 = -_tmp110
+    _Mr_3_3 = -_tmp11 - _tmp17 + _tmp79 + 1031403344919/4000000000000
+    _Mr_4_4 = _tmp17 + 1182782365727/5000000000000
+    _Vr_0_0 = _tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1/20000000000000)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273/2500000000000*_tmp195*_tmp196 + (1/10000000000000)*_tmp248*_tmp249
+    _Vr_1_0 = (3556947/800000000000)*_tmp171*_tmp262 + (17/8000000000)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17/4000000000)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279
+    _Vr_2_0 = -_tmp171*_tmp280 + (17/8000000000)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279
+    _Vr_3_0 = (3556947/200000000)*_tmp105*g + _tmp174*_tmp280 + (3556947/800000000000)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279
+    _Vr_4_0 = _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot
+    _Vr_5_0 = _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _rhs_2_0 = _tau[2] - _Vr_2_0
+    _rhs_3_0 = _tau[3] - _Vr_3_0
+    _rhs_4_0 = _tau[4] - _Vr_4_0
+    _rhs_5_0 = _tau[5] - _Vr_5_0
+    _id0 = 1/_Mr_0_0
+    _l1_0 = _tmp98*_id0
+    _l2_0 = _tmp97*_id0
+    _l3_0 = _tmp96*_id0
+    _l4_0 = _tmp104*_id0
+    _l5_0 = _tmp107*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp98
+    _id1 = 1/_d1
+    _w2_1 = _tmp112 - _l2_0*_tmp98
+    _l2_1 = _w2_1*_id1
+    _w3_1 = _tmp114 - _l3_0*_tmp98
+    _l3_1 = _w3_1*_id1
+    _w4_1 = _tmp92 - _l4_0*_tmp98
+    _l4_1 = _w4_1*_id1
+    _w5_1 = _tmp115 - _l5_0*_tmp98
+    _l5_1 = _w5_1*_id1
+    _d2 = _Mr_2_2 - _l2_0*_tmp97 - _l2_1*_w2_1
+    _id2 = 1/_d2
+    _w3_2 = _tmp116 - _l3_0*_tmp97 - _l3_1*_w2_1
+    _l3_2 = _w3_2*_id2
+    _w4_2 = _tmp92 - _l4_0*_tmp97 - _l4_1*_w2_1
+    _l4_2 = _w4_2*_id2
+    _w5_2 = _tmp115 - _l5_0*_tmp97 - _l5_1*_w2_1
+    _l5_2 = _w5_2*_id2
+    _d3 = _Mr_3_3 - _l3_0*_tmp96 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _id3 = 1/_d3
+    _w4_3 = _tmp92 - _l4_0*_tmp96 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _l4_3 = _w4_3*_id3
+    _w5_3 = _tmp115 - _l5_0*_tmp96 - _l5_1*_w3_1 - _l5_2*_w3_2
+    _l5_3 = _w5_3*_id3
+    _d4 = _Mr_4_4 - _l4_0*_tmp104 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _id4 = 1/_d4
+    _w5_4 = -_l5_0*_tmp104 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
+    _l5_4 = _w5_4*_id4
+    _d5 = _Mr_5_5 - _l5_0*_tmp107 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
+    _id5 = 1/_d5
+    _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
+    _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
+    _y3_0 = _rhs_3_0 - _l3_0*_rhs_0_0 - _l3_1*_y1_0 - _l3_2*_y2_0
+    _y4_0 = _rhs_4_0 - _l4_0*_rhs_0_0 - _l4_1*_y1_0 - _l4_2*_y2_0 - _l4_3*_y3_0
+    _y5_0 = _rhs_5_0 - _l5_0*_rhs_0_0 - _l5_1*_y1_0 - _l5_2*_y2_0 - _l5_3*_y3_0 - _l5_4*_y4_0
+    _z0_0 = _rhs_0_0*_id0
+    _z1_0 = _y1_0*_id1
+    _z2_0 = _y2_0*_id2
+    _z3_0 = _y3_0*_id3
+    _z4_0 = _y4_0*_id4
+    _z5_0 = _y5_0*_id5
+    _etad_4_0 = _z4_0 - _l5_4*_z5_0
+    _etad_3_0 = _z3_0 - _l4_3*_etad_4_0 - _l5_3*_z5_0
+    _etad_2_0 = _z2_0 - _l3_2*_etad_3_0 - _l4_2*_etad_4_0 - _l5_2*_z5_0
+    _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_etad_3_0 - _l4_1*_etad_4_0 - _l5_1*_z5_0
+    _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_etad_3_0 - _l4_0*_etad_4_0 - _l5_0*_z5_0
+    return [shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _etad_4_0, _z5_0]
+
+
+def _forward_dynamics_rows(_q, _eta, _tau, _p):
+    """forward_dynamics over states: each argument a list of one array (or scalar) per entry."""
+    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
+    shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
+    g, = _p
+    _tmp0 = np.cos(elbow)
+    _tmp1 = _tmp0**2
+    _tmp2 = np.sin(wrist_1)
+    _tmp3 = (5580849843/400000000000)*_tmp2
+    _tmp4 = np.cos(wrist_1)
+    _tmp5 = _tmp4**2
+    _tmp6 = np.cos(shoulder_lift)
+    _tmp7 = _tmp6**2
+    _tmp8 = (859244655081/2000000000000)*_tmp5
+    _tmp9 = np.cos(wrist_2)
+    _tmp10 = _tmp9**2
+    _tmp11 = (83427634273/5000000000000)*_tmp10
+    _tmp12 = _tmp1*_tmp11
+    _tmp13 = _tmp11*_tmp7
+    _tmp14 = _tmp11*_tmp5
+    _tmp15 = np.cos(wrist_3)
+    _tmp16 = _tmp15**2
+    _tmp17 = (83427634273/5000000000000)*_tmp16
+    _tmp18 = _tmp1*_tmp7
+    _tmp19 = (83427634273/2500000000000)*_tmp16
+    _tmp20 = _tmp18*_tmp19
+    _tmp21 = _tmp19*_tmp5
+    _tmp22 = _tmp1*_tmp21
+    _tmp23 = _tmp21*_tmp7
+    _tmp24 = (5580849843/200000000000)*_tmp2
+    _tmp25 = np.sin(shoulder_lift)
+    _tmp26 = np.sin(elbow)
+    _tmp27 = _tmp26*_tmp6
+    _tmp28 = _tmp25*_tmp27
+    _tmp29 = _tmp0*_tmp2
+    _tmp30 = (60468099/4000000000)*_tmp29
+    _tmp31 = _tmp26*_tmp4
+    _tmp32 = (60468099/4000000000)*_tmp31
+    _tmp33 = _tmp0*_tmp31
+    _tmp34 = _tmp25*_tmp6
+    _tmp35 = (5580849843/400000000000)*_tmp4
+    _tmp36 = (83427634273/2500000000000)*_tmp10
+    _tmp37 = _tmp36*_tmp5
+    _tmp38 = _tmp18*_tmp5
+    _tmp39 = _tmp0*_tmp25
+    _tmp40 = _tmp27*_tmp39
+    _tmp41 = (83427634273/1250000000000)*_tmp38
+    _tmp42 = _tmp10*_tmp41
+    _tmp43 = _tmp1*_tmp34
+    _tmp44 = _tmp39*_tmp4
+    _tmp45 = _tmp29*_tmp31
+    _tmp46 = _tmp2*_tmp4
+    _tmp47 = _tmp34*_tmp46
+    _tmp48 = _tmp43*_tmp46
+    _tmp49 = _tmp45*_tmp7
+    _tmp50 = _tmp40*_tmp5
+    _tmp51 = _tmp0*_tmp26
+    _tmp52 = np.sin(wrist_3)
+    _tmp53 = _tmp15*_tmp52
+    _tmp54 = (83427634273/2500000000000)*_tmp53
+    _tmp55 = _tmp34*_tmp9
+    _tmp56 = _tmp19*_tmp40
+    _tmp57 = _tmp19*_tmp45
+    _tmp58 = _tmp19*_tmp47
+    _tmp59 = (83427634273/1250000000000)*_tmp16
+    _tmp60 = _tmp48*_tmp59
+    _tmp61 = _tmp49*_tmp59
+    _tmp62 = _tmp50*_tmp59
+    _tmp63 = (83427634273/1250000000000)*_tmp10
+    _tmp64 = _tmp34*_tmp53
+    _tmp65 = _tmp1*_tmp9
+    _tmp66 = (83427634273/1250000000000)*_tmp65
+    _tmp67 = _tmp46*_tmp53
+    _tmp68 = _tmp51*_tmp53
+    _tmp69 = _tmp7*_tmp9
+    _tmp70 = (83427634273/1250000000000)*_tmp69
+    _tmp71 = _tmp5*_tmp9
+    _tmp72 = (83427634273/1250000000000)*_tmp71
+    _tmp73 = _tmp53*_tmp7
+    _tmp74 = _tmp65*_tmp73
+    _tmp75 = _tmp5*_tmp53
+    _tmp76 = _tmp69*_tmp75
+    _tmp77 = _tmp2*_tmp27
+    _tmp78 = _tmp44*_tmp77
+    _tmp79 = _tmp11*_tmp16
+    _tmp80 = _tmp11 - _tmp79
+    _tmp81 = _tmp25*_tmp26
+    _tmp82 = (7764815301/4000000000000)*_tmp4
+    _tmp83 = (7764815301/4000000000000)*_tmp2
+    _tmp84 = _tmp0*_tmp6
+    _tmp85 = _tmp2*_tmp81
+    _tmp86 = np.sin(wrist_2)
+    _tmp87 = _tmp86*_tmp9
+    _tmp88 = (83427634273/5000000000000)*_tmp87
+    _tmp89 = _tmp27*_tmp4
+    _tmp90 = _tmp29*_tmp6
+    _tmp91 = (83427634273/5000000000000)*_tmp53
+    _tmp92 = _tmp86*_tmp91
+    _tmp93 = _tmp4*_tmp92
+    _tmp94 = _tmp2*_tmp39
+    _tmp95 = _tmp17*_tmp87
+    _tmp96 = -_tmp27*_tmp83 - _tmp39*_tmp83 + _tmp44*_tmp88 - _tmp44*_tmp95 + _tmp77*_tmp92 - _tmp81*_tmp82 + _tmp81*_tmp93 + _tmp82*_tmp84 - _tmp84*_tmp93 - _tmp85*_tmp88 + _tmp85*_tmp95 + _tmp88*_tmp89 + _tmp88*_tmp90 - _tmp89*_tmp95 - _tmp90*_tmp95 + _tmp92*_tmp94
+    _tmp97 = (61714095293/800000000000)*_tmp27 + (61714095293/800000000000)*_tmp39 + _tmp96
+    _tmp98 = (3267993671/8000000000)*_tmp25 + _tmp97
+    _tmp99 = (1182782365727/5000000000000)*_tmp4
+    _tmp100 = (1182782365727/5000000000000)*_tmp2
+    _tmp101 = _tmp17*_tmp4
+    _tmp102 = _tmp17*_tmp2
+    _tmp103 = _tmp9*_tmp91
+    _tmp104 = _tmp100*_tmp27 + _tmp100*_tmp39 + _tmp101*_tmp81 - _tmp101*_tmp84 + _tmp102*_tmp27 + _tmp102*_tmp39 + _tmp103*_tmp44 - _tmp103*_tmp85 + _tmp103*_tmp89 + _tmp103*_tmp90 + _tmp81*_tmp99 - _tmp84*_tmp99
+    _tmp105 = -_tmp2*_tmp25*_tmp26 + _tmp44 + _tmp89 + _tmp90
+    _tmp106 = -_tmp105*_tmp86
+    _tmp107 = (85682365727/5000000000000)*_tmp106
+    _tmp108 = _tmp17 + _tmp80
+    _tmp109 = _tmp108 + _tmp3
+    _tmp110 = _tmp109 - 1707005575809/2000000000000
+    _tmp111 = (60468099/8000000000)*_tmp29 + (60468099/8000000000)*_tmp31
+    _tmp112 = (1087156307/1600000000)*_tmp0 - _tmp110 - _tmp111
+    _tmp113 = _tmp108 + (5580849843/800000000000)*_tmp2 - 1031403344919/4000000000000
+    _tmp114 = -_tmp111 - _tmp113
+    _tmp115 = (85682365727/5000000000000)*_tmp9
+    _tmp116 = -_tmp113
+    _tmp117 = _tmp91*wrist_2_dot**2
+    _tmp118 = _tmp86*elbow_dot
+    _tmp119 = 1127365727*_tmp4
+    _tmp120 = 1127365727*_tmp2
+    _tmp121 = 83427634273*_tmp16
+    _tmp122 = _tmp121*_tmp4
+    _tmp123 = _tmp121*_tmp2
+    _tmp124 = 83427634273*_tmp53
+    _tmp125 = _tmp124*_tmp9
+    _tmp126 = _tmp122*_tmp81 - _tmp122*_tmp84 + _tmp123*_tmp27 + _tmp123*_tmp39 + _tmp125*_tmp44 - _tmp125*_tmp85 + _tmp125*_tmp89 + _tmp125*_tmp90
+    _tmp127 = (1/2500000000000)*wrist_3_dot
+    _tmp128 = _tmp127*(_tmp119*_tmp81 - _tmp119*_tmp84 + _tmp120*_tmp27 + _tmp120*_tmp39 + _tmp126)
+    _tmp129 = _tmp128*_tmp86
+    _tmp130 = 84555000000*_tmp9
+    _tmp131 = _tmp124*_tmp4
+    _tmp132 = _tmp131*_tmp81
+    _tmp133 = _tmp124*_tmp77
+    _tmp134 = _tmp124*_tmp94
+    _tmp135 = _tmp131*_tmp84
+    _tmp136 = _tmp16*_tmp9
+    _tmp137 = 83427634273*_tmp136
+    _tmp138 = _tmp137*_tmp85
+    _tmp139 = _tmp137*_tmp89
+    _tmp140 = _tmp137*_tmp44
+    _tmp141 = _tmp137*_tmp90
+    _tmp142 = (1/2500000000000)*wrist_2_dot
+    _tmp143 = _tmp142*wrist_3_dot
+    _tmp144 = _tmp121*_tmp85
+    _tmp145 = _tmp121*_tmp90
+    _tmp146 = _tmp121*_tmp44
+    _tmp147 = _tmp121*_tmp89
+    _tmp148 = 83427634273*_tmp10
+    _tmp149 = _tmp10*_tmp144 - _tmp10*_tmp145 - _tmp10*_tmp146 - _tmp10*_tmp147 + _tmp148*_tmp44 - _tmp148*_tmp85 + _tmp148*_tmp89 + _tmp148*_tmp90
+    _tmp150 = _tmp142*(-_tmp144 + _tmp145 + _tmp146 + _tmp147 + _tmp149 + 549677365727*_tmp44 - 549677365727*_tmp85 + 549677365727*_tmp89 + 549677365727*_tmp90)
+    _tmp151 = (1/10000000000000)*elbow_dot
+    _tmp152 = 38824076505*_tmp89
+    _tmp153 = 38824076505*_tmp44
+    _tmp154 = 38824076505*_tmp90
+    _tmp155 = 333710537092*_tmp9
+    _tmp156 = _tmp155*_tmp86
+    _tmp157 = _tmp156*_tmp4
+    _tmp158 = _tmp157*_tmp81
+    _tmp159 = _tmp156*_tmp77
+    _tmp160 = _tmp156*_tmp94
+    _tmp161 = 333710537092*_tmp86
+    _tmp162 = _tmp161*_tmp53
+    _tmp163 = _tmp162*_tmp85
+    _tmp164 = _tmp136*_tmp161
+    _tmp165 = _tmp164*_tmp4
+    _tmp166 = _tmp165*_tmp84
+    _tmp167 = -333710537092*_tmp0*_tmp15*_tmp2*_tmp52*_tmp6*_tmp86 - 333710537092*_tmp0*_tmp15*_tmp25*_tmp4*_tmp52*_tmp86 - 333710537092*_tmp0*_tmp16*_tmp2*_tmp25*_tmp86*_tmp9 - 333710537092*_tmp0*_tmp4*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp15*_tmp26*_tmp4*_tmp52*_tmp6*_tmp86 + _tmp152 + _tmp153 + _tmp154 + _tmp158 + _tmp159 - 333710537092*_tmp16*_tmp2*_tmp26*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp16*_tmp25*_tmp26*_tmp4*_tmp86*_tmp9 + _tmp160 + _tmp163 + _tmp166 - 38824076505*_tmp2*_tmp25*_tmp26
+    _tmp168 = -_tmp167
+    _tmp169 = _tmp168*wrist_1_dot
+    _tmp170 = (1/10000000000000)*shoulder_lift_dot
+    _tmp171 = wrist_1_dot**2
+    _tmp172 = 1542852382325*_tmp81
+    _tmp173 = 1542852382325*_tmp0*_tmp6 - _tmp167 - _tmp172
+    _tmp174 = elbow_dot**2
+    _tmp175 = shoulder_lift_dot**2
+    _tmp176 = _tmp16*_tmp65
+    _tmp177 = _tmp16*_tmp69
+    _tmp178 = 2*_tmp65
+    _tmp179 = 2*_tmp69
+    _tmp180 = 2*_tmp73
+    _tmp181 = 2*_tmp75
+    _tmp182 = _tmp1*_tmp53
+    _tmp183 = 2*_tmp182
+    _tmp184 = 2*_tmp136
+    _tmp185 = 4*_tmp78
+    _tmp186 = _tmp176*_tmp7
+    _tmp187 = -4*_tmp0*_tmp15*_tmp26*_tmp5*_tmp52*_tmp7 - _tmp0*_tmp15*_tmp26*_tmp52 - 4*_tmp0*_tmp16*_tmp2*_tmp26*_tmp4*_tmp7*_tmp9 - 4*_tmp0*_tmp16*_tmp25*_tmp26*_tmp5*_tmp6*_tmp9 - 2*_tmp0*_tmp2*_tmp26*_tmp4*_tmp9 - 2*_tmp0*_tmp25*_tmp26*_tmp6*_tmp9 - 4*_tmp1*_tmp15*_tmp2*_tmp4*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp25*_tmp5*_tmp52*_tmp6 - 4*_tmp1*_tmp16*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 - 2*_tmp1*_tmp16*_tmp5*_tmp9 - 2*_tmp1*_tmp16*_tmp7*_tmp9 - 4*_tmp1*_tmp5*_tmp7*_tmp9 - _tmp1*_tmp9 - _tmp15*_tmp2*_tmp4*_tmp52 - _tmp15*_tmp25*_tmp52*_tmp6 - 2*_tmp16*_tmp5*_tmp7*_tmp9 + _tmp16*_tmp71 - _tmp16*_tmp9 + _tmp176 + _tmp177 + _tmp178*_tmp5 + _tmp178*_tmp7 + _tmp179*_tmp5 + _tmp180*_tmp46 + _tmp180*_tmp51 + _tmp181*_tmp34 + _tmp181*_tmp51 + _tmp183*_tmp34 + _tmp183*_tmp46 + _tmp184*_tmp40 + _tmp184*_tmp45 + _tmp184*_tmp47 + _tmp185*_tmp53 + 4*_tmp186*_tmp5 - 2*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 + 4*_tmp40*_tmp71 + 4*_tmp45*_tmp69 + 4*_tmp47*_tmp65 - _tmp5*_tmp9 - _tmp7*_tmp9 + _tmp9
+    _tmp188 = (83427634273/2500000000000)*wrist_2_dot
+    _tmp189 = _tmp86*shoulder_pan_dot
+    _tmp190 = 2*_tmp71
+    _tmp191 = _tmp10*_tmp53
+    _tmp192 = 2*_tmp53
+    _tmp193 = 2*_tmp191
+    _tmp194 = 8*_tmp5
+    _tmp195 = -4*_tmp0*_tmp10*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp10*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 4*_tmp0*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 8*_tmp0*_tmp16*_tmp2*_tmp25*_tmp26*_tmp4*_tmp6*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp5*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp7*_tmp9 - 4*_tmp0*_tmp26*_tmp5*_tmp7*_tmp9 - _tmp0*_tmp26*_tmp9 - 4*_tmp1*_tmp10*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp10*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp10*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp16*_tmp2*_tmp4*_tmp9 - 4*_tmp1*_tmp16*_tmp25*_tmp6*_tmp9 + _tmp1*_tmp191 - 4*_tmp1*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp1*_tmp25*_tmp5*_tmp6*_tmp9 - 2*_tmp10*_tmp15*_tmp5*_tmp52*_tmp7 - _tmp10*_tmp15*_tmp52 - 2*_tmp15*_tmp5*_tmp52*_tmp7 - 4*_tmp16*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp16*_tmp25*_tmp5*_tmp6*_tmp9 + _tmp176*_tmp194*_tmp34 + _tmp177*_tmp194*_tmp51 + _tmp178*_tmp34 + _tmp178*_tmp46 + _tmp179*_tmp46 + _tmp179*_tmp51 + 4*_tmp18*_tmp75 + _tmp182 + _tmp184*_tmp34 + _tmp184*_tmp46 + _tmp184*_tmp51 + _tmp185*_tmp9 + 8*_tmp186*_tmp46 + _tmp190*_tmp34 + _tmp190*_tmp51 + 4*_tmp191*_tmp38 + _tmp191*_tmp5 + _tmp191*_tmp7 + _tmp192*_tmp40 + _tmp192*_tmp45 + _tmp193*_tmp40 + _tmp193*_tmp45 + _tmp193*_tmp47 - _tmp2*_tmp4*_tmp9 - _tmp25*_tmp6*_tmp9 + 2*_tmp46*_tmp64 + _tmp73 + _tmp75
+    _tmp196 = shoulder_pan_dot*wrist_3_dot
+    _tmp197 = 139521246075*_tmp4
+    _tmp198 = 279042492150*_tmp4
+    _tmp199 = _tmp26*_tmp29
+    _tmp200 = _tmp2*_tmp34
+    _tmp201 = _tmp51*_tmp7
+    _tmp202 = _tmp2*_tmp43
+    _tmp203 = _tmp26*_tmp7
+    _tmp204 = _tmp203*_tmp29
+    _tmp205 = _tmp27*_tmp44
+    _tmp206 = _tmp0*_tmp4
+    _tmp207 = 151170247500*_tmp206
+    _tmp208 = _tmp2*_tmp203
+    _tmp209 = _tmp39*_tmp6
+    _tmp210 = _tmp2*_tmp209
+    _tmp211 = _tmp25*_tmp89
+    _tmp212 = 333710537092*_tmp16
+    _tmp213 = _tmp212*_tmp51
+    _tmp214 = _tmp212*_tmp34
+    _tmp215 = _tmp212*_tmp46
+    _tmp216 = 333710537092*_tmp10
+    _tmp217 = 8592446550810*_tmp46
+    _tmp218 = 8592446550810*_tmp5
+    _tmp219 = _tmp18*_tmp46
+    _tmp220 = 17184893101620*_tmp5
+    _tmp221 = 667421074184*_tmp10
+    _tmp222 = _tmp221*_tmp43
+    _tmp223 = _tmp221*_tmp46
+    _tmp224 = _tmp1*_tmp223
+    _tmp225 = 667421074184*_tmp53
+    _tmp226 = _tmp201*_tmp221
+    _tmp227 = _tmp223*_tmp7
+    _tmp228 = _tmp221*_tmp5
+    _tmp229 = _tmp228*_tmp51
+    _tmp230 = _tmp228*_tmp34
+    _tmp231 = 667421074184*_tmp16
+    _tmp232 = _tmp231*_tmp46
+    _tmp233 = _tmp231*_tmp5
+    _tmp234 = 1334842148368*_tmp16
+    _tmp235 = _tmp219*_tmp234
+    _tmp236 = _tmp234*_tmp5
+    _tmp237 = _tmp236*_tmp43
+    _tmp238 = _tmp201*_tmp236
+    _tmp239 = 1334842148368*_tmp10
+    _tmp240 = 1334842148368*_tmp65
+    _tmp241 = _tmp239*_tmp5
+    _tmp242 = _tmp40*_tmp53
+    _tmp243 = 1334842148368*_tmp9
+    _tmp244 = _tmp45*_tmp53
+    _tmp245 = _tmp234*_tmp78
+    _tmp246 = _tmp1*_tmp217 + _tmp1*_tmp232 - _tmp10*_tmp213 - _tmp10*_tmp214 - _tmp10*_tmp215 - _tmp10*_tmp235 - _tmp10*_tmp237 - _tmp10*_tmp238 + _tmp10*_tmp245 + _tmp155*_tmp53 + _tmp16*_tmp222 + _tmp16*_tmp224 + _tmp16*_tmp226 + _tmp16*_tmp227 + _tmp16*_tmp229 + _tmp16*_tmp230 - _tmp197 - _tmp201*_tmp220 + _tmp201*_tmp231 + _tmp201*_tmp241 - _tmp213 - _tmp214 - _tmp215 + _tmp216*_tmp34 + _tmp216*_tmp46 + _tmp216*_tmp51 + _tmp217*_tmp7 + _tmp218*_tmp34 + _tmp218*_tmp51 + _tmp219*_tmp239 - 17184893101620*_tmp219 - _tmp220*_tmp43 - _tmp222 - _tmp224 - _tmp225*_tmp65 - _tmp225*_tmp69 - _tmp225*_tmp71 - _tmp226 - _tmp227 - _tmp229 - _tmp230 + _tmp231*_tmp43 + _tmp232*_tmp7 + _tmp233*_tmp34 + _tmp233*_tmp51 - _tmp235 - _tmp237 - _tmp238 - _tmp239*_tmp78 + _tmp240*_tmp73 + _tmp240*_tmp75 + _tmp241*_tmp43 - _tmp242*_tmp243 + 2669684296736*_tmp242*_tmp71 - _tmp243*_tmp244 + 2669684296736*_tmp244*_tmp69 + _tmp245 + 2669684296736*_tmp46*_tmp64*_tmp65 - 4296223275405*_tmp46 - 2669684296736*_tmp5*_tmp74 - 1334842148368*_tmp55*_tmp67 + 1334842148368*_tmp76 + 17184893101620*_tmp78
+    _tmp247 = -_tmp207*_tmp7 + 151170247500*_tmp208 + 151170247500*_tmp210 + 151170247500*_tmp211 + _tmp246
+    _tmp248 = _tmp1*_tmp197 - _tmp18*_tmp198 + _tmp197*_tmp7 - 139521246075*_tmp199 - 139521246075*_tmp200 + 8592446550810*_tmp201 + 279042492150*_tmp202 + 279042492150*_tmp204 + 279042492150*_tmp205 + _tmp247 - 4296223275405*_tmp34 + 8592446550810*_tmp43 - 4296223275405*_tmp51
+    _tmp249 = shoulder_pan_dot*wrist_1_dot
+    _tmp250 = 13589453837500*_tmp26
+    _tmp251 = _tmp1*_tmp198 - 558084984300*_tmp18*_tmp4 + _tmp198*_tmp7 - 279042492150*_tmp199 - 279042492150*_tmp200 - 15069831516180*_tmp201 + 558084984300*_tmp202 + 558084984300*_tmp204 + 558084984300*_tmp205 - 15069831516180*_tmp43 + 7534915758090*_tmp51
+    _tmp252 = -13589453837500*_tmp209 + _tmp247 - _tmp250*_tmp7 + _tmp251 + 7534915758090*_tmp34
+    _tmp253 = -151170247500*_tmp2*_tmp26 - 27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp34
+    _tmp254 = 319751855*_tmp26
+    _tmp255 = _tmp25*_tmp254 + 3556947*_tmp44 - 319751855*_tmp84 - 3556947*_tmp85 + 3556947*_tmp89 + 3556947*_tmp90
     _tmp256 = (1/200000000)*g
     _tmp257 = shoulder_pan_dot**2
     _tmp258 = (1/20000000000000)*_tmp257
@@ -2207,944 +2614,83 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp293 = _tmp275*_tmp54
     _tmp294 = _tmp275*_tmp91
     _tmp295 = -1/2500000000000*_tmp271
-    _qdot = [shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, ]
-    _Mr = [[(1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809/1000000000000)*_tmp18 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + _tmp34*_tmp35 - 83427634273/625000000000*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 5580849843/200000000000*_tmp4*_tmp43 - 753491575809/1000000000000*_tmp40 - _tmp42 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273/625000000000*_tmp46*_tmp74 + (859244655081/2000000000000)*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 + _tmp50*_tmp63 - 859244655081/1000000000000*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273/625000000000*_tmp51*_tmp76 + (83427634273/625000000000)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp80 + 20623041469853/20000000000000, _tmp98, _tmp97, _tmp96, _tmp104, _tmp107, ], [_tmp98, (1087156307/800000000)*_tmp0 - _tmp109 - _tmp30 - _tmp32 + 5247259452629/2000000000000, _tmp112, _tmp114, _tmp92, _tmp115, ], [_tmp97, _tmp112, -_tmp110, _tmp116, _tmp92, _tmp115, ], [_tmp96, _tmp114, _tmp116, -_tmp11 - _tmp17 + _tmp79 + 1031403344919/4000000000000, _tmp92, _tmp115, ], [_tmp104, _tmp92, _tmp92, _tmp92, _tmp17 + 1182782365727/5000000000000, 0, ], [_tmp107, _tmp115, _tmp115, _tmp115, 0, 85682365727/5000000000000, ], ]
-    _Vr = [_tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1/20000000000000)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273/2500000000000*_tmp195*_tmp196 + (1/10000000000000)*_tmp248*_tmp249, (3556947/800000000000)*_tmp171*_tmp262 + (17/8000000000)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17/4000000000)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279, -_tmp171*_tmp280 + (17/8000000000)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279, (3556947/200000000)*_tmp105*g + _tmp174*_tmp280 + (3556947/800000000000)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279, _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot, _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot, ]
-    _rhs = _sub(_tau, _Vr)
-    _a0_0 = _Mr[0][0]
-    _a0_1 = _Mr[0][1]
-    _a0_2 = _Mr[0][2]
-    _a0_3 = _Mr[0][3]
-    _a0_4 = _Mr[0][4]
-    _a0_5 = _Mr[0][5]
-    _b0_0 = _rhs[0]
-    _a1_0 = _Mr[1][0]
-    _a1_1 = _Mr[1][1]
-    _a1_2 = _Mr[1][2]
-    _a1_3 = _Mr[1][3]
-    _a1_4 = _Mr[1][4]
-    _a1_5 = _Mr[1][5]
-    _b1_0 = _rhs[1]
-    _a2_0 = _Mr[2][0]
-    _a2_1 = _Mr[2][1]
-    _a2_2 = _Mr[2][2]
-    _a2_3 = _Mr[2][3]
-    _a2_4 = _Mr[2][4]
-    _a2_5 = _Mr[2][5]
-    _b2_0 = _rhs[2]
-    _a3_0 = _Mr[3][0]
-    _a3_1 = _Mr[3][1]
-    _a3_2 = _Mr[3][2]
-    _a3_3 = _Mr[3][3]
-    _a3_4 = _Mr[3][4]
-    _a3_5 = _Mr[3][5]
-    _b3_0 = _rhs[3]
-    _a4_0 = _Mr[4][0]
-    _a4_1 = _Mr[4][1]
-    _a4_2 = _Mr[4][2]
-    _a4_3 = _Mr[4][3]
-    _a4_4 = _Mr[4][4]
-    _a4_5 = _Mr[4][5]
-    _b4_0 = _rhs[4]
-    _a5_0 = _Mr[5][0]
-    _a5_1 = _Mr[5][1]
-    _a5_2 = _Mr[5][2]
-    _a5_3 = _Mr[5][3]
-    _a5_4 = _Mr[5][4]
-    _a5_5 = _Mr[5][5]
-    _b5_0 = _rhs[5]
-    _s0 = _a4_4 + _a5_5
-    _s1 = _a3_3 + _s0
-    _s2 = -_s1
-    _s3 = _a2_3*_a3_2
-    _s4 = _a2_4*_a4_2
-    _s5 = _a2_5*_a5_2
-    _s6 = _s4 + _s5
-    _s7 = _s3 + _s6
-    _s8 = -_s0
-    _s9 = _a3_4*_a4_3
-    _s10 = _a3_5*_a5_3
-    _s11 = _s10 + _s9
-    _s12 = _a4_5*_a5_4
-    _s13 = -_a4_4*_a5_5 + _s12
-    _s14 = _a3_3*_s8 + _s11 + _s13
-    _s15 = -_a2_2*_s2 - _s14 - _s7
-    _s16 = _a2_1*_a2_2
-    _s17 = _a2_3*_a3_1
-    _s18 = _a2_4*_a4_1
-    _s19 = _a2_5*_a5_1
-    _s20 = _s18 + _s19
-    _s21 = _s17 + _s20
-    _s22 = _s16 + _s21
-    _s23 = _a2_1*_a3_2
-    _s24 = _a3_1*_a3_3
-    _s25 = _a3_4*_a4_1
-    _s26 = _a3_5*_a5_1
-    _s27 = _s25 + _s26
-    _s28 = _s24 + _s27
-    _s29 = _s23 + _s28
-    _s30 = _a2_1*_a4_2
-    _s31 = _a3_1*_a4_3
-    _s32 = _a4_1*_a4_4
-    _s33 = _a4_5*_a5_1
-    _s34 = _s32 + _s33
-    _s35 = _s31 + _s34
-    _s36 = _s30 + _s35
-    _s37 = _a2_1*_a5_2
-    _s38 = _a3_1*_a5_3
-    _s39 = _a5_1*_a5_5
-    _s40 = _a4_1*_a5_4 + _s39
-    _s41 = _s38 + _s40
-    _s42 = _s37 + _s41
-    _s43 = _a1_2*_a2_1
-    _s44 = _a1_3*_a3_1
-    _s45 = _a1_4*_a4_1
-    _s46 = _a1_5*_a5_1
-    _s47 = _s45 + _s46
-    _s48 = _s44 + _s47
-    _s49 = -_s14
-    _s50 = -_s7
-    _s51 = _a3_2*_a3_3
-    _s52 = _a3_4*_a4_2
-    _s53 = _a3_5*_a5_2
-    _s54 = _s52 + _s53
-    _s55 = _s51 + _s54
-    _s56 = _a3_2*_a4_3
-    _s57 = _a4_2*_a4_4
-    _s58 = _a4_5*_a5_2
-    _s59 = _s57 + _s58
-    _s60 = _s56 + _s59
-    _s61 = _a3_2*_a5_3
-    _s62 = _a5_2*_a5_5
-    _s63 = _a4_2*_a5_4 + _s62
-    _s64 = _s61 + _s63
-    _s65 = _a2_3*_s55 + _a2_4*_s60 + _a2_5*_s64
-    _s66 = _a4_5*_a5_3
-    _s67 = _a4_3*_a4_4 + _s66
-    _s68 = _a4_3*_a5_4
-    _s69 = _a5_3*_a5_5
-    _s70 = _s68 + _s69
-    _s71 = _a4_4*_a5_5 - _s12
-    _s72 = _a3_3*_s71 + _a3_4*_s67 + _a3_5*_s70 + _s11*_s8
-    _s73 = -_a2_2*_s49 + _s2*_s50 - _s65 - _s72
-    _s74 = _a2_2*_s22 + _a2_3*_s29 + _a2_4*_s36 + _a2_5*_s42
-    _s75 = _a3_2*_s22 + _a3_3*_s29 + _a3_4*_s36 + _a3_5*_s42
-    _s76 = _a4_2*_s22 + _a4_3*_s29 + _a4_4*_s36 + _a4_5*_s42
-    _s77 = _a5_2*_s22 + _a5_3*_s29 + _a5_4*_s36 + _a5_5*_s42
-    _s78 = _a2_2*_s74 + _a2_3*_s75 + _a2_4*_s76 + _a2_5*_s77
-    _s79 = _a3_2*_s74 + _a3_3*_s75 + _a3_4*_s76 + _a3_5*_s77
-    _s80 = _a4_2*_s74 + _a4_3*_s75 + _a4_4*_s76 + _a4_5*_s77
-    _s81 = _a5_2*_s74 + _a5_3*_s75 + _a5_4*_s76 + _a5_5*_s77
-    _s82 = _a3_3*_s55 + _a3_4*_s60 + _a3_5*_s64
-    _s83 = _a4_3*_s55 + _a4_4*_s60 + _a4_5*_s64
-    _s84 = _a5_3*_s55 + _a5_4*_s60 + _a5_5*_s64
-    _s85 = -_s72
-    _s86 = -_a2_2*_s85 - _a2_3*_s82 - _a2_4*_s83 - _a2_5*_s84 - _s2*_s65 + _s49*_s50
-    _s87 = -_a2_2 - _s1
-    _s88 = _a1_1*_s86 + _a1_2*_s78 + _a1_3*_s79 + _a1_4*_s80 + _a1_5*_s81 - _s15*(-_a1_2*_s22 - _a1_3*_s29 - _a1_4*_s36 - _a1_5*_s42) - _s73*(-_s43 - _s48) - _s87*(-_a1_2*_s74 - _a1_3*_s75 - _a1_4*_s76 - _a1_5*_s77)
-    _s89 = -_a2_1*_s2 - _s14 - _s21
-    _s90 = _a2_3*_a3_0
-    _s91 = _a2_0*_a2_1
-    _s92 = _a2_4*_a4_0
-    _s93 = _a2_5*_a5_0
-    _s94 = _s92 + _s93
-    _s95 = _s91 + _s94
-    _s96 = _s90 + _s95
-    _s97 = _a3_0*_a3_3
-    _s98 = _a2_0*_a3_1
-    _s99 = _a3_4*_a4_0
-    _s100 = _a3_5*_a5_0
-    _s101 = _s100 + _s99
-    _s102 = _s101 + _s98
-    _s103 = _s102 + _s97
-    _s104 = _a3_0*_a4_3
-    _s105 = _a2_0*_a4_1
-    _s106 = _a4_0*_a4_4
-    _s107 = _a4_5*_a5_0
-    _s108 = _s106 + _s107
-    _s109 = _s105 + _s108
-    _s110 = _s104 + _s109
-    _s111 = _a3_0*_a5_3
-    _s112 = _a2_0*_a5_1
-    _s113 = _a5_0*_a5_5
-    _s114 = _a4_0*_a5_4 + _s113
-    _s115 = _s112 + _s114
-    _s116 = _s111 + _s115
-    _s117 = _a1_3*_a3_0
-    _s118 = _a1_1*_a2_0
-    _s119 = _a1_4*_a4_0
-    _s120 = _a1_5*_a5_0
-    _s121 = _s119 + _s120
-    _s122 = _s118 + _s121
-    _s123 = -_s21
-    _s124 = _a2_3*_s28 + _a2_4*_s35 + _a2_5*_s41
-    _s125 = -_a2_1*_s49 + _s123*_s2 - _s124 - _s72
-    _s126 = _a2_1*_s96 + _a2_3*_s103 + _a2_4*_s110 + _a2_5*_s116
-    _s127 = _a3_1*_s96 + _a3_3*_s103 + _a3_4*_s110 + _a3_5*_s116
-    _s128 = _a4_1*_s96 + _a4_3*_s103 + _a4_4*_s110 + _a4_5*_s116
-    _s129 = _a5_1*_s96 + _a5_3*_s103 + _a5_4*_s110 + _a5_5*_s116
-    _s130 = _a2_1*_s126 + _a2_3*_s127 + _a2_4*_s128 + _a2_5*_s129
-    _s131 = _a3_1*_s126 + _a3_3*_s127 + _a3_4*_s128 + _a3_5*_s129
-    _s132 = _a4_1*_s126 + _a4_3*_s127 + _a4_4*_s128 + _a4_5*_s129
-    _s133 = _a5_1*_s126 + _a5_3*_s127 + _a5_4*_s128 + _a5_5*_s129
-    _s134 = _a3_3*_s28 + _a3_4*_s35 + _a3_5*_s41
-    _s135 = _a4_3*_s28 + _a4_4*_s35 + _a4_5*_s41
-    _s136 = _a5_3*_s28 + _a5_4*_s35 + _a5_5*_s41
-    _s137 = -_a2_1*_s85 - _a2_3*_s134 - _a2_4*_s135 - _a2_5*_s136 + _s123*_s49 - _s124*_s2
-    _s138 = -_a2_1 - _s1
-    _s139 = _a1_0*_s137 + _a1_1*_s130 + _a1_3*_s131 + _a1_4*_s132 + _a1_5*_s133 - _s125*(-_s117 - _s122) - _s138*(-_a1_1*_s126 - _a1_3*_s127 - _a1_4*_s128 - _a1_5*_s129) - _s89*(-_a1_1*_s96 - _a1_3*_s103 - _a1_4*_s110 - _a1_5*_s116)
-    _s140 = _a4_3 + _a5_5
-    _s141 = _a3_2 + _s140
-    _s142 = -_s141
-    _s143 = _a2_2*_a3_1
-    _s144 = _a2_3*_a4_1
-    _s145 = _s143 + _s144
-    _s146 = _s145 + _s19
-    _s147 = -_s140
-    _s148 = _a3_3*_a4_2
-    _s149 = _s148 + _s53
-    _s150 = -_a4_3*_a5_5 + _s66
-    _s151 = _a3_2*_s147 + _s149 + _s150
-    _s152 = -_a2_1*_s142 - _s146 - _s151
-    _s153 = _a2_3*_a4_0
-    _s154 = _s153 + _s93
-    _s155 = _a2_2*_a3_0
-    _s156 = _s155 + _s91
-    _s157 = _s154 + _s156
-    _s158 = _a3_0*_a3_2
-    _s159 = _a3_3*_a4_0 + _s158
-    _s160 = _s159 + _s98
-    _s161 = _s100 + _s160
-    _s162 = _a4_0*_a4_3
-    _s163 = _s107 + _s162
-    _s164 = _a3_0*_a4_2
-    _s165 = _s105 + _s164
-    _s166 = _s163 + _s165
-    _s167 = _a4_0*_a5_3
-    _s168 = _s113 + _s167
-    _s169 = _a3_0*_a5_2
-    _s170 = _s112 + _s169
-    _s171 = _s168 + _s170
-    _s172 = _a1_3*_a4_0
-    _s173 = _s120 + _s172
-    _s174 = _a1_2*_a3_0
-    _s175 = _s118 + _s174
-    _s176 = -_s151
-    _s177 = -_s146
-    _s178 = _a3_1*_a3_2
-    _s179 = _a3_3*_a4_1 + _s178
-    _s180 = _s179 + _s26
-    _s181 = _a3_1*_a4_2
-    _s182 = _a4_1*_a4_3
-    _s183 = _s181 + _s182
-    _s184 = _s183 + _s33
-    _s185 = _a3_1*_a5_2
-    _s186 = _a4_1*_a5_3
-    _s187 = _s185 + _s186
-    _s188 = _s187 + _s39
-    _s189 = _a2_2*_s180 + _a2_3*_s184 + _a2_5*_s188
-    _s190 = _a4_2*_a4_3
-    _s191 = _s190 + _s58
-    _s192 = _a4_2*_a5_3
-    _s193 = _s192 + _s62
-    _s194 = _a4_3*_a5_5 - _s66
-    _s195 = _a3_2*_s194 + _a3_3*_s191 + _a3_5*_s193 + _s147*_s149
-    _s196 = -_a2_1*_s176 + _s142*_s177 - _s189 - _s195
-    _s197 = _a2_1*_s157 + _a2_2*_s161 + _a2_3*_s166 + _a2_5*_s171
-    _s198 = _a3_1*_s157 + _a3_2*_s161 + _a3_3*_s166 + _a3_5*_s171
-    _s199 = _a4_1*_s157 + _a4_2*_s161 + _a4_3*_s166 + _a4_5*_s171
-    _s200 = _a5_1*_s157 + _a5_2*_s161 + _a5_3*_s166 + _a5_5*_s171
-    _s201 = _a2_1*_s197 + _a2_2*_s198 + _a2_3*_s199 + _a2_5*_s200
-    _s202 = _a3_1*_s197 + _a3_2*_s198 + _a3_3*_s199 + _a3_5*_s200
-    _s203 = _a4_1*_s197 + _a4_2*_s198 + _a4_3*_s199 + _a4_5*_s200
-    _s204 = _a5_1*_s197 + _a5_2*_s198 + _a5_3*_s199 + _a5_5*_s200
-    _s205 = _a3_2*_s180 + _a3_3*_s184 + _a3_5*_s188
-    _s206 = _a4_2*_s180 + _a4_3*_s184 + _a4_5*_s188
-    _s207 = _a5_2*_s180 + _a5_3*_s184 + _a5_5*_s188
-    _s208 = -_s195
-    _s209 = -_a2_1*_s208 - _a2_2*_s205 - _a2_3*_s206 - _a2_5*_s207 - _s142*_s189 + _s176*_s177
-    _s210 = -_a2_1 - _s141
-    _s211 = _a1_0*_s209 + _a1_1*_s201 + _a1_2*_s202 + _a1_3*_s203 + _a1_5*_s204 - _s152*(-_a1_1*_s157 - _a1_2*_s161 - _a1_3*_s166 - _a1_5*_s171) - _s196*(-_s173 - _s175) - _s210*(-_a1_1*_s197 - _a1_2*_s198 - _a1_3*_s199 - _a1_5*_s200)
-    _s212 = _a2_0*_a2_2
-    _s213 = _s212 + _s90
-    _s214 = _s213 + _s94
-    _s215 = _a2_0*_a3_2
-    _s216 = _s215 + _s97
-    _s217 = _s101 + _s216
-    _s218 = _a2_0*_a4_2
-    _s219 = _s104 + _s218
-    _s220 = _s108 + _s219
-    _s221 = _a2_0*_a5_2
-    _s222 = _s111 + _s221
-    _s223 = _s114 + _s222
-    _s224 = _a1_2*_a2_0
-    _s225 = _s117 + _s224
-    _s226 = _a2_2*_s214 + _a2_3*_s217 + _a2_4*_s220 + _a2_5*_s223
-    _s227 = _a3_2*_s214 + _a3_3*_s217 + _a3_4*_s220 + _a3_5*_s223
-    _s228 = _a4_2*_s214 + _a4_3*_s217 + _a4_4*_s220 + _a4_5*_s223
-    _s229 = _a5_2*_s214 + _a5_3*_s217 + _a5_4*_s220 + _a5_5*_s223
-    _s230 = _a2_2*_s226 + _a2_3*_s227 + _a2_4*_s228 + _a2_5*_s229
-    _s231 = _a3_2*_s226 + _a3_3*_s227 + _a3_4*_s228 + _a3_5*_s229
-    _s232 = _a4_2*_s226 + _a4_3*_s227 + _a4_4*_s228 + _a4_5*_s229
-    _s233 = _a5_2*_s226 + _a5_3*_s227 + _a5_4*_s228 + _a5_5*_s229
-    _s234 = -_a1_0*_s86 - _a1_2*_s230 - _a1_3*_s231 - _a1_4*_s232 - _a1_5*_s233 + _s15*(-_a1_2*_s214 - _a1_3*_s217 - _a1_4*_s220 - _a1_5*_s223) + _s73*(-_s121 - _s225) + _s87*(-_a1_2*_s226 - _a1_3*_s227 - _a1_4*_s228 - _a1_5*_s229)
-    _s235 = _a3_2 + _s0
-    _s236 = -_s235
-    _s237 = _s143 + _s20
-    _s238 = _a3_2*_s8 + _s13 + _s54
-    _s239 = -_a2_1*_s236 - _s237 - _s238
-    _s240 = _s155 + _s95
-    _s241 = _s102 + _s158
-    _s242 = _s109 + _s164
-    _s243 = _s115 + _s169
-    _s244 = -_s238
-    _s245 = -_s237
-    _s246 = _s178 + _s27
-    _s247 = _s181 + _s34
-    _s248 = _s185 + _s40
-    _s249 = _a2_2*_s246 + _a2_4*_s247 + _a2_5*_s248
-    _s250 = _a3_2*_s71 + _a3_4*_s59 + _a3_5*_s63 + _s54*_s8
-    _s251 = -_a2_1*_s244 + _s236*_s245 - _s249 - _s250
-    _s252 = _a2_1*_s240 + _a2_2*_s241 + _a2_4*_s242 + _a2_5*_s243
-    _s253 = _a3_1*_s240 + _a3_2*_s241 + _a3_4*_s242 + _a3_5*_s243
-    _s254 = _a4_1*_s240 + _a4_2*_s241 + _a4_4*_s242 + _a4_5*_s243
-    _s255 = _a5_1*_s240 + _a5_2*_s241 + _a5_4*_s242 + _a5_5*_s243
-    _s256 = _a2_1*_s252 + _a2_2*_s253 + _a2_4*_s254 + _a2_5*_s255
-    _s257 = _a3_1*_s252 + _a3_2*_s253 + _a3_4*_s254 + _a3_5*_s255
-    _s258 = _a4_1*_s252 + _a4_2*_s253 + _a4_4*_s254 + _a4_5*_s255
-    _s259 = _a5_1*_s252 + _a5_2*_s253 + _a5_4*_s254 + _a5_5*_s255
-    _s260 = _a3_2*_s246 + _a3_4*_s247 + _a3_5*_s248
-    _s261 = _a4_2*_s246 + _a4_4*_s247 + _a4_5*_s248
-    _s262 = _a5_2*_s246 + _a5_4*_s247 + _a5_5*_s248
-    _s263 = -_s250
-    _s264 = -_a2_1*_s263 - _a2_2*_s260 - _a2_4*_s261 - _a2_5*_s262 - _s236*_s249 + _s244*_s245
-    _s265 = -_a2_1 - _s235
-    _s266 = -_a1_0*_s264 - _a1_1*_s256 - _a1_2*_s257 - _a1_4*_s258 - _a1_5*_s259 + _s239*(-_a1_1*_s240 - _a1_2*_s241 - _a1_4*_s242 - _a1_5*_s243) + _s251*(-_s122 - _s174) + _s265*(-_a1_1*_s252 - _a1_2*_s253 - _a1_4*_s254 - _a1_5*_s255)
-    _s267 = _a4_3 + _a5_4
-    _s268 = _a3_2 + _s267
-    _s269 = -_s268
-    _s270 = _a2_4*_a5_1
-    _s271 = _s145 + _s270
-    _s272 = -_s267
-    _s273 = _a3_4*_a5_2
-    _s274 = _s148 + _s273
-    _s275 = _a4_4*_a5_3
-    _s276 = -_a4_3*_a5_4 + _s275
-    _s277 = _a3_2*_s272 + _s274 + _s276
-    _s278 = -_a2_1*_s269 - _s271 - _s277
-    _s279 = _a2_4*_a5_0
-    _s280 = _s153 + _s279
-    _s281 = _s156 + _s280
-    _s282 = _a3_4*_a5_0
-    _s283 = _s160 + _s282
-    _s284 = _a4_4*_a5_0 + _s162
-    _s285 = _s165 + _s284
-    _s286 = _a5_0*_a5_4
-    _s287 = _s167 + _s286
-    _s288 = _s170 + _s287
-    _s289 = _a1_4*_a5_0
-    _s290 = _s172 + _s289
-    _s291 = -_s277
-    _s292 = -_s271
-    _s293 = _a3_4*_a5_1
-    _s294 = _s179 + _s293
-    _s295 = _a4_4*_a5_1
-    _s296 = _s183 + _s295
-    _s297 = _a5_1*_a5_4
-    _s298 = _s187 + _s297
-    _s299 = _a2_2*_s294 + _a2_3*_s296 + _a2_4*_s298
-    _s300 = _a4_4*_a5_2 + _s190
-    _s301 = _a5_2*_a5_4
-    _s302 = _s192 + _s301
-    _s303 = -_s275 + _s68
-    _s304 = _a3_2*_s303 + _a3_3*_s300 + _a3_4*_s302 + _s272*_s274
-    _s305 = -_a2_1*_s291 + _s269*_s292 - _s299 - _s304
-    _s306 = _a2_1*_s281 + _a2_2*_s283 + _a2_3*_s285 + _a2_4*_s288
-    _s307 = _a3_1*_s281 + _a3_2*_s283 + _a3_3*_s285 + _a3_4*_s288
-    _s308 = _a4_1*_s281 + _a4_2*_s283 + _a4_3*_s285 + _a4_4*_s288
-    _s309 = _a5_1*_s281 + _a5_2*_s283 + _a5_3*_s285 + _a5_4*_s288
-    _s310 = _a2_1*_s306 + _a2_2*_s307 + _a2_3*_s308 + _a2_4*_s309
-    _s311 = _a3_1*_s306 + _a3_2*_s307 + _a3_3*_s308 + _a3_4*_s309
-    _s312 = _a4_1*_s306 + _a4_2*_s307 + _a4_3*_s308 + _a4_4*_s309
-    _s313 = _a5_1*_s306 + _a5_2*_s307 + _a5_3*_s308 + _a5_4*_s309
-    _s314 = _a3_2*_s294 + _a3_3*_s296 + _a3_4*_s298
-    _s315 = _a4_2*_s294 + _a4_3*_s296 + _a4_4*_s298
-    _s316 = _a5_2*_s294 + _a5_3*_s296 + _a5_4*_s298
-    _s317 = -_s304
-    _s318 = -_a2_1*_s317 - _a2_2*_s314 - _a2_3*_s315 - _a2_4*_s316 - _s269*_s299 + _s291*_s292
-    _s319 = -_a2_1 - _s268
-    _s320 = -_a1_0*_s318 - _a1_1*_s310 - _a1_2*_s311 - _a1_3*_s312 - _a1_4*_s313 + _s278*(-_a1_1*_s281 - _a1_2*_s283 - _a1_3*_s285 - _a1_4*_s288) + _s305*(-_s175 - _s290) + _s319*(-_a1_1*_s306 - _a1_2*_s307 - _a1_3*_s308 - _a1_4*_s309)
-    _s321 = _a1_5*_a5_2
-    _s322 = _a1_4*_a4_2 + _s321
-    _s323 = _a1_3*_a3_2 + _s322
-    _s324 = -_a1_2*_s2 - _s14 - _s323
-    _s325 = _a1_1*_a1_2
-    _s326 = _s325 + _s48
-    _s327 = _a1_1*_a3_2
-    _s328 = _s28 + _s327
-    _s329 = _a1_1*_a4_2
-    _s330 = _s329 + _s35
-    _s331 = _a1_1*_a5_2
-    _s332 = _s331 + _s41
-    _s333 = _a0_2*_a1_1
-    _s334 = _a0_5*_a5_1
-    _s335 = _a0_4*_a4_1 + _s334
-    _s336 = _a0_3*_a3_1 + _s335
-    _s337 = -_s323
-    _s338 = _a1_3*_s55 + _a1_4*_s60 + _a1_5*_s64
-    _s339 = -_a1_2*_s49 + _s2*_s337 - _s338 - _s72
-    _s340 = _a1_2*_s326 + _a1_3*_s328 + _a1_4*_s330 + _a1_5*_s332
-    _s341 = _a3_2*_s326 + _a3_3*_s328 + _a3_4*_s330 + _a3_5*_s332
-    _s342 = _a4_2*_s326 + _a4_3*_s328 + _a4_4*_s330 + _a4_5*_s332
-    _s343 = _a5_2*_s326 + _a5_3*_s328 + _a5_4*_s330 + _a5_5*_s332
-    _s344 = -_a1_2*_s85 - _a1_3*_s82 - _a1_4*_s83 - _a1_5*_s84 - _s2*_s338 + _s337*_s49
-    _s345 = -_a1_2 - _s1
-    _s346 = _a3_4 + _a5_5
-    _s347 = _a2_3 + _s346
-    _s348 = -_s347
-    _s349 = _a1_3*_a2_2
-    _s350 = _a1_4*_a3_2 + _s349
-    _s351 = _s321 + _s350
-    _s352 = -_s346
-    _s353 = _a2_4*_a3_3
-    _s354 = _a2_5*_a5_3
-    _s355 = _s353 + _s354
-    _s356 = _a3_5*_a5_4
-    _s357 = -_a3_4*_a5_5 + _s356
-    _s358 = _a2_3*_s352 + _s355 + _s357
-    _s359 = -_a1_2*_s348 - _s351 - _s358
-    _s360 = _a1_3*_a2_1
-    _s361 = _a1_4*_a3_1
-    _s362 = _s360 + _s361
-    _s363 = _s362 + _s46
-    _s364 = _s325 + _s363
-    _s365 = _a1_1*_a2_2
-    _s366 = _a2_1*_a2_3
-    _s367 = _a2_4*_a3_1
-    _s368 = _s366 + _s367
-    _s369 = _s19 + _s368
-    _s370 = _s365 + _s369
-    _s371 = _a3_1*_a3_4
-    _s372 = _a2_1*_a3_3 + _s371
-    _s373 = _s26 + _s372
-    _s374 = _s327 + _s373
-    _s375 = _a2_1*_a5_3
-    _s376 = _a3_1*_a5_4 + _s39
-    _s377 = _s375 + _s376
-    _s378 = _s331 + _s377
-    _s379 = _a0_3*_a2_1 + _s333
-    _s380 = _a0_4*_a3_1 + _s379
-    _s381 = -_s358
-    _s382 = -_s351
-    _s383 = _a2_2*_a2_3
-    _s384 = _a2_4*_a3_2
-    _s385 = _s384 + _s5
-    _s386 = _s383 + _s385
-    _s387 = _a2_2*_a3_3
-    _s388 = _a3_2*_a3_4
-    _s389 = _s388 + _s53
-    _s390 = _s387 + _s389
-    _s391 = _a2_2*_a5_3
-    _s392 = _a3_2*_a5_4 + _s62
-    _s393 = _s391 + _s392
-    _s394 = _a1_3*_s386 + _a1_4*_s390 + _a1_5*_s393
-    _s395 = _a3_3*_a3_4
-    _s396 = _a3_3*_a5_4
-    _s397 = _a3_4*_a5_5 - _s356
-    _s398 = _a2_3*_s397 + _a2_4*(_s10 + _s395) + _a2_5*(_s396 + _s69) + _s352*_s355
-    _s399 = -_a1_2*_s381 + _s348*_s382 - _s394 - _s398
-    _s400 = _a1_2*_s364 + _a1_3*_s370 + _a1_4*_s374 + _a1_5*_s378
-    _s401 = _a2_2*_s364 + _a2_3*_s370 + _a2_4*_s374 + _a2_5*_s378
-    _s402 = _a3_2*_s364 + _a3_3*_s370 + _a3_4*_s374 + _a3_5*_s378
-    _s403 = _a5_2*_s364 + _a5_3*_s370 + _a5_4*_s374 + _a5_5*_s378
-    _s404 = -_s398
-    _s405 = -_a1_2*_s404 - _a1_3*(_a2_3*_s386 + _a2_4*_s390 + _a2_5*_s393) - _a1_4*(_a3_3*_s386 + _a3_4*_s390 + _a3_5*_s393) - _a1_5*(_a5_3*_s386 + _a5_4*_s390 + _a5_5*_s393) - _s348*_s394 + _s381*_s382
-    _s406 = -_a1_2 - _s347
-    _s407 = _a2_3 + _s0
-    _s408 = -_s407
-    _s409 = _s322 + _s349
-    _s410 = _a2_4*_a4_3 + _s354
-    _s411 = _a2_3*_s8 + _s13 + _s410
-    _s412 = -_a1_2*_s408 - _s409 - _s411
-    _s413 = _s360 + _s47
-    _s414 = _s325 + _s413
-    _s415 = _s20 + _s366
-    _s416 = _s365 + _s415
-    _s417 = _a2_1*_a4_3
-    _s418 = _s34 + _s417
-    _s419 = _s329 + _s418
-    _s420 = _s375 + _s40
-    _s421 = _s331 + _s420
-    _s422 = -_s411
-    _s423 = -_s409
-    _s424 = _s383 + _s6
-    _s425 = _a2_2*_a4_3
-    _s426 = _s425 + _s59
-    _s427 = _s391 + _s63
-    _s428 = _a1_3*_s424 + _a1_4*_s426 + _a1_5*_s427
-    _s429 = _a2_3*_s71 + _a2_4*_s67 + _a2_5*_s70 + _s410*_s8
-    _s430 = -_a1_2*_s422 + _s408*_s423 - _s428 - _s429
-    _s431 = _a1_2*_s414 + _a1_3*_s416 + _a1_4*_s419 + _a1_5*_s421
-    _s432 = _a2_2*_s414 + _a2_3*_s416 + _a2_4*_s419 + _a2_5*_s421
-    _s433 = _a4_2*_s414 + _a4_3*_s416 + _a4_4*_s419 + _a4_5*_s421
-    _s434 = _a5_2*_s414 + _a5_3*_s416 + _a5_4*_s419 + _a5_5*_s421
-    _s435 = -_s429
-    _s436 = -_a1_2*_s435 - _a1_3*(_a2_3*_s424 + _a2_4*_s426 + _a2_5*_s427) - _a1_4*(_a4_3*_s424 + _a4_4*_s426 + _a4_5*_s427) - _a1_5*(_a5_3*_s424 + _a5_4*_s426 + _a5_5*_s427) - _s408*_s428 + _s422*_s423
-    _s437 = -_a1_2 - _s407
-    _s438 = _a3_4 + _a4_5
-    _s439 = _a2_3 + _s438
-    _s440 = -_s439
-    _s441 = _a1_5*_a4_2 + _s350
-    _s442 = -_s438
-    _s443 = _a2_5*_a4_3 + _s353
-    _s444 = _a3_5*_a4_4
-    _s445 = -_a3_4*_a4_5 + _s444
-    _s446 = _a2_3*_s442 + _s443 + _s445
-    _s447 = -_a1_2*_s440 - _s441 - _s446
-    _s448 = _a1_5*_a4_1
-    _s449 = _s362 + _s448
-    _s450 = _s325 + _s449
-    _s451 = _a2_5*_a4_1
-    _s452 = _s368 + _s451
-    _s453 = _s365 + _s452
-    _s454 = _a3_5*_a4_1
-    _s455 = _s372 + _s454
-    _s456 = _s327 + _s455
-    _s457 = _a4_1*_a4_5
-    _s458 = _a3_1*_a4_4 + _s457
-    _s459 = _s417 + _s458
-    _s460 = _s329 + _s459
-    _s461 = -_s446
-    _s462 = -_s441
-    _s463 = _a2_5*_a4_2
-    _s464 = _s384 + _s463
-    _s465 = _s383 + _s464
-    _s466 = _a3_5*_a4_2
-    _s467 = _s388 + _s466
-    _s468 = _s387 + _s467
-    _s469 = _a4_2*_a4_5
-    _s470 = _a3_2*_a4_4 + _s469
-    _s471 = _s425 + _s470
-    _s472 = _a1_3*_s465 + _a1_4*_s468 + _a1_5*_s471
-    _s473 = _a3_5*_a4_3
-    _s474 = _a3_3*_a4_4
-    _s475 = _a3_4*_a4_5 - _s444
-    _s476 = _a2_3*_s475 + _a2_4*(_s395 + _s473) + _a2_5*(_a4_3*_a4_5 + _s474) + _s442*_s443
-    _s477 = -_a1_2*_s461 + _s440*_s462 - _s472 - _s476
-    _s478 = _a1_2*_s450 + _a1_3*_s453 + _a1_4*_s456 + _a1_5*_s460
-    _s479 = _a2_2*_s450 + _a2_3*_s453 + _a2_4*_s456 + _a2_5*_s460
-    _s480 = _a3_2*_s450 + _a3_3*_s453 + _a3_4*_s456 + _a3_5*_s460
-    _s481 = _a4_2*_s450 + _a4_3*_s453 + _a4_4*_s456 + _a4_5*_s460
-    _s482 = -_s476
-    _s483 = -_a1_2*_s482 - _a1_3*(_a2_3*_s465 + _a2_4*_s468 + _a2_5*_s471) - _a1_4*(_a3_3*_s465 + _a3_4*_s468 + _a3_5*_s471) - _a1_5*(_a4_3*_s465 + _a4_4*_s468 + _a4_5*_s471) - _s440*_s472 + _s461*_s462
-    _s484 = -_a1_2 - _s439
-    _s485 = _a0_4*_a4_0
-    _s486 = _a0_5*_a5_0
-    _s487 = _s485 + _s486
-    _s488 = _a0_2*_a2_0
-    _s489 = _a0_3*_a3_0
-    _s490 = _s488 + _s489
-    _s491 = _a1_3*_a2_0
-    _s492 = _a1_0*_a1_2
-    _s493 = _s121 + _s492
-    _s494 = _s491 + _s493
-    _s495 = _a2_0*_a2_3
-    _s496 = _a1_0*_a2_2 + _s495
-    _s497 = _s496 + _s94
-    _s498 = _a2_0*_a4_3
-    _s499 = _a1_0*_a4_2
-    _s500 = _s108 + _s499
-    _s501 = _s498 + _s500
-    _s502 = _a2_0*_a5_3
-    _s503 = _a1_0*_a5_2
-    _s504 = _s114 + _s503
-    _s505 = _s502 + _s504
-    _s506 = _a0_3*_a2_0
-    _s507 = _a0_2*_a1_0
-    _s508 = _s487 + _s507
-    _s509 = _a1_2*_s494 + _a1_3*_s497 + _a1_4*_s501 + _a1_5*_s505
-    _s510 = _a2_2*_s494 + _a2_3*_s497 + _a2_4*_s501 + _a2_5*_s505
-    _s511 = _a4_2*_s494 + _a4_3*_s497 + _a4_4*_s501 + _a4_5*_s505
-    _s512 = _a5_2*_s494 + _a5_3*_s497 + _a5_4*_s501 + _a5_5*_s505
-    _s513 = _a1_5*_a4_0
-    _s514 = _a1_4*_a3_0
-    _s515 = _s491 + _s514
-    _s516 = _s492 + _s515
-    _s517 = _s513 + _s516
-    _s518 = _a2_5*_a4_0
-    _s519 = _a2_4*_a3_0
-    _s520 = _s496 + _s519
-    _s521 = _s518 + _s520
-    _s522 = _a3_5*_a4_0
-    _s523 = _a1_0*_a3_2
-    _s524 = _a3_0*_a3_4
-    _s525 = _a2_0*_a3_3 + _s524
-    _s526 = _s523 + _s525
-    _s527 = _s522 + _s526
-    _s528 = _a4_0*_a4_5
-    _s529 = _a3_0*_a4_4 + _s528
-    _s530 = _s498 + _s529
-    _s531 = _s499 + _s530
-    _s532 = _a0_5*_a4_0
-    _s533 = _a0_4*_a3_0
-    _s534 = _s506 + _s533
-    _s535 = _s507 + _s534
-    _s536 = _a1_2*_s517 + _a1_3*_s521 + _a1_4*_s527 + _a1_5*_s531
-    _s537 = _a2_2*_s517 + _a2_3*_s521 + _a2_4*_s527 + _a2_5*_s531
-    _s538 = _a3_2*_s517 + _a3_3*_s521 + _a3_4*_s527 + _a3_5*_s531
-    _s539 = _a4_2*_s517 + _a4_3*_s521 + _a4_4*_s527 + _a4_5*_s531
-    _s540 = _s117 + _s493
-    _s541 = _s101 + _s97
-    _s542 = _s523 + _s541
-    _s543 = _s104 + _s500
-    _s544 = _s111 + _s504
-    _s545 = _a1_2*_s540 + _a1_3*_s542 + _a1_4*_s543 + _a1_5*_s544
-    _s546 = _a3_2*_s540 + _a3_3*_s542 + _a3_4*_s543 + _a3_5*_s544
-    _s547 = _a4_2*_s540 + _a4_3*_s542 + _a4_4*_s543 + _a4_5*_s544
-    _s548 = _a5_2*_s540 + _a5_3*_s542 + _a5_4*_s543 + _a5_5*_s544
-    _s549 = _s120 + _s516
-    _s550 = _s520 + _s93
-    _s551 = _s100 + _s526
-    _s552 = _a3_0*_a5_4 + _s113
-    _s553 = _s502 + _s552
-    _s554 = _s503 + _s553
-    _s555 = _a1_2*_s549 + _a1_3*_s550 + _a1_4*_s551 + _a1_5*_s554
-    _s556 = _a2_2*_s549 + _a2_3*_s550 + _a2_4*_s551 + _a2_5*_s554
-    _s557 = _a3_2*_s549 + _a3_3*_s550 + _a3_4*_s551 + _a3_5*_s554
-    _s558 = _a5_2*_s549 + _a5_3*_s550 + _a5_4*_s551 + _a5_5*_s554
-    _s559 = _a1_0*_a1_1
-    _s560 = _s121 + _s559
-    _s561 = _s117 + _s560
-    _s562 = _a1_0*_a3_1
-    _s563 = _s541 + _s562
-    _s564 = _a1_0*_a4_1
-    _s565 = _s108 + _s564
-    _s566 = _s104 + _s565
-    _s567 = _a1_0*_a5_1
-    _s568 = _s114 + _s567
-    _s569 = _s111 + _s568
-    _s570 = _a0_1*_a1_0
-    _s571 = _s487 + _s489
-    _s572 = -_s48
-    _s573 = _a1_3*_s28 + _a1_4*_s35 + _a1_5*_s41
-    _s574 = _a1_1*_s561 + _a1_3*_s563 + _a1_4*_s566 + _a1_5*_s569
-    _s575 = _a3_1*_s561 + _a3_3*_s563 + _a3_4*_s566 + _a3_5*_s569
-    _s576 = _a4_1*_s561 + _a4_3*_s563 + _a4_4*_s566 + _a4_5*_s569
-    _s577 = _a5_1*_s561 + _a5_3*_s563 + _a5_4*_s566 + _a5_5*_s569
-    _s578 = _s515 + _s559
-    _s579 = _s120 + _s578
-    _s580 = _a1_0*_a2_1
-    _s581 = _s495 + _s580
-    _s582 = _s519 + _s581
-    _s583 = _s582 + _s93
-    _s584 = _s525 + _s562
-    _s585 = _s100 + _s584
-    _s586 = _s553 + _s567
-    _s587 = _s534 + _s570
-    _s588 = -_s363
-    _s589 = _a1_3*_s369 + _a1_4*_s373 + _a1_5*_s377
-    _s590 = _a1_1*_s579 + _a1_3*_s583 + _a1_4*_s585 + _a1_5*_s586
-    _s591 = _a2_1*_s579 + _a2_3*_s583 + _a2_4*_s585 + _a2_5*_s586
-    _s592 = _a3_1*_s579 + _a3_3*_s583 + _a3_4*_s585 + _a3_5*_s586
-    _s593 = _a5_1*_s579 + _a5_3*_s583 + _a5_4*_s585 + _a5_5*_s586
-    _s594 = _a0_1*_a2_0
-    _s595 = _s491 + _s560
-    _s596 = _s581 + _s94
-    _s597 = _s498 + _s565
-    _s598 = _s502 + _s568
-    _s599 = _s487 + _s570
-    _s600 = -_s413
-    _s601 = _a1_3*_s415 + _a1_4*_s418 + _a1_5*_s420
-    _s602 = _a1_1*_s595 + _a1_3*_s596 + _a1_4*_s597 + _a1_5*_s598
-    _s603 = _a2_1*_s595 + _a2_3*_s596 + _a2_4*_s597 + _a2_5*_s598
-    _s604 = _a4_1*_s595 + _a4_3*_s596 + _a4_4*_s597 + _a4_5*_s598
-    _s605 = _a5_1*_s595 + _a5_3*_s596 + _a5_4*_s597 + _a5_5*_s598
-    _s606 = _s513 + _s578
-    _s607 = _s518 + _s582
-    _s608 = _s522 + _s584
-    _s609 = _s530 + _s564
-    _s610 = -_s449
-    _s611 = _a1_3*_s452 + _a1_4*_s455 + _a1_5*_s459
-    _s612 = _a1_1*_s606 + _a1_3*_s607 + _a1_4*_s608 + _a1_5*_s609
-    _s613 = _a2_1*_s606 + _a2_3*_s607 + _a2_4*_s608 + _a2_5*_s609
-    _s614 = _a3_1*_s606 + _a3_3*_s607 + _a3_4*_s608 + _a3_5*_s609
-    _s615 = _a4_1*_s606 + _a4_3*_s607 + _a4_4*_s608 + _a4_5*_s609
-    _s616 = _a0_2*_a3_0
-    _s617 = _s594 + _s616
-    _s618 = _a2_2 + _s0
-    _s619 = -_s618
-    _s620 = _s43 + _s47
-    _s621 = _a2_2*_s8 + _s13 + _s6
-    _s622 = _s224 + _s560
-    _s623 = _s212 + _s580
-    _s624 = _s623 + _s94
-    _s625 = _s218 + _s565
-    _s626 = _s221 + _s568
-    _s627 = -_s621
-    _s628 = -_s620
-    _s629 = _s16 + _s20
-    _s630 = _s30 + _s34
-    _s631 = _s37 + _s40
-    _s632 = _a1_2*_s629 + _a1_4*_s630 + _a1_5*_s631
-    _s633 = _a2_2*_s71 + _a2_4*_s59 + _a2_5*_s63 + _s6*_s8
-    _s634 = _a1_1*_s622 + _a1_2*_s624 + _a1_4*_s625 + _a1_5*_s626
-    _s635 = _a2_1*_s622 + _a2_2*_s624 + _a2_4*_s625 + _a2_5*_s626
-    _s636 = _a4_1*_s622 + _a4_2*_s624 + _a4_4*_s625 + _a4_5*_s626
-    _s637 = _a5_1*_s622 + _a5_2*_s624 + _a5_4*_s625 + _a5_5*_s626
-    _s638 = _a2_2 + _s438
-    _s639 = -_s638
-    _s640 = _s361 + _s43
-    _s641 = _s448 + _s640
-    _s642 = _a2_2*_s442 + _s445 + _s464
-    _s643 = _s224 + _s559
-    _s644 = _s514 + _s643
-    _s645 = _s513 + _s644
-    _s646 = _s519 + _s623
-    _s647 = _s518 + _s646
-    _s648 = _s215 + _s524
-    _s649 = _s522 + _s562
-    _s650 = _s648 + _s649
-    _s651 = _s218 + _s564
-    _s652 = _s529 + _s651
-    _s653 = _s488 + _s533
-    _s654 = _s532 + _s570
-    _s655 = -_s642
-    _s656 = -_s641
-    _s657 = _s16 + _s367
-    _s658 = _s451 + _s657
-    _s659 = _s23 + _s371
-    _s660 = _s454 + _s659
-    _s661 = _s30 + _s458
-    _s662 = _a1_2*_s658 + _a1_4*_s660 + _a1_5*_s661
-    _s663 = _a2_2*_s475 + _a2_4*_s467 + _a2_5*_s470 + _s442*_s464
-    _s664 = _a1_1*_s645 + _a1_2*_s647 + _a1_4*_s650 + _a1_5*_s652
-    _s665 = _a2_1*_s645 + _a2_2*_s647 + _a2_4*_s650 + _a2_5*_s652
-    _s666 = _a3_1*_s645 + _a3_2*_s647 + _a3_4*_s650 + _a3_5*_s652
-    _s667 = _a4_1*_s645 + _a4_2*_s647 + _a4_4*_s650 + _a4_5*_s652
-    _s668 = _a1_2*_a3_1
-    _s669 = _s47 + _s668
-    _s670 = _s174 + _s560
-    _s671 = _s101 + _s158 + _s562
-    _s672 = _s164 + _s565
-    _s673 = _s169 + _s568
-    _s674 = -_s669
-    _s675 = _a1_2*_s246 + _a1_4*_s247 + _a1_5*_s248
-    _s676 = _a1_1*_s670 + _a1_2*_s671 + _a1_4*_s672 + _a1_5*_s673
-    _s677 = _a3_1*_s670 + _a3_2*_s671 + _a3_4*_s672 + _a3_5*_s673
-    _s678 = _a4_1*_s670 + _a4_2*_s671 + _a4_4*_s672 + _a4_5*_s673
-    _s679 = _a5_1*_s670 + _a5_2*_s671 + _a5_4*_s672 + _a5_5*_s673
-    _s680 = _a2_2 + _s346
-    _s681 = -_s680
-    _s682 = _s46 + _s640
-    _s683 = _a2_2*_s352 + _s357 + _s385
-    _s684 = _s120 + _s644
-    _s685 = _s646 + _s93
-    _s686 = _s100 + _s562
-    _s687 = _s648 + _s686
-    _s688 = _s221 + _s567
-    _s689 = _s552 + _s688
-    _s690 = _s486 + _s570
-    _s691 = -_s683
-    _s692 = -_s682
-    _s693 = _s19 + _s657
-    _s694 = _s26 + _s659
-    _s695 = _s37 + _s376
-    _s696 = _a1_2*_s693 + _a1_4*_s694 + _a1_5*_s695
-    _s697 = _a2_2*_s397 + _a2_4*_s389 + _a2_5*_s392 + _s352*_s385
-    _s698 = _a1_1*_s684 + _a1_2*_s685 + _a1_4*_s687 + _a1_5*_s689
-    _s699 = _a2_1*_s684 + _a2_2*_s685 + _a2_4*_s687 + _a2_5*_s689
-    _s700 = _a3_1*_s684 + _a3_2*_s685 + _a3_4*_s687 + _a3_5*_s689
-    _s701 = _a5_1*_s684 + _a5_2*_s685 + _a5_4*_s687 + _a5_5*_s689
-    _s702 = _a1_3*_a4_1
-    _s703 = _s46 + _s702
-    _s704 = _s668 + _s703
-    _s705 = _s174 + _s559
-    _s706 = _s173 + _s705
-    _s707 = _s159 + _s686
-    _s708 = _s164 + _s564
-    _s709 = _s163 + _s708
-    _s710 = _s169 + _s567
-    _s711 = _s168 + _s710
-    _s712 = _a0_3*_a4_0
-    _s713 = _s690 + _s712
-    _s714 = -_s704
-    _s715 = _a1_2*_s180 + _a1_3*_s184 + _a1_5*_s188
-    _s716 = _a1_1*_s706 + _a1_2*_s707 + _a1_3*_s709 + _a1_5*_s711
-    _s717 = _a3_1*_s706 + _a3_2*_s707 + _a3_3*_s709 + _a3_5*_s711
-    _s718 = _a4_1*_s706 + _a4_2*_s707 + _a4_3*_s709 + _a4_5*_s711
-    _s719 = _a5_1*_s706 + _a5_2*_s707 + _a5_3*_s709 + _a5_5*_s711
-    _s720 = _a3_3 + _a5_5
-    _s721 = _a2_2 + _s720
-    _s722 = -_s721
-    _s723 = _s43 + _s44
-    _s724 = _s46 + _s723
-    _s725 = -_s720
-    _s726 = _s3 + _s5
-    _s727 = _a2_2*_s725 - _a3_3*_a5_5 + _s10 + _s726
-    _s728 = _s225 + _s559
-    _s729 = _s120 + _s728
-    _s730 = _s213 + _s580
-    _s731 = _s730 + _s93
-    _s732 = _s216 + _s686
-    _s733 = _s222 + _s567
-    _s734 = _s113 + _s733
-    _s735 = -_s727
-    _s736 = -_s724
-    _s737 = _s16 + _s19
-    _s738 = _s17 + _s737
-    _s739 = _s23 + _s24
-    _s740 = _s26 + _s739
-    _s741 = _s37 + _s39
-    _s742 = _s38 + _s741
-    _s743 = _a1_2*_s738 + _a1_3*_s740 + _a1_5*_s742
-    _s744 = _a2_2*(_a3_3*_a5_5 - _s10) + _a2_3*(_s51 + _s53) + _a2_5*(_s61 + _s62) + _s725*_s726
-    _s745 = _a1_1*_s729 + _a1_2*_s731 + _a1_3*_s732 + _a1_5*_s734
-    _s746 = _a2_1*_s729 + _a2_2*_s731 + _a2_3*_s732 + _a2_5*_s734
-    _s747 = _a3_1*_s729 + _a3_2*_s731 + _a3_3*_s732 + _a3_5*_s734
-    _s748 = _a5_1*_s729 + _a5_2*_s731 + _a5_3*_s732 + _a5_5*_s734
-    _s749 = _s617 + _s712
-    _s750 = _a2_2 + _s140
-    _s751 = -_s750
-    _s752 = _s43 + _s703
-    _s753 = _a2_3*_a4_2
-    _s754 = _s5 + _s753
-    _s755 = _a2_2*_s147 + _s150 + _s754
-    _s756 = _s173 + _s643
-    _s757 = _s154 + _s623
-    _s758 = _s163 + _s651
-    _s759 = _s168 + _s688
-    _s760 = -_s755
-    _s761 = -_s752
-    _s762 = _s144 + _s737
-    _s763 = _s182 + _s30
-    _s764 = _s33 + _s763
-    _s765 = _s186 + _s741
-    _s766 = _a1_2*_s762 + _a1_3*_s764 + _a1_5*_s765
-    _s767 = _a2_2*_s194 + _a2_3*_s191 + _a2_5*_s193 + _s147*_s754
-    _s768 = _a1_1*_s756 + _a1_2*_s757 + _a1_3*_s758 + _a1_5*_s759
-    _s769 = _a2_1*_s756 + _a2_2*_s757 + _a2_3*_s758 + _a2_5*_s759
-    _s770 = _a4_1*_s756 + _a4_2*_s757 + _a4_3*_s758 + _a4_5*_s759
-    _s771 = _a5_1*_s756 + _a5_2*_s757 + _a5_3*_s758 + _a5_5*_s759
-    _s772 = _a3_3 + _a4_5
-    _s773 = _a2_2 + _s772
-    _s774 = -_s773
-    _s775 = _s448 + _s723
-    _s776 = -_s772
-    _s777 = _s3 + _s463
-    _s778 = _a2_2*_s776 - _a3_3*_a4_5 + _s473 + _s777
-    _s779 = _s513 + _s728
-    _s780 = _s518 + _s730
-    _s781 = _s216 + _s649
-    _s782 = _s219 + _s564
-    _s783 = _s528 + _s782
-    _s784 = -_s778
-    _s785 = -_s775
-    _s786 = _s16 + _s17
-    _s787 = _s451 + _s786
-    _s788 = _s454 + _s739
-    _s789 = _s30 + _s31
-    _s790 = _s457 + _s789
-    _s791 = _a1_2*_s787 + _a1_3*_s788 + _a1_5*_s790
-    _s792 = _a2_2*(_a3_3*_a4_5 - _s473) + _a2_3*(_s466 + _s51) + _a2_5*(_s469 + _s56) + _s776*_s777
-    _s793 = _a1_1*_s779 + _a1_2*_s780 + _a1_3*_s781 + _a1_5*_s783
-    _s794 = _a2_1*_s779 + _a2_2*_s780 + _a2_3*_s781 + _a2_5*_s783
-    _s795 = _a3_1*_s779 + _a3_2*_s780 + _a3_3*_s781 + _a3_5*_s783
-    _s796 = _a4_1*_s779 + _a4_2*_s780 + _a4_3*_s781 + _a4_5*_s783
-    _s797 = _a0_4*_a5_0
-    _s798 = _a2_2 + _s267
-    _s799 = -_s798
-    _s800 = _a1_4*_a5_1
-    _s801 = _s702 + _s800
-    _s802 = _s43 + _s801
-    _s803 = _a2_4*_a5_2
-    _s804 = _s753 + _s803
-    _s805 = _a2_2*_s272 + _s276 + _s804
-    _s806 = _s290 + _s643
-    _s807 = _s280 + _s623
-    _s808 = _s284 + _s651
-    _s809 = _s287 + _s688
-    _s810 = _s570 + _s797
-    _s811 = _s712 + _s810
-    _s812 = -_s805
-    _s813 = -_s802
-    _s814 = _s144 + _s16 + _s270
-    _s815 = _s295 + _s763
-    _s816 = _s297 + _s37
-    _s817 = _s186 + _s816
-    _s818 = _a1_2*_s814 + _a1_3*_s815 + _a1_4*_s817
-    _s819 = _a2_2*_s303 + _a2_3*_s300 + _a2_4*_s302 + _s272*_s804
-    _s820 = _a1_1*_s806 + _a1_2*_s807 + _a1_3*_s808 + _a1_4*_s809
-    _s821 = _a2_1*_s806 + _a2_2*_s807 + _a2_3*_s808 + _a2_4*_s809
-    _s822 = _a4_1*_s806 + _a4_2*_s807 + _a4_3*_s808 + _a4_4*_s809
-    _s823 = _a5_1*_s806 + _a5_2*_s807 + _a5_3*_s808 + _a5_4*_s809
-    _s824 = _a3_3 + _a4_4
-    _s825 = _a2_2 + _s824
-    _s826 = -_s825
-    _s827 = _s45 + _s723
-    _s828 = -_s824
-    _s829 = _s3 + _s4
-    _s830 = _a2_2*_s828 - _a3_3*_a4_4 + _s829 + _s9
-    _s831 = _s119 + _s728
-    _s832 = _s730 + _s92
-    _s833 = _s216 + _s562 + _s99
-    _s834 = _s106 + _s782
-    _s835 = -_s830
-    _s836 = -_s827
-    _s837 = _s18 + _s786
-    _s838 = _s25 + _s739
-    _s839 = _s32 + _s789
-    _s840 = _a1_2*_s837 + _a1_3*_s838 + _a1_4*_s839
-    _s841 = _a2_2*(_s474 - _s9) + _a2_3*(_s51 + _s52) + _a2_4*(_s56 + _s57) + _s828*_s829
-    _s842 = _a1_1*_s831 + _a1_2*_s832 + _a1_3*_s833 + _a1_4*_s834
-    _s843 = _a2_1*_s831 + _a2_2*_s832 + _a2_3*_s833 + _a2_4*_s834
-    _s844 = _a3_1*_s831 + _a3_2*_s832 + _a3_3*_s833 + _a3_4*_s834
-    _s845 = _a4_1*_s831 + _a4_2*_s832 + _a4_3*_s833 + _a4_4*_s834
-    _s846 = _s668 + _s801
-    _s847 = _s290 + _s705
-    _s848 = _s282 + _s562
-    _s849 = _s159 + _s848
-    _s850 = _s284 + _s708
-    _s851 = _s287 + _s710
-    _s852 = -_s846
-    _s853 = _a1_2*_s294 + _a1_3*_s296 + _a1_4*_s298
-    _s854 = _a1_1*_s847 + _a1_2*_s849 + _a1_3*_s850 + _a1_4*_s851
-    _s855 = _a3_1*_s847 + _a3_2*_s849 + _a3_3*_s850 + _a3_4*_s851
-    _s856 = _a4_1*_s847 + _a4_2*_s849 + _a4_3*_s850 + _a4_4*_s851
-    _s857 = _a5_1*_s847 + _a5_2*_s849 + _a5_3*_s850 + _a5_4*_s851
-    _s858 = _a3_3 + _a5_4
-    _s859 = _a2_2 + _s858
-    _s860 = -_s859
-    _s861 = _s723 + _s800
-    _s862 = -_s858
-    _s863 = _a3_4*_a5_3
-    _s864 = _s3 + _s803
-    _s865 = _a2_2*_s862 - _a3_3*_a5_4 + _s863 + _s864
-    _s866 = _s289 + _s728
-    _s867 = _s279 + _s730
-    _s868 = _s216 + _s848
-    _s869 = _s286 + _s733
-    _s870 = -_s865
-    _s871 = -_s861
-    _s872 = _s270 + _s786
-    _s873 = _s293 + _s739
-    _s874 = _s38 + _s816
-    _s875 = _a1_2*_s872 + _a1_3*_s873 + _a1_4*_s874
-    _s876 = _a2_2*(_s396 - _s863) + _a2_3*(_s273 + _s51) + _a2_4*(_s301 + _s61) + _s862*_s864
-    _s877 = _a1_1*_s866 + _a1_2*_s867 + _a1_3*_s868 + _a1_4*_s869
-    _s878 = _a2_1*_s866 + _a2_2*_s867 + _a2_3*_s868 + _a2_4*_s869
-    _s879 = _a3_1*_s866 + _a3_2*_s867 + _a3_3*_s868 + _a3_4*_s869
-    _s880 = _a5_1*_s866 + _a5_2*_s867 + _a5_3*_s868 + _a5_4*_s869
-    _det = _a0_0*_s88 + _a0_1*_s234 + _a0_2*_s139 + _a0_3*_s266 + _a0_4*_s211 + _a0_5*_s320
-    _inv = 1/_det
-    _etad = [_inv*(_b0_0*_s88 + _b1_0*(-_a0_1*_s86 - _a0_2*_s78 - _a0_3*_s79 - _a0_4*_s80 - _a0_5*_s81 + _s15*(-_a0_2*_s22 - _a0_3*_s29 - _a0_4*_s36 - _a0_5*_s42) + _s73*(-_a0_2*_a2_1 - _s336) + _s87*(-_a0_2*_s74 - _a0_3*_s75 - _a0_4*_s76 - _a0_5*_s77)) + _b2_0*(_a0_1*_s344 + _a0_2*(_a1_2*_s340 + _a1_3*_s341 + _a1_4*_s342 + _a1_5*_s343) + _a0_3*(_a3_2*_s340 + _a3_3*_s341 + _a3_4*_s342 + _a3_5*_s343) + _a0_4*(_a4_2*_s340 + _a4_3*_s341 + _a4_4*_s342 + _a4_5*_s343) + _a0_5*(_a5_2*_s340 + _a5_3*_s341 + _a5_4*_s342 + _a5_5*_s343) - _s324*(-_a0_2*_s326 - _a0_3*_s328 - _a0_4*_s330 - _a0_5*_s332) - _s339*(-_s333 - _s336) - _s345*(-_a0_2*_s340 - _a0_3*_s341 - _a0_4*_s342 - _a0_5*_s343)) + _b3_0*(-_a0_1*_s436 - _a0_2*(_a1_2*_s431 + _a1_3*_s432 + _a1_4*_s433 + _a1_5*_s434) - _a0_3*(_a2_2*_s431 + _a2_3*_s432 + _a2_4*_s433 + _a2_5*_s434) - _a0_4*(_a4_2*_s431 + _a4_3*_s432 + _a4_4*_s433 + _a4_5*_s434) - _a0_5*(_a5_2*_s431 + _a5_3*_s432 + _a5_4*_s433 + _a5_5*_s434) + _s412*(-_a0_2*_s414 - _a0_3*_s416 - _a0_4*_s419 - _a0_5*_s421) + _s430*(-_s335 - _s379) + _s437*(-_a0_2*_s431 - _a0_3*_s432 - _a0_4*_s433 - _a0_5*_s434)) + _b4_0*(_a0_1*_s405 + _a0_2*(_a1_2*_s400 + _a1_3*_s401 + _a1_4*_s402 + _a1_5*_s403) + _a0_3*(_a2_2*_s400 + _a2_3*_s401 + _a2_4*_s402 + _a2_5*_s403) + _a0_4*(_a3_2*_s400 + _a3_3*_s401 + _a3_4*_s402 + _a3_5*_s403) + _a0_5*(_a5_2*_s400 + _a5_3*_s401 + _a5_4*_s402 + _a5_5*_s403) - _s359*(-_a0_2*_s364 - _a0_3*_s370 - _a0_4*_s374 - _a0_5*_s378) - _s399*(-_s334 - _s380) - _s406*(-_a0_2*_s400 - _a0_3*_s401 - _a0_4*_s402 - _a0_5*_s403)) + _b5_0*(-_a0_1*_s483 - _a0_2*(_a1_2*_s478 + _a1_3*_s479 + _a1_4*_s480 + _a1_5*_s481) - _a0_3*(_a2_2*_s478 + _a2_3*_s479 + _a2_4*_s480 + _a2_5*_s481) - _a0_4*(_a3_2*_s478 + _a3_3*_s479 + _a3_4*_s480 + _a3_5*_s481) - _a0_5*(_a4_2*_s478 + _a4_3*_s479 + _a4_4*_s480 + _a4_5*_s481) + _s447*(-_a0_2*_s450 - _a0_3*_s453 - _a0_4*_s456 - _a0_5*_s460) + _s477*(-_a0_5*_a4_1 - _s380) + _s484*(-_a0_2*_s478 - _a0_3*_s479 - _a0_4*_s480 - _a0_5*_s481))), _inv*(_b0_0*_s234 + _b1_0*(_a0_0*_s86 + _a0_2*_s230 + _a0_3*_s231 + _a0_4*_s232 + _a0_5*_s233 - _s15*(-_a0_2*_s214 - _a0_3*_s217 - _a0_4*_s220 - _a0_5*_s223) - _s73*(-_s487 - _s490) - _s87*(-_a0_2*_s226 - _a0_3*_s227 - _a0_4*_s228 - _a0_5*_s229)) + _b2_0*(-_a0_0*_s344 - _a0_2*(_a1_2*_s545 + _a1_3*_s546 + _a1_4*_s547 + _a1_5*_s548) - _a0_3*(_a3_2*_s545 + _a3_3*_s546 + _a3_4*_s547 + _a3_5*_s548) - _a0_4*(_a4_2*_s545 + _a4_3*_s546 + _a4_4*_s547 + _a4_5*_s548) - _a0_5*(_a5_2*_s545 + _a5_3*_s546 + _a5_4*_s547 + _a5_5*_s548) + _s324*(-_a0_2*_s540 - _a0_3*_s542 - _a0_4*_s543 - _a0_5*_s544) + _s339*(-_s489 - _s508) + _s345*(-_a0_2*_s545 - _a0_3*_s546 - _a0_4*_s547 - _a0_5*_s548)) + _b3_0*(_a0_0*_s436 + _a0_2*(_a1_2*_s509 + _a1_3*_s510 + _a1_4*_s511 + _a1_5*_s512) + _a0_3*(_a2_2*_s509 + _a2_3*_s510 + _a2_4*_s511 + _a2_5*_s512) + _a0_4*(_a4_2*_s509 + _a4_3*_s510 + _a4_4*_s511 + _a4_5*_s512) + _a0_5*(_a5_2*_s509 + _a5_3*_s510 + _a5_4*_s511 + _a5_5*_s512) - _s412*(-_a0_2*_s494 - _a0_3*_s497 - _a0_4*_s501 - _a0_5*_s505) - _s430*(-_s506 - _s508) - _s437*(-_a0_2*_s509 - _a0_3*_s510 - _a0_4*_s511 - _a0_5*_s512)) + _b4_0*(-_a0_0*_s405 - _a0_2*(_a1_2*_s555 + _a1_3*_s556 + _a1_4*_s557 + _a1_5*_s558) - _a0_3*(_a2_2*_s555 + _a2_3*_s556 + _a2_4*_s557 + _a2_5*_s558) - _a0_4*(_a3_2*_s555 + _a3_3*_s556 + _a3_4*_s557 + _a3_5*_s558) - _a0_5*(_a5_2*_s555 + _a5_3*_s556 + _a5_4*_s557 + _a5_5*_s558) + _s359*(-_a0_2*_s549 - _a0_3*_s550 - _a0_4*_s551 - _a0_5*_s554) + _s399*(-_s486 - _s535) + _s406*(-_a0_2*_s555 - _a0_3*_s556 - _a0_4*_s557 - _a0_5*_s558)) + _b5_0*(_a0_0*_s483 + _a0_2*(_a1_2*_s536 + _a1_3*_s537 + _a1_4*_s538 + _a1_5*_s539) + _a0_3*(_a2_2*_s536 + _a2_3*_s537 + _a2_4*_s538 + _a2_5*_s539) + _a0_4*(_a3_2*_s536 + _a3_3*_s537 + _a3_4*_s538 + _a3_5*_s539) + _a0_5*(_a4_2*_s536 + _a4_3*_s537 + _a4_4*_s538 + _a4_5*_s539) - _s447*(-_a0_2*_s517 - _a0_3*_s521 - _a0_4*_s527 - _a0_5*_s531) - _s477*(-_s532 - _s535) - _s484*(-_a0_2*_s536 - _a0_3*_s537 - _a0_4*_s538 - _a0_5*_s539))), _inv*(_b0_0*_s139 + _b1_0*(-_a0_0*_s137 - _a0_1*_s130 - _a0_3*_s131 - _a0_4*_s132 - _a0_5*_s133 + _s125*(-_s571 - _s594) + _s138*(-_a0_1*_s126 - _a0_3*_s127 - _a0_4*_s128 - _a0_5*_s129) + _s89*(-_a0_1*_s96 - _a0_3*_s103 - _a0_4*_s110 - _a0_5*_s116)) + _b2_0*(_a0_0*(-_a1_1*_s85 - _a1_3*_s134 - _a1_4*_s135 - _a1_5*_s136 - _s2*_s573 + _s49*_s572) + _a0_1*(_a1_1*_s574 + _a1_3*_s575 + _a1_4*_s576 + _a1_5*_s577) + _a0_3*(_a3_1*_s574 + _a3_3*_s575 + _a3_4*_s576 + _a3_5*_s577) + _a0_4*(_a4_1*_s574 + _a4_3*_s575 + _a4_4*_s576 + _a4_5*_s577) + _a0_5*(_a5_1*_s574 + _a5_3*_s575 + _a5_4*_s576 + _a5_5*_s577) - (-_a1_1 - _s1)*(-_a0_1*_s574 - _a0_3*_s575 - _a0_4*_s576 - _a0_5*_s577) - (-_s570 - _s571)*(-_a1_1*_s49 + _s2*_s572 - _s573 - _s72) - (-_a1_1*_s2 - _s14 - _s48)*(-_a0_1*_s561 - _a0_3*_s563 - _a0_4*_s566 - _a0_5*_s569)) + _b3_0*(-_a0_0*(-_a1_1*_s435 - _a1_3*(_a2_3*_s415 + _a2_4*_s418 + _a2_5*_s420) - _a1_4*(_a4_3*_s415 + _a4_4*_s418 + _a4_5*_s420) - _a1_5*(_a5_3*_s415 + _a5_4*_s418 + _a5_5*_s420) - _s408*_s601 + _s422*_s600) - _a0_1*(_a1_1*_s602 + _a1_3*_s603 + _a1_4*_s604 + _a1_5*_s605) - _a0_3*(_a2_1*_s602 + _a2_3*_s603 + _a2_4*_s604 + _a2_5*_s605) - _a0_4*(_a4_1*_s602 + _a4_3*_s603 + _a4_4*_s604 + _a4_5*_s605) - _a0_5*(_a5_1*_s602 + _a5_3*_s603 + _a5_4*_s604 + _a5_5*_s605) + (-_a1_1 - _s407)*(-_a0_1*_s602 - _a0_3*_s603 - _a0_4*_s604 - _a0_5*_s605) + (-_s506 - _s599)*(-_a1_1*_s422 + _s408*_s600 - _s429 - _s601) + (-_a1_1*_s408 - _s411 - _s413)*(-_a0_1*_s595 - _a0_3*_s596 - _a0_4*_s597 - _a0_5*_s598)) + _b4_0*(_a0_0*(-_a1_1*_s404 - _a1_3*(_a2_3*_s369 + _a2_4*_s373 + _a2_5*_s377) - _a1_4*(_a3_3*_s369 + _a3_4*_s373 + _a3_5*_s377) - _a1_5*(_a5_3*_s369 + _a5_4*_s373 + _a5_5*_s377) - _s348*_s589 + _s381*_s588) + _a0_1*(_a1_1*_s590 + _a1_3*_s591 + _a1_4*_s592 + _a1_5*_s593) + _a0_3*(_a2_1*_s590 + _a2_3*_s591 + _a2_4*_s592 + _a2_5*_s593) + _a0_4*(_a3_1*_s590 + _a3_3*_s591 + _a3_4*_s592 + _a3_5*_s593) + _a0_5*(_a5_1*_s590 + _a5_3*_s591 + _a5_4*_s592 + _a5_5*_s593) - (-_a1_1 - _s347)*(-_a0_1*_s590 - _a0_3*_s591 - _a0_4*_s592 - _a0_5*_s593) - (-_s486 - _s587)*(-_a1_1*_s381 + _s348*_s588 - _s398 - _s589) - (-_a1_1*_s348 - _s358 - _s363)*(-_a0_1*_s579 - _a0_3*_s583 - _a0_4*_s585 - _a0_5*_s586)) + _b5_0*(-_a0_0*(-_a1_1*_s482 - _a1_3*(_a2_3*_s452 + _a2_4*_s455 + _a2_5*_s459) - _a1_4*(_a3_3*_s452 + _a3_4*_s455 + _a3_5*_s459) - _a1_5*(_a4_3*_s452 + _a4_4*_s455 + _a4_5*_s459) - _s440*_s611 + _s461*_s610) - _a0_1*(_a1_1*_s612 + _a1_3*_s613 + _a1_4*_s614 + _a1_5*_s615) - _a0_3*(_a2_1*_s612 + _a2_3*_s613 + _a2_4*_s614 + _a2_5*_s615) - _a0_4*(_a3_1*_s612 + _a3_3*_s613 + _a3_4*_s614 + _a3_5*_s615) - _a0_5*(_a4_1*_s612 + _a4_3*_s613 + _a4_4*_s614 + _a4_5*_s615) + (-_a1_1 - _s439)*(-_a0_1*_s612 - _a0_3*_s613 - _a0_4*_s614 - _a0_5*_s615) + (-_s532 - _s587)*(-_a1_1*_s461 + _s440*_s610 - _s476 - _s611) + (-_a1_1*_s440 - _s446 - _s449)*(-_a0_1*_s606 - _a0_3*_s607 - _a0_4*_s608 - _a0_5*_s609))), _inv*(_b0_0*_s266 + _b1_0*(_a0_0*_s264 + _a0_1*_s256 + _a0_2*_s257 + _a0_4*_s258 + _a0_5*_s259 - _s239*(-_a0_1*_s240 - _a0_2*_s241 - _a0_4*_s242 - _a0_5*_s243) - _s251*(-_s487 - _s617) - _s265*(-_a0_1*_s252 - _a0_2*_s253 - _a0_4*_s254 - _a0_5*_s255)) + _b2_0*(-_a0_0*(-_a1_1*_s263 - _a1_2*_s260 - _a1_4*_s261 - _a1_5*_s262 - _s236*_s675 + _s244*_s674) - _a0_1*(_a1_1*_s676 + _a1_2*_s677 + _a1_4*_s678 + _a1_5*_s679) - _a0_2*(_a3_1*_s676 + _a3_2*_s677 + _a3_4*_s678 + _a3_5*_s679) - _a0_4*(_a4_1*_s676 + _a4_2*_s677 + _a4_4*_s678 + _a4_5*_s679) - _a0_5*(_a5_1*_s676 + _a5_2*_s677 + _a5_4*_s678 + _a5_5*_s679) + (-_a1_1 - _s235)*(-_a0_1*_s676 - _a0_2*_s677 - _a0_4*_s678 - _a0_5*_s679) + (-_s599 - _s616)*(-_a1_1*_s244 + _s236*_s674 - _s250 - _s675) + (-_a1_1*_s236 - _s238 - _s669)*(-_a0_1*_s670 - _a0_2*_s671 - _a0_4*_s672 - _a0_5*_s673)) + _b3_0*(_a0_0*(_a1_1*_s633 - _a1_2*(_a2_2*_s629 + _a2_4*_s630 + _a2_5*_s631) - _a1_4*(_a4_2*_s629 + _a4_4*_s630 + _a4_5*_s631) - _a1_5*(_a5_2*_s629 + _a5_4*_s630 + _a5_5*_s631) - _s619*_s632 + _s627*_s628) + _a0_1*(_a1_1*_s634 + _a1_2*_s635 + _a1_4*_s636 + _a1_5*_s637) + _a0_2*(_a2_1*_s634 + _a2_2*_s635 + _a2_4*_s636 + _a2_5*_s637) + _a0_4*(_a4_1*_s634 + _a4_2*_s635 + _a4_4*_s636 + _a4_5*_s637) + _a0_5*(_a5_1*_s634 + _a5_2*_s635 + _a5_4*_s636 + _a5_5*_s637) - (-_a1_1 - _s618)*(-_a0_1*_s634 - _a0_2*_s635 - _a0_4*_s636 - _a0_5*_s637) - (-_s488 - _s599)*(-_a1_1*_s627 + _s619*_s628 - _s632 - _s633) - (-_a1_1*_s619 - _s620 - _s621)*(-_a0_1*_s622 - _a0_2*_s624 - _a0_4*_s625 - _a0_5*_s626)) + _b4_0*(-_a0_0*(_a1_1*_s697 - _a1_2*(_a2_2*_s693 + _a2_4*_s694 + _a2_5*_s695) - _a1_4*(_a3_2*_s693 + _a3_4*_s694 + _a3_5*_s695) - _a1_5*(_a5_2*_s693 + _a5_4*_s694 + _a5_5*_s695) - _s681*_s696 + _s691*_s692) - _a0_1*(_a1_1*_s698 + _a1_2*_s699 + _a1_4*_s700 + _a1_5*_s701) - _a0_2*(_a2_1*_s698 + _a2_2*_s699 + _a2_4*_s700 + _a2_5*_s701) - _a0_4*(_a3_1*_s698 + _a3_2*_s699 + _a3_4*_s700 + _a3_5*_s701) - _a0_5*(_a5_1*_s698 + _a5_2*_s699 + _a5_4*_s700 + _a5_5*_s701) + (-_a1_1 - _s680)*(-_a0_1*_s698 - _a0_2*_s699 - _a0_4*_s700 - _a0_5*_s701) + (-_s653 - _s690)*(-_a1_1*_s691 + _s681*_s692 - _s696 - _s697) + (-_a1_1*_s681 - _s682 - _s683)*(-_a0_1*_s684 - _a0_2*_s685 - _a0_4*_s687 - _a0_5*_s689)) + _b5_0*(_a0_0*(_a1_1*_s663 - _a1_2*(_a2_2*_s658 + _a2_4*_s660 + _a2_5*_s661) - _a1_4*(_a3_2*_s658 + _a3_4*_s660 + _a3_5*_s661) - _a1_5*(_a4_2*_s658 + _a4_4*_s660 + _a4_5*_s661) - _s639*_s662 + _s655*_s656) + _a0_1*(_a1_1*_s664 + _a1_2*_s665 + _a1_4*_s666 + _a1_5*_s667) + _a0_2*(_a2_1*_s664 + _a2_2*_s665 + _a2_4*_s666 + _a2_5*_s667) + _a0_4*(_a3_1*_s664 + _a3_2*_s665 + _a3_4*_s666 + _a3_5*_s667) + _a0_5*(_a4_1*_s664 + _a4_2*_s665 + _a4_4*_s666 + _a4_5*_s667) - (-_a1_1 - _s638)*(-_a0_1*_s664 - _a0_2*_s665 - _a0_4*_s666 - _a0_5*_s667) - (-_s653 - _s654)*(-_a1_1*_s655 + _s639*_s656 - _s662 - _s663) - (-_a1_1*_s639 - _s641 - _s642)*(-_a0_1*_s645 - _a0_2*_s647 - _a0_4*_s650 - _a0_5*_s652))), _inv*(_b0_0*_s211 + _b1_0*(-_a0_0*_s209 - _a0_1*_s201 - _a0_2*_s202 - _a0_3*_s203 - _a0_5*_s204 + _s152*(-_a0_1*_s157 - _a0_2*_s161 - _a0_3*_s166 - _a0_5*_s171) + _s196*(-_s486 - _s749) + _s210*(-_a0_1*_s197 - _a0_2*_s198 - _a0_3*_s199 - _a0_5*_s200)) + _b2_0*(_a0_0*(-_a1_1*_s208 - _a1_2*_s205 - _a1_3*_s206 - _a1_5*_s207 - _s142*_s715 + _s176*_s714) + _a0_1*(_a1_1*_s716 + _a1_2*_s717 + _a1_3*_s718 + _a1_5*_s719) + _a0_2*(_a3_1*_s716 + _a3_2*_s717 + _a3_3*_s718 + _a3_5*_s719) + _a0_3*(_a4_1*_s716 + _a4_2*_s717 + _a4_3*_s718 + _a4_5*_s719) + _a0_5*(_a5_1*_s716 + _a5_2*_s717 + _a5_3*_s718 + _a5_5*_s719) - (-_a1_1 - _s141)*(-_a0_1*_s716 - _a0_2*_s717 - _a0_3*_s718 - _a0_5*_s719) - (-_s616 - _s713)*(-_a1_1*_s176 + _s142*_s714 - _s195 - _s715) - (-_a1_1*_s142 - _s151 - _s704)*(-_a0_1*_s706 - _a0_2*_s707 - _a0_3*_s709 - _a0_5*_s711)) + _b3_0*(-_a0_0*(_a1_1*_s767 - _a1_2*(_a2_2*_s762 + _a2_3*_s764 + _a2_5*_s765) - _a1_3*(_a4_2*_s762 + _a4_3*_s764 + _a4_5*_s765) - _a1_5*(_a5_2*_s762 + _a5_3*_s764 + _a5_5*_s765) - _s751*_s766 + _s760*_s761) - _a0_1*(_a1_1*_s768 + _a1_2*_s769 + _a1_3*_s770 + _a1_5*_s771) - _a0_2*(_a2_1*_s768 + _a2_2*_s769 + _a2_3*_s770 + _a2_5*_s771) - _a0_3*(_a4_1*_s768 + _a4_2*_s769 + _a4_3*_s770 + _a4_5*_s771) - _a0_5*(_a5_1*_s768 + _a5_2*_s769 + _a5_3*_s770 + _a5_5*_s771) + (-_a1_1 - _s750)*(-_a0_1*_s768 - _a0_2*_s769 - _a0_3*_s770 - _a0_5*_s771) + (-_s488 - _s713)*(-_a1_1*_s760 + _s751*_s761 - _s766 - _s767) + (-_a1_1*_s751 - _s752 - _s755)*(-_a0_1*_s756 - _a0_2*_s757 - _a0_3*_s758 - _a0_5*_s759)) + _b4_0*(_a0_0*(_a1_1*_s744 - _a1_2*(_a2_2*_s738 + _a2_3*_s740 + _a2_5*_s742) - _a1_3*(_a3_2*_s738 + _a3_3*_s740 + _a3_5*_s742) - _a1_5*(_a5_2*_s738 + _a5_3*_s740 + _a5_5*_s742) - _s722*_s743 + _s735*_s736) + _a0_1*(_a1_1*_s745 + _a1_2*_s746 + _a1_3*_s747 + _a1_5*_s748) + _a0_2*(_a2_1*_s745 + _a2_2*_s746 + _a2_3*_s747 + _a2_5*_s748) + _a0_3*(_a3_1*_s745 + _a3_2*_s746 + _a3_3*_s747 + _a3_5*_s748) + _a0_5*(_a5_1*_s745 + _a5_2*_s746 + _a5_3*_s747 + _a5_5*_s748) - (-_a1_1 - _s721)*(-_a0_1*_s745 - _a0_2*_s746 - _a0_3*_s747 - _a0_5*_s748) - (-_s490 - _s690)*(-_a1_1*_s735 + _s722*_s736 - _s743 - _s744) - (-_a1_1*_s722 - _s724 - _s727)*(-_a0_1*_s729 - _a0_2*_s731 - _a0_3*_s732 - _a0_5*_s734)) + _b5_0*(-_a0_0*(_a1_1*_s792 - _a1_2*(_a2_2*_s787 + _a2_3*_s788 + _a2_5*_s790) - _a1_3*(_a3_2*_s787 + _a3_3*_s788 + _a3_5*_s790) - _a1_5*(_a4_2*_s787 + _a4_3*_s788 + _a4_5*_s790) - _s774*_s791 + _s784*_s785) - _a0_1*(_a1_1*_s793 + _a1_2*_s794 + _a1_3*_s795 + _a1_5*_s796) - _a0_2*(_a2_1*_s793 + _a2_2*_s794 + _a2_3*_s795 + _a2_5*_s796) - _a0_3*(_a3_1*_s793 + _a3_2*_s794 + _a3_3*_s795 + _a3_5*_s796) - _a0_5*(_a4_1*_s793 + _a4_2*_s794 + _a4_3*_s795 + _a4_5*_s796) + (-_a1_1 - _s773)*(-_a0_1*_s793 - _a0_2*_s794 - _a0_3*_s795 - _a0_5*_s796) + (-_s490 - _s654)*(-_a1_1*_s784 + _s774*_s785 - _s791 - _s792) + (-_a1_1*_s774 - _s775 - _s778)*(-_a0_1*_s779 - _a0_2*_s780 - _a0_3*_s781 - _a0_5*_s783))), _inv*(_b0_0*_s320 + _b1_0*(_a0_0*_s318 + _a0_1*_s310 + _a0_2*_s311 + _a0_3*_s312 + _a0_4*_s313 - _s278*(-_a0_1*_s281 - _a0_2*_s283 - _a0_3*_s285 - _a0_4*_s288) - _s305*(-_s749 - _s797) - _s319*(-_a0_1*_s306 - _a0_2*_s307 - _a0_3*_s308 - _a0_4*_s309)) + _b2_0*(-_a0_0*(-_a1_1*_s317 - _a1_2*_s314 - _a1_3*_s315 - _a1_4*_s316 - _s269*_s853 + _s291*_s852) - _a0_1*(_a1_1*_s854 + _a1_2*_s855 + _a1_3*_s856 + _a1_4*_s857) - _a0_2*(_a3_1*_s854 + _a3_2*_s855 + _a3_3*_s856 + _a3_4*_s857) - _a0_3*(_a4_1*_s854 + _a4_2*_s855 + _a4_3*_s856 + _a4_4*_s857) - _a0_4*(_a5_1*_s854 + _a5_2*_s855 + _a5_3*_s856 + _a5_4*_s857) + (-_a1_1 - _s268)*(-_a0_1*_s854 - _a0_2*_s855 - _a0_3*_s856 - _a0_4*_s857) + (-_s616 - _s811)*(-_a1_1*_s291 + _s269*_s852 - _s304 - _s853) + (-_a1_1*_s269 - _s277 - _s846)*(-_a0_1*_s847 - _a0_2*_s849 - _a0_3*_s850 - _a0_4*_s851)) + _b3_0*(_a0_0*(_a1_1*_s819 - _a1_2*(_a2_2*_s814 + _a2_3*_s815 + _a2_4*_s817) - _a1_3*(_a4_2*_s814 + _a4_3*_s815 + _a4_4*_s817) - _a1_4*(_a5_2*_s814 + _a5_3*_s815 + _a5_4*_s817) - _s799*_s818 + _s812*_s813) + _a0_1*(_a1_1*_s820 + _a1_2*_s821 + _a1_3*_s822 + _a1_4*_s823) + _a0_2*(_a2_1*_s820 + _a2_2*_s821 + _a2_3*_s822 + _a2_4*_s823) + _a0_3*(_a4_1*_s820 + _a4_2*_s821 + _a4_3*_s822 + _a4_4*_s823) + _a0_4*(_a5_1*_s820 + _a5_2*_s821 + _a5_3*_s822 + _a5_4*_s823) - (-_a1_1 - _s798)*(-_a0_1*_s820 - _a0_2*_s821 - _a0_3*_s822 - _a0_4*_s823) - (-_s488 - _s811)*(-_a1_1*_s812 + _s799*_s813 - _s818 - _s819) - (-_a1_1*_s799 - _s802 - _s805)*(-_a0_1*_s806 - _a0_2*_s807 - _a0_3*_s808 - _a0_4*_s809)) + _b4_0*(-_a0_0*(_a1_1*_s876 - _a1_2*(_a2_2*_s872 + _a2_3*_s873 + _a2_4*_s874) - _a1_3*(_a3_2*_s872 + _a3_3*_s873 + _a3_4*_s874) - _a1_4*(_a5_2*_s872 + _a5_3*_s873 + _a5_4*_s874) - _s860*_s875 + _s870*_s871) - _a0_1*(_a1_1*_s877 + _a1_2*_s878 + _a1_3*_s879 + _a1_4*_s880) - _a0_2*(_a2_1*_s877 + _a2_2*_s878 + _a2_3*_s879 + _a2_4*_s880) - _a0_3*(_a3_1*_s877 + _a3_2*_s878 + _a3_3*_s879 + _a3_4*_s880) - _a0_4*(_a5_1*_s877 + _a5_2*_s878 + _a5_3*_s879 + _a5_4*_s880) + (-_a1_1 - _s859)*(-_a0_1*_s877 - _a0_2*_s878 - _a0_3*_s879 - _a0_4*_s880) + (-_s490 - _s810)*(-_a1_1*_s870 + _s860*_s871 - _s875 - _s876) + (-_a1_1*_s860 - _s861 - _s865)*(-_a0_1*_s866 - _a0_2*_s867 - _a0_3*_s868 - _a0_4*_s869)) + _b5_0*(_a0_0*(_a1_1*_s841 - _a1_2*(_a2_2*_s837 + _a2_3*_s838 + _a2_4*_s839) - _a1_3*(_a3_2*_s837 + _a3_3*_s838 + _a3_4*_s839) - _a1_4*(_a4_2*_s837 + _a4_3*_s838 + _a4_4*_s839) - _s826*_s840 + _s835*_s836) + _a0_1*(_a1_1*_s842 + _a1_2*_s843 + _a1_3*_s844 + _a1_4*_s845) + _a0_2*(_a2_1*_s842 + _a2_2*_s843 + _a2_3*_s844 + _a2_4*_s845) + _a0_3*(_a3_1*_s842 + _a3_2*_s843 + _a3_3*_s844 + _a3_4*_s845) + _a0_4*(_a4_1*_s842 + _a4_2*_s843 + _a4_3*_s844 + _a4_4*_s845) - (-_a1_1 - _s825)*(-_a0_1*_s842 - _a0_2*_s843 - _a0_3*_s844 - _a0_4*_s845) - (-_s485 - _s490 - _s570)*(-_a1_1*_s835 + _s826*_s836 - _s840 - _s841) - (-_a1_1*_s826 - _s827 - _s830)*(-_a0_1*_s831 - _a0_2*_s832 - _a0_3*_s833 - _a0_4*_s834))), ]
-    _out = _qdot + _etad
-    return _out
+    _Mr_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809/1000000000000)*_tmp18 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + _tmp34*_tmp35 - 83427634273/625000000000*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 5580849843/200000000000*_tmp4*_tmp43 - 753491575809/1000000000000*_tmp40 - _tmp42 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273/625000000000*_tmp46*_tmp74 + (859244655081/2000000000000)*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 + _tmp50*_tmp63 - 859244655081/1000000000000*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273/625000000000*_tmp51*_tmp76 + (83427634273/625000000000)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp80 + 20623041469853/20000000000000
+    _Mr_1_1 = (1087156307/800000000)*_tmp0 - _tmp109 - _tmp30 - _tmp32 + 5247259452629/2000000000000
+    _Mr_2_2 = -_tmp110
+    _Mr_3_3 = -_tmp11 - _tmp17 + _tmp79 + 1031403344919/4000000000000
+    _Mr_4_4 = _tmp17 + 1182782365727/5000000000000
+    _Mr_5_5 = 85682365727/5000000000000
+    _Vr_0_0 = _tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1/20000000000000)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273/2500000000000*_tmp195*_tmp196 + (1/10000000000000)*_tmp248*_tmp249
+    _Vr_1_0 = (3556947/800000000000)*_tmp171*_tmp262 + (17/8000000000)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17/4000000000)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279
+    _Vr_2_0 = -_tmp171*_tmp280 + (17/8000000000)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279
+    _Vr_3_0 = (3556947/200000000)*_tmp105*g + _tmp174*_tmp280 + (3556947/800000000000)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279
+    _Vr_4_0 = _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot
+    _Vr_5_0 = _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _rhs_2_0 = _tau[2] - _Vr_2_0
+    _rhs_3_0 = _tau[3] - _Vr_3_0
+    _rhs_4_0 = _tau[4] - _Vr_4_0
+    _rhs_5_0 = _tau[5] - _Vr_5_0
+    _id0 = 1/_Mr_0_0
+    _l1_0 = _tmp98*_id0
+    _l2_0 = _tmp97*_id0
+    _l3_0 = _tmp96*_id0
+    _l4_0 = _tmp104*_id0
+    _l5_0 = _tmp107*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp98
+    _id1 = 1/_d1
+    _w2_1 = _tmp112 - _l2_0*_tmp98
+    _l2_1 = _w2_1*_id1
+    _w3_1 = _tmp114 - _l3_0*_tmp98
+    _l3_1 = _w3_1*_id1
+    _w4_1 = _tmp92 - _l4_0*_tmp98
+    _l4_1 = _w4_1*_id1
+    _w5_1 = _tmp115 - _l5_0*_tmp98
+    _l5_1 = _w5_1*_id1
+    _d2 = _Mr_2_2 - _l2_0*_tmp97 - _l2_1*_w2_1
+    _id2 = 1/_d2
+    _w3_2 = _tmp116 - _l3_0*_tmp97 - _l3_1*_w2_1
+    _l3_2 = _w3_2*_id2
+    _w4_2 = _tmp92 - _l4_0*_tmp97 - _l4_1*_w2_1
+    _l4_2 = _w4_2*_id2
+    _w5_2 = _tmp115 - _l5_0*_tmp97 - _l5_1*_w2_1
+    _l5_2 = _w5_2*_id2
+    _d3 = _Mr_3_3 - _l3_0*_tmp96 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _id3 = 1/_d3
+    _w4_3 = _tmp92 - _l4_0*_tmp96 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _l4_3 = _w4_3*_id3
+    _w5_3 = _tmp115 - _l5_0*_tmp96 - _l5_1*_w3_1 - _l5_2*_w3_2
+    _l5_3 = _w5_3*_id3
+    _d4 = _Mr_4_4 - _l4_0*_tmp104 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _id4 = 1/_d4
+    _w5_4 = -_l5_0*_tmp104 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
+    _l5_4 = _w5_4*_id4
+    _d5 = _Mr_5_5 - _l5_0*_tmp107 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
+    _id5 = 1/_d5
+    _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
+    _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
+    _y3_0 = _rhs_3_0 - _l3_0*_rhs_0_0 - _l3_1*_y1_0 - _l3_2*_y2_0
+    _y4_0 = _rhs_4_0 - _l4_0*_rhs_0_0 - _l4_1*_y1_0 - _l4_2*_y2_0 - _l4_3*_y3_0
+    _y5_0 = _rhs_5_0 - _l5_0*_rhs_0_0 - _l5_1*_y1_0 - _l5_2*_y2_0 - _l5_3*_y3_0 - _l5_4*_y4_0
+    _z0_0 = _rhs_0_0*_id0
+    _z1_0 = _y1_0*_id1
+    _z2_0 = _y2_0*_id2
+    _z3_0 = _y3_0*_id3
+    _z4_0 = _y4_0*_id4
+    _z5_0 = _y5_0*_id5
+    _etad_4_0 = _z4_0 - _l5_4*_z5_0
+    _etad_3_0 = _z3_0 - _l4_3*_etad_4_0 - _l5_3*_z5_0
+    _etad_2_0 = _z2_0 - _l3_2*_etad_3_0 - _l4_2*_etad_4_0 - _l5_2*_z5_0
+    _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_etad_3_0 - _l4_1*_etad_4_0 - _l5_1*_z5_0
+    _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_etad_3_0 - _l4_0*_etad_4_0 - _l5_0*_z5_0
+    return [shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _etad_4_0, _z5_0]
 
 
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
-    Returns shape (..., 12).
+    Returns shape (..., 12). Operations after CSE: 1550.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3155,1264 +2701,33 @@ def forward_dynamics(q, eta, tau, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _tau, _p)
-    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _split(_q)
-    shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _split(_eta)
-    g, = _split(_p)
-    # Intermediate terms (296)
-    _tmp0 = np.cos(elbow)
-    _tmp1 = _tmp0**2
-    _tmp2 = np.sin(wrist_1)
-    _tmp3 = (5580849843/400000000000)*_tmp2
-    _tmp4 = np.cos(wrist_1)
-    _tmp5 = _tmp4**2
-    _tmp6 = np.cos(shoulder_lift)
-    _tmp7 = _tmp6**2
-    _tmp8 = (859244655081/2000000000000)*_tmp5
-    _tmp9 = np.cos(wrist_2)
-    _tmp10 = _tmp9**2
-    _tmp11 = (83427634273/5000000000000)*_tmp10
-    _tmp12 = _tmp1*_tmp11
-    _tmp13 = _tmp11*_tmp7
-    _tmp14 = _tmp11*_tmp5
-    _tmp15 = np.cos(wrist_3)
-    _tmp16 = _tmp15**2
-    _tmp17 = (83427634273/5000000000000)*_tmp16
-    _tmp18 = _tmp1*_tmp7
-    _tmp19 = (83427634273/2500000000000)*_tmp16
-    _tmp20 = _tmp18*_tmp19
-    _tmp21 = _tmp19*_tmp5
-    _tmp22 = _tmp1*_tmp21
-    _tmp23 = _tmp21*_tmp7
-    _tmp24 = (5580849843/200000000000)*_tmp2
-    _tmp25 = np.sin(shoulder_lift)
-    _tmp26 = np.sin(elbow)
-    _tmp27 = _tmp26*_tmp6
-    _tmp28 = _tmp25*_tmp27
-    _tmp29 = _tmp0*_tmp2
-    _tmp30 = (60468099/4000000000)*_tmp29
-    _tmp31 = _tmp26*_tmp4
-    _tmp32 = (60468099/4000000000)*_tmp31
-    _tmp33 = _tmp0*_tmp31
-    _tmp34 = _tmp25*_tmp6
-    _tmp35 = (5580849843/400000000000)*_tmp4
-    _tmp36 = (83427634273/2500000000000)*_tmp10
-    _tmp37 = _tmp36*_tmp5
-    _tmp38 = _tmp18*_tmp5
-    _tmp39 = _tmp0*_tmp25
-    _tmp40 = _tmp27*_tmp39
-    _tmp41 = (83427634273/1250000000000)*_tmp38
-    _tmp42 = _tmp10*_tmp41
-    _tmp43 = _tmp1*_tmp34
-    _tmp44 = _tmp39*_tmp4
-    _tmp45 = _tmp29*_tmp31
-    _tmp46 = _tmp2*_tmp4
-    _tmp47 = _tmp34*_tmp46
-    _tmp48 = _tmp43*_tmp46
-    _tmp49 = _tmp45*_tmp7
-    _tmp50 = _tmp40*_tmp5
-    _tmp51 = _tmp0*_tmp26
-    _tmp52 = np.sin(wrist_3)
-    _tmp53 = _tmp15*_tmp52
-    _tmp54 = (83427634273/2500000000000)*_tmp53
-    _tmp55 = _tmp34*_tmp9
-    _tmp56 = _tmp19*_tmp40
-    _tmp57 = _tmp19*_tmp45
-    _tmp58 = _tmp19*_tmp47
-    _tmp59 = (83427634273/1250000000000)*_tmp16
-    _tmp60 = _tmp48*_tmp59
-    _tmp61 = _tmp49*_tmp59
-    _tmp62 = _tmp50*_tmp59
-    _tmp63 = (83427634273/1250000000000)*_tmp10
-    _tmp64 = _tmp34*_tmp53
-    _tmp65 = _tmp1*_tmp9
-    _tmp66 = (83427634273/1250000000000)*_tmp65
-    _tmp67 = _tmp46*_tmp53
-    _tmp68 = _tmp51*_tmp53
-    _tmp69 = _tmp7*_tmp9
-    _tmp70 = (83427634273/1250000000000)*_tmp69
-    _tmp71 = _tmp5*_tmp9
-    _tmp72 = (83427634273/1250000000000)*_tmp71
-    _tmp73 = _tmp53*_tmp7
-    _tmp74 = _tmp65*_tmp73
-    _tmp75 = _tmp5*_tmp53
-    _tmp76 = _tmp69*_tmp75
-    _tmp77 = _tmp2*_tmp27
-    _tmp78 = _tmp44*_tmp77
-    _tmp79 = _tmp11*_tmp16
-    _tmp80 = _tmp11 - _tmp79
-    _tmp81 = _tmp25*_tmp26
-    _tmp82 = (7764815301/4000000000000)*_tmp4
-    _tmp83 = (7764815301/4000000000000)*_tmp2
-    _tmp84 = _tmp0*_tmp6
-    _tmp85 = _tmp2*_tmp81
-    _tmp86 = np.sin(wrist_2)
-    _tmp87 = _tmp86*_tmp9
-    _tmp88 = (83427634273/5000000000000)*_tmp87
-    _tmp89 = _tmp27*_tmp4
-    _tmp90 = _tmp29*_tmp6
-    _tmp91 = (83427634273/5000000000000)*_tmp53
-    _tmp92 = _tmp86*_tmp91
-    _tmp93 = _tmp4*_tmp92
-    _tmp94 = _tmp2*_tmp39
-    _tmp95 = _tmp17*_tmp87
-    _tmp96 = -_tmp27*_tmp83 - _tmp39*_tmp83 + _tmp44*_tmp88 - _tmp44*_tmp95 + _tmp77*_tmp92 - _tmp81*_tmp82 + _tmp81*_tmp93 + _tmp82*_tmp84 - _tmp84*_tmp93 - _tmp85*_tmp88 + _tmp85*_tmp95 + _tmp88*_tmp89 + _tmp88*_tmp90 - _tmp89*_tmp95 - _tmp90*_tmp95 + _tmp92*_tmp94
-    _tmp97 = (61714095293/800000000000)*_tmp27 + (61714095293/800000000000)*_tmp39 + _tmp96
-    _tmp98 = (3267993671/8000000000)*_tmp25 + _tmp97
-    _tmp99 = (1182782365727/5000000000000)*_tmp4
-    _tmp100 = (1182782365727/5000000000000)*_tmp2
-    _tmp101 = _tmp17*_tmp4
-    _tmp102 = _tmp17*_tmp2
-    _tmp103 = _tmp9*_tmp91
-    _tmp104 = _tmp100*_tmp27 + _tmp100*_tmp39 + _tmp101*_tmp81 - _tmp101*_tmp84 + _tmp102*_tmp27 + _tmp102*_tmp39 + _tmp103*_tmp44 - _tmp103*_tmp85 + _tmp103*_tmp89 + _tmp103*_tmp90 + _tmp81*_tmp99 - _tmp84*_tmp99
-    _tmp105 = -_tmp2*_tmp25*_tmp26 + _tmp44 + _tmp89 + _tmp90
-    _tmp106 = -_tmp105*_tmp86
-    _tmp107 = (85682365727/5000000000000)*_tmp106
-    _tmp108 = _tmp17 + _tmp80
-    _tmp109 = _tmp108 + _tmp3
-    _tmp110 = _tmp109 - 1707005575809/2000000000000
-    _tmp111 = (60468099/8000000000)*_tmp29 + (60468099/8000000000)*_tmp31
-    _tmp112 = (1087156307/1600000000)*_tmp0 - _tmp110 - _tmp111
-    _tmp113 = _tmp108 + (5580849843/800000000000)*_tmp2 - 1031403344919/4000000000000
-    _tmp114 = -_tmp111 - _tmp113
-    _tmp115 = (85682365727/5000000000000)*_tmp9
-    _tmp116 = -_tmp113
-    _tmp117 = _tmp91*wrist_2_dot**2
-    _tmp118 = _tmp86*elbow_dot
-    _tmp119 = 1127365727*_tmp4
-    _tmp120 = 1127365727*_tmp2
-    _tmp121 = 83427634273*_tmp16
-    _tmp122 = _tmp121*_tmp4
-    _tmp123 = _tmp121*_tmp2
-    _tmp124 = 83427634273*_tmp53
-    _tmp125 = _tmp124*_tmp9
-    _tmp126 = _tmp122*_tmp81 - _tmp122*_tmp84 + _tmp123*_tmp27 + _tmp123*_tmp39 + _tmp125*_tmp44 - _tmp125*_tmp85 + _tmp125*_tmp89 + _tmp125*_tmp90
-    _tmp127 = (1/2500000000000)*wrist_3_dot
-    _tmp128 = _tmp127*(_tmp119*_tmp81 - _tmp119*_tmp84 + _tmp120*_tmp27 + _tmp120*_tmp39 + _tmp126)
-    _tmp129 = _tmp128*_tmp86
-    _tmp130 = 84555000000*_tmp9
-    _tmp131 = _tmp124*_tmp4
-    _tmp132 = _tmp131*_tmp81
-    _tmp133 = _tmp124*_tmp77
-    _tmp134 = _tmp124*_tmp94
-    _tmp135 = _tmp131*_tmp84
-    _tmp136 = _tmp16*_tmp9
-    _tmp137 = 83427634273*_tmp136
-    _tmp138 = _tmp137*_tmp85
-    _tmp139 = _tmp137*_tmp89
-    _tmp140 = _tmp137*_tmp44
-    _tmp141 = _tmp137*_tmp90
-    _tmp142 = (1/2500000000000)*wrist_2_dot
-    _tmp143 = _tmp142*wrist_3_dot
-    _tmp144 = _tmp121*_tmp85
-    _tmp145 = _tmp121*_tmp90
-    _tmp146 = _tmp121*_tmp44
-    _tmp147 = _tmp121*_tmp89
-    _tmp148 = 83427634273*_tmp10
-    _tmp149 = _tmp10*_tmp144 - _tmp10*_tmp145 - _tmp10*_tmp146 - _tmp10*_tmp147 + _tmp148*_tmp44 - _tmp148*_tmp85 + _tmp148*_tmp89 + _tmp148*_tmp90
-    _tmp150 = _tmp142*(-_tmp144 + _tmp145 + _tmp146 + _tmp147 + _tmp149 + 549677365727*_tmp44 - 549677365727*_tmp85 + 549677365727*_tmp89 + 549677365727*_tmp90)
-    _tmp151 = (1/10000000000000)*elbow_dot
-    _tmp152 = 38824076505*_tmp89
-    _tmp153 = 38824076505*_tmp44
-    _tmp154 = 38824076505*_tmp90
-    _tmp155 = 333710537092*_tmp9
-    _tmp156 = _tmp155*_tmp86
-    _tmp157 = _tmp156*_tmp4
-    _tmp158 = _tmp157*_tmp81
-    _tmp159 = _tmp156*_tmp77
-    _tmp160 = _tmp156*_tmp94
-    _tmp161 = 333710537092*_tmp86
-    _tmp162 = _tmp161*_tmp53
-    _tmp163 = _tmp162*_tmp85
-    _tmp164 = _tmp136*_tmp161
-    _tmp165 = _tmp164*_tmp4
-    _tmp166 = _tmp165*_tmp84
-    _tmp167 = -333710537092*_tmp0*_tmp15*_tmp2*_tmp52*_tmp6*_tmp86 - 333710537092*_tmp0*_tmp15*_tmp25*_tmp4*_tmp52*_tmp86 - 333710537092*_tmp0*_tmp16*_tmp2*_tmp25*_tmp86*_tmp9 - 333710537092*_tmp0*_tmp4*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp15*_tmp26*_tmp4*_tmp52*_tmp6*_tmp86 + _tmp152 + _tmp153 + _tmp154 + _tmp158 + _tmp159 - 333710537092*_tmp16*_tmp2*_tmp26*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp16*_tmp25*_tmp26*_tmp4*_tmp86*_tmp9 + _tmp160 + _tmp163 + _tmp166 - 38824076505*_tmp2*_tmp25*_tmp26
-    _tmp168 = -_tmp167
-    _tmp169 = _tmp168*wrist_1_dot
-    _tmp170 = (1/10000000000000)*shoulder_lift_dot
-    _tmp171 = wrist_1_dot**2
-    _tmp172 = 1542852382325*_tmp81
-    _tmp173 = 1542852382325*_tmp0*_tmp6 - _tmp167 - _tmp172
-    _tmp174 = elbow_dot**2
-    _tmp175 = shoulder_lift_dot**2
-    _tmp176 = _tmp16*_tmp65
-    _tmp177 = _tmp16*_tmp69
-    _tmp178 = 2*_tmp65
-    _tmp179 = 2*_tmp69
-    _tmp180 = 2*_tmp73
-    _tmp181 = 2*_tmp75
-    _tmp182 = _tmp1*_tmp53
-    _tmp183 = 2*_tmp182
-    _tmp184 = 2*_tmp136
-    _tmp185 = 4*_tmp78
-    _tmp186 = _tmp176*_tmp7
-    _tmp187 = -4*_tmp0*_tmp15*_tmp26*_tmp5*_tmp52*_tmp7 - _tmp0*_tmp15*_tmp26*_tmp52 - 4*_tmp0*_tmp16*_tmp2*_tmp26*_tmp4*_tmp7*_tmp9 - 4*_tmp0*_tmp16*_tmp25*_tmp26*_tmp5*_tmp6*_tmp9 - 2*_tmp0*_tmp2*_tmp26*_tmp4*_tmp9 - 2*_tmp0*_tmp25*_tmp26*_tmp6*_tmp9 - 4*_tmp1*_tmp15*_tmp2*_tmp4*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp25*_tmp5*_tmp52*_tmp6 - 4*_tmp1*_tmp16*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 - 2*_tmp1*_tmp16*_tmp5*_tmp9 - 2*_tmp1*_tmp16*_tmp7*_tmp9 - 4*_tmp1*_tmp5*_tmp7*_tmp9 - _tmp1*_tmp9 - _tmp15*_tmp2*_tmp4*_tmp52 - _tmp15*_tmp25*_tmp52*_tmp6 - 2*_tmp16*_tmp5*_tmp7*_tmp9 + _tmp16*_tmp71 - _tmp16*_tmp9 + _tmp176 + _tmp177 + _tmp178*_tmp5 + _tmp178*_tmp7 + _tmp179*_tmp5 + _tmp180*_tmp46 + _tmp180*_tmp51 + _tmp181*_tmp34 + _tmp181*_tmp51 + _tmp183*_tmp34 + _tmp183*_tmp46 + _tmp184*_tmp40 + _tmp184*_tmp45 + _tmp184*_tmp47 + _tmp185*_tmp53 + 4*_tmp186*_tmp5 - 2*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 + 4*_tmp40*_tmp71 + 4*_tmp45*_tmp69 + 4*_tmp47*_tmp65 - _tmp5*_tmp9 - _tmp7*_tmp9 + _tmp9
-    _tmp188 = (83427634273/2500000000000)*wrist_2_dot
-    _tmp189 = _tmp86*shoulder_pan_dot
-    _tmp190 = 2*_tmp71
-    _tmp191 = _tmp10*_tmp53
-    _tmp192 = 2*_tmp53
-    _tmp193 = 2*_tmp191
-    _tmp194 = 8*_tmp5
-    _tmp195 = -4*_tmp0*_tmp10*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp10*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 4*_tmp0*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 8*_tmp0*_tmp16*_tmp2*_tmp25*_tmp26*_tmp4*_tmp6*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp5*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp7*_tmp9 - 4*_tmp0*_tmp26*_tmp5*_tmp7*_tmp9 - _tmp0*_tmp26*_tmp9 - 4*_tmp1*_tmp10*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp10*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp10*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp16*_tmp2*_tmp4*_tmp9 - 4*_tmp1*_tmp16*_tmp25*_tmp6*_tmp9 + _tmp1*_tmp191 - 4*_tmp1*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp1*_tmp25*_tmp5*_tmp6*_tmp9 - 2*_tmp10*_tmp15*_tmp5*_tmp52*_tmp7 - _tmp10*_tmp15*_tmp52 - 2*_tmp15*_tmp5*_tmp52*_tmp7 - 4*_tmp16*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp16*_tmp25*_tmp5*_tmp6*_tmp9 + _tmp176*_tmp194*_tmp34 + _tmp177*_tmp194*_tmp51 + _tmp178*_tmp34 + _tmp178*_tmp46 + _tmp179*_tmp46 + _tmp179*_tmp51 + 4*_tmp18*_tmp75 + _tmp182 + _tmp184*_tmp34 + _tmp184*_tmp46 + _tmp184*_tmp51 + _tmp185*_tmp9 + 8*_tmp186*_tmp46 + _tmp190*_tmp34 + _tmp190*_tmp51 + 4*_tmp191*_tmp38 + _tmp191*_tmp5 + _tmp191*_tmp7 + _tmp192*_tmp40 + _tmp192*_tmp45 + _tmp193*_tmp40 + _tmp193*_tmp45 + _tmp193*_tmp47 - _tmp2*_tmp4*_tmp9 - _tmp25*_tmp6*_tmp9 + 2*_tmp46*_tmp64 + _tmp73 + _tmp75
-    _tmp196 = shoulder_pan_dot*wrist_3_dot
-    _tmp197 = 139521246075*_tmp4
-    _tmp198 = 279042492150*_tmp4
-    _tmp199 = _tmp26*_tmp29
-    _tmp200 = _tmp2*_tmp34
-    _tmp201 = _tmp51*_tmp7
-    _tmp202 = _tmp2*_tmp43
-    _tmp203 = _tmp26*_tmp7
-    _tmp204 = _tmp203*_tmp29
-    _tmp205 = _tmp27*_tmp44
-    _tmp206 = _tmp0*_tmp4
-    _tmp207 = 151170247500*_tmp206
-    _tmp208 = _tmp2*_tmp203
-    _tmp209 = _tmp39*_tmp6
-    _tmp210 = _tmp2*_tmp209
-    _tmp211 = _tmp25*_tmp89
-    _tmp212 = 333710537092*_tmp16
-    _tmp213 = _tmp212*_tmp51
-    _tmp214 = _tmp212*_tmp34
-    _tmp215 = _tmp212*_tmp46
-    _tmp216 = 333710537092*_tmp10
-    _tmp217 = 8592446550810*_tmp46
-    _tmp218 = 8592446550810*_tmp5
-    _tmp219 = _tmp18*_tmp46
-    _tmp220 = 17184893101620*_tmp5
-    _tmp221 = 667421074184*_tmp10
-    _tmp222 = _tmp221*_tmp43
-    _tmp223 = _tmp221*_tmp46
-    _tmp224 = _tmp1*_tmp223
-    _tmp225 = 667421074184*_tmp53
-    _tmp226 = _tmp201*_tmp221
-    _tmp227 = _tmp223*_tmp7
-    _tmp228 = _tmp221*_tmp5
-    _tmp229 = _tmp228*_tmp51
-    _tmp230 = _tmp228*_tmp34
-    _tmp231 = 667421074184*_tmp16
-    _tmp232 = _tmp231*_tmp46
-    _tmp233 = _tmp231*_tmp5
-    _tmp234 = 1334842148368*_tmp16
-    _tmp235 = _tmp219*_tmp234
-    _tmp236 = _tmp234*_tmp5
-    _tmp237 = _tmp236*_tmp43
-    _tmp238 = _tmp201*_tmp236
-    _tmp239 = 1334842148368*_tmp10
-    _tmp240 = 1334842148368*_tmp65
-    _tmp241 = _tmp239*_tmp5
-    _tmp242 = _tmp40*_tmp53
-    _tmp243 = 1334842148368*_tmp9
-    _tmp244 = _tmp45*_tmp53
-    _tmp245 = _tmp234*_tmp78
-    _tmp246 = _tmp1*_tmp217 + _tmp1*_tmp232 - _tmp10*_tmp213 - _tmp10*_tmp214 - _tmp10*_tmp215 - _tmp10*_tmp235 - _tmp10*_tmp237 - _tmp10*_tmp238 + _tmp10*_tmp245 + _tmp155*_tmp53 + _tmp16*_tmp222 + _tmp16*_tmp224 + _tmp16*_tmp226 + _tmp16*_tmp227 + _tmp16*_tmp229 + _tmp16*_tmp230 - _tmp197 - _tmp201*_tmp220 + _tmp201*_tmp231 + _tmp201*_tmp241 - _tmp213 - _tmp214 - _tmp215 + _tmp216*_tmp34 + _tmp216*_tmp46 + _tmp216*_tmp51 + _tmp217*_tmp7 + _tmp218*_tmp34 + _tmp218*_tmp51 + _tmp219*_tmp239 - 17184893101620*_tmp219 - _tmp220*_tmp43 - _tmp222 - _tmp224 - _tmp225*_tmp65 - _tmp225*_tmp69 - _tmp225*_tmp71 - _tmp226 - _tmp227 - _tmp229 - _tmp230 + _tmp231*_tmp43 + _tmp232*_tmp7 + _tmp233*_tmp34 + _tmp233*_tmp51 - _tmp235 - _tmp237 - _tmp238 - _tmp239*_tmp78 + _tmp240*_tmp73 + _tmp240*_tmp75 + _tmp241*_tmp43 - _tmp242*_tmp243 + 2669684296736*_tmp242*_tmp71 - _tmp243*_tmp244 + 2669684296736*_tmp244*_tmp69 + _tmp245 + 2669684296736*_tmp46*_tmp64*_tmp65 - 4296223275405*_tmp46 - 2669684296736*_tmp5*_tmp74 - 1334842148368*_tmp55*_tmp67 + 1334842148368*_tmp76 + 17184893101620*_tmp78
-    _tmp247 = -_tmp207*_tmp7 + 151170247500*_tmp208 + 151170247500*_tmp210 + 151170247500*_tmp211 + _tmp246
-    _tmp248 = _tmp1*_tmp197 - _tmp18*_tmp198 + _tmp197*_tmp7 - 139521246075*_tmp199 - 139521246075*_tmp200 + 8592446550810*_tmp201 + 279042492150*_tmp202 + 279042492150*_tmp204 + 279042492150*_tmp205 + _tmp247 - 4296223275405*_tmp34 + 8592446550810*_tmp43 - 4296223275405*_tmp51
-    _tmp249 = shoulder_pan_dot*wrist_1_dot
-    _tmp250 = 13589453837500*_tmp26
-    _tmp251 = _tmp1*_tmp198 - 558084984300*_tmp18*_tmp4 + _tmp198*_tmp7 - 279042492150*_tmp199 - 279042492150*_tmp200 - 15069831516180*_tmp201 + 558084984300*_tmp202 + 558084984300*_tmp204 + 558084984300*_tmp205 - 15069831516180*_tmp43 + 7534915758090*_tmp51
-    _tmp252 = -13589453837500*_tmp209 + _tmp247 - _tmp250*_tmp7 + _tmp251 + 7534915758090*_tmp34
-    _tmp253 = -151170247500*_tmp2*_tmp26 - 27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp34
-    _tmp254 = 319751855*_tmp26
-    _tmp255 = _tmp25*_tmp254 + 3556947*_tmp44 - 319751855*_tmp84 - 3556947*_tmp85 + 3556947*_tmp89 + 3556947*_tmp90
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (12,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (12,))
+
+
+def _linearizing_torque_constants(_p):
+    """The terms of linearizing_torque that read the parameters alone."""
+    g, = _p
     _tmp256 = (1/200000000)*g
-    _tmp257 = shoulder_pan_dot**2
-    _tmp258 = (1/20000000000000)*_tmp257
-    _tmp259 = -3556947*_tmp2*_tmp26 + 3556947*_tmp206 + _tmp254
-    _tmp260 = -_tmp259
-    _tmp261 = -1700*_tmp2*_tmp26 + 1700*_tmp206 + 1569*_tmp4
-    _tmp262 = -_tmp261
-    _tmp263 = elbow_dot*shoulder_lift_dot
-    _tmp264 = elbow_dot*wrist_1_dot
-    _tmp265 = (3556947/400000000000)*_tmp262
-    _tmp266 = shoulder_lift_dot*wrist_1_dot
-    _tmp267 = _tmp132*_tmp9 + _tmp133*_tmp9 + _tmp134*_tmp9 - _tmp135*_tmp9 + _tmp149 - 633105000000*_tmp44 + 633105000000*_tmp85 - 633105000000*_tmp89 - 633105000000*_tmp90
-    _tmp268 = _tmp142*shoulder_pan_dot
-    _tmp269 = 84555000000*_tmp2
-    _tmp270 = 84555000000*_tmp4
-    _tmp271 = _tmp126 - _tmp269*_tmp27 - _tmp269*_tmp39 - _tmp270*_tmp81 + _tmp270*_tmp84
-    _tmp272 = (1/2500000000000)*_tmp196
-    _tmp273 = _tmp16 - 1
-    _tmp274 = -_tmp188*_tmp273
-    _tmp275 = _tmp10 - 1
-    _tmp276 = _tmp53*wrist_3_dot
-    _tmp277 = -83427634273/2500000000000*_tmp275*_tmp276
-    _tmp278 = _tmp274*_tmp87
-    _tmp279 = _tmp117*_tmp9 + _tmp118*_tmp274*_tmp9 + _tmp143*_tmp86*(_tmp121 - 84555000000) + _tmp267*_tmp268 + _tmp271*_tmp272*_tmp86 + _tmp277*elbow_dot + _tmp277*shoulder_lift_dot + _tmp277*wrist_1_dot + _tmp278*shoulder_lift_dot + _tmp278*wrist_1_dot
-    _tmp280 = (5580849843/800000000000)*_tmp4
-    _tmp281 = _tmp121 + 1127365727
-    _tmp282 = _tmp127*_tmp281
-    _tmp283 = _tmp282*_tmp86
-    _tmp284 = (83427634273/2500000000000)*_tmp273*_tmp87
-    _tmp285 = _tmp273*_tmp88
-    _tmp286 = 1127365727*_tmp9
-    _tmp287 = -_tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + _tmp286*_tmp44 - _tmp286*_tmp85 + _tmp286*_tmp89 + _tmp286*_tmp90
-    _tmp288 = -1/2500000000000*_tmp267
-    _tmp289 = _tmp288*shoulder_pan_dot
-    _tmp290 = (83427634273/5000000000000)*_tmp257
-    _tmp291 = _tmp142*_tmp281
-    _tmp292 = _tmp291*_tmp86
-    _tmp293 = _tmp275*_tmp54
-    _tmp294 = _tmp275*_tmp91
-    _tmp295 = -1/2500000000000*_tmp271
-    # Outputs
-    _qdot = np.zeros(_batch + (6,))
-    _qdot[..., 0] = shoulder_pan_dot
-    _qdot[..., 1] = shoulder_lift_dot
-    _qdot[..., 2] = elbow_dot
-    _qdot[..., 3] = wrist_1_dot
-    _qdot[..., 4] = wrist_2_dot
-    _qdot[..., 5] = wrist_3_dot
-    _Mr = np.zeros(_batch + (6, 6))
-    _Mr[..., 0, 0] = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809/1000000000000)*_tmp18 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + _tmp34*_tmp35 - 83427634273/625000000000*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 5580849843/200000000000*_tmp4*_tmp43 - 753491575809/1000000000000*_tmp40 - _tmp42 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273/625000000000*_tmp46*_tmp74 + (859244655081/2000000000000)*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 + _tmp50*_tmp63 - 859244655081/1000000000000*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273/625000000000*_tmp51*_tmp76 + (83427634273/625000000000)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp80 + 20623041469853/20000000000000
-    _Mr[..., 0, 1] = _tmp98
-    _Mr[..., 0, 2] = _tmp97
-    _Mr[..., 0, 3] = _tmp96
-    _Mr[..., 0, 4] = _tmp104
-    _Mr[..., 0, 5] = _tmp107
-    _Mr[..., 1, 0] = _tmp98
-    _Mr[..., 1, 1] = (1087156307/800000000)*_tmp0 - _tmp109 - _tmp30 - _tmp32 + 5247259452629/2000000000000
-    _Mr[..., 1, 2] = _tmp112
-    _Mr[..., 1, 3] = _tmp114
-    _Mr[..., 1, 4] = _tmp92
-    _Mr[..., 1, 5] = _tmp115
-    _Mr[..., 2, 0] = _tmp97
-    _Mr[..., 2, 1] = _tmp112
-    _Mr[..., 2, 2] = -_tmp110
-    _Mr[..., 2, 3] = _tmp116
-    _Mr[..., 2, 4] = _tmp92
-    _Mr[..., 2, 5] = _tmp115
-    _Mr[..., 3, 0] = _tmp96
-    _Mr[..., 3, 1] = _tmp114
-    _Mr[..., 3, 2] = _tmp116
-    _Mr[..., 3, 3] = -_tmp11 - _tmp17 + _tmp79 + 1031403344919/4000000000000
-    _Mr[..., 3, 4] = _tmp92
-    _Mr[..., 3, 5] = _tmp115
-    _Mr[..., 4, 0] = _tmp104
-    _Mr[..., 4, 1] = _tmp92
-    _Mr[..., 4, 2] = _tmp92
-    _Mr[..., 4, 3] = _tmp92
-    _Mr[..., 4, 4] = _tmp17 + 1182782365727/5000000000000
-    _Mr[..., 5, 0] = _tmp107
-    _Mr[..., 5, 1] = _tmp115
-    _Mr[..., 5, 2] = _tmp115
-    _Mr[..., 5, 3] = _tmp115
-    _Mr[..., 5, 5] = 85682365727/5000000000000
-    _Vr = np.zeros(_batch + (6,))
-    _Vr[..., 0] = _tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1/20000000000000)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273/2500000000000*_tmp195*_tmp196 + (1/10000000000000)*_tmp248*_tmp249
-    _Vr[..., 1] = (3556947/800000000000)*_tmp171*_tmp262 + (17/8000000000)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17/4000000000)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279
-    _Vr[..., 2] = -_tmp171*_tmp280 + (17/8000000000)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279
-    _Vr[..., 3] = (3556947/200000000)*_tmp105*g + _tmp174*_tmp280 + (3556947/800000000000)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279
-    _Vr[..., 4] = _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot
-    _Vr[..., 5] = _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot
-    _rhs = _tau - _Vr
-    # _etad = _Mr^-1 _rhs (adjugate over determinant)
-    _a0_0, _a0_1, _a0_2, _a0_3, _a0_4, _a0_5, _a1_0, _a1_1, _a1_2, _a1_3, _a1_4, _a1_5, _a2_0, _a2_1, _a2_2, _a2_3, _a2_4, _a2_5, _a3_0, _a3_1, _a3_2, _a3_3, _a3_4, _a3_5, _a4_0, _a4_1, _a4_2, _a4_3, _a4_4, _a4_5, _a5_0, _a5_1, _a5_2, _a5_3, _a5_4, _a5_5, = _split(_Mr.reshape(_batch + (36,)))
-    _b0_0, _b1_0, _b2_0, _b3_0, _b4_0, _b5_0, = _split(_rhs.reshape(_batch + (6,)))
-    _s0 = _a4_4 + _a5_5
-    _s1 = _a3_3 + _s0
-    _s2 = -_s1
-    _s3 = _a2_3*_a3_2
-    _s4 = _a2_4*_a4_2
-    _s5 = _a2_5*_a5_2
-    _s6 = _s4 + _s5
-    _s7 = _s3 + _s6
-    _s8 = -_s0
-    _s9 = _a3_4*_a4_3
-    _s10 = _a3_5*_a5_3
-    _s11 = _s10 + _s9
-    _s12 = _a4_5*_a5_4
-    _s13 = -_a4_4*_a5_5 + _s12
-    _s14 = _a3_3*_s8 + _s11 + _s13
-    _s15 = -_a2_2*_s2 - _s14 - _s7
-    _s16 = _a2_1*_a2_2
-    _s17 = _a2_3*_a3_1
-    _s18 = _a2_4*_a4_1
-    _s19 = _a2_5*_a5_1
-    _s20 = _s18 + _s19
-    _s21 = _s17 + _s20
-    _s22 = _s16 + _s21
-    _s23 = _a2_1*_a3_2
-    _s24 = _a3_1*_a3_3
-    _s25 = _a3_4*_a4_1
-    _s26 = _a3_5*_a5_1
-    _s27 = _s25 + _s26
-    _s28 = _s24 + _s27
-    _s29 = _s23 + _s28
-    _s30 = _a2_1*_a4_2
-    _s31 = _a3_1*_a4_3
-    _s32 = _a4_1*_a4_4
-    _s33 = _a4_5*_a5_1
-    _s34 = _s32 + _s33
-    _s35 = _s31 + _s34
-    _s36 = _s30 + _s35
-    _s37 = _a2_1*_a5_2
-    _s38 = _a3_1*_a5_3
-    _s39 = _a5_1*_a5_5
-    _s40 = _a4_1*_a5_4 + _s39
-    _s41 = _s38 + _s40
-    _s42 = _s37 + _s41
-    _s43 = _a1_2*_a2_1
-    _s44 = _a1_3*_a3_1
-    _s45 = _a1_4*_a4_1
-    _s46 = _a1_5*_a5_1
-    _s47 = _s45 + _s46
-    _s48 = _s44 + _s47
-    _s49 = -_s14
-    _s50 = -_s7
-    _s51 = _a3_2*_a3_3
-    _s52 = _a3_4*_a4_2
-    _s53 = _a3_5*_a5_2
-    _s54 = _s52 + _s53
-    _s55 = _s51 + _s54
-    _s56 = _a3_2*_a4_3
-    _s57 = _a4_2*_a4_4
-    _s58 = _a4_5*_a5_2
-    _s59 = _s57 + _s58
-    _s60 = _s56 + _s59
-    _s61 = _a3_2*_a5_3
-    _s62 = _a5_2*_a5_5
-    _s63 = _a4_2*_a5_4 + _s62
-    _s64 = _s61 + _s63
-    _s65 = _a2_3*_s55 + _a2_4*_s60 + _a2_5*_s64
-    _s66 = _a4_5*_a5_3
-    _s67 = _a4_3*_a4_4 + _s66
-    _s68 = _a4_3*_a5_4
-    _s69 = _a5_3*_a5_5
-    _s70 = _s68 + _s69
-    _s71 = _a4_4*_a5_5 - _s12
-    _s72 = _a3_3*_s71 + _a3_4*_s67 + _a3_5*_s70 + _s11*_s8
-    _s73 = -_a2_2*_s49 + _s2*_s50 - _s65 - _s72
-    _s74 = _a2_2*_s22 + _a2_3*_s29 + _a2_4*_s36 + _a2_5*_s42
-    _s75 = _a3_2*_s22 + _a3_3*_s29 + _a3_4*_s36 + _a3_5*_s42
-    _s76 = _a4_2*_s22 + _a4_3*_s29 + _a4_4*_s36 + _a4_5*_s42
-    _s77 = _a5_2*_s22 + _a5_3*_s29 + _a5_4*_s36 + _a5_5*_s42
-    _s78 = _a2_2*_s74 + _a2_3*_s75 + _a2_4*_s76 + _a2_5*_s77
-    _s79 = _a3_2*_s74 + _a3_3*_s75 + _a3_4*_s76 + _a3_5*_s77
-    _s80 = _a4_2*_s74 + _a4_3*_s75 + _a4_4*_s76 + _a4_5*_s77
-    _s81 = _a5_2*_s74 + _a5_3*_s75 + _a5_4*_s76 + _a5_5*_s77
-    _s82 = _a3_3*_s55 + _a3_4*_s60 + _a3_5*_s64
-    _s83 = _a4_3*_s55 + _a4_4*_s60 + _a4_5*_s64
-    _s84 = _a5_3*_s55 + _a5_4*_s60 + _a5_5*_s64
-    _s85 = -_s72
-    _s86 = -_a2_2*_s85 - _a2_3*_s82 - _a2_4*_s83 - _a2_5*_s84 - _s2*_s65 + _s49*_s50
-    _s87 = -_a2_2 - _s1
-    _s88 = _a1_1*_s86 + _a1_2*_s78 + _a1_3*_s79 + _a1_4*_s80 + _a1_5*_s81 - _s15*(-_a1_2*_s22 - _a1_3*_s29 - _a1_4*_s36 - _a1_5*_s42) - _s73*(-_s43 - _s48) - _s87*(-_a1_2*_s74 - _a1_3*_s75 - _a1_4*_s76 - _a1_5*_s77)
-    _s89 = -_a2_1*_s2 - _s14 - _s21
-    _s90 = _a2_3*_a3_0
-    _s91 = _a2_0*_a2_1
-    _s92 = _a2_4*_a4_0
-    _s93 = _a2_5*_a5_0
-    _s94 = _s92 + _s93
-    _s95 = _s91 + _s94
-    _s96 = _s90 + _s95
-    _s97 = _a3_0*_a3_3
-    _s98 = _a2_0*_a3_1
-    _s99 = _a3_4*_a4_0
-    _s100 = _a3_5*_a5_0
-    _s101 = _s100 + _s99
-    _s102 = _s101 + _s98
-    _s103 = _s102 + _s97
-    _s104 = _a3_0*_a4_3
-    _s105 = _a2_0*_a4_1
-    _s106 = _a4_0*_a4_4
-    _s107 = _a4_5*_a5_0
-    _s108 = _s106 + _s107
-    _s109 = _s105 + _s108
-    _s110 = _s104 + _s109
-    _s111 = _a3_0*_a5_3
-    _s112 = _a2_0*_a5_1
-    _s113 = _a5_0*_a5_5
-    _s114 = _a4_0*_a5_4 + _s113
-    _s115 = _s112 + _s114
-    _s116 = _s111 + _s115
-    _s117 = _a1_3*_a3_0
-    _s118 = _a1_1*_a2_0
-    _s119 = _a1_4*_a4_0
-    _s120 = _a1_5*_a5_0
-    _s121 = _s119 + _s120
-    _s122 = _s118 + _s121
-    _s123 = -_s21
-    _s124 = _a2_3*_s28 + _a2_4*_s35 + _a2_5*_s41
-    _s125 = -_a2_1*_s49 + _s123*_s2 - _s124 - _s72
-    _s126 = _a2_1*_s96 + _a2_3*_s103 + _a2_4*_s110 + _a2_5*_s116
-    _s127 = _a3_1*_s96 + _a3_3*_s103 + _a3_4*_s110 + _a3_5*_s116
-    _s128 = _a4_1*_s96 + _a4_3*_s103 + _a4_4*_s110 + _a4_5*_s116
-    _s129 = _a5_1*_s96 + _a5_3*_s103 + _a5_4*_s110 + _a5_5*_s116
-    _s130 = _a2_1*_s126 + _a2_3*_s127 + _a2_4*_s128 + _a2_5*_s129
-    _s131 = _a3_1*_s126 + _a3_3*_s127 + _a3_4*_s128 + _a3_5*_s129
-    _s132 = _a4_1*_s126 + _a4_3*_s127 + _a4_4*_s128 + _a4_5*_s129
-    _s133 = _a5_1*_s126 + _a5_3*_s127 + _a5_4*_s128 + _a5_5*_s129
-    _s134 = _a3_3*_s28 + _a3_4*_s35 + _a3_5*_s41
-    _s135 = _a4_3*_s28 + _a4_4*_s35 + _a4_5*_s41
-    _s136 = _a5_3*_s28 + _a5_4*_s35 + _a5_5*_s41
-    _s137 = -_a2_1*_s85 - _a2_3*_s134 - _a2_4*_s135 - _a2_5*_s136 + _s123*_s49 - _s124*_s2
-    _s138 = -_a2_1 - _s1
-    _s139 = _a1_0*_s137 + _a1_1*_s130 + _a1_3*_s131 + _a1_4*_s132 + _a1_5*_s133 - _s125*(-_s117 - _s122) - _s138*(-_a1_1*_s126 - _a1_3*_s127 - _a1_4*_s128 - _a1_5*_s129) - _s89*(-_a1_1*_s96 - _a1_3*_s103 - _a1_4*_s110 - _a1_5*_s116)
-    _s140 = _a4_3 + _a5_5
-    _s141 = _a3_2 + _s140
-    _s142 = -_s141
-    _s143 = _a2_2*_a3_1
-    _s144 = _a2_3*_a4_1
-    _s145 = _s143 + _s144
-    _s146 = _s145 + _s19
-    _s147 = -_s140
-    _s148 = _a3_3*_a4_2
-    _s149 = _s148 + _s53
-    _s150 = -_a4_3*_a5_5 + _s66
-    _s151 = _a3_2*_s147 + _s149 + _s150
-    _s152 = -_a2_1*_s142 - _s146 - _s151
-    _s153 = _a2_3*_a4_0
-    _s154 = _s153 + _s93
-    _s155 = _a2_2*_a3_0
-    _s156 = _s155 + _s91
-    _s157 = _s154 + _s156
-    _s158 = _a3_0*_a3_2
-    _s159 = _a3_3*_a4_0 + _s158
-    _s160 = _s159 + _s98
-    _s161 = _s100 + _s160
-    _s162 = _a4_0*_a4_3
-    _s163 = _s107 + _s162
-    _s164 = _a3_0*_a4_2
-    _s165 = _s105 + _s164
-    _s166 = _s163 + _s165
-    _s167 = _a4_0*_a5_3
-    _s168 = _s113 + _s167
-    _s169 = _a3_0*_a5_2
-    _s170 = _s112 + _s169
-    _s171 = _s168 + _s170
-    _s172 = _a1_3*_a4_0
-    _s173 = _s120 + _s172
-    _s174 = _a1_2*_a3_0
-    _s175 = _s118 + _s174
-    _s176 = -_s151
-    _s177 = -_s146
-    _s178 = _a3_1*_a3_2
-    _s179 = _a3_3*_a4_1 + _s178
-    _s180 = _s179 + _s26
-    _s181 = _a3_1*_a4_2
-    _s182 = _a4_1*_a4_3
-    _s183 = _s181 + _s182
-    _s184 = _s183 + _s33
-    _s185 = _a3_1*_a5_2
-    _s186 = _a4_1*_a5_3
-    _s187 = _s185 + _s186
-    _s188 = _s187 + _s39
-    _s189 = _a2_2*_s180 + _a2_3*_s184 + _a2_5*_s188
-    _s190 = _a4_2*_a4_3
-    _s191 = _s190 + _s58
-    _s192 = _a4_2*_a5_3
-    _s193 = _s192 + _s62
-    _s194 = _a4_3*_a5_5 - _s66
-    _s195 = _a3_2*_s194 + _a3_3*_s191 + _a3_5*_s193 + _s147*_s149
-    _s196 = -_a2_1*_s176 + _s142*_s177 - _s189 - _s195
-    _s197 = _a2_1*_s157 + _a2_2*_s161 + _a2_3*_s166 + _a2_5*_s171
-    _s198 = _a3_1*_s157 + _a3_2*_s161 + _a3_3*_s166 + _a3_5*_s171
-    _s199 = _a4_1*_s157 + _a4_2*_s161 + _a4_3*_s166 + _a4_5*_s171
-    _s200 = _a5_1*_s157 + _a5_2*_s161 + _a5_3*_s166 + _a5_5*_s171
-    _s201 = _a2_1*_s197 + _a2_2*_s198 + _a2_3*_s199 + _a2_5*_s200
-    _s202 = _a3_1*_s197 + _a3_2*_s198 + _a3_3*_s199 + _a3_5*_s200
-    _s203 = _a4_1*_s197 + _a4_2*_s198 + _a4_3*_s199 + _a4_5*_s200
-    _s204 = _a5_1*_s197 + _a5_2*_s198 + _a5_3*_s199 + _a5_5*_s200
-    _s205 = _a3_2*_s180 + _a3_3*_s184 + _a3_5*_s188
-    _s206 = _a4_2*_s180 + _a4_3*_s184 + _a4_5*_s188
-    _s207 = _a5_2*_s180 + _a5_3*_s184 + _a5_5*_s188
-    _s208 = -_s195
-    _s209 = -_a2_1*_s208 - _a2_2*_s205 - _a2_3*_s206 - _a2_5*_s207 - _s142*_s189 + _s176*_s177
-    _s210 = -_a2_1 - _s141
-    _s211 = _a1_0*_s209 + _a1_1*_s201 + _a1_2*_s202 + _a1_3*_s203 + _a1_5*_s204 - _s152*(-_a1_1*_s157 - _a1_2*_s161 - _a1_3*_s166 - _a1_5*_s171) - _s196*(-_s173 - _s175) - _s210*(-_a1_1*_s197 - _a1_2*_s198 - _a1_3*_s199 - _a1_5*_s200)
-    _s212 = _a2_0*_a2_2
-    _s213 = _s212 + _s90
-    _s214 = _s213 + _s94
-    _s215 = _a2_0*_a3_2
-    _s216 = _s215 + _s97
-    _s217 = _s101 + _s216
-    _s218 = _a2_0*_a4_2
-    _s219 = _s104 + _s218
-    _s220 = _s108 + _s219
-    _s221 = _a2_0*_a5_2
-    _s222 = _s111 + _s221
-    _s223 = _s114 + _s222
-    _s224 = _a1_2*_a2_0
-    _s225 = _s117 + _s224
-    _s226 = _a2_2*_s214 + _a2_3*_s217 + _a2_4*_s220 + _a2_5*_s223
-    _s227 = _a3_2*_s214 + _a3_3*_s217 + _a3_4*_s220 + _a3_5*_s223
-    _s228 = _a4_2*_s214 + _a4_3*_s217 + _a4_4*_s220 + _a4_5*_s223
-    _s229 = _a5_2*_s214 + _a5_3*_s217 + _a5_4*_s220 + _a5_5*_s223
-    _s230 = _a2_2*_s226 + _a2_3*_s227 + _a2_4*_s228 + _a2_5*_s229
-    _s231 = _a3_2*_s226 + _a3_3*_s227 + _a3_4*_s228 + _a3_5*_s229
-    _s232 = _a4_2*_s226 + _a4_3*_s227 + _a4_4*_s228 + _a4_5*_s229
-    _s233 = _a5_2*_s226 + _a5_3*_s227 + _a5_4*_s228 + _a5_5*_s229
-    _s234 = -_a1_0*_s86 - _a1_2*_s230 - _a1_3*_s231 - _a1_4*_s232 - _a1_5*_s233 + _s15*(-_a1_2*_s214 - _a1_3*_s217 - _a1_4*_s220 - _a1_5*_s223) + _s73*(-_s121 - _s225) + _s87*(-_a1_2*_s226 - _a1_3*_s227 - _a1_4*_s228 - _a1_5*_s229)
-    _s235 = _a3_2 + _s0
-    _s236 = -_s235
-    _s237 = _s143 + _s20
-    _s238 = _a3_2*_s8 + _s13 + _s54
-    _s239 = -_a2_1*_s236 - _s237 - _s238
-    _s240 = _s155 + _s95
-    _s241 = _s102 + _s158
-    _s242 = _s109 + _s164
-    _s243 = _s115 + _s169
-    _s244 = -_s238
-    _s245 = -_s237
-    _s246 = _s178 + _s27
-    _s247 = _s181 + _s34
-    _s248 = _s185 + _s40
-    _s249 = _a2_2*_s246 + _a2_4*_s247 + _a2_5*_s248
-    _s250 = _a3_2*_s71 + _a3_4*_s59 + _a3_5*_s63 + _s54*_s8
-    _s251 = -_a2_1*_s244 + _s236*_s245 - _s249 - _s250
-    _s252 = _a2_1*_s240 + _a2_2*_s241 + _a2_4*_s242 + _a2_5*_s243
-    _s253 = _a3_1*_s240 + _a3_2*_s241 + _a3_4*_s242 + _a3_5*_s243
-    _s254 = _a4_1*_s240 + _a4_2*_s241 + _a4_4*_s242 + _a4_5*_s243
-    _s255 = _a5_1*_s240 + _a5_2*_s241 + _a5_4*_s242 + _a5_5*_s243
-    _s256 = _a2_1*_s252 + _a2_2*_s253 + _a2_4*_s254 + _a2_5*_s255
-    _s257 = _a3_1*_s252 + _a3_2*_s253 + _a3_4*_s254 + _a3_5*_s255
-    _s258 = _a4_1*_s252 + _a4_2*_s253 + _a4_4*_s254 + _a4_5*_s255
-    _s259 = _a5_1*_s252 + _a5_2*_s253 + _a5_4*_s254 + _a5_5*_s255
-    _s260 = _a3_2*_s246 + _a3_4*_s247 + _a3_5*_s248
-    _s261 = _a4_2*_s246 + _a4_4*_s247 + _a4_5*_s248
-    _s262 = _a5_2*_s246 + _a5_4*_s247 + _a5_5*_s248
-    _s263 = -_s250
-    _s264 = -_a2_1*_s263 - _a2_2*_s260 - _a2_4*_s261 - _a2_5*_s262 - _s236*_s249 + _s244*_s245
-    _s265 = -_a2_1 - _s235
-    _s266 = -_a1_0*_s264 - _a1_1*_s256 - _a1_2*_s257 - _a1_4*_s258 - _a1_5*_s259 + _s239*(-_a1_1*_s240 - _a1_2*_s241 - _a1_4*_s242 - _a1_5*_s243) + _s251*(-_s122 - _s174) + _s265*(-_a1_1*_s252 - _a1_2*_s253 - _a1_4*_s254 - _a1_5*_s255)
-    _s267 = _a4_3 + _a5_4
-    _s268 = _a3_2 + _s267
-    _s269 = -_s268
-    _s270 = _a2_4*_a5_1
-    _s271 = _s145 + _s270
-    _s272 = -_s267
-    _s273 = _a3_4*_a5_2
-    _s274 = _s148 + _s273
-    _s275 = _a4_4*_a5_3
-    _s276 = -_a4_3*_a5_4 + _s275
-    _s277 = _a3_2*_s272 + _s274 + _s276
-    _s278 = -_a2_1*_s269 - _s271 - _s277
-    _s279 = _a2_4*_a5_0
-    _s280 = _s153 + _s279
-    _s281 = _s156 + _s280
-    _s282 = _a3_4*_a5_0
-    _s283 = _s160 + _s282
-    _s284 = _a4_4*_a5_0 + _s162
-    _s285 = _s165 + _s284
-    _s286 = _a5_0*_a5_4
-    _s287 = _s167 + _s286
-    _s288 = _s170 + _s287
-    _s289 = _a1_4*_a5_0
-    _s290 = _s172 + _s289
-    _s291 = -_s277
-    _s292 = -_s271
-    _s293 = _a3_4*_a5_1
-    _s294 = _s179 + _s293
-    _s295 = _a4_4*_a5_1
-    _s296 = _s183 + _s295
-    _s297 = _a5_1*_a5_4
-    _s298 = _s187 + _s297
-    _s299 = _a2_2*_s294 + _a2_3*_s296 + _a2_4*_s298
-    _s300 = _a4_4*_a5_2 + _s190
-    _s301 = _a5_2*_a5_4
-    _s302 = _s192 + _s301
-    _s303 = -_s275 + _s68
-    _s304 = _a3_2*_s303 + _a3_3*_s300 + _a3_4*_s302 + _s272*_s274
-    _s305 = -_a2_1*_s291 + _s269*_s292 - _s299 - _s304
-    _s306 = _a2_1*_s281 + _a2_2*_s283 + _a2_3*_s285 + _a2_4*_s288
-    _s307 = _a3_1*_s281 + _a3_2*_s283 + _a3_3*_s285 + _a3_4*_s288
-    _s308 = _a4_1*_s281 + _a4_2*_s283 + _a4_3*_s285 + _a4_4*_s288
-    _s309 = _a5_1*_s281 + _a5_2*_s283 + _a5_3*_s285 + _a5_4*_s288
-    _s310 = _a2_1*_s306 + _a2_2*_s307 + _a2_3*_s308 + _a2_4*_s309
-    _s311 = _a3_1*_s306 + _a3_2*_s307 + _a3_3*_s308 + _a3_4*_s309
-    _s312 = _a4_1*_s306 + _a4_2*_s307 + _a4_3*_s308 + _a4_4*_s309
-    _s313 = _a5_1*_s306 + _a5_2*_s307 + _a5_3*_s308 + _a5_4*_s309
-    _s314 = _a3_2*_s294 + _a3_3*_s296 + _a3_4*_s298
-    _s315 = _a4_2*_s294 + _a4_3*_s296 + _a4_4*_s298
-    _s316 = _a5_2*_s294 + _a5_3*_s296 + _a5_4*_s298
-    _s317 = -_s304
-    _s318 = -_a2_1*_s317 - _a2_2*_s314 - _a2_3*_s315 - _a2_4*_s316 - _s269*_s299 + _s291*_s292
-    _s319 = -_a2_1 - _s268
-    _s320 = -_a1_0*_s318 - _a1_1*_s310 - _a1_2*_s311 - _a1_3*_s312 - _a1_4*_s313 + _s278*(-_a1_1*_s281 - _a1_2*_s283 - _a1_3*_s285 - _a1_4*_s288) + _s305*(-_s175 - _s290) + _s319*(-_a1_1*_s306 - _a1_2*_s307 - _a1_3*_s308 - _a1_4*_s309)
-    _s321 = _a1_5*_a5_2
-    _s322 = _a1_4*_a4_2 + _s321
-    _s323 = _a1_3*_a3_2 + _s322
-    _s324 = -_a1_2*_s2 - _s14 - _s323
-    _s325 = _a1_1*_a1_2
-    _s326 = _s325 + _s48
-    _s327 = _a1_1*_a3_2
-    _s328 = _s28 + _s327
-    _s329 = _a1_1*_a4_2
-    _s330 = _s329 + _s35
-    _s331 = _a1_1*_a5_2
-    _s332 = _s331 + _s41
-    _s333 = _a0_2*_a1_1
-    _s334 = _a0_5*_a5_1
-    _s335 = _a0_4*_a4_1 + _s334
-    _s336 = _a0_3*_a3_1 + _s335
-    _s337 = -_s323
-    _s338 = _a1_3*_s55 + _a1_4*_s60 + _a1_5*_s64
-    _s339 = -_a1_2*_s49 + _s2*_s337 - _s338 - _s72
-    _s340 = _a1_2*_s326 + _a1_3*_s328 + _a1_4*_s330 + _a1_5*_s332
-    _s341 = _a3_2*_s326 + _a3_3*_s328 + _a3_4*_s330 + _a3_5*_s332
-    _s342 = _a4_2*_s326 + _a4_3*_s328 + _a4_4*_s330 + _a4_5*_s332
-    _s343 = _a5_2*_s326 + _a5_3*_s328 + _a5_4*_s330 + _a5_5*_s332
-    _s344 = -_a1_2*_s85 - _a1_3*_s82 - _a1_4*_s83 - _a1_5*_s84 - _s2*_s338 + _s337*_s49
-    _s345 = -_a1_2 - _s1
-    _s346 = _a3_4 + _a5_5
-    _s347 = _a2_3 + _s346
-    _s348 = -_s347
-    _s349 = _a1_3*_a2_2
-    _s350 = _a1_4*_a3_2 + _s349
-    _s351 = _s321 + _s350
-    _s352 = -_s346
-    _s353 = _a2_4*_a3_3
-    _s354 = _a2_5*_a5_3
-    _s355 = _s353 + _s354
-    _s356 = _a3_5*_a5_4
-    _s357 = -_a3_4*_a5_5 + _s356
-    _s358 = _a2_3*_s352 + _s355 + _s357
-    _s359 = -_a1_2*_s348 - _s351 - _s358
-    _s360 = _a1_3*_a2_1
-    _s361 = _a1_4*_a3_1
-    _s362 = _s360 + _s361
-    _s363 = _s362 + _s46
-    _s364 = _s325 + _s363
-    _s365 = _a1_1*_a2_2
-    _s366 = _a2_1*_a2_3
-    _s367 = _a2_4*_a3_1
-    _s368 = _s366 + _s367
-    _s369 = _s19 + _s368
-    _s370 = _s365 + _s369
-    _s371 = _a3_1*_a3_4
-    _s372 = _a2_1*_a3_3 + _s371
-    _s373 = _s26 + _s372
-    _s374 = _s327 + _s373
-    _s375 = _a2_1*_a5_3
-    _s376 = _a3_1*_a5_4 + _s39
-    _s377 = _s375 + _s376
-    _s378 = _s331 + _s377
-    _s379 = _a0_3*_a2_1 + _s333
-    _s380 = _a0_4*_a3_1 + _s379
-    _s381 = -_s358
-    _s382 = -_s351
-    _s383 = _a2_2*_a2_3
-    _s384 = _a2_4*_a3_2
-    _s385 = _s384 + _s5
-    _s386 = _s383 + _s385
-    _s387 = _a2_2*_a3_3
-    _s388 = _a3_2*_a3_4
-    _s389 = _s388 + _s53
-    _s390 = _s387 + _s389
-    _s391 = _a2_2*_a5_3
-    _s392 = _a3_2*_a5_4 + _s62
-    _s393 = _s391 + _s392
-    _s394 = _a1_3*_s386 + _a1_4*_s390 + _a1_5*_s393
-    _s395 = _a3_3*_a3_4
-    _s396 = _a3_3*_a5_4
-    _s397 = _a3_4*_a5_5 - _s356
-    _s398 = _a2_3*_s397 + _a2_4*(_s10 + _s395) + _a2_5*(_s396 + _s69) + _s352*_s355
-    _s399 = -_a1_2*_s381 + _s348*_s382 - _s394 - _s398
-    _s400 = _a1_2*_s364 + _a1_3*_s370 + _a1_4*_s374 + _a1_5*_s378
-    _s401 = _a2_2*_s364 + _a2_3*_s370 + _a2_4*_s374 + _a2_5*_s378
-    _s402 = _a3_2*_s364 + _a3_3*_s370 + _a3_4*_s374 + _a3_5*_s378
-    _s403 = _a5_2*_s364 + _a5_3*_s370 + _a5_4*_s374 + _a5_5*_s378
-    _s404 = -_s398
-    _s405 = -_a1_2*_s404 - _a1_3*(_a2_3*_s386 + _a2_4*_s390 + _a2_5*_s393) - _a1_4*(_a3_3*_s386 + _a3_4*_s390 + _a3_5*_s393) - _a1_5*(_a5_3*_s386 + _a5_4*_s390 + _a5_5*_s393) - _s348*_s394 + _s381*_s382
-    _s406 = -_a1_2 - _s347
-    _s407 = _a2_3 + _s0
-    _s408 = -_s407
-    _s409 = _s322 + _s349
-    _s410 = _a2_4*_a4_3 + _s354
-    _s411 = _a2_3*_s8 + _s13 + _s410
-    _s412 = -_a1_2*_s408 - _s409 - _s411
-    _s413 = _s360 + _s47
-    _s414 = _s325 + _s413
-    _s415 = _s20 + _s366
-    _s416 = _s365 + _s415
-    _s417 = _a2_1*_a4_3
-    _s418 = _s34 + _s417
-    _s419 = _s329 + _s418
-    _s420 = _s375 + _s40
-    _s421 = _s331 + _s420
-    _s422 = -_s411
-    _s423 = -_s409
-    _s424 = _s383 + _s6
-    _s425 = _a2_2*_a4_3
-    _s426 = _s425 + _s59
-    _s427 = _s391 + _s63
-    _s428 = _a1_3*_s424 + _a1_4*_s426 + _a1_5*_s427
-    _s429 = _a2_3*_s71 + _a2_4*_s67 + _a2_5*_s70 + _s410*_s8
-    _s430 = -_a1_2*_s422 + _s408*_s423 - _s428 - _s429
-    _s431 = _a1_2*_s414 + _a1_3*_s416 + _a1_4*_s419 + _a1_5*_s421
-    _s432 = _a2_2*_s414 + _a2_3*_s416 + _a2_4*_s419 + _a2_5*_s421
-    _s433 = _a4_2*_s414 + _a4_3*_s416 + _a4_4*_s419 + _a4_5*_s421
-    _s434 = _a5_2*_s414 + _a5_3*_s416 + _a5_4*_s419 + _a5_5*_s421
-    _s435 = -_s429
-    _s436 = -_a1_2*_s435 - _a1_3*(_a2_3*_s424 + _a2_4*_s426 + _a2_5*_s427) - _a1_4*(_a4_3*_s424 + _a4_4*_s426 + _a4_5*_s427) - _a1_5*(_a5_3*_s424 + _a5_4*_s426 + _a5_5*_s427) - _s408*_s428 + _s422*_s423
-    _s437 = -_a1_2 - _s407
-    _s438 = _a3_4 + _a4_5
-    _s439 = _a2_3 + _s438
-    _s440 = -_s439
-    _s441 = _a1_5*_a4_2 + _s350
-    _s442 = -_s438
-    _s443 = _a2_5*_a4_3 + _s353
-    _s444 = _a3_5*_a4_4
-    _s445 = -_a3_4*_a4_5 + _s444
-    _s446 = _a2_3*_s442 + _s443 + _s445
-    _s447 = -_a1_2*_s440 - _s441 - _s446
-    _s448 = _a1_5*_a4_1
-    _s449 = _s362 + _s448
-    _s450 = _s325 + _s449
-    _s451 = _a2_5*_a4_1
-    _s452 = _s368 + _s451
-    _s453 = _s365 + _s452
-    _s454 = _a3_5*_a4_1
-    _s455 = _s372 + _s454
-    _s456 = _s327 + _s455
-    _s457 = _a4_1*_a4_5
-    _s458 = _a3_1*_a4_4 + _s457
-    _s459 = _s417 + _s458
-    _s460 = _s329 + _s459
-    _s461 = -_s446
-    _s462 = -_s441
-    _s463 = _a2_5*_a4_2
-    _s464 = _s384 + _s463
-    _s465 = _s383 + _s464
-    _s466 = _a3_5*_a4_2
-    _s467 = _s388 + _s466
-    _s468 = _s387 + _s467
-    _s469 = _a4_2*_a4_5
-    _s470 = _a3_2*_a4_4 + _s469
-    _s471 = _s425 + _s470
-    _s472 = _a1_3*_s465 + _a1_4*_s468 + _a1_5*_s471
-    _s473 = _a3_5*_a4_3
-    _s474 = _a3_3*_a4_4
-    _s475 = _a3_4*_a4_5 - _s444
-    _s476 = _a2_3*_s475 + _a2_4*(_s395 + _s473) + _a2_5*(_a4_3*_a4_5 + _s474) + _s442*_s443
-    _s477 = -_a1_2*_s461 + _s440*_s462 - _s472 - _s476
-    _s478 = _a1_2*_s450 + _a1_3*_s453 + _a1_4*_s456 + _a1_5*_s460
-    _s479 = _a2_2*_s450 + _a2_3*_s453 + _a2_4*_s456 + _a2_5*_s460
-    _s480 = _a3_2*_s450 + _a3_3*_s453 + _a3_4*_s456 + _a3_5*_s460
-    _s481 = _a4_2*_s450 + _a4_3*_s453 + _a4_4*_s456 + _a4_5*_s460
-    _s482 = -_s476
-    _s483 = -_a1_2*_s482 - _a1_3*(_a2_3*_s465 + _a2_4*_s468 + _a2_5*_s471) - _a1_4*(_a3_3*_s465 + _a3_4*_s468 + _a3_5*_s471) - _a1_5*(_a4_3*_s465 + _a4_4*_s468 + _a4_5*_s471) - _s440*_s472 + _s461*_s462
-    _s484 = -_a1_2 - _s439
-    _s485 = _a0_4*_a4_0
-    _s486 = _a0_5*_a5_0
-    _s487 = _s485 + _s486
-    _s488 = _a0_2*_a2_0
-    _s489 = _a0_3*_a3_0
-    _s490 = _s488 + _s489
-    _s491 = _a1_3*_a2_0
-    _s492 = _a1_0*_a1_2
-    _s493 = _s121 + _s492
-    _s494 = _s491 + _s493
-    _s495 = _a2_0*_a2_3
-    _s496 = _a1_0*_a2_2 + _s495
-    _s497 = _s496 + _s94
-    _s498 = _a2_0*_a4_3
-    _s499 = _a1_0*_a4_2
-    _s500 = _s108 + _s499
-    _s501 = _s498 + _s500
-    _s502 = _a2_0*_a5_3
-    _s503 = _a1_0*_a5_2
-    _s504 = _s114 + _s503
-    _s505 = _s502 + _s504
-    _s506 = _a0_3*_a2_0
-    _s507 = _a0_2*_a1_0
-    _s508 = _s487 + _s507
-    _s509 = _a1_2*_s494 + _a1_3*_s497 + _a1_4*_s501 + _a1_5*_s505
-    _s510 = _a2_2*_s494 + _a2_3*_s497 + _a2_4*_s501 + _a2_5*_s505
-    _s511 = _a4_2*_s494 + _a4_3*_s497 + _a4_4*_s501 + _a4_5*_s505
-    _s512 = _a5_2*_s494 + _a5_3*_s497 + _a5_4*_s501 + _a5_5*_s505
-    _s513 = _a1_5*_a4_0
-    _s514 = _a1_4*_a3_0
-    _s515 = _s491 + _s514
-    _s516 = _s492 + _s515
-    _s517 = _s513 + _s516
-    _s518 = _a2_5*_a4_0
-    _s519 = _a2_4*_a3_0
-    _s520 = _s496 + _s519
-    _s521 = _s518 + _s520
-    _s522 = _a3_5*_a4_0
-    _s523 = _a1_0*_a3_2
-    _s524 = _a3_0*_a3_4
-    _s525 = _a2_0*_a3_3 + _s524
-    _s526 = _s523 + _s525
-    _s527 = _s522 + _s526
-    _s528 = _a4_0*_a4_5
-    _s529 = _a3_0*_a4_4 + _s528
-    _s530 = _s498 + _s529
-    _s531 = _s499 + _s530
-    _s532 = _a0_5*_a4_0
-    _s533 = _a0_4*_a3_0
-    _s534 = _s506 + _s533
-    _s535 = _s507 + _s534
-    _s536 = _a1_2*_s517 + _a1_3*_s521 + _a1_4*_s527 + _a1_5*_s531
-    _s537 = _a2_2*_s517 + _a2_3*_s521 + _a2_4*_s527 + _a2_5*_s531
-    _s538 = _a3_2*_s517 + _a3_3*_s521 + _a3_4*_s527 + _a3_5*_s531
-    _s539 = _a4_2*_s517 + _a4_3*_s521 + _a4_4*_s527 + _a4_5*_s531
-    _s540 = _s117 + _s493
-    _s541 = _s101 + _s97
-    _s542 = _s523 + _s541
-    _s543 = _s104 + _s500
-    _s544 = _s111 + _s504
-    _s545 = _a1_2*_s540 + _a1_3*_s542 + _a1_4*_s543 + _a1_5*_s544
-    _s546 = _a3_2*_s540 + _a3_3*_s542 + _a3_4*_s543 + _a3_5*_s544
-    _s547 = _a4_2*_s540 + _a4_3*_s542 + _a4_4*_s543 + _a4_5*_s544
-    _s548 = _a5_2*_s540 + _a5_3*_s542 + _a5_4*_s543 + _a5_5*_s544
-    _s549 = _s120 + _s516
-    _s550 = _s520 + _s93
-    _s551 = _s100 + _s526
-    _s552 = _a3_0*_a5_4 + _s113
-    _s553 = _s502 + _s552
-    _s554 = _s503 + _s553
-    _s555 = _a1_2*_s549 + _a1_3*_s550 + _a1_4*_s551 + _a1_5*_s554
-    _s556 = _a2_2*_s549 + _a2_3*_s550 + _a2_4*_s551 + _a2_5*_s554
-    _s557 = _a3_2*_s549 + _a3_3*_s550 + _a3_4*_s551 + _a3_5*_s554
-    _s558 = _a5_2*_s549 + _a5_3*_s550 + _a5_4*_s551 + _a5_5*_s554
-    _s559 = _a1_0*_a1_1
-    _s560 = _s121 + _s559
-    _s561 = _s117 + _s560
-    _s562 = _a1_0*_a3_1
-    _s563 = _s541 + _s562
-    _s564 = _a1_0*_a4_1
-    _s565 = _s108 + _s564
-    _s566 = _s104 + _s565
-    _s567 = _a1_0*_a5_1
-    _s568 = _s114 + _s567
-    _s569 = _s111 + _s568
-    _s570 = _a0_1*_a1_0
-    _s571 = _s487 + _s489
-    _s572 = -_s48
-    _s573 = _a1_3*_s28 + _a1_4*_s35 + _a1_5*_s41
-    _s574 = _a1_1*_s561 + _a1_3*_s563 + _a1_4*_s566 + _a1_5*_s569
-    _s575 = _a3_1*_s561 + _a3_3*_s563 + _a3_4*_s566 + _a3_5*_s569
-    _s576 = _a4_1*_s561 + _a4_3*_s563 + _a4_4*_s566 + _a4_5*_s569
-    _s577 = _a5_1*_s561 + _a5_3*_s563 + _a5_4*_s566 + _a5_5*_s569
-    _s578 = _s515 + _s559
-    _s579 = _s120 + _s578
-    _s580 = _a1_0*_a2_1
-    _s581 = _s495 + _s580
-    _s582 = _s519 + _s581
-    _s583 = _s582 + _s93
-    _s584 = _s525 + _s562
-    _s585 = _s100 + _s584
-    _s586 = _s553 + _s567
-    _s587 = _s534 + _s570
-    _s588 = -_s363
-    _s589 = _a1_3*_s369 + _a1_4*_s373 + _a1_5*_s377
-    _s590 = _a1_1*_s579 + _a1_3*_s583 + _a1_4*_s585 + _a1_5*_s586
-    _s591 = _a2_1*_s579 + _a2_3*_s583 + _a2_4*_s585 + _a2_5*_s586
-    _s592 = _a3_1*_s579 + _a3_3*_s583 + _a3_4*_s585 + _a3_5*_s586
-    _s593 = _a5_1*_s579 + _a5_3*_s583 + _a5_4*_s585 + _a5_5*_s586
-    _s594 = _a0_1*_a2_0
-    _s595 = _s491 + _s560
-    _s596 = _s581 + _s94
-    _s597 = _s498 + _s565
-    _s598 = _s502 + _s568
-    _s599 = _s487 + _s570
-    _s600 = -_s413
-    _s601 = _a1_3*_s415 + _a1_4*_s418 + _a1_5*_s420
-    _s602 = _a1_1*_s595 + _a1_3*_s596 + _a1_4*_s597 + _a1_5*_s598
-    _s603 = _a2_1*_s595 + _a2_3*_s596 + _a2_4*_s597 + _a2_5*_s598
-    _s604 = _a4_1*_s595 + _a4_3*_s596 + _a4_4*_s597 + _a4_5*_s598
-    _s605 = _a5_1*_s595 + _a5_3*_s596 + _a5_4*_s597 + _a5_5*_s598
-    _s606 = _s513 + _s578
-    _s607 = _s518 + _s582
-    _s608 = _s522 + _s584
-    _s609 = _s530 + _s564
-    _s610 = -_s449
-    _s611 = _a1_3*_s452 + _a1_4*_s455 + _a1_5*_s459
-    _s612 = _a1_1*_s606 + _a1_3*_s607 + _a1_4*_s608 + _a1_5*_s609
-    _s613 = _a2_1*_s606 + _a2_3*_s607 + _a2_4*_s608 + _a2_5*_s609
-    _s614 = _a3_1*_s606 + _a3_3*_s607 + _a3_4*_s608 + _a3_5*_s609
-    _s615 = _a4_1*_s606 + _a4_3*_s607 + _a4_4*_s608 + _a4_5*_s609
-    _s616 = _a0_2*_a3_0
-    _s617 = _s594 + _s616
-    _s618 = _a2_2 + _s0
-    _s619 = -_s618
-    _s620 = _s43 + _s47
-    _s621 = _a2_2*_s8 + _s13 + _s6
-    _s622 = _s224 + _s560
-    _s623 = _s212 + _s580
-    _s624 = _s623 + _s94
-    _s625 = _s218 + _s565
-    _s626 = _s221 + _s568
-    _s627 = -_s621
-    _s628 = -_s620
-    _s629 = _s16 + _s20
-    _s630 = _s30 + _s34
-    _s631 = _s37 + _s40
-    _s632 = _a1_2*_s629 + _a1_4*_s630 + _a1_5*_s631
-    _s633 = _a2_2*_s71 + _a2_4*_s59 + _a2_5*_s63 + _s6*_s8
-    _s634 = _a1_1*_s622 + _a1_2*_s624 + _a1_4*_s625 + _a1_5*_s626
-    _s635 = _a2_1*_s622 + _a2_2*_s624 + _a2_4*_s625 + _a2_5*_s626
-    _s636 = _a4_1*_s622 + _a4_2*_s624 + _a4_4*_s625 + _a4_5*_s626
-    _s637 = _a5_1*_s622 + _a5_2*_s624 + _a5_4*_s625 + _a5_5*_s626
-    _s638 = _a2_2 + _s438
-    _s639 = -_s638
-    _s640 = _s361 + _s43
-    _s641 = _s448 + _s640
-    _s642 = _a2_2*_s442 + _s445 + _s464
-    _s643 = _s224 + _s559
-    _s644 = _s514 + _s643
-    _s645 = _s513 + _s644
-    _s646 = _s519 + _s623
-    _s647 = _s518 + _s646
-    _s648 = _s215 + _s524
-    _s649 = _s522 + _s562
-    _s650 = _s648 + _s649
-    _s651 = _s218 + _s564
-    _s652 = _s529 + _s651
-    _s653 = _s488 + _s533
-    _s654 = _s532 + _s570
-    _s655 = -_s642
-    _s656 = -_s641
-    _s657 = _s16 + _s367
-    _s658 = _s451 + _s657
-    _s659 = _s23 + _s371
-    _s660 = _s454 + _s659
-    _s661 = _s30 + _s458
-    _s662 = _a1_2*_s658 + _a1_4*_s660 + _a1_5*_s661
-    _s663 = _a2_2*_s475 + _a2_4*_s467 + _a2_5*_s470 + _s442*_s464
-    _s664 = _a1_1*_s645 + _a1_2*_s647 + _a1_4*_s650 + _a1_5*_s652
-    _s665 = _a2_1*_s645 + _a2_2*_s647 + _a2_4*_s650 + _a2_5*_s652
-    _s666 = _a3_1*_s645 + _a3_2*_s647 + _a3_4*_s650 + _a3_5*_s652
-    _s667 = _a4_1*_s645 + _a4_2*_s647 + _a4_4*_s650 + _a4_5*_s652
-    _s668 = _a1_2*_a3_1
-    _s669 = _s47 + _s668
-    _s670 = _s174 + _s560
-    _s671 = _s101 + _s158 + _s562
-    _s672 = _s164 + _s565
-    _s673 = _s169 + _s568
-    _s674 = -_s669
-    _s675 = _a1_2*_s246 + _a1_4*_s247 + _a1_5*_s248
-    _s676 = _a1_1*_s670 + _a1_2*_s671 + _a1_4*_s672 + _a1_5*_s673
-    _s677 = _a3_1*_s670 + _a3_2*_s671 + _a3_4*_s672 + _a3_5*_s673
-    _s678 = _a4_1*_s670 + _a4_2*_s671 + _a4_4*_s672 + _a4_5*_s673
-    _s679 = _a5_1*_s670 + _a5_2*_s671 + _a5_4*_s672 + _a5_5*_s673
-    _s680 = _a2_2 + _s346
-    _s681 = -_s680
-    _s682 = _s46 + _s640
-    _s683 = _a2_2*_s352 + _s357 + _s385
-    _s684 = _s120 + _s644
-    _s685 = _s646 + _s93
-    _s686 = _s100 + _s562
-    _s687 = _s648 + _s686
-    _s688 = _s221 + _s567
-    _s689 = _s552 + _s688
-    _s690 = _s486 + _s570
-    _s691 = -_s683
-    _s692 = -_s682
-    _s693 = _s19 + _s657
-    _s694 = _s26 + _s659
-    _s695 = _s37 + _s376
-    _s696 = _a1_2*_s693 + _a1_4*_s694 + _a1_5*_s695
-    _s697 = _a2_2*_s397 + _a2_4*_s389 + _a2_5*_s392 + _s352*_s385
-    _s698 = _a1_1*_s684 + _a1_2*_s685 + _a1_4*_s687 + _a1_5*_s689
-    _s699 = _a2_1*_s684 + _a2_2*_s685 + _a2_4*_s687 + _a2_5*_s689
-    _s700 = _a3_1*_s684 + _a3_2*_s685 + _a3_4*_s687 + _a3_5*_s689
-    _s701 = _a5_1*_s684 + _a5_2*_s685 + _a5_4*_s687 + _a5_5*_s689
-    _s702 = _a1_3*_a4_1
-    _s703 = _s46 + _s702
-    _s704 = _s668 + _s703
-    _s705 = _s174 + _s559
-    _s706 = _s173 + _s705
-    _s707 = _s159 + _s686
-    _s708 = _s164 + _s564
-    _s709 = _s163 + _s708
-    _s710 = _s169 + _s567
-    _s711 = _s168 + _s710
-    _s712 = _a0_3*_a4_0
-    _s713 = _s690 + _s712
-    _s714 = -_s704
-    _s715 = _a1_2*_s180 + _a1_3*_s184 + _a1_5*_s188
-    _s716 = _a1_1*_s706 + _a1_2*_s707 + _a1_3*_s709 + _a1_5*_s711
-    _s717 = _a3_1*_s706 + _a3_2*_s707 + _a3_3*_s709 + _a3_5*_s711
-    _s718 = _a4_1*_s706 + _a4_2*_s707 + _a4_3*_s709 + _a4_5*_s711
-    _s719 = _a5_1*_s706 + _a5_2*_s707 + _a5_3*_s709 + _a5_5*_s711
-    _s720 = _a3_3 + _a5_5
-    _s721 = _a2_2 + _s720
-    _s722 = -_s721
-    _s723 = _s43 + _s44
-    _s724 = _s46 + _s723
-    _s725 = -_s720
-    _s726 = _s3 + _s5
-    _s727 = _a2_2*_s725 - _a3_3*_a5_5 + _s10 + _s726
-    _s728 = _s225 + _s559
-    _s729 = _s120 + _s728
-    _s730 = _s213 + _s580
-    _s731 = _s730 + _s93
-    _s732 = _s216 + _s686
-    _s733 = _s222 + _s567
-    _s734 = _s113 + _s733
-    _s735 = -_s727
-    _s736 = -_s724
-    _s737 = _s16 + _s19
-    _s738 = _s17 + _s737
-    _s739 = _s23 + _s24
-    _s740 = _s26 + _s739
-    _s741 = _s37 + _s39
-    _s742 = _s38 + _s741
-    _s743 = _a1_2*_s738 + _a1_3*_s740 + _a1_5*_s742
-    _s744 = _a2_2*(_a3_3*_a5_5 - _s10) + _a2_3*(_s51 + _s53) + _a2_5*(_s61 + _s62) + _s725*_s726
-    _s745 = _a1_1*_s729 + _a1_2*_s731 + _a1_3*_s732 + _a1_5*_s734
-    _s746 = _a2_1*_s729 + _a2_2*_s731 + _a2_3*_s732 + _a2_5*_s734
-    _s747 = _a3_1*_s729 + _a3_2*_s731 + _a3_3*_s732 + _a3_5*_s734
-    _s748 = _a5_1*_s729 + _a5_2*_s731 + _a5_3*_s732 + _a5_5*_s734
-    _s749 = _s617 + _s712
-    _s750 = _a2_2 + _s140
-    _s751 = -_s750
-    _s752 = _s43 + _s703
-    _s753 = _a2_3*_a4_2
-    _s754 = _s5 + _s753
-    _s755 = _a2_2*_s147 + _s150 + _s754
-    _s756 = _s173 + _s643
-    _s757 = _s154 + _s623
-    _s758 = _s163 + _s651
-    _s759 = _s168 + _s688
-    _s760 = -_s755
-    _s761 = -_s752
-    _s762 = _s144 + _s737
-    _s763 = _s182 + _s30
-    _s764 = _s33 + _s763
-    _s765 = _s186 + _s741
-    _s766 = _a1_2*_s762 + _a1_3*_s764 + _a1_5*_s765
-    _s767 = _a2_2*_s194 + _a2_3*_s191 + _a2_5*_s193 + _s147*_s754
-    _s768 = _a1_1*_s756 + _a1_2*_s757 + _a1_3*_s758 + _a1_5*_s759
-    _s769 = _a2_1*_s756 + _a2_2*_s757 + _a2_3*_s758 + _a2_5*_s759
-    _s770 = _a4_1*_s756 + _a4_2*_s757 + _a4_3*_s758 + _a4_5*_s759
-    _s771 = _a5_1*_s756 + _a5_2*_s757 + _a5_3*_s758 + _a5_5*_s759
-    _s772 = _a3_3 + _a4_5
-    _s773 = _a2_2 + _s772
-    _s774 = -_s773
-    _s775 = _s448 + _s723
-    _s776 = -_s772
-    _s777 = _s3 + _s463
-    _s778 = _a2_2*_s776 - _a3_3*_a4_5 + _s473 + _s777
-    _s779 = _s513 + _s728
-    _s780 = _s518 + _s730
-    _s781 = _s216 + _s649
-    _s782 = _s219 + _s564
-    _s783 = _s528 + _s782
-    _s784 = -_s778
-    _s785 = -_s775
-    _s786 = _s16 + _s17
-    _s787 = _s451 + _s786
-    _s788 = _s454 + _s739
-    _s789 = _s30 + _s31
-    _s790 = _s457 + _s789
-    _s791 = _a1_2*_s787 + _a1_3*_s788 + _a1_5*_s790
-    _s792 = _a2_2*(_a3_3*_a4_5 - _s473) + _a2_3*(_s466 + _s51) + _a2_5*(_s469 + _s56) + _s776*_s777
-    _s793 = _a1_1*_s779 + _a1_2*_s780 + _a1_3*_s781 + _a1_5*_s783
-    _s794 = _a2_1*_s779 + _a2_2*_s780 + _a2_3*_s781 + _a2_5*_s783
-    _s795 = _a3_1*_s779 + _a3_2*_s780 + _a3_3*_s781 + _a3_5*_s783
-    _s796 = _a4_1*_s779 + _a4_2*_s780 + _a4_3*_s781 + _a4_5*_s783
-    _s797 = _a0_4*_a5_0
-    _s798 = _a2_2 + _s267
-    _s799 = -_s798
-    _s800 = _a1_4*_a5_1
-    _s801 = _s702 + _s800
-    _s802 = _s43 + _s801
-    _s803 = _a2_4*_a5_2
-    _s804 = _s753 + _s803
-    _s805 = _a2_2*_s272 + _s276 + _s804
-    _s806 = _s290 + _s643
-    _s807 = _s280 + _s623
-    _s808 = _s284 + _s651
-    _s809 = _s287 + _s688
-    _s810 = _s570 + _s797
-    _s811 = _s712 + _s810
-    _s812 = -_s805
-    _s813 = -_s802
-    _s814 = _s144 + _s16 + _s270
-    _s815 = _s295 + _s763
-    _s816 = _s297 + _s37
-    _s817 = _s186 + _s816
-    _s818 = _a1_2*_s814 + _a1_3*_s815 + _a1_4*_s817
-    _s819 = _a2_2*_s303 + _a2_3*_s300 + _a2_4*_s302 + _s272*_s804
-    _s820 = _a1_1*_s806 + _a1_2*_s807 + _a1_3*_s808 + _a1_4*_s809
-    _s821 = _a2_1*_s806 + _a2_2*_s807 + _a2_3*_s808 + _a2_4*_s809
-    _s822 = _a4_1*_s806 + _a4_2*_s807 + _a4_3*_s808 + _a4_4*_s809
-    _s823 = _a5_1*_s806 + _a5_2*_s807 + _a5_3*_s808 + _a5_4*_s809
-    _s824 = _a3_3 + _a4_4
-    _s825 = _a2_2 + _s824
-    _s826 = -_s825
-    _s827 = _s45 + _s723
-    _s828 = -_s824
-    _s829 = _s3 + _s4
-    _s830 = _a2_2*_s828 - _a3_3*_a4_4 + _s829 + _s9
-    _s831 = _s119 + _s728
-    _s832 = _s730 + _s92
-    _s833 = _s216 + _s562 + _s99
-    _s834 = _s106 + _s782
-    _s835 = -_s830
-    _s836 = -_s827
-    _s837 = _s18 + _s786
-    _s838 = _s25 + _s739
-    _s839 = _s32 + _s789
-    _s840 = _a1_2*_s837 + _a1_3*_s838 + _a1_4*_s839
-    _s841 = _a2_2*(_s474 - _s9) + _a2_3*(_s51 + _s52) + _a2_4*(_s56 + _s57) + _s828*_s829
-    _s842 = _a1_1*_s831 + _a1_2*_s832 + _a1_3*_s833 + _a1_4*_s834
-    _s843 = _a2_1*_s831 + _a2_2*_s832 + _a2_3*_s833 + _a2_4*_s834
-    _s844 = _a3_1*_s831 + _a3_2*_s832 + _a3_3*_s833 + _a3_4*_s834
-    _s845 = _a4_1*_s831 + _a4_2*_s832 + _a4_3*_s833 + _a4_4*_s834
-    _s846 = _s668 + _s801
-    _s847 = _s290 + _s705
-    _s848 = _s282 + _s562
-    _s849 = _s159 + _s848
-    _s850 = _s284 + _s708
-    _s851 = _s287 + _s710
-    _s852 = -_s846
-    _s853 = _a1_2*_s294 + _a1_3*_s296 + _a1_4*_s298
-    _s854 = _a1_1*_s847 + _a1_2*_s849 + _a1_3*_s850 + _a1_4*_s851
-    _s855 = _a3_1*_s847 + _a3_2*_s849 + _a3_3*_s850 + _a3_4*_s851
-    _s856 = _a4_1*_s847 + _a4_2*_s849 + _a4_3*_s850 + _a4_4*_s851
-    _s857 = _a5_1*_s847 + _a5_2*_s849 + _a5_3*_s850 + _a5_4*_s851
-    _s858 = _a3_3 + _a5_4
-    _s859 = _a2_2 + _s858
-    _s860 = -_s859
-    _s861 = _s723 + _s800
-    _s862 = -_s858
-    _s863 = _a3_4*_a5_3
-    _s864 = _s3 + _s803
-    _s865 = _a2_2*_s862 - _a3_3*_a5_4 + _s863 + _s864
-    _s866 = _s289 + _s728
-    _s867 = _s279 + _s730
-    _s868 = _s216 + _s848
-    _s869 = _s286 + _s733
-    _s870 = -_s865
-    _s871 = -_s861
-    _s872 = _s270 + _s786
-    _s873 = _s293 + _s739
-    _s874 = _s38 + _s816
-    _s875 = _a1_2*_s872 + _a1_3*_s873 + _a1_4*_s874
-    _s876 = _a2_2*(_s396 - _s863) + _a2_3*(_s273 + _s51) + _a2_4*(_s301 + _s61) + _s862*_s864
-    _s877 = _a1_1*_s866 + _a1_2*_s867 + _a1_3*_s868 + _a1_4*_s869
-    _s878 = _a2_1*_s866 + _a2_2*_s867 + _a2_3*_s868 + _a2_4*_s869
-    _s879 = _a3_1*_s866 + _a3_2*_s867 + _a3_3*_s868 + _a3_4*_s869
-    _s880 = _a5_1*_s866 + _a5_2*_s867 + _a5_3*_s868 + _a5_4*_s869
-    _det = _a0_0*_s88 + _a0_1*_s234 + _a0_2*_s139 + _a0_3*_s266 + _a0_4*_s211 + _a0_5*_s320
-    _inv = 1/_det
-    _etad = np.zeros(_batch + (6,))
-    _etad[..., 0] = _inv*(_b0_0*_s88 + _b1_0*(-_a0_1*_s86 - _a0_2*_s78 - _a0_3*_s79 - _a0_4*_s80 - _a0_5*_s81 + _s15*(-_a0_2*_s22 - _a0_3*_s29 - _a0_4*_s36 - _a0_5*_s42) + _s73*(-_a0_2*_a2_1 - _s336) + _s87*(-_a0_2*_s74 - _a0_3*_s75 - _a0_4*_s76 - _a0_5*_s77)) + _b2_0*(_a0_1*_s344 + _a0_2*(_a1_2*_s340 + _a1_3*_s341 + _a1_4*_s342 + _a1_5*_s343) + _a0_3*(_a3_2*_s340 + _a3_3*_s341 + _a3_4*_s342 + _a3_5*_s343) + _a0_4*(_a4_2*_s340 + _a4_3*_s341 + _a4_4*_s342 + _a4_5*_s343) + _a0_5*(_a5_2*_s340 + _a5_3*_s341 + _a5_4*_s342 + _a5_5*_s343) - _s324*(-_a0_2*_s326 - _a0_3*_s328 - _a0_4*_s330 - _a0_5*_s332) - _s339*(-_s333 - _s336) - _s345*(-_a0_2*_s340 - _a0_3*_s341 - _a0_4*_s342 - _a0_5*_s343)) + _b3_0*(-_a0_1*_s436 - _a0_2*(_a1_2*_s431 + _a1_3*_s432 + _a1_4*_s433 + _a1_5*_s434) - _a0_3*(_a2_2*_s431 + _a2_3*_s432 + _a2_4*_s433 + _a2_5*_s434) - _a0_4*(_a4_2*_s431 + _a4_3*_s432 + _a4_4*_s433 + _a4_5*_s434) - _a0_5*(_a5_2*_s431 + _a5_3*_s432 + _a5_4*_s433 + _a5_5*_s434) + _s412*(-_a0_2*_s414 - _a0_3*_s416 - _a0_4*_s419 - _a0_5*_s421) + _s430*(-_s335 - _s379) + _s437*(-_a0_2*_s431 - _a0_3*_s432 - _a0_4*_s433 - _a0_5*_s434)) + _b4_0*(_a0_1*_s405 + _a0_2*(_a1_2*_s400 + _a1_3*_s401 + _a1_4*_s402 + _a1_5*_s403) + _a0_3*(_a2_2*_s400 + _a2_3*_s401 + _a2_4*_s402 + _a2_5*_s403) + _a0_4*(_a3_2*_s400 + _a3_3*_s401 + _a3_4*_s402 + _a3_5*_s403) + _a0_5*(_a5_2*_s400 + _a5_3*_s401 + _a5_4*_s402 + _a5_5*_s403) - _s359*(-_a0_2*_s364 - _a0_3*_s370 - _a0_4*_s374 - _a0_5*_s378) - _s399*(-_s334 - _s380) - _s406*(-_a0_2*_s400 - _a0_3*_s401 - _a0_4*_s402 - _a0_5*_s403)) + _b5_0*(-_a0_1*_s483 - _a0_2*(_a1_2*_s478 + _a1_3*_s479 + _a1_4*_s480 + _a1_5*_s481) - _a0_3*(_a2_2*_s478 + _a2_3*_s479 + _a2_4*_s480 + _a2_5*_s481) - _a0_4*(_a3_2*_s478 + _a3_3*_s479 + _a3_4*_s480 + _a3_5*_s481) - _a0_5*(_a4_2*_s478 + _a4_3*_s479 + _a4_4*_s480 + _a4_5*_s481) + _s447*(-_a0_2*_s450 - _a0_3*_s453 - _a0_4*_s456 - _a0_5*_s460) + _s477*(-_a0_5*_a4_1 - _s380) + _s484*(-_a0_2*_s478 - _a0_3*_s479 - _a0_4*_s480 - _a0_5*_s481)))
-    _etad[..., 1] = _inv*(_b0_0*_s234 + _b1_0*(_a0_0*_s86 + _a0_2*_s230 + _a0_3*_s231 + _a0_4*_s232 + _a0_5*_s233 - _s15*(-_a0_2*_s214 - _a0_3*_s217 - _a0_4*_s220 - _a0_5*_s223) - _s73*(-_s487 - _s490) - _s87*(-_a0_2*_s226 - _a0_3*_s227 - _a0_4*_s228 - _a0_5*_s229)) + _b2_0*(-_a0_0*_s344 - _a0_2*(_a1_2*_s545 + _a1_3*_s546 + _a1_4*_s547 + _a1_5*_s548) - _a0_3*(_a3_2*_s545 + _a3_3*_s546 + _a3_4*_s547 + _a3_5*_s548) - _a0_4*(_a4_2*_s545 + _a4_3*_s546 + _a4_4*_s547 + _a4_5*_s548) - _a0_5*(_a5_2*_s545 + _a5_3*_s546 + _a5_4*_s547 + _a5_5*_s548) + _s324*(-_a0_2*_s540 - _a0_3*_s542 - _a0_4*_s543 - _a0_5*_s544) + _s339*(-_s489 - _s508) + _s345*(-_a0_2*_s545 - _a0_3*_s546 - _a0_4*_s547 - _a0_5*_s548)) + _b3_0*(_a0_0*_s436 + _a0_2*(_a1_2*_s509 + _a1_3*_s510 + _a1_4*_s511 + _a1_5*_s512) + _a0_3*(_a2_2*_s509 + _a2_3*_s510 + _a2_4*_s511 + _a2_5*_s512) + _a0_4*(_a4_2*_s509 + _a4_3*_s510 + _a4_4*_s511 + _a4_5*_s512) + _a0_5*(_a5_2*_s509 + _a5_3*_s510 + _a5_4*_s511 + _a5_5*_s512) - _s412*(-_a0_2*_s494 - _a0_3*_s497 - _a0_4*_s501 - _a0_5*_s505) - _s430*(-_s506 - _s508) - _s437*(-_a0_2*_s509 - _a0_3*_s510 - _a0_4*_s511 - _a0_5*_s512)) + _b4_0*(-_a0_0*_s405 - _a0_2*(_a1_2*_s555 + _a1_3*_s556 + _a1_4*_s557 + _a1_5*_s558) - _a0_3*(_a2_2*_s555 + _a2_3*_s556 + _a2_4*_s557 + _a2_5*_s558) - _a0_4*(_a3_2*_s555 + _a3_3*_s556 + _a3_4*_s557 + _a3_5*_s558) - _a0_5*(_a5_2*_s555 + _a5_3*_s556 + _a5_4*_s557 + _a5_5*_s558) + _s359*(-_a0_2*_s549 - _a0_3*_s550 - _a0_4*_s551 - _a0_5*_s554) + _s399*(-_s486 - _s535) + _s406*(-_a0_2*_s555 - _a0_3*_s556 - _a0_4*_s557 - _a0_5*_s558)) + _b5_0*(_a0_0*_s483 + _a0_2*(_a1_2*_s536 + _a1_3*_s537 + _a1_4*_s538 + _a1_5*_s539) + _a0_3*(_a2_2*_s536 + _a2_3*_s537 + _a2_4*_s538 + _a2_5*_s539) + _a0_4*(_a3_2*_s536 + _a3_3*_s537 + _a3_4*_s538 + _a3_5*_s539) + _a0_5*(_a4_2*_s536 + _a4_3*_s537 + _a4_4*_s538 + _a4_5*_s539) - _s447*(-_a0_2*_s517 - _a0_3*_s521 - _a0_4*_s527 - _a0_5*_s531) - _s477*(-_s532 - _s535) - _s484*(-_a0_2*_s536 - _a0_3*_s537 - _a0_4*_s538 - _a0_5*_s539)))
-    _etad[..., 2] = _inv*(_b0_0*_s139 + _b1_0*(-_a0_0*_s137 - _a0_1*_s130 - _a0_3*_s131 - _a0_4*_s132 - _a0_5*_s133 + _s125*(-_s571 - _s594) + _s138*(-_a0_1*_s126 - _a0_3*_s127 - _a0_4*_s128 - _a0_5*_s129) + _s89*(-_a0_1*_s96 - _a0_3*_s103 - _a0_4*_s110 - _a0_5*_s116)) + _b2_0*(_a0_0*(-_a1_1*_s85 - _a1_3*_s134 - _a1_4*_s135 - _a1_5*_s136 - _s2*_s573 + _s49*_s572) + _a0_1*(_a1_1*_s574 + _a1_3*_s575 + _a1_4*_s576 + _a1_5*_s577) + _a0_3*(_a3_1*_s574 + _a3_3*_s575 + _a3_4*_s576 + _a3_5*_s577) + _a0_4*(_a4_1*_s574 + _a4_3*_s575 + _a4_4*_s576 + _a4_5*_s577) + _a0_5*(_a5_1*_s574 + _a5_3*_s575 + _a5_4*_s576 + _a5_5*_s577) - (-_a1_1 - _s1)*(-_a0_1*_s574 - _a0_3*_s575 - _a0_4*_s576 - _a0_5*_s577) - (-_s570 - _s571)*(-_a1_1*_s49 + _s2*_s572 - _s573 - _s72) - (-_a1_1*_s2 - _s14 - _s48)*(-_a0_1*_s561 - _a0_3*_s563 - _a0_4*_s566 - _a0_5*_s569)) + _b3_0*(-_a0_0*(-_a1_1*_s435 - _a1_3*(_a2_3*_s415 + _a2_4*_s418 + _a2_5*_s420) - _a1_4*(_a4_3*_s415 + _a4_4*_s418 + _a4_5*_s420) - _a1_5*(_a5_3*_s415 + _a5_4*_s418 + _a5_5*_s420) - _s408*_s601 + _s422*_s600) - _a0_1*(_a1_1*_s602 + _a1_3*_s603 + _a1_4*_s604 + _a1_5*_s605) - _a0_3*(_a2_1*_s602 + _a2_3*_s603 + _a2_4*_s604 + _a2_5*_s605) - _a0_4*(_a4_1*_s602 + _a4_3*_s603 + _a4_4*_s604 + _a4_5*_s605) - _a0_5*(_a5_1*_s602 + _a5_3*_s603 + _a5_4*_s604 + _a5_5*_s605) + (-_a1_1 - _s407)*(-_a0_1*_s602 - _a0_3*_s603 - _a0_4*_s604 - _a0_5*_s605) + (-_s506 - _s599)*(-_a1_1*_s422 + _s408*_s600 - _s429 - _s601) + (-_a1_1*_s408 - _s411 - _s413)*(-_a0_1*_s595 - _a0_3*_s596 - _a0_4*_s597 - _a0_5*_s598)) + _b4_0*(_a0_0*(-_a1_1*_s404 - _a1_3*(_a2_3*_s369 + _a2_4*_s373 + _a2_5*_s377) - _a1_4*(_a3_3*_s369 + _a3_4*_s373 + _a3_5*_s377) - _a1_5*(_a5_3*_s369 + _a5_4*_s373 + _a5_5*_s377) - _s348*_s589 + _s381*_s588) + _a0_1*(_a1_1*_s590 + _a1_3*_s591 + _a1_4*_s592 + _a1_5*_s593) + _a0_3*(_a2_1*_s590 + _a2_3*_s591 + _a2_4*_s592 + _a2_5*_s593) + _a0_4*(_a3_1*_s590 + _a3_3*_s591 + _a3_4*_s592 + _a3_5*_s593) + _a0_5*(_a5_1*_s590 + _a5_3*_s591 + _a5_4*_s592 + _a5_5*_s593) - (-_a1_1 - _s347)*(-_a0_1*_s590 - _a0_3*_s591 - _a0_4*_s592 - _a0_5*_s593) - (-_s486 - _s587)*(-_a1_1*_s381 + _s348*_s588 - _s398 - _s589) - (-_a1_1*_s348 - _s358 - _s363)*(-_a0_1*_s579 - _a0_3*_s583 - _a0_4*_s585 - _a0_5*_s586)) + _b5_0*(-_a0_0*(-_a1_1*_s482 - _a1_3*(_a2_3*_s452 + _a2_4*_s455 + _a2_5*_s459) - _a1_4*(_a3_3*_s452 + _a3_4*_s455 + _a3_5*_s459) - _a1_5*(_a4_3*_s452 + _a4_4*_s455 + _a4_5*_s459) - _s440*_s611 + _s461*_s610) - _a0_1*(_a1_1*_s612 + _a1_3*_s613 + _a1_4*_s614 + _a1_5*_s615) - _a0_3*(_a2_1*_s612 + _a2_3*_s613 + _a2_4*_s614 + _a2_5*_s615) - _a0_4*(_a3_1*_s612 + _a3_3*_s613 + _a3_4*_s614 + _a3_5*_s615) - _a0_5*(_a4_1*_s612 + _a4_3*_s613 + _a4_4*_s614 + _a4_5*_s615) + (-_a1_1 - _s439)*(-_a0_1*_s612 - _a0_3*_s613 - _a0_4*_s614 - _a0_5*_s615) + (-_s532 - _s587)*(-_a1_1*_s461 + _s440*_s610 - _s476 - _s611) + (-_a1_1*_s440 - _s446 - _s449)*(-_a0_1*_s606 - _a0_3*_s607 - _a0_4*_s608 - _a0_5*_s609)))
-    _etad[..., 3] = _inv*(_b0_0*_s266 + _b1_0*(_a0_0*_s264 + _a0_1*_s256 + _a0_2*_s257 + _a0_4*_s258 + _a0_5*_s259 - _s239*(-_a0_1*_s240 - _a0_2*_s241 - _a0_4*_s242 - _a0_5*_s243) - _s251*(-_s487 - _s617) - _s265*(-_a0_1*_s252 - _a0_2*_s253 - _a0_4*_s254 - _a0_5*_s255)) + _b2_0*(-_a0_0*(-_a1_1*_s263 - _a1_2*_s260 - _a1_4*_s261 - _a1_5*_s262 - _s236*_s675 + _s244*_s674) - _a0_1*(_a1_1*_s676 + _a1_2*_s677 + _a1_4*_s678 + _a1_5*_s679) - _a0_2*(_a3_1*_s676 + _a3_2*_s677 + _a3_4*_s678 + _a3_5*_s679) - _a0_4*(_a4_1*_s676 + _a4_2*_s677 + _a4_4*_s678 + _a4_5*_s679) - _a0_5*(_a5_1*_s676 + _a5_2*_s677 + _a5_4*_s678 + _a5_5*_s679) + (-_a1_1 - _s235)*(-_a0_1*_s676 - _a0_2*_s677 - _a0_4*_s678 - _a0_5*_s679) + (-_s599 - _s616)*(-_a1_1*_s244 + _s236*_s674 - _s250 - _s675) + (-_a1_1*_s236 - _s238 - _s669)*(-_a0_1*_s670 - _a0_2*_s671 - _a0_4*_s672 - _a0_5*_s673)) + _b3_0*(_a0_0*(_a1_1*_s633 - _a1_2*(_a2_2*_s629 + _a2_4*_s630 + _a2_5*_s631) - _a1_4*(_a4_2*_s629 + _a4_4*_s630 + _a4_5*_s631) - _a1_5*(_a5_2*_s629 + _a5_4*_s630 + _a5_5*_s631) - _s619*_s632 + _s627*_s628) + _a0_1*(_a1_1*_s634 + _a1_2*_s635 + _a1_4*_s636 + _a1_5*_s637) + _a0_2*(_a2_1*_s634 + _a2_2*_s635 + _a2_4*_s636 + _a2_5*_s637) + _a0_4*(_a4_1*_s634 + _a4_2*_s635 + _a4_4*_s636 + _a4_5*_s637) + _a0_5*(_a5_1*_s634 + _a5_2*_s635 + _a5_4*_s636 + _a5_5*_s637) - (-_a1_1 - _s618)*(-_a0_1*_s634 - _a0_2*_s635 - _a0_4*_s636 - _a0_5*_s637) - (-_s488 - _s599)*(-_a1_1*_s627 + _s619*_s628 - _s632 - _s633) - (-_a1_1*_s619 - _s620 - _s621)*(-_a0_1*_s622 - _a0_2*_s624 - _a0_4*_s625 - _a0_5*_s626)) + _b4_0*(-_a0_0*(_a1_1*_s697 - _a1_2*(_a2_2*_s693 + _a2_4*_s694 + _a2_5*_s695) - _a1_4*(_a3_2*_s693 + _a3_4*_s694 + _a3_5*_s695) - _a1_5*(_a5_2*_s693 + _a5_4*_s694 + _a5_5*_s695) - _s681*_s696 + _s691*_s692) - _a0_1*(_a1_1*_s698 + _a1_2*_s699 + _a1_4*_s700 + _a1_5*_s701) - _a0_2*(_a2_1*_s698 + _a2_2*_s699 + _a2_4*_s700 + _a2_5*_s701) - _a0_4*(_a3_1*_s698 + _a3_2*_s699 + _a3_4*_s700 + _a3_5*_s701) - _a0_5*(_a5_1*_s698 + _a5_2*_s699 + _a5_4*_s700 + _a5_5*_s701) + (-_a1_1 - _s680)*(-_a0_1*_s698 - _a0_2*_s699 - _a0_4*_s700 - _a0_5*_s701) + (-_s653 - _s690)*(-_a1_1*_s691 + _s681*_s692 - _s696 - _s697) + (-_a1_1*_s681 - _s682 - _s683)*(-_a0_1*_s684 - _a0_2*_s685 - _a0_4*_s687 - _a0_5*_s689)) + _b5_0*(_a0_0*(_a1_1*_s663 - _a1_2*(_a2_2*_s658 + _a2_4*_s660 + _a2_5*_s661) - _a1_4*(_a3_2*_s658 + _a3_4*_s660 + _a3_5*_s661) - _a1_5*(_a4_2*_s658 + _a4_4*_s660 + _a4_5*_s661) - _s639*_s662 + _s655*_s656) + _a0_1*(_a1_1*_s664 + _a1_2*_s665 + _a1_4*_s666 + _a1_5*_s667) + _a0_2*(_a2_1*_s664 + _a2_2*_s665 + _a2_4*_s666 + _a2_5*_s667) + _a0_4*(_a3_1*_s664 + _a3_2*_s665 + _a3_4*_s666 + _a3_5*_s667) + _a0_5*(_a4_1*_s664 + _a4_2*_s665 + _a4_4*_s666 + _a4_5*_s667) - (-_a1_1 - _s638)*(-_a0_1*_s664 - _a0_2*_s665 - _a0_4*_s666 - _a0_5*_s667) - (-_s653 - _s654)*(-_a1_1*_s655 + _s639*_s656 - _s662 - _s663) - (-_a1_1*_s639 - _s641 - _s642)*(-_a0_1*_s645 - _a0_2*_s647 - _a0_4*_s650 - _a0_5*_s652)))
-    _etad[..., 4] = _inv*(_b0_0*_s211 + _b1_0*(-_a0_0*_s209 - _a0_1*_s201 - _a0_2*_s202 - _a0_3*_s203 - _a0_5*_s204 + _s152*(-_a0_1*_s157 - _a0_2*_s161 - _a0_3*_s166 - _a0_5*_s171) + _s196*(-_s486 - _s749) + _s210*(-_a0_1*_s197 - _a0_2*_s198 - _a0_3*_s199 - _a0_5*_s200)) + _b2_0*(_a0_0*(-_a1_1*_s208 - _a1_2*_s205 - _a1_3*_s206 - _a1_5*_s207 - _s142*_s715 + _s176*_s714) + _a0_1*(_a1_1*_s716 + _a1_2*_s717 + _a1_3*_s718 + _a1_5*_s719) + _a0_2*(_a3_1*_s716 + _a3_2*_s717 + _a3_3*_s718 + _a3_5*_s719) + _a0_3*(_a4_1*_s716 + _a4_2*_s717 + _a4_3*_s718 + _a4_5*_s719) + _a0_5*(_a5_1*_s716 + _a5_2*_s717 + _a5_3*_s718 + _a5_5*_s719) - (-_a1_1 - _s141)*(-_a0_1*_s716 - _a0_2*_s717 - _a0_3*_s718 - _a0_5*_s719) - (-_s616 - _s713)*(-_a1_1*_s176 + _s142*_s714 - _s195 - _s715) - (-_a1_1*_s142 - _s151 - _s704)*(-_a0_1*_s706 - _a0_2*_s707 - _a0_3*_s709 - _a0_5*_s711)) + _b3_0*(-_a0_0*(_a1_1*_s767 - _a1_2*(_a2_2*_s762 + _a2_3*_s764 + _a2_5*_s765) - _a1_3*(_a4_2*_s762 + _a4_3*_s764 + _a4_5*_s765) - _a1_5*(_a5_2*_s762 + _a5_3*_s764 + _a5_5*_s765) - _s751*_s766 + _s760*_s761) - _a0_1*(_a1_1*_s768 + _a1_2*_s769 + _a1_3*_s770 + _a1_5*_s771) - _a0_2*(_a2_1*_s768 + _a2_2*_s769 + _a2_3*_s770 + _a2_5*_s771) - _a0_3*(_a4_1*_s768 + _a4_2*_s769 + _a4_3*_s770 + _a4_5*_s771) - _a0_5*(_a5_1*_s768 + _a5_2*_s769 + _a5_3*_s770 + _a5_5*_s771) + (-_a1_1 - _s750)*(-_a0_1*_s768 - _a0_2*_s769 - _a0_3*_s770 - _a0_5*_s771) + (-_s488 - _s713)*(-_a1_1*_s760 + _s751*_s761 - _s766 - _s767) + (-_a1_1*_s751 - _s752 - _s755)*(-_a0_1*_s756 - _a0_2*_s757 - _a0_3*_s758 - _a0_5*_s759)) + _b4_0*(_a0_0*(_a1_1*_s744 - _a1_2*(_a2_2*_s738 + _a2_3*_s740 + _a2_5*_s742) - _a1_3*(_a3_2*_s738 + _a3_3*_s740 + _a3_5*_s742) - _a1_5*(_a5_2*_s738 + _a5_3*_s740 + _a5_5*_s742) - _s722*_s743 + _s735*_s736) + _a0_1*(_a1_1*_s745 + _a1_2*_s746 + _a1_3*_s747 + _a1_5*_s748) + _a0_2*(_a2_1*_s745 + _a2_2*_s746 + _a2_3*_s747 + _a2_5*_s748) + _a0_3*(_a3_1*_s745 + _a3_2*_s746 + _a3_3*_s747 + _a3_5*_s748) + _a0_5*(_a5_1*_s745 + _a5_2*_s746 + _a5_3*_s747 + _a5_5*_s748) - (-_a1_1 - _s721)*(-_a0_1*_s745 - _a0_2*_s746 - _a0_3*_s747 - _a0_5*_s748) - (-_s490 - _s690)*(-_a1_1*_s735 + _s722*_s736 - _s743 - _s744) - (-_a1_1*_s722 - _s724 - _s727)*(-_a0_1*_s729 - _a0_2*_s731 - _a0_3*_s732 - _a0_5*_s734)) + _b5_0*(-_a0_0*(_a1_1*_s792 - _a1_2*(_a2_2*_s787 + _a2_3*_s788 + _a2_5*_s790) - _a1_3*(_a3_2*_s787 + _a3_3*_s788 + _a3_5*_s790) - _a1_5*(_a4_2*_s787 + _a4_3*_s788 + _a4_5*_s790) - _s774*_s791 + _s784*_s785) - _a0_1*(_a1_1*_s793 + _a1_2*_s794 + _a1_3*_s795 + _a1_5*_s796) - _a0_2*(_a2_1*_s793 + _a2_2*_s794 + _a2_3*_s795 + _a2_5*_s796) - _a0_3*(_a3_1*_s793 + _a3_2*_s794 + _a3_3*_s795 + _a3_5*_s796) - _a0_5*(_a4_1*_s793 + _a4_2*_s794 + _a4_3*_s795 + _a4_5*_s796) + (-_a1_1 - _s773)*(-_a0_1*_s793 - _a0_2*_s794 - _a0_3*_s795 - _a0_5*_s796) + (-_s490 - _s654)*(-_a1_1*_s784 + _s774*_s785 - _s791 - _s792) + (-_a1_1*_s774 - _s775 - _s778)*(-_a0_1*_s779 - _a0_2*_s780 - _a0_3*_s781 - _a0_5*_s783)))
-    _etad[..., 5] = _inv*(_b0_0*_s320 + _b1_0*(_a0_0*_s318 + _a0_1*_s310 + _a0_2*_s311 + _a0_3*_s312 + _a0_4*_s313 - _s278*(-_a0_1*_s281 - _a0_2*_s283 - _a0_3*_s285 - _a0_4*_s288) - _s305*(-_s749 - _s797) - _s319*(-_a0_1*_s306 - _a0_2*_s307 - _a0_3*_s308 - _a0_4*_s309)) + _b2_0*(-_a0_0*(-_a1_1*_s317 - _a1_2*_s314 - _a1_3*_s315 - _a1_4*_s316 - _s269*_s853 + _s291*_s852) - _a0_1*(_a1_1*_s854 + _a1_2*_s855 + _a1_3*_s856 + _a1_4*_s857) - _a0_2*(_a3_1*_s854 + _a3_2*_s855 + _a3_3*_s856 + _a3_4*_s857) - _a0_3*(_a4_1*_s854 + _a4_2*_s855 + _a4_3*_s856 + _a4_4*_s857) - _a0_4*(_a5_1*_s854 + _a5_2*_s855 + _a5_3*_s856 + _a5_4*_s857) + (-_a1_1 - _s268)*(-_a0_1*_s854 - _a0_2*_s855 - _a0_3*_s856 - _a0_4*_s857) + (-_s616 - _s811)*(-_a1_1*_s291 + _s269*_s852 - _s304 - _s853) + (-_a1_1*_s269 - _s277 - _s846)*(-_a0_1*_s847 - _a0_2*_s849 - _a0_3*_s850 - _a0_4*_s851)) + _b3_0*(_a0_0*(_a1_1*_s819 - _a1_2*(_a2_2*_s814 + _a2_3*_s815 + _a2_4*_s817) - _a1_3*(_a4_2*_s814 + _a4_3*_s815 + _a4_4*_s817) - _a1_4*(_a5_2*_s814 + _a5_3*_s815 + _a5_4*_s817) - _s799*_s818 + _s812*_s813) + _a0_1*(_a1_1*_s820 + _a1_2*_s821 + _a1_3*_s822 + _a1_4*_s823) + _a0_2*(_a2_1*_s820 + _a2_2*_s821 + _a2_3*_s822 + _a2_4*_s823) + _a0_3*(_a4_1*_s820 + _a4_2*_s821 + _a4_3*_s822 + _a4_4*_s823) + _a0_4*(_a5_1*_s820 + _a5_2*_s821 + _a5_3*_s822 + _a5_4*_s823) - (-_a1_1 - _s798)*(-_a0_1*_s820 - _a0_2*_s821 - _a0_3*_s822 - _a0_4*_s823) - (-_s488 - _s811)*(-_a1_1*_s812 + _s799*_s813 - _s818 - _s819) - (-_a1_1*_s799 - _s802 - _s805)*(-_a0_1*_s806 - _a0_2*_s807 - _a0_3*_s808 - _a0_4*_s809)) + _b4_0*(-_a0_0*(_a1_1*_s876 - _a1_2*(_a2_2*_s872 + _a2_3*_s873 + _a2_4*_s874) - _a1_3*(_a3_2*_s872 + _a3_3*_s873 + _a3_4*_s874) - _a1_4*(_a5_2*_s872 + _a5_3*_s873 + _a5_4*_s874) - _s860*_s875 + _s870*_s871) - _a0_1*(_a1_1*_s877 + _a1_2*_s878 + _a1_3*_s879 + _a1_4*_s880) - _a0_2*(_a2_1*_s877 + _a2_2*_s878 + _a2_3*_s879 + _a2_4*_s880) - _a0_3*(_a3_1*_s877 + _a3_2*_s878 + _a3_3*_s879 + _a3_4*_s880) - _a0_4*(_a5_1*_s877 + _a5_2*_s878 + _a5_3*_s879 + _a5_4*_s880) + (-_a1_1 - _s859)*(-_a0_1*_s877 - _a0_2*_s878 - _a0_3*_s879 - _a0_4*_s880) + (-_s490 - _s810)*(-_a1_1*_s870 + _s860*_s871 - _s875 - _s876) + (-_a1_1*_s860 - _s861 - _s865)*(-_a0_1*_s866 - _a0_2*_s867 - _a0_3*_s868 - _a0_4*_s869)) + _b5_0*(_a0_0*(_a1_1*_s841 - _a1_2*(_a2_2*_s837 + _a2_3*_s838 + _a2_4*_s839) - _a1_3*(_a3_2*_s837 + _a3_3*_s838 + _a3_4*_s839) - _a1_4*(_a4_2*_s837 + _a4_3*_s838 + _a4_4*_s839) - _s826*_s840 + _s835*_s836) + _a0_1*(_a1_1*_s842 + _a1_2*_s843 + _a1_3*_s844 + _a1_4*_s845) + _a0_2*(_a2_1*_s842 + _a2_2*_s843 + _a2_3*_s844 + _a2_4*_s845) + _a0_3*(_a3_1*_s842 + _a3_2*_s843 + _a3_3*_s844 + _a3_4*_s845) + _a0_4*(_a4_1*_s842 + _a4_2*_s843 + _a4_3*_s844 + _a4_4*_s845) - (-_a1_1 - _s825)*(-_a0_1*_s842 - _a0_2*_s843 - _a0_3*_s844 - _a0_4*_s845) - (-_s485 - _s490 - _s570)*(-_a1_1*_s835 + _s826*_s836 - _s840 - _s841) - (-_a1_1*_s826 - _s827 - _s830)*(-_a0_1*_s831 - _a0_2*_s832 - _a0_3*_s833 - _a0_4*_s834)))
-    _out = np.concatenate([_qdot, _etad], axis=-1)
-    # Total ops: 1550
-    return _out
+    _Mr_5_5 = 85682365727/5000000000000
+    return (_tmp256, _Mr_5_5,)
+
+
+#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
-    """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     g, = _p
+    _c = _LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    _tmp256, _Mr_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
     _tmp1 = _tmp0**2
     _tmp2 = math.sin(wrist_1)
@@ -4669,7 +2984,6 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp253 = -151170247500*_tmp2*_tmp26 - 27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp34
     _tmp254 = 319751855*_tmp26
     _tmp255 = _tmp25*_tmp254 + 3556947*_tmp44 - 319751855*_tmp84 - 3556947*_tmp85 + 3556947*_tmp89 + 3556947*_tmp90
-    _tmp256 = (1/200000000)*g
     _tmp257 = shoulder_pan_dot**2
     _tmp258 = (1/20000000000000)*_tmp257
     _tmp259 = -3556947*_tmp2*_tmp26 + 3556947*_tmp206 + _tmp254
@@ -4709,35 +3023,37 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp293 = _tmp275*_tmp54
     _tmp294 = _tmp275*_tmp91
     _tmp295 = -1/2500000000000*_tmp271
-    _Mr = [[(1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809/1000000000000)*_tmp18 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + _tmp34*_tmp35 - 83427634273/625000000000*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 5580849843/200000000000*_tmp4*_tmp43 - 753491575809/1000000000000*_tmp40 - _tmp42 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273/625000000000*_tmp46*_tmp74 + (859244655081/2000000000000)*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 + _tmp50*_tmp63 - 859244655081/1000000000000*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273/625000000000*_tmp51*_tmp76 + (83427634273/625000000000)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp80 + 20623041469853/20000000000000, _tmp98, _tmp97, _tmp96, _tmp104, _tmp107, ], [_tmp98, (1087156307/800000000)*_tmp0 - _tmp109 - _tmp30 - _tmp32 + 5247259452629/2000000000000, _tmp112, _tmp114, _tmp92, _tmp115, ], [_tmp97, _tmp112, -_tmp110, _tmp116, _tmp92, _tmp115, ], [_tmp96, _tmp114, _tmp116, -_tmp11 - _tmp17 + _tmp79 + 1031403344919/4000000000000, _tmp92, _tmp115, ], [_tmp104, _tmp92, _tmp92, _tmp92, _tmp17 + 1182782365727/5000000000000, 0, ], [_tmp107, _tmp115, _tmp115, _tmp115, 0, 85682365727/5000000000000, ], ]
-    _Vr = [_tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1/20000000000000)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273/2500000000000*_tmp195*_tmp196 + (1/10000000000000)*_tmp248*_tmp249, (3556947/800000000000)*_tmp171*_tmp262 + (17/8000000000)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17/4000000000)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279, -_tmp171*_tmp280 + (17/8000000000)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279, (3556947/200000000)*_tmp105*g + _tmp174*_tmp280 + (3556947/800000000000)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279, _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot, _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot, ]
-    _Mu = _matvec(_Mr, _u)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _Mr_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809/1000000000000)*_tmp18 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + _tmp34*_tmp35 - 83427634273/625000000000*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 5580849843/200000000000*_tmp4*_tmp43 - 753491575809/1000000000000*_tmp40 - _tmp42 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273/625000000000*_tmp46*_tmp74 + (859244655081/2000000000000)*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 + _tmp50*_tmp63 - 859244655081/1000000000000*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273/625000000000*_tmp51*_tmp76 + (83427634273/625000000000)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp80 + 20623041469853/20000000000000
+    _Mr_1_1 = (1087156307/800000000)*_tmp0 - _tmp109 - _tmp30 - _tmp32 + 5247259452629/2000000000000
+    _Mr_2_2 = -_tmp110
+    _Mr_3_3 = -_tmp11 - _tmp17 + _tmp79 + 1031403344919/4000000000000
+    _Mr_4_4 = _tmp17 + 1182782365727/5000000000000
+    _Vr_0_0 = _tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1/20000000000000)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273/2500000000000*_tmp195*_tmp196 + (1/10000000000000)*_tmp248*_tmp249
+    _Vr_1_0 = (3556947/800000000000)*_tmp171*_tmp262 + (17/8000000000)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17/4000000000)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279
+    _Vr_2_0 = -_tmp171*_tmp280 + (17/8000000000)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279
+    _Vr_3_0 = (3556947/200000000)*_tmp105*g + _tmp174*_tmp280 + (3556947/800000000000)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279
+    _Vr_4_0 = _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot
+    _Vr_5_0 = _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp98*_u[1] + _tmp97*_u[2] + _tmp96*_u[3] + _tmp104*_u[4] + _tmp107*_u[5]
+    _Mu_1_0 = _tmp98*_u[0] + _Mr_1_1*_u[1] + _tmp112*_u[2] + _tmp114*_u[3] + _tmp92*_u[4] + _tmp115*_u[5]
+    _Mu_2_0 = _tmp97*_u[0] + _tmp112*_u[1] + _Mr_2_2*_u[2] + _tmp116*_u[3] + _tmp92*_u[4] + _tmp115*_u[5]
+    _Mu_3_0 = _tmp96*_u[0] + _tmp114*_u[1] + _tmp116*_u[2] + _Mr_3_3*_u[3] + _tmp92*_u[4] + _tmp115*_u[5]
+    _Mu_4_0 = _tmp104*_u[0] + _tmp92*_u[1] + _tmp92*_u[2] + _tmp92*_u[3] + _Mr_4_4*_u[4]
+    _Mu_5_0 = _tmp107*_u[0] + _tmp115*_u[1] + _tmp115*_u[2] + _tmp115*_u[3] + _Mr_5_5*_u[5]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    _out_2_0 = _Mu_2_0 + _Vr_2_0
+    _out_3_0 = _Mu_3_0 + _Vr_3_0
+    _out_4_0 = _Mu_4_0 + _Vr_4_0
+    _out_5_0 = _Mu_5_0 + _Vr_5_0
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
 
 
-def linearizing_torque(q, eta, u, p):
-    r"""Tau = S^T M S u + V' + G'.
-
-    Returns shape (..., 6).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _u, _p)
-    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _split(_q)
-    shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _split(_eta)
-    g, = _split(_p)
-    # Intermediate terms (296)
+def _linearizing_torque_rows(_q, _eta, _u, _p):
+    """linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
+    shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
+    g, = _p
     _tmp0 = np.cos(elbow)
     _tmp1 = _tmp0**2
     _tmp2 = np.sin(wrist_1)
@@ -5034,59 +3350,72 @@ def linearizing_torque(q, eta, u, p):
     _tmp293 = _tmp275*_tmp54
     _tmp294 = _tmp275*_tmp91
     _tmp295 = -1/2500000000000*_tmp271
-    # Outputs
-    _Mr = np.zeros(_batch + (6, 6))
-    _Mr[..., 0, 0] = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809/1000000000000)*_tmp18 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + _tmp34*_tmp35 - 83427634273/625000000000*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 5580849843/200000000000*_tmp4*_tmp43 - 753491575809/1000000000000*_tmp40 - _tmp42 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273/625000000000*_tmp46*_tmp74 + (859244655081/2000000000000)*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 + _tmp50*_tmp63 - 859244655081/1000000000000*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273/625000000000*_tmp51*_tmp76 + (83427634273/625000000000)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp80 + 20623041469853/20000000000000
-    _Mr[..., 0, 1] = _tmp98
-    _Mr[..., 0, 2] = _tmp97
-    _Mr[..., 0, 3] = _tmp96
-    _Mr[..., 0, 4] = _tmp104
-    _Mr[..., 0, 5] = _tmp107
-    _Mr[..., 1, 0] = _tmp98
-    _Mr[..., 1, 1] = (1087156307/800000000)*_tmp0 - _tmp109 - _tmp30 - _tmp32 + 5247259452629/2000000000000
-    _Mr[..., 1, 2] = _tmp112
-    _Mr[..., 1, 3] = _tmp114
-    _Mr[..., 1, 4] = _tmp92
-    _Mr[..., 1, 5] = _tmp115
-    _Mr[..., 2, 0] = _tmp97
-    _Mr[..., 2, 1] = _tmp112
-    _Mr[..., 2, 2] = -_tmp110
-    _Mr[..., 2, 3] = _tmp116
-    _Mr[..., 2, 4] = _tmp92
-    _Mr[..., 2, 5] = _tmp115
-    _Mr[..., 3, 0] = _tmp96
-    _Mr[..., 3, 1] = _tmp114
-    _Mr[..., 3, 2] = _tmp116
-    _Mr[..., 3, 3] = -_tmp11 - _tmp17 + _tmp79 + 1031403344919/4000000000000
-    _Mr[..., 3, 4] = _tmp92
-    _Mr[..., 3, 5] = _tmp115
-    _Mr[..., 4, 0] = _tmp104
-    _Mr[..., 4, 1] = _tmp92
-    _Mr[..., 4, 2] = _tmp92
-    _Mr[..., 4, 3] = _tmp92
-    _Mr[..., 4, 4] = _tmp17 + 1182782365727/5000000000000
-    _Mr[..., 5, 0] = _tmp107
-    _Mr[..., 5, 1] = _tmp115
-    _Mr[..., 5, 2] = _tmp115
-    _Mr[..., 5, 3] = _tmp115
-    _Mr[..., 5, 5] = 85682365727/5000000000000
-    _Vr = np.zeros(_batch + (6,))
-    _Vr[..., 0] = _tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1/20000000000000)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273/2500000000000*_tmp195*_tmp196 + (1/10000000000000)*_tmp248*_tmp249
-    _Vr[..., 1] = (3556947/800000000000)*_tmp171*_tmp262 + (17/8000000000)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17/4000000000)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279
-    _Vr[..., 2] = -_tmp171*_tmp280 + (17/8000000000)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279
-    _Vr[..., 3] = (3556947/200000000)*_tmp105*g + _tmp174*_tmp280 + (3556947/800000000000)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279
-    _Vr[..., 4] = _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot
-    _Vr[..., 5] = _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot
-    _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 1550
-    return _out
+    _Mr_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809/1000000000000)*_tmp18 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + _tmp34*_tmp35 - 83427634273/625000000000*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 5580849843/200000000000*_tmp4*_tmp43 - 753491575809/1000000000000*_tmp40 - _tmp42 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273/625000000000*_tmp46*_tmp74 + (859244655081/2000000000000)*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 + _tmp50*_tmp63 - 859244655081/1000000000000*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273/625000000000*_tmp51*_tmp76 + (83427634273/625000000000)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp80 + 20623041469853/20000000000000
+    _Mr_1_1 = (1087156307/800000000)*_tmp0 - _tmp109 - _tmp30 - _tmp32 + 5247259452629/2000000000000
+    _Mr_2_2 = -_tmp110
+    _Mr_3_3 = -_tmp11 - _tmp17 + _tmp79 + 1031403344919/4000000000000
+    _Mr_4_4 = _tmp17 + 1182782365727/5000000000000
+    _Mr_5_5 = 85682365727/5000000000000
+    _Vr_0_0 = _tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1/20000000000000)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273/2500000000000*_tmp195*_tmp196 + (1/10000000000000)*_tmp248*_tmp249
+    _Vr_1_0 = (3556947/800000000000)*_tmp171*_tmp262 + (17/8000000000)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17/4000000000)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279
+    _Vr_2_0 = -_tmp171*_tmp280 + (17/8000000000)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279
+    _Vr_3_0 = (3556947/200000000)*_tmp105*g + _tmp174*_tmp280 + (3556947/800000000000)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279
+    _Vr_4_0 = _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot
+    _Vr_5_0 = _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp98*_u[1] + _tmp97*_u[2] + _tmp96*_u[3] + _tmp104*_u[4] + _tmp107*_u[5]
+    _Mu_1_0 = _tmp98*_u[0] + _Mr_1_1*_u[1] + _tmp112*_u[2] + _tmp114*_u[3] + _tmp92*_u[4] + _tmp115*_u[5]
+    _Mu_2_0 = _tmp97*_u[0] + _tmp112*_u[1] + _Mr_2_2*_u[2] + _tmp116*_u[3] + _tmp92*_u[4] + _tmp115*_u[5]
+    _Mu_3_0 = _tmp96*_u[0] + _tmp114*_u[1] + _tmp116*_u[2] + _Mr_3_3*_u[3] + _tmp92*_u[4] + _tmp115*_u[5]
+    _Mu_4_0 = _tmp104*_u[0] + _tmp92*_u[1] + _tmp92*_u[2] + _tmp92*_u[3] + _Mr_4_4*_u[4]
+    _Mu_5_0 = _tmp107*_u[0] + _tmp115*_u[1] + _tmp115*_u[2] + _tmp115*_u[3] + _Mr_5_5*_u[5]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    _out_2_0 = _Mu_2_0 + _Vr_2_0
+    _out_3_0 = _Mu_3_0 + _Vr_3_0
+    _out_4_0 = _Mu_4_0 + _Vr_4_0
+    _out_5_0 = _Mu_5_0 + _Vr_5_0
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
+
+
+def linearizing_torque(q, eta, u, p):
+    r"""Tau = S^T M S u + V' + G'.
+
+    Returns shape (..., 6). Operations after CSE: 1550.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _u = np.asarray(u, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (6,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (6,))
+
+
+def _potential_energy_constants(_p):
+    """The terms of potential_energy that read the parameters alone."""
+    g, = _p
+    _k0 = 1 / 10000000000 * g
+    return (_k0,)
+
+
+#: (p, _potential_energy_constants(p)) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
 
 
 def _potential_energy_single(_q, _p):
-    """potential_energy for one state, arguments as lists of floats (same CSE as below)."""
+    """potential_energy for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
     g, = _p
+    _c = _POTENTIAL_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    _k0, = _c[1]
     _tmp0 = math.sin(shoulder_lift)
     _tmp1 = math.cos(shoulder_lift)
     _tmp2 = math.sin(elbow)
@@ -5095,29 +3424,14 @@ def _potential_energy_single(_q, _p):
     _tmp5 = _tmp0*_tmp4
     _tmp6 = 177847350*math.cos(wrist_1)
     _tmp7 = 177847350*math.sin(wrist_1)
-    _out = [(1/10000000000)*g*(_tmp0*_tmp2*_tmp6 - 44329225000*_tmp0 - _tmp1*_tmp4*_tmp6 + _tmp3*_tmp7 - 15987592750*_tmp3 + _tmp5*_tmp7 - 15987592750*_tmp5 + 15151591301), ]
-    return _out
+    _out_0_0 = _k0 * (_tmp0 * _tmp2 * _tmp6 - 44329225000 * _tmp0 - _tmp1 * _tmp4 * _tmp6 + _tmp3 * _tmp7 - 15987592750 * _tmp3 + _tmp5 * _tmp7 - 15987592750 * _tmp5 + 15151591301)
+    return [_out_0_0]
 
 
-def potential_energy(q, p):
-    r"""Potential energy U(q) = -sum m g . p.
-
-    Returns shape (...).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _potential_energy_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, shoulder_lift, elbow, wrist_1, _, _, = _split(_q)
-    g, = _split(_p)
-    # Intermediate terms (8)
+def _potential_energy_rows(_q, _p):
+    """potential_energy over states: each argument a list of one array (or scalar) per entry."""
+    _, shoulder_lift, elbow, wrist_1, _, _, = _q
+    g, = _p
     _tmp0 = np.sin(shoulder_lift)
     _tmp1 = np.cos(shoulder_lift)
     _tmp2 = np.sin(elbow)
@@ -5126,17 +3440,48 @@ def potential_energy(q, p):
     _tmp5 = _tmp0*_tmp4
     _tmp6 = 177847350*np.cos(wrist_1)
     _tmp7 = 177847350*np.sin(wrist_1)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = (1/10000000000)*g*(_tmp0*_tmp2*_tmp6 - 44329225000*_tmp0 - _tmp1*_tmp4*_tmp6 + _tmp3*_tmp7 - 15987592750*_tmp3 + _tmp5*_tmp7 - 15987592750*_tmp5 + 15151591301)
-    # Total ops: 28
-    return _out[..., 0]
+    _out_0_0 = (1/10000000000)*g*(_tmp0*_tmp2*_tmp6 - 44329225000*_tmp0 - _tmp1*_tmp4*_tmp6 + _tmp3*_tmp7 - 15987592750*_tmp3 + _tmp5*_tmp7 - 15987592750*_tmp5 + 15151591301)
+    return [_out_0_0]
+
+
+def potential_energy(q, p):
+    r"""Potential energy U(q) = -sum m g . p.
+
+    Returns shape (...). Operations after CSE: 28.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _potential_energy_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_potential_energy_rows, (_q, _p,), ())
+
+
+def _gravity_constants(_p):
+    """The terms of gravity that read the parameters alone."""
+    g, = _p
+    _tmp13 = (1/200000000)*g
+    _k0 = 3556947 / 200000000 * g
+    return (_tmp13, _k0,)
+
+
+#: (p, _gravity_constants(p)) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, ())]
 
 
 def _gravity_single(_q, _p):
-    """gravity for one state, arguments as lists of floats (same CSE as below)."""
+    """gravity for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
     g, = _p
+    _c = _GRAVITY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    _tmp13, _k0, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = math.sin(elbow)
     _tmp2 = math.sin(shoulder_lift)
@@ -5150,15 +3495,40 @@ def _gravity_single(_q, _p):
     _tmp10 = _tmp2*_tmp4*_tmp8
     _tmp11 = _tmp5*_tmp6
     _tmp12 = 3556947*_tmp10 + 3556947*_tmp11 + 319751855*_tmp3 - 319751855*_tmp5 - 3556947*_tmp7 + 3556947*_tmp9
+    _out_1_0 = _tmp13*(-886584500*_tmp0 + _tmp12)
+    _out_2_0 = _tmp12*_tmp13
+    _out_3_0 = _k0 * (_tmp10 + _tmp11 - _tmp7 + _tmp9)
+    return [0, _out_1_0, _out_2_0, _out_3_0, 0, 0]
+
+
+def _gravity_rows(_q, _p):
+    """gravity over states: each argument a list of one array (or scalar) per entry."""
+    _, shoulder_lift, elbow, wrist_1, _, _, = _q
+    g, = _p
+    _tmp0 = np.cos(shoulder_lift)
+    _tmp1 = np.sin(elbow)
+    _tmp2 = np.sin(shoulder_lift)
+    _tmp3 = _tmp1*_tmp2
+    _tmp4 = np.cos(elbow)
+    _tmp5 = _tmp0*_tmp4
+    _tmp6 = np.sin(wrist_1)
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = np.cos(wrist_1)
+    _tmp9 = _tmp0*_tmp1*_tmp8
+    _tmp10 = _tmp2*_tmp4*_tmp8
+    _tmp11 = _tmp5*_tmp6
+    _tmp12 = 3556947*_tmp10 + 3556947*_tmp11 + 319751855*_tmp3 - 319751855*_tmp5 - 3556947*_tmp7 + 3556947*_tmp9
     _tmp13 = (1/200000000)*g
-    _out = [0, _tmp13*(-886584500*_tmp0 + _tmp12), _tmp12*_tmp13, (3556947/200000000)*g*(_tmp10 + _tmp11 - _tmp7 + _tmp9), 0, 0, ]
-    return _out
+    _out_1_0 = _tmp13*(-886584500*_tmp0 + _tmp12)
+    _out_2_0 = _tmp12*_tmp13
+    _out_3_0 = (3556947/200000000)*g*(_tmp10 + _tmp11 - _tmp7 + _tmp9)
+    return [0, _out_1_0, _out_2_0, _out_3_0, 0, 0]
 
 
 def gravity(q, p):
     r"""Generalized gravity forces G(q) = dU/dq.
 
-    Returns shape (..., 6).
+    Returns shape (..., 6). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -5167,40 +3537,32 @@ def gravity(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _gravity_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, shoulder_lift, elbow, wrist_1, _, _, = _split(_q)
-    g, = _split(_p)
-    # Intermediate terms (14)
-    _tmp0 = np.cos(shoulder_lift)
-    _tmp1 = np.sin(elbow)
-    _tmp2 = np.sin(shoulder_lift)
-    _tmp3 = _tmp1*_tmp2
-    _tmp4 = np.cos(elbow)
-    _tmp5 = _tmp0*_tmp4
-    _tmp6 = np.sin(wrist_1)
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = np.cos(wrist_1)
-    _tmp9 = _tmp0*_tmp1*_tmp8
-    _tmp10 = _tmp2*_tmp4*_tmp8
-    _tmp11 = _tmp5*_tmp6
-    _tmp12 = 3556947*_tmp10 + 3556947*_tmp11 + 319751855*_tmp3 - 319751855*_tmp5 - 3556947*_tmp7 + 3556947*_tmp9
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_gravity_rows, (_q, _p,), (6,))
+
+
+def _reduced_gravity_constants(_p):
+    """The terms of reduced_gravity that read the parameters alone."""
+    g, = _p
     _tmp13 = (1/200000000)*g
-    # Outputs
-    _out = np.zeros(_batch + (6,))
-    _out[..., 1] = _tmp13*(-886584500*_tmp0 + _tmp12)
-    _out[..., 2] = _tmp12*_tmp13
-    _out[..., 3] = (3556947/200000000)*g*(_tmp10 + _tmp11 - _tmp7 + _tmp9)
-    # Total ops: 36
-    return _out
+    _k0 = 3556947 / 200000000 * g
+    return (_tmp13, _k0,)
+
+
+#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
 
 
 def _reduced_gravity_single(_q, _p):
-    """reduced_gravity for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_gravity for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
     g, = _p
+    _c = _REDUCED_GRAVITY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    _tmp13, _k0, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = math.sin(elbow)
     _tmp2 = math.sin(shoulder_lift)
@@ -5214,30 +3576,16 @@ def _reduced_gravity_single(_q, _p):
     _tmp10 = _tmp2*_tmp4*_tmp8
     _tmp11 = _tmp5*_tmp6
     _tmp12 = 3556947*_tmp10 + 3556947*_tmp11 + 319751855*_tmp3 - 319751855*_tmp5 - 3556947*_tmp7 + 3556947*_tmp9
-    _tmp13 = (1/200000000)*g
-    _out = [0, _tmp13*(-886584500*_tmp0 + _tmp12), _tmp12*_tmp13, (3556947/200000000)*g*(_tmp10 + _tmp11 - _tmp7 + _tmp9), 0, 0, ]
-    return _out
+    _out_1_0 = _tmp13*(-886584500*_tmp0 + _tmp12)
+    _out_2_0 = _tmp12*_tmp13
+    _out_3_0 = _k0 * (_tmp10 + _tmp11 - _tmp7 + _tmp9)
+    return [0, _out_1_0, _out_2_0, _out_3_0, 0, 0]
 
 
-def reduced_gravity(q, p):
-    r"""Reduced gravity forces G' = S^T G.
-
-    Returns shape (..., 6).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, shoulder_lift, elbow, wrist_1, _, _, = _split(_q)
-    g, = _split(_p)
-    # Intermediate terms (14)
+def _reduced_gravity_rows(_q, _p):
+    """reduced_gravity over states: each argument a list of one array (or scalar) per entry."""
+    _, shoulder_lift, elbow, wrist_1, _, _, = _q
+    g, = _p
     _tmp0 = np.cos(shoulder_lift)
     _tmp1 = np.sin(elbow)
     _tmp2 = np.sin(shoulder_lift)
@@ -5252,10 +3600,61 @@ def reduced_gravity(q, p):
     _tmp11 = _tmp5*_tmp6
     _tmp12 = 3556947*_tmp10 + 3556947*_tmp11 + 319751855*_tmp3 - 319751855*_tmp5 - 3556947*_tmp7 + 3556947*_tmp9
     _tmp13 = (1/200000000)*g
-    # Outputs
-    _out = np.zeros(_batch + (6,))
-    _out[..., 1] = _tmp13*(-886584500*_tmp0 + _tmp12)
-    _out[..., 2] = _tmp12*_tmp13
-    _out[..., 3] = (3556947/200000000)*g*(_tmp10 + _tmp11 - _tmp7 + _tmp9)
-    # Total ops: 36
+    _out_1_0 = _tmp13*(-886584500*_tmp0 + _tmp12)
+    _out_2_0 = _tmp12*_tmp13
+    _out_3_0 = (3556947/200000000)*g*(_tmp10 + _tmp11 - _tmp7 + _tmp9)
+    return [0, _out_1_0, _out_2_0, _out_3_0, 0, 0]
+
+
+def reduced_gravity(q, p):
+    r"""Reduced gravity forces G' = S^T G.
+
+    Returns shape (..., 6). Operations after CSE: 36.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_reduced_gravity_rows, (_q, _p,), (6,))
+
+
+def _rk4_step(_x, _tau, _p, _h):
+    """One classical RK4 step of h of [q', eta'] = forward_dynamics(q, eta, tau, p), tau held:
+    k1 = f(x), k2 = f(x + h/2 k1), k3 = f(x + h/2 k2), k4 = f(x + h k3),
+    x + h/6 (k1 + 2 k2 + 2 k3 + k4), in runtime/integrate.py:rk4_step's order of operations."""
+    _x0, _x1, _x2, _x3, _x4, _x5, _x6, _x7, _x8, _x9, _x10, _x11, = _x
+    _h2 = 0.5 * _h
+    _h6 = _h / 6.0
+    _a0, _a1, _a2, _a3, _a4, _a5, _a6, _a7, _a8, _a9, _a10, _a11, = _forward_dynamics_single(_x[:6], _x[6:], _tau, _p)
+    _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, = _forward_dynamics_single([_x0 + _h2 * _a0, _x1 + _h2 * _a1, _x2 + _h2 * _a2, _x3 + _h2 * _a3, _x4 + _h2 * _a4, _x5 + _h2 * _a5, ], [_x6 + _h2 * _a6, _x7 + _h2 * _a7, _x8 + _h2 * _a8, _x9 + _h2 * _a9, _x10 + _h2 * _a10, _x11 + _h2 * _a11, ], _tau, _p)
+    _c0, _c1, _c2, _c3, _c4, _c5, _c6, _c7, _c8, _c9, _c10, _c11, = _forward_dynamics_single([_x0 + _h2 * _b0, _x1 + _h2 * _b1, _x2 + _h2 * _b2, _x3 + _h2 * _b3, _x4 + _h2 * _b4, _x5 + _h2 * _b5, ], [_x6 + _h2 * _b6, _x7 + _h2 * _b7, _x8 + _h2 * _b8, _x9 + _h2 * _b9, _x10 + _h2 * _b10, _x11 + _h2 * _b11, ], _tau, _p)
+    _d0, _d1, _d2, _d3, _d4, _d5, _d6, _d7, _d8, _d9, _d10, _d11, = _forward_dynamics_single([_x0 + _h * _c0, _x1 + _h * _c1, _x2 + _h * _c2, _x3 + _h * _c3, _x4 + _h * _c4, _x5 + _h * _c5, ], [_x6 + _h * _c6, _x7 + _h * _c7, _x8 + _h * _c8, _x9 + _h * _c9, _x10 + _h * _c10, _x11 + _h * _c11, ], _tau, _p)
+    return [_x0 + _h6 * (_a0 + 2.0 * _b0 + 2.0 * _c0 + _d0), _x1 + _h6 * (_a1 + 2.0 * _b1 + 2.0 * _c1 + _d1), _x2 + _h6 * (_a2 + 2.0 * _b2 + 2.0 * _c2 + _d2), _x3 + _h6 * (_a3 + 2.0 * _b3 + 2.0 * _c3 + _d3), _x4 + _h6 * (_a4 + 2.0 * _b4 + 2.0 * _c4 + _d4), _x5 + _h6 * (_a5 + 2.0 * _b5 + 2.0 * _c5 + _d5), _x6 + _h6 * (_a6 + 2.0 * _b6 + 2.0 * _c6 + _d6), _x7 + _h6 * (_a7 + 2.0 * _b7 + 2.0 * _c7 + _d7), _x8 + _h6 * (_a8 + 2.0 * _b8 + 2.0 * _c8 + _d8), _x9 + _h6 * (_a9 + 2.0 * _b9 + 2.0 * _c9 + _d9), _x10 + _h6 * (_a10 + 2.0 * _b10 + 2.0 * _c10 + _d10), _x11 + _h6 * (_a11 + 2.0 * _b11 + 2.0 * _c11 + _d11), ]
+
+
+def rk4_forward_dynamics(q, eta, tau, p, dt, nsteps):
+    """States after each of ``nsteps`` RK4 steps of ``dt``, shape (k, 12), as the C
+    backend's: ``tau`` is (6,) (held over the whole horizon) or (nsteps, 6) (held per
+    step); ``k`` is ``nsteps`` unless the state became non-finite (then the finite rows only).
+    """
+    _x = np.concatenate([np.asarray(q, dtype=float), np.asarray(eta, dtype=float)]).tolist()
+    _tau = np.asarray(tau, dtype=float)
+    _taus = [_tau.tolist()] * nsteps if _tau.ndim == 1 else _tau.tolist()
+    _p = np.asarray(p, dtype=float).tolist()
+    _out = np.empty((nsteps, 12))
+    for _k in range(nsteps):
+        try:
+            _x = _rk4_step(_x, _taus[_k], _p, dt)
+        except (ZeroDivisionError, ValueError, OverflowError):  # inf or nan on NumPy's path
+            return _out[:_k]
+        _s = sum(_x)
+        if _s - _s != 0.0 and not all(math.isfinite(v) for v in _x):
+            return _out[:_k]
+        _out[_k] = _x
     return _out

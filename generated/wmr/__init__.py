@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:92cc3d93fd224c6c55102008d28eb01e63298df5787f305f78d59b2af916c44e
-# content:  sha256:e3a3cacb95d7011221d7bd2bef9ca236ed351e066eb78e822967464b346df7ac
+# inputs:   sha256:b3e95d1b091ad2757003cc32b06da118dded880b0da3ae387e7c1199c1fa4b0f
+# content:  sha256:6a20bef93dbc39724e142c7fbd8cd0d7b691085eb0f3d9251235a08e43256811
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "4a484106b61365b1b3862d475d9106d71e15b28543d9a9249714c2555bfac921"
+MANIFEST_SHA256 = "73d92e83b1f6f81d29ae3bf9c0437fb27a278a9ac4a138c422d1752ec81f364f"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

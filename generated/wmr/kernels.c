@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:92cc3d93fd224c6c55102008d28eb01e63298df5787f305f78d59b2af916c44e
-// content:  sha256:2cf6aebded09aec85e393803caa4af6fe56a9f44c5345d7c39fe264d8280c037
+// inputs:   sha256:b3e95d1b091ad2757003cc32b06da118dded880b0da3ae387e7c1199c1fa4b0f
+// content:  sha256:a12cf3cda9d9bccdb2b186f764dbca9a3d8099234e4b0bb64b9b7da240f549fa
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -15,6 +15,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 /* Block of states processed together by the batched entry points: inputs are transposed
    into entry-major blocks of NHGEN_LANES states so that the compiler vectorizes the kernel
@@ -2130,151 +2131,6 @@ const nhgen_kernel_meta *wmr_lookahead_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * lookahead_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q)
- * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_lookahead_terms(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
-{
-    /* Inputs */
-    const double x0 = _q[0 * _ld];
-    const double y0 = _q[1 * _ld];
-    const double theta_r = _q[2 * _ld];
-    const double theta_l = _q[3 * _ld];
-    const double theta_r_dot = _eta[0 * _ld];
-    const double theta_l_dot = _eta[1 * _ld];
-    const double b = _p[6 * _ld];
-    const double r = _p[7 * _ld];
-    const double L = _p[8 * _ld];
-    /* Abbreviations */
-    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (19) */
-    const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = L*_tmp0;
-    const double _tmp2 = nhgen_sin(phi);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = theta_l_dot + theta_r_dot;
-    const double _tmp5 = (1.0/2.0)*r;
-    const double _tmp6 = _tmp0*_tmp5;
-    const double _tmp7 = theta_l_dot - theta_r_dot;
-    const double _tmp8 = (1.0/b);
-    const double _tmp9 = _tmp5*_tmp8;
-    const double _tmp10 = _tmp3*_tmp9;
-    const double _tmp11 = _tmp2*_tmp5;
-    const double _tmp12 = _tmp1*_tmp9;
-    const double _tmp13 = (theta_l_dot*theta_l_dot);
-    const double _tmp14 = (theta_r_dot*theta_r_dot);
-    const double _tmp15 = _tmp13 - _tmp14;
-    const double _tmp16 = (1.0/4.0)*(r*r);
-    const double _tmp17 = _tmp16*_tmp8;
-    const double _tmp18 = _tmp16*(-_tmp13 - _tmp14 + 2*theta_l_dot*theta_r_dot)/(b*b);
-    /* Outputs */
-    double _blk_out[25] = {0.0};
-    _blk_out[0] = _tmp1 + x0;
-    _blk_out[1] = _tmp3 + y0;
-    _blk_out[2] = _tmp10*_tmp7 + _tmp4*_tmp6;
-    _blk_out[3] = _tmp11*_tmp4 - _tmp12*_tmp7;
-    _blk_out[4] = (1.0/2.0)*_tmp0*r - _tmp10;
-    _blk_out[5] = _tmp10 + _tmp6;
-    _blk_out[6] = _tmp11 + _tmp12;
-    _blk_out[7] = -_tmp12 + (1.0/2.0)*_tmp2*r;
-    _blk_out[8] = _tmp1*_tmp18 + _tmp15*_tmp17*_tmp2;
-    _blk_out[9] = -_tmp0*_tmp15*_tmp17 + _tmp18*_tmp3;
-    _blk_out[10] = L;
-    _blk_out[11] = r;
-    _blk_out[12] = b;
-    /* Total ops: 50 */
-    _out[0 * _ld] = _blk_out[0];
-    _out[1 * _ld] = _blk_out[1];
-    _out[2 * _ld] = _blk_out[2];
-    _out[3 * _ld] = _blk_out[3];
-    _out[4 * _ld] = _blk_out[4];
-    _out[5 * _ld] = _blk_out[5];
-    _out[6 * _ld] = _blk_out[6];
-    _out[7 * _ld] = _blk_out[7];
-    _out[8 * _ld] = _blk_out[8];
-    _out[9 * _ld] = _blk_out[9];
-    _out[10 * _ld] = _blk_out[10];
-    _out[11 * _ld] = _blk_out[11];
-    _out[12 * _ld] = _blk_out[12];
-    _out[13 * _ld] = _blk_out[13];
-    _out[14 * _ld] = _blk_out[14];
-    _out[15 * _ld] = _blk_out[15];
-    _out[16 * _ld] = _blk_out[16];
-    _out[17 * _ld] = _blk_out[17];
-    _out[18 * _ld] = _blk_out[18];
-    _out[19 * _ld] = _blk_out[19];
-    _out[20 * _ld] = _blk_out[20];
-    _out[21 * _ld] = _blk_out[21];
-    _out[22 * _ld] = _blk_out[22];
-    _out[23 * _ld] = _blk_out[23];
-    _out[24 * _ld] = _blk_out[24];
-}
-
-/* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_lookahead_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
-{
-    eval_lookahead_terms(q, eta, p, out, 1);
-}
-
-/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
-NHGEN_CLONES
-static void block_lookahead_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
-{
-    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_lookahead_terms(q + l, eta + l, p + l, out + l, NHGEN_LANES);
-}
-
-void wmr_lookahead_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
-{
-    one_lookahead_terms(q, eta, p, out);
-}
-
-void wmr_lookahead_terms_packed(const double *restrict in, double *restrict out)
-{
-    one_lookahead_terms(in + 0, in + 4, in + 6, out);
-}
-
-void wmr_lookahead_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
-{
-    double b_q[4 * NHGEN_LANES];
-    double b_eta[2 * NHGEN_LANES];
-    double b_p[9 * NHGEN_LANES];
-    double b_out[25 * NHGEN_LANES];
-    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
-        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
-        for (size_t l = 0; l < NHGEN_LANES; ++l) {
-            /* a partial last block repeats its last state */
-            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
-            for (ptrdiff_t j = 0; j < 4; ++j)
-                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
-            for (ptrdiff_t j = 0; j < 2; ++j)
-                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
-            for (ptrdiff_t j = 0; j < 9; ++j)
-                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
-        }
-        block_lookahead_terms(b_q, b_eta, b_p, b_out);
-        for (size_t l = 0; l < nb; ++l)
-            for (size_t j = 0; j < 25; ++j)
-                out[(i0 + l) * 25 + j] = b_out[j * NHGEN_LANES + l];
-    }
-}
-
-static const nhgen_arg_meta lookahead_terms_args_[] = {
-    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
-    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
-    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
-};
-
-static const nhgen_kernel_meta lookahead_terms_meta_ = {
-    "lookahead_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 3, lookahead_terms_args_,
-    1, {25, 1}, 25, 50,
-};
-
-const nhgen_kernel_meta *wmr_lookahead_terms_meta(void)
-{
-    return &lookahead_terms_meta_;
-}
-
-/* ---------------------------------------------------------------------------------------
  * lookahead_linearizing_torque: tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const double *_eta, const double *_v, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -3136,205 +2992,6 @@ static const nhgen_kernel_meta circle_det_factors_D_q_meta_ = {
 const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void)
 {
     return &circle_det_factors_D_q_meta_;
-}
-
-/* ---------------------------------------------------------------------------------------
- * circle_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q)
- * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
-{
-    /* Inputs */
-    const double x0 = _q[0 * _ld];
-    const double y0 = _q[1 * _ld];
-    const double theta_r = _q[2 * _ld];
-    const double theta_l = _q[3 * _ld];
-    const double theta_r_dot = _eta[0 * _ld];
-    const double theta_l_dot = _eta[1 * _ld];
-    const double xf = _c[0 * _ld];
-    const double yf = _c[1 * _ld];
-    const double R = _c[2 * _ld];
-    const double b = _p[6 * _ld];
-    const double r = _p[7 * _ld];
-    const double L = _p[8 * _ld];
-    /* Abbreviations */
-    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (49) */
-    const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = L*_tmp0;
-    const double _tmp2 = y0 - yf;
-    const double _tmp3 = _tmp1 + _tmp2;
-    const double _tmp4 = nhgen_cos(phi);
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = x0 - xf;
-    const double _tmp7 = _tmp5 + _tmp6;
-    const double _tmp8 = (1.0/2.0)*r;
-    const double _tmp9 = _tmp8*(theta_l_dot + theta_r_dot);
-    const double _tmp10 = 2*_tmp5;
-    const double _tmp11 = 2*_tmp1;
-    const double _tmp12 = 2*xf;
-    const double _tmp13 = 2*yf;
-    const double _tmp14 = (L*L) - _tmp12*x0 - _tmp13*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
-    const double _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14;
-    const double _tmp16 = (1.0/sqrt(_tmp15));
-    const double _tmp17 = L*_tmp16;
-    const double _tmp18 = theta_l_dot*y0;
-    const double _tmp19 = theta_r_dot*yf;
-    const double _tmp20 = (1.0/b);
-    const double _tmp21 = L*_tmp20;
-    const double _tmp22 = theta_r_dot*xf;
-    const double _tmp23 = theta_l_dot*xf;
-    const double _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
-    const double _tmp25 = _tmp0*_tmp8;
-    const double _tmp26 = _tmp16*_tmp25;
-    const double _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0;
-    const double _tmp28 = _tmp4*_tmp8;
-    const double _tmp29 = _tmp16*_tmp28;
-    const double _tmp30 = _tmp17*_tmp8;
-    const double _tmp31 = _tmp21*x0 - _tmp21*xf;
-    const double _tmp32 = _tmp21*y0 - _tmp21*yf;
-    const double _tmp33 = L*_tmp9;
-    const double _tmp34 = (1.0/(_tmp15*sqrt(_tmp15)));
-    const double _tmp35 = _tmp34*(_tmp1*_tmp6 - _tmp2*_tmp5);
-    const double _tmp36 = _tmp24*_tmp25;
-    const double _tmp37 = _tmp27*_tmp28;
-    const double _tmp38 = _tmp20*_tmp8;
-    const double _tmp39 = _tmp38*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp33*_tmp35 + _tmp35*_tmp36 + _tmp35*_tmp37);
-    const double _tmp40 = _tmp16*_tmp9;
-    const double _tmp41 = -_tmp34*_tmp7;
-    const double _tmp42 = _tmp21*theta_l_dot - _tmp21*theta_r_dot;
-    const double _tmp43 = -_tmp3*_tmp34;
-    const double _tmp44 = _tmp25*(_tmp0*_tmp40 - _tmp29*_tmp42 + _tmp33*_tmp43 + _tmp36*_tmp43 + _tmp37*_tmp43) + _tmp28*(_tmp26*_tmp42 + _tmp33*_tmp41 + _tmp36*_tmp41 + _tmp37*_tmp41 + _tmp4*_tmp40);
-    const double _tmp45 = 2*x0;
-    const double _tmp46 = 2*y0;
-    const double _tmp47 = _tmp38*(_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf);
-    const double _tmp48 = _tmp38*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp45 - _tmp13*_tmp5);
-    /* Outputs */
-    double _blk_out[34] = {0.0};
-    _blk_out[0] = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
-    _blk_out[1] = _tmp9;
-    _blk_out[2] = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29;
-    _blk_out[3] = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30;
-    _blk_out[4] = _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30;
-    _blk_out[5] = _tmp8;
-    _blk_out[6] = _tmp8;
-    _blk_out[7] = theta_l_dot*(-_tmp39 + _tmp44) + theta_r_dot*(_tmp39 + _tmp44);
-    _blk_out[9] = L;
-    _blk_out[10] = r;
-    _blk_out[11] = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf;
-    _blk_out[12] = b;
-    _blk_out[13] = -_tmp1*_tmp13 + _tmp1*_tmp46 - _tmp12*_tmp5 + _tmp14 + _tmp45*_tmp5;
-    _blk_out[22] = _tmp0;
-    _blk_out[23] = -_tmp4;
-    _blk_out[24] = _tmp47;
-    _blk_out[25] = -_tmp47;
-    _blk_out[30] = _tmp10 - _tmp12 + _tmp45;
-    _blk_out[31] = _tmp11 - _tmp13 + _tmp46;
-    _blk_out[32] = _tmp48;
-    _blk_out[33] = -_tmp48;
-    /* Total ops: 209 */
-    _out[0 * _ld] = _blk_out[0];
-    _out[1 * _ld] = _blk_out[1];
-    _out[2 * _ld] = _blk_out[2];
-    _out[3 * _ld] = _blk_out[3];
-    _out[4 * _ld] = _blk_out[4];
-    _out[5 * _ld] = _blk_out[5];
-    _out[6 * _ld] = _blk_out[6];
-    _out[7 * _ld] = _blk_out[7];
-    _out[8 * _ld] = _blk_out[8];
-    _out[9 * _ld] = _blk_out[9];
-    _out[10 * _ld] = _blk_out[10];
-    _out[11 * _ld] = _blk_out[11];
-    _out[12 * _ld] = _blk_out[12];
-    _out[13 * _ld] = _blk_out[13];
-    _out[14 * _ld] = _blk_out[14];
-    _out[15 * _ld] = _blk_out[15];
-    _out[16 * _ld] = _blk_out[16];
-    _out[17 * _ld] = _blk_out[17];
-    _out[18 * _ld] = _blk_out[18];
-    _out[19 * _ld] = _blk_out[19];
-    _out[20 * _ld] = _blk_out[20];
-    _out[21 * _ld] = _blk_out[21];
-    _out[22 * _ld] = _blk_out[22];
-    _out[23 * _ld] = _blk_out[23];
-    _out[24 * _ld] = _blk_out[24];
-    _out[25 * _ld] = _blk_out[25];
-    _out[26 * _ld] = _blk_out[26];
-    _out[27 * _ld] = _blk_out[27];
-    _out[28 * _ld] = _blk_out[28];
-    _out[29 * _ld] = _blk_out[29];
-    _out[30 * _ld] = _blk_out[30];
-    _out[31 * _ld] = _blk_out[31];
-    _out[32 * _ld] = _blk_out[32];
-    _out[33 * _ld] = _blk_out[33];
-}
-
-/* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_circle_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
-{
-    eval_circle_terms(q, eta, c, p, out, 1);
-}
-
-/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
-NHGEN_CLONES
-static void block_circle_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
-{
-    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_circle_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
-}
-
-void wmr_circle_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
-{
-    one_circle_terms(q, eta, c, p, out);
-}
-
-void wmr_circle_terms_packed(const double *restrict in, double *restrict out)
-{
-    one_circle_terms(in + 0, in + 4, in + 6, in + 9, out);
-}
-
-void wmr_circle_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
-{
-    double b_q[4 * NHGEN_LANES];
-    double b_eta[2 * NHGEN_LANES];
-    double b_c[3 * NHGEN_LANES];
-    double b_p[9 * NHGEN_LANES];
-    double b_out[34 * NHGEN_LANES];
-    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
-        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
-        for (size_t l = 0; l < NHGEN_LANES; ++l) {
-            /* a partial last block repeats its last state */
-            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
-            for (ptrdiff_t j = 0; j < 4; ++j)
-                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
-            for (ptrdiff_t j = 0; j < 2; ++j)
-                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
-            for (ptrdiff_t j = 0; j < 3; ++j)
-                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
-            for (ptrdiff_t j = 0; j < 9; ++j)
-                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
-        }
-        block_circle_terms(b_q, b_eta, b_c, b_p, b_out);
-        for (size_t l = 0; l < nb; ++l)
-            for (size_t j = 0; j < 34; ++j)
-                out[(i0 + l) * 34 + j] = b_out[j * NHGEN_LANES + l];
-    }
-}
-
-static const nhgen_arg_meta circle_terms_args_[] = {
-    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
-    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
-    {"c", 3, "xf,yf,R", "constants of the circle outputs"},
-    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
-};
-
-static const nhgen_kernel_meta circle_terms_meta_ = {
-    "circle_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 4, circle_terms_args_,
-    1, {34, 1}, 34, 209,
-};
-
-const nhgen_kernel_meta *wmr_circle_terms_meta(void)
-{
-    return &circle_terms_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -4352,171 +4009,6 @@ static const nhgen_kernel_meta line_det_factors_D_q_meta_ = {
 const nhgen_kernel_meta *wmr_line_det_factors_D_q_meta(void)
 {
     return &line_det_factors_D_q_meta_;
-}
-
-/* ---------------------------------------------------------------------------------------
- * line_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q)
- * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
-{
-    /* Inputs */
-    const double x0 = _q[0 * _ld];
-    const double y0 = _q[1 * _ld];
-    const double theta_r = _q[2 * _ld];
-    const double theta_l = _q[3 * _ld];
-    const double theta_r_dot = _eta[0 * _ld];
-    const double theta_l_dot = _eta[1 * _ld];
-    const double A = _c[0 * _ld];
-    const double B = _c[1 * _ld];
-    const double C = _c[2 * _ld];
-    const double b = _p[6 * _ld];
-    const double r = _p[7 * _ld];
-    const double L = _p[8 * _ld];
-    /* Abbreviations */
-    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (21) */
-    const double _tmp0 = (A*A) + (B*B);
-    const double _tmp1 = (1.0/sqrt(_tmp0));
-    const double _tmp2 = nhgen_cos(phi);
-    const double _tmp3 = nhgen_sin(phi);
-    const double _tmp4 = (1.0/2.0)*r;
-    const double _tmp5 = A*theta_l_dot;
-    const double _tmp6 = A*theta_r_dot;
-    const double _tmp7 = B*theta_r_dot;
-    const double _tmp8 = (1.0/b);
-    const double _tmp9 = L*_tmp8;
-    const double _tmp10 = B*theta_l_dot;
-    const double _tmp11 = -_tmp10*_tmp9 + _tmp5 + _tmp6 + _tmp7*_tmp9;
-    const double _tmp12 = _tmp1*_tmp4;
-    const double _tmp13 = _tmp12*_tmp2;
-    const double _tmp14 = _tmp10 + _tmp5*_tmp9 - _tmp6*_tmp9 + _tmp7;
-    const double _tmp15 = _tmp12*_tmp3;
-    const double _tmp16 = B*_tmp9;
-    const double _tmp17 = A*_tmp9;
-    const double _tmp18 = (1.0/2.0)*_tmp1*_tmp14*_tmp2*r - _tmp11*_tmp15;
-    const double _tmp19 = _tmp4*_tmp8;
-    const double _tmp20 = _tmp19*(A*_tmp2 + B*_tmp3);
-    /* Outputs */
-    double _blk_out[34] = {0.0};
-    _blk_out[0] = _tmp1*(A*(L*_tmp2 + x0) + B*(L*_tmp3 + y0) + C);
-    _blk_out[1] = _tmp4*(theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp11*_tmp13 + _tmp14*_tmp15;
-    _blk_out[3] = _tmp13*(A + _tmp16) + _tmp15*(B - _tmp17);
-    _blk_out[4] = _tmp13*(A - _tmp16) + _tmp15*(B + _tmp17);
-    _blk_out[5] = _tmp4;
-    _blk_out[6] = _tmp4;
-    _blk_out[7] = -_tmp18*_tmp19*theta_l_dot + (1.0/2.0)*_tmp18*_tmp8*r*theta_r_dot;
-    _blk_out[9] = L;
-    _blk_out[10] = r;
-    _blk_out[11] = A*_tmp3 - B*_tmp2;
-    _blk_out[12] = b;
-    _blk_out[13] = _tmp0;
-    _blk_out[24] = _tmp20;
-    _blk_out[25] = -_tmp20;
-    /* Total ops: 76 */
-    _out[0 * _ld] = _blk_out[0];
-    _out[1 * _ld] = _blk_out[1];
-    _out[2 * _ld] = _blk_out[2];
-    _out[3 * _ld] = _blk_out[3];
-    _out[4 * _ld] = _blk_out[4];
-    _out[5 * _ld] = _blk_out[5];
-    _out[6 * _ld] = _blk_out[6];
-    _out[7 * _ld] = _blk_out[7];
-    _out[8 * _ld] = _blk_out[8];
-    _out[9 * _ld] = _blk_out[9];
-    _out[10 * _ld] = _blk_out[10];
-    _out[11 * _ld] = _blk_out[11];
-    _out[12 * _ld] = _blk_out[12];
-    _out[13 * _ld] = _blk_out[13];
-    _out[14 * _ld] = _blk_out[14];
-    _out[15 * _ld] = _blk_out[15];
-    _out[16 * _ld] = _blk_out[16];
-    _out[17 * _ld] = _blk_out[17];
-    _out[18 * _ld] = _blk_out[18];
-    _out[19 * _ld] = _blk_out[19];
-    _out[20 * _ld] = _blk_out[20];
-    _out[21 * _ld] = _blk_out[21];
-    _out[22 * _ld] = _blk_out[22];
-    _out[23 * _ld] = _blk_out[23];
-    _out[24 * _ld] = _blk_out[24];
-    _out[25 * _ld] = _blk_out[25];
-    _out[26 * _ld] = _blk_out[26];
-    _out[27 * _ld] = _blk_out[27];
-    _out[28 * _ld] = _blk_out[28];
-    _out[29 * _ld] = _blk_out[29];
-    _out[30 * _ld] = _blk_out[30];
-    _out[31 * _ld] = _blk_out[31];
-    _out[32 * _ld] = _blk_out[32];
-    _out[33 * _ld] = _blk_out[33];
-}
-
-/* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_line_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
-{
-    eval_line_terms(q, eta, c, p, out, 1);
-}
-
-/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
-NHGEN_CLONES
-static void block_line_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
-{
-    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_line_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
-}
-
-void wmr_line_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
-{
-    one_line_terms(q, eta, c, p, out);
-}
-
-void wmr_line_terms_packed(const double *restrict in, double *restrict out)
-{
-    one_line_terms(in + 0, in + 4, in + 6, in + 9, out);
-}
-
-void wmr_line_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
-{
-    double b_q[4 * NHGEN_LANES];
-    double b_eta[2 * NHGEN_LANES];
-    double b_c[3 * NHGEN_LANES];
-    double b_p[9 * NHGEN_LANES];
-    double b_out[34 * NHGEN_LANES];
-    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
-        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
-        for (size_t l = 0; l < NHGEN_LANES; ++l) {
-            /* a partial last block repeats its last state */
-            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
-            for (ptrdiff_t j = 0; j < 4; ++j)
-                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
-            for (ptrdiff_t j = 0; j < 2; ++j)
-                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
-            for (ptrdiff_t j = 0; j < 3; ++j)
-                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
-            for (ptrdiff_t j = 0; j < 9; ++j)
-                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
-        }
-        block_line_terms(b_q, b_eta, b_c, b_p, b_out);
-        for (size_t l = 0; l < nb; ++l)
-            for (size_t j = 0; j < 34; ++j)
-                out[(i0 + l) * 34 + j] = b_out[j * NHGEN_LANES + l];
-    }
-}
-
-static const nhgen_arg_meta line_terms_args_[] = {
-    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
-    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
-    {"c", 3, "A,B,C", "constants of the line outputs"},
-    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
-};
-
-static const nhgen_kernel_meta line_terms_meta_ = {
-    "line_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 4, line_terms_args_,
-    1, {34, 1}, 34, 76,
-};
-
-const nhgen_kernel_meta *wmr_line_terms_meta(void)
-{
-    return &line_terms_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -5603,210 +5095,6 @@ const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * circle_modified_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)
- * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_circle_modified_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
-{
-    /* Inputs */
-    const double x0 = _q[0 * _ld];
-    const double y0 = _q[1 * _ld];
-    const double theta_r = _q[2 * _ld];
-    const double theta_l = _q[3 * _ld];
-    const double theta_r_dot = _eta[0 * _ld];
-    const double theta_l_dot = _eta[1 * _ld];
-    const double xf = _c[0 * _ld];
-    const double yf = _c[1 * _ld];
-    const double R = _c[2 * _ld];
-    const double a1 = _c[3 * _ld];
-    const double a2 = _c[4 * _ld];
-    const double b = _p[6 * _ld];
-    const double r = _p[7 * _ld];
-    const double L = _p[8 * _ld];
-    /* Abbreviations */
-    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (58) */
-    const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = L*_tmp0;
-    const double _tmp2 = y0 - yf;
-    const double _tmp3 = _tmp1 + _tmp2;
-    const double _tmp4 = nhgen_cos(phi);
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = x0 - xf;
-    const double _tmp7 = _tmp5 + _tmp6;
-    const double _tmp8 = (1.0/2.0)*r;
-    const double _tmp9 = _tmp8*(theta_l_dot + theta_r_dot);
-    const double _tmp10 = 2*_tmp5;
-    const double _tmp11 = 2*_tmp1;
-    const double _tmp12 = 2*xf;
-    const double _tmp13 = 2*yf;
-    const double _tmp14 = (L*L) - _tmp12*x0 - _tmp13*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
-    const double _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14;
-    const double _tmp16 = (1.0/sqrt(_tmp15));
-    const double _tmp17 = L*_tmp16;
-    const double _tmp18 = theta_l_dot*y0;
-    const double _tmp19 = theta_r_dot*yf;
-    const double _tmp20 = (1.0/b);
-    const double _tmp21 = L*_tmp20;
-    const double _tmp22 = theta_r_dot*xf;
-    const double _tmp23 = theta_l_dot*xf;
-    const double _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
-    const double _tmp25 = _tmp0*_tmp8;
-    const double _tmp26 = _tmp16*_tmp25;
-    const double _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0;
-    const double _tmp28 = _tmp4*_tmp8;
-    const double _tmp29 = _tmp16*_tmp28;
-    const double _tmp30 = _tmp17*_tmp8;
-    const double _tmp31 = _tmp21*x0 - _tmp21*xf;
-    const double _tmp32 = _tmp21*y0 - _tmp21*yf;
-    const double _tmp33 = a1*a2;
-    const double _tmp34 = L*_tmp9;
-    const double _tmp35 = (1.0/(_tmp15*sqrt(_tmp15)));
-    const double _tmp36 = _tmp35*(_tmp1*_tmp6 - _tmp2*_tmp5);
-    const double _tmp37 = _tmp24*_tmp25;
-    const double _tmp38 = _tmp27*_tmp28;
-    const double _tmp39 = _tmp20*_tmp8;
-    const double _tmp40 = _tmp39*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp34*_tmp36 + _tmp36*_tmp37 + _tmp36*_tmp38);
-    const double _tmp41 = _tmp16*_tmp9;
-    const double _tmp42 = -_tmp35*_tmp7;
-    const double _tmp43 = _tmp21*theta_l_dot - _tmp21*theta_r_dot;
-    const double _tmp44 = -_tmp3*_tmp35;
-    const double _tmp45 = _tmp25*(_tmp0*_tmp41 - _tmp29*_tmp43 + _tmp34*_tmp44 + _tmp37*_tmp44 + _tmp38*_tmp44) + _tmp28*(_tmp26*_tmp43 + _tmp34*_tmp42 + _tmp37*_tmp42 + _tmp38*_tmp42 + _tmp4*_tmp41);
-    const double _tmp46 = a2*b;
-    const double _tmp47 = _tmp33*b;
-    const double _tmp48 = _tmp1*a1;
-    const double _tmp49 = _tmp5*a1;
-    const double _tmp50 = _tmp4*_tmp46;
-    const double _tmp51 = _tmp0*_tmp46;
-    const double _tmp52 = _tmp4*_tmp47;
-    const double _tmp53 = _tmp0*_tmp47;
-    const double _tmp54 = 2*x0;
-    const double _tmp55 = 2*y0;
-    const double _tmp56 = _tmp39*(L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp48*y0 - _tmp49*x0 - _tmp50*y0 - _tmp51*xf - _tmp52*yf - _tmp53*x0);
-    const double _tmp57 = _tmp39*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp54 - _tmp13*_tmp5);
-    /* Outputs */
-    double _blk_out[29] = {0.0};
-    _blk_out[0] = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
-    _blk_out[1] = _tmp8*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp9*a1;
-    _blk_out[2] = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29;
-    _blk_out[3] = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30;
-    _blk_out[4] = _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30;
-    _blk_out[5] = _tmp8*(-_tmp33 + a1 + a2);
-    _blk_out[6] = _tmp8*(_tmp33 + a1 - a2);
-    _blk_out[7] = theta_l_dot*(-_tmp40 + _tmp45) + theta_r_dot*(_tmp40 + _tmp45);
-    _blk_out[9] = r;
-    _blk_out[10] = -L*_tmp46 + L*_tmp47 - _tmp48*x0 + _tmp48*xf + _tmp49*y0 - _tmp49*yf - _tmp50*x0 + _tmp50*xf - _tmp51*y0 + _tmp51*yf + _tmp52*x0 - _tmp52*xf + _tmp53*y0 - _tmp53*yf;
-    _blk_out[11] = b;
-    _blk_out[12] = -_tmp1*_tmp13 + _tmp1*_tmp55 - _tmp12*_tmp5 + _tmp14 + _tmp5*_tmp54;
-    _blk_out[17] = _tmp4*a1*a2*b - _tmp48 - _tmp50;
-    _blk_out[18] = _tmp49 - _tmp51 + _tmp53;
-    _blk_out[19] = _tmp56;
-    _blk_out[20] = -_tmp56;
-    _blk_out[25] = _tmp10 - _tmp12 + _tmp54;
-    _blk_out[26] = _tmp11 - _tmp13 + _tmp55;
-    _blk_out[27] = _tmp57;
-    _blk_out[28] = -_tmp57;
-    /* Total ops: 287 */
-    _out[0 * _ld] = _blk_out[0];
-    _out[1 * _ld] = _blk_out[1];
-    _out[2 * _ld] = _blk_out[2];
-    _out[3 * _ld] = _blk_out[3];
-    _out[4 * _ld] = _blk_out[4];
-    _out[5 * _ld] = _blk_out[5];
-    _out[6 * _ld] = _blk_out[6];
-    _out[7 * _ld] = _blk_out[7];
-    _out[8 * _ld] = _blk_out[8];
-    _out[9 * _ld] = _blk_out[9];
-    _out[10 * _ld] = _blk_out[10];
-    _out[11 * _ld] = _blk_out[11];
-    _out[12 * _ld] = _blk_out[12];
-    _out[13 * _ld] = _blk_out[13];
-    _out[14 * _ld] = _blk_out[14];
-    _out[15 * _ld] = _blk_out[15];
-    _out[16 * _ld] = _blk_out[16];
-    _out[17 * _ld] = _blk_out[17];
-    _out[18 * _ld] = _blk_out[18];
-    _out[19 * _ld] = _blk_out[19];
-    _out[20 * _ld] = _blk_out[20];
-    _out[21 * _ld] = _blk_out[21];
-    _out[22 * _ld] = _blk_out[22];
-    _out[23 * _ld] = _blk_out[23];
-    _out[24 * _ld] = _blk_out[24];
-    _out[25 * _ld] = _blk_out[25];
-    _out[26 * _ld] = _blk_out[26];
-    _out[27 * _ld] = _blk_out[27];
-    _out[28 * _ld] = _blk_out[28];
-}
-
-/* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_circle_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
-{
-    eval_circle_modified_terms(q, eta, c, p, out, 1);
-}
-
-/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
-NHGEN_CLONES
-static void block_circle_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
-{
-    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_circle_modified_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
-}
-
-void wmr_circle_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
-{
-    one_circle_modified_terms(q, eta, c, p, out);
-}
-
-void wmr_circle_modified_terms_packed(const double *restrict in, double *restrict out)
-{
-    one_circle_modified_terms(in + 0, in + 4, in + 6, in + 11, out);
-}
-
-void wmr_circle_modified_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
-{
-    double b_q[4 * NHGEN_LANES];
-    double b_eta[2 * NHGEN_LANES];
-    double b_c[5 * NHGEN_LANES];
-    double b_p[9 * NHGEN_LANES];
-    double b_out[29 * NHGEN_LANES];
-    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
-        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
-        for (size_t l = 0; l < NHGEN_LANES; ++l) {
-            /* a partial last block repeats its last state */
-            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
-            for (ptrdiff_t j = 0; j < 4; ++j)
-                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
-            for (ptrdiff_t j = 0; j < 2; ++j)
-                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
-            for (ptrdiff_t j = 0; j < 5; ++j)
-                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
-            for (ptrdiff_t j = 0; j < 9; ++j)
-                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
-        }
-        block_circle_modified_terms(b_q, b_eta, b_c, b_p, b_out);
-        for (size_t l = 0; l < nb; ++l)
-            for (size_t j = 0; j < 29; ++j)
-                out[(i0 + l) * 29 + j] = b_out[j * NHGEN_LANES + l];
-    }
-}
-
-static const nhgen_arg_meta circle_modified_terms_args_[] = {
-    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
-    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
-    {"c", 5, "xf,yf,R,a1,a2", "constants of the circle_modified outputs"},
-    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
-};
-
-static const nhgen_kernel_meta circle_modified_terms_meta_ = {
-    "circle_modified_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 4, circle_modified_terms_args_,
-    1, {29, 1}, 29, 287,
-};
-
-const nhgen_kernel_meta *wmr_circle_modified_terms_meta(void)
-{
-    return &circle_modified_terms_meta_;
-}
-
-/* ---------------------------------------------------------------------------------------
  * circle_modified_law: path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_circle_modified_law(const double *_q, const double *_eta, const double *_c, const double *_g, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -6862,173 +6150,6 @@ const nhgen_kernel_meta *wmr_line_modified_det_factors_D_q_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
- * line_modified_terms: what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)
- * ------------------------------------------------------------------------------------- */
-NHGEN_INLINE void eval_line_modified_terms(const double *_q, const double *_eta, const double *_c, const double *_p, double *_out, const ptrdiff_t _ld)
-{
-    /* Inputs */
-    const double x0 = _q[0 * _ld];
-    const double y0 = _q[1 * _ld];
-    const double theta_r = _q[2 * _ld];
-    const double theta_l = _q[3 * _ld];
-    const double theta_r_dot = _eta[0 * _ld];
-    const double theta_l_dot = _eta[1 * _ld];
-    const double A = _c[0 * _ld];
-    const double B = _c[1 * _ld];
-    const double C = _c[2 * _ld];
-    const double a1 = _c[3 * _ld];
-    const double a2 = _c[4 * _ld];
-    const double b = _p[6 * _ld];
-    const double r = _p[7 * _ld];
-    const double L = _p[8 * _ld];
-    /* Abbreviations */
-    const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (27) */
-    const double _tmp0 = (A*A) + (B*B);
-    const double _tmp1 = (1.0/sqrt(_tmp0));
-    const double _tmp2 = nhgen_cos(phi);
-    const double _tmp3 = L*_tmp2;
-    const double _tmp4 = nhgen_sin(phi);
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = A*theta_l_dot;
-    const double _tmp8 = A*theta_r_dot;
-    const double _tmp9 = B*theta_r_dot;
-    const double _tmp10 = (1.0/b);
-    const double _tmp11 = L*_tmp10;
-    const double _tmp12 = B*theta_l_dot;
-    const double _tmp13 = -_tmp11*_tmp12 + _tmp11*_tmp9 + _tmp7 + _tmp8;
-    const double _tmp14 = _tmp1*_tmp6;
-    const double _tmp15 = _tmp14*_tmp2;
-    const double _tmp16 = _tmp11*_tmp7 - _tmp11*_tmp8 + _tmp12 + _tmp9;
-    const double _tmp17 = _tmp14*_tmp4;
-    const double _tmp18 = B*_tmp11;
-    const double _tmp19 = A*_tmp11;
-    const double _tmp20 = a1*a2;
-    const double _tmp21 = (1.0/2.0)*_tmp1*_tmp16*_tmp2*r - _tmp13*_tmp17;
-    const double _tmp22 = _tmp10*_tmp6;
-    const double _tmp23 = _tmp5*a1;
-    const double _tmp24 = a2*b;
-    const double _tmp25 = B*_tmp24;
-    const double _tmp26 = _tmp22*(-A*_tmp20*_tmp4*b - A*_tmp3*a1 + A*_tmp4*a2*b + B*_tmp2*a1*a2*b - B*_tmp23 - _tmp2*_tmp25);
-    /* Outputs */
-    double _blk_out[29] = {0.0};
-    _blk_out[0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C);
-    _blk_out[1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp13*_tmp15 + _tmp16*_tmp17;
-    _blk_out[3] = _tmp15*(A + _tmp18) + _tmp17*(B - _tmp19);
-    _blk_out[4] = _tmp15*(A - _tmp18) + _tmp17*(B + _tmp19);
-    _blk_out[5] = _tmp6*(-_tmp20 + a1 + a2);
-    _blk_out[6] = _tmp6*(_tmp20 + a1 - a2);
-    _blk_out[7] = (1.0/2.0)*_tmp10*_tmp21*r*theta_r_dot - _tmp21*_tmp22*theta_l_dot;
-    _blk_out[9] = r;
-    _blk_out[10] = -A*_tmp2*_tmp24 + A*_tmp2*a1*a2*b - A*_tmp23 + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp25*_tmp4;
-    _blk_out[11] = b;
-    _blk_out[12] = _tmp0;
-    _blk_out[19] = _tmp26;
-    _blk_out[20] = -_tmp26;
-    /* Total ops: 126 */
-    _out[0 * _ld] = _blk_out[0];
-    _out[1 * _ld] = _blk_out[1];
-    _out[2 * _ld] = _blk_out[2];
-    _out[3 * _ld] = _blk_out[3];
-    _out[4 * _ld] = _blk_out[4];
-    _out[5 * _ld] = _blk_out[5];
-    _out[6 * _ld] = _blk_out[6];
-    _out[7 * _ld] = _blk_out[7];
-    _out[8 * _ld] = _blk_out[8];
-    _out[9 * _ld] = _blk_out[9];
-    _out[10 * _ld] = _blk_out[10];
-    _out[11 * _ld] = _blk_out[11];
-    _out[12 * _ld] = _blk_out[12];
-    _out[13 * _ld] = _blk_out[13];
-    _out[14 * _ld] = _blk_out[14];
-    _out[15 * _ld] = _blk_out[15];
-    _out[16 * _ld] = _blk_out[16];
-    _out[17 * _ld] = _blk_out[17];
-    _out[18 * _ld] = _blk_out[18];
-    _out[19 * _ld] = _blk_out[19];
-    _out[20 * _ld] = _blk_out[20];
-    _out[21 * _ld] = _blk_out[21];
-    _out[22 * _ld] = _blk_out[22];
-    _out[23 * _ld] = _blk_out[23];
-    _out[24 * _ld] = _blk_out[24];
-    _out[25 * _ld] = _blk_out[25];
-    _out[26 * _ld] = _blk_out[26];
-    _out[27 * _ld] = _blk_out[27];
-    _out[28 * _ld] = _blk_out[28];
-}
-
-/* one state: the body compiled once, shared by the single, packed and stepper calls */
-static void one_line_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
-{
-    eval_line_modified_terms(q, eta, c, p, out, 1);
-}
-
-/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
-NHGEN_CLONES
-static void block_line_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
-{
-    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
-        eval_line_modified_terms(q + l, eta + l, c + l, p + l, out + l, NHGEN_LANES);
-}
-
-void wmr_line_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out)
-{
-    one_line_modified_terms(q, eta, c, p, out);
-}
-
-void wmr_line_modified_terms_packed(const double *restrict in, double *restrict out)
-{
-    one_line_modified_terms(in + 0, in + 4, in + 6, in + 11, out);
-}
-
-void wmr_line_modified_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
-{
-    double b_q[4 * NHGEN_LANES];
-    double b_eta[2 * NHGEN_LANES];
-    double b_c[5 * NHGEN_LANES];
-    double b_p[9 * NHGEN_LANES];
-    double b_out[29 * NHGEN_LANES];
-    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
-        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
-        for (size_t l = 0; l < NHGEN_LANES; ++l) {
-            /* a partial last block repeats its last state */
-            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
-            for (ptrdiff_t j = 0; j < 4; ++j)
-                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
-            for (ptrdiff_t j = 0; j < 2; ++j)
-                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
-            for (ptrdiff_t j = 0; j < 5; ++j)
-                b_c[j * NHGEN_LANES + (ptrdiff_t)l] = c[i * c_stride + j];
-            for (ptrdiff_t j = 0; j < 9; ++j)
-                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
-        }
-        block_line_modified_terms(b_q, b_eta, b_c, b_p, b_out);
-        for (size_t l = 0; l < nb; ++l)
-            for (size_t j = 0; j < 29; ++j)
-                out[(i0 + l) * 29 + j] = b_out[j * NHGEN_LANES + l];
-    }
-}
-
-static const nhgen_arg_meta line_modified_terms_args_[] = {
-    {"q", 4, "x0,y0,theta_r,theta_l", "generalized coordinates"},
-    {"eta", 2, "theta_r_dot,theta_l_dot", "independent speeds, q' = S(q) eta"},
-    {"c", 5, "A,B,C,a1,a2", "constants of the line_modified outputs"},
-    {"p", 9, "m_c,m_w,I_c,I_w,I_m,d,b,r,L", "model parameters"},
-};
-
-static const nhgen_kernel_meta line_modified_terms_meta_ = {
-    "line_modified_terms", "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", 4, line_modified_terms_args_,
-    1, {29, 1}, 29, 126,
-};
-
-const nhgen_kernel_meta *wmr_line_modified_terms_meta(void)
-{
-    return &line_modified_terms_meta_;
-}
-
-/* ---------------------------------------------------------------------------------------
  * line_modified_law: path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_line_modified_law(const double *_q, const double *_eta, const double *_c, const double *_g, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -7416,7 +6537,6 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &lookahead_det_decoupling_meta_,
     &lookahead_det_factors_meta_,
     &lookahead_det_factors_D_q_meta_,
-    &lookahead_terms_meta_,
     &lookahead_linearizing_torque_meta_,
     &circle_output_meta_,
     &circle_decoupling_meta_,
@@ -7424,7 +6544,6 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &circle_det_decoupling_meta_,
     &circle_det_factors_meta_,
     &circle_det_factors_D_q_meta_,
-    &circle_terms_meta_,
     &circle_law_meta_,
     &circle_linearizing_torque_meta_,
     &line_output_meta_,
@@ -7433,7 +6552,6 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &line_det_decoupling_meta_,
     &line_det_factors_meta_,
     &line_det_factors_D_q_meta_,
-    &line_terms_meta_,
     &line_law_meta_,
     &line_linearizing_torque_meta_,
     &circle_modified_output_meta_,
@@ -7442,7 +6560,6 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &circle_modified_det_decoupling_meta_,
     &circle_modified_det_factors_meta_,
     &circle_modified_det_factors_D_q_meta_,
-    &circle_modified_terms_meta_,
     &circle_modified_law_meta_,
     &circle_modified_linearizing_torque_meta_,
     &line_modified_output_meta_,
@@ -7451,7 +6568,6 @@ static const nhgen_kernel_meta *const kernel_table_[WMR_N_KERNELS] = {
     &line_modified_det_decoupling_meta_,
     &line_modified_det_factors_meta_,
     &line_modified_det_factors_D_q_meta_,
-    &line_modified_terms_meta_,
     &line_modified_law_meta_,
     &line_modified_linearizing_torque_meta_,
 };
@@ -7607,8 +6723,17 @@ void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff
  * PF_MARGIN of its threshold), is not applied: the row stops there with why[i] saying
  * which test (PF_STOP_*), and the runtime takes that instant itself, exactly as without the
  * stepper (runtime/controllers/stepper.py). Every `every`-th instant is recorded as
- * [x, tau, diagnostics] in rec (n, cap, PF_NREC); `last` holds the latest instant applied.
- * Memory is field-major (PF_NF, n), fields PF_M_*; settings (n, PF_NS), PF_S_*.
+ * [x, tau, diagnostics] in rec (n, cap, PF_NREC; rec NULL: none); `last` (NULL: not kept)
+ * holds the latest instant applied. With `track` the metrics of runtime/metrics.py:Tracker
+ * are accumulated per row (PF_T_*), and a row beyond the batch's distance bound stops (far).
+ * Memory is field-major (PF_NF, mem_ld), fields PF_M_*; settings (n, PF_NS), PF_S_*.
+ *
+ * Eight rows or more go through a lane block (pf_run_block): NHGEN_LANES rows stored
+ * entry-major, the generated kernels (observables, <family>_law, RK4 of forward_dynamics)
+ * called once per instant for the whole block -- the loops the compiler vectorizes across
+ * the rows, with the same bits as the one-row call (same operations, no FMA contraction) --
+ * and the tests taken lane by lane; a lane whose row stops takes the next row. Fewer rows
+ * go one at a time (pf_run_one, the same code with one lane).
  * ------------------------------------------------------------------------------------- */
 enum {
     PF_M_segment = 0,
@@ -7665,6 +6790,7 @@ enum {
     PF_STOP_torque = 6,
     PF_STOP_non_finite = 7,
     PF_STOP_full = 8,
+    PF_STOP_far = 9,
     PF_NREC = 21
 };
 
@@ -7722,185 +6848,637 @@ static double pf_past_end(const double *s, const double px, const double py)
     return (m - gap) * s[PF_S_end6] - s[PF_S_end7];
 }
 
-typedef void (*pf_law_fn)(const double *restrict, const double *restrict, const double *restrict,
-                          const double *restrict, const double *restrict, double *restrict);
+/* Where each family's law kernel puts its blocks (family index: 2 line? + modified?). */
+static const int PF_Y1[4] = {0, 0, 0, 0};
+static const int PF_Y2[4] = {1, 1, 1, 1};
+static const int PF_Y1D[4] = {2, 2, 2, 2};
+static const int PF_V[4] = {3, 3, 3, 3};
+static const int PF_DET[4] = {7, 7, 7, 7};
+static const int PF_COND[4] = {8, 8, 8, 8};
+static const int PF_FAC[4] = {9, 9, 9, 9};
+static const int PF_NFAC[4] = {1, 1, 1, 1};
+static const int PF_TAU[4] = {10, 10, 10, 10};
 
-size_t wmr_path_following_run(size_t n, double *restrict x, double *restrict mem,
-                                  const double *restrict pc, const double *restrict pp,
-                                  const double *restrict set, long *restrict k, long kend,
-                                  double h, long substeps, long every, double *restrict rec,
-                                  long cap, long *restrict nrec, double *restrict last,
-                                  int *restrict why)
+/* The metrics of runtime/metrics.py:Tracker accumulated over the instants applied, per row
+   (track, (n, PF_NT)): inputs sd, ss (settle distance and speed), y2d, dmax (the batch's
+   distance bound), then the tracker's row fields. */
+enum {
+    PF_T_sd = 0,
+    PF_T_ss = 1,
+    PF_T_y2d = 2,
+    PF_T_dmax = 3,
+    PF_T_last_bad = 4,
+    PF_T_last_ok = 5,
+    PF_T_peak = 6,
+    PF_T_last_y1 = 7,
+    PF_T_last_ev = 8,
+    PF_T_proj_sum = 9,
+    PF_T_proj_cnt = 10,
+    PF_T_samples = 11,
+    PF_NT = 12
+};
+/* runtime/metrics.py:Tracker.add_many for one instant kk of one row: settled, the last
+   unsettled instant, peak |tau|, the last errors, the samples and, in the tail, the heading
+   projection. */
+static void pf_track(double *restrict tr, const long kk, const long tail_from, const double y1,
+                     const double ev, const double peak, const double proj)
 {
-    size_t stopped = 0;
+    const int ok = fabs(y1) < tr[PF_T_sd] && fabs(ev) < tr[PF_T_ss];
+    tr[PF_T_last_ok] = ok ? 1.0 : 0.0;
+    if (!ok && (double)kk > tr[PF_T_last_bad])
+        tr[PF_T_last_bad] = (double)kk;
+    if (peak > tr[PF_T_peak])
+        tr[PF_T_peak] = peak;
+    tr[PF_T_last_y1] = y1;
+    tr[PF_T_last_ev] = ev;
+    tr[PF_T_samples] += 1.0;
+    if (kk >= tail_from) {
+        tr[PF_T_proj_sum] += proj;
+        tr[PF_T_proj_cnt] += 1.0;
+    }
+}
+
+static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
+        double *restrict x, double *restrict mem, const double *restrict pc,
+        const double *restrict pp, const double *restrict set, long *restrict k,
+        const long kend, const double h, const long substeps, const long every,
+        double *restrict rec, const long cap, long *restrict nrec, double *restrict last,
+        int *restrict why, double *restrict track, const long tail_from)
+{
+    enum { L = 1, NX = WMR_NX, NQ = WMR_NQ, NP = WMR_NP,
+           NTAU = WMR_NTAU, NOB = 14, W = 12 };
     const double hsub = h / (double)substeps;
-    for (size_t i = 0; i < n; ++i) {
-        double *xi = x + i * WMR_NX;
-        const double *pci = pc + i * WMR_NP, *ppi = pp + i * WMR_NP;
-        const double *s = set + i * PF_NS;
-        const double g[4] = {s[PF_S_k1], s[PF_S_k2], s[PF_S_k3], s[PF_S_y2d]};
-        const int gen = s[PF_S_gen] != 0.0, mod = s[PF_S_mod] != 0.0;
-        double m[PF_NF];
-        for (ptrdiff_t f = 0; f < PF_NF; ++f)
-            m[f] = mem[f * (ptrdiff_t)n + (ptrdiff_t)i];
-        int stop = PF_STOP_end;
-        for (; k[i] < kend; ++k[i]) {
-            const int keep = (k[i] % every) == 0;
-            if (keep && nrec[i] >= cap) {
-                stop = PF_STOP_full;
-                break;
+    double bx[NX * L], bxn[NX * L], bpc[NP * L], bpp[NP * L], bg[4 * L], bc[5 * L] = {0.0};
+    double btau[NTAU * L] = {0.0}, ob[NOB * L], obp[NOB * L], law[4][W * L];
+    double m[PF_NF * L], sigma[L] = {0.0}, a1[L] = {0.0}, a2[L] = {0.0}, y1d[L] = {0.0};
+    double mt[3 * L] = {0.0}, tg[4 * L] = {0.0};
+    const double *s[L];
+    size_t row[L], next = i0, stopped = 0;
+    long kk[L];
+    int act[L], stop[L], fam[L], same[L], tg_ok[L];
+#define PF_LOAD(l_, i_)                                                             \
+    do {                                                                            \
+        const ptrdiff_t ln = (l_);                                                  \
+        const size_t in = (i_);                                                     \
+        row[ln] = in;                                                               \
+        s[ln] = set + in * PF_NS;                                                   \
+        for (ptrdiff_t j = 0; j < NX; ++j)                                          \
+            bx[j * L + ln] = x[in * NX + j];                                        \
+        for (ptrdiff_t j = 0; j < NP; ++j) {                                        \
+            bpc[j * L + ln] = pc[in * NP + j];                                      \
+            bpp[j * L + ln] = pp[in * NP + j];                                      \
+        }                                                                           \
+        for (ptrdiff_t j = 0; j < 4; ++j)                                           \
+            bg[j * L + ln] = s[ln][PF_S_k1 + j]; /* k1, k2, k3, y2d */              \
+        for (ptrdiff_t f = 0; f < PF_NF; ++f)                                       \
+            m[f * L + ln] = mem[f * ld + (ptrdiff_t)in];                            \
+        kk[ln] = k[in];                                                             \
+        same[ln] = memcmp(pc + in * NP, pp + in * NP, NP * sizeof(double)) == 0;    \
+        stop[ln] = PF_STOP_end;                                                     \
+        fam[ln] = 0;                                                                \
+        tg_ok[ln] = 0;                                                              \
+    } while (0)
+    for (ptrdiff_t l = 0; l < L; ++l) {  /* a copy of the first row until a lane takes one */
+        PF_LOAD(l, i0);
+        act[l] = 0;
+    }
+    int held[L] = {0};
+    for (;;) {
+        /* a lane whose row stopped hands it back and takes the next row that has instants
+           left (a row at kend already is left as it is, why = end) */
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (act[l])
+                continue;
+            if (held[l]) {
+                const size_t i = row[l];
+                for (ptrdiff_t j = 0; j < NX; ++j)
+                    x[i * NX + j] = bx[j * L + l];
+                for (ptrdiff_t f = 0; f < PF_NF; ++f)
+                    mem[f * ld + (ptrdiff_t)i] = m[f * L + l];
+                k[i] = kk[l];
+                why[i] = stop[l];
+                stopped += stop[l] != PF_STOP_end;
+                held[l] = 0;
             }
-            const double *q = xi, *eta = xi + WMR_NQ;
-            double ob[14];
-            one_observables(q, eta, pci, ob);
-            const double phi = ob[0];
-            const double px = ob[8], py = ob[8 + 1];
-            const int T = m[PF_M_temp] == 1.0;
-            double sigma = m[PF_M_sigma];
-            if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
-                const double s_new = pf_mod2pi(m[PF_M_ts] * (m[PF_M_t_angle]
-                                                - atan2(py - m[PF_M_ty], px - m[PF_M_tx])));
-                if (s_new <= s[PF_S_hand_back] + PF_MARGIN || s_new - sigma > PF_PI - PF_MARGIN) {
-                    stop = PF_STOP_hand_back;
-                    break;
+            for (; next < i1 && !held[l]; ++next) {
+                if (k[next] >= kend) {
+                    why[next] = PF_STOP_end;
+                    continue;
                 }
-                sigma = s_new;
-            } else if (s[PF_S_end_kind] != 0.0
-                       && pf_past_end(s, px, py) >= -PF_MARGIN * (1.0 + s[PF_S_end7])) {
-                stop = PF_STOP_segment;
-                break;
+                PF_LOAD(l, next);
+                held[l] = act[l] = 1;
             }
-            const double desired[5] = {m[PF_M_dk], m[PF_M_da], m[PF_M_db], m[PF_M_dc], m[PF_M_dd]};
-            double y1d, xix, xiy;
-            pf_project(desired, px, py, &y1d, &xix, &xiy);
-            if (!T && gen && !(fabs(y1d) <= m[PF_M_dthr] * (1.0 - PF_MARGIN))) {
-                stop = PF_STOP_trigger;
-                break;
+        }
+#undef PF_LOAD
+        int live = 0, present = 0, other = 0;
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            live |= act[l];
+            other |= act[l] && !same[l];
+        }
+        if (!live)
+            break;
+        one_observables(bx, bx + NQ * L, bpc, ob);
+        if (track && other)  /* the plant's observables, where its parameters differ */
+            one_observables(bx, bx + NQ * L, bpp, obp);
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+#define PF_HALT(code) { stop[l] = (code); act[l] = 0; continue; }
+#define PF_M(f) m[PF_M_##f * L + l]
+#define PF_OB(j) ob[(j) * L + l]
+            const double *sl = s[l];
+            if (rec && (kk[l] % every) == 0 && nrec[row[l]] >= cap)
+                PF_HALT(PF_STOP_full)
+            const double phi = PF_OB(0);
+            const double px = PF_OB(8), py = PF_OB(8 + 1);
+            const int T = PF_M(temp) == 1.0;
+            sigma[l] = PF_M(sigma);
+            if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
+                const double s_new = pf_mod2pi(PF_M(ts) * (PF_M(t_angle)
+                                                - atan2(py - PF_M(ty), px - PF_M(tx))));
+                if (s_new <= sl[PF_S_hand_back] + PF_MARGIN || s_new - sigma[l] > PF_PI - PF_MARGIN)
+                    PF_HALT(PF_STOP_hand_back)
+                sigma[l] = s_new;
+            } else if (sl[PF_S_end_kind] != 0.0
+                       && pf_past_end(sl, px, py) >= -PF_MARGIN * (1.0 + sl[PF_S_end7])) {
+                PF_HALT(PF_STOP_segment)
             }
-            const double active[5] = {T ? 0.0 : m[PF_M_dk], T ? m[PF_M_tx] : m[PF_M_da],
-                                      T ? m[PF_M_ty] : m[PF_M_db], T ? m[PF_M_tR] : m[PF_M_dc],
-                                      T ? m[PF_M_ts] : m[PF_M_dd]};
-            double a1 = m[PF_M_a1], a2 = m[PF_M_a2];
+            const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
+            double xix, xiy;
+            pf_project(desired, px, py, &y1d[l], &xix, &xiy);
+            if (!T && sl[PF_S_gen] != 0.0 && !(fabs(y1d[l]) <= PF_M(dthr) * (1.0 - PF_MARGIN)))
+                PF_HALT(PF_STOP_trigger)
+            const double active[5] = {T ? 0.0 : PF_M(dk), T ? PF_M(tx) : PF_M(da),
+                                      T ? PF_M(ty) : PF_M(db), T ? PF_M(tR) : PF_M(dc),
+                                      T ? PF_M(ts) : PF_M(dd)};
+            const int mod = sl[PF_S_mod] != 0.0;
+            a1[l] = PF_M(a1);
+            a2[l] = PF_M(a2);
+            tg_ok[l] = 0;
             if (mod) {  /* a1 at the axle's closest point, a2 at the look-ahead point's */
                 const double ux = cos(phi), uy = sin(phi);
                 double d0, x0x, x0y;
-                pf_project(active, ob[6], ob[6 + 1], &d0, &x0x, &x0y);
-                a1 = 0.5 * (1.0 + x0x * ux + x0y * uy);
-                if (a1 < s[PF_S_a1_min])
-                    a1 = s[PF_S_a1_min];
+                pf_project(active, PF_OB(6), PF_OB(6 + 1), &d0, &x0x, &x0y);
+                a1[l] = 0.5 * (1.0 + x0x * ux + x0y * uy);
+                /* on the desired path, the tangent at the axle and the heading the tracker's
+                   projection takes (below) */
+                tg_ok[l] = !T;
+                tg[0 * L + l] = x0x;
+                tg[1 * L + l] = x0y;
+                tg[2 * L + l] = ux;
+                tg[3 * L + l] = uy;
+                if (a1[l] < sl[PF_S_a1_min])
+                    a1[l] = sl[PF_S_a1_min];
                 if (T)
                     pf_project(active, px, py, &d0, &xix, &xiy);
                 const double cross = ux * xiy - uy * xix;
-                if (fabs(cross) < PF_MARGIN) {
-                    stop = PF_STOP_turn_side;
-                    break;
-                }
-                a2 = cross >= 0.0 ? 1.0 : -1.0;
+                if (fabs(cross) < PF_MARGIN)
+                    PF_HALT(PF_STOP_turn_side)
+                a2[l] = cross >= 0.0 ? 1.0 : -1.0;
             }
-            const int line = !T && m[PF_M_dk] == 1.0;
+            const int line = !T && PF_M(dk) == 1.0;
             /* runtime/paths.py:kernel_constants, then a1, a2 */
-            const double c[5] = {line ? -active[4] : active[1], line ? active[3] : active[2],
-                                 line ? active[4] * active[1] - active[3] * active[2] : active[3],
-                                 a1, a2};
-            double out[12];
-            int fam = (line ? 2 : 0) + (mod ? 1 : 0);
-            switch (fam) {
-            case 0:
-                one_circle_law(q, eta, c, g, pci, out);
-                break;
-            case 1:
-                one_circle_modified_law(q, eta, c, g, pci, out);
-                break;
-            case 2:
-                one_line_law(q, eta, c, g, pci, out);
-                break;
-            case 3:
-                one_line_modified_law(q, eta, c, g, pci, out);
-                break;
-            }
-            static const int Y1[4] = {0, 0, 0, 0};
-            static const int Y2[4] = {1, 1, 1, 1};
-            static const int Y1D[4] = {2, 2, 2, 2};
-            static const int V[4] = {3, 3, 3, 3};
-            static const int DET[4] = {7, 7, 7, 7};
-            static const int COND[4] = {8, 8, 8, 8};
-            static const int FAC[4] = {9, 9, 9, 9};
-            static const int NFAC[4] = {1, 1, 1, 1};
-            static const int TAU[4] = {10, 10, 10, 10};
-            const double det = out[DET[fam]], cond = out[COND[fam]];
+            bc[0 * L + l] = line ? -active[4] : active[1];
+            bc[1 * L + l] = line ? active[3] : active[2];
+            bc[2 * L + l] = line ? active[4] * active[1] - active[3] * active[2] : active[3];
+            bc[3 * L + l] = a1[l];
+            bc[4 * L + l] = a2[l];
+            fam[l] = (line ? 2 : 0) + (mod ? 1 : 0);
+            present |= 1 << fam[l];
+#undef PF_OB
+        }
+        if (present & (1 << 0))
+            one_circle_law(bx, bx + NQ * L, bc, bg, bpc, law[0]);
+        if (present & (1 << 1))
+            one_circle_modified_law(bx, bx + NQ * L, bc, bg, bpc, law[1]);
+        if (present & (1 << 2))
+            one_line_law(bx, bx + NQ * L, bc, bg, bpc, law[2]);
+        if (present & (1 << 3))
+            one_line_modified_law(bx, bx + NQ * L, bc, bg, bpc, law[3]);
+        live = 0;
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+            const double *sl = s[l];
+            const double *out = law[fam[l]];
+#define PF_OUT(j) out[(j) * L + l]
+            const double det = PF_OUT(PF_DET[fam[l]]), cond = PF_OUT(PF_COND[fam[l]]);
             double smin = INFINITY;
-            for (int j = 0; j < NFAC[fam]; ++j) {
-                double f = out[FAC[fam] + j];
+            for (int j = 0; j < PF_NFAC[fam[l]]; ++j) {
+                double f = PF_OUT(PF_FAC[fam[l]] + j);
                 if (f != f)
                     f = 0.0;  /* 0/0 and inf/inf: vanished (runtime/singularity.py) */
                 if (f < smin)
                     smin = f;
             }
             /* runtime/singularity.py:SingularityMonitor.codes, with the margin */
-            const double dp = m[PF_M_det_prev];
+            const double dp = PF_M(det_prev);
             const int crossed = dp == dp && dp != 0.0 && ((det > 0.0) != (dp > 0.0));
             if (!(det - det == 0.0) || det == 0.0 || crossed
-                || !(cond <= s[PF_S_cond_max] * (1.0 - PF_MARGIN))
-                || !(smin >= s[PF_S_factor_min] * (1.0 + PF_MARGIN))) {
-                stop = PF_STOP_monitor;
-                break;
-            }
-            const double *tau = out + TAU[fam];
+                || !(cond <= sl[PF_S_cond_max] * (1.0 - PF_MARGIN))
+                || !(smin >= sl[PF_S_factor_min] * (1.0 + PF_MARGIN)))
+                PF_HALT(PF_STOP_monitor)
             int big = 0;
-            for (int j = 0; j < WMR_NTAU; ++j)
-                big |= !(fabs(tau[j]) <= s[PF_S_torque_max] * (1.0 - PF_MARGIN));
-            if (big) {
-                stop = PF_STOP_torque;
-                break;
+            double peak = 0.0;
+            for (ptrdiff_t j = 0; j < NTAU; ++j) {
+                const double tj = PF_OUT(PF_TAU[fam[l]] + j);
+                btau[j * L + l] = tj;
+                big |= !(fabs(tj) <= sl[PF_S_torque_max] * (1.0 - PF_MARGIN));
+                peak = fabs(tj) > peak ? fabs(tj) : peak;
             }
-            double xn[WMR_NX];
-            for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-                xn[j] = xi[j];
-            for (long j = 0; j < substeps; ++j)
-                rk4_one(xn, tau, ppi, hsub);
-            if (!all_finite(xn, WMR_NX)) {
-                stop = PF_STOP_non_finite;
-                break;
+            if (big)
+                PF_HALT(PF_STOP_torque)
+#undef PF_OUT
+            if (track) {  /* runtime/metrics.py:Tracker.add, with the plant's observables */
+                const double *tr = track + row[l] * PF_NT;
+                const double *po = same[l] ? ob : obp;
+                const double ev = po[1 * L + l] - tr[PF_T_y2d];
+                double proj = 0.0;
+                if (kk[l] >= tail_from && same[l] && tg_ok[l]) {  /* as computed for a1 */
+                    proj = tg[0 * L + l] * tg[2 * L + l] + tg[1 * L + l] * tg[3 * L + l];
+                } else if (kk[l] >= tail_from) {  /* heading on the desired path's tangent at
+                                                      the axle */
+                    const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
+                    const double php = po[0 * L + l];
+                    double d0, tgx, tgy;
+                    pf_project(desired, po[6 * L + l], po[(6 + 1) * L + l],
+                               &d0, &tgx, &tgy);
+                    proj = tgx * cos(php) + tgy * sin(php);
+                }
+                mt[0 * L + l] = ev;
+                mt[1 * L + l] = peak;
+                mt[2 * L + l] = proj;
             }
-            /* the instant is applied: record it, then commit memory and state */
-            m[PF_M_sigma] = sigma;
-            m[PF_M_a1] = a1;
-            m[PF_M_a2] = a2;
-            double *r = last + i * PF_NREC;
-            for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-                r[j] = xi[j];
-            for (ptrdiff_t j = 0; j < WMR_NTAU; ++j)
-                r[WMR_NX + j] = tau[j];
-            double *dg = r + WMR_NX + WMR_NTAU;
-            dg[0] = y1d;
-            dg[1] = out[Y1[fam]];
-            dg[2] = out[Y1D[fam]];
-            dg[3] = out[Y2[fam]];
-            dg[4] = det;
-            dg[5] = cond;
-            dg[6] = m[PF_M_temp];
-            dg[7] = m[PF_M_segment];
-            dg[8] = m[PF_M_case];
-            dg[9] = a1;
-            dg[10] = a2;
-            dg[11] = out[V[fam]];
-            dg[12] = out[V[fam] + 1];
-            if (keep) {
-                double *dst = rec + ((ptrdiff_t)i * cap + nrec[i]) * PF_NREC;
+            live = 1;
+        }
+        if (!live)
+            continue;
+        for (ptrdiff_t j = 0; j < NX * L; ++j)
+            bxn[j] = bx[j];
+        for (long j = 0; j < substeps; ++j)
+            rk4_one(bxn, btau, bpp, hsub);
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+            int finite = 1;
+            for (ptrdiff_t j = 0; j < NX; ++j)
+                finite &= bxn[j * L + l] - bxn[j * L + l] == 0.0;
+            if (!finite)
+                PF_HALT(PF_STOP_non_finite)
+            /* the instant is taken: record it and its metrics, then (unless the row went
+               beyond the distance bound) commit memory and state */
+            const double *out = law[fam[l]];
+            const int fa = fam[l];
+            PF_M(sigma) = sigma[l];
+            PF_M(a1) = a1[l];
+            PF_M(a2) = a2[l];
+            double r[PF_NREC];
+            for (ptrdiff_t j = 0; j < NX; ++j)
+                r[j] = bx[j * L + l];
+            for (ptrdiff_t j = 0; j < NTAU; ++j)
+                r[NX + j] = btau[j * L + l];
+            double *dg = r + NX + NTAU;
+            dg[0] = y1d[l];
+            dg[1] = out[PF_Y1[fa] * L + l];
+            dg[2] = out[PF_Y1D[fa] * L + l];
+            dg[3] = out[PF_Y2[fa] * L + l];
+            dg[4] = out[PF_DET[fa] * L + l];
+            dg[5] = out[PF_COND[fa] * L + l];
+            dg[6] = PF_M(temp);
+            dg[7] = PF_M(segment);
+            dg[8] = PF_M(case);
+            dg[9] = a1[l];
+            dg[10] = a2[l];
+            dg[11] = out[PF_V[fa] * L + l];
+            dg[12] = out[(PF_V[fa] + 1) * L + l];
+            if (last)
+                for (ptrdiff_t j = 0; j < PF_NREC; ++j)
+                    last[row[l] * PF_NREC + j] = r[j];
+            if (rec && (kk[l] % every) == 0) {
+                double *dst = rec + ((ptrdiff_t)row[l] * cap + nrec[row[l]]) * PF_NREC;
                 for (ptrdiff_t j = 0; j < PF_NREC; ++j)
                     dst[j] = r[j];
-                nrec[i] += 1;
+                nrec[row[l]] += 1;
             }
-            m[PF_M_det_prev] = det;
-            for (ptrdiff_t j = 0; j < WMR_NX; ++j)
-                xi[j] = xn[j];
+            if (track) {
+                double *tr = track + row[l] * PF_NT;
+                pf_track(tr, kk[l], tail_from, y1d[l], mt[0 * L + l], mt[1 * L + l],
+                         mt[2 * L + l]);
+                if (!(fabs(y1d[l]) <= tr[PF_T_dmax]))  /* diverged: counted, not applied */
+                    PF_HALT(PF_STOP_far)
+            }
+            PF_M(det_prev) = dg[4];
+            for (ptrdiff_t j = 0; j < NX; ++j)
+                bx[j * L + l] = bxn[j * L + l];
+            kk[l] += 1;
+            if (kk[l] >= kend)
+                act[l] = 0;  /* stop stays PF_STOP_end */
         }
-        for (ptrdiff_t f = 0; f < PF_NF; ++f)
-            mem[f * (ptrdiff_t)n + (ptrdiff_t)i] = m[f];
-        why[i] = stop;
-        stopped += stop != PF_STOP_end;
+#undef PF_M
+#undef PF_HALT
     }
     return stopped;
+}
+
+static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
+        double *restrict x, double *restrict mem, const double *restrict pc,
+        const double *restrict pp, const double *restrict set, long *restrict k,
+        const long kend, const double h, const long substeps, const long every,
+        double *restrict rec, const long cap, long *restrict nrec, double *restrict last,
+        int *restrict why, double *restrict track, const long tail_from)
+{
+    enum { L = NHGEN_LANES, NX = WMR_NX, NQ = WMR_NQ, NP = WMR_NP,
+           NTAU = WMR_NTAU, NOB = 14, W = 12 };
+    const double hsub = h / (double)substeps;
+    double bx[NX * L], bxn[NX * L], bpc[NP * L], bpp[NP * L], bg[4 * L], bc[5 * L] = {0.0};
+    double btau[NTAU * L] = {0.0}, ob[NOB * L], obp[NOB * L], law[4][W * L];
+    double m[PF_NF * L], sigma[L] = {0.0}, a1[L] = {0.0}, a2[L] = {0.0}, y1d[L] = {0.0};
+    double mt[3 * L] = {0.0}, tg[4 * L] = {0.0};
+    const double *s[L];
+    size_t row[L], next = i0, stopped = 0;
+    long kk[L];
+    int act[L], stop[L], fam[L], same[L], tg_ok[L];
+#define PF_LOAD(l_, i_)                                                             \
+    do {                                                                            \
+        const ptrdiff_t ln = (l_);                                                  \
+        const size_t in = (i_);                                                     \
+        row[ln] = in;                                                               \
+        s[ln] = set + in * PF_NS;                                                   \
+        for (ptrdiff_t j = 0; j < NX; ++j)                                          \
+            bx[j * L + ln] = x[in * NX + j];                                        \
+        for (ptrdiff_t j = 0; j < NP; ++j) {                                        \
+            bpc[j * L + ln] = pc[in * NP + j];                                      \
+            bpp[j * L + ln] = pp[in * NP + j];                                      \
+        }                                                                           \
+        for (ptrdiff_t j = 0; j < 4; ++j)                                           \
+            bg[j * L + ln] = s[ln][PF_S_k1 + j]; /* k1, k2, k3, y2d */              \
+        for (ptrdiff_t f = 0; f < PF_NF; ++f)                                       \
+            m[f * L + ln] = mem[f * ld + (ptrdiff_t)in];                            \
+        kk[ln] = k[in];                                                             \
+        same[ln] = memcmp(pc + in * NP, pp + in * NP, NP * sizeof(double)) == 0;    \
+        stop[ln] = PF_STOP_end;                                                     \
+        fam[ln] = 0;                                                                \
+        tg_ok[ln] = 0;                                                              \
+    } while (0)
+    for (ptrdiff_t l = 0; l < L; ++l) {  /* a copy of the first row until a lane takes one */
+        PF_LOAD(l, i0);
+        act[l] = 0;
+    }
+    int held[L] = {0};
+    for (;;) {
+        /* a lane whose row stopped hands it back and takes the next row that has instants
+           left (a row at kend already is left as it is, why = end) */
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (act[l])
+                continue;
+            if (held[l]) {
+                const size_t i = row[l];
+                for (ptrdiff_t j = 0; j < NX; ++j)
+                    x[i * NX + j] = bx[j * L + l];
+                for (ptrdiff_t f = 0; f < PF_NF; ++f)
+                    mem[f * ld + (ptrdiff_t)i] = m[f * L + l];
+                k[i] = kk[l];
+                why[i] = stop[l];
+                stopped += stop[l] != PF_STOP_end;
+                held[l] = 0;
+            }
+            for (; next < i1 && !held[l]; ++next) {
+                if (k[next] >= kend) {
+                    why[next] = PF_STOP_end;
+                    continue;
+                }
+                PF_LOAD(l, next);
+                held[l] = act[l] = 1;
+            }
+        }
+#undef PF_LOAD
+        int live = 0, present = 0, other = 0;
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            live |= act[l];
+            other |= act[l] && !same[l];
+        }
+        if (!live)
+            break;
+        block_observables(bx, bx + NQ * L, bpc, ob);
+        if (track && other)  /* the plant's observables, where its parameters differ */
+            block_observables(bx, bx + NQ * L, bpp, obp);
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+#define PF_HALT(code) { stop[l] = (code); act[l] = 0; continue; }
+#define PF_M(f) m[PF_M_##f * L + l]
+#define PF_OB(j) ob[(j) * L + l]
+            const double *sl = s[l];
+            if (rec && (kk[l] % every) == 0 && nrec[row[l]] >= cap)
+                PF_HALT(PF_STOP_full)
+            const double phi = PF_OB(0);
+            const double px = PF_OB(8), py = PF_OB(8 + 1);
+            const int T = PF_M(temp) == 1.0;
+            sigma[l] = PF_M(sigma);
+            if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
+                const double s_new = pf_mod2pi(PF_M(ts) * (PF_M(t_angle)
+                                                - atan2(py - PF_M(ty), px - PF_M(tx))));
+                if (s_new <= sl[PF_S_hand_back] + PF_MARGIN || s_new - sigma[l] > PF_PI - PF_MARGIN)
+                    PF_HALT(PF_STOP_hand_back)
+                sigma[l] = s_new;
+            } else if (sl[PF_S_end_kind] != 0.0
+                       && pf_past_end(sl, px, py) >= -PF_MARGIN * (1.0 + sl[PF_S_end7])) {
+                PF_HALT(PF_STOP_segment)
+            }
+            const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
+            double xix, xiy;
+            pf_project(desired, px, py, &y1d[l], &xix, &xiy);
+            if (!T && sl[PF_S_gen] != 0.0 && !(fabs(y1d[l]) <= PF_M(dthr) * (1.0 - PF_MARGIN)))
+                PF_HALT(PF_STOP_trigger)
+            const double active[5] = {T ? 0.0 : PF_M(dk), T ? PF_M(tx) : PF_M(da),
+                                      T ? PF_M(ty) : PF_M(db), T ? PF_M(tR) : PF_M(dc),
+                                      T ? PF_M(ts) : PF_M(dd)};
+            const int mod = sl[PF_S_mod] != 0.0;
+            a1[l] = PF_M(a1);
+            a2[l] = PF_M(a2);
+            tg_ok[l] = 0;
+            if (mod) {  /* a1 at the axle's closest point, a2 at the look-ahead point's */
+                const double ux = cos(phi), uy = sin(phi);
+                double d0, x0x, x0y;
+                pf_project(active, PF_OB(6), PF_OB(6 + 1), &d0, &x0x, &x0y);
+                a1[l] = 0.5 * (1.0 + x0x * ux + x0y * uy);
+                /* on the desired path, the tangent at the axle and the heading the tracker's
+                   projection takes (below) */
+                tg_ok[l] = !T;
+                tg[0 * L + l] = x0x;
+                tg[1 * L + l] = x0y;
+                tg[2 * L + l] = ux;
+                tg[3 * L + l] = uy;
+                if (a1[l] < sl[PF_S_a1_min])
+                    a1[l] = sl[PF_S_a1_min];
+                if (T)
+                    pf_project(active, px, py, &d0, &xix, &xiy);
+                const double cross = ux * xiy - uy * xix;
+                if (fabs(cross) < PF_MARGIN)
+                    PF_HALT(PF_STOP_turn_side)
+                a2[l] = cross >= 0.0 ? 1.0 : -1.0;
+            }
+            const int line = !T && PF_M(dk) == 1.0;
+            /* runtime/paths.py:kernel_constants, then a1, a2 */
+            bc[0 * L + l] = line ? -active[4] : active[1];
+            bc[1 * L + l] = line ? active[3] : active[2];
+            bc[2 * L + l] = line ? active[4] * active[1] - active[3] * active[2] : active[3];
+            bc[3 * L + l] = a1[l];
+            bc[4 * L + l] = a2[l];
+            fam[l] = (line ? 2 : 0) + (mod ? 1 : 0);
+            present |= 1 << fam[l];
+#undef PF_OB
+        }
+        if (present & (1 << 0))
+            block_circle_law(bx, bx + NQ * L, bc, bg, bpc, law[0]);
+        if (present & (1 << 1))
+            block_circle_modified_law(bx, bx + NQ * L, bc, bg, bpc, law[1]);
+        if (present & (1 << 2))
+            block_line_law(bx, bx + NQ * L, bc, bg, bpc, law[2]);
+        if (present & (1 << 3))
+            block_line_modified_law(bx, bx + NQ * L, bc, bg, bpc, law[3]);
+        live = 0;
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+            const double *sl = s[l];
+            const double *out = law[fam[l]];
+#define PF_OUT(j) out[(j) * L + l]
+            const double det = PF_OUT(PF_DET[fam[l]]), cond = PF_OUT(PF_COND[fam[l]]);
+            double smin = INFINITY;
+            for (int j = 0; j < PF_NFAC[fam[l]]; ++j) {
+                double f = PF_OUT(PF_FAC[fam[l]] + j);
+                if (f != f)
+                    f = 0.0;  /* 0/0 and inf/inf: vanished (runtime/singularity.py) */
+                if (f < smin)
+                    smin = f;
+            }
+            /* runtime/singularity.py:SingularityMonitor.codes, with the margin */
+            const double dp = PF_M(det_prev);
+            const int crossed = dp == dp && dp != 0.0 && ((det > 0.0) != (dp > 0.0));
+            if (!(det - det == 0.0) || det == 0.0 || crossed
+                || !(cond <= sl[PF_S_cond_max] * (1.0 - PF_MARGIN))
+                || !(smin >= sl[PF_S_factor_min] * (1.0 + PF_MARGIN)))
+                PF_HALT(PF_STOP_monitor)
+            int big = 0;
+            double peak = 0.0;
+            for (ptrdiff_t j = 0; j < NTAU; ++j) {
+                const double tj = PF_OUT(PF_TAU[fam[l]] + j);
+                btau[j * L + l] = tj;
+                big |= !(fabs(tj) <= sl[PF_S_torque_max] * (1.0 - PF_MARGIN));
+                peak = fabs(tj) > peak ? fabs(tj) : peak;
+            }
+            if (big)
+                PF_HALT(PF_STOP_torque)
+#undef PF_OUT
+            if (track) {  /* runtime/metrics.py:Tracker.add, with the plant's observables */
+                const double *tr = track + row[l] * PF_NT;
+                const double *po = same[l] ? ob : obp;
+                const double ev = po[1 * L + l] - tr[PF_T_y2d];
+                double proj = 0.0;
+                if (kk[l] >= tail_from && same[l] && tg_ok[l]) {  /* as computed for a1 */
+                    proj = tg[0 * L + l] * tg[2 * L + l] + tg[1 * L + l] * tg[3 * L + l];
+                } else if (kk[l] >= tail_from) {  /* heading on the desired path's tangent at
+                                                      the axle */
+                    const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
+                    const double php = po[0 * L + l];
+                    double d0, tgx, tgy;
+                    pf_project(desired, po[6 * L + l], po[(6 + 1) * L + l],
+                               &d0, &tgx, &tgy);
+                    proj = tgx * cos(php) + tgy * sin(php);
+                }
+                mt[0 * L + l] = ev;
+                mt[1 * L + l] = peak;
+                mt[2 * L + l] = proj;
+            }
+            live = 1;
+        }
+        if (!live)
+            continue;
+        for (ptrdiff_t j = 0; j < NX * L; ++j)
+            bxn[j] = bx[j];
+        for (long j = 0; j < substeps; ++j)
+            rk4_block(bxn, btau, bpp, hsub);
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+            int finite = 1;
+            for (ptrdiff_t j = 0; j < NX; ++j)
+                finite &= bxn[j * L + l] - bxn[j * L + l] == 0.0;
+            if (!finite)
+                PF_HALT(PF_STOP_non_finite)
+            /* the instant is taken: record it and its metrics, then (unless the row went
+               beyond the distance bound) commit memory and state */
+            const double *out = law[fam[l]];
+            const int fa = fam[l];
+            PF_M(sigma) = sigma[l];
+            PF_M(a1) = a1[l];
+            PF_M(a2) = a2[l];
+            double r[PF_NREC];
+            for (ptrdiff_t j = 0; j < NX; ++j)
+                r[j] = bx[j * L + l];
+            for (ptrdiff_t j = 0; j < NTAU; ++j)
+                r[NX + j] = btau[j * L + l];
+            double *dg = r + NX + NTAU;
+            dg[0] = y1d[l];
+            dg[1] = out[PF_Y1[fa] * L + l];
+            dg[2] = out[PF_Y1D[fa] * L + l];
+            dg[3] = out[PF_Y2[fa] * L + l];
+            dg[4] = out[PF_DET[fa] * L + l];
+            dg[5] = out[PF_COND[fa] * L + l];
+            dg[6] = PF_M(temp);
+            dg[7] = PF_M(segment);
+            dg[8] = PF_M(case);
+            dg[9] = a1[l];
+            dg[10] = a2[l];
+            dg[11] = out[PF_V[fa] * L + l];
+            dg[12] = out[(PF_V[fa] + 1) * L + l];
+            if (last)
+                for (ptrdiff_t j = 0; j < PF_NREC; ++j)
+                    last[row[l] * PF_NREC + j] = r[j];
+            if (rec && (kk[l] % every) == 0) {
+                double *dst = rec + ((ptrdiff_t)row[l] * cap + nrec[row[l]]) * PF_NREC;
+                for (ptrdiff_t j = 0; j < PF_NREC; ++j)
+                    dst[j] = r[j];
+                nrec[row[l]] += 1;
+            }
+            if (track) {
+                double *tr = track + row[l] * PF_NT;
+                pf_track(tr, kk[l], tail_from, y1d[l], mt[0 * L + l], mt[1 * L + l],
+                         mt[2 * L + l]);
+                if (!(fabs(y1d[l]) <= tr[PF_T_dmax]))  /* diverged: counted, not applied */
+                    PF_HALT(PF_STOP_far)
+            }
+            PF_M(det_prev) = dg[4];
+            for (ptrdiff_t j = 0; j < NX; ++j)
+                bx[j * L + l] = bxn[j * L + l];
+            kk[l] += 1;
+            if (kk[l] >= kend)
+                act[l] = 0;  /* stop stays PF_STOP_end */
+        }
+#undef PF_M
+#undef PF_HALT
+    }
+    return stopped;
+}
+
+size_t wmr_path_following_run(size_t n, double *restrict x, double *restrict mem,
+                                  ptrdiff_t mem_ld, const double *restrict pc,
+                                  const double *restrict pp, const double *restrict set,
+                                  long *restrict k, long kend, double h, long substeps,
+                                  long every, double *restrict rec, long cap,
+                                  long *restrict nrec, double *restrict last,
+                                  int *restrict why, double *restrict track, long tail_from)
+{
+    /* a lane block for many rows (a lane takes the next row when its row stops), one row
+       at a time for fewer rows than a block */
+    if (n == 0)
+        return 0;
+    if (n >= NHGEN_LANES)
+        return pf_run_block(0, n, mem_ld, x, mem, pc, pp, set, k, kend, h, substeps, every, rec,
+                            cap, nrec, last, why, track, tail_from);
+    return pf_run_one(0, n, mem_ld, x, mem, pc, pp, set, k, kend, h, substeps, every, rec, cap,
+                      nrec, last, why, track, tail_from);
 }
 
 const char *wmr_path_following_layout(int what)
@@ -7911,9 +7489,11 @@ const char *wmr_path_following_layout(int what)
     case 1:
         return "k1,k2,k3,y2d,a1_min,gen,mod,hand_back,cond_max,factor_min,torque_max,end_kind,end1,end2,end3,end4,end5,end6,end7";
     case 2:
-        return "end,segment,hand_back,trigger,turn_side,monitor,torque,non_finite,full";
+        return "end,segment,hand_back,trigger,turn_side,monitor,torque,non_finite,full,far";
     case 3:
         return "y1,y1_active,y1_dot_active,y2_active,det_phi,cond_phi,mode,segment,case,a1,a2,v1,v2";
+    case 4:
+        return "sd,ss,y2d,dmax,last_bad,last_ok,peak,last_y1,last_ev,proj_sum,proj_cnt,samples";
     default:
         return "";
     }

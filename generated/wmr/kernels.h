@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:92cc3d93fd224c6c55102008d28eb01e63298df5787f305f78d59b2af916c44e
-// content:  sha256:a430c656a8a1d0b40dce3a06ae0ca928f526154bfe17c26bf524c2dba65e6e98
+// inputs:   sha256:b3e95d1b091ad2757003cc32b06da118dded880b0da3ae387e7c1199c1fa4b0f
+// content:  sha256:b44d69044f18b8401166b3346b9dbcfd082780f3da040c42a618278260852b6e
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -37,7 +37,7 @@ extern "C" {
 #define WMR_NTAU 2
 #define WMR_NP 9
 #define WMR_NX (WMR_NQ + WMR_NETA)
-#define WMR_N_KERNELS 58
+#define WMR_N_KERNELS 53
 
 /* nhgen-cdef-begin: the declarations below are also the cffi cdef (no preprocessor lines
    between the markers other than the include guards of the shared types). */
@@ -199,12 +199,6 @@ void wmr_lookahead_det_factors_D_q_packed(const double *restrict in, double *res
 void wmr_lookahead_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_lookahead_det_factors_D_q_meta(void);
 
-/* what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q). Args: q[4], eta[2], p[9]; out[25]. */
-void wmr_lookahead_terms(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
-void wmr_lookahead_terms_packed(const double *restrict in, double *restrict out);
-void wmr_lookahead_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *wmr_lookahead_terms_meta(void);
-
 /* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead). Args: q[4], eta[2], v[2], p[9]; out[2]. */
 void wmr_lookahead_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
 void wmr_lookahead_linearizing_torque_packed(const double *restrict in, double *restrict out);
@@ -246,12 +240,6 @@ void wmr_circle_det_factors_D_q(const double *restrict q, const double *restrict
 void wmr_circle_det_factors_D_q_packed(const double *restrict in, double *restrict out);
 void wmr_circle_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void);
-
-/* what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q). Args: q[4], eta[2], c[3], p[9]; out[34]. */
-void wmr_circle_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
-void wmr_circle_terms_packed(const double *restrict in, double *restrict out);
-void wmr_circle_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *wmr_circle_terms_meta(void);
 
 /* path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque. Args: q[4], eta[2], c[3], g[4], p[9]; out[12]. */
 void wmr_circle_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out);
@@ -301,12 +289,6 @@ void wmr_line_det_factors_D_q_packed(const double *restrict in, double *restrict
 void wmr_line_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_line_det_factors_D_q_meta(void);
 
-/* what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q). Args: q[4], eta[2], c[3], p[9]; out[34]. */
-void wmr_line_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
-void wmr_line_terms_packed(const double *restrict in, double *restrict out);
-void wmr_line_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *wmr_line_terms_meta(void);
-
 /* path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque. Args: q[4], eta[2], c[3], g[4], p[9]; out[12]. */
 void wmr_line_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out);
 void wmr_line_law_packed(const double *restrict in, double *restrict out);
@@ -354,12 +336,6 @@ void wmr_circle_modified_det_factors_D_q(const double *restrict q, const double 
 void wmr_circle_modified_det_factors_D_q_packed(const double *restrict in, double *restrict out);
 void wmr_circle_modified_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void);
-
-/* what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q). Args: q[4], eta[2], c[5], p[9]; out[29]. */
-void wmr_circle_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
-void wmr_circle_modified_terms_packed(const double *restrict in, double *restrict out);
-void wmr_circle_modified_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *wmr_circle_modified_terms_meta(void);
 
 /* path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque. Args: q[4], eta[2], c[5], g[4], p[9]; out[12]. */
 void wmr_circle_modified_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out);
@@ -409,12 +385,6 @@ void wmr_line_modified_det_factors_D_q_packed(const double *restrict in, double 
 void wmr_line_modified_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *wmr_line_modified_det_factors_D_q_meta(void);
 
-/* what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q). Args: q[4], eta[2], c[5], p[9]; out[29]. */
-void wmr_line_modified_terms(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict p, double *restrict out);
-void wmr_line_modified_terms_packed(const double *restrict in, double *restrict out);
-void wmr_line_modified_terms_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict c, ptrdiff_t c_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
-const nhgen_kernel_meta *wmr_line_modified_terms_meta(void);
-
 /* path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque. Args: q[4], eta[2], c[5], g[4], p[9]; out[12]. */
 void wmr_line_modified_law(const double *restrict q, const double *restrict eta, const double *restrict c, const double *restrict g, const double *restrict p, double *restrict out);
 void wmr_line_modified_law_packed(const double *restrict in, double *restrict out);
@@ -444,14 +414,17 @@ void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff
                                        ptrdiff_t p_stride, double dt, size_t nsteps,
                                        double *restrict x_final, double *restrict traj);
 /* The path-following stepper (kernels.c, "Path-following stepper"): n rows, row i from
-   instant k[i] until kend or an instant Python decides; returns the rows stopped early. */
+   instant k[i] until kend or an instant Python decides; mem is (fields, mem_ld), rec NULL
+   records nothing, track NULL accumulates no metrics; returns the rows stopped early. */
 size_t wmr_path_following_run(size_t n, double *restrict x, double *restrict mem,
-                                  const double *restrict pc, const double *restrict pp,
-                                  const double *restrict set, long *restrict k, long kend,
-                                  double h, long substeps, long every, double *restrict rec,
-                                  long cap, long *restrict nrec, double *restrict last,
-                                  int *restrict why);
-/* Its layouts as comma-separated names: 0 memory fields, 1 settings, 2 stops, 3 diagnostics. */
+                                  ptrdiff_t mem_ld, const double *restrict pc,
+                                  const double *restrict pp, const double *restrict set,
+                                  long *restrict k, long kend, double h, long substeps,
+                                  long every, double *restrict rec, long cap,
+                                  long *restrict nrec, double *restrict last,
+                                  int *restrict why, double *restrict track, long tail_from);
+/* Its layouts as comma-separated names: 0 memory fields, 1 settings, 2 stops, 3 diagnostics,
+   4 the metrics of track. */
 const char *wmr_path_following_layout(int what);
 /* nhgen-cdef-end */
 

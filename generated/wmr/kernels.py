@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:92cc3d93fd224c6c55102008d28eb01e63298df5787f305f78d59b2af916c44e
-# content:  sha256:1edad5350bd314920784474c86d104806b6417a391912651de86b2a81e3d6a49
+# inputs:   sha256:b3e95d1b091ad2757003cc32b06da118dded880b0da3ae387e7c1199c1fa4b0f
+# content:  sha256:ae1f5a044f30487862533d5c95d672c849f4306e3cc9a984990f110ccd4d1ccb
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -32,40 +32,33 @@ FAMILIES = {
 }
 
 
-def _batch_shape(*arrays):
-    """Broadcast shape of the leading (batch) axes; the common case of equal shapes is quick."""
-    shapes = [a.shape[:-1] for a in arrays]
-    if all(s == shapes[0] for s in shapes):
-        return shapes[0]
-    return np.broadcast_shapes(*shapes)
-
-
-def _split(a):
-    """The entries of the last axis, each with the batch shape (a 1-D array iterates directly)."""
-    return a if a.ndim == 1 else np.moveaxis(a, -1, 0)
+#: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
+#: length) stay in the cache.
+CHUNK = 2048
 
 
 def _sign(x):
     return float((x > 0) - (x < 0))
 
 
-def _add(a, b):
-    return [x + y for x, y in zip(a, b)]
-
-
-def _sub(a, b):
-    return [x - y for x, y in zip(a, b)]
-
-
-def _transpose(a):
-    return [list(row) for row in zip(*a)]
-
-
-def _matvec(a, x):
-    """a x for a list-of-rows matrix and a vector, or a matrix (a list of rows)."""
-    if x and isinstance(x[0], list):
-        return [[sum(r * c for r, c in zip(row, col)) for col in zip(*x)] for row in a]
-    return [sum(r * c for r, c in zip(row, x)) for row in a]
+def _batched(rows, args, shape):
+    """``rows`` (a kernel body over one array per entry) over the broadcast batch of ``args``,
+    CHUNK states per pass; returns shape batch + ``shape``. A 1-D argument is the same for
+    every state (its entries enter as NumPy scalars)."""
+    batch = np.broadcast_shapes(*(a.shape[:-1] for a in args))
+    n = math.prod(batch)
+    flat = [list(a) if a.ndim == 1 else
+            np.broadcast_to(a, batch + a.shape[-1:]).reshape(n, a.shape[-1]) for a in args]
+    width = math.prod(shape)
+    out = np.empty((n, width))
+    buf = np.empty((width, min(n, CHUNK)))
+    for s in range(0, n, CHUNK):
+        e = min(n, s + CHUNK)
+        res = rows(*(a if isinstance(a, list) else list(a[s:e].T.copy()) for a in flat))
+        for i, v in enumerate(res):
+            buf[i, :e - s] = v
+        out[s:e] = buf[:, :e - s].T
+    return out.reshape(batch + shape)
 
 
 KERNELS = {
@@ -89,7 +82,6 @@ KERNELS = {
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 5},
     "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set", "ops": 0},
     "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q", "ops": 0},
-    "lookahead_terms": {"args": ["q", "eta", "p"], "shape": [25], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["xL", "yL", "xL_dot", "yL_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l"], "blocks": {"decoupling": {"offset": 4, "shape": [2, 2]}, "det_factors": {"offset": 10, "shape": [3]}, "det_factors_D_q": {"offset": 13, "shape": [3, 4]}, "drift": {"offset": 8, "shape": [2]}, "output": {"offset": 0, "shape": [4]}}, "ops": 50},
     "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 72},
     "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 88},
     "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)", "ops": 54},
@@ -97,7 +89,6 @@ KERNELS = {
     "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)", "ops": 45},
     "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set", "ops": 36},
     "circle_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (circle) with respect to q", "ops": 40},
-    "circle_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [5]}, "det_factors_D_q": {"offset": 14, "shape": [5, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 209},
     "circle_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 272},
     "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)", "ops": 188},
     "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 41},
@@ -106,7 +97,6 @@ KERNELS = {
     "line_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line)", "ops": 17},
     "line_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (line), ordered as the manifest\u0027s singular_set", "ops": 8},
     "line_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (line) with respect to q", "ops": 9},
-    "line_terms": {"args": ["q", "eta", "c", "p"], "shape": [34], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "factor5", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l", "dfactor5_dx0", "dfactor5_dy0", "dfactor5_dtheta_r", "dfactor5_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [5]}, "det_factors_D_q": {"offset": 14, "shape": [5, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 76},
     "line_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 171},
     "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)", "ops": 90},
     "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 95},
@@ -115,7 +105,6 @@ KERNELS = {
     "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)", "ops": 68},
     "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set", "ops": 62},
     "circle_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (circle_modified) with respect to q", "ops": 84},
-    "circle_modified_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [4]}, "det_factors_D_q": {"offset": 13, "shape": [4, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 287},
     "circle_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 358},
     "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)", "ops": 195},
     "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 48},
@@ -124,24 +113,18 @@ KERNELS = {
     "line_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line_modified)", "ops": 36},
     "line_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (line_modified), ordered as the manifest\u0027s singular_set", "ops": 29},
     "line_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (line_modified) with respect to q", "ops": 29},
-    "line_modified_terms": {"args": ["q", "eta", "c", "p"], "shape": [29], "meaning": "what a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q)", "entries": ["y1", "y2", "y1_dot", "Phi11", "Phi12", "Phi21", "Phi22", "drift1", "drift2", "factor1", "factor2", "factor3", "factor4", "dfactor1_dx0", "dfactor1_dy0", "dfactor1_dtheta_r", "dfactor1_dtheta_l", "dfactor2_dx0", "dfactor2_dy0", "dfactor2_dtheta_r", "dfactor2_dtheta_l", "dfactor3_dx0", "dfactor3_dy0", "dfactor3_dtheta_r", "dfactor3_dtheta_l", "dfactor4_dx0", "dfactor4_dy0", "dfactor4_dtheta_r", "dfactor4_dtheta_l"], "blocks": {"decoupling": {"offset": 3, "shape": [2, 2]}, "det_factors": {"offset": 9, "shape": [4]}, "det_factors_D_q": {"offset": 13, "shape": [4, 4]}, "drift": {"offset": 7, "shape": [2]}, "output": {"offset": 0, "shape": [3]}}, "ops": 126},
     "line_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 227},
     "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)", "ops": 97},
 }
 
 
-def _mass_matrix_single(_q, _p):
-    """mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = _q
+def _mass_matrix_constants(_p):
+    """The terms of mass_matrix that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0 = 1 / 2 * r
     _tmp0 = 2*m_w
     _tmp1 = _tmp0 + m_c
     _tmp2 = (1/2)*d*m_c*r/b
-    _tmp3 = _tmp2*math.sin(phi)
-    _tmp4 = -_tmp3
-    _tmp5 = _tmp2*math.cos(phi)
-    _tmp6 = -_tmp5
     _tmp7 = r**2
     _tmp8 = (1/2)*_tmp7
     _tmp9 = 1/b**2
@@ -151,31 +134,34 @@ def _mass_matrix_single(_q, _p):
     _tmp13 = _tmp9*d**2*m_c
     _tmp14 = I_w + _tmp10*_tmp11 + _tmp11*_tmp13 + _tmp12*_tmp8 + _tmp8*m_w
     _tmp15 = -_tmp11*(_tmp0 + _tmp10 + 2*_tmp12 + _tmp13)
-    _out = [[_tmp1, 0, _tmp4, _tmp3, ], [0, _tmp1, _tmp5, _tmp6, ], [_tmp4, _tmp5, _tmp14, _tmp15, ], [_tmp3, _tmp6, _tmp15, _tmp14, ], ]
-    return _out
+    return (_k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15,)
 
 
-def mass_matrix(q, p):
-    r"""Mass matrix M(q).
+#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, ())]
 
-    Returns shape (..., 4, 4).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(_p)
-    # Abbreviations
+
+def _mass_matrix_single(_q, _p):
+    """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
+    _c = _MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    _k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp3 = _tmp2*math.sin(phi)
+    _tmp4 = -_tmp3
+    _tmp5 = _tmp2*math.cos(phi)
+    _tmp6 = -_tmp5
+    return [_tmp1, 0, _tmp4, _tmp3, 0, _tmp1, _tmp5, _tmp6, _tmp4, _tmp5, _tmp14, _tmp15, _tmp3, _tmp6, _tmp15, _tmp14]
+
+
+def _mass_matrix_rows(_q, _p):
+    """mass_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta_r, theta_l, = _q
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (16)
     _tmp0 = 2*m_w
     _tmp1 = _tmp0 + m_c
     _tmp2 = (1/2)*d*m_c*r/b
@@ -192,41 +178,72 @@ def mass_matrix(q, p):
     _tmp13 = _tmp9*d**2*m_c
     _tmp14 = I_w + _tmp10*_tmp11 + _tmp11*_tmp13 + _tmp12*_tmp8 + _tmp8*m_w
     _tmp15 = -_tmp11*(_tmp0 + _tmp10 + 2*_tmp12 + _tmp13)
-    # Outputs
-    _out = np.zeros(_batch + (4, 4))
-    _out[..., 0, 0] = _tmp1
-    _out[..., 0, 2] = _tmp4
-    _out[..., 0, 3] = _tmp3
-    _out[..., 1, 1] = _tmp1
-    _out[..., 1, 2] = _tmp5
-    _out[..., 1, 3] = _tmp6
-    _out[..., 2, 0] = _tmp4
-    _out[..., 2, 1] = _tmp5
-    _out[..., 2, 2] = _tmp14
-    _out[..., 2, 3] = _tmp15
-    _out[..., 3, 0] = _tmp3
-    _out[..., 3, 1] = _tmp6
-    _out[..., 3, 2] = _tmp15
-    _out[..., 3, 3] = _tmp14
-    # Total ops: 36
-    return _out
+    return [_tmp1, 0, _tmp4, _tmp3, 0, _tmp1, _tmp5, _tmp6, _tmp4, _tmp5, _tmp14, _tmp15, _tmp3, _tmp6, _tmp15, _tmp14]
+
+
+def mass_matrix(q, p):
+    r"""Mass matrix M(q).
+
+    Returns shape (..., 4, 4). Operations after CSE: 36.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+        return np.array(_res, dtype=float).reshape((4, 4))
+    return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
+
+
+def _bias_constants(_p):
+    """The terms of bias that read the parameters alone."""
+    m_c, _, _, _, _, d, b, r, _, = _p
+    _k0 = 1 / 2 * r
+    _k1 = 1 / 4 * d * m_c * r ** 2
+    _k2 = b ** 2
+    return (_k0, _k1, _k2,)
+
+
+#: (p, _bias_constants(p)) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, ())]
 
 
 def _bias_single(_q, _qd, _p):
-    """bias for one state, arguments as lists of floats (same CSE as below)."""
+    """bias for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    _, _, theta_r_dot, theta_l_dot, = _qd
+    m_c, _, _, _, _, d, b, r, _, = _p
+    _c = _BIAS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    _k0, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = _k1 * (-theta_l_dot ** 2 + 2 * theta_l_dot * theta_r_dot - theta_r_dot ** 2) / _k2
+    _out_0_0 = _tmp0*math.cos(phi)
+    _out_1_0 = _tmp0*math.sin(phi)
+    return [_out_0_0, _out_1_0, 0, 0]
+
+
+def _bias_rows(_q, _qd, _p):
+    """bias over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     _, _, theta_r_dot, theta_l_dot, = _qd
     m_c, _, _, _, _, d, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = (1/4)*d*m_c*r**2*(-theta_l_dot**2 + 2*theta_l_dot*theta_r_dot - theta_r_dot**2)/b**2
-    _out = [_tmp0*math.cos(phi), _tmp0*math.sin(phi), 0, 0, ]
-    return _out
+    _out_0_0 = _tmp0*np.cos(phi)
+    _out_1_0 = _tmp0*np.sin(phi)
+    return [_out_0_0, _out_1_0, 0, 0]
 
 
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 4).
+    Returns shape (..., 4). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -236,35 +253,43 @@ def bias(q, qd, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _qd, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    _, _, theta_r_dot, theta_l_dot, = _split(_qd)
-    m_c, _, _, _, _, d, b, r, _, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (1)
-    _tmp0 = (1/4)*d*m_c*r**2*(-theta_l_dot**2 + 2*theta_l_dot*theta_r_dot - theta_r_dot**2)/b**2
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = _tmp0*np.cos(phi)
-    _out[..., 1] = _tmp0*np.sin(phi)
-    # Total ops: 17
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_bias_rows, (_q, _qd, _p,), (4,))
+
+
+def _input_matrix_constants(_p):
+    """The terms of input_matrix that read the parameters alone."""
+    _out_2_0 = 1
+    _out_3_1 = 1
+    return (_out_2_0, _out_3_1,)
+
+
+#: (p, _input_matrix_constants(p)) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _input_matrix_single(_q, _p):
-    """input_matrix for one state, arguments as lists of floats (same CSE as below)."""
-    _out = [[0, 0, ], [0, 0, ], [1, 0, ], [0, 1, ], ]
-    return _out
+    """input_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _c = _INPUT_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    _out_2_0, _out_3_1, = _c[1]
+    return [0, 0, 0, 0, _out_2_0, 0, 0, _out_3_1]
+
+
+def _input_matrix_rows(_q, _p):
+    """input_matrix over states: each argument a list of one array (or scalar) per entry."""
+    _out_2_0 = 1
+    _out_3_1 = 1
+    return [0, 0, 0, 0, _out_2_0, 0, 0, _out_3_1]
 
 
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
-    Returns shape (..., 4, 2).
+    Returns shape (..., 4, 2). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -273,35 +298,55 @@ def input_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (4, 2))
-    _out[..., 2, 0] = 1
-    _out[..., 3, 1] = 1
-    # Total ops: 0
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
+        return np.array(_res, dtype=float).reshape((4, 2))
+    return _batched(_input_matrix_rows, (_q, _p,), (4, 2))
+
+
+def _constraint_matrix_constants(_p):
+    """The terms of constraint_matrix that read the parameters alone."""
+    _, _, _, _, _, _, b, r, _, = _p
+    _k0 = 1 / 2 * r
+    _tmp2 = (1/2)*r
+    return (_k0, _tmp2,)
+
+
+#: (p, _constraint_matrix_constants(p)) of the latest parameter vector.
+_CONSTRAINT_MATRIX_CONSTANTS = [(None, ())]
 
 
 def _constraint_matrix_single(_q, _p):
-    """constraint_matrix for one state, arguments as lists of floats (same CSE as below)."""
+    """constraint_matrix for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    _, _, _, _, _, _, b, r, _, = _p
+    _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p))
+    _k0, _tmp2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = -math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _out_1_0 = -_tmp1
+    return [_tmp0, _tmp1, 0, 0, _out_1_0, _tmp0, _tmp2, _tmp2]
+
+
+def _constraint_matrix_rows(_q, _p):
+    """constraint_matrix over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     _, _, _, _, _, _, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = -math.sin(phi)
-    _tmp1 = math.cos(phi)
+    _tmp0 = -np.sin(phi)
+    _tmp1 = np.cos(phi)
     _tmp2 = (1/2)*r
-    _out = [[_tmp0, _tmp1, 0, 0, ], [-_tmp1, _tmp0, _tmp2, _tmp2, ], ]
-    return _out
+    _out_1_0 = -_tmp1
+    return [_tmp0, _tmp1, 0, 0, _out_1_0, _tmp0, _tmp2, _tmp2]
 
 
 def constraint_matrix(q, p):
     r"""Constraint matrix A(q).
 
-    Returns shape (..., 2, 4).
+    Returns shape (..., 2, 4). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -310,47 +355,59 @@ def constraint_matrix(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    _, _, _, _, _, _, b, r, _, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (3)
-    _tmp0 = -np.sin(phi)
-    _tmp1 = np.cos(phi)
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 4))[0]
+        return np.array(_res, dtype=float).reshape((2, 4))
+    return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
+
+
+def _constraint_residual_constants(_p):
+    """The terms of constraint_residual that read the parameters alone."""
+    _, _, _, _, _, _, b, r, _, = _p
+    _k0 = 1 / 2 * r
     _tmp2 = (1/2)*r
-    # Outputs
-    _out = np.zeros(_batch + (2, 4))
-    _out[..., 0, 0] = _tmp0
-    _out[..., 0, 1] = _tmp1
-    _out[..., 1, 0] = -_tmp1
-    _out[..., 1, 1] = _tmp0
-    _out[..., 1, 2] = _tmp2
-    _out[..., 1, 3] = _tmp2
-    # Total ops: 5
-    return _out
+    return (_k0, _tmp2,)
+
+
+#: (p, _constraint_residual_constants(p)) of the latest parameter vector.
+_CONSTRAINT_RESIDUAL_CONSTANTS = [(None, ())]
 
 
 def _constraint_residual_single(_q, _qd, _p):
-    """constraint_residual for one state, arguments as lists of floats (same CSE as below)."""
+    """constraint_residual for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _qd
+    _, _, _, _, _, _, b, r, _, = _p
+    _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p))
+    _k0, _tmp2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _out_0_0 = -_tmp0*x0_dot + _tmp1*y0_dot
+    _out_1_0 = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot
+    return [_out_0_0, _out_1_0]
+
+
+def _constraint_residual_rows(_q, _qd, _p):
+    """constraint_residual over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _qd
     _, _, _, _, _, _, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.sin(phi)
-    _tmp1 = math.cos(phi)
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
     _tmp2 = (1/2)*r
-    _out = [-_tmp0*x0_dot + _tmp1*y0_dot, -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot, ]
-    return _out
+    _out_0_0 = -_tmp0*x0_dot + _tmp1*y0_dot
+    _out_1_0 = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot
+    return [_out_0_0, _out_1_0]
 
 
 def constraint_residual(q, qd, p):
     r"""Constraint residual A(q) q'.
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -360,43 +417,57 @@ def constraint_residual(q, qd, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _qd, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _split(_qd)
-    _, _, _, _, _, _, b, r, _, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (3)
-    _tmp0 = np.sin(phi)
-    _tmp1 = np.cos(phi)
-    _tmp2 = (1/2)*r
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -_tmp0*x0_dot + _tmp1*y0_dot
-    _out[..., 1] = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot
-    # Total ops: 13
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
+
+
+def _null_space_constants(_p):
+    """The terms of null_space that read the parameters alone."""
+    _, _, _, _, _, _, b, r, _, = _p
+    _k0 = 1 / 2 * r
+    _tmp0 = (1/2)*r
+    _out_2_0 = 1
+    _out_3_1 = 1
+    return (_k0, _tmp0, _out_2_0, _out_3_1,)
+
+
+#: (p, _null_space_constants(p)) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, ())]
 
 
 def _null_space_single(_q, _p):
-    """null_space for one state, arguments as lists of floats (same CSE as below)."""
+    """null_space for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    _, _, _, _, _, _, b, r, _, = _p
+    _c = _NULL_SPACE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    _k0, _tmp0, _out_2_0, _out_3_1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp1 = _tmp0*math.cos(phi)
+    _tmp2 = _tmp0*math.sin(phi)
+    return [_tmp1, _tmp1, _tmp2, _tmp2, _out_2_0, 0, 0, _out_3_1]
+
+
+def _null_space_rows(_q, _p):
+    """null_space over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     _, _, _, _, _, _, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = (1/2)*r
-    _tmp1 = _tmp0*math.cos(phi)
-    _tmp2 = _tmp0*math.sin(phi)
-    _out = [[_tmp1, _tmp1, ], [_tmp2, _tmp2, ], [1, 0, ], [0, 1, ], ]
-    return _out
+    _tmp1 = _tmp0*np.cos(phi)
+    _tmp2 = _tmp0*np.sin(phi)
+    _out_2_0 = 1
+    _out_3_1 = 1
+    return [_tmp1, _tmp1, _tmp2, _tmp2, _out_2_0, 0, 0, _out_3_1]
 
 
 def null_space(q, p):
     r"""Null-space basis S(q), q' = S eta.
 
-    Returns shape (..., 4, 2).
+    Returns shape (..., 4, 2). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -405,32 +476,14 @@ def null_space(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    _, _, _, _, _, _, b, r, _, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (3)
-    _tmp0 = (1/2)*r
-    _tmp1 = _tmp0*np.cos(phi)
-    _tmp2 = _tmp0*np.sin(phi)
-    # Outputs
-    _out = np.zeros(_batch + (4, 2))
-    _out[..., 0, 0] = _tmp1
-    _out[..., 0, 1] = _tmp1
-    _out[..., 1, 0] = _tmp2
-    _out[..., 1, 1] = _tmp2
-    _out[..., 2, 0] = 1
-    _out[..., 3, 1] = 1
-    # Total ops: 5
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
+        return np.array(_res, dtype=float).reshape((4, 2))
+    return _batched(_null_space_rows, (_q, _p,), (4, 2))
 
 
-def _reduced_mass_matrix_single(_q, _p):
-    """reduced_mass_matrix for one state, arguments as lists of floats (same CSE as below)."""
+def _reduced_mass_matrix_constants(_p):
+    """The terms of reduced_mass_matrix that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = r**2
     _tmp1 = (1/4)*_tmp0
@@ -441,28 +494,26 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp6 = _tmp3*d**2
     _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
     _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
-    _out = [[_tmp7, _tmp8, ], [_tmp8, _tmp7, ], ]
-    return _out
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8,)
 
 
-def reduced_mass_matrix(q, p):
-    r"""Reduced mass matrix S^T M S.
+#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
 
-    Returns shape (..., 2, 2).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(_p)
-    # Intermediate terms (9)
+
+def _reduced_mass_matrix_single(_q, _p):
+    """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
+    _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, = _c[1]
+    return [_tmp7, _tmp8, _tmp8, _tmp7]
+
+
+def _reduced_mass_matrix_rows(_q, _p):
+    """reduced_mass_matrix over states: each argument a list of one array (or scalar) per entry."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = r**2
     _tmp1 = (1/4)*_tmp0
     _tmp2 = _tmp1*m_c
@@ -472,30 +523,67 @@ def reduced_mass_matrix(q, p):
     _tmp6 = _tmp3*d**2
     _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
     _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = _tmp7
-    _out[..., 0, 1] = _tmp8
-    _out[..., 1, 0] = _tmp8
-    _out[..., 1, 1] = _tmp7
-    # Total ops: 25
-    return _out
+    return [_tmp7, _tmp8, _tmp8, _tmp7]
+
+
+def reduced_mass_matrix(q, p):
+    r"""Reduced mass matrix S^T M S.
+
+    Returns shape (..., 2, 2). Operations after CSE: 25.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
+
+
+def _reduced_bias_constants(_p):
+    """The terms of reduced_bias that read the parameters alone."""
+    m_c, _, _, _, _, d, b, r, _, = _p
+    _tmp1 = (1/4)*d*m_c*r**3/b**2
+    return (_tmp1,)
+
+
+#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, ())]
 
 
 def _reduced_bias_single(_q, _eta, _p):
-    """reduced_bias for one state, arguments as lists of floats (same CSE as below)."""
+    """reduced_bias for one state: arguments lists of floats, a list of floats returned."""
+    theta_r_dot, theta_l_dot, = _eta
+    m_c, _, _, _, _, d, b, r, _, = _p
+    _c = _REDUCED_BIAS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    _tmp1, = _c[1]
+    _tmp0 = theta_l_dot - theta_r_dot
+    _out_0_0 = -_tmp0*_tmp1*theta_l_dot
+    _out_1_0 = _tmp0*_tmp1*theta_r_dot
+    return [_out_0_0, _out_1_0]
+
+
+def _reduced_bias_rows(_q, _eta, _p):
+    """reduced_bias over states: each argument a list of one array (or scalar) per entry."""
     theta_r_dot, theta_l_dot, = _eta
     m_c, _, _, _, _, d, b, r, _, = _p
     _tmp0 = theta_l_dot - theta_r_dot
     _tmp1 = (1/4)*d*m_c*r**3/b**2
-    _out = [-_tmp0*_tmp1*theta_l_dot, _tmp0*_tmp1*theta_r_dot, ]
-    return _out
+    _out_0_0 = -_tmp0*_tmp1*theta_l_dot
+    _out_1_0 = _tmp0*_tmp1*theta_r_dot
+    return [_out_0_0, _out_1_0]
 
 
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -505,25 +593,45 @@ def reduced_bias(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    m_c, _, _, _, _, d, b, r, _, = _split(_p)
-    # Intermediate terms (2)
-    _tmp0 = theta_l_dot - theta_r_dot
-    _tmp1 = (1/4)*d*m_c*r**3/b**2
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -_tmp0*_tmp1*theta_l_dot
-    _out[..., 1] = _tmp0*_tmp1*theta_r_dot
-    # Total ops: 12
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
+
+
+def _kinetic_energy_constants(_p):
+    """The terms of kinetic_energy that read the parameters alone."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
+    _tmp0 = r**2
+    _tmp1 = 1/b**2
+    _tmp2 = I_c*_tmp1
+    _tmp3 = 2*I_m*_tmp1
+    _tmp4 = _tmp1*d**2
+    _tmp5 = _tmp0*m_c
+    _tmp6 = (1/2)*I_w + (1/8)*_tmp0*_tmp2 + (1/8)*_tmp0*_tmp3 + (1/2)*_tmp0*m_w + (1/8)*_tmp4*_tmp5 + (1/8)*_tmp5
+    _k0 = 1 / 4 * _tmp0
+    _k1 = -_tmp2 - _tmp3 - _tmp4 * m_c + m_c
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, _k1,)
+
+
+#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, ())]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
-    """kinetic_energy for one state, arguments as lists of floats (same CSE as below)."""
+    """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
+    theta_r_dot, theta_l_dot, = _eta
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
+    _c = _KINETIC_ENERGY_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, _k1, = _c[1]
+    _out_0_0 = _k0 * theta_l_dot * theta_r_dot * _k1 + _tmp6 * theta_l_dot ** 2 + _tmp6 * theta_r_dot ** 2
+    return [_out_0_0]
+
+
+def _kinetic_energy_rows(_q, _eta, _p):
+    """kinetic_energy over states: each argument a list of one array (or scalar) per entry."""
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = r**2
@@ -533,14 +641,14 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp4 = _tmp1*d**2
     _tmp5 = _tmp0*m_c
     _tmp6 = (1/2)*I_w + (1/8)*_tmp0*_tmp2 + (1/8)*_tmp0*_tmp3 + (1/2)*_tmp0*m_w + (1/8)*_tmp4*_tmp5 + (1/8)*_tmp5
-    _out = [(1/4)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp2 - _tmp3 - _tmp4*m_c + m_c) + _tmp6*theta_l_dot**2 + _tmp6*theta_r_dot**2, ]
-    return _out
+    _out_0_0 = (1/4)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp2 - _tmp3 - _tmp4*m_c + m_c) + _tmp6*theta_l_dot**2 + _tmp6*theta_r_dot**2
+    return [_out_0_0]
 
 
 def kinetic_energy(q, eta, p):
     r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 38.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -550,36 +658,70 @@ def kinetic_energy(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(_p)
-    # Intermediate terms (7)
-    _tmp0 = r**2
-    _tmp1 = 1/b**2
-    _tmp2 = I_c*_tmp1
-    _tmp3 = 2*I_m*_tmp1
-    _tmp4 = _tmp1*d**2
-    _tmp5 = _tmp0*m_c
-    _tmp6 = (1/2)*I_w + (1/8)*_tmp0*_tmp2 + (1/8)*_tmp0*_tmp3 + (1/2)*_tmp0*m_w + (1/8)*_tmp4*_tmp5 + (1/8)*_tmp5
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = (1/4)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp2 - _tmp3 - _tmp4*m_c + m_c) + _tmp6*theta_l_dot**2 + _tmp6*theta_r_dot**2
-    # Total ops: 38
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+
+
+def _forward_dynamics_constants(_p):
+    """The terms of forward_dynamics that read the parameters alone."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
+    _k0 = 1 / 2 * r
+    _tmp0 = (1/2)*r
+    _tmp3 = r**2
+    _tmp4 = (1/4)*_tmp3
+    _tmp5 = _tmp4*m_c
+    _tmp6 = 1/b**2
+    _tmp7 = I_c*_tmp6
+    _tmp8 = I_m*_tmp6
+    _tmp9 = _tmp6*d**2
+    _tmp10 = I_w + (1/2)*_tmp3*_tmp8 + _tmp3*m_w + _tmp4*_tmp7 + _tmp5*_tmp9 + _tmp5
+    _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c)
+    _tmp13 = (1/4)*_tmp6*d*m_c*r**3
+    _det = _tmp10*_tmp10 - _tmp11*_tmp11
+    _inv = 1/_det
+    _k1 = -_tmp11
+    return (_k0, _tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv, _k1,)
+
+
+#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
-    """forward_dynamics for one state, arguments as lists of floats (same CSE as below)."""
+    """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
+    _c = _FORWARD_DYNAMICS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    _k0, _tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv, _k1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp1 = _tmp0*math.cos(phi)
+    _tmp2 = _tmp0*math.sin(phi)
+    _tmp12 = theta_l_dot - theta_r_dot
+    _qdot_0_0 = _tmp1*theta_l_dot + _tmp1*theta_r_dot
+    _qdot_1_0 = _tmp2*theta_l_dot + _tmp2*theta_r_dot
+    _Vr_0_0 = -_tmp12*_tmp13*theta_l_dot
+    _Vr_1_0 = _tmp12*_tmp13*theta_r_dot
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _etad_0_0 = _inv * (_k1 * _rhs_1_0 + _tmp10 * _rhs_0_0)
+    _etad_1_0 = _inv*(_tmp10*_rhs_1_0 - _tmp11*_rhs_0_0)
+    return [_qdot_0_0, _qdot_1_0, theta_r_dot, theta_l_dot, _etad_0_0, _etad_1_0]
+
+
+def _forward_dynamics_rows(_q, _eta, _tau, _p):
+    """forward_dynamics over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = (1/2)*r
-    _tmp1 = _tmp0*math.cos(phi)
-    _tmp2 = _tmp0*math.sin(phi)
+    _tmp1 = _tmp0*np.cos(phi)
+    _tmp2 = _tmp0*np.sin(phi)
     _tmp3 = r**2
     _tmp4 = (1/4)*_tmp3
     _tmp5 = _tmp4*m_c
@@ -591,27 +733,23 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c)
     _tmp12 = theta_l_dot - theta_r_dot
     _tmp13 = (1/4)*_tmp6*d*m_c*r**3
-    _qdot = [_tmp1*theta_l_dot + _tmp1*theta_r_dot, _tmp2*theta_l_dot + _tmp2*theta_r_dot, theta_r_dot, theta_l_dot, ]
-    _Mr = [[_tmp10, _tmp11, ], [_tmp11, _tmp10, ], ]
-    _Vr = [-_tmp12*_tmp13*theta_l_dot, _tmp12*_tmp13*theta_r_dot, ]
-    _rhs = _sub(_tau, _Vr)
-    _a0_0 = _Mr[0][0]
-    _a0_1 = _Mr[0][1]
-    _b0_0 = _rhs[0]
-    _a1_0 = _Mr[1][0]
-    _a1_1 = _Mr[1][1]
-    _b1_0 = _rhs[1]
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _qdot_0_0 = _tmp1*theta_l_dot + _tmp1*theta_r_dot
+    _qdot_1_0 = _tmp2*theta_l_dot + _tmp2*theta_r_dot
+    _Vr_0_0 = -_tmp12*_tmp13*theta_l_dot
+    _Vr_1_0 = _tmp12*_tmp13*theta_r_dot
+    _rhs_0_0 = _tau[0] - _Vr_0_0
+    _rhs_1_0 = _tau[1] - _Vr_1_0
+    _det = _tmp10*_tmp10 - _tmp11*_tmp11
     _inv = 1/_det
-    _etad = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    _out = _qdot + _etad
-    return _out
+    _etad_0_0 = _inv*(-_tmp11*_rhs_1_0 + _tmp10*_rhs_0_0)
+    _etad_1_0 = _inv*(_tmp10*_rhs_1_0 - _tmp11*_rhs_0_0)
+    return [_qdot_0_0, _qdot_1_0, theta_r_dot, theta_l_dot, _etad_0_0, _etad_1_0]
 
 
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
-    Returns shape (..., 6).
+    Returns shape (..., 6). Operations after CSE: 47.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -622,60 +760,53 @@ def forward_dynamics(q, eta, tau, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _tau, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (14)
-    _tmp0 = (1/2)*r
-    _tmp1 = _tmp0*np.cos(phi)
-    _tmp2 = _tmp0*np.sin(phi)
-    _tmp3 = r**2
-    _tmp4 = (1/4)*_tmp3
-    _tmp5 = _tmp4*m_c
-    _tmp6 = 1/b**2
-    _tmp7 = I_c*_tmp6
-    _tmp8 = I_m*_tmp6
-    _tmp9 = _tmp6*d**2
-    _tmp10 = I_w + (1/2)*_tmp3*_tmp8 + _tmp3*m_w + _tmp4*_tmp7 + _tmp5*_tmp9 + _tmp5
-    _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c)
-    _tmp12 = theta_l_dot - theta_r_dot
-    _tmp13 = (1/4)*_tmp6*d*m_c*r**3
-    # Outputs
-    _qdot = np.zeros(_batch + (4,))
-    _qdot[..., 0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot
-    _qdot[..., 1] = _tmp2*theta_l_dot + _tmp2*theta_r_dot
-    _qdot[..., 2] = theta_r_dot
-    _qdot[..., 3] = theta_l_dot
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp10
-    _Mr[..., 0, 1] = _tmp11
-    _Mr[..., 1, 0] = _tmp11
-    _Mr[..., 1, 1] = _tmp10
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -_tmp12*_tmp13*theta_l_dot
-    _Vr[..., 1] = _tmp12*_tmp13*theta_r_dot
-    _rhs = _tau - _Vr
-    # _etad = _Mr^-1 _rhs (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Mr.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(_rhs.reshape(_batch + (2,)))
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
-    _inv = 1/_det
-    _etad = np.zeros(_batch + (2,))
-    _etad[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    _etad[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    _out = np.concatenate([_qdot, _etad], axis=-1)
-    # Total ops: 47
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (6,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (6,))
+
+
+def _linearizing_torque_constants(_p):
+    """The terms of linearizing_torque that read the parameters alone."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
+    _tmp0 = r**2
+    _tmp1 = (1/4)*_tmp0
+    _tmp2 = _tmp1*m_c
+    _tmp3 = 1/b**2
+    _tmp4 = I_c*_tmp3
+    _tmp5 = I_m*_tmp3
+    _tmp6 = _tmp3*d**2
+    _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
+    _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
+    _tmp10 = (1/4)*_tmp3*d*m_c*r**3
+    _k0 = -_tmp10
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, _k0,)
+
+
+#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
-    """linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
+    theta_r_dot, theta_l_dot, = _eta
+    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
+    _c = _LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, _k0, = _c[1]
+    _tmp9 = theta_l_dot - theta_r_dot
+    _Vr_0_0 = _k0 * _tmp9 * theta_l_dot
+    _Vr_1_0 = _tmp10*_tmp9*theta_r_dot
+    _Mu_0_0 = _tmp7*_u[0] + _tmp8*_u[1]
+    _Mu_1_0 = _tmp8*_u[0] + _tmp7*_u[1]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
+
+
+def _linearizing_torque_rows(_q, _eta, _u, _p):
+    """linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = r**2
@@ -689,17 +820,19 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
     _tmp9 = theta_l_dot - theta_r_dot
     _tmp10 = (1/4)*_tmp3*d*m_c*r**3
-    _Mr = [[_tmp7, _tmp8, ], [_tmp8, _tmp7, ], ]
-    _Vr = [-_tmp10*_tmp9*theta_l_dot, _tmp10*_tmp9*theta_r_dot, ]
-    _Mu = _matvec(_Mr, _u)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _Vr_0_0 = -_tmp10*_tmp9*theta_l_dot
+    _Vr_1_0 = _tmp10*_tmp9*theta_r_dot
+    _Mu_0_0 = _tmp7*_u[0] + _tmp8*_u[1]
+    _Mu_1_0 = _tmp8*_u[0] + _tmp7*_u[1]
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
 
 
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -710,58 +843,75 @@ def linearizing_torque(q, eta, u, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _u, _p)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _split(_p)
-    # Intermediate terms (11)
-    _tmp0 = r**2
-    _tmp1 = (1/4)*_tmp0
-    _tmp2 = _tmp1*m_c
-    _tmp3 = 1/b**2
-    _tmp4 = I_c*_tmp3
-    _tmp5 = I_m*_tmp3
-    _tmp6 = _tmp3*d**2
-    _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
-    _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
-    _tmp9 = theta_l_dot - theta_r_dot
-    _tmp10 = (1/4)*_tmp3*d*m_c*r**3
-    # Outputs
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp7
-    _Mr[..., 0, 1] = _tmp8
-    _Mr[..., 1, 0] = _tmp8
-    _Mr[..., 1, 1] = _tmp7
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -_tmp10*_tmp9*theta_l_dot
-    _Vr[..., 1] = _tmp10*_tmp9*theta_r_dot
-    _Mu = np.matmul(_Mr, _u[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 36
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
+
+
+def _observables_constants(_p):
+    """The terms of observables that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp0 = (1/2)*r
+    return (_k0, _tmp0,)
+
+
+#: (p, _observables_constants(p)) of the latest parameter vector.
+_OBSERVABLES_CONSTANTS = [(None, ())]
 
 
 def _observables_single(_q, _eta, _p):
-    """observables for one state, arguments as lists of floats (same CSE as below)."""
+    """observables for one state: arguments lists of floats, a list of floats returned."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _OBSERVABLES_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
+    _k0, _tmp0, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp1 = math.cos(phi)
+    _tmp2 = math.sin(phi)
+    _tmp3 = _tmp2*b
+    _tmp4 = _tmp1*b
+    _out_1_0 = _tmp0*(theta_l_dot + theta_r_dot)
+    _out_2_0 = _tmp0*(-theta_l_dot + theta_r_dot)/b
+    _out_8_0 = L*_tmp1 + x0
+    _out_9_0 = L*_tmp2 + y0
+    _out_10_0 = _tmp3 + x0
+    _out_11_0 = -_tmp4 + y0
+    _out_12_0 = -_tmp3 + x0
+    _out_13_0 = _tmp4 + y0
+    return [phi, _out_1_0, _out_2_0, r, b, L, x0, y0, _out_8_0, _out_9_0, _out_10_0, _out_11_0, _out_12_0, _out_13_0]
+
+
+def _observables_rows(_q, _eta, _p):
+    """observables over states: each argument a list of one array (or scalar) per entry."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = (1/2)*r
-    _tmp1 = math.cos(phi)
-    _tmp2 = math.sin(phi)
+    _tmp1 = np.cos(phi)
+    _tmp2 = np.sin(phi)
     _tmp3 = _tmp2*b
     _tmp4 = _tmp1*b
-    _out = [phi, _tmp0*(theta_l_dot + theta_r_dot), _tmp0*(-theta_l_dot + theta_r_dot)/b, r, b, L, x0, y0, L*_tmp1 + x0, L*_tmp2 + y0, _tmp3 + x0, -_tmp4 + y0, -_tmp3 + x0, _tmp4 + y0, ]
-    return _out
+    _out_1_0 = _tmp0*(theta_l_dot + theta_r_dot)
+    _out_2_0 = _tmp0*(-theta_l_dot + theta_r_dot)/b
+    _out_8_0 = L*_tmp1 + x0
+    _out_9_0 = L*_tmp2 + y0
+    _out_10_0 = _tmp3 + x0
+    _out_11_0 = -_tmp4 + y0
+    _out_12_0 = -_tmp3 + x0
+    _out_13_0 = _tmp4 + y0
+    return [phi, _out_1_0, _out_2_0, r, b, L, x0, y0, _out_8_0, _out_9_0, _out_10_0, _out_11_0, _out_12_0, _out_13_0]
 
 
 def observables(q, eta, p):
     r"""The model's observables and points (manifest observables), one flat vector.
 
-    Returns shape (..., 14).
+    Returns shape (..., 14). Operations after CSE: 18.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -771,57 +921,58 @@ def observables(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (5)
-    _tmp0 = (1/2)*r
-    _tmp1 = np.cos(phi)
-    _tmp2 = np.sin(phi)
-    _tmp3 = _tmp2*b
-    _tmp4 = _tmp1*b
-    # Outputs
-    _out = np.zeros(_batch + (14,))
-    _out[..., 0] = phi
-    _out[..., 1] = _tmp0*(theta_l_dot + theta_r_dot)
-    _out[..., 2] = _tmp0*(-theta_l_dot + theta_r_dot)/b
-    _out[..., 3] = r
-    _out[..., 4] = b
-    _out[..., 5] = L
-    _out[..., 6] = x0
-    _out[..., 7] = y0
-    _out[..., 8] = L*_tmp1 + x0
-    _out[..., 9] = L*_tmp2 + y0
-    _out[..., 10] = _tmp3 + x0
-    _out[..., 11] = -_tmp4 + y0
-    _out[..., 12] = -_tmp3 + x0
-    _out[..., 13] = _tmp4 + y0
-    # Total ops: 18
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (14,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_observables_rows, (_q, _eta, _p,), (14,))
+
+
+def _state_from_pose_constants(_p):
+    """The terms of state_from_pose that read the parameters alone."""
+    _, _, _, _, _, _, b, r, _, = _p
+    _tmp0 = 1/r
+    _tmp1 = _tmp0*b
+    return (_tmp0, _tmp1,)
+
+
+#: (p, _state_from_pose_constants(p)) of the latest parameter vector.
+_STATE_FROM_POSE_CONSTANTS = [(None, ())]
 
 
 def _state_from_pose_single(_pose, _p):
-    """state_from_pose for one state, arguments as lists of floats (same CSE as below)."""
+    """state_from_pose for one state: arguments lists of floats, a list of floats returned."""
+    pose_x, pose_y, pose_heading, pose_speed, pose_yaw_rate, = _pose
+    _, _, _, _, _, _, b, r, _, = _p
+    _c = _STATE_FROM_POSE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _STATE_FROM_POSE_CONSTANTS[0] = (_p[:], _state_from_pose_constants(_p))
+    _tmp0, _tmp1, = _c[1]
+    _tmp2 = _tmp1*pose_heading
+    _tmp3 = _tmp1*pose_yaw_rate
+    _out_3_0 = -_tmp2
+    _out_4_0 = _tmp0*pose_speed + _tmp3
+    _out_5_0 = _tmp0*pose_speed - _tmp3
+    return [pose_x, pose_y, _tmp2, _out_3_0, _out_4_0, _out_5_0]
+
+
+def _state_from_pose_rows(_pose, _p):
+    """state_from_pose over states: each argument a list of one array (or scalar) per entry."""
     pose_x, pose_y, pose_heading, pose_speed, pose_yaw_rate, = _pose
     _, _, _, _, _, _, b, r, _, = _p
     _tmp0 = 1/r
     _tmp1 = _tmp0*b
     _tmp2 = _tmp1*pose_heading
     _tmp3 = _tmp1*pose_yaw_rate
-    _out = [pose_x, pose_y, _tmp2, -_tmp2, _tmp0*pose_speed + _tmp3, _tmp0*pose_speed - _tmp3, ]
-    return _out
+    _out_3_0 = -_tmp2
+    _out_4_0 = _tmp0*pose_speed + _tmp3
+    _out_5_0 = _tmp0*pose_speed - _tmp3
+    return [pose_x, pose_y, _tmp2, _out_3_0, _out_4_0, _out_5_0]
 
 
 def state_from_pose(pose, p):
     r"""[q; eta] of a planar pose and speed.
 
-    Returns shape (..., 6).
+    Returns shape (..., 6). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _pose = np.asarray(pose, dtype=float)
@@ -830,41 +981,46 @@ def state_from_pose(pose, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _state_from_pose_single(_pose.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_pose, _p)
-    pose_x, pose_y, pose_heading, pose_speed, pose_yaw_rate, = _split(_pose)
-    _, _, _, _, _, _, b, r, _, = _split(_p)
-    # Intermediate terms (4)
-    _tmp0 = 1/r
-    _tmp1 = _tmp0*b
-    _tmp2 = _tmp1*pose_heading
-    _tmp3 = _tmp1*pose_yaw_rate
-    # Outputs
-    _out = np.zeros(_batch + (6,))
-    _out[..., 0] = pose_x
-    _out[..., 1] = pose_y
-    _out[..., 2] = _tmp2
-    _out[..., 3] = -_tmp2
-    _out[..., 4] = _tmp0*pose_speed + _tmp3
-    _out[..., 5] = _tmp0*pose_speed - _tmp3
-    # Total ops: 9
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_state_from_pose_rows, (_pose[None, :], _p[None, :], ), (6,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_state_from_pose_rows, (_pose, _p,), (6,))
+
+
+def _heading_turn_constants(_p):
+    """The terms of heading_turn that read the parameters alone."""
+    _, _, _, _, _, _, b, r, _, = _p
+    _tmp0 = b/r
+    _out_3_0 = -_tmp0
+    return (_tmp0, _out_3_0,)
+
+
+#: (p, _heading_turn_constants(p)) of the latest parameter vector.
+_HEADING_TURN_CONSTANTS = [(None, ())]
 
 
 def _heading_turn_single(_q, _p):
-    """heading_turn for one state, arguments as lists of floats (same CSE as below)."""
+    """heading_turn for one state: arguments lists of floats, a list of floats returned."""
+    _, _, _, _, _, _, b, r, _, = _p
+    _c = _HEADING_TURN_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _HEADING_TURN_CONSTANTS[0] = (_p[:], _heading_turn_constants(_p))
+    _tmp0, _out_3_0, = _c[1]
+    return [0, 0, _tmp0, _out_3_0]
+
+
+def _heading_turn_rows(_q, _p):
+    """heading_turn over states: each argument a list of one array (or scalar) per entry."""
     _, _, _, _, _, _, b, r, _, = _p
     _tmp0 = b/r
-    _out = [0, 0, _tmp0, -_tmp0, ]
-    return _out
+    _out_3_0 = -_tmp0
+    return [0, 0, _tmp0, _out_3_0]
 
 
 def heading_turn(q, p):
     r"""Dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading.
 
-    Returns shape (..., 4).
+    Returns shape (..., 4). Operations after CSE: 2.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -873,43 +1029,73 @@ def heading_turn(q, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _heading_turn_single(_q.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _p)
-    _, _, _, _, _, _, b, r, _, = _split(_p)
-    # Intermediate terms (1)
-    _tmp0 = b/r
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 2] = _tmp0
-    _out[..., 3] = -_tmp0
-    # Total ops: 2
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_heading_turn_rows, (_q[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_heading_turn_rows, (_q, _p,), (4,))
+
+
+def _lookahead_output_constants(_p):
+    """The terms of lookahead_output that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp4 = (1/2)*r
+    _tmp7 = _tmp4/b
+    return (_k0, _tmp4, _tmp7,)
+
+
+#: (p, _lookahead_output_constants(p)) of the latest parameter vector.
+_LOOKAHEAD_OUTPUT_CONSTANTS = [(None, ())]
 
 
 def _lookahead_output_single(_q, _eta, _p):
-    """lookahead_output for one state, arguments as lists of floats (same CSE as below)."""
+    """lookahead_output for one state: arguments lists of floats, a list of floats returned."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0] = (_p[:], _lookahead_output_constants(_p))
+    _k0, _tmp4, _tmp7, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = math.cos(phi)
+    _tmp1 = L*_tmp0
+    _tmp2 = math.sin(phi)
+    _tmp3 = L*_tmp2
+    _tmp5 = _tmp4*(theta_l_dot + theta_r_dot)
+    _tmp6 = theta_l_dot - theta_r_dot
+    _out_0_0 = _tmp1 + x0
+    _out_1_0 = _tmp3 + y0
+    _out_2_0 = _tmp0*_tmp5 + _tmp3*_tmp6*_tmp7
+    _out_3_0 = -_tmp1*_tmp6*_tmp7 + _tmp2*_tmp5
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
+
+
+def _lookahead_output_rows(_q, _eta, _p):
+    """lookahead_output over states: each argument a list of one array (or scalar) per entry."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.cos(phi)
+    _tmp0 = np.cos(phi)
     _tmp1 = L*_tmp0
-    _tmp2 = math.sin(phi)
+    _tmp2 = np.sin(phi)
     _tmp3 = L*_tmp2
     _tmp4 = (1/2)*r
     _tmp5 = _tmp4*(theta_l_dot + theta_r_dot)
     _tmp6 = theta_l_dot - theta_r_dot
     _tmp7 = _tmp4/b
-    _out = [_tmp1 + x0, _tmp3 + y0, _tmp0*_tmp5 + _tmp3*_tmp6*_tmp7, -_tmp1*_tmp6*_tmp7 + _tmp2*_tmp5, ]
-    return _out
+    _out_0_0 = _tmp1 + x0
+    _out_1_0 = _tmp3 + y0
+    _out_2_0 = _tmp0*_tmp5 + _tmp3*_tmp6*_tmp7
+    _out_3_0 = -_tmp1*_tmp6*_tmp7 + _tmp2*_tmp5
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
 def lookahead_output(q, eta, p):
     r"""The look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r.
 
-    Returns shape (..., 4).
+    Returns shape (..., 4). Operations after CSE: 19.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -919,55 +1105,71 @@ def lookahead_output(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (8)
-    _tmp0 = np.cos(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = np.sin(phi)
-    _tmp3 = L*_tmp2
-    _tmp4 = (1/2)*r
-    _tmp5 = _tmp4*(theta_l_dot + theta_r_dot)
-    _tmp6 = theta_l_dot - theta_r_dot
-    _tmp7 = _tmp4/b
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = _tmp1 + x0
-    _out[..., 1] = _tmp3 + y0
-    _out[..., 2] = _tmp0*_tmp5 + _tmp3*_tmp6*_tmp7
-    _out[..., 3] = -_tmp1*_tmp6*_tmp7 + _tmp2*_tmp5
-    # Total ops: 19
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_lookahead_output_rows, (_q, _eta, _p,), (4,))
+
+
+def _lookahead_decoupling_constants(_p):
+    """The terms of lookahead_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp2 = (1/2)*r
+    _tmp4 = L/b
+    return (_k0, _tmp2, _tmp4,)
+
+
+#: (p, _lookahead_decoupling_constants(p)) of the latest parameter vector.
+_LOOKAHEAD_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _lookahead_decoupling_single(_q, _eta, _p):
-    """lookahead_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """lookahead_decoupling for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p))
+    _k0, _tmp2, _tmp4, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    _tmp3 = _tmp1*_tmp2
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = _tmp0*_tmp2
+    _tmp7 = _tmp4*_tmp6
+    _out_0_0 = (1/2)*_tmp0*r - _tmp5
+    _out_0_1 = _tmp5 + _tmp6
+    _out_1_0 = _tmp3 + _tmp7
+    _out_1_1 = (1/2)*_tmp1*r - _tmp7
+    return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
+
+
+def _lookahead_decoupling_rows(_q, _eta, _p):
+    """lookahead_decoupling over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.cos(phi)
-    _tmp1 = math.sin(phi)
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
     _tmp2 = (1/2)*r
     _tmp3 = _tmp1*_tmp2
     _tmp4 = L/b
     _tmp5 = _tmp3*_tmp4
     _tmp6 = _tmp0*_tmp2
     _tmp7 = _tmp4*_tmp6
-    _out = [[(1/2)*_tmp0*r - _tmp5, _tmp5 + _tmp6, ], [_tmp3 + _tmp7, (1/2)*_tmp1*r - _tmp7, ], ]
-    return _out
+    _out_0_0 = (1/2)*_tmp0*r - _tmp5
+    _out_0_1 = _tmp5 + _tmp6
+    _out_1_0 = _tmp3 + _tmp7
+    _out_1_1 = (1/2)*_tmp1*r - _tmp7
+    return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
 
 def lookahead_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (lookahead).
 
-    Returns shape (..., 2, 2).
+    Returns shape (..., 2, 2). Operations after CSE: 16.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -977,35 +1179,50 @@ def lookahead_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (8)
-    _tmp0 = np.cos(phi)
-    _tmp1 = np.sin(phi)
-    _tmp2 = (1/2)*r
-    _tmp3 = _tmp1*_tmp2
-    _tmp4 = L/b
-    _tmp5 = _tmp3*_tmp4
-    _tmp6 = _tmp0*_tmp2
-    _tmp7 = _tmp4*_tmp6
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = (1/2)*_tmp0*r - _tmp5
-    _out[..., 0, 1] = _tmp5 + _tmp6
-    _out[..., 1, 0] = _tmp3 + _tmp7
-    _out[..., 1, 1] = (1/2)*_tmp1*r - _tmp7
-    # Total ops: 16
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_lookahead_decoupling_rows, (_q, _eta, _p,), (2, 2))
+
+
+def _lookahead_drift_constants(_p):
+    """The terms of lookahead_drift that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp4 = (1/4)*r**2
+    _tmp5 = _tmp4/b
+    _k1 = L * _tmp4
+    _k2 = b ** 2
+    return (_k0, _tmp4, _tmp5, _k1, _k2,)
+
+
+#: (p, _lookahead_drift_constants(p)) of the latest parameter vector.
+_LOOKAHEAD_DRIFT_CONSTANTS = [(None, ())]
 
 
 def _lookahead_drift_single(_q, _eta, _p):
-    """lookahead_drift for one state, arguments as lists of floats (same CSE as below)."""
+    """lookahead_drift for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LOOKAHEAD_DRIFT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_p[:], _lookahead_drift_constants(_p))
+    _k0, _tmp4, _tmp5, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = theta_l_dot**2
+    _tmp1 = theta_r_dot**2
+    _tmp2 = _tmp0 - _tmp1
+    _tmp3 = math.sin(phi)
+    _tmp6 = math.cos(phi)
+    _tmp7 = _k1 * (-_tmp0 - _tmp1 + 2 * theta_l_dot * theta_r_dot) / _k2
+    _out_0_0 = _tmp2*_tmp3*_tmp5 + _tmp6*_tmp7
+    _out_1_0 = -_tmp2*_tmp5*_tmp6 + _tmp3*_tmp7
+    return [_out_0_0, _out_1_0]
+
+
+def _lookahead_drift_rows(_q, _eta, _p):
+    """lookahead_drift over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
@@ -1013,19 +1230,20 @@ def _lookahead_drift_single(_q, _eta, _p):
     _tmp0 = theta_l_dot**2
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
-    _tmp3 = math.sin(phi)
+    _tmp3 = np.sin(phi)
     _tmp4 = (1/4)*r**2
     _tmp5 = _tmp4/b
-    _tmp6 = math.cos(phi)
+    _tmp6 = np.cos(phi)
     _tmp7 = L*_tmp4*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/b**2
-    _out = [_tmp2*_tmp3*_tmp5 + _tmp6*_tmp7, -_tmp2*_tmp5*_tmp6 + _tmp3*_tmp7, ]
-    return _out
+    _out_0_0 = _tmp2*_tmp3*_tmp5 + _tmp6*_tmp7
+    _out_1_0 = -_tmp2*_tmp5*_tmp6 + _tmp3*_tmp7
+    return [_out_0_0, _out_1_0]
 
 
 def lookahead_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (lookahead).
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1035,43 +1253,44 @@ def lookahead_drift(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (8)
-    _tmp0 = theta_l_dot**2
-    _tmp1 = theta_r_dot**2
-    _tmp2 = _tmp0 - _tmp1
-    _tmp3 = np.sin(phi)
-    _tmp4 = (1/4)*r**2
-    _tmp5 = _tmp4/b
-    _tmp6 = np.cos(phi)
-    _tmp7 = L*_tmp4*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/b**2
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = _tmp2*_tmp3*_tmp5 + _tmp6*_tmp7
-    _out[..., 1] = -_tmp2*_tmp5*_tmp6 + _tmp3*_tmp7
-    # Total ops: 24
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_lookahead_drift_rows, (_q, _eta, _p,), (2,))
+
+
+def _lookahead_det_decoupling_constants(_p):
+    """The terms of lookahead_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _out_0_0 = -1/2*L*r**2/b
+    return (_out_0_0,)
+
+
+#: (p, _lookahead_det_decoupling_constants(p)) of the latest parameter vector.
+_LOOKAHEAD_DET_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _lookahead_det_decoupling_single(_q, _eta, _p):
-    """lookahead_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """lookahead_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, b, r, L, = _p
-    _out = [-1/2*L*r**2/b, ]
-    return _out
+    _c = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_det_decoupling_constants(_p))
+    _out_0_0, = _c[1]
+    return [_out_0_0]
+
+
+def _lookahead_det_decoupling_rows(_q, _eta, _p):
+    """lookahead_det_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _out_0_0 = -1/2*L*r**2/b
+    return [_out_0_0]
 
 
 def lookahead_det_decoupling(q, eta, p):
     r"""Det Phi (lookahead).
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1081,30 +1300,28 @@ def lookahead_det_decoupling(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = -1/2*L*r**2/b
-    # Total ops: 5
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_lookahead_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
 def _lookahead_det_factors_single(_q, _eta, _p):
-    """lookahead_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    """lookahead_det_factors for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, b, r, L, = _p
-    _out = [L, r, b, ]
-    return _out
+    return [L, r, b]
+
+
+def _lookahead_det_factors_rows(_q, _eta, _p):
+    """lookahead_det_factors over states: each argument a list of one array (or scalar) per entry."""
+    _, _, _, _, _, _, b, r, L, = _p
+    return [L, r, b]
 
 
 def lookahead_det_factors(q, eta, p):
     r"""Factors of det Phi (lookahead), ordered as the manifest's singular_set.
 
-    Returns shape (..., 3).
+    Returns shape (..., 3). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1114,31 +1331,26 @@ def lookahead_det_factors(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (3,))
-    _out[..., 0] = L
-    _out[..., 1] = r
-    _out[..., 2] = b
-    # Total ops: 0
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_lookahead_det_factors_rows, (_q, _eta, _p,), (3,))
 
 
 def _lookahead_det_factors_D_q_single(_q, _eta, _p):
-    """lookahead_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    _out = [[0, 0, 0, 0, ], [0, 0, 0, 0, ], [0, 0, 0, 0, ], ]
-    return _out
+    """lookahead_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
+    return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+
+
+def _lookahead_det_factors_D_q_rows(_q, _eta, _p):
+    """lookahead_det_factors_D_q over states: each argument a list of one array (or scalar) per entry."""
+    return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
 
 
 def lookahead_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (lookahead) with respect to q.
 
-    Returns shape (..., 3, 4).
+    Returns shape (..., 3, 4). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1148,115 +1360,88 @@ def lookahead_det_factors_D_q(q, eta, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (3, 4))
-    # Total ops: 0
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 4))[0]
+        return np.array(_res, dtype=float).reshape((3, 4))
+    return _batched(_lookahead_det_factors_D_q_rows, (_q, _eta, _p,), (3, 4))
 
 
-def _lookahead_terms_single(_q, _eta, _p):
-    """lookahead_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.cos(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = math.sin(phi)
-    _tmp3 = L*_tmp2
-    _tmp4 = theta_l_dot + theta_r_dot
-    _tmp5 = (1/2)*r
-    _tmp6 = _tmp0*_tmp5
-    _tmp7 = theta_l_dot - theta_r_dot
-    _tmp8 = 1/b
-    _tmp9 = _tmp5*_tmp8
-    _tmp10 = _tmp3*_tmp9
-    _tmp11 = _tmp2*_tmp5
-    _tmp12 = _tmp1*_tmp9
-    _tmp13 = theta_l_dot**2
-    _tmp14 = theta_r_dot**2
-    _tmp15 = _tmp13 - _tmp14
-    _tmp16 = (1/4)*r**2
-    _tmp17 = _tmp16*_tmp8
-    _tmp18 = _tmp16*(-_tmp13 - _tmp14 + 2*theta_l_dot*theta_r_dot)/b**2
-    _out = [_tmp1 + x0, _tmp3 + y0, _tmp10*_tmp7 + _tmp4*_tmp6, _tmp11*_tmp4 - _tmp12*_tmp7, (1/2)*_tmp0*r - _tmp10, _tmp10 + _tmp6, _tmp11 + _tmp12, -_tmp12 + (1/2)*_tmp2*r, _tmp1*_tmp18 + _tmp15*_tmp17*_tmp2, -_tmp0*_tmp15*_tmp17 + _tmp18*_tmp3, L, r, b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, ]
-    return _out
+def _lookahead_linearizing_torque_constants(_p):
+    """The terms of lookahead_linearizing_torque that read the parameters alone."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp2 = (1/2)*r
+    _tmp4 = 1/b
+    _tmp5 = L*_tmp4
+    _tmp12 = r**2
+    _tmp13 = (1/4)*_tmp12
+    _tmp14 = _tmp13*_tmp4
+    _tmp15 = 1/b**2
+    _k1 = L * _tmp13 * _tmp15
+    _tmp17 = _tmp13*m_c
+    _tmp18 = I_c*_tmp15
+    _tmp19 = I_m*_tmp15
+    _tmp20 = _tmp15*d**2
+    _tmp21 = I_w + (1/2)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17
+    _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c)
+    _tmp24 = (1/4)*_tmp15*d*m_c*r**3
+    return (_k0, _tmp2, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24,)
 
 
-def lookahead_terms(q, eta, p):
-    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (lookahead; blocks output, decoupling, drift, det_factors, det_factors_D_q).
-
-    Returns shape (..., 25).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _lookahead_terms_single(_q.tolist(), _eta.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (19)
-    _tmp0 = np.cos(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = np.sin(phi)
-    _tmp3 = L*_tmp2
-    _tmp4 = theta_l_dot + theta_r_dot
-    _tmp5 = (1/2)*r
-    _tmp6 = _tmp0*_tmp5
-    _tmp7 = theta_l_dot - theta_r_dot
-    _tmp8 = 1/b
-    _tmp9 = _tmp5*_tmp8
-    _tmp10 = _tmp3*_tmp9
-    _tmp11 = _tmp2*_tmp5
-    _tmp12 = _tmp1*_tmp9
-    _tmp13 = theta_l_dot**2
-    _tmp14 = theta_r_dot**2
-    _tmp15 = _tmp13 - _tmp14
-    _tmp16 = (1/4)*r**2
-    _tmp17 = _tmp16*_tmp8
-    _tmp18 = _tmp16*(-_tmp13 - _tmp14 + 2*theta_l_dot*theta_r_dot)/b**2
-    # Outputs
-    _out = np.zeros(_batch + (25,))
-    _out[..., 0] = _tmp1 + x0
-    _out[..., 1] = _tmp3 + y0
-    _out[..., 2] = _tmp10*_tmp7 + _tmp4*_tmp6
-    _out[..., 3] = _tmp11*_tmp4 - _tmp12*_tmp7
-    _out[..., 4] = (1/2)*_tmp0*r - _tmp10
-    _out[..., 5] = _tmp10 + _tmp6
-    _out[..., 6] = _tmp11 + _tmp12
-    _out[..., 7] = -_tmp12 + (1/2)*_tmp2*r
-    _out[..., 8] = _tmp1*_tmp18 + _tmp15*_tmp17*_tmp2
-    _out[..., 9] = -_tmp0*_tmp15*_tmp17 + _tmp18*_tmp3
-    _out[..., 10] = L
-    _out[..., 11] = r
-    _out[..., 12] = b
-    # Total ops: 50
-    return _out
+#: (p, _lookahead_linearizing_torque_constants(p)) of the latest parameter vector.
+_LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
 
 
 def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
-    """lookahead_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    """lookahead_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p))
+    _k0, _tmp2, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = math.cos(phi)
+    _tmp1 = math.sin(phi)
+    _tmp3 = _tmp1*_tmp2
+    _tmp6 = _tmp3*_tmp5
+    _tmp7 = _tmp0*_tmp2
+    _tmp8 = _tmp5*_tmp7
+    _tmp9 = theta_l_dot**2
+    _tmp10 = theta_r_dot**2
+    _tmp11 = -_tmp10 + _tmp9
+    _tmp16 = _k1 * (-_tmp10 - _tmp9 + 2 * theta_l_dot * theta_r_dot)
+    _tmp23 = theta_l_dot - theta_r_dot
+    _Phi_0_0 = (1/2)*_tmp0*r - _tmp6
+    _Phi_0_1 = _tmp6 + _tmp7
+    _Phi_1_0 = _tmp3 + _tmp8
+    _Phi_1_1 = (1/2)*_tmp1*r - _tmp8
+    _drift_0_0 = _tmp0*_tmp16 + _tmp1*_tmp11*_tmp14
+    _drift_1_0 = -_tmp0*_tmp11*_tmp14 + _tmp1*_tmp16
+    _Vr_0_0 = -_tmp23*_tmp24*theta_l_dot
+    _Vr_1_0 = _tmp23*_tmp24*theta_r_dot
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1] - _drift_1_0
+    _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
+    _inv = 1/_det
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
+    _Mu_0_0 = _tmp21*_uu_0_0 + _tmp22*_uu_1_0
+    _Mu_1_0 = _tmp22*_uu_0_0 + _tmp21*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
+
+
+def _lookahead_linearizing_torque_rows(_q, _eta, _v, _p):
+    """lookahead_linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.cos(phi)
-    _tmp1 = math.sin(phi)
+    _tmp0 = np.cos(phi)
+    _tmp1 = np.sin(phi)
     _tmp2 = (1/2)*r
     _tmp3 = _tmp1*_tmp2
     _tmp4 = 1/b
@@ -1280,29 +1465,31 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c)
     _tmp23 = theta_l_dot - theta_r_dot
     _tmp24 = (1/4)*_tmp15*d*m_c*r**3
-    _Phi = [[(1/2)*_tmp0*r - _tmp6, _tmp6 + _tmp7, ], [_tmp3 + _tmp8, (1/2)*_tmp1*r - _tmp8, ], ]
-    _drift = [_tmp0*_tmp16 + _tmp1*_tmp11*_tmp14, -_tmp0*_tmp11*_tmp14 + _tmp1*_tmp16, ]
-    _Mr = [[_tmp21, _tmp22, ], [_tmp22, _tmp21, ], ]
-    _Vr = [-_tmp23*_tmp24*theta_l_dot, _tmp23*_tmp24*theta_r_dot, ]
-    _e = _sub(_v, _drift)
-    _a0_0 = _Phi[0][0]
-    _a0_1 = _Phi[0][1]
-    _b0_0 = _e[0]
-    _a1_0 = _Phi[1][0]
-    _a1_1 = _Phi[1][1]
-    _b1_0 = _e[1]
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _Phi_0_0 = (1/2)*_tmp0*r - _tmp6
+    _Phi_0_1 = _tmp6 + _tmp7
+    _Phi_1_0 = _tmp3 + _tmp8
+    _Phi_1_1 = (1/2)*_tmp1*r - _tmp8
+    _drift_0_0 = _tmp0*_tmp16 + _tmp1*_tmp11*_tmp14
+    _drift_1_0 = -_tmp0*_tmp11*_tmp14 + _tmp1*_tmp16
+    _Vr_0_0 = -_tmp23*_tmp24*theta_l_dot
+    _Vr_1_0 = _tmp23*_tmp24*theta_r_dot
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1] - _drift_1_0
+    _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
     _inv = 1/_det
-    _uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    _Mu = _matvec(_Mr, _uu)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
+    _Mu_0_0 = _tmp21*_uu_0_0 + _tmp22*_uu_1_0
+    _Mu_1_0 = _tmp22*_uu_0_0 + _tmp21*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
 
 
 def lookahead_linearizing_torque(q, eta, v, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 72.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1313,125 +1500,64 @@ def lookahead_linearizing_torque(q, eta, v, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _v, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (25)
-    _tmp0 = np.cos(phi)
-    _tmp1 = np.sin(phi)
-    _tmp2 = (1/2)*r
-    _tmp3 = _tmp1*_tmp2
-    _tmp4 = 1/b
-    _tmp5 = L*_tmp4
-    _tmp6 = _tmp3*_tmp5
-    _tmp7 = _tmp0*_tmp2
-    _tmp8 = _tmp5*_tmp7
-    _tmp9 = theta_l_dot**2
-    _tmp10 = theta_r_dot**2
-    _tmp11 = -_tmp10 + _tmp9
-    _tmp12 = r**2
-    _tmp13 = (1/4)*_tmp12
-    _tmp14 = _tmp13*_tmp4
-    _tmp15 = 1/b**2
-    _tmp16 = L*_tmp13*_tmp15*(-_tmp10 - _tmp9 + 2*theta_l_dot*theta_r_dot)
-    _tmp17 = _tmp13*m_c
-    _tmp18 = I_c*_tmp15
-    _tmp19 = I_m*_tmp15
-    _tmp20 = _tmp15*d**2
-    _tmp21 = I_w + (1/2)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17
-    _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c)
-    _tmp23 = theta_l_dot - theta_r_dot
-    _tmp24 = (1/4)*_tmp15*d*m_c*r**3
-    # Outputs
-    _Phi = np.zeros(_batch + (2, 2))
-    _Phi[..., 0, 0] = (1/2)*_tmp0*r - _tmp6
-    _Phi[..., 0, 1] = _tmp6 + _tmp7
-    _Phi[..., 1, 0] = _tmp3 + _tmp8
-    _Phi[..., 1, 1] = (1/2)*_tmp1*r - _tmp8
-    _drift = np.zeros(_batch + (2,))
-    _drift[..., 0] = _tmp0*_tmp16 + _tmp1*_tmp11*_tmp14
-    _drift[..., 1] = -_tmp0*_tmp11*_tmp14 + _tmp1*_tmp16
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp21
-    _Mr[..., 0, 1] = _tmp22
-    _Mr[..., 1, 0] = _tmp22
-    _Mr[..., 1, 1] = _tmp21
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -_tmp23*_tmp24*theta_l_dot
-    _Vr[..., 1] = _tmp23*_tmp24*theta_r_dot
-    _e = _v - _drift
-    # _uu = _Phi^-1 _e (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(_e.reshape(_batch + (2,)))
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
-    _inv = 1/_det
-    _uu = np.zeros(_batch + (2,))
-    _uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 72
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_lookahead_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_lookahead_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
+
+
+def _circle_output_constants(_p):
+    """The terms of circle_output that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp6 = (1/2)*r
+    _k1 = L ** 2
+    _tmp11 = 1/b
+    _tmp12 = L*_tmp11
+    _k2 = L * _tmp11
+    return (_k0, _tmp6, _k1, _tmp11, _tmp12, _k2,)
+
+
+#: (p, _circle_output_constants(p)) of the latest parameter vector.
+_CIRCLE_OUTPUT_CONSTANTS = [(None, ())]
 
 
 def _circle_output_single(_q, _eta, _c, _p):
-    """circle_output for one state, arguments as lists of floats (same CSE as below)."""
+    """circle_output for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, R, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_OUTPUT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_OUTPUT_CONSTANTS[0] = (_p[:], _circle_output_constants(_p))
+    _k0, _tmp6, _k1, _tmp11, _tmp12, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
     _tmp3 = math.cos(phi)
     _tmp4 = L*_tmp3
     _tmp5 = x0 - xf
-    _tmp6 = (1/2)*r
     _tmp7 = _tmp6*(theta_l_dot + theta_r_dot)
-    _tmp8 = 1/math.sqrt(L**2 + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
     _tmp9 = theta_l_dot*y0
     _tmp10 = theta_r_dot*yf
-    _tmp11 = 1/b
-    _tmp12 = L*_tmp11
     _tmp13 = theta_r_dot*xf
     _tmp14 = theta_l_dot*xf
     _tmp15 = _tmp6*_tmp8
-    _out = [-R + math.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2), _tmp7, L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0), ]
-    return _out
+    _out_0_0 = -R + math.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
+    _out_2_0 = L * _tmp7 * _tmp8 + _tmp0 * _tmp15 * (-_tmp10 + _tmp12 * _tmp13 - _tmp12 * _tmp14 + _tmp12 * theta_l_dot * x0 - _tmp12 * theta_r_dot * x0 + _tmp9 - theta_l_dot * yf + theta_r_dot * y0) + _tmp15 * _tmp3 * (_k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp10 * _tmp12 - _tmp12 * _tmp9 - _tmp13 - _tmp14 + theta_l_dot * x0 + theta_r_dot * x0)
+    return [_out_0_0, _tmp7, _out_2_0]
 
 
-def circle_output(q, eta, c, p):
-    r"""Distance to a circle and forward speed: outputs and derivatives below r.
-
-    Returns shape (..., 3).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _circle_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    xf, yf, R, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
+def _circle_output_rows(_q, _eta, _c, _p):
+    """circle_output over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, R, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (16)
     _tmp0 = np.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
@@ -1448,42 +1574,15 @@ def circle_output(q, eta, c, p):
     _tmp13 = theta_r_dot*xf
     _tmp14 = theta_l_dot*xf
     _tmp15 = _tmp6*_tmp8
-    # Outputs
-    _out = np.zeros(_batch + (3,))
-    _out[..., 0] = -R + np.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
-    _out[..., 1] = _tmp7
-    _out[..., 2] = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0)
-    # Total ops: 88
-    return _out
+    _out_0_0 = -R + np.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
+    _out_2_0 = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0)
+    return [_out_0_0, _tmp7, _out_2_0]
 
 
-def _circle_decoupling_single(_q, _eta, _c, _p):
-    """circle_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    xf, yf, _, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = x0 - xf
-    _tmp1 = math.cos(phi)
-    _tmp2 = 2*L
-    _tmp3 = y0 - yf
-    _tmp4 = math.sin(phi)
-    _tmp5 = (1/2)*r
-    _tmp6 = _tmp5/math.sqrt(L**2 + _tmp0*_tmp1*_tmp2 + _tmp2*_tmp3*_tmp4 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
-    _tmp7 = L*_tmp6
-    _tmp8 = L/b
-    _tmp9 = _tmp8*x0 - _tmp8*xf
-    _tmp10 = _tmp4*_tmp6
-    _tmp11 = _tmp8*y0 - _tmp8*yf
-    _tmp12 = _tmp1*_tmp6
-    _out = [[_tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7, _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7, ], [_tmp5, _tmp5, ], ]
-    return _out
+def circle_output(q, eta, c, p):
+    r"""Distance to a circle and forward speed: outputs and derivatives below r.
 
-
-def circle_decoupling(q, eta, c, p):
-    r"""Decoupling matrix Phi (circle).
-
-    Returns shape (..., 2, 2).
+    Returns shape (..., 3). Operations after CSE: 88.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1493,17 +1592,59 @@ def circle_decoupling(q, eta, c, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    xf, yf, _, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
+            _res = _circle_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_circle_output_rows, (_q, _eta, _c, _p,), (3,))
+
+
+def _circle_decoupling_constants(_p):
+    """The terms of circle_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp2 = 2*L
+    _tmp5 = (1/2)*r
+    _k1 = L ** 2
+    _tmp8 = L/b
+    return (_k0, _tmp2, _tmp5, _k1, _tmp8,)
+
+
+#: (p, _circle_decoupling_constants(p)) of the latest parameter vector.
+_CIRCLE_DECOUPLING_CONSTANTS = [(None, ())]
+
+
+def _circle_decoupling_single(_q, _eta, _c, _p):
+    """circle_decoupling for one state: arguments lists of floats, a list of floats returned."""
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _CIRCLE_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_decoupling_constants(_p))
+    _k0, _tmp2, _tmp5, _k1, _tmp8, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = x0 - xf
+    _tmp1 = math.cos(phi)
+    _tmp3 = y0 - yf
+    _tmp4 = math.sin(phi)
+    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
+    _tmp7 = L*_tmp6
+    _tmp9 = _tmp8*x0 - _tmp8*xf
+    _tmp10 = _tmp4*_tmp6
+    _tmp11 = _tmp8*y0 - _tmp8*yf
+    _tmp12 = _tmp1*_tmp6
+    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7
+    _out_0_1 = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
+    return [_out_0_0, _out_0_1, _tmp5, _tmp5]
+
+
+def _circle_decoupling_rows(_q, _eta, _c, _p):
+    """circle_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (13)
     _tmp0 = x0 - xf
     _tmp1 = np.cos(phi)
     _tmp2 = 2*L
@@ -1517,64 +1658,15 @@ def circle_decoupling(q, eta, c, p):
     _tmp10 = _tmp4*_tmp6
     _tmp11 = _tmp8*y0 - _tmp8*yf
     _tmp12 = _tmp1*_tmp6
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7
-    _out[..., 0, 1] = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
-    _out[..., 1, 0] = _tmp5
-    _out[..., 1, 1] = _tmp5
-    # Total ops: 54
-    return _out
+    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7
+    _out_0_1 = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
+    return [_out_0_0, _out_0_1, _tmp5, _tmp5]
 
 
-def _circle_drift_single(_q, _eta, _c, _p):
-    """circle_drift for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    xf, yf, _, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = 1/b
-    _tmp1 = theta_l_dot + theta_r_dot
-    _tmp2 = (1/2)*r
-    _tmp3 = L*_tmp1*_tmp2
-    _tmp4 = x0 - xf
-    _tmp5 = math.cos(phi)
-    _tmp6 = L*_tmp5
-    _tmp7 = y0 - yf
-    _tmp8 = math.sin(phi)
-    _tmp9 = L*_tmp8
-    _tmp10 = L**2 + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
-    _tmp11 = _tmp10**(-3/2)
-    _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
-    _tmp13 = theta_l_dot*y0
-    _tmp14 = theta_r_dot*yf
-    _tmp15 = L*_tmp0
-    _tmp16 = theta_r_dot*xf
-    _tmp17 = theta_l_dot*xf
-    _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp19 = 1/math.sqrt(_tmp10)
-    _tmp20 = _tmp2*_tmp5
-    _tmp21 = _tmp19*_tmp20
-    _tmp22 = L*_tmp0*theta_l_dot*yf + L*_tmp0*theta_r_dot*y0 - _tmp13*_tmp15 - _tmp14*_tmp15 - _tmp16 - _tmp17 + theta_l_dot*x0 + theta_r_dot*x0
-    _tmp23 = _tmp2*_tmp8
-    _tmp24 = _tmp19*_tmp23
-    _tmp25 = _tmp18*_tmp23
-    _tmp26 = _tmp20*_tmp22
-    _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp25 + _tmp12*_tmp26 + _tmp12*_tmp3 + _tmp18*_tmp21 - _tmp22*_tmp24)
-    _tmp28 = _tmp1*_tmp19
-    _tmp29 = _tmp11*(-_tmp4 - _tmp6)
-    _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot
-    _tmp31 = _tmp11*(-_tmp7 - _tmp9)
-    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31)
-    _out = [theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32), 0, ]
-    return _out
+def circle_decoupling(q, eta, c, p):
+    r"""Decoupling matrix Phi (circle).
 
-
-def circle_drift(q, eta, c, p):
-    r"""Drift of y^(r) = drift + Phi u (circle).
-
-    Returns shape (..., 2).
+    Returns shape (..., 2, 2). Operations after CSE: 54.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1584,18 +1676,82 @@ def circle_drift(q, eta, c, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    xf, yf, _, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
+            _res = _circle_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_circle_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
+
+
+def _circle_drift_constants(_p):
+    """The terms of circle_drift that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp0 = 1/b
+    _tmp2 = (1/2)*r
+    _k1 = L ** 2
+    _tmp15 = L*_tmp0
+    _k2 = L * _tmp0
+    _k3 = _tmp0 * _tmp2
+    return (_k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3,)
+
+
+#: (p, _circle_drift_constants(p)) of the latest parameter vector.
+_CIRCLE_DRIFT_CONSTANTS = [(None, ())]
+
+
+def _circle_drift_single(_q, _eta, _c, _p):
+    """circle_drift for one state: arguments lists of floats, a list of floats returned."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _CIRCLE_DRIFT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_DRIFT_CONSTANTS[0] = (_p[:], _circle_drift_constants(_p))
+    _k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp1 = theta_l_dot + theta_r_dot
+    _tmp3 = L*_tmp1*_tmp2
+    _tmp4 = x0 - xf
+    _tmp5 = math.cos(phi)
+    _tmp6 = L*_tmp5
+    _tmp7 = y0 - yf
+    _tmp8 = math.sin(phi)
+    _tmp9 = L*_tmp8
+    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp11 = _tmp10**(-3/2)
+    _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
+    _tmp13 = theta_l_dot*y0
+    _tmp14 = theta_r_dot*yf
+    _tmp16 = theta_r_dot*xf
+    _tmp17 = theta_l_dot*xf
+    _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
+    _tmp19 = 1/math.sqrt(_tmp10)
+    _tmp20 = _tmp2*_tmp5
+    _tmp21 = _tmp19*_tmp20
+    _tmp22 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp13 * _tmp15 - _tmp14 * _tmp15 - _tmp16 - _tmp17 + theta_l_dot * x0 + theta_r_dot * x0
+    _tmp23 = _tmp2*_tmp8
+    _tmp24 = _tmp19*_tmp23
+    _tmp25 = _tmp18*_tmp23
+    _tmp26 = _tmp20*_tmp22
+    _tmp27 = _k3 * (_tmp12 * _tmp25 + _tmp12 * _tmp26 + _tmp12 * _tmp3 + _tmp18 * _tmp21 - _tmp22 * _tmp24)
+    _tmp28 = _tmp1*_tmp19
+    _tmp29 = _tmp11*(-_tmp4 - _tmp6)
+    _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot
+    _tmp31 = _tmp11*(-_tmp7 - _tmp9)
+    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31)
+    _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
+    return [_out_0_0, 0]
+
+
+def _circle_drift_rows(_q, _eta, _c, _p):
+    """circle_drift over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (33)
     _tmp0 = 1/b
     _tmp1 = theta_l_dot + theta_r_dot
     _tmp2 = (1/2)*r
@@ -1629,33 +1785,83 @@ def circle_drift(q, eta, c, p):
     _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot
     _tmp31 = _tmp11*(-_tmp7 - _tmp9)
     _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31)
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
-    # Total ops: 132
-    return _out
+    _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
+    return [_out_0_0, 0]
+
+
+def circle_drift(q, eta, c, p):
+    r"""Drift of y^(r) = drift + Phi u (circle).
+
+    Returns shape (..., 2). Operations after CSE: 132.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_circle_drift_rows, (_q, _eta, _c, _p,), (2,))
+
+
+def _circle_det_decoupling_constants(_p):
+    """The terms of circle_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = -1 / 2 * L * r ** 2
+    _k2 = L ** 2
+    return (_k0, _k1, _k2,)
+
+
+#: (p, _circle_det_decoupling_constants(p)) of the latest parameter vector.
+_CIRCLE_DET_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _circle_det_decoupling_single(_q, _eta, _c, _p):
-    """circle_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """circle_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_det_decoupling_constants(_p))
+    _k0, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = 2*xf
     _tmp3 = 2*yf
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
-    _out = [-1/2*L*r**2*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*math.sqrt(L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2)), ]
-    return _out
+    _out_0_0 = _k1 * (_tmp0 * x0 - _tmp0 * xf - _tmp1 * y0 + _tmp1 * yf) / (b * math.sqrt(_k2 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2))
+    return [_out_0_0]
+
+
+def _circle_det_decoupling_rows(_q, _eta, _c, _p):
+    """circle_det_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
+    _tmp2 = 2*xf
+    _tmp3 = 2*yf
+    _tmp4 = L*_tmp1
+    _tmp5 = L*_tmp0
+    _out_0_0 = -1/2*L*r**2*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*np.sqrt(L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
+    return [_out_0_0]
 
 
 def circle_det_decoupling(q, eta, c, p):
     r"""Det Phi (circle).
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 45.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1666,49 +1872,66 @@ def circle_det_decoupling(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    xf, yf, _, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (6)
-    _tmp0 = np.sin(phi)
-    _tmp1 = np.cos(phi)
-    _tmp2 = 2*xf
-    _tmp3 = 2*yf
-    _tmp4 = L*_tmp1
-    _tmp5 = L*_tmp0
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = -1/2*L*r**2*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*np.sqrt(L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
-    # Total ops: 45
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_circle_det_decoupling_rows, (_q, _eta, _c, _p,), ())
+
+
+def _circle_det_factors_constants(_p):
+    """The terms of circle_det_factors that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = L ** 2
+    return (_k0, _k1,)
+
+
+#: (p, _circle_det_factors_constants(p)) of the latest parameter vector.
+_CIRCLE_DET_FACTORS_CONSTANTS = [(None, ())]
 
 
 def _circle_det_factors_single(_q, _eta, _c, _p):
-    """circle_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    """circle_det_factors for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_DET_FACTORS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_det_factors_constants(_p))
+    _k0, _k1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = 2*xf
     _tmp3 = 2*yf
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
-    _out = [L, r, _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf, b, L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2, ]
-    return _out
+    _out_2_0 = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf
+    _out_4_0 = _k1 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2
+    return [L, r, _out_2_0, b, _out_4_0]
+
+
+def _circle_det_factors_rows(_q, _eta, _c, _p):
+    """circle_det_factors over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
+    _tmp2 = 2*xf
+    _tmp3 = 2*yf
+    _tmp4 = L*_tmp1
+    _tmp5 = L*_tmp0
+    _out_2_0 = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf
+    _out_4_0 = L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    return [L, r, _out_2_0, b, _out_4_0]
 
 
 def circle_det_factors(q, eta, c, p):
     r"""Factors of det Phi (circle), ordered as the manifest's singular_set.
 
-    Returns shape (..., 5).
+    Returns shape (..., 5). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1719,55 +1942,77 @@ def circle_det_factors(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    xf, yf, _, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (6)
-    _tmp0 = np.sin(phi)
-    _tmp1 = np.cos(phi)
-    _tmp2 = 2*xf
-    _tmp3 = 2*yf
-    _tmp4 = L*_tmp1
-    _tmp5 = L*_tmp0
-    # Outputs
-    _out = np.zeros(_batch + (5,))
-    _out[..., 0] = L
-    _out[..., 1] = r
-    _out[..., 2] = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf
-    _out[..., 3] = b
-    _out[..., 4] = L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2
-    # Total ops: 36
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_circle_det_factors_rows, (_q, _eta, _c, _p,), (5,))
+
+
+def _circle_det_factors_D_q_constants(_p):
+    """The terms of circle_det_factors_D_q that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp2 = (1/2)*r/b
+    _tmp5 = 2*L
+    _k1 = -L
+    _k2 = 2 * L
+    return (_k0, _tmp2, _tmp5, _k1, _k2,)
+
+
+#: (p, _circle_det_factors_D_q_constants(p)) of the latest parameter vector.
+_CIRCLE_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
 
 
 def _circle_det_factors_D_q_single(_q, _eta, _c, _p):
-    """circle_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    """circle_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_det_factors_D_q_constants(_p))
+    _k0, _tmp2, _tmp5, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _tmp3 = _tmp2*(_tmp0*y0 - _tmp0*yf + _tmp1*x0 - _tmp1*xf)
+    _tmp4 = 2*x0
+    _tmp6 = 2*yf
+    _tmp7 = _tmp2 * (_k1 * _tmp0 * _tmp4 + _k2 * _tmp0 * xf - L * _tmp1 * _tmp6 + _k2 * _tmp1 * y0)
+    _out_2_1 = -_tmp1
+    _out_2_3 = -_tmp3
+    _out_4_0 = _tmp1*_tmp5 + _tmp4 - 2*xf
+    _out_4_1 = _tmp0*_tmp5 - _tmp6 + 2*y0
+    _out_4_3 = -_tmp7
+    return [0, 0, 0, 0, 0, 0, 0, 0, _tmp0, _out_2_1, _tmp3, _out_2_3, 0, 0, 0, 0, _out_4_0, _out_4_1, _tmp7, _out_4_3]
+
+
+def _circle_det_factors_D_q_rows(_q, _eta, _c, _p):
+    """circle_det_factors_D_q over states: each argument a list of one array (or scalar) per entry."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.sin(phi)
-    _tmp1 = math.cos(phi)
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
     _tmp2 = (1/2)*r/b
     _tmp3 = _tmp2*(_tmp0*y0 - _tmp0*yf + _tmp1*x0 - _tmp1*xf)
     _tmp4 = 2*x0
     _tmp5 = 2*L
     _tmp6 = 2*yf
     _tmp7 = _tmp2*(-L*_tmp0*_tmp4 + 2*L*_tmp0*xf - L*_tmp1*_tmp6 + 2*L*_tmp1*y0)
-    _out = [[0, 0, 0, 0, ], [0, 0, 0, 0, ], [_tmp0, -_tmp1, _tmp3, -_tmp3, ], [0, 0, 0, 0, ], [_tmp1*_tmp5 + _tmp4 - 2*xf, _tmp0*_tmp5 - _tmp6 + 2*y0, _tmp7, -_tmp7, ], ]
-    return _out
+    _out_2_1 = -_tmp1
+    _out_2_3 = -_tmp3
+    _out_4_0 = _tmp1*_tmp5 + _tmp4 - 2*xf
+    _out_4_1 = _tmp0*_tmp5 - _tmp6 + 2*y0
+    _out_4_3 = -_tmp7
+    return [0, 0, 0, 0, 0, 0, 0, 0, _tmp0, _out_2_1, _tmp3, _out_2_3, 0, 0, 0, 0, _out_4_0, _out_4_1, _tmp7, _out_4_3]
 
 
 def circle_det_factors_D_q(q, eta, c, p):
     r"""Jacobian of the det Phi factors (circle) with respect to q.
 
-    Returns shape (..., 5, 4).
+    Returns shape (..., 5, 4). Operations after CSE: 40.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -1778,207 +2023,53 @@ def circle_det_factors_D_q(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    xf, yf, _, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (8)
-    _tmp0 = np.sin(phi)
-    _tmp1 = np.cos(phi)
-    _tmp2 = (1/2)*r/b
-    _tmp3 = _tmp2*(_tmp0*y0 - _tmp0*yf + _tmp1*x0 - _tmp1*xf)
-    _tmp4 = 2*x0
-    _tmp5 = 2*L
-    _tmp6 = 2*yf
-    _tmp7 = _tmp2*(-L*_tmp0*_tmp4 + 2*L*_tmp0*xf - L*_tmp1*_tmp6 + 2*L*_tmp1*y0)
-    # Outputs
-    _out = np.zeros(_batch + (5, 4))
-    _out[..., 2, 0] = _tmp0
-    _out[..., 2, 1] = -_tmp1
-    _out[..., 2, 2] = _tmp3
-    _out[..., 2, 3] = -_tmp3
-    _out[..., 4, 0] = _tmp1*_tmp5 + _tmp4 - 2*xf
-    _out[..., 4, 1] = _tmp0*_tmp5 - _tmp6 + 2*y0
-    _out[..., 4, 2] = _tmp7
-    _out[..., 4, 3] = -_tmp7
-    # Total ops: 40
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5, 4))[0]
+        return np.array(_res, dtype=float).reshape((5, 4))
+    return _batched(_circle_det_factors_D_q_rows, (_q, _eta, _c, _p,), (5, 4))
 
 
-def _circle_terms_single(_q, _eta, _c, _p):
-    """circle_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    xf, yf, R, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.sin(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
-    _tmp3 = _tmp1 + _tmp2
-    _tmp4 = math.cos(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = x0 - xf
-    _tmp7 = _tmp5 + _tmp6
-    _tmp8 = (1/2)*r
-    _tmp9 = _tmp8*(theta_l_dot + theta_r_dot)
-    _tmp10 = 2*_tmp5
-    _tmp11 = 2*_tmp1
-    _tmp12 = 2*xf
-    _tmp13 = 2*yf
-    _tmp14 = L**2 - _tmp12*x0 - _tmp13*y0 + x0**2 + xf**2 + y0**2 + yf**2
-    _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14
-    _tmp16 = 1/math.sqrt(_tmp15)
+def _circle_law_constants(_p):
+    """The terms of circle_law that read the parameters alone."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp9 = (1/2)*r
+    _k1 = L ** 2
+    _tmp16 = 1/b
     _tmp17 = L*_tmp16
-    _tmp18 = theta_l_dot*y0
-    _tmp19 = theta_r_dot*yf
-    _tmp20 = 1/b
-    _tmp21 = L*_tmp20
-    _tmp22 = theta_r_dot*xf
-    _tmp23 = theta_l_dot*xf
-    _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp25 = _tmp0*_tmp8
-    _tmp26 = _tmp16*_tmp25
-    _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
-    _tmp28 = _tmp4*_tmp8
-    _tmp29 = _tmp16*_tmp28
-    _tmp30 = _tmp17*_tmp8
-    _tmp31 = _tmp21*x0 - _tmp21*xf
-    _tmp32 = _tmp21*y0 - _tmp21*yf
-    _tmp33 = L*_tmp9
-    _tmp34 = _tmp15**(-3/2)
-    _tmp35 = _tmp34*(_tmp1*_tmp6 - _tmp2*_tmp5)
-    _tmp36 = _tmp24*_tmp25
-    _tmp37 = _tmp27*_tmp28
-    _tmp38 = _tmp20*_tmp8
-    _tmp39 = _tmp38*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp33*_tmp35 + _tmp35*_tmp36 + _tmp35*_tmp37)
-    _tmp40 = _tmp16*_tmp9
-    _tmp41 = -_tmp34*_tmp7
-    _tmp42 = _tmp21*theta_l_dot - _tmp21*theta_r_dot
-    _tmp43 = -_tmp3*_tmp34
-    _tmp44 = _tmp25*(_tmp0*_tmp40 - _tmp29*_tmp42 + _tmp33*_tmp43 + _tmp36*_tmp43 + _tmp37*_tmp43) + _tmp28*(_tmp26*_tmp42 + _tmp33*_tmp41 + _tmp36*_tmp41 + _tmp37*_tmp41 + _tmp4*_tmp40)
-    _tmp45 = 2*x0
-    _tmp46 = 2*y0
-    _tmp47 = _tmp38*(_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)
-    _tmp48 = _tmp38*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp45 - _tmp13*_tmp5)
-    _out = [-R + math.sqrt(_tmp3**2 + _tmp7**2), _tmp9, _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29, _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30, _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30, _tmp8, _tmp8, theta_l_dot*(-_tmp39 + _tmp44) + theta_r_dot*(_tmp39 + _tmp44), 0, L, r, _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf, b, -_tmp1*_tmp13 + _tmp1*_tmp46 - _tmp12*_tmp5 + _tmp14 + _tmp45*_tmp5, 0, 0, 0, 0, 0, 0, 0, 0, _tmp0, -_tmp4, _tmp47, -_tmp47, 0, 0, 0, 0, _tmp10 - _tmp12 + _tmp45, _tmp11 - _tmp13 + _tmp46, _tmp48, -_tmp48, ]
-    return _out
+    _k2 = L * _tmp16
+    _k3 = _tmp16 * _tmp9
+    _tmp50 = r**2
+    _tmp51 = (1/2)*_tmp50
+    _tmp52 = -_tmp9
+    _tmp55 = 1/b**2
+    _tmp56 = (1/4)*_tmp55*d*m_c*r**3
+    _tmp57 = I_c*_tmp55
+    _tmp58 = I_m*_tmp55
+    _tmp59 = _tmp55*d**2
+    _tmp60 = (1/4)*_tmp50
+    _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 - _tmp59*m_c + m_c)
+    _tmp62 = _tmp60*m_c
+    _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp59*_tmp62 + _tmp62
+    return (_k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63,)
 
 
-def circle_terms(q, eta, c, p):
-    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle; blocks output, decoupling, drift, det_factors, det_factors_D_q).
-
-    Returns shape (..., 34).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _circle_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    xf, yf, R, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (49)
-    _tmp0 = np.sin(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
-    _tmp3 = _tmp1 + _tmp2
-    _tmp4 = np.cos(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = x0 - xf
-    _tmp7 = _tmp5 + _tmp6
-    _tmp8 = (1/2)*r
-    _tmp9 = _tmp8*(theta_l_dot + theta_r_dot)
-    _tmp10 = 2*_tmp5
-    _tmp11 = 2*_tmp1
-    _tmp12 = 2*xf
-    _tmp13 = 2*yf
-    _tmp14 = L**2 - _tmp12*x0 - _tmp13*y0 + x0**2 + xf**2 + y0**2 + yf**2
-    _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14
-    _tmp16 = 1/np.sqrt(_tmp15)
-    _tmp17 = L*_tmp16
-    _tmp18 = theta_l_dot*y0
-    _tmp19 = theta_r_dot*yf
-    _tmp20 = 1/b
-    _tmp21 = L*_tmp20
-    _tmp22 = theta_r_dot*xf
-    _tmp23 = theta_l_dot*xf
-    _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp25 = _tmp0*_tmp8
-    _tmp26 = _tmp16*_tmp25
-    _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
-    _tmp28 = _tmp4*_tmp8
-    _tmp29 = _tmp16*_tmp28
-    _tmp30 = _tmp17*_tmp8
-    _tmp31 = _tmp21*x0 - _tmp21*xf
-    _tmp32 = _tmp21*y0 - _tmp21*yf
-    _tmp33 = L*_tmp9
-    _tmp34 = _tmp15**(-3/2)
-    _tmp35 = _tmp34*(_tmp1*_tmp6 - _tmp2*_tmp5)
-    _tmp36 = _tmp24*_tmp25
-    _tmp37 = _tmp27*_tmp28
-    _tmp38 = _tmp20*_tmp8
-    _tmp39 = _tmp38*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp33*_tmp35 + _tmp35*_tmp36 + _tmp35*_tmp37)
-    _tmp40 = _tmp16*_tmp9
-    _tmp41 = -_tmp34*_tmp7
-    _tmp42 = _tmp21*theta_l_dot - _tmp21*theta_r_dot
-    _tmp43 = -_tmp3*_tmp34
-    _tmp44 = _tmp25*(_tmp0*_tmp40 - _tmp29*_tmp42 + _tmp33*_tmp43 + _tmp36*_tmp43 + _tmp37*_tmp43) + _tmp28*(_tmp26*_tmp42 + _tmp33*_tmp41 + _tmp36*_tmp41 + _tmp37*_tmp41 + _tmp4*_tmp40)
-    _tmp45 = 2*x0
-    _tmp46 = 2*y0
-    _tmp47 = _tmp38*(_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)
-    _tmp48 = _tmp38*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp45 - _tmp13*_tmp5)
-    # Outputs
-    _out = np.zeros(_batch + (34,))
-    _out[..., 0] = -R + np.sqrt(_tmp3**2 + _tmp7**2)
-    _out[..., 1] = _tmp9
-    _out[..., 2] = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29
-    _out[..., 3] = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30
-    _out[..., 4] = _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30
-    _out[..., 5] = _tmp8
-    _out[..., 6] = _tmp8
-    _out[..., 7] = theta_l_dot*(-_tmp39 + _tmp44) + theta_r_dot*(_tmp39 + _tmp44)
-    _out[..., 9] = L
-    _out[..., 10] = r
-    _out[..., 11] = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf
-    _out[..., 12] = b
-    _out[..., 13] = -_tmp1*_tmp13 + _tmp1*_tmp46 - _tmp12*_tmp5 + _tmp14 + _tmp45*_tmp5
-    _out[..., 22] = _tmp0
-    _out[..., 23] = -_tmp4
-    _out[..., 24] = _tmp47
-    _out[..., 25] = -_tmp47
-    _out[..., 30] = _tmp10 - _tmp12 + _tmp45
-    _out[..., 31] = _tmp11 - _tmp13 + _tmp46
-    _out[..., 32] = _tmp48
-    _out[..., 33] = -_tmp48
-    # Total ops: 209
-    return _out
+#: (p, _circle_law_constants(p)) of the latest parameter vector.
+_CIRCLE_LAW_CONSTANTS = [(None, ())]
 
 
 def _circle_law_single(_q, _eta, _c, _g, _p):
-    """circle_law for one state, arguments as lists of floats (same CSE as below)."""
+    """circle_law for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, R, = _c
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_LAW_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_LAW_CONSTANTS[0] = (_p[:], _circle_law_constants(_p))
+    _k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
@@ -1988,21 +2079,18 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp6 = x0 - xf
     _tmp7 = _tmp5 + _tmp6
     _tmp8 = -R + math.sqrt(_tmp3**2 + _tmp7**2)
-    _tmp9 = (1/2)*r
     _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
-    _tmp11 = L**2 + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp11 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
     _tmp12 = 1/math.sqrt(_tmp11)
     _tmp13 = L*_tmp12
     _tmp14 = theta_l_dot*y0
     _tmp15 = theta_r_dot*yf
-    _tmp16 = 1/b
-    _tmp17 = L*_tmp16
     _tmp18 = theta_r_dot*xf
     _tmp19 = theta_l_dot*xf
     _tmp20 = _tmp14 - _tmp15 + _tmp17*_tmp18 - _tmp17*_tmp19 + _tmp17*theta_l_dot*x0 - _tmp17*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
     _tmp21 = _tmp0*_tmp9
     _tmp22 = _tmp12*_tmp21
-    _tmp23 = L*_tmp16*theta_l_dot*yf + L*_tmp16*theta_r_dot*y0 - _tmp14*_tmp17 - _tmp15*_tmp17 - _tmp18 - _tmp19 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp23 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp14 * _tmp17 - _tmp15 * _tmp17 - _tmp18 - _tmp19 + theta_l_dot * x0 + theta_r_dot * x0
     _tmp24 = _tmp4*_tmp9
     _tmp25 = _tmp12*_tmp24
     _tmp26 = _tmp10*_tmp13 + _tmp20*_tmp22 + _tmp23*_tmp25
@@ -2020,7 +2108,7 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp38 = _tmp37*(_tmp1*_tmp6 - _tmp2*_tmp5)
     _tmp39 = _tmp20*_tmp21
     _tmp40 = _tmp23*_tmp24
-    _tmp41 = _tmp16*_tmp9*(_tmp20*_tmp25 - _tmp22*_tmp23 + _tmp36*_tmp38 + _tmp38*_tmp39 + _tmp38*_tmp40)
+    _tmp41 = _k3 * (_tmp20 * _tmp25 - _tmp22 * _tmp23 + _tmp36 * _tmp38 + _tmp38 * _tmp39 + _tmp38 * _tmp40)
     _tmp42 = _tmp10*_tmp12
     _tmp43 = -_tmp37*_tmp7
     _tmp44 = _tmp17*theta_l_dot - _tmp17*theta_r_dot
@@ -2029,51 +2117,25 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp47 = _tmp9*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46))
     _tmp48 = _tmp35*(_tmp28*_tmp33 + _tmp47)
     _tmp49 = _tmp35*(-_tmp28*_tmp32 - _tmp47)
-    _tmp50 = r**2
-    _tmp51 = (1/2)*_tmp50
-    _tmp52 = -_tmp9
     _tmp53 = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf
     _tmp54 = theta_l_dot - theta_r_dot
-    _tmp55 = 1/b**2
-    _tmp56 = (1/4)*_tmp55*d*m_c*r**3
-    _tmp57 = I_c*_tmp55
-    _tmp58 = I_m*_tmp55
-    _tmp59 = _tmp55*d**2
-    _tmp60 = (1/4)*_tmp50
-    _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 - _tmp59*m_c + m_c)
-    _tmp62 = _tmp60*m_c
-    _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp59*_tmp62 + _tmp62
-    _out = [_tmp8, _tmp10, _tmp26, -_tmp27, -_tmp28, _tmp48, _tmp49, _tmp34, (1/2)*(_tmp32**2 + _tmp33**2 + _tmp51 + math.sqrt(((_tmp32 + _tmp52)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 + _tmp52)**2)))/abs(_tmp34), abs(_tmp53)/math.sqrt(_tmp53**2 + (_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)**2), _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp54*_tmp56*theta_l_dot, _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp54*_tmp56*theta_r_dot, ]
-    return _out
+    _out_3_0 = -_tmp27
+    _out_4_0 = -_tmp28
+    _out_8_0 = (1/2)*(_tmp32**2 + _tmp33**2 + _tmp51 + math.sqrt(((_tmp32 + _tmp52)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 + _tmp52)**2)))/abs(_tmp34)
+    _out_9_0 = abs(_tmp53)/math.sqrt(_tmp53**2 + (_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)**2)
+    _out_10_0 = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp54*_tmp56*theta_l_dot
+    _out_11_0 = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp54*_tmp56*theta_r_dot
+    return [_tmp8, _tmp10, _tmp26, _out_3_0, _out_4_0, _tmp48, _tmp49, _tmp34, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
-def circle_law(q, eta, c, g, p):
-    r"""Path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
-
-    Returns shape (..., 12).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _g = np.asarray(g, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _circle_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _g, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    xf, yf, R, = _split(_c)
-    k1, k2, k3, y2d, = _split(_g)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
-    # Abbreviations
+def _circle_law_rows(_q, _eta, _c, _g, _p):
+    """circle_law over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, R, = _c
+    k1, k2, k3, y2d, = _g
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (64)
     _tmp0 = np.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
@@ -2138,43 +2200,83 @@ def circle_law(q, eta, c, g, p):
     _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 - _tmp59*m_c + m_c)
     _tmp62 = _tmp60*m_c
     _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp59*_tmp62 + _tmp62
-    # Outputs
-    _out = np.zeros(_batch + (12,))
-    _out[..., 0] = _tmp8
-    _out[..., 1] = _tmp10
-    _out[..., 2] = _tmp26
-    _out[..., 3] = -_tmp27
-    _out[..., 4] = -_tmp28
-    _out[..., 5] = _tmp48
-    _out[..., 6] = _tmp49
-    _out[..., 7] = _tmp34
-    _out[..., 8] = (1/2)*(_tmp32**2 + _tmp33**2 + _tmp51 + np.sqrt(((_tmp32 + _tmp52)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 + _tmp52)**2)))/abs(_tmp34)
-    _out[..., 9] = abs(_tmp53)/np.sqrt(_tmp53**2 + (_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)**2)
-    _out[..., 10] = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp54*_tmp56*theta_l_dot
-    _out[..., 11] = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp54*_tmp56*theta_r_dot
-    # Total ops: 272
-    return _out
+    _out_3_0 = -_tmp27
+    _out_4_0 = -_tmp28
+    _out_8_0 = (1/2)*(_tmp32**2 + _tmp33**2 + _tmp51 + np.sqrt(((_tmp32 + _tmp52)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 + _tmp52)**2)))/abs(_tmp34)
+    _out_9_0 = abs(_tmp53)/np.sqrt(_tmp53**2 + (_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)**2)
+    _out_10_0 = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp54*_tmp56*theta_l_dot
+    _out_11_0 = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp54*_tmp56*theta_r_dot
+    return [_tmp8, _tmp10, _tmp26, _out_3_0, _out_4_0, _tmp48, _tmp49, _tmp34, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+
+
+def circle_law(q, eta, c, g, p):
+    r"""Path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
+
+    Returns shape (..., 12). Operations after CSE: 272.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _g = np.asarray(g, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_circle_law_rows, (_q, _eta, _c, _g, _p,), (12,))
+
+
+def _circle_linearizing_torque_constants(_p):
+    """The terms of circle_linearizing_torque that read the parameters alone."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = L ** 2
+    _tmp7 = (1/2)*r
+    _tmp10 = 1/b
+    _tmp11 = L*_tmp10
+    _k2 = L * _tmp10
+    _k3 = _tmp10 * _tmp7
+    _tmp35 = r**2
+    _tmp36 = (1/4)*_tmp35
+    _tmp37 = _tmp36*m_c
+    _tmp38 = 1/b**2
+    _tmp39 = I_c*_tmp38
+    _tmp40 = I_m*_tmp38
+    _tmp41 = _tmp38*d**2
+    _tmp42 = I_w + (1/2)*_tmp35*_tmp40 + _tmp35*m_w + _tmp36*_tmp39 + _tmp37*_tmp41 + _tmp37
+    _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 - _tmp41*m_c + m_c)
+    _tmp45 = (1/4)*_tmp38*d*m_c*r**3
+    return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45,)
+
+
+#: (p, _circle_linearizing_torque_constants(p)) of the latest parameter vector.
+_CIRCLE_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
 
 
 def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
-    """circle_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    """circle_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, _, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_linearizing_torque_constants(_p))
+    _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp2 = L*_tmp1
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = L**2 + 2*_tmp0*_tmp2 + 2*_tmp3*_tmp5 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
-    _tmp7 = (1/2)*r
+    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
     _tmp8 = _tmp7/math.sqrt(_tmp6)
     _tmp9 = L*_tmp8
-    _tmp10 = 1/b
-    _tmp11 = L*_tmp10
     _tmp12 = _tmp11*x0 - _tmp11*xf
     _tmp13 = _tmp4*_tmp8
     _tmp14 = _tmp11*y0 - _tmp11*yf
@@ -2188,72 +2290,42 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp22 = theta_r_dot*xf
     _tmp23 = theta_l_dot*xf
     _tmp24 = _tmp11*_tmp22 - _tmp11*_tmp23 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp20 - _tmp21 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp25 = L*_tmp10*theta_l_dot*yf + L*_tmp10*theta_r_dot*y0 - _tmp11*_tmp20 - _tmp11*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp25 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp11 * _tmp20 - _tmp11 * _tmp21 - _tmp22 - _tmp23 + theta_l_dot * x0 + theta_r_dot * x0
     _tmp26 = _tmp4*_tmp7
     _tmp27 = _tmp24*_tmp26
     _tmp28 = _tmp1*_tmp7
     _tmp29 = _tmp25*_tmp28
-    _tmp30 = _tmp10*_tmp7*(-_tmp13*_tmp25 + _tmp15*_tmp24 + _tmp17*_tmp19 + _tmp19*_tmp27 + _tmp19*_tmp29)
+    _tmp30 = _k3 * (-_tmp13 * _tmp25 + _tmp15 * _tmp24 + _tmp17 * _tmp19 + _tmp19 * _tmp27 + _tmp19 * _tmp29)
     _tmp31 = _tmp18*(-_tmp0 - _tmp2)
     _tmp32 = _tmp11*theta_l_dot - _tmp11*theta_r_dot
     _tmp33 = _tmp18*(-_tmp3 - _tmp5)
     _tmp34 = _tmp26*(_tmp13*_tmp16 - _tmp15*_tmp32 + _tmp17*_tmp33 + _tmp27*_tmp33 + _tmp29*_tmp33) + _tmp28*(_tmp13*_tmp32 + _tmp15*_tmp16 + _tmp17*_tmp31 + _tmp27*_tmp31 + _tmp29*_tmp31)
-    _tmp35 = r**2
-    _tmp36 = (1/4)*_tmp35
-    _tmp37 = _tmp36*m_c
-    _tmp38 = 1/b**2
-    _tmp39 = I_c*_tmp38
-    _tmp40 = I_m*_tmp38
-    _tmp41 = _tmp38*d**2
-    _tmp42 = I_w + (1/2)*_tmp35*_tmp40 + _tmp35*m_w + _tmp36*_tmp39 + _tmp37*_tmp41 + _tmp37
-    _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 - _tmp41*m_c + m_c)
     _tmp44 = theta_l_dot - theta_r_dot
-    _tmp45 = (1/4)*_tmp38*d*m_c*r**3
-    _Phi = [[_tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9, _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9, ], [_tmp7, _tmp7, ], ]
-    _drift = [theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34), 0, ]
-    _Mr = [[_tmp42, _tmp43, ], [_tmp43, _tmp42, ], ]
-    _Vr = [-_tmp44*_tmp45*theta_l_dot, _tmp44*_tmp45*theta_r_dot, ]
-    _e = _sub(_v, _drift)
-    _a0_0 = _Phi[0][0]
-    _a0_1 = _Phi[0][1]
-    _b0_0 = _e[0]
-    _a1_0 = _Phi[1][0]
-    _a1_1 = _Phi[1][1]
-    _b1_0 = _e[1]
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9
+    _Phi_0_1 = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
+    _drift_0_0 = theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34)
+    _Vr_0_0 = -_tmp44*_tmp45*theta_l_dot
+    _Vr_1_0 = _tmp44*_tmp45*theta_r_dot
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1]
+    _det = _Phi_0_0*_tmp7 - _Phi_0_1*_tmp7
     _inv = 1/_det
-    _uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    _Mu = _matvec(_Mr, _uu)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp7*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp7*_e_0_0)
+    _Mu_0_0 = _tmp42*_uu_0_0 + _tmp43*_uu_1_0
+    _Mu_1_0 = _tmp43*_uu_0_0 + _tmp42*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
 
 
-def circle_linearizing_torque(q, eta, v, c, p):
-    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle).
-
-    Returns shape (..., 2).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _circle_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _v, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    xf, yf, _, = _split(_c)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
-    # Abbreviations
+def _circle_linearizing_torque_rows(_q, _eta, _v, _c, _p):
+    """circle_linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, _, = _c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (46)
     _tmp0 = x0 - xf
     _tmp1 = np.cos(phi)
     _tmp2 = L*_tmp1
@@ -2300,83 +2372,90 @@ def circle_linearizing_torque(q, eta, v, c, p):
     _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 - _tmp41*m_c + m_c)
     _tmp44 = theta_l_dot - theta_r_dot
     _tmp45 = (1/4)*_tmp38*d*m_c*r**3
-    # Outputs
-    _Phi = np.zeros(_batch + (2, 2))
-    _Phi[..., 0, 0] = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9
-    _Phi[..., 0, 1] = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
-    _Phi[..., 1, 0] = _tmp7
-    _Phi[..., 1, 1] = _tmp7
-    _drift = np.zeros(_batch + (2,))
-    _drift[..., 0] = theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34)
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp42
-    _Mr[..., 0, 1] = _tmp43
-    _Mr[..., 1, 0] = _tmp43
-    _Mr[..., 1, 1] = _tmp42
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -_tmp44*_tmp45*theta_l_dot
-    _Vr[..., 1] = _tmp44*_tmp45*theta_r_dot
-    _e = _v - _drift
-    # _uu = _Phi^-1 _e (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(_e.reshape(_batch + (2,)))
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9
+    _Phi_0_1 = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
+    _drift_0_0 = theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34)
+    _Vr_0_0 = -_tmp44*_tmp45*theta_l_dot
+    _Vr_1_0 = _tmp44*_tmp45*theta_r_dot
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1]
+    _det = _Phi_0_0*_tmp7 - _Phi_0_1*_tmp7
     _inv = 1/_det
-    _uu = np.zeros(_batch + (2,))
-    _uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 188
-    return _out
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp7*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp7*_e_0_0)
+    _Mu_0_0 = _tmp42*_uu_0_0 + _tmp43*_uu_1_0
+    _Mu_1_0 = _tmp43*_uu_0_0 + _tmp42*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
+
+
+def circle_linearizing_torque(q, eta, v, c, p):
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle).
+
+    Returns shape (..., 2). Operations after CSE: 188.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_circle_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
+
+
+def _line_output_constants(_p):
+    """The terms of line_output that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp3 = (1/2)*r
+    _tmp7 = L/b
+    return (_k0, _tmp3, _tmp7,)
+
+
+#: (p, _line_output_constants(p)) of the latest parameter vector.
+_LINE_OUTPUT_CONSTANTS = [(None, ())]
 
 
 def _line_output_single(_q, _eta, _c, _p):
-    """line_output for one state, arguments as lists of floats (same CSE as below)."""
+    """line_output for one state: arguments lists of floats, a list of floats returned."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, C, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LINE_OUTPUT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_OUTPUT_CONSTANTS[0] = (_p[:], _line_output_constants(_p))
+    _k0, _tmp3, _tmp7, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp1 = math.cos(phi)
+    _tmp2 = math.sin(phi)
+    _tmp4 = A*theta_l_dot
+    _tmp5 = A*theta_r_dot
+    _tmp6 = B*theta_r_dot
+    _tmp8 = B*theta_l_dot
+    _tmp9 = _tmp0*_tmp3
+    _out_0_0 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
+    _out_1_0 = _tmp3*(theta_l_dot + theta_r_dot)
+    _out_2_0 = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8)
+    return [_out_0_0, _out_1_0, _out_2_0]
+
+
+def _line_output_rows(_q, _eta, _c, _p):
+    """line_output over states: each argument a list of one array (or scalar) per entry."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, C, = _c
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = 1/math.sqrt(A**2 + B**2)
-    _tmp1 = math.cos(phi)
-    _tmp2 = math.sin(phi)
-    _tmp3 = (1/2)*r
-    _tmp4 = A*theta_l_dot
-    _tmp5 = A*theta_r_dot
-    _tmp6 = B*theta_r_dot
-    _tmp7 = L/b
-    _tmp8 = B*theta_l_dot
-    _tmp9 = _tmp0*_tmp3
-    _out = [_tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C), _tmp3*(theta_l_dot + theta_r_dot), _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8), ]
-    return _out
-
-
-def line_output(q, eta, c, p):
-    r"""Distance to a straight line and forward speed: outputs and derivatives below r.
-
-    Returns shape (..., 3).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _line_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    A, B, C, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (10)
     _tmp0 = 1/np.sqrt(A**2 + B**2)
     _tmp1 = np.cos(phi)
     _tmp2 = np.sin(phi)
@@ -2387,17 +2466,67 @@ def line_output(q, eta, c, p):
     _tmp7 = L/b
     _tmp8 = B*theta_l_dot
     _tmp9 = _tmp0*_tmp3
-    # Outputs
-    _out = np.zeros(_batch + (3,))
-    _out[..., 0] = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _out[..., 1] = _tmp3*(theta_l_dot + theta_r_dot)
-    _out[..., 2] = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8)
-    # Total ops: 41
-    return _out
+    _out_0_0 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
+    _out_1_0 = _tmp3*(theta_l_dot + theta_r_dot)
+    _out_2_0 = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8)
+    return [_out_0_0, _out_1_0, _out_2_0]
+
+
+def line_output(q, eta, c, p):
+    r"""Distance to a straight line and forward speed: outputs and derivatives below r.
+
+    Returns shape (..., 3). Operations after CSE: 41.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_line_output_rows, (_q, _eta, _c, _p,), (3,))
+
+
+def _line_decoupling_constants(_p):
+    """The terms of line_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp0 = L/b
+    _tmp2 = (1/2)*r
+    return (_k0, _tmp0, _tmp2,)
+
+
+#: (p, _line_decoupling_constants(p)) of the latest parameter vector.
+_LINE_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _line_decoupling_single(_q, _eta, _c, _p):
-    """line_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """line_decoupling for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    A, B, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LINE_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_DECOUPLING_CONSTANTS[0] = (_p[:], _line_decoupling_constants(_p))
+    _k0, _tmp0, _tmp2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp1 = B*_tmp0
+    _tmp3 = _tmp2/math.sqrt(A**2 + B**2)
+    _tmp4 = _tmp3*math.cos(phi)
+    _tmp5 = A*_tmp0
+    _tmp6 = _tmp3*math.sin(phi)
+    _out_0_0 = _tmp4*(A + _tmp1) + _tmp6*(B - _tmp5)
+    _out_0_1 = _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5)
+    return [_out_0_0, _out_0_1, _tmp2, _tmp2]
+
+
+def _line_decoupling_rows(_q, _eta, _c, _p):
+    """line_decoupling over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
@@ -2405,18 +2534,19 @@ def _line_decoupling_single(_q, _eta, _c, _p):
     _tmp0 = L/b
     _tmp1 = B*_tmp0
     _tmp2 = (1/2)*r
-    _tmp3 = _tmp2/math.sqrt(A**2 + B**2)
-    _tmp4 = _tmp3*math.cos(phi)
+    _tmp3 = _tmp2/np.sqrt(A**2 + B**2)
+    _tmp4 = _tmp3*np.cos(phi)
     _tmp5 = A*_tmp0
-    _tmp6 = _tmp3*math.sin(phi)
-    _out = [[_tmp4*(A + _tmp1) + _tmp6*(B - _tmp5), _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5), ], [_tmp2, _tmp2, ], ]
-    return _out
+    _tmp6 = _tmp3*np.sin(phi)
+    _out_0_0 = _tmp4*(A + _tmp1) + _tmp6*(B - _tmp5)
+    _out_0_1 = _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5)
+    return [_out_0_0, _out_0_1, _tmp2, _tmp2]
 
 
 def line_decoupling(q, eta, c, p):
     r"""Decoupling matrix Phi (line).
 
-    Returns shape (..., 2, 2).
+    Returns shape (..., 2, 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -2427,35 +2557,51 @@ def line_decoupling(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    A, B, _, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (7)
-    _tmp0 = L/b
-    _tmp1 = B*_tmp0
-    _tmp2 = (1/2)*r
-    _tmp3 = _tmp2/np.sqrt(A**2 + B**2)
-    _tmp4 = _tmp3*np.cos(phi)
-    _tmp5 = A*_tmp0
-    _tmp6 = _tmp3*np.sin(phi)
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = _tmp4*(A + _tmp1) + _tmp6*(B - _tmp5)
-    _out[..., 0, 1] = _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5)
-    _out[..., 1, 0] = _tmp2
-    _out[..., 1, 1] = _tmp2
-    # Total ops: 24
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_line_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
+
+
+def _line_drift_constants(_p):
+    """The terms of line_drift that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp0 = 1/b
+    _tmp4 = L*_tmp0
+    _tmp7 = (1/2)*r
+    _k1 = -_tmp0 * _tmp7
+    _k2 = 1 / 2 * _tmp0
+    return (_k0, _tmp0, _tmp4, _tmp7, _k1, _k2,)
+
+
+#: (p, _line_drift_constants(p)) of the latest parameter vector.
+_LINE_DRIFT_CONSTANTS = [(None, ())]
 
 
 def _line_drift_single(_q, _eta, _c, _p):
-    """line_drift for one state, arguments as lists of floats (same CSE as below)."""
+    """line_drift for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LINE_DRIFT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_DRIFT_CONSTANTS[0] = (_p[:], _line_drift_constants(_p))
+    _k0, _tmp0, _tmp4, _tmp7, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp1 = A*theta_l_dot
+    _tmp2 = A*theta_r_dot
+    _tmp3 = B*theta_r_dot
+    _tmp5 = B*theta_l_dot
+    _tmp6 = 1/math.sqrt(A**2 + B**2)
+    _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*math.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*math.cos(phi)
+    _out_0_0 = _k1 * _tmp8 * theta_l_dot + _k2 * _tmp8 * r * theta_r_dot
+    return [_out_0_0, 0]
+
+
+def _line_drift_rows(_q, _eta, _c, _p):
+    """line_drift over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, _, = _c
@@ -2467,17 +2613,17 @@ def _line_drift_single(_q, _eta, _c, _p):
     _tmp3 = B*theta_r_dot
     _tmp4 = L*_tmp0
     _tmp5 = B*theta_l_dot
-    _tmp6 = 1/math.sqrt(A**2 + B**2)
+    _tmp6 = 1/np.sqrt(A**2 + B**2)
     _tmp7 = (1/2)*r
-    _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*math.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*math.cos(phi)
-    _out = [-_tmp0*_tmp7*_tmp8*theta_l_dot + (1/2)*_tmp0*_tmp8*r*theta_r_dot, 0, ]
-    return _out
+    _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*np.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*np.cos(phi)
+    _out_0_0 = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1/2)*_tmp0*_tmp8*r*theta_r_dot
+    return [_out_0_0, 0]
 
 
 def line_drift(q, eta, c, p):
     r"""Drift of y^(r) = drift + Phi u (line).
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 41.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -2488,47 +2634,52 @@ def line_drift(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    A, B, _, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (9)
-    _tmp0 = 1/b
-    _tmp1 = A*theta_l_dot
-    _tmp2 = A*theta_r_dot
-    _tmp3 = B*theta_r_dot
-    _tmp4 = L*_tmp0
-    _tmp5 = B*theta_l_dot
-    _tmp6 = 1/np.sqrt(A**2 + B**2)
-    _tmp7 = (1/2)*r
-    _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*np.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*np.cos(phi)
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1/2)*_tmp0*_tmp8*r*theta_r_dot
-    # Total ops: 41
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_line_drift_rows, (_q, _eta, _c, _p,), (2,))
+
+
+def _line_det_decoupling_constants(_p):
+    """The terms of line_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = -1 / 2 * L * r ** 2
+    return (_k0, _k1,)
+
+
+#: (p, _line_det_decoupling_constants(p)) of the latest parameter vector.
+_LINE_DET_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _line_det_decoupling_single(_q, _eta, _c, _p):
-    """line_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """line_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    A, B, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LINE_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_det_decoupling_constants(_p))
+    _k0, _k1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _out_0_0 = _k1 * (A * math.sin(phi) - B * math.cos(phi)) / (b * math.sqrt(A ** 2 + B ** 2))
+    return [_out_0_0]
+
+
+def _line_det_decoupling_rows(_q, _eta, _c, _p):
+    """line_det_decoupling over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _out = [-1/2*L*r**2*(A*math.sin(phi) - B*math.cos(phi))/(b*math.sqrt(A**2 + B**2)), ]
-    return _out
+    _out_0_0 = -1/2*L*r**2*(A*np.sin(phi) - B*np.cos(phi))/(b*np.sqrt(A**2 + B**2))
+    return [_out_0_0]
 
 
 def line_det_decoupling(q, eta, c, p):
     r"""Det Phi (line).
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -2539,37 +2690,53 @@ def line_det_decoupling(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    A, B, _, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = -1/2*L*r**2*(A*np.sin(phi) - B*np.cos(phi))/(b*np.sqrt(A**2 + B**2))
-    # Total ops: 17
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_line_det_decoupling_rows, (_q, _eta, _c, _p,), ())
+
+
+def _line_det_factors_constants(_p):
+    """The terms of line_det_factors that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    return (_k0,)
+
+
+#: (p, _line_det_factors_constants(p)) of the latest parameter vector.
+_LINE_DET_FACTORS_CONSTANTS = [(None, ())]
 
 
 def _line_det_factors_single(_q, _eta, _c, _p):
-    """line_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    """line_det_factors for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    A, B, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LINE_DET_FACTORS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_det_factors_constants(_p))
+    _k0, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _out_2_0 = A*math.sin(phi) - B*math.cos(phi)
+    _out_4_0 = A**2 + B**2
+    return [L, r, _out_2_0, b, _out_4_0]
+
+
+def _line_det_factors_rows(_q, _eta, _c, _p):
+    """line_det_factors over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _out = [L, r, A*math.sin(phi) - B*math.cos(phi), b, A**2 + B**2, ]
-    return _out
+    _out_2_0 = A*np.sin(phi) - B*np.cos(phi)
+    _out_4_0 = A**2 + B**2
+    return [L, r, _out_2_0, b, _out_4_0]
 
 
 def line_det_factors(q, eta, c, p):
     r"""Factors of det Phi (line), ordered as the manifest's singular_set.
 
-    Returns shape (..., 5).
+    Returns shape (..., 5). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -2580,42 +2747,53 @@ def line_det_factors(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    A, B, _, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (0)
-    # Outputs
-    _out = np.zeros(_batch + (5,))
-    _out[..., 0] = L
-    _out[..., 1] = r
-    _out[..., 2] = A*np.sin(phi) - B*np.cos(phi)
-    _out[..., 3] = b
-    _out[..., 4] = A**2 + B**2
-    # Total ops: 8
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_line_det_factors_rows, (_q, _eta, _c, _p,), (5,))
+
+
+def _line_det_factors_D_q_constants(_p):
+    """The terms of line_det_factors_D_q that read the parameters alone."""
+    _, _, _, _, _, _, b, r, _, = _p
+    _k0 = 1 / 2 * r
+    return (_k0,)
+
+
+#: (p, _line_det_factors_D_q_constants(p)) of the latest parameter vector.
+_LINE_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
 
 
 def _line_det_factors_D_q_single(_q, _eta, _c, _p):
-    """line_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    """line_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    A, B, _, = _c
+    _, _, _, _, _, _, b, r, _, = _p
+    _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_det_factors_D_q_constants(_p))
+    _k0, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = _k0 * (A * math.cos(phi) + B * math.sin(phi)) / b
+    _out_2_3 = -_tmp0
+    return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _tmp0, _out_2_3, 0, 0, 0, 0, 0, 0, 0, 0]
+
+
+def _line_det_factors_D_q_rows(_q, _eta, _c, _p):
+    """line_det_factors_D_q over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
     _, _, _, _, _, _, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = (1/2)*r*(A*math.cos(phi) + B*math.sin(phi))/b
-    _out = [[0, 0, 0, 0, ], [0, 0, 0, 0, ], [0, 0, _tmp0, -_tmp0, ], [0, 0, 0, 0, ], [0, 0, 0, 0, ], ]
-    return _out
+    _tmp0 = (1/2)*r*(A*np.cos(phi) + B*np.sin(phi))/b
+    _out_2_3 = -_tmp0
+    return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _tmp0, _out_2_3, 0, 0, 0, 0, 0, 0, 0, 0]
 
 
 def line_det_factors_D_q(q, eta, c, p):
     r"""Jacobian of the det Phi factors (line) with respect to q.
 
-    Returns shape (..., 5, 4).
+    Returns shape (..., 5, 4). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -2626,135 +2804,103 @@ def line_det_factors_D_q(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    A, B, _, = _split(_c)
-    _, _, _, _, _, _, b, r, _, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (1)
-    _tmp0 = (1/2)*r*(A*np.cos(phi) + B*np.sin(phi))/b
-    # Outputs
-    _out = np.zeros(_batch + (5, 4))
-    _out[..., 2, 2] = _tmp0
-    _out[..., 2, 3] = -_tmp0
-    # Total ops: 9
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5, 4))[0]
+        return np.array(_res, dtype=float).reshape((5, 4))
+    return _batched(_line_det_factors_D_q_rows, (_q, _eta, _c, _p,), (5, 4))
 
 
-def _line_terms_single(_q, _eta, _c, _p):
-    """line_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    A, B, C, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = A**2 + B**2
-    _tmp1 = 1/math.sqrt(_tmp0)
-    _tmp2 = math.cos(phi)
-    _tmp3 = math.sin(phi)
+def _line_law_constants(_p):
+    """The terms of line_law that read the parameters alone."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp4 = (1/2)*r
-    _tmp5 = A*theta_l_dot
-    _tmp6 = A*theta_r_dot
-    _tmp7 = B*theta_r_dot
-    _tmp8 = 1/b
-    _tmp9 = L*_tmp8
-    _tmp10 = B*theta_l_dot
-    _tmp11 = -_tmp10*_tmp9 + _tmp5 + _tmp6 + _tmp7*_tmp9
-    _tmp12 = _tmp1*_tmp4
-    _tmp13 = _tmp12*_tmp2
-    _tmp14 = _tmp10 + _tmp5*_tmp9 - _tmp6*_tmp9 + _tmp7
-    _tmp15 = _tmp12*_tmp3
-    _tmp16 = B*_tmp9
-    _tmp17 = A*_tmp9
-    _tmp18 = (1/2)*_tmp1*_tmp14*_tmp2*r - _tmp11*_tmp15
-    _tmp19 = _tmp4*_tmp8
-    _tmp20 = _tmp19*(A*_tmp2 + B*_tmp3)
-    _out = [_tmp1*(A*(L*_tmp2 + x0) + B*(L*_tmp3 + y0) + C), _tmp4*(theta_l_dot + theta_r_dot), _tmp11*_tmp13 + _tmp14*_tmp15, _tmp13*(A + _tmp16) + _tmp15*(B - _tmp17), _tmp13*(A - _tmp16) + _tmp15*(B + _tmp17), _tmp4, _tmp4, -_tmp18*_tmp19*theta_l_dot + (1/2)*_tmp18*_tmp8*r*theta_r_dot, 0, L, r, A*_tmp3 - B*_tmp2, b, _tmp0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _tmp20, -_tmp20, 0, 0, 0, 0, 0, 0, 0, 0, ]
-    return _out
+    _tmp9 = 1/b
+    _tmp10 = L*_tmp9
+    _k1 = -_tmp10
+    _tmp33 = r**2
+    _tmp34 = (1/2)*_tmp33
+    _tmp35 = -_tmp4
+    _tmp38 = 1/b**2
+    _tmp39 = (1/4)*_tmp38*d*m_c*r**3
+    _tmp40 = I_c*_tmp38
+    _tmp41 = I_m*_tmp38
+    _tmp42 = _tmp38*d**2
+    _tmp43 = (1/4)*_tmp33
+    _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
+    _tmp45 = _tmp43*m_c
+    _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp42*_tmp45 + _tmp45
+    return (_k0, _tmp4, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46,)
 
 
-def line_terms(q, eta, c, p):
-    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line; blocks output, decoupling, drift, det_factors, det_factors_D_q).
-
-    Returns shape (..., 34).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _line_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    A, B, C, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (21)
-    _tmp0 = A**2 + B**2
-    _tmp1 = 1/np.sqrt(_tmp0)
-    _tmp2 = np.cos(phi)
-    _tmp3 = np.sin(phi)
-    _tmp4 = (1/2)*r
-    _tmp5 = A*theta_l_dot
-    _tmp6 = A*theta_r_dot
-    _tmp7 = B*theta_r_dot
-    _tmp8 = 1/b
-    _tmp9 = L*_tmp8
-    _tmp10 = B*theta_l_dot
-    _tmp11 = -_tmp10*_tmp9 + _tmp5 + _tmp6 + _tmp7*_tmp9
-    _tmp12 = _tmp1*_tmp4
-    _tmp13 = _tmp12*_tmp2
-    _tmp14 = _tmp10 + _tmp5*_tmp9 - _tmp6*_tmp9 + _tmp7
-    _tmp15 = _tmp12*_tmp3
-    _tmp16 = B*_tmp9
-    _tmp17 = A*_tmp9
-    _tmp18 = (1/2)*_tmp1*_tmp14*_tmp2*r - _tmp11*_tmp15
-    _tmp19 = _tmp4*_tmp8
-    _tmp20 = _tmp19*(A*_tmp2 + B*_tmp3)
-    # Outputs
-    _out = np.zeros(_batch + (34,))
-    _out[..., 0] = _tmp1*(A*(L*_tmp2 + x0) + B*(L*_tmp3 + y0) + C)
-    _out[..., 1] = _tmp4*(theta_l_dot + theta_r_dot)
-    _out[..., 2] = _tmp11*_tmp13 + _tmp14*_tmp15
-    _out[..., 3] = _tmp13*(A + _tmp16) + _tmp15*(B - _tmp17)
-    _out[..., 4] = _tmp13*(A - _tmp16) + _tmp15*(B + _tmp17)
-    _out[..., 5] = _tmp4
-    _out[..., 6] = _tmp4
-    _out[..., 7] = -_tmp18*_tmp19*theta_l_dot + (1/2)*_tmp18*_tmp8*r*theta_r_dot
-    _out[..., 9] = L
-    _out[..., 10] = r
-    _out[..., 11] = A*_tmp3 - B*_tmp2
-    _out[..., 12] = b
-    _out[..., 13] = _tmp0
-    _out[..., 24] = _tmp20
-    _out[..., 25] = -_tmp20
-    # Total ops: 76
-    return _out
+#: (p, _line_law_constants(p)) of the latest parameter vector.
+_LINE_LAW_CONSTANTS = [(None, ())]
 
 
 def _line_law_single(_q, _eta, _c, _g, _p):
-    """line_law for one state, arguments as lists of floats (same CSE as below)."""
+    """line_law for one state: arguments lists of floats, a list of floats returned."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, C, = _c
+    k1, k2, k3, y2d, = _g
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _c = _LINE_LAW_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_LAW_CONSTANTS[0] = (_p[:], _line_law_constants(_p))
+    _k0, _tmp4, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp1 = math.cos(phi)
+    _tmp2 = math.sin(phi)
+    _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
+    _tmp5 = _tmp4*(theta_l_dot + theta_r_dot)
+    _tmp6 = A*theta_l_dot
+    _tmp7 = A*theta_r_dot
+    _tmp8 = B*theta_r_dot
+    _tmp11 = B*theta_l_dot
+    _tmp12 = _k1 * _tmp11 + _tmp10 * _tmp8 + _tmp6 + _tmp7
+    _tmp13 = _tmp0*_tmp4
+    _tmp14 = _tmp1*_tmp13
+    _tmp15 = _tmp10*_tmp6 - _tmp10*_tmp7 + _tmp11 + _tmp8
+    _tmp16 = _tmp13*_tmp2
+    _tmp17 = _tmp12*_tmp14 + _tmp15*_tmp16
+    _tmp18 = _tmp17*k1 + _tmp3*k2
+    _tmp19 = k3*(_tmp5 - y2d)
+    _tmp20 = A*_tmp10
+    _tmp21 = B*_tmp10
+    _tmp22 = _tmp14*(A - _tmp21) + _tmp16*(B + _tmp20)
+    _tmp23 = _tmp22*_tmp4
+    _tmp24 = _tmp14*(A + _tmp21)
+    _tmp25 = -B + _tmp20
+    _tmp26 = -_tmp16*_tmp25 + _tmp24
+    _tmp27 = -_tmp23 + (1/2)*_tmp26*r
+    _tmp28 = 1/_tmp27
+    _tmp29 = (1/2)*_tmp0*_tmp1*_tmp15*r - _tmp12*_tmp16
+    _tmp30 = _tmp4*(-_tmp18 - _tmp29*_tmp4*_tmp9*theta_r_dot + (1/2)*_tmp29*_tmp9*r*theta_l_dot)
+    _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30)
+    _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30)
+    _tmp36 = A*_tmp2 - B*_tmp1
+    _tmp37 = theta_l_dot - theta_r_dot
+    _out_3_0 = -_tmp18
+    _out_4_0 = -_tmp19
+    _out_8_0 = (1/2)*(_tmp22**2 + _tmp26**2 + _tmp34 + math.sqrt(((_tmp22 + _tmp35)**2 + (_tmp26 + _tmp4)**2)*((_tmp22 + _tmp4)**2 + (_tmp26 + _tmp35)**2)))/abs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24))
+    _out_9_0 = abs(_tmp36)/math.sqrt(_tmp36**2 + (A*_tmp1 + B*_tmp2)**2)
+    _out_10_0 = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp37*_tmp39*theta_l_dot
+    _out_11_0 = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp37*_tmp39*theta_r_dot
+    return [_tmp3, _tmp5, _tmp17, _out_3_0, _out_4_0, _tmp31, _tmp32, _tmp27, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+
+
+def _line_law_rows(_q, _eta, _c, _g, _p):
+    """line_law over states: each argument a list of one array (or scalar) per entry."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, C, = _c
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = 1/math.sqrt(A**2 + B**2)
-    _tmp1 = math.cos(phi)
-    _tmp2 = math.sin(phi)
+    _tmp0 = 1/np.sqrt(A**2 + B**2)
+    _tmp1 = np.cos(phi)
+    _tmp2 = np.sin(phi)
     _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
     _tmp4 = (1/2)*r
     _tmp5 = _tmp4*(theta_l_dot + theta_r_dot)
@@ -2799,14 +2945,19 @@ def _line_law_single(_q, _eta, _c, _g, _p):
     _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
     _tmp45 = _tmp43*m_c
     _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp42*_tmp45 + _tmp45
-    _out = [_tmp3, _tmp5, _tmp17, -_tmp18, -_tmp19, _tmp31, _tmp32, _tmp27, (1/2)*(_tmp22**2 + _tmp26**2 + _tmp34 + math.sqrt(((_tmp22 + _tmp35)**2 + (_tmp26 + _tmp4)**2)*((_tmp22 + _tmp4)**2 + (_tmp26 + _tmp35)**2)))/abs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24)), abs(_tmp36)/math.sqrt(_tmp36**2 + (A*_tmp1 + B*_tmp2)**2), _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp37*_tmp39*theta_l_dot, _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp37*_tmp39*theta_r_dot, ]
-    return _out
+    _out_3_0 = -_tmp18
+    _out_4_0 = -_tmp19
+    _out_8_0 = (1/2)*(_tmp22**2 + _tmp26**2 + _tmp34 + np.sqrt(((_tmp22 + _tmp35)**2 + (_tmp26 + _tmp4)**2)*((_tmp22 + _tmp4)**2 + (_tmp26 + _tmp35)**2)))/abs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24))
+    _out_9_0 = abs(_tmp36)/np.sqrt(_tmp36**2 + (A*_tmp1 + B*_tmp2)**2)
+    _out_10_0 = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp37*_tmp39*theta_l_dot
+    _out_11_0 = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp37*_tmp39*theta_r_dot
+    return [_tmp3, _tmp5, _tmp17, _out_3_0, _out_4_0, _tmp31, _tmp32, _tmp27, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
 def line_law(q, eta, c, g, p):
     r"""Path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
 
-    Returns shape (..., 12).
+    Returns shape (..., 12). Operations after CSE: 171.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -2818,105 +2969,19 @@ def line_law(q, eta, c, g, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _g, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    A, B, C, = _split(_c)
-    k1, k2, k3, y2d, = _split(_g)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (47)
-    _tmp0 = 1/np.sqrt(A**2 + B**2)
-    _tmp1 = np.cos(phi)
-    _tmp2 = np.sin(phi)
-    _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _tmp4 = (1/2)*r
-    _tmp5 = _tmp4*(theta_l_dot + theta_r_dot)
-    _tmp6 = A*theta_l_dot
-    _tmp7 = A*theta_r_dot
-    _tmp8 = B*theta_r_dot
-    _tmp9 = 1/b
-    _tmp10 = L*_tmp9
-    _tmp11 = B*theta_l_dot
-    _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 + _tmp6 + _tmp7
-    _tmp13 = _tmp0*_tmp4
-    _tmp14 = _tmp1*_tmp13
-    _tmp15 = _tmp10*_tmp6 - _tmp10*_tmp7 + _tmp11 + _tmp8
-    _tmp16 = _tmp13*_tmp2
-    _tmp17 = _tmp12*_tmp14 + _tmp15*_tmp16
-    _tmp18 = _tmp17*k1 + _tmp3*k2
-    _tmp19 = k3*(_tmp5 - y2d)
-    _tmp20 = A*_tmp10
-    _tmp21 = B*_tmp10
-    _tmp22 = _tmp14*(A - _tmp21) + _tmp16*(B + _tmp20)
-    _tmp23 = _tmp22*_tmp4
-    _tmp24 = _tmp14*(A + _tmp21)
-    _tmp25 = -B + _tmp20
-    _tmp26 = -_tmp16*_tmp25 + _tmp24
-    _tmp27 = -_tmp23 + (1/2)*_tmp26*r
-    _tmp28 = 1/_tmp27
-    _tmp29 = (1/2)*_tmp0*_tmp1*_tmp15*r - _tmp12*_tmp16
-    _tmp30 = _tmp4*(-_tmp18 - _tmp29*_tmp4*_tmp9*theta_r_dot + (1/2)*_tmp29*_tmp9*r*theta_l_dot)
-    _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30)
-    _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30)
-    _tmp33 = r**2
-    _tmp34 = (1/2)*_tmp33
-    _tmp35 = -_tmp4
-    _tmp36 = A*_tmp2 - B*_tmp1
-    _tmp37 = theta_l_dot - theta_r_dot
-    _tmp38 = 1/b**2
-    _tmp39 = (1/4)*_tmp38*d*m_c*r**3
-    _tmp40 = I_c*_tmp38
-    _tmp41 = I_m*_tmp38
-    _tmp42 = _tmp38*d**2
-    _tmp43 = (1/4)*_tmp33
-    _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
-    _tmp45 = _tmp43*m_c
-    _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp42*_tmp45 + _tmp45
-    # Outputs
-    _out = np.zeros(_batch + (12,))
-    _out[..., 0] = _tmp3
-    _out[..., 1] = _tmp5
-    _out[..., 2] = _tmp17
-    _out[..., 3] = -_tmp18
-    _out[..., 4] = -_tmp19
-    _out[..., 5] = _tmp31
-    _out[..., 6] = _tmp32
-    _out[..., 7] = _tmp27
-    _out[..., 8] = (1/2)*(_tmp22**2 + _tmp26**2 + _tmp34 + np.sqrt(((_tmp22 + _tmp35)**2 + (_tmp26 + _tmp4)**2)*((_tmp22 + _tmp4)**2 + (_tmp26 + _tmp35)**2)))/abs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24))
-    _out[..., 9] = abs(_tmp36)/np.sqrt(_tmp36**2 + (A*_tmp1 + B*_tmp2)**2)
-    _out[..., 10] = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp37*_tmp39*theta_l_dot
-    _out[..., 11] = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp37*_tmp39*theta_r_dot
-    # Total ops: 171
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_line_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
 
-def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
-    """line_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
-    _, _, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    A, B, _, = _c
+def _line_linearizing_torque_constants(_p):
+    """The terms of line_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _k0 = 1 / 2 * r
     _tmp0 = 1/b
     _tmp1 = L*_tmp0
-    _tmp2 = B*_tmp1
-    _tmp3 = math.cos(phi)
-    _tmp4 = 1/math.sqrt(A**2 + B**2)
     _tmp5 = (1/2)*r
-    _tmp6 = _tmp4*_tmp5
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = A*_tmp1
-    _tmp9 = _tmp6*math.sin(phi)
-    _tmp10 = A*theta_l_dot
-    _tmp11 = A*theta_r_dot
-    _tmp12 = B*theta_r_dot
-    _tmp13 = B*theta_l_dot
-    _tmp14 = (1/2)*_tmp3*_tmp4*r*(_tmp1*_tmp10 - _tmp1*_tmp11 + _tmp12 + _tmp13) - _tmp9*(_tmp1*_tmp12 - _tmp1*_tmp13 + _tmp10 + _tmp11)
     _tmp15 = r**2
     _tmp16 = (1/4)*_tmp15
     _tmp17 = _tmp16*m_c
@@ -2926,53 +2991,65 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp21 = _tmp18*d**2
     _tmp22 = I_w + (1/2)*_tmp15*_tmp20 + _tmp15*m_w + _tmp16*_tmp19 + _tmp17*_tmp21 + _tmp17
     _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 - _tmp21*m_c + m_c)
-    _tmp24 = theta_l_dot - theta_r_dot
     _tmp25 = (1/4)*_tmp18*d*m_c*r**3
-    _Phi = [[_tmp7*(A + _tmp2) + _tmp9*(B - _tmp8), _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8), ], [_tmp5, _tmp5, ], ]
-    _drift = [-_tmp0*_tmp14*_tmp5*theta_l_dot + (1/2)*_tmp0*_tmp14*r*theta_r_dot, 0, ]
-    _Mr = [[_tmp22, _tmp23, ], [_tmp23, _tmp22, ], ]
-    _Vr = [-_tmp24*_tmp25*theta_l_dot, _tmp24*_tmp25*theta_r_dot, ]
-    _e = _sub(_v, _drift)
-    _a0_0 = _Phi[0][0]
-    _a0_1 = _Phi[0][1]
-    _b0_0 = _e[0]
-    _a1_0 = _Phi[1][0]
-    _a1_1 = _Phi[1][1]
-    _b1_0 = _e[1]
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _k1 = -_tmp0
+    _k2 = 1 / 2 * _tmp0
+    return (_k0, _tmp0, _tmp1, _tmp5, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1, _k2,)
+
+
+#: (p, _line_linearizing_torque_constants(p)) of the latest parameter vector.
+_LINE_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+
+
+def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
+    """line_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, _, = _c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_linearizing_torque_constants(_p))
+    _k0, _tmp0, _tmp1, _tmp5, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp2 = B*_tmp1
+    _tmp3 = math.cos(phi)
+    _tmp4 = 1/math.sqrt(A**2 + B**2)
+    _tmp6 = _tmp4*_tmp5
+    _tmp7 = _tmp3*_tmp6
+    _tmp8 = A*_tmp1
+    _tmp9 = _tmp6*math.sin(phi)
+    _tmp10 = A*theta_l_dot
+    _tmp11 = A*theta_r_dot
+    _tmp12 = B*theta_r_dot
+    _tmp13 = B*theta_l_dot
+    _tmp14 = (1/2)*_tmp3*_tmp4*r*(_tmp1*_tmp10 - _tmp1*_tmp11 + _tmp12 + _tmp13) - _tmp9*(_tmp1*_tmp12 - _tmp1*_tmp13 + _tmp10 + _tmp11)
+    _tmp24 = theta_l_dot - theta_r_dot
+    _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
+    _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
+    _drift_0_0 = _k1 * _tmp14 * _tmp5 * theta_l_dot + _k2 * _tmp14 * r * theta_r_dot
+    _Vr_0_0 = -_tmp24*_tmp25*theta_l_dot
+    _Vr_1_0 = _tmp24*_tmp25*theta_r_dot
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1]
+    _det = _Phi_0_0*_tmp5 - _Phi_0_1*_tmp5
     _inv = 1/_det
-    _uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    _Mu = _matvec(_Mr, _uu)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp5*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp5*_e_0_0)
+    _Mu_0_0 = _tmp22*_uu_0_0 + _tmp23*_uu_1_0
+    _Mu_1_0 = _tmp23*_uu_0_0 + _tmp22*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
 
 
-def line_linearizing_torque(q, eta, v, c, p):
-    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line).
-
-    Returns shape (..., 2).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _line_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _v, _c, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    A, B, _, = _split(_c)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
-    # Abbreviations
+def _line_linearizing_torque_rows(_q, _eta, _v, _c, _p):
+    """line_linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, _, = _c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (26)
     _tmp0 = 1/b
     _tmp1 = L*_tmp0
     _tmp2 = B*_tmp1
@@ -2999,89 +3076,98 @@ def line_linearizing_torque(q, eta, v, c, p):
     _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 - _tmp21*m_c + m_c)
     _tmp24 = theta_l_dot - theta_r_dot
     _tmp25 = (1/4)*_tmp18*d*m_c*r**3
-    # Outputs
-    _Phi = np.zeros(_batch + (2, 2))
-    _Phi[..., 0, 0] = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
-    _Phi[..., 0, 1] = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
-    _Phi[..., 1, 0] = _tmp5
-    _Phi[..., 1, 1] = _tmp5
-    _drift = np.zeros(_batch + (2,))
-    _drift[..., 0] = -_tmp0*_tmp14*_tmp5*theta_l_dot + (1/2)*_tmp0*_tmp14*r*theta_r_dot
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp22
-    _Mr[..., 0, 1] = _tmp23
-    _Mr[..., 1, 0] = _tmp23
-    _Mr[..., 1, 1] = _tmp22
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -_tmp24*_tmp25*theta_l_dot
-    _Vr[..., 1] = _tmp24*_tmp25*theta_r_dot
-    _e = _v - _drift
-    # _uu = _Phi^-1 _e (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(_e.reshape(_batch + (2,)))
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
+    _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
+    _drift_0_0 = -_tmp0*_tmp14*_tmp5*theta_l_dot + (1/2)*_tmp0*_tmp14*r*theta_r_dot
+    _Vr_0_0 = -_tmp24*_tmp25*theta_l_dot
+    _Vr_1_0 = _tmp24*_tmp25*theta_r_dot
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1]
+    _det = _Phi_0_0*_tmp5 - _Phi_0_1*_tmp5
     _inv = 1/_det
-    _uu = np.zeros(_batch + (2,))
-    _uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 90
-    return _out
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp5*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp5*_e_0_0)
+    _Mu_0_0 = _tmp22*_uu_0_0 + _tmp23*_uu_1_0
+    _Mu_1_0 = _tmp23*_uu_0_0 + _tmp22*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
+
+
+def line_linearizing_torque(q, eta, v, c, p):
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line).
+
+    Returns shape (..., 2). Operations after CSE: 90.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_line_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
+
+
+def _circle_modified_output_constants(_p):
+    """The terms of circle_modified_output that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp6 = (1/2)*r
+    _k1 = L ** 2
+    _tmp11 = 1/b
+    _tmp12 = L*_tmp11
+    _k2 = L * _tmp11
+    return (_k0, _tmp6, _k1, _tmp11, _tmp12, _k2,)
+
+
+#: (p, _circle_modified_output_constants(p)) of the latest parameter vector.
+_CIRCLE_MODIFIED_OUTPUT_CONSTANTS = [(None, ())]
 
 
 def _circle_modified_output_single(_q, _eta, _c, _p):
-    """circle_modified_output for one state, arguments as lists of floats (same CSE as below)."""
+    """circle_modified_output for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, R, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _circle_modified_output_constants(_p))
+    _k0, _tmp6, _k1, _tmp11, _tmp12, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
     _tmp3 = math.cos(phi)
     _tmp4 = L*_tmp3
     _tmp5 = x0 - xf
-    _tmp6 = (1/2)*r
     _tmp7 = _tmp6*(theta_l_dot + theta_r_dot)
-    _tmp8 = 1/math.sqrt(L**2 + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
     _tmp9 = theta_l_dot*y0
     _tmp10 = theta_r_dot*yf
-    _tmp11 = 1/b
-    _tmp12 = L*_tmp11
     _tmp13 = theta_r_dot*xf
     _tmp14 = theta_l_dot*xf
     _tmp15 = _tmp6*_tmp8
-    _out = [-R + math.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2), _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1, L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0), ]
-    return _out
+    _out_0_0 = -R + math.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
+    _out_1_0 = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1
+    _out_2_0 = L * _tmp7 * _tmp8 + _tmp0 * _tmp15 * (-_tmp10 + _tmp12 * _tmp13 - _tmp12 * _tmp14 + _tmp12 * theta_l_dot * x0 - _tmp12 * theta_r_dot * x0 + _tmp9 - theta_l_dot * yf + theta_r_dot * y0) + _tmp15 * _tmp3 * (_k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp10 * _tmp12 - _tmp12 * _tmp9 - _tmp13 - _tmp14 + theta_l_dot * x0 + theta_r_dot * x0)
+    return [_out_0_0, _out_1_0, _out_2_0]
 
 
-def circle_modified_output(q, eta, c, p):
-    r"""Distance to a circle and modified speed: outputs and derivatives below r.
-
-    Returns shape (..., 3).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _circle_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    xf, yf, R, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
+def _circle_modified_output_rows(_q, _eta, _c, _p):
+    """circle_modified_output over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, R, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (16)
     _tmp0 = np.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
@@ -3098,43 +3184,16 @@ def circle_modified_output(q, eta, c, p):
     _tmp13 = theta_r_dot*xf
     _tmp14 = theta_l_dot*xf
     _tmp15 = _tmp6*_tmp8
-    # Outputs
-    _out = np.zeros(_batch + (3,))
-    _out[..., 0] = -R + np.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
-    _out[..., 1] = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1
-    _out[..., 2] = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0)
-    # Total ops: 95
-    return _out
+    _out_0_0 = -R + np.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
+    _out_1_0 = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1
+    _out_2_0 = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0)
+    return [_out_0_0, _out_1_0, _out_2_0]
 
 
-def _circle_modified_decoupling_single(_q, _eta, _c, _p):
-    """circle_modified_decoupling for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    xf, yf, _, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = x0 - xf
-    _tmp1 = math.cos(phi)
-    _tmp2 = 2*L
-    _tmp3 = y0 - yf
-    _tmp4 = math.sin(phi)
-    _tmp5 = (1/2)*r
-    _tmp6 = _tmp5/math.sqrt(L**2 + _tmp0*_tmp1*_tmp2 + _tmp2*_tmp3*_tmp4 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
-    _tmp7 = L*_tmp6
-    _tmp8 = L/b
-    _tmp9 = _tmp8*x0 - _tmp8*xf
-    _tmp10 = _tmp4*_tmp6
-    _tmp11 = _tmp8*y0 - _tmp8*yf
-    _tmp12 = _tmp1*_tmp6
-    _tmp13 = a1*a2
-    _out = [[_tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7, _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7, ], [_tmp5*(-_tmp13 + a1 + a2), _tmp5*(_tmp13 + a1 - a2), ], ]
-    return _out
+def circle_modified_output(q, eta, c, p):
+    r"""Distance to a circle and modified speed: outputs and derivatives below r.
 
-
-def circle_modified_decoupling(q, eta, c, p):
-    r"""Decoupling matrix Phi (circle_modified).
-
-    Returns shape (..., 2, 2).
+    Returns shape (..., 3). Operations after CSE: 95.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3144,17 +3203,62 @@ def circle_modified_decoupling(q, eta, c, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    xf, yf, _, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
+            _res = _circle_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_modified_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_circle_modified_output_rows, (_q, _eta, _c, _p,), (3,))
+
+
+def _circle_modified_decoupling_constants(_p):
+    """The terms of circle_modified_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp2 = 2*L
+    _tmp5 = (1/2)*r
+    _k1 = L ** 2
+    _tmp8 = L/b
+    return (_k0, _tmp2, _tmp5, _k1, _tmp8,)
+
+
+#: (p, _circle_modified_decoupling_constants(p)) of the latest parameter vector.
+_CIRCLE_MODIFIED_DECOUPLING_CONSTANTS = [(None, ())]
+
+
+def _circle_modified_decoupling_single(_q, _eta, _c, _p):
+    """circle_modified_decoupling for one state: arguments lists of floats, a list of floats returned."""
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_decoupling_constants(_p))
+    _k0, _tmp2, _tmp5, _k1, _tmp8, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = x0 - xf
+    _tmp1 = math.cos(phi)
+    _tmp3 = y0 - yf
+    _tmp4 = math.sin(phi)
+    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
+    _tmp7 = L*_tmp6
+    _tmp9 = _tmp8*x0 - _tmp8*xf
+    _tmp10 = _tmp4*_tmp6
+    _tmp11 = _tmp8*y0 - _tmp8*yf
+    _tmp12 = _tmp1*_tmp6
+    _tmp13 = a1*a2
+    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7
+    _out_0_1 = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
+    _out_1_0 = _tmp5*(-_tmp13 + a1 + a2)
+    _out_1_1 = _tmp5*(_tmp13 + a1 - a2)
+    return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
+
+
+def _circle_modified_decoupling_rows(_q, _eta, _c, _p):
+    """circle_modified_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (14)
     _tmp0 = x0 - xf
     _tmp1 = np.cos(phi)
     _tmp2 = 2*L
@@ -3169,64 +3273,17 @@ def circle_modified_decoupling(q, eta, c, p):
     _tmp11 = _tmp8*y0 - _tmp8*yf
     _tmp12 = _tmp1*_tmp6
     _tmp13 = a1*a2
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7
-    _out[..., 0, 1] = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
-    _out[..., 1, 0] = _tmp5*(-_tmp13 + a1 + a2)
-    _out[..., 1, 1] = _tmp5*(_tmp13 + a1 - a2)
-    # Total ops: 61
-    return _out
+    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7
+    _out_0_1 = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
+    _out_1_0 = _tmp5*(-_tmp13 + a1 + a2)
+    _out_1_1 = _tmp5*(_tmp13 + a1 - a2)
+    return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
 
-def _circle_modified_drift_single(_q, _eta, _c, _p):
-    """circle_modified_drift for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    xf, yf, _, _, _, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = 1/b
-    _tmp1 = theta_l_dot + theta_r_dot
-    _tmp2 = (1/2)*r
-    _tmp3 = L*_tmp1*_tmp2
-    _tmp4 = x0 - xf
-    _tmp5 = math.cos(phi)
-    _tmp6 = L*_tmp5
-    _tmp7 = y0 - yf
-    _tmp8 = math.sin(phi)
-    _tmp9 = L*_tmp8
-    _tmp10 = L**2 + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
-    _tmp11 = _tmp10**(-3/2)
-    _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
-    _tmp13 = theta_l_dot*y0
-    _tmp14 = theta_r_dot*yf
-    _tmp15 = L*_tmp0
-    _tmp16 = theta_r_dot*xf
-    _tmp17 = theta_l_dot*xf
-    _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp19 = 1/math.sqrt(_tmp10)
-    _tmp20 = _tmp2*_tmp5
-    _tmp21 = _tmp19*_tmp20
-    _tmp22 = L*_tmp0*theta_l_dot*yf + L*_tmp0*theta_r_dot*y0 - _tmp13*_tmp15 - _tmp14*_tmp15 - _tmp16 - _tmp17 + theta_l_dot*x0 + theta_r_dot*x0
-    _tmp23 = _tmp2*_tmp8
-    _tmp24 = _tmp19*_tmp23
-    _tmp25 = _tmp18*_tmp23
-    _tmp26 = _tmp20*_tmp22
-    _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp25 + _tmp12*_tmp26 + _tmp12*_tmp3 + _tmp18*_tmp21 - _tmp22*_tmp24)
-    _tmp28 = _tmp1*_tmp19
-    _tmp29 = _tmp11*(-_tmp4 - _tmp6)
-    _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot
-    _tmp31 = _tmp11*(-_tmp7 - _tmp9)
-    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31)
-    _out = [theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32), 0, ]
-    return _out
+def circle_modified_decoupling(q, eta, c, p):
+    r"""Decoupling matrix Phi (circle_modified).
 
-
-def circle_modified_drift(q, eta, c, p):
-    r"""Drift of y^(r) = drift + Phi u (circle_modified).
-
-    Returns shape (..., 2).
+    Returns shape (..., 2, 2). Operations after CSE: 61.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3236,18 +3293,82 @@ def circle_modified_drift(q, eta, c, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    xf, yf, _, _, _, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
+            _res = _circle_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_modified_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_circle_modified_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
+
+
+def _circle_modified_drift_constants(_p):
+    """The terms of circle_modified_drift that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp0 = 1/b
+    _tmp2 = (1/2)*r
+    _k1 = L ** 2
+    _tmp15 = L*_tmp0
+    _k2 = L * _tmp0
+    _k3 = _tmp0 * _tmp2
+    return (_k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3,)
+
+
+#: (p, _circle_modified_drift_constants(p)) of the latest parameter vector.
+_CIRCLE_MODIFIED_DRIFT_CONSTANTS = [(None, ())]
+
+
+def _circle_modified_drift_single(_q, _eta, _c, _p):
+    """circle_modified_drift for one state: arguments lists of floats, a list of floats returned."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, _, _, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _circle_modified_drift_constants(_p))
+    _k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp1 = theta_l_dot + theta_r_dot
+    _tmp3 = L*_tmp1*_tmp2
+    _tmp4 = x0 - xf
+    _tmp5 = math.cos(phi)
+    _tmp6 = L*_tmp5
+    _tmp7 = y0 - yf
+    _tmp8 = math.sin(phi)
+    _tmp9 = L*_tmp8
+    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp11 = _tmp10**(-3/2)
+    _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
+    _tmp13 = theta_l_dot*y0
+    _tmp14 = theta_r_dot*yf
+    _tmp16 = theta_r_dot*xf
+    _tmp17 = theta_l_dot*xf
+    _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
+    _tmp19 = 1/math.sqrt(_tmp10)
+    _tmp20 = _tmp2*_tmp5
+    _tmp21 = _tmp19*_tmp20
+    _tmp22 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp13 * _tmp15 - _tmp14 * _tmp15 - _tmp16 - _tmp17 + theta_l_dot * x0 + theta_r_dot * x0
+    _tmp23 = _tmp2*_tmp8
+    _tmp24 = _tmp19*_tmp23
+    _tmp25 = _tmp18*_tmp23
+    _tmp26 = _tmp20*_tmp22
+    _tmp27 = _k3 * (_tmp12 * _tmp25 + _tmp12 * _tmp26 + _tmp12 * _tmp3 + _tmp18 * _tmp21 - _tmp22 * _tmp24)
+    _tmp28 = _tmp1*_tmp19
+    _tmp29 = _tmp11*(-_tmp4 - _tmp6)
+    _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot
+    _tmp31 = _tmp11*(-_tmp7 - _tmp9)
+    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31)
+    _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
+    return [_out_0_0, 0]
+
+
+def _circle_modified_drift_rows(_q, _eta, _c, _p):
+    """circle_modified_drift over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, _, _, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (33)
     _tmp0 = 1/b
     _tmp1 = theta_l_dot + theta_r_dot
     _tmp2 = (1/2)*r
@@ -3281,19 +3402,53 @@ def circle_modified_drift(q, eta, c, p):
     _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot
     _tmp31 = _tmp11*(-_tmp7 - _tmp9)
     _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31)
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
-    # Total ops: 132
-    return _out
+    _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
+    return [_out_0_0, 0]
+
+
+def circle_modified_drift(q, eta, c, p):
+    r"""Drift of y^(r) = drift + Phi u (circle_modified).
+
+    Returns shape (..., 2). Operations after CSE: 132.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_modified_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_circle_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
+
+
+def _circle_modified_det_decoupling_constants(_p):
+    """The terms of circle_modified_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = 1 / 2 * r ** 2
+    _k2 = L ** 2
+    return (_k0, _k1, _k2,)
+
+
+#: (p, _circle_modified_det_decoupling_constants(p)) of the latest parameter vector.
+_CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
-    """circle_modified_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """circle_modified_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_det_decoupling_constants(_p))
+    _k0, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 2*xf
     _tmp1 = 2*yf
     _tmp2 = math.cos(phi)
@@ -3310,34 +3465,16 @@ def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
     _tmp13 = _tmp12*yf
     _tmp14 = _tmp10*x0
     _tmp15 = _tmp12*y0
-    _out = [(1/2)*r**2*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*math.sqrt(L**2 - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2)), ]
-    return _out
+    _out_0_0 = _k1 * (-_tmp11 * a1 + _tmp11 - _tmp13 * a1 + _tmp13 + _tmp14 * a1 - _tmp14 + _tmp15 * a1 - _tmp15 + _tmp7 * a1 - _tmp7 - _tmp8 * x0 + _tmp8 * xf + _tmp9 * y0 - _tmp9 * yf) / (b * math.sqrt(_k2 - _tmp0 * _tmp3 - _tmp0 * x0 - _tmp1 * _tmp5 - _tmp1 * y0 + 2 * _tmp3 * x0 + 2 * _tmp5 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2))
+    return [_out_0_0]
 
 
-def circle_modified_det_decoupling(q, eta, c, p):
-    r"""Det Phi (circle_modified).
-
-    Returns shape (...).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _circle_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    xf, yf, _, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
+def _circle_modified_det_decoupling_rows(_q, _eta, _c, _p):
+    """circle_modified_det_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (16)
     _tmp0 = 2*xf
     _tmp1 = 2*yf
     _tmp2 = np.cos(phi)
@@ -3354,19 +3491,52 @@ def circle_modified_det_decoupling(q, eta, c, p):
     _tmp13 = _tmp12*yf
     _tmp14 = _tmp10*x0
     _tmp15 = _tmp12*y0
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = (1/2)*r**2*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*np.sqrt(L**2 - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
-    # Total ops: 68
-    return _out[..., 0]
+    _out_0_0 = (1/2)*r**2*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*np.sqrt(L**2 - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
+    return [_out_0_0]
+
+
+def circle_modified_det_decoupling(q, eta, c, p):
+    r"""Det Phi (circle_modified).
+
+    Returns shape (...). Operations after CSE: 68.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_modified_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_circle_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
+
+
+def _circle_modified_det_factors_constants(_p):
+    """The terms of circle_modified_det_factors that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = L ** 2
+    return (_k0, _k1,)
+
+
+#: (p, _circle_modified_det_factors_constants(p)) of the latest parameter vector.
+_CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS = [(None, ())]
 
 
 def _circle_modified_det_factors_single(_q, _eta, _c, _p):
-    """circle_modified_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    """circle_modified_det_factors for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_constants(_p))
+    _k0, _k1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = a2*b
     _tmp1 = L*_tmp0
     _tmp2 = math.sin(phi)
@@ -3384,34 +3554,17 @@ def _circle_modified_det_factors_single(_q, _eta, _c, _p):
     _tmp14 = 2*yf
     _tmp15 = L*_tmp5
     _tmp16 = L*_tmp2
-    _out = [r, _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8, b, L**2 - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + x0**2 + xf**2 + y0**2 + yf**2, ]
-    return _out
+    _out_1_0 = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8
+    _out_3_0 = _k1 - _tmp13 * _tmp15 - _tmp13 * x0 - _tmp14 * _tmp16 - _tmp14 * y0 + 2 * _tmp15 * x0 + 2 * _tmp16 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2
+    return [r, _out_1_0, b, _out_3_0]
 
 
-def circle_modified_det_factors(q, eta, c, p):
-    r"""Factors of det Phi (circle_modified), ordered as the manifest's singular_set.
-
-    Returns shape (..., 4).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _circle_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    xf, yf, _, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
+def _circle_modified_det_factors_rows(_q, _eta, _c, _p):
+    """circle_modified_det_factors over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (17)
     _tmp0 = a2*b
     _tmp1 = L*_tmp0
     _tmp2 = np.sin(phi)
@@ -3429,45 +3582,15 @@ def circle_modified_det_factors(q, eta, c, p):
     _tmp14 = 2*yf
     _tmp15 = L*_tmp5
     _tmp16 = L*_tmp2
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = r
-    _out[..., 1] = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8
-    _out[..., 2] = b
-    _out[..., 3] = L**2 - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + x0**2 + xf**2 + y0**2 + yf**2
-    # Total ops: 62
-    return _out
+    _out_1_0 = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8
+    _out_3_0 = L**2 - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    return [r, _out_1_0, b, _out_3_0]
 
 
-def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
-    """circle_modified_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    xf, yf, _, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.sin(phi)
-    _tmp1 = L*a1
-    _tmp2 = _tmp0*_tmp1
-    _tmp3 = math.cos(phi)
-    _tmp4 = a2*b
-    _tmp5 = _tmp3*_tmp4
-    _tmp6 = _tmp1*_tmp3
-    _tmp7 = _tmp0*_tmp4
-    _tmp8 = _tmp7*a1
-    _tmp9 = (1/2)*r/b
-    _tmp10 = _tmp9*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp2*y0 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp5*a1*yf - _tmp5*y0 - _tmp6*x0 - _tmp7*xf - _tmp8*x0)
-    _tmp11 = 2*x0
-    _tmp12 = 2*L
-    _tmp13 = 2*yf
-    _tmp14 = _tmp9*(-L*_tmp0*_tmp11 + 2*L*_tmp0*xf - L*_tmp13*_tmp3 + 2*L*_tmp3*y0)
-    _out = [[0, 0, 0, 0, ], [-_tmp2 + _tmp3*a1*a2*b - _tmp5, _tmp6 - _tmp7 + _tmp8, _tmp10, -_tmp10, ], [0, 0, 0, 0, ], [_tmp11 + _tmp12*_tmp3 - 2*xf, _tmp0*_tmp12 - _tmp13 + 2*y0, _tmp14, -_tmp14, ], ]
-    return _out
+def circle_modified_det_factors(q, eta, c, p):
+    r"""Factors of det Phi (circle_modified), ordered as the manifest's singular_set.
 
-
-def circle_modified_det_factors_D_q(q, eta, c, p):
-    r"""Jacobian of the det Phi factors (circle_modified) with respect to q.
-
-    Returns shape (..., 4, 4).
+    Returns shape (..., 4). Operations after CSE: 62.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3477,17 +3600,66 @@ def circle_modified_det_factors_D_q(q, eta, c, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    xf, yf, _, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
+            _res = _circle_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_modified_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_circle_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
+
+
+def _circle_modified_det_factors_D_q_constants(_p):
+    """The terms of circle_modified_det_factors_D_q that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp9 = (1/2)*r/b
+    _tmp12 = 2*L
+    _k1 = -L
+    _k2 = 2 * L
+    return (_k0, _tmp9, _tmp12, _k1, _k2,)
+
+
+#: (p, _circle_modified_det_factors_D_q_constants(p)) of the latest parameter vector.
+_CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
+
+
+def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
+    """circle_modified_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_D_q_constants(_p))
+    _k0, _tmp9, _tmp12, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = math.sin(phi)
+    _tmp1 = L*a1
+    _tmp2 = _tmp0*_tmp1
+    _tmp3 = math.cos(phi)
+    _tmp4 = a2*b
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = _tmp1*_tmp3
+    _tmp7 = _tmp0*_tmp4
+    _tmp8 = _tmp7*a1
+    _tmp10 = _tmp9*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp2*y0 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp5*a1*yf - _tmp5*y0 - _tmp6*x0 - _tmp7*xf - _tmp8*x0)
+    _tmp11 = 2*x0
+    _tmp13 = 2*yf
+    _tmp14 = _tmp9 * (_k1 * _tmp0 * _tmp11 + _k2 * _tmp0 * xf - L * _tmp13 * _tmp3 + _k2 * _tmp3 * y0)
+    _out_1_0 = -_tmp2 + _tmp3*a1*a2*b - _tmp5
+    _out_1_1 = _tmp6 - _tmp7 + _tmp8
+    _out_1_3 = -_tmp10
+    _out_3_0 = _tmp11 + _tmp12*_tmp3 - 2*xf
+    _out_3_1 = _tmp0*_tmp12 - _tmp13 + 2*y0
+    _out_3_3 = -_tmp14
+    return [0, 0, 0, 0, _out_1_0, _out_1_1, _tmp10, _out_1_3, 0, 0, 0, 0, _out_3_0, _out_3_1, _tmp14, _out_3_3]
+
+
+def _circle_modified_det_factors_D_q_rows(_q, _eta, _c, _p):
+    """circle_modified_det_factors_D_q over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    xf, yf, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (15)
     _tmp0 = np.sin(phi)
     _tmp1 = L*a1
     _tmp2 = _tmp0*_tmp1
@@ -3503,93 +3675,19 @@ def circle_modified_det_factors_D_q(q, eta, c, p):
     _tmp12 = 2*L
     _tmp13 = 2*yf
     _tmp14 = _tmp9*(-L*_tmp0*_tmp11 + 2*L*_tmp0*xf - L*_tmp13*_tmp3 + 2*L*_tmp3*y0)
-    # Outputs
-    _out = np.zeros(_batch + (4, 4))
-    _out[..., 1, 0] = -_tmp2 + _tmp3*a1*a2*b - _tmp5
-    _out[..., 1, 1] = _tmp6 - _tmp7 + _tmp8
-    _out[..., 1, 2] = _tmp10
-    _out[..., 1, 3] = -_tmp10
-    _out[..., 3, 0] = _tmp11 + _tmp12*_tmp3 - 2*xf
-    _out[..., 3, 1] = _tmp0*_tmp12 - _tmp13 + 2*y0
-    _out[..., 3, 2] = _tmp14
-    _out[..., 3, 3] = -_tmp14
-    # Total ops: 84
-    return _out
+    _out_1_0 = -_tmp2 + _tmp3*a1*a2*b - _tmp5
+    _out_1_1 = _tmp6 - _tmp7 + _tmp8
+    _out_1_3 = -_tmp10
+    _out_3_0 = _tmp11 + _tmp12*_tmp3 - 2*xf
+    _out_3_1 = _tmp0*_tmp12 - _tmp13 + 2*y0
+    _out_3_3 = -_tmp14
+    return [0, 0, 0, 0, _out_1_0, _out_1_1, _tmp10, _out_1_3, 0, 0, 0, 0, _out_3_0, _out_3_1, _tmp14, _out_3_3]
 
 
-def _circle_modified_terms_single(_q, _eta, _c, _p):
-    """circle_modified_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    xf, yf, R, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.sin(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
-    _tmp3 = _tmp1 + _tmp2
-    _tmp4 = math.cos(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = x0 - xf
-    _tmp7 = _tmp5 + _tmp6
-    _tmp8 = (1/2)*r
-    _tmp9 = _tmp8*(theta_l_dot + theta_r_dot)
-    _tmp10 = 2*_tmp5
-    _tmp11 = 2*_tmp1
-    _tmp12 = 2*xf
-    _tmp13 = 2*yf
-    _tmp14 = L**2 - _tmp12*x0 - _tmp13*y0 + x0**2 + xf**2 + y0**2 + yf**2
-    _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14
-    _tmp16 = 1/math.sqrt(_tmp15)
-    _tmp17 = L*_tmp16
-    _tmp18 = theta_l_dot*y0
-    _tmp19 = theta_r_dot*yf
-    _tmp20 = 1/b
-    _tmp21 = L*_tmp20
-    _tmp22 = theta_r_dot*xf
-    _tmp23 = theta_l_dot*xf
-    _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp25 = _tmp0*_tmp8
-    _tmp26 = _tmp16*_tmp25
-    _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
-    _tmp28 = _tmp4*_tmp8
-    _tmp29 = _tmp16*_tmp28
-    _tmp30 = _tmp17*_tmp8
-    _tmp31 = _tmp21*x0 - _tmp21*xf
-    _tmp32 = _tmp21*y0 - _tmp21*yf
-    _tmp33 = a1*a2
-    _tmp34 = L*_tmp9
-    _tmp35 = _tmp15**(-3/2)
-    _tmp36 = _tmp35*(_tmp1*_tmp6 - _tmp2*_tmp5)
-    _tmp37 = _tmp24*_tmp25
-    _tmp38 = _tmp27*_tmp28
-    _tmp39 = _tmp20*_tmp8
-    _tmp40 = _tmp39*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp34*_tmp36 + _tmp36*_tmp37 + _tmp36*_tmp38)
-    _tmp41 = _tmp16*_tmp9
-    _tmp42 = -_tmp35*_tmp7
-    _tmp43 = _tmp21*theta_l_dot - _tmp21*theta_r_dot
-    _tmp44 = -_tmp3*_tmp35
-    _tmp45 = _tmp25*(_tmp0*_tmp41 - _tmp29*_tmp43 + _tmp34*_tmp44 + _tmp37*_tmp44 + _tmp38*_tmp44) + _tmp28*(_tmp26*_tmp43 + _tmp34*_tmp42 + _tmp37*_tmp42 + _tmp38*_tmp42 + _tmp4*_tmp41)
-    _tmp46 = a2*b
-    _tmp47 = _tmp33*b
-    _tmp48 = _tmp1*a1
-    _tmp49 = _tmp5*a1
-    _tmp50 = _tmp4*_tmp46
-    _tmp51 = _tmp0*_tmp46
-    _tmp52 = _tmp4*_tmp47
-    _tmp53 = _tmp0*_tmp47
-    _tmp54 = 2*x0
-    _tmp55 = 2*y0
-    _tmp56 = _tmp39*(L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp48*y0 - _tmp49*x0 - _tmp50*y0 - _tmp51*xf - _tmp52*yf - _tmp53*x0)
-    _tmp57 = _tmp39*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp54 - _tmp13*_tmp5)
-    _out = [-R + math.sqrt(_tmp3**2 + _tmp7**2), _tmp8*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp9*a1, _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29, _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30, _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30, _tmp8*(-_tmp33 + a1 + a2), _tmp8*(_tmp33 + a1 - a2), theta_l_dot*(-_tmp40 + _tmp45) + theta_r_dot*(_tmp40 + _tmp45), 0, r, -L*_tmp46 + L*_tmp47 - _tmp48*x0 + _tmp48*xf + _tmp49*y0 - _tmp49*yf - _tmp50*x0 + _tmp50*xf - _tmp51*y0 + _tmp51*yf + _tmp52*x0 - _tmp52*xf + _tmp53*y0 - _tmp53*yf, b, -_tmp1*_tmp13 + _tmp1*_tmp55 - _tmp12*_tmp5 + _tmp14 + _tmp5*_tmp54, 0, 0, 0, 0, _tmp4*a1*a2*b - _tmp48 - _tmp50, _tmp49 - _tmp51 + _tmp53, _tmp56, -_tmp56, 0, 0, 0, 0, _tmp10 - _tmp12 + _tmp54, _tmp11 - _tmp13 + _tmp55, _tmp57, -_tmp57, ]
-    return _out
+def circle_modified_det_factors_D_q(q, eta, c, p):
+    r"""Jacobian of the det Phi factors (circle_modified) with respect to q.
 
-
-def circle_modified_terms(q, eta, c, p):
-    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (circle_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
-
-    Returns shape (..., 29).
+    Returns shape (..., 4, 4). Operations after CSE: 84.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -3599,110 +3697,53 @@ def circle_modified_terms(q, eta, c, p):
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
-            _res = _circle_modified_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    xf, yf, R, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (58)
-    _tmp0 = np.sin(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
-    _tmp3 = _tmp1 + _tmp2
-    _tmp4 = np.cos(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = x0 - xf
-    _tmp7 = _tmp5 + _tmp6
-    _tmp8 = (1/2)*r
-    _tmp9 = _tmp8*(theta_l_dot + theta_r_dot)
-    _tmp10 = 2*_tmp5
-    _tmp11 = 2*_tmp1
-    _tmp12 = 2*xf
-    _tmp13 = 2*yf
-    _tmp14 = L**2 - _tmp12*x0 - _tmp13*y0 + x0**2 + xf**2 + y0**2 + yf**2
-    _tmp15 = _tmp10*_tmp6 + _tmp11*_tmp2 + _tmp14
-    _tmp16 = 1/np.sqrt(_tmp15)
-    _tmp17 = L*_tmp16
-    _tmp18 = theta_l_dot*y0
-    _tmp19 = theta_r_dot*yf
-    _tmp20 = 1/b
-    _tmp21 = L*_tmp20
-    _tmp22 = theta_r_dot*xf
-    _tmp23 = theta_l_dot*xf
-    _tmp24 = _tmp18 - _tmp19 + _tmp21*_tmp22 - _tmp21*_tmp23 + _tmp21*theta_l_dot*x0 - _tmp21*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp25 = _tmp0*_tmp8
-    _tmp26 = _tmp16*_tmp25
-    _tmp27 = L*_tmp20*theta_l_dot*yf + L*_tmp20*theta_r_dot*y0 - _tmp18*_tmp21 - _tmp19*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
-    _tmp28 = _tmp4*_tmp8
-    _tmp29 = _tmp16*_tmp28
-    _tmp30 = _tmp17*_tmp8
-    _tmp31 = _tmp21*x0 - _tmp21*xf
-    _tmp32 = _tmp21*y0 - _tmp21*yf
-    _tmp33 = a1*a2
-    _tmp34 = L*_tmp9
-    _tmp35 = _tmp15**(-3/2)
-    _tmp36 = _tmp35*(_tmp1*_tmp6 - _tmp2*_tmp5)
-    _tmp37 = _tmp24*_tmp25
-    _tmp38 = _tmp27*_tmp28
-    _tmp39 = _tmp20*_tmp8
-    _tmp40 = _tmp39*(_tmp24*_tmp29 - _tmp26*_tmp27 + _tmp34*_tmp36 + _tmp36*_tmp37 + _tmp36*_tmp38)
-    _tmp41 = _tmp16*_tmp9
-    _tmp42 = -_tmp35*_tmp7
-    _tmp43 = _tmp21*theta_l_dot - _tmp21*theta_r_dot
-    _tmp44 = -_tmp3*_tmp35
-    _tmp45 = _tmp25*(_tmp0*_tmp41 - _tmp29*_tmp43 + _tmp34*_tmp44 + _tmp37*_tmp44 + _tmp38*_tmp44) + _tmp28*(_tmp26*_tmp43 + _tmp34*_tmp42 + _tmp37*_tmp42 + _tmp38*_tmp42 + _tmp4*_tmp41)
-    _tmp46 = a2*b
-    _tmp47 = _tmp33*b
-    _tmp48 = _tmp1*a1
-    _tmp49 = _tmp5*a1
-    _tmp50 = _tmp4*_tmp46
-    _tmp51 = _tmp0*_tmp46
-    _tmp52 = _tmp4*_tmp47
-    _tmp53 = _tmp0*_tmp47
-    _tmp54 = 2*x0
-    _tmp55 = 2*y0
-    _tmp56 = _tmp39*(L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp48*y0 - _tmp49*x0 - _tmp50*y0 - _tmp51*xf - _tmp52*yf - _tmp53*x0)
-    _tmp57 = _tmp39*(2*L*_tmp0*xf + 2*L*_tmp4*y0 - _tmp1*_tmp54 - _tmp13*_tmp5)
-    # Outputs
-    _out = np.zeros(_batch + (29,))
-    _out[..., 0] = -R + np.sqrt(_tmp3**2 + _tmp7**2)
-    _out[..., 1] = _tmp8*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp9*a1
-    _out[..., 2] = _tmp17*_tmp9 + _tmp24*_tmp26 + _tmp27*_tmp29
-    _out[..., 3] = _tmp26*(-_tmp31 + y0 - yf) + _tmp29*(_tmp32 + _tmp6) + _tmp30
-    _out[..., 4] = _tmp26*(_tmp2 + _tmp31) + _tmp29*(-_tmp32 + x0 - xf) + _tmp30
-    _out[..., 5] = _tmp8*(-_tmp33 + a1 + a2)
-    _out[..., 6] = _tmp8*(_tmp33 + a1 - a2)
-    _out[..., 7] = theta_l_dot*(-_tmp40 + _tmp45) + theta_r_dot*(_tmp40 + _tmp45)
-    _out[..., 9] = r
-    _out[..., 10] = -L*_tmp46 + L*_tmp47 - _tmp48*x0 + _tmp48*xf + _tmp49*y0 - _tmp49*yf - _tmp50*x0 + _tmp50*xf - _tmp51*y0 + _tmp51*yf + _tmp52*x0 - _tmp52*xf + _tmp53*y0 - _tmp53*yf
-    _out[..., 11] = b
-    _out[..., 12] = -_tmp1*_tmp13 + _tmp1*_tmp55 - _tmp12*_tmp5 + _tmp14 + _tmp5*_tmp54
-    _out[..., 17] = _tmp4*a1*a2*b - _tmp48 - _tmp50
-    _out[..., 18] = _tmp49 - _tmp51 + _tmp53
-    _out[..., 19] = _tmp56
-    _out[..., 20] = -_tmp56
-    _out[..., 25] = _tmp10 - _tmp12 + _tmp54
-    _out[..., 26] = _tmp11 - _tmp13 + _tmp55
-    _out[..., 27] = _tmp57
-    _out[..., 28] = -_tmp57
-    # Total ops: 287
-    return _out
+            _res = _circle_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_modified_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4, 4))[0]
+        return np.array(_res, dtype=float).reshape((4, 4))
+    return _batched(_circle_modified_det_factors_D_q_rows, (_q, _eta, _c, _p,), (4, 4))
+
+
+def _circle_modified_law_constants(_p):
+    """The terms of circle_modified_law that read the parameters alone."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp9 = (1/2)*r
+    _k1 = L ** 2
+    _tmp19 = 1/b
+    _tmp20 = L*_tmp19
+    _k2 = L * _tmp19
+    _k3 = _tmp19 * _tmp9
+    _tmp62 = r**2
+    _tmp63 = (1/4)*_tmp62
+    _k4 = -L
+    _tmp73 = 1/b**2
+    _tmp74 = (1/4)*_tmp73*d*m_c*r**3
+    _tmp75 = I_c*_tmp73
+    _tmp76 = I_m*_tmp73
+    _tmp77 = _tmp73*d**2
+    _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 - _tmp77*m_c + m_c)
+    _tmp79 = _tmp63*m_c
+    _tmp80 = I_w + (1/2)*_tmp62*_tmp76 + _tmp62*m_w + _tmp63*_tmp75 + _tmp77*_tmp79 + _tmp79
+    return (_k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _k4, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80,)
+
+
+#: (p, _circle_modified_law_constants(p)) of the latest parameter vector.
+_CIRCLE_MODIFIED_LAW_CONSTANTS = [(None, ())]
 
 
 def _circle_modified_law_single(_q, _eta, _c, _g, _p):
-    """circle_modified_law for one state, arguments as lists of floats (same CSE as below)."""
+    """circle_modified_law for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, R, a1, a2, = _c
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _circle_modified_law_constants(_p))
+    _k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _k4, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
@@ -3712,24 +3753,21 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp6 = x0 - xf
     _tmp7 = _tmp5 + _tmp6
     _tmp8 = -R + math.sqrt(_tmp3**2 + _tmp7**2)
-    _tmp9 = (1/2)*r
     _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
     _tmp11 = theta_l_dot - theta_r_dot
     _tmp12 = -_tmp11
     _tmp13 = _tmp10*a1 + _tmp12*_tmp9*a2*(1 - a1)
-    _tmp14 = L**2 + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp14 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
     _tmp15 = 1/math.sqrt(_tmp14)
     _tmp16 = L*_tmp15
     _tmp17 = theta_l_dot*y0
     _tmp18 = theta_r_dot*yf
-    _tmp19 = 1/b
-    _tmp20 = L*_tmp19
     _tmp21 = theta_r_dot*xf
     _tmp22 = theta_l_dot*xf
     _tmp23 = _tmp17 - _tmp18 + _tmp20*_tmp21 - _tmp20*_tmp22 + _tmp20*theta_l_dot*x0 - _tmp20*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
     _tmp24 = _tmp0*_tmp9
     _tmp25 = _tmp15*_tmp24
-    _tmp26 = L*_tmp19*theta_l_dot*yf + L*_tmp19*theta_r_dot*y0 - _tmp17*_tmp20 - _tmp18*_tmp20 - _tmp21 - _tmp22 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp26 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp17 * _tmp20 - _tmp18 * _tmp20 - _tmp21 - _tmp22 + theta_l_dot * x0 + theta_r_dot * x0
     _tmp27 = _tmp4*_tmp9
     _tmp28 = _tmp15*_tmp27
     _tmp29 = _tmp10*_tmp16 + _tmp23*_tmp25 + _tmp26*_tmp28
@@ -3755,7 +3793,7 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp49 = _tmp48*(_tmp1*_tmp6 - _tmp2*_tmp5)
     _tmp50 = _tmp23*_tmp24
     _tmp51 = _tmp26*_tmp27
-    _tmp52 = _tmp19*_tmp9*(_tmp23*_tmp28 - _tmp25*_tmp26 + _tmp47*_tmp49 + _tmp49*_tmp50 + _tmp49*_tmp51)
+    _tmp52 = _k3 * (_tmp23 * _tmp28 - _tmp25 * _tmp26 + _tmp47 * _tmp49 + _tmp49 * _tmp50 + _tmp49 * _tmp51)
     _tmp53 = _tmp10*_tmp15
     _tmp54 = -_tmp48*_tmp7
     _tmp55 = _tmp20*theta_l_dot - _tmp20*theta_r_dot
@@ -3765,8 +3803,6 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp59 = _tmp41*_tmp9
     _tmp60 = _tmp46*(_tmp31*_tmp37 + _tmp58*_tmp59)
     _tmp61 = _tmp46*(-_tmp31*_tmp44 - _tmp40*_tmp58)
-    _tmp62 = r**2
-    _tmp63 = (1/4)*_tmp62
     _tmp64 = a2*b
     _tmp65 = _tmp38*b
     _tmp66 = _tmp1*a1
@@ -3775,46 +3811,24 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp69 = _tmp0*_tmp64
     _tmp70 = _tmp4*_tmp65
     _tmp71 = _tmp0*_tmp65
-    _tmp72 = -L*_tmp64 + L*_tmp65 - _tmp66*x0 + _tmp66*xf + _tmp67*y0 - _tmp67*yf - _tmp68*x0 + _tmp68*xf - _tmp69*y0 + _tmp69*yf + _tmp70*x0 - _tmp70*xf + _tmp71*y0 - _tmp71*yf
-    _tmp73 = 1/b**2
-    _tmp74 = (1/4)*_tmp73*d*m_c*r**3
-    _tmp75 = I_c*_tmp73
-    _tmp76 = I_m*_tmp73
-    _tmp77 = _tmp73*d**2
-    _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 - _tmp77*m_c + m_c)
-    _tmp79 = _tmp63*m_c
-    _tmp80 = I_w + (1/2)*_tmp62*_tmp76 + _tmp62*m_w + _tmp63*_tmp75 + _tmp77*_tmp79 + _tmp79
-    _out = [_tmp8, _tmp13, _tmp29, -_tmp30, -_tmp31, _tmp60, _tmp61, _tmp45, (1/2)*(_tmp37**2 + _tmp39**2*_tmp63 + _tmp41**2*_tmp63 + _tmp44**2 + math.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43)), abs(_tmp72)/math.sqrt(_tmp72**2 + (L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)**2), _tmp12*_tmp74*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78, _tmp11*_tmp74*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80, ]
-    return _out
+    _tmp72 = _k4 * _tmp64 + L * _tmp65 - _tmp66 * x0 + _tmp66 * xf + _tmp67 * y0 - _tmp67 * yf - _tmp68 * x0 + _tmp68 * xf - _tmp69 * y0 + _tmp69 * yf + _tmp70 * x0 - _tmp70 * xf + _tmp71 * y0 - _tmp71 * yf
+    _out_3_0 = -_tmp30
+    _out_4_0 = -_tmp31
+    _out_8_0 = (1/2)*(_tmp37**2 + _tmp39**2*_tmp63 + _tmp41**2*_tmp63 + _tmp44**2 + math.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43))
+    _out_9_0 = abs(_tmp72)/math.sqrt(_tmp72**2 + (L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)**2)
+    _out_10_0 = _tmp12*_tmp74*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78
+    _out_11_0 = _tmp11*_tmp74*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80
+    return [_tmp8, _tmp13, _tmp29, _out_3_0, _out_4_0, _tmp60, _tmp61, _tmp45, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
-def circle_modified_law(q, eta, c, g, p):
-    r"""Path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
-
-    Returns shape (..., 12).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _g = np.asarray(g, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _circle_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _g, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    xf, yf, R, a1, a2, = _split(_c)
-    k1, k2, k3, y2d, = _split(_g)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
-    # Abbreviations
+def _circle_modified_law_rows(_q, _eta, _c, _g, _p):
+    """circle_modified_law over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, R, a1, a2, = _c
+    k1, k2, k3, y2d, = _g
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (81)
     _tmp0 = np.sin(phi)
     _tmp1 = L*_tmp0
     _tmp2 = y0 - yf
@@ -3896,43 +3910,83 @@ def circle_modified_law(q, eta, c, g, p):
     _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 - _tmp77*m_c + m_c)
     _tmp79 = _tmp63*m_c
     _tmp80 = I_w + (1/2)*_tmp62*_tmp76 + _tmp62*m_w + _tmp63*_tmp75 + _tmp77*_tmp79 + _tmp79
-    # Outputs
-    _out = np.zeros(_batch + (12,))
-    _out[..., 0] = _tmp8
-    _out[..., 1] = _tmp13
-    _out[..., 2] = _tmp29
-    _out[..., 3] = -_tmp30
-    _out[..., 4] = -_tmp31
-    _out[..., 5] = _tmp60
-    _out[..., 6] = _tmp61
-    _out[..., 7] = _tmp45
-    _out[..., 8] = (1/2)*(_tmp37**2 + _tmp39**2*_tmp63 + _tmp41**2*_tmp63 + _tmp44**2 + np.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43))
-    _out[..., 9] = abs(_tmp72)/np.sqrt(_tmp72**2 + (L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)**2)
-    _out[..., 10] = _tmp12*_tmp74*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78
-    _out[..., 11] = _tmp11*_tmp74*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80
-    # Total ops: 358
-    return _out
+    _out_3_0 = -_tmp30
+    _out_4_0 = -_tmp31
+    _out_8_0 = (1/2)*(_tmp37**2 + _tmp39**2*_tmp63 + _tmp41**2*_tmp63 + _tmp44**2 + np.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43))
+    _out_9_0 = abs(_tmp72)/np.sqrt(_tmp72**2 + (L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)**2)
+    _out_10_0 = _tmp12*_tmp74*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78
+    _out_11_0 = _tmp11*_tmp74*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80
+    return [_tmp8, _tmp13, _tmp29, _out_3_0, _out_4_0, _tmp60, _tmp61, _tmp45, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+
+
+def circle_modified_law(q, eta, c, g, p):
+    r"""Path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
+
+    Returns shape (..., 12). Operations after CSE: 358.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _g = np.asarray(g, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_modified_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_circle_modified_law_rows, (_q, _eta, _c, _g, _p,), (12,))
+
+
+def _circle_modified_linearizing_torque_constants(_p):
+    """The terms of circle_modified_linearizing_torque that read the parameters alone."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = L ** 2
+    _tmp7 = (1/2)*r
+    _tmp10 = 1/b
+    _tmp11 = L*_tmp10
+    _k2 = L * _tmp10
+    _k3 = _tmp10 * _tmp7
+    _tmp36 = r**2
+    _tmp37 = (1/4)*_tmp36
+    _tmp38 = _tmp37*m_c
+    _tmp39 = 1/b**2
+    _tmp40 = I_c*_tmp39
+    _tmp41 = I_m*_tmp39
+    _tmp42 = _tmp39*d**2
+    _tmp43 = I_w + (1/2)*_tmp36*_tmp41 + _tmp36*m_w + _tmp37*_tmp40 + _tmp38*_tmp42 + _tmp38
+    _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
+    _tmp46 = (1/4)*_tmp39*d*m_c*r**3
+    return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46,)
+
+
+#: (p, _circle_modified_linearizing_torque_constants(p)) of the latest parameter vector.
+_CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
 
 
 def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
-    """circle_modified_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    """circle_modified_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, _, a1, a2, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_modified_linearizing_torque_constants(_p))
+    _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp2 = L*_tmp1
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = L**2 + 2*_tmp0*_tmp2 + 2*_tmp3*_tmp5 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
-    _tmp7 = (1/2)*r
+    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
     _tmp8 = _tmp7/math.sqrt(_tmp6)
     _tmp9 = L*_tmp8
-    _tmp10 = 1/b
-    _tmp11 = L*_tmp10
     _tmp12 = _tmp11*x0 - _tmp11*xf
     _tmp13 = _tmp4*_tmp8
     _tmp14 = _tmp11*y0 - _tmp11*yf
@@ -3947,72 +4001,44 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp23 = theta_r_dot*xf
     _tmp24 = theta_l_dot*xf
     _tmp25 = _tmp11*_tmp23 - _tmp11*_tmp24 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp21 - _tmp22 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp26 = L*_tmp10*theta_l_dot*yf + L*_tmp10*theta_r_dot*y0 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp23 - _tmp24 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp26 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp11 * _tmp21 - _tmp11 * _tmp22 - _tmp23 - _tmp24 + theta_l_dot * x0 + theta_r_dot * x0
     _tmp27 = _tmp4*_tmp7
     _tmp28 = _tmp25*_tmp27
     _tmp29 = _tmp1*_tmp7
     _tmp30 = _tmp26*_tmp29
-    _tmp31 = _tmp10*_tmp7*(-_tmp13*_tmp26 + _tmp15*_tmp25 + _tmp18*_tmp20 + _tmp20*_tmp28 + _tmp20*_tmp30)
+    _tmp31 = _k3 * (-_tmp13 * _tmp26 + _tmp15 * _tmp25 + _tmp18 * _tmp20 + _tmp20 * _tmp28 + _tmp20 * _tmp30)
     _tmp32 = _tmp19*(-_tmp0 - _tmp2)
     _tmp33 = _tmp11*theta_l_dot - _tmp11*theta_r_dot
     _tmp34 = _tmp19*(-_tmp3 - _tmp5)
     _tmp35 = _tmp27*(_tmp13*_tmp17 - _tmp15*_tmp33 + _tmp18*_tmp34 + _tmp28*_tmp34 + _tmp30*_tmp34) + _tmp29*(_tmp13*_tmp33 + _tmp15*_tmp17 + _tmp18*_tmp32 + _tmp28*_tmp32 + _tmp30*_tmp32)
-    _tmp36 = r**2
-    _tmp37 = (1/4)*_tmp36
-    _tmp38 = _tmp37*m_c
-    _tmp39 = 1/b**2
-    _tmp40 = I_c*_tmp39
-    _tmp41 = I_m*_tmp39
-    _tmp42 = _tmp39*d**2
-    _tmp43 = I_w + (1/2)*_tmp36*_tmp41 + _tmp36*m_w + _tmp37*_tmp40 + _tmp38*_tmp42 + _tmp38
-    _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
     _tmp45 = theta_l_dot - theta_r_dot
-    _tmp46 = (1/4)*_tmp39*d*m_c*r**3
-    _Phi = [[_tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9, _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9, ], [_tmp7*(-_tmp16 + a1 + a2), _tmp7*(_tmp16 + a1 - a2), ], ]
-    _drift = [theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35), 0, ]
-    _Mr = [[_tmp43, _tmp44, ], [_tmp44, _tmp43, ], ]
-    _Vr = [-_tmp45*_tmp46*theta_l_dot, _tmp45*_tmp46*theta_r_dot, ]
-    _e = _sub(_v, _drift)
-    _a0_0 = _Phi[0][0]
-    _a0_1 = _Phi[0][1]
-    _b0_0 = _e[0]
-    _a1_0 = _Phi[1][0]
-    _a1_1 = _Phi[1][1]
-    _b1_0 = _e[1]
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9
+    _Phi_0_1 = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
+    _Phi_1_0 = _tmp7*(-_tmp16 + a1 + a2)
+    _Phi_1_1 = _tmp7*(_tmp16 + a1 - a2)
+    _drift_0_0 = theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35)
+    _Vr_0_0 = -_tmp45*_tmp46*theta_l_dot
+    _Vr_1_0 = _tmp45*_tmp46*theta_r_dot
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1]
+    _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
     _inv = 1/_det
-    _uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    _Mu = _matvec(_Mr, _uu)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
+    _Mu_0_0 = _tmp43*_uu_0_0 + _tmp44*_uu_1_0
+    _Mu_1_0 = _tmp44*_uu_0_0 + _tmp43*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
 
 
-def circle_modified_linearizing_torque(q, eta, v, c, p):
-    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified).
-
-    Returns shape (..., 2).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _circle_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _v, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    xf, yf, _, a1, a2, = _split(_c)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
-    # Abbreviations
+def _circle_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
+    """circle_modified_linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    xf, yf, _, a1, a2, = _c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (47)
     _tmp0 = x0 - xf
     _tmp1 = np.cos(phi)
     _tmp2 = L*_tmp1
@@ -4060,83 +4086,92 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
     _tmp45 = theta_l_dot - theta_r_dot
     _tmp46 = (1/4)*_tmp39*d*m_c*r**3
-    # Outputs
-    _Phi = np.zeros(_batch + (2, 2))
-    _Phi[..., 0, 0] = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9
-    _Phi[..., 0, 1] = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
-    _Phi[..., 1, 0] = _tmp7*(-_tmp16 + a1 + a2)
-    _Phi[..., 1, 1] = _tmp7*(_tmp16 + a1 - a2)
-    _drift = np.zeros(_batch + (2,))
-    _drift[..., 0] = theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35)
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp43
-    _Mr[..., 0, 1] = _tmp44
-    _Mr[..., 1, 0] = _tmp44
-    _Mr[..., 1, 1] = _tmp43
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -_tmp45*_tmp46*theta_l_dot
-    _Vr[..., 1] = _tmp45*_tmp46*theta_r_dot
-    _e = _v - _drift
-    # _uu = _Phi^-1 _e (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(_e.reshape(_batch + (2,)))
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9
+    _Phi_0_1 = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
+    _Phi_1_0 = _tmp7*(-_tmp16 + a1 + a2)
+    _Phi_1_1 = _tmp7*(_tmp16 + a1 - a2)
+    _drift_0_0 = theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35)
+    _Vr_0_0 = -_tmp45*_tmp46*theta_l_dot
+    _Vr_1_0 = _tmp45*_tmp46*theta_r_dot
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1]
+    _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
     _inv = 1/_det
-    _uu = np.zeros(_batch + (2,))
-    _uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 195
-    return _out
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
+    _Mu_0_0 = _tmp43*_uu_0_0 + _tmp44*_uu_1_0
+    _Mu_1_0 = _tmp44*_uu_0_0 + _tmp43*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
+
+
+def circle_modified_linearizing_torque(q, eta, v, c, p):
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified).
+
+    Returns shape (..., 2). Operations after CSE: 195.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _circle_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_circle_modified_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_circle_modified_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
+
+
+def _line_modified_output_constants(_p):
+    """The terms of line_modified_output that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp3 = (1/2)*r
+    _tmp7 = L/b
+    return (_k0, _tmp3, _tmp7,)
+
+
+#: (p, _line_modified_output_constants(p)) of the latest parameter vector.
+_LINE_MODIFIED_OUTPUT_CONSTANTS = [(None, ())]
 
 
 def _line_modified_output_single(_q, _eta, _c, _p):
-    """line_modified_output for one state, arguments as lists of floats (same CSE as below)."""
+    """line_modified_output for one state: arguments lists of floats, a list of floats returned."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, C, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _line_modified_output_constants(_p))
+    _k0, _tmp3, _tmp7, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp1 = math.cos(phi)
+    _tmp2 = math.sin(phi)
+    _tmp4 = A*theta_l_dot
+    _tmp5 = A*theta_r_dot
+    _tmp6 = B*theta_r_dot
+    _tmp8 = B*theta_l_dot
+    _tmp9 = _tmp0*_tmp3
+    _out_0_0 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
+    _out_1_0 = _tmp3*a1*(theta_l_dot + theta_r_dot) + _tmp3*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
+    _out_2_0 = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8)
+    return [_out_0_0, _out_1_0, _out_2_0]
+
+
+def _line_modified_output_rows(_q, _eta, _c, _p):
+    """line_modified_output over states: each argument a list of one array (or scalar) per entry."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, C, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = 1/math.sqrt(A**2 + B**2)
-    _tmp1 = math.cos(phi)
-    _tmp2 = math.sin(phi)
-    _tmp3 = (1/2)*r
-    _tmp4 = A*theta_l_dot
-    _tmp5 = A*theta_r_dot
-    _tmp6 = B*theta_r_dot
-    _tmp7 = L/b
-    _tmp8 = B*theta_l_dot
-    _tmp9 = _tmp0*_tmp3
-    _out = [_tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C), _tmp3*a1*(theta_l_dot + theta_r_dot) + _tmp3*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8), ]
-    return _out
-
-
-def line_modified_output(q, eta, c, p):
-    r"""Distance to a line and modified speed: outputs and derivatives below r.
-
-    Returns shape (..., 3).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _line_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    A, B, C, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (10)
     _tmp0 = 1/np.sqrt(A**2 + B**2)
     _tmp1 = np.cos(phi)
     _tmp2 = np.sin(phi)
@@ -4147,17 +4182,70 @@ def line_modified_output(q, eta, c, p):
     _tmp7 = L/b
     _tmp8 = B*theta_l_dot
     _tmp9 = _tmp0*_tmp3
-    # Outputs
-    _out = np.zeros(_batch + (3,))
-    _out[..., 0] = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _out[..., 1] = _tmp3*a1*(theta_l_dot + theta_r_dot) + _tmp3*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
-    _out[..., 2] = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8)
-    # Total ops: 48
-    return _out
+    _out_0_0 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
+    _out_1_0 = _tmp3*a1*(theta_l_dot + theta_r_dot) + _tmp3*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
+    _out_2_0 = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8)
+    return [_out_0_0, _out_1_0, _out_2_0]
+
+
+def line_modified_output(q, eta, c, p):
+    r"""Distance to a line and modified speed: outputs and derivatives below r.
+
+    Returns shape (..., 3). Operations after CSE: 48.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_modified_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_line_modified_output_rows, (_q, _eta, _c, _p,), (3,))
+
+
+def _line_modified_decoupling_constants(_p):
+    """The terms of line_modified_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp0 = L/b
+    _tmp2 = (1/2)*r
+    return (_k0, _tmp0, _tmp2,)
+
+
+#: (p, _line_modified_decoupling_constants(p)) of the latest parameter vector.
+_LINE_MODIFIED_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _line_modified_decoupling_single(_q, _eta, _c, _p):
-    """line_modified_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """line_modified_decoupling for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    A, B, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_decoupling_constants(_p))
+    _k0, _tmp0, _tmp2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp1 = B*_tmp0
+    _tmp3 = _tmp2/math.sqrt(A**2 + B**2)
+    _tmp4 = _tmp3*math.cos(phi)
+    _tmp5 = A*_tmp0
+    _tmp6 = _tmp3*math.sin(phi)
+    _tmp7 = a1*a2
+    _out_0_0 = _tmp4*(A + _tmp1) + _tmp6*(B - _tmp5)
+    _out_0_1 = _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5)
+    _out_1_0 = _tmp2*(-_tmp7 + a1 + a2)
+    _out_1_1 = _tmp2*(_tmp7 + a1 - a2)
+    return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
+
+
+def _line_modified_decoupling_rows(_q, _eta, _c, _p):
+    """line_modified_decoupling over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
@@ -4165,19 +4253,22 @@ def _line_modified_decoupling_single(_q, _eta, _c, _p):
     _tmp0 = L/b
     _tmp1 = B*_tmp0
     _tmp2 = (1/2)*r
-    _tmp3 = _tmp2/math.sqrt(A**2 + B**2)
-    _tmp4 = _tmp3*math.cos(phi)
+    _tmp3 = _tmp2/np.sqrt(A**2 + B**2)
+    _tmp4 = _tmp3*np.cos(phi)
     _tmp5 = A*_tmp0
-    _tmp6 = _tmp3*math.sin(phi)
+    _tmp6 = _tmp3*np.sin(phi)
     _tmp7 = a1*a2
-    _out = [[_tmp4*(A + _tmp1) + _tmp6*(B - _tmp5), _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5), ], [_tmp2*(-_tmp7 + a1 + a2), _tmp2*(_tmp7 + a1 - a2), ], ]
-    return _out
+    _out_0_0 = _tmp4*(A + _tmp1) + _tmp6*(B - _tmp5)
+    _out_0_1 = _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5)
+    _out_1_0 = _tmp2*(-_tmp7 + a1 + a2)
+    _out_1_1 = _tmp2*(_tmp7 + a1 - a2)
+    return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
 
 def line_modified_decoupling(q, eta, c, p):
     r"""Decoupling matrix Phi (line_modified).
 
-    Returns shape (..., 2, 2).
+    Returns shape (..., 2, 2). Operations after CSE: 31.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -4188,36 +4279,51 @@ def line_modified_decoupling(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    A, B, _, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (8)
-    _tmp0 = L/b
-    _tmp1 = B*_tmp0
-    _tmp2 = (1/2)*r
-    _tmp3 = _tmp2/np.sqrt(A**2 + B**2)
-    _tmp4 = _tmp3*np.cos(phi)
-    _tmp5 = A*_tmp0
-    _tmp6 = _tmp3*np.sin(phi)
-    _tmp7 = a1*a2
-    # Outputs
-    _out = np.zeros(_batch + (2, 2))
-    _out[..., 0, 0] = _tmp4*(A + _tmp1) + _tmp6*(B - _tmp5)
-    _out[..., 0, 1] = _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5)
-    _out[..., 1, 0] = _tmp2*(-_tmp7 + a1 + a2)
-    _out[..., 1, 1] = _tmp2*(_tmp7 + a1 - a2)
-    # Total ops: 31
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_modified_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
+        return np.array(_res, dtype=float).reshape((2, 2))
+    return _batched(_line_modified_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
+
+
+def _line_modified_drift_constants(_p):
+    """The terms of line_modified_drift that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp0 = 1/b
+    _tmp4 = L*_tmp0
+    _tmp7 = (1/2)*r
+    _k1 = -_tmp0 * _tmp7
+    _k2 = 1 / 2 * _tmp0
+    return (_k0, _tmp0, _tmp4, _tmp7, _k1, _k2,)
+
+
+#: (p, _line_modified_drift_constants(p)) of the latest parameter vector.
+_LINE_MODIFIED_DRIFT_CONSTANTS = [(None, ())]
 
 
 def _line_modified_drift_single(_q, _eta, _c, _p):
-    """line_modified_drift for one state, arguments as lists of floats (same CSE as below)."""
+    """line_modified_drift for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, _, _, _, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _line_modified_drift_constants(_p))
+    _k0, _tmp0, _tmp4, _tmp7, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp1 = A*theta_l_dot
+    _tmp2 = A*theta_r_dot
+    _tmp3 = B*theta_r_dot
+    _tmp5 = B*theta_l_dot
+    _tmp6 = 1/math.sqrt(A**2 + B**2)
+    _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*math.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*math.cos(phi)
+    _out_0_0 = _k1 * _tmp8 * theta_l_dot + _k2 * _tmp8 * r * theta_r_dot
+    return [_out_0_0, 0]
+
+
+def _line_modified_drift_rows(_q, _eta, _c, _p):
+    """line_modified_drift over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, _, _, _, = _c
@@ -4229,17 +4335,17 @@ def _line_modified_drift_single(_q, _eta, _c, _p):
     _tmp3 = B*theta_r_dot
     _tmp4 = L*_tmp0
     _tmp5 = B*theta_l_dot
-    _tmp6 = 1/math.sqrt(A**2 + B**2)
+    _tmp6 = 1/np.sqrt(A**2 + B**2)
     _tmp7 = (1/2)*r
-    _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*math.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*math.cos(phi)
-    _out = [-_tmp0*_tmp7*_tmp8*theta_l_dot + (1/2)*_tmp0*_tmp8*r*theta_r_dot, 0, ]
-    return _out
+    _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*np.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*np.cos(phi)
+    _out_0_0 = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1/2)*_tmp0*_tmp8*r*theta_r_dot
+    return [_out_0_0, 0]
 
 
 def line_modified_drift(q, eta, c, p):
     r"""Drift of y^(r) = drift + Phi u (line_modified).
 
-    Returns shape (..., 2).
+    Returns shape (..., 2). Operations after CSE: 41.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -4250,50 +4356,58 @@ def line_modified_drift(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    A, B, _, _, _, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (9)
-    _tmp0 = 1/b
-    _tmp1 = A*theta_l_dot
-    _tmp2 = A*theta_r_dot
-    _tmp3 = B*theta_r_dot
-    _tmp4 = L*_tmp0
-    _tmp5 = B*theta_l_dot
-    _tmp6 = 1/np.sqrt(A**2 + B**2)
-    _tmp7 = (1/2)*r
-    _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*np.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*np.cos(phi)
-    # Outputs
-    _out = np.zeros(_batch + (2,))
-    _out[..., 0] = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1/2)*_tmp0*_tmp8*r*theta_r_dot
-    # Total ops: 41
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_modified_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_line_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
+
+
+def _line_modified_det_decoupling_constants(_p):
+    """The terms of line_modified_det_decoupling that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _k1 = 1 / 2 * r ** 2
+    return (_k0, _k1,)
+
+
+#: (p, _line_modified_det_decoupling_constants(p)) of the latest parameter vector.
+_LINE_MODIFIED_DET_DECOUPLING_CONSTANTS = [(None, ())]
 
 
 def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
-    """line_modified_det_decoupling for one state, arguments as lists of floats (same CSE as below)."""
+    """line_modified_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    A, B, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_det_decoupling_constants(_p))
+    _k0, _k1, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _tmp2 = a2*b
+    _out_0_0 = _k1 * (-A * L * _tmp0 * a1 - A * _tmp1 * _tmp2 + A * _tmp1 * a1 * a2 * b + B * L * _tmp1 * a1 - B * _tmp0 * _tmp2 + B * _tmp0 * a1 * a2 * b) / (b * math.sqrt(A ** 2 + B ** 2))
+    return [_out_0_0]
+
+
+def _line_modified_det_decoupling_rows(_q, _eta, _c, _p):
+    """line_modified_det_decoupling over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.sin(phi)
-    _tmp1 = math.cos(phi)
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
     _tmp2 = a2*b
-    _out = [(1/2)*r**2*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*math.sqrt(A**2 + B**2)), ]
-    return _out
+    _out_0_0 = (1/2)*r**2*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*np.sqrt(A**2 + B**2))
+    return [_out_0_0]
 
 
 def line_modified_det_decoupling(q, eta, c, p):
     r"""Det Phi (line_modified).
 
-    Returns shape (...).
+    Returns shape (...). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -4304,43 +4418,59 @@ def line_modified_det_decoupling(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res[0], dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    A, B, _, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (3)
-    _tmp0 = np.sin(phi)
-    _tmp1 = np.cos(phi)
-    _tmp2 = a2*b
-    # Outputs
-    _out = np.zeros(_batch + (1,))
-    _out[..., 0] = (1/2)*r**2*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*np.sqrt(A**2 + B**2))
-    # Total ops: 36
-    return _out[..., 0]
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_modified_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
+        return np.array(_res[0], dtype=float)
+    return _batched(_line_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
+
+
+def _line_modified_det_factors_constants(_p):
+    """The terms of line_modified_det_factors that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    return (_k0,)
+
+
+#: (p, _line_modified_det_factors_constants(p)) of the latest parameter vector.
+_LINE_MODIFIED_DET_FACTORS_CONSTANTS = [(None, ())]
 
 
 def _line_modified_det_factors_single(_q, _eta, _c, _p):
-    """line_modified_det_factors for one state, arguments as lists of floats (same CSE as below)."""
+    """line_modified_det_factors for one state: arguments lists of floats, a list of floats returned."""
+    _, _, theta_r, theta_l, = _q
+    A, B, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_modified_det_factors_constants(_p))
+    _k0, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
+    _tmp0 = math.sin(phi)
+    _tmp1 = math.cos(phi)
+    _tmp2 = a2*b
+    _out_1_0 = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b
+    _out_3_0 = A**2 + B**2
+    return [r, _out_1_0, b, _out_3_0]
+
+
+def _line_modified_det_factors_rows(_q, _eta, _c, _p):
+    """line_modified_det_factors over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = math.sin(phi)
-    _tmp1 = math.cos(phi)
+    _tmp0 = np.sin(phi)
+    _tmp1 = np.cos(phi)
     _tmp2 = a2*b
-    _out = [r, -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b, b, A**2 + B**2, ]
-    return _out
+    _out_1_0 = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b
+    _out_3_0 = A**2 + B**2
+    return [r, _out_1_0, b, _out_3_0]
 
 
 def line_modified_det_factors(q, eta, c, p):
     r"""Factors of det Phi (line_modified), ordered as the manifest's singular_set.
 
-    Returns shape (..., 4).
+    Returns shape (..., 4). Operations after CSE: 29.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -4351,48 +4481,61 @@ def line_modified_det_factors(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    A, B, _, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (3)
-    _tmp0 = np.sin(phi)
-    _tmp1 = np.cos(phi)
-    _tmp2 = a2*b
-    # Outputs
-    _out = np.zeros(_batch + (4,))
-    _out[..., 0] = r
-    _out[..., 1] = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b
-    _out[..., 2] = b
-    _out[..., 3] = A**2 + B**2
-    # Total ops: 29
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_modified_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_line_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
+
+
+def _line_modified_det_factors_D_q_constants(_p):
+    """The terms of line_modified_det_factors_D_q that read the parameters alone."""
+    _, _, _, _, _, _, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    return (_k0,)
+
+
+#: (p, _line_modified_det_factors_D_q_constants(p)) of the latest parameter vector.
+_LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
 
 
 def _line_modified_det_factors_D_q_single(_q, _eta, _c, _p):
-    """line_modified_det_factors_D_q for one state, arguments as lists of floats (same CSE as below)."""
+    """line_modified_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_modified_det_factors_D_q_constants(_p))
+    _k0, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
     _tmp1 = L*a1
     _tmp2 = math.sin(phi)
     _tmp3 = a2*b
+    _tmp4 = _k0 * (-A * _tmp0 * _tmp1 - A * _tmp2 * _tmp3 * a1 + A * _tmp2 * a2 * b - B * _tmp0 * _tmp3 + B * _tmp0 * a1 * a2 * b - B * _tmp1 * _tmp2) / b
+    _out_1_3 = -_tmp4
+    return [0, 0, 0, 0, 0, 0, _tmp4, _out_1_3, 0, 0, 0, 0, 0, 0, 0, 0]
+
+
+def _line_modified_det_factors_D_q_rows(_q, _eta, _c, _p):
+    """line_modified_det_factors_D_q over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta_r, theta_l, = _q
+    A, B, _, a1, a2, = _c
+    _, _, _, _, _, _, b, r, L, = _p
+    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _tmp0 = np.cos(phi)
+    _tmp1 = L*a1
+    _tmp2 = np.sin(phi)
+    _tmp3 = a2*b
     _tmp4 = (1/2)*r*(-A*_tmp0*_tmp1 - A*_tmp2*_tmp3*a1 + A*_tmp2*a2*b - B*_tmp0*_tmp3 + B*_tmp0*a1*a2*b - B*_tmp1*_tmp2)/b
-    _out = [[0, 0, 0, 0, ], [0, 0, _tmp4, -_tmp4, ], [0, 0, 0, 0, ], [0, 0, 0, 0, ], ]
-    return _out
+    _out_1_3 = -_tmp4
+    return [0, 0, 0, 0, 0, 0, _tmp4, _out_1_3, 0, 0, 0, 0, 0, 0, 0, 0]
 
 
 def line_modified_det_factors_D_q(q, eta, c, p):
     r"""Jacobian of the det Phi factors (line_modified) with respect to q.
 
-    Returns shape (..., 4, 4).
+    Returns shape (..., 4, 4). Operations after CSE: 29.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = np.asarray(q, dtype=float)
@@ -4403,162 +4546,62 @@ def line_modified_det_factors_D_q(q, eta, c, p):
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    A, B, _, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (5)
-    _tmp0 = np.cos(phi)
-    _tmp1 = L*a1
-    _tmp2 = np.sin(phi)
-    _tmp3 = a2*b
-    _tmp4 = (1/2)*r*(-A*_tmp0*_tmp1 - A*_tmp2*_tmp3*a1 + A*_tmp2*a2*b - B*_tmp0*_tmp3 + B*_tmp0*a1*a2*b - B*_tmp1*_tmp2)/b
-    # Outputs
-    _out = np.zeros(_batch + (4, 4))
-    _out[..., 1, 2] = _tmp4
-    _out[..., 1, 3] = -_tmp4
-    # Total ops: 29
-    return _out
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_modified_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4, 4))[0]
+        return np.array(_res, dtype=float).reshape((4, 4))
+    return _batched(_line_modified_det_factors_D_q_rows, (_q, _eta, _c, _p,), (4, 4))
 
 
-def _line_modified_terms_single(_q, _eta, _c, _p):
-    """line_modified_terms for one state, arguments as lists of floats (same CSE as below)."""
-    x0, y0, theta_r, theta_l, = _q
-    theta_r_dot, theta_l_dot, = _eta
-    A, B, C, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = A**2 + B**2
-    _tmp1 = 1/math.sqrt(_tmp0)
-    _tmp2 = math.cos(phi)
-    _tmp3 = L*_tmp2
-    _tmp4 = math.sin(phi)
-    _tmp5 = L*_tmp4
+def _line_modified_law_constants(_p):
+    """The terms of line_modified_law that read the parameters alone."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
     _tmp6 = (1/2)*r
-    _tmp7 = A*theta_l_dot
-    _tmp8 = A*theta_r_dot
-    _tmp9 = B*theta_r_dot
-    _tmp10 = 1/b
-    _tmp11 = L*_tmp10
-    _tmp12 = B*theta_l_dot
-    _tmp13 = -_tmp11*_tmp12 + _tmp11*_tmp9 + _tmp7 + _tmp8
-    _tmp14 = _tmp1*_tmp6
-    _tmp15 = _tmp14*_tmp2
-    _tmp16 = _tmp11*_tmp7 - _tmp11*_tmp8 + _tmp12 + _tmp9
-    _tmp17 = _tmp14*_tmp4
-    _tmp18 = B*_tmp11
-    _tmp19 = A*_tmp11
-    _tmp20 = a1*a2
-    _tmp21 = (1/2)*_tmp1*_tmp16*_tmp2*r - _tmp13*_tmp17
-    _tmp22 = _tmp10*_tmp6
-    _tmp23 = _tmp5*a1
-    _tmp24 = a2*b
-    _tmp25 = B*_tmp24
-    _tmp26 = _tmp22*(-A*_tmp20*_tmp4*b - A*_tmp3*a1 + A*_tmp4*a2*b + B*_tmp2*a1*a2*b - B*_tmp23 - _tmp2*_tmp25)
-    _out = [_tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C), _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot), _tmp13*_tmp15 + _tmp16*_tmp17, _tmp15*(A + _tmp18) + _tmp17*(B - _tmp19), _tmp15*(A - _tmp18) + _tmp17*(B + _tmp19), _tmp6*(-_tmp20 + a1 + a2), _tmp6*(_tmp20 + a1 - a2), (1/2)*_tmp10*_tmp21*r*theta_r_dot - _tmp21*_tmp22*theta_l_dot, 0, r, -A*_tmp2*_tmp24 + A*_tmp2*a1*a2*b - A*_tmp23 + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp25*_tmp4, b, _tmp0, 0, 0, 0, 0, 0, 0, _tmp26, -_tmp26, 0, 0, 0, 0, 0, 0, 0, 0, ]
-    return _out
+    _tmp13 = 1/b
+    _tmp14 = L*_tmp13
+    _k1 = -_tmp13
+    _k2 = 1 / 2 * _tmp13
+    _tmp42 = r**2
+    _tmp43 = (1/4)*_tmp42
+    _tmp48 = 1/b**2
+    _tmp49 = (1/4)*_tmp48*d*m_c*r**3
+    _tmp50 = I_c*_tmp48
+    _tmp51 = I_m*_tmp48
+    _tmp52 = _tmp48*d**2
+    _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 - _tmp52*m_c + m_c)
+    _tmp54 = _tmp43*m_c
+    _tmp55 = I_w + (1/2)*_tmp42*_tmp51 + _tmp42*m_w + _tmp43*_tmp50 + _tmp52*_tmp54 + _tmp54
+    return (_k0, _tmp6, _tmp13, _tmp14, _k1, _k2, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55,)
 
 
-def line_modified_terms(q, eta, c, p):
-    r"""What a tracking controller needs at a control instant: outputs, Phi (row-major), drift, det Phi factors, their q-Jacobian (row-major) (line_modified; blocks output, decoupling, drift, det_factors, det_factors_D_q).
-
-    Returns shape (..., 29).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _line_modified_terms_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    A, B, C, a1, a2, = _split(_c)
-    _, _, _, _, _, _, b, r, L, = _split(_p)
-    # Abbreviations
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (27)
-    _tmp0 = A**2 + B**2
-    _tmp1 = 1/np.sqrt(_tmp0)
-    _tmp2 = np.cos(phi)
-    _tmp3 = L*_tmp2
-    _tmp4 = np.sin(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = (1/2)*r
-    _tmp7 = A*theta_l_dot
-    _tmp8 = A*theta_r_dot
-    _tmp9 = B*theta_r_dot
-    _tmp10 = 1/b
-    _tmp11 = L*_tmp10
-    _tmp12 = B*theta_l_dot
-    _tmp13 = -_tmp11*_tmp12 + _tmp11*_tmp9 + _tmp7 + _tmp8
-    _tmp14 = _tmp1*_tmp6
-    _tmp15 = _tmp14*_tmp2
-    _tmp16 = _tmp11*_tmp7 - _tmp11*_tmp8 + _tmp12 + _tmp9
-    _tmp17 = _tmp14*_tmp4
-    _tmp18 = B*_tmp11
-    _tmp19 = A*_tmp11
-    _tmp20 = a1*a2
-    _tmp21 = (1/2)*_tmp1*_tmp16*_tmp2*r - _tmp13*_tmp17
-    _tmp22 = _tmp10*_tmp6
-    _tmp23 = _tmp5*a1
-    _tmp24 = a2*b
-    _tmp25 = B*_tmp24
-    _tmp26 = _tmp22*(-A*_tmp20*_tmp4*b - A*_tmp3*a1 + A*_tmp4*a2*b + B*_tmp2*a1*a2*b - B*_tmp23 - _tmp2*_tmp25)
-    # Outputs
-    _out = np.zeros(_batch + (29,))
-    _out[..., 0] = _tmp1*(A*(_tmp3 + x0) + B*(_tmp5 + y0) + C)
-    _out[..., 1] = _tmp6*a1*(theta_l_dot + theta_r_dot) + _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
-    _out[..., 2] = _tmp13*_tmp15 + _tmp16*_tmp17
-    _out[..., 3] = _tmp15*(A + _tmp18) + _tmp17*(B - _tmp19)
-    _out[..., 4] = _tmp15*(A - _tmp18) + _tmp17*(B + _tmp19)
-    _out[..., 5] = _tmp6*(-_tmp20 + a1 + a2)
-    _out[..., 6] = _tmp6*(_tmp20 + a1 - a2)
-    _out[..., 7] = (1/2)*_tmp10*_tmp21*r*theta_r_dot - _tmp21*_tmp22*theta_l_dot
-    _out[..., 9] = r
-    _out[..., 10] = -A*_tmp2*_tmp24 + A*_tmp2*a1*a2*b - A*_tmp23 + B*L*_tmp2*a1 + B*_tmp4*a1*a2*b - _tmp25*_tmp4
-    _out[..., 11] = b
-    _out[..., 12] = _tmp0
-    _out[..., 19] = _tmp26
-    _out[..., 20] = -_tmp26
-    # Total ops: 126
-    return _out
+#: (p, _line_modified_law_constants(p)) of the latest parameter vector.
+_LINE_MODIFIED_LAW_CONSTANTS = [(None, ())]
 
 
 def _line_modified_law_single(_q, _eta, _c, _g, _p):
-    """line_modified_law for one state, arguments as lists of floats (same CSE as below)."""
+    """line_modified_law for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, C, a1, a2, = _c
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    _c = _LINE_MODIFIED_LAW_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _line_modified_law_constants(_p))
+    _k0, _tmp6, _tmp13, _tmp14, _k1, _k2, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1/math.sqrt(A**2 + B**2)
     _tmp1 = math.cos(phi)
     _tmp2 = L*_tmp1
     _tmp3 = math.sin(phi)
     _tmp4 = L*_tmp3
     _tmp5 = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
-    _tmp6 = (1/2)*r
     _tmp7 = theta_l_dot - theta_r_dot
     _tmp8 = -_tmp7
     _tmp9 = _tmp6*_tmp8*a2*(1 - a1) + _tmp6*a1*(theta_l_dot + theta_r_dot)
     _tmp10 = A*theta_l_dot
     _tmp11 = A*theta_r_dot
     _tmp12 = B*theta_r_dot
-    _tmp13 = 1/b
-    _tmp14 = L*_tmp13
     _tmp15 = B*theta_l_dot
     _tmp16 = _tmp10 + _tmp11 + _tmp12*_tmp14 - _tmp14*_tmp15
     _tmp17 = _tmp0*_tmp6
@@ -4582,55 +4625,31 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp35 = -_tmp30 + (1/2)*_tmp31*_tmp34*r
     _tmp36 = 1/_tmp35
     _tmp37 = (1/2)*_tmp0*_tmp1*_tmp19*r - _tmp16*_tmp20
-    _tmp38 = -_tmp13*_tmp37*_tmp6*theta_r_dot + (1/2)*_tmp13*_tmp37*r*theta_l_dot - _tmp22
+    _tmp38 = _k1 * _tmp37 * _tmp6 * theta_r_dot + _k2 * _tmp37 * r * theta_l_dot - _tmp22
     _tmp39 = _tmp31*_tmp6
     _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp39)
     _tmp41 = _tmp36*(-_tmp23*_tmp34 - _tmp29*_tmp38)
-    _tmp42 = r**2
-    _tmp43 = (1/4)*_tmp42
     _tmp44 = _tmp4*a1
     _tmp45 = a2*b
     _tmp46 = B*_tmp45
     _tmp47 = A*_tmp1*_tmp45 - A*_tmp1*a1*a2*b + A*_tmp44 - B*L*_tmp1*a1 - B*_tmp3*a1*a2*b + _tmp3*_tmp46
-    _tmp48 = 1/b**2
-    _tmp49 = (1/4)*_tmp48*d*m_c*r**3
-    _tmp50 = I_c*_tmp48
-    _tmp51 = I_m*_tmp48
-    _tmp52 = _tmp48*d**2
-    _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 - _tmp52*m_c + m_c)
-    _tmp54 = _tmp43*m_c
-    _tmp55 = I_w + (1/2)*_tmp42*_tmp51 + _tmp42*m_w + _tmp43*_tmp50 + _tmp52*_tmp54 + _tmp54
-    _out = [_tmp5, _tmp9, _tmp21, -_tmp22, -_tmp23, _tmp40, _tmp41, _tmp35, (1/2)*(_tmp26**2 + _tmp28**2*_tmp43 + _tmp31**2*_tmp43 + _tmp34**2 + math.sqrt(((_tmp26 - _tmp29)**2 + (_tmp34 + _tmp39)**2)*((_tmp26 + _tmp29)**2 + (_tmp34 - _tmp39)**2)))/abs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32)), abs(_tmp47)/math.sqrt(_tmp47**2 + (-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)**2), _tmp40*_tmp55 + _tmp41*_tmp53 + _tmp49*_tmp8*theta_l_dot, _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot, ]
-    return _out
+    _out_3_0 = -_tmp22
+    _out_4_0 = -_tmp23
+    _out_8_0 = (1/2)*(_tmp26**2 + _tmp28**2*_tmp43 + _tmp31**2*_tmp43 + _tmp34**2 + math.sqrt(((_tmp26 - _tmp29)**2 + (_tmp34 + _tmp39)**2)*((_tmp26 + _tmp29)**2 + (_tmp34 - _tmp39)**2)))/abs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32))
+    _out_9_0 = abs(_tmp47)/math.sqrt(_tmp47**2 + (-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)**2)
+    _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 + _tmp49*_tmp8*theta_l_dot
+    _out_11_0 = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot
+    return [_tmp5, _tmp9, _tmp21, _out_3_0, _out_4_0, _tmp40, _tmp41, _tmp35, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
-def line_modified_law(q, eta, c, g, p):
-    r"""Path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
-
-    Returns shape (..., 12).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _g = np.asarray(g, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _line_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _c, _g, _p)
-    x0, y0, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    A, B, C, a1, a2, = _split(_c)
-    k1, k2, k3, y2d, = _split(_g)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
-    # Abbreviations
+def _line_modified_law_rows(_q, _eta, _c, _g, _p):
+    """line_modified_law over states: each argument a list of one array (or scalar) per entry."""
+    x0, y0, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, C, a1, a2, = _c
+    k1, k2, k3, y2d, = _g
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (56)
     _tmp0 = 1/np.sqrt(A**2 + B**2)
     _tmp1 = np.cos(phi)
     _tmp2 = L*_tmp1
@@ -4687,37 +4706,76 @@ def line_modified_law(q, eta, c, g, p):
     _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 - _tmp52*m_c + m_c)
     _tmp54 = _tmp43*m_c
     _tmp55 = I_w + (1/2)*_tmp42*_tmp51 + _tmp42*m_w + _tmp43*_tmp50 + _tmp52*_tmp54 + _tmp54
-    # Outputs
-    _out = np.zeros(_batch + (12,))
-    _out[..., 0] = _tmp5
-    _out[..., 1] = _tmp9
-    _out[..., 2] = _tmp21
-    _out[..., 3] = -_tmp22
-    _out[..., 4] = -_tmp23
-    _out[..., 5] = _tmp40
-    _out[..., 6] = _tmp41
-    _out[..., 7] = _tmp35
-    _out[..., 8] = (1/2)*(_tmp26**2 + _tmp28**2*_tmp43 + _tmp31**2*_tmp43 + _tmp34**2 + np.sqrt(((_tmp26 - _tmp29)**2 + (_tmp34 + _tmp39)**2)*((_tmp26 + _tmp29)**2 + (_tmp34 - _tmp39)**2)))/abs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32))
-    _out[..., 9] = abs(_tmp47)/np.sqrt(_tmp47**2 + (-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)**2)
-    _out[..., 10] = _tmp40*_tmp55 + _tmp41*_tmp53 + _tmp49*_tmp8*theta_l_dot
-    _out[..., 11] = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot
-    # Total ops: 227
-    return _out
+    _out_3_0 = -_tmp22
+    _out_4_0 = -_tmp23
+    _out_8_0 = (1/2)*(_tmp26**2 + _tmp28**2*_tmp43 + _tmp31**2*_tmp43 + _tmp34**2 + np.sqrt(((_tmp26 - _tmp29)**2 + (_tmp34 + _tmp39)**2)*((_tmp26 + _tmp29)**2 + (_tmp34 - _tmp39)**2)))/abs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32))
+    _out_9_0 = abs(_tmp47)/np.sqrt(_tmp47**2 + (-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)**2)
+    _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 + _tmp49*_tmp8*theta_l_dot
+    _out_11_0 = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot
+    return [_tmp5, _tmp9, _tmp21, _out_3_0, _out_4_0, _tmp40, _tmp41, _tmp35, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+
+
+def line_modified_law(q, eta, c, g, p):
+    r"""Path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
+
+    Returns shape (..., 12). Operations after CSE: 227.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _g = np.asarray(g, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_modified_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_line_modified_law_rows, (_q, _eta, _c, _g, _p,), (12,))
+
+
+def _line_modified_linearizing_torque_constants(_p):
+    """The terms of line_modified_linearizing_torque that read the parameters alone."""
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _k0 = 1 / 2 * r
+    _tmp0 = 1/b
+    _tmp1 = L*_tmp0
+    _tmp5 = (1/2)*r
+    _tmp16 = r**2
+    _tmp17 = (1/4)*_tmp16
+    _tmp18 = _tmp17*m_c
+    _tmp19 = 1/b**2
+    _tmp20 = I_c*_tmp19
+    _tmp21 = I_m*_tmp19
+    _tmp22 = _tmp19*d**2
+    _tmp23 = I_w + (1/2)*_tmp16*_tmp21 + _tmp16*m_w + _tmp17*_tmp20 + _tmp18*_tmp22 + _tmp18
+    _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c)
+    _tmp26 = (1/4)*_tmp19*d*m_c*r**3
+    _k1 = -_tmp0
+    _k2 = 1 / 2 * _tmp0
+    return (_k0, _tmp0, _tmp1, _tmp5, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1, _k2,)
+
+
+#: (p, _line_modified_linearizing_torque_constants(p)) of the latest parameter vector.
+_LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
 
 
 def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
-    """line_modified_linearizing_torque for one state, arguments as lists of floats (same CSE as below)."""
+    """line_modified_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, _, a1, a2, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = 1/b
-    _tmp1 = L*_tmp0
+    _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
+    if _p != _c[0]:
+        _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_modified_linearizing_torque_constants(_p))
+    _k0, _tmp0, _tmp1, _tmp5, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1, _k2, = _c[1]
+    phi = _k0 * (-theta_l + theta_r) / b
     _tmp2 = B*_tmp1
     _tmp3 = math.cos(phi)
     _tmp4 = 1/math.sqrt(A**2 + B**2)
-    _tmp5 = (1/2)*r
     _tmp6 = _tmp4*_tmp5
     _tmp7 = _tmp3*_tmp6
     _tmp8 = A*_tmp1
@@ -4728,62 +4786,34 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp13 = B*theta_r_dot
     _tmp14 = B*theta_l_dot
     _tmp15 = (1/2)*_tmp3*_tmp4*r*(_tmp1*_tmp11 - _tmp1*_tmp12 + _tmp13 + _tmp14) - _tmp9*(_tmp1*_tmp13 - _tmp1*_tmp14 + _tmp11 + _tmp12)
-    _tmp16 = r**2
-    _tmp17 = (1/4)*_tmp16
-    _tmp18 = _tmp17*m_c
-    _tmp19 = 1/b**2
-    _tmp20 = I_c*_tmp19
-    _tmp21 = I_m*_tmp19
-    _tmp22 = _tmp19*d**2
-    _tmp23 = I_w + (1/2)*_tmp16*_tmp21 + _tmp16*m_w + _tmp17*_tmp20 + _tmp18*_tmp22 + _tmp18
-    _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c)
     _tmp25 = theta_l_dot - theta_r_dot
-    _tmp26 = (1/4)*_tmp19*d*m_c*r**3
-    _Phi = [[_tmp7*(A + _tmp2) + _tmp9*(B - _tmp8), _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8), ], [_tmp5*(-_tmp10 + a1 + a2), _tmp5*(_tmp10 + a1 - a2), ], ]
-    _drift = [-_tmp0*_tmp15*_tmp5*theta_l_dot + (1/2)*_tmp0*_tmp15*r*theta_r_dot, 0, ]
-    _Mr = [[_tmp23, _tmp24, ], [_tmp24, _tmp23, ], ]
-    _Vr = [-_tmp25*_tmp26*theta_l_dot, _tmp25*_tmp26*theta_r_dot, ]
-    _e = _sub(_v, _drift)
-    _a0_0 = _Phi[0][0]
-    _a0_1 = _Phi[0][1]
-    _b0_0 = _e[0]
-    _a1_0 = _Phi[1][0]
-    _a1_1 = _Phi[1][1]
-    _b1_0 = _e[1]
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
+    _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
+    _Phi_1_0 = _tmp5*(-_tmp10 + a1 + a2)
+    _Phi_1_1 = _tmp5*(_tmp10 + a1 - a2)
+    _drift_0_0 = _k1 * _tmp15 * _tmp5 * theta_l_dot + _k2 * _tmp15 * r * theta_r_dot
+    _Vr_0_0 = -_tmp25*_tmp26*theta_l_dot
+    _Vr_1_0 = _tmp25*_tmp26*theta_r_dot
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1]
+    _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
     _inv = 1/_det
-    _uu = [_inv*(-_a0_1*_b1_0 + _a1_1*_b0_0), _inv*(_a0_0*_b1_0 - _a1_0*_b0_0), ]
-    _Mu = _matvec(_Mr, _uu)
-    _out = _add(_Mu, _Vr)
-    return _out
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
+    _Mu_0_0 = _tmp23*_uu_0_0 + _tmp24*_uu_1_0
+    _Mu_1_0 = _tmp24*_uu_0_0 + _tmp23*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
 
 
-def line_modified_linearizing_torque(q, eta, v, c, p):
-    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified).
-
-    Returns shape (..., 2).
-    """
-    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _line_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
-            return np.asarray(_res, dtype=float)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            pass  # the array path below returns inf or nan there, as NumPy does
-    _batch = _batch_shape(_q, _eta, _v, _c, _p)
-    _, _, theta_r, theta_l, = _split(_q)
-    theta_r_dot, theta_l_dot, = _split(_eta)
-    A, B, _, a1, a2, = _split(_c)
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _split(_p)
-    # Abbreviations
+def _line_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
+    """line_modified_linearizing_torque over states: each argument a list of one array (or scalar) per entry."""
+    _, _, theta_r, theta_l, = _q
+    theta_r_dot, theta_l_dot, = _eta
+    A, B, _, a1, a2, = _c
+    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    # Intermediate terms (27)
     _tmp0 = 1/b
     _tmp1 = L*_tmp0
     _tmp2 = B*_tmp1
@@ -4811,32 +4841,273 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c)
     _tmp25 = theta_l_dot - theta_r_dot
     _tmp26 = (1/4)*_tmp19*d*m_c*r**3
-    # Outputs
-    _Phi = np.zeros(_batch + (2, 2))
-    _Phi[..., 0, 0] = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
-    _Phi[..., 0, 1] = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
-    _Phi[..., 1, 0] = _tmp5*(-_tmp10 + a1 + a2)
-    _Phi[..., 1, 1] = _tmp5*(_tmp10 + a1 - a2)
-    _drift = np.zeros(_batch + (2,))
-    _drift[..., 0] = -_tmp0*_tmp15*_tmp5*theta_l_dot + (1/2)*_tmp0*_tmp15*r*theta_r_dot
-    _Mr = np.zeros(_batch + (2, 2))
-    _Mr[..., 0, 0] = _tmp23
-    _Mr[..., 0, 1] = _tmp24
-    _Mr[..., 1, 0] = _tmp24
-    _Mr[..., 1, 1] = _tmp23
-    _Vr = np.zeros(_batch + (2,))
-    _Vr[..., 0] = -_tmp25*_tmp26*theta_l_dot
-    _Vr[..., 1] = _tmp25*_tmp26*theta_r_dot
-    _e = _v - _drift
-    # _uu = _Phi^-1 _e (adjugate over determinant)
-    _a0_0, _a0_1, _a1_0, _a1_1, = _split(_Phi.reshape(_batch + (4,)))
-    _b0_0, _b1_0, = _split(_e.reshape(_batch + (2,)))
-    _det = _a0_0*_a1_1 - _a0_1*_a1_0
+    _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
+    _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
+    _Phi_1_0 = _tmp5*(-_tmp10 + a1 + a2)
+    _Phi_1_1 = _tmp5*(_tmp10 + a1 - a2)
+    _drift_0_0 = -_tmp0*_tmp15*_tmp5*theta_l_dot + (1/2)*_tmp0*_tmp15*r*theta_r_dot
+    _Vr_0_0 = -_tmp25*_tmp26*theta_l_dot
+    _Vr_1_0 = _tmp25*_tmp26*theta_r_dot
+    _e_0_0 = _v[0] - _drift_0_0
+    _e_1_0 = _v[1]
+    _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
     _inv = 1/_det
-    _uu = np.zeros(_batch + (2,))
-    _uu[..., 0] = _inv*(-_a0_1*_b1_0 + _a1_1*_b0_0)
-    _uu[..., 1] = _inv*(_a0_0*_b1_0 - _a1_0*_b0_0)
-    _Mu = np.matmul(_Mr, _uu[..., None])[..., 0]
-    _out = _Mu + _Vr
-    # Total ops: 97
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
+    _Mu_0_0 = _tmp23*_uu_0_0 + _tmp24*_uu_1_0
+    _Mu_1_0 = _tmp24*_uu_0_0 + _tmp23*_uu_1_0
+    _out_0_0 = _Mu_0_0 + _Vr_0_0
+    _out_1_0 = _Mu_1_0 + _Vr_1_0
+    return [_out_0_0, _out_1_0]
+
+
+def line_modified_linearizing_torque(q, eta, v, c, p):
+    r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified).
+
+    Returns shape (..., 2). Operations after CSE: 97.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = np.asarray(q, dtype=float)
+    _eta = np.asarray(eta, dtype=float)
+    _v = np.asarray(v, dtype=float)
+    _c = np.asarray(c, dtype=float)
+    _p = np.asarray(p, dtype=float)
+    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
+        # one state: plain floats are several times faster than NumPy scalars
+        try:
+            _res = _line_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
+        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+            return _batched(_line_modified_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        return np.array(_res, dtype=float)
+    return _batched(_line_modified_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
+
+
+def _rk4_step(_x, _tau, _p, _h):
+    """One classical RK4 step of h of [q', eta'] = forward_dynamics(q, eta, tau, p), tau held:
+    k1 = f(x), k2 = f(x + h/2 k1), k3 = f(x + h/2 k2), k4 = f(x + h k3),
+    x + h/6 (k1 + 2 k2 + 2 k3 + k4), in runtime/integrate.py:rk4_step's order of operations."""
+    _x0, _x1, _x2, _x3, _x4, _x5, = _x
+    _h2 = 0.5 * _h
+    _h6 = _h / 6.0
+    _a0, _a1, _a2, _a3, _a4, _a5, = _forward_dynamics_single(_x[:4], _x[4:], _tau, _p)
+    _b0, _b1, _b2, _b3, _b4, _b5, = _forward_dynamics_single([_x0 + _h2 * _a0, _x1 + _h2 * _a1, _x2 + _h2 * _a2, _x3 + _h2 * _a3, ], [_x4 + _h2 * _a4, _x5 + _h2 * _a5, ], _tau, _p)
+    _c0, _c1, _c2, _c3, _c4, _c5, = _forward_dynamics_single([_x0 + _h2 * _b0, _x1 + _h2 * _b1, _x2 + _h2 * _b2, _x3 + _h2 * _b3, ], [_x4 + _h2 * _b4, _x5 + _h2 * _b5, ], _tau, _p)
+    _d0, _d1, _d2, _d3, _d4, _d5, = _forward_dynamics_single([_x0 + _h * _c0, _x1 + _h * _c1, _x2 + _h * _c2, _x3 + _h * _c3, ], [_x4 + _h * _c4, _x5 + _h * _c5, ], _tau, _p)
+    return [_x0 + _h6 * (_a0 + 2.0 * _b0 + 2.0 * _c0 + _d0), _x1 + _h6 * (_a1 + 2.0 * _b1 + 2.0 * _c1 + _d1), _x2 + _h6 * (_a2 + 2.0 * _b2 + 2.0 * _c2 + _d2), _x3 + _h6 * (_a3 + 2.0 * _b3 + 2.0 * _c3 + _d3), _x4 + _h6 * (_a4 + 2.0 * _b4 + 2.0 * _c4 + _d4), _x5 + _h6 * (_a5 + 2.0 * _b5 + 2.0 * _c5 + _d5), ]
+
+
+def rk4_forward_dynamics(q, eta, tau, p, dt, nsteps):
+    """States after each of ``nsteps`` RK4 steps of ``dt``, shape (k, 6), as the C
+    backend's: ``tau`` is (2,) (held over the whole horizon) or (nsteps, 2) (held per
+    step); ``k`` is ``nsteps`` unless the state became non-finite (then the finite rows only).
+    """
+    _x = np.concatenate([np.asarray(q, dtype=float), np.asarray(eta, dtype=float)]).tolist()
+    _tau = np.asarray(tau, dtype=float)
+    _taus = [_tau.tolist()] * nsteps if _tau.ndim == 1 else _tau.tolist()
+    _p = np.asarray(p, dtype=float).tolist()
+    _out = np.empty((nsteps, 6))
+    for _k in range(nsteps):
+        try:
+            _x = _rk4_step(_x, _taus[_k], _p, dt)
+        except (ZeroDivisionError, ValueError, OverflowError):  # inf or nan on NumPy's path
+            return _out[:_k]
+        _s = sum(_x)
+        if _s - _s != 0.0 and not all(math.isfinite(v) for v in _x):
+            return _out[:_k]
+        _out[_k] = _x
     return _out
+
+
+# ------------------------------------------------------------------ path-following stepper
+# Rows through control instants with the continuous part of the law (derive/emit/law.py) in
+# Python floats, as kernels.c's path_following_run does in C: observables; the hand-back test
+# of a temporary path; the segment-end test; y1 to the desired path and the generator's
+# trigger; a1, a2 of the modified output; the generated <family>_law; the monitor's tests and
+# the torque bound; RK4 of the plant over the period with tau held. An instant at which
+# Python has a decision to take, or might have one (a test within _PF_MARGIN of its
+# threshold), is not applied: the row stops there with why[i] saying which test, and the
+# runtime takes that instant itself (runtime/controllers/stepper.py). NumPy's hypot and
+# arctan2 where the runtime's controller uses them, so the values are the same bits.
+
+#: The stepper's memory fields, settings, reasons to stop and recorded diagnostics.
+PATH_FOLLOWING_LAYOUT = {"memory": ["segment", "dk", "da", "db", "dc", "dd", "dthr", "temp", "tx", "ty", "tR", "ts", "t_angle", "case", "sigma", "a1", "a2", "det_prev", "n_temporary", "n_hand_back"], "settings": ["k1", "k2", "k3", "y2d", "a1_min", "gen", "mod", "hand_back", "cond_max", "factor_min", "torque_max", "end_kind", "end1", "end2", "end3", "end4", "end5", "end6", "end7"], "stops": ["end", "segment", "hand_back", "trigger", "turn_side", "monitor", "torque", "non_finite", "full", "far"], "diag": ["y1", "y1_active", "y1_dot_active", "y2_active", "det_phi", "cond_phi", "mode", "segment", "case", "a1", "a2", "v1", "v2"]}
+PATH_FOLLOWING_LAYOUT = {k: tuple(v) for k, v in PATH_FOLLOWING_LAYOUT.items()}
+#: A test closer than this (relative) to its threshold goes to Python.
+_PF_MARGIN = 1e-9
+_PF_TWO_PI = 6.283185307179586
+_PF_INF = math.inf
+
+
+def _pf_project(kind, a, b, c, d, px, py):
+    """runtime/paths.py:project for one primitive (kind, a, b, c, d): distance, xi."""
+    if kind == 1.0:
+        return -(px - a) * d + (py - b) * c, c, d
+    ex = px - a
+    ey = py - b
+    rho = float(np.hypot(ex, ey))
+    if rho > 0.0:
+        return rho - c, -d * (ey / rho), d * (ex / rho)
+    return rho - c, -d * (ey / 1.0), d * 1.0
+
+
+def _pf_past_end(s, px, py):
+    """Progress along the active segment minus its length (>= 0: the end is reached), as
+    runtime/paths.py:Segment.progress (settings end_kind, end1..end7)."""
+    if s[11] == 1.0:  # line: point, direction, start abscissa; length end7
+        return (((px - s[12]) * s[14] + (py - s[13]) * s[15]) - s[16]) - s[18]
+    # arc: centre, sense, start angle, gap, radius; length end7
+    da = s[14] * (math.atan2(py - s[13], px - s[12]) - s[15])
+    gap = s[16]
+    m = math.fmod(da + gap, _PF_TWO_PI)
+    if m < 0.0:
+        m += _PF_TWO_PI
+    return (m - gap) * s[17] - s[18]
+
+
+#: The law of each (line, modified) pair, indexed 2 line + modified.
+_PF_LAWS = (_circle_law_single, _circle_modified_law_single, _line_law_single, _line_modified_law_single, )
+
+
+def path_following_run(x, mem, pc, pp, settings, k, kend, h, substeps, every, rec, nrec,
+                       last, why):
+    """Advance the rows of ``x`` (n, 6) in place from their instants ``k`` (n,) towards
+    ``kend``; ``mem`` (fields, n), ``nrec``, ``last`` and ``why`` are updated, records (every
+    ``every``-th instant: state, torque, diagnostics) appended to ``rec`` (n, cap, 21).
+    Returns the rows stopped early (kernels.c's path_following_run, in Python)."""
+    n = x.shape[0]
+    cap = rec.shape[1]
+    hsub = h / substeps
+    stopped = 0
+    for i in range(n):
+        xi = x[i].tolist()
+        pci = pc[i].tolist()
+        ppi = pp[i].tolist()
+        s = settings[i].tolist()
+        m = mem[:, i].tolist()
+        g = [s[0], s[1], s[2], s[3]]
+        gen = s[5] != 0.0
+        mod = s[6] != 0.0
+        hand_back = s[7] + _PF_MARGIN
+        ends = s[11] != 0.0
+        end_margin = -_PF_MARGIN * (1.0 + s[18])
+        a1_min = s[4]
+        cond_max = s[8] * (1.0 - _PF_MARGIN)
+        factor_min = s[9] * (1.0 + _PF_MARGIN)
+        torque_max = s[10] * (1.0 - _PF_MARGIN)
+        ki = int(k[i])
+        nr = int(nrec[i])
+        r = None
+        stop = 0
+        while ki < kend:
+            keep = ki % every == 0
+            if keep and nr >= cap:
+                stop = 8
+                break
+            q = xi[:4]
+            eta = xi[4:]
+            ob = _observables_single(q, eta, pci)
+            phi = ob[0]
+            px = ob[8]
+            py = ob[9]
+            T = m[7] == 1.0
+            sigma = m[14]
+            if T:  # runtime/temporary_path.py:arc_to and the hand-back rule
+                s_new = (m[11] * (m[12] - float(np.arctan2(py - m[9], px - m[8])))) % _PF_TWO_PI
+                if s_new <= hand_back or s_new - sigma > math.pi - _PF_MARGIN:
+                    stop = 2
+                    break
+                sigma = s_new
+            elif ends and _pf_past_end(s, px, py) >= end_margin:
+                stop = 1
+                break
+            y1d, xix, xiy = _pf_project(m[1], m[2], m[3], m[4], m[5], px, py)
+            if not T and gen and not (abs(y1d) <= m[6] * (1.0 - _PF_MARGIN)):
+                stop = 3
+                break
+            if T:
+                active = (0.0, m[8], m[9], m[10], m[11])
+            else:
+                active = (m[1], m[2], m[3], m[4], m[5])
+            if mod:  # a1 at the axle's closest point, a2 at the look-ahead point's
+                ux = math.cos(phi)
+                uy = math.sin(phi)
+                _, x0x, x0y = _pf_project(*active, ob[6], ob[7])
+                a1 = 0.5 * (1.0 + x0x * ux + x0y * uy)
+                if a1 < a1_min:
+                    a1 = a1_min
+                if T:
+                    _, xix, xiy = _pf_project(*active, px, py)
+                cross = ux * xiy - uy * xix
+                if abs(cross) < _PF_MARGIN:
+                    stop = 4
+                    break
+                a2 = 1.0 if cross >= 0.0 else -1.0
+            else:
+                a1 = m[15]
+                a2 = m[16]
+            line = active[0] == 1.0
+            # runtime/paths.py:kernel_constants, then a1, a2
+            if line:
+                c = [-active[4], active[3], active[4] * active[1] - active[3] * active[2]]
+            else:
+                c = [active[1], active[2], active[3]]
+            if mod:
+                c += [a1, a2]
+            fam = 2 * line + mod
+            try:
+                out = _PF_LAWS[fam](q, eta, c, g, pci)
+            except (ZeroDivisionError, ValueError, OverflowError):  # det Phi = 0: inf, nan
+                stop = 5
+                break
+            if fam == 0:
+                det, cond, fac, tau, y1a, y2a, y1da, v1, v2 = out[7], out[8], out[9:10], out[10:12], out[0], out[1], out[2], out[3], out[4]
+            elif fam == 1:
+                det, cond, fac, tau, y1a, y2a, y1da, v1, v2 = out[7], out[8], out[9:10], out[10:12], out[0], out[1], out[2], out[3], out[4]
+            elif fam == 2:
+                det, cond, fac, tau, y1a, y2a, y1da, v1, v2 = out[7], out[8], out[9:10], out[10:12], out[0], out[1], out[2], out[3], out[4]
+            elif fam == 3:
+                det, cond, fac, tau, y1a, y2a, y1da, v1, v2 = out[7], out[8], out[9:10], out[10:12], out[0], out[1], out[2], out[3], out[4]
+            # runtime/singularity.py:SingularityMonitor.codes, with the margin; a factor
+            # 0/0 or inf/inf (nan) has vanished
+            smin = min([0.0 if f != f else f for f in fac], default=_PF_INF)
+            dp = m[17]
+            if (not (det - det == 0.0) or det == 0.0
+                    or (dp == dp and dp != 0.0 and (det > 0.0) != (dp > 0.0))
+                    or not (cond <= cond_max) or not (smin >= factor_min)):
+                stop = 5
+                break
+            if not all(abs(t) <= torque_max for t in tau):
+                stop = 6
+                break
+            xn = xi
+            try:
+                for _ in range(substeps):
+                    xn = _rk4_step(xn, tau, ppi, hsub)
+            except (ZeroDivisionError, ValueError, OverflowError):
+                stop = 7
+                break
+            total = sum(xn)
+            if total - total != 0.0:  # a non-finite entry (or an overflowing sum: Python)
+                stop = 7
+                break
+            # the instant is applied: record it, then commit memory and state
+            m[14] = sigma
+            m[15] = a1
+            m[16] = a2
+            r = xi + tau
+            r += [y1d, y1a, y1da, y2a, det, cond, m[7], m[0], m[13], a1, a2, v1, v2]
+            if keep:
+                rec[i, nr] = r
+                nr += 1
+            m[17] = det
+            xi = xn
+            ki += 1
+        x[i] = xi
+        mem[:, i] = m
+        k[i] = ki
+        nrec[i] = nr
+        if r is not None:
+            last[i] = r
+        why[i] = stop
+        stopped += stop != 0
+    return stopped
