@@ -91,11 +91,15 @@ def test_no_runtime_file_names_a_model_coordinate():
     the few places listed below where it means a runtime name that a model's coordinate
     happens to share."""
     _, states, observables = _model_names()
-    # Runtime names that some model's coordinates share: the sweep axes x0, y0 (the start's
-    # [initial] x, y), the sweep digest's version key "v", and the crack-sealing task
-    # outputs x_F, y_F (the task family's output names, the runtime's contract with paper
-    # 001's models, whose first coordinates share them).
-    allowed = {"runtime/sweep/spec.py": {"x0", "y0", "v"}, "runtime/sweep/figures.py": {"x0", "y0"},
+    # Runtime names that some model's coordinates share: the path-following scenario's start
+    # pose [initial] x, y and the sweep axes x0, y0 aliasing it (mobile_ur5's floor base is
+    # x, y; wmr's is x0, y0), matplotlib's "x" marker, the sweep digest's version key "v",
+    # and the crack-sealing task outputs x_F, y_F (the task family's output names, the
+    # runtime's contract with paper 001's models, whose first coordinates share them).
+    allowed = {"runtime/sweep/spec.py": {"x0", "y0", "v", "x", "y"},
+               "runtime/sweep/figures.py": {"x0", "y0", "x", "y"},
+               "runtime/path_following/scenario.py": {"x", "y"},
+               "runtime/path_following/figures.py": {"x"},
                "runtime/crack_sealing/planner.py": {"x_F", "y_F"},
                "runtime/crack_sealing/scenario.py": {"x_F", "y_F"}}
     found = []
