@@ -31,9 +31,10 @@ from pathlib import Path
 
 import sympy as sp
 
+from derive.emit.texmath import symbol_tex
 from derive.errors import ModelError
 from derive.spec import Body, Model, Param, Var, Wheel, chain_matrix, rate, rot_z
-from derive.urdf.read import Values, code, error, identifier, read
+from derive.urdf.read import Values, code, error, identifier, read, subscripted
 from derive.urdf.tree import Frame, Tree, build, check_names, joint_motion
 
 BASES = ("floor", "fixed")
@@ -63,6 +64,7 @@ class UrdfRobot:
     params: tuple[Param, ...]
     inputs: tuple[Var, ...]
     actuated_rates: tuple[sp.Expr, ...]
+    tex_names: dict[str, str]  # symbol name -> report LaTeX (parameters, coordinates, inputs)
 
     def point(self, link: str, xyz=(0, 0, 0)) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
         """World position (x, y, z)(q) of the point ``xyz`` (m) fixed in ``link``'s frame."""
@@ -98,6 +100,7 @@ class UrdfRobot:
                        for v in self.coordinates[3 if self.wheels else 0:])
         tex = {v.name: _tex(v.name) for v in self.coordinates if "_" in v.name}
         tex.update({p.name: _tex(p.name) for p in self.params if "_" in p.name})
+        tex.update(self.tex_names)
         base = {"floor": "moves on the floor (position $x$, $y$ and heading)",
                 "fixed": "is fixed"}[self.base]
         wheels = (f"; wheels {', '.join(map(code, self.wheel_joints))} roll without slipping"
@@ -197,7 +200,8 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                 raise error(name, where, f"no wheel radius: link '{child.name}' has no "
                             f"cylinder or sphere geometry; give it, wheels={{'{joint}': r}}")
             radius = values(f"r_{identifier(joint)}", float(radius_value), "m",
-                            f"radius of wheel {code(joint)}", bound="positive")
+                            f"radius of wheel {code(joint)}", bound="positive",
+                            tex=subscripted("r", joint))
         z0 = sp.nsimplify(radius - jt.origin.p[2])
         if height is None:
             height = z0
@@ -236,7 +240,7 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
 
     # Inputs: every moving joint unless ``actuated`` names them; a floor base without wheels
     # is pushed by forces along x, y and a torque about the vertical.
-    inputs, rates = [], []
+    inputs, rates, tex = [], [], dict(values.tex)
     if base == "floor" and not wheel_specs:
         for v, what in zip(coordinates[:3], ("force along x", "force along y",
                                              "torque about the vertical"), strict=True):
@@ -250,6 +254,10 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
             inputs.append(Var(f"{'f' if prismatic else 'tau'}_{qj.name}",
                               "N" if prismatic else "N m",
                               f"{'force' if prismatic else 'torque'} at joint {code(jt.name)}"))
+            # the torque of coordinate wrist_1 is tau_{wrist_1}, its subscript set as the
+            # coordinate is (upright \mathrm{wrist\_1}), not as SymPy's tau_{wrist 1}
+            sub = _tex(qj.name) if "_" in qj.name else symbol_tex(qj.name)
+            tex[inputs[-1].name] = ("f" if prismatic else r"\tau") + "_{" + sub + "}"
             rates.append(rate(qj))
     unused = [pat for pat in symbolic if pat not in values.used]
     if unused:
@@ -260,7 +268,7 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
     return UrdfRobot(name, tree, base, tuple(coordinates), joint_q, world, chains,
                      tuple(wheels_out),
                      tuple(j.name for j, _, _ in wheel_specs), S, params, tuple(inputs),
-                     tuple(rates))
+                     tuple(rates), tex)
 
 
 def right_angles(R: sp.Matrix) -> tuple | None:

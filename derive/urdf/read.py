@@ -56,9 +56,12 @@ class Values:
     symbolic: tuple[str, ...] = ()
     params: dict[str, Param] = field(default_factory=dict)
     used: set[str] = field(default_factory=set)
+    tex: dict[str, str] = field(default_factory=dict)  # parameter name -> its report symbol
 
     def __call__(self, name: str, number: float, unit: str, meaning: str,
-                 bound: str = "any") -> sp.Expr:
+                 bound: str = "any", tex: str | None = None) -> sp.Expr:
+        """The value ``name``: its symbol if kept symbolic (``tex`` is then its LaTeX, e.g.
+        m_{\\texttt{wrist\\_3\\_link}}), else the file's number as an exact rational."""
         exact = exact_number(number)
         if not any(fnmatch.fnmatchcase(name, pat) for pat in self.symbolic):
             return exact
@@ -68,12 +71,25 @@ class Values:
         if bound == "positive" and number <= 0:
             bound = "any"
         self.params[name] = Param(name, float(number), unit, meaning, bound)
+        if tex is not None:
+            self.tex[name] = tex
         return sp.Symbol(name, real=True)
 
 
 def code(name: str) -> str:
     """A URDF name (link, joint, robot) in the report's markup: typewriter, not a formula."""
-    return "$\\texttt{" + name.replace("_", "\\_") + "}$"
+    return "$" + code_math(name) + "$"
+
+
+def code_math(name: str) -> str:
+    """A URDF name inside math: \\texttt{wrist\\_3\\_link}."""
+    return "\\texttt{" + name.replace("_", "\\_") + "}"
+
+
+def subscripted(symbol: str, name: str, index: str = "") -> str:
+    """A URDF value's report symbol: the physical symbol with the link or joint name as a
+    typewriter subscript, after an axis index if any: m_{\\texttt{base}}, I_{xx,\\texttt{base}}."""
+    return f"{symbol}_{{{index + ',' if index else ''}{code_math(name)}}}"
 
 
 def exact_number(number: float) -> sp.Rational:
@@ -234,16 +250,19 @@ def _link(urdf: Urdf, ln, line: int, model: str, values: Values) -> Link:
         raise error(model, where, f"inertia tensor is not positive definite (eigenvalues "
                     f"{', '.join(f'{e:.4g}' for e in eig)} kg m^2); fix ixx..iyz of <inertia>")
     origin = np.eye(4) if inertial.origin is None else np.asarray(inertial.origin)
-    m = values(f"m_{key}", mass, "kg", f"mass of link {code(ln.name)}", bound="positive")
+    m = values(f"m_{key}", mass, "kg", f"mass of link {code(ln.name)}", bound="positive",
+               tex=subscripted("m", ln.name))
     com = sp.Matrix([values(f"c{ax}_{key}", origin[i, 3], "m",
-                            f"centre of mass of link {code(ln.name)}, ${ax}$ in its frame")
+                            f"centre of mass of link {code(ln.name)}, ${ax}$ in its frame",
+                            tex=subscripted("c", ln.name, ax))
                      for i, ax in enumerate("xyz")])
     names = ("Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")
     index = ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))
     entries = {nm: values(f"{nm}_{key}", tensor_file[ij], "kg m^2",
                           f"inertia $I_{{{nm[1:]}}}$ of link {code(ln.name)} about its "
                           "centre of mass",
-                          bound="positive" if nm in ("Ixx", "Iyy", "Izz") else "any")
+                          bound="positive" if nm in ("Ixx", "Iyy", "Izz") else "any",
+                          tex=subscripted("I", ln.name, nm[1:]))
                for nm, ij in zip(names, index, strict=True)}
     tensor = sp.Matrix([[entries["Ixx"], entries["Ixy"], entries["Ixz"]],
                         [entries["Ixy"], entries["Iyy"], entries["Iyz"]],
@@ -272,7 +291,7 @@ def _joint(urdf: Urdf, jt, line: int, model: str, values: Values) -> Joint:
     origin = np.eye(4) if jt.origin is None else np.asarray(jt.origin)
     offset = sp.Matrix([values(f"{ax}_{key}", origin[i, 3], "m",
                                f"origin of joint {code(jt.name)}, ${ax}$ in the frame of "
-                               f"link {code(jt.parent)}")
+                               f"link {code(jt.parent)}", tex=subscripted(ax, jt.name))
                         for i, ax in enumerate("xyz")])
     axis = sp.Matrix([exact_number(snap(v)) for v in np.asarray(jt.axis, dtype=float)])
     norm2 = sp.nsimplify(axis.dot(axis))
