@@ -271,9 +271,10 @@ class Report:
             if not first:
                 inner[0] = texmath.signed(inner[0], False)
             return inner
-        # A factor common to the coefficient's terms (r^2/b^2, say) goes in front.
+        # A factor common to the coefficient's terms (r^2/b^2, say) goes in front; a number
+        # that would print as 10^-16 before terms of 10^13 stays in the terms (texmath.spread).
         pre = ""
-        ft = sp.factor_terms(coeff)
+        ft = texmath.spread(sp.factor_terms(coeff))
         adds = [f for f in sp.Mul.make_args(ft) if f.is_Add]
         if ft.is_Mul and len(adds) == 1 and sp.count_ops(ft) < sp.count_ops(coeff):
             front = ft / adds[0]

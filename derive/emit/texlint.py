@@ -10,6 +10,9 @@
    ``\\text{..}``; function calls and ``**`` are also caught inside math.
 3. No multi-letter symbol set as a product: a model name SymPy would print as letters side by
    side (xL, lc1 -> lc_{1}) must not appear so in the math.
+4. No number in scientific notation multiplying a bracket whose terms hold such numbers too,
+   2.0 \\cdot 10^{-13} s_1 \\Bigl( 8.34276 \\cdot 10^{10} c_3 + .. \\Bigr): the report spreads
+   the factor into the terms (texmath.spread), 0.0166855 c_3 + ...
 
     python -m derive.emit.texlint generated/wmr/equations.tex [...]
 
@@ -30,6 +33,7 @@ from derive.emit.texmath import GREEK
 _ENVS = ("align*", "equation*")
 _PRIME = re.compile(r"(?<![A-Za-z\\])(?:[A-Za-z]|[A-Za-z]+(?:\\_|\d)[\w\\]*|\))'(?!s\b)")
 _CALL = re.compile(r"(?<![\\A-Za-z])(cos|sin|tan|hypot|atan2|atan|sqrt|sign|exp|log)\(")
+_SCIENTIFIC = re.compile(r"(?<![\w.])\d+(?:\.\d+)? \\cdot 10\^\{-?\d+\}")
 _GREEK_WORD = re.compile(r"(?<![\\A-Za-z])(" + "|".join(GREEK) + r")(?![A-Za-z])", re.I)
 
 
@@ -135,6 +139,9 @@ def problems(tex: str, names) -> list[str]:
             if re.search(rf"(?<![\\A-Za-z{{]){re.escape(form)}(?![A-Za-z])", m):
                 out.append(f"multi-letter symbol {name} set as a product ({form}) in: "
                            f"{m.strip()[:60]}")
+        for hit in scientific_factors(m):
+            out.append(f"a factor in scientific notation before a bracket of such numbers: "
+                       f"{' '.join(hit.split())[:80]}")
     words = [re.compile(r"(?<![\w\\])" + re.escape(n).replace("_", r"\\_") + r"(?!\w)")
              for n in code_names(names)]
     for t in text:
@@ -148,6 +155,44 @@ def problems(tex: str, names) -> list[str]:
                 ctx = " ".join(t[max(0, hit.start() - 30):hit.end() + 30].split())
                 out.append(f"ASCII formula in text ({what}): ...{ctx}...")
     return out
+
+
+def scientific_factors(math: str) -> list[str]:
+    """The brackets of a math piece multiplied by a number in scientific notation and holding
+    such numbers themselves (from the factor to the bracket's end)."""
+    out = []
+    for hit in _SCIENTIFIC.finditer(math):
+        bracket = _multiplied_bracket(math, hit.end())
+        if bracket is not None and _SCIENTIFIC.search(math[bracket[0]:bracket[1]]):
+            out.append(math[hit.start():bracket[1]])
+    return out
+
+
+def _multiplied_bracket(math: str, i: int) -> tuple[int, int] | None:
+    """(start, end) of the first bracket at the top level of the product that starts at i
+    (a function's argument is inside braces, sin{(x)}, and is not one), or None when the
+    product ends (+, -, =, &, a line break) first."""
+    braces = 0
+    while i < len(math):
+        ch = math[i]
+        if ch == "{":
+            braces += 1
+        elif ch == "}":
+            braces -= 1
+            if braces < 0:
+                return None
+        elif braces == 0 and (ch in "+-=&" or math.startswith("\\\\", i)):
+            return None
+        elif braces == 0 and ch == "(":
+            depth, j = 0, i
+            while j < len(math):
+                depth += {"(": 1, ")": -1}.get(math[j], 0)
+                j += 1
+                if depth == 0:
+                    break
+            return i, j
+        i += 1
+    return None
 
 
 def model_names(manifest: dict) -> list[str]:

@@ -32,6 +32,51 @@ def decimals(e):
     return e.xreplace(big) if big else e
 
 
+def scientific(number) -> bool:
+    """Does the number print in scientific notation (8.34276 \\cdot 10^{10})? An exact
+    rational of up to REPORT_DIGITS digits prints as it is (19371, 3/40), a float of 6 digits
+    so when it is below about 10^-4 or above 10^6 in size."""
+    if not number.is_Number or number == 0:
+        return False
+    if number.is_Rational:
+        if max(abs(number.p), number.q) < 10 ** REPORT_DIGITS:
+            return False
+        number = sp.Float(number, REPORT_DIGITS)
+    return r"\cdot 10^" in sp.latex(number)
+
+
+def _scientific_count(terms) -> int:
+    return sum(scientific(t.as_coeff_Mul()[0]) for t in terms)
+
+
+def spread(e):
+    """``e`` with a number that multiplies a sum moved into the sum's terms where that prints
+    fewer numbers in scientific notation: 2 10^-13 s_1 (8.34276 10^10 c_3^2 + 1.18278 10^12)
+    reads s_1 (0.0166855 c_3^2 + 0.236556). factor_terms pulls out the terms' gcd, which for
+    a URDF file's decimals is a tiny rational times huge coefficients: equal, but unreadable.
+    Printing only; the value is the same."""
+    if not isinstance(e, sp.Basic) or e.is_Atom:
+        return e
+    args = [spread(a) for a in e.args]
+    e = e.func(*args) if args != list(e.args) else e
+    if not e.is_Mul:
+        return e
+    c, rest = e.as_coeff_Mul()
+    if c in (1, -1) or not c.is_Number:
+        return e
+    best, gain = None, 0
+    for f in sp.Mul.make_args(rest):
+        if f.is_Add:
+            before = scientific(c) + _scientific_count(f.args)
+            after = _scientific_count([c * t for t in f.args])
+            if before - after > gain:
+                best, gain = f, before - after
+    if best is None:
+        return e
+    others = [f for f in sp.Mul.make_args(rest) if f is not best]
+    return sp.Mul(*others, sp.Add(*[c * t for t in best.args]))
+
+
 class ReportPrinter(LatexPrinter):
     """LaTeX with the model's symbol names; cos/sin of declared angles as c_{..}, s_{..}."""
 
@@ -66,7 +111,12 @@ class ReportPrinter(LatexPrinter):
                         for i in range(expr.rows)])
 
     def doprint(self, expr):
-        return super().doprint(decimals(sp.sympify(expr)))
+        return super().doprint(self.prepared(expr))
+
+    @staticmethod
+    def prepared(e):
+        """e as the report prints it: long rationals as decimals, numbers spread into sums."""
+        return spread(decimals(sp.sympify(e)))
 
     def tex(self, e) -> str:
         out = _plain_parentheses(self.doprint(sp.sympify(e)))
@@ -191,7 +241,7 @@ def sum_pieces(terms: list[str]) -> list[str]:
 def pieces(e, pr: ReportPrinter, limit: float = WIDTH) -> list[str]:
     """Breakable pieces of e: its terms if a sum; a long product c (t1 + t2 + ...) as
     'c \\Bigl(', terms, '\\Bigr)'; one piece otherwise."""
-    e = sp.sympify(e)
+    e = pr.prepared(e)
     whole = pr.tex(e)
     if width(whole) <= limit:
         return [whole]

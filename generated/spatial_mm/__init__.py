@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:167afb86adfa53ffc3fdb066b0d931efc2c62edd63081b46e13c874f30a63d22
-# content:  sha256:ff8194fa9e35dcb69320cffdcc754bd86a73bff683f42f9453d47db1f7dbc619
+# inputs:   sha256:35f4567ba9d028c18afa40c670a01555e80f6dc31805047d1d02aad1ad097bba
+# content:  sha256:884cb76662983d4e287011aa57048713368a182a5ab155d1302ecf5d14d45073
 r"""Generated kernels of the `spatial_mm` model (Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "19f3e79e7edc2e6f66623d071da0cb80c669129e019c9d982b1f0ad5eaff66b6"
+MANIFEST_SHA256 = "4d04e2738efc3557d25e8b3e718412c74f51d34e2cded5daa6282e6d2edc3e30"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

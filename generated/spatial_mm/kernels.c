@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:167afb86adfa53ffc3fdb066b0d931efc2c62edd63081b46e13c874f30a63d22
+// inputs:   sha256:35f4567ba9d028c18afa40c670a01555e80f6dc31805047d1d02aad1ad097bba
 // content:  sha256:a1f75cba44f6b0f753cd2e668fabc944825472fea2a31e36430df4a6a7d5ba38
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:167afb86adfa53ffc3fdb066b0d931efc2c62edd63081b46e13c874f30a63d22
+// inputs:   sha256:35f4567ba9d028c18afa40c670a01555e80f6dc31805047d1d02aad1ad097bba
 // content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

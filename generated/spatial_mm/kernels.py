@@ -2,7 +2,7 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:167afb86adfa53ffc3fdb066b0d931efc2c62edd63081b46e13c874f30a63d22
+# inputs:   sha256:35f4567ba9d028c18afa40c670a01555e80f6dc31805047d1d02aad1ad097bba
 # content:  sha256:95e894b0bbe494ef753b930b5c41a8d2149476a7b3c73a6bac884868b4a7808a
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 

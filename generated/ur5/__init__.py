@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:9fc7049c5dd347c71186749bec24dae164ed1e8bc38024b58d0a5b008708380f
-# content:  sha256:a4e12e3d3ca0016850500e13c090ea08e5837f3935959ee8b69c023e9c6f5c0a
+# inputs:   sha256:522ae9235fc6bb222e7edd1b62dcf97c88f3515018334d6e4757c0ac43c212e3
+# content:  sha256:7b4c7c0d057026dbc746a20a66b425aa1f9841c99d4ccc91bb33851be50ec115
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "5b25c4882465600c2b7aff64ca4f9707a4f66757dec7e7fcf3c9c8e16e42775b"
+MANIFEST_SHA256 = "d7dd5a0f4476af53508c666df3634cdf0464ad3e04b1d7edf3cde76ceead0271"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

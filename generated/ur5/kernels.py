@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:9fc7049c5dd347c71186749bec24dae164ed1e8bc38024b58d0a5b008708380f
+# inputs:   sha256:522ae9235fc6bb222e7edd1b62dcf97c88f3515018334d6e4757c0ac43c212e3
 # content:  sha256:faf891589759354559ae44c7843083c909b96aaf526660f7f1c03cccabfbee53
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 

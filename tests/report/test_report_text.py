@@ -14,10 +14,10 @@ import pytest
 import sympy as sp
 
 from derive.emit import texlint
-from derive.emit.texmath import markup, symbol_tex, unit_tex
+from derive.emit.texmath import ReportPrinter, decimals, markup, spread, symbol_tex, unit_tex
 
 GENERATED = Path(__file__).resolve().parents[2] / "generated"
-MODELS = ("wmr", "ddmm", "clmm", "tractor_trailer")
+MODELS = ("wmr", "ddmm", "clmm", "tractor_trailer", "double_pendulum", "ur5", "mobile_ur5")
 DOC = r"\begin{document}"
 
 
@@ -68,6 +68,48 @@ def test_mathematics_in_math_markup_passes(prose):
 def test_a_multi_letter_symbol_set_as_a_product_fails():
     assert any("set as a product" in p for p in lint(r"$y = xL + lc_{1}$"))
     assert lint(r"$y = x_{L} + l_{c1}$") == []
+
+
+SCI = r"\cdot 10^"
+
+
+def test_a_tiny_factor_before_a_bracket_of_huge_coefficients_fails():
+    one = (r"\begin{align*} M &= - 2.0 \cdot 10^{-13} s_{1} \Bigl( 8.34276 \cdot 10^{10} "
+           r"c_{3}^{2} \\ &\quad {}+ 1.18278 \cdot 10^{12} \Bigr) \end{align*}")
+    assert any("scientific notation" in p for p in lint(one))
+    assert any("scientific notation" in p
+               for p in lint(r"$2.0 \cdot 10^{-9} g (4.7325 \cdot 10^{7} m + 1)$"))
+
+
+@pytest.mark.parametrize("body", [
+    r"$0.0166855 s_{1} c_{3}^{2} + 0.236556 s_{1}$",  # the factor spread into the terms
+    r"$1.0 \cdot 10^{-14} ( - 19371 s_{1} + 20 c_{2})$",  # plain numbers in the bracket
+    r"$1.28771 \cdot 10^{-11} \sin{(q )} + 2.0 \cdot 10^{6} (x + 1)$",
+    r"$2.0 \cdot 10^{-13} \sin{(x )} + (3.1 \cdot 10^{8} y + 1)$",  # a new term, not a factor
+])
+def test_a_scientific_number_without_such_a_bracket_passes(body):
+    assert lint(body) == [], body
+
+
+def test_a_pulled_out_gcd_prints_spread_into_the_sum():
+    """factor_terms' gcd of URDF decimals, 2e-13 (8.34276e10 cos^2 y + 1.18278e12), prints
+    as 0.0166855 cos^2 y + 0.236556 times sin x: the same value, no scientific notation."""
+    x, y, m = sp.symbols("x y m")
+    inner = sp.Rational(834276, 10) * 10**6 * sp.cos(y) ** 2 + sp.Rational(118278, 10**5) * 10**12
+    e = sp.Rational(-1, 5 * 10**12) * sp.sin(x) * inner + m
+    pr = ReportPrinter({}, {})
+    assert SCI in sp.latex(decimals(e))  # as SymPy prints it
+    out = pr.tex(e)
+    assert SCI not in out and "0.0166855" in out and "0.236556" in out, out
+    assert sp.simplify(spread(e) - e) == 0
+    small = sp.Rational(3, 40) * sp.sin(x) * (2 * m + 1)  # nothing printed in scientific form
+    assert spread(small) == small
+
+
+def test_urdf_parameters_and_inputs_print_with_the_link_or_joint_name():
+    report = tex("mobile_ur5")
+    assert r"m_{\texttt{wrist\_3\_link}}" in report and r"\mathrm{m\_wrist" not in report
+    assert r"\tau_{\mathrm{left\_wheel}}" in report and r"\tau_{left wheel}" not in report
 
 
 def test_symbols_from_the_models_names():
