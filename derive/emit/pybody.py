@@ -13,7 +13,8 @@ zero entries of the blocks dropped:
 * ``matvec``: out_ij = sum_l A_il B_lj, left to right;
 * ``add``, ``sub``, ``transpose``, ``concat``: entry by entry;
 * ``solve`` X = A^-1 B: of a matrix known symmetric positive definite (a ``Step`` with ``spd``,
-  the reduced mass matrix S^T M S) and n >= 4, by the unrolled LDL^T factorisation
+  the reduced mass matrix S^T M S) of render.PY_LDLT_FROM rows or more -- where render.py
+  prints it as LDL^T, without a determinant -- by the unrolled LDL^T factorisation
   A = L D L^T (Golub & Van Loan, Matrix Computations, sec. 4.1; no pivoting is needed for a
   positive definite matrix): d_j = a_jj - sum_{k<j} l_jk w_jk, w_ij = a_ij - sum_{k<j} l_ik w_jk,
   l_ij = w_ij / d_j (w_ij = l_ij d_j), then L y = b, z = D^-1 y, L^T x = z -- about n^3/3 + 2 n^2
@@ -32,9 +33,6 @@ from collections import Counter
 __all__ = ["python_body"]
 
 ZERO = "0"
-#: From this size on a ``spd`` solve is unrolled LDL^T in the Python kernels (measured: from
-#: 4 x 4 it is cheaper there than the adjugate; the C kernels switch at render.LDLT_FROM).
-LDLT_FROM = 4
 
 
 def _sum(terms: list[tuple[str, str]], first: str = ZERO, sign: str = "+") -> str:
@@ -111,8 +109,7 @@ def python_body(kc, hoist: bool = False) -> dict:
                            for ra in A])
         elif op == "solve":
             B = b.values[args[1]]
-            n = len(A)
-            if st["spd"] and n >= LDLT_FROM:
+            if st["det"] is None:  # render.py chose LDL^T (render.PY_LDLT_FROM)
                 b.values[out] = _ldlt(b, out, A, B)
             else:
                 _adjugate(b, st, out, A, B)

@@ -107,8 +107,10 @@ def local(name: str) -> str:
     return "_" + name
 
 
-def kernel_code(spec: KernelSpec, cse, printer) -> KernelCode:
-    """The kernel, CSE'd once by :func:`cse_kernel`, printed with ``printer``."""
+def kernel_code(spec: KernelSpec, cse, printer, ldlt_from: int | None = None) -> KernelCode:
+    """The kernel, CSE'd once by :func:`cse_kernel`, printed with ``printer``; a ``spd``
+    solve of ``ldlt_from`` rows or more (default :data:`LDLT_FROM`, the C kernels') is
+    unrolled LDL^T (:func:`_solve_code`)."""
     abbrevs, unpack, replacements, reduced, ops = cse
     unpack = [(names, local(arg)) for names, arg in unpack]
     it = iter(reduced)
@@ -127,7 +129,7 @@ def kernel_code(spec: KernelSpec, cse, printer) -> KernelCode:
                 "vector": shape[st.args[-1]][1] == 1, "spd": st.spd}
         if st.op == "solve":
             step.update(_solve_code(shape[st.args[0]][0], shape[st.args[1]][1], printer,
-                                    st.spd))
+                                    st.spd, ldlt_from))
         steps.append(step)
     return KernelCode(spec, [local(a.name) for a in spec.args], local(spec.result), unpack,
                       [(s.name, printer(v)) for s, v in abbrevs],
@@ -135,17 +137,21 @@ def kernel_code(spec: KernelSpec, cse, printer) -> KernelCode:
 
 
 #: From this size on a symmetric positive definite solve (a Step with ``spd``, the forward
-#: dynamics' M') is an unrolled LDL^T factorization; below it the closed form is as cheap, and
-#: the planar models of the papers keep the code they always had.
+#: dynamics' M') is an unrolled LDL^T factorization in the C kernels; below it the closed form
+#: is as cheap, and the planar models of the papers keep the code they always had.
 LDLT_FROM = 5
+#: The same size for the NumPy kernels (derive/emit/pybody.py unrolls them): measured, from
+#: 4 x 4 LDL^T is cheaper there than the adjugate.
+PY_LDLT_FROM = 4
 
 
-def _solve_code(n: int, cols: int, printer, spd: bool = False) -> dict:
+def _solve_code(n: int, cols: int, printer, spd: bool = False,
+                ldlt_from: int | None = None) -> dict:
     """X = A^-1 B as straight-line code over the entry symbols ``_a{i}_{j}``, ``_b{i}_{j}``
     that the templates bind: :func:`_ldlt_code` for a large symmetric positive definite A,
     else :func:`_adjugate_code`. ``solve_temps`` are assignments in order, ``solve_entries``
     the entries of X; ``det`` (closed form only) is bound as ``_det``, with ``_inv = 1/_det``."""
-    if spd and n >= LDLT_FROM:
+    if spd and n >= (LDLT_FROM if ldlt_from is None else ldlt_from):
         return _ldlt_code(n, cols, printer)
     return _adjugate_code(n, cols, printer)
 
@@ -291,8 +297,10 @@ def _render_model(dv: Derivation, digest: str, origin: Path | None = None) -> di
     man = manifest(dv, specs, digest, [int(c[-1]) for c in cses], agreement)
     if origin is not None:  # where the runtime's stale check and error messages find it
         man["model_file"] = str(origin)
-    py, single, c = ([kernel_code(s, cse, printer) for s, cse in zip(specs, cses, strict=True)]
-                     for printer in (numpy_code, math_code, c_code))
+    py, single, c = ([kernel_code(s, cse, printer, ldlt_from)
+                      for s, cse in zip(specs, cses, strict=True)]
+                     for printer, ldlt_from in ((numpy_code, PY_LDLT_FROM),
+                                                (math_code, PY_LDLT_FROM), (c_code, LDLT_FROM)))
     context = {"model": dv.model, "manifest": man, "kernels": py, "c_kernels": c,
                "single_kernels": single, "bodies": [python_body(k) for k in py],
                "single_bodies": [python_body(k, hoist=True) for k in single],

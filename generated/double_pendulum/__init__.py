@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:9af51b365aa7e797fe61884260f5894dbf702739122cb078aa9a76e1cbf141a6
-# content:  sha256:6ec5328ca13f210f6e4bfabd9ac43f4195acfbf0ea8ed4a5eb042dd523e5872f
+# inputs:   sha256:98ae351786ff541047d0c772bcd58d03de529993e39a75b367f7010ef1406f43
+# content:  sha256:0a5da5f6ef577222142ec3397170873c66d4512cf527e30cf72c47a71ddb391a
 r"""Generated kernels of the `double_pendulum` model (Double pendulum (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "91317c16c24d216b4b85d988acd75e0ab710be363bd8ea2d9ee4c7cdba9d4af6"
+MANIFEST_SHA256 = "29242bb4593f9a7e647b5090d41ba67a1bb95ec6375e76fdceb6ca72840dee37"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
