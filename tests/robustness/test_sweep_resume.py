@@ -199,8 +199,10 @@ def test_a_sweep_whose_workers_all_die_reports_and_resumes(tmp_path, die_on):
                              stderr=subprocess.DEVNULL)
     worker = sweep = None
     out = tmp_path / "o"
+    # runs long enough that a chunk outlasts the fetch of the one before it (with the C
+    # stepper a 0.5 s run takes about a millisecond: every chunk finished before any fetch)
     args = [str(BASIN), "--vary", "x0=-2:2:4", "--vary", "y0=-2:2:2", "--controller",
-            "generator+modified", "--duration", "0.5", "--chunk", "2", "--out", str(out),
+            "generator+modified", "--duration", "20", "--chunk", "2", "--out", str(out),
             "--name", "k", "--quiet", "--no-figures"]
     chunks = out / "sweep" / "k" / "chunks"
     try:

@@ -67,8 +67,10 @@ def test_same_table_on_default_and_on_a_tcp_local_cluster(tmp_path):
 
 def test_killed_sweep_resumes_with_no_row_missing_or_duplicated(tmp_path):
     out = tmp_path / "out"
+    # runs long enough that the kill lands between chunks (the C stepper ends a 4 s run in
+    # milliseconds: all eight chunks could land within one poll)
     args = [str(BASIN), "--vary", "x0=-2:2:4", "--vary", "y0=-2:2:4", "--controller",
-            "generator+modified", "--duration", "4.0", "--control-rate", "1000", "--chunk", "2",
+            "generator+modified", "--duration", "40.0", "--control-rate", "1000", "--chunk", "2",
             "--out", str(out),
             "--name", "k", "--quiet", "--no-figures"]
     chunks = out / "sweep" / "k" / "chunks"
@@ -79,7 +81,7 @@ def test_killed_sweep_resumes_with_no_row_missing_or_duplicated(tmp_path):
         while time.time() < deadline and not list(chunks.glob("chunk-*.parquet")):
             if proc.poll() is not None:
                 break
-            time.sleep(0.05)
+            time.sleep(0.01)
     finally:
         proc.kill()
         proc.wait()
