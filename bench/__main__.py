@@ -152,13 +152,13 @@ def engine_times(model: str) -> dict[str, Any]:
     import pickle
 
     dv = pickle.loads(pickle.dumps(dv))  # the stored form generated/ is emitted from
-    from derive.emit import latex, paper
+    from derive.emit import forms, latex, paper
 
-    latex.forget()
+    forms.forget()
     t0 = time.perf_counter()
     latex.report(dv, paper.check(dv))  # the report's share of the emission (issue 21)
     stages["report"] = time.perf_counter() - t0
-    latex.forget()
+    forms.forget()
     t0 = time.perf_counter()
     files = render_model(dv, "bench")
     stages["emit"] = time.perf_counter() - t0

@@ -1,9 +1,12 @@
-"""No import circles in runtime/ (issue 20, item 6): the modules' imports of one another, at
-the top level or inside functions, form a graph without a cycle (imports under
-``if TYPE_CHECKING:`` are for annotations only and are not counted)."""
+"""No import circles in runtime/ or derive/ (issue 20, item 6): the modules' imports of one
+another, at the top level or inside functions, form a graph without a cycle (imports under
+``if TYPE_CHECKING:`` are for annotations only and are not counted; neither is a module's
+import of its own package, which Python completes first)."""
 
 import ast
 from pathlib import Path
+
+import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -15,7 +18,7 @@ def _module(path: Path) -> str:
 
 
 def _imports(path: Path, known: set[str]) -> set[str]:
-    """runtime modules imported anywhere in ``path`` but under ``if TYPE_CHECKING:``."""
+    """Known modules imported anywhere in ``path`` but under ``if TYPE_CHECKING:``."""
     tree = ast.parse(path.read_text())
     skip = {id(n) for node in ast.walk(tree) if isinstance(node, ast.If)
             and isinstance(node.test, ast.Name) and node.test.id == "TYPE_CHECKING"
@@ -33,10 +36,11 @@ def _imports(path: Path, known: set[str]) -> set[str]:
     return out
 
 
-def _graph() -> dict[str, set[str]]:
-    files = sorted((ROOT / "runtime").rglob("*.py"))
+def _graph(tree: str) -> dict[str, set[str]]:
+    files = sorted((ROOT / tree).rglob("*.py"))
     known = {_module(f) for f in files}
-    return {_module(f): _imports(f, known) - {_module(f)} for f in files}
+    return {_module(f): {n for n in _imports(f, known) - {_module(f)}
+                         if not _module(f).startswith(n + ".")} for f in files}
 
 
 def _cycle(graph: dict[str, set[str]]) -> list[str] | None:
@@ -61,8 +65,10 @@ def _cycle(graph: dict[str, set[str]]) -> list[str] | None:
     return None
 
 
-def test_runtime_modules_import_each_other_without_a_cycle():
-    assert _cycle(_graph()) is None, " -> ".join(_cycle(_graph()) or [])
+@pytest.mark.parametrize("tree", ["runtime", "derive"])
+def test_modules_import_each_other_without_a_cycle(tree):
+    cycle = _cycle(_graph(tree))
+    assert cycle is None, " -> ".join(cycle or [])
 
 
 def test_the_cycle_finder_finds_a_cycle():

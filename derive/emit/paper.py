@@ -20,6 +20,7 @@ import re
 import sympy as sp
 
 from derive.derivation import Derivation
+from derive.emit.forms import Names, numeric_zero, pythagoras, task_blocks, tex_name
 from derive.mechanics.reduced import null_space_rate
 from derive.spec import PaperStatement
 
@@ -39,8 +40,6 @@ def _family(dv: Derivation, name: str):
 
 def task_jacobian(dv: Derivation, fa) -> sp.Matrix:
     """J = diag(R(phi), ...)^T Phi, the heading-free task Jacobian (paper 001 eq. 7, 13)."""
-    from derive.emit.latex import task_blocks
-
     blocks = task_blocks(dv.model, fa.decoupling)
     if blocks is None:
         raise KeyError(f"{dv.model.name}: family {fa.family.name} has no R(phi) J form")
@@ -118,37 +117,16 @@ def _as_list(X):
     return list(X) if isinstance(X, sp.MatrixBase) else [sp.sympify(X)]
 
 
-def numeric_zero(exprs, rng: random.Random) -> bool:
-    """Every expression vanishes (to 1e-9) at 6 random points with coordinates in [0.3, 1.7]."""
-    syms = sorted(set().union(*(e.free_symbols for e in exprs)), key=sp.default_sort_key)
-    if not syms:
-        return all(abs(complex(e)) < 1e-12 for e in exprs)
-    f = sp.lambdify(syms, exprs, "math")
-    for _ in range(6):
-        vals = [rng.uniform(0.3, 1.7) for _ in syms]
-        try:
-            out = f(*vals)
-        except (ZeroDivisionError, ValueError):
-            continue
-        if any(abs(v) > 1e-9 for v in out):
-            return False
-    return True
-
-
 def _is_zero(exprs, rng) -> tuple[bool, str]:
     if not numeric_zero(exprs, rng):
         return False, "numeric"
     if sum(sp.count_ops(e) for e in exprs) > EXACT_LIMIT:
         return True, "numeric"
-    from derive.emit.latex import pythagoras
-
     exact = all(pythagoras(sp.expand(sp.expand_trig(e))) == 0 for e in exprs)
     return True, "exact" if exact else "numeric"
 
 
 def _names(dv: Derivation):
-    from derive.emit.latex import Names
-
     mdl = dv.model
     extra = [nm for fam in mdl.outputs for nm in fam.report_names]
     seen, allnames = set(), []
@@ -191,8 +169,6 @@ def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
         return {**row, "status": _AGREES[method]}
     # Differs: the ratio when it is one expression of the parameters, else the difference.
     state = set(dv.model.q) | set(dv.model.eta) | {s for s, _ in dv.model.abbreviations}
-    from derive.emit.latex import pythagoras
-
     def tidy(e):
         num, den = sp.fraction(sp.cancel(sp.expand_trig(e)))
         return sp.factor(pythagoras(sp.expand(num)) / pythagoras(sp.expand(den)))
@@ -224,8 +200,6 @@ def _factor(derived, printed, names, scale, engine_factors=None) -> dict:
     report names, where the factors are short; a miss reports the difference to scale x
     printed of the largest factor. ``engine_factors``: the derived quantity's factors, when
     known (a family's det Phi), whose numerators are factored instead."""
-    from derive.emit.latex import pythagoras
-
     target = pythagoras(sp.expand(names.rewrite(printed)))
     if engine_factors is None:
         engine_factors = [derived]
@@ -297,7 +271,6 @@ def tex_row(r: dict, rp) -> dict:
         elif r["difference"] is not None:
             k = "" if r.get("scale", 1) == 1 else rf"{rp.tex(r['scale'])}\times"
             extra = rf"\text{{derived}} - {k}\text{{printed}} = {show(r['difference'])}"
-    from derive.emit.latex import tex_name
     from derive.emit.texmath import markup
 
     subs = ", ".join(f"{tex_name(k, rp.model)} = {rp.tex(rp.names.rewrite(v))}"

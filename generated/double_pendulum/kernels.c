@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:98ae351786ff541047d0c772bcd58d03de529993e39a75b367f7010ef1406f43
+// inputs:   sha256:7144dbe82f8a78cd4aa529ad1fb08fda249c7bed5258a426e9716c3e612b1fb0
 // content:  sha256:58e65dea72d3fd9854a1536f4d13d12f63f212ddce247a7cb46f5c58516b6577
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

@@ -3,16 +3,12 @@ the temporary paths, the errors, the torques, det Phi; and the animation."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import numpy as np
 
 from runtime.integrate import Result
 from runtime.output import RunOutput
+from runtime.path_following.simulated import Run
 from runtime.paths import Circle
-
-if TYPE_CHECKING:  # run.py draws these figures: no import back at run time
-    from runtime.path_following.run import Run
 
 __all__ = ["animation", "drawn_points", "figures"]
 

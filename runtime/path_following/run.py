@@ -4,7 +4,6 @@ the samples into trajectory columns and the summary (metrics: runtime/metrics.py
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 from pathlib import Path as FsPath
 from typing import Any
 
@@ -17,6 +16,7 @@ from runtime.integrate import Progress, Result, simulate
 from runtime.output import RunOutput
 from runtime.path_following import figures
 from runtime.path_following.scenario import Setup, build
+from runtime.path_following.simulated import Run
 from runtime.paths import project
 
 __all__ = ["Run", "columns", "execute", "probe", "run", "simulate_setup", "summarise"]
@@ -160,32 +160,6 @@ def summarise(setup: Setup, res: Result, cols: dict[str, np.ndarray]) -> dict[st
             "record_every": setup.integrator.record_every,
         },
     }
-
-
-@dataclass
-class Run:
-    """Everything about one simulated scenario (before anything is written).
-
-    Attributes
-    ----------
-    setup : Setup
-    result : Result
-    columns : list of str
-        Trajectory column names.
-    data : ndarray, shape (steps, len(columns))
-        Full-rate trajectory (every control instant).
-    cols : dict
-        ``{name: column}`` views of ``data``.
-    summary : dict
-        The ``summary.json`` contents.
-    """
-
-    setup: Setup
-    result: Result
-    columns: list[str]
-    data: np.ndarray
-    cols: dict[str, np.ndarray]
-    summary: dict[str, Any]
 
 
 def execute(scenario: dict[str, Any], backend: str = "numpy", progress: Any = None) -> Run:

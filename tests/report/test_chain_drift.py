@@ -6,7 +6,8 @@ import random
 
 import sympy as sp
 
-from derive.emit.latex import Names, Report, chain_drift
+from derive.emit.forms import Names
+from derive.emit.latex import Report, chain_drift
 
 
 def at_random_points(a, b, rng, n=5):

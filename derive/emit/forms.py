@@ -1,0 +1,260 @@
+"""The symbolic forms the report (latex.py) and the paper-agreement checks (paper.py) share.
+
+* the LaTeX of a declared name (``tex_name``, ``dotted``);
+* the report names in force and how to rewrite an expression with them (``Names``);
+* cos^2 + sin^2 = 1 applied per angle (``pythagoras``);
+* the numeric zero test at random points (``numeric_zero``);
+* the task Jacobian as R(phi) J with a heading-free J (``task_blocks``, paper 001 eq. 4, 7, 13).
+
+Rewriting is memoized in one memo for both users; ``forget`` empties it.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+
+import sympy as sp
+
+from derive.emit import texmath
+from derive.spec import Model, ReportName
+
+#: Memo of the report's rewriting (the same sub-expressions recur across entries and
+#: families); ``forget`` empties it (benchmarks measure the cold cost).
+_MEMO: dict = {}
+
+
+def forget() -> None:
+    _MEMO.clear()
+
+
+def tex_name(name: str, model: Model) -> str:
+    """LaTeX of a declared symbol name: the model's tex_names, then SymPy's default;
+    ``_dot`` suffixes become dots."""
+    if name in model.tex_names:
+        return model.tex_names[name]
+    if name.endswith("_dot"):
+        return dotted(tex_name(name[: -len("_dot")], model))
+    return texmath.symbol_tex(name)
+
+
+def dotted(tex: str, mark: str = "dot") -> str:
+    """\\dot over the kernel of a name only: \\dot{\\theta}_{l}, not \\dot{\\theta_{l}}
+    (the first subscript outside braces: \\mathrm{wrist\\_1} is a kernel whole)."""
+    depth = 0
+    for i, ch in enumerate(tex):
+        depth += {"{": 1, "}": -1}.get(ch, 0)
+        if ch == "_" and depth == 0 and i > 0 and tex[i - 1] != "\\":
+            return rf"\{mark}{{{tex[:i]}}}{tex[i:]}"
+    return rf"\{mark}{{{tex}}}"
+
+
+@dataclass
+class Names:
+    """The report names in force (model-level, then a family's) and how to rewrite with them."""
+
+    model: Model
+    names: tuple[ReportName, ...]
+
+    def blocks(self):
+        """Consecutive eliminating names solved jointly, literal names one by one."""
+        out, cur = [], []
+        for nm in self.names:
+            if nm.eliminates:
+                cur.append(nm)
+                continue
+            if cur:
+                out.append(tuple(cur))
+                cur = []
+            out.append(nm)
+        if cur:
+            out.append(tuple(cur))
+        return out
+
+    def _solution(self, block):
+        """The eliminated symbols in the names of a block (linear as a rule; solved once per
+        block for every Names)."""
+        key = ("solution", block)
+        if key not in _MEMO:
+            elim = [sp.Symbol(nm.eliminates, real=True) for nm in block]
+            eqs = [nm.definition - nm.symbol for nm in block]
+            try:
+                (sol,) = sp.linsolve(eqs, elim)
+                _MEMO[key] = dict(zip(elim, sol, strict=True))
+            except (ValueError, sp.polys.polyerrors.PolyNonlinearError):
+                _MEMO[key] = sp.solve(eqs, elim, dict=True)[0]
+        return _MEMO[key]
+
+    def rewrite(self, e, literal: bool = True):
+        """e in the report names: eliminations substituted, literal definitions replaced
+        (unless ``literal`` is False). A literal name is also found in the form its
+        definition takes after later eliminations (d_k = sqrt(alpha^2 + beta^2))."""
+        e = sp.sympify(e)
+        key = ("rewrite", self.names, e, literal)
+        if key not in _MEMO:
+            _MEMO[key] = self._rewrite(e, literal)
+        return _MEMO[key]
+
+    def _rewrite(self, e, literal: bool):
+        blocks = self.blocks()
+        for k, blk in enumerate(blocks):
+            if isinstance(blk, tuple):
+                e = self._eliminate(e, blk)
+                for earlier in blocks[:k] if literal else ():
+                    if not isinstance(earlier, tuple):
+                        later = self._eliminate(earlier.definition, blk)
+                        if later != earlier.definition:
+                            e = _literal(e, later, earlier.symbol)
+            elif literal:
+                e = _literal(e, blk.definition, blk.symbol)
+        return e
+
+    def _eliminate(self, e, blk):
+        sol = self._solution(blk)
+        if not e.has(*sol):
+            return e
+        added = any(v.is_Add for k, v in sol.items() if e.has(k))
+        e = e.xreplace(sol)
+        if added:
+            e = sp.expand(e)
+        roots = {x: sp.Pow(_tidy_radicand(x.base), x.exp) for x in e.atoms(sp.Pow)
+                 if not x.exp.is_Integer}
+        return e.xreplace(roots) if roots else e
+
+    @property
+    def outer(self) -> list[sp.Symbol]:
+        """Parameters in no name's definition: coefficients are collected in them first."""
+        inside = set().union(*(nm.definition.free_symbols for nm in self.names))
+        return [p for p in self.model.p if p not in inside]
+
+    def expand(self, e):
+        """e in the model's own symbols (every report name substituted back)."""
+        for nm in reversed(self.names):
+            e = sp.sympify(e).xreplace({nm.symbol: nm.definition})
+        return e
+
+
+def _literal(e, d, z):
+    """e with the definition d replaced by the name z: a root also where its radicand
+    occurs (d_k^2), a sum wherever k times it occurs, anything else by subs."""
+    if d.is_Pow and not d.exp.is_Integer:
+        e = e.subs(d, z).subs(d.base, z ** (1 / d.exp))
+        return e.subs(sp.Abs(z), z)  # a root is nonnegative
+    if d.is_Add:
+        return e.replace(lambda x: x.is_Add and len(x.args) >= len(d.args),
+                         lambda x: replace_sum(x, d, z))
+    return e.subs(d, z)
+
+
+def replace_sum(F, D, z):
+    """F with k D replaced by k z when every term of the sum D occurs in F with one factor k."""
+    have = F.as_coefficients_dict()
+    D = sp.expand(D)
+    ks = set()
+    for t, cd in D.as_coefficients_dict().items():
+        if t not in have:
+            return F
+        ks.add(have[t] / cd)
+    if len(ks) != 1:
+        return F
+    k = ks.pop()
+    return sp.Add(*(cf * t for t, cf in have.items() if t not in D.as_coefficients_dict()),
+                  k * z)
+
+
+def _tidy_radicand(base):
+    key = ("radicand", base)
+    if key not in _MEMO:
+        _MEMO[key] = sp.factor(pythagoras(sp.expand(base)))
+    return _MEMO[key]
+
+
+def pythagoras(e):
+    """e with cos^2 + sin^2 = 1 used for every angle: the shorter of the remainders of e
+    modulo cos^2 + sin^2 - 1 with sin or with cos leading."""
+    key = ("pythagoras", e)
+    if key not in _MEMO:
+        _MEMO[key] = _pythagoras(e)
+    return _MEMO[key]
+
+
+def _remainder(p, lead, other):
+    """The remainder of the expanded polynomial p in (lead, other) modulo lead^2 + other^2 - 1
+    with lead first (what sp.reduced gives, without building a Poly over the other symbols):
+    lead^k = lead^(k mod 2) (1 - other^2)^(k // 2), term by term."""
+    out: dict = {}
+    for t in sp.Add.make_args(p):
+        powers = t.as_powers_dict()
+        i, j = powers.get(lead, 0), powers.get(other, 0)
+        if not (sp.Integer(i).is_nonnegative and sp.Integer(j).is_nonnegative
+                and float(i).is_integer() and float(j).is_integer()):
+            raise sp.PolynomialError(t)
+        i, j = int(i), int(j)
+        coeff = t / (lead**i * other**j)
+        if coeff.has(lead, other):
+            raise sp.PolynomialError(t)
+        n = i // 2
+        for k in range(n + 1):
+            key = (i % 2, j + 2 * k)
+            out[key] = out.get(key, 0) + coeff * sp.binomial(n, k) * (-1) ** k
+    return sp.Add(*(c * lead**a * other**b for (a, b), c in out.items()))
+
+
+def _pythagoras(e):
+    for arg in sorted({a.args[0] for a in e.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key):
+        s_, c_ = sp.sin(arg), sp.cos(arg)
+        if not (e.has(s_**2) or e.has(c_**2) or e.has(s_**3) or e.has(c_**3)):
+            continue
+        S, C = sp.Dummy("s"), sp.Dummy("c")
+        p = e.xreplace({s_: S, c_: C})
+        num, den = (p, sp.Integer(1)) if p.is_polynomial(S, C) else sp.fraction(sp.together(p))
+        best = e
+        num, den = sp.expand(num), sp.expand(den)
+        for gens in ((S, C), (C, S)):
+            try:
+                rn, rd = (_remainder(x, *gens) for x in (num, den))
+            except sp.PolynomialError:
+                continue
+            back = {S: s_, C: c_}
+            cand = sp.expand(rn.xreplace(back)) / sp.expand(rd.xreplace(back))
+            if sp.count_ops(cand) < sp.count_ops(best):
+                best = cand
+        e = sp.expand(best)
+    return e
+
+
+def numeric_zero(exprs, rng: random.Random) -> bool:
+    """Every expression vanishes (to 1e-9) at 6 random points with coordinates in [0.3, 1.7]."""
+    syms = sorted(set().union(*(e.free_symbols for e in exprs)), key=sp.default_sort_key)
+    if not syms:
+        return all(abs(complex(e)) < 1e-12 for e in exprs)
+    f = sp.lambdify(syms, exprs, "math")
+    for _ in range(6):
+        vals = [rng.uniform(0.3, 1.7) for _ in syms]
+        try:
+            out = f(*vals)
+        except (ZeroDivisionError, ValueError):
+            continue
+        if any(abs(v) > 1e-9 for v in out):
+            return False
+    return True
+
+
+def task_blocks(model: Model, Phi: sp.Matrix):
+    """R(phi) and the heading-free J with Phi = R J, R = diag(R(phi), ...) (paper 001 eq. 4,
+    7, 13), when every 2-row block of Phi rotates with the platform; else None.
+
+    If Phi = R(phi) J with J free of phi then J = Phi at phi = 0 (R(0) = I); that J is
+    accepted when R J = Phi holds at random states.
+    """
+    psi = model.frame_angle
+    if psi is None or Phi.rows % 2 or model.abbreviations:
+        return None
+    c, s = sp.cos(psi), sp.sin(psi)
+    R2 = sp.Matrix([[c, -s], [s, c]])
+    R = sp.diag(*([R2] * (Phi.rows // 2)))
+    J = Phi.subs(psi, 0)
+
+    if not numeric_zero(list(R * J - Phi), random.Random(7)):
+        return None
+    return R2, J
