@@ -52,12 +52,39 @@ from runtime.sweep.tables import chunk_columns, summarise_table, to_table
 __all__ = ["run_chunk", "run_sweep"]
 
 
+#: Test hook, read by each chunk task in the worker's environment: a folder. When it is set,
+#: chunk ``i`` starts computing only once the file ``<folder>/<i>`` exists, so a test stops a
+#: sweep at a state it chose (tests/sweep/test_sweep.py: killed with chunk 0 on disk and the
+#: others held), never at a time a fast stepper may beat. Unset (always, outside tests): no
+#: effect.
+GATE_ENV = "NHGEN_SWEEP_GATE"
+
+
+def wait_at_gate(index: int, bound: float = 600.0) -> None:
+    """Hold chunk ``index`` until ``$NHGEN_SWEEP_GATE/<index>`` exists (:data:`GATE_ENV`).
+
+    Raises
+    ------
+    RuntimeError
+        If the gate stayed closed for ``bound`` seconds (a test that never opened it).
+    """
+    gate = os.environ.get(GATE_ENV)
+    if not gate:
+        return
+    door, deadline = Path(gate) / str(index), time.monotonic() + bound
+    while not door.exists():
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"chunk {index}: {door} not created within {bound:.0f} s")
+        time.sleep(0.01)
+
+
 def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
               controllers: list[str] | None, chunk: int, index: int,
               backend: str = "auto") -> dict[str, list[Any]]:
     """Simulate chunk ``index`` of a sweep (a Dask task): columns as lists."""
     from runtime.experiments.path_following import build
 
+    wait_at_gate(index)
     spec = SweepSpec.of_task(scenario, vary, controllers, chunk, backend)
     runs = spec.chunk_runs(index)
     vals = [spec.values(r) for r in runs]

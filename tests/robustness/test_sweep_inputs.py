@@ -17,6 +17,7 @@ import pytest
 from conftest import BASIN, ROOT, error_line, run_cli, snapshot
 
 from runtime.sweep.cluster import is_loopback, plain_tcp_warning
+from runtime.sweep.runner import GATE_ENV
 from runtime.sweep.spec import SAMPLED, checked_values
 
 
@@ -120,11 +121,17 @@ def test_a_local_sweep_is_quiet_and_records_the_backend_it_ran_on(tmp_path):
 
 
 def test_ctrl_c_of_a_local_sweep_is_one_line_no_dask_traceback(tmp_path):
-    args = [sys.executable, "-m", "runtime.sweep", str(BASIN), "--vary", "x0=-3:3:40",
-            "--vary", "y0=-3:3:40", "--duration", "5", "--chunk", "50", "--out",
+    """Ctrl-C while the workers hold chunks: chunk 0 done and the rest held at the gate
+    (runtime/sweep/runner.py GATE_ENV), so the sweep cannot end before the signal."""
+    gate = tmp_path / "gate"
+    gate.mkdir()
+    (gate / "0").touch()
+    args = [sys.executable, "-m", "runtime.sweep", str(BASIN), "--vary", "x0=-3:3:4",
+            "--vary", "y0=-3:3:4", "--duration", "0.5", "--chunk", "2", "--out",
             str(tmp_path / "o"), "--no-figures"]
     proc = subprocess.Popen(args, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, env={**os.environ, "PYTHONPATH": str(ROOT)},
+                            text=True, env={**os.environ, "PYTHONPATH": str(ROOT),
+                                            GATE_ENV: str(gate)},
                             start_new_session=True)
     deadline = time.time() + 180
     seen = ""
@@ -139,7 +146,7 @@ def test_ctrl_c_of_a_local_sweep_is_one_line_no_dask_traceback(tmp_path):
     assert proc.returncode == 130, err
     for noise in ("Traceback", "CancelledError", "nanny", "distributed."):
         assert noise not in err, err
-    assert err.rstrip().splitlines()[-1].startswith("interrupted: ")
+    assert err.rstrip().splitlines()[-1].startswith("interrupted: 1/8 chunks are on disk")
 
 
 def test_the_default_stall_timeout_follows_the_measured_chunk_time(monkeypatch):

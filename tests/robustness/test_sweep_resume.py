@@ -187,9 +187,10 @@ DYING_WORKER = Path(__file__).with_name("dying_worker.py")
 ])
 def test_a_sweep_whose_workers_all_die_reports_and_resumes(tmp_path, die_on):
     """A scheduler and one worker as separate processes on 127.0.0.1; the worker dies at a
-    set point (tests/robustness/dying_worker.py), never at a timed kill. The sweep ends with
-    exit 1 and the no-worker message (--worker-timeout 3 s) instead of waiting forever, keeps
-    the chunks that reached it, and the same command on a local cluster resumes it."""
+    set state, one chunk on the client's disk (tests/robustness/dying_worker.py), never at a
+    timed kill. The sweep ends with exit 1 and the no-worker message (--worker-timeout 3 s)
+    instead of waiting forever, keeps the chunk that reached it, and the same command on a
+    local cluster resumes it."""
     with socket.socket() as sk:
         sk.bind(("127.0.0.1", 0))
         port = sk.getsockname()[1]
@@ -199,10 +200,8 @@ def test_a_sweep_whose_workers_all_die_reports_and_resumes(tmp_path, die_on):
                              stderr=subprocess.DEVNULL)
     worker = sweep = None
     out = tmp_path / "o"
-    # runs long enough that a chunk outlasts the fetch of the one before it (with the C
-    # stepper a 0.5 s run takes about a millisecond: every chunk finished before any fetch)
     args = [str(BASIN), "--vary", "x0=-2:2:4", "--vary", "y0=-2:2:2", "--controller",
-            "generator+modified", "--duration", "20", "--chunk", "2", "--out", str(out),
+            "generator+modified", "--duration", "0.5", "--chunk", "2", "--out", str(out),
             "--name", "k", "--quiet", "--no-figures"]
     chunks = out / "sweep" / "k" / "chunks"
     try:
@@ -211,7 +210,8 @@ def test_a_sweep_whose_workers_all_die_reports_and_resumes(tmp_path, die_on):
                                    f"tcp://127.0.0.1:{port}", "--nthreads", "1", "--no-nanny",
                                    "--no-dashboard", "--host", "127.0.0.1", "--preload",
                                    str(DYING_WORKER)], cwd=ROOT,
-                                  env={**os.environ, "NHGEN_DIE_ON": die_on},
+                                  env={**os.environ, "NHGEN_DIE_ON": die_on,
+                                       "NHGEN_DIE_SEEN": str(chunks)},
                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         sweep = subprocess.Popen([sys.executable, "-m", "runtime.sweep", *args, "--scheduler",
                                   f"tcp://127.0.0.1:{port}", "--worker-timeout", "3"],
@@ -230,8 +230,7 @@ def test_a_sweep_whose_workers_all_die_reports_and_resumes(tmp_path, die_on):
     assert "no Dask worker for 3 s" in err and "rerun the same command to resume" in err
     assert "Traceback" not in err
     kept = {p.name: p.read_bytes() for p in chunks.glob("chunk-*.parquet")}
-    # the chunk fetched before the death; "start" may also have fetched the one running then
-    assert len(kept) == 1 if die_on.startswith("fetch") else 1 <= len(kept) <= 2
+    assert len(kept) == 1  # the chunk that reached the client before the death, only it
     assert main(args) == 0
     t = pq.read_table(out / "sweep" / "k" / "results.parquet").to_pydict()
     assert t["run"] == list(range(8))

@@ -14,7 +14,7 @@ import pytest
 
 from runtime.config import ScenarioError, load_scenario
 from runtime.sweep.cli import main
-from runtime.sweep.runner import run_sweep
+from runtime.sweep.runner import GATE_ENV, run_sweep
 from runtime.sweep.spec import SweepSpec, parse_vary
 from runtime.sweep.store import chunk_path
 
@@ -66,27 +66,31 @@ def test_same_table_on_default_and_on_a_tcp_local_cluster(tmp_path):
 
 
 def test_killed_sweep_resumes_with_no_row_missing_or_duplicated(tmp_path):
-    out = tmp_path / "out"
-    # runs long enough that the kill lands between chunks (the C stepper ends a 4 s run in
-    # milliseconds: all eight chunks could land within one poll)
+    """The sweep process is killed (SIGKILL) at a state it reached, not after a time: chunk 0
+    on disk and the other seven held at the gate (runtime/sweep/runner.py GATE_ENV), so a
+    fast stepper cannot end the sweep first. The same command resumes it."""
+    out, gate = tmp_path / "out", tmp_path / "gate"
+    gate.mkdir()
+    (gate / "0").touch()  # only chunk 0 may compute
     args = [str(BASIN), "--vary", "x0=-2:2:4", "--vary", "y0=-2:2:4", "--controller",
-            "generator+modified", "--duration", "40.0", "--control-rate", "1000", "--chunk", "2",
-            "--out", str(out),
+            "generator+modified", "--duration", "4.0", "--chunk", "2", "--out", str(out),
             "--name", "k", "--quiet", "--no-figures"]
     chunks = out / "sweep" / "k" / "chunks"
     proc = subprocess.Popen([sys.executable, "-m", "runtime.sweep", *args], cwd=ROOT,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            env={**os.environ, GATE_ENV: str(gate)})
     try:
-        deadline = time.time() + 40
+        deadline = time.time() + 120
         while time.time() < deadline and not list(chunks.glob("chunk-*.parquet")):
-            if proc.poll() is not None:
-                break
+            assert proc.poll() is None, "the sweep ended with its chunks 1..7 held"
             time.sleep(0.01)
     finally:
         proc.kill()
         proc.wait()
+        for i in range(8):  # a worker the kill orphaned finishes its chunk and goes
+            (gate / str(i)).touch()
     first = {p.name: p.stat().st_mtime_ns for p in chunks.glob("chunk-*.parquet")}
-    assert 0 < len(first) < 8, "the kill must land after some chunks and before the end"
+    assert [n[:13] for n in first] == ["chunk-000000-"], first  # chunk 0, no other
     assert not (out / "sweep" / "k" / "results.parquet").exists()
     assert main(args) == 0
     t = rows(out / "sweep" / "k" / "results.parquet")
@@ -153,12 +157,19 @@ def test_basin_map_holds_the_other_axes_at_one_value(tmp_path):
     assert basin_maps(t, spec, tmp_path / "b.png", "h")
 
 
-def test_killing_a_worker_mid_sweep_still_gives_the_full_table(tmp_path):
+def test_killing_a_worker_mid_sweep_still_gives_the_full_table(tmp_path, monkeypatch):
+    """One of two worker processes is killed at a state, not at a time: chunk 0 on disk and
+    the other seven held at the gate (runtime/sweep/runner.py GATE_ENV); the gate then opens
+    and the surviving worker computes the rest, the lost chunk retried."""
     from dask.distributed import Client, LocalCluster
 
     spec = SweepSpec(load_scenario(BASIN), [("x0", [-2.0, -1.0, 1.0, 2.0]),
                                             ("y0", [-2.0, -1.5, 1.5, 2.0])],
-                     ["generator+modified"], chunk=2, duration=20.0, control_rate=1000.0)
+                     ["generator+modified"], chunk=2, duration=2.0)
+    gate = tmp_path / "gate"
+    gate.mkdir()
+    (gate / "0").touch()
+    monkeypatch.setenv(GATE_ENV, str(gate))  # inherited by the worker processes
     seen: dict = {}
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, protocol="tcp",
                       host="127.0.0.1", dashboard_address=None) as cluster:
@@ -169,18 +180,20 @@ def test_killing_a_worker_mid_sweep_still_gives_the_full_table(tmp_path):
 
         def killer() -> None:  # waits for an event (a chunk on disk), not for a time
             chunks = tmp_path / "sweep" / "w" / "chunks"
-            deadline = time.time() + 600
+            deadline = time.time() + 120
             while time.time() < deadline and not list(chunks.glob("chunk-*.parquet")):
                 time.sleep(0.01)
             seen["done_at_kill"] = len(list(chunks.glob("chunk-*.parquet")))
             os.kill(next(iter(pids.values())), 9)   # one worker process dies mid-sweep
+            for i in range(spec.n_chunks):
+                (gate / str(i)).touch()
 
         th = threading.Thread(target=killer, daemon=True)
         th.start()
         s = run_sweep(spec, tmp_path, "w", scheduler=cluster.scheduler_address,
                       progress=False, figures=False)
         th.join()
-    assert 0 < seen["done_at_kill"] < spec.n_chunks, seen
+    assert seen["done_at_kill"] == 1 < spec.n_chunks, seen
     t = rows(Path(s["table"]))
     assert t["run"] == list(range(16))
 
