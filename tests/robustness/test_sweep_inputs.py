@@ -129,10 +129,15 @@ def test_ctrl_c_of_a_local_sweep_is_one_line_no_dask_traceback(tmp_path):
     args = [sys.executable, "-m", "runtime.sweep", str(BASIN), "--vary", "x0=-3:3:4",
             "--vary", "y0=-3:3:4", "--duration", "0.5", "--chunk", "2", "--out",
             str(tmp_path / "o"), "--no-figures"]
-    proc = subprocess.Popen(args, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, env={**os.environ, "PYTHONPATH": str(ROOT),
-                                            GATE_ENV: str(gate)},
-                            start_new_session=True)
+    # SIGINT as a terminal leaves it: a shell's background job (CI, a loop) ignores SIGINT, and
+    # an ignored signal stays ignored across exec, so the sweep would never see the Ctrl-C
+    held = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        proc = subprocess.Popen(args, cwd=tmp_path, stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True, start_new_session=True,
+                                env={**os.environ, "PYTHONPATH": str(ROOT), GATE_ENV: str(gate)})
+    finally:
+        signal.signal(signal.SIGINT, held)
     deadline = time.time() + 180
     seen = ""
     while time.time() < deadline:  # the first progress line: the cluster is up and working
@@ -141,7 +146,12 @@ def test_ctrl_c_of_a_local_sweep_is_one_line_no_dask_traceback(tmp_path):
         if "chunks 1/" in seen or not ch:  # a chunk finished: the workers are running
             break
     os.killpg(proc.pid, signal.SIGINT)  # as a terminal's Ctrl-C: the whole process group
-    _, rest = proc.communicate(timeout=120)
+    try:
+        _, rest = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:  # a failure, not a process left behind
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
     err = seen + rest
     assert proc.returncode == 130, err
     for noise in ("Traceback", "CancelledError", "nanny", "distributed."):
