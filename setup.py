@@ -37,16 +37,19 @@ class build_ckernels(Command):  # noqa: N801 - setuptools command naming
         self.set_undefined_options("build", ("build_lib", "build_lib"))
 
     def run(self) -> None:
+        # on the path for the whole build: cbuild's spawned processes import runtime.cbuild
+        # with this process's sys.path
         sys.path.insert(0, str(HERE))
         try:
             from runtime import cbuild
+
+            inplace = self.editable_mode or self.inplace
+            target = None if inplace else Path(self.build_lib or "build/lib")
+            built = cbuild.build_all(HERE / "generated", target_root=(
+                None if target is None else target / "generated"),
+                log=lambda msg: print(f"nhgen: {msg}"))
         finally:
-            sys.path.pop(0)
-        inplace = self.editable_mode or self.inplace
-        target = None if inplace else Path(self.build_lib or "build/lib")
-        built = cbuild.build_all(HERE / "generated", target_root=(
-            None if target is None else target / "generated"),
-            log=lambda msg: print(f"nhgen: {msg}"))
+            sys.path.remove(str(HERE))
         self.outputs = [str(p) for p in built.values() if p is not None]
 
     def get_outputs(self) -> list[str]:
@@ -67,7 +70,8 @@ class build_with_ckernels(build):  # noqa: N801
     sub_commands = [*build.sub_commands, ("build_ckernels", None)]
 
 
-setup(
-    distclass=BinaryDistribution,
-    cmdclass={"build": build_with_ckernels, "build_ckernels": build_ckernels},
-)
+if __name__ == "__main__":  # as setuptools runs it; not when a spawned process re-imports it
+    setup(
+        distclass=BinaryDistribution,
+        cmdclass={"build": build_with_ckernels, "build_ckernels": build_ckernels},
+    )

@@ -222,16 +222,23 @@ def build_all(root: Path = GENERATED, names: list[str] | None = None, force: boo
               target_root: Path | None = None, log: Callable[[str], object] = print,
               reasons: dict[str, str] | None = None) -> dict[str, Path | None]:
     """Build every model under ``root`` (one process per core); failures are logged (and
-    their reasons stored in ``reasons`` if given)."""
+    their reasons stored in ``reasons`` if given).
+
+    The processes are ``spawn``-ed, not forked: a fork copies a process whose other threads
+    (a Dask worker's, BLAS's) may hold a lock the child then waits on for ever. Spawning costs
+    an interpreter start and this module's import per process (measured: 0.7-0.9 s against
+    minutes of compiling all models)."""
     dirs = model_dirs(root, names)
     jobs = [(d, force, None if target_root is None else artefact(Path(target_root) / d.name))
             for d in dirs]
     workers = min(len(jobs), os.cpu_count() or 1)
     stale = force or target_root is not None or any(built_hash(d) != source_hash(d) for d in dirs)
     if workers > 1 and stale:
+        import multiprocessing
         from concurrent.futures import ProcessPoolExecutor
 
-        with ProcessPoolExecutor(max_workers=workers) as pool:
+        with ProcessPoolExecutor(max_workers=workers,
+                                 mp_context=multiprocessing.get_context("spawn")) as pool:
             results = list(pool.map(_build_one, jobs))
     else:
         results = [_build_one(j) for j in jobs]
