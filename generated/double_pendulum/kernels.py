@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:98ae351786ff541047d0c772bcd58d03de529993e39a75b367f7010ef1406f43
+# inputs:   sha256:617b13af5fb0728c4b1840eb74266f95b024bb0b85fbc2d63a53a609e2ca4dc7
 # content:  sha256:93bb31ecbbaf757933fd0bc1129ccc5310582172c4e32dad642f401d5931d98f
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

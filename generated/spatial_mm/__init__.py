@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d99f4bb4fbc1e4a2ac15beeeedbc11853a81a9fbc2b9325fa873a7ff5abc3d0b
-# content:  sha256:97808ff4ae47a031cc5d3814b9896e84fff2639281e9bee6f0064e31b91f577c
+# inputs:   sha256:1230ba7d2b5e92c771f2cce3382dd6d5a96af0e590257540931ec2a43a0bf101
+# content:  sha256:3062f403483ece302fb3ecede2613d3e74c6029dbe775cbe9c13ff32375256fe
 r"""Generated kernels of the `spatial_mm` model (Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "10fb14e83513996b388fd6086325cef967b8fbac8853412ef748f94023fedf37"
+MANIFEST_SHA256 = "766c9a797e20ef1dc9eaec258818e5cee524350dc0e6756c832097ca13305c60"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

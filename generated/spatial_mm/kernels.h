@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d99f4bb4fbc1e4a2ac15beeeedbc11853a81a9fbc2b9325fa873a7ff5abc3d0b
+// inputs:   sha256:1230ba7d2b5e92c771f2cce3382dd6d5a96af0e590257540931ec2a43a0bf101
 // content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

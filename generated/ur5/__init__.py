@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:17ca4b0033c1f4add16757d678ee4e0d1b6ed1b1452dcda0ed691e62d1c94202
-# content:  sha256:1680d759813e00b37d943467e16e346ddfb916c150804947a912732358a229a9
+# inputs:   sha256:3b2eb26bfed90deb0af4e661a6c1cf8f43e636c4df759c0c159a0b032499e0ea
+# content:  sha256:845d375da8238380d9421b74078f34df8e66579a3ca6482f59d86dfcd79ad2bc
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "4928038e7658e1eb4ce0e9ed3089881e58f43cf84e578c157f7be21311afec5b"
+MANIFEST_SHA256 = "34f321f16c3c9c21bbc222d7772a98ceb536c6a5d23f4651c5f5bfa52ee6ddbf"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6cbd30a7ec7f5925dbc3ec746384d0e5d02f57d9816ca0dbbb81dfa91241ce58
+// inputs:   sha256:f8730b20f84a451b03f3becd67cdc9ff810ddc3b53f9aa712120327b3d31e0bb
 // content:  sha256:a12cf3cda9d9bccdb2b186f764dbca9a3d8099234e4b0bb64b9b7da240f549fa
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
