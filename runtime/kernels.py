@@ -62,11 +62,19 @@ def known_models() -> list[str]:
     return sorted(names)
 
 
+#: Models whose package passed :func:`_check_model` in this process (a sweep builds
+#: thousands of setups: one folder scan and one verification per model, not per setup).
+_CHECKED: set[str] = set()
+
+
 def _check_model(model: str) -> None:
+    if model in _CHECKED:
+        return
     if model not in known_models():
         known = ", ".join(known_models()) or "none (run `make derive`)"
         raise ScenarioError(f"model = {model!r}: unknown model (known: {known})")
     verify(model)
+    _CHECKED.add(model)
 
 
 @functools.cache

@@ -255,9 +255,21 @@ class _Family:
         self.det, self.cond = b["det"].offset, b["cond"].offset
 
 
+#: Kernel modules that passed :func:`require`, by id (a sweep builds thousands of setups on
+#: one module: checked once).
+_SATISFIED: dict[int, ModuleType] = {}
+
+
 def require(K: ModuleType) -> None:
     """Raise a :class:`ScenarioError` unless the model ``K`` declares what path following
     reads: the observables of :data:`OBSERVABLES`, ``heading_turn`` and the four families."""
+    if _SATISFIED.get(id(K)) is K:
+        return
+    _require(K)
+    _SATISFIED[id(K)] = K
+
+
+def _require(K: ModuleType) -> None:
     model = getattr(K, "MANIFEST", {}).get("model", "?")
     if "observables" not in getattr(K, "KERNELS", {}):
         raise ScenarioError(f"plant.model = {model!r}: declares no observables; path following "
