@@ -43,6 +43,8 @@ PARALLEL_MIN = 16384
 STEPPER_PARALLEL_MIN = 32
 #: Rows per lane block of the stepper (NHGEN_LANES of kernels.c): the threads' shares.
 _LANES = 8
+#: Parts per thread a stepper call's rows are split into (whole lane blocks each).
+STEPPER_PARTS = 8
 _THREADS = max(1, int(os.environ.get("NHGEN_THREADS", os.cpu_count() or 1)))
 _POOL: concurrent.futures.ThreadPoolExecutor | None = None
 _NOTICED: set[str] = set()
@@ -321,12 +323,19 @@ def _path_following(mod: types.ModuleType, model: str, ffi: Any, lib: Any) -> No
 
         if nthreads == 1 or n < STEPPER_PARALLEL_MIN:
             return part(0, n)
-        # whole lane blocks per thread
-        bounds = np.linspace(0, n // _LANES, nthreads + 1).astype(int) * _LANES
+        # whole lane blocks per part, STEPPER_PARTS parts per thread taken in turn by the
+        # threads as they free up: rows of unequal cost (stops, temporary paths) keep every
+        # thread busy to the end (a part's last rows, in a lane block of their own, cost
+        # about one row's instants)
+        blocks = max(1, n // _LANES)
+        bounds = np.linspace(0, blocks, min(blocks, nthreads * STEPPER_PARTS) + 1).astype(int)
+        bounds *= _LANES
         bounds[-1] = n
-        futs = [_pool().submit(part, int(a), int(b))
-                for a, b in zip(bounds[:-1], bounds[1:], strict=True) if b > a]
-        return sum(f.result() for f in futs)
+        parts = [(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:], strict=True) if b > a]
+        if nthreads == _THREADS:
+            return sum(f.result() for f in [_pool().submit(part, *ab) for ab in parts])
+        with concurrent.futures.ThreadPoolExecutor(nthreads) as pool:
+            return sum(f.result() for f in [pool.submit(part, *ab) for ab in parts])
 
     setattr(mod, "path_following_run", path_following_run)  # noqa: B010
 

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a2ddedb4dba3d956c3ba372cec71a42aabe24124eb09b91aafee6d391e08dd3b
-# content:  sha256:e2463dee5abcee09991e6f1bc26f35ce3419ae5ec120d0a3387fbf1b60f1939e
+# inputs:   sha256:dcf82e000502678c3731118a500a65670e079b9550fc31b4f97146dff97c20ff
+# content:  sha256:8f18fc11ca02da2ffe89443550a0a2b8ed6179cc752851e94f8c7f2a3effea11
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "6ea6d7d4aa97bd590bc38fb292d68384088c216ae6578a9305ba030b37cb2548"
+MANIFEST_SHA256 = "1738cd5b8deba4a502cee83fe89198c01811993f4b4b9b6dc549a27274643f17"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a9171b3b1338b3ae8b95a184461b21f2d9e0e882c4b44aae0fdc288b6b496f3a
+# inputs:   sha256:dab5fd8b1345cba452d267d4a4c1a9aae3f200675562dde583f1a026a64c65c7
 # content:  sha256:e2df28b3bdf0e0278693d58330240526437f46d6ad4cbb77ca23433b64e24b56
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -52,6 +52,13 @@ from runtime.sweep.tables import chunk_columns, summarise_table, to_table
 __all__ = ["run_chunk", "run_sweep"]
 
 
+#: Threads of a chunk's compiled stepper. A sweep's parallelism is its workers; a second
+#: thread (the stepper's rows in parts the threads take in turn) lets a worker left alone at
+#: the end of a sweep, its peers done, use a second core, and while every worker is busy
+#: the threads share the cores.
+CHUNK_THREADS = 2
+
+
 def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
               controllers: list[str] | None, chunk: int, index: int,
               backend: str = "auto") -> dict[str, list[Any]]:
@@ -62,7 +69,7 @@ def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
     runs = spec.chunk_runs(index)
     vals = [spec.values(r) for r in runs]
     setups = [build(apply_values(scenario, v), backend) for v in vals]
-    res = simulate_batch(setups, threads=1)  # a sweep's parallelism is its workers
+    res = simulate_batch(setups, threads=CHUNK_THREADS)
     used = getattr(setups[0].K, "BACKEND", "numpy")
     return chunk_columns(index, runs, vals, res.members, [n for n, _ in vary], used)
 
@@ -181,9 +188,12 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
     dg = spec.digest()
     t0 = time.perf_counter()
 
+    verified: dict[int, Any] = {}  # chunk -> its table as last read from disk and verified
+
     def bad_chunks(notice: bool) -> list[int]:
         bad = []
         for i in range(spec.n_chunks):
+            verified.pop(i, None)
             path = chunk_path(chunks_dir, i, dg)
             if not path.is_file():
                 bad.append(i)
@@ -195,6 +205,8 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
                           file=sys.stderr)
                 path.unlink(missing_ok=True)
                 bad.append(i)
+            else:
+                verified[i] = table
         return bad
 
     todo = bad_chunks(notice=True)
@@ -268,9 +280,7 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
     if todo:
         raise ClusterError(f"chunks {todo[:5]} failed verification twice")
     prepare_root(root)
-    tables = [read_verified(chunk_path(chunks_dir, i, dg), dg, i, spec.chunk_runs(i))[0]
-              for i in range(spec.n_chunks)]
-    table = merge(tables, spec.n_runs)
+    table = merge([verified[i] for i in range(spec.n_chunks)], spec.n_runs)
     table_path = root / "results.parquet"
     write_atomic(table, table_path)
     summary = summarise_table(table, spec)
