@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6c0b7e59ad400faba240dd19cf3ce7210b09a51b5c56a2cad93f250bad702a5e
+// inputs:   sha256:5a5c3ec984b8dee47a8a8c157ba3ddce5cee1f4a0de8b40509fa00b607ce6171
 // content:  sha256:86f576a9729843a1ea0eed6cc4cf52d2e0ad0034db1c5e33a1b99fca8e0d44c3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:dcf82e000502678c3731118a500a65670e079b9550fc31b4f97146dff97c20ff
-# content:  sha256:8f18fc11ca02da2ffe89443550a0a2b8ed6179cc752851e94f8c7f2a3effea11
+# inputs:   sha256:81a06e3c50d991f557f7968eefe4b2fabfc69df06f438fecbf50dd8591213167
+# content:  sha256:6b6009261564caa15c2644cac5ff303208e92fd0d428ec9ab33d181306761beb
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "1738cd5b8deba4a502cee83fe89198c01811993f4b4b9b6dc549a27274643f17"
+MANIFEST_SHA256 = "b1cf3066e7cae242a638815cf74003a1b437ddfa5077932bc0a2cfb9bb313dfb"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:dcf82e000502678c3731118a500a65670e079b9550fc31b4f97146dff97c20ff
+// inputs:   sha256:81a06e3c50d991f557f7968eefe4b2fabfc69df06f438fecbf50dd8591213167
 // content:  sha256:d4004fd3b41a51e19abc6f3179659ccb76a5639afaabb64cd722a2102b2d980d
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

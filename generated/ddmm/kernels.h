@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:dcf82e000502678c3731118a500a65670e079b9550fc31b4f97146dff97c20ff
+// inputs:   sha256:81a06e3c50d991f557f7968eefe4b2fabfc69df06f438fecbf50dd8591213167
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

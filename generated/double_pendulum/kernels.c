@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e6dbeb9d1c0b94e36f9018b768486b33f944214b57e3964941dece568c03b4ae
+// inputs:   sha256:76ee9f96424a2fab3e9adc695b4bee65eaf59a723889a88d0f8074fe2cd5ef6f
 // content:  sha256:58e65dea72d3fd9854a1536f4d13d12f63f212ddce247a7cb46f5c58516b6577
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

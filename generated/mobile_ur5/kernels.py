@@ -2,7 +2,7 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f87b55b07520a41c80245656be9a40dbfbea5cfbb58de69ede15e9b9172677d8
+# inputs:   sha256:62becd7f9cee967cdf7ad9b2bf11de23ddbf137e44d819470819a1bd30f954e8
 # content:  sha256:48b743f1369b11f711db23fe24dd22382c8162ab4be6c81c13834e8cbb21b250
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 

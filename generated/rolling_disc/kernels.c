@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:dab5fd8b1345cba452d267d4a4c1a9aae3f200675562dde583f1a026a64c65c7
+// inputs:   sha256:85c01fe194d23bfeeaed554e5aa0852bc565b1de18f44d1dac6f829492abb9f9
 // content:  sha256:046a8f9e297fb7e1ceeeebe08a5b97618e52f1077d95505287d52163cbecc24d
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

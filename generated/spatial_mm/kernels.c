@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:599a1583e0fc0c56eb74cecd61ded1ad597802ebc0ccc13253d0b9b75a186d14
+// inputs:   sha256:7a14c3a57f0b59443d1dc32cc51b6e22291faf2761c1fb202673b18e309936e5
 // content:  sha256:a1f75cba44f6b0f753cd2e668fabc944825472fea2a31e36430df4a6a7d5ba38
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:599a1583e0fc0c56eb74cecd61ded1ad597802ebc0ccc13253d0b9b75a186d14
+// inputs:   sha256:7a14c3a57f0b59443d1dc32cc51b6e22291faf2761c1fb202673b18e309936e5
 // content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:47818f072ad338d580834f633922900faf8614c0b224db8ad2d1c882e03f655a
+# inputs:   sha256:9c0171fda5a40e6caf3c7b1e235b18371ec4709cd8f0f971b8617d9b22f040bc
 # content:  sha256:439a9279efc647eac0991285bf5e691afacdec04acf53dd655c8049abd660d95
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:13d6ad25248a99c6eda6318b52ad018861da7ecc3b14e429c0f4e2fac98d7e6a
+// inputs:   sha256:d69f3f9eeaa6b919665dbd3b62fff691a406735b731e46faaa4dd7117c7edfdf
 // content:  sha256:39303da790f49372717d46acdc505d1bd2856b3f022daa18b797196ba305b66b
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:13d6ad25248a99c6eda6318b52ad018861da7ecc3b14e429c0f4e2fac98d7e6a
+// inputs:   sha256:d69f3f9eeaa6b919665dbd3b62fff691a406735b731e46faaa4dd7117c7edfdf
 // content:  sha256:e3234ba444e9db31554eff6e556770ab57acbb54baf11beb746bfd797031486a
 /* UR5 arm (example-robot-data URDF): C99 kernels (declarations).
  *

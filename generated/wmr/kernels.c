@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7826e556595279e2cc5966ddc8f26c721a90e9251bc2ff1647c79582447d6939
-// content:  sha256:fbdd2b202031d3da39a720293dd6882e110bb510415e2620c00135a7d125e929
+// inputs:   sha256:b6a2a0e0f2fa34c4f456a9b9bd43d2e43604c5ba3487b928148a06a94c4a8a3d
+// content:  sha256:a06d89de0a8731f39465f4be000c8591d7549759c5f727e875da4ae76ffdaa3c
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -6732,8 +6732,11 @@ void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff
  * entry-major, the generated kernels (observables, <family>_law, RK4 of forward_dynamics)
  * called once per instant for the whole block -- the loops the compiler vectorizes across
  * the rows, with the same bits as the one-row call (same operations, no FMA contraction) --
- * and the tests taken lane by lane; a lane whose row stops takes the next row. Fewer rows
- * go one at a time (pf_run_one, the same code with one lane).
+ * and the tests taken lane by lane, after the instant's libm calls of every lane (atan2,
+ * hypot, cos and sin, kept in libm for the bits of the Python controller; one call after
+ * the other, so that the processor overlaps them); a lane whose row stops takes the next
+ * row. Fewer rows go one at a time (pf_run_one, the same code with one lane). Nothing is
+ * built for the records when none is kept (rec and last NULL: a sweep).
  * ------------------------------------------------------------------------------------- */
 enum {
     PF_M_segment = 0,
@@ -6921,7 +6924,7 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
     double btau[NTAU * L] = {0.0}, ob[NOB * L], obp[NOB * L], law[4][W * L];
     double m[PF_NF * L], sigma[L] = {0.0}, a1[L] = {0.0}, a2[L] = {0.0}, y1d[L] = {0.0};
     double mt[3 * L] = {0.0}, tg[4 * L] = {0.0};
-    double rho_d[L], rho_a[L], rho_t[L], cs[L], sn[L];  /* libm results, by lane */
+    double ang[L], rho_d[L], rho_a[L], rho_t[L], cs[L], sn[L];  /* libm results, by lane */
     const double *s[L];
     size_t row[L], next = i0, stopped = 0;
     long kk[L];
@@ -6990,37 +6993,20 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
         one_observables(bx, bx + NQ * L, bpc, ob);
         if (track && other)  /* the plant's observables, where its parameters differ */
             one_observables(bx, bx + NQ * L, bpp, obp);
-        for (ptrdiff_t l = 0; l < L; ++l) {
-            if (!act[l])
-                continue;
 #define PF_HALT(code) { stop[l] = (code); act[l] = 0; continue; }
 #define PF_M(f) m[PF_M_##f * L + l]
 #define PF_OB(j) ob[(j) * L + l]
-            const double *sl = s[l];
-            if (rec && (kk[l] % every) == 0 && nrec[row[l]] >= cap)
-                PF_HALT(PF_STOP_full)
-            const double px = PF_OB(8), py = PF_OB(8 + 1);
-            const int T = PF_M(temp) == 1.0;
-            sigma[l] = PF_M(sigma);
-            if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
-                const double s_new = pf_mod2pi(PF_M(ts) * (PF_M(t_angle)
-                                                - atan2(py - PF_M(ty), px - PF_M(tx))));
-                if (s_new <= sl[PF_S_hand_back] + PF_MARGIN || s_new - sigma[l] > PF_PI - PF_MARGIN)
-                    PF_HALT(PF_STOP_hand_back)
-                sigma[l] = s_new;
-            } else if (sl[PF_S_end_kind] != 0.0
-                       && pf_past_end(sl, px, py) >= -PF_MARGIN * (1.0 + sl[PF_S_end7])) {
-                PF_HALT(PF_STOP_segment)
-            }
-        }
-        /* the libm calls of the projections and of the heading's cosine and sine for the lanes
-           left, one lane after the other with nothing in between (independent calls: the
-           processor overlaps them); the same calls on the same operands as pf_project */
+        /* the instant's libm calls first, lane after lane with nothing in between (independent
+           calls: the processor overlaps them), the same calls on the same operands as
+           pf_project and the tests below: a temporary path's angle, the projections' hypot,
+           the heading's cosine and sine */
         for (ptrdiff_t l = 0; l < L; ++l) {
             if (!act[l])
                 continue;
             const double px = PF_OB(8), py = PF_OB(8 + 1);
             const int T = PF_M(temp) == 1.0;
+            if (T)
+                ang[l] = atan2(py - PF_M(ty), px - PF_M(tx));
             rho_d[l] = PF_M(dk) == 1.0 ? 0.0 : hypot(px - PF_M(da), py - PF_M(db));
             if (s[l][PF_S_mod] != 0.0) {
                 const double phi = PF_OB(0);
@@ -7036,8 +7022,20 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
             if (!act[l])
                 continue;
             const double *sl = s[l];
+            if (rec && (kk[l] % every) == 0 && nrec[row[l]] >= cap)
+                PF_HALT(PF_STOP_full)
             const double px = PF_OB(8), py = PF_OB(8 + 1);
             const int T = PF_M(temp) == 1.0;
+            sigma[l] = PF_M(sigma);
+            if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
+                const double s_new = pf_mod2pi(PF_M(ts) * (PF_M(t_angle) - ang[l]));
+                if (s_new <= sl[PF_S_hand_back] + PF_MARGIN || s_new - sigma[l] > PF_PI - PF_MARGIN)
+                    PF_HALT(PF_STOP_hand_back)
+                sigma[l] = s_new;
+            } else if (sl[PF_S_end_kind] != 0.0
+                       && pf_past_end(sl, px, py) >= -PF_MARGIN * (1.0 + sl[PF_S_end7])) {
+                PF_HALT(PF_STOP_segment)
+            }
             const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
             double xix, xiy;
             pf_project_rho(desired, px, py, rho_d[l], &y1d[l], &xix, &xiy);
@@ -7233,7 +7231,7 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
     double btau[NTAU * L] = {0.0}, ob[NOB * L], obp[NOB * L], law[4][W * L];
     double m[PF_NF * L], sigma[L] = {0.0}, a1[L] = {0.0}, a2[L] = {0.0}, y1d[L] = {0.0};
     double mt[3 * L] = {0.0}, tg[4 * L] = {0.0};
-    double rho_d[L], rho_a[L], rho_t[L], cs[L], sn[L];  /* libm results, by lane */
+    double ang[L], rho_d[L], rho_a[L], rho_t[L], cs[L], sn[L];  /* libm results, by lane */
     const double *s[L];
     size_t row[L], next = i0, stopped = 0;
     long kk[L];
@@ -7302,37 +7300,20 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
         block_observables(bx, bx + NQ * L, bpc, ob);
         if (track && other)  /* the plant's observables, where its parameters differ */
             block_observables(bx, bx + NQ * L, bpp, obp);
-        for (ptrdiff_t l = 0; l < L; ++l) {
-            if (!act[l])
-                continue;
 #define PF_HALT(code) { stop[l] = (code); act[l] = 0; continue; }
 #define PF_M(f) m[PF_M_##f * L + l]
 #define PF_OB(j) ob[(j) * L + l]
-            const double *sl = s[l];
-            if (rec && (kk[l] % every) == 0 && nrec[row[l]] >= cap)
-                PF_HALT(PF_STOP_full)
-            const double px = PF_OB(8), py = PF_OB(8 + 1);
-            const int T = PF_M(temp) == 1.0;
-            sigma[l] = PF_M(sigma);
-            if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
-                const double s_new = pf_mod2pi(PF_M(ts) * (PF_M(t_angle)
-                                                - atan2(py - PF_M(ty), px - PF_M(tx))));
-                if (s_new <= sl[PF_S_hand_back] + PF_MARGIN || s_new - sigma[l] > PF_PI - PF_MARGIN)
-                    PF_HALT(PF_STOP_hand_back)
-                sigma[l] = s_new;
-            } else if (sl[PF_S_end_kind] != 0.0
-                       && pf_past_end(sl, px, py) >= -PF_MARGIN * (1.0 + sl[PF_S_end7])) {
-                PF_HALT(PF_STOP_segment)
-            }
-        }
-        /* the libm calls of the projections and of the heading's cosine and sine for the lanes
-           left, one lane after the other with nothing in between (independent calls: the
-           processor overlaps them); the same calls on the same operands as pf_project */
+        /* the instant's libm calls first, lane after lane with nothing in between (independent
+           calls: the processor overlaps them), the same calls on the same operands as
+           pf_project and the tests below: a temporary path's angle, the projections' hypot,
+           the heading's cosine and sine */
         for (ptrdiff_t l = 0; l < L; ++l) {
             if (!act[l])
                 continue;
             const double px = PF_OB(8), py = PF_OB(8 + 1);
             const int T = PF_M(temp) == 1.0;
+            if (T)
+                ang[l] = atan2(py - PF_M(ty), px - PF_M(tx));
             rho_d[l] = PF_M(dk) == 1.0 ? 0.0 : hypot(px - PF_M(da), py - PF_M(db));
             if (s[l][PF_S_mod] != 0.0) {
                 const double phi = PF_OB(0);
@@ -7348,8 +7329,20 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
             if (!act[l])
                 continue;
             const double *sl = s[l];
+            if (rec && (kk[l] % every) == 0 && nrec[row[l]] >= cap)
+                PF_HALT(PF_STOP_full)
             const double px = PF_OB(8), py = PF_OB(8 + 1);
             const int T = PF_M(temp) == 1.0;
+            sigma[l] = PF_M(sigma);
+            if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
+                const double s_new = pf_mod2pi(PF_M(ts) * (PF_M(t_angle) - ang[l]));
+                if (s_new <= sl[PF_S_hand_back] + PF_MARGIN || s_new - sigma[l] > PF_PI - PF_MARGIN)
+                    PF_HALT(PF_STOP_hand_back)
+                sigma[l] = s_new;
+            } else if (sl[PF_S_end_kind] != 0.0
+                       && pf_past_end(sl, px, py) >= -PF_MARGIN * (1.0 + sl[PF_S_end7])) {
+                PF_HALT(PF_STOP_segment)
+            }
             const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
             double xix, xiy;
             pf_project_rho(desired, px, py, rho_d[l], &y1d[l], &xix, &xiy);

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7826e556595279e2cc5966ddc8f26c721a90e9251bc2ff1647c79582447d6939
+// inputs:   sha256:b6a2a0e0f2fa34c4f456a9b9bd43d2e43604c5ba3487b928148a06a94c4a8a3d
 // content:  sha256:b44d69044f18b8401166b3346b9dbcfd082780f3da040c42a618278260852b6e
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:7826e556595279e2cc5966ddc8f26c721a90e9251bc2ff1647c79582447d6939
+# inputs:   sha256:b6a2a0e0f2fa34c4f456a9b9bd43d2e43604c5ba3487b928148a06a94c4a8a3d
 # content:  sha256:ae1f5a044f30487862533d5c95d672c849f4306e3cc9a984990f110ccd4d1ccb
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 

@@ -219,9 +219,22 @@ class SweepSpec:
         return list(range(index * self.chunk, min(self.n_runs, (index + 1) * self.chunk)))
 
 
+def _copy_tree(value: Any) -> Any:
+    """A copy of a scenario tree: new tables and arrays, the (immutable) TOML scalars shared,
+    anything else deep-copied (a chunk copies its scenario once per run: deepcopy's memo
+    bookkeeping was a third of that)."""
+    if isinstance(value, dict):
+        return {k: _copy_tree(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_copy_tree(v) for v in value]
+    if value is None or isinstance(value, str | int | float):
+        return value
+    return copy.deepcopy(value)
+
+
 def apply_values(scenario: dict[str, Any], values: dict[str, Any]) -> dict[str, Any]:
     """A copy of ``scenario`` with a run's axis values set."""
-    sc = copy.deepcopy(scenario)
+    sc = _copy_tree(scenario)
     ctl = sc.setdefault("controller", {})
     for name, v in values.items():
         if name == "controller":
