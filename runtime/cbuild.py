@@ -90,6 +90,14 @@ def _compile_args() -> list[str]:
     return ["/O2"] if os.name == "nt" else list(CFLAGS)
 
 
+def _libraries() -> list[str]:
+    """libm linked explicitly (not MSVC: part of its C runtime). Unlinked, the extension's
+    libm calls resolve at load time to the oldest symbol versions, on glibc >= 2.35 the
+    SVID-compatible wrapper of hypot around the same function (same results, one more call
+    per hypot: ~2 % of a path-following sweep)."""
+    return [] if os.name == "nt" else ["m"]
+
+
 #: Start of the reason :func:`build` gives when there is no C compiler at all.
 NO_COMPILER = "C build failed (no C compiler"
 
@@ -188,6 +196,7 @@ def build(model_dir: Path, force: bool = False, target: Path | None = None,
         sources=[str(model_dir / "kernels.c")],
         include_dirs=[str(model_dir)],
         extra_compile_args=_compile_args(),
+        libraries=_libraries(),
     )
     with tempfile.TemporaryDirectory(prefix=f"nhgen-cbuild-{name}-") as tmp:
         log = Path(tmp) / "build.log"
