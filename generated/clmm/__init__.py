@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f7dba9672a0cbe32472a54eeb89f74a8a9794b7f76e90ea57c11255fde4aae39
-# content:  sha256:d7837db256f3671843744fbedd24d00808bf931d7c0903f0330d0e2b23a9ddcb
+# inputs:   sha256:5a5c3ec984b8dee47a8a8c157ba3ddce5cee1f4a0de8b40509fa00b607ce6171
+# content:  sha256:9f6948b16e7fd8471180c953adac4d4dd1efeedee19e2d888bf326b4af8c80cf
 r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "1345143b6ba6fa4ca845152d4ad77dce41b2ff6ac1220416ca137810f0809d1a"
+MANIFEST_SHA256 = "f12cccf9479cb50fbf10266214f0bce879cd4ba0a79580cac6a5673bb0f22b59"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:5ce5152d6443823a7f960c94de15348d4da3892c0ac4ac8737833f904d455afb
-# content:  sha256:9ac5dce7fffae58168a5a951b8387d123b0b33fa53f423479f643def7d886ab9
+# inputs:   sha256:9c0171fda5a40e6caf3c7b1e235b18371ec4709cd8f0f971b8617d9b22f040bc
+# content:  sha256:177543938fc598eb9c8fbe29896655b2dffa6e1aae7760d35a7fe23860b5f440
 r"""Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "09d77d5d7291bc0862adbd3be339f8b0bfa22c6e47f8bbb54cc208e3238d7cc1"
+MANIFEST_SHA256 = "9ad15f85782c176227ee700d46a523140fc8c5751197b963a505c0e44cdaacc2"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
