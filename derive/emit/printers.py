@@ -47,6 +47,16 @@ class MathKernelPrinter(NumpyKernelPrinter):
             code = code.replace(old + "(", new + "(")
         return code.replace("np.", "math.")
 
+    def _print_Pow(self, expr, rational=False):
+        # a square of a name as one product, in parentheses as the C kernels print it: a float
+        # ** is a libm pow call, several times a multiplication, and x*x is what NumPy's
+        # x**2 (np.square) and the C kernels' (x*x) compute
+        base, exp = expr.as_base_exp()
+        if base.is_Symbol and exp in (2, -2):
+            x = self._print(base)
+            return f"({x}*{x})" if exp > 0 else f"1/({x}*{x})"
+        return super()._print_Pow(expr, rational)
+
     def _print_sign(self, expr):
         return f"_sign({self._print(expr.args[0])})"
 

@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:44d78d340aaa57810903c7b1ef9e5755e22c9086ab5cfc4f85598d4961482408
-# content:  sha256:29decf505906b649acaeba078f62739b8104a4e4c01e28bdb0e9f2757df138c5
+# inputs:   sha256:8b28c0b0d19419ee13fecaab77ce8098db55120d996c574e4477b16caa12faa1
+# content:  sha256:d292d0283f94b08fa6137ad7d9b71c04398567b4d5570a810ff724d67e8cb230
 r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "812f1a31249863f625130516297c090393d877e67bb14002648dfecca96d6e34"
+MANIFEST_SHA256 = "c943d36df5c44db2e01d10fe2c60cc2882934fedda0ab51714c744be21a0b151"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

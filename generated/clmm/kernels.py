@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:44d78d340aaa57810903c7b1ef9e5755e22c9086ab5cfc4f85598d4961482408
-# content:  sha256:c224d25b88fe2703a8de0b2af80ea59c295d7d50a92fd9d0f21e05732a3be1a5
+# inputs:   sha256:8b28c0b0d19419ee13fecaab77ce8098db55120d996c574e4477b16caa12faa1
+# content:  sha256:2aad4e983f67059c246a60b7f2971390b2187c73d2aed427d653da30b242f72f
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -28,6 +28,10 @@ FAMILIES = {
     "task": {"outputs": ["x_F", "y_F", "x_E", "y_E"], "constants": [], "output_entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"]},
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -96,12 +100,12 @@ def _mass_matrix_constants(_p):
     _k0 = -_tmp1 * m0
     _k1 = _tmp1 * m0
     _k2 = _tmp6 * lc2
-    _tmp16 = J2 + lc2**2*m2
-    _k3 = l1 ** 2 * m2
-    _k4 = lc1 ** 2 * m1
-    _k5 = d0 ** 2 * m0
+    _tmp16 = J2 + (lc2*lc2)*m2
+    _k3 = l1 * l1 * m2
+    _k4 = lc1 * lc1 * m1
+    _k5 = d0 * d0 * m0
     _k6 = 2 * d0 * l * m0
-    _k7 = l ** 2 * m0
+    _k7 = l * l * m0
     return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7,)
 
 
@@ -167,15 +171,15 @@ def mass_matrix(q, p):
     Returns shape (..., 5, 5). Operations after CSE: 57.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
-        return np.array(_res, dtype=float).reshape((5, 5))
+        return _array(_res, _float).reshape((5, 5))
     return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
 
 
@@ -204,17 +208,17 @@ def _bias_single(_q, _qd, _p):
     if _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
     _tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1, = _c[1]
-    _tmp0 = th2_dot**2
+    _tmp0 = (th2_dot*th2_dot)
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
     _tmp4 = _tmp3*math.cos(_tmp2)
     _tmp5 = 2*phi_dot
     _tmp6 = _tmp4*th2_dot
     _tmp7 = 2*th1_dot
-    _tmp8 = th1_dot**2
+    _tmp8 = (th1_dot*th1_dot)
     _tmp11 = _tmp10*math.cos(_tmp1) + _tmp4
     _tmp12 = _tmp5*th1_dot
-    _tmp13 = phi_dot**2
+    _tmp13 = (phi_dot*phi_dot)
     _tmp15 = _tmp3*math.sin(_tmp2)
     _tmp16 = _tmp15*th2_dot
     _tmp17 = _tmp10*math.sin(_tmp1) + _tmp15
@@ -263,16 +267,16 @@ def bias(q, qd, p):
     Returns shape (..., 5). Operations after CSE: 66.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (5,))
 
 
@@ -317,15 +321,15 @@ def input_matrix(q, p):
     Returns shape (..., 5, 4). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
-        return np.array(_res, dtype=float).reshape((5, 4))
+        return _array(_res, _float).reshape((5, 4))
     return _batched(_input_matrix_rows, (_q, _p,), (5, 4))
 
 
@@ -353,15 +357,15 @@ def constraint_matrix(q, p):
     Returns shape (..., 1, 5). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (1, 5))[0]
-        return np.array(_res, dtype=float).reshape((1, 5))
+        return _array(_res, _float).reshape((1, 5))
     return _batched(_constraint_matrix_rows, (_q, _p,), (1, 5))
 
 
@@ -389,16 +393,16 @@ def constraint_residual(q, qd, p):
     Returns shape (..., 1). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (1,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (1,))
 
 
@@ -448,15 +452,15 @@ def null_space(q, p):
     Returns shape (..., 5, 4). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
-        return np.array(_res, dtype=float).reshape((5, 4))
+        return _array(_res, _float).reshape((5, 4))
     return _batched(_null_space_rows, (_q, _p,), (5, 4))
 
 
@@ -469,10 +473,10 @@ def _reduced_mass_matrix_constants(_p):
     _tmp5 = l1*m2
     _tmp6 = _tmp5 + lc1*m1
     _k0 = -_tmp1
-    _tmp11 = 1/l**2
-    _tmp12 = lc1**2*m1
-    _tmp13 = l1**2*m2
-    _tmp14 = lc2**2*m2
+    _tmp11 = 1/(l*l)
+    _tmp12 = (lc1*lc1)*m1
+    _tmp13 = (l1*l1)*m2
+    _tmp14 = (lc2*lc2)*m2
     _tmp16 = 2*_tmp1
     _k1 = _tmp5 * lc2
     _tmp20 = J2 + _tmp14
@@ -481,7 +485,7 @@ def _reduced_mass_matrix_constants(_p):
     _k3 = _tmp1 * _tmp20
     _out_0_0 = _tmp0 + m0
     _k4 = J0 * _tmp11 + J1 * _tmp11 + J2 * _tmp11 + _tmp0 + _tmp11 * _tmp12 + _tmp11 * _tmp13 + _tmp11 * _tmp14
-    _k5 = _tmp11 * d0 ** 2 * m0
+    _k5 = _tmp11 * (d0 * d0) * m0
     return (_tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp20, _tmp21, _k2, _k3, _out_0_0, _k4, _k5,)
 
 
@@ -556,15 +560,15 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 4, 4). Operations after CSE: 73.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (4, 4))
 
 
@@ -592,7 +596,7 @@ def _reduced_bias_single(_q, _eta, _p):
     if _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
     _tmp3, _tmp7, _tmp11, _tmp12, _k0, = _c[1]
-    _tmp0 = th2_dot**2
+    _tmp0 = (th2_dot*th2_dot)
     _tmp1 = th1 + th2
     _tmp2 = math.cos(_tmp1)
     _tmp4 = _tmp2*_tmp3
@@ -600,13 +604,13 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp6 = _tmp5*th2_dot
     _tmp8 = _tmp4*_tmp7
     _tmp9 = 2*th2_dot
-    _tmp10 = th1_dot**2
+    _tmp10 = (th1_dot*th1_dot)
     _tmp13 = _tmp12*math.cos(th1)
     _tmp14 = _tmp13 + _tmp4
     _tmp15 = _tmp7*u2
     _tmp16 = _tmp15*_tmp5
     _tmp17 = _tmp13 * _tmp7 + _k0 + _tmp8 + m1 + m2
-    _tmp18 = u2**2
+    _tmp18 = (u2*u2)
     _tmp19 = _tmp18*_tmp7
     _tmp20 = math.sin(_tmp1)
     _tmp21 = math.sin(th2)
@@ -671,16 +675,16 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 89.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (4,))
 
 
@@ -689,17 +693,17 @@ def _kinetic_energy_constants(_p):
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
     _tmp2 = lc2*m2
-    _tmp4 = lc2**2*m2
+    _tmp4 = (lc2*lc2)*m2
     _tmp5 = J2 + _tmp4
     _tmp6 = l1*m2
     _k0 = _tmp6 * lc2
     _tmp8 = _tmp6 + lc1*m1
     _tmp10 = 1/l
-    _tmp12 = lc1**2*m1
-    _tmp13 = l1**2*m2
+    _tmp12 = (lc1*lc1)*m1
+    _tmp13 = (l1*l1)*m2
     _tmp14 = J1 + _tmp12 + _tmp13 + _tmp5
     _tmp17 = 2*_tmp10
-    _tmp18 = 1/l**2
+    _tmp18 = 1/(l*l)
     _k1 = -_tmp10
     _k2 = 1 / 2 * _tmp5
     _k3 = _tmp10 * _tmp14
@@ -709,7 +713,7 @@ def _kinetic_energy_constants(_p):
     _k7 = _tmp12 * _tmp18
     _k8 = _tmp13 * _tmp18
     _k9 = _tmp18 * _tmp4
-    _k10 = _tmp18 * d0 ** 2 * m0
+    _k10 = _tmp18 * (d0 * d0) * m0
     return (_tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10,)
 
 
@@ -733,7 +737,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp11 = 2*_tmp7
     _tmp15 = _tmp2*math.cos(_tmp1)
     _tmp16 = _tmp8*math.cos(th1)
-    _out_0_0 = _k1 * _tmp9 * u2 - _tmp3 * th2_dot * u1 + _k2 * th2_dot ** 2 - _tmp9 * th1_dot + 1 / 2 * th1_dot ** 2 * (_tmp11 + _tmp14) + th1_dot * th2_dot * (_tmp5 + _tmp7) + th1_dot * u2 * (_k3 + _tmp15 + _tmp16 + _tmp17 * _tmp7) + th2_dot * u2 * (_k4 + _tmp10 * _tmp7 + _tmp15) + 1 / 2 * u1 ** 2 * _k5 + 1 / 2 * u2 ** 2 * (_k6 + _tmp11 * _tmp18 + _k7 + _k8 + _tmp15 * _tmp17 + _tmp16 * _tmp17 + _k9 + _k10)
+    _out_0_0 = _k1 * _tmp9 * u2 - _tmp3 * th2_dot * u1 + _k2 * (th2_dot * th2_dot) - _tmp9 * th1_dot + 1 / 2 * (th1_dot * th1_dot) * (_tmp11 + _tmp14) + th1_dot * th2_dot * (_tmp5 + _tmp7) + th1_dot * u2 * (_k3 + _tmp15 + _tmp16 + _tmp17 * _tmp7) + th2_dot * u2 * (_k4 + _tmp10 * _tmp7 + _tmp15) + 1 / 2 * (u1 * u1) * _k5 + 1 / 2 * (u2 * u2) * (_k6 + _tmp11 * _tmp18 + _k7 + _k8 + _tmp15 * _tmp17 + _tmp16 * _tmp17 + _k9 + _k10)
     return [_out_0_0]
 
 
@@ -771,16 +775,16 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 100.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
@@ -792,10 +796,10 @@ def _forward_dynamics_constants(_p):
     _tmp7 = lc2*m2
     _tmp9 = l1*m2
     _tmp10 = _tmp9 + lc1*m1
-    _tmp16 = 1/l**2
-    _tmp17 = lc1**2*m1
-    _tmp18 = l1**2*m2
-    _tmp19 = lc2**2*m2
+    _tmp16 = 1/(l*l)
+    _tmp17 = (lc1*lc1)*m1
+    _tmp18 = (l1*l1)*m2
+    _tmp19 = (lc2*lc2)*m2
     _tmp25 = _tmp9*lc2
     _tmp28 = J2 + _tmp19
     _tmp29 = J1 + _tmp17 + _tmp18 + _tmp28
@@ -804,7 +808,7 @@ def _forward_dynamics_constants(_p):
     _k2 = _tmp2 * d0 * m0
     _Mr_0_0 = _tmp4 + m0
     _k3 = J0 * _tmp16 + J1 * _tmp16 + J2 * _tmp16 + _tmp16 * _tmp17 + _tmp16 * _tmp18 + _tmp16 * _tmp19
-    _k4 = _tmp16 * d0 ** 2 * m0
+    _k4 = _tmp16 * (d0 * d0) * m0
     _id0 = 1/_Mr_0_0
     return (_tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _k0, _k1, _k2, _Mr_0_0, _k3, _k4, _id0,)
 
@@ -845,14 +849,14 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp32 = _k0 + 2 * _tmp30 + _tmp31
     _tmp33 = _k1 + _tmp23 + _tmp30
     _tmp34 = _tmp26 + _tmp28
-    _tmp35 = th2_dot**2
+    _tmp35 = (th2_dot*th2_dot)
     _tmp36 = 2*th1_dot
     _tmp37 = _tmp36*th2_dot
     _tmp38 = 2*_tmp3*th2_dot
-    _tmp39 = th1_dot**2
+    _tmp39 = (th1_dot*th1_dot)
     _tmp40 = _tmp3*_tmp36
     _tmp41 = _k2 + _tmp21 + _tmp24 + _tmp4
-    _tmp42 = u2**2
+    _tmp42 = (u2*u2)
     _tmp43 = _tmp2*_tmp42
     _tmp44 = math.sin(th2)
     _tmp45 = _tmp44*l1
@@ -1001,17 +1005,17 @@ def forward_dynamics(q, eta, tau, p):
     Returns shape (..., 9). Operations after CSE: 149.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (9,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (9,))
 
 
@@ -1024,10 +1028,10 @@ def _linearizing_torque_constants(_p):
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
     _k0 = -_tmp1
-    _tmp13 = 1/l**2
-    _tmp14 = lc1**2*m1
-    _tmp15 = l1**2*m2
-    _tmp16 = lc2**2*m2
+    _tmp13 = 1/(l*l)
+    _tmp14 = (lc1*lc1)*m1
+    _tmp15 = (l1*l1)*m2
+    _tmp16 = (lc2*lc2)*m2
     _tmp23 = _tmp6*lc2
     _tmp26 = J2 + _tmp16
     _tmp27 = J1 + _tmp14 + _tmp15 + _tmp26
@@ -1036,7 +1040,7 @@ def _linearizing_torque_constants(_p):
     _k3 = _tmp0 + _tmp1 * d0 * m0
     _Mr_0_0 = _tmp0 + m0
     _k4 = J0 * _tmp13 + J1 * _tmp13 + J2 * _tmp13 + _tmp0 + _tmp13 * _tmp14 + _tmp13 * _tmp15 + _tmp13 * _tmp16
-    _k5 = _tmp13 * d0 ** 2 * m0
+    _k5 = _tmp13 * (d0 * d0) * m0
     return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, _k5,)
 
 
@@ -1074,14 +1078,14 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp30 = _k1 + 2 * _tmp28 + _tmp29
     _tmp31 = _k2 + _tmp20 + _tmp28
     _tmp32 = _tmp24 + _tmp26
-    _tmp33 = th2_dot**2
+    _tmp33 = (th2_dot*th2_dot)
     _tmp34 = 2*th1_dot
     _tmp35 = _tmp34*th2_dot
-    _tmp36 = th1_dot**2
+    _tmp36 = (th1_dot*th1_dot)
     _tmp37 = _tmp1*u2
     _tmp38 = _tmp34*_tmp37
     _tmp39 = _k3 + _tmp18 + _tmp21
-    _tmp40 = u2**2
+    _tmp40 = (u2*u2)
     _tmp41 = _tmp1*_tmp40
     _tmp42 = math.sin(th2)
     _tmp43 = _tmp42*l1
@@ -1185,17 +1189,17 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 4). Operations after CSE: 143.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (4,))
 
 
@@ -1232,7 +1236,7 @@ def _observables_single(_q, _eta, _p):
     _out_10_0 = _tmp4 + l2*math.cos(_tmp6)
     _out_11_0 = _tmp5 + l2*math.sin(_tmp6)
     _out_13_0 = u2/l
-    _out_15_0 = math.sqrt(u1**2 + u2**2)/r
+    _out_15_0 = math.sqrt((u1*u1) + (u2*u2))/r
     _out_16_0 = math.atan2(u2, u1)
     return [phi, l, _out_2_0, _out_3_0, _out_4_0, _out_5_0, x_F, y_F, _tmp4, _tmp5, _out_10_0, _out_11_0, u1, _out_13_0, r, _out_15_0, _out_16_0, x_F, y_F]
 
@@ -1267,16 +1271,16 @@ def observables(q, eta, p):
     Returns shape (..., 19). Operations after CSE: 33.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (19,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (19,))
 
 
@@ -1308,16 +1312,16 @@ def platform_output(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
 
 
@@ -1345,16 +1349,16 @@ def platform_decoupling(q, eta, p):
     Returns shape (..., 2, 2). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
@@ -1381,7 +1385,7 @@ def _platform_drift_single(_q, _eta, _p):
     _tmp0 = math.sin(phi)
     _tmp2 = _tmp1*u1*u2
     _tmp3 = math.cos(phi)
-    _tmp4 = _tmp1*u2**2
+    _tmp4 = _tmp1*(u2*u2)
     _out_0_0 = -_tmp0*_tmp2 - _tmp3*_tmp4
     _out_1_0 = -_tmp0*_tmp4 + _tmp2*_tmp3
     return [_out_0_0, _out_1_0]
@@ -1408,16 +1412,16 @@ def platform_drift(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 14.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
 
 
@@ -1452,16 +1456,16 @@ def platform_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -1521,16 +1525,16 @@ def task_output(q, eta, p):
     Returns shape (..., 8). Operations after CSE: 35.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (8,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_output_rows, (_q, _eta, _p,), (8,))
 
 
@@ -1598,16 +1602,16 @@ def task_decoupling(q, eta, p):
     Returns shape (..., 4, 4). Operations after CSE: 27.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_task_decoupling_rows, (_q, _eta, _p,), (4, 4))
 
 
@@ -1615,7 +1619,7 @@ def _task_drift_constants(_p):
     """The terms of task_drift that read the parameters alone."""
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _tmp1 = 1/l
-    _k0 = l ** 2
+    _k0 = l * l
     return (_tmp1, _k0,)
 
 
@@ -1636,16 +1640,16 @@ def _task_drift_single(_q, _eta, _p):
     _tmp2 = _tmp1*u2
     _tmp3 = _tmp2*u1
     _tmp4 = math.cos(phi)
-    _tmp5 = u2**2
+    _tmp5 = (u2*u2)
     _tmp6 = _tmp1*_tmp5
     _tmp7 = _tmp0*_tmp3 + _tmp4*_tmp6
     _tmp8 = _tmp0*_tmp6
     _tmp9 = phi + th1
     _tmp10 = 2*th1_dot
-    _tmp11 = _tmp10 * _tmp2 + _tmp5 / _k0 + th1_dot ** 2
+    _tmp11 = _tmp10 * _tmp2 + _tmp5 / _k0 + th1_dot * th1_dot
     _tmp12 = _tmp11*l1
     _tmp13 = _tmp9 + th2
-    _tmp14 = l2*(_tmp10*th2_dot + _tmp11 + 2*_tmp2*th2_dot + th2_dot**2)
+    _tmp14 = l2*(_tmp10*th2_dot + _tmp11 + 2*_tmp2*th2_dot + (th2_dot*th2_dot))
     _out_0_0 = -_tmp7
     _out_1_0 = _tmp3*_tmp4 - _tmp8
     _out_2_0 = -_tmp12*math.cos(_tmp9) - _tmp14*math.cos(_tmp13) - _tmp7
@@ -1686,16 +1690,16 @@ def task_drift(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 49.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_drift_rows, (_q, _eta, _p,), (4,))
 
 
@@ -1736,16 +1740,16 @@ def task_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -1771,16 +1775,16 @@ def task_det_factors(q, eta, p):
     Returns shape (..., 3). Operations after CSE: 1.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_det_factors_rows, (_q, _eta, _p,), (3,))
 
 
@@ -1804,16 +1808,16 @@ def task_det_factors_D_q(q, eta, p):
     Returns shape (..., 3, 5). Operations after CSE: 1.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 5))[0]
-        return np.array(_res, dtype=float).reshape((3, 5))
+        return _array(_res, _float).reshape((3, 5))
     return _batched(_task_det_factors_D_q_rows, (_q, _eta, _p,), (3, 5))
 
 
@@ -1821,15 +1825,15 @@ def _task_linearizing_torque_constants(_p):
     """The terms of task_linearizing_torque that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _p
     _tmp2 = 1/l
-    _tmp16 = 1/l**2
+    _tmp16 = 1/(l*l)
     _tmp24 = m1 + m2
     _tmp27 = lc2*m2
     _tmp29 = l1*m2
     _tmp30 = _tmp29 + lc1*m1
     _k0 = -_tmp2
-    _tmp36 = lc1**2*m1
-    _tmp37 = l1**2*m2
-    _tmp38 = lc2**2*m2
+    _tmp36 = (lc1*lc1)*m1
+    _tmp37 = (l1*l1)*m2
+    _tmp38 = (lc2*lc2)*m2
     _tmp44 = _tmp29*lc2
     _tmp47 = J2 + _tmp38
     _tmp48 = J1 + _tmp36 + _tmp37 + _tmp47
@@ -1838,7 +1842,7 @@ def _task_linearizing_torque_constants(_p):
     _k3 = _tmp2 * d0 * m0 + _tmp24
     _Mr_0_0 = _tmp24 + m0
     _k4 = J0 * _tmp16 + J1 * _tmp16 + J2 * _tmp16 + _tmp16 * _tmp36 + _tmp16 * _tmp37 + _tmp16 * _tmp38
-    _k5 = _tmp16 * d0 ** 2 * m0
+    _k5 = _tmp16 * (d0 * d0) * m0
     _s19 = 0*0
     return (_tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, _s19,)
 
@@ -1866,15 +1870,15 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp8 = l2*math.cos(_tmp5)
     _tmp9 = _tmp2*u2
     _tmp10 = _tmp9*u1
-    _tmp11 = u2**2
+    _tmp11 = (u2*u2)
     _tmp12 = _tmp11*_tmp2
     _tmp13 = _tmp0*_tmp12 + _tmp1*_tmp10
     _tmp14 = _tmp1*_tmp12
-    _tmp15 = th1_dot**2
+    _tmp15 = (th1_dot*th1_dot)
     _tmp17 = 2*th1_dot
     _tmp18 = _tmp17*_tmp9
     _tmp19 = _tmp11*_tmp16 + _tmp15 + _tmp18
-    _tmp20 = th2_dot**2
+    _tmp20 = (th2_dot*th2_dot)
     _tmp21 = _tmp17*th2_dot
     _tmp22 = 2*_tmp9*th2_dot
     _tmp23 = _tmp19 + _tmp20 + _tmp21 + _tmp22
@@ -2107,17 +2111,17 @@ def task_linearizing_torque(q, eta, v, p):
     Returns shape (..., 4). Operations after CSE: 194.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (4,))
 
 

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:a2ddedb4dba3d956c3ba372cec71a42aabe24124eb09b91aafee6d391e08dd3b
+// inputs:   sha256:15fc5ff6fa3fc7a8f67f5426e8eadda7dcd52007f550325f6bcde4f271120dcd
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

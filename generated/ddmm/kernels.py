@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a2ddedb4dba3d956c3ba372cec71a42aabe24124eb09b91aafee6d391e08dd3b
-# content:  sha256:bfb34e928bc5b982841a82704209871167f541a1bdd606cd36de5c15e1402737
+# inputs:   sha256:15fc5ff6fa3fc7a8f67f5426e8eadda7dcd52007f550325f6bcde4f271120dcd
+# content:  sha256:1dd9c1a04bc4b0812c549e0dca0af15411fd72ae9635ddc001feab8a6f1ec833
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -28,6 +28,10 @@ FAMILIES = {
     "task": {"outputs": ["x_F", "y_F", "x_E", "y_E"], "constants": [], "output_entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"]},
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -100,12 +104,12 @@ def _mass_matrix_constants(_p):
     _k0 = -_tmp1 * m0
     _k1 = _tmp1 * m0
     _k2 = _tmp6 * lc2
-    _tmp16 = J2 + lc2**2*m2
-    _k3 = l1 ** 2 * m2
-    _k4 = lc1 ** 2 * m1
-    _k5 = d0 ** 2 * m0
+    _tmp16 = J2 + (lc2*lc2)*m2
+    _k3 = l1 * l1 * m2
+    _k4 = lc1 * lc1 * m1
+    _k5 = d0 * d0 * m0
     _k6 = 2 * d0 * l * m0
-    _k7 = l ** 2 * m0
+    _k7 = l * l * m0
     return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7,)
 
 
@@ -171,15 +175,15 @@ def mass_matrix(q, p):
     Returns shape (..., 5, 5). Operations after CSE: 57.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
-        return np.array(_res, dtype=float).reshape((5, 5))
+        return _array(_res, _float).reshape((5, 5))
     return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
 
 
@@ -208,17 +212,17 @@ def _bias_single(_q, _qd, _p):
     if _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
     _tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1, = _c[1]
-    _tmp0 = th2_dot**2
+    _tmp0 = (th2_dot*th2_dot)
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
     _tmp4 = _tmp3*math.cos(_tmp2)
     _tmp5 = 2*phi_dot
     _tmp6 = _tmp4*th2_dot
     _tmp7 = 2*th1_dot
-    _tmp8 = th1_dot**2
+    _tmp8 = (th1_dot*th1_dot)
     _tmp11 = _tmp10*math.cos(_tmp1) + _tmp4
     _tmp12 = _tmp5*th1_dot
-    _tmp13 = phi_dot**2
+    _tmp13 = (phi_dot*phi_dot)
     _tmp15 = _tmp3*math.sin(_tmp2)
     _tmp16 = _tmp15*th2_dot
     _tmp17 = _tmp10*math.sin(_tmp1) + _tmp15
@@ -267,16 +271,16 @@ def bias(q, qd, p):
     Returns shape (..., 5). Operations after CSE: 66.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (5,))
 
 
@@ -328,15 +332,15 @@ def input_matrix(q, p):
     Returns shape (..., 5, 4). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
-        return np.array(_res, dtype=float).reshape((5, 4))
+        return _array(_res, _float).reshape((5, 4))
     return _batched(_input_matrix_rows, (_q, _p,), (5, 4))
 
 
@@ -364,15 +368,15 @@ def constraint_matrix(q, p):
     Returns shape (..., 1, 5). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (1, 5))[0]
-        return np.array(_res, dtype=float).reshape((1, 5))
+        return _array(_res, _float).reshape((1, 5))
     return _batched(_constraint_matrix_rows, (_q, _p,), (1, 5))
 
 
@@ -400,16 +404,16 @@ def constraint_residual(q, qd, p):
     Returns shape (..., 1). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (1,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (1,))
 
 
@@ -479,15 +483,15 @@ def null_space(q, p):
     Returns shape (..., 5, 4). Operations after CSE: 14.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
-        return np.array(_res, dtype=float).reshape((5, 4))
+        return _array(_res, _float).reshape((5, 4))
     return _batched(_null_space_rows, (_q, _p,), (5, 4))
 
 
@@ -496,16 +500,16 @@ def _reduced_mass_matrix_constants(_p):
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = l1*m2
     _tmp1 = _tmp0 + lc1*m1
-    _tmp3 = r**2
+    _tmp3 = (r*r)
     _tmp4 = 1/b
     _tmp5 = _tmp3*_tmp4
     _tmp8 = lc2*m2
-    _tmp11 = 1/b**2
-    _tmp12 = _tmp11*l**2
-    _tmp13 = lc1**2*m1
-    _tmp14 = l1**2*m2
-    _tmp15 = lc2**2*m2
-    _tmp16 = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp15 + _tmp11*d0**2*m0 + _tmp12*m1 + _tmp12*m2
+    _tmp11 = 1/(b*b)
+    _tmp12 = _tmp11*(l*l)
+    _tmp13 = (lc1*lc1)*m1
+    _tmp14 = (l1*l1)*m2
+    _tmp15 = (lc2*lc2)*m2
+    _tmp16 = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp15 + _tmp11*(d0*d0)*m0 + _tmp12*m1 + _tmp12*m2
     _tmp18 = _tmp11*_tmp3
     _tmp19 = 2*_tmp18*l
     _k0 = _tmp0 * lc2
@@ -622,15 +626,15 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 4, 4). Operations after CSE: 109.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (4, 4))
 
 
@@ -641,8 +645,8 @@ def _reduced_bias_constants(_p):
     _tmp5 = 2*_tmp4
     _tmp11 = lc2*m2
     _tmp16 = _tmp4*r
-    _tmp19 = r**2
-    _tmp20 = 1/b**2
+    _tmp19 = (r*r)
+    _tmp20 = 1/(b*b)
     _tmp21 = l*m2
     _tmp22 = l1*m2
     _tmp23 = _tmp22 + lc1*m1
@@ -681,7 +685,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp10 = -_tmp1 + _tmp9
     _tmp12 = _tmp10*_tmp11
     _tmp13 = th1_dot*th2_dot
-    _tmp14 = th2_dot**2
+    _tmp14 = (th2_dot*th2_dot)
     _tmp15 = (1/2)*_tmp14
     _tmp17 = _tmp16*th2_dot
     _tmp18 = _tmp17*theta_r_dot
@@ -690,18 +694,18 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp26 = _tmp20*_tmp25
     _tmp27 = _tmp19*_tmp26
     _tmp28 = theta_l_dot*theta_r_dot
-    _tmp29 = theta_r_dot**2
+    _tmp29 = (theta_r_dot*theta_r_dot)
     _tmp30 = _tmp19*_tmp29
     _tmp31 = math.sin(th1)
     _tmp32 = -2 * _tmp2 * _tmp4 * l * lc2 * m2 - _k2 * _tmp31 * _tmp4 * l + _tmp24
     _tmp33 = -_tmp32
-    _tmp34 = th1_dot**2
+    _tmp34 = (th1_dot*th1_dot)
     _tmp35 = (1/2)*_tmp34
     _tmp36 = _tmp16*th1_dot
     _tmp37 = _tmp36*theta_r_dot
     _tmp38 = _tmp1 + _tmp9
     _tmp39 = _tmp11*_tmp38
-    _tmp40 = theta_l_dot**2
+    _tmp40 = (theta_l_dot*theta_l_dot)
     _tmp41 = _tmp23*_tmp31
     _tmp42 = _tmp2*_tmp21*_tmp5*lc2 + _tmp24 + _tmp41*_tmp5*l
     _tmp43 = _tmp22*_tmp6*lc2
@@ -781,28 +785,28 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 176.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (4,))
 
 
 def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
-    _tmp0 = lc2**2*m2
+    _tmp0 = (lc2*lc2)*m2
     _tmp1 = J2 + _tmp0
     _tmp2 = l1*m2
     _k0 = _tmp2 * lc2
-    _tmp4 = lc1**2*m1
-    _tmp5 = l1**2*m2
+    _tmp4 = (lc1*lc1)*m1
+    _tmp5 = (l1*l1)*m2
     _tmp6 = J1 + _tmp1 + _tmp4 + _tmp5
     _tmp7 = 1/b
     _tmp8 = 2*_tmp7
@@ -814,15 +818,15 @@ def _kinetic_energy_constants(_p):
     _k3 = _tmp20 * l
     _tmp23 = 4*_tmp7
     _k4 = _tmp6 * _tmp8
-    _tmp25 = r**2
-    _tmp26 = 1/b**2
+    _tmp25 = (r*r)
+    _tmp26 = 1/(b*b)
     _tmp27 = 4*_tmp26
-    _tmp28 = _tmp27*l**2
+    _tmp28 = _tmp27*(l*l)
     _tmp29 = 8*_tmp26
     _k5 = J0 * _tmp27 + J1 * _tmp27 + J2 * _tmp27 + _tmp0 * _tmp27
     _k6 = _tmp27 * _tmp4
     _k7 = _tmp27 * _tmp5
-    _k8 = _tmp27 * d0 ** 2 * m0
+    _k8 = _tmp27 * (d0 * d0) * m0
     _k9 = _tmp28 * m1
     _k10 = _tmp28 * m2
     _tmp34 = (1/8)*_tmp25
@@ -861,7 +865,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp31 = _tmp21*_tmp23
     _tmp32 = _tmp14*_tmp23
     _tmp33 = _tmp30 + m0 + m1 + m2
-    _out_0_0 = _k11 * th2_dot ** 2 - _tmp17 * th1_dot * (_tmp15 + _tmp21 + _tmp24) - _tmp17 * th2_dot * (_tmp15 + _tmp9) + _tmp19 * th1_dot * (_tmp18 - _tmp21 + _tmp24) + _tmp19 * th2_dot * (_tmp18 + _tmp9) + _k12 * theta_l_dot * theta_r_dot * (-_tmp30 + m0 + m1 + m2) + _tmp34 * theta_l_dot ** 2 * (_tmp31 + _tmp32 + _tmp33) + _tmp34 * theta_r_dot ** 2 * (-_tmp31 - _tmp32 + _tmp33) + 1 / 2 * th1_dot ** 2 * (2 * _tmp3 + _tmp6) + th1_dot * th2_dot * (_tmp1 + _tmp3)
+    _out_0_0 = _k11 * (th2_dot * th2_dot) - _tmp17 * th1_dot * (_tmp15 + _tmp21 + _tmp24) - _tmp17 * th2_dot * (_tmp15 + _tmp9) + _tmp19 * th1_dot * (_tmp18 - _tmp21 + _tmp24) + _tmp19 * th2_dot * (_tmp18 + _tmp9) + _k12 * theta_l_dot * theta_r_dot * (-_tmp30 + m0 + m1 + m2) + _tmp34 * (theta_l_dot * theta_l_dot) * (_tmp31 + _tmp32 + _tmp33) + _tmp34 * (theta_r_dot * theta_r_dot) * (-_tmp31 - _tmp32 + _tmp33) + 1 / 2 * (th1_dot * th1_dot) * (2 * _tmp3 + _tmp6) + th1_dot * th2_dot * (_tmp1 + _tmp3)
     return [_out_0_0]
 
 
@@ -915,16 +919,16 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 134.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
@@ -937,15 +941,15 @@ def _forward_dynamics_constants(_p):
     _tmp6 = _tmp5*l
     _tmp12 = l1*m2
     _tmp13 = _tmp12 + lc1*m1
-    _tmp15 = r**2
+    _tmp15 = (r*r)
     _tmp16 = _tmp15*_tmp4
     _tmp20 = lc2*m2
-    _tmp23 = 1/b**2
-    _tmp24 = _tmp23*l**2
-    _tmp25 = lc1**2*m1
-    _tmp26 = l1**2*m2
-    _tmp27 = lc2**2*m2
-    _tmp28 = J0*_tmp23 + J1*_tmp23 + J2*_tmp23 + _tmp23*_tmp25 + _tmp23*_tmp26 + _tmp23*_tmp27 + _tmp23*d0**2*m0 + _tmp24*m1 + _tmp24*m2
+    _tmp23 = 1/(b*b)
+    _tmp24 = _tmp23*(l*l)
+    _tmp25 = (lc1*lc1)*m1
+    _tmp26 = (l1*l1)*m2
+    _tmp27 = (lc2*lc2)*m2
+    _tmp28 = J0*_tmp23 + J1*_tmp23 + J2*_tmp23 + _tmp23*_tmp25 + _tmp23*_tmp26 + _tmp23*_tmp27 + _tmp23*(d0*d0)*m0 + _tmp24*m1 + _tmp24*m2
     _tmp30 = _tmp15*_tmp23
     _tmp31 = 2*_tmp30
     _tmp32 = _tmp31*l
@@ -1024,7 +1028,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp62 = -_tmp33 + _tmp61
     _tmp63 = _tmp20*_tmp62
     _tmp64 = th1_dot*th2_dot
-    _tmp65 = th2_dot**2
+    _tmp65 = (th2_dot*th2_dot)
     _tmp66 = (1/2)*_tmp65
     _tmp67 = _tmp5*theta_r_dot
     _tmp68 = _tmp67*th2_dot
@@ -1032,16 +1036,16 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp70 = _tmp34 + _tmp69 + _k4 + _k5
     _tmp71 = _tmp30*_tmp70
     _tmp72 = theta_l_dot*theta_r_dot
-    _tmp73 = theta_r_dot**2
+    _tmp73 = (theta_r_dot*theta_r_dot)
     _tmp74 = -2*_tmp11*_tmp13*_tmp4*l - 2*_tmp19*_tmp4*l*lc2*m2 + _tmp69
     _tmp75 = -_tmp74
-    _tmp76 = th1_dot**2
+    _tmp76 = (th1_dot*th1_dot)
     _tmp77 = (1/2)*_tmp76
     _tmp78 = _tmp10*th1_dot
     _tmp79 = _tmp67*th1_dot
     _tmp80 = _tmp33 + _tmp61
     _tmp81 = _tmp20*_tmp80
-    _tmp82 = theta_l_dot**2
+    _tmp82 = (theta_l_dot*theta_l_dot)
     _tmp83 = _tmp14*_tmp58*l + _tmp19*_tmp35*_tmp58 + _tmp69
     _tmp84 = _tmp37*_tmp59
     _tmp85 = 2*_tmp84
@@ -1231,17 +1235,17 @@ def forward_dynamics(q, eta, tau, p):
     Returns shape (..., 9). Operations after CSE: 277.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (9,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (9,))
 
 
@@ -1250,16 +1254,16 @@ def _linearizing_torque_constants(_p):
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp1 = l1*m2
     _tmp2 = _tmp1 + lc1*m1
-    _tmp4 = r**2
+    _tmp4 = (r*r)
     _tmp5 = 1/b
     _tmp6 = _tmp4*_tmp5
     _tmp10 = lc2*m2
-    _tmp13 = 1/b**2
-    _tmp14 = _tmp13*l**2
-    _tmp15 = lc1**2*m1
-    _tmp16 = l1**2*m2
-    _tmp17 = lc2**2*m2
-    _tmp18 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*d0**2*m0 + _tmp14*m1 + _tmp14*m2
+    _tmp13 = 1/(b*b)
+    _tmp14 = _tmp13*(l*l)
+    _tmp15 = (lc1*lc1)*m1
+    _tmp16 = (l1*l1)*m2
+    _tmp17 = (lc2*lc2)*m2
+    _tmp18 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*(d0*d0)*m0 + _tmp14*m1 + _tmp14*m2
     _tmp21 = _tmp13*_tmp4
     _tmp22 = 2*_tmp21
     _tmp24 = l*m2
@@ -1333,7 +1337,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp54 = -_tmp23 + _tmp53
     _tmp55 = _tmp10*_tmp54
     _tmp56 = th1_dot*th2_dot
-    _tmp57 = th2_dot**2
+    _tmp57 = (th2_dot*th2_dot)
     _tmp58 = (1/2)*_tmp57
     _tmp59 = _tmp36*th2_dot
     _tmp60 = _tmp59*theta_r_dot
@@ -1341,17 +1345,17 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp62 = _tmp24 + _tmp61 + _k4 + _k5
     _tmp63 = _tmp21*_tmp62
     _tmp64 = theta_l_dot*theta_r_dot
-    _tmp65 = theta_r_dot**2
+    _tmp65 = (theta_r_dot*theta_r_dot)
     _tmp66 = -2 * _tmp0 * _tmp2 * _tmp5 * l - _k6 * _tmp9 * l * lc2 * m2 + _tmp61
     _tmp67 = -_tmp66
-    _tmp68 = th1_dot**2
+    _tmp68 = (th1_dot*th1_dot)
     _tmp69 = (1/2)*_tmp68
     _tmp70 = _tmp36*th1_dot
     _tmp71 = _tmp70*theta_l_dot
     _tmp72 = _tmp70*theta_r_dot
     _tmp73 = _tmp23 + _tmp53
     _tmp74 = _tmp10*_tmp73
-    _tmp75 = theta_l_dot**2
+    _tmp75 = (theta_l_dot*theta_l_dot)
     _tmp76 = _k7 * _tmp9 + _tmp3 * _tmp50 * l + _tmp61
     _tmp77 = _tmp27*_tmp51
     _tmp78 = 2*_tmp77
@@ -1486,17 +1490,17 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 4). Operations after CSE: 257.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (4,))
 
 
@@ -1589,16 +1593,16 @@ def observables(q, eta, p):
     Returns shape (..., 20). Operations after CSE: 44.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (20,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (20,))
 
 
@@ -1652,16 +1656,16 @@ def platform_output(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
 
 
@@ -1723,25 +1727,25 @@ def platform_decoupling(q, eta, p):
     Returns shape (..., 2, 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
 def _platform_drift_constants(_p):
     """The terms of platform_drift that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
-    _tmp3 = r**2
+    _tmp3 = (r*r)
     _tmp5 = (1/2)/b
-    _k0 = b ** 2
+    _k0 = b * b
     return (_tmp3, _tmp5, _k0,)
 
 
@@ -1758,8 +1762,8 @@ def _platform_drift_single(_q, _eta, _p):
     if _p != _c[0]:
         _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p))
     _tmp3, _tmp5, _k0, = _c[1]
-    _tmp0 = theta_l_dot**2
-    _tmp1 = theta_r_dot**2
+    _tmp0 = (theta_l_dot*theta_l_dot)
+    _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
     _tmp4 = _tmp3*math.sin(phi)
     _tmp6 = _tmp3*math.cos(phi)
@@ -1793,23 +1797,23 @@ def platform_drift(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 25.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
 
 
 def _platform_det_decoupling_constants(_p):
     """The terms of platform_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
-    _out_0_0 = l*r**2/b
+    _out_0_0 = l*(r*r)/b
     return (_out_0_0,)
 
 
@@ -1840,16 +1844,16 @@ def platform_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -1871,16 +1875,16 @@ def platform_det_factors(q, eta, p):
     Returns shape (..., 3). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_platform_det_factors_rows, (_q, _eta, _p,), (3,))
 
 
@@ -1900,16 +1904,16 @@ def platform_det_factors_D_q(q, eta, p):
     Returns shape (..., 3, 5). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 5))[0]
-        return np.array(_res, dtype=float).reshape((3, 5))
+        return _array(_res, _float).reshape((3, 5))
     return _batched(_platform_det_factors_D_q_rows, (_q, _eta, _p,), (3, 5))
 
 
@@ -1994,16 +1998,16 @@ def task_output(q, eta, p):
     Returns shape (..., 8). Operations after CSE: 45.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (8,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_output_rows, (_q, _eta, _p,), (8,))
 
 
@@ -2097,26 +2101,26 @@ def task_decoupling(q, eta, p):
     Returns shape (..., 4, 4). Operations after CSE: 43.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_task_decoupling_rows, (_q, _eta, _p,), (4, 4))
 
 
 def _task_drift_constants(_p):
     """The terms of task_drift that read the parameters alone."""
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
-    _tmp4 = r**2
+    _tmp4 = (r*r)
     _tmp5 = 1/b
     _tmp6 = (1/2)*_tmp4*_tmp5
-    _tmp8 = 1/b**2
+    _tmp8 = 1/(b*b)
     _tmp9 = _tmp4*_tmp8
     _k0 = _tmp9 * l
     _k1 = 2 * _tmp5 * r
@@ -2137,8 +2141,8 @@ def _task_drift_single(_q, _eta, _p):
     if _p != _c[0]:
         _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p))
     _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _k1, _k2, = _c[1]
-    _tmp0 = theta_l_dot**2
-    _tmp1 = theta_r_dot**2
+    _tmp0 = (theta_l_dot*theta_l_dot)
+    _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp7 = math.cos(phi)
@@ -2147,10 +2151,10 @@ def _task_drift_single(_q, _eta, _p):
     _tmp12 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7
     _tmp13 = phi + th1
     _tmp14 = _k1 * theta_r_dot
-    _tmp15 = _tmp0 * _tmp9 + _tmp1 * _tmp9 + _tmp14 * th1_dot - _k2 * theta_l_dot * theta_r_dot - _k1 * th1_dot * theta_l_dot + th1_dot ** 2
+    _tmp15 = _tmp0 * _tmp9 + _tmp1 * _tmp9 + _tmp14 * th1_dot - _k2 * theta_l_dot * theta_r_dot - _k1 * th1_dot * theta_l_dot + th1_dot * th1_dot
     _tmp16 = -_tmp15*l1
     _tmp17 = _tmp13 + th2
-    _tmp18 = l2 * (-_tmp14 * th2_dot - _tmp15 + _k1 * th2_dot * theta_l_dot - 2 * th1_dot * th2_dot - th2_dot ** 2)
+    _tmp18 = l2 * (-_tmp14 * th2_dot - _tmp15 + _k1 * th2_dot * theta_l_dot - 2 * th1_dot * th2_dot - th2_dot * th2_dot)
     _out_2_0 = _tmp11 + _tmp16*math.cos(_tmp13) + _tmp18*math.cos(_tmp17)
     _out_3_0 = _tmp12 + _tmp16*math.sin(_tmp13) + _tmp18*math.sin(_tmp17)
     return [_tmp11, _tmp12, _out_2_0, _out_3_0]
@@ -2191,23 +2195,23 @@ def task_drift(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 75.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_drift_rows, (_q, _eta, _p,), (4,))
 
 
 def _task_det_decoupling_constants(_p):
     """The terms of task_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
-    _k0 = l * l1 * l2 * r ** 2
+    _k0 = l * l1 * l2 * (r * r)
     return (_k0,)
 
 
@@ -2241,16 +2245,16 @@ def task_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -2276,16 +2280,16 @@ def task_det_factors(q, eta, p):
     Returns shape (..., 6). Operations after CSE: 1.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_det_factors_rows, (_q, _eta, _p,), (6,))
 
 
@@ -2309,16 +2313,16 @@ def task_det_factors_D_q(q, eta, p):
     Returns shape (..., 6, 5). Operations after CSE: 1.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6, 5))[0]
-        return np.array(_res, dtype=float).reshape((6, 5))
+        return _array(_res, _float).reshape((6, 5))
     return _batched(_task_det_factors_D_q_rows, (_q, _eta, _p,), (6, 5))
 
 
@@ -2329,10 +2333,10 @@ def _task_linearizing_torque_constants(_p):
     _tmp4 = 1/b
     _tmp5 = _tmp4*r
     _tmp6 = _tmp5*l
-    _tmp23 = r**2
+    _tmp23 = (r*r)
     _tmp24 = _tmp23*_tmp4
     _tmp25 = (1/2)*_tmp24
-    _tmp26 = 1/b**2
+    _tmp26 = 1/(b*b)
     _tmp27 = _tmp23*_tmp26
     _tmp28 = _tmp27*l
     _k0 = -2 * _tmp23 * _tmp26
@@ -2340,11 +2344,11 @@ def _task_linearizing_torque_constants(_p):
     _tmp46 = l1*m2
     _tmp47 = _tmp46 + lc1*m1
     _tmp52 = lc2*m2
-    _tmp55 = _tmp26*l**2
-    _tmp56 = lc1**2*m1
-    _tmp57 = l1**2*m2
-    _tmp58 = lc2**2*m2
-    _tmp59 = J0*_tmp26 + J1*_tmp26 + J2*_tmp26 + _tmp26*_tmp56 + _tmp26*_tmp57 + _tmp26*_tmp58 + _tmp26*d0**2*m0 + _tmp55*m1 + _tmp55*m2
+    _tmp55 = _tmp26*(l*l)
+    _tmp56 = (lc1*lc1)*m1
+    _tmp57 = (l1*l1)*m2
+    _tmp58 = (lc2*lc2)*m2
+    _tmp59 = J0*_tmp26 + J1*_tmp26 + J2*_tmp26 + _tmp26*_tmp56 + _tmp26*_tmp57 + _tmp26*_tmp58 + _tmp26*(d0*d0)*m0 + _tmp55*m1 + _tmp55*m2
     _tmp62 = l*m2
     _tmp63 = _tmp62*lc2
     _tmp65 = _tmp46*lc2
@@ -2395,13 +2399,13 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp17 = l1*math.cos(_tmp12)
     _tmp18 = l2*math.cos(_tmp14)
     _tmp19 = _tmp17*_tmp5 + _tmp18*_tmp5
-    _tmp20 = theta_l_dot**2
-    _tmp21 = theta_r_dot**2
+    _tmp20 = (theta_l_dot*theta_l_dot)
+    _tmp21 = (theta_r_dot*theta_r_dot)
     _tmp22 = _tmp20 - _tmp21
     _tmp29 = _tmp28*(-_tmp20 - _tmp21 + 2*theta_l_dot*theta_r_dot)
     _tmp30 = _tmp0*_tmp29 + _tmp22*_tmp25*_tmp3
     _tmp31 = -_tmp0*_tmp22*_tmp25 + _tmp29*_tmp3
-    _tmp32 = th1_dot**2
+    _tmp32 = (th1_dot*th1_dot)
     _tmp33 = 2*theta_r_dot
     _tmp34 = _tmp33*_tmp5
     _tmp35 = _tmp34*th1_dot
@@ -2409,7 +2413,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp37 = _tmp21*_tmp27
     _tmp38 = _k0 * theta_l_dot * theta_r_dot + _tmp32 + _tmp35 + _tmp36 + _tmp37 - _k1 * th1_dot * theta_l_dot
     _tmp39 = -_tmp38
-    _tmp40 = th2_dot**2
+    _tmp40 = (th2_dot*th2_dot)
     _tmp41 = 2*th1_dot
     _tmp42 = _tmp41*th2_dot
     _tmp43 = _tmp34*th2_dot
@@ -2715,17 +2719,17 @@ def task_linearizing_torque(q, eta, v, p):
     Returns shape (..., 4). Operations after CSE: 351.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (4,))
 
 
@@ -2738,15 +2742,15 @@ def _task_operational_mass_constants(_p):
     _tmp6 = _tmp5*l
     _tmp20 = l1*m2
     _tmp21 = _tmp20 + lc1*m1
-    _tmp23 = r**2
+    _tmp23 = (r*r)
     _tmp24 = _tmp23*_tmp4
     _tmp27 = lc2*m2
-    _tmp30 = 1/b**2
-    _tmp31 = _tmp30*l**2
-    _tmp32 = lc1**2*m1
-    _tmp33 = l1**2*m2
-    _tmp34 = lc2**2*m2
-    _tmp35 = J0*_tmp30 + J1*_tmp30 + J2*_tmp30 + _tmp30*_tmp32 + _tmp30*_tmp33 + _tmp30*_tmp34 + _tmp30*d0**2*m0 + _tmp31*m1 + _tmp31*m2
+    _tmp30 = 1/(b*b)
+    _tmp31 = _tmp30*(l*l)
+    _tmp32 = (lc1*lc1)*m1
+    _tmp33 = (l1*l1)*m2
+    _tmp34 = (lc2*lc2)*m2
+    _tmp35 = J0*_tmp30 + J1*_tmp30 + J2*_tmp30 + _tmp30*_tmp32 + _tmp30*_tmp33 + _tmp30*_tmp34 + _tmp30*(d0*d0)*m0 + _tmp31*m1 + _tmp31*m2
     _tmp37 = _tmp23*_tmp30
     _tmp38 = 2*_tmp37*l
     _k0 = _tmp20 * lc2
@@ -3142,15 +3146,15 @@ def task_operational_mass(q, p):
     Returns shape (..., 4, 4). Operations after CSE: 149.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_operational_mass_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_operational_mass_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_task_operational_mass_rows, (_q, _p,), (4, 4))
 
 
@@ -3163,15 +3167,15 @@ def _task_operational_bias_constants(_p):
     _tmp6 = _tmp5*l
     _tmp21 = l1*m2
     _tmp22 = _tmp21 + lc1*m1
-    _tmp24 = r**2
+    _tmp24 = (r*r)
     _tmp25 = _tmp24*_tmp4
     _tmp29 = lc2*m2
-    _tmp32 = 1/b**2
-    _tmp33 = _tmp32*l**2
-    _tmp34 = lc1**2*m1
-    _tmp35 = l1**2*m2
-    _tmp36 = lc2**2*m2
-    _tmp37 = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*d0**2*m0 + _tmp33*m1 + _tmp33*m2
+    _tmp32 = 1/(b*b)
+    _tmp33 = _tmp32*(l*l)
+    _tmp34 = (lc1*lc1)*m1
+    _tmp35 = (l1*l1)*m2
+    _tmp36 = (lc2*lc2)*m2
+    _tmp37 = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*(d0*d0)*m0 + _tmp33*m1 + _tmp33*m2
     _tmp39 = _tmp24*_tmp32
     _tmp40 = _tmp39*l
     _tmp42 = l*m2
@@ -3261,25 +3265,25 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp70 = _tmp66*_tmp67 + _tmp67*_tmp69
     _tmp71 = -_tmp41 + _tmp70
     _tmp72 = _tmp29*_tmp71
-    _tmp73 = th2_dot**2
+    _tmp73 = (th2_dot*th2_dot)
     _tmp74 = (1/2)*_tmp73
     _tmp75 = _tmp5*th2_dot
     _tmp76 = _tmp75*theta_r_dot
     _tmp77 = _tmp29*_tmp41 + _tmp38
     _tmp78 = _tmp42 + _tmp77 + _k5 + _k6
     _tmp79 = theta_l_dot*theta_r_dot
-    _tmp80 = theta_r_dot**2
+    _tmp80 = (theta_r_dot*theta_r_dot)
     _tmp81 = _tmp39*_tmp80
     _tmp82 = -2*_tmp20*_tmp22*_tmp4*l - 2*_tmp28*_tmp4*l*lc2*m2 + _tmp77
     _tmp83 = -_tmp82
-    _tmp84 = th1_dot**2
+    _tmp84 = (th1_dot*th1_dot)
     _tmp85 = (1/2)*_tmp84
     _tmp86 = _tmp5*th1_dot
     _tmp87 = _tmp86*theta_l_dot
     _tmp88 = _tmp86*theta_r_dot
     _tmp89 = _tmp41 + _tmp70
     _tmp90 = _tmp29*_tmp89
-    _tmp91 = theta_l_dot**2
+    _tmp91 = (theta_l_dot*theta_l_dot)
     _tmp92 = _tmp39*_tmp91
     _tmp93 = _tmp23*_tmp67*l + _tmp28*_tmp43*_tmp67 + _tmp77
     _tmp94 = _tmp45*_tmp68
@@ -3770,16 +3774,16 @@ def task_operational_bias(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 349.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_operational_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_operational_bias_rows, (_q, _eta, _p,), (4,))
 
 

@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:98ae351786ff541047d0c772bcd58d03de529993e39a75b367f7010ef1406f43
-# content:  sha256:93bb31ecbbaf757933fd0bc1129ccc5310582172c4e32dad642f401d5931d98f
+# inputs:   sha256:b5e209a1149690ac34d8ff17f626ca7096cc3589f166f52338b13d2438906b65
+# content:  sha256:60a9b1021be38c0a805c1645c7e5807db8c2ad3df37efd5aa1b8867fa86c6d49
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 
 Source: URDF double_pendulum.urdf (robot '2dof_planar'), imported by derive/urdf.
@@ -26,6 +26,10 @@ INPUTS = ("tau_joint1", "tau_joint2", )
 FAMILIES = {
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -113,15 +117,15 @@ def mass_matrix(q, p):
     Returns shape (..., 2, 2). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_mass_matrix_rows, (_q, _p,), (2, 2))
 
 
@@ -131,7 +135,7 @@ def _bias_single(_q, _qd, _p):
     joint1_dot, joint2_dot, = _qd
     _tmp0 = 10088000000000*math.sin(joint2) - 19371*math.cos(joint2)
     _out_0_0 = -16619/50000000000000000000*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot)
-    _out_1_0 = (16619/50000000000000000000)*_tmp0*joint1_dot**2
+    _out_1_0 = (16619/50000000000000000000)*_tmp0*(joint1_dot*joint1_dot)
     return [_out_0_0, _out_1_0]
 
 
@@ -151,16 +155,16 @@ def bias(q, qd, p):
     Returns shape (..., 2). Operations after CSE: 16.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (2,))
 
 
@@ -197,15 +201,15 @@ def input_matrix(q, p):
     Returns shape (..., 2, 2). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_input_matrix_rows, (_q, _p,), (2, 2))
 
 
@@ -242,15 +246,15 @@ def null_space(q, p):
     Returns shape (..., 2, 2). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_null_space_rows, (_q, _p,), (2, 2))
 
 
@@ -295,15 +299,15 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 2, 2). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
 
 
@@ -313,7 +317,7 @@ def _reduced_bias_single(_q, _eta, _p):
     joint1_dot, joint2_dot, = _eta
     _tmp0 = 10088000000000*math.sin(joint2) - 19371*math.cos(joint2)
     _out_0_0 = -16619/50000000000000000000*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot)
-    _out_1_0 = (16619/50000000000000000000)*_tmp0*joint1_dot**2
+    _out_1_0 = (16619/50000000000000000000)*_tmp0*(joint1_dot*joint1_dot)
     return [_out_0_0, _out_1_0]
 
 
@@ -333,16 +337,16 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 16.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
 
 
@@ -352,7 +356,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     joint1_dot, joint2_dot, = _eta
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
-    _out_0_0 = (1/1000000000000000000000000000000000)*joint1_dot**2*(6438532980000000000000*_tmp0 + 3353049440000000000000000000000*_tmp1 + 4318113954352434291830391117779) + (1/500000000000000000000000000000000)*joint1_dot*joint2_dot*(3219266490000000000000*_tmp0 + 1676524720000000000000000000000*_tmp1 + 2278928137536000006236041117779) + (2278928137536000006236041117779/1000000000000000000000000000000000)*joint2_dot**2
+    _out_0_0 = (1/1000000000000000000000000000000000)*(joint1_dot*joint1_dot)*(6438532980000000000000*_tmp0 + 3353049440000000000000000000000*_tmp1 + 4318113954352434291830391117779) + (1/500000000000000000000000000000000)*joint1_dot*joint2_dot*(3219266490000000000000*_tmp0 + 1676524720000000000000000000000*_tmp1 + 2278928137536000006236041117779) + (2278928137536000006236041117779/1000000000000000000000000000000000)*(joint2_dot*joint2_dot)
     return [_out_0_0]
 
 
@@ -372,16 +376,16 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
@@ -417,7 +421,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp5 = _k0 * math.sin(_tmp4) + _k1 * math.cos(_tmp4)
     _Mr_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
     _Vr_0_0 = -16619 / 50000000000000000000 * _tmp3 * joint2_dot * (2 * joint1_dot + joint2_dot) + _tmp5 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
-    _Vr_1_0 = (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5
+    _Vr_1_0 = (16619/50000000000000000000)*_tmp3*(joint1_dot*joint1_dot) + _tmp5
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _det = _Mr_0_0*_Mr_1_1 - _tmp2*_tmp2
@@ -457,17 +461,17 @@ def forward_dynamics(q, eta, tau, p):
     Returns shape (..., 4). Operations after CSE: 52.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (4,))
 
 
@@ -503,7 +507,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp5 = _k0 * math.sin(_tmp4) + _k1 * math.cos(_tmp4)
     _Mr_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
     _Vr_0_0 = -16619 / 50000000000000000000 * _tmp3 * joint2_dot * (2 * joint1_dot + joint2_dot) + _tmp5 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
-    _Vr_1_0 = (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5
+    _Vr_1_0 = (16619/50000000000000000000)*_tmp3*(joint1_dot*joint1_dot) + _tmp5
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp2*_u[1]
     _Mu_1_0 = _tmp2*_u[0] + _Mr_1_1*_u[1]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -539,17 +543,17 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 2). Operations after CSE: 52.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
 
 
@@ -596,15 +600,15 @@ def potential_energy(q, p):
     Returns shape (...). Operations after CSE: 23.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _potential_energy_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
 
@@ -654,15 +658,15 @@ def gravity(q, p):
     Returns shape (..., 2). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _gravity_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (2,))
 
 
@@ -712,15 +716,15 @@ def reduced_gravity(q, p):
     Returns shape (..., 2). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (2,))
 
 

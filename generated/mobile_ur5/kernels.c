@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c63b8a0d008a41536f4976ef06525a9c66730115d0471fe548f545960ee4c248
+// inputs:   sha256:ec4e3a7b833d4e241ebfab2bdf7b583ab588a5116611ec3eec5824a9b531cb67
 // content:  sha256:f56da702240f159570ea20fe7dfad351dcf94a6fa25d54102971db207867a580
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:c63b8a0d008a41536f4976ef06525a9c66730115d0471fe548f545960ee4c248
-# content:  sha256:48b743f1369b11f711db23fe24dd22382c8162ab4be6c81c13834e8cbb21b250
+# inputs:   sha256:ec4e3a7b833d4e241ebfab2bdf7b583ab588a5116611ec3eec5824a9b531cb67
+# content:  sha256:2de653f27df55454ae3d5233f2a9b4838e633298e32dff588b0c3f246d5788bc
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 
 Source: URDF mobile_ur5.urdf (robot 'mobile_ur5'), imported by derive/urdf.
@@ -26,6 +26,10 @@ INPUTS = ("tau_left_wheel", "tau_right_wheel", "tau_shoulder_pan", "tau_shoulder
 FAMILIES = {
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -189,12 +193,12 @@ def _mass_matrix_single(_q, _p):
     _tmp84 = (5679/200000)*_tmp83
     _tmp85 = _tmp39*_tmp50
     _tmp86 = _tmp16*_tmp51
-    _tmp87 = _tmp21**2
-    _tmp88 = _tmp39**2
-    _tmp89 = _tmp9**2
+    _tmp87 = (_tmp21*_tmp21)
+    _tmp88 = (_tmp39*_tmp39)
+    _tmp89 = (_tmp9*_tmp9)
     _tmp90 = (108247244469/250000000000)*_tmp88
     _tmp91 = math.cos(wrist_2)
-    _tmp92 = _tmp91**2
+    _tmp92 = (_tmp91*_tmp91)
     _tmp93 = (83427634273/5000000000000)*_tmp92
     _tmp94 = _tmp87*_tmp93
     _tmp95 = _tmp89*_tmp93
@@ -202,7 +206,7 @@ def _mass_matrix_single(_q, _p):
     _tmp98 = (2970117/40000000)*_tmp83
     _tmp99 = _tmp89*m_wrist_3_link
     _tmp100 = math.cos(wrist_3)
-    _tmp101 = _tmp100**2
+    _tmp101 = (_tmp100*_tmp100)
     _tmp102 = (83427634273/5000000000000)*_tmp101
     _tmp103 = _tmp87*_tmp89
     _tmp104 = (83427634273/2500000000000)*_tmp101
@@ -552,15 +556,15 @@ def mass_matrix(q, p):
     Returns shape (..., 11, 11). Operations after CSE: 1175.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (11, 11))[0]
-        return np.array(_res, dtype=float).reshape((11, 11))
+        return _array(_res, _float).reshape((11, 11))
     return _batched(_mass_matrix_rows, (_q, _p,), (11, 11))
 
 
@@ -626,7 +630,7 @@ def _bias_single(_q, _qd, _p):
     _tmp30 = m_wrist_3_link*wrist_1_dot
     _tmp31 = (1893/10000)*_tmp30
     _tmp32 = _tmp29*_tmp31
-    _tmp33 = wrist_1_dot**2
+    _tmp33 = (wrist_1_dot*wrist_1_dot)
     _tmp34 = _tmp33*m_wrist_3_link
     _tmp35 = (1893/20000)*_tmp34
     _tmp36 = _tmp13*_tmp6
@@ -679,7 +683,7 @@ def _bias_single(_q, _qd, _p):
     _tmp85 = _tmp20*_tmp60
     _tmp86 = _tmp13*_tmp25*_tmp76 - _tmp13*_tmp83 + _tmp25*_tmp52 + _tmp44*_tmp55 + 3050111*_tmp44 - _tmp45*_tmp59 + _tmp47*_tmp55 + 3050111*_tmp47 - _tmp48*_tmp59 + _tmp73*_tmp74 + _tmp77*_tmp78 - _tmp79*_tmp80 - _tmp79*_tmp81 + _tmp80*_tmp85 - _tmp81*_tmp84 + _tmp81*_tmp85
     _tmp87 = _tmp71*_tmp86
-    _tmp88 = elbow_dot**2
+    _tmp88 = (elbow_dot*elbow_dot)
     _tmp89 = (1/2000000)*_tmp88
     _tmp90 = (1/1000000)*shoulder_pan_dot
     _tmp91 = 8706130*_tmp5
@@ -693,15 +697,15 @@ def _bias_single(_q, _qd, _p):
     _tmp99 = _tmp25*m_wrist_3_link
     _tmp100 = 850000*_tmp99
     _tmp101 = _tmp100*_tmp5 - _tmp15*_tmp98 + _tmp5*_tmp97 + _tmp70 - _tmp73*_tmp92
-    _tmp102 = shoulder_lift_dot**2
+    _tmp102 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp103 = (1/2000000)*_tmp102
     _tmp104 = 2659342*_tmp14
     _tmp106 = _tmp105*_tmp14
     _tmp107 = _tmp101 + _tmp104*_tmp5 + _tmp105*_tmp13*_tmp6 + _tmp106*_tmp5 + 2659342*_tmp13*_tmp6
     _tmp108 = _tmp90*yaw_dot
-    _tmp109 = shoulder_pan_dot**2
+    _tmp109 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp110 = (1/2000000)*_tmp109
-    _tmp112 = yaw_dot**2
+    _tmp112 = (yaw_dot*yaw_dot)
     _tmp113 = (1/2000000)*_tmp112
     _tmp114 = _tmp13*_tmp26
     _tmp115 = _tmp21*_tmp36
@@ -743,7 +747,7 @@ def _bias_single(_q, _qd, _p):
     _tmp152 = _tmp150*_tmp151
     _tmp153 = 83427634273*_tmp152
     _tmp154 = _tmp144*_tmp153
-    _tmp155 = _tmp150**2
+    _tmp155 = (_tmp150*_tmp150)
     _tmp156 = _tmp143*_tmp155
     _tmp157 = 83427634273*_tmp156
     _tmp158 = _tmp144*_tmp157
@@ -759,7 +763,7 @@ def _bias_single(_q, _qd, _p):
     _tmp169 = -_tmp168
     _tmp170 = (1/2500000000000)*elbow_dot
     _tmp171 = _tmp170*shoulder_lift_dot
-    _tmp172 = _tmp10**2
+    _tmp172 = (_tmp10*_tmp10)
     _tmp173 = _tmp1*_tmp172
     _tmp174 = _tmp173*m_wrist_3_link
     _tmp175 = _tmp2*_tmp20
@@ -771,17 +775,17 @@ def _bias_single(_q, _qd, _p):
     _tmp181 = 185632312500*_tmp60
     _tmp182 = _tmp0*_tmp9
     _tmp183 = 1082472444690*_tmp182
-    _tmp184 = _tmp17**2
+    _tmp184 = (_tmp17*_tmp17)
     _tmp185 = 2164944889380*_tmp182
     _tmp186 = _tmp184*_tmp185
     _tmp187 = _tmp172*_tmp185
     _tmp188 = _tmp1*_tmp17
-    _tmp189 = _tmp9**2
+    _tmp189 = (_tmp9*_tmp9)
     _tmp190 = 2164944889380*_tmp189
     _tmp191 = _tmp188*_tmp190
     _tmp192 = _tmp10*_tmp2
     _tmp193 = _tmp190*_tmp192
-    _tmp194 = _tmp143**2
+    _tmp194 = (_tmp143*_tmp143)
     _tmp195 = 83427634273*_tmp194
     _tmp196 = _tmp188*_tmp195
     _tmp197 = _tmp192*_tmp195
@@ -964,7 +968,7 @@ def _bias_single(_q, _qd, _p):
     _tmp377 = (83427634273/2500000000000)*wrist_2_dot
     _tmp378 = -_tmp376*_tmp377
     _tmp379 = _tmp144*yaw_dot
-    _tmp380 = (83427634273/5000000000000)*wrist_2_dot**2
+    _tmp380 = (83427634273/5000000000000)*(wrist_2_dot*wrist_2_dot)
     _tmp381 = _tmp152*_tmp380
     _tmp382 = _tmp144*_tmp381*(_tmp0*_tmp1*_tmp2 - _tmp12 - _tmp21 - _tmp27) + _tmp170*_tmp333 + _tmp170*_tmp371 + _tmp319*_tmp333 + _tmp319*_tmp371 + _tmp325*_tmp333 + _tmp325*_tmp371 + _tmp344*(84555000000*_tmp0*_tmp1*_tmp143*_tmp2 - _tmp12*_tmp334 - _tmp21*_tmp334 - _tmp27*_tmp334 - _tmp335 - _tmp336 - _tmp337 + _tmp338 - _tmp339 + _tmp340 + _tmp341 + _tmp342) + _tmp345*_tmp364 + _tmp364*_tmp365 + _tmp372*_tmp378 + _tmp378*_tmp379
     _tmp383 = _tmp159 + _tmp162
@@ -1499,16 +1503,16 @@ def bias(q, qd, p):
     Returns shape (..., 11). Operations after CSE: 2015.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (11,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (11,))
 
 
@@ -1557,15 +1561,15 @@ def input_matrix(q, p):
     Returns shape (..., 11, 8). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (11, 8))[0]
-        return np.array(_res, dtype=float).reshape((11, 8))
+        return _array(_res, _float).reshape((11, 8))
     return _batched(_input_matrix_rows, (_q, _p,), (11, 8))
 
 
@@ -1618,15 +1622,15 @@ def constraint_matrix(q, p):
     Returns shape (..., 3, 11). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (3, 11))[0]
-        return np.array(_res, dtype=float).reshape((3, 11))
+        return _array(_res, _float).reshape((3, 11))
     return _batched(_constraint_matrix_rows, (_q, _p,), (3, 11))
 
 
@@ -1662,16 +1666,16 @@ def constraint_residual(q, qd, p):
     Returns shape (..., 3). Operations after CSE: 22.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (3,))
 
 
@@ -1730,15 +1734,15 @@ def null_space(q, p):
     Returns shape (..., 11, 8). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (11, 8))[0]
-        return np.array(_res, dtype=float).reshape((11, 8))
+        return _array(_res, _float).reshape((11, 8))
     return _batched(_null_space_rows, (_q, _p,), (11, 8))
 
 
@@ -1773,18 +1777,18 @@ def _reduced_mass_matrix_single(_q, _p):
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
     _k0, _tmp228, _tmp420, _tmp451, _tmp467, _tmp484, _k1, _k2, _k3, _k4, _k5, _out_7_7, = _c[1]
     _tmp0 = math.cos(elbow)
-    _tmp1 = _tmp0**2
+    _tmp1 = (_tmp0*_tmp0)
     _tmp2 = (346152156993/21160000000000)*_tmp1
     _tmp3 = math.sin(shoulder_pan)
     _tmp4 = (3989013/211600000)*_tmp3
     _tmp5 = math.cos(wrist_2)
-    _tmp6 = _tmp5**2
+    _tmp6 = (_tmp5*_tmp5)
     _tmp7 = (83427634273/105800000000000)*_tmp6
     _tmp8 = math.cos(wrist_1)
-    _tmp9 = _tmp8**2
+    _tmp9 = (_tmp8*_tmp8)
     _tmp10 = (108247244469/10580000000000)*_tmp9
     _tmp11 = math.cos(shoulder_lift)
-    _tmp12 = _tmp11**2
+    _tmp12 = (_tmp11*_tmp11)
     _tmp13 = (1374927943917/21160000000000)*_tmp12
     _tmp14 = (108247244469/5290000000000)*_tmp9
     _tmp15 = _tmp1*_tmp14
@@ -1793,7 +1797,7 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp18 = _tmp12*_tmp7
     _tmp19 = _tmp7*_tmp9
     _tmp20 = math.cos(wrist_3)
-    _tmp21 = _tmp20**2
+    _tmp21 = (_tmp20*_tmp20)
     _tmp22 = _tmp21*_tmp7
     _tmp23 = _tmp1*m_wrist_3_link
     _tmp24 = (32563737/4232000000)*_tmp23
@@ -2832,15 +2836,15 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 8, 8). Operations after CSE: 1750.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (8, 8))[0]
-        return np.array(_res, dtype=float).reshape((8, 8))
+        return _array(_res, _float).reshape((8, 8))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (8, 8))
 
 
@@ -2883,7 +2887,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp13 = _tmp12*_tmp9
     _tmp14 = _tmp11 - _tmp13 + _tmp4 + _tmp8
     _tmp15 = math.sin(wrist_2)
-    _tmp16 = wrist_2_dot**2
+    _tmp16 = (wrist_2_dot*wrist_2_dot)
     _tmp17 = math.cos(wrist_3)
     _tmp18 = _tmp17*math.sin(wrist_3)
     _tmp19 = (83427634273/23000000000000)*_tmp15*_tmp16*_tmp18
@@ -2897,12 +2901,12 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp27 = -189300 * _tmp0 * _tmp1 * _tmp2 * _tmp21 * m_wrist_3_link - 189300 * _tmp0 * _tmp21 * _tmp5 * _tmp6 * m_wrist_3_link - 189300 * _tmp1 * _tmp21 * _tmp6 * _tmp9 * m_wrist_3_link + 189300 * _tmp13 * _tmp26 - 784500 * _tmp2 * _tmp21 * _tmp5 * m_wrist_3_link - 3050111 * _tmp2 * _tmp21 * _tmp5 - 218300 * _tmp20 * m_wrist_3_link - 2659342 * _tmp20 + 8706130 * _tmp22 + 850000 * _tmp23 + 3050111 * _tmp24 + 784500 * _tmp25 + _k0 + 4241800
     _tmp28 = left_wheel_dot*right_wheel_dot
     _tmp29 = (1/423200000)*_tmp27*_tmp28
-    _tmp30 = right_wheel_dot**2
+    _tmp30 = (right_wheel_dot*right_wheel_dot)
     _tmp31 = -1/423200000*_tmp27
     _tmp32 = (1/11500000000000)*elbow_dot
     _tmp33 = 1127365727*_tmp9
     _tmp34 = _tmp5*_tmp6
-    _tmp35 = _tmp17**2
+    _tmp35 = (_tmp17*_tmp17)
     _tmp36 = 83427634273*_tmp35
     _tmp37 = _tmp0*_tmp36
     _tmp38 = _tmp36*_tmp9
@@ -2936,7 +2940,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp66 = _tmp11*_tmp36
     _tmp67 = _tmp36*_tmp8
     _tmp68 = _tmp36*_tmp4
-    _tmp69 = _tmp39**2
+    _tmp69 = (_tmp39*_tmp39)
     _tmp70 = 83427634273*_tmp69
     _tmp71 = _tmp11*_tmp70 + _tmp13*_tmp36*_tmp69 - _tmp13*_tmp70 + _tmp4*_tmp70 - _tmp66*_tmp69 - _tmp67*_tmp69 - _tmp68*_tmp69 + _tmp70*_tmp8
     _tmp72 = 549677365727*_tmp11 - 83427634273*_tmp2*_tmp35*_tmp5*_tmp9 - 549677365727*_tmp2*_tmp5*_tmp9 + 549677365727*_tmp4 + _tmp66 + _tmp67 + _tmp68 + _tmp71 + 549677365727*_tmp8
@@ -2972,7 +2976,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp102 = (1/2116000000)*shoulder_pan_dot
     _tmp103 = _tmp102*left_wheel_dot
     _tmp104 = _tmp102*right_wheel_dot
-    _tmp105 = shoulder_pan_dot**2
+    _tmp105 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp106 = (1/920000000)*_tmp105
     _tmp108 = _tmp107*_tmp13
     _tmp109 = _tmp107*_tmp11
@@ -3010,7 +3014,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp141 = _tmp139*_tmp8 - _tmp140 + 108847500000*_tmp87 + 108847500000*_tmp92
     _tmp142 = -_tmp108 + _tmp109 + _tmp111 + _tmp114 - _tmp117 - _tmp119 - _tmp120 - _tmp121 + _tmp122 + _tmp124 + _tmp125 + _tmp126 - _tmp129 - _tmp131 - _tmp132 - _tmp134 - _tmp135 - _tmp136 + _tmp137 + _tmp138 + _tmp141
     _tmp143 = _tmp142*wrist_1_dot
-    _tmp144 = wrist_1_dot**2
+    _tmp144 = (wrist_1_dot*wrist_1_dot)
     _tmp145 = (1/23000000000000)*_tmp144
     _tmp146 = 345489260375*_tmp10
     _tmp147 = 345489260375*_tmp12
@@ -3026,7 +3030,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp158 = -_tmp156 - _tmp157 + 1753813825000*_tmp80 + 451087500000*_tmp83
     _tmp159 = _tmp142 - _tmp146 + _tmp147 - _tmp148 - _tmp150 + _tmp151 + _tmp152 - _tmp154 + _tmp155 + _tmp158
     _tmp160 = _tmp32*shoulder_lift_dot
-    _tmp161 = elbow_dot**2
+    _tmp161 = (elbow_dot*elbow_dot)
     _tmp162 = (1/23000000000000)*_tmp161
     _tmp163 = 5006024750000*_tmp22
     _tmp164 = 488750000000*_tmp23
@@ -3036,14 +3040,14 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp168 = _tmp146 - _tmp147 + _tmp150 - _tmp151 + _tmp167
     _tmp169 = 1998913813750*_tmp1 + 231943750000*_tmp112 + _tmp168
     _tmp170 = _tmp169 - 3264798750000*_tmp94 - 318750000000*_tmp96
-    _tmp171 = shoulder_lift_dot**2
+    _tmp171 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp172 = (1/23000000000000)*_tmp171
     _tmp173 = (83427634273/52900000000000)*left_wheel_dot
-    _tmp174 = _tmp6**2
+    _tmp174 = (_tmp6*_tmp6)
     _tmp175 = _tmp174*_tmp39
-    _tmp176 = _tmp1**2
+    _tmp176 = (_tmp1*_tmp1)
     _tmp177 = _tmp176*_tmp39
-    _tmp178 = _tmp0**2
+    _tmp178 = (_tmp0*_tmp0)
     _tmp179 = _tmp178*_tmp39
     _tmp180 = _tmp2*_tmp6
     _tmp181 = _tmp18*_tmp180
@@ -3279,7 +3283,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp411 = _tmp378*shoulder_lift_dot
     _tmp412 = _tmp46*shoulder_pan_dot
     _tmp413 = -_tmp14
-    _tmp414 = left_wheel_dot**2
+    _tmp414 = (left_wheel_dot*left_wheel_dot)
     _tmp415 = _tmp43*_tmp44
     _tmp416 = -_tmp63
     _tmp417 = _tmp72*wrist_2_dot
@@ -3923,16 +3927,16 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 8). Operations after CSE: 1770.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (8,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (8,))
 
 
@@ -3970,9 +3974,9 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp5 = _tmp4*math.sin(wrist_3)
     _tmp6 = _tmp3*_tmp5
     _tmp7 = (83427634273/5000000000000)*_tmp6*wrist_2_dot
-    _tmp8 = _tmp4**2
+    _tmp8 = (_tmp4*_tmp4)
     _tmp9 = 83427634273*_tmp8
-    _tmp11 = _tmp0**2
+    _tmp11 = (_tmp0*_tmp0)
     _tmp12 = 83427634273*_tmp11
     _tmp13 = _tmp12*_tmp8
     _tmp14 = -_tmp12 + _tmp13
@@ -4104,11 +4108,11 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp140 = 3264798750000*_tmp132
     _tmp141 = 318750000000*_tmp110*_tmp27
     _tmp142 = 488750000000*_tmp118*_tmp27 + 5006024750000*_tmp123 + _tmp127
-    _tmp143 = _tmp26**2
+    _tmp143 = (_tmp26*_tmp26)
     _tmp144 = 1730760784965*_tmp143
-    _tmp146 = _tmp21**2
+    _tmp146 = (_tmp21*_tmp21)
     _tmp147 = 1082472444690*_tmp146
-    _tmp148 = _tmp22**2
+    _tmp148 = (_tmp22*_tmp22)
     _tmp149 = 6874639719585*_tmp148
     _tmp150 = 2164944889380*_tmp146
     _tmp151 = _tmp143*_tmp150
@@ -4418,7 +4422,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp455 = _tmp16*_tmp454
     _tmp456 = -108847500000*_tmp100*_tmp15*_tmp22*_tmp26*m_wrist_3_link - 108847500000*_tmp100*_tmp21*_tmp22*_tmp23*m_wrist_3_link - 108847500000*_tmp100*_tmp21*_tmp26*_tmp27*m_wrist_3_link - 451087500000*_tmp100*_tmp23*_tmp27*m_wrist_3_link - 1753813825000*_tmp100*_tmp23*_tmp27 + 5006024750000*_tmp101 + 451087500000*_tmp102 + 125522500000*_tmp118 + 488750000000*_tmp452 + 1753813825000*_tmp453 + 108847500000*_tmp455 + 1529121650000*_tmp94
     _tmp457 = -2176950000000*_tmp101*_tmp40 + 100120495000000*_tmp101 + 9021750000000*_tmp102 - 2176950000000*_tmp110*_tmp25 - 9021750000000*_tmp111 + 2510450000000*_tmp118 - 2176950000000*_tmp133*_tmp21 + 9775000000000*_tmp452 + 35076276500000*_tmp453 - 35076276500000*_tmp454 + 2176950000000*_tmp455 + 30582433000000*_tmp94
-    _out_0_0 = _tmp1 * _tmp3 * _tmp39 * shoulder_pan_dot + _tmp139 * left_wheel_dot * (-_tmp127 - _tmp138) + _tmp139 * right_wheel_dot * (_tmp120 - _tmp121 - _tmp122 - _tmp125 - _tmp126 + _tmp138) - _tmp19 * _tmp20 * wrist_1_dot + _tmp2 * elbow_dot + _tmp2 * shoulder_lift_dot + _tmp2 * wrist_1_dot + _tmp20 * _tmp90 * shoulder_pan_dot + _tmp20 * shoulder_lift_dot * (833531250000 * _tmp26 * m_wrist_3_link + 3240742937500 * _tmp26 - _tmp38 - _tmp43) + 1 / 10000000000000 * _tmp302 * shoulder_pan_dot ** 2 + _tmp34 * _tmp35 * left_wheel_dot + _tmp35 * _tmp39 * right_wheel_dot - 1 / 10000000000000 * _tmp38 * elbow_dot ** 2 + _tmp44 * _tmp93 * shoulder_pan_dot + _tmp44 * wrist_1_dot * (-_tmp19 - _tmp43) - _tmp52 * _tmp53 * wrist_2_dot + _tmp53 * shoulder_lift_dot * (-_tmp113 - _tmp129 - _tmp131 - _tmp135 - _tmp137 + _tmp140 + _tmp141 - _tmp142 - _tmp93) + _tmp53 * shoulder_pan_dot * (-_tmp302 + _tmp440 + _tmp441 - _tmp442 + _tmp443 - _tmp444 - _tmp445 + _tmp446 - _tmp447 + _tmp448 + _tmp449 + _tmp450 - _tmp451 - _tmp456) + _tmp53 * wrist_1_dot * (-_tmp114 - _tmp99) + _tmp54 * _tmp55 + _tmp54 * _tmp56 + _tmp55 * shoulder_lift_dot * (-_tmp104 + _tmp107 + _tmp109 + _tmp112 - _tmp128 - _tmp130 - _tmp134 - _tmp136 - _tmp140 - _tmp141 - _tmp142 - _tmp83 + _tmp84 + _tmp85 + _tmp87 + _tmp88 + _tmp91 + _tmp92) + _tmp55 * shoulder_pan_dot * (-_tmp14 - _tmp144 + _tmp145 + _tmp147 + _tmp149 - _tmp151 - _tmp152 - _tmp153 - _tmp154 - _tmp155 - _tmp156 - _tmp157 + _tmp158 + _tmp159 + _tmp160 + _tmp162 + _tmp164 + _tmp165 - _tmp167 - _tmp169 - _tmp171 - _tmp172 + _tmp173 + _tmp174 + _tmp175 + _tmp178 + _tmp179 + _tmp181 + _tmp183 + _tmp184 + _tmp185 + _tmp186 + _tmp188 + _tmp189 + _tmp191 - _tmp193 - _tmp195 - _tmp197 - _tmp200 - _tmp202 - _tmp204 - _tmp206 - _tmp207 - _tmp208 - _tmp209 + _tmp210 + _tmp212 + _tmp214 + _tmp217 + _tmp219 - _tmp222 - _tmp224 - _tmp226 - _tmp228 - _tmp230 - _tmp233 - _tmp235 - _tmp236 - _tmp238 - _tmp239 - _tmp242 - _tmp244 - _tmp246 - _tmp248 - _tmp250 + _tmp251 + _tmp253 + _tmp254 + _tmp255 + _tmp257 - _tmp260 - _tmp262 - _tmp263 + _tmp264 + _tmp265 + _tmp266 + _tmp268 + _tmp270 + _tmp272 + _tmp274 + _tmp277 + _tmp278 + _tmp279 + _tmp281 + _tmp283 + _tmp284 + _tmp286 + _tmp287 + _tmp289 - _tmp292 - _tmp295 - _tmp296 - _tmp297 - _tmp298 - _tmp299 + _tmp301 - _tmp36 - _tmp440 - _tmp441 + _tmp442 - _tmp443 + _tmp444 + _tmp445 - _tmp446 + _tmp447 - _tmp448 - _tmp449 - _tmp450 + _tmp451 - _tmp456 + 4991599270617) + _tmp55 * wrist_1_dot * (_tmp114 + _tmp120) - _tmp56 * _tmp83 * wrist_1_dot + _tmp7 * elbow_dot + _tmp7 * shoulder_lift_dot + _tmp7 * wrist_1_dot + 1 / 2116000000000000 * left_wheel_dot ** 2 * (_tmp439 + _tmp457 + _k2 + 243581279372853) + 1 / 1058000000000000 * left_wheel_dot * right_wheel_dot * (-_tmp439 - _k3 - 11847539372853) + 1 / 2116000000000000 * right_wheel_dot ** 2 * (-_tmp303 - _tmp304 + _tmp305 + _tmp306 + _tmp307 - _tmp309 - _tmp310 - _tmp311 - _tmp312 - _tmp313 - _tmp314 - _tmp315 - _tmp316 - _tmp317 - _tmp318 + _tmp320 + _tmp321 + _tmp322 + _tmp323 + _tmp324 + _tmp325 + _tmp326 - _tmp327 - _tmp329 - _tmp331 - _tmp333 - _tmp334 + _tmp335 + _tmp336 + _tmp337 + _tmp339 + _tmp340 + _tmp342 + _tmp344 + _tmp345 + _tmp346 + _tmp347 + _tmp349 + _tmp350 + _tmp351 + _tmp353 + _tmp354 - _tmp355 - _tmp356 - _tmp357 - _tmp358 - _tmp359 - _tmp360 - _tmp362 - _tmp363 - _tmp364 - _tmp365 - _tmp366 + _tmp367 + _tmp368 + _tmp369 + _tmp370 + _tmp372 + _tmp373 - _tmp375 - _tmp376 - _tmp377 - _tmp378 - _tmp379 - _tmp380 - _tmp381 - _tmp382 - _tmp384 - _tmp385 - _tmp387 - _tmp388 - _tmp389 - _tmp391 - _tmp393 - _tmp395 - _tmp396 - _tmp397 + _tmp399 + _tmp400 + _tmp402 + _tmp403 + _tmp404 + _tmp405 - _tmp407 - _tmp408 - _tmp409 + _tmp410 + _tmp411 + _tmp412 + _tmp413 + _tmp414 + _tmp415 + _tmp417 + _tmp420 + _tmp421 + _tmp422 + _tmp423 + _tmp424 + _tmp425 + _tmp427 + _tmp428 + _tmp429 - _tmp431 - _tmp433 - _tmp434 - _tmp435 - _tmp436 - _tmp437 + _tmp438 - _tmp457 + _k2 + 243581279372853) + 1 / 10000000000000 * shoulder_lift_dot ** 2 * (1667062500000 * _tmp26 * m_wrist_3_link + 6481485875000 * _tmp26 - _tmp37 - 402262500000 * _tmp40 - 402262500000 * _tmp42 + _k4 + 12795483289515) + 1 / 10000000000000 * wrist_1_dot ** 2 * (_tmp10 + _tmp14 - _tmp9 + 1280837555310) + 1 / 10000000000000 * wrist_2_dot ** 2 * (_tmp9 + 1182782365727) + 85682365727 / 10000000000000 * wrist_3_dot ** 2
+    _out_0_0 = _tmp1 * _tmp3 * _tmp39 * shoulder_pan_dot + _tmp139 * left_wheel_dot * (-_tmp127 - _tmp138) + _tmp139 * right_wheel_dot * (_tmp120 - _tmp121 - _tmp122 - _tmp125 - _tmp126 + _tmp138) - _tmp19 * _tmp20 * wrist_1_dot + _tmp2 * elbow_dot + _tmp2 * shoulder_lift_dot + _tmp2 * wrist_1_dot + _tmp20 * _tmp90 * shoulder_pan_dot + _tmp20 * shoulder_lift_dot * (833531250000 * _tmp26 * m_wrist_3_link + 3240742937500 * _tmp26 - _tmp38 - _tmp43) + 1 / 10000000000000 * _tmp302 * (shoulder_pan_dot * shoulder_pan_dot) + _tmp34 * _tmp35 * left_wheel_dot + _tmp35 * _tmp39 * right_wheel_dot - 1 / 10000000000000 * _tmp38 * (elbow_dot * elbow_dot) + _tmp44 * _tmp93 * shoulder_pan_dot + _tmp44 * wrist_1_dot * (-_tmp19 - _tmp43) - _tmp52 * _tmp53 * wrist_2_dot + _tmp53 * shoulder_lift_dot * (-_tmp113 - _tmp129 - _tmp131 - _tmp135 - _tmp137 + _tmp140 + _tmp141 - _tmp142 - _tmp93) + _tmp53 * shoulder_pan_dot * (-_tmp302 + _tmp440 + _tmp441 - _tmp442 + _tmp443 - _tmp444 - _tmp445 + _tmp446 - _tmp447 + _tmp448 + _tmp449 + _tmp450 - _tmp451 - _tmp456) + _tmp53 * wrist_1_dot * (-_tmp114 - _tmp99) + _tmp54 * _tmp55 + _tmp54 * _tmp56 + _tmp55 * shoulder_lift_dot * (-_tmp104 + _tmp107 + _tmp109 + _tmp112 - _tmp128 - _tmp130 - _tmp134 - _tmp136 - _tmp140 - _tmp141 - _tmp142 - _tmp83 + _tmp84 + _tmp85 + _tmp87 + _tmp88 + _tmp91 + _tmp92) + _tmp55 * shoulder_pan_dot * (-_tmp14 - _tmp144 + _tmp145 + _tmp147 + _tmp149 - _tmp151 - _tmp152 - _tmp153 - _tmp154 - _tmp155 - _tmp156 - _tmp157 + _tmp158 + _tmp159 + _tmp160 + _tmp162 + _tmp164 + _tmp165 - _tmp167 - _tmp169 - _tmp171 - _tmp172 + _tmp173 + _tmp174 + _tmp175 + _tmp178 + _tmp179 + _tmp181 + _tmp183 + _tmp184 + _tmp185 + _tmp186 + _tmp188 + _tmp189 + _tmp191 - _tmp193 - _tmp195 - _tmp197 - _tmp200 - _tmp202 - _tmp204 - _tmp206 - _tmp207 - _tmp208 - _tmp209 + _tmp210 + _tmp212 + _tmp214 + _tmp217 + _tmp219 - _tmp222 - _tmp224 - _tmp226 - _tmp228 - _tmp230 - _tmp233 - _tmp235 - _tmp236 - _tmp238 - _tmp239 - _tmp242 - _tmp244 - _tmp246 - _tmp248 - _tmp250 + _tmp251 + _tmp253 + _tmp254 + _tmp255 + _tmp257 - _tmp260 - _tmp262 - _tmp263 + _tmp264 + _tmp265 + _tmp266 + _tmp268 + _tmp270 + _tmp272 + _tmp274 + _tmp277 + _tmp278 + _tmp279 + _tmp281 + _tmp283 + _tmp284 + _tmp286 + _tmp287 + _tmp289 - _tmp292 - _tmp295 - _tmp296 - _tmp297 - _tmp298 - _tmp299 + _tmp301 - _tmp36 - _tmp440 - _tmp441 + _tmp442 - _tmp443 + _tmp444 + _tmp445 - _tmp446 + _tmp447 - _tmp448 - _tmp449 - _tmp450 + _tmp451 - _tmp456 + 4991599270617) + _tmp55 * wrist_1_dot * (_tmp114 + _tmp120) - _tmp56 * _tmp83 * wrist_1_dot + _tmp7 * elbow_dot + _tmp7 * shoulder_lift_dot + _tmp7 * wrist_1_dot + 1 / 2116000000000000 * (left_wheel_dot * left_wheel_dot) * (_tmp439 + _tmp457 + _k2 + 243581279372853) + 1 / 1058000000000000 * left_wheel_dot * right_wheel_dot * (-_tmp439 - _k3 - 11847539372853) + 1 / 2116000000000000 * (right_wheel_dot * right_wheel_dot) * (-_tmp303 - _tmp304 + _tmp305 + _tmp306 + _tmp307 - _tmp309 - _tmp310 - _tmp311 - _tmp312 - _tmp313 - _tmp314 - _tmp315 - _tmp316 - _tmp317 - _tmp318 + _tmp320 + _tmp321 + _tmp322 + _tmp323 + _tmp324 + _tmp325 + _tmp326 - _tmp327 - _tmp329 - _tmp331 - _tmp333 - _tmp334 + _tmp335 + _tmp336 + _tmp337 + _tmp339 + _tmp340 + _tmp342 + _tmp344 + _tmp345 + _tmp346 + _tmp347 + _tmp349 + _tmp350 + _tmp351 + _tmp353 + _tmp354 - _tmp355 - _tmp356 - _tmp357 - _tmp358 - _tmp359 - _tmp360 - _tmp362 - _tmp363 - _tmp364 - _tmp365 - _tmp366 + _tmp367 + _tmp368 + _tmp369 + _tmp370 + _tmp372 + _tmp373 - _tmp375 - _tmp376 - _tmp377 - _tmp378 - _tmp379 - _tmp380 - _tmp381 - _tmp382 - _tmp384 - _tmp385 - _tmp387 - _tmp388 - _tmp389 - _tmp391 - _tmp393 - _tmp395 - _tmp396 - _tmp397 + _tmp399 + _tmp400 + _tmp402 + _tmp403 + _tmp404 + _tmp405 - _tmp407 - _tmp408 - _tmp409 + _tmp410 + _tmp411 + _tmp412 + _tmp413 + _tmp414 + _tmp415 + _tmp417 + _tmp420 + _tmp421 + _tmp422 + _tmp423 + _tmp424 + _tmp425 + _tmp427 + _tmp428 + _tmp429 - _tmp431 - _tmp433 - _tmp434 - _tmp435 - _tmp436 - _tmp437 + _tmp438 - _tmp457 + _k2 + 243581279372853) + 1 / 10000000000000 * (shoulder_lift_dot * shoulder_lift_dot) * (1667062500000 * _tmp26 * m_wrist_3_link + 6481485875000 * _tmp26 - _tmp37 - 402262500000 * _tmp40 - 402262500000 * _tmp42 + _k4 + 12795483289515) + 1 / 10000000000000 * (wrist_1_dot * wrist_1_dot) * (_tmp10 + _tmp14 - _tmp9 + 1280837555310) + 1 / 10000000000000 * (wrist_2_dot * wrist_2_dot) * (_tmp9 + 1182782365727) + 85682365727 / 10000000000000 * (wrist_3_dot * wrist_3_dot)
     return [_out_0_0]
 
 
@@ -4895,16 +4899,16 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 1249.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
@@ -4946,18 +4950,18 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp0 = (1/20)*math.cos(yaw)
     _tmp1 = (1/20)*math.sin(yaw)
     _tmp2 = math.cos(elbow)
-    _tmp3 = _tmp2**2
+    _tmp3 = (_tmp2*_tmp2)
     _tmp4 = (346152156993/21160000000000)*_tmp3
     _tmp5 = math.sin(shoulder_pan)
     _tmp6 = (3989013/211600000)*_tmp5
     _tmp7 = math.cos(wrist_2)
-    _tmp8 = _tmp7**2
+    _tmp8 = (_tmp7*_tmp7)
     _tmp9 = (83427634273/105800000000000)*_tmp8
     _tmp10 = math.cos(wrist_1)
-    _tmp11 = _tmp10**2
+    _tmp11 = (_tmp10*_tmp10)
     _tmp12 = (108247244469/10580000000000)*_tmp11
     _tmp13 = math.cos(shoulder_lift)
-    _tmp14 = _tmp13**2
+    _tmp14 = (_tmp13*_tmp13)
     _tmp15 = (1374927943917/21160000000000)*_tmp14
     _tmp16 = (108247244469/5290000000000)*_tmp11
     _tmp17 = _tmp16*_tmp3
@@ -4966,7 +4970,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp20 = _tmp14*_tmp9
     _tmp21 = _tmp11*_tmp9
     _tmp22 = math.cos(wrist_3)
-    _tmp23 = _tmp22**2
+    _tmp23 = (_tmp22*_tmp22)
     _tmp24 = _tmp23*_tmp9
     _tmp25 = _tmp3*m_wrist_3_link
     _tmp26 = (32563737/4232000000)*_tmp25
@@ -5478,14 +5482,14 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp536 = -_tmp533 - _tmp535
     _tmp537 = (85682365727/5000000000000)*_tmp7
     _tmp538 = -_tmp535
-    _tmp539 = wrist_2_dot**2
+    _tmp539 = (wrist_2_dot*wrist_2_dot)
     _tmp540 = _tmp137*_tmp539
     _tmp541 = 8706130*_tmp13
     _tmp542 = 189300*_tmp30
     _tmp543 = -189300 * _tmp10 * _tmp13 * _tmp34 * _tmp53 * m_wrist_3_link - 189300 * _tmp10 * _tmp2 * _tmp34 * _tmp52 * m_wrist_3_link + 784500 * _tmp109 * _tmp60 - 189300 * _tmp13 * _tmp2 * _tmp29 * _tmp34 * m_wrist_3_link - 784500 * _tmp34 * _tmp52 * _tmp53 * m_wrist_3_link - 3050111 * _tmp34 * _tmp52 * _tmp53 + _tmp34 * _tmp541 - 218300 * _tmp5 * m_wrist_3_link - 2659342 * _tmp5 + _tmp542 * _tmp58 + 850000 * _tmp61 + 3050111 * _tmp72 + _k3 + 4241800
     _tmp544 = left_wheel_dot*right_wheel_dot
     _tmp545 = (1/423200000)*_tmp543*_tmp544
-    _tmp546 = right_wheel_dot**2
+    _tmp546 = (right_wheel_dot*right_wheel_dot)
     _tmp547 = -1/423200000*_tmp543
     _tmp548 = (1/11500000000000)*elbow_dot
     _tmp549 = 1127365727*_tmp29
@@ -5545,7 +5549,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp603 = (1/2116000000)*shoulder_pan_dot
     _tmp604 = _tmp603*left_wheel_dot
     _tmp605 = _tmp603*right_wheel_dot
-    _tmp606 = shoulder_pan_dot**2
+    _tmp606 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp607 = (1/920000000)*_tmp606
     _tmp608 = 51655237500*_tmp30
     _tmp609 = _tmp106*_tmp608
@@ -5580,7 +5584,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp639 = _tmp155*_tmp638 + _tmp163*_tmp638 + _tmp636*_tmp72 - _tmp637
     _tmp640 = -_tmp609 + _tmp610 + _tmp612 + _tmp613 - _tmp615 - _tmp617 - _tmp619 - _tmp620 + _tmp621 + _tmp623 + _tmp624 + _tmp625 - _tmp627 - _tmp628 - _tmp629 - _tmp631 - _tmp632 - _tmp633 + _tmp634 + _tmp635 + _tmp639
     _tmp641 = _tmp640*wrist_1_dot
-    _tmp642 = wrist_1_dot**2
+    _tmp642 = (wrist_1_dot*wrist_1_dot)
     _tmp643 = (1/23000000000000)*_tmp642
     _tmp644 = 345489260375*_tmp109
     _tmp645 = 345489260375*_tmp106
@@ -5598,7 +5602,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp657 = _tmp106*_tmp655 + 1753813825000*_tmp58 - _tmp654 - _tmp656
     _tmp658 = _tmp640 - _tmp644 + _tmp645 - _tmp646 - _tmp648 + _tmp649 + _tmp650 - _tmp652 + _tmp653 + _tmp657
     _tmp659 = _tmp548*shoulder_lift_dot
-    _tmp660 = elbow_dot**2
+    _tmp660 = (elbow_dot*elbow_dot)
     _tmp661 = (1/23000000000000)*_tmp660
     _tmp662 = 5006024750000*_tmp35
     _tmp663 = 488750000000*_tmp61
@@ -5608,7 +5612,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp667 = _tmp644 - _tmp645 + _tmp648 - _tmp649 + _tmp666
     _tmp668 = 1998913813750*_tmp13 + 231943750000*_tmp156 + _tmp667
     _tmp669 = -3264798750000*_tmp228 - 318750000000*_tmp231 + _tmp668
-    _tmp670 = shoulder_lift_dot**2
+    _tmp670 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp671 = (1/23000000000000)*_tmp670
     _tmp672 = (83427634273/52900000000000)*left_wheel_dot
     _tmp673 = _tmp190*_tmp23
@@ -5817,7 +5821,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp876 = _tmp844*shoulder_lift_dot
     _tmp877 = _tmp847*shoulder_lift_dot
     _tmp878 = _tmp559*shoulder_pan_dot
-    _tmp879 = left_wheel_dot**2
+    _tmp879 = (left_wheel_dot*left_wheel_dot)
     _tmp880 = _tmp556*_tmp557
     _tmp881 = -_tmp573
     _tmp882 = _tmp581*wrist_2_dot
@@ -7137,17 +7141,17 @@ def forward_dynamics(q, eta, tau, p):
     Returns shape (..., 19). Operations after CSE: 3520.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (19,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (19,))
 
 
@@ -7187,18 +7191,18 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
     _k0, _tmp238, _tmp434, _tmp468, _tmp501, _k1, _k2, _k3, _tmp609, _tmp919, _tmp933, _tmp954, _k4, _k5, _k6, _Mr_7_7, = _c[1]
     _tmp0 = math.cos(elbow)
-    _tmp1 = _tmp0**2
+    _tmp1 = (_tmp0*_tmp0)
     _tmp2 = (346152156993/21160000000000)*_tmp1
     _tmp3 = math.sin(shoulder_pan)
     _tmp4 = (3989013/211600000)*_tmp3
     _tmp5 = math.cos(wrist_2)
-    _tmp6 = _tmp5**2
+    _tmp6 = (_tmp5*_tmp5)
     _tmp7 = (83427634273/105800000000000)*_tmp6
     _tmp8 = math.cos(wrist_1)
-    _tmp9 = _tmp8**2
+    _tmp9 = (_tmp8*_tmp8)
     _tmp10 = (108247244469/10580000000000)*_tmp9
     _tmp11 = math.cos(shoulder_lift)
-    _tmp12 = _tmp11**2
+    _tmp12 = (_tmp11*_tmp11)
     _tmp13 = (1374927943917/21160000000000)*_tmp12
     _tmp14 = (108247244469/5290000000000)*_tmp9
     _tmp15 = _tmp1*_tmp14
@@ -7207,7 +7211,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp18 = _tmp12*_tmp7
     _tmp19 = _tmp7*_tmp9
     _tmp20 = math.cos(wrist_3)
-    _tmp21 = _tmp20**2
+    _tmp21 = (_tmp20*_tmp20)
     _tmp22 = _tmp21*_tmp7
     _tmp23 = _tmp1*m_wrist_3_link
     _tmp24 = (32563737/4232000000)*_tmp23
@@ -7719,14 +7723,14 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp534 = -_tmp531 - _tmp533
     _tmp535 = (85682365727/5000000000000)*_tmp5
     _tmp536 = -_tmp533
-    _tmp537 = wrist_2_dot**2
+    _tmp537 = (wrist_2_dot*wrist_2_dot)
     _tmp538 = _tmp135*_tmp537
     _tmp539 = 8706130*_tmp11
     _tmp540 = 189300*_tmp28
     _tmp541 = -189300 * _tmp0 * _tmp11 * _tmp27 * _tmp32 * m_wrist_3_link - 189300 * _tmp0 * _tmp32 * _tmp50 * _tmp8 * m_wrist_3_link + 784500 * _tmp107 * _tmp58 - 189300 * _tmp11 * _tmp32 * _tmp51 * _tmp8 * m_wrist_3_link - 218300 * _tmp3 * m_wrist_3_link - 2659342 * _tmp3 - 784500 * _tmp32 * _tmp50 * _tmp51 * m_wrist_3_link - 3050111 * _tmp32 * _tmp50 * _tmp51 + _tmp32 * _tmp539 + _tmp540 * _tmp56 + 850000 * _tmp59 + 3050111 * _tmp70 + _k3 + 4241800
     _tmp542 = left_wheel_dot*right_wheel_dot
     _tmp543 = (1/423200000)*_tmp541*_tmp542
-    _tmp544 = right_wheel_dot**2
+    _tmp544 = (right_wheel_dot*right_wheel_dot)
     _tmp545 = -1/423200000*_tmp541
     _tmp546 = (1/11500000000000)*elbow_dot
     _tmp547 = 1127365727*_tmp27
@@ -7786,7 +7790,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp601 = (1/2116000000)*shoulder_pan_dot
     _tmp602 = _tmp601*left_wheel_dot
     _tmp603 = _tmp601*right_wheel_dot
-    _tmp604 = shoulder_pan_dot**2
+    _tmp604 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp605 = (1/920000000)*_tmp604
     _tmp606 = 51655237500*_tmp28
     _tmp607 = _tmp104*_tmp606
@@ -7821,7 +7825,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp637 = _tmp153*_tmp636 + _tmp161*_tmp636 + _tmp634*_tmp70 - _tmp635
     _tmp638 = -_tmp607 + _tmp608 + _tmp610 + _tmp611 - _tmp613 - _tmp615 - _tmp617 - _tmp618 + _tmp619 + _tmp621 + _tmp622 + _tmp623 - _tmp625 - _tmp626 - _tmp627 - _tmp629 - _tmp630 - _tmp631 + _tmp632 + _tmp633 + _tmp637
     _tmp639 = _tmp638*wrist_1_dot
-    _tmp640 = wrist_1_dot**2
+    _tmp640 = (wrist_1_dot*wrist_1_dot)
     _tmp641 = (1/23000000000000)*_tmp640
     _tmp642 = 345489260375*_tmp107
     _tmp643 = 345489260375*_tmp104
@@ -7839,7 +7843,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp655 = _tmp104*_tmp653 + 1753813825000*_tmp56 - _tmp652 - _tmp654
     _tmp656 = _tmp638 - _tmp642 + _tmp643 - _tmp644 - _tmp646 + _tmp647 + _tmp648 - _tmp650 + _tmp651 + _tmp655
     _tmp657 = _tmp546*shoulder_lift_dot
-    _tmp658 = elbow_dot**2
+    _tmp658 = (elbow_dot*elbow_dot)
     _tmp659 = (1/23000000000000)*_tmp658
     _tmp660 = 5006024750000*_tmp33
     _tmp661 = 488750000000*_tmp59
@@ -7849,7 +7853,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp665 = _tmp642 - _tmp643 + _tmp646 - _tmp647 + _tmp664
     _tmp666 = 1998913813750*_tmp11 + 231943750000*_tmp154 + _tmp665
     _tmp667 = -3264798750000*_tmp226 - 318750000000*_tmp229 + _tmp666
-    _tmp668 = shoulder_lift_dot**2
+    _tmp668 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp669 = (1/23000000000000)*_tmp668
     _tmp670 = (83427634273/52900000000000)*left_wheel_dot
     _tmp671 = _tmp188*_tmp21
@@ -8058,7 +8062,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp874 = _tmp842*shoulder_lift_dot
     _tmp875 = _tmp845*shoulder_lift_dot
     _tmp876 = _tmp557*shoulder_pan_dot
-    _tmp877 = left_wheel_dot**2
+    _tmp877 = (left_wheel_dot*left_wheel_dot)
     _tmp878 = _tmp554*_tmp555
     _tmp879 = -_tmp571
     _tmp880 = _tmp579*wrist_2_dot
@@ -9214,17 +9218,17 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 8). Operations after CSE: 3505.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (8,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (8,))
 
 
@@ -9284,15 +9288,15 @@ def potential_energy(q, p):
     Returns shape (...). Operations after CSE: 46.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _potential_energy_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
 
@@ -9375,15 +9379,15 @@ def gravity(q, p):
     Returns shape (..., 11). Operations after CSE: 71.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _gravity_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (11,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (11,))
 
 
@@ -9466,15 +9470,15 @@ def reduced_gravity(q, p):
     Returns shape (..., 8). Operations after CSE: 71.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (8,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (8,))
 
 
@@ -9570,16 +9574,16 @@ def observables(q, eta, p):
     Returns shape (..., 3). Operations after CSE: 128.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (3,))
 
 

@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a9171b3b1338b3ae8b95a184461b21f2d9e0e882c4b44aae0fdc288b6b496f3a
-# content:  sha256:e2df28b3bdf0e0278693d58330240526437f46d6ad4cbb77ca23433b64e24b56
+# inputs:   sha256:71633a050702df27896d4bbea3125fadcb77c1ca106cbdfd764e296eb469b98e
+# content:  sha256:799abdc68107dd987cf75e6d7f616de6e820c4be5b43fc83bb9b3d2955df96e6
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
 Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -26,6 +26,10 @@ INPUTS = ("tau_psi", "tau_theta", "tau_phi", )
 FAMILIES = {
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -79,7 +83,7 @@ def _mass_matrix_constants(_p):
     """The terms of mass_matrix that read the parameters alone."""
     m, r, _, = _p
     _tmp2 = m*r
-    _tmp10 = r**2
+    _tmp10 = (r*r)
     _tmp11 = _tmp10*m
     _tmp12 = (1/2)*_tmp11
     _k0 = 7 / 8 * _tmp10 * m
@@ -143,15 +147,15 @@ def mass_matrix(q, p):
     Returns shape (..., 5, 5). Operations after CSE: 27.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
-        return np.array(_res, dtype=float).reshape((5, 5))
+        return _array(_res, _float).reshape((5, 5))
     return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
 
 
@@ -159,7 +163,7 @@ def _bias_constants(_p):
     """The terms of bias that read the parameters alone."""
     m, r, _, = _p
     _tmp7 = m*r
-    _tmp12 = m*r**2
+    _tmp12 = m*(r*r)
     _k0 = 1 / 4 * _tmp12
     _k1 = -1 / 8 * _tmp12
     _k2 = 1 / 2 * _tmp12
@@ -179,11 +183,11 @@ def _bias_single(_q, _qd, _p):
     if _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
     _tmp7, _tmp12, _k0, _k1, _k2, = _c[1]
-    _tmp0 = psi_dot**2
+    _tmp0 = (psi_dot*psi_dot)
     _tmp1 = math.sin(psi)
     _tmp2 = math.sin(theta)
     _tmp3 = _tmp1*_tmp2
-    _tmp4 = theta_dot**2
+    _tmp4 = (theta_dot*theta_dot)
     _tmp5 = math.cos(psi)
     _tmp6 = math.cos(theta)
     _tmp8 = _tmp2*_tmp5
@@ -230,16 +234,16 @@ def bias(q, qd, p):
     Returns shape (..., 5). Operations after CSE: 47.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (5,))
 
 
@@ -278,15 +282,15 @@ def input_matrix(q, p):
     Returns shape (..., 5, 3). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 3))[0]
-        return np.array(_res, dtype=float).reshape((5, 3))
+        return _array(_res, _float).reshape((5, 3))
     return _batched(_input_matrix_rows, (_q, _p,), (5, 3))
 
 
@@ -332,15 +336,15 @@ def constraint_matrix(q, p):
     Returns shape (..., 2, 5). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 5))[0]
-        return np.array(_res, dtype=float).reshape((2, 5))
+        return _array(_res, _float).reshape((2, 5))
     return _batched(_constraint_matrix_rows, (_q, _p,), (2, 5))
 
 
@@ -374,16 +378,16 @@ def constraint_residual(q, qd, p):
     Returns shape (..., 2). Operations after CSE: 10.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
 
 
@@ -431,22 +435,22 @@ def null_space(q, p):
     Returns shape (..., 5, 3). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 3))[0]
-        return np.array(_res, dtype=float).reshape((5, 3))
+        return _array(_res, _float).reshape((5, 3))
     return _batched(_null_space_rows, (_q, _p,), (5, 3))
 
 
 def _reduced_mass_matrix_constants(_p):
     """The terms of reduced_mass_matrix that read the parameters alone."""
     m, r, _, = _p
-    _tmp0 = r**2
+    _tmp0 = (r*r)
     _tmp1 = _tmp0*m
     _tmp2 = (3/2)*_tmp1
     _k0 = 7 / 8 * _tmp0 * m
@@ -491,22 +495,22 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 3, 3). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (3, 3))[0]
-        return np.array(_res, dtype=float).reshape((3, 3))
+        return _array(_res, _float).reshape((3, 3))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (3, 3))
 
 
 def _reduced_bias_constants(_p):
     """The terms of reduced_bias that read the parameters alone."""
     m, r, _, = _p
-    _tmp3 = m*r**2
+    _tmp3 = m*(r*r)
     _k0 = -1 / 8 * _tmp3
     return (_tmp3, _k0,)
 
@@ -556,23 +560,23 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 3). Operations after CSE: 23.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (3,))
 
 
 def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m, r, _, = _p
-    _k0 = 1 / 16 * m * r ** 2
+    _k0 = 1 / 16 * m * (r * r)
     return (_k0,)
 
 
@@ -589,7 +593,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     if _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
     _k0, = _c[1]
-    _out_0_0 = _k0 * (12 * phi_dot ** 2 + 24 * phi_dot * psi_dot * math.sin(theta) - psi_dot ** 2 * (5 * math.cos(2 * theta) - 7) + 10 * theta_dot ** 2)
+    _out_0_0 = _k0 * (12 * (phi_dot * phi_dot) + 24 * phi_dot * psi_dot * math.sin(theta) - psi_dot * psi_dot * (5 * math.cos(2 * theta) - 7) + 10 * (theta_dot * theta_dot))
     return [_out_0_0]
 
 
@@ -608,23 +612,23 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     m, r, g, = _p
-    _tmp1 = r**2
+    _tmp1 = (r*r)
     _tmp3 = _tmp1*m
     _tmp5 = (3/2)*_tmp3
     _k0 = 7 / 8 * _tmp1 * m
@@ -719,24 +723,24 @@ def forward_dynamics(q, eta, tau, p):
     Returns shape (..., 8). Operations after CSE: 46.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (8,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (8,))
 
 
 def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     m, r, g, = _p
-    _tmp0 = r**2
+    _tmp0 = (r*r)
     _tmp2 = _tmp0*m
     _tmp4 = (3/2)*_tmp2
     _k0 = 7 / 8 * _tmp0 * m
@@ -814,17 +818,17 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 3). Operations after CSE: 41.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (3,))
 
 
@@ -865,15 +869,15 @@ def potential_energy(q, p):
     Returns shape (...). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _potential_energy_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
 
@@ -914,15 +918,15 @@ def gravity(q, p):
     Returns shape (..., 5). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _gravity_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (5,))
 
 
@@ -963,15 +967,15 @@ def reduced_gravity(q, p):
     Returns shape (..., 3). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (3,))
 
 
@@ -1001,16 +1005,16 @@ def observables(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (4,))
 
 

@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d99f4bb4fbc1e4a2ac15beeeedbc11853a81a9fbc2b9325fa873a7ff5abc3d0b
-# content:  sha256:97808ff4ae47a031cc5d3814b9896e84fff2639281e9bee6f0064e31b91f577c
+# inputs:   sha256:6026035cb551a569c3384f61289720405f104248d8fc220c84d7c034e2ce6686
+# content:  sha256:95fdb4b254dcafd7c2e2b825a1d7ff743e1344a1f6866ed025138ea316d9295a
 r"""Generated kernels of the `spatial_mm` model (Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "10fb14e83513996b388fd6086325cef967b8fbac8853412ef748f94023fedf37"
+MANIFEST_SHA256 = "67df2daa2c6585d0caf3dcd46b04648623c95a2464f2a616c8fe7e1d02f288d8"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

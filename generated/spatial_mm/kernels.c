@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d99f4bb4fbc1e4a2ac15beeeedbc11853a81a9fbc2b9325fa873a7ff5abc3d0b
+// inputs:   sha256:6026035cb551a569c3384f61289720405f104248d8fc220c84d7c034e2ce6686
 // content:  sha256:a1f75cba44f6b0f753cd2e668fabc944825472fea2a31e36430df4a6a7d5ba38
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *

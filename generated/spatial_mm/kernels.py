@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d99f4bb4fbc1e4a2ac15beeeedbc11853a81a9fbc2b9325fa873a7ff5abc3d0b
-# content:  sha256:95e894b0bbe494ef753b930b5c41a8d2149476a7b3c73a6bac884868b4a7808a
+# inputs:   sha256:6026035cb551a569c3384f61289720405f104248d8fc220c84d7c034e2ce6686
+# content:  sha256:53c969084fa2b2f729c819eb42ebf0da3ce52e7faab9b3729bde42c44dc063de
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 
 Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
@@ -29,6 +29,10 @@ FAMILIES = {
     "task": {"outputs": ["x_F", "y_F", "x_E", "y_E", "z_E"], "constants": [], "output_entries": ["x_F", "y_F", "x_E", "y_E", "z_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot", "z_E_dot"]},
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -107,9 +111,9 @@ def _mass_matrix_constants(_p):
     _tmp8 = l1*m2
     _tmp9 = _tmp8 + lc1*m1
     _k0 = l * m0
-    _tmp28 = l1**2*m2
-    _tmp29 = lc1**2*m1
-    _tmp30 = lc2**2*m2
+    _tmp28 = (l1*l1)*m2
+    _tmp29 = (lc1*lc1)*m1
+    _tmp30 = (lc2*lc2)*m2
     _tmp31 = _tmp8*lc2
     _tmp34 = _tmp28 + _tmp29
     _k1 = 1 / 2 * I1_xx
@@ -123,7 +127,7 @@ def _mass_matrix_constants(_p):
     _k9 = 1 / 2 * (-I2_xx + I2_zz + _tmp30)
     _k10 = -I1_xy
     _tmp39 = I2_yy + _tmp30
-    _k11 = l ** 2 * m0
+    _k11 = l * l * m0
     return (_tmp0, _tmp5, _tmp8, _tmp9, _k0, _tmp28, _tmp29, _tmp30, _tmp31, _tmp34, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10, _tmp39, _k11,)
 
 
@@ -231,15 +235,15 @@ def mass_matrix(q, p):
     Returns shape (..., 6, 6). Operations after CSE: 113.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        return np.array(_res, dtype=float).reshape((6, 6))
+        return _array(_res, _float).reshape((6, 6))
     return _batched(_mass_matrix_rows, (_q, _p,), (6, 6))
 
 
@@ -252,9 +256,9 @@ def _bias_constants(_p):
     _k0 = 2 * I2_xz
     _tmp38 = _tmp17*lc2
     _tmp39 = 2*_tmp38
-    _tmp42 = -I2_xx + I2_zz + lc2**2*m2
+    _tmp42 = -I2_xx + I2_zz + (lc2*lc2)*m2
     _k1 = -2 * I1_xz
-    _k2 = -I1_xx + I1_zz + l1 ** 2 * m2 + lc1 ** 2 * m1
+    _k2 = -I1_xx + I1_zz + l1 * l1 * m2 + lc1 * lc1 * m1
     _k3 = -I1_xy
     _k4 = l * m0
     return (_tmp5, _tmp17, _tmp18, _k0, _tmp38, _tmp39, _tmp42, _k1, _k2, _k3, _k4,)
@@ -287,7 +291,7 @@ def _bias_single(_q, _qd, _p):
     _tmp12 = _tmp11*_tmp9
     _tmp13 = 2*th2_dot
     _tmp14 = _tmp13*th3_dot
-    _tmp15 = th3_dot**2
+    _tmp15 = (th3_dot*th3_dot)
     _tmp16 = math.cos(th2)
     _tmp19 = _tmp16*_tmp18
     _tmp20 = _tmp11 + _tmp19
@@ -297,9 +301,9 @@ def _bias_single(_q, _qd, _p):
     _tmp24 = math.sin(th2)
     _tmp25 = _tmp13*(_tmp18*_tmp24 + _tmp6)
     _tmp26 = _tmp25*th1_dot
-    _tmp27 = th1_dot**2
-    _tmp28 = th2_dot**2
-    _tmp29 = phi_dot**2
+    _tmp27 = (th1_dot*th1_dot)
+    _tmp28 = (th2_dot*th2_dot)
+    _tmp29 = (phi_dot*phi_dot)
     _tmp30 = _tmp1*_tmp11
     _tmp31 = _tmp9*phi_dot
     _tmp32 = _tmp1*_tmp20
@@ -396,16 +400,16 @@ def bias(q, qd, p):
     Returns shape (..., 6). Operations after CSE: 170.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (6,))
 
 
@@ -459,15 +463,15 @@ def input_matrix(q, p):
     Returns shape (..., 6, 5). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (6, 5))[0]
-        return np.array(_res, dtype=float).reshape((6, 5))
+        return _array(_res, _float).reshape((6, 5))
     return _batched(_input_matrix_rows, (_q, _p,), (6, 5))
 
 
@@ -495,15 +499,15 @@ def constraint_matrix(q, p):
     Returns shape (..., 1, 6). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (1, 6))[0]
-        return np.array(_res, dtype=float).reshape((1, 6))
+        return _array(_res, _float).reshape((1, 6))
     return _batched(_constraint_matrix_rows, (_q, _p,), (1, 6))
 
 
@@ -531,16 +535,16 @@ def constraint_residual(q, qd, p):
     Returns shape (..., 1). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (1,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (1,))
 
 
@@ -612,15 +616,15 @@ def null_space(q, p):
     Returns shape (..., 6, 5). Operations after CSE: 14.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (6, 5))[0]
-        return np.array(_res, dtype=float).reshape((6, 5))
+        return _array(_res, _float).reshape((6, 5))
     return _batched(_null_space_rows, (_q, _p,), (6, 5))
 
 
@@ -629,21 +633,21 @@ def _reduced_mass_matrix_constants(_p):
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _tmp2 = l1*m2
     _tmp3 = _tmp2 + lc1*m1
-    _tmp6 = r**2
+    _tmp6 = (r*r)
     _tmp7 = 1/b
     _tmp8 = _tmp6*_tmp7
     _tmp12 = lc2*m2
-    _tmp16 = 1/b**2
+    _tmp16 = 1/(b*b)
     _tmp17 = (1/2)*I1_xx
     _tmp18 = (1/2)*I1_zz
     _tmp19 = (1/2)*I2_xx
     _tmp20 = (1/2)*I2_zz
-    _tmp21 = _tmp16*l**2
-    _tmp22 = lc1**2*m1
+    _tmp21 = _tmp16*(l*l)
+    _tmp22 = (lc1*lc1)*m1
     _tmp23 = (1/2)*_tmp22
-    _tmp24 = l1**2*m2
+    _tmp24 = (l1*l1)*m2
     _tmp25 = (1/2)*_tmp24
-    _tmp26 = lc2**2*m2
+    _tmp26 = (lc2*lc2)*m2
     _tmp27 = (1/2)*_tmp26
     _tmp28 = I0_zz*_tmp16 + It_zz*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp23 + _tmp16*_tmp25 + _tmp16*_tmp27 + _tmp21*m1 + _tmp21*m2 + _tmp21*mt
     _tmp29 = -I2_xx + I2_zz + _tmp26
@@ -847,15 +851,15 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 5, 5). Operations after CSE: 227.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
-        return np.array(_res, dtype=float).reshape((5, 5))
+        return _array(_res, _float).reshape((5, 5))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (5, 5))
 
 
@@ -871,16 +875,16 @@ def _reduced_bias_constants(_p):
     _tmp21 = l1*m2
     _tmp22 = _tmp21 + lc1*m1
     _tmp31 = _tmp7*r
-    _tmp34 = r**2
+    _tmp34 = (r*r)
     _tmp35 = (1/2)*_tmp34
-    _tmp36 = 1/b**2
+    _tmp36 = 1/(b*b)
     _k1 = _tmp11 * (m1 + m2 + mt)
     _tmp53 = _tmp21*lc2
-    _tmp59 = -I2_xx + I2_zz + lc2**2*m2
+    _tmp59 = -I2_xx + I2_zz + (lc2*lc2)*m2
     _k2 = -I1_yz
     _tmp76 = 4*_tmp7
     _tmp78 = _tmp12*_tmp3
-    _tmp93 = -I1_xx + I1_zz + l1**2*m2 + lc1**2*m1
+    _tmp93 = -I1_xx + I1_zz + (l1*l1)*m2 + (lc1*lc1)*m1
     _tmp104 = _tmp12*_tmp22
     _k3 = _tmp34 * _tmp36
     _tmp131 = _tmp22*l
@@ -915,7 +919,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp15 = _k0 * _tmp6 * _tmp8 + _tmp14 + _tmp8 * _tmp9
     _tmp16 = _tmp15 - _tmp5
     _tmp17 = th2_dot*th3_dot
-    _tmp18 = th3_dot**2
+    _tmp18 = (th3_dot*th3_dot)
     _tmp19 = (1/2)*_tmp18
     _tmp20 = math.cos(th2)
     _tmp23 = _tmp20*_tmp22
@@ -924,7 +928,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp26 = _tmp25 + _tmp5
     _tmp27 = -_tmp14 - _tmp24 + _tmp26
     _tmp28 = -_tmp27
-    _tmp29 = th1_dot**2
+    _tmp29 = (th1_dot*th1_dot)
     _tmp30 = (1/2)*_tmp29
     _tmp32 = _tmp31*th1_dot
     _tmp33 = _tmp32*theta_l_dot
@@ -942,7 +946,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp48 = theta_l_dot*theta_r_dot
     _tmp49 = _tmp35*_tmp47*_tmp48
     _tmp50 = _tmp32*theta_r_dot
-    _tmp51 = theta_r_dot**2
+    _tmp51 = (theta_r_dot*theta_r_dot)
     _tmp52 = _tmp35*_tmp51
     _tmp54 = _tmp20*_tmp53*_tmp6
     _tmp55 = _tmp54*_tmp8
@@ -963,7 +967,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp71 = math.sin(th2)
     _tmp72 = I1_xy*_tmp20
     _tmp73 = _k2 * _tmp71 * _tmp8 + _tmp72 * _tmp8
-    _tmp74 = th2_dot**2
+    _tmp74 = (th2_dot*th2_dot)
     _tmp75 = (1/2)*_tmp74
     _tmp77 = math.sin(_tmp44)
     _tmp79 = math.sin(_tmp39)
@@ -997,7 +1001,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp109 = -_tmp15 - _tmp5
     _tmp110 = _tmp24 + _tmp26
     _tmp111 = _tmp110 + _tmp14
-    _tmp112 = theta_l_dot**2
+    _tmp112 = (theta_l_dot*theta_l_dot)
     _tmp113 = _tmp112*_tmp35
     _tmp114 = -_tmp58*_tmp59
     _tmp115 = _tmp114*_tmp7 + _tmp64 + _tmp66 - _tmp68
@@ -1179,28 +1183,28 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 5). Operations after CSE: 362.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (5,))
 
 
 def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
-    _tmp0 = lc2**2*m2
+    _tmp0 = (lc2*lc2)*m2
     _tmp1 = I2_yy + _tmp0
     _tmp2 = l1*m2
     _tmp3 = _tmp2*lc2
-    _tmp15 = lc1**2*m1
-    _tmp16 = l1**2*m2
+    _tmp15 = (lc1*lc1)*m1
+    _tmp16 = (l1*l1)*m2
     _tmp17 = _tmp15 + _tmp16
     _tmp19 = lc2*m2
     _tmp22 = 1/b
@@ -1219,11 +1223,11 @@ def _kinetic_energy_constants(_p):
     _tmp58 = _tmp19*l
     _tmp59 = _tmp23*_tmp58
     _k3 = _tmp23 * _tmp43
-    _tmp65 = r**2
-    _tmp66 = 1/b**2
+    _tmp65 = (r*r)
+    _tmp66 = 1/(b*b)
     _tmp67 = 2*_tmp66
     _tmp68 = 4*_tmp66
-    _tmp69 = _tmp68*l**2
+    _tmp69 = _tmp68*(l*l)
     _tmp70 = _tmp54*_tmp68
     _tmp71 = _tmp58*_tmp68
     _k4 = I0_zz * _tmp68 + I1_xx * _tmp67 + I1_zz * _tmp67 + I2_xx * _tmp67 + I2_zz * _tmp67 + It_zz * _tmp68 + _tmp0 * _tmp67 + _tmp15 * _tmp67 + _tmp16 * _tmp67
@@ -1300,7 +1304,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp75 = _tmp23*_tmp51
     _tmp76 = _tmp23*_tmp49
     _tmp77 = _tmp72 + m0 + m1 + m2 + mt
-    _out_0_0 = _k8 * th3_dot ** 2 - _tmp10 * th1_dot * th3_dot - _tmp26 * _tmp28 * th3_dot - _tmp28 * th2_dot * (_tmp26 + _tmp33 + _tmp34) + _tmp29 * _tmp30 * th3_dot + _tmp30 * th2_dot * (_tmp29 - _tmp33 + _tmp34) - _tmp63 * _tmp64 * (_tmp45 + _tmp47 + _tmp49 - _tmp51 + _tmp62) - _tmp63 * _tmp65 * theta_r_dot * (_tmp72 - m0 - m1 - m2 - mt) + 1 / 4 * _tmp64 * theta_r_dot * (-_tmp45 - _tmp47 - _tmp49 + _tmp51 + _tmp62) + _tmp78 * theta_l_dot ** 2 * (_tmp73 + _tmp74 - _tmp75 + _tmp76 + _tmp77) + _tmp78 * theta_r_dot ** 2 * (-_tmp73 - _tmp74 + _tmp75 - _tmp76 + _tmp77) + 1 / 4 * th1_dot ** 2 * (4 * _tmp13 * _tmp3 * _tmp8 + _tmp38 + _tmp40 + 2 * _tmp41 + 2 * _tmp42 + _tmp43) - th1_dot * th2_dot * (_tmp10 + _tmp12 + _tmp14) + 1 / 2 * th2_dot ** 2 * (_k9 + 2 * _tmp4) + th2_dot * th3_dot * (_tmp1 + _tmp4)
+    _out_0_0 = _k8 * (th3_dot * th3_dot) - _tmp10 * th1_dot * th3_dot - _tmp26 * _tmp28 * th3_dot - _tmp28 * th2_dot * (_tmp26 + _tmp33 + _tmp34) + _tmp29 * _tmp30 * th3_dot + _tmp30 * th2_dot * (_tmp29 - _tmp33 + _tmp34) - _tmp63 * _tmp64 * (_tmp45 + _tmp47 + _tmp49 - _tmp51 + _tmp62) - _tmp63 * _tmp65 * theta_r_dot * (_tmp72 - m0 - m1 - m2 - mt) + 1 / 4 * _tmp64 * theta_r_dot * (-_tmp45 - _tmp47 - _tmp49 + _tmp51 + _tmp62) + _tmp78 * (theta_l_dot * theta_l_dot) * (_tmp73 + _tmp74 - _tmp75 + _tmp76 + _tmp77) + _tmp78 * (theta_r_dot * theta_r_dot) * (-_tmp73 - _tmp74 + _tmp75 - _tmp76 + _tmp77) + 1 / 4 * (th1_dot * th1_dot) * (4 * _tmp13 * _tmp3 * _tmp8 + _tmp38 + _tmp40 + 2 * _tmp41 + 2 * _tmp42 + _tmp43) - th1_dot * th2_dot * (_tmp10 + _tmp12 + _tmp14) + 1 / 2 * (th2_dot * th2_dot) * (_k9 + 2 * _tmp4) + th2_dot * th3_dot * (_tmp1 + _tmp4)
     return [_out_0_0]
 
 
@@ -1398,16 +1402,16 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 270.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
@@ -1420,20 +1424,20 @@ def _forward_dynamics_constants(_p):
     _tmp6 = _tmp5*l
     _tmp13 = l1*m2
     _tmp14 = _tmp13 + lc1*m1
-    _tmp17 = r**2
+    _tmp17 = (r*r)
     _tmp18 = _tmp17*_tmp4
     _tmp22 = lc2*m2
-    _tmp26 = 1/b**2
+    _tmp26 = 1/(b*b)
     _tmp27 = (1/2)*I1_xx
     _tmp28 = (1/2)*I1_zz
     _tmp29 = (1/2)*I2_xx
     _tmp30 = (1/2)*I2_zz
-    _tmp31 = _tmp26*l**2
-    _tmp32 = lc1**2*m1
+    _tmp31 = _tmp26*(l*l)
+    _tmp32 = (lc1*lc1)*m1
     _tmp33 = (1/2)*_tmp32
-    _tmp34 = l1**2*m2
+    _tmp34 = (l1*l1)*m2
     _tmp35 = (1/2)*_tmp34
-    _tmp36 = lc2**2*m2
+    _tmp36 = (lc2*lc2)*m2
     _tmp37 = (1/2)*_tmp36
     _tmp38 = I0_zz*_tmp26 + It_zz*_tmp26 + _tmp26*_tmp27 + _tmp26*_tmp28 + _tmp26*_tmp29 + _tmp26*_tmp30 + _tmp26*_tmp33 + _tmp26*_tmp35 + _tmp26*_tmp37 + _tmp31*m1 + _tmp31*m2 + _tmp31*mt
     _tmp39 = -I2_xx + I2_zz + _tmp36
@@ -1554,13 +1558,13 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp103 = _k7 * _tmp74 * _tmp99 + _tmp100 * _tmp99 + _tmp102
     _tmp104 = _tmp103 - _tmp57
     _tmp105 = th2_dot*th3_dot
-    _tmp106 = th3_dot**2
+    _tmp106 = (th3_dot*th3_dot)
     _tmp107 = (1/2)*_tmp106
     _tmp108 = _tmp101*_tmp16
     _tmp109 = _tmp54 + _tmp57
     _tmp110 = -_tmp102 - _tmp108 + _tmp109
     _tmp111 = -_tmp110
-    _tmp112 = (1/2)*th1_dot**2
+    _tmp112 = (1/2)*(th1_dot*th1_dot)
     _tmp113 = _tmp10*th1_dot
     _tmp114 = th1 - th2
     _tmp115 = _tmp14*math.cos(_tmp114)
@@ -1577,7 +1581,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp126 = (1/2)*_tmp124*_tmp125
     _tmp127 = _tmp5*theta_r_dot
     _tmp128 = _tmp127*th1_dot
-    _tmp129 = theta_r_dot**2
+    _tmp129 = (theta_r_dot*theta_r_dot)
     _tmp130 = (1/2)*_tmp129
     _tmp131 = _tmp12*_tmp58*_tmp74
     _tmp132 = _tmp131*_tmp99
@@ -1592,7 +1596,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp141 = th1_dot*th3_dot
     _tmp142 = I1_xy*_tmp12
     _tmp143 = _k9 * _tmp70 * _tmp99 + _tmp142 * _tmp99
-    _tmp144 = th2_dot**2
+    _tmp144 = (th2_dot*th2_dot)
     _tmp145 = (1/2)*_tmp144
     _tmp147 = math.sin(_tmp121)
     _tmp149 = math.sin(_tmp116)
@@ -1621,7 +1625,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp173 = -_tmp103 - _tmp57
     _tmp174 = _tmp108 + _tmp109
     _tmp175 = _tmp102 + _tmp174
-    _tmp176 = theta_l_dot**2
+    _tmp176 = (theta_l_dot*theta_l_dot)
     _tmp177 = (1/2)*_tmp176
     _tmp178 = _tmp51*_tmp62
     _tmp179 = _tmp137 - _tmp139 + _tmp178*_tmp4 + _tmp79
@@ -1973,17 +1977,17 @@ def forward_dynamics(q, eta, tau, p):
     Returns shape (..., 11). Operations after CSE: 556.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (11,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (11,))
 
 
@@ -1992,21 +1996,21 @@ def _linearizing_torque_constants(_p):
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
     _tmp2 = l1*m2
     _tmp3 = _tmp2 + lc1*m1
-    _tmp6 = r**2
+    _tmp6 = (r*r)
     _tmp7 = 1/b
     _tmp8 = _tmp6*_tmp7
     _tmp12 = lc2*m2
-    _tmp16 = 1/b**2
+    _tmp16 = 1/(b*b)
     _tmp17 = (1/2)*I1_xx
     _tmp18 = (1/2)*I1_zz
     _tmp19 = (1/2)*I2_xx
     _tmp20 = (1/2)*I2_zz
-    _tmp21 = _tmp16*l**2
-    _tmp22 = lc1**2*m1
+    _tmp21 = _tmp16*(l*l)
+    _tmp22 = (lc1*lc1)*m1
     _tmp23 = (1/2)*_tmp22
-    _tmp24 = l1**2*m2
+    _tmp24 = (l1*l1)*m2
     _tmp25 = (1/2)*_tmp24
-    _tmp26 = lc2**2*m2
+    _tmp26 = (lc2*lc2)*m2
     _tmp27 = (1/2)*_tmp26
     _tmp28 = I0_zz*_tmp16 + It_zz*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp23 + _tmp16*_tmp25 + _tmp16*_tmp27 + _tmp21*m1 + _tmp21*m2 + _tmp21*mt
     _tmp29 = -I2_xx + I2_zz + _tmp26
@@ -2120,13 +2124,13 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp95 = _k6 * _tmp67 * _tmp91 + _tmp91 * _tmp92 + _tmp94
     _tmp96 = -_tmp47 + _tmp95
     _tmp97 = th2_dot*th3_dot
-    _tmp98 = th3_dot**2
+    _tmp98 = (th3_dot*th3_dot)
     _tmp99 = (1/2)*_tmp98
     _tmp100 = _tmp5*_tmp93
     _tmp101 = _tmp44 + _tmp47
     _tmp102 = -_tmp100 + _tmp101 - _tmp94
     _tmp103 = -_tmp102
-    _tmp104 = (1/2)*th1_dot**2
+    _tmp104 = (1/2)*(th1_dot*th1_dot)
     _tmp105 = _tmp59*th1_dot
     _tmp106 = _tmp105*theta_l_dot
     _tmp107 = th1 - th2
@@ -2143,7 +2147,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp118 = theta_l_dot*theta_r_dot
     _tmp119 = (1/2)*_tmp117*_tmp118
     _tmp120 = _tmp105*theta_r_dot
-    _tmp121 = theta_r_dot**2
+    _tmp121 = (theta_r_dot*theta_r_dot)
     _tmp122 = (1/2)*_tmp121
     _tmp123 = _tmp1*_tmp48*_tmp67
     _tmp124 = _tmp123*_tmp91
@@ -2158,7 +2162,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp133 = th1_dot*th3_dot
     _tmp134 = I1_xy*_tmp1
     _tmp135 = _k8 * _tmp63 * _tmp91 + _tmp134 * _tmp91
-    _tmp136 = th2_dot**2
+    _tmp136 = (th2_dot*th2_dot)
     _tmp137 = (1/2)*_tmp136
     _tmp139 = math.sin(_tmp114)
     _tmp141 = math.sin(_tmp109)
@@ -2189,7 +2193,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp167 = -_tmp47 - _tmp95
     _tmp168 = _tmp100 + _tmp101
     _tmp169 = _tmp168 + _tmp94
-    _tmp170 = theta_l_dot**2
+    _tmp170 = (theta_l_dot*theta_l_dot)
     _tmp171 = (1/2)*_tmp170
     _tmp172 = _tmp41*_tmp52
     _tmp173 = _tmp129 - _tmp131 + _tmp172*_tmp7 + _tmp72
@@ -2463,17 +2467,17 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 5). Operations after CSE: 535.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (5,))
 
 
@@ -2516,15 +2520,15 @@ def potential_energy(q, p):
     Returns shape (...). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _potential_energy_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
 
@@ -2568,15 +2572,15 @@ def gravity(q, p):
     Returns shape (..., 6). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _gravity_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (6,))
 
 
@@ -2620,15 +2624,15 @@ def reduced_gravity(q, p):
     Returns shape (..., 5). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (5,))
 
 
@@ -2727,16 +2731,16 @@ def observables(q, eta, p):
     Returns shape (..., 23). Operations after CSE: 48.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (23,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (23,))
 
 
@@ -2790,16 +2794,16 @@ def platform_output(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
 
 
@@ -2861,25 +2865,25 @@ def platform_decoupling(q, eta, p):
     Returns shape (..., 2, 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
 def _platform_drift_constants(_p):
     """The terms of platform_drift that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
-    _tmp3 = r**2
+    _tmp3 = (r*r)
     _tmp5 = (1/2)/b
-    _k0 = b ** 2
+    _k0 = b * b
     return (_tmp3, _tmp5, _k0,)
 
 
@@ -2896,8 +2900,8 @@ def _platform_drift_single(_q, _eta, _p):
     if _p != _c[0]:
         _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p))
     _tmp3, _tmp5, _k0, = _c[1]
-    _tmp0 = theta_l_dot**2
-    _tmp1 = theta_r_dot**2
+    _tmp0 = (theta_l_dot*theta_l_dot)
+    _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
     _tmp4 = _tmp3*math.sin(phi)
     _tmp6 = _tmp3*math.cos(phi)
@@ -2931,23 +2935,23 @@ def platform_drift(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 25.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
 
 
 def _platform_det_decoupling_constants(_p):
     """The terms of platform_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
-    _out_0_0 = l*r**2/b
+    _out_0_0 = l*(r*r)/b
     return (_out_0_0,)
 
 
@@ -2978,16 +2982,16 @@ def platform_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -3009,16 +3013,16 @@ def platform_det_factors(q, eta, p):
     Returns shape (..., 3). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_platform_det_factors_rows, (_q, _eta, _p,), (3,))
 
 
@@ -3038,16 +3042,16 @@ def platform_det_factors_D_q(q, eta, p):
     Returns shape (..., 3, 6). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 6))[0]
-        return np.array(_res, dtype=float).reshape((3, 6))
+        return _array(_res, _float).reshape((3, 6))
     return _batched(_platform_det_factors_D_q_rows, (_q, _eta, _p,), (3, 6))
 
 
@@ -3151,16 +3155,16 @@ def arm_output(q, eta, p):
     Returns shape (..., 6). Operations after CSE: 87.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _arm_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_arm_output_rows, (_q, _eta, _p,), (6,))
 
 
@@ -3248,26 +3252,26 @@ def arm_decoupling(q, eta, p):
     Returns shape (..., 3, 3). Operations after CSE: 47.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _arm_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 3))[0]
-        return np.array(_res, dtype=float).reshape((3, 3))
+        return _array(_res, _float).reshape((3, 3))
     return _batched(_arm_decoupling_rows, (_q, _eta, _p,), (3, 3))
 
 
 def _arm_drift_constants(_p):
     """The terms of arm_drift that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
-    _tmp4 = r**2
+    _tmp4 = (r*r)
     _tmp5 = 1/b
     _tmp6 = (1/2)*_tmp4*_tmp5
-    _tmp8 = 1/b**2
+    _tmp8 = 1/(b*b)
     _tmp9 = _tmp4*_tmp8
     _k0 = _tmp9 * l
     _tmp14 = _tmp5*r
@@ -3290,8 +3294,8 @@ def _arm_drift_single(_q, _eta, _p):
     if _p != _c[0]:
         _c = _ARM_DRIFT_CONSTANTS[0] = (_p[:], _arm_drift_constants(_p))
     _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp14, _tmp19, _k1, _k2, = _c[1]
-    _tmp0 = theta_l_dot**2
-    _tmp1 = theta_r_dot**2
+    _tmp0 = (theta_l_dot*theta_l_dot)
+    _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp7 = math.cos(phi)
@@ -3302,8 +3306,8 @@ def _arm_drift_single(_q, _eta, _p):
     _tmp15 = _tmp14*th2_dot
     _tmp16 = _tmp15*theta_r_dot
     _tmp17 = _tmp15*theta_l_dot
-    _tmp18 = th2_dot**2
-    _tmp20 = _tmp0 * _tmp19 + _tmp1 * _tmp19 + _tmp14 * th1_dot * theta_r_dot + 1 / 2 * _tmp18 - _k1 * theta_l_dot * theta_r_dot - _k2 * th1_dot * theta_l_dot + 1 / 2 * th1_dot ** 2
+    _tmp18 = (th2_dot*th2_dot)
+    _tmp20 = _tmp0 * _tmp19 + _tmp1 * _tmp19 + _tmp14 * th1_dot * theta_r_dot + 1 / 2 * _tmp18 - _k1 * theta_l_dot * theta_r_dot - _k2 * th1_dot * theta_l_dot + 1 / 2 * (th1_dot * th1_dot)
     _tmp21 = _tmp13 + _tmp16 - _tmp17 + _tmp20
     _tmp22 = -_tmp21*l1
     _tmp23 = _tmp11 - th2
@@ -3315,7 +3319,7 @@ def _arm_drift_single(_q, _eta, _p):
     _tmp29 = _tmp14*th3_dot
     _tmp30 = _tmp29*theta_r_dot
     _tmp31 = _tmp29*theta_l_dot
-    _tmp32 = th3_dot**2
+    _tmp32 = (th3_dot*th3_dot)
     _tmp33 = th2_dot*th3_dot
     _tmp34 = (1/2)*_tmp32 + _tmp33
     _tmp35 = l2*(-_tmp21 - _tmp28 - _tmp30 + _tmp31 - _tmp34)
@@ -3382,16 +3386,16 @@ def arm_drift(q, eta, p):
     Returns shape (..., 3). Operations after CSE: 121.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _arm_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_arm_drift_rows, (_q, _eta, _p,), (3,))
 
 
@@ -3432,16 +3436,16 @@ def arm_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 11.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _arm_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_arm_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -3469,16 +3473,16 @@ def arm_det_factors(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _arm_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_arm_det_factors_rows, (_q, _eta, _p,), (4,))
 
 
@@ -3510,16 +3514,16 @@ def arm_det_factors_D_q(q, eta, p):
     Returns shape (..., 4, 6). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _arm_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 6))[0]
-        return np.array(_res, dtype=float).reshape((4, 6))
+        return _array(_res, _float).reshape((4, 6))
     return _batched(_arm_det_factors_D_q_rows, (_q, _eta, _p,), (4, 6))
 
 
@@ -3627,16 +3631,16 @@ def task_output(q, eta, p):
     Returns shape (..., 10). Operations after CSE: 87.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (10,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_output_rows, (_q, _eta, _p,), (10,))
 
 
@@ -3780,26 +3784,26 @@ def task_decoupling(q, eta, p):
     Returns shape (..., 5, 5). Operations after CSE: 88.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5, 5))[0]
-        return np.array(_res, dtype=float).reshape((5, 5))
+        return _array(_res, _float).reshape((5, 5))
     return _batched(_task_decoupling_rows, (_q, _eta, _p,), (5, 5))
 
 
 def _task_drift_constants(_p):
     """The terms of task_drift that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
-    _tmp4 = r**2
+    _tmp4 = (r*r)
     _tmp5 = 1/b
     _tmp6 = (1/2)*_tmp4*_tmp5
-    _tmp8 = 1/b**2
+    _tmp8 = 1/(b*b)
     _tmp9 = _tmp4*_tmp8
     _k0 = _tmp9 * l
     _tmp16 = _tmp5*r
@@ -3822,8 +3826,8 @@ def _task_drift_single(_q, _eta, _p):
     if _p != _c[0]:
         _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p))
     _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp16, _tmp21, _k1, _k2, = _c[1]
-    _tmp0 = theta_l_dot**2
-    _tmp1 = theta_r_dot**2
+    _tmp0 = (theta_l_dot*theta_l_dot)
+    _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp7 = math.cos(phi)
@@ -3836,8 +3840,8 @@ def _task_drift_single(_q, _eta, _p):
     _tmp17 = _tmp16*th2_dot
     _tmp18 = _tmp17*theta_l_dot
     _tmp19 = _tmp17*theta_r_dot
-    _tmp20 = th2_dot**2
-    _tmp22 = _tmp0 * _tmp21 + _tmp1 * _tmp21 + _tmp16 * th1_dot * theta_r_dot + 1 / 2 * _tmp20 - _k1 * theta_l_dot * theta_r_dot - _k2 * th1_dot * theta_l_dot + 1 / 2 * th1_dot ** 2
+    _tmp20 = (th2_dot*th2_dot)
+    _tmp22 = _tmp0 * _tmp21 + _tmp1 * _tmp21 + _tmp16 * th1_dot * theta_r_dot + 1 / 2 * _tmp20 - _k1 * theta_l_dot * theta_r_dot - _k2 * th1_dot * theta_l_dot + 1 / 2 * (th1_dot * th1_dot)
     _tmp23 = -_tmp15 + _tmp18 - _tmp19 + _tmp22
     _tmp24 = -_tmp23*l1
     _tmp25 = _tmp13 + th2
@@ -3848,7 +3852,7 @@ def _task_drift_single(_q, _eta, _p):
     _tmp30 = _tmp16*th3_dot
     _tmp31 = _tmp30*theta_l_dot
     _tmp32 = _tmp30*theta_r_dot
-    _tmp33 = th3_dot**2
+    _tmp33 = (th3_dot*th3_dot)
     _tmp34 = th2_dot*th3_dot
     _tmp35 = (1/2)*_tmp33 + _tmp34
     _tmp36 = l2*(-_tmp23 + _tmp29 - _tmp31 + _tmp32 - _tmp35)
@@ -3918,23 +3922,23 @@ def task_drift(q, eta, p):
     Returns shape (..., 5). Operations after CSE: 121.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_drift_rows, (_q, _eta, _p,), (5,))
 
 
 def _task_det_decoupling_constants(_p):
     """The terms of task_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
-    _k0 = -l * l1 * l2 * r ** 2
+    _k0 = -l * l1 * l2 * (r * r)
     return (_k0,)
 
 
@@ -3968,16 +3972,16 @@ def task_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 15.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -4005,16 +4009,16 @@ def task_det_factors(q, eta, p):
     Returns shape (..., 7). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (7,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_det_factors_rows, (_q, _eta, _p,), (7,))
 
 
@@ -4046,16 +4050,16 @@ def task_det_factors_D_q(q, eta, p):
     Returns shape (..., 7, 6). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (7, 6))[0]
-        return np.array(_res, dtype=float).reshape((7, 6))
+        return _array(_res, _float).reshape((7, 6))
     return _batched(_task_det_factors_D_q_rows, (_q, _eta, _p,), (7, 6))
 
 
@@ -4071,10 +4075,10 @@ def _task_linearizing_torque_constants(_p):
     _tmp24 = _tmp15*l2
     _tmp28 = (1/2)*l1
     _tmp30 = (1/2)*l2
-    _tmp50 = r**2
+    _tmp50 = (r*r)
     _tmp51 = _tmp4*_tmp50
     _tmp52 = (1/2)*_tmp51
-    _tmp53 = 1/b**2
+    _tmp53 = 1/(b*b)
     _tmp54 = _tmp50*_tmp53
     _tmp55 = _tmp54*l
     _tmp67 = (1/2)*_tmp54
@@ -4087,12 +4091,12 @@ def _task_linearizing_torque_constants(_p):
     _tmp101 = (1/2)*I1_zz
     _tmp102 = (1/2)*I2_xx
     _tmp103 = (1/2)*I2_zz
-    _tmp104 = _tmp53*l**2
-    _tmp105 = lc1**2*m1
+    _tmp104 = _tmp53*(l*l)
+    _tmp105 = (lc1*lc1)*m1
     _tmp106 = (1/2)*_tmp105
-    _tmp107 = l1**2*m2
+    _tmp107 = (l1*l1)*m2
     _tmp108 = (1/2)*_tmp107
-    _tmp109 = lc2**2*m2
+    _tmp109 = (lc2*lc2)*m2
     _tmp110 = (1/2)*_tmp109
     _tmp111 = I0_zz*_tmp53 + It_zz*_tmp53 + _tmp100*_tmp53 + _tmp101*_tmp53 + _tmp102*_tmp53 + _tmp103*_tmp53 + _tmp104*m1 + _tmp104*m2 + _tmp104*mt + _tmp106*_tmp53 + _tmp108*_tmp53 + _tmp110*_tmp53
     _tmp112 = -I2_xx + I2_zz + _tmp109
@@ -4189,8 +4193,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp44 = _tmp43*l1
     _tmp45 = math.cos(_tmp20)
     _tmp46 = _tmp45*l2
-    _tmp47 = theta_l_dot**2
-    _tmp48 = theta_r_dot**2
+    _tmp47 = (theta_l_dot*theta_l_dot)
+    _tmp48 = (theta_r_dot*theta_r_dot)
     _tmp49 = _tmp47 - _tmp48
     _tmp56 = _tmp55*(-_tmp47 - _tmp48 + 2*theta_l_dot*theta_r_dot)
     _tmp57 = _tmp0*_tmp56 + _tmp3*_tmp49*_tmp52
@@ -4199,9 +4203,9 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp60 = _tmp5*th2_dot
     _tmp61 = _tmp60*theta_l_dot
     _tmp62 = _tmp60*theta_r_dot
-    _tmp63 = th1_dot**2
+    _tmp63 = (th1_dot*th1_dot)
     _tmp64 = (1/2)*_tmp63
-    _tmp65 = th2_dot**2
+    _tmp65 = (th2_dot*th2_dot)
     _tmp66 = (1/2)*_tmp65
     _tmp68 = _tmp47*_tmp67
     _tmp69 = _tmp48*_tmp67
@@ -4216,7 +4220,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp78 = _tmp5*th3_dot
     _tmp79 = _tmp78*theta_l_dot
     _tmp80 = _tmp78*theta_r_dot
-    _tmp81 = th3_dot**2
+    _tmp81 = (th3_dot*th3_dot)
     _tmp82 = (1/2)*_tmp81
     _tmp83 = th2_dot*th3_dot
     _tmp84 = _tmp82 + _tmp83
@@ -5249,17 +5253,17 @@ def task_linearizing_torque(q, eta, v, p):
     Returns shape (..., 5). Operations after CSE: 696.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (5,))
 
 
@@ -5277,20 +5281,20 @@ def _task_operational_mass_constants(_p):
     _tmp33 = (1/2)*l2
     _tmp46 = l1*m2
     _tmp47 = _tmp46 + lc1*m1
-    _tmp50 = r**2
+    _tmp50 = (r*r)
     _tmp51 = _tmp4*_tmp50
     _tmp53 = lc2*m2
-    _tmp57 = 1/b**2
+    _tmp57 = 1/(b*b)
     _tmp58 = (1/2)*I1_xx
     _tmp59 = (1/2)*I1_zz
     _tmp60 = (1/2)*I2_xx
     _tmp61 = (1/2)*I2_zz
-    _tmp62 = _tmp57*l**2
-    _tmp63 = lc1**2*m1
+    _tmp62 = _tmp57*(l*l)
+    _tmp63 = (lc1*lc1)*m1
     _tmp64 = (1/2)*_tmp63
-    _tmp65 = l1**2*m2
+    _tmp65 = (l1*l1)*m2
     _tmp66 = (1/2)*_tmp65
-    _tmp67 = lc2**2*m2
+    _tmp67 = (lc2*lc2)*m2
     _tmp68 = (1/2)*_tmp67
     _tmp69 = I0_zz*_tmp57 + It_zz*_tmp57 + _tmp57*_tmp58 + _tmp57*_tmp59 + _tmp57*_tmp60 + _tmp57*_tmp61 + _tmp57*_tmp64 + _tmp57*_tmp66 + _tmp57*_tmp68 + _tmp62*m1 + _tmp62*m2 + _tmp62*mt
     _tmp70 = -I2_xx + I2_zz + _tmp67
@@ -6877,15 +6881,15 @@ def task_operational_mass(q, p):
     Returns shape (..., 5, 5). Operations after CSE: 309.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_operational_mass_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_operational_mass_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
-        return np.array(_res, dtype=float).reshape((5, 5))
+        return _array(_res, _float).reshape((5, 5))
     return _batched(_task_operational_mass_rows, (_q, _p,), (5, 5))
 
 
@@ -6903,20 +6907,20 @@ def _task_operational_bias_constants(_p):
     _tmp35 = (1/2)*l2
     _tmp48 = l1*m2
     _tmp49 = _tmp48 + lc1*m1
-    _tmp52 = r**2
+    _tmp52 = (r*r)
     _tmp53 = _tmp4*_tmp52
     _tmp55 = lc2*m2
-    _tmp59 = 1/b**2
+    _tmp59 = 1/(b*b)
     _tmp60 = (1/2)*I1_xx
     _tmp61 = (1/2)*I1_zz
     _tmp62 = (1/2)*I2_xx
     _tmp63 = (1/2)*I2_zz
-    _tmp64 = _tmp59*l**2
-    _tmp65 = lc1**2*m1
+    _tmp64 = _tmp59*(l*l)
+    _tmp65 = (lc1*lc1)*m1
     _tmp66 = (1/2)*_tmp65
-    _tmp67 = l1**2*m2
+    _tmp67 = (l1*l1)*m2
     _tmp68 = (1/2)*_tmp67
-    _tmp69 = lc2**2*m2
+    _tmp69 = (lc2*lc2)*m2
     _tmp70 = (1/2)*_tmp69
     _tmp71 = I0_zz*_tmp59 + It_zz*_tmp59 + _tmp59*_tmp60 + _tmp59*_tmp61 + _tmp59*_tmp62 + _tmp59*_tmp63 + _tmp59*_tmp66 + _tmp59*_tmp68 + _tmp59*_tmp70 + _tmp64*m1 + _tmp64*m2 + _tmp64*mt
     _tmp72 = -I2_xx + I2_zz + _tmp69
@@ -7069,13 +7073,13 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp135 = _k9 * _tmp106 * _tmp131 + _tmp131 * _tmp132 + _tmp134
     _tmp136 = _tmp135 - _tmp90
     _tmp137 = th2_dot*th3_dot
-    _tmp138 = th3_dot**2
+    _tmp138 = (th3_dot*th3_dot)
     _tmp139 = (1/2)*_tmp138
     _tmp140 = _tmp133*_tmp51
     _tmp141 = _tmp87 + _tmp90
     _tmp142 = -_tmp134 - _tmp140 + _tmp141
     _tmp143 = -_tmp142
-    _tmp144 = th1_dot**2
+    _tmp144 = (th1_dot*th1_dot)
     _tmp145 = (1/2)*_tmp144
     _tmp146 = _tmp5*th1_dot
     _tmp147 = _tmp146*theta_l_dot
@@ -7090,7 +7094,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp156 = theta_l_dot*theta_r_dot
     _tmp158 = _tmp155*_tmp156*_tmp157
     _tmp159 = _tmp146*theta_r_dot
-    _tmp160 = theta_r_dot**2
+    _tmp160 = (theta_r_dot*theta_r_dot)
     _tmp161 = _tmp157*_tmp160
     _tmp162 = _tmp107*_tmp44
     _tmp163 = _tmp131*_tmp162
@@ -7105,7 +7109,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp172 = th1_dot*th3_dot
     _tmp173 = I1_xy*_tmp43
     _tmp174 = _k11 * _tmp102 * _tmp131 + _tmp131 * _tmp173
-    _tmp175 = th2_dot**2
+    _tmp175 = (th2_dot*th2_dot)
     _tmp176 = (1/2)*_tmp175
     _tmp178 = math.sin(_tmp20)
     _tmp180 = math.sin(_tmp149)
@@ -7134,7 +7138,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp204 = -_tmp135 - _tmp90
     _tmp205 = _tmp140 + _tmp141
     _tmp206 = _tmp134 + _tmp205
-    _tmp207 = theta_l_dot**2
+    _tmp207 = (theta_l_dot*theta_l_dot)
     _tmp208 = _tmp157*_tmp207
     _tmp209 = _tmp84*_tmp94
     _tmp210 = _tmp111 + _tmp168 - _tmp170 + _tmp209*_tmp4
@@ -9354,16 +9358,16 @@ def task_operational_bias(q, eta, p):
     Returns shape (..., 5). Operations after CSE: 695.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_operational_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_operational_bias_rows, (_q, _eta, _p,), (5,))
 
 

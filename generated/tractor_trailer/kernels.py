@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:1913a4a44b3c0a4027dbfe72da83ff0e828144b0145baf02b30ed8b40ea177af
-# content:  sha256:439a9279efc647eac0991285bf5e691afacdec04acf53dd655c8049abd660d95
+# inputs:   sha256:047fedebe39209cc71757d158360147dac1d817788ce9988325f71d0329dc286
+# content:  sha256:a31c962c325ef8338b2aead8297f672dc40fadc007afbfaa9ae653e5185a5b6a
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -28,6 +28,10 @@ FAMILIES = {
     "headings": {"outputs": ["theta1", "theta0"], "constants": [], "output_entries": ["theta1", "theta0", "theta1_dot", "theta0_dot"]},
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -96,8 +100,8 @@ def _mass_matrix_constants(_p):
     _tmp3 = d1 - e1
     _k1 = _tmp3 * m1
     _k2 = -_tmp3 * m1
-    _out_2_2 = J0 + d0**2*m0
-    _out_3_3 = J1 + d1**2*m1 - 2*d1*e1*m1 + e1**2*m1
+    _out_2_2 = J0 + (d0*d0)*m0
+    _out_3_3 = J1 + (d1*d1)*m1 - 2*d1*e1*m1 + (e1*e1)*m1
     return (_tmp0, _tmp1, _k0, _tmp3, _k1, _k2, _out_2_2, _out_3_3,)
 
 
@@ -142,15 +146,15 @@ def mass_matrix(q, p):
     Returns shape (..., 4, 4). Operations after CSE: 28.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
 
 
@@ -175,8 +179,8 @@ def _bias_single(_q, _qd, _p):
     if _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
     _k0, _tmp2, = _c[1]
-    _tmp0 = _k0 * theta0_dot ** 2
-    _tmp1 = theta1_dot**2
+    _tmp0 = _k0 * (theta0_dot * theta0_dot)
+    _tmp1 = (theta1_dot*theta1_dot)
     _out_0_0 = -_tmp0*math.cos(theta0) + _tmp1*_tmp2*m1*math.cos(theta1)
     _out_1_0 = -_tmp0*math.sin(theta0) + _tmp1*_tmp2*m1*math.sin(theta1)
     return [_out_0_0, _out_1_0, 0, 0]
@@ -201,16 +205,16 @@ def bias(q, qd, p):
     Returns shape (..., 4). Operations after CSE: 19.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (4,))
 
 
@@ -251,15 +255,15 @@ def input_matrix(q, p):
     Returns shape (..., 4, 2). Operations after CSE: 2.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
-        return np.array(_res, dtype=float).reshape((4, 2))
+        return _array(_res, _float).reshape((4, 2))
     return _batched(_input_matrix_rows, (_q, _p,), (4, 2))
 
 
@@ -307,15 +311,15 @@ def constraint_matrix(q, p):
     Returns shape (..., 2, 4). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 4))[0]
-        return np.array(_res, dtype=float).reshape((2, 4))
+        return _array(_res, _float).reshape((2, 4))
     return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
 
 
@@ -360,16 +364,16 @@ def constraint_residual(q, qd, p):
     Returns shape (..., 2). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
 
 
@@ -415,15 +419,15 @@ def null_space(q, p):
     Returns shape (..., 4, 2). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
-        return np.array(_res, dtype=float).reshape((4, 2))
+        return _array(_res, _float).reshape((4, 2))
     return _batched(_null_space_rows, (_q, _p,), (4, 2))
 
 
@@ -431,12 +435,12 @@ def _reduced_mass_matrix_constants(_p):
     """The terms of reduced_mass_matrix that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = (1/2)*m1
-    _tmp1 = 1/d1**2
+    _tmp1 = 1/(d1*d1)
     _tmp2 = J1*_tmp1
-    _tmp3 = _tmp1*e1**2
+    _tmp3 = _tmp1*(e1*e1)
     _k0 = _tmp0 * _tmp3 + _tmp0 + 1 / 2 * _tmp2 + m0
     _k1 = 1 / 2 * (-_tmp2 - _tmp3 * m1 + m1)
-    _out_1_1 = J0 + d0**2*m0
+    _out_1_1 = J0 + (d0*d0)*m0
     return (_tmp0, _tmp1, _tmp2, _tmp3, _k0, _k1, _out_1_1,)
 
 
@@ -475,15 +479,15 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 2, 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
 
 
@@ -491,8 +495,8 @@ def _reduced_bias_constants(_p):
     """The terms of reduced_bias that read the parameters alone."""
     m0, _, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = d0*m0
-    _tmp1 = 1/d1**2
-    _tmp2 = J1*_tmp1 + _tmp1*e1**2*m1 - m1
+    _tmp1 = 1/(d1*d1)
+    _tmp2 = J1*_tmp1 + _tmp1*(e1*e1)*m1 - m1
     _k0 = -_tmp0
     _k1 = 1 / 2 * _tmp2
     _k2 = -_tmp2
@@ -513,7 +517,7 @@ def _reduced_bias_single(_q, _eta, _p):
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
     _tmp0, _tmp1, _tmp2, _k0, _k1, _k2, = _c[1]
     _tmp3 = v*w
-    _out_0_0 = _k0 * w ** 2 + _k1 * _tmp3 * math.sin(2 * theta0 - 2 * theta1) + 1 / 4 * v ** 2 * (_k2 * math.cos(theta0 - theta1) + _tmp2 * math.cos(3 * theta0 - 3 * theta1)) / d1
+    _out_0_0 = _k0 * (w * w) + _k1 * _tmp3 * math.sin(2 * theta0 - 2 * theta1) + 1 / 4 * (v * v) * (_k2 * math.cos(theta0 - theta1) + _tmp2 * math.cos(3 * theta0 - 3 * theta1)) / d1
     _out_1_0 = _tmp0*_tmp3
     return [_out_0_0, _out_1_0]
 
@@ -538,27 +542,27 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 35.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
 
 
 def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = 1/d1**2
-    _tmp1 = J1*_tmp0 + _tmp0*e1**2*m1
+    _tmp0 = 1/(d1*d1)
+    _tmp1 = J1*_tmp0 + _tmp0*(e1*e1)*m1
     _k0 = _tmp1 + 2 * m0 + m1
     _k1 = -_tmp1 + m1
-    _k2 = J0 + d0 ** 2 * m0
+    _k2 = J0 + d0 * d0 * m0
     return (_tmp0, _tmp1, _k0, _k1, _k2,)
 
 
@@ -575,7 +579,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     if _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
     _tmp0, _tmp1, _k0, _k1, _k2, = _c[1]
-    _out_0_0 = 1 / 4 * v ** 2 * (_k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)) + 1 / 2 * w ** 2 * _k2
+    _out_0_0 = 1 / 4 * (v * v) * (_k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)) + 1 / 2 * (w * w) * _k2
     return [_out_0_0]
 
 
@@ -596,16 +600,16 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 27.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
@@ -614,15 +618,15 @@ def _forward_dynamics_constants(_p):
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1
     _tmp2 = (1/2)*m1
-    _tmp3 = 1/d1**2
+    _tmp3 = 1/(d1*d1)
     _tmp4 = J1*_tmp3
-    _tmp5 = _tmp3*e1**2
+    _tmp5 = _tmp3*(e1*e1)
     _tmp7 = _tmp4 + _tmp5*m1 - m1
     _tmp8 = -_tmp7
     _tmp9 = d0*m0
     _k0 = _tmp2 * _tmp5 + _tmp2 + 1 / 2 * _tmp4
     _k1 = 1 / 2 * _tmp8
-    _Mr_1_1 = J0 + d0**2*m0
+    _Mr_1_1 = J0 + (d0*d0)*m0
     _k2 = 1 / 4 * _tmp0
     return (_tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _k0, _k1, _Mr_1_1, _k2,)
 
@@ -647,7 +651,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _qdot_1_0 = v*math.sin(theta0)
     _qdot_3_0 = _tmp0*v*math.sin(_tmp1)
     _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6) + m0
-    _Vr_0_0 = _k2 * v ** 2 * (_tmp7 * math.cos(3 * theta0 - 3 * theta1) + _tmp8 * math.cos(_tmp1)) + 1 / 2 * _tmp10 * _tmp7 * math.sin(_tmp6) - _tmp9 * w ** 2
+    _Vr_0_0 = _k2 * (v * v) * (_tmp7 * math.cos(3 * theta0 - 3 * theta1) + _tmp8 * math.cos(_tmp1)) + 1 / 2 * _tmp10 * _tmp7 * math.sin(_tmp6) - _tmp9 * (w * w)
     _Vr_1_0 = _tmp10*_tmp9
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
@@ -696,17 +700,17 @@ def forward_dynamics(q, eta, tau, p):
     Returns shape (..., 6). Operations after CSE: 57.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (6,))
 
 
@@ -714,15 +718,15 @@ def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = (1/2)*m1
-    _tmp1 = 1/d1**2
+    _tmp1 = 1/(d1*d1)
     _tmp2 = J1*_tmp1
-    _tmp3 = _tmp1*e1**2
+    _tmp3 = _tmp1*(e1*e1)
     _tmp5 = _tmp2 + _tmp3*m1 - m1
     _tmp6 = -_tmp5
     _tmp7 = d0*m0
     _k0 = _tmp0 * _tmp3 + _tmp0 + 1 / 2 * _tmp2
     _k1 = 1 / 2 * _tmp6
-    _Mr_1_1 = J0 + d0**2*m0
+    _Mr_1_1 = J0 + (d0*d0)*m0
     _k2 = 1 / 2 * _tmp5
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _k0, _k1, _Mr_1_1, _k2,)
 
@@ -743,7 +747,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp4 = 2*theta0 - 2*theta1
     _tmp8 = v*w
     _Mr_0_0 = _k0 + _k1 * math.cos(_tmp4) + m0
-    _Vr_0_0 = _k2 * _tmp8 * math.sin(_tmp4) - _tmp7 * w ** 2 + 1 / 4 * v ** 2 * (_tmp5 * math.cos(3 * theta0 - 3 * theta1) + _tmp6 * math.cos(theta0 - theta1)) / d1
+    _Vr_0_0 = _k2 * _tmp8 * math.sin(_tmp4) - _tmp7 * (w * w) + 1 / 4 * (v * v) * (_tmp5 * math.cos(3 * theta0 - 3 * theta1) + _tmp6 * math.cos(theta0 - theta1)) / d1
     _Vr_1_0 = _tmp7*_tmp8
     _Mu_0_0 = _Mr_0_0*_u[0]
     _Mu_1_0 = _Mr_1_1*_u[1]
@@ -783,17 +787,17 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 2). Operations after CSE: 49.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
 
 
@@ -835,16 +839,16 @@ def lookahead_output(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_lookahead_output_rows, (_q, _eta, _p,), (4,))
 
 
@@ -891,16 +895,16 @@ def lookahead_decoupling(q, eta, p):
     Returns shape (..., 2, 2). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_lookahead_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
@@ -911,7 +915,7 @@ def _lookahead_drift_single(_q, _eta, _p):
     _, _, _, _, _, _, _, L, = _p
     _tmp0 = math.sin(theta0)
     _tmp1 = math.cos(theta0)
-    _tmp2 = L*w**2
+    _tmp2 = L*(w*w)
     _out_0_0 = -_tmp0*v*w - _tmp1*_tmp2
     _out_1_0 = -_tmp0*_tmp2 + _tmp1*v*w
     return [_out_0_0, _out_1_0]
@@ -936,16 +940,16 @@ def lookahead_drift(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_lookahead_drift_rows, (_q, _eta, _p,), (2,))
 
 
@@ -967,16 +971,16 @@ def lookahead_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_lookahead_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -998,16 +1002,16 @@ def lookahead_det_factors(q, eta, p):
     Returns shape (..., 1). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (1,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_lookahead_det_factors_rows, (_q, _eta, _p,), (1,))
 
 
@@ -1027,16 +1031,16 @@ def lookahead_det_factors_D_q(q, eta, p):
     Returns shape (..., 1, 4). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (1, 4))[0]
-        return np.array(_res, dtype=float).reshape((1, 4))
+        return _array(_res, _float).reshape((1, 4))
     return _batched(_lookahead_det_factors_D_q_rows, (_q, _eta, _p,), (1, 4))
 
 
@@ -1044,16 +1048,16 @@ def _lookahead_linearizing_torque_constants(_p):
     """The terms of lookahead_linearizing_torque that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, L, = _p
     _tmp6 = (1/2)*m1
-    _tmp7 = 1/d1**2
+    _tmp7 = 1/(d1*d1)
     _tmp8 = J1*_tmp7
-    _tmp9 = _tmp7*e1**2
+    _tmp9 = _tmp7*(e1*e1)
     _tmp11 = _tmp8 + _tmp9*m1 - m1
     _tmp12 = -_tmp11
     _tmp13 = d0*m0
     _k0 = 1 / 2 * _tmp12
     _k1 = _tmp6 * _tmp9
     _k2 = 1 / 2 * _tmp8
-    _Mr_1_1 = J0 + d0**2*m0
+    _Mr_1_1 = J0 + (d0*d0)*m0
     _k3 = 1 / 2 * _tmp11
     return (_tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _k0, _k1, _k2, _Mr_1_1, _k3,)
 
@@ -1076,13 +1080,13 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp2 = L*_tmp1
     _tmp3 = L*_tmp0
     _tmp4 = v*w
-    _tmp5 = w**2
+    _tmp5 = (w*w)
     _tmp10 = 2*theta0 - 2*theta1
     _Phi_0_1 = -_tmp2
     _drift_0_0 = -_tmp1*_tmp4 - _tmp3*_tmp5
     _drift_1_0 = _tmp0*v*w - _tmp2*_tmp5
     _Mr_0_0 = _k0 * math.cos(_tmp10) + _k1 + _tmp6 + _k2 + m0
-    _Vr_0_0 = _k3 * _tmp4 * math.sin(_tmp10) - _tmp13 * _tmp5 + 1 / 4 * v ** 2 * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * math.cos(theta0 - theta1)) / d1
+    _Vr_0_0 = _k3 * _tmp4 * math.sin(_tmp10) - _tmp13 * _tmp5 + 1 / 4 * (v * v) * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * math.cos(theta0 - theta1)) / d1
     _Vr_1_0 = _tmp13*_tmp4
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
@@ -1142,17 +1146,17 @@ def lookahead_linearizing_torque(q, eta, v, p):
     Returns shape (..., 2). Operations after CSE: 62.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_lookahead_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
 
 
@@ -1180,16 +1184,16 @@ def headings_output(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_headings_output_rows, (_q, _eta, _p,), (4,))
 
 
@@ -1231,23 +1235,23 @@ def headings_decoupling(q, eta, p):
     Returns shape (..., 2, 2). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_headings_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
 def _headings_drift_constants(_p):
     """The terms of headings_drift that read the parameters alone."""
     _, _, _, _, _, d1, _, _, = _p
-    _k0 = d1 ** 2
+    _k0 = d1 * d1
     return (_k0,)
 
 
@@ -1264,7 +1268,7 @@ def _headings_drift_single(_q, _eta, _p):
     if _p != _c[0]:
         _c = _HEADINGS_DRIFT_CONSTANTS[0] = (_p[:], _headings_drift_constants(_p))
     _k0, = _c[1]
-    _out_0_0 = v * w * math.cos(theta0 - theta1) / d1 - 1 / 2 * v ** 2 * math.sin(2 * theta0 - 2 * theta1) / _k0
+    _out_0_0 = v * w * math.cos(theta0 - theta1) / d1 - 1 / 2 * (v * v) * math.sin(2 * theta0 - 2 * theta1) / _k0
     return [_out_0_0, 0]
 
 
@@ -1283,16 +1287,16 @@ def headings_drift(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 15.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_headings_drift_rows, (_q, _eta, _p,), (2,))
 
 
@@ -1318,16 +1322,16 @@ def headings_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_headings_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -1353,16 +1357,16 @@ def headings_det_factors(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 2.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_headings_det_factors_rows, (_q, _eta, _p,), (2,))
 
 
@@ -1388,16 +1392,16 @@ def headings_det_factors_D_q(q, eta, p):
     Returns shape (..., 2, 4). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 4))[0]
-        return np.array(_res, dtype=float).reshape((2, 4))
+        return _array(_res, _float).reshape((2, 4))
     return _batched(_headings_det_factors_D_q_rows, (_q, _eta, _p,), (2, 4))
 
 
@@ -1405,10 +1409,10 @@ def _headings_linearizing_torque_constants(_p):
     """The terms of headings_linearizing_torque that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1
-    _tmp4 = 1/d1**2
+    _tmp4 = 1/(d1*d1)
     _tmp8 = (1/2)*m1
     _tmp9 = J1*_tmp4
-    _tmp10 = _tmp4*e1**2
+    _tmp10 = _tmp4*(e1*e1)
     _tmp11 = _tmp10*m1 + _tmp9 - m1
     _tmp12 = -_tmp11
     _tmp13 = d0*m0
@@ -1416,7 +1420,7 @@ def _headings_linearizing_torque_constants(_p):
     _k0 = _tmp10 * _tmp8
     _k1 = 1 / 2 * _tmp12
     _k2 = 1 / 2 * _tmp9
-    _Mr_1_1 = J0 + d0**2*m0
+    _Mr_1_1 = J0 + (d0*d0)*m0
     _k3 = 1 / 4 * _tmp0
     return (_tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3,)
 
@@ -1437,13 +1441,13 @@ def _headings_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp1 = theta0 - theta1
     _tmp2 = math.cos(_tmp1)
     _tmp3 = v*w
-    _tmp5 = v**2
+    _tmp5 = (v*v)
     _tmp6 = 2*theta0 - 2*theta1
     _tmp7 = (1/2)*math.sin(_tmp6)
     _Phi_0_0 = _tmp0*math.sin(_tmp1)
     _drift_0_0 = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
     _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6) + _tmp8 + _k2 + m0
-    _Vr_0_0 = _k3 * _tmp5 * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * _tmp2) + _tmp11 * _tmp3 * _tmp7 - _tmp13 * w ** 2
+    _Vr_0_0 = _k3 * _tmp5 * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * _tmp2) + _tmp11 * _tmp3 * _tmp7 - _tmp13 * (w * w)
     _Vr_1_0 = _tmp13*_tmp3
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
@@ -1503,17 +1507,17 @@ def headings_linearizing_torque(q, eta, v, p):
     Returns shape (..., 2). Operations after CSE: 57.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_headings_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
 
 

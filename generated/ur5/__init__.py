@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:17ca4b0033c1f4add16757d678ee4e0d1b6ed1b1452dcda0ed691e62d1c94202
-# content:  sha256:1680d759813e00b37d943467e16e346ddfb916c150804947a912732358a229a9
+# inputs:   sha256:4f11a2327c9a476bb8e0f4d40a4f10f6cff6fdf45b5eefbeb9b18ebf70e27b99
+# content:  sha256:de51c892800c664baa9fc1ad89f1d30ba10a36becec0be1eda8b3c9b559dbbeb
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "4928038e7658e1eb4ce0e9ed3089881e58f43cf84e578c157f7be21311afec5b"
+MANIFEST_SHA256 = "0b5df5b962e12f4bbaa82bae6dfc84534faef99f42261633930e4da8d4d11c91"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:17ca4b0033c1f4add16757d678ee4e0d1b6ed1b1452dcda0ed691e62d1c94202
+// inputs:   sha256:4f11a2327c9a476bb8e0f4d40a4f10f6cff6fdf45b5eefbeb9b18ebf70e27b99
 // content:  sha256:39303da790f49372717d46acdc505d1bd2856b3f022daa18b797196ba305b66b
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

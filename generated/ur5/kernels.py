@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:17ca4b0033c1f4add16757d678ee4e0d1b6ed1b1452dcda0ed691e62d1c94202
-# content:  sha256:faf891589759354559ae44c7843083c909b96aaf526660f7f1c03cccabfbee53
+# inputs:   sha256:4f11a2327c9a476bb8e0f4d40a4f10f6cff6fdf45b5eefbeb9b18ebf70e27b99
+# content:  sha256:8fb9043aa20868f2ed5c324974028d0ad21b47b51be2b4aac21b54dfe086adea
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 
 Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
@@ -26,6 +26,10 @@ INPUTS = ("tau_shoulder_pan", "tau_shoulder_lift", "tau_elbow", "tau_wrist_1", "
 FAMILIES = {
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -90,22 +94,22 @@ def _mass_matrix_single(_q, _p):
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
     _out_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
-    _tmp1 = _tmp0**2
+    _tmp1 = (_tmp0*_tmp0)
     _tmp2 = math.sin(wrist_1)
     _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = math.cos(wrist_1)
-    _tmp5 = _tmp4**2
+    _tmp5 = (_tmp4*_tmp4)
     _tmp6 = math.cos(shoulder_lift)
-    _tmp7 = _tmp6**2
+    _tmp7 = (_tmp6*_tmp6)
     _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = math.cos(wrist_2)
-    _tmp10 = _tmp9**2
+    _tmp10 = (_tmp9*_tmp9)
     _tmp11 = (83427634273/5000000000000)*_tmp10
     _tmp12 = _tmp1*_tmp11
     _tmp13 = _tmp11*_tmp7
     _tmp14 = _tmp11*_tmp5
     _tmp15 = math.cos(wrist_3)
-    _tmp16 = _tmp15**2
+    _tmp16 = (_tmp15*_tmp15)
     _tmp17 = (83427634273/5000000000000)*_tmp16
     _tmp18 = _tmp1*_tmp7
     _tmp19 = (83427634273/2500000000000)*_tmp16
@@ -319,15 +323,15 @@ def mass_matrix(q, p):
     Returns shape (..., 6, 6). Operations after CSE: 398.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        return np.array(_res, dtype=float).reshape((6, 6))
+        return _array(_res, _float).reshape((6, 6))
     return _batched(_mass_matrix_rows, (_q, _p,), (6, 6))
 
 
@@ -351,7 +355,7 @@ def _bias_single(_q, _qd, _p):
     _tmp13 = math.cos(wrist_3)
     _tmp14 = math.sin(wrist_3)
     _tmp15 = _tmp13*_tmp14
-    _tmp16 = (83427634273/5000000000000)*wrist_2_dot**2
+    _tmp16 = (83427634273/5000000000000)*(wrist_2_dot*wrist_2_dot)
     _tmp17 = _tmp15*_tmp16
     _tmp18 = _tmp0*elbow_dot
     _tmp19 = 1127365727*_tmp3
@@ -359,7 +363,7 @@ def _bias_single(_q, _qd, _p):
     _tmp21 = _tmp1*_tmp10
     _tmp22 = _tmp2*_tmp21
     _tmp23 = _tmp1*_tmp6
-    _tmp24 = _tmp13**2
+    _tmp24 = (_tmp13*_tmp13)
     _tmp25 = 83427634273*_tmp24
     _tmp26 = _tmp25*_tmp3
     _tmp27 = _tmp10*_tmp23
@@ -389,7 +393,7 @@ def _bias_single(_q, _qd, _p):
     _tmp51 = _tmp12*_tmp25
     _tmp52 = _tmp25*_tmp9
     _tmp53 = _tmp25*_tmp5
-    _tmp54 = _tmp28**2
+    _tmp54 = (_tmp28*_tmp28)
     _tmp55 = 83427634273*_tmp54
     _tmp56 = _tmp12*_tmp55 - _tmp27*_tmp55 + _tmp5*_tmp55 + _tmp50*_tmp54 - _tmp51*_tmp54 - _tmp52*_tmp54 - _tmp53*_tmp54 + _tmp55*_tmp9
     _tmp57 = _tmp48*(549677365727*_tmp12 - 549677365727*_tmp27 + 549677365727*_tmp5 - _tmp50 + _tmp51 + _tmp52 + _tmp53 + _tmp56 + 549677365727*_tmp9)
@@ -413,15 +417,15 @@ def _bias_single(_q, _qd, _p):
     _tmp75 = -_tmp74
     _tmp76 = _tmp75*wrist_1_dot
     _tmp77 = (1/10000000000000)*shoulder_lift_dot
-    _tmp78 = wrist_1_dot**2
+    _tmp78 = (wrist_1_dot*wrist_1_dot)
     _tmp79 = 1542852382325*_tmp23
     _tmp80 = 1542852382325*_tmp2*_tmp7 - _tmp74 - _tmp79
-    _tmp81 = elbow_dot**2
-    _tmp82 = shoulder_lift_dot**2
+    _tmp81 = (elbow_dot*elbow_dot)
+    _tmp82 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp83 = _tmp23*_tmp3
-    _tmp84 = _tmp7**2
-    _tmp85 = _tmp2**2
-    _tmp86 = _tmp3**2
+    _tmp84 = (_tmp7*_tmp7)
+    _tmp85 = (_tmp2*_tmp2)
+    _tmp86 = (_tmp3*_tmp3)
     _tmp87 = _tmp28*_tmp84
     _tmp88 = _tmp24*_tmp87
     _tmp89 = _tmp28*_tmp85
@@ -519,7 +523,7 @@ def _bias_single(_q, _qd, _p):
     _tmp181 = _tmp103*_tmp179 - _tmp124*_tmp179 + _tmp128*_tmp85 + _tmp129 + _tmp131*_tmp180 - 15069831516180*_tmp131 + _tmp132*_tmp180 - 15069831516180*_tmp132 - _tmp133*_tmp94 - _tmp133*_tmp99 + 7534915758090*_tmp94
     _tmp182 = _tmp174 - _tmp177*_tmp85 - 13589453837500*_tmp178 + _tmp181 + 7534915758090*_tmp99
     _tmp183 = _tmp134 - 27178907675000*_tmp135 + 302340495000*_tmp136 + 302340495000*_tmp137 + 302340495000*_tmp138 + _tmp173 + _tmp177 - 27178907675000*_tmp178 + _tmp181 - 151170247500*_tmp21 - 302340495000*_tmp8*_tmp85 - 27565475010110*_tmp99
-    _tmp184 = shoulder_pan_dot**2
+    _tmp184 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp185 = (1/20000000000000)*_tmp184
     _tmp186 = -3556947*_tmp1*_tmp10 + 319751855*_tmp1 + 3556947*_tmp8
     _tmp187 = -_tmp186
@@ -815,16 +819,16 @@ def bias(q, qd, p):
     Returns shape (..., 6). Operations after CSE: 1170.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (6,))
 
 
@@ -869,15 +873,15 @@ def input_matrix(q, p):
     Returns shape (..., 6, 6). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        return np.array(_res, dtype=float).reshape((6, 6))
+        return _array(_res, _float).reshape((6, 6))
     return _batched(_input_matrix_rows, (_q, _p,), (6, 6))
 
 
@@ -922,15 +926,15 @@ def null_space(q, p):
     Returns shape (..., 6, 6). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        return np.array(_res, dtype=float).reshape((6, 6))
+        return _array(_res, _float).reshape((6, 6))
     return _batched(_null_space_rows, (_q, _p,), (6, 6))
 
 
@@ -952,22 +956,22 @@ def _reduced_mass_matrix_single(_q, _p):
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
     _out_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
-    _tmp1 = _tmp0**2
+    _tmp1 = (_tmp0*_tmp0)
     _tmp2 = math.sin(wrist_1)
     _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = math.cos(wrist_1)
-    _tmp5 = _tmp4**2
+    _tmp5 = (_tmp4*_tmp4)
     _tmp6 = math.cos(shoulder_lift)
-    _tmp7 = _tmp6**2
+    _tmp7 = (_tmp6*_tmp6)
     _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = math.cos(wrist_2)
-    _tmp10 = _tmp9**2
+    _tmp10 = (_tmp9*_tmp9)
     _tmp11 = (83427634273/5000000000000)*_tmp10
     _tmp12 = _tmp1*_tmp11
     _tmp13 = _tmp11*_tmp7
     _tmp14 = _tmp11*_tmp5
     _tmp15 = math.cos(wrist_3)
-    _tmp16 = _tmp15**2
+    _tmp16 = (_tmp15*_tmp15)
     _tmp17 = (83427634273/5000000000000)*_tmp16
     _tmp18 = _tmp1*_tmp7
     _tmp19 = (83427634273/2500000000000)*_tmp16
@@ -1181,15 +1185,15 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 6, 6). Operations after CSE: 398.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        return np.array(_res, dtype=float).reshape((6, 6))
+        return _array(_res, _float).reshape((6, 6))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (6, 6))
 
 
@@ -1213,7 +1217,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp13 = math.cos(wrist_3)
     _tmp14 = math.sin(wrist_3)
     _tmp15 = _tmp13*_tmp14
-    _tmp16 = (83427634273/5000000000000)*wrist_2_dot**2
+    _tmp16 = (83427634273/5000000000000)*(wrist_2_dot*wrist_2_dot)
     _tmp17 = _tmp15*_tmp16
     _tmp18 = _tmp0*elbow_dot
     _tmp19 = 1127365727*_tmp3
@@ -1221,7 +1225,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp21 = _tmp1*_tmp10
     _tmp22 = _tmp2*_tmp21
     _tmp23 = _tmp1*_tmp6
-    _tmp24 = _tmp13**2
+    _tmp24 = (_tmp13*_tmp13)
     _tmp25 = 83427634273*_tmp24
     _tmp26 = _tmp25*_tmp3
     _tmp27 = _tmp10*_tmp23
@@ -1251,7 +1255,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp51 = _tmp12*_tmp25
     _tmp52 = _tmp25*_tmp9
     _tmp53 = _tmp25*_tmp5
-    _tmp54 = _tmp28**2
+    _tmp54 = (_tmp28*_tmp28)
     _tmp55 = 83427634273*_tmp54
     _tmp56 = _tmp12*_tmp55 - _tmp27*_tmp55 + _tmp5*_tmp55 + _tmp50*_tmp54 - _tmp51*_tmp54 - _tmp52*_tmp54 - _tmp53*_tmp54 + _tmp55*_tmp9
     _tmp57 = _tmp48*(549677365727*_tmp12 - 549677365727*_tmp27 + 549677365727*_tmp5 - _tmp50 + _tmp51 + _tmp52 + _tmp53 + _tmp56 + 549677365727*_tmp9)
@@ -1275,15 +1279,15 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp75 = -_tmp74
     _tmp76 = _tmp75*wrist_1_dot
     _tmp77 = (1/10000000000000)*shoulder_lift_dot
-    _tmp78 = wrist_1_dot**2
+    _tmp78 = (wrist_1_dot*wrist_1_dot)
     _tmp79 = 1542852382325*_tmp23
     _tmp80 = 1542852382325*_tmp2*_tmp7 - _tmp74 - _tmp79
-    _tmp81 = elbow_dot**2
-    _tmp82 = shoulder_lift_dot**2
+    _tmp81 = (elbow_dot*elbow_dot)
+    _tmp82 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp83 = _tmp23*_tmp3
-    _tmp84 = _tmp7**2
-    _tmp85 = _tmp2**2
-    _tmp86 = _tmp3**2
+    _tmp84 = (_tmp7*_tmp7)
+    _tmp85 = (_tmp2*_tmp2)
+    _tmp86 = (_tmp3*_tmp3)
     _tmp87 = _tmp28*_tmp84
     _tmp88 = _tmp24*_tmp87
     _tmp89 = _tmp28*_tmp85
@@ -1381,7 +1385,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp181 = _tmp103*_tmp179 - _tmp124*_tmp179 + _tmp128*_tmp85 + _tmp129 + _tmp131*_tmp180 - 15069831516180*_tmp131 + _tmp132*_tmp180 - 15069831516180*_tmp132 - _tmp133*_tmp94 - _tmp133*_tmp99 + 7534915758090*_tmp94
     _tmp182 = _tmp174 - _tmp177*_tmp85 - 13589453837500*_tmp178 + _tmp181 + 7534915758090*_tmp99
     _tmp183 = _tmp134 - 27178907675000*_tmp135 + 302340495000*_tmp136 + 302340495000*_tmp137 + 302340495000*_tmp138 + _tmp173 + _tmp177 - 27178907675000*_tmp178 + _tmp181 - 151170247500*_tmp21 - 302340495000*_tmp8*_tmp85 - 27565475010110*_tmp99
-    _tmp184 = shoulder_pan_dot**2
+    _tmp184 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp185 = (1/20000000000000)*_tmp184
     _tmp186 = -3556947*_tmp1*_tmp10 + 319751855*_tmp1 + 3556947*_tmp8
     _tmp187 = -_tmp186
@@ -1677,16 +1681,16 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 6). Operations after CSE: 1170.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (6,))
 
 
@@ -1702,9 +1706,9 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp5 = _tmp4*math.sin(wrist_3)
     _tmp6 = _tmp3*_tmp5
     _tmp7 = (83427634273/5000000000000)*_tmp6*wrist_2_dot
-    _tmp8 = _tmp4**2
+    _tmp8 = (_tmp4*_tmp4)
     _tmp9 = 83427634273*_tmp8
-    _tmp10 = _tmp0**2
+    _tmp10 = (_tmp0*_tmp0)
     _tmp11 = 333710537092*_tmp10
     _tmp12 = 333710537092*_tmp8
     _tmp13 = _tmp11*_tmp8
@@ -1746,10 +1750,10 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp49 = _tmp12*_tmp45
     _tmp50 = -_tmp24*_tmp44 + _tmp24*_tmp48 + _tmp25*_tmp46 - _tmp25*_tmp49 + _tmp29*_tmp46 - _tmp29*_tmp49 - _tmp30*_tmp44 + _tmp30*_tmp48 + _tmp31*_tmp46 - _tmp31*_tmp49 + _tmp36*_tmp47 - 38824076505*_tmp36 - _tmp38*_tmp47 + 38824076505*_tmp38 - _tmp41*_tmp46 + _tmp41*_tmp49
     _tmp51 = 1542852382325*_tmp28 + 1542852382325*_tmp35 + _tmp50
-    _tmp52 = _tmp26**2
+    _tmp52 = (_tmp26*_tmp26)
     _tmp53 = 279042492150*_tmp14
-    _tmp54 = _tmp22**2
-    _tmp55 = _tmp21**2
+    _tmp54 = (_tmp22*_tmp22)
+    _tmp55 = (_tmp21*_tmp21)
     _tmp56 = 8592446550810*_tmp54
     _tmp57 = _tmp11*_tmp52
     _tmp58 = _tmp11*_tmp55
@@ -1794,7 +1798,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp97 = _tmp54*_tmp94
     _tmp98 = 2669684296736*_tmp42
     _tmp99 = _tmp54*_tmp98
-    _out_0_0 = _tmp1*_tmp3*shoulder_pan_dot*(_tmp14*_tmp23*_tmp27 - _tmp25 - _tmp29 - _tmp31) - _tmp17*_tmp18*wrist_1_dot + _tmp18*_tmp51*shoulder_pan_dot + _tmp2*elbow_dot + _tmp2*shoulder_lift_dot + _tmp2*wrist_1_dot - 1/20000000000000*_tmp20*elbow_dot**2 + _tmp33*shoulder_pan_dot*(8169984177500*_tmp27 + _tmp51) + _tmp33*wrist_1_dot*(-_tmp17 - _tmp32) + (1/20000000000000)*_tmp50*shoulder_pan_dot*wrist_1_dot + _tmp7*elbow_dot + _tmp7*shoulder_lift_dot + _tmp7*wrist_1_dot + (1/10000000000000)*elbow_dot*shoulder_lift_dot*(-_tmp20 - 75585123750*_tmp24 + 6794726918750*_tmp26 - 75585123750*_tmp30) + (1/20000000000000)*shoulder_lift_dot**2*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + (1/40000000000000)*shoulder_pan_dot**2*(-_tmp10*_tmp64 - _tmp10*_tmp66 - _tmp10*_tmp67 + _tmp10*_tmp86 + _tmp10*_tmp87 + _tmp10*_tmp88 - _tmp10*_tmp90 - _tmp10*_tmp91 - _tmp10*_tmp92 + _tmp12*_tmp52 + _tmp12*_tmp54 + _tmp12*_tmp55 + _tmp16 - 302340495000*_tmp21*_tmp29 - _tmp22*_tmp68*_tmp98 + 279042492150*_tmp24*_tmp26 + _tmp24*_tmp27*_tmp31*_tmp98 - 558084984300*_tmp24*_tmp61 - _tmp24*_tmp69 + 558084984300*_tmp30*_tmp62 - _tmp30*_tmp69 + 302340495000*_tmp35*_tmp40 + _tmp52*_tmp53 - _tmp52*_tmp56 - 558084984300*_tmp52*_tmp70 + _tmp52*_tmp72 - _tmp52*_tmp84*_tmp99 - 7534915758090*_tmp52 + _tmp53*_tmp55 - _tmp53 + 4296223275405*_tmp54 - _tmp55*_tmp56 + _tmp55*_tmp72 + _tmp55*_tmp85*_tmp94 + 27565475010110*_tmp55 + _tmp57*_tmp8 - _tmp57 + _tmp58*_tmp8 - _tmp58 + _tmp59*_tmp8 - _tmp59 + _tmp60*_tmp71 + 15069831516180*_tmp60 + 27178907675000*_tmp61 - 27178907675000*_tmp62 - _tmp64 - _tmp66 - _tmp67 - 558084984300*_tmp68 + 279042492150*_tmp70 - _tmp71*_tmp74 - _tmp71*_tmp77 - _tmp71*_tmp78 + 17184893101620*_tmp73 - 15069831516180*_tmp74 + _tmp75*_tmp8 + _tmp76*_tmp8 - _tmp76 + 8592446550810*_tmp77 + 8592446550810*_tmp78 + _tmp79*_tmp93 - 17184893101620*_tmp79 + _tmp80*_tmp93 - 17184893101620*_tmp80 + _tmp81*_tmp93 - 17184893101620*_tmp81 - _tmp82*_tmp83 - _tmp82*_tmp84 - _tmp82*_tmp85 + _tmp83*_tmp97 + _tmp84*_tmp95 + _tmp84*_tmp97 + _tmp85*_tmp95 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92 + _tmp94*_tmp96 - _tmp96*_tmp99 + 20623041469853) + (1/5000000000000)*shoulder_pan_dot*wrist_2_dot*(_tmp24*_tmp34 + _tmp24*_tmp39 + _tmp25*_tmp43 + _tmp29*_tmp43 + _tmp30*_tmp34 + _tmp30*_tmp39 + _tmp31*_tmp43 + _tmp36*_tmp9 + 1182782365727*_tmp36 - _tmp38*_tmp9 - 1182782365727*_tmp38 - _tmp41*_tmp43) + (1/40000000000000)*wrist_1_dot**2*(-_tmp11 - _tmp12 + _tmp13 + 5157016724595) + (1/10000000000000)*wrist_2_dot**2*(_tmp9 + 1182782365727) + (85682365727/10000000000000)*wrist_3_dot**2
+    _out_0_0 = _tmp1*_tmp3*shoulder_pan_dot*(_tmp14*_tmp23*_tmp27 - _tmp25 - _tmp29 - _tmp31) - _tmp17*_tmp18*wrist_1_dot + _tmp18*_tmp51*shoulder_pan_dot + _tmp2*elbow_dot + _tmp2*shoulder_lift_dot + _tmp2*wrist_1_dot - 1/20000000000000*_tmp20*(elbow_dot*elbow_dot) + _tmp33*shoulder_pan_dot*(8169984177500*_tmp27 + _tmp51) + _tmp33*wrist_1_dot*(-_tmp17 - _tmp32) + (1/20000000000000)*_tmp50*shoulder_pan_dot*wrist_1_dot + _tmp7*elbow_dot + _tmp7*shoulder_lift_dot + _tmp7*wrist_1_dot + (1/10000000000000)*elbow_dot*shoulder_lift_dot*(-_tmp20 - 75585123750*_tmp24 + 6794726918750*_tmp26 - 75585123750*_tmp30) + (1/20000000000000)*(shoulder_lift_dot*shoulder_lift_dot)*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + (1/40000000000000)*(shoulder_pan_dot*shoulder_pan_dot)*(-_tmp10*_tmp64 - _tmp10*_tmp66 - _tmp10*_tmp67 + _tmp10*_tmp86 + _tmp10*_tmp87 + _tmp10*_tmp88 - _tmp10*_tmp90 - _tmp10*_tmp91 - _tmp10*_tmp92 + _tmp12*_tmp52 + _tmp12*_tmp54 + _tmp12*_tmp55 + _tmp16 - 302340495000*_tmp21*_tmp29 - _tmp22*_tmp68*_tmp98 + 279042492150*_tmp24*_tmp26 + _tmp24*_tmp27*_tmp31*_tmp98 - 558084984300*_tmp24*_tmp61 - _tmp24*_tmp69 + 558084984300*_tmp30*_tmp62 - _tmp30*_tmp69 + 302340495000*_tmp35*_tmp40 + _tmp52*_tmp53 - _tmp52*_tmp56 - 558084984300*_tmp52*_tmp70 + _tmp52*_tmp72 - _tmp52*_tmp84*_tmp99 - 7534915758090*_tmp52 + _tmp53*_tmp55 - _tmp53 + 4296223275405*_tmp54 - _tmp55*_tmp56 + _tmp55*_tmp72 + _tmp55*_tmp85*_tmp94 + 27565475010110*_tmp55 + _tmp57*_tmp8 - _tmp57 + _tmp58*_tmp8 - _tmp58 + _tmp59*_tmp8 - _tmp59 + _tmp60*_tmp71 + 15069831516180*_tmp60 + 27178907675000*_tmp61 - 27178907675000*_tmp62 - _tmp64 - _tmp66 - _tmp67 - 558084984300*_tmp68 + 279042492150*_tmp70 - _tmp71*_tmp74 - _tmp71*_tmp77 - _tmp71*_tmp78 + 17184893101620*_tmp73 - 15069831516180*_tmp74 + _tmp75*_tmp8 + _tmp76*_tmp8 - _tmp76 + 8592446550810*_tmp77 + 8592446550810*_tmp78 + _tmp79*_tmp93 - 17184893101620*_tmp79 + _tmp80*_tmp93 - 17184893101620*_tmp80 + _tmp81*_tmp93 - 17184893101620*_tmp81 - _tmp82*_tmp83 - _tmp82*_tmp84 - _tmp82*_tmp85 + _tmp83*_tmp97 + _tmp84*_tmp95 + _tmp84*_tmp97 + _tmp85*_tmp95 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92 + _tmp94*_tmp96 - _tmp96*_tmp99 + 20623041469853) + (1/5000000000000)*shoulder_pan_dot*wrist_2_dot*(_tmp24*_tmp34 + _tmp24*_tmp39 + _tmp25*_tmp43 + _tmp29*_tmp43 + _tmp30*_tmp34 + _tmp30*_tmp39 + _tmp31*_tmp43 + _tmp36*_tmp9 + 1182782365727*_tmp36 - _tmp38*_tmp9 - 1182782365727*_tmp38 - _tmp41*_tmp43) + (1/40000000000000)*(wrist_1_dot*wrist_1_dot)*(-_tmp11 - _tmp12 + _tmp13 + 5157016724595) + (1/10000000000000)*(wrist_2_dot*wrist_2_dot)*(_tmp9 + 1182782365727) + (85682365727/10000000000000)*(wrist_3_dot*wrist_3_dot)
     return [_out_0_0]
 
 
@@ -1912,16 +1916,16 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 414.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
@@ -1947,22 +1951,22 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
     _tmp256, _Mr_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
-    _tmp1 = _tmp0**2
+    _tmp1 = (_tmp0*_tmp0)
     _tmp2 = math.sin(wrist_1)
     _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = math.cos(wrist_1)
-    _tmp5 = _tmp4**2
+    _tmp5 = (_tmp4*_tmp4)
     _tmp6 = math.cos(shoulder_lift)
-    _tmp7 = _tmp6**2
+    _tmp7 = (_tmp6*_tmp6)
     _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = math.cos(wrist_2)
-    _tmp10 = _tmp9**2
+    _tmp10 = (_tmp9*_tmp9)
     _tmp11 = (83427634273/5000000000000)*_tmp10
     _tmp12 = _tmp1*_tmp11
     _tmp13 = _tmp11*_tmp7
     _tmp14 = _tmp11*_tmp5
     _tmp15 = math.cos(wrist_3)
-    _tmp16 = _tmp15**2
+    _tmp16 = (_tmp15*_tmp15)
     _tmp17 = (83427634273/5000000000000)*_tmp16
     _tmp18 = _tmp1*_tmp7
     _tmp19 = (83427634273/2500000000000)*_tmp16
@@ -2063,7 +2067,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp114 = -_tmp111 - _tmp113
     _tmp115 = (85682365727/5000000000000)*_tmp9
     _tmp116 = -_tmp113
-    _tmp117 = _tmp91*wrist_2_dot**2
+    _tmp117 = _tmp91*(wrist_2_dot*wrist_2_dot)
     _tmp118 = _tmp86*elbow_dot
     _tmp119 = 1127365727*_tmp4
     _tmp120 = 1127365727*_tmp2
@@ -2117,11 +2121,11 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp168 = -_tmp167
     _tmp169 = _tmp168*wrist_1_dot
     _tmp170 = (1/10000000000000)*shoulder_lift_dot
-    _tmp171 = wrist_1_dot**2
+    _tmp171 = (wrist_1_dot*wrist_1_dot)
     _tmp172 = 1542852382325*_tmp81
     _tmp173 = 1542852382325*_tmp0*_tmp6 - _tmp167 - _tmp172
-    _tmp174 = elbow_dot**2
-    _tmp175 = shoulder_lift_dot**2
+    _tmp174 = (elbow_dot*elbow_dot)
+    _tmp175 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp176 = _tmp16*_tmp65
     _tmp177 = _tmp16*_tmp69
     _tmp178 = 2*_tmp65
@@ -2202,7 +2206,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp253 = -151170247500*_tmp2*_tmp26 - 27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp34
     _tmp254 = 319751855*_tmp26
     _tmp255 = _tmp25*_tmp254 + 3556947*_tmp44 - 319751855*_tmp84 - 3556947*_tmp85 + 3556947*_tmp89 + 3556947*_tmp90
-    _tmp257 = shoulder_pan_dot**2
+    _tmp257 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp258 = (1/20000000000000)*_tmp257
     _tmp259 = -3556947*_tmp2*_tmp26 + 3556947*_tmp206 + _tmp254
     _tmp260 = -_tmp259
@@ -2693,17 +2697,17 @@ def forward_dynamics(q, eta, tau, p):
     Returns shape (..., 12). Operations after CSE: 1550.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (12,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (12,))
 
 
@@ -2729,22 +2733,22 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
     _tmp256, _Mr_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
-    _tmp1 = _tmp0**2
+    _tmp1 = (_tmp0*_tmp0)
     _tmp2 = math.sin(wrist_1)
     _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = math.cos(wrist_1)
-    _tmp5 = _tmp4**2
+    _tmp5 = (_tmp4*_tmp4)
     _tmp6 = math.cos(shoulder_lift)
-    _tmp7 = _tmp6**2
+    _tmp7 = (_tmp6*_tmp6)
     _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = math.cos(wrist_2)
-    _tmp10 = _tmp9**2
+    _tmp10 = (_tmp9*_tmp9)
     _tmp11 = (83427634273/5000000000000)*_tmp10
     _tmp12 = _tmp1*_tmp11
     _tmp13 = _tmp11*_tmp7
     _tmp14 = _tmp11*_tmp5
     _tmp15 = math.cos(wrist_3)
-    _tmp16 = _tmp15**2
+    _tmp16 = (_tmp15*_tmp15)
     _tmp17 = (83427634273/5000000000000)*_tmp16
     _tmp18 = _tmp1*_tmp7
     _tmp19 = (83427634273/2500000000000)*_tmp16
@@ -2845,7 +2849,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp114 = -_tmp111 - _tmp113
     _tmp115 = (85682365727/5000000000000)*_tmp9
     _tmp116 = -_tmp113
-    _tmp117 = _tmp91*wrist_2_dot**2
+    _tmp117 = _tmp91*(wrist_2_dot*wrist_2_dot)
     _tmp118 = _tmp86*elbow_dot
     _tmp119 = 1127365727*_tmp4
     _tmp120 = 1127365727*_tmp2
@@ -2899,11 +2903,11 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp168 = -_tmp167
     _tmp169 = _tmp168*wrist_1_dot
     _tmp170 = (1/10000000000000)*shoulder_lift_dot
-    _tmp171 = wrist_1_dot**2
+    _tmp171 = (wrist_1_dot*wrist_1_dot)
     _tmp172 = 1542852382325*_tmp81
     _tmp173 = 1542852382325*_tmp0*_tmp6 - _tmp167 - _tmp172
-    _tmp174 = elbow_dot**2
-    _tmp175 = shoulder_lift_dot**2
+    _tmp174 = (elbow_dot*elbow_dot)
+    _tmp175 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp176 = _tmp16*_tmp65
     _tmp177 = _tmp16*_tmp69
     _tmp178 = 2*_tmp65
@@ -2984,7 +2988,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp253 = -151170247500*_tmp2*_tmp26 - 27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp34
     _tmp254 = 319751855*_tmp26
     _tmp255 = _tmp25*_tmp254 + 3556947*_tmp44 - 319751855*_tmp84 - 3556947*_tmp85 + 3556947*_tmp89 + 3556947*_tmp90
-    _tmp257 = shoulder_pan_dot**2
+    _tmp257 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp258 = (1/20000000000000)*_tmp257
     _tmp259 = -3556947*_tmp2*_tmp26 + 3556947*_tmp206 + _tmp254
     _tmp260 = -_tmp259
@@ -3383,17 +3387,17 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 6). Operations after CSE: 1550.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (6,))
 
 
@@ -3450,15 +3454,15 @@ def potential_energy(q, p):
     Returns shape (...). Operations after CSE: 28.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _potential_energy_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
 
@@ -3531,15 +3535,15 @@ def gravity(q, p):
     Returns shape (..., 6). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _gravity_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (6,))
 
 
@@ -3612,15 +3616,15 @@ def reduced_gravity(q, p):
     Returns shape (..., 6). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (6,))
 
 

@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:6cbd30a7ec7f5925dbc3ec746384d0e5d02f57d9816ca0dbbb81dfa91241ce58
-# content:  sha256:ae1f5a044f30487862533d5c95d672c849f4306e3cc9a984990f110ccd4d1ccb
+# inputs:   sha256:0655bcd2cfd9c6efd3a11052d17e9fe9922c887c46b1cf3c29c09fa808e028b5
+# content:  sha256:a888dc4f0e14094db9bf0d7ab39277ec7ecd2864cf94e3eadd538889ebe428c7
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -31,6 +31,10 @@ FAMILIES = {
     "line_modified": {"outputs": ["y1", "y2"], "constants": ["A", "B", "C", "a1", "a2"], "output_entries": ["y1", "y2", "y1_dot"]},
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -125,13 +129,13 @@ def _mass_matrix_constants(_p):
     _tmp0 = 2*m_w
     _tmp1 = _tmp0 + m_c
     _tmp2 = (1/2)*d*m_c*r/b
-    _tmp7 = r**2
+    _tmp7 = (r*r)
     _tmp8 = (1/2)*_tmp7
-    _tmp9 = 1/b**2
+    _tmp9 = 1/(b*b)
     _tmp10 = I_c*_tmp9
     _tmp11 = (1/4)*_tmp7
     _tmp12 = I_m*_tmp9
-    _tmp13 = _tmp9*d**2*m_c
+    _tmp13 = _tmp9*(d*d)*m_c
     _tmp14 = I_w + _tmp10*_tmp11 + _tmp11*_tmp13 + _tmp12*_tmp8 + _tmp8*m_w
     _tmp15 = -_tmp11*(_tmp0 + _tmp10 + 2*_tmp12 + _tmp13)
     return (_k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15,)
@@ -187,15 +191,15 @@ def mass_matrix(q, p):
     Returns shape (..., 4, 4). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
 
 
@@ -203,8 +207,8 @@ def _bias_constants(_p):
     """The terms of bias that read the parameters alone."""
     m_c, _, _, _, _, d, b, r, _, = _p
     _k0 = 1 / 2 * r
-    _k1 = 1 / 4 * d * m_c * r ** 2
-    _k2 = b ** 2
+    _k1 = 1 / 4 * d * m_c * (r * r)
+    _k2 = b * b
     return (_k0, _k1, _k2,)
 
 
@@ -222,7 +226,7 @@ def _bias_single(_q, _qd, _p):
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
     _k0, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = _k1 * (-theta_l_dot ** 2 + 2 * theta_l_dot * theta_r_dot - theta_r_dot ** 2) / _k2
+    _tmp0 = _k1 * (-(theta_l_dot * theta_l_dot) + 2 * theta_l_dot * theta_r_dot - theta_r_dot * theta_r_dot) / _k2
     _out_0_0 = _tmp0*math.cos(phi)
     _out_1_0 = _tmp0*math.sin(phi)
     return [_out_0_0, _out_1_0, 0, 0]
@@ -246,16 +250,16 @@ def bias(q, qd, p):
     Returns shape (..., 4). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (4,))
 
 
@@ -292,15 +296,15 @@ def input_matrix(q, p):
     Returns shape (..., 4, 2). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _input_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
-        return np.array(_res, dtype=float).reshape((4, 2))
+        return _array(_res, _float).reshape((4, 2))
     return _batched(_input_matrix_rows, (_q, _p,), (4, 2))
 
 
@@ -349,15 +353,15 @@ def constraint_matrix(q, p):
     Returns shape (..., 2, 4). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 4))[0]
-        return np.array(_res, dtype=float).reshape((2, 4))
+        return _array(_res, _float).reshape((2, 4))
     return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
 
 
@@ -410,16 +414,16 @@ def constraint_residual(q, qd, p):
     Returns shape (..., 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
 
 
@@ -470,28 +474,28 @@ def null_space(q, p):
     Returns shape (..., 4, 2). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _null_space_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
-        return np.array(_res, dtype=float).reshape((4, 2))
+        return _array(_res, _float).reshape((4, 2))
     return _batched(_null_space_rows, (_q, _p,), (4, 2))
 
 
 def _reduced_mass_matrix_constants(_p):
     """The terms of reduced_mass_matrix that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
-    _tmp0 = r**2
+    _tmp0 = (r*r)
     _tmp1 = (1/4)*_tmp0
     _tmp2 = _tmp1*m_c
-    _tmp3 = 1/b**2
+    _tmp3 = 1/(b*b)
     _tmp4 = I_c*_tmp3
     _tmp5 = I_m*_tmp3
-    _tmp6 = _tmp3*d**2
+    _tmp6 = _tmp3*(d*d)
     _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
     _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8,)
@@ -532,22 +536,22 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 2, 2). Operations after CSE: 25.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
 
 
 def _reduced_bias_constants(_p):
     """The terms of reduced_bias that read the parameters alone."""
     m_c, _, _, _, _, d, b, r, _, = _p
-    _tmp1 = (1/4)*d*m_c*r**3/b**2
+    _tmp1 = (1/4)*d*m_c*r**3/(b*b)
     return (_tmp1,)
 
 
@@ -586,27 +590,27 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
 
 
 def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
-    _tmp0 = r**2
-    _tmp1 = 1/b**2
+    _tmp0 = (r*r)
+    _tmp1 = 1/(b*b)
     _tmp2 = I_c*_tmp1
     _tmp3 = 2*I_m*_tmp1
-    _tmp4 = _tmp1*d**2
+    _tmp4 = _tmp1*(d*d)
     _tmp5 = _tmp0*m_c
     _tmp6 = (1/2)*I_w + (1/8)*_tmp0*_tmp2 + (1/8)*_tmp0*_tmp3 + (1/2)*_tmp0*m_w + (1/8)*_tmp4*_tmp5 + (1/8)*_tmp5
     _k0 = 1 / 4 * _tmp0
@@ -626,7 +630,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     if _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
     _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, _k1, = _c[1]
-    _out_0_0 = _k0 * theta_l_dot * theta_r_dot * _k1 + _tmp6 * theta_l_dot ** 2 + _tmp6 * theta_r_dot ** 2
+    _out_0_0 = _k0 * theta_l_dot * theta_r_dot * _k1 + _tmp6 * (theta_l_dot * theta_l_dot) + _tmp6 * (theta_r_dot * theta_r_dot)
     return [_out_0_0]
 
 
@@ -651,16 +655,16 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 38.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
@@ -669,13 +673,13 @@ def _forward_dynamics_constants(_p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _k0 = 1 / 2 * r
     _tmp0 = (1/2)*r
-    _tmp3 = r**2
+    _tmp3 = (r*r)
     _tmp4 = (1/4)*_tmp3
     _tmp5 = _tmp4*m_c
-    _tmp6 = 1/b**2
+    _tmp6 = 1/(b*b)
     _tmp7 = I_c*_tmp6
     _tmp8 = I_m*_tmp6
-    _tmp9 = _tmp6*d**2
+    _tmp9 = _tmp6*(d*d)
     _tmp10 = I_w + (1/2)*_tmp3*_tmp8 + _tmp3*m_w + _tmp4*_tmp7 + _tmp5*_tmp9 + _tmp5
     _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c)
     _tmp13 = (1/4)*_tmp6*d*m_c*r**3
@@ -752,30 +756,30 @@ def forward_dynamics(q, eta, tau, p):
     Returns shape (..., 6). Operations after CSE: 47.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (6,))
 
 
 def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
-    _tmp0 = r**2
+    _tmp0 = (r*r)
     _tmp1 = (1/4)*_tmp0
     _tmp2 = _tmp1*m_c
-    _tmp3 = 1/b**2
+    _tmp3 = 1/(b*b)
     _tmp4 = I_c*_tmp3
     _tmp5 = I_m*_tmp3
-    _tmp6 = _tmp3*d**2
+    _tmp6 = _tmp3*(d*d)
     _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
     _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
     _tmp10 = (1/4)*_tmp3*d*m_c*r**3
@@ -835,17 +839,17 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 2). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
 
 
@@ -914,16 +918,16 @@ def observables(q, eta, p):
     Returns shape (..., 14). Operations after CSE: 18.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (14,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (14,))
 
 
@@ -975,15 +979,15 @@ def state_from_pose(pose, p):
     Returns shape (..., 6). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _pose = np.asarray(pose, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _pose = _asarray(pose, _float)
+    _p = _asarray(p, _float)
     if _pose.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _state_from_pose_single(_pose.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_state_from_pose_rows, (_pose[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_state_from_pose_rows, (_pose, _p,), (6,))
 
 
@@ -1023,15 +1027,15 @@ def heading_turn(q, p):
     Returns shape (..., 4). Operations after CSE: 2.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _heading_turn_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_heading_turn_rows, (_q[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_heading_turn_rows, (_q, _p,), (4,))
 
 
@@ -1098,16 +1102,16 @@ def lookahead_output(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 19.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_lookahead_output_rows, (_q, _eta, _p,), (4,))
 
 
@@ -1172,16 +1176,16 @@ def lookahead_decoupling(q, eta, p):
     Returns shape (..., 2, 2). Operations after CSE: 16.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_lookahead_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
@@ -1189,10 +1193,10 @@ def _lookahead_drift_constants(_p):
     """The terms of lookahead_drift that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp4 = (1/4)*r**2
+    _tmp4 = (1/4)*(r*r)
     _tmp5 = _tmp4/b
     _k1 = L * _tmp4
-    _k2 = b ** 2
+    _k2 = b * b
     return (_k0, _tmp4, _tmp5, _k1, _k2,)
 
 
@@ -1210,8 +1214,8 @@ def _lookahead_drift_single(_q, _eta, _p):
         _c = _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_p[:], _lookahead_drift_constants(_p))
     _k0, _tmp4, _tmp5, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = theta_l_dot**2
-    _tmp1 = theta_r_dot**2
+    _tmp0 = (theta_l_dot*theta_l_dot)
+    _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp6 = math.cos(phi)
@@ -1246,23 +1250,23 @@ def lookahead_drift(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_lookahead_drift_rows, (_q, _eta, _p,), (2,))
 
 
 def _lookahead_det_decoupling_constants(_p):
     """The terms of lookahead_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
-    _out_0_0 = -1/2*L*r**2/b
+    _out_0_0 = -1/2*L*(r*r)/b
     return (_out_0_0,)
 
 
@@ -1293,16 +1297,16 @@ def lookahead_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_lookahead_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -1324,16 +1328,16 @@ def lookahead_det_factors(q, eta, p):
     Returns shape (..., 3). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_lookahead_det_factors_rows, (_q, _eta, _p,), (3,))
 
 
@@ -1353,16 +1357,16 @@ def lookahead_det_factors_D_q(q, eta, p):
     Returns shape (..., 3, 4). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 4))[0]
-        return np.array(_res, dtype=float).reshape((3, 4))
+        return _array(_res, _float).reshape((3, 4))
     return _batched(_lookahead_det_factors_D_q_rows, (_q, _eta, _p,), (3, 4))
 
 
@@ -1373,15 +1377,15 @@ def _lookahead_linearizing_torque_constants(_p):
     _tmp2 = (1/2)*r
     _tmp4 = 1/b
     _tmp5 = L*_tmp4
-    _tmp12 = r**2
+    _tmp12 = (r*r)
     _tmp13 = (1/4)*_tmp12
     _tmp14 = _tmp13*_tmp4
-    _tmp15 = 1/b**2
+    _tmp15 = 1/(b*b)
     _k1 = L * _tmp13 * _tmp15
     _tmp17 = _tmp13*m_c
     _tmp18 = I_c*_tmp15
     _tmp19 = I_m*_tmp15
-    _tmp20 = _tmp15*d**2
+    _tmp20 = _tmp15*(d*d)
     _tmp21 = I_w + (1/2)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17
     _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c)
     _tmp24 = (1/4)*_tmp15*d*m_c*r**3
@@ -1408,8 +1412,8 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp6 = _tmp3*_tmp5
     _tmp7 = _tmp0*_tmp2
     _tmp8 = _tmp5*_tmp7
-    _tmp9 = theta_l_dot**2
-    _tmp10 = theta_r_dot**2
+    _tmp9 = (theta_l_dot*theta_l_dot)
+    _tmp10 = (theta_r_dot*theta_r_dot)
     _tmp11 = -_tmp10 + _tmp9
     _tmp16 = _k1 * (-_tmp10 - _tmp9 + 2 * theta_l_dot * theta_r_dot)
     _tmp23 = theta_l_dot - theta_r_dot
@@ -1492,17 +1496,17 @@ def lookahead_linearizing_torque(q, eta, v, p):
     Returns shape (..., 2). Operations after CSE: 72.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_lookahead_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
 
 
@@ -1511,7 +1515,7 @@ def _circle_output_constants(_p):
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp6 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp11 = 1/b
     _tmp12 = L*_tmp11
     _k2 = L * _tmp11
@@ -1540,7 +1544,7 @@ def _circle_output_single(_q, _eta, _c, _p):
     _tmp4 = L*_tmp3
     _tmp5 = x0 - xf
     _tmp7 = _tmp6*(theta_l_dot + theta_r_dot)
-    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
+    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf)
     _tmp9 = theta_l_dot*y0
     _tmp10 = theta_r_dot*yf
     _tmp13 = theta_r_dot*xf
@@ -1585,17 +1589,17 @@ def circle_output(q, eta, c, p):
     Returns shape (..., 3). Operations after CSE: 88.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_circle_output_rows, (_q, _eta, _c, _p,), (3,))
 
 
@@ -1605,7 +1609,7 @@ def _circle_decoupling_constants(_p):
     _k0 = 1 / 2 * r
     _tmp2 = 2*L
     _tmp5 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp8 = L/b
     return (_k0, _tmp2, _tmp5, _k1, _tmp8,)
 
@@ -1628,7 +1632,7 @@ def _circle_decoupling_single(_q, _eta, _c, _p):
     _tmp1 = math.cos(phi)
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
-    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
+    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf)
     _tmp7 = L*_tmp6
     _tmp9 = _tmp8*x0 - _tmp8*xf
     _tmp10 = _tmp4*_tmp6
@@ -1669,17 +1673,17 @@ def circle_decoupling(q, eta, c, p):
     Returns shape (..., 2, 2). Operations after CSE: 54.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_circle_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
 
 
@@ -1689,7 +1693,7 @@ def _circle_drift_constants(_p):
     _k0 = 1 / 2 * r
     _tmp0 = 1/b
     _tmp2 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp15 = L*_tmp0
     _k2 = L * _tmp0
     _k3 = _tmp0 * _tmp2
@@ -1719,7 +1723,7 @@ def _circle_drift_single(_q, _eta, _c, _p):
     _tmp7 = y0 - yf
     _tmp8 = math.sin(phi)
     _tmp9 = L*_tmp8
-    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
     _tmp11 = _tmp10**(-3/2)
     _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
     _tmp13 = theta_l_dot*y0
@@ -1795,17 +1799,17 @@ def circle_drift(q, eta, c, p):
     Returns shape (..., 2). Operations after CSE: 132.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_circle_drift_rows, (_q, _eta, _c, _p,), (2,))
 
 
@@ -1813,8 +1817,8 @@ def _circle_det_decoupling_constants(_p):
     """The terms of circle_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = -1 / 2 * L * r ** 2
-    _k2 = L ** 2
+    _k1 = -1 / 2 * L * (r * r)
+    _k2 = L * L
     return (_k0, _k1, _k2,)
 
 
@@ -1838,7 +1842,7 @@ def _circle_det_decoupling_single(_q, _eta, _c, _p):
     _tmp3 = 2*yf
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
-    _out_0_0 = _k1 * (_tmp0 * x0 - _tmp0 * xf - _tmp1 * y0 + _tmp1 * yf) / (b * math.sqrt(_k2 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2))
+    _out_0_0 = _k1 * (_tmp0 * x0 - _tmp0 * xf - _tmp1 * y0 + _tmp1 * yf) / (b * math.sqrt(_k2 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 * x0 + xf * xf + y0 * y0 + yf * yf))
     return [_out_0_0]
 
 
@@ -1864,17 +1868,17 @@ def circle_det_decoupling(q, eta, c, p):
     Returns shape (...). Operations after CSE: 45.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_circle_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
 
@@ -1882,7 +1886,7 @@ def _circle_det_factors_constants(_p):
     """The terms of circle_det_factors that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = L ** 2
+    _k1 = L * L
     return (_k0, _k1,)
 
 
@@ -1907,7 +1911,7 @@ def _circle_det_factors_single(_q, _eta, _c, _p):
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
     _out_2_0 = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf
-    _out_4_0 = _k1 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2
+    _out_4_0 = _k1 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 * x0 + xf * xf + y0 * y0 + yf * yf
     return [L, r, _out_2_0, b, _out_4_0]
 
 
@@ -1934,17 +1938,17 @@ def circle_det_factors(q, eta, c, p):
     Returns shape (..., 5). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_circle_det_factors_rows, (_q, _eta, _c, _p,), (5,))
 
 
@@ -2015,17 +2019,17 @@ def circle_det_factors_D_q(q, eta, c, p):
     Returns shape (..., 5, 4). Operations after CSE: 40.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5, 4))[0]
-        return np.array(_res, dtype=float).reshape((5, 4))
+        return _array(_res, _float).reshape((5, 4))
     return _batched(_circle_det_factors_D_q_rows, (_q, _eta, _c, _p,), (5, 4))
 
 
@@ -2034,19 +2038,19 @@ def _circle_law_constants(_p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp9 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp16 = 1/b
     _tmp17 = L*_tmp16
     _k2 = L * _tmp16
     _k3 = _tmp16 * _tmp9
-    _tmp50 = r**2
+    _tmp50 = (r*r)
     _tmp51 = (1/2)*_tmp50
     _tmp52 = -_tmp9
-    _tmp55 = 1/b**2
+    _tmp55 = 1/(b*b)
     _tmp56 = (1/4)*_tmp55*d*m_c*r**3
     _tmp57 = I_c*_tmp55
     _tmp58 = I_m*_tmp55
-    _tmp59 = _tmp55*d**2
+    _tmp59 = _tmp55*(d*d)
     _tmp60 = (1/4)*_tmp50
     _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 - _tmp59*m_c + m_c)
     _tmp62 = _tmp60*m_c
@@ -2078,9 +2082,9 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp5 = L*_tmp4
     _tmp6 = x0 - xf
     _tmp7 = _tmp5 + _tmp6
-    _tmp8 = -R + math.sqrt(_tmp3**2 + _tmp7**2)
+    _tmp8 = -R + math.sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7))
     _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
-    _tmp11 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp11 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
     _tmp12 = 1/math.sqrt(_tmp11)
     _tmp13 = L*_tmp12
     _tmp14 = theta_l_dot*y0
@@ -2121,8 +2125,8 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp54 = theta_l_dot - theta_r_dot
     _out_3_0 = -_tmp27
     _out_4_0 = -_tmp28
-    _out_8_0 = (1/2)*(_tmp32**2 + _tmp33**2 + _tmp51 + math.sqrt(((_tmp32 + _tmp52)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 + _tmp52)**2)))/abs(_tmp34)
-    _out_9_0 = abs(_tmp53)/math.sqrt(_tmp53**2 + (_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)**2)
+    _out_8_0 = (1/2)*((_tmp32*_tmp32) + (_tmp33*_tmp33) + _tmp51 + math.sqrt(((_tmp32 + _tmp52)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 + _tmp52)**2)))/abs(_tmp34)
+    _out_9_0 = abs(_tmp53)/math.sqrt((_tmp53*_tmp53) + (_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)**2)
     _out_10_0 = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp54*_tmp56*theta_l_dot
     _out_11_0 = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp54*_tmp56*theta_r_dot
     return [_tmp8, _tmp10, _tmp26, _out_3_0, _out_4_0, _tmp48, _tmp49, _tmp34, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
@@ -2215,18 +2219,18 @@ def circle_law(q, eta, c, g, p):
     Returns shape (..., 12). Operations after CSE: 272.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _g = np.asarray(g, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _g = _asarray(g, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_circle_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
 
@@ -2234,19 +2238,19 @@ def _circle_linearizing_torque_constants(_p):
     """The terms of circle_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp7 = (1/2)*r
     _tmp10 = 1/b
     _tmp11 = L*_tmp10
     _k2 = L * _tmp10
     _k3 = _tmp10 * _tmp7
-    _tmp35 = r**2
+    _tmp35 = (r*r)
     _tmp36 = (1/4)*_tmp35
     _tmp37 = _tmp36*m_c
-    _tmp38 = 1/b**2
+    _tmp38 = 1/(b*b)
     _tmp39 = I_c*_tmp38
     _tmp40 = I_m*_tmp38
-    _tmp41 = _tmp38*d**2
+    _tmp41 = _tmp38*(d*d)
     _tmp42 = I_w + (1/2)*_tmp35*_tmp40 + _tmp35*m_w + _tmp36*_tmp39 + _tmp37*_tmp41 + _tmp37
     _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 - _tmp41*m_c + m_c)
     _tmp45 = (1/4)*_tmp38*d*m_c*r**3
@@ -2274,7 +2278,7 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
     _tmp8 = _tmp7/math.sqrt(_tmp6)
     _tmp9 = L*_tmp8
     _tmp12 = _tmp11*x0 - _tmp11*xf
@@ -2396,18 +2400,18 @@ def circle_linearizing_torque(q, eta, v, c, p):
     Returns shape (..., 2). Operations after CSE: 188.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_circle_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
 
 
@@ -2435,7 +2439,7 @@ def _line_output_single(_q, _eta, _c, _p):
         _c = _LINE_OUTPUT_CONSTANTS[0] = (_p[:], _line_output_constants(_p))
     _k0, _tmp3, _tmp7, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp0 = 1/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp4 = A*theta_l_dot
@@ -2478,17 +2482,17 @@ def line_output(q, eta, c, p):
     Returns shape (..., 3). Operations after CSE: 41.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_line_output_rows, (_q, _eta, _c, _p,), (3,))
 
 
@@ -2516,7 +2520,7 @@ def _line_decoupling_single(_q, _eta, _c, _p):
     _k0, _tmp0, _tmp2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = B*_tmp0
-    _tmp3 = _tmp2/math.sqrt(A**2 + B**2)
+    _tmp3 = _tmp2/math.sqrt((A*A) + (B*B))
     _tmp4 = _tmp3*math.cos(phi)
     _tmp5 = A*_tmp0
     _tmp6 = _tmp3*math.sin(phi)
@@ -2549,17 +2553,17 @@ def line_decoupling(q, eta, c, p):
     Returns shape (..., 2, 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_line_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
 
 
@@ -2594,7 +2598,7 @@ def _line_drift_single(_q, _eta, _c, _p):
     _tmp2 = A*theta_r_dot
     _tmp3 = B*theta_r_dot
     _tmp5 = B*theta_l_dot
-    _tmp6 = 1/math.sqrt(A**2 + B**2)
+    _tmp6 = 1/math.sqrt((A*A) + (B*B))
     _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*math.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*math.cos(phi)
     _out_0_0 = _k1 * _tmp8 * theta_l_dot + _k2 * _tmp8 * r * theta_r_dot
     return [_out_0_0, 0]
@@ -2626,17 +2630,17 @@ def line_drift(q, eta, c, p):
     Returns shape (..., 2). Operations after CSE: 41.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_line_drift_rows, (_q, _eta, _c, _p,), (2,))
 
 
@@ -2644,7 +2648,7 @@ def _line_det_decoupling_constants(_p):
     """The terms of line_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = -1 / 2 * L * r ** 2
+    _k1 = -1 / 2 * L * (r * r)
     return (_k0, _k1,)
 
 
@@ -2662,7 +2666,7 @@ def _line_det_decoupling_single(_q, _eta, _c, _p):
         _c = _LINE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_det_decoupling_constants(_p))
     _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _out_0_0 = _k1 * (A * math.sin(phi) - B * math.cos(phi)) / (b * math.sqrt(A ** 2 + B ** 2))
+    _out_0_0 = _k1 * (A * math.sin(phi) - B * math.cos(phi)) / (b * math.sqrt(A * A + B * B))
     return [_out_0_0]
 
 
@@ -2682,17 +2686,17 @@ def line_det_decoupling(q, eta, c, p):
     Returns shape (...). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_line_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
 
@@ -2718,7 +2722,7 @@ def _line_det_factors_single(_q, _eta, _c, _p):
     _k0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _out_2_0 = A*math.sin(phi) - B*math.cos(phi)
-    _out_4_0 = A**2 + B**2
+    _out_4_0 = (A*A) + (B*B)
     return [L, r, _out_2_0, b, _out_4_0]
 
 
@@ -2739,17 +2743,17 @@ def line_det_factors(q, eta, c, p):
     Returns shape (..., 5). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_line_det_factors_rows, (_q, _eta, _c, _p,), (5,))
 
 
@@ -2796,17 +2800,17 @@ def line_det_factors_D_q(q, eta, c, p):
     Returns shape (..., 5, 4). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5, 4))[0]
-        return np.array(_res, dtype=float).reshape((5, 4))
+        return _array(_res, _float).reshape((5, 4))
     return _batched(_line_det_factors_D_q_rows, (_q, _eta, _c, _p,), (5, 4))
 
 
@@ -2818,14 +2822,14 @@ def _line_law_constants(_p):
     _tmp9 = 1/b
     _tmp10 = L*_tmp9
     _k1 = -_tmp10
-    _tmp33 = r**2
+    _tmp33 = (r*r)
     _tmp34 = (1/2)*_tmp33
     _tmp35 = -_tmp4
-    _tmp38 = 1/b**2
+    _tmp38 = 1/(b*b)
     _tmp39 = (1/4)*_tmp38*d*m_c*r**3
     _tmp40 = I_c*_tmp38
     _tmp41 = I_m*_tmp38
-    _tmp42 = _tmp38*d**2
+    _tmp42 = _tmp38*(d*d)
     _tmp43 = (1/4)*_tmp33
     _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
     _tmp45 = _tmp43*m_c
@@ -2849,7 +2853,7 @@ def _line_law_single(_q, _eta, _c, _g, _p):
         _c = _LINE_LAW_CONSTANTS[0] = (_p[:], _line_law_constants(_p))
     _k0, _tmp4, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp0 = 1/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
@@ -2883,8 +2887,8 @@ def _line_law_single(_q, _eta, _c, _g, _p):
     _tmp37 = theta_l_dot - theta_r_dot
     _out_3_0 = -_tmp18
     _out_4_0 = -_tmp19
-    _out_8_0 = (1/2)*(_tmp22**2 + _tmp26**2 + _tmp34 + math.sqrt(((_tmp22 + _tmp35)**2 + (_tmp26 + _tmp4)**2)*((_tmp22 + _tmp4)**2 + (_tmp26 + _tmp35)**2)))/abs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24))
-    _out_9_0 = abs(_tmp36)/math.sqrt(_tmp36**2 + (A*_tmp1 + B*_tmp2)**2)
+    _out_8_0 = (1/2)*((_tmp22*_tmp22) + (_tmp26*_tmp26) + _tmp34 + math.sqrt(((_tmp22 + _tmp35)**2 + (_tmp26 + _tmp4)**2)*((_tmp22 + _tmp4)**2 + (_tmp26 + _tmp35)**2)))/abs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24))
+    _out_9_0 = abs(_tmp36)/math.sqrt((_tmp36*_tmp36) + (A*_tmp1 + B*_tmp2)**2)
     _out_10_0 = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp37*_tmp39*theta_l_dot
     _out_11_0 = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp37*_tmp39*theta_r_dot
     return [_tmp3, _tmp5, _tmp17, _out_3_0, _out_4_0, _tmp31, _tmp32, _tmp27, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
@@ -2960,18 +2964,18 @@ def line_law(q, eta, c, g, p):
     Returns shape (..., 12). Operations after CSE: 171.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _g = np.asarray(g, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _g = _asarray(g, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_line_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
 
@@ -2982,13 +2986,13 @@ def _line_linearizing_torque_constants(_p):
     _tmp0 = 1/b
     _tmp1 = L*_tmp0
     _tmp5 = (1/2)*r
-    _tmp15 = r**2
+    _tmp15 = (r*r)
     _tmp16 = (1/4)*_tmp15
     _tmp17 = _tmp16*m_c
-    _tmp18 = 1/b**2
+    _tmp18 = 1/(b*b)
     _tmp19 = I_c*_tmp18
     _tmp20 = I_m*_tmp18
-    _tmp21 = _tmp18*d**2
+    _tmp21 = _tmp18*(d*d)
     _tmp22 = I_w + (1/2)*_tmp15*_tmp20 + _tmp15*m_w + _tmp16*_tmp19 + _tmp17*_tmp21 + _tmp17
     _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 - _tmp21*m_c + m_c)
     _tmp25 = (1/4)*_tmp18*d*m_c*r**3
@@ -3014,7 +3018,7 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp2 = B*_tmp1
     _tmp3 = math.cos(phi)
-    _tmp4 = 1/math.sqrt(A**2 + B**2)
+    _tmp4 = 1/math.sqrt((A*A) + (B*B))
     _tmp6 = _tmp4*_tmp5
     _tmp7 = _tmp3*_tmp6
     _tmp8 = A*_tmp1
@@ -3100,18 +3104,18 @@ def line_linearizing_torque(q, eta, v, c, p):
     Returns shape (..., 2). Operations after CSE: 90.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_line_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
 
 
@@ -3120,7 +3124,7 @@ def _circle_modified_output_constants(_p):
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp6 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp11 = 1/b
     _tmp12 = L*_tmp11
     _k2 = L * _tmp11
@@ -3149,7 +3153,7 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
     _tmp4 = L*_tmp3
     _tmp5 = x0 - xf
     _tmp7 = _tmp6*(theta_l_dot + theta_r_dot)
-    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
+    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf)
     _tmp9 = theta_l_dot*y0
     _tmp10 = theta_r_dot*yf
     _tmp13 = theta_r_dot*xf
@@ -3196,17 +3200,17 @@ def circle_modified_output(q, eta, c, p):
     Returns shape (..., 3). Operations after CSE: 95.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_circle_modified_output_rows, (_q, _eta, _c, _p,), (3,))
 
 
@@ -3216,7 +3220,7 @@ def _circle_modified_decoupling_constants(_p):
     _k0 = 1 / 2 * r
     _tmp2 = 2*L
     _tmp5 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp8 = L/b
     return (_k0, _tmp2, _tmp5, _k1, _tmp8,)
 
@@ -3239,7 +3243,7 @@ def _circle_modified_decoupling_single(_q, _eta, _c, _p):
     _tmp1 = math.cos(phi)
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
-    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
+    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf)
     _tmp7 = L*_tmp6
     _tmp9 = _tmp8*x0 - _tmp8*xf
     _tmp10 = _tmp4*_tmp6
@@ -3286,17 +3290,17 @@ def circle_modified_decoupling(q, eta, c, p):
     Returns shape (..., 2, 2). Operations after CSE: 61.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_circle_modified_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
 
 
@@ -3306,7 +3310,7 @@ def _circle_modified_drift_constants(_p):
     _k0 = 1 / 2 * r
     _tmp0 = 1/b
     _tmp2 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp15 = L*_tmp0
     _k2 = L * _tmp0
     _k3 = _tmp0 * _tmp2
@@ -3336,7 +3340,7 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
     _tmp7 = y0 - yf
     _tmp8 = math.sin(phi)
     _tmp9 = L*_tmp8
-    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
     _tmp11 = _tmp10**(-3/2)
     _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
     _tmp13 = theta_l_dot*y0
@@ -3412,17 +3416,17 @@ def circle_modified_drift(q, eta, c, p):
     Returns shape (..., 2). Operations after CSE: 132.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_circle_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
 
 
@@ -3430,8 +3434,8 @@ def _circle_modified_det_decoupling_constants(_p):
     """The terms of circle_modified_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = 1 / 2 * r ** 2
-    _k2 = L ** 2
+    _k1 = 1 / 2 * (r * r)
+    _k2 = L * L
     return (_k0, _k1, _k2,)
 
 
@@ -3465,7 +3469,7 @@ def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
     _tmp13 = _tmp12*yf
     _tmp14 = _tmp10*x0
     _tmp15 = _tmp12*y0
-    _out_0_0 = _k1 * (-_tmp11 * a1 + _tmp11 - _tmp13 * a1 + _tmp13 + _tmp14 * a1 - _tmp14 + _tmp15 * a1 - _tmp15 + _tmp7 * a1 - _tmp7 - _tmp8 * x0 + _tmp8 * xf + _tmp9 * y0 - _tmp9 * yf) / (b * math.sqrt(_k2 - _tmp0 * _tmp3 - _tmp0 * x0 - _tmp1 * _tmp5 - _tmp1 * y0 + 2 * _tmp3 * x0 + 2 * _tmp5 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2))
+    _out_0_0 = _k1 * (-_tmp11 * a1 + _tmp11 - _tmp13 * a1 + _tmp13 + _tmp14 * a1 - _tmp14 + _tmp15 * a1 - _tmp15 + _tmp7 * a1 - _tmp7 - _tmp8 * x0 + _tmp8 * xf + _tmp9 * y0 - _tmp9 * yf) / (b * math.sqrt(_k2 - _tmp0 * _tmp3 - _tmp0 * x0 - _tmp1 * _tmp5 - _tmp1 * y0 + 2 * _tmp3 * x0 + 2 * _tmp5 * y0 + x0 * x0 + xf * xf + y0 * y0 + yf * yf))
     return [_out_0_0]
 
 
@@ -3501,17 +3505,17 @@ def circle_modified_det_decoupling(q, eta, c, p):
     Returns shape (...). Operations after CSE: 68.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_circle_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
 
@@ -3519,7 +3523,7 @@ def _circle_modified_det_factors_constants(_p):
     """The terms of circle_modified_det_factors that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = L ** 2
+    _k1 = L * L
     return (_k0, _k1,)
 
 
@@ -3555,7 +3559,7 @@ def _circle_modified_det_factors_single(_q, _eta, _c, _p):
     _tmp15 = L*_tmp5
     _tmp16 = L*_tmp2
     _out_1_0 = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8
-    _out_3_0 = _k1 - _tmp13 * _tmp15 - _tmp13 * x0 - _tmp14 * _tmp16 - _tmp14 * y0 + 2 * _tmp15 * x0 + 2 * _tmp16 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2
+    _out_3_0 = _k1 - _tmp13 * _tmp15 - _tmp13 * x0 - _tmp14 * _tmp16 - _tmp14 * y0 + 2 * _tmp15 * x0 + 2 * _tmp16 * y0 + x0 * x0 + xf * xf + y0 * y0 + yf * yf
     return [r, _out_1_0, b, _out_3_0]
 
 
@@ -3593,17 +3597,17 @@ def circle_modified_det_factors(q, eta, c, p):
     Returns shape (..., 4). Operations after CSE: 62.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_circle_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
 
 
@@ -3690,17 +3694,17 @@ def circle_modified_det_factors_D_q(q, eta, c, p):
     Returns shape (..., 4, 4). Operations after CSE: 84.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_circle_modified_det_factors_D_q_rows, (_q, _eta, _c, _p,), (4, 4))
 
 
@@ -3709,19 +3713,19 @@ def _circle_modified_law_constants(_p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp9 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp19 = 1/b
     _tmp20 = L*_tmp19
     _k2 = L * _tmp19
     _k3 = _tmp19 * _tmp9
-    _tmp62 = r**2
+    _tmp62 = (r*r)
     _tmp63 = (1/4)*_tmp62
     _k4 = -L
-    _tmp73 = 1/b**2
+    _tmp73 = 1/(b*b)
     _tmp74 = (1/4)*_tmp73*d*m_c*r**3
     _tmp75 = I_c*_tmp73
     _tmp76 = I_m*_tmp73
-    _tmp77 = _tmp73*d**2
+    _tmp77 = _tmp73*(d*d)
     _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 - _tmp77*m_c + m_c)
     _tmp79 = _tmp63*m_c
     _tmp80 = I_w + (1/2)*_tmp62*_tmp76 + _tmp62*m_w + _tmp63*_tmp75 + _tmp77*_tmp79 + _tmp79
@@ -3752,12 +3756,12 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp5 = L*_tmp4
     _tmp6 = x0 - xf
     _tmp7 = _tmp5 + _tmp6
-    _tmp8 = -R + math.sqrt(_tmp3**2 + _tmp7**2)
+    _tmp8 = -R + math.sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7))
     _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
     _tmp11 = theta_l_dot - theta_r_dot
     _tmp12 = -_tmp11
     _tmp13 = _tmp10*a1 + _tmp12*_tmp9*a2*(1 - a1)
-    _tmp14 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp14 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
     _tmp15 = 1/math.sqrt(_tmp14)
     _tmp16 = L*_tmp15
     _tmp17 = theta_l_dot*y0
@@ -3814,8 +3818,8 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp72 = _k4 * _tmp64 + L * _tmp65 - _tmp66 * x0 + _tmp66 * xf + _tmp67 * y0 - _tmp67 * yf - _tmp68 * x0 + _tmp68 * xf - _tmp69 * y0 + _tmp69 * yf + _tmp70 * x0 - _tmp70 * xf + _tmp71 * y0 - _tmp71 * yf
     _out_3_0 = -_tmp30
     _out_4_0 = -_tmp31
-    _out_8_0 = (1/2)*(_tmp37**2 + _tmp39**2*_tmp63 + _tmp41**2*_tmp63 + _tmp44**2 + math.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43))
-    _out_9_0 = abs(_tmp72)/math.sqrt(_tmp72**2 + (L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)**2)
+    _out_8_0 = (1/2)*((_tmp37*_tmp37) + (_tmp39*_tmp39)*_tmp63 + (_tmp41*_tmp41)*_tmp63 + (_tmp44*_tmp44) + math.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43))
+    _out_9_0 = abs(_tmp72)/math.sqrt((_tmp72*_tmp72) + (L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)**2)
     _out_10_0 = _tmp12*_tmp74*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78
     _out_11_0 = _tmp11*_tmp74*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80
     return [_tmp8, _tmp13, _tmp29, _out_3_0, _out_4_0, _tmp60, _tmp61, _tmp45, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
@@ -3925,18 +3929,18 @@ def circle_modified_law(q, eta, c, g, p):
     Returns shape (..., 12). Operations after CSE: 358.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _g = np.asarray(g, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _g = _asarray(g, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_circle_modified_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
 
@@ -3944,19 +3948,19 @@ def _circle_modified_linearizing_torque_constants(_p):
     """The terms of circle_modified_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp7 = (1/2)*r
     _tmp10 = 1/b
     _tmp11 = L*_tmp10
     _k2 = L * _tmp10
     _k3 = _tmp10 * _tmp7
-    _tmp36 = r**2
+    _tmp36 = (r*r)
     _tmp37 = (1/4)*_tmp36
     _tmp38 = _tmp37*m_c
-    _tmp39 = 1/b**2
+    _tmp39 = 1/(b*b)
     _tmp40 = I_c*_tmp39
     _tmp41 = I_m*_tmp39
-    _tmp42 = _tmp39*d**2
+    _tmp42 = _tmp39*(d*d)
     _tmp43 = I_w + (1/2)*_tmp36*_tmp41 + _tmp36*m_w + _tmp37*_tmp40 + _tmp38*_tmp42 + _tmp38
     _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
     _tmp46 = (1/4)*_tmp39*d*m_c*r**3
@@ -3984,7 +3988,7 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
     _tmp8 = _tmp7/math.sqrt(_tmp6)
     _tmp9 = L*_tmp8
     _tmp12 = _tmp11*x0 - _tmp11*xf
@@ -4112,18 +4116,18 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     Returns shape (..., 2). Operations after CSE: 195.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _circle_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_circle_modified_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
 
 
@@ -4151,7 +4155,7 @@ def _line_modified_output_single(_q, _eta, _c, _p):
         _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _line_modified_output_constants(_p))
     _k0, _tmp3, _tmp7, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp0 = 1/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp4 = A*theta_l_dot
@@ -4194,17 +4198,17 @@ def line_modified_output(q, eta, c, p):
     Returns shape (..., 3). Operations after CSE: 48.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_line_modified_output_rows, (_q, _eta, _c, _p,), (3,))
 
 
@@ -4232,7 +4236,7 @@ def _line_modified_decoupling_single(_q, _eta, _c, _p):
     _k0, _tmp0, _tmp2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = B*_tmp0
-    _tmp3 = _tmp2/math.sqrt(A**2 + B**2)
+    _tmp3 = _tmp2/math.sqrt((A*A) + (B*B))
     _tmp4 = _tmp3*math.cos(phi)
     _tmp5 = A*_tmp0
     _tmp6 = _tmp3*math.sin(phi)
@@ -4271,17 +4275,17 @@ def line_modified_decoupling(q, eta, c, p):
     Returns shape (..., 2, 2). Operations after CSE: 31.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_line_modified_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
 
 
@@ -4316,7 +4320,7 @@ def _line_modified_drift_single(_q, _eta, _c, _p):
     _tmp2 = A*theta_r_dot
     _tmp3 = B*theta_r_dot
     _tmp5 = B*theta_l_dot
-    _tmp6 = 1/math.sqrt(A**2 + B**2)
+    _tmp6 = 1/math.sqrt((A*A) + (B*B))
     _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*math.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*math.cos(phi)
     _out_0_0 = _k1 * _tmp8 * theta_l_dot + _k2 * _tmp8 * r * theta_r_dot
     return [_out_0_0, 0]
@@ -4348,17 +4352,17 @@ def line_modified_drift(q, eta, c, p):
     Returns shape (..., 2). Operations after CSE: 41.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_line_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
 
 
@@ -4366,7 +4370,7 @@ def _line_modified_det_decoupling_constants(_p):
     """The terms of line_modified_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = 1 / 2 * r ** 2
+    _k1 = 1 / 2 * (r * r)
     return (_k0, _k1,)
 
 
@@ -4387,7 +4391,7 @@ def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = a2*b
-    _out_0_0 = _k1 * (-A * L * _tmp0 * a1 - A * _tmp1 * _tmp2 + A * _tmp1 * a1 * a2 * b + B * L * _tmp1 * a1 - B * _tmp0 * _tmp2 + B * _tmp0 * a1 * a2 * b) / (b * math.sqrt(A ** 2 + B ** 2))
+    _out_0_0 = _k1 * (-A * L * _tmp0 * a1 - A * _tmp1 * _tmp2 + A * _tmp1 * a1 * a2 * b + B * L * _tmp1 * a1 - B * _tmp0 * _tmp2 + B * _tmp0 * a1 * a2 * b) / (b * math.sqrt(A * A + B * B))
     return [_out_0_0]
 
 
@@ -4410,17 +4414,17 @@ def line_modified_det_decoupling(q, eta, c, p):
     Returns shape (...). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_line_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
 
@@ -4449,7 +4453,7 @@ def _line_modified_det_factors_single(_q, _eta, _c, _p):
     _tmp1 = math.cos(phi)
     _tmp2 = a2*b
     _out_1_0 = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b
-    _out_3_0 = A**2 + B**2
+    _out_3_0 = (A*A) + (B*B)
     return [r, _out_1_0, b, _out_3_0]
 
 
@@ -4473,17 +4477,17 @@ def line_modified_det_factors(q, eta, c, p):
     Returns shape (..., 4). Operations after CSE: 29.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_line_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
 
 
@@ -4538,17 +4542,17 @@ def line_modified_det_factors_D_q(q, eta, c, p):
     Returns shape (..., 4, 4). Operations after CSE: 29.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_line_modified_det_factors_D_q_rows, (_q, _eta, _c, _p,), (4, 4))
 
 
@@ -4561,13 +4565,13 @@ def _line_modified_law_constants(_p):
     _tmp14 = L*_tmp13
     _k1 = -_tmp13
     _k2 = 1 / 2 * _tmp13
-    _tmp42 = r**2
+    _tmp42 = (r*r)
     _tmp43 = (1/4)*_tmp42
-    _tmp48 = 1/b**2
+    _tmp48 = 1/(b*b)
     _tmp49 = (1/4)*_tmp48*d*m_c*r**3
     _tmp50 = I_c*_tmp48
     _tmp51 = I_m*_tmp48
-    _tmp52 = _tmp48*d**2
+    _tmp52 = _tmp48*(d*d)
     _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 - _tmp52*m_c + m_c)
     _tmp54 = _tmp43*m_c
     _tmp55 = I_w + (1/2)*_tmp42*_tmp51 + _tmp42*m_w + _tmp43*_tmp50 + _tmp52*_tmp54 + _tmp54
@@ -4590,7 +4594,7 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
         _c = _LINE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _line_modified_law_constants(_p))
     _k0, _tmp6, _tmp13, _tmp14, _k1, _k2, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp0 = 1/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = L*_tmp1
     _tmp3 = math.sin(phi)
@@ -4635,8 +4639,8 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp47 = A*_tmp1*_tmp45 - A*_tmp1*a1*a2*b + A*_tmp44 - B*L*_tmp1*a1 - B*_tmp3*a1*a2*b + _tmp3*_tmp46
     _out_3_0 = -_tmp22
     _out_4_0 = -_tmp23
-    _out_8_0 = (1/2)*(_tmp26**2 + _tmp28**2*_tmp43 + _tmp31**2*_tmp43 + _tmp34**2 + math.sqrt(((_tmp26 - _tmp29)**2 + (_tmp34 + _tmp39)**2)*((_tmp26 + _tmp29)**2 + (_tmp34 - _tmp39)**2)))/abs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32))
-    _out_9_0 = abs(_tmp47)/math.sqrt(_tmp47**2 + (-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)**2)
+    _out_8_0 = (1/2)*((_tmp26*_tmp26) + (_tmp28*_tmp28)*_tmp43 + (_tmp31*_tmp31)*_tmp43 + (_tmp34*_tmp34) + math.sqrt(((_tmp26 - _tmp29)**2 + (_tmp34 + _tmp39)**2)*((_tmp26 + _tmp29)**2 + (_tmp34 - _tmp39)**2)))/abs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32))
+    _out_9_0 = abs(_tmp47)/math.sqrt((_tmp47*_tmp47) + (-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)**2)
     _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 + _tmp49*_tmp8*theta_l_dot
     _out_11_0 = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot
     return [_tmp5, _tmp9, _tmp21, _out_3_0, _out_4_0, _tmp40, _tmp41, _tmp35, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
@@ -4721,18 +4725,18 @@ def line_modified_law(q, eta, c, g, p):
     Returns shape (..., 12). Operations after CSE: 227.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _g = np.asarray(g, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _g = _asarray(g, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_line_modified_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
 
@@ -4743,13 +4747,13 @@ def _line_modified_linearizing_torque_constants(_p):
     _tmp0 = 1/b
     _tmp1 = L*_tmp0
     _tmp5 = (1/2)*r
-    _tmp16 = r**2
+    _tmp16 = (r*r)
     _tmp17 = (1/4)*_tmp16
     _tmp18 = _tmp17*m_c
-    _tmp19 = 1/b**2
+    _tmp19 = 1/(b*b)
     _tmp20 = I_c*_tmp19
     _tmp21 = I_m*_tmp19
-    _tmp22 = _tmp19*d**2
+    _tmp22 = _tmp19*(d*d)
     _tmp23 = I_w + (1/2)*_tmp16*_tmp21 + _tmp16*m_w + _tmp17*_tmp20 + _tmp18*_tmp22 + _tmp18
     _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c)
     _tmp26 = (1/4)*_tmp19*d*m_c*r**3
@@ -4775,7 +4779,7 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp2 = B*_tmp1
     _tmp3 = math.cos(phi)
-    _tmp4 = 1/math.sqrt(A**2 + B**2)
+    _tmp4 = 1/math.sqrt((A*A) + (B*B))
     _tmp6 = _tmp4*_tmp5
     _tmp7 = _tmp3*_tmp6
     _tmp8 = A*_tmp1
@@ -4867,18 +4871,18 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     Returns shape (..., 2). Operations after CSE: 97.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _line_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_line_modified_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
 
 
