@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from derive.derivation import Derivation
-from derive.emit import law
+from derive.emit import law, newton_euler
 from derive.errors import ModelError
 from derive.mechanics.outputs import FamilyAnalysis
 from derive.mechanics.planar import canon
@@ -157,9 +157,16 @@ def kernel_specs(dv: Derivation) -> list[KernelSpec]:
 def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
                       qdot: sp.Matrix) -> KernelSpec:
     """[q', eta'] = [S eta, M'^-1 (S^T E tau - V' - G')]; S^T E = I and no gravity (the
-    planar models) keep the plain tau - V'."""
-    blocks = {"qdot": qdot, "Mr": dv.M_red,
-              "Vr": dv.V_red if dv.G_red is None else dv.V_red + dv.G_red}
+    planar models) keep the plain tau - V'. A model in the product form (long rotation
+    chains, derive/mechanics/trigform.py) evaluates V' + G' body by body, by the recursive
+    Newton-Euler algorithm (derive/emit/newton_euler.py), where its points allow: O(n)
+    instead of the Christoffel form's O(n^3) terms (the UR5's kernel 1550 -> about 1000
+    operations after CSE; the Fourier-form models are smaller as they are)."""
+    Vr = dv.V_red if dv.G_red is None else dv.V_red + dv.G_red
+    if getattr(dv, "trig_form", "fourier") == "product":
+        recursive = newton_euler.bias(dv.model, dv.S)
+        Vr = Vr if recursive is None else recursive
+    blocks = {"qdot": qdot, "Mr": dv.M_red, "Vr": Vr}
     steps = [Step("sub", "rhs", ("tau", "Vr"))]
     if dv.E_red != sp.eye(*dv.E_red.shape):
         blocks["Er"] = dv.E_red

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:15fc5ff6fa3fc7a8f67f5426e8eadda7dcd52007f550325f6bcde4f271120dcd
+// inputs:   sha256:60250f106e3ba9a6413de42db94a9104a65cac5bd30d226123217fdc94fecdff
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

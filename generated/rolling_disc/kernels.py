@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:71633a050702df27896d4bbea3125fadcb77c1ca106cbdfd764e296eb469b98e
+# inputs:   sha256:8c93ca993ec066dce89f04e45496053905d0cfbde0fb8ab867d534423b3a808d
 # content:  sha256:799abdc68107dd987cf75e6d7f616de6e820c4be5b43fc83bb9b3d2955df96e6
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:047fedebe39209cc71757d158360147dac1d817788ce9988325f71d0329dc286
+# inputs:   sha256:d103d8197d38f34526111742c0f629c2ed6c1fe82f3efe684015e183948c2135
 # content:  sha256:a31c962c325ef8338b2aead8297f672dc40fadc007afbfaa9ae653e5185a5b6a
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

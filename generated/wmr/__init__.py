@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0655bcd2cfd9c6efd3a11052d17e9fe9922c887c46b1cf3c29c09fa808e028b5
-# content:  sha256:4efd8f0a6fea0fcb4ddd978b2a02df6679819b5a31e46f0c9f5ec9ab6ce218d0
+# inputs:   sha256:838654bfd7b7ea2444d352652a088bb6f3e3b934749be96fb7f6ede770bb46d4
+# content:  sha256:e647084cc5ddbd91fa89268e5aec86992e432fb782f49b4808a131bbd2afb7d1
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "960155436f7f10d53a2d9105b739ba76411b8efdf20df0bafef2ed5239a398e0"
+MANIFEST_SHA256 = "b98a911ac840b90c5721e3ab438cf211d177eb5ad6c8c0965dbeee55a9798489"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
