@@ -157,15 +157,19 @@ def kernel_specs(dv: Derivation) -> list[KernelSpec]:
 def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
                       qdot: sp.Matrix) -> KernelSpec:
     """[q', eta'] = [S eta, M'^-1 (S^T E tau - V' - G')]; S^T E = I and no gravity (the
-    planar models) keep the plain tau - V'. A model in the product form (long rotation
-    chains, derive/mechanics/trigform.py) evaluates V' + G' body by body, by the recursive
-    Newton-Euler algorithm (derive/emit/newton_euler.py), where its points allow: O(n)
-    instead of the Christoffel form's O(n^3) terms (the UR5's kernel 1550 -> about 1000
-    operations after CSE; the Fourier-form models are smaller as they are)."""
+    planar models) keep the plain tau - V'.
+
+    V' + G' is evaluated body by body, by the recursive Newton-Euler algorithm
+    (derive/emit/newton_euler.py), where the model's points allow it and the kernel then
+    counts fewer operations after CSE than with the derived expressions (O(n) against the
+    Christoffel form's O(n^3) terms: ur5 1550 -> 999, mobile_ur5 3520 -> 2681, spatial_mm
+    556 -> 504; the double pendulum's 52 and the rolling disc's 46 stay, 90 and 124 by the
+    recursion)."""
     Vr = dv.V_red if dv.G_red is None else dv.V_red + dv.G_red
-    if getattr(dv, "trig_form", "fourier") == "product":
-        recursive = newton_euler.bias(dv.model, dv.S)
-        Vr = Vr if recursive is None else recursive
+    recursive = newton_euler.bias(dv.model, dv.S)
+    if recursive is not None and (_cse_ops(qdot, dv.M_red, recursive)
+                                  < _cse_ops(qdot, dv.M_red, Vr)):
+        Vr = recursive
     blocks = {"qdot": qdot, "Mr": dv.M_red, "Vr": Vr}
     steps = [Step("sub", "rhs", ("tau", "Vr"))]
     if dv.E_red != sp.eye(*dv.E_red.shape):
@@ -177,6 +181,13 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     return KernelSpec("forward_dynamics", meaning, (q, eta, tau, p), blocks,
                       (*steps, Step("solve", "etad", ("Mr", "rhs"), spd=True),
                        Step("concat", "out", ("qdot", "etad"))))
+
+
+def _cse_ops(*blocks: sp.Matrix) -> int:
+    """Operations of the blocks' entries after one CSE (render.py counts a kernel so)."""
+    replacements, reduced = sp.cse([e for blk in blocks for e in blk],
+                                   symbols=sp.numbered_symbols("_tmp"), order="canonical")
+    return int(sp.count_ops([v for _, v in replacements] + list(reduced)))
 
 
 def _observable_specs(dv: Derivation, q: Arg, eta: Arg, p: Arg) -> list[KernelSpec]:

@@ -9,8 +9,9 @@ Paul 1980), which is what the kernel evaluates instead; the derivation and the r
 their V, V' (tests/engine/test_newton_euler.py checks the two agree).
 
 Frames. A body's orientation is a chain of elementary rotations about body axes, R = rot_1
-rot_2 ... rot_K (derive/spec.py), R_j the product of the first j. Its centre of mass is
-written, exactly, as
+rot_2 ... rot_K (derive/spec.py), a factor by a sum of angles split into one factor per term
+(rot_e(a + b) = rot_e(a) rot_e(b): spatial_mm's forearm turns by th2 + th3 and so meets its
+upper arm's th2), R_j the product of the first j. Its centre of mass is written, exactly, as
 
     p = t(q) + sum_{j=0..K} R_j d_j,
 
@@ -20,7 +21,7 @@ the centre of mass sits at o_K + R_K d_K. The d_j are found by matching coeffici
 the product form (trigform.product_form) of p - t - sum R_j d_j, bodies with shorter chains
 first so that bodies on the same chain prefix share its offsets; where no such d_j exist
 (a chain that skips a joint its point moves with) :func:`bias` returns None and the kernel
-keeps V' + G'.
+keeps V' + G' (derive/emit/kernels.py also keeps it where it is the shorter code).
 
 Recursion along q' = S eta with eta' = 0 (the velocity-product part; D x = dx/dq S eta), in
 frame coordinates, gravity entered as an upward acceleration of the root (a_0 = D t' - g):
@@ -58,7 +59,10 @@ def _chains(model) -> dict[str, tuple] | None:
         chain = tuple(b.orientation or ())
         if any(axis not in ROTATIONS for axis, _ in chain):
             return None  # a world-axis factor: not a chain of body frames
-        out[b.name] = chain
+        # rot_e(a + b) = rot_e(a) rot_e(b): a factor by a sum of angles is one factor per term,
+        # so that a chain merged by the model (the forearm's th2 + th3) meets its parents'
+        out[b.name] = tuple((axis, term) for axis, angle in chain
+                            for term in sp.Add.make_args(sp.sympify(angle)))
     return out
 
 
@@ -127,6 +131,7 @@ def bias(model, S: sp.Matrix) -> sp.Matrix | None:
     if found is None:
         return None
     t, edges, com = found
+    chains = _chains(model)
     eta = sp.Matrix(model.eta)
     qdot = S * eta
 
@@ -170,7 +175,7 @@ def bias(model, S: sp.Matrix) -> sp.Matrix | None:
         wrench[chain] = (named(F0 + F), named(N0 + N))
 
     for b in model.bodies:
-        chain = tuple(b.orientation or ())
+        chain = chains[b.name]
         w, alpha, acc = node(chain)
         d = com[b.name]
         f = sp.sympify(b.mass) * (acc + alpha.cross(d) + w.cross(w.cross(d)))

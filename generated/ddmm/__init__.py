@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:60250f106e3ba9a6413de42db94a9104a65cac5bd30d226123217fdc94fecdff
-# content:  sha256:f4253c5f0594818d7f7eb64b9c82c361934e6481c9f5ca84a4a3ec192a88e682
+# inputs:   sha256:f9f7e9c8e6fbd18de216fd6b03133165c0c4d1c9ddbba1baa34aa56e805a09ab
+# content:  sha256:919dd6030996335ab3328feb5fba2b31982aa33a3bbd2200ae6cfe0a8095ba6e
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "5a7cccf99e86a499ff03033b4f6a520f72c6c0d3d712f35671451ce42a74b1b3"
+MANIFEST_SHA256 = "5641d7a2ae1bf5246422c3c5c413ff1ac5f5af927768deb2d8caf93514a6a22b"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

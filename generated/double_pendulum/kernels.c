@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:8f2300648575f07aaf193ccd2d99ee097b19179fed86ce44d79f04751005a830
+// inputs:   sha256:e1991d72805aa7e25ae47b93783083ff1eb580232b732722eb902fae0744f396
 // content:  sha256:58e65dea72d3fd9854a1536f4d13d12f63f212ddce247a7cb46f5c58516b6577
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

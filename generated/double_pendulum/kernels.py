@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:8f2300648575f07aaf193ccd2d99ee097b19179fed86ce44d79f04751005a830
+# inputs:   sha256:e1991d72805aa7e25ae47b93783083ff1eb580232b732722eb902fae0744f396
 # content:  sha256:60a9b1021be38c0a805c1645c7e5807db8c2ad3df37efd5aa1b8867fa86c6d49
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

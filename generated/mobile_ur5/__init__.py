@@ -2,8 +2,8 @@
 # model:    derive/models/mobile_ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d0c4a9318b2a06251192cf0b3117d754dc6003f6407cf5339f56a61273ce3e8e
-# content:  sha256:0d28e9e48b45c1c6607cbbbb00adbc9c16732218f43a8cae4b2a25fb05c1a079
+# inputs:   sha256:ea2cd4db8ef98203eb27c059500e30b19c3390dbbb9f7b787bc357d94945da1a
+# content:  sha256:c3aa7056abb5671cd945d3ee9a5f8d7ceb12f0d7fca63bbea93fc686388a17e0
 r"""Generated kernels of the `mobile_ur5` model (UR5 on a differential-drive base (URDF assembly)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "c95993ddc38d78f91f0e0024d6e8d303ec97ec417a9909be638572721e6778c1"
+MANIFEST_SHA256 = "14bf1a62124916ead7b320c3bf709fa01685e8fac34b032ea6122b6656525f0a"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d0c4a9318b2a06251192cf0b3117d754dc6003f6407cf5339f56a61273ce3e8e
+// inputs:   sha256:ea2cd4db8ef98203eb27c059500e30b19c3390dbbb9f7b787bc357d94945da1a
 // content:  sha256:5b0de269ff4b895bc2b543d2598f9aa4c7a9b48dcc63d98acae281f5ab36c3e5
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *

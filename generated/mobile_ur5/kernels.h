@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d0c4a9318b2a06251192cf0b3117d754dc6003f6407cf5339f56a61273ce3e8e
+// inputs:   sha256:ea2cd4db8ef98203eb27c059500e30b19c3390dbbb9f7b787bc357d94945da1a
 // content:  sha256:ae705c77564c6e057f534f60d5a3440b407a29a02512e136b0863d2d03c618c0
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels (declarations).
  *

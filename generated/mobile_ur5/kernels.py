@@ -2,7 +2,7 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d0c4a9318b2a06251192cf0b3117d754dc6003f6407cf5339f56a61273ce3e8e
+# inputs:   sha256:ea2cd4db8ef98203eb27c059500e30b19c3390dbbb9f7b787bc357d94945da1a
 # content:  sha256:b54638268de5c4f11d13efb93d6506cf0e8434489e957239e685d443c3f42379
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 

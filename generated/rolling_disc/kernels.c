@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:8c93ca993ec066dce89f04e45496053905d0cfbde0fb8ab867d534423b3a808d
+// inputs:   sha256:4d72bbd9eeaba753b66618c1eaadfcf074b35ac7d5be01e7f20050833961c5d8
 // content:  sha256:046a8f9e297fb7e1ceeeebe08a5b97618e52f1077d95505287d52163cbecc24d
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

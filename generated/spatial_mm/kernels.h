@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6a6b81e0507b267fe828a957c7671ab9a3cb456832d0b9868ac6bcc6dfb55aaf
+// inputs:   sha256:ae4ea7bc3d976fada9e8a231887db89413353f86a07c5ee7d59e778f4014e3ba
 // content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d103d8197d38f34526111742c0f629c2ed6c1fe82f3efe684015e183948c2135
-# content:  sha256:fbd0097ea5af199578596392ae132f756d83295855d9ac2d118f6a10fd133d2b
+# inputs:   sha256:b21f77796516aba79df1a08610f3bee1a3ac566f854f25b59804a644cf5743ab
+# content:  sha256:b2cfdf3daa20e2a9718db023bcec317ad4632f052cc93de87574c4acf3cc3054
 r"""Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "814181688e80b408088324be45ba1c197f26ddf7a8a6c20cfa51a7c9ba30ba50"
+MANIFEST_SHA256 = "861b0b56932d2c809b1319b33396681f743a47a1f586be24f3f0a57d9a4c5d8e"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

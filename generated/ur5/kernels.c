@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:41ce9a867dab0feb68ab7d02954b5c98874d60bc721023bc004ca47db92a5993
+// inputs:   sha256:c2008f6bd71da1d4511153fddd3106a42f59417416847d99a969a5c97f95138e
 // content:  sha256:3e082b19932f4c7bf927616cd295f213c80e8008249871ae910602d205a39aaf
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

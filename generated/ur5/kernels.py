@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:41ce9a867dab0feb68ab7d02954b5c98874d60bc721023bc004ca47db92a5993
+# inputs:   sha256:c2008f6bd71da1d4511153fddd3106a42f59417416847d99a969a5c97f95138e
 # content:  sha256:e6705c177ac1c7cc1ec9ec4f56ed532f789cd12cdd96995321dd5495f48082d5
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 

@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:838654bfd7b7ea2444d352652a088bb6f3e3b934749be96fb7f6ede770bb46d4
-# content:  sha256:e647084cc5ddbd91fa89268e5aec86992e432fb782f49b4808a131bbd2afb7d1
+# inputs:   sha256:793f15ea942aad57b32687ca619cc44a29083d38071f286dfb8e1204ceb49e31
+# content:  sha256:93af458a3b288a674ef84151d5fe081cbbdcbb28c270c46773c9752a923c0966
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "b98a911ac840b90c5721e3ab438cf211d177eb5ad6c8c0965dbeee55a9798489"
+MANIFEST_SHA256 = "1ee788aa6caa17ccf8e41614e92e7aec9128a6be43695b56ad1645078a1c39b4"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:838654bfd7b7ea2444d352652a088bb6f3e3b934749be96fb7f6ede770bb46d4
+// inputs:   sha256:793f15ea942aad57b32687ca619cc44a29083d38071f286dfb8e1204ceb49e31
 // content:  sha256:a12cf3cda9d9bccdb2b186f764dbca9a3d8099234e4b0bb64b9b7da240f549fa
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

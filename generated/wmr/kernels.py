@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:838654bfd7b7ea2444d352652a088bb6f3e3b934749be96fb7f6ede770bb46d4
+# inputs:   sha256:793f15ea942aad57b32687ca619cc44a29083d38071f286dfb8e1204ceb49e31
 # content:  sha256:a888dc4f0e14094db9bf0d7ab39277ec7ecd2864cf94e3eadd538889ebe428c7
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 

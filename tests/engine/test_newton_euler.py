@@ -3,10 +3,13 @@
 reduction: derive/mechanics/lagrangian.py, reduced.py, polynomial_dynamics.py): two
 formulations of the same forces, equal at random states and parameters to 1e-10 relative,
 with and without a null space S(q) (the rolling disc's S' eta enters as the root of the
-recursion's accelerations). The frame offsets rebuild every centre of mass exactly, and a
-model whose points do not hang on its chains gets no recursion (the kernel keeps V' + G')."""
+recursion's accelerations). The frame offsets rebuild every centre of mass exactly, a model
+whose points do not hang on its chains gets no recursion, and the kernel takes the recursion
+only where it is the shorter code (the UR5, not the double pendulum)."""
 
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 import pytest
@@ -19,7 +22,7 @@ from derive.spec import ROTATIONS
 
 from .conftest import stored
 
-MODELS = ["ur5", "double_pendulum", "rolling_disc",
+MODELS = ["ur5", "spatial_mm", "double_pendulum", "rolling_disc",
           pytest.param("mobile_ur5", marks=pytest.mark.slow)]
 
 
@@ -60,17 +63,30 @@ def test_the_offsets_rebuild_every_centre_of_mass():
 
 
 def test_a_chain_that_skips_a_joint_gets_no_recursion():
-    # spatial_mm's forearm turns by th2 + th3 in one factor, but its elbow moves with th2
-    # alone: no constant offsets along its chain reach the point
-    dv = stored("spatial_mm")
-    assert newton_euler.offsets(dv.model) is None
-    assert newton_euler.bias(dv.model, dv.S) is None
-    fd = next(s for s in kernel_specs(dv) if s.name == "forward_dynamics")
-    assert fd.blocks["Vr"] == dv.V_red + dv.G_red
+    # spatial_mm's forearm turned by th3 alone: its elbow still moves with th2, which no
+    # factor of that chain turns by, so no constant offsets along it reach the point
+    mdl = stored("spatial_mm").model
+    th3 = next(s for s in mdl.q if s.name == "th3")
+    bodies = tuple(dataclasses.replace(b, orientation=(b.orientation[0], ("y", -th3)))
+                   if b.name == "forearm" else b for b in mdl.bodies)
+    skipped = dataclasses.replace(mdl, bodies=bodies)
+    assert newton_euler.offsets(mdl) is not None
+    assert newton_euler.offsets(skipped) is None
+    assert newton_euler.bias(skipped, stored("spatial_mm").S) is None
 
 
-def test_the_ur5_kernel_evaluates_the_recursion():
-    dv = stored("ur5")
-    fd = next(s for s in kernel_specs(dv) if s.name == "forward_dynamics")
-    assert fd.blocks["Vr"] == newton_euler.bias(dv.model, dv.S)
-    assert fd.blocks["Vr"] != dv.V_red + dv.G_red  # not the Christoffel form's expressions
+def _forward_dynamics_bias(dv):
+    return next(s for s in kernel_specs(dv) if s.name == "forward_dynamics").blocks["Vr"]
+
+
+@pytest.mark.parametrize("name", ["ur5", "spatial_mm"])
+def test_the_kernel_evaluates_the_recursion_where_it_is_shorter(name):
+    dv = stored(name)
+    assert _forward_dynamics_bias(dv) == newton_euler.bias(dv.model, dv.S)
+    assert _forward_dynamics_bias(dv) != dv.V_red + dv.G_red  # not the derived expressions
+
+
+def test_the_kernel_keeps_the_derived_bias_where_that_is_shorter():
+    dv = stored("double_pendulum")  # 52 operations, 90 by the recursion
+    assert newton_euler.bias(dv.model, dv.S) is not None
+    assert _forward_dynamics_bias(dv) == dv.V_red + dv.G_red
