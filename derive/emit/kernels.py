@@ -8,6 +8,7 @@ generated code. Templates turn a KernelSpec into Python or C; no decisions are m
 
 from __future__ import annotations
 
+import heapq
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -58,6 +59,9 @@ class KernelSpec:
     scalar: bool = False  # a 1x1 result returned with the batch shape alone
     #: the named blocks of a fused vector result: name -> (offset, shape), in order
     layout: dict[str, tuple[int, tuple[int, ...]]] = field(default_factory=dict)
+    #: straight-line values the blocks' entries may read, (symbol, value) in order, each
+    #: value in the arguments and earlier symbols (the Newton-Euler recursion's frames)
+    definitions: tuple[tuple[sp.Symbol, sp.Expr], ...] = ()
     shape: tuple[int, ...] = field(init=False)
 
     def __post_init__(self) -> None:
@@ -162,14 +166,15 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     V' + G' is evaluated body by body, by the recursive Newton-Euler algorithm
     (derive/emit/newton_euler.py), where the model's points allow it and the kernel then
     counts fewer operations after CSE than with the derived expressions (O(n) against the
-    Christoffel form's O(n^3) terms: ur5 1550 -> 999, mobile_ur5 3520 -> 2681, spatial_mm
-    556 -> 504; the double pendulum's 52 and the rolling disc's 46 stay, 90 and 124 by the
-    recursion)."""
-    Vr = dv.V_red if dv.G_red is None else dv.V_red + dv.G_red
-    recursive = newton_euler.bias(dv.model, dv.S)
-    if recursive is not None and (_cse_ops(qdot, dv.M_red, recursive)
-                                  < _cse_ops(qdot, dv.M_red, Vr)):
-        Vr = recursive
+    Christoffel form's O(n^3) terms), its frames kept as definitions (ur5 1550 -> 882) or
+    substituted (spatial_mm 556 -> 504, 536 kept), whichever is shorter; the double
+    pendulum's 52 and the rolling disc's 46 stay (90 and 124 by the recursion)."""
+    derived = dv.V_red if dv.G_red is None else dv.V_red + dv.G_red
+    candidates = [((), derived)]  # (definitions, V' + G'); the first of the fewest operations
+    recursive = newton_euler.steps(dv.model, dv.S)
+    if recursive is not None:
+        candidates += [((), newton_euler.resolve(*recursive)), (tuple(recursive[0]), recursive[1])]
+    definitions, Vr = min(candidates, key=lambda c: _cse_ops([qdot, dv.M_red, c[1]], c[0]))
     blocks = {"qdot": qdot, "Mr": dv.M_red, "Vr": Vr}
     steps = [Step("sub", "rhs", ("tau", "Vr"))]
     if dv.E_red != sp.eye(*dv.E_red.shape):
@@ -180,13 +185,49 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
                "[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')]")
     return KernelSpec("forward_dynamics", meaning, (q, eta, tau, p), blocks,
                       (*steps, Step("solve", "etad", ("Mr", "rhs"), spd=True),
-                       Step("concat", "out", ("qdot", "etad"))))
+                       Step("concat", "out", ("qdot", "etad"))), definitions=definitions)
 
 
-def _cse_ops(*blocks: sp.Matrix) -> int:
-    """Operations of the blocks' entries after one CSE (render.py counts a kernel so)."""
-    replacements, reduced = sp.cse([e for blk in blocks for e in blk],
-                                   symbols=sp.numbered_symbols("_tmp"), order="canonical")
+def cse_with_definitions(exprs: list, definitions=()) -> tuple[list, list]:
+    """(replacements, reduced) of ``sp.cse(exprs)`` (temporaries ``_tmp<i>``), the values of
+    ``definitions`` (KernelSpec) CSE'd with them: the definitions join the replacements,
+    each after every temporary and definition it reads and otherwise in the order of the
+    replacements, then of the definitions (Kahn's topological order, smallest index first;
+    deterministic)."""
+    symbols = sp.numbered_symbols("_tmp")
+    if not definitions:
+        return sp.cse(exprs, symbols=symbols, order="canonical")
+    k = len(definitions)
+    replacements, reduced = sp.cse([v for _, v in definitions] + list(exprs), symbols=symbols,
+                                   order="canonical")
+    items = list(replacements) + [(s, v) for (s, _), v in zip(definitions, reduced[:k],
+                                                               strict=True)]
+    index = {s: i for i, (s, _) in enumerate(items)}
+    reads = [sp.sympify(v).free_symbols & index.keys() for _, v in items]
+    readers: dict[sp.Symbol, list[int]] = {}
+    for i, r in enumerate(reads):
+        for s in r:
+            readers.setdefault(s, []).append(i)
+    waiting = [len(r) for r in reads]
+    ready = [i for i, n in enumerate(waiting) if n == 0]
+    heapq.heapify(ready)
+    ordered = []
+    while ready:
+        i = heapq.heappop(ready)
+        ordered.append(items[i])
+        for j in readers.get(items[i][0], ()):
+            waiting[j] -= 1
+            if waiting[j] == 0:
+                heapq.heappush(ready, j)
+    assert len(ordered) == len(items), "definitions that read each other in a circle"
+    return ordered, list(reduced[k:])
+
+
+def _cse_ops(blocks: list[sp.Matrix], definitions=()) -> int:
+    """Operations of the blocks' entries (and definitions) after CSE, as render.py counts a
+    kernel."""
+    replacements, reduced = cse_with_definitions([e for blk in blocks for e in blk],
+                                                 definitions)
     return int(sp.count_ops([v for _, v in replacements] + list(reduced)))
 
 

@@ -122,11 +122,27 @@ def offsets(model) -> tuple[sp.Matrix, dict, dict] | None:
 
 
 def bias(model, S: sp.Matrix) -> sp.Matrix | None:
-    """V' + G' (m,) of the module docstring as nested expressions in q, eta and the
-    parameters (CSE makes them straight-line code), or None where :func:`offsets` is.
-    Every compound entry of a frame's vectors is first a symbol of its own and substituted
-    once all are built: the sums then stay grouped frame by frame, as the recursion forms
-    them, and CSE finds them (the UR5's kernel: 999 operations, 1132 built directly)."""
+    """V' + G' (m,) of the module docstring as expressions in q, eta and the parameters, or
+    None where :func:`offsets` is: :func:`steps` with its definitions substituted."""
+    found = steps(model, S)
+    return None if found is None else resolve(*found)
+
+
+def resolve(definitions, X: sp.Matrix) -> sp.Matrix:
+    """X with the symbols of ``definitions`` ((symbol, value), in order) substituted."""
+    value: dict[sp.Symbol, sp.Expr] = {}
+    for sym, e in definitions:
+        value[sym] = e.xreplace(value)
+    return X.xreplace(value)
+
+
+def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:
+    """(definitions, V' + G'): the recursion of the module docstring as straight-line code,
+    every compound entry of a frame's vectors and wrenches a symbol ``_ne<i>`` defined once
+    (from the arguments and earlier definitions), V' + G' (m,) in those symbols; None where
+    :func:`offsets` is. The kernel CSEs the definitions with its blocks
+    (derive/emit/kernels.py, ``cse_with_definitions``): UR5 999 operations with the values
+    substituted, fewer with the definitions kept."""
     found = offsets(model)
     if found is None:
         return None
@@ -159,7 +175,7 @@ def bias(model, S: sp.Matrix) -> sp.Matrix | None:
         if chain not in nodes:
             w, alpha, acc = node(chain[:-1])
             d = edges[chain]
-            acc = acc + alpha.cross(d) + w.cross(w.cross(d))
+            acc = named(acc + alpha.cross(d) + w.cross(w.cross(d)))
             axis, angle = chain[-1]
             e, T = _axis(axis), ROTATIONS[axis](angle).T
             da = rate(angle)
@@ -178,7 +194,7 @@ def bias(model, S: sp.Matrix) -> sp.Matrix | None:
         chain = chains[b.name]
         w, alpha, acc = node(chain)
         d = com[b.name]
-        f = sp.sympify(b.mass) * (acc + alpha.cross(d) + w.cross(w.cross(d)))
+        f = named(sp.sympify(b.mass) * (acc + alpha.cross(d) + w.cross(w.cross(d))))
         n = d.cross(f)
         if b.inertia_tensor is not None and b.orientation:
             inertia = b.inertia_tensor
@@ -195,7 +211,4 @@ def bias(model, S: sp.Matrix) -> sp.Matrix | None:
         Fp = Rm * F
         add(chain[:-1], Fp, Rm * N + edges[chain].cross(Fp))
     F, _ = wrench.get((), (zero, zero))
-    value: dict[sp.Symbol, sp.Expr] = {}
-    for sym, e in defs:
-        value[sym] = e.xreplace(value)
-    return (Q + (model.jacobian(t) * S).T * F).xreplace(value)
+    return defs, Q + (model.jacobian(t) * S).T * F

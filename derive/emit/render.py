@@ -17,7 +17,7 @@ import sympy as sp
 
 from derive.derivation import ROOT, Derivation, tool_versions
 from derive.emit import latex, law, paper
-from derive.emit.kernels import OPS, KernelSpec, dims, kernel_specs
+from derive.emit.kernels import OPS, KernelSpec, cse_with_definitions, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
 from derive.emit.pybody import python_body
 from derive.mechanics.planar import trig_form
@@ -83,7 +83,8 @@ def cse_kernel(spec: KernelSpec, dv: Derivation):
     shared by every language's printer)."""
     mdl = dv.model
     exprs = [e for blk in spec.blocks.values() for e in blk]
-    used = set().union(*(sp.sympify(e).free_symbols for e in exprs)) if exprs else set()
+    reads = exprs + [v for _, v in spec.definitions]
+    used = set().union(*(sp.sympify(e).free_symbols for e in reads)) if reads else set()
     abbrevs = []
     for sym, value in reversed(mdl.abbreviations):  # pull in abbreviations used transitively
         if sym in used:
@@ -92,7 +93,7 @@ def cse_kernel(spec: KernelSpec, dv: Derivation):
     # Unpack every argument that is used, as a whole (one moveaxis per argument).
     unpack = [([s.name if s in used else "_" for s in a.symbols], a.name) for a in spec.args
               if used & set(a.symbols)]
-    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_tmp"), order="canonical")
+    replacements, reduced = cse_with_definitions(exprs, spec.definitions)
     ops = sp.count_ops([v for _, v in replacements] + list(reduced))
     return abbrevs, unpack, replacements, reduced, ops
 

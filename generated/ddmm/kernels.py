@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f9f7e9c8e6fbd18de216fd6b03133165c0c4d1c9ddbba1baa34aa56e805a09ab
+# inputs:   sha256:81f3ca3926017418dab35c56a5ce33dd8fe505d0a4a563439036e8aa99627ae8
 # content:  sha256:1dd9c1a04bc4b0812c549e0dca0af15411fd72ae9635ddc001feab8a6f1ec833
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e1991d72805aa7e25ae47b93783083ff1eb580232b732722eb902fae0744f396
+// inputs:   sha256:0709fbe1cf186e30f51840eac0ad4d527534da595557c6e9d038c012e482ea56
 // content:  sha256:58e65dea72d3fd9854a1536f4d13d12f63f212ddce247a7cb46f5c58516b6577
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e1991d72805aa7e25ae47b93783083ff1eb580232b732722eb902fae0744f396
+# inputs:   sha256:0709fbe1cf186e30f51840eac0ad4d527534da595557c6e9d038c012e482ea56
 # content:  sha256:60a9b1021be38c0a805c1645c7e5807db8c2ad3df37efd5aa1b8867fa86c6d49
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

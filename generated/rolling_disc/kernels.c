@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:4d72bbd9eeaba753b66618c1eaadfcf074b35ac7d5be01e7f20050833961c5d8
+// inputs:   sha256:f56eb04081b5ea781942ca1c25be25a70b41f856657dae969483f7677694e482
 // content:  sha256:046a8f9e297fb7e1ceeeebe08a5b97618e52f1077d95505287d52163cbecc24d
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:4d72bbd9eeaba753b66618c1eaadfcf074b35ac7d5be01e7f20050833961c5d8
+// inputs:   sha256:f56eb04081b5ea781942ca1c25be25a70b41f856657dae969483f7677694e482
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

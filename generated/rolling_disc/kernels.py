@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:4d72bbd9eeaba753b66618c1eaadfcf074b35ac7d5be01e7f20050833961c5d8
+# inputs:   sha256:f56eb04081b5ea781942ca1c25be25a70b41f856657dae969483f7677694e482
 # content:  sha256:799abdc68107dd987cf75e6d7f616de6e820c4be5b43fc83bb9b3d2955df96e6
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ae4ea7bc3d976fada9e8a231887db89413353f86a07c5ee7d59e778f4014e3ba
+// inputs:   sha256:5d6549aaa19228232b70307a2b42d46802954ae54e254b97a20ae08b3833dabf
 // content:  sha256:9c3ae0e6059b15ab79ba2f6542fd2f5fd9222b72d9430a017c168e884b9b0f7b
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c2008f6bd71da1d4511153fddd3106a42f59417416847d99a969a5c97f95138e
+// inputs:   sha256:9af906418792b19f2bd98e0643fa37b8e951bf80fdf89e3a2e6989cce9edf299
 // content:  sha256:e3234ba444e9db31554eff6e556770ab57acbb54baf11beb746bfd797031486a
 /* UR5 arm (example-robot-data URDF): C99 kernels (declarations).
  *

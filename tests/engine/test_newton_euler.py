@@ -76,7 +76,9 @@ def test_a_chain_that_skips_a_joint_gets_no_recursion():
 
 
 def _forward_dynamics_bias(dv):
-    return next(s for s in kernel_specs(dv) if s.name == "forward_dynamics").blocks["Vr"]
+    """The kernel's V' + G' block, its definitions substituted."""
+    fd = next(s for s in kernel_specs(dv) if s.name == "forward_dynamics")
+    return newton_euler.resolve(fd.definitions, fd.blocks["Vr"])
 
 
 @pytest.mark.parametrize("name", ["ur5", "spatial_mm"])
