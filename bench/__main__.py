@@ -599,7 +599,7 @@ def _numpy_kernels_only(models: list[str] | None, n_batch: int, out: Path) -> in
     from runtime.estimate import load_ratio
     from runtime.kernels import known_models
 
-    models = models or [m for m in known_models() if m != "mobile_ur5"]
+    models = models or list(known_models())  # mobile_ur5's lambdify(cse=True): about 10 s
     print(f"NumPy kernels vs lambdify(cse=True), {n_batch} states per batch ...", flush=True)
     k = numpy_kernels.measure(models, n_batch, best_of=best_of)
     rows = numpy_kernels.targets(k)
