@@ -17,32 +17,44 @@ SINGLE_TARGET = 5.0  # lambdify(cse=True) / nhgen NumPy, one state
 BATCH_TARGET = 1.0   # the same ratio per state over a batch
 
 
-def fastest(fn: Any, *args: Any, rounds: int = 200, round_s: float = 5e-4) -> float:
-    """Seconds per call: the best of ``rounds`` short rounds (about ``round_s`` each), so that
-    on a shared machine some rounds run undisturbed (both sides are timed the same way)."""
+def _calls_per_round(fn: Any, args: tuple, round_s: float) -> int:
     number = 1
     while True:
         t0 = time.perf_counter()
         for _ in range(number):
             fn(*args)
         if time.perf_counter() - t0 >= round_s:
-            break
+            return number
         number *= 2
-    best = float("inf")
+
+
+def interleaved(fns: list[Any], *args: Any, rounds: int = 200,
+                round_s: float = 5e-4) -> list[float]:
+    """Seconds per call of each of ``fns`` on the same arguments: the best of ``rounds`` short
+    rounds (about ``round_s`` each) taken in turn, a round of each function after the other,
+    so that on a shared machine (two hyperthreads: a busy sibling slows a round by half)
+    both sides see the same machine and some rounds of each run undisturbed."""
+    numbers = [_calls_per_round(fn, args, round_s) for fn in fns]
+    best = [float("inf")] * len(fns)
     for _ in range(rounds):
-        t0 = time.perf_counter()
-        for _ in range(number):
-            fn(*args)
-        best = min(best, (time.perf_counter() - t0) / number)
+        for i, (fn, number) in enumerate(zip(fns, numbers, strict=True)):
+            t0 = time.perf_counter()
+            for _ in range(number):
+                fn(*args)
+            best[i] = min(best[i], (time.perf_counter() - t0) / number)
     return best
+
+
+def fastest(fn: Any, *args: Any, rounds: int = 200, round_s: float = 5e-4) -> float:
+    """Seconds per call of ``fn``: :func:`interleaved` of it alone."""
+    return interleaved([fn], *args, rounds=rounds, round_s=round_s)[0]
 
 
 def measure(models: list[str], n_batch: int, per_call: Any = None,
             best_of: Any = None) -> dict[str, Any]:
     """{model: {"lambdify_cse": row, "nhgen_numpy": row}} with ``single_us`` and
-    ``batch_ns_per_state``, the rows of bench/__main__.py:kernel_times (one state timed by
-    :func:`fastest` unless ``per_call`` is given)."""
-    per_call = per_call or fastest
+    ``batch_ns_per_state``, the rows of bench/__main__.py:kernel_times (one state of both
+    timed by :func:`interleaved` unless ``per_call`` is given)."""
     best_of = best_of or (lambda fn, repeat: min(fastest(fn, rounds=1) for _ in range(repeat)))
     from bench import peers
     from derive.derivation import stored
@@ -57,16 +69,17 @@ def measure(models: list[str], n_batch: int, per_call: Any = None,
         many = [rng.uniform(-1, 1, (n_batch, k)) for k in sizes]
         p = np.array(N.DEFAULTS, dtype=float)
         rows = {}
-        for key, impl in (("lambdify_cse", peers.lambdify(pr, cse=True)),
-                          ("nhgen_numpy", peers.Impl("nhgen NumPy", N.forward_dynamics,
-                                                     N.forward_dynamics))):
-            rows[key] = {"available": True, "label": impl.name,
-                         "single_us": per_call(impl.single, *one, p) * 1e6,
+        impls = {"lambdify_cse": peers.lambdify(pr, cse=True),
+                 "nhgen_numpy": peers.Impl("nhgen NumPy", N.forward_dynamics, N.forward_dynamics)}
+        single = (interleaved([i.single for i in impls.values()], *one, p) if per_call is None
+                  else [per_call(i.single, *one, p) for i in impls.values()])
+        for (key, impl), t in zip(impls.items(), single, strict=True):
+            rows[key] = {"available": True, "label": impl.name, "single_us": t * 1e6,
                          "batch_ns_per_state": best_of(lambda i=impl, a=(*many, p): i.batch(*a), 3)
                          / n_batch * 1e9}
         ref = rows["lambdify_cse"]
         got = N.forward_dynamics(*one, p)
-        want = peers.lambdify(pr, cse=True).single(*one, p)
+        want = impls["lambdify_cse"].single(*one, p)
         rows["nhgen_numpy"]["max_rel_err"] = float(np.max(np.abs(got - want))
                                                    / np.max(np.abs(want)))
         out[m] = rows
