@@ -166,9 +166,10 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     V' + G' is evaluated body by body, by the recursive Newton-Euler algorithm
     (derive/emit/newton_euler.py), where the model's points allow it and the kernel then
     counts fewer operations after CSE than with the derived expressions (O(n) against the
-    Christoffel form's O(n^3) terms), its frames kept as definitions (ur5 1550 -> 882) or
-    substituted (spatial_mm 556 -> 504, 536 kept), whichever is shorter; the double
-    pendulum's 52 and the rolling disc's 46 stay (90 and 124 by the recursion)."""
+    Christoffel form's O(n^3) terms), its frames kept as definitions or substituted,
+    whichever is shorter (kept: ur5 1550 -> 842, mobile_ur5 3520 -> 2355, spatial_mm
+    556 -> 496); the double pendulum's 52 and the rolling disc's 46 stay (90 and 124 by
+    the recursion)."""
     derived = dv.V_red if dv.G_red is None else dv.V_red + dv.G_red
     candidates = [((), derived)]  # (definitions, V' + G'); the first of the fewest operations
     recursive = newton_euler.steps(dv.model, dv.S)
@@ -193,7 +194,7 @@ def cse_with_definitions(exprs: list, definitions=()) -> tuple[list, list]:
     ``definitions`` (KernelSpec) CSE'd with them: the definitions join the replacements,
     each after every temporary and definition it reads and otherwise in the order of the
     replacements, then of the definitions (Kahn's topological order, smallest index first;
-    deterministic)."""
+    deterministic); those the entries do not read, directly or not, are left out."""
     symbols = sp.numbered_symbols("_tmp")
     if not definitions:
         return sp.cse(exprs, symbols=symbols, order="canonical")
@@ -220,7 +221,14 @@ def cse_with_definitions(exprs: list, definitions=()) -> tuple[list, list]:
             if waiting[j] == 0:
                 heapq.heappush(ready, j)
     assert len(ordered) == len(items), "definitions that read each other in a circle"
-    return ordered, list(reduced[k:])
+    # what the entries never read (the root frame's moment: no joint turns it) is dropped
+    live = set().union(*(sp.sympify(e).free_symbols for e in reduced[k:]))
+    kept = []
+    for s, v in reversed(ordered):
+        if s in live:
+            kept.append((s, v))
+            live |= sp.sympify(v).free_symbols
+    return kept[::-1], list(reduced[k:])
 
 
 def _cse_ops(blocks: list[sp.Matrix], definitions=()) -> int:

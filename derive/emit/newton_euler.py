@@ -141,8 +141,8 @@ def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:
     every compound entry of a frame's vectors and wrenches a symbol ``_ne<i>`` defined once
     (from the arguments and earlier definitions), V' + G' (m,) in those symbols; None where
     :func:`offsets` is. The kernel CSEs the definitions with its blocks
-    (derive/emit/kernels.py, ``cse_with_definitions``): UR5 999 operations with the values
-    substituted, fewer with the definitions kept."""
+    (derive/emit/kernels.py, ``cse_with_definitions``): the UR5's forward dynamics 999
+    operations with the values substituted, 842 with the definitions kept."""
     found = offsets(model)
     if found is None:
         return None

@@ -83,7 +83,9 @@ def cse_kernel(spec: KernelSpec, dv: Derivation):
     shared by every language's printer)."""
     mdl = dv.model
     exprs = [e for blk in spec.blocks.values() for e in blk]
-    reads = exprs + [v for _, v in spec.definitions]
+    replacements, reduced = cse_with_definitions(exprs, spec.definitions)
+    # what the code reads (a definition left out for want of readers reads nothing)
+    reads = [v for _, v in replacements] + list(reduced)
     used = set().union(*(sp.sympify(e).free_symbols for e in reads)) if reads else set()
     abbrevs = []
     for sym, value in reversed(mdl.abbreviations):  # pull in abbreviations used transitively
@@ -93,7 +95,6 @@ def cse_kernel(spec: KernelSpec, dv: Derivation):
     # Unpack every argument that is used, as a whole (one moveaxis per argument).
     unpack = [([s.name if s in used else "_" for s in a.symbols], a.name) for a in spec.args
               if used & set(a.symbols)]
-    replacements, reduced = cse_with_definitions(exprs, spec.definitions)
     ops = sp.count_ops([v for _, v in replacements] + list(reduced))
     return abbrevs, unpack, replacements, reduced, ops
 

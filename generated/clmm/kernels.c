@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:44b239787a79ef9ba16ee28a869b47e40c66bbe8b9b7549e42af31489e12f965
+// inputs:   sha256:fb4cbf8f2807ad81d52b78611e6e7faf8b7504f2743e39934b74726782891701
 // content:  sha256:91d1b6a8c80acad9b0de5577783e22d5e67c127a0dde31f046677f66acb8f1d4
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:44b239787a79ef9ba16ee28a869b47e40c66bbe8b9b7549e42af31489e12f965
-# content:  sha256:2aad4e983f67059c246a60b7f2971390b2187c73d2aed427d653da30b242f72f
+# inputs:   sha256:fb4cbf8f2807ad81d52b78611e6e7faf8b7504f2743e39934b74726782891701
+# content:  sha256:7d5c887af3c21ae255f8d3ea1c886cc85ef26bf9d308f72cbd6709948b2f0d54
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -109,8 +109,8 @@ def _mass_matrix_constants(_p):
     return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
@@ -118,8 +118,8 @@ def _mass_matrix_single(_q, _p):
     _, _, phi, th1, th2, = _q
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7, = _c[1]
     _tmp2 = phi + th1
     _tmp3 = _tmp2 + th2
@@ -175,10 +175,18 @@ def mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 5))
     return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
 
@@ -195,8 +203,8 @@ def _bias_constants(_p):
     return (_tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1,)
 
 
-#: (p, _bias_constants(p)) of the latest parameter vector.
-_BIAS_CONSTANTS = [(None, ())]
+#: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _bias_single(_q, _qd, _p):
@@ -205,8 +213,8 @@ def _bias_single(_q, _qd, _p):
     _, _, phi_dot, th1_dot, th2_dot, = _qd
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1, = _c[1]
     _tmp0 = (th2_dot*th2_dot)
     _tmp1 = phi + th1
@@ -272,10 +280,18 @@ def bias(q, qd, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _BIAS_CONSTANTS[0]
+            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (5,))
 
@@ -287,16 +303,16 @@ def _input_matrix_constants(_p):
     return (_out_3_2, _out_4_3,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _out_3_2, _out_4_3, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -325,10 +341,18 @@ def input_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 4))
     return _batched(_input_matrix_rows, (_q, _p,), (5, 4))
 
@@ -415,8 +439,8 @@ def _null_space_constants(_p):
     return (_out_2_1, _out_3_2, _out_4_3,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
@@ -424,8 +448,8 @@ def _null_space_single(_q, _p):
     _, _, phi, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _out_2_1, _out_3_2, _out_4_3, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -456,10 +480,18 @@ def null_space(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 4))
     return _batched(_null_space_rows, (_q, _p,), (5, 4))
 
@@ -489,8 +521,8 @@ def _reduced_mass_matrix_constants(_p):
     return (_tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp20, _tmp21, _k2, _k3, _out_0_0, _k4, _k5,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
@@ -498,8 +530,8 @@ def _reduced_mass_matrix_single(_q, _p):
     _, _, _, th1, th2, = _q
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp20, _tmp21, _k2, _k3, _out_0_0, _k4, _k5, = _c[1]
     _tmp2 = th1 + th2
     _tmp4 = _tmp3*math.sin(_tmp2)
@@ -564,10 +596,18 @@ def reduced_mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 4))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (4, 4))
 
@@ -583,8 +623,8 @@ def _reduced_bias_constants(_p):
     return (_tmp3, _tmp7, _tmp11, _tmp12, _k0,)
 
 
-#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
-_REDUCED_BIAS_CONSTANTS = [(None, ())]
+#: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -593,8 +633,8 @@ def _reduced_bias_single(_q, _eta, _p):
     u1, u2, th1_dot, th2_dot, = _eta
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _tmp3, _tmp7, _tmp11, _tmp12, _k0, = _c[1]
     _tmp0 = (th2_dot*th2_dot)
     _tmp1 = th1 + th2
@@ -680,10 +720,18 @@ def reduced_bias(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_BIAS_CONSTANTS[0]
+            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (4,))
 
@@ -717,8 +765,8 @@ def _kinetic_energy_constants(_p):
     return (_tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10,)
 
 
-#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
-_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -727,8 +775,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     u1, u2, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10, = _c[1]
     _tmp1 = th1 + th2
     _tmp3 = _tmp2*math.sin(_tmp1)
@@ -780,10 +828,18 @@ def kinetic_energy(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _KINETIC_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _KINETIC_ENERGY_CONSTANTS[0]
+            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
@@ -813,8 +869,8 @@ def _forward_dynamics_constants(_p):
     return (_tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _k0, _k1, _k2, _Mr_0_0, _k3, _k4, _id0,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -823,8 +879,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     u1, u2, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
     _tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _k0, _k1, _k2, _Mr_0_0, _k3, _k4, _id0, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -1011,10 +1067,18 @@ def forward_dynamics(q, eta, tau, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (9,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (9,))
 
@@ -1044,8 +1108,8 @@ def _linearizing_torque_constants(_p):
     return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, _k5,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -1054,8 +1118,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     u1, u2, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, = _c[1]
     _tmp2 = th1 + th2
     _tmp3 = math.sin(_tmp2)
@@ -1195,10 +1259,18 @@ def linearizing_torque(q, eta, u, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (4,))
 
@@ -1210,8 +1282,8 @@ def _observables_constants(_p):
     return (_tmp2,)
 
 
-#: (p, _observables_constants(p)) of the latest parameter vector.
-_OBSERVABLES_CONSTANTS = [(None, ())]
+#: (p, _observables_constants(p), p's bytes or None) of the latest parameter vector.
+_OBSERVABLES_CONSTANTS = [(None, (), None)]
 
 
 def _observables_single(_q, _eta, _p):
@@ -1220,8 +1292,8 @@ def _observables_single(_q, _eta, _p):
     u1, u2, _, _, = _eta
     _, _, _, _, _, _, l1, l2, _, _, l, r, d0, = _p
     _c = _OBSERVABLES_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p), None)
     _tmp2, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -1276,10 +1348,18 @@ def observables(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _OBSERVABLES_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (19,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _OBSERVABLES_CONSTANTS[0]
+            _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (19,))
 
@@ -1369,8 +1449,8 @@ def _platform_drift_constants(_p):
     return (_tmp1,)
 
 
-#: (p, _platform_drift_constants(p)) of the latest parameter vector.
-_PLATFORM_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _platform_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _platform_drift_single(_q, _eta, _p):
@@ -1379,8 +1459,8 @@ def _platform_drift_single(_q, _eta, _p):
     u1, u2, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
     _c = _PLATFORM_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p), None)
     _tmp1, = _c[1]
     _tmp0 = math.sin(phi)
     _tmp2 = _tmp1*u1*u2
@@ -1417,10 +1497,18 @@ def platform_drift(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DRIFT_CONSTANTS[0]
+            _PLATFORM_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
 
@@ -1431,15 +1519,15 @@ def _platform_det_decoupling_constants(_p):
     return (_out_0_0,)
 
 
-#: (p, _platform_det_decoupling_constants(p)) of the latest parameter vector.
-_PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _platform_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _platform_det_decoupling_single(_q, _eta, _p):
     """platform_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p), None)
     _out_0_0, = _c[1]
     return [_out_0_0]
 
@@ -1461,10 +1549,18 @@ def platform_det_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+            _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
 
@@ -1545,8 +1641,8 @@ def _task_decoupling_constants(_p):
     return (_tmp2,)
 
 
-#: (p, _task_decoupling_constants(p)) of the latest parameter vector.
-_TASK_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _task_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _task_decoupling_single(_q, _eta, _p):
@@ -1554,8 +1650,8 @@ def _task_decoupling_single(_q, _eta, _p):
     _, _, phi, th1, th2, = _q
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _c = _TASK_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p), None)
     _tmp2, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -1607,10 +1703,18 @@ def task_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DECOUPLING_CONSTANTS[0]
+            _TASK_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 4))
     return _batched(_task_decoupling_rows, (_q, _eta, _p,), (4, 4))
 
@@ -1623,8 +1727,8 @@ def _task_drift_constants(_p):
     return (_tmp1, _k0,)
 
 
-#: (p, _task_drift_constants(p)) of the latest parameter vector.
-_TASK_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _task_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _task_drift_single(_q, _eta, _p):
@@ -1633,8 +1737,8 @@ def _task_drift_single(_q, _eta, _p):
     u1, u2, th1_dot, th2_dot, = _eta
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _c = _TASK_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p), None)
     _tmp1, _k0, = _c[1]
     _tmp0 = math.sin(phi)
     _tmp2 = _tmp1*u2
@@ -1695,10 +1799,18 @@ def task_drift(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DRIFT_CONSTANTS[0]
+            _TASK_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_task_drift_rows, (_q, _eta, _p,), (4,))
 
@@ -1710,8 +1822,8 @@ def _task_det_decoupling_constants(_p):
     return (_k0,)
 
 
-#: (p, _task_det_decoupling_constants(p)) of the latest parameter vector.
-_TASK_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _task_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _task_det_decoupling_single(_q, _eta, _p):
@@ -1719,8 +1831,8 @@ def _task_det_decoupling_single(_q, _eta, _p):
     _, _, _, _, th2, = _q
     _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
     _c = _TASK_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p), None)
     _k0, = _c[1]
     _out_0_0 = _k0 * math.sin(th2)
     return [_out_0_0]
@@ -1745,10 +1857,18 @@ def task_det_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
+            _TASK_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
 
@@ -1847,8 +1967,8 @@ def _task_linearizing_torque_constants(_p):
     return (_tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, _s19,)
 
 
-#: (p, _task_linearizing_torque_constants(p)) of the latest parameter vector.
-_TASK_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _task_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _task_linearizing_torque_single(_q, _eta, _v, _p):
@@ -1857,8 +1977,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     u1, u2, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _p
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p), None)
     _tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, _s19, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -2117,10 +2237,18 @@ def task_linearizing_torque(q, eta, v, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+            _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (4,))
 

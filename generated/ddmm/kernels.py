@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:81f3ca3926017418dab35c56a5ce33dd8fe505d0a4a563439036e8aa99627ae8
-# content:  sha256:1dd9c1a04bc4b0812c549e0dca0af15411fd72ae9635ddc001feab8a6f1ec833
+# inputs:   sha256:22e2b9f43a82a34c25bfa95f9bb774b6f726a4343c9509b4cc2cb8392b3f3232
+# content:  sha256:c9d82d7be409f66934e67ab59014292bbe11c899642c989826f8c3f56247df9e
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -113,8 +113,8 @@ def _mass_matrix_constants(_p):
     return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
@@ -122,8 +122,8 @@ def _mass_matrix_single(_q, _p):
     _, _, phi, th1, th2, = _q
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7, = _c[1]
     _tmp2 = phi + th1
     _tmp3 = _tmp2 + th2
@@ -179,10 +179,18 @@ def mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 5))
     return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
 
@@ -199,8 +207,8 @@ def _bias_constants(_p):
     return (_tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1,)
 
 
-#: (p, _bias_constants(p)) of the latest parameter vector.
-_BIAS_CONSTANTS = [(None, ())]
+#: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _bias_single(_q, _qd, _p):
@@ -209,8 +217,8 @@ def _bias_single(_q, _qd, _p):
     _, _, phi_dot, th1_dot, th2_dot, = _qd
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = _p
     _c = _BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1, = _c[1]
     _tmp0 = (th2_dot*th2_dot)
     _tmp1 = phi + th1
@@ -276,10 +284,18 @@ def bias(q, qd, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _BIAS_CONSTANTS[0]
+            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (5,))
 
@@ -295,8 +311,8 @@ def _input_matrix_constants(_p):
     return (_tmp0, _tmp3, _out_2_0, _out_3_2, _out_4_3,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
@@ -304,8 +320,8 @@ def _input_matrix_single(_q, _p):
     _, _, phi, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _tmp0, _tmp3, _out_2_0, _out_3_2, _out_4_3, = _c[1]
     _tmp1 = _tmp0*math.cos(phi)
     _tmp2 = _tmp0*math.sin(phi)
@@ -336,10 +352,18 @@ def input_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 4))
     return _batched(_input_matrix_rows, (_q, _p,), (5, 4))
 
@@ -429,8 +453,8 @@ def _null_space_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _out_2_0, _out_3_2, _out_4_3,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
@@ -438,8 +462,8 @@ def _null_space_single(_q, _p):
     _, _, phi, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _out_2_0, _out_3_2, _out_4_3, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -487,10 +511,18 @@ def null_space(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 4))
     return _batched(_null_space_rows, (_q, _p,), (5, 4))
 
@@ -525,8 +557,8 @@ def _reduced_mass_matrix_constants(_p):
     return (_tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _k0, _k1, _k2, _tmp26, _tmp29, _tmp30, _tmp33, _tmp34, _k3, _k4,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
@@ -534,8 +566,8 @@ def _reduced_mass_matrix_single(_q, _p):
     _, _, _, th1, th2, = _q
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _k0, _k1, _k2, _tmp26, _tmp29, _tmp30, _tmp33, _tmp34, _k3, _k4, = _c[1]
     _tmp2 = _tmp1*math.sin(th1)
     _tmp6 = _tmp2*_tmp5
@@ -630,10 +662,18 @@ def reduced_mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 4))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (4, 4))
 
@@ -661,8 +701,8 @@ def _reduced_bias_constants(_p):
     return (_tmp4, _tmp5, _tmp11, _tmp16, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _k0, _k1, _k2, _k3, _tmp47, _k4, _k5, _k6,)
 
 
-#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
-_REDUCED_BIAS_CONSTANTS = [(None, ())]
+#: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -671,8 +711,8 @@ def _reduced_bias_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _tmp4, _tmp5, _tmp11, _tmp16, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _k0, _k1, _k2, _k3, _tmp47, _k4, _k5, _k6, = _c[1]
     _tmp0 = th1 + th2
     _tmp1 = math.cos(_tmp0)
@@ -790,10 +830,18 @@ def reduced_bias(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_BIAS_CONSTANTS[0]
+            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (4,))
 
@@ -835,8 +883,8 @@ def _kinetic_energy_constants(_p):
     return (_tmp0, _tmp1, _tmp2, _k0, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _k1, _tmp11, _k2, _tmp16, _tmp20, _k3, _tmp23, _k4, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k5, _k6, _k7, _k8, _k9, _k10, _tmp34, _k11, _k12,)
 
 
-#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
-_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -845,8 +893,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _k0, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _k1, _tmp11, _k2, _tmp16, _tmp20, _k3, _tmp23, _k4, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k5, _k6, _k7, _k8, _k9, _k10, _tmp34, _k11, _k12, = _c[1]
     _tmp3 = _k0 * math.cos(th2)
     _tmp9 = _k1 + _tmp3 * _tmp8
@@ -924,10 +972,18 @@ def kinetic_energy(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _KINETIC_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _KINETIC_ENERGY_CONSTANTS[0]
+            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
@@ -974,8 +1030,8 @@ def _forward_dynamics_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp12, _tmp13, _tmp15, _tmp16, _tmp20, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp30, _tmp31, _tmp32, _tmp34, _tmp35, _tmp37, _k0, _k1, _tmp47, _tmp48, _k2, _k3, _tmp58, _k4, _k5, _tmp87, _k6, _k7, _k8, _k9, _k10,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -984,8 +1040,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _tmp6, _tmp12, _tmp13, _tmp15, _tmp16, _tmp20, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp30, _tmp31, _tmp32, _tmp34, _tmp35, _tmp37, _k0, _k1, _tmp47, _tmp48, _k2, _k3, _tmp58, _k4, _k5, _tmp87, _k6, _k7, _k8, _k9, _k10, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -1241,10 +1297,18 @@ def forward_dynamics(q, eta, tau, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (9,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (9,))
 
@@ -1289,8 +1353,8 @@ def _linearizing_torque_constants(_p):
     return (_tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp10, _tmp13, _tmp14, _tmp15, _tmp16, _tmp17, _tmp18, _tmp21, _tmp22, _tmp24, _tmp25, _tmp27, _k0, _k1, _tmp33, _tmp36, _tmp39, _tmp40, _k2, _k3, _tmp50, _k4, _k5, _k6, _k7, _tmp81, _k8, _k9, _k10,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -1299,8 +1363,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp10, _tmp13, _tmp14, _tmp15, _tmp16, _tmp17, _tmp18, _tmp21, _tmp22, _tmp24, _tmp25, _tmp27, _k0, _k1, _tmp33, _tmp36, _tmp39, _tmp40, _k2, _k3, _tmp50, _k4, _k5, _k6, _k7, _tmp81, _k8, _k9, _k10, = _c[1]
     _tmp0 = math.sin(th1)
     _tmp3 = _tmp0*_tmp2
@@ -1496,10 +1560,18 @@ def linearizing_torque(q, eta, u, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (4,))
 
@@ -1513,8 +1585,8 @@ def _observables_constants(_p):
     return (_tmp6, _tmp11, _k0,)
 
 
-#: (p, _observables_constants(p)) of the latest parameter vector.
-_OBSERVABLES_CONSTANTS = [(None, ())]
+#: (p, _observables_constants(p), p's bytes or None) of the latest parameter vector.
+_OBSERVABLES_CONSTANTS = [(None, (), None)]
 
 
 def _observables_single(_q, _eta, _p):
@@ -1523,8 +1595,8 @@ def _observables_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, _, _, = _eta
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, d0, = _p
     _c = _OBSERVABLES_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p), None)
     _tmp6, _tmp11, _k0, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = _tmp0*l
@@ -1598,10 +1670,18 @@ def observables(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _OBSERVABLES_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (20,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _OBSERVABLES_CONSTANTS[0]
+            _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (20,))
 
@@ -1613,8 +1693,8 @@ def _platform_output_constants(_p):
     return (_tmp4,)
 
 
-#: (p, _platform_output_constants(p)) of the latest parameter vector.
-_PLATFORM_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _platform_output_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _platform_output_single(_q, _eta, _p):
@@ -1623,8 +1703,8 @@ def _platform_output_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_OUTPUT_CONSTANTS[0] = (_p[:], _platform_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_OUTPUT_CONSTANTS[0] = (_p[:], _platform_output_constants(_p), None)
     _tmp4, = _c[1]
     _tmp0 = r*math.cos(phi)
     _tmp1 = (1/2)*theta_l_dot + (1/2)*theta_r_dot
@@ -1661,10 +1741,18 @@ def platform_output(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_output_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_OUTPUT_CONSTANTS[0]
+            _PLATFORM_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
 
@@ -1677,8 +1765,8 @@ def _platform_decoupling_constants(_p):
     return (_tmp1, _tmp4,)
 
 
-#: (p, _platform_decoupling_constants(p)) of the latest parameter vector.
-_PLATFORM_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _platform_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _platform_decoupling_single(_q, _eta, _p):
@@ -1686,8 +1774,8 @@ def _platform_decoupling_single(_q, _eta, _p):
     _, _, phi, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_decoupling_constants(_p), None)
     _tmp1, _tmp4, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -1732,10 +1820,18 @@ def platform_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DECOUPLING_CONSTANTS[0]
+            _PLATFORM_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
@@ -1749,8 +1845,8 @@ def _platform_drift_constants(_p):
     return (_tmp3, _tmp5, _k0,)
 
 
-#: (p, _platform_drift_constants(p)) of the latest parameter vector.
-_PLATFORM_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _platform_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _platform_drift_single(_q, _eta, _p):
@@ -1759,8 +1855,8 @@ def _platform_drift_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p), None)
     _tmp3, _tmp5, _k0, = _c[1]
     _tmp0 = (theta_l_dot*theta_l_dot)
     _tmp1 = (theta_r_dot*theta_r_dot)
@@ -1802,10 +1898,18 @@ def platform_drift(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DRIFT_CONSTANTS[0]
+            _PLATFORM_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
 
@@ -1817,16 +1921,16 @@ def _platform_det_decoupling_constants(_p):
     return (_out_0_0,)
 
 
-#: (p, _platform_det_decoupling_constants(p)) of the latest parameter vector.
-_PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _platform_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _platform_det_decoupling_single(_q, _eta, _p):
     """platform_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p), None)
     _out_0_0, = _c[1]
     return [_out_0_0]
 
@@ -1849,10 +1953,18 @@ def platform_det_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+            _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
 
@@ -1929,8 +2041,8 @@ def _task_output_constants(_p):
     return (_k0, _tmp10, _tmp11, _tmp12, _k1, _k2,)
 
 
-#: (p, _task_output_constants(p)) of the latest parameter vector.
-_TASK_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _task_output_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _task_output_single(_q, _eta, _p):
@@ -1939,8 +2051,8 @@ def _task_output_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _c = _TASK_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_OUTPUT_CONSTANTS[0] = (_p[:], _task_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_OUTPUT_CONSTANTS[0] = (_p[:], _task_output_constants(_p), None)
     _k0, _tmp10, _tmp11, _tmp12, _k1, _k2, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(_tmp0)
@@ -2003,10 +2115,18 @@ def task_output(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_output_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (8,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_OUTPUT_CONSTANTS[0]
+            _TASK_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_task_output_rows, (_q, _eta, _p,), (8,))
 
@@ -2020,8 +2140,8 @@ def _task_decoupling_constants(_p):
     return (_tmp1, _tmp4, _tmp5,)
 
 
-#: (p, _task_decoupling_constants(p)) of the latest parameter vector.
-_TASK_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _task_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _task_decoupling_single(_q, _eta, _p):
@@ -2029,8 +2149,8 @@ def _task_decoupling_single(_q, _eta, _p):
     _, _, phi, th1, th2, = _q
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _c = _TASK_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p), None)
     _tmp1, _tmp4, _tmp5, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -2106,10 +2226,18 @@ def task_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DECOUPLING_CONSTANTS[0]
+            _TASK_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 4))
     return _batched(_task_decoupling_rows, (_q, _eta, _p,), (4, 4))
 
@@ -2128,8 +2256,8 @@ def _task_drift_constants(_p):
     return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _k1, _k2,)
 
 
-#: (p, _task_drift_constants(p)) of the latest parameter vector.
-_TASK_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _task_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _task_drift_single(_q, _eta, _p):
@@ -2138,8 +2266,8 @@ def _task_drift_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _c = _TASK_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p), None)
     _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _k1, _k2, = _c[1]
     _tmp0 = (theta_l_dot*theta_l_dot)
     _tmp1 = (theta_r_dot*theta_r_dot)
@@ -2200,10 +2328,18 @@ def task_drift(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DRIFT_CONSTANTS[0]
+            _TASK_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_task_drift_rows, (_q, _eta, _p,), (4,))
 
@@ -2215,8 +2351,8 @@ def _task_det_decoupling_constants(_p):
     return (_k0,)
 
 
-#: (p, _task_det_decoupling_constants(p)) of the latest parameter vector.
-_TASK_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _task_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _task_det_decoupling_single(_q, _eta, _p):
@@ -2224,8 +2360,8 @@ def _task_det_decoupling_single(_q, _eta, _p):
     _, _, _, _, th2, = _q
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _c = _TASK_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p), None)
     _k0, = _c[1]
     _out_0_0 = _k0 * math.sin(th2) / b
     return [_out_0_0]
@@ -2250,10 +2386,18 @@ def task_det_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
+            _TASK_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
 
@@ -2370,8 +2514,8 @@ def _task_linearizing_torque_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _k0, _k1, _tmp46, _tmp47, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp62, _tmp63, _tmp65, _k2, _k3, _k4, _k5, _tmp75, _tmp76, _k6, _k7, _tmp86, _k8, _k9, _k10, _k11, _k12, _s19,)
 
 
-#: (p, _task_linearizing_torque_constants(p)) of the latest parameter vector.
-_TASK_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _task_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _task_linearizing_torque_single(_q, _eta, _v, _p):
@@ -2380,8 +2524,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _tmp6, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _k0, _k1, _tmp46, _tmp47, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp62, _tmp63, _tmp65, _k2, _k3, _k4, _k5, _tmp75, _tmp76, _k6, _k7, _tmp86, _k8, _k9, _k10, _k11, _k12, _s19, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -2725,10 +2869,18 @@ def task_linearizing_torque(q, eta, v, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+            _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (4,))
 
@@ -2763,8 +2915,8 @@ def _task_operational_mass_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp37, _tmp38, _k0, _k1, _k2, _tmp49, _tmp50, _k3, _k4,)
 
 
-#: (p, _task_operational_mass_constants(p)) of the latest parameter vector.
-_TASK_OPERATIONAL_MASS_CONSTANTS = [(None, ())]
+#: (p, _task_operational_mass_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_OPERATIONAL_MASS_CONSTANTS = [(None, (), None)]
 
 
 def _task_operational_mass_single(_q, _p):
@@ -2772,8 +2924,8 @@ def _task_operational_mass_single(_q, _p):
     _, _, phi, th1, th2, = _q
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_p[:], _task_operational_mass_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_p[:], _task_operational_mass_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp37, _tmp38, _k0, _k1, _k2, _tmp49, _tmp50, _k3, _k4, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -3150,10 +3302,18 @@ def task_operational_mass(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_operational_mass_single(_q.tolist(), _p.tolist())
+            _res = _task_operational_mass_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_operational_mass_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
+            _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 4))
     return _batched(_task_operational_mass_rows, (_q, _p,), (4, 4))
 
@@ -3202,8 +3362,8 @@ def _task_operational_bias_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp21, _tmp22, _tmp24, _tmp25, _tmp29, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp39, _tmp40, _tmp42, _tmp43, _tmp45, _k0, _k1, _k2, _tmp55, _tmp56, _k3, _k4, _tmp67, _k5, _k6, _tmp99, _k7, _k8, _k9, _k10, _k11, _k12, _k13,)
 
 
-#: (p, _task_operational_bias_constants(p)) of the latest parameter vector.
-_TASK_OPERATIONAL_BIAS_CONSTANTS = [(None, ())]
+#: (p, _task_operational_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_OPERATIONAL_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _task_operational_bias_single(_q, _eta, _p):
@@ -3212,8 +3372,8 @@ def _task_operational_bias_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_p[:], _task_operational_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_p[:], _task_operational_bias_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _tmp6, _tmp21, _tmp22, _tmp24, _tmp25, _tmp29, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp39, _tmp40, _tmp42, _tmp43, _tmp45, _k0, _k1, _k2, _tmp55, _tmp56, _k3, _k4, _tmp67, _k5, _k6, _tmp99, _k7, _k8, _k9, _k10, _k11, _k12, _k13, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -3779,10 +3939,18 @@ def task_operational_bias(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_operational_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
+            _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_task_operational_bias_rows, (_q, _eta, _p,), (4,))
 

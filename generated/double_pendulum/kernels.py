@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0709fbe1cf186e30f51840eac0ad4d527534da595557c6e9d038c012e482ea56
-# content:  sha256:60a9b1021be38c0a805c1645c7e5807db8c2ad3df37efd5aa1b8867fa86c6d49
+# inputs:   sha256:0b4b5a9153aa2217f1f306db50bb2582ca4797c02c56c56c4ff57901572404f0
+# content:  sha256:56259c07778a7f221fc51e111492f1a08b4ec452bd16385d051ceadce753bb32
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 
 Source: URDF double_pendulum.urdf (robot '2dof_planar'), imported by derive/urdf.
@@ -82,16 +82,16 @@ def _mass_matrix_constants(_p):
     return (_out_1_1,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
     """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, joint2, = _q
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _out_1_1, = _c[1]
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
@@ -121,10 +121,18 @@ def mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_mass_matrix_rows, (_q, _p,), (2, 2))
 
@@ -175,15 +183,15 @@ def _input_matrix_constants(_p):
     return (_out_0_0, _out_1_1,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _out_0_0, _out_1_1, = _c[1]
     return [_out_0_0, 0, 0, _out_1_1]
 
@@ -205,10 +213,18 @@ def input_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_input_matrix_rows, (_q, _p,), (2, 2))
 
@@ -220,15 +236,15 @@ def _null_space_constants(_p):
     return (_out_0_0, _out_1_1,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
     """null_space for one state: arguments lists of floats, a list of floats returned."""
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _out_0_0, _out_1_1, = _c[1]
     return [_out_0_0, 0, 0, _out_1_1]
 
@@ -250,10 +266,18 @@ def null_space(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_null_space_rows, (_q, _p,), (2, 2))
 
@@ -264,16 +288,16 @@ def _reduced_mass_matrix_constants(_p):
     return (_out_1_1,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, joint2, = _q
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _out_1_1, = _c[1]
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
@@ -303,10 +327,18 @@ def reduced_mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
 
@@ -400,8 +432,8 @@ def _forward_dynamics_constants(_p):
     return (_k0, _k1, _Mr_1_1, _k2, _k3,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -410,8 +442,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     joint1_dot, joint2_dot, = _eta
     g, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
     _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
@@ -467,10 +499,18 @@ def forward_dynamics(q, eta, tau, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (4,))
 
@@ -486,8 +526,8 @@ def _linearizing_torque_constants(_p):
     return (_k0, _k1, _Mr_1_1, _k2, _k3,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -496,8 +536,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     joint1_dot, joint2_dot, = _eta
     g, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
@@ -549,10 +589,18 @@ def linearizing_torque(q, eta, u, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
 
@@ -568,8 +616,8 @@ def _potential_energy_constants(_p):
     return (_k0, _k1, _k2, _k3, _k4,)
 
 
-#: (p, _potential_energy_constants(p)) of the latest parameter vector.
-_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _potential_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _potential_energy_single(_q, _p):
@@ -577,8 +625,8 @@ def _potential_energy_single(_q, _p):
     joint1, joint2, = _q
     g, = _p
     _c = _POTENTIAL_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p), None)
     _k0, _k1, _k2, _k3, _k4, = _c[1]
     _tmp0 = joint1 + joint2
     _out_0_0 = _k0 * math.sin(_tmp0) + _k1 * math.sin(joint1) + _k2 * math.cos(_tmp0) + _k3 * math.cos(joint1) + _k4
@@ -604,10 +652,18 @@ def potential_energy(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _potential_energy_single(_q.tolist(), _p.tolist())
+            _res = _potential_energy_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+            _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
@@ -622,8 +678,8 @@ def _gravity_constants(_p):
     return (_k0, _k1, _k2, _k3,)
 
 
-#: (p, _gravity_constants(p)) of the latest parameter vector.
-_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _gravity_single(_q, _p):
@@ -631,8 +687,8 @@ def _gravity_single(_q, _p):
     joint1, joint2, = _q
     g, = _p
     _c = _GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p), None)
     _k0, _k1, _k2, _k3, = _c[1]
     _tmp0 = joint1 + joint2
     _tmp1 = _k0 * math.sin(_tmp0) - _k1 * math.cos(_tmp0)
@@ -662,10 +718,18 @@ def gravity(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _gravity_single(_q.tolist(), _p.tolist())
+            _res = _gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _GRAVITY_CONSTANTS[0]
+            _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (2,))
 
@@ -680,8 +744,8 @@ def _reduced_gravity_constants(_p):
     return (_k0, _k1, _k2, _k3,)
 
 
-#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
-_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _reduced_gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_gravity_single(_q, _p):
@@ -689,8 +753,8 @@ def _reduced_gravity_single(_q, _p):
     joint1, joint2, = _q
     g, = _p
     _c = _REDUCED_GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p), None)
     _k0, _k1, _k2, _k3, = _c[1]
     _tmp0 = joint1 + joint2
     _tmp1 = _k0 * math.sin(_tmp0) - _k1 * math.cos(_tmp0)
@@ -720,10 +784,18 @@ def reduced_gravity(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
+            _res = _reduced_gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+            _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (2,))
 

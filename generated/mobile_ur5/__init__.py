@@ -2,8 +2,8 @@
 # model:    derive/models/mobile_ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f16138c4919d013cb5b5c315dc59cca8d37793b8ab4a2733347fcea65518da34
-# content:  sha256:18b4627cbe5f8be54a4d5a91db5be381382ed70fc0b0f32cdf7489d3ec7ca66c
+# inputs:   sha256:ad6d200632b4fbb1b2eeb3979633c504b997baec87d567b6be364ee2a2cc082d
+# content:  sha256:df1cbc21ccfa093351f71686e7368c8394d532bec12a2728b2f0c7873ab44630
 r"""Generated kernels of the `mobile_ur5` model (UR5 on a differential-drive base (URDF assembly)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "1b5aac3af31ed5580ea481802dbb69b30aa9d822db1d5374bfda6121334b8666"
+MANIFEST_SHA256 = "6df53e0a98b832c2830d25df4a53adf4d106e3b63593fb4b4e182616a619c454"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

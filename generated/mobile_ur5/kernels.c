@@ -2,8 +2,8 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f16138c4919d013cb5b5c315dc59cca8d37793b8ab4a2733347fcea65518da34
-// content:  sha256:5a5124ba717dc7c66b559e9e7797b7e5ebba48ffb1418cab4cb635df41c580cc
+// inputs:   sha256:ad6d200632b4fbb1b2eeb3979633c504b997baec87d567b6be364ee2a2cc082d
+// content:  sha256:3da8b86f21f221606267d2f065b53b0cf166a5af6c01fe5b10b1e13f41748374
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *
  * Source: URDF mobile_ur5.urdf (robot 'mobile_ur5'), imported by derive/urdf.
@@ -3631,7 +3631,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double wrist_3_dot = _eta[7 * _ld];
     const double m_wrist_3_link = _p[0 * _ld];
     const double g = _p[1 * _ld];
-    /* Intermediate terms (758) */
+    /* Intermediate terms (736) */
     const double _tmp0 = -5.0/23.0*left_wheel_dot + (5.0/23.0)*right_wheel_dot;
     const double _tmp1 = nhgen_sin(yaw);
     const double _tmp2 = (1.0/20.0)*_tmp1;
@@ -4175,8 +4175,6 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _ne4 = -_ne0*_tmp1 + _ne1*_tmp4;
     const double _ne5 = 24*_ne3 + (2.0/5.0)*_tmp7;
     const double _ne6 = 24*_ne4;
-    const double _ne7 = 24*g;
-    const double _ne8 = (1.0/60.0)*_ne7 - 1.0/20.0*_tmp7;
     const double _ne9 = -1.0/60.0*_ne6;
     const double _ne10 = _ne4 - _tmp8;
     const double _ne11 = -_tmp10;
@@ -4185,10 +4183,8 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _ne14 = -_tmp10*left_wheel_dot;
     const double _ne15 = _ne3*_tmp11 - _tmp9*g;
     const double _tmp64 = _ne15*_tmp11;
-    const double _tmp67 = _ne15*_tmp9;
     const double _ne16 = _ne3*_tmp9 + _tmp11*g;
     const double _tmp65 = _ne16*_tmp9;
-    const double _tmp66 = _ne16*_tmp11;
     const double _ne17 = -_ne12*_tmp13 + (263333333333.0/100000000000000.0)*_ne13;
     const double _ne18 = _ne11*_tmp13 + (263333333333.0/100000000000000.0)*_ne14;
     const double _ne19 = _ne4 + _tmp8;
@@ -4198,10 +4194,8 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _ne23 = -_tmp15*right_wheel_dot;
     const double _ne24 = _ne3*_tmp16 - _tmp14*g;
     const double _tmp68 = _ne24*_tmp16;
-    const double _tmp71 = _ne24*_tmp14;
     const double _ne25 = _ne3*_tmp14 + _tmp16*g;
     const double _tmp69 = _ne25*_tmp14;
-    const double _tmp70 = _ne25*_tmp16;
     const double _ne26 = -_ne21*_tmp18 + (263333333333.0/100000000000000.0)*_ne22;
     const double _ne27 = _ne20*_tmp18 + (263333333333.0/100000000000000.0)*_ne23;
     const double _ne28 = _ne3 - 3.0/20.0*_tmp7;
@@ -4212,7 +4206,6 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _ne31 = -_ne28*_tmp20 + _ne4*_tmp19;
     const double _ne32 = (37.0/10.0)*_ne30;
     const double _ne33 = (37.0/10.0)*_ne31;
-    const double _ne34 = (37.0/10.0)*g;
     const double _ne35 = -2717.0/20000.0*(_ne29*_ne29) + _ne31;
     const double _ne36 = -_tmp22;
     const double _tmp26 = (_ne36*_ne36);
@@ -4349,30 +4342,20 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _ne137 = -17.0/40.0*_ne129 + _ne131*_tmp29 + _ne133*_tmp30 + _ne45 - 1197.0/10000.0*_tmp62 + (1197.0/10000.0)*_tmp63;
     const double _ne138 = _ne132 + _ne46 + (17.0/40.0)*_tmp60 + (17.0/40.0)*_tmp61;
     const double _ne139 = -_ne131*_tmp30 + _ne133*_tmp29 + _ne47 + (1197.0/10000.0)*_tmp60 + (1197.0/10000.0)*_tmp61;
-    const double _ne140 = _ne134*_tmp21 + _ne136*_tmp23;
     const double _ne141 = -_ne134*_tmp23 + _ne136*_tmp21;
     const double _ne142 = _ne137*_tmp21 + _ne139*_tmp23;
-    const double _ne143 = -_ne137*_tmp23 + _ne139*_tmp21;
     const double _ne144 = _ne141 + _ne32;
     const double _tmp72 = _ne144*_tmp19;
     const double _tmp74 = _ne144*_tmp20;
     const double _ne145 = _ne135 + _ne33;
     const double _tmp73 = _ne145*_tmp20;
     const double _tmp75 = _ne145*_tmp19;
-    const double _ne146 = -_ne140 + _ne34;
-    const double _ne147 = -2717.0/20000.0*_ne140 + _ne143;
     const double _ne148 = -2717.0/20000.0*_ne141 - _ne142;
     const double _ne149 = _ne5 + _tmp64 + _tmp65;
     const double _ne150 = _ne10 + _ne6;
-    const double _ne151 = _ne7 + _tmp66 - _tmp67;
-    const double _ne152 = (1.0/16.0)*_ne10 + _ne17*_tmp11 + _ne18*_tmp9 + (23.0/100.0)*_tmp66 - 23.0/100.0*_tmp67;
-    const double _ne153 = _ne8 - 1.0/16.0*_tmp64 - 1.0/16.0*_tmp65;
     const double _ne154 = -_ne17*_tmp9 + _ne18*_tmp11 + _ne9 - 23.0/100.0*_tmp64 - 23.0/100.0*_tmp65;
     const double _ne155 = _ne149 + _tmp68 + _tmp69;
     const double _ne156 = _ne150 + _ne19;
-    const double _ne157 = _ne151 + _tmp70 - _tmp71;
-    const double _ne158 = _ne152 + (1.0/16.0)*_ne19 + _ne26*_tmp16 + _ne27*_tmp14 - 23.0/100.0*_tmp70 + (23.0/100.0)*_tmp71;
-    const double _ne159 = _ne153 - 1.0/16.0*_tmp68 - 1.0/16.0*_tmp69;
     const double _ne160 = _ne154 - _ne26*_tmp14 + _ne27*_tmp16 + (23.0/100.0)*_tmp68 + (23.0/100.0)*_tmp69;
     const double _ne161 = _ne155 + _tmp72 - _tmp73;
     const double _tmp76 = _ne161*_tmp4;
@@ -4380,16 +4363,11 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _ne162 = _ne156 + _tmp74 + _tmp75;
     const double _tmp77 = _ne162*_tmp1;
     const double _tmp79 = _ne162*_tmp4;
-    const double _ne163 = _ne146 + _ne157;
-    const double _ne164 = -_ne138*_tmp20 + _ne147*_tmp19 + _ne158 - 151659.0/1000000.0*_tmp74 - 151659.0/1000000.0*_tmp75;
-    const double _ne165 = _ne138*_tmp19 - 3.0/20.0*_ne146 + _ne147*_tmp20 + _ne159 + (151659.0/1000000.0)*_tmp72 - 151659.0/1000000.0*_tmp73;
     const double _ne166 = _ne148 + _ne160 + (3.0/20.0)*_tmp74 + (3.0/20.0)*_tmp75;
     const double _tmp585 = (5.0/23.0)*_ne166;
     const double _ne167 = _tmp76 - _tmp77;
     const double _ne168 = _tmp78 + _tmp79;
     const double _tmp586 = _ne167*_tmp5 + _ne168*_tmp2;
-    const double _ne169 = _ne164*_tmp4 - _ne165*_tmp1 - 13.0/80.0*_tmp78 - 13.0/80.0*_tmp79;
-    const double _ne170 = _ne164*_tmp1 + _ne165*_tmp4 + (13.0/80.0)*_tmp76 - 13.0/80.0*_tmp77;
     /* Outputs */
     double _blk_qdot[11] = {0.0};
     _blk_qdot[0] = _tmp6;
@@ -4685,7 +4663,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[16] = _blk_etad[5];
     _blk_out[17] = _blk_etad[6];
     _blk_out[18] = _blk_etad[7];
-    /* Total ops: 2452 */
+    /* Total ops: 2355 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4768,7 +4746,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')]", 4, forward_dynamics_args_,
-    1, {19, 1}, 19, 2452,
+    1, {19, 1}, 19, 2355,
 };
 
 const nhgen_kernel_meta *mobile_ur5_forward_dynamics_meta(void)

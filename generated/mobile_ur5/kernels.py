@@ -2,8 +2,8 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f16138c4919d013cb5b5c315dc59cca8d37793b8ab4a2733347fcea65518da34
-# content:  sha256:5909fdbdac9843c65520b73bb4ea4dd7e8cedc96146f0cfa074731c4453f898d
+# inputs:   sha256:ad6d200632b4fbb1b2eeb3979633c504b997baec87d567b6be364ee2a2cc082d
+# content:  sha256:5bc673291d73a653cbc6fe9606dfdbed114cbda94942b22a868bc3e66e16ebff
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 
 Source: URDF mobile_ur5.urdf (robot 'mobile_ur5'), imported by derive/urdf.
@@ -70,7 +70,7 @@ KERNELS = {
     "reduced_mass_matrix": {"args": ["q", "p"], "shape": [8, 8], "meaning": "reduced mass matrix S^T M S", "ops": 1750},
     "reduced_bias": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 1770},
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 1249},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [19], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 2452},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [19], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 2355},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [8], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 3505},
     "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 46},
     "gravity": {"args": ["q", "p"], "shape": [11], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 71},
@@ -96,8 +96,8 @@ def _mass_matrix_constants(_p):
     return (_tmp0, _tmp33, _tmp97, _k0, _k1, _k2, _k3, _out_3_3, _out_4_4, _k4, _out_10_10,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
@@ -105,8 +105,8 @@ def _mass_matrix_single(_q, _p):
     _, _, yaw, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     m_wrist_3_link, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _tmp0, _tmp33, _tmp97, _k0, _k1, _k2, _k3, _out_3_3, _out_4_4, _k4, _out_10_10, = _c[1]
     _tmp1 = math.sin(yaw)
     _tmp2 = math.sin(shoulder_pan)
@@ -560,10 +560,18 @@ def mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (11, 11))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((11, 11))
     return _batched(_mass_matrix_rows, (_q, _p,), (11, 11))
 
@@ -584,8 +592,8 @@ def _bias_constants(_p):
     return (_tmp55, _tmp59, _tmp105, _tmp111, _tmp142, _tmp161, _tmp201, _tmp222, _tmp267, _k0,)
 
 
-#: (p, _bias_constants(p)) of the latest parameter vector.
-_BIAS_CONSTANTS = [(None, ())]
+#: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _bias_single(_q, _qd, _p):
@@ -594,8 +602,8 @@ def _bias_single(_q, _qd, _p):
     _, _, yaw_dot, _, _, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _qd
     m_wrist_3_link, _, = _p
     _c = _BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _tmp55, _tmp59, _tmp105, _tmp111, _tmp142, _tmp161, _tmp201, _tmp222, _tmp267, _k0, = _c[1]
     _tmp0 = math.sin(wrist_1)
     _tmp1 = math.sin(elbow)
@@ -1508,10 +1516,18 @@ def bias(q, qd, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (11,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _BIAS_CONSTANTS[0]
+            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (11,))
 
@@ -1529,15 +1545,15 @@ def _input_matrix_constants(_p):
     return (_out_3_0, _out_4_1, _out_5_2, _out_6_3, _out_7_4, _out_8_5, _out_9_6, _out_10_7,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _out_3_0, _out_4_1, _out_5_2, _out_6_3, _out_7_4, _out_8_5, _out_9_6, _out_10_7, = _c[1]
     return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _out_3_0, 0, 0, 0, 0, 0, 0, 0, 0, _out_4_1, 0, 0, 0, 0, 0, 0, 0, 0, _out_5_2, 0, 0, 0, 0, 0, 0, 0, 0, _out_6_3, 0, 0, 0, 0, 0, 0, 0, 0, _out_7_4, 0, 0, 0, 0, 0, 0, 0, 0, _out_8_5, 0, 0, 0, 0, 0, 0, 0, 0, _out_9_6, 0, 0, 0, 0, 0, 0, 0, 0, _out_10_7]
 
@@ -1565,10 +1581,18 @@ def input_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (11, 8))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((11, 8))
     return _batched(_input_matrix_rows, (_q, _p,), (11, 8))
 
@@ -1582,16 +1606,16 @@ def _constraint_matrix_constants(_p):
     return (_out_0_2, _out_0_3, _out_2_2, _out_2_4,)
 
 
-#: (p, _constraint_matrix_constants(p)) of the latest parameter vector.
-_CONSTRAINT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _constraint_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_CONSTRAINT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _constraint_matrix_single(_q, _p):
     """constraint_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, yaw, _, _, _, _, _, _, _, _, = _q
     _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p), None)
     _out_0_2, _out_0_3, _out_2_2, _out_2_4, = _c[1]
     _tmp0 = math.cos(yaw)
     _tmp1 = 100*_tmp0
@@ -1626,10 +1650,18 @@ def constraint_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
+            _res = _constraint_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (3, 11))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+            _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((3, 11))
     return _batched(_constraint_matrix_rows, (_q, _p,), (3, 11))
 
@@ -1694,16 +1726,16 @@ def _null_space_constants(_p):
     return (_out_2_0, _out_2_1, _out_3_0, _out_4_1, _out_5_2, _out_6_3, _out_7_4, _out_8_5, _out_9_6, _out_10_7,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
     """null_space for one state: arguments lists of floats, a list of floats returned."""
     _, _, yaw, _, _, _, _, _, _, _, _, = _q
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _out_2_0, _out_2_1, _out_3_0, _out_4_1, _out_5_2, _out_6_3, _out_7_4, _out_8_5, _out_9_6, _out_10_7, = _c[1]
     _tmp0 = (1/20)*math.cos(yaw)
     _tmp1 = (1/20)*math.sin(yaw)
@@ -1738,10 +1770,18 @@ def null_space(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (11, 8))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((11, 8))
     return _batched(_null_space_rows, (_q, _p,), (11, 8))
 
@@ -1764,8 +1804,8 @@ def _reduced_mass_matrix_constants(_p):
     return (_k0, _tmp228, _tmp420, _tmp451, _tmp467, _tmp484, _k1, _k2, _k3, _k4, _k5, _out_7_7,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
@@ -1773,8 +1813,8 @@ def _reduced_mass_matrix_single(_q, _p):
     _, _, _, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     m_wrist_3_link, _, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _k0, _tmp228, _tmp420, _tmp451, _tmp467, _tmp484, _k1, _k2, _k3, _k4, _k5, _out_7_7, = _c[1]
     _tmp0 = math.cos(elbow)
     _tmp1 = (_tmp0*_tmp0)
@@ -2840,10 +2880,18 @@ def reduced_mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (8, 8))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((8, 8))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (8, 8))
 
@@ -2858,8 +2906,8 @@ def _reduced_bias_constants(_p):
     return (_k0, _tmp107, _tmp149, _tmp466,)
 
 
-#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
-_REDUCED_BIAS_CONSTANTS = [(None, ())]
+#: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -2868,8 +2916,8 @@ def _reduced_bias_single(_q, _eta, _p):
     left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     m_wrist_3_link, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _k0, _tmp107, _tmp149, _tmp466, = _c[1]
     _tmp0 = math.cos(wrist_1)
     _tmp1 = math.cos(shoulder_lift)
@@ -3932,10 +3980,18 @@ def reduced_bias(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (8,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_BIAS_CONSTANTS[0]
+            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (8,))
 
@@ -3953,8 +4009,8 @@ def _kinetic_energy_constants(_p):
     return (_tmp10, _k0, _k1, _tmp145, _k2, _k3, _k4,)
 
 
-#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
-_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -3963,8 +4019,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     m_wrist_3_link, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _tmp10, _k0, _k1, _tmp145, _k2, _k3, _k4, = _c[1]
     _tmp0 = math.cos(wrist_2)
     _tmp1 = (85682365727/5000000000000)*wrist_3_dot
@@ -4904,10 +4960,18 @@ def kinetic_energy(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _KINETIC_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _KINETIC_ENERGY_CONSTANTS[0]
+            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
@@ -4923,18 +4987,15 @@ def _forward_dynamics_constants(_p):
     _tmp552 = (3425127/80000000)*m_wrist_3_link
     _k1 = 32563737 / 200000000 * m_wrist_3_link
     _k2 = 3583449 / 400000000 * m_wrist_3_link
-    _ne7 = 24*g
-    _k3 = 1 / 60 * _ne7
-    _ne34 = (37/10)*g
-    _k4 = 100052963 / 8464000000 * m_wrist_3_link
-    _k5 = 69892963 / 400000000 * m_wrist_3_link
-    _k6 = 68688737 / 200000000 * m_wrist_3_link
+    _k3 = 100052963 / 8464000000 * m_wrist_3_link
+    _k4 = 69892963 / 400000000 * m_wrist_3_link
+    _k5 = 68688737 / 200000000 * m_wrist_3_link
     _Mr_7_7 = 85682365727/5000000000000
-    return (_k0, _tmp297, _tmp488, _tmp519, _tmp535, _tmp552, _k1, _k2, _ne7, _k3, _ne34, _k4, _k5, _k6, _Mr_7_7,)
+    return (_k0, _tmp297, _tmp488, _tmp519, _tmp535, _tmp552, _k1, _k2, _k3, _k4, _k5, _Mr_7_7,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -4943,9 +5004,9 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     m_wrist_3_link, g, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _k0, _tmp297, _tmp488, _tmp519, _tmp535, _tmp552, _k1, _k2, _ne7, _k3, _ne34, _k4, _k5, _k6, _Mr_7_7, = _c[1]
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
+    _k0, _tmp297, _tmp488, _tmp519, _tmp535, _tmp552, _k1, _k2, _k3, _k4, _k5, _Mr_7_7, = _c[1]
     _tmp0 = -5/23*left_wheel_dot + (5/23)*right_wheel_dot
     _tmp1 = math.sin(yaw)
     _tmp2 = (1/20)*_tmp1
@@ -5484,7 +5545,6 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _ne4 = -_ne0*_tmp1 + _ne1*_tmp4
     _ne5 = 24*_ne3 + (2/5)*_tmp7
     _ne6 = 24*_ne4
-    _ne8 = _k3 - 1 / 20 * _tmp7
     _ne9 = -1/60*_ne6
     _ne10 = _ne4 - _tmp8
     _ne11 = -_tmp10
@@ -5493,10 +5553,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _ne14 = -_tmp10*left_wheel_dot
     _ne15 = _ne3*_tmp11 - _tmp9*g
     _tmp64 = _ne15*_tmp11
-    _tmp67 = _ne15*_tmp9
     _ne16 = _ne3*_tmp9 + _tmp11*g
     _tmp65 = _ne16*_tmp9
-    _tmp66 = _ne16*_tmp11
     _ne17 = -_ne12*_tmp13 + (263333333333/100000000000000)*_ne13
     _ne18 = _ne11*_tmp13 + (263333333333/100000000000000)*_ne14
     _ne19 = _ne4 + _tmp8
@@ -5506,10 +5564,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _ne23 = -_tmp15*right_wheel_dot
     _ne24 = _ne3*_tmp16 - _tmp14*g
     _tmp68 = _ne24*_tmp16
-    _tmp71 = _ne24*_tmp14
     _ne25 = _ne3*_tmp14 + _tmp16*g
     _tmp69 = _ne25*_tmp14
-    _tmp70 = _ne25*_tmp16
     _ne26 = -_ne21*_tmp18 + (263333333333/100000000000000)*_ne22
     _ne27 = _ne20*_tmp18 + (263333333333/100000000000000)*_ne23
     _ne28 = _ne3 - 3/20*_tmp7
@@ -5656,30 +5712,20 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _ne137 = -17/40*_ne129 + _ne131*_tmp29 + _ne133*_tmp30 + _ne45 - 1197/10000*_tmp62 + (1197/10000)*_tmp63
     _ne138 = _ne132 + _ne46 + (17/40)*_tmp60 + (17/40)*_tmp61
     _ne139 = -_ne131*_tmp30 + _ne133*_tmp29 + _ne47 + (1197/10000)*_tmp60 + (1197/10000)*_tmp61
-    _ne140 = _ne134*_tmp21 + _ne136*_tmp23
     _ne141 = -_ne134*_tmp23 + _ne136*_tmp21
     _ne142 = _ne137*_tmp21 + _ne139*_tmp23
-    _ne143 = -_ne137*_tmp23 + _ne139*_tmp21
     _ne144 = _ne141 + _ne32
     _tmp72 = _ne144*_tmp19
     _tmp74 = _ne144*_tmp20
     _ne145 = _ne135 + _ne33
     _tmp73 = _ne145*_tmp20
     _tmp75 = _ne145*_tmp19
-    _ne146 = -_ne140 + _ne34
-    _ne147 = -2717/20000*_ne140 + _ne143
     _ne148 = -2717/20000*_ne141 - _ne142
     _ne149 = _ne5 + _tmp64 + _tmp65
     _ne150 = _ne10 + _ne6
-    _ne151 = _ne7 + _tmp66 - _tmp67
-    _ne152 = (1/16)*_ne10 + _ne17*_tmp11 + _ne18*_tmp9 + (23/100)*_tmp66 - 23/100*_tmp67
-    _ne153 = _ne8 - 1/16*_tmp64 - 1/16*_tmp65
     _ne154 = -_ne17*_tmp9 + _ne18*_tmp11 + _ne9 - 23/100*_tmp64 - 23/100*_tmp65
     _ne155 = _ne149 + _tmp68 + _tmp69
     _ne156 = _ne150 + _ne19
-    _ne157 = _ne151 + _tmp70 - _tmp71
-    _ne158 = _ne152 + (1/16)*_ne19 + _ne26*_tmp16 + _ne27*_tmp14 - 23/100*_tmp70 + (23/100)*_tmp71
-    _ne159 = _ne153 - 1/16*_tmp68 - 1/16*_tmp69
     _ne160 = _ne154 - _ne26*_tmp14 + _ne27*_tmp16 + (23/100)*_tmp68 + (23/100)*_tmp69
     _ne161 = _ne155 + _tmp72 - _tmp73
     _tmp76 = _ne161*_tmp4
@@ -5687,20 +5733,15 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _ne162 = _ne156 + _tmp74 + _tmp75
     _tmp77 = _ne162*_tmp1
     _tmp79 = _ne162*_tmp4
-    _ne163 = _ne146 + _ne157
-    _ne164 = -_ne138*_tmp20 + _ne147*_tmp19 + _ne158 - 151659/1000000*_tmp74 - 151659/1000000*_tmp75
-    _ne165 = _ne138*_tmp19 - 3/20*_ne146 + _ne147*_tmp20 + _ne159 + (151659/1000000)*_tmp72 - 151659/1000000*_tmp73
     _ne166 = _ne148 + _ne160 + (3/20)*_tmp74 + (3/20)*_tmp75
     _tmp585 = (5/23)*_ne166
     _ne167 = _tmp76 - _tmp77
     _ne168 = _tmp78 + _tmp79
     _tmp586 = _ne167*_tmp5 + _ne168*_tmp2
-    _ne169 = _ne164*_tmp4 - _ne165*_tmp1 - 13/80*_tmp78 - 13/80*_tmp79
-    _ne170 = _ne164*_tmp1 + _ne165*_tmp4 + (13/80)*_tmp76 - 13/80*_tmp77
-    _Mr_0_0 = _tmp284 + _tmp293 + _k4 + 243581279372853 / 1058000000000000
-    _Mr_1_1 = -_tmp100 - _tmp102 - _tmp104 + _tmp106 + _tmp108 + _tmp110 + _tmp112 + _tmp113 + _tmp114 + _tmp116 - _tmp118 - _tmp120 - _tmp121 - _tmp124 - _tmp127 + _tmp130 + _tmp132 + _tmp134 + _tmp135 + _tmp137 + _tmp139 + _tmp141 + _tmp143 + _tmp145 + _tmp147 + _tmp148 + _tmp149 + _tmp150 + _tmp151 + _tmp153 - _tmp156 - _tmp158 - _tmp159 - _tmp160 - _tmp161 - _tmp163 - _tmp165 - _tmp167 - _tmp170 - _tmp173 - _tmp176 + _tmp178 + _tmp180 + _tmp183 + _tmp184 + _tmp187 + _tmp189 - _tmp192 - _tmp194 - _tmp196 - _tmp197 - _tmp199 - _tmp200 - _tmp205 - _tmp207 - _tmp209 - _tmp211 - _tmp214 - _tmp216 - _tmp218 - _tmp220 - _tmp224 - _tmp226 - _tmp228 - _tmp230 + _tmp231 + _tmp233 + _tmp234 + _tmp235 + _tmp237 + _tmp238 - _tmp241 - _tmp243 - _tmp244 + _tmp246 + _tmp248 + _tmp250 + _tmp252 + _tmp254 + _tmp257 + _tmp258 + _tmp259 + _tmp261 + _tmp263 + _tmp264 + _tmp266 + _tmp267 + _tmp268 + _tmp269 + _tmp270 - _tmp273 - _tmp276 - _tmp277 - _tmp278 - _tmp279 - _tmp280 + _tmp283 - _tmp293 - _tmp81 - _tmp82 + _tmp84 + _tmp86 + _tmp88 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp94 - _tmp96 - _tmp98 + _k4 + 243581279372853 / 1058000000000000
-    _Mr_2_2 = 3561263 / 200000000 * _tmp107 + _tmp115 * _tmp527 + 346152156993 / 500000000000 * _tmp115 - 51851887 / 40000000 * _tmp123 + 26673 / 80000 * _tmp131 + 2970117 / 40000000 * _tmp133 + 3583449 / 200000000 * _tmp136 + 3583449 / 200000000 * _tmp138 + 32563737 / 100000000 * _tmp142 + 108247244469 / 125000000000 * _tmp152 - _tmp155 * _tmp527 - 346152156993 / 500000000000 * _tmp155 - 3583449 / 100000000 * _tmp162 - 2970117 / 20000000 * _tmp164 - 32181 / 400000 * _tmp166 - 32181 / 400000 * _tmp169 - 26673 / 80000 * _tmp172 + 2970117 / 40000000 * _tmp179 + 2970117 / 40000000 * _tmp182 + _tmp186 * _tmp531 - _tmp186 * _tmp533 + _tmp188 * _tmp531 - _tmp188 * _tmp533 - _tmp191 * _tmp532 - _tmp193 * _tmp532 + _tmp195 * _tmp544 - 108247244469 / 125000000000 * _tmp195 - _tmp204 * _tmp534 + _tmp204 * _tmp547 - _tmp206 * _tmp534 + _tmp206 * _tmp546 + _tmp206 * _tmp547 - _tmp208 * _tmp534 + _tmp208 * _tmp546 - 32563737 / 100000000 * _tmp210 - 3583449 / 200000000 * _tmp213 - 3583449 / 200000000 * _tmp215 - 2970117 / 20000000 * _tmp217 - 2970117 / 20000000 * _tmp219 - _tmp222 * _tmp535 + 32181 / 400000 * _tmp232 + _tmp240 * _tmp544 + _tmp242 * _tmp544 + 2970117 / 20000000 * _tmp245 + 3583449 / 100000000 * _tmp247 + 3583449 / 100000000 * _tmp249 + 3583449 / 100000000 * _tmp251 + _tmp260 * _tmp545 - _tmp260 * _tmp549 + _tmp262 * _tmp545 - _tmp272 * _tmp548 - _tmp275 * _tmp549 + _tmp282 * _tmp548 + 51851887 / 40000000 * _tmp29 * _tmp87 - _tmp514 * _tmp80 - _tmp514 * _tmp87 + _tmp516 * _tmp95 - _tmp516 + _tmp517 * _tmp95 - _tmp517 + _tmp518 * _tmp95 - _tmp518 - _tmp519 * _tmp85 + _tmp520 * _tmp87 - _tmp520 + _tmp521 * _tmp80 + _tmp521 * _tmp85 + _tmp521 * _tmp87 - _tmp523 * _tmp83 - _tmp523 - _tmp525 * _tmp83 - _tmp525 - _tmp526 * _tmp83 - _tmp526 + _tmp528 * _tmp80 + _tmp528 * _tmp87 + _tmp529 * _tmp95 + _tmp530 * _tmp95 - _tmp530 + _tmp536 * _tmp83 + _tmp536 + _tmp538 * _tmp83 + _tmp538 + _tmp539 * _tmp83 + _tmp539 - _tmp541 * _tmp83 - _tmp541 - _tmp542 * _tmp83 - _tmp542 - _tmp543 * _tmp83 - _tmp543 + _tmp551 - 32563737 / 200000000 * _tmp80 * m_wrist_3_link - 346152156993 / 1000000000000 * _tmp80 + 108247244469 / 500000000000 * _tmp85 + 1374927943917 / 1000000000000 * _tmp87 + _k5 + 4991599270617 / 5000000000000
-    _Mr_3_3 = -_tmp168 * _tmp535 - 32181 / 400000 * _tmp212 + 26673 / 80000 * _tmp29 * m_wrist_3_link + 51851887 / 40000000 * _tmp29 - _tmp577 + _k6 + 2559096657903 / 1000000000000
+    _Mr_0_0 = _tmp284 + _tmp293 + _k3 + 243581279372853 / 1058000000000000
+    _Mr_1_1 = -_tmp100 - _tmp102 - _tmp104 + _tmp106 + _tmp108 + _tmp110 + _tmp112 + _tmp113 + _tmp114 + _tmp116 - _tmp118 - _tmp120 - _tmp121 - _tmp124 - _tmp127 + _tmp130 + _tmp132 + _tmp134 + _tmp135 + _tmp137 + _tmp139 + _tmp141 + _tmp143 + _tmp145 + _tmp147 + _tmp148 + _tmp149 + _tmp150 + _tmp151 + _tmp153 - _tmp156 - _tmp158 - _tmp159 - _tmp160 - _tmp161 - _tmp163 - _tmp165 - _tmp167 - _tmp170 - _tmp173 - _tmp176 + _tmp178 + _tmp180 + _tmp183 + _tmp184 + _tmp187 + _tmp189 - _tmp192 - _tmp194 - _tmp196 - _tmp197 - _tmp199 - _tmp200 - _tmp205 - _tmp207 - _tmp209 - _tmp211 - _tmp214 - _tmp216 - _tmp218 - _tmp220 - _tmp224 - _tmp226 - _tmp228 - _tmp230 + _tmp231 + _tmp233 + _tmp234 + _tmp235 + _tmp237 + _tmp238 - _tmp241 - _tmp243 - _tmp244 + _tmp246 + _tmp248 + _tmp250 + _tmp252 + _tmp254 + _tmp257 + _tmp258 + _tmp259 + _tmp261 + _tmp263 + _tmp264 + _tmp266 + _tmp267 + _tmp268 + _tmp269 + _tmp270 - _tmp273 - _tmp276 - _tmp277 - _tmp278 - _tmp279 - _tmp280 + _tmp283 - _tmp293 - _tmp81 - _tmp82 + _tmp84 + _tmp86 + _tmp88 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp94 - _tmp96 - _tmp98 + _k3 + 243581279372853 / 1058000000000000
+    _Mr_2_2 = 3561263 / 200000000 * _tmp107 + _tmp115 * _tmp527 + 346152156993 / 500000000000 * _tmp115 - 51851887 / 40000000 * _tmp123 + 26673 / 80000 * _tmp131 + 2970117 / 40000000 * _tmp133 + 3583449 / 200000000 * _tmp136 + 3583449 / 200000000 * _tmp138 + 32563737 / 100000000 * _tmp142 + 108247244469 / 125000000000 * _tmp152 - _tmp155 * _tmp527 - 346152156993 / 500000000000 * _tmp155 - 3583449 / 100000000 * _tmp162 - 2970117 / 20000000 * _tmp164 - 32181 / 400000 * _tmp166 - 32181 / 400000 * _tmp169 - 26673 / 80000 * _tmp172 + 2970117 / 40000000 * _tmp179 + 2970117 / 40000000 * _tmp182 + _tmp186 * _tmp531 - _tmp186 * _tmp533 + _tmp188 * _tmp531 - _tmp188 * _tmp533 - _tmp191 * _tmp532 - _tmp193 * _tmp532 + _tmp195 * _tmp544 - 108247244469 / 125000000000 * _tmp195 - _tmp204 * _tmp534 + _tmp204 * _tmp547 - _tmp206 * _tmp534 + _tmp206 * _tmp546 + _tmp206 * _tmp547 - _tmp208 * _tmp534 + _tmp208 * _tmp546 - 32563737 / 100000000 * _tmp210 - 3583449 / 200000000 * _tmp213 - 3583449 / 200000000 * _tmp215 - 2970117 / 20000000 * _tmp217 - 2970117 / 20000000 * _tmp219 - _tmp222 * _tmp535 + 32181 / 400000 * _tmp232 + _tmp240 * _tmp544 + _tmp242 * _tmp544 + 2970117 / 20000000 * _tmp245 + 3583449 / 100000000 * _tmp247 + 3583449 / 100000000 * _tmp249 + 3583449 / 100000000 * _tmp251 + _tmp260 * _tmp545 - _tmp260 * _tmp549 + _tmp262 * _tmp545 - _tmp272 * _tmp548 - _tmp275 * _tmp549 + _tmp282 * _tmp548 + 51851887 / 40000000 * _tmp29 * _tmp87 - _tmp514 * _tmp80 - _tmp514 * _tmp87 + _tmp516 * _tmp95 - _tmp516 + _tmp517 * _tmp95 - _tmp517 + _tmp518 * _tmp95 - _tmp518 - _tmp519 * _tmp85 + _tmp520 * _tmp87 - _tmp520 + _tmp521 * _tmp80 + _tmp521 * _tmp85 + _tmp521 * _tmp87 - _tmp523 * _tmp83 - _tmp523 - _tmp525 * _tmp83 - _tmp525 - _tmp526 * _tmp83 - _tmp526 + _tmp528 * _tmp80 + _tmp528 * _tmp87 + _tmp529 * _tmp95 + _tmp530 * _tmp95 - _tmp530 + _tmp536 * _tmp83 + _tmp536 + _tmp538 * _tmp83 + _tmp538 + _tmp539 * _tmp83 + _tmp539 - _tmp541 * _tmp83 - _tmp541 - _tmp542 * _tmp83 - _tmp542 - _tmp543 * _tmp83 - _tmp543 + _tmp551 - 32563737 / 200000000 * _tmp80 * m_wrist_3_link - 346152156993 / 1000000000000 * _tmp80 + 108247244469 / 500000000000 * _tmp85 + 1374927943917 / 1000000000000 * _tmp87 + _k4 + 4991599270617 / 5000000000000
+    _Mr_3_3 = -_tmp168 * _tmp535 - 32181 / 400000 * _tmp212 + 26673 / 80000 * _tmp29 * m_wrist_3_link + 51851887 / 40000000 * _tmp29 - _tmp577 + _k5 + 2559096657903 / 1000000000000
     _Mr_4_4 = -_tmp578
     _Mr_5_5 = -_tmp515 + _tmp519 - _tmp521 + _tmp550 + 128083755531/500000000000
     _Mr_6_6 = _tmp521 + 1182782365727/5000000000000
@@ -6351,8 +6392,6 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _ne4 = -_ne0*_tmp1 + _ne1*_tmp4
     _ne5 = 24*_ne3 + (2/5)*_tmp7
     _ne6 = 24*_ne4
-    _ne7 = 24*g
-    _ne8 = (1/60)*_ne7 - 1/20*_tmp7
     _ne9 = -1/60*_ne6
     _ne10 = _ne4 - _tmp8
     _ne11 = -_tmp10
@@ -6361,10 +6400,8 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _ne14 = -_tmp10*left_wheel_dot
     _ne15 = _ne3*_tmp11 - _tmp9*g
     _tmp64 = _ne15*_tmp11
-    _tmp67 = _ne15*_tmp9
     _ne16 = _ne3*_tmp9 + _tmp11*g
     _tmp65 = _ne16*_tmp9
-    _tmp66 = _ne16*_tmp11
     _ne17 = -_ne12*_tmp13 + (263333333333/100000000000000)*_ne13
     _ne18 = _ne11*_tmp13 + (263333333333/100000000000000)*_ne14
     _ne19 = _ne4 + _tmp8
@@ -6374,10 +6411,8 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _ne23 = -_tmp15*right_wheel_dot
     _ne24 = _ne3*_tmp16 - _tmp14*g
     _tmp68 = _ne24*_tmp16
-    _tmp71 = _ne24*_tmp14
     _ne25 = _ne3*_tmp14 + _tmp16*g
     _tmp69 = _ne25*_tmp14
-    _tmp70 = _ne25*_tmp16
     _ne26 = -_ne21*_tmp18 + (263333333333/100000000000000)*_ne22
     _ne27 = _ne20*_tmp18 + (263333333333/100000000000000)*_ne23
     _ne28 = _ne3 - 3/20*_tmp7
@@ -6388,7 +6423,6 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _ne31 = -_ne28*_tmp20 + _ne4*_tmp19
     _ne32 = (37/10)*_ne30
     _ne33 = (37/10)*_ne31
-    _ne34 = (37/10)*g
     _ne35 = -2717/20000*_ne29**2 + _ne31
     _ne36 = -_tmp22
     _tmp26 = _ne36**2
@@ -6525,30 +6559,20 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _ne137 = -17/40*_ne129 + _ne131*_tmp29 + _ne133*_tmp30 + _ne45 - 1197/10000*_tmp62 + (1197/10000)*_tmp63
     _ne138 = _ne132 + _ne46 + (17/40)*_tmp60 + (17/40)*_tmp61
     _ne139 = -_ne131*_tmp30 + _ne133*_tmp29 + _ne47 + (1197/10000)*_tmp60 + (1197/10000)*_tmp61
-    _ne140 = _ne134*_tmp21 + _ne136*_tmp23
     _ne141 = -_ne134*_tmp23 + _ne136*_tmp21
     _ne142 = _ne137*_tmp21 + _ne139*_tmp23
-    _ne143 = -_ne137*_tmp23 + _ne139*_tmp21
     _ne144 = _ne141 + _ne32
     _tmp72 = _ne144*_tmp19
     _tmp74 = _ne144*_tmp20
     _ne145 = _ne135 + _ne33
     _tmp73 = _ne145*_tmp20
     _tmp75 = _ne145*_tmp19
-    _ne146 = -_ne140 + _ne34
-    _ne147 = -2717/20000*_ne140 + _ne143
     _ne148 = -2717/20000*_ne141 - _ne142
     _ne149 = _ne5 + _tmp64 + _tmp65
     _ne150 = _ne10 + _ne6
-    _ne151 = _ne7 + _tmp66 - _tmp67
-    _ne152 = (1/16)*_ne10 + _ne17*_tmp11 + _ne18*_tmp9 + (23/100)*_tmp66 - 23/100*_tmp67
-    _ne153 = _ne8 - 1/16*_tmp64 - 1/16*_tmp65
     _ne154 = -_ne17*_tmp9 + _ne18*_tmp11 + _ne9 - 23/100*_tmp64 - 23/100*_tmp65
     _ne155 = _ne149 + _tmp68 + _tmp69
     _ne156 = _ne150 + _ne19
-    _ne157 = _ne151 + _tmp70 - _tmp71
-    _ne158 = _ne152 + (1/16)*_ne19 + _ne26*_tmp16 + _ne27*_tmp14 - 23/100*_tmp70 + (23/100)*_tmp71
-    _ne159 = _ne153 - 1/16*_tmp68 - 1/16*_tmp69
     _ne160 = _ne154 - _ne26*_tmp14 + _ne27*_tmp16 + (23/100)*_tmp68 + (23/100)*_tmp69
     _ne161 = _ne155 + _tmp72 - _tmp73
     _tmp76 = _ne161*_tmp4
@@ -6556,16 +6580,11 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _ne162 = _ne156 + _tmp74 + _tmp75
     _tmp77 = _ne162*_tmp1
     _tmp79 = _ne162*_tmp4
-    _ne163 = _ne146 + _ne157
-    _ne164 = -_ne138*_tmp20 + _ne147*_tmp19 + _ne158 - 151659/1000000*_tmp74 - 151659/1000000*_tmp75
-    _ne165 = _ne138*_tmp19 - 3/20*_ne146 + _ne147*_tmp20 + _ne159 + (151659/1000000)*_tmp72 - 151659/1000000*_tmp73
     _ne166 = _ne148 + _ne160 + (3/20)*_tmp74 + (3/20)*_tmp75
     _tmp585 = (5/23)*_ne166
     _ne167 = _tmp76 - _tmp77
     _ne168 = _tmp78 + _tmp79
     _tmp586 = _ne167*_tmp5 + _ne168*_tmp2
-    _ne169 = _ne164*_tmp4 - _ne165*_tmp1 - 13/80*_tmp78 - 13/80*_tmp79
-    _ne170 = _ne164*_tmp1 + _ne165*_tmp4 + (13/80)*_tmp76 - 13/80*_tmp77
     _Mr_0_0 = _tmp284 + _tmp293 + (100052963/8464000000)*m_wrist_3_link + 243581279372853/1058000000000000
     _Mr_1_1 = -_tmp100 - _tmp102 - _tmp104 + _tmp106 + _tmp108 + _tmp110 + _tmp112 + _tmp113 + _tmp114 + _tmp116 - _tmp118 - _tmp120 - _tmp121 - _tmp124 - _tmp127 + _tmp130 + _tmp132 + _tmp134 + _tmp135 + _tmp137 + _tmp139 + _tmp141 + _tmp143 + _tmp145 + _tmp147 + _tmp148 + _tmp149 + _tmp150 + _tmp151 + _tmp153 - _tmp156 - _tmp158 - _tmp159 - _tmp160 - _tmp161 - _tmp163 - _tmp165 - _tmp167 - _tmp170 - _tmp173 - _tmp176 + _tmp178 + _tmp180 + _tmp183 + _tmp184 + _tmp187 + _tmp189 - _tmp192 - _tmp194 - _tmp196 - _tmp197 - _tmp199 - _tmp200 - _tmp205 - _tmp207 - _tmp209 - _tmp211 - _tmp214 - _tmp216 - _tmp218 - _tmp220 - _tmp224 - _tmp226 - _tmp228 - _tmp230 + _tmp231 + _tmp233 + _tmp234 + _tmp235 + _tmp237 + _tmp238 - _tmp241 - _tmp243 - _tmp244 + _tmp246 + _tmp248 + _tmp250 + _tmp252 + _tmp254 + _tmp257 + _tmp258 + _tmp259 + _tmp261 + _tmp263 + _tmp264 + _tmp266 + _tmp267 + _tmp268 + _tmp269 + _tmp270 - _tmp273 - _tmp276 - _tmp277 - _tmp278 - _tmp279 - _tmp280 + _tmp283 - _tmp293 - _tmp81 - _tmp82 + _tmp84 + _tmp86 + _tmp88 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp94 - _tmp96 - _tmp98 + (100052963/8464000000)*m_wrist_3_link + 243581279372853/1058000000000000
     _Mr_2_2 = (3561263/200000000)*_tmp107 + _tmp115*_tmp527 + (346152156993/500000000000)*_tmp115 - 51851887/40000000*_tmp123 + (26673/80000)*_tmp131 + (2970117/40000000)*_tmp133 + (3583449/200000000)*_tmp136 + (3583449/200000000)*_tmp138 + (32563737/100000000)*_tmp142 + (108247244469/125000000000)*_tmp152 - _tmp155*_tmp527 - 346152156993/500000000000*_tmp155 - 3583449/100000000*_tmp162 - 2970117/20000000*_tmp164 - 32181/400000*_tmp166 - 32181/400000*_tmp169 - 26673/80000*_tmp172 + (2970117/40000000)*_tmp179 + (2970117/40000000)*_tmp182 + _tmp186*_tmp531 - _tmp186*_tmp533 + _tmp188*_tmp531 - _tmp188*_tmp533 - _tmp191*_tmp532 - _tmp193*_tmp532 + _tmp195*_tmp544 - 108247244469/125000000000*_tmp195 - _tmp204*_tmp534 + _tmp204*_tmp547 - _tmp206*_tmp534 + _tmp206*_tmp546 + _tmp206*_tmp547 - _tmp208*_tmp534 + _tmp208*_tmp546 - 32563737/100000000*_tmp210 - 3583449/200000000*_tmp213 - 3583449/200000000*_tmp215 - 2970117/20000000*_tmp217 - 2970117/20000000*_tmp219 - _tmp222*_tmp535 + (32181/400000)*_tmp232 + _tmp240*_tmp544 + _tmp242*_tmp544 + (2970117/20000000)*_tmp245 + (3583449/100000000)*_tmp247 + (3583449/100000000)*_tmp249 + (3583449/100000000)*_tmp251 + _tmp260*_tmp545 - _tmp260*_tmp549 + _tmp262*_tmp545 - _tmp272*_tmp548 - _tmp275*_tmp549 + _tmp282*_tmp548 + (51851887/40000000)*_tmp29*_tmp87 - _tmp514*_tmp80 - _tmp514*_tmp87 + _tmp516*_tmp95 - _tmp516 + _tmp517*_tmp95 - _tmp517 + _tmp518*_tmp95 - _tmp518 - _tmp519*_tmp85 + _tmp520*_tmp87 - _tmp520 + _tmp521*_tmp80 + _tmp521*_tmp85 + _tmp521*_tmp87 - _tmp523*_tmp83 - _tmp523 - _tmp525*_tmp83 - _tmp525 - _tmp526*_tmp83 - _tmp526 + _tmp528*_tmp80 + _tmp528*_tmp87 + _tmp529*_tmp95 + _tmp530*_tmp95 - _tmp530 + _tmp536*_tmp83 + _tmp536 + _tmp538*_tmp83 + _tmp538 + _tmp539*_tmp83 + _tmp539 - _tmp541*_tmp83 - _tmp541 - _tmp542*_tmp83 - _tmp542 - _tmp543*_tmp83 - _tmp543 + _tmp551 - 32563737/200000000*_tmp80*m_wrist_3_link - 346152156993/1000000000000*_tmp80 + (108247244469/500000000000)*_tmp85 + (1374927943917/1000000000000)*_tmp87 + (69892963/400000000)*m_wrist_3_link + 4991599270617/5000000000000
@@ -6676,7 +6695,7 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
-    Returns shape (..., 19). Operations after CSE: 2452.
+    Returns shape (..., 19). Operations after CSE: 2355.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = _asarray(q, _float)
@@ -6685,10 +6704,18 @@ def forward_dynamics(q, eta, tau, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (19,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (19,))
 
@@ -6715,8 +6742,8 @@ def _linearizing_torque_constants(_p):
     return (_k0, _tmp238, _tmp434, _tmp468, _tmp501, _k1, _k2, _k3, _tmp609, _tmp919, _tmp933, _tmp954, _k4, _k5, _k6, _Mr_7_7,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -6725,8 +6752,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     m_wrist_3_link, g, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _k0, _tmp238, _tmp434, _tmp468, _tmp501, _k1, _k2, _k3, _tmp609, _tmp919, _tmp933, _tmp954, _k4, _k5, _k6, _Mr_7_7, = _c[1]
     _tmp0 = math.cos(elbow)
     _tmp1 = (_tmp0*_tmp0)
@@ -8762,10 +8789,18 @@ def linearizing_torque(q, eta, u, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (8,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (8,))
 
@@ -8779,8 +8814,8 @@ def _potential_energy_constants(_p):
     return (_tmp6, _k0, _k1,)
 
 
-#: (p, _potential_energy_constants(p)) of the latest parameter vector.
-_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _potential_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _potential_energy_single(_q, _p):
@@ -8788,8 +8823,8 @@ def _potential_energy_single(_q, _p):
     _, _, _, _, _, _, shoulder_lift, elbow, wrist_1, _, _, = _q
     m_wrist_3_link, g, = _p
     _c = _POTENTIAL_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p), None)
     _tmp6, _k0, _k1, = _c[1]
     _tmp0 = math.sin(shoulder_lift)
     _tmp1 = math.cos(shoulder_lift)
@@ -8830,10 +8865,18 @@ def potential_energy(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _potential_energy_single(_q.tolist(), _p.tolist())
+            _res = _potential_energy_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+            _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
@@ -8848,8 +8891,8 @@ def _gravity_constants(_p):
     return (_tmp7, _tmp12, _tmp15, _k0,)
 
 
-#: (p, _gravity_constants(p)) of the latest parameter vector.
-_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _gravity_single(_q, _p):
@@ -8857,8 +8900,8 @@ def _gravity_single(_q, _p):
     _, _, _, _, _, _, shoulder_lift, elbow, wrist_1, _, _, = _q
     m_wrist_3_link, g, = _p
     _c = _GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p), None)
     _tmp7, _tmp12, _tmp15, _k0, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = _tmp0*m_wrist_3_link
@@ -8921,10 +8964,18 @@ def gravity(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _gravity_single(_q.tolist(), _p.tolist())
+            _res = _gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (11,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _GRAVITY_CONSTANTS[0]
+            _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (11,))
 
@@ -8939,8 +8990,8 @@ def _reduced_gravity_constants(_p):
     return (_tmp7, _tmp12, _tmp15, _k0,)
 
 
-#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
-_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _reduced_gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_gravity_single(_q, _p):
@@ -8948,8 +8999,8 @@ def _reduced_gravity_single(_q, _p):
     _, _, _, _, _, _, shoulder_lift, elbow, wrist_1, _, _, = _q
     m_wrist_3_link, g, = _p
     _c = _REDUCED_GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p), None)
     _tmp7, _tmp12, _tmp15, _k0, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = _tmp0*m_wrist_3_link
@@ -9012,10 +9063,18 @@ def reduced_gravity(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
+            _res = _reduced_gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (8,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+            _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (8,))
 

@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f56eb04081b5ea781942ca1c25be25a70b41f856657dae969483f7677694e482
-# content:  sha256:799abdc68107dd987cf75e6d7f616de6e820c4be5b43fc83bb9b3d2955df96e6
+# inputs:   sha256:44b56a079a09cd60a0036c3015fcce201fc35a124423291a0db6ac6daa2beb30
+# content:  sha256:dc37f0684a18fad92db76f5e3db52342a67ab4c5b6304216e70b125119cfdb4f
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
 Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -92,8 +92,8 @@ def _mass_matrix_constants(_p):
     return (_tmp2, _tmp10, _tmp11, _tmp12, _k0, _k1, _out_3_3,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
@@ -101,8 +101,8 @@ def _mass_matrix_single(_q, _p):
     _, _, psi, theta, _, = _q
     m, r, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _tmp2, _tmp10, _tmp11, _tmp12, _k0, _k1, _out_3_3, = _c[1]
     _tmp0 = math.cos(psi)
     _tmp1 = math.sin(theta)
@@ -151,10 +151,18 @@ def mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 5))
     return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
 
@@ -170,8 +178,8 @@ def _bias_constants(_p):
     return (_tmp7, _tmp12, _k0, _k1, _k2,)
 
 
-#: (p, _bias_constants(p)) of the latest parameter vector.
-_BIAS_CONSTANTS = [(None, ())]
+#: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _bias_single(_q, _qd, _p):
@@ -180,8 +188,8 @@ def _bias_single(_q, _qd, _p):
     _, _, psi_dot, theta_dot, phi_dot, = _qd
     m, r, _, = _p
     _c = _BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _tmp7, _tmp12, _k0, _k1, _k2, = _c[1]
     _tmp0 = (psi_dot*psi_dot)
     _tmp1 = math.sin(psi)
@@ -239,10 +247,18 @@ def bias(q, qd, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _BIAS_CONSTANTS[0]
+            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (5,))
 
@@ -255,15 +271,15 @@ def _input_matrix_constants(_p):
     return (_out_2_0, _out_3_1, _out_4_2,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _out_2_0, _out_3_1, _out_4_2, = _c[1]
     return [0, 0, 0, 0, 0, 0, _out_2_0, 0, 0, 0, _out_3_1, 0, 0, 0, _out_4_2]
 
@@ -286,10 +302,18 @@ def input_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 3))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 3))
     return _batched(_input_matrix_rows, (_q, _p,), (5, 3))
 
@@ -301,8 +325,8 @@ def _constraint_matrix_constants(_p):
     return (_out_0_4,)
 
 
-#: (p, _constraint_matrix_constants(p)) of the latest parameter vector.
-_CONSTRAINT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _constraint_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_CONSTRAINT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _constraint_matrix_single(_q, _p):
@@ -310,8 +334,8 @@ def _constraint_matrix_single(_q, _p):
     _, _, psi, _, _, = _q
     _, r, _, = _p
     _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p), None)
     _out_0_4, = _c[1]
     _tmp0 = math.cos(psi)
     _tmp1 = math.sin(psi)
@@ -340,10 +364,18 @@ def constraint_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
+            _res = _constraint_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 5))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+            _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 5))
     return _batched(_constraint_matrix_rows, (_q, _p,), (2, 5))
 
@@ -400,8 +432,8 @@ def _null_space_constants(_p):
     return (_out_2_0, _out_3_1, _out_4_2,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
@@ -409,8 +441,8 @@ def _null_space_single(_q, _p):
     _, _, psi, _, _, = _q
     _, r, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _out_2_0, _out_3_1, _out_4_2, = _c[1]
     _out_0_2 = r*math.cos(psi)
     _out_1_2 = r*math.sin(psi)
@@ -439,10 +471,18 @@ def null_space(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 3))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 3))
     return _batched(_null_space_rows, (_q, _p,), (5, 3))
 
@@ -459,8 +499,8 @@ def _reduced_mass_matrix_constants(_p):
     return (_tmp0, _tmp1, _tmp2, _k0, _k1, _out_1_1,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
@@ -468,8 +508,8 @@ def _reduced_mass_matrix_single(_q, _p):
     _, _, _, theta, _, = _q
     m, r, _, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _k0, _k1, _out_1_1, = _c[1]
     _tmp3 = _tmp2*math.sin(theta)
     _out_0_0 = _k0 - _k1 * math.cos(2 * theta)
@@ -499,10 +539,18 @@ def reduced_mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (3, 3))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((3, 3))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (3, 3))
 
@@ -515,8 +563,8 @@ def _reduced_bias_constants(_p):
     return (_tmp3, _k0,)
 
 
-#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
-_REDUCED_BIAS_CONSTANTS = [(None, ())]
+#: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -525,8 +573,8 @@ def _reduced_bias_single(_q, _eta, _p):
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _tmp3, _k0, = _c[1]
     _tmp0 = math.cos(theta)
     _tmp1 = _tmp0*phi_dot
@@ -565,10 +613,18 @@ def reduced_bias(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_BIAS_CONSTANTS[0]
+            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (3,))
 
@@ -580,8 +636,8 @@ def _kinetic_energy_constants(_p):
     return (_k0,)
 
 
-#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
-_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -590,8 +646,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _k0, = _c[1]
     _out_0_0 = _k0 * (12 * (phi_dot * phi_dot) + 24 * phi_dot * psi_dot * math.sin(theta) - psi_dot * psi_dot * (5 * math.cos(2 * theta) - 7) + 10 * (theta_dot * theta_dot))
     return [_out_0_0]
@@ -617,10 +673,18 @@ def kinetic_energy(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _KINETIC_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _KINETIC_ENERGY_CONSTANTS[0]
+            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
@@ -640,8 +704,8 @@ def _forward_dynamics_constants(_p):
     return (_tmp1, _tmp3, _tmp5, _k0, _k1, _Mr_1_1, _k2, _s0, _k3,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -650,8 +714,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, g, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
     _tmp1, _tmp3, _tmp5, _k0, _k1, _Mr_1_1, _k2, _s0, _k3, = _c[1]
     _tmp0 = phi_dot*r
     _tmp2 = 2*theta
@@ -729,10 +793,18 @@ def forward_dynamics(q, eta, tau, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (8,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (8,))
 
@@ -750,8 +822,8 @@ def _linearizing_torque_constants(_p):
     return (_tmp0, _tmp2, _tmp4, _k0, _k1, _Mr_1_1, _k2,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -760,8 +832,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, g, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _tmp0, _tmp2, _tmp4, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp1 = 2*theta
     _tmp3 = math.sin(theta)
@@ -824,10 +896,18 @@ def linearizing_torque(q, eta, u, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (3,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (3,))
 
@@ -839,8 +919,8 @@ def _potential_energy_constants(_p):
     return (_k0,)
 
 
-#: (p, _potential_energy_constants(p)) of the latest parameter vector.
-_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _potential_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _potential_energy_single(_q, _p):
@@ -848,8 +928,8 @@ def _potential_energy_single(_q, _p):
     _, _, _, theta, _, = _q
     m, r, g, = _p
     _c = _POTENTIAL_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p), None)
     _k0, = _c[1]
     _out_0_0 = _k0 * math.cos(theta)
     return [_out_0_0]
@@ -873,10 +953,18 @@ def potential_energy(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _potential_energy_single(_q.tolist(), _p.tolist())
+            _res = _potential_energy_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+            _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
@@ -888,8 +976,8 @@ def _gravity_constants(_p):
     return (_k0,)
 
 
-#: (p, _gravity_constants(p)) of the latest parameter vector.
-_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _gravity_single(_q, _p):
@@ -897,8 +985,8 @@ def _gravity_single(_q, _p):
     _, _, _, theta, _, = _q
     m, r, g, = _p
     _c = _GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p), None)
     _k0, = _c[1]
     _out_3_0 = _k0 * math.sin(theta)
     return [0, 0, 0, _out_3_0, 0]
@@ -922,10 +1010,18 @@ def gravity(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _gravity_single(_q.tolist(), _p.tolist())
+            _res = _gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (5,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _GRAVITY_CONSTANTS[0]
+            _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (5,))
 
@@ -937,8 +1033,8 @@ def _reduced_gravity_constants(_p):
     return (_k0,)
 
 
-#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
-_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _reduced_gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_gravity_single(_q, _p):
@@ -946,8 +1042,8 @@ def _reduced_gravity_single(_q, _p):
     _, _, _, theta, _, = _q
     m, r, g, = _p
     _c = _REDUCED_GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p), None)
     _k0, = _c[1]
     _out_1_0 = _k0 * math.sin(theta)
     return [0, _out_1_0, 0]
@@ -971,10 +1067,18 @@ def reduced_gravity(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
+            _res = _reduced_gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (3,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+            _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (3,))
 

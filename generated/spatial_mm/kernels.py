@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:5d6549aaa19228232b70307a2b42d46802954ae54e254b97a20ae08b3833dabf
-# content:  sha256:e7c7fa2fcf61cfdfd11b4c8e09c535b2dacbc0881dfa039ca3f4aca22ab2d173
+# inputs:   sha256:1f3ca8b68e83d1987c2ae10f4152c4ebc9ff62486f7789c1c4fd3b7193183213
+# content:  sha256:55fb39cbb52e1082d8e197ee95f29a46e96a00366f32354f67820fd1cbf3a272
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 
 Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
@@ -73,7 +73,7 @@ KERNELS = {
     "reduced_mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "reduced mass matrix S^T M S", "ops": 227},
     "reduced_bias": {"args": ["q", "eta", "p"], "shape": [5], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 362},
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 270},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [11], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 504},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [11], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 496},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [5], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 535},
     "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 21},
     "gravity": {"args": ["q", "p"], "shape": [6], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 12},
@@ -131,8 +131,8 @@ def _mass_matrix_constants(_p):
     return (_tmp0, _tmp5, _tmp8, _tmp9, _k0, _tmp28, _tmp29, _tmp30, _tmp31, _tmp34, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10, _tmp39, _k11,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
@@ -140,8 +140,8 @@ def _mass_matrix_single(_q, _p):
     _, _, phi, th1, th2, th3, = _q
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _tmp0, _tmp5, _tmp8, _tmp9, _k0, _tmp28, _tmp29, _tmp30, _tmp31, _tmp34, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10, _tmp39, _k11, = _c[1]
     _tmp1 = phi + th1
     _tmp2 = math.sin(_tmp1)
@@ -239,10 +239,18 @@ def mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((6, 6))
     return _batched(_mass_matrix_rows, (_q, _p,), (6, 6))
 
@@ -264,8 +272,8 @@ def _bias_constants(_p):
     return (_tmp5, _tmp17, _tmp18, _k0, _tmp38, _tmp39, _tmp42, _k1, _k2, _k3, _k4,)
 
 
-#: (p, _bias_constants(p)) of the latest parameter vector.
-_BIAS_CONSTANTS = [(None, ())]
+#: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _bias_single(_q, _qd, _p):
@@ -274,8 +282,8 @@ def _bias_single(_q, _qd, _p):
     _, _, phi_dot, th1_dot, th2_dot, th3_dot, = _qd
     m0, _, _, _, _, _, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, _, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, _, = _p
     _c = _BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _tmp5, _tmp17, _tmp18, _k0, _tmp38, _tmp39, _tmp42, _k1, _k2, _k3, _k4, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = math.sin(_tmp0)
@@ -405,10 +413,18 @@ def bias(q, qd, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (6,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _BIAS_CONSTANTS[0]
+            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (6,))
 
@@ -425,8 +441,8 @@ def _input_matrix_constants(_p):
     return (_tmp0, _tmp3, _out_2_0, _out_3_2, _out_4_3, _out_5_4,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
@@ -434,8 +450,8 @@ def _input_matrix_single(_q, _p):
     _, _, phi, _, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _tmp0, _tmp3, _out_2_0, _out_3_2, _out_4_3, _out_5_4, = _c[1]
     _tmp1 = _tmp0*math.cos(phi)
     _tmp2 = _tmp0*math.sin(phi)
@@ -467,10 +483,18 @@ def input_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (6, 5))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((6, 5))
     return _batched(_input_matrix_rows, (_q, _p,), (6, 5))
 
@@ -561,8 +585,8 @@ def _null_space_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _out_2_0, _out_3_2, _out_4_3, _out_5_4,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
@@ -570,8 +594,8 @@ def _null_space_single(_q, _p):
     _, _, phi, _, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _out_2_0, _out_3_2, _out_4_3, _out_5_4, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -620,10 +644,18 @@ def null_space(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (6, 5))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((6, 5))
     return _batched(_null_space_rows, (_q, _p,), (6, 5))
 
@@ -674,8 +706,8 @@ def _reduced_mass_matrix_constants(_p):
     return (_tmp2, _tmp3, _tmp6, _tmp7, _tmp8, _tmp12, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k0, _tmp34, _tmp35, _tmp36, _k1, _tmp43, _tmp44, _tmp46, _k2, _tmp50, _tmp51, _k3, _k4, _tmp53, _tmp56, _tmp57, _tmp58, _k5, _tmp85, _k6,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
@@ -683,8 +715,8 @@ def _reduced_mass_matrix_single(_q, _p):
     _, _, _, th1, th2, th3, = _q
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _tmp2, _tmp3, _tmp6, _tmp7, _tmp8, _tmp12, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k0, _tmp34, _tmp35, _tmp36, _k1, _tmp43, _tmp44, _tmp46, _k2, _tmp50, _tmp51, _k3, _k4, _tmp53, _tmp56, _tmp57, _tmp58, _k5, _tmp85, _k6, = _c[1]
     _tmp0 = math.sin(th1)
     _tmp1 = math.cos(th2)
@@ -855,10 +887,18 @@ def reduced_mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 5))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (5, 5))
 
@@ -893,8 +933,8 @@ def _reduced_bias_constants(_p):
     return (_tmp3, _tmp7, _tmp8, _tmp11, _tmp12, _k0, _tmp21, _tmp22, _tmp31, _tmp34, _tmp35, _tmp36, _k1, _tmp53, _tmp59, _k2, _tmp76, _tmp78, _tmp93, _tmp104, _k3, _tmp131, _tmp132, _tmp134,)
 
 
-#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
-_REDUCED_BIAS_CONSTANTS = [(None, ())]
+#: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -903,8 +943,8 @@ def _reduced_bias_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, mt, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, _, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _tmp3, _tmp7, _tmp8, _tmp11, _tmp12, _k0, _tmp21, _tmp22, _tmp31, _tmp34, _tmp35, _tmp36, _k1, _tmp53, _tmp59, _k2, _tmp76, _tmp78, _tmp93, _tmp104, _k3, _tmp131, _tmp132, _tmp134, = _c[1]
     _tmp0 = math.cos(th1)
     _tmp1 = th2 + th3
@@ -1188,10 +1228,18 @@ def reduced_bias(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_BIAS_CONSTANTS[0]
+            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (5,))
 
@@ -1240,8 +1288,8 @@ def _kinetic_energy_constants(_p):
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp15, _tmp16, _tmp17, _tmp19, _tmp22, _tmp23, _k0, _tmp27, _tmp31, _tmp37, _k1, _tmp39, _k2, _tmp43, _tmp52, _tmp54, _tmp55, _tmp58, _tmp59, _k3, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _k4, _k5, _k6, _k7, _tmp78, _k8, _k9,)
 
 
-#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
-_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -1250,8 +1298,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _tmp15, _tmp16, _tmp17, _tmp19, _tmp22, _tmp23, _k0, _tmp27, _tmp31, _tmp37, _k1, _tmp39, _k2, _tmp43, _tmp52, _tmp54, _tmp55, _tmp58, _tmp59, _k3, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _k4, _k5, _k6, _k7, _tmp78, _k8, _k9, = _c[1]
     _tmp4 = _tmp3*math.cos(th3)
     _tmp5 = th2 + th3
@@ -1407,10 +1455,18 @@ def kinetic_energy(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _KINETIC_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _KINETIC_ENERGY_CONSTANTS[0]
+            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
@@ -1418,58 +1474,56 @@ def kinetic_energy(q, eta, p):
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
-    _tmp1 = (1/2)*r
-    _tmp4 = 1/b
-    _tmp5 = _tmp4*r
-    _tmp6 = _tmp5*l
-    _k0 = _tmp4 * r
-    _tmp19 = l1*m2
-    _tmp20 = lc1*m1
-    _tmp21 = _tmp19 + _tmp20
-    _tmp24 = (r*r)
-    _tmp25 = _tmp24*_tmp4
-    _tmp29 = lc2*m2
-    _tmp33 = 1/(b*b)
-    _tmp34 = (1/2)*I1_xx
-    _tmp35 = (1/2)*I1_zz
-    _tmp36 = (1/2)*I2_xx
-    _tmp37 = (1/2)*I2_zz
-    _tmp38 = _tmp33*(l*l)
-    _tmp39 = (lc1*lc1)*m1
-    _tmp40 = (1/2)*_tmp39
-    _tmp41 = (l1*l1)*m2
-    _tmp42 = (1/2)*_tmp41
-    _tmp43 = (lc2*lc2)*m2
-    _tmp44 = (1/2)*_tmp43
-    _tmp45 = I0_zz*_tmp33 + It_zz*_tmp33 + _tmp33*_tmp34 + _tmp33*_tmp35 + _tmp33*_tmp36 + _tmp33*_tmp37 + _tmp33*_tmp40 + _tmp33*_tmp42 + _tmp33*_tmp44 + _tmp38*m1 + _tmp38*m2 + _tmp38*mt
-    _tmp46 = -I2_xx + I2_zz + _tmp43
-    _k1 = 1 / 2 * _tmp46
-    _tmp51 = _tmp24*_tmp33
-    _tmp52 = _tmp39 + _tmp41
-    _tmp53 = -I1_xx + I1_zz + _tmp52
-    _k2 = 1 / 2 * _tmp53
-    _tmp60 = 2*_tmp51
-    _tmp61 = _tmp60*l
-    _tmp63 = _tmp19*lc2
-    _k3 = _tmp24 * (_tmp45 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
-    _tmp67 = -_tmp46
-    _tmp68 = -_tmp53
-    _k4 = 1 / 2 * _tmp24 * _tmp33
-    _k5 = _tmp24 * (-_tmp45 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
-    _tmp72 = It_zz + _tmp34 + _tmp35 + _tmp36 + _tmp37 + _tmp40 + _tmp42 + _tmp44
-    _k6 = 2 * _tmp5
-    _k7 = _tmp5 * _tmp72
-    _k8 = 1 / 2 * _tmp4
-    _tmp91 = _tmp1*_tmp4
-    _tmp101 = I2_yy + _tmp43
-    _k9 = -I1_yy
-    _k10 = -I1_zz
-    _k11 = I1_yy + _tmp101 + _tmp52
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _k0, _tmp19, _tmp20, _tmp21, _tmp24, _tmp25, _tmp29, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, _k1, _tmp51, _tmp52, _tmp53, _k2, _tmp60, _tmp61, _tmp63, _k3, _tmp67, _tmp68, _k4, _k5, _tmp72, _k6, _k7, _k8, _tmp91, _tmp101, _k9, _k10, _k11,)
+    _tmp0 = 1/b
+    _tmp1 = _tmp0*r
+    _k0 = _tmp0 * r
+    _tmp4 = (1/2)*r
+    _tmp7 = _tmp1*l
+    _tmp47 = l1*m2
+    _tmp48 = _tmp47 + lc1*m1
+    _tmp51 = (r*r)
+    _tmp52 = _tmp0*_tmp51
+    _tmp56 = lc2*m2
+    _tmp60 = 1/(b*b)
+    _tmp61 = (1/2)*I1_xx
+    _tmp62 = (1/2)*I1_zz
+    _tmp63 = (1/2)*I2_xx
+    _tmp64 = (1/2)*I2_zz
+    _tmp65 = _tmp60*(l*l)
+    _tmp66 = (lc1*lc1)*m1
+    _tmp67 = (1/2)*_tmp66
+    _tmp68 = (l1*l1)*m2
+    _tmp69 = (1/2)*_tmp68
+    _tmp70 = (lc2*lc2)*m2
+    _tmp71 = (1/2)*_tmp70
+    _tmp72 = I0_zz*_tmp60 + It_zz*_tmp60 + _tmp60*_tmp61 + _tmp60*_tmp62 + _tmp60*_tmp63 + _tmp60*_tmp64 + _tmp60*_tmp67 + _tmp60*_tmp69 + _tmp60*_tmp71 + _tmp65*m1 + _tmp65*m2 + _tmp65*mt
+    _tmp73 = -I2_xx + I2_zz + _tmp70
+    _k1 = 1 / 2 * _tmp73
+    _tmp78 = _tmp51*_tmp60
+    _tmp79 = _tmp66 + _tmp68
+    _tmp80 = -I1_xx + I1_zz + _tmp79
+    _k2 = 1 / 2 * _tmp80
+    _tmp86 = 2*_tmp78
+    _tmp87 = _tmp86*l
+    _tmp89 = _tmp47*lc2
+    _k3 = _tmp51 * (_tmp72 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
+    _tmp93 = -_tmp73
+    _tmp94 = -_tmp80
+    _k4 = 1 / 2 * _tmp51 * _tmp60
+    _k5 = _tmp51 * (-_tmp72 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
+    _tmp98 = It_zz + _tmp61 + _tmp62 + _tmp63 + _tmp64 + _tmp67 + _tmp69 + _tmp71
+    _k6 = 2 * _tmp1
+    _k7 = _tmp1 * _tmp98
+    _k8 = 1 / 2 * _tmp0
+    _tmp116 = _tmp0*_tmp4
+    _k9 = _tmp116 * _tmp73
+    _k10 = _tmp116 * _tmp80
+    _tmp125 = I2_yy + _tmp70
+    return (_tmp0, _tmp1, _k0, _tmp4, _tmp7, _tmp47, _tmp48, _tmp51, _tmp52, _tmp56, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _k1, _tmp78, _tmp79, _tmp80, _k2, _tmp86, _tmp87, _tmp89, _k3, _tmp93, _tmp94, _k4, _k5, _tmp98, _k6, _k7, _k8, _tmp116, _k9, _k10, _tmp125,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -1478,177 +1532,193 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _tmp1, _tmp4, _tmp5, _tmp6, _k0, _tmp19, _tmp20, _tmp21, _tmp24, _tmp25, _tmp29, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, _k1, _tmp51, _tmp52, _tmp53, _k2, _tmp60, _tmp61, _tmp63, _k3, _tmp67, _tmp68, _k4, _k5, _tmp72, _k6, _k7, _k8, _tmp91, _tmp101, _k9, _k10, _k11, = _c[1]
-    _tmp0 = math.cos(phi)
-    _tmp2 = _tmp0*_tmp1
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
+    _tmp0, _tmp1, _k0, _tmp4, _tmp7, _tmp47, _tmp48, _tmp51, _tmp52, _tmp56, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _k1, _tmp78, _tmp79, _tmp80, _k2, _tmp86, _tmp87, _tmp89, _k3, _tmp93, _tmp94, _k4, _k5, _tmp98, _k6, _k7, _k8, _tmp116, _k9, _k10, _tmp125, = _c[1]
+    _tmp2 = _k0 * theta_r_dot - _tmp1 * theta_l_dot
     _tmp3 = math.sin(phi)
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp2 + _tmp7
-    _tmp9 = _tmp2 - _tmp7
-    _tmp10 = _tmp8*theta_l_dot + _tmp9*theta_r_dot
-    _tmp11 = _tmp1*_tmp3
-    _tmp12 = _tmp0*_tmp6
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = math.cos(phi)
+    _tmp8 = _tmp6*_tmp7
+    _tmp9 = _tmp5 - _tmp8
+    _tmp10 = _tmp5 + _tmp8
+    _tmp11 = _tmp4*_tmp6
+    _tmp12 = _tmp3*_tmp7
     _tmp13 = _tmp11 + _tmp12
     _tmp14 = _tmp11 - _tmp12
-    _tmp15 = _tmp5*theta_l_dot
-    _tmp16 = -_tmp15 + _k0 * theta_r_dot
+    _tmp15 = _tmp13*theta_l_dot + _tmp14*theta_r_dot
+    _tmp16 = math.cos(th1)
     _tmp17 = math.sin(th1)
-    _tmp18 = math.cos(th2)
-    _tmp22 = _tmp18*_tmp21
-    _tmp23 = _tmp17*_tmp22
-    _tmp26 = _tmp23*_tmp25
-    _tmp27 = th2 + th3
-    _tmp28 = math.cos(_tmp27)
-    _tmp30 = _tmp28*_tmp29
-    _tmp31 = _tmp17*_tmp30
-    _tmp32 = _tmp25*_tmp31
-    _tmp47 = 2*th2
-    _tmp48 = _tmp47 + 2*th3
-    _tmp49 = math.cos(_tmp48)
-    _tmp50 = _k1 * _tmp49
-    _tmp54 = math.cos(_tmp47)
-    _tmp55 = _k2 * _tmp54
-    _tmp56 = I1_xz*math.sin(_tmp47)
-    _tmp57 = I2_xz*math.sin(_tmp48)
-    _tmp58 = math.cos(th1)
-    _tmp59 = _tmp22*_tmp58
-    _tmp62 = _tmp30*_tmp58
-    _tmp64 = _tmp18*_tmp28*_tmp63
-    _tmp65 = _tmp51*_tmp56 + _tmp51*_tmp57 + _tmp59*_tmp61 + _tmp60*_tmp64 + _tmp61*_tmp62
-    _tmp66 = _k3 + _tmp50 * _tmp51 + _tmp51 * _tmp55 + _tmp65
-    _tmp69 = _k4 * _tmp49 * _tmp67 + _k4 * _tmp54 * _tmp68 + _k5 - _tmp65
-    _tmp70 = _tmp1*_tmp23
-    _tmp71 = _tmp1*_tmp31
-    _tmp73 = _tmp5 * _tmp56 + _tmp5 * _tmp57 + _k6 * _tmp64 + _k7 + _tmp59 * _tmp6 + _tmp6 * _tmp62
-    _tmp74 = _k8 * _tmp49 * _tmp67 * r + _k8 * _tmp54 * _tmp68 * r - _tmp70 - _tmp71 - _tmp73
-    _tmp75 = _tmp1*_tmp58
-    _tmp76 = math.sin(th2)
-    _tmp77 = _tmp21*_tmp76
-    _tmp78 = _tmp75*_tmp77
-    _tmp79 = math.sin(_tmp27)
-    _tmp80 = _tmp29*_tmp79
-    _tmp81 = _tmp75*_tmp80
-    _tmp82 = I2_xy*_tmp79
-    _tmp83 = I2_yz*_tmp28
-    _tmp84 = _tmp17*_tmp6
-    _tmp85 = _tmp5*_tmp82 + _tmp5*_tmp83 + _tmp80*_tmp84
-    _tmp86 = -_tmp81 + _tmp85
-    _tmp87 = I1_xy*_tmp76
-    _tmp88 = I1_yz*_tmp18
-    _tmp89 = _tmp5*_tmp87 + _tmp5*_tmp88 + _tmp77*_tmp84
-    _tmp90 = -_tmp78 + _tmp86 + _tmp89
-    _tmp92 = _tmp46*_tmp49*_tmp91 + _tmp53*_tmp54*_tmp91 - _tmp70 - _tmp71 + _tmp73
-    _tmp93 = _tmp81 + _tmp85
-    _tmp94 = -_tmp78 - _tmp89 - _tmp93
-    _tmp95 = -_tmp93
-    _tmp96 = math.cos(th3)
-    _tmp97 = _tmp63*_tmp96
-    _tmp98 = _tmp82 + _tmp83
-    _tmp99 = -_tmp87 - _tmp88 - _tmp98
-    _tmp100 = -_tmp98
-    _tmp102 = _tmp101 + _tmp97
-    _tmp103 = _tmp16*(-_tmp13*theta_r_dot - _tmp14*theta_l_dot)
-    _tmp104 = _tmp0*_tmp10*_tmp16 - _tmp103*_tmp3
-    _tmp105 = _tmp104*m0
-    _tmp106 = -_tmp15 + _tmp5*theta_r_dot + th1_dot
-    _tmp107 = _tmp106*_tmp76
-    _tmp108 = I1_xz*_tmp107
-    _tmp109 = I1_yz*th2_dot
-    _tmp110 = _tmp106*_tmp18
-    _tmp111 = I1_zz*_tmp110 + _tmp108 - _tmp109
-    _tmp112 = _k9 * th2_dot + _tmp106 * _tmp87 + _tmp106 * _tmp88
-    _tmp113 = math.sin(th3)
-    _tmp114 = _tmp107*_tmp113
-    _tmp115 = _tmp106*_tmp18*_tmp96 - _tmp114
-    _tmp116 = _tmp110*_tmp96*th2_dot - _tmp114*th2_dot + _tmp115*th3_dot
-    _tmp117 = _tmp107*_tmp96
-    _tmp118 = _tmp110*_tmp113
-    _tmp119 = _tmp117 + _tmp118
-    _tmp120 = -_tmp117*th2_dot - _tmp118*th2_dot - _tmp119*th3_dot
-    _tmp121 = -th2_dot - th3_dot
-    _tmp122 = I2_xz*_tmp119 + I2_yz*_tmp121 + I2_zz*_tmp115
-    _tmp123 = I2_xy*_tmp119 + I2_yy*_tmp121 + I2_yz*_tmp115
-    _tmp124 = I2_xx*_tmp116 + I2_xz*_tmp120 - _tmp115*_tmp123 + _tmp121*_tmp122
-    _tmp125 = I2_xx*_tmp119 + I2_xy*_tmp121 + I2_xz*_tmp115
-    _tmp126 = _tmp119*lc2
-    _tmp127 = _tmp107*th2_dot
-    _tmp128 = 2*_tmp127
-    _tmp129 = _tmp0*_tmp103 + _tmp10*_tmp16*_tmp3
-    _tmp130 = _tmp129*_tmp17
-    _tmp131 = _tmp104*_tmp58 - _tmp130
-    _tmp132 = _tmp120*lc2 + _tmp121*_tmp126 - _tmp128*l1 + _tmp131
-    _tmp133 = _tmp132*m2
-    _tmp134 = I2_xz*_tmp116 + I2_zz*_tmp120 + _tmp119*_tmp123 - _tmp121*_tmp125 + _tmp133*lc2
-    _tmp135 = I1_xz*_tmp110
-    _tmp136 = I1_xy*th2_dot
-    _tmp137 = I1_xx*_tmp107 + _tmp135 - _tmp136
-    _tmp138 = _tmp104*_tmp58 - _tmp128*lc1 - _tmp130
-    _tmp139 = _tmp18 * (_k10 * _tmp127 + _tmp107 * _tmp112 + _tmp113 * _tmp124 + _tmp132 * _tmp19 + _tmp134 * _tmp96 + _tmp135 * th2_dot + _tmp137 * th2_dot + _tmp138 * _tmp20) + _tmp76 * (I1_xx * _tmp106 * _tmp18 * th2_dot - _tmp108 * th2_dot - _tmp110 * _tmp112 - _tmp111 * th2_dot - _tmp113 * _tmp134 + _tmp124 * _tmp96)
-    _tmp140 = _tmp5*(-_tmp105*l + _tmp139)
-    _tmp141 = _tmp131*mt + _tmp133 + _tmp138*m1
-    _tmp142 = _tmp104*_tmp17 + _tmp129*_tmp58
-    _tmp143 = (_tmp106*_tmp106)
-    _tmp144 = _tmp143*_tmp18*_tmp76
-    _tmp145 = -_tmp142*_tmp76 + _tmp18*g
-    _tmp146 = _tmp144*lc1 + _tmp145
-    _tmp147 = _tmp144*l1 + _tmp145
-    _tmp148 = (th2_dot*th2_dot)
-    _tmp149 = _tmp143*(_tmp18*_tmp18)
-    _tmp150 = _tmp142*_tmp18 + _tmp76*g
-    _tmp151 = -_tmp148*l1 - _tmp149*l1 + _tmp150
-    _tmp152 = _tmp113*_tmp147 - (_tmp115*_tmp115)*lc2 - (_tmp121*_tmp121)*lc2 + _tmp151*_tmp96
-    _tmp153 = _tmp113*m2
-    _tmp154 = -_tmp113*_tmp151 + _tmp115*_tmp126 + _tmp147*_tmp96
-    _tmp155 = _tmp96*m2
-    _tmp156 = _tmp152*_tmp153 + _tmp154*_tmp155
-    _tmp157 = _tmp142*mt + _tmp18*(_tmp152*_tmp155 - _tmp153*_tmp154 + m1*(-_tmp148*lc1 - _tmp149*lc1 + _tmp150)) - _tmp76*(_tmp146*m1 + _tmp156)
-    _tmp158 = _tmp105 + _tmp141*_tmp58 + _tmp157*_tmp17
-    _tmp159 = -_tmp141*_tmp17 + _tmp157*_tmp58 + m0*(_tmp129 + (_tmp16*_tmp16)*l)
-    _tmp160 = _tmp0*_tmp158 + _tmp159*_tmp3
-    _tmp161 = _tmp0*_tmp159 - _tmp158*_tmp3
-    _tmp162 = I2_xy*_tmp116
-    _tmp163 = I2_yz*_tmp120
-    _tmp164 = _tmp115*_tmp125
-    _qdot_1_0 = _tmp13*theta_r_dot + _tmp14*theta_l_dot
-    _Mr_0_0 = _tmp26 + _tmp32 + _tmp66
-    _Mr_1_1 = -_tmp26 - _tmp32 + _tmp66
-    _Mr_2_2 = _tmp50 + _tmp55 + _tmp56 + _tmp57 + _tmp63*math.cos(_tmp47 + th3) + _tmp72 + _tmp97
-    _Mr_3_3 = _k11 + 2 * _tmp97
-    _Vr_0_0 = _tmp14*_tmp160 - _tmp140 + _tmp161*_tmp8
-    _Vr_1_0 = _tmp13*_tmp160 + _tmp140 + _tmp161*_tmp9
-    _Vr_3_0 = _tmp107*_tmp109 + _tmp107*_tmp111 - _tmp110*_tmp136 - _tmp110*_tmp137 + _tmp119*_tmp122 + _tmp146*_tmp20 + _tmp154*_tmp29 + _tmp156*l1 - _tmp162 - _tmp163 - _tmp164
-    _Vr_4_0 = _tmp119*_tmp122 + _tmp154*lc2*m2 - _tmp162 - _tmp163 - _tmp164
+    _tmp18 = math.sin(th2)
+    _tmp20 = math.cos(th2)
+    _tmp24 = (th2_dot*th2_dot)
+    _tmp30 = math.cos(th3)
+    _tmp31 = math.sin(th3)
+    _tmp49 = _tmp20*_tmp48
+    _tmp50 = _tmp17*_tmp49
+    _tmp53 = _tmp50*_tmp52
+    _tmp54 = th2 + th3
+    _tmp55 = math.cos(_tmp54)
+    _tmp57 = _tmp55*_tmp56
+    _tmp58 = _tmp17*_tmp57
+    _tmp59 = _tmp52*_tmp58
+    _tmp74 = 2*th2
+    _tmp75 = _tmp74 + 2*th3
+    _tmp76 = math.cos(_tmp75)
+    _tmp77 = _k1 * _tmp76
+    _tmp81 = math.cos(_tmp74)
+    _tmp82 = _k2 * _tmp81
+    _tmp83 = I1_xz*math.sin(_tmp74)
+    _tmp84 = I2_xz*math.sin(_tmp75)
+    _tmp85 = _tmp16*_tmp49
+    _tmp88 = _tmp16*_tmp57
+    _tmp90 = _tmp20*_tmp55*_tmp89
+    _tmp91 = _tmp78*_tmp83 + _tmp78*_tmp84 + _tmp85*_tmp87 + _tmp86*_tmp90 + _tmp87*_tmp88
+    _tmp92 = _k3 + _tmp77 * _tmp78 + _tmp78 * _tmp82 + _tmp91
+    _tmp95 = _k4 * _tmp76 * _tmp93 + _k4 * _tmp81 * _tmp94 + _k5 - _tmp91
+    _tmp96 = _tmp4*_tmp50
+    _tmp97 = _tmp4*_tmp58
+    _tmp99 = _tmp1 * _tmp83 + _tmp1 * _tmp84 + _k6 * _tmp90 + _k7 + _tmp7 * _tmp85 + _tmp7 * _tmp88
+    _tmp100 = _k8 * _tmp76 * _tmp93 * r + _k8 * _tmp81 * _tmp94 * r - _tmp96 - _tmp97 - _tmp99
+    _tmp101 = _tmp16*_tmp4
+    _tmp102 = _tmp18*_tmp48
+    _tmp103 = _tmp101*_tmp102
+    _tmp104 = math.sin(_tmp54)
+    _tmp105 = _tmp104*_tmp56
+    _tmp106 = _tmp101*_tmp105
+    _tmp107 = I2_xy*_tmp104
+    _tmp108 = I2_yz*_tmp55
+    _tmp109 = _tmp17*_tmp7
+    _tmp110 = _tmp1*_tmp107 + _tmp1*_tmp108 + _tmp105*_tmp109
+    _tmp111 = -_tmp106 + _tmp110
+    _tmp112 = I1_xy*_tmp18
+    _tmp113 = I1_yz*_tmp20
+    _tmp114 = _tmp1*_tmp112 + _tmp1*_tmp113 + _tmp102*_tmp109
+    _tmp115 = -_tmp103 + _tmp111 + _tmp114
+    _tmp117 = _k9 * _tmp76 + _k10 * _tmp81 - _tmp96 - _tmp97 + _tmp99
+    _tmp118 = _tmp106 + _tmp110
+    _tmp119 = -_tmp103 - _tmp114 - _tmp118
+    _tmp120 = -_tmp118
+    _tmp121 = _tmp30*_tmp89
+    _tmp122 = _tmp107 + _tmp108
+    _tmp123 = -_tmp112 - _tmp113 - _tmp122
+    _tmp124 = -_tmp122
+    _tmp126 = _tmp121 + _tmp125
+    _ne0 = _tmp2*(-_tmp10*theta_r_dot - _tmp9*theta_l_dot)
+    _ne1 = _tmp15*_tmp2
+    _ne2 = _tmp2
+    _ne3 = _ne0*_tmp6 + _ne1*_tmp3
+    _ne4 = -_ne0*_tmp3 + _ne1*_tmp6
+    _ne5 = m0*((_ne2*_ne2)*l + _ne3)
+    _ne6 = _ne4*m0
+    _ne9 = -_ne6*l
+    _ne10 = _ne2 + th1_dot
+    _tmp19 = _ne10*_tmp18
+    _tmp21 = _ne10*_tmp20
+    _ne11 = _ne3*_tmp16 + _ne4*_tmp17
+    _ne12 = -_ne3*_tmp17 + _ne4*_tmp16
+    _ne13 = _ne11*mt
+    _ne14 = _ne12*mt
+    _ne16 = _tmp19
+    _tmp25 = _ne16*lc1
+    _tmp29 = _ne16*l1
+    _ne17 = _tmp21
+    _tmp23 = (_ne17*_ne17)
+    _tmp26 = I1_xy*_ne16 - I1_yy*th2_dot + I1_yz*_ne17
+    _tmp27 = I1_xz*_ne16 - I1_yz*th2_dot + I1_zz*_ne17
+    _tmp28 = I1_xx*_ne16 - I1_xy*th2_dot + I1_xz*_ne17
+    _tmp32 = _ne16*_tmp30 + _ne17*_tmp31
+    _tmp33 = -_ne16*_tmp31 + _ne17*_tmp30
+    _ne18 = _tmp21*th2_dot
+    _ne19 = -_tmp19*th2_dot
+    _ne20 = _ne11*_tmp20 + _tmp18*g
+    _tmp22 = -_ne20
+    _ne21 = -_ne11*_tmp18 + _tmp20*g
+    _ne22 = m1*(-_tmp22 - _tmp23*lc1 - _tmp24*lc1)
+    _ne23 = m1*(_ne12 + _ne19*lc1 - _tmp25*th2_dot)
+    _ne24 = m1*(_ne17*_tmp25 + _ne21)
+    _ne25 = I1_xx*_ne18 + I1_xz*_ne19 - _ne17*_tmp26 - _tmp27*th2_dot
+    _ne26 = I1_xy*_ne18 + I1_yz*_ne19 - _ne16*_tmp27 + _ne17*_tmp28 - _ne24*lc1
+    _ne27 = I1_xz*_ne18 + I1_zz*_ne19 + _ne16*_tmp26 + _ne23*lc1 + _tmp28*th2_dot
+    _ne28 = -_tmp22 - _tmp23*l1 - _tmp24*l1
+    _ne29 = _ne12 + _ne19*l1 - _tmp29*th2_dot
+    _ne30 = _ne17*_tmp29 + _ne21
+    _ne31 = _tmp32
+    _tmp34 = _ne31*lc2
+    _ne32 = -th2_dot - th3_dot
+    _ne33 = _tmp33
+    _tmp35 = I2_xz*_ne31 + I2_yz*_ne32 + I2_zz*_ne33
+    _tmp36 = I2_xy*_ne31 + I2_yy*_ne32 + I2_yz*_ne33
+    _tmp37 = I2_xx*_ne31 + I2_xy*_ne32 + I2_xz*_ne33
+    _ne34 = _ne18*_tmp30 + _ne19*_tmp31 + _tmp33*th3_dot
+    _ne35 = -_ne18*_tmp31 + _ne19*_tmp30 - _tmp32*th3_dot
+    _ne36 = _ne28*_tmp30 + _ne30*_tmp31
+    _ne37 = -_ne28*_tmp31 + _ne30*_tmp30
+    _ne38 = m2*(-(_ne32*_ne32)*lc2 - (_ne33*_ne33)*lc2 + _ne36)
+    _ne39 = m2*(_ne29 + _ne32*_tmp34 + _ne35*lc2)
+    _ne40 = m2*(_ne33*_tmp34 + _ne37)
+    _tmp38 = _ne38*_tmp31 + _ne40*_tmp30
+    _ne41 = I2_xx*_ne34 + I2_xz*_ne35 + _ne32*_tmp35 - _ne33*_tmp36
+    _ne42 = I2_xy*_ne34 + I2_yz*_ne35 - _ne31*_tmp35 + _ne33*_tmp37 - _ne40*lc2
+    _ne43 = I2_xz*_ne34 + I2_zz*_ne35 + _ne31*_tmp36 - _ne32*_tmp37 + _ne39*lc2
+    _ne44 = _ne22 + _ne38*_tmp30 - _ne40*_tmp31
+    _ne45 = _ne23 + _ne39
+    _ne46 = _ne24 + _tmp38
+    _tmp39 = _ne44*_tmp20 - _ne46*_tmp18
+    _ne47 = _ne25 + _ne41*_tmp30 - _ne43*_tmp31
+    _ne48 = _ne26 + _ne42 - _tmp38*l1
+    _ne49 = _ne27 + _ne39*l1 + _ne41*_tmp31 + _ne43*_tmp30
+    _ne50 = _ne13 + _tmp39
+    _ne51 = _ne14 + _ne45
+    _tmp42 = _ne50*_tmp16 - _ne51*_tmp17
+    _tmp43 = _ne50*_tmp17 + _ne51*_tmp16
+    _ne55 = _ne47*_tmp18 + _ne49*_tmp20
+    _ne56 = _ne5 + _tmp42
+    _ne57 = _ne6 + _tmp43
+    _tmp45 = _ne56*_tmp6 - _ne57*_tmp3
+    _tmp46 = _ne56*_tmp3 + _ne57*_tmp6
+    _ne61 = _ne55 + _ne9
+    _tmp127 = _ne61*_tmp1
+    _ne62 = _tmp45
+    _ne63 = _tmp46
+    _qdot_1_0 = _tmp10*theta_r_dot + _tmp9*theta_l_dot
+    _Mr_0_0 = _tmp53 + _tmp59 + _tmp92
+    _Mr_1_1 = -_tmp53 - _tmp59 + _tmp92
+    _Mr_2_2 = _tmp121 + _tmp77 + _tmp82 + _tmp83 + _tmp84 + _tmp89*math.cos(_tmp74 + th3) + _tmp98
+    _Mr_3_3 = I1_yy + 2*_tmp121 + _tmp125 + _tmp79
+    _Vr_0_0 = _ne62*_tmp13 + _ne63*_tmp9 - _tmp127
+    _Vr_1_0 = _ne62*_tmp14 + _ne63*_tmp10 + _tmp127
+    _Vr_3_0 = -_ne48
+    _Vr_4_0 = -_ne42
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
-    _rhs_2_0 = _tau[2] - _tmp139
+    _rhs_2_0 = _tau[2] - _ne55
     _rhs_3_0 = _tau[3] - _Vr_3_0
     _rhs_4_0 = _tau[4] - _Vr_4_0
     _id0 = 1/_Mr_0_0
-    _l1_0 = _tmp69*_id0
-    _l2_0 = _tmp74*_id0
-    _l3_0 = _tmp90*_id0
-    _l4_0 = _tmp86*_id0
-    _d1 = _Mr_1_1 - _l1_0*_tmp69
+    _l1_0 = _tmp95*_id0
+    _l2_0 = _tmp100*_id0
+    _l3_0 = _tmp115*_id0
+    _l4_0 = _tmp111*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp95
     _id1 = 1/_d1
-    _w2_1 = _tmp92 - _l2_0*_tmp69
+    _w2_1 = _tmp117 - _l2_0*_tmp95
     _l2_1 = _w2_1*_id1
-    _w3_1 = _tmp94 - _l3_0*_tmp69
+    _w3_1 = _tmp119 - _l3_0*_tmp95
     _l3_1 = _w3_1*_id1
-    _w4_1 = _tmp95 - _l4_0*_tmp69
+    _w4_1 = _tmp120 - _l4_0*_tmp95
     _l4_1 = _w4_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_tmp74 - _l2_1*_w2_1
+    _d2 = _Mr_2_2 - _l2_0*_tmp100 - _l2_1*_w2_1
     _id2 = 1/_d2
-    _w3_2 = _tmp99 - _l3_0*_tmp74 - _l3_1*_w2_1
+    _w3_2 = _tmp123 - _l3_0*_tmp100 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _w4_2 = _tmp100 - _l4_0*_tmp74 - _l4_1*_w2_1
+    _w4_2 = _tmp124 - _l4_0*_tmp100 - _l4_1*_w2_1
     _l4_2 = _w4_2*_id2
-    _d3 = _Mr_3_3 - _l3_0*_tmp90 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _d3 = _Mr_3_3 - _l3_0*_tmp115 - _l3_1*_w3_1 - _l3_2*_w3_2
     _id3 = 1/_d3
-    _w4_3 = _tmp102 - _l4_0*_tmp90 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _w4_3 = _tmp126 - _l4_0*_tmp115 - _l4_1*_w3_1 - _l4_2*_w3_2
     _l4_3 = _w4_3*_id3
-    _d4 = _tmp101 - _l4_0*_tmp86 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _d4 = _tmp125 - _l4_0*_tmp111 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
     _id4 = 1/_d4
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
@@ -1663,7 +1733,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _etad_2_0 = _z2_0 - _l3_2*_etad_3_0 - _l4_2*_z4_0
     _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_etad_3_0 - _l4_1*_z4_0
     _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_etad_3_0 - _l4_0*_z4_0
-    return [_tmp10, _qdot_1_0, _tmp16, th1_dot, th2_dot, th3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _z4_0]
+    return [_tmp15, _qdot_1_0, _tmp2, th1_dot, th2_dot, th3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _z4_0]
 
 
 def _forward_dynamics_rows(_q, _eta, _tau, _p):
@@ -1671,209 +1741,224 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _, _, phi, th1, th2, th3, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
-    _tmp0 = np.cos(phi)
-    _tmp1 = (1/2)*r
-    _tmp2 = _tmp0*_tmp1
+    _tmp0 = 1/b
+    _tmp1 = _tmp0*r
+    _tmp2 = _tmp0*r*theta_r_dot - _tmp1*theta_l_dot
     _tmp3 = np.sin(phi)
-    _tmp4 = 1/b
-    _tmp5 = _tmp4*r
-    _tmp6 = _tmp5*l
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp2 + _tmp7
-    _tmp9 = _tmp2 - _tmp7
-    _tmp10 = _tmp8*theta_l_dot + _tmp9*theta_r_dot
-    _tmp11 = _tmp1*_tmp3
-    _tmp12 = _tmp0*_tmp6
+    _tmp4 = (1/2)*r
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = np.cos(phi)
+    _tmp7 = _tmp1*l
+    _tmp8 = _tmp6*_tmp7
+    _tmp9 = _tmp5 - _tmp8
+    _tmp10 = _tmp5 + _tmp8
+    _tmp11 = _tmp4*_tmp6
+    _tmp12 = _tmp3*_tmp7
     _tmp13 = _tmp11 + _tmp12
     _tmp14 = _tmp11 - _tmp12
-    _tmp15 = _tmp5*theta_l_dot
-    _tmp16 = -_tmp15 + _tmp4*r*theta_r_dot
+    _tmp15 = _tmp13*theta_l_dot + _tmp14*theta_r_dot
+    _tmp16 = np.cos(th1)
     _tmp17 = np.sin(th1)
-    _tmp18 = np.cos(th2)
-    _tmp19 = l1*m2
-    _tmp20 = lc1*m1
-    _tmp21 = _tmp19 + _tmp20
-    _tmp22 = _tmp18*_tmp21
-    _tmp23 = _tmp17*_tmp22
-    _tmp24 = r**2
-    _tmp25 = _tmp24*_tmp4
-    _tmp26 = _tmp23*_tmp25
-    _tmp27 = th2 + th3
-    _tmp28 = np.cos(_tmp27)
-    _tmp29 = lc2*m2
-    _tmp30 = _tmp28*_tmp29
-    _tmp31 = _tmp17*_tmp30
-    _tmp32 = _tmp25*_tmp31
-    _tmp33 = 1/b**2
-    _tmp34 = (1/2)*I1_xx
-    _tmp35 = (1/2)*I1_zz
-    _tmp36 = (1/2)*I2_xx
-    _tmp37 = (1/2)*I2_zz
-    _tmp38 = _tmp33*l**2
-    _tmp39 = lc1**2*m1
-    _tmp40 = (1/2)*_tmp39
-    _tmp41 = l1**2*m2
-    _tmp42 = (1/2)*_tmp41
-    _tmp43 = lc2**2*m2
-    _tmp44 = (1/2)*_tmp43
-    _tmp45 = I0_zz*_tmp33 + It_zz*_tmp33 + _tmp33*_tmp34 + _tmp33*_tmp35 + _tmp33*_tmp36 + _tmp33*_tmp37 + _tmp33*_tmp40 + _tmp33*_tmp42 + _tmp33*_tmp44 + _tmp38*m1 + _tmp38*m2 + _tmp38*mt
-    _tmp46 = -I2_xx + I2_zz + _tmp43
-    _tmp47 = 2*th2
-    _tmp48 = _tmp47 + 2*th3
-    _tmp49 = np.cos(_tmp48)
-    _tmp50 = (1/2)*_tmp46*_tmp49
-    _tmp51 = _tmp24*_tmp33
-    _tmp52 = _tmp39 + _tmp41
-    _tmp53 = -I1_xx + I1_zz + _tmp52
-    _tmp54 = np.cos(_tmp47)
-    _tmp55 = (1/2)*_tmp53*_tmp54
-    _tmp56 = I1_xz*np.sin(_tmp47)
-    _tmp57 = I2_xz*np.sin(_tmp48)
-    _tmp58 = np.cos(th1)
-    _tmp59 = _tmp22*_tmp58
-    _tmp60 = 2*_tmp51
-    _tmp61 = _tmp60*l
-    _tmp62 = _tmp30*_tmp58
-    _tmp63 = _tmp19*lc2
-    _tmp64 = _tmp18*_tmp28*_tmp63
-    _tmp65 = _tmp51*_tmp56 + _tmp51*_tmp57 + _tmp59*_tmp61 + _tmp60*_tmp64 + _tmp61*_tmp62
-    _tmp66 = _tmp24*(_tmp45 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) + _tmp50*_tmp51 + _tmp51*_tmp55 + _tmp65
-    _tmp67 = -_tmp46
-    _tmp68 = -_tmp53
-    _tmp69 = (1/2)*_tmp24*_tmp33*_tmp49*_tmp67 + (1/2)*_tmp24*_tmp33*_tmp54*_tmp68 + _tmp24*(-_tmp45 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) - _tmp65
-    _tmp70 = _tmp1*_tmp23
-    _tmp71 = _tmp1*_tmp31
-    _tmp72 = It_zz + _tmp34 + _tmp35 + _tmp36 + _tmp37 + _tmp40 + _tmp42 + _tmp44
-    _tmp73 = _tmp5*_tmp56 + _tmp5*_tmp57 + 2*_tmp5*_tmp64 + _tmp5*_tmp72 + _tmp59*_tmp6 + _tmp6*_tmp62
-    _tmp74 = (1/2)*_tmp4*_tmp49*_tmp67*r + (1/2)*_tmp4*_tmp54*_tmp68*r - _tmp70 - _tmp71 - _tmp73
-    _tmp75 = _tmp1*_tmp58
-    _tmp76 = np.sin(th2)
-    _tmp77 = _tmp21*_tmp76
-    _tmp78 = _tmp75*_tmp77
-    _tmp79 = np.sin(_tmp27)
-    _tmp80 = _tmp29*_tmp79
-    _tmp81 = _tmp75*_tmp80
-    _tmp82 = I2_xy*_tmp79
-    _tmp83 = I2_yz*_tmp28
-    _tmp84 = _tmp17*_tmp6
-    _tmp85 = _tmp5*_tmp82 + _tmp5*_tmp83 + _tmp80*_tmp84
-    _tmp86 = -_tmp81 + _tmp85
-    _tmp87 = I1_xy*_tmp76
-    _tmp88 = I1_yz*_tmp18
-    _tmp89 = _tmp5*_tmp87 + _tmp5*_tmp88 + _tmp77*_tmp84
-    _tmp90 = -_tmp78 + _tmp86 + _tmp89
-    _tmp91 = _tmp1*_tmp4
-    _tmp92 = _tmp46*_tmp49*_tmp91 + _tmp53*_tmp54*_tmp91 - _tmp70 - _tmp71 + _tmp73
-    _tmp93 = _tmp81 + _tmp85
-    _tmp94 = -_tmp78 - _tmp89 - _tmp93
-    _tmp95 = -_tmp93
-    _tmp96 = np.cos(th3)
-    _tmp97 = _tmp63*_tmp96
-    _tmp98 = _tmp82 + _tmp83
-    _tmp99 = -_tmp87 - _tmp88 - _tmp98
-    _tmp100 = -_tmp98
-    _tmp101 = I2_yy + _tmp43
-    _tmp102 = _tmp101 + _tmp97
-    _tmp103 = _tmp16*(-_tmp13*theta_r_dot - _tmp14*theta_l_dot)
-    _tmp104 = _tmp0*_tmp10*_tmp16 - _tmp103*_tmp3
-    _tmp105 = _tmp104*m0
-    _tmp106 = -_tmp15 + _tmp5*theta_r_dot + th1_dot
-    _tmp107 = _tmp106*_tmp76
-    _tmp108 = I1_xz*_tmp107
-    _tmp109 = I1_yz*th2_dot
-    _tmp110 = _tmp106*_tmp18
-    _tmp111 = I1_zz*_tmp110 + _tmp108 - _tmp109
-    _tmp112 = -I1_yy*th2_dot + _tmp106*_tmp87 + _tmp106*_tmp88
-    _tmp113 = np.sin(th3)
-    _tmp114 = _tmp107*_tmp113
-    _tmp115 = _tmp106*_tmp18*_tmp96 - _tmp114
-    _tmp116 = _tmp110*_tmp96*th2_dot - _tmp114*th2_dot + _tmp115*th3_dot
-    _tmp117 = _tmp107*_tmp96
-    _tmp118 = _tmp110*_tmp113
-    _tmp119 = _tmp117 + _tmp118
-    _tmp120 = -_tmp117*th2_dot - _tmp118*th2_dot - _tmp119*th3_dot
-    _tmp121 = -th2_dot - th3_dot
-    _tmp122 = I2_xz*_tmp119 + I2_yz*_tmp121 + I2_zz*_tmp115
-    _tmp123 = I2_xy*_tmp119 + I2_yy*_tmp121 + I2_yz*_tmp115
-    _tmp124 = I2_xx*_tmp116 + I2_xz*_tmp120 - _tmp115*_tmp123 + _tmp121*_tmp122
-    _tmp125 = I2_xx*_tmp119 + I2_xy*_tmp121 + I2_xz*_tmp115
-    _tmp126 = _tmp119*lc2
-    _tmp127 = _tmp107*th2_dot
-    _tmp128 = 2*_tmp127
-    _tmp129 = _tmp0*_tmp103 + _tmp10*_tmp16*_tmp3
-    _tmp130 = _tmp129*_tmp17
-    _tmp131 = _tmp104*_tmp58 - _tmp130
-    _tmp132 = _tmp120*lc2 + _tmp121*_tmp126 - _tmp128*l1 + _tmp131
-    _tmp133 = _tmp132*m2
-    _tmp134 = I2_xz*_tmp116 + I2_zz*_tmp120 + _tmp119*_tmp123 - _tmp121*_tmp125 + _tmp133*lc2
-    _tmp135 = I1_xz*_tmp110
-    _tmp136 = I1_xy*th2_dot
-    _tmp137 = I1_xx*_tmp107 + _tmp135 - _tmp136
-    _tmp138 = _tmp104*_tmp58 - _tmp128*lc1 - _tmp130
-    _tmp139 = _tmp18*(-I1_zz*_tmp127 + _tmp107*_tmp112 + _tmp113*_tmp124 + _tmp132*_tmp19 + _tmp134*_tmp96 + _tmp135*th2_dot + _tmp137*th2_dot + _tmp138*_tmp20) + _tmp76*(I1_xx*_tmp106*_tmp18*th2_dot - _tmp108*th2_dot - _tmp110*_tmp112 - _tmp111*th2_dot - _tmp113*_tmp134 + _tmp124*_tmp96)
-    _tmp140 = _tmp5*(-_tmp105*l + _tmp139)
-    _tmp141 = _tmp131*mt + _tmp133 + _tmp138*m1
-    _tmp142 = _tmp104*_tmp17 + _tmp129*_tmp58
-    _tmp143 = _tmp106**2
-    _tmp144 = _tmp143*_tmp18*_tmp76
-    _tmp145 = -_tmp142*_tmp76 + _tmp18*g
-    _tmp146 = _tmp144*lc1 + _tmp145
-    _tmp147 = _tmp144*l1 + _tmp145
-    _tmp148 = th2_dot**2
-    _tmp149 = _tmp143*_tmp18**2
-    _tmp150 = _tmp142*_tmp18 + _tmp76*g
-    _tmp151 = -_tmp148*l1 - _tmp149*l1 + _tmp150
-    _tmp152 = _tmp113*_tmp147 - _tmp115**2*lc2 - _tmp121**2*lc2 + _tmp151*_tmp96
-    _tmp153 = _tmp113*m2
-    _tmp154 = -_tmp113*_tmp151 + _tmp115*_tmp126 + _tmp147*_tmp96
-    _tmp155 = _tmp96*m2
-    _tmp156 = _tmp152*_tmp153 + _tmp154*_tmp155
-    _tmp157 = _tmp142*mt + _tmp18*(_tmp152*_tmp155 - _tmp153*_tmp154 + m1*(-_tmp148*lc1 - _tmp149*lc1 + _tmp150)) - _tmp76*(_tmp146*m1 + _tmp156)
-    _tmp158 = _tmp105 + _tmp141*_tmp58 + _tmp157*_tmp17
-    _tmp159 = -_tmp141*_tmp17 + _tmp157*_tmp58 + m0*(_tmp129 + _tmp16**2*l)
-    _tmp160 = _tmp0*_tmp158 + _tmp159*_tmp3
-    _tmp161 = _tmp0*_tmp159 - _tmp158*_tmp3
-    _tmp162 = I2_xy*_tmp116
-    _tmp163 = I2_yz*_tmp120
-    _tmp164 = _tmp115*_tmp125
-    _qdot_1_0 = _tmp13*theta_r_dot + _tmp14*theta_l_dot
-    _Mr_0_0 = _tmp26 + _tmp32 + _tmp66
-    _Mr_1_1 = -_tmp26 - _tmp32 + _tmp66
-    _Mr_2_2 = _tmp50 + _tmp55 + _tmp56 + _tmp57 + _tmp63*np.cos(_tmp47 + th3) + _tmp72 + _tmp97
-    _Mr_3_3 = I1_yy + _tmp101 + _tmp52 + 2*_tmp97
-    _Vr_0_0 = _tmp14*_tmp160 - _tmp140 + _tmp161*_tmp8
-    _Vr_1_0 = _tmp13*_tmp160 + _tmp140 + _tmp161*_tmp9
-    _Vr_3_0 = _tmp107*_tmp109 + _tmp107*_tmp111 - _tmp110*_tmp136 - _tmp110*_tmp137 + _tmp119*_tmp122 + _tmp146*_tmp20 + _tmp154*_tmp29 + _tmp156*l1 - _tmp162 - _tmp163 - _tmp164
-    _Vr_4_0 = _tmp119*_tmp122 + _tmp154*lc2*m2 - _tmp162 - _tmp163 - _tmp164
+    _tmp18 = np.sin(th2)
+    _tmp20 = np.cos(th2)
+    _tmp24 = th2_dot**2
+    _tmp30 = np.cos(th3)
+    _tmp31 = np.sin(th3)
+    _tmp47 = l1*m2
+    _tmp48 = _tmp47 + lc1*m1
+    _tmp49 = _tmp20*_tmp48
+    _tmp50 = _tmp17*_tmp49
+    _tmp51 = r**2
+    _tmp52 = _tmp0*_tmp51
+    _tmp53 = _tmp50*_tmp52
+    _tmp54 = th2 + th3
+    _tmp55 = np.cos(_tmp54)
+    _tmp56 = lc2*m2
+    _tmp57 = _tmp55*_tmp56
+    _tmp58 = _tmp17*_tmp57
+    _tmp59 = _tmp52*_tmp58
+    _tmp60 = 1/b**2
+    _tmp61 = (1/2)*I1_xx
+    _tmp62 = (1/2)*I1_zz
+    _tmp63 = (1/2)*I2_xx
+    _tmp64 = (1/2)*I2_zz
+    _tmp65 = _tmp60*l**2
+    _tmp66 = lc1**2*m1
+    _tmp67 = (1/2)*_tmp66
+    _tmp68 = l1**2*m2
+    _tmp69 = (1/2)*_tmp68
+    _tmp70 = lc2**2*m2
+    _tmp71 = (1/2)*_tmp70
+    _tmp72 = I0_zz*_tmp60 + It_zz*_tmp60 + _tmp60*_tmp61 + _tmp60*_tmp62 + _tmp60*_tmp63 + _tmp60*_tmp64 + _tmp60*_tmp67 + _tmp60*_tmp69 + _tmp60*_tmp71 + _tmp65*m1 + _tmp65*m2 + _tmp65*mt
+    _tmp73 = -I2_xx + I2_zz + _tmp70
+    _tmp74 = 2*th2
+    _tmp75 = _tmp74 + 2*th3
+    _tmp76 = np.cos(_tmp75)
+    _tmp77 = (1/2)*_tmp73*_tmp76
+    _tmp78 = _tmp51*_tmp60
+    _tmp79 = _tmp66 + _tmp68
+    _tmp80 = -I1_xx + I1_zz + _tmp79
+    _tmp81 = np.cos(_tmp74)
+    _tmp82 = (1/2)*_tmp80*_tmp81
+    _tmp83 = I1_xz*np.sin(_tmp74)
+    _tmp84 = I2_xz*np.sin(_tmp75)
+    _tmp85 = _tmp16*_tmp49
+    _tmp86 = 2*_tmp78
+    _tmp87 = _tmp86*l
+    _tmp88 = _tmp16*_tmp57
+    _tmp89 = _tmp47*lc2
+    _tmp90 = _tmp20*_tmp55*_tmp89
+    _tmp91 = _tmp78*_tmp83 + _tmp78*_tmp84 + _tmp85*_tmp87 + _tmp86*_tmp90 + _tmp87*_tmp88
+    _tmp92 = _tmp51*(_tmp72 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) + _tmp77*_tmp78 + _tmp78*_tmp82 + _tmp91
+    _tmp93 = -_tmp73
+    _tmp94 = -_tmp80
+    _tmp95 = (1/2)*_tmp51*_tmp60*_tmp76*_tmp93 + (1/2)*_tmp51*_tmp60*_tmp81*_tmp94 + _tmp51*(-_tmp72 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) - _tmp91
+    _tmp96 = _tmp4*_tmp50
+    _tmp97 = _tmp4*_tmp58
+    _tmp98 = It_zz + _tmp61 + _tmp62 + _tmp63 + _tmp64 + _tmp67 + _tmp69 + _tmp71
+    _tmp99 = _tmp1*_tmp83 + _tmp1*_tmp84 + 2*_tmp1*_tmp90 + _tmp1*_tmp98 + _tmp7*_tmp85 + _tmp7*_tmp88
+    _tmp100 = (1/2)*_tmp0*_tmp76*_tmp93*r + (1/2)*_tmp0*_tmp81*_tmp94*r - _tmp96 - _tmp97 - _tmp99
+    _tmp101 = _tmp16*_tmp4
+    _tmp102 = _tmp18*_tmp48
+    _tmp103 = _tmp101*_tmp102
+    _tmp104 = np.sin(_tmp54)
+    _tmp105 = _tmp104*_tmp56
+    _tmp106 = _tmp101*_tmp105
+    _tmp107 = I2_xy*_tmp104
+    _tmp108 = I2_yz*_tmp55
+    _tmp109 = _tmp17*_tmp7
+    _tmp110 = _tmp1*_tmp107 + _tmp1*_tmp108 + _tmp105*_tmp109
+    _tmp111 = -_tmp106 + _tmp110
+    _tmp112 = I1_xy*_tmp18
+    _tmp113 = I1_yz*_tmp20
+    _tmp114 = _tmp1*_tmp112 + _tmp1*_tmp113 + _tmp102*_tmp109
+    _tmp115 = -_tmp103 + _tmp111 + _tmp114
+    _tmp116 = _tmp0*_tmp4
+    _tmp117 = _tmp116*_tmp73*_tmp76 + _tmp116*_tmp80*_tmp81 - _tmp96 - _tmp97 + _tmp99
+    _tmp118 = _tmp106 + _tmp110
+    _tmp119 = -_tmp103 - _tmp114 - _tmp118
+    _tmp120 = -_tmp118
+    _tmp121 = _tmp30*_tmp89
+    _tmp122 = _tmp107 + _tmp108
+    _tmp123 = -_tmp112 - _tmp113 - _tmp122
+    _tmp124 = -_tmp122
+    _tmp125 = I2_yy + _tmp70
+    _tmp126 = _tmp121 + _tmp125
+    _ne0 = _tmp2*(-_tmp10*theta_r_dot - _tmp9*theta_l_dot)
+    _ne1 = _tmp15*_tmp2
+    _ne2 = _tmp2
+    _ne3 = _ne0*_tmp6 + _ne1*_tmp3
+    _ne4 = -_ne0*_tmp3 + _ne1*_tmp6
+    _ne5 = m0*(_ne2**2*l + _ne3)
+    _ne6 = _ne4*m0
+    _ne9 = -_ne6*l
+    _ne10 = _ne2 + th1_dot
+    _tmp19 = _ne10*_tmp18
+    _tmp21 = _ne10*_tmp20
+    _ne11 = _ne3*_tmp16 + _ne4*_tmp17
+    _ne12 = -_ne3*_tmp17 + _ne4*_tmp16
+    _ne13 = _ne11*mt
+    _ne14 = _ne12*mt
+    _ne16 = _tmp19
+    _tmp25 = _ne16*lc1
+    _tmp29 = _ne16*l1
+    _ne17 = _tmp21
+    _tmp23 = _ne17**2
+    _tmp26 = I1_xy*_ne16 - I1_yy*th2_dot + I1_yz*_ne17
+    _tmp27 = I1_xz*_ne16 - I1_yz*th2_dot + I1_zz*_ne17
+    _tmp28 = I1_xx*_ne16 - I1_xy*th2_dot + I1_xz*_ne17
+    _tmp32 = _ne16*_tmp30 + _ne17*_tmp31
+    _tmp33 = -_ne16*_tmp31 + _ne17*_tmp30
+    _ne18 = _tmp21*th2_dot
+    _ne19 = -_tmp19*th2_dot
+    _ne20 = _ne11*_tmp20 + _tmp18*g
+    _tmp22 = -_ne20
+    _ne21 = -_ne11*_tmp18 + _tmp20*g
+    _ne22 = m1*(-_tmp22 - _tmp23*lc1 - _tmp24*lc1)
+    _ne23 = m1*(_ne12 + _ne19*lc1 - _tmp25*th2_dot)
+    _ne24 = m1*(_ne17*_tmp25 + _ne21)
+    _ne25 = I1_xx*_ne18 + I1_xz*_ne19 - _ne17*_tmp26 - _tmp27*th2_dot
+    _ne26 = I1_xy*_ne18 + I1_yz*_ne19 - _ne16*_tmp27 + _ne17*_tmp28 - _ne24*lc1
+    _ne27 = I1_xz*_ne18 + I1_zz*_ne19 + _ne16*_tmp26 + _ne23*lc1 + _tmp28*th2_dot
+    _ne28 = -_tmp22 - _tmp23*l1 - _tmp24*l1
+    _ne29 = _ne12 + _ne19*l1 - _tmp29*th2_dot
+    _ne30 = _ne17*_tmp29 + _ne21
+    _ne31 = _tmp32
+    _tmp34 = _ne31*lc2
+    _ne32 = -th2_dot - th3_dot
+    _ne33 = _tmp33
+    _tmp35 = I2_xz*_ne31 + I2_yz*_ne32 + I2_zz*_ne33
+    _tmp36 = I2_xy*_ne31 + I2_yy*_ne32 + I2_yz*_ne33
+    _tmp37 = I2_xx*_ne31 + I2_xy*_ne32 + I2_xz*_ne33
+    _ne34 = _ne18*_tmp30 + _ne19*_tmp31 + _tmp33*th3_dot
+    _ne35 = -_ne18*_tmp31 + _ne19*_tmp30 - _tmp32*th3_dot
+    _ne36 = _ne28*_tmp30 + _ne30*_tmp31
+    _ne37 = -_ne28*_tmp31 + _ne30*_tmp30
+    _ne38 = m2*(-_ne32**2*lc2 - _ne33**2*lc2 + _ne36)
+    _ne39 = m2*(_ne29 + _ne32*_tmp34 + _ne35*lc2)
+    _ne40 = m2*(_ne33*_tmp34 + _ne37)
+    _tmp38 = _ne38*_tmp31 + _ne40*_tmp30
+    _ne41 = I2_xx*_ne34 + I2_xz*_ne35 + _ne32*_tmp35 - _ne33*_tmp36
+    _ne42 = I2_xy*_ne34 + I2_yz*_ne35 - _ne31*_tmp35 + _ne33*_tmp37 - _ne40*lc2
+    _ne43 = I2_xz*_ne34 + I2_zz*_ne35 + _ne31*_tmp36 - _ne32*_tmp37 + _ne39*lc2
+    _ne44 = _ne22 + _ne38*_tmp30 - _ne40*_tmp31
+    _ne45 = _ne23 + _ne39
+    _ne46 = _ne24 + _tmp38
+    _tmp39 = _ne44*_tmp20 - _ne46*_tmp18
+    _ne47 = _ne25 + _ne41*_tmp30 - _ne43*_tmp31
+    _ne48 = _ne26 + _ne42 - _tmp38*l1
+    _ne49 = _ne27 + _ne39*l1 + _ne41*_tmp31 + _ne43*_tmp30
+    _ne50 = _ne13 + _tmp39
+    _ne51 = _ne14 + _ne45
+    _tmp42 = _ne50*_tmp16 - _ne51*_tmp17
+    _tmp43 = _ne50*_tmp17 + _ne51*_tmp16
+    _ne55 = _ne47*_tmp18 + _ne49*_tmp20
+    _ne56 = _ne5 + _tmp42
+    _ne57 = _ne6 + _tmp43
+    _tmp45 = _ne56*_tmp6 - _ne57*_tmp3
+    _tmp46 = _ne56*_tmp3 + _ne57*_tmp6
+    _ne61 = _ne55 + _ne9
+    _tmp127 = _ne61*_tmp1
+    _ne62 = _tmp45
+    _ne63 = _tmp46
+    _qdot_1_0 = _tmp10*theta_r_dot + _tmp9*theta_l_dot
+    _Mr_0_0 = _tmp53 + _tmp59 + _tmp92
+    _Mr_1_1 = -_tmp53 - _tmp59 + _tmp92
+    _Mr_2_2 = _tmp121 + _tmp77 + _tmp82 + _tmp83 + _tmp84 + _tmp89*np.cos(_tmp74 + th3) + _tmp98
+    _Mr_3_3 = I1_yy + 2*_tmp121 + _tmp125 + _tmp79
+    _Vr_0_0 = _ne62*_tmp13 + _ne63*_tmp9 - _tmp127
+    _Vr_1_0 = _ne62*_tmp14 + _ne63*_tmp10 + _tmp127
+    _Vr_3_0 = -_ne48
+    _Vr_4_0 = -_ne42
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
-    _rhs_2_0 = _tau[2] - _tmp139
+    _rhs_2_0 = _tau[2] - _ne55
     _rhs_3_0 = _tau[3] - _Vr_3_0
     _rhs_4_0 = _tau[4] - _Vr_4_0
     _id0 = 1/_Mr_0_0
-    _l1_0 = _tmp69*_id0
-    _l2_0 = _tmp74*_id0
-    _l3_0 = _tmp90*_id0
-    _l4_0 = _tmp86*_id0
-    _d1 = _Mr_1_1 - _l1_0*_tmp69
+    _l1_0 = _tmp95*_id0
+    _l2_0 = _tmp100*_id0
+    _l3_0 = _tmp115*_id0
+    _l4_0 = _tmp111*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp95
     _id1 = 1/_d1
-    _w2_1 = _tmp92 - _l2_0*_tmp69
+    _w2_1 = _tmp117 - _l2_0*_tmp95
     _l2_1 = _w2_1*_id1
-    _w3_1 = _tmp94 - _l3_0*_tmp69
+    _w3_1 = _tmp119 - _l3_0*_tmp95
     _l3_1 = _w3_1*_id1
-    _w4_1 = _tmp95 - _l4_0*_tmp69
+    _w4_1 = _tmp120 - _l4_0*_tmp95
     _l4_1 = _w4_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_tmp74 - _l2_1*_w2_1
+    _d2 = _Mr_2_2 - _l2_0*_tmp100 - _l2_1*_w2_1
     _id2 = 1/_d2
-    _w3_2 = _tmp99 - _l3_0*_tmp74 - _l3_1*_w2_1
+    _w3_2 = _tmp123 - _l3_0*_tmp100 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _w4_2 = _tmp100 - _l4_0*_tmp74 - _l4_1*_w2_1
+    _w4_2 = _tmp124 - _l4_0*_tmp100 - _l4_1*_w2_1
     _l4_2 = _w4_2*_id2
-    _d3 = _Mr_3_3 - _l3_0*_tmp90 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _d3 = _Mr_3_3 - _l3_0*_tmp115 - _l3_1*_w3_1 - _l3_2*_w3_2
     _id3 = 1/_d3
-    _w4_3 = _tmp102 - _l4_0*_tmp90 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _w4_3 = _tmp126 - _l4_0*_tmp115 - _l4_1*_w3_1 - _l4_2*_w3_2
     _l4_3 = _w4_3*_id3
-    _d4 = _tmp101 - _l4_0*_tmp86 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _d4 = _tmp125 - _l4_0*_tmp111 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
     _id4 = 1/_d4
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
@@ -1888,13 +1973,13 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _etad_2_0 = _z2_0 - _l3_2*_etad_3_0 - _l4_2*_z4_0
     _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_etad_3_0 - _l4_1*_z4_0
     _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_etad_3_0 - _l4_0*_z4_0
-    return [_tmp10, _qdot_1_0, _tmp16, th1_dot, th2_dot, th3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _z4_0]
+    return [_tmp15, _qdot_1_0, _tmp2, th1_dot, th2_dot, th3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _z4_0]
 
 
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
-    Returns shape (..., 11). Operations after CSE: 504.
+    Returns shape (..., 11). Operations after CSE: 496.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = _asarray(q, _float)
@@ -1903,10 +1988,18 @@ def forward_dynamics(q, eta, tau, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (11,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (11,))
 
@@ -1968,8 +2061,8 @@ def _linearizing_torque_constants(_p):
     return (_tmp2, _tmp3, _tmp6, _tmp7, _tmp8, _tmp12, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k0, _tmp34, _tmp35, _tmp36, _k1, _tmp45, _tmp46, _tmp48, _k2, _tmp52, _tmp53, _k3, _k4, _tmp55, _tmp58, _tmp59, _tmp60, _k5, _tmp89, _tmp91, _tmp93, _k6, _k7, _k8, _tmp138, _tmp140, _tmp162, _tmp190, _tmp191, _tmp193, _k9,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -1978,8 +2071,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _tmp2, _tmp3, _tmp6, _tmp7, _tmp8, _tmp12, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k0, _tmp34, _tmp35, _tmp36, _k1, _tmp45, _tmp46, _tmp48, _k2, _tmp52, _tmp53, _k3, _k4, _tmp55, _tmp58, _tmp59, _tmp60, _k5, _tmp89, _tmp91, _tmp93, _k6, _k7, _k8, _tmp138, _tmp140, _tmp162, _tmp190, _tmp191, _tmp193, _k9, = _c[1]
     _tmp0 = math.sin(th1)
     _tmp1 = math.cos(th2)
@@ -2393,10 +2486,18 @@ def linearizing_torque(q, eta, u, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (5,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (5,))
 
@@ -2410,8 +2511,8 @@ def _potential_energy_constants(_p):
     return (_k0, _k1, _k2,)
 
 
-#: (p, _potential_energy_constants(p)) of the latest parameter vector.
-_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _potential_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _potential_energy_single(_q, _p):
@@ -2419,8 +2520,8 @@ def _potential_energy_single(_q, _p):
     _, _, _, _, th2, th3, = _q
     m0, _, _, _, h0, mt, _, _, _, ht, h, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
     _c = _POTENTIAL_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p), None)
     _k0, _k1, _k2, = _c[1]
     _out_0_0 = _k0 * math.sin(th2 + th3) + _k1 * math.sin(th2) + _k2
     return [_out_0_0]
@@ -2444,10 +2545,18 @@ def potential_energy(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _potential_energy_single(_q.tolist(), _p.tolist())
+            _res = _potential_energy_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+            _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
@@ -2460,8 +2569,8 @@ def _gravity_constants(_p):
     return (_k0, _k1,)
 
 
-#: (p, _gravity_constants(p)) of the latest parameter vector.
-_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _gravity_single(_q, _p):
@@ -2469,8 +2578,8 @@ def _gravity_single(_q, _p):
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
     _c = _GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p), None)
     _k0, _k1, = _c[1]
     _tmp0 = _k0 * math.cos(th2 + th3)
     _out_4_0 = _tmp0 + _k1 * math.cos(th2)
@@ -2496,10 +2605,18 @@ def gravity(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _gravity_single(_q.tolist(), _p.tolist())
+            _res = _gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _GRAVITY_CONSTANTS[0]
+            _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (6,))
 
@@ -2512,8 +2629,8 @@ def _reduced_gravity_constants(_p):
     return (_k0, _k1,)
 
 
-#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
-_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _reduced_gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_gravity_single(_q, _p):
@@ -2521,8 +2638,8 @@ def _reduced_gravity_single(_q, _p):
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
     _c = _REDUCED_GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p), None)
     _k0, _k1, = _c[1]
     _tmp0 = _k0 * math.cos(th2 + th3)
     _out_3_0 = _tmp0 + _k1 * math.cos(th2)
@@ -2548,10 +2665,18 @@ def reduced_gravity(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
+            _res = _reduced_gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (5,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+            _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (5,))
 
@@ -2564,8 +2689,8 @@ def _observables_constants(_p):
     return (_tmp15, _k0,)
 
 
-#: (p, _observables_constants(p)) of the latest parameter vector.
-_OBSERVABLES_CONSTANTS = [(None, ())]
+#: (p, _observables_constants(p), p's bytes or None) of the latest parameter vector.
+_OBSERVABLES_CONSTANTS = [(None, (), None)]
 
 
 def _observables_single(_q, _eta, _p):
@@ -2574,8 +2699,8 @@ def _observables_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, _, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _OBSERVABLES_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p), None)
     _tmp15, _k0, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = _tmp0*l
@@ -2656,10 +2781,18 @@ def observables(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _OBSERVABLES_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (23,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _OBSERVABLES_CONSTANTS[0]
+            _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (23,))
 
@@ -2671,8 +2804,8 @@ def _platform_output_constants(_p):
     return (_tmp4,)
 
 
-#: (p, _platform_output_constants(p)) of the latest parameter vector.
-_PLATFORM_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _platform_output_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _platform_output_single(_q, _eta, _p):
@@ -2681,8 +2814,8 @@ def _platform_output_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, _, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_OUTPUT_CONSTANTS[0] = (_p[:], _platform_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_OUTPUT_CONSTANTS[0] = (_p[:], _platform_output_constants(_p), None)
     _tmp4, = _c[1]
     _tmp0 = r*math.cos(phi)
     _tmp1 = (1/2)*theta_l_dot + (1/2)*theta_r_dot
@@ -2719,10 +2852,18 @@ def platform_output(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_output_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_OUTPUT_CONSTANTS[0]
+            _PLATFORM_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
 
@@ -2735,8 +2876,8 @@ def _platform_decoupling_constants(_p):
     return (_tmp1, _tmp4,)
 
 
-#: (p, _platform_decoupling_constants(p)) of the latest parameter vector.
-_PLATFORM_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _platform_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _platform_decoupling_single(_q, _eta, _p):
@@ -2744,8 +2885,8 @@ def _platform_decoupling_single(_q, _eta, _p):
     _, _, phi, _, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_decoupling_constants(_p), None)
     _tmp1, _tmp4, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -2790,10 +2931,18 @@ def platform_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DECOUPLING_CONSTANTS[0]
+            _PLATFORM_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
@@ -2807,8 +2956,8 @@ def _platform_drift_constants(_p):
     return (_tmp3, _tmp5, _k0,)
 
 
-#: (p, _platform_drift_constants(p)) of the latest parameter vector.
-_PLATFORM_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _platform_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _platform_drift_single(_q, _eta, _p):
@@ -2817,8 +2966,8 @@ def _platform_drift_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, _, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p), None)
     _tmp3, _tmp5, _k0, = _c[1]
     _tmp0 = (theta_l_dot*theta_l_dot)
     _tmp1 = (theta_r_dot*theta_r_dot)
@@ -2860,10 +3009,18 @@ def platform_drift(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DRIFT_CONSTANTS[0]
+            _PLATFORM_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
 
@@ -2875,16 +3032,16 @@ def _platform_det_decoupling_constants(_p):
     return (_out_0_0,)
 
 
-#: (p, _platform_det_decoupling_constants(p)) of the latest parameter vector.
-_PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _platform_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _platform_det_decoupling_single(_q, _eta, _p):
     """platform_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p), None)
     _out_0_0, = _c[1]
     return [_out_0_0]
 
@@ -2907,10 +3064,18 @@ def platform_det_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+            _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
 
@@ -2987,8 +3152,8 @@ def _arm_output_constants(_p):
     return (_k0, _tmp9, _tmp10, _tmp16, _tmp22, _k1,)
 
 
-#: (p, _arm_output_constants(p)) of the latest parameter vector.
-_ARM_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _arm_output_constants(p), p's bytes or None) of the latest parameter vector.
+_ARM_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _arm_output_single(_q, _eta, _p):
@@ -2997,8 +3162,8 @@ def _arm_output_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _ARM_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _ARM_OUTPUT_CONSTANTS[0] = (_p[:], _arm_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _ARM_OUTPUT_CONSTANTS[0] = (_p[:], _arm_output_constants(_p), None)
     _k0, _tmp9, _tmp10, _tmp16, _tmp22, _k1, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(th2)
@@ -3080,10 +3245,18 @@ def arm_output(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _ARM_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _arm_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _arm_output_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _ARM_OUTPUT_CONSTANTS[0]
+            _ARM_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_arm_output_rows, (_q, _eta, _p,), (6,))
 
@@ -3096,8 +3269,8 @@ def _arm_decoupling_constants(_p):
     return (_tmp2, _tmp6,)
 
 
-#: (p, _arm_decoupling_constants(p)) of the latest parameter vector.
-_ARM_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _arm_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_ARM_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _arm_decoupling_single(_q, _eta, _p):
@@ -3105,8 +3278,8 @@ def _arm_decoupling_single(_q, _eta, _p):
     _, _, phi, th1, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
     _c = _ARM_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _ARM_DECOUPLING_CONSTANTS[0] = (_p[:], _arm_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _ARM_DECOUPLING_CONSTANTS[0] = (_p[:], _arm_decoupling_constants(_p), None)
     _tmp2, _tmp6, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = _tmp0 + th2
@@ -3177,10 +3350,18 @@ def arm_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _ARM_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _arm_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _arm_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 3))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _ARM_DECOUPLING_CONSTANTS[0]
+            _ARM_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((3, 3))
     return _batched(_arm_decoupling_rows, (_q, _eta, _p,), (3, 3))
 
@@ -3201,8 +3382,8 @@ def _arm_drift_constants(_p):
     return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp14, _tmp19, _k1, _k2,)
 
 
-#: (p, _arm_drift_constants(p)) of the latest parameter vector.
-_ARM_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _arm_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_ARM_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _arm_drift_single(_q, _eta, _p):
@@ -3211,8 +3392,8 @@ def _arm_drift_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _ARM_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _ARM_DRIFT_CONSTANTS[0] = (_p[:], _arm_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _ARM_DRIFT_CONSTANTS[0] = (_p[:], _arm_drift_constants(_p), None)
     _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp14, _tmp19, _k1, _k2, = _c[1]
     _tmp0 = (theta_l_dot*theta_l_dot)
     _tmp1 = (theta_r_dot*theta_r_dot)
@@ -3311,10 +3492,18 @@ def arm_drift(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _ARM_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _arm_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _arm_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _ARM_DRIFT_CONSTANTS[0]
+            _ARM_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_arm_drift_rows, (_q, _eta, _p,), (3,))
 
@@ -3326,8 +3515,8 @@ def _arm_det_decoupling_constants(_p):
     return (_k0,)
 
 
-#: (p, _arm_det_decoupling_constants(p)) of the latest parameter vector.
-_ARM_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _arm_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_ARM_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _arm_det_decoupling_single(_q, _eta, _p):
@@ -3335,8 +3524,8 @@ def _arm_det_decoupling_single(_q, _eta, _p):
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
     _c = _ARM_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _ARM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _arm_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _ARM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _arm_det_decoupling_constants(_p), None)
     _k0, = _c[1]
     _out_0_0 = _k0 * (l1 * math.cos(th2) + l2 * math.cos(th2 + th3)) * math.sin(th3)
     return [_out_0_0]
@@ -3361,10 +3550,18 @@ def arm_det_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _ARM_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _arm_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _arm_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _ARM_DET_DECOUPLING_CONSTANTS[0]
+            _ARM_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_arm_det_decoupling_rows, (_q, _eta, _p,), ())
 
@@ -3459,8 +3656,8 @@ def _task_output_constants(_p):
     return (_k0, _tmp9, _tmp10, _k1, _tmp18, _tmp24,)
 
 
-#: (p, _task_output_constants(p)) of the latest parameter vector.
-_TASK_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _task_output_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _task_output_single(_q, _eta, _p):
@@ -3469,8 +3666,8 @@ def _task_output_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _TASK_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_OUTPUT_CONSTANTS[0] = (_p[:], _task_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_OUTPUT_CONSTANTS[0] = (_p[:], _task_output_constants(_p), None)
     _k0, _tmp9, _tmp10, _k1, _tmp18, _tmp24, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(th2)
@@ -3556,10 +3753,18 @@ def task_output(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_output_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (10,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_OUTPUT_CONSTANTS[0]
+            _TASK_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_task_output_rows, (_q, _eta, _p,), (10,))
 
@@ -3578,8 +3783,8 @@ def _task_decoupling_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _tmp14, _tmp15, _tmp21, _tmp25, _tmp27,)
 
 
-#: (p, _task_decoupling_constants(p)) of the latest parameter vector.
-_TASK_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _task_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _task_decoupling_single(_q, _eta, _p):
@@ -3587,8 +3792,8 @@ def _task_decoupling_single(_q, _eta, _p):
     _, _, phi, th1, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _TASK_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _tmp14, _tmp15, _tmp21, _tmp25, _tmp27, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -3709,10 +3914,18 @@ def task_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5, 5))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DECOUPLING_CONSTANTS[0]
+            _TASK_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 5))
     return _batched(_task_decoupling_rows, (_q, _eta, _p,), (5, 5))
 
@@ -3733,8 +3946,8 @@ def _task_drift_constants(_p):
     return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp16, _tmp21, _k1, _k2,)
 
 
-#: (p, _task_drift_constants(p)) of the latest parameter vector.
-_TASK_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _task_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _task_drift_single(_q, _eta, _p):
@@ -3743,8 +3956,8 @@ def _task_drift_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _TASK_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p), None)
     _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp16, _tmp21, _k1, _k2, = _c[1]
     _tmp0 = (theta_l_dot*theta_l_dot)
     _tmp1 = (theta_r_dot*theta_r_dot)
@@ -3847,10 +4060,18 @@ def task_drift(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DRIFT_CONSTANTS[0]
+            _TASK_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_task_drift_rows, (_q, _eta, _p,), (5,))
 
@@ -3862,8 +4083,8 @@ def _task_det_decoupling_constants(_p):
     return (_k0,)
 
 
-#: (p, _task_det_decoupling_constants(p)) of the latest parameter vector.
-_TASK_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _task_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _task_det_decoupling_single(_q, _eta, _p):
@@ -3871,8 +4092,8 @@ def _task_det_decoupling_single(_q, _eta, _p):
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _TASK_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p), None)
     _k0, = _c[1]
     _out_0_0 = _k0 * (l1 * math.cos(th2) + l2 * math.cos(th2 + th3)) * math.sin(th3) / b
     return [_out_0_0]
@@ -3897,10 +4118,18 @@ def task_det_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
+            _TASK_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
 
@@ -4062,8 +4291,8 @@ def _task_linearizing_torque_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp15, _tmp16, _tmp24, _tmp28, _tmp30, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, _tmp67, _k0, _k1, _tmp91, _tmp92, _tmp96, _tmp100, _tmp101, _tmp102, _tmp103, _tmp104, _tmp105, _tmp106, _tmp107, _tmp108, _tmp109, _tmp110, _tmp111, _tmp112, _k2, _tmp117, _tmp118, _k3, _tmp127, _tmp128, _k4, _tmp133, _tmp134, _k5, _tmp138, _k6, _tmp160, _tmp166, _tmp168, _tmp170, _k7, _k8, _k9, _tmp201, _tmp203, _tmp222, _k10, _tmp243, _tmp244, _tmp247, _k11, _s19, _k12, _s88, _s110, _k13, _s125, _s143, _s189, _s254, _s263, _k14, _k15,)
 
 
-#: (p, _task_linearizing_torque_constants(p)) of the latest parameter vector.
-_TASK_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _task_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _task_linearizing_torque_single(_q, _eta, _v, _p):
@@ -4072,8 +4301,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _tmp6, _tmp15, _tmp16, _tmp24, _tmp28, _tmp30, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, _tmp67, _k0, _k1, _tmp91, _tmp92, _tmp96, _tmp100, _tmp101, _tmp102, _tmp103, _tmp104, _tmp105, _tmp106, _tmp107, _tmp108, _tmp109, _tmp110, _tmp111, _tmp112, _k2, _tmp117, _tmp118, _k3, _tmp127, _tmp128, _k4, _tmp133, _tmp134, _k5, _tmp138, _k6, _tmp160, _tmp166, _tmp168, _tmp170, _k7, _k8, _k9, _tmp201, _tmp203, _tmp222, _k10, _tmp243, _tmp244, _tmp247, _k11, _s19, _k12, _s88, _s110, _k13, _s125, _s143, _s189, _s254, _s263, _k14, _k15, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -5179,10 +5408,18 @@ def task_linearizing_torque(q, eta, v, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (5,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+            _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (5,))
 
@@ -5241,8 +5478,8 @@ def _task_operational_mass_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp21, _tmp31, _tmp33, _tmp46, _tmp47, _tmp50, _tmp51, _tmp53, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _k0, _tmp75, _tmp76, _tmp77, _k1, _tmp84, _tmp85, _k2, _tmp90, _tmp91, _k3, _k4, _tmp95, _k5, _k6, _k7, _k8, _k9, _tmp118, _tmp123,)
 
 
-#: (p, _task_operational_mass_constants(p)) of the latest parameter vector.
-_TASK_OPERATIONAL_MASS_CONSTANTS = [(None, ())]
+#: (p, _task_operational_mass_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_OPERATIONAL_MASS_CONSTANTS = [(None, (), None)]
 
 
 def _task_operational_mass_single(_q, _p):
@@ -5250,8 +5487,8 @@ def _task_operational_mass_single(_q, _p):
     _, _, phi, th1, th2, th3, = _q
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
     _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_p[:], _task_operational_mass_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_p[:], _task_operational_mass_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp21, _tmp31, _tmp33, _tmp46, _tmp47, _tmp50, _tmp51, _tmp53, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _k0, _tmp75, _tmp76, _tmp77, _k1, _tmp84, _tmp85, _k2, _tmp90, _tmp91, _k3, _k4, _tmp95, _k5, _k6, _k7, _k8, _k9, _tmp118, _tmp123, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -6805,10 +7042,18 @@ def task_operational_mass(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_operational_mass_single(_q.tolist(), _p.tolist())
+            _res = _task_operational_mass_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_operational_mass_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
+            _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 5))
     return _batched(_task_operational_mass_rows, (_q, _p,), (5, 5))
 
@@ -6882,8 +7127,8 @@ def _task_operational_bias_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp48, _tmp49, _tmp52, _tmp53, _tmp55, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _k0, _tmp77, _tmp78, _tmp79, _k1, _tmp88, _tmp89, _k2, _tmp94, _tmp95, _k3, _k4, _tmp99, _k5, _k6, _k7, _k8, _tmp123, _tmp129, _tmp131, _tmp133, _k9, _k10, _tmp157, _k11, _tmp177, _tmp179, _tmp199, _tmp226, _tmp231, _tmp232, _tmp234, _k12, _k13, _k14,)
 
 
-#: (p, _task_operational_bias_constants(p)) of the latest parameter vector.
-_TASK_OPERATIONAL_BIAS_CONSTANTS = [(None, ())]
+#: (p, _task_operational_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_OPERATIONAL_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _task_operational_bias_single(_q, _eta, _p):
@@ -6892,8 +7137,8 @@ def _task_operational_bias_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
     _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_p[:], _task_operational_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_p[:], _task_operational_bias_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp48, _tmp49, _tmp52, _tmp53, _tmp55, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _k0, _tmp77, _tmp78, _tmp79, _k1, _tmp88, _tmp89, _k2, _tmp94, _tmp95, _k3, _k4, _tmp99, _k5, _k6, _k7, _k8, _tmp123, _tmp129, _tmp131, _tmp133, _k9, _k10, _tmp157, _k11, _tmp177, _tmp179, _tmp199, _tmp226, _tmp231, _tmp232, _tmp234, _k12, _k13, _k14, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -9283,10 +9528,18 @@ def task_operational_bias(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_operational_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
+            _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_task_operational_bias_rows, (_q, _eta, _p,), (5,))
 

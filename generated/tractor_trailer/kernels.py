@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0deaf4d3f90c03f39a673d98c97658f0d7f726a3dfb15e6756bd5dae8244421b
-# content:  sha256:a31c962c325ef8338b2aead8297f672dc40fadc007afbfaa9ae653e5185a5b6a
+# inputs:   sha256:b6a903496ea8528352d8eb07e44dadbdca2536d9e351b89d6ef4102431eb9189
+# content:  sha256:9b4cb8682504d152903890d79d0f4aea5d29116a8daf1bea1ec0933dd5b435c5
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -105,8 +105,8 @@ def _mass_matrix_constants(_p):
     return (_tmp0, _tmp1, _k0, _tmp3, _k1, _k2, _out_2_2, _out_3_3,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
@@ -114,8 +114,8 @@ def _mass_matrix_single(_q, _p):
     _, _, theta0, theta1, = _q
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _k0, _tmp3, _k1, _k2, _out_2_2, _out_3_3, = _c[1]
     _tmp2 = _k0 * math.sin(theta0)
     _tmp4 = _k1 * math.sin(theta1)
@@ -150,10 +150,18 @@ def mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 4))
     return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
 
@@ -166,8 +174,8 @@ def _bias_constants(_p):
     return (_k0, _tmp2,)
 
 
-#: (p, _bias_constants(p)) of the latest parameter vector.
-_BIAS_CONSTANTS = [(None, ())]
+#: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _bias_single(_q, _qd, _p):
@@ -176,8 +184,8 @@ def _bias_single(_q, _qd, _p):
     _, _, theta0_dot, theta1_dot, = _qd
     m0, _, d0, m1, _, d1, e1, _, = _p
     _c = _BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _k0, _tmp2, = _c[1]
     _tmp0 = _k0 * (theta0_dot * theta0_dot)
     _tmp1 = (theta1_dot*theta1_dot)
@@ -210,10 +218,18 @@ def bias(q, qd, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _BIAS_CONSTANTS[0]
+            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (4,))
 
@@ -224,16 +240,16 @@ def _input_matrix_constants(_p):
     return (_out_2_1,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, _, = _q
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _out_2_1, = _c[1]
     _out_0_0 = math.cos(theta0)
     _out_1_0 = math.sin(theta0)
@@ -259,10 +275,18 @@ def input_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 2))
     return _batched(_input_matrix_rows, (_q, _p,), (4, 2))
 
@@ -274,8 +298,8 @@ def _constraint_matrix_constants(_p):
     return (_out_1_3,)
 
 
-#: (p, _constraint_matrix_constants(p)) of the latest parameter vector.
-_CONSTRAINT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _constraint_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_CONSTRAINT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _constraint_matrix_single(_q, _p):
@@ -283,8 +307,8 @@ def _constraint_matrix_single(_q, _p):
     _, _, theta0, theta1, = _q
     _, _, _, _, _, d1, _, _, = _p
     _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p), None)
     _out_1_3, = _c[1]
     _out_0_0 = -math.sin(theta0)
     _out_0_1 = math.cos(theta0)
@@ -315,10 +339,18 @@ def constraint_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
+            _res = _constraint_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+            _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 4))
     return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
 
@@ -330,8 +362,8 @@ def _constraint_residual_constants(_p):
     return (_k0,)
 
 
-#: (p, _constraint_residual_constants(p)) of the latest parameter vector.
-_CONSTRAINT_RESIDUAL_CONSTANTS = [(None, ())]
+#: (p, _constraint_residual_constants(p), p's bytes or None) of the latest parameter vector.
+_CONSTRAINT_RESIDUAL_CONSTANTS = [(None, (), None)]
 
 
 def _constraint_residual_single(_q, _qd, _p):
@@ -340,8 +372,8 @@ def _constraint_residual_single(_q, _qd, _p):
     x0_dot, y0_dot, _, theta1_dot, = _qd
     _, _, _, _, _, d1, _, _, = _p
     _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p), None)
     _k0, = _c[1]
     _out_0_0 = -x0_dot*math.sin(theta0) + y0_dot*math.cos(theta0)
     _out_1_0 = _k0 * theta1_dot - x0_dot * math.sin(theta1) + y0_dot * math.cos(theta1)
@@ -369,10 +401,18 @@ def constraint_residual(q, qd, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+            _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
 
@@ -384,8 +424,8 @@ def _null_space_constants(_p):
     return (_out_2_1,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
@@ -393,8 +433,8 @@ def _null_space_single(_q, _p):
     _, _, theta0, theta1, = _q
     _, _, _, _, _, d1, _, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _out_2_1, = _c[1]
     _out_0_0 = math.cos(theta0)
     _out_1_0 = math.sin(theta0)
@@ -423,10 +463,18 @@ def null_space(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 2))
     return _batched(_null_space_rows, (_q, _p,), (4, 2))
 
@@ -444,8 +492,8 @@ def _reduced_mass_matrix_constants(_p):
     return (_tmp0, _tmp1, _tmp2, _tmp3, _k0, _k1, _out_1_1,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
@@ -453,8 +501,8 @@ def _reduced_mass_matrix_single(_q, _p):
     _, _, theta0, theta1, = _q
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _k0, _k1, _out_1_1, = _c[1]
     _out_0_0 = _k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)
     return [_out_0_0, 0, 0, _out_1_1]
@@ -483,10 +531,18 @@ def reduced_mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
 
@@ -503,8 +559,8 @@ def _reduced_bias_constants(_p):
     return (_tmp0, _tmp1, _tmp2, _k0, _k1, _k2,)
 
 
-#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
-_REDUCED_BIAS_CONSTANTS = [(None, ())]
+#: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -513,8 +569,8 @@ def _reduced_bias_single(_q, _eta, _p):
     v, w, = _eta
     m0, _, d0, m1, J1, d1, e1, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _k0, _k1, _k2, = _c[1]
     _tmp3 = v*w
     _out_0_0 = _k0 * (w * w) + _k1 * _tmp3 * math.sin(2 * theta0 - 2 * theta1) + 1 / 4 * (v * v) * (_k2 * math.cos(theta0 - theta1) + _tmp2 * math.cos(3 * theta0 - 3 * theta1)) / d1
@@ -547,10 +603,18 @@ def reduced_bias(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_BIAS_CONSTANTS[0]
+            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
 
@@ -566,8 +630,8 @@ def _kinetic_energy_constants(_p):
     return (_tmp0, _tmp1, _k0, _k1, _k2,)
 
 
-#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
-_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -576,8 +640,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _tmp0, _tmp1, _k0, _k1, _k2, = _c[1]
     _out_0_0 = 1 / 4 * (v * v) * (_k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)) + 1 / 2 * (w * w) * _k2
     return [_out_0_0]
@@ -605,10 +669,18 @@ def kinetic_energy(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _KINETIC_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _KINETIC_ENERGY_CONSTANTS[0]
+            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
@@ -631,8 +703,8 @@ def _forward_dynamics_constants(_p):
     return (_tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _k0, _k1, _Mr_1_1, _k2,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -641,8 +713,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
     _tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp1 = theta0 - theta1
     _tmp6 = 2*theta0 - 2*theta1
@@ -706,10 +778,18 @@ def forward_dynamics(q, eta, tau, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (6,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (6,))
 
@@ -731,8 +811,8 @@ def _linearizing_torque_constants(_p):
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _k0, _k1, _Mr_1_1, _k2,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -741,8 +821,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp4 = 2*theta0 - 2*theta1
     _tmp8 = v*w
@@ -793,10 +873,18 @@ def linearizing_torque(q, eta, u, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
 
@@ -859,8 +947,8 @@ def _lookahead_decoupling_constants(_p):
     return (_k0,)
 
 
-#: (p, _lookahead_decoupling_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _lookahead_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_decoupling_single(_q, _eta, _p):
@@ -868,8 +956,8 @@ def _lookahead_decoupling_single(_q, _eta, _p):
     _, _, theta0, _, = _q
     _, _, _, _, _, _, _, L, = _p
     _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p), None)
     _k0, = _c[1]
     _tmp0 = math.cos(theta0)
     _tmp1 = math.sin(theta0)
@@ -900,10 +988,18 @@ def lookahead_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+            _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_lookahead_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
@@ -1062,8 +1158,8 @@ def _lookahead_linearizing_torque_constants(_p):
     return (_tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _k0, _k1, _k2, _Mr_1_1, _k3,)
 
 
-#: (p, _lookahead_linearizing_torque_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _lookahead_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
@@ -1072,8 +1168,8 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, L, = _p
     _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p), None)
     _tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _k0, _k1, _k2, _Mr_1_1, _k3, = _c[1]
     _tmp0 = math.cos(theta0)
     _tmp1 = math.sin(theta0)
@@ -1152,10 +1248,18 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+            _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
+            _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_lookahead_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
 
@@ -1204,8 +1308,8 @@ def _headings_decoupling_constants(_p):
     return (_out_1_1,)
 
 
-#: (p, _headings_decoupling_constants(p)) of the latest parameter vector.
-_HEADINGS_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _headings_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_HEADINGS_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _headings_decoupling_single(_q, _eta, _p):
@@ -1213,8 +1317,8 @@ def _headings_decoupling_single(_q, _eta, _p):
     _, _, theta0, theta1, = _q
     _, _, _, _, _, d1, _, _, = _p
     _c = _HEADINGS_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _HEADINGS_DECOUPLING_CONSTANTS[0] = (_p[:], _headings_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _HEADINGS_DECOUPLING_CONSTANTS[0] = (_p[:], _headings_decoupling_constants(_p), None)
     _out_1_1, = _c[1]
     _out_0_0 = math.sin(theta0 - theta1)/d1
     return [_out_0_0, 0, 0, _out_1_1]
@@ -1240,10 +1344,18 @@ def headings_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _HEADINGS_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _headings_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _headings_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _HEADINGS_DECOUPLING_CONSTANTS[0]
+            _HEADINGS_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_headings_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
@@ -1255,8 +1367,8 @@ def _headings_drift_constants(_p):
     return (_k0,)
 
 
-#: (p, _headings_drift_constants(p)) of the latest parameter vector.
-_HEADINGS_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _headings_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_HEADINGS_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _headings_drift_single(_q, _eta, _p):
@@ -1265,8 +1377,8 @@ def _headings_drift_single(_q, _eta, _p):
     v, w, = _eta
     _, _, _, _, _, d1, _, _, = _p
     _c = _HEADINGS_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _HEADINGS_DRIFT_CONSTANTS[0] = (_p[:], _headings_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _HEADINGS_DRIFT_CONSTANTS[0] = (_p[:], _headings_drift_constants(_p), None)
     _k0, = _c[1]
     _out_0_0 = v * w * math.cos(theta0 - theta1) / d1 - 1 / 2 * (v * v) * math.sin(2 * theta0 - 2 * theta1) / _k0
     return [_out_0_0, 0]
@@ -1292,10 +1404,18 @@ def headings_drift(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _HEADINGS_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _headings_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _headings_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _HEADINGS_DRIFT_CONSTANTS[0]
+            _HEADINGS_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_headings_drift_rows, (_q, _eta, _p,), (2,))
 
@@ -1425,8 +1545,8 @@ def _headings_linearizing_torque_constants(_p):
     return (_tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3,)
 
 
-#: (p, _headings_linearizing_torque_constants(p)) of the latest parameter vector.
-_HEADINGS_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _headings_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_HEADINGS_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _headings_linearizing_torque_single(_q, _eta, _v, _p):
@@ -1435,8 +1555,8 @@ def _headings_linearizing_torque_single(_q, _eta, _v, _p):
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _headings_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _headings_linearizing_torque_constants(_p), None)
     _tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3, = _c[1]
     _tmp1 = theta0 - theta1
     _tmp2 = math.cos(_tmp1)
@@ -1513,10 +1633,18 @@ def headings_linearizing_torque(q, eta, v, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _headings_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+            _res = _headings_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
+            _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_headings_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
 

@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:9af906418792b19f2bd98e0643fa37b8e951bf80fdf89e3a2e6989cce9edf299
-# content:  sha256:25e2c3cd1bf24282d7c3b3a84f446540b045f0d6dd1f606d88e61b5dff47489c
+# inputs:   sha256:e1fd09dbae67e9796da9a0aae884b692ffb354f2fa3501b118ddf947dd47d548
+# content:  sha256:78e848dea4dbc97b8ef71a901e7c93190455bb399e9a87d00e15406fe794bb75
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "894f9c5988106135fe7fe5577b07398ac30b4ae33f3173321ffa94d2291ba1f9"
+MANIFEST_SHA256 = "d2f5497d79aa3e3ff055c8b9351891a72bcf3042d74557497e2527c0da270e59"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,8 +2,8 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:9af906418792b19f2bd98e0643fa37b8e951bf80fdf89e3a2e6989cce9edf299
-// content:  sha256:030521c61c2bd5afb033507304d139a5833ebec53c0043e3cde5458377ffa493
+// inputs:   sha256:e1fd09dbae67e9796da9a0aae884b692ffb354f2fa3501b118ddf947dd47d548
+// content:  sha256:8612a984c0ce6fc6bd8dcfb267c20a49e252d79c463df4408f347bbfe3ea83a2
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *
  * Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
@@ -1696,7 +1696,6 @@ const nhgen_kernel_meta *ur5_kinetic_energy_meta(void)
 NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, const double *_tau, const double *_p, double *_out, const ptrdiff_t _ld)
 {
     /* Inputs */
-    const double shoulder_pan = _q[0 * _ld];
     const double shoulder_lift = _q[1 * _ld];
     const double elbow = _q[2 * _ld];
     const double wrist_1 = _q[3 * _ld];
@@ -1709,7 +1708,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double wrist_2_dot = _eta[4 * _ld];
     const double wrist_3_dot = _eta[5 * _ld];
     const double g = _p[0 * _ld];
-    /* Intermediate terms (258) */
+    /* Intermediate terms (243) */
     const double _tmp0 = nhgen_cos(shoulder_lift);
     const double _tmp1 = _tmp0*shoulder_pan_dot;
     const double _tmp2 = nhgen_sin(shoulder_lift);
@@ -1722,8 +1721,6 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp25 = nhgen_sin(wrist_2);
     const double _tmp30 = nhgen_cos(wrist_3);
     const double _tmp31 = nhgen_sin(wrist_3);
-    const double _tmp43 = nhgen_sin(shoulder_pan);
-    const double _tmp45 = nhgen_cos(shoulder_pan);
     const double _tmp48 = (_tmp8*_tmp8);
     const double _tmp49 = (5580849843.0/400000000000.0)*_tmp17;
     const double _tmp50 = (_tmp18*_tmp18);
@@ -1817,7 +1814,6 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp138 = -_tmp135 - _tmp137;
     const double _tmp139 = (85682365727.0/5000000000000.0)*_tmp24;
     const double _tmp140 = -_tmp137;
-    const double _ne0 = (37.0/10.0)*g;
     const double _ne1 = -2717.0/20000.0*(shoulder_pan_dot*shoulder_pan_dot);
     const double _ne2 = -_tmp1;
     const double _tmp5 = (_ne2*_ne2);
@@ -1949,25 +1945,13 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _ne98 = _ne28 + _ne88 + (1569.0/4000.0)*_ne91;
     const double _ne99 = _ne29 - _ne92;
     const double _ne100 = _ne8 + _tmp39 + _tmp40;
-    const double _ne101 = _ne9 + _ne95;
-    const double _tmp44 = _ne101*_tmp43;
-    const double _tmp46 = _ne101*_tmp45;
     const double _ne102 = _ne10 + _tmp41 - _tmp42;
     const double _ne103 = _ne11 - 17.0/40.0*_ne95 + _ne97*_tmp8 + _ne99*_tmp9 - 1197.0/10000.0*_tmp41 + (1197.0/10000.0)*_tmp42;
     const double _ne104 = _ne12 + _ne98 + (17.0/40.0)*_tmp39 + (17.0/40.0)*_tmp40;
     const double _ne105 = _ne13 - _ne97*_tmp9 + _ne99*_tmp8 + (1197.0/10000.0)*_tmp39 + (1197.0/10000.0)*_tmp40;
-    const double _ne106 = _ne100*_tmp0 + _ne102*_tmp2;
     const double _ne107 = -_ne100*_tmp2 + _ne102*_tmp0;
-    const double _tmp47 = _ne107*_tmp43;
     const double _ne108 = _ne103*_tmp0 + _ne105*_tmp2;
-    const double _ne109 = -_ne103*_tmp2 + _ne105*_tmp0;
-    const double _ne110 = _ne0 - _ne106;
-    const double _ne111 = -2717.0/20000.0*_ne106 + _ne109;
     const double _ne112 = -2717.0/20000.0*_ne107 - _ne108;
-    const double _ne113 = _ne107*_tmp45 - _tmp44;
-    const double _ne114 = _tmp46 + _tmp47;
-    const double _ne115 = -_ne104*_tmp43 + _ne111*_tmp45 - 89159.0/1000000.0*_tmp46 - 89159.0/1000000.0*_tmp47;
-    const double _ne116 = _ne104*_tmp45 + (89159.0/1000000.0)*_ne107*_tmp45 + _ne111*_tmp43 - 89159.0/1000000.0*_tmp44;
     /* Outputs */
     double _blk_qdot[6] = {0.0};
     _blk_qdot[0] = shoulder_pan_dot;
@@ -2151,7 +2135,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[9] = _blk_etad[3];
     _blk_out[10] = _blk_etad[4];
     _blk_out[11] = _blk_etad[5];
-    /* Total ops: 882 */
+    /* Total ops: 842 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2227,7 +2211,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')]", 4, forward_dynamics_args_,
-    1, {12, 1}, 12, 882,
+    1, {12, 1}, 12, 842,
 };
 
 const nhgen_kernel_meta *ur5_forward_dynamics_meta(void)

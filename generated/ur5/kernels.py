@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:9af906418792b19f2bd98e0643fa37b8e951bf80fdf89e3a2e6989cce9edf299
-# content:  sha256:cd3d8a9ec8d82307e9c9be2aea204ffbb05c61c88c062fc6a2413528733f3f6a
+# inputs:   sha256:e1fd09dbae67e9796da9a0aae884b692ffb354f2fa3501b118ddf947dd47d548
+# content:  sha256:5f932aab975f68a97dadf0f932a8d6a4c3e2ad3a590ad2d3480e6652ab84ba4b
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 
 Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
@@ -68,7 +68,7 @@ KERNELS = {
     "reduced_mass_matrix": {"args": ["q", "p"], "shape": [6, 6], "meaning": "reduced mass matrix S^T M S", "ops": 398},
     "reduced_bias": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 1170},
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 414},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [12], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 882},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [12], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 842},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [6], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 1550},
     "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 28},
     "gravity": {"args": ["q", "p"], "shape": [6], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 36},
@@ -82,16 +82,16 @@ def _mass_matrix_constants(_p):
     return (_out_5_5,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
     """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _out_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
     _tmp1 = (_tmp0*_tmp0)
@@ -327,10 +327,18 @@ def mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((6, 6))
     return _batched(_mass_matrix_rows, (_q, _p,), (6, 6))
 
@@ -843,15 +851,15 @@ def _input_matrix_constants(_p):
     return (_out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5, = _c[1]
     return [_out_0_0, 0, 0, 0, 0, 0, 0, _out_1_1, 0, 0, 0, 0, 0, 0, _out_2_2, 0, 0, 0, 0, 0, 0, _out_3_3, 0, 0, 0, 0, 0, 0, _out_4_4, 0, 0, 0, 0, 0, 0, _out_5_5]
 
@@ -877,10 +885,18 @@ def input_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((6, 6))
     return _batched(_input_matrix_rows, (_q, _p,), (6, 6))
 
@@ -896,15 +912,15 @@ def _null_space_constants(_p):
     return (_out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
     """null_space for one state: arguments lists of floats, a list of floats returned."""
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5, = _c[1]
     return [_out_0_0, 0, 0, 0, 0, 0, 0, _out_1_1, 0, 0, 0, 0, 0, 0, _out_2_2, 0, 0, 0, 0, 0, 0, _out_3_3, 0, 0, 0, 0, 0, 0, _out_4_4, 0, 0, 0, 0, 0, 0, _out_5_5]
 
@@ -930,10 +946,18 @@ def null_space(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((6, 6))
     return _batched(_null_space_rows, (_q, _p,), (6, 6))
 
@@ -944,16 +968,16 @@ def _reduced_mass_matrix_constants(_p):
     return (_out_5_5,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _out_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
     _tmp1 = (_tmp0*_tmp0)
@@ -1189,10 +1213,18 @@ def reduced_mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((6, 6))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (6, 6))
 
@@ -1932,24 +1964,23 @@ def kinetic_energy(q, eta, p):
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     g, = _p
-    _ne0 = (37/10)*g
     _Mr_5_5 = 85682365727/5000000000000
-    return (_ne0, _Mr_5_5,)
+    return (_Mr_5_5,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
-    shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
+    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     g, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _ne0, _Mr_5_5, = _c[1]
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
+    _Mr_5_5, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = _tmp0*shoulder_pan_dot
     _tmp2 = math.sin(shoulder_lift)
@@ -1962,8 +1993,6 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp25 = math.sin(wrist_2)
     _tmp30 = math.cos(wrist_3)
     _tmp31 = math.sin(wrist_3)
-    _tmp43 = math.sin(shoulder_pan)
-    _tmp45 = math.cos(shoulder_pan)
     _tmp48 = (_tmp8*_tmp8)
     _tmp49 = (5580849843/400000000000)*_tmp17
     _tmp50 = (_tmp18*_tmp18)
@@ -2188,25 +2217,13 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _ne98 = _ne28 + _ne88 + (1569/4000)*_ne91
     _ne99 = _ne29 - _ne92
     _ne100 = _ne8 + _tmp39 + _tmp40
-    _ne101 = _ne9 + _ne95
-    _tmp44 = _ne101*_tmp43
-    _tmp46 = _ne101*_tmp45
     _ne102 = _ne10 + _tmp41 - _tmp42
     _ne103 = _ne11 - 17/40*_ne95 + _ne97*_tmp8 + _ne99*_tmp9 - 1197/10000*_tmp41 + (1197/10000)*_tmp42
     _ne104 = _ne12 + _ne98 + (17/40)*_tmp39 + (17/40)*_tmp40
     _ne105 = _ne13 - _ne97*_tmp9 + _ne99*_tmp8 + (1197/10000)*_tmp39 + (1197/10000)*_tmp40
-    _ne106 = _ne100*_tmp0 + _ne102*_tmp2
     _ne107 = -_ne100*_tmp2 + _ne102*_tmp0
-    _tmp47 = _ne107*_tmp43
     _ne108 = _ne103*_tmp0 + _ne105*_tmp2
-    _ne109 = -_ne103*_tmp2 + _ne105*_tmp0
-    _ne110 = _ne0 - _ne106
-    _ne111 = -2717/20000*_ne106 + _ne109
     _ne112 = -2717/20000*_ne107 - _ne108
-    _ne113 = _ne107*_tmp45 - _tmp44
-    _ne114 = _tmp46 + _tmp47
-    _ne115 = -_ne104*_tmp43 + _ne111*_tmp45 - 89159/1000000*_tmp46 - 89159/1000000*_tmp47
-    _ne116 = _ne104*_tmp45 + (89159/1000000)*_ne107*_tmp45 + _ne111*_tmp43 - 89159/1000000*_tmp44
     _Mr_0_0 = -60468099/4000000000*_tmp0*_tmp84 - _tmp100*_tmp53 - _tmp100 - _tmp101*_tmp53 - _tmp101 - _tmp102*_tmp53 - _tmp102 + _tmp103*_tmp87 + _tmp103*_tmp88 + _tmp103*_tmp89 + _tmp105*_tmp94 + _tmp105*_tmp95 + _tmp106*_tmp93 + _tmp106*_tmp95 + _tmp107*_tmp93 + _tmp107*_tmp94 + _tmp108*_tmp17*_tmp67*_tmp84 - _tmp108*_tmp60*_tmp95 - _tmp109*_tmp48*_tmp94 - _tmp109*_tmp51*_tmp93 + _tmp111 + (60468099/4000000000)*_tmp17*_tmp68 + _tmp48*_tmp49 - _tmp48*_tmp52 + _tmp48*_tmp59 + _tmp48*_tmp77 - 753491575809/2000000000000*_tmp48 + _tmp49*_tmp51 - _tmp49 + _tmp50*_tmp59 + (859244655081/4000000000000)*_tmp50 - _tmp51*_tmp52 + _tmp51*_tmp59 - _tmp51*_tmp70 - _tmp51*_tmp72 - 5580849843/200000000000*_tmp51*_tmp73 + _tmp51*_tmp77 + (1087156307/800000000)*_tmp51*_tmp8 + (2756547501011/2000000000000)*_tmp51 - _tmp53*_tmp62 - _tmp53*_tmp64 - _tmp53*_tmp65 + _tmp53*_tmp96 + _tmp53*_tmp97 + _tmp53*_tmp98 + _tmp55*_tmp58 - _tmp55 + _tmp56*_tmp58 - _tmp56 + _tmp57*_tmp58 - _tmp57 + _tmp58*_tmp81 + _tmp58*_tmp82 - _tmp60*_tmp66 + _tmp60*_tmp76 + (753491575809/1000000000000)*_tmp60 - _tmp62 - _tmp64 - _tmp65 + _tmp66*_tmp80 - 1087156307/800000000*_tmp68 + (5580849843/400000000000)*_tmp73 + (5580849843/400000000000)*_tmp75 - _tmp76*_tmp80 - _tmp76*_tmp85 - _tmp76*_tmp86 + (859244655081/1000000000000)*_tmp78 - 753491575809/1000000000000*_tmp80 - _tmp82 - 5580849843/200000000000*_tmp83 + (859244655081/2000000000000)*_tmp85 + (859244655081/2000000000000)*_tmp86 - 859244655081/1000000000000*_tmp87 - 859244655081/1000000000000*_tmp88 - 859244655081/1000000000000*_tmp89 - _tmp92*_tmp93 - _tmp92*_tmp94 - _tmp92*_tmp95 + _tmp96 + _tmp97 + _tmp98 + 20623041469853/20000000000000
     _Mr_1_1 = -_tmp133 - _tmp70 - _tmp72 + (1087156307/800000000)*_tmp8 + 5247259452629/2000000000000
     _Mr_2_2 = -_tmp134
@@ -2275,7 +2292,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
 
 def _forward_dynamics_rows(_q, _eta, _tau, _p):
     """forward_dynamics over states: each argument a list of one array (or scalar) per entry."""
-    shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
+    _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     g, = _p
     _tmp0 = np.cos(shoulder_lift)
@@ -2290,8 +2307,6 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp25 = np.sin(wrist_2)
     _tmp30 = np.cos(wrist_3)
     _tmp31 = np.sin(wrist_3)
-    _tmp43 = np.sin(shoulder_pan)
-    _tmp45 = np.cos(shoulder_pan)
     _tmp48 = _tmp8**2
     _tmp49 = (5580849843/400000000000)*_tmp17
     _tmp50 = _tmp18**2
@@ -2385,7 +2400,6 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp138 = -_tmp135 - _tmp137
     _tmp139 = (85682365727/5000000000000)*_tmp24
     _tmp140 = -_tmp137
-    _ne0 = (37/10)*g
     _ne1 = -2717/20000*shoulder_pan_dot**2
     _ne2 = -_tmp1
     _tmp5 = _ne2**2
@@ -2517,25 +2531,13 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _ne98 = _ne28 + _ne88 + (1569/4000)*_ne91
     _ne99 = _ne29 - _ne92
     _ne100 = _ne8 + _tmp39 + _tmp40
-    _ne101 = _ne9 + _ne95
-    _tmp44 = _ne101*_tmp43
-    _tmp46 = _ne101*_tmp45
     _ne102 = _ne10 + _tmp41 - _tmp42
     _ne103 = _ne11 - 17/40*_ne95 + _ne97*_tmp8 + _ne99*_tmp9 - 1197/10000*_tmp41 + (1197/10000)*_tmp42
     _ne104 = _ne12 + _ne98 + (17/40)*_tmp39 + (17/40)*_tmp40
     _ne105 = _ne13 - _ne97*_tmp9 + _ne99*_tmp8 + (1197/10000)*_tmp39 + (1197/10000)*_tmp40
-    _ne106 = _ne100*_tmp0 + _ne102*_tmp2
     _ne107 = -_ne100*_tmp2 + _ne102*_tmp0
-    _tmp47 = _ne107*_tmp43
     _ne108 = _ne103*_tmp0 + _ne105*_tmp2
-    _ne109 = -_ne103*_tmp2 + _ne105*_tmp0
-    _ne110 = _ne0 - _ne106
-    _ne111 = -2717/20000*_ne106 + _ne109
     _ne112 = -2717/20000*_ne107 - _ne108
-    _ne113 = _ne107*_tmp45 - _tmp44
-    _ne114 = _tmp46 + _tmp47
-    _ne115 = -_ne104*_tmp43 + _ne111*_tmp45 - 89159/1000000*_tmp46 - 89159/1000000*_tmp47
-    _ne116 = _ne104*_tmp45 + (89159/1000000)*_ne107*_tmp45 + _ne111*_tmp43 - 89159/1000000*_tmp44
     _Mr_0_0 = -60468099/4000000000*_tmp0*_tmp84 - _tmp100*_tmp53 - _tmp100 - _tmp101*_tmp53 - _tmp101 - _tmp102*_tmp53 - _tmp102 + _tmp103*_tmp87 + _tmp103*_tmp88 + _tmp103*_tmp89 + _tmp105*_tmp94 + _tmp105*_tmp95 + _tmp106*_tmp93 + _tmp106*_tmp95 + _tmp107*_tmp93 + _tmp107*_tmp94 + _tmp108*_tmp17*_tmp67*_tmp84 - _tmp108*_tmp60*_tmp95 - _tmp109*_tmp48*_tmp94 - _tmp109*_tmp51*_tmp93 + _tmp111 + (60468099/4000000000)*_tmp17*_tmp68 + _tmp48*_tmp49 - _tmp48*_tmp52 + _tmp48*_tmp59 + _tmp48*_tmp77 - 753491575809/2000000000000*_tmp48 + _tmp49*_tmp51 - _tmp49 + _tmp50*_tmp59 + (859244655081/4000000000000)*_tmp50 - _tmp51*_tmp52 + _tmp51*_tmp59 - _tmp51*_tmp70 - _tmp51*_tmp72 - 5580849843/200000000000*_tmp51*_tmp73 + _tmp51*_tmp77 + (1087156307/800000000)*_tmp51*_tmp8 + (2756547501011/2000000000000)*_tmp51 - _tmp53*_tmp62 - _tmp53*_tmp64 - _tmp53*_tmp65 + _tmp53*_tmp96 + _tmp53*_tmp97 + _tmp53*_tmp98 + _tmp55*_tmp58 - _tmp55 + _tmp56*_tmp58 - _tmp56 + _tmp57*_tmp58 - _tmp57 + _tmp58*_tmp81 + _tmp58*_tmp82 - _tmp60*_tmp66 + _tmp60*_tmp76 + (753491575809/1000000000000)*_tmp60 - _tmp62 - _tmp64 - _tmp65 + _tmp66*_tmp80 - 1087156307/800000000*_tmp68 + (5580849843/400000000000)*_tmp73 + (5580849843/400000000000)*_tmp75 - _tmp76*_tmp80 - _tmp76*_tmp85 - _tmp76*_tmp86 + (859244655081/1000000000000)*_tmp78 - 753491575809/1000000000000*_tmp80 - _tmp82 - 5580849843/200000000000*_tmp83 + (859244655081/2000000000000)*_tmp85 + (859244655081/2000000000000)*_tmp86 - 859244655081/1000000000000*_tmp87 - 859244655081/1000000000000*_tmp88 - 859244655081/1000000000000*_tmp89 - _tmp92*_tmp93 - _tmp92*_tmp94 - _tmp92*_tmp95 + _tmp96 + _tmp97 + _tmp98 + 20623041469853/20000000000000
     _Mr_1_1 = -_tmp133 - _tmp70 - _tmp72 + (1087156307/800000000)*_tmp8 + 5247259452629/2000000000000
     _Mr_2_2 = -_tmp134
@@ -2606,7 +2608,7 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
-    Returns shape (..., 12). Operations after CSE: 882.
+    Returns shape (..., 12). Operations after CSE: 842.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = _asarray(q, _float)
@@ -2615,10 +2617,18 @@ def forward_dynamics(q, eta, tau, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (12,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (12,))
 
@@ -2631,8 +2641,8 @@ def _linearizing_torque_constants(_p):
     return (_tmp256, _Mr_5_5,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -2641,8 +2651,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     g, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _tmp256, _Mr_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
     _tmp1 = (_tmp0*_tmp0)
@@ -3305,10 +3315,18 @@ def linearizing_torque(q, eta, u, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (6,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (6,))
 
@@ -3320,8 +3338,8 @@ def _potential_energy_constants(_p):
     return (_k0,)
 
 
-#: (p, _potential_energy_constants(p)) of the latest parameter vector.
-_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _potential_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _potential_energy_single(_q, _p):
@@ -3329,8 +3347,8 @@ def _potential_energy_single(_q, _p):
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
     g, = _p
     _c = _POTENTIAL_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p), None)
     _k0, = _c[1]
     _tmp0 = math.sin(shoulder_lift)
     _tmp1 = math.cos(shoulder_lift)
@@ -3370,10 +3388,18 @@ def potential_energy(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _potential_energy_single(_q.tolist(), _p.tolist())
+            _res = _potential_energy_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+            _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
@@ -3386,8 +3412,8 @@ def _gravity_constants(_p):
     return (_tmp13, _k0,)
 
 
-#: (p, _gravity_constants(p)) of the latest parameter vector.
-_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _gravity_single(_q, _p):
@@ -3395,8 +3421,8 @@ def _gravity_single(_q, _p):
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
     g, = _p
     _c = _GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p), None)
     _tmp13, _k0, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = math.sin(elbow)
@@ -3451,10 +3477,18 @@ def gravity(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _gravity_single(_q.tolist(), _p.tolist())
+            _res = _gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _GRAVITY_CONSTANTS[0]
+            _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (6,))
 
@@ -3467,8 +3501,8 @@ def _reduced_gravity_constants(_p):
     return (_tmp13, _k0,)
 
 
-#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
-_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _reduced_gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_gravity_single(_q, _p):
@@ -3476,8 +3510,8 @@ def _reduced_gravity_single(_q, _p):
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
     g, = _p
     _c = _REDUCED_GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p), None)
     _tmp13, _k0, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = math.sin(elbow)
@@ -3532,10 +3566,18 @@ def reduced_gravity(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
+            _res = _reduced_gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+            _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (6,))
 

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:72897d3897a4ec8464ead36c0c86d4f7a2f23e78ccaedf4a47601e9a4a0ed808
+// inputs:   sha256:cf403746d6b69eb3525cab0b3e12bd5c7037b3752d69c46d4bdc5227e952b09e
 // content:  sha256:a12cf3cda9d9bccdb2b186f764dbca9a3d8099234e4b0bb64b9b7da240f549fa
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:72897d3897a4ec8464ead36c0c86d4f7a2f23e78ccaedf4a47601e9a4a0ed808
-# content:  sha256:a888dc4f0e14094db9bf0d7ab39277ec7ecd2864cf94e3eadd538889ebe428c7
+# inputs:   sha256:cf403746d6b69eb3525cab0b3e12bd5c7037b3752d69c46d4bdc5227e952b09e
+# content:  sha256:58387655239e27cfe2c328dfa0f9f523173bf429920ea648c61e62b121b74134
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -141,8 +141,8 @@ def _mass_matrix_constants(_p):
     return (_k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
@@ -150,8 +150,8 @@ def _mass_matrix_single(_q, _p):
     _, _, theta_r, theta_l, = _q
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp3 = _tmp2*math.sin(phi)
@@ -195,10 +195,18 @@ def mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 4))
     return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
 
@@ -212,8 +220,8 @@ def _bias_constants(_p):
     return (_k0, _k1, _k2,)
 
 
-#: (p, _bias_constants(p)) of the latest parameter vector.
-_BIAS_CONSTANTS = [(None, ())]
+#: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _bias_single(_q, _qd, _p):
@@ -222,8 +230,8 @@ def _bias_single(_q, _qd, _p):
     _, _, theta_r_dot, theta_l_dot, = _qd
     m_c, _, _, _, _, d, b, r, _, = _p
     _c = _BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _k0, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = _k1 * (-(theta_l_dot * theta_l_dot) + 2 * theta_l_dot * theta_r_dot - theta_r_dot * theta_r_dot) / _k2
@@ -255,10 +263,18 @@ def bias(q, qd, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _BIAS_CONSTANTS[0]
+            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (4,))
 
@@ -270,15 +286,15 @@ def _input_matrix_constants(_p):
     return (_out_2_0, _out_3_1,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _out_2_0, _out_3_1, = _c[1]
     return [0, 0, 0, 0, _out_2_0, 0, 0, _out_3_1]
 
@@ -300,10 +316,18 @@ def input_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 2))
     return _batched(_input_matrix_rows, (_q, _p,), (4, 2))
 
@@ -316,8 +340,8 @@ def _constraint_matrix_constants(_p):
     return (_k0, _tmp2,)
 
 
-#: (p, _constraint_matrix_constants(p)) of the latest parameter vector.
-_CONSTRAINT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _constraint_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_CONSTRAINT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _constraint_matrix_single(_q, _p):
@@ -325,8 +349,8 @@ def _constraint_matrix_single(_q, _p):
     _, _, theta_r, theta_l, = _q
     _, _, _, _, _, _, b, r, _, = _p
     _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p), None)
     _k0, _tmp2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = -math.sin(phi)
@@ -357,10 +381,18 @@ def constraint_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
+            _res = _constraint_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+            _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 4))
     return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
 
@@ -373,8 +405,8 @@ def _constraint_residual_constants(_p):
     return (_k0, _tmp2,)
 
 
-#: (p, _constraint_residual_constants(p)) of the latest parameter vector.
-_CONSTRAINT_RESIDUAL_CONSTANTS = [(None, ())]
+#: (p, _constraint_residual_constants(p), p's bytes or None) of the latest parameter vector.
+_CONSTRAINT_RESIDUAL_CONSTANTS = [(None, (), None)]
 
 
 def _constraint_residual_single(_q, _qd, _p):
@@ -383,8 +415,8 @@ def _constraint_residual_single(_q, _qd, _p):
     x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _qd
     _, _, _, _, _, _, b, r, _, = _p
     _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p), None)
     _k0, _tmp2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -419,10 +451,18 @@ def constraint_residual(q, qd, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+            _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
 
@@ -437,8 +477,8 @@ def _null_space_constants(_p):
     return (_k0, _tmp0, _out_2_0, _out_3_1,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
@@ -446,8 +486,8 @@ def _null_space_single(_q, _p):
     _, _, theta_r, theta_l, = _q
     _, _, _, _, _, _, b, r, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _k0, _tmp0, _out_2_0, _out_3_1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = _tmp0*math.cos(phi)
@@ -478,10 +518,18 @@ def null_space(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 2))
     return _batched(_null_space_rows, (_q, _p,), (4, 2))
 
@@ -501,16 +549,16 @@ def _reduced_mass_matrix_constants(_p):
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, = _c[1]
     return [_tmp7, _tmp8, _tmp8, _tmp7]
 
@@ -540,10 +588,18 @@ def reduced_mass_matrix(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
 
@@ -555,8 +611,8 @@ def _reduced_bias_constants(_p):
     return (_tmp1,)
 
 
-#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
-_REDUCED_BIAS_CONSTANTS = [(None, ())]
+#: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -564,8 +620,8 @@ def _reduced_bias_single(_q, _eta, _p):
     theta_r_dot, theta_l_dot, = _eta
     m_c, _, _, _, _, d, b, r, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _tmp1, = _c[1]
     _tmp0 = theta_l_dot - theta_r_dot
     _out_0_0 = -_tmp0*_tmp1*theta_l_dot
@@ -595,10 +651,18 @@ def reduced_bias(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_BIAS_CONSTANTS[0]
+            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
 
@@ -618,8 +682,8 @@ def _kinetic_energy_constants(_p):
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, _k1,)
 
 
-#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
-_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -627,8 +691,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, _k1, = _c[1]
     _out_0_0 = _k0 * theta_l_dot * theta_r_dot * _k1 + _tmp6 * (theta_l_dot * theta_l_dot) + _tmp6 * (theta_r_dot * theta_r_dot)
     return [_out_0_0]
@@ -660,10 +724,18 @@ def kinetic_energy(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _KINETIC_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _KINETIC_ENERGY_CONSTANTS[0]
+            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
@@ -689,8 +761,8 @@ def _forward_dynamics_constants(_p):
     return (_k0, _tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv, _k1,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -699,8 +771,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
     _k0, _tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = _tmp0*math.cos(phi)
@@ -762,10 +834,18 @@ def forward_dynamics(q, eta, tau, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (6,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (6,))
 
@@ -787,8 +867,8 @@ def _linearizing_torque_constants(_p):
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, _k0,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -796,8 +876,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, _k0, = _c[1]
     _tmp9 = theta_l_dot - theta_r_dot
     _Vr_0_0 = _k0 * _tmp9 * theta_l_dot
@@ -845,10 +925,18 @@ def linearizing_torque(q, eta, u, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
 
@@ -861,8 +949,8 @@ def _observables_constants(_p):
     return (_k0, _tmp0,)
 
 
-#: (p, _observables_constants(p)) of the latest parameter vector.
-_OBSERVABLES_CONSTANTS = [(None, ())]
+#: (p, _observables_constants(p), p's bytes or None) of the latest parameter vector.
+_OBSERVABLES_CONSTANTS = [(None, (), None)]
 
 
 def _observables_single(_q, _eta, _p):
@@ -871,8 +959,8 @@ def _observables_single(_q, _eta, _p):
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
     _c = _OBSERVABLES_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p), None)
     _k0, _tmp0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = math.cos(phi)
@@ -923,10 +1011,18 @@ def observables(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _OBSERVABLES_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (14,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _OBSERVABLES_CONSTANTS[0]
+            _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (14,))
 
@@ -939,8 +1035,8 @@ def _state_from_pose_constants(_p):
     return (_tmp0, _tmp1,)
 
 
-#: (p, _state_from_pose_constants(p)) of the latest parameter vector.
-_STATE_FROM_POSE_CONSTANTS = [(None, ())]
+#: (p, _state_from_pose_constants(p), p's bytes or None) of the latest parameter vector.
+_STATE_FROM_POSE_CONSTANTS = [(None, (), None)]
 
 
 def _state_from_pose_single(_pose, _p):
@@ -948,8 +1044,8 @@ def _state_from_pose_single(_pose, _p):
     pose_x, pose_y, pose_heading, pose_speed, pose_yaw_rate, = _pose
     _, _, _, _, _, _, b, r, _, = _p
     _c = _STATE_FROM_POSE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _STATE_FROM_POSE_CONSTANTS[0] = (_p[:], _state_from_pose_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _STATE_FROM_POSE_CONSTANTS[0] = (_p[:], _state_from_pose_constants(_p), None)
     _tmp0, _tmp1, = _c[1]
     _tmp2 = _tmp1*pose_heading
     _tmp3 = _tmp1*pose_yaw_rate
@@ -983,10 +1079,18 @@ def state_from_pose(pose, p):
     _p = _asarray(p, _float)
     if _pose.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _STATE_FROM_POSE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _state_from_pose_single(_pose.tolist(), _p.tolist())
+            _res = _state_from_pose_single(_pose.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_state_from_pose_rows, (_pose[None, :], _p[None, :], ), (6,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _STATE_FROM_POSE_CONSTANTS[0]
+            _STATE_FROM_POSE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_state_from_pose_rows, (_pose, _p,), (6,))
 
@@ -999,16 +1103,16 @@ def _heading_turn_constants(_p):
     return (_tmp0, _out_3_0,)
 
 
-#: (p, _heading_turn_constants(p)) of the latest parameter vector.
-_HEADING_TURN_CONSTANTS = [(None, ())]
+#: (p, _heading_turn_constants(p), p's bytes or None) of the latest parameter vector.
+_HEADING_TURN_CONSTANTS = [(None, (), None)]
 
 
 def _heading_turn_single(_q, _p):
     """heading_turn for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, b, r, _, = _p
     _c = _HEADING_TURN_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _HEADING_TURN_CONSTANTS[0] = (_p[:], _heading_turn_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _HEADING_TURN_CONSTANTS[0] = (_p[:], _heading_turn_constants(_p), None)
     _tmp0, _out_3_0, = _c[1]
     return [0, 0, _tmp0, _out_3_0]
 
@@ -1031,10 +1135,18 @@ def heading_turn(q, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _HEADING_TURN_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _heading_turn_single(_q.tolist(), _p.tolist())
+            _res = _heading_turn_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_heading_turn_rows, (_q[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _HEADING_TURN_CONSTANTS[0]
+            _HEADING_TURN_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_heading_turn_rows, (_q, _p,), (4,))
 
@@ -1048,8 +1160,8 @@ def _lookahead_output_constants(_p):
     return (_k0, _tmp4, _tmp7,)
 
 
-#: (p, _lookahead_output_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _lookahead_output_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_output_single(_q, _eta, _p):
@@ -1058,8 +1170,8 @@ def _lookahead_output_single(_q, _eta, _p):
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0] = (_p[:], _lookahead_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0] = (_p[:], _lookahead_output_constants(_p), None)
     _k0, _tmp4, _tmp7, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
@@ -1107,10 +1219,18 @@ def lookahead_output(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_OUTPUT_CONSTANTS[0]
+            _LOOKAHEAD_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_lookahead_output_rows, (_q, _eta, _p,), (4,))
 
@@ -1124,8 +1244,8 @@ def _lookahead_decoupling_constants(_p):
     return (_k0, _tmp2, _tmp4,)
 
 
-#: (p, _lookahead_decoupling_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _lookahead_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_decoupling_single(_q, _eta, _p):
@@ -1133,8 +1253,8 @@ def _lookahead_decoupling_single(_q, _eta, _p):
     _, _, theta_r, theta_l, = _q
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p), None)
     _k0, _tmp2, _tmp4, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
@@ -1181,10 +1301,18 @@ def lookahead_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+            _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_lookahead_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
@@ -1200,8 +1328,8 @@ def _lookahead_drift_constants(_p):
     return (_k0, _tmp4, _tmp5, _k1, _k2,)
 
 
-#: (p, _lookahead_drift_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _lookahead_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_drift_single(_q, _eta, _p):
@@ -1210,8 +1338,8 @@ def _lookahead_drift_single(_q, _eta, _p):
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LOOKAHEAD_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_p[:], _lookahead_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_p[:], _lookahead_drift_constants(_p), None)
     _k0, _tmp4, _tmp5, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = (theta_l_dot*theta_l_dot)
@@ -1255,10 +1383,18 @@ def lookahead_drift(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_DRIFT_CONSTANTS[0]
+            _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_lookahead_drift_rows, (_q, _eta, _p,), (2,))
 
@@ -1270,16 +1406,16 @@ def _lookahead_det_decoupling_constants(_p):
     return (_out_0_0,)
 
 
-#: (p, _lookahead_det_decoupling_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _lookahead_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_det_decoupling_single(_q, _eta, _p):
     """lookahead_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_det_decoupling_constants(_p), None)
     _out_0_0, = _c[1]
     return [_out_0_0]
 
@@ -1302,10 +1438,18 @@ def lookahead_det_decoupling(q, eta, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0]
+            _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_lookahead_det_decoupling_rows, (_q, _eta, _p,), ())
 
@@ -1392,8 +1536,8 @@ def _lookahead_linearizing_torque_constants(_p):
     return (_k0, _tmp2, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24,)
 
 
-#: (p, _lookahead_linearizing_torque_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _lookahead_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
@@ -1402,8 +1546,8 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p), None)
     _k0, _tmp2, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
@@ -1502,10 +1646,18 @@ def lookahead_linearizing_torque(q, eta, v, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+            _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
+            _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_lookahead_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
 
@@ -1522,8 +1674,8 @@ def _circle_output_constants(_p):
     return (_k0, _tmp6, _k1, _tmp11, _tmp12, _k2,)
 
 
-#: (p, _circle_output_constants(p)) of the latest parameter vector.
-_CIRCLE_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _circle_output_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _circle_output_single(_q, _eta, _c, _p):
@@ -1533,8 +1685,8 @@ def _circle_output_single(_q, _eta, _c, _p):
     xf, yf, R, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_OUTPUT_CONSTANTS[0] = (_p[:], _circle_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_OUTPUT_CONSTANTS[0] = (_p[:], _circle_output_constants(_p), None)
     _k0, _tmp6, _k1, _tmp11, _tmp12, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -1595,10 +1747,18 @@ def circle_output(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_OUTPUT_CONSTANTS[0]
+            _CIRCLE_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_circle_output_rows, (_q, _eta, _c, _p,), (3,))
 
@@ -1614,8 +1774,8 @@ def _circle_decoupling_constants(_p):
     return (_k0, _tmp2, _tmp5, _k1, _tmp8,)
 
 
-#: (p, _circle_decoupling_constants(p)) of the latest parameter vector.
-_CIRCLE_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _circle_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _circle_decoupling_single(_q, _eta, _c, _p):
@@ -1624,8 +1784,8 @@ def _circle_decoupling_single(_q, _eta, _c, _p):
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_decoupling_constants(_p), None)
     _k0, _tmp2, _tmp5, _k1, _tmp8, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
@@ -1679,10 +1839,18 @@ def circle_decoupling(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_DECOUPLING_CONSTANTS[0]
+            _CIRCLE_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_circle_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
 
@@ -1700,8 +1868,8 @@ def _circle_drift_constants(_p):
     return (_k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3,)
 
 
-#: (p, _circle_drift_constants(p)) of the latest parameter vector.
-_CIRCLE_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _circle_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _circle_drift_single(_q, _eta, _c, _p):
@@ -1711,8 +1879,8 @@ def _circle_drift_single(_q, _eta, _c, _p):
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_DRIFT_CONSTANTS[0] = (_p[:], _circle_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_DRIFT_CONSTANTS[0] = (_p[:], _circle_drift_constants(_p), None)
     _k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = theta_l_dot + theta_r_dot
@@ -1805,10 +1973,18 @@ def circle_drift(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_DRIFT_CONSTANTS[0]
+            _CIRCLE_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_circle_drift_rows, (_q, _eta, _c, _p,), (2,))
 
@@ -1822,8 +1998,8 @@ def _circle_det_decoupling_constants(_p):
     return (_k0, _k1, _k2,)
 
 
-#: (p, _circle_det_decoupling_constants(p)) of the latest parameter vector.
-_CIRCLE_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _circle_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _circle_det_decoupling_single(_q, _eta, _c, _p):
@@ -1832,8 +2008,8 @@ def _circle_det_decoupling_single(_q, _eta, _c, _p):
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_det_decoupling_constants(_p), None)
     _k0, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -1874,10 +2050,18 @@ def circle_det_decoupling(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_DET_DECOUPLING_CONSTANTS[0]
+            _CIRCLE_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_circle_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
@@ -1890,8 +2074,8 @@ def _circle_det_factors_constants(_p):
     return (_k0, _k1,)
 
 
-#: (p, _circle_det_factors_constants(p)) of the latest parameter vector.
-_CIRCLE_DET_FACTORS_CONSTANTS = [(None, ())]
+#: (p, _circle_det_factors_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_DET_FACTORS_CONSTANTS = [(None, (), None)]
 
 
 def _circle_det_factors_single(_q, _eta, _c, _p):
@@ -1900,8 +2084,8 @@ def _circle_det_factors_single(_q, _eta, _c, _p):
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_DET_FACTORS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_det_factors_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_det_factors_constants(_p), None)
     _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -1944,10 +2128,18 @@ def circle_det_factors(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_DET_FACTORS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_DET_FACTORS_CONSTANTS[0]
+            _CIRCLE_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_circle_det_factors_rows, (_q, _eta, _c, _p,), (5,))
 
@@ -1963,8 +2155,8 @@ def _circle_det_factors_D_q_constants(_p):
     return (_k0, _tmp2, _tmp5, _k1, _k2,)
 
 
-#: (p, _circle_det_factors_D_q_constants(p)) of the latest parameter vector.
-_CIRCLE_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
+#: (p, _circle_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_DET_FACTORS_D_Q_CONSTANTS = [(None, (), None)]
 
 
 def _circle_det_factors_D_q_single(_q, _eta, _c, _p):
@@ -1973,8 +2165,8 @@ def _circle_det_factors_D_q_single(_q, _eta, _c, _p):
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_det_factors_D_q_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_det_factors_D_q_constants(_p), None)
     _k0, _tmp2, _tmp5, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -2025,10 +2217,18 @@ def circle_det_factors_D_q(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
+            _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 4))
     return _batched(_circle_det_factors_D_q_rows, (_q, _eta, _c, _p,), (5, 4))
 
@@ -2058,8 +2258,8 @@ def _circle_law_constants(_p):
     return (_k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63,)
 
 
-#: (p, _circle_law_constants(p)) of the latest parameter vector.
-_CIRCLE_LAW_CONSTANTS = [(None, ())]
+#: (p, _circle_law_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_LAW_CONSTANTS = [(None, (), None)]
 
 
 def _circle_law_single(_q, _eta, _c, _g, _p):
@@ -2070,8 +2270,8 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _CIRCLE_LAW_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_LAW_CONSTANTS[0] = (_p[:], _circle_law_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_LAW_CONSTANTS[0] = (_p[:], _circle_law_constants(_p), None)
     _k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -2226,10 +2426,18 @@ def circle_law(q, eta, c, g, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_LAW_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+            _res = _circle_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_LAW_CONSTANTS[0]
+            _CIRCLE_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_circle_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
@@ -2257,8 +2465,8 @@ def _circle_linearizing_torque_constants(_p):
     return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45,)
 
 
-#: (p, _circle_linearizing_torque_constants(p)) of the latest parameter vector.
-_CIRCLE_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _circle_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
@@ -2268,8 +2476,8 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     xf, yf, _, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_linearizing_torque_constants(_p), None)
     _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
@@ -2407,10 +2615,18 @@ def circle_linearizing_torque(q, eta, v, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
+            _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_circle_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
 
@@ -2424,8 +2640,8 @@ def _line_output_constants(_p):
     return (_k0, _tmp3, _tmp7,)
 
 
-#: (p, _line_output_constants(p)) of the latest parameter vector.
-_LINE_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _line_output_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _line_output_single(_q, _eta, _c, _p):
@@ -2435,8 +2651,8 @@ def _line_output_single(_q, _eta, _c, _p):
     A, B, C, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_OUTPUT_CONSTANTS[0] = (_p[:], _line_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_OUTPUT_CONSTANTS[0] = (_p[:], _line_output_constants(_p), None)
     _k0, _tmp3, _tmp7, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1/math.sqrt((A*A) + (B*B))
@@ -2488,10 +2704,18 @@ def line_output(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_OUTPUT_CONSTANTS[0]
+            _LINE_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_line_output_rows, (_q, _eta, _c, _p,), (3,))
 
@@ -2505,8 +2729,8 @@ def _line_decoupling_constants(_p):
     return (_k0, _tmp0, _tmp2,)
 
 
-#: (p, _line_decoupling_constants(p)) of the latest parameter vector.
-_LINE_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _line_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _line_decoupling_single(_q, _eta, _c, _p):
@@ -2515,8 +2739,8 @@ def _line_decoupling_single(_q, _eta, _c, _p):
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_DECOUPLING_CONSTANTS[0] = (_p[:], _line_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_DECOUPLING_CONSTANTS[0] = (_p[:], _line_decoupling_constants(_p), None)
     _k0, _tmp0, _tmp2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = B*_tmp0
@@ -2559,10 +2783,18 @@ def line_decoupling(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_DECOUPLING_CONSTANTS[0]
+            _LINE_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_line_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
 
@@ -2579,8 +2811,8 @@ def _line_drift_constants(_p):
     return (_k0, _tmp0, _tmp4, _tmp7, _k1, _k2,)
 
 
-#: (p, _line_drift_constants(p)) of the latest parameter vector.
-_LINE_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _line_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _line_drift_single(_q, _eta, _c, _p):
@@ -2590,8 +2822,8 @@ def _line_drift_single(_q, _eta, _c, _p):
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_DRIFT_CONSTANTS[0] = (_p[:], _line_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_DRIFT_CONSTANTS[0] = (_p[:], _line_drift_constants(_p), None)
     _k0, _tmp0, _tmp4, _tmp7, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = A*theta_l_dot
@@ -2636,10 +2868,18 @@ def line_drift(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_DRIFT_CONSTANTS[0]
+            _LINE_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_line_drift_rows, (_q, _eta, _c, _p,), (2,))
 
@@ -2652,8 +2892,8 @@ def _line_det_decoupling_constants(_p):
     return (_k0, _k1,)
 
 
-#: (p, _line_det_decoupling_constants(p)) of the latest parameter vector.
-_LINE_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _line_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _line_det_decoupling_single(_q, _eta, _c, _p):
@@ -2662,8 +2902,8 @@ def _line_det_decoupling_single(_q, _eta, _c, _p):
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_det_decoupling_constants(_p), None)
     _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _out_0_0 = _k1 * (A * math.sin(phi) - B * math.cos(phi)) / (b * math.sqrt(A * A + B * B))
@@ -2692,10 +2932,18 @@ def line_det_decoupling(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_DET_DECOUPLING_CONSTANTS[0]
+            _LINE_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_line_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
@@ -2707,8 +2955,8 @@ def _line_det_factors_constants(_p):
     return (_k0,)
 
 
-#: (p, _line_det_factors_constants(p)) of the latest parameter vector.
-_LINE_DET_FACTORS_CONSTANTS = [(None, ())]
+#: (p, _line_det_factors_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_DET_FACTORS_CONSTANTS = [(None, (), None)]
 
 
 def _line_det_factors_single(_q, _eta, _c, _p):
@@ -2717,8 +2965,8 @@ def _line_det_factors_single(_q, _eta, _c, _p):
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_DET_FACTORS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_det_factors_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_det_factors_constants(_p), None)
     _k0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _out_2_0 = A*math.sin(phi) - B*math.cos(phi)
@@ -2749,10 +2997,18 @@ def line_det_factors(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_DET_FACTORS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_DET_FACTORS_CONSTANTS[0]
+            _LINE_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_line_det_factors_rows, (_q, _eta, _c, _p,), (5,))
 
@@ -2764,8 +3020,8 @@ def _line_det_factors_D_q_constants(_p):
     return (_k0,)
 
 
-#: (p, _line_det_factors_D_q_constants(p)) of the latest parameter vector.
-_LINE_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
+#: (p, _line_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_DET_FACTORS_D_Q_CONSTANTS = [(None, (), None)]
 
 
 def _line_det_factors_D_q_single(_q, _eta, _c, _p):
@@ -2774,8 +3030,8 @@ def _line_det_factors_D_q_single(_q, _eta, _c, _p):
     A, B, _, = _c
     _, _, _, _, _, _, b, r, _, = _p
     _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_det_factors_D_q_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_det_factors_D_q_constants(_p), None)
     _k0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = _k0 * (A * math.cos(phi) + B * math.sin(phi)) / b
@@ -2806,10 +3062,18 @@ def line_det_factors_D_q(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_DET_FACTORS_D_Q_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_DET_FACTORS_D_Q_CONSTANTS[0]
+            _LINE_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((5, 4))
     return _batched(_line_det_factors_D_q_rows, (_q, _eta, _c, _p,), (5, 4))
 
@@ -2837,8 +3101,8 @@ def _line_law_constants(_p):
     return (_k0, _tmp4, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46,)
 
 
-#: (p, _line_law_constants(p)) of the latest parameter vector.
-_LINE_LAW_CONSTANTS = [(None, ())]
+#: (p, _line_law_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_LAW_CONSTANTS = [(None, (), None)]
 
 
 def _line_law_single(_q, _eta, _c, _g, _p):
@@ -2849,8 +3113,8 @@ def _line_law_single(_q, _eta, _c, _g, _p):
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _LINE_LAW_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_LAW_CONSTANTS[0] = (_p[:], _line_law_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_LAW_CONSTANTS[0] = (_p[:], _line_law_constants(_p), None)
     _k0, _tmp4, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1/math.sqrt((A*A) + (B*B))
@@ -2971,10 +3235,18 @@ def line_law(q, eta, c, g, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_LAW_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+            _res = _line_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_LAW_CONSTANTS[0]
+            _LINE_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_line_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
@@ -3001,8 +3273,8 @@ def _line_linearizing_torque_constants(_p):
     return (_k0, _tmp0, _tmp1, _tmp5, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1, _k2,)
 
 
-#: (p, _line_linearizing_torque_constants(p)) of the latest parameter vector.
-_LINE_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _line_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
@@ -3012,8 +3284,8 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     A, B, _, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_linearizing_torque_constants(_p), None)
     _k0, _tmp0, _tmp1, _tmp5, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp2 = B*_tmp1
@@ -3111,10 +3383,18 @@ def line_linearizing_torque(q, eta, v, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_line_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
 
@@ -3131,8 +3411,8 @@ def _circle_modified_output_constants(_p):
     return (_k0, _tmp6, _k1, _tmp11, _tmp12, _k2,)
 
 
-#: (p, _circle_modified_output_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_output_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_output_single(_q, _eta, _c, _p):
@@ -3142,8 +3422,8 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
     xf, yf, R, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _circle_modified_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _circle_modified_output_constants(_p), None)
     _k0, _tmp6, _k1, _tmp11, _tmp12, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -3206,10 +3486,18 @@ def circle_modified_output(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0]
+            _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_circle_modified_output_rows, (_q, _eta, _c, _p,), (3,))
 
@@ -3225,8 +3513,8 @@ def _circle_modified_decoupling_constants(_p):
     return (_k0, _tmp2, _tmp5, _k1, _tmp8,)
 
 
-#: (p, _circle_modified_decoupling_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_decoupling_single(_q, _eta, _c, _p):
@@ -3235,8 +3523,8 @@ def _circle_modified_decoupling_single(_q, _eta, _c, _p):
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_decoupling_constants(_p), None)
     _k0, _tmp2, _tmp5, _k1, _tmp8, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
@@ -3296,10 +3584,18 @@ def circle_modified_decoupling(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0]
+            _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_circle_modified_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
 
@@ -3317,8 +3613,8 @@ def _circle_modified_drift_constants(_p):
     return (_k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3,)
 
 
-#: (p, _circle_modified_drift_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_drift_single(_q, _eta, _c, _p):
@@ -3328,8 +3624,8 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
     xf, yf, _, _, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _circle_modified_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _circle_modified_drift_constants(_p), None)
     _k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = theta_l_dot + theta_r_dot
@@ -3422,10 +3718,18 @@ def circle_modified_drift(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
+            _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_circle_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
 
@@ -3439,8 +3743,8 @@ def _circle_modified_det_decoupling_constants(_p):
     return (_k0, _k1, _k2,)
 
 
-#: (p, _circle_modified_det_decoupling_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
@@ -3449,8 +3753,8 @@ def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_det_decoupling_constants(_p), None)
     _k0, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 2*xf
@@ -3511,10 +3815,18 @@ def circle_modified_det_decoupling(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+            _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_circle_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
@@ -3527,8 +3839,8 @@ def _circle_modified_det_factors_constants(_p):
     return (_k0, _k1,)
 
 
-#: (p, _circle_modified_det_factors_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_det_factors_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_det_factors_single(_q, _eta, _c, _p):
@@ -3537,8 +3849,8 @@ def _circle_modified_det_factors_single(_q, _eta, _c, _p):
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_constants(_p), None)
     _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = a2*b
@@ -3603,10 +3915,18 @@ def circle_modified_det_factors(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+            _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_circle_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
 
@@ -3622,8 +3942,8 @@ def _circle_modified_det_factors_D_q_constants(_p):
     return (_k0, _tmp9, _tmp12, _k1, _k2,)
 
 
-#: (p, _circle_modified_det_factors_D_q_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
@@ -3632,8 +3952,8 @@ def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_D_q_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_D_q_constants(_p), None)
     _k0, _tmp9, _tmp12, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -3700,10 +4020,18 @@ def circle_modified_det_factors_D_q(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+            _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 4))
     return _batched(_circle_modified_det_factors_D_q_rows, (_q, _eta, _c, _p,), (4, 4))
 
@@ -3732,8 +4060,8 @@ def _circle_modified_law_constants(_p):
     return (_k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _k4, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80,)
 
 
-#: (p, _circle_modified_law_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_LAW_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_law_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_LAW_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_law_single(_q, _eta, _c, _g, _p):
@@ -3744,8 +4072,8 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _circle_modified_law_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _circle_modified_law_constants(_p), None)
     _k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _k4, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -3936,10 +4264,18 @@ def circle_modified_law(q, eta, c, g, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+            _res = _circle_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
+            _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_circle_modified_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
@@ -3967,8 +4303,8 @@ def _circle_modified_linearizing_torque_constants(_p):
     return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46,)
 
 
-#: (p, _circle_modified_linearizing_torque_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
@@ -3978,8 +4314,8 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     xf, yf, _, a1, a2, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_modified_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_modified_linearizing_torque_constants(_p), None)
     _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
@@ -4123,10 +4459,18 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
+            _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_circle_modified_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
 
@@ -4140,8 +4484,8 @@ def _line_modified_output_constants(_p):
     return (_k0, _tmp3, _tmp7,)
 
 
-#: (p, _line_modified_output_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _line_modified_output_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_output_single(_q, _eta, _c, _p):
@@ -4151,8 +4495,8 @@ def _line_modified_output_single(_q, _eta, _c, _p):
     A, B, C, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _line_modified_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _line_modified_output_constants(_p), None)
     _k0, _tmp3, _tmp7, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1/math.sqrt((A*A) + (B*B))
@@ -4204,10 +4548,18 @@ def line_modified_output(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_OUTPUT_CONSTANTS[0]
+            _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_line_modified_output_rows, (_q, _eta, _c, _p,), (3,))
 
@@ -4221,8 +4573,8 @@ def _line_modified_decoupling_constants(_p):
     return (_k0, _tmp0, _tmp2,)
 
 
-#: (p, _line_modified_decoupling_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _line_modified_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_decoupling_single(_q, _eta, _c, _p):
@@ -4231,8 +4583,8 @@ def _line_modified_decoupling_single(_q, _eta, _c, _p):
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_decoupling_constants(_p), None)
     _k0, _tmp0, _tmp2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = B*_tmp0
@@ -4281,10 +4633,18 @@ def line_modified_decoupling(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0]
+            _LINE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((2, 2))
     return _batched(_line_modified_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
 
@@ -4301,8 +4661,8 @@ def _line_modified_drift_constants(_p):
     return (_k0, _tmp0, _tmp4, _tmp7, _k1, _k2,)
 
 
-#: (p, _line_modified_drift_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _line_modified_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_drift_single(_q, _eta, _c, _p):
@@ -4312,8 +4672,8 @@ def _line_modified_drift_single(_q, _eta, _c, _p):
     A, B, _, _, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _line_modified_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _line_modified_drift_constants(_p), None)
     _k0, _tmp0, _tmp4, _tmp7, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = A*theta_l_dot
@@ -4358,10 +4718,18 @@ def line_modified_drift(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
+            _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_line_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
 
@@ -4374,8 +4742,8 @@ def _line_modified_det_decoupling_constants(_p):
     return (_k0, _k1,)
 
 
-#: (p, _line_modified_det_decoupling_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _line_modified_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
@@ -4384,8 +4752,8 @@ def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_det_decoupling_constants(_p), None)
     _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -4420,10 +4788,18 @@ def line_modified_det_decoupling(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+            _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res[0], _float)
     return _batched(_line_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
@@ -4435,8 +4811,8 @@ def _line_modified_det_factors_constants(_p):
     return (_k0,)
 
 
-#: (p, _line_modified_det_factors_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_DET_FACTORS_CONSTANTS = [(None, ())]
+#: (p, _line_modified_det_factors_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_DET_FACTORS_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_det_factors_single(_q, _eta, _c, _p):
@@ -4445,8 +4821,8 @@ def _line_modified_det_factors_single(_q, _eta, _c, _p):
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_modified_det_factors_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_modified_det_factors_constants(_p), None)
     _k0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -4483,10 +4859,18 @@ def line_modified_det_factors(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+            _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_line_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
 
@@ -4498,8 +4882,8 @@ def _line_modified_det_factors_D_q_constants(_p):
     return (_k0,)
 
 
-#: (p, _line_modified_det_factors_D_q_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
+#: (p, _line_modified_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_det_factors_D_q_single(_q, _eta, _c, _p):
@@ -4508,8 +4892,8 @@ def _line_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_modified_det_factors_D_q_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_modified_det_factors_D_q_constants(_p), None)
     _k0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
@@ -4548,10 +4932,18 @@ def line_modified_det_factors_D_q(q, eta, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4, 4))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+            _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float).reshape((4, 4))
     return _batched(_line_modified_det_factors_D_q_rows, (_q, _eta, _c, _p,), (4, 4))
 
@@ -4578,8 +4970,8 @@ def _line_modified_law_constants(_p):
     return (_k0, _tmp6, _tmp13, _tmp14, _k1, _k2, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55,)
 
 
-#: (p, _line_modified_law_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_LAW_CONSTANTS = [(None, ())]
+#: (p, _line_modified_law_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_LAW_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_law_single(_q, _eta, _c, _g, _p):
@@ -4590,8 +4982,8 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _LINE_MODIFIED_LAW_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _line_modified_law_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _line_modified_law_constants(_p), None)
     _k0, _tmp6, _tmp13, _tmp14, _k1, _k2, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1/math.sqrt((A*A) + (B*B))
@@ -4732,10 +5124,18 @@ def line_modified_law(q, eta, c, g, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_LAW_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+            _res = _line_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_LAW_CONSTANTS[0]
+            _LINE_MODIFIED_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_line_modified_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
@@ -4762,8 +5162,8 @@ def _line_modified_linearizing_torque_constants(_p):
     return (_k0, _tmp0, _tmp1, _tmp5, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1, _k2,)
 
 
-#: (p, _line_modified_linearizing_torque_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _line_modified_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
@@ -4773,8 +5173,8 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     A, B, _, a1, a2, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_modified_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_modified_linearizing_torque_constants(_p), None)
     _k0, _tmp0, _tmp1, _tmp5, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp2 = B*_tmp1
@@ -4878,10 +5278,18 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
         return _array(_res, _float)
     return _batched(_line_modified_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
 

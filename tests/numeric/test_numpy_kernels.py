@@ -5,7 +5,8 @@ arrays for a batch; derive/emit/pybody.py), every model:
   equations of motion written with the other kernels: M' eta' + V' (+ G') = S^T E tau, that
   is linearizing_torque(q, eta, eta') = S^T E tau;
 * one state and a batch give the same numbers, whatever the batch's leading axes, and a
-  batch larger than one pass (CHUNK) too;
+  batch larger than one pass (CHUNK) too; one state follows every change of the parameter
+  vector (its parameter-only terms are reused while p's bytes are unchanged);
 * where the floats raise (a parameter making M' singular), the kernel returns NumPy's inf
   or nan instead, as the array path does;
 * the plant's RK4 (``rk4_forward_dynamics``) is runtime/integrate.py's rk4_step on the same
@@ -102,6 +103,32 @@ def test_leading_axes_broadcast_and_long_batches_span_passes(model):
     np.testing.assert_allclose(grid.reshape(m, -1),
                                K.forward_dynamics(q[:m], np.tile(eta[0], (m, 1)), tau[:m],
                                                   K.DEFAULTS), rtol=1e-14, atol=1e-14)
+
+
+@pytest.mark.parametrize("model", ["clmm", "spatial_mm"])
+def test_one_state_follows_every_change_of_the_parameters(model):
+    # one state reuses the parameter-only terms while p's bytes are those they were computed
+    # from (kernels.py.jinja); a vector changed in place, a new one, and the plant's RK4 (the
+    # same terms, from a list) in between must each give the batch path's numbers
+    K = kernels(model)
+    q, eta, tau = states(K, 0, seed=3)
+
+    def batch(p):
+        return K.forward_dynamics(q[None, :], eta[None, :], tau[None, :], p)[0]
+
+    p = K.DEFAULTS.copy()
+    for change in (None, "in place", "new", "rk4 between", "back"):
+        if change == "in place":
+            p *= np.linspace(0.8, 1.2, len(p))
+        elif change == "new":
+            p = p * 1.1
+        elif change == "rk4 between":
+            K.rk4_forward_dynamics(q, eta, tau, K.DEFAULTS, 1e-3, 1)
+        elif change == "back":
+            p = K.DEFAULTS.copy()
+        for _ in range(2):  # computing the terms, then reusing them
+            np.testing.assert_allclose(K.forward_dynamics(q, eta, tau, p), batch(p),
+                                       rtol=1e-12, atol=1e-12, err_msg=change)
 
 
 def test_a_singular_parameter_gives_inf_or_nan_not_an_exception():
