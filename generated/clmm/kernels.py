@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:5a5c3ec984b8dee47a8a8c157ba3ddce5cee1f4a0de8b40509fa00b607ce6171
-# content:  sha256:c224d25b88fe2703a8de0b2af80ea59c295d7d50a92fd9d0f21e05732a3be1a5
+# inputs:   sha256:fb4cbf8f2807ad81d52b78611e6e7faf8b7504f2743e39934b74726782891701
+# content:  sha256:7d5c887af3c21ae255f8d3ea1c886cc85ef26bf9d308f72cbd6709948b2f0d54
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -28,6 +28,10 @@ FAMILIES = {
     "task": {"outputs": ["x_F", "y_F", "x_E", "y_E"], "constants": [], "output_entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"]},
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -96,17 +100,17 @@ def _mass_matrix_constants(_p):
     _k0 = -_tmp1 * m0
     _k1 = _tmp1 * m0
     _k2 = _tmp6 * lc2
-    _tmp16 = J2 + lc2**2*m2
-    _k3 = l1 ** 2 * m2
-    _k4 = lc1 ** 2 * m1
-    _k5 = d0 ** 2 * m0
+    _tmp16 = J2 + (lc2*lc2)*m2
+    _k3 = l1 * l1 * m2
+    _k4 = lc1 * lc1 * m1
+    _k5 = d0 * d0 * m0
     _k6 = 2 * d0 * l * m0
-    _k7 = l ** 2 * m0
+    _k7 = l * l * m0
     return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
@@ -114,8 +118,8 @@ def _mass_matrix_single(_q, _p):
     _, _, phi, th1, th2, = _q
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7, = _c[1]
     _tmp2 = phi + th1
     _tmp3 = _tmp2 + th2
@@ -167,15 +171,23 @@ def mass_matrix(q, p):
     Returns shape (..., 5, 5). Operations after CSE: 57.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
-        return np.array(_res, dtype=float).reshape((5, 5))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((5, 5))
     return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
 
 
@@ -191,8 +203,8 @@ def _bias_constants(_p):
     return (_tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1,)
 
 
-#: (p, _bias_constants(p)) of the latest parameter vector.
-_BIAS_CONSTANTS = [(None, ())]
+#: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _bias_single(_q, _qd, _p):
@@ -201,20 +213,20 @@ def _bias_single(_q, _qd, _p):
     _, _, phi_dot, th1_dot, th2_dot, = _qd
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1, = _c[1]
-    _tmp0 = th2_dot**2
+    _tmp0 = (th2_dot*th2_dot)
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
     _tmp4 = _tmp3*math.cos(_tmp2)
     _tmp5 = 2*phi_dot
     _tmp6 = _tmp4*th2_dot
     _tmp7 = 2*th1_dot
-    _tmp8 = th1_dot**2
+    _tmp8 = (th1_dot*th1_dot)
     _tmp11 = _tmp10*math.cos(_tmp1) + _tmp4
     _tmp12 = _tmp5*th1_dot
-    _tmp13 = phi_dot**2
+    _tmp13 = (phi_dot*phi_dot)
     _tmp15 = _tmp3*math.sin(_tmp2)
     _tmp16 = _tmp15*th2_dot
     _tmp17 = _tmp10*math.sin(_tmp1) + _tmp15
@@ -263,16 +275,24 @@ def bias(q, qd, p):
     Returns shape (..., 5). Operations after CSE: 66.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _BIAS_CONSTANTS[0]
+            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (5,))
 
 
@@ -283,16 +303,16 @@ def _input_matrix_constants(_p):
     return (_out_3_2, _out_4_3,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _out_3_2, _out_4_3, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -317,15 +337,23 @@ def input_matrix(q, p):
     Returns shape (..., 5, 4). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
-        return np.array(_res, dtype=float).reshape((5, 4))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((5, 4))
     return _batched(_input_matrix_rows, (_q, _p,), (5, 4))
 
 
@@ -353,15 +381,15 @@ def constraint_matrix(q, p):
     Returns shape (..., 1, 5). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (1, 5))[0]
-        return np.array(_res, dtype=float).reshape((1, 5))
+        return _array(_res, _float).reshape((1, 5))
     return _batched(_constraint_matrix_rows, (_q, _p,), (1, 5))
 
 
@@ -389,16 +417,16 @@ def constraint_residual(q, qd, p):
     Returns shape (..., 1). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (1,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (1,))
 
 
@@ -411,8 +439,8 @@ def _null_space_constants(_p):
     return (_out_2_1, _out_3_2, _out_4_3,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
@@ -420,8 +448,8 @@ def _null_space_single(_q, _p):
     _, _, phi, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _out_2_1, _out_3_2, _out_4_3, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -448,15 +476,23 @@ def null_space(q, p):
     Returns shape (..., 5, 4). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
-        return np.array(_res, dtype=float).reshape((5, 4))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((5, 4))
     return _batched(_null_space_rows, (_q, _p,), (5, 4))
 
 
@@ -469,10 +505,10 @@ def _reduced_mass_matrix_constants(_p):
     _tmp5 = l1*m2
     _tmp6 = _tmp5 + lc1*m1
     _k0 = -_tmp1
-    _tmp11 = 1/l**2
-    _tmp12 = lc1**2*m1
-    _tmp13 = l1**2*m2
-    _tmp14 = lc2**2*m2
+    _tmp11 = 1/(l*l)
+    _tmp12 = (lc1*lc1)*m1
+    _tmp13 = (l1*l1)*m2
+    _tmp14 = (lc2*lc2)*m2
     _tmp16 = 2*_tmp1
     _k1 = _tmp5 * lc2
     _tmp20 = J2 + _tmp14
@@ -481,12 +517,12 @@ def _reduced_mass_matrix_constants(_p):
     _k3 = _tmp1 * _tmp20
     _out_0_0 = _tmp0 + m0
     _k4 = J0 * _tmp11 + J1 * _tmp11 + J2 * _tmp11 + _tmp0 + _tmp11 * _tmp12 + _tmp11 * _tmp13 + _tmp11 * _tmp14
-    _k5 = _tmp11 * d0 ** 2 * m0
+    _k5 = _tmp11 * (d0 * d0) * m0
     return (_tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp20, _tmp21, _k2, _k3, _out_0_0, _k4, _k5,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
@@ -494,8 +530,8 @@ def _reduced_mass_matrix_single(_q, _p):
     _, _, _, th1, th2, = _q
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp20, _tmp21, _k2, _k3, _out_0_0, _k4, _k5, = _c[1]
     _tmp2 = th1 + th2
     _tmp4 = _tmp3*math.sin(_tmp2)
@@ -556,15 +592,23 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 4, 4). Operations after CSE: 73.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (4, 4))
 
 
@@ -579,8 +623,8 @@ def _reduced_bias_constants(_p):
     return (_tmp3, _tmp7, _tmp11, _tmp12, _k0,)
 
 
-#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
-_REDUCED_BIAS_CONSTANTS = [(None, ())]
+#: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -589,10 +633,10 @@ def _reduced_bias_single(_q, _eta, _p):
     u1, u2, th1_dot, th2_dot, = _eta
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _tmp3, _tmp7, _tmp11, _tmp12, _k0, = _c[1]
-    _tmp0 = th2_dot**2
+    _tmp0 = (th2_dot*th2_dot)
     _tmp1 = th1 + th2
     _tmp2 = math.cos(_tmp1)
     _tmp4 = _tmp2*_tmp3
@@ -600,13 +644,13 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp6 = _tmp5*th2_dot
     _tmp8 = _tmp4*_tmp7
     _tmp9 = 2*th2_dot
-    _tmp10 = th1_dot**2
+    _tmp10 = (th1_dot*th1_dot)
     _tmp13 = _tmp12*math.cos(th1)
     _tmp14 = _tmp13 + _tmp4
     _tmp15 = _tmp7*u2
     _tmp16 = _tmp15*_tmp5
     _tmp17 = _tmp13 * _tmp7 + _k0 + _tmp8 + m1 + m2
-    _tmp18 = u2**2
+    _tmp18 = (u2*u2)
     _tmp19 = _tmp18*_tmp7
     _tmp20 = math.sin(_tmp1)
     _tmp21 = math.sin(th2)
@@ -671,16 +715,24 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 89.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_BIAS_CONSTANTS[0]
+            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (4,))
 
 
@@ -689,17 +741,17 @@ def _kinetic_energy_constants(_p):
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
     _tmp2 = lc2*m2
-    _tmp4 = lc2**2*m2
+    _tmp4 = (lc2*lc2)*m2
     _tmp5 = J2 + _tmp4
     _tmp6 = l1*m2
     _k0 = _tmp6 * lc2
     _tmp8 = _tmp6 + lc1*m1
     _tmp10 = 1/l
-    _tmp12 = lc1**2*m1
-    _tmp13 = l1**2*m2
+    _tmp12 = (lc1*lc1)*m1
+    _tmp13 = (l1*l1)*m2
     _tmp14 = J1 + _tmp12 + _tmp13 + _tmp5
     _tmp17 = 2*_tmp10
-    _tmp18 = 1/l**2
+    _tmp18 = 1/(l*l)
     _k1 = -_tmp10
     _k2 = 1 / 2 * _tmp5
     _k3 = _tmp10 * _tmp14
@@ -709,12 +761,12 @@ def _kinetic_energy_constants(_p):
     _k7 = _tmp12 * _tmp18
     _k8 = _tmp13 * _tmp18
     _k9 = _tmp18 * _tmp4
-    _k10 = _tmp18 * d0 ** 2 * m0
+    _k10 = _tmp18 * (d0 * d0) * m0
     return (_tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10,)
 
 
-#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
-_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -723,8 +775,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     u1, u2, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10, = _c[1]
     _tmp1 = th1 + th2
     _tmp3 = _tmp2*math.sin(_tmp1)
@@ -733,7 +785,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp11 = 2*_tmp7
     _tmp15 = _tmp2*math.cos(_tmp1)
     _tmp16 = _tmp8*math.cos(th1)
-    _out_0_0 = _k1 * _tmp9 * u2 - _tmp3 * th2_dot * u1 + _k2 * th2_dot ** 2 - _tmp9 * th1_dot + 1 / 2 * th1_dot ** 2 * (_tmp11 + _tmp14) + th1_dot * th2_dot * (_tmp5 + _tmp7) + th1_dot * u2 * (_k3 + _tmp15 + _tmp16 + _tmp17 * _tmp7) + th2_dot * u2 * (_k4 + _tmp10 * _tmp7 + _tmp15) + 1 / 2 * u1 ** 2 * _k5 + 1 / 2 * u2 ** 2 * (_k6 + _tmp11 * _tmp18 + _k7 + _k8 + _tmp15 * _tmp17 + _tmp16 * _tmp17 + _k9 + _k10)
+    _out_0_0 = _k1 * _tmp9 * u2 - _tmp3 * th2_dot * u1 + _k2 * (th2_dot * th2_dot) - _tmp9 * th1_dot + 1 / 2 * (th1_dot * th1_dot) * (_tmp11 + _tmp14) + th1_dot * th2_dot * (_tmp5 + _tmp7) + th1_dot * u2 * (_k3 + _tmp15 + _tmp16 + _tmp17 * _tmp7) + th2_dot * u2 * (_k4 + _tmp10 * _tmp7 + _tmp15) + 1 / 2 * (u1 * u1) * _k5 + 1 / 2 * (u2 * u2) * (_k6 + _tmp11 * _tmp18 + _k7 + _k8 + _tmp15 * _tmp17 + _tmp16 * _tmp17 + _k9 + _k10)
     return [_out_0_0]
 
 
@@ -771,16 +823,24 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 100.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _KINETIC_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _KINETIC_ENERGY_CONSTANTS[0]
+            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
@@ -792,10 +852,10 @@ def _forward_dynamics_constants(_p):
     _tmp7 = lc2*m2
     _tmp9 = l1*m2
     _tmp10 = _tmp9 + lc1*m1
-    _tmp16 = 1/l**2
-    _tmp17 = lc1**2*m1
-    _tmp18 = l1**2*m2
-    _tmp19 = lc2**2*m2
+    _tmp16 = 1/(l*l)
+    _tmp17 = (lc1*lc1)*m1
+    _tmp18 = (l1*l1)*m2
+    _tmp19 = (lc2*lc2)*m2
     _tmp25 = _tmp9*lc2
     _tmp28 = J2 + _tmp19
     _tmp29 = J1 + _tmp17 + _tmp18 + _tmp28
@@ -804,13 +864,13 @@ def _forward_dynamics_constants(_p):
     _k2 = _tmp2 * d0 * m0
     _Mr_0_0 = _tmp4 + m0
     _k3 = J0 * _tmp16 + J1 * _tmp16 + J2 * _tmp16 + _tmp16 * _tmp17 + _tmp16 * _tmp18 + _tmp16 * _tmp19
-    _k4 = _tmp16 * d0 ** 2 * m0
+    _k4 = _tmp16 * (d0 * d0) * m0
     _id0 = 1/_Mr_0_0
     return (_tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _k0, _k1, _k2, _Mr_0_0, _k3, _k4, _id0,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -819,8 +879,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     u1, u2, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
     _tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _k0, _k1, _k2, _Mr_0_0, _k3, _k4, _id0, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -845,14 +905,14 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp32 = _k0 + 2 * _tmp30 + _tmp31
     _tmp33 = _k1 + _tmp23 + _tmp30
     _tmp34 = _tmp26 + _tmp28
-    _tmp35 = th2_dot**2
+    _tmp35 = (th2_dot*th2_dot)
     _tmp36 = 2*th1_dot
     _tmp37 = _tmp36*th2_dot
     _tmp38 = 2*_tmp3*th2_dot
-    _tmp39 = th1_dot**2
+    _tmp39 = (th1_dot*th1_dot)
     _tmp40 = _tmp3*_tmp36
     _tmp41 = _k2 + _tmp21 + _tmp24 + _tmp4
-    _tmp42 = u2**2
+    _tmp42 = (u2*u2)
     _tmp43 = _tmp2*_tmp42
     _tmp44 = math.sin(th2)
     _tmp45 = _tmp44*l1
@@ -1001,17 +1061,25 @@ def forward_dynamics(q, eta, tau, p):
     Returns shape (..., 9). Operations after CSE: 149.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (9,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (9,))
 
 
@@ -1024,10 +1092,10 @@ def _linearizing_torque_constants(_p):
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
     _k0 = -_tmp1
-    _tmp13 = 1/l**2
-    _tmp14 = lc1**2*m1
-    _tmp15 = l1**2*m2
-    _tmp16 = lc2**2*m2
+    _tmp13 = 1/(l*l)
+    _tmp14 = (lc1*lc1)*m1
+    _tmp15 = (l1*l1)*m2
+    _tmp16 = (lc2*lc2)*m2
     _tmp23 = _tmp6*lc2
     _tmp26 = J2 + _tmp16
     _tmp27 = J1 + _tmp14 + _tmp15 + _tmp26
@@ -1036,12 +1104,12 @@ def _linearizing_torque_constants(_p):
     _k3 = _tmp0 + _tmp1 * d0 * m0
     _Mr_0_0 = _tmp0 + m0
     _k4 = J0 * _tmp13 + J1 * _tmp13 + J2 * _tmp13 + _tmp0 + _tmp13 * _tmp14 + _tmp13 * _tmp15 + _tmp13 * _tmp16
-    _k5 = _tmp13 * d0 ** 2 * m0
+    _k5 = _tmp13 * (d0 * d0) * m0
     return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, _k5,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -1050,8 +1118,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     u1, u2, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, = _c[1]
     _tmp2 = th1 + th2
     _tmp3 = math.sin(_tmp2)
@@ -1074,14 +1142,14 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp30 = _k1 + 2 * _tmp28 + _tmp29
     _tmp31 = _k2 + _tmp20 + _tmp28
     _tmp32 = _tmp24 + _tmp26
-    _tmp33 = th2_dot**2
+    _tmp33 = (th2_dot*th2_dot)
     _tmp34 = 2*th1_dot
     _tmp35 = _tmp34*th2_dot
-    _tmp36 = th1_dot**2
+    _tmp36 = (th1_dot*th1_dot)
     _tmp37 = _tmp1*u2
     _tmp38 = _tmp34*_tmp37
     _tmp39 = _k3 + _tmp18 + _tmp21
-    _tmp40 = u2**2
+    _tmp40 = (u2*u2)
     _tmp41 = _tmp1*_tmp40
     _tmp42 = math.sin(th2)
     _tmp43 = _tmp42*l1
@@ -1185,17 +1253,25 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 4). Operations after CSE: 143.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (4,))
 
 
@@ -1206,8 +1282,8 @@ def _observables_constants(_p):
     return (_tmp2,)
 
 
-#: (p, _observables_constants(p)) of the latest parameter vector.
-_OBSERVABLES_CONSTANTS = [(None, ())]
+#: (p, _observables_constants(p), p's bytes or None) of the latest parameter vector.
+_OBSERVABLES_CONSTANTS = [(None, (), None)]
 
 
 def _observables_single(_q, _eta, _p):
@@ -1216,8 +1292,8 @@ def _observables_single(_q, _eta, _p):
     u1, u2, _, _, = _eta
     _, _, _, _, _, _, l1, l2, _, _, l, r, d0, = _p
     _c = _OBSERVABLES_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p), None)
     _tmp2, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -1232,7 +1308,7 @@ def _observables_single(_q, _eta, _p):
     _out_10_0 = _tmp4 + l2*math.cos(_tmp6)
     _out_11_0 = _tmp5 + l2*math.sin(_tmp6)
     _out_13_0 = u2/l
-    _out_15_0 = math.sqrt(u1**2 + u2**2)/r
+    _out_15_0 = math.sqrt((u1*u1) + (u2*u2))/r
     _out_16_0 = math.atan2(u2, u1)
     return [phi, l, _out_2_0, _out_3_0, _out_4_0, _out_5_0, x_F, y_F, _tmp4, _tmp5, _out_10_0, _out_11_0, u1, _out_13_0, r, _out_15_0, _out_16_0, x_F, y_F]
 
@@ -1267,16 +1343,24 @@ def observables(q, eta, p):
     Returns shape (..., 19). Operations after CSE: 33.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _OBSERVABLES_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (19,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _OBSERVABLES_CONSTANTS[0]
+            _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (19,))
 
 
@@ -1308,16 +1392,16 @@ def platform_output(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
 
 
@@ -1345,16 +1429,16 @@ def platform_decoupling(q, eta, p):
     Returns shape (..., 2, 2). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
@@ -1365,8 +1449,8 @@ def _platform_drift_constants(_p):
     return (_tmp1,)
 
 
-#: (p, _platform_drift_constants(p)) of the latest parameter vector.
-_PLATFORM_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _platform_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _platform_drift_single(_q, _eta, _p):
@@ -1375,13 +1459,13 @@ def _platform_drift_single(_q, _eta, _p):
     u1, u2, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
     _c = _PLATFORM_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p), None)
     _tmp1, = _c[1]
     _tmp0 = math.sin(phi)
     _tmp2 = _tmp1*u1*u2
     _tmp3 = math.cos(phi)
-    _tmp4 = _tmp1*u2**2
+    _tmp4 = _tmp1*(u2*u2)
     _out_0_0 = -_tmp0*_tmp2 - _tmp3*_tmp4
     _out_1_0 = -_tmp0*_tmp4 + _tmp2*_tmp3
     return [_out_0_0, _out_1_0]
@@ -1408,16 +1492,24 @@ def platform_drift(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 14.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DRIFT_CONSTANTS[0]
+            _PLATFORM_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
 
 
@@ -1427,15 +1519,15 @@ def _platform_det_decoupling_constants(_p):
     return (_out_0_0,)
 
 
-#: (p, _platform_det_decoupling_constants(p)) of the latest parameter vector.
-_PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _platform_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _platform_det_decoupling_single(_q, _eta, _p):
     """platform_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p), None)
     _out_0_0, = _c[1]
     return [_out_0_0]
 
@@ -1452,16 +1544,24 @@ def platform_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+            _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -1521,16 +1621,16 @@ def task_output(q, eta, p):
     Returns shape (..., 8). Operations after CSE: 35.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (8,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_output_rows, (_q, _eta, _p,), (8,))
 
 
@@ -1541,8 +1641,8 @@ def _task_decoupling_constants(_p):
     return (_tmp2,)
 
 
-#: (p, _task_decoupling_constants(p)) of the latest parameter vector.
-_TASK_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _task_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _task_decoupling_single(_q, _eta, _p):
@@ -1550,8 +1650,8 @@ def _task_decoupling_single(_q, _eta, _p):
     _, _, phi, th1, th2, = _q
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _c = _TASK_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p), None)
     _tmp2, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -1598,16 +1698,24 @@ def task_decoupling(q, eta, p):
     Returns shape (..., 4, 4). Operations after CSE: 27.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DECOUPLING_CONSTANTS[0]
+            _TASK_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_task_decoupling_rows, (_q, _eta, _p,), (4, 4))
 
 
@@ -1615,12 +1723,12 @@ def _task_drift_constants(_p):
     """The terms of task_drift that read the parameters alone."""
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _tmp1 = 1/l
-    _k0 = l ** 2
+    _k0 = l * l
     return (_tmp1, _k0,)
 
 
-#: (p, _task_drift_constants(p)) of the latest parameter vector.
-_TASK_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _task_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _task_drift_single(_q, _eta, _p):
@@ -1629,23 +1737,23 @@ def _task_drift_single(_q, _eta, _p):
     u1, u2, th1_dot, th2_dot, = _eta
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _c = _TASK_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p), None)
     _tmp1, _k0, = _c[1]
     _tmp0 = math.sin(phi)
     _tmp2 = _tmp1*u2
     _tmp3 = _tmp2*u1
     _tmp4 = math.cos(phi)
-    _tmp5 = u2**2
+    _tmp5 = (u2*u2)
     _tmp6 = _tmp1*_tmp5
     _tmp7 = _tmp0*_tmp3 + _tmp4*_tmp6
     _tmp8 = _tmp0*_tmp6
     _tmp9 = phi + th1
     _tmp10 = 2*th1_dot
-    _tmp11 = _tmp10 * _tmp2 + _tmp5 / _k0 + th1_dot ** 2
+    _tmp11 = _tmp10 * _tmp2 + _tmp5 / _k0 + th1_dot * th1_dot
     _tmp12 = _tmp11*l1
     _tmp13 = _tmp9 + th2
-    _tmp14 = l2*(_tmp10*th2_dot + _tmp11 + 2*_tmp2*th2_dot + th2_dot**2)
+    _tmp14 = l2*(_tmp10*th2_dot + _tmp11 + 2*_tmp2*th2_dot + (th2_dot*th2_dot))
     _out_0_0 = -_tmp7
     _out_1_0 = _tmp3*_tmp4 - _tmp8
     _out_2_0 = -_tmp12*math.cos(_tmp9) - _tmp14*math.cos(_tmp13) - _tmp7
@@ -1686,16 +1794,24 @@ def task_drift(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 49.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DRIFT_CONSTANTS[0]
+            _TASK_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_task_drift_rows, (_q, _eta, _p,), (4,))
 
 
@@ -1706,8 +1822,8 @@ def _task_det_decoupling_constants(_p):
     return (_k0,)
 
 
-#: (p, _task_det_decoupling_constants(p)) of the latest parameter vector.
-_TASK_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _task_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _task_det_decoupling_single(_q, _eta, _p):
@@ -1715,8 +1831,8 @@ def _task_det_decoupling_single(_q, _eta, _p):
     _, _, _, _, th2, = _q
     _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
     _c = _TASK_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p), None)
     _k0, = _c[1]
     _out_0_0 = _k0 * math.sin(th2)
     return [_out_0_0]
@@ -1736,16 +1852,24 @@ def task_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
+            _TASK_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -1771,16 +1895,16 @@ def task_det_factors(q, eta, p):
     Returns shape (..., 3). Operations after CSE: 1.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_det_factors_rows, (_q, _eta, _p,), (3,))
 
 
@@ -1804,16 +1928,16 @@ def task_det_factors_D_q(q, eta, p):
     Returns shape (..., 3, 5). Operations after CSE: 1.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 5))[0]
-        return np.array(_res, dtype=float).reshape((3, 5))
+        return _array(_res, _float).reshape((3, 5))
     return _batched(_task_det_factors_D_q_rows, (_q, _eta, _p,), (3, 5))
 
 
@@ -1821,15 +1945,15 @@ def _task_linearizing_torque_constants(_p):
     """The terms of task_linearizing_torque that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _p
     _tmp2 = 1/l
-    _tmp16 = 1/l**2
+    _tmp16 = 1/(l*l)
     _tmp24 = m1 + m2
     _tmp27 = lc2*m2
     _tmp29 = l1*m2
     _tmp30 = _tmp29 + lc1*m1
     _k0 = -_tmp2
-    _tmp36 = lc1**2*m1
-    _tmp37 = l1**2*m2
-    _tmp38 = lc2**2*m2
+    _tmp36 = (lc1*lc1)*m1
+    _tmp37 = (l1*l1)*m2
+    _tmp38 = (lc2*lc2)*m2
     _tmp44 = _tmp29*lc2
     _tmp47 = J2 + _tmp38
     _tmp48 = J1 + _tmp36 + _tmp37 + _tmp47
@@ -1838,13 +1962,13 @@ def _task_linearizing_torque_constants(_p):
     _k3 = _tmp2 * d0 * m0 + _tmp24
     _Mr_0_0 = _tmp24 + m0
     _k4 = J0 * _tmp16 + J1 * _tmp16 + J2 * _tmp16 + _tmp16 * _tmp36 + _tmp16 * _tmp37 + _tmp16 * _tmp38
-    _k5 = _tmp16 * d0 ** 2 * m0
+    _k5 = _tmp16 * (d0 * d0) * m0
     _s19 = 0*0
     return (_tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, _s19,)
 
 
-#: (p, _task_linearizing_torque_constants(p)) of the latest parameter vector.
-_TASK_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _task_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _task_linearizing_torque_single(_q, _eta, _v, _p):
@@ -1853,8 +1977,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     u1, u2, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _p
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p), None)
     _tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, _s19, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
@@ -1866,15 +1990,15 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp8 = l2*math.cos(_tmp5)
     _tmp9 = _tmp2*u2
     _tmp10 = _tmp9*u1
-    _tmp11 = u2**2
+    _tmp11 = (u2*u2)
     _tmp12 = _tmp11*_tmp2
     _tmp13 = _tmp0*_tmp12 + _tmp1*_tmp10
     _tmp14 = _tmp1*_tmp12
-    _tmp15 = th1_dot**2
+    _tmp15 = (th1_dot*th1_dot)
     _tmp17 = 2*th1_dot
     _tmp18 = _tmp17*_tmp9
     _tmp19 = _tmp11*_tmp16 + _tmp15 + _tmp18
-    _tmp20 = th2_dot**2
+    _tmp20 = (th2_dot*th2_dot)
     _tmp21 = _tmp17*th2_dot
     _tmp22 = 2*_tmp9*th2_dot
     _tmp23 = _tmp19 + _tmp20 + _tmp21 + _tmp22
@@ -2107,17 +2231,25 @@ def task_linearizing_torque(q, eta, v, p):
     Returns shape (..., 4). Operations after CSE: 194.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+            _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (4,))
 
 

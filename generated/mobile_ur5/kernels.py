@@ -2,8 +2,8 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:62becd7f9cee967cdf7ad9b2bf11de23ddbf137e44d819470819a1bd30f954e8
-# content:  sha256:48b743f1369b11f711db23fe24dd22382c8162ab4be6c81c13834e8cbb21b250
+# inputs:   sha256:ad6d200632b4fbb1b2eeb3979633c504b997baec87d567b6be364ee2a2cc082d
+# content:  sha256:5bc673291d73a653cbc6fe9606dfdbed114cbda94942b22a868bc3e66e16ebff
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 
 Source: URDF mobile_ur5.urdf (robot 'mobile_ur5'), imported by derive/urdf.
@@ -26,6 +26,10 @@ INPUTS = ("tau_left_wheel", "tau_right_wheel", "tau_shoulder_pan", "tau_shoulder
 FAMILIES = {
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -66,7 +70,7 @@ KERNELS = {
     "reduced_mass_matrix": {"args": ["q", "p"], "shape": [8, 8], "meaning": "reduced mass matrix S^T M S", "ops": 1750},
     "reduced_bias": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 1770},
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 1249},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [19], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 3520},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [19], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 2355},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [8], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 3505},
     "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 46},
     "gravity": {"args": ["q", "p"], "shape": [11], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 71},
@@ -92,8 +96,8 @@ def _mass_matrix_constants(_p):
     return (_tmp0, _tmp33, _tmp97, _k0, _k1, _k2, _k3, _out_3_3, _out_4_4, _k4, _out_10_10,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
@@ -101,8 +105,8 @@ def _mass_matrix_single(_q, _p):
     _, _, yaw, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     m_wrist_3_link, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _tmp0, _tmp33, _tmp97, _k0, _k1, _k2, _k3, _out_3_3, _out_4_4, _k4, _out_10_10, = _c[1]
     _tmp1 = math.sin(yaw)
     _tmp2 = math.sin(shoulder_pan)
@@ -189,12 +193,12 @@ def _mass_matrix_single(_q, _p):
     _tmp84 = (5679/200000)*_tmp83
     _tmp85 = _tmp39*_tmp50
     _tmp86 = _tmp16*_tmp51
-    _tmp87 = _tmp21**2
-    _tmp88 = _tmp39**2
-    _tmp89 = _tmp9**2
+    _tmp87 = (_tmp21*_tmp21)
+    _tmp88 = (_tmp39*_tmp39)
+    _tmp89 = (_tmp9*_tmp9)
     _tmp90 = (108247244469/250000000000)*_tmp88
     _tmp91 = math.cos(wrist_2)
-    _tmp92 = _tmp91**2
+    _tmp92 = (_tmp91*_tmp91)
     _tmp93 = (83427634273/5000000000000)*_tmp92
     _tmp94 = _tmp87*_tmp93
     _tmp95 = _tmp89*_tmp93
@@ -202,7 +206,7 @@ def _mass_matrix_single(_q, _p):
     _tmp98 = (2970117/40000000)*_tmp83
     _tmp99 = _tmp89*m_wrist_3_link
     _tmp100 = math.cos(wrist_3)
-    _tmp101 = _tmp100**2
+    _tmp101 = (_tmp100*_tmp100)
     _tmp102 = (83427634273/5000000000000)*_tmp101
     _tmp103 = _tmp87*_tmp89
     _tmp104 = (83427634273/2500000000000)*_tmp101
@@ -552,15 +556,23 @@ def mass_matrix(q, p):
     Returns shape (..., 11, 11). Operations after CSE: 1175.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (11, 11))[0]
-        return np.array(_res, dtype=float).reshape((11, 11))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((11, 11))
     return _batched(_mass_matrix_rows, (_q, _p,), (11, 11))
 
 
@@ -580,8 +592,8 @@ def _bias_constants(_p):
     return (_tmp55, _tmp59, _tmp105, _tmp111, _tmp142, _tmp161, _tmp201, _tmp222, _tmp267, _k0,)
 
 
-#: (p, _bias_constants(p)) of the latest parameter vector.
-_BIAS_CONSTANTS = [(None, ())]
+#: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _bias_single(_q, _qd, _p):
@@ -590,8 +602,8 @@ def _bias_single(_q, _qd, _p):
     _, _, yaw_dot, _, _, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _qd
     m_wrist_3_link, _, = _p
     _c = _BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _tmp55, _tmp59, _tmp105, _tmp111, _tmp142, _tmp161, _tmp201, _tmp222, _tmp267, _k0, = _c[1]
     _tmp0 = math.sin(wrist_1)
     _tmp1 = math.sin(elbow)
@@ -626,7 +638,7 @@ def _bias_single(_q, _qd, _p):
     _tmp30 = m_wrist_3_link*wrist_1_dot
     _tmp31 = (1893/10000)*_tmp30
     _tmp32 = _tmp29*_tmp31
-    _tmp33 = wrist_1_dot**2
+    _tmp33 = (wrist_1_dot*wrist_1_dot)
     _tmp34 = _tmp33*m_wrist_3_link
     _tmp35 = (1893/20000)*_tmp34
     _tmp36 = _tmp13*_tmp6
@@ -679,7 +691,7 @@ def _bias_single(_q, _qd, _p):
     _tmp85 = _tmp20*_tmp60
     _tmp86 = _tmp13*_tmp25*_tmp76 - _tmp13*_tmp83 + _tmp25*_tmp52 + _tmp44*_tmp55 + 3050111*_tmp44 - _tmp45*_tmp59 + _tmp47*_tmp55 + 3050111*_tmp47 - _tmp48*_tmp59 + _tmp73*_tmp74 + _tmp77*_tmp78 - _tmp79*_tmp80 - _tmp79*_tmp81 + _tmp80*_tmp85 - _tmp81*_tmp84 + _tmp81*_tmp85
     _tmp87 = _tmp71*_tmp86
-    _tmp88 = elbow_dot**2
+    _tmp88 = (elbow_dot*elbow_dot)
     _tmp89 = (1/2000000)*_tmp88
     _tmp90 = (1/1000000)*shoulder_pan_dot
     _tmp91 = 8706130*_tmp5
@@ -693,15 +705,15 @@ def _bias_single(_q, _qd, _p):
     _tmp99 = _tmp25*m_wrist_3_link
     _tmp100 = 850000*_tmp99
     _tmp101 = _tmp100*_tmp5 - _tmp15*_tmp98 + _tmp5*_tmp97 + _tmp70 - _tmp73*_tmp92
-    _tmp102 = shoulder_lift_dot**2
+    _tmp102 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp103 = (1/2000000)*_tmp102
     _tmp104 = 2659342*_tmp14
     _tmp106 = _tmp105*_tmp14
     _tmp107 = _tmp101 + _tmp104*_tmp5 + _tmp105*_tmp13*_tmp6 + _tmp106*_tmp5 + 2659342*_tmp13*_tmp6
     _tmp108 = _tmp90*yaw_dot
-    _tmp109 = shoulder_pan_dot**2
+    _tmp109 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp110 = (1/2000000)*_tmp109
-    _tmp112 = yaw_dot**2
+    _tmp112 = (yaw_dot*yaw_dot)
     _tmp113 = (1/2000000)*_tmp112
     _tmp114 = _tmp13*_tmp26
     _tmp115 = _tmp21*_tmp36
@@ -743,7 +755,7 @@ def _bias_single(_q, _qd, _p):
     _tmp152 = _tmp150*_tmp151
     _tmp153 = 83427634273*_tmp152
     _tmp154 = _tmp144*_tmp153
-    _tmp155 = _tmp150**2
+    _tmp155 = (_tmp150*_tmp150)
     _tmp156 = _tmp143*_tmp155
     _tmp157 = 83427634273*_tmp156
     _tmp158 = _tmp144*_tmp157
@@ -759,7 +771,7 @@ def _bias_single(_q, _qd, _p):
     _tmp169 = -_tmp168
     _tmp170 = (1/2500000000000)*elbow_dot
     _tmp171 = _tmp170*shoulder_lift_dot
-    _tmp172 = _tmp10**2
+    _tmp172 = (_tmp10*_tmp10)
     _tmp173 = _tmp1*_tmp172
     _tmp174 = _tmp173*m_wrist_3_link
     _tmp175 = _tmp2*_tmp20
@@ -771,17 +783,17 @@ def _bias_single(_q, _qd, _p):
     _tmp181 = 185632312500*_tmp60
     _tmp182 = _tmp0*_tmp9
     _tmp183 = 1082472444690*_tmp182
-    _tmp184 = _tmp17**2
+    _tmp184 = (_tmp17*_tmp17)
     _tmp185 = 2164944889380*_tmp182
     _tmp186 = _tmp184*_tmp185
     _tmp187 = _tmp172*_tmp185
     _tmp188 = _tmp1*_tmp17
-    _tmp189 = _tmp9**2
+    _tmp189 = (_tmp9*_tmp9)
     _tmp190 = 2164944889380*_tmp189
     _tmp191 = _tmp188*_tmp190
     _tmp192 = _tmp10*_tmp2
     _tmp193 = _tmp190*_tmp192
-    _tmp194 = _tmp143**2
+    _tmp194 = (_tmp143*_tmp143)
     _tmp195 = 83427634273*_tmp194
     _tmp196 = _tmp188*_tmp195
     _tmp197 = _tmp192*_tmp195
@@ -964,7 +976,7 @@ def _bias_single(_q, _qd, _p):
     _tmp377 = (83427634273/2500000000000)*wrist_2_dot
     _tmp378 = -_tmp376*_tmp377
     _tmp379 = _tmp144*yaw_dot
-    _tmp380 = (83427634273/5000000000000)*wrist_2_dot**2
+    _tmp380 = (83427634273/5000000000000)*(wrist_2_dot*wrist_2_dot)
     _tmp381 = _tmp152*_tmp380
     _tmp382 = _tmp144*_tmp381*(_tmp0*_tmp1*_tmp2 - _tmp12 - _tmp21 - _tmp27) + _tmp170*_tmp333 + _tmp170*_tmp371 + _tmp319*_tmp333 + _tmp319*_tmp371 + _tmp325*_tmp333 + _tmp325*_tmp371 + _tmp344*(84555000000*_tmp0*_tmp1*_tmp143*_tmp2 - _tmp12*_tmp334 - _tmp21*_tmp334 - _tmp27*_tmp334 - _tmp335 - _tmp336 - _tmp337 + _tmp338 - _tmp339 + _tmp340 + _tmp341 + _tmp342) + _tmp345*_tmp364 + _tmp364*_tmp365 + _tmp372*_tmp378 + _tmp378*_tmp379
     _tmp383 = _tmp159 + _tmp162
@@ -1499,16 +1511,24 @@ def bias(q, qd, p):
     Returns shape (..., 11). Operations after CSE: 2015.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (11,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _BIAS_CONSTANTS[0]
+            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (11,))
 
 
@@ -1525,15 +1545,15 @@ def _input_matrix_constants(_p):
     return (_out_3_0, _out_4_1, _out_5_2, _out_6_3, _out_7_4, _out_8_5, _out_9_6, _out_10_7,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _out_3_0, _out_4_1, _out_5_2, _out_6_3, _out_7_4, _out_8_5, _out_9_6, _out_10_7, = _c[1]
     return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _out_3_0, 0, 0, 0, 0, 0, 0, 0, 0, _out_4_1, 0, 0, 0, 0, 0, 0, 0, 0, _out_5_2, 0, 0, 0, 0, 0, 0, 0, 0, _out_6_3, 0, 0, 0, 0, 0, 0, 0, 0, _out_7_4, 0, 0, 0, 0, 0, 0, 0, 0, _out_8_5, 0, 0, 0, 0, 0, 0, 0, 0, _out_9_6, 0, 0, 0, 0, 0, 0, 0, 0, _out_10_7]
 
@@ -1557,15 +1577,23 @@ def input_matrix(q, p):
     Returns shape (..., 11, 8). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (11, 8))[0]
-        return np.array(_res, dtype=float).reshape((11, 8))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((11, 8))
     return _batched(_input_matrix_rows, (_q, _p,), (11, 8))
 
 
@@ -1578,16 +1606,16 @@ def _constraint_matrix_constants(_p):
     return (_out_0_2, _out_0_3, _out_2_2, _out_2_4,)
 
 
-#: (p, _constraint_matrix_constants(p)) of the latest parameter vector.
-_CONSTRAINT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _constraint_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_CONSTRAINT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _constraint_matrix_single(_q, _p):
     """constraint_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, yaw, _, _, _, _, _, _, _, _, = _q
     _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p), None)
     _out_0_2, _out_0_3, _out_2_2, _out_2_4, = _c[1]
     _tmp0 = math.cos(yaw)
     _tmp1 = 100*_tmp0
@@ -1618,15 +1646,23 @@ def constraint_matrix(q, p):
     Returns shape (..., 3, 11). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
+            _res = _constraint_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (3, 11))[0]
-        return np.array(_res, dtype=float).reshape((3, 11))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+            _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((3, 11))
     return _batched(_constraint_matrix_rows, (_q, _p,), (3, 11))
 
 
@@ -1662,16 +1698,16 @@ def constraint_residual(q, qd, p):
     Returns shape (..., 3). Operations after CSE: 22.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (3,))
 
 
@@ -1690,16 +1726,16 @@ def _null_space_constants(_p):
     return (_out_2_0, _out_2_1, _out_3_0, _out_4_1, _out_5_2, _out_6_3, _out_7_4, _out_8_5, _out_9_6, _out_10_7,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
     """null_space for one state: arguments lists of floats, a list of floats returned."""
     _, _, yaw, _, _, _, _, _, _, _, _, = _q
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _out_2_0, _out_2_1, _out_3_0, _out_4_1, _out_5_2, _out_6_3, _out_7_4, _out_8_5, _out_9_6, _out_10_7, = _c[1]
     _tmp0 = (1/20)*math.cos(yaw)
     _tmp1 = (1/20)*math.sin(yaw)
@@ -1730,15 +1766,23 @@ def null_space(q, p):
     Returns shape (..., 11, 8). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (11, 8))[0]
-        return np.array(_res, dtype=float).reshape((11, 8))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((11, 8))
     return _batched(_null_space_rows, (_q, _p,), (11, 8))
 
 
@@ -1760,8 +1804,8 @@ def _reduced_mass_matrix_constants(_p):
     return (_k0, _tmp228, _tmp420, _tmp451, _tmp467, _tmp484, _k1, _k2, _k3, _k4, _k5, _out_7_7,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
@@ -1769,22 +1813,22 @@ def _reduced_mass_matrix_single(_q, _p):
     _, _, _, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     m_wrist_3_link, _, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _k0, _tmp228, _tmp420, _tmp451, _tmp467, _tmp484, _k1, _k2, _k3, _k4, _k5, _out_7_7, = _c[1]
     _tmp0 = math.cos(elbow)
-    _tmp1 = _tmp0**2
+    _tmp1 = (_tmp0*_tmp0)
     _tmp2 = (346152156993/21160000000000)*_tmp1
     _tmp3 = math.sin(shoulder_pan)
     _tmp4 = (3989013/211600000)*_tmp3
     _tmp5 = math.cos(wrist_2)
-    _tmp6 = _tmp5**2
+    _tmp6 = (_tmp5*_tmp5)
     _tmp7 = (83427634273/105800000000000)*_tmp6
     _tmp8 = math.cos(wrist_1)
-    _tmp9 = _tmp8**2
+    _tmp9 = (_tmp8*_tmp8)
     _tmp10 = (108247244469/10580000000000)*_tmp9
     _tmp11 = math.cos(shoulder_lift)
-    _tmp12 = _tmp11**2
+    _tmp12 = (_tmp11*_tmp11)
     _tmp13 = (1374927943917/21160000000000)*_tmp12
     _tmp14 = (108247244469/5290000000000)*_tmp9
     _tmp15 = _tmp1*_tmp14
@@ -1793,7 +1837,7 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp18 = _tmp12*_tmp7
     _tmp19 = _tmp7*_tmp9
     _tmp20 = math.cos(wrist_3)
-    _tmp21 = _tmp20**2
+    _tmp21 = (_tmp20*_tmp20)
     _tmp22 = _tmp21*_tmp7
     _tmp23 = _tmp1*m_wrist_3_link
     _tmp24 = (32563737/4232000000)*_tmp23
@@ -2832,15 +2876,23 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 8, 8). Operations after CSE: 1750.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (8, 8))[0]
-        return np.array(_res, dtype=float).reshape((8, 8))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((8, 8))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (8, 8))
 
 
@@ -2854,8 +2906,8 @@ def _reduced_bias_constants(_p):
     return (_k0, _tmp107, _tmp149, _tmp466,)
 
 
-#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
-_REDUCED_BIAS_CONSTANTS = [(None, ())]
+#: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -2864,8 +2916,8 @@ def _reduced_bias_single(_q, _eta, _p):
     left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     m_wrist_3_link, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _k0, _tmp107, _tmp149, _tmp466, = _c[1]
     _tmp0 = math.cos(wrist_1)
     _tmp1 = math.cos(shoulder_lift)
@@ -2883,7 +2935,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp13 = _tmp12*_tmp9
     _tmp14 = _tmp11 - _tmp13 + _tmp4 + _tmp8
     _tmp15 = math.sin(wrist_2)
-    _tmp16 = wrist_2_dot**2
+    _tmp16 = (wrist_2_dot*wrist_2_dot)
     _tmp17 = math.cos(wrist_3)
     _tmp18 = _tmp17*math.sin(wrist_3)
     _tmp19 = (83427634273/23000000000000)*_tmp15*_tmp16*_tmp18
@@ -2897,12 +2949,12 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp27 = -189300 * _tmp0 * _tmp1 * _tmp2 * _tmp21 * m_wrist_3_link - 189300 * _tmp0 * _tmp21 * _tmp5 * _tmp6 * m_wrist_3_link - 189300 * _tmp1 * _tmp21 * _tmp6 * _tmp9 * m_wrist_3_link + 189300 * _tmp13 * _tmp26 - 784500 * _tmp2 * _tmp21 * _tmp5 * m_wrist_3_link - 3050111 * _tmp2 * _tmp21 * _tmp5 - 218300 * _tmp20 * m_wrist_3_link - 2659342 * _tmp20 + 8706130 * _tmp22 + 850000 * _tmp23 + 3050111 * _tmp24 + 784500 * _tmp25 + _k0 + 4241800
     _tmp28 = left_wheel_dot*right_wheel_dot
     _tmp29 = (1/423200000)*_tmp27*_tmp28
-    _tmp30 = right_wheel_dot**2
+    _tmp30 = (right_wheel_dot*right_wheel_dot)
     _tmp31 = -1/423200000*_tmp27
     _tmp32 = (1/11500000000000)*elbow_dot
     _tmp33 = 1127365727*_tmp9
     _tmp34 = _tmp5*_tmp6
-    _tmp35 = _tmp17**2
+    _tmp35 = (_tmp17*_tmp17)
     _tmp36 = 83427634273*_tmp35
     _tmp37 = _tmp0*_tmp36
     _tmp38 = _tmp36*_tmp9
@@ -2936,7 +2988,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp66 = _tmp11*_tmp36
     _tmp67 = _tmp36*_tmp8
     _tmp68 = _tmp36*_tmp4
-    _tmp69 = _tmp39**2
+    _tmp69 = (_tmp39*_tmp39)
     _tmp70 = 83427634273*_tmp69
     _tmp71 = _tmp11*_tmp70 + _tmp13*_tmp36*_tmp69 - _tmp13*_tmp70 + _tmp4*_tmp70 - _tmp66*_tmp69 - _tmp67*_tmp69 - _tmp68*_tmp69 + _tmp70*_tmp8
     _tmp72 = 549677365727*_tmp11 - 83427634273*_tmp2*_tmp35*_tmp5*_tmp9 - 549677365727*_tmp2*_tmp5*_tmp9 + 549677365727*_tmp4 + _tmp66 + _tmp67 + _tmp68 + _tmp71 + 549677365727*_tmp8
@@ -2972,7 +3024,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp102 = (1/2116000000)*shoulder_pan_dot
     _tmp103 = _tmp102*left_wheel_dot
     _tmp104 = _tmp102*right_wheel_dot
-    _tmp105 = shoulder_pan_dot**2
+    _tmp105 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp106 = (1/920000000)*_tmp105
     _tmp108 = _tmp107*_tmp13
     _tmp109 = _tmp107*_tmp11
@@ -3010,7 +3062,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp141 = _tmp139*_tmp8 - _tmp140 + 108847500000*_tmp87 + 108847500000*_tmp92
     _tmp142 = -_tmp108 + _tmp109 + _tmp111 + _tmp114 - _tmp117 - _tmp119 - _tmp120 - _tmp121 + _tmp122 + _tmp124 + _tmp125 + _tmp126 - _tmp129 - _tmp131 - _tmp132 - _tmp134 - _tmp135 - _tmp136 + _tmp137 + _tmp138 + _tmp141
     _tmp143 = _tmp142*wrist_1_dot
-    _tmp144 = wrist_1_dot**2
+    _tmp144 = (wrist_1_dot*wrist_1_dot)
     _tmp145 = (1/23000000000000)*_tmp144
     _tmp146 = 345489260375*_tmp10
     _tmp147 = 345489260375*_tmp12
@@ -3026,7 +3078,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp158 = -_tmp156 - _tmp157 + 1753813825000*_tmp80 + 451087500000*_tmp83
     _tmp159 = _tmp142 - _tmp146 + _tmp147 - _tmp148 - _tmp150 + _tmp151 + _tmp152 - _tmp154 + _tmp155 + _tmp158
     _tmp160 = _tmp32*shoulder_lift_dot
-    _tmp161 = elbow_dot**2
+    _tmp161 = (elbow_dot*elbow_dot)
     _tmp162 = (1/23000000000000)*_tmp161
     _tmp163 = 5006024750000*_tmp22
     _tmp164 = 488750000000*_tmp23
@@ -3036,14 +3088,14 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp168 = _tmp146 - _tmp147 + _tmp150 - _tmp151 + _tmp167
     _tmp169 = 1998913813750*_tmp1 + 231943750000*_tmp112 + _tmp168
     _tmp170 = _tmp169 - 3264798750000*_tmp94 - 318750000000*_tmp96
-    _tmp171 = shoulder_lift_dot**2
+    _tmp171 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp172 = (1/23000000000000)*_tmp171
     _tmp173 = (83427634273/52900000000000)*left_wheel_dot
-    _tmp174 = _tmp6**2
+    _tmp174 = (_tmp6*_tmp6)
     _tmp175 = _tmp174*_tmp39
-    _tmp176 = _tmp1**2
+    _tmp176 = (_tmp1*_tmp1)
     _tmp177 = _tmp176*_tmp39
-    _tmp178 = _tmp0**2
+    _tmp178 = (_tmp0*_tmp0)
     _tmp179 = _tmp178*_tmp39
     _tmp180 = _tmp2*_tmp6
     _tmp181 = _tmp18*_tmp180
@@ -3279,7 +3331,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp411 = _tmp378*shoulder_lift_dot
     _tmp412 = _tmp46*shoulder_pan_dot
     _tmp413 = -_tmp14
-    _tmp414 = left_wheel_dot**2
+    _tmp414 = (left_wheel_dot*left_wheel_dot)
     _tmp415 = _tmp43*_tmp44
     _tmp416 = -_tmp63
     _tmp417 = _tmp72*wrist_2_dot
@@ -3923,16 +3975,24 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 8). Operations after CSE: 1770.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (8,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_BIAS_CONSTANTS[0]
+            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (8,))
 
 
@@ -3949,8 +4009,8 @@ def _kinetic_energy_constants(_p):
     return (_tmp10, _k0, _k1, _tmp145, _k2, _k3, _k4,)
 
 
-#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
-_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -3959,8 +4019,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     m_wrist_3_link, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _tmp10, _k0, _k1, _tmp145, _k2, _k3, _k4, = _c[1]
     _tmp0 = math.cos(wrist_2)
     _tmp1 = (85682365727/5000000000000)*wrist_3_dot
@@ -3970,9 +4030,9 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp5 = _tmp4*math.sin(wrist_3)
     _tmp6 = _tmp3*_tmp5
     _tmp7 = (83427634273/5000000000000)*_tmp6*wrist_2_dot
-    _tmp8 = _tmp4**2
+    _tmp8 = (_tmp4*_tmp4)
     _tmp9 = 83427634273*_tmp8
-    _tmp11 = _tmp0**2
+    _tmp11 = (_tmp0*_tmp0)
     _tmp12 = 83427634273*_tmp11
     _tmp13 = _tmp12*_tmp8
     _tmp14 = -_tmp12 + _tmp13
@@ -4104,11 +4164,11 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp140 = 3264798750000*_tmp132
     _tmp141 = 318750000000*_tmp110*_tmp27
     _tmp142 = 488750000000*_tmp118*_tmp27 + 5006024750000*_tmp123 + _tmp127
-    _tmp143 = _tmp26**2
+    _tmp143 = (_tmp26*_tmp26)
     _tmp144 = 1730760784965*_tmp143
-    _tmp146 = _tmp21**2
+    _tmp146 = (_tmp21*_tmp21)
     _tmp147 = 1082472444690*_tmp146
-    _tmp148 = _tmp22**2
+    _tmp148 = (_tmp22*_tmp22)
     _tmp149 = 6874639719585*_tmp148
     _tmp150 = 2164944889380*_tmp146
     _tmp151 = _tmp143*_tmp150
@@ -4418,7 +4478,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp455 = _tmp16*_tmp454
     _tmp456 = -108847500000*_tmp100*_tmp15*_tmp22*_tmp26*m_wrist_3_link - 108847500000*_tmp100*_tmp21*_tmp22*_tmp23*m_wrist_3_link - 108847500000*_tmp100*_tmp21*_tmp26*_tmp27*m_wrist_3_link - 451087500000*_tmp100*_tmp23*_tmp27*m_wrist_3_link - 1753813825000*_tmp100*_tmp23*_tmp27 + 5006024750000*_tmp101 + 451087500000*_tmp102 + 125522500000*_tmp118 + 488750000000*_tmp452 + 1753813825000*_tmp453 + 108847500000*_tmp455 + 1529121650000*_tmp94
     _tmp457 = -2176950000000*_tmp101*_tmp40 + 100120495000000*_tmp101 + 9021750000000*_tmp102 - 2176950000000*_tmp110*_tmp25 - 9021750000000*_tmp111 + 2510450000000*_tmp118 - 2176950000000*_tmp133*_tmp21 + 9775000000000*_tmp452 + 35076276500000*_tmp453 - 35076276500000*_tmp454 + 2176950000000*_tmp455 + 30582433000000*_tmp94
-    _out_0_0 = _tmp1 * _tmp3 * _tmp39 * shoulder_pan_dot + _tmp139 * left_wheel_dot * (-_tmp127 - _tmp138) + _tmp139 * right_wheel_dot * (_tmp120 - _tmp121 - _tmp122 - _tmp125 - _tmp126 + _tmp138) - _tmp19 * _tmp20 * wrist_1_dot + _tmp2 * elbow_dot + _tmp2 * shoulder_lift_dot + _tmp2 * wrist_1_dot + _tmp20 * _tmp90 * shoulder_pan_dot + _tmp20 * shoulder_lift_dot * (833531250000 * _tmp26 * m_wrist_3_link + 3240742937500 * _tmp26 - _tmp38 - _tmp43) + 1 / 10000000000000 * _tmp302 * shoulder_pan_dot ** 2 + _tmp34 * _tmp35 * left_wheel_dot + _tmp35 * _tmp39 * right_wheel_dot - 1 / 10000000000000 * _tmp38 * elbow_dot ** 2 + _tmp44 * _tmp93 * shoulder_pan_dot + _tmp44 * wrist_1_dot * (-_tmp19 - _tmp43) - _tmp52 * _tmp53 * wrist_2_dot + _tmp53 * shoulder_lift_dot * (-_tmp113 - _tmp129 - _tmp131 - _tmp135 - _tmp137 + _tmp140 + _tmp141 - _tmp142 - _tmp93) + _tmp53 * shoulder_pan_dot * (-_tmp302 + _tmp440 + _tmp441 - _tmp442 + _tmp443 - _tmp444 - _tmp445 + _tmp446 - _tmp447 + _tmp448 + _tmp449 + _tmp450 - _tmp451 - _tmp456) + _tmp53 * wrist_1_dot * (-_tmp114 - _tmp99) + _tmp54 * _tmp55 + _tmp54 * _tmp56 + _tmp55 * shoulder_lift_dot * (-_tmp104 + _tmp107 + _tmp109 + _tmp112 - _tmp128 - _tmp130 - _tmp134 - _tmp136 - _tmp140 - _tmp141 - _tmp142 - _tmp83 + _tmp84 + _tmp85 + _tmp87 + _tmp88 + _tmp91 + _tmp92) + _tmp55 * shoulder_pan_dot * (-_tmp14 - _tmp144 + _tmp145 + _tmp147 + _tmp149 - _tmp151 - _tmp152 - _tmp153 - _tmp154 - _tmp155 - _tmp156 - _tmp157 + _tmp158 + _tmp159 + _tmp160 + _tmp162 + _tmp164 + _tmp165 - _tmp167 - _tmp169 - _tmp171 - _tmp172 + _tmp173 + _tmp174 + _tmp175 + _tmp178 + _tmp179 + _tmp181 + _tmp183 + _tmp184 + _tmp185 + _tmp186 + _tmp188 + _tmp189 + _tmp191 - _tmp193 - _tmp195 - _tmp197 - _tmp200 - _tmp202 - _tmp204 - _tmp206 - _tmp207 - _tmp208 - _tmp209 + _tmp210 + _tmp212 + _tmp214 + _tmp217 + _tmp219 - _tmp222 - _tmp224 - _tmp226 - _tmp228 - _tmp230 - _tmp233 - _tmp235 - _tmp236 - _tmp238 - _tmp239 - _tmp242 - _tmp244 - _tmp246 - _tmp248 - _tmp250 + _tmp251 + _tmp253 + _tmp254 + _tmp255 + _tmp257 - _tmp260 - _tmp262 - _tmp263 + _tmp264 + _tmp265 + _tmp266 + _tmp268 + _tmp270 + _tmp272 + _tmp274 + _tmp277 + _tmp278 + _tmp279 + _tmp281 + _tmp283 + _tmp284 + _tmp286 + _tmp287 + _tmp289 - _tmp292 - _tmp295 - _tmp296 - _tmp297 - _tmp298 - _tmp299 + _tmp301 - _tmp36 - _tmp440 - _tmp441 + _tmp442 - _tmp443 + _tmp444 + _tmp445 - _tmp446 + _tmp447 - _tmp448 - _tmp449 - _tmp450 + _tmp451 - _tmp456 + 4991599270617) + _tmp55 * wrist_1_dot * (_tmp114 + _tmp120) - _tmp56 * _tmp83 * wrist_1_dot + _tmp7 * elbow_dot + _tmp7 * shoulder_lift_dot + _tmp7 * wrist_1_dot + 1 / 2116000000000000 * left_wheel_dot ** 2 * (_tmp439 + _tmp457 + _k2 + 243581279372853) + 1 / 1058000000000000 * left_wheel_dot * right_wheel_dot * (-_tmp439 - _k3 - 11847539372853) + 1 / 2116000000000000 * right_wheel_dot ** 2 * (-_tmp303 - _tmp304 + _tmp305 + _tmp306 + _tmp307 - _tmp309 - _tmp310 - _tmp311 - _tmp312 - _tmp313 - _tmp314 - _tmp315 - _tmp316 - _tmp317 - _tmp318 + _tmp320 + _tmp321 + _tmp322 + _tmp323 + _tmp324 + _tmp325 + _tmp326 - _tmp327 - _tmp329 - _tmp331 - _tmp333 - _tmp334 + _tmp335 + _tmp336 + _tmp337 + _tmp339 + _tmp340 + _tmp342 + _tmp344 + _tmp345 + _tmp346 + _tmp347 + _tmp349 + _tmp350 + _tmp351 + _tmp353 + _tmp354 - _tmp355 - _tmp356 - _tmp357 - _tmp358 - _tmp359 - _tmp360 - _tmp362 - _tmp363 - _tmp364 - _tmp365 - _tmp366 + _tmp367 + _tmp368 + _tmp369 + _tmp370 + _tmp372 + _tmp373 - _tmp375 - _tmp376 - _tmp377 - _tmp378 - _tmp379 - _tmp380 - _tmp381 - _tmp382 - _tmp384 - _tmp385 - _tmp387 - _tmp388 - _tmp389 - _tmp391 - _tmp393 - _tmp395 - _tmp396 - _tmp397 + _tmp399 + _tmp400 + _tmp402 + _tmp403 + _tmp404 + _tmp405 - _tmp407 - _tmp408 - _tmp409 + _tmp410 + _tmp411 + _tmp412 + _tmp413 + _tmp414 + _tmp415 + _tmp417 + _tmp420 + _tmp421 + _tmp422 + _tmp423 + _tmp424 + _tmp425 + _tmp427 + _tmp428 + _tmp429 - _tmp431 - _tmp433 - _tmp434 - _tmp435 - _tmp436 - _tmp437 + _tmp438 - _tmp457 + _k2 + 243581279372853) + 1 / 10000000000000 * shoulder_lift_dot ** 2 * (1667062500000 * _tmp26 * m_wrist_3_link + 6481485875000 * _tmp26 - _tmp37 - 402262500000 * _tmp40 - 402262500000 * _tmp42 + _k4 + 12795483289515) + 1 / 10000000000000 * wrist_1_dot ** 2 * (_tmp10 + _tmp14 - _tmp9 + 1280837555310) + 1 / 10000000000000 * wrist_2_dot ** 2 * (_tmp9 + 1182782365727) + 85682365727 / 10000000000000 * wrist_3_dot ** 2
+    _out_0_0 = _tmp1 * _tmp3 * _tmp39 * shoulder_pan_dot + _tmp139 * left_wheel_dot * (-_tmp127 - _tmp138) + _tmp139 * right_wheel_dot * (_tmp120 - _tmp121 - _tmp122 - _tmp125 - _tmp126 + _tmp138) - _tmp19 * _tmp20 * wrist_1_dot + _tmp2 * elbow_dot + _tmp2 * shoulder_lift_dot + _tmp2 * wrist_1_dot + _tmp20 * _tmp90 * shoulder_pan_dot + _tmp20 * shoulder_lift_dot * (833531250000 * _tmp26 * m_wrist_3_link + 3240742937500 * _tmp26 - _tmp38 - _tmp43) + 1 / 10000000000000 * _tmp302 * (shoulder_pan_dot * shoulder_pan_dot) + _tmp34 * _tmp35 * left_wheel_dot + _tmp35 * _tmp39 * right_wheel_dot - 1 / 10000000000000 * _tmp38 * (elbow_dot * elbow_dot) + _tmp44 * _tmp93 * shoulder_pan_dot + _tmp44 * wrist_1_dot * (-_tmp19 - _tmp43) - _tmp52 * _tmp53 * wrist_2_dot + _tmp53 * shoulder_lift_dot * (-_tmp113 - _tmp129 - _tmp131 - _tmp135 - _tmp137 + _tmp140 + _tmp141 - _tmp142 - _tmp93) + _tmp53 * shoulder_pan_dot * (-_tmp302 + _tmp440 + _tmp441 - _tmp442 + _tmp443 - _tmp444 - _tmp445 + _tmp446 - _tmp447 + _tmp448 + _tmp449 + _tmp450 - _tmp451 - _tmp456) + _tmp53 * wrist_1_dot * (-_tmp114 - _tmp99) + _tmp54 * _tmp55 + _tmp54 * _tmp56 + _tmp55 * shoulder_lift_dot * (-_tmp104 + _tmp107 + _tmp109 + _tmp112 - _tmp128 - _tmp130 - _tmp134 - _tmp136 - _tmp140 - _tmp141 - _tmp142 - _tmp83 + _tmp84 + _tmp85 + _tmp87 + _tmp88 + _tmp91 + _tmp92) + _tmp55 * shoulder_pan_dot * (-_tmp14 - _tmp144 + _tmp145 + _tmp147 + _tmp149 - _tmp151 - _tmp152 - _tmp153 - _tmp154 - _tmp155 - _tmp156 - _tmp157 + _tmp158 + _tmp159 + _tmp160 + _tmp162 + _tmp164 + _tmp165 - _tmp167 - _tmp169 - _tmp171 - _tmp172 + _tmp173 + _tmp174 + _tmp175 + _tmp178 + _tmp179 + _tmp181 + _tmp183 + _tmp184 + _tmp185 + _tmp186 + _tmp188 + _tmp189 + _tmp191 - _tmp193 - _tmp195 - _tmp197 - _tmp200 - _tmp202 - _tmp204 - _tmp206 - _tmp207 - _tmp208 - _tmp209 + _tmp210 + _tmp212 + _tmp214 + _tmp217 + _tmp219 - _tmp222 - _tmp224 - _tmp226 - _tmp228 - _tmp230 - _tmp233 - _tmp235 - _tmp236 - _tmp238 - _tmp239 - _tmp242 - _tmp244 - _tmp246 - _tmp248 - _tmp250 + _tmp251 + _tmp253 + _tmp254 + _tmp255 + _tmp257 - _tmp260 - _tmp262 - _tmp263 + _tmp264 + _tmp265 + _tmp266 + _tmp268 + _tmp270 + _tmp272 + _tmp274 + _tmp277 + _tmp278 + _tmp279 + _tmp281 + _tmp283 + _tmp284 + _tmp286 + _tmp287 + _tmp289 - _tmp292 - _tmp295 - _tmp296 - _tmp297 - _tmp298 - _tmp299 + _tmp301 - _tmp36 - _tmp440 - _tmp441 + _tmp442 - _tmp443 + _tmp444 + _tmp445 - _tmp446 + _tmp447 - _tmp448 - _tmp449 - _tmp450 + _tmp451 - _tmp456 + 4991599270617) + _tmp55 * wrist_1_dot * (_tmp114 + _tmp120) - _tmp56 * _tmp83 * wrist_1_dot + _tmp7 * elbow_dot + _tmp7 * shoulder_lift_dot + _tmp7 * wrist_1_dot + 1 / 2116000000000000 * (left_wheel_dot * left_wheel_dot) * (_tmp439 + _tmp457 + _k2 + 243581279372853) + 1 / 1058000000000000 * left_wheel_dot * right_wheel_dot * (-_tmp439 - _k3 - 11847539372853) + 1 / 2116000000000000 * (right_wheel_dot * right_wheel_dot) * (-_tmp303 - _tmp304 + _tmp305 + _tmp306 + _tmp307 - _tmp309 - _tmp310 - _tmp311 - _tmp312 - _tmp313 - _tmp314 - _tmp315 - _tmp316 - _tmp317 - _tmp318 + _tmp320 + _tmp321 + _tmp322 + _tmp323 + _tmp324 + _tmp325 + _tmp326 - _tmp327 - _tmp329 - _tmp331 - _tmp333 - _tmp334 + _tmp335 + _tmp336 + _tmp337 + _tmp339 + _tmp340 + _tmp342 + _tmp344 + _tmp345 + _tmp346 + _tmp347 + _tmp349 + _tmp350 + _tmp351 + _tmp353 + _tmp354 - _tmp355 - _tmp356 - _tmp357 - _tmp358 - _tmp359 - _tmp360 - _tmp362 - _tmp363 - _tmp364 - _tmp365 - _tmp366 + _tmp367 + _tmp368 + _tmp369 + _tmp370 + _tmp372 + _tmp373 - _tmp375 - _tmp376 - _tmp377 - _tmp378 - _tmp379 - _tmp380 - _tmp381 - _tmp382 - _tmp384 - _tmp385 - _tmp387 - _tmp388 - _tmp389 - _tmp391 - _tmp393 - _tmp395 - _tmp396 - _tmp397 + _tmp399 + _tmp400 + _tmp402 + _tmp403 + _tmp404 + _tmp405 - _tmp407 - _tmp408 - _tmp409 + _tmp410 + _tmp411 + _tmp412 + _tmp413 + _tmp414 + _tmp415 + _tmp417 + _tmp420 + _tmp421 + _tmp422 + _tmp423 + _tmp424 + _tmp425 + _tmp427 + _tmp428 + _tmp429 - _tmp431 - _tmp433 - _tmp434 - _tmp435 - _tmp436 - _tmp437 + _tmp438 - _tmp457 + _k2 + 243581279372853) + 1 / 10000000000000 * (shoulder_lift_dot * shoulder_lift_dot) * (1667062500000 * _tmp26 * m_wrist_3_link + 6481485875000 * _tmp26 - _tmp37 - 402262500000 * _tmp40 - 402262500000 * _tmp42 + _k4 + 12795483289515) + 1 / 10000000000000 * (wrist_1_dot * wrist_1_dot) * (_tmp10 + _tmp14 - _tmp9 + 1280837555310) + 1 / 10000000000000 * (wrist_2_dot * wrist_2_dot) * (_tmp9 + 1182782365727) + 85682365727 / 10000000000000 * (wrist_3_dot * wrist_3_dot)
     return [_out_0_0]
 
 
@@ -4895,16 +4955,24 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 1249.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _KINETIC_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _KINETIC_ENERGY_CONSTANTS[0]
+            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
@@ -4912,1098 +4980,844 @@ def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     m_wrist_3_link, g, = _p
     _k0 = 57732963 / 8464000000 * m_wrist_3_link
-    _tmp240 = (69892963/1840000000)*m_wrist_3_link
-    _tmp436 = (3425127/368000000)*m_wrist_3_link
-    _tmp470 = (3583449/400000000)*m_wrist_3_link
-    _tmp503 = (3425127/80000000)*m_wrist_3_link
+    _tmp297 = (69892963/1840000000)*m_wrist_3_link
+    _tmp488 = (3425127/368000000)*m_wrist_3_link
+    _tmp519 = (3583449/400000000)*m_wrist_3_link
+    _tmp535 = (32181/400000)*m_wrist_3_link
+    _tmp552 = (3425127/80000000)*m_wrist_3_link
     _k1 = 32563737 / 200000000 * m_wrist_3_link
     _k2 = 3583449 / 400000000 * m_wrist_3_link
-    _k3 = 300000 * m_wrist_3_link
-    _tmp611 = 51655237500*m_wrist_3_link
-    _tmp921 = (1/2000000)*g
-    _tmp935 = (1893/80000000)*m_wrist_3_link
-    _tmp956 = 189300*m_wrist_3_link
-    _k4 = 100052963 / 8464000000 * m_wrist_3_link
-    _k5 = 69892963 / 400000000 * m_wrist_3_link
-    _k6 = 68688737 / 200000000 * m_wrist_3_link
+    _k3 = 100052963 / 8464000000 * m_wrist_3_link
+    _k4 = 69892963 / 400000000 * m_wrist_3_link
+    _k5 = 68688737 / 200000000 * m_wrist_3_link
     _Mr_7_7 = 85682365727/5000000000000
-    return (_k0, _tmp240, _tmp436, _tmp470, _tmp503, _k1, _k2, _k3, _tmp611, _tmp921, _tmp935, _tmp956, _k4, _k5, _k6, _Mr_7_7,)
+    return (_k0, _tmp297, _tmp488, _tmp519, _tmp535, _tmp552, _k1, _k2, _k3, _k4, _k5, _Mr_7_7,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
-    _, _, yaw, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
+    _, _, yaw, left_wheel, right_wheel, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     m_wrist_3_link, g, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _k0, _tmp240, _tmp436, _tmp470, _tmp503, _k1, _k2, _k3, _tmp611, _tmp921, _tmp935, _tmp956, _k4, _k5, _k6, _Mr_7_7, = _c[1]
-    _tmp0 = (1/20)*math.cos(yaw)
-    _tmp1 = (1/20)*math.sin(yaw)
-    _tmp2 = math.cos(elbow)
-    _tmp3 = _tmp2**2
-    _tmp4 = (346152156993/21160000000000)*_tmp3
-    _tmp5 = math.sin(shoulder_pan)
-    _tmp6 = (3989013/211600000)*_tmp5
-    _tmp7 = math.cos(wrist_2)
-    _tmp8 = _tmp7**2
-    _tmp9 = (83427634273/105800000000000)*_tmp8
-    _tmp10 = math.cos(wrist_1)
-    _tmp11 = _tmp10**2
-    _tmp12 = (108247244469/10580000000000)*_tmp11
-    _tmp13 = math.cos(shoulder_lift)
-    _tmp14 = _tmp13**2
-    _tmp15 = (1374927943917/21160000000000)*_tmp14
-    _tmp16 = (108247244469/5290000000000)*_tmp11
-    _tmp17 = _tmp16*_tmp3
-    _tmp18 = _tmp14*_tmp16
-    _tmp19 = _tmp3*_tmp9
-    _tmp20 = _tmp14*_tmp9
-    _tmp21 = _tmp11*_tmp9
-    _tmp22 = math.cos(wrist_3)
-    _tmp23 = _tmp22**2
-    _tmp24 = _tmp23*_tmp9
-    _tmp25 = _tmp3*m_wrist_3_link
-    _tmp26 = (32563737/4232000000)*_tmp25
-    _tmp27 = _tmp11*m_wrist_3_link
-    _tmp28 = (3583449/8464000000)*_tmp27
-    _tmp29 = math.sin(wrist_1)
-    _tmp30 = _tmp29*m_wrist_3_link
-    _tmp31 = (2970117/846400000)*_tmp30
-    _tmp32 = _tmp5*m_wrist_3_link
-    _tmp33 = (6549/4232000)*_tmp32
-    _tmp34 = math.cos(shoulder_pan)
-    _tmp35 = _tmp13*_tmp34
-    _tmp36 = (2611839/42320000)*_tmp35
-    _tmp37 = _tmp14*m_wrist_3_link
-    _tmp38 = (3561263/4232000000)*_tmp37
-    _tmp39 = _tmp14*_tmp2
-    _tmp40 = (51851887/846400000)*_tmp39
-    _tmp41 = (83427634273/105800000000000)*_tmp23
-    _tmp42 = _tmp3*_tmp41
-    _tmp43 = _tmp14*_tmp41
-    _tmp44 = _tmp11*_tmp41
-    _tmp45 = _tmp14*_tmp3
-    _tmp46 = (346152156993/10580000000000)*_tmp45
-    _tmp47 = (83427634273/52900000000000)*_tmp23
-    _tmp48 = _tmp45*_tmp47
-    _tmp49 = _tmp11*_tmp47
-    _tmp50 = _tmp3*_tmp49
-    _tmp51 = _tmp14*_tmp49
-    _tmp52 = math.sin(shoulder_lift)
-    _tmp53 = math.sin(elbow)
-    _tmp54 = _tmp13*_tmp53
-    _tmp55 = _tmp52*_tmp54
-    _tmp56 = (51851887/846400000)*_tmp55
-    _tmp57 = _tmp34*_tmp52
-    _tmp58 = _tmp53*_tmp57
-    _tmp59 = (9150333/423200000)*_tmp58
-    _tmp60 = _tmp34*m_wrist_3_link
-    _tmp61 = _tmp13*_tmp60
-    _tmp62 = (51/8464)*_tmp61
-    _tmp63 = _tmp2*_tmp37
-    _tmp64 = (26673/1692800)*_tmp63
-    _tmp65 = _tmp25*_tmp29
-    _tmp66 = (2970117/846400000)*_tmp65
-    _tmp67 = _tmp14*_tmp31
-    _tmp68 = _tmp11*_tmp25
-    _tmp69 = (3583449/4232000000)*_tmp68
-    _tmp70 = _tmp14*_tmp27
-    _tmp71 = (3583449/4232000000)*_tmp70
-    _tmp72 = _tmp2*_tmp35
-    _tmp73 = (9150333/423200000)*_tmp72
-    _tmp74 = _tmp14*_tmp25
-    _tmp75 = (32563737/2116000000)*_tmp74
-    _tmp76 = (83427634273/52900000000000)*_tmp8
-    _tmp77 = _tmp45*_tmp76
-    _tmp78 = _tmp11*_tmp76
-    _tmp79 = _tmp3*_tmp78
-    _tmp80 = _tmp14*_tmp78
-    _tmp81 = _tmp19*_tmp23
-    _tmp82 = _tmp20*_tmp23
-    _tmp83 = _tmp21*_tmp23
-    _tmp84 = _tmp11*_tmp45
-    _tmp85 = (108247244469/2645000000000)*_tmp84
-    _tmp86 = _tmp2*_tmp52
-    _tmp87 = _tmp54*_tmp86
-    _tmp88 = (346152156993/10580000000000)*_tmp87
-    _tmp89 = (83427634273/26450000000000)*_tmp84
-    _tmp90 = _tmp8*_tmp89
-    _tmp91 = _tmp48*_tmp8
-    _tmp92 = _tmp50*_tmp8
-    _tmp93 = _tmp51*_tmp8
-    _tmp94 = _tmp14*_tmp68
-    _tmp95 = (3583449/2116000000)*_tmp94
-    _tmp96 = _tmp14*_tmp65
-    _tmp97 = (2970117/423200000)*_tmp96
-    _tmp98 = _tmp30*_tmp39
-    _tmp99 = (32181/8464000)*_tmp98
-    _tmp100 = _tmp37*_tmp53
-    _tmp101 = _tmp10*_tmp100
-    _tmp102 = (32181/8464000)*_tmp101
-    _tmp103 = _tmp52*m_wrist_3_link
-    _tmp104 = _tmp103*_tmp54
-    _tmp105 = (26673/1692800)*_tmp104
-    _tmp106 = _tmp52*_tmp53
-    _tmp107 = (4707/846400)*_tmp60
-    _tmp108 = _tmp106*_tmp107
-    _tmp109 = _tmp13*_tmp2
-    _tmp110 = _tmp107*_tmp109
-    _tmp111 = _tmp2*m_wrist_3_link
-    _tmp112 = _tmp111*_tmp53
-    _tmp113 = (2970117/846400000)*_tmp10
-    _tmp114 = _tmp112*_tmp113
-    _tmp115 = _tmp103*_tmp13
-    _tmp116 = _tmp113*_tmp115
-    _tmp117 = _tmp23*_tmp89
-    _tmp118 = _tmp2*_tmp53
-    _tmp119 = _tmp10*_tmp29
-    _tmp120 = (108247244469/5290000000000)*_tmp119
-    _tmp121 = _tmp118*_tmp120
-    _tmp122 = _tmp13*_tmp52
-    _tmp123 = _tmp120*_tmp122
-    _tmp124 = _tmp122*_tmp3
-    _tmp125 = (108247244469/2645000000000)*_tmp119
-    _tmp126 = _tmp124*_tmp125
-    _tmp127 = _tmp39*_tmp53
-    _tmp128 = _tmp125*_tmp127
-    _tmp129 = _tmp11*_tmp87
-    _tmp130 = (108247244469/2645000000000)*_tmp129
-    _tmp131 = _tmp76*_tmp87
-    _tmp132 = _tmp119*_tmp76
-    _tmp133 = _tmp118*_tmp132
-    _tmp134 = _tmp122*_tmp132
-    _tmp135 = _tmp118*_tmp7
-    _tmp136 = math.sin(wrist_3)
-    _tmp137 = _tmp136*_tmp22
-    _tmp138 = (83427634273/52900000000000)*_tmp137
-    _tmp139 = _tmp135*_tmp138
-    _tmp140 = _tmp122*_tmp7
-    _tmp141 = _tmp138*_tmp140
-    _tmp142 = _tmp119*_tmp7
-    _tmp143 = _tmp138*_tmp142
-    _tmp144 = _tmp87*m_wrist_3_link
-    _tmp145 = (32563737/2116000000)*_tmp144
-    _tmp146 = _tmp10*_tmp30
-    _tmp147 = (3583449/4232000000)*_tmp146
-    _tmp148 = _tmp118*_tmp147
-    _tmp149 = _tmp122*_tmp147
-    _tmp150 = _tmp122*_tmp25
-    _tmp151 = (2970117/423200000)*_tmp10
-    _tmp152 = _tmp150*_tmp151
-    _tmp153 = _tmp118*_tmp37
-    _tmp154 = _tmp151*_tmp153
-    _tmp155 = _tmp10*_tmp86
-    _tmp156 = _tmp13*m_wrist_3_link
-    _tmp157 = _tmp155*_tmp156
-    _tmp158 = (32181/8464000)*_tmp157
-    _tmp159 = (5679/4232000)*_tmp30
-    _tmp160 = _tmp159*_tmp72
-    _tmp161 = (5679/4232000)*_tmp60
-    _tmp162 = _tmp155*_tmp161
-    _tmp163 = _tmp10*_tmp54
-    _tmp164 = _tmp161*_tmp163
-    _tmp165 = _tmp159*_tmp58
-    _tmp166 = _tmp30*_tmp55
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
+    _k0, _tmp297, _tmp488, _tmp519, _tmp535, _tmp552, _k1, _k2, _k3, _k4, _k5, _Mr_7_7, = _c[1]
+    _tmp0 = -5/23*left_wheel_dot + (5/23)*right_wheel_dot
+    _tmp1 = math.sin(yaw)
+    _tmp2 = (1/20)*_tmp1
+    _tmp3 = _tmp2*left_wheel_dot + _tmp2*right_wheel_dot
+    _tmp4 = math.cos(yaw)
+    _tmp5 = (1/20)*_tmp4
+    _tmp6 = _tmp5*left_wheel_dot + _tmp5*right_wheel_dot
+    _tmp9 = math.sin(left_wheel)
+    _tmp11 = math.cos(left_wheel)
+    _tmp13 = (236666666667/100000000000000)*left_wheel_dot
+    _tmp14 = math.sin(right_wheel)
+    _tmp16 = math.cos(right_wheel)
+    _tmp18 = (236666666667/100000000000000)*right_wheel_dot
+    _tmp19 = math.cos(shoulder_pan)
+    _tmp20 = math.sin(shoulder_pan)
+    _tmp21 = math.cos(shoulder_lift)
+    _tmp23 = math.sin(shoulder_lift)
+    _tmp29 = math.cos(elbow)
+    _tmp30 = math.sin(elbow)
+    _tmp38 = math.sin(wrist_1)
+    _tmp39 = math.cos(wrist_1)
+    _tmp45 = math.cos(wrist_2)
+    _tmp46 = math.sin(wrist_2)
+    _tmp51 = math.cos(wrist_3)
+    _tmp52 = math.sin(wrist_3)
+    _tmp80 = (_tmp29*_tmp29)
+    _tmp81 = (346152156993/21160000000000)*_tmp80
+    _tmp82 = (3989013/211600000)*_tmp20
+    _tmp83 = (_tmp45*_tmp45)
+    _tmp84 = (83427634273/105800000000000)*_tmp83
+    _tmp85 = (_tmp39*_tmp39)
+    _tmp86 = (108247244469/10580000000000)*_tmp85
+    _tmp87 = (_tmp21*_tmp21)
+    _tmp88 = (1374927943917/21160000000000)*_tmp87
+    _tmp89 = (108247244469/5290000000000)*_tmp85
+    _tmp90 = _tmp80*_tmp89
+    _tmp91 = _tmp87*_tmp89
+    _tmp92 = _tmp80*_tmp84
+    _tmp93 = _tmp84*_tmp87
+    _tmp94 = _tmp84*_tmp85
+    _tmp95 = (_tmp51*_tmp51)
+    _tmp96 = _tmp84*_tmp95
+    _tmp97 = _tmp80*m_wrist_3_link
+    _tmp98 = (32563737/4232000000)*_tmp97
+    _tmp99 = _tmp85*m_wrist_3_link
+    _tmp100 = (3583449/8464000000)*_tmp99
+    _tmp101 = _tmp38*m_wrist_3_link
+    _tmp102 = (2970117/846400000)*_tmp101
+    _tmp103 = _tmp20*m_wrist_3_link
+    _tmp104 = (6549/4232000)*_tmp103
+    _tmp105 = _tmp19*_tmp21
+    _tmp106 = (2611839/42320000)*_tmp105
+    _tmp107 = _tmp87*m_wrist_3_link
+    _tmp108 = (3561263/4232000000)*_tmp107
+    _tmp109 = _tmp29*_tmp87
+    _tmp110 = (51851887/846400000)*_tmp109
+    _tmp111 = (83427634273/105800000000000)*_tmp95
+    _tmp112 = _tmp111*_tmp80
+    _tmp113 = _tmp111*_tmp87
+    _tmp114 = _tmp111*_tmp85
+    _tmp115 = _tmp80*_tmp87
+    _tmp116 = (346152156993/10580000000000)*_tmp115
+    _tmp117 = (83427634273/52900000000000)*_tmp95
+    _tmp118 = _tmp115*_tmp117
+    _tmp119 = _tmp117*_tmp85
+    _tmp120 = _tmp119*_tmp80
+    _tmp121 = _tmp119*_tmp87
+    _tmp122 = _tmp21*_tmp30
+    _tmp123 = _tmp122*_tmp23
+    _tmp124 = (51851887/846400000)*_tmp123
+    _tmp125 = _tmp19*_tmp23
+    _tmp126 = _tmp125*_tmp30
+    _tmp127 = (9150333/423200000)*_tmp126
+    _tmp128 = _tmp19*m_wrist_3_link
+    _tmp129 = _tmp128*_tmp21
+    _tmp130 = (51/8464)*_tmp129
+    _tmp131 = _tmp107*_tmp29
+    _tmp132 = (26673/1692800)*_tmp131
+    _tmp133 = _tmp38*_tmp97
+    _tmp134 = (2970117/846400000)*_tmp133
+    _tmp135 = _tmp102*_tmp87
+    _tmp136 = _tmp85*_tmp97
+    _tmp137 = (3583449/4232000000)*_tmp136
+    _tmp138 = _tmp87*_tmp99
+    _tmp139 = (3583449/4232000000)*_tmp138
+    _tmp140 = _tmp105*_tmp29
+    _tmp141 = (9150333/423200000)*_tmp140
+    _tmp142 = _tmp87*_tmp97
+    _tmp143 = (32563737/2116000000)*_tmp142
+    _tmp144 = (83427634273/52900000000000)*_tmp83
+    _tmp145 = _tmp115*_tmp144
+    _tmp146 = _tmp144*_tmp85
+    _tmp147 = _tmp146*_tmp80
+    _tmp148 = _tmp146*_tmp87
+    _tmp149 = _tmp92*_tmp95
+    _tmp150 = _tmp93*_tmp95
+    _tmp151 = _tmp94*_tmp95
+    _tmp152 = _tmp115*_tmp85
+    _tmp153 = (108247244469/2645000000000)*_tmp152
+    _tmp154 = _tmp23*_tmp29
+    _tmp155 = _tmp122*_tmp154
+    _tmp156 = (346152156993/10580000000000)*_tmp155
+    _tmp157 = (83427634273/26450000000000)*_tmp152
+    _tmp158 = _tmp157*_tmp83
+    _tmp159 = _tmp118*_tmp83
+    _tmp160 = _tmp120*_tmp83
+    _tmp161 = _tmp121*_tmp83
+    _tmp162 = _tmp136*_tmp87
+    _tmp163 = (3583449/2116000000)*_tmp162
+    _tmp164 = _tmp133*_tmp87
+    _tmp165 = (2970117/423200000)*_tmp164
+    _tmp166 = _tmp101*_tmp109
     _tmp167 = (32181/8464000)*_tmp166
-    _tmp168 = _tmp23*_tmp90
-    _tmp169 = _tmp47*_tmp87
-    _tmp170 = _tmp119*_tmp47
-    _tmp171 = _tmp118*_tmp170
-    _tmp172 = _tmp122*_tmp170
-    _tmp173 = (83427634273/26450000000000)*_tmp23
-    _tmp174 = _tmp119*_tmp124
-    _tmp175 = _tmp173*_tmp174
-    _tmp176 = _tmp119*_tmp127
-    _tmp177 = _tmp173*_tmp176
-    _tmp178 = _tmp129*_tmp173
-    _tmp179 = _tmp30*_tmp87
-    _tmp180 = (2970117/423200000)*_tmp179
-    _tmp181 = _tmp119*_tmp150
-    _tmp182 = (3583449/2116000000)*_tmp181
-    _tmp183 = _tmp127*_tmp146
-    _tmp184 = (3583449/2116000000)*_tmp183
-    _tmp185 = _tmp27*_tmp87
-    _tmp186 = (3583449/2116000000)*_tmp185
-    _tmp187 = (83427634273/26450000000000)*_tmp8
-    _tmp188 = _tmp174*_tmp187
-    _tmp189 = _tmp122*_tmp137
-    _tmp190 = _tmp3*_tmp7
-    _tmp191 = (83427634273/26450000000000)*_tmp190
-    _tmp192 = _tmp189*_tmp191
-    _tmp193 = _tmp119*_tmp137
-    _tmp194 = _tmp191*_tmp193
-    _tmp195 = _tmp176*_tmp187
-    _tmp196 = _tmp118*_tmp137
-    _tmp197 = _tmp14*_tmp7
-    _tmp198 = (83427634273/26450000000000)*_tmp197
-    _tmp199 = _tmp196*_tmp198
-    _tmp200 = _tmp193*_tmp198
-    _tmp201 = _tmp129*_tmp187
-    _tmp202 = _tmp11*_tmp7
-    _tmp203 = (83427634273/26450000000000)*_tmp202
-    _tmp204 = _tmp196*_tmp203
-    _tmp205 = _tmp189*_tmp203
-    _tmp206 = _tmp169*_tmp8
-    _tmp207 = _tmp171*_tmp8
-    _tmp208 = _tmp172*_tmp8
-    _tmp209 = _tmp137*_tmp14
-    _tmp210 = _tmp190*_tmp209
-    _tmp211 = _tmp119*_tmp210
-    _tmp212 = (83427634273/13225000000000)*_tmp211
-    _tmp213 = _tmp11*_tmp137
-    _tmp214 = _tmp122*_tmp190
-    _tmp215 = _tmp213*_tmp214
-    _tmp216 = (83427634273/13225000000000)*_tmp215
-    _tmp217 = _tmp197*_tmp213
-    _tmp218 = _tmp118*_tmp217
-    _tmp219 = (83427634273/13225000000000)*_tmp218
-    _tmp220 = _tmp175*_tmp8
-    _tmp221 = _tmp177*_tmp8
-    _tmp222 = _tmp178*_tmp8
-    _tmp223 = _tmp29*_tmp54
-    _tmp224 = _tmp155*_tmp223
-    _tmp225 = _tmp137*_tmp224*_tmp7
-    _tmp226 = (83427634273/13225000000000)*_tmp225
-    _tmp227 = -_tmp102 - _tmp105 - _tmp108 + _tmp110 + _tmp114 + _tmp116 + _tmp117 + _tmp12 + _tmp121 + _tmp123 - _tmp126 - _tmp128 - _tmp130 - _tmp131 - _tmp133 - _tmp134 - _tmp139 - _tmp141 - _tmp143 - _tmp145 - _tmp148 - _tmp149 + _tmp15 - _tmp152 - _tmp154 - _tmp158 - _tmp160 - _tmp162 - _tmp164 + _tmp165 + _tmp167 + _tmp168 + _tmp169 - _tmp17 + _tmp171 + _tmp172 - _tmp175 - _tmp177 - _tmp178 - _tmp18 + _tmp180 + _tmp182 + _tmp184 + _tmp186 + _tmp188 - _tmp19 + _tmp192 + _tmp194 + _tmp195 + _tmp199 - _tmp20 + _tmp200 + _tmp201 + _tmp204 + _tmp205 + _tmp206 + _tmp207 + _tmp208 - _tmp21 - _tmp212 - _tmp216 - _tmp219 - _tmp220 - _tmp221 - _tmp222 + _tmp226 - _tmp24 - _tmp26 - _tmp28 - _tmp31 - _tmp33 + _tmp36 + _tmp38 - _tmp4 + _tmp40 + _tmp42 + _tmp43 + _tmp44 + _tmp46 - _tmp48 - _tmp50 - _tmp51 - _tmp56 - _tmp59 - _tmp6 + _tmp62 + _tmp64 + _tmp66 + _tmp67 + _tmp69 + _tmp71 + _tmp73 + _tmp75 + _tmp77 + _tmp79 + _tmp80 + _tmp81 + _tmp82 + _tmp83 + _tmp85 - _tmp88 + _tmp9 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp95 - _tmp97 - _tmp99
-    _tmp228 = _tmp13*_tmp5
-    _tmp229 = _tmp5*_tmp52
-    _tmp230 = _tmp229*_tmp53
-    _tmp231 = _tmp13*_tmp32
-    _tmp232 = _tmp2*_tmp228
-    _tmp233 = (1569/184000)*_tmp32
-    _tmp234 = (1893/920000)*_tmp30
-    _tmp235 = (1893/920000)*_tmp32
-    _tmp236 = -_tmp106*_tmp233 + _tmp109*_tmp233 - _tmp155*_tmp235 - _tmp163*_tmp235 + (870613/9200000)*_tmp228 + _tmp230*_tmp234 - 3050111/92000000*_tmp230 + (17/1840)*_tmp231 - _tmp232*_tmp234 + (3050111/92000000)*_tmp232 + (1329671/46000000)*_tmp34 + (2183/920000)*_tmp60
-    _tmp237 = -_tmp227 - _k0 - 11847539372853 / 1058000000000000
-    _tmp238 = (346152156993/4600000000000)*_tmp3
-    _tmp239 = (3989013/92000000)*_tmp5
-    _tmp241 = (83427634273/23000000000000)*_tmp8
-    _tmp242 = (108247244469/2300000000000)*_tmp11
-    _tmp243 = (1374927943917/4600000000000)*_tmp14
-    _tmp244 = (108247244469/1150000000000)*_tmp11
-    _tmp245 = _tmp244*_tmp3
-    _tmp246 = _tmp14*_tmp244
-    _tmp247 = _tmp241*_tmp3
-    _tmp248 = _tmp14*_tmp241
-    _tmp249 = _tmp11*_tmp241
-    _tmp250 = _tmp23*_tmp241
-    _tmp251 = (32563737/920000000)*_tmp25
-    _tmp252 = (3583449/1840000000)*_tmp27
-    _tmp253 = (2970117/184000000)*_tmp30
-    _tmp254 = (6549/1840000)*_tmp32
-    _tmp255 = (2611839/18400000)*_tmp35
-    _tmp256 = (3561263/920000000)*_tmp37
-    _tmp257 = (51851887/184000000)*_tmp39
-    _tmp258 = (83427634273/23000000000000)*_tmp23
-    _tmp259 = _tmp258*_tmp3
-    _tmp260 = _tmp14*_tmp258
-    _tmp261 = _tmp11*_tmp258
-    _tmp262 = (346152156993/2300000000000)*_tmp45
-    _tmp263 = (83427634273/11500000000000)*_tmp23
-    _tmp264 = _tmp263*_tmp45
-    _tmp265 = _tmp11*_tmp263
-    _tmp266 = _tmp265*_tmp3
-    _tmp267 = _tmp14*_tmp265
-    _tmp268 = (51851887/184000000)*_tmp55
-    _tmp269 = (9150333/184000000)*_tmp58
-    _tmp270 = (51/3680)*_tmp61
-    _tmp271 = (26673/368000)*_tmp63
-    _tmp272 = (2970117/184000000)*_tmp65
-    _tmp273 = _tmp14*_tmp253
-    _tmp274 = (3583449/920000000)*_tmp68
-    _tmp275 = (3583449/920000000)*_tmp70
-    _tmp276 = (9150333/184000000)*_tmp72
-    _tmp277 = (32563737/460000000)*_tmp74
-    _tmp278 = (83427634273/11500000000000)*_tmp8
-    _tmp279 = _tmp278*_tmp45
-    _tmp280 = _tmp11*_tmp278
-    _tmp281 = _tmp280*_tmp3
-    _tmp282 = _tmp14*_tmp280
-    _tmp283 = _tmp23*_tmp247
-    _tmp284 = _tmp23*_tmp248
-    _tmp285 = _tmp23*_tmp249
-    _tmp286 = (108247244469/575000000000)*_tmp84
-    _tmp287 = (346152156993/2300000000000)*_tmp87
-    _tmp288 = (83427634273/5750000000000)*_tmp84
-    _tmp289 = _tmp288*_tmp8
-    _tmp290 = _tmp23*_tmp279
-    _tmp291 = _tmp23*_tmp281
-    _tmp292 = _tmp23*_tmp282
-    _tmp293 = (3583449/460000000)*_tmp94
-    _tmp294 = (2970117/92000000)*_tmp96
-    _tmp295 = (32181/1840000)*_tmp98
-    _tmp296 = (32181/1840000)*_tmp101
-    _tmp297 = (26673/368000)*_tmp104
-    _tmp298 = (4707/368000)*_tmp60
-    _tmp299 = _tmp106*_tmp298
-    _tmp300 = _tmp109*_tmp298
-    _tmp301 = (2970117/184000000)*_tmp10
-    _tmp302 = _tmp112*_tmp301
-    _tmp303 = _tmp115*_tmp301
-    _tmp304 = _tmp23*_tmp288
-    _tmp305 = (108247244469/1150000000000)*_tmp119
-    _tmp306 = _tmp118*_tmp305
-    _tmp307 = _tmp122*_tmp305
-    _tmp308 = (108247244469/575000000000)*_tmp119
-    _tmp309 = _tmp124*_tmp308
-    _tmp310 = _tmp127*_tmp308
-    _tmp311 = (108247244469/575000000000)*_tmp129
-    _tmp312 = _tmp278*_tmp87
-    _tmp313 = _tmp119*_tmp278
-    _tmp314 = _tmp118*_tmp313
-    _tmp315 = _tmp122*_tmp313
-    _tmp316 = (83427634273/11500000000000)*_tmp137
-    _tmp317 = _tmp135*_tmp316
-    _tmp318 = _tmp140*_tmp316
-    _tmp319 = _tmp142*_tmp316
-    _tmp320 = (32563737/460000000)*_tmp144
-    _tmp321 = (3583449/920000000)*_tmp146
-    _tmp322 = _tmp118*_tmp321
-    _tmp323 = _tmp122*_tmp321
-    _tmp324 = (2970117/92000000)*_tmp10
-    _tmp325 = _tmp150*_tmp324
-    _tmp326 = _tmp153*_tmp324
-    _tmp327 = (32181/1840000)*_tmp157
-    _tmp328 = (5679/1840000)*_tmp30
-    _tmp329 = _tmp328*_tmp72
-    _tmp330 = (5679/1840000)*_tmp60
-    _tmp331 = _tmp155*_tmp330
-    _tmp332 = _tmp163*_tmp330
-    _tmp333 = _tmp328*_tmp58
-    _tmp334 = (32181/1840000)*_tmp166
-    _tmp335 = _tmp304*_tmp8
-    _tmp336 = _tmp263*_tmp87
-    _tmp337 = _tmp119*_tmp263
-    _tmp338 = _tmp118*_tmp337
-    _tmp339 = _tmp122*_tmp337
-    _tmp340 = (83427634273/5750000000000)*_tmp23
-    _tmp341 = _tmp174*_tmp340
-    _tmp342 = _tmp176*_tmp340
-    _tmp343 = _tmp129*_tmp340
-    _tmp344 = (2970117/92000000)*_tmp179
-    _tmp345 = (3583449/460000000)*_tmp181
-    _tmp346 = (3583449/460000000)*_tmp183
-    _tmp347 = (3583449/460000000)*_tmp185
-    _tmp348 = (83427634273/5750000000000)*_tmp8
-    _tmp349 = _tmp174*_tmp348
-    _tmp350 = (83427634273/5750000000000)*_tmp190
-    _tmp351 = _tmp189*_tmp350
-    _tmp352 = _tmp193*_tmp350
-    _tmp353 = _tmp176*_tmp348
-    _tmp354 = (83427634273/5750000000000)*_tmp197
-    _tmp355 = _tmp196*_tmp354
-    _tmp356 = _tmp193*_tmp354
-    _tmp357 = _tmp129*_tmp348
-    _tmp358 = (83427634273/5750000000000)*_tmp202
-    _tmp359 = _tmp196*_tmp358
-    _tmp360 = _tmp189*_tmp358
-    _tmp361 = _tmp23*_tmp312
-    _tmp362 = _tmp23*_tmp314
-    _tmp363 = _tmp23*_tmp315
-    _tmp364 = (83427634273/2875000000000)*_tmp211
-    _tmp365 = (83427634273/2875000000000)*_tmp215
-    _tmp366 = (83427634273/2875000000000)*_tmp218
-    _tmp367 = _tmp23*_tmp349
-    _tmp368 = _tmp23*_tmp353
-    _tmp369 = _tmp23*_tmp357
-    _tmp370 = (83427634273/2875000000000)*_tmp225
-    _tmp371 = (1893/400000)*_tmp30
-    _tmp372 = -1893/400000*_tmp10*_tmp13*_tmp5*_tmp53*m_wrist_3_link - 1893/400000*_tmp10*_tmp2*_tmp5*_tmp52*m_wrist_3_link + (1569/80000)*_tmp109*_tmp32 - 1893/400000*_tmp13*_tmp2*_tmp29*_tmp5*m_wrist_3_link + (870613/4000000)*_tmp228 + _tmp230*_tmp371 + (17/800)*_tmp231 + (3050111/40000000)*_tmp232 + (1329671/20000000)*_tmp34 - 1569/80000*_tmp5*_tmp52*_tmp53*m_wrist_3_link - 3050111/40000000*_tmp5*_tmp52*_tmp53 + (2183/400000)*_tmp60
-    _tmp373 = _tmp238 + _tmp239 - _tmp240 - _tmp241 - _tmp242 - _tmp243 + _tmp245 + _tmp246 + _tmp247 + _tmp248 + _tmp249 + _tmp250 + _tmp251 + _tmp252 + _tmp253 + _tmp254 - _tmp255 - _tmp256 - _tmp257 - _tmp259 - _tmp260 - _tmp261 - _tmp262 + _tmp264 + _tmp266 + _tmp267 + _tmp268 + _tmp269 - _tmp270 - _tmp271 - _tmp272 - _tmp273 - _tmp274 - _tmp275 - _tmp276 - _tmp277 - _tmp279 - _tmp281 - _tmp282 - _tmp283 - _tmp284 - _tmp285 - _tmp286 + _tmp287 + _tmp289 + _tmp290 + _tmp291 + _tmp292 + _tmp293 + _tmp294 + _tmp295 + _tmp296 + _tmp297 + _tmp299 - _tmp300 - _tmp302 - _tmp303 - _tmp304 - _tmp306 - _tmp307 + _tmp309 + _tmp310 + _tmp311 + _tmp312 + _tmp314 + _tmp315 + _tmp317 + _tmp318 + _tmp319 + _tmp320 + _tmp322 + _tmp323 + _tmp325 + _tmp326 + _tmp327 + _tmp329 + _tmp331 + _tmp332 - _tmp333 - _tmp334 - _tmp335 - _tmp336 - _tmp338 - _tmp339 + _tmp341 + _tmp342 + _tmp343 - _tmp344 - _tmp345 - _tmp346 - _tmp347 - _tmp349 - _tmp351 - _tmp352 - _tmp353 - _tmp355 - _tmp356 - _tmp357 - _tmp359 - _tmp360 - _tmp361 - _tmp362 - _tmp363 + _tmp364 + _tmp365 + _tmp366 + _tmp367 + _tmp368 + _tmp369 - _tmp370 - _tmp372 - 4991599270617/23000000000000
-    _tmp374 = (69527437/800000000)*_tmp52
-    _tmp375 = (2611839/18400000)*_tmp229
-    _tmp376 = (37111/3680000)*_tmp103
-    _tmp377 = _tmp32*_tmp52
-    _tmp378 = (51/3680)*_tmp377
-    _tmp379 = (1893/400000)*_tmp60
-    _tmp380 = _tmp10*_tmp109
-    _tmp381 = _tmp379*_tmp380
-    _tmp382 = -1893/400000*_tmp10*_tmp34*_tmp52*_tmp53*m_wrist_3_link - 1893/400000*_tmp13*_tmp29*_tmp34*_tmp53*m_wrist_3_link - 1893/400000*_tmp2*_tmp29*_tmp34*_tmp52*m_wrist_3_link + _tmp381
-    _tmp383 = (4132419/1840000000)*_tmp30
-    _tmp384 = _tmp383*_tmp86
-    _tmp385 = _tmp383*_tmp54
-    _tmp386 = _tmp103*_tmp53
-    _tmp387 = _tmp10*_tmp386
-    _tmp388 = (4132419/1840000000)*_tmp387
-    _tmp389 = _tmp10*m_wrist_3_link
-    _tmp390 = _tmp109*_tmp389
-    _tmp391 = (4132419/1840000000)*_tmp390
-    _tmp392 = _tmp106*_tmp29
-    _tmp393 = math.sin(wrist_2)
-    _tmp394 = _tmp393*_tmp7
-    _tmp395 = (83427634273/23000000000000)*_tmp394
-    _tmp396 = _tmp392*_tmp395
-    _tmp397 = (5679/1840000)*_tmp32
-    _tmp398 = _tmp380*_tmp397
-    _tmp399 = _tmp5*_tmp86
-    _tmp400 = _tmp328*_tmp399
-    _tmp401 = _tmp228*_tmp53
-    _tmp402 = _tmp328*_tmp401
-    _tmp403 = _tmp10*_tmp106
-    _tmp404 = _tmp397*_tmp403
-    _tmp405 = _tmp109*_tmp29
-    _tmp406 = _tmp395*_tmp405
-    _tmp407 = _tmp155*_tmp395
-    _tmp408 = _tmp163*_tmp395
-    _tmp409 = _tmp23*_tmp7
-    _tmp410 = (83427634273/23000000000000)*_tmp393
-    _tmp411 = _tmp409*_tmp410
-    _tmp412 = _tmp405*_tmp411
-    _tmp413 = _tmp155*_tmp411
-    _tmp414 = _tmp163*_tmp411
-    _tmp415 = _tmp137*_tmp410
-    _tmp416 = _tmp380*_tmp415
-    _tmp417 = _tmp392*_tmp411
-    _tmp418 = _tmp29*_tmp86
-    _tmp419 = _tmp415*_tmp418
-    _tmp420 = _tmp223*_tmp415
-    _tmp421 = _tmp403*_tmp415
-    _tmp422 = -_tmp384 - _tmp385 - _tmp388 + _tmp391 - _tmp396 - _tmp398 + _tmp400 + _tmp402 + _tmp404 + _tmp406 + _tmp407 + _tmp408 - _tmp412 - _tmp413 - _tmp414 - _tmp416 + _tmp417 + _tmp419 + _tmp420 + _tmp421
-    _tmp423 = _tmp382 + _tmp422
-    _tmp424 = _tmp34*_tmp86
-    _tmp425 = (3050111/40000000)*_tmp424
-    _tmp426 = _tmp35*_tmp53
-    _tmp427 = (3050111/40000000)*_tmp426
-    _tmp428 = (1569/80000)*_tmp60
-    _tmp429 = _tmp428*_tmp86
-    _tmp430 = _tmp428*_tmp54
-    _tmp431 = _tmp425 + _tmp427 + _tmp429 + _tmp430
-    _tmp432 = (2763914083/184000000000)*_tmp86
-    _tmp433 = (2763914083/184000000000)*_tmp54
-    _tmp434 = (9150333/184000000)*_tmp399
-    _tmp435 = (9150333/184000000)*_tmp401
-    _tmp437 = _tmp436*_tmp86
-    _tmp438 = _tmp436*_tmp54
-    _tmp439 = (4707/368000)*_tmp32
-    _tmp440 = _tmp439*_tmp86
-    _tmp441 = _tmp439*_tmp54
-    _tmp442 = _tmp432 + _tmp433 - _tmp434 - _tmp435 + _tmp437 + _tmp438 - _tmp440 - _tmp441
-    _tmp443 = _tmp423 + _tmp431 + _tmp442
-    _tmp444 = _tmp52*_tmp60
-    _tmp445 = (17/800)*_tmp444 + (870613/4000000)*_tmp57
-    _tmp446 = -_tmp374 + _tmp375 - _tmp376 + _tmp378 - _tmp443 - _tmp445
-    _tmp447 = -_tmp443
-    _tmp448 = -_tmp423
-    _tmp449 = (51425320249/1000000000000)*_tmp29
-    _tmp450 = _tmp258*_tmp29
-    _tmp451 = (83427634273/23000000000000)*_tmp137
-    _tmp452 = _tmp451*_tmp7
-    _tmp453 = _tmp405*_tmp7
-    _tmp454 = _tmp10*_tmp106*_tmp258 + (51425320249/1000000000000)*_tmp10*_tmp106 - 83427634273/23000000000000*_tmp10*_tmp13*_tmp2*_tmp23 - 51425320249/1000000000000*_tmp10*_tmp13*_tmp2 - 83427634273/23000000000000*_tmp136*_tmp22*_tmp29*_tmp52*_tmp53*_tmp7 + _tmp155*_tmp452 + _tmp163*_tmp452 + _tmp449*_tmp54 + _tmp449*_tmp86 + _tmp450*_tmp54 + _tmp450*_tmp86 + _tmp451*_tmp453
-    _tmp455 = -_tmp454
-    _tmp456 = _tmp155 + _tmp163 - _tmp392 + _tmp405
-    _tmp457 = (3725320249/1000000000000)*_tmp393
-    _tmp458 = _tmp456*_tmp457
-    _tmp459 = -_tmp238 - _tmp239 + _tmp240 + _tmp241 + _tmp242 + _tmp243 - _tmp245 - _tmp246 - _tmp247 - _tmp248 - _tmp249 - _tmp250 - _tmp251 - _tmp252 - _tmp253 - _tmp254 + _tmp255 + _tmp256 + _tmp257 + _tmp259 + _tmp260 + _tmp261 + _tmp262 - _tmp264 - _tmp266 - _tmp267 - _tmp268 - _tmp269 + _tmp270 + _tmp271 + _tmp272 + _tmp273 + _tmp274 + _tmp275 + _tmp276 + _tmp277 + _tmp279 + _tmp281 + _tmp282 + _tmp283 + _tmp284 + _tmp285 + _tmp286 - _tmp287 - _tmp289 - _tmp290 - _tmp291 - _tmp292 - _tmp293 - _tmp294 - _tmp295 - _tmp296 - _tmp297 - _tmp299 + _tmp300 + _tmp302 + _tmp303 + _tmp304 + _tmp306 + _tmp307 - _tmp309 - _tmp310 - _tmp311 - _tmp312 - _tmp314 - _tmp315 - _tmp317 - _tmp318 - _tmp319 - _tmp320 - _tmp322 - _tmp323 - _tmp325 - _tmp326 - _tmp327 - _tmp329 - _tmp331 - _tmp332 + _tmp333 + _tmp334 + _tmp335 + _tmp336 + _tmp338 + _tmp339 - _tmp341 - _tmp342 - _tmp343 + _tmp344 + _tmp345 + _tmp346 + _tmp347 + _tmp349 + _tmp351 + _tmp352 + _tmp353 + _tmp355 + _tmp356 + _tmp357 + _tmp359 + _tmp360 + _tmp361 + _tmp362 + _tmp363 - _tmp364 - _tmp365 - _tmp366 - _tmp367 - _tmp368 - _tmp369 + _tmp370 - _tmp372 + 4991599270617/23000000000000
-    _tmp460 = _tmp374 - _tmp375 + _tmp376 - _tmp378 - _tmp382 - _tmp384 - _tmp385 - _tmp388 + _tmp391 - _tmp396 - _tmp398 + _tmp400 + _tmp402 + _tmp404 + _tmp406 + _tmp407 + _tmp408 - _tmp412 - _tmp413 - _tmp414 - _tmp416 + _tmp417 + _tmp419 + _tmp420 + _tmp421 - _tmp431 + _tmp432 + _tmp433 - _tmp434 - _tmp435 + _tmp437 + _tmp438 - _tmp440 - _tmp441 - _tmp445
-    _tmp461 = _tmp371*_tmp424 + _tmp371*_tmp426 + _tmp379*_tmp403 - _tmp381 + _tmp422
-    _tmp462 = -_tmp425 - _tmp427 - _tmp429 - _tmp430 + _tmp442 + _tmp461
-    _tmp463 = -_tmp456
-    _tmp464 = _tmp457*_tmp463
-    _tmp465 = (108247244469/250000000000)*_tmp11
-    _tmp466 = (83427634273/5000000000000)*_tmp8
-    _tmp467 = _tmp3*_tmp466
-    _tmp468 = _tmp14*_tmp466
-    _tmp469 = _tmp11*_tmp466
-    _tmp471 = (2970117/40000000)*_tmp30
-    _tmp472 = (83427634273/5000000000000)*_tmp23
-    _tmp473 = (83427634273/2500000000000)*_tmp23
-    _tmp474 = _tmp45*_tmp473
-    _tmp475 = _tmp11*_tmp473
-    _tmp476 = _tmp3*_tmp475
-    _tmp477 = _tmp14*_tmp475
-    _tmp478 = (83427634273/2500000000000)*_tmp8
-    _tmp479 = _tmp11*_tmp478
-    _tmp480 = (83427634273/1250000000000)*_tmp84
-    _tmp481 = _tmp480*_tmp8
-    _tmp482 = (2970117/40000000)*_tmp10
-    _tmp483 = (108247244469/250000000000)*_tmp119
-    _tmp484 = (108247244469/125000000000)*_tmp119
-    _tmp485 = _tmp119*_tmp478
-    _tmp486 = (83427634273/2500000000000)*_tmp137
-    _tmp487 = (3583449/200000000)*_tmp146
-    _tmp488 = (2970117/20000000)*_tmp10
-    _tmp489 = _tmp473*_tmp87
-    _tmp490 = _tmp119*_tmp473
-    _tmp491 = _tmp118*_tmp490
-    _tmp492 = _tmp122*_tmp490
-    _tmp493 = (83427634273/1250000000000)*_tmp23
-    _tmp494 = _tmp174*_tmp493
-    _tmp495 = _tmp176*_tmp493
-    _tmp496 = _tmp129*_tmp493
-    _tmp497 = (83427634273/1250000000000)*_tmp8
-    _tmp498 = (83427634273/1250000000000)*_tmp190
-    _tmp499 = (83427634273/1250000000000)*_tmp197
-    _tmp500 = (83427634273/1250000000000)*_tmp202
-    _tmp501 = _tmp23*_tmp466
-    _tmp502 = _tmp466 - _tmp501
-    _tmp504 = (4132419/400000000)*_tmp387
-    _tmp505 = (4132419/400000000)*_tmp30
-    _tmp506 = _tmp505*_tmp54
-    _tmp507 = _tmp505*_tmp86
-    _tmp508 = (83427634273/5000000000000)*_tmp394
-    _tmp509 = _tmp392*_tmp508
-    _tmp510 = (83427634273/5000000000000)*_tmp137
-    _tmp511 = _tmp393*_tmp510
-    _tmp512 = _tmp380*_tmp511
-    _tmp513 = _tmp394*_tmp472
-    _tmp514 = _tmp163*_tmp513
-    _tmp515 = _tmp155*_tmp513
-    _tmp516 = _tmp405*_tmp513
-    _tmp517 = _tmp155*_tmp508 + _tmp163*_tmp508 + _tmp223*_tmp511 + (4132419/400000000)*_tmp390 + _tmp392*_tmp513 + _tmp403*_tmp511 + _tmp405*_tmp508 + _tmp418*_tmp511 + _tmp503*_tmp54 + _tmp503*_tmp86 - _tmp504 - _tmp506 - _tmp507 - _tmp509 - _tmp512 - _tmp514 - _tmp515 - _tmp516 + (2763914083/40000000000)*_tmp54 + (2763914083/40000000000)*_tmp86
-    _tmp518 = (37111/800000)*_tmp103 + _tmp517 + (1599131051/4000000000)*_tmp52
-    _tmp519 = (4132419/400000000)*_tmp10*_tmp13*_tmp2*m_wrist_3_link + (83427634273/5000000000000)*_tmp10*_tmp13*_tmp393*_tmp53*_tmp7 + (83427634273/5000000000000)*_tmp10*_tmp136*_tmp22*_tmp393*_tmp52*_tmp53 + (83427634273/5000000000000)*_tmp10*_tmp2*_tmp393*_tmp52*_tmp7 + (83427634273/5000000000000)*_tmp13*_tmp136*_tmp22*_tmp29*_tmp393*_tmp53 + (83427634273/5000000000000)*_tmp13*_tmp2*_tmp29*_tmp393*_tmp7 + (83427634273/5000000000000)*_tmp136*_tmp2*_tmp22*_tmp29*_tmp393*_tmp52 + (83427634273/5000000000000)*_tmp23*_tmp29*_tmp393*_tmp52*_tmp53*_tmp7 - _tmp504 - _tmp506 - _tmp507 - _tmp509 - _tmp512 - _tmp514 - _tmp515 - _tmp516
-    _tmp520 = (1182782365727/5000000000000)*_tmp10
-    _tmp521 = (1182782365727/5000000000000)*_tmp29
-    _tmp522 = _tmp10*_tmp472
-    _tmp523 = _tmp29*_tmp472
-    _tmp524 = _tmp510*_tmp7
-    _tmp525 = _tmp106*_tmp520 + _tmp106*_tmp522 - _tmp109*_tmp520 - _tmp109*_tmp522 + _tmp155*_tmp524 + _tmp163*_tmp524 - _tmp392*_tmp524 + _tmp453*_tmp510 + _tmp521*_tmp54 + _tmp521*_tmp86 + _tmp523*_tmp54 + _tmp523*_tmp86
-    _tmp526 = _tmp393*_tmp463
-    _tmp527 = (85682365727/5000000000000)*_tmp526
-    _tmp528 = _tmp2*_tmp30
-    _tmp529 = _tmp389*_tmp53
-    _tmp530 = _tmp472 + _tmp502
-    _tmp531 = _tmp471 + _tmp530
-    _tmp532 = _tmp531 - _k1 - 822909156993 / 1000000000000
-    _tmp533 = (32181/800000)*_tmp528 + (32181/800000)*_tmp529
-    _tmp534 = (26673/160000)*_tmp2*m_wrist_3_link + (51851887/80000000)*_tmp2 - _tmp532 - _tmp533
-    _tmp535 = 2970117 / 80000000 * _tmp30 + _tmp530 - _k2 - 128083755531 / 500000000000
-    _tmp536 = -_tmp533 - _tmp535
-    _tmp537 = (85682365727/5000000000000)*_tmp7
-    _tmp538 = -_tmp535
-    _tmp539 = wrist_2_dot**2
-    _tmp540 = _tmp137*_tmp539
-    _tmp541 = 8706130*_tmp13
-    _tmp542 = 189300*_tmp30
-    _tmp543 = -189300 * _tmp10 * _tmp13 * _tmp34 * _tmp53 * m_wrist_3_link - 189300 * _tmp10 * _tmp2 * _tmp34 * _tmp52 * m_wrist_3_link + 784500 * _tmp109 * _tmp60 - 189300 * _tmp13 * _tmp2 * _tmp29 * _tmp34 * m_wrist_3_link - 784500 * _tmp34 * _tmp52 * _tmp53 * m_wrist_3_link - 3050111 * _tmp34 * _tmp52 * _tmp53 + _tmp34 * _tmp541 - 218300 * _tmp5 * m_wrist_3_link - 2659342 * _tmp5 + _tmp542 * _tmp58 + 850000 * _tmp61 + 3050111 * _tmp72 + _k3 + 4241800
-    _tmp544 = left_wheel_dot*right_wheel_dot
-    _tmp545 = (1/423200000)*_tmp543*_tmp544
-    _tmp546 = right_wheel_dot**2
-    _tmp547 = -1/423200000*_tmp543
-    _tmp548 = (1/11500000000000)*elbow_dot
-    _tmp549 = 1127365727*_tmp29
-    _tmp550 = 83427634273*_tmp23
-    _tmp551 = _tmp10*_tmp550
-    _tmp552 = _tmp29*_tmp550
-    _tmp553 = 83427634273*_tmp7
-    _tmp554 = _tmp137*_tmp553
-    _tmp555 = _tmp106*_tmp551 - _tmp109*_tmp551 + _tmp155*_tmp554 + _tmp163*_tmp554 - _tmp392*_tmp554 + _tmp405*_tmp554 + _tmp54*_tmp552 + _tmp552*_tmp86
-    _tmp556 = 1127365727*_tmp10*_tmp106 - 1127365727*_tmp10*_tmp13*_tmp2 + _tmp54*_tmp549 + _tmp549*_tmp86 + _tmp555
-    _tmp557 = _tmp393*wrist_3_dot
-    _tmp558 = -_tmp556*_tmp557
-    _tmp559 = (1/11500000000000)*shoulder_lift_dot
-    _tmp560 = (1/11500000000000)*wrist_1_dot
-    _tmp561 = 84555000000*_tmp7
-    _tmp562 = 83427634273*_tmp137
-    _tmp563 = _tmp403*_tmp562
-    _tmp564 = _tmp29*_tmp562
-    _tmp565 = _tmp54*_tmp564
-    _tmp566 = _tmp564*_tmp86
-    _tmp567 = _tmp380*_tmp562
-    _tmp568 = 83427634273*_tmp409
-    _tmp569 = _tmp392*_tmp568
-    _tmp570 = _tmp163*_tmp568
-    _tmp571 = _tmp155*_tmp568
-    _tmp572 = _tmp405*_tmp568
-    _tmp573 = _tmp155*_tmp561 + _tmp163*_tmp561 - _tmp392*_tmp561 + _tmp405*_tmp561 + _tmp563 + _tmp565 + _tmp566 - _tmp567 + _tmp569 - _tmp570 - _tmp571 - _tmp572
-    _tmp574 = wrist_2_dot*wrist_3_dot
-    _tmp575 = (1/11500000000000)*_tmp574
-    _tmp576 = _tmp405*_tmp550
-    _tmp577 = _tmp155*_tmp550
-    _tmp578 = _tmp163*_tmp550
-    _tmp579 = 83427634273*_tmp8
-    _tmp580 = _tmp155*_tmp579 + _tmp163*_tmp579 + _tmp392*_tmp550*_tmp8 - _tmp392*_tmp579 + _tmp405*_tmp579 - _tmp576*_tmp8 - _tmp577*_tmp8 - _tmp578*_tmp8
-    _tmp581 = 549677365727*_tmp155 + 549677365727*_tmp163 - 83427634273*_tmp23*_tmp29*_tmp52*_tmp53 - 549677365727*_tmp29*_tmp52*_tmp53 + 549677365727*_tmp405 + _tmp576 + _tmp577 + _tmp578 + _tmp580
-    _tmp582 = -_tmp581*wrist_2_dot
-    _tmp583 = 61164866*_tmp5
-    _tmp584 = 200240990*_tmp35
-    _tmp585 = 5020900*_tmp32
-    _tmp586 = 70152553*_tmp72
-    _tmp587 = 19550000*_tmp61
-    _tmp588 = 70152553*_tmp58
-    _tmp589 = 18043500*_tmp60
-    _tmp590 = _tmp109*_tmp589
-    _tmp591 = _tmp106*_tmp589
-    _tmp592 = 4353900*_tmp30
-    _tmp593 = _tmp58*_tmp592
-    _tmp594 = _tmp592*_tmp72
-    _tmp595 = 4353900*_tmp60
-    _tmp596 = _tmp155*_tmp595
-    _tmp597 = _tmp163*_tmp595
-    _tmp598 = 11767500*_tmp32
-    _tmp599 = 2839500*_tmp30
-    _tmp600 = 2839500*_tmp32
-    _tmp601 = -_tmp106*_tmp598 + _tmp109*_tmp598 - _tmp155*_tmp600 - _tmp163*_tmp600 + 130591950*_tmp228 + _tmp230*_tmp599 - 45751665*_tmp230 + 12750000*_tmp231 - _tmp232*_tmp599 + 45751665*_tmp232 + 39890130*_tmp34 + 3274500*_tmp60
-    _tmp602 = _tmp583 - _tmp584 + _tmp585 - _tmp586 - _tmp587 + _tmp588 - _tmp590 + _tmp591 - _tmp593 + _tmp594 + _tmp596 + _tmp597 + _tmp601
-    _tmp603 = (1/2116000000)*shoulder_pan_dot
-    _tmp604 = _tmp603*left_wheel_dot
-    _tmp605 = _tmp603*right_wheel_dot
-    _tmp606 = shoulder_pan_dot**2
-    _tmp607 = (1/920000000)*_tmp606
-    _tmp608 = 51655237500*_tmp30
-    _tmp609 = _tmp106*_tmp608
-    _tmp610 = _tmp109*_tmp608
-    _tmp612 = _tmp155*_tmp611
-    _tmp613 = _tmp163*_tmp611
-    _tmp614 = _tmp393*_tmp553
-    _tmp615 = _tmp380*_tmp614
-    _tmp616 = 70987500000*_tmp30
-    _tmp617 = _tmp232*_tmp616
-    _tmp618 = 70987500000*_tmp32
-    _tmp619 = _tmp155*_tmp618
-    _tmp620 = _tmp163*_tmp618
-    _tmp621 = _tmp230*_tmp616
-    _tmp622 = _tmp29*_tmp614
-    _tmp623 = _tmp622*_tmp86
-    _tmp624 = _tmp54*_tmp622
-    _tmp625 = _tmp403*_tmp614
-    _tmp626 = _tmp393*_tmp568
-    _tmp627 = _tmp418*_tmp626
-    _tmp628 = _tmp223*_tmp626
-    _tmp629 = _tmp403*_tmp626
-    _tmp630 = _tmp393*_tmp562
-    _tmp631 = _tmp405*_tmp630
-    _tmp632 = _tmp155*_tmp630
-    _tmp633 = _tmp163*_tmp630
-    _tmp634 = _tmp380*_tmp626
-    _tmp635 = _tmp392*_tmp630
-    _tmp636 = 108847500000*_tmp30
-    _tmp637 = _tmp58*_tmp636
-    _tmp638 = 108847500000*_tmp60
-    _tmp639 = _tmp155*_tmp638 + _tmp163*_tmp638 + _tmp636*_tmp72 - _tmp637
-    _tmp640 = -_tmp609 + _tmp610 + _tmp612 + _tmp613 - _tmp615 - _tmp617 - _tmp619 - _tmp620 + _tmp621 + _tmp623 + _tmp624 + _tmp625 - _tmp627 - _tmp628 - _tmp629 - _tmp631 - _tmp632 - _tmp633 + _tmp634 + _tmp635 + _tmp639
-    _tmp641 = _tmp640*wrist_1_dot
-    _tmp642 = wrist_1_dot**2
-    _tmp643 = (1/23000000000000)*_tmp642
-    _tmp644 = 345489260375*_tmp109
-    _tmp645 = 345489260375*_tmp106
-    _tmp646 = 1143791625000*_tmp230
-    _tmp647 = _tmp109*m_wrist_3_link
-    _tmp648 = 214070437500*_tmp647
-    _tmp649 = 214070437500*_tmp386
-    _tmp650 = 1143791625000*_tmp232
-    _tmp651 = 294187500000*_tmp32
-    _tmp652 = _tmp106*_tmp651
-    _tmp653 = _tmp109*_tmp651
-    _tmp654 = 1753813825000*_tmp72
-    _tmp655 = 451087500000*_tmp60
-    _tmp656 = _tmp109*_tmp655
-    _tmp657 = _tmp106*_tmp655 + 1753813825000*_tmp58 - _tmp654 - _tmp656
-    _tmp658 = _tmp640 - _tmp644 + _tmp645 - _tmp646 - _tmp648 + _tmp649 + _tmp650 - _tmp652 + _tmp653 + _tmp657
-    _tmp659 = _tmp548*shoulder_lift_dot
-    _tmp660 = elbow_dot**2
-    _tmp661 = (1/23000000000000)*_tmp660
-    _tmp662 = 5006024750000*_tmp35
-    _tmp663 = 488750000000*_tmp61
-    _tmp664 = _tmp617 + _tmp619 + _tmp620 - _tmp621
-    _tmp665 = _tmp646 - _tmp650 + _tmp652 - _tmp653
-    _tmp666 = _tmp609 - _tmp610 - _tmp612 - _tmp613 + _tmp615 - _tmp623 - _tmp624 - _tmp625 + _tmp627 + _tmp628 + _tmp629 + _tmp631 + _tmp632 + _tmp633 - _tmp634 - _tmp635
-    _tmp667 = _tmp644 - _tmp645 + _tmp648 - _tmp649 + _tmp666
-    _tmp668 = 1998913813750*_tmp13 + 231943750000*_tmp156 + _tmp667
-    _tmp669 = -3264798750000*_tmp228 - 318750000000*_tmp231 + _tmp668
-    _tmp670 = shoulder_lift_dot**2
-    _tmp671 = (1/23000000000000)*_tmp670
-    _tmp672 = (83427634273/52900000000000)*left_wheel_dot
-    _tmp673 = _tmp190*_tmp23
-    _tmp674 = _tmp197*_tmp23
-    _tmp675 = _tmp202*_tmp23
-    _tmp676 = 2*_tmp190
-    _tmp677 = 2*_tmp11
-    _tmp678 = 2*_tmp87
-    _tmp679 = 2*_tmp119
-    _tmp680 = _tmp137*_tmp3
-    _tmp681 = 2*_tmp122
-    _tmp682 = 4*_tmp11
-    _tmp683 = _tmp14*_tmp190
-    _tmp684 = _tmp14*_tmp673
-    _tmp685 = 4*_tmp87
-    _tmp686 = 2*_tmp409
-    _tmp687 = 4*_tmp119
-    _tmp688 = _tmp118*_tmp197
-    _tmp689 = _tmp118*_tmp686
-    _tmp690 = _tmp122*_tmp686
-    _tmp691 = 4*_tmp127
-    _tmp692 = _tmp122*_tmp682
-    _tmp693 = 4*_tmp45
-    _tmp694 = 4*_tmp224
-    _tmp695 = _tmp674*_tmp687
-    _tmp696 = _tmp673*_tmp687
-    _tmp697 = _tmp11*_tmp676 + 2*_tmp118*_tmp213 - _tmp118*_tmp695 + _tmp119*_tmp689 + _tmp119*_tmp690 - _tmp122*_tmp696 + 2*_tmp127*_tmp137 - _tmp135*_tmp679 + _tmp137*_tmp694 + _tmp14*_tmp676 - _tmp140*_tmp679 - _tmp189 - _tmp190 - _tmp193*_tmp693 - _tmp193 - _tmp196 + _tmp197*_tmp677 - _tmp197 + _tmp202*_tmp685 - _tmp202 + _tmp209*_tmp679 + _tmp213*_tmp681 - _tmp213*_tmp691 + _tmp214*_tmp687 - _tmp409 - _tmp673*_tmp677 + _tmp673 - _tmp674*_tmp677 + _tmp674 - _tmp675*_tmp685 + _tmp675 - _tmp678*_tmp7 + _tmp679*_tmp680 + _tmp680*_tmp681 - _tmp680*_tmp692 - _tmp682*_tmp683 + _tmp682*_tmp684 - 2*_tmp684 + _tmp686*_tmp87 + _tmp687*_tmp688 + _tmp7
-    _tmp698 = -_tmp393*_tmp697
-    _tmp699 = _tmp698*wrist_2_dot
-    _tmp700 = (83427634273/52900000000000)*right_wheel_dot
-    _tmp701 = _tmp393*_tmp697
-    _tmp702 = _tmp701*wrist_2_dot
-    _tmp703 = (83427634273/11500000000000)*shoulder_pan_dot
-    _tmp704 = _tmp137*_tmp8
-    _tmp705 = 2*_tmp197
-    _tmp706 = 2*_tmp202
-    _tmp707 = _tmp680*_tmp8
-    _tmp708 = _tmp209*_tmp8
-    _tmp709 = _tmp213*_tmp8
-    _tmp710 = 2*_tmp45
-    _tmp711 = 4*_tmp118
-    _tmp712 = 4*_tmp122
-    _tmp713 = _tmp679*_tmp704
-    _tmp714 = _tmp122*_tmp687
-    _tmp715 = 8*_tmp11
-    _tmp716 = _tmp118*_tmp674*_tmp715 + _tmp118*_tmp705 + _tmp118*_tmp706 + _tmp118*_tmp713 + _tmp119*_tmp676 + 8*_tmp119*_tmp684 + _tmp119*_tmp686 + _tmp119*_tmp705 + _tmp122*_tmp673*_tmp715 + _tmp122*_tmp676 + _tmp122*_tmp706 + _tmp122*_tmp713 - _tmp127*_tmp687*_tmp704 - _tmp135 + _tmp137*_tmp678 - _tmp137*_tmp710 - _tmp140 - _tmp142 + _tmp189*_tmp679 - _tmp190*_tmp692 - _tmp193*_tmp691 + _tmp196*_tmp679 - _tmp209*_tmp677 + _tmp209 - _tmp213*_tmp685 + _tmp213*_tmp693 + _tmp213 - 8*_tmp224*_tmp409 - _tmp673*_tmp712 - _tmp674*_tmp711 - _tmp675*_tmp711 - _tmp675*_tmp712 - _tmp677*_tmp680 - _tmp677*_tmp707 - _tmp677*_tmp708 + _tmp678*_tmp704 - _tmp680*_tmp714 + _tmp680 - _tmp682*_tmp688 - _tmp683*_tmp687 - _tmp685*_tmp709 + _tmp689 + _tmp690 + _tmp693*_tmp709 + _tmp694*_tmp7 - _tmp695 - _tmp696 - _tmp704*_tmp710 - _tmp704 - _tmp707*_tmp714 + _tmp707 + _tmp708 + _tmp709
-    _tmp717 = _tmp716*wrist_3_dot
-    _tmp718 = -_tmp716
-    _tmp719 = _tmp718*wrist_3_dot
-    _tmp720 = 70987500000*_tmp60
-    _tmp721 = _tmp380*_tmp720
-    _tmp722 = _tmp424*_tmp616
-    _tmp723 = _tmp426*_tmp616
-    _tmp724 = _tmp403*_tmp720
-    _tmp725 = 185632312500*_tmp389
-    _tmp726 = 1082472444690*_tmp119
-    _tmp727 = 44793112500*_tmp146
-    _tmp728 = 185632312500*_tmp10
-    _tmp729 = 185632312500*_tmp30
-    _tmp730 = 2164944889380*_tmp11
-    _tmp731 = _tmp118*_tmp730
-    _tmp732 = _tmp118*_tmp579
-    _tmp733 = _tmp118*_tmp550
-    _tmp734 = _tmp122*_tmp730
-    _tmp735 = _tmp122*_tmp579
-    _tmp736 = _tmp122*_tmp550
-    _tmp737 = 2164944889380*_tmp119
-    _tmp738 = _tmp3*_tmp737
-    _tmp739 = _tmp14*_tmp737
-    _tmp740 = _tmp119*_tmp579
-    _tmp741 = _tmp119*_tmp550
-    _tmp742 = _tmp14*_tmp53
-    _tmp743 = _tmp30*_tmp742
-    _tmp744 = 201131250000*_tmp743
-    _tmp745 = 89586225000*_tmp27
-    _tmp746 = _tmp118*_tmp745
-    _tmp747 = 89586225000*_tmp25
-    _tmp748 = _tmp122*_tmp745
-    _tmp749 = _tmp119*_tmp747
-    _tmp750 = 89586225000*_tmp14*_tmp146
-    _tmp751 = _tmp10*_tmp2
-    _tmp752 = _tmp37*_tmp751
-    _tmp753 = 201131250000*_tmp752
-    _tmp754 = _tmp103*_tmp163
-    _tmp755 = 201131250000*_tmp754
-    _tmp756 = _tmp13*_tmp86
-    _tmp757 = _tmp30*_tmp756
-    _tmp758 = 201131250000*_tmp757
-    _tmp759 = 166855268546*_tmp137
-    _tmp760 = _tmp190*_tmp759
-    _tmp761 = _tmp197*_tmp759
-    _tmp762 = _tmp202*_tmp759
-    _tmp763 = 371264625000*_tmp10
-    _tmp764 = 371264625000*_tmp30
-    _tmp765 = _tmp122*_tmp65
-    _tmp766 = _tmp155*_tmp54
-    _tmp767 = _tmp766*m_wrist_3_link
-    _tmp768 = 4329889778760*_tmp11
-    _tmp769 = _tmp127*_tmp768
-    _tmp770 = 166855268546*_tmp8
-    _tmp771 = _tmp127*_tmp770
-    _tmp772 = 166855268546*_tmp23
-    _tmp773 = _tmp127*_tmp772
-    _tmp774 = _tmp11*_tmp770
-    _tmp775 = _tmp118*_tmp774
-    _tmp776 = _tmp11*_tmp772
-    _tmp777 = _tmp118*_tmp776
-    _tmp778 = _tmp733*_tmp8
-    _tmp779 = _tmp124*_tmp768
-    _tmp780 = _tmp124*_tmp770
-    _tmp781 = _tmp124*_tmp772
-    _tmp782 = _tmp122*_tmp774
-    _tmp783 = _tmp122*_tmp776
-    _tmp784 = _tmp736*_tmp8
-    _tmp785 = _tmp119*_tmp45
-    _tmp786 = 4329889778760*_tmp785
-    _tmp787 = _tmp119*_tmp770
-    _tmp788 = _tmp3*_tmp787
-    _tmp789 = _tmp119*_tmp772
-    _tmp790 = _tmp3*_tmp789
-    _tmp791 = _tmp14*_tmp787
-    _tmp792 = _tmp14*_tmp789
-    _tmp793 = _tmp741*_tmp8
-    _tmp794 = 4329889778760*_tmp224
-    _tmp795 = 179172450000*_tmp127*_tmp27
-    _tmp796 = 179172450000*_tmp122*_tmp68
-    _tmp797 = 179172450000*_tmp119*_tmp74
-    _tmp798 = 179172450000*_tmp30*_tmp766
-    _tmp799 = 333710537092*_tmp190
-    _tmp800 = _tmp209*_tmp799
-    _tmp801 = _tmp213*_tmp799
-    _tmp802 = 333710537092*_tmp217
-    _tmp803 = _tmp137*_tmp87
-    _tmp804 = 333710537092*_tmp7*_tmp803
-    _tmp805 = 333710537092*_tmp193
-    _tmp806 = _tmp135*_tmp805
-    _tmp807 = _tmp140*_tmp805
-    _tmp808 = 333710537092*_tmp8
-    _tmp809 = _tmp11*_tmp808
-    _tmp810 = _tmp127*_tmp809
-    _tmp811 = 333710537092*_tmp23
-    _tmp812 = _tmp11*_tmp811
-    _tmp813 = _tmp127*_tmp812
-    _tmp814 = _tmp773*_tmp8
-    _tmp815 = _tmp777*_tmp8
-    _tmp816 = _tmp124*_tmp809
-    _tmp817 = _tmp124*_tmp812
-    _tmp818 = _tmp781*_tmp8
-    _tmp819 = _tmp783*_tmp8
-    _tmp820 = _tmp785*_tmp808
-    _tmp821 = _tmp785*_tmp811
-    _tmp822 = _tmp790*_tmp8
-    _tmp823 = _tmp792*_tmp8
-    _tmp824 = _tmp224*_tmp808
-    _tmp825 = _tmp224*_tmp811
-    _tmp826 = 667421074184*_tmp11*_tmp210
-    _tmp827 = 667421074184*_tmp202*_tmp803
-    _tmp828 = 667421074184*_tmp119
-    _tmp829 = _tmp196*_tmp197*_tmp828
-    _tmp830 = _tmp189*_tmp190*_tmp828
-    _tmp831 = _tmp23*_tmp810
-    _tmp832 = _tmp23*_tmp816
-    _tmp833 = _tmp23*_tmp820
-    _tmp834 = _tmp23*_tmp824
-    _tmp835 = 44793112500*_tmp112 + 44793112500*_tmp115 - _tmp118*_tmp729 - 1082472444690*_tmp118 - _tmp122*_tmp729 - _tmp122*_tmp747 - 1082472444690*_tmp122 + 2164944889380*_tmp124 + _tmp127*_tmp764 + 2164944889380*_tmp127 - 89586225000*_tmp153 + _tmp25*_tmp728 + _tmp37*_tmp728 + _tmp554 - _tmp725 - _tmp726 + _tmp727 + _tmp731 + _tmp732 - _tmp733 + _tmp734 + _tmp735 - _tmp736 + _tmp738 + _tmp739 - _tmp74*_tmp763 + _tmp740 - _tmp741 + _tmp744 - _tmp746 - _tmp748 - _tmp749 - _tmp750 - _tmp753 + _tmp755 + _tmp758 - _tmp760 - _tmp761 - _tmp762 + 371264625000*_tmp765 + 371264625000*_tmp767 - _tmp769 - _tmp771 + _tmp773 - _tmp775 + _tmp777 - _tmp778 - _tmp779 - _tmp780 + _tmp781 - _tmp782 + _tmp783 - _tmp784 - _tmp786 - _tmp788 + _tmp790 - _tmp791 + _tmp792 - _tmp793 + _tmp794 + _tmp795 + _tmp796 + _tmp797 - _tmp798 + _tmp800 + _tmp801 + _tmp802 - _tmp804 - _tmp806 - _tmp807 + _tmp810 - _tmp813 + _tmp814 + _tmp815 + _tmp816 - _tmp817 + _tmp818 + _tmp819 + _tmp820 - _tmp821 + _tmp822 + _tmp823 - _tmp824 + _tmp825 - _tmp826 + _tmp827 + _tmp829 + _tmp830 - _tmp831 - _tmp832 - _tmp833 + _tmp834
-    _tmp836 = -_tmp721 + _tmp722 + _tmp723 + _tmp724 + _tmp835
-    _tmp837 = 108847500000*_tmp32
-    _tmp838 = _tmp380*_tmp837
-    _tmp839 = _tmp399*_tmp636
-    _tmp840 = _tmp401*_tmp636
-    _tmp841 = _tmp403*_tmp837
-    _tmp842 = -_tmp838 + _tmp839 + _tmp840 + _tmp841
-    _tmp843 = _tmp836 + _tmp842
-    _tmp844 = (1/52900000000000)*left_wheel_dot
-    _tmp845 = _tmp844*wrist_1_dot
-    _tmp846 = -_tmp843
-    _tmp847 = (1/52900000000000)*right_wheel_dot
-    _tmp848 = _tmp847*wrist_1_dot
-    _tmp849 = _tmp560*shoulder_pan_dot
-    _tmp850 = 3240742937500*_tmp53
-    _tmp851 = _tmp156*_tmp86
-    _tmp852 = 742529250000*_tmp10*_tmp74 - 814093425000*_tmp112 + _tmp118*_tmp764 - 1730760784965*_tmp118 + _tmp122*_tmp764 + 3461521569930*_tmp124 - 742529250000*_tmp127*_tmp30 + 3461521569930*_tmp127 + 1628186850000*_tmp150 + 1628186850000*_tmp153 - _tmp25*_tmp763 - _tmp37*_tmp763 - _tmp554 + _tmp725 + _tmp726 - _tmp727 - _tmp731 - _tmp732 + _tmp733 - _tmp734 - _tmp735 + _tmp736 - _tmp738 - _tmp739 - _tmp740 + _tmp741 + _tmp746 + _tmp748 + _tmp749 + _tmp750 + _tmp760 + _tmp761 + _tmp762 - 742529250000*_tmp765 - 742529250000*_tmp767 + _tmp769 + _tmp771 - _tmp773 + _tmp775 - _tmp777 + _tmp778 + _tmp779 + _tmp780 - _tmp781 + _tmp782 - _tmp783 + _tmp784 + _tmp786 + _tmp788 - _tmp790 + _tmp791 - _tmp792 + _tmp793 - _tmp794 - _tmp795 - _tmp796 - _tmp797 + _tmp798 - _tmp800 - _tmp801 - _tmp802 + _tmp804 + _tmp806 + _tmp807 - _tmp810 + _tmp813 - _tmp814 - _tmp815 - _tmp816 + _tmp817 - _tmp818 - _tmp819 - _tmp820 + _tmp821 - _tmp822 - _tmp823 + _tmp824 - _tmp825 + _tmp826 - _tmp827 - _tmp829 - _tmp830 + _tmp831 + _tmp832 + _tmp833 - _tmp834
-    _tmp853 = 833531250000*_tmp100 - 814093425000*_tmp115 - 1730760784965*_tmp122 + _tmp14*_tmp850 - _tmp744 + _tmp753 - _tmp755 + 3240742937500*_tmp756 - _tmp758 + 833531250000*_tmp851 + _tmp852
-    _tmp854 = 294187500000*_tmp60
-    _tmp855 = 1143791625000*_tmp424 + 1143791625000*_tmp426 + _tmp54*_tmp854 + _tmp721 - _tmp722 - _tmp723 - _tmp724 + _tmp854*_tmp86
-    _tmp856 = _tmp853 + _tmp855
-    _tmp857 = 1753813825000*_tmp399
-    _tmp858 = 1753813825000*_tmp401
-    _tmp859 = 451087500000*_tmp32
-    _tmp860 = _tmp859*_tmp86
-    _tmp861 = _tmp54*_tmp859
-    _tmp862 = _tmp838 - _tmp839 - _tmp840 - _tmp841
-    _tmp863 = _tmp857 + _tmp858 + _tmp860 + _tmp861 + _tmp862
-    _tmp864 = _tmp856 + _tmp863
-    _tmp865 = (1/52900000000000)*elbow_dot
-    _tmp866 = _tmp865*left_wheel_dot
-    _tmp867 = _tmp865*right_wheel_dot
-    _tmp868 = _tmp548*shoulder_pan_dot
-    _tmp869 = 5006024750000*_tmp229
-    _tmp870 = 488750000000*_tmp377
-    _tmp871 = _tmp53*m_wrist_3_link
-    _tmp872 = _tmp10*_tmp111
-    _tmp873 = 1667062500000*_tmp100 + 89031575000*_tmp115 + 6874639719585*_tmp122 + 201131250000*_tmp30*_tmp53 + 6481485875000*_tmp742 - 402262500000*_tmp743 + 402262500000*_tmp752 - 402262500000*_tmp754 + 6481485875000*_tmp756 - 402262500000*_tmp757 - _tmp850 + 1667062500000*_tmp851 + _tmp852 - 833531250000*_tmp871 - 201131250000*_tmp872
-    _tmp874 = 318750000000*_tmp444 + 3264798750000*_tmp57 + _tmp855 + _tmp873
-    _tmp875 = _tmp863 + _tmp869 + _tmp870 + _tmp874
-    _tmp876 = _tmp844*shoulder_lift_dot
-    _tmp877 = _tmp847*shoulder_lift_dot
-    _tmp878 = _tmp559*shoulder_pan_dot
-    _tmp879 = left_wheel_dot**2
-    _tmp880 = _tmp556*_tmp557
-    _tmp881 = -_tmp573
-    _tmp882 = _tmp581*wrist_2_dot
-    _tmp883 = -_tmp583 + _tmp584 - _tmp585 + _tmp586 + _tmp587 - _tmp588 + _tmp590 - _tmp591 + _tmp593 - _tmp594 - _tmp596 - _tmp597 + _tmp601
-    _tmp884 = -_tmp883
-    _tmp885 = _tmp639 + _tmp664
-    _tmp886 = _tmp666 + _tmp885
-    _tmp887 = _tmp886*wrist_1_dot
-    _tmp888 = _tmp657 + _tmp665 + _tmp885
-    _tmp889 = _tmp667 + _tmp888
-    _tmp890 = _tmp836 + _tmp862
-    _tmp891 = -_tmp890
-    _tmp892 = _tmp842 - _tmp857 - _tmp858 - _tmp860 - _tmp861
-    _tmp893 = _tmp856 + _tmp892
-    _tmp894 = -_tmp893
-    _tmp895 = -_tmp869 - _tmp870 + _tmp874 + _tmp892
-    _tmp896 = -_tmp895
-    _tmp897 = _tmp510*_tmp539
-    _tmp898 = (1/2500000000000)*elbow_dot
-    _tmp899 = (1/2500000000000)*shoulder_lift_dot
-    _tmp900 = (1/2500000000000)*wrist_1_dot
-    _tmp901 = (1/2500000000000)*_tmp574
-    _tmp902 = _tmp666*wrist_1_dot
-    _tmp903 = (83427634273/11500000000000)*right_wheel_dot
-    _tmp904 = (83427634273/2500000000000)*shoulder_pan_dot
-    _tmp905 = (83427634273/11500000000000)*left_wheel_dot
-    _tmp906 = -_tmp835
-    _tmp907 = _tmp560*left_wheel_dot
-    _tmp908 = _tmp560*right_wheel_dot
-    _tmp909 = _tmp835*shoulder_pan_dot
-    _tmp910 = _tmp548*left_wheel_dot
-    _tmp911 = -_tmp853
-    _tmp912 = _tmp548*right_wheel_dot
-    _tmp913 = _tmp911*shoulder_pan_dot
-    _tmp914 = _tmp559*left_wheel_dot
-    _tmp915 = -_tmp873
-    _tmp916 = _tmp559*right_wheel_dot
-    _tmp917 = _tmp915*shoulder_pan_dot
-    _tmp918 = 3050111*_tmp109
-    _tmp919 = 784500*_tmp647
-    _tmp920 = _tmp106*_tmp542
-    _tmp922 = (1/5000000000000)*_tmp606
-    _tmp923 = (1/105800000000000)*_tmp879
-    _tmp924 = (1/105800000000000)*_tmp546
-    _tmp925 = 3050111*_tmp53
-    _tmp926 = -189300*_tmp29*_tmp53*m_wrist_3_link + 784500*_tmp871 + 189300*_tmp872 + _tmp925
-    _tmp927 = -_tmp926
-    _tmp928 = (1/11500000000000)*left_wheel_dot
-    _tmp929 = (1/11500000000000)*right_wheel_dot
-    _tmp930 = _tmp929*shoulder_pan_dot
-    _tmp931 = (1/52900000000000)*_tmp544
-    _tmp932 = elbow_dot*shoulder_lift_dot
-    _tmp933 = 1569*_tmp10 - 1700*_tmp29*_tmp53 + 1700*_tmp751
-    _tmp934 = -_tmp933
-    _tmp936 = elbow_dot*wrist_1_dot
-    _tmp937 = (1893/40000000)*_tmp934*m_wrist_3_link
-    _tmp938 = shoulder_lift_dot*wrist_1_dot
-    _tmp939 = -633105000000*_tmp155 - 633105000000*_tmp163 + _tmp223*_tmp554 - _tmp380*_tmp554 + 633105000000*_tmp392 + _tmp403*_tmp554 - 633105000000*_tmp405 + _tmp418*_tmp554 + _tmp580
-    _tmp940 = _tmp939*wrist_2_dot
-    _tmp941 = (1/2500000000000)*shoulder_pan_dot
-    _tmp942 = -_tmp939
-    _tmp943 = _tmp928*wrist_2_dot
-    _tmp944 = 84555000000*_tmp29
-    _tmp945 = 84555000000*_tmp10
-    _tmp946 = -_tmp106*_tmp945 + _tmp109*_tmp945 - _tmp54*_tmp944 + _tmp555 - _tmp86*_tmp944
-    _tmp947 = _tmp557*_tmp946
-    _tmp948 = _tmp928*wrist_3_dot
-    _tmp949 = -_tmp393*_tmp946
-    _tmp950 = _tmp23 - 1
-    _tmp951 = (83427634273/2500000000000)*_tmp394
-    _tmp952 = -_tmp950*_tmp951*wrist_2_dot
-    _tmp953 = _tmp8 - 1
-    _tmp954 = -_tmp486*_tmp953*wrist_3_dot
-    _tmp955 = _tmp393*_tmp901*(_tmp550 - 84555000000) + _tmp7*_tmp897 + _tmp929*_tmp940 + _tmp929*_tmp947 + _tmp940*_tmp941 + _tmp941*_tmp947 + _tmp942*_tmp943 + _tmp948*_tmp949 + _tmp952*elbow_dot + _tmp952*shoulder_lift_dot + _tmp952*wrist_1_dot + _tmp954*elbow_dot + _tmp954*shoulder_lift_dot + _tmp954*wrist_1_dot
-    _tmp957 = (2970117/80000000)*_tmp389
-    _tmp958 = (2970117/40000000)*_tmp389
-    _tmp959 = _tmp550 + 1127365727
-    _tmp960 = _tmp557*_tmp959
-    _tmp961 = _tmp950*_tmp951
-    _tmp962 = _tmp508*_tmp950
-    _tmp963 = 1127365727*_tmp7
-    _tmp964 = _tmp155*_tmp963 + _tmp163*_tmp963 - _tmp392*_tmp963 + _tmp405*_tmp963 - _tmp563 - _tmp565 - _tmp566 + _tmp567 - _tmp569 + _tmp570 + _tmp571 + _tmp572
-    _tmp965 = -_tmp964
-    _tmp966 = _tmp964*wrist_3_dot
-    _tmp967 = _tmp942*shoulder_pan_dot
-    _tmp968 = (83427634273/52900000000000)*_tmp544
-    _tmp969 = _tmp703*left_wheel_dot
-    _tmp970 = _tmp703*right_wheel_dot
-    _tmp971 = (83427634273/105800000000000)*_tmp701
-    _tmp972 = (83427634273/5000000000000)*_tmp606
-    _tmp973 = _tmp393*_tmp959*wrist_2_dot
-    _tmp974 = _tmp486*_tmp953
-    _tmp975 = _tmp510*_tmp953
-    _tmp976 = _tmp393*_tmp946
-    _tmp977 = _tmp949*shoulder_pan_dot
-    _tmp978 = _tmp965*wrist_2_dot
-    _tmp979 = (83427634273/105800000000000)*_tmp716
-    _qdot_0_0 = _tmp0*left_wheel_dot + _tmp0*right_wheel_dot
-    _qdot_1_0 = _tmp1*left_wheel_dot + _tmp1*right_wheel_dot
-    _qdot_2_0 = -5/23*left_wheel_dot + (5/23)*right_wheel_dot
-    _Mr_0_0 = _tmp227 + _tmp236 + _k4 + 243581279372853 / 1058000000000000
-    _Mr_1_1 = -_tmp102 - _tmp105 - _tmp108 + _tmp110 + _tmp114 + _tmp116 + _tmp117 + _tmp12 + _tmp121 + _tmp123 - _tmp126 - _tmp128 - _tmp130 - _tmp131 - _tmp133 - _tmp134 - _tmp139 - _tmp141 - _tmp143 - _tmp145 - _tmp148 - _tmp149 + _tmp15 - _tmp152 - _tmp154 - _tmp158 - _tmp160 - _tmp162 - _tmp164 + _tmp165 + _tmp167 + _tmp168 + _tmp169 - _tmp17 + _tmp171 + _tmp172 - _tmp175 - _tmp177 - _tmp178 - _tmp18 + _tmp180 + _tmp182 + _tmp184 + _tmp186 + _tmp188 - _tmp19 + _tmp192 + _tmp194 + _tmp195 + _tmp199 - _tmp20 + _tmp200 + _tmp201 + _tmp204 + _tmp205 + _tmp206 + _tmp207 + _tmp208 - _tmp21 - _tmp212 - _tmp216 - _tmp219 - _tmp220 - _tmp221 - _tmp222 + _tmp226 - _tmp236 - _tmp24 - _tmp26 - _tmp28 - _tmp31 - _tmp33 + _tmp36 + _tmp38 - _tmp4 + _tmp40 + _tmp42 + _tmp43 + _tmp44 + _tmp46 - _tmp48 - _tmp50 - _tmp51 - _tmp56 - _tmp59 - _tmp6 + _tmp62 + _tmp64 + _tmp66 + _tmp67 + _tmp69 + _tmp71 + _tmp73 + _tmp75 + _tmp77 + _tmp79 + _tmp80 + _tmp81 + _tmp82 + _tmp83 + _tmp85 - _tmp88 + _tmp9 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp95 - _tmp97 - _tmp99 + _k4 + 243581279372853 / 1058000000000000
-    _Mr_2_2 = -32181 / 400000 * _tmp101 - 26673 / 80000 * _tmp104 - _tmp11 * _tmp470 + _tmp11 * _tmp472 + 108247244469 / 500000000000 * _tmp11 + _tmp112 * _tmp482 + _tmp115 * _tmp482 + _tmp118 * _tmp483 - _tmp118 * _tmp485 - _tmp118 * _tmp487 + _tmp122 * _tmp483 - _tmp122 * _tmp485 - _tmp122 * _tmp487 - _tmp124 * _tmp484 - _tmp127 * _tmp484 + _tmp129 * _tmp497 - 108247244469 / 125000000000 * _tmp129 - _tmp135 * _tmp486 + 51851887 / 40000000 * _tmp14 * _tmp2 - _tmp14 * _tmp465 + _tmp14 * _tmp471 + _tmp14 * _tmp472 + _tmp14 * _tmp479 + 1374927943917 / 1000000000000 * _tmp14 - _tmp140 * _tmp486 - _tmp142 * _tmp486 - 32563737 / 100000000 * _tmp144 - _tmp150 * _tmp488 - _tmp153 * _tmp488 - 32181 / 400000 * _tmp157 + 32181 / 400000 * _tmp166 + _tmp174 * _tmp497 + _tmp176 * _tmp497 + 2970117 / 20000000 * _tmp179 + 3583449 / 100000000 * _tmp181 + 3583449 / 100000000 * _tmp183 + 3583449 / 100000000 * _tmp185 + _tmp189 * _tmp498 + _tmp189 * _tmp500 + _tmp193 * _tmp498 + _tmp193 * _tmp499 + _tmp196 * _tmp499 + _tmp196 * _tmp500 - 83427634273 / 625000000000 * _tmp211 - 83427634273 / 625000000000 * _tmp215 - 83427634273 / 625000000000 * _tmp218 + 83427634273 / 625000000000 * _tmp225 + _tmp23 * _tmp467 + _tmp23 * _tmp468 + _tmp23 * _tmp469 + _tmp23 * _tmp480 + _tmp23 * _tmp481 - _tmp3 * _tmp465 + _tmp3 * _tmp472 + _tmp3 * _tmp479 - 32563737 / 200000000 * _tmp3 * m_wrist_3_link - 346152156993 / 1000000000000 * _tmp3 + 3561263 / 200000000 * _tmp37 + _tmp45 * _tmp478 + 346152156993 / 500000000000 * _tmp45 - _tmp467 - _tmp468 - _tmp469 - _tmp471 - _tmp474 * _tmp8 - _tmp474 - _tmp476 * _tmp8 - _tmp476 - _tmp477 * _tmp8 - _tmp477 - _tmp478 * _tmp87 - _tmp481 + _tmp489 * _tmp8 + _tmp489 + _tmp491 * _tmp8 + _tmp491 + _tmp492 * _tmp8 + _tmp492 - _tmp494 * _tmp8 - _tmp494 - _tmp495 * _tmp8 - _tmp495 - _tmp496 * _tmp8 - _tmp496 + _tmp502 - 51851887 / 40000000 * _tmp55 + 26673 / 80000 * _tmp63 + 2970117 / 40000000 * _tmp65 + 3583449 / 200000000 * _tmp68 + 3583449 / 200000000 * _tmp70 + 32563737 / 100000000 * _tmp74 + 108247244469 / 125000000000 * _tmp84 - 346152156993 / 500000000000 * _tmp87 - 3583449 / 100000000 * _tmp94 - 2970117 / 20000000 * _tmp96 - 32181 / 400000 * _tmp98 + _k5 + 4991599270617 / 5000000000000
-    _Mr_3_3 = 26673 / 80000 * _tmp2 * m_wrist_3_link + 51851887 / 40000000 * _tmp2 - 32181 / 400000 * _tmp528 - 32181 / 400000 * _tmp529 - _tmp531 + _k6 + 2559096657903 / 1000000000000
-    _Mr_4_4 = -_tmp532
-    _Mr_5_5 = -_tmp466 + _tmp470 - _tmp472 + _tmp501 + 128083755531/500000000000
-    _Mr_6_6 = _tmp472 + 1182782365727/5000000000000
-    _Vr_0_0 = _tmp410*_tmp456*_tmp540 + _tmp545 + _tmp546*_tmp547 + _tmp548*_tmp558 + _tmp548*_tmp582 + _tmp548*_tmp641 + _tmp558*_tmp559 + _tmp558*_tmp560 + _tmp559*_tmp582 + _tmp559*_tmp641 + _tmp560*_tmp582 + _tmp573*_tmp575 - _tmp602*_tmp604 + _tmp602*_tmp605 + _tmp602*_tmp607 + _tmp640*_tmp643 + _tmp658*_tmp659 + _tmp658*_tmp661 + _tmp671*(108847500000*_tmp10*_tmp13*_tmp34*_tmp53*m_wrist_3_link + 108847500000*_tmp10*_tmp2*_tmp34*_tmp52*m_wrist_3_link + 108847500000*_tmp13*_tmp2*_tmp29*_tmp34*m_wrist_3_link + 451087500000*_tmp34*_tmp52*_tmp53*m_wrist_3_link + 1753813825000*_tmp34*_tmp52*_tmp53 - _tmp637 - _tmp654 - _tmp656 - _tmp662 - _tmp663 - _tmp664 - _tmp665 - _tmp669) + _tmp672*_tmp699 + _tmp672*_tmp719 + _tmp700*_tmp702 + _tmp700*_tmp717 + _tmp702*_tmp703 + _tmp703*_tmp717 + _tmp843*_tmp845 + _tmp846*_tmp848 + _tmp846*_tmp849 - _tmp864*_tmp866 + _tmp864*_tmp867 + _tmp864*_tmp868 - _tmp875*_tmp876 + _tmp875*_tmp877 + _tmp875*_tmp878
-    _Vr_1_0 = (83427634273/23000000000000)*_tmp526*_tmp540 + _tmp545 + _tmp547*_tmp879 + _tmp548*_tmp880 + _tmp548*_tmp882 + _tmp548*_tmp887 + _tmp559*_tmp880 + _tmp559*_tmp882 + _tmp559*_tmp887 + _tmp560*_tmp880 + _tmp560*_tmp882 + _tmp575*_tmp881 + _tmp604*_tmp883 + _tmp605*_tmp884 + _tmp607*_tmp884 + _tmp643*_tmp886 + _tmp659*_tmp889 + _tmp661*_tmp889 + _tmp671*(-_tmp662 - _tmp663 + _tmp669 + _tmp888) + _tmp672*_tmp702 + _tmp672*_tmp717 + _tmp699*_tmp700 + _tmp699*_tmp703 + _tmp700*_tmp719 + _tmp703*_tmp719 + _tmp845*_tmp891 + _tmp848*_tmp890 + _tmp849*_tmp890 + _tmp866*_tmp893 + _tmp867*_tmp894 + _tmp868*_tmp894 + _tmp876*_tmp895 + _tmp877*_tmp896 + _tmp878*_tmp896
-    _Vr_2_0 = _tmp526*_tmp897 + (3/423200000)*_tmp544*(189300*_tmp10*_tmp13*_tmp5*_tmp53*m_wrist_3_link + 189300*_tmp10*_tmp2*_tmp5*_tmp52*m_wrist_3_link - 784500*_tmp109*_tmp32 + 189300*_tmp13*_tmp2*_tmp29*_tmp5*m_wrist_3_link - _tmp230*_tmp542 - 850000*_tmp231 - 3050111*_tmp232 - 2659342*_tmp34 + 784500*_tmp5*_tmp52*_tmp53*m_wrist_3_link + 3050111*_tmp5*_tmp52*_tmp53 - _tmp5*_tmp541 - 218300*_tmp60) + (1/4232000000)*_tmp546*_tmp883 + (1/4232000000)*_tmp602*_tmp879 + (1/5000000000000)*_tmp642*_tmp666 + (1/5000000000000)*_tmp660*_tmp667 + _tmp667*_tmp898*shoulder_lift_dot + (1/5000000000000)*_tmp668*_tmp670 + _tmp699*_tmp903 + _tmp699*_tmp904 + _tmp702*_tmp905 + _tmp717*_tmp905 + _tmp719*_tmp903 + _tmp719*_tmp904 + _tmp835*_tmp908 + _tmp853*_tmp910 + _tmp873*_tmp914 + _tmp880*_tmp898 + _tmp880*_tmp899 + _tmp880*_tmp900 + _tmp881*_tmp901 + _tmp882*_tmp898 + _tmp882*_tmp899 + _tmp882*_tmp900 + _tmp898*_tmp902 + _tmp898*_tmp913 + _tmp899*_tmp902 + _tmp899*_tmp917 + _tmp900*_tmp909 + _tmp906*_tmp907 + _tmp911*_tmp912 + _tmp915*_tmp916
-    _Vr_3_0 = _tmp642*_tmp934*_tmp935 + (17/80000000)*_tmp660*_tmp927 + _tmp873*_tmp922 + _tmp873*_tmp930 - _tmp874*_tmp931 + _tmp875*_tmp923 + _tmp895*_tmp924 + _tmp917*_tmp928 + _tmp921*(189300*_tmp10*_tmp13*_tmp53*m_wrist_3_link + 189300*_tmp10*_tmp2*_tmp52*m_wrist_3_link + 189300*_tmp13*_tmp2*_tmp29*m_wrist_3_link - 850000*_tmp156 + 784500*_tmp52*_tmp53*m_wrist_3_link + 3050111*_tmp52*_tmp53 - _tmp541 - _tmp918 - _tmp919 - _tmp920) + (17/40000000)*_tmp927*_tmp932 + _tmp936*_tmp937 + _tmp937*_tmp938 + _tmp955
-    _Vr_4_0 = -_tmp642*_tmp957 + (17/80000000)*_tmp670*_tmp926 + _tmp853*_tmp922 + _tmp853*_tmp930 - _tmp856*_tmp931 + _tmp864*_tmp923 + _tmp893*_tmp924 + _tmp913*_tmp928 + _tmp921*(_tmp109*_tmp542 + _tmp155*_tmp956 + _tmp163*_tmp956 + 784500*_tmp386 + _tmp52*_tmp925 - _tmp918 - _tmp919 - _tmp920) - _tmp936*_tmp958 - _tmp938*_tmp958 + _tmp955
-    _Vr_5_0 = (1893/20000)*_tmp456*g*m_wrist_3_link + _tmp660*_tmp957 + _tmp670*_tmp933*_tmp935 + _tmp836*_tmp931 + _tmp846*_tmp923 + _tmp891*_tmp924 + _tmp906*_tmp922 + _tmp906*_tmp930 + _tmp909*_tmp928 + _tmp932*_tmp958 + _tmp955
-    _Vr_6_0 = -_tmp486*_tmp574 + _tmp546*_tmp971 + _tmp642*_tmp962 + _tmp660*_tmp962 + _tmp670*_tmp962 + _tmp698*_tmp968 + _tmp698*_tmp969 + _tmp701*_tmp970 + _tmp701*_tmp972 + _tmp879*_tmp971 + _tmp898*_tmp960 + _tmp898*_tmp967 + _tmp899*_tmp960 + _tmp899*_tmp967 + _tmp900*_tmp960 + _tmp900*_tmp967 + _tmp907*_tmp939 + _tmp908*_tmp942 + _tmp910*_tmp939 + _tmp912*_tmp942 + _tmp914*_tmp939 + _tmp916*_tmp942 + _tmp929*_tmp966 + _tmp932*_tmp961 + _tmp936*_tmp961 + _tmp938*_tmp961 + _tmp941*_tmp966 + _tmp948*_tmp965
-    _Vr_7_0 = _tmp546*_tmp979 + _tmp642*_tmp975 + _tmp660*_tmp975 + _tmp670*_tmp975 + _tmp716*_tmp970 + _tmp716*_tmp972 + _tmp718*_tmp968 + _tmp718*_tmp969 + _tmp879*_tmp979 + _tmp897 - _tmp898*_tmp973 + _tmp898*_tmp977 - _tmp899*_tmp973 + _tmp899*_tmp977 - _tmp900*_tmp973 + _tmp900*_tmp977 + _tmp907*_tmp976 + _tmp908*_tmp949 + _tmp910*_tmp976 + _tmp912*_tmp949 + _tmp914*_tmp976 + _tmp916*_tmp949 + _tmp929*_tmp978 + _tmp932*_tmp974 + _tmp936*_tmp974 + _tmp938*_tmp974 + _tmp941*_tmp978 + _tmp943*_tmp964
+    _tmp168 = _tmp30*_tmp39
+    _tmp169 = _tmp107*_tmp168
+    _tmp170 = (32181/8464000)*_tmp169
+    _tmp171 = _tmp23*m_wrist_3_link
+    _tmp172 = _tmp122*_tmp171
+    _tmp173 = (26673/1692800)*_tmp172
+    _tmp174 = _tmp23*_tmp30
+    _tmp175 = (4707/846400)*_tmp128
+    _tmp176 = _tmp174*_tmp175
+    _tmp177 = _tmp21*_tmp29
+    _tmp178 = _tmp175*_tmp177
+    _tmp179 = _tmp168*_tmp29*m_wrist_3_link
+    _tmp180 = (2970117/846400000)*_tmp179
+    _tmp181 = _tmp21*_tmp39
+    _tmp182 = _tmp171*_tmp181
+    _tmp183 = (2970117/846400000)*_tmp182
+    _tmp184 = _tmp157*_tmp95
+    _tmp185 = (108247244469/5290000000000)*_tmp38
+    _tmp186 = _tmp168*_tmp29
+    _tmp187 = _tmp185*_tmp186
+    _tmp188 = _tmp181*_tmp23
+    _tmp189 = _tmp185*_tmp188
+    _tmp190 = (108247244469/2645000000000)*_tmp38
+    _tmp191 = _tmp188*_tmp80
+    _tmp192 = _tmp190*_tmp191
+    _tmp193 = _tmp109*_tmp168
+    _tmp194 = _tmp190*_tmp193
+    _tmp195 = _tmp155*_tmp85
+    _tmp196 = (108247244469/2645000000000)*_tmp195
+    _tmp197 = _tmp144*_tmp155
+    _tmp198 = _tmp144*_tmp38
+    _tmp199 = _tmp186*_tmp198
+    _tmp200 = _tmp188*_tmp198
+    _tmp201 = _tmp51*_tmp52
+    _tmp202 = _tmp201*_tmp45
+    _tmp203 = (83427634273/52900000000000)*_tmp202
+    _tmp204 = _tmp29*_tmp30
+    _tmp205 = _tmp203*_tmp204
+    _tmp206 = _tmp21*_tmp23
+    _tmp207 = _tmp203*_tmp206
+    _tmp208 = _tmp38*_tmp39
+    _tmp209 = _tmp203*_tmp208
+    _tmp210 = _tmp155*m_wrist_3_link
+    _tmp211 = (32563737/2116000000)*_tmp210
+    _tmp212 = _tmp101*_tmp29
+    _tmp213 = _tmp168*_tmp212
+    _tmp214 = (3583449/4232000000)*_tmp213
+    _tmp215 = _tmp101*_tmp188
+    _tmp216 = (3583449/4232000000)*_tmp215
+    _tmp217 = _tmp188*_tmp97
+    _tmp218 = (2970117/423200000)*_tmp217
+    _tmp219 = _tmp131*_tmp168
+    _tmp220 = (2970117/423200000)*_tmp219
+    _tmp221 = _tmp154*_tmp39
+    _tmp222 = _tmp21*_tmp221
+    _tmp223 = _tmp222*m_wrist_3_link
+    _tmp224 = (32181/8464000)*_tmp223
+    _tmp225 = (5679/4232000)*_tmp101
+    _tmp226 = _tmp140*_tmp225
+    _tmp227 = (5679/4232000)*_tmp128
+    _tmp228 = _tmp221*_tmp227
+    _tmp229 = _tmp122*_tmp39
+    _tmp230 = _tmp227*_tmp229
+    _tmp231 = _tmp126*_tmp225
+    _tmp232 = _tmp101*_tmp123
+    _tmp233 = (32181/8464000)*_tmp232
+    _tmp234 = _tmp158*_tmp95
+    _tmp235 = _tmp117*_tmp155
+    _tmp236 = _tmp117*_tmp38
+    _tmp237 = _tmp186*_tmp236
+    _tmp238 = _tmp188*_tmp236
+    _tmp239 = (83427634273/26450000000000)*_tmp95
+    _tmp240 = _tmp191*_tmp38
+    _tmp241 = _tmp239*_tmp240
+    _tmp242 = _tmp193*_tmp38
+    _tmp243 = _tmp239*_tmp242
+    _tmp244 = _tmp195*_tmp239
+    _tmp245 = _tmp101*_tmp155
+    _tmp246 = (2970117/423200000)*_tmp245
+    _tmp247 = _tmp133*_tmp188
+    _tmp248 = (3583449/2116000000)*_tmp247
+    _tmp249 = _tmp166*_tmp168
+    _tmp250 = (3583449/2116000000)*_tmp249
+    _tmp251 = _tmp155*_tmp99
+    _tmp252 = (3583449/2116000000)*_tmp251
+    _tmp253 = (83427634273/26450000000000)*_tmp83
+    _tmp254 = _tmp240*_tmp253
+    _tmp255 = (83427634273/26450000000000)*_tmp202
+    _tmp256 = _tmp255*_tmp80
+    _tmp257 = _tmp206*_tmp256
+    _tmp258 = _tmp208*_tmp256
+    _tmp259 = _tmp242*_tmp253
+    _tmp260 = _tmp109*_tmp30
+    _tmp261 = _tmp255*_tmp260
+    _tmp262 = _tmp208*_tmp87
+    _tmp263 = _tmp255*_tmp262
+    _tmp264 = _tmp195*_tmp253
+    _tmp265 = _tmp255*_tmp85
+    _tmp266 = _tmp204*_tmp265
+    _tmp267 = _tmp206*_tmp265
+    _tmp268 = _tmp235*_tmp83
+    _tmp269 = _tmp237*_tmp83
+    _tmp270 = _tmp238*_tmp83
+    _tmp271 = (83427634273/13225000000000)*_tmp202
+    _tmp272 = _tmp115*_tmp208
+    _tmp273 = _tmp271*_tmp272
+    _tmp274 = _tmp271*_tmp85
+    _tmp275 = _tmp206*_tmp80
+    _tmp276 = _tmp274*_tmp275
+    _tmp277 = _tmp260*_tmp274
+    _tmp278 = _tmp241*_tmp83
+    _tmp279 = _tmp243*_tmp83
+    _tmp280 = _tmp244*_tmp83
+    _tmp281 = _tmp122*_tmp38
+    _tmp282 = _tmp221*_tmp281
+    _tmp283 = _tmp271*_tmp282
+    _tmp284 = -_tmp100 - _tmp102 - _tmp104 + _tmp106 + _tmp108 + _tmp110 + _tmp112 + _tmp113 + _tmp114 + _tmp116 - _tmp118 - _tmp120 - _tmp121 - _tmp124 - _tmp127 + _tmp130 + _tmp132 + _tmp134 + _tmp135 + _tmp137 + _tmp139 + _tmp141 + _tmp143 + _tmp145 + _tmp147 + _tmp148 + _tmp149 + _tmp150 + _tmp151 + _tmp153 - _tmp156 - _tmp158 - _tmp159 - _tmp160 - _tmp161 - _tmp163 - _tmp165 - _tmp167 - _tmp170 - _tmp173 - _tmp176 + _tmp178 + _tmp180 + _tmp183 + _tmp184 + _tmp187 + _tmp189 - _tmp192 - _tmp194 - _tmp196 - _tmp197 - _tmp199 - _tmp200 - _tmp205 - _tmp207 - _tmp209 - _tmp211 - _tmp214 - _tmp216 - _tmp218 - _tmp220 - _tmp224 - _tmp226 - _tmp228 - _tmp230 + _tmp231 + _tmp233 + _tmp234 + _tmp235 + _tmp237 + _tmp238 - _tmp241 - _tmp243 - _tmp244 + _tmp246 + _tmp248 + _tmp250 + _tmp252 + _tmp254 + _tmp257 + _tmp258 + _tmp259 + _tmp261 + _tmp263 + _tmp264 + _tmp266 + _tmp267 + _tmp268 + _tmp269 + _tmp270 - _tmp273 - _tmp276 - _tmp277 - _tmp278 - _tmp279 - _tmp280 + _tmp283 - _tmp81 - _tmp82 + _tmp84 + _tmp86 + _tmp88 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp94 - _tmp96 - _tmp98
+    _tmp285 = _tmp20*_tmp21
+    _tmp286 = _tmp20*_tmp23
+    _tmp287 = _tmp286*_tmp30
+    _tmp288 = _tmp103*_tmp21
+    _tmp289 = _tmp285*_tmp29
+    _tmp290 = (1569/184000)*_tmp103
+    _tmp291 = (1893/920000)*_tmp101
+    _tmp292 = (1893/920000)*_tmp103
+    _tmp293 = (2183/920000)*_tmp128 - _tmp174*_tmp290 + _tmp177*_tmp290 + (1329671/46000000)*_tmp19 - _tmp221*_tmp292 - _tmp229*_tmp292 + (870613/9200000)*_tmp285 + _tmp287*_tmp291 - 3050111/92000000*_tmp287 + (17/1840)*_tmp288 - _tmp289*_tmp291 + (3050111/92000000)*_tmp289
+    _tmp294 = -_tmp284 - _k0 - 11847539372853 / 1058000000000000
+    _tmp295 = (346152156993/4600000000000)*_tmp80
+    _tmp296 = (3989013/92000000)*_tmp20
+    _tmp298 = (83427634273/23000000000000)*_tmp83
+    _tmp299 = (108247244469/2300000000000)*_tmp85
+    _tmp300 = (1374927943917/4600000000000)*_tmp87
+    _tmp301 = (108247244469/1150000000000)*_tmp85
+    _tmp302 = _tmp301*_tmp80
+    _tmp303 = _tmp301*_tmp87
+    _tmp304 = _tmp298*_tmp80
+    _tmp305 = _tmp298*_tmp87
+    _tmp306 = _tmp298*_tmp85
+    _tmp307 = _tmp298*_tmp95
+    _tmp308 = (32563737/920000000)*_tmp97
+    _tmp309 = (3583449/1840000000)*_tmp99
+    _tmp310 = (2970117/184000000)*_tmp101
+    _tmp311 = (6549/1840000)*_tmp103
+    _tmp312 = (2611839/18400000)*_tmp105
+    _tmp313 = (3561263/920000000)*_tmp107
+    _tmp314 = (51851887/184000000)*_tmp109
+    _tmp315 = (83427634273/23000000000000)*_tmp95
+    _tmp316 = _tmp315*_tmp80
+    _tmp317 = _tmp315*_tmp87
+    _tmp318 = _tmp315*_tmp85
+    _tmp319 = (346152156993/2300000000000)*_tmp115
+    _tmp320 = (83427634273/11500000000000)*_tmp95
+    _tmp321 = _tmp115*_tmp320
+    _tmp322 = _tmp320*_tmp85
+    _tmp323 = _tmp322*_tmp80
+    _tmp324 = _tmp322*_tmp87
+    _tmp325 = (51851887/184000000)*_tmp123
+    _tmp326 = (9150333/184000000)*_tmp126
+    _tmp327 = (51/3680)*_tmp129
+    _tmp328 = (26673/368000)*_tmp131
+    _tmp329 = (2970117/184000000)*_tmp133
+    _tmp330 = _tmp310*_tmp87
+    _tmp331 = (3583449/920000000)*_tmp136
+    _tmp332 = (3583449/920000000)*_tmp138
+    _tmp333 = (9150333/184000000)*_tmp140
+    _tmp334 = (32563737/460000000)*_tmp142
+    _tmp335 = (83427634273/11500000000000)*_tmp83
+    _tmp336 = _tmp115*_tmp335
+    _tmp337 = _tmp335*_tmp85
+    _tmp338 = _tmp337*_tmp80
+    _tmp339 = _tmp337*_tmp87
+    _tmp340 = _tmp304*_tmp95
+    _tmp341 = _tmp305*_tmp95
+    _tmp342 = _tmp306*_tmp95
+    _tmp343 = (108247244469/575000000000)*_tmp152
+    _tmp344 = (346152156993/2300000000000)*_tmp155
+    _tmp345 = (83427634273/5750000000000)*_tmp152
+    _tmp346 = _tmp345*_tmp83
+    _tmp347 = _tmp336*_tmp95
+    _tmp348 = _tmp338*_tmp95
+    _tmp349 = _tmp339*_tmp95
+    _tmp350 = (3583449/460000000)*_tmp162
+    _tmp351 = (2970117/92000000)*_tmp164
+    _tmp352 = (32181/1840000)*_tmp166
+    _tmp353 = (32181/1840000)*_tmp169
+    _tmp354 = (26673/368000)*_tmp172
+    _tmp355 = (4707/368000)*_tmp128
+    _tmp356 = _tmp174*_tmp355
+    _tmp357 = _tmp177*_tmp355
+    _tmp358 = (2970117/184000000)*_tmp179
+    _tmp359 = (2970117/184000000)*_tmp182
+    _tmp360 = _tmp345*_tmp95
+    _tmp361 = (108247244469/1150000000000)*_tmp38
+    _tmp362 = _tmp186*_tmp361
+    _tmp363 = _tmp188*_tmp361
+    _tmp364 = (108247244469/575000000000)*_tmp38
+    _tmp365 = _tmp191*_tmp364
+    _tmp366 = _tmp193*_tmp364
+    _tmp367 = (108247244469/575000000000)*_tmp195
+    _tmp368 = _tmp155*_tmp335
+    _tmp369 = _tmp335*_tmp38
+    _tmp370 = _tmp186*_tmp369
+    _tmp371 = _tmp188*_tmp369
+    _tmp372 = (83427634273/11500000000000)*_tmp202
+    _tmp373 = _tmp204*_tmp372
+    _tmp374 = _tmp206*_tmp372
+    _tmp375 = _tmp208*_tmp372
+    _tmp376 = (32563737/460000000)*_tmp210
+    _tmp377 = (3583449/920000000)*_tmp213
+    _tmp378 = (3583449/920000000)*_tmp215
+    _tmp379 = (2970117/92000000)*_tmp217
+    _tmp380 = (2970117/92000000)*_tmp219
+    _tmp381 = (32181/1840000)*_tmp223
+    _tmp382 = (5679/1840000)*_tmp101
+    _tmp383 = _tmp140*_tmp382
+    _tmp384 = (5679/1840000)*_tmp128
+    _tmp385 = _tmp221*_tmp384
+    _tmp386 = _tmp229*_tmp384
+    _tmp387 = _tmp126*_tmp382
+    _tmp388 = (32181/1840000)*_tmp232
+    _tmp389 = _tmp360*_tmp83
+    _tmp390 = _tmp155*_tmp320
+    _tmp391 = _tmp320*_tmp38
+    _tmp392 = _tmp186*_tmp391
+    _tmp393 = _tmp188*_tmp391
+    _tmp394 = (83427634273/5750000000000)*_tmp95
+    _tmp395 = _tmp240*_tmp394
+    _tmp396 = _tmp242*_tmp394
+    _tmp397 = _tmp195*_tmp394
+    _tmp398 = (2970117/92000000)*_tmp245
+    _tmp399 = (3583449/460000000)*_tmp247
+    _tmp400 = (3583449/460000000)*_tmp249
+    _tmp401 = (3583449/460000000)*_tmp251
+    _tmp402 = (83427634273/5750000000000)*_tmp83
+    _tmp403 = _tmp240*_tmp402
+    _tmp404 = (83427634273/5750000000000)*_tmp202
+    _tmp405 = _tmp404*_tmp80
+    _tmp406 = _tmp206*_tmp405
+    _tmp407 = _tmp208*_tmp405
+    _tmp408 = _tmp242*_tmp402
+    _tmp409 = _tmp260*_tmp404
+    _tmp410 = _tmp262*_tmp404
+    _tmp411 = _tmp195*_tmp402
+    _tmp412 = _tmp404*_tmp85
+    _tmp413 = _tmp204*_tmp412
+    _tmp414 = _tmp206*_tmp412
+    _tmp415 = _tmp368*_tmp95
+    _tmp416 = _tmp370*_tmp95
+    _tmp417 = _tmp371*_tmp95
+    _tmp418 = (83427634273/2875000000000)*_tmp202
+    _tmp419 = _tmp272*_tmp418
+    _tmp420 = _tmp418*_tmp85
+    _tmp421 = _tmp275*_tmp420
+    _tmp422 = _tmp260*_tmp420
+    _tmp423 = _tmp403*_tmp95
+    _tmp424 = _tmp408*_tmp95
+    _tmp425 = _tmp411*_tmp95
+    _tmp426 = _tmp282*_tmp418
+    _tmp427 = (1893/400000)*_tmp101
+    _tmp428 = (1569/80000)*_tmp103*_tmp177 + (2183/400000)*_tmp128 + (1329671/20000000)*_tmp19 - 1893/400000*_tmp20*_tmp21*_tmp29*_tmp38*m_wrist_3_link - 1893/400000*_tmp20*_tmp21*_tmp30*_tmp39*m_wrist_3_link - 1893/400000*_tmp20*_tmp23*_tmp29*_tmp39*m_wrist_3_link - 1569/80000*_tmp20*_tmp23*_tmp30*m_wrist_3_link - 3050111/40000000*_tmp20*_tmp23*_tmp30 + (870613/4000000)*_tmp285 + _tmp287*_tmp427 + (17/800)*_tmp288 + (3050111/40000000)*_tmp289
+    _tmp429 = _tmp295 + _tmp296 - _tmp297 - _tmp298 - _tmp299 - _tmp300 + _tmp302 + _tmp303 + _tmp304 + _tmp305 + _tmp306 + _tmp307 + _tmp308 + _tmp309 + _tmp310 + _tmp311 - _tmp312 - _tmp313 - _tmp314 - _tmp316 - _tmp317 - _tmp318 - _tmp319 + _tmp321 + _tmp323 + _tmp324 + _tmp325 + _tmp326 - _tmp327 - _tmp328 - _tmp329 - _tmp330 - _tmp331 - _tmp332 - _tmp333 - _tmp334 - _tmp336 - _tmp338 - _tmp339 - _tmp340 - _tmp341 - _tmp342 - _tmp343 + _tmp344 + _tmp346 + _tmp347 + _tmp348 + _tmp349 + _tmp350 + _tmp351 + _tmp352 + _tmp353 + _tmp354 + _tmp356 - _tmp357 - _tmp358 - _tmp359 - _tmp360 - _tmp362 - _tmp363 + _tmp365 + _tmp366 + _tmp367 + _tmp368 + _tmp370 + _tmp371 + _tmp373 + _tmp374 + _tmp375 + _tmp376 + _tmp377 + _tmp378 + _tmp379 + _tmp380 + _tmp381 + _tmp383 + _tmp385 + _tmp386 - _tmp387 - _tmp388 - _tmp389 - _tmp390 - _tmp392 - _tmp393 + _tmp395 + _tmp396 + _tmp397 - _tmp398 - _tmp399 - _tmp400 - _tmp401 - _tmp403 - _tmp406 - _tmp407 - _tmp408 - _tmp409 - _tmp410 - _tmp411 - _tmp413 - _tmp414 - _tmp415 - _tmp416 - _tmp417 + _tmp419 + _tmp421 + _tmp422 + _tmp423 + _tmp424 + _tmp425 - _tmp426 - _tmp428 - 4991599270617/23000000000000
+    _tmp430 = (69527437/800000000)*_tmp23
+    _tmp431 = (2611839/18400000)*_tmp286
+    _tmp432 = (37111/3680000)*_tmp171
+    _tmp433 = (51/3680)*_tmp103*_tmp23
+    _tmp434 = _tmp177*_tmp39
+    _tmp435 = (1893/400000)*_tmp128
+    _tmp436 = _tmp434*_tmp435
+    _tmp437 = -1893/400000*_tmp19*_tmp21*_tmp30*_tmp38*m_wrist_3_link - 1893/400000*_tmp19*_tmp23*_tmp29*_tmp38*m_wrist_3_link - 1893/400000*_tmp19*_tmp23*_tmp30*_tmp39*m_wrist_3_link + _tmp436
+    _tmp438 = (4132419/1840000000)*_tmp101
+    _tmp439 = _tmp154*_tmp438
+    _tmp440 = _tmp122*_tmp438
+    _tmp441 = _tmp168*_tmp171
+    _tmp442 = (4132419/1840000000)*_tmp441
+    _tmp443 = _tmp434*m_wrist_3_link
+    _tmp444 = (4132419/1840000000)*_tmp443
+    _tmp445 = _tmp174*_tmp38
+    _tmp446 = (83427634273/23000000000000)*_tmp46
+    _tmp447 = _tmp446*_tmp45
+    _tmp448 = _tmp445*_tmp447
+    _tmp449 = (5679/1840000)*_tmp103
+    _tmp450 = _tmp434*_tmp449
+    _tmp451 = _tmp154*_tmp20
+    _tmp452 = _tmp382*_tmp451
+    _tmp453 = _tmp285*_tmp30
+    _tmp454 = _tmp382*_tmp453
+    _tmp455 = _tmp174*_tmp39
+    _tmp456 = _tmp449*_tmp455
+    _tmp457 = _tmp177*_tmp38
+    _tmp458 = _tmp45*_tmp457
+    _tmp459 = _tmp446*_tmp458
+    _tmp460 = _tmp221*_tmp447
+    _tmp461 = _tmp229*_tmp447
+    _tmp462 = _tmp315*_tmp46
+    _tmp463 = _tmp458*_tmp462
+    _tmp464 = _tmp45*_tmp462
+    _tmp465 = _tmp221*_tmp464
+    _tmp466 = _tmp229*_tmp464
+    _tmp467 = _tmp201*_tmp446
+    _tmp468 = _tmp434*_tmp467
+    _tmp469 = _tmp445*_tmp464
+    _tmp470 = _tmp154*_tmp38
+    _tmp471 = _tmp467*_tmp470
+    _tmp472 = _tmp281*_tmp467
+    _tmp473 = _tmp455*_tmp467
+    _tmp474 = -_tmp439 - _tmp440 - _tmp442 + _tmp444 - _tmp448 - _tmp450 + _tmp452 + _tmp454 + _tmp456 + _tmp459 + _tmp460 + _tmp461 - _tmp463 - _tmp465 - _tmp466 - _tmp468 + _tmp469 + _tmp471 + _tmp472 + _tmp473
+    _tmp475 = _tmp437 + _tmp474
+    _tmp476 = _tmp154*_tmp19
+    _tmp477 = (3050111/40000000)*_tmp476
+    _tmp478 = _tmp105*_tmp30
+    _tmp479 = (3050111/40000000)*_tmp478
+    _tmp480 = (1569/80000)*_tmp128
+    _tmp481 = _tmp154*_tmp480
+    _tmp482 = _tmp122*_tmp480
+    _tmp483 = _tmp477 + _tmp479 + _tmp481 + _tmp482
+    _tmp484 = (2763914083/184000000000)*_tmp154
+    _tmp485 = (2763914083/184000000000)*_tmp122
+    _tmp486 = (9150333/184000000)*_tmp451
+    _tmp487 = (9150333/184000000)*_tmp453
+    _tmp489 = _tmp154*_tmp488
+    _tmp490 = _tmp122*_tmp488
+    _tmp491 = (4707/368000)*_tmp103
+    _tmp492 = _tmp154*_tmp491
+    _tmp493 = _tmp122*_tmp491
+    _tmp494 = _tmp484 + _tmp485 - _tmp486 - _tmp487 + _tmp489 + _tmp490 - _tmp492 - _tmp493
+    _tmp495 = _tmp475 + _tmp483 + _tmp494
+    _tmp496 = (870613/4000000)*_tmp125 + (17/800)*_tmp128*_tmp23
+    _tmp497 = -_tmp430 + _tmp431 - _tmp432 + _tmp433 - _tmp495 - _tmp496
+    _tmp498 = -_tmp495
+    _tmp499 = -_tmp475
+    _tmp500 = (51425320249/1000000000000)*_tmp38
+    _tmp501 = _tmp315*_tmp38
+    _tmp502 = (83427634273/23000000000000)*_tmp202
+    _tmp503 = _tmp122*_tmp500 + _tmp122*_tmp501 + _tmp154*_tmp500 + _tmp154*_tmp501 + (51425320249/1000000000000)*_tmp174*_tmp39 - 83427634273/23000000000000*_tmp21*_tmp29*_tmp39*_tmp95 - 51425320249/1000000000000*_tmp21*_tmp29*_tmp39 + _tmp221*_tmp502 + _tmp229*_tmp502 - 83427634273/23000000000000*_tmp23*_tmp30*_tmp38*_tmp45*_tmp51*_tmp52 + _tmp315*_tmp455 + _tmp457*_tmp502
+    _tmp504 = -_tmp503
+    _tmp505 = _tmp221 + _tmp229 - _tmp445 + _tmp457
+    _tmp506 = (3725320249/1000000000000)*_tmp46
+    _tmp507 = _tmp505*_tmp506
+    _tmp508 = -_tmp295 - _tmp296 + _tmp297 + _tmp298 + _tmp299 + _tmp300 - _tmp302 - _tmp303 - _tmp304 - _tmp305 - _tmp306 - _tmp307 - _tmp308 - _tmp309 - _tmp310 - _tmp311 + _tmp312 + _tmp313 + _tmp314 + _tmp316 + _tmp317 + _tmp318 + _tmp319 - _tmp321 - _tmp323 - _tmp324 - _tmp325 - _tmp326 + _tmp327 + _tmp328 + _tmp329 + _tmp330 + _tmp331 + _tmp332 + _tmp333 + _tmp334 + _tmp336 + _tmp338 + _tmp339 + _tmp340 + _tmp341 + _tmp342 + _tmp343 - _tmp344 - _tmp346 - _tmp347 - _tmp348 - _tmp349 - _tmp350 - _tmp351 - _tmp352 - _tmp353 - _tmp354 - _tmp356 + _tmp357 + _tmp358 + _tmp359 + _tmp360 + _tmp362 + _tmp363 - _tmp365 - _tmp366 - _tmp367 - _tmp368 - _tmp370 - _tmp371 - _tmp373 - _tmp374 - _tmp375 - _tmp376 - _tmp377 - _tmp378 - _tmp379 - _tmp380 - _tmp381 - _tmp383 - _tmp385 - _tmp386 + _tmp387 + _tmp388 + _tmp389 + _tmp390 + _tmp392 + _tmp393 - _tmp395 - _tmp396 - _tmp397 + _tmp398 + _tmp399 + _tmp400 + _tmp401 + _tmp403 + _tmp406 + _tmp407 + _tmp408 + _tmp409 + _tmp410 + _tmp411 + _tmp413 + _tmp414 + _tmp415 + _tmp416 + _tmp417 - _tmp419 - _tmp421 - _tmp422 - _tmp423 - _tmp424 - _tmp425 + _tmp426 - _tmp428 + 4991599270617/23000000000000
+    _tmp509 = _tmp430 - _tmp431 + _tmp432 - _tmp433 - _tmp437 - _tmp439 - _tmp440 - _tmp442 + _tmp444 - _tmp448 - _tmp450 + _tmp452 + _tmp454 + _tmp456 + _tmp459 + _tmp460 + _tmp461 - _tmp463 - _tmp465 - _tmp466 - _tmp468 + _tmp469 + _tmp471 + _tmp472 + _tmp473 - _tmp483 + _tmp484 + _tmp485 - _tmp486 - _tmp487 + _tmp489 + _tmp490 - _tmp492 - _tmp493 - _tmp496
+    _tmp510 = _tmp427*_tmp476 + _tmp427*_tmp478 + _tmp435*_tmp455 - _tmp436 + _tmp474
+    _tmp511 = -_tmp477 - _tmp479 - _tmp481 - _tmp482 + _tmp494 + _tmp510
+    _tmp512 = -_tmp505
+    _tmp513 = _tmp506*_tmp512
+    _tmp514 = (108247244469/250000000000)*_tmp85
+    _tmp515 = (83427634273/5000000000000)*_tmp83
+    _tmp516 = _tmp515*_tmp80
+    _tmp517 = _tmp515*_tmp87
+    _tmp518 = _tmp515*_tmp85
+    _tmp520 = (2970117/40000000)*_tmp101
+    _tmp521 = (83427634273/5000000000000)*_tmp95
+    _tmp522 = (83427634273/2500000000000)*_tmp95
+    _tmp523 = _tmp115*_tmp522
+    _tmp524 = _tmp522*_tmp85
+    _tmp525 = _tmp524*_tmp80
+    _tmp526 = _tmp524*_tmp87
+    _tmp527 = (83427634273/2500000000000)*_tmp83
+    _tmp528 = _tmp527*_tmp85
+    _tmp529 = (83427634273/1250000000000)*_tmp152
+    _tmp530 = _tmp529*_tmp83
+    _tmp531 = (108247244469/250000000000)*_tmp38
+    _tmp532 = (108247244469/125000000000)*_tmp38
+    _tmp533 = _tmp38*_tmp527
+    _tmp534 = (83427634273/2500000000000)*_tmp202
+    _tmp536 = _tmp155*_tmp522
+    _tmp537 = _tmp38*_tmp522
+    _tmp538 = _tmp186*_tmp537
+    _tmp539 = _tmp188*_tmp537
+    _tmp540 = (83427634273/1250000000000)*_tmp95
+    _tmp541 = _tmp240*_tmp540
+    _tmp542 = _tmp242*_tmp540
+    _tmp543 = _tmp195*_tmp540
+    _tmp544 = (83427634273/1250000000000)*_tmp83
+    _tmp545 = (83427634273/1250000000000)*_tmp202
+    _tmp546 = _tmp545*_tmp80
+    _tmp547 = _tmp545*_tmp85
+    _tmp548 = (83427634273/625000000000)*_tmp202
+    _tmp549 = _tmp548*_tmp85
+    _tmp550 = _tmp515*_tmp95
+    _tmp551 = _tmp515 - _tmp550
+    _tmp553 = (4132419/400000000)*_tmp441
+    _tmp554 = (4132419/400000000)*_tmp101
+    _tmp555 = _tmp122*_tmp554
+    _tmp556 = _tmp154*_tmp554
+    _tmp557 = (83427634273/5000000000000)*_tmp46
+    _tmp558 = _tmp45*_tmp557
+    _tmp559 = _tmp445*_tmp558
+    _tmp560 = _tmp201*_tmp557
+    _tmp561 = _tmp434*_tmp560
+    _tmp562 = _tmp46*_tmp521
+    _tmp563 = _tmp45*_tmp562
+    _tmp564 = _tmp229*_tmp563
+    _tmp565 = _tmp221*_tmp563
+    _tmp566 = _tmp458*_tmp562
+    _tmp567 = _tmp122*_tmp552 + (2763914083/40000000000)*_tmp122 + _tmp154*_tmp552 + (2763914083/40000000000)*_tmp154 + _tmp221*_tmp558 + _tmp229*_tmp558 + _tmp281*_tmp560 + (4132419/400000000)*_tmp443 + _tmp445*_tmp563 + _tmp455*_tmp560 + _tmp458*_tmp557 + _tmp470*_tmp560 - _tmp553 - _tmp555 - _tmp556 - _tmp559 - _tmp561 - _tmp564 - _tmp565 - _tmp566
+    _tmp568 = (37111/800000)*_tmp171 + (1599131051/4000000000)*_tmp23 + _tmp567
+    _tmp569 = (83427634273/5000000000000)*_tmp21*_tmp29*_tmp38*_tmp45*_tmp46 + (4132419/400000000)*_tmp21*_tmp29*_tmp39*m_wrist_3_link + (83427634273/5000000000000)*_tmp21*_tmp30*_tmp38*_tmp46*_tmp51*_tmp52 + (83427634273/5000000000000)*_tmp21*_tmp30*_tmp39*_tmp45*_tmp46 + (83427634273/5000000000000)*_tmp23*_tmp29*_tmp38*_tmp46*_tmp51*_tmp52 + (83427634273/5000000000000)*_tmp23*_tmp29*_tmp39*_tmp45*_tmp46 + (83427634273/5000000000000)*_tmp23*_tmp30*_tmp38*_tmp45*_tmp46*_tmp95 + (83427634273/5000000000000)*_tmp23*_tmp30*_tmp39*_tmp46*_tmp51*_tmp52 - _tmp553 - _tmp555 - _tmp556 - _tmp559 - _tmp561 - _tmp564 - _tmp565 - _tmp566
+    _tmp570 = (1182782365727/5000000000000)*_tmp39
+    _tmp571 = (1182782365727/5000000000000)*_tmp38
+    _tmp572 = _tmp38*_tmp521
+    _tmp573 = (83427634273/5000000000000)*_tmp202
+    _tmp574 = _tmp122*_tmp571 + _tmp122*_tmp572 + _tmp154*_tmp571 + _tmp154*_tmp572 + _tmp174*_tmp570 - _tmp177*_tmp570 + _tmp221*_tmp573 + _tmp229*_tmp573 - _tmp434*_tmp521 - _tmp445*_tmp573 + _tmp455*_tmp521 + _tmp457*_tmp573
+    _tmp575 = (85682365727/5000000000000)*_tmp46*_tmp512
+    _tmp576 = _tmp521 + _tmp551
+    _tmp577 = _tmp520 + _tmp576
+    _tmp578 = _tmp577 - _k1 - 822909156993 / 1000000000000
+    _tmp579 = (32181/800000)*_tmp168*m_wrist_3_link + (32181/800000)*_tmp212
+    _tmp580 = (26673/160000)*_tmp29*m_wrist_3_link + (51851887/80000000)*_tmp29 - _tmp578 - _tmp579
+    _tmp581 = 2970117 / 80000000 * _tmp101 + _tmp576 - _k2 - 128083755531 / 500000000000
+    _tmp582 = -_tmp579 - _tmp581
+    _tmp583 = (85682365727/5000000000000)*_tmp45
+    _tmp584 = -_tmp581
+    _ne0 = -_tmp0*_tmp3
+    _ne1 = _tmp0*_tmp6
+    _ne2 = _tmp0
+    _tmp7 = (_ne2*_ne2)
+    _tmp8 = (23/100)*_tmp7
+    _tmp10 = _ne2*_tmp9
+    _tmp12 = _ne2*_tmp11
+    _tmp15 = _ne2*_tmp14
+    _tmp17 = _ne2*_tmp16
+    _ne3 = _ne0*_tmp4 + _ne1*_tmp1
+    _ne4 = -_ne0*_tmp1 + _ne1*_tmp4
+    _ne5 = 24*_ne3 + (2/5)*_tmp7
+    _ne6 = 24*_ne4
+    _ne9 = -1/60*_ne6
+    _ne10 = _ne4 - _tmp8
+    _ne11 = -_tmp10
+    _ne12 = _tmp12
+    _ne13 = -_tmp12*left_wheel_dot
+    _ne14 = -_tmp10*left_wheel_dot
+    _ne15 = _ne3*_tmp11 - _tmp9*g
+    _tmp64 = _ne15*_tmp11
+    _ne16 = _ne3*_tmp9 + _tmp11*g
+    _tmp65 = _ne16*_tmp9
+    _ne17 = -_ne12*_tmp13 + (263333333333/100000000000000)*_ne13
+    _ne18 = _ne11*_tmp13 + (263333333333/100000000000000)*_ne14
+    _ne19 = _ne4 + _tmp8
+    _ne20 = -_tmp15
+    _ne21 = _tmp17
+    _ne22 = -_tmp17*right_wheel_dot
+    _ne23 = -_tmp15*right_wheel_dot
+    _ne24 = _ne3*_tmp16 - _tmp14*g
+    _tmp68 = _ne24*_tmp16
+    _ne25 = _ne3*_tmp14 + _tmp16*g
+    _tmp69 = _ne25*_tmp14
+    _ne26 = -_ne21*_tmp18 + (263333333333/100000000000000)*_ne22
+    _ne27 = _ne20*_tmp18 + (263333333333/100000000000000)*_ne23
+    _ne28 = _ne3 - 3/20*_tmp7
+    _ne29 = _ne2 + shoulder_pan_dot
+    _tmp22 = _ne29*_tmp21
+    _tmp24 = _ne29*_tmp23
+    _ne30 = _ne28*_tmp19 + _ne4*_tmp20
+    _ne31 = -_ne28*_tmp20 + _ne4*_tmp19
+    _ne32 = (37/10)*_ne30
+    _ne33 = (37/10)*_ne31
+    _ne35 = -2717/20000*(_ne29*_ne29) + _ne31
+    _ne36 = -_tmp22
+    _tmp26 = (_ne36*_ne36)
+    _ne37 = -_tmp24
+    _tmp25 = (58751/25000)*_ne37
+    _tmp27 = (21178327591/100000000000)*_ne37
+    _tmp28 = (1197/10000)*_ne37 + (17/40)*shoulder_lift_dot
+    _tmp31 = _ne36*_tmp29 - _ne37*_tmp30
+    _tmp32 = _ne36*_tmp30 + _ne37*_tmp29
+    _ne38 = _tmp24*shoulder_lift_dot
+    _ne39 = -_tmp22*shoulder_lift_dot
+    _ne40 = -_ne30*_tmp23 - _tmp21*g
+    _ne41 = _ne30*_tmp21 - _tmp23*g
+    _ne42 = _ne36*_tmp25 + (8393/1000)*_ne40
+    _ne43 = (8393/1000)*_ne35 - 58751/25000*_ne38 + _tmp25*shoulder_lift_dot
+    _ne44 = (8393/1000)*_ne41 - 58751/25000*_tmp26 - 58751/25000*(shoulder_lift_dot*shoulder_lift_dot)
+    _ne45 = (22689067591/100000000000)*_ne38 - 7/25*_ne43 - _tmp27*shoulder_lift_dot
+    _ne46 = _ne36*_tmp27 + (7/25)*_ne42
+    _ne47 = (75537/5000000)*_ne39
+    _ne48 = (17/40)*_ne36*_ne37 - 1197/10000*_ne36*shoulder_lift_dot + (1197/10000)*_ne39 + _ne40
+    _ne49 = _ne35 + _ne37*_tmp28 - 17/40*_ne38 + (1197/10000)*_tmp26
+    _ne50 = -1197/10000*_ne38 + _ne41 - 17/40*_tmp26 - _tmp28*shoulder_lift_dot
+    _ne51 = _tmp31
+    _tmp34 = (_ne51*_ne51)
+    _ne52 = elbow_dot + shoulder_lift_dot
+    _tmp35 = (_ne52*_ne52)
+    _ne53 = _tmp32
+    _tmp33 = (91/160)*_ne53
+    _tmp36 = (11337078389/250000000000)*_ne53
+    _tmp37 = (1569/4000)*_ne53
+    _tmp40 = -_ne51*_tmp38 - _ne53*_tmp39
+    _tmp41 = _ne51*_tmp39 - _ne53*_tmp38
+    _ne54 = _ne38*_tmp29 - _ne39*_tmp30 - _tmp32*elbow_dot
+    _ne55 = _ne38*_tmp30 + _ne39*_tmp29 + _tmp31*elbow_dot
+    _ne56 = _ne48*_tmp29 - _ne50*_tmp30
+    _ne57 = _ne48*_tmp30 + _ne50*_tmp29
+    _ne58 = _ne51*_tmp33 + (91/40)*_ne56
+    _ne59 = (91/40)*_ne49 + _ne52*_tmp33 - 91/160*_ne54
+    _ne60 = (91/40)*_ne57 - 91/160*_tmp34 - 91/160*_tmp35
+    _ne61 = -_ne52*_tmp36 + (12360828389/250000000000)*_ne54 - 1/4*_ne59
+    _ne62 = _ne51*_tmp36 + (1/4)*_ne58
+    _ne63 = (819/200000)*_ne55
+    _ne64 = _ne51*_tmp37 + _ne56
+    _ne65 = _ne49 + _ne52*_tmp37 - 1569/4000*_ne54
+    _ne66 = _ne57 - 1569/4000*_tmp34 - 1569/4000*_tmp35
+    _ne67 = _tmp40
+    _ne68 = _ne52 + wrist_1_dot
+    _tmp44 = (93/1000)*_ne68
+    _tmp47 = _ne67*_tmp45 + _ne68*_tmp46
+    _tmp48 = -_ne67*_tmp46 + _ne68*_tmp45
+    _ne69 = _tmp41
+    _tmp42 = (108247244469/1000000000000)*_ne69
+    _ne70 = -_ne54*_tmp38 - _ne55*_tmp39 - _tmp41*wrist_1_dot
+    _ne71 = _ne54*_tmp39 - _ne55*_tmp38 + _tmp40*wrist_1_dot
+    _tmp43 = (10971/50000)*_ne71
+    _ne72 = -_ne64*_tmp38 - _ne66*_tmp39
+    _ne73 = _ne64*_tmp39 - _ne66*_tmp38
+    _ne74 = (1219/1000)*_ne72
+    _ne75 = (1219/1000)*_ne65
+    _ne76 = (1219/1000)*_ne73
+    _ne77 = _ne68*_tmp42 + (111172755531/1000000000000)*_ne70
+    _ne78 = -_ne67*_tmp42
+    _ne79 = _tmp43
+    _ne80 = _ne67*_tmp44 - 93/1000*_ne71 + _ne72
+    _ne81 = _ne65 - 93/1000*(_ne67*_ne67) - 93/1000*(_ne69*_ne69)
+    _ne82 = _ne69*_tmp44 + (93/1000)*_ne70 + _ne73
+    _ne83 = _tmp47
+    _ne84 = _tmp48
+    _ne85 = _ne69 + wrist_2_dot
+    _tmp49 = (108247244469/1000000000000)*_ne85
+    _tmp50 = (1893/20000)*_ne85
+    _tmp53 = _ne83*_tmp51 - _ne85*_tmp52
+    _tmp54 = _ne83*_tmp52 + _ne85*_tmp51
+    _ne86 = _ne70*_tmp45 + _tmp48*wrist_2_dot
+    _ne87 = -_ne70*_tmp46 - _tmp47*wrist_2_dot
+    _ne88 = _ne80*_tmp45 + _ne81*_tmp46
+    _ne89 = -_ne80*_tmp46 + _ne81*_tmp45
+    _ne90 = (1219/1000)*_ne88
+    _ne91 = (1219/1000)*_ne89
+    _ne92 = (1219/1000)*_ne82
+    _ne93 = _ne84*_tmp49 + (111172755531/1000000000000)*_ne86
+    _ne94 = -_ne83*_tmp49 + (111172755531/1000000000000)*_ne87
+    _ne95 = _tmp43
+    _ne96 = _ne83*_tmp50 + (1893/20000)*_ne87 + _ne88
+    _ne97 = _ne84*_tmp50 - 1893/20000*_ne86 + _ne89
+    _ne98 = _ne82 - 1893/20000*(_ne83*_ne83) - 1893/20000*(_ne84*_ne84)
+    _ne99 = _tmp53
+    _ne100 = _ne84 + wrist_3_dot
+    _ne101 = _tmp54
+    _tmp55 = (83427634273/5000000000000)*_ne101
+    _ne102 = -_ne71*_tmp52 + _ne86*_tmp51 - _tmp54*wrist_3_dot
+    _ne103 = _ne71*_tmp51 + _ne86*_tmp52 + _tmp53*wrist_3_dot
+    _ne104 = _ne96*_tmp51 - _ne98*_tmp52
+    _ne105 = _ne96*_tmp52 + _ne98*_tmp51
+    _ne106 = _ne104*m_wrist_3_link
+    _tmp56 = _ne106*_tmp51
+    _ne107 = _ne97*m_wrist_3_link
+    _ne108 = _ne105*m_wrist_3_link
+    _tmp57 = _ne108*_tmp52
+    _ne109 = _ne100*_tmp55 + (85682365727/5000000000000)*_ne102
+    _ne110 = (85682365727/5000000000000)*_ne87 - _ne99*_tmp55
+    _ne111 = (16911/500000)*_ne103
+    _ne112 = _ne90 + _tmp56 + _tmp57
+    _tmp58 = _ne112*_tmp45
+    _ne113 = _ne107 + _ne91
+    _tmp59 = _ne113*_tmp46
+    _ne114 = -_ne106*_tmp52 + _ne108*_tmp51 + _ne92
+    _ne115 = -1893/20000*_ne107 + _ne109*_tmp51 + _ne111*_tmp52 + _ne93
+    _ne116 = _ne110 + _ne94 + (1893/20000)*_tmp56 + (1893/20000)*_tmp57
+    _ne117 = -_ne109*_tmp52 + _ne111*_tmp51 + _ne95
+    _ne118 = _ne74 + _tmp58 - _tmp59
+    _ne119 = _ne112*_tmp46 + _ne113*_tmp45 + _ne75
+    _ne120 = _ne114 + _ne76
+    _ne121 = (93/1000)*_ne114 + _ne115*_tmp45 - _ne116*_tmp46 + _ne77
+    _ne122 = _ne115*_tmp46 + _ne116*_tmp45 + _ne78
+    _ne123 = _ne117 + _ne79 - 93/1000*_tmp58 + (93/1000)*_tmp59
+    _ne124 = _ne118*_tmp39 + _ne120*_tmp38
+    _ne125 = -_ne118*_tmp38 + _ne120*_tmp39
+    _ne126 = _ne121*_tmp39 + _ne123*_tmp38
+    _ne127 = -_ne121*_tmp38 + _ne123*_tmp39
+    _ne128 = _ne125 + _ne58
+    _tmp60 = _ne128*_tmp29
+    _tmp63 = _ne128*_tmp30
+    _ne129 = _ne119 + _ne59
+    _ne130 = -_ne124 + _ne60
+    _tmp61 = _ne130*_tmp30
+    _tmp62 = _ne130*_tmp29
+    _ne131 = -1569/4000*_ne119 + _ne127 + _ne61
+    _ne132 = _ne122 + (1569/4000)*_ne125 + _ne62
+    _ne133 = -_ne126 + _ne63
+    _ne134 = _ne42 + _tmp60 + _tmp61
+    _ne135 = _ne129 + _ne43
+    _ne136 = _ne44 + _tmp62 - _tmp63
+    _ne137 = -17/40*_ne129 + _ne131*_tmp29 + _ne133*_tmp30 + _ne45 - 1197/10000*_tmp62 + (1197/10000)*_tmp63
+    _ne138 = _ne132 + _ne46 + (17/40)*_tmp60 + (17/40)*_tmp61
+    _ne139 = -_ne131*_tmp30 + _ne133*_tmp29 + _ne47 + (1197/10000)*_tmp60 + (1197/10000)*_tmp61
+    _ne141 = -_ne134*_tmp23 + _ne136*_tmp21
+    _ne142 = _ne137*_tmp21 + _ne139*_tmp23
+    _ne144 = _ne141 + _ne32
+    _tmp72 = _ne144*_tmp19
+    _tmp74 = _ne144*_tmp20
+    _ne145 = _ne135 + _ne33
+    _tmp73 = _ne145*_tmp20
+    _tmp75 = _ne145*_tmp19
+    _ne148 = -2717/20000*_ne141 - _ne142
+    _ne149 = _ne5 + _tmp64 + _tmp65
+    _ne150 = _ne10 + _ne6
+    _ne154 = -_ne17*_tmp9 + _ne18*_tmp11 + _ne9 - 23/100*_tmp64 - 23/100*_tmp65
+    _ne155 = _ne149 + _tmp68 + _tmp69
+    _ne156 = _ne150 + _ne19
+    _ne160 = _ne154 - _ne26*_tmp14 + _ne27*_tmp16 + (23/100)*_tmp68 + (23/100)*_tmp69
+    _ne161 = _ne155 + _tmp72 - _tmp73
+    _tmp76 = _ne161*_tmp4
+    _tmp78 = _ne161*_tmp1
+    _ne162 = _ne156 + _tmp74 + _tmp75
+    _tmp77 = _ne162*_tmp1
+    _tmp79 = _ne162*_tmp4
+    _ne166 = _ne148 + _ne160 + (3/20)*_tmp74 + (3/20)*_tmp75
+    _tmp585 = (5/23)*_ne166
+    _ne167 = _tmp76 - _tmp77
+    _ne168 = _tmp78 + _tmp79
+    _tmp586 = _ne167*_tmp5 + _ne168*_tmp2
+    _Mr_0_0 = _tmp284 + _tmp293 + _k3 + 243581279372853 / 1058000000000000
+    _Mr_1_1 = -_tmp100 - _tmp102 - _tmp104 + _tmp106 + _tmp108 + _tmp110 + _tmp112 + _tmp113 + _tmp114 + _tmp116 - _tmp118 - _tmp120 - _tmp121 - _tmp124 - _tmp127 + _tmp130 + _tmp132 + _tmp134 + _tmp135 + _tmp137 + _tmp139 + _tmp141 + _tmp143 + _tmp145 + _tmp147 + _tmp148 + _tmp149 + _tmp150 + _tmp151 + _tmp153 - _tmp156 - _tmp158 - _tmp159 - _tmp160 - _tmp161 - _tmp163 - _tmp165 - _tmp167 - _tmp170 - _tmp173 - _tmp176 + _tmp178 + _tmp180 + _tmp183 + _tmp184 + _tmp187 + _tmp189 - _tmp192 - _tmp194 - _tmp196 - _tmp197 - _tmp199 - _tmp200 - _tmp205 - _tmp207 - _tmp209 - _tmp211 - _tmp214 - _tmp216 - _tmp218 - _tmp220 - _tmp224 - _tmp226 - _tmp228 - _tmp230 + _tmp231 + _tmp233 + _tmp234 + _tmp235 + _tmp237 + _tmp238 - _tmp241 - _tmp243 - _tmp244 + _tmp246 + _tmp248 + _tmp250 + _tmp252 + _tmp254 + _tmp257 + _tmp258 + _tmp259 + _tmp261 + _tmp263 + _tmp264 + _tmp266 + _tmp267 + _tmp268 + _tmp269 + _tmp270 - _tmp273 - _tmp276 - _tmp277 - _tmp278 - _tmp279 - _tmp280 + _tmp283 - _tmp293 - _tmp81 - _tmp82 + _tmp84 + _tmp86 + _tmp88 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp94 - _tmp96 - _tmp98 + _k3 + 243581279372853 / 1058000000000000
+    _Mr_2_2 = 3561263 / 200000000 * _tmp107 + _tmp115 * _tmp527 + 346152156993 / 500000000000 * _tmp115 - 51851887 / 40000000 * _tmp123 + 26673 / 80000 * _tmp131 + 2970117 / 40000000 * _tmp133 + 3583449 / 200000000 * _tmp136 + 3583449 / 200000000 * _tmp138 + 32563737 / 100000000 * _tmp142 + 108247244469 / 125000000000 * _tmp152 - _tmp155 * _tmp527 - 346152156993 / 500000000000 * _tmp155 - 3583449 / 100000000 * _tmp162 - 2970117 / 20000000 * _tmp164 - 32181 / 400000 * _tmp166 - 32181 / 400000 * _tmp169 - 26673 / 80000 * _tmp172 + 2970117 / 40000000 * _tmp179 + 2970117 / 40000000 * _tmp182 + _tmp186 * _tmp531 - _tmp186 * _tmp533 + _tmp188 * _tmp531 - _tmp188 * _tmp533 - _tmp191 * _tmp532 - _tmp193 * _tmp532 + _tmp195 * _tmp544 - 108247244469 / 125000000000 * _tmp195 - _tmp204 * _tmp534 + _tmp204 * _tmp547 - _tmp206 * _tmp534 + _tmp206 * _tmp546 + _tmp206 * _tmp547 - _tmp208 * _tmp534 + _tmp208 * _tmp546 - 32563737 / 100000000 * _tmp210 - 3583449 / 200000000 * _tmp213 - 3583449 / 200000000 * _tmp215 - 2970117 / 20000000 * _tmp217 - 2970117 / 20000000 * _tmp219 - _tmp222 * _tmp535 + 32181 / 400000 * _tmp232 + _tmp240 * _tmp544 + _tmp242 * _tmp544 + 2970117 / 20000000 * _tmp245 + 3583449 / 100000000 * _tmp247 + 3583449 / 100000000 * _tmp249 + 3583449 / 100000000 * _tmp251 + _tmp260 * _tmp545 - _tmp260 * _tmp549 + _tmp262 * _tmp545 - _tmp272 * _tmp548 - _tmp275 * _tmp549 + _tmp282 * _tmp548 + 51851887 / 40000000 * _tmp29 * _tmp87 - _tmp514 * _tmp80 - _tmp514 * _tmp87 + _tmp516 * _tmp95 - _tmp516 + _tmp517 * _tmp95 - _tmp517 + _tmp518 * _tmp95 - _tmp518 - _tmp519 * _tmp85 + _tmp520 * _tmp87 - _tmp520 + _tmp521 * _tmp80 + _tmp521 * _tmp85 + _tmp521 * _tmp87 - _tmp523 * _tmp83 - _tmp523 - _tmp525 * _tmp83 - _tmp525 - _tmp526 * _tmp83 - _tmp526 + _tmp528 * _tmp80 + _tmp528 * _tmp87 + _tmp529 * _tmp95 + _tmp530 * _tmp95 - _tmp530 + _tmp536 * _tmp83 + _tmp536 + _tmp538 * _tmp83 + _tmp538 + _tmp539 * _tmp83 + _tmp539 - _tmp541 * _tmp83 - _tmp541 - _tmp542 * _tmp83 - _tmp542 - _tmp543 * _tmp83 - _tmp543 + _tmp551 - 32563737 / 200000000 * _tmp80 * m_wrist_3_link - 346152156993 / 1000000000000 * _tmp80 + 108247244469 / 500000000000 * _tmp85 + 1374927943917 / 1000000000000 * _tmp87 + _k4 + 4991599270617 / 5000000000000
+    _Mr_3_3 = -_tmp168 * _tmp535 - 32181 / 400000 * _tmp212 + 26673 / 80000 * _tmp29 * m_wrist_3_link + 51851887 / 40000000 * _tmp29 - _tmp577 + _k5 + 2559096657903 / 1000000000000
+    _Mr_4_4 = -_tmp578
+    _Mr_5_5 = -_tmp515 + _tmp519 - _tmp521 + _tmp550 + 128083755531/500000000000
+    _Mr_6_6 = _tmp521 + 1182782365727/5000000000000
+    _Vr_0_0 = -_tmp585 + _tmp586
+    _Vr_1_0 = _tmp585 + _tmp586
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
-    _rhs_2_0 = _tau[2] - _Vr_2_0
-    _rhs_3_0 = _tau[3] - _Vr_3_0
-    _rhs_4_0 = _tau[4] - _Vr_4_0
-    _rhs_5_0 = _tau[5] - _Vr_5_0
-    _rhs_6_0 = _tau[6] - _Vr_6_0
-    _rhs_7_0 = _tau[7] - _Vr_7_0
+    _rhs_2_0 = _tau[2] - _ne148
+    _rhs_3_0 = _tau[3] - _ne138
+    _rhs_4_0 = _tau[4] - _ne132
+    _rhs_5_0 = _tau[5] - _ne122
+    _rhs_6_0 = _tau[6] - _ne117
+    _rhs_7_0 = _tau[7] - _ne110
     _id0 = 1/_Mr_0_0
-    _l1_0 = _tmp237*_id0
-    _l2_0 = _tmp373*_id0
-    _l3_0 = _tmp446*_id0
-    _l4_0 = _tmp447*_id0
-    _l5_0 = _tmp448*_id0
-    _l6_0 = _tmp455*_id0
-    _l7_0 = _tmp458*_id0
-    _d1 = _Mr_1_1 - _l1_0*_tmp237
+    _l1_0 = _tmp294*_id0
+    _l2_0 = _tmp429*_id0
+    _l3_0 = _tmp497*_id0
+    _l4_0 = _tmp498*_id0
+    _l5_0 = _tmp499*_id0
+    _l6_0 = _tmp504*_id0
+    _l7_0 = _tmp507*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp294
     _id1 = 1/_d1
-    _w2_1 = _tmp459 - _l2_0*_tmp237
+    _w2_1 = _tmp508 - _l2_0*_tmp294
     _l2_1 = _w2_1*_id1
-    _w3_1 = _tmp460 - _l3_0*_tmp237
+    _w3_1 = _tmp509 - _l3_0*_tmp294
     _l3_1 = _w3_1*_id1
-    _w4_1 = _tmp462 - _l4_0*_tmp237
+    _w4_1 = _tmp511 - _l4_0*_tmp294
     _l4_1 = _w4_1*_id1
-    _w5_1 = _tmp461 - _l5_0*_tmp237
+    _w5_1 = _tmp510 - _l5_0*_tmp294
     _l5_1 = _w5_1*_id1
-    _w6_1 = _tmp454 - _l6_0*_tmp237
+    _w6_1 = _tmp503 - _l6_0*_tmp294
     _l6_1 = _w6_1*_id1
-    _w7_1 = _tmp464 - _l7_0*_tmp237
+    _w7_1 = _tmp513 - _l7_0*_tmp294
     _l7_1 = _w7_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_tmp373 - _l2_1*_w2_1
+    _d2 = _Mr_2_2 - _l2_0*_tmp429 - _l2_1*_w2_1
     _id2 = 1/_d2
-    _w3_2 = _tmp518 - _l3_0*_tmp373 - _l3_1*_w2_1
+    _w3_2 = _tmp568 - _l3_0*_tmp429 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _w4_2 = _tmp517 - _l4_0*_tmp373 - _l4_1*_w2_1
+    _w4_2 = _tmp567 - _l4_0*_tmp429 - _l4_1*_w2_1
     _l4_2 = _w4_2*_id2
-    _w5_2 = _tmp519 - _l5_0*_tmp373 - _l5_1*_w2_1
+    _w5_2 = _tmp569 - _l5_0*_tmp429 - _l5_1*_w2_1
     _l5_2 = _w5_2*_id2
-    _w6_2 = _tmp525 - _l6_0*_tmp373 - _l6_1*_w2_1
+    _w6_2 = _tmp574 - _l6_0*_tmp429 - _l6_1*_w2_1
     _l6_2 = _w6_2*_id2
-    _w7_2 = _tmp527 - _l7_0*_tmp373 - _l7_1*_w2_1
+    _w7_2 = _tmp575 - _l7_0*_tmp429 - _l7_1*_w2_1
     _l7_2 = _w7_2*_id2
-    _d3 = _Mr_3_3 - _l3_0*_tmp446 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _d3 = _Mr_3_3 - _l3_0*_tmp497 - _l3_1*_w3_1 - _l3_2*_w3_2
     _id3 = 1/_d3
-    _w4_3 = _tmp534 - _l4_0*_tmp446 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _w4_3 = _tmp580 - _l4_0*_tmp497 - _l4_1*_w3_1 - _l4_2*_w3_2
     _l4_3 = _w4_3*_id3
-    _w5_3 = _tmp536 - _l5_0*_tmp446 - _l5_1*_w3_1 - _l5_2*_w3_2
+    _w5_3 = _tmp582 - _l5_0*_tmp497 - _l5_1*_w3_1 - _l5_2*_w3_2
     _l5_3 = _w5_3*_id3
-    _w6_3 = _tmp511 - _l6_0*_tmp446 - _l6_1*_w3_1 - _l6_2*_w3_2
+    _w6_3 = _tmp560 - _l6_0*_tmp497 - _l6_1*_w3_1 - _l6_2*_w3_2
     _l6_3 = _w6_3*_id3
-    _w7_3 = _tmp537 - _l7_0*_tmp446 - _l7_1*_w3_1 - _l7_2*_w3_2
+    _w7_3 = _tmp583 - _l7_0*_tmp497 - _l7_1*_w3_1 - _l7_2*_w3_2
     _l7_3 = _w7_3*_id3
-    _d4 = _Mr_4_4 - _l4_0*_tmp447 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _d4 = _Mr_4_4 - _l4_0*_tmp498 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
     _id4 = 1/_d4
-    _w5_4 = _tmp538 - _l5_0*_tmp447 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
+    _w5_4 = _tmp584 - _l5_0*_tmp498 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
     _l5_4 = _w5_4*_id4
-    _w6_4 = _tmp511 - _l6_0*_tmp447 - _l6_1*_w4_1 - _l6_2*_w4_2 - _l6_3*_w4_3
+    _w6_4 = _tmp560 - _l6_0*_tmp498 - _l6_1*_w4_1 - _l6_2*_w4_2 - _l6_3*_w4_3
     _l6_4 = _w6_4*_id4
-    _w7_4 = _tmp537 - _l7_0*_tmp447 - _l7_1*_w4_1 - _l7_2*_w4_2 - _l7_3*_w4_3
+    _w7_4 = _tmp583 - _l7_0*_tmp498 - _l7_1*_w4_1 - _l7_2*_w4_2 - _l7_3*_w4_3
     _l7_4 = _w7_4*_id4
-    _d5 = _Mr_5_5 - _l5_0*_tmp448 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
+    _d5 = _Mr_5_5 - _l5_0*_tmp499 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
     _id5 = 1/_d5
-    _w6_5 = _tmp511 - _l6_0*_tmp448 - _l6_1*_w5_1 - _l6_2*_w5_2 - _l6_3*_w5_3 - _l6_4*_w5_4
+    _w6_5 = _tmp560 - _l6_0*_tmp499 - _l6_1*_w5_1 - _l6_2*_w5_2 - _l6_3*_w5_3 - _l6_4*_w5_4
     _l6_5 = _w6_5*_id5
-    _w7_5 = _tmp537 - _l7_0*_tmp448 - _l7_1*_w5_1 - _l7_2*_w5_2 - _l7_3*_w5_3 - _l7_4*_w5_4
+    _w7_5 = _tmp583 - _l7_0*_tmp499 - _l7_1*_w5_1 - _l7_2*_w5_2 - _l7_3*_w5_3 - _l7_4*_w5_4
     _l7_5 = _w7_5*_id5
-    _d6 = _Mr_6_6 - _l6_0*_tmp455 - _l6_1*_w6_1 - _l6_2*_w6_2 - _l6_3*_w6_3 - _l6_4*_w6_4 - _l6_5*_w6_5
+    _d6 = _Mr_6_6 - _l6_0*_tmp504 - _l6_1*_w6_1 - _l6_2*_w6_2 - _l6_3*_w6_3 - _l6_4*_w6_4 - _l6_5*_w6_5
     _id6 = 1/_d6
-    _w7_6 = -_l7_0*_tmp455 - _l7_1*_w6_1 - _l7_2*_w6_2 - _l7_3*_w6_3 - _l7_4*_w6_4 - _l7_5*_w6_5
+    _w7_6 = -_l7_0*_tmp504 - _l7_1*_w6_1 - _l7_2*_w6_2 - _l7_3*_w6_3 - _l7_4*_w6_4 - _l7_5*_w6_5
     _l7_6 = _w7_6*_id6
-    _d7 = _Mr_7_7 - _l7_0*_tmp458 - _l7_1*_w7_1 - _l7_2*_w7_2 - _l7_3*_w7_3 - _l7_4*_w7_4 - _l7_5*_w7_5 - _l7_6*_w7_6
+    _d7 = _Mr_7_7 - _l7_0*_tmp507 - _l7_1*_w7_1 - _l7_2*_w7_2 - _l7_3*_w7_3 - _l7_4*_w7_4 - _l7_5*_w7_5 - _l7_6*_w7_6
     _id7 = 1/_d7
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
@@ -6027,1084 +5841,831 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _etad_2_0 = _z2_0 - _l3_2*_etad_3_0 - _l4_2*_etad_4_0 - _l5_2*_etad_5_0 - _l6_2*_etad_6_0 - _l7_2*_z7_0
     _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_etad_3_0 - _l4_1*_etad_4_0 - _l5_1*_etad_5_0 - _l6_1*_etad_6_0 - _l7_1*_z7_0
     _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_etad_3_0 - _l4_0*_etad_4_0 - _l5_0*_etad_5_0 - _l6_0*_etad_6_0 - _l7_0*_z7_0
-    return [_qdot_0_0, _qdot_1_0, _qdot_2_0, left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _etad_4_0, _etad_5_0, _etad_6_0, _z7_0]
+    return [_tmp6, _tmp3, _tmp0, left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _etad_4_0, _etad_5_0, _etad_6_0, _z7_0]
 
 
 def _forward_dynamics_rows(_q, _eta, _tau, _p):
     """forward_dynamics over states: each argument a list of one array (or scalar) per entry."""
-    _, _, yaw, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
+    _, _, yaw, left_wheel, right_wheel, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     m_wrist_3_link, g, = _p
-    _tmp0 = (1/20)*np.cos(yaw)
-    _tmp1 = (1/20)*np.sin(yaw)
-    _tmp2 = np.cos(elbow)
-    _tmp3 = _tmp2**2
-    _tmp4 = (346152156993/21160000000000)*_tmp3
-    _tmp5 = np.sin(shoulder_pan)
-    _tmp6 = (3989013/211600000)*_tmp5
-    _tmp7 = np.cos(wrist_2)
-    _tmp8 = _tmp7**2
-    _tmp9 = (83427634273/105800000000000)*_tmp8
-    _tmp10 = np.cos(wrist_1)
-    _tmp11 = _tmp10**2
-    _tmp12 = (108247244469/10580000000000)*_tmp11
-    _tmp13 = np.cos(shoulder_lift)
-    _tmp14 = _tmp13**2
-    _tmp15 = (1374927943917/21160000000000)*_tmp14
-    _tmp16 = (108247244469/5290000000000)*_tmp11
-    _tmp17 = _tmp16*_tmp3
-    _tmp18 = _tmp14*_tmp16
-    _tmp19 = _tmp3*_tmp9
-    _tmp20 = _tmp14*_tmp9
-    _tmp21 = _tmp11*_tmp9
-    _tmp22 = np.cos(wrist_3)
-    _tmp23 = _tmp22**2
-    _tmp24 = _tmp23*_tmp9
-    _tmp25 = _tmp3*m_wrist_3_link
-    _tmp26 = (32563737/4232000000)*_tmp25
-    _tmp27 = _tmp11*m_wrist_3_link
-    _tmp28 = (3583449/8464000000)*_tmp27
-    _tmp29 = np.sin(wrist_1)
-    _tmp30 = _tmp29*m_wrist_3_link
-    _tmp31 = (2970117/846400000)*_tmp30
-    _tmp32 = _tmp5*m_wrist_3_link
-    _tmp33 = (6549/4232000)*_tmp32
-    _tmp34 = np.cos(shoulder_pan)
-    _tmp35 = _tmp13*_tmp34
-    _tmp36 = (2611839/42320000)*_tmp35
-    _tmp37 = _tmp14*m_wrist_3_link
-    _tmp38 = (3561263/4232000000)*_tmp37
-    _tmp39 = _tmp14*_tmp2
-    _tmp40 = (51851887/846400000)*_tmp39
-    _tmp41 = (83427634273/105800000000000)*_tmp23
-    _tmp42 = _tmp3*_tmp41
-    _tmp43 = _tmp14*_tmp41
-    _tmp44 = _tmp11*_tmp41
-    _tmp45 = _tmp14*_tmp3
-    _tmp46 = (346152156993/10580000000000)*_tmp45
-    _tmp47 = (83427634273/52900000000000)*_tmp23
-    _tmp48 = _tmp45*_tmp47
-    _tmp49 = _tmp11*_tmp47
-    _tmp50 = _tmp3*_tmp49
-    _tmp51 = _tmp14*_tmp49
-    _tmp52 = np.sin(shoulder_lift)
-    _tmp53 = np.sin(elbow)
-    _tmp54 = _tmp13*_tmp53
-    _tmp55 = _tmp52*_tmp54
-    _tmp56 = (51851887/846400000)*_tmp55
-    _tmp57 = _tmp34*_tmp52
-    _tmp58 = _tmp53*_tmp57
-    _tmp59 = (9150333/423200000)*_tmp58
-    _tmp60 = _tmp34*m_wrist_3_link
-    _tmp61 = _tmp13*_tmp60
-    _tmp62 = (51/8464)*_tmp61
-    _tmp63 = _tmp2*_tmp37
-    _tmp64 = (26673/1692800)*_tmp63
-    _tmp65 = _tmp25*_tmp29
-    _tmp66 = (2970117/846400000)*_tmp65
-    _tmp67 = _tmp14*_tmp31
-    _tmp68 = _tmp11*_tmp25
-    _tmp69 = (3583449/4232000000)*_tmp68
-    _tmp70 = _tmp14*_tmp27
-    _tmp71 = (3583449/4232000000)*_tmp70
-    _tmp72 = _tmp2*_tmp35
-    _tmp73 = (9150333/423200000)*_tmp72
-    _tmp74 = _tmp14*_tmp25
-    _tmp75 = (32563737/2116000000)*_tmp74
-    _tmp76 = (83427634273/52900000000000)*_tmp8
-    _tmp77 = _tmp45*_tmp76
-    _tmp78 = _tmp11*_tmp76
-    _tmp79 = _tmp3*_tmp78
-    _tmp80 = _tmp14*_tmp78
-    _tmp81 = _tmp19*_tmp23
-    _tmp82 = _tmp20*_tmp23
-    _tmp83 = _tmp21*_tmp23
-    _tmp84 = _tmp11*_tmp45
-    _tmp85 = (108247244469/2645000000000)*_tmp84
-    _tmp86 = _tmp2*_tmp52
-    _tmp87 = _tmp54*_tmp86
-    _tmp88 = (346152156993/10580000000000)*_tmp87
-    _tmp89 = (83427634273/26450000000000)*_tmp84
-    _tmp90 = _tmp8*_tmp89
-    _tmp91 = _tmp48*_tmp8
-    _tmp92 = _tmp50*_tmp8
-    _tmp93 = _tmp51*_tmp8
-    _tmp94 = _tmp14*_tmp68
-    _tmp95 = (3583449/2116000000)*_tmp94
-    _tmp96 = _tmp14*_tmp65
-    _tmp97 = (2970117/423200000)*_tmp96
-    _tmp98 = _tmp30*_tmp39
-    _tmp99 = (32181/8464000)*_tmp98
-    _tmp100 = _tmp37*_tmp53
-    _tmp101 = _tmp10*_tmp100
-    _tmp102 = (32181/8464000)*_tmp101
-    _tmp103 = _tmp52*m_wrist_3_link
-    _tmp104 = _tmp103*_tmp54
-    _tmp105 = (26673/1692800)*_tmp104
-    _tmp106 = _tmp52*_tmp53
-    _tmp107 = (4707/846400)*_tmp60
-    _tmp108 = _tmp106*_tmp107
-    _tmp109 = _tmp13*_tmp2
-    _tmp110 = _tmp107*_tmp109
-    _tmp111 = _tmp2*m_wrist_3_link
-    _tmp112 = _tmp111*_tmp53
-    _tmp113 = (2970117/846400000)*_tmp10
-    _tmp114 = _tmp112*_tmp113
-    _tmp115 = _tmp103*_tmp13
-    _tmp116 = _tmp113*_tmp115
-    _tmp117 = _tmp23*_tmp89
-    _tmp118 = _tmp2*_tmp53
-    _tmp119 = _tmp10*_tmp29
-    _tmp120 = (108247244469/5290000000000)*_tmp119
-    _tmp121 = _tmp118*_tmp120
-    _tmp122 = _tmp13*_tmp52
-    _tmp123 = _tmp120*_tmp122
-    _tmp124 = _tmp122*_tmp3
-    _tmp125 = (108247244469/2645000000000)*_tmp119
-    _tmp126 = _tmp124*_tmp125
-    _tmp127 = _tmp39*_tmp53
-    _tmp128 = _tmp125*_tmp127
-    _tmp129 = _tmp11*_tmp87
-    _tmp130 = (108247244469/2645000000000)*_tmp129
-    _tmp131 = _tmp76*_tmp87
-    _tmp132 = _tmp119*_tmp76
-    _tmp133 = _tmp118*_tmp132
-    _tmp134 = _tmp122*_tmp132
-    _tmp135 = _tmp118*_tmp7
-    _tmp136 = np.sin(wrist_3)
-    _tmp137 = _tmp136*_tmp22
-    _tmp138 = (83427634273/52900000000000)*_tmp137
-    _tmp139 = _tmp135*_tmp138
-    _tmp140 = _tmp122*_tmp7
-    _tmp141 = _tmp138*_tmp140
-    _tmp142 = _tmp119*_tmp7
-    _tmp143 = _tmp138*_tmp142
-    _tmp144 = _tmp87*m_wrist_3_link
-    _tmp145 = (32563737/2116000000)*_tmp144
-    _tmp146 = _tmp10*_tmp30
-    _tmp147 = (3583449/4232000000)*_tmp146
-    _tmp148 = _tmp118*_tmp147
-    _tmp149 = _tmp122*_tmp147
-    _tmp150 = _tmp122*_tmp25
-    _tmp151 = (2970117/423200000)*_tmp10
-    _tmp152 = _tmp150*_tmp151
-    _tmp153 = _tmp118*_tmp37
-    _tmp154 = _tmp151*_tmp153
-    _tmp155 = _tmp10*_tmp86
-    _tmp156 = _tmp13*m_wrist_3_link
-    _tmp157 = _tmp155*_tmp156
-    _tmp158 = (32181/8464000)*_tmp157
-    _tmp159 = (5679/4232000)*_tmp30
-    _tmp160 = _tmp159*_tmp72
-    _tmp161 = (5679/4232000)*_tmp60
-    _tmp162 = _tmp155*_tmp161
-    _tmp163 = _tmp10*_tmp54
-    _tmp164 = _tmp161*_tmp163
-    _tmp165 = _tmp159*_tmp58
-    _tmp166 = _tmp30*_tmp55
+    _tmp0 = -5/23*left_wheel_dot + (5/23)*right_wheel_dot
+    _tmp1 = np.sin(yaw)
+    _tmp2 = (1/20)*_tmp1
+    _tmp3 = _tmp2*left_wheel_dot + _tmp2*right_wheel_dot
+    _tmp4 = np.cos(yaw)
+    _tmp5 = (1/20)*_tmp4
+    _tmp6 = _tmp5*left_wheel_dot + _tmp5*right_wheel_dot
+    _tmp9 = np.sin(left_wheel)
+    _tmp11 = np.cos(left_wheel)
+    _tmp13 = (236666666667/100000000000000)*left_wheel_dot
+    _tmp14 = np.sin(right_wheel)
+    _tmp16 = np.cos(right_wheel)
+    _tmp18 = (236666666667/100000000000000)*right_wheel_dot
+    _tmp19 = np.cos(shoulder_pan)
+    _tmp20 = np.sin(shoulder_pan)
+    _tmp21 = np.cos(shoulder_lift)
+    _tmp23 = np.sin(shoulder_lift)
+    _tmp29 = np.cos(elbow)
+    _tmp30 = np.sin(elbow)
+    _tmp38 = np.sin(wrist_1)
+    _tmp39 = np.cos(wrist_1)
+    _tmp45 = np.cos(wrist_2)
+    _tmp46 = np.sin(wrist_2)
+    _tmp51 = np.cos(wrist_3)
+    _tmp52 = np.sin(wrist_3)
+    _tmp80 = _tmp29**2
+    _tmp81 = (346152156993/21160000000000)*_tmp80
+    _tmp82 = (3989013/211600000)*_tmp20
+    _tmp83 = _tmp45**2
+    _tmp84 = (83427634273/105800000000000)*_tmp83
+    _tmp85 = _tmp39**2
+    _tmp86 = (108247244469/10580000000000)*_tmp85
+    _tmp87 = _tmp21**2
+    _tmp88 = (1374927943917/21160000000000)*_tmp87
+    _tmp89 = (108247244469/5290000000000)*_tmp85
+    _tmp90 = _tmp80*_tmp89
+    _tmp91 = _tmp87*_tmp89
+    _tmp92 = _tmp80*_tmp84
+    _tmp93 = _tmp84*_tmp87
+    _tmp94 = _tmp84*_tmp85
+    _tmp95 = _tmp51**2
+    _tmp96 = _tmp84*_tmp95
+    _tmp97 = _tmp80*m_wrist_3_link
+    _tmp98 = (32563737/4232000000)*_tmp97
+    _tmp99 = _tmp85*m_wrist_3_link
+    _tmp100 = (3583449/8464000000)*_tmp99
+    _tmp101 = _tmp38*m_wrist_3_link
+    _tmp102 = (2970117/846400000)*_tmp101
+    _tmp103 = _tmp20*m_wrist_3_link
+    _tmp104 = (6549/4232000)*_tmp103
+    _tmp105 = _tmp19*_tmp21
+    _tmp106 = (2611839/42320000)*_tmp105
+    _tmp107 = _tmp87*m_wrist_3_link
+    _tmp108 = (3561263/4232000000)*_tmp107
+    _tmp109 = _tmp29*_tmp87
+    _tmp110 = (51851887/846400000)*_tmp109
+    _tmp111 = (83427634273/105800000000000)*_tmp95
+    _tmp112 = _tmp111*_tmp80
+    _tmp113 = _tmp111*_tmp87
+    _tmp114 = _tmp111*_tmp85
+    _tmp115 = _tmp80*_tmp87
+    _tmp116 = (346152156993/10580000000000)*_tmp115
+    _tmp117 = (83427634273/52900000000000)*_tmp95
+    _tmp118 = _tmp115*_tmp117
+    _tmp119 = _tmp117*_tmp85
+    _tmp120 = _tmp119*_tmp80
+    _tmp121 = _tmp119*_tmp87
+    _tmp122 = _tmp21*_tmp30
+    _tmp123 = _tmp122*_tmp23
+    _tmp124 = (51851887/846400000)*_tmp123
+    _tmp125 = _tmp19*_tmp23
+    _tmp126 = _tmp125*_tmp30
+    _tmp127 = (9150333/423200000)*_tmp126
+    _tmp128 = _tmp19*m_wrist_3_link
+    _tmp129 = _tmp128*_tmp21
+    _tmp130 = (51/8464)*_tmp129
+    _tmp131 = _tmp107*_tmp29
+    _tmp132 = (26673/1692800)*_tmp131
+    _tmp133 = _tmp38*_tmp97
+    _tmp134 = (2970117/846400000)*_tmp133
+    _tmp135 = _tmp102*_tmp87
+    _tmp136 = _tmp85*_tmp97
+    _tmp137 = (3583449/4232000000)*_tmp136
+    _tmp138 = _tmp87*_tmp99
+    _tmp139 = (3583449/4232000000)*_tmp138
+    _tmp140 = _tmp105*_tmp29
+    _tmp141 = (9150333/423200000)*_tmp140
+    _tmp142 = _tmp87*_tmp97
+    _tmp143 = (32563737/2116000000)*_tmp142
+    _tmp144 = (83427634273/52900000000000)*_tmp83
+    _tmp145 = _tmp115*_tmp144
+    _tmp146 = _tmp144*_tmp85
+    _tmp147 = _tmp146*_tmp80
+    _tmp148 = _tmp146*_tmp87
+    _tmp149 = _tmp92*_tmp95
+    _tmp150 = _tmp93*_tmp95
+    _tmp151 = _tmp94*_tmp95
+    _tmp152 = _tmp115*_tmp85
+    _tmp153 = (108247244469/2645000000000)*_tmp152
+    _tmp154 = _tmp23*_tmp29
+    _tmp155 = _tmp122*_tmp154
+    _tmp156 = (346152156993/10580000000000)*_tmp155
+    _tmp157 = (83427634273/26450000000000)*_tmp152
+    _tmp158 = _tmp157*_tmp83
+    _tmp159 = _tmp118*_tmp83
+    _tmp160 = _tmp120*_tmp83
+    _tmp161 = _tmp121*_tmp83
+    _tmp162 = _tmp136*_tmp87
+    _tmp163 = (3583449/2116000000)*_tmp162
+    _tmp164 = _tmp133*_tmp87
+    _tmp165 = (2970117/423200000)*_tmp164
+    _tmp166 = _tmp101*_tmp109
     _tmp167 = (32181/8464000)*_tmp166
-    _tmp168 = _tmp23*_tmp90
-    _tmp169 = _tmp47*_tmp87
-    _tmp170 = _tmp119*_tmp47
-    _tmp171 = _tmp118*_tmp170
-    _tmp172 = _tmp122*_tmp170
-    _tmp173 = (83427634273/26450000000000)*_tmp23
-    _tmp174 = _tmp119*_tmp124
-    _tmp175 = _tmp173*_tmp174
-    _tmp176 = _tmp119*_tmp127
-    _tmp177 = _tmp173*_tmp176
-    _tmp178 = _tmp129*_tmp173
-    _tmp179 = _tmp30*_tmp87
-    _tmp180 = (2970117/423200000)*_tmp179
-    _tmp181 = _tmp119*_tmp150
-    _tmp182 = (3583449/2116000000)*_tmp181
-    _tmp183 = _tmp127*_tmp146
-    _tmp184 = (3583449/2116000000)*_tmp183
-    _tmp185 = _tmp27*_tmp87
-    _tmp186 = (3583449/2116000000)*_tmp185
-    _tmp187 = (83427634273/26450000000000)*_tmp8
-    _tmp188 = _tmp174*_tmp187
-    _tmp189 = _tmp122*_tmp137
-    _tmp190 = _tmp3*_tmp7
-    _tmp191 = (83427634273/26450000000000)*_tmp190
-    _tmp192 = _tmp189*_tmp191
-    _tmp193 = _tmp119*_tmp137
-    _tmp194 = _tmp191*_tmp193
-    _tmp195 = _tmp176*_tmp187
-    _tmp196 = _tmp118*_tmp137
-    _tmp197 = _tmp14*_tmp7
-    _tmp198 = (83427634273/26450000000000)*_tmp197
-    _tmp199 = _tmp196*_tmp198
-    _tmp200 = _tmp193*_tmp198
-    _tmp201 = _tmp129*_tmp187
-    _tmp202 = _tmp11*_tmp7
-    _tmp203 = (83427634273/26450000000000)*_tmp202
-    _tmp204 = _tmp196*_tmp203
-    _tmp205 = _tmp189*_tmp203
-    _tmp206 = _tmp169*_tmp8
-    _tmp207 = _tmp171*_tmp8
-    _tmp208 = _tmp172*_tmp8
-    _tmp209 = _tmp137*_tmp14
-    _tmp210 = _tmp190*_tmp209
-    _tmp211 = _tmp119*_tmp210
-    _tmp212 = (83427634273/13225000000000)*_tmp211
-    _tmp213 = _tmp11*_tmp137
-    _tmp214 = _tmp122*_tmp190
-    _tmp215 = _tmp213*_tmp214
-    _tmp216 = (83427634273/13225000000000)*_tmp215
-    _tmp217 = _tmp197*_tmp213
-    _tmp218 = _tmp118*_tmp217
-    _tmp219 = (83427634273/13225000000000)*_tmp218
-    _tmp220 = _tmp175*_tmp8
-    _tmp221 = _tmp177*_tmp8
-    _tmp222 = _tmp178*_tmp8
-    _tmp223 = _tmp29*_tmp54
-    _tmp224 = _tmp155*_tmp223
-    _tmp225 = _tmp137*_tmp224*_tmp7
-    _tmp226 = (83427634273/13225000000000)*_tmp225
-    _tmp227 = -_tmp102 - _tmp105 - _tmp108 + _tmp110 + _tmp114 + _tmp116 + _tmp117 + _tmp12 + _tmp121 + _tmp123 - _tmp126 - _tmp128 - _tmp130 - _tmp131 - _tmp133 - _tmp134 - _tmp139 - _tmp141 - _tmp143 - _tmp145 - _tmp148 - _tmp149 + _tmp15 - _tmp152 - _tmp154 - _tmp158 - _tmp160 - _tmp162 - _tmp164 + _tmp165 + _tmp167 + _tmp168 + _tmp169 - _tmp17 + _tmp171 + _tmp172 - _tmp175 - _tmp177 - _tmp178 - _tmp18 + _tmp180 + _tmp182 + _tmp184 + _tmp186 + _tmp188 - _tmp19 + _tmp192 + _tmp194 + _tmp195 + _tmp199 - _tmp20 + _tmp200 + _tmp201 + _tmp204 + _tmp205 + _tmp206 + _tmp207 + _tmp208 - _tmp21 - _tmp212 - _tmp216 - _tmp219 - _tmp220 - _tmp221 - _tmp222 + _tmp226 - _tmp24 - _tmp26 - _tmp28 - _tmp31 - _tmp33 + _tmp36 + _tmp38 - _tmp4 + _tmp40 + _tmp42 + _tmp43 + _tmp44 + _tmp46 - _tmp48 - _tmp50 - _tmp51 - _tmp56 - _tmp59 - _tmp6 + _tmp62 + _tmp64 + _tmp66 + _tmp67 + _tmp69 + _tmp71 + _tmp73 + _tmp75 + _tmp77 + _tmp79 + _tmp80 + _tmp81 + _tmp82 + _tmp83 + _tmp85 - _tmp88 + _tmp9 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp95 - _tmp97 - _tmp99
-    _tmp228 = _tmp13*_tmp5
-    _tmp229 = _tmp5*_tmp52
-    _tmp230 = _tmp229*_tmp53
-    _tmp231 = _tmp13*_tmp32
-    _tmp232 = _tmp2*_tmp228
-    _tmp233 = (1569/184000)*_tmp32
-    _tmp234 = (1893/920000)*_tmp30
-    _tmp235 = (1893/920000)*_tmp32
-    _tmp236 = -_tmp106*_tmp233 + _tmp109*_tmp233 - _tmp155*_tmp235 - _tmp163*_tmp235 + (870613/9200000)*_tmp228 + _tmp230*_tmp234 - 3050111/92000000*_tmp230 + (17/1840)*_tmp231 - _tmp232*_tmp234 + (3050111/92000000)*_tmp232 + (1329671/46000000)*_tmp34 + (2183/920000)*_tmp60
-    _tmp237 = -_tmp227 - 57732963/8464000000*m_wrist_3_link - 11847539372853/1058000000000000
-    _tmp238 = (346152156993/4600000000000)*_tmp3
-    _tmp239 = (3989013/92000000)*_tmp5
-    _tmp240 = (69892963/1840000000)*m_wrist_3_link
-    _tmp241 = (83427634273/23000000000000)*_tmp8
-    _tmp242 = (108247244469/2300000000000)*_tmp11
-    _tmp243 = (1374927943917/4600000000000)*_tmp14
-    _tmp244 = (108247244469/1150000000000)*_tmp11
-    _tmp245 = _tmp244*_tmp3
-    _tmp246 = _tmp14*_tmp244
-    _tmp247 = _tmp241*_tmp3
-    _tmp248 = _tmp14*_tmp241
-    _tmp249 = _tmp11*_tmp241
-    _tmp250 = _tmp23*_tmp241
-    _tmp251 = (32563737/920000000)*_tmp25
-    _tmp252 = (3583449/1840000000)*_tmp27
-    _tmp253 = (2970117/184000000)*_tmp30
-    _tmp254 = (6549/1840000)*_tmp32
-    _tmp255 = (2611839/18400000)*_tmp35
-    _tmp256 = (3561263/920000000)*_tmp37
-    _tmp257 = (51851887/184000000)*_tmp39
-    _tmp258 = (83427634273/23000000000000)*_tmp23
-    _tmp259 = _tmp258*_tmp3
-    _tmp260 = _tmp14*_tmp258
-    _tmp261 = _tmp11*_tmp258
-    _tmp262 = (346152156993/2300000000000)*_tmp45
-    _tmp263 = (83427634273/11500000000000)*_tmp23
-    _tmp264 = _tmp263*_tmp45
-    _tmp265 = _tmp11*_tmp263
-    _tmp266 = _tmp265*_tmp3
-    _tmp267 = _tmp14*_tmp265
-    _tmp268 = (51851887/184000000)*_tmp55
-    _tmp269 = (9150333/184000000)*_tmp58
-    _tmp270 = (51/3680)*_tmp61
-    _tmp271 = (26673/368000)*_tmp63
-    _tmp272 = (2970117/184000000)*_tmp65
-    _tmp273 = _tmp14*_tmp253
-    _tmp274 = (3583449/920000000)*_tmp68
-    _tmp275 = (3583449/920000000)*_tmp70
-    _tmp276 = (9150333/184000000)*_tmp72
-    _tmp277 = (32563737/460000000)*_tmp74
-    _tmp278 = (83427634273/11500000000000)*_tmp8
-    _tmp279 = _tmp278*_tmp45
-    _tmp280 = _tmp11*_tmp278
-    _tmp281 = _tmp280*_tmp3
-    _tmp282 = _tmp14*_tmp280
-    _tmp283 = _tmp23*_tmp247
-    _tmp284 = _tmp23*_tmp248
-    _tmp285 = _tmp23*_tmp249
-    _tmp286 = (108247244469/575000000000)*_tmp84
-    _tmp287 = (346152156993/2300000000000)*_tmp87
-    _tmp288 = (83427634273/5750000000000)*_tmp84
-    _tmp289 = _tmp288*_tmp8
-    _tmp290 = _tmp23*_tmp279
-    _tmp291 = _tmp23*_tmp281
-    _tmp292 = _tmp23*_tmp282
-    _tmp293 = (3583449/460000000)*_tmp94
-    _tmp294 = (2970117/92000000)*_tmp96
-    _tmp295 = (32181/1840000)*_tmp98
-    _tmp296 = (32181/1840000)*_tmp101
-    _tmp297 = (26673/368000)*_tmp104
-    _tmp298 = (4707/368000)*_tmp60
-    _tmp299 = _tmp106*_tmp298
-    _tmp300 = _tmp109*_tmp298
-    _tmp301 = (2970117/184000000)*_tmp10
-    _tmp302 = _tmp112*_tmp301
-    _tmp303 = _tmp115*_tmp301
-    _tmp304 = _tmp23*_tmp288
-    _tmp305 = (108247244469/1150000000000)*_tmp119
-    _tmp306 = _tmp118*_tmp305
-    _tmp307 = _tmp122*_tmp305
-    _tmp308 = (108247244469/575000000000)*_tmp119
-    _tmp309 = _tmp124*_tmp308
-    _tmp310 = _tmp127*_tmp308
-    _tmp311 = (108247244469/575000000000)*_tmp129
-    _tmp312 = _tmp278*_tmp87
-    _tmp313 = _tmp119*_tmp278
-    _tmp314 = _tmp118*_tmp313
-    _tmp315 = _tmp122*_tmp313
-    _tmp316 = (83427634273/11500000000000)*_tmp137
-    _tmp317 = _tmp135*_tmp316
-    _tmp318 = _tmp140*_tmp316
-    _tmp319 = _tmp142*_tmp316
-    _tmp320 = (32563737/460000000)*_tmp144
-    _tmp321 = (3583449/920000000)*_tmp146
-    _tmp322 = _tmp118*_tmp321
-    _tmp323 = _tmp122*_tmp321
-    _tmp324 = (2970117/92000000)*_tmp10
-    _tmp325 = _tmp150*_tmp324
-    _tmp326 = _tmp153*_tmp324
-    _tmp327 = (32181/1840000)*_tmp157
-    _tmp328 = (5679/1840000)*_tmp30
-    _tmp329 = _tmp328*_tmp72
-    _tmp330 = (5679/1840000)*_tmp60
-    _tmp331 = _tmp155*_tmp330
-    _tmp332 = _tmp163*_tmp330
-    _tmp333 = _tmp328*_tmp58
-    _tmp334 = (32181/1840000)*_tmp166
-    _tmp335 = _tmp304*_tmp8
-    _tmp336 = _tmp263*_tmp87
-    _tmp337 = _tmp119*_tmp263
-    _tmp338 = _tmp118*_tmp337
-    _tmp339 = _tmp122*_tmp337
-    _tmp340 = (83427634273/5750000000000)*_tmp23
-    _tmp341 = _tmp174*_tmp340
-    _tmp342 = _tmp176*_tmp340
-    _tmp343 = _tmp129*_tmp340
-    _tmp344 = (2970117/92000000)*_tmp179
-    _tmp345 = (3583449/460000000)*_tmp181
-    _tmp346 = (3583449/460000000)*_tmp183
-    _tmp347 = (3583449/460000000)*_tmp185
-    _tmp348 = (83427634273/5750000000000)*_tmp8
-    _tmp349 = _tmp174*_tmp348
-    _tmp350 = (83427634273/5750000000000)*_tmp190
-    _tmp351 = _tmp189*_tmp350
-    _tmp352 = _tmp193*_tmp350
-    _tmp353 = _tmp176*_tmp348
-    _tmp354 = (83427634273/5750000000000)*_tmp197
-    _tmp355 = _tmp196*_tmp354
-    _tmp356 = _tmp193*_tmp354
-    _tmp357 = _tmp129*_tmp348
-    _tmp358 = (83427634273/5750000000000)*_tmp202
-    _tmp359 = _tmp196*_tmp358
-    _tmp360 = _tmp189*_tmp358
-    _tmp361 = _tmp23*_tmp312
-    _tmp362 = _tmp23*_tmp314
-    _tmp363 = _tmp23*_tmp315
-    _tmp364 = (83427634273/2875000000000)*_tmp211
-    _tmp365 = (83427634273/2875000000000)*_tmp215
-    _tmp366 = (83427634273/2875000000000)*_tmp218
-    _tmp367 = _tmp23*_tmp349
-    _tmp368 = _tmp23*_tmp353
-    _tmp369 = _tmp23*_tmp357
-    _tmp370 = (83427634273/2875000000000)*_tmp225
-    _tmp371 = (1893/400000)*_tmp30
-    _tmp372 = -1893/400000*_tmp10*_tmp13*_tmp5*_tmp53*m_wrist_3_link - 1893/400000*_tmp10*_tmp2*_tmp5*_tmp52*m_wrist_3_link + (1569/80000)*_tmp109*_tmp32 - 1893/400000*_tmp13*_tmp2*_tmp29*_tmp5*m_wrist_3_link + (870613/4000000)*_tmp228 + _tmp230*_tmp371 + (17/800)*_tmp231 + (3050111/40000000)*_tmp232 + (1329671/20000000)*_tmp34 - 1569/80000*_tmp5*_tmp52*_tmp53*m_wrist_3_link - 3050111/40000000*_tmp5*_tmp52*_tmp53 + (2183/400000)*_tmp60
-    _tmp373 = _tmp238 + _tmp239 - _tmp240 - _tmp241 - _tmp242 - _tmp243 + _tmp245 + _tmp246 + _tmp247 + _tmp248 + _tmp249 + _tmp250 + _tmp251 + _tmp252 + _tmp253 + _tmp254 - _tmp255 - _tmp256 - _tmp257 - _tmp259 - _tmp260 - _tmp261 - _tmp262 + _tmp264 + _tmp266 + _tmp267 + _tmp268 + _tmp269 - _tmp270 - _tmp271 - _tmp272 - _tmp273 - _tmp274 - _tmp275 - _tmp276 - _tmp277 - _tmp279 - _tmp281 - _tmp282 - _tmp283 - _tmp284 - _tmp285 - _tmp286 + _tmp287 + _tmp289 + _tmp290 + _tmp291 + _tmp292 + _tmp293 + _tmp294 + _tmp295 + _tmp296 + _tmp297 + _tmp299 - _tmp300 - _tmp302 - _tmp303 - _tmp304 - _tmp306 - _tmp307 + _tmp309 + _tmp310 + _tmp311 + _tmp312 + _tmp314 + _tmp315 + _tmp317 + _tmp318 + _tmp319 + _tmp320 + _tmp322 + _tmp323 + _tmp325 + _tmp326 + _tmp327 + _tmp329 + _tmp331 + _tmp332 - _tmp333 - _tmp334 - _tmp335 - _tmp336 - _tmp338 - _tmp339 + _tmp341 + _tmp342 + _tmp343 - _tmp344 - _tmp345 - _tmp346 - _tmp347 - _tmp349 - _tmp351 - _tmp352 - _tmp353 - _tmp355 - _tmp356 - _tmp357 - _tmp359 - _tmp360 - _tmp361 - _tmp362 - _tmp363 + _tmp364 + _tmp365 + _tmp366 + _tmp367 + _tmp368 + _tmp369 - _tmp370 - _tmp372 - 4991599270617/23000000000000
-    _tmp374 = (69527437/800000000)*_tmp52
-    _tmp375 = (2611839/18400000)*_tmp229
-    _tmp376 = (37111/3680000)*_tmp103
-    _tmp377 = _tmp32*_tmp52
-    _tmp378 = (51/3680)*_tmp377
-    _tmp379 = (1893/400000)*_tmp60
-    _tmp380 = _tmp10*_tmp109
-    _tmp381 = _tmp379*_tmp380
-    _tmp382 = -1893/400000*_tmp10*_tmp34*_tmp52*_tmp53*m_wrist_3_link - 1893/400000*_tmp13*_tmp29*_tmp34*_tmp53*m_wrist_3_link - 1893/400000*_tmp2*_tmp29*_tmp34*_tmp52*m_wrist_3_link + _tmp381
-    _tmp383 = (4132419/1840000000)*_tmp30
-    _tmp384 = _tmp383*_tmp86
-    _tmp385 = _tmp383*_tmp54
-    _tmp386 = _tmp103*_tmp53
-    _tmp387 = _tmp10*_tmp386
-    _tmp388 = (4132419/1840000000)*_tmp387
-    _tmp389 = _tmp10*m_wrist_3_link
-    _tmp390 = _tmp109*_tmp389
-    _tmp391 = (4132419/1840000000)*_tmp390
-    _tmp392 = _tmp106*_tmp29
-    _tmp393 = np.sin(wrist_2)
-    _tmp394 = _tmp393*_tmp7
-    _tmp395 = (83427634273/23000000000000)*_tmp394
-    _tmp396 = _tmp392*_tmp395
-    _tmp397 = (5679/1840000)*_tmp32
-    _tmp398 = _tmp380*_tmp397
-    _tmp399 = _tmp5*_tmp86
-    _tmp400 = _tmp328*_tmp399
-    _tmp401 = _tmp228*_tmp53
-    _tmp402 = _tmp328*_tmp401
-    _tmp403 = _tmp10*_tmp106
-    _tmp404 = _tmp397*_tmp403
-    _tmp405 = _tmp109*_tmp29
-    _tmp406 = _tmp395*_tmp405
-    _tmp407 = _tmp155*_tmp395
-    _tmp408 = _tmp163*_tmp395
-    _tmp409 = _tmp23*_tmp7
-    _tmp410 = (83427634273/23000000000000)*_tmp393
-    _tmp411 = _tmp409*_tmp410
-    _tmp412 = _tmp405*_tmp411
-    _tmp413 = _tmp155*_tmp411
-    _tmp414 = _tmp163*_tmp411
-    _tmp415 = _tmp137*_tmp410
-    _tmp416 = _tmp380*_tmp415
-    _tmp417 = _tmp392*_tmp411
-    _tmp418 = _tmp29*_tmp86
-    _tmp419 = _tmp415*_tmp418
-    _tmp420 = _tmp223*_tmp415
-    _tmp421 = _tmp403*_tmp415
-    _tmp422 = -_tmp384 - _tmp385 - _tmp388 + _tmp391 - _tmp396 - _tmp398 + _tmp400 + _tmp402 + _tmp404 + _tmp406 + _tmp407 + _tmp408 - _tmp412 - _tmp413 - _tmp414 - _tmp416 + _tmp417 + _tmp419 + _tmp420 + _tmp421
-    _tmp423 = _tmp382 + _tmp422
-    _tmp424 = _tmp34*_tmp86
-    _tmp425 = (3050111/40000000)*_tmp424
-    _tmp426 = _tmp35*_tmp53
-    _tmp427 = (3050111/40000000)*_tmp426
-    _tmp428 = (1569/80000)*_tmp60
-    _tmp429 = _tmp428*_tmp86
-    _tmp430 = _tmp428*_tmp54
-    _tmp431 = _tmp425 + _tmp427 + _tmp429 + _tmp430
-    _tmp432 = (2763914083/184000000000)*_tmp86
-    _tmp433 = (2763914083/184000000000)*_tmp54
-    _tmp434 = (9150333/184000000)*_tmp399
-    _tmp435 = (9150333/184000000)*_tmp401
-    _tmp436 = (3425127/368000000)*m_wrist_3_link
-    _tmp437 = _tmp436*_tmp86
-    _tmp438 = _tmp436*_tmp54
-    _tmp439 = (4707/368000)*_tmp32
-    _tmp440 = _tmp439*_tmp86
-    _tmp441 = _tmp439*_tmp54
-    _tmp442 = _tmp432 + _tmp433 - _tmp434 - _tmp435 + _tmp437 + _tmp438 - _tmp440 - _tmp441
-    _tmp443 = _tmp423 + _tmp431 + _tmp442
-    _tmp444 = _tmp52*_tmp60
-    _tmp445 = (17/800)*_tmp444 + (870613/4000000)*_tmp57
-    _tmp446 = -_tmp374 + _tmp375 - _tmp376 + _tmp378 - _tmp443 - _tmp445
-    _tmp447 = -_tmp443
-    _tmp448 = -_tmp423
-    _tmp449 = (51425320249/1000000000000)*_tmp29
-    _tmp450 = _tmp258*_tmp29
-    _tmp451 = (83427634273/23000000000000)*_tmp137
-    _tmp452 = _tmp451*_tmp7
-    _tmp453 = _tmp405*_tmp7
-    _tmp454 = _tmp10*_tmp106*_tmp258 + (51425320249/1000000000000)*_tmp10*_tmp106 - 83427634273/23000000000000*_tmp10*_tmp13*_tmp2*_tmp23 - 51425320249/1000000000000*_tmp10*_tmp13*_tmp2 - 83427634273/23000000000000*_tmp136*_tmp22*_tmp29*_tmp52*_tmp53*_tmp7 + _tmp155*_tmp452 + _tmp163*_tmp452 + _tmp449*_tmp54 + _tmp449*_tmp86 + _tmp450*_tmp54 + _tmp450*_tmp86 + _tmp451*_tmp453
-    _tmp455 = -_tmp454
-    _tmp456 = _tmp155 + _tmp163 - _tmp392 + _tmp405
-    _tmp457 = (3725320249/1000000000000)*_tmp393
-    _tmp458 = _tmp456*_tmp457
-    _tmp459 = -_tmp238 - _tmp239 + _tmp240 + _tmp241 + _tmp242 + _tmp243 - _tmp245 - _tmp246 - _tmp247 - _tmp248 - _tmp249 - _tmp250 - _tmp251 - _tmp252 - _tmp253 - _tmp254 + _tmp255 + _tmp256 + _tmp257 + _tmp259 + _tmp260 + _tmp261 + _tmp262 - _tmp264 - _tmp266 - _tmp267 - _tmp268 - _tmp269 + _tmp270 + _tmp271 + _tmp272 + _tmp273 + _tmp274 + _tmp275 + _tmp276 + _tmp277 + _tmp279 + _tmp281 + _tmp282 + _tmp283 + _tmp284 + _tmp285 + _tmp286 - _tmp287 - _tmp289 - _tmp290 - _tmp291 - _tmp292 - _tmp293 - _tmp294 - _tmp295 - _tmp296 - _tmp297 - _tmp299 + _tmp300 + _tmp302 + _tmp303 + _tmp304 + _tmp306 + _tmp307 - _tmp309 - _tmp310 - _tmp311 - _tmp312 - _tmp314 - _tmp315 - _tmp317 - _tmp318 - _tmp319 - _tmp320 - _tmp322 - _tmp323 - _tmp325 - _tmp326 - _tmp327 - _tmp329 - _tmp331 - _tmp332 + _tmp333 + _tmp334 + _tmp335 + _tmp336 + _tmp338 + _tmp339 - _tmp341 - _tmp342 - _tmp343 + _tmp344 + _tmp345 + _tmp346 + _tmp347 + _tmp349 + _tmp351 + _tmp352 + _tmp353 + _tmp355 + _tmp356 + _tmp357 + _tmp359 + _tmp360 + _tmp361 + _tmp362 + _tmp363 - _tmp364 - _tmp365 - _tmp366 - _tmp367 - _tmp368 - _tmp369 + _tmp370 - _tmp372 + 4991599270617/23000000000000
-    _tmp460 = _tmp374 - _tmp375 + _tmp376 - _tmp378 - _tmp382 - _tmp384 - _tmp385 - _tmp388 + _tmp391 - _tmp396 - _tmp398 + _tmp400 + _tmp402 + _tmp404 + _tmp406 + _tmp407 + _tmp408 - _tmp412 - _tmp413 - _tmp414 - _tmp416 + _tmp417 + _tmp419 + _tmp420 + _tmp421 - _tmp431 + _tmp432 + _tmp433 - _tmp434 - _tmp435 + _tmp437 + _tmp438 - _tmp440 - _tmp441 - _tmp445
-    _tmp461 = _tmp371*_tmp424 + _tmp371*_tmp426 + _tmp379*_tmp403 - _tmp381 + _tmp422
-    _tmp462 = -_tmp425 - _tmp427 - _tmp429 - _tmp430 + _tmp442 + _tmp461
-    _tmp463 = -_tmp456
-    _tmp464 = _tmp457*_tmp463
-    _tmp465 = (108247244469/250000000000)*_tmp11
-    _tmp466 = (83427634273/5000000000000)*_tmp8
-    _tmp467 = _tmp3*_tmp466
-    _tmp468 = _tmp14*_tmp466
-    _tmp469 = _tmp11*_tmp466
-    _tmp470 = (3583449/400000000)*m_wrist_3_link
-    _tmp471 = (2970117/40000000)*_tmp30
-    _tmp472 = (83427634273/5000000000000)*_tmp23
-    _tmp473 = (83427634273/2500000000000)*_tmp23
-    _tmp474 = _tmp45*_tmp473
-    _tmp475 = _tmp11*_tmp473
-    _tmp476 = _tmp3*_tmp475
-    _tmp477 = _tmp14*_tmp475
-    _tmp478 = (83427634273/2500000000000)*_tmp8
-    _tmp479 = _tmp11*_tmp478
-    _tmp480 = (83427634273/1250000000000)*_tmp84
-    _tmp481 = _tmp480*_tmp8
-    _tmp482 = (2970117/40000000)*_tmp10
-    _tmp483 = (108247244469/250000000000)*_tmp119
-    _tmp484 = (108247244469/125000000000)*_tmp119
-    _tmp485 = _tmp119*_tmp478
-    _tmp486 = (83427634273/2500000000000)*_tmp137
-    _tmp487 = (3583449/200000000)*_tmp146
-    _tmp488 = (2970117/20000000)*_tmp10
-    _tmp489 = _tmp473*_tmp87
-    _tmp490 = _tmp119*_tmp473
-    _tmp491 = _tmp118*_tmp490
-    _tmp492 = _tmp122*_tmp490
-    _tmp493 = (83427634273/1250000000000)*_tmp23
-    _tmp494 = _tmp174*_tmp493
-    _tmp495 = _tmp176*_tmp493
-    _tmp496 = _tmp129*_tmp493
-    _tmp497 = (83427634273/1250000000000)*_tmp8
-    _tmp498 = (83427634273/1250000000000)*_tmp190
-    _tmp499 = (83427634273/1250000000000)*_tmp197
-    _tmp500 = (83427634273/1250000000000)*_tmp202
-    _tmp501 = _tmp23*_tmp466
-    _tmp502 = _tmp466 - _tmp501
-    _tmp503 = (3425127/80000000)*m_wrist_3_link
-    _tmp504 = (4132419/400000000)*_tmp387
-    _tmp505 = (4132419/400000000)*_tmp30
-    _tmp506 = _tmp505*_tmp54
-    _tmp507 = _tmp505*_tmp86
-    _tmp508 = (83427634273/5000000000000)*_tmp394
-    _tmp509 = _tmp392*_tmp508
-    _tmp510 = (83427634273/5000000000000)*_tmp137
-    _tmp511 = _tmp393*_tmp510
-    _tmp512 = _tmp380*_tmp511
-    _tmp513 = _tmp394*_tmp472
-    _tmp514 = _tmp163*_tmp513
-    _tmp515 = _tmp155*_tmp513
-    _tmp516 = _tmp405*_tmp513
-    _tmp517 = _tmp155*_tmp508 + _tmp163*_tmp508 + _tmp223*_tmp511 + (4132419/400000000)*_tmp390 + _tmp392*_tmp513 + _tmp403*_tmp511 + _tmp405*_tmp508 + _tmp418*_tmp511 + _tmp503*_tmp54 + _tmp503*_tmp86 - _tmp504 - _tmp506 - _tmp507 - _tmp509 - _tmp512 - _tmp514 - _tmp515 - _tmp516 + (2763914083/40000000000)*_tmp54 + (2763914083/40000000000)*_tmp86
-    _tmp518 = (37111/800000)*_tmp103 + _tmp517 + (1599131051/4000000000)*_tmp52
-    _tmp519 = (4132419/400000000)*_tmp10*_tmp13*_tmp2*m_wrist_3_link + (83427634273/5000000000000)*_tmp10*_tmp13*_tmp393*_tmp53*_tmp7 + (83427634273/5000000000000)*_tmp10*_tmp136*_tmp22*_tmp393*_tmp52*_tmp53 + (83427634273/5000000000000)*_tmp10*_tmp2*_tmp393*_tmp52*_tmp7 + (83427634273/5000000000000)*_tmp13*_tmp136*_tmp22*_tmp29*_tmp393*_tmp53 + (83427634273/5000000000000)*_tmp13*_tmp2*_tmp29*_tmp393*_tmp7 + (83427634273/5000000000000)*_tmp136*_tmp2*_tmp22*_tmp29*_tmp393*_tmp52 + (83427634273/5000000000000)*_tmp23*_tmp29*_tmp393*_tmp52*_tmp53*_tmp7 - _tmp504 - _tmp506 - _tmp507 - _tmp509 - _tmp512 - _tmp514 - _tmp515 - _tmp516
-    _tmp520 = (1182782365727/5000000000000)*_tmp10
-    _tmp521 = (1182782365727/5000000000000)*_tmp29
-    _tmp522 = _tmp10*_tmp472
-    _tmp523 = _tmp29*_tmp472
-    _tmp524 = _tmp510*_tmp7
-    _tmp525 = _tmp106*_tmp520 + _tmp106*_tmp522 - _tmp109*_tmp520 - _tmp109*_tmp522 + _tmp155*_tmp524 + _tmp163*_tmp524 - _tmp392*_tmp524 + _tmp453*_tmp510 + _tmp521*_tmp54 + _tmp521*_tmp86 + _tmp523*_tmp54 + _tmp523*_tmp86
-    _tmp526 = _tmp393*_tmp463
-    _tmp527 = (85682365727/5000000000000)*_tmp526
-    _tmp528 = _tmp2*_tmp30
-    _tmp529 = _tmp389*_tmp53
-    _tmp530 = _tmp472 + _tmp502
-    _tmp531 = _tmp471 + _tmp530
-    _tmp532 = _tmp531 - 32563737/200000000*m_wrist_3_link - 822909156993/1000000000000
-    _tmp533 = (32181/800000)*_tmp528 + (32181/800000)*_tmp529
-    _tmp534 = (26673/160000)*_tmp2*m_wrist_3_link + (51851887/80000000)*_tmp2 - _tmp532 - _tmp533
-    _tmp535 = (2970117/80000000)*_tmp30 + _tmp530 - 3583449/400000000*m_wrist_3_link - 128083755531/500000000000
-    _tmp536 = -_tmp533 - _tmp535
-    _tmp537 = (85682365727/5000000000000)*_tmp7
-    _tmp538 = -_tmp535
-    _tmp539 = wrist_2_dot**2
-    _tmp540 = _tmp137*_tmp539
-    _tmp541 = 8706130*_tmp13
-    _tmp542 = 189300*_tmp30
-    _tmp543 = -189300*_tmp10*_tmp13*_tmp34*_tmp53*m_wrist_3_link - 189300*_tmp10*_tmp2*_tmp34*_tmp52*m_wrist_3_link + 784500*_tmp109*_tmp60 - 189300*_tmp13*_tmp2*_tmp29*_tmp34*m_wrist_3_link - 784500*_tmp34*_tmp52*_tmp53*m_wrist_3_link - 3050111*_tmp34*_tmp52*_tmp53 + _tmp34*_tmp541 - 218300*_tmp5*m_wrist_3_link - 2659342*_tmp5 + _tmp542*_tmp58 + 850000*_tmp61 + 3050111*_tmp72 + 300000*m_wrist_3_link + 4241800
-    _tmp544 = left_wheel_dot*right_wheel_dot
-    _tmp545 = (1/423200000)*_tmp543*_tmp544
-    _tmp546 = right_wheel_dot**2
-    _tmp547 = -1/423200000*_tmp543
-    _tmp548 = (1/11500000000000)*elbow_dot
-    _tmp549 = 1127365727*_tmp29
-    _tmp550 = 83427634273*_tmp23
-    _tmp551 = _tmp10*_tmp550
-    _tmp552 = _tmp29*_tmp550
-    _tmp553 = 83427634273*_tmp7
-    _tmp554 = _tmp137*_tmp553
-    _tmp555 = _tmp106*_tmp551 - _tmp109*_tmp551 + _tmp155*_tmp554 + _tmp163*_tmp554 - _tmp392*_tmp554 + _tmp405*_tmp554 + _tmp54*_tmp552 + _tmp552*_tmp86
-    _tmp556 = 1127365727*_tmp10*_tmp106 - 1127365727*_tmp10*_tmp13*_tmp2 + _tmp54*_tmp549 + _tmp549*_tmp86 + _tmp555
-    _tmp557 = _tmp393*wrist_3_dot
-    _tmp558 = -_tmp556*_tmp557
-    _tmp559 = (1/11500000000000)*shoulder_lift_dot
-    _tmp560 = (1/11500000000000)*wrist_1_dot
-    _tmp561 = 84555000000*_tmp7
-    _tmp562 = 83427634273*_tmp137
-    _tmp563 = _tmp403*_tmp562
-    _tmp564 = _tmp29*_tmp562
-    _tmp565 = _tmp54*_tmp564
-    _tmp566 = _tmp564*_tmp86
-    _tmp567 = _tmp380*_tmp562
-    _tmp568 = 83427634273*_tmp409
-    _tmp569 = _tmp392*_tmp568
-    _tmp570 = _tmp163*_tmp568
-    _tmp571 = _tmp155*_tmp568
-    _tmp572 = _tmp405*_tmp568
-    _tmp573 = _tmp155*_tmp561 + _tmp163*_tmp561 - _tmp392*_tmp561 + _tmp405*_tmp561 + _tmp563 + _tmp565 + _tmp566 - _tmp567 + _tmp569 - _tmp570 - _tmp571 - _tmp572
-    _tmp574 = wrist_2_dot*wrist_3_dot
-    _tmp575 = (1/11500000000000)*_tmp574
-    _tmp576 = _tmp405*_tmp550
-    _tmp577 = _tmp155*_tmp550
-    _tmp578 = _tmp163*_tmp550
-    _tmp579 = 83427634273*_tmp8
-    _tmp580 = _tmp155*_tmp579 + _tmp163*_tmp579 + _tmp392*_tmp550*_tmp8 - _tmp392*_tmp579 + _tmp405*_tmp579 - _tmp576*_tmp8 - _tmp577*_tmp8 - _tmp578*_tmp8
-    _tmp581 = 549677365727*_tmp155 + 549677365727*_tmp163 - 83427634273*_tmp23*_tmp29*_tmp52*_tmp53 - 549677365727*_tmp29*_tmp52*_tmp53 + 549677365727*_tmp405 + _tmp576 + _tmp577 + _tmp578 + _tmp580
-    _tmp582 = -_tmp581*wrist_2_dot
-    _tmp583 = 61164866*_tmp5
-    _tmp584 = 200240990*_tmp35
-    _tmp585 = 5020900*_tmp32
-    _tmp586 = 70152553*_tmp72
-    _tmp587 = 19550000*_tmp61
-    _tmp588 = 70152553*_tmp58
-    _tmp589 = 18043500*_tmp60
-    _tmp590 = _tmp109*_tmp589
-    _tmp591 = _tmp106*_tmp589
-    _tmp592 = 4353900*_tmp30
-    _tmp593 = _tmp58*_tmp592
-    _tmp594 = _tmp592*_tmp72
-    _tmp595 = 4353900*_tmp60
-    _tmp596 = _tmp155*_tmp595
-    _tmp597 = _tmp163*_tmp595
-    _tmp598 = 11767500*_tmp32
-    _tmp599 = 2839500*_tmp30
-    _tmp600 = 2839500*_tmp32
-    _tmp601 = -_tmp106*_tmp598 + _tmp109*_tmp598 - _tmp155*_tmp600 - _tmp163*_tmp600 + 130591950*_tmp228 + _tmp230*_tmp599 - 45751665*_tmp230 + 12750000*_tmp231 - _tmp232*_tmp599 + 45751665*_tmp232 + 39890130*_tmp34 + 3274500*_tmp60
-    _tmp602 = _tmp583 - _tmp584 + _tmp585 - _tmp586 - _tmp587 + _tmp588 - _tmp590 + _tmp591 - _tmp593 + _tmp594 + _tmp596 + _tmp597 + _tmp601
-    _tmp603 = (1/2116000000)*shoulder_pan_dot
-    _tmp604 = _tmp603*left_wheel_dot
-    _tmp605 = _tmp603*right_wheel_dot
-    _tmp606 = shoulder_pan_dot**2
-    _tmp607 = (1/920000000)*_tmp606
-    _tmp608 = 51655237500*_tmp30
-    _tmp609 = _tmp106*_tmp608
-    _tmp610 = _tmp109*_tmp608
-    _tmp611 = 51655237500*m_wrist_3_link
-    _tmp612 = _tmp155*_tmp611
-    _tmp613 = _tmp163*_tmp611
-    _tmp614 = _tmp393*_tmp553
-    _tmp615 = _tmp380*_tmp614
-    _tmp616 = 70987500000*_tmp30
-    _tmp617 = _tmp232*_tmp616
-    _tmp618 = 70987500000*_tmp32
-    _tmp619 = _tmp155*_tmp618
-    _tmp620 = _tmp163*_tmp618
-    _tmp621 = _tmp230*_tmp616
-    _tmp622 = _tmp29*_tmp614
-    _tmp623 = _tmp622*_tmp86
-    _tmp624 = _tmp54*_tmp622
-    _tmp625 = _tmp403*_tmp614
-    _tmp626 = _tmp393*_tmp568
-    _tmp627 = _tmp418*_tmp626
-    _tmp628 = _tmp223*_tmp626
-    _tmp629 = _tmp403*_tmp626
-    _tmp630 = _tmp393*_tmp562
-    _tmp631 = _tmp405*_tmp630
-    _tmp632 = _tmp155*_tmp630
-    _tmp633 = _tmp163*_tmp630
-    _tmp634 = _tmp380*_tmp626
-    _tmp635 = _tmp392*_tmp630
-    _tmp636 = 108847500000*_tmp30
-    _tmp637 = _tmp58*_tmp636
-    _tmp638 = 108847500000*_tmp60
-    _tmp639 = _tmp155*_tmp638 + _tmp163*_tmp638 + _tmp636*_tmp72 - _tmp637
-    _tmp640 = -_tmp609 + _tmp610 + _tmp612 + _tmp613 - _tmp615 - _tmp617 - _tmp619 - _tmp620 + _tmp621 + _tmp623 + _tmp624 + _tmp625 - _tmp627 - _tmp628 - _tmp629 - _tmp631 - _tmp632 - _tmp633 + _tmp634 + _tmp635 + _tmp639
-    _tmp641 = _tmp640*wrist_1_dot
-    _tmp642 = wrist_1_dot**2
-    _tmp643 = (1/23000000000000)*_tmp642
-    _tmp644 = 345489260375*_tmp109
-    _tmp645 = 345489260375*_tmp106
-    _tmp646 = 1143791625000*_tmp230
-    _tmp647 = _tmp109*m_wrist_3_link
-    _tmp648 = 214070437500*_tmp647
-    _tmp649 = 214070437500*_tmp386
-    _tmp650 = 1143791625000*_tmp232
-    _tmp651 = 294187500000*_tmp32
-    _tmp652 = _tmp106*_tmp651
-    _tmp653 = _tmp109*_tmp651
-    _tmp654 = 1753813825000*_tmp72
-    _tmp655 = 451087500000*_tmp60
-    _tmp656 = _tmp109*_tmp655
-    _tmp657 = _tmp106*_tmp655 + 1753813825000*_tmp58 - _tmp654 - _tmp656
-    _tmp658 = _tmp640 - _tmp644 + _tmp645 - _tmp646 - _tmp648 + _tmp649 + _tmp650 - _tmp652 + _tmp653 + _tmp657
-    _tmp659 = _tmp548*shoulder_lift_dot
-    _tmp660 = elbow_dot**2
-    _tmp661 = (1/23000000000000)*_tmp660
-    _tmp662 = 5006024750000*_tmp35
-    _tmp663 = 488750000000*_tmp61
-    _tmp664 = _tmp617 + _tmp619 + _tmp620 - _tmp621
-    _tmp665 = _tmp646 - _tmp650 + _tmp652 - _tmp653
-    _tmp666 = _tmp609 - _tmp610 - _tmp612 - _tmp613 + _tmp615 - _tmp623 - _tmp624 - _tmp625 + _tmp627 + _tmp628 + _tmp629 + _tmp631 + _tmp632 + _tmp633 - _tmp634 - _tmp635
-    _tmp667 = _tmp644 - _tmp645 + _tmp648 - _tmp649 + _tmp666
-    _tmp668 = 1998913813750*_tmp13 + 231943750000*_tmp156 + _tmp667
-    _tmp669 = -3264798750000*_tmp228 - 318750000000*_tmp231 + _tmp668
-    _tmp670 = shoulder_lift_dot**2
-    _tmp671 = (1/23000000000000)*_tmp670
-    _tmp672 = (83427634273/52900000000000)*left_wheel_dot
-    _tmp673 = _tmp190*_tmp23
-    _tmp674 = _tmp197*_tmp23
-    _tmp675 = _tmp202*_tmp23
-    _tmp676 = 2*_tmp190
-    _tmp677 = 2*_tmp11
-    _tmp678 = 2*_tmp87
-    _tmp679 = 2*_tmp119
-    _tmp680 = _tmp137*_tmp3
-    _tmp681 = 2*_tmp122
-    _tmp682 = 4*_tmp11
-    _tmp683 = _tmp14*_tmp190
-    _tmp684 = _tmp14*_tmp673
-    _tmp685 = 4*_tmp87
-    _tmp686 = 2*_tmp409
-    _tmp687 = 4*_tmp119
-    _tmp688 = _tmp118*_tmp197
-    _tmp689 = _tmp118*_tmp686
-    _tmp690 = _tmp122*_tmp686
-    _tmp691 = 4*_tmp127
-    _tmp692 = _tmp122*_tmp682
-    _tmp693 = 4*_tmp45
-    _tmp694 = 4*_tmp224
-    _tmp695 = _tmp674*_tmp687
-    _tmp696 = _tmp673*_tmp687
-    _tmp697 = _tmp11*_tmp676 + 2*_tmp118*_tmp213 - _tmp118*_tmp695 + _tmp119*_tmp689 + _tmp119*_tmp690 - _tmp122*_tmp696 + 2*_tmp127*_tmp137 - _tmp135*_tmp679 + _tmp137*_tmp694 + _tmp14*_tmp676 - _tmp140*_tmp679 - _tmp189 - _tmp190 - _tmp193*_tmp693 - _tmp193 - _tmp196 + _tmp197*_tmp677 - _tmp197 + _tmp202*_tmp685 - _tmp202 + _tmp209*_tmp679 + _tmp213*_tmp681 - _tmp213*_tmp691 + _tmp214*_tmp687 - _tmp409 - _tmp673*_tmp677 + _tmp673 - _tmp674*_tmp677 + _tmp674 - _tmp675*_tmp685 + _tmp675 - _tmp678*_tmp7 + _tmp679*_tmp680 + _tmp680*_tmp681 - _tmp680*_tmp692 - _tmp682*_tmp683 + _tmp682*_tmp684 - 2*_tmp684 + _tmp686*_tmp87 + _tmp687*_tmp688 + _tmp7
-    _tmp698 = -_tmp393*_tmp697
-    _tmp699 = _tmp698*wrist_2_dot
-    _tmp700 = (83427634273/52900000000000)*right_wheel_dot
-    _tmp701 = _tmp393*_tmp697
-    _tmp702 = _tmp701*wrist_2_dot
-    _tmp703 = (83427634273/11500000000000)*shoulder_pan_dot
-    _tmp704 = _tmp137*_tmp8
-    _tmp705 = 2*_tmp197
-    _tmp706 = 2*_tmp202
-    _tmp707 = _tmp680*_tmp8
-    _tmp708 = _tmp209*_tmp8
-    _tmp709 = _tmp213*_tmp8
-    _tmp710 = 2*_tmp45
-    _tmp711 = 4*_tmp118
-    _tmp712 = 4*_tmp122
-    _tmp713 = _tmp679*_tmp704
-    _tmp714 = _tmp122*_tmp687
-    _tmp715 = 8*_tmp11
-    _tmp716 = _tmp118*_tmp674*_tmp715 + _tmp118*_tmp705 + _tmp118*_tmp706 + _tmp118*_tmp713 + _tmp119*_tmp676 + 8*_tmp119*_tmp684 + _tmp119*_tmp686 + _tmp119*_tmp705 + _tmp122*_tmp673*_tmp715 + _tmp122*_tmp676 + _tmp122*_tmp706 + _tmp122*_tmp713 - _tmp127*_tmp687*_tmp704 - _tmp135 + _tmp137*_tmp678 - _tmp137*_tmp710 - _tmp140 - _tmp142 + _tmp189*_tmp679 - _tmp190*_tmp692 - _tmp193*_tmp691 + _tmp196*_tmp679 - _tmp209*_tmp677 + _tmp209 - _tmp213*_tmp685 + _tmp213*_tmp693 + _tmp213 - 8*_tmp224*_tmp409 - _tmp673*_tmp712 - _tmp674*_tmp711 - _tmp675*_tmp711 - _tmp675*_tmp712 - _tmp677*_tmp680 - _tmp677*_tmp707 - _tmp677*_tmp708 + _tmp678*_tmp704 - _tmp680*_tmp714 + _tmp680 - _tmp682*_tmp688 - _tmp683*_tmp687 - _tmp685*_tmp709 + _tmp689 + _tmp690 + _tmp693*_tmp709 + _tmp694*_tmp7 - _tmp695 - _tmp696 - _tmp704*_tmp710 - _tmp704 - _tmp707*_tmp714 + _tmp707 + _tmp708 + _tmp709
-    _tmp717 = _tmp716*wrist_3_dot
-    _tmp718 = -_tmp716
-    _tmp719 = _tmp718*wrist_3_dot
-    _tmp720 = 70987500000*_tmp60
-    _tmp721 = _tmp380*_tmp720
-    _tmp722 = _tmp424*_tmp616
-    _tmp723 = _tmp426*_tmp616
-    _tmp724 = _tmp403*_tmp720
-    _tmp725 = 185632312500*_tmp389
-    _tmp726 = 1082472444690*_tmp119
-    _tmp727 = 44793112500*_tmp146
-    _tmp728 = 185632312500*_tmp10
-    _tmp729 = 185632312500*_tmp30
-    _tmp730 = 2164944889380*_tmp11
-    _tmp731 = _tmp118*_tmp730
-    _tmp732 = _tmp118*_tmp579
-    _tmp733 = _tmp118*_tmp550
-    _tmp734 = _tmp122*_tmp730
-    _tmp735 = _tmp122*_tmp579
-    _tmp736 = _tmp122*_tmp550
-    _tmp737 = 2164944889380*_tmp119
-    _tmp738 = _tmp3*_tmp737
-    _tmp739 = _tmp14*_tmp737
-    _tmp740 = _tmp119*_tmp579
-    _tmp741 = _tmp119*_tmp550
-    _tmp742 = _tmp14*_tmp53
-    _tmp743 = _tmp30*_tmp742
-    _tmp744 = 201131250000*_tmp743
-    _tmp745 = 89586225000*_tmp27
-    _tmp746 = _tmp118*_tmp745
-    _tmp747 = 89586225000*_tmp25
-    _tmp748 = _tmp122*_tmp745
-    _tmp749 = _tmp119*_tmp747
-    _tmp750 = 89586225000*_tmp14*_tmp146
-    _tmp751 = _tmp10*_tmp2
-    _tmp752 = _tmp37*_tmp751
-    _tmp753 = 201131250000*_tmp752
-    _tmp754 = _tmp103*_tmp163
-    _tmp755 = 201131250000*_tmp754
-    _tmp756 = _tmp13*_tmp86
-    _tmp757 = _tmp30*_tmp756
-    _tmp758 = 201131250000*_tmp757
-    _tmp759 = 166855268546*_tmp137
-    _tmp760 = _tmp190*_tmp759
-    _tmp761 = _tmp197*_tmp759
-    _tmp762 = _tmp202*_tmp759
-    _tmp763 = 371264625000*_tmp10
-    _tmp764 = 371264625000*_tmp30
-    _tmp765 = _tmp122*_tmp65
-    _tmp766 = _tmp155*_tmp54
-    _tmp767 = _tmp766*m_wrist_3_link
-    _tmp768 = 4329889778760*_tmp11
-    _tmp769 = _tmp127*_tmp768
-    _tmp770 = 166855268546*_tmp8
-    _tmp771 = _tmp127*_tmp770
-    _tmp772 = 166855268546*_tmp23
-    _tmp773 = _tmp127*_tmp772
-    _tmp774 = _tmp11*_tmp770
-    _tmp775 = _tmp118*_tmp774
-    _tmp776 = _tmp11*_tmp772
-    _tmp777 = _tmp118*_tmp776
-    _tmp778 = _tmp733*_tmp8
-    _tmp779 = _tmp124*_tmp768
-    _tmp780 = _tmp124*_tmp770
-    _tmp781 = _tmp124*_tmp772
-    _tmp782 = _tmp122*_tmp774
-    _tmp783 = _tmp122*_tmp776
-    _tmp784 = _tmp736*_tmp8
-    _tmp785 = _tmp119*_tmp45
-    _tmp786 = 4329889778760*_tmp785
-    _tmp787 = _tmp119*_tmp770
-    _tmp788 = _tmp3*_tmp787
-    _tmp789 = _tmp119*_tmp772
-    _tmp790 = _tmp3*_tmp789
-    _tmp791 = _tmp14*_tmp787
-    _tmp792 = _tmp14*_tmp789
-    _tmp793 = _tmp741*_tmp8
-    _tmp794 = 4329889778760*_tmp224
-    _tmp795 = 179172450000*_tmp127*_tmp27
-    _tmp796 = 179172450000*_tmp122*_tmp68
-    _tmp797 = 179172450000*_tmp119*_tmp74
-    _tmp798 = 179172450000*_tmp30*_tmp766
-    _tmp799 = 333710537092*_tmp190
-    _tmp800 = _tmp209*_tmp799
-    _tmp801 = _tmp213*_tmp799
-    _tmp802 = 333710537092*_tmp217
-    _tmp803 = _tmp137*_tmp87
-    _tmp804 = 333710537092*_tmp7*_tmp803
-    _tmp805 = 333710537092*_tmp193
-    _tmp806 = _tmp135*_tmp805
-    _tmp807 = _tmp140*_tmp805
-    _tmp808 = 333710537092*_tmp8
-    _tmp809 = _tmp11*_tmp808
-    _tmp810 = _tmp127*_tmp809
-    _tmp811 = 333710537092*_tmp23
-    _tmp812 = _tmp11*_tmp811
-    _tmp813 = _tmp127*_tmp812
-    _tmp814 = _tmp773*_tmp8
-    _tmp815 = _tmp777*_tmp8
-    _tmp816 = _tmp124*_tmp809
-    _tmp817 = _tmp124*_tmp812
-    _tmp818 = _tmp781*_tmp8
-    _tmp819 = _tmp783*_tmp8
-    _tmp820 = _tmp785*_tmp808
-    _tmp821 = _tmp785*_tmp811
-    _tmp822 = _tmp790*_tmp8
-    _tmp823 = _tmp792*_tmp8
-    _tmp824 = _tmp224*_tmp808
-    _tmp825 = _tmp224*_tmp811
-    _tmp826 = 667421074184*_tmp11*_tmp210
-    _tmp827 = 667421074184*_tmp202*_tmp803
-    _tmp828 = 667421074184*_tmp119
-    _tmp829 = _tmp196*_tmp197*_tmp828
-    _tmp830 = _tmp189*_tmp190*_tmp828
-    _tmp831 = _tmp23*_tmp810
-    _tmp832 = _tmp23*_tmp816
-    _tmp833 = _tmp23*_tmp820
-    _tmp834 = _tmp23*_tmp824
-    _tmp835 = 44793112500*_tmp112 + 44793112500*_tmp115 - _tmp118*_tmp729 - 1082472444690*_tmp118 - _tmp122*_tmp729 - _tmp122*_tmp747 - 1082472444690*_tmp122 + 2164944889380*_tmp124 + _tmp127*_tmp764 + 2164944889380*_tmp127 - 89586225000*_tmp153 + _tmp25*_tmp728 + _tmp37*_tmp728 + _tmp554 - _tmp725 - _tmp726 + _tmp727 + _tmp731 + _tmp732 - _tmp733 + _tmp734 + _tmp735 - _tmp736 + _tmp738 + _tmp739 - _tmp74*_tmp763 + _tmp740 - _tmp741 + _tmp744 - _tmp746 - _tmp748 - _tmp749 - _tmp750 - _tmp753 + _tmp755 + _tmp758 - _tmp760 - _tmp761 - _tmp762 + 371264625000*_tmp765 + 371264625000*_tmp767 - _tmp769 - _tmp771 + _tmp773 - _tmp775 + _tmp777 - _tmp778 - _tmp779 - _tmp780 + _tmp781 - _tmp782 + _tmp783 - _tmp784 - _tmp786 - _tmp788 + _tmp790 - _tmp791 + _tmp792 - _tmp793 + _tmp794 + _tmp795 + _tmp796 + _tmp797 - _tmp798 + _tmp800 + _tmp801 + _tmp802 - _tmp804 - _tmp806 - _tmp807 + _tmp810 - _tmp813 + _tmp814 + _tmp815 + _tmp816 - _tmp817 + _tmp818 + _tmp819 + _tmp820 - _tmp821 + _tmp822 + _tmp823 - _tmp824 + _tmp825 - _tmp826 + _tmp827 + _tmp829 + _tmp830 - _tmp831 - _tmp832 - _tmp833 + _tmp834
-    _tmp836 = -_tmp721 + _tmp722 + _tmp723 + _tmp724 + _tmp835
-    _tmp837 = 108847500000*_tmp32
-    _tmp838 = _tmp380*_tmp837
-    _tmp839 = _tmp399*_tmp636
-    _tmp840 = _tmp401*_tmp636
-    _tmp841 = _tmp403*_tmp837
-    _tmp842 = -_tmp838 + _tmp839 + _tmp840 + _tmp841
-    _tmp843 = _tmp836 + _tmp842
-    _tmp844 = (1/52900000000000)*left_wheel_dot
-    _tmp845 = _tmp844*wrist_1_dot
-    _tmp846 = -_tmp843
-    _tmp847 = (1/52900000000000)*right_wheel_dot
-    _tmp848 = _tmp847*wrist_1_dot
-    _tmp849 = _tmp560*shoulder_pan_dot
-    _tmp850 = 3240742937500*_tmp53
-    _tmp851 = _tmp156*_tmp86
-    _tmp852 = 742529250000*_tmp10*_tmp74 - 814093425000*_tmp112 + _tmp118*_tmp764 - 1730760784965*_tmp118 + _tmp122*_tmp764 + 3461521569930*_tmp124 - 742529250000*_tmp127*_tmp30 + 3461521569930*_tmp127 + 1628186850000*_tmp150 + 1628186850000*_tmp153 - _tmp25*_tmp763 - _tmp37*_tmp763 - _tmp554 + _tmp725 + _tmp726 - _tmp727 - _tmp731 - _tmp732 + _tmp733 - _tmp734 - _tmp735 + _tmp736 - _tmp738 - _tmp739 - _tmp740 + _tmp741 + _tmp746 + _tmp748 + _tmp749 + _tmp750 + _tmp760 + _tmp761 + _tmp762 - 742529250000*_tmp765 - 742529250000*_tmp767 + _tmp769 + _tmp771 - _tmp773 + _tmp775 - _tmp777 + _tmp778 + _tmp779 + _tmp780 - _tmp781 + _tmp782 - _tmp783 + _tmp784 + _tmp786 + _tmp788 - _tmp790 + _tmp791 - _tmp792 + _tmp793 - _tmp794 - _tmp795 - _tmp796 - _tmp797 + _tmp798 - _tmp800 - _tmp801 - _tmp802 + _tmp804 + _tmp806 + _tmp807 - _tmp810 + _tmp813 - _tmp814 - _tmp815 - _tmp816 + _tmp817 - _tmp818 - _tmp819 - _tmp820 + _tmp821 - _tmp822 - _tmp823 + _tmp824 - _tmp825 + _tmp826 - _tmp827 - _tmp829 - _tmp830 + _tmp831 + _tmp832 + _tmp833 - _tmp834
-    _tmp853 = 833531250000*_tmp100 - 814093425000*_tmp115 - 1730760784965*_tmp122 + _tmp14*_tmp850 - _tmp744 + _tmp753 - _tmp755 + 3240742937500*_tmp756 - _tmp758 + 833531250000*_tmp851 + _tmp852
-    _tmp854 = 294187500000*_tmp60
-    _tmp855 = 1143791625000*_tmp424 + 1143791625000*_tmp426 + _tmp54*_tmp854 + _tmp721 - _tmp722 - _tmp723 - _tmp724 + _tmp854*_tmp86
-    _tmp856 = _tmp853 + _tmp855
-    _tmp857 = 1753813825000*_tmp399
-    _tmp858 = 1753813825000*_tmp401
-    _tmp859 = 451087500000*_tmp32
-    _tmp860 = _tmp859*_tmp86
-    _tmp861 = _tmp54*_tmp859
-    _tmp862 = _tmp838 - _tmp839 - _tmp840 - _tmp841
-    _tmp863 = _tmp857 + _tmp858 + _tmp860 + _tmp861 + _tmp862
-    _tmp864 = _tmp856 + _tmp863
-    _tmp865 = (1/52900000000000)*elbow_dot
-    _tmp866 = _tmp865*left_wheel_dot
-    _tmp867 = _tmp865*right_wheel_dot
-    _tmp868 = _tmp548*shoulder_pan_dot
-    _tmp869 = 5006024750000*_tmp229
-    _tmp870 = 488750000000*_tmp377
-    _tmp871 = _tmp53*m_wrist_3_link
-    _tmp872 = _tmp10*_tmp111
-    _tmp873 = 1667062500000*_tmp100 + 89031575000*_tmp115 + 6874639719585*_tmp122 + 201131250000*_tmp30*_tmp53 + 6481485875000*_tmp742 - 402262500000*_tmp743 + 402262500000*_tmp752 - 402262500000*_tmp754 + 6481485875000*_tmp756 - 402262500000*_tmp757 - _tmp850 + 1667062500000*_tmp851 + _tmp852 - 833531250000*_tmp871 - 201131250000*_tmp872
-    _tmp874 = 318750000000*_tmp444 + 3264798750000*_tmp57 + _tmp855 + _tmp873
-    _tmp875 = _tmp863 + _tmp869 + _tmp870 + _tmp874
-    _tmp876 = _tmp844*shoulder_lift_dot
-    _tmp877 = _tmp847*shoulder_lift_dot
-    _tmp878 = _tmp559*shoulder_pan_dot
-    _tmp879 = left_wheel_dot**2
-    _tmp880 = _tmp556*_tmp557
-    _tmp881 = -_tmp573
-    _tmp882 = _tmp581*wrist_2_dot
-    _tmp883 = -_tmp583 + _tmp584 - _tmp585 + _tmp586 + _tmp587 - _tmp588 + _tmp590 - _tmp591 + _tmp593 - _tmp594 - _tmp596 - _tmp597 + _tmp601
-    _tmp884 = -_tmp883
-    _tmp885 = _tmp639 + _tmp664
-    _tmp886 = _tmp666 + _tmp885
-    _tmp887 = _tmp886*wrist_1_dot
-    _tmp888 = _tmp657 + _tmp665 + _tmp885
-    _tmp889 = _tmp667 + _tmp888
-    _tmp890 = _tmp836 + _tmp862
-    _tmp891 = -_tmp890
-    _tmp892 = _tmp842 - _tmp857 - _tmp858 - _tmp860 - _tmp861
-    _tmp893 = _tmp856 + _tmp892
-    _tmp894 = -_tmp893
-    _tmp895 = -_tmp869 - _tmp870 + _tmp874 + _tmp892
-    _tmp896 = -_tmp895
-    _tmp897 = _tmp510*_tmp539
-    _tmp898 = (1/2500000000000)*elbow_dot
-    _tmp899 = (1/2500000000000)*shoulder_lift_dot
-    _tmp900 = (1/2500000000000)*wrist_1_dot
-    _tmp901 = (1/2500000000000)*_tmp574
-    _tmp902 = _tmp666*wrist_1_dot
-    _tmp903 = (83427634273/11500000000000)*right_wheel_dot
-    _tmp904 = (83427634273/2500000000000)*shoulder_pan_dot
-    _tmp905 = (83427634273/11500000000000)*left_wheel_dot
-    _tmp906 = -_tmp835
-    _tmp907 = _tmp560*left_wheel_dot
-    _tmp908 = _tmp560*right_wheel_dot
-    _tmp909 = _tmp835*shoulder_pan_dot
-    _tmp910 = _tmp548*left_wheel_dot
-    _tmp911 = -_tmp853
-    _tmp912 = _tmp548*right_wheel_dot
-    _tmp913 = _tmp911*shoulder_pan_dot
-    _tmp914 = _tmp559*left_wheel_dot
-    _tmp915 = -_tmp873
-    _tmp916 = _tmp559*right_wheel_dot
-    _tmp917 = _tmp915*shoulder_pan_dot
-    _tmp918 = 3050111*_tmp109
-    _tmp919 = 784500*_tmp647
-    _tmp920 = _tmp106*_tmp542
-    _tmp921 = (1/2000000)*g
-    _tmp922 = (1/5000000000000)*_tmp606
-    _tmp923 = (1/105800000000000)*_tmp879
-    _tmp924 = (1/105800000000000)*_tmp546
-    _tmp925 = 3050111*_tmp53
-    _tmp926 = -189300*_tmp29*_tmp53*m_wrist_3_link + 784500*_tmp871 + 189300*_tmp872 + _tmp925
-    _tmp927 = -_tmp926
-    _tmp928 = (1/11500000000000)*left_wheel_dot
-    _tmp929 = (1/11500000000000)*right_wheel_dot
-    _tmp930 = _tmp929*shoulder_pan_dot
-    _tmp931 = (1/52900000000000)*_tmp544
-    _tmp932 = elbow_dot*shoulder_lift_dot
-    _tmp933 = 1569*_tmp10 - 1700*_tmp29*_tmp53 + 1700*_tmp751
-    _tmp934 = -_tmp933
-    _tmp935 = (1893/80000000)*m_wrist_3_link
-    _tmp936 = elbow_dot*wrist_1_dot
-    _tmp937 = (1893/40000000)*_tmp934*m_wrist_3_link
-    _tmp938 = shoulder_lift_dot*wrist_1_dot
-    _tmp939 = -633105000000*_tmp155 - 633105000000*_tmp163 + _tmp223*_tmp554 - _tmp380*_tmp554 + 633105000000*_tmp392 + _tmp403*_tmp554 - 633105000000*_tmp405 + _tmp418*_tmp554 + _tmp580
-    _tmp940 = _tmp939*wrist_2_dot
-    _tmp941 = (1/2500000000000)*shoulder_pan_dot
-    _tmp942 = -_tmp939
-    _tmp943 = _tmp928*wrist_2_dot
-    _tmp944 = 84555000000*_tmp29
-    _tmp945 = 84555000000*_tmp10
-    _tmp946 = -_tmp106*_tmp945 + _tmp109*_tmp945 - _tmp54*_tmp944 + _tmp555 - _tmp86*_tmp944
-    _tmp947 = _tmp557*_tmp946
-    _tmp948 = _tmp928*wrist_3_dot
-    _tmp949 = -_tmp393*_tmp946
-    _tmp950 = _tmp23 - 1
-    _tmp951 = (83427634273/2500000000000)*_tmp394
-    _tmp952 = -_tmp950*_tmp951*wrist_2_dot
-    _tmp953 = _tmp8 - 1
-    _tmp954 = -_tmp486*_tmp953*wrist_3_dot
-    _tmp955 = _tmp393*_tmp901*(_tmp550 - 84555000000) + _tmp7*_tmp897 + _tmp929*_tmp940 + _tmp929*_tmp947 + _tmp940*_tmp941 + _tmp941*_tmp947 + _tmp942*_tmp943 + _tmp948*_tmp949 + _tmp952*elbow_dot + _tmp952*shoulder_lift_dot + _tmp952*wrist_1_dot + _tmp954*elbow_dot + _tmp954*shoulder_lift_dot + _tmp954*wrist_1_dot
-    _tmp956 = 189300*m_wrist_3_link
-    _tmp957 = (2970117/80000000)*_tmp389
-    _tmp958 = (2970117/40000000)*_tmp389
-    _tmp959 = _tmp550 + 1127365727
-    _tmp960 = _tmp557*_tmp959
-    _tmp961 = _tmp950*_tmp951
-    _tmp962 = _tmp508*_tmp950
-    _tmp963 = 1127365727*_tmp7
-    _tmp964 = _tmp155*_tmp963 + _tmp163*_tmp963 - _tmp392*_tmp963 + _tmp405*_tmp963 - _tmp563 - _tmp565 - _tmp566 + _tmp567 - _tmp569 + _tmp570 + _tmp571 + _tmp572
-    _tmp965 = -_tmp964
-    _tmp966 = _tmp964*wrist_3_dot
-    _tmp967 = _tmp942*shoulder_pan_dot
-    _tmp968 = (83427634273/52900000000000)*_tmp544
-    _tmp969 = _tmp703*left_wheel_dot
-    _tmp970 = _tmp703*right_wheel_dot
-    _tmp971 = (83427634273/105800000000000)*_tmp701
-    _tmp972 = (83427634273/5000000000000)*_tmp606
-    _tmp973 = _tmp393*_tmp959*wrist_2_dot
-    _tmp974 = _tmp486*_tmp953
-    _tmp975 = _tmp510*_tmp953
-    _tmp976 = _tmp393*_tmp946
-    _tmp977 = _tmp949*shoulder_pan_dot
-    _tmp978 = _tmp965*wrist_2_dot
-    _tmp979 = (83427634273/105800000000000)*_tmp716
-    _qdot_0_0 = _tmp0*left_wheel_dot + _tmp0*right_wheel_dot
-    _qdot_1_0 = _tmp1*left_wheel_dot + _tmp1*right_wheel_dot
-    _qdot_2_0 = -5/23*left_wheel_dot + (5/23)*right_wheel_dot
-    _Mr_0_0 = _tmp227 + _tmp236 + (100052963/8464000000)*m_wrist_3_link + 243581279372853/1058000000000000
-    _Mr_1_1 = -_tmp102 - _tmp105 - _tmp108 + _tmp110 + _tmp114 + _tmp116 + _tmp117 + _tmp12 + _tmp121 + _tmp123 - _tmp126 - _tmp128 - _tmp130 - _tmp131 - _tmp133 - _tmp134 - _tmp139 - _tmp141 - _tmp143 - _tmp145 - _tmp148 - _tmp149 + _tmp15 - _tmp152 - _tmp154 - _tmp158 - _tmp160 - _tmp162 - _tmp164 + _tmp165 + _tmp167 + _tmp168 + _tmp169 - _tmp17 + _tmp171 + _tmp172 - _tmp175 - _tmp177 - _tmp178 - _tmp18 + _tmp180 + _tmp182 + _tmp184 + _tmp186 + _tmp188 - _tmp19 + _tmp192 + _tmp194 + _tmp195 + _tmp199 - _tmp20 + _tmp200 + _tmp201 + _tmp204 + _tmp205 + _tmp206 + _tmp207 + _tmp208 - _tmp21 - _tmp212 - _tmp216 - _tmp219 - _tmp220 - _tmp221 - _tmp222 + _tmp226 - _tmp236 - _tmp24 - _tmp26 - _tmp28 - _tmp31 - _tmp33 + _tmp36 + _tmp38 - _tmp4 + _tmp40 + _tmp42 + _tmp43 + _tmp44 + _tmp46 - _tmp48 - _tmp50 - _tmp51 - _tmp56 - _tmp59 - _tmp6 + _tmp62 + _tmp64 + _tmp66 + _tmp67 + _tmp69 + _tmp71 + _tmp73 + _tmp75 + _tmp77 + _tmp79 + _tmp80 + _tmp81 + _tmp82 + _tmp83 + _tmp85 - _tmp88 + _tmp9 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp95 - _tmp97 - _tmp99 + (100052963/8464000000)*m_wrist_3_link + 243581279372853/1058000000000000
-    _Mr_2_2 = -32181/400000*_tmp101 - 26673/80000*_tmp104 - _tmp11*_tmp470 + _tmp11*_tmp472 + (108247244469/500000000000)*_tmp11 + _tmp112*_tmp482 + _tmp115*_tmp482 + _tmp118*_tmp483 - _tmp118*_tmp485 - _tmp118*_tmp487 + _tmp122*_tmp483 - _tmp122*_tmp485 - _tmp122*_tmp487 - _tmp124*_tmp484 - _tmp127*_tmp484 + _tmp129*_tmp497 - 108247244469/125000000000*_tmp129 - _tmp135*_tmp486 + (51851887/40000000)*_tmp14*_tmp2 - _tmp14*_tmp465 + _tmp14*_tmp471 + _tmp14*_tmp472 + _tmp14*_tmp479 + (1374927943917/1000000000000)*_tmp14 - _tmp140*_tmp486 - _tmp142*_tmp486 - 32563737/100000000*_tmp144 - _tmp150*_tmp488 - _tmp153*_tmp488 - 32181/400000*_tmp157 + (32181/400000)*_tmp166 + _tmp174*_tmp497 + _tmp176*_tmp497 + (2970117/20000000)*_tmp179 + (3583449/100000000)*_tmp181 + (3583449/100000000)*_tmp183 + (3583449/100000000)*_tmp185 + _tmp189*_tmp498 + _tmp189*_tmp500 + _tmp193*_tmp498 + _tmp193*_tmp499 + _tmp196*_tmp499 + _tmp196*_tmp500 - 83427634273/625000000000*_tmp211 - 83427634273/625000000000*_tmp215 - 83427634273/625000000000*_tmp218 + (83427634273/625000000000)*_tmp225 + _tmp23*_tmp467 + _tmp23*_tmp468 + _tmp23*_tmp469 + _tmp23*_tmp480 + _tmp23*_tmp481 - _tmp3*_tmp465 + _tmp3*_tmp472 + _tmp3*_tmp479 - 32563737/200000000*_tmp3*m_wrist_3_link - 346152156993/1000000000000*_tmp3 + (3561263/200000000)*_tmp37 + _tmp45*_tmp478 + (346152156993/500000000000)*_tmp45 - _tmp467 - _tmp468 - _tmp469 - _tmp471 - _tmp474*_tmp8 - _tmp474 - _tmp476*_tmp8 - _tmp476 - _tmp477*_tmp8 - _tmp477 - _tmp478*_tmp87 - _tmp481 + _tmp489*_tmp8 + _tmp489 + _tmp491*_tmp8 + _tmp491 + _tmp492*_tmp8 + _tmp492 - _tmp494*_tmp8 - _tmp494 - _tmp495*_tmp8 - _tmp495 - _tmp496*_tmp8 - _tmp496 + _tmp502 - 51851887/40000000*_tmp55 + (26673/80000)*_tmp63 + (2970117/40000000)*_tmp65 + (3583449/200000000)*_tmp68 + (3583449/200000000)*_tmp70 + (32563737/100000000)*_tmp74 + (108247244469/125000000000)*_tmp84 - 346152156993/500000000000*_tmp87 - 3583449/100000000*_tmp94 - 2970117/20000000*_tmp96 - 32181/400000*_tmp98 + (69892963/400000000)*m_wrist_3_link + 4991599270617/5000000000000
-    _Mr_3_3 = (26673/80000)*_tmp2*m_wrist_3_link + (51851887/40000000)*_tmp2 - 32181/400000*_tmp528 - 32181/400000*_tmp529 - _tmp531 + (68688737/200000000)*m_wrist_3_link + 2559096657903/1000000000000
-    _Mr_4_4 = -_tmp532
-    _Mr_5_5 = -_tmp466 + _tmp470 - _tmp472 + _tmp501 + 128083755531/500000000000
-    _Mr_6_6 = _tmp472 + 1182782365727/5000000000000
+    _tmp168 = _tmp30*_tmp39
+    _tmp169 = _tmp107*_tmp168
+    _tmp170 = (32181/8464000)*_tmp169
+    _tmp171 = _tmp23*m_wrist_3_link
+    _tmp172 = _tmp122*_tmp171
+    _tmp173 = (26673/1692800)*_tmp172
+    _tmp174 = _tmp23*_tmp30
+    _tmp175 = (4707/846400)*_tmp128
+    _tmp176 = _tmp174*_tmp175
+    _tmp177 = _tmp21*_tmp29
+    _tmp178 = _tmp175*_tmp177
+    _tmp179 = _tmp168*_tmp29*m_wrist_3_link
+    _tmp180 = (2970117/846400000)*_tmp179
+    _tmp181 = _tmp21*_tmp39
+    _tmp182 = _tmp171*_tmp181
+    _tmp183 = (2970117/846400000)*_tmp182
+    _tmp184 = _tmp157*_tmp95
+    _tmp185 = (108247244469/5290000000000)*_tmp38
+    _tmp186 = _tmp168*_tmp29
+    _tmp187 = _tmp185*_tmp186
+    _tmp188 = _tmp181*_tmp23
+    _tmp189 = _tmp185*_tmp188
+    _tmp190 = (108247244469/2645000000000)*_tmp38
+    _tmp191 = _tmp188*_tmp80
+    _tmp192 = _tmp190*_tmp191
+    _tmp193 = _tmp109*_tmp168
+    _tmp194 = _tmp190*_tmp193
+    _tmp195 = _tmp155*_tmp85
+    _tmp196 = (108247244469/2645000000000)*_tmp195
+    _tmp197 = _tmp144*_tmp155
+    _tmp198 = _tmp144*_tmp38
+    _tmp199 = _tmp186*_tmp198
+    _tmp200 = _tmp188*_tmp198
+    _tmp201 = _tmp51*_tmp52
+    _tmp202 = _tmp201*_tmp45
+    _tmp203 = (83427634273/52900000000000)*_tmp202
+    _tmp204 = _tmp29*_tmp30
+    _tmp205 = _tmp203*_tmp204
+    _tmp206 = _tmp21*_tmp23
+    _tmp207 = _tmp203*_tmp206
+    _tmp208 = _tmp38*_tmp39
+    _tmp209 = _tmp203*_tmp208
+    _tmp210 = _tmp155*m_wrist_3_link
+    _tmp211 = (32563737/2116000000)*_tmp210
+    _tmp212 = _tmp101*_tmp29
+    _tmp213 = _tmp168*_tmp212
+    _tmp214 = (3583449/4232000000)*_tmp213
+    _tmp215 = _tmp101*_tmp188
+    _tmp216 = (3583449/4232000000)*_tmp215
+    _tmp217 = _tmp188*_tmp97
+    _tmp218 = (2970117/423200000)*_tmp217
+    _tmp219 = _tmp131*_tmp168
+    _tmp220 = (2970117/423200000)*_tmp219
+    _tmp221 = _tmp154*_tmp39
+    _tmp222 = _tmp21*_tmp221
+    _tmp223 = _tmp222*m_wrist_3_link
+    _tmp224 = (32181/8464000)*_tmp223
+    _tmp225 = (5679/4232000)*_tmp101
+    _tmp226 = _tmp140*_tmp225
+    _tmp227 = (5679/4232000)*_tmp128
+    _tmp228 = _tmp221*_tmp227
+    _tmp229 = _tmp122*_tmp39
+    _tmp230 = _tmp227*_tmp229
+    _tmp231 = _tmp126*_tmp225
+    _tmp232 = _tmp101*_tmp123
+    _tmp233 = (32181/8464000)*_tmp232
+    _tmp234 = _tmp158*_tmp95
+    _tmp235 = _tmp117*_tmp155
+    _tmp236 = _tmp117*_tmp38
+    _tmp237 = _tmp186*_tmp236
+    _tmp238 = _tmp188*_tmp236
+    _tmp239 = (83427634273/26450000000000)*_tmp95
+    _tmp240 = _tmp191*_tmp38
+    _tmp241 = _tmp239*_tmp240
+    _tmp242 = _tmp193*_tmp38
+    _tmp243 = _tmp239*_tmp242
+    _tmp244 = _tmp195*_tmp239
+    _tmp245 = _tmp101*_tmp155
+    _tmp246 = (2970117/423200000)*_tmp245
+    _tmp247 = _tmp133*_tmp188
+    _tmp248 = (3583449/2116000000)*_tmp247
+    _tmp249 = _tmp166*_tmp168
+    _tmp250 = (3583449/2116000000)*_tmp249
+    _tmp251 = _tmp155*_tmp99
+    _tmp252 = (3583449/2116000000)*_tmp251
+    _tmp253 = (83427634273/26450000000000)*_tmp83
+    _tmp254 = _tmp240*_tmp253
+    _tmp255 = (83427634273/26450000000000)*_tmp202
+    _tmp256 = _tmp255*_tmp80
+    _tmp257 = _tmp206*_tmp256
+    _tmp258 = _tmp208*_tmp256
+    _tmp259 = _tmp242*_tmp253
+    _tmp260 = _tmp109*_tmp30
+    _tmp261 = _tmp255*_tmp260
+    _tmp262 = _tmp208*_tmp87
+    _tmp263 = _tmp255*_tmp262
+    _tmp264 = _tmp195*_tmp253
+    _tmp265 = _tmp255*_tmp85
+    _tmp266 = _tmp204*_tmp265
+    _tmp267 = _tmp206*_tmp265
+    _tmp268 = _tmp235*_tmp83
+    _tmp269 = _tmp237*_tmp83
+    _tmp270 = _tmp238*_tmp83
+    _tmp271 = (83427634273/13225000000000)*_tmp202
+    _tmp272 = _tmp115*_tmp208
+    _tmp273 = _tmp271*_tmp272
+    _tmp274 = _tmp271*_tmp85
+    _tmp275 = _tmp206*_tmp80
+    _tmp276 = _tmp274*_tmp275
+    _tmp277 = _tmp260*_tmp274
+    _tmp278 = _tmp241*_tmp83
+    _tmp279 = _tmp243*_tmp83
+    _tmp280 = _tmp244*_tmp83
+    _tmp281 = _tmp122*_tmp38
+    _tmp282 = _tmp221*_tmp281
+    _tmp283 = _tmp271*_tmp282
+    _tmp284 = -_tmp100 - _tmp102 - _tmp104 + _tmp106 + _tmp108 + _tmp110 + _tmp112 + _tmp113 + _tmp114 + _tmp116 - _tmp118 - _tmp120 - _tmp121 - _tmp124 - _tmp127 + _tmp130 + _tmp132 + _tmp134 + _tmp135 + _tmp137 + _tmp139 + _tmp141 + _tmp143 + _tmp145 + _tmp147 + _tmp148 + _tmp149 + _tmp150 + _tmp151 + _tmp153 - _tmp156 - _tmp158 - _tmp159 - _tmp160 - _tmp161 - _tmp163 - _tmp165 - _tmp167 - _tmp170 - _tmp173 - _tmp176 + _tmp178 + _tmp180 + _tmp183 + _tmp184 + _tmp187 + _tmp189 - _tmp192 - _tmp194 - _tmp196 - _tmp197 - _tmp199 - _tmp200 - _tmp205 - _tmp207 - _tmp209 - _tmp211 - _tmp214 - _tmp216 - _tmp218 - _tmp220 - _tmp224 - _tmp226 - _tmp228 - _tmp230 + _tmp231 + _tmp233 + _tmp234 + _tmp235 + _tmp237 + _tmp238 - _tmp241 - _tmp243 - _tmp244 + _tmp246 + _tmp248 + _tmp250 + _tmp252 + _tmp254 + _tmp257 + _tmp258 + _tmp259 + _tmp261 + _tmp263 + _tmp264 + _tmp266 + _tmp267 + _tmp268 + _tmp269 + _tmp270 - _tmp273 - _tmp276 - _tmp277 - _tmp278 - _tmp279 - _tmp280 + _tmp283 - _tmp81 - _tmp82 + _tmp84 + _tmp86 + _tmp88 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp94 - _tmp96 - _tmp98
+    _tmp285 = _tmp20*_tmp21
+    _tmp286 = _tmp20*_tmp23
+    _tmp287 = _tmp286*_tmp30
+    _tmp288 = _tmp103*_tmp21
+    _tmp289 = _tmp285*_tmp29
+    _tmp290 = (1569/184000)*_tmp103
+    _tmp291 = (1893/920000)*_tmp101
+    _tmp292 = (1893/920000)*_tmp103
+    _tmp293 = (2183/920000)*_tmp128 - _tmp174*_tmp290 + _tmp177*_tmp290 + (1329671/46000000)*_tmp19 - _tmp221*_tmp292 - _tmp229*_tmp292 + (870613/9200000)*_tmp285 + _tmp287*_tmp291 - 3050111/92000000*_tmp287 + (17/1840)*_tmp288 - _tmp289*_tmp291 + (3050111/92000000)*_tmp289
+    _tmp294 = -_tmp284 - 57732963/8464000000*m_wrist_3_link - 11847539372853/1058000000000000
+    _tmp295 = (346152156993/4600000000000)*_tmp80
+    _tmp296 = (3989013/92000000)*_tmp20
+    _tmp297 = (69892963/1840000000)*m_wrist_3_link
+    _tmp298 = (83427634273/23000000000000)*_tmp83
+    _tmp299 = (108247244469/2300000000000)*_tmp85
+    _tmp300 = (1374927943917/4600000000000)*_tmp87
+    _tmp301 = (108247244469/1150000000000)*_tmp85
+    _tmp302 = _tmp301*_tmp80
+    _tmp303 = _tmp301*_tmp87
+    _tmp304 = _tmp298*_tmp80
+    _tmp305 = _tmp298*_tmp87
+    _tmp306 = _tmp298*_tmp85
+    _tmp307 = _tmp298*_tmp95
+    _tmp308 = (32563737/920000000)*_tmp97
+    _tmp309 = (3583449/1840000000)*_tmp99
+    _tmp310 = (2970117/184000000)*_tmp101
+    _tmp311 = (6549/1840000)*_tmp103
+    _tmp312 = (2611839/18400000)*_tmp105
+    _tmp313 = (3561263/920000000)*_tmp107
+    _tmp314 = (51851887/184000000)*_tmp109
+    _tmp315 = (83427634273/23000000000000)*_tmp95
+    _tmp316 = _tmp315*_tmp80
+    _tmp317 = _tmp315*_tmp87
+    _tmp318 = _tmp315*_tmp85
+    _tmp319 = (346152156993/2300000000000)*_tmp115
+    _tmp320 = (83427634273/11500000000000)*_tmp95
+    _tmp321 = _tmp115*_tmp320
+    _tmp322 = _tmp320*_tmp85
+    _tmp323 = _tmp322*_tmp80
+    _tmp324 = _tmp322*_tmp87
+    _tmp325 = (51851887/184000000)*_tmp123
+    _tmp326 = (9150333/184000000)*_tmp126
+    _tmp327 = (51/3680)*_tmp129
+    _tmp328 = (26673/368000)*_tmp131
+    _tmp329 = (2970117/184000000)*_tmp133
+    _tmp330 = _tmp310*_tmp87
+    _tmp331 = (3583449/920000000)*_tmp136
+    _tmp332 = (3583449/920000000)*_tmp138
+    _tmp333 = (9150333/184000000)*_tmp140
+    _tmp334 = (32563737/460000000)*_tmp142
+    _tmp335 = (83427634273/11500000000000)*_tmp83
+    _tmp336 = _tmp115*_tmp335
+    _tmp337 = _tmp335*_tmp85
+    _tmp338 = _tmp337*_tmp80
+    _tmp339 = _tmp337*_tmp87
+    _tmp340 = _tmp304*_tmp95
+    _tmp341 = _tmp305*_tmp95
+    _tmp342 = _tmp306*_tmp95
+    _tmp343 = (108247244469/575000000000)*_tmp152
+    _tmp344 = (346152156993/2300000000000)*_tmp155
+    _tmp345 = (83427634273/5750000000000)*_tmp152
+    _tmp346 = _tmp345*_tmp83
+    _tmp347 = _tmp336*_tmp95
+    _tmp348 = _tmp338*_tmp95
+    _tmp349 = _tmp339*_tmp95
+    _tmp350 = (3583449/460000000)*_tmp162
+    _tmp351 = (2970117/92000000)*_tmp164
+    _tmp352 = (32181/1840000)*_tmp166
+    _tmp353 = (32181/1840000)*_tmp169
+    _tmp354 = (26673/368000)*_tmp172
+    _tmp355 = (4707/368000)*_tmp128
+    _tmp356 = _tmp174*_tmp355
+    _tmp357 = _tmp177*_tmp355
+    _tmp358 = (2970117/184000000)*_tmp179
+    _tmp359 = (2970117/184000000)*_tmp182
+    _tmp360 = _tmp345*_tmp95
+    _tmp361 = (108247244469/1150000000000)*_tmp38
+    _tmp362 = _tmp186*_tmp361
+    _tmp363 = _tmp188*_tmp361
+    _tmp364 = (108247244469/575000000000)*_tmp38
+    _tmp365 = _tmp191*_tmp364
+    _tmp366 = _tmp193*_tmp364
+    _tmp367 = (108247244469/575000000000)*_tmp195
+    _tmp368 = _tmp155*_tmp335
+    _tmp369 = _tmp335*_tmp38
+    _tmp370 = _tmp186*_tmp369
+    _tmp371 = _tmp188*_tmp369
+    _tmp372 = (83427634273/11500000000000)*_tmp202
+    _tmp373 = _tmp204*_tmp372
+    _tmp374 = _tmp206*_tmp372
+    _tmp375 = _tmp208*_tmp372
+    _tmp376 = (32563737/460000000)*_tmp210
+    _tmp377 = (3583449/920000000)*_tmp213
+    _tmp378 = (3583449/920000000)*_tmp215
+    _tmp379 = (2970117/92000000)*_tmp217
+    _tmp380 = (2970117/92000000)*_tmp219
+    _tmp381 = (32181/1840000)*_tmp223
+    _tmp382 = (5679/1840000)*_tmp101
+    _tmp383 = _tmp140*_tmp382
+    _tmp384 = (5679/1840000)*_tmp128
+    _tmp385 = _tmp221*_tmp384
+    _tmp386 = _tmp229*_tmp384
+    _tmp387 = _tmp126*_tmp382
+    _tmp388 = (32181/1840000)*_tmp232
+    _tmp389 = _tmp360*_tmp83
+    _tmp390 = _tmp155*_tmp320
+    _tmp391 = _tmp320*_tmp38
+    _tmp392 = _tmp186*_tmp391
+    _tmp393 = _tmp188*_tmp391
+    _tmp394 = (83427634273/5750000000000)*_tmp95
+    _tmp395 = _tmp240*_tmp394
+    _tmp396 = _tmp242*_tmp394
+    _tmp397 = _tmp195*_tmp394
+    _tmp398 = (2970117/92000000)*_tmp245
+    _tmp399 = (3583449/460000000)*_tmp247
+    _tmp400 = (3583449/460000000)*_tmp249
+    _tmp401 = (3583449/460000000)*_tmp251
+    _tmp402 = (83427634273/5750000000000)*_tmp83
+    _tmp403 = _tmp240*_tmp402
+    _tmp404 = (83427634273/5750000000000)*_tmp202
+    _tmp405 = _tmp404*_tmp80
+    _tmp406 = _tmp206*_tmp405
+    _tmp407 = _tmp208*_tmp405
+    _tmp408 = _tmp242*_tmp402
+    _tmp409 = _tmp260*_tmp404
+    _tmp410 = _tmp262*_tmp404
+    _tmp411 = _tmp195*_tmp402
+    _tmp412 = _tmp404*_tmp85
+    _tmp413 = _tmp204*_tmp412
+    _tmp414 = _tmp206*_tmp412
+    _tmp415 = _tmp368*_tmp95
+    _tmp416 = _tmp370*_tmp95
+    _tmp417 = _tmp371*_tmp95
+    _tmp418 = (83427634273/2875000000000)*_tmp202
+    _tmp419 = _tmp272*_tmp418
+    _tmp420 = _tmp418*_tmp85
+    _tmp421 = _tmp275*_tmp420
+    _tmp422 = _tmp260*_tmp420
+    _tmp423 = _tmp403*_tmp95
+    _tmp424 = _tmp408*_tmp95
+    _tmp425 = _tmp411*_tmp95
+    _tmp426 = _tmp282*_tmp418
+    _tmp427 = (1893/400000)*_tmp101
+    _tmp428 = (1569/80000)*_tmp103*_tmp177 + (2183/400000)*_tmp128 + (1329671/20000000)*_tmp19 - 1893/400000*_tmp20*_tmp21*_tmp29*_tmp38*m_wrist_3_link - 1893/400000*_tmp20*_tmp21*_tmp30*_tmp39*m_wrist_3_link - 1893/400000*_tmp20*_tmp23*_tmp29*_tmp39*m_wrist_3_link - 1569/80000*_tmp20*_tmp23*_tmp30*m_wrist_3_link - 3050111/40000000*_tmp20*_tmp23*_tmp30 + (870613/4000000)*_tmp285 + _tmp287*_tmp427 + (17/800)*_tmp288 + (3050111/40000000)*_tmp289
+    _tmp429 = _tmp295 + _tmp296 - _tmp297 - _tmp298 - _tmp299 - _tmp300 + _tmp302 + _tmp303 + _tmp304 + _tmp305 + _tmp306 + _tmp307 + _tmp308 + _tmp309 + _tmp310 + _tmp311 - _tmp312 - _tmp313 - _tmp314 - _tmp316 - _tmp317 - _tmp318 - _tmp319 + _tmp321 + _tmp323 + _tmp324 + _tmp325 + _tmp326 - _tmp327 - _tmp328 - _tmp329 - _tmp330 - _tmp331 - _tmp332 - _tmp333 - _tmp334 - _tmp336 - _tmp338 - _tmp339 - _tmp340 - _tmp341 - _tmp342 - _tmp343 + _tmp344 + _tmp346 + _tmp347 + _tmp348 + _tmp349 + _tmp350 + _tmp351 + _tmp352 + _tmp353 + _tmp354 + _tmp356 - _tmp357 - _tmp358 - _tmp359 - _tmp360 - _tmp362 - _tmp363 + _tmp365 + _tmp366 + _tmp367 + _tmp368 + _tmp370 + _tmp371 + _tmp373 + _tmp374 + _tmp375 + _tmp376 + _tmp377 + _tmp378 + _tmp379 + _tmp380 + _tmp381 + _tmp383 + _tmp385 + _tmp386 - _tmp387 - _tmp388 - _tmp389 - _tmp390 - _tmp392 - _tmp393 + _tmp395 + _tmp396 + _tmp397 - _tmp398 - _tmp399 - _tmp400 - _tmp401 - _tmp403 - _tmp406 - _tmp407 - _tmp408 - _tmp409 - _tmp410 - _tmp411 - _tmp413 - _tmp414 - _tmp415 - _tmp416 - _tmp417 + _tmp419 + _tmp421 + _tmp422 + _tmp423 + _tmp424 + _tmp425 - _tmp426 - _tmp428 - 4991599270617/23000000000000
+    _tmp430 = (69527437/800000000)*_tmp23
+    _tmp431 = (2611839/18400000)*_tmp286
+    _tmp432 = (37111/3680000)*_tmp171
+    _tmp433 = (51/3680)*_tmp103*_tmp23
+    _tmp434 = _tmp177*_tmp39
+    _tmp435 = (1893/400000)*_tmp128
+    _tmp436 = _tmp434*_tmp435
+    _tmp437 = -1893/400000*_tmp19*_tmp21*_tmp30*_tmp38*m_wrist_3_link - 1893/400000*_tmp19*_tmp23*_tmp29*_tmp38*m_wrist_3_link - 1893/400000*_tmp19*_tmp23*_tmp30*_tmp39*m_wrist_3_link + _tmp436
+    _tmp438 = (4132419/1840000000)*_tmp101
+    _tmp439 = _tmp154*_tmp438
+    _tmp440 = _tmp122*_tmp438
+    _tmp441 = _tmp168*_tmp171
+    _tmp442 = (4132419/1840000000)*_tmp441
+    _tmp443 = _tmp434*m_wrist_3_link
+    _tmp444 = (4132419/1840000000)*_tmp443
+    _tmp445 = _tmp174*_tmp38
+    _tmp446 = (83427634273/23000000000000)*_tmp46
+    _tmp447 = _tmp446*_tmp45
+    _tmp448 = _tmp445*_tmp447
+    _tmp449 = (5679/1840000)*_tmp103
+    _tmp450 = _tmp434*_tmp449
+    _tmp451 = _tmp154*_tmp20
+    _tmp452 = _tmp382*_tmp451
+    _tmp453 = _tmp285*_tmp30
+    _tmp454 = _tmp382*_tmp453
+    _tmp455 = _tmp174*_tmp39
+    _tmp456 = _tmp449*_tmp455
+    _tmp457 = _tmp177*_tmp38
+    _tmp458 = _tmp45*_tmp457
+    _tmp459 = _tmp446*_tmp458
+    _tmp460 = _tmp221*_tmp447
+    _tmp461 = _tmp229*_tmp447
+    _tmp462 = _tmp315*_tmp46
+    _tmp463 = _tmp458*_tmp462
+    _tmp464 = _tmp45*_tmp462
+    _tmp465 = _tmp221*_tmp464
+    _tmp466 = _tmp229*_tmp464
+    _tmp467 = _tmp201*_tmp446
+    _tmp468 = _tmp434*_tmp467
+    _tmp469 = _tmp445*_tmp464
+    _tmp470 = _tmp154*_tmp38
+    _tmp471 = _tmp467*_tmp470
+    _tmp472 = _tmp281*_tmp467
+    _tmp473 = _tmp455*_tmp467
+    _tmp474 = -_tmp439 - _tmp440 - _tmp442 + _tmp444 - _tmp448 - _tmp450 + _tmp452 + _tmp454 + _tmp456 + _tmp459 + _tmp460 + _tmp461 - _tmp463 - _tmp465 - _tmp466 - _tmp468 + _tmp469 + _tmp471 + _tmp472 + _tmp473
+    _tmp475 = _tmp437 + _tmp474
+    _tmp476 = _tmp154*_tmp19
+    _tmp477 = (3050111/40000000)*_tmp476
+    _tmp478 = _tmp105*_tmp30
+    _tmp479 = (3050111/40000000)*_tmp478
+    _tmp480 = (1569/80000)*_tmp128
+    _tmp481 = _tmp154*_tmp480
+    _tmp482 = _tmp122*_tmp480
+    _tmp483 = _tmp477 + _tmp479 + _tmp481 + _tmp482
+    _tmp484 = (2763914083/184000000000)*_tmp154
+    _tmp485 = (2763914083/184000000000)*_tmp122
+    _tmp486 = (9150333/184000000)*_tmp451
+    _tmp487 = (9150333/184000000)*_tmp453
+    _tmp488 = (3425127/368000000)*m_wrist_3_link
+    _tmp489 = _tmp154*_tmp488
+    _tmp490 = _tmp122*_tmp488
+    _tmp491 = (4707/368000)*_tmp103
+    _tmp492 = _tmp154*_tmp491
+    _tmp493 = _tmp122*_tmp491
+    _tmp494 = _tmp484 + _tmp485 - _tmp486 - _tmp487 + _tmp489 + _tmp490 - _tmp492 - _tmp493
+    _tmp495 = _tmp475 + _tmp483 + _tmp494
+    _tmp496 = (870613/4000000)*_tmp125 + (17/800)*_tmp128*_tmp23
+    _tmp497 = -_tmp430 + _tmp431 - _tmp432 + _tmp433 - _tmp495 - _tmp496
+    _tmp498 = -_tmp495
+    _tmp499 = -_tmp475
+    _tmp500 = (51425320249/1000000000000)*_tmp38
+    _tmp501 = _tmp315*_tmp38
+    _tmp502 = (83427634273/23000000000000)*_tmp202
+    _tmp503 = _tmp122*_tmp500 + _tmp122*_tmp501 + _tmp154*_tmp500 + _tmp154*_tmp501 + (51425320249/1000000000000)*_tmp174*_tmp39 - 83427634273/23000000000000*_tmp21*_tmp29*_tmp39*_tmp95 - 51425320249/1000000000000*_tmp21*_tmp29*_tmp39 + _tmp221*_tmp502 + _tmp229*_tmp502 - 83427634273/23000000000000*_tmp23*_tmp30*_tmp38*_tmp45*_tmp51*_tmp52 + _tmp315*_tmp455 + _tmp457*_tmp502
+    _tmp504 = -_tmp503
+    _tmp505 = _tmp221 + _tmp229 - _tmp445 + _tmp457
+    _tmp506 = (3725320249/1000000000000)*_tmp46
+    _tmp507 = _tmp505*_tmp506
+    _tmp508 = -_tmp295 - _tmp296 + _tmp297 + _tmp298 + _tmp299 + _tmp300 - _tmp302 - _tmp303 - _tmp304 - _tmp305 - _tmp306 - _tmp307 - _tmp308 - _tmp309 - _tmp310 - _tmp311 + _tmp312 + _tmp313 + _tmp314 + _tmp316 + _tmp317 + _tmp318 + _tmp319 - _tmp321 - _tmp323 - _tmp324 - _tmp325 - _tmp326 + _tmp327 + _tmp328 + _tmp329 + _tmp330 + _tmp331 + _tmp332 + _tmp333 + _tmp334 + _tmp336 + _tmp338 + _tmp339 + _tmp340 + _tmp341 + _tmp342 + _tmp343 - _tmp344 - _tmp346 - _tmp347 - _tmp348 - _tmp349 - _tmp350 - _tmp351 - _tmp352 - _tmp353 - _tmp354 - _tmp356 + _tmp357 + _tmp358 + _tmp359 + _tmp360 + _tmp362 + _tmp363 - _tmp365 - _tmp366 - _tmp367 - _tmp368 - _tmp370 - _tmp371 - _tmp373 - _tmp374 - _tmp375 - _tmp376 - _tmp377 - _tmp378 - _tmp379 - _tmp380 - _tmp381 - _tmp383 - _tmp385 - _tmp386 + _tmp387 + _tmp388 + _tmp389 + _tmp390 + _tmp392 + _tmp393 - _tmp395 - _tmp396 - _tmp397 + _tmp398 + _tmp399 + _tmp400 + _tmp401 + _tmp403 + _tmp406 + _tmp407 + _tmp408 + _tmp409 + _tmp410 + _tmp411 + _tmp413 + _tmp414 + _tmp415 + _tmp416 + _tmp417 - _tmp419 - _tmp421 - _tmp422 - _tmp423 - _tmp424 - _tmp425 + _tmp426 - _tmp428 + 4991599270617/23000000000000
+    _tmp509 = _tmp430 - _tmp431 + _tmp432 - _tmp433 - _tmp437 - _tmp439 - _tmp440 - _tmp442 + _tmp444 - _tmp448 - _tmp450 + _tmp452 + _tmp454 + _tmp456 + _tmp459 + _tmp460 + _tmp461 - _tmp463 - _tmp465 - _tmp466 - _tmp468 + _tmp469 + _tmp471 + _tmp472 + _tmp473 - _tmp483 + _tmp484 + _tmp485 - _tmp486 - _tmp487 + _tmp489 + _tmp490 - _tmp492 - _tmp493 - _tmp496
+    _tmp510 = _tmp427*_tmp476 + _tmp427*_tmp478 + _tmp435*_tmp455 - _tmp436 + _tmp474
+    _tmp511 = -_tmp477 - _tmp479 - _tmp481 - _tmp482 + _tmp494 + _tmp510
+    _tmp512 = -_tmp505
+    _tmp513 = _tmp506*_tmp512
+    _tmp514 = (108247244469/250000000000)*_tmp85
+    _tmp515 = (83427634273/5000000000000)*_tmp83
+    _tmp516 = _tmp515*_tmp80
+    _tmp517 = _tmp515*_tmp87
+    _tmp518 = _tmp515*_tmp85
+    _tmp519 = (3583449/400000000)*m_wrist_3_link
+    _tmp520 = (2970117/40000000)*_tmp101
+    _tmp521 = (83427634273/5000000000000)*_tmp95
+    _tmp522 = (83427634273/2500000000000)*_tmp95
+    _tmp523 = _tmp115*_tmp522
+    _tmp524 = _tmp522*_tmp85
+    _tmp525 = _tmp524*_tmp80
+    _tmp526 = _tmp524*_tmp87
+    _tmp527 = (83427634273/2500000000000)*_tmp83
+    _tmp528 = _tmp527*_tmp85
+    _tmp529 = (83427634273/1250000000000)*_tmp152
+    _tmp530 = _tmp529*_tmp83
+    _tmp531 = (108247244469/250000000000)*_tmp38
+    _tmp532 = (108247244469/125000000000)*_tmp38
+    _tmp533 = _tmp38*_tmp527
+    _tmp534 = (83427634273/2500000000000)*_tmp202
+    _tmp535 = (32181/400000)*m_wrist_3_link
+    _tmp536 = _tmp155*_tmp522
+    _tmp537 = _tmp38*_tmp522
+    _tmp538 = _tmp186*_tmp537
+    _tmp539 = _tmp188*_tmp537
+    _tmp540 = (83427634273/1250000000000)*_tmp95
+    _tmp541 = _tmp240*_tmp540
+    _tmp542 = _tmp242*_tmp540
+    _tmp543 = _tmp195*_tmp540
+    _tmp544 = (83427634273/1250000000000)*_tmp83
+    _tmp545 = (83427634273/1250000000000)*_tmp202
+    _tmp546 = _tmp545*_tmp80
+    _tmp547 = _tmp545*_tmp85
+    _tmp548 = (83427634273/625000000000)*_tmp202
+    _tmp549 = _tmp548*_tmp85
+    _tmp550 = _tmp515*_tmp95
+    _tmp551 = _tmp515 - _tmp550
+    _tmp552 = (3425127/80000000)*m_wrist_3_link
+    _tmp553 = (4132419/400000000)*_tmp441
+    _tmp554 = (4132419/400000000)*_tmp101
+    _tmp555 = _tmp122*_tmp554
+    _tmp556 = _tmp154*_tmp554
+    _tmp557 = (83427634273/5000000000000)*_tmp46
+    _tmp558 = _tmp45*_tmp557
+    _tmp559 = _tmp445*_tmp558
+    _tmp560 = _tmp201*_tmp557
+    _tmp561 = _tmp434*_tmp560
+    _tmp562 = _tmp46*_tmp521
+    _tmp563 = _tmp45*_tmp562
+    _tmp564 = _tmp229*_tmp563
+    _tmp565 = _tmp221*_tmp563
+    _tmp566 = _tmp458*_tmp562
+    _tmp567 = _tmp122*_tmp552 + (2763914083/40000000000)*_tmp122 + _tmp154*_tmp552 + (2763914083/40000000000)*_tmp154 + _tmp221*_tmp558 + _tmp229*_tmp558 + _tmp281*_tmp560 + (4132419/400000000)*_tmp443 + _tmp445*_tmp563 + _tmp455*_tmp560 + _tmp458*_tmp557 + _tmp470*_tmp560 - _tmp553 - _tmp555 - _tmp556 - _tmp559 - _tmp561 - _tmp564 - _tmp565 - _tmp566
+    _tmp568 = (37111/800000)*_tmp171 + (1599131051/4000000000)*_tmp23 + _tmp567
+    _tmp569 = (83427634273/5000000000000)*_tmp21*_tmp29*_tmp38*_tmp45*_tmp46 + (4132419/400000000)*_tmp21*_tmp29*_tmp39*m_wrist_3_link + (83427634273/5000000000000)*_tmp21*_tmp30*_tmp38*_tmp46*_tmp51*_tmp52 + (83427634273/5000000000000)*_tmp21*_tmp30*_tmp39*_tmp45*_tmp46 + (83427634273/5000000000000)*_tmp23*_tmp29*_tmp38*_tmp46*_tmp51*_tmp52 + (83427634273/5000000000000)*_tmp23*_tmp29*_tmp39*_tmp45*_tmp46 + (83427634273/5000000000000)*_tmp23*_tmp30*_tmp38*_tmp45*_tmp46*_tmp95 + (83427634273/5000000000000)*_tmp23*_tmp30*_tmp39*_tmp46*_tmp51*_tmp52 - _tmp553 - _tmp555 - _tmp556 - _tmp559 - _tmp561 - _tmp564 - _tmp565 - _tmp566
+    _tmp570 = (1182782365727/5000000000000)*_tmp39
+    _tmp571 = (1182782365727/5000000000000)*_tmp38
+    _tmp572 = _tmp38*_tmp521
+    _tmp573 = (83427634273/5000000000000)*_tmp202
+    _tmp574 = _tmp122*_tmp571 + _tmp122*_tmp572 + _tmp154*_tmp571 + _tmp154*_tmp572 + _tmp174*_tmp570 - _tmp177*_tmp570 + _tmp221*_tmp573 + _tmp229*_tmp573 - _tmp434*_tmp521 - _tmp445*_tmp573 + _tmp455*_tmp521 + _tmp457*_tmp573
+    _tmp575 = (85682365727/5000000000000)*_tmp46*_tmp512
+    _tmp576 = _tmp521 + _tmp551
+    _tmp577 = _tmp520 + _tmp576
+    _tmp578 = _tmp577 - 32563737/200000000*m_wrist_3_link - 822909156993/1000000000000
+    _tmp579 = (32181/800000)*_tmp168*m_wrist_3_link + (32181/800000)*_tmp212
+    _tmp580 = (26673/160000)*_tmp29*m_wrist_3_link + (51851887/80000000)*_tmp29 - _tmp578 - _tmp579
+    _tmp581 = (2970117/80000000)*_tmp101 + _tmp576 - 3583449/400000000*m_wrist_3_link - 128083755531/500000000000
+    _tmp582 = -_tmp579 - _tmp581
+    _tmp583 = (85682365727/5000000000000)*_tmp45
+    _tmp584 = -_tmp581
+    _ne0 = -_tmp0*_tmp3
+    _ne1 = _tmp0*_tmp6
+    _ne2 = _tmp0
+    _tmp7 = _ne2**2
+    _tmp8 = (23/100)*_tmp7
+    _tmp10 = _ne2*_tmp9
+    _tmp12 = _ne2*_tmp11
+    _tmp15 = _ne2*_tmp14
+    _tmp17 = _ne2*_tmp16
+    _ne3 = _ne0*_tmp4 + _ne1*_tmp1
+    _ne4 = -_ne0*_tmp1 + _ne1*_tmp4
+    _ne5 = 24*_ne3 + (2/5)*_tmp7
+    _ne6 = 24*_ne4
+    _ne9 = -1/60*_ne6
+    _ne10 = _ne4 - _tmp8
+    _ne11 = -_tmp10
+    _ne12 = _tmp12
+    _ne13 = -_tmp12*left_wheel_dot
+    _ne14 = -_tmp10*left_wheel_dot
+    _ne15 = _ne3*_tmp11 - _tmp9*g
+    _tmp64 = _ne15*_tmp11
+    _ne16 = _ne3*_tmp9 + _tmp11*g
+    _tmp65 = _ne16*_tmp9
+    _ne17 = -_ne12*_tmp13 + (263333333333/100000000000000)*_ne13
+    _ne18 = _ne11*_tmp13 + (263333333333/100000000000000)*_ne14
+    _ne19 = _ne4 + _tmp8
+    _ne20 = -_tmp15
+    _ne21 = _tmp17
+    _ne22 = -_tmp17*right_wheel_dot
+    _ne23 = -_tmp15*right_wheel_dot
+    _ne24 = _ne3*_tmp16 - _tmp14*g
+    _tmp68 = _ne24*_tmp16
+    _ne25 = _ne3*_tmp14 + _tmp16*g
+    _tmp69 = _ne25*_tmp14
+    _ne26 = -_ne21*_tmp18 + (263333333333/100000000000000)*_ne22
+    _ne27 = _ne20*_tmp18 + (263333333333/100000000000000)*_ne23
+    _ne28 = _ne3 - 3/20*_tmp7
+    _ne29 = _ne2 + shoulder_pan_dot
+    _tmp22 = _ne29*_tmp21
+    _tmp24 = _ne29*_tmp23
+    _ne30 = _ne28*_tmp19 + _ne4*_tmp20
+    _ne31 = -_ne28*_tmp20 + _ne4*_tmp19
+    _ne32 = (37/10)*_ne30
+    _ne33 = (37/10)*_ne31
+    _ne35 = -2717/20000*_ne29**2 + _ne31
+    _ne36 = -_tmp22
+    _tmp26 = _ne36**2
+    _ne37 = -_tmp24
+    _tmp25 = (58751/25000)*_ne37
+    _tmp27 = (21178327591/100000000000)*_ne37
+    _tmp28 = (1197/10000)*_ne37 + (17/40)*shoulder_lift_dot
+    _tmp31 = _ne36*_tmp29 - _ne37*_tmp30
+    _tmp32 = _ne36*_tmp30 + _ne37*_tmp29
+    _ne38 = _tmp24*shoulder_lift_dot
+    _ne39 = -_tmp22*shoulder_lift_dot
+    _ne40 = -_ne30*_tmp23 - _tmp21*g
+    _ne41 = _ne30*_tmp21 - _tmp23*g
+    _ne42 = _ne36*_tmp25 + (8393/1000)*_ne40
+    _ne43 = (8393/1000)*_ne35 - 58751/25000*_ne38 + _tmp25*shoulder_lift_dot
+    _ne44 = (8393/1000)*_ne41 - 58751/25000*_tmp26 - 58751/25000*shoulder_lift_dot**2
+    _ne45 = (22689067591/100000000000)*_ne38 - 7/25*_ne43 - _tmp27*shoulder_lift_dot
+    _ne46 = _ne36*_tmp27 + (7/25)*_ne42
+    _ne47 = (75537/5000000)*_ne39
+    _ne48 = (17/40)*_ne36*_ne37 - 1197/10000*_ne36*shoulder_lift_dot + (1197/10000)*_ne39 + _ne40
+    _ne49 = _ne35 + _ne37*_tmp28 - 17/40*_ne38 + (1197/10000)*_tmp26
+    _ne50 = -1197/10000*_ne38 + _ne41 - 17/40*_tmp26 - _tmp28*shoulder_lift_dot
+    _ne51 = _tmp31
+    _tmp34 = _ne51**2
+    _ne52 = elbow_dot + shoulder_lift_dot
+    _tmp35 = _ne52**2
+    _ne53 = _tmp32
+    _tmp33 = (91/160)*_ne53
+    _tmp36 = (11337078389/250000000000)*_ne53
+    _tmp37 = (1569/4000)*_ne53
+    _tmp40 = -_ne51*_tmp38 - _ne53*_tmp39
+    _tmp41 = _ne51*_tmp39 - _ne53*_tmp38
+    _ne54 = _ne38*_tmp29 - _ne39*_tmp30 - _tmp32*elbow_dot
+    _ne55 = _ne38*_tmp30 + _ne39*_tmp29 + _tmp31*elbow_dot
+    _ne56 = _ne48*_tmp29 - _ne50*_tmp30
+    _ne57 = _ne48*_tmp30 + _ne50*_tmp29
+    _ne58 = _ne51*_tmp33 + (91/40)*_ne56
+    _ne59 = (91/40)*_ne49 + _ne52*_tmp33 - 91/160*_ne54
+    _ne60 = (91/40)*_ne57 - 91/160*_tmp34 - 91/160*_tmp35
+    _ne61 = -_ne52*_tmp36 + (12360828389/250000000000)*_ne54 - 1/4*_ne59
+    _ne62 = _ne51*_tmp36 + (1/4)*_ne58
+    _ne63 = (819/200000)*_ne55
+    _ne64 = _ne51*_tmp37 + _ne56
+    _ne65 = _ne49 + _ne52*_tmp37 - 1569/4000*_ne54
+    _ne66 = _ne57 - 1569/4000*_tmp34 - 1569/4000*_tmp35
+    _ne67 = _tmp40
+    _ne68 = _ne52 + wrist_1_dot
+    _tmp44 = (93/1000)*_ne68
+    _tmp47 = _ne67*_tmp45 + _ne68*_tmp46
+    _tmp48 = -_ne67*_tmp46 + _ne68*_tmp45
+    _ne69 = _tmp41
+    _tmp42 = (108247244469/1000000000000)*_ne69
+    _ne70 = -_ne54*_tmp38 - _ne55*_tmp39 - _tmp41*wrist_1_dot
+    _ne71 = _ne54*_tmp39 - _ne55*_tmp38 + _tmp40*wrist_1_dot
+    _tmp43 = (10971/50000)*_ne71
+    _ne72 = -_ne64*_tmp38 - _ne66*_tmp39
+    _ne73 = _ne64*_tmp39 - _ne66*_tmp38
+    _ne74 = (1219/1000)*_ne72
+    _ne75 = (1219/1000)*_ne65
+    _ne76 = (1219/1000)*_ne73
+    _ne77 = _ne68*_tmp42 + (111172755531/1000000000000)*_ne70
+    _ne78 = -_ne67*_tmp42
+    _ne79 = _tmp43
+    _ne80 = _ne67*_tmp44 - 93/1000*_ne71 + _ne72
+    _ne81 = _ne65 - 93/1000*_ne67**2 - 93/1000*_ne69**2
+    _ne82 = _ne69*_tmp44 + (93/1000)*_ne70 + _ne73
+    _ne83 = _tmp47
+    _ne84 = _tmp48
+    _ne85 = _ne69 + wrist_2_dot
+    _tmp49 = (108247244469/1000000000000)*_ne85
+    _tmp50 = (1893/20000)*_ne85
+    _tmp53 = _ne83*_tmp51 - _ne85*_tmp52
+    _tmp54 = _ne83*_tmp52 + _ne85*_tmp51
+    _ne86 = _ne70*_tmp45 + _tmp48*wrist_2_dot
+    _ne87 = -_ne70*_tmp46 - _tmp47*wrist_2_dot
+    _ne88 = _ne80*_tmp45 + _ne81*_tmp46
+    _ne89 = -_ne80*_tmp46 + _ne81*_tmp45
+    _ne90 = (1219/1000)*_ne88
+    _ne91 = (1219/1000)*_ne89
+    _ne92 = (1219/1000)*_ne82
+    _ne93 = _ne84*_tmp49 + (111172755531/1000000000000)*_ne86
+    _ne94 = -_ne83*_tmp49 + (111172755531/1000000000000)*_ne87
+    _ne95 = _tmp43
+    _ne96 = _ne83*_tmp50 + (1893/20000)*_ne87 + _ne88
+    _ne97 = _ne84*_tmp50 - 1893/20000*_ne86 + _ne89
+    _ne98 = _ne82 - 1893/20000*_ne83**2 - 1893/20000*_ne84**2
+    _ne99 = _tmp53
+    _ne100 = _ne84 + wrist_3_dot
+    _ne101 = _tmp54
+    _tmp55 = (83427634273/5000000000000)*_ne101
+    _ne102 = -_ne71*_tmp52 + _ne86*_tmp51 - _tmp54*wrist_3_dot
+    _ne103 = _ne71*_tmp51 + _ne86*_tmp52 + _tmp53*wrist_3_dot
+    _ne104 = _ne96*_tmp51 - _ne98*_tmp52
+    _ne105 = _ne96*_tmp52 + _ne98*_tmp51
+    _ne106 = _ne104*m_wrist_3_link
+    _tmp56 = _ne106*_tmp51
+    _ne107 = _ne97*m_wrist_3_link
+    _ne108 = _ne105*m_wrist_3_link
+    _tmp57 = _ne108*_tmp52
+    _ne109 = _ne100*_tmp55 + (85682365727/5000000000000)*_ne102
+    _ne110 = (85682365727/5000000000000)*_ne87 - _ne99*_tmp55
+    _ne111 = (16911/500000)*_ne103
+    _ne112 = _ne90 + _tmp56 + _tmp57
+    _tmp58 = _ne112*_tmp45
+    _ne113 = _ne107 + _ne91
+    _tmp59 = _ne113*_tmp46
+    _ne114 = -_ne106*_tmp52 + _ne108*_tmp51 + _ne92
+    _ne115 = -1893/20000*_ne107 + _ne109*_tmp51 + _ne111*_tmp52 + _ne93
+    _ne116 = _ne110 + _ne94 + (1893/20000)*_tmp56 + (1893/20000)*_tmp57
+    _ne117 = -_ne109*_tmp52 + _ne111*_tmp51 + _ne95
+    _ne118 = _ne74 + _tmp58 - _tmp59
+    _ne119 = _ne112*_tmp46 + _ne113*_tmp45 + _ne75
+    _ne120 = _ne114 + _ne76
+    _ne121 = (93/1000)*_ne114 + _ne115*_tmp45 - _ne116*_tmp46 + _ne77
+    _ne122 = _ne115*_tmp46 + _ne116*_tmp45 + _ne78
+    _ne123 = _ne117 + _ne79 - 93/1000*_tmp58 + (93/1000)*_tmp59
+    _ne124 = _ne118*_tmp39 + _ne120*_tmp38
+    _ne125 = -_ne118*_tmp38 + _ne120*_tmp39
+    _ne126 = _ne121*_tmp39 + _ne123*_tmp38
+    _ne127 = -_ne121*_tmp38 + _ne123*_tmp39
+    _ne128 = _ne125 + _ne58
+    _tmp60 = _ne128*_tmp29
+    _tmp63 = _ne128*_tmp30
+    _ne129 = _ne119 + _ne59
+    _ne130 = -_ne124 + _ne60
+    _tmp61 = _ne130*_tmp30
+    _tmp62 = _ne130*_tmp29
+    _ne131 = -1569/4000*_ne119 + _ne127 + _ne61
+    _ne132 = _ne122 + (1569/4000)*_ne125 + _ne62
+    _ne133 = -_ne126 + _ne63
+    _ne134 = _ne42 + _tmp60 + _tmp61
+    _ne135 = _ne129 + _ne43
+    _ne136 = _ne44 + _tmp62 - _tmp63
+    _ne137 = -17/40*_ne129 + _ne131*_tmp29 + _ne133*_tmp30 + _ne45 - 1197/10000*_tmp62 + (1197/10000)*_tmp63
+    _ne138 = _ne132 + _ne46 + (17/40)*_tmp60 + (17/40)*_tmp61
+    _ne139 = -_ne131*_tmp30 + _ne133*_tmp29 + _ne47 + (1197/10000)*_tmp60 + (1197/10000)*_tmp61
+    _ne141 = -_ne134*_tmp23 + _ne136*_tmp21
+    _ne142 = _ne137*_tmp21 + _ne139*_tmp23
+    _ne144 = _ne141 + _ne32
+    _tmp72 = _ne144*_tmp19
+    _tmp74 = _ne144*_tmp20
+    _ne145 = _ne135 + _ne33
+    _tmp73 = _ne145*_tmp20
+    _tmp75 = _ne145*_tmp19
+    _ne148 = -2717/20000*_ne141 - _ne142
+    _ne149 = _ne5 + _tmp64 + _tmp65
+    _ne150 = _ne10 + _ne6
+    _ne154 = -_ne17*_tmp9 + _ne18*_tmp11 + _ne9 - 23/100*_tmp64 - 23/100*_tmp65
+    _ne155 = _ne149 + _tmp68 + _tmp69
+    _ne156 = _ne150 + _ne19
+    _ne160 = _ne154 - _ne26*_tmp14 + _ne27*_tmp16 + (23/100)*_tmp68 + (23/100)*_tmp69
+    _ne161 = _ne155 + _tmp72 - _tmp73
+    _tmp76 = _ne161*_tmp4
+    _tmp78 = _ne161*_tmp1
+    _ne162 = _ne156 + _tmp74 + _tmp75
+    _tmp77 = _ne162*_tmp1
+    _tmp79 = _ne162*_tmp4
+    _ne166 = _ne148 + _ne160 + (3/20)*_tmp74 + (3/20)*_tmp75
+    _tmp585 = (5/23)*_ne166
+    _ne167 = _tmp76 - _tmp77
+    _ne168 = _tmp78 + _tmp79
+    _tmp586 = _ne167*_tmp5 + _ne168*_tmp2
+    _Mr_0_0 = _tmp284 + _tmp293 + (100052963/8464000000)*m_wrist_3_link + 243581279372853/1058000000000000
+    _Mr_1_1 = -_tmp100 - _tmp102 - _tmp104 + _tmp106 + _tmp108 + _tmp110 + _tmp112 + _tmp113 + _tmp114 + _tmp116 - _tmp118 - _tmp120 - _tmp121 - _tmp124 - _tmp127 + _tmp130 + _tmp132 + _tmp134 + _tmp135 + _tmp137 + _tmp139 + _tmp141 + _tmp143 + _tmp145 + _tmp147 + _tmp148 + _tmp149 + _tmp150 + _tmp151 + _tmp153 - _tmp156 - _tmp158 - _tmp159 - _tmp160 - _tmp161 - _tmp163 - _tmp165 - _tmp167 - _tmp170 - _tmp173 - _tmp176 + _tmp178 + _tmp180 + _tmp183 + _tmp184 + _tmp187 + _tmp189 - _tmp192 - _tmp194 - _tmp196 - _tmp197 - _tmp199 - _tmp200 - _tmp205 - _tmp207 - _tmp209 - _tmp211 - _tmp214 - _tmp216 - _tmp218 - _tmp220 - _tmp224 - _tmp226 - _tmp228 - _tmp230 + _tmp231 + _tmp233 + _tmp234 + _tmp235 + _tmp237 + _tmp238 - _tmp241 - _tmp243 - _tmp244 + _tmp246 + _tmp248 + _tmp250 + _tmp252 + _tmp254 + _tmp257 + _tmp258 + _tmp259 + _tmp261 + _tmp263 + _tmp264 + _tmp266 + _tmp267 + _tmp268 + _tmp269 + _tmp270 - _tmp273 - _tmp276 - _tmp277 - _tmp278 - _tmp279 - _tmp280 + _tmp283 - _tmp293 - _tmp81 - _tmp82 + _tmp84 + _tmp86 + _tmp88 - _tmp90 - _tmp91 - _tmp92 - _tmp93 - _tmp94 - _tmp96 - _tmp98 + (100052963/8464000000)*m_wrist_3_link + 243581279372853/1058000000000000
+    _Mr_2_2 = (3561263/200000000)*_tmp107 + _tmp115*_tmp527 + (346152156993/500000000000)*_tmp115 - 51851887/40000000*_tmp123 + (26673/80000)*_tmp131 + (2970117/40000000)*_tmp133 + (3583449/200000000)*_tmp136 + (3583449/200000000)*_tmp138 + (32563737/100000000)*_tmp142 + (108247244469/125000000000)*_tmp152 - _tmp155*_tmp527 - 346152156993/500000000000*_tmp155 - 3583449/100000000*_tmp162 - 2970117/20000000*_tmp164 - 32181/400000*_tmp166 - 32181/400000*_tmp169 - 26673/80000*_tmp172 + (2970117/40000000)*_tmp179 + (2970117/40000000)*_tmp182 + _tmp186*_tmp531 - _tmp186*_tmp533 + _tmp188*_tmp531 - _tmp188*_tmp533 - _tmp191*_tmp532 - _tmp193*_tmp532 + _tmp195*_tmp544 - 108247244469/125000000000*_tmp195 - _tmp204*_tmp534 + _tmp204*_tmp547 - _tmp206*_tmp534 + _tmp206*_tmp546 + _tmp206*_tmp547 - _tmp208*_tmp534 + _tmp208*_tmp546 - 32563737/100000000*_tmp210 - 3583449/200000000*_tmp213 - 3583449/200000000*_tmp215 - 2970117/20000000*_tmp217 - 2970117/20000000*_tmp219 - _tmp222*_tmp535 + (32181/400000)*_tmp232 + _tmp240*_tmp544 + _tmp242*_tmp544 + (2970117/20000000)*_tmp245 + (3583449/100000000)*_tmp247 + (3583449/100000000)*_tmp249 + (3583449/100000000)*_tmp251 + _tmp260*_tmp545 - _tmp260*_tmp549 + _tmp262*_tmp545 - _tmp272*_tmp548 - _tmp275*_tmp549 + _tmp282*_tmp548 + (51851887/40000000)*_tmp29*_tmp87 - _tmp514*_tmp80 - _tmp514*_tmp87 + _tmp516*_tmp95 - _tmp516 + _tmp517*_tmp95 - _tmp517 + _tmp518*_tmp95 - _tmp518 - _tmp519*_tmp85 + _tmp520*_tmp87 - _tmp520 + _tmp521*_tmp80 + _tmp521*_tmp85 + _tmp521*_tmp87 - _tmp523*_tmp83 - _tmp523 - _tmp525*_tmp83 - _tmp525 - _tmp526*_tmp83 - _tmp526 + _tmp528*_tmp80 + _tmp528*_tmp87 + _tmp529*_tmp95 + _tmp530*_tmp95 - _tmp530 + _tmp536*_tmp83 + _tmp536 + _tmp538*_tmp83 + _tmp538 + _tmp539*_tmp83 + _tmp539 - _tmp541*_tmp83 - _tmp541 - _tmp542*_tmp83 - _tmp542 - _tmp543*_tmp83 - _tmp543 + _tmp551 - 32563737/200000000*_tmp80*m_wrist_3_link - 346152156993/1000000000000*_tmp80 + (108247244469/500000000000)*_tmp85 + (1374927943917/1000000000000)*_tmp87 + (69892963/400000000)*m_wrist_3_link + 4991599270617/5000000000000
+    _Mr_3_3 = -_tmp168*_tmp535 - 32181/400000*_tmp212 + (26673/80000)*_tmp29*m_wrist_3_link + (51851887/40000000)*_tmp29 - _tmp577 + (68688737/200000000)*m_wrist_3_link + 2559096657903/1000000000000
+    _Mr_4_4 = -_tmp578
+    _Mr_5_5 = -_tmp515 + _tmp519 - _tmp521 + _tmp550 + 128083755531/500000000000
+    _Mr_6_6 = _tmp521 + 1182782365727/5000000000000
     _Mr_7_7 = 85682365727/5000000000000
-    _Vr_0_0 = _tmp410*_tmp456*_tmp540 + _tmp545 + _tmp546*_tmp547 + _tmp548*_tmp558 + _tmp548*_tmp582 + _tmp548*_tmp641 + _tmp558*_tmp559 + _tmp558*_tmp560 + _tmp559*_tmp582 + _tmp559*_tmp641 + _tmp560*_tmp582 + _tmp573*_tmp575 - _tmp602*_tmp604 + _tmp602*_tmp605 + _tmp602*_tmp607 + _tmp640*_tmp643 + _tmp658*_tmp659 + _tmp658*_tmp661 + _tmp671*(108847500000*_tmp10*_tmp13*_tmp34*_tmp53*m_wrist_3_link + 108847500000*_tmp10*_tmp2*_tmp34*_tmp52*m_wrist_3_link + 108847500000*_tmp13*_tmp2*_tmp29*_tmp34*m_wrist_3_link + 451087500000*_tmp34*_tmp52*_tmp53*m_wrist_3_link + 1753813825000*_tmp34*_tmp52*_tmp53 - _tmp637 - _tmp654 - _tmp656 - _tmp662 - _tmp663 - _tmp664 - _tmp665 - _tmp669) + _tmp672*_tmp699 + _tmp672*_tmp719 + _tmp700*_tmp702 + _tmp700*_tmp717 + _tmp702*_tmp703 + _tmp703*_tmp717 + _tmp843*_tmp845 + _tmp846*_tmp848 + _tmp846*_tmp849 - _tmp864*_tmp866 + _tmp864*_tmp867 + _tmp864*_tmp868 - _tmp875*_tmp876 + _tmp875*_tmp877 + _tmp875*_tmp878
-    _Vr_1_0 = (83427634273/23000000000000)*_tmp526*_tmp540 + _tmp545 + _tmp547*_tmp879 + _tmp548*_tmp880 + _tmp548*_tmp882 + _tmp548*_tmp887 + _tmp559*_tmp880 + _tmp559*_tmp882 + _tmp559*_tmp887 + _tmp560*_tmp880 + _tmp560*_tmp882 + _tmp575*_tmp881 + _tmp604*_tmp883 + _tmp605*_tmp884 + _tmp607*_tmp884 + _tmp643*_tmp886 + _tmp659*_tmp889 + _tmp661*_tmp889 + _tmp671*(-_tmp662 - _tmp663 + _tmp669 + _tmp888) + _tmp672*_tmp702 + _tmp672*_tmp717 + _tmp699*_tmp700 + _tmp699*_tmp703 + _tmp700*_tmp719 + _tmp703*_tmp719 + _tmp845*_tmp891 + _tmp848*_tmp890 + _tmp849*_tmp890 + _tmp866*_tmp893 + _tmp867*_tmp894 + _tmp868*_tmp894 + _tmp876*_tmp895 + _tmp877*_tmp896 + _tmp878*_tmp896
-    _Vr_2_0 = _tmp526*_tmp897 + (3/423200000)*_tmp544*(189300*_tmp10*_tmp13*_tmp5*_tmp53*m_wrist_3_link + 189300*_tmp10*_tmp2*_tmp5*_tmp52*m_wrist_3_link - 784500*_tmp109*_tmp32 + 189300*_tmp13*_tmp2*_tmp29*_tmp5*m_wrist_3_link - _tmp230*_tmp542 - 850000*_tmp231 - 3050111*_tmp232 - 2659342*_tmp34 + 784500*_tmp5*_tmp52*_tmp53*m_wrist_3_link + 3050111*_tmp5*_tmp52*_tmp53 - _tmp5*_tmp541 - 218300*_tmp60) + (1/4232000000)*_tmp546*_tmp883 + (1/4232000000)*_tmp602*_tmp879 + (1/5000000000000)*_tmp642*_tmp666 + (1/5000000000000)*_tmp660*_tmp667 + _tmp667*_tmp898*shoulder_lift_dot + (1/5000000000000)*_tmp668*_tmp670 + _tmp699*_tmp903 + _tmp699*_tmp904 + _tmp702*_tmp905 + _tmp717*_tmp905 + _tmp719*_tmp903 + _tmp719*_tmp904 + _tmp835*_tmp908 + _tmp853*_tmp910 + _tmp873*_tmp914 + _tmp880*_tmp898 + _tmp880*_tmp899 + _tmp880*_tmp900 + _tmp881*_tmp901 + _tmp882*_tmp898 + _tmp882*_tmp899 + _tmp882*_tmp900 + _tmp898*_tmp902 + _tmp898*_tmp913 + _tmp899*_tmp902 + _tmp899*_tmp917 + _tmp900*_tmp909 + _tmp906*_tmp907 + _tmp911*_tmp912 + _tmp915*_tmp916
-    _Vr_3_0 = _tmp642*_tmp934*_tmp935 + (17/80000000)*_tmp660*_tmp927 + _tmp873*_tmp922 + _tmp873*_tmp930 - _tmp874*_tmp931 + _tmp875*_tmp923 + _tmp895*_tmp924 + _tmp917*_tmp928 + _tmp921*(189300*_tmp10*_tmp13*_tmp53*m_wrist_3_link + 189300*_tmp10*_tmp2*_tmp52*m_wrist_3_link + 189300*_tmp13*_tmp2*_tmp29*m_wrist_3_link - 850000*_tmp156 + 784500*_tmp52*_tmp53*m_wrist_3_link + 3050111*_tmp52*_tmp53 - _tmp541 - _tmp918 - _tmp919 - _tmp920) + (17/40000000)*_tmp927*_tmp932 + _tmp936*_tmp937 + _tmp937*_tmp938 + _tmp955
-    _Vr_4_0 = -_tmp642*_tmp957 + (17/80000000)*_tmp670*_tmp926 + _tmp853*_tmp922 + _tmp853*_tmp930 - _tmp856*_tmp931 + _tmp864*_tmp923 + _tmp893*_tmp924 + _tmp913*_tmp928 + _tmp921*(_tmp109*_tmp542 + _tmp155*_tmp956 + _tmp163*_tmp956 + 784500*_tmp386 + _tmp52*_tmp925 - _tmp918 - _tmp919 - _tmp920) - _tmp936*_tmp958 - _tmp938*_tmp958 + _tmp955
-    _Vr_5_0 = (1893/20000)*_tmp456*g*m_wrist_3_link + _tmp660*_tmp957 + _tmp670*_tmp933*_tmp935 + _tmp836*_tmp931 + _tmp846*_tmp923 + _tmp891*_tmp924 + _tmp906*_tmp922 + _tmp906*_tmp930 + _tmp909*_tmp928 + _tmp932*_tmp958 + _tmp955
-    _Vr_6_0 = -_tmp486*_tmp574 + _tmp546*_tmp971 + _tmp642*_tmp962 + _tmp660*_tmp962 + _tmp670*_tmp962 + _tmp698*_tmp968 + _tmp698*_tmp969 + _tmp701*_tmp970 + _tmp701*_tmp972 + _tmp879*_tmp971 + _tmp898*_tmp960 + _tmp898*_tmp967 + _tmp899*_tmp960 + _tmp899*_tmp967 + _tmp900*_tmp960 + _tmp900*_tmp967 + _tmp907*_tmp939 + _tmp908*_tmp942 + _tmp910*_tmp939 + _tmp912*_tmp942 + _tmp914*_tmp939 + _tmp916*_tmp942 + _tmp929*_tmp966 + _tmp932*_tmp961 + _tmp936*_tmp961 + _tmp938*_tmp961 + _tmp941*_tmp966 + _tmp948*_tmp965
-    _Vr_7_0 = _tmp546*_tmp979 + _tmp642*_tmp975 + _tmp660*_tmp975 + _tmp670*_tmp975 + _tmp716*_tmp970 + _tmp716*_tmp972 + _tmp718*_tmp968 + _tmp718*_tmp969 + _tmp879*_tmp979 + _tmp897 - _tmp898*_tmp973 + _tmp898*_tmp977 - _tmp899*_tmp973 + _tmp899*_tmp977 - _tmp900*_tmp973 + _tmp900*_tmp977 + _tmp907*_tmp976 + _tmp908*_tmp949 + _tmp910*_tmp976 + _tmp912*_tmp949 + _tmp914*_tmp976 + _tmp916*_tmp949 + _tmp929*_tmp978 + _tmp932*_tmp974 + _tmp936*_tmp974 + _tmp938*_tmp974 + _tmp941*_tmp978 + _tmp943*_tmp964
+    _Vr_0_0 = -_tmp585 + _tmp586
+    _Vr_1_0 = _tmp585 + _tmp586
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
-    _rhs_2_0 = _tau[2] - _Vr_2_0
-    _rhs_3_0 = _tau[3] - _Vr_3_0
-    _rhs_4_0 = _tau[4] - _Vr_4_0
-    _rhs_5_0 = _tau[5] - _Vr_5_0
-    _rhs_6_0 = _tau[6] - _Vr_6_0
-    _rhs_7_0 = _tau[7] - _Vr_7_0
+    _rhs_2_0 = _tau[2] - _ne148
+    _rhs_3_0 = _tau[3] - _ne138
+    _rhs_4_0 = _tau[4] - _ne132
+    _rhs_5_0 = _tau[5] - _ne122
+    _rhs_6_0 = _tau[6] - _ne117
+    _rhs_7_0 = _tau[7] - _ne110
     _id0 = 1/_Mr_0_0
-    _l1_0 = _tmp237*_id0
-    _l2_0 = _tmp373*_id0
-    _l3_0 = _tmp446*_id0
-    _l4_0 = _tmp447*_id0
-    _l5_0 = _tmp448*_id0
-    _l6_0 = _tmp455*_id0
-    _l7_0 = _tmp458*_id0
-    _d1 = _Mr_1_1 - _l1_0*_tmp237
+    _l1_0 = _tmp294*_id0
+    _l2_0 = _tmp429*_id0
+    _l3_0 = _tmp497*_id0
+    _l4_0 = _tmp498*_id0
+    _l5_0 = _tmp499*_id0
+    _l6_0 = _tmp504*_id0
+    _l7_0 = _tmp507*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp294
     _id1 = 1/_d1
-    _w2_1 = _tmp459 - _l2_0*_tmp237
+    _w2_1 = _tmp508 - _l2_0*_tmp294
     _l2_1 = _w2_1*_id1
-    _w3_1 = _tmp460 - _l3_0*_tmp237
+    _w3_1 = _tmp509 - _l3_0*_tmp294
     _l3_1 = _w3_1*_id1
-    _w4_1 = _tmp462 - _l4_0*_tmp237
+    _w4_1 = _tmp511 - _l4_0*_tmp294
     _l4_1 = _w4_1*_id1
-    _w5_1 = _tmp461 - _l5_0*_tmp237
+    _w5_1 = _tmp510 - _l5_0*_tmp294
     _l5_1 = _w5_1*_id1
-    _w6_1 = _tmp454 - _l6_0*_tmp237
+    _w6_1 = _tmp503 - _l6_0*_tmp294
     _l6_1 = _w6_1*_id1
-    _w7_1 = _tmp464 - _l7_0*_tmp237
+    _w7_1 = _tmp513 - _l7_0*_tmp294
     _l7_1 = _w7_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_tmp373 - _l2_1*_w2_1
+    _d2 = _Mr_2_2 - _l2_0*_tmp429 - _l2_1*_w2_1
     _id2 = 1/_d2
-    _w3_2 = _tmp518 - _l3_0*_tmp373 - _l3_1*_w2_1
+    _w3_2 = _tmp568 - _l3_0*_tmp429 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _w4_2 = _tmp517 - _l4_0*_tmp373 - _l4_1*_w2_1
+    _w4_2 = _tmp567 - _l4_0*_tmp429 - _l4_1*_w2_1
     _l4_2 = _w4_2*_id2
-    _w5_2 = _tmp519 - _l5_0*_tmp373 - _l5_1*_w2_1
+    _w5_2 = _tmp569 - _l5_0*_tmp429 - _l5_1*_w2_1
     _l5_2 = _w5_2*_id2
-    _w6_2 = _tmp525 - _l6_0*_tmp373 - _l6_1*_w2_1
+    _w6_2 = _tmp574 - _l6_0*_tmp429 - _l6_1*_w2_1
     _l6_2 = _w6_2*_id2
-    _w7_2 = _tmp527 - _l7_0*_tmp373 - _l7_1*_w2_1
+    _w7_2 = _tmp575 - _l7_0*_tmp429 - _l7_1*_w2_1
     _l7_2 = _w7_2*_id2
-    _d3 = _Mr_3_3 - _l3_0*_tmp446 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _d3 = _Mr_3_3 - _l3_0*_tmp497 - _l3_1*_w3_1 - _l3_2*_w3_2
     _id3 = 1/_d3
-    _w4_3 = _tmp534 - _l4_0*_tmp446 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _w4_3 = _tmp580 - _l4_0*_tmp497 - _l4_1*_w3_1 - _l4_2*_w3_2
     _l4_3 = _w4_3*_id3
-    _w5_3 = _tmp536 - _l5_0*_tmp446 - _l5_1*_w3_1 - _l5_2*_w3_2
+    _w5_3 = _tmp582 - _l5_0*_tmp497 - _l5_1*_w3_1 - _l5_2*_w3_2
     _l5_3 = _w5_3*_id3
-    _w6_3 = _tmp511 - _l6_0*_tmp446 - _l6_1*_w3_1 - _l6_2*_w3_2
+    _w6_3 = _tmp560 - _l6_0*_tmp497 - _l6_1*_w3_1 - _l6_2*_w3_2
     _l6_3 = _w6_3*_id3
-    _w7_3 = _tmp537 - _l7_0*_tmp446 - _l7_1*_w3_1 - _l7_2*_w3_2
+    _w7_3 = _tmp583 - _l7_0*_tmp497 - _l7_1*_w3_1 - _l7_2*_w3_2
     _l7_3 = _w7_3*_id3
-    _d4 = _Mr_4_4 - _l4_0*_tmp447 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _d4 = _Mr_4_4 - _l4_0*_tmp498 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
     _id4 = 1/_d4
-    _w5_4 = _tmp538 - _l5_0*_tmp447 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
+    _w5_4 = _tmp584 - _l5_0*_tmp498 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
     _l5_4 = _w5_4*_id4
-    _w6_4 = _tmp511 - _l6_0*_tmp447 - _l6_1*_w4_1 - _l6_2*_w4_2 - _l6_3*_w4_3
+    _w6_4 = _tmp560 - _l6_0*_tmp498 - _l6_1*_w4_1 - _l6_2*_w4_2 - _l6_3*_w4_3
     _l6_4 = _w6_4*_id4
-    _w7_4 = _tmp537 - _l7_0*_tmp447 - _l7_1*_w4_1 - _l7_2*_w4_2 - _l7_3*_w4_3
+    _w7_4 = _tmp583 - _l7_0*_tmp498 - _l7_1*_w4_1 - _l7_2*_w4_2 - _l7_3*_w4_3
     _l7_4 = _w7_4*_id4
-    _d5 = _Mr_5_5 - _l5_0*_tmp448 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
+    _d5 = _Mr_5_5 - _l5_0*_tmp499 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
     _id5 = 1/_d5
-    _w6_5 = _tmp511 - _l6_0*_tmp448 - _l6_1*_w5_1 - _l6_2*_w5_2 - _l6_3*_w5_3 - _l6_4*_w5_4
+    _w6_5 = _tmp560 - _l6_0*_tmp499 - _l6_1*_w5_1 - _l6_2*_w5_2 - _l6_3*_w5_3 - _l6_4*_w5_4
     _l6_5 = _w6_5*_id5
-    _w7_5 = _tmp537 - _l7_0*_tmp448 - _l7_1*_w5_1 - _l7_2*_w5_2 - _l7_3*_w5_3 - _l7_4*_w5_4
+    _w7_5 = _tmp583 - _l7_0*_tmp499 - _l7_1*_w5_1 - _l7_2*_w5_2 - _l7_3*_w5_3 - _l7_4*_w5_4
     _l7_5 = _w7_5*_id5
-    _d6 = _Mr_6_6 - _l6_0*_tmp455 - _l6_1*_w6_1 - _l6_2*_w6_2 - _l6_3*_w6_3 - _l6_4*_w6_4 - _l6_5*_w6_5
+    _d6 = _Mr_6_6 - _l6_0*_tmp504 - _l6_1*_w6_1 - _l6_2*_w6_2 - _l6_3*_w6_3 - _l6_4*_w6_4 - _l6_5*_w6_5
     _id6 = 1/_d6
-    _w7_6 = -_l7_0*_tmp455 - _l7_1*_w6_1 - _l7_2*_w6_2 - _l7_3*_w6_3 - _l7_4*_w6_4 - _l7_5*_w6_5
+    _w7_6 = -_l7_0*_tmp504 - _l7_1*_w6_1 - _l7_2*_w6_2 - _l7_3*_w6_3 - _l7_4*_w6_4 - _l7_5*_w6_5
     _l7_6 = _w7_6*_id6
-    _d7 = _Mr_7_7 - _l7_0*_tmp458 - _l7_1*_w7_1 - _l7_2*_w7_2 - _l7_3*_w7_3 - _l7_4*_w7_4 - _l7_5*_w7_5 - _l7_6*_w7_6
+    _d7 = _Mr_7_7 - _l7_0*_tmp507 - _l7_1*_w7_1 - _l7_2*_w7_2 - _l7_3*_w7_3 - _l7_4*_w7_4 - _l7_5*_w7_5 - _l7_6*_w7_6
     _id7 = 1/_d7
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
@@ -7128,26 +6689,34 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _etad_2_0 = _z2_0 - _l3_2*_etad_3_0 - _l4_2*_etad_4_0 - _l5_2*_etad_5_0 - _l6_2*_etad_6_0 - _l7_2*_z7_0
     _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_etad_3_0 - _l4_1*_etad_4_0 - _l5_1*_etad_5_0 - _l6_1*_etad_6_0 - _l7_1*_z7_0
     _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_etad_3_0 - _l4_0*_etad_4_0 - _l5_0*_etad_5_0 - _l6_0*_etad_6_0 - _l7_0*_z7_0
-    return [_qdot_0_0, _qdot_1_0, _qdot_2_0, left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _etad_4_0, _etad_5_0, _etad_6_0, _z7_0]
+    return [_tmp6, _tmp3, _tmp0, left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _etad_4_0, _etad_5_0, _etad_6_0, _z7_0]
 
 
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
-    Returns shape (..., 19). Operations after CSE: 3520.
+    Returns shape (..., 19). Operations after CSE: 2355.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (19,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (19,))
 
 
@@ -7173,8 +6742,8 @@ def _linearizing_torque_constants(_p):
     return (_k0, _tmp238, _tmp434, _tmp468, _tmp501, _k1, _k2, _k3, _tmp609, _tmp919, _tmp933, _tmp954, _k4, _k5, _k6, _Mr_7_7,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -7183,22 +6752,22 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     m_wrist_3_link, g, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _k0, _tmp238, _tmp434, _tmp468, _tmp501, _k1, _k2, _k3, _tmp609, _tmp919, _tmp933, _tmp954, _k4, _k5, _k6, _Mr_7_7, = _c[1]
     _tmp0 = math.cos(elbow)
-    _tmp1 = _tmp0**2
+    _tmp1 = (_tmp0*_tmp0)
     _tmp2 = (346152156993/21160000000000)*_tmp1
     _tmp3 = math.sin(shoulder_pan)
     _tmp4 = (3989013/211600000)*_tmp3
     _tmp5 = math.cos(wrist_2)
-    _tmp6 = _tmp5**2
+    _tmp6 = (_tmp5*_tmp5)
     _tmp7 = (83427634273/105800000000000)*_tmp6
     _tmp8 = math.cos(wrist_1)
-    _tmp9 = _tmp8**2
+    _tmp9 = (_tmp8*_tmp8)
     _tmp10 = (108247244469/10580000000000)*_tmp9
     _tmp11 = math.cos(shoulder_lift)
-    _tmp12 = _tmp11**2
+    _tmp12 = (_tmp11*_tmp11)
     _tmp13 = (1374927943917/21160000000000)*_tmp12
     _tmp14 = (108247244469/5290000000000)*_tmp9
     _tmp15 = _tmp1*_tmp14
@@ -7207,7 +6776,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp18 = _tmp12*_tmp7
     _tmp19 = _tmp7*_tmp9
     _tmp20 = math.cos(wrist_3)
-    _tmp21 = _tmp20**2
+    _tmp21 = (_tmp20*_tmp20)
     _tmp22 = _tmp21*_tmp7
     _tmp23 = _tmp1*m_wrist_3_link
     _tmp24 = (32563737/4232000000)*_tmp23
@@ -7719,14 +7288,14 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp534 = -_tmp531 - _tmp533
     _tmp535 = (85682365727/5000000000000)*_tmp5
     _tmp536 = -_tmp533
-    _tmp537 = wrist_2_dot**2
+    _tmp537 = (wrist_2_dot*wrist_2_dot)
     _tmp538 = _tmp135*_tmp537
     _tmp539 = 8706130*_tmp11
     _tmp540 = 189300*_tmp28
     _tmp541 = -189300 * _tmp0 * _tmp11 * _tmp27 * _tmp32 * m_wrist_3_link - 189300 * _tmp0 * _tmp32 * _tmp50 * _tmp8 * m_wrist_3_link + 784500 * _tmp107 * _tmp58 - 189300 * _tmp11 * _tmp32 * _tmp51 * _tmp8 * m_wrist_3_link - 218300 * _tmp3 * m_wrist_3_link - 2659342 * _tmp3 - 784500 * _tmp32 * _tmp50 * _tmp51 * m_wrist_3_link - 3050111 * _tmp32 * _tmp50 * _tmp51 + _tmp32 * _tmp539 + _tmp540 * _tmp56 + 850000 * _tmp59 + 3050111 * _tmp70 + _k3 + 4241800
     _tmp542 = left_wheel_dot*right_wheel_dot
     _tmp543 = (1/423200000)*_tmp541*_tmp542
-    _tmp544 = right_wheel_dot**2
+    _tmp544 = (right_wheel_dot*right_wheel_dot)
     _tmp545 = -1/423200000*_tmp541
     _tmp546 = (1/11500000000000)*elbow_dot
     _tmp547 = 1127365727*_tmp27
@@ -7786,7 +7355,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp601 = (1/2116000000)*shoulder_pan_dot
     _tmp602 = _tmp601*left_wheel_dot
     _tmp603 = _tmp601*right_wheel_dot
-    _tmp604 = shoulder_pan_dot**2
+    _tmp604 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp605 = (1/920000000)*_tmp604
     _tmp606 = 51655237500*_tmp28
     _tmp607 = _tmp104*_tmp606
@@ -7821,7 +7390,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp637 = _tmp153*_tmp636 + _tmp161*_tmp636 + _tmp634*_tmp70 - _tmp635
     _tmp638 = -_tmp607 + _tmp608 + _tmp610 + _tmp611 - _tmp613 - _tmp615 - _tmp617 - _tmp618 + _tmp619 + _tmp621 + _tmp622 + _tmp623 - _tmp625 - _tmp626 - _tmp627 - _tmp629 - _tmp630 - _tmp631 + _tmp632 + _tmp633 + _tmp637
     _tmp639 = _tmp638*wrist_1_dot
-    _tmp640 = wrist_1_dot**2
+    _tmp640 = (wrist_1_dot*wrist_1_dot)
     _tmp641 = (1/23000000000000)*_tmp640
     _tmp642 = 345489260375*_tmp107
     _tmp643 = 345489260375*_tmp104
@@ -7839,7 +7408,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp655 = _tmp104*_tmp653 + 1753813825000*_tmp56 - _tmp652 - _tmp654
     _tmp656 = _tmp638 - _tmp642 + _tmp643 - _tmp644 - _tmp646 + _tmp647 + _tmp648 - _tmp650 + _tmp651 + _tmp655
     _tmp657 = _tmp546*shoulder_lift_dot
-    _tmp658 = elbow_dot**2
+    _tmp658 = (elbow_dot*elbow_dot)
     _tmp659 = (1/23000000000000)*_tmp658
     _tmp660 = 5006024750000*_tmp33
     _tmp661 = 488750000000*_tmp59
@@ -7849,7 +7418,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp665 = _tmp642 - _tmp643 + _tmp646 - _tmp647 + _tmp664
     _tmp666 = 1998913813750*_tmp11 + 231943750000*_tmp154 + _tmp665
     _tmp667 = -3264798750000*_tmp226 - 318750000000*_tmp229 + _tmp666
-    _tmp668 = shoulder_lift_dot**2
+    _tmp668 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp669 = (1/23000000000000)*_tmp668
     _tmp670 = (83427634273/52900000000000)*left_wheel_dot
     _tmp671 = _tmp188*_tmp21
@@ -8058,7 +7627,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp874 = _tmp842*shoulder_lift_dot
     _tmp875 = _tmp845*shoulder_lift_dot
     _tmp876 = _tmp557*shoulder_pan_dot
-    _tmp877 = left_wheel_dot**2
+    _tmp877 = (left_wheel_dot*left_wheel_dot)
     _tmp878 = _tmp554*_tmp555
     _tmp879 = -_tmp571
     _tmp880 = _tmp579*wrist_2_dot
@@ -9214,17 +8783,25 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 8). Operations after CSE: 3505.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (8,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (8,))
 
 
@@ -9237,8 +8814,8 @@ def _potential_energy_constants(_p):
     return (_tmp6, _k0, _k1,)
 
 
-#: (p, _potential_energy_constants(p)) of the latest parameter vector.
-_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _potential_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _potential_energy_single(_q, _p):
@@ -9246,8 +8823,8 @@ def _potential_energy_single(_q, _p):
     _, _, _, _, _, _, shoulder_lift, elbow, wrist_1, _, _, = _q
     m_wrist_3_link, g, = _p
     _c = _POTENTIAL_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p), None)
     _tmp6, _k0, _k1, = _c[1]
     _tmp0 = math.sin(shoulder_lift)
     _tmp1 = math.cos(shoulder_lift)
@@ -9284,15 +8861,23 @@ def potential_energy(q, p):
     Returns shape (...). Operations after CSE: 46.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _potential_energy_single(_q.tolist(), _p.tolist())
+            _res = _potential_energy_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+            _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
 
@@ -9306,8 +8891,8 @@ def _gravity_constants(_p):
     return (_tmp7, _tmp12, _tmp15, _k0,)
 
 
-#: (p, _gravity_constants(p)) of the latest parameter vector.
-_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _gravity_single(_q, _p):
@@ -9315,8 +8900,8 @@ def _gravity_single(_q, _p):
     _, _, _, _, _, _, shoulder_lift, elbow, wrist_1, _, _, = _q
     m_wrist_3_link, g, = _p
     _c = _GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p), None)
     _tmp7, _tmp12, _tmp15, _k0, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = _tmp0*m_wrist_3_link
@@ -9375,15 +8960,23 @@ def gravity(q, p):
     Returns shape (..., 11). Operations after CSE: 71.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _gravity_single(_q.tolist(), _p.tolist())
+            _res = _gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (11,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _GRAVITY_CONSTANTS[0]
+            _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (11,))
 
 
@@ -9397,8 +8990,8 @@ def _reduced_gravity_constants(_p):
     return (_tmp7, _tmp12, _tmp15, _k0,)
 
 
-#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
-_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _reduced_gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_gravity_single(_q, _p):
@@ -9406,8 +8999,8 @@ def _reduced_gravity_single(_q, _p):
     _, _, _, _, _, _, shoulder_lift, elbow, wrist_1, _, _, = _q
     m_wrist_3_link, g, = _p
     _c = _REDUCED_GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p), None)
     _tmp7, _tmp12, _tmp15, _k0, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = _tmp0*m_wrist_3_link
@@ -9466,15 +9059,23 @@ def reduced_gravity(q, p):
     Returns shape (..., 8). Operations after CSE: 71.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
+            _res = _reduced_gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (8,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+            _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (8,))
 
 
@@ -9570,16 +9171,16 @@ def observables(q, eta, p):
     Returns shape (..., 3). Operations after CSE: 128.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (3,))
 
 

@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:7a14c3a57f0b59443d1dc32cc51b6e22291faf2761c1fb202673b18e309936e5
-# content:  sha256:95e894b0bbe494ef753b930b5c41a8d2149476a7b3c73a6bac884868b4a7808a
+# inputs:   sha256:1f3ca8b68e83d1987c2ae10f4152c4ebc9ff62486f7789c1c4fd3b7193183213
+# content:  sha256:55fb39cbb52e1082d8e197ee95f29a46e96a00366f32354f67820fd1cbf3a272
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 
 Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
@@ -29,6 +29,10 @@ FAMILIES = {
     "task": {"outputs": ["x_F", "y_F", "x_E", "y_E", "z_E"], "constants": [], "output_entries": ["x_F", "y_F", "x_E", "y_E", "z_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot", "z_E_dot"]},
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -69,7 +73,7 @@ KERNELS = {
     "reduced_mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "reduced mass matrix S^T M S", "ops": 227},
     "reduced_bias": {"args": ["q", "eta", "p"], "shape": [5], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 362},
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 270},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [11], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 556},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [11], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 496},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [5], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 535},
     "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 21},
     "gravity": {"args": ["q", "p"], "shape": [6], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 12},
@@ -107,9 +111,9 @@ def _mass_matrix_constants(_p):
     _tmp8 = l1*m2
     _tmp9 = _tmp8 + lc1*m1
     _k0 = l * m0
-    _tmp28 = l1**2*m2
-    _tmp29 = lc1**2*m1
-    _tmp30 = lc2**2*m2
+    _tmp28 = (l1*l1)*m2
+    _tmp29 = (lc1*lc1)*m1
+    _tmp30 = (lc2*lc2)*m2
     _tmp31 = _tmp8*lc2
     _tmp34 = _tmp28 + _tmp29
     _k1 = 1 / 2 * I1_xx
@@ -123,12 +127,12 @@ def _mass_matrix_constants(_p):
     _k9 = 1 / 2 * (-I2_xx + I2_zz + _tmp30)
     _k10 = -I1_xy
     _tmp39 = I2_yy + _tmp30
-    _k11 = l ** 2 * m0
+    _k11 = l * l * m0
     return (_tmp0, _tmp5, _tmp8, _tmp9, _k0, _tmp28, _tmp29, _tmp30, _tmp31, _tmp34, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10, _tmp39, _k11,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
@@ -136,8 +140,8 @@ def _mass_matrix_single(_q, _p):
     _, _, phi, th1, th2, th3, = _q
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _tmp0, _tmp5, _tmp8, _tmp9, _k0, _tmp28, _tmp29, _tmp30, _tmp31, _tmp34, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10, _tmp39, _k11, = _c[1]
     _tmp1 = phi + th1
     _tmp2 = math.sin(_tmp1)
@@ -231,15 +235,23 @@ def mass_matrix(q, p):
     Returns shape (..., 6, 6). Operations after CSE: 113.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        return np.array(_res, dtype=float).reshape((6, 6))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((6, 6))
     return _batched(_mass_matrix_rows, (_q, _p,), (6, 6))
 
 
@@ -252,16 +264,16 @@ def _bias_constants(_p):
     _k0 = 2 * I2_xz
     _tmp38 = _tmp17*lc2
     _tmp39 = 2*_tmp38
-    _tmp42 = -I2_xx + I2_zz + lc2**2*m2
+    _tmp42 = -I2_xx + I2_zz + (lc2*lc2)*m2
     _k1 = -2 * I1_xz
-    _k2 = -I1_xx + I1_zz + l1 ** 2 * m2 + lc1 ** 2 * m1
+    _k2 = -I1_xx + I1_zz + l1 * l1 * m2 + lc1 * lc1 * m1
     _k3 = -I1_xy
     _k4 = l * m0
     return (_tmp5, _tmp17, _tmp18, _k0, _tmp38, _tmp39, _tmp42, _k1, _k2, _k3, _k4,)
 
 
-#: (p, _bias_constants(p)) of the latest parameter vector.
-_BIAS_CONSTANTS = [(None, ())]
+#: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _bias_single(_q, _qd, _p):
@@ -270,8 +282,8 @@ def _bias_single(_q, _qd, _p):
     _, _, phi_dot, th1_dot, th2_dot, th3_dot, = _qd
     m0, _, _, _, _, _, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, _, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, _, = _p
     _c = _BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _tmp5, _tmp17, _tmp18, _k0, _tmp38, _tmp39, _tmp42, _k1, _k2, _k3, _k4, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = math.sin(_tmp0)
@@ -287,7 +299,7 @@ def _bias_single(_q, _qd, _p):
     _tmp12 = _tmp11*_tmp9
     _tmp13 = 2*th2_dot
     _tmp14 = _tmp13*th3_dot
-    _tmp15 = th3_dot**2
+    _tmp15 = (th3_dot*th3_dot)
     _tmp16 = math.cos(th2)
     _tmp19 = _tmp16*_tmp18
     _tmp20 = _tmp11 + _tmp19
@@ -297,9 +309,9 @@ def _bias_single(_q, _qd, _p):
     _tmp24 = math.sin(th2)
     _tmp25 = _tmp13*(_tmp18*_tmp24 + _tmp6)
     _tmp26 = _tmp25*th1_dot
-    _tmp27 = th1_dot**2
-    _tmp28 = th2_dot**2
-    _tmp29 = phi_dot**2
+    _tmp27 = (th1_dot*th1_dot)
+    _tmp28 = (th2_dot*th2_dot)
+    _tmp29 = (phi_dot*phi_dot)
     _tmp30 = _tmp1*_tmp11
     _tmp31 = _tmp9*phi_dot
     _tmp32 = _tmp1*_tmp20
@@ -396,16 +408,24 @@ def bias(q, qd, p):
     Returns shape (..., 6). Operations after CSE: 170.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _BIAS_CONSTANTS[0]
+            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (6,))
 
 
@@ -421,8 +441,8 @@ def _input_matrix_constants(_p):
     return (_tmp0, _tmp3, _out_2_0, _out_3_2, _out_4_3, _out_5_4,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
@@ -430,8 +450,8 @@ def _input_matrix_single(_q, _p):
     _, _, phi, _, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _tmp0, _tmp3, _out_2_0, _out_3_2, _out_4_3, _out_5_4, = _c[1]
     _tmp1 = _tmp0*math.cos(phi)
     _tmp2 = _tmp0*math.sin(phi)
@@ -459,15 +479,23 @@ def input_matrix(q, p):
     Returns shape (..., 6, 5). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (6, 5))[0]
-        return np.array(_res, dtype=float).reshape((6, 5))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((6, 5))
     return _batched(_input_matrix_rows, (_q, _p,), (6, 5))
 
 
@@ -495,15 +523,15 @@ def constraint_matrix(q, p):
     Returns shape (..., 1, 6). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (1, 6))[0]
-        return np.array(_res, dtype=float).reshape((1, 6))
+        return _array(_res, _float).reshape((1, 6))
     return _batched(_constraint_matrix_rows, (_q, _p,), (1, 6))
 
 
@@ -531,16 +559,16 @@ def constraint_residual(q, qd, p):
     Returns shape (..., 1). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (1,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (1,))
 
 
@@ -557,8 +585,8 @@ def _null_space_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _out_2_0, _out_3_2, _out_4_3, _out_5_4,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
@@ -566,8 +594,8 @@ def _null_space_single(_q, _p):
     _, _, phi, _, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _out_2_0, _out_3_2, _out_4_3, _out_5_4, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -612,15 +640,23 @@ def null_space(q, p):
     Returns shape (..., 6, 5). Operations after CSE: 14.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (6, 5))[0]
-        return np.array(_res, dtype=float).reshape((6, 5))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((6, 5))
     return _batched(_null_space_rows, (_q, _p,), (6, 5))
 
 
@@ -629,21 +665,21 @@ def _reduced_mass_matrix_constants(_p):
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _tmp2 = l1*m2
     _tmp3 = _tmp2 + lc1*m1
-    _tmp6 = r**2
+    _tmp6 = (r*r)
     _tmp7 = 1/b
     _tmp8 = _tmp6*_tmp7
     _tmp12 = lc2*m2
-    _tmp16 = 1/b**2
+    _tmp16 = 1/(b*b)
     _tmp17 = (1/2)*I1_xx
     _tmp18 = (1/2)*I1_zz
     _tmp19 = (1/2)*I2_xx
     _tmp20 = (1/2)*I2_zz
-    _tmp21 = _tmp16*l**2
-    _tmp22 = lc1**2*m1
+    _tmp21 = _tmp16*(l*l)
+    _tmp22 = (lc1*lc1)*m1
     _tmp23 = (1/2)*_tmp22
-    _tmp24 = l1**2*m2
+    _tmp24 = (l1*l1)*m2
     _tmp25 = (1/2)*_tmp24
-    _tmp26 = lc2**2*m2
+    _tmp26 = (lc2*lc2)*m2
     _tmp27 = (1/2)*_tmp26
     _tmp28 = I0_zz*_tmp16 + It_zz*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp23 + _tmp16*_tmp25 + _tmp16*_tmp27 + _tmp21*m1 + _tmp21*m2 + _tmp21*mt
     _tmp29 = -I2_xx + I2_zz + _tmp26
@@ -670,8 +706,8 @@ def _reduced_mass_matrix_constants(_p):
     return (_tmp2, _tmp3, _tmp6, _tmp7, _tmp8, _tmp12, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k0, _tmp34, _tmp35, _tmp36, _k1, _tmp43, _tmp44, _tmp46, _k2, _tmp50, _tmp51, _k3, _k4, _tmp53, _tmp56, _tmp57, _tmp58, _k5, _tmp85, _k6,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
@@ -679,8 +715,8 @@ def _reduced_mass_matrix_single(_q, _p):
     _, _, _, th1, th2, th3, = _q
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _tmp2, _tmp3, _tmp6, _tmp7, _tmp8, _tmp12, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k0, _tmp34, _tmp35, _tmp36, _k1, _tmp43, _tmp44, _tmp46, _k2, _tmp50, _tmp51, _k3, _k4, _tmp53, _tmp56, _tmp57, _tmp58, _k5, _tmp85, _k6, = _c[1]
     _tmp0 = math.sin(th1)
     _tmp1 = math.cos(th2)
@@ -847,15 +883,23 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 5, 5). Operations after CSE: 227.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
-        return np.array(_res, dtype=float).reshape((5, 5))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((5, 5))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (5, 5))
 
 
@@ -871,16 +915,16 @@ def _reduced_bias_constants(_p):
     _tmp21 = l1*m2
     _tmp22 = _tmp21 + lc1*m1
     _tmp31 = _tmp7*r
-    _tmp34 = r**2
+    _tmp34 = (r*r)
     _tmp35 = (1/2)*_tmp34
-    _tmp36 = 1/b**2
+    _tmp36 = 1/(b*b)
     _k1 = _tmp11 * (m1 + m2 + mt)
     _tmp53 = _tmp21*lc2
-    _tmp59 = -I2_xx + I2_zz + lc2**2*m2
+    _tmp59 = -I2_xx + I2_zz + (lc2*lc2)*m2
     _k2 = -I1_yz
     _tmp76 = 4*_tmp7
     _tmp78 = _tmp12*_tmp3
-    _tmp93 = -I1_xx + I1_zz + l1**2*m2 + lc1**2*m1
+    _tmp93 = -I1_xx + I1_zz + (l1*l1)*m2 + (lc1*lc1)*m1
     _tmp104 = _tmp12*_tmp22
     _k3 = _tmp34 * _tmp36
     _tmp131 = _tmp22*l
@@ -889,8 +933,8 @@ def _reduced_bias_constants(_p):
     return (_tmp3, _tmp7, _tmp8, _tmp11, _tmp12, _k0, _tmp21, _tmp22, _tmp31, _tmp34, _tmp35, _tmp36, _k1, _tmp53, _tmp59, _k2, _tmp76, _tmp78, _tmp93, _tmp104, _k3, _tmp131, _tmp132, _tmp134,)
 
 
-#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
-_REDUCED_BIAS_CONSTANTS = [(None, ())]
+#: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -899,8 +943,8 @@ def _reduced_bias_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, mt, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, _, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _tmp3, _tmp7, _tmp8, _tmp11, _tmp12, _k0, _tmp21, _tmp22, _tmp31, _tmp34, _tmp35, _tmp36, _k1, _tmp53, _tmp59, _k2, _tmp76, _tmp78, _tmp93, _tmp104, _k3, _tmp131, _tmp132, _tmp134, = _c[1]
     _tmp0 = math.cos(th1)
     _tmp1 = th2 + th3
@@ -915,7 +959,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp15 = _k0 * _tmp6 * _tmp8 + _tmp14 + _tmp8 * _tmp9
     _tmp16 = _tmp15 - _tmp5
     _tmp17 = th2_dot*th3_dot
-    _tmp18 = th3_dot**2
+    _tmp18 = (th3_dot*th3_dot)
     _tmp19 = (1/2)*_tmp18
     _tmp20 = math.cos(th2)
     _tmp23 = _tmp20*_tmp22
@@ -924,7 +968,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp26 = _tmp25 + _tmp5
     _tmp27 = -_tmp14 - _tmp24 + _tmp26
     _tmp28 = -_tmp27
-    _tmp29 = th1_dot**2
+    _tmp29 = (th1_dot*th1_dot)
     _tmp30 = (1/2)*_tmp29
     _tmp32 = _tmp31*th1_dot
     _tmp33 = _tmp32*theta_l_dot
@@ -942,7 +986,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp48 = theta_l_dot*theta_r_dot
     _tmp49 = _tmp35*_tmp47*_tmp48
     _tmp50 = _tmp32*theta_r_dot
-    _tmp51 = theta_r_dot**2
+    _tmp51 = (theta_r_dot*theta_r_dot)
     _tmp52 = _tmp35*_tmp51
     _tmp54 = _tmp20*_tmp53*_tmp6
     _tmp55 = _tmp54*_tmp8
@@ -963,7 +1007,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp71 = math.sin(th2)
     _tmp72 = I1_xy*_tmp20
     _tmp73 = _k2 * _tmp71 * _tmp8 + _tmp72 * _tmp8
-    _tmp74 = th2_dot**2
+    _tmp74 = (th2_dot*th2_dot)
     _tmp75 = (1/2)*_tmp74
     _tmp77 = math.sin(_tmp44)
     _tmp79 = math.sin(_tmp39)
@@ -997,7 +1041,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp109 = -_tmp15 - _tmp5
     _tmp110 = _tmp24 + _tmp26
     _tmp111 = _tmp110 + _tmp14
-    _tmp112 = theta_l_dot**2
+    _tmp112 = (theta_l_dot*theta_l_dot)
     _tmp113 = _tmp112*_tmp35
     _tmp114 = -_tmp58*_tmp59
     _tmp115 = _tmp114*_tmp7 + _tmp64 + _tmp66 - _tmp68
@@ -1179,28 +1223,36 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 5). Operations after CSE: 362.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_BIAS_CONSTANTS[0]
+            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (5,))
 
 
 def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
-    _tmp0 = lc2**2*m2
+    _tmp0 = (lc2*lc2)*m2
     _tmp1 = I2_yy + _tmp0
     _tmp2 = l1*m2
     _tmp3 = _tmp2*lc2
-    _tmp15 = lc1**2*m1
-    _tmp16 = l1**2*m2
+    _tmp15 = (lc1*lc1)*m1
+    _tmp16 = (l1*l1)*m2
     _tmp17 = _tmp15 + _tmp16
     _tmp19 = lc2*m2
     _tmp22 = 1/b
@@ -1219,11 +1271,11 @@ def _kinetic_energy_constants(_p):
     _tmp58 = _tmp19*l
     _tmp59 = _tmp23*_tmp58
     _k3 = _tmp23 * _tmp43
-    _tmp65 = r**2
-    _tmp66 = 1/b**2
+    _tmp65 = (r*r)
+    _tmp66 = 1/(b*b)
     _tmp67 = 2*_tmp66
     _tmp68 = 4*_tmp66
-    _tmp69 = _tmp68*l**2
+    _tmp69 = _tmp68*(l*l)
     _tmp70 = _tmp54*_tmp68
     _tmp71 = _tmp58*_tmp68
     _k4 = I0_zz * _tmp68 + I1_xx * _tmp67 + I1_zz * _tmp67 + I2_xx * _tmp67 + I2_zz * _tmp67 + It_zz * _tmp68 + _tmp0 * _tmp67 + _tmp15 * _tmp67 + _tmp16 * _tmp67
@@ -1236,8 +1288,8 @@ def _kinetic_energy_constants(_p):
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp15, _tmp16, _tmp17, _tmp19, _tmp22, _tmp23, _k0, _tmp27, _tmp31, _tmp37, _k1, _tmp39, _k2, _tmp43, _tmp52, _tmp54, _tmp55, _tmp58, _tmp59, _k3, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _k4, _k5, _k6, _k7, _tmp78, _k8, _k9,)
 
 
-#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
-_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -1246,8 +1298,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _tmp15, _tmp16, _tmp17, _tmp19, _tmp22, _tmp23, _k0, _tmp27, _tmp31, _tmp37, _k1, _tmp39, _k2, _tmp43, _tmp52, _tmp54, _tmp55, _tmp58, _tmp59, _k3, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _k4, _k5, _k6, _k7, _tmp78, _k8, _k9, = _c[1]
     _tmp4 = _tmp3*math.cos(th3)
     _tmp5 = th2 + th3
@@ -1300,7 +1352,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp75 = _tmp23*_tmp51
     _tmp76 = _tmp23*_tmp49
     _tmp77 = _tmp72 + m0 + m1 + m2 + mt
-    _out_0_0 = _k8 * th3_dot ** 2 - _tmp10 * th1_dot * th3_dot - _tmp26 * _tmp28 * th3_dot - _tmp28 * th2_dot * (_tmp26 + _tmp33 + _tmp34) + _tmp29 * _tmp30 * th3_dot + _tmp30 * th2_dot * (_tmp29 - _tmp33 + _tmp34) - _tmp63 * _tmp64 * (_tmp45 + _tmp47 + _tmp49 - _tmp51 + _tmp62) - _tmp63 * _tmp65 * theta_r_dot * (_tmp72 - m0 - m1 - m2 - mt) + 1 / 4 * _tmp64 * theta_r_dot * (-_tmp45 - _tmp47 - _tmp49 + _tmp51 + _tmp62) + _tmp78 * theta_l_dot ** 2 * (_tmp73 + _tmp74 - _tmp75 + _tmp76 + _tmp77) + _tmp78 * theta_r_dot ** 2 * (-_tmp73 - _tmp74 + _tmp75 - _tmp76 + _tmp77) + 1 / 4 * th1_dot ** 2 * (4 * _tmp13 * _tmp3 * _tmp8 + _tmp38 + _tmp40 + 2 * _tmp41 + 2 * _tmp42 + _tmp43) - th1_dot * th2_dot * (_tmp10 + _tmp12 + _tmp14) + 1 / 2 * th2_dot ** 2 * (_k9 + 2 * _tmp4) + th2_dot * th3_dot * (_tmp1 + _tmp4)
+    _out_0_0 = _k8 * (th3_dot * th3_dot) - _tmp10 * th1_dot * th3_dot - _tmp26 * _tmp28 * th3_dot - _tmp28 * th2_dot * (_tmp26 + _tmp33 + _tmp34) + _tmp29 * _tmp30 * th3_dot + _tmp30 * th2_dot * (_tmp29 - _tmp33 + _tmp34) - _tmp63 * _tmp64 * (_tmp45 + _tmp47 + _tmp49 - _tmp51 + _tmp62) - _tmp63 * _tmp65 * theta_r_dot * (_tmp72 - m0 - m1 - m2 - mt) + 1 / 4 * _tmp64 * theta_r_dot * (-_tmp45 - _tmp47 - _tmp49 + _tmp51 + _tmp62) + _tmp78 * (theta_l_dot * theta_l_dot) * (_tmp73 + _tmp74 - _tmp75 + _tmp76 + _tmp77) + _tmp78 * (theta_r_dot * theta_r_dot) * (-_tmp73 - _tmp74 + _tmp75 - _tmp76 + _tmp77) + 1 / 4 * (th1_dot * th1_dot) * (4 * _tmp13 * _tmp3 * _tmp8 + _tmp38 + _tmp40 + 2 * _tmp41 + 2 * _tmp42 + _tmp43) - th1_dot * th2_dot * (_tmp10 + _tmp12 + _tmp14) + 1 / 2 * (th2_dot * th2_dot) * (_k9 + 2 * _tmp4) + th2_dot * th3_dot * (_tmp1 + _tmp4)
     return [_out_0_0]
 
 
@@ -1398,81 +1450,80 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 270.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _KINETIC_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _KINETIC_ENERGY_CONSTANTS[0]
+            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
-    _tmp1 = (1/2)*r
-    _tmp4 = 1/b
-    _tmp5 = _tmp4*r
-    _tmp6 = _tmp5*l
-    _tmp13 = l1*m2
-    _tmp14 = _tmp13 + lc1*m1
-    _tmp17 = r**2
-    _tmp18 = _tmp17*_tmp4
-    _tmp22 = lc2*m2
-    _tmp26 = 1/b**2
-    _tmp27 = (1/2)*I1_xx
-    _tmp28 = (1/2)*I1_zz
-    _tmp29 = (1/2)*I2_xx
-    _tmp30 = (1/2)*I2_zz
-    _tmp31 = _tmp26*l**2
-    _tmp32 = lc1**2*m1
-    _tmp33 = (1/2)*_tmp32
-    _tmp34 = l1**2*m2
-    _tmp35 = (1/2)*_tmp34
-    _tmp36 = lc2**2*m2
-    _tmp37 = (1/2)*_tmp36
-    _tmp38 = I0_zz*_tmp26 + It_zz*_tmp26 + _tmp26*_tmp27 + _tmp26*_tmp28 + _tmp26*_tmp29 + _tmp26*_tmp30 + _tmp26*_tmp33 + _tmp26*_tmp35 + _tmp26*_tmp37 + _tmp31*m1 + _tmp31*m2 + _tmp31*mt
-    _tmp39 = -I2_xx + I2_zz + _tmp36
-    _k0 = 1 / 2 * _tmp39
-    _tmp44 = _tmp17*_tmp26
-    _tmp45 = _tmp32 + _tmp34
-    _tmp46 = -I1_xx + I1_zz + _tmp45
-    _k1 = 1 / 2 * _tmp46
-    _tmp55 = 2*l
-    _tmp56 = _tmp44*_tmp55
-    _tmp58 = _tmp13*lc2
-    _k2 = _tmp17 * (_tmp38 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
-    _tmp62 = -_tmp39
-    _tmp63 = -_tmp46
-    _k3 = 1 / 2 * _tmp17 * _tmp26
-    _k4 = _tmp17 * (-_tmp38 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
-    _tmp67 = It_zz + _tmp27 + _tmp28 + _tmp29 + _tmp30 + _tmp33 + _tmp35 + _tmp37
-    _k5 = _tmp5 * _tmp67
-    _k6 = 1 / 2 * _tmp4
-    _tmp87 = _tmp1*_tmp4
-    _tmp97 = I2_yy + _tmp36
-    _tmp99 = 2*_tmp4
-    _tmp101 = _tmp4*_tmp55
-    _k7 = -I2_yz
-    _k8 = _tmp55 * (m1 + m2 + mt)
-    _k9 = -I1_yz
-    _tmp146 = 4*_tmp4
-    _tmp148 = _tmp101*_tmp22
-    _tmp168 = _tmp101*_tmp14
-    _tmp196 = _tmp14*l
-    _tmp197 = _tmp22*l
-    _tmp199 = (1/4)*_tmp18
-    _k10 = _tmp4 * r
-    _k11 = I1_yy + _tmp45
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp14, _tmp17, _tmp18, _tmp22, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _k0, _tmp44, _tmp45, _tmp46, _k1, _tmp55, _tmp56, _tmp58, _k2, _tmp62, _tmp63, _k3, _k4, _tmp67, _k5, _k6, _tmp87, _tmp97, _tmp99, _tmp101, _k7, _k8, _k9, _tmp146, _tmp148, _tmp168, _tmp196, _tmp197, _tmp199, _k10, _k11,)
+    _tmp0 = 1/b
+    _tmp1 = _tmp0*r
+    _k0 = _tmp0 * r
+    _tmp4 = (1/2)*r
+    _tmp7 = _tmp1*l
+    _tmp47 = l1*m2
+    _tmp48 = _tmp47 + lc1*m1
+    _tmp51 = (r*r)
+    _tmp52 = _tmp0*_tmp51
+    _tmp56 = lc2*m2
+    _tmp60 = 1/(b*b)
+    _tmp61 = (1/2)*I1_xx
+    _tmp62 = (1/2)*I1_zz
+    _tmp63 = (1/2)*I2_xx
+    _tmp64 = (1/2)*I2_zz
+    _tmp65 = _tmp60*(l*l)
+    _tmp66 = (lc1*lc1)*m1
+    _tmp67 = (1/2)*_tmp66
+    _tmp68 = (l1*l1)*m2
+    _tmp69 = (1/2)*_tmp68
+    _tmp70 = (lc2*lc2)*m2
+    _tmp71 = (1/2)*_tmp70
+    _tmp72 = I0_zz*_tmp60 + It_zz*_tmp60 + _tmp60*_tmp61 + _tmp60*_tmp62 + _tmp60*_tmp63 + _tmp60*_tmp64 + _tmp60*_tmp67 + _tmp60*_tmp69 + _tmp60*_tmp71 + _tmp65*m1 + _tmp65*m2 + _tmp65*mt
+    _tmp73 = -I2_xx + I2_zz + _tmp70
+    _k1 = 1 / 2 * _tmp73
+    _tmp78 = _tmp51*_tmp60
+    _tmp79 = _tmp66 + _tmp68
+    _tmp80 = -I1_xx + I1_zz + _tmp79
+    _k2 = 1 / 2 * _tmp80
+    _tmp86 = 2*_tmp78
+    _tmp87 = _tmp86*l
+    _tmp89 = _tmp47*lc2
+    _k3 = _tmp51 * (_tmp72 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
+    _tmp93 = -_tmp73
+    _tmp94 = -_tmp80
+    _k4 = 1 / 2 * _tmp51 * _tmp60
+    _k5 = _tmp51 * (-_tmp72 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2 + 1 / 4 * mt)
+    _tmp98 = It_zz + _tmp61 + _tmp62 + _tmp63 + _tmp64 + _tmp67 + _tmp69 + _tmp71
+    _k6 = 2 * _tmp1
+    _k7 = _tmp1 * _tmp98
+    _k8 = 1 / 2 * _tmp0
+    _tmp116 = _tmp0*_tmp4
+    _k9 = _tmp116 * _tmp73
+    _k10 = _tmp116 * _tmp80
+    _tmp125 = I2_yy + _tmp70
+    return (_tmp0, _tmp1, _k0, _tmp4, _tmp7, _tmp47, _tmp48, _tmp51, _tmp52, _tmp56, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _k1, _tmp78, _tmp79, _tmp80, _k2, _tmp86, _tmp87, _tmp89, _k3, _tmp93, _tmp94, _k4, _k5, _tmp98, _k6, _k7, _k8, _tmp116, _k9, _k10, _tmp125,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -1481,210 +1532,193 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp13, _tmp14, _tmp17, _tmp18, _tmp22, _tmp26, _tmp27, _tmp28, _tmp29, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _k0, _tmp44, _tmp45, _tmp46, _k1, _tmp55, _tmp56, _tmp58, _k2, _tmp62, _tmp63, _k3, _k4, _tmp67, _k5, _k6, _tmp87, _tmp97, _tmp99, _tmp101, _k7, _k8, _k9, _tmp146, _tmp148, _tmp168, _tmp196, _tmp197, _tmp199, _k10, _k11, = _c[1]
-    _tmp0 = math.cos(phi)
-    _tmp2 = _tmp0*_tmp1
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
+    _tmp0, _tmp1, _k0, _tmp4, _tmp7, _tmp47, _tmp48, _tmp51, _tmp52, _tmp56, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _tmp73, _k1, _tmp78, _tmp79, _tmp80, _k2, _tmp86, _tmp87, _tmp89, _k3, _tmp93, _tmp94, _k4, _k5, _tmp98, _k6, _k7, _k8, _tmp116, _k9, _k10, _tmp125, = _c[1]
+    _tmp2 = _k0 * theta_r_dot - _tmp1 * theta_l_dot
     _tmp3 = math.sin(phi)
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp1*_tmp3
-    _tmp9 = _tmp0*_tmp6
-    _tmp10 = _tmp5*theta_l_dot
-    _tmp11 = math.sin(th1)
-    _tmp12 = math.cos(th2)
-    _tmp15 = _tmp12*_tmp14
-    _tmp16 = _tmp11*_tmp15
-    _tmp19 = _tmp16*_tmp18
-    _tmp20 = th2 + th3
-    _tmp21 = math.cos(_tmp20)
-    _tmp23 = _tmp21*_tmp22
-    _tmp24 = _tmp11*_tmp23
-    _tmp25 = _tmp18*_tmp24
-    _tmp40 = 2*th2
-    _tmp41 = _tmp40 + 2*th3
-    _tmp42 = math.cos(_tmp41)
-    _tmp43 = _k0 * _tmp42
-    _tmp47 = math.cos(_tmp40)
-    _tmp48 = _k1 * _tmp47
-    _tmp49 = math.sin(_tmp40)
-    _tmp50 = I1_xz*_tmp49
-    _tmp51 = math.sin(_tmp41)
-    _tmp52 = I2_xz*_tmp51
-    _tmp53 = math.cos(th1)
-    _tmp54 = _tmp15*_tmp53
-    _tmp57 = _tmp23*_tmp53
-    _tmp59 = 2*_tmp12*_tmp21*_tmp58
-    _tmp60 = _tmp44*_tmp50 + _tmp44*_tmp52 + _tmp44*_tmp59 + _tmp54*_tmp56 + _tmp56*_tmp57
-    _tmp61 = _k2 + _tmp43 * _tmp44 + _tmp44 * _tmp48 + _tmp60
-    _tmp64 = _k3 * _tmp42 * _tmp62 + _k3 * _tmp47 * _tmp63 + _k4 - _tmp60
-    _tmp65 = _tmp1*_tmp16
-    _tmp66 = _tmp1*_tmp24
-    _tmp68 = _tmp5 * _tmp50 + _tmp5 * _tmp52 + _tmp5 * _tmp59 + _k5 + _tmp54 * _tmp6 + _tmp57 * _tmp6
-    _tmp69 = _k6 * _tmp42 * _tmp62 * r + _k6 * _tmp47 * _tmp63 * r - _tmp65 - _tmp66 - _tmp68
-    _tmp70 = math.sin(th2)
-    _tmp71 = _tmp14*_tmp70
-    _tmp72 = _tmp1*_tmp53
-    _tmp73 = _tmp71*_tmp72
-    _tmp74 = math.sin(_tmp20)
-    _tmp75 = _tmp22*_tmp74
-    _tmp76 = _tmp72*_tmp75
-    _tmp77 = I2_xy*_tmp74
-    _tmp78 = I2_yz*_tmp21
-    _tmp79 = _tmp11*_tmp75
-    _tmp80 = _tmp5*_tmp77 + _tmp5*_tmp78 + _tmp6*_tmp79
-    _tmp81 = -_tmp76 + _tmp80
-    _tmp82 = I1_xy*_tmp70
-    _tmp83 = I1_yz*_tmp12
-    _tmp84 = _tmp11*_tmp71
-    _tmp85 = _tmp5*_tmp82 + _tmp5*_tmp83 + _tmp6*_tmp84
-    _tmp86 = -_tmp73 + _tmp81 + _tmp85
-    _tmp88 = _tmp39*_tmp42*_tmp87 + _tmp46*_tmp47*_tmp87 - _tmp65 - _tmp66 + _tmp68
-    _tmp89 = _tmp76 + _tmp80
-    _tmp90 = -_tmp73 - _tmp85 - _tmp89
-    _tmp91 = -_tmp89
-    _tmp92 = _tmp58*math.cos(th3)
-    _tmp93 = _tmp40 + th3
-    _tmp94 = _tmp77 + _tmp78
-    _tmp95 = -_tmp82 - _tmp83 - _tmp94
-    _tmp96 = -_tmp94
-    _tmp98 = _tmp92 + _tmp97
-    _tmp100 = I2_xy*_tmp21
-    _tmp102 = _tmp101*_tmp24
-    _tmp103 = _k7 * _tmp74 * _tmp99 + _tmp100 * _tmp99 + _tmp102
-    _tmp104 = _tmp103 - _tmp57
-    _tmp105 = th2_dot*th3_dot
-    _tmp106 = th3_dot**2
-    _tmp107 = (1/2)*_tmp106
-    _tmp108 = _tmp101*_tmp16
-    _tmp109 = _tmp54 + _tmp57
-    _tmp110 = -_tmp102 - _tmp108 + _tmp109
-    _tmp111 = -_tmp110
-    _tmp112 = (1/2)*th1_dot**2
-    _tmp113 = _tmp10*th1_dot
-    _tmp114 = th1 - th2
-    _tmp115 = _tmp14*math.cos(_tmp114)
-    _tmp116 = _tmp20 - th1
-    _tmp117 = _tmp22*math.cos(_tmp116)
-    _tmp118 = _tmp115 + _tmp117
-    _tmp119 = th1 + th2
-    _tmp120 = _tmp14*math.cos(_tmp119)
-    _tmp121 = _tmp20 + th1
-    _tmp122 = _tmp22*math.cos(_tmp121)
-    _tmp123 = _tmp120 + _tmp122
-    _tmp124 = _tmp44 * (_tmp118 + _tmp123 + _k8)
-    _tmp125 = theta_l_dot*theta_r_dot
-    _tmp126 = (1/2)*_tmp124*_tmp125
-    _tmp127 = _tmp5*theta_r_dot
-    _tmp128 = _tmp127*th1_dot
-    _tmp129 = theta_r_dot**2
-    _tmp130 = (1/2)*_tmp129
-    _tmp131 = _tmp12*_tmp58*_tmp74
-    _tmp132 = _tmp131*_tmp99
-    _tmp133 = _tmp39*_tmp51
-    _tmp134 = _tmp133*_tmp4
-    _tmp135 = I2_xz*_tmp42
-    _tmp136 = 2*_tmp135
-    _tmp137 = _tmp136*_tmp4
-    _tmp138 = _tmp101*_tmp53
-    _tmp139 = _tmp138*_tmp75
-    _tmp140 = _tmp134 - _tmp137 + _tmp139 + _tmp79
-    _tmp141 = th1_dot*th3_dot
-    _tmp142 = I1_xy*_tmp12
-    _tmp143 = _k9 * _tmp70 * _tmp99 + _tmp142 * _tmp99
-    _tmp144 = th2_dot**2
-    _tmp145 = (1/2)*_tmp144
-    _tmp147 = math.sin(_tmp121)
-    _tmp149 = math.sin(_tmp116)
-    _tmp150 = 2*_tmp134 - _tmp135*_tmp146 + _tmp147*_tmp148 + _tmp148*_tmp149
-    _tmp151 = -_tmp122 + _tmp150
-    _tmp152 = _tmp58*math.sin(th3)
-    _tmp153 = _tmp58*math.sin(_tmp93)
-    _tmp154 = _tmp153*_tmp99
-    _tmp155 = _tmp152*_tmp99 + _tmp154
-    _tmp156 = _tmp117 + _tmp151 + _tmp155
-    _tmp157 = _tmp156*th3_dot
-    _tmp158 = _tmp87*theta_l_dot
-    _tmp159 = _tmp87*theta_r_dot
-    _tmp160 = _tmp46*_tmp49
-    _tmp161 = _tmp160*_tmp4
-    _tmp162 = I1_xz*_tmp47
-    _tmp163 = 2*_tmp162
-    _tmp164 = _tmp163*_tmp4
-    _tmp165 = _tmp138*_tmp71
-    _tmp166 = th1_dot*th2_dot
-    _tmp167 = math.sin(_tmp114)
-    _tmp169 = math.sin(_tmp119)
-    _tmp170 = _tmp146*_tmp153 - _tmp146*_tmp162 + 2*_tmp161 - _tmp167*_tmp168 + _tmp168*_tmp169
-    _tmp171 = _tmp118 - _tmp120 + _tmp151 + _tmp170
-    _tmp172 = _tmp171*th2_dot
-    _tmp173 = -_tmp103 - _tmp57
-    _tmp174 = _tmp108 + _tmp109
-    _tmp175 = _tmp102 + _tmp174
-    _tmp176 = theta_l_dot**2
-    _tmp177 = (1/2)*_tmp176
-    _tmp178 = _tmp51*_tmp62
-    _tmp179 = _tmp137 - _tmp139 + _tmp178*_tmp4 + _tmp79
-    _tmp180 = -_tmp117 + _tmp150
-    _tmp181 = _tmp122 + _tmp155 + _tmp180
-    _tmp182 = _tmp181*th3_dot
-    _tmp183 = -_tmp115 + _tmp123 + _tmp170 + _tmp180
-    _tmp184 = _tmp183*th2_dot
-    _tmp185 = _k7 * _tmp74 + _tmp100
-    _tmp186 = -_tmp185
-    _tmp187 = 2*_tmp105
-    _tmp188 = _tmp125*_tmp44
-    _tmp189 = 2*_tmp131
-    _tmp190 = _tmp133 - _tmp136
-    _tmp191 = _tmp152 + _tmp153 + _tmp190
-    _tmp192 = _tmp191*th3_dot
-    _tmp193 = 2*_tmp153 + _tmp160 - _tmp163 + _tmp190
-    _tmp194 = _tmp193*th2_dot
-    _tmp195 = _tmp23*g
-    _tmp198 = _tmp147*_tmp197 + _tmp149*_tmp197
-    _tmp200 = _tmp176*_tmp199
-    _tmp201 = _tmp129*_tmp199
-    _qdot_0_0 = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
-    _qdot_1_0 = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
-    _qdot_2_0 = -_tmp10 + _k10 * theta_r_dot
-    _Mr_0_0 = _tmp19 + _tmp25 + _tmp61
-    _Mr_1_1 = -_tmp19 - _tmp25 + _tmp61
-    _Mr_2_2 = _tmp43 + _tmp48 + _tmp50 + _tmp52 + _tmp58*math.cos(_tmp93) + _tmp67 + _tmp92
-    _Mr_3_3 = _k11 + 2 * _tmp92 + _tmp97
-    _Vr_0_0 = r*(_tmp104*_tmp105 + _tmp104*_tmp107 + _tmp110*_tmp113 + _tmp111*_tmp112 + _tmp111*_tmp128 - _tmp124*_tmp130 + _tmp126 + _tmp141*(_tmp132 + _tmp140) + _tmp145*(_tmp104 + _tmp108 + _tmp143 - _tmp54) - _tmp157*_tmp158 + _tmp157*_tmp159 - _tmp158*_tmp172 + _tmp159*_tmp172 + _tmp166*(_tmp140 + _tmp154 + _tmp161 - _tmp164 + _tmp165 + _tmp84))
-    _Vr_1_0 = r*(_tmp105*_tmp173 + _tmp107*_tmp173 - _tmp112*_tmp175 + _tmp113*_tmp175 - _tmp124*_tmp177 + _tmp126 - _tmp128*_tmp175 + _tmp141*(-_tmp132 + _tmp179) + _tmp145*(-_tmp103 - _tmp143 - _tmp174) + _tmp158*_tmp182 + _tmp158*_tmp184 - _tmp159*_tmp182 - _tmp159*_tmp184 + _tmp166*(-_tmp154 + _tmp164 - _tmp165 + _tmp179 + _tmp4*_tmp49*_tmp63 + _tmp84))
-    _Vr_2_0 = _tmp10*_tmp192 + _tmp10*_tmp194 + _tmp106*_tmp186 - _tmp11*_tmp188*_tmp55*(_tmp15 + _tmp23) + _tmp111*_tmp177*_tmp18 - _tmp127*_tmp192 - _tmp127*_tmp194 + _tmp130*_tmp175*_tmp18 + _tmp141*(_tmp136 + _tmp178 - _tmp189) + _tmp144*(I1_yz*_tmp70 - _tmp142 - _tmp185) - _tmp166*_tmp193 + _tmp186*_tmp187
-    _Vr_3_0 = -_tmp106*_tmp152 + _tmp112*_tmp193 - _tmp113*_tmp193 + _tmp128*_tmp193 + _tmp15*g - _tmp152*_tmp187 + _tmp171*_tmp200 + _tmp183*_tmp201 - _tmp188*(-_tmp167*_tmp196 + _tmp169*_tmp196 + _tmp193 + _tmp198) + _tmp195
-    _Vr_4_0 = _tmp112*(_tmp189 + _tmp190) - _tmp113*_tmp191 + _tmp128*_tmp191 + _tmp144*_tmp152 + _tmp156*_tmp200 + _tmp181*_tmp201 - _tmp188*(_tmp191 + _tmp198) + _tmp195
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = math.cos(phi)
+    _tmp8 = _tmp6*_tmp7
+    _tmp9 = _tmp5 - _tmp8
+    _tmp10 = _tmp5 + _tmp8
+    _tmp11 = _tmp4*_tmp6
+    _tmp12 = _tmp3*_tmp7
+    _tmp13 = _tmp11 + _tmp12
+    _tmp14 = _tmp11 - _tmp12
+    _tmp15 = _tmp13*theta_l_dot + _tmp14*theta_r_dot
+    _tmp16 = math.cos(th1)
+    _tmp17 = math.sin(th1)
+    _tmp18 = math.sin(th2)
+    _tmp20 = math.cos(th2)
+    _tmp24 = (th2_dot*th2_dot)
+    _tmp30 = math.cos(th3)
+    _tmp31 = math.sin(th3)
+    _tmp49 = _tmp20*_tmp48
+    _tmp50 = _tmp17*_tmp49
+    _tmp53 = _tmp50*_tmp52
+    _tmp54 = th2 + th3
+    _tmp55 = math.cos(_tmp54)
+    _tmp57 = _tmp55*_tmp56
+    _tmp58 = _tmp17*_tmp57
+    _tmp59 = _tmp52*_tmp58
+    _tmp74 = 2*th2
+    _tmp75 = _tmp74 + 2*th3
+    _tmp76 = math.cos(_tmp75)
+    _tmp77 = _k1 * _tmp76
+    _tmp81 = math.cos(_tmp74)
+    _tmp82 = _k2 * _tmp81
+    _tmp83 = I1_xz*math.sin(_tmp74)
+    _tmp84 = I2_xz*math.sin(_tmp75)
+    _tmp85 = _tmp16*_tmp49
+    _tmp88 = _tmp16*_tmp57
+    _tmp90 = _tmp20*_tmp55*_tmp89
+    _tmp91 = _tmp78*_tmp83 + _tmp78*_tmp84 + _tmp85*_tmp87 + _tmp86*_tmp90 + _tmp87*_tmp88
+    _tmp92 = _k3 + _tmp77 * _tmp78 + _tmp78 * _tmp82 + _tmp91
+    _tmp95 = _k4 * _tmp76 * _tmp93 + _k4 * _tmp81 * _tmp94 + _k5 - _tmp91
+    _tmp96 = _tmp4*_tmp50
+    _tmp97 = _tmp4*_tmp58
+    _tmp99 = _tmp1 * _tmp83 + _tmp1 * _tmp84 + _k6 * _tmp90 + _k7 + _tmp7 * _tmp85 + _tmp7 * _tmp88
+    _tmp100 = _k8 * _tmp76 * _tmp93 * r + _k8 * _tmp81 * _tmp94 * r - _tmp96 - _tmp97 - _tmp99
+    _tmp101 = _tmp16*_tmp4
+    _tmp102 = _tmp18*_tmp48
+    _tmp103 = _tmp101*_tmp102
+    _tmp104 = math.sin(_tmp54)
+    _tmp105 = _tmp104*_tmp56
+    _tmp106 = _tmp101*_tmp105
+    _tmp107 = I2_xy*_tmp104
+    _tmp108 = I2_yz*_tmp55
+    _tmp109 = _tmp17*_tmp7
+    _tmp110 = _tmp1*_tmp107 + _tmp1*_tmp108 + _tmp105*_tmp109
+    _tmp111 = -_tmp106 + _tmp110
+    _tmp112 = I1_xy*_tmp18
+    _tmp113 = I1_yz*_tmp20
+    _tmp114 = _tmp1*_tmp112 + _tmp1*_tmp113 + _tmp102*_tmp109
+    _tmp115 = -_tmp103 + _tmp111 + _tmp114
+    _tmp117 = _k9 * _tmp76 + _k10 * _tmp81 - _tmp96 - _tmp97 + _tmp99
+    _tmp118 = _tmp106 + _tmp110
+    _tmp119 = -_tmp103 - _tmp114 - _tmp118
+    _tmp120 = -_tmp118
+    _tmp121 = _tmp30*_tmp89
+    _tmp122 = _tmp107 + _tmp108
+    _tmp123 = -_tmp112 - _tmp113 - _tmp122
+    _tmp124 = -_tmp122
+    _tmp126 = _tmp121 + _tmp125
+    _ne0 = _tmp2*(-_tmp10*theta_r_dot - _tmp9*theta_l_dot)
+    _ne1 = _tmp15*_tmp2
+    _ne2 = _tmp2
+    _ne3 = _ne0*_tmp6 + _ne1*_tmp3
+    _ne4 = -_ne0*_tmp3 + _ne1*_tmp6
+    _ne5 = m0*((_ne2*_ne2)*l + _ne3)
+    _ne6 = _ne4*m0
+    _ne9 = -_ne6*l
+    _ne10 = _ne2 + th1_dot
+    _tmp19 = _ne10*_tmp18
+    _tmp21 = _ne10*_tmp20
+    _ne11 = _ne3*_tmp16 + _ne4*_tmp17
+    _ne12 = -_ne3*_tmp17 + _ne4*_tmp16
+    _ne13 = _ne11*mt
+    _ne14 = _ne12*mt
+    _ne16 = _tmp19
+    _tmp25 = _ne16*lc1
+    _tmp29 = _ne16*l1
+    _ne17 = _tmp21
+    _tmp23 = (_ne17*_ne17)
+    _tmp26 = I1_xy*_ne16 - I1_yy*th2_dot + I1_yz*_ne17
+    _tmp27 = I1_xz*_ne16 - I1_yz*th2_dot + I1_zz*_ne17
+    _tmp28 = I1_xx*_ne16 - I1_xy*th2_dot + I1_xz*_ne17
+    _tmp32 = _ne16*_tmp30 + _ne17*_tmp31
+    _tmp33 = -_ne16*_tmp31 + _ne17*_tmp30
+    _ne18 = _tmp21*th2_dot
+    _ne19 = -_tmp19*th2_dot
+    _ne20 = _ne11*_tmp20 + _tmp18*g
+    _tmp22 = -_ne20
+    _ne21 = -_ne11*_tmp18 + _tmp20*g
+    _ne22 = m1*(-_tmp22 - _tmp23*lc1 - _tmp24*lc1)
+    _ne23 = m1*(_ne12 + _ne19*lc1 - _tmp25*th2_dot)
+    _ne24 = m1*(_ne17*_tmp25 + _ne21)
+    _ne25 = I1_xx*_ne18 + I1_xz*_ne19 - _ne17*_tmp26 - _tmp27*th2_dot
+    _ne26 = I1_xy*_ne18 + I1_yz*_ne19 - _ne16*_tmp27 + _ne17*_tmp28 - _ne24*lc1
+    _ne27 = I1_xz*_ne18 + I1_zz*_ne19 + _ne16*_tmp26 + _ne23*lc1 + _tmp28*th2_dot
+    _ne28 = -_tmp22 - _tmp23*l1 - _tmp24*l1
+    _ne29 = _ne12 + _ne19*l1 - _tmp29*th2_dot
+    _ne30 = _ne17*_tmp29 + _ne21
+    _ne31 = _tmp32
+    _tmp34 = _ne31*lc2
+    _ne32 = -th2_dot - th3_dot
+    _ne33 = _tmp33
+    _tmp35 = I2_xz*_ne31 + I2_yz*_ne32 + I2_zz*_ne33
+    _tmp36 = I2_xy*_ne31 + I2_yy*_ne32 + I2_yz*_ne33
+    _tmp37 = I2_xx*_ne31 + I2_xy*_ne32 + I2_xz*_ne33
+    _ne34 = _ne18*_tmp30 + _ne19*_tmp31 + _tmp33*th3_dot
+    _ne35 = -_ne18*_tmp31 + _ne19*_tmp30 - _tmp32*th3_dot
+    _ne36 = _ne28*_tmp30 + _ne30*_tmp31
+    _ne37 = -_ne28*_tmp31 + _ne30*_tmp30
+    _ne38 = m2*(-(_ne32*_ne32)*lc2 - (_ne33*_ne33)*lc2 + _ne36)
+    _ne39 = m2*(_ne29 + _ne32*_tmp34 + _ne35*lc2)
+    _ne40 = m2*(_ne33*_tmp34 + _ne37)
+    _tmp38 = _ne38*_tmp31 + _ne40*_tmp30
+    _ne41 = I2_xx*_ne34 + I2_xz*_ne35 + _ne32*_tmp35 - _ne33*_tmp36
+    _ne42 = I2_xy*_ne34 + I2_yz*_ne35 - _ne31*_tmp35 + _ne33*_tmp37 - _ne40*lc2
+    _ne43 = I2_xz*_ne34 + I2_zz*_ne35 + _ne31*_tmp36 - _ne32*_tmp37 + _ne39*lc2
+    _ne44 = _ne22 + _ne38*_tmp30 - _ne40*_tmp31
+    _ne45 = _ne23 + _ne39
+    _ne46 = _ne24 + _tmp38
+    _tmp39 = _ne44*_tmp20 - _ne46*_tmp18
+    _ne47 = _ne25 + _ne41*_tmp30 - _ne43*_tmp31
+    _ne48 = _ne26 + _ne42 - _tmp38*l1
+    _ne49 = _ne27 + _ne39*l1 + _ne41*_tmp31 + _ne43*_tmp30
+    _ne50 = _ne13 + _tmp39
+    _ne51 = _ne14 + _ne45
+    _tmp42 = _ne50*_tmp16 - _ne51*_tmp17
+    _tmp43 = _ne50*_tmp17 + _ne51*_tmp16
+    _ne55 = _ne47*_tmp18 + _ne49*_tmp20
+    _ne56 = _ne5 + _tmp42
+    _ne57 = _ne6 + _tmp43
+    _tmp45 = _ne56*_tmp6 - _ne57*_tmp3
+    _tmp46 = _ne56*_tmp3 + _ne57*_tmp6
+    _ne61 = _ne55 + _ne9
+    _tmp127 = _ne61*_tmp1
+    _ne62 = _tmp45
+    _ne63 = _tmp46
+    _qdot_1_0 = _tmp10*theta_r_dot + _tmp9*theta_l_dot
+    _Mr_0_0 = _tmp53 + _tmp59 + _tmp92
+    _Mr_1_1 = -_tmp53 - _tmp59 + _tmp92
+    _Mr_2_2 = _tmp121 + _tmp77 + _tmp82 + _tmp83 + _tmp84 + _tmp89*math.cos(_tmp74 + th3) + _tmp98
+    _Mr_3_3 = I1_yy + 2*_tmp121 + _tmp125 + _tmp79
+    _Vr_0_0 = _ne62*_tmp13 + _ne63*_tmp9 - _tmp127
+    _Vr_1_0 = _ne62*_tmp14 + _ne63*_tmp10 + _tmp127
+    _Vr_3_0 = -_ne48
+    _Vr_4_0 = -_ne42
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
-    _rhs_2_0 = _tau[2] - _Vr_2_0
+    _rhs_2_0 = _tau[2] - _ne55
     _rhs_3_0 = _tau[3] - _Vr_3_0
     _rhs_4_0 = _tau[4] - _Vr_4_0
     _id0 = 1/_Mr_0_0
-    _l1_0 = _tmp64*_id0
-    _l2_0 = _tmp69*_id0
-    _l3_0 = _tmp86*_id0
-    _l4_0 = _tmp81*_id0
-    _d1 = _Mr_1_1 - _l1_0*_tmp64
+    _l1_0 = _tmp95*_id0
+    _l2_0 = _tmp100*_id0
+    _l3_0 = _tmp115*_id0
+    _l4_0 = _tmp111*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp95
     _id1 = 1/_d1
-    _w2_1 = _tmp88 - _l2_0*_tmp64
+    _w2_1 = _tmp117 - _l2_0*_tmp95
     _l2_1 = _w2_1*_id1
-    _w3_1 = _tmp90 - _l3_0*_tmp64
+    _w3_1 = _tmp119 - _l3_0*_tmp95
     _l3_1 = _w3_1*_id1
-    _w4_1 = _tmp91 - _l4_0*_tmp64
+    _w4_1 = _tmp120 - _l4_0*_tmp95
     _l4_1 = _w4_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_tmp69 - _l2_1*_w2_1
+    _d2 = _Mr_2_2 - _l2_0*_tmp100 - _l2_1*_w2_1
     _id2 = 1/_d2
-    _w3_2 = _tmp95 - _l3_0*_tmp69 - _l3_1*_w2_1
+    _w3_2 = _tmp123 - _l3_0*_tmp100 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _w4_2 = _tmp96 - _l4_0*_tmp69 - _l4_1*_w2_1
+    _w4_2 = _tmp124 - _l4_0*_tmp100 - _l4_1*_w2_1
     _l4_2 = _w4_2*_id2
-    _d3 = _Mr_3_3 - _l3_0*_tmp86 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _d3 = _Mr_3_3 - _l3_0*_tmp115 - _l3_1*_w3_1 - _l3_2*_w3_2
     _id3 = 1/_d3
-    _w4_3 = _tmp98 - _l4_0*_tmp86 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _w4_3 = _tmp126 - _l4_0*_tmp115 - _l4_1*_w3_1 - _l4_2*_w3_2
     _l4_3 = _w4_3*_id3
-    _d4 = _tmp97 - _l4_0*_tmp81 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _d4 = _tmp125 - _l4_0*_tmp111 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
     _id4 = 1/_d4
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
@@ -1699,7 +1733,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _etad_2_0 = _z2_0 - _l3_2*_etad_3_0 - _l4_2*_z4_0
     _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_etad_3_0 - _l4_1*_z4_0
     _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_etad_3_0 - _l4_0*_z4_0
-    return [_qdot_0_0, _qdot_1_0, _qdot_2_0, th1_dot, th2_dot, th3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _z4_0]
+    return [_tmp15, _qdot_1_0, _tmp2, th1_dot, th2_dot, th3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _z4_0]
 
 
 def _forward_dynamics_rows(_q, _eta, _tau, _p):
@@ -1707,249 +1741,224 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _, _, phi, th1, th2, th3, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
-    _tmp0 = np.cos(phi)
-    _tmp1 = (1/2)*r
-    _tmp2 = _tmp0*_tmp1
+    _tmp0 = 1/b
+    _tmp1 = _tmp0*r
+    _tmp2 = _tmp0*r*theta_r_dot - _tmp1*theta_l_dot
     _tmp3 = np.sin(phi)
-    _tmp4 = 1/b
-    _tmp5 = _tmp4*r
-    _tmp6 = _tmp5*l
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp1*_tmp3
-    _tmp9 = _tmp0*_tmp6
-    _tmp10 = _tmp5*theta_l_dot
-    _tmp11 = np.sin(th1)
-    _tmp12 = np.cos(th2)
-    _tmp13 = l1*m2
-    _tmp14 = _tmp13 + lc1*m1
-    _tmp15 = _tmp12*_tmp14
-    _tmp16 = _tmp11*_tmp15
-    _tmp17 = r**2
-    _tmp18 = _tmp17*_tmp4
-    _tmp19 = _tmp16*_tmp18
-    _tmp20 = th2 + th3
-    _tmp21 = np.cos(_tmp20)
-    _tmp22 = lc2*m2
-    _tmp23 = _tmp21*_tmp22
-    _tmp24 = _tmp11*_tmp23
-    _tmp25 = _tmp18*_tmp24
-    _tmp26 = 1/b**2
-    _tmp27 = (1/2)*I1_xx
-    _tmp28 = (1/2)*I1_zz
-    _tmp29 = (1/2)*I2_xx
-    _tmp30 = (1/2)*I2_zz
-    _tmp31 = _tmp26*l**2
-    _tmp32 = lc1**2*m1
-    _tmp33 = (1/2)*_tmp32
-    _tmp34 = l1**2*m2
-    _tmp35 = (1/2)*_tmp34
-    _tmp36 = lc2**2*m2
-    _tmp37 = (1/2)*_tmp36
-    _tmp38 = I0_zz*_tmp26 + It_zz*_tmp26 + _tmp26*_tmp27 + _tmp26*_tmp28 + _tmp26*_tmp29 + _tmp26*_tmp30 + _tmp26*_tmp33 + _tmp26*_tmp35 + _tmp26*_tmp37 + _tmp31*m1 + _tmp31*m2 + _tmp31*mt
-    _tmp39 = -I2_xx + I2_zz + _tmp36
-    _tmp40 = 2*th2
-    _tmp41 = _tmp40 + 2*th3
-    _tmp42 = np.cos(_tmp41)
-    _tmp43 = (1/2)*_tmp39*_tmp42
-    _tmp44 = _tmp17*_tmp26
-    _tmp45 = _tmp32 + _tmp34
-    _tmp46 = -I1_xx + I1_zz + _tmp45
-    _tmp47 = np.cos(_tmp40)
-    _tmp48 = (1/2)*_tmp46*_tmp47
-    _tmp49 = np.sin(_tmp40)
-    _tmp50 = I1_xz*_tmp49
-    _tmp51 = np.sin(_tmp41)
-    _tmp52 = I2_xz*_tmp51
-    _tmp53 = np.cos(th1)
-    _tmp54 = _tmp15*_tmp53
-    _tmp55 = 2*l
-    _tmp56 = _tmp44*_tmp55
-    _tmp57 = _tmp23*_tmp53
-    _tmp58 = _tmp13*lc2
-    _tmp59 = 2*_tmp12*_tmp21*_tmp58
-    _tmp60 = _tmp44*_tmp50 + _tmp44*_tmp52 + _tmp44*_tmp59 + _tmp54*_tmp56 + _tmp56*_tmp57
-    _tmp61 = _tmp17*(_tmp38 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) + _tmp43*_tmp44 + _tmp44*_tmp48 + _tmp60
-    _tmp62 = -_tmp39
-    _tmp63 = -_tmp46
-    _tmp64 = (1/2)*_tmp17*_tmp26*_tmp42*_tmp62 + (1/2)*_tmp17*_tmp26*_tmp47*_tmp63 + _tmp17*(-_tmp38 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) - _tmp60
-    _tmp65 = _tmp1*_tmp16
-    _tmp66 = _tmp1*_tmp24
-    _tmp67 = It_zz + _tmp27 + _tmp28 + _tmp29 + _tmp30 + _tmp33 + _tmp35 + _tmp37
-    _tmp68 = _tmp5*_tmp50 + _tmp5*_tmp52 + _tmp5*_tmp59 + _tmp5*_tmp67 + _tmp54*_tmp6 + _tmp57*_tmp6
-    _tmp69 = (1/2)*_tmp4*_tmp42*_tmp62*r + (1/2)*_tmp4*_tmp47*_tmp63*r - _tmp65 - _tmp66 - _tmp68
-    _tmp70 = np.sin(th2)
-    _tmp71 = _tmp14*_tmp70
-    _tmp72 = _tmp1*_tmp53
-    _tmp73 = _tmp71*_tmp72
-    _tmp74 = np.sin(_tmp20)
-    _tmp75 = _tmp22*_tmp74
-    _tmp76 = _tmp72*_tmp75
-    _tmp77 = I2_xy*_tmp74
-    _tmp78 = I2_yz*_tmp21
-    _tmp79 = _tmp11*_tmp75
-    _tmp80 = _tmp5*_tmp77 + _tmp5*_tmp78 + _tmp6*_tmp79
-    _tmp81 = -_tmp76 + _tmp80
-    _tmp82 = I1_xy*_tmp70
-    _tmp83 = I1_yz*_tmp12
-    _tmp84 = _tmp11*_tmp71
-    _tmp85 = _tmp5*_tmp82 + _tmp5*_tmp83 + _tmp6*_tmp84
-    _tmp86 = -_tmp73 + _tmp81 + _tmp85
-    _tmp87 = _tmp1*_tmp4
-    _tmp88 = _tmp39*_tmp42*_tmp87 + _tmp46*_tmp47*_tmp87 - _tmp65 - _tmp66 + _tmp68
-    _tmp89 = _tmp76 + _tmp80
-    _tmp90 = -_tmp73 - _tmp85 - _tmp89
-    _tmp91 = -_tmp89
-    _tmp92 = _tmp58*np.cos(th3)
-    _tmp93 = _tmp40 + th3
-    _tmp94 = _tmp77 + _tmp78
-    _tmp95 = -_tmp82 - _tmp83 - _tmp94
-    _tmp96 = -_tmp94
-    _tmp97 = I2_yy + _tmp36
-    _tmp98 = _tmp92 + _tmp97
-    _tmp99 = 2*_tmp4
-    _tmp100 = I2_xy*_tmp21
-    _tmp101 = _tmp4*_tmp55
-    _tmp102 = _tmp101*_tmp24
-    _tmp103 = -I2_yz*_tmp74*_tmp99 + _tmp100*_tmp99 + _tmp102
-    _tmp104 = _tmp103 - _tmp57
-    _tmp105 = th2_dot*th3_dot
-    _tmp106 = th3_dot**2
-    _tmp107 = (1/2)*_tmp106
-    _tmp108 = _tmp101*_tmp16
-    _tmp109 = _tmp54 + _tmp57
-    _tmp110 = -_tmp102 - _tmp108 + _tmp109
-    _tmp111 = -_tmp110
-    _tmp112 = (1/2)*th1_dot**2
-    _tmp113 = _tmp10*th1_dot
-    _tmp114 = th1 - th2
-    _tmp115 = _tmp14*np.cos(_tmp114)
-    _tmp116 = _tmp20 - th1
-    _tmp117 = _tmp22*np.cos(_tmp116)
-    _tmp118 = _tmp115 + _tmp117
-    _tmp119 = th1 + th2
-    _tmp120 = _tmp14*np.cos(_tmp119)
-    _tmp121 = _tmp20 + th1
-    _tmp122 = _tmp22*np.cos(_tmp121)
-    _tmp123 = _tmp120 + _tmp122
-    _tmp124 = _tmp44*(_tmp118 + _tmp123 + _tmp55*(m1 + m2 + mt))
-    _tmp125 = theta_l_dot*theta_r_dot
-    _tmp126 = (1/2)*_tmp124*_tmp125
-    _tmp127 = _tmp5*theta_r_dot
-    _tmp128 = _tmp127*th1_dot
-    _tmp129 = theta_r_dot**2
-    _tmp130 = (1/2)*_tmp129
-    _tmp131 = _tmp12*_tmp58*_tmp74
-    _tmp132 = _tmp131*_tmp99
-    _tmp133 = _tmp39*_tmp51
-    _tmp134 = _tmp133*_tmp4
-    _tmp135 = I2_xz*_tmp42
-    _tmp136 = 2*_tmp135
-    _tmp137 = _tmp136*_tmp4
-    _tmp138 = _tmp101*_tmp53
-    _tmp139 = _tmp138*_tmp75
-    _tmp140 = _tmp134 - _tmp137 + _tmp139 + _tmp79
-    _tmp141 = th1_dot*th3_dot
-    _tmp142 = I1_xy*_tmp12
-    _tmp143 = -I1_yz*_tmp70*_tmp99 + _tmp142*_tmp99
-    _tmp144 = th2_dot**2
-    _tmp145 = (1/2)*_tmp144
-    _tmp146 = 4*_tmp4
-    _tmp147 = np.sin(_tmp121)
-    _tmp148 = _tmp101*_tmp22
-    _tmp149 = np.sin(_tmp116)
-    _tmp150 = 2*_tmp134 - _tmp135*_tmp146 + _tmp147*_tmp148 + _tmp148*_tmp149
-    _tmp151 = -_tmp122 + _tmp150
-    _tmp152 = _tmp58*np.sin(th3)
-    _tmp153 = _tmp58*np.sin(_tmp93)
-    _tmp154 = _tmp153*_tmp99
-    _tmp155 = _tmp152*_tmp99 + _tmp154
-    _tmp156 = _tmp117 + _tmp151 + _tmp155
-    _tmp157 = _tmp156*th3_dot
-    _tmp158 = _tmp87*theta_l_dot
-    _tmp159 = _tmp87*theta_r_dot
-    _tmp160 = _tmp46*_tmp49
-    _tmp161 = _tmp160*_tmp4
-    _tmp162 = I1_xz*_tmp47
-    _tmp163 = 2*_tmp162
-    _tmp164 = _tmp163*_tmp4
-    _tmp165 = _tmp138*_tmp71
-    _tmp166 = th1_dot*th2_dot
-    _tmp167 = np.sin(_tmp114)
-    _tmp168 = _tmp101*_tmp14
-    _tmp169 = np.sin(_tmp119)
-    _tmp170 = _tmp146*_tmp153 - _tmp146*_tmp162 + 2*_tmp161 - _tmp167*_tmp168 + _tmp168*_tmp169
-    _tmp171 = _tmp118 - _tmp120 + _tmp151 + _tmp170
-    _tmp172 = _tmp171*th2_dot
-    _tmp173 = -_tmp103 - _tmp57
-    _tmp174 = _tmp108 + _tmp109
-    _tmp175 = _tmp102 + _tmp174
-    _tmp176 = theta_l_dot**2
-    _tmp177 = (1/2)*_tmp176
-    _tmp178 = _tmp51*_tmp62
-    _tmp179 = _tmp137 - _tmp139 + _tmp178*_tmp4 + _tmp79
-    _tmp180 = -_tmp117 + _tmp150
-    _tmp181 = _tmp122 + _tmp155 + _tmp180
-    _tmp182 = _tmp181*th3_dot
-    _tmp183 = -_tmp115 + _tmp123 + _tmp170 + _tmp180
-    _tmp184 = _tmp183*th2_dot
-    _tmp185 = -I2_yz*_tmp74 + _tmp100
-    _tmp186 = -_tmp185
-    _tmp187 = 2*_tmp105
-    _tmp188 = _tmp125*_tmp44
-    _tmp189 = 2*_tmp131
-    _tmp190 = _tmp133 - _tmp136
-    _tmp191 = _tmp152 + _tmp153 + _tmp190
-    _tmp192 = _tmp191*th3_dot
-    _tmp193 = 2*_tmp153 + _tmp160 - _tmp163 + _tmp190
-    _tmp194 = _tmp193*th2_dot
-    _tmp195 = _tmp23*g
-    _tmp196 = _tmp14*l
-    _tmp197 = _tmp22*l
-    _tmp198 = _tmp147*_tmp197 + _tmp149*_tmp197
-    _tmp199 = (1/4)*_tmp18
-    _tmp200 = _tmp176*_tmp199
-    _tmp201 = _tmp129*_tmp199
-    _qdot_0_0 = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
-    _qdot_1_0 = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
-    _qdot_2_0 = -_tmp10 + _tmp4*r*theta_r_dot
-    _Mr_0_0 = _tmp19 + _tmp25 + _tmp61
-    _Mr_1_1 = -_tmp19 - _tmp25 + _tmp61
-    _Mr_2_2 = _tmp43 + _tmp48 + _tmp50 + _tmp52 + _tmp58*np.cos(_tmp93) + _tmp67 + _tmp92
-    _Mr_3_3 = I1_yy + _tmp45 + 2*_tmp92 + _tmp97
-    _Vr_0_0 = r*(_tmp104*_tmp105 + _tmp104*_tmp107 + _tmp110*_tmp113 + _tmp111*_tmp112 + _tmp111*_tmp128 - _tmp124*_tmp130 + _tmp126 + _tmp141*(_tmp132 + _tmp140) + _tmp145*(_tmp104 + _tmp108 + _tmp143 - _tmp54) - _tmp157*_tmp158 + _tmp157*_tmp159 - _tmp158*_tmp172 + _tmp159*_tmp172 + _tmp166*(_tmp140 + _tmp154 + _tmp161 - _tmp164 + _tmp165 + _tmp84))
-    _Vr_1_0 = r*(_tmp105*_tmp173 + _tmp107*_tmp173 - _tmp112*_tmp175 + _tmp113*_tmp175 - _tmp124*_tmp177 + _tmp126 - _tmp128*_tmp175 + _tmp141*(-_tmp132 + _tmp179) + _tmp145*(-_tmp103 - _tmp143 - _tmp174) + _tmp158*_tmp182 + _tmp158*_tmp184 - _tmp159*_tmp182 - _tmp159*_tmp184 + _tmp166*(-_tmp154 + _tmp164 - _tmp165 + _tmp179 + _tmp4*_tmp49*_tmp63 + _tmp84))
-    _Vr_2_0 = _tmp10*_tmp192 + _tmp10*_tmp194 + _tmp106*_tmp186 - _tmp11*_tmp188*_tmp55*(_tmp15 + _tmp23) + _tmp111*_tmp177*_tmp18 - _tmp127*_tmp192 - _tmp127*_tmp194 + _tmp130*_tmp175*_tmp18 + _tmp141*(_tmp136 + _tmp178 - _tmp189) + _tmp144*(I1_yz*_tmp70 - _tmp142 - _tmp185) - _tmp166*_tmp193 + _tmp186*_tmp187
-    _Vr_3_0 = -_tmp106*_tmp152 + _tmp112*_tmp193 - _tmp113*_tmp193 + _tmp128*_tmp193 + _tmp15*g - _tmp152*_tmp187 + _tmp171*_tmp200 + _tmp183*_tmp201 - _tmp188*(-_tmp167*_tmp196 + _tmp169*_tmp196 + _tmp193 + _tmp198) + _tmp195
-    _Vr_4_0 = _tmp112*(_tmp189 + _tmp190) - _tmp113*_tmp191 + _tmp128*_tmp191 + _tmp144*_tmp152 + _tmp156*_tmp200 + _tmp181*_tmp201 - _tmp188*(_tmp191 + _tmp198) + _tmp195
+    _tmp4 = (1/2)*r
+    _tmp5 = _tmp3*_tmp4
+    _tmp6 = np.cos(phi)
+    _tmp7 = _tmp1*l
+    _tmp8 = _tmp6*_tmp7
+    _tmp9 = _tmp5 - _tmp8
+    _tmp10 = _tmp5 + _tmp8
+    _tmp11 = _tmp4*_tmp6
+    _tmp12 = _tmp3*_tmp7
+    _tmp13 = _tmp11 + _tmp12
+    _tmp14 = _tmp11 - _tmp12
+    _tmp15 = _tmp13*theta_l_dot + _tmp14*theta_r_dot
+    _tmp16 = np.cos(th1)
+    _tmp17 = np.sin(th1)
+    _tmp18 = np.sin(th2)
+    _tmp20 = np.cos(th2)
+    _tmp24 = th2_dot**2
+    _tmp30 = np.cos(th3)
+    _tmp31 = np.sin(th3)
+    _tmp47 = l1*m2
+    _tmp48 = _tmp47 + lc1*m1
+    _tmp49 = _tmp20*_tmp48
+    _tmp50 = _tmp17*_tmp49
+    _tmp51 = r**2
+    _tmp52 = _tmp0*_tmp51
+    _tmp53 = _tmp50*_tmp52
+    _tmp54 = th2 + th3
+    _tmp55 = np.cos(_tmp54)
+    _tmp56 = lc2*m2
+    _tmp57 = _tmp55*_tmp56
+    _tmp58 = _tmp17*_tmp57
+    _tmp59 = _tmp52*_tmp58
+    _tmp60 = 1/b**2
+    _tmp61 = (1/2)*I1_xx
+    _tmp62 = (1/2)*I1_zz
+    _tmp63 = (1/2)*I2_xx
+    _tmp64 = (1/2)*I2_zz
+    _tmp65 = _tmp60*l**2
+    _tmp66 = lc1**2*m1
+    _tmp67 = (1/2)*_tmp66
+    _tmp68 = l1**2*m2
+    _tmp69 = (1/2)*_tmp68
+    _tmp70 = lc2**2*m2
+    _tmp71 = (1/2)*_tmp70
+    _tmp72 = I0_zz*_tmp60 + It_zz*_tmp60 + _tmp60*_tmp61 + _tmp60*_tmp62 + _tmp60*_tmp63 + _tmp60*_tmp64 + _tmp60*_tmp67 + _tmp60*_tmp69 + _tmp60*_tmp71 + _tmp65*m1 + _tmp65*m2 + _tmp65*mt
+    _tmp73 = -I2_xx + I2_zz + _tmp70
+    _tmp74 = 2*th2
+    _tmp75 = _tmp74 + 2*th3
+    _tmp76 = np.cos(_tmp75)
+    _tmp77 = (1/2)*_tmp73*_tmp76
+    _tmp78 = _tmp51*_tmp60
+    _tmp79 = _tmp66 + _tmp68
+    _tmp80 = -I1_xx + I1_zz + _tmp79
+    _tmp81 = np.cos(_tmp74)
+    _tmp82 = (1/2)*_tmp80*_tmp81
+    _tmp83 = I1_xz*np.sin(_tmp74)
+    _tmp84 = I2_xz*np.sin(_tmp75)
+    _tmp85 = _tmp16*_tmp49
+    _tmp86 = 2*_tmp78
+    _tmp87 = _tmp86*l
+    _tmp88 = _tmp16*_tmp57
+    _tmp89 = _tmp47*lc2
+    _tmp90 = _tmp20*_tmp55*_tmp89
+    _tmp91 = _tmp78*_tmp83 + _tmp78*_tmp84 + _tmp85*_tmp87 + _tmp86*_tmp90 + _tmp87*_tmp88
+    _tmp92 = _tmp51*(_tmp72 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) + _tmp77*_tmp78 + _tmp78*_tmp82 + _tmp91
+    _tmp93 = -_tmp73
+    _tmp94 = -_tmp80
+    _tmp95 = (1/2)*_tmp51*_tmp60*_tmp76*_tmp93 + (1/2)*_tmp51*_tmp60*_tmp81*_tmp94 + _tmp51*(-_tmp72 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2 + (1/4)*mt) - _tmp91
+    _tmp96 = _tmp4*_tmp50
+    _tmp97 = _tmp4*_tmp58
+    _tmp98 = It_zz + _tmp61 + _tmp62 + _tmp63 + _tmp64 + _tmp67 + _tmp69 + _tmp71
+    _tmp99 = _tmp1*_tmp83 + _tmp1*_tmp84 + 2*_tmp1*_tmp90 + _tmp1*_tmp98 + _tmp7*_tmp85 + _tmp7*_tmp88
+    _tmp100 = (1/2)*_tmp0*_tmp76*_tmp93*r + (1/2)*_tmp0*_tmp81*_tmp94*r - _tmp96 - _tmp97 - _tmp99
+    _tmp101 = _tmp16*_tmp4
+    _tmp102 = _tmp18*_tmp48
+    _tmp103 = _tmp101*_tmp102
+    _tmp104 = np.sin(_tmp54)
+    _tmp105 = _tmp104*_tmp56
+    _tmp106 = _tmp101*_tmp105
+    _tmp107 = I2_xy*_tmp104
+    _tmp108 = I2_yz*_tmp55
+    _tmp109 = _tmp17*_tmp7
+    _tmp110 = _tmp1*_tmp107 + _tmp1*_tmp108 + _tmp105*_tmp109
+    _tmp111 = -_tmp106 + _tmp110
+    _tmp112 = I1_xy*_tmp18
+    _tmp113 = I1_yz*_tmp20
+    _tmp114 = _tmp1*_tmp112 + _tmp1*_tmp113 + _tmp102*_tmp109
+    _tmp115 = -_tmp103 + _tmp111 + _tmp114
+    _tmp116 = _tmp0*_tmp4
+    _tmp117 = _tmp116*_tmp73*_tmp76 + _tmp116*_tmp80*_tmp81 - _tmp96 - _tmp97 + _tmp99
+    _tmp118 = _tmp106 + _tmp110
+    _tmp119 = -_tmp103 - _tmp114 - _tmp118
+    _tmp120 = -_tmp118
+    _tmp121 = _tmp30*_tmp89
+    _tmp122 = _tmp107 + _tmp108
+    _tmp123 = -_tmp112 - _tmp113 - _tmp122
+    _tmp124 = -_tmp122
+    _tmp125 = I2_yy + _tmp70
+    _tmp126 = _tmp121 + _tmp125
+    _ne0 = _tmp2*(-_tmp10*theta_r_dot - _tmp9*theta_l_dot)
+    _ne1 = _tmp15*_tmp2
+    _ne2 = _tmp2
+    _ne3 = _ne0*_tmp6 + _ne1*_tmp3
+    _ne4 = -_ne0*_tmp3 + _ne1*_tmp6
+    _ne5 = m0*(_ne2**2*l + _ne3)
+    _ne6 = _ne4*m0
+    _ne9 = -_ne6*l
+    _ne10 = _ne2 + th1_dot
+    _tmp19 = _ne10*_tmp18
+    _tmp21 = _ne10*_tmp20
+    _ne11 = _ne3*_tmp16 + _ne4*_tmp17
+    _ne12 = -_ne3*_tmp17 + _ne4*_tmp16
+    _ne13 = _ne11*mt
+    _ne14 = _ne12*mt
+    _ne16 = _tmp19
+    _tmp25 = _ne16*lc1
+    _tmp29 = _ne16*l1
+    _ne17 = _tmp21
+    _tmp23 = _ne17**2
+    _tmp26 = I1_xy*_ne16 - I1_yy*th2_dot + I1_yz*_ne17
+    _tmp27 = I1_xz*_ne16 - I1_yz*th2_dot + I1_zz*_ne17
+    _tmp28 = I1_xx*_ne16 - I1_xy*th2_dot + I1_xz*_ne17
+    _tmp32 = _ne16*_tmp30 + _ne17*_tmp31
+    _tmp33 = -_ne16*_tmp31 + _ne17*_tmp30
+    _ne18 = _tmp21*th2_dot
+    _ne19 = -_tmp19*th2_dot
+    _ne20 = _ne11*_tmp20 + _tmp18*g
+    _tmp22 = -_ne20
+    _ne21 = -_ne11*_tmp18 + _tmp20*g
+    _ne22 = m1*(-_tmp22 - _tmp23*lc1 - _tmp24*lc1)
+    _ne23 = m1*(_ne12 + _ne19*lc1 - _tmp25*th2_dot)
+    _ne24 = m1*(_ne17*_tmp25 + _ne21)
+    _ne25 = I1_xx*_ne18 + I1_xz*_ne19 - _ne17*_tmp26 - _tmp27*th2_dot
+    _ne26 = I1_xy*_ne18 + I1_yz*_ne19 - _ne16*_tmp27 + _ne17*_tmp28 - _ne24*lc1
+    _ne27 = I1_xz*_ne18 + I1_zz*_ne19 + _ne16*_tmp26 + _ne23*lc1 + _tmp28*th2_dot
+    _ne28 = -_tmp22 - _tmp23*l1 - _tmp24*l1
+    _ne29 = _ne12 + _ne19*l1 - _tmp29*th2_dot
+    _ne30 = _ne17*_tmp29 + _ne21
+    _ne31 = _tmp32
+    _tmp34 = _ne31*lc2
+    _ne32 = -th2_dot - th3_dot
+    _ne33 = _tmp33
+    _tmp35 = I2_xz*_ne31 + I2_yz*_ne32 + I2_zz*_ne33
+    _tmp36 = I2_xy*_ne31 + I2_yy*_ne32 + I2_yz*_ne33
+    _tmp37 = I2_xx*_ne31 + I2_xy*_ne32 + I2_xz*_ne33
+    _ne34 = _ne18*_tmp30 + _ne19*_tmp31 + _tmp33*th3_dot
+    _ne35 = -_ne18*_tmp31 + _ne19*_tmp30 - _tmp32*th3_dot
+    _ne36 = _ne28*_tmp30 + _ne30*_tmp31
+    _ne37 = -_ne28*_tmp31 + _ne30*_tmp30
+    _ne38 = m2*(-_ne32**2*lc2 - _ne33**2*lc2 + _ne36)
+    _ne39 = m2*(_ne29 + _ne32*_tmp34 + _ne35*lc2)
+    _ne40 = m2*(_ne33*_tmp34 + _ne37)
+    _tmp38 = _ne38*_tmp31 + _ne40*_tmp30
+    _ne41 = I2_xx*_ne34 + I2_xz*_ne35 + _ne32*_tmp35 - _ne33*_tmp36
+    _ne42 = I2_xy*_ne34 + I2_yz*_ne35 - _ne31*_tmp35 + _ne33*_tmp37 - _ne40*lc2
+    _ne43 = I2_xz*_ne34 + I2_zz*_ne35 + _ne31*_tmp36 - _ne32*_tmp37 + _ne39*lc2
+    _ne44 = _ne22 + _ne38*_tmp30 - _ne40*_tmp31
+    _ne45 = _ne23 + _ne39
+    _ne46 = _ne24 + _tmp38
+    _tmp39 = _ne44*_tmp20 - _ne46*_tmp18
+    _ne47 = _ne25 + _ne41*_tmp30 - _ne43*_tmp31
+    _ne48 = _ne26 + _ne42 - _tmp38*l1
+    _ne49 = _ne27 + _ne39*l1 + _ne41*_tmp31 + _ne43*_tmp30
+    _ne50 = _ne13 + _tmp39
+    _ne51 = _ne14 + _ne45
+    _tmp42 = _ne50*_tmp16 - _ne51*_tmp17
+    _tmp43 = _ne50*_tmp17 + _ne51*_tmp16
+    _ne55 = _ne47*_tmp18 + _ne49*_tmp20
+    _ne56 = _ne5 + _tmp42
+    _ne57 = _ne6 + _tmp43
+    _tmp45 = _ne56*_tmp6 - _ne57*_tmp3
+    _tmp46 = _ne56*_tmp3 + _ne57*_tmp6
+    _ne61 = _ne55 + _ne9
+    _tmp127 = _ne61*_tmp1
+    _ne62 = _tmp45
+    _ne63 = _tmp46
+    _qdot_1_0 = _tmp10*theta_r_dot + _tmp9*theta_l_dot
+    _Mr_0_0 = _tmp53 + _tmp59 + _tmp92
+    _Mr_1_1 = -_tmp53 - _tmp59 + _tmp92
+    _Mr_2_2 = _tmp121 + _tmp77 + _tmp82 + _tmp83 + _tmp84 + _tmp89*np.cos(_tmp74 + th3) + _tmp98
+    _Mr_3_3 = I1_yy + 2*_tmp121 + _tmp125 + _tmp79
+    _Vr_0_0 = _ne62*_tmp13 + _ne63*_tmp9 - _tmp127
+    _Vr_1_0 = _ne62*_tmp14 + _ne63*_tmp10 + _tmp127
+    _Vr_3_0 = -_ne48
+    _Vr_4_0 = -_ne42
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
-    _rhs_2_0 = _tau[2] - _Vr_2_0
+    _rhs_2_0 = _tau[2] - _ne55
     _rhs_3_0 = _tau[3] - _Vr_3_0
     _rhs_4_0 = _tau[4] - _Vr_4_0
     _id0 = 1/_Mr_0_0
-    _l1_0 = _tmp64*_id0
-    _l2_0 = _tmp69*_id0
-    _l3_0 = _tmp86*_id0
-    _l4_0 = _tmp81*_id0
-    _d1 = _Mr_1_1 - _l1_0*_tmp64
+    _l1_0 = _tmp95*_id0
+    _l2_0 = _tmp100*_id0
+    _l3_0 = _tmp115*_id0
+    _l4_0 = _tmp111*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp95
     _id1 = 1/_d1
-    _w2_1 = _tmp88 - _l2_0*_tmp64
+    _w2_1 = _tmp117 - _l2_0*_tmp95
     _l2_1 = _w2_1*_id1
-    _w3_1 = _tmp90 - _l3_0*_tmp64
+    _w3_1 = _tmp119 - _l3_0*_tmp95
     _l3_1 = _w3_1*_id1
-    _w4_1 = _tmp91 - _l4_0*_tmp64
+    _w4_1 = _tmp120 - _l4_0*_tmp95
     _l4_1 = _w4_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_tmp69 - _l2_1*_w2_1
+    _d2 = _Mr_2_2 - _l2_0*_tmp100 - _l2_1*_w2_1
     _id2 = 1/_d2
-    _w3_2 = _tmp95 - _l3_0*_tmp69 - _l3_1*_w2_1
+    _w3_2 = _tmp123 - _l3_0*_tmp100 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _w4_2 = _tmp96 - _l4_0*_tmp69 - _l4_1*_w2_1
+    _w4_2 = _tmp124 - _l4_0*_tmp100 - _l4_1*_w2_1
     _l4_2 = _w4_2*_id2
-    _d3 = _Mr_3_3 - _l3_0*_tmp86 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _d3 = _Mr_3_3 - _l3_0*_tmp115 - _l3_1*_w3_1 - _l3_2*_w3_2
     _id3 = 1/_d3
-    _w4_3 = _tmp98 - _l4_0*_tmp86 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _w4_3 = _tmp126 - _l4_0*_tmp115 - _l4_1*_w3_1 - _l4_2*_w3_2
     _l4_3 = _w4_3*_id3
-    _d4 = _tmp97 - _l4_0*_tmp81 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _d4 = _tmp125 - _l4_0*_tmp111 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
     _id4 = 1/_d4
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
@@ -1964,26 +1973,34 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _etad_2_0 = _z2_0 - _l3_2*_etad_3_0 - _l4_2*_z4_0
     _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_etad_3_0 - _l4_1*_z4_0
     _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_etad_3_0 - _l4_0*_z4_0
-    return [_qdot_0_0, _qdot_1_0, _qdot_2_0, th1_dot, th2_dot, th3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _z4_0]
+    return [_tmp15, _qdot_1_0, _tmp2, th1_dot, th2_dot, th3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _z4_0]
 
 
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
-    Returns shape (..., 11). Operations after CSE: 556.
+    Returns shape (..., 11). Operations after CSE: 496.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (11,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (11,))
 
 
@@ -1992,21 +2009,21 @@ def _linearizing_torque_constants(_p):
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
     _tmp2 = l1*m2
     _tmp3 = _tmp2 + lc1*m1
-    _tmp6 = r**2
+    _tmp6 = (r*r)
     _tmp7 = 1/b
     _tmp8 = _tmp6*_tmp7
     _tmp12 = lc2*m2
-    _tmp16 = 1/b**2
+    _tmp16 = 1/(b*b)
     _tmp17 = (1/2)*I1_xx
     _tmp18 = (1/2)*I1_zz
     _tmp19 = (1/2)*I2_xx
     _tmp20 = (1/2)*I2_zz
-    _tmp21 = _tmp16*l**2
-    _tmp22 = lc1**2*m1
+    _tmp21 = _tmp16*(l*l)
+    _tmp22 = (lc1*lc1)*m1
     _tmp23 = (1/2)*_tmp22
-    _tmp24 = l1**2*m2
+    _tmp24 = (l1*l1)*m2
     _tmp25 = (1/2)*_tmp24
-    _tmp26 = lc2**2*m2
+    _tmp26 = (lc2*lc2)*m2
     _tmp27 = (1/2)*_tmp26
     _tmp28 = I0_zz*_tmp16 + It_zz*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp23 + _tmp16*_tmp25 + _tmp16*_tmp27 + _tmp21*m1 + _tmp21*m2 + _tmp21*mt
     _tmp29 = -I2_xx + I2_zz + _tmp26
@@ -2044,8 +2061,8 @@ def _linearizing_torque_constants(_p):
     return (_tmp2, _tmp3, _tmp6, _tmp7, _tmp8, _tmp12, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k0, _tmp34, _tmp35, _tmp36, _k1, _tmp45, _tmp46, _tmp48, _k2, _tmp52, _tmp53, _k3, _k4, _tmp55, _tmp58, _tmp59, _tmp60, _k5, _tmp89, _tmp91, _tmp93, _k6, _k7, _k8, _tmp138, _tmp140, _tmp162, _tmp190, _tmp191, _tmp193, _k9,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -2054,8 +2071,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, b, r, g, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _tmp2, _tmp3, _tmp6, _tmp7, _tmp8, _tmp12, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k0, _tmp34, _tmp35, _tmp36, _k1, _tmp45, _tmp46, _tmp48, _k2, _tmp52, _tmp53, _k3, _k4, _tmp55, _tmp58, _tmp59, _tmp60, _k5, _tmp89, _tmp91, _tmp93, _k6, _k7, _k8, _tmp138, _tmp140, _tmp162, _tmp190, _tmp191, _tmp193, _k9, = _c[1]
     _tmp0 = math.sin(th1)
     _tmp1 = math.cos(th2)
@@ -2120,13 +2137,13 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp95 = _k6 * _tmp67 * _tmp91 + _tmp91 * _tmp92 + _tmp94
     _tmp96 = -_tmp47 + _tmp95
     _tmp97 = th2_dot*th3_dot
-    _tmp98 = th3_dot**2
+    _tmp98 = (th3_dot*th3_dot)
     _tmp99 = (1/2)*_tmp98
     _tmp100 = _tmp5*_tmp93
     _tmp101 = _tmp44 + _tmp47
     _tmp102 = -_tmp100 + _tmp101 - _tmp94
     _tmp103 = -_tmp102
-    _tmp104 = (1/2)*th1_dot**2
+    _tmp104 = (1/2)*(th1_dot*th1_dot)
     _tmp105 = _tmp59*th1_dot
     _tmp106 = _tmp105*theta_l_dot
     _tmp107 = th1 - th2
@@ -2143,7 +2160,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp118 = theta_l_dot*theta_r_dot
     _tmp119 = (1/2)*_tmp117*_tmp118
     _tmp120 = _tmp105*theta_r_dot
-    _tmp121 = theta_r_dot**2
+    _tmp121 = (theta_r_dot*theta_r_dot)
     _tmp122 = (1/2)*_tmp121
     _tmp123 = _tmp1*_tmp48*_tmp67
     _tmp124 = _tmp123*_tmp91
@@ -2158,7 +2175,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp133 = th1_dot*th3_dot
     _tmp134 = I1_xy*_tmp1
     _tmp135 = _k8 * _tmp63 * _tmp91 + _tmp134 * _tmp91
-    _tmp136 = th2_dot**2
+    _tmp136 = (th2_dot*th2_dot)
     _tmp137 = (1/2)*_tmp136
     _tmp139 = math.sin(_tmp114)
     _tmp141 = math.sin(_tmp109)
@@ -2189,7 +2206,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp167 = -_tmp47 - _tmp95
     _tmp168 = _tmp100 + _tmp101
     _tmp169 = _tmp168 + _tmp94
-    _tmp170 = theta_l_dot**2
+    _tmp170 = (theta_l_dot*theta_l_dot)
     _tmp171 = (1/2)*_tmp170
     _tmp172 = _tmp41*_tmp52
     _tmp173 = _tmp129 - _tmp131 + _tmp172*_tmp7 + _tmp72
@@ -2463,17 +2480,25 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 5). Operations after CSE: 535.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (5,))
 
 
@@ -2486,8 +2511,8 @@ def _potential_energy_constants(_p):
     return (_k0, _k1, _k2,)
 
 
-#: (p, _potential_energy_constants(p)) of the latest parameter vector.
-_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _potential_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _potential_energy_single(_q, _p):
@@ -2495,8 +2520,8 @@ def _potential_energy_single(_q, _p):
     _, _, _, _, th2, th3, = _q
     m0, _, _, _, h0, mt, _, _, _, ht, h, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
     _c = _POTENTIAL_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p), None)
     _k0, _k1, _k2, = _c[1]
     _out_0_0 = _k0 * math.sin(th2 + th3) + _k1 * math.sin(th2) + _k2
     return [_out_0_0]
@@ -2516,15 +2541,23 @@ def potential_energy(q, p):
     Returns shape (...). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _potential_energy_single(_q.tolist(), _p.tolist())
+            _res = _potential_energy_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+            _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
 
@@ -2536,8 +2569,8 @@ def _gravity_constants(_p):
     return (_k0, _k1,)
 
 
-#: (p, _gravity_constants(p)) of the latest parameter vector.
-_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _gravity_single(_q, _p):
@@ -2545,8 +2578,8 @@ def _gravity_single(_q, _p):
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
     _c = _GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p), None)
     _k0, _k1, = _c[1]
     _tmp0 = _k0 * math.cos(th2 + th3)
     _out_4_0 = _tmp0 + _k1 * math.cos(th2)
@@ -2568,15 +2601,23 @@ def gravity(q, p):
     Returns shape (..., 6). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _gravity_single(_q.tolist(), _p.tolist())
+            _res = _gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _GRAVITY_CONSTANTS[0]
+            _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (6,))
 
 
@@ -2588,8 +2629,8 @@ def _reduced_gravity_constants(_p):
     return (_k0, _k1,)
 
 
-#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
-_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _reduced_gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_gravity_single(_q, _p):
@@ -2597,8 +2638,8 @@ def _reduced_gravity_single(_q, _p):
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, m1, _, _, _, _, _, _, l1, lc1, m2, _, _, _, _, _, _, _, lc2, _, _, _, g, = _p
     _c = _REDUCED_GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p), None)
     _k0, _k1, = _c[1]
     _tmp0 = _k0 * math.cos(th2 + th3)
     _out_3_0 = _tmp0 + _k1 * math.cos(th2)
@@ -2620,15 +2661,23 @@ def reduced_gravity(q, p):
     Returns shape (..., 5). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
+            _res = _reduced_gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+            _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (5,))
 
 
@@ -2640,8 +2689,8 @@ def _observables_constants(_p):
     return (_tmp15, _k0,)
 
 
-#: (p, _observables_constants(p)) of the latest parameter vector.
-_OBSERVABLES_CONSTANTS = [(None, ())]
+#: (p, _observables_constants(p), p's bytes or None) of the latest parameter vector.
+_OBSERVABLES_CONSTANTS = [(None, (), None)]
 
 
 def _observables_single(_q, _eta, _p):
@@ -2650,8 +2699,8 @@ def _observables_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, _, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _OBSERVABLES_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p), None)
     _tmp15, _k0, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = _tmp0*l
@@ -2727,16 +2776,24 @@ def observables(q, eta, p):
     Returns shape (..., 23). Operations after CSE: 48.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _OBSERVABLES_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (23,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _OBSERVABLES_CONSTANTS[0]
+            _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (23,))
 
 
@@ -2747,8 +2804,8 @@ def _platform_output_constants(_p):
     return (_tmp4,)
 
 
-#: (p, _platform_output_constants(p)) of the latest parameter vector.
-_PLATFORM_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _platform_output_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _platform_output_single(_q, _eta, _p):
@@ -2757,8 +2814,8 @@ def _platform_output_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, _, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_OUTPUT_CONSTANTS[0] = (_p[:], _platform_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_OUTPUT_CONSTANTS[0] = (_p[:], _platform_output_constants(_p), None)
     _tmp4, = _c[1]
     _tmp0 = r*math.cos(phi)
     _tmp1 = (1/2)*theta_l_dot + (1/2)*theta_r_dot
@@ -2790,16 +2847,24 @@ def platform_output(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_output_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_OUTPUT_CONSTANTS[0]
+            _PLATFORM_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
 
 
@@ -2811,8 +2876,8 @@ def _platform_decoupling_constants(_p):
     return (_tmp1, _tmp4,)
 
 
-#: (p, _platform_decoupling_constants(p)) of the latest parameter vector.
-_PLATFORM_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _platform_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _platform_decoupling_single(_q, _eta, _p):
@@ -2820,8 +2885,8 @@ def _platform_decoupling_single(_q, _eta, _p):
     _, _, phi, _, _, _, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_decoupling_constants(_p), None)
     _tmp1, _tmp4, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -2861,30 +2926,38 @@ def platform_decoupling(q, eta, p):
     Returns shape (..., 2, 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DECOUPLING_CONSTANTS[0]
+            _PLATFORM_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
 def _platform_drift_constants(_p):
     """The terms of platform_drift that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
-    _tmp3 = r**2
+    _tmp3 = (r*r)
     _tmp5 = (1/2)/b
-    _k0 = b ** 2
+    _k0 = b * b
     return (_tmp3, _tmp5, _k0,)
 
 
-#: (p, _platform_drift_constants(p)) of the latest parameter vector.
-_PLATFORM_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _platform_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _platform_drift_single(_q, _eta, _p):
@@ -2893,11 +2966,11 @@ def _platform_drift_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, _, _, _, = _eta
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p), None)
     _tmp3, _tmp5, _k0, = _c[1]
-    _tmp0 = theta_l_dot**2
-    _tmp1 = theta_r_dot**2
+    _tmp0 = (theta_l_dot*theta_l_dot)
+    _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
     _tmp4 = _tmp3*math.sin(phi)
     _tmp6 = _tmp3*math.cos(phi)
@@ -2931,36 +3004,44 @@ def platform_drift(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 25.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DRIFT_CONSTANTS[0]
+            _PLATFORM_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
 
 
 def _platform_det_decoupling_constants(_p):
     """The terms of platform_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
-    _out_0_0 = l*r**2/b
+    _out_0_0 = l*(r*r)/b
     return (_out_0_0,)
 
 
-#: (p, _platform_det_decoupling_constants(p)) of the latest parameter vector.
-_PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _platform_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _platform_det_decoupling_single(_q, _eta, _p):
     """platform_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p), None)
     _out_0_0, = _c[1]
     return [_out_0_0]
 
@@ -2978,16 +3059,24 @@ def platform_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+            _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -3009,16 +3098,16 @@ def platform_det_factors(q, eta, p):
     Returns shape (..., 3). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_platform_det_factors_rows, (_q, _eta, _p,), (3,))
 
 
@@ -3038,16 +3127,16 @@ def platform_det_factors_D_q(q, eta, p):
     Returns shape (..., 3, 6). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _platform_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_platform_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 6))[0]
-        return np.array(_res, dtype=float).reshape((3, 6))
+        return _array(_res, _float).reshape((3, 6))
     return _batched(_platform_det_factors_D_q_rows, (_q, _eta, _p,), (3, 6))
 
 
@@ -3063,8 +3152,8 @@ def _arm_output_constants(_p):
     return (_k0, _tmp9, _tmp10, _tmp16, _tmp22, _k1,)
 
 
-#: (p, _arm_output_constants(p)) of the latest parameter vector.
-_ARM_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _arm_output_constants(p), p's bytes or None) of the latest parameter vector.
+_ARM_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _arm_output_single(_q, _eta, _p):
@@ -3073,8 +3162,8 @@ def _arm_output_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _ARM_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _ARM_OUTPUT_CONSTANTS[0] = (_p[:], _arm_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _ARM_OUTPUT_CONSTANTS[0] = (_p[:], _arm_output_constants(_p), None)
     _k0, _tmp9, _tmp10, _tmp16, _tmp22, _k1, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(th2)
@@ -3151,16 +3240,24 @@ def arm_output(q, eta, p):
     Returns shape (..., 6). Operations after CSE: 87.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _ARM_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _arm_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _arm_output_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _ARM_OUTPUT_CONSTANTS[0]
+            _ARM_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_arm_output_rows, (_q, _eta, _p,), (6,))
 
 
@@ -3172,8 +3269,8 @@ def _arm_decoupling_constants(_p):
     return (_tmp2, _tmp6,)
 
 
-#: (p, _arm_decoupling_constants(p)) of the latest parameter vector.
-_ARM_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _arm_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_ARM_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _arm_decoupling_single(_q, _eta, _p):
@@ -3181,8 +3278,8 @@ def _arm_decoupling_single(_q, _eta, _p):
     _, _, phi, th1, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
     _c = _ARM_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _ARM_DECOUPLING_CONSTANTS[0] = (_p[:], _arm_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _ARM_DECOUPLING_CONSTANTS[0] = (_p[:], _arm_decoupling_constants(_p), None)
     _tmp2, _tmp6, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = _tmp0 + th2
@@ -3248,26 +3345,34 @@ def arm_decoupling(q, eta, p):
     Returns shape (..., 3, 3). Operations after CSE: 47.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _ARM_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _arm_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _arm_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 3))[0]
-        return np.array(_res, dtype=float).reshape((3, 3))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _ARM_DECOUPLING_CONSTANTS[0]
+            _ARM_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((3, 3))
     return _batched(_arm_decoupling_rows, (_q, _eta, _p,), (3, 3))
 
 
 def _arm_drift_constants(_p):
     """The terms of arm_drift that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
-    _tmp4 = r**2
+    _tmp4 = (r*r)
     _tmp5 = 1/b
     _tmp6 = (1/2)*_tmp4*_tmp5
-    _tmp8 = 1/b**2
+    _tmp8 = 1/(b*b)
     _tmp9 = _tmp4*_tmp8
     _k0 = _tmp9 * l
     _tmp14 = _tmp5*r
@@ -3277,8 +3382,8 @@ def _arm_drift_constants(_p):
     return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp14, _tmp19, _k1, _k2,)
 
 
-#: (p, _arm_drift_constants(p)) of the latest parameter vector.
-_ARM_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _arm_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_ARM_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _arm_drift_single(_q, _eta, _p):
@@ -3287,11 +3392,11 @@ def _arm_drift_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _ARM_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _ARM_DRIFT_CONSTANTS[0] = (_p[:], _arm_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _ARM_DRIFT_CONSTANTS[0] = (_p[:], _arm_drift_constants(_p), None)
     _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp14, _tmp19, _k1, _k2, = _c[1]
-    _tmp0 = theta_l_dot**2
-    _tmp1 = theta_r_dot**2
+    _tmp0 = (theta_l_dot*theta_l_dot)
+    _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp7 = math.cos(phi)
@@ -3302,8 +3407,8 @@ def _arm_drift_single(_q, _eta, _p):
     _tmp15 = _tmp14*th2_dot
     _tmp16 = _tmp15*theta_r_dot
     _tmp17 = _tmp15*theta_l_dot
-    _tmp18 = th2_dot**2
-    _tmp20 = _tmp0 * _tmp19 + _tmp1 * _tmp19 + _tmp14 * th1_dot * theta_r_dot + 1 / 2 * _tmp18 - _k1 * theta_l_dot * theta_r_dot - _k2 * th1_dot * theta_l_dot + 1 / 2 * th1_dot ** 2
+    _tmp18 = (th2_dot*th2_dot)
+    _tmp20 = _tmp0 * _tmp19 + _tmp1 * _tmp19 + _tmp14 * th1_dot * theta_r_dot + 1 / 2 * _tmp18 - _k1 * theta_l_dot * theta_r_dot - _k2 * th1_dot * theta_l_dot + 1 / 2 * (th1_dot * th1_dot)
     _tmp21 = _tmp13 + _tmp16 - _tmp17 + _tmp20
     _tmp22 = -_tmp21*l1
     _tmp23 = _tmp11 - th2
@@ -3315,7 +3420,7 @@ def _arm_drift_single(_q, _eta, _p):
     _tmp29 = _tmp14*th3_dot
     _tmp30 = _tmp29*theta_r_dot
     _tmp31 = _tmp29*theta_l_dot
-    _tmp32 = th3_dot**2
+    _tmp32 = (th3_dot*th3_dot)
     _tmp33 = th2_dot*th3_dot
     _tmp34 = (1/2)*_tmp32 + _tmp33
     _tmp35 = l2*(-_tmp21 - _tmp28 - _tmp30 + _tmp31 - _tmp34)
@@ -3382,16 +3487,24 @@ def arm_drift(q, eta, p):
     Returns shape (..., 3). Operations after CSE: 121.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _ARM_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _arm_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _arm_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _ARM_DRIFT_CONSTANTS[0]
+            _ARM_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_arm_drift_rows, (_q, _eta, _p,), (3,))
 
 
@@ -3402,8 +3515,8 @@ def _arm_det_decoupling_constants(_p):
     return (_k0,)
 
 
-#: (p, _arm_det_decoupling_constants(p)) of the latest parameter vector.
-_ARM_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _arm_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_ARM_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _arm_det_decoupling_single(_q, _eta, _p):
@@ -3411,8 +3524,8 @@ def _arm_det_decoupling_single(_q, _eta, _p):
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
     _c = _ARM_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _ARM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _arm_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _ARM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _arm_det_decoupling_constants(_p), None)
     _k0, = _c[1]
     _out_0_0 = _k0 * (l1 * math.cos(th2) + l2 * math.cos(th2 + th3)) * math.sin(th3)
     return [_out_0_0]
@@ -3432,16 +3545,24 @@ def arm_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 11.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _ARM_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _arm_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _arm_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _ARM_DET_DECOUPLING_CONSTANTS[0]
+            _ARM_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_arm_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -3469,16 +3590,16 @@ def arm_det_factors(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _arm_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_arm_det_factors_rows, (_q, _eta, _p,), (4,))
 
 
@@ -3510,16 +3631,16 @@ def arm_det_factors_D_q(q, eta, p):
     Returns shape (..., 4, 6). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _arm_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_arm_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 6))[0]
-        return np.array(_res, dtype=float).reshape((4, 6))
+        return _array(_res, _float).reshape((4, 6))
     return _batched(_arm_det_factors_D_q_rows, (_q, _eta, _p,), (4, 6))
 
 
@@ -3535,8 +3656,8 @@ def _task_output_constants(_p):
     return (_k0, _tmp9, _tmp10, _k1, _tmp18, _tmp24,)
 
 
-#: (p, _task_output_constants(p)) of the latest parameter vector.
-_TASK_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _task_output_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _task_output_single(_q, _eta, _p):
@@ -3545,8 +3666,8 @@ def _task_output_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _TASK_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_OUTPUT_CONSTANTS[0] = (_p[:], _task_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_OUTPUT_CONSTANTS[0] = (_p[:], _task_output_constants(_p), None)
     _k0, _tmp9, _tmp10, _k1, _tmp18, _tmp24, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(th2)
@@ -3627,16 +3748,24 @@ def task_output(q, eta, p):
     Returns shape (..., 10). Operations after CSE: 87.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_output_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (10,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_OUTPUT_CONSTANTS[0]
+            _TASK_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_task_output_rows, (_q, _eta, _p,), (10,))
 
 
@@ -3654,8 +3783,8 @@ def _task_decoupling_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _tmp14, _tmp15, _tmp21, _tmp25, _tmp27,)
 
 
-#: (p, _task_decoupling_constants(p)) of the latest parameter vector.
-_TASK_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _task_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _task_decoupling_single(_q, _eta, _p):
@@ -3663,8 +3792,8 @@ def _task_decoupling_single(_q, _eta, _p):
     _, _, phi, th1, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _TASK_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _tmp14, _tmp15, _tmp21, _tmp25, _tmp27, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -3780,26 +3909,34 @@ def task_decoupling(q, eta, p):
     Returns shape (..., 5, 5). Operations after CSE: 88.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5, 5))[0]
-        return np.array(_res, dtype=float).reshape((5, 5))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DECOUPLING_CONSTANTS[0]
+            _TASK_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((5, 5))
     return _batched(_task_decoupling_rows, (_q, _eta, _p,), (5, 5))
 
 
 def _task_drift_constants(_p):
     """The terms of task_drift that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
-    _tmp4 = r**2
+    _tmp4 = (r*r)
     _tmp5 = 1/b
     _tmp6 = (1/2)*_tmp4*_tmp5
-    _tmp8 = 1/b**2
+    _tmp8 = 1/(b*b)
     _tmp9 = _tmp4*_tmp8
     _k0 = _tmp9 * l
     _tmp16 = _tmp5*r
@@ -3809,8 +3946,8 @@ def _task_drift_constants(_p):
     return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp16, _tmp21, _k1, _k2,)
 
 
-#: (p, _task_drift_constants(p)) of the latest parameter vector.
-_TASK_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _task_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _task_drift_single(_q, _eta, _p):
@@ -3819,11 +3956,11 @@ def _task_drift_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _TASK_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p), None)
     _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _tmp16, _tmp21, _k1, _k2, = _c[1]
-    _tmp0 = theta_l_dot**2
-    _tmp1 = theta_r_dot**2
+    _tmp0 = (theta_l_dot*theta_l_dot)
+    _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp7 = math.cos(phi)
@@ -3836,8 +3973,8 @@ def _task_drift_single(_q, _eta, _p):
     _tmp17 = _tmp16*th2_dot
     _tmp18 = _tmp17*theta_l_dot
     _tmp19 = _tmp17*theta_r_dot
-    _tmp20 = th2_dot**2
-    _tmp22 = _tmp0 * _tmp21 + _tmp1 * _tmp21 + _tmp16 * th1_dot * theta_r_dot + 1 / 2 * _tmp20 - _k1 * theta_l_dot * theta_r_dot - _k2 * th1_dot * theta_l_dot + 1 / 2 * th1_dot ** 2
+    _tmp20 = (th2_dot*th2_dot)
+    _tmp22 = _tmp0 * _tmp21 + _tmp1 * _tmp21 + _tmp16 * th1_dot * theta_r_dot + 1 / 2 * _tmp20 - _k1 * theta_l_dot * theta_r_dot - _k2 * th1_dot * theta_l_dot + 1 / 2 * (th1_dot * th1_dot)
     _tmp23 = -_tmp15 + _tmp18 - _tmp19 + _tmp22
     _tmp24 = -_tmp23*l1
     _tmp25 = _tmp13 + th2
@@ -3848,7 +3985,7 @@ def _task_drift_single(_q, _eta, _p):
     _tmp30 = _tmp16*th3_dot
     _tmp31 = _tmp30*theta_l_dot
     _tmp32 = _tmp30*theta_r_dot
-    _tmp33 = th3_dot**2
+    _tmp33 = (th3_dot*th3_dot)
     _tmp34 = th2_dot*th3_dot
     _tmp35 = (1/2)*_tmp33 + _tmp34
     _tmp36 = l2*(-_tmp23 + _tmp29 - _tmp31 + _tmp32 - _tmp35)
@@ -3918,28 +4055,36 @@ def task_drift(q, eta, p):
     Returns shape (..., 5). Operations after CSE: 121.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DRIFT_CONSTANTS[0]
+            _TASK_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_task_drift_rows, (_q, _eta, _p,), (5,))
 
 
 def _task_det_decoupling_constants(_p):
     """The terms of task_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
-    _k0 = -l * l1 * l2 * r ** 2
+    _k0 = -l * l1 * l2 * (r * r)
     return (_k0,)
 
 
-#: (p, _task_det_decoupling_constants(p)) of the latest parameter vector.
-_TASK_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _task_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _task_det_decoupling_single(_q, _eta, _p):
@@ -3947,8 +4092,8 @@ def _task_det_decoupling_single(_q, _eta, _p):
     _, _, _, _, th2, th3, = _q
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, l, b, r, _, = _p
     _c = _TASK_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p), None)
     _k0, = _c[1]
     _out_0_0 = _k0 * (l1 * math.cos(th2) + l2 * math.cos(th2 + th3)) * math.sin(th3) / b
     return [_out_0_0]
@@ -3968,16 +4113,24 @@ def task_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 15.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
+            _TASK_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -4005,16 +4158,16 @@ def task_det_factors(q, eta, p):
     Returns shape (..., 7). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (7,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_task_det_factors_rows, (_q, _eta, _p,), (7,))
 
 
@@ -4046,16 +4199,16 @@ def task_det_factors_D_q(q, eta, p):
     Returns shape (..., 7, 6). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (7, 6))[0]
-        return np.array(_res, dtype=float).reshape((7, 6))
+        return _array(_res, _float).reshape((7, 6))
     return _batched(_task_det_factors_D_q_rows, (_q, _eta, _p,), (7, 6))
 
 
@@ -4071,10 +4224,10 @@ def _task_linearizing_torque_constants(_p):
     _tmp24 = _tmp15*l2
     _tmp28 = (1/2)*l1
     _tmp30 = (1/2)*l2
-    _tmp50 = r**2
+    _tmp50 = (r*r)
     _tmp51 = _tmp4*_tmp50
     _tmp52 = (1/2)*_tmp51
-    _tmp53 = 1/b**2
+    _tmp53 = 1/(b*b)
     _tmp54 = _tmp50*_tmp53
     _tmp55 = _tmp54*l
     _tmp67 = (1/2)*_tmp54
@@ -4087,12 +4240,12 @@ def _task_linearizing_torque_constants(_p):
     _tmp101 = (1/2)*I1_zz
     _tmp102 = (1/2)*I2_xx
     _tmp103 = (1/2)*I2_zz
-    _tmp104 = _tmp53*l**2
-    _tmp105 = lc1**2*m1
+    _tmp104 = _tmp53*(l*l)
+    _tmp105 = (lc1*lc1)*m1
     _tmp106 = (1/2)*_tmp105
-    _tmp107 = l1**2*m2
+    _tmp107 = (l1*l1)*m2
     _tmp108 = (1/2)*_tmp107
-    _tmp109 = lc2**2*m2
+    _tmp109 = (lc2*lc2)*m2
     _tmp110 = (1/2)*_tmp109
     _tmp111 = I0_zz*_tmp53 + It_zz*_tmp53 + _tmp100*_tmp53 + _tmp101*_tmp53 + _tmp102*_tmp53 + _tmp103*_tmp53 + _tmp104*m1 + _tmp104*m2 + _tmp104*mt + _tmp106*_tmp53 + _tmp108*_tmp53 + _tmp110*_tmp53
     _tmp112 = -I2_xx + I2_zz + _tmp109
@@ -4138,8 +4291,8 @@ def _task_linearizing_torque_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp15, _tmp16, _tmp24, _tmp28, _tmp30, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, _tmp67, _k0, _k1, _tmp91, _tmp92, _tmp96, _tmp100, _tmp101, _tmp102, _tmp103, _tmp104, _tmp105, _tmp106, _tmp107, _tmp108, _tmp109, _tmp110, _tmp111, _tmp112, _k2, _tmp117, _tmp118, _k3, _tmp127, _tmp128, _k4, _tmp133, _tmp134, _k5, _tmp138, _k6, _tmp160, _tmp166, _tmp168, _tmp170, _k7, _k8, _k9, _tmp201, _tmp203, _tmp222, _k10, _tmp243, _tmp244, _tmp247, _k11, _s19, _k12, _s88, _s110, _k13, _s125, _s143, _s189, _s254, _s263, _k14, _k15,)
 
 
-#: (p, _task_linearizing_torque_constants(p)) of the latest parameter vector.
-_TASK_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _task_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _task_linearizing_torque_single(_q, _eta, _v, _p):
@@ -4148,8 +4301,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _tmp6, _tmp15, _tmp16, _tmp24, _tmp28, _tmp30, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, _tmp67, _k0, _k1, _tmp91, _tmp92, _tmp96, _tmp100, _tmp101, _tmp102, _tmp103, _tmp104, _tmp105, _tmp106, _tmp107, _tmp108, _tmp109, _tmp110, _tmp111, _tmp112, _k2, _tmp117, _tmp118, _k3, _tmp127, _tmp128, _k4, _tmp133, _tmp134, _k5, _tmp138, _k6, _tmp160, _tmp166, _tmp168, _tmp170, _k7, _k8, _k9, _tmp201, _tmp203, _tmp222, _k10, _tmp243, _tmp244, _tmp247, _k11, _s19, _k12, _s88, _s110, _k13, _s125, _s143, _s189, _s254, _s263, _k14, _k15, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -4189,8 +4342,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp44 = _tmp43*l1
     _tmp45 = math.cos(_tmp20)
     _tmp46 = _tmp45*l2
-    _tmp47 = theta_l_dot**2
-    _tmp48 = theta_r_dot**2
+    _tmp47 = (theta_l_dot*theta_l_dot)
+    _tmp48 = (theta_r_dot*theta_r_dot)
     _tmp49 = _tmp47 - _tmp48
     _tmp56 = _tmp55*(-_tmp47 - _tmp48 + 2*theta_l_dot*theta_r_dot)
     _tmp57 = _tmp0*_tmp56 + _tmp3*_tmp49*_tmp52
@@ -4199,9 +4352,9 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp60 = _tmp5*th2_dot
     _tmp61 = _tmp60*theta_l_dot
     _tmp62 = _tmp60*theta_r_dot
-    _tmp63 = th1_dot**2
+    _tmp63 = (th1_dot*th1_dot)
     _tmp64 = (1/2)*_tmp63
-    _tmp65 = th2_dot**2
+    _tmp65 = (th2_dot*th2_dot)
     _tmp66 = (1/2)*_tmp65
     _tmp68 = _tmp47*_tmp67
     _tmp69 = _tmp48*_tmp67
@@ -4216,7 +4369,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp78 = _tmp5*th3_dot
     _tmp79 = _tmp78*theta_l_dot
     _tmp80 = _tmp78*theta_r_dot
-    _tmp81 = th3_dot**2
+    _tmp81 = (th3_dot*th3_dot)
     _tmp82 = (1/2)*_tmp81
     _tmp83 = th2_dot*th3_dot
     _tmp84 = _tmp82 + _tmp83
@@ -5249,17 +5402,25 @@ def task_linearizing_torque(q, eta, v, p):
     Returns shape (..., 5). Operations after CSE: 696.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+            _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (5,))
 
 
@@ -5277,20 +5438,20 @@ def _task_operational_mass_constants(_p):
     _tmp33 = (1/2)*l2
     _tmp46 = l1*m2
     _tmp47 = _tmp46 + lc1*m1
-    _tmp50 = r**2
+    _tmp50 = (r*r)
     _tmp51 = _tmp4*_tmp50
     _tmp53 = lc2*m2
-    _tmp57 = 1/b**2
+    _tmp57 = 1/(b*b)
     _tmp58 = (1/2)*I1_xx
     _tmp59 = (1/2)*I1_zz
     _tmp60 = (1/2)*I2_xx
     _tmp61 = (1/2)*I2_zz
-    _tmp62 = _tmp57*l**2
-    _tmp63 = lc1**2*m1
+    _tmp62 = _tmp57*(l*l)
+    _tmp63 = (lc1*lc1)*m1
     _tmp64 = (1/2)*_tmp63
-    _tmp65 = l1**2*m2
+    _tmp65 = (l1*l1)*m2
     _tmp66 = (1/2)*_tmp65
-    _tmp67 = lc2**2*m2
+    _tmp67 = (lc2*lc2)*m2
     _tmp68 = (1/2)*_tmp67
     _tmp69 = I0_zz*_tmp57 + It_zz*_tmp57 + _tmp57*_tmp58 + _tmp57*_tmp59 + _tmp57*_tmp60 + _tmp57*_tmp61 + _tmp57*_tmp64 + _tmp57*_tmp66 + _tmp57*_tmp68 + _tmp62*m1 + _tmp62*m2 + _tmp62*mt
     _tmp70 = -I2_xx + I2_zz + _tmp67
@@ -5317,8 +5478,8 @@ def _task_operational_mass_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp21, _tmp31, _tmp33, _tmp46, _tmp47, _tmp50, _tmp51, _tmp53, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _k0, _tmp75, _tmp76, _tmp77, _k1, _tmp84, _tmp85, _k2, _tmp90, _tmp91, _k3, _k4, _tmp95, _k5, _k6, _k7, _k8, _k9, _tmp118, _tmp123,)
 
 
-#: (p, _task_operational_mass_constants(p)) of the latest parameter vector.
-_TASK_OPERATIONAL_MASS_CONSTANTS = [(None, ())]
+#: (p, _task_operational_mass_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_OPERATIONAL_MASS_CONSTANTS = [(None, (), None)]
 
 
 def _task_operational_mass_single(_q, _p):
@@ -5326,8 +5487,8 @@ def _task_operational_mass_single(_q, _p):
     _, _, phi, th1, th2, th3, = _q
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
     _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_p[:], _task_operational_mass_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_p[:], _task_operational_mass_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp21, _tmp31, _tmp33, _tmp46, _tmp47, _tmp50, _tmp51, _tmp53, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _k0, _tmp75, _tmp76, _tmp77, _k1, _tmp84, _tmp85, _k2, _tmp90, _tmp91, _k3, _k4, _tmp95, _k5, _k6, _k7, _k8, _k9, _tmp118, _tmp123, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -6877,15 +7038,23 @@ def task_operational_mass(q, p):
     Returns shape (..., 5, 5). Operations after CSE: 309.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_operational_mass_single(_q.tolist(), _p.tolist())
+            _res = _task_operational_mass_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_operational_mass_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
-        return np.array(_res, dtype=float).reshape((5, 5))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
+            _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((5, 5))
     return _batched(_task_operational_mass_rows, (_q, _p,), (5, 5))
 
 
@@ -6903,20 +7072,20 @@ def _task_operational_bias_constants(_p):
     _tmp35 = (1/2)*l2
     _tmp48 = l1*m2
     _tmp49 = _tmp48 + lc1*m1
-    _tmp52 = r**2
+    _tmp52 = (r*r)
     _tmp53 = _tmp4*_tmp52
     _tmp55 = lc2*m2
-    _tmp59 = 1/b**2
+    _tmp59 = 1/(b*b)
     _tmp60 = (1/2)*I1_xx
     _tmp61 = (1/2)*I1_zz
     _tmp62 = (1/2)*I2_xx
     _tmp63 = (1/2)*I2_zz
-    _tmp64 = _tmp59*l**2
-    _tmp65 = lc1**2*m1
+    _tmp64 = _tmp59*(l*l)
+    _tmp65 = (lc1*lc1)*m1
     _tmp66 = (1/2)*_tmp65
-    _tmp67 = l1**2*m2
+    _tmp67 = (l1*l1)*m2
     _tmp68 = (1/2)*_tmp67
-    _tmp69 = lc2**2*m2
+    _tmp69 = (lc2*lc2)*m2
     _tmp70 = (1/2)*_tmp69
     _tmp71 = I0_zz*_tmp59 + It_zz*_tmp59 + _tmp59*_tmp60 + _tmp59*_tmp61 + _tmp59*_tmp62 + _tmp59*_tmp63 + _tmp59*_tmp66 + _tmp59*_tmp68 + _tmp59*_tmp70 + _tmp64*m1 + _tmp64*m2 + _tmp64*mt
     _tmp72 = -I2_xx + I2_zz + _tmp69
@@ -6958,8 +7127,8 @@ def _task_operational_bias_constants(_p):
     return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp48, _tmp49, _tmp52, _tmp53, _tmp55, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _k0, _tmp77, _tmp78, _tmp79, _k1, _tmp88, _tmp89, _k2, _tmp94, _tmp95, _k3, _k4, _tmp99, _k5, _k6, _k7, _k8, _tmp123, _tmp129, _tmp131, _tmp133, _k9, _k10, _tmp157, _k11, _tmp177, _tmp179, _tmp199, _tmp226, _tmp231, _tmp232, _tmp234, _k12, _k13, _k14,)
 
 
-#: (p, _task_operational_bias_constants(p)) of the latest parameter vector.
-_TASK_OPERATIONAL_BIAS_CONSTANTS = [(None, ())]
+#: (p, _task_operational_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_TASK_OPERATIONAL_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _task_operational_bias_single(_q, _eta, _p):
@@ -6968,8 +7137,8 @@ def _task_operational_bias_single(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
     m0, _, _, I0_zz, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, l2, lc2, l, b, r, _, = _p
     _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_p[:], _task_operational_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_p[:], _task_operational_bias_constants(_p), None)
     _tmp1, _tmp4, _tmp5, _tmp6, _tmp14, _tmp15, _tmp23, _tmp33, _tmp35, _tmp48, _tmp49, _tmp52, _tmp53, _tmp55, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, _tmp64, _tmp65, _tmp66, _tmp67, _tmp68, _tmp69, _tmp70, _tmp71, _tmp72, _k0, _tmp77, _tmp78, _tmp79, _k1, _tmp88, _tmp89, _k2, _tmp94, _tmp95, _k3, _k4, _tmp99, _k5, _k6, _k7, _k8, _tmp123, _tmp129, _tmp131, _tmp133, _k9, _k10, _tmp157, _k11, _tmp177, _tmp179, _tmp199, _tmp226, _tmp231, _tmp232, _tmp234, _k12, _k13, _k14, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
@@ -7069,13 +7238,13 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp135 = _k9 * _tmp106 * _tmp131 + _tmp131 * _tmp132 + _tmp134
     _tmp136 = _tmp135 - _tmp90
     _tmp137 = th2_dot*th3_dot
-    _tmp138 = th3_dot**2
+    _tmp138 = (th3_dot*th3_dot)
     _tmp139 = (1/2)*_tmp138
     _tmp140 = _tmp133*_tmp51
     _tmp141 = _tmp87 + _tmp90
     _tmp142 = -_tmp134 - _tmp140 + _tmp141
     _tmp143 = -_tmp142
-    _tmp144 = th1_dot**2
+    _tmp144 = (th1_dot*th1_dot)
     _tmp145 = (1/2)*_tmp144
     _tmp146 = _tmp5*th1_dot
     _tmp147 = _tmp146*theta_l_dot
@@ -7090,7 +7259,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp156 = theta_l_dot*theta_r_dot
     _tmp158 = _tmp155*_tmp156*_tmp157
     _tmp159 = _tmp146*theta_r_dot
-    _tmp160 = theta_r_dot**2
+    _tmp160 = (theta_r_dot*theta_r_dot)
     _tmp161 = _tmp157*_tmp160
     _tmp162 = _tmp107*_tmp44
     _tmp163 = _tmp131*_tmp162
@@ -7105,7 +7274,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp172 = th1_dot*th3_dot
     _tmp173 = I1_xy*_tmp43
     _tmp174 = _k11 * _tmp102 * _tmp131 + _tmp131 * _tmp173
-    _tmp175 = th2_dot**2
+    _tmp175 = (th2_dot*th2_dot)
     _tmp176 = (1/2)*_tmp175
     _tmp178 = math.sin(_tmp20)
     _tmp180 = math.sin(_tmp149)
@@ -7134,7 +7303,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp204 = -_tmp135 - _tmp90
     _tmp205 = _tmp140 + _tmp141
     _tmp206 = _tmp134 + _tmp205
-    _tmp207 = theta_l_dot**2
+    _tmp207 = (theta_l_dot*theta_l_dot)
     _tmp208 = _tmp157*_tmp207
     _tmp209 = _tmp84*_tmp94
     _tmp210 = _tmp111 + _tmp168 - _tmp170 + _tmp209*_tmp4
@@ -9354,16 +9523,24 @@ def task_operational_bias(q, eta, p):
     Returns shape (..., 5). Operations after CSE: 695.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_task_operational_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
+            _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_task_operational_bias_rows, (_q, _eta, _p,), (5,))
 
 

@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:9c0171fda5a40e6caf3c7b1e235b18371ec4709cd8f0f971b8617d9b22f040bc
-# content:  sha256:439a9279efc647eac0991285bf5e691afacdec04acf53dd655c8049abd660d95
+# inputs:   sha256:b6a903496ea8528352d8eb07e44dadbdca2536d9e351b89d6ef4102431eb9189
+# content:  sha256:9b4cb8682504d152903890d79d0f4aea5d29116a8daf1bea1ec0933dd5b435c5
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -28,6 +28,10 @@ FAMILIES = {
     "headings": {"outputs": ["theta1", "theta0"], "constants": [], "output_entries": ["theta1", "theta0", "theta1_dot", "theta0_dot"]},
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -96,13 +100,13 @@ def _mass_matrix_constants(_p):
     _tmp3 = d1 - e1
     _k1 = _tmp3 * m1
     _k2 = -_tmp3 * m1
-    _out_2_2 = J0 + d0**2*m0
-    _out_3_3 = J1 + d1**2*m1 - 2*d1*e1*m1 + e1**2*m1
+    _out_2_2 = J0 + (d0*d0)*m0
+    _out_3_3 = J1 + (d1*d1)*m1 - 2*d1*e1*m1 + (e1*e1)*m1
     return (_tmp0, _tmp1, _k0, _tmp3, _k1, _k2, _out_2_2, _out_3_3,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
@@ -110,8 +114,8 @@ def _mass_matrix_single(_q, _p):
     _, _, theta0, theta1, = _q
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _k0, _tmp3, _k1, _k2, _out_2_2, _out_3_3, = _c[1]
     _tmp2 = _k0 * math.sin(theta0)
     _tmp4 = _k1 * math.sin(theta1)
@@ -142,15 +146,23 @@ def mass_matrix(q, p):
     Returns shape (..., 4, 4). Operations after CSE: 28.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
 
 
@@ -162,8 +174,8 @@ def _bias_constants(_p):
     return (_k0, _tmp2,)
 
 
-#: (p, _bias_constants(p)) of the latest parameter vector.
-_BIAS_CONSTANTS = [(None, ())]
+#: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _bias_single(_q, _qd, _p):
@@ -172,11 +184,11 @@ def _bias_single(_q, _qd, _p):
     _, _, theta0_dot, theta1_dot, = _qd
     m0, _, d0, m1, _, d1, e1, _, = _p
     _c = _BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _k0, _tmp2, = _c[1]
-    _tmp0 = _k0 * theta0_dot ** 2
-    _tmp1 = theta1_dot**2
+    _tmp0 = _k0 * (theta0_dot * theta0_dot)
+    _tmp1 = (theta1_dot*theta1_dot)
     _out_0_0 = -_tmp0*math.cos(theta0) + _tmp1*_tmp2*m1*math.cos(theta1)
     _out_1_0 = -_tmp0*math.sin(theta0) + _tmp1*_tmp2*m1*math.sin(theta1)
     return [_out_0_0, _out_1_0, 0, 0]
@@ -201,16 +213,24 @@ def bias(q, qd, p):
     Returns shape (..., 4). Operations after CSE: 19.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _BIAS_CONSTANTS[0]
+            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (4,))
 
 
@@ -220,16 +240,16 @@ def _input_matrix_constants(_p):
     return (_out_2_1,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, _, = _q
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _out_2_1, = _c[1]
     _out_0_0 = math.cos(theta0)
     _out_1_0 = math.sin(theta0)
@@ -251,15 +271,23 @@ def input_matrix(q, p):
     Returns shape (..., 4, 2). Operations after CSE: 2.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
-        return np.array(_res, dtype=float).reshape((4, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((4, 2))
     return _batched(_input_matrix_rows, (_q, _p,), (4, 2))
 
 
@@ -270,8 +298,8 @@ def _constraint_matrix_constants(_p):
     return (_out_1_3,)
 
 
-#: (p, _constraint_matrix_constants(p)) of the latest parameter vector.
-_CONSTRAINT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _constraint_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_CONSTRAINT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _constraint_matrix_single(_q, _p):
@@ -279,8 +307,8 @@ def _constraint_matrix_single(_q, _p):
     _, _, theta0, theta1, = _q
     _, _, _, _, _, d1, _, _, = _p
     _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p), None)
     _out_1_3, = _c[1]
     _out_0_0 = -math.sin(theta0)
     _out_0_1 = math.cos(theta0)
@@ -307,15 +335,23 @@ def constraint_matrix(q, p):
     Returns shape (..., 2, 4). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
+            _res = _constraint_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 4))[0]
-        return np.array(_res, dtype=float).reshape((2, 4))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+            _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((2, 4))
     return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
 
 
@@ -326,8 +362,8 @@ def _constraint_residual_constants(_p):
     return (_k0,)
 
 
-#: (p, _constraint_residual_constants(p)) of the latest parameter vector.
-_CONSTRAINT_RESIDUAL_CONSTANTS = [(None, ())]
+#: (p, _constraint_residual_constants(p), p's bytes or None) of the latest parameter vector.
+_CONSTRAINT_RESIDUAL_CONSTANTS = [(None, (), None)]
 
 
 def _constraint_residual_single(_q, _qd, _p):
@@ -336,8 +372,8 @@ def _constraint_residual_single(_q, _qd, _p):
     x0_dot, y0_dot, _, theta1_dot, = _qd
     _, _, _, _, _, d1, _, _, = _p
     _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p), None)
     _k0, = _c[1]
     _out_0_0 = -x0_dot*math.sin(theta0) + y0_dot*math.cos(theta0)
     _out_1_0 = _k0 * theta1_dot - x0_dot * math.sin(theta1) + y0_dot * math.cos(theta1)
@@ -360,16 +396,24 @@ def constraint_residual(q, qd, p):
     Returns shape (..., 2). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+            _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
 
 
@@ -380,8 +424,8 @@ def _null_space_constants(_p):
     return (_out_2_1,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
@@ -389,8 +433,8 @@ def _null_space_single(_q, _p):
     _, _, theta0, theta1, = _q
     _, _, _, _, _, d1, _, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _out_2_1, = _c[1]
     _out_0_0 = math.cos(theta0)
     _out_1_0 = math.sin(theta0)
@@ -415,15 +459,23 @@ def null_space(q, p):
     Returns shape (..., 4, 2). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
-        return np.array(_res, dtype=float).reshape((4, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((4, 2))
     return _batched(_null_space_rows, (_q, _p,), (4, 2))
 
 
@@ -431,17 +483,17 @@ def _reduced_mass_matrix_constants(_p):
     """The terms of reduced_mass_matrix that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = (1/2)*m1
-    _tmp1 = 1/d1**2
+    _tmp1 = 1/(d1*d1)
     _tmp2 = J1*_tmp1
-    _tmp3 = _tmp1*e1**2
+    _tmp3 = _tmp1*(e1*e1)
     _k0 = _tmp0 * _tmp3 + _tmp0 + 1 / 2 * _tmp2 + m0
     _k1 = 1 / 2 * (-_tmp2 - _tmp3 * m1 + m1)
-    _out_1_1 = J0 + d0**2*m0
+    _out_1_1 = J0 + (d0*d0)*m0
     return (_tmp0, _tmp1, _tmp2, _tmp3, _k0, _k1, _out_1_1,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
@@ -449,8 +501,8 @@ def _reduced_mass_matrix_single(_q, _p):
     _, _, theta0, theta1, = _q
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _k0, _k1, _out_1_1, = _c[1]
     _out_0_0 = _k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)
     return [_out_0_0, 0, 0, _out_1_1]
@@ -475,15 +527,23 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 2, 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
 
 
@@ -491,16 +551,16 @@ def _reduced_bias_constants(_p):
     """The terms of reduced_bias that read the parameters alone."""
     m0, _, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = d0*m0
-    _tmp1 = 1/d1**2
-    _tmp2 = J1*_tmp1 + _tmp1*e1**2*m1 - m1
+    _tmp1 = 1/(d1*d1)
+    _tmp2 = J1*_tmp1 + _tmp1*(e1*e1)*m1 - m1
     _k0 = -_tmp0
     _k1 = 1 / 2 * _tmp2
     _k2 = -_tmp2
     return (_tmp0, _tmp1, _tmp2, _k0, _k1, _k2,)
 
 
-#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
-_REDUCED_BIAS_CONSTANTS = [(None, ())]
+#: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -509,11 +569,11 @@ def _reduced_bias_single(_q, _eta, _p):
     v, w, = _eta
     m0, _, d0, m1, J1, d1, e1, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _k0, _k1, _k2, = _c[1]
     _tmp3 = v*w
-    _out_0_0 = _k0 * w ** 2 + _k1 * _tmp3 * math.sin(2 * theta0 - 2 * theta1) + 1 / 4 * v ** 2 * (_k2 * math.cos(theta0 - theta1) + _tmp2 * math.cos(3 * theta0 - 3 * theta1)) / d1
+    _out_0_0 = _k0 * (w * w) + _k1 * _tmp3 * math.sin(2 * theta0 - 2 * theta1) + 1 / 4 * (v * v) * (_k2 * math.cos(theta0 - theta1) + _tmp2 * math.cos(3 * theta0 - 3 * theta1)) / d1
     _out_1_0 = _tmp0*_tmp3
     return [_out_0_0, _out_1_0]
 
@@ -538,32 +598,40 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 35.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_BIAS_CONSTANTS[0]
+            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
 
 
 def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = 1/d1**2
-    _tmp1 = J1*_tmp0 + _tmp0*e1**2*m1
+    _tmp0 = 1/(d1*d1)
+    _tmp1 = J1*_tmp0 + _tmp0*(e1*e1)*m1
     _k0 = _tmp1 + 2 * m0 + m1
     _k1 = -_tmp1 + m1
-    _k2 = J0 + d0 ** 2 * m0
+    _k2 = J0 + d0 * d0 * m0
     return (_tmp0, _tmp1, _k0, _k1, _k2,)
 
 
-#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
-_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -572,10 +640,10 @@ def _kinetic_energy_single(_q, _eta, _p):
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _tmp0, _tmp1, _k0, _k1, _k2, = _c[1]
-    _out_0_0 = 1 / 4 * v ** 2 * (_k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)) + 1 / 2 * w ** 2 * _k2
+    _out_0_0 = 1 / 4 * (v * v) * (_k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)) + 1 / 2 * (w * w) * _k2
     return [_out_0_0]
 
 
@@ -596,16 +664,24 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 27.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _KINETIC_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _KINETIC_ENERGY_CONSTANTS[0]
+            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
@@ -614,21 +690,21 @@ def _forward_dynamics_constants(_p):
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1
     _tmp2 = (1/2)*m1
-    _tmp3 = 1/d1**2
+    _tmp3 = 1/(d1*d1)
     _tmp4 = J1*_tmp3
-    _tmp5 = _tmp3*e1**2
+    _tmp5 = _tmp3*(e1*e1)
     _tmp7 = _tmp4 + _tmp5*m1 - m1
     _tmp8 = -_tmp7
     _tmp9 = d0*m0
     _k0 = _tmp2 * _tmp5 + _tmp2 + 1 / 2 * _tmp4
     _k1 = 1 / 2 * _tmp8
-    _Mr_1_1 = J0 + d0**2*m0
+    _Mr_1_1 = J0 + (d0*d0)*m0
     _k2 = 1 / 4 * _tmp0
     return (_tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _k0, _k1, _Mr_1_1, _k2,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -637,8 +713,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
     _tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp1 = theta0 - theta1
     _tmp6 = 2*theta0 - 2*theta1
@@ -647,7 +723,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _qdot_1_0 = v*math.sin(theta0)
     _qdot_3_0 = _tmp0*v*math.sin(_tmp1)
     _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6) + m0
-    _Vr_0_0 = _k2 * v ** 2 * (_tmp7 * math.cos(3 * theta0 - 3 * theta1) + _tmp8 * math.cos(_tmp1)) + 1 / 2 * _tmp10 * _tmp7 * math.sin(_tmp6) - _tmp9 * w ** 2
+    _Vr_0_0 = _k2 * (v * v) * (_tmp7 * math.cos(3 * theta0 - 3 * theta1) + _tmp8 * math.cos(_tmp1)) + 1 / 2 * _tmp10 * _tmp7 * math.sin(_tmp6) - _tmp9 * (w * w)
     _Vr_1_0 = _tmp10*_tmp9
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
@@ -696,17 +772,25 @@ def forward_dynamics(q, eta, tau, p):
     Returns shape (..., 6). Operations after CSE: 57.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (6,))
 
 
@@ -714,21 +798,21 @@ def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = (1/2)*m1
-    _tmp1 = 1/d1**2
+    _tmp1 = 1/(d1*d1)
     _tmp2 = J1*_tmp1
-    _tmp3 = _tmp1*e1**2
+    _tmp3 = _tmp1*(e1*e1)
     _tmp5 = _tmp2 + _tmp3*m1 - m1
     _tmp6 = -_tmp5
     _tmp7 = d0*m0
     _k0 = _tmp0 * _tmp3 + _tmp0 + 1 / 2 * _tmp2
     _k1 = 1 / 2 * _tmp6
-    _Mr_1_1 = J0 + d0**2*m0
+    _Mr_1_1 = J0 + (d0*d0)*m0
     _k2 = 1 / 2 * _tmp5
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _k0, _k1, _Mr_1_1, _k2,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -737,13 +821,13 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp4 = 2*theta0 - 2*theta1
     _tmp8 = v*w
     _Mr_0_0 = _k0 + _k1 * math.cos(_tmp4) + m0
-    _Vr_0_0 = _k2 * _tmp8 * math.sin(_tmp4) - _tmp7 * w ** 2 + 1 / 4 * v ** 2 * (_tmp5 * math.cos(3 * theta0 - 3 * theta1) + _tmp6 * math.cos(theta0 - theta1)) / d1
+    _Vr_0_0 = _k2 * _tmp8 * math.sin(_tmp4) - _tmp7 * (w * w) + 1 / 4 * (v * v) * (_tmp5 * math.cos(3 * theta0 - 3 * theta1) + _tmp6 * math.cos(theta0 - theta1)) / d1
     _Vr_1_0 = _tmp7*_tmp8
     _Mu_0_0 = _Mr_0_0*_u[0]
     _Mu_1_0 = _Mr_1_1*_u[1]
@@ -783,17 +867,25 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 2). Operations after CSE: 49.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
 
 
@@ -835,16 +927,16 @@ def lookahead_output(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_lookahead_output_rows, (_q, _eta, _p,), (4,))
 
 
@@ -855,8 +947,8 @@ def _lookahead_decoupling_constants(_p):
     return (_k0,)
 
 
-#: (p, _lookahead_decoupling_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _lookahead_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_decoupling_single(_q, _eta, _p):
@@ -864,8 +956,8 @@ def _lookahead_decoupling_single(_q, _eta, _p):
     _, _, theta0, _, = _q
     _, _, _, _, _, _, _, L, = _p
     _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p), None)
     _k0, = _c[1]
     _tmp0 = math.cos(theta0)
     _tmp1 = math.sin(theta0)
@@ -891,16 +983,24 @@ def lookahead_decoupling(q, eta, p):
     Returns shape (..., 2, 2). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+            _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_lookahead_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
@@ -911,7 +1011,7 @@ def _lookahead_drift_single(_q, _eta, _p):
     _, _, _, _, _, _, _, L, = _p
     _tmp0 = math.sin(theta0)
     _tmp1 = math.cos(theta0)
-    _tmp2 = L*w**2
+    _tmp2 = L*(w*w)
     _out_0_0 = -_tmp0*v*w - _tmp1*_tmp2
     _out_1_0 = -_tmp0*_tmp2 + _tmp1*v*w
     return [_out_0_0, _out_1_0]
@@ -936,16 +1036,16 @@ def lookahead_drift(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_lookahead_drift_rows, (_q, _eta, _p,), (2,))
 
 
@@ -967,16 +1067,16 @@ def lookahead_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_lookahead_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -998,16 +1098,16 @@ def lookahead_det_factors(q, eta, p):
     Returns shape (..., 1). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (1,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_lookahead_det_factors_rows, (_q, _eta, _p,), (1,))
 
 
@@ -1027,16 +1127,16 @@ def lookahead_det_factors_D_q(q, eta, p):
     Returns shape (..., 1, 4). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (1, 4))[0]
-        return np.array(_res, dtype=float).reshape((1, 4))
+        return _array(_res, _float).reshape((1, 4))
     return _batched(_lookahead_det_factors_D_q_rows, (_q, _eta, _p,), (1, 4))
 
 
@@ -1044,22 +1144,22 @@ def _lookahead_linearizing_torque_constants(_p):
     """The terms of lookahead_linearizing_torque that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, L, = _p
     _tmp6 = (1/2)*m1
-    _tmp7 = 1/d1**2
+    _tmp7 = 1/(d1*d1)
     _tmp8 = J1*_tmp7
-    _tmp9 = _tmp7*e1**2
+    _tmp9 = _tmp7*(e1*e1)
     _tmp11 = _tmp8 + _tmp9*m1 - m1
     _tmp12 = -_tmp11
     _tmp13 = d0*m0
     _k0 = 1 / 2 * _tmp12
     _k1 = _tmp6 * _tmp9
     _k2 = 1 / 2 * _tmp8
-    _Mr_1_1 = J0 + d0**2*m0
+    _Mr_1_1 = J0 + (d0*d0)*m0
     _k3 = 1 / 2 * _tmp11
     return (_tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _k0, _k1, _k2, _Mr_1_1, _k3,)
 
 
-#: (p, _lookahead_linearizing_torque_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _lookahead_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
@@ -1068,21 +1168,21 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, L, = _p
     _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p), None)
     _tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _k0, _k1, _k2, _Mr_1_1, _k3, = _c[1]
     _tmp0 = math.cos(theta0)
     _tmp1 = math.sin(theta0)
     _tmp2 = L*_tmp1
     _tmp3 = L*_tmp0
     _tmp4 = v*w
-    _tmp5 = w**2
+    _tmp5 = (w*w)
     _tmp10 = 2*theta0 - 2*theta1
     _Phi_0_1 = -_tmp2
     _drift_0_0 = -_tmp1*_tmp4 - _tmp3*_tmp5
     _drift_1_0 = _tmp0*v*w - _tmp2*_tmp5
     _Mr_0_0 = _k0 * math.cos(_tmp10) + _k1 + _tmp6 + _k2 + m0
-    _Vr_0_0 = _k3 * _tmp4 * math.sin(_tmp10) - _tmp13 * _tmp5 + 1 / 4 * v ** 2 * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * math.cos(theta0 - theta1)) / d1
+    _Vr_0_0 = _k3 * _tmp4 * math.sin(_tmp10) - _tmp13 * _tmp5 + 1 / 4 * (v * v) * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * math.cos(theta0 - theta1)) / d1
     _Vr_1_0 = _tmp13*_tmp4
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
@@ -1142,17 +1242,25 @@ def lookahead_linearizing_torque(q, eta, v, p):
     Returns shape (..., 2). Operations after CSE: 62.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+            _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
+            _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_lookahead_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
 
 
@@ -1180,16 +1288,16 @@ def headings_output(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_headings_output_rows, (_q, _eta, _p,), (4,))
 
 
@@ -1200,8 +1308,8 @@ def _headings_decoupling_constants(_p):
     return (_out_1_1,)
 
 
-#: (p, _headings_decoupling_constants(p)) of the latest parameter vector.
-_HEADINGS_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _headings_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_HEADINGS_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _headings_decoupling_single(_q, _eta, _p):
@@ -1209,8 +1317,8 @@ def _headings_decoupling_single(_q, _eta, _p):
     _, _, theta0, theta1, = _q
     _, _, _, _, _, d1, _, _, = _p
     _c = _HEADINGS_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _HEADINGS_DECOUPLING_CONSTANTS[0] = (_p[:], _headings_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _HEADINGS_DECOUPLING_CONSTANTS[0] = (_p[:], _headings_decoupling_constants(_p), None)
     _out_1_1, = _c[1]
     _out_0_0 = math.sin(theta0 - theta1)/d1
     return [_out_0_0, 0, 0, _out_1_1]
@@ -1231,28 +1339,36 @@ def headings_decoupling(q, eta, p):
     Returns shape (..., 2, 2). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _HEADINGS_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _headings_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _headings_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _HEADINGS_DECOUPLING_CONSTANTS[0]
+            _HEADINGS_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_headings_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
 def _headings_drift_constants(_p):
     """The terms of headings_drift that read the parameters alone."""
     _, _, _, _, _, d1, _, _, = _p
-    _k0 = d1 ** 2
+    _k0 = d1 * d1
     return (_k0,)
 
 
-#: (p, _headings_drift_constants(p)) of the latest parameter vector.
-_HEADINGS_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _headings_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_HEADINGS_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _headings_drift_single(_q, _eta, _p):
@@ -1261,10 +1377,10 @@ def _headings_drift_single(_q, _eta, _p):
     v, w, = _eta
     _, _, _, _, _, d1, _, _, = _p
     _c = _HEADINGS_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _HEADINGS_DRIFT_CONSTANTS[0] = (_p[:], _headings_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _HEADINGS_DRIFT_CONSTANTS[0] = (_p[:], _headings_drift_constants(_p), None)
     _k0, = _c[1]
-    _out_0_0 = v * w * math.cos(theta0 - theta1) / d1 - 1 / 2 * v ** 2 * math.sin(2 * theta0 - 2 * theta1) / _k0
+    _out_0_0 = v * w * math.cos(theta0 - theta1) / d1 - 1 / 2 * (v * v) * math.sin(2 * theta0 - 2 * theta1) / _k0
     return [_out_0_0, 0]
 
 
@@ -1283,16 +1399,24 @@ def headings_drift(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 15.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _HEADINGS_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _headings_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _headings_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _HEADINGS_DRIFT_CONSTANTS[0]
+            _HEADINGS_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_headings_drift_rows, (_q, _eta, _p,), (2,))
 
 
@@ -1318,16 +1442,16 @@ def headings_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_headings_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -1353,16 +1477,16 @@ def headings_det_factors(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 2.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_headings_det_factors_rows, (_q, _eta, _p,), (2,))
 
 
@@ -1388,16 +1512,16 @@ def headings_det_factors_D_q(q, eta, p):
     Returns shape (..., 2, 4). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _headings_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 4))[0]
-        return np.array(_res, dtype=float).reshape((2, 4))
+        return _array(_res, _float).reshape((2, 4))
     return _batched(_headings_det_factors_D_q_rows, (_q, _eta, _p,), (2, 4))
 
 
@@ -1405,10 +1529,10 @@ def _headings_linearizing_torque_constants(_p):
     """The terms of headings_linearizing_torque that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1
-    _tmp4 = 1/d1**2
+    _tmp4 = 1/(d1*d1)
     _tmp8 = (1/2)*m1
     _tmp9 = J1*_tmp4
-    _tmp10 = _tmp4*e1**2
+    _tmp10 = _tmp4*(e1*e1)
     _tmp11 = _tmp10*m1 + _tmp9 - m1
     _tmp12 = -_tmp11
     _tmp13 = d0*m0
@@ -1416,13 +1540,13 @@ def _headings_linearizing_torque_constants(_p):
     _k0 = _tmp10 * _tmp8
     _k1 = 1 / 2 * _tmp12
     _k2 = 1 / 2 * _tmp9
-    _Mr_1_1 = J0 + d0**2*m0
+    _Mr_1_1 = J0 + (d0*d0)*m0
     _k3 = 1 / 4 * _tmp0
     return (_tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3,)
 
 
-#: (p, _headings_linearizing_torque_constants(p)) of the latest parameter vector.
-_HEADINGS_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _headings_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_HEADINGS_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _headings_linearizing_torque_single(_q, _eta, _v, _p):
@@ -1431,19 +1555,19 @@ def _headings_linearizing_torque_single(_q, _eta, _v, _p):
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _headings_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _headings_linearizing_torque_constants(_p), None)
     _tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3, = _c[1]
     _tmp1 = theta0 - theta1
     _tmp2 = math.cos(_tmp1)
     _tmp3 = v*w
-    _tmp5 = v**2
+    _tmp5 = (v*v)
     _tmp6 = 2*theta0 - 2*theta1
     _tmp7 = (1/2)*math.sin(_tmp6)
     _Phi_0_0 = _tmp0*math.sin(_tmp1)
     _drift_0_0 = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
     _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6) + _tmp8 + _k2 + m0
-    _Vr_0_0 = _k3 * _tmp5 * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * _tmp2) + _tmp11 * _tmp3 * _tmp7 - _tmp13 * w ** 2
+    _Vr_0_0 = _k3 * _tmp5 * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * _tmp2) + _tmp11 * _tmp3 * _tmp7 - _tmp13 * (w * w)
     _Vr_1_0 = _tmp13*_tmp3
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
@@ -1503,17 +1627,25 @@ def headings_linearizing_torque(q, eta, v, p):
     Returns shape (..., 2). Operations after CSE: 57.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _headings_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+            _res = _headings_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_headings_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
+            _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_headings_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
 
 

@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d69f3f9eeaa6b919665dbd3b62fff691a406735b731e46faaa4dd7117c7edfdf
-# content:  sha256:dedf3e6558731cfbd8d29288f9d72006e117ebdd67bae69fb83bac030054fae5
+# inputs:   sha256:e1fd09dbae67e9796da9a0aae884b692ffb354f2fa3501b118ddf947dd47d548
+# content:  sha256:78e848dea4dbc97b8ef71a901e7c93190455bb399e9a87d00e15406fe794bb75
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "c21ab1151d57e5b7a86e6eb6c4ac0e3180c3c241e332c1246b5df1d68664b0df"
+MANIFEST_SHA256 = "d2f5497d79aa3e3ff055c8b9351891a72bcf3042d74557497e2527c0da270e59"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d69f3f9eeaa6b919665dbd3b62fff691a406735b731e46faaa4dd7117c7edfdf
-# content:  sha256:faf891589759354559ae44c7843083c909b96aaf526660f7f1c03cccabfbee53
+# inputs:   sha256:e1fd09dbae67e9796da9a0aae884b692ffb354f2fa3501b118ddf947dd47d548
+# content:  sha256:5f932aab975f68a97dadf0f932a8d6a4c3e2ad3a590ad2d3480e6652ab84ba4b
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 
 Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
@@ -26,6 +26,10 @@ INPUTS = ("tau_shoulder_pan", "tau_shoulder_lift", "tau_elbow", "tau_wrist_1", "
 FAMILIES = {
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -64,7 +68,7 @@ KERNELS = {
     "reduced_mass_matrix": {"args": ["q", "p"], "shape": [6, 6], "meaning": "reduced mass matrix S^T M S", "ops": 398},
     "reduced_bias": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 1170},
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 414},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [12], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 1550},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [12], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 842},
     "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [6], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 1550},
     "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 28},
     "gravity": {"args": ["q", "p"], "shape": [6], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 36},
@@ -78,34 +82,34 @@ def _mass_matrix_constants(_p):
     return (_out_5_5,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
     """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _out_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
-    _tmp1 = _tmp0**2
+    _tmp1 = (_tmp0*_tmp0)
     _tmp2 = math.sin(wrist_1)
     _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = math.cos(wrist_1)
-    _tmp5 = _tmp4**2
+    _tmp5 = (_tmp4*_tmp4)
     _tmp6 = math.cos(shoulder_lift)
-    _tmp7 = _tmp6**2
+    _tmp7 = (_tmp6*_tmp6)
     _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = math.cos(wrist_2)
-    _tmp10 = _tmp9**2
+    _tmp10 = (_tmp9*_tmp9)
     _tmp11 = (83427634273/5000000000000)*_tmp10
     _tmp12 = _tmp1*_tmp11
     _tmp13 = _tmp11*_tmp7
     _tmp14 = _tmp11*_tmp5
     _tmp15 = math.cos(wrist_3)
-    _tmp16 = _tmp15**2
+    _tmp16 = (_tmp15*_tmp15)
     _tmp17 = (83427634273/5000000000000)*_tmp16
     _tmp18 = _tmp1*_tmp7
     _tmp19 = (83427634273/2500000000000)*_tmp16
@@ -319,15 +323,23 @@ def mass_matrix(q, p):
     Returns shape (..., 6, 6). Operations after CSE: 398.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        return np.array(_res, dtype=float).reshape((6, 6))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((6, 6))
     return _batched(_mass_matrix_rows, (_q, _p,), (6, 6))
 
 
@@ -351,7 +363,7 @@ def _bias_single(_q, _qd, _p):
     _tmp13 = math.cos(wrist_3)
     _tmp14 = math.sin(wrist_3)
     _tmp15 = _tmp13*_tmp14
-    _tmp16 = (83427634273/5000000000000)*wrist_2_dot**2
+    _tmp16 = (83427634273/5000000000000)*(wrist_2_dot*wrist_2_dot)
     _tmp17 = _tmp15*_tmp16
     _tmp18 = _tmp0*elbow_dot
     _tmp19 = 1127365727*_tmp3
@@ -359,7 +371,7 @@ def _bias_single(_q, _qd, _p):
     _tmp21 = _tmp1*_tmp10
     _tmp22 = _tmp2*_tmp21
     _tmp23 = _tmp1*_tmp6
-    _tmp24 = _tmp13**2
+    _tmp24 = (_tmp13*_tmp13)
     _tmp25 = 83427634273*_tmp24
     _tmp26 = _tmp25*_tmp3
     _tmp27 = _tmp10*_tmp23
@@ -389,7 +401,7 @@ def _bias_single(_q, _qd, _p):
     _tmp51 = _tmp12*_tmp25
     _tmp52 = _tmp25*_tmp9
     _tmp53 = _tmp25*_tmp5
-    _tmp54 = _tmp28**2
+    _tmp54 = (_tmp28*_tmp28)
     _tmp55 = 83427634273*_tmp54
     _tmp56 = _tmp12*_tmp55 - _tmp27*_tmp55 + _tmp5*_tmp55 + _tmp50*_tmp54 - _tmp51*_tmp54 - _tmp52*_tmp54 - _tmp53*_tmp54 + _tmp55*_tmp9
     _tmp57 = _tmp48*(549677365727*_tmp12 - 549677365727*_tmp27 + 549677365727*_tmp5 - _tmp50 + _tmp51 + _tmp52 + _tmp53 + _tmp56 + 549677365727*_tmp9)
@@ -413,15 +425,15 @@ def _bias_single(_q, _qd, _p):
     _tmp75 = -_tmp74
     _tmp76 = _tmp75*wrist_1_dot
     _tmp77 = (1/10000000000000)*shoulder_lift_dot
-    _tmp78 = wrist_1_dot**2
+    _tmp78 = (wrist_1_dot*wrist_1_dot)
     _tmp79 = 1542852382325*_tmp23
     _tmp80 = 1542852382325*_tmp2*_tmp7 - _tmp74 - _tmp79
-    _tmp81 = elbow_dot**2
-    _tmp82 = shoulder_lift_dot**2
+    _tmp81 = (elbow_dot*elbow_dot)
+    _tmp82 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp83 = _tmp23*_tmp3
-    _tmp84 = _tmp7**2
-    _tmp85 = _tmp2**2
-    _tmp86 = _tmp3**2
+    _tmp84 = (_tmp7*_tmp7)
+    _tmp85 = (_tmp2*_tmp2)
+    _tmp86 = (_tmp3*_tmp3)
     _tmp87 = _tmp28*_tmp84
     _tmp88 = _tmp24*_tmp87
     _tmp89 = _tmp28*_tmp85
@@ -519,7 +531,7 @@ def _bias_single(_q, _qd, _p):
     _tmp181 = _tmp103*_tmp179 - _tmp124*_tmp179 + _tmp128*_tmp85 + _tmp129 + _tmp131*_tmp180 - 15069831516180*_tmp131 + _tmp132*_tmp180 - 15069831516180*_tmp132 - _tmp133*_tmp94 - _tmp133*_tmp99 + 7534915758090*_tmp94
     _tmp182 = _tmp174 - _tmp177*_tmp85 - 13589453837500*_tmp178 + _tmp181 + 7534915758090*_tmp99
     _tmp183 = _tmp134 - 27178907675000*_tmp135 + 302340495000*_tmp136 + 302340495000*_tmp137 + 302340495000*_tmp138 + _tmp173 + _tmp177 - 27178907675000*_tmp178 + _tmp181 - 151170247500*_tmp21 - 302340495000*_tmp8*_tmp85 - 27565475010110*_tmp99
-    _tmp184 = shoulder_pan_dot**2
+    _tmp184 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp185 = (1/20000000000000)*_tmp184
     _tmp186 = -3556947*_tmp1*_tmp10 + 319751855*_tmp1 + 3556947*_tmp8
     _tmp187 = -_tmp186
@@ -815,16 +827,16 @@ def bias(q, qd, p):
     Returns shape (..., 6). Operations after CSE: 1170.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (6,))
 
 
@@ -839,15 +851,15 @@ def _input_matrix_constants(_p):
     return (_out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5, = _c[1]
     return [_out_0_0, 0, 0, 0, 0, 0, 0, _out_1_1, 0, 0, 0, 0, 0, 0, _out_2_2, 0, 0, 0, 0, 0, 0, _out_3_3, 0, 0, 0, 0, 0, 0, _out_4_4, 0, 0, 0, 0, 0, 0, _out_5_5]
 
@@ -869,15 +881,23 @@ def input_matrix(q, p):
     Returns shape (..., 6, 6). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        return np.array(_res, dtype=float).reshape((6, 6))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((6, 6))
     return _batched(_input_matrix_rows, (_q, _p,), (6, 6))
 
 
@@ -892,15 +912,15 @@ def _null_space_constants(_p):
     return (_out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
     """null_space for one state: arguments lists of floats, a list of floats returned."""
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5, = _c[1]
     return [_out_0_0, 0, 0, 0, 0, 0, 0, _out_1_1, 0, 0, 0, 0, 0, 0, _out_2_2, 0, 0, 0, 0, 0, 0, _out_3_3, 0, 0, 0, 0, 0, 0, _out_4_4, 0, 0, 0, 0, 0, 0, _out_5_5]
 
@@ -922,15 +942,23 @@ def null_space(q, p):
     Returns shape (..., 6, 6). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        return np.array(_res, dtype=float).reshape((6, 6))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((6, 6))
     return _batched(_null_space_rows, (_q, _p,), (6, 6))
 
 
@@ -940,34 +968,34 @@ def _reduced_mass_matrix_constants(_p):
     return (_out_5_5,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _out_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
-    _tmp1 = _tmp0**2
+    _tmp1 = (_tmp0*_tmp0)
     _tmp2 = math.sin(wrist_1)
     _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = math.cos(wrist_1)
-    _tmp5 = _tmp4**2
+    _tmp5 = (_tmp4*_tmp4)
     _tmp6 = math.cos(shoulder_lift)
-    _tmp7 = _tmp6**2
+    _tmp7 = (_tmp6*_tmp6)
     _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = math.cos(wrist_2)
-    _tmp10 = _tmp9**2
+    _tmp10 = (_tmp9*_tmp9)
     _tmp11 = (83427634273/5000000000000)*_tmp10
     _tmp12 = _tmp1*_tmp11
     _tmp13 = _tmp11*_tmp7
     _tmp14 = _tmp11*_tmp5
     _tmp15 = math.cos(wrist_3)
-    _tmp16 = _tmp15**2
+    _tmp16 = (_tmp15*_tmp15)
     _tmp17 = (83427634273/5000000000000)*_tmp16
     _tmp18 = _tmp1*_tmp7
     _tmp19 = (83427634273/2500000000000)*_tmp16
@@ -1181,15 +1209,23 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 6, 6). Operations after CSE: 398.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        return np.array(_res, dtype=float).reshape((6, 6))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((6, 6))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (6, 6))
 
 
@@ -1213,7 +1249,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp13 = math.cos(wrist_3)
     _tmp14 = math.sin(wrist_3)
     _tmp15 = _tmp13*_tmp14
-    _tmp16 = (83427634273/5000000000000)*wrist_2_dot**2
+    _tmp16 = (83427634273/5000000000000)*(wrist_2_dot*wrist_2_dot)
     _tmp17 = _tmp15*_tmp16
     _tmp18 = _tmp0*elbow_dot
     _tmp19 = 1127365727*_tmp3
@@ -1221,7 +1257,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp21 = _tmp1*_tmp10
     _tmp22 = _tmp2*_tmp21
     _tmp23 = _tmp1*_tmp6
-    _tmp24 = _tmp13**2
+    _tmp24 = (_tmp13*_tmp13)
     _tmp25 = 83427634273*_tmp24
     _tmp26 = _tmp25*_tmp3
     _tmp27 = _tmp10*_tmp23
@@ -1251,7 +1287,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp51 = _tmp12*_tmp25
     _tmp52 = _tmp25*_tmp9
     _tmp53 = _tmp25*_tmp5
-    _tmp54 = _tmp28**2
+    _tmp54 = (_tmp28*_tmp28)
     _tmp55 = 83427634273*_tmp54
     _tmp56 = _tmp12*_tmp55 - _tmp27*_tmp55 + _tmp5*_tmp55 + _tmp50*_tmp54 - _tmp51*_tmp54 - _tmp52*_tmp54 - _tmp53*_tmp54 + _tmp55*_tmp9
     _tmp57 = _tmp48*(549677365727*_tmp12 - 549677365727*_tmp27 + 549677365727*_tmp5 - _tmp50 + _tmp51 + _tmp52 + _tmp53 + _tmp56 + 549677365727*_tmp9)
@@ -1275,15 +1311,15 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp75 = -_tmp74
     _tmp76 = _tmp75*wrist_1_dot
     _tmp77 = (1/10000000000000)*shoulder_lift_dot
-    _tmp78 = wrist_1_dot**2
+    _tmp78 = (wrist_1_dot*wrist_1_dot)
     _tmp79 = 1542852382325*_tmp23
     _tmp80 = 1542852382325*_tmp2*_tmp7 - _tmp74 - _tmp79
-    _tmp81 = elbow_dot**2
-    _tmp82 = shoulder_lift_dot**2
+    _tmp81 = (elbow_dot*elbow_dot)
+    _tmp82 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp83 = _tmp23*_tmp3
-    _tmp84 = _tmp7**2
-    _tmp85 = _tmp2**2
-    _tmp86 = _tmp3**2
+    _tmp84 = (_tmp7*_tmp7)
+    _tmp85 = (_tmp2*_tmp2)
+    _tmp86 = (_tmp3*_tmp3)
     _tmp87 = _tmp28*_tmp84
     _tmp88 = _tmp24*_tmp87
     _tmp89 = _tmp28*_tmp85
@@ -1381,7 +1417,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp181 = _tmp103*_tmp179 - _tmp124*_tmp179 + _tmp128*_tmp85 + _tmp129 + _tmp131*_tmp180 - 15069831516180*_tmp131 + _tmp132*_tmp180 - 15069831516180*_tmp132 - _tmp133*_tmp94 - _tmp133*_tmp99 + 7534915758090*_tmp94
     _tmp182 = _tmp174 - _tmp177*_tmp85 - 13589453837500*_tmp178 + _tmp181 + 7534915758090*_tmp99
     _tmp183 = _tmp134 - 27178907675000*_tmp135 + 302340495000*_tmp136 + 302340495000*_tmp137 + 302340495000*_tmp138 + _tmp173 + _tmp177 - 27178907675000*_tmp178 + _tmp181 - 151170247500*_tmp21 - 302340495000*_tmp8*_tmp85 - 27565475010110*_tmp99
-    _tmp184 = shoulder_pan_dot**2
+    _tmp184 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp185 = (1/20000000000000)*_tmp184
     _tmp186 = -3556947*_tmp1*_tmp10 + 319751855*_tmp1 + 3556947*_tmp8
     _tmp187 = -_tmp186
@@ -1677,16 +1713,16 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 6). Operations after CSE: 1170.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (6,))
 
 
@@ -1702,9 +1738,9 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp5 = _tmp4*math.sin(wrist_3)
     _tmp6 = _tmp3*_tmp5
     _tmp7 = (83427634273/5000000000000)*_tmp6*wrist_2_dot
-    _tmp8 = _tmp4**2
+    _tmp8 = (_tmp4*_tmp4)
     _tmp9 = 83427634273*_tmp8
-    _tmp10 = _tmp0**2
+    _tmp10 = (_tmp0*_tmp0)
     _tmp11 = 333710537092*_tmp10
     _tmp12 = 333710537092*_tmp8
     _tmp13 = _tmp11*_tmp8
@@ -1746,10 +1782,10 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp49 = _tmp12*_tmp45
     _tmp50 = -_tmp24*_tmp44 + _tmp24*_tmp48 + _tmp25*_tmp46 - _tmp25*_tmp49 + _tmp29*_tmp46 - _tmp29*_tmp49 - _tmp30*_tmp44 + _tmp30*_tmp48 + _tmp31*_tmp46 - _tmp31*_tmp49 + _tmp36*_tmp47 - 38824076505*_tmp36 - _tmp38*_tmp47 + 38824076505*_tmp38 - _tmp41*_tmp46 + _tmp41*_tmp49
     _tmp51 = 1542852382325*_tmp28 + 1542852382325*_tmp35 + _tmp50
-    _tmp52 = _tmp26**2
+    _tmp52 = (_tmp26*_tmp26)
     _tmp53 = 279042492150*_tmp14
-    _tmp54 = _tmp22**2
-    _tmp55 = _tmp21**2
+    _tmp54 = (_tmp22*_tmp22)
+    _tmp55 = (_tmp21*_tmp21)
     _tmp56 = 8592446550810*_tmp54
     _tmp57 = _tmp11*_tmp52
     _tmp58 = _tmp11*_tmp55
@@ -1794,7 +1830,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp97 = _tmp54*_tmp94
     _tmp98 = 2669684296736*_tmp42
     _tmp99 = _tmp54*_tmp98
-    _out_0_0 = _tmp1*_tmp3*shoulder_pan_dot*(_tmp14*_tmp23*_tmp27 - _tmp25 - _tmp29 - _tmp31) - _tmp17*_tmp18*wrist_1_dot + _tmp18*_tmp51*shoulder_pan_dot + _tmp2*elbow_dot + _tmp2*shoulder_lift_dot + _tmp2*wrist_1_dot - 1/20000000000000*_tmp20*elbow_dot**2 + _tmp33*shoulder_pan_dot*(8169984177500*_tmp27 + _tmp51) + _tmp33*wrist_1_dot*(-_tmp17 - _tmp32) + (1/20000000000000)*_tmp50*shoulder_pan_dot*wrist_1_dot + _tmp7*elbow_dot + _tmp7*shoulder_lift_dot + _tmp7*wrist_1_dot + (1/10000000000000)*elbow_dot*shoulder_lift_dot*(-_tmp20 - 75585123750*_tmp24 + 6794726918750*_tmp26 - 75585123750*_tmp30) + (1/20000000000000)*shoulder_lift_dot**2*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + (1/40000000000000)*shoulder_pan_dot**2*(-_tmp10*_tmp64 - _tmp10*_tmp66 - _tmp10*_tmp67 + _tmp10*_tmp86 + _tmp10*_tmp87 + _tmp10*_tmp88 - _tmp10*_tmp90 - _tmp10*_tmp91 - _tmp10*_tmp92 + _tmp12*_tmp52 + _tmp12*_tmp54 + _tmp12*_tmp55 + _tmp16 - 302340495000*_tmp21*_tmp29 - _tmp22*_tmp68*_tmp98 + 279042492150*_tmp24*_tmp26 + _tmp24*_tmp27*_tmp31*_tmp98 - 558084984300*_tmp24*_tmp61 - _tmp24*_tmp69 + 558084984300*_tmp30*_tmp62 - _tmp30*_tmp69 + 302340495000*_tmp35*_tmp40 + _tmp52*_tmp53 - _tmp52*_tmp56 - 558084984300*_tmp52*_tmp70 + _tmp52*_tmp72 - _tmp52*_tmp84*_tmp99 - 7534915758090*_tmp52 + _tmp53*_tmp55 - _tmp53 + 4296223275405*_tmp54 - _tmp55*_tmp56 + _tmp55*_tmp72 + _tmp55*_tmp85*_tmp94 + 27565475010110*_tmp55 + _tmp57*_tmp8 - _tmp57 + _tmp58*_tmp8 - _tmp58 + _tmp59*_tmp8 - _tmp59 + _tmp60*_tmp71 + 15069831516180*_tmp60 + 27178907675000*_tmp61 - 27178907675000*_tmp62 - _tmp64 - _tmp66 - _tmp67 - 558084984300*_tmp68 + 279042492150*_tmp70 - _tmp71*_tmp74 - _tmp71*_tmp77 - _tmp71*_tmp78 + 17184893101620*_tmp73 - 15069831516180*_tmp74 + _tmp75*_tmp8 + _tmp76*_tmp8 - _tmp76 + 8592446550810*_tmp77 + 8592446550810*_tmp78 + _tmp79*_tmp93 - 17184893101620*_tmp79 + _tmp80*_tmp93 - 17184893101620*_tmp80 + _tmp81*_tmp93 - 17184893101620*_tmp81 - _tmp82*_tmp83 - _tmp82*_tmp84 - _tmp82*_tmp85 + _tmp83*_tmp97 + _tmp84*_tmp95 + _tmp84*_tmp97 + _tmp85*_tmp95 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92 + _tmp94*_tmp96 - _tmp96*_tmp99 + 20623041469853) + (1/5000000000000)*shoulder_pan_dot*wrist_2_dot*(_tmp24*_tmp34 + _tmp24*_tmp39 + _tmp25*_tmp43 + _tmp29*_tmp43 + _tmp30*_tmp34 + _tmp30*_tmp39 + _tmp31*_tmp43 + _tmp36*_tmp9 + 1182782365727*_tmp36 - _tmp38*_tmp9 - 1182782365727*_tmp38 - _tmp41*_tmp43) + (1/40000000000000)*wrist_1_dot**2*(-_tmp11 - _tmp12 + _tmp13 + 5157016724595) + (1/10000000000000)*wrist_2_dot**2*(_tmp9 + 1182782365727) + (85682365727/10000000000000)*wrist_3_dot**2
+    _out_0_0 = _tmp1*_tmp3*shoulder_pan_dot*(_tmp14*_tmp23*_tmp27 - _tmp25 - _tmp29 - _tmp31) - _tmp17*_tmp18*wrist_1_dot + _tmp18*_tmp51*shoulder_pan_dot + _tmp2*elbow_dot + _tmp2*shoulder_lift_dot + _tmp2*wrist_1_dot - 1/20000000000000*_tmp20*(elbow_dot*elbow_dot) + _tmp33*shoulder_pan_dot*(8169984177500*_tmp27 + _tmp51) + _tmp33*wrist_1_dot*(-_tmp17 - _tmp32) + (1/20000000000000)*_tmp50*shoulder_pan_dot*wrist_1_dot + _tmp7*elbow_dot + _tmp7*shoulder_lift_dot + _tmp7*wrist_1_dot + (1/10000000000000)*elbow_dot*shoulder_lift_dot*(-_tmp20 - 75585123750*_tmp24 + 6794726918750*_tmp26 - 75585123750*_tmp30) + (1/20000000000000)*(shoulder_lift_dot*shoulder_lift_dot)*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + (1/40000000000000)*(shoulder_pan_dot*shoulder_pan_dot)*(-_tmp10*_tmp64 - _tmp10*_tmp66 - _tmp10*_tmp67 + _tmp10*_tmp86 + _tmp10*_tmp87 + _tmp10*_tmp88 - _tmp10*_tmp90 - _tmp10*_tmp91 - _tmp10*_tmp92 + _tmp12*_tmp52 + _tmp12*_tmp54 + _tmp12*_tmp55 + _tmp16 - 302340495000*_tmp21*_tmp29 - _tmp22*_tmp68*_tmp98 + 279042492150*_tmp24*_tmp26 + _tmp24*_tmp27*_tmp31*_tmp98 - 558084984300*_tmp24*_tmp61 - _tmp24*_tmp69 + 558084984300*_tmp30*_tmp62 - _tmp30*_tmp69 + 302340495000*_tmp35*_tmp40 + _tmp52*_tmp53 - _tmp52*_tmp56 - 558084984300*_tmp52*_tmp70 + _tmp52*_tmp72 - _tmp52*_tmp84*_tmp99 - 7534915758090*_tmp52 + _tmp53*_tmp55 - _tmp53 + 4296223275405*_tmp54 - _tmp55*_tmp56 + _tmp55*_tmp72 + _tmp55*_tmp85*_tmp94 + 27565475010110*_tmp55 + _tmp57*_tmp8 - _tmp57 + _tmp58*_tmp8 - _tmp58 + _tmp59*_tmp8 - _tmp59 + _tmp60*_tmp71 + 15069831516180*_tmp60 + 27178907675000*_tmp61 - 27178907675000*_tmp62 - _tmp64 - _tmp66 - _tmp67 - 558084984300*_tmp68 + 279042492150*_tmp70 - _tmp71*_tmp74 - _tmp71*_tmp77 - _tmp71*_tmp78 + 17184893101620*_tmp73 - 15069831516180*_tmp74 + _tmp75*_tmp8 + _tmp76*_tmp8 - _tmp76 + 8592446550810*_tmp77 + 8592446550810*_tmp78 + _tmp79*_tmp93 - 17184893101620*_tmp79 + _tmp80*_tmp93 - 17184893101620*_tmp80 + _tmp81*_tmp93 - 17184893101620*_tmp81 - _tmp82*_tmp83 - _tmp82*_tmp84 - _tmp82*_tmp85 + _tmp83*_tmp97 + _tmp84*_tmp95 + _tmp84*_tmp97 + _tmp85*_tmp95 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92 + _tmp94*_tmp96 - _tmp96*_tmp99 + 20623041469853) + (1/5000000000000)*shoulder_pan_dot*wrist_2_dot*(_tmp24*_tmp34 + _tmp24*_tmp39 + _tmp25*_tmp43 + _tmp29*_tmp43 + _tmp30*_tmp34 + _tmp30*_tmp39 + _tmp31*_tmp43 + _tmp36*_tmp9 + 1182782365727*_tmp36 - _tmp38*_tmp9 - 1182782365727*_tmp38 - _tmp41*_tmp43) + (1/40000000000000)*(wrist_1_dot*wrist_1_dot)*(-_tmp11 - _tmp12 + _tmp13 + 5157016724595) + (1/10000000000000)*(wrist_2_dot*wrist_2_dot)*(_tmp9 + 1182782365727) + (85682365727/10000000000000)*(wrist_3_dot*wrist_3_dot)
     return [_out_0_0]
 
 
@@ -1912,29 +1948,28 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 414.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     g, = _p
-    _tmp256 = (1/200000000)*g
     _Mr_5_5 = 85682365727/5000000000000
-    return (_tmp256, _Mr_5_5,)
+    return (_Mr_5_5,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -1943,356 +1978,298 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     g, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
-    _tmp256, _Mr_5_5, = _c[1]
-    _tmp0 = math.cos(elbow)
-    _tmp1 = _tmp0**2
-    _tmp2 = math.sin(wrist_1)
-    _tmp3 = (5580849843/400000000000)*_tmp2
-    _tmp4 = math.cos(wrist_1)
-    _tmp5 = _tmp4**2
-    _tmp6 = math.cos(shoulder_lift)
-    _tmp7 = _tmp6**2
-    _tmp8 = (859244655081/2000000000000)*_tmp5
-    _tmp9 = math.cos(wrist_2)
-    _tmp10 = _tmp9**2
-    _tmp11 = (83427634273/5000000000000)*_tmp10
-    _tmp12 = _tmp1*_tmp11
-    _tmp13 = _tmp11*_tmp7
-    _tmp14 = _tmp11*_tmp5
-    _tmp15 = math.cos(wrist_3)
-    _tmp16 = _tmp15**2
-    _tmp17 = (83427634273/5000000000000)*_tmp16
-    _tmp18 = _tmp1*_tmp7
-    _tmp19 = (83427634273/2500000000000)*_tmp16
-    _tmp20 = _tmp18*_tmp19
-    _tmp21 = _tmp19*_tmp5
-    _tmp22 = _tmp1*_tmp21
-    _tmp23 = _tmp21*_tmp7
-    _tmp24 = (5580849843/200000000000)*_tmp2
-    _tmp25 = math.sin(shoulder_lift)
-    _tmp26 = math.sin(elbow)
-    _tmp27 = _tmp26*_tmp6
-    _tmp28 = _tmp25*_tmp27
-    _tmp29 = _tmp0*_tmp2
-    _tmp30 = (60468099/4000000000)*_tmp29
-    _tmp31 = _tmp26*_tmp4
-    _tmp32 = (60468099/4000000000)*_tmp31
-    _tmp33 = _tmp0*_tmp31
-    _tmp34 = _tmp25*_tmp6
-    _tmp35 = (5580849843/400000000000)*_tmp4
-    _tmp36 = (83427634273/2500000000000)*_tmp10
-    _tmp37 = _tmp36*_tmp5
-    _tmp38 = _tmp18*_tmp5
-    _tmp39 = _tmp0*_tmp25
-    _tmp40 = _tmp27*_tmp39
-    _tmp41 = (83427634273/1250000000000)*_tmp38
-    _tmp42 = _tmp10*_tmp41
-    _tmp43 = _tmp1*_tmp34
-    _tmp44 = _tmp39*_tmp4
-    _tmp45 = _tmp29*_tmp31
-    _tmp46 = _tmp2*_tmp4
-    _tmp47 = _tmp34*_tmp46
-    _tmp48 = _tmp43*_tmp46
-    _tmp49 = _tmp45*_tmp7
-    _tmp50 = _tmp40*_tmp5
-    _tmp51 = _tmp0*_tmp26
-    _tmp52 = math.sin(wrist_3)
-    _tmp53 = _tmp15*_tmp52
-    _tmp54 = (83427634273/2500000000000)*_tmp53
-    _tmp55 = _tmp34*_tmp9
-    _tmp56 = _tmp19*_tmp40
-    _tmp57 = _tmp19*_tmp45
-    _tmp58 = _tmp19*_tmp47
-    _tmp59 = (83427634273/1250000000000)*_tmp16
-    _tmp60 = _tmp48*_tmp59
-    _tmp61 = _tmp49*_tmp59
-    _tmp62 = _tmp50*_tmp59
-    _tmp63 = (83427634273/1250000000000)*_tmp10
-    _tmp64 = _tmp34*_tmp53
-    _tmp65 = _tmp1*_tmp9
-    _tmp66 = (83427634273/1250000000000)*_tmp65
-    _tmp67 = _tmp46*_tmp53
-    _tmp68 = _tmp51*_tmp53
-    _tmp69 = _tmp7*_tmp9
-    _tmp70 = (83427634273/1250000000000)*_tmp69
-    _tmp71 = _tmp5*_tmp9
-    _tmp72 = (83427634273/1250000000000)*_tmp71
-    _tmp73 = _tmp53*_tmp7
-    _tmp74 = _tmp65*_tmp73
-    _tmp75 = _tmp5*_tmp53
-    _tmp76 = _tmp69*_tmp75
-    _tmp77 = _tmp2*_tmp27
-    _tmp78 = _tmp44*_tmp77
-    _tmp79 = _tmp11*_tmp16
-    _tmp80 = _tmp11 - _tmp79
-    _tmp81 = _tmp25*_tmp26
-    _tmp82 = (7764815301/4000000000000)*_tmp4
-    _tmp83 = (7764815301/4000000000000)*_tmp2
-    _tmp84 = _tmp0*_tmp6
-    _tmp85 = _tmp2*_tmp81
-    _tmp86 = math.sin(wrist_2)
-    _tmp87 = _tmp86*_tmp9
-    _tmp88 = (83427634273/5000000000000)*_tmp87
-    _tmp89 = _tmp27*_tmp4
-    _tmp90 = _tmp29*_tmp6
-    _tmp91 = (83427634273/5000000000000)*_tmp53
-    _tmp92 = _tmp86*_tmp91
-    _tmp93 = _tmp4*_tmp92
-    _tmp94 = _tmp2*_tmp39
-    _tmp95 = _tmp17*_tmp87
-    _tmp96 = -_tmp27*_tmp83 - _tmp39*_tmp83 + _tmp44*_tmp88 - _tmp44*_tmp95 + _tmp77*_tmp92 - _tmp81*_tmp82 + _tmp81*_tmp93 + _tmp82*_tmp84 - _tmp84*_tmp93 - _tmp85*_tmp88 + _tmp85*_tmp95 + _tmp88*_tmp89 + _tmp88*_tmp90 - _tmp89*_tmp95 - _tmp90*_tmp95 + _tmp92*_tmp94
-    _tmp97 = (61714095293/800000000000)*_tmp27 + (61714095293/800000000000)*_tmp39 + _tmp96
-    _tmp98 = (3267993671/8000000000)*_tmp25 + _tmp97
-    _tmp99 = (1182782365727/5000000000000)*_tmp4
-    _tmp100 = (1182782365727/5000000000000)*_tmp2
-    _tmp101 = _tmp17*_tmp4
-    _tmp102 = _tmp17*_tmp2
-    _tmp103 = _tmp9*_tmp91
-    _tmp104 = _tmp100*_tmp27 + _tmp100*_tmp39 + _tmp101*_tmp81 - _tmp101*_tmp84 + _tmp102*_tmp27 + _tmp102*_tmp39 + _tmp103*_tmp44 - _tmp103*_tmp85 + _tmp103*_tmp89 + _tmp103*_tmp90 + _tmp81*_tmp99 - _tmp84*_tmp99
-    _tmp105 = -_tmp2*_tmp25*_tmp26 + _tmp44 + _tmp89 + _tmp90
-    _tmp106 = -_tmp105*_tmp86
-    _tmp107 = (85682365727/5000000000000)*_tmp106
-    _tmp108 = _tmp17 + _tmp80
-    _tmp109 = _tmp108 + _tmp3
-    _tmp110 = _tmp109 - 1707005575809/2000000000000
-    _tmp111 = (60468099/8000000000)*_tmp29 + (60468099/8000000000)*_tmp31
-    _tmp112 = (1087156307/1600000000)*_tmp0 - _tmp110 - _tmp111
-    _tmp113 = _tmp108 + (5580849843/800000000000)*_tmp2 - 1031403344919/4000000000000
-    _tmp114 = -_tmp111 - _tmp113
-    _tmp115 = (85682365727/5000000000000)*_tmp9
-    _tmp116 = -_tmp113
-    _tmp117 = _tmp91*wrist_2_dot**2
-    _tmp118 = _tmp86*elbow_dot
-    _tmp119 = 1127365727*_tmp4
-    _tmp120 = 1127365727*_tmp2
-    _tmp121 = 83427634273*_tmp16
-    _tmp122 = _tmp121*_tmp4
-    _tmp123 = _tmp121*_tmp2
-    _tmp124 = 83427634273*_tmp53
-    _tmp125 = _tmp124*_tmp9
-    _tmp126 = _tmp122*_tmp81 - _tmp122*_tmp84 + _tmp123*_tmp27 + _tmp123*_tmp39 + _tmp125*_tmp44 - _tmp125*_tmp85 + _tmp125*_tmp89 + _tmp125*_tmp90
-    _tmp127 = (1/2500000000000)*wrist_3_dot
-    _tmp128 = _tmp127*(_tmp119*_tmp81 - _tmp119*_tmp84 + _tmp120*_tmp27 + _tmp120*_tmp39 + _tmp126)
-    _tmp129 = _tmp128*_tmp86
-    _tmp130 = 84555000000*_tmp9
-    _tmp131 = _tmp124*_tmp4
-    _tmp132 = _tmp131*_tmp81
-    _tmp133 = _tmp124*_tmp77
-    _tmp134 = _tmp124*_tmp94
-    _tmp135 = _tmp131*_tmp84
-    _tmp136 = _tmp16*_tmp9
-    _tmp137 = 83427634273*_tmp136
-    _tmp138 = _tmp137*_tmp85
-    _tmp139 = _tmp137*_tmp89
-    _tmp140 = _tmp137*_tmp44
-    _tmp141 = _tmp137*_tmp90
-    _tmp142 = (1/2500000000000)*wrist_2_dot
-    _tmp143 = _tmp142*wrist_3_dot
-    _tmp144 = _tmp121*_tmp85
-    _tmp145 = _tmp121*_tmp90
-    _tmp146 = _tmp121*_tmp44
-    _tmp147 = _tmp121*_tmp89
-    _tmp148 = 83427634273*_tmp10
-    _tmp149 = _tmp10*_tmp144 - _tmp10*_tmp145 - _tmp10*_tmp146 - _tmp10*_tmp147 + _tmp148*_tmp44 - _tmp148*_tmp85 + _tmp148*_tmp89 + _tmp148*_tmp90
-    _tmp150 = _tmp142*(-_tmp144 + _tmp145 + _tmp146 + _tmp147 + _tmp149 + 549677365727*_tmp44 - 549677365727*_tmp85 + 549677365727*_tmp89 + 549677365727*_tmp90)
-    _tmp151 = (1/10000000000000)*elbow_dot
-    _tmp152 = 38824076505*_tmp89
-    _tmp153 = 38824076505*_tmp44
-    _tmp154 = 38824076505*_tmp90
-    _tmp155 = 333710537092*_tmp9
-    _tmp156 = _tmp155*_tmp86
-    _tmp157 = _tmp156*_tmp4
-    _tmp158 = _tmp157*_tmp81
-    _tmp159 = _tmp156*_tmp77
-    _tmp160 = _tmp156*_tmp94
-    _tmp161 = 333710537092*_tmp86
-    _tmp162 = _tmp161*_tmp53
-    _tmp163 = _tmp162*_tmp85
-    _tmp164 = _tmp136*_tmp161
-    _tmp165 = _tmp164*_tmp4
-    _tmp166 = _tmp165*_tmp84
-    _tmp167 = -333710537092*_tmp0*_tmp15*_tmp2*_tmp52*_tmp6*_tmp86 - 333710537092*_tmp0*_tmp15*_tmp25*_tmp4*_tmp52*_tmp86 - 333710537092*_tmp0*_tmp16*_tmp2*_tmp25*_tmp86*_tmp9 - 333710537092*_tmp0*_tmp4*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp15*_tmp26*_tmp4*_tmp52*_tmp6*_tmp86 + _tmp152 + _tmp153 + _tmp154 + _tmp158 + _tmp159 - 333710537092*_tmp16*_tmp2*_tmp26*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp16*_tmp25*_tmp26*_tmp4*_tmp86*_tmp9 + _tmp160 + _tmp163 + _tmp166 - 38824076505*_tmp2*_tmp25*_tmp26
-    _tmp168 = -_tmp167
-    _tmp169 = _tmp168*wrist_1_dot
-    _tmp170 = (1/10000000000000)*shoulder_lift_dot
-    _tmp171 = wrist_1_dot**2
-    _tmp172 = 1542852382325*_tmp81
-    _tmp173 = 1542852382325*_tmp0*_tmp6 - _tmp167 - _tmp172
-    _tmp174 = elbow_dot**2
-    _tmp175 = shoulder_lift_dot**2
-    _tmp176 = _tmp16*_tmp65
-    _tmp177 = _tmp16*_tmp69
-    _tmp178 = 2*_tmp65
-    _tmp179 = 2*_tmp69
-    _tmp180 = 2*_tmp73
-    _tmp181 = 2*_tmp75
-    _tmp182 = _tmp1*_tmp53
-    _tmp183 = 2*_tmp182
-    _tmp184 = 2*_tmp136
-    _tmp185 = 4*_tmp78
-    _tmp186 = _tmp176*_tmp7
-    _tmp187 = -4*_tmp0*_tmp15*_tmp26*_tmp5*_tmp52*_tmp7 - _tmp0*_tmp15*_tmp26*_tmp52 - 4*_tmp0*_tmp16*_tmp2*_tmp26*_tmp4*_tmp7*_tmp9 - 4*_tmp0*_tmp16*_tmp25*_tmp26*_tmp5*_tmp6*_tmp9 - 2*_tmp0*_tmp2*_tmp26*_tmp4*_tmp9 - 2*_tmp0*_tmp25*_tmp26*_tmp6*_tmp9 - 4*_tmp1*_tmp15*_tmp2*_tmp4*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp25*_tmp5*_tmp52*_tmp6 - 4*_tmp1*_tmp16*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 - 2*_tmp1*_tmp16*_tmp5*_tmp9 - 2*_tmp1*_tmp16*_tmp7*_tmp9 - 4*_tmp1*_tmp5*_tmp7*_tmp9 - _tmp1*_tmp9 - _tmp15*_tmp2*_tmp4*_tmp52 - _tmp15*_tmp25*_tmp52*_tmp6 - 2*_tmp16*_tmp5*_tmp7*_tmp9 + _tmp16*_tmp71 - _tmp16*_tmp9 + _tmp176 + _tmp177 + _tmp178*_tmp5 + _tmp178*_tmp7 + _tmp179*_tmp5 + _tmp180*_tmp46 + _tmp180*_tmp51 + _tmp181*_tmp34 + _tmp181*_tmp51 + _tmp183*_tmp34 + _tmp183*_tmp46 + _tmp184*_tmp40 + _tmp184*_tmp45 + _tmp184*_tmp47 + _tmp185*_tmp53 + 4*_tmp186*_tmp5 - 2*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 + 4*_tmp40*_tmp71 + 4*_tmp45*_tmp69 + 4*_tmp47*_tmp65 - _tmp5*_tmp9 - _tmp7*_tmp9 + _tmp9
-    _tmp188 = (83427634273/2500000000000)*wrist_2_dot
-    _tmp189 = _tmp86*shoulder_pan_dot
-    _tmp190 = 2*_tmp71
-    _tmp191 = _tmp10*_tmp53
-    _tmp192 = 2*_tmp53
-    _tmp193 = 2*_tmp191
-    _tmp194 = 8*_tmp5
-    _tmp195 = -4*_tmp0*_tmp10*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp10*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 4*_tmp0*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 8*_tmp0*_tmp16*_tmp2*_tmp25*_tmp26*_tmp4*_tmp6*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp5*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp7*_tmp9 - 4*_tmp0*_tmp26*_tmp5*_tmp7*_tmp9 - _tmp0*_tmp26*_tmp9 - 4*_tmp1*_tmp10*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp10*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp10*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp16*_tmp2*_tmp4*_tmp9 - 4*_tmp1*_tmp16*_tmp25*_tmp6*_tmp9 + _tmp1*_tmp191 - 4*_tmp1*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp1*_tmp25*_tmp5*_tmp6*_tmp9 - 2*_tmp10*_tmp15*_tmp5*_tmp52*_tmp7 - _tmp10*_tmp15*_tmp52 - 2*_tmp15*_tmp5*_tmp52*_tmp7 - 4*_tmp16*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp16*_tmp25*_tmp5*_tmp6*_tmp9 + _tmp176*_tmp194*_tmp34 + _tmp177*_tmp194*_tmp51 + _tmp178*_tmp34 + _tmp178*_tmp46 + _tmp179*_tmp46 + _tmp179*_tmp51 + 4*_tmp18*_tmp75 + _tmp182 + _tmp184*_tmp34 + _tmp184*_tmp46 + _tmp184*_tmp51 + _tmp185*_tmp9 + 8*_tmp186*_tmp46 + _tmp190*_tmp34 + _tmp190*_tmp51 + 4*_tmp191*_tmp38 + _tmp191*_tmp5 + _tmp191*_tmp7 + _tmp192*_tmp40 + _tmp192*_tmp45 + _tmp193*_tmp40 + _tmp193*_tmp45 + _tmp193*_tmp47 - _tmp2*_tmp4*_tmp9 - _tmp25*_tmp6*_tmp9 + 2*_tmp46*_tmp64 + _tmp73 + _tmp75
-    _tmp196 = shoulder_pan_dot*wrist_3_dot
-    _tmp197 = 139521246075*_tmp4
-    _tmp198 = 279042492150*_tmp4
-    _tmp199 = _tmp26*_tmp29
-    _tmp200 = _tmp2*_tmp34
-    _tmp201 = _tmp51*_tmp7
-    _tmp202 = _tmp2*_tmp43
-    _tmp203 = _tmp26*_tmp7
-    _tmp204 = _tmp203*_tmp29
-    _tmp205 = _tmp27*_tmp44
-    _tmp206 = _tmp0*_tmp4
-    _tmp207 = 151170247500*_tmp206
-    _tmp208 = _tmp2*_tmp203
-    _tmp209 = _tmp39*_tmp6
-    _tmp210 = _tmp2*_tmp209
-    _tmp211 = _tmp25*_tmp89
-    _tmp212 = 333710537092*_tmp16
-    _tmp213 = _tmp212*_tmp51
-    _tmp214 = _tmp212*_tmp34
-    _tmp215 = _tmp212*_tmp46
-    _tmp216 = 333710537092*_tmp10
-    _tmp217 = 8592446550810*_tmp46
-    _tmp218 = 8592446550810*_tmp5
-    _tmp219 = _tmp18*_tmp46
-    _tmp220 = 17184893101620*_tmp5
-    _tmp221 = 667421074184*_tmp10
-    _tmp222 = _tmp221*_tmp43
-    _tmp223 = _tmp221*_tmp46
-    _tmp224 = _tmp1*_tmp223
-    _tmp225 = 667421074184*_tmp53
-    _tmp226 = _tmp201*_tmp221
-    _tmp227 = _tmp223*_tmp7
-    _tmp228 = _tmp221*_tmp5
-    _tmp229 = _tmp228*_tmp51
-    _tmp230 = _tmp228*_tmp34
-    _tmp231 = 667421074184*_tmp16
-    _tmp232 = _tmp231*_tmp46
-    _tmp233 = _tmp231*_tmp5
-    _tmp234 = 1334842148368*_tmp16
-    _tmp235 = _tmp219*_tmp234
-    _tmp236 = _tmp234*_tmp5
-    _tmp237 = _tmp236*_tmp43
-    _tmp238 = _tmp201*_tmp236
-    _tmp239 = 1334842148368*_tmp10
-    _tmp240 = 1334842148368*_tmp65
-    _tmp241 = _tmp239*_tmp5
-    _tmp242 = _tmp40*_tmp53
-    _tmp243 = 1334842148368*_tmp9
-    _tmp244 = _tmp45*_tmp53
-    _tmp245 = _tmp234*_tmp78
-    _tmp246 = _tmp1*_tmp217 + _tmp1*_tmp232 - _tmp10*_tmp213 - _tmp10*_tmp214 - _tmp10*_tmp215 - _tmp10*_tmp235 - _tmp10*_tmp237 - _tmp10*_tmp238 + _tmp10*_tmp245 + _tmp155*_tmp53 + _tmp16*_tmp222 + _tmp16*_tmp224 + _tmp16*_tmp226 + _tmp16*_tmp227 + _tmp16*_tmp229 + _tmp16*_tmp230 - _tmp197 - _tmp201*_tmp220 + _tmp201*_tmp231 + _tmp201*_tmp241 - _tmp213 - _tmp214 - _tmp215 + _tmp216*_tmp34 + _tmp216*_tmp46 + _tmp216*_tmp51 + _tmp217*_tmp7 + _tmp218*_tmp34 + _tmp218*_tmp51 + _tmp219*_tmp239 - 17184893101620*_tmp219 - _tmp220*_tmp43 - _tmp222 - _tmp224 - _tmp225*_tmp65 - _tmp225*_tmp69 - _tmp225*_tmp71 - _tmp226 - _tmp227 - _tmp229 - _tmp230 + _tmp231*_tmp43 + _tmp232*_tmp7 + _tmp233*_tmp34 + _tmp233*_tmp51 - _tmp235 - _tmp237 - _tmp238 - _tmp239*_tmp78 + _tmp240*_tmp73 + _tmp240*_tmp75 + _tmp241*_tmp43 - _tmp242*_tmp243 + 2669684296736*_tmp242*_tmp71 - _tmp243*_tmp244 + 2669684296736*_tmp244*_tmp69 + _tmp245 + 2669684296736*_tmp46*_tmp64*_tmp65 - 4296223275405*_tmp46 - 2669684296736*_tmp5*_tmp74 - 1334842148368*_tmp55*_tmp67 + 1334842148368*_tmp76 + 17184893101620*_tmp78
-    _tmp247 = -_tmp207*_tmp7 + 151170247500*_tmp208 + 151170247500*_tmp210 + 151170247500*_tmp211 + _tmp246
-    _tmp248 = _tmp1*_tmp197 - _tmp18*_tmp198 + _tmp197*_tmp7 - 139521246075*_tmp199 - 139521246075*_tmp200 + 8592446550810*_tmp201 + 279042492150*_tmp202 + 279042492150*_tmp204 + 279042492150*_tmp205 + _tmp247 - 4296223275405*_tmp34 + 8592446550810*_tmp43 - 4296223275405*_tmp51
-    _tmp249 = shoulder_pan_dot*wrist_1_dot
-    _tmp250 = 13589453837500*_tmp26
-    _tmp251 = _tmp1*_tmp198 - 558084984300*_tmp18*_tmp4 + _tmp198*_tmp7 - 279042492150*_tmp199 - 279042492150*_tmp200 - 15069831516180*_tmp201 + 558084984300*_tmp202 + 558084984300*_tmp204 + 558084984300*_tmp205 - 15069831516180*_tmp43 + 7534915758090*_tmp51
-    _tmp252 = -13589453837500*_tmp209 + _tmp247 - _tmp250*_tmp7 + _tmp251 + 7534915758090*_tmp34
-    _tmp253 = -151170247500*_tmp2*_tmp26 - 27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp34
-    _tmp254 = 319751855*_tmp26
-    _tmp255 = _tmp25*_tmp254 + 3556947*_tmp44 - 319751855*_tmp84 - 3556947*_tmp85 + 3556947*_tmp89 + 3556947*_tmp90
-    _tmp257 = shoulder_pan_dot**2
-    _tmp258 = (1/20000000000000)*_tmp257
-    _tmp259 = -3556947*_tmp2*_tmp26 + 3556947*_tmp206 + _tmp254
-    _tmp260 = -_tmp259
-    _tmp261 = -1700*_tmp2*_tmp26 + 1700*_tmp206 + 1569*_tmp4
-    _tmp262 = -_tmp261
-    _tmp263 = elbow_dot*shoulder_lift_dot
-    _tmp264 = elbow_dot*wrist_1_dot
-    _tmp265 = (3556947/400000000000)*_tmp262
-    _tmp266 = shoulder_lift_dot*wrist_1_dot
-    _tmp267 = _tmp132*_tmp9 + _tmp133*_tmp9 + _tmp134*_tmp9 - _tmp135*_tmp9 + _tmp149 - 633105000000*_tmp44 + 633105000000*_tmp85 - 633105000000*_tmp89 - 633105000000*_tmp90
-    _tmp268 = _tmp142*shoulder_pan_dot
-    _tmp269 = 84555000000*_tmp2
-    _tmp270 = 84555000000*_tmp4
-    _tmp271 = _tmp126 - _tmp269*_tmp27 - _tmp269*_tmp39 - _tmp270*_tmp81 + _tmp270*_tmp84
-    _tmp272 = (1/2500000000000)*_tmp196
-    _tmp273 = _tmp16 - 1
-    _tmp274 = -_tmp188*_tmp273
-    _tmp275 = _tmp10 - 1
-    _tmp276 = _tmp53*wrist_3_dot
-    _tmp277 = -83427634273/2500000000000*_tmp275*_tmp276
-    _tmp278 = _tmp274*_tmp87
-    _tmp279 = _tmp117*_tmp9 + _tmp118*_tmp274*_tmp9 + _tmp143*_tmp86*(_tmp121 - 84555000000) + _tmp267*_tmp268 + _tmp271*_tmp272*_tmp86 + _tmp277*elbow_dot + _tmp277*shoulder_lift_dot + _tmp277*wrist_1_dot + _tmp278*shoulder_lift_dot + _tmp278*wrist_1_dot
-    _tmp280 = (5580849843/800000000000)*_tmp4
-    _tmp281 = _tmp121 + 1127365727
-    _tmp282 = _tmp127*_tmp281
-    _tmp283 = _tmp282*_tmp86
-    _tmp284 = (83427634273/2500000000000)*_tmp273*_tmp87
-    _tmp285 = _tmp273*_tmp88
-    _tmp286 = 1127365727*_tmp9
-    _tmp287 = -_tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + _tmp286*_tmp44 - _tmp286*_tmp85 + _tmp286*_tmp89 + _tmp286*_tmp90
-    _tmp288 = -1/2500000000000*_tmp267
-    _tmp289 = _tmp288*shoulder_pan_dot
-    _tmp290 = (83427634273/5000000000000)*_tmp257
-    _tmp291 = _tmp142*_tmp281
-    _tmp292 = _tmp291*_tmp86
-    _tmp293 = _tmp275*_tmp54
-    _tmp294 = _tmp275*_tmp91
-    _tmp295 = -1/2500000000000*_tmp271
-    _Mr_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809/1000000000000)*_tmp18 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + _tmp34*_tmp35 - 83427634273/625000000000*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 5580849843/200000000000*_tmp4*_tmp43 - 753491575809/1000000000000*_tmp40 - _tmp42 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273/625000000000*_tmp46*_tmp74 + (859244655081/2000000000000)*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 + _tmp50*_tmp63 - 859244655081/1000000000000*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273/625000000000*_tmp51*_tmp76 + (83427634273/625000000000)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp80 + 20623041469853/20000000000000
-    _Mr_1_1 = (1087156307/800000000)*_tmp0 - _tmp109 - _tmp30 - _tmp32 + 5247259452629/2000000000000
-    _Mr_2_2 = -_tmp110
-    _Mr_3_3 = -_tmp11 - _tmp17 + _tmp79 + 1031403344919/4000000000000
-    _Mr_4_4 = _tmp17 + 1182782365727/5000000000000
-    _Vr_0_0 = _tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1/20000000000000)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273/2500000000000*_tmp195*_tmp196 + (1/10000000000000)*_tmp248*_tmp249
-    _Vr_1_0 = (3556947/800000000000)*_tmp171*_tmp262 + (17/8000000000)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17/4000000000)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279
-    _Vr_2_0 = -_tmp171*_tmp280 + (17/8000000000)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279
-    _Vr_3_0 = (3556947/200000000)*_tmp105*g + _tmp174*_tmp280 + (3556947/800000000000)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279
-    _Vr_4_0 = _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot
-    _Vr_5_0 = _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot
-    _rhs_0_0 = _tau[0] - _Vr_0_0
-    _rhs_1_0 = _tau[1] - _Vr_1_0
-    _rhs_2_0 = _tau[2] - _Vr_2_0
-    _rhs_3_0 = _tau[3] - _Vr_3_0
-    _rhs_4_0 = _tau[4] - _Vr_4_0
-    _rhs_5_0 = _tau[5] - _Vr_5_0
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
+    _Mr_5_5, = _c[1]
+    _tmp0 = math.cos(shoulder_lift)
+    _tmp1 = _tmp0*shoulder_pan_dot
+    _tmp2 = math.sin(shoulder_lift)
+    _tmp3 = _tmp2*shoulder_pan_dot
+    _tmp8 = math.cos(elbow)
+    _tmp9 = math.sin(elbow)
+    _tmp17 = math.sin(wrist_1)
+    _tmp18 = math.cos(wrist_1)
+    _tmp24 = math.cos(wrist_2)
+    _tmp25 = math.sin(wrist_2)
+    _tmp30 = math.cos(wrist_3)
+    _tmp31 = math.sin(wrist_3)
+    _tmp48 = (_tmp8*_tmp8)
+    _tmp49 = (5580849843/400000000000)*_tmp17
+    _tmp50 = (_tmp18*_tmp18)
+    _tmp51 = (_tmp0*_tmp0)
+    _tmp52 = (859244655081/2000000000000)*_tmp50
+    _tmp53 = (_tmp24*_tmp24)
+    _tmp54 = (83427634273/5000000000000)*_tmp53
+    _tmp55 = _tmp48*_tmp54
+    _tmp56 = _tmp51*_tmp54
+    _tmp57 = _tmp50*_tmp54
+    _tmp58 = (_tmp30*_tmp30)
+    _tmp59 = (83427634273/5000000000000)*_tmp58
+    _tmp60 = _tmp48*_tmp51
+    _tmp61 = (83427634273/2500000000000)*_tmp58
+    _tmp62 = _tmp60*_tmp61
+    _tmp63 = _tmp50*_tmp61
+    _tmp64 = _tmp48*_tmp63
+    _tmp65 = _tmp51*_tmp63
+    _tmp66 = (5580849843/200000000000)*_tmp17
+    _tmp67 = _tmp0*_tmp9
+    _tmp68 = _tmp2*_tmp67
+    _tmp69 = _tmp17*_tmp8
+    _tmp70 = (60468099/4000000000)*_tmp69
+    _tmp71 = _tmp18*_tmp9
+    _tmp72 = (60468099/4000000000)*_tmp71
+    _tmp73 = _tmp71*_tmp8
+    _tmp74 = _tmp0*_tmp18
+    _tmp75 = _tmp2*_tmp74
+    _tmp76 = (83427634273/2500000000000)*_tmp53
+    _tmp77 = _tmp50*_tmp76
+    _tmp78 = _tmp50*_tmp60
+    _tmp79 = _tmp2*_tmp8
+    _tmp80 = _tmp67*_tmp79
+    _tmp81 = (83427634273/1250000000000)*_tmp78
+    _tmp82 = _tmp53*_tmp81
+    _tmp83 = _tmp48*_tmp75
+    _tmp84 = _tmp18*_tmp79
+    _tmp85 = _tmp69*_tmp71
+    _tmp86 = _tmp17*_tmp75
+    _tmp87 = _tmp17*_tmp83
+    _tmp88 = _tmp51*_tmp85
+    _tmp89 = _tmp50*_tmp80
+    _tmp90 = _tmp30*_tmp31
+    _tmp91 = _tmp24*_tmp90
+    _tmp92 = (83427634273/2500000000000)*_tmp91
+    _tmp93 = _tmp8*_tmp9
+    _tmp94 = _tmp0*_tmp2
+    _tmp95 = _tmp17*_tmp18
+    _tmp96 = _tmp61*_tmp80
+    _tmp97 = _tmp61*_tmp85
+    _tmp98 = _tmp61*_tmp86
+    _tmp99 = (83427634273/1250000000000)*_tmp58
+    _tmp100 = _tmp87*_tmp99
+    _tmp101 = _tmp88*_tmp99
+    _tmp102 = _tmp89*_tmp99
+    _tmp103 = (83427634273/1250000000000)*_tmp53
+    _tmp104 = (83427634273/1250000000000)*_tmp91
+    _tmp105 = _tmp104*_tmp48
+    _tmp106 = _tmp104*_tmp51
+    _tmp107 = _tmp104*_tmp50
+    _tmp108 = (83427634273/625000000000)*_tmp91
+    _tmp109 = _tmp108*_tmp50
+    _tmp110 = _tmp54*_tmp58
+    _tmp111 = -_tmp110 + _tmp54
+    _tmp112 = _tmp2*_tmp9
+    _tmp113 = _tmp112*_tmp18
+    _tmp114 = (7764815301/4000000000000)*_tmp17
+    _tmp115 = _tmp74*_tmp8
+    _tmp116 = _tmp112*_tmp17
+    _tmp117 = (83427634273/5000000000000)*_tmp25
+    _tmp118 = _tmp117*_tmp24
+    _tmp119 = _tmp18*_tmp67
+    _tmp120 = _tmp0*_tmp69
+    _tmp121 = _tmp117*_tmp90
+    _tmp122 = _tmp121*_tmp17
+    _tmp123 = _tmp24*_tmp25*_tmp59
+    _tmp124 = _tmp113*_tmp121 - 7764815301/4000000000000*_tmp113 - _tmp114*_tmp67 - _tmp114*_tmp79 - _tmp115*_tmp121 + (7764815301/4000000000000)*_tmp115 - _tmp116*_tmp118 + _tmp116*_tmp123 + _tmp118*_tmp119 + _tmp118*_tmp120 + _tmp118*_tmp84 - _tmp119*_tmp123 - _tmp120*_tmp123 + _tmp122*_tmp67 + _tmp122*_tmp79 - _tmp123*_tmp84
+    _tmp125 = _tmp124 + (61714095293/800000000000)*_tmp67 + (61714095293/800000000000)*_tmp79
+    _tmp126 = _tmp125 + (3267993671/8000000000)*_tmp2
+    _tmp127 = (1182782365727/5000000000000)*_tmp17
+    _tmp128 = _tmp17*_tmp59
+    _tmp129 = (83427634273/5000000000000)*_tmp91
+    _tmp130 = _tmp113*_tmp59 + (1182782365727/5000000000000)*_tmp113 - _tmp115*_tmp59 - 1182782365727/5000000000000*_tmp115 - _tmp116*_tmp129 + _tmp119*_tmp129 + _tmp120*_tmp129 + _tmp127*_tmp67 + _tmp127*_tmp79 + _tmp128*_tmp67 + _tmp128*_tmp79 + _tmp129*_tmp84
+    _tmp131 = (85682365727/5000000000000)*_tmp25*(-_tmp119 - _tmp120 + _tmp17*_tmp2*_tmp9 - _tmp84)
+    _tmp132 = _tmp111 + _tmp59
+    _tmp133 = _tmp132 + _tmp49
+    _tmp134 = _tmp133 - 1707005575809/2000000000000
+    _tmp135 = (60468099/8000000000)*_tmp69 + (60468099/8000000000)*_tmp71
+    _tmp136 = -_tmp134 - _tmp135 + (1087156307/1600000000)*_tmp8
+    _tmp137 = _tmp132 + (5580849843/800000000000)*_tmp17 - 1031403344919/4000000000000
+    _tmp138 = -_tmp135 - _tmp137
+    _tmp139 = (85682365727/5000000000000)*_tmp24
+    _tmp140 = -_tmp137
+    _ne1 = -2717/20000*(shoulder_pan_dot*shoulder_pan_dot)
+    _ne2 = -_tmp1
+    _tmp5 = (_ne2*_ne2)
+    _ne3 = -_tmp3
+    _tmp4 = (58751/25000)*_ne3
+    _tmp6 = (21178327591/100000000000)*_ne3
+    _tmp7 = (1197/10000)*_ne3 + (17/40)*shoulder_lift_dot
+    _tmp10 = _ne2*_tmp8 - _ne3*_tmp9
+    _tmp11 = _ne2*_tmp9 + _ne3*_tmp8
+    _ne4 = _tmp3*shoulder_lift_dot
+    _ne5 = -_tmp1*shoulder_lift_dot
+    _ne6 = -_tmp0*g
+    _ne7 = -_tmp2*g
+    _ne8 = _ne2*_tmp4 + (8393/1000)*_ne6
+    _ne9 = (8393/1000)*_ne1 - 58751/25000*_ne4 + _tmp4*shoulder_lift_dot
+    _ne10 = (8393/1000)*_ne7 - 58751/25000*_tmp5 - 58751/25000*(shoulder_lift_dot*shoulder_lift_dot)
+    _ne11 = (22689067591/100000000000)*_ne4 - 7/25*_ne9 - _tmp6*shoulder_lift_dot
+    _ne12 = _ne2*_tmp6 + (7/25)*_ne8
+    _ne13 = (75537/5000000)*_ne5
+    _ne14 = (17/40)*_ne2*_ne3 - 1197/10000*_ne2*shoulder_lift_dot + (1197/10000)*_ne5 + _ne6
+    _ne15 = _ne1 + _ne3*_tmp7 - 17/40*_ne4 + (1197/10000)*_tmp5
+    _ne16 = -1197/10000*_ne4 + _ne7 - 17/40*_tmp5 - _tmp7*shoulder_lift_dot
+    _ne17 = _tmp10
+    _tmp13 = (_ne17*_ne17)
+    _ne18 = elbow_dot + shoulder_lift_dot
+    _tmp14 = (_ne18*_ne18)
+    _ne19 = _tmp11
+    _tmp12 = (91/160)*_ne19
+    _tmp15 = (11337078389/250000000000)*_ne19
+    _tmp16 = (1569/4000)*_ne19
+    _tmp19 = -_ne17*_tmp17 - _ne19*_tmp18
+    _tmp20 = _ne17*_tmp18 - _ne19*_tmp17
+    _ne20 = _ne4*_tmp8 - _ne5*_tmp9 - _tmp11*elbow_dot
+    _ne21 = _ne4*_tmp9 + _ne5*_tmp8 + _tmp10*elbow_dot
+    _ne22 = _ne14*_tmp8 - _ne16*_tmp9
+    _ne23 = _ne14*_tmp9 + _ne16*_tmp8
+    _ne24 = _ne17*_tmp12 + (91/40)*_ne22
+    _ne25 = (91/40)*_ne15 + _ne18*_tmp12 - 91/160*_ne20
+    _ne26 = (91/40)*_ne23 - 91/160*_tmp13 - 91/160*_tmp14
+    _ne27 = -_ne18*_tmp15 + (12360828389/250000000000)*_ne20 - 1/4*_ne25
+    _ne28 = _ne17*_tmp15 + (1/4)*_ne24
+    _ne29 = (819/200000)*_ne21
+    _ne30 = _ne17*_tmp16 + _ne22
+    _ne31 = _ne15 + _ne18*_tmp16 - 1569/4000*_ne20
+    _ne32 = _ne23 - 1569/4000*_tmp13 - 1569/4000*_tmp14
+    _ne33 = _tmp19
+    _ne34 = _ne18 + wrist_1_dot
+    _tmp23 = (93/1000)*_ne34
+    _tmp26 = _ne33*_tmp24 + _ne34*_tmp25
+    _tmp27 = -_ne33*_tmp25 + _ne34*_tmp24
+    _ne35 = _tmp20
+    _tmp21 = (108247244469/1000000000000)*_ne35
+    _ne36 = -_ne20*_tmp17 - _ne21*_tmp18 - _tmp20*wrist_1_dot
+    _ne37 = _ne20*_tmp18 - _ne21*_tmp17 + _tmp19*wrist_1_dot
+    _tmp22 = (10971/50000)*_ne37
+    _ne38 = -_ne30*_tmp17 - _ne32*_tmp18
+    _ne39 = _ne30*_tmp18 - _ne32*_tmp17
+    _ne40 = (1219/1000)*_ne38
+    _ne41 = (1219/1000)*_ne31
+    _ne42 = (1219/1000)*_ne39
+    _ne43 = _ne34*_tmp21 + (111172755531/1000000000000)*_ne36
+    _ne44 = -_ne33*_tmp21
+    _ne45 = _tmp22
+    _ne46 = _ne33*_tmp23 - 93/1000*_ne37 + _ne38
+    _ne47 = _ne31 - 93/1000*(_ne33*_ne33) - 93/1000*(_ne35*_ne35)
+    _ne48 = _ne35*_tmp23 + (93/1000)*_ne36 + _ne39
+    _ne49 = _tmp26
+    _ne50 = _tmp27
+    _ne51 = _ne35 + wrist_2_dot
+    _tmp28 = (108247244469/1000000000000)*_ne51
+    _tmp29 = (1893/20000)*_ne51
+    _tmp32 = _ne49*_tmp30 - _ne51*_tmp31
+    _tmp33 = _ne49*_tmp31 + _ne51*_tmp30
+    _ne52 = _ne36*_tmp24 + _tmp27*wrist_2_dot
+    _ne53 = -_ne36*_tmp25 - _tmp26*wrist_2_dot
+    _ne54 = _ne46*_tmp24 + _ne47*_tmp25
+    _ne55 = -_ne46*_tmp25 + _ne47*_tmp24
+    _ne56 = (1219/1000)*_ne54
+    _ne57 = (1219/1000)*_ne55
+    _ne58 = (1219/1000)*_ne48
+    _ne59 = _ne50*_tmp28 + (111172755531/1000000000000)*_ne52
+    _ne60 = -_ne49*_tmp28 + (111172755531/1000000000000)*_ne53
+    _ne61 = _tmp22
+    _ne62 = _ne49*_tmp29 + (1893/20000)*_ne53 + _ne54
+    _ne63 = _ne50*_tmp29 - 1893/20000*_ne52 + _ne55
+    _ne64 = _ne48 - 1893/20000*(_ne49*_ne49) - 1893/20000*(_ne50*_ne50)
+    _ne65 = _tmp32
+    _ne66 = _ne50 + wrist_3_dot
+    _ne67 = _tmp33
+    _tmp34 = (83427634273/5000000000000)*_ne67
+    _ne68 = -_ne37*_tmp31 + _ne52*_tmp30 - _tmp33*wrist_3_dot
+    _ne69 = _ne37*_tmp30 + _ne52*_tmp31 + _tmp32*wrist_3_dot
+    _ne70 = _ne62*_tmp30 - _ne64*_tmp31
+    _ne71 = _ne62*_tmp31 + _ne64*_tmp30
+    _ne72 = (1879/10000)*_ne70
+    _tmp35 = _ne72*_tmp30
+    _ne73 = (1879/10000)*_ne63
+    _ne74 = (1879/10000)*_ne71
+    _tmp36 = _ne74*_tmp31
+    _ne75 = _ne66*_tmp34 + (85682365727/5000000000000)*_ne68
+    _ne76 = (85682365727/5000000000000)*_ne53 - _ne65*_tmp34
+    _ne77 = (16911/500000)*_ne69
+    _ne78 = _ne56 + _tmp35 + _tmp36
+    _tmp37 = _ne78*_tmp24
+    _ne79 = _ne57 + _ne73
+    _tmp38 = _ne79*_tmp25
+    _ne80 = _ne58 - _ne72*_tmp31 + _ne74*_tmp30
+    _ne81 = _ne59 - 1893/20000*_ne73 + _ne75*_tmp30 + _ne77*_tmp31
+    _ne82 = _ne60 + _ne76 + (1893/20000)*_tmp35 + (1893/20000)*_tmp36
+    _ne83 = _ne61 - _ne75*_tmp31 + _ne77*_tmp30
+    _ne84 = _ne40 + _tmp37 - _tmp38
+    _ne85 = _ne41 + _ne78*_tmp25 + _ne79*_tmp24
+    _ne86 = _ne42 + _ne80
+    _ne87 = _ne43 + (93/1000)*_ne80 + _ne81*_tmp24 - _ne82*_tmp25
+    _ne88 = _ne44 + _ne81*_tmp25 + _ne82*_tmp24
+    _ne89 = _ne45 + _ne83 - 93/1000*_tmp37 + (93/1000)*_tmp38
+    _ne90 = _ne84*_tmp18 + _ne86*_tmp17
+    _ne91 = -_ne84*_tmp17 + _ne86*_tmp18
+    _ne92 = _ne87*_tmp18 + _ne89*_tmp17
+    _ne93 = -_ne87*_tmp17 + _ne89*_tmp18
+    _ne94 = _ne24 + _ne91
+    _tmp39 = _ne94*_tmp8
+    _tmp42 = _ne94*_tmp9
+    _ne95 = _ne25 + _ne85
+    _ne96 = _ne26 - _ne90
+    _tmp40 = _ne96*_tmp9
+    _tmp41 = _ne96*_tmp8
+    _ne97 = _ne27 - 1569/4000*_ne85 + _ne93
+    _ne98 = _ne28 + _ne88 + (1569/4000)*_ne91
+    _ne99 = _ne29 - _ne92
+    _ne100 = _ne8 + _tmp39 + _tmp40
+    _ne102 = _ne10 + _tmp41 - _tmp42
+    _ne103 = _ne11 - 17/40*_ne95 + _ne97*_tmp8 + _ne99*_tmp9 - 1197/10000*_tmp41 + (1197/10000)*_tmp42
+    _ne104 = _ne12 + _ne98 + (17/40)*_tmp39 + (17/40)*_tmp40
+    _ne105 = _ne13 - _ne97*_tmp9 + _ne99*_tmp8 + (1197/10000)*_tmp39 + (1197/10000)*_tmp40
+    _ne107 = -_ne100*_tmp2 + _ne102*_tmp0
+    _ne108 = _ne103*_tmp0 + _ne105*_tmp2
+    _ne112 = -2717/20000*_ne107 - _ne108
+    _Mr_0_0 = -60468099/4000000000*_tmp0*_tmp84 - _tmp100*_tmp53 - _tmp100 - _tmp101*_tmp53 - _tmp101 - _tmp102*_tmp53 - _tmp102 + _tmp103*_tmp87 + _tmp103*_tmp88 + _tmp103*_tmp89 + _tmp105*_tmp94 + _tmp105*_tmp95 + _tmp106*_tmp93 + _tmp106*_tmp95 + _tmp107*_tmp93 + _tmp107*_tmp94 + _tmp108*_tmp17*_tmp67*_tmp84 - _tmp108*_tmp60*_tmp95 - _tmp109*_tmp48*_tmp94 - _tmp109*_tmp51*_tmp93 + _tmp111 + (60468099/4000000000)*_tmp17*_tmp68 + _tmp48*_tmp49 - _tmp48*_tmp52 + _tmp48*_tmp59 + _tmp48*_tmp77 - 753491575809/2000000000000*_tmp48 + _tmp49*_tmp51 - _tmp49 + _tmp50*_tmp59 + (859244655081/4000000000000)*_tmp50 - _tmp51*_tmp52 + _tmp51*_tmp59 - _tmp51*_tmp70 - _tmp51*_tmp72 - 5580849843/200000000000*_tmp51*_tmp73 + _tmp51*_tmp77 + (1087156307/800000000)*_tmp51*_tmp8 + (2756547501011/2000000000000)*_tmp51 - _tmp53*_tmp62 - _tmp53*_tmp64 - _tmp53*_tmp65 + _tmp53*_tmp96 + _tmp53*_tmp97 + _tmp53*_tmp98 + _tmp55*_tmp58 - _tmp55 + _tmp56*_tmp58 - _tmp56 + _tmp57*_tmp58 - _tmp57 + _tmp58*_tmp81 + _tmp58*_tmp82 - _tmp60*_tmp66 + _tmp60*_tmp76 + (753491575809/1000000000000)*_tmp60 - _tmp62 - _tmp64 - _tmp65 + _tmp66*_tmp80 - 1087156307/800000000*_tmp68 + (5580849843/400000000000)*_tmp73 + (5580849843/400000000000)*_tmp75 - _tmp76*_tmp80 - _tmp76*_tmp85 - _tmp76*_tmp86 + (859244655081/1000000000000)*_tmp78 - 753491575809/1000000000000*_tmp80 - _tmp82 - 5580849843/200000000000*_tmp83 + (859244655081/2000000000000)*_tmp85 + (859244655081/2000000000000)*_tmp86 - 859244655081/1000000000000*_tmp87 - 859244655081/1000000000000*_tmp88 - 859244655081/1000000000000*_tmp89 - _tmp92*_tmp93 - _tmp92*_tmp94 - _tmp92*_tmp95 + _tmp96 + _tmp97 + _tmp98 + 20623041469853/20000000000000
+    _Mr_1_1 = -_tmp133 - _tmp70 - _tmp72 + (1087156307/800000000)*_tmp8 + 5247259452629/2000000000000
+    _Mr_2_2 = -_tmp134
+    _Mr_3_3 = _tmp110 - _tmp54 - _tmp59 + 1031403344919/4000000000000
+    _Mr_4_4 = _tmp59 + 1182782365727/5000000000000
+    _rhs_0_0 = _tau[0] - _ne112
+    _rhs_1_0 = _tau[1] - _ne104
+    _rhs_2_0 = _tau[2] - _ne98
+    _rhs_3_0 = _tau[3] - _ne88
+    _rhs_4_0 = _tau[4] - _ne83
+    _rhs_5_0 = _tau[5] - _ne76
     _id0 = 1/_Mr_0_0
-    _l1_0 = _tmp98*_id0
-    _l2_0 = _tmp97*_id0
-    _l3_0 = _tmp96*_id0
-    _l4_0 = _tmp104*_id0
-    _l5_0 = _tmp107*_id0
-    _d1 = _Mr_1_1 - _l1_0*_tmp98
+    _l1_0 = _tmp126*_id0
+    _l2_0 = _tmp125*_id0
+    _l3_0 = _tmp124*_id0
+    _l4_0 = _tmp130*_id0
+    _l5_0 = _tmp131*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp126
     _id1 = 1/_d1
-    _w2_1 = _tmp112 - _l2_0*_tmp98
+    _w2_1 = _tmp136 - _l2_0*_tmp126
     _l2_1 = _w2_1*_id1
-    _w3_1 = _tmp114 - _l3_0*_tmp98
+    _w3_1 = _tmp138 - _l3_0*_tmp126
     _l3_1 = _w3_1*_id1
-    _w4_1 = _tmp92 - _l4_0*_tmp98
+    _w4_1 = _tmp121 - _l4_0*_tmp126
     _l4_1 = _w4_1*_id1
-    _w5_1 = _tmp115 - _l5_0*_tmp98
+    _w5_1 = _tmp139 - _l5_0*_tmp126
     _l5_1 = _w5_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_tmp97 - _l2_1*_w2_1
+    _d2 = _Mr_2_2 - _l2_0*_tmp125 - _l2_1*_w2_1
     _id2 = 1/_d2
-    _w3_2 = _tmp116 - _l3_0*_tmp97 - _l3_1*_w2_1
+    _w3_2 = _tmp140 - _l3_0*_tmp125 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _w4_2 = _tmp92 - _l4_0*_tmp97 - _l4_1*_w2_1
+    _w4_2 = _tmp121 - _l4_0*_tmp125 - _l4_1*_w2_1
     _l4_2 = _w4_2*_id2
-    _w5_2 = _tmp115 - _l5_0*_tmp97 - _l5_1*_w2_1
+    _w5_2 = _tmp139 - _l5_0*_tmp125 - _l5_1*_w2_1
     _l5_2 = _w5_2*_id2
-    _d3 = _Mr_3_3 - _l3_0*_tmp96 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _d3 = _Mr_3_3 - _l3_0*_tmp124 - _l3_1*_w3_1 - _l3_2*_w3_2
     _id3 = 1/_d3
-    _w4_3 = _tmp92 - _l4_0*_tmp96 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _w4_3 = _tmp121 - _l4_0*_tmp124 - _l4_1*_w3_1 - _l4_2*_w3_2
     _l4_3 = _w4_3*_id3
-    _w5_3 = _tmp115 - _l5_0*_tmp96 - _l5_1*_w3_1 - _l5_2*_w3_2
+    _w5_3 = _tmp139 - _l5_0*_tmp124 - _l5_1*_w3_1 - _l5_2*_w3_2
     _l5_3 = _w5_3*_id3
-    _d4 = _Mr_4_4 - _l4_0*_tmp104 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _d4 = _Mr_4_4 - _l4_0*_tmp130 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
     _id4 = 1/_d4
-    _w5_4 = -_l5_0*_tmp104 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
+    _w5_4 = -_l5_0*_tmp130 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
     _l5_4 = _w5_4*_id4
-    _d5 = _Mr_5_5 - _l5_0*_tmp107 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
+    _d5 = _Mr_5_5 - _l5_0*_tmp131 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
     _id5 = 1/_d5
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
@@ -2318,355 +2295,296 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     g, = _p
-    _tmp0 = np.cos(elbow)
-    _tmp1 = _tmp0**2
-    _tmp2 = np.sin(wrist_1)
-    _tmp3 = (5580849843/400000000000)*_tmp2
-    _tmp4 = np.cos(wrist_1)
-    _tmp5 = _tmp4**2
-    _tmp6 = np.cos(shoulder_lift)
-    _tmp7 = _tmp6**2
-    _tmp8 = (859244655081/2000000000000)*_tmp5
-    _tmp9 = np.cos(wrist_2)
-    _tmp10 = _tmp9**2
-    _tmp11 = (83427634273/5000000000000)*_tmp10
-    _tmp12 = _tmp1*_tmp11
-    _tmp13 = _tmp11*_tmp7
-    _tmp14 = _tmp11*_tmp5
-    _tmp15 = np.cos(wrist_3)
-    _tmp16 = _tmp15**2
-    _tmp17 = (83427634273/5000000000000)*_tmp16
-    _tmp18 = _tmp1*_tmp7
-    _tmp19 = (83427634273/2500000000000)*_tmp16
-    _tmp20 = _tmp18*_tmp19
-    _tmp21 = _tmp19*_tmp5
-    _tmp22 = _tmp1*_tmp21
-    _tmp23 = _tmp21*_tmp7
-    _tmp24 = (5580849843/200000000000)*_tmp2
-    _tmp25 = np.sin(shoulder_lift)
-    _tmp26 = np.sin(elbow)
-    _tmp27 = _tmp26*_tmp6
-    _tmp28 = _tmp25*_tmp27
-    _tmp29 = _tmp0*_tmp2
-    _tmp30 = (60468099/4000000000)*_tmp29
-    _tmp31 = _tmp26*_tmp4
-    _tmp32 = (60468099/4000000000)*_tmp31
-    _tmp33 = _tmp0*_tmp31
-    _tmp34 = _tmp25*_tmp6
-    _tmp35 = (5580849843/400000000000)*_tmp4
-    _tmp36 = (83427634273/2500000000000)*_tmp10
-    _tmp37 = _tmp36*_tmp5
-    _tmp38 = _tmp18*_tmp5
-    _tmp39 = _tmp0*_tmp25
-    _tmp40 = _tmp27*_tmp39
-    _tmp41 = (83427634273/1250000000000)*_tmp38
-    _tmp42 = _tmp10*_tmp41
-    _tmp43 = _tmp1*_tmp34
-    _tmp44 = _tmp39*_tmp4
-    _tmp45 = _tmp29*_tmp31
-    _tmp46 = _tmp2*_tmp4
-    _tmp47 = _tmp34*_tmp46
-    _tmp48 = _tmp43*_tmp46
-    _tmp49 = _tmp45*_tmp7
-    _tmp50 = _tmp40*_tmp5
-    _tmp51 = _tmp0*_tmp26
-    _tmp52 = np.sin(wrist_3)
-    _tmp53 = _tmp15*_tmp52
-    _tmp54 = (83427634273/2500000000000)*_tmp53
-    _tmp55 = _tmp34*_tmp9
-    _tmp56 = _tmp19*_tmp40
-    _tmp57 = _tmp19*_tmp45
-    _tmp58 = _tmp19*_tmp47
-    _tmp59 = (83427634273/1250000000000)*_tmp16
-    _tmp60 = _tmp48*_tmp59
-    _tmp61 = _tmp49*_tmp59
-    _tmp62 = _tmp50*_tmp59
-    _tmp63 = (83427634273/1250000000000)*_tmp10
-    _tmp64 = _tmp34*_tmp53
-    _tmp65 = _tmp1*_tmp9
-    _tmp66 = (83427634273/1250000000000)*_tmp65
-    _tmp67 = _tmp46*_tmp53
-    _tmp68 = _tmp51*_tmp53
-    _tmp69 = _tmp7*_tmp9
-    _tmp70 = (83427634273/1250000000000)*_tmp69
-    _tmp71 = _tmp5*_tmp9
-    _tmp72 = (83427634273/1250000000000)*_tmp71
-    _tmp73 = _tmp53*_tmp7
-    _tmp74 = _tmp65*_tmp73
-    _tmp75 = _tmp5*_tmp53
-    _tmp76 = _tmp69*_tmp75
-    _tmp77 = _tmp2*_tmp27
-    _tmp78 = _tmp44*_tmp77
-    _tmp79 = _tmp11*_tmp16
-    _tmp80 = _tmp11 - _tmp79
-    _tmp81 = _tmp25*_tmp26
-    _tmp82 = (7764815301/4000000000000)*_tmp4
-    _tmp83 = (7764815301/4000000000000)*_tmp2
-    _tmp84 = _tmp0*_tmp6
-    _tmp85 = _tmp2*_tmp81
-    _tmp86 = np.sin(wrist_2)
-    _tmp87 = _tmp86*_tmp9
-    _tmp88 = (83427634273/5000000000000)*_tmp87
-    _tmp89 = _tmp27*_tmp4
-    _tmp90 = _tmp29*_tmp6
-    _tmp91 = (83427634273/5000000000000)*_tmp53
-    _tmp92 = _tmp86*_tmp91
-    _tmp93 = _tmp4*_tmp92
-    _tmp94 = _tmp2*_tmp39
-    _tmp95 = _tmp17*_tmp87
-    _tmp96 = -_tmp27*_tmp83 - _tmp39*_tmp83 + _tmp44*_tmp88 - _tmp44*_tmp95 + _tmp77*_tmp92 - _tmp81*_tmp82 + _tmp81*_tmp93 + _tmp82*_tmp84 - _tmp84*_tmp93 - _tmp85*_tmp88 + _tmp85*_tmp95 + _tmp88*_tmp89 + _tmp88*_tmp90 - _tmp89*_tmp95 - _tmp90*_tmp95 + _tmp92*_tmp94
-    _tmp97 = (61714095293/800000000000)*_tmp27 + (61714095293/800000000000)*_tmp39 + _tmp96
-    _tmp98 = (3267993671/8000000000)*_tmp25 + _tmp97
-    _tmp99 = (1182782365727/5000000000000)*_tmp4
-    _tmp100 = (1182782365727/5000000000000)*_tmp2
-    _tmp101 = _tmp17*_tmp4
-    _tmp102 = _tmp17*_tmp2
-    _tmp103 = _tmp9*_tmp91
-    _tmp104 = _tmp100*_tmp27 + _tmp100*_tmp39 + _tmp101*_tmp81 - _tmp101*_tmp84 + _tmp102*_tmp27 + _tmp102*_tmp39 + _tmp103*_tmp44 - _tmp103*_tmp85 + _tmp103*_tmp89 + _tmp103*_tmp90 + _tmp81*_tmp99 - _tmp84*_tmp99
-    _tmp105 = -_tmp2*_tmp25*_tmp26 + _tmp44 + _tmp89 + _tmp90
-    _tmp106 = -_tmp105*_tmp86
-    _tmp107 = (85682365727/5000000000000)*_tmp106
-    _tmp108 = _tmp17 + _tmp80
-    _tmp109 = _tmp108 + _tmp3
-    _tmp110 = _tmp109 - 1707005575809/2000000000000
-    _tmp111 = (60468099/8000000000)*_tmp29 + (60468099/8000000000)*_tmp31
-    _tmp112 = (1087156307/1600000000)*_tmp0 - _tmp110 - _tmp111
-    _tmp113 = _tmp108 + (5580849843/800000000000)*_tmp2 - 1031403344919/4000000000000
-    _tmp114 = -_tmp111 - _tmp113
-    _tmp115 = (85682365727/5000000000000)*_tmp9
-    _tmp116 = -_tmp113
-    _tmp117 = _tmp91*wrist_2_dot**2
-    _tmp118 = _tmp86*elbow_dot
-    _tmp119 = 1127365727*_tmp4
-    _tmp120 = 1127365727*_tmp2
-    _tmp121 = 83427634273*_tmp16
-    _tmp122 = _tmp121*_tmp4
-    _tmp123 = _tmp121*_tmp2
-    _tmp124 = 83427634273*_tmp53
-    _tmp125 = _tmp124*_tmp9
-    _tmp126 = _tmp122*_tmp81 - _tmp122*_tmp84 + _tmp123*_tmp27 + _tmp123*_tmp39 + _tmp125*_tmp44 - _tmp125*_tmp85 + _tmp125*_tmp89 + _tmp125*_tmp90
-    _tmp127 = (1/2500000000000)*wrist_3_dot
-    _tmp128 = _tmp127*(_tmp119*_tmp81 - _tmp119*_tmp84 + _tmp120*_tmp27 + _tmp120*_tmp39 + _tmp126)
-    _tmp129 = _tmp128*_tmp86
-    _tmp130 = 84555000000*_tmp9
-    _tmp131 = _tmp124*_tmp4
-    _tmp132 = _tmp131*_tmp81
-    _tmp133 = _tmp124*_tmp77
-    _tmp134 = _tmp124*_tmp94
-    _tmp135 = _tmp131*_tmp84
-    _tmp136 = _tmp16*_tmp9
-    _tmp137 = 83427634273*_tmp136
-    _tmp138 = _tmp137*_tmp85
-    _tmp139 = _tmp137*_tmp89
-    _tmp140 = _tmp137*_tmp44
-    _tmp141 = _tmp137*_tmp90
-    _tmp142 = (1/2500000000000)*wrist_2_dot
-    _tmp143 = _tmp142*wrist_3_dot
-    _tmp144 = _tmp121*_tmp85
-    _tmp145 = _tmp121*_tmp90
-    _tmp146 = _tmp121*_tmp44
-    _tmp147 = _tmp121*_tmp89
-    _tmp148 = 83427634273*_tmp10
-    _tmp149 = _tmp10*_tmp144 - _tmp10*_tmp145 - _tmp10*_tmp146 - _tmp10*_tmp147 + _tmp148*_tmp44 - _tmp148*_tmp85 + _tmp148*_tmp89 + _tmp148*_tmp90
-    _tmp150 = _tmp142*(-_tmp144 + _tmp145 + _tmp146 + _tmp147 + _tmp149 + 549677365727*_tmp44 - 549677365727*_tmp85 + 549677365727*_tmp89 + 549677365727*_tmp90)
-    _tmp151 = (1/10000000000000)*elbow_dot
-    _tmp152 = 38824076505*_tmp89
-    _tmp153 = 38824076505*_tmp44
-    _tmp154 = 38824076505*_tmp90
-    _tmp155 = 333710537092*_tmp9
-    _tmp156 = _tmp155*_tmp86
-    _tmp157 = _tmp156*_tmp4
-    _tmp158 = _tmp157*_tmp81
-    _tmp159 = _tmp156*_tmp77
-    _tmp160 = _tmp156*_tmp94
-    _tmp161 = 333710537092*_tmp86
-    _tmp162 = _tmp161*_tmp53
-    _tmp163 = _tmp162*_tmp85
-    _tmp164 = _tmp136*_tmp161
-    _tmp165 = _tmp164*_tmp4
-    _tmp166 = _tmp165*_tmp84
-    _tmp167 = -333710537092*_tmp0*_tmp15*_tmp2*_tmp52*_tmp6*_tmp86 - 333710537092*_tmp0*_tmp15*_tmp25*_tmp4*_tmp52*_tmp86 - 333710537092*_tmp0*_tmp16*_tmp2*_tmp25*_tmp86*_tmp9 - 333710537092*_tmp0*_tmp4*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp15*_tmp26*_tmp4*_tmp52*_tmp6*_tmp86 + _tmp152 + _tmp153 + _tmp154 + _tmp158 + _tmp159 - 333710537092*_tmp16*_tmp2*_tmp26*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp16*_tmp25*_tmp26*_tmp4*_tmp86*_tmp9 + _tmp160 + _tmp163 + _tmp166 - 38824076505*_tmp2*_tmp25*_tmp26
-    _tmp168 = -_tmp167
-    _tmp169 = _tmp168*wrist_1_dot
-    _tmp170 = (1/10000000000000)*shoulder_lift_dot
-    _tmp171 = wrist_1_dot**2
-    _tmp172 = 1542852382325*_tmp81
-    _tmp173 = 1542852382325*_tmp0*_tmp6 - _tmp167 - _tmp172
-    _tmp174 = elbow_dot**2
-    _tmp175 = shoulder_lift_dot**2
-    _tmp176 = _tmp16*_tmp65
-    _tmp177 = _tmp16*_tmp69
-    _tmp178 = 2*_tmp65
-    _tmp179 = 2*_tmp69
-    _tmp180 = 2*_tmp73
-    _tmp181 = 2*_tmp75
-    _tmp182 = _tmp1*_tmp53
-    _tmp183 = 2*_tmp182
-    _tmp184 = 2*_tmp136
-    _tmp185 = 4*_tmp78
-    _tmp186 = _tmp176*_tmp7
-    _tmp187 = -4*_tmp0*_tmp15*_tmp26*_tmp5*_tmp52*_tmp7 - _tmp0*_tmp15*_tmp26*_tmp52 - 4*_tmp0*_tmp16*_tmp2*_tmp26*_tmp4*_tmp7*_tmp9 - 4*_tmp0*_tmp16*_tmp25*_tmp26*_tmp5*_tmp6*_tmp9 - 2*_tmp0*_tmp2*_tmp26*_tmp4*_tmp9 - 2*_tmp0*_tmp25*_tmp26*_tmp6*_tmp9 - 4*_tmp1*_tmp15*_tmp2*_tmp4*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp25*_tmp5*_tmp52*_tmp6 - 4*_tmp1*_tmp16*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 - 2*_tmp1*_tmp16*_tmp5*_tmp9 - 2*_tmp1*_tmp16*_tmp7*_tmp9 - 4*_tmp1*_tmp5*_tmp7*_tmp9 - _tmp1*_tmp9 - _tmp15*_tmp2*_tmp4*_tmp52 - _tmp15*_tmp25*_tmp52*_tmp6 - 2*_tmp16*_tmp5*_tmp7*_tmp9 + _tmp16*_tmp71 - _tmp16*_tmp9 + _tmp176 + _tmp177 + _tmp178*_tmp5 + _tmp178*_tmp7 + _tmp179*_tmp5 + _tmp180*_tmp46 + _tmp180*_tmp51 + _tmp181*_tmp34 + _tmp181*_tmp51 + _tmp183*_tmp34 + _tmp183*_tmp46 + _tmp184*_tmp40 + _tmp184*_tmp45 + _tmp184*_tmp47 + _tmp185*_tmp53 + 4*_tmp186*_tmp5 - 2*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 + 4*_tmp40*_tmp71 + 4*_tmp45*_tmp69 + 4*_tmp47*_tmp65 - _tmp5*_tmp9 - _tmp7*_tmp9 + _tmp9
-    _tmp188 = (83427634273/2500000000000)*wrist_2_dot
-    _tmp189 = _tmp86*shoulder_pan_dot
-    _tmp190 = 2*_tmp71
-    _tmp191 = _tmp10*_tmp53
-    _tmp192 = 2*_tmp53
-    _tmp193 = 2*_tmp191
-    _tmp194 = 8*_tmp5
-    _tmp195 = -4*_tmp0*_tmp10*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp10*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 4*_tmp0*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 8*_tmp0*_tmp16*_tmp2*_tmp25*_tmp26*_tmp4*_tmp6*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp5*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp7*_tmp9 - 4*_tmp0*_tmp26*_tmp5*_tmp7*_tmp9 - _tmp0*_tmp26*_tmp9 - 4*_tmp1*_tmp10*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp10*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp10*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp16*_tmp2*_tmp4*_tmp9 - 4*_tmp1*_tmp16*_tmp25*_tmp6*_tmp9 + _tmp1*_tmp191 - 4*_tmp1*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp1*_tmp25*_tmp5*_tmp6*_tmp9 - 2*_tmp10*_tmp15*_tmp5*_tmp52*_tmp7 - _tmp10*_tmp15*_tmp52 - 2*_tmp15*_tmp5*_tmp52*_tmp7 - 4*_tmp16*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp16*_tmp25*_tmp5*_tmp6*_tmp9 + _tmp176*_tmp194*_tmp34 + _tmp177*_tmp194*_tmp51 + _tmp178*_tmp34 + _tmp178*_tmp46 + _tmp179*_tmp46 + _tmp179*_tmp51 + 4*_tmp18*_tmp75 + _tmp182 + _tmp184*_tmp34 + _tmp184*_tmp46 + _tmp184*_tmp51 + _tmp185*_tmp9 + 8*_tmp186*_tmp46 + _tmp190*_tmp34 + _tmp190*_tmp51 + 4*_tmp191*_tmp38 + _tmp191*_tmp5 + _tmp191*_tmp7 + _tmp192*_tmp40 + _tmp192*_tmp45 + _tmp193*_tmp40 + _tmp193*_tmp45 + _tmp193*_tmp47 - _tmp2*_tmp4*_tmp9 - _tmp25*_tmp6*_tmp9 + 2*_tmp46*_tmp64 + _tmp73 + _tmp75
-    _tmp196 = shoulder_pan_dot*wrist_3_dot
-    _tmp197 = 139521246075*_tmp4
-    _tmp198 = 279042492150*_tmp4
-    _tmp199 = _tmp26*_tmp29
-    _tmp200 = _tmp2*_tmp34
-    _tmp201 = _tmp51*_tmp7
-    _tmp202 = _tmp2*_tmp43
-    _tmp203 = _tmp26*_tmp7
-    _tmp204 = _tmp203*_tmp29
-    _tmp205 = _tmp27*_tmp44
-    _tmp206 = _tmp0*_tmp4
-    _tmp207 = 151170247500*_tmp206
-    _tmp208 = _tmp2*_tmp203
-    _tmp209 = _tmp39*_tmp6
-    _tmp210 = _tmp2*_tmp209
-    _tmp211 = _tmp25*_tmp89
-    _tmp212 = 333710537092*_tmp16
-    _tmp213 = _tmp212*_tmp51
-    _tmp214 = _tmp212*_tmp34
-    _tmp215 = _tmp212*_tmp46
-    _tmp216 = 333710537092*_tmp10
-    _tmp217 = 8592446550810*_tmp46
-    _tmp218 = 8592446550810*_tmp5
-    _tmp219 = _tmp18*_tmp46
-    _tmp220 = 17184893101620*_tmp5
-    _tmp221 = 667421074184*_tmp10
-    _tmp222 = _tmp221*_tmp43
-    _tmp223 = _tmp221*_tmp46
-    _tmp224 = _tmp1*_tmp223
-    _tmp225 = 667421074184*_tmp53
-    _tmp226 = _tmp201*_tmp221
-    _tmp227 = _tmp223*_tmp7
-    _tmp228 = _tmp221*_tmp5
-    _tmp229 = _tmp228*_tmp51
-    _tmp230 = _tmp228*_tmp34
-    _tmp231 = 667421074184*_tmp16
-    _tmp232 = _tmp231*_tmp46
-    _tmp233 = _tmp231*_tmp5
-    _tmp234 = 1334842148368*_tmp16
-    _tmp235 = _tmp219*_tmp234
-    _tmp236 = _tmp234*_tmp5
-    _tmp237 = _tmp236*_tmp43
-    _tmp238 = _tmp201*_tmp236
-    _tmp239 = 1334842148368*_tmp10
-    _tmp240 = 1334842148368*_tmp65
-    _tmp241 = _tmp239*_tmp5
-    _tmp242 = _tmp40*_tmp53
-    _tmp243 = 1334842148368*_tmp9
-    _tmp244 = _tmp45*_tmp53
-    _tmp245 = _tmp234*_tmp78
-    _tmp246 = _tmp1*_tmp217 + _tmp1*_tmp232 - _tmp10*_tmp213 - _tmp10*_tmp214 - _tmp10*_tmp215 - _tmp10*_tmp235 - _tmp10*_tmp237 - _tmp10*_tmp238 + _tmp10*_tmp245 + _tmp155*_tmp53 + _tmp16*_tmp222 + _tmp16*_tmp224 + _tmp16*_tmp226 + _tmp16*_tmp227 + _tmp16*_tmp229 + _tmp16*_tmp230 - _tmp197 - _tmp201*_tmp220 + _tmp201*_tmp231 + _tmp201*_tmp241 - _tmp213 - _tmp214 - _tmp215 + _tmp216*_tmp34 + _tmp216*_tmp46 + _tmp216*_tmp51 + _tmp217*_tmp7 + _tmp218*_tmp34 + _tmp218*_tmp51 + _tmp219*_tmp239 - 17184893101620*_tmp219 - _tmp220*_tmp43 - _tmp222 - _tmp224 - _tmp225*_tmp65 - _tmp225*_tmp69 - _tmp225*_tmp71 - _tmp226 - _tmp227 - _tmp229 - _tmp230 + _tmp231*_tmp43 + _tmp232*_tmp7 + _tmp233*_tmp34 + _tmp233*_tmp51 - _tmp235 - _tmp237 - _tmp238 - _tmp239*_tmp78 + _tmp240*_tmp73 + _tmp240*_tmp75 + _tmp241*_tmp43 - _tmp242*_tmp243 + 2669684296736*_tmp242*_tmp71 - _tmp243*_tmp244 + 2669684296736*_tmp244*_tmp69 + _tmp245 + 2669684296736*_tmp46*_tmp64*_tmp65 - 4296223275405*_tmp46 - 2669684296736*_tmp5*_tmp74 - 1334842148368*_tmp55*_tmp67 + 1334842148368*_tmp76 + 17184893101620*_tmp78
-    _tmp247 = -_tmp207*_tmp7 + 151170247500*_tmp208 + 151170247500*_tmp210 + 151170247500*_tmp211 + _tmp246
-    _tmp248 = _tmp1*_tmp197 - _tmp18*_tmp198 + _tmp197*_tmp7 - 139521246075*_tmp199 - 139521246075*_tmp200 + 8592446550810*_tmp201 + 279042492150*_tmp202 + 279042492150*_tmp204 + 279042492150*_tmp205 + _tmp247 - 4296223275405*_tmp34 + 8592446550810*_tmp43 - 4296223275405*_tmp51
-    _tmp249 = shoulder_pan_dot*wrist_1_dot
-    _tmp250 = 13589453837500*_tmp26
-    _tmp251 = _tmp1*_tmp198 - 558084984300*_tmp18*_tmp4 + _tmp198*_tmp7 - 279042492150*_tmp199 - 279042492150*_tmp200 - 15069831516180*_tmp201 + 558084984300*_tmp202 + 558084984300*_tmp204 + 558084984300*_tmp205 - 15069831516180*_tmp43 + 7534915758090*_tmp51
-    _tmp252 = -13589453837500*_tmp209 + _tmp247 - _tmp250*_tmp7 + _tmp251 + 7534915758090*_tmp34
-    _tmp253 = -151170247500*_tmp2*_tmp26 - 27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp34
-    _tmp254 = 319751855*_tmp26
-    _tmp255 = _tmp25*_tmp254 + 3556947*_tmp44 - 319751855*_tmp84 - 3556947*_tmp85 + 3556947*_tmp89 + 3556947*_tmp90
-    _tmp256 = (1/200000000)*g
-    _tmp257 = shoulder_pan_dot**2
-    _tmp258 = (1/20000000000000)*_tmp257
-    _tmp259 = -3556947*_tmp2*_tmp26 + 3556947*_tmp206 + _tmp254
-    _tmp260 = -_tmp259
-    _tmp261 = -1700*_tmp2*_tmp26 + 1700*_tmp206 + 1569*_tmp4
-    _tmp262 = -_tmp261
-    _tmp263 = elbow_dot*shoulder_lift_dot
-    _tmp264 = elbow_dot*wrist_1_dot
-    _tmp265 = (3556947/400000000000)*_tmp262
-    _tmp266 = shoulder_lift_dot*wrist_1_dot
-    _tmp267 = _tmp132*_tmp9 + _tmp133*_tmp9 + _tmp134*_tmp9 - _tmp135*_tmp9 + _tmp149 - 633105000000*_tmp44 + 633105000000*_tmp85 - 633105000000*_tmp89 - 633105000000*_tmp90
-    _tmp268 = _tmp142*shoulder_pan_dot
-    _tmp269 = 84555000000*_tmp2
-    _tmp270 = 84555000000*_tmp4
-    _tmp271 = _tmp126 - _tmp269*_tmp27 - _tmp269*_tmp39 - _tmp270*_tmp81 + _tmp270*_tmp84
-    _tmp272 = (1/2500000000000)*_tmp196
-    _tmp273 = _tmp16 - 1
-    _tmp274 = -_tmp188*_tmp273
-    _tmp275 = _tmp10 - 1
-    _tmp276 = _tmp53*wrist_3_dot
-    _tmp277 = -83427634273/2500000000000*_tmp275*_tmp276
-    _tmp278 = _tmp274*_tmp87
-    _tmp279 = _tmp117*_tmp9 + _tmp118*_tmp274*_tmp9 + _tmp143*_tmp86*(_tmp121 - 84555000000) + _tmp267*_tmp268 + _tmp271*_tmp272*_tmp86 + _tmp277*elbow_dot + _tmp277*shoulder_lift_dot + _tmp277*wrist_1_dot + _tmp278*shoulder_lift_dot + _tmp278*wrist_1_dot
-    _tmp280 = (5580849843/800000000000)*_tmp4
-    _tmp281 = _tmp121 + 1127365727
-    _tmp282 = _tmp127*_tmp281
-    _tmp283 = _tmp282*_tmp86
-    _tmp284 = (83427634273/2500000000000)*_tmp273*_tmp87
-    _tmp285 = _tmp273*_tmp88
-    _tmp286 = 1127365727*_tmp9
-    _tmp287 = -_tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + _tmp286*_tmp44 - _tmp286*_tmp85 + _tmp286*_tmp89 + _tmp286*_tmp90
-    _tmp288 = -1/2500000000000*_tmp267
-    _tmp289 = _tmp288*shoulder_pan_dot
-    _tmp290 = (83427634273/5000000000000)*_tmp257
-    _tmp291 = _tmp142*_tmp281
-    _tmp292 = _tmp291*_tmp86
-    _tmp293 = _tmp275*_tmp54
-    _tmp294 = _tmp275*_tmp91
-    _tmp295 = -1/2500000000000*_tmp271
-    _Mr_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809/1000000000000)*_tmp18 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + _tmp34*_tmp35 - 83427634273/625000000000*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 5580849843/200000000000*_tmp4*_tmp43 - 753491575809/1000000000000*_tmp40 - _tmp42 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273/625000000000*_tmp46*_tmp74 + (859244655081/2000000000000)*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 + _tmp50*_tmp63 - 859244655081/1000000000000*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273/625000000000*_tmp51*_tmp76 + (83427634273/625000000000)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp80 + 20623041469853/20000000000000
-    _Mr_1_1 = (1087156307/800000000)*_tmp0 - _tmp109 - _tmp30 - _tmp32 + 5247259452629/2000000000000
-    _Mr_2_2 = -_tmp110
-    _Mr_3_3 = -_tmp11 - _tmp17 + _tmp79 + 1031403344919/4000000000000
-    _Mr_4_4 = _tmp17 + 1182782365727/5000000000000
+    _tmp0 = np.cos(shoulder_lift)
+    _tmp1 = _tmp0*shoulder_pan_dot
+    _tmp2 = np.sin(shoulder_lift)
+    _tmp3 = _tmp2*shoulder_pan_dot
+    _tmp8 = np.cos(elbow)
+    _tmp9 = np.sin(elbow)
+    _tmp17 = np.sin(wrist_1)
+    _tmp18 = np.cos(wrist_1)
+    _tmp24 = np.cos(wrist_2)
+    _tmp25 = np.sin(wrist_2)
+    _tmp30 = np.cos(wrist_3)
+    _tmp31 = np.sin(wrist_3)
+    _tmp48 = _tmp8**2
+    _tmp49 = (5580849843/400000000000)*_tmp17
+    _tmp50 = _tmp18**2
+    _tmp51 = _tmp0**2
+    _tmp52 = (859244655081/2000000000000)*_tmp50
+    _tmp53 = _tmp24**2
+    _tmp54 = (83427634273/5000000000000)*_tmp53
+    _tmp55 = _tmp48*_tmp54
+    _tmp56 = _tmp51*_tmp54
+    _tmp57 = _tmp50*_tmp54
+    _tmp58 = _tmp30**2
+    _tmp59 = (83427634273/5000000000000)*_tmp58
+    _tmp60 = _tmp48*_tmp51
+    _tmp61 = (83427634273/2500000000000)*_tmp58
+    _tmp62 = _tmp60*_tmp61
+    _tmp63 = _tmp50*_tmp61
+    _tmp64 = _tmp48*_tmp63
+    _tmp65 = _tmp51*_tmp63
+    _tmp66 = (5580849843/200000000000)*_tmp17
+    _tmp67 = _tmp0*_tmp9
+    _tmp68 = _tmp2*_tmp67
+    _tmp69 = _tmp17*_tmp8
+    _tmp70 = (60468099/4000000000)*_tmp69
+    _tmp71 = _tmp18*_tmp9
+    _tmp72 = (60468099/4000000000)*_tmp71
+    _tmp73 = _tmp71*_tmp8
+    _tmp74 = _tmp0*_tmp18
+    _tmp75 = _tmp2*_tmp74
+    _tmp76 = (83427634273/2500000000000)*_tmp53
+    _tmp77 = _tmp50*_tmp76
+    _tmp78 = _tmp50*_tmp60
+    _tmp79 = _tmp2*_tmp8
+    _tmp80 = _tmp67*_tmp79
+    _tmp81 = (83427634273/1250000000000)*_tmp78
+    _tmp82 = _tmp53*_tmp81
+    _tmp83 = _tmp48*_tmp75
+    _tmp84 = _tmp18*_tmp79
+    _tmp85 = _tmp69*_tmp71
+    _tmp86 = _tmp17*_tmp75
+    _tmp87 = _tmp17*_tmp83
+    _tmp88 = _tmp51*_tmp85
+    _tmp89 = _tmp50*_tmp80
+    _tmp90 = _tmp30*_tmp31
+    _tmp91 = _tmp24*_tmp90
+    _tmp92 = (83427634273/2500000000000)*_tmp91
+    _tmp93 = _tmp8*_tmp9
+    _tmp94 = _tmp0*_tmp2
+    _tmp95 = _tmp17*_tmp18
+    _tmp96 = _tmp61*_tmp80
+    _tmp97 = _tmp61*_tmp85
+    _tmp98 = _tmp61*_tmp86
+    _tmp99 = (83427634273/1250000000000)*_tmp58
+    _tmp100 = _tmp87*_tmp99
+    _tmp101 = _tmp88*_tmp99
+    _tmp102 = _tmp89*_tmp99
+    _tmp103 = (83427634273/1250000000000)*_tmp53
+    _tmp104 = (83427634273/1250000000000)*_tmp91
+    _tmp105 = _tmp104*_tmp48
+    _tmp106 = _tmp104*_tmp51
+    _tmp107 = _tmp104*_tmp50
+    _tmp108 = (83427634273/625000000000)*_tmp91
+    _tmp109 = _tmp108*_tmp50
+    _tmp110 = _tmp54*_tmp58
+    _tmp111 = -_tmp110 + _tmp54
+    _tmp112 = _tmp2*_tmp9
+    _tmp113 = _tmp112*_tmp18
+    _tmp114 = (7764815301/4000000000000)*_tmp17
+    _tmp115 = _tmp74*_tmp8
+    _tmp116 = _tmp112*_tmp17
+    _tmp117 = (83427634273/5000000000000)*_tmp25
+    _tmp118 = _tmp117*_tmp24
+    _tmp119 = _tmp18*_tmp67
+    _tmp120 = _tmp0*_tmp69
+    _tmp121 = _tmp117*_tmp90
+    _tmp122 = _tmp121*_tmp17
+    _tmp123 = _tmp24*_tmp25*_tmp59
+    _tmp124 = _tmp113*_tmp121 - 7764815301/4000000000000*_tmp113 - _tmp114*_tmp67 - _tmp114*_tmp79 - _tmp115*_tmp121 + (7764815301/4000000000000)*_tmp115 - _tmp116*_tmp118 + _tmp116*_tmp123 + _tmp118*_tmp119 + _tmp118*_tmp120 + _tmp118*_tmp84 - _tmp119*_tmp123 - _tmp120*_tmp123 + _tmp122*_tmp67 + _tmp122*_tmp79 - _tmp123*_tmp84
+    _tmp125 = _tmp124 + (61714095293/800000000000)*_tmp67 + (61714095293/800000000000)*_tmp79
+    _tmp126 = _tmp125 + (3267993671/8000000000)*_tmp2
+    _tmp127 = (1182782365727/5000000000000)*_tmp17
+    _tmp128 = _tmp17*_tmp59
+    _tmp129 = (83427634273/5000000000000)*_tmp91
+    _tmp130 = _tmp113*_tmp59 + (1182782365727/5000000000000)*_tmp113 - _tmp115*_tmp59 - 1182782365727/5000000000000*_tmp115 - _tmp116*_tmp129 + _tmp119*_tmp129 + _tmp120*_tmp129 + _tmp127*_tmp67 + _tmp127*_tmp79 + _tmp128*_tmp67 + _tmp128*_tmp79 + _tmp129*_tmp84
+    _tmp131 = (85682365727/5000000000000)*_tmp25*(-_tmp119 - _tmp120 + _tmp17*_tmp2*_tmp9 - _tmp84)
+    _tmp132 = _tmp111 + _tmp59
+    _tmp133 = _tmp132 + _tmp49
+    _tmp134 = _tmp133 - 1707005575809/2000000000000
+    _tmp135 = (60468099/8000000000)*_tmp69 + (60468099/8000000000)*_tmp71
+    _tmp136 = -_tmp134 - _tmp135 + (1087156307/1600000000)*_tmp8
+    _tmp137 = _tmp132 + (5580849843/800000000000)*_tmp17 - 1031403344919/4000000000000
+    _tmp138 = -_tmp135 - _tmp137
+    _tmp139 = (85682365727/5000000000000)*_tmp24
+    _tmp140 = -_tmp137
+    _ne1 = -2717/20000*shoulder_pan_dot**2
+    _ne2 = -_tmp1
+    _tmp5 = _ne2**2
+    _ne3 = -_tmp3
+    _tmp4 = (58751/25000)*_ne3
+    _tmp6 = (21178327591/100000000000)*_ne3
+    _tmp7 = (1197/10000)*_ne3 + (17/40)*shoulder_lift_dot
+    _tmp10 = _ne2*_tmp8 - _ne3*_tmp9
+    _tmp11 = _ne2*_tmp9 + _ne3*_tmp8
+    _ne4 = _tmp3*shoulder_lift_dot
+    _ne5 = -_tmp1*shoulder_lift_dot
+    _ne6 = -_tmp0*g
+    _ne7 = -_tmp2*g
+    _ne8 = _ne2*_tmp4 + (8393/1000)*_ne6
+    _ne9 = (8393/1000)*_ne1 - 58751/25000*_ne4 + _tmp4*shoulder_lift_dot
+    _ne10 = (8393/1000)*_ne7 - 58751/25000*_tmp5 - 58751/25000*shoulder_lift_dot**2
+    _ne11 = (22689067591/100000000000)*_ne4 - 7/25*_ne9 - _tmp6*shoulder_lift_dot
+    _ne12 = _ne2*_tmp6 + (7/25)*_ne8
+    _ne13 = (75537/5000000)*_ne5
+    _ne14 = (17/40)*_ne2*_ne3 - 1197/10000*_ne2*shoulder_lift_dot + (1197/10000)*_ne5 + _ne6
+    _ne15 = _ne1 + _ne3*_tmp7 - 17/40*_ne4 + (1197/10000)*_tmp5
+    _ne16 = -1197/10000*_ne4 + _ne7 - 17/40*_tmp5 - _tmp7*shoulder_lift_dot
+    _ne17 = _tmp10
+    _tmp13 = _ne17**2
+    _ne18 = elbow_dot + shoulder_lift_dot
+    _tmp14 = _ne18**2
+    _ne19 = _tmp11
+    _tmp12 = (91/160)*_ne19
+    _tmp15 = (11337078389/250000000000)*_ne19
+    _tmp16 = (1569/4000)*_ne19
+    _tmp19 = -_ne17*_tmp17 - _ne19*_tmp18
+    _tmp20 = _ne17*_tmp18 - _ne19*_tmp17
+    _ne20 = _ne4*_tmp8 - _ne5*_tmp9 - _tmp11*elbow_dot
+    _ne21 = _ne4*_tmp9 + _ne5*_tmp8 + _tmp10*elbow_dot
+    _ne22 = _ne14*_tmp8 - _ne16*_tmp9
+    _ne23 = _ne14*_tmp9 + _ne16*_tmp8
+    _ne24 = _ne17*_tmp12 + (91/40)*_ne22
+    _ne25 = (91/40)*_ne15 + _ne18*_tmp12 - 91/160*_ne20
+    _ne26 = (91/40)*_ne23 - 91/160*_tmp13 - 91/160*_tmp14
+    _ne27 = -_ne18*_tmp15 + (12360828389/250000000000)*_ne20 - 1/4*_ne25
+    _ne28 = _ne17*_tmp15 + (1/4)*_ne24
+    _ne29 = (819/200000)*_ne21
+    _ne30 = _ne17*_tmp16 + _ne22
+    _ne31 = _ne15 + _ne18*_tmp16 - 1569/4000*_ne20
+    _ne32 = _ne23 - 1569/4000*_tmp13 - 1569/4000*_tmp14
+    _ne33 = _tmp19
+    _ne34 = _ne18 + wrist_1_dot
+    _tmp23 = (93/1000)*_ne34
+    _tmp26 = _ne33*_tmp24 + _ne34*_tmp25
+    _tmp27 = -_ne33*_tmp25 + _ne34*_tmp24
+    _ne35 = _tmp20
+    _tmp21 = (108247244469/1000000000000)*_ne35
+    _ne36 = -_ne20*_tmp17 - _ne21*_tmp18 - _tmp20*wrist_1_dot
+    _ne37 = _ne20*_tmp18 - _ne21*_tmp17 + _tmp19*wrist_1_dot
+    _tmp22 = (10971/50000)*_ne37
+    _ne38 = -_ne30*_tmp17 - _ne32*_tmp18
+    _ne39 = _ne30*_tmp18 - _ne32*_tmp17
+    _ne40 = (1219/1000)*_ne38
+    _ne41 = (1219/1000)*_ne31
+    _ne42 = (1219/1000)*_ne39
+    _ne43 = _ne34*_tmp21 + (111172755531/1000000000000)*_ne36
+    _ne44 = -_ne33*_tmp21
+    _ne45 = _tmp22
+    _ne46 = _ne33*_tmp23 - 93/1000*_ne37 + _ne38
+    _ne47 = _ne31 - 93/1000*_ne33**2 - 93/1000*_ne35**2
+    _ne48 = _ne35*_tmp23 + (93/1000)*_ne36 + _ne39
+    _ne49 = _tmp26
+    _ne50 = _tmp27
+    _ne51 = _ne35 + wrist_2_dot
+    _tmp28 = (108247244469/1000000000000)*_ne51
+    _tmp29 = (1893/20000)*_ne51
+    _tmp32 = _ne49*_tmp30 - _ne51*_tmp31
+    _tmp33 = _ne49*_tmp31 + _ne51*_tmp30
+    _ne52 = _ne36*_tmp24 + _tmp27*wrist_2_dot
+    _ne53 = -_ne36*_tmp25 - _tmp26*wrist_2_dot
+    _ne54 = _ne46*_tmp24 + _ne47*_tmp25
+    _ne55 = -_ne46*_tmp25 + _ne47*_tmp24
+    _ne56 = (1219/1000)*_ne54
+    _ne57 = (1219/1000)*_ne55
+    _ne58 = (1219/1000)*_ne48
+    _ne59 = _ne50*_tmp28 + (111172755531/1000000000000)*_ne52
+    _ne60 = -_ne49*_tmp28 + (111172755531/1000000000000)*_ne53
+    _ne61 = _tmp22
+    _ne62 = _ne49*_tmp29 + (1893/20000)*_ne53 + _ne54
+    _ne63 = _ne50*_tmp29 - 1893/20000*_ne52 + _ne55
+    _ne64 = _ne48 - 1893/20000*_ne49**2 - 1893/20000*_ne50**2
+    _ne65 = _tmp32
+    _ne66 = _ne50 + wrist_3_dot
+    _ne67 = _tmp33
+    _tmp34 = (83427634273/5000000000000)*_ne67
+    _ne68 = -_ne37*_tmp31 + _ne52*_tmp30 - _tmp33*wrist_3_dot
+    _ne69 = _ne37*_tmp30 + _ne52*_tmp31 + _tmp32*wrist_3_dot
+    _ne70 = _ne62*_tmp30 - _ne64*_tmp31
+    _ne71 = _ne62*_tmp31 + _ne64*_tmp30
+    _ne72 = (1879/10000)*_ne70
+    _tmp35 = _ne72*_tmp30
+    _ne73 = (1879/10000)*_ne63
+    _ne74 = (1879/10000)*_ne71
+    _tmp36 = _ne74*_tmp31
+    _ne75 = _ne66*_tmp34 + (85682365727/5000000000000)*_ne68
+    _ne76 = (85682365727/5000000000000)*_ne53 - _ne65*_tmp34
+    _ne77 = (16911/500000)*_ne69
+    _ne78 = _ne56 + _tmp35 + _tmp36
+    _tmp37 = _ne78*_tmp24
+    _ne79 = _ne57 + _ne73
+    _tmp38 = _ne79*_tmp25
+    _ne80 = _ne58 - _ne72*_tmp31 + _ne74*_tmp30
+    _ne81 = _ne59 - 1893/20000*_ne73 + _ne75*_tmp30 + _ne77*_tmp31
+    _ne82 = _ne60 + _ne76 + (1893/20000)*_tmp35 + (1893/20000)*_tmp36
+    _ne83 = _ne61 - _ne75*_tmp31 + _ne77*_tmp30
+    _ne84 = _ne40 + _tmp37 - _tmp38
+    _ne85 = _ne41 + _ne78*_tmp25 + _ne79*_tmp24
+    _ne86 = _ne42 + _ne80
+    _ne87 = _ne43 + (93/1000)*_ne80 + _ne81*_tmp24 - _ne82*_tmp25
+    _ne88 = _ne44 + _ne81*_tmp25 + _ne82*_tmp24
+    _ne89 = _ne45 + _ne83 - 93/1000*_tmp37 + (93/1000)*_tmp38
+    _ne90 = _ne84*_tmp18 + _ne86*_tmp17
+    _ne91 = -_ne84*_tmp17 + _ne86*_tmp18
+    _ne92 = _ne87*_tmp18 + _ne89*_tmp17
+    _ne93 = -_ne87*_tmp17 + _ne89*_tmp18
+    _ne94 = _ne24 + _ne91
+    _tmp39 = _ne94*_tmp8
+    _tmp42 = _ne94*_tmp9
+    _ne95 = _ne25 + _ne85
+    _ne96 = _ne26 - _ne90
+    _tmp40 = _ne96*_tmp9
+    _tmp41 = _ne96*_tmp8
+    _ne97 = _ne27 - 1569/4000*_ne85 + _ne93
+    _ne98 = _ne28 + _ne88 + (1569/4000)*_ne91
+    _ne99 = _ne29 - _ne92
+    _ne100 = _ne8 + _tmp39 + _tmp40
+    _ne102 = _ne10 + _tmp41 - _tmp42
+    _ne103 = _ne11 - 17/40*_ne95 + _ne97*_tmp8 + _ne99*_tmp9 - 1197/10000*_tmp41 + (1197/10000)*_tmp42
+    _ne104 = _ne12 + _ne98 + (17/40)*_tmp39 + (17/40)*_tmp40
+    _ne105 = _ne13 - _ne97*_tmp9 + _ne99*_tmp8 + (1197/10000)*_tmp39 + (1197/10000)*_tmp40
+    _ne107 = -_ne100*_tmp2 + _ne102*_tmp0
+    _ne108 = _ne103*_tmp0 + _ne105*_tmp2
+    _ne112 = -2717/20000*_ne107 - _ne108
+    _Mr_0_0 = -60468099/4000000000*_tmp0*_tmp84 - _tmp100*_tmp53 - _tmp100 - _tmp101*_tmp53 - _tmp101 - _tmp102*_tmp53 - _tmp102 + _tmp103*_tmp87 + _tmp103*_tmp88 + _tmp103*_tmp89 + _tmp105*_tmp94 + _tmp105*_tmp95 + _tmp106*_tmp93 + _tmp106*_tmp95 + _tmp107*_tmp93 + _tmp107*_tmp94 + _tmp108*_tmp17*_tmp67*_tmp84 - _tmp108*_tmp60*_tmp95 - _tmp109*_tmp48*_tmp94 - _tmp109*_tmp51*_tmp93 + _tmp111 + (60468099/4000000000)*_tmp17*_tmp68 + _tmp48*_tmp49 - _tmp48*_tmp52 + _tmp48*_tmp59 + _tmp48*_tmp77 - 753491575809/2000000000000*_tmp48 + _tmp49*_tmp51 - _tmp49 + _tmp50*_tmp59 + (859244655081/4000000000000)*_tmp50 - _tmp51*_tmp52 + _tmp51*_tmp59 - _tmp51*_tmp70 - _tmp51*_tmp72 - 5580849843/200000000000*_tmp51*_tmp73 + _tmp51*_tmp77 + (1087156307/800000000)*_tmp51*_tmp8 + (2756547501011/2000000000000)*_tmp51 - _tmp53*_tmp62 - _tmp53*_tmp64 - _tmp53*_tmp65 + _tmp53*_tmp96 + _tmp53*_tmp97 + _tmp53*_tmp98 + _tmp55*_tmp58 - _tmp55 + _tmp56*_tmp58 - _tmp56 + _tmp57*_tmp58 - _tmp57 + _tmp58*_tmp81 + _tmp58*_tmp82 - _tmp60*_tmp66 + _tmp60*_tmp76 + (753491575809/1000000000000)*_tmp60 - _tmp62 - _tmp64 - _tmp65 + _tmp66*_tmp80 - 1087156307/800000000*_tmp68 + (5580849843/400000000000)*_tmp73 + (5580849843/400000000000)*_tmp75 - _tmp76*_tmp80 - _tmp76*_tmp85 - _tmp76*_tmp86 + (859244655081/1000000000000)*_tmp78 - 753491575809/1000000000000*_tmp80 - _tmp82 - 5580849843/200000000000*_tmp83 + (859244655081/2000000000000)*_tmp85 + (859244655081/2000000000000)*_tmp86 - 859244655081/1000000000000*_tmp87 - 859244655081/1000000000000*_tmp88 - 859244655081/1000000000000*_tmp89 - _tmp92*_tmp93 - _tmp92*_tmp94 - _tmp92*_tmp95 + _tmp96 + _tmp97 + _tmp98 + 20623041469853/20000000000000
+    _Mr_1_1 = -_tmp133 - _tmp70 - _tmp72 + (1087156307/800000000)*_tmp8 + 5247259452629/2000000000000
+    _Mr_2_2 = -_tmp134
+    _Mr_3_3 = _tmp110 - _tmp54 - _tmp59 + 1031403344919/4000000000000
+    _Mr_4_4 = _tmp59 + 1182782365727/5000000000000
     _Mr_5_5 = 85682365727/5000000000000
-    _Vr_0_0 = _tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1/20000000000000)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273/2500000000000*_tmp195*_tmp196 + (1/10000000000000)*_tmp248*_tmp249
-    _Vr_1_0 = (3556947/800000000000)*_tmp171*_tmp262 + (17/8000000000)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17/4000000000)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279
-    _Vr_2_0 = -_tmp171*_tmp280 + (17/8000000000)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279
-    _Vr_3_0 = (3556947/200000000)*_tmp105*g + _tmp174*_tmp280 + (3556947/800000000000)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279
-    _Vr_4_0 = _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot
-    _Vr_5_0 = _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot
-    _rhs_0_0 = _tau[0] - _Vr_0_0
-    _rhs_1_0 = _tau[1] - _Vr_1_0
-    _rhs_2_0 = _tau[2] - _Vr_2_0
-    _rhs_3_0 = _tau[3] - _Vr_3_0
-    _rhs_4_0 = _tau[4] - _Vr_4_0
-    _rhs_5_0 = _tau[5] - _Vr_5_0
+    _rhs_0_0 = _tau[0] - _ne112
+    _rhs_1_0 = _tau[1] - _ne104
+    _rhs_2_0 = _tau[2] - _ne98
+    _rhs_3_0 = _tau[3] - _ne88
+    _rhs_4_0 = _tau[4] - _ne83
+    _rhs_5_0 = _tau[5] - _ne76
     _id0 = 1/_Mr_0_0
-    _l1_0 = _tmp98*_id0
-    _l2_0 = _tmp97*_id0
-    _l3_0 = _tmp96*_id0
-    _l4_0 = _tmp104*_id0
-    _l5_0 = _tmp107*_id0
-    _d1 = _Mr_1_1 - _l1_0*_tmp98
+    _l1_0 = _tmp126*_id0
+    _l2_0 = _tmp125*_id0
+    _l3_0 = _tmp124*_id0
+    _l4_0 = _tmp130*_id0
+    _l5_0 = _tmp131*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp126
     _id1 = 1/_d1
-    _w2_1 = _tmp112 - _l2_0*_tmp98
+    _w2_1 = _tmp136 - _l2_0*_tmp126
     _l2_1 = _w2_1*_id1
-    _w3_1 = _tmp114 - _l3_0*_tmp98
+    _w3_1 = _tmp138 - _l3_0*_tmp126
     _l3_1 = _w3_1*_id1
-    _w4_1 = _tmp92 - _l4_0*_tmp98
+    _w4_1 = _tmp121 - _l4_0*_tmp126
     _l4_1 = _w4_1*_id1
-    _w5_1 = _tmp115 - _l5_0*_tmp98
+    _w5_1 = _tmp139 - _l5_0*_tmp126
     _l5_1 = _w5_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_tmp97 - _l2_1*_w2_1
+    _d2 = _Mr_2_2 - _l2_0*_tmp125 - _l2_1*_w2_1
     _id2 = 1/_d2
-    _w3_2 = _tmp116 - _l3_0*_tmp97 - _l3_1*_w2_1
+    _w3_2 = _tmp140 - _l3_0*_tmp125 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _w4_2 = _tmp92 - _l4_0*_tmp97 - _l4_1*_w2_1
+    _w4_2 = _tmp121 - _l4_0*_tmp125 - _l4_1*_w2_1
     _l4_2 = _w4_2*_id2
-    _w5_2 = _tmp115 - _l5_0*_tmp97 - _l5_1*_w2_1
+    _w5_2 = _tmp139 - _l5_0*_tmp125 - _l5_1*_w2_1
     _l5_2 = _w5_2*_id2
-    _d3 = _Mr_3_3 - _l3_0*_tmp96 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _d3 = _Mr_3_3 - _l3_0*_tmp124 - _l3_1*_w3_1 - _l3_2*_w3_2
     _id3 = 1/_d3
-    _w4_3 = _tmp92 - _l4_0*_tmp96 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _w4_3 = _tmp121 - _l4_0*_tmp124 - _l4_1*_w3_1 - _l4_2*_w3_2
     _l4_3 = _w4_3*_id3
-    _w5_3 = _tmp115 - _l5_0*_tmp96 - _l5_1*_w3_1 - _l5_2*_w3_2
+    _w5_3 = _tmp139 - _l5_0*_tmp124 - _l5_1*_w3_1 - _l5_2*_w3_2
     _l5_3 = _w5_3*_id3
-    _d4 = _Mr_4_4 - _l4_0*_tmp104 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _d4 = _Mr_4_4 - _l4_0*_tmp130 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
     _id4 = 1/_d4
-    _w5_4 = -_l5_0*_tmp104 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
+    _w5_4 = -_l5_0*_tmp130 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
     _l5_4 = _w5_4*_id4
-    _d5 = _Mr_5_5 - _l5_0*_tmp107 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
+    _d5 = _Mr_5_5 - _l5_0*_tmp131 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
     _id5 = 1/_d5
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
@@ -2690,20 +2608,28 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
-    Returns shape (..., 12). Operations after CSE: 1550.
+    Returns shape (..., 12). Operations after CSE: 842.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (12,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (12,))
 
 
@@ -2715,8 +2641,8 @@ def _linearizing_torque_constants(_p):
     return (_tmp256, _Mr_5_5,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -2725,26 +2651,26 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     g, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _tmp256, _Mr_5_5, = _c[1]
     _tmp0 = math.cos(elbow)
-    _tmp1 = _tmp0**2
+    _tmp1 = (_tmp0*_tmp0)
     _tmp2 = math.sin(wrist_1)
     _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = math.cos(wrist_1)
-    _tmp5 = _tmp4**2
+    _tmp5 = (_tmp4*_tmp4)
     _tmp6 = math.cos(shoulder_lift)
-    _tmp7 = _tmp6**2
+    _tmp7 = (_tmp6*_tmp6)
     _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = math.cos(wrist_2)
-    _tmp10 = _tmp9**2
+    _tmp10 = (_tmp9*_tmp9)
     _tmp11 = (83427634273/5000000000000)*_tmp10
     _tmp12 = _tmp1*_tmp11
     _tmp13 = _tmp11*_tmp7
     _tmp14 = _tmp11*_tmp5
     _tmp15 = math.cos(wrist_3)
-    _tmp16 = _tmp15**2
+    _tmp16 = (_tmp15*_tmp15)
     _tmp17 = (83427634273/5000000000000)*_tmp16
     _tmp18 = _tmp1*_tmp7
     _tmp19 = (83427634273/2500000000000)*_tmp16
@@ -2845,7 +2771,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp114 = -_tmp111 - _tmp113
     _tmp115 = (85682365727/5000000000000)*_tmp9
     _tmp116 = -_tmp113
-    _tmp117 = _tmp91*wrist_2_dot**2
+    _tmp117 = _tmp91*(wrist_2_dot*wrist_2_dot)
     _tmp118 = _tmp86*elbow_dot
     _tmp119 = 1127365727*_tmp4
     _tmp120 = 1127365727*_tmp2
@@ -2899,11 +2825,11 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp168 = -_tmp167
     _tmp169 = _tmp168*wrist_1_dot
     _tmp170 = (1/10000000000000)*shoulder_lift_dot
-    _tmp171 = wrist_1_dot**2
+    _tmp171 = (wrist_1_dot*wrist_1_dot)
     _tmp172 = 1542852382325*_tmp81
     _tmp173 = 1542852382325*_tmp0*_tmp6 - _tmp167 - _tmp172
-    _tmp174 = elbow_dot**2
-    _tmp175 = shoulder_lift_dot**2
+    _tmp174 = (elbow_dot*elbow_dot)
+    _tmp175 = (shoulder_lift_dot*shoulder_lift_dot)
     _tmp176 = _tmp16*_tmp65
     _tmp177 = _tmp16*_tmp69
     _tmp178 = 2*_tmp65
@@ -2984,7 +2910,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp253 = -151170247500*_tmp2*_tmp26 - 27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp34
     _tmp254 = 319751855*_tmp26
     _tmp255 = _tmp25*_tmp254 + 3556947*_tmp44 - 319751855*_tmp84 - 3556947*_tmp85 + 3556947*_tmp89 + 3556947*_tmp90
-    _tmp257 = shoulder_pan_dot**2
+    _tmp257 = (shoulder_pan_dot*shoulder_pan_dot)
     _tmp258 = (1/20000000000000)*_tmp257
     _tmp259 = -3556947*_tmp2*_tmp26 + 3556947*_tmp206 + _tmp254
     _tmp260 = -_tmp259
@@ -3383,17 +3309,25 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 6). Operations after CSE: 1550.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (6,))
 
 
@@ -3404,8 +3338,8 @@ def _potential_energy_constants(_p):
     return (_k0,)
 
 
-#: (p, _potential_energy_constants(p)) of the latest parameter vector.
-_POTENTIAL_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _potential_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _potential_energy_single(_q, _p):
@@ -3413,8 +3347,8 @@ def _potential_energy_single(_q, _p):
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
     g, = _p
     _c = _POTENTIAL_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p), None)
     _k0, = _c[1]
     _tmp0 = math.sin(shoulder_lift)
     _tmp1 = math.cos(shoulder_lift)
@@ -3450,15 +3384,23 @@ def potential_energy(q, p):
     Returns shape (...). Operations after CSE: 28.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _potential_energy_single(_q.tolist(), _p.tolist())
+            _res = _potential_energy_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+            _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_potential_energy_rows, (_q, _p,), ())
 
 
@@ -3470,8 +3412,8 @@ def _gravity_constants(_p):
     return (_tmp13, _k0,)
 
 
-#: (p, _gravity_constants(p)) of the latest parameter vector.
-_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _gravity_single(_q, _p):
@@ -3479,8 +3421,8 @@ def _gravity_single(_q, _p):
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
     g, = _p
     _c = _GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p), None)
     _tmp13, _k0, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = math.sin(elbow)
@@ -3531,15 +3473,23 @@ def gravity(q, p):
     Returns shape (..., 6). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _gravity_single(_q.tolist(), _p.tolist())
+            _res = _gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _GRAVITY_CONSTANTS[0]
+            _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_gravity_rows, (_q, _p,), (6,))
 
 
@@ -3551,8 +3501,8 @@ def _reduced_gravity_constants(_p):
     return (_tmp13, _k0,)
 
 
-#: (p, _reduced_gravity_constants(p)) of the latest parameter vector.
-_REDUCED_GRAVITY_CONSTANTS = [(None, ())]
+#: (p, _reduced_gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_gravity_single(_q, _p):
@@ -3560,8 +3510,8 @@ def _reduced_gravity_single(_q, _p):
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
     g, = _p
     _c = _REDUCED_GRAVITY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p), None)
     _tmp13, _k0, = _c[1]
     _tmp0 = math.cos(shoulder_lift)
     _tmp1 = math.sin(elbow)
@@ -3612,15 +3562,23 @@ def reduced_gravity(q, p):
     Returns shape (..., 6). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
+            _res = _reduced_gravity_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+            _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_reduced_gravity_rows, (_q, _p,), (6,))
 
 

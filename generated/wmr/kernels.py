@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b6a2a0e0f2fa34c4f456a9b9bd43d2e43604c5ba3487b928148a06a94c4a8a3d
-# content:  sha256:ae1f5a044f30487862533d5c95d672c849f4306e3cc9a984990f110ccd4d1ccb
+# inputs:   sha256:cf403746d6b69eb3525cab0b3e12bd5c7037b3752d69c46d4bdc5227e952b09e
+# content:  sha256:58387655239e27cfe2c328dfa0f9f523173bf429920ea648c61e62b121b74134
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -31,6 +31,10 @@ FAMILIES = {
     "line_modified": {"outputs": ["y1", "y2"], "constants": ["A", "B", "C", "a1", "a2"], "output_entries": ["y1", "y2", "y1_dot"]},
 }
 
+
+#: Bound once for the one-state path of every kernel below (a global name each instead of a
+#: module attribute and a keyword argument on every call: about 0.4 us a call).
+_asarray, _array, _float = np.asarray, np.array, float
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -125,20 +129,20 @@ def _mass_matrix_constants(_p):
     _tmp0 = 2*m_w
     _tmp1 = _tmp0 + m_c
     _tmp2 = (1/2)*d*m_c*r/b
-    _tmp7 = r**2
+    _tmp7 = (r*r)
     _tmp8 = (1/2)*_tmp7
-    _tmp9 = 1/b**2
+    _tmp9 = 1/(b*b)
     _tmp10 = I_c*_tmp9
     _tmp11 = (1/4)*_tmp7
     _tmp12 = I_m*_tmp9
-    _tmp13 = _tmp9*d**2*m_c
+    _tmp13 = _tmp9*(d*d)*m_c
     _tmp14 = I_w + _tmp10*_tmp11 + _tmp11*_tmp13 + _tmp12*_tmp8 + _tmp8*m_w
     _tmp15 = -_tmp11*(_tmp0 + _tmp10 + 2*_tmp12 + _tmp13)
     return (_k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15,)
 
 
-#: (p, _mass_matrix_constants(p)) of the latest parameter vector.
-_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _mass_matrix_single(_q, _p):
@@ -146,8 +150,8 @@ def _mass_matrix_single(_q, _p):
     _, _, theta_r, theta_l, = _q
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp3 = _tmp2*math.sin(phi)
@@ -187,15 +191,23 @@ def mass_matrix(q, p):
     Returns shape (..., 4, 4). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _MASS_MATRIX_CONSTANTS[0]
+            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
 
 
@@ -203,13 +215,13 @@ def _bias_constants(_p):
     """The terms of bias that read the parameters alone."""
     m_c, _, _, _, _, d, b, r, _, = _p
     _k0 = 1 / 2 * r
-    _k1 = 1 / 4 * d * m_c * r ** 2
-    _k2 = b ** 2
+    _k1 = 1 / 4 * d * m_c * (r * r)
+    _k2 = b * b
     return (_k0, _k1, _k2,)
 
 
-#: (p, _bias_constants(p)) of the latest parameter vector.
-_BIAS_CONSTANTS = [(None, ())]
+#: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
+_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _bias_single(_q, _qd, _p):
@@ -218,11 +230,11 @@ def _bias_single(_q, _qd, _p):
     _, _, theta_r_dot, theta_l_dot, = _qd
     m_c, _, _, _, _, d, b, r, _, = _p
     _c = _BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _k0, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = _k1 * (-theta_l_dot ** 2 + 2 * theta_l_dot * theta_r_dot - theta_r_dot ** 2) / _k2
+    _tmp0 = _k1 * (-(theta_l_dot * theta_l_dot) + 2 * theta_l_dot * theta_r_dot - theta_r_dot * theta_r_dot) / _k2
     _out_0_0 = _tmp0*math.cos(phi)
     _out_1_0 = _tmp0*math.sin(phi)
     return [_out_0_0, _out_1_0, 0, 0]
@@ -246,16 +258,24 @@ def bias(q, qd, p):
     Returns shape (..., 4). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _BIAS_CONSTANTS[0]
+            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_bias_rows, (_q, _qd, _p,), (4,))
 
 
@@ -266,15 +286,15 @@ def _input_matrix_constants(_p):
     return (_out_2_0, _out_3_1,)
 
 
-#: (p, _input_matrix_constants(p)) of the latest parameter vector.
-_INPUT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _input_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _c = _INPUT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
     _out_2_0, _out_3_1, = _c[1]
     return [0, 0, 0, 0, _out_2_0, 0, 0, _out_3_1]
 
@@ -292,15 +312,23 @@ def input_matrix(q, p):
     Returns shape (..., 4, 2). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _INPUT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _input_matrix_single(_q.tolist(), _p.tolist())
+            _res = _input_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
-        return np.array(_res, dtype=float).reshape((4, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _INPUT_MATRIX_CONSTANTS[0]
+            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((4, 2))
     return _batched(_input_matrix_rows, (_q, _p,), (4, 2))
 
 
@@ -312,8 +340,8 @@ def _constraint_matrix_constants(_p):
     return (_k0, _tmp2,)
 
 
-#: (p, _constraint_matrix_constants(p)) of the latest parameter vector.
-_CONSTRAINT_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _constraint_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_CONSTRAINT_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _constraint_matrix_single(_q, _p):
@@ -321,8 +349,8 @@ def _constraint_matrix_single(_q, _p):
     _, _, theta_r, theta_l, = _q
     _, _, _, _, _, _, b, r, _, = _p
     _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p), None)
     _k0, _tmp2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = -math.sin(phi)
@@ -349,15 +377,23 @@ def constraint_matrix(q, p):
     Returns shape (..., 2, 4). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
+            _res = _constraint_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 4))[0]
-        return np.array(_res, dtype=float).reshape((2, 4))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+            _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((2, 4))
     return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
 
 
@@ -369,8 +405,8 @@ def _constraint_residual_constants(_p):
     return (_k0, _tmp2,)
 
 
-#: (p, _constraint_residual_constants(p)) of the latest parameter vector.
-_CONSTRAINT_RESIDUAL_CONSTANTS = [(None, ())]
+#: (p, _constraint_residual_constants(p), p's bytes or None) of the latest parameter vector.
+_CONSTRAINT_RESIDUAL_CONSTANTS = [(None, (), None)]
 
 
 def _constraint_residual_single(_q, _qd, _p):
@@ -379,8 +415,8 @@ def _constraint_residual_single(_q, _qd, _p):
     x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _qd
     _, _, _, _, _, _, b, r, _, = _p
     _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p), None)
     _k0, _tmp2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -410,16 +446,24 @@ def constraint_residual(q, qd, p):
     Returns shape (..., 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _qd = np.asarray(qd, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _qd = _asarray(qd, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
+            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+            _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
 
 
@@ -433,8 +477,8 @@ def _null_space_constants(_p):
     return (_k0, _tmp0, _out_2_0, _out_3_1,)
 
 
-#: (p, _null_space_constants(p)) of the latest parameter vector.
-_NULL_SPACE_CONSTANTS = [(None, ())]
+#: (p, _null_space_constants(p), p's bytes or None) of the latest parameter vector.
+_NULL_SPACE_CONSTANTS = [(None, (), None)]
 
 
 def _null_space_single(_q, _p):
@@ -442,8 +486,8 @@ def _null_space_single(_q, _p):
     _, _, theta_r, theta_l, = _q
     _, _, _, _, _, _, b, r, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _k0, _tmp0, _out_2_0, _out_3_1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = _tmp0*math.cos(phi)
@@ -470,43 +514,51 @@ def null_space(q, p):
     Returns shape (..., 4, 2). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _NULL_SPACE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _null_space_single(_q.tolist(), _p.tolist())
+            _res = _null_space_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
-        return np.array(_res, dtype=float).reshape((4, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _NULL_SPACE_CONSTANTS[0]
+            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((4, 2))
     return _batched(_null_space_rows, (_q, _p,), (4, 2))
 
 
 def _reduced_mass_matrix_constants(_p):
     """The terms of reduced_mass_matrix that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
-    _tmp0 = r**2
+    _tmp0 = (r*r)
     _tmp1 = (1/4)*_tmp0
     _tmp2 = _tmp1*m_c
-    _tmp3 = 1/b**2
+    _tmp3 = 1/(b*b)
     _tmp4 = I_c*_tmp3
     _tmp5 = I_m*_tmp3
-    _tmp6 = _tmp3*d**2
+    _tmp6 = _tmp3*(d*d)
     _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
     _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8,)
 
 
-#: (p, _reduced_mass_matrix_constants(p)) of the latest parameter vector.
-_REDUCED_MASS_MATRIX_CONSTANTS = [(None, ())]
+#: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, = _c[1]
     return [_tmp7, _tmp8, _tmp8, _tmp7]
 
@@ -532,27 +584,35 @@ def reduced_mass_matrix(q, p):
     Returns shape (..., 2, 2). Operations after CSE: 25.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _p.tolist())
+            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
 
 
 def _reduced_bias_constants(_p):
     """The terms of reduced_bias that read the parameters alone."""
     m_c, _, _, _, _, d, b, r, _, = _p
-    _tmp1 = (1/4)*d*m_c*r**3/b**2
+    _tmp1 = (1/4)*d*m_c*r**3/(b*b)
     return (_tmp1,)
 
 
-#: (p, _reduced_bias_constants(p)) of the latest parameter vector.
-_REDUCED_BIAS_CONSTANTS = [(None, ())]
+#: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -560,8 +620,8 @@ def _reduced_bias_single(_q, _eta, _p):
     theta_r_dot, theta_l_dot, = _eta
     m_c, _, _, _, _, d, b, r, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _tmp1, = _c[1]
     _tmp0 = theta_l_dot - theta_r_dot
     _out_0_0 = -_tmp0*_tmp1*theta_l_dot
@@ -586,27 +646,35 @@ def reduced_bias(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _REDUCED_BIAS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _REDUCED_BIAS_CONSTANTS[0]
+            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
 
 
 def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
-    _tmp0 = r**2
-    _tmp1 = 1/b**2
+    _tmp0 = (r*r)
+    _tmp1 = 1/(b*b)
     _tmp2 = I_c*_tmp1
     _tmp3 = 2*I_m*_tmp1
-    _tmp4 = _tmp1*d**2
+    _tmp4 = _tmp1*(d*d)
     _tmp5 = _tmp0*m_c
     _tmp6 = (1/2)*I_w + (1/8)*_tmp0*_tmp2 + (1/8)*_tmp0*_tmp3 + (1/2)*_tmp0*m_w + (1/8)*_tmp4*_tmp5 + (1/8)*_tmp5
     _k0 = 1 / 4 * _tmp0
@@ -614,8 +682,8 @@ def _kinetic_energy_constants(_p):
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, _k1,)
 
 
-#: (p, _kinetic_energy_constants(p)) of the latest parameter vector.
-_KINETIC_ENERGY_CONSTANTS = [(None, ())]
+#: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -623,10 +691,10 @@ def _kinetic_energy_single(_q, _eta, _p):
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, _k1, = _c[1]
-    _out_0_0 = _k0 * theta_l_dot * theta_r_dot * _k1 + _tmp6 * theta_l_dot ** 2 + _tmp6 * theta_r_dot ** 2
+    _out_0_0 = _k0 * theta_l_dot * theta_r_dot * _k1 + _tmp6 * (theta_l_dot * theta_l_dot) + _tmp6 * (theta_r_dot * theta_r_dot)
     return [_out_0_0]
 
 
@@ -651,16 +719,24 @@ def kinetic_energy(q, eta, p):
     Returns shape (...). Operations after CSE: 38.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _KINETIC_ENERGY_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _KINETIC_ENERGY_CONSTANTS[0]
+            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
 
 
@@ -669,13 +745,13 @@ def _forward_dynamics_constants(_p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _k0 = 1 / 2 * r
     _tmp0 = (1/2)*r
-    _tmp3 = r**2
+    _tmp3 = (r*r)
     _tmp4 = (1/4)*_tmp3
     _tmp5 = _tmp4*m_c
-    _tmp6 = 1/b**2
+    _tmp6 = 1/(b*b)
     _tmp7 = I_c*_tmp6
     _tmp8 = I_m*_tmp6
-    _tmp9 = _tmp6*d**2
+    _tmp9 = _tmp6*(d*d)
     _tmp10 = I_w + (1/2)*_tmp3*_tmp8 + _tmp3*m_w + _tmp4*_tmp7 + _tmp5*_tmp9 + _tmp5
     _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c)
     _tmp13 = (1/4)*_tmp6*d*m_c*r**3
@@ -685,8 +761,8 @@ def _forward_dynamics_constants(_p):
     return (_k0, _tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv, _k1,)
 
 
-#: (p, _forward_dynamics_constants(p)) of the latest parameter vector.
-_FORWARD_DYNAMICS_CONSTANTS = [(None, ())]
+#: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
+_FORWARD_DYNAMICS_CONSTANTS = [(None, (), None)]
 
 
 def _forward_dynamics_single(_q, _eta, _tau, _p):
@@ -695,8 +771,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
     _k0, _tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = _tmp0*math.cos(phi)
@@ -752,30 +828,38 @@ def forward_dynamics(q, eta, tau, p):
     Returns shape (..., 6). Operations after CSE: 47.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _tau = np.asarray(tau, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _tau = _asarray(tau, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _p.tolist())
+            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (6,))
 
 
 def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
-    _tmp0 = r**2
+    _tmp0 = (r*r)
     _tmp1 = (1/4)*_tmp0
     _tmp2 = _tmp1*m_c
-    _tmp3 = 1/b**2
+    _tmp3 = 1/(b*b)
     _tmp4 = I_c*_tmp3
     _tmp5 = I_m*_tmp3
-    _tmp6 = _tmp3*d**2
+    _tmp6 = _tmp3*(d*d)
     _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
     _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
     _tmp10 = (1/4)*_tmp3*d*m_c*r**3
@@ -783,8 +867,8 @@ def _linearizing_torque_constants(_p):
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, _k0,)
 
 
-#: (p, _linearizing_torque_constants(p)) of the latest parameter vector.
-_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _linearizing_torque_single(_q, _eta, _u, _p):
@@ -792,8 +876,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, _k0, = _c[1]
     _tmp9 = theta_l_dot - theta_r_dot
     _Vr_0_0 = _k0 * _tmp9 * theta_l_dot
@@ -835,17 +919,25 @@ def linearizing_torque(q, eta, u, p):
     Returns shape (..., 2). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _u = np.asarray(u, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _u = _asarray(u, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _p.tolist())
+            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
 
 
@@ -857,8 +949,8 @@ def _observables_constants(_p):
     return (_k0, _tmp0,)
 
 
-#: (p, _observables_constants(p)) of the latest parameter vector.
-_OBSERVABLES_CONSTANTS = [(None, ())]
+#: (p, _observables_constants(p), p's bytes or None) of the latest parameter vector.
+_OBSERVABLES_CONSTANTS = [(None, (), None)]
 
 
 def _observables_single(_q, _eta, _p):
@@ -867,8 +959,8 @@ def _observables_single(_q, _eta, _p):
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
     _c = _OBSERVABLES_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p), None)
     _k0, _tmp0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = math.cos(phi)
@@ -914,16 +1006,24 @@ def observables(q, eta, p):
     Returns shape (..., 14). Operations after CSE: 18.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _OBSERVABLES_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (14,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _OBSERVABLES_CONSTANTS[0]
+            _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_observables_rows, (_q, _eta, _p,), (14,))
 
 
@@ -935,8 +1035,8 @@ def _state_from_pose_constants(_p):
     return (_tmp0, _tmp1,)
 
 
-#: (p, _state_from_pose_constants(p)) of the latest parameter vector.
-_STATE_FROM_POSE_CONSTANTS = [(None, ())]
+#: (p, _state_from_pose_constants(p), p's bytes or None) of the latest parameter vector.
+_STATE_FROM_POSE_CONSTANTS = [(None, (), None)]
 
 
 def _state_from_pose_single(_pose, _p):
@@ -944,8 +1044,8 @@ def _state_from_pose_single(_pose, _p):
     pose_x, pose_y, pose_heading, pose_speed, pose_yaw_rate, = _pose
     _, _, _, _, _, _, b, r, _, = _p
     _c = _STATE_FROM_POSE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _STATE_FROM_POSE_CONSTANTS[0] = (_p[:], _state_from_pose_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _STATE_FROM_POSE_CONSTANTS[0] = (_p[:], _state_from_pose_constants(_p), None)
     _tmp0, _tmp1, = _c[1]
     _tmp2 = _tmp1*pose_heading
     _tmp3 = _tmp1*pose_yaw_rate
@@ -975,15 +1075,23 @@ def state_from_pose(pose, p):
     Returns shape (..., 6). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _pose = np.asarray(pose, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _pose = _asarray(pose, _float)
+    _p = _asarray(p, _float)
     if _pose.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _STATE_FROM_POSE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _state_from_pose_single(_pose.tolist(), _p.tolist())
+            _res = _state_from_pose_single(_pose.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_state_from_pose_rows, (_pose[None, :], _p[None, :], ), (6,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _STATE_FROM_POSE_CONSTANTS[0]
+            _STATE_FROM_POSE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_state_from_pose_rows, (_pose, _p,), (6,))
 
 
@@ -995,16 +1103,16 @@ def _heading_turn_constants(_p):
     return (_tmp0, _out_3_0,)
 
 
-#: (p, _heading_turn_constants(p)) of the latest parameter vector.
-_HEADING_TURN_CONSTANTS = [(None, ())]
+#: (p, _heading_turn_constants(p), p's bytes or None) of the latest parameter vector.
+_HEADING_TURN_CONSTANTS = [(None, (), None)]
 
 
 def _heading_turn_single(_q, _p):
     """heading_turn for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, b, r, _, = _p
     _c = _HEADING_TURN_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _HEADING_TURN_CONSTANTS[0] = (_p[:], _heading_turn_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _HEADING_TURN_CONSTANTS[0] = (_p[:], _heading_turn_constants(_p), None)
     _tmp0, _out_3_0, = _c[1]
     return [0, 0, _tmp0, _out_3_0]
 
@@ -1023,15 +1131,23 @@ def heading_turn(q, p):
     Returns shape (..., 4). Operations after CSE: 2.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _HEADING_TURN_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _heading_turn_single(_q.tolist(), _p.tolist())
+            _res = _heading_turn_single(_q.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_heading_turn_rows, (_q[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _HEADING_TURN_CONSTANTS[0]
+            _HEADING_TURN_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_heading_turn_rows, (_q, _p,), (4,))
 
 
@@ -1044,8 +1160,8 @@ def _lookahead_output_constants(_p):
     return (_k0, _tmp4, _tmp7,)
 
 
-#: (p, _lookahead_output_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _lookahead_output_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_output_single(_q, _eta, _p):
@@ -1054,8 +1170,8 @@ def _lookahead_output_single(_q, _eta, _p):
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0] = (_p[:], _lookahead_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0] = (_p[:], _lookahead_output_constants(_p), None)
     _k0, _tmp4, _tmp7, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
@@ -1098,16 +1214,24 @@ def lookahead_output(q, eta, p):
     Returns shape (..., 4). Operations after CSE: 19.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_OUTPUT_CONSTANTS[0]
+            _LOOKAHEAD_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_lookahead_output_rows, (_q, _eta, _p,), (4,))
 
 
@@ -1120,8 +1244,8 @@ def _lookahead_decoupling_constants(_p):
     return (_k0, _tmp2, _tmp4,)
 
 
-#: (p, _lookahead_decoupling_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _lookahead_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_decoupling_single(_q, _eta, _p):
@@ -1129,8 +1253,8 @@ def _lookahead_decoupling_single(_q, _eta, _p):
     _, _, theta_r, theta_l, = _q
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p), None)
     _k0, _tmp2, _tmp4, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
@@ -1172,16 +1296,24 @@ def lookahead_decoupling(q, eta, p):
     Returns shape (..., 2, 2). Operations after CSE: 16.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+            _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_lookahead_decoupling_rows, (_q, _eta, _p,), (2, 2))
 
 
@@ -1189,15 +1321,15 @@ def _lookahead_drift_constants(_p):
     """The terms of lookahead_drift that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp4 = (1/4)*r**2
+    _tmp4 = (1/4)*(r*r)
     _tmp5 = _tmp4/b
     _k1 = L * _tmp4
-    _k2 = b ** 2
+    _k2 = b * b
     return (_k0, _tmp4, _tmp5, _k1, _k2,)
 
 
-#: (p, _lookahead_drift_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _lookahead_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_drift_single(_q, _eta, _p):
@@ -1206,12 +1338,12 @@ def _lookahead_drift_single(_q, _eta, _p):
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LOOKAHEAD_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_p[:], _lookahead_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_p[:], _lookahead_drift_constants(_p), None)
     _k0, _tmp4, _tmp5, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = theta_l_dot**2
-    _tmp1 = theta_r_dot**2
+    _tmp0 = (theta_l_dot*theta_l_dot)
+    _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp6 = math.cos(phi)
@@ -1246,36 +1378,44 @@ def lookahead_drift(q, eta, p):
     Returns shape (..., 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_DRIFT_CONSTANTS[0]
+            _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_lookahead_drift_rows, (_q, _eta, _p,), (2,))
 
 
 def _lookahead_det_decoupling_constants(_p):
     """The terms of lookahead_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
-    _out_0_0 = -1/2*L*r**2/b
+    _out_0_0 = -1/2*L*(r*r)/b
     return (_out_0_0,)
 
 
-#: (p, _lookahead_det_decoupling_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _lookahead_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_det_decoupling_single(_q, _eta, _p):
     """lookahead_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_det_decoupling_constants(_p), None)
     _out_0_0, = _c[1]
     return [_out_0_0]
 
@@ -1293,16 +1433,24 @@ def lookahead_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+            _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0]
+            _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_lookahead_det_decoupling_rows, (_q, _eta, _p,), ())
 
 
@@ -1324,16 +1472,16 @@ def lookahead_det_factors(q, eta, p):
     Returns shape (..., 3). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        return _array(_res, _float)
     return _batched(_lookahead_det_factors_rows, (_q, _eta, _p,), (3,))
 
 
@@ -1353,16 +1501,16 @@ def lookahead_det_factors_D_q(q, eta, p):
     Returns shape (..., 3, 4). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
         try:
             _res = _lookahead_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 4))[0]
-        return np.array(_res, dtype=float).reshape((3, 4))
+        return _array(_res, _float).reshape((3, 4))
     return _batched(_lookahead_det_factors_D_q_rows, (_q, _eta, _p,), (3, 4))
 
 
@@ -1373,23 +1521,23 @@ def _lookahead_linearizing_torque_constants(_p):
     _tmp2 = (1/2)*r
     _tmp4 = 1/b
     _tmp5 = L*_tmp4
-    _tmp12 = r**2
+    _tmp12 = (r*r)
     _tmp13 = (1/4)*_tmp12
     _tmp14 = _tmp13*_tmp4
-    _tmp15 = 1/b**2
+    _tmp15 = 1/(b*b)
     _k1 = L * _tmp13 * _tmp15
     _tmp17 = _tmp13*m_c
     _tmp18 = I_c*_tmp15
     _tmp19 = I_m*_tmp15
-    _tmp20 = _tmp15*d**2
+    _tmp20 = _tmp15*(d*d)
     _tmp21 = I_w + (1/2)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17
     _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c)
     _tmp24 = (1/4)*_tmp15*d*m_c*r**3
     return (_k0, _tmp2, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24,)
 
 
-#: (p, _lookahead_linearizing_torque_constants(p)) of the latest parameter vector.
-_LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _lookahead_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
@@ -1398,8 +1546,8 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p), None)
     _k0, _tmp2, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
@@ -1408,8 +1556,8 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp6 = _tmp3*_tmp5
     _tmp7 = _tmp0*_tmp2
     _tmp8 = _tmp5*_tmp7
-    _tmp9 = theta_l_dot**2
-    _tmp10 = theta_r_dot**2
+    _tmp9 = (theta_l_dot*theta_l_dot)
+    _tmp10 = (theta_r_dot*theta_r_dot)
     _tmp11 = -_tmp10 + _tmp9
     _tmp16 = _k1 * (-_tmp10 - _tmp9 + 2 * theta_l_dot * theta_r_dot)
     _tmp23 = theta_l_dot - theta_r_dot
@@ -1492,17 +1640,25 @@ def lookahead_linearizing_torque(q, eta, v, p):
     Returns shape (..., 2). Operations after CSE: 72.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _p.tolist())
+            _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_lookahead_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
+            _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_lookahead_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
 
 
@@ -1511,15 +1667,15 @@ def _circle_output_constants(_p):
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp6 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp11 = 1/b
     _tmp12 = L*_tmp11
     _k2 = L * _tmp11
     return (_k0, _tmp6, _k1, _tmp11, _tmp12, _k2,)
 
 
-#: (p, _circle_output_constants(p)) of the latest parameter vector.
-_CIRCLE_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _circle_output_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _circle_output_single(_q, _eta, _c, _p):
@@ -1529,8 +1685,8 @@ def _circle_output_single(_q, _eta, _c, _p):
     xf, yf, R, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_OUTPUT_CONSTANTS[0] = (_p[:], _circle_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_OUTPUT_CONSTANTS[0] = (_p[:], _circle_output_constants(_p), None)
     _k0, _tmp6, _k1, _tmp11, _tmp12, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -1540,7 +1696,7 @@ def _circle_output_single(_q, _eta, _c, _p):
     _tmp4 = L*_tmp3
     _tmp5 = x0 - xf
     _tmp7 = _tmp6*(theta_l_dot + theta_r_dot)
-    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
+    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf)
     _tmp9 = theta_l_dot*y0
     _tmp10 = theta_r_dot*yf
     _tmp13 = theta_r_dot*xf
@@ -1585,17 +1741,25 @@ def circle_output(q, eta, c, p):
     Returns shape (..., 3). Operations after CSE: 88.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_OUTPUT_CONSTANTS[0]
+            _CIRCLE_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_circle_output_rows, (_q, _eta, _c, _p,), (3,))
 
 
@@ -1605,13 +1769,13 @@ def _circle_decoupling_constants(_p):
     _k0 = 1 / 2 * r
     _tmp2 = 2*L
     _tmp5 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp8 = L/b
     return (_k0, _tmp2, _tmp5, _k1, _tmp8,)
 
 
-#: (p, _circle_decoupling_constants(p)) of the latest parameter vector.
-_CIRCLE_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _circle_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _circle_decoupling_single(_q, _eta, _c, _p):
@@ -1620,15 +1784,15 @@ def _circle_decoupling_single(_q, _eta, _c, _p):
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_decoupling_constants(_p), None)
     _k0, _tmp2, _tmp5, _k1, _tmp8, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
-    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
+    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf)
     _tmp7 = L*_tmp6
     _tmp9 = _tmp8*x0 - _tmp8*xf
     _tmp10 = _tmp4*_tmp6
@@ -1669,17 +1833,25 @@ def circle_decoupling(q, eta, c, p):
     Returns shape (..., 2, 2). Operations after CSE: 54.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_DECOUPLING_CONSTANTS[0]
+            _CIRCLE_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_circle_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
 
 
@@ -1689,15 +1861,15 @@ def _circle_drift_constants(_p):
     _k0 = 1 / 2 * r
     _tmp0 = 1/b
     _tmp2 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp15 = L*_tmp0
     _k2 = L * _tmp0
     _k3 = _tmp0 * _tmp2
     return (_k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3,)
 
 
-#: (p, _circle_drift_constants(p)) of the latest parameter vector.
-_CIRCLE_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _circle_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _circle_drift_single(_q, _eta, _c, _p):
@@ -1707,8 +1879,8 @@ def _circle_drift_single(_q, _eta, _c, _p):
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_DRIFT_CONSTANTS[0] = (_p[:], _circle_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_DRIFT_CONSTANTS[0] = (_p[:], _circle_drift_constants(_p), None)
     _k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = theta_l_dot + theta_r_dot
@@ -1719,7 +1891,7 @@ def _circle_drift_single(_q, _eta, _c, _p):
     _tmp7 = y0 - yf
     _tmp8 = math.sin(phi)
     _tmp9 = L*_tmp8
-    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
     _tmp11 = _tmp10**(-3/2)
     _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
     _tmp13 = theta_l_dot*y0
@@ -1795,17 +1967,25 @@ def circle_drift(q, eta, c, p):
     Returns shape (..., 2). Operations after CSE: 132.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_DRIFT_CONSTANTS[0]
+            _CIRCLE_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_circle_drift_rows, (_q, _eta, _c, _p,), (2,))
 
 
@@ -1813,13 +1993,13 @@ def _circle_det_decoupling_constants(_p):
     """The terms of circle_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = -1 / 2 * L * r ** 2
-    _k2 = L ** 2
+    _k1 = -1 / 2 * L * (r * r)
+    _k2 = L * L
     return (_k0, _k1, _k2,)
 
 
-#: (p, _circle_det_decoupling_constants(p)) of the latest parameter vector.
-_CIRCLE_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _circle_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _circle_det_decoupling_single(_q, _eta, _c, _p):
@@ -1828,8 +2008,8 @@ def _circle_det_decoupling_single(_q, _eta, _c, _p):
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_det_decoupling_constants(_p), None)
     _k0, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -1838,7 +2018,7 @@ def _circle_det_decoupling_single(_q, _eta, _c, _p):
     _tmp3 = 2*yf
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
-    _out_0_0 = _k1 * (_tmp0 * x0 - _tmp0 * xf - _tmp1 * y0 + _tmp1 * yf) / (b * math.sqrt(_k2 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2))
+    _out_0_0 = _k1 * (_tmp0 * x0 - _tmp0 * xf - _tmp1 * y0 + _tmp1 * yf) / (b * math.sqrt(_k2 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 * x0 + xf * xf + y0 * y0 + yf * yf))
     return [_out_0_0]
 
 
@@ -1864,17 +2044,25 @@ def circle_det_decoupling(q, eta, c, p):
     Returns shape (...). Operations after CSE: 45.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_DET_DECOUPLING_CONSTANTS[0]
+            _CIRCLE_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_circle_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
 
@@ -1882,12 +2070,12 @@ def _circle_det_factors_constants(_p):
     """The terms of circle_det_factors that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = L ** 2
+    _k1 = L * L
     return (_k0, _k1,)
 
 
-#: (p, _circle_det_factors_constants(p)) of the latest parameter vector.
-_CIRCLE_DET_FACTORS_CONSTANTS = [(None, ())]
+#: (p, _circle_det_factors_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_DET_FACTORS_CONSTANTS = [(None, (), None)]
 
 
 def _circle_det_factors_single(_q, _eta, _c, _p):
@@ -1896,8 +2084,8 @@ def _circle_det_factors_single(_q, _eta, _c, _p):
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_DET_FACTORS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_det_factors_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_det_factors_constants(_p), None)
     _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -1907,7 +2095,7 @@ def _circle_det_factors_single(_q, _eta, _c, _p):
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
     _out_2_0 = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf
-    _out_4_0 = _k1 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2
+    _out_4_0 = _k1 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 * x0 + xf * xf + y0 * y0 + yf * yf
     return [L, r, _out_2_0, b, _out_4_0]
 
 
@@ -1934,17 +2122,25 @@ def circle_det_factors(q, eta, c, p):
     Returns shape (..., 5). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_DET_FACTORS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_DET_FACTORS_CONSTANTS[0]
+            _CIRCLE_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_circle_det_factors_rows, (_q, _eta, _c, _p,), (5,))
 
 
@@ -1959,8 +2155,8 @@ def _circle_det_factors_D_q_constants(_p):
     return (_k0, _tmp2, _tmp5, _k1, _k2,)
 
 
-#: (p, _circle_det_factors_D_q_constants(p)) of the latest parameter vector.
-_CIRCLE_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
+#: (p, _circle_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_DET_FACTORS_D_Q_CONSTANTS = [(None, (), None)]
 
 
 def _circle_det_factors_D_q_single(_q, _eta, _c, _p):
@@ -1969,8 +2165,8 @@ def _circle_det_factors_D_q_single(_q, _eta, _c, _p):
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_det_factors_D_q_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_det_factors_D_q_constants(_p), None)
     _k0, _tmp2, _tmp5, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -2015,17 +2211,25 @@ def circle_det_factors_D_q(q, eta, c, p):
     Returns shape (..., 5, 4). Operations after CSE: 40.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5, 4))[0]
-        return np.array(_res, dtype=float).reshape((5, 4))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
+            _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((5, 4))
     return _batched(_circle_det_factors_D_q_rows, (_q, _eta, _c, _p,), (5, 4))
 
 
@@ -2034,19 +2238,19 @@ def _circle_law_constants(_p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp9 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp16 = 1/b
     _tmp17 = L*_tmp16
     _k2 = L * _tmp16
     _k3 = _tmp16 * _tmp9
-    _tmp50 = r**2
+    _tmp50 = (r*r)
     _tmp51 = (1/2)*_tmp50
     _tmp52 = -_tmp9
-    _tmp55 = 1/b**2
+    _tmp55 = 1/(b*b)
     _tmp56 = (1/4)*_tmp55*d*m_c*r**3
     _tmp57 = I_c*_tmp55
     _tmp58 = I_m*_tmp55
-    _tmp59 = _tmp55*d**2
+    _tmp59 = _tmp55*(d*d)
     _tmp60 = (1/4)*_tmp50
     _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 - _tmp59*m_c + m_c)
     _tmp62 = _tmp60*m_c
@@ -2054,8 +2258,8 @@ def _circle_law_constants(_p):
     return (_k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63,)
 
 
-#: (p, _circle_law_constants(p)) of the latest parameter vector.
-_CIRCLE_LAW_CONSTANTS = [(None, ())]
+#: (p, _circle_law_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_LAW_CONSTANTS = [(None, (), None)]
 
 
 def _circle_law_single(_q, _eta, _c, _g, _p):
@@ -2066,8 +2270,8 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _CIRCLE_LAW_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_LAW_CONSTANTS[0] = (_p[:], _circle_law_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_LAW_CONSTANTS[0] = (_p[:], _circle_law_constants(_p), None)
     _k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -2078,9 +2282,9 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp5 = L*_tmp4
     _tmp6 = x0 - xf
     _tmp7 = _tmp5 + _tmp6
-    _tmp8 = -R + math.sqrt(_tmp3**2 + _tmp7**2)
+    _tmp8 = -R + math.sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7))
     _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
-    _tmp11 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp11 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
     _tmp12 = 1/math.sqrt(_tmp11)
     _tmp13 = L*_tmp12
     _tmp14 = theta_l_dot*y0
@@ -2121,8 +2325,8 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp54 = theta_l_dot - theta_r_dot
     _out_3_0 = -_tmp27
     _out_4_0 = -_tmp28
-    _out_8_0 = (1/2)*(_tmp32**2 + _tmp33**2 + _tmp51 + math.sqrt(((_tmp32 + _tmp52)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 + _tmp52)**2)))/abs(_tmp34)
-    _out_9_0 = abs(_tmp53)/math.sqrt(_tmp53**2 + (_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)**2)
+    _out_8_0 = (1/2)*((_tmp32*_tmp32) + (_tmp33*_tmp33) + _tmp51 + math.sqrt(((_tmp32 + _tmp52)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 + _tmp52)**2)))/abs(_tmp34)
+    _out_9_0 = abs(_tmp53)/math.sqrt((_tmp53*_tmp53) + (_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)**2)
     _out_10_0 = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp54*_tmp56*theta_l_dot
     _out_11_0 = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp54*_tmp56*theta_r_dot
     return [_tmp8, _tmp10, _tmp26, _out_3_0, _out_4_0, _tmp48, _tmp49, _tmp34, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
@@ -2215,18 +2419,26 @@ def circle_law(q, eta, c, g, p):
     Returns shape (..., 12). Operations after CSE: 272.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _g = np.asarray(g, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _g = _asarray(g, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_LAW_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+            _res = _circle_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_LAW_CONSTANTS[0]
+            _CIRCLE_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_circle_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
 
@@ -2234,27 +2446,27 @@ def _circle_linearizing_torque_constants(_p):
     """The terms of circle_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp7 = (1/2)*r
     _tmp10 = 1/b
     _tmp11 = L*_tmp10
     _k2 = L * _tmp10
     _k3 = _tmp10 * _tmp7
-    _tmp35 = r**2
+    _tmp35 = (r*r)
     _tmp36 = (1/4)*_tmp35
     _tmp37 = _tmp36*m_c
-    _tmp38 = 1/b**2
+    _tmp38 = 1/(b*b)
     _tmp39 = I_c*_tmp38
     _tmp40 = I_m*_tmp38
-    _tmp41 = _tmp38*d**2
+    _tmp41 = _tmp38*(d*d)
     _tmp42 = I_w + (1/2)*_tmp35*_tmp40 + _tmp35*m_w + _tmp36*_tmp39 + _tmp37*_tmp41 + _tmp37
     _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 - _tmp41*m_c + m_c)
     _tmp45 = (1/4)*_tmp38*d*m_c*r**3
     return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45,)
 
 
-#: (p, _circle_linearizing_torque_constants(p)) of the latest parameter vector.
-_CIRCLE_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _circle_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
@@ -2264,8 +2476,8 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     xf, yf, _, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_linearizing_torque_constants(_p), None)
     _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
@@ -2274,7 +2486,7 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
     _tmp8 = _tmp7/math.sqrt(_tmp6)
     _tmp9 = L*_tmp8
     _tmp12 = _tmp11*x0 - _tmp11*xf
@@ -2396,18 +2608,26 @@ def circle_linearizing_torque(q, eta, v, c, p):
     Returns shape (..., 2). Operations after CSE: 188.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
+            _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_circle_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
 
 
@@ -2420,8 +2640,8 @@ def _line_output_constants(_p):
     return (_k0, _tmp3, _tmp7,)
 
 
-#: (p, _line_output_constants(p)) of the latest parameter vector.
-_LINE_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _line_output_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _line_output_single(_q, _eta, _c, _p):
@@ -2431,11 +2651,11 @@ def _line_output_single(_q, _eta, _c, _p):
     A, B, C, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_OUTPUT_CONSTANTS[0] = (_p[:], _line_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_OUTPUT_CONSTANTS[0] = (_p[:], _line_output_constants(_p), None)
     _k0, _tmp3, _tmp7, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp0 = 1/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp4 = A*theta_l_dot
@@ -2478,17 +2698,25 @@ def line_output(q, eta, c, p):
     Returns shape (..., 3). Operations after CSE: 41.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_OUTPUT_CONSTANTS[0]
+            _LINE_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_line_output_rows, (_q, _eta, _c, _p,), (3,))
 
 
@@ -2501,8 +2729,8 @@ def _line_decoupling_constants(_p):
     return (_k0, _tmp0, _tmp2,)
 
 
-#: (p, _line_decoupling_constants(p)) of the latest parameter vector.
-_LINE_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _line_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _line_decoupling_single(_q, _eta, _c, _p):
@@ -2511,12 +2739,12 @@ def _line_decoupling_single(_q, _eta, _c, _p):
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_DECOUPLING_CONSTANTS[0] = (_p[:], _line_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_DECOUPLING_CONSTANTS[0] = (_p[:], _line_decoupling_constants(_p), None)
     _k0, _tmp0, _tmp2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = B*_tmp0
-    _tmp3 = _tmp2/math.sqrt(A**2 + B**2)
+    _tmp3 = _tmp2/math.sqrt((A*A) + (B*B))
     _tmp4 = _tmp3*math.cos(phi)
     _tmp5 = A*_tmp0
     _tmp6 = _tmp3*math.sin(phi)
@@ -2549,17 +2777,25 @@ def line_decoupling(q, eta, c, p):
     Returns shape (..., 2, 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_DECOUPLING_CONSTANTS[0]
+            _LINE_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_line_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
 
 
@@ -2575,8 +2811,8 @@ def _line_drift_constants(_p):
     return (_k0, _tmp0, _tmp4, _tmp7, _k1, _k2,)
 
 
-#: (p, _line_drift_constants(p)) of the latest parameter vector.
-_LINE_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _line_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _line_drift_single(_q, _eta, _c, _p):
@@ -2586,15 +2822,15 @@ def _line_drift_single(_q, _eta, _c, _p):
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_DRIFT_CONSTANTS[0] = (_p[:], _line_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_DRIFT_CONSTANTS[0] = (_p[:], _line_drift_constants(_p), None)
     _k0, _tmp0, _tmp4, _tmp7, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = A*theta_l_dot
     _tmp2 = A*theta_r_dot
     _tmp3 = B*theta_r_dot
     _tmp5 = B*theta_l_dot
-    _tmp6 = 1/math.sqrt(A**2 + B**2)
+    _tmp6 = 1/math.sqrt((A*A) + (B*B))
     _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*math.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*math.cos(phi)
     _out_0_0 = _k1 * _tmp8 * theta_l_dot + _k2 * _tmp8 * r * theta_r_dot
     return [_out_0_0, 0]
@@ -2626,17 +2862,25 @@ def line_drift(q, eta, c, p):
     Returns shape (..., 2). Operations after CSE: 41.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_DRIFT_CONSTANTS[0]
+            _LINE_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_line_drift_rows, (_q, _eta, _c, _p,), (2,))
 
 
@@ -2644,12 +2888,12 @@ def _line_det_decoupling_constants(_p):
     """The terms of line_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = -1 / 2 * L * r ** 2
+    _k1 = -1 / 2 * L * (r * r)
     return (_k0, _k1,)
 
 
-#: (p, _line_det_decoupling_constants(p)) of the latest parameter vector.
-_LINE_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _line_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _line_det_decoupling_single(_q, _eta, _c, _p):
@@ -2658,11 +2902,11 @@ def _line_det_decoupling_single(_q, _eta, _c, _p):
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_det_decoupling_constants(_p), None)
     _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _out_0_0 = _k1 * (A * math.sin(phi) - B * math.cos(phi)) / (b * math.sqrt(A ** 2 + B ** 2))
+    _out_0_0 = _k1 * (A * math.sin(phi) - B * math.cos(phi)) / (b * math.sqrt(A * A + B * B))
     return [_out_0_0]
 
 
@@ -2682,17 +2926,25 @@ def line_det_decoupling(q, eta, c, p):
     Returns shape (...). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_DET_DECOUPLING_CONSTANTS[0]
+            _LINE_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_line_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
 
@@ -2703,8 +2955,8 @@ def _line_det_factors_constants(_p):
     return (_k0,)
 
 
-#: (p, _line_det_factors_constants(p)) of the latest parameter vector.
-_LINE_DET_FACTORS_CONSTANTS = [(None, ())]
+#: (p, _line_det_factors_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_DET_FACTORS_CONSTANTS = [(None, (), None)]
 
 
 def _line_det_factors_single(_q, _eta, _c, _p):
@@ -2713,12 +2965,12 @@ def _line_det_factors_single(_q, _eta, _c, _p):
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_DET_FACTORS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_det_factors_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_det_factors_constants(_p), None)
     _k0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _out_2_0 = A*math.sin(phi) - B*math.cos(phi)
-    _out_4_0 = A**2 + B**2
+    _out_4_0 = (A*A) + (B*B)
     return [L, r, _out_2_0, b, _out_4_0]
 
 
@@ -2739,17 +2991,25 @@ def line_det_factors(q, eta, c, p):
     Returns shape (..., 5). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_DET_FACTORS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_DET_FACTORS_CONSTANTS[0]
+            _LINE_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_line_det_factors_rows, (_q, _eta, _c, _p,), (5,))
 
 
@@ -2760,8 +3020,8 @@ def _line_det_factors_D_q_constants(_p):
     return (_k0,)
 
 
-#: (p, _line_det_factors_D_q_constants(p)) of the latest parameter vector.
-_LINE_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
+#: (p, _line_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_DET_FACTORS_D_Q_CONSTANTS = [(None, (), None)]
 
 
 def _line_det_factors_D_q_single(_q, _eta, _c, _p):
@@ -2770,8 +3030,8 @@ def _line_det_factors_D_q_single(_q, _eta, _c, _p):
     A, B, _, = _c
     _, _, _, _, _, _, b, r, _, = _p
     _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_det_factors_D_q_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_det_factors_D_q_constants(_p), None)
     _k0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = _k0 * (A * math.cos(phi) + B * math.sin(phi)) / b
@@ -2796,17 +3056,25 @@ def line_det_factors_D_q(q, eta, c, p):
     Returns shape (..., 5, 4). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_DET_FACTORS_D_Q_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5, 4))[0]
-        return np.array(_res, dtype=float).reshape((5, 4))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_DET_FACTORS_D_Q_CONSTANTS[0]
+            _LINE_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((5, 4))
     return _batched(_line_det_factors_D_q_rows, (_q, _eta, _c, _p,), (5, 4))
 
 
@@ -2818,14 +3086,14 @@ def _line_law_constants(_p):
     _tmp9 = 1/b
     _tmp10 = L*_tmp9
     _k1 = -_tmp10
-    _tmp33 = r**2
+    _tmp33 = (r*r)
     _tmp34 = (1/2)*_tmp33
     _tmp35 = -_tmp4
-    _tmp38 = 1/b**2
+    _tmp38 = 1/(b*b)
     _tmp39 = (1/4)*_tmp38*d*m_c*r**3
     _tmp40 = I_c*_tmp38
     _tmp41 = I_m*_tmp38
-    _tmp42 = _tmp38*d**2
+    _tmp42 = _tmp38*(d*d)
     _tmp43 = (1/4)*_tmp33
     _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
     _tmp45 = _tmp43*m_c
@@ -2833,8 +3101,8 @@ def _line_law_constants(_p):
     return (_k0, _tmp4, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46,)
 
 
-#: (p, _line_law_constants(p)) of the latest parameter vector.
-_LINE_LAW_CONSTANTS = [(None, ())]
+#: (p, _line_law_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_LAW_CONSTANTS = [(None, (), None)]
 
 
 def _line_law_single(_q, _eta, _c, _g, _p):
@@ -2845,11 +3113,11 @@ def _line_law_single(_q, _eta, _c, _g, _p):
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _LINE_LAW_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_LAW_CONSTANTS[0] = (_p[:], _line_law_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_LAW_CONSTANTS[0] = (_p[:], _line_law_constants(_p), None)
     _k0, _tmp4, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp0 = 1/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
@@ -2883,8 +3151,8 @@ def _line_law_single(_q, _eta, _c, _g, _p):
     _tmp37 = theta_l_dot - theta_r_dot
     _out_3_0 = -_tmp18
     _out_4_0 = -_tmp19
-    _out_8_0 = (1/2)*(_tmp22**2 + _tmp26**2 + _tmp34 + math.sqrt(((_tmp22 + _tmp35)**2 + (_tmp26 + _tmp4)**2)*((_tmp22 + _tmp4)**2 + (_tmp26 + _tmp35)**2)))/abs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24))
-    _out_9_0 = abs(_tmp36)/math.sqrt(_tmp36**2 + (A*_tmp1 + B*_tmp2)**2)
+    _out_8_0 = (1/2)*((_tmp22*_tmp22) + (_tmp26*_tmp26) + _tmp34 + math.sqrt(((_tmp22 + _tmp35)**2 + (_tmp26 + _tmp4)**2)*((_tmp22 + _tmp4)**2 + (_tmp26 + _tmp35)**2)))/abs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24))
+    _out_9_0 = abs(_tmp36)/math.sqrt((_tmp36*_tmp36) + (A*_tmp1 + B*_tmp2)**2)
     _out_10_0 = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp37*_tmp39*theta_l_dot
     _out_11_0 = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp37*_tmp39*theta_r_dot
     return [_tmp3, _tmp5, _tmp17, _out_3_0, _out_4_0, _tmp31, _tmp32, _tmp27, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
@@ -2960,18 +3228,26 @@ def line_law(q, eta, c, g, p):
     Returns shape (..., 12). Operations after CSE: 171.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _g = np.asarray(g, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _g = _asarray(g, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_LAW_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+            _res = _line_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_LAW_CONSTANTS[0]
+            _LINE_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_line_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
 
@@ -2982,13 +3258,13 @@ def _line_linearizing_torque_constants(_p):
     _tmp0 = 1/b
     _tmp1 = L*_tmp0
     _tmp5 = (1/2)*r
-    _tmp15 = r**2
+    _tmp15 = (r*r)
     _tmp16 = (1/4)*_tmp15
     _tmp17 = _tmp16*m_c
-    _tmp18 = 1/b**2
+    _tmp18 = 1/(b*b)
     _tmp19 = I_c*_tmp18
     _tmp20 = I_m*_tmp18
-    _tmp21 = _tmp18*d**2
+    _tmp21 = _tmp18*(d*d)
     _tmp22 = I_w + (1/2)*_tmp15*_tmp20 + _tmp15*m_w + _tmp16*_tmp19 + _tmp17*_tmp21 + _tmp17
     _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 - _tmp21*m_c + m_c)
     _tmp25 = (1/4)*_tmp18*d*m_c*r**3
@@ -2997,8 +3273,8 @@ def _line_linearizing_torque_constants(_p):
     return (_k0, _tmp0, _tmp1, _tmp5, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1, _k2,)
 
 
-#: (p, _line_linearizing_torque_constants(p)) of the latest parameter vector.
-_LINE_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _line_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
@@ -3008,13 +3284,13 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     A, B, _, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_linearizing_torque_constants(_p), None)
     _k0, _tmp0, _tmp1, _tmp5, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp2 = B*_tmp1
     _tmp3 = math.cos(phi)
-    _tmp4 = 1/math.sqrt(A**2 + B**2)
+    _tmp4 = 1/math.sqrt((A*A) + (B*B))
     _tmp6 = _tmp4*_tmp5
     _tmp7 = _tmp3*_tmp6
     _tmp8 = A*_tmp1
@@ -3100,18 +3376,26 @@ def line_linearizing_torque(q, eta, v, c, p):
     Returns shape (..., 2). Operations after CSE: 90.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_line_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
 
 
@@ -3120,15 +3404,15 @@ def _circle_modified_output_constants(_p):
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp6 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp11 = 1/b
     _tmp12 = L*_tmp11
     _k2 = L * _tmp11
     return (_k0, _tmp6, _k1, _tmp11, _tmp12, _k2,)
 
 
-#: (p, _circle_modified_output_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_output_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_output_single(_q, _eta, _c, _p):
@@ -3138,8 +3422,8 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
     xf, yf, R, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _circle_modified_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _circle_modified_output_constants(_p), None)
     _k0, _tmp6, _k1, _tmp11, _tmp12, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -3149,7 +3433,7 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
     _tmp4 = L*_tmp3
     _tmp5 = x0 - xf
     _tmp7 = _tmp6*(theta_l_dot + theta_r_dot)
-    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
+    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf)
     _tmp9 = theta_l_dot*y0
     _tmp10 = theta_r_dot*yf
     _tmp13 = theta_r_dot*xf
@@ -3196,17 +3480,25 @@ def circle_modified_output(q, eta, c, p):
     Returns shape (..., 3). Operations after CSE: 95.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0]
+            _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_circle_modified_output_rows, (_q, _eta, _c, _p,), (3,))
 
 
@@ -3216,13 +3508,13 @@ def _circle_modified_decoupling_constants(_p):
     _k0 = 1 / 2 * r
     _tmp2 = 2*L
     _tmp5 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp8 = L/b
     return (_k0, _tmp2, _tmp5, _k1, _tmp8,)
 
 
-#: (p, _circle_modified_decoupling_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_decoupling_single(_q, _eta, _c, _p):
@@ -3231,15 +3523,15 @@ def _circle_modified_decoupling_single(_q, _eta, _c, _p):
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_decoupling_constants(_p), None)
     _k0, _tmp2, _tmp5, _k1, _tmp8, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
-    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2)
+    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf)
     _tmp7 = L*_tmp6
     _tmp9 = _tmp8*x0 - _tmp8*xf
     _tmp10 = _tmp4*_tmp6
@@ -3286,17 +3578,25 @@ def circle_modified_decoupling(q, eta, c, p):
     Returns shape (..., 2, 2). Operations after CSE: 61.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0]
+            _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_circle_modified_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
 
 
@@ -3306,15 +3606,15 @@ def _circle_modified_drift_constants(_p):
     _k0 = 1 / 2 * r
     _tmp0 = 1/b
     _tmp2 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp15 = L*_tmp0
     _k2 = L * _tmp0
     _k3 = _tmp0 * _tmp2
     return (_k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3,)
 
 
-#: (p, _circle_modified_drift_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_drift_single(_q, _eta, _c, _p):
@@ -3324,8 +3624,8 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
     xf, yf, _, _, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _circle_modified_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _circle_modified_drift_constants(_p), None)
     _k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = theta_l_dot + theta_r_dot
@@ -3336,7 +3636,7 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
     _tmp7 = y0 - yf
     _tmp8 = math.sin(phi)
     _tmp9 = L*_tmp8
-    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
     _tmp11 = _tmp10**(-3/2)
     _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
     _tmp13 = theta_l_dot*y0
@@ -3412,17 +3712,25 @@ def circle_modified_drift(q, eta, c, p):
     Returns shape (..., 2). Operations after CSE: 132.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
+            _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_circle_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
 
 
@@ -3430,13 +3738,13 @@ def _circle_modified_det_decoupling_constants(_p):
     """The terms of circle_modified_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = 1 / 2 * r ** 2
-    _k2 = L ** 2
+    _k1 = 1 / 2 * (r * r)
+    _k2 = L * L
     return (_k0, _k1, _k2,)
 
 
-#: (p, _circle_modified_det_decoupling_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
@@ -3445,8 +3753,8 @@ def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_det_decoupling_constants(_p), None)
     _k0, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 2*xf
@@ -3465,7 +3773,7 @@ def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
     _tmp13 = _tmp12*yf
     _tmp14 = _tmp10*x0
     _tmp15 = _tmp12*y0
-    _out_0_0 = _k1 * (-_tmp11 * a1 + _tmp11 - _tmp13 * a1 + _tmp13 + _tmp14 * a1 - _tmp14 + _tmp15 * a1 - _tmp15 + _tmp7 * a1 - _tmp7 - _tmp8 * x0 + _tmp8 * xf + _tmp9 * y0 - _tmp9 * yf) / (b * math.sqrt(_k2 - _tmp0 * _tmp3 - _tmp0 * x0 - _tmp1 * _tmp5 - _tmp1 * y0 + 2 * _tmp3 * x0 + 2 * _tmp5 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2))
+    _out_0_0 = _k1 * (-_tmp11 * a1 + _tmp11 - _tmp13 * a1 + _tmp13 + _tmp14 * a1 - _tmp14 + _tmp15 * a1 - _tmp15 + _tmp7 * a1 - _tmp7 - _tmp8 * x0 + _tmp8 * xf + _tmp9 * y0 - _tmp9 * yf) / (b * math.sqrt(_k2 - _tmp0 * _tmp3 - _tmp0 * x0 - _tmp1 * _tmp5 - _tmp1 * y0 + 2 * _tmp3 * x0 + 2 * _tmp5 * y0 + x0 * x0 + xf * xf + y0 * y0 + yf * yf))
     return [_out_0_0]
 
 
@@ -3501,17 +3809,25 @@ def circle_modified_det_decoupling(q, eta, c, p):
     Returns shape (...). Operations after CSE: 68.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+            _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_circle_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
 
@@ -3519,12 +3835,12 @@ def _circle_modified_det_factors_constants(_p):
     """The terms of circle_modified_det_factors that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = L ** 2
+    _k1 = L * L
     return (_k0, _k1,)
 
 
-#: (p, _circle_modified_det_factors_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_det_factors_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_det_factors_single(_q, _eta, _c, _p):
@@ -3533,8 +3849,8 @@ def _circle_modified_det_factors_single(_q, _eta, _c, _p):
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_constants(_p), None)
     _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = a2*b
@@ -3555,7 +3871,7 @@ def _circle_modified_det_factors_single(_q, _eta, _c, _p):
     _tmp15 = L*_tmp5
     _tmp16 = L*_tmp2
     _out_1_0 = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8
-    _out_3_0 = _k1 - _tmp13 * _tmp15 - _tmp13 * x0 - _tmp14 * _tmp16 - _tmp14 * y0 + 2 * _tmp15 * x0 + 2 * _tmp16 * y0 + x0 ** 2 + xf ** 2 + y0 ** 2 + yf ** 2
+    _out_3_0 = _k1 - _tmp13 * _tmp15 - _tmp13 * x0 - _tmp14 * _tmp16 - _tmp14 * y0 + 2 * _tmp15 * x0 + 2 * _tmp16 * y0 + x0 * x0 + xf * xf + y0 * y0 + yf * yf
     return [r, _out_1_0, b, _out_3_0]
 
 
@@ -3593,17 +3909,25 @@ def circle_modified_det_factors(q, eta, c, p):
     Returns shape (..., 4). Operations after CSE: 62.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+            _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_circle_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
 
 
@@ -3618,8 +3942,8 @@ def _circle_modified_det_factors_D_q_constants(_p):
     return (_k0, _tmp9, _tmp12, _k1, _k2,)
 
 
-#: (p, _circle_modified_det_factors_D_q_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
@@ -3628,8 +3952,8 @@ def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_D_q_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_D_q_constants(_p), None)
     _k0, _tmp9, _tmp12, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -3690,17 +4014,25 @@ def circle_modified_det_factors_D_q(q, eta, c, p):
     Returns shape (..., 4, 4). Operations after CSE: 84.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+            _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_circle_modified_det_factors_D_q_rows, (_q, _eta, _c, _p,), (4, 4))
 
 
@@ -3709,27 +4041,27 @@ def _circle_modified_law_constants(_p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp9 = (1/2)*r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp19 = 1/b
     _tmp20 = L*_tmp19
     _k2 = L * _tmp19
     _k3 = _tmp19 * _tmp9
-    _tmp62 = r**2
+    _tmp62 = (r*r)
     _tmp63 = (1/4)*_tmp62
     _k4 = -L
-    _tmp73 = 1/b**2
+    _tmp73 = 1/(b*b)
     _tmp74 = (1/4)*_tmp73*d*m_c*r**3
     _tmp75 = I_c*_tmp73
     _tmp76 = I_m*_tmp73
-    _tmp77 = _tmp73*d**2
+    _tmp77 = _tmp73*(d*d)
     _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 - _tmp77*m_c + m_c)
     _tmp79 = _tmp63*m_c
     _tmp80 = I_w + (1/2)*_tmp62*_tmp76 + _tmp62*m_w + _tmp63*_tmp75 + _tmp77*_tmp79 + _tmp79
     return (_k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _k4, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80,)
 
 
-#: (p, _circle_modified_law_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_LAW_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_law_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_LAW_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_law_single(_q, _eta, _c, _g, _p):
@@ -3740,8 +4072,8 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _circle_modified_law_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _circle_modified_law_constants(_p), None)
     _k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _k4, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
@@ -3752,12 +4084,12 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp5 = L*_tmp4
     _tmp6 = x0 - xf
     _tmp7 = _tmp5 + _tmp6
-    _tmp8 = -R + math.sqrt(_tmp3**2 + _tmp7**2)
+    _tmp8 = -R + math.sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7))
     _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
     _tmp11 = theta_l_dot - theta_r_dot
     _tmp12 = -_tmp11
     _tmp13 = _tmp10*a1 + _tmp12*_tmp9*a2*(1 - a1)
-    _tmp14 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp14 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
     _tmp15 = 1/math.sqrt(_tmp14)
     _tmp16 = L*_tmp15
     _tmp17 = theta_l_dot*y0
@@ -3814,8 +4146,8 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp72 = _k4 * _tmp64 + L * _tmp65 - _tmp66 * x0 + _tmp66 * xf + _tmp67 * y0 - _tmp67 * yf - _tmp68 * x0 + _tmp68 * xf - _tmp69 * y0 + _tmp69 * yf + _tmp70 * x0 - _tmp70 * xf + _tmp71 * y0 - _tmp71 * yf
     _out_3_0 = -_tmp30
     _out_4_0 = -_tmp31
-    _out_8_0 = (1/2)*(_tmp37**2 + _tmp39**2*_tmp63 + _tmp41**2*_tmp63 + _tmp44**2 + math.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43))
-    _out_9_0 = abs(_tmp72)/math.sqrt(_tmp72**2 + (L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)**2)
+    _out_8_0 = (1/2)*((_tmp37*_tmp37) + (_tmp39*_tmp39)*_tmp63 + (_tmp41*_tmp41)*_tmp63 + (_tmp44*_tmp44) + math.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43))
+    _out_9_0 = abs(_tmp72)/math.sqrt((_tmp72*_tmp72) + (L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)**2)
     _out_10_0 = _tmp12*_tmp74*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78
     _out_11_0 = _tmp11*_tmp74*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80
     return [_tmp8, _tmp13, _tmp29, _out_3_0, _out_4_0, _tmp60, _tmp61, _tmp45, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
@@ -3925,18 +4257,26 @@ def circle_modified_law(q, eta, c, g, p):
     Returns shape (..., 12). Operations after CSE: 358.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _g = np.asarray(g, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _g = _asarray(g, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+            _res = _circle_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
+            _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_circle_modified_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
 
@@ -3944,27 +4284,27 @@ def _circle_modified_linearizing_torque_constants(_p):
     """The terms of circle_modified_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = L ** 2
+    _k1 = L * L
     _tmp7 = (1/2)*r
     _tmp10 = 1/b
     _tmp11 = L*_tmp10
     _k2 = L * _tmp10
     _k3 = _tmp10 * _tmp7
-    _tmp36 = r**2
+    _tmp36 = (r*r)
     _tmp37 = (1/4)*_tmp36
     _tmp38 = _tmp37*m_c
-    _tmp39 = 1/b**2
+    _tmp39 = 1/(b*b)
     _tmp40 = I_c*_tmp39
     _tmp41 = I_m*_tmp39
-    _tmp42 = _tmp39*d**2
+    _tmp42 = _tmp39*(d*d)
     _tmp43 = I_w + (1/2)*_tmp36*_tmp41 + _tmp36*m_w + _tmp37*_tmp40 + _tmp38*_tmp42 + _tmp38
     _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
     _tmp46 = (1/4)*_tmp39*d*m_c*r**3
     return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46,)
 
 
-#: (p, _circle_modified_linearizing_torque_constants(p)) of the latest parameter vector.
-_CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _circle_modified_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
@@ -3974,8 +4314,8 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     xf, yf, _, a1, a2, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_modified_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_modified_linearizing_torque_constants(_p), None)
     _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = x0 - xf
@@ -3984,7 +4324,7 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp3 = y0 - yf
     _tmp4 = math.sin(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 ** 2 - 2 * x0 * xf + xf ** 2 + y0 ** 2 - 2 * y0 * yf + yf ** 2
+    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
     _tmp8 = _tmp7/math.sqrt(_tmp6)
     _tmp9 = L*_tmp8
     _tmp12 = _tmp11*x0 - _tmp11*xf
@@ -4112,18 +4452,26 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
     Returns shape (..., 2). Operations after CSE: 195.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _circle_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
+            _res = _circle_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_circle_modified_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
+            _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_circle_modified_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
 
 
@@ -4136,8 +4484,8 @@ def _line_modified_output_constants(_p):
     return (_k0, _tmp3, _tmp7,)
 
 
-#: (p, _line_modified_output_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_OUTPUT_CONSTANTS = [(None, ())]
+#: (p, _line_modified_output_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_OUTPUT_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_output_single(_q, _eta, _c, _p):
@@ -4147,11 +4495,11 @@ def _line_modified_output_single(_q, _eta, _c, _p):
     A, B, C, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _line_modified_output_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _line_modified_output_constants(_p), None)
     _k0, _tmp3, _tmp7, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp0 = 1/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp4 = A*theta_l_dot
@@ -4194,17 +4542,25 @@ def line_modified_output(q, eta, c, p):
     Returns shape (..., 3). Operations after CSE: 48.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_OUTPUT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_OUTPUT_CONSTANTS[0]
+            _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_line_modified_output_rows, (_q, _eta, _c, _p,), (3,))
 
 
@@ -4217,8 +4573,8 @@ def _line_modified_decoupling_constants(_p):
     return (_k0, _tmp0, _tmp2,)
 
 
-#: (p, _line_modified_decoupling_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _line_modified_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_decoupling_single(_q, _eta, _c, _p):
@@ -4227,12 +4583,12 @@ def _line_modified_decoupling_single(_q, _eta, _c, _p):
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_decoupling_constants(_p), None)
     _k0, _tmp0, _tmp2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = B*_tmp0
-    _tmp3 = _tmp2/math.sqrt(A**2 + B**2)
+    _tmp3 = _tmp2/math.sqrt((A*A) + (B*B))
     _tmp4 = _tmp3*math.cos(phi)
     _tmp5 = A*_tmp0
     _tmp6 = _tmp3*math.sin(phi)
@@ -4271,17 +4627,25 @@ def line_modified_decoupling(q, eta, c, p):
     Returns shape (..., 2, 2). Operations after CSE: 31.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
-        return np.array(_res, dtype=float).reshape((2, 2))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0]
+            _LINE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((2, 2))
     return _batched(_line_modified_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
 
 
@@ -4297,8 +4661,8 @@ def _line_modified_drift_constants(_p):
     return (_k0, _tmp0, _tmp4, _tmp7, _k1, _k2,)
 
 
-#: (p, _line_modified_drift_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_DRIFT_CONSTANTS = [(None, ())]
+#: (p, _line_modified_drift_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_DRIFT_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_drift_single(_q, _eta, _c, _p):
@@ -4308,15 +4672,15 @@ def _line_modified_drift_single(_q, _eta, _c, _p):
     A, B, _, _, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _line_modified_drift_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _line_modified_drift_constants(_p), None)
     _k0, _tmp0, _tmp4, _tmp7, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = A*theta_l_dot
     _tmp2 = A*theta_r_dot
     _tmp3 = B*theta_r_dot
     _tmp5 = B*theta_l_dot
-    _tmp6 = 1/math.sqrt(A**2 + B**2)
+    _tmp6 = 1/math.sqrt((A*A) + (B*B))
     _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*math.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*math.cos(phi)
     _out_0_0 = _k1 * _tmp8 * theta_l_dot + _k2 * _tmp8 * r * theta_r_dot
     return [_out_0_0, 0]
@@ -4348,17 +4712,25 @@ def line_modified_drift(q, eta, c, p):
     Returns shape (..., 2). Operations after CSE: 41.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
+            _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_line_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
 
 
@@ -4366,12 +4738,12 @@ def _line_modified_det_decoupling_constants(_p):
     """The terms of line_modified_det_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = 1 / 2 * r ** 2
+    _k1 = 1 / 2 * (r * r)
     return (_k0, _k1,)
 
 
-#: (p, _line_modified_det_decoupling_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_DET_DECOUPLING_CONSTANTS = [(None, ())]
+#: (p, _line_modified_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
@@ -4380,14 +4752,14 @@ def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_det_decoupling_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_det_decoupling_constants(_p), None)
     _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = a2*b
-    _out_0_0 = _k1 * (-A * L * _tmp0 * a1 - A * _tmp1 * _tmp2 + A * _tmp1 * a1 * a2 * b + B * L * _tmp1 * a1 - B * _tmp0 * _tmp2 + B * _tmp0 * a1 * a2 * b) / (b * math.sqrt(A ** 2 + B ** 2))
+    _out_0_0 = _k1 * (-A * L * _tmp0 * a1 - A * _tmp1 * _tmp2 + A * _tmp1 * a1 * a2 * b + B * L * _tmp1 * a1 - B * _tmp0 * _tmp2 + B * _tmp0 * a1 * a2 * b) / (b * math.sqrt(A * A + B * B))
     return [_out_0_0]
 
 
@@ -4410,17 +4782,25 @@ def line_modified_det_decoupling(q, eta, c, p):
     Returns shape (...). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
-        return np.array(_res[0], dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+            _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res[0], _float)
     return _batched(_line_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
 
 
@@ -4431,8 +4811,8 @@ def _line_modified_det_factors_constants(_p):
     return (_k0,)
 
 
-#: (p, _line_modified_det_factors_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_DET_FACTORS_CONSTANTS = [(None, ())]
+#: (p, _line_modified_det_factors_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_DET_FACTORS_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_det_factors_single(_q, _eta, _c, _p):
@@ -4441,15 +4821,15 @@ def _line_modified_det_factors_single(_q, _eta, _c, _p):
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_modified_det_factors_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_modified_det_factors_constants(_p), None)
     _k0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = a2*b
     _out_1_0 = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b
-    _out_3_0 = A**2 + B**2
+    _out_3_0 = (A*A) + (B*B)
     return [r, _out_1_0, b, _out_3_0]
 
 
@@ -4473,17 +4853,25 @@ def line_modified_det_factors(q, eta, c, p):
     Returns shape (..., 4). Operations after CSE: 29.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+            _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_line_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
 
 
@@ -4494,8 +4882,8 @@ def _line_modified_det_factors_D_q_constants(_p):
     return (_k0,)
 
 
-#: (p, _line_modified_det_factors_D_q_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS = [(None, ())]
+#: (p, _line_modified_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_det_factors_D_q_single(_q, _eta, _c, _p):
@@ -4504,8 +4892,8 @@ def _line_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_modified_det_factors_D_q_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_modified_det_factors_D_q_constants(_p), None)
     _k0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
@@ -4538,17 +4926,25 @@ def line_modified_det_factors_D_q(q, eta, c, p):
     Returns shape (..., 4, 4). Operations after CSE: 29.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4, 4))[0]
-        return np.array(_res, dtype=float).reshape((4, 4))
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+            _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float).reshape((4, 4))
     return _batched(_line_modified_det_factors_D_q_rows, (_q, _eta, _c, _p,), (4, 4))
 
 
@@ -4561,21 +4957,21 @@ def _line_modified_law_constants(_p):
     _tmp14 = L*_tmp13
     _k1 = -_tmp13
     _k2 = 1 / 2 * _tmp13
-    _tmp42 = r**2
+    _tmp42 = (r*r)
     _tmp43 = (1/4)*_tmp42
-    _tmp48 = 1/b**2
+    _tmp48 = 1/(b*b)
     _tmp49 = (1/4)*_tmp48*d*m_c*r**3
     _tmp50 = I_c*_tmp48
     _tmp51 = I_m*_tmp48
-    _tmp52 = _tmp48*d**2
+    _tmp52 = _tmp48*(d*d)
     _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 - _tmp52*m_c + m_c)
     _tmp54 = _tmp43*m_c
     _tmp55 = I_w + (1/2)*_tmp42*_tmp51 + _tmp42*m_w + _tmp43*_tmp50 + _tmp52*_tmp54 + _tmp54
     return (_k0, _tmp6, _tmp13, _tmp14, _k1, _k2, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55,)
 
 
-#: (p, _line_modified_law_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_LAW_CONSTANTS = [(None, ())]
+#: (p, _line_modified_law_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_LAW_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_law_single(_q, _eta, _c, _g, _p):
@@ -4586,11 +4982,11 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _LINE_MODIFIED_LAW_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _line_modified_law_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _line_modified_law_constants(_p), None)
     _k0, _tmp6, _tmp13, _tmp14, _k1, _k2, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 1/math.sqrt(A**2 + B**2)
+    _tmp0 = 1/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = L*_tmp1
     _tmp3 = math.sin(phi)
@@ -4635,8 +5031,8 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp47 = A*_tmp1*_tmp45 - A*_tmp1*a1*a2*b + A*_tmp44 - B*L*_tmp1*a1 - B*_tmp3*a1*a2*b + _tmp3*_tmp46
     _out_3_0 = -_tmp22
     _out_4_0 = -_tmp23
-    _out_8_0 = (1/2)*(_tmp26**2 + _tmp28**2*_tmp43 + _tmp31**2*_tmp43 + _tmp34**2 + math.sqrt(((_tmp26 - _tmp29)**2 + (_tmp34 + _tmp39)**2)*((_tmp26 + _tmp29)**2 + (_tmp34 - _tmp39)**2)))/abs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32))
-    _out_9_0 = abs(_tmp47)/math.sqrt(_tmp47**2 + (-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)**2)
+    _out_8_0 = (1/2)*((_tmp26*_tmp26) + (_tmp28*_tmp28)*_tmp43 + (_tmp31*_tmp31)*_tmp43 + (_tmp34*_tmp34) + math.sqrt(((_tmp26 - _tmp29)**2 + (_tmp34 + _tmp39)**2)*((_tmp26 + _tmp29)**2 + (_tmp34 - _tmp39)**2)))/abs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32))
+    _out_9_0 = abs(_tmp47)/math.sqrt((_tmp47*_tmp47) + (-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)**2)
     _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 + _tmp49*_tmp8*theta_l_dot
     _out_11_0 = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot
     return [_tmp5, _tmp9, _tmp21, _out_3_0, _out_4_0, _tmp40, _tmp41, _tmp35, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
@@ -4721,18 +5117,26 @@ def line_modified_law(q, eta, c, g, p):
     Returns shape (..., 12). Operations after CSE: 227.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _g = np.asarray(g, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _c = _asarray(c, _float)
+    _g = _asarray(g, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_LAW_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _p.tolist())
+            _res = _line_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_LAW_CONSTANTS[0]
+            _LINE_MODIFIED_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_line_modified_law_rows, (_q, _eta, _c, _g, _p,), (12,))
 
 
@@ -4743,13 +5147,13 @@ def _line_modified_linearizing_torque_constants(_p):
     _tmp0 = 1/b
     _tmp1 = L*_tmp0
     _tmp5 = (1/2)*r
-    _tmp16 = r**2
+    _tmp16 = (r*r)
     _tmp17 = (1/4)*_tmp16
     _tmp18 = _tmp17*m_c
-    _tmp19 = 1/b**2
+    _tmp19 = 1/(b*b)
     _tmp20 = I_c*_tmp19
     _tmp21 = I_m*_tmp19
-    _tmp22 = _tmp19*d**2
+    _tmp22 = _tmp19*(d*d)
     _tmp23 = I_w + (1/2)*_tmp16*_tmp21 + _tmp16*m_w + _tmp17*_tmp20 + _tmp18*_tmp22 + _tmp18
     _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c)
     _tmp26 = (1/4)*_tmp19*d*m_c*r**3
@@ -4758,8 +5162,8 @@ def _line_modified_linearizing_torque_constants(_p):
     return (_k0, _tmp0, _tmp1, _tmp5, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1, _k2,)
 
 
-#: (p, _line_modified_linearizing_torque_constants(p)) of the latest parameter vector.
-_LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS = [(None, ())]
+#: (p, _line_modified_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
+_LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 
 
 def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
@@ -4769,13 +5173,13 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     A, B, _, a1, a2, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
-    if _p != _c[0]:
-        _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_modified_linearizing_torque_constants(_p))
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_modified_linearizing_torque_constants(_p), None)
     _k0, _tmp0, _tmp1, _tmp5, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp2 = B*_tmp1
     _tmp3 = math.cos(phi)
-    _tmp4 = 1/math.sqrt(A**2 + B**2)
+    _tmp4 = 1/math.sqrt((A*A) + (B*B))
     _tmp6 = _tmp4*_tmp5
     _tmp7 = _tmp3*_tmp6
     _tmp8 = A*_tmp1
@@ -4867,18 +5271,26 @@ def line_modified_linearizing_torque(q, eta, v, c, p):
     Returns shape (..., 2). Operations after CSE: 97.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = np.asarray(q, dtype=float)
-    _eta = np.asarray(eta, dtype=float)
-    _v = np.asarray(v, dtype=float)
-    _c = np.asarray(c, dtype=float)
-    _p = np.asarray(p, dtype=float)
+    _q = _asarray(q, _float)
+    _eta = _asarray(eta, _float)
+    _v = _asarray(v, _float)
+    _c = _asarray(c, _float)
+    _p = _asarray(p, _float)
     if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
         # one state: plain floats are several times faster than NumPy scalars
+        # the same parameter bytes as the constants' last computation: their own list, which
+        # the single body knows by identity (no list conversion, no float-by-float compare)
+        _pk = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
+        _pb = _p.tobytes()
+        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
         try:
-            _res = _line_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _p.tolist())
+            _res = _line_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
         except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
             return _batched(_line_modified_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        return np.array(_res, dtype=float)
+        if _pb != _pk[2]:  # the constants now hold this parameter vector
+            _pk = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
+            _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+        return _array(_res, _float)
     return _batched(_line_modified_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
 
 
