@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:fb4cbf8f2807ad81d52b78611e6e7faf8b7504f2743e39934b74726782891701
+// inputs:   sha256:41372533ba69a1cdba79d064db3021b666725d9ba2668c2aa1ba5991f9e059f4
 // content:  sha256:91d1b6a8c80acad9b0de5577783e22d5e67c127a0dde31f046677f66acb8f1d4
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

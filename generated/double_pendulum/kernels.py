@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0b4b5a9153aa2217f1f306db50bb2582ca4797c02c56c56c4ff57901572404f0
+# inputs:   sha256:67b3af65a36853bb8fbb75cb1c656382ca735089fe736f69bf17c99bf23d3fbd
 # content:  sha256:56259c07778a7f221fc51e111492f1a08b4ec452bd16385d051ceadce753bb32
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

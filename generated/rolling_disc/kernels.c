@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:44b56a079a09cd60a0036c3015fcce201fc35a124423291a0db6ac6daa2beb30
+// inputs:   sha256:8a69095dbfba4c5a549059b241ca98d14d0dceb777fe3dad38165309169b4aa9
 // content:  sha256:046a8f9e297fb7e1ceeeebe08a5b97618e52f1077d95505287d52163cbecc24d
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

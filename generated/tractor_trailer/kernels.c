@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b6a903496ea8528352d8eb07e44dadbdca2536d9e351b89d6ef4102431eb9189
+// inputs:   sha256:102d61529ba7c066d6c447040d42315b644c60e9e1e1a90450919dda5825577a
 // content:  sha256:7db0d89c99d8bfe1a05611fd4e61dfedfc1334b859043938a0d9ff1fee5a4637
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

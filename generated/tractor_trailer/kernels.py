@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b6a903496ea8528352d8eb07e44dadbdca2536d9e351b89d6ef4102431eb9189
+# inputs:   sha256:102d61529ba7c066d6c447040d42315b644c60e9e1e1a90450919dda5825577a
 # content:  sha256:9b4cb8682504d152903890d79d0f4aea5d29116a8daf1bea1ec0933dd5b435c5
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:cf403746d6b69eb3525cab0b3e12bd5c7037b3752d69c46d4bdc5227e952b09e
-// content:  sha256:a12cf3cda9d9bccdb2b186f764dbca9a3d8099234e4b0bb64b9b7da240f549fa
+// inputs:   sha256:510eab165dc790aca21104c2ee5599af024bcdbd0d649bce24fcf97fd9c3d4da
+// content:  sha256:a06d89de0a8731f39465f4be000c8591d7549759c5f727e875da4ae76ffdaa3c
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -6732,8 +6732,11 @@ void wmr_rk4_forward_dynamics_batch(size_t n, const double *restrict x0, ptrdiff
  * entry-major, the generated kernels (observables, <family>_law, RK4 of forward_dynamics)
  * called once per instant for the whole block -- the loops the compiler vectorizes across
  * the rows, with the same bits as the one-row call (same operations, no FMA contraction) --
- * and the tests taken lane by lane; a lane whose row stops takes the next row. Fewer rows
- * go one at a time (pf_run_one, the same code with one lane).
+ * and the tests taken lane by lane, after the instant's libm calls of every lane (atan2,
+ * hypot, cos and sin, kept in libm for the bits of the Python controller; one call after
+ * the other, so that the processor overlaps them); a lane whose row stops takes the next
+ * row. Fewer rows go one at a time (pf_run_one, the same code with one lane). Nothing is
+ * built for the records when none is kept (rec and last NULL: a sweep).
  * ------------------------------------------------------------------------------------- */
 enum {
     PF_M_segment = 0,
@@ -6812,9 +6815,11 @@ static double pf_mod2pi(const double x)
     return r;
 }
 
-/* runtime/paths.py:project for one primitive pr = (kind, a, b, c, d) */
-static void pf_project(const double *pr, const double px, const double py, double *dist,
-                       double *tx, double *ty)
+/* runtime/paths.py:project for one primitive pr = (kind, a, b, c, d), a circle's
+   rho = hypot(px - a, py - b) given (computed beforehand: the stepper takes the libm calls of
+   a block's lanes one after the other) */
+static inline void pf_project_rho(const double *pr, const double px, const double py,
+                                  const double rho, double *dist, double *tx, double *ty)
 {
     if (pr[0] == 1.0) {
         *dist = -(px - pr[1]) * pr[4] + (py - pr[2]) * pr[3];
@@ -6823,13 +6828,20 @@ static void pf_project(const double *pr, const double px, const double py, doubl
         return;
     }
     const double ex = px - pr[1], ey = py - pr[2];
-    const double rho = hypot(ex, ey);
     const int pos = rho > 0.0;
     const double safe = pos ? rho : 1.0;
     const double erx = pos ? ex / safe : 1.0, ery = ey / safe;
     *dist = rho - pr[3];
     *tx = -pr[4] * ery;
     *ty = pr[4] * erx;
+}
+
+/* runtime/paths.py:project for one primitive pr = (kind, a, b, c, d) */
+static void pf_project(const double *pr, const double px, const double py, double *dist,
+                       double *tx, double *ty)
+{
+    pf_project_rho(pr, px, py, pr[0] == 1.0 ? 0.0 : hypot(px - pr[1], py - pr[2]), dist, tx,
+                   ty);
 }
 
 /* Progress along the active segment minus its length (>= 0: the end is reached), as
@@ -6912,6 +6924,7 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
     double btau[NTAU * L] = {0.0}, ob[NOB * L], obp[NOB * L], law[4][W * L];
     double m[PF_NF * L], sigma[L] = {0.0}, a1[L] = {0.0}, a2[L] = {0.0}, y1d[L] = {0.0};
     double mt[3 * L] = {0.0}, tg[4 * L] = {0.0};
+    double ang[L], rho_d[L], rho_a[L], rho_t[L], cs[L], sn[L];  /* libm results, by lane */
     const double *s[L];
     size_t row[L], next = i0, stopped = 0;
     long kk[L];
@@ -6980,22 +6993,42 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
         one_observables(bx, bx + NQ * L, bpc, ob);
         if (track && other)  /* the plant's observables, where its parameters differ */
             one_observables(bx, bx + NQ * L, bpp, obp);
-        for (ptrdiff_t l = 0; l < L; ++l) {
-            if (!act[l])
-                continue;
 #define PF_HALT(code) { stop[l] = (code); act[l] = 0; continue; }
 #define PF_M(f) m[PF_M_##f * L + l]
 #define PF_OB(j) ob[(j) * L + l]
+        /* the instant's libm calls first, lane after lane with nothing in between (independent
+           calls: the processor overlaps them), the same calls on the same operands as
+           pf_project and the tests below: a temporary path's angle, the projections' hypot,
+           the heading's cosine and sine */
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+            const double px = PF_OB(8), py = PF_OB(8 + 1);
+            const int T = PF_M(temp) == 1.0;
+            if (T)
+                ang[l] = atan2(py - PF_M(ty), px - PF_M(tx));
+            rho_d[l] = PF_M(dk) == 1.0 ? 0.0 : hypot(px - PF_M(da), py - PF_M(db));
+            if (s[l][PF_S_mod] != 0.0) {
+                const double phi = PF_OB(0);
+                cs[l] = cos(phi);
+                sn[l] = sin(phi);
+                const double cx = T ? PF_M(tx) : PF_M(da), cy = T ? PF_M(ty) : PF_M(db);
+                rho_a[l] = T || PF_M(dk) != 1.0
+                    ? hypot(PF_OB(6) - cx, PF_OB(6 + 1) - cy) : 0.0;
+                rho_t[l] = T ? hypot(px - cx, py - cy) : 0.0;
+            }
+        }
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
             const double *sl = s[l];
             if (rec && (kk[l] % every) == 0 && nrec[row[l]] >= cap)
                 PF_HALT(PF_STOP_full)
-            const double phi = PF_OB(0);
             const double px = PF_OB(8), py = PF_OB(8 + 1);
             const int T = PF_M(temp) == 1.0;
             sigma[l] = PF_M(sigma);
             if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
-                const double s_new = pf_mod2pi(PF_M(ts) * (PF_M(t_angle)
-                                                - atan2(py - PF_M(ty), px - PF_M(tx))));
+                const double s_new = pf_mod2pi(PF_M(ts) * (PF_M(t_angle) - ang[l]));
                 if (s_new <= sl[PF_S_hand_back] + PF_MARGIN || s_new - sigma[l] > PF_PI - PF_MARGIN)
                     PF_HALT(PF_STOP_hand_back)
                 sigma[l] = s_new;
@@ -7005,7 +7038,7 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
             }
             const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
             double xix, xiy;
-            pf_project(desired, px, py, &y1d[l], &xix, &xiy);
+            pf_project_rho(desired, px, py, rho_d[l], &y1d[l], &xix, &xiy);
             if (!T && sl[PF_S_gen] != 0.0 && !(fabs(y1d[l]) <= PF_M(dthr) * (1.0 - PF_MARGIN)))
                 PF_HALT(PF_STOP_trigger)
             const double active[5] = {T ? 0.0 : PF_M(dk), T ? PF_M(tx) : PF_M(da),
@@ -7016,9 +7049,10 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
             a2[l] = PF_M(a2);
             tg_ok[l] = 0;
             if (mod) {  /* a1 at the axle's closest point, a2 at the look-ahead point's */
-                const double ux = cos(phi), uy = sin(phi);
+                const double ux = cs[l], uy = sn[l];
                 double d0, x0x, x0y;
-                pf_project(active, PF_OB(6), PF_OB(6 + 1), &d0, &x0x, &x0y);
+                pf_project_rho(active, PF_OB(6), PF_OB(6 + 1), rho_a[l], &d0,
+                               &x0x, &x0y);
                 a1[l] = 0.5 * (1.0 + x0x * ux + x0y * uy);
                 /* on the desired path, the tangent at the axle and the heading the tracker's
                    projection takes (below) */
@@ -7030,7 +7064,7 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
                 if (a1[l] < sl[PF_S_a1_min])
                     a1[l] = sl[PF_S_a1_min];
                 if (T)
-                    pf_project(active, px, py, &d0, &xix, &xiy);
+                    pf_project_rho(active, px, py, rho_t[l], &d0, &xix, &xiy);
                 const double cross = ux * xiy - uy * xix;
                 if (fabs(cross) < PF_MARGIN)
                     PF_HALT(PF_STOP_turn_side)
@@ -7132,33 +7166,36 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
             PF_M(sigma) = sigma[l];
             PF_M(a1) = a1[l];
             PF_M(a2) = a2[l];
-            double r[PF_NREC];
-            for (ptrdiff_t j = 0; j < NX; ++j)
-                r[j] = bx[j * L + l];
-            for (ptrdiff_t j = 0; j < NTAU; ++j)
-                r[NX + j] = btau[j * L + l];
-            double *dg = r + NX + NTAU;
-            dg[0] = y1d[l];
-            dg[1] = out[PF_Y1[fa] * L + l];
-            dg[2] = out[PF_Y1D[fa] * L + l];
-            dg[3] = out[PF_Y2[fa] * L + l];
-            dg[4] = out[PF_DET[fa] * L + l];
-            dg[5] = out[PF_COND[fa] * L + l];
-            dg[6] = PF_M(temp);
-            dg[7] = PF_M(segment);
-            dg[8] = PF_M(case);
-            dg[9] = a1[l];
-            dg[10] = a2[l];
-            dg[11] = out[PF_V[fa] * L + l];
-            dg[12] = out[(PF_V[fa] + 1) * L + l];
-            if (last)
-                for (ptrdiff_t j = 0; j < PF_NREC; ++j)
-                    last[row[l] * PF_NREC + j] = r[j];
-            if (rec && (kk[l] % every) == 0) {
-                double *dst = rec + ((ptrdiff_t)row[l] * cap + nrec[row[l]]) * PF_NREC;
-                for (ptrdiff_t j = 0; j < PF_NREC; ++j)
-                    dst[j] = r[j];
-                nrec[row[l]] += 1;
+            const int keep = rec && (kk[l] % every) == 0;
+            if (last || keep) {  /* the record row, only where it is kept (a sweep: never) */
+                double r[PF_NREC];
+                for (ptrdiff_t j = 0; j < NX; ++j)
+                    r[j] = bx[j * L + l];
+                for (ptrdiff_t j = 0; j < NTAU; ++j)
+                    r[NX + j] = btau[j * L + l];
+                double *dg = r + NX + NTAU;
+                dg[0] = y1d[l];
+                dg[1] = out[PF_Y1[fa] * L + l];
+                dg[2] = out[PF_Y1D[fa] * L + l];
+                dg[3] = out[PF_Y2[fa] * L + l];
+                dg[4] = out[PF_DET[fa] * L + l];
+                dg[5] = out[PF_COND[fa] * L + l];
+                dg[6] = PF_M(temp);
+                dg[7] = PF_M(segment);
+                dg[8] = PF_M(case);
+                dg[9] = a1[l];
+                dg[10] = a2[l];
+                dg[11] = out[PF_V[fa] * L + l];
+                dg[12] = out[(PF_V[fa] + 1) * L + l];
+                if (last)
+                    for (ptrdiff_t j = 0; j < PF_NREC; ++j)
+                        last[row[l] * PF_NREC + j] = r[j];
+                if (keep) {
+                    double *dst = rec + ((ptrdiff_t)row[l] * cap + nrec[row[l]]) * PF_NREC;
+                    for (ptrdiff_t j = 0; j < PF_NREC; ++j)
+                        dst[j] = r[j];
+                    nrec[row[l]] += 1;
+                }
             }
             if (track) {
                 double *tr = track + row[l] * PF_NT;
@@ -7167,7 +7204,7 @@ static size_t pf_run_one(const size_t i0, const size_t i1, const ptrdiff_t ld,
                 if (!(fabs(y1d[l]) <= tr[PF_T_dmax]))  /* diverged: counted, not applied */
                     PF_HALT(PF_STOP_far)
             }
-            PF_M(det_prev) = dg[4];
+            PF_M(det_prev) = out[PF_DET[fa] * L + l];
             for (ptrdiff_t j = 0; j < NX; ++j)
                 bx[j * L + l] = bxn[j * L + l];
             kk[l] += 1;
@@ -7194,6 +7231,7 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
     double btau[NTAU * L] = {0.0}, ob[NOB * L], obp[NOB * L], law[4][W * L];
     double m[PF_NF * L], sigma[L] = {0.0}, a1[L] = {0.0}, a2[L] = {0.0}, y1d[L] = {0.0};
     double mt[3 * L] = {0.0}, tg[4 * L] = {0.0};
+    double ang[L], rho_d[L], rho_a[L], rho_t[L], cs[L], sn[L];  /* libm results, by lane */
     const double *s[L];
     size_t row[L], next = i0, stopped = 0;
     long kk[L];
@@ -7262,22 +7300,42 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
         block_observables(bx, bx + NQ * L, bpc, ob);
         if (track && other)  /* the plant's observables, where its parameters differ */
             block_observables(bx, bx + NQ * L, bpp, obp);
-        for (ptrdiff_t l = 0; l < L; ++l) {
-            if (!act[l])
-                continue;
 #define PF_HALT(code) { stop[l] = (code); act[l] = 0; continue; }
 #define PF_M(f) m[PF_M_##f * L + l]
 #define PF_OB(j) ob[(j) * L + l]
+        /* the instant's libm calls first, lane after lane with nothing in between (independent
+           calls: the processor overlaps them), the same calls on the same operands as
+           pf_project and the tests below: a temporary path's angle, the projections' hypot,
+           the heading's cosine and sine */
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
+            const double px = PF_OB(8), py = PF_OB(8 + 1);
+            const int T = PF_M(temp) == 1.0;
+            if (T)
+                ang[l] = atan2(py - PF_M(ty), px - PF_M(tx));
+            rho_d[l] = PF_M(dk) == 1.0 ? 0.0 : hypot(px - PF_M(da), py - PF_M(db));
+            if (s[l][PF_S_mod] != 0.0) {
+                const double phi = PF_OB(0);
+                cs[l] = cos(phi);
+                sn[l] = sin(phi);
+                const double cx = T ? PF_M(tx) : PF_M(da), cy = T ? PF_M(ty) : PF_M(db);
+                rho_a[l] = T || PF_M(dk) != 1.0
+                    ? hypot(PF_OB(6) - cx, PF_OB(6 + 1) - cy) : 0.0;
+                rho_t[l] = T ? hypot(px - cx, py - cy) : 0.0;
+            }
+        }
+        for (ptrdiff_t l = 0; l < L; ++l) {
+            if (!act[l])
+                continue;
             const double *sl = s[l];
             if (rec && (kk[l] % every) == 0 && nrec[row[l]] >= cap)
                 PF_HALT(PF_STOP_full)
-            const double phi = PF_OB(0);
             const double px = PF_OB(8), py = PF_OB(8 + 1);
             const int T = PF_M(temp) == 1.0;
             sigma[l] = PF_M(sigma);
             if (T) {  /* runtime/temporary_path.py:arc_to and the hand-back rule */
-                const double s_new = pf_mod2pi(PF_M(ts) * (PF_M(t_angle)
-                                                - atan2(py - PF_M(ty), px - PF_M(tx))));
+                const double s_new = pf_mod2pi(PF_M(ts) * (PF_M(t_angle) - ang[l]));
                 if (s_new <= sl[PF_S_hand_back] + PF_MARGIN || s_new - sigma[l] > PF_PI - PF_MARGIN)
                     PF_HALT(PF_STOP_hand_back)
                 sigma[l] = s_new;
@@ -7287,7 +7345,7 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
             }
             const double desired[5] = {PF_M(dk), PF_M(da), PF_M(db), PF_M(dc), PF_M(dd)};
             double xix, xiy;
-            pf_project(desired, px, py, &y1d[l], &xix, &xiy);
+            pf_project_rho(desired, px, py, rho_d[l], &y1d[l], &xix, &xiy);
             if (!T && sl[PF_S_gen] != 0.0 && !(fabs(y1d[l]) <= PF_M(dthr) * (1.0 - PF_MARGIN)))
                 PF_HALT(PF_STOP_trigger)
             const double active[5] = {T ? 0.0 : PF_M(dk), T ? PF_M(tx) : PF_M(da),
@@ -7298,9 +7356,10 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
             a2[l] = PF_M(a2);
             tg_ok[l] = 0;
             if (mod) {  /* a1 at the axle's closest point, a2 at the look-ahead point's */
-                const double ux = cos(phi), uy = sin(phi);
+                const double ux = cs[l], uy = sn[l];
                 double d0, x0x, x0y;
-                pf_project(active, PF_OB(6), PF_OB(6 + 1), &d0, &x0x, &x0y);
+                pf_project_rho(active, PF_OB(6), PF_OB(6 + 1), rho_a[l], &d0,
+                               &x0x, &x0y);
                 a1[l] = 0.5 * (1.0 + x0x * ux + x0y * uy);
                 /* on the desired path, the tangent at the axle and the heading the tracker's
                    projection takes (below) */
@@ -7312,7 +7371,7 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
                 if (a1[l] < sl[PF_S_a1_min])
                     a1[l] = sl[PF_S_a1_min];
                 if (T)
-                    pf_project(active, px, py, &d0, &xix, &xiy);
+                    pf_project_rho(active, px, py, rho_t[l], &d0, &xix, &xiy);
                 const double cross = ux * xiy - uy * xix;
                 if (fabs(cross) < PF_MARGIN)
                     PF_HALT(PF_STOP_turn_side)
@@ -7414,33 +7473,36 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
             PF_M(sigma) = sigma[l];
             PF_M(a1) = a1[l];
             PF_M(a2) = a2[l];
-            double r[PF_NREC];
-            for (ptrdiff_t j = 0; j < NX; ++j)
-                r[j] = bx[j * L + l];
-            for (ptrdiff_t j = 0; j < NTAU; ++j)
-                r[NX + j] = btau[j * L + l];
-            double *dg = r + NX + NTAU;
-            dg[0] = y1d[l];
-            dg[1] = out[PF_Y1[fa] * L + l];
-            dg[2] = out[PF_Y1D[fa] * L + l];
-            dg[3] = out[PF_Y2[fa] * L + l];
-            dg[4] = out[PF_DET[fa] * L + l];
-            dg[5] = out[PF_COND[fa] * L + l];
-            dg[6] = PF_M(temp);
-            dg[7] = PF_M(segment);
-            dg[8] = PF_M(case);
-            dg[9] = a1[l];
-            dg[10] = a2[l];
-            dg[11] = out[PF_V[fa] * L + l];
-            dg[12] = out[(PF_V[fa] + 1) * L + l];
-            if (last)
-                for (ptrdiff_t j = 0; j < PF_NREC; ++j)
-                    last[row[l] * PF_NREC + j] = r[j];
-            if (rec && (kk[l] % every) == 0) {
-                double *dst = rec + ((ptrdiff_t)row[l] * cap + nrec[row[l]]) * PF_NREC;
-                for (ptrdiff_t j = 0; j < PF_NREC; ++j)
-                    dst[j] = r[j];
-                nrec[row[l]] += 1;
+            const int keep = rec && (kk[l] % every) == 0;
+            if (last || keep) {  /* the record row, only where it is kept (a sweep: never) */
+                double r[PF_NREC];
+                for (ptrdiff_t j = 0; j < NX; ++j)
+                    r[j] = bx[j * L + l];
+                for (ptrdiff_t j = 0; j < NTAU; ++j)
+                    r[NX + j] = btau[j * L + l];
+                double *dg = r + NX + NTAU;
+                dg[0] = y1d[l];
+                dg[1] = out[PF_Y1[fa] * L + l];
+                dg[2] = out[PF_Y1D[fa] * L + l];
+                dg[3] = out[PF_Y2[fa] * L + l];
+                dg[4] = out[PF_DET[fa] * L + l];
+                dg[5] = out[PF_COND[fa] * L + l];
+                dg[6] = PF_M(temp);
+                dg[7] = PF_M(segment);
+                dg[8] = PF_M(case);
+                dg[9] = a1[l];
+                dg[10] = a2[l];
+                dg[11] = out[PF_V[fa] * L + l];
+                dg[12] = out[(PF_V[fa] + 1) * L + l];
+                if (last)
+                    for (ptrdiff_t j = 0; j < PF_NREC; ++j)
+                        last[row[l] * PF_NREC + j] = r[j];
+                if (keep) {
+                    double *dst = rec + ((ptrdiff_t)row[l] * cap + nrec[row[l]]) * PF_NREC;
+                    for (ptrdiff_t j = 0; j < PF_NREC; ++j)
+                        dst[j] = r[j];
+                    nrec[row[l]] += 1;
+                }
             }
             if (track) {
                 double *tr = track + row[l] * PF_NT;
@@ -7449,7 +7511,7 @@ static size_t pf_run_block(const size_t i0, const size_t i1, const ptrdiff_t ld,
                 if (!(fabs(y1d[l]) <= tr[PF_T_dmax]))  /* diverged: counted, not applied */
                     PF_HALT(PF_STOP_far)
             }
-            PF_M(det_prev) = dg[4];
+            PF_M(det_prev) = out[PF_DET[fa] * L + l];
             for (ptrdiff_t j = 0; j < NX; ++j)
                 bx[j * L + l] = bxn[j * L + l];
             kk[l] += 1;
