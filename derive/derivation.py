@@ -128,17 +128,6 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
             T = sp.factor_terms(trigform.compact_quadratic(sp.Matrix([T]), eta)[0])
             if G is not None:
                 G, G_red = G.applyfunc(trigform.compact), G_red.applyfunc(trigform.compact)
-        elif form == "product":
-            # the same, from the product form: angle sums of parallel joints folded back
-            # (trigform.compact_product)
-            by = trigform.compact_product
-            M, M_red, E_red = (X.applyfunc(by) for X in (M, M_red, E_red))
-            V = trigform.compact_quadratic(V, list(model.qd), by, stepwise=True)
-            V_red = trigform.compact_quadratic(V_red, eta, by, stepwise=True)
-            T = sp.factor_terms(trigform.compact_quadratic(sp.Matrix([T]), eta, by,
-                                                           stepwise=True)[0])
-            if G is not None:
-                G, G_red = G.applyfunc(by), G_red.applyfunc(by)
         lap("dynamics")
         families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
         lap("outputs")

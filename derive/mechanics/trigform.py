@@ -29,11 +29,7 @@ cos(th2 + th3), 8 operations, where the Fourier form has 15 and the product form
 the results of a spatial model in the Fourier form are finally written entry by entry (for
 V, V' coefficient by coefficient of the speed products) in whichever of the three forms
 counts fewer operations (:func:`compact`); all are exact, and every check (A S = 0, ranks,
-zero entries) has run before. The results of a model in the product form are written the
-same way from it (:func:`compact_product`): the product form itself, or the same reduced by
-cos^2 = 1 - sin^2 instead, or its Fourier form folded by the mixed form, which gives back
-the angle sums of parallel joints that the product form expands (ur5, before CSE: M from
-2608 to 1419 operations, V from 12489 to 8677).
+zero entries) has run before.
 """
 
 from __future__ import annotations
@@ -195,98 +191,17 @@ def compact(expr: sp.Expr) -> sp.Expr:
     return best
 
 
-def _reduce_cosines(e: sp.Expr) -> sp.Expr:
-    def rule(x):
-        n = int(x.exp)
-        return sp.cos(x.base.args[0]) ** (n % 2) * (1 - sp.sin(x.base.args[0]) ** 2) ** (n // 2)
-
-    return e.replace(lambda x: x.is_Pow and isinstance(x.base, sp.cos) and x.exp.is_Integer
-                     and x.exp >= 2, rule)
-
-
-def sine_form(expr: sp.Expr) -> sp.Expr:
-    """The product form with the other reduction, cos(a)^2 = 1 - sin(a)^2: each cos(a) of
-    degree at most one. Where a wrist's entry is c (cos^2 a cos^2 b - cos^2 a - cos^2 b) + k
-    in the product form (11 operations) it is c sin^2 a sin^2 b + k - c (5)."""
-    e = sp.expand(_reduce_cosines(sp.expand(expr)))
-    return sp.factor_terms(sp.expand(_reduce_cosines(e)))
-
-
-#: Operations up to which :func:`compact_product` also tries the Fourier and mixed forms of an
-#: entry (a product of k factors has up to 2^(k-1) Fourier terms: the big entries, whose
-#: monomials are long products, are left in the product form).
-FOLD_OPS = 200
-
-
-def nested_fold(expr: sp.Expr) -> sp.Expr:
-    """The mixed form one level down: for each sine or cosine g (in SymPy's sort order) that
-    several terms have as a factor, the sum of their cofactors folded by :func:`mixed_form`
-    and multiplied by g, where that counts fewer operations:
-
-        c sin 2e sin(a - b) - c sin 2e sin(a + b) = -2c sin 2e cos a sin b.
-
-    ``expr`` itself if no g gains."""
-    best, ops = expr, sp.count_ops(expr)
-    terms = list(sp.Add.make_args(sp.expand(expr)))
-    shared = sorted({f for t in terms for f in sp.Mul.make_args(t)
-                     if isinstance(f, sp.sin | sp.cos)}, key=sp.default_sort_key)
-    for g in shared:
-        inside = [i for i, t in enumerate(terms) if g in sp.Mul.make_args(t)]
-        if len(inside) < 2:
-            continue
-        folded = mixed_form(sp.Add(*(terms[i] / g for i in inside)))
-        kept = [t for i, t in enumerate(terms) if i not in inside]
-        candidate = sp.Add(sp.factor_terms(g * folded), *kept)
-        if (n := sp.count_ops(candidate)) < ops:
-            best, ops, terms = candidate, n, [*kept, sp.factor_terms(g * folded)]
-    return best
-
-
-def compact_product(expr: sp.Expr) -> sp.Expr:
-    """The product, the sine (:func:`sine_form`), the Fourier or the mixed form of an entry
-    in the product form, whichever counts fewest operations; ties keep the first in that
-    order. The product form writes the angle sum of parallel joints (a UR5's shoulder, elbow
-    and wrist 1) expanded, -c sin(a + b + d) sin e as four triple products (27 operations);
-    its Fourier form, folded back by :func:`mixed_form`, is that product again (8). A form
-    other than the product form is then folded once more within its shared factors
-    (:func:`nested_fold`). Exact: every form is the same trigonometric polynomial."""
-    from derive.mechanics.planar import canon, trig_form
-
-    if not expr.has(sp.sin, sp.cos):
-        return expr
-    best, ops = expr, sp.count_ops(expr)
-    candidates = [sine_form]
-    if ops <= FOLD_OPS:
-        def folded(e: sp.Expr) -> sp.Expr:
-            with trig_form("fourier"):
-                return compact(canon(e))
-        candidates.append(folded)
-    for form in candidates:
-        other = form(expr)
-        if (n := sp.count_ops(other)) < ops:
-            best, ops = other, n
-    if ops <= FOLD_OPS and best is not expr:
-        best = nested_fold(best)
-    return best
-
-
-def compact_quadratic(rows: sp.Matrix, speeds: list, by=compact,
-                      stepwise: bool = False) -> sp.Matrix:
-    """Entries that are quadratic forms in the speeds, compacted (``by``: :func:`compact`
-    or :func:`compact_product`) coefficient by coefficient of the speed products (the
-    grouping the report prints). ``stepwise``: each coefficient differentiated from the
-    entry's first derivatives (5x faster on the UR5's V) instead of by sympy's two-speed
-    ``diff``; equal coefficients, in other forms (the Fourier models keep the latter)."""
+def compact_quadratic(rows: sp.Matrix, speeds: list) -> sp.Matrix:
+    """Entries that are quadratic forms in the speeds, compacted coefficient by coefficient
+    of the speed products (the grouping the report prints)."""
     import itertools
 
     out = sp.zeros(rows.rows, 1)
     for i, e in enumerate(rows):
         terms = []
-        first = [sp.diff(e, s) for s in speeds] if stepwise else None
         for j, k in itertools.combinations_with_replacement(range(len(speeds)), 2):
-            coeff = (sp.diff(first[j], speeds[k]) if first is not None
-                     else sp.diff(e, speeds[j], speeds[k])) / (2 if j == k else 1)
+            coeff = sp.diff(e, speeds[j], speeds[k]) / (2 if j == k else 1)
             if coeff != 0:
-                terms.append(by(coeff) * speeds[j] * speeds[k])
+                terms.append(compact(coeff) * speeds[j] * speeds[k])
         out[i] = sp.factor_terms(sp.Add(*terms))
     return out
