@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:eca8c147037e3c487210546fe7a2fef09fba9b6f70adc66498627f72b5618669
+// inputs:   sha256:34ca55abda34e4584c8db8f13f3bbf03986ceb30384c0fba8acba7b57463c8eb
 // content:  sha256:d4004fd3b41a51e19abc6f3179659ccb76a5639afaabb64cd722a2102b2d980d
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:eca8c147037e3c487210546fe7a2fef09fba9b6f70adc66498627f72b5618669
+# inputs:   sha256:34ca55abda34e4584c8db8f13f3bbf03986ceb30384c0fba8acba7b57463c8eb
 # content:  sha256:c9d82d7be409f66934e67ab59014292bbe11c899642c989826f8c3f56247df9e
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1e61d0b2ef62f3b15e7ea9fa418b2c4749e20064c4ea18644c6b93a6a5aee073
+// inputs:   sha256:19b03a00e115de1675d35bba16dd110d1cbf11f31d8e7aefb88be9252858a051
 // content:  sha256:ae705c77564c6e057f534f60d5a3440b407a29a02512e136b0863d2d03c618c0
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels (declarations).
  *

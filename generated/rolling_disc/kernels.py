@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:8a69095dbfba4c5a549059b241ca98d14d0dceb777fe3dad38165309169b4aa9
+# inputs:   sha256:ceefd73b7517a6a4f279c79dc7f4a359df2991b54738fb43d63c47fa28c7eb58
 # content:  sha256:dc37f0684a18fad92db76f5e3db52342a67ab4c5b6304216e70b125119cfdb4f
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:102d61529ba7c066d6c447040d42315b644c60e9e1e1a90450919dda5825577a
+# inputs:   sha256:baba121954abd857e689d249913ae68a9e7a4f13bc355ea07a2f4cc8488165d9
 # content:  sha256:9b4cb8682504d152903890d79d0f4aea5d29116a8daf1bea1ec0933dd5b435c5
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
