@@ -36,7 +36,7 @@ def _best(fn: Any, repeat: int) -> float:
     return best
 
 
-def fig5_loops(repeat: int = 3) -> dict[str, Any]:
+def fig5_loops(repeat: int = 7) -> dict[str, Any]:
     """Fig. 5's simulation on each backend and the plant-only C RK4 of the same length."""
     from runtime import cbackend
     from runtime.config import load_scenario
