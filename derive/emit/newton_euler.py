@@ -156,7 +156,7 @@ def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:
 
     defs: list[tuple[sp.Symbol, sp.Expr]] = []
 
-    def named(v: sp.Matrix) -> sp.Matrix:  # every compound entry a symbol, substituted at the end
+    def named(v: sp.Matrix) -> sp.Matrix:  # every compound entry a symbol (a definition)
         out = []
         for x in v:
             if x.is_Atom or (x.could_extract_minus_sign() and (-x).is_Atom):

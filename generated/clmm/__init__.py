@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a010d8bc7ea90621271988483ec7582690f6d4f1d165f2eb568306f3f9568cb7
-# content:  sha256:b3114ec5416d6bba803a6f03282a08909922a6818b17a02ec546244f2bd7223a
+# inputs:   sha256:44bdd8de603e7f672deefe8782a8d3627be36f4462ffdc4a4d57dccc98c82839
+# content:  sha256:96eb15d1423d816ac9394e8b993061d2922d455046138bc00fe0a57f6f84fafc
 r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "46b6d9041ed4c2bd1788d022a462f8c32805f023679538753a7b0ed08c5efa18"
+MANIFEST_SHA256 = "67916be056f52c92b04c54416423291f40be27e0310a053f89f42688a640f46f"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

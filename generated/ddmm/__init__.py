@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:34ca55abda34e4584c8db8f13f3bbf03986ceb30384c0fba8acba7b57463c8eb
-# content:  sha256:b8b54ba12de93eca1f262729f8b7c0c4c77aa5334344bb4e3274a39f6e6cbf43
+# inputs:   sha256:89a66cee6abe5aba11a2bce32610b0b3480e9caa1cdb5ec7deea5f000df21619
+# content:  sha256:0bf479393e81dd2b89614938a489060f6e555e02aa27e1b4a73c09d7eac1ec9a
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "38199d8c1740dd1d1a4b23f15d29f383fce93f964edf1fc88ca2c885a68c3818"
+MANIFEST_SHA256 = "4eb4ae9dfe8a259e71e1880bdf7bf5d2a4816fb7d4001dff353272bbd904b401"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

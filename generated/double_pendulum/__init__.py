@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:4f43418a4b8caa4c1f663e2408d6d7929183c5d0b9f8aac1dc6a503dc69910d1
-# content:  sha256:d00b810188d247f252b1ad231c82c466763d59d2a3d0b11349cfb3eb89ecb71e
+# inputs:   sha256:5b4d997f9904b33fd38ccd5ad516e36484e98ca53105ceac5aeecdb71d870440
+# content:  sha256:38b41403772832498f1142c4551a59ebc3ed3577e2a5505d3f4f1fb36fb100b7
 r"""Generated kernels of the `double_pendulum` model (Double pendulum (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "9f00d671abdcd47d743f9db7224579921af6cb526b1a92db72b01948ecfc9576"
+MANIFEST_SHA256 = "1143a0b78fd060c399d7662428ff36863c9ce22665021f88e1f5aba042cf0278"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

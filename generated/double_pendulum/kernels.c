@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:4f43418a4b8caa4c1f663e2408d6d7929183c5d0b9f8aac1dc6a503dc69910d1
+// inputs:   sha256:5b4d997f9904b33fd38ccd5ad516e36484e98ca53105ceac5aeecdb71d870440
 // content:  sha256:58e65dea72d3fd9854a1536f4d13d12f63f212ddce247a7cb46f5c58516b6577
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/mobile_ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:19b03a00e115de1675d35bba16dd110d1cbf11f31d8e7aefb88be9252858a051
-# content:  sha256:969140bc115be890518aeb646ff4749a5fd575518b61e393a361e6df015d483e
+# inputs:   sha256:f6af95fbba7aef21d6536cbe7204074be687ac1ed44937b885de31a21d1f3394
+# content:  sha256:46c186f21781f6839166f262a19a6e9d4d2eebde46fed0310006a2861beb0311
 r"""Generated kernels of the `mobile_ur5` model (UR5 on a differential-drive base (URDF assembly)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "d32af0525f344a43599d10a275d4b62747222f56703f1dfeb233f6c185179087"
+MANIFEST_SHA256 = "5de3d5b4bef3238ab401c6d4df1e8fc9d1b93f4a89086d20607a75fd3a67abb1"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

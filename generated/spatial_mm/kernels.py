@@ -2,7 +2,7 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:07dec292de7008ddb34722f193f91b3963430209f42b46b13672ea202ee83486
+# inputs:   sha256:2ea7754de1e2f5aaec1f8f05ae529d1dda2fb52b08509cd06ba8fa2d4db26d77
 # content:  sha256:55fb39cbb52e1082d8e197ee95f29a46e96a00366f32354f67820fd1cbf3a272
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 

@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:baba121954abd857e689d249913ae68a9e7a4f13bc355ea07a2f4cc8488165d9
-# content:  sha256:8f5dd370f8d27f3b63905c277b8e64dbc09ac276c186480c1fc8f5d5bea98562
+# inputs:   sha256:b8a5c65926732cc287d531f210e19fc84ae385f66dbc3f42d4902d2de33de772
+# content:  sha256:0903d4f24369b5e58534e169550f0cd86d22a697d5ac09d6385cd933d87d2e71
 r"""Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "2a04f40700343bb5096a3472cbfbf4cc98702964ece509a91c207c87d9cd941f"
+MANIFEST_SHA256 = "93c8517cb38d9cb13468604e4c29fcf23bfbf9c531e651ffdb0d181a8bbc6e12"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
