@@ -8,6 +8,7 @@ generated code. Templates turn a KernelSpec into Python or C; no decisions are m
 
 from __future__ import annotations
 
+import functools
 import heapq
 from dataclasses import dataclass, field
 
@@ -175,10 +176,13 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     recursive = newton_euler.steps(dv.model, dv.S)
     if recursive is not None:
         candidates += [((), newton_euler.resolve(*recursive)), (tuple(recursive[0]), recursive[1])]
-    definitions, Vr = min(candidates, key=lambda c: _cse_ops([qdot, dv.M_red, c[1]], c[0]))
+    inputs = [dv.E_red] if dv.E_red != sp.eye(*dv.E_red.shape) else []
+    # counted over the blocks in the order render.py CSEs them: the winner's CSE is reused
+    definitions, Vr = min(candidates,
+                          key=lambda c: _cse_ops([qdot, dv.M_red, c[1], *inputs], c[0]))
     blocks = {"qdot": qdot, "Mr": dv.M_red, "Vr": Vr}
     steps = [Step("sub", "rhs", ("tau", "Vr"))]
-    if dv.E_red != sp.eye(*dv.E_red.shape):
+    if inputs:
         blocks["Er"] = dv.E_red
         steps = [Step("matvec", "Et", ("Er", "tau")), Step("sub", "rhs", ("Et", "Vr"))]
     meaning = ("[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]" if len(blocks) == 3
@@ -194,7 +198,14 @@ def cse_with_definitions(exprs: list, definitions=()) -> tuple[list, list]:
     ``definitions`` (KernelSpec) CSE'd with them: the definitions join the replacements,
     each after every temporary and definition it reads and otherwise in the order of the
     replacements, then of the definitions (Kahn's topological order, smallest index first;
-    deterministic); those the entries do not read, directly or not, are left out."""
+    deterministic); those the entries do not read, directly or not, are left out. Memoized:
+    the forward dynamics' form is chosen by this count and render.py then CSEs the winner."""
+    replacements, reduced = _cse(tuple(exprs), tuple(definitions))
+    return list(replacements), list(reduced)
+
+
+@functools.lru_cache(maxsize=16)  # a model's kernels between the choice and its CSE
+def _cse(exprs: tuple, definitions: tuple) -> tuple[list, list]:
     symbols = sp.numbered_symbols("_tmp")
     if not definitions:
         return sp.cse(exprs, symbols=symbols, order="canonical")

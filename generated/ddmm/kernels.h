@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:89a66cee6abe5aba11a2bce32610b0b3480e9caa1cdb5ec7deea5f000df21619
+// inputs:   sha256:596bc082ac9c94520c5f58aae2137bcef5d28b1381f4fa109c3c34f056a09741
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:89a66cee6abe5aba11a2bce32610b0b3480e9caa1cdb5ec7deea5f000df21619
+# inputs:   sha256:596bc082ac9c94520c5f58aae2137bcef5d28b1381f4fa109c3c34f056a09741
 # content:  sha256:c9d82d7be409f66934e67ab59014292bbe11c899642c989826f8c3f56247df9e
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f6af95fbba7aef21d6536cbe7204074be687ac1ed44937b885de31a21d1f3394
+// inputs:   sha256:92d7cd804d9778f31125e29d976611a2a4079c32adac46ca4ea57207f09bed3c
 // content:  sha256:3da8b86f21f221606267d2f065b53b0cf166a5af6c01fe5b10b1e13f41748374
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *

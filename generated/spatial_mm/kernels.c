@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2ea7754de1e2f5aaec1f8f05ae529d1dda2fb52b08509cd06ba8fa2d4db26d77
+// inputs:   sha256:d976813ab7e32dc0b9e0a7d2ba11f06492affdda42e42fb21f8e472b74d2dc4e
 // content:  sha256:6f41c1df0e11bab87f183660d6ce061dd2b3f921078ed3c02959df3d8c86709e
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ee2b8cd80f75127602149747a63eef2906a4ebfc4eb13e7ea4e38c5bee3922a0
+// inputs:   sha256:6e2094b2af21c2a0bccf182ce875f7b802a156e957be7213552913ce459efa70
 // content:  sha256:b44d69044f18b8401166b3346b9dbcfd082780f3da040c42a618278260852b6e
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

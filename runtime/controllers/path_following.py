@@ -255,18 +255,18 @@ class _Family:
         self.det, self.cond = b["det"].offset, b["cond"].offset
 
 
-#: Kernel modules that passed :func:`require`, by id (a sweep builds thousands of setups on
-#: one module: checked once).
-_SATISFIED: dict[int, ModuleType] = {}
+#: Kernel modules that passed :func:`require` (a sweep builds thousands of setups on one
+#: module: checked once).
+_SATISFIED: set[ModuleType] = set()
 
 
 def require(K: ModuleType) -> None:
     """Raise a :class:`ScenarioError` unless the model ``K`` declares what path following
     reads: the observables of :data:`OBSERVABLES`, ``heading_turn`` and the four families."""
-    if _SATISFIED.get(id(K)) is K:
+    if K in _SATISFIED:
         return
     _require(K)
-    _SATISFIED[id(K)] = K
+    _SATISFIED.add(K)
 
 
 def _require(K: ModuleType) -> None:
