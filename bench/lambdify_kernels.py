@@ -18,7 +18,7 @@ import sympy as sp
 def _kernel(spec: Any, mdl: Any, cse: bool) -> Callable[..., np.ndarray]:
     syms = [s for a in spec.args for s in a.symbols]
     blocks = []
-    from derive.emit.newton_euler import resolve
+    from derive.mechanics.newton_euler import resolve
 
     for name, blk in spec.blocks.items():
         entries = [mdl.expand_abbreviations(e) for e in resolve(spec.definitions, blk)]

@@ -73,7 +73,7 @@ def problem(dv: Any) -> Problem:
         return m.applyfunc(mdl.expand_abbreviations)
 
     # the derivation's M' and V' (+ G'), the report's equations, whatever form the kernel
-    # evaluates them in (derive/emit/newton_euler.py)
+    # evaluates them in (derive/mechanics/newton_euler.py)
     Vr = dv.V_red if dv.G_red is None else dv.V_red + dv.G_red
     return Problem(mdl.name, args["q"], args["eta"], args["tau"], args["p"],
                    expand(spec.blocks["qdot"]), expand(dv.M_red), expand(Vr))

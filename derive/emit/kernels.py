@@ -15,8 +15,9 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from derive.derivation import Derivation
-from derive.emit import law, newton_euler
+from derive.emit import law
 from derive.errors import ModelError
+from derive.mechanics import newton_euler
 from derive.mechanics.outputs import FamilyAnalysis
 from derive.mechanics.planar import canon
 from derive.spec import POSE, Point, pose_heading, pose_speed, pose_yaw_rate, symbols
@@ -165,7 +166,7 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     planar models) keep the plain tau - V'.
 
     V' + G' is evaluated body by body, by the recursive Newton-Euler algorithm
-    (derive/emit/newton_euler.py), where the model's points allow it and the kernel then
+    (derive/mechanics/newton_euler.py), where the model's points allow it and the kernel then
     counts fewer operations after CSE than with the derived expressions (O(n) against the
     Christoffel form's O(n^3) terms), its frames kept as definitions or substituted,
     whichever is shorter (kept: ur5 1550 -> 842, mobile_ur5 3520 -> 2355, spatial_mm

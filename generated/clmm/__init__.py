@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:530814da6bb57b89ce07fa8e46487fa0e6e627717dc071ea0cfa8d763173a9a5
-# content:  sha256:03fc01d58ab57735cf3ad15ea1b4b4637117ffadea4eef3ac4c5b451d3f33068
+# inputs:   sha256:a37be03ec0d72edd7dd067e20ed869ed1d9b7edfcb806abeca8e6171fd5abe10
+# content:  sha256:b3aec2eb13b01deb730155f8f5a3db3d92b0a2ccdbaa91297bfee674bcd58aad
 r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "dc0c15f60005df87af7e50a3f8aa1337b1e10bb70d4a1c709a89df4afa1a9eae"
+MANIFEST_SHA256 = "4c7dca9c96d51b6cee7f271a21bdda908d5c5a174f94c64b45bd43c2c12d1e31"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

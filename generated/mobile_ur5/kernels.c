@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:92d7cd804d9778f31125e29d976611a2a4079c32adac46ca4ea57207f09bed3c
+// inputs:   sha256:12b41aad1a51140e806f92611d8250af8802595721a2d8d3bd067bb5f9e380d8
 // content:  sha256:3da8b86f21f221606267d2f065b53b0cf166a5af6c01fe5b10b1e13f41748374
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ddf7c6ffbe4d583f9ce5bf268c441ecf223f8f2469bf1f92dc0841a39f3a40de
+# inputs:   sha256:e64b3a7cd24dcfc3b4fb5b5a729fea162d3329d5b585dae825ead659fd73d5cc
 # content:  sha256:dc37f0684a18fad92db76f5e3db52342a67ab4c5b6304216e70b125119cfdb4f
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d976813ab7e32dc0b9e0a7d2ba11f06492affdda42e42fb21f8e472b74d2dc4e
+# inputs:   sha256:42dbb3bf05ce7cda34a6703181922342657832acaa548e8ddf213d62e1e22d89
 # content:  sha256:55fb39cbb52e1082d8e197ee95f29a46e96a00366f32354f67820fd1cbf3a272
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d188b4718bbe4971f01b71d263da61dbcfa24d42c2cd7c98dd2960e064f78364
+// inputs:   sha256:d4444b2539bdfb095d455ad031f1a00fe92445dd64e9a9e4a2340b2aeb9a470d
 // content:  sha256:7db0d89c99d8bfe1a05611fd4e61dfedfc1334b859043938a0d9ff1fee5a4637
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:15dc048b614e3c6d97e8ec7cf0bedcf43e34af42355cec9c379a8152620270b6
+// inputs:   sha256:6d20706e43b430613312f56293bc8f1883861f34ca316326be23ff957f2ef8be
 // content:  sha256:8612a984c0ce6fc6bd8dcfb267c20a49e252d79c463df4408f347bbfe3ea83a2
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

@@ -1,5 +1,5 @@
 """The forward-dynamics kernel's V' + G' by the recursive Newton-Euler algorithm
-(derive/emit/newton_euler.py) against the derivation's V' + G' (Christoffel form and its
+(derive/mechanics/newton_euler.py) against the derivation's V' + G' (Christoffel form and its
 reduction: derive/mechanics/lagrangian.py, reduced.py, polynomial_dynamics.py): two
 formulations of the same forces, equal at random states and parameters to 1e-10 relative,
 with and without a null space S(q) (the rolling disc's S' eta enters as the root of the
@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from derive.emit import newton_euler
 from derive.emit.kernels import kernel_specs
+from derive.mechanics import newton_euler
 from derive.mechanics.trigform import product_form
 from derive.spec import ROTATIONS
 
