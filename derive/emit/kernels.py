@@ -17,7 +17,7 @@ import sympy as sp
 from derive.derivation import Derivation
 from derive.emit import law
 from derive.errors import ModelError
-from derive.mechanics import newton_euler
+from derive.mechanics import composite_inertia, newton_euler
 from derive.mechanics.outputs import FamilyAnalysis
 from derive.mechanics.planar import canon
 from derive.spec import POSE, Point, pose_heading, pose_speed, pose_yaw_rate, symbols
@@ -165,23 +165,34 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     """[q', eta'] = [S eta, M'^-1 (S^T E tau - V' - G')]; S^T E = I and no gravity (the
     planar models) keep the plain tau - V'.
 
-    V' + G' is evaluated body by body, by the recursive Newton-Euler algorithm
-    (derive/mechanics/newton_euler.py), where the model's points allow it and the kernel then
-    counts fewer operations after CSE than with the derived expressions (O(n) against the
-    Christoffel form's O(n^3) terms), its frames kept as definitions or substituted,
-    whichever is shorter (kept: ur5 1550 -> 842, mobile_ur5 3520 -> 2355, spatial_mm
-    556 -> 496); the double pendulum's 52 and the rolling disc's 46 stay (90 and 124 by
-    the recursion)."""
+    Where the model's bodies hang on chains of elementary rotations, V' + G' may be
+    evaluated body by body by the recursive Newton-Euler algorithm
+    (derive/mechanics/newton_euler.py; O(n) against the Christoffel form's O(n^3) terms) and
+    M' from the subtrees' composite inertias (derive/mechanics/composite_inertia.py), their
+    frames kept as definitions. Each is taken where the kernel then counts fewer operations
+    after CSE than with the derived expressions, V' + G' first (with the derived M'), then
+    M' (with that V' + G'): the UR5's forward dynamics 1550 -> 842 -> 729 operations,
+    mobile_ur5 3520 -> 2355 -> 1098, spatial_mm 556 -> 496 -> 464; the double pendulum and
+    the rolling disc keep the derived forms (fewer operations)."""
     derived = dv.V_red if dv.G_red is None else dv.V_red + dv.G_red
-    candidates = [((), derived)]  # (definitions, V' + G'); the first of the fewest operations
+    inputs = [dv.E_red] if dv.E_red != sp.eye(*dv.E_red.shape) else []
+
+    def ops(Mr: tuple, Vr: tuple) -> int:
+        # counted over the blocks in the order render.py CSEs them: the winner's CSE is reused
+        return _cse_ops([qdot, Mr[1], Vr[1], *inputs], (*Mr[0], *Vr[0]))
+
+    mass: list[tuple] = [((), dv.M_red)]  # (definitions, matrix): the first of the fewest ops
+    bias: list[tuple] = [((), derived)]
     recursive = newton_euler.steps(dv.model, dv.S)
     if recursive is not None:
-        candidates += [((), newton_euler.resolve(*recursive)), (tuple(recursive[0]), recursive[1])]
-    inputs = [dv.E_red] if dv.E_red != sp.eye(*dv.E_red.shape) else []
-    # counted over the blocks in the order render.py CSEs them: the winner's CSE is reused
-    definitions, Vr = min(candidates,
-                          key=lambda c: _cse_ops([qdot, dv.M_red, c[1], *inputs], c[0]))
-    blocks = {"qdot": qdot, "Mr": dv.M_red, "Vr": Vr}
+        bias += [((), newton_euler.resolve(*recursive)), (tuple(recursive[0]), recursive[1])]
+    composite = composite_inertia.steps(dv.model, dv.S)
+    if composite is not None:
+        mass.append((tuple(composite[0]), composite[1]))
+    Vc = min(bias, key=lambda Vc: ops(mass[0], Vc))
+    Mc = min(mass, key=lambda Mc: ops(Mc, Vc))
+    definitions, Mr, Vr = (*Mc[0], *Vc[0]), Mc[1], Vc[1]
+    blocks = {"qdot": qdot, "Mr": Mr, "Vr": Vr}
     steps = [Step("sub", "rhs", ("tau", "Vr"))]
     if inputs:
         blocks["Er"] = dv.E_red

@@ -45,11 +45,31 @@ from derive.mechanics.trigform import product_form
 from derive.spec import ROTATIONS
 
 
-def _axis(axis: str) -> sp.Matrix:
+def axis_vector(axis: str) -> sp.Matrix:
     return sp.eye(3)[:, "xyz".index(axis)]
 
 
-def _chains(model) -> dict[str, tuple] | None:
+class Definitions:
+    """Straight-line code: calling it on a matrix gives the matrix with every compound entry
+    replaced by a fresh symbol ``<prefix><i>``, its value appended to ``items`` ((symbol,
+    value), each reading only the arguments and earlier symbols)."""
+
+    def __init__(self, prefix: str) -> None:
+        self.prefix = prefix
+        self.items: list[tuple[sp.Symbol, sp.Expr]] = []
+
+    def __call__(self, v: sp.Matrix) -> sp.Matrix:
+        out = []
+        for x in v:
+            if x.is_Atom or (x.could_extract_minus_sign() and (-x).is_Atom):
+                out.append(x)
+            else:
+                self.items.append((sp.Symbol(f"{self.prefix}{len(self.items)}"), x))
+                out.append(self.items[-1][0])
+        return sp.Matrix(v.rows, v.cols, out)
+
+
+def body_chains(model) -> dict[str, tuple] | None:
     """{body: its chain} when every body is spatial with a chain of body-axis rotations (or
     no orientation: the root frame), else None."""
     out = {}
@@ -77,7 +97,7 @@ def _translation(model, p: sp.Matrix) -> sp.Matrix:
 def offsets(model) -> tuple[sp.Matrix, dict, dict] | None:
     """(t, {chain prefix of j + 1 factors: d_j}, {body: d_K}) of the module docstring, or None
     where the points are not of that form."""
-    chains = _chains(model)
+    chains = body_chains(model)
     if chains is None or model.abbreviations:
         return None
     t = None
@@ -147,24 +167,14 @@ def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:
     if found is None:
         return None
     t, edges, com = found
-    chains = _chains(model)
+    chains = body_chains(model)
     eta = sp.Matrix(model.eta)
     qdot = S * eta
 
     def rate(x: sp.Expr) -> sp.Expr:  # D x
         return (model.jacobian(sp.Matrix([x])) * qdot)[0]
 
-    defs: list[tuple[sp.Symbol, sp.Expr]] = []
-
-    def named(v: sp.Matrix) -> sp.Matrix:  # every compound entry a symbol (a definition)
-        out = []
-        for x in v:
-            if x.is_Atom or (x.could_extract_minus_sign() and (-x).is_Atom):
-                out.append(x)
-            else:
-                defs.append((sp.Symbol(f"_ne{len(defs)}"), x))
-                out.append(defs[-1][0])
-        return sp.Matrix(out)
+    named = Definitions("_ne")
 
     g = (sp.Matrix([sp.sympify(e) for e in model.gravity]) if model.gravity is not None
          else sp.zeros(3, 1))
@@ -177,7 +187,7 @@ def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:
             d = edges[chain]
             acc = named(acc + alpha.cross(d) + w.cross(w.cross(d)))
             axis, angle = chain[-1]
-            e, T = _axis(axis), ROTATIONS[axis](angle).T
+            e, T = axis_vector(axis), ROTATIONS[axis](angle).T
             da = rate(angle)
             wr = T * w
             nodes[chain] = tuple(named(v) for v in (wr + e * da, T * alpha + wr.cross(e * da)
@@ -211,4 +221,4 @@ def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:
         Fp = Rm * F
         add(chain[:-1], Fp, Rm * N + edges[chain].cross(Fp))
     F, _ = wrench.get((), (zero, zero))
-    return defs, Q + (model.jacobian(t) * S).T * F
+    return named.items, Q + (model.jacobian(t) * S).T * F

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:12e0156d8d7c453981098f54bed6c04838e6c1b02347229460f77f4602e33325
-# content:  sha256:11d50ba2caffba81c80cca2b1ae4f90055ab10d200a800315f0036bf4e2d8638
+# inputs:   sha256:0afb8816caf3f3ce70226cb088651a32e7a988da92b6bbf3bd548fa90266fe67
+# content:  sha256:92db64df3ae627fb0287a3664263cead10c964daf71e1d2ae0ad662080b9a1eb
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "432fdef3abc12fb4aae7e9d150b93a590ce872627dc96248fe8d76b866aae248"
+MANIFEST_SHA256 = "a4681ec356c53b754dd624393a8d9d07adcee567a018f8085e253f13ecc5866c"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:12e0156d8d7c453981098f54bed6c04838e6c1b02347229460f77f4602e33325
+# inputs:   sha256:0afb8816caf3f3ce70226cb088651a32e7a988da92b6bbf3bd548fa90266fe67
 # content:  sha256:c9d82d7be409f66934e67ab59014292bbe11c899642c989826f8c3f56247df9e
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:42dbb3bf05ce7cda34a6703181922342657832acaa548e8ddf213d62e1e22d89
-# content:  sha256:8568b108cf97dcb2c2294bab0ef2c701d877410d04b14b58f4ad82e04d6899aa
+# inputs:   sha256:8193ce81b87e92d0268b703562b7717b116240682df3bd61b5e8c9d4da5139c3
+# content:  sha256:797138b7b318e59d9617dfbaa8cc328c13712b54796978e26c35babfbb770469
 r"""Generated kernels of the `spatial_mm` model (Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "334720162d1c1e9d5d6b4446d73e56982bbadd151e341f25510e1e9b5828c642"
+MANIFEST_SHA256 = "3eb76018e76ba759051406ba709f8543cb05f311b3435e4c3e310b2a6b94c4b4"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

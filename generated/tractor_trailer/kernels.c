@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d4444b2539bdfb095d455ad031f1a00fe92445dd64e9a9e4a2340b2aeb9a470d
+// inputs:   sha256:56dfe43af44aef790c92fe1cfa4fd2067e6be4763fbe2747c4dfe7d4ddd6a096
 // content:  sha256:7db0d89c99d8bfe1a05611fd4e61dfedfc1334b859043938a0d9ff1fee5a4637
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

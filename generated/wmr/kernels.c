@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ce91540bc79270e81d83167f569dc9d7cb7cede028dcb7be804643f35fb733a9
+// inputs:   sha256:6dc9b7898e5d44f0907705b6c2d9646862677eef83219d467bc53775b575e06f
 // content:  sha256:a06d89de0a8731f39465f4be000c8591d7549759c5f727e875da4ae76ffdaa3c
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
