@@ -172,7 +172,7 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     frames kept as definitions. Each is taken where the kernel then counts fewer operations
     after CSE than with the derived expressions, V' + G' first (with the derived M'), then
     M' (with that V' + G'): the UR5's forward dynamics 1550 -> 842 -> 729 operations,
-    mobile_ur5 3520 -> 2355 -> 1098, spatial_mm 556 -> 496 -> 464; the double pendulum and
+    mobile_ur5 3520 -> 2355 -> 1017, spatial_mm 556 -> 496 -> 429; the double pendulum and
     the rolling disc keep the derived forms (fewer operations)."""
     derived = dv.V_red if dv.G_red is None else dv.V_red + dv.G_red
     inputs = [dv.E_red] if dv.E_red != sp.eye(*dv.E_red.shape) else []
@@ -251,7 +251,16 @@ def _cse(exprs: tuple, definitions: tuple) -> tuple[list, list]:
         if s in live:
             kept.append((s, v))
             live |= sp.sympify(v).free_symbols
-    return kept[::-1], list(reduced[k:])
+    # a definition CSE'd down to another name (or its negative) is that name: no copy
+    alias: dict[sp.Symbol, sp.Expr] = {}
+    out = []
+    for s, v in reversed(kept):
+        v = sp.sympify(v).xreplace(alias)
+        if v.is_Symbol or (v.could_extract_minus_sign() and (-v).is_Symbol):
+            alias[s] = v
+        else:
+            out.append((s, v))
+    return out, [sp.sympify(e).xreplace(alias) for e in reduced[k:]]
 
 
 def _cse_ops(blocks: list[sp.Matrix], definitions=()) -> int:

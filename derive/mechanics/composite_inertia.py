@@ -35,6 +35,7 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.mechanics.newton_euler import Definitions, axis_vector, body_chains, offsets
+from derive.mechanics.planar import canon
 from derive.spec import ROTATIONS
 
 
@@ -94,31 +95,35 @@ def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:
         return model.jacobian(sp.Matrix([x])) * S
 
     rates = {c: rate(c[-1][1]) for c in nodes if c}
+    none = sp.zeros(1, m)
     Jt = model.jacobian(t) * S
     moving = Jt != sp.zeros(*Jt.shape)
-    Mr = comp[()][0] * (Jt.T * Jt) if moving else sp.zeros(m, m)
-    for l in deepest_first:
-        if not l or rates[l] == sp.zeros(1, m):
+    # the translation seen from each first frame, R^T t' (a mobile base's yaw cancels)
+    seen = {c: (ROTATIONS[c[0][0]](c[0][1]).T * Jt).applyfunc(canon) for c in nodes
+            if len(c) == 1}
+    Mr = (comp[()][0] * (Jt.T * Jt)).applyfunc(canon) if moving else sp.zeros(m, m)
+    for joint in deepest_first:
+        if not joint or rates[joint] == none:
             continue
-        _, h, inertia = comp[l]
-        e = axis_vector(l[-1][0])
+        _, h, inertia = comp[joint]
+        e = axis_vector(joint[-1][0])
         f, n = e.cross(h), inertia * e
-        pairs = [(rates[l], e.dot(n))]
-        c = l
-        while c and (moving or any(rates[k] != sp.zeros(1, m) for k in
-                                   (c[:j] for j in range(1, len(c))))):
+        a_l = rates[joint]
+        Mr += e.dot(n) * (a_l.T * a_l)
+        c = joint
+        while len(c) > 1 or (c and moving):
+            if len(c) == 1:  # the first frame: pairs with the translation, nothing above
+                tl = seen[c].T * f * a_l
+                Mr += tl + tl.T
+                break
             axis, angle = c[-1]
             R, d = ROTATIONS[axis](angle), edges[c]
+            c = c[:-1]
+            if not moving and all(rates[c[:j]] == none for j in range(1, len(c) + 1)):
+                break  # nothing above moves
             f = named(R * f)
             n = named(R * n + d.cross(f))
-            c = c[:-1]
-            if c and rates[c] != sp.zeros(1, m):
-                pairs.append((rates[c], axis_vector(c[-1][0]).dot(n)))
-        a_l = rates[l]
-        Mr += pairs[0][1] * (a_l.T * a_l)
-        for a_k, M_kl in pairs[1:]:
-            Mr += M_kl * (a_k.T * a_l + a_l.T * a_k)
-        if moving and not c:
-            tl = Jt.T * f * a_l
-            Mr += tl + tl.T
+            if rates[c] != none:
+                M_kl = axis_vector(c[-1][0]).dot(n)
+                Mr += M_kl * (rates[c].T * a_l + a_l.T * rates[c])
     return named.items, Mr

@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from derive.mechanics.planar import canon
 from derive.mechanics.trigform import product_form
 from derive.spec import ROTATIONS
 
@@ -179,19 +180,23 @@ def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:
     g = (sp.Matrix([sp.sympify(e) for e in model.gravity]) if model.gravity is not None
          else sp.zeros(3, 1))
     zero = sp.zeros(3, 1)
-    nodes = {(): (zero, zero, (model.jacobian(t) * qdot).applyfunc(rate) - g)}
+    Jt = model.jacobian(t) * S
+    nodes = {(): (zero, zero, (Jt * eta).applyfunc(rate) - g)}
 
     def node(chain: tuple):
         if chain not in nodes:
             w, alpha, acc = node(chain[:-1])
             d = edges[chain]
-            acc = named(acc + alpha.cross(d) + w.cross(w.cross(d)))
             axis, angle = chain[-1]
             e, T = axis_vector(axis), ROTATIONS[axis](angle).T
+            if len(chain) == 1:  # the root's acceleration seen from a first frame: R^T a_0
+                acc = (T * acc).applyfunc(canon)  # (a mobile base's yaw cancels)
+            else:
+                acc = T * named(acc + alpha.cross(d) + w.cross(w.cross(d)))
             da = rate(angle)
             wr = T * w
             nodes[chain] = tuple(named(v) for v in (wr + e * da, T * alpha + wr.cross(e * da)
-                                                    + e * rate(da), T * acc))
+                                                    + e * rate(da), acc))
         return nodes[chain]
 
     wrench: dict[tuple, tuple[sp.Matrix, sp.Matrix]] = {}
@@ -218,7 +223,10 @@ def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:
         axis, angle = chain[-1]
         Q += (model.jacobian(sp.Matrix([angle])) * S).T * N["xyz".index(axis)]
         Rm = ROTATIONS[axis](angle)
+        if len(chain) == 1:  # the translation seen from this frame, R^T J_t, takes its force
+            Q += (Rm.T * Jt).applyfunc(canon).T * F
+            continue
         Fp = Rm * F
         add(chain[:-1], Fp, Rm * N + edges[chain].cross(Fp))
     F, _ = wrench.get((), (zero, zero))
-    return named.items, Q + (model.jacobian(t) * S).T * F
+    return named.items, Q + Jt.T * F

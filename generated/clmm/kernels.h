@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ac795732bd71c78355d65f293090804478035fc83753da6b39e9bdf90f772f71
+// inputs:   sha256:e7ada2c99f418e2ede7157122dc4cc326a43daf7de0d43e9661a2d63171cdbdf
 // content:  sha256:86f576a9729843a1ea0eed6cc4cf52d2e0ad0034db1c5e33a1b99fca8e0d44c3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ac795732bd71c78355d65f293090804478035fc83753da6b39e9bdf90f772f71
+# inputs:   sha256:e7ada2c99f418e2ede7157122dc4cc326a43daf7de0d43e9661a2d63171cdbdf
 # content:  sha256:7d5c887af3c21ae255f8d3ea1c886cc85ef26bf9d308f72cbd6709948b2f0d54
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0afb8816caf3f3ce70226cb088651a32e7a988da92b6bbf3bd548fa90266fe67
+// inputs:   sha256:046ead3a8d74299023253f5dff0b2c346ce64d9777fdfa2a751620e8473cd753
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

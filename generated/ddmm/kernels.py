@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0afb8816caf3f3ce70226cb088651a32e7a988da92b6bbf3bd548fa90266fe67
+# inputs:   sha256:046ead3a8d74299023253f5dff0b2c346ce64d9777fdfa2a751620e8473cd753
 # content:  sha256:c9d82d7be409f66934e67ab59014292bbe11c899642c989826f8c3f56247df9e
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

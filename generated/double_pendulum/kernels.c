@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c748e22908a6c1fdaa0e9f6c33fa2dc4917897204829b19777e4262d5d243f26
+// inputs:   sha256:7b76ac3e56c6ab71323b15618b202bf28e4e4a36dd38a04386f12cede9477a67
 // content:  sha256:58e65dea72d3fd9854a1536f4d13d12f63f212ddce247a7cb46f5c58516b6577
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c748e22908a6c1fdaa0e9f6c33fa2dc4917897204829b19777e4262d5d243f26
+// inputs:   sha256:7b76ac3e56c6ab71323b15618b202bf28e4e4a36dd38a04386f12cede9477a67
 // content:  sha256:ff931cb87a962b202d5480d5d8f1dfd5289043c61e423c14437fd70c2e6053fe
 /* Double pendulum (example-robot-data URDF): C99 kernels (declarations).
  *

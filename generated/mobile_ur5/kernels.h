@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:75bb9cfb4d605da5544185494e64d2904cb10ea18a734929fcd2bff6eaf6ba93
+// inputs:   sha256:801a9f3983f16abf64bd11c75b0ec587cdfae94417abd5d5e03fcdb32e2dda2a
 // content:  sha256:ae705c77564c6e057f534f60d5a3440b407a29a02512e136b0863d2d03c618c0
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f2cbdf8f71edf3e1eca5474bc2fc97ba3fb5723a75aab90959d4e507b82473a1
-# content:  sha256:81f338b9a3a4a3266d4089c475144aed042fa974a43b4347a2c32dde26e717f4
+# inputs:   sha256:04864f514ce017b0e715e2502ac89b9a8e0f5082fb0aa4d027229c038648ed3a
+# content:  sha256:a43e1148fb3dbaa391f9891145d7f66b59a64da98a57e9fec0a01cff2e53128d
 r"""Generated kernels of the `rolling_disc` model (Thin disc rolling without slipping on a plane); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "8e88226d5a869be801e6ca03e6acdbb0dfbbe206a68d16586e7871cc1dfa62aa"
+MANIFEST_SHA256 = "ced30c6056b3ba375c6e7dd63936a21b116e2d544faf8fed09d2ba80f414ec70"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f2cbdf8f71edf3e1eca5474bc2fc97ba3fb5723a75aab90959d4e507b82473a1
+// inputs:   sha256:04864f514ce017b0e715e2502ac89b9a8e0f5082fb0aa4d027229c038648ed3a
 // content:  sha256:046a8f9e297fb7e1ceeeebe08a5b97618e52f1077d95505287d52163cbecc24d
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

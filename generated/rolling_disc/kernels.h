@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f2cbdf8f71edf3e1eca5474bc2fc97ba3fb5723a75aab90959d4e507b82473a1
+// inputs:   sha256:04864f514ce017b0e715e2502ac89b9a8e0f5082fb0aa4d027229c038648ed3a
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f2cbdf8f71edf3e1eca5474bc2fc97ba3fb5723a75aab90959d4e507b82473a1
+# inputs:   sha256:04864f514ce017b0e715e2502ac89b9a8e0f5082fb0aa4d027229c038648ed3a
 # content:  sha256:dc37f0684a18fad92db76f5e3db52342a67ab4c5b6304216e70b125119cfdb4f
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

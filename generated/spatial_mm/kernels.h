@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:8193ce81b87e92d0268b703562b7717b116240682df3bd61b5e8c9d4da5139c3
+// inputs:   sha256:ea84de9a2b67e8c78ee98fe67cb696b0494b03201fcd9f52d3f716e7706d3831
 // content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

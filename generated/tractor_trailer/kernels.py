@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:56dfe43af44aef790c92fe1cfa4fd2067e6be4763fbe2747c4dfe7d4ddd6a096
+# inputs:   sha256:91afe6e89ed7251835f1c3ffac6ff23e10baceb55c9b6f751693e1d5f3da90d4
 # content:  sha256:9b4cb8682504d152903890d79d0f4aea5d29116a8daf1bea1ec0933dd5b435c5
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

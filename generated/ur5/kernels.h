@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:12c245e00c4991dbf11661299cddf1ea55ab117a1607018e5bbf8e804bc1cf36
+// inputs:   sha256:1fc9550fc2bdb2cf445dd3075dd50edcb273bfb89b0f046417ff697ff0fee79e
 // content:  sha256:e3234ba444e9db31554eff6e556770ab57acbb54baf11beb746bfd797031486a
 /* UR5 arm (example-robot-data URDF): C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:6dc9b7898e5d44f0907705b6c2d9646862677eef83219d467bc53775b575e06f
+# inputs:   sha256:4d17d79365b4edcc47d7df133623529225bc2651778687e8d692d35f4a51beea
 # content:  sha256:58387655239e27cfe2c328dfa0f9f523173bf429920ea648c61e62b121b74134
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
